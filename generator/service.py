@@ -64,6 +64,7 @@ class Channel:
     tolerances: tuple[Tolerance, ...] = ()
     description: str = ""
     line: int = 0          # source line in the service file, for messages
+    bias: float = 0.0      # nominal μ (SI, as scale); tolerances on mu bound |μ - bias|
 
 
 @dataclass(frozen=True)
@@ -184,6 +185,7 @@ class QualityLimits:
     max_counter_gaps: int = 10
     max_nonfinite_fraction: float = 0.0
     min_samples_kept_fraction: float = 0.95
+    max_malformed_fraction: float = 0.0  # text records that do not parse
 
 
 @dataclass(frozen=True)

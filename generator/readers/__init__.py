@@ -1,0 +1,125 @@
+"""Raw-data readers: the service file's interface applied to the files of a run.
+
+`read_data` maps each plan position to its source (layout), hashes every raw
+file, and returns a `RawData` whose positions stream `SampleChunk`s of bounded
+size; each position's `Quality` is filled by its first full iteration. `scan`
+makes that pass for all positions and checks the service file's QualityLimits.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterator
+
+from strapcal.errors import StrapcalError
+from strapcal.readers import binary, layout, text
+from strapcal.readers.checksums import CHECKSUM_NAMES
+from strapcal.readers.decode import Decoder
+from strapcal.readers.quality import Tally, check_limits
+from strapcal.samples import PositionSamples, Quality, RawData, SampleChunk
+from strapcal.service import Interface, QualityLimits, ServiceFile
+
+__all__ = ["ServiceRawData", "read_data", "scan", "sha256_file"]
+
+
+@dataclass
+class ServiceRawData(RawData):
+    """RawData that remembers its quality limits, where each problem first
+    showed (position → kind → place), and each block's header fields."""
+
+    limits: QualityLimits = field(default_factory=QualityLimits)
+    checksum_name: str = "no"
+    places: dict[str, dict[str, str]] = field(default_factory=dict)
+    headers: dict[str, dict[str, str]] = field(default_factory=dict)
+
+
+def sha256_file(path: Path, block: int = 1 << 20) -> str:
+    """SHA-256 hex digest of a file, read in blocks of `block` bytes."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        while data := f.read(block):
+            h.update(data)
+    return h.hexdigest()
+
+
+def _binary_chunks(src: layout.Source, iface: Interface, dec: Decoder, chunk: int,
+                   tally: Tally) -> Iterator[SampleChunk]:
+    state: dict[str, float] = {}
+    assert iface.binary is not None
+    for frames, slots, offs in binary.iter_frames(src.path, src.begin, src.end, iface.binary,
+                                                  chunk, tally):
+        out = dec.decode(lambda name: frames[name], slots,
+                         lambda i: f"byte {int(offs[i])}", tally, state)
+        if out is not None:
+            yield out
+
+
+def _text_chunks(src: layout.Source, iface: Interface, dec: Decoder, chunk: int,
+                 tally: Tally) -> Iterator[SampleChunk]:
+    state: dict[str, float] = {}
+    assert iface.text is not None
+    col = {c.name: i for i, c in enumerate(iface.text.columns)}
+    for vals, index, lines in text.iter_records(src.path, src.begin, src.end, src.first_line,
+                                                src.skip_lines, iface.text, chunk, tally):
+        out = dec.decode(lambda name: vals[:, col[name]], index,
+                         lambda i: f"line {int(lines[i])}", tally, state)
+        if out is not None:
+            yield out
+
+
+def _position(src: layout.Source, iface: Interface, dec: Decoder, chunk: int,
+              places: dict[str, str]) -> PositionSamples:
+    quality = Quality(position=src.position.name, source=src.label)
+    reader = _binary_chunks if iface.binary is not None else _text_chunks
+
+    def chunks() -> Iterator[SampleChunk]:
+        tally = Tally(Quality(position=quality.position, source=quality.source))
+        yield from reader(src, iface, dec, chunk, tally)
+        tally.publish(quality, places)     # only a complete pass sets the counts
+
+    return PositionSamples(src.position.name, quality, chunks)
+
+
+def read_data(service: ServiceFile, directory: str | Path,
+              chunk_samples: int = 65536) -> ServiceRawData:
+    """The raw data of a run: positions in plan order, hashes of every raw file.
+
+    `chunk_samples` bounds the samples per chunk (frames or records). Raises
+    StrapcalError for a missing file, block or section; the samples themselves
+    are read lazily (see `scan`).
+    """
+    iface = service.interface
+    if (iface.binary is None) == (iface.text is None):
+        raise StrapcalError(service.path, "interface", "needs exactly one of binary, text")
+    dec = Decoder(service.device, iface, service.path)
+    srcs = layout.sources(service, directory)
+    places: dict[str, dict[str, str]] = {s.position.name: {} for s in srcs}
+    rels = sorted({s.rel: s.path for s in srcs}.items())
+    return ServiceRawData(
+        directory=str(directory),
+        positions=[_position(s, iface, dec, chunk_samples, places[s.position.name]) for s in srcs],
+        file_sha256={rel: sha256_file(path) for rel, path in rels},
+        limits=iface.quality,
+        checksum_name=CHECKSUM_NAMES[iface.binary.checksum] if iface.binary else "no",
+        places=places,
+        headers={s.position.name: dict(s.header) for s in srcs if s.header},
+    )
+
+
+def scan(raw: RawData, limits: QualityLimits | None = None) -> list[Quality]:
+    """One full pass over every position; returns the qualities, then checks limits.
+
+    Limits: `limits` if given, else those `read_data` took from the service file.
+    Raises StrapcalError naming the file, the position and the limit exceeded.
+    """
+    for pos in raw.positions:
+        for _ in pos.chunks():
+            pass
+    info = raw if isinstance(raw, ServiceRawData) else ServiceRawData(raw.directory, [], {})
+    lim = limits if limits is not None else info.limits
+    for pos in raw.positions:
+        check_limits(pos.quality, info.places.get(pos.position, {}), lim, info.checksum_name)
+    return [p.quality for p in raw.positions]
+

@@ -1,0 +1,96 @@
+"""Ada 2012 apply sources: `<prefix>_apply.ads` and `<prefix>_apply.adb`
+(GNAT file naming: the unit name in lower case)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from strapcal.apply_model import ApplyModel
+from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, tables
+from strapcal.codegen.ada.config import AdaConfig
+from strapcal.codegen.ada.printer import AdaPrinter
+from strapcal.codegen.expressions import J, R, residual_jacobian
+from strapcal.codegen.names import ada_comment_text, ada_name
+from strapcal.codegen.templates import render
+
+
+def _aggregate(values: list, depth: int = 1) -> str:
+    """A named array aggregate, `(1 => a, 2 => b)`: named because Ada has no
+    positional aggregate of one element."""
+    if depth == 1:
+        return "(" + ", ".join(f"{i + 1} => {v}" for i, v in enumerate(values)) + ")"
+    return "(" + ", ".join(f"{i + 1} => {_aggregate(v, depth - 1)}"
+                           for i, v in enumerate(values)) + ")"
+
+
+def _numbers(t: Tables, p: AdaPrinter) -> dict[str, object]:
+    lit = p.literal
+    C = len(t.K1)
+    return {
+        "pinv": [_aggregate([[lit(v) for v in row] for row in table], 2) for table in t.pinv],
+        "table_of_mask": ", ".join(f"{m} => {i + 1}" for m, i in enumerate(t.table_of_mask)
+                                   if i >= 0) + ", others => 0",
+        "K1": _aggregate([lit(v) for v in t.K1]),
+        "K_aux": _aggregate([[lit(v) for v in row] for row in t.K_aux], 2),
+        "scales": _aggregate([lit(v) for v in t.scales]),
+        "bits": _aggregate([str(1 << c) for c in range(C)]),
+        "nonlinear": str(t.nonlinear),
+    }
+
+
+def _expressions(model: ApplyModel, p: AdaPrinter) -> dict[str, object]:
+    """The printed declarations and statements of Evaluate_Rows."""
+    e = residual_jacobian(model)
+    U = len(model.unknowns)
+    return {
+        "temporaries": [p.temporary(s, v) for s, v in e.intermediates],
+        "residuals": [p.assignment(R[c], v) for c, v in enumerate(e.residuals)],
+        "jacobian": [p.assignment(J[c, u], e.jacobian[c][u])
+                     for c in range(len(e.residuals)) for u in range(U)],
+        "uses_x": e.uses_x, "uses_aux": e.uses_aux,
+    }
+
+
+def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, object]:
+    """Everything the Ada templates read."""
+    p = AdaPrinter(config)
+    t = tables(model)
+    unit = prefix(meta) + "_apply"
+    gauss_newton = t.nonlinear != 0 and model.gauss_newton_steps > 0
+    ctx: dict[str, object] = {
+        "file": unit, "package": ada_name(unit), "real_type": config.real_type,
+        "zero": p.literal(0.0),
+        "C": len(model.channels), "U": len(model.unknowns), "A": len(model.auxiliary),
+        "channels": [ada_comment_text(c) for c in model.channels],
+        "unknowns": list(model.unknowns), "auxiliary": list(model.auxiliary),
+        "redundant": model.redundant, "mask_count": len(t.masks),
+        "masks": [f"16#{m:X}#" for m in t.masks],
+        "gauss_newton": gauss_newton, "steps": model.gauss_newton_steps,
+    }
+    ctx.update(_numbers(t, p))
+    if gauss_newton:
+        ctx.update(_expressions(model, p))
+    return ctx
+
+
+def _render(template: str, meta: CodeMeta, ctx: dict[str, object], path: Path,
+            **extra: object) -> Path:
+    preamble = [ada_comment_text(line) for line in preamble_lines(meta, template)]
+    path.write_bytes(render(template, preamble=preamble, **ctx, **extra).encode("utf-8"))
+    return path
+
+
+def emit_ada(model: ApplyModel, meta: CodeMeta, out_dir: Path, scalar: str = "double") -> list[Path]:
+    """Write the package spec and body into `out_dir`; returns their paths."""
+    ctx = context(model, meta, AdaConfig(scalar))  # type: ignore[arg-type]
+    return [_render(f"ada/apply.{ext}.j2", meta, ctx, out_dir / f"{ctx['file']}.{ext}")
+            for ext in ("ads", "adb")]
+
+
+def emit_ada_test_main(model: ApplyModel, meta: CodeMeta, out_dir: Path,
+                       scalar: str = "double", tolerance: float = 1e-12) -> Path:
+    """Write the procedure `<Package>_Test` that checks Apply against a vector
+    file (first argument); exit status success when every case agrees."""
+    ctx = context(model, meta, AdaConfig(scalar))  # type: ignore[arg-type]
+    return _render("ada/test_main.adb.j2", meta, ctx, out_dir / f"{ctx['file']}_test.adb",
+                   tolerance=AdaPrinter().literal(tolerance))

@@ -1,0 +1,89 @@
+"""C99 apply sources: `<prefix>_apply.h` and `<prefix>_apply.c`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from strapcal.apply_model import ApplyModel
+from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, tables
+from strapcal.codegen.c.config import CConfig
+from strapcal.codegen.c.printer import CPrinter
+from strapcal.codegen.expressions import J, R, residual_jacobian
+from strapcal.codegen.names import c_comment_text
+from strapcal.codegen.templates import render
+
+
+def _numbers(t: Tables, p: CPrinter) -> dict[str, object]:
+    lit = p.literal
+    return {
+        "pinv": [[[lit(v) for v in row] for row in table] for table in t.pinv],
+        "table_of_mask": list(t.table_of_mask),
+        "K1": [lit(v) for v in t.K1],
+        "K_aux": [[lit(v) for v in row] for row in t.K_aux],
+        "scales": [lit(v) for v in t.scales],
+        "nonlinear": f"0x{t.nonlinear:X}u",
+        "full_mask": f"0x{(1 << len(t.K1)) - 1:X}u",
+    }
+
+
+def _expressions(model: ApplyModel, p: CPrinter) -> dict[str, object]:
+    """The printed statements of evaluate_rows (empty when no row is nonlinear)."""
+    e = residual_jacobian(model)
+    U = len(model.unknowns)
+    return {
+        "temporaries": [p.temporary(s, v) for s, v in e.intermediates],
+        "residuals": [p.assignment(R[c], v) for c, v in enumerate(e.residuals)],
+        "jacobian": [p.assignment(J[c, u], e.jacobian[c][u])
+                     for c in range(len(e.residuals)) for u in range(U)],
+        "uses_x": e.uses_x, "uses_aux": e.uses_aux,
+    }
+
+
+def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, object]:
+    """Everything the C templates read."""
+    p = CPrinter(config)
+    t = tables(model)
+    name = prefix(meta) + "_apply"
+    gauss_newton = t.nonlinear != 0 and model.gauss_newton_steps > 0
+    ctx: dict[str, object] = {
+        "name": name, "NAME": name.upper(), "real": config.scalar,
+        "zero": p.literal(0.0), "sqrt": "sqrt" + config.math_suffix,
+        "C": len(model.channels), "U": len(model.unknowns), "A": len(model.auxiliary),
+        "channels": [c_comment_text(c) for c in model.channels],
+        "unknowns": list(model.unknowns), "auxiliary": list(model.auxiliary),
+        "redundant": model.redundant, "mask_count": len(t.masks),
+        "masks": [f"0x{m:X}" for m in t.masks],
+        "gauss_newton": gauss_newton, "steps": model.gauss_newton_steps,
+    }
+    ctx.update(_numbers(t, p))
+    if gauss_newton:
+        ctx.update(_expressions(model, p))
+    return ctx
+
+
+def _preamble(meta: CodeMeta, template: str) -> list[str]:
+    return [c_comment_text(line) for line in preamble_lines(meta, template)]
+
+
+def emit_c(model: ApplyModel, meta: CodeMeta, out_dir: Path, scalar: str = "double") -> list[Path]:
+    """Write `<prefix>_apply.h` and `.c` into `out_dir`; returns their paths."""
+    ctx = context(model, meta, CConfig(scalar))  # type: ignore[arg-type]
+    written = []
+    for template, suffix in (("c/apply.h.j2", ".h"), ("c/apply.c.j2", ".c")):
+        path = out_dir / f"{ctx['name']}{suffix}"
+        text = render(template, preamble=_preamble(meta, template), **ctx)
+        path.write_bytes(text.encode("utf-8"))
+        written.append(path)
+    return written
+
+
+def emit_c_test_main(model: ApplyModel, meta: CodeMeta, out_dir: Path,
+                     scalar: str = "double", tolerance: float = 1e-12) -> Path:
+    """Write `<prefix>_apply_test.c`, a main that checks the generated function
+    against a vector file (argv[1]); exit status 0 when every case agrees."""
+    ctx = context(model, meta, CConfig(scalar))  # type: ignore[arg-type]
+    template = "c/test_main.c.j2"
+    path = out_dir / f"{ctx['name']}_test.c"
+    text = render(template, preamble=_preamble(meta, template), tolerance=repr(tolerance), **ctx)
+    path.write_bytes(text.encode("utf-8"))
+    return path

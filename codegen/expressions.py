@@ -1,0 +1,73 @@
+"""The symbolic side of the generated apply code, language neutral.
+
+SymPy builds every channel's residual r_c = n_c − f_c(x, aux) (eq. 5) and the
+Jacobian ∂f_c/∂x_u, `cse` shares the common subterms, and the result is a small
+typed tuple the printers of each language turn into statements (as SymForce's
+`PrintCodeResult`). Arrays are `IndexedBase`s so each printer chooses its own
+indexing (C `x[0]`, Ada `X (1)`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy
+
+from strapcal.apply import row_parts
+from strapcal.apply_model import ApplyModel
+
+# The array names the generated code uses; printers render them.
+X = sympy.IndexedBase("x")          # unknowns, SI
+AUX = sympy.IndexedBase("aux")      # auxiliary inputs, SI
+N = sympy.IndexedBase("n")          # readings, reading units
+R = sympy.IndexedBase("r")          # residuals
+J = sympy.IndexedBase("J")          # Jacobian of f, C × U
+
+
+@dataclass(frozen=True)
+class ExprResult:
+    """cse'd residuals and Jacobian of the nonlinear solve.
+
+    `intermediates`: (temporary, expression) in evaluation order.
+    `residuals`: C expressions, r_c. `jacobian`: C rows of U expressions ∂f_c/∂x_u.
+    `uses_x` / `uses_aux`: whether any expression reads x / aux (so the
+    generated function declares only the parameters it uses).
+    """
+
+    intermediates: tuple[tuple[sympy.Symbol, sympy.Expr], ...]
+    residuals: tuple[sympy.Expr, ...]
+    jacobian: tuple[tuple[sympy.Expr, ...], ...]
+    uses_x: bool
+    uses_aux: bool
+
+
+def row_expression(model: ApplyModel, c: int) -> sympy.Expr:
+    """f_c(x, aux): channel c's predicted reading as a SymPy expression."""
+    U = len(model.unknowns)
+    v = [X[u] for u in range(U)] + [AUX[a] for a in range(len(model.auxiliary))]
+    f = sympy.Integer(0)
+    for t in row_parts(model).terms[c]:
+        mono = sympy.Mul(*[v[k] ** e for k, e in enumerate(t.exponents) if e])
+        f += sympy.Float(t.coefficient) * mono
+    return f
+
+
+@lru_cache(maxsize=16)
+def residual_jacobian(model: ApplyModel) -> ExprResult:
+    """The cse'd residuals r_c = n_c − f_c and Jacobian ∂f_c/∂x_u of every row."""
+    C, U = len(model.channels), len(model.unknowns)
+    f = [row_expression(model, c) for c in range(C)]
+    r = [N[c] - f[c] for c in range(C)]
+    jac = [sympy.diff(f[c], X[u]) for c in range(C) for u in range(U)]
+    temps = sympy.numbered_symbols("t")
+    intermediates, reduced = sympy.cse(r + jac, symbols=temps, order="canonical")
+    exprs = [e for _, e in intermediates] + list(reduced)
+    bases = {i.base for e in exprs for i in e.atoms(sympy.Indexed)}
+    return ExprResult(
+        intermediates=tuple((s, e) for s, e in intermediates),
+        residuals=tuple(reduced[:C]),
+        jacobian=tuple(tuple(reduced[C + c * U + u] for u in range(U)) for c in range(C)),
+        uses_x=X in bases,
+        uses_aux=AUX in bases,
+    )

@@ -1,0 +1,43 @@
+"""Write files whole or not at all: a temporary file in the same directory, then
+os.replace. A failure leaves any earlier file untouched."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from pathlib import Path
+from typing import IO, Iterator
+
+
+@contextlib.contextmanager
+def _atomic(path: str | Path, mode: str, encoding: str | None) -> Iterator[IO]:
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    try:
+        with os.fdopen(fd, mode, encoding=encoding, newline="" if encoding else None) as fh:
+            yield fh
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, target)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+def atomic_text(path: str | Path) -> contextlib.AbstractContextManager[IO[str]]:
+    """A text file (UTF-8) that appears at `path` only when the block succeeds."""
+    return _atomic(path, "w", "utf-8")
+
+
+def atomic_bytes(path: str | Path) -> contextlib.AbstractContextManager[IO[bytes]]:
+    """A binary file that appears at `path` only when the block succeeds."""
+    return _atomic(path, "wb", None)
+
+
+def write_bytes(path: str | Path, data: bytes) -> None:
+    """Write `data` to `path` atomically."""
+    with atomic_bytes(path) as fh:
+        fh.write(data)

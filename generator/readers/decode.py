@@ -1,0 +1,112 @@
+"""Raw field values → SampleChunk: channel readings, time, table angle, temperature.
+
+Shared by the binary and the text readers: both hand over a column getter
+(field name → raw values) and the sample index of each row.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from strapcal.errors import StrapcalError
+from strapcal.readers.quality import Tally
+from strapcal.samples import SampleChunk
+from strapcal.service import Device, Field, Interface
+
+Getter = Callable[[str], np.ndarray]
+
+
+def _one(fields: tuple[Field, ...], role: str) -> Field | None:
+    found = [f for f in fields if f.role == role]
+    return found[0] if found else None
+
+
+class Decoder:
+    """Turns raw columns into a SampleChunk in device channel order.
+
+    A field's value is `raw * scale + offset`. An "lsb" channel's reading is the
+    value of its reading field; a "tick-ratio" channel's is its reading field
+    divided by its time-ticks field (the one naming the channel, else the shared
+    one). Time is the timestamp relative to the position's first kept sample,
+    else sample index / sample rate (s).
+    """
+
+    def __init__(self, device: Device, interface: Interface, service_path: str) -> None:
+        fields = interface.reading_fields()
+        self.rate = interface.sample_rate
+        self.pairs: list[tuple[Field, Field | None]] = []
+        for ch in device.channels:
+            rf = [f for f in fields if f.role == "reading" and f.channel == ch.id]
+            if len(rf) != 1:
+                raise StrapcalError(service_path, "interface",
+                                    f"channel {ch.id} has {len(rf)} reading fields, needs one")
+            self.pairs.append((rf[0], self._ticks(fields, ch.id, ch.reading, service_path)))
+        self.timestamp = _one(fields, "timestamp")
+        self.angle = _one(fields, "table-angle")
+        self.temperature = _one(fields, "temperature")
+        self.check_finite = any(f.type.startswith("float") for f in fields) or any(
+            t is not None for _, t in self.pairs)
+
+    @staticmethod
+    def _ticks(fields: tuple[Field, ...], channel: str, reading: str,
+               service_path: str) -> Field | None:
+        if reading != "tick-ratio":
+            return None
+        own = [f for f in fields if f.role == "time-ticks" and f.channel == channel]
+        shared = [f for f in fields if f.role == "time-ticks" and f.channel is None]
+        if not own and not shared:
+            raise StrapcalError(service_path, "interface",
+                                f"tick-ratio channel {channel} has no time-ticks field")
+        return (own or shared)[0]
+
+    @staticmethod
+    def _value(get: Getter, f: Field) -> np.ndarray:
+        raw = get(f.name).astype(np.float64)
+        if f.scale != 1.0:
+            raw *= f.scale
+        if f.offset != 0.0:
+            raw += f.offset
+        return raw
+
+    def decode(self, get: Getter, index: np.ndarray, place: Callable[[int], str],
+               tally: Tally, state: dict[str, float]) -> SampleChunk | None:
+        """One chunk from raw columns; rows with NaN/Inf are dropped and counted.
+
+        `index` is each row's sample index in the position (frame slot or record
+        number), `place(i)` names row i for messages, `state` carries the first
+        timestamp across the chunks of a position. None if no row is kept.
+        """
+        n = index.shape[0]
+        readings = np.empty((n, len(self.pairs)))
+        for c, (rf, tf) in enumerate(self.pairs):
+            readings[:, c] = self._value(get, rf)
+            if tf is not None:
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    readings[:, c] /= self._value(get, tf)
+        stamp = None if self.timestamp is None else self._value(get, self.timestamp)
+        angle = None if self.angle is None else self._value(get, self.angle)
+        temp = None if self.temperature is None else self._value(get, self.temperature)
+        if self.check_finite:
+            ok = np.isfinite(readings).all(axis=1)
+            for extra in (stamp, angle, temp):
+                if extra is not None:
+                    ok &= np.isfinite(extra)
+            bad = np.flatnonzero(~ok)
+            if bad.size:
+                tally.quality.nonfinite += int(bad.size)
+                tally.note("nonfinite", place(int(bad[0])))
+                readings, index = readings[ok], index[ok]
+                stamp, angle, temp = (None if x is None else x[ok] for x in (stamp, angle, temp))
+        if readings.shape[0] == 0:
+            return None
+        tally.quality.samples_kept += readings.shape[0]
+        return SampleChunk(readings, self._time(stamp, index, state), angle, temp)
+
+    def _time(self, stamp: np.ndarray | None, index: np.ndarray,
+              state: dict[str, float]) -> np.ndarray:
+        if stamp is None:
+            return index / self.rate
+        t0 = state.setdefault("t0", float(stamp[0]))
+        return stamp - t0

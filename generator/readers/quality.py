@@ -1,0 +1,76 @@
+"""Data-quality bookkeeping during a read, and the check against QualityLimits."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+from strapcal.errors import StrapcalError
+from strapcal.samples import Quality
+from strapcal.service import QualityLimits
+
+
+@dataclass
+class Tally:
+    """The counts of one pass over a position, and where each problem first showed.
+
+    `first` maps a problem kind ("bad_checksum", "resync", "counter_gap",
+    "nonfinite", "malformed", "truncated") to a place such as "line 57" or
+    "frame 12 at byte 300", for the error message.
+    """
+
+    quality: Quality
+    first: dict[str, str] = field(default_factory=dict)
+
+    def note(self, kind: str, place: str) -> None:
+        """Remember `place` if it is the first occurrence of `kind`."""
+        self.first.setdefault(kind, place)
+
+    def publish(self, target: Quality, places: dict[str, str]) -> None:
+        """Copy the finished counts into the position's shared record."""
+        for f in dataclasses.fields(Quality):
+            setattr(target, f.name, getattr(self.quality, f.name))
+        places.clear()
+        places.update(self.first)
+
+
+def _at(first: dict[str, str], kind: str) -> str:
+    return f", first at {first[kind]}" if kind in first else ""
+
+
+def _pct(x: float) -> str:
+    return f"{100.0 * x:.3g} %"
+
+
+def check_limits(q: Quality, first: dict[str, str], limits: QualityLimits,
+                 checksum_name: str) -> None:
+    """Raise StrapcalError (file, position, limit) if `q` is beyond `limits`.
+
+    Fractions are of the frames or records found; the kept fraction is of the
+    samples expected (found + missing by the counter).
+    """
+    where = f"position {q.position}"
+    found = max(q.frames, 1)
+    expected = max(q.frames + q.missing_frames, 1)
+    checks = [
+        (q.samples_kept == 0, f"no samples kept ({q.frames} frames or records found)", ""),
+        (q.malformed / found > limits.max_malformed_fraction,
+         f"{q.malformed} malformed records ({_pct(q.malformed / found)}), "
+         f"limit {_pct(limits.max_malformed_fraction)}", "malformed"),
+        (q.bad_checksums / found > limits.max_bad_checksum_fraction,
+         f"{_pct(q.bad_checksums / found)} frames with a bad {checksum_name} checksum "
+         f"({q.bad_checksums} of {q.frames}), limit {_pct(limits.max_bad_checksum_fraction)}",
+         "bad_checksum"),
+        (q.nonfinite / found > limits.max_nonfinite_fraction,
+         f"{q.nonfinite} non-finite samples ({_pct(q.nonfinite / found)}), "
+         f"limit {_pct(limits.max_nonfinite_fraction)}", "nonfinite"),
+        (q.counter_gaps > limits.max_counter_gaps,
+         f"{q.counter_gaps} frame-counter gaps ({q.missing_frames} frames missing), "
+         f"limit {limits.max_counter_gaps}", "counter_gap"),
+        (q.samples_kept / expected < limits.min_samples_kept_fraction,
+         f"{_pct(q.samples_kept / expected)} of the samples kept ({q.samples_kept} of "
+         f"{q.frames + q.missing_frames}), limit {_pct(limits.min_samples_kept_fraction)}", ""),
+    ]
+    for failed, reason, kind in checks:
+        if failed:
+            raise StrapcalError(q.source, where, reason + _at(first, kind))

@@ -1,0 +1,132 @@
+"""Delimited text records, parsed a block of lines at a time.
+
+Fast path: a whole block of lines goes through `np.loadtxt` (C parser) as int64
+when every column is an integer field, else float64. A block that fails there
+(wrong column count, an unparsable token, NaN in an integer column, comment or
+blank lines) is re-parsed line by line to count and locate the bad records.
+"""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+
+from strapcal.readers.quality import Tally
+from strapcal.service import TextFormat
+
+_INT_TYPES = {"int8", "uint8", "int16", "uint16", "int32", "uint32", "int64"}
+_LINE_GUESS = 96              # bytes per line assumed when sizing a read block
+
+
+def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
+    """All lines of `block` parsed at once, or None if the block needs the slow path."""
+    if fmt.comment and fmt.comment.encode() in block:
+        return None
+    integer = all(c.type in _INT_TYPES for c in fmt.columns)
+    try:
+        arr = np.loadtxt(io.BytesIO(block), delimiter=fmt.delimiter, comments=None,
+                         dtype=np.int64 if integer else np.float64, ndmin=2)
+    except ValueError:
+        return None
+    if arr.shape != (n_lines, len(fmt.columns)):    # blank lines skipped, or ragged
+        return None
+    return arr
+
+
+def _slow(block: bytes, fmt: TextFormat, line0: int, tally: Tally
+          ) -> tuple[np.ndarray, np.ndarray, int]:
+    """Line-by-line parse: (values of good records, their line numbers, records seen)."""
+    ncol = len(fmt.columns)
+    delim = fmt.delimiter.encode() if fmt.delimiter else None
+    comment = fmt.comment.encode() if fmt.comment else None
+    rows: list[list[float]] = []
+    lines: list[int] = []
+    seen = 0
+    for i, raw in enumerate(block.split(b"\n")):
+        s = raw.strip()
+        if not s or (comment and s.startswith(comment)):
+            continue
+        seen += 1
+        if fmt.decimal != ".":
+            s = s.replace(fmt.decimal.encode(), b".")
+        toks = s.split(delim) if delim else s.split()
+        try:
+            if len(toks) != ncol:
+                raise ValueError(f"{len(toks)} columns, expected {ncol}")
+            rows.append([float(t) for t in toks])
+            lines.append(line0 + i)
+        except ValueError:
+            tally.quality.malformed += 1
+            tally.note("malformed", f"line {line0 + i}")
+    vals = np.array(rows, dtype=np.float64).reshape(len(rows), ncol)
+    return vals, np.array(lines, dtype=np.int64), seen
+
+
+def _blocks(f: io.BufferedReader, remaining: int | None, size: int
+            ) -> Iterator[bytes]:
+    """Blocks of whole lines from the current position (the last may lack '\\n')."""
+    carry = b""
+    while True:
+        want = size if remaining is None else min(size, remaining)
+        data = f.read(want) if want else b""
+        if remaining is not None:
+            remaining -= len(data)
+        buf = carry + data
+        if len(data) < want or remaining == 0 or not data:
+            if buf:
+                yield buf
+            return
+        cut = buf.rfind(b"\n") + 1
+        if cut == 0:                      # a line longer than the block: read on
+            carry = buf
+            continue
+        carry = buf[cut:]
+        yield buf[:cut]
+
+
+def iter_records(path: Path, begin: int, end: int | None, first_line: int, skip_lines: int,
+                 fmt: TextFormat, chunk_records: int, tally: Tally
+                 ) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Records of bytes [begin, end) of `path` after `skip_lines` header lines.
+
+    Yields (values (n, columns), record index in the position (n,), line numbers
+    (n,)); malformed records are counted in `tally` and occupy a record index.
+    `first_line` is the 1-based line number at `begin`.
+    """
+    line = first_line
+    with open(path, "rb") as f:
+        f.seek(begin)
+        remaining = None if end is None else end - begin
+        for _ in range(skip_lines):
+            got = f.readline() if remaining is None else f.readline(remaining)
+            if remaining is not None:
+                remaining -= len(got)
+            line += 1
+        record = 0
+        for block in _blocks(f, remaining, max(chunk_records, 1) * _LINE_GUESS):
+            n_lines = block.count(b"\n") + (0 if block.endswith(b"\n") else 1)
+            vals = None if fmt.decimal != "." else _fast(block, fmt, n_lines)
+            if vals is not None:
+                lines = line + np.arange(n_lines, dtype=np.int64)
+                index = record + np.arange(n_lines, dtype=np.int64)
+                seen = n_lines
+            else:
+                vals, lines, seen = _slow(block, fmt, line, tally)
+                index = record + _record_numbers(lines, block, fmt, line)
+            tally.quality.frames += seen
+            record += seen
+            line += n_lines
+            if vals.shape[0]:
+                yield vals, index, lines
+
+
+def _record_numbers(lines: np.ndarray, block: bytes, fmt: TextFormat, line0: int) -> np.ndarray:
+    """Record index (within the block) of each good line: malformed ones count too."""
+    comment = fmt.comment.encode() if fmt.comment else None
+    is_rec = [bool(s) and not (comment and s.startswith(comment))
+              for s in (r.strip() for r in block.split(b"\n"))]
+    rec_of_line = np.cumsum(np.array(is_rec, dtype=np.int64)) - 1
+    return rec_of_line[lines - line0]

@@ -1,0 +1,144 @@
+"""Physical view of a K row (strapcal.physical) and the truth model (strapcal.truth_model)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from strapcal import symbolic as S
+from strapcal.errors import StrapcalError
+from strapcal.features import evaluate, feature_set, linear_features
+from strapcal.jacobians import PositionArrays, StandValues, model_jacobians
+from strapcal.kinematics import input_vectors
+from strapcal.physical import (
+    NAMES, angle_deviation, k_row_from_physical, physical_values, physical_view, view_jacobian,
+)
+from strapcal.service import Position, Stand
+from strapcal.truth_model import TrueChannel, true_k_row, true_reading
+
+AZ = math.radians(54.7356)
+GYRO = {"mu": 3e-6, "beta": 1e-6, "alpha_x": math.radians(120), "alpha_z": AZ,
+        "tau": 2e-6, "rho": -1e-6, "epsilon": 5e-7}
+ACCEL = {"mu": -15.0, "beta": 30.0, "alpha_x": math.radians(-120), "alpha_z": AZ,
+         "rate_cross_1": 1e-3, "rate_cross_2": 0.0, "rate_cross_3": -2e-3}
+
+
+@pytest.mark.parametrize("kind,params", [("gyro", GYRO), ("accelerometer", ACCEL)])
+def test_view_inverts_k_row(kind: str, params: dict) -> None:
+    for ax in (0.0, 2.0, -3.0, math.pi - 1e-3):
+        for az in (0.3, AZ, 2.8):
+            p = {**params, "alpha_x": ax, "alpha_z": az}
+            view = physical_view(kind, k_row_from_physical(kind, p))
+            assert view.names == NAMES[kind]
+            for name in NAMES[kind]:
+                assert math.isclose(view[name], p[name], rel_tol=1e-9, abs_tol=1e-15), name
+
+
+def test_k_row_from_physical_equals_symbolic_eq9() -> None:
+    for kind, params in (("gyro", GYRO), ("accelerometer", ACCEL)):
+        names = NAMES[kind]
+        cross = dict(zip((S.tau, S.rho, S.epsilon), (params[n] for n in names[4:])))
+        subs = {S.mu: params["mu"], S.beta: params["beta"], S.alpha_X: params["alpha_x"],
+                S.alpha_Z: params["alpha_z"], **cross}
+        sym = np.array([float(k.subs(subs)) for k in S.k_row(kind)])
+        assert np.allclose(k_row_from_physical(kind, params), sym, rtol=1e-12, atol=1e-18)
+
+
+@pytest.mark.parametrize("kind,params", [("gyro", GYRO), ("accelerometer", ACCEL)])
+def test_view_jacobian_against_finite_differences(kind: str, params: dict) -> None:
+    k0 = k_row_from_physical(kind, params)
+    Jm = view_jacobian(kind, k0)
+    for j in range(7):
+        h = 1e-6 * max(abs(k0[j]), np.abs(k0).max() * 1e-3)
+        up, dn = k0.copy(), k0.copy()
+        up[j] += h
+        dn[j] -= h
+        fd = (physical_values(kind, up)[0] - physical_values(kind, dn)[0]) / (2 * h)
+        assert np.allclose(Jm[:, j], fd, rtol=1e-5, atol=1e-7 * np.abs(Jm).max(axis=1)), j
+
+
+@pytest.mark.parametrize("kind,params", [("gyro", GYRO), ("accelerometer", ACCEL)])
+def test_delta_method_sigma_against_monte_carlo(kind: str, params: dict) -> None:
+    k0 = k_row_from_physical(kind, params)
+    rng = np.random.default_rng(20250601)
+    A = rng.normal(size=(7, 7)) * (1e-4 * np.abs(k0).max())
+    cov = A @ A.T * 1e-2 + np.diag((1e-4 * np.abs(k0)) ** 2)
+    view = physical_view(kind, k0, cov)
+    draws = rng.multivariate_normal(k0, cov, size=20000)
+    mc = physical_values(kind, draws)
+    assert view.sigmas is not None and view.cov is not None
+    ratio = mc.std(axis=0) / np.array(view.sigmas)
+    assert np.all(np.abs(ratio - 1) < 0.05), dict(zip(view.names, ratio))
+    assert np.allclose(np.corrcoef(mc.T), view.cov / np.outer(view.sigmas, view.sigmas),
+                       atol=0.05)
+
+
+def test_refusals_and_angle_wrap() -> None:
+    with pytest.raises(StrapcalError, match="α_Z = 0"):
+        physical_view("gyro", np.array([0, 0, 0, 0, 1e6, 0, 0.0]), channel="G1")
+    with pytest.raises(StrapcalError, match="G2.*‖K‖ = 0"):
+        physical_view("accelerometer", np.array([1, 0, 0, 0, 1, 1, 1.0]), channel="G2")
+    with pytest.raises(StrapcalError, match="7 finite"):
+        physical_view("gyro", np.array([1.0, np.nan, 0, 0, 1, 1, 1]))
+    with pytest.raises(StrapcalError, match="7×7"):
+        physical_view("gyro", k_row_from_physical("gyro", GYRO), np.eye(6))
+    with pytest.raises(StrapcalError, match="temperature"):
+        physical_view("temperature", np.ones(7))
+    view = physical_view("accelerometer", k_row_from_physical("accelerometer", ACCEL))
+    assert math.isclose(angle_deviation(view["alpha_x"], math.radians(240)), 0, abs_tol=1e-9)
+    assert math.isclose(angle_deviation(-1e-3, 2 * math.pi), -1e-3, rel_tol=1e-9)
+
+
+def _random_R(n: int, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return np.hstack([np.ones((n, 1)), rng.normal(0, 10, (n, 3)), rng.normal(0, 2, (n, 3))])
+
+
+TRUTHS = [
+    ("gyro", TrueChannel(3e-6, 1e-6, 2.1, AZ, 2e-6, -1e-6, 5e-7, k2=1e-3, k3=2e-4),
+     feature_set(3, ("w",))),
+    ("accelerometer", TrueChannel(-15.0, 30.0, 4.2, AZ, lever_arm=(0.03, -0.01, 0.02),
+                                  rate_cross=(1e-3, 0, 2e-3)), feature_set(2, ("w",))),
+    ("accelerometer", TrueChannel(-15.0, 30.0, 0.0, AZ, k2=1e-4, k3=1e-6),
+     feature_set(3, ("a",))),
+]
+
+
+@pytest.mark.parametrize("kind,truth,feats", TRUTHS)
+@pytest.mark.parametrize("convention", ["gravity", "specific-force"])
+def test_true_k_row_reproduces_true_reading(kind: str, truth: TrueChannel, feats: tuple,
+                                            convention: str) -> None:
+    R = _random_R(40, 5)
+    k = true_k_row(kind, truth, feats, convention=convention)
+    n = true_reading(kind, truth, R, convention=convention)
+    assert np.allclose(evaluate(feats, R) @ k, n, rtol=1e-12, atol=1e-12 * np.abs(n).max())
+
+
+def test_true_k_row_refuses_missing_terms_and_matches_view() -> None:
+    kind, truth, _ = TRUTHS[1]
+    with pytest.raises(ValueError, match="w_x\\^2|w_x\\*w_y"):
+        true_k_row(kind, truth, linear_features())
+    with pytest.raises(ValueError, match="more"):
+        true_k_row(kind, dataclasses.replace(truth, k2=1e-3), feature_set(3, ("a", "w")))
+    lin = dataclasses.replace(truth, lever_arm=(0.0, 0.0, 0.0))
+    k = true_k_row(kind, lin, linear_features())
+    view = physical_view(kind, k)
+    assert np.allclose(view.cross, lin.rate_cross, atol=1e-15)
+    assert math.isclose(view["beta"], 30.0, rel_tol=1e-12)
+    assert math.isclose(angle_deviation(view["alpha_x"], 4.2), 0.0, abs_tol=1e-12)
+
+
+def test_truth_agrees_with_the_symbolic_model(tmp_path: Path) -> None:
+    stand = Stand("s", math.radians(55.7558), 9.81552, 7.292115e-5)
+    plan = [Position(k, f"P{k}", "dynamic", 0.1 * k, 0.7 * k, -0.4 * k, 10.0, rate=0.3 * k - 1)
+            for k in range(1, 6)]
+    R = np.vstack([input_vectors(stand, p, np.zeros(1), None) for p in plan])
+    truth = TrueChannel(3e-6, 1e-6, 2.1, AZ, 2e-6, -1e-6, 5e-7)
+    jac = model_jacobians(stand, "gyro", "instant", tmp_path)
+    ch = [truth.mu, truth.beta, truth.tau, truth.rho, truth.epsilon, truth.alpha_x, truth.alpha_z]
+    n = jac.reading(StandValues.from_stand(stand), ch, PositionArrays.from_positions(plan))
+    assert np.allclose(n, true_reading("gyro", truth, R), rtol=1e-11)
