@@ -22,8 +22,10 @@ SENSED: dict[str, str] = {"accelerometer": "a", "gyro": "w", "temperature": "T"}
 # A table per mask is 2^C entries in the generated code: keep it small.
 MAX_CHANNELS = 12
 # Healthy axes whose (row-normalised) condition number exceeds this do not count
-# as determining a quantity: the solve would amplify noise by that factor.
-MAX_CONDITION = 1.0e4
+# as determining a quantity: the solve would amplify noise by that factor. Two
+# nominally parallel axes differ by their misalignment (~1e-4 rad), which alone
+# would pass a looser bound; a sound redundant geometry stays well below 100.
+MAX_CONDITION = 100.0
 
 
 def _fail(source: str, where: str, reason: str) -> StrapcalError:

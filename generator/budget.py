@@ -73,14 +73,19 @@ def channel_deltas(values: Sequence[float], sigma: Sequence[float]) -> np.ndarra
     return d
 
 
+# An accelerometer's rate cross-sensitivity sits where a gyro's τ, ρ, ε do (eq. 13).
+_SLOT = {**{n: k for k, n in enumerate(CHANNEL_PARAMETERS)},
+         "rate_cross_1": 2, "rate_cross_2": 3, "rate_cross_3": 4}
+
+
 def sigmas_from_errors(errors: Sequence[ParameterErrors], channel_id: str) -> np.ndarray:
     """The 1σ of a channel's parameters (CHANNEL_PARAMETERS order; β relative, others
-    SI) from its ParameterErrors: √(σ_noise² + σ_stand²); a parameter not listed is 0
-    (an accelerometer has no τ, ρ, ε)."""
+    SI) from its ParameterErrors: √(σ_noise² + σ_stand²), an accelerometer's
+    rate_cross_1..3 in the τ, ρ, ε slots; a parameter not listed is 0."""
     out = np.zeros(len(CHANNEL_PARAMETERS))
     for e in errors:
-        if e.channel == channel_id and e.parameter in CHANNEL_PARAMETERS:
-            out[CHANNEL_PARAMETERS.index(e.parameter)] = np.hypot(e.sigma_noise, e.sigma_stand)
+        if e.channel == channel_id and e.parameter in _SLOT:
+            out[_SLOT[e.parameter]] = np.hypot(e.sigma_noise, e.sigma_stand)
     return out
 
 

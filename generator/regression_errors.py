@@ -4,8 +4,7 @@ Per channel the fit gives a K row over features φ(R) (eq. 5, 18), its LS covari
 σ²(XᵀX)⁻¹ and the residual RMS Δ. Three routes, reported side by side:
 
 * noise: the covariance of the linear sub-row through the delta method, J·C·Jᵀ,
-  J = ∂p/∂K_lin of the physical view (strapcal.canonical.physical_view, central
-  differences);
+  J = ∂p/∂K_lin the exact Jacobian of the physical view (strapcal.physical);
 * stand: data made on a stand with true parameters s + δs but fitted with the
   nominal X(s) gives δK = (XᵀX)⁻¹Xᵀ(X(s+δs) − X(s))·K; linearised,
   δK = (XᵀX)⁻¹Xᵀ·(∂X/∂s)·K·δs, then δp = J·δK_lin. Each stand parameter is kept
@@ -27,25 +26,24 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from .budget import sample_times
-from .canonical import physical_view
 from .errors import StrapcalError
 from .features import Feature, evaluate, parse_feature
 from .kinematics import StandErrors, input_vectors
-from .results import CANONICAL_FEATURES, CHANNEL_PARAMETERS, STAND_PARAMETERS, ParameterErrors
+from .physical import NAMES, physical_view, view_jacobian
+from .results import CANONICAL_FEATURES, STAND_PARAMETERS, ParameterErrors
 from .service import Position, ServiceFile, StandAccuracy
 
-PARAMETERS: dict[str, tuple[str, ...]] = {
-    "accelerometer": ("mu", "beta", "alpha_x", "alpha_z"),
-    "gyro": CHANNEL_PARAMETERS,
-}
+# Parameters in strapcal.physical's order; an accelerometer's cross terms are its
+# sensitivity to rate (the paper's next question, SPEC §3).
+PARAMETERS: dict[str, tuple[str, ...]] = NAMES
 _UNITS: dict[str, dict[str, str]] = {
-    "accelerometer": {"mu": "m/s^2"},
+    "accelerometer": {"mu": "m/s^2", "rate_cross_1": "m/s^2/(rad/s)",
+                      "rate_cross_2": "m/s^2/(rad/s)", "rate_cross_3": "m/s^2/(rad/s)"},
     "gyro": {"mu": "rad/s", "tau": "rad/s/(m/s^2)", "rho": "rad/s/(m/s^2)",
              "epsilon": "rad/s/(m/s^2)"},
 }
 _COMMON_UNITS = {"beta": "1", "alpha_x": "rad", "alpha_z": "rad"}
 _STEP = 1e-6
-_SINGULAR = 1e-6          # |sin α_Z| below this: α_X undefined (SPEC §3)
 
 
 def accuracy_vector(accuracy: StandAccuracy) -> np.ndarray:
@@ -141,36 +139,16 @@ def coefficient_sensitivity(design: PlanDesign, features: Sequence[Feature],
     return weighted_solve(X, design.weight, B, where)
 
 
-def _wrap(x: np.ndarray) -> np.ndarray:
-    return (x + np.pi) % (2.0 * np.pi) - np.pi
-
-
 def physical_jacobian(kind: str, k_linear: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
     """Physical parameters (PARAMETERS[kind]; β SI per reading unit) of a linear K row
-    over CANONICAL_FEATURES and J = ∂p/∂K (P, 7) by central differences, its β row
-    relative (∂β/∂K / β, so that σ_β comes out relative like the tolerance)."""
-    names = PARAMETERS[kind]
-    K = np.asarray(k_linear, dtype=float)
-    own = K[1:4] if kind == "accelerometer" else K[4:7]
-    norm = float(np.linalg.norm(own))
-    if norm == 0 or np.sqrt(max(0.0, 1.0 - (own[0] / norm) ** 2)) < _SINGULAR:
-        raise StrapcalError("", f"{kind} row", "the sensitive axis is at α_Z = 0 or 180°, "
-                            "where α_X is undefined (SPEC §3)")
-
-    def view(k: np.ndarray) -> np.ndarray:
-        v = physical_view(list(k), kind)
-        return np.array([float(v[n]) for n in names])
-
-    h = _STEP * norm
-    J = np.empty((len(names), 7))
-    for k in range(7):
-        dk = np.zeros(7)
-        dk[k] = h
-        diff = view(K + dk) - view(K - dk)
-        diff[names.index("alpha_x")] = _wrap(diff[names.index("alpha_x")])  # atan2 cut at ±π
-        J[:, k] = diff / (2.0 * h)
-    values = view(K)
-    J[names.index("beta")] /= values[names.index("beta")]
+    over CANONICAL_FEATURES and J = ∂p/∂K (P, 7), the exact Jacobian of the delta
+    method (strapcal.physical), its β row relative (∂β/∂K / β, so σ_β comes out
+    relative like the tolerance). StrapcalError at α_Z = 0 or 180°."""
+    view = physical_view(kind, np.asarray(k_linear, dtype=float))
+    J = view_jacobian(kind, np.asarray(k_linear, dtype=float))
+    values = np.array(view.values)
+    b = PARAMETERS[kind].index("beta")
+    J[b] /= values[b]
     return values, J
 
 
@@ -256,20 +234,20 @@ def channel_errors(service: ServiceFile, design: PlanDesign, channel_id: str,
         ch = service.device.channel(channel_id)
     except KeyError:
         raise StrapcalError(service.path, f"channel {channel_id}", "no such channel") from None
-    where = f"channel {ch.id}"
+    where = f"line {ch.line}: channel {ch.id}"
     if ch.kind not in PARAMETERS:
         raise StrapcalError(service.path, where, f"a {ch.kind} channel has no physical view")
-    feats, K, C = _parsed(features, coefficients, covariance, where)
-    if any(f.exponents[6] for f in feats) and design.R.shape[1] < 8:
-        raise StrapcalError(service.path, where, "temperature terms need a design with T")
-    lin = _linear_index(feats, where)
     try:
+        feats, K, C = _parsed(features, coefficients, covariance, where)
+        if any(f.exponents[6] for f in feats) and design.R.shape[1] < 8:
+            raise StrapcalError("", where, "temperature terms need a design with T")
+        lin = _linear_index(feats, where)
         values, J = physical_jacobian(ch.kind, K[lin])
         dK = coefficient_sensitivity(design, feats, K, where)
-        X = evaluate(feats, design.R)
-        b_coef, R_rms = eq19_bound(X, design.weight, K, float(residual_rms))
+        b_coef, R_rms = eq19_bound(evaluate(feats, design.R), design.weight, K,
+                                   float(residual_rms))
     except StrapcalError as exc:
-        raise StrapcalError(service.path, f"line {ch.line}: {where}", exc.reason) from None
+        raise StrapcalError(service.path, where, exc.reason) from None
     names = PARAMETERS[ch.kind]
     units = tuple({**_COMMON_UNITS, **_UNITS[ch.kind]}[n] for n in names)
     sigma_noise = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, C[np.ix_(lin, lin)], J), 0.0))

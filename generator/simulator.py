@@ -9,6 +9,7 @@ generator seeded by (seed, position index, channel index).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -47,17 +48,34 @@ def _raw(values: np.ndarray, fld: Field) -> np.ndarray:
     return np.rint(raw) if fld.type.startswith(("int", "uint")) else raw
 
 
-def _readings(ch: Channel, n_phys: np.ndarray, ticks: np.ndarray | None) -> np.ndarray:
-    """Quantise readings as the device does: whole LSB, or whole measurement ticks."""
+def _readings(ch: Channel, n_phys: np.ndarray, ticks: np.ndarray) -> np.ndarray:
+    """Quantise readings as the device does: whole LSB, or whole measurement ticks
+    over the sample's time ticks."""
     if ch.reading == "lsb":
         return np.rint(n_phys)
-    assert ticks is not None
-    return np.rint(n_phys * ticks)
+    return np.rint(n_phys * ticks) / ticks
 
 
-def simulate_position(service: ServiceFile, truth: Truth, position: Position,
-                      seed: int) -> dict[str, np.ndarray]:
-    """The raw value of every interface field for the samples of `position`."""
+@dataclass(frozen=True)
+class SimulatedPosition:
+    """One position's simulated samples: `time` s, `table_angle` rad as the encoder
+    logs it, `ticks` time ticks per sample, `readings` (n, C) as the device gives
+    them (whole LSB or tick ratios) or unquantised, `temperature` K."""
+
+    time: np.ndarray
+    table_angle: np.ndarray
+    ticks: np.ndarray
+    readings: np.ndarray
+    temperature: np.ndarray
+
+
+def simulate_readings(service: ServiceFile, truth: Truth, position: Position, seed: int,
+                      noise: bool = True, quantise: bool = True) -> SimulatedPosition:
+    """The samples of `position` from the truth: model, noise, quantisation.
+
+    `noise` False leaves the noise out, `quantise` False gives the exact readings
+    (for checks of the fit against the truth's K; no device writes those).
+    """
     rate = service.interface.sample_rate
     n = max(int(round(position.duration * rate)), 1)
     t = np.arange(n) / rate
@@ -65,21 +83,31 @@ def simulate_position(service: ServiceFile, truth: Truth, position: Position,
                           else truth.temperature)
     R = input_vectors(service.stand, position, t, None, errors=truth.stand)
     tick_rng = np.random.default_rng([seed, position.index, 10_000])
-    nominal_ticks = round(truth.clock / rate)
     # The time-tick count of a sample jitters by a tick as the clocks beat.
-    ticks = nominal_ticks + tick_rng.integers(-1, 2, n)
+    ticks = round(truth.clock / rate) + tick_rng.integers(-1, 2, n)
     channels = service.device.channels
-    readings: dict[str, np.ndarray] = {}
-    for c, (ch, true, noise) in enumerate(zip(channels, truth.channels, truth.noise)):
+    readings = np.empty((n, len(channels)))
+    for c, (ch, true, spec) in enumerate(zip(channels, truth.channels, truth.noise)):
         n_phys = true_reading(ch.kind, true, R)
-        n_phys = n_phys + physical_noise(noise, n, rate, _rng(seed, position, c)) / true.beta
-        readings[ch.id] = _readings(ch, n_phys, ticks)
+        if noise:
+            n_phys = n_phys + physical_noise(spec, n, rate, _rng(seed, position, c)) / true.beta
+        readings[:, c] = _readings(ch, n_phys, ticks) if quantise else n_phys
     # The encoder logs the angle it sees: the true rotation less its own zero offset.
     logged = inner_angle(position, t, None, 1.0 + truth.stand.chi, rate_error=truth.stand.rate)
-    return _field_values(service, position, t, ticks, readings, logged, temperature)
+    return SimulatedPosition(t, logged, ticks, readings, temperature)
 
 
-def _field_values(service: ServiceFile, position: Position, t: np.ndarray,
+def simulate_position(service: ServiceFile, truth: Truth, position: Position,
+                      seed: int) -> dict[str, np.ndarray]:
+    """The raw value of every interface field for the samples of `position`."""
+    sim = simulate_readings(service, truth, position, seed)
+    counts = {ch.id: sim.readings[:, c] * (sim.ticks if ch.reading == "tick-ratio" else 1)
+              for c, ch in enumerate(service.device.channels)}
+    return _field_values(service, sim.time, sim.ticks, counts, sim.table_angle,
+                         sim.temperature)
+
+
+def _field_values(service: ServiceFile, t: np.ndarray,
                   ticks: np.ndarray, readings: dict[str, np.ndarray],
                   logged: np.ndarray, temperature: np.ndarray) -> dict[str, np.ndarray]:
     fmt = service.interface.binary or service.interface.text
@@ -96,7 +124,7 @@ def _field_values(service: ServiceFile, position: Position, t: np.ndarray,
     out: dict[str, np.ndarray] = {}
     for f in service.interface.reading_fields():
         if f.role == "reading":
-            out[f.name] = readings[f.channel]
+            out[f.name] = np.rint(readings[f.channel])
         elif f.role in by_role:
             out[f.name] = by_role[f.role](f)
         else:

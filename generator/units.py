@@ -51,6 +51,13 @@ UNITS: dict[str, dict[str, float]] = {
         "deg/s/g": _DEG / STANDARD_GRAVITY,
     },
     "temperature-sensitivity": {"1/K": 1.0, "ppm/K": 1e-6},
+    # accelerometer sensitivity to body rate (truth files): acceleration per rate
+    "rate-sensitivity": {"m/s^2/(rad/s)": 1.0, "mg/(deg/s)": 1e-3 * STANDARD_GRAVITY / _DEG},
+    # random walks of a bias: quantity per sqrt(time)
+    "acceleration-random-walk": {"m/s^2/sqrt(s)": 1.0, "m/s^2/sqrt(h)": 1.0 / 60.0,
+                                 "ug/sqrt(h)": 1e-6 * STANDARD_GRAVITY / 60.0},
+    "rate-random-walk": {"rad/s/sqrt(s)": 1.0, "deg/h/sqrt(h)": _DEG / _HOUR / 60.0},
+    "temperature-random-walk": {"K/sqrt(s)": 1.0},
     "temperature-noise-density": {"K/sqrt(Hz)": 1.0},
 }
 
@@ -59,7 +66,9 @@ SI_UNIT: dict[str, str] = {
     "frequency": "Hz", "length": "m", "temperature": "K", "temperature-interval": "K",
     "ratio": "1", "acceleration-noise-density": "m/s^2/sqrt(Hz)",
     "rate-noise-density": "rad/s/sqrt(Hz)", "g-sensitivity": "rad/s/(m/s^2)",
-    "temperature-sensitivity": "1/K", "temperature-noise-density": "K/sqrt(Hz)",
+    "temperature-sensitivity": "1/K", "rate-sensitivity": "m/s^2/(rad/s)",
+    "acceleration-random-walk": "m/s^2/sqrt(s)", "rate-random-walk": "rad/s/sqrt(s)",
+    "temperature-random-walk": "K/sqrt(s)", "temperature-noise-density": "K/sqrt(Hz)",
 }
 
 

@@ -1,0 +1,201 @@
+"""Benchmark: strapcal's streaming regression against scikit-learn.
+
+Simulated 6-channel data: P positions, each a random direction × g with a
+per-position radius (0.6..1.4 g, as on a centrifuge arm, so every monomial of a is
+identifiable) plus vibration, and a random body rate (±2 rad/s) plus jitter; the
+readings are a known K·φ(R) (all monomials of a and ω up to the degree) plus 1 LSB
+of white noise. Every run is a subprocess that regenerates the same chunks from
+seeds, so peak memory (ru_maxrss of the worker) is the fit's own.
+
+    /opt/venv/bin/python benchmarks/fit.py            # the full run (minutes)
+    /opt/venv/bin/python benchmarks/fit.py --quick    # small sizes, a smoke test
+
+Compared: strapcal (Accumulator over chunks of 65536 samples, then one
+factorisation for all channels) against PolynomialFeatures + LinearRegression on
+the concatenated arrays. Reported: time ratio, peak-memory ratio, the largest
+relative coefficient difference, and strapcal alone at 100 M samples against 1 M.
+sklearn runs under an address-space limit (SKLEARN_LIMIT_GB) so that a size that
+does not fit fails with MemoryError instead of waking the OOM killer; the next
+smaller size is then tried.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import subprocess
+import sys
+import time
+from typing import Iterator
+
+import numpy as np
+
+G = 9.80665
+C = 6
+POSITIONS = 200
+CHUNK = 1 << 16             # samples per chunk, as a reader delivers them
+STREAM_CHUNK = 4096         # the streaming test: same chunks at every size
+SEED = 20250145
+SKLEARN_LIMIT_GB = 14       # leaves room for the other work on a 24 GB machine
+
+
+def features(degree: int):
+    from strapcal.features import feature_set
+    return feature_set(degree, ("a", "w"))
+
+
+def _monomials(feats, X: np.ndarray) -> np.ndarray:
+    """φ(R) by products of cached lower-degree columns (the benchmark's own code)."""
+    cache: dict[tuple[int, ...], np.ndarray] = {(0,) * 7: np.ones(len(X))}
+    out = np.empty((len(X), len(feats)))
+    for j, f in enumerate(sorted(feats, key=lambda f: f.degree)):
+        e = list(f.exponents)
+        if f.degree:
+            k = max(i for i, v in enumerate(e) if v)
+            e[k] -= 1
+            cache[f.exponents] = cache[tuple(e)] * X[:, k]
+    for j, f in enumerate(feats):
+        out[:, j] = cache[f.exponents]
+    return out
+
+
+def truth(degree: int) -> np.ndarray:
+    """K (C × features): every term ~10³ LSB at typical inputs, offset 10⁵ LSB."""
+    rng = np.random.default_rng(SEED)
+    feats = features(degree)
+    typical = np.array([np.prod([(G if k < 3 else 1.0) ** e for k, e in
+                                 enumerate(f.exponents[:6])]) for f in feats])
+    K = 1e3 * rng.uniform(0.5, 2, (C, len(feats))) * rng.choice([-1, 1], (C, len(feats)))
+    K /= typical
+    K[:, 0] += 1e5
+    return K
+
+
+def chunks(n_samples: int, degree: int, chunk: int = CHUNK
+           ) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:
+    """The benchmark data, position by position, in chunks of ≤ `chunk` samples."""
+    rng = np.random.default_rng(SEED + 1)
+    u = rng.normal(size=(POSITIONS, 3))
+    u *= (G * rng.uniform(0.6, 1.4, POSITIONS) / np.linalg.norm(u, axis=1))[:, None]
+    w = rng.uniform(-2, 2, size=(POSITIONS, 3))
+    feats, K = features(degree), truth(degree)
+    per = np.full(POSITIONS, n_samples // POSITIONS)
+    per[: n_samples % POSITIONS] += 1
+    for p in range(POSITIONS):
+        for c, start in enumerate(range(0, per[p], chunk)):
+            n = min(chunk, per[p] - start)
+            r = np.random.default_rng([SEED, p, c])
+            X = np.empty((n, 7))
+            X[:, 0:3] = u[p] + 0.05 * G * r.normal(size=(n, 3))
+            X[:, 3:6] = w[p] + 0.01 * r.normal(size=(n, 3))
+            X[:, 6] = 0.0
+            N = _monomials(feats, X) @ K.T + r.normal(size=(n, C))
+            yield f"P{p + 1}", np.column_stack([np.ones(n), X[:, :6]]), N
+
+
+def work_strapcal(n_samples: int, degree: int, chunk: int) -> dict:
+    from strapcal.accumulate import Accumulator, nominal_input_scale
+    from strapcal.solve import solve_channels
+    feats = features(degree)
+    acc = Accumulator(feats, C, nominal_input_scale(G * 1.5, 2.0))
+    t_acc = 0.0
+    for name, R, N in chunks(n_samples, degree, chunk):
+        t0 = time.perf_counter()
+        acc.add(name, R, N)
+        t_acc += time.perf_counter() - t0
+    t0 = time.perf_counter()
+    fits = solve_channels(acc.stats(), np.arange(len(feats)), feats, range(C))
+    t_solve = time.perf_counter() - t0
+    return {"seconds": t_acc + t_solve, "solve_seconds": t_solve,
+            "condition_number": fits[0].condition_number,
+            "coef": {f.name: [float(r.coefficients[j]) for r in fits]
+                     for j, f in enumerate(feats)}}
+
+
+def work_sklearn(n_samples: int, degree: int, chunk: int) -> dict:
+    from sklearn.linear_model import LinearRegression
+    from sklearn.preprocessing import PolynomialFeatures
+    limit = SKLEARN_LIMIT_GB << 30
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    parts = list(chunks(n_samples, degree, chunk))
+    R = np.concatenate([p[1][:, 1:] for p in parts])
+    N = np.concatenate([p[2] for p in parts])
+    del parts
+    t0 = time.perf_counter()
+    poly = PolynomialFeatures(degree, include_bias=False)
+    X = poly.fit_transform(R)
+    model = LinearRegression().fit(X, N)
+    seconds = time.perf_counter() - t0
+    coef = {"1": [float(v) for v in model.intercept_]}
+    names = {f.exponents[:6]: f.name for f in features(degree)}
+    for j, powers in enumerate(poly.powers_):
+        coef[names[tuple(int(v) for v in powers)]] = [float(v) for v in model.coef_[:, j]]
+    return {"seconds": seconds, "coef": coef}
+
+
+def run(which: str, n_samples: int, degree: int, chunk: int = CHUNK) -> dict | None:
+    """One worker in a subprocess; None if it ran out of memory."""
+    cmd = [sys.executable, __file__, "--worker", which, str(n_samples), str(degree),
+           str(chunk)]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        tail = proc.stderr.strip().splitlines()[-1:] or ["?"]
+        print(f"  {which} n={n_samples:.0e} d={degree}: failed ({tail[0]})", flush=True)
+        return None
+    out = json.loads(proc.stdout.strip().splitlines()[-1])
+    print(f"  {which:8s} n={n_samples:>11,d} d={degree}: {out['seconds']:8.2f} s, "
+          f"peak {out['maxrss_mb']:9.1f} MB", flush=True)
+    return out
+
+
+def max_relative_difference(a: dict, b: dict) -> float:
+    """max |a − b| / |b| over every coefficient of every channel."""
+    return max(abs(x - y) / abs(y) for k in b for x, y in zip(a[k], b[k]))
+
+
+def compare(degree: int, sizes: list[int]) -> dict:
+    """sklearn at the largest size that fits, strapcal at the same size."""
+    for n in sizes:
+        sk = run("sklearn", n, degree)
+        if sk is not None:
+            break
+    else:
+        return {"degree": degree, "sklearn": "did not fit at any size"}
+    st = min((run("strapcal", n, degree) for _ in range(2)), key=lambda r: r["seconds"])
+    K = truth(degree)
+    names = [f.name for f in features(degree)]
+    truth_err = max(abs(st["coef"][nm][c] - K[c, j]) / abs(K[c, j])
+                    for j, nm in enumerate(names) for c in range(C))
+    return {"degree": degree, "n_samples": n, "time_ratio": sk["seconds"] / st["seconds"],
+            "memory_ratio": sk["maxrss_mb"] / st["maxrss_mb"],
+            "max_rel_coef_diff": max_relative_difference(st["coef"], sk["coef"]),
+            "strapcal_vs_truth": truth_err, "condition_number": st["condition_number"],
+            "strapcal_s": st["seconds"], "sklearn_s": sk["seconds"],
+            "strapcal_mb": st["maxrss_mb"], "sklearn_mb": sk["maxrss_mb"]}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--worker", nargs=4, metavar=("WHICH", "N", "DEGREE", "CHUNK"))
+    ap.add_argument("--quick", action="store_true", help="small sizes only")
+    args = ap.parse_args()
+    if args.worker:
+        which, (n, d, chunk) = args.worker[0], map(int, args.worker[1:])
+        out = (work_strapcal if which == "strapcal" else work_sklearn)(n, d, chunk)
+        out["maxrss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        print(json.dumps(out))
+        return
+    big, stream = ([200_000, 100_000], [100_000, 1_000_000]) if args.quick else (
+        [10_000_000, 7_000_000, 5_000_000, 3_000_000], [1_000_000, 100_000_000])
+    results = [compare(d, big) for d in (2, 3)]
+    small, large = (run("strapcal", n, 3, STREAM_CHUNK) for n in stream)
+    summary = {"comparisons": results, "streaming": {
+        "degree": 3, "n_small": stream[0], "n_large": stream[1],
+        "mb_small": small["maxrss_mb"], "mb_large": large["maxrss_mb"],
+        "s_large": large["seconds"]}}
+    print(json.dumps(summary, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,88 @@
+"""The analyses that sit beside the regression: noise versus averaging time
+(Fig. 1) and the canonical strict-formula calibration with its errors
+(canonical.md, eq. 16–17), turned into their results-file sections."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import results as R
+from .allan import NoiseCurve, noise_vs_averaging_time
+from .canonical import CanonicalResult, canonical_calibration
+from .canonical_errors import STAND_PARAMETERS as CANON_STAND
+from .canonical_errors import CanonicalErrors, canonical_errors, mean_sigmas
+from .canonical_positions import find_canonical
+from .collect import Collected
+from .errors import StrapcalError
+from .results_build import _units
+from .service import ServiceFile
+
+
+def noise_curve(service: ServiceFile, data: Collected) -> NoiseCurve:
+    """Median noise curves over the static positions (reading units)."""
+    series = list(data.static_series.values())
+    if not series:
+        raise StrapcalError(service.path, "test plan",
+                            "the noise analysis needs at least one static position")
+    return noise_vs_averaging_time(series, service.interface.sample_rate,
+                                   averaging_time=service.model.averaging_time,
+                                   source=service.path)
+
+
+def noise_section(service: ServiceFile, curve: NoiseCurve) -> R.Noise:
+    """The results-file form of the noise curves; the budget value is the Allan
+    deviation at the service file's averaging time."""
+    def clean(col: np.ndarray) -> tuple[float, ...]:
+        return tuple(float(v) if math.isfinite(v) else 0.0 for v in col)
+
+    keep = np.isfinite(curve.adev).all(axis=1) & np.isfinite(curve.std_mean).all(axis=1)
+    out = []
+    for c, ch in enumerate(service.device.channels):
+        out.append(R.NoiseChannel(
+            ch.id, tuple(map(float, curve.taus[keep])), clean(curve.std_mean[keep, c]),
+            clean(curve.adev[keep, c]), float(curve.averaging_time),
+            float(curve.adev_at[c])))
+    return R.Noise(tuple(out))
+
+
+def run_canonical(service: ServiceFile, data: Collected, curve: NoiseCurve
+                  ) -> tuple[CanonicalResult, CanonicalErrors]:
+    """The canonical calibration on the same position means, and its error budget."""
+    needs_turning = any(c.kind == "gyro" for c in service.device.channels)
+    subset = find_canonical(service.plan, service.stand, require_turning=needs_turning,
+                            source=service.path)
+    rates = data.realised_rate or None
+    result = canonical_calibration(service.device, service.stand, subset, data.means,
+                                   rates, source=service.path)
+    errors = canonical_errors(service.device, service.stand, subset, result,
+                              mean_sigmas(curve, subset), rates_used=rates)
+    return result, errors
+
+
+def canonical_section(service: ServiceFile, result: CanonicalResult,
+                      errors: CanonicalErrors) -> R.Canonical:
+    """The results-file form of the canonical method."""
+    channels = []
+    for ch, err in zip(result.channels, errors.channels):
+        kind = service.device.channel(ch.channel).kind
+        units = _units(kind)
+        params = tuple(
+            R.CanonicalParameter(p.name, float(p.value), float(p.sigma_noise),
+                                 float(p.sigma_stand), float(p.sigma_total),
+                                 units.get(p.name, ""),
+                                 # Same order as R.STAND_PARAMETERS (eq. 12), other names.
+                                 tuple(float(p.sigma_by_stand[n]) for n in CANON_STAND))
+            for p in err.physical)
+        channels.append(R.CanonicalChannel(ch.channel, tuple(map(float, ch.k_row)), params))
+    usage = []
+    for kind, text in sorted(result.used.items()):
+        used, _, total = text.partition(" of ")
+        usage.append(R.CanonicalUsage(kind, int(used), int(total), ()))
+    checks = tuple(R.CanonicalCheck(name, ch.channel, float(v), "reading units")
+                   for ch in result.channels for name, v in sorted(ch.checks.items()))
+    names = R.CHANNEL_PARAMETERS
+    table = tuple(R.NormalisedError(cid, names[j], float(v) if math.isfinite(v) else 0.0)
+                  for cid, row in errors.table for j, v in enumerate(row))
+    return R.Canonical(tuple(channels), tuple(usage), checks, table)

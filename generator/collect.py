@@ -1,0 +1,114 @@
+"""The one streaming pass over the raw data that every analysis shares.
+
+Each chunk is read once: its input vectors R go with its readings N into the
+regression's accumulator, and the same pass keeps what the canonical method and
+the noise analysis need (position means, realised table rates, a bounded copy
+of each static position's series for the Allan deviation).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .accumulate import Accumulator, nominal_input_scale
+from .fit import ChannelSpec, union_features
+from .kinematics import input_vectors
+from .progress import Progress
+from .readers import ServiceRawData
+from .readers.quality import check_limits
+from .samples import Quality
+from .service import Position, ServiceFile
+
+# Allan deviation needs the series; a static position longer than this keeps its head.
+MAX_NOISE_SAMPLES = 1 << 20
+
+
+@dataclass
+class _Series:
+    parts: list[np.ndarray] = field(default_factory=list)
+    kept: int = 0
+
+    def add(self, readings: np.ndarray) -> None:
+        room = MAX_NOISE_SAMPLES - self.kept
+        if room > 0:
+            self.parts.append(readings[:room].copy())
+            self.kept += min(room, readings.shape[0])
+
+
+@dataclass
+class Collected:
+    """What the pass gathered. Means (C,) and series (n, C) in reading units;
+    `realised_rate` rad/s from the logged table angle of turning positions."""
+
+    accumulator: Accumulator
+    quality: list[Quality]
+    means: dict[str, np.ndarray]
+    static_series: dict[str, np.ndarray]
+    realised_rate: dict[str, float]
+    has_table_angle: bool
+
+
+def _max_rate(service: ServiceFile) -> float:
+    rates = [abs(p.rate) for p in service.plan.positions]
+    rates += [abs(p.total_angle) / p.duration for p in service.plan.positions if p.duration > 0]
+    return max([r for r in rates if r > 0] or [service.stand.earth_rate])
+
+
+def _realised_rate(first: tuple[float, float] | None, last: tuple[float, float] | None
+                   ) -> float | None:
+    if first is None or last is None or last[0] <= first[0]:
+        return None
+    return (last[1] - first[1]) / (last[0] - first[0])
+
+
+def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulator,
+                   noise: _Series | None) -> tuple[np.ndarray, float | None, bool]:
+    total = np.zeros(len(service.device.channels))
+    count = 0
+    first = last = None
+    logged = False
+    for chunk in samples.chunks():
+        if len(chunk) == 0:
+            continue
+        R = input_vectors(service.stand, pos, chunk.time, chunk.table_angle)
+        acc.add(pos.name, R, chunk.readings)
+        total += chunk.readings.sum(axis=0)
+        count += len(chunk)
+        if noise is not None:
+            noise.add(chunk.readings)
+        if chunk.table_angle is not None:
+            logged = True
+            unwrapped = np.unwrap(chunk.table_angle)
+            if first is None:
+                first = (float(chunk.time[0]), float(unwrapped[0]))
+            last = (float(chunk.time[-1]), float(unwrapped[-1]))
+    return total / max(count, 1), _realised_rate(first, last), logged
+
+
+def collect(service: ServiceFile, raw: ServiceRawData, specs: list[ChannelSpec],
+            quiet: bool = False) -> Collected:
+    """Read every position once; returns the filled accumulator and the side data.
+
+    Raises StrapcalError when a position's data quality is beyond the service
+    file's limits (after that position is read).
+    """
+    scale = nominal_input_scale(service.stand.g, _max_rate(service))
+    acc = Accumulator(union_features(specs), len(specs), scale)
+    bar = Progress("reading", len(raw.positions), quiet)
+    out = Collected(acc, [], {}, {}, {}, False)
+    for pos, samples in zip(service.plan.positions, raw.positions):
+        series = _Series() if pos.kind == "static" else None
+        mean, rate, logged = _position_pass(service, pos, samples, acc, series)
+        check_limits(samples.quality, raw.places.get(pos.name, {}), raw.limits,
+                     raw.checksum_name)
+        out.quality.append(samples.quality)
+        out.means[pos.name] = mean
+        if series is not None and series.parts:
+            out.static_series[pos.name] = np.concatenate(series.parts)
+        if rate is not None and pos.kind != "static":
+            out.realised_rate[pos.name] = rate
+        out.has_table_angle |= logged
+        bar.step()
+    return out
