@@ -118,10 +118,11 @@ def work_sklearn(n_samples: int, degree: int, chunk: int) -> dict:
     from sklearn.preprocessing import PolynomialFeatures
     limit = SKLEARN_LIMIT_GB << 30
     resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
-    parts = list(chunks(n_samples, degree, chunk))
-    R = np.concatenate([p[1][:, 1:] for p in parts])
-    N = np.concatenate([p[2] for p in parts])
-    del parts
+    R, N = np.empty((n_samples, 6)), np.empty((n_samples, C))
+    at = 0
+    for _, Rc, Nc in chunks(n_samples, degree, chunk):     # filled in place: no copies
+        R[at:at + len(Rc)], N[at:at + len(Rc)] = Rc[:, 1:], Nc
+        at += len(Rc)
     t0 = time.perf_counter()
     poly = PolynomialFeatures(degree, include_bias=False)
     X = poly.fit_transform(R)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
-from strapcal.apply import row_parts
+from strapcal.apply_reference import row_parts
 from strapcal.apply_model import ApplyModel
 from strapcal.codegen.names import identifier
 

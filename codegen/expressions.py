@@ -14,7 +14,7 @@ from functools import lru_cache
 
 import sympy
 
-from strapcal.apply import row_parts
+from strapcal.apply_reference import row_parts
 from strapcal.apply_model import ApplyModel
 
 # The array names the generated code uses; printers render them.

@@ -1,3 +1,79 @@
-"""strapcal: calibration of strapdown inertial measurement units on a rate table."""
+"""strapcal: calibration of strapdown inertial measurement units on a rate table.
+
+The public API (each imported on first use, so `import strapcal` stays fast):
+
+* `load_service_file(path) -> ServiceFile`
+* `read_data(service, directory) -> RawData`
+* `calibrate(service, data) -> Results` (service: a ServiceFile or a path;
+  data: RawData from read_data or a directory)
+* `write_results(results, path) -> str` and `load_results(path) -> Results`
+* `apply(model, readings, mask=None, auxiliary=None) -> (x, status)`: the physical
+  vector from raw readings (model: Results or its ApplyModel)
+"""
+
+from __future__ import annotations
+
+from typing import Any
 
 __version__ = "0.1.0"
+
+__all__ = ["load_service_file", "read_data", "calibrate", "write_results", "load_results",
+           "apply", "StrapcalError", "__version__"]
+
+
+def load_service_file(path: str):
+    """Load, validate and convert a service file to SI dataclasses."""
+    from .loader import load_service_file as load
+    return load(str(path))
+
+
+def read_data(service, directory):
+    """The raw data of a run (lazy, streaming) as the service file's interface says."""
+    from .readers import read_data as read
+    return read(service, directory)
+
+
+def calibrate(service, data, quiet: bool = True):
+    """Fit K over all samples, run the canonical method and the error analysis.
+
+    `service`: a ServiceFile or the path of one; `data`: what `read_data` returned,
+    or the directory of the raw files. Returns the Results (write them with
+    `write_results`).
+    """
+    from .pipeline import calibrate as run
+    from .service import ServiceFile
+    sf = service if isinstance(service, ServiceFile) else load_service_file(service)
+    raw = data if hasattr(data, "positions") else read_data(sf, data)
+    return run(sf, raw, quiet)
+
+
+def write_results(results, path) -> str:
+    """Write a results file atomically; returns the SHA-256 of its bytes."""
+    from .results_write import write_results as write
+    return write(results, path)
+
+
+def load_results(path):
+    """Load and validate a results file."""
+    from .results_read import load_results as load
+    return load(str(path))
+
+
+def apply(model, readings, mask: int | None = None, auxiliary=None):
+    """Physical vector (SI, in the order of model.unknowns) and status from readings.
+
+    `readings` (C,) or (n, C) in reading units (LSB or tick ratio), device order;
+    `mask` the healthy channels (bit c = channel c) for redundant units;
+    `auxiliary` the inputs no channel senses (e.g. acceleration, m/s^2, for a
+    rate-only unit's g-sensitivity).
+    """
+    from .apply_reference import apply as run
+    m = getattr(model, "apply_model", model)
+    return run(m, readings, mask, auxiliary)
+
+
+def __getattr__(name: str) -> Any:
+    if name == "StrapcalError":
+        from .errors import StrapcalError
+        return StrapcalError
+    raise AttributeError(name)

@@ -131,9 +131,21 @@ def _demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _register_all() -> None:
+    """Import the modules that register the remaining sub-commands."""
+    import importlib
+    for name in ("cli_render", "cli_codegen", "cli_analysis"):
+        try:
+            importlib.import_module(f"{__package__}.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"{__package__}.{name}":
+                raise
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with every registered sub-command."""
     from . import __version__
+    _register_all()
     parser = argparse.ArgumentParser(
         prog="strapcal",
         description="Calibration of strapdown IMUs on a three-axis rate table.")
@@ -151,6 +163,10 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.handler(args)
+    except BrokenPipeError:
+        # The reader of our output went away (strapcal plan … | head): not an error.
+        sys.stderr.close()
+        return 0
     except StrapcalError as err:
         sys.stderr.write("strapcal: " + textwrap.fill(str(err), width=100) + "\n")
         return 1

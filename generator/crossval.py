@@ -102,10 +102,12 @@ def _held_out(acc: Accumulator, folds: list[tuple[str, ...]],
 
 def cross_validate(acc: Accumulator,
                    candidates: Mapping[int, Mapping[int, tuple[Feature, ...]]],
-                   cv_folds: int = 0, source: str = "") -> dict[int, list[DegreeScore]]:
+                   cv_folds: int = 0, source: str = "",
+                   total: NormalStats | None = None) -> dict[int, list[DegreeScore]]:
     """Score every candidate feature set: `candidates[channel][degree]` = features
-    (a subset of the union). Returns, per channel, the scores in degree order."""
-    total = acc.stats()
+    (a subset of the union). Returns, per channel, the scores in degree order.
+    `total`: `acc.stats()`, if the caller has it already."""
+    total = acc.stats() if total is None else total
     folds = make_folds(acc.positions, cv_folds, source)
     train = [remove(total, acc.stats(f)) for f in folds]
     scores: dict[int, list[DegreeScore]] = {c: [] for c in candidates}

@@ -13,7 +13,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from .accumulate import Accumulator
+from .accumulate import Accumulator, NormalStats
 from .crossval import DegreeScore, choose_degree, cross_validate
 from .errors import StrapcalError
 from .features import Feature, feature_set
@@ -132,8 +132,10 @@ def fit_channels(acc: Accumulator, specs: Sequence[ChannelSpec], cv_folds: int =
     if acc.n_samples == 0:
         raise StrapcalError(source, "", "no samples to fit")
     candidates = {i: {d: s.features(d) for d in s.degrees()} for i, s in enumerate(specs)}
-    table = cross_validate(acc, candidates, cv_folds, source)
-    return [_fit_one(acc, i, spec, table[i], source) for i, spec in enumerate(specs)]
+    total = acc.stats()
+    table = cross_validate(acc, candidates, cv_folds, source, total)
+    return [_fit_one(acc, total, i, spec, table[i], source)
+            for i, spec in enumerate(specs)]
 
 
 def _pick_degree(spec: ChannelSpec, scores: list[DegreeScore], source: str,
@@ -150,13 +152,13 @@ def _pick_degree(spec: ChannelSpec, scores: list[DegreeScore], source: str,
     raise StrapcalError(source, where, scores[0].note)
 
 
-def _fit_one(acc: Accumulator, index: int, spec: ChannelSpec,
+def _fit_one(acc: Accumulator, total: NormalStats, index: int, spec: ChannelSpec,
              scores: list[DegreeScore], source: str) -> ChannelFit:
     where = f"channel {spec.channel}"
     degree, how = _pick_degree(spec, scores, source, where)
     feats = spec.features(degree)
     cols = acc.columns(feats)
-    res = solve_channel(acc.stats(), cols, feats, index, source, where)
+    res = solve_channel(total, cols, feats, index, source, where)  # Eq. 18
     noise = noise_sigma(acc, index)
     rows = flag_positions(acc, cols, index, res, noise, spec.residual_flag_sigma)
     return ChannelFit(

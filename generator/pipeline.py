@@ -11,7 +11,7 @@ from pathlib import Path
 
 from . import results as R
 from .analysis import canonical_section, noise_curve, noise_section, run_canonical
-# budget: wired when the budget module lands
+from .budget_section import budget_section
 from .collect import collect
 from .fit import fit_channels, specs_from_service
 from .loader import load_service_file
@@ -51,7 +51,7 @@ def calibrate(service: ServiceFile, raw: ServiceRawData, quiet: bool = True) -> 
         quality=quality(data.quality), fits=tuple(chans), apply_model=model,
         verdict=verdict(chans), canonical=canonical_section(service, canon, canon_err),
         noise=noise_section(service, curve),
-        budget=None,
+        budget=budget_section(service, fits, chans, curve, canon_err),
     )
     bar.step()
     return results

@@ -31,7 +31,7 @@ from .features import Feature, evaluate, parse_feature
 from .kinematics import StandErrors, input_vectors
 from .physical import NAMES, physical_view, view_jacobian
 from .results import CANONICAL_FEATURES, STAND_PARAMETERS, ParameterErrors
-from .service import Position, ServiceFile, StandAccuracy
+from .service import Channel, Position, ServiceFile, StandAccuracy
 
 # Parameters in strapcal.physical's order; an accelerometer's cross terms are its
 # sensitivity to rate (the paper's next question, SPEC §3).
@@ -197,8 +197,8 @@ class ChannelErrors:
         return np.linalg.norm(self.stand_contributions(accuracy), axis=1)
 
 
-def _parsed(features: Sequence[str], coefficients: Sequence[float],
-            covariance: np.ndarray, where: str) -> tuple[tuple[Feature, ...], np.ndarray, np.ndarray]:
+def _parsed(features: Sequence[str], coefficients: Sequence[float], covariance: np.ndarray,
+            where: str) -> tuple[tuple[Feature, ...], np.ndarray, np.ndarray]:
     try:
         feats = tuple(parse_feature(f) for f in features)
     except ValueError as exc:
@@ -230,13 +230,8 @@ def channel_errors(service: ServiceFile, design: PlanDesign, channel_id: str,
     feature unit, `covariance` (F, F) their LS covariance, `residual_rms` Δ per sample
     (reading units); `design` from `plan_design` on the same service file.
     """
-    try:
-        ch = service.device.channel(channel_id)
-    except KeyError:
-        raise StrapcalError(service.path, f"channel {channel_id}", "no such channel") from None
+    ch = _channel(service, channel_id)
     where = f"line {ch.line}: channel {ch.id}"
-    if ch.kind not in PARAMETERS:
-        raise StrapcalError(service.path, where, f"a {ch.kind} channel has no physical view")
     try:
         feats, K, C = _parsed(features, coefficients, covariance, where)
         if any(f.exponents[6] for f in feats) and design.R.shape[1] < 8:
@@ -250,9 +245,24 @@ def channel_errors(service: ServiceFile, design: PlanDesign, channel_id: str,
         raise StrapcalError(service.path, where, exc.reason) from None
     names = PARAMETERS[ch.kind]
     units = tuple({**_COMMON_UNITS, **_UNITS[ch.kind]}[n] for n in names)
+    # Delta method: Cov_p = J·Cov_K·Jᵀ over the linear sub-row.
     sigma_noise = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, C[np.ix_(lin, lin)], J), 0.0))
+    # Eq. 19 for p: the worst case of the coefficient bounds, Σ_j |∂p/∂K_j|·b_j.
+    bound = np.abs(J) @ b_coef[lin]
     return ChannelErrors(ch.id, ch.kind, names, units, values, sigma_noise, J @ dK[lin],
-                         np.abs(J) @ b_coef[lin], dK, b_coef, R_rms)
+                         bound, dK, b_coef, R_rms)
+
+
+def _channel(service: ServiceFile, channel_id: str) -> Channel:
+    """The accelerometer or gyro channel `channel_id`, or a StrapcalError."""
+    try:
+        ch = service.device.channel(channel_id)
+    except KeyError:
+        raise StrapcalError(service.path, f"channel {channel_id}", "no such channel") from None
+    if ch.kind not in PARAMETERS:
+        raise StrapcalError(service.path, f"line {ch.line}: channel {ch.id}",
+                            f"a {ch.kind} channel has no physical view")
+    return ch
 
 
 def parameter_errors(analysis: ChannelErrors, accuracy: StandAccuracy,

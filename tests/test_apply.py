@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from strapcal.apply import apply, cholesky_solve, forward, jacobian
+from strapcal.apply_reference import apply, cholesky_solve, forward, jacobian
 from strapcal.apply_build import build_apply_model
 from strapcal.apply_model import (
     STATUS_NONFINITE_INPUT, STATUS_OK, STATUS_TOO_FEW_CHANNELS, ApplyRow,

@@ -215,3 +215,13 @@ def test_unidentifiable_and_unknown_channels(service: ServiceFile) -> None:
     with pytest.raises(StrapcalError, match="no such channel"):
         RE.channel_errors(statics, design, "G9", feats, true_row(service, "G1"),
                           np.eye(len(feats)), 1e-3)
+
+
+def test_temperature_terms_need_a_design_with_t(service: ServiceFile,
+                                                design: RE.PlanDesign) -> None:
+    feats = tuple(f.name for f in FEATURES["A1"]) + ("T",)
+    K = np.append(true_row(service, "A1"), 1e-3)
+    with pytest.raises(StrapcalError, match="temperature terms"):
+        RE.channel_errors(service, design, "A1", feats, K, np.eye(len(feats)), 1e-3)
+    with pytest.raises(StrapcalError, match="sets none"):
+        RE.plan_design(service, with_temperature=True)

@@ -1,0 +1,31 @@
+"""Shared fixtures: the bundled examples, simulated once per test session."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "examples"
+
+
+@pytest.fixture(scope="session")
+def simulated(tmp_path_factory):
+    """example name → raw-data folder simulated from its truth (seed 1)."""
+    from strapcal.loader import load_service_file
+    from strapcal.simulator import simulate
+    from strapcal.truth import load_truth
+
+    cache: dict[str, Path] = {}
+
+    def get(example: str) -> Path:
+        if example not in cache:
+            sf = load_service_file(str(EXAMPLES / example / "service.xml"))
+            truth = load_truth(str(EXAMPLES / example / "truth.xml"), sf)
+            out = tmp_path_factory.mktemp(f"data-{example}")
+            simulate(sf, truth, out, seed=1)
+            cache[example] = out
+        return cache[example]
+
+    return get
