@@ -50,10 +50,23 @@ def _inspect(args: argparse.Namespace) -> int:
     from .inspect_table import quality_table
     from .loader import load_service_file
     from .readers import read_data, scan
+    from .readers.quality import check_limits
+    from .service import QualityLimits
     sf = load_service_file(args.service)
     raw = read_data(sf, args.data)
-    print(quality_table(scan(raw)))
-    return 0
+    # Show every position first, then judge them against the service file's limits.
+    anything = QualityLimits(1.0, 2 ** 62, 1.0, 0.0, 1.0)
+    print(quality_table(scan(raw, anything)))
+    problems = []
+    for pos in raw.positions:
+        try:
+            check_limits(pos.quality, raw.places.get(pos.position, {}), raw.limits,
+                         raw.checksum_name)
+        except StrapcalError as err:
+            problems.append(str(err))
+    for text in problems:
+        sys.stderr.write("strapcal: " + textwrap.fill(text, width=100) + "\n")
+    return 1 if problems else 0
 
 
 def _plan_args(p: argparse.ArgumentParser) -> None:

@@ -1,0 +1,84 @@
+"""The command line: exit codes, one-paragraph errors without tracebacks, and
+the commands of the chain on the examples."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from strapcal.cli import main
+
+from conftest import EXAMPLES
+
+BIB = str(EXAMPLES / "bib" / "service.xml")
+BDUS_V = str(EXAMPLES / "bdus-v" / "service.xml")
+
+
+def run(capsys, *args: str) -> tuple[int, str, str]:
+    code = main(list(args))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_validate_ok(capsys):
+    code, out, _ = run(capsys, "validate", BIB)
+    assert code == 0 and "valid" in out and "210 positions" in out
+
+
+def test_user_error_is_one_paragraph(capsys, tmp_path):
+    bad = tmp_path / "bad.xml"
+    bad.write_text("<service-file><device></service-file>")
+    code, _, err = run(capsys, "validate", str(bad))
+    assert code == 1
+    assert "bad.xml" in err and "line 1" in err and "Traceback" not in err
+
+
+def test_usage_error_exits_2(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["calibrate", BIB])          # --data and --out missing
+    assert exc.value.code == 2
+
+
+@pytest.mark.parametrize("command", ["validate", "inspect", "plan", "simulate", "calibrate",
+                                     "demo"])
+def test_help_on_every_command(command, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main([command, "--help"])
+    assert exc.value.code == 0
+    assert "usage: strapcal " + command in capsys.readouterr().out
+
+
+def test_plan_program_csv(capsys):
+    code, out, _ = run(capsys, "plan", BIB, "--format", "csv")
+    assert code == 0
+    lines = out.strip().splitlines()
+    assert len([ln for ln in lines if ln[:1].isdigit()]) >= 210
+
+
+def test_inspect_and_faults(capsys, tmp_path):
+    truth = str(EXAMPLES / "bdus-v" / "truth.xml")
+    data = tmp_path / "data"
+    code, _, _ = run(capsys, "simulate", BDUS_V, "--truth", truth, "--out", str(data),
+                     "--seed", "3", "--fault", "bad-checksum=1")
+    assert code == 0
+    code, out, err = run(capsys, "inspect", BDUS_V, "--data", str(data))
+    # the short fast-rate positions (90 frames) are beyond the 1 % limit with one bad frame
+    assert code == 1 and "bad crc" in out and "limit 1" in err
+    total = out.strip().splitlines()[-1].split()
+    assert total[0] == "total" and int(total[2]) == 128      # one bad frame per position
+
+    bad = tmp_path / "bad"
+    run(capsys, "simulate", BDUS_V, "--truth", truth, "--out", str(bad), "--seed", "3",
+        "--fault", "bad-checksum=400")
+    code, _, err = run(capsys, "calibrate", BDUS_V, "--data", str(bad), "--out",
+                       str(tmp_path / "out"), "--quiet")
+    assert code == 1 and "checksum" in err and "pos001.bin" in err
+    assert not (tmp_path / "out" / "results.xml").exists()
+
+
+def test_console_script_runs():
+    proc = subprocess.run([sys.executable, "-m", "strapcal.cli", "validate", BDUS_V],
+                          capture_output=True, text=True, check=False)
+    assert proc.returncode == 0, proc.stderr
