@@ -192,9 +192,21 @@ def flag_positions(acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqR
     `noise` (the channel's overall estimate) stands in where a position has a
     single sample; the residual σ where no position has two.
     """
+    fallback = noise if np.isfinite(noise) else float(np.sqrt(res.sigma2))
+    rows = _position_rows(acc, cols, channel, res, fallback)
+    means = np.array([r[2] for r in rows])
+    s_b = 1.4826 * float(np.median(np.abs(means - np.median(means))))
+    s_m = float(np.median([r[4] for r in rows]))
+    floor = 64 * np.finfo(float).eps * max(r[5] for r in rows)   # exact data: rounding
+    return tuple(_flag(*r[:5], s_b, s_m, floor, k) for r in rows)
+
+
+def _position_rows(acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqResult,
+                   fallback: float) -> list[tuple[str, int, float, float, float, float]]:
+    """Per position: name, samples, mean residual, residual RMS, first-difference
+    noise (`fallback` for a single sample), |mean reading|."""
     K = (res.coefficients * acc.feature_scale[cols])[:, None]
     p = len(acc.features)
-    fallback = noise if np.isfinite(noise) else float(np.sqrt(res.sigma2))
     rows = []
     for name in acc.positions:
         part = acc.position(name)
@@ -204,11 +216,7 @@ def flag_positions(acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqR
         rows.append((name, part.count, float(mean_r[0]),
                      float(np.sqrt(sse[0] / part.count)), s_p,
                      abs(float(part.mean[p + channel]))))
-    means = np.array([r[2] for r in rows])
-    s_b = 1.4826 * float(np.median(np.abs(means - np.median(means))))
-    s_m = float(np.median([r[4] for r in rows]))
-    floor = 64 * np.finfo(float).eps * max(r[5] for r in rows)   # exact data: rounding
-    return tuple(_flag(*r[:5], s_b, s_m, floor, k) for r in rows)
+    return rows
 
 
 def _flag(name: str, n: int, mean_r: float, rms: float, s_p: float, s_b: float,

@@ -75,6 +75,11 @@ class Table:
     align: TypstSafe
     n_rows: int
 
+    @property
+    def typst(self) -> TypstSafe:
+        """The `#data-table(...)` call."""
+        return TypstSafe(f"#data-table({self.head}, {self.rows}, align: {self.align})")
+
 
 def table(head: Sequence[str], rows: Sequence[Sequence[str]],
           align: Sequence[str] | None = None) -> Table:

@@ -1,0 +1,92 @@
+"""Redo the shipped example outputs: raw data, results file and generated code.
+
+For each example X (bib, bdus-d, bdus-v):
+
+1. examples/X/data/         strapcal simulate X/service.xml --truth X/truth.xml --seed 1
+2. examples/X/results.xml   strapcal calibrate X/service.xml --data X/data --out X
+3. examples/X/generated/c/ and generated/ada/   strapcal codegen (double), and
+   generated/c-float32/ for the examples in FLOAT32_EXAMPLES.
+
+The results record the tool version and the model hash (the content of
+symbolic.py / jacobians.py), so they change whenever those do: run this, review
+`git diff examples/`, commit. SOURCE_DATE_EPOCH is removed from the environment
+so the results file is dated "undated", as the tests expect.
+
+Run: /opt/venv/bin/python examples/regenerate.py [EXAMPLE ...]
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import sys
+from pathlib import Path
+
+from strapcal.codegen_run import generate_code
+from strapcal.loader import load_service_file
+from strapcal.pipeline import RESULTS_NAME, calibrate
+from strapcal.readers import read_data
+from strapcal.results_write import write_results
+from strapcal.simulator import simulate
+from strapcal.truth import load_truth
+
+HERE = Path(__file__).resolve().parent
+EXAMPLES = ("bib", "bdus-d", "bdus-v")
+SEED = 1
+# One float32 variant is enough to pin the single-precision printing.
+FLOAT32_EXAMPLES = ("bib",)
+# (folder under generated/, language, scalar)
+VARIANTS = (("c", "c", "double"), ("ada", "ada", "double"))
+FLOAT32_VARIANT = ("c-float32", "c", "float")
+
+
+def variants(example: str) -> tuple[tuple[str, str, str], ...]:
+    """The generated-code folders of `example`: (folder, language, scalar)."""
+    extra = (FLOAT32_VARIANT,) if example in FLOAT32_EXAMPLES else ()
+    return VARIANTS + extra
+
+
+def _fresh(directory: Path) -> Path:
+    """An empty `directory`: stale files of an earlier run must not survive."""
+    if directory.exists():
+        shutil.rmtree(directory)
+    directory.mkdir(parents=True)
+    return directory
+
+
+def regenerate(example: str, root: Path = HERE) -> list[str]:
+    """Simulate, calibrate and emit code for one example under `root`/`example`;
+    returns one line per step for the console."""
+    folder = root / example
+    service = load_service_file(str(folder / "service.xml"))
+    truth = load_truth(str(folder / "truth.xml"), service)
+    data = _fresh(folder / "data")
+    files = simulate(service, truth, data, SEED)
+    results = calibrate(service, read_data(service, str(data)), quiet=True)
+    results_path = folder / RESULTS_NAME
+    write_results(results, results_path)
+    lines = [f"{example}: {len(files)} raw file(s), {results_path.relative_to(root)}"]
+    generated = _fresh(folder / "generated")
+    for sub, lang, scalar in variants(example):
+        paths = generate_code(results_path, lang, generated / sub, scalar)  # type: ignore[arg-type]
+        lines.append(f"{example}: generated/{sub}: {', '.join(p.name for p in paths)}")
+    return lines
+
+
+def main(argv: list[str]) -> int:
+    """Regenerate the examples named in `argv` (all when empty)."""
+    os.environ.pop("SOURCE_DATE_EPOCH", None)
+    chosen = argv or list(EXAMPLES)
+    unknown = [x for x in chosen if x not in EXAMPLES]
+    if unknown:
+        print(f"unknown example(s): {', '.join(unknown)} (one of {', '.join(EXAMPLES)})",
+              file=sys.stderr)
+        return 2
+    for example in chosen:
+        for line in regenerate(example):
+            print(line)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,171 @@
+"""The generated code of the three real examples, compiled with strict flags and
+run against the Python reference (strapcal.apply_reference.apply) on the
+example's own apply model.
+
+Inputs are realistic: the accelerometric input and body rate of every plan
+position of the example's service file (static positions at their angles,
+dynamic ones at several instants of the turn, M(t)), turned into readings by the
+forward model. Every admissible mask (unhealthy readings NaN, which the code
+must not touch), non-finite readings and auxiliary inputs, and inadmissible
+masks (too few channels) are checked. One compile per example and language.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from strapcal.apply_reference import apply, forward
+from strapcal.apply_model import STATUS_NONFINITE_INPUT, STATUS_TOO_FEW_CHANNELS, ApplyModel
+from strapcal.codegen import emit
+from strapcal.codegen.ada.emit import emit_ada_test_main
+from strapcal.codegen.c.emit import emit_c_test_main
+from strapcal.codegen_run import code_meta
+from strapcal.features import INPUTS
+from strapcal.kinematics import input_vectors
+from strapcal.loader import load_service_file
+from strapcal.results_read import load_results
+from strapcal.service import ServiceFile
+from vectors import Case, write_vectors
+
+EXAMPLES_DIR = Path(__file__).resolve().parents[1] / "examples"
+EXAMPLES = ("bib", "bdus-d", "bdus-v")
+C_FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2"]
+SANITIZE = ["-g", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
+ADA_FLAGS = ["-gnat2012", "-gnatwa", "-gnatwe", "-gnata"]
+TOLERANCE = {"double": 1e-12, "float": 1e-5}
+# Fractions of a dynamic position's dwell at which its inputs are taken.
+INSTANTS = (0.0, 0.3, 0.55, 0.8)
+ROOM_TEMPERATURE = 293.15  # K, where a model uses T and the plan sets none
+
+
+def position_inputs(service: ServiceFile, model: ApplyModel) -> tuple[np.ndarray, np.ndarray]:
+    """(x (n, U), aux (n, A)) in SI at every plan position: one sample of each
+    static position, len(INSTANTS) of each turning one (instantaneous M(t))."""
+    rows = []
+    for pos in service.plan.positions:
+        t = np.zeros(1) if pos.kind == "static" else np.array(INSTANTS) * pos.duration
+        T = np.full(t.shape, pos.temperature or ROOM_TEMPERATURE)
+        R = input_vectors(service.stand, pos, t, None, T)
+        rows.append(R[:, 1:])   # drop the constant 1: columns are INPUTS
+    v = np.vstack(rows)
+    pick = lambda names: v[:, [INPUTS.index(n) for n in names]]  # noqa: E731
+    return pick(model.unknowns), pick(model.auxiliary)
+
+
+def _case(model: ApplyModel, mask: int, n: np.ndarray, aux: np.ndarray) -> Case:
+    x, status = apply(model, n, mask, aux if aux.size else None)
+    return Case(mask, n, aux, int(status), x)
+
+
+def _unhealthy_nan(n: np.ndarray, mask: int) -> np.ndarray:
+    out = n.copy()
+    out[[c for c in range(n.size) if not mask >> c & 1]] = np.nan
+    return out
+
+
+def example_cases(service: ServiceFile, model: ApplyModel) -> list[Case]:
+    """Every position under every admissible mask, then the error cases."""
+    x, aux = position_inputs(service, model)
+    N = forward(model, x, aux if aux.shape[1] else None)
+    C, full = len(model.channels), (1 << len(model.channels)) - 1
+    out = [_case(model, t.mask, _unhealthy_nan(N[k], t.mask), aux[k])
+           for t in model.masks for k in range(len(N))]
+    for k, bad in enumerate((np.nan, np.inf, -np.inf)):
+        n = N[k].copy()
+        n[k % C] = bad
+        out.append(_case(model, full, n, aux[k]))
+    if aux.shape[1]:
+        a = aux[0].copy()
+        a[-1] = np.nan
+        out.append(_case(model, full, N[0], a))
+    if model.redundant:
+        admissible = {t.mask for t in model.masks}
+        out += [_case(model, m, N[m % len(N)], aux[m % len(N)])
+                for m in range(1 << C) if m not in admissible]
+    return out
+
+
+class Example:
+    """One example's model, traceability record, vector file and work folder."""
+
+    def __init__(self, name: str, work: Path) -> None:
+        results = EXAMPLES_DIR / name / "results.xml"
+        loaded = load_results(results)
+        self.name, self.work, self.model = name, work, loaded.apply_model
+        self.meta = code_meta(loaded, "0" * 64)
+        service = load_service_file(str(EXAMPLES_DIR / name / "service.xml"))
+        self.cases = example_cases(service, self.model)
+        self.vectors = write_vectors(work / "vectors.txt", self.model, self.cases)
+
+    def expect_line(self) -> str:
+        return f"{len(self.cases)} cases, 0 failures"
+
+
+@pytest.fixture(scope="module", params=EXAMPLES)
+def example(request, tmp_path_factory) -> Example:
+    return Example(request.param, tmp_path_factory.mktemp(request.param))
+
+
+def _run(cmd: list[str], cwd: Path) -> subprocess.CompletedProcess:
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=180)
+
+
+def _build_c(ex: Example, scalar: str, extra: list[str]) -> Path:
+    d = ex.work / f"c-{scalar}{'-san' if extra else ''}"
+    emit(ex.model, ex.meta, "c", d, scalar)  # type: ignore[arg-type]
+    emit_c_test_main(ex.model, ex.meta, d, scalar, TOLERANCE[scalar])
+    sources = sorted(p.name for p in d.glob("*.c"))
+    res = _run(["gcc", *C_FLAGS, *extra, *sources, "-o", "apply_test", "-lm"], d)
+    assert res.returncode == 0, res.stderr
+    return d
+
+
+def test_cases_cover_what_they_claim(example: Example) -> None:
+    statuses = {c.status for c in example.cases}
+    masks = {c.mask for c in example.cases}
+    assert {t.mask for t in example.model.masks} <= masks
+    assert STATUS_NONFINITE_INPUT in statuses
+    assert (STATUS_TOO_FEW_CHANNELS in statuses) == example.model.redundant
+    finite = [c.x for c in example.cases if c.status == 0]
+    assert len(finite) > 100 and np.all(np.isfinite(finite))
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
+@pytest.mark.parametrize("scalar", ["double", "float"])
+def test_c_matches_reference(example: Example, scalar: str) -> None:
+    d = _build_c(example, scalar, [])
+    res = _run(["./apply_test", str(example.vectors)], d)
+    assert res.returncode == 0, res.stdout[-4000:] + res.stderr
+    assert example.expect_line() in res.stdout
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
+def test_c_under_sanitizers(example: Example) -> None:
+    probe = example.work / "probe"
+    probe.mkdir(exist_ok=True)
+    (probe / "p.c").write_text("int main(void) { return 0; }\n")
+    if _run(["gcc", *SANITIZE, "p.c", "-o", "p"], probe).returncode or \
+            _run(["./p"], probe).returncode:
+        pytest.skip("this gcc cannot build or run -fsanitize=address,undefined programs")
+    d = _build_c(example, "double", SANITIZE)
+    res = _run(["./apply_test", str(example.vectors)], d)
+    assert res.returncode == 0, res.stdout[-4000:] + res.stderr
+    assert example.expect_line() in res.stdout
+
+
+@pytest.mark.skipif(shutil.which("gnatmake") is None, reason="gnatmake not installed")
+@pytest.mark.parametrize("scalar", ["double", "float"])
+def test_ada_matches_reference(example: Example, scalar: str) -> None:
+    d = example.work / f"ada-{scalar}"
+    emit(example.model, example.meta, "ada", d, scalar)  # type: ignore[arg-type]
+    main = emit_ada_test_main(example.model, example.meta, d, scalar, TOLERANCE[scalar])
+    res = _run(["gnatmake", "-q", *ADA_FLAGS, main.name], d)
+    assert res.returncode == 0, res.stdout + res.stderr
+    res = _run([f"./{main.stem}", str(example.vectors)], d)
+    assert res.returncode == 0, res.stdout[-4000:] + res.stderr
+    assert example.expect_line() in " ".join(res.stdout.split())

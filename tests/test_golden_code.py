@@ -1,0 +1,133 @@
+"""`strapcal codegen` on the shipped example results against the golden sources
+in examples/X/generated/, the command's error paths, and the golden helper."""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+import golden
+from strapcal.cli import main
+from strapcal.codegen_run import generate_code
+
+EXAMPLES_DIR = Path(__file__).resolve().parents[1] / "examples"
+
+
+def _regenerate_module():
+    """examples/regenerate.py, for its list of variants (one source of truth)."""
+    spec = importlib.util.spec_from_file_location("regenerate", EXAMPLES_DIR / "regenerate.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)  # type: ignore[union-attr]
+    return module
+
+
+REGENERATE = _regenerate_module()
+CASES = [(x, *v) for x in REGENERATE.EXAMPLES for v in REGENERATE.variants(x)]
+
+
+@pytest.mark.parametrize("example,folder,lang,scalar", CASES,
+                         ids=[f"{c[0]}-{c[1]}" for c in CASES])
+def test_generated_code_matches_golden(example: str, folder: str, lang: str, scalar: str,
+                                       tmp_path: Path) -> None:
+    results = EXAMPLES_DIR / example / "results.xml"
+    generate_code(results, lang, tmp_path, scalar)  # type: ignore[arg-type]
+    golden.compare_tree(EXAMPLES_DIR / example / "generated" / folder, tmp_path)
+
+
+def test_float32_variant_is_single_precision() -> None:
+    text = (EXAMPLES_DIR / "bib" / "generated" / "c-float32" / "bib_apply.c").read_text()
+    assert "static const float PINV" in text and "double" not in text
+
+
+@pytest.mark.parametrize("example", REGENERATE.EXAMPLES)
+def test_preamble_traces_the_results_file(example: str) -> None:
+    results = EXAMPLES_DIR / example / "results.xml"
+    sha = hashlib.sha256(results.read_bytes()).hexdigest()
+    for path in (EXAMPLES_DIR / example / "generated").rglob("*"):
+        if path.is_file():
+            head = path.read_text().split("\n", 8)[:8]
+            assert any(f"results file sha256: {sha}" in line for line in head), path
+
+
+def test_cli_writes_and_lists_the_files(tmp_path: Path, capsys) -> None:
+    results = str(EXAMPLES_DIR / "bdus-v" / "results.xml")
+    assert main(["codegen", results, "--lang", "ada", "--out", str(tmp_path / "a")]) == 0
+    listed = capsys.readouterr().out.split()
+    assert [Path(p).name for p in listed] == ["bdus_v_apply.ads", "bdus_v_apply.adb"]
+    assert main(["codegen", results, "--lang", "c", "--out", str(tmp_path / "b"),
+                 "--float32"]) == 0
+    again = generate_code(results, "c", tmp_path / "c", "float")
+    assert [p.read_bytes() for p in again] == \
+        [(tmp_path / "b" / p.name).read_bytes() for p in again]
+
+
+def test_cli_missing_and_corrupt_results(tmp_path: Path, capsys) -> None:
+    assert main(["codegen", str(tmp_path / "none.xml"), "--lang", "c",
+                 "--out", str(tmp_path)]) == 1
+    assert "none.xml" in capsys.readouterr().err
+    text = (EXAMPLES_DIR / "bib" / "results.xml").read_bytes()
+    broken = tmp_path / "broken.xml"
+    broken.write_bytes(text[: len(text) // 2])
+    assert main(["codegen", str(broken), "--lang", "c", "--out", str(tmp_path / "o")]) == 1
+    err = capsys.readouterr().err
+    assert "broken.xml" in err and "line" in err
+    assert not (tmp_path / "o").exists()
+
+
+def _edit(tmp_path: Path, old: str, new: str) -> Path:
+    text = (EXAMPLES_DIR / "bdus-d" / "results.xml").read_text()
+    assert old in text
+    path = tmp_path / "edited.xml"
+    path.write_text(text.replace(old, new, 1))
+    return path
+
+
+def test_inconsistent_apply_model_is_a_user_error(tmp_path: Path, capsys) -> None:
+    path = _edit(tmp_path, '<mask-table mask="15">', '<mask-table mask="99">')
+    assert main(["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "o")]) == 1
+    err = capsys.readouterr().err
+    assert "edited.xml" in err and "all-healthy mask 15" in err
+
+
+def test_pinv_of_wrong_shape_is_named(tmp_path: Path, capsys) -> None:
+    text = (EXAMPLES_DIR / "bdus-d" / "results.xml").read_text()
+    start = text.index('<mask-table mask="7">')
+    row = text.index("<row>", start)
+    end = text.index("</row>", row) + len("</row>")
+    path = tmp_path / "edited.xml"
+    path.write_text(text[:row] + text[end:])
+    assert main(["codegen", str(path), "--lang", "ada", "--out", str(tmp_path / "o")]) == 1
+    assert "mask-table 7" in capsys.readouterr().err
+
+
+# ------------------------------------------------------------ the helper itself
+def test_golden_helper_reports_a_diff(tmp_path: Path, monkeypatch) -> None:
+    monkeypatch.delenv(golden.UPDATE_ENV, raising=False)
+    ref = tmp_path / "ref.txt"
+    ref.write_text("one\ntwo\n")
+    golden.compare_or_update(ref, "one\ntwo\n")
+    with pytest.raises(AssertionError, match=r"(?s)-two.*\+three"):
+        golden.compare_or_update(ref, "one\nthree\n")
+    with pytest.raises(AssertionError, match="missing"):
+        golden.compare_or_update(tmp_path / "absent.txt", "x")
+
+
+def test_golden_helper_updates_a_tree(tmp_path: Path, monkeypatch) -> None:
+    produced, ref = tmp_path / "produced", tmp_path / "ref"
+    produced.mkdir()
+    ref.mkdir()
+    (produced / "a.c").write_text("new\n")
+    (ref / "a.c").write_text("old\n")
+    (ref / "stale.c").write_text("gone\n")
+    monkeypatch.delenv(golden.UPDATE_ENV, raising=False)
+    with pytest.raises(AssertionError, match="no longer produced: stale.c"):
+        golden.compare_tree(ref, produced)
+    monkeypatch.setenv(golden.UPDATE_ENV, "1")
+    golden.compare_tree(ref, produced)
+    assert sorted(p.name for p in ref.iterdir()) == ["a.c"]
+    assert (ref / "a.c").read_text() == "new\n"
+    monkeypatch.delenv(golden.UPDATE_ENV)
+    golden.compare_tree(ref, produced)
