@@ -5,7 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Iterator
 
+from .codegen_run import generate_code
+
 
 def downstream(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
-    """Generated code, protocol and documentation (as those stages exist)."""
-    return iter(())
+    """Generated C and Ada, then the protocol and the documentation sections."""
+    for lang in ("c", "ada"):
+        files = generate_code(results_path, lang, out / "generated" / lang)
+        yield f"{lang} code: {', '.join(str(p) for p in files)}"

@@ -74,8 +74,8 @@ def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...
 
 def channel_fit(ch: Channel, fit: Fit) -> R.ChannelFit:
     """The results-file form of one channel's fit."""
-    selection = {"service file": "fixed", "cross-validation": "cross-validation"}.get(
-        fit.degree_source, "terms" if "terms" in fit.degree_source else "cross-validation")
+    # "lowest identifiable" is still the cross-validation's choice among what the plan sees
+    selection = "fixed" if fit.degree_source == "service file" else "cross-validation"
     return R.ChannelFit(
         channel=ch.id, kind=ch.kind, reading=ch.reading, nominal_scale=ch.scale,
         nominal_alpha_x=ch.alpha_x, nominal_alpha_z=ch.alpha_z, degree=fit.degree,
