@@ -11,7 +11,6 @@ import numpy as np
 from . import results as R
 from .allan import NoiseCurve, noise_vs_averaging_time
 from .canonical import CanonicalResult, canonical_calibration
-from .canonical_errors import STAND_PARAMETERS as CANON_STAND
 from .canonical_errors import CanonicalErrors, canonical_errors, mean_sigmas
 from .canonical_positions import find_canonical
 from .collect import Collected
@@ -72,8 +71,7 @@ def canonical_section(service: ServiceFile, result: CanonicalResult,
             R.CanonicalParameter(p.name, float(p.value), float(p.sigma_noise),
                                  float(p.sigma_stand), float(p.sigma_total),
                                  units.get(p.name, ""),
-                                 # Same order as R.STAND_PARAMETERS (eq. 12), other names.
-                                 tuple(float(p.sigma_by_stand[n]) for n in CANON_STAND))
+                                 tuple(float(p.sigma_by_stand[n]) for n in R.STAND_PARAMETERS))
             for p in err.physical)
         channels.append(R.CanonicalChannel(ch.channel, tuple(map(float, ch.k_row)), params))
     usage = []

@@ -42,11 +42,10 @@ from strapcal.canonical import (
 )
 from strapcal.canonical_positions import CanonicalPosition, CanonicalSubset
 from strapcal.errors import StrapcalError
+from strapcal.results import STAND_PARAMETERS
 from strapcal.service import Device, Stand, StandAccuracy
 
 SYMPY_LIB = SimpleNamespace(sqrt=sp.sqrt, acos=sp.acos, atan2=sp.atan2, sin=sp.sin, cos=sp.cos)
-STAND_PARAMETERS: tuple[str, ...] = ("g", "earth_rate", "omega_c", "latitude",
-                                     "psi_i", "psi_m", "psi_o", "chi")   # eq. 12 order
 _ANGLES = ("psi_i", "psi_m", "psi_o")
 AngleErrors = Literal["per-position", "common"]
 

@@ -81,7 +81,9 @@ def test_through_means_equals_minus_explicit_dependence() -> None:
         y = np.array([MEANS[NAME[label]][c] for label in f.labels])
         explicit = np.asarray(f.dk_ds(y, s), dtype=float)     # depends on the means
         for k, name in enumerate(STAND_NAMES):
-            through = H @ Gm[:, STAND_PARAMETERS.index(name)]
+            # the formulas' stand values (STAND_NAMES) name Ω_c "omega_c"; its error is "rate"
+            column = STAND_PARAMETERS.index("rate" if name == "omega_c" else name)
+            through = H @ Gm[:, column]
             if name == "omega_c":                 # that column is per relative error
                 through = through / s[k]
             scale = np.abs(explicit[:, k]).max() + 1e-300
