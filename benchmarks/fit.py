@@ -163,7 +163,8 @@ def compare(degree: int, sizes: list[int]) -> dict:
             break
     else:
         return {"degree": degree, "sklearn": "did not fit at any size"}
-    st = min((run("strapcal", n, degree) for _ in range(2)), key=lambda r: r["seconds"])
+    # Best of three: the machine is shared, and the first run pays for cold caches.
+    st = min((run("strapcal", n, degree) for _ in range(3)), key=lambda r: r["seconds"])
     K = truth(degree)
     names = [f.name for f in features(degree)]
     truth_err = max(abs(st["coef"][nm][c] - K[c, j]) / abs(K[c, j])

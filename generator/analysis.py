@@ -15,8 +15,9 @@ from .canonical_errors import CanonicalErrors, canonical_errors, mean_sigmas
 from .canonical_positions import find_canonical
 from .collect import Collected
 from .errors import StrapcalError
-from .results_build import _units
-from .service import ServiceFile
+from .results_build import parameter_units
+from .physical import angle_deviation
+from .service import Channel, ServiceFile
 
 
 def noise_curve(service: ServiceFile, data: Collected) -> NoiseCurve:
@@ -60,17 +61,25 @@ def run_canonical(service: ServiceFile, data: Collected, curve: NoiseCurve
     return result, errors
 
 
+def _near_nominal(channel: Channel, name: str, value: float) -> float:
+    """Axis angles beside their nominal (240°, not −120°), as the regression's are."""
+    if name.startswith("alpha") and math.isfinite(value):
+        nominal = channel.alpha_x if name == "alpha_x" else channel.alpha_z
+        return nominal + angle_deviation(value, nominal)
+    return float(value)
+
+
 def canonical_section(service: ServiceFile, result: CanonicalResult,
                       errors: CanonicalErrors) -> R.Canonical:
     """The results-file form of the canonical method."""
     channels = []
     for ch, err in zip(result.channels, errors.channels):
-        kind = service.device.channel(ch.channel).kind
-        units = _units(kind)
+        channel = service.device.channel(ch.channel)
+        units = parameter_units(channel.kind)
         params = tuple(
-            R.CanonicalParameter(p.name, float(p.value), float(p.sigma_noise),
-                                 float(p.sigma_stand), float(p.sigma_total),
-                                 units.get(p.name, ""),
+            R.CanonicalParameter(p.name, _near_nominal(channel, p.name, p.value),
+                                 float(p.sigma_noise), float(p.sigma_stand),
+                                 float(p.sigma_total), units.get(p.name, ""),
                                  tuple(float(p.sigma_by_stand[n]) for n in R.STAND_PARAMETERS))
             for p in err.physical)
         channels.append(R.CanonicalChannel(ch.channel, tuple(map(float, ch.k_row)), params))

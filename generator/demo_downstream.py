@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import Iterator
 
 from .codegen_run import generate_code
+from .render_demo import demo_outputs
 
 
 def downstream(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
@@ -13,3 +14,4 @@ def downstream(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
     for lang in ("c", "ada"):
         files = generate_code(results_path, lang, out / "generated" / lang)
         yield f"{lang} code: {', '.join(str(p) for p in files)}"
+    yield from demo_outputs(results_path, out, quiet)

@@ -16,6 +16,7 @@ import io
 from typing import Sequence
 
 import matplotlib
+import matplotlib.ticker
 import numpy as np
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
@@ -140,6 +141,14 @@ def contributions_polar(names: Sequence[str], static: np.ndarray, dynamic: np.nd
         for row, label, style in ((vals[0], static_label, "-o"), (vals[1], dynamic_label, "--s")):
             ax.plot(closed, np.append(row, row[0]), style, label=label)
         ax.set_xticks(theta, list(names))
+        # One label every few decades, along a spoke between two sources: a label
+        # per decade over ten decades piles up on the 0° spoke.
+        lo, hi = int(np.floor(np.log10(floor))), int(np.ceil(np.log10(vals.max() * 2)))
+        step = max(1, (hi - lo) // 4)
+        ax.set_yticks([10.0 ** k for k in range(lo, hi + 1, step)])
+        ax.yaxis.set_minor_locator(matplotlib.ticker.NullLocator())
+        ax.set_rlabel_position(float(np.degrees(theta[1] / 2)) if len(theta) > 1 else 22.5)
+        ax.tick_params(axis="y", labelsize=7)
         ax.legend(loc="upper left", bbox_to_anchor=(1.05, 1.0))
         fig.tight_layout()
         return _svg(fig)

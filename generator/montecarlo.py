@@ -216,15 +216,21 @@ Prediction = dict[str, dict[str, tuple[np.ndarray, tuple[str, ...]]]]
 def regression_prediction(service: ServiceFile, fits: Sequence[ChannelFit]
                           ) -> dict[str, tuple[np.ndarray, tuple[str, ...]]]:
     """channel → (σ per parameter (NAMES order; β relative), units): σ_noise of the
-    LS covariance ⊕ σ_stand at the stand's accuracy (strapcal.regression_errors)."""
+    LS covariance ⊕ σ_stand at the stand's accuracy (strapcal.regression_errors).
+
+    The covariance is taken at the first-difference noise σ (`noise_sigma`), not at
+    the residual σ: a stand error the nominal model cannot absorb leaves a misfit in
+    the residuals (a 1e-4 rad ψM error makes bib's gyro residual 20× its noise), and
+    counting it as noise would predict it a second time, besides σ_stand."""
     from .regression_errors import channel_errors, plan_design
     design = plan_design(service)
     out = {}
     for f in fits:
         if f.kind not in NAMES:
             continue
+        noise = f.noise_sigma / f.sigma if np.isfinite(f.noise_sigma) and f.sigma > 0 else 1.0
         ce = channel_errors(service, design, f.channel, f.features, f.coefficients,
-                            f.covariance, f.sigma)
+                            f.covariance * noise ** 2, f.sigma)
         out[f.channel] = (np.hypot(ce.sigma_noise, ce.sigma_stand(service.stand.accuracy)),
                           ce.units)
     return out

@@ -21,6 +21,7 @@ from typing import Any
 
 from . import i18n
 from .atomic import write_bytes
+from .errors import StrapcalError
 from .protocol_analysis import hash_table
 from .protocol_context import sections
 from .protocol_format import Formatter
@@ -89,8 +90,8 @@ def _signatories(r: Results, f: Formatter, w: Any, date: TypstSafe) -> TypstSafe
 
 
 def keywords(boxes: list[SignatureBox], date: ProtocolDate) -> TypstSafe:
-    """The PDF keywords: the document date and each signature box."""
-    items = [f"strapcal-date:{date.when.isoformat()}"]
+    """The PDF keywords: the document date (when recorded) and each signature box."""
+    items = [f"strapcal-date:{date.when.isoformat()}"] if date.recorded else []
     items += [f"strapcal-sig:{b.index}:{b.page}:" + ":".join(f"{x:.3f}" for x in b.box) for b in boxes]
     return TypstSafe("(" + "".join(f"{string(i)}, " for i in items) + ")")
 
@@ -112,11 +113,18 @@ def protocol_source(r: Results, results_sha: str, lang: str, code: tuple[FileHas
     return source, files, date, f, ctx["signatories"]
 
 
-def render_protocol(results_path: Path, lang: str, code_dir: Path | None = None,
+def render_protocol(results_path: Path, lang: str | None = None, code_dir: Path | None = None,
                     demo: str = "") -> Rendered:
-    """Render the protocol of the results file at `results_path` in `lang` (ru or en)."""
-    data = Path(results_path).read_bytes()
+    """Render the protocol of the results file at `results_path` in `lang` (ru or en;
+    None: the language the service file set)."""
+    try:
+        data = Path(results_path).read_bytes()
+    except OSError as err:
+        raise StrapcalError(str(results_path), "", f"cannot read results: {err.strerror}") from None
     r = results_from_bytes(data, str(results_path))
+    lang = lang or r.header.protocol.language
+    if code_dir is not None and not Path(code_dir).is_dir():
+        raise StrapcalError(str(code_dir), "", "--code is not a directory")
     code = code_hashes(code_dir) if code_dir is not None else ()
     source, files, date, f, _ = protocol_source(r, hashlib.sha256(data).hexdigest(), lang, code, demo)
     # Keywords do not change the layout: query the boxes first, then compile with them.
@@ -126,7 +134,7 @@ def render_protocol(results_path: Path, lang: str, code_dir: Path | None = None,
     return Rendered(source, files, date, pdf, f, boxes)
 
 
-def write_protocol(results_path: Path, out: Path, lang: str, code_dir: Path | None = None,
+def write_protocol(results_path: Path, out: Path, lang: str | None = None, code_dir: Path | None = None,
                    demo: str = "") -> Rendered:
     """Render and write the PDF atomically to `out`; returns what was rendered."""
     rendered = render_protocol(results_path, lang, code_dir, demo)

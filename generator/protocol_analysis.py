@@ -52,7 +52,7 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
                      f.num(rp.sigma, q + ".sigma", rp.unit), f.num(cp.value, cq + ".value", cp.unit, 7),
                      f.num(cp.sigma_noise, cq + ".sigma_noise", cp.unit),
                      f.num(cp.sigma_stand, cq + ".sigma_stand", cp.unit),
-                     f.num(cp.sigma_total, cq + ".sigma_total", cp.unit), unit_text(cp.unit)])
+                     f.num(cp.sigma_total, cq + ".sigma_total", cp.unit), unit_text(cp.unit, w)])
     head = [w("parameter"), w("regression"), w("sigma"), w("canonical"), w("sigma-noise"),
             w("sigma-stand"), w("sigma-total"), w("unit")]
     return ChannelComparison(f.text(ch.channel, f"canonical.channels[{c}].channel"),
@@ -72,7 +72,7 @@ def usage_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:
 def checks_table(r: Results, f: Formatter, w: Words) -> Table | None:
     """The canonical consistency checks (square-law term, D± versus S)."""
     rows = [[f.text(c.channel, f"canonical.checks[{k}].channel"), f.text(c.name, f"canonical.checks[{k}].name"),
-             f.num(c.value, f"canonical.checks[{k}].value", c.unit), unit_text(c.unit)]
+             f.num(c.value, f"canonical.checks[{k}].value", c.unit), unit_text(c.unit, w)]
             for k, c in enumerate(r.canonical.checks)]
     if not rows:
         return None
@@ -107,7 +107,7 @@ def budget_table(r: Results, f: Formatter, w: Words) -> Table:
         rows.append([f.text(e.channel, p + ".channel"), parameter_name(e.parameter),
                      f.num(e.sigma_noise, p + ".sigma_noise", e.unit),
                      f.num(e.sigma_stand, p + ".sigma_stand", e.unit),
-                     f.num(e.bound, p + ".bound", e.unit), *opt, unit_text(e.unit)])
+                     f.num(e.bound, p + ".bound", e.unit), *opt, unit_text(e.unit, w)])
     head = [w("channel"), w("parameter"), w("sigma-noise"), w("sigma-stand"), w("bound-19"),
             w("sigma-canonical"), w("sigma-mc"), w("unit")]
     return table(head, rows, ["left", "left"] + ["right"] * 5 + ["left"])
@@ -119,7 +119,7 @@ def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None
     for k, s in enumerate(r.budget.stand_requirements):
         p, unit = f"budget.stand_requirements[{k}]", _ACCURACY_UNIT.get(s.parameter, "")
         rows.append([stand_name(s.parameter), f.num(s.admissible, p + ".admissible", unit),
-                     f.num(s.current, p + ".current", unit), unit_text(unit),
+                     f.num(s.current, p + ".current", unit), unit_text(unit, w),
                      f.text(s.limiting_channel, p + ".limiting_channel"),
                      parameter_name(s.limiting_parameter)])
     if not rows:
@@ -139,7 +139,7 @@ def acceptance_table(r: Results, f: Formatter, w: Words) -> Table:
             verdict = "—" if par.passed is None else w("pass" if par.passed else "fail")
             rows.append([f.text(fit.channel, f"fits[{i}].channel"), parameter_name(par.name),
                          f.num(par.value, p + ".value", par.unit, 7), f.num(par.nominal, p + ".nominal", par.unit),
-                         f.num(par.tolerance, p + ".tolerance", par.unit), unit_text(par.unit), verdict])
+                         f.num(par.tolerance, p + ".tolerance", par.unit), unit_text(par.unit, w), verdict])
     head = [w("channel"), w("parameter"), w("estimate"), w("nominal"), w("tolerance"), w("unit"), w("verdict")]
     return table(head, rows, ["left", "left", "right", "right", "right", "left", "center"])
 

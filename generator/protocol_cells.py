@@ -16,9 +16,9 @@ from .typst_escape import TypstSafe, markup
 _PARAMETER_MATH = {
     "mu": "mu", "beta": "beta", "tau": "tau", "rho": "rho", "epsilon": "epsilon",
     "alpha_x": "alpha_X", "alpha_z": "alpha_Z",
-    "rate_cross_1": "kappa_(omega,1)", "rate_cross_2": "kappa_(omega,2)",
-    "rate_cross_3": "kappa_(omega,3)",
-    "cross_w_1": "kappa_(omega,1)", "cross_w_2": "kappa_(omega,2)", "cross_w_3": "kappa_(omega,3)",
+    "rate_cross_1": "kappa_(omega 1)", "rate_cross_2": "kappa_(omega 2)",
+    "rate_cross_3": "kappa_(omega 3)",
+    "cross_w_1": "kappa_(omega 1)", "cross_w_2": "kappa_(omega 2)", "cross_w_3": "kappa_(omega 3)",
 }
 _STAND_MATH = {
     "g": "g", "earth_rate": "Omega_E", "rate": "Omega_c", "latitude": "phi",

@@ -14,7 +14,7 @@ from .protocol_figures import (Figure, budget_figures, degree_figures, noise_fig
                                residual_figures)
 from .protocol_format import Formatter
 from .results import Results
-from .typst_escape import TypstSafe, markup
+from .typst_escape import TypstSafe
 
 Words = Callable[[str], TypstSafe]
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
+import matplotlib
 import numpy as np
 
 from . import figures
@@ -28,6 +29,11 @@ class Figure:
     svg: bytes
     caption: str
     kind: str
+
+
+def _mpl(text: str) -> str:
+    """A name from the results as literal matplotlib text (`$` would start mathtext)."""
+    return text.replace("$", r"\$")
 
 
 def _kinds(r: Results) -> list[str]:
@@ -56,22 +62,43 @@ def noise_figures(r: Results, w: Word) -> list[Figure]:
             continue
         svg = figures.noise_vs_averaging_time(
             np.array(chans[0].taus), np.array([c.sigma_of_mean for c in chans]),
-            np.array([c.allan_deviation for c in chans]), [c.channel for c in chans],
+            np.array([c.allan_deviation for c in chans]), [_mpl(c.channel) for c in chans],
             w("averaging-time"), _reading_label(_fits(r, kind), w), w("sigma-mean"), w("allan-deviation"))
         out.append(Figure(f"fig-noise-{kind}.svg", svg, "fig-noise", kind))
     return out
 
 
+def _residual_panels(fits: Sequence[ChannelFit], xlabel: str, ylabel: str) -> bytes:
+    """One panel per channel: each position's mean residual, its RMS as a bar.
+
+    Vector markers, not `figures.residuals_per_channel`'s rasterized scatter: the
+    results hold per-position values (a few hundred points), and a raster image
+    makes `typst_compile.missing_glyphs` scan its bytes for seconds.
+    """
+    with matplotlib.rc_context(figures._RC):
+        fig = figures._new_figure((6.3, 1.2 + 1.15 * len(fits)))
+        axes = fig.subplots(len(fits), 1, sharex=True, squeeze=False)[:, 0]
+        for ax, f in zip(axes, fits):
+            mean = np.array([p.mean for p in f.residuals])
+            rms = np.array([p.rms for p in f.residuals])
+            x = np.arange(mean.size)
+            ax.errorbar(x, mean, yerr=rms, fmt="o", markersize=1.8, elinewidth=0.5, capsize=0)
+            flagged = [k for k, p in enumerate(f.residuals) if p.flagged]
+            ax.plot(x[flagged], mean[flagged], "x", color="tab:red", markersize=5)
+            ax.set_ylabel(f"{_mpl(f.channel)}\n{ylabel}")
+        axes[-1].set_xlabel(xlabel)
+        fig.tight_layout()
+        return figures._svg(fig)
+
+
 def residual_figures(r: Results, w: Word) -> list[Figure]:
-    """Fig. 4–6: the mean residual of each position, per channel (one panel each)."""
+    """Fig. 4–6: the mean residual (± RMS) of each position, one panel per channel."""
     out = []
     for kind in _kinds(r):
-        fits = _fits(r, kind)
-        res = [np.array([p.mean for p in f.residuals]) for f in fits]
-        idx = [np.arange(len(f.residuals)) for f in fits]
-        svg = figures.residuals_per_channel(res, idx, [f.channel for f in fits], w("position-index"),
-                                            _reading_label(fits, w))
-        out.append(Figure(f"fig-residuals-{kind}.svg", svg, "fig-residuals", kind))
+        fits = [f for f in _fits(r, kind) if f.residuals]
+        if fits:
+            svg = _residual_panels(fits, w("position-index"), _reading_label(fits, w))
+            out.append(Figure(f"fig-residuals-{kind}.svg", svg, "fig-residuals", kind))
     return out
 
 
@@ -90,7 +117,7 @@ def degree_figures(r: Results, w: Word) -> list[Figure]:
                 ins[i, degrees.index(d.degree)] = d.rms_in_sample
                 if d.rms_held_out is not None:
                     held[i, degrees.index(d.degree)] = d.rms_held_out
-        svg = figures.error_vs_degree(np.array(degrees), ins, held, [f.channel for f in fits],
+        svg = figures.error_vs_degree(np.array(degrees), ins, held, [_mpl(f.channel) for f in fits],
                                       w("degree"), _reading_label(fits, w), w("in-sample"), w("held-out"))
         out.append(Figure(f"fig-degree-{kind}.svg", svg, "fig-degree", kind))
     return out
@@ -110,7 +137,7 @@ def budget_figures(r: Results, w: Word) -> list[Figure]:
         if not pos:
             continue
         err = np.array([[table[(f.channel, n)].total for n in pos] for f in fits])
-        svg = figures.error_per_position(pos, err, [f.channel for f in fits], w("position"),
+        svg = figures.error_per_position([_mpl(n) for n in pos], err, [_mpl(f.channel) for f in fits], w("position"),
                                          _reading_label(fits, w))
         out.append(Figure(f"fig-budget-{kind}.svg", svg, "fig-error-per-position", kind))
         static = next((n for n in pos if kinds[n] == "static"), None)
@@ -122,6 +149,6 @@ def budget_figures(r: Results, w: Word) -> list[Figure]:
             svg = figures.contributions_polar(
                 labels, np.array([*s.stand, *s.channel_parameters, s.sigma_noise]),
                 np.array([*d.stand, *d.channel_parameters, d.sigma_noise]),
-                f"{ch} {static} ({w('static')})", f"{ch} {dynamic} ({w('dynamic')})")
+                _mpl(f"{ch} {static} ({w('static')})"), _mpl(f"{ch} {dynamic} ({w('dynamic')})"))
             out.append(Figure(f"fig-contributions-{kind}.svg", svg, "fig-contributions", kind))
     return out

@@ -21,9 +21,13 @@ _ACCURACY_UNITS = ("m/s^2", "rad/s:deg/h", "rad/s:deg/h", "rad:arcsec", "rad:arc
                    "rad:arcsec", "rad:arcsec", "")
 
 
-def unit_text(unit: str) -> TypstSafe:
-    """The printed unit of an SI unit key, escaped."""
-    return markup(display_unit(unit)[0])
+def unit_text(unit: str, w: Words) -> TypstSafe:
+    """The printed unit of an SI unit key in the protocol's language, escaped."""
+    text = display_unit(unit)[0]
+    try:
+        return w(f"unit:{text}")
+    except KeyError:  # a unit with no translation prints as written
+        return markup(text)
 
 
 def reading_unit(fit: ChannelFit, w: Words) -> TypstSafe:
@@ -52,9 +56,10 @@ def site_rows(r: Results, f: Formatter, w: Words) -> TypstSafe:
     seq = " · ".join(f"R{rot.axis}({'−' if rot.sign < 0 else ''}ψ{rot.angle})" for rot in s.sequence)
     return kv_rows([
         (w("latitude"), f"{f.num(s.latitude, 'header.stand.latitude', 'rad', 8)} °"),
-        (w("gravity"), f"{f.num(s.g, 'header.stand.g', 'm/s^2', 7)} m/s²"),
-        (w("earth-rate"), f"{f.num(s.earth_rate, 'header.stand.earth_rate', 'rad/s', 6)} °/h"),
-        (w("lever-arm"), f"({arm}) m"),
+        (w("gravity"), f"{f.num(s.g, 'header.stand.g', 'm/s^2', 7)} {unit_text('m/s^2', w)}"),
+        (w("earth-rate"), f"{f.num(s.earth_rate, 'header.stand.earth_rate', 'rad/s', 6)} "
+                          f"{unit_text('rad/s', w)}"),
+        (w("lever-arm"), f"({arm}) {unit_text('m', w)}"),
         (w("sequence"), markup(f"M = {seq}")),
         (w("gravity-convention"), w(f"convention-{s.gravity_convention}")),
         (w("dynamic-kinematics"), w(f"kinematics-{s.dynamic_kinematics}")),
@@ -67,7 +72,7 @@ def accuracy_table(r: Results, f: Formatter, w: Words) -> Table:
     rows = []
     for name, unit in zip(STAND_PARAMETERS, _ACCURACY_UNITS):
         rows.append([stand_name(name), f.num(getattr(acc, name), f"header.stand.accuracy.{name}", unit),
-                     unit_text(unit)])
+                     unit_text(unit, w)])
     return table([w("parameter"), w("accuracy"), w("unit")], rows, ["left", "right", "left"])
 
 
@@ -84,8 +89,10 @@ def plan_table(r: Results, f: Formatter, w: Words) -> Table:
             if p.kind == kind and p.rate != 0.0:
                 first.setdefault(p.rate, p.index - 1)
         rates = ", ".join(f.num(v, f"header.plan[{i}].rate", "rad/s:deg/s") for v, i in sorted(first.items()))
-        dwell = (f"{f.num(min(p.duration for p in plan), f'min({sel}.duration)', 's')} – "
-                 f"{f.num(max(p.duration for p in plan), f'max({sel}.duration)', 's')}")
+        lo, hi = min(p.duration for p in plan), max(p.duration for p in plan)
+        dwell = f.num(lo, f"min({sel}.duration)", "s")
+        if hi != lo:
+            dwell = TypstSafe(f"{dwell} – {f.num(hi, f'max({sel}.duration)', 's')}")
         rows.append([w(kind), f.count(len(plan), f"count({sel})"), rates or "—", dwell,
                      f.num(sum(p.duration for p in plan), f"sum({sel}.duration)", "s")])
     rows.append([w("total"), f.count(len(r.header.plan), "len(header.plan)"), "", "",
@@ -153,6 +160,6 @@ def parameter_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
         verdict = "—" if par.passed is None else w("pass" if par.passed else "fail")
         rows.append([parameter_name(par.name), f.num(par.value, p + ".value", par.unit, 7),
                      f.num(par.sigma, p + ".sigma", par.unit), f.num(par.nominal, p + ".nominal", par.unit),
-                     tol, unit_text(par.unit), verdict])
+                     tol, unit_text(par.unit, w), verdict])
     return table([w("parameter"), w("estimate"), w("uncertainty"), w("nominal"), w("tolerance"),
                   w("unit"), w("verdict")], rows, ["left"] + ["right"] * 4 + ["left", "center"])

@@ -25,7 +25,8 @@ _LINEAR = tuple(f.name for f in linear_features())
 _UNIT = {"accelerometer": "m/s^2", "gyro": "rad/s", "temperature": "K"}
 
 
-def _units(kind: str) -> dict[str, str]:
+def parameter_units(kind: str) -> dict[str, str]:
+    """The unit of each physical parameter of a channel kind, as the results print it."""
     q = _UNIT[kind]
     u = {"mu": q, "beta": f"{q} per reading unit", "alpha_x": "rad", "alpha_z": "rad"}
     cross = "rad/s/(m/s^2)" if kind == "gyro" else "(m/s^2)/(rad/s)"
@@ -58,7 +59,7 @@ def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...
         return ()
     k, cov = linear_part(fit)
     view = physical_view(ch.kind, k, cov, channel=ch.id)
-    units = _units(ch.kind)
+    units = parameter_units(ch.kind)
     out = []
     for name, value, sigma in zip(view.names, view.values, view.sigmas or ()):
         nominal = _nominal(ch, name)

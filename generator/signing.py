@@ -12,11 +12,13 @@ from __future__ import annotations
 import datetime as dt
 import getpass
 import io
+import logging
 import os
 import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Sequence
 
 from asn1crypto import x509 as asn1_x509
 from cryptography import x509
@@ -293,21 +295,35 @@ def _report(sig: EmbeddedPdfSignature, context: ValidationContext) -> SignatureR
                            not reason and status.bottom_line, reason)
 
 
-def verify_pdf(pdf: Path, trust_pem: Path) -> list[SignatureReport]:
-    """Verify every signature of `pdf` against the trusted certificate `trust_pem`.
-
-    Offline: no revocation fetching. An unsigned PDF gives an empty list.
-    Raises StrapcalError when the files cannot be read.
-    """
+def _anchor(pem: Path) -> asn1_x509.Certificate:
     try:
-        root = x509.load_pem_x509_certificate(Path(trust_pem).read_bytes())
+        cert = x509.load_pem_x509_certificate(Path(pem).read_bytes())
     except (OSError, ValueError) as err:
-        raise StrapcalError(str(trust_pem), "", f"not a PEM certificate: {err}") from None
-    anchor = asn1_x509.Certificate.load(root.public_bytes(serialization.Encoding.DER))
-    context = ValidationContext(trust_roots=[anchor], allow_fetching=False)
+        raise StrapcalError(str(pem), "", f"not a PEM certificate: {err}") from None
+    return asn1_x509.Certificate.load(cert.public_bytes(serialization.Encoding.DER))
+
+
+def verify_pdf(pdf: Path, trust_pem: Path | Sequence[Path]) -> list[SignatureReport]:
+    """Verify every signature of `pdf` against the trusted certificate(s) `trust_pem`.
+
+    Several anchors (the engineer's and QA's CAs) are checked together, once per
+    signature. Offline: no revocation fetching. An unsigned PDF gives an empty
+    list. Raises StrapcalError when the files cannot be read.
+    """
+    anchors = [trust_pem] if isinstance(trust_pem, (str, Path)) else list(trust_pem)
+    if not anchors:
+        raise StrapcalError(str(pdf), "", "give at least one trusted certificate")
+    context = ValidationContext(trust_roots=[_anchor(t) for t in anchors], allow_fetching=False)
     try:
         reader = PdfFileReader(io.BytesIO(_read_pdf(pdf)), strict=False)
         sigs = reader.embedded_signatures
     except PdfError as err:
         raise StrapcalError(str(pdf), "", f"not a readable PDF: {err}") from None
-    return [_report(sig, context) for sig in sigs]
+    # pyHanko logs a traceback when a path cannot be built; the report says it in words.
+    log = logging.getLogger("pyhanko")
+    level = log.level
+    log.setLevel(logging.CRITICAL)
+    try:
+        return [_report(sig, context) for sig in sigs]
+    finally:
+        log.setLevel(level)

@@ -102,10 +102,15 @@ def missing_glyphs(pdf: bytes) -> int:
     """
     count = 0
     for m in _STREAM.finditer(pdf):
+        header = pdf[pdf.rfind(b" obj", 0, m.start()):m.start()]
+        if b"/Image" in header:
+            continue  # the regexes below crawl over raster bytes for nothing
         try:
             content = zlib.decompress(m.group(1))
         except zlib.error:
-            continue  # images and fonts: not content streams
+            continue  # fonts and the like: not content streams
+        if b"Tj" not in content and b"TJ" not in content:
+            continue
         for codes in _shown_codes(content):
             count += sum(1 for i in range(0, len(codes) - 1, 2) if codes[i:i + 2] == b"\0\0")
     return count

@@ -13,7 +13,7 @@ import re
 from typing import Any
 
 import sympy
-from sympy.printing.precedence import PRECEDENCE, precedence
+from sympy.printing.precedence import PRECEDENCE
 from sympy.printing.str import StrPrinter
 
 # Typst's names for Greek letters where they are not the English spelling, and

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -62,10 +63,13 @@ def _case(model: ApplyModel, mask: int, n: np.ndarray, aux: np.ndarray) -> Case:
     return Case(mask, n, aux, int(status), x)
 
 
-def _unhealthy_nan(n: np.ndarray, mask: int) -> np.ndarray:
-    out = n.copy()
-    out[[c for c in range(n.size) if not mask >> c & 1]] = np.nan
-    return out
+def _masked_batch(model: ApplyModel, mask: int, N: np.ndarray, aux: np.ndarray) -> list[Case]:
+    """Every row of N under `mask`, unhealthy readings NaN; one batched apply
+    (elementwise numpy: the same numbers as one call per row)."""
+    n = N.copy()
+    n[:, [c for c in range(N.shape[1]) if not mask >> c & 1]] = np.nan
+    x, status = apply(model, n, mask, aux if aux.shape[1] else None)
+    return [Case(mask, n[k], aux[k], int(status[k]), x[k]) for k in range(len(n))]
 
 
 def example_cases(service: ServiceFile, model: ApplyModel) -> list[Case]:
@@ -73,8 +77,7 @@ def example_cases(service: ServiceFile, model: ApplyModel) -> list[Case]:
     x, aux = position_inputs(service, model)
     N = forward(model, x, aux if aux.shape[1] else None)
     C, full = len(model.channels), (1 << len(model.channels)) - 1
-    out = [_case(model, t.mask, _unhealthy_nan(N[k], t.mask), aux[k])
-           for t in model.masks for k in range(len(N))]
+    out = [case for t in model.masks for case in _masked_batch(model, t.mask, N, aux)]
     for k, bad in enumerate((np.nan, np.inf, -np.inf)):
         n = N[k].copy()
         n[k % C] = bad
@@ -103,11 +106,13 @@ class Example:
         self.vectors = write_vectors(work / "vectors.txt", self.model, self.cases)
 
     def expect_line(self) -> str:
+        """The summary line the test mains print when every case agrees."""
         return f"{len(self.cases)} cases, 0 failures"
 
 
 @pytest.fixture(scope="module", params=EXAMPLES)
-def example(request, tmp_path_factory) -> Example:
+def example(request: pytest.FixtureRequest,
+            tmp_path_factory: pytest.TempPathFactory) -> Example:
     return Example(request.param, tmp_path_factory.mktemp(request.param))
 
 
@@ -131,8 +136,12 @@ def test_cases_cover_what_they_claim(example: Example) -> None:
     assert {t.mask for t in example.model.masks} <= masks
     assert STATUS_NONFINITE_INPUT in statuses
     assert (STATUS_TOO_FEW_CHANNELS in statuses) == example.model.redundant
-    finite = [c.x for c in example.cases if c.status == 0]
+    finite = np.array([c.x for c in example.cases if c.status == 0])
     assert len(finite) > 100 and np.all(np.isfinite(finite))
+    w = [example.model.unknowns.index(n) for n in ("w_x", "w_y", "w_z")]
+    rate = np.linalg.norm(finite[:, w], axis=1)
+    earth = load_service_file(str(EXAMPLES_DIR / example.name / "service.xml")).stand.earth_rate
+    assert rate.min() < 1.01 * earth and rate.max() > 1000 * earth   # static and dynamic
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
@@ -169,3 +178,22 @@ def test_ada_matches_reference(example: Example, scalar: str) -> None:
     res = _run([f"./{main.stem}", str(example.vectors)], d)
     assert res.returncode == 0, res.stdout[-4000:] + res.stderr
     assert example.expect_line() in " ".join(res.stdout.split())
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
+def test_c_check_catches_a_wrong_table(example: Example) -> None:
+    """The comparison can fail: code from a K row whose first-power coefficient
+    is off by 1e-9 relative (the Gauss-Newton steps would mend a wrong pinv)."""
+    row = example.model.rows[0]
+    j = row.features.index(example.model.unknowns[0])
+    coefficients = row.coefficients[:j] + (row.coefficients[j] * (1 + 1e-9),) \
+        + row.coefficients[j + 1:]
+    wrong = replace(example.model, rows=(replace(row, coefficients=coefficients),)
+                    + example.model.rows[1:])
+    d = example.work / "c-wrong"
+    emit(wrong, example.meta, "c", d)
+    emit_c_test_main(wrong, example.meta, d, "double", TOLERANCE["double"])
+    sources = sorted(p.name for p in d.glob("*.c"))
+    assert _run(["gcc", *C_FLAGS, *sources, "-o", "apply_test", "-lm"], d).returncode == 0
+    res = _run(["./apply_test", str(example.vectors)], d)
+    assert res.returncode == 1 and ", 0 failures" not in res.stdout

@@ -75,6 +75,11 @@ def test_cli_missing_and_corrupt_results(tmp_path: Path, capsys) -> None:
     err = capsys.readouterr().err
     assert "broken.xml" in err and "line" in err
     assert not (tmp_path / "o").exists()
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    assert main(["codegen", str(EXAMPLES_DIR / "bib" / "results.xml"), "--lang", "c",
+                 "--out", str(blocker / "sub")]) == 1
+    assert "cannot write generated code" in capsys.readouterr().err
 
 
 def _edit(tmp_path: Path, old: str, new: str) -> Path:
