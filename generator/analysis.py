@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -56,7 +57,12 @@ def run_canonical(service: ServiceFile, data: Collected, curve: NoiseCurve
     rates = data.realised_rate or None
     result = canonical_calibration(service.device, service.stand, subset, data.means,
                                    rates, source=service.path)
-    errors = canonical_errors(service.device, service.stand, subset, result,
+    stand = service.stand
+    if rates:
+        # The formulas then divide by the rate the table angle logged: a rate or χ
+        # error of the stand no longer enters them.
+        stand = replace(stand, accuracy=replace(stand.accuracy, rate=0.0, chi=0.0))
+    errors = canonical_errors(service.device, stand, subset, result,
                               mean_sigmas(curve, subset), rates_used=rates)
     return result, errors
 

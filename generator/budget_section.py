@@ -4,7 +4,7 @@
 
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 
@@ -13,6 +13,7 @@ from .allan import NoiseCurve
 from .budget import position_budget, sigmas_from_errors
 from .canonical_errors import CanonicalErrors
 from .fit import ChannelFit as Fit
+from .fit import uses_temperature
 from .regression_errors import channel_errors, parameter_errors, plan_design
 from .service import ServiceFile
 from .stand_requirements import stand_requirements
@@ -46,9 +47,12 @@ def _estimated(fit: R.ChannelFit) -> np.ndarray:
 
 
 def budget_section(service: ServiceFile, fits: Sequence[Fit], chans: Sequence[R.ChannelFit],
-                   curve: NoiseCurve, canonical: CanonicalErrors | None) -> R.Budget:
-    """Budget, parameter errors side by side, and stand requirements of the run."""
-    design = plan_design(service)
+                   curve: NoiseCurve, canonical: CanonicalErrors | None,
+                   temperatures: Mapping[str, float] | None = None) -> R.Budget:
+    """Budget, parameter errors side by side, and stand requirements of the run.
+    `temperatures`: position → mean logged T (K), where the model uses T."""
+    design = plan_design(service, with_temperature=uses_temperature(service),
+                         temperatures=temperatures)
     accuracy = service.stand.accuracy
     analyses, params = [], []
     for fit, chan in zip(fits, chans):

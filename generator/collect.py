@@ -18,7 +18,8 @@ from .kinematics import input_vectors
 from .progress import Progress
 from .readers import ServiceRawData
 from .readers.quality import check_limits
-from .samples import Quality
+from .errors import StrapcalError
+from .samples import Quality, SampleChunk
 from .service import Position, ServiceFile
 
 # Allan deviation needs the series; a static position longer than this keeps its head.
@@ -48,12 +49,18 @@ class Collected:
     static_series: dict[str, np.ndarray]
     realised_rate: dict[str, float]
     has_table_angle: bool
+    mean_temperature: dict[str, float] = field(default_factory=dict)
 
 
 def _max_rate(service: ServiceFile) -> float:
     rates = [abs(p.rate) for p in service.plan.positions]
     rates += [abs(p.total_angle) / p.duration for p in service.plan.positions if p.duration > 0]
     return max([r for r in rates if r > 0] or [service.stand.earth_rate])
+
+
+def _max_temperature(service: ServiceFile) -> float:
+    temps = [p.temperature for p in service.plan.positions if p.temperature is not None]
+    return max(temps or [300.0])
 
 
 def _realised_rate(first: tuple[float, float] | None, last: tuple[float, float] | None
@@ -63,16 +70,31 @@ def _realised_rate(first: tuple[float, float] | None, last: tuple[float, float] 
     return (last[1] - first[1]) / (last[0] - first[0])
 
 
+def _temperature(service: ServiceFile, pos: Position, chunk: SampleChunk) -> np.ndarray:
+    """T (K) of each sample: logged in the data, else the plan's set temperature."""
+    if chunk.temperature is not None:
+        return chunk.temperature
+    if pos.temperature is not None:
+        return np.full(len(chunk), pos.temperature)
+    raise StrapcalError(service.path, f"line {pos.line}: position {pos.name}",
+                        "the model uses temperature, but the data logs none and the "
+                        "position sets none")
+
+
 def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulator,
-                   noise: _Series | None) -> tuple[np.ndarray, float | None, bool]:
+                   noise: _Series | None, with_temperature: bool
+                   ) -> tuple[np.ndarray, float | None, bool, float]:
     total = np.zeros(len(service.device.channels))
     count = 0
     first = last = None
     logged = False
+    t_sum = 0.0
     for chunk in samples.chunks():
         if len(chunk) == 0:
             continue
-        R = input_vectors(service.stand, pos, chunk.time, chunk.table_angle)
+        T = _temperature(service, pos, chunk) if with_temperature else None
+        t_sum += 0.0 if T is None else float(T.sum())
+        R = input_vectors(service.stand, pos, chunk.time, chunk.table_angle, T)
         acc.add(pos.name, R, chunk.readings)
         total += chunk.readings.sum(axis=0)
         count += len(chunk)
@@ -84,7 +106,7 @@ def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulato
             if first is None:
                 first = (float(chunk.time[0]), float(unwrapped[0]))
             last = (float(chunk.time[-1]), float(unwrapped[-1]))
-    return total / max(count, 1), _realised_rate(first, last), logged
+    return total / max(count, 1), _realised_rate(first, last), logged, t_sum / max(count, 1)
 
 
 def collect(service: ServiceFile, raw: ServiceRawData, specs: list[ChannelSpec],
@@ -94,13 +116,17 @@ def collect(service: ServiceFile, raw: ServiceRawData, specs: list[ChannelSpec],
     Raises StrapcalError when a position's data quality is beyond the service
     file's limits (after that position is read).
     """
-    scale = nominal_input_scale(service.stand.g, _max_rate(service))
+    with_temperature = any(s.with_temperature for s in specs)
+    scale = nominal_input_scale(service.stand.g, _max_rate(service), _max_temperature(service))
     acc = Accumulator(union_features(specs), len(specs), scale)
     bar = Progress("reading", len(raw.positions), quiet)
     out = Collected(acc, [], {}, {}, {}, False)
     for pos, samples in zip(service.plan.positions, raw.positions):
         series = _Series() if pos.kind == "static" else None
-        mean, rate, logged = _position_pass(service, pos, samples, acc, series)
+        mean, rate, logged, temperature = _position_pass(service, pos, samples, acc,
+                                                         series, with_temperature)
+        if with_temperature:
+            out.mean_temperature[pos.name] = temperature
         check_limits(samples.quality, raw.places.get(pos.name, {}), raw.limits,
                      raw.checksum_name)
         out.quality.append(samples.quality)

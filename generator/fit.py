@@ -91,9 +91,21 @@ class ChannelFit:
     flagged: tuple[str, ...]
 
 
-def specs_from_service(service: ServiceFile, with_temperature: bool = False
+def uses_temperature(service: ServiceFile) -> bool:
+    """Whether the run's input vectors carry T: a temperature channel, or a model
+    that names T among its nonlinear inputs or terms."""
+    if any(ch.kind == "temperature" for ch in service.device.channels):
+        return True
+    return any("T" in cm.nonlinear or any("T" in t for t in (cm.terms or ()))
+               for cm in service.model.channels)
+
+
+def specs_from_service(service: ServiceFile, with_temperature: bool | None = None
                        ) -> list[ChannelSpec]:
-    """One ChannelSpec per device channel, in device order (the columns of N)."""
+    """One ChannelSpec per device channel, in device order (the columns of N).
+    `with_temperature` None: as `uses_temperature` says."""
+    if with_temperature is None:
+        with_temperature = uses_temperature(service)
     out = []
     for ch in service.device.channels:
         cm = service.model.for_channel(ch.id)

@@ -51,7 +51,8 @@ def calibrate(service: ServiceFile, raw: ServiceRawData, quiet: bool = True) -> 
         quality=quality(data.quality), fits=tuple(chans), apply_model=model,
         verdict=verdict(chans), canonical=canonical_section(service, canon, canon_err),
         noise=noise_section(service, curve),
-        budget=budget_section(service, fits, chans, curve, canon_err),
+        budget=budget_section(service, fits, chans, curve, canon_err,
+                              data.mean_temperature),
     )
     bar.step()
     return results

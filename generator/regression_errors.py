@@ -62,41 +62,46 @@ class PlanDesign:
     dR: np.ndarray
 
 
-def _position_inputs(service: ServiceFile, p: Position, with_temperature: bool, chi: float,
-                     errors: StandErrors | None) -> np.ndarray:
+def _position_inputs(service: ServiceFile, p: Position, temperatures: Mapping[str, float] | None,
+                     chi: float, errors: StandErrors | None) -> np.ndarray:
     t = sample_times(p, service.interface.sample_rate)
     temp = None
-    if with_temperature:
-        if p.temperature is None:
+    if temperatures is not None:
+        T = p.temperature if p.temperature is not None else temperatures.get(p.name)
+        if T is None:
             raise StrapcalError(service.path, f"line {p.line}: position {p.name}",
                                 "the model has temperature terms but the position sets none")
-        temp = np.full(t.shape, p.temperature)
+        temp = np.full(t.shape, T)
     return input_vectors(service.stand, p, t, None, temp, chi=chi, errors=errors)
 
 
-def _plan_inputs(service: ServiceFile, with_temperature: bool, chi: float,
+def _plan_inputs(service: ServiceFile, temperatures: Mapping[str, float] | None, chi: float,
                  errors: StandErrors | None) -> np.ndarray:
-    return np.vstack([_position_inputs(service, p, with_temperature, chi, errors)
+    return np.vstack([_position_inputs(service, p, temperatures, chi, errors)
                       for p in service.plan.positions])
 
 
 def plan_design(service: ServiceFile, *, with_temperature: bool = False,
-                chi: float = 1.0) -> PlanDesign:
+                chi: float = 1.0, temperatures: Mapping[str, float] | None = None
+                ) -> PlanDesign:
     """R, weights and ∂R/∂s over the plan's sample times (module doc), for a nominal
-    rotation-angle factor `chi`. Raises StrapcalError on an empty plan."""
+    rotation-angle factor `chi`. With temperature terms, T of a position is the
+    plan's set temperature, else `temperatures` (position → K, e.g. the mean the
+    data logged). Raises StrapcalError on an empty plan."""
+    temps = (dict(temperatures or {}) if with_temperature else None)
     if not service.plan.positions:
         raise StrapcalError(service.path, "plan", "the plan has no positions")
     fs = service.interface.sample_rate
     weight = np.concatenate([
         np.full(1, float(max(1, round(p.duration * fs)))) if p.kind == "static"
         else np.ones(sample_times(p, fs).shape[0]) for p in service.plan.positions])
-    R = _plan_inputs(service, with_temperature, chi, None)
+    R = _plan_inputs(service, temps, chi, None)
     scale = {"g": service.stand.g, "earth_rate": service.stand.earth_rate}
     dR = []
     for name in STAND_PARAMETERS:
         h = _STEP * scale.get(name, 1.0)
-        plus = _plan_inputs(service, with_temperature, chi, StandErrors(**{name: h}))
-        minus = _plan_inputs(service, with_temperature, chi, StandErrors(**{name: -h}))
+        plus = _plan_inputs(service, temps, chi, StandErrors(**{name: h}))
+        minus = _plan_inputs(service, temps, chi, StandErrors(**{name: -h}))
         dR.append((plus - minus) / (2.0 * h))
     return PlanDesign(R, weight, np.stack(dR))
 

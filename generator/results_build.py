@@ -53,15 +53,28 @@ def _tolerance(ch: Channel, name: str) -> float | None:
     return None
 
 
+def temperature_view(fit: Fit) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
+    """μ (K) and β (K per reading unit) of a temperature row n = K1 + K_T·T, with
+    their σ by the delta method: β = 1/K_T, μ = −K1/K_T."""
+    i1, iT = fit.features.index("1"), fit.features.index("T")
+    k1, kT = fit.coefficients[i1], fit.coefficients[iT]
+    J = np.array([[-1.0 / kT, k1 / kT ** 2], [0.0, -1.0 / kT ** 2]])
+    cov = fit.covariance[np.ix_([i1, iT], [i1, iT])]
+    sigma = np.sqrt(np.clip(np.diag(J @ cov @ J.T), 0.0, None))
+    return ("mu", "beta"), np.array([-k1 / kT, 1.0 / kT]), sigma
+
+
 def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...]:
     """The physical view of a fit's linear part, with σ, nominal and pass/fail."""
-    if ch.kind not in ("accelerometer", "gyro"):
-        return ()
-    k, cov = linear_part(fit)
-    view = physical_view(ch.kind, k, cov, channel=ch.id)
+    if ch.kind == "temperature":
+        names, values, sigmas = temperature_view(fit)
+    else:
+        k, cov = linear_part(fit)
+        view = physical_view(ch.kind, k, cov, channel=ch.id)
+        names, values, sigmas = view.names, view.values, view.sigmas or ()
     units = parameter_units(ch.kind)
     out = []
-    for name, value, sigma in zip(view.names, view.values, view.sigmas or ()):
+    for name, value, sigma in zip(names, values, sigmas):
         nominal = _nominal(ch, name)
         if name.startswith("alpha"):
             # α_X comes back in (−π, π]; print it next to its nominal (240° not −120°).

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 from scipy.signal import lfilter
 
+from .fit import uses_temperature
 from .kinematics import inner_angle, input_vectors
 from .service import Channel, Field, Position, ServiceFile
 from .truth import ChannelNoise, Truth
@@ -81,7 +82,8 @@ def simulate_readings(service: ServiceFile, truth: Truth, position: Position, se
     t = np.arange(n) / rate
     temperature = np.full(n, position.temperature if position.temperature is not None
                           else truth.temperature)
-    R = input_vectors(service.stand, position, t, None, errors=truth.stand)
+    T = temperature if uses_temperature(service) else None
+    R = input_vectors(service.stand, position, t, None, T, errors=truth.stand)
     tick_rng = np.random.default_rng([seed, position.index, 10_000])
     # The time-tick count of a sample jitters by a tick as the clocks beat.
     ticks = round(truth.clock / rate) + tick_rng.integers(-1, 2, n)

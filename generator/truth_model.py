@@ -49,12 +49,16 @@ class TrueChannel:
 def _parts(kind: str, p: TrueChannel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if kind not in ("accelerometer", "gyro"):
         raise ValueError(f"no forward model for channel kind {kind!r}")
-    if not np.isfinite(p.beta) or p.beta == 0.0:
-        raise ValueError(f"beta must be finite and non-zero, got {p.beta}")
+    _check_beta(p)
     e, C = axis_and_frame(p.alpha_x, p.alpha_z)
     cross = np.array(p.rate_cross if kind == "accelerometer" else (p.tau, p.rho, p.epsilon),
                      dtype=float)
     return e, C, cross
+
+
+def _check_beta(p: TrueChannel) -> None:
+    if not np.isfinite(p.beta) or p.beta == 0.0:
+        raise ValueError(f"beta must be finite and non-zero, got {p.beta}")
 
 
 def _sign(convention: str) -> float:
@@ -67,8 +71,14 @@ def true_reading(kind: str, params: TrueChannel, R: np.ndarray,
                  *, convention: str = "gravity") -> np.ndarray:
     """Noise-free readings n (n,) for input vectors R (n, 7) or (n, 8) (SI).
 
-    `convention` is the stand's gravity convention (for the lever-arm sign).
+    `convention` is the stand's gravity convention (for the lever-arm sign). A
+    temperature channel reads n = (T − μ)/β from the last column of R (n, 8).
     """
+    if kind == "temperature":
+        _check_beta(params)
+        if R.shape[1] < 8:
+            raise ValueError("a temperature channel needs input vectors with T (n, 8)")
+        return (R[:, 7] - params.mu) / params.beta
     e, C, cross = _parts(kind, params)
     a, w = R[:, 1:4], R[:, 4:7]
     if kind == "accelerometer":
@@ -109,9 +119,12 @@ def _mul(p: Poly, q: Poly) -> Poly:
 
 
 def _polynomial(kind: str, p: TrueChannel, convention: str) -> Poly:
-    """The reading as an exact polynomial in a_x..w_z (what true_reading computes)."""
-    e, C, cross = _parts(kind, p)
+    """The reading as an exact polynomial in a_x..w_z, T (what true_reading computes)."""
     one: Poly = {(0,) * 7: 1.0}
+    if kind == "temperature":
+        _check_beta(p)
+        return {(0,) * 7: -p.mu / p.beta, (0,) * 6 + (1,): 1.0 / p.beta}
+    e, C, cross = _parts(kind, p)
     if kind == "accelerometer":
         r = np.asarray(p.lever_arm, dtype=float)
         w_sq = _add(*((1.0, _mul(_linear([1.0], 3 + j), _linear([1.0], 3 + j)))
