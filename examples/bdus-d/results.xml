@@ -1270,10 +1270,10 @@
           <canonical-parameter name="epsilon" value="2.719040612911442e-07" sigma-noise="5.3882715376375806e-08" sigma-stand="5.213270765498024e-11" sigma-total="5.3882740596138324e-08" unit="rad/s/(m/s^2)">
             <stand-contributions>5.540288467470782e-13 9.50058767305612e-28 2.71904061291145e-12 3.5974771016792555e-27 1.3163059921240444e-11 3.80813052155816e-11 3.2963513046866684e-11 2.7190406129114496e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00042432532353924886" sigma-noise="9.223586296249071e-07" sigma-stand="1.0287441090661709e-05" sigma-total="1.032870706504345e-05" unit="rad">
+          <canonical-parameter name="alpha_x" value="0.00042432532353942065" sigma-noise="9.223586296249071e-07" sigma-stand="1.0287441090661709e-05" sigma-total="1.032870706504345e-05" unit="rad">
             <stand-contributions>1.4094046162070255e-28 4.852065132904515e-31 6.123343841077485e-22 6.888397729523095e-31 0.0 7.2764341865402025e-06 7.272203910973893e-06 6.120788901751163e-23</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.7851074855992156" sigma-noise="6.520164323265668e-07" sigma-stand="3.6382174595906624e-06" sigma-total="3.69618069245731e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.7851074855992155" sigma-noise="6.520164323265668e-07" sigma-stand="3.6382174595906624e-06" sigma-total="3.69618069245731e-06" unit="rad">
             <stand-contributions>8.158926119339333e-30 1.055012376680237e-28 1.784962260903529e-21 1.7880524519809633e-28 0.0 3.6382168052577e-06 2.182019887102038e-09 1.7849623194436207e-22</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1296,7 +1296,7 @@
           <canonical-parameter name="epsilon" value="2.8114446108540254e-07" sigma-noise="6.161344534211393e-08" sigma-stand="5.265759278580376e-11" sigma-total="6.16134678438711e-08" unit="rad/s/(m/s^2)">
             <stand-contributions>5.728569878832754e-13 6.655701888630395e-28 2.811444610854014e-12 3.493993407628887e-28 1.5200907071599187e-11 3.4795603227283325e-11 3.6369067490233266e-11 2.8114446108540135e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.5704201472985446" sigma-noise="7.455634793723494e-07" sigma-stand="7.272205255049279e-06" sigma-total="7.310323807694168e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="1.5704201472985444" sigma-noise="7.455634793723494e-07" sigma-stand="7.272205255049279e-06" sigma-total="7.310323807694168e-06" unit="rad">
             <stand-contributions>8.306355763235757e-30 5.24279967746817e-32 2.998354621767885e-25 2.9608872338554178e-31 0.0 3.935841942954408e-09 7.272204189976692e-06 2.9983546217678845e-26</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_z" value="1.5713375382081236" sigma-noise="7.455633701809298e-07" sigma-stand="7.272202574425987e-06" sigma-total="7.310321129912386e-06" unit="rad">
@@ -1322,10 +1322,10 @@
           <canonical-parameter name="epsilon" value="-5.038473073271917e-07" sigma-noise="6.230822991195362e-08" sigma-stand="4.9190680131083414e-11" sigma-total="6.23082493293134e-08" unit="rad/s/(m/s^2)">
             <stand-contributions>1.0266339579099046e-12 2.972941202083667e-28 5.038473073271897e-12 4.935878049526595e-29 1.3163514082474509e-11 3.653461109768444e-11 2.974849660734626e-11 5.038473073271897e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="-3.141314656680738" sigma-noise="1.0658624090162365e-06" sigma-stand="1.0280465345500814e-05" sigma-total="1.033557112089105e-05" unit="rad">
+          <canonical-parameter name="alpha_x" value="3.1418706504988485" sigma-noise="1.0658624090162365e-06" sigma-stand="1.0280465345500814e-05" sigma-total="1.033557112089105e-05" unit="rad">
             <stand-contributions>5.048450382215945e-29 2.7967355132642825e-32 6.123267503944573e-22 2.6080813929017894e-31 0.0 7.266567768054046e-06 7.272204658308319e-06 6.12071262367221e-23</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.7857859163092092" sigma-noise="7.539707216085709e-07" sigma-stand="3.633283213577766e-06" sigma-total="3.7106897955917747e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.7857859163092091" sigma-noise="7.539707216085709e-07" sigma-stand="3.633283213577766e-06" sigma-total="3.7106897955917747e-06" unit="rad">
             <stand-contributions>4.3578239599627067e-29 2.229011598823071e-29 1.8384930541633643e-21 1.5008329295109773e-27 0.0 3.6332829323328703e-06 1.4295749846519783e-09 1.8384930209451188e-22</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1351,7 +1351,7 @@
           <canonical-parameter name="alpha_x" value="1.5703000925896977" sigma-noise="6.666426723111583e-07" sigma-stand="7.272203628811402e-06" sigma-total="7.302695260754339e-06" unit="rad">
             <stand-contributions>5.674937900362512e-29 9.849226293270529e-32 9.977393311689215e-25 3.1691017837970316e-31 0.0 1.7070384193027878e-09 7.272203428460837e-06 9.977393311689215e-26</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="1.5705615921734963" sigma-noise="6.666426539450384e-07" sigma-stand="7.272203923144056e-06" sigma-total="7.302695552181447e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="1.5705615921734966" sigma-noise="6.666426539450384e-07" sigma-stand="7.272203923144056e-06" sigma-total="7.302695552181447e-06" unit="rad">
             <stand-contributions>1.2386950760174322e-30 7.367491294184681e-32 6.121900966689374e-22 1.4515124024751242e-31 0.0 7.272203923143957e-06 1.1979826208356721e-12 6.12325621940498e-23</stand-contributions>
           </canonical-parameter>
         </parameters>

@@ -1459,10 +1459,10 @@
           <canonical-parameter name="epsilon" value="-3.1214050841585267e-09" sigma-noise="1.1115808251526351e-08" sigma-stand="4.4672182677395754e-11" sigma-total="1.111589801539248e-08" unit="rad/s/(m/s^2)">
             <stand-contributions>6.360142069209827e-15 9.524590324517687e-28 3.121405084158338e-14 2.415127902543663e-27 1.3405528816230217e-11 2.6928299921435334e-11 3.302667620499401e-11 3.1214050841583375e-15</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00010419787475768017" sigma-noise="1.2760840341031924e-07" sigma-stand="8.90675810419194e-06" sigma-total="8.907672189254033e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="0.0001041978747577943" sigma-noise="1.2760840341031924e-07" sigma-stand="8.90675810419194e-06" sigma-total="8.907672189254033e-06" unit="rad">
             <stand-contributions>7.254513984925973e-31 1.9964887056800567e-32 6.1235738659699015e-22 3.069120287110408e-32 0.0 5.142506426439298e-06 7.272205138788325e-06 6.1235738659699e-23</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.955290876488676" sigma-noise="1.0418992853916829e-07" sigma-stand="2.4242450051817027e-06" sigma-total="2.426482925214482e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.9552908764886758" sigma-noise="1.0418992853916829e-07" sigma-stand="2.4242450051817027e-06" sigma-total="2.426482925214482e-06" unit="rad">
             <stand-contributions>2.896940922466644e-32 7.396072794333196e-30 1.4714540104331924e-21 1.468496603545969e-28 0.0 2.424244952546442e-06 5.051747531313903e-10 1.4714540104331922e-22</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1488,7 +1488,7 @@
           <canonical-parameter name="alpha_x" value="1.5706824069235394" sigma-noise="1.2672597912118577e-07" sigma-stand="8.905840700255756e-06" sigma-total="8.906742280548829e-06" unit="rad">
             <stand-contributions>9.955454256312557e-32 1.6673349615003876e-32 1.4141720472113845e-25 6.970020903235221e-32 0.0 5.140917352216638e-06 7.272205123345313e-06 1.4141720472113845e-26</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554365617845262" sigma-noise="1.0348010363409989e-07" sigma-stand="5.420749609340749e-06" sigma-total="5.421737217812756e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.955436561784526" sigma-noise="1.0348010363409989e-07" sigma-stand="5.420749609340749e-06" sigma-total="5.421737217812756e-06" unit="rad">
             <stand-contributions>3.5361095235704626e-31 2.434827855170377e-28 5.213137906880666e-22 5.953986827481249e-29 0.0 5.420749581209717e-06 5.522522631874316e-10 2.4375803453177738e-23</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1511,10 +1511,10 @@
           <canonical-parameter name="epsilon" value="-2.3459574196201275e-08" sigma-noise="1.0948620514198118e-08" sigma-stand="4.453598605445305e-11" sigma-total="1.0948711093913004e-08" unit="rad/s/(m/s^2)">
             <stand-contributions>4.7800980887821034e-14 3.7272326589346462e-28 2.3459574196201093e-13 1.3151718083117552e-27 1.3405818359992896e-11 2.6837520525301456e-11 3.2915463076611813e-11 2.3459574196201088e-14</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="-3.141512749103986" sigma-noise="1.256822489695076e-07" sigma-stand="8.906272334355105e-06" sigma-total="8.907159082524864e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="3.1416725580755998" sigma-noise="1.256822489695076e-07" sigma-stand="8.906272334355105e-06" sigma-total="8.907159082524864e-06" unit="rad">
             <stand-contributions>1.0621764346248982e-30 2.755750098410494e-32 6.124551583097722e-22 1.5514307806030056e-31 0.0 5.141664987151343e-06 7.272205171308157e-06 6.123873956739918e-23</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9553680153590256" sigma-noise="1.0262285595246047e-07" sigma-stand="2.423716079329385e-06" sigma-total="2.4258876898495622e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.9553680153590258" sigma-noise="1.0262285595246047e-07" sigma-stand="2.423716079329385e-06" sigma-total="2.4258876898495622e-06" unit="rad">
             <stand-contributions>1.287261972764359e-31 4.352439260884043e-29 1.0654807938384321e-21 7.963114157801857e-29 0.0 2.423716048373103e-06 3.8737381776656963e-10 1.065480793838432e-22</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1537,10 +1537,10 @@
           <canonical-parameter name="epsilon" value="-4.3019717831227795e-09" sigma-noise="1.0872082186685166e-08" sigma-stand="5.141554550375665e-11" sigma-total="1.0872203761535944e-08" unit="rad/s/(m/s^2)">
             <stand-contributions>8.765652320249519e-15 9.942718164680395e-29 4.301971783121332e-14 1.709297876708057e-27 1.3406083515213342e-11 3.720535893008893e-11 3.285718437534634e-11 4.3019717831215436e-15</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="-1.5708764300589064" sigma-noise="1.2481229889461337e-07" sigma-stand="8.90688994587245e-06" sigma-total="8.907764400669738e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="4.71230887712068" sigma-noise="1.2481229889461337e-07" sigma-stand="8.90688994587245e-06" sigma-total="8.907764400669738e-06" unit="rad">
             <stand-contributions>6.755192860794758e-32 4.646145748602701e-32 1.3420500776507992e-25 6.400431157708688e-32 0.0 5.1427347255858186e-06 7.272205171070017e-06 1.342050077650799e-26</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552699486355384" sigma-noise="1.0190545217148818e-07" sigma-stand="5.42023865293672e-06" sigma-total="5.421196526226617e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.9552699486355383" sigma-noise="1.0190545217148818e-07" sigma-stand="5.42023865293672e-06" sigma-total="5.421196526226617e-06" unit="rad">
             <stand-contributions>7.066027925119619e-31 1.8829813194629993e-28 6.151035089573081e-22 6.48590219393587e-28 0.0 5.420238639023411e-06 3.883643983884202e-10 3.37547752801019e-23</stand-contributions>
           </canonical-parameter>
         </parameters>

@@ -2343,7 +2343,7 @@
           <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00012039950251318528" sigma-noise="2.8442325838850724e-07" sigma-stand="6.298309477117492e-06" sigma-total="6.304728293864879e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="0.00012039950251319098" sigma-noise="2.8442325838850724e-07" sigma-stand="6.298309477117492e-06" sigma-total="6.304728293864879e-06" unit="rad">
             <stand-contributions>1.248452542415478e-22 0.0 0.0 0.0 0.0 3.6367868620095813e-06 5.142225548326572e-06 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_z" value="0.9552279132435959" sigma-noise="2.322160507047616e-07" sigma-stand="1.7145053738643914e-06" sigma-total="1.7301598108888072e-06" unit="rad">
@@ -2372,7 +2372,7 @@
           <canonical-parameter name="alpha_x" value="2.0942484629415294" sigma-noise="2.6845699133799675e-07" sigma-stand="5.453912973879231e-06" sigma-total="5.460516082097593e-06" unit="rad">
             <stand-contributions>2.467741508511943e-22 0.0 0.0 0.0 0.0 3.6352792756622888e-06 4.065699363527567e-06 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554233675963447" sigma-noise="2.1921075980202248e-07" sigma-stand="3.7359144734275513e-06" sigma-total="3.7423402183631617e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.9554233675963448" sigma-noise="2.1921075980202248e-07" sigma-stand="3.7359144734275513e-06" sigma-total="3.7423402183631617e-06" unit="rad">
             <stand-contributions>1.074220225590631e-22 0.0 0.0 0.0 0.0 3.4284975688361206e-06 1.484069194225885e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2395,10 +2395,10 @@
           <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="-2.0943357954189183" sigma-noise="2.6454378417379753e-07" sigma-stand="5.453415460591974e-06" sigma-total="5.459828165754722e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="4.188849511760668" sigma-noise="2.6454378417379753e-07" sigma-stand="5.453415460591974e-06" sigma-total="5.459828165754722e-06" unit="rad">
             <stand-contributions>2.4311966758425895e-22 0.0 0.0 0.0 0.0 3.634808007093255e-06 4.065453349553323e-06 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554844773321699" sigma-noise="2.160247301199591e-07" sigma-stand="3.735897541329001e-06" sigma-total="3.7421380417258094e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.9554844773321698" sigma-noise="2.160247301199591e-07" sigma-stand="3.735897541329001e-06" sigma-total="3.7421380417258094e-06" unit="rad">
             <stand-contributions>2.386764146691247e-22 0.0 0.0 0.0 0.0 3.42844208687492e-06 1.4841547413436446e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2406,78 +2406,78 @@
       <canonical-channel channel="G1">
         <coefficients>0.004999999999999598 -0.006579630192143258 -0.0017266526097699927 -0.0027402470457730498 577354.0248316916 -816451.1298384131 30.740700363394478</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-5.0001747132846765e-09" sigma-noise="1.9121650506978043e-08" sigma-stand="1.580351038319425e-10" sigma-total="1.9122303553836206e-08" unit="rad/s">
-            <stand-contributions>5.65369702957218e-30 9.304533088294952e-28 5.0001747132846735e-14 2.263767975619662e-27 7.033584316001257e-11 9.807090044208782e-11 1.0202969749756486e-10 5.000174713284673e-15</stand-contributions>
+          <canonical-parameter name="mu" value="-5.0001747132846765e-09" sigma-noise="1.9121650506978043e-08" sigma-stand="1.5803509584265256e-10" sigma-total="1.912230355377018e-08" unit="rad/s">
+            <stand-contributions>5.65369702957218e-30 9.304533088294952e-28 0.0 2.263767975619662e-27 7.033584316001257e-11 9.807090044208782e-11 1.0202969749756486e-10 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.0000349426570158e-06" sigma-noise="8.166309675598233e-14" sigma-stand="1.0618878588562456e-11" sigma-total="1.0619192593601547e-11" unit="rad/s per reading unit">
-            <stand-contributions>2.099330984311977e-36 2.332106715221749e-33 1.0000349426570152e-11 2.9321890493941746e-33 0.0 3.4283412712202558e-12 2.581492984298166e-16 1.000034942657015e-12</stand-contributions>
+          <canonical-parameter name="beta" value="1.0000349426570158e-06" sigma-noise="8.166309675598233e-14" sigma-stand="3.428341280939396e-12" sigma-total="3.4293137505869826e-12" unit="rad/s per reading unit">
+            <stand-contributions>2.099330984311977e-36 2.332106715221749e-33 0.0 2.9321890493941746e-33 0.0 3.4283412712202558e-12 2.581492984298166e-16 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="2.389299704574877e-09" sigma-noise="3.3742145672112656e-09" sigma-stand="7.311472712735375e-11" sigma-total="3.375006623534777e-09" unit="rad/s/(m/s^2)">
-            <stand-contributions>4.868411871352465e-15 8.421833149199674e-12 6.14368688318219e-11 2.0267882561053652e-11 1.0134151294682891e-11 2.8197075257605002e-11 1.2411250790339665e-11 6.143686883182188e-12</stand-contributions>
+          <canonical-parameter name="tau" value="2.389299704574877e-09" sigma-noise="3.3742145672112656e-09" sigma-stand="3.91603062108856e-11" sigma-total="3.374441802011592e-09" unit="rad/s/(m/s^2)">
+            <stand-contributions>4.868411871352465e-15 8.421833149199674e-12 0.0 2.0267882561053652e-11 1.0134151294682891e-11 2.8197075257605002e-11 1.2411250790339665e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="2.565959026428229e-09" sigma-noise="3.3742145671721337e-09" sigma-stand="4.437892846835513e-11" sigma-total="3.374506398661681e-09" unit="rad/s/(m/s^2)">
-            <stand-contributions>5.228371041836251e-15 6.896858562207192e-28 2.5659590264277402e-14 1.117849471663645e-27 1.3405989730382685e-11 2.676870484717756e-11 3.275979975241555e-11 2.5659590264277398e-15</stand-contributions>
+          <canonical-parameter name="rho" value="2.565959026428229e-09" sigma-noise="3.3742145671721337e-09" sigma-stand="4.4378920976074476e-11" sigma-total="3.3745063985631482e-09" unit="rad/s/(m/s^2)">
+            <stand-contributions>5.228371041836251e-15 6.896858562207192e-28 0.0 1.117849471663645e-27 1.3405989730382685e-11 2.676870484717756e-11 3.275979975241555e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="6.4414809161615796e-09" sigma-noise="3.374214567195681e-09" sigma-stand="4.4389097218064517e-11" sigma-total="3.3745065324321676e-09" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.3125093558286419e-14 1.178663948663844e-28 6.441480916161487e-14 3.067438060957404e-28 1.340573993976446e-11 2.677144562798234e-11 3.2771381180258116e-11 6.4414809161614854e-15</stand-contributions>
+          <canonical-parameter name="epsilon" value="6.4414809161615796e-09" sigma-noise="3.374214567195681e-09" sigma-stand="4.438905001320109e-11" sigma-total="3.3745065318112234e-09" unit="rad/s/(m/s^2)">
+            <stand-contributions>1.3125093558286419e-14 1.178663948663844e-28 0.0 3.067438060957404e-28 1.340573993976446e-11 2.677144562798234e-11 3.2771381180258116e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.7651611009408524e-05" sigma-noise="1.0001503698355671e-07" sigma-stand="8.90678068262396e-06" sigma-total="8.907342203821865e-06" unit="rad">
-            <stand-contributions>1.0514426982523925e-30 6.963279127923488e-32 6.123308565446058e-22 1.033756534509586e-31 0.0 5.142545368286188e-06 7.272205254493415e-06 6.122969752267156e-23</stand-contributions>
+          <canonical-parameter name="alpha_x" value="3.765161100943715e-05" sigma-noise="1.0001503698355671e-07" sigma-stand="8.90678068262396e-06" sigma-total="8.907342203821865e-06" unit="rad">
+            <stand-contributions>1.0514426982523925e-30 6.963279127923488e-32 0.0 1.033756534509586e-31 0.0 5.142545368286188e-06 7.272205254493415e-06 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_z" value="0.9552873097669965" sigma-noise="8.166024333010781e-08" sigma-stand="2.4242693844155477e-06" sigma-total="2.4256443357498377e-06" unit="rad">
-            <stand-contributions>2.884515845896403e-30 1.2411826554667779e-27 3.7202009966557295e-22 1.2590778905429985e-27 0.0 2.4242693775428905e-06 1.82544090035844e-10 3.720200996655729e-23</stand-contributions>
+            <stand-contributions>2.884515845896403e-30 1.2411826554667779e-27 0.0 1.2590778905429985e-27 0.0 2.4242693775428905e-06 1.82544090035844e-10 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G2">
         <coefficients>0.02750000000000104 0.0052230679395887285 0.0004527294794059217 -0.008989957083242949 577326.646271091 408231.2845356669 707166.3604376868</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-2.7499407400990947e-08" sigma-noise="1.868907981945472e-08" sigma-stand="1.7411074037541563e-10" sigma-total="1.8689890824931636e-08" unit="rad/s">
-            <stand-contributions>5.7460149885653624e-30 1.7542417541858755e-27 2.7499407400990934e-13 2.9312392735093193e-27 7.033584316001257e-11 1.221876161549072e-10 1.021642264272011e-10 2.749940740099093e-14</stand-contributions>
+          <canonical-parameter name="mu" value="-2.7499407400990947e-08" sigma-noise="1.868907981945472e-08" sigma-stand="1.7411052103798105e-10" sigma-total="1.868989082288834e-08" unit="rad/s">
+            <stand-contributions>5.7460149885653624e-30 1.7542417541858755e-27 0.0 2.9312392735093193e-27 7.033584316001257e-11 1.221876161549072e-10 1.021642264272011e-10 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="9.999784509450875e-07" sigma-noise="7.981120238139646e-14" sigma-stand="1.1418151370274594e-11" sigma-total="1.1418430301163516e-11" unit="rad/s per reading unit">
-            <stand-contributions>1.957018166685341e-37 2.271977678891283e-33 9.999784509450869e-12 2.87370244819047e-33 0.0 4.53483855384502e-12 2.9687999035395313e-12 9.999784509450868e-13</stand-contributions>
+          <canonical-parameter name="beta" value="9.999784509450875e-07" sigma-noise="7.981120238139646e-14" sigma-stand="5.420196820844749e-12" sigma-total="5.420784390170955e-12" unit="rad/s per reading unit">
+            <stand-contributions>1.957018166685341e-37 2.271977678891283e-33 0.0 2.87370244819047e-33 0.0 4.53483855384502e-12 2.9687999035395313e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="3.157024531125965e-09" sigma-noise="3.2978829600373734e-09" sigma-stand="7.940574240889405e-11" sigma-total="3.2988387790300357e-09" unit="rad/s/(m/s^2)">
-            <stand-contributions>6.432719878571818e-15 8.421833149199674e-12 6.144454608008739e-11 2.026788256105365e-11 1.1882827904559954e-11 3.542047192715205e-11 2.4790311677280523e-11 6.144454608008739e-12</stand-contributions>
+          <canonical-parameter name="tau" value="3.157024531125965e-09" sigma-noise="3.2978829600373734e-09" sigma-stand="4.99207908800509e-11" sigma-total="3.2982607694763852e-09" unit="rad/s/(m/s^2)">
+            <stand-contributions>6.432719878571818e-15 8.421833149199674e-12 0.0 2.026788256105365e-11 1.1882827904559954e-11 3.542047192715205e-11 2.4790311677280523e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-2.646132177840874e-09" sigma-noise="3.2978829600940336e-09" sigma-stand="4.974589941590107e-11" sigma-total="3.298258127100922e-09" unit="rad/s/(m/s^2)">
-            <stand-contributions>5.391731009342077e-15 6.190037358642531e-28 2.6461321778415412e-14 1.3793008144398942e-27 1.3406154973382413e-11 3.488000961919937e-11 3.283768734574392e-11 2.6461321778416106e-15</stand-contributions>
+          <canonical-parameter name="rho" value="-2.646132177840874e-09" sigma-noise="3.2978829600940336e-09" sigma-stand="4.9745892307741157e-11" sigma-total="3.2982581269937133e-09" unit="rad/s/(m/s^2)">
+            <stand-contributions>5.391731009342077e-15 6.190037358642531e-28 0.0 1.3793008144398942e-27 1.3406154973382413e-11 3.488000961919937e-11 3.283768734574392e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-9.556738144890046e-09" sigma-noise="3.297882960053069e-09" sigma-stand="4.4838763110617345e-11" sigma-total="3.2981877649530025e-09" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.947270882213075e-14 1.2034852296720754e-27 9.556738144891162e-14 3.244879479127319e-27 1.1883133268103598e-11 3.541375678283481e-11 2.4802460521221276e-11 9.556738144891161e-15</stand-contributions>
+          <canonical-parameter name="epsilon" value="-9.556738144890046e-09" sigma-noise="3.297882960053069e-09" sigma-stand="4.4838660247987086e-11" sigma-total="3.29818776355459e-09" unit="rad/s/(m/s^2)">
+            <stand-contributions>1.947270882213075e-14 1.2034852296720754e-27 0.0 3.244879479127319e-27 1.1883133268103598e-11 3.541375678283481e-11 2.4802460521221276e-11 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_x" value="2.0943405830688864" sigma-noise="9.774741450904954e-08" sigma-stand="7.713179179264203e-06" sigma-total="7.713798520085809e-06" unit="rad">
-            <stand-contributions>1.667339770999938e-30 2.4647160836874318e-27 5.738845402304837e-22 4.6038926029901604e-27 0.0 5.141743871371013e-06 5.749400230689583e-06 8.514402963867727e-23</stand-contributions>
+            <stand-contributions>1.667339770999938e-30 2.4647160836874318e-27 0.0 4.6038926029901604e-27 0.0 5.141743871371013e-06 5.749400230689583e-06 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9553607863425219" sigma-noise="7.981292227444128e-08" sigma-stand="5.283230597077232e-06" sigma-total="5.28383342323119e-06" unit="rad">
-            <stand-contributions>7.764722723610278e-30 2.3648475385536715e-27 1.6775556482368384e-21 4.0858958157946805e-27 0.0 4.848327025962605e-06 2.0991070937933693e-06 1.677555648236838e-22</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9553607863425218" sigma-noise="7.981292227444128e-08" sigma-stand="5.283230597077232e-06" sigma-total="5.28383342323119e-06" unit="rad">
+            <stand-contributions>7.764722723610278e-30 2.3648475385536715e-27 0.0 4.0858958157946805e-27 0.0 4.848327025962605e-06 2.0991070937933693e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G3">
         <coefficients>-0.07958333333333438 -0.002623662880395662 -0.0002492518143110615 0.0004115552074436664 577293.1402605085 408241.3988070005 -707132.3769634694</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="7.958474167572316e-08" sigma-noise="1.939102235749312e-08" sigma-stand="1.7408437277120543e-10" sigma-total="1.93918037695734e-08" unit="rad/s">
-            <stand-contributions>1.6786629366893345e-30 2.1112238559589436e-27 7.958474167572312e-13 7.105644021698445e-27 7.033584316001256e-11 1.2222905227265268e-10 1.0206692453386352e-10 7.958474167572312e-14</stand-contributions>
+          <canonical-parameter name="mu" value="7.958474167572316e-08" sigma-noise="1.939102235749312e-08" sigma-stand="1.740825354143894e-10" sigma-total="1.9391803753079142e-08" unit="rad/s">
+            <stand-contributions>1.6786629366893345e-30 2.1112238559589436e-27 0.0 7.105644021698445e-27 7.033584316001256e-11 1.2222905227265268e-10 1.0206692453386352e-10 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.0000176964488643e-06" sigma-noise="8.281207866703493e-14" sigma-stand="1.1418611131290178e-11" sigma-total="1.141891141957048e-11" unit="rad/s per reading unit">
-            <stand-contributions>5.072882162412239e-37 1.1927295599154018e-33 1.0000176964488642e-11 3.380805807419673e-33 0.0 4.53493852376965e-12 2.9690803355506797e-12 1.000017696448864e-12</stand-contributions>
+          <canonical-parameter name="beta" value="1.0000176964488643e-06" sigma-noise="8.281207866703493e-14" sigma-stand="5.4204340650287215e-12" sigma-total="5.42106661955901e-12" unit="rad/s per reading unit">
+            <stand-contributions>5.072882162412239e-37 1.1927295599154018e-33 0.0 3.380805807419673e-33 0.0 4.53493852376965e-12 2.9690803355506797e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.9074690136931176e-09" sigma-noise="3.4217480383180007e-09" sigma-stand="7.93927868961177e-11" sigma-total="3.4226689662227367e-09" unit="rad/s/(m/s^2)">
-            <stand-contributions>3.886638738840364e-15 8.421833149199672e-12 6.14320505249131e-11 2.026788256105365e-11 1.1882925625316665e-11 3.541238066115969e-11 2.4791608124618782e-11 6.143205052491309e-12</stand-contributions>
+          <canonical-parameter name="tau" value="1.9074690136931176e-09" sigma-noise="3.4217480383180007e-09" sigma-stand="4.991571707508498e-11" sigma-total="3.4221120987694437e-09" unit="rad/s/(m/s^2)">
+            <stand-contributions>3.886638738840364e-15 8.421833149199672e-12 0.0 2.026788256105365e-11 1.1882925625316665e-11 3.541238066115969e-11 2.4791608124618782e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.3256244855663154e-09" sigma-noise="3.4217480383099257e-09" sigma-stand="4.482866635039699e-11" sigma-total="3.422041678151302e-09" unit="rad/s/(m/s^2)">
-            <stand-contributions>2.7010784666860505e-15 1.7128497028424963e-28 1.325624485566372e-14 2.5223309539480917e-27 1.1883143403142862e-11 3.5412895709262715e-11 2.4785618054010826e-11 1.3256244855663718e-15</stand-contributions>
+          <canonical-parameter name="rho" value="1.3256244855663154e-09" sigma-noise="3.4217480383099257e-09" sigma-stand="4.482866437080083e-11" sigma-total="3.4220416781253696e-09" unit="rad/s/(m/s^2)">
+            <stand-contributions>2.7010784666860505e-15 1.7128497028424963e-28 0.0 2.5223309539480917e-27 1.1883143403142862e-11 3.5412895709262715e-11 2.4785618054010826e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="1.311352194252764e-09" sigma-noise="3.4217480383098376e-09" sigma-stand="4.969696758122904e-11" sigma-total="3.4221089150206763e-09" unit="rad/s/(m/s^2)">
-            <stand-contributions>2.6719973964757116e-15 8.382877605292042e-28 1.3113521942531048e-14 5.030759341695658e-28 1.3406059372193594e-11 3.486485036014996e-11 3.2779691691955076e-11 1.3113521942531046e-15</stand-contributions>
+          <canonical-parameter name="epsilon" value="1.311352194252764e-09" sigma-noise="3.4217480383098376e-09" sigma-stand="4.969696583379741e-11" sigma-total="3.4221089149952997e-09" unit="rad/s/(m/s^2)">
+            <stand-contributions>2.6719973964757116e-15 8.382877605292042e-28 0.0 5.030759341695658e-28 1.3406059372193594e-11 3.486485036014996e-11 3.2779691691955076e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="-2.094372119065956" sigma-noise="1.014177537051651e-07" sigma-stand="7.712988930505638e-06" sigma-total="7.71365567048913e-06" unit="rad">
-            <stand-contributions>7.50296167189753e-31 1.1772666432206974e-27 1.0552992911943655e-21 2.5182343230794965e-27 0.0 5.1415989439355616e-06 5.7492746100550124e-06 1.0552992911943654e-22</stand-contributions>
+          <canonical-parameter name="alpha_x" value="4.18881318811363" sigma-noise="1.014177537051651e-07" sigma-stand="7.712988930505638e-06" sigma-total="7.71365567048913e-06" unit="rad">
+            <stand-contributions>7.50296167189753e-31 1.1772666432206974e-27 0.0 2.5182343230794965e-27 0.0 5.1415989439355616e-06 5.7492746100550124e-06 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_z" value="0.9553740732795688" sigma-noise="8.281061321325276e-08" sigma-stand="5.283213289040298e-06" sigma-total="5.283862247935004e-06" unit="rad">
-            <stand-contributions>1.0174245041384611e-30 9.748456054124234e-28 8.323380746324724e-22 7.240395599882876e-28 0.0 4.848283605692562e-06 2.0991638183488073e-06 8.323380746324723e-23</stand-contributions>
+            <stand-contributions>1.0174245041384611e-30 9.748456054124234e-28 0.0 7.240395599882876e-28 0.0 4.848283605692562e-06 2.0991638183488073e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
@@ -2538,25 +2538,25 @@
       <normalised-error channel="A3" parameter="epsilon" value="0.0"/>
       <normalised-error channel="A3" parameter="alpha_x" value="0.07904467741998562"/>
       <normalised-error channel="A3" parameter="alpha_z" value="0.05417681388300338"/>
-      <normalised-error channel="G1" parameter="mu" value="0.00027684320276242396"/>
-      <normalised-error channel="G1" parameter="beta" value="0.15373401836558875"/>
-      <normalised-error channel="G1" parameter="tau" value="4.886166775740356e-05"/>
-      <normalised-error channel="G1" parameter="rho" value="4.885442575041526e-05"/>
-      <normalised-error channel="G1" parameter="epsilon" value="4.8854427687077855e-05"/>
+      <normalised-error channel="G1" parameter="mu" value="0.0002768432027614681"/>
+      <normalised-error channel="G1" parameter="beta" value="0.04964616457109591"/>
+      <normalised-error channel="G1" parameter="tau" value="4.8853490552234346e-05"/>
+      <normalised-error channel="G1" parameter="rho" value="4.8854425748988754e-05"/>
+      <normalised-error channel="G1" parameter="epsilon" value="4.885442767808813e-05"/>
       <normalised-error channel="G1" parameter="alpha_x" value="0.12895607147247962"/>
       <normalised-error channel="G1" parameter="alpha_z" value="0.03511727260164743"/>
-      <normalised-error channel="G2" parameter="mu" value="0.00027058294627982225"/>
-      <normalised-error channel="G2" parameter="beta" value="0.1653139187283797"/>
-      <normalised-error channel="G2" parameter="tau" value="4.7758947577230886e-05"/>
-      <normalised-error channel="G2" parameter="rho" value="4.775054118731592e-05"/>
-      <normalised-error channel="G2" parameter="epsilon" value="4.7749522519124167e-05"/>
+      <normalised-error channel="G2" parameter="mu" value="0.00027058294625024044"/>
+      <normalised-error channel="G2" parameter="beta" value="0.07848111224442789"/>
+      <normalised-error channel="G2" parameter="tau" value="4.775057944231402e-05"/>
+      <normalised-error channel="G2" parameter="rho" value="4.77505411857638e-05"/>
+      <normalised-error channel="G2" parameter="epsilon" value="4.774952249887864e-05"/>
       <normalised-error channel="G2" parameter="alpha_x" value="0.11167653947927143"/>
       <normalised-error channel="G2" parameter="alpha_z" value="0.07649671304674001"/>
-      <normalised-error channel="G3" parameter="mu" value="0.0002807448928835852"/>
-      <normalised-error channel="G3" parameter="beta" value="0.16531439628497868"/>
-      <normalised-error channel="G3" parameter="tau" value="4.955169945592494e-05"/>
-      <normalised-error channel="G3" parameter="rho" value="4.954261789113011e-05"/>
-      <normalised-error channel="G3" parameter="epsilon" value="4.9543591313093044e-05"/>
+      <normalised-error channel="G3" parameter="mu" value="0.0002807448926447895"/>
+      <normalised-error channel="G3" parameter="beta" value="0.07848211817258825"/>
+      <normalised-error channel="G3" parameter="tau" value="4.954363740582466e-05"/>
+      <normalised-error channel="G3" parameter="rho" value="4.954261789075467e-05"/>
+      <normalised-error channel="G3" parameter="epsilon" value="4.9543591312725655e-05"/>
       <normalised-error channel="G3" parameter="alpha_x" value="0.11167447137383912"/>
       <normalised-error channel="G3" parameter="alpha_z" value="0.07649713035646948"/>
     </table>
@@ -7660,27 +7660,27 @@
       <parameter-errors channel="A3" parameter="rate_cross_1" unit="m/s^2/(rad/s)" sigma-noise="3.0065508566105953e-06" sigma-stand="6.676268948615658e-09" bound="1.2843661548329158e-10"/>
       <parameter-errors channel="A3" parameter="rate_cross_2" unit="m/s^2/(rad/s)" sigma-noise="3.26453378324806e-06" sigma-stand="1.705760530917086e-09" bound="1.2843613385296547e-10"/>
       <parameter-errors channel="A3" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="3.0045938469083597e-06" sigma-stand="7.553744052783169e-10" bound="8.495089145475413e-11"/>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.168142179273434e-09" sigma-stand="3.461858398696575e-10" bound="5.001864848636021e-13" sigma-canonical="1.9122303553836206e-08"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.310853276029035e-08" sigma-stand="1.0244298291634732e-05" bound="5.3601698048299365e-06" sigma-canonical="1.0618821543762431e-05"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.168142179273434e-09" sigma-stand="3.461858398696575e-10" bound="5.001864848636021e-13" sigma-canonical="1.912230355377018e-08"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.310853276029035e-08" sigma-stand="1.0244298291634732e-05" bound="5.3601698048299365e-06" sigma-canonical="3.4291939254398054e-06"/>
       <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="5.437457318594649e-08" sigma-stand="1.4698334858710868e-05" bound="4.0410090894463484e-10" sigma-canonical="8.907342203821865e-06"/>
       <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="4.564632687375518e-08" sigma-stand="6.861664635177394e-06" bound="5.053722846581457e-06" sigma-canonical="2.4256443357498377e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0349177125032987e-09" sigma-stand="6.133176277186462e-11" bound="2.4850512878639554e-14" sigma-canonical="3.375006623534777e-09"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.0444407503482908e-09" sigma-stand="1.671359039415114e-11" bound="1.9711417891199776e-14" sigma-canonical="3.374506398661681e-09"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.1246981497169846e-09" sigma-stand="2.6863877509177327e-11" bound="1.8637917120230246e-14" sigma-canonical="3.3745065324321676e-09"/>
-      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="6.188905334366361e-09" sigma-stand="4.3559110361457474e-10" bound="3.8227317179445254e-13" sigma-canonical="1.8689890824931636e-08"/>
-      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="4.699539831966004e-08" sigma-stand="1.0072000468830982e-05" bound="4.428820187452579e-06" sigma-canonical="1.1418676362847487e-05"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0349177125032987e-09" sigma-stand="6.133176277186462e-11" bound="2.4850512878639554e-14" sigma-canonical="3.374441802011592e-09"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.0444407503482908e-09" sigma-stand="1.671359039415114e-11" bound="1.9711417891199776e-14" sigma-canonical="3.3745063985631482e-09"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.1246981497169846e-09" sigma-stand="2.6863877509177327e-11" bound="1.8637917120230246e-14" sigma-canonical="3.3745065318112234e-09"/>
+      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="6.188905334366361e-09" sigma-stand="4.3559110361457474e-10" bound="3.8227317179445254e-13" sigma-canonical="1.868989082288834e-08"/>
+      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="4.699539831966004e-08" sigma-stand="1.0072000468830982e-05" bound="4.428820187452579e-06" sigma-canonical="5.420901205468707e-06"/>
       <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="5.310377035849901e-08" sigma-stand="1.4686797493996008e-05" bound="3.835230196493389e-06" sigma-canonical="7.713798520085809e-06"/>
       <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="4.317519972391777e-08" sigma-stand="7.366994970205031e-07" bound="4.1754035887317354e-06" sigma-canonical="5.28383342323119e-06"/>
-      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.1284815481991175e-09" sigma-stand="6.526294004645724e-11" bound="4.8783505034008164e-15" sigma-canonical="3.2988387790300357e-09"/>
-      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.0384036153451909e-09" sigma-stand="1.9183102502258808e-12" bound="4.583725345593206e-15" sigma-canonical="3.298258127100922e-09"/>
-      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0479571368530274e-09" sigma-stand="1.71336462122616e-11" bound="5.056918388939069e-15" sigma-canonical="3.2981877649530025e-09"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="6.16514927832904e-09" sigma-stand="3.454360470042605e-10" bound="6.743415641514348e-13" sigma-canonical="1.93918037695734e-08"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="4.3115793263315025e-08" sigma-stand="1.03907427520419e-05" bound="4.411795647031104e-06" sigma-canonical="1.141870934896439e-05"/>
+      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.1284815481991175e-09" sigma-stand="6.526294004645724e-11" bound="4.8783505034008164e-15" sigma-canonical="3.2982607694763852e-09"/>
+      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.0384036153451909e-09" sigma-stand="1.9183102502258808e-12" bound="4.583725345593206e-15" sigma-canonical="3.2982581269937133e-09"/>
+      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0479571368530274e-09" sigma-stand="1.71336462122616e-11" bound="5.056918388939069e-15" sigma-canonical="3.29818776355459e-09"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="6.16514927832904e-09" sigma-stand="3.454360470042605e-10" bound="6.743415641514348e-13" sigma-canonical="1.9391803753079142e-08"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="4.3115793263315025e-08" sigma-stand="1.03907427520419e-05" bound="4.411795647031104e-06" sigma-canonical="5.420970687628441e-06"/>
       <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="5.5752613566572274e-08" sigma-stand="1.5225722189971666e-05" bound="3.820626850099124e-06" sigma-canonical="7.71365567048913e-06"/>
       <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="4.444996723707441e-08" sigma-stand="6.3345244557996766e-06" bound="4.159311431820129e-06" sigma-canonical="5.283862247935004e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0439370353063912e-09" sigma-stand="6.649394262434168e-11" bound="1.7965877886739133e-14" sigma-canonical="3.4226689662227367e-09"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.12414870173219e-09" sigma-stand="2.5396296687941046e-11" bound="1.8379963689290137e-14" sigma-canonical="3.422041678151302e-09"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0344165005521463e-09" sigma-stand="1.9758147658973856e-12" bound="1.6576873935994412e-14" sigma-canonical="3.4221089150206763e-09"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0439370353063912e-09" sigma-stand="6.649394262434168e-11" bound="1.7965877886739133e-14" sigma-canonical="3.4221120987694437e-09"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.12414870173219e-09" sigma-stand="2.5396296687941046e-11" bound="1.8379963689290137e-14" sigma-canonical="3.4220416781253696e-09"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0344165005521463e-09" sigma-stand="1.9758147658973856e-12" bound="1.6576873935994412e-14" sigma-canonical="3.4221089149952997e-09"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="0.021811045034165363" current="2e-05" limiting-channel="A2" limiting-parameter="mu"/>
