@@ -12,6 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
+from typing import Protocol
+
 import sympy
 
 from strapcal.apply_reference import row_parts
@@ -71,3 +73,25 @@ def residual_jacobian(model: ApplyModel) -> ExprResult:
         uses_x=X in bases,
         uses_aux=AUX in bases,
     )
+
+
+class StatementPrinter(Protocol):
+    """What a language's printer offers the emitters: declarations and assignments."""
+
+    def temporary(self, symbol: sympy.Symbol, value: sympy.Expr) -> str: ...
+
+    def assignment(self, target: sympy.Expr, value: sympy.Expr) -> str: ...
+
+
+def printed_rows(model: ApplyModel, printer: StatementPrinter) -> dict[str, object]:
+    """The cse temporaries, residuals and Jacobian of the nonlinear rows printed as
+    statements of one language, for its Evaluate_Rows template."""
+    e = residual_jacobian(model)
+    U = len(model.unknowns)
+    return {
+        "temporaries": [printer.temporary(s, v) for s, v in e.intermediates],
+        "residuals": [printer.assignment(R[c], v) for c, v in enumerate(e.residuals)],
+        "jacobian": [printer.assignment(J[c, u], e.jacobian[c][u])
+                     for c in range(len(e.residuals)) for u in range(U)],
+        "uses_x": e.uses_x, "uses_aux": e.uses_aux,
+    }

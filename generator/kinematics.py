@@ -18,28 +18,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import StrapcalError
-from .service import AxisRotation, Position, Stand
+from .service import AxisRotation, Position, Stand, StandParameters
 
 _UP = np.array([1.0, 0.0, 0.0])
 
 
 @dataclass(frozen=True)
-class StandErrors:
+class StandErrors(StandParameters):
     """True errors of a stand that is not exact (SI; `rate` relative).
 
     The true value of each parameter is nominal + error: g + g, Ω_E + earth_rate,
     Ω_c·(1 + rate), φ + latitude, ψ + psi_*, χ + chi. The simulator draws these
     from the service file's `StandAccuracy`.
     """
-
-    g: float = 0.0
-    earth_rate: float = 0.0
-    rate: float = 0.0
-    latitude: float = 0.0
-    psi_i: float = 0.0
-    psi_m: float = 0.0
-    psi_o: float = 0.0
-    chi: float = 0.0
 
 
 _NO_ERRORS = StandErrors()

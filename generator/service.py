@@ -219,8 +219,9 @@ DEFAULT_SEQUENCE = (AxisRotation(1, "O"), AxisRotation(2, "M"), AxisRotation(1, 
 
 
 @dataclass(frozen=True)
-class StandAccuracy:
-    """1σ accuracy of every stand parameter (SI; `rate` relative to Ω_c)."""
+class StandParameters:
+    """One number per stand parameter of eq. (12), SI (`rate` relative to Ω_c):
+    g, Earth rate, table rate, latitude, the three table angles, χ."""
 
     g: float = 0.0
     earth_rate: float = 0.0
@@ -230,6 +231,11 @@ class StandAccuracy:
     psi_m: float = 0.0
     psi_o: float = 0.0
     chi: float = 0.0
+
+
+@dataclass(frozen=True)
+class StandAccuracy(StandParameters):
+    """1σ accuracy of every stand parameter (SI; `rate` relative to Ω_c)."""
 
 
 @dataclass(frozen=True)

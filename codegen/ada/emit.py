@@ -9,7 +9,7 @@ from strapcal.apply_model import ApplyModel
 from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, tables
 from strapcal.codegen.ada.config import AdaConfig
 from strapcal.codegen.ada.printer import AdaPrinter
-from strapcal.codegen.expressions import J, R, residual_jacobian
+from strapcal.codegen.expressions import printed_rows
 from strapcal.codegen.names import ada_comment_text, ada_name
 from strapcal.codegen.templates import render
 
@@ -38,19 +38,6 @@ def _numbers(t: Tables, p: AdaPrinter) -> dict[str, object]:
     }
 
 
-def _expressions(model: ApplyModel, p: AdaPrinter) -> dict[str, object]:
-    """The printed declarations and statements of Evaluate_Rows."""
-    e = residual_jacobian(model)
-    U = len(model.unknowns)
-    return {
-        "temporaries": [p.temporary(s, v) for s, v in e.intermediates],
-        "residuals": [p.assignment(R[c], v) for c, v in enumerate(e.residuals)],
-        "jacobian": [p.assignment(J[c, u], e.jacobian[c][u])
-                     for c in range(len(e.residuals)) for u in range(U)],
-        "uses_x": e.uses_x, "uses_aux": e.uses_aux,
-    }
-
-
 def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, object]:
     """Everything the Ada templates read."""
     p = AdaPrinter(config)
@@ -69,7 +56,7 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
     }
     ctx.update(_numbers(t, p))
     if gauss_newton:
-        ctx.update(_expressions(model, p))
+        ctx.update(printed_rows(model, p))
     return ctx
 
 

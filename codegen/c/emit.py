@@ -8,7 +8,7 @@ from strapcal.apply_model import ApplyModel
 from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, tables
 from strapcal.codegen.c.config import CConfig
 from strapcal.codegen.c.printer import CPrinter
-from strapcal.codegen.expressions import J, R, residual_jacobian
+from strapcal.codegen.expressions import printed_rows
 from strapcal.codegen.names import c_comment_text
 from strapcal.codegen.templates import render
 
@@ -23,19 +23,6 @@ def _numbers(t: Tables, p: CPrinter) -> dict[str, object]:
         "scales": [lit(v) for v in t.scales],
         "nonlinear": f"0x{t.nonlinear:X}u",
         "full_mask": f"0x{(1 << len(t.K1)) - 1:X}u",
-    }
-
-
-def _expressions(model: ApplyModel, p: CPrinter) -> dict[str, object]:
-    """The printed statements of evaluate_rows (empty when no row is nonlinear)."""
-    e = residual_jacobian(model)
-    U = len(model.unknowns)
-    return {
-        "temporaries": [p.temporary(s, v) for s, v in e.intermediates],
-        "residuals": [p.assignment(R[c], v) for c, v in enumerate(e.residuals)],
-        "jacobian": [p.assignment(J[c, u], e.jacobian[c][u])
-                     for c in range(len(e.residuals)) for u in range(U)],
-        "uses_x": e.uses_x, "uses_aux": e.uses_aux,
     }
 
 
@@ -57,7 +44,7 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
     }
     ctx.update(_numbers(t, p))
     if gauss_newton:
-        ctx.update(_expressions(model, p))
+        ctx.update(printed_rows(model, p))
     return ctx
 
 
