@@ -114,19 +114,31 @@ def admissible_error(t: _Toleranced, s: int, accuracy: np.ndarray) -> float:
     return math.sqrt(room) / slope if room > 0 else 0.0
 
 
+def _span(service: ServiceFile) -> dict[str, float]:
+    """The whole range of each stand parameter (SI as StandAccuracy)."""
+    st = service.stand
+    return {"g": st.g, "earth_rate": st.earth_rate, "rate": 1.0, "latitude": math.pi / 2,
+            "psi_i": math.pi, "psi_m": math.pi, "psi_o": math.pi, "chi": 1.0}
+
+
 def stand_requirements(service: ServiceFile,
                        analyses: Sequence[ChannelErrors]) -> list[StandRequirement]:
     """One StandRequirement per stand parameter (STAND_PARAMETERS order): the largest
     admissible 1σ (SI as StandAccuracy; ∞ with empty limiting names when no
-    toleranced parameter depends on it), the current accuracy, and the limiting
+    toleranced parameter depends on it, or only beyond the parameter's whole range),
+    the current accuracy, and the limiting
     channel and parameter. Empty when the device has no tolerances."""
     tols = _toleranced(service, analyses)
     if not tols:
         return []
     acc = accuracy_vector(service.stand.accuracy)
+    span = _span(service)
     out = []
     for s, name in enumerate(STAND_PARAMETERS):
         limits = [admissible_error(t, s, acc) for t in tols]
+        # An "admissible" error as large as the parameter itself (a heading error of
+        # 10⁵ rad) lies far outside the linearisation: the plan does not constrain it.
+        limits = [v if v < span[name] else math.inf for v in limits]
         k = int(np.argmin(limits))
         lim = tols[k] if math.isfinite(limits[k]) else None
         out.append(StandRequirement(name, limits[k], float(acc[s]),

@@ -133,3 +133,19 @@ def test_bad_tolerances_are_user_errors(setup, tol: Tolerance, needle: str) -> N
     assert err.value.file == "test.xml" and err.value.where == "line 3: channel A1"
     with pytest.raises(StrapcalError, match="no stand parameter"):
         SR.with_accuracy(service.stand.accuracy, "azimuth", 1.0)
+
+
+def test_heading_is_unconstrained_on_the_bib_plan():
+    """Averaged over four headings, the heading error cancels to first order: the
+    linear 'admissible' value would exceed a full turn, so it is reported as ∞."""
+    import math
+
+    from strapcal.cli_analysis import nominal_analyses
+    from strapcal.loader import load_service_file
+    from strapcal.stand_requirements import stand_requirements
+
+    from conftest import EXAMPLES
+    service = load_service_file(str(EXAMPLES / "bib" / "service.xml"))
+    reqs = {r.parameter: r for r in stand_requirements(service, nominal_analyses(service))}
+    assert math.isinf(reqs["psi_i"].admissible) and reqs["psi_i"].limiting_channel == ""
+    assert 0 < reqs["psi_m"].admissible < 0.1

@@ -3525,11 +3525,11 @@
       <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.7770572854217292e-08" sigma-stand="1.4504139199291352e-11" bound="8.888178970363338e-11" sigma-canonical="5.509145474645225e-08"/>
     </parameters>
     <stand-requirements>
-      <stand-requirement parameter="g" admissible="25.939592705961253" current="2e-05" limiting-channel="G2" limiting-parameter="tau"/>
+      <stand-requirement parameter="g" admissible="INF" current="2e-05" limiting-channel="" limiting-parameter=""/>
       <stand-requirement parameter="earth_rate" admissible="1.9564465030727956e-05" current="1e-10" limiting-channel="G4" limiting-parameter="tau"/>
       <stand-requirement parameter="rate" admissible="0.003333332176894892" current="1e-05" limiting-channel="G3" limiting-parameter="beta"/>
       <stand-requirement parameter="latitude" admissible="0.3941314123516247" current="4.84813681109536e-06" limiting-channel="G4" limiting-parameter="tau"/>
-      <stand-requirement parameter="psi_i" admissible="158771.42039516367" current="1.454441043328608e-05" limiting-channel="G1" limiting-parameter="alpha_x"/>
+      <stand-requirement parameter="psi_i" admissible="INF" current="1.454441043328608e-05" limiting-channel="" limiting-parameter=""/>
       <stand-requirement parameter="psi_m" admissible="0.004825545732612751" current="1.454441043328608e-05" limiting-channel="G1" limiting-parameter="alpha_z"/>
       <stand-requirement parameter="psi_o" admissible="0.002908876840326364" current="1.454441043328608e-05" limiting-channel="G3" limiting-parameter="alpha_x"/>
       <stand-requirement parameter="chi" admissible="0.0033333173268566617" current="1e-06" limiting-channel="G3" limiting-parameter="beta"/>

@@ -3714,11 +3714,11 @@
       <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.588460048782039e-09" sigma-stand="1.4728653849509686e-11" bound="2.082780268575679e-13" sigma-canonical="1.0872203761535944e-08"/>
     </parameters>
     <stand-requirements>
-      <stand-requirement parameter="g" admissible="787.6851334463045" current="2e-05" limiting-channel="G2" limiting-parameter="tau"/>
+      <stand-requirement parameter="g" admissible="INF" current="2e-05" limiting-channel="" limiting-parameter=""/>
       <stand-requirement parameter="earth_rate" admissible="1.956631079237302e-05" current="1e-10" limiting-channel="G1" limiting-parameter="tau"/>
       <stand-requirement parameter="rate" admissible="0.0033333318735517137" current="1e-05" limiting-channel="G4" limiting-parameter="beta"/>
       <stand-requirement parameter="latitude" admissible="0.394168587741632" current="4.84813681109536e-06" limiting-channel="G1" limiting-parameter="tau"/>
-      <stand-requirement parameter="psi_i" admissible="1298841.9567377106" current="1.454441043328608e-05" limiting-channel="G1" limiting-parameter="alpha_x"/>
+      <stand-requirement parameter="psi_i" admissible="INF" current="1.454441043328608e-05" limiting-channel="" limiting-parameter=""/>
       <stand-requirement parameter="psi_m" admissible="0.0034458915146248696" current="1.454441043328608e-05" limiting-channel="G4" limiting-parameter="alpha_z"/>
       <stand-requirement parameter="psi_o" admissible="0.0029088790601833783" current="1.454441043328608e-05" limiting-channel="G3" limiting-parameter="alpha_x"/>
       <stand-requirement parameter="chi" admissible="0.0033333170235121316" current="1e-06" limiting-channel="G4" limiting-parameter="beta"/>

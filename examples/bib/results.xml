@@ -7687,7 +7687,7 @@
       <stand-requirement parameter="earth_rate" admissible="3.913395550646755e-06" current="1e-10" limiting-channel="G2" limiting-parameter="tau"/>
       <stand-requirement parameter="rate" admissible="0.003333332226016667" current="1e-05" limiting-channel="G3" limiting-parameter="beta"/>
       <stand-requirement parameter="latitude" admissible="0.07883640806894938" current="4.84813681109536e-06" limiting-channel="G2" limiting-parameter="tau"/>
-      <stand-requirement parameter="psi_i" admissible="335201.65093275544" current="1.454441043328608e-05" limiting-channel="G1" limiting-parameter="alpha_x"/>
+      <stand-requirement parameter="psi_i" admissible="INF" current="1.454441043328608e-05" limiting-channel="" limiting-parameter=""/>
       <stand-requirement parameter="psi_m" admissible="0.006165847096092222" current="1.454441043328608e-05" limiting-channel="G1" limiting-parameter="alpha_z"/>
       <stand-requirement parameter="psi_o" admissible="0.0029088785997218947" current="1.454441043328608e-05" limiting-channel="G3" limiting-parameter="alpha_x"/>
       <stand-requirement parameter="chi" admissible="0.0033333173759786555" current="1e-06" limiting-channel="G3" limiting-parameter="beta"/>
