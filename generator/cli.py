@@ -145,14 +145,9 @@ def _demo(args: argparse.Namespace) -> int:
 
 
 def _register_all() -> None:
-    """Import the modules that register the remaining sub-commands."""
-    import importlib
-    for name in ("cli_render", "cli_codegen", "cli_analysis"):
-        try:
-            importlib.import_module(f"{__package__}.{name}")
-        except ModuleNotFoundError as exc:
-            if exc.name != f"{__package__}.{name}":
-                raise
+    """Import the modules that register the remaining sub-commands (they import this
+    module for `command`, so they cannot be imported at its top)."""
+    from . import cli_analysis, cli_codegen, cli_render  # noqa: F401
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -42,7 +42,8 @@ def test_usage_error_exits_2(capsys):
 
 
 @pytest.mark.parametrize("command", ["validate", "inspect", "plan", "simulate", "calibrate",
-                                     "demo"])
+                                     "demo", "montecarlo", "budget", "protocol", "sign",
+                                     "verify", "docs", "codegen"])
 def test_help_on_every_command(command, capsys):
     with pytest.raises(SystemExit) as exc:
         main([command, "--help"])
