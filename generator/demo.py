@@ -1,7 +1,8 @@
 """`strapcal demo`: the whole chain on a bundled example, in one working folder.
 
-simulate (unless data is given) → calibrate → results file → code, protocol and
-documentation as those stages exist. Each step writes its files atomically.
+simulate (unless data is given) → calibrate → results file → C and Ada code,
+protocols (one signed with demo keys) and documentation sections. Each step
+writes its files atomically.
 """
 
 from __future__ import annotations
@@ -10,10 +11,12 @@ import importlib.resources
 from pathlib import Path
 from typing import Iterator
 
+from .codegen_run import generate_code
 from .errors import StrapcalError
 from .loader import load_service_file
 from .pipeline import RESULTS_NAME, calibrate
 from .readers import read_data
+from .render_demo import demo_outputs
 from .results_write import write_results
 from .simulator import simulate
 from .truth import load_truth
@@ -51,6 +54,9 @@ def run_demo(example: str, out: Path, data: str | None = None,
 
 
 def _downstream(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
-    """Code, protocol and documentation from the results file."""
-    from .demo_downstream import downstream
-    yield from downstream(results_path, out, quiet)
+    """Generated C and Ada, then the protocol and the documentation sections: each
+    reads only the results file."""
+    for lang in ("c", "ada"):
+        files = generate_code(results_path, lang, out / "generated" / lang)
+        yield f"{lang} code: {', '.join(str(p) for p in files)}"
+    yield from demo_outputs(results_path, out, quiet)

@@ -39,6 +39,7 @@ from pyhanko.sign.validation.status import PdfSignatureStatus, SignatureCoverage
 from pyhanko.sign.validation import validate_pdf_signature
 from pyhanko_certvalidator import ValidationContext
 
+from .atomic import write_bytes
 from .errors import StrapcalError
 from .typst_compile import compile_pdf
 from .typst_escape import markup
@@ -111,21 +112,9 @@ def make_demo_identity(out_dir: Path, name: str, passphrase: bytes | None = None
         name.encode("utf-8"), key, cert, [ca_cert], serialization.BestAvailableEncryption(secret))
     stem = "".join(c if c.isalnum() else "-" for c in name).strip("-").lower() or "signer"
     p12_path, pem_path = out_dir / f"{stem}.p12", out_dir / f"{stem}-ca.pem"
-    _write_atomic(p12_path, p12)
-    _write_atomic(pem_path, ca_cert.public_bytes(serialization.Encoding.PEM))
+    write_bytes(p12_path, p12)
+    write_bytes(pem_path, ca_cert.public_bytes(serialization.Encoding.PEM))
     return p12_path, pem_path
-
-
-def _write_atomic(path: Path, data: bytes) -> None:
-    """Write to a temporary file beside `path`, then rename over it."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
 
 
 def _stamp_pdf(lines: list[str], box: tuple[float, float, float, float],
@@ -233,7 +222,7 @@ def sign_pdf(pdf_in: Path, pdf_out: Path, p12: Path, passphrase: bytes, field_na
         except (PdfError, SigningError) as err:
             raise StrapcalError(str(pdf_in), f"field {field_name}", f"cannot sign: {err}") from None
     Path(pdf_out).parent.mkdir(parents=True, exist_ok=True)
-    _write_atomic(Path(pdf_out), out.getvalue())
+    write_bytes(Path(pdf_out), out.getvalue())
 
 
 @dataclass(frozen=True)

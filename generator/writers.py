@@ -19,6 +19,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from strapcal.atomic import write_bytes
 from strapcal.readers import checksums
 from strapcal.readers.binary import counter_modulo, frame_dtype
 from strapcal.service import BinaryFormat, Field, Interface, Plan, Position, TextFormat
@@ -184,11 +185,10 @@ def write_raw(interface: Interface, plan: Plan, directory: str | Path,
             d = data[p.name]
             body = d if isinstance(d, bytes) else _text(header_lines(interface.text) + d)
             files[p.name] = root / lay.file_pattern.format(index=p.index, name=p.name)
-            files[p.name].parent.mkdir(parents=True, exist_ok=True)
-            files[p.name].write_bytes(body)
+            write_bytes(files[p.name], body)
     else:
         files[""] = root / lay.file
-        files[""].write_bytes(_single_file(interface, plan, data))
+        write_bytes(files[""], _single_file(interface, plan, data))
     paths = list(files.values())
     if faults.truncate_bytes:
         target = files.get(faults.truncate_position or "", paths[-1])

@@ -83,3 +83,19 @@ def test_console_script_runs():
     proc = subprocess.run([sys.executable, "-m", "strapcal.cli", "validate", BDUS_V],
                           capture_output=True, text=True, check=False)
     assert proc.returncode == 0, proc.stderr
+
+
+def test_demo_runs_the_whole_chain(capsys, tmp_path):
+    """What the README's first command does, on the smallest example."""
+    out = tmp_path / "demo"
+    code, text, err = run(capsys, "demo", "--example", "bdus-v", "--out", str(out), "--quiet")
+    assert code == 0, err
+    for name in ("results.xml", "protocol-en.pdf", "protocol-ru.pdf", "protocol-en-signed.pdf",
+                 "generated/c/bdus_v_apply.c", "generated/ada/bdus_v_apply.adb",
+                 "docs/docs.pdf"):
+        assert (out / name).is_file(), name
+    keys = out / "demo-keys"
+    code, text, _ = run(capsys, "verify", str(out / "protocol-en-signed.pdf"),
+                        "--trust", str(keys / "demo-engineer-ca.pem"),
+                        "--trust", str(keys / "demo-qa-ca.pem"))
+    assert code == 0 and "all signatures valid" in text

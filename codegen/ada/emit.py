@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from strapcal.apply_model import ApplyModel
+from strapcal.atomic import write_bytes
 from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, tables
 from strapcal.codegen.ada.config import AdaConfig
 from strapcal.codegen.ada.printer import AdaPrinter
@@ -63,7 +64,7 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
 def _render(template: str, meta: CodeMeta, ctx: dict[str, object], path: Path,
             **extra: object) -> Path:
     preamble = [ada_comment_text(line) for line in preamble_lines(meta, template)]
-    path.write_bytes(render(template, preamble=preamble, **ctx, **extra).encode("utf-8"))
+    write_bytes(path, render(template, preamble=preamble, **ctx, **extra).encode("utf-8"))
     return path
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from strapcal.apply_model import ApplyModel
+from strapcal.atomic import write_bytes
 from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, tables
 from strapcal.codegen.c.config import CConfig
 from strapcal.codegen.c.printer import CPrinter
@@ -59,7 +60,7 @@ def emit_c(model: ApplyModel, meta: CodeMeta, out_dir: Path, scalar: str = "doub
     for template, suffix in (("c/apply.h.j2", ".h"), ("c/apply.c.j2", ".c")):
         path = out_dir / f"{ctx['name']}{suffix}"
         text = render(template, preamble=_preamble(meta, template), **ctx)
-        path.write_bytes(text.encode("utf-8"))
+        write_bytes(path, text.encode("utf-8"))
         written.append(path)
     return written
 
@@ -72,5 +73,5 @@ def emit_c_test_main(model: ApplyModel, meta: CodeMeta, out_dir: Path,
     template = "c/test_main.c.j2"
     path = out_dir / f"{ctx['name']}_test.c"
     text = render(template, preamble=_preamble(meta, template), tolerance=repr(tolerance), **ctx)
-    path.write_bytes(text.encode("utf-8"))
+    write_bytes(path, text.encode("utf-8"))
     return path
