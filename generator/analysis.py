@@ -13,7 +13,7 @@ from . import results as R
 from .allan import NoiseCurve, noise_vs_averaging_time
 from .canonical import CanonicalResult, canonical_calibration
 from .canonical_errors import CanonicalErrors, canonical_errors, mean_sigmas
-from .canonical_positions import find_canonical
+from .canonical_positions import CanonicalSubset, find_canonical
 from .collect import Collected
 from .errors import StrapcalError
 from .results_build import parameter_units
@@ -48,6 +48,15 @@ def noise_section(service: ServiceFile, curve: NoiseCurve) -> R.Noise:
     return R.Noise(tuple(out))
 
 
+def position_mean_sigmas(service: ServiceFile, curve: NoiseCurve, subset: CanonicalSubset
+                         ) -> dict[str, np.ndarray]:
+    """1σ of each canonical position's mean (C,), reading units: the noise curve at its
+    dwell and, in quadrature, the datasheet bias instability, which a dwell short of
+    its correlation time sees as an offset (the Allan deviation at the dwell misses it)."""
+    bias = np.array([ch.bias_instability / abs(ch.scale) for ch in service.device.channels])
+    return {name: np.hypot(sigma, bias) for name, sigma in mean_sigmas(curve, subset).items()}
+
+
 def run_canonical(service: ServiceFile, data: Collected, curve: NoiseCurve
                   ) -> tuple[CanonicalResult, CanonicalErrors]:
     """The canonical calibration on the same position means, and its error budget."""
@@ -63,7 +72,7 @@ def run_canonical(service: ServiceFile, data: Collected, curve: NoiseCurve
         # error of the stand no longer enters them.
         stand = replace(stand, accuracy=replace(stand.accuracy, rate=0.0, chi=0.0))
     errors = canonical_errors(service.device, stand, subset, result,
-                              mean_sigmas(curve, subset), rates_used=rates)
+                              position_mean_sigmas(service, curve, subset), rates_used=rates)
     return result, errors
 
 

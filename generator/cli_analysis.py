@@ -125,7 +125,8 @@ def nominal_analyses(service: ServiceFile) -> list:
     """regression_errors.ChannelErrors of every accelerometer / gyro channel for its
     nominal parameters (μ = bias, β = scale, nominal axis, no cross terms), at its
     fixed degree (else its highest), with white noise σ = N·√f_s / β per sample
-    (reading units; N the service file's noise density) and LS covariance σ²(XᵀX)⁻¹."""
+    (reading units; N the service file's noise density) and LS covariance σ²(XᵀX)⁻¹
+    plus the datasheet bias instability's part (`fit.position_bias_covariance`)."""
     from .features import evaluate
     from .fit import specs_from_service
     from .physical import NAMES, k_row_from_physical
@@ -144,10 +145,16 @@ def nominal_analyses(service: ServiceFile) -> list:
                       "alpha_z": ch.alpha_z})
         sigma = ch.noise_density * math.sqrt(service.interface.sample_rate) / ch.scale
         where = f"line {ch.line}: channel {ch.id}"
+        X = evaluate(feats, design.R)
         try:
-            cov = sigma ** 2 * inverse_normal(evaluate(feats, design.R), design.weight, where)
+            inv = inverse_normal(X, design.weight, where)
         except StrapcalError as exc:
             raise StrapcalError(service.path, where, exc.reason) from None
+        # σ²(XᵀX)⁻¹ and, as the calibration reports it, the bias instability's part
+        sums = np.zeros((len(service.plan.positions), X.shape[1]))
+        np.add.at(sums, design.position, X * design.weight[:, None])
+        middle = inv @ sums.T
+        cov = sigma ** 2 * inv + spec.position_bias ** 2 * (middle @ middle.T)
         out.append(channel_errors(service, design, ch.id, names, K, cov, sigma))
     return out
 

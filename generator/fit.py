@@ -39,6 +39,7 @@ class ChannelSpec:
     terms: tuple[str, ...] | None = None
     residual_flag_sigma: float = 5.0
     with_temperature: bool = False
+    position_bias: float = 0.0          # σ of a bias constant within a position, reading units
 
     def features(self, degree: int) -> tuple[Feature, ...]:
         """The channel's features at `degree`."""
@@ -67,7 +68,9 @@ class ChannelFit:
     """The regression result of one channel.
 
     `coefficients[j]`: reading units per SI unit of feature `features[j]`;
-    `covariance`: their covariance σ²(XᵀX)⁻¹; `sigma`: residual std per sample
+    `covariance`: their covariance σ²(XᵀX)⁻¹ plus, where the service file gives a
+    bias instability, `correlated_covariance` (`position_bias_covariance`);
+    `sigma`: residual std per sample
     √(RSS/dof); `noise_sigma`: white-noise std per sample from first differences,
     √(Σ(ΔN)²/(2·Σ(n−1))) (reading units); `degree_source` is "service file",
     "cross-validation" or "lowest identifiable".
@@ -89,6 +92,8 @@ class ChannelFit:
     degree_table: tuple[DegreeScore, ...]
     positions: tuple[PositionResidual, ...]
     flagged: tuple[str, ...]
+    # the part of `covariance` from position-constant bias (`position_bias_covariance`)
+    correlated_covariance: np.ndarray | None = None
 
 
 def uses_temperature(service: ServiceFile) -> bool:
@@ -109,9 +114,11 @@ def specs_from_service(service: ServiceFile, with_temperature: bool | None = Non
     out = []
     for ch in service.device.channels:
         cm = service.model.for_channel(ch.id)
+        # The datasheet's bias instability: over a dwell short of its correlation
+        # time it is an offset that stays put within a position.
         out.append(ChannelSpec(ch.id, ch.kind, cm.degree, cm.max_degree, cm.nonlinear,
                                cm.terms, service.model.residual_flag_sigma,
-                               with_temperature))
+                               with_temperature, ch.bias_instability / abs(ch.scale)))
     return out
 
 
@@ -173,11 +180,29 @@ def _fit_one(acc: Accumulator, total: NormalStats, index: int, spec: ChannelSpec
     res = solve_channel(total, cols, feats, index, source, where)  # Eq. 18
     noise = noise_sigma(acc, index)
     rows = flag_positions(acc, cols, index, res, noise, spec.residual_flag_sigma)
+    correlated = position_bias_covariance(acc, cols, res.inverse, spec.position_bias)
     return ChannelFit(
         spec.channel, spec.kind, degree, how, tuple(f.name for f in feats),
-        res.coefficients, res.covariance, float(np.sqrt(res.sigma2)), noise,
+        res.coefficients, res.covariance + correlated, float(np.sqrt(res.sigma2)), noise,
         res.condition_number, res.rank, res.n_samples, res.dof, tuple(scores),
-        rows, tuple(r.position for r in rows if r.flagged))
+        rows, tuple(r.position for r in rows if r.flagged), correlated)
+
+
+def position_bias_covariance(acc: Accumulator, cols: np.ndarray, inverse: np.ndarray,
+                             sigma_b: float) -> np.ndarray:
+    """What a bias offset that is constant within each position and independent
+    between positions (1σ `sigma_b`, reading units) adds to the LS covariance:
+    σ_b²·(XᵀX)⁻¹·(Σ_p s_p s_pᵀ)·(XᵀX)⁻¹ with s_p = Σ_{i∈p} φ_i (the sandwich of
+    Σ = σ²I + σ_b²·blocks). White noise alone under-reports the σ of everything the
+    between-position contrasts determine, when the dwell is short of the bias
+    instability's correlation time."""
+    if sigma_b == 0.0:
+        return np.zeros_like(inverse)
+    scale = acc.feature_scale[cols]
+    sums = np.array([acc.position(p).count * acc.position(p).mean[cols] * scale
+                     for p in acc.positions])
+    middle = inverse @ sums.T
+    return sigma_b ** 2 * (middle @ middle.T)
 
 
 def noise_sigma(acc: Accumulator, channel: int) -> float:

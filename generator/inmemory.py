@@ -110,9 +110,17 @@ def fit_in_memory(service: ServiceFile, truth: Truth, seed: int, *, noise: bool 
 
 def white_noise_only(truth: Truth) -> Truth:
     """`truth` with each channel's noise reduced to its white part (no bias
-    instability, no random walk): the noise the LS covariance assumes."""
+    instability, no random walk): the noise σ²(XᵀX)⁻¹ alone assumes."""
     return dataclasses.replace(truth, noise=tuple(ChannelNoise(white=n.white)
                                                   for n in truth.noise))
+
+
+def without_bias_instability(service: ServiceFile) -> ServiceFile:
+    """`service` whose channels declare no bias instability: the fit then reports
+    the white-noise covariance alone (to pair with `white_noise_only`)."""
+    chans = tuple(dataclasses.replace(c, bias_instability=0.0) for c in service.device.channels)
+    return dataclasses.replace(service, device=dataclasses.replace(service.device,
+                                                                   channels=chans))
 
 
 def fixed_degree(specs: Sequence[ChannelSpec], degrees: Sequence[int]) -> list[ChannelSpec]:

@@ -229,8 +229,9 @@ def regression_prediction(service: ServiceFile, fits: Sequence[ChannelFit]
         if f.kind not in NAMES:
             continue
         noise = f.noise_sigma / f.sigma if np.isfinite(f.noise_sigma) and f.sigma > 0 else 1.0
+        corr = f.correlated_covariance if f.correlated_covariance is not None else 0.0
         ce = channel_errors(service, design, f.channel, f.features, f.coefficients,
-                            f.covariance * noise ** 2, f.sigma)
+                            (f.covariance - corr) * noise ** 2 + corr, f.sigma)
         out[f.channel] = (np.hypot(ce.sigma_noise, ce.sigma_stand(service.stand.accuracy)),
                           ce.units)
     return out
@@ -239,9 +240,9 @@ def regression_prediction(service: ServiceFile, fits: Sequence[ChannelFit]
 def canonical_prediction(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray]:
     """channel → σ_total of the canonical parameters (NAMES order; β relative; NaN for
     an accelerometer's cross terms), with common table-angle errors as drawn here."""
-    from .analysis import noise_curve
+    from .analysis import noise_curve, position_mean_sigmas
     from .canonical import canonical_calibration
-    from .canonical_errors import canonical_errors, mean_sigmas
+    from .canonical_errors import canonical_errors
     if ctx.subset is None:
         return {}
     sf, rates = ctx.service, run.realised_rate or None
@@ -254,7 +255,8 @@ def canonical_prediction(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray
         stand = dataclasses.replace(stand, accuracy=dataclasses.replace(
             stand.accuracy, rate=0.0, chi=0.0))
     errors = canonical_errors(sf.device, stand, ctx.subset, result,
-                              mean_sigmas(noise_curve(sf, run.collected), ctx.subset),
+                              position_mean_sigmas(sf, noise_curve(sf, run.collected),
+                                                   ctx.subset),
                               angle_errors="common", rates_used=rates)
     out = {}
     for ch in errors.channels:

@@ -55,11 +55,13 @@ def accuracy_vector(accuracy: StandAccuracy) -> np.ndarray:
 class PlanDesign:
     """Inputs of the regression over the plan: R (m, 7|8), row weights (m,) (sample
     counts), dR (8, m, 7|8) = ∂R/∂s per unit of each stand parameter (STAND_PARAMETERS
-    order, units as StandAccuracy: rate relative, angles rad, g m/s^2, Ω_E rad/s)."""
+    order, units as StandAccuracy: rate relative, angles rad, g m/s^2, Ω_E rad/s),
+    `position` (m,) the plan index (0-based) of each row's position."""
 
     R: np.ndarray
     weight: np.ndarray
     dR: np.ndarray
+    position: np.ndarray
 
 
 def _position_inputs(service: ServiceFile, p: Position, temperatures: Mapping[str, float] | None,
@@ -92,9 +94,10 @@ def plan_design(service: ServiceFile, *, with_temperature: bool = False,
     if not service.plan.positions:
         raise StrapcalError(service.path, "plan", "the plan has no positions")
     fs = service.interface.sample_rate
-    weight = np.concatenate([
-        np.full(1, float(max(1, round(p.duration * fs)))) if p.kind == "static"
-        else np.ones(sample_times(p, fs).shape[0]) for p in service.plan.positions])
+    weight = [np.full(1, float(max(1, round(p.duration * fs)))) if p.kind == "static"
+              else np.ones(sample_times(p, fs).shape[0]) for p in service.plan.positions]
+    position = np.concatenate([np.full(w.shape[0], k) for k, w in enumerate(weight)])
+    weight = np.concatenate(weight)
     R = _plan_inputs(service, temps, chi, None)
     scale = {"g": service.stand.g, "earth_rate": service.stand.earth_rate}
     dR = []
@@ -103,7 +106,7 @@ def plan_design(service: ServiceFile, *, with_temperature: bool = False,
         plus = _plan_inputs(service, temps, chi, StandErrors(**{name: h}))
         minus = _plan_inputs(service, temps, chi, StandErrors(**{name: -h}))
         dR.append((plus - minus) / (2.0 * h))
-    return PlanDesign(R, weight, np.stack(dR))
+    return PlanDesign(R, weight, np.stack(dR), position)
 
 
 def feature_increment(features: Sequence[Feature], R: np.ndarray, dR: np.ndarray) -> np.ndarray:

@@ -62,6 +62,7 @@ class LstsqResult:
     condition_number: float
     rank: int
     n_samples: int
+    inverse: np.ndarray | None = None   # (XᵀX)⁻¹, SI feature units, for other noise models
 
 
 def check_rank(stats: NormalStats, cols: np.ndarray, features: Sequence[Feature],
@@ -199,7 +200,7 @@ def solve_channels(stats: NormalStats, cols: np.ndarray, features: Sequence[Feat
     scale = stats.feature_scale[cols]
     inv = inverse_normal(f) / np.outer(scale, scale)
     return [LstsqResult(K[:, i] / scale, (rss[i] / dof) * inv, float(rss[i]), dof,
-                        float(rss[i] / dof), cond, rank, stats.count)
+                        float(rss[i] / dof), cond, rank, stats.count, inv)
             for i in range(len(channels))]
 
 

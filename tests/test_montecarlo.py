@@ -18,7 +18,8 @@ from strapcal.collect import collect
 from strapcal.demo import example_file
 from strapcal.errors import StrapcalError
 from strapcal.fit import fit_channels, specs_from_service
-from strapcal.inmemory import fit_in_memory, fixed_degree, white_noise_only
+from strapcal.inmemory import (fit_in_memory, fixed_degree, white_noise_only,
+                               without_bias_instability)
 from strapcal.montecarlo import draw_stand_errors, parallel_map, run_montecarlo, run_seeds
 from strapcal.readers import read_data
 from strapcal.results import STAND_PARAMETERS
@@ -30,7 +31,7 @@ from strapcal.stand_requirements import stand_requirements, tolerance_budget, wi
 def small_case():  # type: ignore[no-untyped-def]
     """Reduced bib plan, white noise, no stand accuracy: a quick, well-posed run."""
     service, truth = example("bib")
-    service = reduced(service)
+    service = without_bias_instability(reduced(service))
     return service, white_noise_only(truth), fixed_degree(specs_from_service(service),
                                                           [2, 2, 2, 1, 1, 1])
 

@@ -20,7 +20,8 @@ from test_truth_recovery import NO_STAND_ERRORS, example
 
 from strapcal.features import evaluate, parse_feature
 from strapcal.fit import specs_from_service
-from strapcal.inmemory import fit_in_memory, fixed_degree, white_noise_only
+from strapcal.inmemory import (fit_in_memory, fixed_degree, white_noise_only,
+                               without_bias_instability)
 from strapcal.kinematics import input_vectors
 from strapcal.montecarlo import linear_row, run_montecarlo
 from strapcal.physical import physical_view, view_jacobian
@@ -50,6 +51,7 @@ def design_inverse(service: ServiceFile, truth: Truth, features: tuple[str, ...]
 
 def test_reported_sigma_is_the_cramer_rao_bound() -> None:
     service, truth = example("bib")
+    service = without_bias_instability(service)
     truth = dataclasses.replace(white_noise_only(truth), stand=NO_STAND_ERRORS)
     specs = fixed_degree(specs_from_service(service), DEGREES)
     run = fit_in_memory(service, truth, 7, quantise=False, specs=specs)

@@ -23,7 +23,7 @@ from strapcal.canonical_positions import find_canonical
 from strapcal.demo import example_file
 from strapcal.features import parse_feature
 from strapcal.fit import ChannelFit, ChannelSpec, specs_from_service
-from strapcal.inmemory import fit_in_memory, fixed_degree, white_noise_only
+from strapcal.inmemory import fit_in_memory, fixed_degree
 from strapcal.kinematics import StandErrors
 from strapcal.loader import load_service_file
 from strapcal.montecarlo import parallel_map
@@ -138,16 +138,20 @@ def _z_scores(ctx: tuple[ServiceFile, Truth, list[ChannelSpec], list[np.ndarray]
 
 
 def test_noisy_errors_lie_within_the_reported_three_sigma() -> None:
-    """200 runs: ≥ 99 % of all (run, coefficient) errors within 3σ (expected 99.73 %),
-    and per coefficient the mean of z² over the runs in [0.6, 1.5] (expected 1 ± 0.1):
-    a σ that is wrong by 25 % for any single coefficient fails this.
+    """200 runs with the truth's noise (white, bias instability, quantisation; no
+    stand errors): ≥ 99 % of all (run, coefficient) errors within 3σ (expected
+    99.73 %), and per coefficient the mean of z² over the runs in [0.6, 1.5]
+    (expected 1 ± 0.1): a σ that is wrong by 25 % for any single coefficient fails
+    this. Without the bias-instability part of the covariance
+    (`fit.position_bias_covariance`) only 57 % fall within 3σ and the worst mean z²
+    is 67: the white-noise σ²(XᵀX)⁻¹ alone is not honest for this unit.
 
     Why not "each coefficient within 3σ in ≥ 99 % of runs" literally: with ~80
     coefficients a correct σ would break that (≥ 3 misses of 200 at p = 0.27 %) for
     some coefficient with probability ≈ 0.8; the z² mean tests each coefficient's σ
     directly and far more sharply."""
     service, truth = example("bib")
-    service, truth = reduced(service), white_noise_only(truth)
+    service = reduced(service)
     specs = fixed_degree(specs_from_service(service), [2, 2, 2, 1, 1, 1])
     ctx = (service, truth, specs, true_rows(service, truth, specs))
     z = np.array(list(parallel_map(_z_scores, ctx, list(range(1000, 1200)), jobs=2)))

@@ -18,7 +18,7 @@
     <alpha-z-error unit="arcsec">-60</alpha-z-error>
     <g-sensitivity unit="deg/h/g">0.8 -1.1 0.6</g-sensitivity>
     <nonlinearity><full-scale unit="deg/s">120</full-scale><quadratic unit="ppm">150</quadratic><cubic unit="ppm">800</cubic></nonlinearity>
-    <noise><white unit="rad/s/sqrt(Hz)">5e-06</white><bias-instability unit="deg/h">0.05</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">5e-06</white><bias-instability unit="deg/h">0.5</bias-instability></noise>
   </channel>
   <channel ref="G2">
     <bias unit="deg/h">-0.9</bias>
@@ -27,7 +27,7 @@
     <alpha-z-error unit="arcsec">110</alpha-z-error>
     <g-sensitivity unit="deg/h/g">-1.2 0.9 0.7</g-sensitivity>
     <nonlinearity><full-scale unit="deg/s">120</full-scale><quadratic unit="ppm">-120</quadratic><cubic unit="ppm">600</cubic></nonlinearity>
-    <noise><white unit="rad/s/sqrt(Hz)">5e-06</white><bias-instability unit="deg/h">0.05</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">5e-06</white><bias-instability unit="deg/h">0.5</bias-instability></noise>
   </channel>
   <channel ref="G3">
     <bias unit="deg/h">0.7</bias>
@@ -36,7 +36,7 @@
     <alpha-z-error unit="arcsec">80</alpha-z-error>
     <g-sensitivity unit="deg/h/g">1.0 0.6 -0.9</g-sensitivity>
     <nonlinearity><full-scale unit="deg/s">120</full-scale><quadratic unit="ppm">100</quadratic><cubic unit="ppm">-700</cubic></nonlinearity>
-    <noise><white unit="rad/s/sqrt(Hz)">5e-06</white><bias-instability unit="deg/h">0.05</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">5e-06</white><bias-instability unit="deg/h">0.5</bias-instability></noise>
   </channel>
   <channel ref="G4">
     <bias unit="deg/h">-1.4</bias>
@@ -45,6 +45,6 @@
     <alpha-z-error unit="arcsec">-50</alpha-z-error>
     <g-sensitivity unit="deg/h/g">-0.7 -1.0 1.1</g-sensitivity>
     <nonlinearity><full-scale unit="deg/s">120</full-scale><quadratic unit="ppm">-90</quadratic><cubic unit="ppm">900</cubic></nonlinearity>
-    <noise><white unit="rad/s/sqrt(Hz)">5e-06</white><bias-instability unit="deg/h">0.05</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">5e-06</white><bias-instability unit="deg/h">0.5</bias-instability></noise>
   </channel>
 </truth>

@@ -18,7 +18,7 @@
     <alpha-z-error unit="arcsec">-15</alpha-z-error>
     <g-sensitivity unit="deg/h/g">0.01 -0.02 0.015</g-sensitivity>
     <nonlinearity><full-scale unit="deg/s">200</full-scale><quadratic unit="ppm">60</quadratic><cubic unit="ppm">300</cubic></nonlinearity>
-    <noise><white unit="rad/s/sqrt(Hz)">1e-06</white><bias-instability unit="deg/h">0.01</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">1e-06</white><bias-instability unit="deg/h">0.05</bias-instability></noise>
   </channel>
   <channel ref="G2">
     <bias unit="deg/h">-0.08</bias>
@@ -27,7 +27,7 @@
     <alpha-z-error unit="arcsec">18</alpha-z-error>
     <g-sensitivity unit="deg/h/g">-0.015 0.01 0.02</g-sensitivity>
     <nonlinearity><full-scale unit="deg/s">200</full-scale><quadratic unit="ppm">-50</quadratic><cubic unit="ppm">250</cubic></nonlinearity>
-    <noise><white unit="rad/s/sqrt(Hz)">1e-06</white><bias-instability unit="deg/h">0.01</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">1e-06</white><bias-instability unit="deg/h">0.05</bias-instability></noise>
   </channel>
   <channel ref="G3">
     <bias unit="deg/h">0.12</bias>
@@ -36,7 +36,7 @@
     <alpha-z-error unit="arcsec">22</alpha-z-error>
     <g-sensitivity unit="deg/h/g">0.02 0.015 -0.01</g-sensitivity>
     <nonlinearity><full-scale unit="deg/s">200</full-scale><quadratic unit="ppm">40</quadratic><cubic unit="ppm">-350</cubic></nonlinearity>
-    <noise><white unit="rad/s/sqrt(Hz)">1e-06</white><bias-instability unit="deg/h">0.01</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">1e-06</white><bias-instability unit="deg/h">0.05</bias-instability></noise>
   </channel>
   <channel ref="G4">
     <bias unit="deg/h">-0.05</bias>
@@ -45,6 +45,6 @@
     <alpha-z-error unit="arcsec">-20</alpha-z-error>
     <g-sensitivity unit="deg/h/g">-0.01 -0.02 0.01</g-sensitivity>
     <nonlinearity><full-scale unit="deg/s">200</full-scale><quadratic unit="ppm">-70</quadratic><cubic unit="ppm">280</cubic></nonlinearity>
-    <noise><white unit="rad/s/sqrt(Hz)">1e-06</white><bias-instability unit="deg/h">0.01</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">1e-06</white><bias-instability unit="deg/h">0.05</bias-instability></noise>
   </channel>
 </truth>

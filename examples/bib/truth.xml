@@ -18,7 +18,7 @@
     <alpha-x-error unit="arcsec">25</alpha-x-error>
     <alpha-z-error unit="arcsec">-18</alpha-z-error>
     <lever-arm unit="mm">40 -12 25</lever-arm>
-    <noise><white unit="m/s^2/sqrt(Hz)">2e-05</white><bias-instability unit="ug">3</bias-instability></noise>
+    <noise><white unit="m/s^2/sqrt(Hz)">2e-05</white><bias-instability unit="ug">5</bias-instability></noise>
   </channel>
   <channel ref="A2">
     <bias unit="m/s^2">-15.00085</bias>
@@ -26,7 +26,7 @@
     <alpha-x-error unit="arcsec">-30</alpha-x-error>
     <alpha-z-error unit="arcsec">22</alpha-z-error>
     <lever-arm unit="mm">-15 35 -20</lever-arm>
-    <noise><white unit="m/s^2/sqrt(Hz)">2e-05</white><bias-instability unit="ug">3</bias-instability></noise>
+    <noise><white unit="m/s^2/sqrt(Hz)">2e-05</white><bias-instability unit="ug">5</bias-instability></noise>
   </channel>
   <channel ref="A3">
     <bias unit="m/s^2">-14.99931</bias>
@@ -34,7 +34,7 @@
     <alpha-x-error unit="arcsec">12</alpha-x-error>
     <alpha-z-error unit="arcsec">35</alpha-z-error>
     <lever-arm unit="mm">10 -25 -45</lever-arm>
-    <noise><white unit="m/s^2/sqrt(Hz)">2e-05</white><bias-instability unit="ug">3</bias-instability></noise>
+    <noise><white unit="m/s^2/sqrt(Hz)">2e-05</white><bias-instability unit="ug">5</bias-instability></noise>
   </channel>
   <channel ref="G1">
     <bias unit="deg/h">0.012</bias>
@@ -42,7 +42,7 @@
     <alpha-x-error unit="arcsec">8</alpha-x-error>
     <alpha-z-error unit="arcsec">-6</alpha-z-error>
     <g-sensitivity unit="deg/h/g">0.002 -0.001 0.003</g-sensitivity>
-    <noise><white unit="rad/s/sqrt(Hz)">3e-07</white><bias-instability unit="deg/h">0.002</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">3e-07</white><bias-instability unit="deg/h">0.005</bias-instability></noise>
   </channel>
   <channel ref="G2">
     <bias unit="deg/h">-0.008</bias>
@@ -50,7 +50,7 @@
     <alpha-x-error unit="arcsec">-11</alpha-x-error>
     <alpha-z-error unit="arcsec">9</alpha-z-error>
     <g-sensitivity unit="deg/h/g">-0.002 0.002 0.001</g-sensitivity>
-    <noise><white unit="rad/s/sqrt(Hz)">3e-07</white><bias-instability unit="deg/h">0.002</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">3e-07</white><bias-instability unit="deg/h">0.005</bias-instability></noise>
   </channel>
   <channel ref="G3">
     <bias unit="deg/h">0.015</bias>
@@ -58,6 +58,6 @@
     <alpha-x-error unit="arcsec">5</alpha-x-error>
     <alpha-z-error unit="arcsec">12</alpha-z-error>
     <g-sensitivity unit="deg/h/g">0.001 0.003 -0.002</g-sensitivity>
-    <noise><white unit="rad/s/sqrt(Hz)">3e-07</white><bias-instability unit="deg/h">0.002</bias-instability></noise>
+    <noise><white unit="rad/s/sqrt(Hz)">3e-07</white><bias-instability unit="deg/h">0.005</bias-instability></noise>
   </channel>
 </truth>
