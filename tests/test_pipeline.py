@@ -105,3 +105,11 @@ def test_redundant_masks(calibrated):
     # G2 and G4 share the z axis: dropping G1 or G3 leaves x-y undetermined
     assert masks == [0b1111, 0b0111, 0b1101]
     assert results.apply_model.auxiliary == ("a_x", "a_y", "a_z")
+
+
+def test_date_of_test_comes_from_the_data(calibrated):
+    """bdus-d's block headers carry a Date line: it is the results' date of test."""
+    _, results = calibrated("bdus-d")
+    assert results.header.test_date == "2026-11-20"
+    _, bib = calibrated("bib")
+    assert bib.header.test_date is None          # CSV files without a date

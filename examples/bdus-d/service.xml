@@ -76,10 +76,12 @@
         <header-field key="name">^Name: (?P&lt;value&gt;\S+)$</header-field>
         <header-field key="table">^Table: (?P&lt;value&gt;.*)$</header-field>
         <header-field key="operator">^Operator: (?P&lt;value&gt;.*)$</header-field>
+        <header-field key="date">^Date: (?P&lt;value&gt;\S+)$</header-field>
         <template>
           <line>=== POSITION {index} ===</line>
           <line>Name: {name}</line>
           <line>Table: I={psi_i_deg:.4f} M={psi_m_deg:.4f} O={psi_o_deg:.4f} rate={rate_dps:.4f}</line>
+          <line>Date: 2026-11-20</line>
           <line>Operator: Demo</line>
           <line>--- data ---</line>
         </template>
