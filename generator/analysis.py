@@ -58,11 +58,16 @@ def position_mean_sigmas(service: ServiceFile, curve: NoiseCurve, subset: Canoni
 
 
 def run_canonical(service: ServiceFile, data: Collected, curve: NoiseCurve
-                  ) -> tuple[CanonicalResult, CanonicalErrors]:
-    """The canonical calibration on the same position means, and its error budget."""
+                  ) -> tuple[CanonicalResult, CanonicalErrors] | StrapcalError:
+    """The canonical calibration on the same position means, and its error budget;
+    the error naming the missing positions when the plan lacks the canonical subset
+    (the regression does not need it)."""
     needs_turning = any(c.kind == "gyro" for c in service.device.channels)
-    subset = find_canonical(service.plan, service.stand, require_turning=needs_turning,
-                            source=service.path)
+    try:
+        subset = find_canonical(service.plan, service.stand, require_turning=needs_turning,
+                                source=service.path)
+    except StrapcalError as missing:
+        return missing
     rates = data.realised_rate or None
     result = canonical_calibration(service.device, service.stand, subset, data.means,
                                    rates, source=service.path)

@@ -45,7 +45,9 @@ def run_demo(example: str, out: Path, data: str | None = None,
         files = simulate(service, truth, data_dir, DEMO_SEED)
         yield f"simulated {len(files)} raw file(s) into {data_dir} (seed {DEMO_SEED})"
         data = str(data_dir)
-    results = calibrate(service, read_data(service, data), quiet)
+    notes: list[str] = []
+    results = calibrate(service, read_data(service, data), quiet, notes)
+    yield from (f"note: {n}" for n in notes)
     results_path = out / RESULTS_NAME
     write_results(results, results_path)
     yield (f"results: {results_path} (verdict: "

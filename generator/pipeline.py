@@ -7,12 +7,14 @@ Results → results file. Renderers and emitters start from the file.
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 from . import results as R
 from .analysis import canonical_section, noise_curve, noise_section, run_canonical
 from .budget_section import budget_section
 from .collect import collect
+from .errors import StrapcalError
 from .fit import fit_channels, specs_from_service
 from .loader import load_service_file
 from .progress import Progress
@@ -33,8 +35,13 @@ def _test_date(raw: ServiceRawData) -> str | None:
     return None
 
 
-def calibrate(service: ServiceFile, raw: ServiceRawData, quiet: bool = True) -> R.Results:
-    """Fit, analyse and assemble the results of one calibration run (in memory)."""
+def calibrate(service: ServiceFile, raw: ServiceRawData, quiet: bool = True,
+              notes: list[str] | None = None) -> R.Results:
+    """Fit, analyse and assemble the results of one calibration run (in memory).
+
+    What could not be done and why (a plan without the canonical positions) is
+    appended to `notes`; the results then leave that section out.
+    """
     specs = specs_from_service(service)
     data = collect(service, raw, specs, quiet)
     bar = Progress("fitting", 3, quiet)
@@ -43,14 +50,20 @@ def calibrate(service: ServiceFile, raw: ServiceRawData, quiet: bool = True) -> 
     chans = [channel_fit(service.device.channel(f.channel), f) for f in fits]
     model = apply_model(service, fits)
     curve = noise_curve(service, data)
-    canon, canon_err = run_canonical(service, data, curve)
+    canonical = run_canonical(service, data, curve)
+    if isinstance(canonical, StrapcalError):
+        if notes is not None:
+            notes.append(f"no canonical calibration: {canonical}")
+        section, canon_err = None, None
+    else:
+        section, canon_err = canonical_section(service, *canonical), canonical[1]
     bar.step()
-    kinematics = "instantaneous"
     results = R.Results(
-        header=header(service, raw.file_sha256, kinematics, _test_date(raw)),
+        # Every sample has a time (logged, or its index over the sample rate), so a
+        # turning position's table angle is known at each sample: M(t), not k_c.
+        header=header(service, raw.file_sha256, "instantaneous", _test_date(raw)),
         quality=quality(data.quality), fits=tuple(chans), apply_model=model,
-        verdict=verdict(chans), canonical=canonical_section(service, canon, canon_err),
-        noise=noise_section(service, curve),
+        verdict=verdict(chans), canonical=section, noise=noise_section(service, curve),
         budget=budget_section(service, fits, chans, curve, canon_err,
                               data.mean_temperature),
     )
@@ -63,7 +76,10 @@ def calibrate_to_file(service_path: str, data_dir: str, out_dir: str,
     """Run `calibrate` and write `out_dir`/results.xml atomically; returns its path."""
     service = load_service_file(service_path)
     raw = read_data(service, data_dir)
-    results = calibrate(service, raw, quiet)
+    notes: list[str] = []
+    results = calibrate(service, raw, quiet, notes)
+    for note in notes:
+        sys.stderr.write(f"strapcal: note: {note}\n")
     path = Path(out_dir) / RESULTS_NAME
     path.parent.mkdir(parents=True, exist_ok=True)
     write_results(results, path)

@@ -113,3 +113,21 @@ def test_date_of_test_comes_from_the_data(calibrated):
     assert results.header.test_date == "2026-11-20"
     _, bib = calibrated("bib")
     assert bib.header.test_date is None          # CSV files without a date
+
+
+def test_plan_without_canonical_positions_still_calibrates(simulated):
+    """The regression needs no canonical subset: the section is left out, and the
+    note says which positions are missing."""
+    import dataclasses
+    from strapcal.readers import read_data
+    service = strapcal.load_service_file(EXAMPLES / "bdus-v" / "service.xml")
+    keep = tuple(p for p in service.plan.positions if p.name != "S01")
+    short = dataclasses.replace(service, plan=dataclasses.replace(service.plan, positions=keep))
+    raw = read_data(service, simulated("bdus-v"))
+    raw.positions = [p for p in raw.positions if p.position != "S01"]
+    notes: list[str] = []
+    from strapcal.pipeline import calibrate
+    results = calibrate(short, raw, notes=notes)
+    assert results.canonical is None and results.fits
+    assert len(notes) == 1 and "S1 (face +x up, heading 0°)" in notes[0]
+    assert all(p.sigma_canonical is None for p in results.budget.parameters)
