@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-import textwrap
 from pathlib import Path
 from typing import Callable
 
@@ -65,7 +64,7 @@ def _inspect(args: argparse.Namespace) -> int:
         except StrapcalError as err:
             problems.append(str(err))
     for text in problems:
-        sys.stderr.write("strapcal: " + textwrap.fill(text, width=100) + "\n")
+        sys.stderr.write(f"strapcal: {text}\n")
     return 1 if problems else 0
 
 
@@ -176,7 +175,7 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
     except StrapcalError as err:
-        sys.stderr.write("strapcal: " + textwrap.fill(str(err), width=100) + "\n")
+        sys.stderr.write(f"strapcal: {err}\n")
         return 1
     except KeyboardInterrupt:
         sys.stderr.write("strapcal: interrupted\n")
