@@ -86,7 +86,9 @@ def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulato
                    ) -> tuple[np.ndarray, float | None, bool, float]:
     total = np.zeros(len(service.device.channels))
     count = 0
-    first = last = None
+    first: tuple[float, float] | None = None
+    last: tuple[float, float] | None = None
+    raw_last = 0.0
     logged = False
     t_sum = 0.0
     for chunk in samples.chunks():
@@ -102,7 +104,13 @@ def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulato
             noise.add(chunk.readings)
         if chunk.table_angle is not None:
             logged = True
-            unwrapped = np.unwrap(chunk.table_angle)
+            # Unwrapped across chunks: a device that logs the angle modulo 360° must
+            # not lose a turn at a chunk boundary.
+            seq = chunk.table_angle if last is None else np.r_[raw_last, chunk.table_angle]
+            unwrapped = np.unwrap(seq)
+            if last is not None:
+                unwrapped = unwrapped[1:] - unwrapped[0] + last[1]
+            raw_last = float(chunk.table_angle[-1])
             if first is None:
                 first = (float(chunk.time[0]), float(unwrapped[0]))
             last = (float(chunk.time[-1]), float(unwrapped[-1]))
