@@ -41,5 +41,3 @@ def test_rate_from_an_angle_logged_modulo_a_turn_across_chunks():
                          file_sha256={})
     data = collect(sf, raw, specs_from_service(sf), quiet=True)
     assert data.realised_rate[dyn.name] == pytest.approx(dyn.rate, rel=1e-9)
-
-
