@@ -8,7 +8,7 @@ of each static position's series for the Allan deviation).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -70,6 +70,12 @@ def _realised_rate(first: tuple[float, float] | None, last: tuple[float, float] 
     return (last[1] - first[1]) / (last[0] - first[0])
 
 
+def _slope(t: np.ndarray, angle: np.ndarray) -> float:
+    """The least-squares rate (rad/s) of a logged angle over one chunk."""
+    dt = t - t.mean()
+    return float(dt @ (angle - angle.mean()) / (dt @ dt))
+
+
 def _temperature(service: ServiceFile, pos: Position, chunk: SampleChunk) -> np.ndarray:
     """T (K) of each sample: logged in the data, else the plan's set temperature."""
     if chunk.temperature is not None:
@@ -91,17 +97,10 @@ def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulato
     raw_last = 0.0
     logged = False
     t_sum = 0.0
+    turning = pos
     for chunk in samples.chunks():
         if len(chunk) == 0:
             continue
-        T = _temperature(service, pos, chunk) if with_temperature else None
-        t_sum += 0.0 if T is None else float(T.sum())
-        R = input_vectors(service.stand, pos, chunk.time, chunk.table_angle, T)
-        acc.add(pos.name, R, chunk.readings)
-        total += chunk.readings.sum(axis=0)
-        count += len(chunk)
-        if noise is not None:
-            noise.add(chunk.readings)
         if chunk.table_angle is not None:
             logged = True
             # Unwrapped across chunks: a device that logs the angle modulo 360° must
@@ -114,6 +113,18 @@ def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulato
             if first is None:
                 first = (float(chunk.time[0]), float(unwrapped[0]))
             last = (float(chunk.time[-1]), float(unwrapped[-1]))
+            if pos.kind != "static" and len(chunk) > 1:
+                turning = replace(pos, kind="dynamic", rate=_slope(chunk.time, unwrapped))
+        T = _temperature(service, pos, chunk) if with_temperature else None
+        t_sum += 0.0 if T is None else float(T.sum())
+        # A turning table's rate is the logged angle's (chi = 1): the stand's rate
+        # and turn-angle errors then do not reach the fit.
+        R = input_vectors(service.stand, turning, chunk.time, chunk.table_angle, T)
+        acc.add(pos.name, R, chunk.readings)
+        total += chunk.readings.sum(axis=0)
+        count += len(chunk)
+        if noise is not None:
+            noise.add(chunk.readings)
     return total / max(count, 1), _realised_rate(first, last), logged, t_sum / max(count, 1)
 
 

@@ -83,6 +83,14 @@ def _plan_inputs(service: ServiceFile, temperatures: Mapping[str, float] | None,
                       for p in service.plan.positions])
 
 
+def logs_table_angle(service: ServiceFile) -> bool:
+    """Whether the raw data carries the table's inner-axis angle."""
+    iface = service.interface
+    if iface.binary is None and iface.text is None:
+        return False          # an interface under construction (tests): nothing logged
+    return any(f.role == "table-angle" for f in iface.reading_fields())
+
+
 def plan_design(service: ServiceFile, *, with_temperature: bool = False,
                 chi: float = 1.0, temperatures: Mapping[str, float] | None = None
                 ) -> PlanDesign:
@@ -100,8 +108,14 @@ def plan_design(service: ServiceFile, *, with_temperature: bool = False,
     weight = np.concatenate(weight)
     R = _plan_inputs(service, temps, chi, None)
     scale = {"g": service.stand.g, "earth_rate": service.stand.earth_rate}
+    # Where the data logs the table angle, the fit takes the turning rate from it
+    # (strapcal.collect): a rate or turn-angle error of the stand does not enter.
+    immune = {"rate", "chi"} if logs_table_angle(service) else set()
     dR = []
     for name in STAND_PARAMETERS:
+        if name in immune:
+            dR.append(np.zeros_like(R))
+            continue
         h = _STEP * scale.get(name, 1.0)
         plus = _plan_inputs(service, temps, chi, StandErrors(**{name: h}))
         minus = _plan_inputs(service, temps, chi, StandErrors(**{name: -h}))
