@@ -5,7 +5,6 @@
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 import numpy as np
 
@@ -18,6 +17,7 @@ from .collect import Collected
 from .errors import StrapcalError
 from .results_build import parameter_units
 from .physical import angle_deviation
+from .regression_errors import rate_immune
 from .service import Channel, ServiceFile
 
 
@@ -71,12 +71,8 @@ def run_canonical(service: ServiceFile, data: Collected, curve: NoiseCurve
     rates = data.realised_rate or None
     result = canonical_calibration(service.device, service.stand, subset, data.means,
                                    rates, source=service.path)
-    stand = service.stand
-    if rates:
-        # The formulas then divide by the rate the table angle logged: a rate or χ
-        # error of the stand no longer enters them.
-        stand = replace(stand, accuracy=replace(stand.accuracy, rate=0.0, chi=0.0))
-    errors = canonical_errors(service.device, stand, subset, result,
+    # With a logged angle the formulas divide by the rate it shows (`rates`).
+    errors = canonical_errors(service.device, rate_immune(service).stand, subset, result,
                               position_mean_sigmas(service, curve, subset), rates_used=rates)
     return result, errors
 

@@ -4,7 +4,6 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -15,7 +14,7 @@ from .budget import position_budget, sigmas_from_errors
 from .canonical_errors import CanonicalErrors
 from .fit import ChannelFit as Fit
 from .fit import uses_temperature
-from .regression_errors import channel_errors, logs_table_angle, parameter_errors, plan_design
+from .regression_errors import channel_errors, parameter_errors, plan_design, rate_immune
 from .service import ServiceFile
 from .stand_requirements import stand_requirements
 
@@ -47,15 +46,6 @@ def _estimated(fit: R.ChannelFit) -> np.ndarray:
     return np.array(out)
 
 
-def _rate_immune(service: ServiceFile) -> ServiceFile:
-    """The service with no rate or turn-angle error where the data logs the table
-    angle: the fit then takes the turning rate from the log (strapcal.collect)."""
-    if not logs_table_angle(service):
-        return service
-    acc = replace(service.stand.accuracy, rate=0.0, chi=0.0)
-    return replace(service, stand=replace(service.stand, accuracy=acc))
-
-
 def budget_section(service: ServiceFile, fits: Sequence[Fit], chans: Sequence[R.ChannelFit],
                    curve: NoiseCurve, canonical: CanonicalErrors | None,
                    temperatures: Mapping[str, float] | None = None) -> R.Budget:
@@ -76,7 +66,7 @@ def budget_section(service: ServiceFile, fits: Sequence[Fit], chans: Sequence[R.
     ids = [c.id for c in service.device.channels]
     measured = [c for c in chans if c.kind in ("accelerometer", "gyro")]
     entries = position_budget(
-        _rate_immune(service),
+        rate_immune(service),
         channel_params={c.channel: _estimated(c) for c in measured},
         channel_sigma={c.channel: sigmas_from_errors(params, c.channel) for c in measured},
         noise_sigma_mean={c.channel: float(curve.adev_at[ids.index(c.channel)])

@@ -23,7 +23,6 @@ so the report does not depend on how many processes share the work.
 
 from __future__ import annotations
 
-import dataclasses
 import os
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -243,18 +242,13 @@ def canonical_prediction(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray
     from .analysis import noise_curve, position_mean_sigmas
     from .canonical import canonical_calibration
     from .canonical_errors import canonical_errors
+    from .regression_errors import rate_immune
     if ctx.subset is None:
         return {}
     sf, rates = ctx.service, run.realised_rate or None
     result = canonical_calibration(sf.device, sf.stand, ctx.subset, run.means, rates,
                                    source=sf.path)
-    stand = sf.stand
-    if rates:
-        # The formulas divide by the rate the encoder logged: the commanded rate's
-        # error and χ do not reach them.
-        stand = dataclasses.replace(stand, accuracy=dataclasses.replace(
-            stand.accuracy, rate=0.0, chi=0.0))
-    errors = canonical_errors(sf.device, stand, ctx.subset, result,
+    errors = canonical_errors(sf.device, rate_immune(sf).stand, ctx.subset, result,
                               position_mean_sigmas(sf, noise_curve(sf, run.collected),
                                                    ctx.subset),
                               angle_errors="common", rates_used=rates)

@@ -20,6 +20,8 @@ and a central difference in R (step 1e-6 of the parameter's scale).
 
 from __future__ import annotations
 
+import dataclasses
+
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
@@ -89,6 +91,16 @@ def logs_table_angle(service: ServiceFile) -> bool:
     if iface.binary is None and iface.text is None:
         return False          # an interface under construction (tests): nothing logged
     return any(f.role == "table-angle" for f in iface.reading_fields())
+
+
+def rate_immune(service: ServiceFile) -> ServiceFile:
+    """`service` with no rate or turn-angle error where the data logs the table
+    angle: the fit and the canonical formulas then take the turning rate from the
+    log, so the stand's rate and χ errors do not reach them."""
+    if not logs_table_angle(service):
+        return service
+    acc = dataclasses.replace(service.stand.accuracy, rate=0.0, chi=0.0)
+    return dataclasses.replace(service, stand=dataclasses.replace(service.stand, accuracy=acc))
 
 
 def plan_design(service: ServiceFile, *, with_temperature: bool = False,
