@@ -9,7 +9,6 @@ before a byte is written, and the file is replaced atomically.
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import functools
 import hashlib
@@ -17,7 +16,6 @@ import importlib.resources
 import math
 import os
 import re
-import tempfile
 import types
 import typing
 from dataclasses import dataclass
@@ -28,6 +26,7 @@ import numpy as np
 import xmlschema
 from lxml import etree
 
+from .atomic import write_bytes
 from .errors import StrapcalError
 from .results import Results
 
@@ -217,24 +216,6 @@ def results_to_bytes(results: Results, path: str = "") -> bytes:
 
 
 # ---------------------------------------------------------------- file
-def _atomic_write(target: Path, data: bytes) -> None:
-    """Write `data` to a temp file beside `target`, then rename it over `target`:
-    a crash leaves either the old file or the new one, never half of one."""
-    mode = target.stat().st_mode & 0o777 if target.exists() else 0o644
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, mode)
-        os.replace(tmp, target)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
-
-
 def write_results(results: Results, path: str | os.PathLike[str]) -> str:
     """Write `results` to `path` atomically; return the SHA-256 (hex) of the bytes.
 
@@ -243,7 +224,7 @@ def write_results(results: Results, path: str | os.PathLike[str]) -> str:
     target = Path(path)
     data = results_to_bytes(results, str(target))
     try:
-        _atomic_write(target, data)
+        write_bytes(target, data)
     except OSError as exc:
         raise StrapcalError(str(target), "", f"cannot write results: {exc.strerror or exc}") from exc
     return hashlib.sha256(data).hexdigest()
