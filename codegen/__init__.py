@@ -66,6 +66,18 @@ def tables(model: ApplyModel) -> Tables:
     )
 
 
+def shape_context(model: ApplyModel, t: Tables) -> dict[str, object]:
+    """What both languages' templates read about the model's shape (sizes, names,
+    masks, Gauss–Newton); each emitter adds its own spelling of numbers and names."""
+    return {
+        "C": len(model.channels), "U": len(model.unknowns), "A": len(model.auxiliary),
+        "unknowns": list(model.unknowns), "auxiliary": list(model.auxiliary),
+        "redundant": model.redundant, "mask_count": len(t.masks),
+        "gauss_newton": t.nonlinear != 0 and model.gauss_newton_steps > 0,
+        "steps": model.gauss_newton_steps,
+    }
+
+
 def preamble_lines(meta: CodeMeta, template: str) -> list[str]:
     """The traceability lines every generated file starts with (raw text; the
     language escapes them into its comment syntax)."""

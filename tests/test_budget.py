@@ -9,6 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from test_jacobians import numeric_reading  # the one SymPy-free reference reading
+
 from strapcal import budget as B
 from strapcal.errors import StrapcalError
 from strapcal.jacobians import PositionArrays, StandValues, model_jacobians
@@ -54,24 +56,12 @@ def cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return tmp_path_factory.mktemp("jac-cache")
 
 
-def numeric_reading(kind: str, R: np.ndarray, ch: np.ndarray) -> np.ndarray:
-    """Eq. (6) solved for n from NumPy kinematics, independently of SymPy."""
-    mu, beta, tau, rho, eps, ax, az = ch
-    e = np.array([np.cos(az), -np.sin(az) * np.cos(ax), np.sin(az) * np.sin(ax)])
-    p = np.array([-np.sin(az), -np.cos(az) * np.cos(ax), np.cos(az) * np.sin(ax)])
-    q = np.array([0.0, np.sin(ax), np.cos(ax)])
-    C = np.vstack([e, (-p - q) / np.sqrt(2), (-p + q) / np.sqrt(2)])
-    a, w = R[:, 1:4], R[:, 4:7]
-    u, other = (a, w) if kind == "accelerometer" else (w, a)
-    return (u @ e - mu - (other @ C.T) @ np.array([tau, rho, eps])) / beta
-
-
 def mean_reading(service: ServiceFile, p: Position, kind: str, ch: np.ndarray,
                  errors: StandErrors | None = None) -> float:
     """The position mean over its own sample clock k/f_s."""
     n = 1 if p.kind == "static" else int(round(p.duration * FS))
     R = input_vectors(service.stand, p, np.arange(n) / FS, None, errors=errors)
-    return float(numeric_reading(kind, R, ch).mean())
+    return float(numeric_reading(service.stand, kind, R, ch).mean())
 
 
 def fd_stand(service: ServiceFile, p: Position, kind: str, ch: np.ndarray) -> np.ndarray:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from strapcal.apply_model import ApplyModel
 from strapcal.atomic import write_bytes
-from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, tables
+from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_context, tables
 from strapcal.codegen.ada.config import AdaConfig
 from strapcal.codegen.ada.printer import AdaPrinter
 from strapcal.codegen.expressions import printed_rows
@@ -44,19 +44,15 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
     p = AdaPrinter(config)
     t = tables(model)
     unit = prefix(meta) + "_apply"
-    gauss_newton = t.nonlinear != 0 and model.gauss_newton_steps > 0
-    ctx: dict[str, object] = {
+    ctx = shape_context(model, t)
+    ctx.update({
         "file": unit, "package": ada_name(unit), "real_type": config.real_type,
         "zero": p.literal(0.0),
-        "C": len(model.channels), "U": len(model.unknowns), "A": len(model.auxiliary),
         "channels": [ada_comment_text(c) for c in model.channels],
-        "unknowns": list(model.unknowns), "auxiliary": list(model.auxiliary),
-        "redundant": model.redundant, "mask_count": len(t.masks),
         "masks": [f"16#{m:X}#" for m in t.masks],
-        "gauss_newton": gauss_newton, "steps": model.gauss_newton_steps,
-    }
+    })
     ctx.update(_numbers(t, p))
-    if gauss_newton:
+    if ctx["gauss_newton"]:
         ctx.update(printed_rows(model, p))
     return ctx
 

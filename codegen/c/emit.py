@@ -6,7 +6,7 @@ from pathlib import Path
 
 from strapcal.apply_model import ApplyModel
 from strapcal.atomic import write_bytes
-from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, tables
+from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_context, tables
 from strapcal.codegen.c.config import CConfig
 from strapcal.codegen.c.printer import CPrinter
 from strapcal.codegen.expressions import printed_rows
@@ -32,19 +32,15 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
     p = CPrinter(config)
     t = tables(model)
     name = prefix(meta) + "_apply"
-    gauss_newton = t.nonlinear != 0 and model.gauss_newton_steps > 0
-    ctx: dict[str, object] = {
+    ctx = shape_context(model, t)
+    ctx.update({
         "name": name, "NAME": name.upper(), "real": config.scalar,
         "zero": p.literal(0.0), "sqrt": "sqrt" + config.math_suffix,
-        "C": len(model.channels), "U": len(model.unknowns), "A": len(model.auxiliary),
         "channels": [c_comment_text(c) for c in model.channels],
-        "unknowns": list(model.unknowns), "auxiliary": list(model.auxiliary),
-        "redundant": model.redundant, "mask_count": len(t.masks),
         "masks": [f"0x{m:X}" for m in t.masks],
-        "gauss_newton": gauss_newton, "steps": model.gauss_newton_steps,
-    }
+    })
     ctx.update(_numbers(t, p))
-    if gauss_newton:
+    if ctx["gauss_newton"]:
         ctx.update(printed_rows(model, p))
     return ctx
 
