@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from strapcal.apply_reference import forward, row_parts  # noqa: E402
+from strapcal.model.apply.reference import forward, row_parts  # noqa: E402
 from strapcal.codegen import CodeMeta, emit  # noqa: E402
 from vectors import SHAPES, Shape, random_inputs  # noqa: E402
 

@@ -22,9 +22,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
-from strapcal.kinematics import rate_of  # noqa: E402
-from strapcal.loader import load_service_file  # noqa: E402
-from strapcal.results_read import load_results  # noqa: E402
+from strapcal.model.kinematics import rate_of  # noqa: E402
+from strapcal.service.loader import load_service_file  # noqa: E402
+from strapcal.results.read import load_results  # noqa: E402
 from vectors import Shape  # noqa: E402
 
 EXAMPLES = ("bib", "bdus-d", "bdus-v")

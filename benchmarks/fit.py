@@ -41,7 +41,7 @@ SKLEARN_LIMIT_GB = 14       # leaves room for the other work on a 24 GB machine
 
 
 def features(degree: int):
-    from strapcal.features import feature_set
+    from strapcal.service.features import feature_set
     return feature_set(degree, ("a", "w"))
 
 
@@ -95,8 +95,8 @@ def chunks(n_samples: int, degree: int, chunk: int = CHUNK
 
 
 def work_strapcal(n_samples: int, degree: int, chunk: int) -> dict:
-    from strapcal.accumulate import Accumulator, nominal_input_scale
-    from strapcal.solve import solve_channels
+    from strapcal.fit.accumulate import Accumulator, nominal_input_scale
+    from strapcal.fit.solve import solve_channels
     feats = features(degree)
     acc = Accumulator(feats, C, nominal_input_scale(G * 1.5, 2.0))
     t_acc = 0.0

@@ -30,7 +30,7 @@ from test_writers_roundtrip import (  # noqa: E402  (the example interfaces)
 
 from strapcal.readers import read_data, scan  # noqa: E402
 from strapcal.readers.binary import frame_dtype  # noqa: E402
-from strapcal.writers import Faults, encode_frames, encode_records, header_lines  # noqa: E402
+from strapcal.readers.writers import Faults, encode_frames, encode_records, header_lines  # noqa: E402
 
 PIECE = 1 << 20                       # frames per generated piece
 

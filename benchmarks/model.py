@@ -19,7 +19,7 @@ import time
 CHILD = r"""
 import json, math, sys, time
 t0 = time.perf_counter()
-from strapcal.jacobians import model_jacobians
+from strapcal.model.jacobians import model_jacobians
 from strapcal.service import Stand
 t_import = time.perf_counter() - t0
 stand = Stand("bib", math.radians(55.7558), 9.81552, 7.292115e-5)

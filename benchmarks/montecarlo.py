@@ -4,7 +4,7 @@
         [--examples bib bdus-d bdus-v] [--white] [--out DIR]
 
 Each example: `runs` simulated calibrations with the truth file's noise and stand
-errors drawn from the service file's accuracies (strapcal.montecarlo), both
+errors drawn from the service file's accuracies (strapcal.analysis.montecarlo), both
 methods; prints the table of spread / predicted σ per channel × parameter and
 the ratios outside the goal 0.85–1.15. `--white` keeps only the white part of the
 truth's noise (the noise the LS covariance assumes), to separate the estimator
@@ -18,12 +18,12 @@ import argparse
 import time
 from pathlib import Path
 
-from strapcal.cli_analysis import montecarlo_text, write_montecarlo_csv
-from strapcal.demo import EXAMPLES, example_file
-from strapcal.inmemory import white_noise_only
-from strapcal.loader import load_service_file
-from strapcal.montecarlo import run_montecarlo
-from strapcal.truth import load_truth
+from strapcal.cli.analysis import montecarlo_text, write_montecarlo_csv
+from strapcal.cli.demo import EXAMPLES, example_file
+from strapcal.simulate.inmemory import white_noise_only
+from strapcal.service.loader import load_service_file
+from strapcal.analysis.montecarlo import run_montecarlo
+from strapcal.simulate.truth import load_truth
 
 
 def main() -> None:

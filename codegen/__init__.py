@@ -12,8 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
-from strapcal.apply_reference import row_parts
-from strapcal.apply_model import ApplyModel
+from strapcal.model.apply.reference import row_parts
+from strapcal.model.apply.spec import ApplyModel
 from strapcal.codegen.names import identifier
 
 

@@ -16,8 +16,8 @@ from typing import Protocol
 
 import sympy
 
-from strapcal.apply_reference import row_parts
-from strapcal.apply_model import ApplyModel
+from strapcal.model.apply.reference import row_parts
+from strapcal.model.apply.spec import ApplyModel
 
 # The array names the generated code uses; printers render them.
 X = sympy.IndexedBase("x")          # unknowns, SI

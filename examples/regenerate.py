@@ -22,13 +22,13 @@ import shutil
 import sys
 from pathlib import Path
 
-from strapcal.codegen_run import generate_code
-from strapcal.loader import load_service_file
-from strapcal.pipeline import RESULTS_NAME, calibrate
+from strapcal.codegen.run import generate_code
+from strapcal.service.loader import load_service_file
+from strapcal.analysis.pipeline import RESULTS_NAME, calibrate
 from strapcal.readers import read_data
-from strapcal.results_write import write_results
-from strapcal.simulator import simulate
-from strapcal.truth import load_truth
+from strapcal.results.write import write_results
+from strapcal.simulate.files import simulate
+from strapcal.simulate.truth import load_truth
 
 HERE = Path(__file__).resolve().parent
 EXAMPLES = ("bib", "bdus-d", "bdus-v")

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__version__ = "0.1.0"
+from strapcal.version import __version__
 
 __all__ = ["load_service_file", "read_data", "calibrate", "write_results", "load_results",
            "apply", "StrapcalError", "__version__"]
@@ -23,13 +23,13 @@ __all__ = ["load_service_file", "read_data", "calibrate", "write_results", "load
 
 def load_service_file(path: str):
     """Load, validate and convert a service file to SI dataclasses."""
-    from .loader import load_service_file as load
+    from strapcal.service.loader import load_service_file as load
     return load(str(path))
 
 
 def read_data(service, directory):
     """The raw data of a run (lazy, streaming) as the service file's interface says."""
-    from .readers import read_data as read
+    from strapcal.readers import read_data as read
     return read(service, directory)
 
 
@@ -40,8 +40,8 @@ def calibrate(service, data, quiet: bool = True):
     or the directory of the raw files. Returns the Results (write them with
     `write_results`).
     """
-    from .pipeline import calibrate as run
-    from .service import ServiceFile
+    from strapcal.analysis.pipeline import calibrate as run
+    from strapcal.service import ServiceFile
     sf = service if isinstance(service, ServiceFile) else load_service_file(service)
     raw = data if hasattr(data, "positions") else read_data(sf, data)
     return run(sf, raw, quiet)
@@ -49,13 +49,13 @@ def calibrate(service, data, quiet: bool = True):
 
 def write_results(results, path) -> str:
     """Write a results file atomically; returns the SHA-256 of its bytes."""
-    from .results_write import write_results as write
+    from strapcal.results.write import write_results as write
     return write(results, path)
 
 
 def load_results(path):
     """Load and validate a results file."""
-    from .results_read import load_results as load
+    from strapcal.results.read import load_results as load
     return load(str(path))
 
 
@@ -67,13 +67,13 @@ def apply(model, readings, mask: int | None = None, auxiliary=None):
     `auxiliary` the inputs no channel senses (e.g. acceleration, m/s^2, for a
     rate-only unit's g-sensitivity).
     """
-    from .apply_reference import apply as run
+    from strapcal.model.apply.reference import apply as run
     m = getattr(model, "apply_model", model)
     return run(m, readings, mask, auxiliary)
 
 
 def __getattr__(name: str) -> Any:
     if name == "StrapcalError":
-        from .errors import StrapcalError
+        from strapcal.errors import StrapcalError
         return StrapcalError
     raise AttributeError(name)

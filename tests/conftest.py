@@ -13,9 +13,9 @@ EXAMPLES = ROOT / "examples"
 @pytest.fixture(scope="session")
 def simulated(tmp_path_factory):
     """example name → raw-data folder simulated from its truth (seed 1)."""
-    from strapcal.loader import load_service_file
-    from strapcal.simulator import simulate
-    from strapcal.truth import load_truth
+    from strapcal.service.loader import load_service_file
+    from strapcal.simulate.files import simulate
+    from strapcal.simulate.truth import load_truth
 
     cache: dict[str, Path] = {}
 

@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from strapcal.accumulate import (BLOCK, Accumulator, nominal_input_scale, power_of_two,
+from strapcal.fit.accumulate import (BLOCK, Accumulator, nominal_input_scale, power_of_two,
                                  remove)
 from strapcal.errors import StrapcalError
-from strapcal.features import evaluate, feature_set, parse_feature
+from strapcal.service.features import evaluate, feature_set, parse_feature
 
 G = 9.80665
 

@@ -6,7 +6,7 @@ import allantools
 import numpy as np
 import pytest
 
-from strapcal.allan import (
+from strapcal.analysis.allan import (
     noise_vs_averaging_time, overlapping_allan_deviation, std_of_mean,
 )
 from strapcal.errors import StrapcalError

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from strapcal.apply_reference import apply, cholesky_solve, forward, jacobian
-from strapcal.apply_build import build_apply_model
-from strapcal.apply_model import (
+from strapcal.model.apply.reference import apply, cholesky_solve, forward, jacobian
+from strapcal.model.apply.build import build_apply_model
+from strapcal.model.apply.spec import (
     STATUS_NONFINITE_INPUT, STATUS_OK, STATUS_TOO_FEW_CHANNELS, ApplyRow,
 )
 from strapcal.errors import StrapcalError

@@ -1,4 +1,4 @@
-"""Per-position error budget (strapcal.budget, eq. 10–15) against finite differences."""
+"""Per-position error budget (strapcal.analysis.budget.variations, eq. 10–15) against finite differences."""
 
 from __future__ import annotations
 
@@ -11,10 +11,10 @@ import pytest
 
 from test_jacobians import numeric_reading  # the one SymPy-free reference reading
 
-from strapcal import budget as B
+from strapcal.analysis.budget import variations as B
 from strapcal.errors import StrapcalError
-from strapcal.jacobians import PositionArrays, StandValues, model_jacobians
-from strapcal.kinematics import StandErrors, input_vectors
+from strapcal.model.jacobians import PositionArrays, StandValues, model_jacobians
+from strapcal.model.kinematics import StandErrors, input_vectors
 from strapcal.results import CHANNEL_PARAMETERS, STAND_PARAMETERS, ParameterErrors
 from strapcal.service import (Channel, Device, Interface, Layout, ModelSettings, Plan,
                               Position, ProtocolSettings, ServiceFile, Stand, StandAccuracy)

@@ -11,10 +11,10 @@ import itertools
 import numpy as np
 import pytest
 
-from strapcal.canonical import canonical_calibration, physical_view
-from strapcal.canonical_positions import FACES, find_canonical
+from strapcal.analysis.canonical.method import canonical_calibration, physical_view
+from strapcal.analysis.canonical.positions import FACES, find_canonical
 from strapcal.errors import StrapcalError
-from strapcal.kinematics import input_vectors, orientation
+from strapcal.model.kinematics import input_vectors, orientation
 from strapcal.service import AxisRotation, Channel, Device, Plan, Position, Stand
 
 G, OMEGA_E, PHI = 9.81552, 7.292115e-5, np.radians(55.7558)

@@ -5,16 +5,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from strapcal.allan import noise_vs_averaging_time
-from strapcal.canonical import (
+from strapcal.analysis.allan import noise_vs_averaging_time
+from strapcal.analysis.canonical.method import (
     K_ROW_NAMES, PHYSICAL_NAMES, STAND_NAMES, accelerometer_row, canonical_calibration,
     gyro_row, physical_view,
 )
-from strapcal.canonical_errors import (
+from strapcal.analysis.canonical.errors import (
     STAND_PARAMETERS, canonical_errors, canonical_formulas, mean_sensitivities, mean_sigmas,
 )
-from strapcal.canonical_positions import find_canonical
-from strapcal.kinematics import StandErrors, full_turn_average_inputs, input_vectors
+from strapcal.analysis.canonical.positions import find_canonical
+from strapcal.model.kinematics import StandErrors, full_turn_average_inputs, input_vectors
 from strapcal.service import Stand, StandAccuracy
 
 from test_canonical import DEVICE, G, OMEGA_E, PHI, canonical_plan, synthetic_means, true_rows

@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from strapcal.cli import main
+from strapcal.cli.app import main
 
 from conftest import EXAMPLES
 
@@ -80,7 +80,7 @@ def test_inspect_and_faults(capsys, tmp_path):
 
 
 def test_console_script_runs():
-    proc = subprocess.run([sys.executable, "-m", "strapcal.cli", "validate", BDUS_V],
+    proc = subprocess.run([sys.executable, "-m", "strapcal.cli.app", "validate", BDUS_V],
                           capture_output=True, text=True, check=False)
     assert proc.returncode == 0, proc.stderr
 

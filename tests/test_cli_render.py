@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from strapcal.cli import main
-from strapcal.signing import make_demo_identity
+from strapcal.cli.app import main
+from strapcal.render.signing import make_demo_identity
 from test_protocol import results_files
 
 SECRET = "test passphrase"
@@ -64,7 +64,7 @@ def test_tampered_byte_fails(signed, tmp_path, capsys) -> None:
 
 
 def test_unsigned_pdf_fails_verification(signed, tmp_path, capsys) -> None:
-    from strapcal.typst_compile import compile_pdf
+    from strapcal.render.typst.compile import compile_pdf
     out = tmp_path / "u.pdf"
     out.write_bytes(compile_pdf("Unsigned.", date=__import__("datetime").date(2025, 1, 1)))
     assert main(["verify", str(out), "--trust", str(signed["eng_ca"])]) == 1

@@ -1,5 +1,5 @@
 """The generated code of the three real examples, compiled with strict flags and
-run against the Python reference (strapcal.apply_reference.apply) on the
+run against the Python reference (strapcal.model.apply.reference.apply) on the
 example's own apply model.
 
 Inputs are realistic: the accelerometric input and body rate of every plan
@@ -20,16 +20,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from strapcal.apply_reference import apply, forward
-from strapcal.apply_model import STATUS_NONFINITE_INPUT, STATUS_TOO_FEW_CHANNELS, ApplyModel
+from strapcal.model.apply.reference import apply, forward
+from strapcal.model.apply.spec import STATUS_NONFINITE_INPUT, STATUS_TOO_FEW_CHANNELS, ApplyModel
 from strapcal.codegen import emit
 from strapcal.codegen.ada.emit import emit_ada_test_main
 from strapcal.codegen.c.emit import emit_c_test_main
-from strapcal.codegen_run import code_meta
-from strapcal.features import INPUTS
-from strapcal.kinematics import input_vectors
-from strapcal.loader import load_service_file
-from strapcal.results_read import load_results
+from strapcal.codegen.run import code_meta
+from strapcal.service.features import INPUTS
+from strapcal.model.kinematics import input_vectors
+from strapcal.service.loader import load_service_file
+from strapcal.results.read import load_results
 from strapcal.service import ServiceFile
 from vectors import Case, write_vectors
 

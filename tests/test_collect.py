@@ -7,11 +7,11 @@ import dataclasses
 import numpy as np
 import pytest
 
-from strapcal.collect import collect
-from strapcal.fit import specs_from_service
-from strapcal.loader import load_service_file
+from strapcal.fit.collect import collect
+from strapcal.fit.channels import specs_from_service
+from strapcal.service.loader import load_service_file
 from strapcal.readers import ServiceRawData
-from strapcal.samples import PositionSamples, Quality, SampleChunk
+from strapcal.readers.samples import PositionSamples, Quality, SampleChunk
 
 from conftest import EXAMPLES
 

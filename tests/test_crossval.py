@@ -5,12 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from strapcal.accumulate import Accumulator
-from strapcal.crossval import DegreeScore, choose_degree, cross_validate, make_folds
+from strapcal.fit.accumulate import Accumulator
+from strapcal.fit.crossval import DegreeScore, choose_degree, cross_validate, make_folds
 from strapcal.errors import StrapcalError
-from strapcal.features import evaluate, feature_set
-from strapcal.fit import ChannelSpec, fit_stream
-from strapcal.solve import solve_channel
+from strapcal.service.features import evaluate, feature_set
+from strapcal.fit.channels import ChannelSpec, fit_stream
+from strapcal.fit.solve import solve_channel
 
 G = 9.80665
 

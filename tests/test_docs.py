@@ -8,10 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from strapcal.docs import write_docs
+from strapcal.render.docs.document import write_docs
 from strapcal.errors import StrapcalError
-from strapcal.symbolic import k_row
-from strapcal.typst_math import typst_math
+from strapcal.model.symbolic import k_row
+from strapcal.render.typst.math import typst_math
 from test_protocol import results_files
 
 

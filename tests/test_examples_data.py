@@ -15,13 +15,13 @@ from pathlib import Path
 
 import pytest
 
-from strapcal.loader import load_service_file
-from strapcal.pipeline import RESULTS_NAME, calibrate
+from strapcal.service.loader import load_service_file
+from strapcal.analysis.pipeline import RESULTS_NAME, calibrate
 from strapcal.readers import read_data
-from strapcal.results_read import load_results, results_from_bytes
-from strapcal.results_write import write_results
-from strapcal.simulator import simulate
-from strapcal.truth import load_truth
+from strapcal.results.read import load_results, results_from_bytes
+from strapcal.results.write import write_results
+from strapcal.simulate.files import simulate
+from strapcal.simulate.truth import load_truth
 
 EXAMPLES_DIR = Path(__file__).resolve().parents[1] / "examples"
 EXAMPLES = ("bib", "bdus-d", "bdus-v")

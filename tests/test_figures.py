@@ -8,7 +8,7 @@ from typing import Callable
 import numpy as np
 import pytest
 
-from strapcal import figures as F
+from strapcal.render import figures as F
 
 rng = np.random.default_rng(7)
 CH = ["A1", "A2", "G1"]

@@ -6,14 +6,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from strapcal.accumulate import Accumulator, nominal_input_scale
+from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.errors import StrapcalError
-from strapcal.features import evaluate, feature_set
-from strapcal.fit import (ChannelSpec, fit_channels, fit_stream, specs_from_service,
+from strapcal.service.features import evaluate, feature_set
+from strapcal.fit.channels import (ChannelSpec, fit_channels, fit_stream, specs_from_service,
                           union_features)
 from strapcal.service import (Channel, ChannelModel, Device, Interface, Layout,
                               ModelSettings, Plan, ProtocolSettings, ServiceFile, Stand)
-from strapcal.solve import solve_channel
+from strapcal.fit.solve import solve_channel
 
 G = 9.80665
 OMEGA_E = 7.292115e-5

@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 
 import golden
-from strapcal.cli import main
-from strapcal.codegen_run import generate_code
+from strapcal.cli.app import main
+from strapcal.codegen.run import generate_code
 
 EXAMPLES_DIR = Path(__file__).resolve().parents[1] / "examples"
 

@@ -1,4 +1,4 @@
-"""Lambdified readings and Jacobians (strapcal.jacobians): values, derivatives, cache."""
+"""Lambdified readings and Jacobians (strapcal.model.jacobians): values, derivatives, cache."""
 
 from __future__ import annotations
 
@@ -11,9 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from strapcal import jacobians as J
+from strapcal.model import jacobians as J
 from strapcal.errors import StrapcalError
-from strapcal.kinematics import full_turn_average_inputs, input_vectors
+from strapcal.model.kinematics import full_turn_average_inputs, input_vectors
 from strapcal.service import AxisRotation, Position, Stand
 
 PHI = math.radians(55.7558)
@@ -160,7 +160,7 @@ def test_env_cache_dir_and_bad_kind(tmp_path: Path, monkeypatch: pytest.MonkeyPa
 
 
 def test_concurrent_writers(tmp_path: Path) -> None:
-    code = ("import sys, math; from strapcal.jacobians import model_jacobians; "
+    code = ("import sys, math; from strapcal.model.jacobians import model_jacobians; "
             "from strapcal.service import Stand; "
             "s = Stand('c', 1.0, 9.8, 7e-5, lever_arm=(0.0, 0.0, 0.01)); "
             "print(model_jacobians(s, 'accelerometer', 'full-turn', sys.argv[1]).model_hash)")

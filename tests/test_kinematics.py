@@ -1,4 +1,4 @@
-"""Numeric stand kinematics (strapcal.kinematics) against SPEC §2 and the paper."""
+"""Numeric stand kinematics (strapcal.model.kinematics) against SPEC §2 and the paper."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from strapcal.errors import StrapcalError
-from strapcal.kinematics import (
+from strapcal.model.kinematics import (
     StandErrors, full_turn_average_inputs, inner_angle, input_vectors, orientation,
     whole_revolutions,
 )
@@ -167,7 +167,7 @@ def test_other_sequence_spin_rate_from_orientation_derivative() -> None:
 def _lambdified_R(stand: Stand, view: str):  # noqa: ANN202
     import sympy as sp
 
-    from strapcal import symbolic as S
+    from strapcal.model import symbolic as S
     return sp.lambdify(S.STAND_SYMBOLS, S.input_vector(stand, view), "numpy")
 
 

@@ -1,4 +1,4 @@
-"""Monte Carlo (strapcal.montecarlo), the in-memory run and the analysis commands."""
+"""Monte Carlo (strapcal.analysis.montecarlo), the in-memory run and the analysis commands."""
 
 from __future__ import annotations
 
@@ -12,20 +12,20 @@ import numpy as np
 import pytest
 from test_truth_recovery import NO_STAND_ERRORS, example, reduced
 
-from strapcal import cli
-from strapcal.cli_analysis import nominal_analyses
-from strapcal.collect import collect
-from strapcal.demo import example_file
+from strapcal.cli import app as cli
+from strapcal.cli.analysis import nominal_analyses
+from strapcal.fit.collect import collect
+from strapcal.cli.demo import example_file
 from strapcal.errors import StrapcalError
-from strapcal.fit import fit_channels, specs_from_service
-from strapcal.inmemory import (fit_in_memory, fixed_degree, white_noise_only,
+from strapcal.fit.channels import fit_channels, specs_from_service
+from strapcal.simulate.inmemory import (fit_in_memory, fixed_degree, white_noise_only,
                                without_bias_instability)
-from strapcal.montecarlo import draw_stand_errors, parallel_map, run_montecarlo, run_seeds
+from strapcal.analysis.montecarlo import draw_stand_errors, parallel_map, run_montecarlo, run_seeds
 from strapcal.readers import read_data
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import StandAccuracy
-from strapcal.simulator import simulate
-from strapcal.stand_requirements import stand_requirements, tolerance_budget, with_accuracy
+from strapcal.simulate.files import simulate
+from strapcal.analysis.stand_requirements import stand_requirements, tolerance_budget, with_accuracy
 
 
 def small_case():  # type: ignore[no-untyped-def]
@@ -156,7 +156,7 @@ def test_nominal_budget_predicts_the_calibrations_sigma() -> None:
     """The budget's σ_noise (nominal parameters, noise from the noise density) is the
     σ a white-noise calibration of the same plan reports, within 3 % (the true β, the
     estimated σ and the nonlinear terms differ a little)."""
-    from strapcal.regression_errors import channel_errors, plan_design
+    from strapcal.analysis.regression_errors import channel_errors, plan_design
     service, truth = example("bdus-v")
     truth = white_noise_only(truth)
     nominal = {a.channel: a for a in bdus_v_analyses()}

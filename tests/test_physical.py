@@ -1,4 +1,4 @@
-"""Physical view of a K row (strapcal.physical) and the truth model (strapcal.truth_model)."""
+"""Physical view of a K row (strapcal.model.physical) and the truth model (strapcal.simulate.forward)."""
 
 from __future__ import annotations
 
@@ -9,16 +9,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from strapcal import symbolic as S
+from strapcal.model import symbolic as S
 from strapcal.errors import StrapcalError
-from strapcal.features import evaluate, feature_set, linear_features
-from strapcal.jacobians import PositionArrays, StandValues, model_jacobians
-from strapcal.kinematics import input_vectors
-from strapcal.physical import (
+from strapcal.service.features import evaluate, feature_set, linear_features
+from strapcal.model.jacobians import PositionArrays, StandValues, model_jacobians
+from strapcal.model.kinematics import input_vectors
+from strapcal.model.physical import (
     NAMES, angle_deviation, k_row_from_physical, physical_values, physical_view, view_jacobian,
 )
 from strapcal.service import Position, Stand
-from strapcal.truth_model import TrueChannel, true_k_row, true_reading
+from strapcal.simulate.forward import TrueChannel, true_k_row, true_reading
 
 AZ = math.radians(54.7356)
 GYRO = {"mu": 3e-6, "beta": 1e-6, "alpha_x": math.radians(120), "alpha_z": AZ,

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import strapcal
-from strapcal.results_write import results_to_bytes
+from strapcal.results.write import results_to_bytes
 
 from conftest import EXAMPLES
 
@@ -64,7 +64,7 @@ def test_same_inputs_same_bytes(simulated, calibrated):
 
 def test_estimates_near_truth(calibrated):
     """The physical view of the fit is close to the truth the data came from."""
-    from strapcal.truth import load_truth
+    from strapcal.simulate.truth import load_truth
     service, results = calibrated("bdus-d")
     truth = load_truth(str(EXAMPLES / "bdus-d" / "truth.xml"), service)
     for ch, true in zip(service.device.channels, truth.channels):
@@ -89,7 +89,7 @@ def test_canonical_uses_a_subset(calibrated):
 
 def test_apply_recovers_a_static_input(calibrated):
     """Readings predicted by the fitted rows at a known input come back as it."""
-    from strapcal.apply_reference import forward
+    from strapcal.model.apply.reference import forward
     _, results = calibrated("bib")
     model = results.apply_model
     x_true = np.array([-5.0, 3.0, 7.5, 0.3, -0.2, 0.1])
@@ -126,7 +126,7 @@ def test_plan_without_canonical_positions_still_calibrates(simulated):
     raw = read_data(service, simulated("bdus-v"))
     raw.positions = [p for p in raw.positions if p.position != "S01"]
     notes: list[str] = []
-    from strapcal.pipeline import calibrate
+    from strapcal.analysis.pipeline import calibrate
     results = calibrate(short, raw, notes=notes)
     assert results.canonical is None and results.fits
     assert len(notes) == 1 and "S1 (face +x up, heading 0°)" in notes[0]

@@ -16,22 +16,22 @@ from pathlib import Path
 
 import pytest
 
-from strapcal import i18n
-from strapcal.demo import example_file
-from strapcal.faults_cli import parse_faults
-from strapcal.loader import load_service_file
-from strapcal.pipeline import calibrate
-from strapcal.protocol import Rendered, protocol_date, render_protocol
-from strapcal.protocol_format import format_again, plain, resolve
-from strapcal.protocol_sign import protocol_marks
+from strapcal.render import i18n
+from strapcal.cli.demo import example_file
+from strapcal.cli.faults import parse_faults
+from strapcal.service.loader import load_service_file
+from strapcal.analysis.pipeline import calibrate
+from strapcal.render.protocol.document import Rendered, protocol_date, render_protocol
+from strapcal.render.protocol.format import format_again, plain, resolve
+from strapcal.render.protocol.sign import protocol_marks
 from strapcal.readers import read_data
 from strapcal.results import (STAND_PARAMETERS, Budget, BudgetEntry, ParameterErrors, Results,
                               StandRequirement)
-from strapcal.results_read import load_results
-from strapcal.results_write import write_results
-from strapcal.simulator import simulate
-from strapcal.truth import load_truth
-from strapcal.typst_compile import missing_glyphs
+from strapcal.results.read import load_results
+from strapcal.results.write import write_results
+from strapcal.simulate.files import simulate
+from strapcal.simulate.truth import load_truth
+from strapcal.render.typst.compile import missing_glyphs
 
 HOSTILE_TYPE = '#read("x")'
 HOSTILE_OPERATOR = "$_*@<\\`"
@@ -199,6 +199,6 @@ def test_protocol_date_rules(files, monkeypatch) -> None:
 
 
 def test_plain_matches_number_rendering() -> None:
-    from strapcal.typst_escape import number
+    from strapcal.render.typst.escape import number
     assert plain(number(-1.23456e-5)) == "−1.235·10−5"
     assert plain(number(12.5)) == "12.50"

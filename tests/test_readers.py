@@ -14,7 +14,7 @@ from strapcal.errors import StrapcalError
 from strapcal.readers import read_data, scan
 from strapcal.readers.binary import frame_dtype
 from strapcal.service import Field, Interface, QualityLimits
-from strapcal.writers import Faults, write_raw
+from strapcal.readers.writers import Faults, write_raw
 from test_writers_roundtrip import (
     bdus_d_interface, bdus_v_format, bdus_v_interface, bib_device, bib_interface, gyro_device,
     plan, random_values, service,

@@ -1,4 +1,4 @@
-"""Regression parameter errors (strapcal.regression_errors): noise, stand, eq. (19)."""
+"""Regression parameter errors (strapcal.analysis.regression_errors): noise, stand, eq. (19)."""
 
 from __future__ import annotations
 
@@ -8,11 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from strapcal import regression_errors as RE
+from strapcal.analysis import regression_errors as RE
 from strapcal.errors import StrapcalError
-from strapcal.features import evaluate, feature_set
-from strapcal.kinematics import StandErrors, input_vectors
-from strapcal.physical import (angle_deviation, k_row_from_physical, physical_values,
+from strapcal.service.features import evaluate, feature_set
+from strapcal.model.kinematics import StandErrors, input_vectors
+from strapcal.model.physical import (angle_deviation, k_row_from_physical, physical_values,
                                view_jacobian)
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import (Channel, Device, Interface, Layout, ModelSettings, Plan,

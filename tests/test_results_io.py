@@ -13,8 +13,9 @@ import numpy as np
 import pytest
 from lxml import etree
 
-from strapcal import results_read, results_write
-from strapcal.apply_model import ApplyModel, ApplyRow, MaskTable
+from strapcal.results import read as results_read
+from strapcal.results import write as results_write
+from strapcal.model.apply.spec import ApplyModel, ApplyRow, MaskTable
 from strapcal.errors import StrapcalError
 from strapcal.results import (
     CHANNEL_PARAMETERS, FORMAT_VERSION, STAND_PARAMETERS, Approver, Budget, BudgetEntry,
@@ -24,9 +25,9 @@ from strapcal.results import (
     PositionQuality, PositionResidual, ProtocolInfo, Results, StandInfo, StandRequirement,
     Verdict,
 )
-from strapcal.results_read import load_results, results_from_bytes
-from strapcal.results_write import results_to_bytes, write_results
-from strapcal.samples import Quality
+from strapcal.results.read import load_results, results_from_bytes
+from strapcal.results.write import results_to_bytes, write_results
+from strapcal.readers.samples import Quality
 from strapcal.service import DEFAULT_SEQUENCE, AxisRotation, StandAccuracy
 
 # Floats that a decimal format with fewer than 17 digits, or str(), would break.

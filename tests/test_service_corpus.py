@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from strapcal.errors import StrapcalError
-from strapcal.loader import load_service_file
+from strapcal.service.loader import load_service_file
 
 CORPUS = Path(__file__).parent / "corpus" / "service"
 CASES = sorted(CORPUS.glob("*.xml"))

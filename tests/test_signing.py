@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 
 from strapcal.errors import StrapcalError
-from strapcal.signing import DEMO_MARK, make_demo_identity, read_passphrase, sign_pdf, verify_pdf
-from strapcal.typst_compile import compile_pdf, signature_boxes
+from strapcal.render.signing import DEMO_MARK, make_demo_identity, read_passphrase, sign_pdf, verify_pdf
+from strapcal.render.typst.compile import compile_pdf, signature_boxes
 
 SECRET = b"correct horse"
 T0 = dt.datetime(2025, 3, 4, 9, 30, tzinfo=dt.timezone.utc)

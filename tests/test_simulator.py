@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 
 from strapcal.errors import StrapcalError
-from strapcal.kinematics import input_vectors
-from strapcal.loader import load_service_file
+from strapcal.model.kinematics import input_vectors
+from strapcal.service.loader import load_service_file
 from strapcal.readers import read_data
-from strapcal.simulator import simulate, simulate_readings
-from strapcal.truth import ChannelNoise, load_truth
-from strapcal.truth_model import true_reading
+from strapcal.simulate.files import simulate, simulate_readings
+from strapcal.simulate.truth import ChannelNoise, load_truth
+from strapcal.simulate.forward import true_reading
 
 from conftest import EXAMPLES
 

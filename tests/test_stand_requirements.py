@@ -1,4 +1,4 @@
-"""Stand requirements (strapcal.stand_requirements): admissible stand errors, 3σ rule."""
+"""Stand requirements (strapcal.analysis.stand_requirements): admissible stand errors, 3σ rule."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from test_regression_errors import FEATURES, make_service, true_row
 
-from strapcal import regression_errors as RE
-from strapcal import stand_requirements as SR
+from strapcal.analysis import regression_errors as RE
+from strapcal.analysis import stand_requirements as SR
 from strapcal.errors import StrapcalError
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import Channel, ServiceFile, Tolerance
@@ -140,9 +140,9 @@ def test_heading_is_unconstrained_on_the_bib_plan():
     linear 'admissible' value would exceed a full turn, so it is reported as ∞."""
     import math
 
-    from strapcal.cli_analysis import nominal_analyses
-    from strapcal.loader import load_service_file
-    from strapcal.stand_requirements import stand_requirements
+    from strapcal.cli.analysis import nominal_analyses
+    from strapcal.service.loader import load_service_file
+    from strapcal.analysis.stand_requirements import stand_requirements
 
     from conftest import EXAMPLES
     service = load_service_file(str(EXAMPLES / "bib" / "service.xml"))

@@ -18,16 +18,16 @@ import dataclasses
 import numpy as np
 from test_truth_recovery import NO_STAND_ERRORS, example
 
-from strapcal.features import evaluate, parse_feature
-from strapcal.fit import specs_from_service
-from strapcal.inmemory import (fit_in_memory, fixed_degree, white_noise_only,
+from strapcal.service.features import evaluate, parse_feature
+from strapcal.fit.channels import specs_from_service
+from strapcal.simulate.inmemory import (fit_in_memory, fixed_degree, white_noise_only,
                                without_bias_instability)
-from strapcal.kinematics import input_vectors
-from strapcal.montecarlo import linear_row, run_montecarlo
-from strapcal.physical import physical_view, view_jacobian
+from strapcal.model.kinematics import input_vectors
+from strapcal.analysis.montecarlo import linear_row, run_montecarlo
+from strapcal.model.physical import physical_view, view_jacobian
 from strapcal.service import ServiceFile, StandAccuracy
-from strapcal.simulator import simulate_readings
-from strapcal.truth import Truth
+from strapcal.simulate.files import simulate_readings
+from strapcal.simulate.truth import Truth
 
 DEGREES = [2, 2, 2, 1, 1, 1]
 

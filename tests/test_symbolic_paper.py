@@ -1,4 +1,4 @@
-"""The symbolic derivation (strapcal.symbolic) against the paper's printed formulas.
+"""The symbolic derivation (strapcal.model.symbolic) against the paper's printed formulas.
 
 Accelerometer rows: the printed eq. (4) and (9) equal the derivation. Gyro rows:
 the printed eq. (4), (8) and (9) differ from the derivation, in exactly the
@@ -12,8 +12,8 @@ import math
 import numpy as np
 import sympy as sp
 
-from strapcal import symbolic as S
-from strapcal.features import feature_set
+from strapcal.model import symbolic as S
+from strapcal.service.features import feature_set
 from strapcal.service import Stand
 
 STAND = Stand("paper", math.radians(55.7558), 9.81552, 7.292115e-5)

@@ -10,12 +10,12 @@ import numpy as np
 import pytest
 
 import strapcal
-from strapcal.apply_reference import forward
-from strapcal.kinematics import StandErrors
+from strapcal.model.apply.reference import forward
+from strapcal.model.kinematics import StandErrors
 from strapcal.readers import read_data
-from strapcal.simulator import simulate
-from strapcal.truth import ChannelNoise, load_truth
-from strapcal.truth_model import TrueChannel
+from strapcal.simulate.files import simulate
+from strapcal.simulate.truth import ChannelNoise, load_truth
+from strapcal.simulate.forward import TrueChannel
 
 from conftest import EXAMPLES
 

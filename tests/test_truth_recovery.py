@@ -1,7 +1,7 @@
 """The regression recovers the truth (issue 4): exactly without noise, within its σ with.
 
 Noise-free runs (no noise, no quantisation, no stand errors) must give the truth's K
-(strapcal.truth_model.true_k_row) to 1e-9 for every example and every degree that can
+(strapcal.simulate.forward.true_k_row) to 1e-9 for every example and every degree that can
 represent the truth, up to 3. With noise, each coefficient's error must lie within its
 reported 3σ: that check runs 200 seeded calibrations of a reduced bib plan (the 24
 canonical static positions and the ±30 °/s turns: 62 of 210 positions, every
@@ -19,17 +19,17 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from strapcal.canonical_positions import find_canonical
-from strapcal.demo import example_file
-from strapcal.features import parse_feature
-from strapcal.fit import ChannelFit, ChannelSpec, specs_from_service
-from strapcal.inmemory import fit_in_memory, fixed_degree
-from strapcal.kinematics import StandErrors
-from strapcal.loader import load_service_file
-from strapcal.montecarlo import parallel_map
+from strapcal.analysis.canonical.positions import find_canonical
+from strapcal.cli.demo import example_file
+from strapcal.service.features import parse_feature
+from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
+from strapcal.simulate.inmemory import fit_in_memory, fixed_degree
+from strapcal.model.kinematics import StandErrors
+from strapcal.service.loader import load_service_file
+from strapcal.analysis.montecarlo import parallel_map
 from strapcal.service import ServiceFile
-from strapcal.truth import Truth, load_truth
-from strapcal.truth_model import true_k_row
+from strapcal.simulate.truth import Truth, load_truth
+from strapcal.simulate.forward import true_k_row
 
 EXACT = 1e-9
 NO_STAND_ERRORS = StandErrors()

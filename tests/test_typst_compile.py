@@ -8,10 +8,10 @@ import subprocess
 
 import pytest
 
-from strapcal import i18n
+from strapcal.render import i18n
 from strapcal.errors import StrapcalError
-from strapcal.typst_compile import compile_pdf, library_source, missing_glyphs, signature_boxes, string_list
-from strapcal.typst_escape import markup, string
+from strapcal.render.typst.compile import compile_pdf, library_source, missing_glyphs, signature_boxes, string_list
+from strapcal.render.typst.escape import markup, string
 
 DATE = dt.date(2025, 3, 4)
 needs_poppler = pytest.mark.skipif(shutil.which("pdftotext") is None, reason="poppler-utils missing")

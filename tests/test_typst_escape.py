@@ -9,8 +9,8 @@ import subprocess
 import jinja2
 import pytest
 
-from strapcal.typst_compile import compile_pdf
-from strapcal.typst_escape import TypstSafe, finalize, install_filters, markup, number, string
+from strapcal.render.typst.compile import compile_pdf
+from strapcal.render.typst.escape import TypstSafe, finalize, install_filters, markup, number, string
 
 HOSTILE = [
     '#read("secret.txt")',

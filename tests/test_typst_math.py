@@ -7,8 +7,8 @@ import datetime as dt
 import pytest
 import sympy as sp
 
-from strapcal.typst_compile import compile_pdf
-from strapcal.typst_math import symbol_name, typst_equation, typst_math
+from strapcal.render.typst.compile import compile_pdf
+from strapcal.render.typst.math import symbol_name, typst_equation, typst_math
 
 aX, aZ, mu, beta, tau, rho, eps = sp.symbols("alpha_X alpha_Z mu beta tau rho epsilon")
 g, phi, psiM, psiO, chi = sp.symbols("g phi psi_M psi_O chi")

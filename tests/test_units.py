@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from strapcal.units import SI_UNIT, UNITS, UnitError, kind_of, to_si
+from strapcal.service.units import SI_UNIT, UNITS, UnitError, kind_of, to_si
 
 
 @pytest.mark.parametrize("value, unit, kind, expected", [

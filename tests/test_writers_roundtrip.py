@@ -16,7 +16,7 @@ from strapcal.service import (
     BinaryFormat, BlockPattern, Channel, ChannelModel, Device, Field, Interface, Layout,
     ModelSettings, Plan, Position, ProtocolSettings, ServiceFile, Stand, TextFormat,
 )
-from strapcal.writers import Faults, write_raw
+from strapcal.readers.writers import Faults, write_raw
 
 DEG = math.pi / 180.0
 

@@ -1,5 +1,5 @@
 """Synthetic apply models of three device shapes, and the shared vector file the
-compiled C and Ada test mains read (expected values from strapcal.apply_reference).
+compiled C and Ada test mains read (expected values from strapcal.model.apply.reference).
 
 Vector file (text, one value per line, so C's fgets and Ada's Get_Line read it
 alike): the line "strapcal-apply-vectors 1", then C, U, A, the number of cases,
@@ -16,10 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
-from strapcal.apply_reference import apply, forward
-from strapcal.apply_build import build_apply_model
-from strapcal.apply_model import ApplyModel, ApplyRow
-from strapcal.features import feature_set, linear_features, monomials
+from strapcal.model.apply.reference import apply, forward
+from strapcal.model.apply.build import build_apply_model
+from strapcal.model.apply.spec import ApplyModel, ApplyRow
+from strapcal.service.features import feature_set, linear_features, monomials
 
 
 @dataclass(frozen=True)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from strapcal.apply_model import ApplyModel
+from strapcal.model.apply.spec import ApplyModel
 from strapcal.atomic import write_bytes
 from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_context, tables
 from strapcal.codegen.c.config import CConfig

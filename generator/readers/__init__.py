@@ -18,7 +18,7 @@ from strapcal.readers import binary, layout, text
 from strapcal.readers.checksums import CHECKSUM_NAMES
 from strapcal.readers.decode import Decoder
 from strapcal.readers.quality import Tally, check_limits
-from strapcal.samples import PositionSamples, Quality, RawData, SampleChunk
+from strapcal.readers.samples import PositionSamples, Quality, RawData, SampleChunk
 from strapcal.service import Interface, QualityLimits, ServiceFile
 
 __all__ = ["ServiceRawData", "read_data", "scan", "sha256_file"]

@@ -12,7 +12,7 @@ import numpy as np
 
 from strapcal.errors import StrapcalError
 from strapcal.readers.quality import Tally
-from strapcal.samples import SampleChunk
+from strapcal.readers.samples import SampleChunk
 from strapcal.service import Device, Field, Interface
 
 Getter = Callable[[str], np.ndarray]

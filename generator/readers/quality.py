@@ -6,7 +6,7 @@ import dataclasses
 from dataclasses import dataclass, field
 
 from strapcal.errors import StrapcalError
-from strapcal.samples import Quality
+from strapcal.readers.samples import Quality
 from strapcal.service import QualityLimits
 
 

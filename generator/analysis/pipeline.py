@@ -1,0 +1,86 @@
+"""The calibration run: service file and raw data in, one results file out.
+
+service file → readers → one streaming pass (collect) → regression fit →
+physical view, apply model → canonical method and noise → error budget →
+Results → results file. Renderers and emitters start from the file.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from strapcal import results as R
+from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
+from strapcal.analysis.budget.section import budget_section
+from strapcal.fit.collect import collect
+from strapcal.errors import StrapcalError
+from strapcal.fit.channels import fit_channels, specs_from_service
+from strapcal.service.loader import load_service_file
+from strapcal.progress import Progress
+from strapcal.readers import ServiceRawData, read_data
+from strapcal.fit.assemble import apply_model, channel_fit, header, quality, verdict
+from strapcal.results.write import write_results
+from strapcal.service import ServiceFile
+
+RESULTS_NAME = "results.xml"
+
+
+def _test_date(raw: ServiceRawData) -> str | None:
+    """The date of test where the data records one (a block header field 'date')."""
+    for fields in raw.headers.values():
+        for key, value in fields.items():
+            if key.lower() == "date" and value.strip():
+                return value.strip()
+    return None
+
+
+def calibrate(service: ServiceFile, raw: ServiceRawData, quiet: bool = True,
+              notes: list[str] | None = None) -> R.Results:
+    """Fit, analyse and assemble the results of one calibration run (in memory).
+
+    What could not be done and why (a plan without the canonical positions) is
+    appended to `notes`; the results then leave that section out.
+    """
+    specs = specs_from_service(service)
+    data = collect(service, raw, specs, quiet)
+    bar = Progress("fitting", 3, quiet)
+    fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path)
+    bar.step()
+    chans = [channel_fit(service.device.channel(f.channel), f) for f in fits]
+    model = apply_model(service, fits)
+    curve = noise_curve(service, data)
+    canonical = run_canonical(service, data, curve)
+    if isinstance(canonical, StrapcalError):
+        if notes is not None:
+            notes.append(f"no canonical calibration: {canonical}")
+        section, canon_err = None, None
+    else:
+        section, canon_err = canonical_section(service, *canonical), canonical[1]
+    bar.step()
+    results = R.Results(
+        # Every sample has a time (logged, or its index over the sample rate), so a
+        # turning position's table angle is known at each sample: M(t), not k_c.
+        header=header(service, raw.file_sha256, "instantaneous", _test_date(raw)),
+        quality=quality(data.quality), fits=tuple(chans), apply_model=model,
+        verdict=verdict(chans), canonical=section, noise=noise_section(service, curve),
+        budget=budget_section(service, fits, chans, curve, canon_err,
+                              data.mean_temperature),
+    )
+    bar.step()
+    return results
+
+
+def calibrate_to_file(service_path: str, data_dir: str, out_dir: str,
+                      quiet: bool = False) -> Path:
+    """Run `calibrate` and write `out_dir`/results.xml atomically; returns its path."""
+    service = load_service_file(service_path)
+    raw = read_data(service, data_dir)
+    notes: list[str] = []
+    results = calibrate(service, raw, quiet, notes)
+    for note in notes:
+        sys.stderr.write(f"strapcal: note: {note}\n")
+    path = Path(out_dir) / RESULTS_NAME
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_results(results, path)
+    return path

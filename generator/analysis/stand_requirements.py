@@ -1,0 +1,154 @@
+"""Stand requirements (the paper's open question, SPEC §6): how good must the stand be?
+
+For every toleranced parameter p of a channel (Channel.tolerances, limit L, β
+relative) the regression's 1σ is
+
+    σ_p² = σ_noise,p² + Σ_s (S_ps·δs)²
+
+with S_ps = ∂p/∂s the propagated sensitivity (strapcal.analysis.regression_errors) and δs
+the 1σ accuracy of stand parameter s. The 3σ rule: a tolerance is met when
+3·σ_p ≤ L, i.e. σ_p ≤ L/3 (a healthy unit then lies within its limit with 99.7 %
+probability when the estimate is Gaussian and unbiased).
+
+Taking one stand parameter s at a time, the others at the stand's current accuracy,
+the largest admissible δs for p is, in closed form (the model is linear in δs),
+
+    δs_max = √((L/3)² − σ_noise,p² − Σ_{s'≠s} (S_ps'·δs')²) / |S_ps|
+
+(0 when the rest alone already exceeds L/3; ∞ when p does not depend on s). The
+requirement on s is the smallest δs_max over all toleranced parameters of all
+channels, and that parameter is the limiting one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from strapcal.errors import StrapcalError
+from strapcal.analysis.regression_errors import ChannelErrors, accuracy_vector
+from strapcal.results import STAND_PARAMETERS, StandRequirement
+from strapcal.service import ServiceFile, StandAccuracy
+
+COVERAGE = 3.0   # the 3σ rule: σ ≤ tolerance / 3
+
+
+@dataclass(frozen=True)
+class ToleranceBudget:
+    """One toleranced parameter with the plan and stand as given: its limit L, 1σ
+    parts (in `unit`, β relative), and `ratio` = 3·σ_total / L (≤ 1: met)."""
+
+    channel: str
+    parameter: str
+    unit: str
+    limit: float
+    sigma_noise: float
+    sigma_stand: float
+    sigma_total: float
+    ratio: float
+
+    @property
+    def passed(self) -> bool:
+        """True when the 3σ rule holds: 3·σ_total ≤ limit."""
+        return self.ratio <= 1.0
+
+
+@dataclass(frozen=True)
+class _Toleranced:
+    """A toleranced parameter: channel, name, limit, σ_noise, sensitivity row (8,)."""
+
+    channel: str
+    parameter: str
+    unit: str
+    limit: float
+    sigma_noise: float
+    sensitivity: np.ndarray
+
+
+def _toleranced(service: ServiceFile, analyses: Sequence[ChannelErrors]) -> list[_Toleranced]:
+    """Every tolerance of the device matched to its channel's analysis."""
+    out = []
+    for a in analyses:
+        ch = service.device.channel(a.channel)
+        for tol in ch.tolerances:
+            if tol.parameter not in a.parameters:
+                raise StrapcalError(service.path, f"line {ch.line}: channel {ch.id}",
+                                    f"tolerance on {tol.parameter!r}: a {ch.kind} channel "
+                                    f"has {', '.join(a.parameters)}")
+            if not (tol.limit > 0 and math.isfinite(tol.limit)):
+                raise StrapcalError(service.path, f"line {ch.line}: channel {ch.id}",
+                                    f"tolerance on {tol.parameter} must be positive and finite")
+            k = a.parameters.index(tol.parameter)
+            out.append(_Toleranced(a.channel, tol.parameter, a.units[k], tol.limit,
+                                   float(a.sigma_noise[k]), a.sensitivity[k]))
+    return out
+
+
+def tolerance_budget(service: ServiceFile, analyses: Sequence[ChannelErrors],
+                     accuracy: StandAccuracy | None = None) -> list[ToleranceBudget]:
+    """The error budget of the plan as given: σ of every toleranced parameter with
+    the stand's accuracies (or `accuracy`), against its tolerance (3σ rule)."""
+    acc = accuracy_vector(accuracy or service.stand.accuracy)
+    out = []
+    for t in _toleranced(service, analyses):
+        stand = float(np.linalg.norm(t.sensitivity * acc))
+        total = math.hypot(t.sigma_noise, stand)
+        out.append(ToleranceBudget(t.channel, t.parameter, t.unit, t.limit, t.sigma_noise,
+                                   stand, total, COVERAGE * total / t.limit))
+    return out
+
+
+def admissible_error(t: _Toleranced, s: int, accuracy: np.ndarray) -> float:
+    """The largest 1σ of stand parameter `s` (index in STAND_PARAMETERS) that keeps
+    σ_p ≤ L/3 with the other stand parameters at `accuracy` (module doc); SI as
+    StandAccuracy (rate relative)."""
+    others = np.delete(t.sensitivity * accuracy, s)
+    room = (t.limit / COVERAGE) ** 2 - t.sigma_noise ** 2 - float(others @ others)
+    slope = abs(float(t.sensitivity[s]))
+    if slope == 0.0:
+        return math.inf
+    return math.sqrt(room) / slope if room > 0 else 0.0
+
+
+def _span(service: ServiceFile) -> dict[str, float]:
+    """The whole range of each stand parameter (SI as StandAccuracy)."""
+    st = service.stand
+    return {"g": st.g, "earth_rate": st.earth_rate, "rate": 1.0, "latitude": math.pi / 2,
+            "psi_i": math.pi, "psi_m": math.pi, "psi_o": math.pi, "chi": 1.0}
+
+
+def stand_requirements(service: ServiceFile,
+                       analyses: Sequence[ChannelErrors]) -> list[StandRequirement]:
+    """One StandRequirement per stand parameter (STAND_PARAMETERS order): the largest
+    admissible 1σ (SI as StandAccuracy; ∞ with empty limiting names when no
+    toleranced parameter depends on it, or only beyond the parameter's whole range),
+    the current accuracy, and the limiting
+    channel and parameter. Empty when the device has no tolerances."""
+    tols = _toleranced(service, analyses)
+    if not tols:
+        return []
+    acc = accuracy_vector(service.stand.accuracy)
+    span = _span(service)
+    out = []
+    for s, name in enumerate(STAND_PARAMETERS):
+        limits = [admissible_error(t, s, acc) for t in tols]
+        # An "admissible" error as large as the parameter itself (a heading error of
+        # 10⁵ rad) lies far outside the linearisation: the plan does not constrain it.
+        limits = [v if v < span[name] else math.inf for v in limits]
+        k = int(np.argmin(limits))
+        lim = tols[k] if math.isfinite(limits[k]) else None
+        out.append(StandRequirement(name, limits[k], float(acc[s]),
+                                    lim.channel if lim else "", lim.parameter if lim else ""))
+    return out
+
+
+def with_accuracy(accuracy: StandAccuracy, parameter: str, value: float) -> StandAccuracy:
+    """`accuracy` with stand parameter `parameter` (a STAND_PARAMETERS name) set to
+    `value` (SI, rate relative): to re-check a requirement."""
+    if parameter not in STAND_PARAMETERS:
+        raise StrapcalError("", "stand/accuracy", f"no stand parameter {parameter!r}")
+    return dataclasses.replace(accuracy, **{parameter: value})

@@ -1,0 +1,58 @@
+"""The demo's protocol and documentation: `demo_outputs` (called by demo_downstream).
+
+The demo signs with throw-away identities made by `signing.make_demo_identity`
+(certificates marked DEMO) and the fixed, public demo passphrase below: it
+protects nothing and must never be used for a real key. Without a date in the
+data or SOURCE_DATE_EPOCH the signatures get DEMO_SIGNING_TIME, a fixed time
+inside the demo certificates' validity (2020–2050), never the clock.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Iterator
+
+from strapcal.render.docs.document import write_docs
+from strapcal.render.protocol.document import write_protocol
+from strapcal.render.protocol.sign import SignRequest, protocol_marks, sign_protocol
+from strapcal.render.signing import DEMO_MARK, make_demo_identity
+
+DEMO_PASSPHRASE = b"strapcal-demo"  # public, documented: demo keys only
+DEMO_SIGNING_TIME = "2025-01-01T12:00:00+00:00"
+
+
+def _demo_time(pdf: Path) -> str | None:
+    """None (the usual rule) when the protocol has a date the certificates accept."""
+    marks = protocol_marks(pdf)
+    return None if marks.date is not None and marks.date.year >= 2020 else DEMO_SIGNING_TIME
+
+
+def _sign_demo(unsigned: Path, signed: Path, keys: Path) -> list[Path]:
+    """Engineer then QA sign (two incremental signatures); returns the CA certificates."""
+    eng, eng_ca = make_demo_identity(keys, "Demo engineer", DEMO_PASSPHRASE)
+    qa, qa_ca = make_demo_identity(keys, "Demo QA", DEMO_PASSPHRASE)
+    when = _demo_time(unsigned)
+    sign_protocol(unsigned, signed, SignRequest(eng, DEMO_PASSPHRASE, "Calibration engineer (DEMO)",
+                                                "Calibration performed (DEMO)", "", None, when))
+    sign_protocol(signed, signed, SignRequest(qa, DEMO_PASSPHRASE, "QA (DEMO)",
+                                              "Protocol approved (DEMO)", "", None, when))
+    return [eng_ca, qa_ca]
+
+
+def demo_outputs(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
+    """Write out/protocol-{en,ru}.pdf, the signed out/protocol-en-signed.pdf and out/docs/.
+
+    Yields one line per file or folder written. `out`/generated (the C and Ada
+    of the code step, when it ran first) is hashed into the protocols.
+    """
+    code = out / "generated" if (out / "generated").is_dir() else None
+    for lang in ("en", "ru"):
+        path = out / f"protocol-{lang}.pdf"
+        write_protocol(results_path, path, lang, code, demo=DEMO_MARK)
+        yield f"protocol ({lang}): {path}"
+    signed = out / "protocol-en-signed.pdf"
+    cas = _sign_demo(out / "protocol-en.pdf", signed, out / "demo-keys")
+    trust = " ".join(f"--trust {c}" for c in cas)
+    yield f"signed (DEMO keys, passphrase {DEMO_PASSPHRASE.decode()!r}): {signed}; check: strapcal verify {signed} {trust}"
+    write_docs(results_path, out / "docs", None)
+    yield f"documentation: {out / 'docs'}"

@@ -1,0 +1,316 @@
+"""Streaming sufficient statistics of the regression N = K·φ(R) + δN (eq. 5, 18).
+
+One pass over all samples of all positions keeps, per position, the count, the
+mean and the centred co-moment matrix of z = [φ̃(R), N] (φ̃: the union feature set,
+column-scaled) and the sum of squared first differences of N. Memory is
+O(positions × (features + channels)²), independent of the number of samples.
+
+Why centred moments rather than raw sums Σφφᵀ, ΣφNᵀ, ΣN²: readings carry large
+offsets and signals (10⁶ LSB against 1 LSB of noise), and ΣN² − 2KᵀΣφN + KᵀΣφφᵀK
+would cancel away every digit of the residual. Chunks are merged with the pairwise
+update of Chan, Golub & LeVeque (1979), which is exact in exact arithmetic and loses
+no digits to the offset; the raw scaled sums are recovered as M2 + n·z̄z̄ᵀ.
+
+Column scaling: each input k is divided by a power of two s_k (exact in binary
+floating point), so a feature φ_j is stored as φ̃_j = φ_j / Π s_k^e_jk.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from strapcal.errors import StrapcalError
+from strapcal.service.features import INPUTS, Feature
+
+BLOCK = 8192  # samples per inner block: z (≈100 rows) stays in cache
+
+
+@dataclass
+class PositionStats:
+    """Moments of one position: `mean` (m,) and centred `M2` (m, m) of z = [φ̃, N],
+    `diff_sq` (C,) Σ(ΔN)² within the position (reading units²), `n_diff` its count."""
+
+    name: str
+    count: int
+    mean: np.ndarray
+    M2: np.ndarray
+    diff_sq: np.ndarray
+    n_diff: int = 0
+    last: np.ndarray | None = field(default=None, repr=False)
+
+
+@dataclass(frozen=True)
+class NormalStats:
+    """Moments of z = [φ̃, N] summed over a set of positions (`parts`, plan order).
+
+    The first `n_features` entries of z are the scaled union features, the rest are
+    the channels' readings. `feature_scale[j]` converts: φ_j = φ̃_j · feature_scale[j].
+    """
+
+    count: int
+    mean: np.ndarray
+    M2: np.ndarray
+    n_features: int
+    feature_scale: np.ndarray
+    parts: tuple[PositionStats, ...]
+
+    def normal_matrix(self, cols: np.ndarray) -> np.ndarray:
+        """Σφ̃φ̃ᵀ over the selected union columns (scaled units)."""
+        mu = self.mean[cols]
+        return self.M2[np.ix_(cols, cols)] + self.count * np.outer(mu, mu)
+
+    def reading_index(self, channel: int) -> int:
+        """The index of channel `channel` in z."""
+        return self.n_features + channel
+
+
+def merge(a: NormalStats | PositionStats, b: NormalStats | PositionStats
+          ) -> tuple[int, np.ndarray, np.ndarray]:
+    """Count, mean and M2 of the union of two disjoint sample sets (Chan et al.)."""
+    n = a.count + b.count
+    delta = b.mean - a.mean
+    mean = a.mean + delta * (b.count / n)
+    M2 = a.M2 + b.M2 + np.outer(delta, delta) * (a.count * b.count / n)
+    return n, mean, M2
+
+
+def remove(total: NormalStats, held: NormalStats) -> NormalStats:
+    """`total` without the samples of `held` (a subset of its parts): the inverse of
+    `merge`, used for cross-validation folds. Raises ValueError if nothing is left."""
+    n = total.count - held.count
+    if n <= 0:
+        raise ValueError("a fold holds out every sample")
+    mean = (total.count * total.mean - held.count * held.mean) / n
+    delta = held.mean - mean
+    M2 = total.M2 - held.M2 - np.outer(delta, delta) * (held.count * n / total.count)
+    names = {p.name for p in held.parts}
+    parts = tuple(p for p in total.parts if p.name not in names)
+    return NormalStats(n, mean, M2, total.n_features, total.feature_scale, parts)
+
+
+def combine(parts: Sequence[PositionStats], n_features: int,
+            feature_scale: np.ndarray) -> NormalStats:
+    """The moments of several positions together (pairwise merges, plan order)."""
+    if not parts:
+        raise ValueError("no positions to combine")
+    acc = NormalStats(parts[0].count, parts[0].mean.copy(), parts[0].M2.copy(),
+                      n_features, feature_scale, (parts[0],))
+    for p in parts[1:]:
+        n, mean, M2 = merge(acc, p)
+        acc = NormalStats(n, mean, M2, n_features, feature_scale, acc.parts + (p,))
+    return acc
+
+
+def power_of_two(x: float) -> float:
+    """The smallest power of two ≥ |x| (1 for 0 or non-finite): an exact scale."""
+    if not np.isfinite(x) or x == 0.0:
+        return 1.0
+    return float(2.0 ** np.ceil(np.log2(abs(x))))
+
+
+def nominal_input_scale(g: float, max_rate: float, temperature: float = 1.0
+                        ) -> tuple[float, ...]:
+    """Input scales from nominal magnitudes: g (m/s²) for a, `max_rate` (rad/s)
+    for ω, `temperature` (K) for T, each rounded up to a power of two."""
+    sa, sw, sT = power_of_two(g), power_of_two(max_rate), power_of_two(temperature)
+    return (sa, sa, sa, sw, sw, sw, sT)
+
+
+def _parent(f: Feature) -> tuple[Feature, int]:
+    """f without one factor of its last input, and that input's index."""
+    k = max(i for i, e in enumerate(f.exponents) if e)
+    e = list(f.exponents)
+    e[k] -= 1
+    return Feature(tuple(e)), k
+
+
+def _unit(k: int) -> Feature:
+    e = [0] * len(INPUTS)
+    e[k] = 1
+    return Feature(tuple(e))
+
+
+class _FeaturePlan:
+    """How to build the union features of a block from products of columns.
+
+    Every feature of degree ≥ 2 is its parent (one factor fewer) times one scaled
+    input, so each row costs one multiply over the block; parents missing from the
+    union become auxiliary rows after the features and the readings.
+    """
+
+    def __init__(self, features: tuple[Feature, ...], n_channels: int) -> None:
+        needed = set(features)
+        for f in features:
+            while f.degree >= 2:
+                f, k = _parent(f)
+                needed.update((f, _unit(k)))
+        rows = {f: j for j, f in enumerate(features)}
+        n_main = len(features) + n_channels
+        for i, f in enumerate(sorted(needed - set(features))):
+            rows[f] = n_main + i
+        self.n_rows = n_main + len(needed) - len(features)
+        self.inputs = [(k, rows[_unit(k)]) for k in range(len(INPUTS))
+                       if _unit(k) in needed]
+        self.ones = [rows[f] for f in features if f.degree == 0]
+        self.steps: list[tuple[int, int, int]] = []    # (row, parent row, input row)
+        for f in sorted((f for f in needed if f.degree >= 2), key=lambda f: f.degree):
+            parent, k = _parent(f)
+            self.steps.append((rows[f], rows[parent], rows[_unit(k)]))
+
+    def build(self, Z: np.ndarray, R: np.ndarray, inv_scale: np.ndarray) -> None:
+        """Fill the feature rows of Z (rows, b) with φ̃ of R (b, 7|8)."""
+        for k, row in self.inputs:
+            np.multiply(R[:, 1 + k], inv_scale[k], out=Z[row])
+        for row in self.ones:
+            Z[row] = 1.0
+        for dst, parent, inp in self.steps:
+            np.multiply(Z[parent], Z[inp], out=Z[dst])
+
+
+class Accumulator:
+    """Streaming sufficient statistics of the union feature set, per position.
+
+    `features`: the union of all channels' features at their maximum degree;
+    `n_channels`: the columns of N. `input_scale` (7 values, SI: a_x..w_z, T) divides
+    each input before the products; None takes it from the first chunk (the largest
+    |a|, |ω|, |T| seen, rounded up to a power of two). Use `nominal_input_scale`
+    when the first chunk is not representative (e.g. a static position first).
+    """
+
+    def __init__(self, features: Sequence[Feature], n_channels: int,
+                 input_scale: Sequence[float] | None = None) -> None:
+        self.features: tuple[Feature, ...] = tuple(features)
+        if not self.features or len(set(self.features)) != len(self.features):
+            raise ValueError("the union feature set must be non-empty and unique")
+        self.n_channels = int(n_channels)
+        self._plan = _FeaturePlan(self.features, self.n_channels)
+        self._m = len(self.features) + self.n_channels
+        self._needs_T = any(f.exponents[6] for f in self.features)
+        self._scale = None if input_scale is None else self._check_scale(input_scale)
+        self._parts: dict[str, PositionStats] = {}
+        self._Z = np.empty((self._plan.n_rows, BLOCK))
+        self._W = np.empty((self._m, BLOCK))
+        self._ones = np.ones(BLOCK)
+
+    @staticmethod
+    def _check_scale(scale: Sequence[float]) -> np.ndarray:
+        s = np.asarray(scale, dtype=float)
+        if s.shape != (len(INPUTS),) or not np.all(np.isfinite(s)) or np.any(s <= 0):
+            raise ValueError(f"input_scale needs {len(INPUTS)} positive values")
+        return s
+
+    @property
+    def input_scale(self) -> tuple[float, ...]:
+        """The scale of each input (a_x..w_z, T; SI), fixed at the first chunk."""
+        if self._scale is None:
+            raise ValueError("no samples yet: the input scale is not fixed")
+        return tuple(float(x) for x in self._scale)
+
+    @property
+    def feature_scale(self) -> np.ndarray:
+        """Per union feature: φ_j = φ̃_j · feature_scale[j] (SI units of φ_j)."""
+        s = np.asarray(self.input_scale)
+        return np.array([np.prod(s ** np.asarray(f.exponents)) for f in self.features])
+
+    @property
+    def positions(self) -> tuple[str, ...]:
+        """Position names in the order they were first added."""
+        return tuple(self._parts)
+
+    def position(self, name: str) -> PositionStats:
+        """The statistics of position `name` (KeyError if it has no samples)."""
+        return self._parts[name]
+
+    def columns(self, features: Sequence[Feature]) -> np.ndarray:
+        """Indices of `features` in the union; ValueError if one is missing."""
+        index = {f: j for j, f in enumerate(self.features)}
+        missing = [f.name for f in features if f not in index]
+        if missing:
+            raise ValueError(f"features not in the union set: {', '.join(missing)}")
+        return np.array([index[f] for f in features], dtype=int)
+
+    @property
+    def n_samples(self) -> int:
+        """Samples added so far, over all positions."""
+        return sum(p.count for p in self._parts.values())
+
+    def add(self, position: str, R: np.ndarray, N: np.ndarray) -> None:
+        """Add consecutive samples of `position`: R (n, 7|8) input vectors (SI, leading
+        1), N (n, C) readings (reading units). Chunks of a position arrive in order."""
+        R = np.asarray(R, dtype=float)
+        N = np.asarray(N, dtype=float)
+        self._check_chunk(position, R, N)
+        if R.shape[0] == 0:
+            return
+        if self._scale is None:
+            self._scale = self._scale_from(R)
+        part = self._parts.get(position)
+        if part is None:
+            part = self._parts[position] = PositionStats(
+                position, 0, np.zeros(self._m), np.zeros((self._m, self._m)),
+                np.zeros(self.n_channels))
+        for start in range(0, R.shape[0], BLOCK):
+            self._add_block(part, R[start:start + BLOCK], N[start:start + BLOCK])
+
+    def _check_chunk(self, position: str, R: np.ndarray, N: np.ndarray) -> None:
+        width = 8 if self._needs_T else 7
+        if R.ndim != 2 or R.shape[1] not in (7, 8) or R.shape[1] < width:
+            raise ValueError(f"R must be (n, {width}) or wider, got {R.shape}")
+        if N.shape != (R.shape[0], self.n_channels):
+            raise ValueError(f"N must be ({R.shape[0]}, {self.n_channels}), got {N.shape}")
+        if not (np.all(np.isfinite(R)) and np.all(np.isfinite(N))):
+            raise StrapcalError("", f"position {position}",
+                                "non-finite input vector or reading among the samples")
+
+    @staticmethod
+    def _scale_from(R: np.ndarray) -> np.ndarray:
+        X = np.abs(R[:, 1:])
+        top = [X[:, 0:3].max(), X[:, 3:6].max(), X[:, 6].max() if X.shape[1] > 6 else 1.0]
+        sa, sw, sT = (power_of_two(float(t)) for t in top)
+        return np.array([sa, sa, sa, sw, sw, sw, sT])
+
+    @staticmethod
+    def _add_differences(part: PositionStats, N: np.ndarray) -> None:
+        """N: (C, b) readings of one block, the position's next samples."""
+        # First differences cancel slow drift, so Σ(ΔN)²/2 estimates the white noise.
+        if part.last is not None:
+            part.diff_sq += (N[:, 0] - part.last) ** 2
+            part.n_diff += 1
+        d = N[:, 1:] - N[:, :-1]
+        part.diff_sq += np.einsum("ij,ij->i", d, d)
+        part.n_diff += d.shape[1]
+        part.last = N[:, -1].copy()
+
+    def _add_block(self, part: PositionStats, R: np.ndarray, N: np.ndarray) -> None:
+        b = R.shape[0]
+        Z = self._Z[:, :b]
+        self._plan.build(Z, R, 1.0 / self._scale)
+        p = len(self.features)
+        Z[p:self._m] = N.T
+        self._add_differences(part, Z[p:self._m])
+        Zm = Z[:self._m]
+        mean = (Zm @ self._ones[:b]) / b
+        W = self._W[:, :b]
+        np.subtract(Zm, mean[:, None], out=W)
+        M2 = W @ W.T
+        if part.count == 0:
+            part.count, part.mean, part.M2 = b, mean, M2
+            return
+        n = part.count + b
+        delta = mean - part.mean
+        part.M2 += M2
+        part.M2 += np.outer(delta, delta) * (part.count * b / n)   # Chan et al.
+        part.mean += delta * (b / n)
+        part.count = n
+
+    def stats(self, position_subset: Sequence[str] | None = None) -> NormalStats:
+        """The moments summed over `position_subset` (names; None: every position)."""
+        names = self.positions if position_subset is None else tuple(position_subset)
+        unknown = [n for n in names if n not in self._parts]
+        if unknown:
+            raise ValueError(f"positions without samples: {', '.join(unknown)}")
+        return combine([self._parts[n] for n in names], len(self.features),
+                       self.feature_scale)

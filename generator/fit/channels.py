@@ -1,0 +1,267 @@
+"""The regression calibration of every channel: N = K·φ(R) + δN (eq. 5, 18).
+
+One streaming pass fills an `Accumulator` with the union of all channels'
+features; each channel then gets its degree (cross-validation, or the service
+file's), its K row with covariance σ²(XᵀX)⁻¹, its noise estimate from first
+differences, and a per-position residual summary with outlier flags.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from strapcal.fit.accumulate import Accumulator, NormalStats
+from strapcal.fit.crossval import DegreeScore, choose_degree, cross_validate
+from strapcal.errors import StrapcalError
+from strapcal.service.features import Feature, feature_set
+from strapcal.service import ServiceFile
+from strapcal.fit.solve import LstsqResult, position_residuals, solve_channel
+
+Chunk = tuple[str, np.ndarray, np.ndarray]   # (position name, R (n, 7|8), N (n, C))
+
+
+@dataclass(frozen=True)
+class ChannelSpec:
+    """What to fit for one channel (the service file's ChannelModel, resolved).
+
+    `degree` None: choose 1..`max_degree` by cross-validation. `nonlinear` / `terms`
+    as in `features.feature_set`. `residual_flag_sigma` is k of the position flags.
+    """
+
+    channel: str
+    kind: str
+    degree: int | None = None
+    max_degree: int = 3
+    nonlinear: tuple[str, ...] = ()
+    terms: tuple[str, ...] | None = None
+    residual_flag_sigma: float = 5.0
+    with_temperature: bool = False
+    position_bias: float = 0.0          # σ of a bias constant within a position, reading units
+
+    def features(self, degree: int) -> tuple[Feature, ...]:
+        """The channel's features at `degree`."""
+        return feature_set(degree, self.nonlinear, self.terms, self.with_temperature)
+
+    def degrees(self) -> range:
+        """The degrees cross-validation scores: 1..max_degree (and a fixed degree)."""
+        return range(1, max(self.max_degree, self.degree or 0) + 1)
+
+
+@dataclass(frozen=True)
+class PositionResidual:
+    """Residuals of one channel at one position, reading units. `flagged` with
+    the rule that fired in `reason` (see `flag_positions`)."""
+
+    position: str
+    samples: int
+    mean_residual: float
+    rms_residual: float
+    flagged: bool
+    reason: str = ""
+
+
+@dataclass(frozen=True)
+class ChannelFit:
+    """The regression result of one channel.
+
+    `coefficients[j]`: reading units per SI unit of feature `features[j]`;
+    `covariance`: their covariance σ²(XᵀX)⁻¹ plus, where the service file gives a
+    bias instability, `correlated_covariance` (`position_bias_covariance`);
+    `sigma`: residual std per sample
+    √(RSS/dof); `noise_sigma`: white-noise std per sample from first differences,
+    √(Σ(ΔN)²/(2·Σ(n−1))) (reading units); `degree_source` is "service file",
+    "cross-validation" or "lowest identifiable".
+    """
+
+    channel: str
+    kind: str
+    degree: int
+    degree_source: str
+    features: tuple[str, ...]
+    coefficients: np.ndarray
+    covariance: np.ndarray
+    sigma: float
+    noise_sigma: float
+    condition_number: float
+    rank: int
+    n_samples: int
+    dof: int
+    degree_table: tuple[DegreeScore, ...]
+    positions: tuple[PositionResidual, ...]
+    flagged: tuple[str, ...]
+    # the part of `covariance` from position-constant bias (`position_bias_covariance`)
+    correlated_covariance: np.ndarray | None = None
+
+
+def uses_temperature(service: ServiceFile) -> bool:
+    """Whether the run's input vectors carry T: a temperature channel, or a model
+    that names T among its nonlinear inputs or terms."""
+    if any(ch.kind == "temperature" for ch in service.device.channels):
+        return True
+    return any("T" in cm.nonlinear or any("T" in t for t in (cm.terms or ()))
+               for cm in service.model.channels)
+
+
+def specs_from_service(service: ServiceFile, with_temperature: bool | None = None
+                       ) -> list[ChannelSpec]:
+    """One ChannelSpec per device channel, in device order (the columns of N).
+    `with_temperature` None: as `uses_temperature` says."""
+    if with_temperature is None:
+        with_temperature = uses_temperature(service)
+    out = []
+    for ch in service.device.channels:
+        cm = service.model.for_channel(ch.id)
+        # The datasheet's bias instability: over a dwell short of its correlation
+        # time it is an offset that stays put within a position.
+        out.append(ChannelSpec(ch.id, ch.kind, cm.degree, cm.max_degree, cm.nonlinear,
+                               cm.terms, service.model.residual_flag_sigma,
+                               with_temperature, ch.bias_instability / abs(ch.scale)))
+    return out
+
+
+def union_features(specs: Sequence[ChannelSpec]) -> tuple[Feature, ...]:
+    """Every feature any channel uses at any degree it may be fitted at."""
+    seen: dict[Feature, None] = {}
+    for spec in specs:
+        for d in spec.degrees():
+            for f in spec.features(d):
+                seen.setdefault(f, None)
+    return tuple(sorted(seen, key=lambda f: f.degree))
+
+
+def fit_stream(chunks: Iterable[Chunk], specs: Sequence[ChannelSpec], cv_folds: int = 0,
+               input_scale: Sequence[float] | None = None, source: str = ""
+               ) -> list[ChannelFit]:
+    """Accumulate `chunks` (position, R SI, N reading units) and fit every channel."""
+    acc = Accumulator(union_features(specs), len(specs), input_scale)
+    for position, R, N in chunks:
+        acc.add(position, R, N)
+    return fit_channels(acc, specs, cv_folds, source)
+
+
+def fit_channels(acc: Accumulator, specs: Sequence[ChannelSpec], cv_folds: int = 0,
+                 source: str = "") -> list[ChannelFit]:
+    """Fit each channel (specs in the column order of N) from the accumulator.
+    `source` (the service file) names the file in error messages."""
+    if len(specs) != acc.n_channels:
+        raise ValueError(f"{len(specs)} channel specs for {acc.n_channels} channels")
+    if acc.n_samples == 0:
+        raise StrapcalError(source, "", "no samples to fit")
+    candidates = {i: {d: s.features(d) for d in s.degrees()} for i, s in enumerate(specs)}
+    total = acc.stats()
+    table = cross_validate(acc, candidates, cv_folds, source, total)
+    return [_fit_one(acc, total, i, spec, table[i], source)
+            for i, spec in enumerate(specs)]
+
+
+def _pick_degree(spec: ChannelSpec, scores: list[DegreeScore], source: str,
+                 where: str) -> tuple[int, str]:
+    if spec.degree is not None:
+        return spec.degree, "service file"
+    chosen = choose_degree(scores)
+    if chosen is not None:
+        return chosen, "cross-validation"
+    # Every degree fails some fold: fall back to the lowest one all data determine.
+    solvable = [s.degree for s in scores if np.isfinite(s.rms_in_sample)]
+    if solvable:
+        return min(solvable), "lowest identifiable"
+    raise StrapcalError(source, where, scores[0].note)
+
+
+def _fit_one(acc: Accumulator, total: NormalStats, index: int, spec: ChannelSpec,
+             scores: list[DegreeScore], source: str) -> ChannelFit:
+    where = f"channel {spec.channel}"
+    degree, how = _pick_degree(spec, scores, source, where)
+    feats = spec.features(degree)
+    cols = acc.columns(feats)
+    res = solve_channel(total, cols, feats, index, source, where)  # Eq. 18
+    noise = noise_sigma(acc, index)
+    rows = flag_positions(acc, cols, index, res, noise, spec.residual_flag_sigma)
+    correlated = position_bias_covariance(acc, cols, res.inverse, spec.position_bias)
+    return ChannelFit(
+        spec.channel, spec.kind, degree, how, tuple(f.name for f in feats),
+        res.coefficients, res.covariance + correlated, float(np.sqrt(res.sigma2)), noise,
+        res.condition_number, res.rank, res.n_samples, res.dof, tuple(scores),
+        rows, tuple(r.position for r in rows if r.flagged), correlated)
+
+
+def position_bias_covariance(acc: Accumulator, cols: np.ndarray, inverse: np.ndarray,
+                             sigma_b: float) -> np.ndarray:
+    """What a bias offset that is constant within each position and independent
+    between positions (1σ `sigma_b`, reading units) adds to the LS covariance:
+    σ_b²·(XᵀX)⁻¹·(Σ_p s_p s_pᵀ)·(XᵀX)⁻¹ with s_p = Σ_{i∈p} φ_i (the sandwich of
+    Σ = σ²I + σ_b²·blocks). White noise alone under-reports the σ of everything the
+    between-position contrasts determine, when the dwell is short of the bias
+    instability's correlation time."""
+    if sigma_b == 0.0:
+        return np.zeros_like(inverse)
+    scale = acc.feature_scale[cols]
+    sums = np.array([acc.position(p).count * acc.position(p).mean[cols] * scale
+                     for p in acc.positions])
+    middle = inverse @ sums.T
+    return sigma_b ** 2 * (middle @ middle.T)
+
+
+def noise_sigma(acc: Accumulator, channel: int) -> float:
+    """White-noise std per sample of `channel` (reading units) from the
+    within-position first differences: √(Σ(ΔN)²/(2·Σ(n−1))); NaN without pairs."""
+    sq = sum(acc.position(p).diff_sq[channel] for p in acc.positions)
+    pairs = sum(acc.position(p).n_diff for p in acc.positions)
+    return float(np.sqrt(sq / (2.0 * pairs))) if pairs else float("nan")
+
+
+def flag_positions(acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqResult,
+                   noise: float, k: float) -> tuple[PositionResidual, ...]:
+    """Residual summary per position, with two flags (reading units throughout):
+
+    * offset: |r̄_p| > k·max(σ_p/√n_p, s_b), with σ_p the position's own
+      first-difference noise and s_b = 1.4826·MAD of the positions' mean residuals.
+      σ_p/√n_p is the spread of a mean under white noise; s_b is the spread actually
+      seen between positions (bias instability, stand errors), so correlated noise
+      does not flag every position of a long dwell;
+    * scatter: the position's residual RMS > k·σ_m, σ_m the median over positions of
+      the first-difference noise (robust to the few bad positions being looked for):
+      noise or disturbances far above the channel's, e.g. vibration.
+
+    `noise` (the channel's overall estimate) stands in where a position has a
+    single sample; the residual σ where no position has two.
+    """
+    fallback = noise if np.isfinite(noise) else float(np.sqrt(res.sigma2))
+    rows = _position_rows(acc, cols, channel, res, fallback)
+    means = np.array([r[2] for r in rows])
+    s_b = 1.4826 * float(np.median(np.abs(means - np.median(means))))
+    s_m = float(np.median([r[4] for r in rows]))
+    floor = 64 * np.finfo(float).eps * max(r[5] for r in rows)   # exact data: rounding
+    return tuple(_flag(*r[:5], s_b, s_m, floor, k) for r in rows)
+
+
+def _position_rows(acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqResult,
+                   fallback: float) -> list[tuple[str, int, float, float, float, float]]:
+    """Per position: name, samples, mean residual, residual RMS, first-difference
+    noise (`fallback` for a single sample), |mean reading|."""
+    K = (res.coefficients * acc.feature_scale[cols])[:, None]
+    p = len(acc.features)
+    rows = []
+    for name in acc.positions:
+        part = acc.position(name)
+        mean_r, sse = position_residuals(part, cols, p, [channel], K)
+        s_p = (float(np.sqrt(part.diff_sq[channel] / (2 * part.n_diff)))
+               if part.n_diff else fallback)
+        rows.append((name, part.count, float(mean_r[0]),
+                     float(np.sqrt(sse[0] / part.count)), s_p,
+                     abs(float(part.mean[p + channel]))))
+    return rows
+
+
+def _flag(name: str, n: int, mean_r: float, rms: float, s_p: float, s_b: float,
+          s_m: float, floor: float, k: float) -> PositionResidual:
+    limit = k * max(s_p / np.sqrt(n), s_b, floor)
+    why = []
+    if abs(mean_r) > limit:
+        why.append(f"mean residual {mean_r:.4g} exceeds {limit:.3g}")
+    if rms > k * max(s_m, floor):
+        why.append(f"residual RMS {rms:.4g} exceeds {k:g}·noise {s_m:.3g}")
+    return PositionResidual(name, n, mean_r, rms, bool(why), "; ".join(why))

@@ -1,0 +1,159 @@
+"""The one streaming pass over the raw data that every analysis shares.
+
+Each chunk is read once: its input vectors R go with its readings N into the
+regression's accumulator, and the same pass keeps what the canonical method and
+the noise analysis need (position means, realised table rates, a bounded copy
+of each static position's series for the Allan deviation).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from strapcal.fit.accumulate import Accumulator, nominal_input_scale
+from strapcal.fit.channels import ChannelSpec, union_features
+from strapcal.model.kinematics import input_vectors
+from strapcal.progress import Progress
+from strapcal.readers import ServiceRawData
+from strapcal.readers.quality import check_limits
+from strapcal.errors import StrapcalError
+from strapcal.readers.samples import Quality, SampleChunk
+from strapcal.service import Position, ServiceFile
+
+# Allan deviation needs the series; a static position longer than this keeps its head.
+MAX_NOISE_SAMPLES = 1 << 20
+
+
+@dataclass
+class _Series:
+    parts: list[np.ndarray] = field(default_factory=list)
+    kept: int = 0
+
+    def add(self, readings: np.ndarray) -> None:
+        room = MAX_NOISE_SAMPLES - self.kept
+        if room > 0:
+            self.parts.append(readings[:room].copy())
+            self.kept += min(room, readings.shape[0])
+
+
+@dataclass
+class Collected:
+    """What the pass gathered. Means (C,) and series (n, C) in reading units;
+    `realised_rate` rad/s from the logged table angle of turning positions."""
+
+    accumulator: Accumulator
+    quality: list[Quality]
+    means: dict[str, np.ndarray]
+    static_series: dict[str, np.ndarray]
+    realised_rate: dict[str, float]
+    has_table_angle: bool
+    mean_temperature: dict[str, float] = field(default_factory=dict)
+
+
+def _max_rate(service: ServiceFile) -> float:
+    rates = [abs(p.rate) for p in service.plan.positions]
+    rates += [abs(p.total_angle) / p.duration for p in service.plan.positions if p.duration > 0]
+    return max([r for r in rates if r > 0] or [service.stand.earth_rate])
+
+
+def _max_temperature(service: ServiceFile) -> float:
+    temps = [p.temperature for p in service.plan.positions if p.temperature is not None]
+    return max(temps or [300.0])
+
+
+def _realised_rate(first: tuple[float, float] | None, last: tuple[float, float] | None
+                   ) -> float | None:
+    if first is None or last is None or last[0] <= first[0]:
+        return None
+    return (last[1] - first[1]) / (last[0] - first[0])
+
+
+def _slope(t: np.ndarray, angle: np.ndarray) -> float:
+    """The least-squares rate (rad/s) of a logged angle over one chunk."""
+    dt = t - t.mean()
+    return float(dt @ (angle - angle.mean()) / (dt @ dt))
+
+
+def _temperature(service: ServiceFile, pos: Position, chunk: SampleChunk) -> np.ndarray:
+    """T (K) of each sample: logged in the data, else the plan's set temperature."""
+    if chunk.temperature is not None:
+        return chunk.temperature
+    if pos.temperature is not None:
+        return np.full(len(chunk), pos.temperature)
+    raise StrapcalError(service.path, f"line {pos.line}: position {pos.name}",
+                        "the model uses temperature, but the data logs none and the "
+                        "position sets none")
+
+
+def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulator,
+                   noise: _Series | None, with_temperature: bool
+                   ) -> tuple[np.ndarray, float | None, bool, float]:
+    total = np.zeros(len(service.device.channels))
+    count = 0
+    first: tuple[float, float] | None = None
+    last: tuple[float, float] | None = None
+    raw_last = 0.0
+    logged = False
+    t_sum = 0.0
+    turning = pos
+    for chunk in samples.chunks():
+        if len(chunk) == 0:
+            continue
+        if chunk.table_angle is not None:
+            logged = True
+            # Unwrapped across chunks: a device that logs the angle modulo 360° must
+            # not lose a turn at a chunk boundary.
+            seq = chunk.table_angle if last is None else np.r_[raw_last, chunk.table_angle]
+            unwrapped = np.unwrap(seq)
+            if last is not None:
+                unwrapped = unwrapped[1:] - unwrapped[0] + last[1]
+            raw_last = float(chunk.table_angle[-1])
+            if first is None:
+                first = (float(chunk.time[0]), float(unwrapped[0]))
+            last = (float(chunk.time[-1]), float(unwrapped[-1]))
+            if pos.kind != "static" and len(chunk) > 1:
+                turning = replace(pos, kind="dynamic", rate=_slope(chunk.time, unwrapped))
+        T = _temperature(service, pos, chunk) if with_temperature else None
+        t_sum += 0.0 if T is None else float(T.sum())
+        # A turning table's rate is the logged angle's (chi = 1): the stand's rate
+        # and turn-angle errors then do not reach the fit.
+        R = input_vectors(service.stand, turning, chunk.time, chunk.table_angle, T)
+        acc.add(pos.name, R, chunk.readings)
+        total += chunk.readings.sum(axis=0)
+        count += len(chunk)
+        if noise is not None:
+            noise.add(chunk.readings)
+    return total / max(count, 1), _realised_rate(first, last), logged, t_sum / max(count, 1)
+
+
+def collect(service: ServiceFile, raw: ServiceRawData, specs: list[ChannelSpec],
+            quiet: bool = False) -> Collected:
+    """Read every position once; returns the filled accumulator and the side data.
+
+    Raises StrapcalError when a position's data quality is beyond the service
+    file's limits (after that position is read).
+    """
+    with_temperature = any(s.with_temperature for s in specs)
+    scale = nominal_input_scale(service.stand.g, _max_rate(service), _max_temperature(service))
+    acc = Accumulator(union_features(specs), len(specs), scale)
+    bar = Progress("reading", len(raw.positions), quiet)
+    out = Collected(acc, [], {}, {}, {}, False)
+    for pos, samples in zip(service.plan.positions, raw.positions):
+        series = _Series() if pos.kind == "static" else None
+        mean, rate, logged, temperature = _position_pass(service, pos, samples, acc,
+                                                         series, with_temperature)
+        if with_temperature:
+            out.mean_temperature[pos.name] = temperature
+        check_limits(samples.quality, raw.places.get(pos.name, {}), raw.limits,
+                     raw.checksum_name)
+        out.quality.append(samples.quality)
+        out.means[pos.name] = mean
+        if series is not None and series.parts:
+            out.static_series[pos.name] = np.concatenate(series.parts)
+        if rate is not None and pos.kind != "static":
+            out.realised_rate[pos.name] = rate
+        out.has_table_angle |= logged
+        bar.step()
+    return out

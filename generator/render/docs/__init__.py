@@ -1,0 +1,1 @@
+"""Documentation sections (measurement model, coefficient tables, stand requirements)."""

@@ -1,0 +1,116 @@
+"""Documentation sections (Typst, and their PDF) from a results or a service file.
+
+* model.typ — the measurement model, equations printed from SymPy
+  (`strapcal.model.symbolic` → `strapcal.render.typst.math`): M, R_A0, R_G0, the inputs a, ω,
+  e (eq. 7), C (eq. 8), each channel kind's reading and its K row (eq. 9), and
+  for a results file the unified row of every channel over its fitted features;
+* parameters.typ — from a results file the coefficient and parameter tables,
+  from a service file the nominal parameters and tolerances;
+* stand.typ — the stand requirements (results with a budget only);
+* docs.typ — includes them; docs.pdf is its compilation.
+A user template folder overrides any template of the same name. Same input →
+same bytes (the date as in the protocol, or SOURCE_DATE_EPOCH, or 1970-01-01).
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+from strapcal.render import i18n
+from strapcal.atomic import write_bytes
+from strapcal.render.docs.content import equations, nominal_table, stand_of
+from strapcal.errors import StrapcalError
+from strapcal.render.protocol.document import EPOCH_DATE, protocol_date
+from strapcal.render.protocol.analysis import stand_requirements_table
+from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.tables import coefficient_table, parameter_table
+from strapcal.results import Results
+from strapcal.results.read import load_results
+from strapcal.results.write import NS
+from strapcal.service import ServiceFile
+from strapcal.render.typst.compile import compile_pdf, library_source
+from strapcal.render.typst.escape import TypstSafe, markup
+from strapcal.render.typst.templates import render
+
+SECTIONS = ("model", "parameters", "stand")
+
+
+@dataclass(frozen=True)
+class DocsInput:
+    """What the documentation is made from: a results file or a service file."""
+
+    results: Results | None
+    service: ServiceFile | None
+
+
+def load_input(path: Path) -> DocsInput:
+    """A results file (by its namespace) or else a service file."""
+    try:
+        head = Path(path).read_bytes()[:4096]
+    except OSError as err:
+        raise StrapcalError(str(path), "", f"cannot read: {err.strerror}") from None
+    if NS.encode() in head:
+        return DocsInput(load_results(path), None)
+    from strapcal.service.loader import load_service_file
+    return DocsInput(None, load_service_file(str(path)))
+
+
+def _date(src: DocsInput) -> Any:
+    if src.results is not None:
+        return protocol_date(src.results).when
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    return None if epoch is not None and epoch.strip().isdigit() else EPOCH_DATE
+
+
+def _parameters_context(src: DocsInput, w: Callable[[str], TypstSafe]) -> dict[str, Any]:
+    """Tables of the parameters section: fitted (results) or nominal (service)."""
+    f = Formatter()
+    if src.results is not None:
+        r = src.results
+        return {"channels": [{"name": markup(fit.channel), "kind": w(fit.kind),
+                              "coefficients": coefficient_table(r, i, f, w),
+                              "parameters": parameter_table(r, i, f, w)} for i, fit in enumerate(r.fits)],
+                "nominal": None}
+    return {"channels": [], "nominal": nominal_table(src.service, f, w)}
+
+
+def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[str, str]:
+    """The Typst source of each section file and of docs.typ (name → text)."""
+    w = lambda key: markup(i18n.word(key, lang))  # noqa: E731 - escaped word lookup
+    words = i18n.words(lang)
+    stand = stand_of(src)
+    device = src.results.header.device if src.results else src.service.device
+    out = {"model.typ": render("docs/model.typ.j2", templates, w=words,
+                               equations=equations(stand, src, w))}
+    out["parameters.typ"] = render("docs/parameters.typ.j2", templates, w=words,
+                                   **_parameters_context(src, w))
+    budget = src.results.budget if src.results else None
+    sections = ["model.typ", "parameters.typ"]
+    if budget is not None and budget.stand_requirements:
+        out["stand.typ"] = render("docs/stand.typ.j2", templates, w=words,
+                                  table=stand_requirements_table(src.results, Formatter(), w))
+        sections.append("stand.typ")
+    out["docs.typ"] = render("docs/docs.typ.j2", templates, w=words, sections=sections,
+                             lib_words=TypstSafe(i18n.lib_words(lang)),
+                             device_type=markup(device.type), serial=markup(device.serial),
+                             model=markup(device.model))
+    return out
+
+
+def write_docs(path: Path, out: Path, lang: str | None = None, templates: Path | None = None) -> list[Path]:
+    """Write the section files, lib.typ and docs.pdf into `out`; returns the paths written."""
+    src = load_input(Path(path))
+    lang = lang or (src.results.header.protocol.language if src.results else src.service.protocol.language)
+    sources = section_sources(src, lang, templates)
+    files = {name: text.encode("utf-8") for name, text in sources.items() if name != "docs.typ"}
+    pdf = compile_pdf(sources["docs.typ"], files=files, date=_date(src))
+    out = Path(out)
+    written = []
+    for name, data in [("lib.typ", library_source())] + [(n, t.encode("utf-8")) for n, t in sources.items()]:
+        write_bytes(out / name, data)
+        written.append(out / name)
+    write_bytes(out / "docs.pdf", pdf)
+    return written + [out / "docs.pdf"]

@@ -1,0 +1,1 @@
+"""The calibration protocol: results → tables and figures → Typst → PDF, and its signing."""

@@ -1,0 +1,112 @@
+"""Signing protocols in their approval boxes, and verifying them.
+
+A protocol PDF carries its own signature boxes and date in its keywords (see
+`strapcal.render.protocol.document`), so a later signer (QA after the engineer) needs only the
+PDF: the n-th signature goes into box n, as an incremental update that keeps
+the earlier signatures valid. The signing time is given, or SOURCE_DATE_EPOCH,
+or the protocol's own date — never the clock (deterministic outputs).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import io
+import os
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+with warnings.catch_warnings():  # pyHanko imports cryptography's deprecated DSA
+    warnings.simplefilter("ignore")
+    from pyhanko.pdf_utils.misc import PdfError
+    from pyhanko.pdf_utils.reader import PdfFileReader
+
+    from strapcal.render.signing import SignatureReport, sign_pdf, verify_pdf
+
+
+from strapcal.errors import StrapcalError
+
+
+@dataclass(frozen=True)
+class ProtocolMarks:
+    """What a protocol PDF says about itself: its date and signature boxes (pt)."""
+
+    date: dt.datetime | None
+    boxes: dict[int, tuple[int, tuple[float, float, float, float]]]
+    signatures: int
+
+
+def _keywords(pdf: Path) -> tuple[str, int]:
+    """The /Keywords of the PDF's info dictionary and its number of signatures."""
+    try:
+        reader = PdfFileReader(io.BytesIO(Path(pdf).read_bytes()), strict=False)
+        info = reader.trailer_view.get("/Info")
+        info = info.get_object() if info is not None else None
+        words = str(info.get("/Keywords", "")) if info is not None else ""
+        return words, len(reader.embedded_signatures)
+    except OSError as err:
+        raise StrapcalError(str(pdf), "", f"cannot read: {err.strerror}") from None
+    except PdfError as err:
+        raise StrapcalError(str(pdf), "", f"not a readable PDF: {err}") from None
+
+
+def protocol_marks(pdf: Path) -> ProtocolMarks:
+    """The date and signature boxes a strapcal protocol recorded in its keywords."""
+    words, n = _keywords(pdf)
+    date, boxes = None, {}
+    for item in (w.strip() for w in words.split(",")):
+        if item.startswith("strapcal-date:"):
+            date = dt.datetime.fromisoformat(item.split(":", 1)[1])
+        elif item.startswith("strapcal-sig:"):
+            parts = item.split(":")[1:]
+            if len(parts) == 6:
+                i, page, *box = parts
+                boxes[int(i)] = (int(page), tuple(float(x) for x in box))  # type: ignore[assignment]
+    return ProtocolMarks(date, boxes, n)
+
+
+def signing_time(explicit: str | None, marks: ProtocolMarks) -> dt.datetime:
+    """`explicit` (ISO 8601), else SOURCE_DATE_EPOCH, else the protocol's date (UTC)."""
+    if explicit:
+        try:
+            when = dt.datetime.fromisoformat(explicit)
+        except ValueError:
+            raise StrapcalError("--time", "", f"not an ISO 8601 date and time: {explicit!r}") from None
+        return when if when.tzinfo else when.replace(tzinfo=dt.timezone.utc)
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    if epoch is not None and epoch.strip().isdigit():
+        return dt.datetime.fromtimestamp(int(epoch), tz=dt.timezone.utc)
+    if marks.date is None:
+        raise StrapcalError("", "signing time", "give --time: the PDF records no date "
+                                                "and SOURCE_DATE_EPOCH is not set")
+    return marks.date
+
+
+@dataclass(frozen=True)
+class SignRequest:
+    """Who signs and why; `field` None names it after the box ("signature-1")."""
+
+    p12: Path
+    passphrase: bytes
+    signer_label: str
+    reason: str
+    location: str
+    field: str | None = None
+    time: str | None = None
+
+
+def sign_protocol(pdf_in: Path, pdf_out: Path, req: SignRequest) -> str:
+    """Sign the next free approval box of a protocol (incremental); returns the field name."""
+    marks = protocol_marks(pdf_in)
+    n = marks.signatures
+    page, box = marks.boxes.get(n, (-1, None))  # no box recorded: signing.py's default place
+    name = req.field or f"signature-{n + 1}"
+    sign_pdf(pdf_in, pdf_out, req.p12, req.passphrase, name, req.reason, req.location,
+             req.signer_label, signing_time(req.time, marks), box=box, page=page)
+    return name
+
+
+def verify_protocol(pdf: Path, trust: Sequence[Path]) -> list[SignatureReport]:
+    """Every signature checked once against all trusted certificates together (offline)."""
+    return verify_pdf(pdf, trust)

@@ -1,0 +1,1 @@
+"""Typst: escaping of service-file strings, math from SymPy, templates, compilation."""

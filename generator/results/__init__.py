@@ -1,0 +1,28 @@
+"""The results file stage: the one hand-off from the calibration to every renderer
+and emitter. The fit and analysis stages fill these dataclasses (re-exported here);
+`write` seals them into the XML of `schema/results.xsd`, `read` loads them back.
+"""
+
+from strapcal.results.analyses import (
+    Budget, BudgetEntry, Canonical, CanonicalChannel, CanonicalCheck, CanonicalParameter,
+    CanonicalUsage, ChannelVerdict, Noise, NoiseChannel, NormalisedError, ParameterErrors,
+    StandRequirement, Verdict,
+)
+from strapcal.results.document import Results
+from strapcal.results.fits import ChannelFit, DegreeScore, PhysicalParameter, PositionResidual
+from strapcal.results.header import (
+    Approver, DeviceInfo, FileHash, Header, PlanPosition, PositionQuality, ProtocolInfo,
+    StandInfo,
+)
+from strapcal.results.names import (
+    CANONICAL_FEATURES, CHANNEL_PARAMETERS, FORMAT_VERSION, STAND_PARAMETERS,
+)
+
+__all__ = [
+    "CANONICAL_FEATURES", "CHANNEL_PARAMETERS", "FORMAT_VERSION", "STAND_PARAMETERS",
+    "Approver", "Budget", "BudgetEntry", "Canonical", "CanonicalChannel", "CanonicalCheck",
+    "CanonicalParameter", "CanonicalUsage", "ChannelFit", "ChannelVerdict", "DegreeScore",
+    "DeviceInfo", "FileHash", "Header", "Noise", "NoiseChannel", "NormalisedError",
+    "ParameterErrors", "PhysicalParameter", "PlanPosition", "PositionQuality",
+    "PositionResidual", "ProtocolInfo", "Results", "StandInfo", "StandRequirement", "Verdict",
+]

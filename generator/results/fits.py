@@ -1,0 +1,86 @@
+"""Results file: the regression fit of each channel."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from strapcal.service import ChannelKind, ReadingKind
+
+
+# ---------------------------------------------------------------- regression fit
+@dataclass(frozen=True)
+class DegreeScore:
+    """Cross-validation of one degree: rms in reading units (held-out None when
+    it could not be computed, e.g. the degree is not identifiable)."""
+
+    degree: int
+    n_features: int
+    rms_in_sample: float
+    rms_held_out: float | None
+    identifiable: bool
+
+
+@dataclass(frozen=True)
+class PositionResidual:
+    """Residual N − K·φ(R) over one position's samples, reading units."""
+
+    position: str
+    samples: int
+    mean: float
+    rms: float
+    flagged: bool
+
+
+@dataclass(frozen=True)
+class PhysicalParameter:
+    """One physical parameter: value, 1σ and nominal in `unit` (SI: m/s^2, rad/s,
+    rad, s^-1 ...); `tolerance` bounds |value − nominal|; `passed` None without one."""
+
+    name: str
+    value: float
+    sigma: float
+    unit: str
+    nominal: float
+    tolerance: float | None = None
+    passed: bool | None = None
+
+
+@dataclass(frozen=True)
+class ChannelFit:
+    """The regression row of one channel, eq. (5), (18).
+
+    `coefficients[j]` multiplies feature `features[j]` (reading units per SI unit of
+    the feature); `covariance` is their full LS covariance σ²(XᵀX)⁻¹. Nominal scale
+    is SI per reading unit, angles rad. residual_sigma and noise_sigma are per sample,
+    reading units. `degree_selection`: "fixed", "terms" or "cross-validation".
+    """
+
+    channel: str
+    kind: ChannelKind
+    reading: ReadingKind
+    nominal_scale: float
+    nominal_alpha_x: float
+    nominal_alpha_z: float
+    degree: int
+    degree_selection: Literal["fixed", "terms", "cross-validation"]
+    features: tuple[str, ...]
+    coefficients: tuple[float, ...]
+    covariance: tuple[tuple[float, ...], ...]
+    residual_sigma: float
+    noise_sigma: float
+    condition_number: float
+    rank: int
+    n_samples: int
+    dof: int
+    degree_table: tuple[DegreeScore, ...]
+    residuals: tuple[PositionResidual, ...]
+    flagged_positions: tuple[str, ...]
+    parameters: tuple[PhysicalParameter, ...]
+
+    def parameter(self, name: str) -> PhysicalParameter:
+        """The physical parameter `name` ("mu", "beta", "cross_w_1"...); KeyError if none."""
+        for p in self.parameters:
+            if p.name == name:
+                return p
+        raise KeyError(name)

@@ -1,0 +1,123 @@
+"""Results file: the header (device, stand, plan, protocol, hashes) and data quality."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Literal
+
+from strapcal.readers.samples import Quality
+from strapcal.service import AxisRotation, PositionKind, StandAccuracy
+
+
+# ---------------------------------------------------------------- header
+@dataclass(frozen=True)
+class FileHash:
+    """A file and the SHA-256 (hex) of its bytes; `path` relative where it can be."""
+
+    path: str
+    sha256: str
+
+
+@dataclass(frozen=True)
+class DeviceInfo:
+    """The device under calibration, as the service file names it."""
+
+    id: str
+    type: str
+    model: str
+    serial: str
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class StandInfo:
+    """The stand and site. latitude rad, g m/s^2, earth_rate rad/s, lever_arm m
+    (body axes). `dynamic_kinematics` says how dynamic positions were modelled:
+    instantaneous M(t) from logged or timed table angles, or the full-turn average."""
+
+    name: str
+    latitude: float
+    g: float
+    earth_rate: float
+    lever_arm: tuple[float, float, float]
+    accuracy: StandAccuracy
+    sequence: tuple[AxisRotation, ...]
+    gravity_convention: Literal["gravity", "specific-force"] = "gravity"
+    dynamic_kinematics: Literal["instantaneous", "full-turn-average"] = "instantaneous"
+
+
+@dataclass(frozen=True)
+class PlanPosition:
+    """One plan position: angles rad, rate rad/s, total_angle rad, duration s,
+    temperature K (None: not set)."""
+
+    index: int
+    name: str
+    kind: PositionKind
+    psi_i: float
+    psi_m: float
+    psi_o: float
+    rate: float
+    total_angle: float
+    duration: float
+    temperature: float | None = None
+
+
+@dataclass(frozen=True)
+class Approver:
+    """One line of the protocol's approval block."""
+
+    role: str
+    name: str
+
+
+@dataclass(frozen=True)
+class ProtocolInfo:
+    """Protocol settings copied from the service file."""
+
+    language: Literal["ru", "en"]
+    operator: str = ""
+    organisation: str = ""
+    approvers: tuple[Approver, ...] = ()
+
+
+@dataclass(frozen=True)
+class Header:
+    """Provenance. `created_from` is given by the caller (SOURCE_DATE_EPOCH or the
+    data's date), never the wall clock; `test_date` is the date found in the data."""
+
+    format_version: str
+    tool_version: str
+    created_from: str
+    service_file: FileHash
+    model_hash: str
+    raw_files: tuple[FileHash, ...]
+    device: DeviceInfo
+    stand: StandInfo
+    plan: tuple[PlanPosition, ...]
+    protocol: ProtocolInfo
+    test_date: str | None = None
+
+
+# ---------------------------------------------------------------- quality
+@dataclass(frozen=True)
+class PositionQuality:
+    """Data-quality counts of one position: the fields of `strapcal.readers.samples.Quality`."""
+
+    position: str
+    source: str
+    frames: int
+    bad_checksums: int
+    resyncs: int
+    counter_gaps: int
+    missing_frames: int
+    nonfinite: int
+    malformed: int
+    truncated_bytes: int
+    samples_kept: int
+
+    @classmethod
+    def from_quality(cls, q: Quality) -> PositionQuality:
+        """A frozen copy of a reader's `Quality` record."""
+        return cls(**dataclasses.asdict(q))

@@ -1,0 +1,316 @@
+"""The test plan: expand the compact plan generators into positions.
+
+`<static-grid>`, `<tumble>`, `<dynamic-grid>` and explicit `<position>` elements
+are expanded in document order into `Position`s with 1-based indices and unique
+names (generated ones: prefix + running number per prefix, "S01", "D01"...).
+Body directions ("+x", "+x+y", "+x+y+z") become table angles with the default
+kinematics: d = M·[1,0,0] = [cos ψM, sin ψO·sin ψM, cos ψO·sin ψM].
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+from lxml import etree
+
+from strapcal.errors import StrapcalError
+from strapcal.service.features import feature_set
+from strapcal.service import (
+    DEFAULT_SEQUENCE, AxisRotation, ChannelModel, Plan, Position, ServiceFile, Stand,
+)
+from strapcal.service.xmlsafe import child, local_name, opt_quantity, quantity, quantity_list, req_quantity, where
+
+FULL_TURN = 2.0 * math.pi
+_MAX_ANGLE = FULL_TURN * (1.0 + 1e-12)         # |angle| > 360° is refused
+_AXIS = {"x": 0, "y": 1, "z": 2}
+# tumble about axis j: the up direction is cos t·u + sin t·v
+_TUMBLE_PLANE = {"x": (1, 2), "y": (2, 0), "z": (0, 1)}
+_PREFIX = {"static": "S", "dynamic": "D", "rotation": "R"}
+
+
+@dataclass
+class _Spec:
+    """A position before naming (SI units)."""
+
+    kind: str
+    psi_i: float
+    psi_m: float
+    psi_o: float
+    duration: float
+    line: int
+    prefix: str
+    name: str | None = None
+    rate: float = 0.0
+    total_angle: float = 0.0
+    temperature: float | None = None
+
+
+def elementary(axis: int, angle: float) -> np.ndarray:
+    """The passive elementary rotation R_axis(angle) (axis 1, 2, 3; angle rad)."""
+    c, s = math.cos(angle), math.sin(angle)
+    i, j = [(1, 2), (2, 0), (0, 1)][axis - 1]
+    R = np.eye(3)
+    R[i, i], R[i, j], R[j, i], R[j, j] = c, s, -s, c
+    return R
+
+
+def table_matrix(sequence: tuple[AxisRotation, ...], psi_i: float, psi_m: float,
+                 psi_o: float) -> np.ndarray:
+    """M (local level → body) for table angles in rad: the product of the sequence."""
+    angles = {"I": psi_i, "M": psi_m, "O": psi_o}
+    M = np.eye(3)
+    for rot in sequence:
+        M = M @ elementary(rot.axis, rot.sign * angles[rot.angle])
+    return M
+
+
+def body_up(stand: Stand, p: Position) -> np.ndarray:
+    """The unit body vector pointing up (local x) in position `p`: M·[1,0,0]."""
+    return table_matrix(stand.sequence, p.psi_i, p.psi_m, p.psi_o)[:, 0]
+
+
+def direction_vector(text: str, elem: etree._Element, path: str) -> np.ndarray:
+    """The unit body vector of a direction like "+x", "+x-y", "+x+y+z"."""
+    d = np.zeros(3)
+    for sign, axis in re.findall(r"([+\-])([xyz])", text):
+        if d[_AXIS[axis]] != 0.0:
+            raise StrapcalError(path, where(elem),
+                                f"direction {text!r} names axis {axis} twice")
+        d[_AXIS[axis]] = 1.0 if sign == "+" else -1.0
+    if not d.any():
+        raise StrapcalError(path, where(elem), f"malformed direction {text!r}")
+    return d / np.linalg.norm(d)
+
+
+def direction_angles(d: np.ndarray) -> tuple[float, float]:
+    """(ψM, ψO) in rad putting unit body vector d up with the default kinematics."""
+    d = np.where(np.abs(d) < 1e-12, 0.0, d)     # no -0.0: ψO = 180°, not -180°
+    horizontal = math.hypot(d[1], d[2])
+    psi_m = math.atan2(horizontal, d[0])          # in [0, π]
+    psi_o = math.atan2(d[1], d[2]) if horizontal > 1e-12 else 0.0
+    return psi_m, psi_o
+
+
+def _angles_for(text: str, elem: etree._Element, stand: Stand,
+                path: str) -> tuple[float, float]:
+    if stand.sequence != DEFAULT_SEQUENCE:
+        raise StrapcalError(path, where(elem), "body directions need the default kinematics "
+                            "x(O)-y(M)-x(I); give psi-m and psi-o explicitly")
+    return direction_angles(direction_vector(text, elem, path))
+
+
+def check_angle(value: float, elem: etree._Element, path: str) -> float:
+    """`value` (rad) if |value| ≤ 360°, else StrapcalError naming `elem`."""
+    if abs(value) > _MAX_ANGLE:
+        raise StrapcalError(path, where(elem), f"<{local_name(elem)}>: angle "
+                            f"{math.degrees(value):g} deg is out of range (|angle| <= 360 deg)")
+    return value
+
+
+def _angle(parent: etree._Element, name: str, path: str, default: float) -> float:
+    elem = child(parent, name)
+    return default if elem is None else check_angle(quantity(elem, "angle", path), elem, path)
+
+
+def _angles(parent: etree._Element, name: str, path: str) -> tuple[float, ...]:
+    elem = child(parent, name)
+    if elem is None:
+        return (0.0,)
+    values = quantity_list(elem, "angle", path)
+    if not values:
+        raise StrapcalError(path, where(elem), f"<{name}> is empty")
+    return tuple(check_angle(v, elem, path) for v in values)
+
+
+def _dwell(parent: etree._Element, path: str) -> float:
+    value = req_quantity(parent, "dwell", "time", path)
+    if value <= 0.0:
+        raise StrapcalError(path, where(child(parent, "dwell")), "dwell must be positive")
+    return value
+
+
+def _static_grid(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
+    headings, dwell = _angles(elem, "headings", path), _dwell(elem, path)
+    out = []
+    for text in elem.get("directions", "").split():
+        psi_m, psi_o = _angles_for(text, elem, stand, path)
+        out += [_Spec("static", h, psi_m, psi_o, dwell, elem.sourceline,
+                      elem.get("prefix", "S")) for h in headings]
+    return out
+
+
+def _tumble(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
+    step = check_angle(req_quantity(elem, "step", "angle", path), elem, path)
+    n = FULL_TURN / step if step > 0 else 0.0
+    if step <= 0 or abs(n - round(n)) > 1e-9:
+        raise StrapcalError(path, where(elem), "tumble step must be positive and divide 360 deg")
+    if stand.sequence != DEFAULT_SEQUENCE:
+        raise StrapcalError(path, where(elem), "a tumble needs the default kinematics")
+    headings, dwell = _angles(elem, "headings", path), _dwell(elem, path)
+    u, v = _TUMBLE_PLANE[elem.get("axis", "x")]
+    out = []
+    for k in range(int(round(n))):
+        d = np.zeros(3)
+        d[u], d[v] = math.cos(k * step), math.sin(k * step)
+        psi_m, psi_o = direction_angles(d)
+        out += [_Spec("static", h, psi_m, psi_o, dwell, elem.sourceline,
+                      elem.get("prefix", "S")) for h in headings]
+    return out
+
+
+def _dynamic_grid(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
+    rates = quantity_list(child(elem, "rates"), "angular-rate", path)
+    if not rates or any(r == 0.0 for r in rates):
+        raise StrapcalError(path, where(child(elem, "rates")),
+                            "<rates> must list nonzero rates")
+    heading = _angle(elem, "heading", path, 0.0)
+    dwell = opt_quantity(elem, "dwell", "time", path, None)
+    turns = int(elem.get("revolutions", "1"))
+    out = []
+    for text in elem.get("directions", "").split():
+        psi_m, psi_o = _angles_for(text, elem, stand, path)
+        for rate in rates:
+            t = dwell if dwell is not None else turns * FULL_TURN / abs(rate)
+            out.append(_Spec("dynamic", heading, psi_m, psi_o, t, elem.sourceline,
+                             elem.get("prefix", "D"), rate=rate))
+    return out
+
+
+def _position(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
+    kind = elem.get("kind", "static")
+    if elem.get("direction") is not None:
+        if child(elem, "psi-m") is not None or child(elem, "psi-o") is not None:
+            raise StrapcalError(path, where(elem), "give either direction or psi-m/psi-o, not both")
+        psi_m, psi_o = _angles_for(elem.get("direction", ""), elem, stand, path)
+    else:
+        psi_m, psi_o = _angle(elem, "psi-m", path, 0.0), _angle(elem, "psi-o", path, 0.0)
+    spec = _Spec(kind, _angle(elem, "psi-i", path, 0.0), psi_m, psi_o, 0.0,
+                 elem.sourceline, _PREFIX[kind], name=elem.get("name"),
+                 temperature=opt_quantity(elem, "temperature", "temperature", path, None))
+    if kind == "dynamic":
+        spec.rate = opt_quantity(elem, "rate", "angular-rate", path, 0.0) or 0.0
+        if spec.rate == 0.0:
+            raise StrapcalError(path, where(elem), "a dynamic position needs a nonzero <rate>")
+        if elem.get("revolutions") is not None and child(elem, "dwell") is None:
+            spec.duration = int(elem.get("revolutions", "1")) * FULL_TURN / abs(spec.rate)
+            return [spec]
+    if kind == "rotation":
+        spec.total_angle = opt_quantity(elem, "total-angle", "angle", path, 0.0) or 0.0
+        if spec.total_angle == 0.0:
+            raise StrapcalError(path, where(elem), "a rotation position needs a nonzero <total-angle>")
+    spec.duration = _dwell(elem, path)
+    return [spec]
+
+
+_GENERATORS = {"static-grid": _static_grid, "tumble": _tumble,
+               "dynamic-grid": _dynamic_grid, "position": _position}
+
+
+def _name(specs: list[_Spec], path: str) -> tuple[Position, ...]:
+    counts: dict[str, int] = {}
+    for s in specs:
+        if s.name is None:
+            counts[s.prefix] = counts.get(s.prefix, 0) + 1
+    width = {p: max(2, len(str(n))) for p, n in counts.items()}
+    running: dict[str, int] = {}
+    seen: dict[str, int] = {}
+    out = []
+    for index, s in enumerate(specs, start=1):
+        name = s.name
+        if name is None:
+            running[s.prefix] = running.get(s.prefix, 0) + 1
+            name = f"{s.prefix}{running[s.prefix]:0{width[s.prefix]}d}"
+        if name in seen:
+            raise StrapcalError(path, f"line {s.line}", f"duplicate position name {name!r} "
+                                f"(first at line {seen[name]})")
+        seen[name] = s.line
+        out.append(Position(index, name, s.kind, s.psi_i, s.psi_m, s.psi_o, s.duration,  # type: ignore[arg-type]
+                            s.rate, s.total_angle, s.temperature, s.line))
+    return tuple(out)
+
+
+def expand_plan(plan: etree._Element, stand: Stand, path: str) -> Plan:
+    """The Plan of a validated <plan> element: positions in document order, SI units."""
+    settle = opt_quantity(plan, "settle-time", "time", path, 0.0) or 0.0
+    if settle < 0.0:
+        raise StrapcalError(path, where(plan), "settle-time must not be negative")
+    specs: list[_Spec] = []
+    for elem in plan:
+        if isinstance(elem.tag, str) and local_name(elem) in _GENERATORS:
+            specs += _GENERATORS[local_name(elem)](elem, stand, path)
+    if not specs:
+        raise StrapcalError(path, where(plan), "the plan has no positions")
+    return Plan(_name(specs, path), settle_time=settle)
+
+
+# ---------------------------------------------------------------- can the plan determine the model?
+
+def _monomials(points: np.ndarray, degree: int) -> np.ndarray:
+    """Every monomial of degree 1..`degree` of the 3-vectors `points` (n, 3)."""
+    cols = [np.prod(points[:, list(combo)], axis=1)
+            for d in range(1, degree + 1)
+            for combo in itertools.combinations_with_replacement(range(3), d)]
+    return np.column_stack(cols)
+
+
+def _determined(points: np.ndarray, degree: int) -> bool:
+    """True if the polynomial of `degree` (no constant) in a 3-vector is identifiable
+    from its values at `points`: full column rank of the column-scaled monomials."""
+    if points.shape[0] == 0:
+        return False
+    X = _monomials(points, degree)
+    norms = np.linalg.norm(X, axis=0)
+    if X.shape[0] < X.shape[1] or not np.all(norms > 0.0):
+        return False
+    s = np.linalg.svd(X / norms, compute_uv=False)
+    return bool(s[-1] > 1e-9 * s[0])
+
+
+def _mean_rate(p: Position) -> float:
+    return p.rate if p.kind == "dynamic" else p.total_angle / p.duration
+
+
+def _group_degree(group: str, cm: ChannelModel) -> int:
+    """The degree the channel asks for in input group `group` (1: linear only)."""
+    if cm.terms is not None:     # explicit terms: only the linear part is checked by rank
+        return 1
+    return (cm.degree or cm.max_degree) if group in cm.nonlinear else 1
+
+
+def _need(ok: bool, plan: etree._Element, path: str, reason: str) -> None:
+    if not ok:
+        raise StrapcalError(path, where(plan), f"the plan cannot determine the model: {reason}")
+
+
+def check_plan(service: ServiceFile, plan_elem: etree._Element, path: str) -> None:
+    """Refuse a plan that cannot determine the model the service file asks for."""
+    plan, stand = service.plan, service.stand
+    statics = [p for p in plan.positions if p.kind == "static"]
+    moving = [p for p in plan.positions if p.kind != "static"]
+    gyros = [ch.id for ch in service.device.channels if ch.kind == "gyro"]
+    _need(not gyros or bool(moving), plan_elem, path, f"gyro channels {', '.join(gyros)} need "
+          "a dynamic or rotation position; the plan has none")
+    ups = np.array([body_up(stand, p) for p in statics]).reshape(-1, 3)
+    rates = np.array([body_up(stand, p) * _mean_rate(p) for p in moving]).reshape(-1, 3)
+    temperature = any(p.temperature is not None for p in plan.positions)
+    for ch in service.device.channels:
+        if ch.kind == "temperature":
+            continue
+        cm = service.model.for_channel(ch.id)
+        da, dw = _group_degree("a", cm), _group_degree("w", cm)
+        if ch.kind == "accelerometer" or da > 1:
+            _need(_determined(ups, da), plan_elem, path, f"channel {ch.id} needs degree {da} in "
+                  f"acceleration but the static positions have only {len(np.unique(ups.round(9), axis=0))} "
+                  "distinct up-directions; add static positions at other faces, edges or corners")
+        if ch.kind == "gyro" or dw > 1:
+            distinct = len(np.unique(rates.round(9), axis=0))
+            _need(_determined(rates, dw), plan_elem, path, f"channel {ch.id} needs degree {dw} in "
+                  f"rate but the plan has only {distinct} distinct body rates (direction x rate); "
+                  "add dynamic positions at more body directions (edges, corners) or rates")
+        n_feat = len(feature_set(cm.degree or cm.max_degree, cm.nonlinear, cm.terms, temperature))
+        _need(n_feat <= len(plan.positions), plan_elem, path, f"channel {ch.id} has {n_feat} "
+              f"features but the plan only {len(plan.positions)} positions")

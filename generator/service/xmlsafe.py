@@ -1,0 +1,185 @@
+"""Safe XML parsing and schema validation for every XML file strapcal reads.
+
+Service, truth and results files all come through here: no entity expansion,
+no DTD, no network, no huge trees, and any DOCTYPE or ENTITY declaration is
+refused outright (XXE, billion laughs). Errors are StrapcalError naming the file,
+the line, the element path and the reason.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib.resources
+import math
+import re
+
+import xmlschema
+from lxml import etree
+
+from strapcal.service import units
+from strapcal.errors import StrapcalError
+
+_DECLARATION = re.compile(rb"<!\s*(DOCTYPE|ENTITY)", re.IGNORECASE)
+_MAX_BYTES = 64 * 1024 * 1024       # a service or results file is small; refuse anything huge
+
+
+def _parser() -> etree.XMLParser:
+    return etree.XMLParser(
+        resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False,
+        dtd_validation=False, remove_comments=False)
+
+
+def read_bytes(path: str) -> bytes:
+    """The bytes of `path`; StrapcalError if it cannot be read or is too large."""
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read(_MAX_BYTES + 1)
+    except OSError as exc:
+        raise StrapcalError(path, "", f"cannot read the file: {exc.strerror}") from None
+    if len(data) > _MAX_BYTES:
+        raise StrapcalError(path, "", f"file larger than {_MAX_BYTES} bytes: refused")
+    return data
+
+
+def _refuse_declarations(data: bytes, path: str) -> None:
+    m = _DECLARATION.search(data)
+    if m is not None:
+        line = data.count(b"\n", 0, m.start()) + 1
+        raise StrapcalError(
+            path, f"line {line}",
+            f"<!{m.group(1).decode().upper()}> declarations are not allowed "
+            "(DTDs and entities are refused for safety: XXE, entity expansion)")
+
+
+def parse_bytes(data: bytes, path: str) -> etree._ElementTree:
+    """Parse `data` (the contents of `path`) safely into an lxml tree."""
+    _refuse_declarations(data, path)
+    try:
+        root = etree.fromstring(data, _parser())
+    except etree.XMLSyntaxError as exc:
+        line = exc.lineno if exc.lineno else 1
+        raise StrapcalError(path, f"line {line}", f"not well-formed XML: {exc.msg}") from None
+    tree = root.getroottree()
+    # A declaration in another encoding (UTF-16) escapes the byte scan: check again.
+    if tree.docinfo.doctype or tree.docinfo.internalDTD is not None:
+        raise StrapcalError(path, "line 1", "a DOCTYPE is not allowed (refused for safety)")
+    return tree
+
+
+def parse_xml(path: str) -> etree._ElementTree:
+    """Parse the XML file at `path` safely; StrapcalError on any problem."""
+    return parse_bytes(read_bytes(path), path)
+
+
+@functools.lru_cache(maxsize=8)
+def schema(xsd_name: str) -> xmlschema.XMLSchema10:
+    """The XSD 1.0 schema `xsd_name` shipped in strapcal.schema (cached)."""
+    text = importlib.resources.files("strapcal.schema").joinpath(xsd_name).read_text("utf-8")
+    return xmlschema.XMLSchema10(text)
+
+
+def local_name(elem: etree._Element) -> str:
+    """The element's tag without its namespace."""
+    return etree.QName(elem).localname
+
+
+def element_path(elem: etree._Element) -> str:
+    """A readable path of `elem`: /service-file/device/channel[2]/alpha-z."""
+    parts = []
+    node: etree._Element | None = elem
+    while node is not None:
+        parent = node.getparent()
+        name = local_name(node)
+        if parent is not None:
+            same = [c for c in parent if isinstance(c.tag, str) and c.tag == node.tag]
+            if len(same) > 1:
+                name += f"[{same.index(node) + 1}]"
+        parts.append(name)
+        node = parent
+    return "/" + "/".join(reversed(parts))
+
+
+def where(elem: etree._Element) -> str:
+    """'line N, /path' of `elem`, for StrapcalError.where."""
+    return f"line {elem.sourceline}, {element_path(elem)}"
+
+
+def _schema_reason(err: xmlschema.XMLSchemaValidationError) -> str:
+    reason = err.reason or err.message
+    value = getattr(err, "obj", None)
+    if "doesn't match any pattern" in reason and "[eE]" in reason:   # our finiteDouble
+        reason = ("not a finite decimal number (write digits with '.' as the decimal "
+                  "separator; NaN and INF are refused)")
+    if isinstance(value, str) and len(value) < 80:
+        reason = f"value {value!r}: {reason}"
+    return f"schema violation: {re.sub(r'{[^}]*}', '', reason)}"   # no namespace noise
+
+
+def validate(tree: etree._ElementTree, xsd_name: str, path: str) -> None:
+    """Validate `tree` against the shipped schema `xsd_name`; StrapcalError naming
+    the line and element of the first violation."""
+    for err in schema(xsd_name).iter_errors(tree):
+        elem = err.elem if isinstance(err.elem, etree._Element) else None
+        if elem is None:
+            line = err.sourceline or 1
+            raise StrapcalError(path, f"line {line}, {err.path or '/'}", _schema_reason(err))
+        raise StrapcalError(path, where(elem), _schema_reason(err))
+
+
+# ---- reading typed values from a validated tree (shared by every XML reader) ----
+
+def child(parent: etree._Element, name: str) -> etree._Element | None:
+    """The first child `name` of `parent` in the parent's namespace, or None."""
+    ns = etree.QName(parent).namespace
+    return parent.find(f"{{{ns}}}{name}" if ns else name)
+
+
+def children(parent: etree._Element, name: str) -> list[etree._Element]:
+    """Every child `name` of `parent` in the parent's namespace, in document order."""
+    ns = etree.QName(parent).namespace
+    return parent.findall(f"{{{ns}}}{name}" if ns else name)
+
+
+def _number(text: str, elem: etree._Element, path: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise StrapcalError(path, where(elem), f"{text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise StrapcalError(path, where(elem), f"{text!r} is not a finite number")
+    return value
+
+
+def _to_si(value: float, elem: etree._Element, kind: str, path: str) -> float:
+    unit = (elem.get("unit") or "").strip()
+    try:
+        return units.to_si(value, unit, kind)
+    except units.UnitError as exc:
+        raise StrapcalError(path, where(elem), f"<{local_name(elem)}>: {exc}") from None
+
+
+def quantity(elem: etree._Element, kind: str, path: str) -> float:
+    """The SI value of a quantity element (text = number, attribute unit)."""
+    return _to_si(_number((elem.text or "").strip(), elem, path), elem, kind, path)
+
+
+def quantity_list(elem: etree._Element, kind: str, path: str) -> tuple[float, ...]:
+    """The SI values of a quantity-list element (whitespace-separated numbers, one unit)."""
+    return tuple(_to_si(_number(t, elem, path), elem, kind, path)
+                 for t in (elem.text or "").split())
+
+
+def opt_quantity(parent: etree._Element, name: str, kind: str, path: str,
+                 default: float | None) -> float | None:
+    """The SI value of child quantity `name`, or `default` when it is absent."""
+    elem = child(parent, name)
+    return default if elem is None else quantity(elem, kind, path)
+
+
+def req_quantity(parent: etree._Element, name: str, kind: str, path: str) -> float:
+    """The SI value of the child quantity `name`; StrapcalError when it is absent."""
+    elem = child(parent, name)
+    if elem is None:
+        raise StrapcalError(path, where(parent),
+                            f"<{local_name(parent)}> needs a <{name}> element")
+    return quantity(elem, kind, path)
