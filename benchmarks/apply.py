@@ -22,8 +22,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from strapcal.model.apply.reference import forward, row_parts  # noqa: E402
 from strapcal.codegen import CodeMeta, emit  # noqa: E402
+from strapcal.model.apply.reference import forward, row_parts  # noqa: E402
 from vectors import SHAPES, Shape, random_inputs  # noqa: E402
 
 META = CodeMeta("bench", "benchmark", "0", "0" * 64, "0" * 64, "bench")
@@ -139,8 +139,14 @@ int main(int argc, char **argv)
 
 
 def _c_list(values) -> str:
-    return ", ".join("{" + _c_list(v) + "}" if isinstance(v, (list, tuple)) else repr(float(v))
-                     if isinstance(v, float) else str(v) for v in values)
+    return ", ".join(
+        "{" + _c_list(v) + "}"
+        if isinstance(v, (list, tuple))
+        else repr(float(v))
+        if isinstance(v, float)
+        else str(v)
+        for v in values
+    )
 
 
 def reference_source(shape: Shape) -> str:
@@ -152,9 +158,16 @@ def reference_source(shape: Shape) -> str:
     coef = [[t.coefficient for t in row] + [0.0] * (T - len(row)) for row in terms]
     expo = [[list(t.exponents) for t in row] + [[0] * V] * (T - len(row)) for row in terms]
     return REFERENCE % dict(
-        C=len(model.channels), U=U, V=V, T=T, steps=model.gauss_newton_steps,
-        nterms=_c_list([len(r) for r in terms]), coef=_c_list(coef), expo=_c_list(expo),
-        pinv=_c_list([list(r) for r in model.masks[0].pinv]))
+        C=len(model.channels),
+        U=U,
+        V=V,
+        T=T,
+        steps=model.gauss_newton_steps,
+        nterms=_c_list([len(r) for r in terms]),
+        coef=_c_list(coef),
+        expo=_c_list(expo),
+        pinv=_c_list([list(r) for r in model.masks[0].pinv]),
+    )
 
 
 def driver_source(shape: Shape) -> str:
@@ -164,18 +177,38 @@ def driver_source(shape: Shape) -> str:
     N = forward(model, x, aux if aux.shape[1] else None)
     A1 = max(1, aux.shape[1])
     aux_rows = aux.tolist() if aux.shape[1] else [[0.0]] * SAMPLES
-    args = ["n"] + (["0xFFFu"] if model.redundant else []) + \
-        ([f"AUX[k % {SAMPLES}]"] if model.auxiliary else []) + ["x"]
-    return DRIVER % dict(S=SAMPLES, C=len(model.channels), U=len(model.unknowns), A1=A1,
-                         readings=_c_list(N.tolist()), aux=_c_list(aux_rows),
-                         generated_call=f"bench_apply({', '.join(args)})")
+    args = (
+        ["n"]
+        + (["0xFFFu"] if model.redundant else [])
+        + ([f"AUX[k % {SAMPLES}]"] if model.auxiliary else [])
+        + ["x"]
+    )
+    return DRIVER % dict(
+        S=SAMPLES,
+        C=len(model.channels),
+        U=len(model.unknowns),
+        A1=A1,
+        readings=_c_list(N.tolist()),
+        aux=_c_list(aux_rows),
+        generated_call=f"bench_apply({', '.join(args)})",
+    )
 
 
 def instructions(binary: Path, impl: int, calls: int, work: Path) -> int:
     """Total instructions executed (callgrind Ir) of one run."""
     out = work / f"cg.{impl}.{calls}"
-    subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
-                    str(binary), str(impl), str(calls)], check=True, capture_output=True)
+    subprocess.run(
+        [
+            "valgrind",
+            "--tool=callgrind",
+            f"--callgrind-out-file={out}",
+            str(binary),
+            str(impl),
+            str(calls),
+        ],
+        check=True,
+        capture_output=True,
+    )
     m = re.search(r"^(?:summary|totals): (\d+)", out.read_text(), re.M)
     assert m, "no callgrind summary"
     return int(m.group(1))
@@ -186,8 +219,21 @@ def measure(shape: Shape, work: Path) -> tuple[float, float]:
     emit(shape.model, META, "c", work)
     (work / "reference.c").write_text(reference_source(shape))
     (work / "driver.c").write_text(driver_source(shape))
-    subprocess.run(["gcc", "-std=c99", "-O2", "-o", "bench", "bench_apply.c", "reference.c",
-                    "driver.c", "-lm"], cwd=work, check=True)
+    subprocess.run(
+        [
+            "gcc",
+            "-std=c99",
+            "-O2",
+            "-o",
+            "bench",
+            "bench_apply.c",
+            "reference.c",
+            "driver.c",
+            "-lm",
+        ],
+        cwd=work,
+        check=True,
+    )
     per_call = []
     for impl in (0, 1):
         lo, hi = (instructions(work / "bench", impl, n, work) for n in CALLS)
@@ -196,7 +242,9 @@ def measure(shape: Shape, work: Path) -> tuple[float, float]:
 
 
 def main() -> None:
-    print(f"{'shape':8} {'generated':>10} {'reference':>10} {'ratio':>6}  (instructions per call, gcc -O2)")
+    print(
+        f"{'shape':8} {'generated':>10} {'reference':>10} {'ratio':>6}  (instructions per call, gcc -O2)"
+    )
     for make in SHAPES:
         shape = make()
         with tempfile.TemporaryDirectory() as tmp:

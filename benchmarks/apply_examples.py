@@ -23,8 +23,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
 from strapcal.model.kinematics import rate_of  # noqa: E402
-from strapcal.service.loader import load_service_file  # noqa: E402
 from strapcal.results.read import load_results  # noqa: E402
+from strapcal.service.loader import load_service_file  # noqa: E402
 from vectors import Shape  # noqa: E402
 
 EXAMPLES = ("bib", "bdus-d", "bdus-v")
@@ -43,21 +43,29 @@ def example_shape(example: str) -> Shape:
     service = load_service_file(str(ROOT / "examples" / example / "service.xml"))
     rate = max(abs(rate_of(p)) for p in service.plan.positions) or service.stand.earth_rate
     span = {"a": service.stand.g, "w": rate, "T": 300.0}
-    return Shape(example, model, tuple(span[u[0]] for u in model.unknowns),
-                 tuple(span[u[0]] for u in model.auxiliary))
+    return Shape(
+        example,
+        model,
+        tuple(span[u[0]] for u in model.unknowns),
+        tuple(span[u[0]] for u in model.auxiliary),
+    )
 
 
 def main() -> None:
     bench = _bench_module()
-    print(f"{'example':8} {'C':>2} {'U':>2} {'A':>2} {'generated':>10} {'reference':>10} "
-          f"{'ratio':>6}  (instructions per call, gcc -O2)")
+    print(
+        f"{'example':8} {'C':>2} {'U':>2} {'A':>2} {'generated':>10} {'reference':>10} "
+        f"{'ratio':>6}  (instructions per call, gcc -O2)"
+    )
     for example in EXAMPLES:
         shape = example_shape(example)
         m = shape.model
         with tempfile.TemporaryDirectory() as tmp:
             gen, ref = bench.measure(shape, Path(tmp))
-        print(f"{example:8} {len(m.channels):2} {len(m.unknowns):2} {len(m.auxiliary):2} "
-              f"{gen:10.0f} {ref:10.0f} {gen / ref:6.3f}")
+        print(
+            f"{example:8} {len(m.channels):2} {len(m.unknowns):2} {len(m.auxiliary):2} "
+            f"{gen:10.0f} {ref:10.0f} {gen / ref:6.3f}"
+        )
 
 
 if __name__ == "__main__":

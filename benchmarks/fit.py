@@ -27,21 +27,22 @@ import resource
 import subprocess
 import sys
 import time
-from typing import Iterator
+from collections.abc import Iterator
 
 import numpy as np
 
 G = 9.80665
 C = 6
 POSITIONS = 200
-CHUNK = 1 << 16             # samples per chunk, as a reader delivers them
-STREAM_CHUNK = 4096         # the streaming test: same chunks at every size
+CHUNK = 1 << 16  # samples per chunk, as a reader delivers them
+STREAM_CHUNK = 4096  # the streaming test: same chunks at every size
 SEED = 20250145
-SKLEARN_LIMIT_GB = 14       # leaves room for the other work on a 24 GB machine
+SKLEARN_LIMIT_GB = 14  # leaves room for the other work on a 24 GB machine
 
 
 def features(degree: int):
     from strapcal.service.features import feature_set
+
     return feature_set(degree, ("a", "w"))
 
 
@@ -64,16 +65,21 @@ def truth(degree: int) -> np.ndarray:
     """K (C × features): every term ~10³ LSB at typical inputs, offset 10⁵ LSB."""
     rng = np.random.default_rng(SEED)
     feats = features(degree)
-    typical = np.array([np.prod([(G if k < 3 else 1.0) ** e for k, e in
-                                 enumerate(f.exponents[:6])]) for f in feats])
+    typical = np.array(
+        [
+            np.prod([(G if k < 3 else 1.0) ** e for k, e in enumerate(f.exponents[:6])])
+            for f in feats
+        ]
+    )
     K = 1e3 * rng.uniform(0.5, 2, (C, len(feats))) * rng.choice([-1, 1], (C, len(feats)))
     K /= typical
     K[:, 0] += 1e5
     return K
 
 
-def chunks(n_samples: int, degree: int, chunk: int = CHUNK
-           ) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:
+def chunks(
+    n_samples: int, degree: int, chunk: int = CHUNK
+) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:
     """The benchmark data, position by position, in chunks of ≤ `chunk` samples."""
     rng = np.random.default_rng(SEED + 1)
     u = rng.normal(size=(POSITIONS, 3))
@@ -97,6 +103,7 @@ def chunks(n_samples: int, degree: int, chunk: int = CHUNK
 def work_strapcal(n_samples: int, degree: int, chunk: int) -> dict:
     from strapcal.fit.accumulate import Accumulator, nominal_input_scale
     from strapcal.fit.solve import solve_channels
+
     feats = features(degree)
     acc = Accumulator(feats, C, nominal_input_scale(G * 1.5, 2.0))
     t_acc = 0.0
@@ -107,21 +114,24 @@ def work_strapcal(n_samples: int, degree: int, chunk: int) -> dict:
     t0 = time.perf_counter()
     fits = solve_channels(acc.stats(), np.arange(len(feats)), feats, range(C))
     t_solve = time.perf_counter() - t0
-    return {"seconds": t_acc + t_solve, "solve_seconds": t_solve,
-            "condition_number": fits[0].condition_number,
-            "coef": {f.name: [float(r.coefficients[j]) for r in fits]
-                     for j, f in enumerate(feats)}}
+    return {
+        "seconds": t_acc + t_solve,
+        "solve_seconds": t_solve,
+        "condition_number": fits[0].condition_number,
+        "coef": {f.name: [float(r.coefficients[j]) for r in fits] for j, f in enumerate(feats)},
+    }
 
 
 def work_sklearn(n_samples: int, degree: int, chunk: int) -> dict:
     from sklearn.linear_model import LinearRegression
     from sklearn.preprocessing import PolynomialFeatures
+
     limit = SKLEARN_LIMIT_GB << 30
     resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     R, N = np.empty((n_samples, 6)), np.empty((n_samples, C))
     at = 0
-    for _, Rc, Nc in chunks(n_samples, degree, chunk):     # filled in place: no copies
-        R[at:at + len(Rc)], N[at:at + len(Rc)] = Rc[:, 1:], Nc
+    for _, Rc, Nc in chunks(n_samples, degree, chunk):  # filled in place: no copies
+        R[at : at + len(Rc)], N[at : at + len(Rc)] = Rc[:, 1:], Nc
         at += len(Rc)
     t0 = time.perf_counter()
     poly = PolynomialFeatures(degree, include_bias=False)
@@ -137,16 +147,18 @@ def work_sklearn(n_samples: int, degree: int, chunk: int) -> dict:
 
 def run(which: str, n_samples: int, degree: int, chunk: int = CHUNK) -> dict | None:
     """One worker in a subprocess; None if it ran out of memory."""
-    cmd = [sys.executable, __file__, "--worker", which, str(n_samples), str(degree),
-           str(chunk)]
+    cmd = [sys.executable, __file__, "--worker", which, str(n_samples), str(degree), str(chunk)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         tail = proc.stderr.strip().splitlines()[-1:] or ["?"]
         print(f"  {which} n={n_samples:.0e} d={degree}: failed ({tail[0]})", flush=True)
         return None
     out = json.loads(proc.stdout.strip().splitlines()[-1])
-    print(f"  {which:8s} n={n_samples:>11,d} d={degree}: {out['seconds']:8.2f} s, "
-          f"peak {out['maxrss_mb']:9.1f} MB", flush=True)
+    print(
+        f"  {which:8s} n={n_samples:>11,d} d={degree}: {out['seconds']:8.2f} s, "
+        f"peak {out['maxrss_mb']:9.1f} MB",
+        flush=True,
+    )
     return out
 
 
@@ -167,14 +179,24 @@ def compare(degree: int, sizes: list[int]) -> dict:
     st = min((run("strapcal", n, degree) for _ in range(3)), key=lambda r: r["seconds"])
     K = truth(degree)
     names = [f.name for f in features(degree)]
-    truth_err = max(abs(st["coef"][nm][c] - K[c, j]) / abs(K[c, j])
-                    for j, nm in enumerate(names) for c in range(C))
-    return {"degree": degree, "n_samples": n, "time_ratio": sk["seconds"] / st["seconds"],
-            "memory_ratio": sk["maxrss_mb"] / st["maxrss_mb"],
-            "max_rel_coef_diff": max_relative_difference(st["coef"], sk["coef"]),
-            "strapcal_vs_truth": truth_err, "condition_number": st["condition_number"],
-            "strapcal_s": st["seconds"], "sklearn_s": sk["seconds"],
-            "strapcal_mb": st["maxrss_mb"], "sklearn_mb": sk["maxrss_mb"]}
+    truth_err = max(
+        abs(st["coef"][nm][c] - K[c, j]) / abs(K[c, j])
+        for j, nm in enumerate(names)
+        for c in range(C)
+    )
+    return {
+        "degree": degree,
+        "n_samples": n,
+        "time_ratio": sk["seconds"] / st["seconds"],
+        "memory_ratio": sk["maxrss_mb"] / st["maxrss_mb"],
+        "max_rel_coef_diff": max_relative_difference(st["coef"], sk["coef"]),
+        "strapcal_vs_truth": truth_err,
+        "condition_number": st["condition_number"],
+        "strapcal_s": st["seconds"],
+        "sklearn_s": sk["seconds"],
+        "strapcal_mb": st["maxrss_mb"],
+        "sklearn_mb": sk["maxrss_mb"],
+    }
 
 
 def main() -> None:
@@ -188,14 +210,24 @@ def main() -> None:
         out["maxrss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         print(json.dumps(out))
         return
-    big, stream = ([200_000, 100_000], [100_000, 1_000_000]) if args.quick else (
-        [10_000_000, 7_000_000, 5_000_000, 3_000_000], [1_000_000, 100_000_000])
+    big, stream = (
+        ([200_000, 100_000], [100_000, 1_000_000])
+        if args.quick
+        else ([10_000_000, 7_000_000, 5_000_000, 3_000_000], [1_000_000, 100_000_000])
+    )
     results = [compare(d, big) for d in (2, 3)]
     small, large = (run("strapcal", n, 3, STREAM_CHUNK) for n in stream)
-    summary = {"comparisons": results, "streaming": {
-        "degree": 3, "n_small": stream[0], "n_large": stream[1],
-        "mb_small": small["maxrss_mb"], "mb_large": large["maxrss_mb"],
-        "s_large": large["seconds"]}}
+    summary = {
+        "comparisons": results,
+        "streaming": {
+            "degree": 3,
+            "n_small": stream[0],
+            "n_large": stream[1],
+            "mb_small": small["maxrss_mb"],
+            "mb_large": large["maxrss_mb"],
+            "s_large": large["seconds"],
+        },
+    }
     print(json.dumps(summary, indent=2))
 
 

@@ -24,15 +24,20 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
-from test_writers_roundtrip import (  # noqa: E402  (the example interfaces)
-    bdus_v_interface, bib_device, bib_interface, gyro_device, plan, random_values, service,
-)
-
 from strapcal.readers import read_data, scan  # noqa: E402
 from strapcal.readers.binary import frame_dtype  # noqa: E402
 from strapcal.readers.writers import Faults, encode_frames, encode_records, header_lines  # noqa: E402
+from test_writers_roundtrip import (  # noqa: E402  (the example interfaces)
+    bdus_v_interface,
+    bib_device,
+    bib_interface,
+    gyro_device,
+    plan,
+    random_values,
+    service,
+)
 
-PIECE = 1 << 20                       # frames per generated piece
+PIECE = 1 << 20  # frames per generated piece
 
 
 def make_binary(path: Path, size_mb: float) -> None:
@@ -44,7 +49,7 @@ def make_binary(path: Path, size_mb: float) -> None:
     with open(path, "wb") as f:
         for start in range(0, n_total, PIECE):
             n = min(PIECE, n_total - start)
-            vals = {f"G{i}": rng.integers(-2**20, 2**20, n) for i in (1, 2, 3, 4)}
+            vals = {f"G{i}": rng.integers(-(2**20), 2**20, n) for i in (1, 2, 3, 4)}
             vals["counter"] = (start + np.arange(n)) % 65536
             vals["temp"] = rng.integers(2000, 2500, n)
             f.write(encode_frames(fmt, vals, "P", Faults(), rng))
@@ -54,8 +59,10 @@ def make_text(path: Path, size_mb: float) -> None:
     """CSV of the bib format: one generated piece of ~20 MB, repeated."""
     iface = bib_interface()
     vals = random_values(iface, plan(1, 0), 200_000)["S01"]
-    piece = "".join(ln + "\n" for ln in encode_records(iface.text, vals, "S01", Faults(),
-                                                        np.random.default_rng(0))).encode()
+    piece = "".join(
+        ln + "\n"
+        for ln in encode_records(iface.text, vals, "S01", Faults(), np.random.default_rng(0))
+    ).encode()
     with open(path, "wb") as f:
         f.write(("\n".join(header_lines(iface.text)) + "\n").encode())
         written = 0
@@ -66,8 +73,12 @@ def make_text(path: Path, size_mb: float) -> None:
 
 def _strapcal(path: Path, binary: bool) -> tuple[int, float, float]:
     iface = bdus_v_interface() if binary else bib_interface()
-    iface = type(iface)(**{**iface.__dict__, "layout": type(iface.layout)(
-        "file-per-position", file_pattern=path.name)})
+    iface = type(iface)(
+        **{
+            **iface.__dict__,
+            "layout": type(iface.layout)("file-per-position", file_pattern=path.name),
+        }
+    )
     svc = service(gyro_device() if binary else bib_device(), iface, plan(1, 0))
     t0 = time.perf_counter()
     raw = read_data(svc, path.parent)
@@ -89,6 +100,7 @@ def measure(kind: str, path: Path) -> dict[str, float]:
         n = np.loadtxt(path, delimiter=",", skiprows=1).shape[0]
     elif kind == "pandas.read_csv":
         import pandas as pd
+
         n = pd.read_csv(path, engine="c").to_numpy(dtype=float).shape[0]
     else:
         raise SystemExit(f"unknown reader {kind}")
@@ -99,8 +111,12 @@ def measure(kind: str, path: Path) -> dict[str, float]:
 
 def run(kind: str, path: Path) -> dict[str, float]:
     """`measure` in a fresh subprocess, so peak memory is the reader's own."""
-    out = subprocess.run([sys.executable, __file__, "--measure", kind, str(path)],
-                         check=True, capture_output=True, text=True).stdout
+    out = subprocess.run(
+        [sys.executable, __file__, "--measure", kind, str(path)],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
     res = json.loads(out)
     res["mb"] = path.stat().st_size / 1e6
     return res
@@ -108,9 +124,11 @@ def run(kind: str, path: Path) -> dict[str, float]:
 
 def report(label: str, res: dict[str, float], ref: dict[str, float] | None) -> None:
     ratio = f"{res['seconds'] / ref['seconds']:6.2f}x" if ref else "   ref"
-    print(f"{label:34s} {res['mb']:7.0f} MB {res['mb'] / res['seconds']:8.0f} MB/s "
-          f"{res['samples'] / res['seconds'] / 1e6:7.2f} Msamples/s  scan {res['mb'] / res['scan_seconds']:6.0f} MB/s"
-          f"  maxrss {res['maxrss_mb']:7.0f} MB  time {ratio}")
+    print(
+        f"{label:34s} {res['mb']:7.0f} MB {res['mb'] / res['seconds']:8.0f} MB/s "
+        f"{res['samples'] / res['seconds'] / 1e6:7.2f} Msamples/s  scan {res['mb'] / res['scan_seconds']:6.0f} MB/s"
+        f"  maxrss {res['maxrss_mb']:7.0f} MB  time {ratio}"
+    )
 
 
 def main() -> None:

@@ -38,8 +38,9 @@ print(json.dumps({"import": t_import, "models": t_models,
 def run(cache_dir: str) -> tuple[dict, float]:
     """One fresh interpreter: its own timings and the wall time of the process."""
     t0 = time.perf_counter()
-    out = subprocess.run([sys.executable, "-c", CHILD, cache_dir], check=True,
-                         capture_output=True, text=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-c", CHILD, cache_dir], check=True, capture_output=True, text=True
+    ).stdout
     return json.loads(out.strip().splitlines()[-1]), time.perf_counter() - t0
 
 
@@ -49,8 +50,10 @@ def main() -> None:
         warm, warm_wall = run(cache)
     print(f"models derived: {cold['distinct_models']} (2 kinds x 2 views, shared by 6 channels)")
     for name, r, wall in (("cold", cold, cold_wall), ("warm", warm, warm_wall)):
-        print(f"{name}: model_jacobians {r['models']:.3f} s, strapcal import "
-              f"{r['import']:.3f} s, process {wall:.3f} s, sympy imported: {r['sympy_loaded']}")
+        print(
+            f"{name}: model_jacobians {r['models']:.3f} s, strapcal import "
+            f"{r['import']:.3f} s, process {wall:.3f} s, sympy imported: {r['sympy_loaded']}"
+        )
     ratio = cold["models"] / max(warm["models"], 1e-9)
     print(f"cold/warm ratio (model_jacobians): {ratio:.0f}x")
     ok = warm["models"] < 0.2 and cold["models"] < 20.0

@@ -18,11 +18,11 @@ import argparse
 import time
 from pathlib import Path
 
+from strapcal.analysis.montecarlo import run_montecarlo
 from strapcal.cli.analysis import montecarlo_text, write_montecarlo_csv
 from strapcal.cli.demo import EXAMPLES, example_file
-from strapcal.simulate.inmemory import white_noise_only
 from strapcal.service.loader import load_service_file
-from strapcal.analysis.montecarlo import run_montecarlo
+from strapcal.simulate.inmemory import white_noise_only
 from strapcal.simulate.truth import load_truth
 
 
@@ -44,8 +44,10 @@ def main() -> None:
         t0 = time.perf_counter()
         report = run_montecarlo(sf, truth, args.runs, args.seed, args.jobs, quiet=False)
         elapsed = time.perf_counter() - t0
-        print(f"== {name}: {args.runs} runs in {elapsed:.0f} s "
-              f"({elapsed / args.runs:.2f} s per run){' — white noise only' if args.white else ''}")
+        print(
+            f"== {name}: {args.runs} runs in {elapsed:.0f} s "
+            f"({elapsed / args.runs:.2f} s per run){' — white noise only' if args.white else ''}"
+        )
         print(montecarlo_text(report))
         print(flush=True)
         if args.out:

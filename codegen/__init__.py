@@ -12,9 +12,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
+from strapcal.codegen.names import identifier
 from strapcal.model.apply.reference import row_parts
 from strapcal.model.apply.spec import ApplyModel
-from strapcal.codegen.names import identifier
 
 
 @dataclass(frozen=True)
@@ -70,9 +70,13 @@ def shape_context(model: ApplyModel, t: Tables) -> dict[str, object]:
     """What both languages' templates read about the model's shape (sizes, names,
     masks, Gauss–Newton); each emitter adds its own spelling of numbers and names."""
     return {
-        "C": len(model.channels), "U": len(model.unknowns), "A": len(model.auxiliary),
-        "unknowns": list(model.unknowns), "auxiliary": list(model.auxiliary),
-        "redundant": model.redundant, "mask_count": len(t.masks),
+        "C": len(model.channels),
+        "U": len(model.unknowns),
+        "A": len(model.auxiliary),
+        "unknowns": list(model.unknowns),
+        "auxiliary": list(model.auxiliary),
+        "redundant": model.redundant,
+        "mask_count": len(t.masks),
         "gauss_newton": t.nonlinear != 0 and model.gauss_newton_steps > 0,
         "steps": model.gauss_newton_steps,
     }
@@ -108,8 +112,10 @@ def emit(
     out.mkdir(parents=True, exist_ok=True)
     if lang == "c":
         from strapcal.codegen.c.emit import emit_c
+
         return emit_c(model, meta, out, scalar)
     if lang == "ada":
         from strapcal.codegen.ada.emit import emit_ada
+
         return emit_ada(model, meta, out, scalar)
     raise ValueError(f"unknown language {lang!r} (c or ada)")

@@ -11,20 +11,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
-
 from typing import Protocol
 
 import sympy
-
 from strapcal.model.apply.reference import row_parts
 from strapcal.model.apply.spec import ApplyModel
 
 # The array names the generated code uses; printers render them.
-X = sympy.IndexedBase("x")          # unknowns, SI
-AUX = sympy.IndexedBase("aux")      # auxiliary inputs, SI
-N = sympy.IndexedBase("n")          # readings, reading units
-R = sympy.IndexedBase("r")          # residuals
-J = sympy.IndexedBase("J")          # Jacobian of f, C × U
+X = sympy.IndexedBase("x")  # unknowns, SI
+AUX = sympy.IndexedBase("aux")  # auxiliary inputs, SI
+N = sympy.IndexedBase("n")  # readings, reading units
+R = sympy.IndexedBase("r")  # residuals
+J = sympy.IndexedBase("J")  # Jacobian of f, C × U
 
 
 @dataclass(frozen=True)
@@ -91,7 +89,11 @@ def printed_rows(model: ApplyModel, printer: StatementPrinter) -> dict[str, obje
     return {
         "temporaries": [printer.temporary(s, v) for s, v in e.intermediates],
         "residuals": [printer.assignment(R[c], v) for c, v in enumerate(e.residuals)],
-        "jacobian": [printer.assignment(J[c, u], e.jacobian[c][u])
-                     for c in range(len(e.residuals)) for u in range(U)],
-        "uses_x": e.uses_x, "uses_aux": e.uses_aux,
+        "jacobian": [
+            printer.assignment(J[c, u], e.jacobian[c][u])
+            for c in range(len(e.residuals))
+            for u in range(U)
+        ],
+        "uses_x": e.uses_x,
+        "uses_aux": e.uses_aux,
     }

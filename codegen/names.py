@@ -12,20 +12,24 @@ from __future__ import annotations
 import re
 import unicodedata
 
-C_RESERVED: frozenset[str] = frozenset("""
+C_RESERVED: frozenset[str] = frozenset(
+    """
 auto break case char const continue default do double else enum extern float for
 goto if inline int long register restrict return short signed sizeof static struct
 switch typedef union unsigned void volatile while _Bool _Complex _Imaginary
-""".split())
+""".split()
+)
 
-ADA_RESERVED: frozenset[str] = frozenset("""
+ADA_RESERVED: frozenset[str] = frozenset(
+    """
 abort abs abstract accept access aliased all and array at begin body case constant
 declare delay delta digits do else elsif end entry exception exit for function
 generic goto if in interface is limited loop mod new not null of or others out
 overriding package pragma private procedure protected raise range record rem
 renames requeue return reverse select separate some subtype synchronized tagged
 task terminate then type until use when while with xor
-""".split())
+""".split()
+)
 
 
 def identifier(text: str, fallback: str = "device") -> str:

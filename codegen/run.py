@@ -16,13 +16,13 @@ import os
 from pathlib import Path
 from typing import Literal
 
-from strapcal.version import __version__
-from strapcal.model.apply.spec import ApplyModel
 from strapcal.codegen import CodeMeta, emit
 from strapcal.errors import StrapcalError
-from strapcal.service.features import INPUTS, parse_feature
+from strapcal.model.apply.spec import ApplyModel
 from strapcal.results import Results
 from strapcal.results.read import results_from_bytes
+from strapcal.service.features import INPUTS, parse_feature
+from strapcal.version import __version__
 
 Language = Literal["c", "ada"]
 Scalar = Literal["double", "float"]
@@ -33,24 +33,34 @@ def code_meta(results: Results, results_sha256: str) -> CodeMeta:
     the SHA-256 (hex) of the results file's bytes, the service file's SHA-256
     as the results record it, and the version of the strapcal that emits."""
     dev = results.header.device
-    return CodeMeta(device_id=dev.id, device_type=dev.type, serial=dev.serial,
-                    results_sha256=results_sha256,
-                    service_sha256=results.header.service_file.sha256,
-                    tool_version=__version__)
+    return CodeMeta(
+        device_id=dev.id,
+        device_type=dev.type,
+        serial=dev.serial,
+        results_sha256=results_sha256,
+        service_sha256=results.header.service_file.sha256,
+        tool_version=__version__,
+    )
 
 
 def _check_rows(model: ApplyModel, source: str) -> None:
     """One row per channel, in channel order, with parseable features and
     finite coefficients over the model's own inputs."""
     if tuple(r.channel for r in model.rows) != model.channels:
-        raise StrapcalError(source, "apply-model", "the K rows are not one per channel "
-                            f"in device order ({', '.join(model.channels)})")
+        raise StrapcalError(
+            source,
+            "apply-model",
+            f"the K rows are not one per channel in device order ({', '.join(model.channels)})",
+        )
     known = set(model.unknowns) | set(model.auxiliary)
     for row in model.rows:
         where = f"apply-model, row {row.channel}"
         if len(row.features) != len(row.coefficients):
-            raise StrapcalError(source, where, f"{len(row.features)} features but "
-                                f"{len(row.coefficients)} coefficients")
+            raise StrapcalError(
+                source,
+                where,
+                f"{len(row.features)} features but {len(row.coefficients)} coefficients",
+            )
         for name, value in zip(row.features, row.coefficients):
             try:
                 feat = parse_feature(name)
@@ -58,11 +68,15 @@ def _check_rows(model: ApplyModel, source: str) -> None:
                 raise StrapcalError(source, where, str(err)) from None
             used = {INPUTS[k] for k, e in enumerate(feat.exponents) if e}
             if not used <= known:
-                raise StrapcalError(source, f"{where}, feature {name}",
-                                    "uses an input that is neither unknown nor auxiliary")
+                raise StrapcalError(
+                    source,
+                    f"{where}, feature {name}",
+                    "uses an input that is neither unknown nor auxiliary",
+                )
             if not math.isfinite(value):
-                raise StrapcalError(source, f"{where}, feature {name}",
-                                    f"coefficient {value!r} is not finite")
+                raise StrapcalError(
+                    source, f"{where}, feature {name}", f"coefficient {value!r} is not finite"
+                )
 
 
 def _check_masks(model: ApplyModel, source: str) -> None:
@@ -70,8 +84,11 @@ def _check_masks(model: ApplyModel, source: str) -> None:
     C, U = len(model.channels), len(model.unknowns)
     full = (1 << C) - 1
     if not model.masks or model.masks[0].mask != full:
-        raise StrapcalError(source, "apply-model, masks",
-                            f"the first mask table must be the all-healthy mask {full}")
+        raise StrapcalError(
+            source,
+            "apply-model, masks",
+            f"the first mask table must be the all-healthy mask {full}",
+        )
     seen: set[int] = set()
     for t in model.masks:
         where = f"apply-model, mask-table {t.mask}"
@@ -89,19 +106,30 @@ def check_apply_model(model: ApplyModel, source: str) -> None:
     consistent enough to emit: rows, inputs, mask tables, step count."""
     if not model.channels or not model.unknowns:
         raise StrapcalError(source, "apply-model", "no channels or no unknowns")
-    if set(model.unknowns) & set(model.auxiliary) or \
-            not set(model.unknowns) | set(model.auxiliary) <= set(INPUTS):
-        raise StrapcalError(source, "apply-model", "unknowns and auxiliary inputs overlap "
-                            "or name an input that does not exist")
+    if set(model.unknowns) & set(model.auxiliary) or not set(model.unknowns) | set(
+        model.auxiliary
+    ) <= set(INPUTS):
+        raise StrapcalError(
+            source,
+            "apply-model",
+            "unknowns and auxiliary inputs overlap or name an input that does not exist",
+        )
     if not 0 <= model.gauss_newton_steps <= 20:
-        raise StrapcalError(source, "apply-model, gauss-newton-steps",
-                            f"{model.gauss_newton_steps} is outside 0..20")
+        raise StrapcalError(
+            source,
+            "apply-model, gauss-newton-steps",
+            f"{model.gauss_newton_steps} is outside 0..20",
+        )
     _check_rows(model, source)
     _check_masks(model, source)
 
 
-def generate_code(results_path: str | os.PathLike[str], lang: Language,
-                  out_dir: str | os.PathLike[str], scalar: Scalar = "double") -> list[Path]:
+def generate_code(
+    results_path: str | os.PathLike[str],
+    lang: Language,
+    out_dir: str | os.PathLike[str],
+    scalar: Scalar = "double",
+) -> list[Path]:
     """Emit the apply sources of `lang` ("c" or "ada") for the results file at
     `results_path` into `out_dir`; `scalar` "double" or "float" (32-bit).
     Returns the paths written. Same file bytes → same output bytes."""
@@ -116,5 +144,6 @@ def generate_code(results_path: str | os.PathLike[str], lang: Language,
     try:
         return emit(results.apply_model, meta, lang, out_dir, scalar)
     except OSError as exc:
-        raise StrapcalError(str(out_dir), "", f"cannot write generated code: "
-                            f"{exc.strerror or exc}") from exc
+        raise StrapcalError(
+            str(out_dir), "", f"cannot write generated code: {exc.strerror or exc}"
+        ) from exc

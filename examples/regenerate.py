@@ -22,11 +22,11 @@ import shutil
 import sys
 from pathlib import Path
 
-from strapcal.codegen.run import generate_code
-from strapcal.service.loader import load_service_file
 from strapcal.analysis.pipeline import RESULTS_NAME, calibrate
+from strapcal.codegen.run import generate_code
 from strapcal.readers import read_data
 from strapcal.results.write import write_results
+from strapcal.service.loader import load_service_file
 from strapcal.simulate.files import simulate
 from strapcal.simulate.truth import load_truth
 
@@ -79,8 +79,10 @@ def main(argv: list[str]) -> int:
     chosen = argv or list(EXAMPLES)
     unknown = [x for x in chosen if x not in EXAMPLES]
     if unknown:
-        print(f"unknown example(s): {', '.join(unknown)} (one of {', '.join(EXAMPLES)})",
-              file=sys.stderr)
+        print(
+            f"unknown example(s): {', '.join(unknown)} (one of {', '.join(EXAMPLES)})",
+            file=sys.stderr,
+        )
         return 2
     for example in chosen:
         for line in regenerate(example):

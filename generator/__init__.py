@@ -17,19 +17,29 @@ from typing import Any
 
 from strapcal.version import __version__
 
-__all__ = ["load_service_file", "read_data", "calibrate", "write_results", "load_results",
-           "apply", "StrapcalError", "__version__"]
+__all__ = [
+    "load_service_file",
+    "read_data",
+    "calibrate",
+    "write_results",
+    "load_results",
+    "apply",
+    "StrapcalError",
+    "__version__",
+]
 
 
 def load_service_file(path: str):
     """Load, validate and convert a service file to SI dataclasses."""
     from strapcal.service.loader import load_service_file as load
+
     return load(str(path))
 
 
 def read_data(service, directory):
     """The raw data of a run (lazy, streaming) as the service file's interface says."""
     from strapcal.readers import read_data as read
+
     return read(service, directory)
 
 
@@ -42,6 +52,7 @@ def calibrate(service, data, quiet: bool = True):
     """
     from strapcal.analysis.pipeline import calibrate as run
     from strapcal.service import ServiceFile
+
     sf = service if isinstance(service, ServiceFile) else load_service_file(service)
     raw = data if hasattr(data, "positions") else read_data(sf, data)
     return run(sf, raw, quiet)
@@ -50,12 +61,14 @@ def calibrate(service, data, quiet: bool = True):
 def write_results(results, path) -> str:
     """Write a results file atomically; returns the SHA-256 of its bytes."""
     from strapcal.results.write import write_results as write
+
     return write(results, path)
 
 
 def load_results(path):
     """Load and validate a results file."""
     from strapcal.results.read import load_results as load
+
     return load(str(path))
 
 
@@ -68,6 +81,7 @@ def apply(model, readings, mask: int | None = None, auxiliary=None):
     rate-only unit's g-sensitivity).
     """
     from strapcal.model.apply.reference import apply as run
+
     m = getattr(model, "apply_model", model)
     return run(m, readings, mask, auxiliary)
 
@@ -75,5 +89,6 @@ def apply(model, readings, mask: int | None = None, auxiliary=None):
 def __getattr__(name: str) -> Any:
     if name == "StrapcalError":
         from strapcal.errors import StrapcalError
+
         return StrapcalError
     raise AttributeError(name)

@@ -15,8 +15,10 @@ from pathlib import Path
 
 UPDATE_ENV = "STRAPCAL_UPDATE_GOLDEN"
 MAX_DIFF_LINES = 120
-HINT = (f"set {UPDATE_ENV}=1 to accept the new output, or run examples/regenerate.py "
-        "for the example outputs; review with git diff")
+HINT = (
+    f"set {UPDATE_ENV}=1 to accept the new output, or run examples/regenerate.py "
+    "for the example outputs; review with git diff"
+)
 
 
 def updating() -> bool:
@@ -29,7 +31,7 @@ def _diff(expected: bytes, actual: bytes, name: str) -> str:
     a = expected.decode("utf-8", "replace").splitlines(keepends=True)
     b = actual.decode("utf-8", "replace").splitlines(keepends=True)
     lines = list(difflib.unified_diff(a, b, f"golden/{name}", f"produced/{name}"))
-    if not lines:   # same lines, other bytes: line endings or a final newline
+    if not lines:  # same lines, other bytes: line endings or a final newline
         return f"{name}: same lines, different bytes (line endings?)\n"
     cut = len(lines) - MAX_DIFF_LINES
     text = "".join(lines[:MAX_DIFF_LINES])
@@ -49,8 +51,10 @@ def compare_or_update(golden: Path, actual: str | bytes) -> None:
         raise AssertionError(f"golden file {golden} is missing; {HINT}")
     expected = golden.read_bytes()
     if expected != data:
-        raise AssertionError(f"{golden} differs from the produced text; {HINT}\n"
-                             + _diff(expected, data, golden.name))
+        raise AssertionError(
+            f"{golden} differs from the produced text; {HINT}\n"
+            + _diff(expected, data, golden.name)
+        )
 
 
 def _files(folder: Path) -> set[str]:
@@ -76,6 +80,6 @@ def compare_tree(golden_dir: Path, produced_dir: Path) -> None:
         except AssertionError as err:
             problems.append(str(err))
     if problems:
-        raise AssertionError(f"golden folder {golden_dir} differs ({HINT}):\n"
-                             + "\n".join(problems))
-
+        raise AssertionError(
+            f"golden folder {golden_dir} differs ({HINT}):\n" + "\n".join(problems)
+        )

@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import sympy
-from sympy import Idx
-
 from strapcal.codegen.ada.config import AdaConfig
 from strapcal.codegen.ada.printer import AdaPrinter, ada_real
 from strapcal.codegen.expressions import AUX, J, X
+from sympy import Idx
 
 P = AdaPrinter()
 F = AdaPrinter(AdaConfig("float"))
@@ -58,9 +57,14 @@ def test_temporaries_arrays_assignments_and_reserved_words() -> None:
 def test_comments_number_constants_and_loops() -> None:
     assert P._get_comment("g — 9.8") == '-- g ["2014"] 9.8'
     assert P._get_comment("a\nb") == "-- a b"
-    assert P._declare_number_const("pi", sympy.pi.evalf()) == "Pi : constant := 3.141592653589793E+00;"
+    assert (
+        P._declare_number_const("pi", sympy.pi.evalf()) == "Pi : constant := 3.141592653589793E+00;"
+    )
     i = Idx("i", 3)
     opening, closing = P._get_loop_opening_ending([i])
     assert opening == ["for I in 1 .. 3 loop"] and closing == ["end loop;"]
     assert P._format_code(["for I in 1 .. 3 loop", "X (I) := 0.0E+00;", "end loop;"]) == [
-        "for I in 1 .. 3 loop", "   X (I) := 0.0E+00;", "end loop;"]
+        "for I in 1 .. 3 loop",
+        "   X (I) := 0.0E+00;",
+        "end loop;",
+    ]

@@ -5,9 +5,10 @@ from __future__ import annotations
 import allantools
 import numpy as np
 import pytest
-
 from strapcal.analysis.allan import (
-    noise_vs_averaging_time, overlapping_allan_deviation, std_of_mean,
+    noise_vs_averaging_time,
+    overlapping_allan_deviation,
+    std_of_mean,
 )
 from strapcal.errors import StrapcalError
 
@@ -18,11 +19,11 @@ def _series(kind: str, n: int = 20000, seed: int = 1) -> np.ndarray:
     rng = np.random.default_rng(seed)
     white = rng.normal(0.0, 2.0, n)
     if kind == "white":
-        return white + 1e4          # a large bias: the precision guard must hold
+        return white + 1e4  # a large bias: the precision guard must hold
     if kind == "random-walk":
         return np.cumsum(rng.normal(0.0, 0.05, n)) + white
     t = np.arange(n) / RATE
-    return white + 0.3 * t + 5.0    # linear drift
+    return white + 0.3 * t + 5.0  # linear drift
 
 
 @pytest.mark.parametrize("kind", ["white", "random-walk", "drift"])
@@ -39,7 +40,7 @@ def test_matches_allantools(kind: str) -> None:
 def test_default_grid_is_octave_to_quarter() -> None:
     y = _series("white", n=1000)
     t, _, _ = overlapping_allan_deviation(y, RATE)
-    np.testing.assert_allclose(t * RATE, [1, 2, 4, 8, 16, 32, 64, 128])   # 128 ≤ 250 < 256
+    np.testing.assert_allclose(t * RATE, [1, 2, 4, 8, 16, 32, 64, 128])  # 128 ≤ 250 < 256
 
 
 def test_white_noise_law() -> None:
@@ -63,8 +64,10 @@ def test_std_of_mean_blocks() -> None:
 def test_noise_curve_median_and_budget_value() -> None:
     rng = np.random.default_rng(7)
     scales = np.array([1.0, 3.0])
-    positions = [rng.normal(0.0, 1.0, (n, 2)) * scales * k
-                 for n, k in ((6000, 1.0), (8000, 1.1), (2000, 0.9))]
+    positions = [
+        rng.normal(0.0, 1.0, (n, 2)) * scales * k
+        for n, k in ((6000, 1.0), (8000, 1.1), (2000, 0.9))
+    ]
     curve = noise_vs_averaging_time(positions, RATE, averaging_time=0.4)
     assert curve.adev.shape == (curve.taus.shape[0], 2)
     # each channel's median curve follows the middle position's (k = 1.0) white law
@@ -81,8 +84,9 @@ def test_noise_curve_interpolates_loglog() -> None:
     rng = np.random.default_rng(3)
     curve = noise_vs_averaging_time([rng.normal(0, 1, (4096, 1))], 1.0, averaging_time=3.0)
     a2, a4 = curve.adev[1, 0], curve.adev[2, 0]
-    assert curve.at(3.0)[0] == pytest.approx(np.exp(np.interp(
-        np.log(3.0), np.log([2.0, 4.0]), np.log([a2, a4]))))
+    assert curve.at(3.0)[0] == pytest.approx(
+        np.exp(np.interp(np.log(3.0), np.log([2.0, 4.0]), np.log([a2, a4])))
+    )
     far = noise_vs_averaging_time([rng.normal(0, 1, (64, 1))], 1.0, averaging_time=100.0)
     assert far.extrapolated[0]
 

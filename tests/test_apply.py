@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from strapcal.model.apply.reference import apply, cholesky_solve, forward, jacobian
-from strapcal.model.apply.build import build_apply_model
-from strapcal.model.apply.spec import (
-    STATUS_NONFINITE_INPUT, STATUS_OK, STATUS_TOO_FEW_CHANNELS, ApplyRow,
-)
 from strapcal.errors import StrapcalError
+from strapcal.model.apply.build import build_apply_model
+from strapcal.model.apply.reference import apply, cholesky_solve, forward, jacobian
+from strapcal.model.apply.spec import (
+    STATUS_NONFINITE_INPUT,
+    STATUS_OK,
+    STATUS_TOO_FEW_CHANNELS,
+    ApplyRow,
+)
 from vectors import SHAPES, gyro4_masks, imu6, random_inputs, rate4_cubic
 
 
@@ -46,11 +48,12 @@ def test_gauss_newton_steps_do_the_nonlinear_work() -> None:
     shape = rate4_cubic()
     x, aux = random_inputs(shape, 20, seed=3)
     N = forward(shape.model, x, aux)
-    linear_only = build_apply_model([(c, "gyro") for c in shape.model.channels],
-                                    list(shape.model.rows), gauss_newton_steps=0)
+    linear_only = build_apply_model(
+        [(c, "gyro") for c in shape.model.channels], list(shape.model.rows), gauss_newton_steps=0
+    )
     x0, _ = apply(linear_only, N, None, aux)
     x4, _ = apply(shape.model, N, None, aux)
-    assert np.max(np.abs(x0 - x) / np.abs(x)) > 1e-4   # cubic terms ~1e-3 of scale
+    assert np.max(np.abs(x0 - x) / np.abs(x)) > 1e-4  # cubic terms ~1e-3 of scale
     assert np.max(np.abs(x4 - x) / np.abs(x)) < 1e-12
 
 
@@ -59,7 +62,7 @@ def test_admissible_masks_of_the_parallel_gyro_unit() -> None:
     assert [t.mask for t in model.masks] == [0b1111, 0b0111, 0b1110]
     assert model.redundant and model.unknowns == ("w_x", "w_y", "w_z") and model.auxiliary == ()
     P = np.array(model.masks[1].pinv)
-    assert np.all(P[:, 3] == 0.0)                       # unhealthy column embedded as zeros
+    assert np.all(P[:, 3] == 0.0)  # unhealthy column embedded as zeros
 
 
 def test_unknowns_and_auxiliary_inputs() -> None:
@@ -77,14 +80,14 @@ def test_statuses_and_zero_output() -> None:
     bad[3] = np.inf
     got, status = apply(shape.model, bad, 0xF, aux[0])
     assert status == STATUS_NONFINITE_INPUT and np.all(got == 0.0)
-    got, status = apply(shape.model, bad, 0x7, aux[0])          # channel 4 unhealthy: ignored
+    got, status = apply(shape.model, bad, 0x7, aux[0])  # channel 4 unhealthy: ignored
     assert status == STATUS_OK and np.allclose(got, x[0], rtol=1e-12)
     got, status = apply(shape.model, n, 0x3, aux[0])
     assert status == STATUS_TOO_FEW_CHANNELS and np.all(got == 0.0)
     a = aux[0].copy()
     a[2] = np.nan
     assert apply(shape.model, n, None, a)[1] == STATUS_NONFINITE_INPUT
-    assert apply(shape.model, n, 0xF | 0x30, aux[0])[1] == STATUS_OK   # bits above C ignored
+    assert apply(shape.model, n, 0xF | 0x30, aux[0])[1] == STATUS_OK  # bits above C ignored
 
 
 def test_jacobian_matches_finite_differences() -> None:
@@ -104,8 +107,9 @@ def test_cholesky_solve_matches_numpy_and_flags_indefinite() -> None:
     M = rng.normal(size=(4, 4))
     A = M @ M.T + 4 * np.eye(4)
     b = rng.normal(size=4)
-    delta, ok = cholesky_solve([[np.array([A[i, j]]) for j in range(4)] for i in range(4)],
-                               [np.array([v]) for v in b])
+    delta, ok = cholesky_solve(
+        [[np.array([A[i, j]]) for j in range(4)] for i in range(4)], [np.array([v]) for v in b]
+    )
     assert ok.all()
     np.testing.assert_allclose(np.concatenate(delta), np.linalg.solve(A, b), rtol=1e-13)
     _, ok = cholesky_solve([[np.array([-1.0])]], [np.array([1.0])])

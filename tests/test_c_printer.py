@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import sympy
-
 from strapcal.codegen.c.config import CConfig
 from strapcal.codegen.c.printer import CPrinter
 from strapcal.codegen.expressions import J, X

@@ -10,7 +10,6 @@ import itertools
 
 import numpy as np
 import pytest
-
 from strapcal.analysis.canonical.method import canonical_calibration, physical_view
 from strapcal.analysis.canonical.positions import FACES, find_canonical
 from strapcal.errors import StrapcalError
@@ -19,8 +18,13 @@ from strapcal.service import AxisRotation, Channel, Device, Plan, Position, Stan
 
 G, OMEGA_E, PHI = 9.81552, 7.292115e-5, np.radians(55.7558)
 STAND = Stand("test", PHI, G, OMEGA_E)
-OTHER = Stand("other", PHI, G, OMEGA_E,
-              sequence=(AxisRotation(1, "O"), AxisRotation(3, "M", -1), AxisRotation(1, "I")))
+OTHER = Stand(
+    "other",
+    PHI,
+    G,
+    OMEGA_E,
+    sequence=(AxisRotation(1, "O"), AxisRotation(3, "M", -1), AxisRotation(1, "I")),
+)
 RATE = np.radians(10.0)
 R2 = np.sqrt(2.0)
 
@@ -35,18 +39,19 @@ def _face_angles(stand: Stand) -> dict[str, tuple[float, float]]:
     return out
 
 
-def canonical_plan(stand: Stand, *, minus_faces: bool = True, turning: str = "dynamic",
-                   drop: tuple[str, ...] = ()) -> Plan:
+def canonical_plan(
+    stand: Stand, *, minus_faces: bool = True, turning: str = "dynamic", drop: tuple[str, ...] = ()
+) -> Plan:
     """24 static + 6 or 12 turning positions, plus distractors, named P1..Pn."""
     ang = _face_angles(stand)
     specs: list[tuple[str, float, float, float, float]] = [("static", 0.0, *ang["+x"], 0.0)]
-    specs.append(("static", np.radians(45.0), *ang["+z"], 0.0))             # distractor
+    specs.append(("static", np.radians(45.0), *ang["+z"], 0.0))  # distractor
     for f in FACES:
         specs += [("static", np.radians(h), *ang[f], 0.0) for h in (0, 90, 180, 270)]
     faces = ("+x", "+y", "+z", "-x", "-y", "-z") if minus_faces else ("+x", "+y", "+z")
     for f in faces:
         specs += [(turning, 0.0, *ang[f], w) for w in (RATE, -RATE)]
-    specs.append(("dynamic", 0.0, *ang["+x"], 2 * RATE))                     # incomplete set
+    specs.append(("dynamic", 0.0, *ang["+x"], 2 * RATE))  # incomplete set
     positions = []
     for k, (kind, pi, pm, po, w) in enumerate(specs, start=1):
         dur = 2 * np.pi / abs(w) if w else 30.0
@@ -67,8 +72,14 @@ def synthetic_means(stand: Stand, plan: Plan, K: np.ndarray) -> dict[str, np.nda
     return {p.name: K @ mean_inputs(stand, p) for p in plan.positions}
 
 
-def k_from_physical(kind: str, mu: float, beta: float, ax: float, az: float,
-                    tre: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> np.ndarray:
+def k_from_physical(
+    kind: str,
+    mu: float,
+    beta: float,
+    ax: float,
+    az: float,
+    tre: tuple[float, float, float] = (0.0, 0.0, 0.0),
+) -> np.ndarray:
     """K row of eq. (9), built from the parameters with NumPy (SPEC §3)."""
     e = np.array([np.cos(az), -np.sin(az) * np.cos(ax), np.sin(az) * np.sin(ax)])
     p = np.array([-np.sin(az), -np.cos(az) * np.cos(ax), np.cos(az) * np.sin(ax)])
@@ -90,16 +101,18 @@ DEVICE = Device("dev", "unit", "m", "s1", CHANNELS)
 TRUE_PHYS = {
     "A1": dict(mu=2e-3, beta=1.01e-4, ax=0.0, az=1e-3),
     "A2": dict(mu=-1e-3, beta=0.99e-4, ax=np.radians(45.2), az=np.radians(54.6)),
-    "G1": dict(mu=3e-6, beta=1.02e-7, ax=np.radians(179.9), az=np.radians(90.05),
-               tre=(2e-7, -3e-7, 1e-7)),
-    "G2": dict(mu=-2e-6, beta=0.98e-7, ax=np.radians(-30.1), az=np.radians(60.1),
-               tre=(-1e-7, 4e-7, 2e-7)),
+    "G1": dict(
+        mu=3e-6, beta=1.02e-7, ax=np.radians(179.9), az=np.radians(90.05), tre=(2e-7, -3e-7, 1e-7)
+    ),
+    "G2": dict(
+        mu=-2e-6, beta=0.98e-7, ax=np.radians(-30.1), az=np.radians(60.1), tre=(-1e-7, 4e-7, 2e-7)
+    ),
 }
 
 
 def true_rows() -> np.ndarray:
     rows = [k_from_physical(ch.kind, **TRUE_PHYS[ch.id]) for ch in CHANNELS[:4]]
-    rows.append(np.concatenate([[1000.0], np.zeros(6)]))                     # temperature
+    rows.append(np.concatenate([[1000.0], np.zeros(6)]))  # temperature
     return np.vstack(rows)
 
 
@@ -110,13 +123,13 @@ def test_finds_the_canonical_subset() -> None:
     assert [p.label for p in sub.dynamic] == [f"D{k}" for k in range(1, 13)]
     # P1 duplicates S1 and comes first; P2 (45°) is no canonical heading
     assert sub.static[0].position == "P1" and "P2" not in {p.position for p in sub.static}
-    assert sub.static[16].face == "+z" and sub.static[16].heading == 0.0   # S17
+    assert sub.static[16].face == "+z" and sub.static[16].heading == 0.0  # S17
     assert sub.omega_c == pytest.approx(RATE) and sub.turning_kind == "dynamic"
     assert sub.plan_size == len(plan.positions)
 
 
 def test_missing_positions_are_named() -> None:
-    plan = canonical_plan(STAND, drop=("P19", "P20", "P31"))     # +z at 0°, 90°; D5
+    plan = canonical_plan(STAND, drop=("P19", "P20", "P31"))  # +z at 0°, 90°; D5
     with pytest.raises(StrapcalError) as err:
         find_canonical(plan, STAND, source="unit.xml")
     msg = str(err.value)
@@ -139,14 +152,17 @@ def test_reproduces_the_k_rows(stand: Stand, minus_faces: bool) -> None:
         np.testing.assert_allclose(ch.k_row, K[c], rtol=0, atol=1e-12 * scale)
         assert all(abs(v) < 1e-9 * scale * G for v in ch.checks.values())
     n_dyn = 12 if minus_faces else 6
-    assert res.used == {"accelerometer": f"24 of {len(plan.positions)}",
-                        "gyro": f"{24 + n_dyn} of {len(plan.positions)}"}
+    assert res.used == {
+        "accelerometer": f"24 of {len(plan.positions)}",
+        "gyro": f"{24 + n_dyn} of {len(plan.positions)}",
+    }
 
 
 def test_physical_view_recovers_parameters() -> None:
     plan = canonical_plan(STAND)
-    res = canonical_calibration(DEVICE, STAND, find_canonical(plan, STAND),
-                                synthetic_means(STAND, plan, true_rows()))
+    res = canonical_calibration(
+        DEVICE, STAND, find_canonical(plan, STAND), synthetic_means(STAND, plan, true_rows())
+    )
     for ch in res.channels[1:]:
         t = TRUE_PHYS[ch.channel]
         got = ch.physical
@@ -165,8 +181,9 @@ def test_alpha_x_undefined_on_the_x_axis() -> None:
     plan = canonical_plan(STAND)
     rows = true_rows()
     rows[0] = K
-    res = canonical_calibration(DEVICE, STAND, find_canonical(plan, STAND),
-                                synthetic_means(STAND, plan, rows))
+    res = canonical_calibration(
+        DEVICE, STAND, find_canonical(plan, STAND), synthetic_means(STAND, plan, rows)
+    )
     assert np.isnan(res.channel("A1").physical["alpha_x"])
     assert any(n.startswith("A1:") for n in res.notes)
 
@@ -175,12 +192,12 @@ def test_square_law_check_sees_a_quadratic_term() -> None:
     plan = canonical_plan(STAND)
     K = true_rows()
     means = synthetic_means(STAND, plan, K)
-    k_yy = 3.0                                        # A2's a_y² coefficient, LSB/(m/s²)²
+    k_yy = 3.0  # A2's a_y² coefficient, LSB/(m/s²)²
     for p in plan.positions:
         means[p.name] = means[p.name] + np.array([0, k_yy, 0, 0, 0]) * mean_inputs(STAND, p)[2] ** 2
     res = canonical_calibration(DEVICE, STAND, find_canonical(plan, STAND), means)
-    checks = res.channel("A2").checks                 # A2's own axis is x (largest |K_a|)
-    assert checks["tumble x/y"] == pytest.approx(k_yy * G ** 2, rel=1e-9)
+    checks = res.channel("A2").checks  # A2's own axis is x (largest |K_a|)
+    assert checks["tumble x/y"] == pytest.approx(k_yy * G**2, rel=1e-9)
     assert checks["tumble x/z"] == pytest.approx(0.0, abs=1e-6)
 
 
@@ -195,8 +212,16 @@ def test_rotation_positions_and_realised_rates() -> None:
     for p in plan.positions:
         q = p
         if p.kind == "rotation":
-            q = Position(p.index, p.name, p.kind, p.psi_i, p.psi_m, p.psi_o,
-                         p.duration / 1.005, total_angle=p.total_angle)
+            q = Position(
+                p.index,
+                p.name,
+                p.kind,
+                p.psi_i,
+                p.psi_m,
+                p.psi_o,
+                p.duration / 1.005,
+                total_angle=p.total_angle,
+            )
             realised[p.name] = q.total_angle / q.duration
         means[p.name] = K @ mean_inputs(true, q)
     res = canonical_calibration(DEVICE, STAND, sub, means, rates_used=realised)

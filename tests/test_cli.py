@@ -7,10 +7,8 @@ import subprocess
 import sys
 
 import pytest
-
-from strapcal.cli.app import main
-
 from conftest import EXAMPLES
+from strapcal.cli.app import main
 
 BIB = str(EXAMPLES / "bib" / "service.xml")
 BDUS_V = str(EXAMPLES / "bdus-v" / "service.xml")
@@ -37,13 +35,28 @@ def test_user_error_is_one_paragraph(capsys, tmp_path):
 
 def test_usage_error_exits_2(capsys):
     with pytest.raises(SystemExit) as exc:
-        main(["calibrate", BIB])          # --data and --out missing
+        main(["calibrate", BIB])  # --data and --out missing
     assert exc.value.code == 2
 
 
-@pytest.mark.parametrize("command", ["validate", "inspect", "plan", "simulate", "calibrate",
-                                     "demo", "montecarlo", "budget", "protocol", "sign",
-                                     "verify", "docs", "codegen"])
+@pytest.mark.parametrize(
+    "command",
+    [
+        "validate",
+        "inspect",
+        "plan",
+        "simulate",
+        "calibrate",
+        "demo",
+        "montecarlo",
+        "budget",
+        "protocol",
+        "sign",
+        "verify",
+        "docs",
+        "codegen",
+    ],
+)
 def test_help_on_every_command(command, capsys):
     with pytest.raises(SystemExit) as exc:
         main([command, "--help"])
@@ -61,27 +74,54 @@ def test_plan_program_csv(capsys):
 def test_inspect_and_faults(capsys, tmp_path):
     truth = str(EXAMPLES / "bdus-v" / "truth.xml")
     data = tmp_path / "data"
-    code, _, _ = run(capsys, "simulate", BDUS_V, "--truth", truth, "--out", str(data),
-                     "--seed", "3", "--fault", "bad-checksum=1")
+    code, _, _ = run(
+        capsys,
+        "simulate",
+        BDUS_V,
+        "--truth",
+        truth,
+        "--out",
+        str(data),
+        "--seed",
+        "3",
+        "--fault",
+        "bad-checksum=1",
+    )
     assert code == 0
     code, out, err = run(capsys, "inspect", BDUS_V, "--data", str(data))
     # the short fast-rate positions (90 frames) are beyond the 1 % limit with one bad frame
     assert code == 1 and "bad crc" in out and "limit 1" in err
     total = out.strip().splitlines()[-1].split()
-    assert total[0] == "total" and int(total[2]) == 128      # one bad frame per position
+    assert total[0] == "total" and int(total[2]) == 128  # one bad frame per position
 
     bad = tmp_path / "bad"
-    run(capsys, "simulate", BDUS_V, "--truth", truth, "--out", str(bad), "--seed", "3",
-        "--fault", "bad-checksum=400")
-    code, _, err = run(capsys, "calibrate", BDUS_V, "--data", str(bad), "--out",
-                       str(tmp_path / "out"), "--quiet")
+    run(
+        capsys,
+        "simulate",
+        BDUS_V,
+        "--truth",
+        truth,
+        "--out",
+        str(bad),
+        "--seed",
+        "3",
+        "--fault",
+        "bad-checksum=400",
+    )
+    code, _, err = run(
+        capsys, "calibrate", BDUS_V, "--data", str(bad), "--out", str(tmp_path / "out"), "--quiet"
+    )
     assert code == 1 and "checksum" in err and "pos001.bin" in err
     assert not (tmp_path / "out" / "results.xml").exists()
 
 
 def test_console_script_runs():
-    proc = subprocess.run([sys.executable, "-m", "strapcal.cli.app", "validate", BDUS_V],
-                          capture_output=True, text=True, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-m", "strapcal.cli.app", "validate", BDUS_V],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert proc.returncode == 0, proc.stderr
 
 
@@ -90,12 +130,24 @@ def test_demo_runs_the_whole_chain(capsys, tmp_path):
     out = tmp_path / "demo"
     code, text, err = run(capsys, "demo", "--example", "bdus-v", "--out", str(out), "--quiet")
     assert code == 0, err
-    for name in ("results.xml", "protocol-en.pdf", "protocol-ru.pdf", "protocol-en-signed.pdf",
-                 "generated/c/bdus_v_apply.c", "generated/ada/bdus_v_apply.adb",
-                 "docs/docs.pdf"):
+    for name in (
+        "results.xml",
+        "protocol-en.pdf",
+        "protocol-ru.pdf",
+        "protocol-en-signed.pdf",
+        "generated/c/bdus_v_apply.c",
+        "generated/ada/bdus_v_apply.adb",
+        "docs/docs.pdf",
+    ):
         assert (out / name).is_file(), name
     keys = out / "demo-keys"
-    code, text, _ = run(capsys, "verify", str(out / "protocol-en-signed.pdf"),
-                        "--trust", str(keys / "demo-engineer-ca.pem"),
-                        "--trust", str(keys / "demo-qa-ca.pem"))
+    code, text, _ = run(
+        capsys,
+        "verify",
+        str(out / "protocol-en-signed.pdf"),
+        "--trust",
+        str(keys / "demo-engineer-ca.pem"),
+        "--trust",
+        str(keys / "demo-qa-ca.pem"),
+    )
     assert code == 0 and "all signatures valid" in text

@@ -8,7 +8,6 @@ import subprocess
 from pathlib import Path
 
 import pytest
-
 from strapcal.cli.app import main
 from strapcal.render.signing import make_demo_identity
 from test_protocol import results_files
@@ -28,10 +27,29 @@ def signed(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     mp.setenv("STRAPCAL_SIGN_PASSPHRASE", SECRET)
     one, two = d / "one.pdf", d / "two.pdf"
     try:
-        assert main(["protocol", str(files["hostile"]), "--out", str(one), "--lang", "en",
-                     "--sign", str(eng), "--location", "Lab 1", "--code", str(d / "eng")]) == 0
-        assert main(["sign", str(one), "--key", str(qa), "--out", str(two),
-                     "--signer-label", "QA"]) == 0
+        assert (
+            main(
+                [
+                    "protocol",
+                    str(files["hostile"]),
+                    "--out",
+                    str(one),
+                    "--lang",
+                    "en",
+                    "--sign",
+                    str(eng),
+                    "--location",
+                    "Lab 1",
+                    "--code",
+                    str(d / "eng"),
+                ]
+            )
+            == 0
+        )
+        assert (
+            main(["sign", str(one), "--key", str(qa), "--out", str(two), "--signer-label", "QA"])
+            == 0
+        )
     finally:
         mp.undo()
     return {"one": one, "two": two, "eng_ca": eng_ca, "qa_ca": qa_ca, "dir": d}
@@ -39,8 +57,16 @@ def signed(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
 
 def test_protocol_sign_then_qa_both_verify(signed, capsys) -> None:
     capsys.readouterr()
-    rc = main(["verify", str(signed["two"]), "--trust", str(signed["eng_ca"]),
-               "--trust", str(signed["qa_ca"])])
+    rc = main(
+        [
+            "verify",
+            str(signed["two"]),
+            "--trust",
+            str(signed["eng_ca"]),
+            "--trust",
+            str(signed["qa_ca"]),
+        ]
+    )
     out = capsys.readouterr().out
     assert rc == 0, out
     assert "signature-1: signer 'Engineer" in out and "signature-2: signer 'QA person" in out
@@ -65,6 +91,7 @@ def test_tampered_byte_fails(signed, tmp_path, capsys) -> None:
 
 def test_unsigned_pdf_fails_verification(signed, tmp_path, capsys) -> None:
     from strapcal.render.typst.compile import compile_pdf
+
     out = tmp_path / "u.pdf"
     out.write_bytes(compile_pdf("Unsigned.", date=__import__("datetime").date(2025, 1, 1)))
     assert main(["verify", str(out), "--trust", str(signed["eng_ca"])]) == 1
@@ -80,13 +107,18 @@ def test_pdfsig_reports_both_valid(signed) -> None:
 def test_wrong_passphrase_is_a_user_error(signed, tmp_path, monkeypatch, capsys) -> None:
     monkeypatch.setenv("STRAPCAL_SIGN_PASSPHRASE", "wrong")
     key = next((signed["dir"] / "qa").glob("*.p12"))
-    assert main(["sign", str(signed["one"]), "--key", str(key), "--out", str(tmp_path / "x.pdf")]) == 1
+    assert (
+        main(["sign", str(signed["one"]), "--key", str(key), "--out", str(tmp_path / "x.pdf")]) == 1
+    )
     assert "passphrase" in capsys.readouterr().err
 
 
 def test_docs_command(signed, tmp_path, capsys) -> None:
     from test_protocol import results_files as rf
+
     files = rf(signed["dir"].parent / "protocol-results")
-    assert main(["docs", str(files["service"]), "--out", str(tmp_path / "docs"), "--lang", "en"]) == 0
+    assert (
+        main(["docs", str(files["service"]), "--out", str(tmp_path / "docs"), "--lang", "en"]) == 0
+    )
     assert (tmp_path / "docs" / "docs.pdf").stat().st_size > 1000
     assert "docs.pdf" in capsys.readouterr().out

@@ -19,18 +19,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from strapcal.model.apply.reference import apply, forward
-from strapcal.model.apply.spec import STATUS_NONFINITE_INPUT, STATUS_TOO_FEW_CHANNELS, ApplyModel
 from strapcal.codegen import emit
 from strapcal.codegen.ada.emit import emit_ada_test_main
 from strapcal.codegen.c.emit import emit_c_test_main
 from strapcal.codegen.run import code_meta
-from strapcal.service.features import INPUTS
+from strapcal.model.apply.reference import apply, forward
+from strapcal.model.apply.spec import STATUS_NONFINITE_INPUT, STATUS_TOO_FEW_CHANNELS, ApplyModel
 from strapcal.model.kinematics import input_vectors
-from strapcal.service.loader import load_service_file
 from strapcal.results.read import load_results
 from strapcal.service import ServiceFile
+from strapcal.service.features import INPUTS
+from strapcal.service.loader import load_service_file
 from vectors import Case, write_vectors
 
 EXAMPLES_DIR = Path(__file__).resolve().parents[1] / "examples"
@@ -52,7 +51,7 @@ def position_inputs(service: ServiceFile, model: ApplyModel) -> tuple[np.ndarray
         t = np.zeros(1) if pos.kind == "static" else np.array(INSTANTS) * pos.duration
         T = np.full(t.shape, pos.temperature or ROOM_TEMPERATURE)
         R = input_vectors(service.stand, pos, t, None, T)
-        rows.append(R[:, 1:])   # drop the constant 1: columns are INPUTS
+        rows.append(R[:, 1:])  # drop the constant 1: columns are INPUTS
     v = np.vstack(rows)
     pick = lambda names: v[:, [INPUTS.index(n) for n in names]]  # noqa: E731
     return pick(model.unknowns), pick(model.auxiliary)
@@ -88,8 +87,11 @@ def example_cases(service: ServiceFile, model: ApplyModel) -> list[Case]:
         out.append(_case(model, full, N[0], a))
     if model.redundant:
         admissible = {t.mask for t in model.masks}
-        out += [_case(model, m, N[m % len(N)], aux[m % len(N)])
-                for m in range(1 << C) if m not in admissible]
+        out += [
+            _case(model, m, N[m % len(N)], aux[m % len(N)])
+            for m in range(1 << C)
+            if m not in admissible
+        ]
     return out
 
 
@@ -111,8 +113,7 @@ class Example:
 
 
 @pytest.fixture(scope="module", params=EXAMPLES)
-def example(request: pytest.FixtureRequest,
-            tmp_path_factory: pytest.TempPathFactory) -> Example:
+def example(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Example:
     return Example(request.param, tmp_path_factory.mktemp(request.param))
 
 
@@ -141,7 +142,7 @@ def test_cases_cover_what_they_claim(example: Example) -> None:
     w = [example.model.unknowns.index(n) for n in ("w_x", "w_y", "w_z")]
     rate = np.linalg.norm(finite[:, w], axis=1)
     earth = load_service_file(str(EXAMPLES_DIR / example.name / "service.xml")).stand.earth_rate
-    assert rate.min() < 1.01 * earth and rate.max() > 1000 * earth   # static and dynamic
+    assert rate.min() < 1.01 * earth and rate.max() > 1000 * earth  # static and dynamic
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
@@ -158,8 +159,10 @@ def test_c_under_sanitizers(example: Example) -> None:
     probe = example.work / "probe"
     probe.mkdir(exist_ok=True)
     (probe / "p.c").write_text("int main(void) { return 0; }\n")
-    if _run(["gcc", *SANITIZE, "p.c", "-o", "p"], probe).returncode or \
-            _run(["./p"], probe).returncode:
+    if (
+        _run(["gcc", *SANITIZE, "p.c", "-o", "p"], probe).returncode
+        or _run(["./p"], probe).returncode
+    ):
         pytest.skip("this gcc cannot build or run -fsanitize=address,undefined programs")
     d = _build_c(example, "double", SANITIZE)
     res = _run(["./apply_test", str(example.vectors)], d)
@@ -186,10 +189,12 @@ def test_c_check_catches_a_wrong_table(example: Example) -> None:
     is off by 1e-9 relative (the Gauss-Newton steps would mend a wrong pinv)."""
     row = example.model.rows[0]
     j = row.features.index(example.model.unknowns[0])
-    coefficients = row.coefficients[:j] + (row.coefficients[j] * (1 + 1e-9),) \
-        + row.coefficients[j + 1:]
-    wrong = replace(example.model, rows=(replace(row, coefficients=coefficients),)
-                    + example.model.rows[1:])
+    coefficients = (
+        row.coefficients[:j] + (row.coefficients[j] * (1 + 1e-9),) + row.coefficients[j + 1 :]
+    )
+    wrong = replace(
+        example.model, rows=(replace(row, coefficients=coefficients),) + example.model.rows[1:]
+    )
     d = example.work / "c-wrong"
     emit(wrong, example.meta, "c", d)
     emit_c_test_main(wrong, example.meta, d, "double", TOLERANCE["double"])

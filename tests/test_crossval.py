@@ -4,19 +4,19 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from strapcal.fit.accumulate import Accumulator
-from strapcal.fit.crossval import DegreeScore, choose_degree, cross_validate, make_folds
 from strapcal.errors import StrapcalError
-from strapcal.service.features import evaluate, feature_set
+from strapcal.fit.accumulate import Accumulator
 from strapcal.fit.channels import ChannelSpec, fit_stream
+from strapcal.fit.crossval import DegreeScore, choose_degree, cross_validate, make_folds
 from strapcal.fit.solve import solve_channel
+from strapcal.service.features import evaluate, feature_set
 
 G = 9.80665
 
 
-def make_positions(rng: np.random.Generator, n_pos: int, n_per: int
-                   ) -> list[tuple[str, np.ndarray]]:
+def make_positions(
+    rng: np.random.Generator, n_pos: int, n_per: int
+) -> list[tuple[str, np.ndarray]]:
     """Random orientations × g, random rates (±3 rad/s) constant per position."""
     out = []
     for p in range(n_pos):
@@ -28,16 +28,23 @@ def make_positions(rng: np.random.Generator, n_pos: int, n_per: int
 
 
 def simulate(rng, positions, feats, K, sigma=1.0):
-    return [(n, R, evaluate(feats, R) @ K.T + sigma * rng.normal(size=(len(R), len(K))))
-            for n, R in positions]
+    return [
+        (n, R, evaluate(feats, R) @ K.T + sigma * rng.normal(size=(len(R), len(K))))
+        for n, R in positions
+    ]
 
 
 def truth(rng: np.random.Generator, feats, C: int, nonlinear_size: float) -> np.ndarray:
     """Linear part ~10³ LSB per unit input; higher-degree terms `nonlinear_size` LSB
     per (rad/s)^d."""
-    K = np.array([[1e5] + list(rng.uniform(100, 1000, size=6)) +
-                   [nonlinear_size * rng.uniform(0.5, 1) * rng.choice([-1, 1])
-                    for _ in feats[7:]] for _ in range(C)])
+    K = np.array(
+        [
+            [1e5]
+            + list(rng.uniform(100, 1000, size=6))
+            + [nonlinear_size * rng.uniform(0.5, 1) * rng.choice([-1, 1]) for _ in feats[7:]]
+            for _ in range(C)
+        ]
+    )
     return K
 
 
@@ -55,7 +62,7 @@ def test_cv_finds_the_true_degree(true_degree, expected):
         assert fit.degree == expected and fit.degree_source == "cross-validation"
         table = {s.degree: s for s in fit.degree_table}
         assert sorted(table) == [1, 2, 3] and all(s.identifiable for s in table.values())
-        assert table[expected].rms_held_out < 1.1            # σ = 1 LSB
+        assert table[expected].rms_held_out < 1.1  # σ = 1 LSB
         if expected == 3:
             assert table[1].rms_held_out > 3 and table[2].rms_held_out > 1.2
         assert all(s.rms_in_sample <= s.rms_held_out for s in table.values())
@@ -111,7 +118,7 @@ def test_fold_that_loses_a_feature_is_not_identifiable():
     scores = cross_validate(acc, {0: {1: feature_set(1), 2: feats}})[0]
     assert scores[0].identifiable
     assert not scores[1].identifiable and "without position(s) P" in scores[1].note
-    assert np.isfinite(scores[1].rms_in_sample)      # all 13 positions do determine it
+    assert np.isfinite(scores[1].rms_in_sample)  # all 13 positions do determine it
     assert choose_degree(scores) == 1
 
 

@@ -7,10 +7,9 @@ import subprocess
 from pathlib import Path
 
 import pytest
-
-from strapcal.render.docs.document import write_docs
 from strapcal.errors import StrapcalError
 from strapcal.model.symbolic import k_row
+from strapcal.render.docs.document import write_docs
 from strapcal.render.typst.math import typst_math
 from test_protocol import results_files
 
@@ -23,7 +22,9 @@ def files(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
 
 
 def _text(pdf: Path) -> str:
-    return subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True).stdout
+    return subprocess.run(
+        ["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True
+    ).stdout
 
 
 def test_docs_from_results(files, tmp_path) -> None:
@@ -40,7 +41,10 @@ def test_docs_from_results(files, tmp_path) -> None:
     assert '#read("x")' in text  # hostile device type, escaped
     # the .typ files compile on their own from the output folder
     import typst
-    typst.compile(str(tmp_path / "d" / "docs.typ"), root=str(tmp_path / "d"), ignore_system_fonts=True)
+
+    typst.compile(
+        str(tmp_path / "d" / "docs.typ"), root=str(tmp_path / "d"), ignore_system_fonts=True
+    )
 
 
 def test_docs_from_service_file_in_russian(files, tmp_path) -> None:
@@ -63,7 +67,8 @@ def test_user_template_overrides_by_name(files, tmp_path) -> None:
     user = tmp_path / "tpl"
     user.mkdir()
     (user / "stand.typ.j2").write_text(
-        '#import "lib.typ": *\n= Our own stand page\n{{ table.typst }}\n', encoding="utf-8")
+        '#import "lib.typ": *\n= Our own stand page\n{{ table.typst }}\n', encoding="utf-8"
+    )
     write_docs(files["hostile"], tmp_path / "o", "en", user)
     assert "Our own stand page" in (tmp_path / "o" / "stand.typ").read_text()
     assert "Our own stand page" in _text(tmp_path / "o" / "docs.pdf")

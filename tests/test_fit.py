@@ -5,22 +5,41 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.errors import StrapcalError
-from strapcal.service.features import evaluate, feature_set
-from strapcal.fit.channels import (ChannelSpec, fit_channels, fit_stream, specs_from_service,
-                          union_features)
-from strapcal.service import (Channel, ChannelModel, Device, Interface, Layout,
-                              ModelSettings, Plan, ProtocolSettings, ServiceFile, Stand)
+from strapcal.fit.accumulate import Accumulator, nominal_input_scale
+from strapcal.fit.channels import (
+    ChannelSpec,
+    fit_stream,
+    specs_from_service,
+    union_features,
+)
 from strapcal.fit.solve import solve_channel
+from strapcal.service import (
+    Channel,
+    ChannelModel,
+    Device,
+    Interface,
+    Layout,
+    ModelSettings,
+    Plan,
+    ProtocolSettings,
+    ServiceFile,
+    Stand,
+)
+from strapcal.service.features import evaluate, feature_set
 
 G = 9.80665
 OMEGA_E = 7.292115e-5
 
 
-def make_positions(rng: np.random.Generator, n_pos: int, n_per: int, spread: float = 0.0,
-                   rate: float = 2.0, jitter: float = 1e-3) -> list[tuple[str, np.ndarray]]:
+def make_positions(
+    rng: np.random.Generator,
+    n_pos: int,
+    n_per: int,
+    spread: float = 0.0,
+    rate: float = 2.0,
+    jitter: float = 1e-3,
+) -> list[tuple[str, np.ndarray]]:
     """Random orientations × g (radius varied per sample by `spread`), random
     rates constant per position (±`rate` rad/s) with a `jitter` (rad/s)."""
     out = []
@@ -58,12 +77,18 @@ def simulate(rng, positions, feats, K, sigma):
         yield name, R, evaluate(feats, R) @ K.T + sigma * rng.normal(size=(len(R), len(K)))
 
 
-@pytest.mark.parametrize("degree, nonlinear, spread, rtol", [
-    (1, (), 0.0, 1e-9), (2, ("w",), 0.0, 1e-9), (3, ("w",), 0.0, 1e-9),
-    (2, ("a", "w"), 0.4, 1e-9),
-    # All 84 monomials of a and ω: the design's condition number is ~400, and the
-    # normal equations square it (eps·cond² ≈ 2e-11 per unit of rounding in the sums).
-    (3, ("a", "w"), 0.4, 1e-8)])
+@pytest.mark.parametrize(
+    "degree, nonlinear, spread, rtol",
+    [
+        (1, (), 0.0, 1e-9),
+        (2, ("w",), 0.0, 1e-9),
+        (3, ("w",), 0.0, 1e-9),
+        (2, ("a", "w"), 0.4, 1e-9),
+        # All 84 monomials of a and ω: the design's condition number is ~400, and the
+        # normal equations square it (eps·cond² ≈ 2e-11 per unit of rounding in the sums).
+        (3, ("a", "w"), 0.4, 1e-8),
+    ],
+)
 def test_noise_free_recovers_truth(degree, nonlinear, spread, rtol):
     rng = np.random.default_rng(degree)
     positions = make_positions(rng, 40, 60, spread)
@@ -120,7 +145,7 @@ def test_statics_cannot_determine_rate_squares():
 
 def test_gravity_sphere_makes_a_squares_collinear_with_one():
     rng = np.random.default_rng(8)
-    positions = make_positions(rng, 30, 20)              # |a| = g exactly
+    positions = make_positions(rng, 30, 20)  # |a| = g exactly
     feats = feature_set(2, ("a",))
     acc = Accumulator(feats, 1)
     for name, R in positions:
@@ -147,7 +172,7 @@ def test_offset_position_is_flagged():
     K = truth(rng, feats, positions[0][1], 1)
     data = list(simulate(rng, positions, feats, K, 1.0))
     name, R, N = data[17]
-    data[17] = (name, R, N + 2.0)                       # 2 LSB step: 28 σ of the mean
+    data[17] = (name, R, N + 2.0)  # 2 LSB step: 28 σ of the mean
     (fit,) = fit_stream(data, [ChannelSpec("A1", "accelerometer", 1, 1)])
     assert fit.flagged == (name,)
     row = fit.positions[17]
@@ -161,7 +186,7 @@ def test_noisy_position_is_flagged_for_scatter():
     K = truth(rng, feats, positions[0][1], 1)
     data = list(simulate(rng, positions, feats, K, 1.0))
     name, R, N = data[3]
-    data[3] = (name, R, N + 8.0 * rng.normal(size=N.shape))     # a vibration burst
+    data[3] = (name, R, N + 8.0 * rng.normal(size=N.shape))  # a vibration burst
     (fit,) = fit_stream(data, [ChannelSpec("A1", "accelerometer", 1, 1)])
     assert name in fit.flagged and "RMS" in fit.positions[3].reason
 
@@ -171,8 +196,9 @@ def test_sigma_and_noise_estimates():
     feats = feature_set(2, ("w",))
     positions = make_positions(rng, 30, 400, jitter=0.0)
     K = truth(rng, feats, positions[0][1], 2)
-    fits = fit_stream(simulate(rng, positions, feats, K, 3.0),
-                      [ChannelSpec("G1", "gyro", 2, 2, ("w",))] * 2)
+    fits = fit_stream(
+        simulate(rng, positions, feats, K, 3.0), [ChannelSpec("G1", "gyro", 2, 2, ("w",))] * 2
+    )
     for fit in fits:
         assert abs(fit.sigma / 3.0 - 1) < 0.03
         assert abs(fit.noise_sigma / 3.0 - 1) < 0.03
@@ -187,8 +213,9 @@ def test_channels_with_different_feature_sets():
     positions = make_positions(rng, 30, 50, spread=0.3)
     fa, fg = feature_set(1), feature_set(3, ("w",))
     Ka, Kg = truth(rng, fa, positions[0][1], 1)[0], truth(rng, fg, positions[0][1], 1)[0]
-    data = [(n, R, np.column_stack([evaluate(fa, R) @ Ka, evaluate(fg, R) @ Kg]))
-            for n, R in positions]
+    data = [
+        (n, R, np.column_stack([evaluate(fa, R) @ Ka, evaluate(fg, R) @ Kg])) for n, R in positions
+    ]
     specs = [ChannelSpec("A1", "accelerometer", 1), ChannelSpec("G1", "gyro", 3, 3, ("w",))]
     assert len(union_features(specs)) == len(fg)
     fa_fit, fg_fit = fit_stream(data, specs)
@@ -199,14 +226,23 @@ def test_channels_with_different_feature_sets():
 
 
 def test_specs_from_service():
-    ch = [Channel("A1", "accelerometer", 0.0, 1.5, 1e-6, "lsb", 1e-5, 1e-5),
-          Channel("G2", "gyro", 0.0, 1.5, 1e-9, "lsb", 1e-7, 1e-7)]
+    ch = [
+        Channel("A1", "accelerometer", 0.0, 1.5, 1e-6, "lsb", 1e-5, 1e-5),
+        Channel("G2", "gyro", 0.0, 1.5, 1e-9, "lsb", 1e-7, 1e-7),
+    ]
     sf = ServiceFile(
-        "dev.xml", "0" * 64, Device("d", "t", "m", "s", tuple(ch)),
+        "dev.xml",
+        "0" * 64,
+        Device("d", "t", "m", "s", tuple(ch)),
         Interface(100.0, Layout("file-per-position", file_pattern="p{index}.bin")),
-        Stand("st", 0.96, G, OMEGA_E), Plan(()),
-        ModelSettings((ChannelModel("G2", degree=None, max_degree=3, nonlinear=("w",)),),
-                      residual_flag_sigma=4.0), ProtocolSettings())
+        Stand("st", 0.96, G, OMEGA_E),
+        Plan(()),
+        ModelSettings(
+            (ChannelModel("G2", degree=None, max_degree=3, nonlinear=("w",)),),
+            residual_flag_sigma=4.0,
+        ),
+        ProtocolSettings(),
+    )
     a, g = specs_from_service(sf)
     assert (a.channel, a.degree, a.max_degree, a.nonlinear) == ("A1", None, 3, ())
     assert (g.channel, g.kind, g.nonlinear, g.residual_flag_sigma) == ("G2", "gyro", ("w",), 4.0)

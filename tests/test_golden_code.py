@@ -7,9 +7,8 @@ import hashlib
 import importlib.util
 from pathlib import Path
 
-import pytest
-
 import golden
+import pytest
 from strapcal.cli.app import main
 from strapcal.codegen.run import generate_code
 
@@ -28,10 +27,10 @@ REGENERATE = _regenerate_module()
 CASES = [(x, *v) for x in REGENERATE.EXAMPLES for v in REGENERATE.variants(x)]
 
 
-@pytest.mark.parametrize("example,folder,lang,scalar", CASES,
-                         ids=[f"{c[0]}-{c[1]}" for c in CASES])
-def test_generated_code_matches_golden(example: str, folder: str, lang: str, scalar: str,
-                                       tmp_path: Path) -> None:
+@pytest.mark.parametrize("example,folder,lang,scalar", CASES, ids=[f"{c[0]}-{c[1]}" for c in CASES])
+def test_generated_code_matches_golden(
+    example: str, folder: str, lang: str, scalar: str, tmp_path: Path
+) -> None:
     results = EXAMPLES_DIR / example / "results.xml"
     generate_code(results, lang, tmp_path, scalar)  # type: ignore[arg-type]
     golden.compare_tree(EXAMPLES_DIR / example / "generated" / folder, tmp_path)
@@ -57,16 +56,15 @@ def test_cli_writes_and_lists_the_files(tmp_path: Path, capsys) -> None:
     assert main(["codegen", results, "--lang", "ada", "--out", str(tmp_path / "a")]) == 0
     listed = capsys.readouterr().out.split()
     assert [Path(p).name for p in listed] == ["bdus_v_apply.ads", "bdus_v_apply.adb"]
-    assert main(["codegen", results, "--lang", "c", "--out", str(tmp_path / "b"),
-                 "--float32"]) == 0
+    assert main(["codegen", results, "--lang", "c", "--out", str(tmp_path / "b"), "--float32"]) == 0
     again = generate_code(results, "c", tmp_path / "c", "float")
-    assert [p.read_bytes() for p in again] == \
-        [(tmp_path / "b" / p.name).read_bytes() for p in again]
+    assert [p.read_bytes() for p in again] == [
+        (tmp_path / "b" / p.name).read_bytes() for p in again
+    ]
 
 
 def test_cli_missing_and_corrupt_results(tmp_path: Path, capsys) -> None:
-    assert main(["codegen", str(tmp_path / "none.xml"), "--lang", "c",
-                 "--out", str(tmp_path)]) == 1
+    assert main(["codegen", str(tmp_path / "none.xml"), "--lang", "c", "--out", str(tmp_path)]) == 1
     assert "none.xml" in capsys.readouterr().err
     text = (EXAMPLES_DIR / "bib" / "results.xml").read_bytes()
     broken = tmp_path / "broken.xml"
@@ -77,8 +75,19 @@ def test_cli_missing_and_corrupt_results(tmp_path: Path, capsys) -> None:
     assert not (tmp_path / "o").exists()
     blocker = tmp_path / "file"
     blocker.write_text("")
-    assert main(["codegen", str(EXAMPLES_DIR / "bib" / "results.xml"), "--lang", "c",
-                 "--out", str(blocker / "sub")]) == 1
+    assert (
+        main(
+            [
+                "codegen",
+                str(EXAMPLES_DIR / "bib" / "results.xml"),
+                "--lang",
+                "c",
+                "--out",
+                str(blocker / "sub"),
+            ]
+        )
+        == 1
+    )
     assert "cannot write generated code" in capsys.readouterr().err
 
 

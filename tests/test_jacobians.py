@@ -10,17 +10,22 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from strapcal.model import jacobians as J
 from strapcal.errors import StrapcalError
+from strapcal.model import jacobians as J
 from strapcal.model.kinematics import full_turn_average_inputs, input_vectors
 from strapcal.service import AxisRotation, Position, Stand
 
 PHI = math.radians(55.7558)
 STAND = Stand("paper", PHI, 9.81552, 7.292115e-5)
-ARM = Stand("arm", PHI, 9.81552, 7.292115e-5, lever_arm=(0.03, -0.02, 0.05),
-            sequence=(AxisRotation(1, "O"), AxisRotation(2, "M", -1), AxisRotation(1, "I")))
-CHANNEL = np.array([0.01, 2e-6, 1e-5, -2e-5, 3e-5, 2.0, 0.95])   # μ β τ ρ ε αX αZ
+ARM = Stand(
+    "arm",
+    PHI,
+    9.81552,
+    7.292115e-5,
+    lever_arm=(0.03, -0.02, 0.05),
+    sequence=(AxisRotation(1, "O"), AxisRotation(2, "M", -1), AxisRotation(1, "I")),
+)
+CHANNEL = np.array([0.01, 2e-6, 1e-5, -2e-5, 3e-5, 2.0, 0.95])  # μ β τ ρ ε αX αZ
 
 
 def positions(n: int = 9) -> list[Position]:
@@ -63,7 +68,7 @@ def test_reading_matches_numeric_kinematics(stand: Stand, kind: str, cache: Path
     for k, pos in enumerate(plan):
         R = input_vectors(stand, pos, np.zeros(1), None, chi=1.0002)
         assert np.isclose(inst[k], numeric_reading(stand, kind, R, CHANNEL)[0], rtol=1e-11)
-        if pos.kind == "static":        # the full-turn view is for turning positions
+        if pos.kind == "static":  # the full-turn view is for turning positions
             continue
         Rt = full_turn_average_inputs(stand, pos, 1, chi=1.0002)
         assert np.isclose(turn[k], numeric_reading(stand, kind, Rt, CHANNEL)[0], rtol=1e-11)
@@ -86,8 +91,7 @@ def test_jacobians_match_central_differences(kind: str, view: str, cache: Path) 
     scale = np.array([10, 1e-4, 1, 1, 1, 1, 1, 1.0])
 
     def with_stand(s: np.ndarray) -> np.ndarray:
-        arr = J.PositionArrays(pa.psi_i + s[4], pa.psi_m + s[5], pa.psi_o + s[6],
-                               pa.omega_c + s[2])
+        arr = J.PositionArrays(pa.psi_i + s[4], pa.psi_m + s[5], pa.psi_o + s[6], pa.omega_c + s[2])
         return jac.reading(J.StandValues(s[0], s[1], s[3], s[7]), CHANNEL, arr)
 
     sv = J.StandValues(ARM.g, ARM.earth_rate, PHI, 1.0)
@@ -113,7 +117,7 @@ def test_cache_is_reused_without_sympy(cache: Path, monkeypatch: pytest.MonkeyPa
         raise AssertionError("derived again despite a warm cache")
 
     monkeypatch.setattr(J, "generate_source", no_derivation)
-    again = J.model_jacobians(STAND, "gyro", "static", cache)     # alias of instant
+    again = J.model_jacobians(STAND, "gyro", "static", cache)  # alias of instant
     assert again.model_hash == first.model_hash
     assert Path(again.source_file).name == f"jac-{first.model_hash}.py"
     text = Path(again.source_file).read_text()
@@ -121,8 +125,12 @@ def test_cache_is_reused_without_sympy(cache: Path, monkeypatch: pytest.MonkeyPa
 
 
 def test_model_hash_tracks_content(cache: Path) -> None:
-    keys = {J.model_key(st, kind, view) for st in (STAND, ARM)
-            for kind in ("accelerometer", "gyro") for view in ("instant", "full-turn")}
+    keys = {
+        J.model_key(st, kind, view)
+        for st in (STAND, ARM)
+        for kind in ("accelerometer", "gyro")
+        for view in ("instant", "full-turn")
+    }
     assert len(keys) == 8
     sf = Stand("x", PHI, 9.8, 7e-5, gravity_convention="specific-force")
     assert J.model_key(sf, "gyro") != J.model_key(STAND, "gyro")
@@ -138,7 +146,7 @@ def test_model_hash_tracks_content(cache: Path) -> None:
 def test_corrupt_or_foreign_cache_file_is_rebuilt(tmp_path: Path) -> None:
     key = J.model_key(STAND, "accelerometer", "full-turn")
     path = tmp_path / f"jac-{key}.py"
-    path.write_text("def reading(:\n")                      # truncated / corrupt
+    path.write_text("def reading(:\n")  # truncated / corrupt
     jac = J.model_jacobians(STAND, "accelerometer", "full-turn", tmp_path)
     assert "MODEL_HASH" in path.read_text()
     J.clear_memory()
@@ -160,13 +168,19 @@ def test_env_cache_dir_and_bad_kind(tmp_path: Path, monkeypatch: pytest.MonkeyPa
 
 
 def test_concurrent_writers(tmp_path: Path) -> None:
-    code = ("import sys, math; from strapcal.model.jacobians import model_jacobians; "
-            "from strapcal.service import Stand; "
-            "s = Stand('c', 1.0, 9.8, 7e-5, lever_arm=(0.0, 0.0, 0.01)); "
-            "print(model_jacobians(s, 'accelerometer', 'full-turn', sys.argv[1]).model_hash)")
+    code = (
+        "import sys, math; from strapcal.model.jacobians import model_jacobians; "
+        "from strapcal.service import Stand; "
+        "s = Stand('c', 1.0, 9.8, 7e-5, lever_arm=(0.0, 0.0, 0.01)); "
+        "print(model_jacobians(s, 'accelerometer', 'full-turn', sys.argv[1]).model_hash)"
+    )
     env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
-    procs = [subprocess.Popen([sys.executable, "-c", code, str(tmp_path)],
-                              stdout=subprocess.PIPE, text=True, env=env) for _ in range(2)]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-c", code, str(tmp_path)], stdout=subprocess.PIPE, text=True, env=env
+        )
+        for _ in range(2)
+    ]
     hashes = {p.communicate(timeout=120)[0].strip() for p in procs}
     assert all(p.returncode == 0 for p in procs) and len(hashes) == 1
     files = list(tmp_path.iterdir())

@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import (
-    StandErrors, full_turn_average_inputs, inner_angle, input_vectors, orientation,
+    StandErrors,
+    full_turn_average_inputs,
+    inner_angle,
+    input_vectors,
+    orientation,
     whole_revolutions,
 )
 from strapcal.service import AxisRotation, Position, Stand
@@ -50,17 +53,21 @@ def test_elementary_rotations_are_passive() -> None:
 def test_static_acceleration_matches_eq4() -> None:
     # Eq. 4: a = [-g cos ψM, -g sin ψO sin ψM, -g cos ψO sin ψM]
     psi_i, psi_m, psi_o = 0.4, 1.1, -0.7
-    R = input_vectors(STAND, Position(1, "S", "static", psi_i, psi_m, psi_o, 1.0),
-                      np.zeros(2), None)
-    expect = -G * np.array([np.cos(psi_m), np.sin(psi_o) * np.sin(psi_m),
-                            np.cos(psi_o) * np.sin(psi_m)])
+    R = input_vectors(
+        STAND, Position(1, "S", "static", psi_i, psi_m, psi_o, 1.0), np.zeros(2), None
+    )
+    expect = -G * np.array(
+        [np.cos(psi_m), np.sin(psi_o) * np.sin(psi_m), np.cos(psi_o) * np.sin(psi_m)]
+    )
     assert R.shape == (2, 7)
     assert np.allclose(R[0, 1:4], expect, rtol=1e-14)
     assert R[0, 0] == 1.0
 
 
-@pytest.mark.parametrize("face,psi_m,psi_o", [
-    (0, 0, 0), (0, 180, 0), (1, 90, 90), (1, 90, -90), (2, 90, 0), (2, 90, 180)])
+@pytest.mark.parametrize(
+    "face,psi_m,psi_o",
+    [(0, 0, 0), (0, 180, 0), (1, 90, 90), (1, 90, -90), (2, 90, 0), (2, 90, 180)],
+)
 def test_faces_of_canonical_table(face: int, psi_m: float, psi_o: float) -> None:
     sign = -1.0 if psi_m == 180 or psi_o in (-90, 180) else 1.0
     for heading in (0, 90, 180, 270):
@@ -85,7 +92,7 @@ def test_dynamic_rate_and_full_turn_average() -> None:
     pos = dynamic(90, 90, 30.0)
     t = np.arange(1200) * (pos.duration / 1200)
     R = input_vectors(STAND, pos, t, None)
-    up = np.array([0.0, 1.0, 0.0])      # +y face up
+    up = np.array([0.0, 1.0, 0.0])  # +y face up
     assert np.allclose(R[:, 4:7] @ up, OMEGA_E * np.sin(PHI) + D(30.0), rtol=1e-12)
     avg = full_turn_average_inputs(STAND, pos, 3)
     assert avg.shape == (3, 7)
@@ -104,18 +111,34 @@ def test_logged_angle_and_rotation_kind() -> None:
     assert np.allclose(inner_angle(static(10, 0, 0), t, logged), D(10))
     R1 = input_vectors(STAND, pos, t, logged)
     R2 = input_vectors(STAND, pos, np.zeros(5), logged)
-    assert np.allclose(R1, R2)           # the logged angle wins over the time
+    assert np.allclose(R1, R2)  # the logged angle wins over the time
 
 
 def test_stand_errors_enter_as_true_values() -> None:
     pos = dynamic(0, 0, -20.0)
-    err = StandErrors(g=1e-3, earth_rate=1e-9, rate=1e-4, latitude=1e-5, psi_i=1e-4,
-                      psi_m=2e-4, psi_o=3e-4, chi=1e-5)
+    err = StandErrors(
+        g=1e-3,
+        earth_rate=1e-9,
+        rate=1e-4,
+        latitude=1e-5,
+        psi_i=1e-4,
+        psi_m=2e-4,
+        psi_o=3e-4,
+        chi=1e-5,
+    )
     t = np.linspace(0, 3, 4)
     R = input_vectors(STAND, pos, t, None, errors=err)
     exact = Stand("t", PHI + 1e-5, G + 1e-3, OMEGA_E + 1e-9)
-    pos_true = Position(2, "D", "dynamic", pos.psi_i + 1e-4, pos.psi_m + 2e-4,
-                        pos.psi_o + 3e-4, pos.duration, rate=pos.rate * (1 + 1e-4))
+    pos_true = Position(
+        2,
+        "D",
+        "dynamic",
+        pos.psi_i + 1e-4,
+        pos.psi_m + 2e-4,
+        pos.psi_o + 3e-4,
+        pos.duration,
+        rate=pos.rate * (1 + 1e-4),
+    )
     assert np.allclose(R, input_vectors(exact, pos_true, t, None, chi=1 + 1e-5), rtol=1e-14)
     assert not np.allclose(R, input_vectors(STAND, pos, t, None), rtol=1e-9)
 
@@ -137,7 +160,7 @@ def test_centripetal_term_and_convention() -> None:
 
 
 def test_temperature_column_and_errors() -> None:
-    R = input_vectors(STAND, static(0, 0, 0), np.zeros(3), None, np.array([290., 291, 292]))
+    R = input_vectors(STAND, static(0, 0, 0), np.zeros(3), None, np.array([290.0, 291, 292]))
     assert R.shape == (3, 8) and np.allclose(R[:, 7], [290, 291, 292])
     with pytest.raises(StrapcalError, match="temperature"):
         input_vectors(STAND, static(0, 0, 0), np.zeros(3), None, np.zeros(2))
@@ -166,18 +189,26 @@ def test_other_sequence_spin_rate_from_orientation_derivative() -> None:
 
 def _lambdified_R(stand: Stand, view: str):  # noqa: ANN202
     import sympy as sp
-
     from strapcal.model import symbolic as S
+
     return sp.lambdify(S.STAND_SYMBOLS, S.input_vector(stand, view), "numpy")
 
 
-@pytest.mark.parametrize("stand", [
-    STAND,
-    Stand("arm", PHI, G, OMEGA_E, lever_arm=(0.04, -0.03, 0.02)),
-    Stand("sf", PHI, G, OMEGA_E, gravity_convention="specific-force", lever_arm=(0, 0.1, 0)),
-    Stand("seq", PHI, G, OMEGA_E, sequence=(AxisRotation(2, "M", -1), AxisRotation(3, "O"),
-                                            AxisRotation(1, "I"))),
-])
+@pytest.mark.parametrize(
+    "stand",
+    [
+        STAND,
+        Stand("arm", PHI, G, OMEGA_E, lever_arm=(0.04, -0.03, 0.02)),
+        Stand("sf", PHI, G, OMEGA_E, gravity_convention="specific-force", lever_arm=(0, 0.1, 0)),
+        Stand(
+            "seq",
+            PHI,
+            G,
+            OMEGA_E,
+            sequence=(AxisRotation(2, "M", -1), AxisRotation(3, "O"), AxisRotation(1, "I")),
+        ),
+    ],
+)
 def test_numeric_kinematics_equal_symbolic(stand: Stand) -> None:
     rng = np.random.default_rng(7)
     f_inst, f_turn = _lambdified_R(stand, "instant"), _lambdified_R(stand, "full-turn")

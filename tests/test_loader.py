@@ -15,19 +15,24 @@ from pathlib import Path
 import numpy as np
 import pytest
 from lxml import etree
-
 from strapcal.errors import StrapcalError
-from strapcal.service.loader import load_service_file
-from strapcal.service.expand import body_up, direction_angles
 from strapcal.service import DEFAULT_SEQUENCE, ServiceFile
+from strapcal.service.expand import body_up, direction_angles
+from strapcal.service.loader import load_service_file
 from strapcal.service.program import stand_program, total_time, write_program_csv, write_program_xml
 from strapcal.service.xmlsafe import parse_xml, validate
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 DEG = math.pi / 180.0
 XS = "{http://www.w3.org/2001/XMLSchema}"
-FACES = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0),
-         "+z": (0, 0, 1), "-z": (0, 0, -1)}
+FACES = {
+    "+x": (1, 0, 0),
+    "-x": (-1, 0, 0),
+    "+y": (0, 1, 0),
+    "-y": (0, -1, 0),
+    "+z": (0, 0, 1),
+    "-z": (0, 0, -1),
+}
 
 
 @pytest.fixture(scope="module")
@@ -47,18 +52,27 @@ def bdus_v() -> ServiceFile:
 
 def axis(alpha_x: float, alpha_z: float) -> np.ndarray:
     # Eq. 7
-    return np.array([math.cos(alpha_z), -math.sin(alpha_z) * math.cos(alpha_x),
-                     math.sin(alpha_z) * math.sin(alpha_x)])
+    return np.array(
+        [
+            math.cos(alpha_z),
+            -math.sin(alpha_z) * math.cos(alpha_x),
+            math.sin(alpha_z) * math.sin(alpha_x),
+        ]
+    )
 
 
 # ---------------------------------------------------------------- schema
+
 
 def test_every_declaration_is_documented() -> None:
     xsd = importlib.resources.files("strapcal.schema").joinpath("servicefile.xsd").read_bytes()
     tree = etree.fromstring(xsd)
     decls = tree.iter(f"{XS}element", f"{XS}attribute")
-    undocumented = [d.get("name") for d in decls
-                    if not (d.findtext(f"{XS}annotation/{XS}documentation") or "").strip()]
+    undocumented = [
+        d.get("name")
+        for d in decls
+        if not (d.findtext(f"{XS}annotation/{XS}documentation") or "").strip()
+    ]
     assert undocumented == []
     assert len(list(tree.iter(f"{XS}element"))) > 60
 
@@ -70,6 +84,7 @@ def test_examples_validate_with_the_reusable_helpers(name: str) -> None:
 
 
 # ---------------------------------------------------------------- bib
+
 
 def test_bib_counts_and_sha(bib: ServiceFile) -> None:
     assert [c.id for c in bib.device.channels] == ["A1", "A2", "A3", "G1", "G2", "G3"]
@@ -100,8 +115,10 @@ def test_bib_channels_in_si(bib: ServiceFile) -> None:
     assert tol["beta"] == pytest.approx(0.01)
     assert tol["tau"] == pytest.approx(2 * DEG / 3600 / 9.80665)
     # the skewed triad is orthogonal to the printed precision of 54.7356 deg
-    e = [axis(bib.device.channel(c).alpha_x, bib.device.channel(c).alpha_z)
-         for c in ("A1", "A2", "A3")]
+    e = [
+        axis(bib.device.channel(c).alpha_x, bib.device.channel(c).alpha_z)
+        for c in ("A1", "A2", "A3")
+    ]
     assert abs(e[0] @ e[1]) < 1e-5 and abs(e[1] @ e[2]) < 1e-5
 
 
@@ -125,7 +142,8 @@ def test_bib_canonical_faces_and_dynamics(bib: ServiceFile) -> None:
     assert d[0].name == "D01" and d[0].rate == pytest.approx(30 * DEG)
     assert d[1].rate == pytest.approx(-30 * DEG) and d[0].duration == pytest.approx(12.0)
     assert [tuple(np.round(body_up(bib.stand, p), 12)) for p in d[:12:2]] == [
-        FACES[f] for f in ("+x", "+y", "+z", "-x", "-y", "-z")]
+        FACES[f] for f in ("+x", "+y", "+z", "-x", "-y", "-z")
+    ]
     slow = [p for p in d if abs(p.rate) < 11 * DEG]
     assert len(slow) == 26 and all(p.duration == pytest.approx(36.0) for p in slow)
 
@@ -138,6 +156,7 @@ def test_bib_model(bib: ServiceFile) -> None:
 
 
 # ---------------------------------------------------------------- bdus-d, bdus-v
+
 
 def test_bdus_d(bdus_d: ServiceFile) -> None:
     ch = bdus_d.device.channels
@@ -163,8 +182,15 @@ def test_bdus_v(bdus_v: ServiceFile) -> None:
     assert b is not None and bdus_v.interface.text is None
     assert (b.sync, b.byte_order, b.checksum) == (b"\xa5\x5a", "big", "crc16-ccitt")
     assert (b.checksum_from, b.counter_modulo) == (2, 65536)
-    assert [f.name for f in b.fields] == ["counter", "G1", "G2", "G3", "G4",
-                                          "temperature", "status"]
+    assert [f.name for f in b.fields] == [
+        "counter",
+        "G1",
+        "G2",
+        "G3",
+        "G4",
+        "temperature",
+        "status",
+    ]
     temp = b.fields[5]
     assert temp.scale == pytest.approx(0.01) and temp.offset == pytest.approx(273.15)
     assert bdus_v.interface.sample_rate == 50.0
@@ -176,10 +202,15 @@ def test_bdus_v(bdus_v: ServiceFile) -> None:
 
 # ---------------------------------------------------------------- plan expansion
 
+
 @pytest.mark.parametrize("text", ["+x+y", "-x+y", "+y-z", "+x+y+z", "-x-y+z", "+x-y-z"])
 def test_direction_angles_reproduce_the_direction(text: str) -> None:
-    d = np.array([sum(1.0 if s == "+" else -1.0 for s, a in re.findall(r"([+-])([xyz])", text)
-                      if a == ax) for ax in "xyz"])
+    d = np.array(
+        [
+            sum(1.0 if s == "+" else -1.0 for s, a in re.findall(r"([+-])([xyz])", text) if a == ax)
+            for ax in "xyz"
+        ]
+    )
     d /= np.linalg.norm(d)
     psi_m, psi_o = direction_angles(d)
     back = [math.cos(psi_m), math.sin(psi_o) * math.sin(psi_m), math.cos(psi_o) * math.sin(psi_m)]
@@ -204,11 +235,15 @@ def test_explicit_positions_and_tumble(tmp_path: Path) -> None:
     <tumble axis="x"><step unit="deg">90</step><dwell unit="s">3</dwell></tumble>"""
     sf = load_service_file(str(_variant(tmp_path, '<settle-time unit="s">5</settle-time>', extra)))
     rot, dyn = sf.plan.positions[0], sf.plan.positions[1]
-    assert (rot.name, rot.kind, rot.total_angle) == ("ROT1", "rotation", pytest.approx(-2 * math.pi))
+    assert (rot.name, rot.kind, rot.total_angle) == (
+        "ROT1",
+        "rotation",
+        pytest.approx(-2 * math.pi),
+    )
     assert (dyn.name, dyn.duration) == ("D001", pytest.approx(16.0))
     tumble = [tuple(np.round(body_up(sf.stand, p), 12)) for p in sf.plan.positions[2:6]]
     assert tumble == [FACES[f] for f in ("+y", "+z", "-y", "-z")]
-    assert sf.plan.positions[2].name == "S01"     # 28 statics: two digits; numbered in document order
+    assert sf.plan.positions[2].name == "S01"  # 28 statics: two digits; numbered in document order
 
 
 def test_directions_need_default_kinematics(tmp_path: Path) -> None:
@@ -218,6 +253,7 @@ def test_directions_need_default_kinematics(tmp_path: Path) -> None:
 
 
 # ---------------------------------------------------------------- stand program
+
 
 def test_stand_program_csv_adds_up(bdus_d: ServiceFile) -> None:
     steps = stand_program(bdus_d)

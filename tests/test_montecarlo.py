@@ -5,35 +5,41 @@ from __future__ import annotations
 import csv
 import dataclasses
 import io
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import numpy as np
 import pytest
-from test_truth_recovery import NO_STAND_ERRORS, example, reduced
-
+from strapcal.analysis.montecarlo import draw_stand_errors, parallel_map, run_montecarlo, run_seeds
+from strapcal.analysis.stand_requirements import stand_requirements, tolerance_budget, with_accuracy
 from strapcal.cli import app as cli
 from strapcal.cli.analysis import nominal_analyses
-from strapcal.fit.collect import collect
 from strapcal.cli.demo import example_file
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import fit_channels, specs_from_service
-from strapcal.simulate.inmemory import (fit_in_memory, fixed_degree, white_noise_only,
-                               without_bias_instability)
-from strapcal.analysis.montecarlo import draw_stand_errors, parallel_map, run_montecarlo, run_seeds
+from strapcal.fit.collect import collect
 from strapcal.readers import read_data
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import StandAccuracy
 from strapcal.simulate.files import simulate
-from strapcal.analysis.stand_requirements import stand_requirements, tolerance_budget, with_accuracy
+from strapcal.simulate.inmemory import (
+    fit_in_memory,
+    fixed_degree,
+    white_noise_only,
+    without_bias_instability,
+)
+from test_truth_recovery import NO_STAND_ERRORS, example, reduced
 
 
 def small_case():  # type: ignore[no-untyped-def]
     """Reduced bib plan, white noise, no stand accuracy: a quick, well-posed run."""
     service, truth = example("bib")
     service = without_bias_instability(reduced(service))
-    return service, white_noise_only(truth), fixed_degree(specs_from_service(service),
-                                                          [2, 2, 2, 1, 1, 1])
+    return (
+        service,
+        white_noise_only(truth),
+        fixed_degree(specs_from_service(service), [2, 2, 2, 1, 1, 1]),
+    )
 
 
 def test_in_memory_run_equals_the_file_pipeline(tmp_path: Path) -> None:
@@ -57,8 +63,12 @@ def test_in_memory_run_equals_the_file_pipeline(tmp_path: Path) -> None:
 
 def test_stand_error_draws_follow_the_accuracy() -> None:
     service, _ = example("bib")
-    draws = np.array([[getattr(draw_stand_errors(service, s), n) for n in STAND_PARAMETERS]
-                      for _, s in run_seeds(11, 2000)])
+    draws = np.array(
+        [
+            [getattr(draw_stand_errors(service, s), n) for n in STAND_PARAMETERS]
+            for _, s in run_seeds(11, 2000)
+        ]
+    )
     acc = np.array([getattr(service.stand.accuracy, n) for n in STAND_PARAMETERS])
     assert np.all(np.abs(draws.mean(axis=0)) < 4 * acc / np.sqrt(2000))
     np.testing.assert_allclose(draws.std(axis=0), acc, rtol=0.08)
@@ -74,7 +84,7 @@ def test_run_seeds_are_distinct_and_reproducible() -> None:
     assert [s for s, _ in run_seeds(4, 50)] != [s for s, _ in a]
 
 
-@lru_cache(maxsize=None)
+@cache
 def bdus_v_analyses() -> tuple:  # type: ignore[type-arg]
     """The nominal error analyses of bdus-v (computed once for the module)."""
     return tuple(nominal_analyses(example("bdus-v")[0]))
@@ -95,8 +105,9 @@ def test_report_does_not_depend_on_jobs_and_matches_its_prediction() -> None:
     of spread to predicted σ lies within sampling error (σ of a ratio ≈ 1/√32 = 18 %;
     bounds at about ±3.3σ)."""
     service, truth, specs = small_case()
-    service = dataclasses.replace(service, stand=dataclasses.replace(
-        service.stand, accuracy=StandAccuracy(psi_m=3e-5)))
+    service = dataclasses.replace(
+        service, stand=dataclasses.replace(service.stand, accuracy=StandAccuracy(psi_m=3e-5))
+    )
     one = run_montecarlo(service, truth, 16, 9, jobs=1, specs=specs)
     two = run_montecarlo(service, truth, 16, 9, jobs=2, specs=specs)
     assert one.rows == two.rows
@@ -104,12 +115,12 @@ def test_report_does_not_depend_on_jobs_and_matches_its_prediction() -> None:
         for ch in one.errors[method]:
             np.testing.assert_array_equal(one.errors[method][ch], two.errors[method][ch])
     assert one.degrees == {"A1": 2, "A2": 2, "A3": 2, "G1": 1, "G2": 1, "G3": 1}
-    row = next(r for r in one.rows if (r.method, r.channel, r.parameter)
-               == ("regression", "G1", "alpha_z"))
-    assert row.empirical > 100 * 4.5e-8            # the white-noise part alone is 4.5e-8
+    row = next(
+        r for r in one.rows if (r.method, r.channel, r.parameter) == ("regression", "G1", "alpha_z")
+    )
+    assert row.empirical > 100 * 4.5e-8  # the white-noise part alone is 4.5e-8
     assert len(one.rows) == 6 * 7 + 3 * 4 + 3 * 7
-    off = [(r.method, r.channel, r.parameter, r.ratio) for r in one.rows
-           if not 0.4 < r.ratio < 1.7]
+    off = [(r.method, r.channel, r.parameter, r.ratio) for r in one.rows if not 0.4 < r.ratio < 1.7]
     assert not off, off
 
 
@@ -121,9 +132,23 @@ def test_too_few_runs_is_a_user_error() -> None:
 
 def test_montecarlo_command(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "mc.csv"
-    code = cli.main(["montecarlo", str(example_file("bdus-v", "service.xml")), "--truth",
-                     str(example_file("bdus-v", "truth.xml")), "--runs", "2", "--seed", "4",
-                     "--jobs", "1", "--out", str(out), "--quiet"])
+    code = cli.main(
+        [
+            "montecarlo",
+            str(example_file("bdus-v", "service.xml")),
+            "--truth",
+            str(example_file("bdus-v", "truth.xml")),
+            "--runs",
+            "2",
+            "--seed",
+            "4",
+            "--jobs",
+            "1",
+            "--out",
+            str(out),
+            "--quiet",
+        ]
+    )
     assert code == 0
     text = capsys.readouterr().out
     assert "Monte Carlo: 2 runs, seed 4" in text and "regression  G1" in text
@@ -134,8 +159,16 @@ def test_montecarlo_command(tmp_path: Path, capsys: pytest.CaptureFixture[str]) 
 
 
 def test_montecarlo_command_rejects_bad_jobs(capsys: pytest.CaptureFixture[str]) -> None:
-    code = cli.main(["montecarlo", str(example_file("bib", "service.xml")), "--truth",
-                     str(example_file("bib", "truth.xml")), "--jobs", "0"])
+    code = cli.main(
+        [
+            "montecarlo",
+            str(example_file("bib", "service.xml")),
+            "--truth",
+            str(example_file("bib", "truth.xml")),
+            "--jobs",
+            "0",
+        ]
+    )
     assert code == 1 and "--jobs" in capsys.readouterr().err
 
 
@@ -157,16 +190,17 @@ def test_nominal_budget_predicts_the_calibrations_sigma() -> None:
     σ a white-noise calibration of the same plan reports, within 3 % (the true β, the
     estimated σ and the nonlinear terms differ a little)."""
     from strapcal.analysis.regression_errors import channel_errors, plan_design
+
     service, truth = example("bdus-v")
     truth = white_noise_only(truth)
     nominal = {a.channel: a for a in bdus_v_analyses()}
     run = fit_in_memory(service, truth, 5, quantise=False, stand_errors=NO_STAND_ERRORS)
     design = plan_design(service)
     for f in run.fits:
-        fitted = channel_errors(service, design, f.channel, f.features, f.coefficients,
-                                f.covariance, f.sigma)
-        np.testing.assert_allclose(nominal[f.channel].sigma_noise, fitted.sigma_noise,
-                                   rtol=0.03)
+        fitted = channel_errors(
+            service, design, f.channel, f.features, f.coefficients, f.covariance, f.sigma
+        )
+        np.testing.assert_allclose(nominal[f.channel].sigma_noise, fitted.sigma_noise, rtol=0.03)
 
 
 def test_admissible_rate_error_uses_up_the_limiting_tolerance() -> None:
@@ -174,6 +208,9 @@ def test_admissible_rate_error_uses_up_the_limiting_tolerance() -> None:
     analyses = bdus_v_analyses()
     req = {r.parameter: r for r in stand_requirements(service, analyses)}["rate"]
     acc = with_accuracy(service.stand.accuracy, "rate", req.admissible)
-    limiting = [t for t in tolerance_budget(service, analyses, acc)
-                if (t.channel, t.parameter) == (req.limiting_channel, req.limiting_parameter)]
+    limiting = [
+        t
+        for t in tolerance_budget(service, analyses, acc)
+        if (t.channel, t.parameter) == (req.limiting_channel, req.limiting_parameter)
+    ]
     assert len(limiting) == 1 and limiting[0].ratio == pytest.approx(1.0, rel=1e-9)

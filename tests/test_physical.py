@@ -8,23 +8,41 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from strapcal.model import symbolic as S
 from strapcal.errors import StrapcalError
-from strapcal.service.features import evaluate, feature_set, linear_features
+from strapcal.model import symbolic as S
 from strapcal.model.jacobians import PositionArrays, StandValues, model_jacobians
 from strapcal.model.kinematics import input_vectors
 from strapcal.model.physical import (
-    NAMES, angle_deviation, k_row_from_physical, physical_values, physical_view, view_jacobian,
+    NAMES,
+    angle_deviation,
+    k_row_from_physical,
+    physical_values,
+    physical_view,
+    view_jacobian,
 )
 from strapcal.service import Position, Stand
+from strapcal.service.features import evaluate, feature_set, linear_features
 from strapcal.simulate.forward import TrueChannel, true_k_row, true_reading
 
 AZ = math.radians(54.7356)
-GYRO = {"mu": 3e-6, "beta": 1e-6, "alpha_x": math.radians(120), "alpha_z": AZ,
-        "tau": 2e-6, "rho": -1e-6, "epsilon": 5e-7}
-ACCEL = {"mu": -15.0, "beta": 30.0, "alpha_x": math.radians(-120), "alpha_z": AZ,
-         "rate_cross_1": 1e-3, "rate_cross_2": 0.0, "rate_cross_3": -2e-3}
+GYRO = {
+    "mu": 3e-6,
+    "beta": 1e-6,
+    "alpha_x": math.radians(120),
+    "alpha_z": AZ,
+    "tau": 2e-6,
+    "rho": -1e-6,
+    "epsilon": 5e-7,
+}
+ACCEL = {
+    "mu": -15.0,
+    "beta": 30.0,
+    "alpha_x": math.radians(-120),
+    "alpha_z": AZ,
+    "rate_cross_1": 1e-3,
+    "rate_cross_2": 0.0,
+    "rate_cross_3": -2e-3,
+}
 
 
 @pytest.mark.parametrize("kind,params", [("gyro", GYRO), ("accelerometer", ACCEL)])
@@ -42,8 +60,13 @@ def test_k_row_from_physical_equals_symbolic_eq9() -> None:
     for kind, params in (("gyro", GYRO), ("accelerometer", ACCEL)):
         names = NAMES[kind]
         cross = dict(zip((S.tau, S.rho, S.epsilon), (params[n] for n in names[4:])))
-        subs = {S.mu: params["mu"], S.beta: params["beta"], S.alpha_X: params["alpha_x"],
-                S.alpha_Z: params["alpha_z"], **cross}
+        subs = {
+            S.mu: params["mu"],
+            S.beta: params["beta"],
+            S.alpha_X: params["alpha_x"],
+            S.alpha_Z: params["alpha_z"],
+            **cross,
+        }
         sym = np.array([float(k.subs(subs)) for k in S.k_row(kind)])
         assert np.allclose(k_row_from_physical(kind, params), sym, rtol=1e-12, atol=1e-18)
 
@@ -73,8 +96,7 @@ def test_delta_method_sigma_against_monte_carlo(kind: str, params: dict) -> None
     assert view.sigmas is not None and view.cov is not None
     ratio = mc.std(axis=0) / np.array(view.sigmas)
     assert np.all(np.abs(ratio - 1) < 0.05), dict(zip(view.names, ratio))
-    assert np.allclose(np.corrcoef(mc.T), view.cov / np.outer(view.sigmas, view.sigmas),
-                       atol=0.05)
+    assert np.allclose(np.corrcoef(mc.T), view.cov / np.outer(view.sigmas, view.sigmas), atol=0.05)
 
 
 def test_refusals_and_angle_wrap() -> None:
@@ -99,19 +121,27 @@ def _random_R(n: int, seed: int) -> np.ndarray:
 
 
 TRUTHS = [
-    ("gyro", TrueChannel(3e-6, 1e-6, 2.1, AZ, 2e-6, -1e-6, 5e-7, k2=1e-3, k3=2e-4),
-     feature_set(3, ("w",))),
-    ("accelerometer", TrueChannel(-15.0, 30.0, 4.2, AZ, lever_arm=(0.03, -0.01, 0.02),
-                                  rate_cross=(1e-3, 0, 2e-3)), feature_set(2, ("w",))),
-    ("accelerometer", TrueChannel(-15.0, 30.0, 0.0, AZ, k2=1e-4, k3=1e-6),
-     feature_set(3, ("a",))),
+    (
+        "gyro",
+        TrueChannel(3e-6, 1e-6, 2.1, AZ, 2e-6, -1e-6, 5e-7, k2=1e-3, k3=2e-4),
+        feature_set(3, ("w",)),
+    ),
+    (
+        "accelerometer",
+        TrueChannel(
+            -15.0, 30.0, 4.2, AZ, lever_arm=(0.03, -0.01, 0.02), rate_cross=(1e-3, 0, 2e-3)
+        ),
+        feature_set(2, ("w",)),
+    ),
+    ("accelerometer", TrueChannel(-15.0, 30.0, 0.0, AZ, k2=1e-4, k3=1e-6), feature_set(3, ("a",))),
 ]
 
 
 @pytest.mark.parametrize("kind,truth,feats", TRUTHS)
 @pytest.mark.parametrize("convention", ["gravity", "specific-force"])
-def test_true_k_row_reproduces_true_reading(kind: str, truth: TrueChannel, feats: tuple,
-                                            convention: str) -> None:
+def test_true_k_row_reproduces_true_reading(
+    kind: str, truth: TrueChannel, feats: tuple, convention: str
+) -> None:
     R = _random_R(40, 5)
     k = true_k_row(kind, truth, feats, convention=convention)
     n = true_reading(kind, truth, R, convention=convention)
@@ -134,8 +164,10 @@ def test_true_k_row_refuses_missing_terms_and_matches_view() -> None:
 
 def test_truth_agrees_with_the_symbolic_model(tmp_path: Path) -> None:
     stand = Stand("s", math.radians(55.7558), 9.81552, 7.292115e-5)
-    plan = [Position(k, f"P{k}", "dynamic", 0.1 * k, 0.7 * k, -0.4 * k, 10.0, rate=0.3 * k - 1)
-            for k in range(1, 6)]
+    plan = [
+        Position(k, f"P{k}", "dynamic", 0.1 * k, 0.7 * k, -0.4 * k, 10.0, rate=0.3 * k - 1)
+        for k in range(1, 6)
+    ]
     R = np.vstack([input_vectors(stand, p, np.zeros(1), None) for p in plan])
     truth = TrueChannel(3e-6, 1e-6, 2.1, AZ, 2e-6, -1e-6, 5e-7)
     jac = model_jacobians(stand, "gyro", "instant", tmp_path)

@@ -7,14 +7,12 @@ import hashlib
 
 import numpy as np
 import pytest
-
 import strapcal
+from conftest import EXAMPLES
 from strapcal.results.write import results_to_bytes
 
-from conftest import EXAMPLES
-
 EXPECTED_DEGREE = {
-    "bib": {"A1": 2, "A2": 2, "A3": 2},         # lever arms: quadratic rate terms
+    "bib": {"A1": 2, "A2": 2, "A3": 2},  # lever arms: quadratic rate terms
     "bdus-d": {"G1": 3, "G2": 3, "G3": 3, "G4": 3},
     "bdus-v": {"G1": 3, "G2": 3, "G3": 3, "G4": 3},
 }
@@ -65,6 +63,7 @@ def test_same_inputs_same_bytes(simulated, calibrated):
 def test_estimates_near_truth(calibrated):
     """The physical view of the fit is close to the truth the data came from."""
     from strapcal.simulate.truth import load_truth
+
     service, results = calibrated("bdus-d")
     truth = load_truth(str(EXAMPLES / "bdus-d" / "truth.xml"), service)
     for ch, true in zip(service.device.channels, truth.channels):
@@ -72,7 +71,7 @@ def test_estimates_near_truth(calibrated):
         beta = fit.parameter("beta")
         assert abs(beta.value / true.beta - 1) < 1e-4
         mu = fit.parameter("mu")
-        assert abs(mu.value - true.mu) < 5 * mu.sigma + 1e-7   # rad/s; 1e-7: stand errors
+        assert abs(mu.value - true.mu) < 5 * mu.sigma + 1e-7  # rad/s; 1e-7: stand errors
 
 
 def test_canonical_uses_a_subset(calibrated):
@@ -90,6 +89,7 @@ def test_canonical_uses_a_subset(calibrated):
 def test_apply_recovers_a_static_input(calibrated):
     """Readings predicted by the fitted rows at a known input come back as it."""
     from strapcal.model.apply.reference import forward
+
     _, results = calibrated("bib")
     model = results.apply_model
     x_true = np.array([-5.0, 3.0, 7.5, 0.3, -0.2, 0.1])
@@ -112,14 +112,16 @@ def test_date_of_test_comes_from_the_data(calibrated):
     _, results = calibrated("bdus-d")
     assert results.header.test_date == "2026-11-20"
     _, bib = calibrated("bib")
-    assert bib.header.test_date is None          # CSV files without a date
+    assert bib.header.test_date is None  # CSV files without a date
 
 
 def test_plan_without_canonical_positions_still_calibrates(simulated):
     """The regression needs no canonical subset: the section is left out, and the
     note says which positions are missing."""
     import dataclasses
+
     from strapcal.readers import read_data
+
     service = strapcal.load_service_file(EXAMPLES / "bdus-v" / "service.xml")
     keep = tuple(p for p in service.plan.positions if p.name != "S01")
     short = dataclasses.replace(service, plan=dataclasses.replace(service.plan, positions=keep))
@@ -127,6 +129,7 @@ def test_plan_without_canonical_positions_still_calibrates(simulated):
     raw.positions = [p for p in raw.positions if p.position != "S01"]
     notes: list[str] = []
     from strapcal.analysis.pipeline import calibrate
+
     results = calibrate(short, raw, notes=notes)
     assert results.canonical is None and results.fits
     assert len(notes) == 1 and "S1 (face +x up, heading 0°)" in notes[0]

@@ -15,23 +15,28 @@ import subprocess
 from pathlib import Path
 
 import pytest
-
-from strapcal.render import i18n
+from strapcal.analysis.pipeline import calibrate
 from strapcal.cli.demo import example_file
 from strapcal.cli.faults import parse_faults
-from strapcal.service.loader import load_service_file
-from strapcal.analysis.pipeline import calibrate
+from strapcal.readers import read_data
+from strapcal.render import i18n
 from strapcal.render.protocol.document import Rendered, protocol_date, render_protocol
 from strapcal.render.protocol.format import format_again, plain, resolve
 from strapcal.render.protocol.sign import protocol_marks
-from strapcal.readers import read_data
-from strapcal.results import (STAND_PARAMETERS, Budget, BudgetEntry, ParameterErrors, Results,
-                              StandRequirement)
+from strapcal.render.typst.compile import missing_glyphs
+from strapcal.results import (
+    STAND_PARAMETERS,
+    Budget,
+    BudgetEntry,
+    ParameterErrors,
+    Results,
+    StandRequirement,
+)
 from strapcal.results.read import load_results
 from strapcal.results.write import write_results
+from strapcal.service.loader import load_service_file
 from strapcal.simulate.files import simulate
 from strapcal.simulate.truth import load_truth
-from strapcal.render.typst.compile import missing_glyphs
 
 HOSTILE_TYPE = '#read("x")'
 HOSTILE_OPERATOR = "$_*@<\\`"
@@ -44,22 +49,53 @@ def _budget(r: Results) -> Budget:
         for k, res in enumerate(fit.residuals):
             stand = tuple(res.rms * (j + 1) / 10 for j in range(len(STAND_PARAMETERS)))
             chan = tuple(res.rms * (j + 1) / 20 for j in range(7))
-            total = (sum(x * x for x in stand + chan) + fit.noise_sigma ** 2) ** 0.5
-            entries.append(BudgetEntry(res.position, fit.channel, sum(stand), stand, sum(chan), chan,
-                                       fit.noise_sigma, total))
-    params = tuple(ParameterErrors(fit.channel, p.name, p.unit, p.sigma, 2 * p.sigma, 3 * p.sigma,
-                                   None if k % 2 else 4 * p.sigma, 1.1 * p.sigma)
-                   for fit in r.fits for k, p in enumerate(fit.parameters))
-    reqs = tuple(StandRequirement(name, getattr(r.header.stand.accuracy, name) * 3 + 1e-9,
-                                  getattr(r.header.stand.accuracy, name), r.fits[0].channel, "beta")
-                 for name in STAND_PARAMETERS)
+            total = (sum(x * x for x in stand + chan) + fit.noise_sigma**2) ** 0.5
+            entries.append(
+                BudgetEntry(
+                    res.position,
+                    fit.channel,
+                    sum(stand),
+                    stand,
+                    sum(chan),
+                    chan,
+                    fit.noise_sigma,
+                    total,
+                )
+            )
+    params = tuple(
+        ParameterErrors(
+            fit.channel,
+            p.name,
+            p.unit,
+            p.sigma,
+            2 * p.sigma,
+            3 * p.sigma,
+            None if k % 2 else 4 * p.sigma,
+            1.1 * p.sigma,
+        )
+        for fit in r.fits
+        for k, p in enumerate(fit.parameters)
+    )
+    reqs = tuple(
+        StandRequirement(
+            name,
+            getattr(r.header.stand.accuracy, name) * 3 + 1e-9,
+            getattr(r.header.stand.accuracy, name),
+            r.fits[0].channel,
+            "beta",
+        )
+        for name in STAND_PARAMETERS
+    )
     return Budget(tuple(entries), params, reqs, monte_carlo_runs=200, monte_carlo_seed=7)
 
 
 def results_files(base: Path) -> dict[str, Path]:
     """Results files shared by the protocol, docs and CLI tests (made once per session)."""
-    out = {"hostile": base / "hostile.xml", "plain": base / "plain.xml",
-           "service": Path(str(example_file("bib", "service.xml")))}
+    out = {
+        "hostile": base / "hostile.xml",
+        "plain": base / "plain.xml",
+        "service": Path(str(example_file("bib", "service.xml"))),
+    }
     if out["hostile"].exists():
         return out
     sf = load_service_file(str(out["service"]))
@@ -73,8 +109,11 @@ def results_files(base: Path) -> dict[str, Path]:
     write_results(dataclasses.replace(r, budget=None), out["plain"])
     h = r.header
     header = dataclasses.replace(
-        h, device=dataclasses.replace(h.device, type=HOSTILE_TYPE, model="M<1>_[2]"),
-        protocol=dataclasses.replace(h.protocol, operator=HOSTILE_OPERATOR), test_date="2025-02-03")
+        h,
+        device=dataclasses.replace(h.device, type=HOSTILE_TYPE, model="M<1>_[2]"),
+        protocol=dataclasses.replace(h.protocol, operator=HOSTILE_OPERATOR),
+        test_date="2025-02-03",
+    )
     budget = r.budget if r.budget is not None and r.budget.entries else _budget(r)
     write_results(dataclasses.replace(r, header=header, budget=budget), out["hostile"])
     return out
@@ -95,7 +134,9 @@ def rendered(files: dict[str, Path]) -> dict[str, Rendered]:
 def pdf_text(pdf: bytes, tmp: Path) -> str:
     path = tmp / "p.pdf"
     path.write_bytes(pdf)
-    text = subprocess.run(["pdftotext", str(path), "-"], capture_output=True, text=True, check=True).stdout
+    text = subprocess.run(
+        ["pdftotext", str(path), "-"], capture_output=True, text=True, check=True
+    ).stdout
     return text.replace("\u200b", "")
 
 
@@ -103,8 +144,10 @@ _NUMBER = re.compile(r"(?<![\w.·])[−-]?\d+(?:\.\d+)?(?:·10[−-]?\d+)?(?![\w
 
 
 def _tokens(text: str) -> list[str]:
-    return [m.group(0).replace("-", "−") if m.group(0).startswith("-") else m.group(0)
-            for m in _NUMBER.finditer(text)]
+    return [
+        m.group(0).replace("-", "−") if m.group(0).startswith("-") else m.group(0)
+        for m in _NUMBER.finditer(text)
+    ]
 
 
 def _layout_lines(text: str, lang: str) -> str:
@@ -147,7 +190,7 @@ def test_every_formatted_value_is_its_results_field(rendered, files) -> None:
 def test_hostile_strings_print_literally(rendered, tmp_path) -> None:
     text = pdf_text(rendered["en"].pdf, tmp_path)
     assert HOSTILE_TYPE in text and HOSTILE_OPERATOR in text and "M<1>_[2]" in text
-    assert "#read(" not in rendered["en"].source.replace('\\#read(', '')
+    assert "#read(" not in rendered["en"].source.replace("\\#read(", "")
 
 
 def test_same_results_same_bytes(rendered, files) -> None:
@@ -171,8 +214,12 @@ def test_sections_from_the_data(rendered, files, tmp_path) -> None:
     assert "2025-02-03" in text and "date not recorded" not in text
     assert r.header.raw_files[5].sha256 in text and r.header.service_file.sha256 in text
     names = {name for name in rendered["en"].files}
-    assert {"fig-budget-gyro.svg", "fig-contributions-gyro.svg", "fig-noise-gyro.svg",
-            "fig-residuals-accelerometer.svg"} <= names
+    assert {
+        "fig-budget-gyro.svg",
+        "fig-contributions-gyro.svg",
+        "fig-noise-gyro.svg",
+        "fig-residuals-accelerometer.svg",
+    } <= names
 
 
 def test_absent_budget_is_a_note_and_no_date_is_said(files, tmp_path, monkeypatch) -> None:
@@ -194,11 +241,14 @@ def test_protocol_date_rules(files, monkeypatch) -> None:
     assert d.recorded and d.text == "2023-11-14" and d.source == "SOURCE_DATE_EPOCH"
     monkeypatch.delenv("SOURCE_DATE_EPOCH")
     assert not protocol_date(r).recorded
-    dated = dataclasses.replace(r, header=dataclasses.replace(r.header, test_date="2024-05-06 10:00"))
+    dated = dataclasses.replace(
+        r, header=dataclasses.replace(r.header, test_date="2024-05-06 10:00")
+    )
     assert protocol_date(dated).text == "2024-05-06 10:00"
 
 
 def test_plain_matches_number_rendering() -> None:
     from strapcal.render.typst.escape import number
+
     assert plain(number(-1.23456e-5)) == "−1.235·10−5"
     assert plain(number(12.5)) == "12.50"

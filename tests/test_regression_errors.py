@@ -7,32 +7,73 @@ import math
 
 import numpy as np
 import pytest
-
 from strapcal.analysis import regression_errors as RE
 from strapcal.errors import StrapcalError
-from strapcal.service.features import evaluate, feature_set
 from strapcal.model.kinematics import StandErrors, input_vectors
-from strapcal.model.physical import (angle_deviation, k_row_from_physical, physical_values,
-                               view_jacobian)
+from strapcal.model.physical import (
+    angle_deviation,
+    k_row_from_physical,
+    physical_values,
+    view_jacobian,
+)
 from strapcal.results import STAND_PARAMETERS
-from strapcal.service import (Channel, Device, Interface, Layout, ModelSettings, Plan,
-                              Position, ProtocolSettings, ServiceFile, Stand, StandAccuracy,
-                              Tolerance)
+from strapcal.service import (
+    Channel,
+    Device,
+    Interface,
+    Layout,
+    ModelSettings,
+    Plan,
+    Position,
+    ProtocolSettings,
+    ServiceFile,
+    Stand,
+    StandAccuracy,
+    Tolerance,
+)
+from strapcal.service.features import evaluate, feature_set
 
 DEG = math.radians(1.0)
 ARCSEC = DEG / 3600.0
 FS = 10.0
-ACCURACY = StandAccuracy(g=2e-5, earth_rate=1e-10, rate=1e-5, latitude=ARCSEC,
-                         psi_i=3 * ARCSEC, psi_m=3 * ARCSEC, psi_o=3 * ARCSEC, chi=1e-6)
+ACCURACY = StandAccuracy(
+    g=2e-5,
+    earth_rate=1e-10,
+    rate=1e-5,
+    latitude=ARCSEC,
+    psi_i=3 * ARCSEC,
+    psi_m=3 * ARCSEC,
+    psi_o=3 * ARCSEC,
+    chi=1e-6,
+)
 # Body direction up → (ψM, ψO): faces and the three positive edges (canonical.md).
-UP = {"+x": (0, 0), "-x": (180, 0), "+y": (90, 90), "-y": (90, -90), "+z": (90, 0),
-      "-z": (90, 180), "+xy": (45, 90), "+xz": (45, 0), "+yz": (90, 45)}
+UP = {
+    "+x": (0, 0),
+    "-x": (180, 0),
+    "+y": (90, 90),
+    "-y": (90, -90),
+    "+z": (90, 0),
+    "-z": (90, 180),
+    "+xy": (45, 90),
+    "+xz": (45, 0),
+    "+yz": (90, 45),
+}
 TOLERANCES = {
-    "accelerometer": (Tolerance("mu", 0.01), Tolerance("beta", 1e-4),
-                      Tolerance("alpha_x", 2e-4), Tolerance("alpha_z", 2e-4)),
-    "gyro": (Tolerance("mu", 1e-7), Tolerance("beta", 1e-4), Tolerance("alpha_x", 2e-4),
-             Tolerance("alpha_z", 2e-4), Tolerance("tau", 1e-7), Tolerance("rho", 1e-7),
-             Tolerance("epsilon", 1e-7)),
+    "accelerometer": (
+        Tolerance("mu", 0.01),
+        Tolerance("beta", 1e-4),
+        Tolerance("alpha_x", 2e-4),
+        Tolerance("alpha_z", 2e-4),
+    ),
+    "gyro": (
+        Tolerance("mu", 1e-7),
+        Tolerance("beta", 1e-4),
+        Tolerance("alpha_x", 2e-4),
+        Tolerance("alpha_z", 2e-4),
+        Tolerance("tau", 1e-7),
+        Tolerance("rho", 1e-7),
+        Tolerance("epsilon", 1e-7),
+    ),
 }
 
 
@@ -47,28 +88,65 @@ def make_plan() -> tuple[Position, ...]:
         for rate in (60, -60, 20, -20):
             m, o = UP[face]
             out.append(("dynamic", 0.0, m * DEG, o * DEG, 360.0 / abs(rate), rate * DEG))
-    return tuple(Position(k + 1, f"P{k + 1}", kind, i, m, o, dur, rate=r, line=100 + k)
-                 for k, (kind, i, m, o, dur, r) in enumerate(out))
+    return tuple(
+        Position(k + 1, f"P{k + 1}", kind, i, m, o, dur, rate=r, line=100 + k)
+        for k, (kind, i, m, o, dur, r) in enumerate(out)
+    )
 
 
-def make_service(channels: tuple[Channel, ...] | None = None,
-                 accuracy: StandAccuracy = ACCURACY) -> ServiceFile:
+def make_service(
+    channels: tuple[Channel, ...] | None = None, accuracy: StandAccuracy = ACCURACY
+) -> ServiceFile:
     chans = channels or (
-        Channel("A1", "accelerometer", 120 * DEG, 54.7356 * DEG, 30.0, "tick-ratio", 2e-5, 0.0,
-                TOLERANCES["accelerometer"], line=3, bias=-15.0),
-        Channel("G1", "gyro", 180 * DEG, 45 * DEG, 1e-6, "lsb", 3e-7, 0.0,
-                TOLERANCES["gyro"], line=4))
+        Channel(
+            "A1",
+            "accelerometer",
+            120 * DEG,
+            54.7356 * DEG,
+            30.0,
+            "tick-ratio",
+            2e-5,
+            0.0,
+            TOLERANCES["accelerometer"],
+            line=3,
+            bias=-15.0,
+        ),
+        Channel(
+            "G1", "gyro", 180 * DEG, 45 * DEG, 1e-6, "lsb", 3e-7, 0.0, TOLERANCES["gyro"], line=4
+        ),
+    )
     stand = Stand("table", math.radians(55.7558), 9.81552, 7.292115e-5, accuracy=accuracy)
-    return ServiceFile("test.xml", "0" * 64, Device("dev", "bib", "m", "1", chans),
-                       Interface(FS, Layout("file-per-position", file_pattern="p{index}.csv")),
-                       stand, Plan(make_plan()), ModelSettings(()), ProtocolSettings())
+    return ServiceFile(
+        "test.xml",
+        "0" * 64,
+        Device("dev", "bib", "m", "1", chans),
+        Interface(FS, Layout("file-per-position", file_pattern="p{index}.csv")),
+        stand,
+        Plan(make_plan()),
+        ModelSettings(()),
+        ProtocolSettings(),
+    )
 
 
 FEATURES = {"A1": feature_set(1), "G1": feature_set(2, ("w",))}
-PHYSICAL = {"A1": {"mu": -15.02, "beta": 30.1, "alpha_x": 120.1 * DEG, "alpha_z": 54.7 * DEG,
-                   "rate_cross_1": 1e-3},
-            "G1": {"mu": 2e-6, "beta": 1.01e-6, "alpha_x": 180 * DEG, "alpha_z": 45.2 * DEG,
-                   "tau": 2e-6, "rho": -1e-6, "epsilon": 3e-6}}
+PHYSICAL = {
+    "A1": {
+        "mu": -15.02,
+        "beta": 30.1,
+        "alpha_x": 120.1 * DEG,
+        "alpha_z": 54.7 * DEG,
+        "rate_cross_1": 1e-3,
+    },
+    "G1": {
+        "mu": 2e-6,
+        "beta": 1.01e-6,
+        "alpha_x": 180 * DEG,
+        "alpha_z": 45.2 * DEG,
+        "tau": 2e-6,
+        "rho": -1e-6,
+        "epsilon": 3e-6,
+    },
+}
 
 
 def true_row(service: ServiceFile, channel: str) -> np.ndarray:
@@ -76,13 +154,15 @@ def true_row(service: ServiceFile, channel: str) -> np.ndarray:
     kind = service.device.channel(channel).kind
     K = np.zeros(len(FEATURES[channel]))
     K[:7] = k_row_from_physical(kind, PHYSICAL[channel])
-    K[7:] = np.random.default_rng(7).uniform(-1, 1, K.shape[0] - 7) * 1e-3 / PHYSICAL[channel]["beta"]
+    K[7:] = (
+        np.random.default_rng(7).uniform(-1, 1, K.shape[0] - 7) * 1e-3 / PHYSICAL[channel]["beta"]
+    )
     return K
 
 
 def covariance(n: int, seed: int, scale: float) -> np.ndarray:
     A = np.random.default_rng(seed).normal(size=(n, n))
-    return scale ** 2 * (A @ A.T / n + np.eye(n))
+    return scale**2 * (A @ A.T / n + np.eye(n))
 
 
 @pytest.fixture(scope="module")
@@ -95,27 +175,51 @@ def design(service: ServiceFile) -> RE.PlanDesign:
     return RE.plan_design(service)
 
 
-def analyse(service: ServiceFile, design: RE.PlanDesign, channel: str,
-            cov_scale: float = 1e-3) -> RE.ChannelErrors:
+def analyse(
+    service: ServiceFile, design: RE.PlanDesign, channel: str, cov_scale: float = 1e-3
+) -> RE.ChannelErrors:
     feats = FEATURES[channel]
     K = true_row(service, channel)
-    return RE.channel_errors(service, design, channel, tuple(f.name for f in feats), K,
-                             covariance(len(feats), 3, cov_scale * abs(K[1:7]).max()), 1e-3)
+    return RE.channel_errors(
+        service,
+        design,
+        channel,
+        tuple(f.name for f in feats),
+        K,
+        covariance(len(feats), 3, cov_scale * abs(K[1:7]).max()),
+        1e-3,
+    )
 
 
 def every_sample(service: ServiceFile, errors: StandErrors | None) -> np.ndarray:
     """R of every sample of the plan, each position on its own clock k/f_s."""
-    return np.vstack([input_vectors(service.stand, p, np.arange(round(p.duration * FS)) / FS,
-                                    None, errors=errors) for p in service.plan.positions])
+    return np.vstack(
+        [
+            input_vectors(
+                service.stand, p, np.arange(round(p.duration * FS)) / FS, None, errors=errors
+            )
+            for p in service.plan.positions
+        ]
+    )
 
 
 @pytest.mark.parametrize("channel", ["A1", "G1"])
-@pytest.mark.parametrize("name, delta", [
-    ("g", 1e-3), ("earth_rate", 1e-8), ("rate", 1e-5), ("latitude", 1e-5),
-    ("psi_i", 1e-5), ("psi_m", 1e-5), ("psi_o", 1e-5), ("chi", 1e-5)])
-def test_stand_propagation_equals_a_direct_experiment(service: ServiceFile,
-                                                      design: RE.PlanDesign, channel: str,
-                                                      name: str, delta: float) -> None:
+@pytest.mark.parametrize(
+    "name, delta",
+    [
+        ("g", 1e-3),
+        ("earth_rate", 1e-8),
+        ("rate", 1e-5),
+        ("latitude", 1e-5),
+        ("psi_i", 1e-5),
+        ("psi_m", 1e-5),
+        ("psi_o", 1e-5),
+        ("chi", 1e-5),
+    ],
+)
+def test_stand_propagation_equals_a_direct_experiment(
+    service: ServiceFile, design: RE.PlanDesign, channel: str, name: str, delta: float
+) -> None:
     """Noise-free data from a stand off by δs (not linearised), fitted by plain LS with
     the nominal X. LS is linear in the data, so K̂ − K is fitted to N − X·K, formed as
     (X_true − X)·K: the same estimate, without losing effects of 1e-14 of the reading
@@ -133,8 +237,8 @@ def test_stand_propagation_equals_a_direct_experiment(service: ServiceFile,
     kind = service.device.channel(channel).kind
     p_hat, p_0 = physical_values(kind, np.vstack([K_hat[:7], K[:7]]))
     dp = p_hat - p_0
-    dp[1] /= p_0[1]                                               # β relative
-    dp[2] = angle_deviation(p_hat[2], p_0[2])                     # α_X across ±π
+    dp[1] /= p_0[1]  # β relative
+    dp[2] = angle_deviation(p_hat[2], p_0[2])  # α_X across ±π
     want = analysis.sensitivity[:, s] * delta
     # Differencing two physical values resolves nothing below their round-off.
     J = np.abs(view_jacobian(kind, K[:7])) @ np.abs(K[:7])
@@ -176,27 +280,33 @@ def test_eq19_shares_the_residual(service: ServiceFile, design: RE.PlanDesign) -
     np.testing.assert_allclose(a.feature_rms, R_rms, rtol=1e-9)
     reduced = a.coefficient_bound * R_rms
     assert reduced.sum() == pytest.approx(1e-3, rel=1e-9)
-    np.testing.assert_allclose(reduced / reduced.sum(), np.abs(K * R_rms) / np.abs(K * R_rms).sum(),
-                               rtol=1e-9)
+    np.testing.assert_allclose(
+        reduced / reduced.sum(), np.abs(K * R_rms) / np.abs(K * R_rms).sum(), rtol=1e-9
+    )
     assert np.all(a.bound >= 0) and a.bound[1] > 0
 
 
 def test_alpha_x_at_180_degrees_is_regular() -> None:
     at = RE.physical_jacobian("gyro", k_row_from_physical("gyro", PHYSICAL["G1"]))[1]
-    near = RE.physical_jacobian("gyro", k_row_from_physical(
-        "gyro", {**PHYSICAL["G1"], "alpha_x": 179.99 * DEG}))[1]
+    near = RE.physical_jacobian(
+        "gyro", k_row_from_physical("gyro", {**PHYSICAL["G1"], "alpha_x": 179.99 * DEG})
+    )[1]
     assert np.all(np.isfinite(at))
     np.testing.assert_allclose(at, near, rtol=1e-3, atol=1e-3 * abs(at).max())
 
 
-@pytest.mark.parametrize("mutate, needle", [
-    (lambda f, K, C: (f[1:], K[1:], C[1:, 1:]), "lacks the linear terms"),
-    (lambda f, K, C: (f, K[:-1], C), "coefficients"),
-    (lambda f, K, C: (f[:-1] + ("w_q^2",), K, C), "malformed"),
-    (lambda f, K, C: (f, K * np.nan, C), "finite"),
-])
-def test_bad_rows_are_user_errors(service: ServiceFile, design: RE.PlanDesign,
-                                  mutate, needle: str) -> None:  # type: ignore[no-untyped-def]
+@pytest.mark.parametrize(
+    "mutate, needle",
+    [
+        (lambda f, K, C: (f[1:], K[1:], C[1:, 1:]), "lacks the linear terms"),
+        (lambda f, K, C: (f, K[:-1], C), "coefficients"),
+        (lambda f, K, C: (f[:-1] + ("w_q^2",), K, C), "malformed"),
+        (lambda f, K, C: (f, K * np.nan, C), "finite"),
+    ],
+)
+def test_bad_rows_are_user_errors(
+    service: ServiceFile, design: RE.PlanDesign, mutate, needle: str
+) -> None:  # type: ignore[no-untyped-def]
     feats = tuple(f.name for f in FEATURES["G1"])
     K = true_row(service, "G1")
     f, K2, C = mutate(feats, K, np.eye(len(feats)))
@@ -210,15 +320,18 @@ def test_unidentifiable_and_unknown_channels(service: ServiceFile) -> None:
     design = RE.plan_design(statics)
     feats = tuple(f.name for f in FEATURES["G1"])
     with pytest.raises(StrapcalError, match="line 4: channel G1"):
-        RE.channel_errors(statics, design, "G1", feats, true_row(service, "G1"),
-                          np.eye(len(feats)), 1e-3)
+        RE.channel_errors(
+            statics, design, "G1", feats, true_row(service, "G1"), np.eye(len(feats)), 1e-3
+        )
     with pytest.raises(StrapcalError, match="no such channel"):
-        RE.channel_errors(statics, design, "G9", feats, true_row(service, "G1"),
-                          np.eye(len(feats)), 1e-3)
+        RE.channel_errors(
+            statics, design, "G9", feats, true_row(service, "G1"), np.eye(len(feats)), 1e-3
+        )
 
 
-def test_temperature_terms_need_a_design_with_t(service: ServiceFile,
-                                                design: RE.PlanDesign) -> None:
+def test_temperature_terms_need_a_design_with_t(
+    service: ServiceFile, design: RE.PlanDesign
+) -> None:
     feats = tuple(f.name for f in FEATURES["A1"]) + ("T",)
     K = np.append(true_row(service, "A1"), 1e-3)
     with pytest.raises(StrapcalError, match="temperature terms"):

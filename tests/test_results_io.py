@@ -12,27 +12,59 @@ from pathlib import Path
 import numpy as np
 import pytest
 from lxml import etree
-
-from strapcal.results import read as results_read
-from strapcal.results import write as results_write
-from strapcal.model.apply.spec import ApplyModel, ApplyRow, MaskTable
 from strapcal.errors import StrapcalError
+from strapcal.model.apply.spec import ApplyModel, ApplyRow, MaskTable
+from strapcal.readers.samples import Quality
 from strapcal.results import (
-    CHANNEL_PARAMETERS, FORMAT_VERSION, STAND_PARAMETERS, Approver, Budget, BudgetEntry,
-    Canonical, CanonicalChannel, CanonicalCheck, CanonicalParameter, CanonicalUsage,
-    ChannelFit, ChannelVerdict, DegreeScore, DeviceInfo, FileHash, Header, Noise,
-    NoiseChannel, NormalisedError, ParameterErrors, PhysicalParameter, PlanPosition,
-    PositionQuality, PositionResidual, ProtocolInfo, Results, StandInfo, StandRequirement,
+    CHANNEL_PARAMETERS,
+    FORMAT_VERSION,
+    STAND_PARAMETERS,
+    Approver,
+    Budget,
+    BudgetEntry,
+    Canonical,
+    CanonicalChannel,
+    CanonicalCheck,
+    CanonicalParameter,
+    CanonicalUsage,
+    ChannelFit,
+    ChannelVerdict,
+    DegreeScore,
+    DeviceInfo,
+    FileHash,
+    Header,
+    Noise,
+    NoiseChannel,
+    NormalisedError,
+    ParameterErrors,
+    PhysicalParameter,
+    PlanPosition,
+    PositionQuality,
+    PositionResidual,
+    ProtocolInfo,
+    Results,
+    StandInfo,
+    StandRequirement,
     Verdict,
 )
+from strapcal.results import write as results_write
 from strapcal.results.read import load_results, results_from_bytes
 from strapcal.results.write import results_to_bytes, write_results
-from strapcal.readers.samples import Quality
 from strapcal.service import DEFAULT_SEQUENCE, AxisRotation, StandAccuracy
 
 # Floats that a decimal format with fewer than 17 digits, or str(), would break.
-AWKWARD = (0.1, 1 / 3, -0.0, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308,
-           math.inf, -math.inf, 123456789.12345679, -7.25e-17)
+AWKWARD = (
+    0.1,
+    1 / 3,
+    -0.0,
+    5e-324,
+    2.2250738585072014e-308,
+    1.7976931348623157e308,
+    math.inf,
+    -math.inf,
+    123456789.12345679,
+    -7.25e-17,
+)
 SHA = "0123456789abcdef" * 4
 
 
@@ -47,19 +79,29 @@ def _header() -> Header:
         PlanPosition(3, "R1", "rotation", 0.0, 0.0, 0.0, 0.0, -2 * math.pi, 30.0),
     )
     stand = StandInfo(
-        name="УПГ-56 «стенд»", latitude=0.9599310885968813, g=9.8154, earth_rate=7.292115e-5,
+        name="УПГ-56 «стенд»",
+        latitude=0.9599310885968813,
+        g=9.8154,
+        earth_rate=7.292115e-5,
         lever_arm=(0.01, -0.0, 1e-3),
         accuracy=StandAccuracy(1e-5, 1e-9, 1e-4, 1e-6, 4.8e-6, 4.8e-6, 4.8e-6, 1e-5),
         sequence=DEFAULT_SEQUENCE + (AxisRotation(3, "M", -1),),
-        gravity_convention="specific-force", dynamic_kinematics="full-turn-average")
+        gravity_convention="specific-force",
+        dynamic_kinematics="full-turn-average",
+    )
     return Header(
-        format_version=FORMAT_VERSION, tool_version="0.1.0", created_from="SOURCE_DATE_EPOCH=0",
-        service_file=FileHash("examples/unit.xml", SHA), model_hash="m" * 16,
+        format_version=FORMAT_VERSION,
+        tool_version="0.1.0",
+        created_from="SOURCE_DATE_EPOCH=0",
+        service_file=FileHash("examples/unit.xml", SHA),
+        model_hash="m" * 16,
         raw_files=(FileHash("pos_001.bin", SHA), FileHash("dir with space/pos_002.bin", SHA)),
-        device=DeviceInfo("bins1", "БИНС", "M-1", "SN 0042", "line one\nline two\t& <tab> \"q\""),
-        stand=stand, plan=plan,
+        device=DeviceInfo("bins1", "БИНС", "M-1", "SN 0042", 'line one\nline two\t& <tab> "q"'),
+        stand=stand,
+        plan=plan,
         protocol=ProtocolInfo("ru", "Иванов И.И.", "ОКБ", (Approver("QA", "Петров"),)),
-        test_date="2025-03-14")
+        test_date="2025-03-14",
+    )
 
 
 def _fit(rng: np.random.Generator, channel: str) -> ChannelFit:
@@ -72,16 +114,31 @@ def _fit(rng: np.random.Generator, channel: str) -> ChannelFit:
         PhysicalParameter("cross_w_1", AWKWARD[1], AWKWARD[3], "s", 0.0),
     )
     return ChannelFit(
-        channel=channel, kind="gyro", reading="tick-ratio", nominal_scale=AWKWARD[0],
-        nominal_alpha_x=math.pi / 2, nominal_alpha_z=-0.0, degree=3,
-        degree_selection="cross-validation", features=features, coefficients=_floats(rng, n),
+        channel=channel,
+        kind="gyro",
+        reading="tick-ratio",
+        nominal_scale=AWKWARD[0],
+        nominal_alpha_x=math.pi / 2,
+        nominal_alpha_z=-0.0,
+        degree=3,
+        degree_selection="cross-validation",
+        features=features,
+        coefficients=_floats(rng, n),
         covariance=tuple(tuple(float(x) for x in row) for row in cov @ cov.T),
-        residual_sigma=AWKWARD[8], noise_sigma=AWKWARD[9], condition_number=math.inf,
-        rank=n, n_samples=2_000_000_000_000, dof=-1,
+        residual_sigma=AWKWARD[8],
+        noise_sigma=AWKWARD[9],
+        condition_number=math.inf,
+        rank=n,
+        n_samples=2_000_000_000_000,
+        dof=-1,
         degree_table=(DegreeScore(1, 7, 0.5, 0.6, True), DegreeScore(3, 84, 0.1, None, False)),
-        residuals=(PositionResidual("S1", 6000, 1e-3, 0.2, False),
-                   PositionResidual("D1", 0, 0.0, 0.0, True)),
-        flagged_positions=("D1", " padded "), parameters=params)
+        residuals=(
+            PositionResidual("S1", 6000, 1e-3, 0.2, False),
+            PositionResidual("D1", 0, 0.0, 0.0, True),
+        ),
+        flagged_positions=("D1", " padded "),
+        parameters=params,
+    )
 
 
 def _apply_model(rng: np.random.Generator) -> ApplyModel:
@@ -94,17 +151,33 @@ def _canonical(rng: np.random.Generator) -> Canonical:
     par = CanonicalParameter("beta", 1.0, 1e-6, 2e-6, 2.23606797749979e-06, "1", _floats(rng, 8))
     return Canonical(
         channels=(CanonicalChannel("g1", _floats(rng, 7), (par,)),),
-        usage=(CanonicalUsage("gyro", 58, 217, ("D1", "D2")), CanonicalUsage("accelerometer", 0, 0, ())),
+        usage=(
+            CanonicalUsage("gyro", 58, 217, ("D1", "D2")),
+            CanonicalUsage("accelerometer", 0, 0, ()),
+        ),
         checks=(CanonicalCheck("square-law", "a1", -1e-9, "m/s^2"),),
-        table=(NormalisedError("g1", "beta", 1.0), NormalisedError("g1", "mu", 0.25)))
+        table=(NormalisedError("g1", "beta", 1.0), NormalisedError("g1", "mu", 0.25)),
+    )
 
 
 def _budget(rng: np.random.Generator) -> Budget:
-    entries = tuple(BudgetEntry(p, "g1", 0.1, _floats(rng, len(STAND_PARAMETERS)), 0.2,
-                                _floats(rng, len(CHANNEL_PARAMETERS)), 0.3, 0.374)
-                    for p in ("S1", "D1"))
-    errors = (ParameterErrors("g1", "beta", "1", 1e-6, 2e-6, 3e-6, 4e-6, 1.1e-6),
-              ParameterErrors("g1", "mu", "rad/s", 1e-9, 2e-9, 3e-9))
+    entries = tuple(
+        BudgetEntry(
+            p,
+            "g1",
+            0.1,
+            _floats(rng, len(STAND_PARAMETERS)),
+            0.2,
+            _floats(rng, len(CHANNEL_PARAMETERS)),
+            0.3,
+            0.374,
+        )
+        for p in ("S1", "D1")
+    )
+    errors = (
+        ParameterErrors("g1", "beta", "1", 1e-6, 2e-6, 3e-6, 4e-6, 1.1e-6),
+        ParameterErrors("g1", "mu", "rad/s", 1e-9, 2e-9, 3e-9),
+    )
     req = (StandRequirement("psi_m", 1e-5, 4.8e-6, "g1", "alpha_z"),)
     return Budget(entries, errors, req, monte_carlo_runs=500, monte_carlo_seed=20250314)
 
@@ -112,15 +185,25 @@ def _budget(rng: np.random.Generator) -> Budget:
 def full_results() -> Results:
     """Every section filled with synthetic values (seeded)."""
     rng = np.random.default_rng(20250314)
-    quality = (PositionQuality.from_quality(Quality("S1", "pos_001.bin", 6000, 1, 2, 3, 4, 5, 6, 7, 5990)),
-               PositionQuality("D1", "", 0, 0, 0, 0, 0, 0, 0, 0, 0))
-    noise = Noise((NoiseChannel("g1", (0.01, 0.1, 1.0, 50.0), _floats(rng, 4), _floats(rng, 4), 50.0, 1e-7),))
+    quality = (
+        PositionQuality.from_quality(Quality("S1", "pos_001.bin", 6000, 1, 2, 3, 4, 5, 6, 7, 5990)),
+        PositionQuality("D1", "", 0, 0, 0, 0, 0, 0, 0, 0, 0),
+    )
+    noise = Noise(
+        (NoiseChannel("g1", (0.01, 0.1, 1.0, 50.0), _floats(rng, 4), _floats(rng, 4), 50.0, 1e-7),)
+    )
     verdict = Verdict(False, (ChannelVerdict("g1", True), ChannelVerdict("g2", False, ("beta",))))
     return Results(
-        header=_header(), quality=quality, fits=(_fit(rng, "g1"), _fit(rng, "g2")),
-        apply_model=_apply_model(rng), verdict=verdict, canonical=_canonical(rng),
-        noise=noise, budget=_budget(rng),
-        generated_code=(FileHash("bins1_apply.c", SHA), FileHash("bins1_apply.ads", SHA)))
+        header=_header(),
+        quality=quality,
+        fits=(_fit(rng, "g1"), _fit(rng, "g2")),
+        apply_model=_apply_model(rng),
+        verdict=verdict,
+        canonical=_canonical(rng),
+        noise=noise,
+        budget=_budget(rng),
+        generated_code=(FileHash("bins1_apply.c", SHA), FileHash("bins1_apply.ads", SHA)),
+    )
 
 
 def minimal_results() -> Results:
@@ -163,8 +246,12 @@ def test_awkward_floats_survive(tmp_path: Path) -> None:
 
 def test_numpy_scalars_are_written_as_plain_numbers(tmp_path: Path) -> None:
     r = full_results()
-    fit = dataclasses.replace(r.fits[0], residual_sigma=np.float64(0.1), rank=np.int64(8),
-                              coefficients=tuple(np.float64(x) for x in r.fits[0].coefficients))
+    fit = dataclasses.replace(
+        r.fits[0],
+        residual_sigma=np.float64(0.1),
+        rank=np.int64(8),
+        coefficients=tuple(np.float64(x) for x in r.fits[0].coefficients),
+    )
     r = dataclasses.replace(r, fits=(fit,) + r.fits[1:])
     text = results_to_bytes(r).decode()
     assert "np.float64" not in text
@@ -186,11 +273,14 @@ def test_xml_shape() -> None:
     ns = {"r": results_write.NS}
     assert root.tag == f"{{{results_write.NS}}}results"
     fit = root.find("r:fits/r:channel-fit", ns)
-    assert list(fit.attrib)[:3] == ["channel", "kind", "reading"]   # field order
+    assert list(fit.attrib)[:3] == ["channel", "kind", "reading"]  # field order
     assert fit.get("condition-number") == "INF"
     assert root.find("r:header/r:stand/r:lever-arm", ns).text == "0.01 -0.0 0.001"
     assert root.find("r:header", ns).get("test-date") == "2025-03-14"
-    assert root.find("r:fits/r:channel-fit/r:parameters/r:physical-parameter[3]", ns).get("passed") is None
+    assert (
+        root.find("r:fits/r:channel-fit/r:parameters/r:physical-parameter[3]", ns).get("passed")
+        is None
+    )
 
 
 def test_quality_fields_match_samples_quality() -> None:
@@ -322,7 +412,7 @@ def test_failure_mid_write_keeps_old_file(tmp_path: Path, monkeypatch: pytest.Mo
     with pytest.raises(StrapcalError, match="No space left"):
         write_results(full_results(), path)
     assert path.read_bytes() == old
-    assert [p.name for p in tmp_path.iterdir()] == ["results.xml"]   # no temp left over
+    assert [p.name for p in tmp_path.iterdir()] == ["results.xml"]  # no temp left over
 
 
 def test_failure_at_rename_keeps_old_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

@@ -7,7 +7,6 @@ import re
 from pathlib import Path
 
 import pytest
-
 from strapcal.errors import StrapcalError
 from strapcal.service.loader import load_service_file
 
@@ -48,8 +47,7 @@ def test_missing_file_names_it(tmp_path: Path) -> None:
 
 def test_utf16_doctype_is_refused(tmp_path: Path) -> None:
     # A byte scan for "<!DOCTYPE" misses UTF-16; the parsed tree is checked too.
-    text = ('<?xml version="1.0" encoding="UTF-16"?>\n<!DOCTYPE a [<!ENTITY e "x">]>\n'
-            '<a>&e;</a>\n')
+    text = '<?xml version="1.0" encoding="UTF-16"?>\n<!DOCTYPE a [<!ENTITY e "x">]>\n<a>&e;</a>\n'
     f = tmp_path / "u16.xml"
     f.write_bytes(text.encode("utf-16"))
     with pytest.raises(StrapcalError, match="not allowed"):

@@ -8,19 +8,24 @@ import subprocess
 from pathlib import Path
 
 import pytest
-
 from strapcal.errors import StrapcalError
-from strapcal.render.signing import DEMO_MARK, make_demo_identity, read_passphrase, sign_pdf, verify_pdf
+from strapcal.render.signing import (
+    DEMO_MARK,
+    make_demo_identity,
+    read_passphrase,
+    sign_pdf,
+    verify_pdf,
+)
 from strapcal.render.typst.compile import compile_pdf, signature_boxes
 
 SECRET = b"correct horse"
-T0 = dt.datetime(2025, 3, 4, 9, 30, tzinfo=dt.timezone.utc)
-SOURCE = '''#import "lib.typ": *
+T0 = dt.datetime(2025, 3, 4, 9, 30, tzinfo=dt.UTC)
+SOURCE = """#import "lib.typ": *
 #show: protocol.with(title: [Протокол], device-type: [BINS], serial: [1])
 Text.
 #approval-block(((role: [Инженер], name: [Иванов], date: [2025-03-04]),
                  (role: [QA], name: [Petrov], date: [2025-03-04])))
-'''
+"""
 
 
 @pytest.fixture(scope="module")
@@ -32,11 +37,41 @@ def setup(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     eng_p12, ca = make_demo_identity(d / "ids", "Иван Иванов", passphrase=SECRET)
     qa_p12, _ = make_demo_identity(d / "ids-qa", "QA", passphrase=SECRET)
     one, two = d / "one.pdf", d / "two.pdf"
-    sign_pdf(pdf, one, eng_p12, SECRET, "engineer", "Калибровка", "Москва", "Инженер", T0,
-             box=boxes[0].box, page=boxes[0].page)
-    sign_pdf(one, two, qa_p12, SECRET, "qa", "Approved", "Moscow", "QA", T0 + dt.timedelta(hours=2),
-             box=boxes[1].box, page=boxes[1].page)
-    return {"dir": d, "pdf": pdf, "one": one, "two": two, "ca": ca, "eng_p12": eng_p12, "qa_p12": qa_p12}
+    sign_pdf(
+        pdf,
+        one,
+        eng_p12,
+        SECRET,
+        "engineer",
+        "Калибровка",
+        "Москва",
+        "Инженер",
+        T0,
+        box=boxes[0].box,
+        page=boxes[0].page,
+    )
+    sign_pdf(
+        one,
+        two,
+        qa_p12,
+        SECRET,
+        "qa",
+        "Approved",
+        "Moscow",
+        "QA",
+        T0 + dt.timedelta(hours=2),
+        box=boxes[1].box,
+        page=boxes[1].page,
+    )
+    return {
+        "dir": d,
+        "pdf": pdf,
+        "one": one,
+        "two": two,
+        "ca": ca,
+        "eng_p12": eng_p12,
+        "qa_p12": qa_p12,
+    }
 
 
 def test_sign_then_verify_valid_and_trusted(setup: dict[str, Path]) -> None:
@@ -86,7 +121,9 @@ def test_pdfsig_reports_both_signatures_valid(setup: dict[str, Path]) -> None:
 
 def test_wrong_passphrase_is_a_user_error(setup: dict[str, Path], tmp_path: Path) -> None:
     with pytest.raises(StrapcalError, match="PKCS#12"):
-        sign_pdf(setup["pdf"], tmp_path / "x.pdf", setup["eng_p12"], b"wrong", "f", "r", "l", "s", T0)
+        sign_pdf(
+            setup["pdf"], tmp_path / "x.pdf", setup["eng_p12"], b"wrong", "f", "r", "l", "s", T0
+        )
     assert not (tmp_path / "x.pdf").exists()
 
 

@@ -7,16 +7,14 @@ import dataclasses
 
 import numpy as np
 import pytest
-
+from conftest import EXAMPLES
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import input_vectors
-from strapcal.service.loader import load_service_file
 from strapcal.readers import read_data
+from strapcal.service.loader import load_service_file
 from strapcal.simulate.files import simulate, simulate_readings
-from strapcal.simulate.truth import ChannelNoise, load_truth
 from strapcal.simulate.forward import true_reading
-
-from conftest import EXAMPLES
+from strapcal.simulate.truth import ChannelNoise, load_truth
 
 
 def _load(example: str):
@@ -44,8 +42,13 @@ def test_noise_free_files_equal_the_model(example, tmp_path):
         R = input_vectors(sf.stand, pos, chunk.time, None, errors=truth.stand)
         for c, (ch, true) in enumerate(zip(sf.device.channels, truth.channels)):
             model = true_reading(ch.kind, true, R)
-            step = 1.0 if ch.reading == "lsb" else 1.0 / (truth.clock / sf.interface.sample_rate - 1)
-            assert np.max(np.abs(chunk.readings[:, c] - model)) <= 0.5 * step + 1e-9, (pos.name, ch.id)
+            step = (
+                1.0 if ch.reading == "lsb" else 1.0 / (truth.clock / sf.interface.sample_rate - 1)
+            )
+            assert np.max(np.abs(chunk.readings[:, c] - model)) <= 0.5 * step + 1e-9, (
+                pos.name,
+                ch.id,
+            )
 
 
 def test_unquantised_readings_are_the_model_exactly():
@@ -69,7 +72,7 @@ def test_static_means_within_the_noise():
         for c, (ch, true, noise) in enumerate(zip(sf.device.channels, truth.channels, truth.noise)):
             model = true_reading(ch.kind, true, R).mean()
             white = noise.white * np.sqrt(rate) / np.sqrt(n)
-            sigma = np.sqrt(white ** 2 + noise.bias_instability ** 2) / true.beta
+            sigma = np.sqrt(white**2 + noise.bias_instability**2) / true.beta
             sigma = np.hypot(sigma, 1.0 / np.sqrt(12 * n))
             assert abs(sim.readings[:, c].mean() - model) < 5 * sigma, (pos.name, ch.id)
 
@@ -83,16 +86,23 @@ def test_same_seed_same_bytes(tmp_path):
     assert [p.read_bytes() for p in a] != [p.read_bytes() for p in c]
 
 
-@pytest.mark.parametrize("edit, message", [
-    (lambda t: t.replace('device="bib"', 'device="other"'), "truth is for device 'other'"),
-    (lambda t: t.replace('ref="A2"', 'ref="A9"'), "channel 'A9' is not in the service file"),
-    (lambda t: t.replace('<bias unit="m/s^2">-15.00085</bias>', '<bias unit="deg">1</bias>'),
-     "unit 'deg' is a unit of angle"),
-    (lambda t: t.replace('<g unit="m/s^2">1e-05</g>', '<gee unit="m/s^2">1e-05</gee>'),
-     "schema violation"),
-    (lambda t: t.replace("<g unit", "<gee unit"), "not well-formed XML"),
-    (lambda t: t.replace('ref="A3"', 'ref="A1"'), "channel 'A1' given twice"),
-])
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (lambda t: t.replace('device="bib"', 'device="other"'), "truth is for device 'other'"),
+        (lambda t: t.replace('ref="A2"', 'ref="A9"'), "channel 'A9' is not in the service file"),
+        (
+            lambda t: t.replace('<bias unit="m/s^2">-15.00085</bias>', '<bias unit="deg">1</bias>'),
+            "unit 'deg' is a unit of angle",
+        ),
+        (
+            lambda t: t.replace('<g unit="m/s^2">1e-05</g>', '<gee unit="m/s^2">1e-05</gee>'),
+            "schema violation",
+        ),
+        (lambda t: t.replace("<g unit", "<gee unit"), "not well-formed XML"),
+        (lambda t: t.replace('ref="A3"', 'ref="A1"'), "channel 'A1' given twice"),
+    ],
+)
 def test_truth_errors_name_file_and_line(tmp_path, edit, message):
     sf, _ = _load("bib")
     text = (EXAMPLES / "bib" / "truth.xml").read_text()

@@ -11,15 +11,14 @@ import math
 
 import numpy as np
 import sympy as sp
-
 from strapcal.model import symbolic as S
-from strapcal.service.features import feature_set
 from strapcal.service import Stand
+from strapcal.service.features import feature_set
 
 STAND = Stand("paper", math.radians(55.7558), 9.81552, 7.292115e-5)
 g, W3, Wc, phi, chi = S.g, S.Omega_E, S.Omega_c, S.phi, S.chi
 CM, SM = sp.cos(S.psi_M), sp.sin(S.psi_M)
-CO, SO = sp.cos(S.psi_O), sp.sin(S.psi_O)         # eq. (3) prints SO = cos ψO: misprint
+CO, SO = sp.cos(S.psi_O), sp.sin(S.psi_O)  # eq. (3) prints SO = cos ψO: misprint
 CI, SI = sp.cos(S.psi_I), sp.sin(S.psi_I)
 CF, SF = sp.cos(phi), sp.sin(phi)
 CX, SX = sp.cos(S.alpha_X), sp.sin(S.alpha_X)
@@ -35,16 +34,19 @@ def same(a: sp.Matrix, b: sp.Matrix) -> bool:
     return all(is_zero(x) for x in (sp.Matrix(a) - sp.Matrix(b)))
 
 
-def printed_eq4_gyro(kc: int, cf_sign: int = 1, z_sf_sign: int = 1,
-                     earth: sp.Expr = Wc) -> sp.Matrix:
+def printed_eq4_gyro(
+    kc: int, cf_sign: int = 1, z_sf_sign: int = 1, earth: sp.Expr = Wc
+) -> sp.Matrix:
     """Eq. (4) gyro rows as printed (defaults), with optional corrections."""
     vert = W3 * SF + kc * Wc
     horiz = (1 - kc) * earth * CF * cf_sign
-    return sp.Matrix([
-        vert * CM * chi + horiz * SM * CI * chi,
-        vert * SO * SM * chi - horiz * (CO * SI + SO * CM * CI) * chi,
-        -z_sf_sign * vert * CO * SM * chi - horiz * (-SO * SI + CO * CM * CI) * chi,
-    ])
+    return sp.Matrix(
+        [
+            vert * CM * chi + horiz * SM * CI * chi,
+            vert * SO * SM * chi - horiz * (CO * SI + SO * CM * CI) * chi,
+            -z_sf_sign * vert * CO * SM * chi - horiz * (-SO * SI + CO * CM * CI) * chi,
+        ]
+    )
 
 
 def test_accelerometer_rows_of_eq4() -> None:
@@ -64,8 +66,11 @@ def test_printed_static_gyro_rows_are_misprinted() -> None:
     corrected = printed_eq4_gyro(0, cf_sign=-1, z_sf_sign=-1, earth=W3).subs(chi, 1)
     assert same(corrected, w_static)
     # Each of the three corrections is needed: leaving any one out breaks a row.
-    for partial in (printed_eq4_gyro(0, 1, -1, W3), printed_eq4_gyro(0, -1, 1, W3),
-                    printed_eq4_gyro(0, -1, -1, Wc)):
+    for partial in (
+        printed_eq4_gyro(0, 1, -1, W3),
+        printed_eq4_gyro(0, -1, 1, W3),
+        printed_eq4_gyro(0, -1, -1, Wc),
+    ):
         assert not same(partial.subs(chi, 1), w_static)
     # The cos φ sign: the printed x row minus the derivation is exactly 2·Ω_E·cosφ·sinψM·cosψI.
     diff = printed_eq4_gyro(0, earth=W3).subs(chi, 1)[0] - w_static[0]
@@ -75,7 +80,7 @@ def test_printed_static_gyro_rows_are_misprinted() -> None:
 def test_printed_dynamic_gyro_rows() -> None:
     _, w = S.inputs(STAND, "full-turn")
     printed = printed_eq4_gyro(1)
-    assert not same(printed.subs(chi, 1), w.subs(chi, 1))       # the z-row sign
+    assert not same(printed.subs(chi, 1), w.subs(chi, 1))  # the z-row sign
     corrected = printed_eq4_gyro(1, z_sf_sign=-1)
     assert same(corrected.subs(chi, 1), w.subs(chi, 1))
     # The paper scales Earth's vertical rate by χ too; SPEC §2 puts χ on the
@@ -85,16 +90,20 @@ def test_printed_dynamic_gyro_rows() -> None:
 
 
 def test_channel_frame_eq8() -> None:
-    printed = sp.Matrix([[sp.sqrt(2) * CZ, -sp.sqrt(2) * SC, sp.sqrt(2) * SS],
-                         [SZ, CC - SZ, -CS - CX],
-                         [SZ, CC + SX, -CS + CX]]) / sp.sqrt(2)
+    printed = sp.Matrix(
+        [
+            [sp.sqrt(2) * CZ, -sp.sqrt(2) * SC, sp.sqrt(2) * SS],
+            [SZ, CC - SZ, -CS - CX],
+            [SZ, CC + SX, -CS + CX],
+        ]
+    ) / sp.sqrt(2)
     C = S.channel_frame()
     assert not same(printed, C)
     corrected = printed.copy()
-    corrected[1, 1] = (CC - SX) / sp.sqrt(2)                  # CCGi − SXGi
+    corrected[1, 1] = (CC - SX) / sp.sqrt(2)  # CCGi − SXGi
     assert same(corrected, C)
-    assert same(C * C.T, sp.eye(3))                           # orthonormal frame
-    assert same(C[0, :].T, S.sensitive_axis())               # eq. (7)
+    assert same(C * C.T, sp.eye(3))  # orthonormal frame
+    assert same(C[0, :].T, S.sensitive_axis())  # eq. (7)
     diff = (printed - C).applyfunc(lambda x: sp.simplify(x))
     assert [(i, j) for i in range(3) for j in range(3) if diff[i, j] != 0] == [(1, 1)]
 
@@ -107,12 +116,17 @@ def test_accelerometer_k_row_eq9() -> None:
 
 def test_gyro_k_row_eq9_signs() -> None:
     r2 = sp.sqrt(2)
-    printed = sp.Matrix([
-        -S.mu,
-        r2 * CZ * S.tau + SZ * S.rho + SZ * S.epsilon,
-        -r2 * SC * S.tau + (CC - SX) * S.rho + (CC + SX) * S.epsilon,
-        r2 * SS * S.tau - (CS + CX) * S.rho - (CS - CX) * S.epsilon,
-        CZ, -SC, SS]) / (r2 * S.beta)
+    printed = sp.Matrix(
+        [
+            -S.mu,
+            r2 * CZ * S.tau + SZ * S.rho + SZ * S.epsilon,
+            -r2 * SC * S.tau + (CC - SX) * S.rho + (CC + SX) * S.epsilon,
+            r2 * SS * S.tau - (CS + CX) * S.rho - (CS - CX) * S.epsilon,
+            CZ,
+            -SC,
+            SS,
+        ]
+    ) / (r2 * S.beta)
     derived = sp.Matrix(S.k_row("gyro"))
     assert not same(printed, derived)
     # τ, ρ, ε enter with the opposite sign (the printed K_a is −derived).
@@ -144,8 +158,15 @@ def test_unified_row_linear_equals_k_row() -> None:
 
 
 def test_inverse_view_inverts_k_row() -> None:
-    vals = {S.mu: 0.01, S.beta: 2e-6, S.tau: 1e-5, S.rho: -2e-5, S.epsilon: 3e-5,
-            S.alpha_X: 2.1, S.alpha_Z: 0.95}
+    vals = {
+        S.mu: 0.01,
+        S.beta: 2e-6,
+        S.tau: 1e-5,
+        S.rho: -2e-5,
+        S.epsilon: 3e-5,
+        S.alpha_X: 2.1,
+        S.alpha_Z: 0.95,
+    }
     for kind in S.KINDS:
         K = [float(k.subs(vals)) for k in S.k_row(kind)]
         view = S.inverse_view(kind)

@@ -8,16 +8,14 @@ import subprocess
 
 import numpy as np
 import pytest
-
 import strapcal
+from conftest import EXAMPLES
 from strapcal.model.apply.reference import forward
 from strapcal.model.kinematics import StandErrors
 from strapcal.readers import read_data
 from strapcal.simulate.files import simulate
-from strapcal.simulate.truth import ChannelNoise, load_truth
 from strapcal.simulate.forward import TrueChannel
-
-from conftest import EXAMPLES
+from strapcal.simulate.truth import ChannelNoise, load_truth
 
 CHANNEL = """    <channel id="T1" kind="temperature">
       <description>Case temperature sensor</description>
@@ -36,27 +34,47 @@ def service(tmp_path_factory):
     text = (EXAMPLES / "bdus-v" / "service.xml").read_text()
     text = text.replace("  </device>", CHANNEL, 1)
     # the frame's temperature word becomes the reading of channel T1
-    text = text.replace('role="temperature" scale="0.01" offset="273.15" unit="K"',
-                        'role="reading" channel="T1"')
+    text = text.replace(
+        'role="temperature" scale="0.01" offset="273.15" unit="K"', 'role="reading" channel="T1"'
+    )
     path = tmp_path_factory.mktemp("svc") / "service.xml"
     path.write_text(text)
     sf = strapcal.load_service_file(path)
-    positions = tuple(dataclasses.replace(p, temperature=SET_TEMPERATURES[i % 3])
-                      for i, p in enumerate(sf.plan.positions))
+    positions = tuple(
+        dataclasses.replace(p, temperature=SET_TEMPERATURES[i % 3])
+        for i, p in enumerate(sf.plan.positions)
+    )
     return dataclasses.replace(sf, plan=dataclasses.replace(sf.plan, positions=positions))
 
 
 @pytest.fixture(scope="module")
 def run(service, tmp_path_factory):
-    truth = load_truth(str(EXAMPLES / "bdus-v" / "truth.xml"),
-                       dataclasses.replace(service, device=dataclasses.replace(
-                           service.device, channels=service.device.channels[:4])))
-    sensor = TrueChannel(mu=273.15 + 0.2, beta=0.01 * (1 + 2e-3), alpha_x=0.0, alpha_z=0.0,
-                         tau=0.0, rho=0.0, epsilon=0.0, k2=0.0, k3=0.0,
-                         lever_arm=(0.0, 0.0, 0.0), rate_cross=(0.0, 0.0, 0.0))
-    truth = dataclasses.replace(truth, channels=truth.channels + (sensor,),
-                                noise=truth.noise + (ChannelNoise(white=0.002),),
-                                stand=StandErrors())
+    truth = load_truth(
+        str(EXAMPLES / "bdus-v" / "truth.xml"),
+        dataclasses.replace(
+            service,
+            device=dataclasses.replace(service.device, channels=service.device.channels[:4]),
+        ),
+    )
+    sensor = TrueChannel(
+        mu=273.15 + 0.2,
+        beta=0.01 * (1 + 2e-3),
+        alpha_x=0.0,
+        alpha_z=0.0,
+        tau=0.0,
+        rho=0.0,
+        epsilon=0.0,
+        k2=0.0,
+        k3=0.0,
+        lever_arm=(0.0, 0.0, 0.0),
+        rate_cross=(0.0, 0.0, 0.0),
+    )
+    truth = dataclasses.replace(
+        truth,
+        channels=truth.channels + (sensor,),
+        noise=truth.noise + (ChannelNoise(white=0.002),),
+        stand=StandErrors(),
+    )
     data = tmp_path_factory.mktemp("data")
     simulate(service, truth, data, seed=4)
     return truth, strapcal.calibrate(service, read_data(service, data))
@@ -86,11 +104,25 @@ def test_apply_solves_for_temperature(run):
 
 def test_generated_c_outputs_temperature(run, tmp_path):
     from strapcal.codegen import CodeMeta, emit
+
     _, results = run
     meta = CodeMeta("bdus_v", "FOG unit", "0001", "0" * 64, "0" * 64, strapcal.__version__)
     files = emit(results.apply_model, meta, "c", tmp_path)
     header = next(p for p in files if p.suffix == ".h").read_text()
     assert "x (w_x, w_y, w_z, T;" in header and "UNKNOWNS 4" in header
     sources = [str(p) for p in files if p.suffix == ".c"]
-    subprocess.run(["gcc", "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-c",
-                    *sources, "-o", str(tmp_path / "apply.o")], check=True)
+    subprocess.run(
+        [
+            "gcc",
+            "-std=c99",
+            "-pedantic",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-c",
+            *sources,
+            "-o",
+            str(tmp_path / "apply.o"),
+        ],
+        check=True,
+    )

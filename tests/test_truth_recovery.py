@@ -14,28 +14,27 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
-
 from strapcal.analysis.canonical.positions import find_canonical
-from strapcal.cli.demo import example_file
-from strapcal.service.features import parse_feature
-from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
-from strapcal.simulate.inmemory import fit_in_memory, fixed_degree
-from strapcal.model.kinematics import StandErrors
-from strapcal.service.loader import load_service_file
 from strapcal.analysis.montecarlo import parallel_map
+from strapcal.cli.demo import example_file
+from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
+from strapcal.model.kinematics import StandErrors
 from strapcal.service import ServiceFile
-from strapcal.simulate.truth import Truth, load_truth
+from strapcal.service.features import parse_feature
+from strapcal.service.loader import load_service_file
 from strapcal.simulate.forward import true_k_row
+from strapcal.simulate.inmemory import fit_in_memory, fixed_degree
+from strapcal.simulate.truth import Truth, load_truth
 
 EXACT = 1e-9
 NO_STAND_ERRORS = StandErrors()
 
 
-@lru_cache(maxsize=None)
+@cache
 def example(name: str) -> tuple[ServiceFile, Truth]:
     """A bundled example's service file and truth."""
     sf = load_service_file(str(example_file(name, "service.xml")))
@@ -45,18 +44,30 @@ def example(name: str) -> tuple[ServiceFile, Truth]:
 def reduced(service: ServiceFile, rates_deg: tuple[float, ...] = (30.0,)) -> ServiceFile:
     """The plan cut to its canonical static positions and the turns at |Ω_c| in
     `rates_deg` (°/s), positions keeping their index (so their noise seeds)."""
-    static = {p.position for p in find_canonical(service.plan, service.stand,
-                                                 require_turning=False).static}
-    keep = tuple(p for p in service.plan.positions if p.name in static or (
-        p.kind != "static" and round(abs(math.degrees(p.rate)), 3) in rates_deg))
+    static = {
+        p.position
+        for p in find_canonical(service.plan, service.stand, require_turning=False).static
+    }
+    keep = tuple(
+        p
+        for p in service.plan.positions
+        if p.name in static
+        or (p.kind != "static" and round(abs(math.degrees(p.rate)), 3) in rates_deg)
+    )
     return dataclasses.replace(service, plan=dataclasses.replace(service.plan, positions=keep))
 
 
 def true_rows(service: ServiceFile, truth: Truth, specs: list[ChannelSpec]) -> list[np.ndarray]:
     """The truth's K row over each channel's features at its fixed degree."""
-    return [true_k_row(ch.kind, t, [parse_feature(f.name) for f in s.features(s.degree or 1)],
-                       convention=service.stand.gravity_convention)
-            for ch, t, s in zip(service.device.channels, truth.channels, specs)]
+    return [
+        true_k_row(
+            ch.kind,
+            t,
+            [parse_feature(f.name) for f in s.features(s.degree or 1)],
+            convention=service.stand.gravity_convention,
+        )
+        for ch, t, s in zip(service.device.channels, truth.channels, specs)
+    ]
 
 
 def truth_degree(service: ServiceFile, truth: Truth, spec: ChannelSpec) -> int:
@@ -93,8 +104,15 @@ def test_noise_free_fit_is_the_truth_at_every_degree(name: str) -> None:
     assert configs, "no degree represents the truth"
     for degrees in sorted(configs):
         specs = fixed_degree(base, degrees)
-        run = fit_in_memory(service, truth, 1, noise=False, quantise=False,
-                            stand_errors=NO_STAND_ERRORS, specs=specs)
+        run = fit_in_memory(
+            service,
+            truth,
+            1,
+            noise=False,
+            quantise=False,
+            stand_errors=NO_STAND_ERRORS,
+            specs=specs,
+        )
         acc = run.collected.accumulator
         for fit, spec, K in zip(run.fits, specs, true_rows(service, truth, specs)):
             assert fit.degree == spec.degree
@@ -106,19 +124,23 @@ def test_a_fit_below_the_truths_degree_is_not_exact() -> None:
     """The check above can fail: bib's accelerometers (lever arm, ω² terms) at degree 1."""
     service, truth = example("bib")
     specs = fixed_degree(specs_from_service(service), [1] * 6)
-    run = fit_in_memory(service, truth, 1, noise=False, quantise=False,
-                        stand_errors=NO_STAND_ERRORS, specs=specs)
+    run = fit_in_memory(
+        service, truth, 1, noise=False, quantise=False, stand_errors=NO_STAND_ERRORS, specs=specs
+    )
     fit = run.fits[0]
-    K = true_k_row("accelerometer", truth.channels[0],
-                   [parse_feature(n) for n in fit.features], rel_tol=1.0)
+    K = true_k_row(
+        "accelerometer", truth.channels[0], [parse_feature(n) for n in fit.features], rel_tol=1.0
+    )
     acc = run.collected.accumulator
     with pytest.raises(AssertionError):
-        assert_exact(fit, K, acc.feature_scale[acc.columns(
-            [parse_feature(n) for n in fit.features])])
+        assert_exact(
+            fit, K, acc.feature_scale[acc.columns([parse_feature(n) for n in fit.features])]
+        )
 
 
-@pytest.mark.parametrize("name, kinds", [("bib", {"accelerometer": 2}),
-                                         ("bdus-d", {"gyro": 3}), ("bdus-v", {"gyro": 3})])
+@pytest.mark.parametrize(
+    "name, kinds", [("bib", {"accelerometer": 2}), ("bdus-d", {"gyro": 3}), ("bdus-v", {"gyro": 3})]
+)
 def test_cross_validation_picks_the_papers_degrees(name: str, kinds: dict[str, int]) -> None:
     """With the truth's noise and stand errors, seed 1, the service files' settings."""
     service, truth = example(name)
@@ -128,13 +150,15 @@ def test_cross_validation_picks_the_papers_degrees(name: str, kinds: dict[str, i
             assert (fit.degree, fit.degree_source) == (kinds[fit.kind], "cross-validation")
 
 
-def _z_scores(ctx: tuple[ServiceFile, Truth, list[ChannelSpec], list[np.ndarray]],
-              seed: int) -> np.ndarray:
+def _z_scores(
+    ctx: tuple[ServiceFile, Truth, list[ChannelSpec], list[np.ndarray]], seed: int
+) -> np.ndarray:
     """(K − K_true)/σ_K of every coefficient of every channel for one seeded run."""
     service, truth, specs, rows = ctx
     run = fit_in_memory(service, truth, seed, stand_errors=NO_STAND_ERRORS, specs=specs)
-    return np.concatenate([(f.coefficients - K) / np.sqrt(np.diag(f.covariance))
-                           for f, K in zip(run.fits, rows)])
+    return np.concatenate(
+        [(f.coefficients - K) / np.sqrt(np.diag(f.covariance)) for f, K in zip(run.fits, rows)]
+    )
 
 
 def test_noisy_errors_lie_within_the_reported_three_sigma() -> None:
@@ -158,5 +182,5 @@ def test_noisy_errors_lie_within_the_reported_three_sigma() -> None:
     assert z.shape[0] == 200
     inside = np.abs(z) <= 3.0
     assert inside.mean() >= 0.99, inside.mean()
-    mean_z2 = (z ** 2).mean(axis=0)
+    mean_z2 = (z**2).mean(axis=0)
     assert np.all((mean_z2 > 0.6) & (mean_z2 < 1.5)), mean_z2

@@ -7,14 +7,21 @@ import shutil
 import subprocess
 
 import pytest
-
-from strapcal.render import i18n
 from strapcal.errors import StrapcalError
-from strapcal.render.typst.compile import compile_pdf, library_source, missing_glyphs, signature_boxes, string_list
+from strapcal.render import i18n
+from strapcal.render.typst.compile import (
+    compile_pdf,
+    library_source,
+    missing_glyphs,
+    signature_boxes,
+    string_list,
+)
 from strapcal.render.typst.escape import markup, string
 
 DATE = dt.date(2025, 3, 4)
-needs_poppler = pytest.mark.skipif(shutil.which("pdftotext") is None, reason="poppler-utils missing")
+needs_poppler = pytest.mark.skipif(
+    shutil.which("pdftotext") is None, reason="poppler-utils missing"
+)
 
 
 def demo_document(lang: str, rows: int = 70) -> str:
@@ -23,7 +30,7 @@ def demo_document(lang: str, rows: int = 70) -> str:
     m = {k: markup(v) for k, v in w.items()}
     table_rows = ", ".join(f"([A{i}], [{i * 0.25:.2f}], [1.000])" for i in range(rows))
     hash_ = "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855" * 2
-    return f'''#import "lib.typ": *
+    return f"""#import "lib.typ": *
 #show: protocol.with(title: [{m["protocol-title"]}], device-type: [БИНС-3 / BINS-3],
   serial: [{markup("SN-0042")}], {i18n.lib_words(lang)})
 #title-block([{m["protocol-title"]}], subtitle: [{m["device"]}],
@@ -43,18 +50,21 @@ def demo_document(lang: str, rows: int = 70) -> str:
   (role: [{m["qa"]}], name: [Petrov P.], date: [2025-03-05])),
   role-word: [{m["role"]}], name-word: [{m["name"]}], signature-word: [{m["signature"]}],
   date-word: [{m["date"]}])
-'''
+"""
 
 
-SVG = (b'<svg xmlns="http://www.w3.org/2000/svg" width="100" height="50">'
-       b'<rect width="100" height="50" fill="#36c"/></svg>')
+SVG = (
+    b'<svg xmlns="http://www.w3.org/2000/svg" width="100" height="50">'
+    b'<rect width="100" height="50" fill="#36c"/></svg>'
+)
 
 
 def _pages_text(pdf: bytes, tmp_path) -> list[str]:
     path = tmp_path / "doc.pdf"
     path.write_bytes(pdf)
-    out = subprocess.run(["pdftotext", "-layout", str(path), "-"], check=True,
-                         capture_output=True, text=True).stdout
+    out = subprocess.run(
+        ["pdftotext", "-layout", str(path), "-"], check=True, capture_output=True, text=True
+    ).stdout
     return [p for p in out.split("\f") if p.strip()]
 
 
@@ -111,7 +121,9 @@ def test_string_list() -> None:
 
 @needs_poppler
 @pytest.mark.parametrize("lang, page_word, of_word", [("en", "Page", "of"), ("ru", "Стр.", "из")])
-def test_layout_library_in_both_languages(lang: str, page_word: str, of_word: str, tmp_path) -> None:
+def test_layout_library_in_both_languages(
+    lang: str, page_word: str, of_word: str, tmp_path
+) -> None:
     pdf = compile_pdf(demo_document(lang), files={"fig.svg": SVG}, date=DATE)
     pages = _pages_text(pdf, tmp_path)
     assert len(pages) >= 2, "the 70-row table must break across pages"

@@ -8,9 +8,15 @@ import subprocess
 
 import jinja2
 import pytest
-
 from strapcal.render.typst.compile import compile_pdf
-from strapcal.render.typst.escape import TypstSafe, finalize, install_filters, markup, number, string
+from strapcal.render.typst.escape import (
+    TypstSafe,
+    finalize,
+    install_filters,
+    markup,
+    number,
+    string,
+)
 
 HOSTILE = [
     '#read("secret.txt")',
@@ -34,8 +40,9 @@ DATE = dt.date(2025, 1, 2)
 def _pdftotext(pdf: bytes, tmp_path) -> str:
     path = tmp_path / "out.pdf"
     path.write_bytes(pdf)
-    return subprocess.run(["pdftotext", "-raw", str(path), "-"], check=True,
-                          capture_output=True, text=True).stdout
+    return subprocess.run(
+        ["pdftotext", "-raw", str(path), "-"], check=True, capture_output=True, text=True
+    ).stdout
 
 
 @pytest.mark.skipif(shutil.which("pdftotext") is None, reason="poppler-utils not installed")
@@ -68,17 +75,20 @@ def test_string_literal() -> None:
     assert string("Ёж") == '"Ёж"'
 
 
-@pytest.mark.parametrize("x, digits, expected", [
-    (1.23456, 4, "1.235"),
-    (-0.5, 3, "\u22120.500"),
-    (100.0, 3, "100"),
-    (1234.5, 3, "1.23·10#super[3]"),
-    (-2.5e-5, 2, "\u22122.5·10#super[\u22125]"),
-    (0.001, 2, "0.0010"),
-    (float("nan"), 3, "\u2014"),
-    (float("-inf"), 3, "\u2212∞"),
-    (0.0, 3, "0.00"),
-])
+@pytest.mark.parametrize(
+    "x, digits, expected",
+    [
+        (1.23456, 4, "1.235"),
+        (-0.5, 3, "\u22120.500"),
+        (100.0, 3, "100"),
+        (1234.5, 3, "1.23·10#super[3]"),
+        (-2.5e-5, 2, "\u22122.5·10#super[\u22125]"),
+        (0.001, 2, "0.0010"),
+        (float("nan"), 3, "\u2014"),
+        (float("-inf"), 3, "\u2212∞"),
+        (0.0, 3, "0.00"),
+    ],
+)
 def test_number(x: float, digits: int, expected: str) -> None:
     assert number(x, digits) == expected
 

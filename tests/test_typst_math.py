@@ -6,7 +6,6 @@ import datetime as dt
 
 import pytest
 import sympy as sp
-
 from strapcal.render.typst.compile import compile_pdf
 from strapcal.render.typst.math import symbol_name, typst_equation, typst_math
 
@@ -50,10 +49,15 @@ CASES = [
     (sp.Float(1.5e-5) * g, "1.5 dot 10^(-5) dot g"),
     (sp.Derivative(sp.Function("N")(g), g), "(partial N(g))/(partial g)"),
     (sp.Matrix([[1, 2], [3, 4]]), 'mat(delim: "[", 1, 2; 3, 4)'),
-    (e, 'vec(delim: "[", cos(alpha_Z), -sin(alpha_Z) dot cos(alpha_X), sin(alpha_X) dot sin(alpha_Z))'),
-    (accelerometer_row(),
-     'mat(delim: "[", -(mu)/(beta), (cos(alpha_Z))/(beta), -(sin(alpha_Z) dot cos(alpha_X))/(beta), '
-     '(sin(alpha_X) dot sin(alpha_Z))/(beta), 0, 0, 0)'),
+    (
+        e,
+        'vec(delim: "[", cos(alpha_Z), -sin(alpha_Z) dot cos(alpha_X), sin(alpha_X) dot sin(alpha_Z))',
+    ),
+    (
+        accelerometer_row(),
+        'mat(delim: "[", -(mu)/(beta), (cos(alpha_Z))/(beta), -(sin(alpha_Z) dot cos(alpha_X))/(beta), '
+        "(sin(alpha_X) dot sin(alpha_Z))/(beta), 0, 0, 0)",
+    ),
 ]
 
 GYRO = (
@@ -80,7 +84,9 @@ def test_gyro_row() -> None:
 def test_gyro_row_matches_the_paper_up_to_the_sign_of_the_g_terms() -> None:
     # Eq. 9 prints the a_x element as (√2·CZ·τ + SZ·ρ + SZ·ε)/(√2·β); SPEC §3
     # calls its sign a misprint: the derivation gives the negative.
-    printed = (sp.sqrt(2) * sp.cos(aZ) * tau + sp.sin(aZ) * rho + sp.sin(aZ) * eps) / (sp.sqrt(2) * beta)
+    printed = (sp.sqrt(2) * sp.cos(aZ) * tau + sp.sin(aZ) * rho + sp.sin(aZ) * eps) / (
+        sp.sqrt(2) * beta
+    )
     assert sp.simplify(gyro_row()[1] + printed) == 0
 
 

@@ -9,14 +9,26 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from strapcal.readers import read_data, scan
 from strapcal.readers.checksums import compute
-from strapcal.service import (
-    BinaryFormat, BlockPattern, Channel, ChannelModel, Device, Field, Interface, Layout,
-    ModelSettings, Plan, Position, ProtocolSettings, ServiceFile, Stand, TextFormat,
-)
 from strapcal.readers.writers import Faults, write_raw
+from strapcal.service import (
+    BinaryFormat,
+    BlockPattern,
+    Channel,
+    ChannelModel,
+    Device,
+    Field,
+    Interface,
+    Layout,
+    ModelSettings,
+    Plan,
+    Position,
+    ProtocolSettings,
+    ServiceFile,
+    Stand,
+    TextFormat,
+)
 
 DEG = math.pi / 180.0
 
@@ -26,10 +38,23 @@ def channels(ids: list[str], kind: str, reading: str = "lsb") -> tuple[Channel, 
 
 
 def plan(n_static: int = 2, n_dynamic: int = 1) -> Plan:
-    ps = [Position(k + 1, f"S{k + 1:02d}", "static", 90 * k * DEG, 90 * DEG, 0.0, 10.0)
-          for k in range(n_static)]
-    ps += [Position(n_static + k + 1, f"D{k + 1:02d}", "dynamic", 0.0, 0.0, 0.0, 12.0,
-                    rate=30 * DEG * (-1) ** k) for k in range(n_dynamic)]
+    ps = [
+        Position(k + 1, f"S{k + 1:02d}", "static", 90 * k * DEG, 90 * DEG, 0.0, 10.0)
+        for k in range(n_static)
+    ]
+    ps += [
+        Position(
+            n_static + k + 1,
+            f"D{k + 1:02d}",
+            "dynamic",
+            0.0,
+            0.0,
+            0.0,
+            12.0,
+            rate=30 * DEG * (-1) ** k,
+        )
+        for k in range(n_dynamic)
+    ]
     return Plan(tuple(ps))
 
 
@@ -41,62 +66,96 @@ def service(device: Device, iface: Interface, pl: Plan) -> ServiceFile:
 
 # --- the three example interfaces -------------------------------------------------
 
+
 def bib_interface() -> Interface:
-    cols = (Field("t_ms", "uint32", "timestamp", scale=1e-3),
-            Field("psi_i_udeg", "int64", "table-angle", scale=1e-6 * DEG))
+    cols = (
+        Field("t_ms", "uint32", "timestamp", scale=1e-3),
+        Field("psi_i_udeg", "int64", "table-angle", scale=1e-6 * DEG),
+    )
     cols += tuple(Field(f"A{i}_ticks", "uint32", "reading", channel=f"A{i}") for i in (1, 2, 3))
     cols += (Field("T_ticks", "uint32", "time-ticks"),)
     cols += tuple(Field(f"G{i}", "int32", "reading", channel=f"G{i}") for i in (1, 2, 3))
-    return Interface(10.0, Layout("file-per-position", file_pattern="bib_{index:03d}.csv"),
-                     text=TextFormat(",", cols, header_lines=1))
+    return Interface(
+        10.0,
+        Layout("file-per-position", file_pattern="bib_{index:03d}.csv"),
+        text=TextFormat(",", cols, header_lines=1),
+    )
 
 
 def bib_device() -> Device:
-    return Device("bib", "IMU", "BIB", "001",
-                  channels(["A1", "A2", "A3"], "accelerometer", "tick-ratio")
-                  + channels(["G1", "G2", "G3"], "gyro"))
+    return Device(
+        "bib",
+        "IMU",
+        "BIB",
+        "001",
+        channels(["A1", "A2", "A3"], "accelerometer", "tick-ratio")
+        + channels(["G1", "G2", "G3"], "gyro"),
+    )
 
 
 BDUS_D_TEMPLATE = (
-    "=== POSITION {index} ===", "Name: {name}",
+    "=== POSITION {index} ===",
+    "Name: {name}",
     "Table: I={psi_i_deg:.4f} M={psi_m_deg:.4f} O={psi_o_deg:.4f} rate={rate_dps:.4f}",
-    "Operator: Demo", "--- data ---")
+    "Operator: Demo",
+    "--- data ---",
+)
 
 
 def bdus_d_interface() -> Interface:
     cols = (Field("t_s", "float64", "timestamp"),)
     cols += tuple(Field(f"n{i}", "int32", "reading", channel=f"G{i}") for i in (1, 2, 3, 4))
     cols += (Field("temp_c", "float64", "temperature", offset=273.15),)
-    blocks = BlockPattern(r"^=== POSITION (?P<position>\d+) ===$", r"^--- data ---$",
-                          (("operator", r"^Operator: (.*)$"), ("name", r"^Name: (\S+)")),
-                          BDUS_D_TEMPLATE)
-    return Interface(20.0, Layout("blocks", file="bdus_d_run.txt", blocks=blocks),
-                     text=TextFormat(None, cols))
+    blocks = BlockPattern(
+        r"^=== POSITION (?P<position>\d+) ===$",
+        r"^--- data ---$",
+        (("operator", r"^Operator: (.*)$"), ("name", r"^Name: (\S+)")),
+        BDUS_D_TEMPLATE,
+    )
+    return Interface(
+        20.0, Layout("blocks", file="bdus_d_run.txt", blocks=blocks), text=TextFormat(None, cols)
+    )
 
 
 def gyro_device(n: int = 4) -> Device:
-    return Device("bdus", "RSU", "BDUS", "002", channels([f"G{i}" for i in range(1, n + 1)], "gyro"))
+    return Device(
+        "bdus", "RSU", "BDUS", "002", channels([f"G{i}" for i in range(1, n + 1)], "gyro")
+    )
 
 
 def bdus_v_format(**kw: object) -> BinaryFormat:
     fields = (Field("counter", "uint16", "counter"),)
     fields += tuple(Field(f"G{i}", "int32", "reading", channel=f"G{i}") for i in (1, 2, 3, 4))
-    fields += (Field("temp", "int16", "temperature", scale=0.01, offset=273.15),
-               Field("status", "uint8", "status"))
-    args = dict(sync=b"\xa5\x5a", byte_order="big", fields=fields, checksum="crc16-ccitt",
-                checksum_from=2, counter_modulo=65536)
+    fields += (
+        Field("temp", "int16", "temperature", scale=0.01, offset=273.15),
+        Field("status", "uint8", "status"),
+    )
+    args = dict(
+        sync=b"\xa5\x5a",
+        byte_order="big",
+        fields=fields,
+        checksum="crc16-ccitt",
+        checksum_from=2,
+        counter_modulo=65536,
+    )
     args.update(kw)
     return BinaryFormat(**args)  # type: ignore[arg-type]
 
 
 def bdus_v_interface(**kw: object) -> Interface:
-    return Interface(50.0, Layout("file-per-position", file_pattern="pos{index:03d}.bin"),
-                     binary=bdus_v_format(**kw))
+    return Interface(
+        50.0,
+        Layout("file-per-position", file_pattern="pos{index:03d}.bin"),
+        binary=bdus_v_format(**kw),
+    )
 
 
 # --- values the simulator would produce -------------------------------------------
 
-def random_values(iface: Interface, pl: Plan, n: int, seed: int = 0) -> dict[str, dict[str, np.ndarray]]:
+
+def random_values(
+    iface: Interface, pl: Plan, n: int, seed: int = 0
+) -> dict[str, dict[str, np.ndarray]]:
     """Raw field values per position: ints in range of their type, floats with
     full precision, ticks and timestamps realistic."""
     rng = np.random.default_rng(seed)
@@ -123,10 +182,12 @@ def _one_field(f: Field, n: int, rng: np.random.Generator, rate: float) -> np.nd
     if f.type.startswith("float"):
         return rng.normal(20.0, 5.0, n).astype(f.type)
     info = np.iinfo(np.dtype(f.type))
-    return rng.integers(max(info.min, -2**40), min(info.max, 2**40), n, endpoint=True)
+    return rng.integers(max(info.min, -(2**40)), min(info.max, 2**40), n, endpoint=True)
 
 
-def expected(iface: Interface, device: Device, vals: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+def expected(
+    iface: Interface, device: Device, vals: dict[str, np.ndarray]
+) -> dict[str, np.ndarray]:
     """What the reader must return, computed independently of the reader."""
     fields = {f.name: f for f in iface.reading_fields()}
     phys = {k: np.asarray(v, float) * fields[k].scale + fields[k].offset for k, v in vals.items()}
@@ -136,8 +197,11 @@ def expected(iface: Interface, device: Device, vals: dict[str, np.ndarray]) -> d
         name = next(k for k, f in fields.items() if f.role == "reading" and f.channel == ch.id)
         cols.append(phys[name] / phys[ticks] if ch.reading == "tick-ratio" else phys[name])
     out = {"readings": np.stack(cols, axis=1)}
-    for role, key in (("timestamp", "time"), ("table-angle", "table_angle"),
-                      ("temperature", "temperature")):
+    for role, key in (
+        ("timestamp", "time"),
+        ("table-angle", "table_angle"),
+        ("temperature", "temperature"),
+    ):
         name = next((k for k, f in fields.items() if f.role == role), None)
         if name is not None:
             out[key] = phys[name] - (phys[name][0] if role == "timestamp" else 0.0)
@@ -146,8 +210,9 @@ def expected(iface: Interface, device: Device, vals: dict[str, np.ndarray]) -> d
     return out
 
 
-def roundtrip(tmp: Path, iface: Interface, device: Device, pl: Plan, n: int = 57,
-              chunk: int = 65536) -> None:
+def roundtrip(
+    tmp: Path, iface: Interface, device: Device, pl: Plan, n: int = 57, chunk: int = 65536
+) -> None:
     """Write random values, read them back, compare exactly, scan cleanly."""
     vals = random_values(iface, pl, n)
     write_raw(iface, pl, tmp, vals)
@@ -165,6 +230,7 @@ def roundtrip(tmp: Path, iface: Interface, device: Device, pl: Plan, n: int = 57
 
 
 # --- the tests -----------------------------------------------------------------------
+
 
 def test_bib_csv_tick_ratios_timestamps_table_angle(tmp_path: Path) -> None:
     roundtrip(tmp_path, bib_interface(), bib_device(), plan())
@@ -187,19 +253,29 @@ def test_bdus_v_binary_frames(tmp_path: Path) -> None:
 @pytest.mark.parametrize("checksum", ["none", "crc16-ccitt", "crc32", "sum8", "xor8"])
 @pytest.mark.parametrize("order", ["little", "big"])
 def test_binary_checksums_and_byte_orders(tmp_path: Path, checksum: str, order: str) -> None:
-    fields = (Field("tick", "uint64", "ignore"), Field("cnt", "uint8", "counter"),
-              Field("ts", "float64", "timestamp"), Field("a", "float32", "reading", channel="G1"),
-              Field("b", "int8", "reading", channel="G2"), Field("c", "int64", "reading", channel="G3"),
-              Field("ang", "float32", "table-angle"), Field("tt", "uint16", "time-ticks"))
+    fields = (
+        Field("tick", "uint64", "ignore"),
+        Field("cnt", "uint8", "counter"),
+        Field("ts", "float64", "timestamp"),
+        Field("a", "float32", "reading", channel="G1"),
+        Field("b", "int8", "reading", channel="G2"),
+        Field("c", "int64", "reading", channel="G3"),
+        Field("ang", "float32", "table-angle"),
+        Field("tt", "uint16", "time-ticks"),
+    )
     fmt = BinaryFormat(b"\xeb\x90\x7e", order, fields, checksum, checksum_from=0)  # type: ignore[arg-type]
     iface = Interface(100.0, Layout("file-per-position", file_pattern="{name}.dat"), binary=fmt)
-    dev = Device("d", "t", "m", "s", channels(["G1", "G2"], "gyro") + channels(["G3"], "gyro", "tick-ratio"))
+    dev = Device(
+        "d", "t", "m", "s", channels(["G1", "G2"], "gyro") + channels(["G3"], "gyro", "tick-ratio")
+    )
     roundtrip(tmp_path, iface, dev, plan(1, 1), n=300, chunk=13)
 
 
 def test_frames_straddling_every_block_boundary(tmp_path: Path) -> None:
     for chunk in (1, 2, 7):
-        roundtrip(tmp_path / str(chunk), bdus_v_interface(), gyro_device(), plan(1, 0), n=40, chunk=chunk)
+        roundtrip(
+            tmp_path / str(chunk), bdus_v_interface(), gyro_device(), plan(1, 0), n=40, chunk=chunk
+        )
 
 
 def test_text_in_small_blocks(tmp_path: Path) -> None:
@@ -213,18 +289,33 @@ def _sections(iface: Interface, pl: Plan, n: int) -> Interface:
 
 def test_sections_by_ranges_text_and_binary(tmp_path: Path) -> None:
     pl = plan()
-    text_iface = _sections(dataclasses.replace(
-        bib_interface(), text=dataclasses.replace(bib_interface().text, delimiter=";", header_lines=2)), pl, 31)
+    text_iface = _sections(
+        dataclasses.replace(
+            bib_interface(),
+            text=dataclasses.replace(bib_interface().text, delimiter=";", header_lines=2),
+        ),
+        pl,
+        31,
+    )
     roundtrip(tmp_path / "t", text_iface, bib_device(), pl, n=31)
-    roundtrip(tmp_path / "b", _sections(bdus_v_interface(), pl, 31), gyro_device(), pl, n=31, chunk=5)
+    roundtrip(
+        tmp_path / "b", _sections(bdus_v_interface(), pl, 31), gyro_device(), pl, n=31, chunk=5
+    )
 
 
 def test_sections_by_marker_lines_with_comments(tmp_path: Path) -> None:
     pl = plan()
     fmt = dataclasses.replace(bdus_d_interface().text, comment="#", header_lines=1)
-    iface = Interface(20.0, Layout("sections", file="run.txt", marker=r"^# position (?P<position>\S+)",
-                                   marker_template="# position {name} ({kind}, {rate_dps:.1f} deg/s)"),
-                      text=fmt)
+    iface = Interface(
+        20.0,
+        Layout(
+            "sections",
+            file="run.txt",
+            marker=r"^# position (?P<position>\S+)",
+            marker_template="# position {name} ({kind}, {rate_dps:.1f} deg/s)",
+        ),
+        text=fmt,
+    )
     roundtrip(tmp_path, iface, gyro_device(), pl)
     lines = (tmp_path / "run.txt").read_text().splitlines()
     assert lines[0] == "# position S01 (static, 0.0 deg/s)" and lines[1].startswith("t_s n1")
@@ -247,6 +338,7 @@ def test_same_inputs_same_bytes(tmp_path: Path) -> None:
 
 def test_file_hashes(tmp_path: Path) -> None:
     import hashlib
+
     iface, pl = bdus_v_interface(), plan()
     paths = write_raw(iface, pl, tmp_path, random_values(iface, pl, 20))
     raw = read_data(service(gyro_device(), iface, pl), tmp_path)
@@ -256,8 +348,9 @@ def test_file_hashes(tmp_path: Path) -> None:
 def test_checksum_check_values() -> None:
     import binascii
     import zlib
+
     row = np.frombuffer(b"123456789", np.uint8).reshape(1, 9)
-    assert compute("crc16-ccitt", row, 0, 9)[0] == 0x29B1      # CRC-16/CCITT-FALSE check value
+    assert compute("crc16-ccitt", row, 0, 9)[0] == 0x29B1  # CRC-16/CCITT-FALSE check value
     assert compute("crc32", row, 0, 9)[0] == 0xCBF43926
     rows = np.random.default_rng(5).integers(0, 256, (50, 20), dtype=np.uint8)
     for a, b in ((0, 20), (3, 18)):

@@ -15,9 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-
-from strapcal.model.apply.reference import apply, forward
 from strapcal.model.apply.build import build_apply_model
+from strapcal.model.apply.reference import apply, forward
 from strapcal.model.apply.spec import ApplyModel, ApplyRow
 from strapcal.service.features import feature_set, linear_features, monomials
 
@@ -50,8 +49,12 @@ def imu6(seed: int = 1) -> Shape:
     for i, axis in enumerate("xyz"):
         e = _unit(np.eye(3)[i] + 1e-3 * rng.normal(size=3))
         K = 1e4 * (1 + 1e-3 * rng.normal())
-        coef = [50 * rng.normal(), *(K * e), *(K * 1e-4 * rng.normal(size=3)),
-                *(K * 0.05 * rng.normal(size=len(quad)))]
+        coef = [
+            50 * rng.normal(),
+            *(K * e),
+            *(K * 1e-4 * rng.normal(size=3)),
+            *(K * 0.05 * rng.normal(size=len(quad))),
+        ]
         rows.append(_row(f"a{axis}", feats_a, coef))
         channels.append((f"a{axis}", "accelerometer"))
     for i, axis in enumerate("xyz"):
@@ -73,13 +76,20 @@ def rate4_cubic(seed: int = 2) -> Shape:
     rows, channels = [], []
     for k in range(4):
         phi = np.pi / 4 + k * np.pi / 2
-        e = _unit(np.array([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi),
-                            np.cos(theta)]) + 1e-3 * rng.normal(size=3))
+        e = _unit(
+            np.array([np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)])
+            + 1e-3 * rng.normal(size=3)
+        )
         K = 1e6 * (1 + 1e-3 * rng.normal())
         n_quad, n_cubic = len(monomials(("w",), 2)), len(monomials(("w",), 3))
-        coef = [20 * rng.normal(), *(K * 1e-5 * rng.normal(size=3)), *(K * e),
-                *(K * 1e-4 * rng.normal(size=n_quad)), *(K * 1e-3 * rng.normal(size=n_cubic)),
-                K * 1e-7 * rng.normal()]
+        coef = [
+            20 * rng.normal(),
+            *(K * 1e-5 * rng.normal(size=3)),
+            *(K * e),
+            *(K * 1e-4 * rng.normal(size=n_quad)),
+            *(K * 1e-3 * rng.normal(size=n_cubic)),
+            K * 1e-7 * rng.normal(),
+        ]
         rows.append(_row(f"g{k + 1}", feats, coef))
         channels.append((f"g{k + 1}", "gyro"))
     model = build_apply_model(channels, rows, gauss_newton_steps=4)
@@ -165,8 +175,13 @@ def _hex(v: float) -> str:
 
 def write_vectors(path: Path, model: ApplyModel, case_list: list[Case]) -> Path:
     """Write the vector file of `case_list` for `model` (format in the module doc)."""
-    lines = ["strapcal-apply-vectors 1", str(len(model.channels)), str(len(model.unknowns)),
-             str(len(model.auxiliary)), str(len(case_list))]
+    lines = [
+        "strapcal-apply-vectors 1",
+        str(len(model.channels)),
+        str(len(model.unknowns)),
+        str(len(model.auxiliary)),
+        str(len(case_list)),
+    ]
     for case in case_list:
         lines += [str(case.mask), str(case.status)]
         lines += [_hex(v) for v in case.readings] + [_hex(v) for v in case.aux]

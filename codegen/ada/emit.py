@@ -5,7 +5,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from strapcal.model.apply.spec import ApplyModel
 from strapcal.atomic import write_bytes
 from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_context, tables
 from strapcal.codegen.ada.config import AdaConfig
@@ -13,6 +12,7 @@ from strapcal.codegen.ada.printer import AdaPrinter
 from strapcal.codegen.expressions import printed_rows
 from strapcal.codegen.names import ada_comment_text, ada_name
 from strapcal.codegen.templates import render
+from strapcal.model.apply.spec import ApplyModel
 
 
 def _aggregate(values: list, depth: int = 1) -> str:
@@ -20,8 +20,11 @@ def _aggregate(values: list, depth: int = 1) -> str:
     positional aggregate of one element."""
     if depth == 1:
         return "(" + ", ".join(f"{i + 1} => {v}" for i, v in enumerate(values)) + ")"
-    return "(" + ", ".join(f"{i + 1} => {_aggregate(v, depth - 1)}"
-                           for i, v in enumerate(values)) + ")"
+    return (
+        "("
+        + ", ".join(f"{i + 1} => {_aggregate(v, depth - 1)}" for i, v in enumerate(values))
+        + ")"
+    )
 
 
 def _numbers(t: Tables, p: AdaPrinter) -> dict[str, object]:
@@ -29,8 +32,10 @@ def _numbers(t: Tables, p: AdaPrinter) -> dict[str, object]:
     C = len(t.K1)
     return {
         "pinv": [_aggregate([[lit(v) for v in row] for row in table], 2) for table in t.pinv],
-        "table_of_mask": ", ".join(f"{m} => {i + 1}" for m, i in enumerate(t.table_of_mask)
-                                   if i >= 0) + ", others => 0",
+        "table_of_mask": ", ".join(
+            f"{m} => {i + 1}" for m, i in enumerate(t.table_of_mask) if i >= 0
+        )
+        + ", others => 0",
         "K1": _aggregate([lit(v) for v in t.K1]),
         "K_aux": _aggregate([[lit(v) for v in row] for row in t.K_aux], 2),
         "scales": _aggregate([lit(v) for v in t.scales]),
@@ -45,36 +50,55 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
     t = tables(model)
     unit = prefix(meta) + "_apply"
     ctx = shape_context(model, t)
-    ctx.update({
-        "file": unit, "package": ada_name(unit), "real_type": config.real_type,
-        "zero": p.literal(0.0),
-        "channels": [ada_comment_text(c) for c in model.channels],
-        "masks": [f"16#{m:X}#" for m in t.masks],
-    })
+    ctx.update(
+        {
+            "file": unit,
+            "package": ada_name(unit),
+            "real_type": config.real_type,
+            "zero": p.literal(0.0),
+            "channels": [ada_comment_text(c) for c in model.channels],
+            "masks": [f"16#{m:X}#" for m in t.masks],
+        }
+    )
     ctx.update(_numbers(t, p))
     if ctx["gauss_newton"]:
         ctx.update(printed_rows(model, p))
     return ctx
 
 
-def _render(template: str, meta: CodeMeta, ctx: dict[str, object], path: Path,
-            **extra: object) -> Path:
+def _render(
+    template: str, meta: CodeMeta, ctx: dict[str, object], path: Path, **extra: object
+) -> Path:
     preamble = [ada_comment_text(line) for line in preamble_lines(meta, template)]
     write_bytes(path, render(template, preamble=preamble, **ctx, **extra).encode("utf-8"))
     return path
 
 
-def emit_ada(model: ApplyModel, meta: CodeMeta, out_dir: Path, scalar: str = "double") -> list[Path]:
+def emit_ada(
+    model: ApplyModel, meta: CodeMeta, out_dir: Path, scalar: str = "double"
+) -> list[Path]:
     """Write the package spec and body into `out_dir`; returns their paths."""
     ctx = context(model, meta, AdaConfig(scalar))  # type: ignore[arg-type]
-    return [_render(f"ada/apply.{ext}.j2", meta, ctx, out_dir / f"{ctx['file']}.{ext}")
-            for ext in ("ads", "adb")]
+    return [
+        _render(f"ada/apply.{ext}.j2", meta, ctx, out_dir / f"{ctx['file']}.{ext}")
+        for ext in ("ads", "adb")
+    ]
 
 
-def emit_ada_test_main(model: ApplyModel, meta: CodeMeta, out_dir: Path,
-                       scalar: str = "double", tolerance: float = 1e-12) -> Path:
+def emit_ada_test_main(
+    model: ApplyModel,
+    meta: CodeMeta,
+    out_dir: Path,
+    scalar: str = "double",
+    tolerance: float = 1e-12,
+) -> Path:
     """Write the procedure `<Package>_Test` that checks Apply against a vector
     file (first argument); exit status success when every case agrees."""
     ctx = context(model, meta, AdaConfig(scalar))  # type: ignore[arg-type]
-    return _render("ada/test_main.adb.j2", meta, ctx, out_dir / f"{ctx['file']}_test.adb",
-                   tolerance=AdaPrinter().literal(tolerance))
+    return _render(
+        "ada/test_main.adb.j2",
+        meta,
+        ctx,
+        out_dir / f"{ctx['file']}_test.adb",
+        tolerance=AdaPrinter().literal(tolerance),
+    )

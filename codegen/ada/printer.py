@@ -17,12 +17,10 @@ from typing import Any
 
 import numpy as np
 import sympy
-from sympy.printing.codeprinter import CodePrinter
-from sympy.printing.precedence import PRECEDENCE
-
 from strapcal.codegen.ada.config import AdaConfig
 from strapcal.codegen.names import ADA_RESERVED, ada_comment_text, ada_name, identifier
-
+from sympy.printing.codeprinter import CodePrinter
+from sympy.printing.precedence import PRECEDENCE
 
 _BARE_MUL = re.compile(r"(?<![\s*])\*(?![\s*])")
 _BARE_DIV = re.compile(r"(?<!\s)/(?!\s)")
@@ -50,8 +48,15 @@ class AdaPrinter(CodePrinter):
     language = "Ada"
     reserved_words = set(ADA_RESERVED)
     _default_settings: dict[str, Any] = {**CodePrinter._default_settings, "strict": True}
-    known_functions = {"sqrt": "Sqrt", "sin": "Sin", "cos": "Cos", "tan": "Tan",
-                       "exp": "Exp", "log": "Log", "atan": "Arctan"}
+    known_functions = {
+        "sqrt": "Sqrt",
+        "sin": "Sin",
+        "cos": "Cos",
+        "tan": "Tan",
+        "exp": "Exp",
+        "log": "Log",
+        "atan": "Arctan",
+    }
 
     def __init__(self, config: AdaConfig = AdaConfig()) -> None:
         super().__init__({})
@@ -122,8 +127,9 @@ class AdaPrinter(CodePrinter):
 
     def _print_Indexed(self, expr: sympy.Indexed) -> str:
         """1-based: SymPy's x[0] is Ada's X (1)."""
-        idx = ", ".join(str(int(i) + 1) if i.is_Integer else f"{self._print(i)} + 1"
-                        for i in expr.indices)
+        idx = ", ".join(
+            str(int(i) + 1) if i.is_Integer else f"{self._print(i)} + 1" for i in expr.indices
+        )
         return f"{self._print(expr.base.label)} ({idx})"
 
     def _print_Symbol(self, expr: sympy.Symbol) -> str:

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from strapcal.model.apply.spec import ApplyModel
 from strapcal.atomic import write_bytes
 from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_context, tables
 from strapcal.codegen.c.config import CConfig
@@ -12,6 +11,7 @@ from strapcal.codegen.c.printer import CPrinter
 from strapcal.codegen.expressions import printed_rows
 from strapcal.codegen.names import c_comment_text
 from strapcal.codegen.templates import render
+from strapcal.model.apply.spec import ApplyModel
 
 
 def _numbers(t: Tables, p: CPrinter) -> dict[str, object]:
@@ -33,12 +33,17 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
     t = tables(model)
     name = prefix(meta) + "_apply"
     ctx = shape_context(model, t)
-    ctx.update({
-        "name": name, "NAME": name.upper(), "real": config.scalar,
-        "zero": p.literal(0.0), "sqrt": "sqrt" + config.math_suffix,
-        "channels": [c_comment_text(c) for c in model.channels],
-        "masks": [f"0x{m:X}" for m in t.masks],
-    })
+    ctx.update(
+        {
+            "name": name,
+            "NAME": name.upper(),
+            "real": config.scalar,
+            "zero": p.literal(0.0),
+            "sqrt": "sqrt" + config.math_suffix,
+            "channels": [c_comment_text(c) for c in model.channels],
+            "masks": [f"0x{m:X}" for m in t.masks],
+        }
+    )
     ctx.update(_numbers(t, p))
     if ctx["gauss_newton"]:
         ctx.update(printed_rows(model, p))
@@ -61,8 +66,13 @@ def emit_c(model: ApplyModel, meta: CodeMeta, out_dir: Path, scalar: str = "doub
     return written
 
 
-def emit_c_test_main(model: ApplyModel, meta: CodeMeta, out_dir: Path,
-                     scalar: str = "double", tolerance: float = 1e-12) -> Path:
+def emit_c_test_main(
+    model: ApplyModel,
+    meta: CodeMeta,
+    out_dir: Path,
+    scalar: str = "double",
+    tolerance: float = 1e-12,
+) -> Path:
     """Write `<prefix>_apply_test.c`, a main that checks the generated function
     against a vector file (argv[1]); exit status 0 when every case agrees."""
     ctx = context(model, meta, CConfig(scalar))  # type: ignore[arg-type]

@@ -6,11 +6,10 @@ import math
 
 import numpy as np
 import sympy
+from strapcal.codegen.c.config import CConfig
 from sympy.codegen.ast import float32, real
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import PRECEDENCE
-
-from strapcal.codegen.c.config import CConfig
 
 
 class CPrinter(C99CodePrinter):
@@ -60,8 +59,7 @@ class CPrinter(C99CodePrinter):
 
     def _print_Indexed(self, expr: sympy.Indexed) -> str:
         """Customization: tables are real C arrays (`J[i][j]`), not flattened."""
-        return self._print(expr.base.label) + "".join(
-            f"[{self._print(i)}]" for i in expr.indices)
+        return self._print(expr.base.label) + "".join(f"[{self._print(i)}]" for i in expr.indices)
 
     def temporary(self, name: sympy.Symbol, expr: sympy.Expr) -> str:
         """A cse temporary as a const local: `const double t0 = x[0]*x[0];`."""

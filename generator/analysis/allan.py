@@ -11,7 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-
 from strapcal.errors import StrapcalError
 
 
@@ -48,13 +47,15 @@ def _adev_from_phase(S: np.ndarray, m: np.ndarray) -> tuple[np.ndarray, np.ndarr
         if n_terms[k] < 2:
             continue
         # second difference of the phase = m·(ȳ_next − ȳ_this) for adjacent m-blocks
-        d = S[2 * mk:] - 2.0 * S[mk:n_phase - mk] + S[:n_phase - 2 * mk]
+        d = S[2 * mk :] - 2.0 * S[mk : n_phase - mk] + S[: n_phase - 2 * mk]
         adev[k] = np.sqrt(np.dot(d, d) / (2.0 * n_terms[k])) / mk
     return adev, n_terms
 
 
 def overlapping_allan_deviation(
-    y: np.ndarray, rate: float, taus: np.ndarray | None = None,
+    y: np.ndarray,
+    rate: float,
+    taus: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Overlapping Allan deviation of a rate-like series (NIST SP 1065 eq. 11).
 
@@ -81,13 +82,15 @@ def _std_mean_at(y: np.ndarray, m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     for k, mk in enumerate(m):
         if blocks[k] < 2:
             continue
-        means = np.diff(S[:blocks[k] * mk + 1:mk]) / mk   # block means of y − ȳ
+        means = np.diff(S[: blocks[k] * mk + 1 : mk]) / mk  # block means of y − ȳ
         sigma[k] = np.std(means, ddof=1)
     return sigma, blocks
 
 
 def std_of_mean(
-    y: np.ndarray, rate: float, taus: np.ndarray | None = None,
+    y: np.ndarray,
+    rate: float,
+    taus: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Standard deviation of the mean of non-overlapping blocks of length τ.
 
@@ -141,12 +144,13 @@ class NoiseCurve:
     def at(self, tau: float, which: str = "adev") -> np.ndarray:
         """The median curve `which` ("adev" or "std_mean") at `tau` s, (C,), log-log."""
         curve = self.adev if which == "adev" else self.std_mean
-        return np.array([_loglog_at(self.taus, curve[:, c], tau)[0]
-                         for c in range(curve.shape[1])])
+        return np.array([_loglog_at(self.taus, curve[:, c], tau)[0] for c in range(curve.shape[1])])
 
 
 def _position_curves(
-    samples: np.ndarray, rate: float, m: np.ndarray,
+    samples: np.ndarray,
+    rate: float,
+    m: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Both curves of one position's (n, C) readings on the factors m, (T, C) each."""
     T, C = m.shape[0], samples.shape[1]
@@ -184,8 +188,11 @@ def noise_vs_averaging_time(
     if not positions:
         raise StrapcalError(source, "noise analysis", "no positions with samples")
     if averaging_time < 1.0 / rate:
-        raise StrapcalError(source, "model/averaging-time",
-                            f"averaging time {averaging_time} s is below one sample at {rate} Hz")
+        raise StrapcalError(
+            source,
+            "model/averaging-time",
+            f"averaging time {averaging_time} s is below one sample at {rate} Hz",
+        )
     C = positions[0].shape[1]
     longest = max(p.shape[0] for p in positions)
     m = _octave_m(longest) if taus is None else _m_from_taus(taus, rate)
@@ -197,8 +204,12 @@ def noise_vs_averaging_time(
     at_a = [_loglog_at(grid, adev[:, c], averaging_time) for c in range(C)]
     at_s = [_loglog_at(grid, smean[:, c], averaging_time)[0] for c in range(C)]
     return NoiseCurve(
-        taus=grid, adev=adev, std_mean=smean, positions=counted,
+        taus=grid,
+        adev=adev,
+        std_mean=smean,
+        positions=counted,
         averaging_time=float(averaging_time),
-        adev_at=np.array([a[0] for a in at_a]), std_mean_at=np.array(at_s),
+        adev_at=np.array([a[0] for a in at_a]),
+        std_mean_at=np.array(at_s),
         extrapolated=np.array([a[1] for a in at_a]),
     )

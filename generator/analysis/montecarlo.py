@@ -24,23 +24,23 @@ so the report does not depend on how many processes share the work.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
-from typing import Any, Callable, Iterator, Sequence
+from typing import Any
 
 import numpy as np
-
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
-from strapcal.simulate.inmemory import InMemoryRun, fit_in_memory, fixed_degree
 from strapcal.model.kinematics import StandErrors
 from strapcal.model.physical import NAMES, angle_deviation, physical_view
 from strapcal.progress import Progress
 from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS
 from strapcal.service import ServiceFile
-from strapcal.simulate.truth import Truth
 from strapcal.simulate.forward import TrueChannel
+from strapcal.simulate.inmemory import InMemoryRun, fit_in_memory, fixed_degree
+from strapcal.simulate.truth import Truth
 
 METHODS: tuple[str, ...] = ("regression", "canonical")
 _ANGLES = ("alpha_x", "alpha_z")
@@ -111,8 +111,9 @@ def draw_stand_errors(service: ServiceFile, seq: np.random.SeedSequence) -> Stan
     """One draw of every stand error, N(0, accuracy²) (SI; rate relative)."""
     rng = np.random.default_rng(seq)
     acc = service.stand.accuracy
-    return StandErrors(**{n: float(getattr(acc, n) * rng.standard_normal())
-                          for n in STAND_PARAMETERS})
+    return StandErrors(
+        **{n: float(getattr(acc, n) * rng.standard_normal()) for n in STAND_PARAMETERS}
+    )
 
 
 def linear_row(fit: ChannelFit) -> tuple[np.ndarray, np.ndarray]:
@@ -126,8 +127,9 @@ def regression_values(service: ServiceFile, fits: Sequence[ChannelFit]) -> dict[
     out = {}
     for f in fits:
         if f.kind in NAMES:
-            out[f.channel] = np.array(physical_view(f.kind, linear_row(f)[0],
-                                                    channel=f.channel).values)
+            out[f.channel] = np.array(
+                physical_view(f.kind, linear_row(f)[0], channel=f.channel).values
+            )
     return out
 
 
@@ -135,11 +137,18 @@ def canonical_values(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray]:
     """The canonical estimates of the run, in NAMES order (cross terms NaN for
     accelerometers: the canonical model has none)."""
     from strapcal.analysis.canonical.method import canonical_calibration
+
     if ctx.subset is None:
         return {}
     service = ctx.service
-    result = canonical_calibration(service.device, service.stand, ctx.subset, run.means,
-                                   run.realised_rate or None, source=service.path)
+    result = canonical_calibration(
+        service.device,
+        service.stand,
+        ctx.subset,
+        run.means,
+        run.realised_rate or None,
+        source=service.path,
+    )
     out = {}
     for ch in result.channels:
         names = NAMES[ch.kind]
@@ -147,13 +156,17 @@ def canonical_values(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray]:
     return out
 
 
-def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> tuple[RunEstimates, InMemoryRun]:
+def one_run(
+    ctx: Context, seeds: tuple[int, np.random.SeedSequence]
+) -> tuple[RunEstimates, InMemoryRun]:
     """Simulate and calibrate one run (both methods)."""
     sim_seed, stand_seq = seeds
     errors = draw_stand_errors(ctx.service, stand_seq)
     run = fit_in_memory(ctx.service, ctx.truth, sim_seed, stand_errors=errors, specs=ctx.specs)
-    values = {"regression": regression_values(ctx.service, run.fits),
-              "canonical": canonical_values(ctx, run)}
+    values = {
+        "regression": regression_values(ctx.service, run.fits),
+        "canonical": canonical_values(ctx, run),
+    }
     return RunEstimates(values), run
 
 
@@ -168,9 +181,14 @@ def _call(item: Any) -> Any:
     return _WORKER["task"](_WORKER["ctx"], item)
 
 
-def parallel_map(task: Callable[[Any, Any], Any], ctx: Any, items: Sequence[Any],
-                 jobs: int | None = None, label: str = "monte carlo",
-                 quiet: bool = True) -> Iterator[Any]:
+def parallel_map(
+    task: Callable[[Any, Any], Any],
+    ctx: Any,
+    items: Sequence[Any],
+    jobs: int | None = None,
+    label: str = "monte carlo",
+    quiet: bool = True,
+) -> Iterator[Any]:
     """`task(ctx, item)` for each item, in item order, over `jobs` processes (default
     os.cpu_count(); 1: in this process). `task` must be a module-level function.
     `ctx` is sent once per process, not once per item."""
@@ -212,8 +230,9 @@ def relative_errors(kind: str, values: np.ndarray, truth: np.ndarray) -> np.ndar
 Prediction = dict[str, dict[str, tuple[np.ndarray, tuple[str, ...]]]]
 
 
-def regression_prediction(service: ServiceFile, fits: Sequence[ChannelFit]
-                          ) -> dict[str, tuple[np.ndarray, tuple[str, ...]]]:
+def regression_prediction(
+    service: ServiceFile, fits: Sequence[ChannelFit]
+) -> dict[str, tuple[np.ndarray, tuple[str, ...]]]:
     """channel → (σ per parameter (NAMES order; β relative), units): σ_noise of the
     LS covariance ⊕ σ_stand at the stand's accuracy (strapcal.analysis.regression_errors).
 
@@ -222,6 +241,7 @@ def regression_prediction(service: ServiceFile, fits: Sequence[ChannelFit]
     the residuals (a 1e-4 rad ψM error makes bib's gyro residual 20× its noise), and
     counting it as noise would predict it a second time, besides σ_stand."""
     from strapcal.analysis.regression_errors import channel_errors, plan_design
+
     design = plan_design(service)
     out = {}
     for f in fits:
@@ -229,29 +249,45 @@ def regression_prediction(service: ServiceFile, fits: Sequence[ChannelFit]
             continue
         noise = f.noise_sigma / f.sigma if np.isfinite(f.noise_sigma) and f.sigma > 0 else 1.0
         corr = f.correlated_covariance if f.correlated_covariance is not None else 0.0
-        ce = channel_errors(service, design, f.channel, f.features, f.coefficients,
-                            (f.covariance - corr) * noise ** 2 + corr, f.sigma)
-        out[f.channel] = (np.hypot(ce.sigma_noise, ce.sigma_stand(service.stand.accuracy)),
-                          ce.units)
+        ce = channel_errors(
+            service,
+            design,
+            f.channel,
+            f.features,
+            f.coefficients,
+            (f.covariance - corr) * noise**2 + corr,
+            f.sigma,
+        )
+        out[f.channel] = (
+            np.hypot(ce.sigma_noise, ce.sigma_stand(service.stand.accuracy)),
+            ce.units,
+        )
     return out
 
 
 def canonical_prediction(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray]:
     """channel → σ_total of the canonical parameters (NAMES order; β relative; NaN for
     an accelerometer's cross terms), with common table-angle errors as drawn here."""
-    from strapcal.analysis.sections import noise_curve, position_mean_sigmas
-    from strapcal.analysis.canonical.method import canonical_calibration
     from strapcal.analysis.canonical.errors import canonical_errors
+    from strapcal.analysis.canonical.method import canonical_calibration
     from strapcal.analysis.regression_errors import rate_immune
+    from strapcal.analysis.sections import noise_curve, position_mean_sigmas
+
     if ctx.subset is None:
         return {}
     sf, rates = ctx.service, run.realised_rate or None
-    result = canonical_calibration(sf.device, sf.stand, ctx.subset, run.means, rates,
-                                   source=sf.path)
-    errors = canonical_errors(sf.device, rate_immune(sf).stand, ctx.subset, result,
-                              position_mean_sigmas(sf, noise_curve(sf, run.collected),
-                                                   ctx.subset),
-                              angle_errors="common", rates_used=rates)
+    result = canonical_calibration(
+        sf.device, sf.stand, ctx.subset, run.means, rates, source=sf.path
+    )
+    errors = canonical_errors(
+        sf.device,
+        rate_immune(sf).stand,
+        ctx.subset,
+        result,
+        position_mean_sigmas(sf, noise_curve(sf, run.collected), ctx.subset),
+        angle_errors="common",
+        rates_used=rates,
+    )
     out = {}
     for ch in errors.channels:
         beta = abs(ch.parameter("beta").value)
@@ -260,9 +296,16 @@ def canonical_prediction(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray
     return out
 
 
-def run_montecarlo(service: ServiceFile, truth: Truth, runs: int, seed: int,
-                   jobs: int | None = None, *, quiet: bool = True,
-                   specs: Sequence[ChannelSpec] | None = None) -> MonteCarloReport:
+def run_montecarlo(
+    service: ServiceFile,
+    truth: Truth,
+    runs: int,
+    seed: int,
+    jobs: int | None = None,
+    *,
+    quiet: bool = True,
+    specs: Sequence[ChannelSpec] | None = None,
+) -> MonteCarloReport:
     """`runs` simulated calibrations (module doc) over `jobs` processes (default
     os.cpu_count()). `specs` overrides the service file's model settings. The
     report does not depend on `jobs`. Raises StrapcalError for fewer than 2 runs or
@@ -273,8 +316,10 @@ def run_montecarlo(service: ServiceFile, truth: Truth, runs: int, seed: int,
     seeds = run_seeds(seed, runs)
     est0, run0 = one_run(ctx, seeds[0])
     reg = regression_prediction(service, run0.fits)
-    predicted = {"regression": {c: v[0] for c, v in reg.items()},
-                 "canonical": canonical_prediction(ctx, run0)}
+    predicted = {
+        "regression": {c: v[0] for c, v in reg.items()},
+        "canonical": canonical_prediction(ctx, run0),
+    }
     units = {c: v[1] for c, v in reg.items()}
     rest = list(parallel_map(_estimates_only, ctx, seeds[1:], jobs, quiet=quiet))
     errors = _stack(ctx, [est0, *rest])
@@ -283,8 +328,9 @@ def run_montecarlo(service: ServiceFile, truth: Truth, runs: int, seed: int,
     return MonteCarloReport(runs, seed, rows, errors, degrees, notes)
 
 
-def make_context(service: ServiceFile, truth: Truth,
-                 specs: Sequence[ChannelSpec] | None = None) -> tuple[Context, tuple[str, ...]]:
+def make_context(
+    service: ServiceFile, truth: Truth, specs: Sequence[ChannelSpec] | None = None
+) -> tuple[Context, tuple[str, ...]]:
     """The runs' context: each channel's degree fixed (as given, else as a noisy
     calibration on the nominal stand chooses by cross-validation) and the canonical
     subset; notes say what is left out and why."""
@@ -292,13 +338,15 @@ def make_context(service: ServiceFile, truth: Truth,
     if all(s.degree is not None for s in base):
         degrees = [int(s.degree) for s in base]  # type: ignore[arg-type]
     else:
-        probe = fit_in_memory(service, truth, run_seeds(0, 1)[0][0],
-                              stand_errors=StandErrors(), specs=base)
+        probe = fit_in_memory(
+            service, truth, run_seeds(0, 1)[0][0], stand_errors=StandErrors(), specs=base
+        )
         degrees = [f.degree for f in probe.fits]
     needs_turning = any(c.kind == "gyro" for c in service.device.channels)
     try:
         subset: CanonicalSubset | None = find_canonical(
-            service.plan, service.stand, require_turning=needs_turning, source=service.path)
+            service.plan, service.stand, require_turning=needs_turning, source=service.path
+        )
         notes: tuple[str, ...] = ()
     except StrapcalError as exc:
         subset, notes = None, (f"canonical method left out: {exc.reason}",)
@@ -318,9 +366,12 @@ def _stack(ctx: Context, estimates: list[RunEstimates]) -> dict[str, dict[str, n
     return out
 
 
-def _rows(ctx: Context, errors: dict[str, dict[str, np.ndarray]],
-          predicted: dict[str, dict[str, np.ndarray]],
-          units: dict[str, tuple[str, ...]]) -> tuple[ParameterSpread, ...]:
+def _rows(
+    ctx: Context,
+    errors: dict[str, dict[str, np.ndarray]],
+    predicted: dict[str, dict[str, np.ndarray]],
+    units: dict[str, tuple[str, ...]],
+) -> tuple[ParameterSpread, ...]:
     truths = {c.id: (c.kind, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
     rows = []
     for method in METHODS:
@@ -330,11 +381,21 @@ def _rows(ctx: Context, errors: dict[str, dict[str, np.ndarray]],
             for k, name in enumerate(NAMES[kind]):
                 e = err[:, k]
                 if not np.all(np.isfinite(e)):
-                    continue                 # a parameter this method does not estimate
+                    continue  # a parameter this method does not estimate
                 spread = float(np.std(e, ddof=1))
                 pred = float(predicted[method][cid][k])
-                rows.append(ParameterSpread(
-                    method, cid, name, units[cid][k], float(tv[k]), float(np.mean(e)),
-                    float(np.sqrt(np.mean(e ** 2))), spread, pred,
-                    spread / pred if pred > 0 else float("inf")))
+                rows.append(
+                    ParameterSpread(
+                        method,
+                        cid,
+                        name,
+                        units[cid][k],
+                        float(tv[k]),
+                        float(np.mean(e)),
+                        float(np.sqrt(np.mean(e**2))),
+                        spread,
+                        pred,
+                        spread / pred if pred > 0 else float("inf"),
+                    )
+                )
     return tuple(rows)

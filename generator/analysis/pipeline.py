@@ -11,17 +11,17 @@ import sys
 from pathlib import Path
 
 from strapcal import results as R
-from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
 from strapcal.analysis.budget.section import budget_section
-from strapcal.fit.collect import collect
+from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
 from strapcal.errors import StrapcalError
+from strapcal.fit.assemble import apply_model, channel_fit, header, quality, verdict
 from strapcal.fit.channels import fit_channels, specs_from_service
-from strapcal.service.loader import load_service_file
+from strapcal.fit.collect import collect
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData, read_data
-from strapcal.fit.assemble import apply_model, channel_fit, header, quality, verdict
 from strapcal.results.write import write_results
 from strapcal.service import ServiceFile
+from strapcal.service.loader import load_service_file
 
 RESULTS_NAME = "results.xml"
 
@@ -35,8 +35,9 @@ def _test_date(raw: ServiceRawData) -> str | None:
     return None
 
 
-def calibrate(service: ServiceFile, raw: ServiceRawData, quiet: bool = True,
-              notes: list[str] | None = None) -> R.Results:
+def calibrate(
+    service: ServiceFile, raw: ServiceRawData, quiet: bool = True, notes: list[str] | None = None
+) -> R.Results:
     """Fit, analyse and assemble the results of one calibration run (in memory).
 
     What could not be done and why (a plan without the canonical positions) is
@@ -62,17 +63,19 @@ def calibrate(service: ServiceFile, raw: ServiceRawData, quiet: bool = True,
         # Every sample has a time (logged, or its index over the sample rate), so a
         # turning position's table angle is known at each sample: M(t), not k_c.
         header=header(service, raw.file_sha256, "instantaneous", _test_date(raw)),
-        quality=quality(data.quality), fits=tuple(chans), apply_model=model,
-        verdict=verdict(chans), canonical=section, noise=noise_section(service, curve),
-        budget=budget_section(service, fits, chans, curve, canon_err,
-                              data.mean_temperature),
+        quality=quality(data.quality),
+        fits=tuple(chans),
+        apply_model=model,
+        verdict=verdict(chans),
+        canonical=section,
+        noise=noise_section(service, curve),
+        budget=budget_section(service, fits, chans, curve, canon_err, data.mean_temperature),
     )
     bar.step()
     return results
 
 
-def calibrate_to_file(service_path: str, data_dir: str, out_dir: str,
-                      quiet: bool = False) -> Path:
+def calibrate_to_file(service_path: str, data_dir: str, out_dir: str, quiet: bool = False) -> Path:
     """Run `calibrate` and write `out_dir`/results.xml atomically; returns its path."""
     service = load_service_file(service_path)
     raw = read_data(service, data_dir)

@@ -21,28 +21,34 @@ and a central difference in R (step 1e-6 of the parameter's scale).
 from __future__ import annotations
 
 import dataclasses
-
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Mapping, Sequence
 
 import numpy as np
-
 from strapcal.analysis.budget.variations import sample_times
 from strapcal.errors import StrapcalError
-from strapcal.service.features import Feature, evaluate, parse_feature
 from strapcal.model.kinematics import StandErrors, input_vectors
 from strapcal.model.physical import NAMES, physical_view, view_jacobian
 from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS, ParameterErrors
 from strapcal.service import Channel, Position, ServiceFile, StandAccuracy
+from strapcal.service.features import Feature, evaluate, parse_feature
 
 # Parameters in strapcal.model.physical's order; an accelerometer's cross terms are its
 # sensitivity to rate (the paper's next question, SPEC §3).
 PARAMETERS: dict[str, tuple[str, ...]] = NAMES
 _UNITS: dict[str, dict[str, str]] = {
-    "accelerometer": {"mu": "m/s^2", "rate_cross_1": "m/s^2/(rad/s)",
-                      "rate_cross_2": "m/s^2/(rad/s)", "rate_cross_3": "m/s^2/(rad/s)"},
-    "gyro": {"mu": "rad/s", "tau": "rad/s/(m/s^2)", "rho": "rad/s/(m/s^2)",
-             "epsilon": "rad/s/(m/s^2)"},
+    "accelerometer": {
+        "mu": "m/s^2",
+        "rate_cross_1": "m/s^2/(rad/s)",
+        "rate_cross_2": "m/s^2/(rad/s)",
+        "rate_cross_3": "m/s^2/(rad/s)",
+    },
+    "gyro": {
+        "mu": "rad/s",
+        "tau": "rad/s/(m/s^2)",
+        "rho": "rad/s/(m/s^2)",
+        "epsilon": "rad/s/(m/s^2)",
+    },
 }
 _COMMON_UNITS = {"beta": "1", "alpha_x": "rad", "alpha_z": "rad"}
 _STEP = 1e-6
@@ -66,30 +72,43 @@ class PlanDesign:
     position: np.ndarray
 
 
-def _position_inputs(service: ServiceFile, p: Position, temperatures: Mapping[str, float] | None,
-                     chi: float, errors: StandErrors | None) -> np.ndarray:
+def _position_inputs(
+    service: ServiceFile,
+    p: Position,
+    temperatures: Mapping[str, float] | None,
+    chi: float,
+    errors: StandErrors | None,
+) -> np.ndarray:
     t = sample_times(p, service.interface.sample_rate)
     temp = None
     if temperatures is not None:
         T = p.temperature if p.temperature is not None else temperatures.get(p.name)
         if T is None:
-            raise StrapcalError(service.path, f"line {p.line}: position {p.name}",
-                                "the model has temperature terms but the position sets none")
+            raise StrapcalError(
+                service.path,
+                f"line {p.line}: position {p.name}",
+                "the model has temperature terms but the position sets none",
+            )
         temp = np.full(t.shape, T)
     return input_vectors(service.stand, p, t, None, temp, chi=chi, errors=errors)
 
 
-def _plan_inputs(service: ServiceFile, temperatures: Mapping[str, float] | None, chi: float,
-                 errors: StandErrors | None) -> np.ndarray:
-    return np.vstack([_position_inputs(service, p, temperatures, chi, errors)
-                      for p in service.plan.positions])
+def _plan_inputs(
+    service: ServiceFile,
+    temperatures: Mapping[str, float] | None,
+    chi: float,
+    errors: StandErrors | None,
+) -> np.ndarray:
+    return np.vstack(
+        [_position_inputs(service, p, temperatures, chi, errors) for p in service.plan.positions]
+    )
 
 
 def logs_table_angle(service: ServiceFile) -> bool:
     """Whether the raw data carries the table's inner-axis angle."""
     iface = service.interface
     if iface.binary is None and iface.text is None:
-        return False          # an interface under construction (tests): nothing logged
+        return False  # an interface under construction (tests): nothing logged
     return any(f.role == "table-angle" for f in iface.reading_fields())
 
 
@@ -103,19 +122,27 @@ def rate_immune(service: ServiceFile) -> ServiceFile:
     return dataclasses.replace(service, stand=dataclasses.replace(service.stand, accuracy=acc))
 
 
-def plan_design(service: ServiceFile, *, with_temperature: bool = False,
-                chi: float = 1.0, temperatures: Mapping[str, float] | None = None
-                ) -> PlanDesign:
+def plan_design(
+    service: ServiceFile,
+    *,
+    with_temperature: bool = False,
+    chi: float = 1.0,
+    temperatures: Mapping[str, float] | None = None,
+) -> PlanDesign:
     """R, weights and ∂R/∂s over the plan's sample times (module doc), for a nominal
     rotation-angle factor `chi`. With temperature terms, T of a position is the
     plan's set temperature, else `temperatures` (position → K, e.g. the mean the
     data logged). Raises StrapcalError on an empty plan."""
-    temps = (dict(temperatures or {}) if with_temperature else None)
+    temps = dict(temperatures or {}) if with_temperature else None
     if not service.plan.positions:
         raise StrapcalError(service.path, "plan", "the plan has no positions")
     fs = service.interface.sample_rate
-    weight = [np.full(1, float(max(1, round(p.duration * fs)))) if p.kind == "static"
-              else np.ones(sample_times(p, fs).shape[0]) for p in service.plan.positions]
+    weight = [
+        np.full(1, float(max(1, round(p.duration * fs))))
+        if p.kind == "static"
+        else np.ones(sample_times(p, fs).shape[0])
+        for p in service.plan.positions
+    ]
     position = np.concatenate([np.full(w.shape[0], k) for k, w in enumerate(weight)])
     weight = np.concatenate(weight)
     R = _plan_inputs(service, temps, chi, None)
@@ -157,19 +184,22 @@ def weighted_solve(X: np.ndarray, weight: np.ndarray, B: np.ndarray, where: str)
         raise StrapcalError("", where, "a feature is zero over the whole plan")
     sol, _, rank, _ = np.linalg.lstsq(A / scale, B * sw, rcond=None)
     if rank < X.shape[1]:
-        raise StrapcalError("", where, f"the plan determines only {rank} of "
-                            f"{X.shape[1]} coefficients")
+        raise StrapcalError(
+            "", where, f"the plan determines only {rank} of {X.shape[1]} coefficients"
+        )
     return sol / scale[:, None]
 
 
-def coefficient_sensitivity(design: PlanDesign, features: Sequence[Feature],
-                            coefficients: np.ndarray, where: str = "") -> np.ndarray:
+def coefficient_sensitivity(
+    design: PlanDesign, features: Sequence[Feature], coefficients: np.ndarray, where: str = ""
+) -> np.ndarray:
     """∂K/∂s, (F, 8): the estimator's response to each stand parameter per unit
     (STAND_PARAMETERS order), δK = (XᵀX)⁻¹Xᵀ·(∂X/∂s)·K (linearised, reading units
     per feature unit per unit of s)."""
     X = evaluate(tuple(features), design.R)
-    B = np.column_stack([feature_increment(features, design.R, d) @ coefficients
-                         for d in design.dR])
+    B = np.column_stack(
+        [feature_increment(features, design.R, d) @ coefficients for d in design.dR]
+    )
     return weighted_solve(X, design.weight, B, where)
 
 
@@ -186,19 +216,20 @@ def physical_jacobian(kind: str, k_linear: Sequence[float]) -> tuple[np.ndarray,
     return values, J
 
 
-def eq19_bound(X: np.ndarray, weight: np.ndarray, coefficients: np.ndarray,
-               residual_rms: float) -> tuple[np.ndarray, np.ndarray]:
+def eq19_bound(
+    X: np.ndarray, weight: np.ndarray, coefficients: np.ndarray, residual_rms: float
+) -> tuple[np.ndarray, np.ndarray]:
     """The paper's bound (eq. 19) per coefficient, and R_j (the weighted RMS of each
     feature over the plan, feature units).
 
     The reduced error δK_j·R_j of coefficient j is bounded by its share of Δ (the
     residual RMS, reading units): |δK_j·R_j| < w_j·Δ, w_j = |K_j·R_j| / Σ|K_i·R_i|,
     so |δK_j| < w_j·Δ / R_j (reading units per feature unit)."""
-    R_rms = np.sqrt((weight @ X ** 2) / weight.sum())
+    R_rms = np.sqrt((weight @ X**2) / weight.sum())
     c = np.abs(coefficients) * R_rms
     if np.any(R_rms == 0) or c.sum() == 0:
         raise StrapcalError("", "eq. 19", "a feature, or the whole row, is zero over the plan")
-    w = c / c.sum()                                                 # Eq. 19
+    w = c / c.sum()  # Eq. 19
     return w * residual_rms / R_rms, R_rms
 
 
@@ -231,8 +262,9 @@ class ChannelErrors:
         return np.linalg.norm(self.stand_contributions(accuracy), axis=1)
 
 
-def _parsed(features: Sequence[str], coefficients: Sequence[float], covariance: np.ndarray,
-            where: str) -> tuple[tuple[Feature, ...], np.ndarray, np.ndarray]:
+def _parsed(
+    features: Sequence[str], coefficients: Sequence[float], covariance: np.ndarray, where: str
+) -> tuple[tuple[Feature, ...], np.ndarray, np.ndarray]:
     try:
         feats = tuple(parse_feature(f) for f in features)
     except ValueError as exc:
@@ -240,8 +272,11 @@ def _parsed(features: Sequence[str], coefficients: Sequence[float], covariance: 
     K = np.asarray(coefficients, dtype=float).reshape(-1)
     C = np.asarray(covariance, dtype=float)
     if K.shape[0] != len(feats) or C.shape != (len(feats), len(feats)):
-        raise StrapcalError("", where, f"{len(feats)} features but {K.shape[0]} coefficients "
-                            f"and a {C.shape} covariance")
+        raise StrapcalError(
+            "",
+            where,
+            f"{len(feats)} features but {K.shape[0]} coefficients and a {C.shape} covariance",
+        )
     if not (np.all(np.isfinite(K)) and np.all(np.isfinite(C))):
         raise StrapcalError("", where, "coefficients and covariance must be finite")
     return feats, K, C
@@ -255,9 +290,15 @@ def _linear_index(feats: tuple[Feature, ...], where: str) -> np.ndarray:
     return np.array([names.index(n) for n in CANONICAL_FEATURES])
 
 
-def channel_errors(service: ServiceFile, design: PlanDesign, channel_id: str,
-                   features: Sequence[str], coefficients: Sequence[float],
-                   covariance: np.ndarray, residual_rms: float) -> ChannelErrors:
+def channel_errors(
+    service: ServiceFile,
+    design: PlanDesign,
+    channel_id: str,
+    features: Sequence[str],
+    coefficients: Sequence[float],
+    covariance: np.ndarray,
+    residual_rms: float,
+) -> ChannelErrors:
     """The error analysis of channel `channel_id` (module doc).
 
     `features`: names ("1", "a_x", "w_x^2"...), `coefficients` (F,) reading units per
@@ -273,8 +314,7 @@ def channel_errors(service: ServiceFile, design: PlanDesign, channel_id: str,
         lin = _linear_index(feats, where)
         values, J = physical_jacobian(ch.kind, K[lin])
         dK = coefficient_sensitivity(design, feats, K, where)
-        b_coef, R_rms = eq19_bound(evaluate(feats, design.R), design.weight, K,
-                                   float(residual_rms))
+        b_coef, R_rms = eq19_bound(evaluate(feats, design.R), design.weight, K, float(residual_rms))
     except StrapcalError as exc:
         raise StrapcalError(service.path, where, exc.reason) from None
     names = PARAMETERS[ch.kind]
@@ -283,8 +323,9 @@ def channel_errors(service: ServiceFile, design: PlanDesign, channel_id: str,
     sigma_noise = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, C[np.ix_(lin, lin)], J), 0.0))
     # Eq. 19 for p: the worst case of the coefficient bounds, Σ_j |∂p/∂K_j|·b_j.
     bound = np.abs(J) @ b_coef[lin]
-    return ChannelErrors(ch.id, ch.kind, names, units, values, sigma_noise, J @ dK[lin],
-                         bound, dK, b_coef, R_rms)
+    return ChannelErrors(
+        ch.id, ch.kind, names, units, values, sigma_noise, J @ dK[lin], bound, dK, b_coef, R_rms
+    )
 
 
 def _channel(service: ServiceFile, channel_id: str) -> Channel:
@@ -294,23 +335,36 @@ def _channel(service: ServiceFile, channel_id: str) -> Channel:
     except KeyError:
         raise StrapcalError(service.path, f"channel {channel_id}", "no such channel") from None
     if ch.kind not in PARAMETERS:
-        raise StrapcalError(service.path, f"line {ch.line}: channel {ch.id}",
-                            f"a {ch.kind} channel has no physical view")
+        raise StrapcalError(
+            service.path,
+            f"line {ch.line}: channel {ch.id}",
+            f"a {ch.kind} channel has no physical view",
+        )
     return ch
 
 
-def parameter_errors(analysis: ChannelErrors, accuracy: StandAccuracy,
-                     canonical_sigma: Mapping[str, float] | None = None,
-                     monte_carlo_sigma: Mapping[str, float] | None = None
-                     ) -> list[ParameterErrors]:
+def parameter_errors(
+    analysis: ChannelErrors,
+    accuracy: StandAccuracy,
+    canonical_sigma: Mapping[str, float] | None = None,
+    monte_carlo_sigma: Mapping[str, float] | None = None,
+) -> list[ParameterErrors]:
     """One ParameterErrors per physical parameter of the channel: σ_noise, σ_stand at
     the stand's `accuracy`, the eq. (19) bound and, where given (parameter name →
     1σ in the same unit, β relative), the canonical and Monte Carlo σ."""
     sigma_stand = analysis.sigma_stand(accuracy)
     canon = canonical_sigma or {}
     mc = monte_carlo_sigma or {}
-    return [ParameterErrors(analysis.channel, name, unit, float(analysis.sigma_noise[k]),
-                            float(sigma_stand[k]), float(analysis.bound[k]),
-                            canon.get(name), mc.get(name))
-            for k, (name, unit) in enumerate(zip(analysis.parameters, analysis.units))]
-
+    return [
+        ParameterErrors(
+            analysis.channel,
+            name,
+            unit,
+            float(analysis.sigma_noise[k]),
+            float(sigma_stand[k]),
+            float(analysis.bound[k]),
+            canon.get(name),
+            mc.get(name),
+        )
+        for k, (name, unit) in enumerate(zip(analysis.parameters, analysis.units))
+    ]

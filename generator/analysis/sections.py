@@ -7,17 +7,16 @@ from __future__ import annotations
 import math
 
 import numpy as np
-
 from strapcal import results as R
 from strapcal.analysis.allan import NoiseCurve, noise_vs_averaging_time
-from strapcal.analysis.canonical.method import CanonicalResult, canonical_calibration
 from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors, mean_sigmas
+from strapcal.analysis.canonical.method import CanonicalResult, canonical_calibration
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
-from strapcal.fit.collect import Collected
+from strapcal.analysis.regression_errors import rate_immune
 from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import parameter_units
+from strapcal.fit.collect import Collected
 from strapcal.model.physical import angle_deviation
-from strapcal.analysis.regression_errors import rate_immune
 from strapcal.service import Channel, ServiceFile
 
 
@@ -25,31 +24,43 @@ def noise_curve(service: ServiceFile, data: Collected) -> NoiseCurve:
     """Median noise curves over the static positions (reading units)."""
     series = list(data.static_series.values())
     if not series:
-        raise StrapcalError(service.path, "test plan",
-                            "the noise analysis needs at least one static position")
-    return noise_vs_averaging_time(series, service.interface.sample_rate,
-                                   averaging_time=service.model.averaging_time,
-                                   source=service.path)
+        raise StrapcalError(
+            service.path, "test plan", "the noise analysis needs at least one static position"
+        )
+    return noise_vs_averaging_time(
+        series,
+        service.interface.sample_rate,
+        averaging_time=service.model.averaging_time,
+        source=service.path,
+    )
 
 
 def noise_section(service: ServiceFile, curve: NoiseCurve) -> R.Noise:
     """The results-file form of the noise curves; the budget value is the Allan
     deviation at the service file's averaging time."""
+
     def clean(col: np.ndarray) -> tuple[float, ...]:
         return tuple(float(v) if math.isfinite(v) else 0.0 for v in col)
 
     keep = np.isfinite(curve.adev).all(axis=1) & np.isfinite(curve.std_mean).all(axis=1)
     out = []
     for c, ch in enumerate(service.device.channels):
-        out.append(R.NoiseChannel(
-            ch.id, tuple(map(float, curve.taus[keep])), clean(curve.std_mean[keep, c]),
-            clean(curve.adev[keep, c]), float(curve.averaging_time),
-            float(curve.adev_at[c])))
+        out.append(
+            R.NoiseChannel(
+                ch.id,
+                tuple(map(float, curve.taus[keep])),
+                clean(curve.std_mean[keep, c]),
+                clean(curve.adev[keep, c]),
+                float(curve.averaging_time),
+                float(curve.adev_at[c]),
+            )
+        )
     return R.Noise(tuple(out))
 
 
-def position_mean_sigmas(service: ServiceFile, curve: NoiseCurve, subset: CanonicalSubset
-                         ) -> dict[str, np.ndarray]:
+def position_mean_sigmas(
+    service: ServiceFile, curve: NoiseCurve, subset: CanonicalSubset
+) -> dict[str, np.ndarray]:
     """1σ of each canonical position's mean (C,), reading units: the noise curve at its
     dwell and, in quadrature, the datasheet bias instability, which a dwell short of
     its correlation time sees as an offset (the Allan deviation at the dwell misses it)."""
@@ -57,23 +68,32 @@ def position_mean_sigmas(service: ServiceFile, curve: NoiseCurve, subset: Canoni
     return {name: np.hypot(sigma, bias) for name, sigma in mean_sigmas(curve, subset).items()}
 
 
-def run_canonical(service: ServiceFile, data: Collected, curve: NoiseCurve
-                  ) -> tuple[CanonicalResult, CanonicalErrors] | StrapcalError:
+def run_canonical(
+    service: ServiceFile, data: Collected, curve: NoiseCurve
+) -> tuple[CanonicalResult, CanonicalErrors] | StrapcalError:
     """The canonical calibration on the same position means, and its error budget;
     the error naming the missing positions when the plan lacks the canonical subset
     (the regression does not need it)."""
     needs_turning = any(c.kind == "gyro" for c in service.device.channels)
     try:
-        subset = find_canonical(service.plan, service.stand, require_turning=needs_turning,
-                                source=service.path)
+        subset = find_canonical(
+            service.plan, service.stand, require_turning=needs_turning, source=service.path
+        )
     except StrapcalError as missing:
         return missing
     rates = data.realised_rate or None
-    result = canonical_calibration(service.device, service.stand, subset, data.means,
-                                   rates, source=service.path)
+    result = canonical_calibration(
+        service.device, service.stand, subset, data.means, rates, source=service.path
+    )
     # With a logged angle the formulas divide by the rate it shows (`rates`).
-    errors = canonical_errors(service.device, rate_immune(service).stand, subset, result,
-                              position_mean_sigmas(service, curve, subset), rates_used=rates)
+    errors = canonical_errors(
+        service.device,
+        rate_immune(service).stand,
+        subset,
+        result,
+        position_mean_sigmas(service, curve, subset),
+        rates_used=rates,
+    )
     return result, errors
 
 
@@ -85,27 +105,40 @@ def _near_nominal(channel: Channel, name: str, value: float) -> float:
     return float(value)
 
 
-def canonical_section(service: ServiceFile, result: CanonicalResult,
-                      errors: CanonicalErrors) -> R.Canonical:
+def canonical_section(
+    service: ServiceFile, result: CanonicalResult, errors: CanonicalErrors
+) -> R.Canonical:
     """The results-file form of the canonical method."""
     channels = []
     for ch, err in zip(result.channels, errors.channels):
         channel = service.device.channel(ch.channel)
         units = parameter_units(channel.kind)
         params = tuple(
-            R.CanonicalParameter(p.name, _near_nominal(channel, p.name, p.value),
-                                 float(p.sigma_noise), float(p.sigma_stand),
-                                 float(p.sigma_total), units.get(p.name, ""),
-                                 tuple(float(p.sigma_by_stand[n]) for n in R.STAND_PARAMETERS))
-            for p in err.physical)
+            R.CanonicalParameter(
+                p.name,
+                _near_nominal(channel, p.name, p.value),
+                float(p.sigma_noise),
+                float(p.sigma_stand),
+                float(p.sigma_total),
+                units.get(p.name, ""),
+                tuple(float(p.sigma_by_stand[n]) for n in R.STAND_PARAMETERS),
+            )
+            for p in err.physical
+        )
         channels.append(R.CanonicalChannel(ch.channel, tuple(map(float, ch.k_row)), params))
     usage = []
     for kind, text in sorted(result.used.items()):
         used, _, total = text.partition(" of ")
         usage.append(R.CanonicalUsage(kind, int(used), int(total), ()))
-    checks = tuple(R.CanonicalCheck(name, ch.channel, float(v), "reading units")
-                   for ch in result.channels for name, v in sorted(ch.checks.items()))
+    checks = tuple(
+        R.CanonicalCheck(name, ch.channel, float(v), "reading units")
+        for ch in result.channels
+        for name, v in sorted(ch.checks.items())
+    )
     names = R.CHANNEL_PARAMETERS
-    table = tuple(R.NormalisedError(cid, names[j], float(v) if math.isfinite(v) else 0.0)
-                  for cid, row in errors.table for j, v in enumerate(row))
+    table = tuple(
+        R.NormalisedError(cid, names[j], float(v) if math.isfinite(v) else 0.0)
+        for cid, row in errors.table
+        for j, v in enumerate(row)
+    )
     return R.Canonical(tuple(channels), tuple(usage), checks, table)

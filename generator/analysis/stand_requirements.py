@@ -24,17 +24,16 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
-
-from strapcal.errors import StrapcalError
 from strapcal.analysis.regression_errors import ChannelErrors, accuracy_vector
+from strapcal.errors import StrapcalError
 from strapcal.results import STAND_PARAMETERS, StandRequirement
 from strapcal.service import ServiceFile, StandAccuracy
 
-COVERAGE = 3.0   # the 3σ rule: σ ≤ tolerance / 3
+COVERAGE = 3.0  # the 3σ rule: σ ≤ tolerance / 3
 
 
 @dataclass(frozen=True)
@@ -76,20 +75,35 @@ def _toleranced(service: ServiceFile, analyses: Sequence[ChannelErrors]) -> list
         ch = service.device.channel(a.channel)
         for tol in ch.tolerances:
             if tol.parameter not in a.parameters:
-                raise StrapcalError(service.path, f"line {ch.line}: channel {ch.id}",
-                                    f"tolerance on {tol.parameter!r}: a {ch.kind} channel "
-                                    f"has {', '.join(a.parameters)}")
+                raise StrapcalError(
+                    service.path,
+                    f"line {ch.line}: channel {ch.id}",
+                    f"tolerance on {tol.parameter!r}: a {ch.kind} channel "
+                    f"has {', '.join(a.parameters)}",
+                )
             if not (tol.limit > 0 and math.isfinite(tol.limit)):
-                raise StrapcalError(service.path, f"line {ch.line}: channel {ch.id}",
-                                    f"tolerance on {tol.parameter} must be positive and finite")
+                raise StrapcalError(
+                    service.path,
+                    f"line {ch.line}: channel {ch.id}",
+                    f"tolerance on {tol.parameter} must be positive and finite",
+                )
             k = a.parameters.index(tol.parameter)
-            out.append(_Toleranced(a.channel, tol.parameter, a.units[k], tol.limit,
-                                   float(a.sigma_noise[k]), a.sensitivity[k]))
+            out.append(
+                _Toleranced(
+                    a.channel,
+                    tol.parameter,
+                    a.units[k],
+                    tol.limit,
+                    float(a.sigma_noise[k]),
+                    a.sensitivity[k],
+                )
+            )
     return out
 
 
-def tolerance_budget(service: ServiceFile, analyses: Sequence[ChannelErrors],
-                     accuracy: StandAccuracy | None = None) -> list[ToleranceBudget]:
+def tolerance_budget(
+    service: ServiceFile, analyses: Sequence[ChannelErrors], accuracy: StandAccuracy | None = None
+) -> list[ToleranceBudget]:
     """The error budget of the plan as given: σ of every toleranced parameter with
     the stand's accuracies (or `accuracy`), against its tolerance (3σ rule)."""
     acc = accuracy_vector(accuracy or service.stand.accuracy)
@@ -97,8 +111,18 @@ def tolerance_budget(service: ServiceFile, analyses: Sequence[ChannelErrors],
     for t in _toleranced(service, analyses):
         stand = float(np.linalg.norm(t.sensitivity * acc))
         total = math.hypot(t.sigma_noise, stand)
-        out.append(ToleranceBudget(t.channel, t.parameter, t.unit, t.limit, t.sigma_noise,
-                                   stand, total, COVERAGE * total / t.limit))
+        out.append(
+            ToleranceBudget(
+                t.channel,
+                t.parameter,
+                t.unit,
+                t.limit,
+                t.sigma_noise,
+                stand,
+                total,
+                COVERAGE * total / t.limit,
+            )
+        )
     return out
 
 
@@ -107,7 +131,7 @@ def admissible_error(t: _Toleranced, s: int, accuracy: np.ndarray) -> float:
     σ_p ≤ L/3 with the other stand parameters at `accuracy` (module doc); SI as
     StandAccuracy (rate relative)."""
     others = np.delete(t.sensitivity * accuracy, s)
-    room = (t.limit / COVERAGE) ** 2 - t.sigma_noise ** 2 - float(others @ others)
+    room = (t.limit / COVERAGE) ** 2 - t.sigma_noise**2 - float(others @ others)
     slope = abs(float(t.sensitivity[s]))
     if slope == 0.0:
         return math.inf
@@ -117,12 +141,21 @@ def admissible_error(t: _Toleranced, s: int, accuracy: np.ndarray) -> float:
 def _span(service: ServiceFile) -> dict[str, float]:
     """The whole range of each stand parameter (SI as StandAccuracy)."""
     st = service.stand
-    return {"g": st.g, "earth_rate": st.earth_rate, "rate": 1.0, "latitude": math.pi / 2,
-            "psi_i": math.pi, "psi_m": math.pi, "psi_o": math.pi, "chi": 1.0}
+    return {
+        "g": st.g,
+        "earth_rate": st.earth_rate,
+        "rate": 1.0,
+        "latitude": math.pi / 2,
+        "psi_i": math.pi,
+        "psi_m": math.pi,
+        "psi_o": math.pi,
+        "chi": 1.0,
+    }
 
 
-def stand_requirements(service: ServiceFile,
-                       analyses: Sequence[ChannelErrors]) -> list[StandRequirement]:
+def stand_requirements(
+    service: ServiceFile, analyses: Sequence[ChannelErrors]
+) -> list[StandRequirement]:
     """One StandRequirement per stand parameter (STAND_PARAMETERS order): the largest
     admissible 1σ (SI as StandAccuracy; ∞ with empty limiting names when no
     toleranced parameter depends on it, or only beyond the parameter's whole range),
@@ -141,8 +174,15 @@ def stand_requirements(service: ServiceFile,
         limits = [v if v < span[name] else math.inf for v in limits]
         k = int(np.argmin(limits))
         lim = tols[k] if math.isfinite(limits[k]) else None
-        out.append(StandRequirement(name, limits[k], float(acc[s]),
-                                    lim.channel if lim else "", lim.parameter if lim else ""))
+        out.append(
+            StandRequirement(
+                name,
+                limits[k],
+                float(acc[s]),
+                lim.channel if lim else "",
+                lim.parameter if lim else "",
+            )
+        )
     return out
 
 

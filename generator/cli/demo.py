@@ -8,16 +8,16 @@ writes its files atomically.
 from __future__ import annotations
 
 import importlib.resources
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Iterator
 
+from strapcal.analysis.pipeline import RESULTS_NAME, calibrate
+from strapcal.cli.demo_render import demo_outputs
 from strapcal.codegen.run import generate_code
 from strapcal.errors import StrapcalError
-from strapcal.service.loader import load_service_file
-from strapcal.analysis.pipeline import RESULTS_NAME, calibrate
 from strapcal.readers import read_data
-from strapcal.cli.demo_render import demo_outputs
 from strapcal.results.write import write_results
+from strapcal.service.loader import load_service_file
 from strapcal.simulate.files import simulate
 from strapcal.simulate.truth import load_truth
 
@@ -28,14 +28,16 @@ DEMO_SEED = 1
 def example_file(example: str, name: str) -> Path:
     """A bundled example's file (service.xml, truth.xml), from the installed package."""
     if example not in EXAMPLES:
-        raise StrapcalError("", f"example {example!r}",
-                            f"no such bundled example (one of: {', '.join(EXAMPLES)})")
+        raise StrapcalError(
+            "", f"example {example!r}", f"no such bundled example (one of: {', '.join(EXAMPLES)})"
+        )
     path = importlib.resources.files("strapcal.examples").joinpath(example, name)
     return Path(str(path))
 
 
-def run_demo(example: str, out: Path, data: str | None = None,
-             quiet: bool = False) -> Iterator[str]:
+def run_demo(
+    example: str, out: Path, data: str | None = None, quiet: bool = False
+) -> Iterator[str]:
     """Run the chain; yields one line per file or folder written."""
     service_path = example_file(example, "service.xml")
     service = load_service_file(str(service_path))
@@ -50,8 +52,7 @@ def run_demo(example: str, out: Path, data: str | None = None,
     yield from (f"note: {n}" for n in notes)
     results_path = out / RESULTS_NAME
     write_results(results, results_path)
-    yield (f"results: {results_path} (verdict: "
-           f"{'PASS' if results.verdict.passed else 'FAIL'})")
+    yield (f"results: {results_path} (verdict: {'PASS' if results.verdict.passed else 'FAIL'})")
     yield from _downstream(results_path, out, quiet)
 
 

@@ -9,8 +9,8 @@ inside the demo certificates' validity (2020–2050), never the clock.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Iterator
 
 from strapcal.render.docs.document import write_docs
 from strapcal.render.protocol.document import write_protocol
@@ -32,10 +32,24 @@ def _sign_demo(unsigned: Path, signed: Path, keys: Path) -> list[Path]:
     eng, eng_ca = make_demo_identity(keys, "Demo engineer", DEMO_PASSPHRASE)
     qa, qa_ca = make_demo_identity(keys, "Demo QA", DEMO_PASSPHRASE)
     when = _demo_time(unsigned)
-    sign_protocol(unsigned, signed, SignRequest(eng, DEMO_PASSPHRASE, "Calibration engineer (DEMO)",
-                                                "Calibration performed (DEMO)", "", None, when))
-    sign_protocol(signed, signed, SignRequest(qa, DEMO_PASSPHRASE, "QA (DEMO)",
-                                              "Protocol approved (DEMO)", "", None, when))
+    sign_protocol(
+        unsigned,
+        signed,
+        SignRequest(
+            eng,
+            DEMO_PASSPHRASE,
+            "Calibration engineer (DEMO)",
+            "Calibration performed (DEMO)",
+            "",
+            None,
+            when,
+        ),
+    )
+    sign_protocol(
+        signed,
+        signed,
+        SignRequest(qa, DEMO_PASSPHRASE, "QA (DEMO)", "Protocol approved (DEMO)", "", None, when),
+    )
     return [eng_ca, qa_ca]
 
 

@@ -5,8 +5,12 @@ from __future__ import annotations
 from strapcal.errors import StrapcalError
 from strapcal.readers.writers import Faults
 
-_KINDS = {"bad-checksum": "bad_checksum_frames", "drop": "dropped_frames",
-          "nan": "nan_samples", "truncate": "truncate_bytes"}
+_KINDS = {
+    "bad-checksum": "bad_checksum_frames",
+    "drop": "dropped_frames",
+    "nan": "nan_samples",
+    "truncate": "truncate_bytes",
+}
 
 
 def parse_faults(options: list[str], seed: int) -> Faults | None:
@@ -18,7 +22,10 @@ def parse_faults(options: list[str], seed: int) -> Faults | None:
     for opt in options:
         kind, _, count = opt.partition("=")
         if kind not in _KINDS or not count.isdigit():
-            raise StrapcalError("--fault", opt, "expected KIND=N with KIND one of "
-                                + ", ".join(_KINDS) + " and N a whole number")
+            raise StrapcalError(
+                "--fault",
+                opt,
+                "expected KIND=N with KIND one of " + ", ".join(_KINDS) + " and N a whole number",
+            )
         values[_KINDS[kind]] = int(count)
     return Faults(seed=seed, **values)

@@ -19,8 +19,10 @@ def _signer_options(p: argparse.ArgumentParser, default_label: str) -> None:
     p.add_argument("--reason", default="Calibration protocol approved", help="signature reason")
     p.add_argument("--location", default="", help="signature location")
     p.add_argument("--field", help="signature field name (default signature-N)")
-    p.add_argument("--time", help="signing time, ISO 8601 (default SOURCE_DATE_EPOCH, else the "
-                                  "protocol's date)")
+    p.add_argument(
+        "--time",
+        help="signing time, ISO 8601 (default SOURCE_DATE_EPOCH, else the protocol's date)",
+    )
 
 
 def _protocol_args(p: argparse.ArgumentParser) -> None:
@@ -35,14 +37,23 @@ def _protocol_args(p: argparse.ArgumentParser) -> None:
 def _request(args: argparse.Namespace, p12: str):
     from strapcal.render.protocol.sign import SignRequest
     from strapcal.render.signing import read_passphrase
-    return SignRequest(Path(p12), read_passphrase(), args.signer_label, args.reason,
-                       args.location, args.field, args.time)
+
+    return SignRequest(
+        Path(p12),
+        read_passphrase(),
+        args.signer_label,
+        args.reason,
+        args.location,
+        args.field,
+        args.time,
+    )
 
 
 @command("protocol", "render the calibration protocol (PDF) from a results file", _protocol_args)
 def _protocol(args: argparse.Namespace) -> int:
     from strapcal.render.protocol.document import write_protocol
     from strapcal.render.protocol.sign import sign_protocol
+
     out = Path(args.out)
     code = Path(args.code) if args.code else None
     if not args.sign:
@@ -72,6 +83,7 @@ def _sign_args(p: argparse.ArgumentParser) -> None:
 @command("sign", "add a signature to a protocol (incremental: earlier ones stay valid)", _sign_args)
 def _sign(args: argparse.Namespace) -> int:
     from strapcal.render.protocol.sign import sign_protocol
+
     field = sign_protocol(Path(args.pdf), Path(args.out), _request(args, args.key))
     print(f"signed: {args.out} (field {field})")
     return 0
@@ -79,23 +91,31 @@ def _sign(args: argparse.Namespace) -> int:
 
 def _verify_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("pdf", help="the signed PDF")
-    p.add_argument("--trust", required=True, action="append", metavar="CERT.pem",
-                   help="trusted CA certificate (repeatable)")
+    p.add_argument(
+        "--trust",
+        required=True,
+        action="append",
+        metavar="CERT.pem",
+        help="trusted CA certificate (repeatable)",
+    )
 
 
 @command("verify", "check every signature of a PDF: integrity and trust", _verify_args)
 def _verify(args: argparse.Namespace) -> int:
     from strapcal.render.protocol.sign import verify_protocol
+
     reports = verify_protocol(Path(args.pdf), [Path(t) for t in args.trust])
     if not reports:
         print(f"{args.pdf}: no signatures")
         return 1
     for r in reports:
         when = r.signing_time.isoformat() if r.signing_time else "unknown"
-        print(f"{r.field_name}: signer {r.signer_cn!r}, time {when}, "
-              f"integrity {'ok' if r.intact and r.valid else 'FAILED'}, "
-              f"trust {'ok' if r.trusted else 'FAILED'}, covers {r.coverage}"
-              + ("" if r.ok else f" — {r.reason}"))
+        print(
+            f"{r.field_name}: signer {r.signer_cn!r}, time {when}, "
+            f"integrity {'ok' if r.intact and r.valid else 'FAILED'}, "
+            f"trust {'ok' if r.trusted else 'FAILED'}, covers {r.coverage}"
+            + ("" if r.ok else f" — {r.reason}")
+        )
     ok = all(r.ok for r in reports)
     print("all signatures valid" if ok else "verification FAILED")
     return 0 if ok else 1
@@ -111,8 +131,13 @@ def _docs_args(p: argparse.ArgumentParser) -> None:
 @command("docs", "documentation sections (Typst and PDF): model, parameters, stand", _docs_args)
 def _docs(args: argparse.Namespace) -> int:
     from strapcal.render.docs.document import write_docs
-    paths = write_docs(Path(args.input), Path(args.out), args.lang,
-                       Path(args.templates) if args.templates else None)
+
+    paths = write_docs(
+        Path(args.input),
+        Path(args.out),
+        args.lang,
+        Path(args.templates) if args.templates else None,
+    )
     for path in paths:
         print(f"wrote {path}")
     return 0

@@ -17,11 +17,10 @@ floating point), so a feature φ_j is stored as φ̃_j = φ_j / Π s_k^e_jk.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Sequence
 
 import numpy as np
-
 from strapcal.errors import StrapcalError
 from strapcal.service.features import INPUTS, Feature
 
@@ -67,8 +66,9 @@ class NormalStats:
         return self.n_features + channel
 
 
-def merge(a: NormalStats | PositionStats, b: NormalStats | PositionStats
-          ) -> tuple[int, np.ndarray, np.ndarray]:
+def merge(
+    a: NormalStats | PositionStats, b: NormalStats | PositionStats
+) -> tuple[int, np.ndarray, np.ndarray]:
     """Count, mean and M2 of the union of two disjoint sample sets (Chan et al.)."""
     n = a.count + b.count
     delta = b.mean - a.mean
@@ -91,13 +91,20 @@ def remove(total: NormalStats, held: NormalStats) -> NormalStats:
     return NormalStats(n, mean, M2, total.n_features, total.feature_scale, parts)
 
 
-def combine(parts: Sequence[PositionStats], n_features: int,
-            feature_scale: np.ndarray) -> NormalStats:
+def combine(
+    parts: Sequence[PositionStats], n_features: int, feature_scale: np.ndarray
+) -> NormalStats:
     """The moments of several positions together (pairwise merges, plan order)."""
     if not parts:
         raise ValueError("no positions to combine")
-    acc = NormalStats(parts[0].count, parts[0].mean.copy(), parts[0].M2.copy(),
-                      n_features, feature_scale, (parts[0],))
+    acc = NormalStats(
+        parts[0].count,
+        parts[0].mean.copy(),
+        parts[0].M2.copy(),
+        n_features,
+        feature_scale,
+        (parts[0],),
+    )
     for p in parts[1:]:
         n, mean, M2 = merge(acc, p)
         acc = NormalStats(n, mean, M2, n_features, feature_scale, acc.parts + (p,))
@@ -111,8 +118,7 @@ def power_of_two(x: float) -> float:
     return float(2.0 ** np.ceil(np.log2(abs(x))))
 
 
-def nominal_input_scale(g: float, max_rate: float, temperature: float = 1.0
-                        ) -> tuple[float, ...]:
+def nominal_input_scale(g: float, max_rate: float, temperature: float = 1.0) -> tuple[float, ...]:
     """Input scales from nominal magnitudes: g (m/s²) for a, `max_rate` (rad/s)
     for ω, `temperature` (K) for T, each rounded up to a power of two."""
     sa, sw, sT = power_of_two(g), power_of_two(max_rate), power_of_two(temperature)
@@ -152,10 +158,9 @@ class _FeaturePlan:
         for i, f in enumerate(sorted(needed - set(features))):
             rows[f] = n_main + i
         self.n_rows = n_main + len(needed) - len(features)
-        self.inputs = [(k, rows[_unit(k)]) for k in range(len(INPUTS))
-                       if _unit(k) in needed]
+        self.inputs = [(k, rows[_unit(k)]) for k in range(len(INPUTS)) if _unit(k) in needed]
         self.ones = [rows[f] for f in features if f.degree == 0]
-        self.steps: list[tuple[int, int, int]] = []    # (row, parent row, input row)
+        self.steps: list[tuple[int, int, int]] = []  # (row, parent row, input row)
         for f in sorted((f for f in needed if f.degree >= 2), key=lambda f: f.degree):
             parent, k = _parent(f)
             self.steps.append((rows[f], rows[parent], rows[_unit(k)]))
@@ -180,8 +185,12 @@ class Accumulator:
     when the first chunk is not representative (e.g. a static position first).
     """
 
-    def __init__(self, features: Sequence[Feature], n_channels: int,
-                 input_scale: Sequence[float] | None = None) -> None:
+    def __init__(
+        self,
+        features: Sequence[Feature],
+        n_channels: int,
+        input_scale: Sequence[float] | None = None,
+    ) -> None:
         self.features: tuple[Feature, ...] = tuple(features)
         if not self.features or len(set(self.features)) != len(self.features):
             raise ValueError("the union feature set must be non-empty and unique")
@@ -250,10 +259,14 @@ class Accumulator:
         part = self._parts.get(position)
         if part is None:
             part = self._parts[position] = PositionStats(
-                position, 0, np.zeros(self._m), np.zeros((self._m, self._m)),
-                np.zeros(self.n_channels))
+                position,
+                0,
+                np.zeros(self._m),
+                np.zeros((self._m, self._m)),
+                np.zeros(self.n_channels),
+            )
         for start in range(0, R.shape[0], BLOCK):
-            self._add_block(part, R[start:start + BLOCK], N[start:start + BLOCK])
+            self._add_block(part, R[start : start + BLOCK], N[start : start + BLOCK])
 
     def _check_chunk(self, position: str, R: np.ndarray, N: np.ndarray) -> None:
         width = 8 if self._needs_T else 7
@@ -262,8 +275,9 @@ class Accumulator:
         if N.shape != (R.shape[0], self.n_channels):
             raise ValueError(f"N must be ({R.shape[0]}, {self.n_channels}), got {N.shape}")
         if not (np.all(np.isfinite(R)) and np.all(np.isfinite(N))):
-            raise StrapcalError("", f"position {position}",
-                                "non-finite input vector or reading among the samples")
+            raise StrapcalError(
+                "", f"position {position}", "non-finite input vector or reading among the samples"
+            )
 
     @staticmethod
     def _scale_from(R: np.ndarray) -> np.ndarray:
@@ -289,9 +303,9 @@ class Accumulator:
         Z = self._Z[:, :b]
         self._plan.build(Z, R, 1.0 / self._scale)
         p = len(self.features)
-        Z[p:self._m] = N.T
-        self._add_differences(part, Z[p:self._m])
-        Zm = Z[:self._m]
+        Z[p : self._m] = N.T
+        self._add_differences(part, Z[p : self._m])
+        Zm = Z[: self._m]
         mean = (Zm @ self._ones[:b]) / b
         W = self._W[:, :b]
         np.subtract(Zm, mean[:, None], out=W)
@@ -302,7 +316,7 @@ class Accumulator:
         n = part.count + b
         delta = mean - part.mean
         part.M2 += M2
-        part.M2 += np.outer(delta, delta) * (part.count * b / n)   # Chan et al.
+        part.M2 += np.outer(delta, delta) * (part.count * b / n)  # Chan et al.
         part.mean += delta * (b / n)
         part.count = n
 
@@ -312,5 +326,4 @@ class Accumulator:
         unknown = [n for n in names if n not in self._parts]
         if unknown:
             raise ValueError(f"positions without samples: {', '.join(unknown)}")
-        return combine([self._parts[n] for n in names], len(self.features),
-                       self.feature_scale)
+        return combine([self._parts[n] for n in names], len(self.features), self.feature_scale)

@@ -6,21 +6,20 @@ from __future__ import annotations
 
 import hashlib
 import os
-from datetime import datetime, timezone
-from typing import Sequence
+from collections.abc import Sequence
+from datetime import UTC, datetime
 
 import numpy as np
-
 from strapcal import results as R
-from strapcal.version import __version__
+from strapcal.fit.channels import ChannelFit as Fit
 from strapcal.model.apply.build import build_apply_model
 from strapcal.model.apply.spec import ApplyRow
-from strapcal.service.features import linear_features
-from strapcal.fit.channels import ChannelFit as Fit
 from strapcal.model.jacobians import model_key
 from strapcal.model.physical import angle_deviation, physical_view
 from strapcal.readers.samples import Quality
 from strapcal.service import Channel, ServiceFile
+from strapcal.service.features import linear_features
+from strapcal.version import __version__
 
 _LINEAR = tuple(f.name for f in linear_features())
 _UNIT = {"accelerometer": "m/s^2", "gyro": "rad/s", "temperature": "K"}
@@ -31,8 +30,12 @@ def parameter_units(kind: str) -> dict[str, str]:
     q = _UNIT[kind]
     u = {"mu": q, "beta": f"{q} per reading unit", "alpha_x": "rad", "alpha_z": "rad"}
     cross = "rad/s/(m/s^2)" if kind == "gyro" else "(m/s^2)/(rad/s)"
-    u.update({n: cross for n in ("tau", "rho", "epsilon", "rate_cross_1", "rate_cross_2",
-                                 "rate_cross_3")})
+    u.update(
+        {
+            n: cross
+            for n in ("tau", "rho", "epsilon", "rate_cross_1", "rate_cross_2", "rate_cross_3")
+        }
+    )
     return u
 
 
@@ -43,8 +46,9 @@ def linear_part(fit: Fit) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _nominal(ch: Channel, name: str) -> float:
-    return {"mu": ch.bias, "beta": ch.scale, "alpha_x": ch.alpha_x,
-            "alpha_z": ch.alpha_z}.get(name, 0.0)
+    return {"mu": ch.bias, "beta": ch.scale, "alpha_x": ch.alpha_x, "alpha_z": ch.alpha_z}.get(
+        name, 0.0
+    )
 
 
 def _tolerance(ch: Channel, name: str) -> float | None:
@@ -59,7 +63,7 @@ def temperature_view(fit: Fit) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]
     their σ by the delta method: β = 1/K_T, μ = −K1/K_T."""
     i1, iT = fit.features.index("1"), fit.features.index("T")
     k1, kT = fit.coefficients[i1], fit.coefficients[iT]
-    J = np.array([[-1.0 / kT, k1 / kT ** 2], [0.0, -1.0 / kT ** 2]])
+    J = np.array([[-1.0 / kT, k1 / kT**2], [0.0, -1.0 / kT**2]])
     cov = fit.covariance[np.ix_([i1, iT], [i1, iT])]
     sigma = np.sqrt(np.clip(np.diag(J @ cov @ J.T), 0.0, None))
     return ("mu", "beta"), np.array([-k1 / kT, 1.0 / kT]), sigma
@@ -82,8 +86,11 @@ def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...
             value = nominal + angle_deviation(value, nominal)
         tol = _tolerance(ch, name)
         passed = None if tol is None else bool(abs(value - nominal) <= tol)
-        out.append(R.PhysicalParameter(name, float(value), float(sigma), units[name],
-                                       float(nominal), tol, passed))
+        out.append(
+            R.PhysicalParameter(
+                name, float(value), float(sigma), units[name], float(nominal), tol, passed
+            )
+        )
     return tuple(out)
 
 
@@ -92,22 +99,41 @@ def channel_fit(ch: Channel, fit: Fit) -> R.ChannelFit:
     # "lowest identifiable" is still the cross-validation's choice among what the plan sees
     selection = "fixed" if fit.degree_source == "service file" else "cross-validation"
     return R.ChannelFit(
-        channel=ch.id, kind=ch.kind, reading=ch.reading, nominal_scale=ch.scale,
-        nominal_alpha_x=ch.alpha_x, nominal_alpha_z=ch.alpha_z, degree=fit.degree,
-        degree_selection=selection, features=fit.features,
+        channel=ch.id,
+        kind=ch.kind,
+        reading=ch.reading,
+        nominal_scale=ch.scale,
+        nominal_alpha_x=ch.alpha_x,
+        nominal_alpha_z=ch.alpha_z,
+        degree=fit.degree,
+        degree_selection=selection,
+        features=fit.features,
         coefficients=tuple(map(float, fit.coefficients)),
         covariance=tuple(tuple(map(float, row)) for row in fit.covariance),
-        residual_sigma=float(fit.sigma), noise_sigma=float(fit.noise_sigma),
-        condition_number=float(fit.condition_number), rank=int(fit.rank),
-        n_samples=int(fit.n_samples), dof=int(fit.dof),
-        degree_table=tuple(R.DegreeScore(s.degree, s.n_features, float(s.rms_in_sample),
-                                         None if s.rms_held_out is None or
-                                         not np.isfinite(s.rms_held_out)
-                                         else float(s.rms_held_out), s.identifiable)
-                           for s in fit.degree_table),
-        residuals=tuple(R.PositionResidual(p.position, p.samples, float(p.mean_residual),
-                                           float(p.rms_residual), p.flagged)
-                        for p in fit.positions),
+        residual_sigma=float(fit.sigma),
+        noise_sigma=float(fit.noise_sigma),
+        condition_number=float(fit.condition_number),
+        rank=int(fit.rank),
+        n_samples=int(fit.n_samples),
+        dof=int(fit.dof),
+        degree_table=tuple(
+            R.DegreeScore(
+                s.degree,
+                s.n_features,
+                float(s.rms_in_sample),
+                None
+                if s.rms_held_out is None or not np.isfinite(s.rms_held_out)
+                else float(s.rms_held_out),
+                s.identifiable,
+            )
+            for s in fit.degree_table
+        ),
+        residuals=tuple(
+            R.PositionResidual(
+                p.position, p.samples, float(p.mean_residual), float(p.rms_residual), p.flagged
+            )
+            for p in fit.positions
+        ),
         flagged_positions=tuple(fit.flagged),
         parameters=physical_parameters(ch, fit),
     )
@@ -126,7 +152,7 @@ def created_from() -> str:
     """What dates this results file: SOURCE_DATE_EPOCH if set, never the clock."""
     epoch = os.environ.get("SOURCE_DATE_EPOCH")
     if epoch and epoch.strip().isdigit():
-        when = datetime.fromtimestamp(int(epoch), tz=timezone.utc)
+        when = datetime.fromtimestamp(int(epoch), tz=UTC)
         return f"SOURCE_DATE_EPOCH {when.strftime('%Y-%m-%dT%H:%M:%SZ')}"
     return "undated (SOURCE_DATE_EPOCH not set)"
 
@@ -141,23 +167,51 @@ def model_hash(service: ServiceFile) -> str:
     return h.hexdigest()
 
 
-def header(service: ServiceFile, raw_sha: dict[str, str], kinematics: str,
-           test_date: str | None) -> R.Header:
+def header(
+    service: ServiceFile, raw_sha: dict[str, str], kinematics: str, test_date: str | None
+) -> R.Header:
     """Provenance, device, stand, plan and protocol settings."""
     st, dev, pr = service.stand, service.device, service.protocol
     return R.Header(
-        format_version=R.FORMAT_VERSION, tool_version=__version__, created_from=created_from(),
+        format_version=R.FORMAT_VERSION,
+        tool_version=__version__,
+        created_from=created_from(),
         service_file=R.FileHash(os.path.basename(service.path), service.sha256),
         model_hash=model_hash(service),
         raw_files=tuple(R.FileHash(p, s) for p, s in sorted(raw_sha.items())),
         device=R.DeviceInfo(dev.id, dev.type, dev.model, dev.serial, dev.description),
-        stand=R.StandInfo(st.name, st.latitude, st.g, st.earth_rate, st.lever_arm,
-                          st.accuracy, st.sequence, st.gravity_convention, kinematics),
-        plan=tuple(R.PlanPosition(p.index, p.name, p.kind, p.psi_i, p.psi_m, p.psi_o, p.rate,
-                                  p.total_angle, p.duration, p.temperature)
-                   for p in service.plan.positions),
-        protocol=R.ProtocolInfo(pr.language, pr.operator, pr.organisation,
-                                tuple(R.Approver(r, n) for r, n in pr.approvers)),
+        stand=R.StandInfo(
+            st.name,
+            st.latitude,
+            st.g,
+            st.earth_rate,
+            st.lever_arm,
+            st.accuracy,
+            st.sequence,
+            st.gravity_convention,
+            kinematics,
+        ),
+        plan=tuple(
+            R.PlanPosition(
+                p.index,
+                p.name,
+                p.kind,
+                p.psi_i,
+                p.psi_m,
+                p.psi_o,
+                p.rate,
+                p.total_angle,
+                p.duration,
+                p.temperature,
+            )
+            for p in service.plan.positions
+        ),
+        protocol=R.ProtocolInfo(
+            pr.language,
+            pr.operator,
+            pr.organisation,
+            tuple(R.Approver(r, n) for r, n in pr.approvers),
+        ),
         test_date=test_date,
     )
 

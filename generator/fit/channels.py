@@ -8,19 +8,18 @@ differences, and a per-position residual summary with outlier flags.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from typing import Iterable, Sequence
 
 import numpy as np
-
+from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator, NormalStats
 from strapcal.fit.crossval import DegreeScore, choose_degree, cross_validate
-from strapcal.errors import StrapcalError
-from strapcal.service.features import Feature, feature_set
-from strapcal.service import ServiceFile
 from strapcal.fit.solve import LstsqResult, position_residuals, solve_channel
+from strapcal.service import ServiceFile
+from strapcal.service.features import Feature, feature_set
 
-Chunk = tuple[str, np.ndarray, np.ndarray]   # (position name, R (n, 7|8), N (n, C))
+Chunk = tuple[str, np.ndarray, np.ndarray]  # (position name, R (n, 7|8), N (n, C))
 
 
 @dataclass(frozen=True)
@@ -39,7 +38,7 @@ class ChannelSpec:
     terms: tuple[str, ...] | None = None
     residual_flag_sigma: float = 5.0
     with_temperature: bool = False
-    position_bias: float = 0.0          # σ of a bias constant within a position, reading units
+    position_bias: float = 0.0  # σ of a bias constant within a position, reading units
 
     def features(self, degree: int) -> tuple[Feature, ...]:
         """The channel's features at `degree`."""
@@ -101,12 +100,15 @@ def uses_temperature(service: ServiceFile) -> bool:
     that names T among its nonlinear inputs or terms."""
     if any(ch.kind == "temperature" for ch in service.device.channels):
         return True
-    return any("T" in cm.nonlinear or any("T" in t for t in (cm.terms or ()))
-               for cm in service.model.channels)
+    return any(
+        "T" in cm.nonlinear or any("T" in t for t in (cm.terms or ()))
+        for cm in service.model.channels
+    )
 
 
-def specs_from_service(service: ServiceFile, with_temperature: bool | None = None
-                       ) -> list[ChannelSpec]:
+def specs_from_service(
+    service: ServiceFile, with_temperature: bool | None = None
+) -> list[ChannelSpec]:
     """One ChannelSpec per device channel, in device order (the columns of N).
     `with_temperature` None: as `uses_temperature` says."""
     if with_temperature is None:
@@ -116,9 +118,19 @@ def specs_from_service(service: ServiceFile, with_temperature: bool | None = Non
         cm = service.model.for_channel(ch.id)
         # The datasheet's bias instability: over a dwell short of its correlation
         # time it is an offset that stays put within a position.
-        out.append(ChannelSpec(ch.id, ch.kind, cm.degree, cm.max_degree, cm.nonlinear,
-                               cm.terms, service.model.residual_flag_sigma,
-                               with_temperature, ch.bias_instability / abs(ch.scale)))
+        out.append(
+            ChannelSpec(
+                ch.id,
+                ch.kind,
+                cm.degree,
+                cm.max_degree,
+                cm.nonlinear,
+                cm.terms,
+                service.model.residual_flag_sigma,
+                with_temperature,
+                ch.bias_instability / abs(ch.scale),
+            )
+        )
     return out
 
 
@@ -132,9 +144,13 @@ def union_features(specs: Sequence[ChannelSpec]) -> tuple[Feature, ...]:
     return tuple(sorted(seen, key=lambda f: f.degree))
 
 
-def fit_stream(chunks: Iterable[Chunk], specs: Sequence[ChannelSpec], cv_folds: int = 0,
-               input_scale: Sequence[float] | None = None, source: str = ""
-               ) -> list[ChannelFit]:
+def fit_stream(
+    chunks: Iterable[Chunk],
+    specs: Sequence[ChannelSpec],
+    cv_folds: int = 0,
+    input_scale: Sequence[float] | None = None,
+    source: str = "",
+) -> list[ChannelFit]:
     """Accumulate `chunks` (position, R SI, N reading units) and fit every channel."""
     acc = Accumulator(union_features(specs), len(specs), input_scale)
     for position, R, N in chunks:
@@ -142,8 +158,9 @@ def fit_stream(chunks: Iterable[Chunk], specs: Sequence[ChannelSpec], cv_folds: 
     return fit_channels(acc, specs, cv_folds, source)
 
 
-def fit_channels(acc: Accumulator, specs: Sequence[ChannelSpec], cv_folds: int = 0,
-                 source: str = "") -> list[ChannelFit]:
+def fit_channels(
+    acc: Accumulator, specs: Sequence[ChannelSpec], cv_folds: int = 0, source: str = ""
+) -> list[ChannelFit]:
     """Fit each channel (specs in the column order of N) from the accumulator.
     `source` (the service file) names the file in error messages."""
     if len(specs) != acc.n_channels:
@@ -153,12 +170,12 @@ def fit_channels(acc: Accumulator, specs: Sequence[ChannelSpec], cv_folds: int =
     candidates = {i: {d: s.features(d) for d in s.degrees()} for i, s in enumerate(specs)}
     total = acc.stats()
     table = cross_validate(acc, candidates, cv_folds, source, total)
-    return [_fit_one(acc, total, i, spec, table[i], source)
-            for i, spec in enumerate(specs)]
+    return [_fit_one(acc, total, i, spec, table[i], source) for i, spec in enumerate(specs)]
 
 
-def _pick_degree(spec: ChannelSpec, scores: list[DegreeScore], source: str,
-                 where: str) -> tuple[int, str]:
+def _pick_degree(
+    spec: ChannelSpec, scores: list[DegreeScore], source: str, where: str
+) -> tuple[int, str]:
     if spec.degree is not None:
         return spec.degree, "service file"
     chosen = choose_degree(scores)
@@ -171,8 +188,14 @@ def _pick_degree(spec: ChannelSpec, scores: list[DegreeScore], source: str,
     raise StrapcalError(source, where, scores[0].note)
 
 
-def _fit_one(acc: Accumulator, total: NormalStats, index: int, spec: ChannelSpec,
-             scores: list[DegreeScore], source: str) -> ChannelFit:
+def _fit_one(
+    acc: Accumulator,
+    total: NormalStats,
+    index: int,
+    spec: ChannelSpec,
+    scores: list[DegreeScore],
+    source: str,
+) -> ChannelFit:
     where = f"channel {spec.channel}"
     degree, how = _pick_degree(spec, scores, source, where)
     feats = spec.features(degree)
@@ -182,14 +205,29 @@ def _fit_one(acc: Accumulator, total: NormalStats, index: int, spec: ChannelSpec
     rows = flag_positions(acc, cols, index, res, noise, spec.residual_flag_sigma)
     correlated = position_bias_covariance(acc, cols, res.inverse, spec.position_bias)
     return ChannelFit(
-        spec.channel, spec.kind, degree, how, tuple(f.name for f in feats),
-        res.coefficients, res.covariance + correlated, float(np.sqrt(res.sigma2)), noise,
-        res.condition_number, res.rank, res.n_samples, res.dof, tuple(scores),
-        rows, tuple(r.position for r in rows if r.flagged), correlated)
+        spec.channel,
+        spec.kind,
+        degree,
+        how,
+        tuple(f.name for f in feats),
+        res.coefficients,
+        res.covariance + correlated,
+        float(np.sqrt(res.sigma2)),
+        noise,
+        res.condition_number,
+        res.rank,
+        res.n_samples,
+        res.dof,
+        tuple(scores),
+        rows,
+        tuple(r.position for r in rows if r.flagged),
+        correlated,
+    )
 
 
-def position_bias_covariance(acc: Accumulator, cols: np.ndarray, inverse: np.ndarray,
-                             sigma_b: float) -> np.ndarray:
+def position_bias_covariance(
+    acc: Accumulator, cols: np.ndarray, inverse: np.ndarray, sigma_b: float
+) -> np.ndarray:
     """What a bias offset that is constant within each position and independent
     between positions (1σ `sigma_b`, reading units) adds to the LS covariance:
     σ_b²·(XᵀX)⁻¹·(Σ_p s_p s_pᵀ)·(XᵀX)⁻¹ with s_p = Σ_{i∈p} φ_i (the sandwich of
@@ -199,10 +237,11 @@ def position_bias_covariance(acc: Accumulator, cols: np.ndarray, inverse: np.nda
     if sigma_b == 0.0:
         return np.zeros_like(inverse)
     scale = acc.feature_scale[cols]
-    sums = np.array([acc.position(p).count * acc.position(p).mean[cols] * scale
-                     for p in acc.positions])
+    sums = np.array(
+        [acc.position(p).count * acc.position(p).mean[cols] * scale for p in acc.positions]
+    )
     middle = inverse @ sums.T
-    return sigma_b ** 2 * (middle @ middle.T)
+    return sigma_b**2 * (middle @ middle.T)
 
 
 def noise_sigma(acc: Accumulator, channel: int) -> float:
@@ -213,8 +252,9 @@ def noise_sigma(acc: Accumulator, channel: int) -> float:
     return float(np.sqrt(sq / (2.0 * pairs))) if pairs else float("nan")
 
 
-def flag_positions(acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqResult,
-                   noise: float, k: float) -> tuple[PositionResidual, ...]:
+def flag_positions(
+    acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqResult, noise: float, k: float
+) -> tuple[PositionResidual, ...]:
     """Residual summary per position, with two flags (reading units throughout):
 
     * offset: |r̄_p| > k·max(σ_p/√n_p, s_b), with σ_p the position's own
@@ -234,12 +274,13 @@ def flag_positions(acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqR
     means = np.array([r[2] for r in rows])
     s_b = 1.4826 * float(np.median(np.abs(means - np.median(means))))
     s_m = float(np.median([r[4] for r in rows]))
-    floor = 64 * np.finfo(float).eps * max(r[5] for r in rows)   # exact data: rounding
+    floor = 64 * np.finfo(float).eps * max(r[5] for r in rows)  # exact data: rounding
     return tuple(_flag(*r[:5], s_b, s_m, floor, k) for r in rows)
 
 
-def _position_rows(acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqResult,
-                   fallback: float) -> list[tuple[str, int, float, float, float, float]]:
+def _position_rows(
+    acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqResult, fallback: float
+) -> list[tuple[str, int, float, float, float, float]]:
     """Per position: name, samples, mean residual, residual RMS, first-difference
     noise (`fallback` for a single sample), |mean reading|."""
     K = (res.coefficients * acc.feature_scale[cols])[:, None]
@@ -248,16 +289,31 @@ def _position_rows(acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqR
     for name in acc.positions:
         part = acc.position(name)
         mean_r, sse = position_residuals(part, cols, p, [channel], K)
-        s_p = (float(np.sqrt(part.diff_sq[channel] / (2 * part.n_diff)))
-               if part.n_diff else fallback)
-        rows.append((name, part.count, float(mean_r[0]),
-                     float(np.sqrt(sse[0] / part.count)), s_p,
-                     abs(float(part.mean[p + channel]))))
+        s_p = float(np.sqrt(part.diff_sq[channel] / (2 * part.n_diff))) if part.n_diff else fallback
+        rows.append(
+            (
+                name,
+                part.count,
+                float(mean_r[0]),
+                float(np.sqrt(sse[0] / part.count)),
+                s_p,
+                abs(float(part.mean[p + channel])),
+            )
+        )
     return rows
 
 
-def _flag(name: str, n: int, mean_r: float, rms: float, s_p: float, s_b: float,
-          s_m: float, floor: float, k: float) -> PositionResidual:
+def _flag(
+    name: str,
+    n: int,
+    mean_r: float,
+    rms: float,
+    s_p: float,
+    s_b: float,
+    s_m: float,
+    floor: float,
+    k: float,
+) -> PositionResidual:
     limit = k * max(s_p / np.sqrt(n), s_b, floor)
     why = []
     if abs(mean_r) > limit:

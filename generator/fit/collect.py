@@ -11,14 +11,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-
+from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.fit.channels import ChannelSpec, union_features
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
 from strapcal.readers.quality import check_limits
-from strapcal.errors import StrapcalError
 from strapcal.readers.samples import Quality, SampleChunk
 from strapcal.service import Position, ServiceFile
 
@@ -63,8 +62,9 @@ def _max_temperature(service: ServiceFile) -> float:
     return max(temps or [300.0])
 
 
-def _realised_rate(first: tuple[float, float] | None, last: tuple[float, float] | None
-                   ) -> float | None:
+def _realised_rate(
+    first: tuple[float, float] | None, last: tuple[float, float] | None
+) -> float | None:
     if first is None or last is None or last[0] <= first[0]:
         return None
     return (last[1] - first[1]) / (last[0] - first[0])
@@ -82,14 +82,21 @@ def _temperature(service: ServiceFile, pos: Position, chunk: SampleChunk) -> np.
         return chunk.temperature
     if pos.temperature is not None:
         return np.full(len(chunk), pos.temperature)
-    raise StrapcalError(service.path, f"line {pos.line}: position {pos.name}",
-                        "the model uses temperature, but the data logs none and the "
-                        "position sets none")
+    raise StrapcalError(
+        service.path,
+        f"line {pos.line}: position {pos.name}",
+        "the model uses temperature, but the data logs none and the position sets none",
+    )
 
 
-def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulator,
-                   noise: _Series | None, with_temperature: bool
-                   ) -> tuple[np.ndarray, float | None, bool, float]:
+def _position_pass(
+    service: ServiceFile,
+    pos: Position,
+    samples,
+    acc: Accumulator,
+    noise: _Series | None,
+    with_temperature: bool,
+) -> tuple[np.ndarray, float | None, bool, float]:
     total = np.zeros(len(service.device.channels))
     count = 0
     first: tuple[float, float] | None = None
@@ -128,8 +135,9 @@ def _position_pass(service: ServiceFile, pos: Position, samples, acc: Accumulato
     return total / max(count, 1), _realised_rate(first, last), logged, t_sum / max(count, 1)
 
 
-def collect(service: ServiceFile, raw: ServiceRawData, specs: list[ChannelSpec],
-            quiet: bool = False) -> Collected:
+def collect(
+    service: ServiceFile, raw: ServiceRawData, specs: list[ChannelSpec], quiet: bool = False
+) -> Collected:
     """Read every position once; returns the filled accumulator and the side data.
 
     Raises StrapcalError when a position's data quality is beyond the service
@@ -142,12 +150,12 @@ def collect(service: ServiceFile, raw: ServiceRawData, specs: list[ChannelSpec],
     out = Collected(acc, [], {}, {}, {}, False)
     for pos, samples in zip(service.plan.positions, raw.positions):
         series = _Series() if pos.kind == "static" else None
-        mean, rate, logged, temperature = _position_pass(service, pos, samples, acc,
-                                                         series, with_temperature)
+        mean, rate, logged, temperature = _position_pass(
+            service, pos, samples, acc, series, with_temperature
+        )
         if with_temperature:
             out.mean_temperature[pos.name] = temperature
-        check_limits(samples.quality, raw.places.get(pos.name, {}), raw.limits,
-                     raw.checksum_name)
+        check_limits(samples.quality, raw.places.get(pos.name, {}), raw.limits, raw.checksum_name)
         out.quality.append(samples.quality)
         out.means[pos.name] = mean
         if series is not None and series.parts:

@@ -12,17 +12,16 @@ model that merely memorises positions.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Mapping, Sequence
 
 import numpy as np
-
-from strapcal.fit.accumulate import Accumulator, NormalStats, remove
 from strapcal.errors import StrapcalError
-from strapcal.service.features import Feature
+from strapcal.fit.accumulate import Accumulator, NormalStats, remove
 from strapcal.fit.solve import coefficients, factor, position_residuals, solve_channels
+from strapcal.service.features import Feature
 
-DEGREE_TOLERANCE = 0.02   # a higher degree must beat the lower by more than 2 %
+DEGREE_TOLERANCE = 0.02  # a higher degree must beat the lower by more than 2 %
 
 
 @dataclass(frozen=True)
@@ -40,8 +39,9 @@ class DegreeScore:
     note: str = ""
 
 
-def make_folds(positions: Sequence[str], cv_folds: int = 0, source: str = ""
-               ) -> list[tuple[str, ...]]:
+def make_folds(
+    positions: Sequence[str], cv_folds: int = 0, source: str = ""
+) -> list[tuple[str, ...]]:
     """The held-out position groups: one per position for `cv_folds` 0 (leave one
     position out), else `cv_folds` contiguous groups in plan order."""
     where = "model: cv-folds"
@@ -50,14 +50,14 @@ def make_folds(positions: Sequence[str], cv_folds: int = 0, source: str = ""
     if cv_folds == 0 or cv_folds >= len(positions):
         return [(p,) for p in positions]
     if cv_folds < 2:
-        raise StrapcalError(source, where, f"cv-folds is {cv_folds}: use 0 (leave one "
-                            "position out) or at least 2")
+        raise StrapcalError(
+            source, where, f"cv-folds is {cv_folds}: use 0 (leave one position out) or at least 2"
+        )
     groups = np.array_split(np.arange(len(positions)), cv_folds)
     return [tuple(positions[i] for i in g) for g in groups]
 
 
-def choose_degree(scores: Sequence[DegreeScore],
-                  tolerance: float = DEGREE_TOLERANCE) -> int | None:
+def choose_degree(scores: Sequence[DegreeScore], tolerance: float = DEGREE_TOLERANCE) -> int | None:
     """The lowest identifiable degree whose held-out RMS is within `tolerance`
     (relative) of the best held-out RMS: a higher degree is chosen only when it
     improves the held-out error by more than ~2 % over every lower one that is
@@ -69,8 +69,9 @@ def choose_degree(scores: Sequence[DegreeScore],
     return min(s.degree for s in ok if s.rms_held_out <= best * (1.0 + tolerance))
 
 
-def _groups(candidates: Mapping[int, Mapping[int, tuple[Feature, ...]]]
-            ) -> dict[tuple[Feature, ...], list[tuple[int, int]]]:
+def _groups(
+    candidates: Mapping[int, Mapping[int, tuple[Feature, ...]]],
+) -> dict[tuple[Feature, ...], list[tuple[int, int]]]:
     """Channels (and their degree) sharing one feature set share one factorisation."""
     out: dict[tuple[Feature, ...], list[tuple[int, int]]] = {}
     for channel, by_degree in candidates.items():
@@ -79,9 +80,13 @@ def _groups(candidates: Mapping[int, Mapping[int, tuple[Feature, ...]]]
     return out
 
 
-def _held_out(acc: Accumulator, folds: list[tuple[str, ...]],
-              train: list[NormalStats], feats: tuple[Feature, ...],
-              channels: list[int]) -> tuple[np.ndarray, str]:
+def _held_out(
+    acc: Accumulator,
+    folds: list[tuple[str, ...]],
+    train: list[NormalStats],
+    feats: tuple[Feature, ...],
+    channels: list[int],
+) -> tuple[np.ndarray, str]:
     """Held-out RMS per channel of one feature set; inf and a note if a fold's
     training positions cannot determine it."""
     cols = acc.columns(feats)
@@ -92,7 +97,8 @@ def _held_out(acc: Accumulator, folds: list[tuple[str, ...]],
             K = coefficients(factor(st, cols, const), channels)
         except np.linalg.LinAlgError:
             return np.full(len(channels), np.inf), (
-                f"without position(s) {', '.join(fold)} the set is undetermined")
+                f"without position(s) {', '.join(fold)} the set is undetermined"
+            )
         for name in fold:
             part = acc.position(name)
             sse += position_residuals(part, cols, st.n_features, channels, K)[1]
@@ -100,10 +106,13 @@ def _held_out(acc: Accumulator, folds: list[tuple[str, ...]],
     return np.sqrt(sse / n), ""
 
 
-def cross_validate(acc: Accumulator,
-                   candidates: Mapping[int, Mapping[int, tuple[Feature, ...]]],
-                   cv_folds: int = 0, source: str = "",
-                   total: NormalStats | None = None) -> dict[int, list[DegreeScore]]:
+def cross_validate(
+    acc: Accumulator,
+    candidates: Mapping[int, Mapping[int, tuple[Feature, ...]]],
+    cv_folds: int = 0,
+    source: str = "",
+    total: NormalStats | None = None,
+) -> dict[int, list[DegreeScore]]:
     """Score every candidate feature set: `candidates[channel][degree]` = features
     (a subset of the union). Returns, per channel, the scores in degree order.
     `total`: `acc.stats()`, if the caller has it already."""
@@ -118,14 +127,12 @@ def cross_validate(acc: Accumulator,
             fits = solve_channels(total, cols, feats, channels, source)
         except StrapcalError as exc:
             for c, d in members:
-                scores[c].append(DegreeScore(d, len(feats), np.nan, np.nan, False,
-                                             exc.reason))
+                scores[c].append(DegreeScore(d, len(feats), np.nan, np.nan, False, exc.reason))
             continue
         held, note = _held_out(acc, folds, train, feats, channels)
         for (c, d), fit, h in zip(members, fits, held):
             rms_in = float(np.sqrt(fit.rss / fit.n_samples))
-            scores[c].append(DegreeScore(d, len(feats), rms_in, float(h),
-                                         not note, note))
+            scores[c].append(DegreeScore(d, len(feats), rms_in, float(h), not note, note))
     for c in scores:
         scores[c].sort(key=lambda s: s.degree)
     return scores

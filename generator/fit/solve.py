@@ -17,19 +17,18 @@ n_p·(N̄_p − K·φ̄_p)², so the large offsets and signals of the readings n
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve, eigh
-
-from strapcal.fit.accumulate import NormalStats, PositionStats
 from strapcal.errors import StrapcalError
+from strapcal.fit.accumulate import NormalStats, PositionStats
 from strapcal.service.features import Feature
 
-RANK_TOL = 1e-10     # relative, on eigenvalues of the equilibrated normal matrix
-PIVOT_TOL = 1e-10    # smallest admissible Cholesky pivot of a unit-diagonal matrix
-MAX_NAMED = 3        # null directions named in a message
+RANK_TOL = 1e-10  # relative, on eigenvalues of the equilibrated normal matrix
+PIVOT_TOL = 1e-10  # smallest admissible Cholesky pivot of a unit-diagonal matrix
+MAX_NAMED = 3  # null directions named in a message
 
 
 @dataclass(frozen=True)
@@ -62,20 +61,29 @@ class LstsqResult:
     condition_number: float
     rank: int
     n_samples: int
-    inverse: np.ndarray | None = None   # (XᵀX)⁻¹, SI feature units, for other noise models
+    inverse: np.ndarray | None = None  # (XᵀX)⁻¹, SI feature units, for other noise models
 
 
-def check_rank(stats: NormalStats, cols: np.ndarray, features: Sequence[Feature],
-               source: str = "", where: str = "") -> tuple[float, int]:
+def check_rank(
+    stats: NormalStats,
+    cols: np.ndarray,
+    features: Sequence[Feature],
+    source: str = "",
+    where: str = "",
+) -> tuple[float, int]:
     """The 2-norm condition number of the column-equilibrated design and its rank;
     StrapcalError naming the undetermined feature(s) if the rank is short."""
     A = stats.normal_matrix(cols)
     d = np.sqrt(np.diag(A))
     if np.any(d == 0.0):
         zero = ", ".join(features[j].name for j in np.flatnonzero(d == 0.0))
-        raise StrapcalError(source, where, f"the plan cannot determine feature {zero}: it "
-                            "is zero in every sample; add positions that excite it or "
-                            "remove the term")
+        raise StrapcalError(
+            source,
+            where,
+            f"the plan cannot determine feature {zero}: it "
+            "is zero in every sample; add positions that excite it or "
+            "remove the term",
+        )
     lam, V = eigh(A / np.outer(d, d))
     null = lam <= RANK_TOL * lam[-1]
     if np.any(null):
@@ -100,8 +108,10 @@ def collinearity_message(null: np.ndarray, features: Sequence[Feature]) -> str:
         parts.append(f"feature {features[main].name}{with_}")
     if null.shape[1] > MAX_NAMED:
         parts.append(f"{null.shape[1] - MAX_NAMED} more undetermined combinations")
-    return (f"the plan cannot determine {'; '.join(parts)}: add positions that vary "
-            "these terms independently, or remove the term")
+    return (
+        f"the plan cannot determine {'; '.join(parts)}: add positions that vary "
+        "these terms independently, or remove the term"
+    )
 
 
 def factor(stats: NormalStats, cols: np.ndarray, const: int | None) -> Factor:
@@ -135,27 +145,35 @@ def coefficients(f: Factor, channels: Sequence[int]) -> np.ndarray:
     K = np.zeros((len(f.cols), len(ch)))
     K[f.rest] = x
     if f.const is not None:
-        K[f.const] = st.mean[ch] - st.mean[rc] @ x     # intercept from the means
+        K[f.const] = st.mean[ch] - st.mean[rc] @ x  # intercept from the means
     return K
 
 
-def position_residuals(part: PositionStats | NormalStats, cols: np.ndarray,
-                       n_features: int, channels: Sequence[int], K: np.ndarray
-                       ) -> tuple[np.ndarray, np.ndarray]:
+def position_residuals(
+    part: PositionStats | NormalStats,
+    cols: np.ndarray,
+    n_features: int,
+    channels: Sequence[int],
+    K: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
     """Per channel, the mean residual N̄ − K̃·φ̄ and the sum of squared residuals
     (reading units, units²) of the samples of `part` under scaled coefficients K."""
     ch = n_features + np.asarray(channels, dtype=int)
     K = K.reshape(len(cols), len(ch))
     mean_res = part.mean[ch] - part.mean[cols] @ K
     Mcc = part.M2[np.ix_(cols, cols)]
-    within = (part.M2[ch, ch] - 2.0 * np.sum(K * part.M2[np.ix_(cols, ch)], axis=0)
-              + np.sum(K * (Mcc @ K), axis=0))
+    within = (
+        part.M2[ch, ch]
+        - 2.0 * np.sum(K * part.M2[np.ix_(cols, ch)], axis=0)
+        + np.sum(K * (Mcc @ K), axis=0)
+    )
     # Rounding can leave a tiny negative within-position sum for exact data.
-    return mean_res, np.maximum(within, 0.0) + part.count * mean_res ** 2
+    return mean_res, np.maximum(within, 0.0) + part.count * mean_res**2
 
 
-def sum_squared_residuals(stats: NormalStats, cols: np.ndarray, channels: Sequence[int],
-                          K: np.ndarray) -> np.ndarray:
+def sum_squared_residuals(
+    stats: NormalStats, cols: np.ndarray, channels: Sequence[int], K: np.ndarray
+) -> np.ndarray:
     """Σ(N − K̃·φ̃)² per channel over all samples of `stats`, position by position."""
     parts: Sequence[PositionStats | NormalStats] = stats.parts or (stats,)
     total = np.zeros(len(channels))
@@ -179,9 +197,14 @@ def inverse_normal(f: Factor) -> np.ndarray:
     return inv
 
 
-def solve_channels(stats: NormalStats, cols: np.ndarray, features: Sequence[Feature],
-                   channels: Sequence[int], source: str = "", where: str = ""
-                   ) -> list[LstsqResult]:
+def solve_channels(
+    stats: NormalStats,
+    cols: np.ndarray,
+    features: Sequence[Feature],
+    channels: Sequence[int],
+    source: str = "",
+    where: str = "",
+) -> list[LstsqResult]:
     """Least squares of `channels` (indices into N) on `features` (union columns
     `cols`) over the samples of `stats`; StrapcalError if the set is not identifiable
     or there are no more samples than features."""
@@ -193,18 +216,38 @@ def solve_channels(stats: NormalStats, cols: np.ndarray, features: Sequence[Feat
         raise StrapcalError(source, where, f"the feature set cannot be solved: {exc}")
     dof = stats.count - len(cols)
     if dof <= 0:
-        raise StrapcalError(source, where, f"{stats.count} samples for {len(cols)} "
-                            "features: need more samples than features")
+        raise StrapcalError(
+            source,
+            where,
+            f"{stats.count} samples for {len(cols)} features: need more samples than features",
+        )
     K = coefficients(f, channels)
     rss = sum_squared_residuals(stats, cols, channels, K)
     scale = stats.feature_scale[cols]
     inv = inverse_normal(f) / np.outer(scale, scale)
-    return [LstsqResult(K[:, i] / scale, (rss[i] / dof) * inv, float(rss[i]), dof,
-                        float(rss[i] / dof), cond, rank, stats.count, inv)
-            for i in range(len(channels))]
+    return [
+        LstsqResult(
+            K[:, i] / scale,
+            (rss[i] / dof) * inv,
+            float(rss[i]),
+            dof,
+            float(rss[i] / dof),
+            cond,
+            rank,
+            stats.count,
+            inv,
+        )
+        for i in range(len(channels))
+    ]
 
 
-def solve_channel(stats: NormalStats, cols: np.ndarray, features: Sequence[Feature],
-                  channel: int, source: str = "", where: str = "") -> LstsqResult:
+def solve_channel(
+    stats: NormalStats,
+    cols: np.ndarray,
+    features: Sequence[Feature],
+    channel: int,
+    source: str = "",
+    where: str = "",
+) -> LstsqResult:
     """`solve_channels` for one channel."""
     return solve_channels(stats, cols, features, [channel], source, where)[0]

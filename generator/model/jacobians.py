@@ -26,12 +26,12 @@ import hashlib
 import importlib.metadata
 import os
 import tempfile
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
-
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import rate_of
 from strapcal.service import Position, Stand
@@ -40,9 +40,13 @@ FORMAT_VERSION = "strapcal-jacobians-1"
 STAND_PARAMETERS = ("g", "Omega_E", "Omega_c", "phi", "psi_I", "psi_M", "psi_O", "chi")
 CHANNEL_PARAMETERS = ("mu", "beta", "tau", "rho", "epsilon", "alpha_X", "alpha_Z")
 _ARGS = STAND_PARAMETERS + CHANNEL_PARAMETERS
-_VIEW_ALIASES = {"instant": "instant", "static": "instant",
-                 "full-turn": "full-turn", "dynamic": "full-turn"}
-_MEMORY: dict[str, "ChannelJacobians"] = {}
+_VIEW_ALIASES = {
+    "instant": "instant",
+    "static": "instant",
+    "full-turn": "full-turn",
+    "dynamic": "full-turn",
+}
+_MEMORY: dict[str, ChannelJacobians] = {}
 
 
 @dataclass(frozen=True)
@@ -55,7 +59,7 @@ class StandValues:
     chi: float = 1.0
 
     @classmethod
-    def from_stand(cls, stand: Stand, chi: float = 1.0) -> "StandValues":
+    def from_stand(cls, stand: Stand, chi: float = 1.0) -> StandValues:
         """The nominal values of `stand`."""
         return cls(stand.g, stand.earth_rate, stand.latitude, chi)
 
@@ -70,11 +74,12 @@ class PositionArrays:
     omega_c: np.ndarray
 
     @classmethod
-    def from_positions(cls, positions: Sequence[Position]) -> "PositionArrays":
+    def from_positions(cls, positions: Sequence[Position]) -> PositionArrays:
         """The plan's angles and commanded rates (strapcal.model.kinematics.rate_of)."""
         col = lambda f: np.array([f(p) for p in positions], dtype=float)  # noqa: E731
-        return cls(col(lambda p: p.psi_i), col(lambda p: p.psi_m),
-                   col(lambda p: p.psi_o), col(rate_of))
+        return cls(
+            col(lambda p: p.psi_i), col(lambda p: p.psi_m), col(lambda p: p.psi_o), col(rate_of)
+        )
 
     def __len__(self) -> int:
         return int(np.asarray(self.psi_i).shape[0])
@@ -89,37 +94,51 @@ class ChannelJacobians:
     For accelerometers τ, ρ, ε are the rate cross-sensitivity (nominally 0).
     """
 
-    def __init__(self, kind: str, view: str, model_hash: str,
-                 namespace: dict[str, Any], source_file: str) -> None:
+    def __init__(
+        self, kind: str, view: str, model_hash: str, namespace: dict[str, Any], source_file: str
+    ) -> None:
         self.kind, self.view, self.model_hash = kind, view, model_hash
         self.source_file = source_file
         self._f: dict[str, Callable[..., tuple]] = {
-            k: namespace[k] for k in ("reading", "d_stand", "d_channel")}
+            k: namespace[k] for k in ("reading", "d_stand", "d_channel")
+        }
 
-    def _call(self, name: str, sv: StandValues, cv: Sequence[float],
-              pos: PositionArrays) -> np.ndarray:
+    def _call(
+        self, name: str, sv: StandValues, cv: Sequence[float], pos: PositionArrays
+    ) -> np.ndarray:
         ch = np.asarray(cv, dtype=float).reshape(-1)
         if ch.shape[0] != len(CHANNEL_PARAMETERS):
             raise ValueError(f"channel_values needs {len(CHANNEL_PARAMETERS)} values")
-        args = (sv.g, sv.earth_rate, np.asarray(pos.omega_c, float), sv.latitude,
-                np.asarray(pos.psi_i, float), np.asarray(pos.psi_m, float),
-                np.asarray(pos.psi_o, float), sv.chi, *ch)
+        args = (
+            sv.g,
+            sv.earth_rate,
+            np.asarray(pos.omega_c, float),
+            sv.latitude,
+            np.asarray(pos.psi_i, float),
+            np.asarray(pos.psi_m, float),
+            np.asarray(pos.psi_o, float),
+            sv.chi,
+            *ch,
+        )
         shape = np.broadcast(*args[2:7]).shape
         out = self._f[name](*args)
         return np.stack([np.broadcast_to(np.asarray(x, float), shape) for x in out], -1)
 
-    def reading(self, stand_values: StandValues, channel_values: Sequence[float],
-                positions: PositionArrays) -> np.ndarray:
+    def reading(
+        self, stand_values: StandValues, channel_values: Sequence[float], positions: PositionArrays
+    ) -> np.ndarray:
         """The reading n (LSB or tick ratio) at each position, (npos,)."""
         return self._call("reading", stand_values, channel_values, positions)[..., 0]
 
-    def d_stand(self, stand_values: StandValues, channel_values: Sequence[float],
-                positions: PositionArrays) -> np.ndarray:
+    def d_stand(
+        self, stand_values: StandValues, channel_values: Sequence[float], positions: PositionArrays
+    ) -> np.ndarray:
         """∂n/∂[g, Ω_E, Ω_c, φ, ψI, ψM, ψO, χ] (eq. 12), (npos, 8), reading units per SI."""
         return self._call("d_stand", stand_values, channel_values, positions)
 
-    def d_channel(self, stand_values: StandValues, channel_values: Sequence[float],
-                  positions: PositionArrays) -> np.ndarray:
+    def d_channel(
+        self, stand_values: StandValues, channel_values: Sequence[float], positions: PositionArrays
+    ) -> np.ndarray:
         """∂n/∂[μ, β, τ, ρ, ε, α_X, α_Z] (eq. 13), (npos, 7), reading units per SI."""
         return self._call("d_channel", stand_values, channel_values, positions)
 
@@ -137,8 +156,11 @@ def cache_directory(cache_dir: str | os.PathLike[str] | None = None) -> Path:
 
 def _normalise(kind: str, view: str) -> tuple[str, str]:
     if kind not in ("accelerometer", "gyro"):
-        raise StrapcalError("", f"channel kind {kind!r}",
-                            "the measurement model exists for accelerometer and gyro channels")
+        raise StrapcalError(
+            "",
+            f"channel kind {kind!r}",
+            "the measurement model exists for accelerometer and gyro channels",
+        )
     if view not in _VIEW_ALIASES:
         raise StrapcalError("", f"view {view!r}", f"one of {sorted(_VIEW_ALIASES)}")
     return kind, _VIEW_ALIASES[view]
@@ -149,9 +171,15 @@ def model_key(stand: Stand, kind: str, view: str = "instant") -> str:
     kind, view = _normalise(kind, view)
     h = hashlib.sha256()
     here = Path(__file__).parent
-    parts = [FORMAT_VERSION, importlib.metadata.version("sympy"), kind, view,
-             repr([(r.axis, r.angle, r.sign) for r in stand.sequence]),
-             stand.gravity_convention, repr(tuple(float(x) for x in stand.lever_arm))]
+    parts = [
+        FORMAT_VERSION,
+        importlib.metadata.version("sympy"),
+        kind,
+        view,
+        repr([(r.axis, r.angle, r.sign) for r in stand.sequence]),
+        stand.gravity_convention,
+        repr(tuple(float(x) for x in stand.lever_arm)),
+    ]
     for p in parts:
         h.update(p.encode() + b"\0")
     for name in ("symbolic.py", "jacobians.py"):
@@ -159,6 +187,7 @@ def model_key(stand: Stand, kind: str, view: str = "instant") -> str:
             h.update(_code_digest((here / name).read_bytes()))
         except OSError:  # no source on disk (zipped install): the version must do
             from strapcal.version import __version__
+
             h.update(f"{name}:{__version__}".encode())
     return h.hexdigest()
 
@@ -172,15 +201,20 @@ def _code_digest(source: bytes) -> bytes:
         if not isinstance(body, list):
             continue
         kept = [n for n in body if not isinstance(n, (ast.Import, ast.ImportFrom))]
-        if kept and isinstance(kept[0], ast.Expr) and isinstance(kept[0].value, ast.Constant) \
-                and isinstance(kept[0].value.value, str):
+        if (
+            kept
+            and isinstance(kept[0], ast.Expr)
+            and isinstance(kept[0].value, ast.Constant)
+            and isinstance(kept[0].value.value, str)
+        ):
             kept = kept[1:]
         body[:] = kept or [ast.Pass()]
     return ast.dump(tree, annotate_fields=False).encode()
 
 
-def model_jacobians(stand: Stand, kind: str, view: str = "instant",
-                    cache_dir: str | os.PathLike[str] | None = None) -> ChannelJacobians:
+def model_jacobians(
+    stand: Stand, kind: str, view: str = "instant", cache_dir: str | os.PathLike[str] | None = None
+) -> ChannelJacobians:
     """The lambdified model of a channel `kind` for positions seen in `view`.
 
     `view`: "instant" (alias "static") or "full-turn" (alias "dynamic"). Loads
@@ -222,7 +256,8 @@ def _load(path: Path, key: str) -> dict[str, Any] | None:
     except Exception:  # a damaged cache file must only cost a re-derivation
         return None
     ok = namespace.get("MODEL_HASH") == key and all(
-        callable(namespace.get(k)) for k in ("reading", "d_stand", "d_channel"))
+        callable(namespace.get(k)) for k in ("reading", "d_stand", "d_channel")
+    )
     return namespace if ok else None
 
 
@@ -249,9 +284,11 @@ def model_expressions(stand: Stand, kind: str, view: str) -> dict[str, list[Any]
         n = S.model_reading(stand, kind, view)
     except ValueError as exc:
         raise StrapcalError("", "stand/kinematics", str(exc)) from exc
-    return {"reading": [n],
-            "d_stand": [n.diff(s) for s in S.STAND_SYMBOLS],
-            "d_channel": [n.diff(s) for s in S.CHANNEL_SYMBOLS]}
+    return {
+        "reading": [n],
+        "d_stand": [n.diff(s) for s in S.STAND_SYMBOLS],
+        "d_channel": [n.diff(s) for s in S.CHANNEL_SYMBOLS],
+    }
 
 
 def expression_hash(expressions: dict[str, list[Any]]) -> str:
@@ -283,11 +320,16 @@ def generate_source(stand: Stand, kind: str, view: str, key: str) -> str:
     import sympy as sp
 
     exprs = model_expressions(stand, kind, view)
-    head = [f"# Generated by strapcal.model.jacobians ({FORMAT_VERSION}, sympy {sp.__version__}).",
-            f"# Model: {kind}, view {view}. Do not edit; safe to delete.",
-            "import numpy", "",
-            f"MODEL_HASH = {key!r}",
-            f"EXPR_SHA256 = {expression_hash(exprs)!r}",
-            f"KIND = {kind!r}", f"VIEW = {view!r}", ""]
+    head = [
+        f"# Generated by strapcal.model.jacobians ({FORMAT_VERSION}, sympy {sp.__version__}).",
+        f"# Model: {kind}, view {view}. Do not edit; safe to delete.",
+        "import numpy",
+        "",
+        f"MODEL_HASH = {key!r}",
+        f"EXPR_SHA256 = {expression_hash(exprs)!r}",
+        f"KIND = {kind!r}",
+        f"VIEW = {view!r}",
+        "",
+    ]
     body = [_function_source(name, exprs[name]) for name in ("reading", "d_stand", "d_channel")]
     return "\n".join(head) + "\n" + "\n\n\n".join(body) + "\n"

@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-
 from strapcal.errors import StrapcalError
 from strapcal.service import AxisRotation, Position, Stand, StandParameters
 
@@ -59,24 +58,29 @@ def elementary(axis: int, angle: np.ndarray | float) -> np.ndarray:
 def _check_sequence(sequence: tuple[AxisRotation, ...]) -> None:
     for rot in sequence:
         if rot.axis not in (1, 2, 3) or rot.angle not in ("I", "M", "O"):
-            raise StrapcalError("", "stand/kinematics",
-                                f"bad axis rotation {rot!r}: axis 1..3, angle I/M/O")
+            raise StrapcalError(
+                "", "stand/kinematics", f"bad axis rotation {rot!r}: axis 1..3, angle I/M/O"
+            )
 
 
 def _angle(rot: AxisRotation, psi: dict[str, np.ndarray]) -> np.ndarray:
     return rot.sign * psi[rot.angle]
 
 
-def orientation(stand: Stand, psi_i: np.ndarray | float, psi_m: np.ndarray | float,
-                psi_o: np.ndarray | float) -> np.ndarray:
+def orientation(
+    stand: Stand, psi_i: np.ndarray | float, psi_m: np.ndarray | float, psi_o: np.ndarray | float
+) -> np.ndarray:
     """Table orientation M (L → body), shape (..., 3, 3), from `stand.sequence`.
 
     Angles in rad, broadcast against each other. M = R(seq[0])·R(seq[1])·R(seq[2]),
     each factor an `elementary` rotation by sign·ψ (SPEC §2, eq. 2).
     """
     _check_sequence(stand.sequence)
-    psi = dict(zip("IMO", np.broadcast_arrays(*(np.asarray(x, dtype=float)
-                                                 for x in (psi_i, psi_m, psi_o)))))
+    psi = dict(
+        zip(
+            "IMO", np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (psi_i, psi_m, psi_o)))
+        )
+    )
     shape = psi["I"].shape
     M = np.broadcast_to(np.eye(3), shape + (3, 3)).copy()
     for rot in stand.sequence:
@@ -84,8 +88,9 @@ def orientation(stand: Stand, psi_i: np.ndarray | float, psi_m: np.ndarray | flo
     return M
 
 
-def spin_axis(stand: Stand, psi_i: np.ndarray | float, psi_m: np.ndarray | float,
-              psi_o: np.ndarray | float) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+def spin_axis(
+    stand: Stand, psi_i: np.ndarray | float, psi_m: np.ndarray | float, psi_o: np.ndarray | float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
     """Split M = A·R_k(s·ψI)·B about the inner-axis rotation.
 
     Returns (A e_k (..., 3): the body direction of the inner axis, B (..., 3, 3),
@@ -95,10 +100,14 @@ def spin_axis(stand: Stand, psi_i: np.ndarray | float, psi_m: np.ndarray | float
     _check_sequence(stand.sequence)
     where = [k for k, rot in enumerate(stand.sequence) if rot.angle == "I"]
     if len(where) != 1:
-        raise StrapcalError("", "stand/kinematics",
-                            "a turning position needs exactly one inner-axis (I) rotation")
-    psi = dict(zip("IMO", np.broadcast_arrays(*(np.asarray(x, dtype=float)
-                                                 for x in (psi_i, psi_m, psi_o)))))
+        raise StrapcalError(
+            "", "stand/kinematics", "a turning position needs exactly one inner-axis (I) rotation"
+        )
+    psi = dict(
+        zip(
+            "IMO", np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (psi_i, psi_m, psi_o)))
+        )
+    )
     shape = psi["I"].shape
     A = np.broadcast_to(np.eye(3), shape + (3, 3)).copy()
     B = A.copy()
@@ -119,14 +128,21 @@ def rate_of(position: Position) -> float:
         return position.rate
     if position.kind == "rotation":
         if position.duration <= 0:
-            raise StrapcalError("", f"position {position.name}",
-                                "a rotation position needs a positive duration")
+            raise StrapcalError(
+                "", f"position {position.name}", "a rotation position needs a positive duration"
+            )
         return position.total_angle / position.duration
     return 0.0
 
 
-def inner_angle(position: Position, time: np.ndarray, table_angle: np.ndarray | None,
-                chi: float = 1.0, *, rate_error: float = 0.0) -> np.ndarray:
+def inner_angle(
+    position: Position,
+    time: np.ndarray,
+    table_angle: np.ndarray | None,
+    chi: float = 1.0,
+    *,
+    rate_error: float = 0.0,
+) -> np.ndarray:
     """Inner-axis angle ψI (rad) at each sample time `time` (s from the position's start).
 
     static: ψI. dynamic / rotation: the logged `table_angle` (rad) where given,
@@ -173,10 +189,17 @@ def _assemble(a: np.ndarray, w: np.ndarray, temperature: np.ndarray | None) -> n
     return np.hstack(cols)
 
 
-def input_vectors(stand: Stand, position: Position, time: np.ndarray,
-                  table_angle: np.ndarray | None, temperature: np.ndarray | None = None,
-                  *, chi: float = 1.0, lever_arm: tuple[float, float, float] | None = None,
-                  errors: StandErrors | None = None) -> np.ndarray:
+def input_vectors(
+    stand: Stand,
+    position: Position,
+    time: np.ndarray,
+    table_angle: np.ndarray | None,
+    temperature: np.ndarray | None = None,
+    *,
+    chi: float = 1.0,
+    lever_arm: tuple[float, float, float] | None = None,
+    errors: StandErrors | None = None,
+) -> np.ndarray:
     """Instantaneous input vectors R of a position's samples, (n, 7) or (n, 8) with T.
 
     `time` (n,) s from the position's start; `table_angle` (n,) rad or None;
@@ -205,10 +228,16 @@ def input_vectors(stand: Stand, position: Position, time: np.ndarray,
     return _assemble(a, w, temperature)
 
 
-def full_turn_average_inputs(stand: Stand, position: Position, n_samples: int,
-                             temperature: np.ndarray | None = None, *, chi: float = 1.0,
-                             lever_arm: tuple[float, float, float] | None = None,
-                             errors: StandErrors | None = None) -> np.ndarray:
+def full_turn_average_inputs(
+    stand: Stand,
+    position: Position,
+    n_samples: int,
+    temperature: np.ndarray | None = None,
+    *,
+    chi: float = 1.0,
+    lever_arm: tuple[float, float, float] | None = None,
+    errors: StandErrors | None = None,
+) -> np.ndarray:
     """The paper's k_c view: R constant over the position, (n_samples, 7 or 8).
 
     For data without a table angle or timestamps. A static position gives its
@@ -219,13 +248,22 @@ def full_turn_average_inputs(stand: Stand, position: Position, n_samples: int,
     is whole revolutions: the caller must check that (|χ·Ω_c|·duration = 2π·k).
     """
     if position.kind == "static":
-        return input_vectors(stand, position, np.zeros(n_samples), None, temperature,
-                             chi=chi, lever_arm=lever_arm, errors=errors)
+        return input_vectors(
+            stand,
+            position,
+            np.zeros(n_samples),
+            None,
+            temperature,
+            chi=chi,
+            lever_arm=lever_arm,
+            errors=errors,
+        )
     err = errors or _NO_ERRORS
     chi_true = chi + err.chi
     omega_c = rate_of(position) * (1.0 + err.rate)
-    axis, B, e_k, sign = spin_axis(stand, position.psi_i + err.psi_i,
-                                   position.psi_m + err.psi_m, position.psi_o + err.psi_o)
+    axis, B, e_k, sign = spin_axis(
+        stand, position.psi_i + err.psi_i, position.psi_m + err.psi_m, position.psi_o + err.psi_o
+    )
     a = axis * (e_k @ (B @ gravity_level(stand, err)))
     w = axis * (e_k @ (B @ earth_rate_level(stand, err)) + sign * chi_true * omega_c)
     r = stand.lever_arm if lever_arm is None else lever_arm

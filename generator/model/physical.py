@@ -14,18 +14,24 @@ The view is singular at α_Z = 0 or 180° (α_X undefined): refused there.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from functools import lru_cache
-from typing import Callable, Mapping
+from functools import cache
 
 import numpy as np
-
 from strapcal.errors import StrapcalError
 
 NAMES: dict[str, tuple[str, ...]] = {
     "gyro": ("mu", "beta", "alpha_x", "alpha_z", "tau", "rho", "epsilon"),
-    "accelerometer": ("mu", "beta", "alpha_x", "alpha_z",
-                      "rate_cross_1", "rate_cross_2", "rate_cross_3"),
+    "accelerometer": (
+        "mu",
+        "beta",
+        "alpha_x",
+        "alpha_z",
+        "rate_cross_1",
+        "rate_cross_2",
+        "rate_cross_3",
+    ),
 }
 _MIN_SIN_ALPHA_Z = 1e-6
 
@@ -64,21 +70,24 @@ class PhysicalView:
 
 def _check_kind(kind: str) -> None:
     if kind not in NAMES:
-        raise StrapcalError("", f"channel kind {kind!r}",
-                            "a physical view exists for accelerometer and gyro rows")
+        raise StrapcalError(
+            "", f"channel kind {kind!r}", "a physical view exists for accelerometer and gyro rows"
+        )
 
 
-@lru_cache(maxsize=None)
+@cache
 def _view_functions(kind: str) -> tuple[Callable[..., object], Callable[..., object]]:
     """Lambdified view values and their Jacobian with respect to the K row."""
     import sympy as sp
-
     from strapcal.model import symbolic as S
+
     exprs = S.inverse_view(kind)
     vec = sp.Matrix([exprs[n] for n in NAMES[kind]])
     jac = vec.jacobian(sp.Matrix(S.K_SYMBOLS))
-    return (sp.lambdify(S.K_SYMBOLS, vec, "numpy", cse=True),
-            sp.lambdify(S.K_SYMBOLS, jac, "numpy", cse=True))
+    return (
+        sp.lambdify(S.K_SYMBOLS, vec, "numpy", cse=True),
+        sp.lambdify(S.K_SYMBOLS, jac, "numpy", cse=True),
+    )
 
 
 def _validate(kind: str, k: np.ndarray, channel: str) -> None:
@@ -90,12 +99,17 @@ def _validate(kind: str, k: np.ndarray, channel: str) -> None:
     if norm == 0.0:
         raise StrapcalError("", where, "the row has no sensitivity to its input (‖K‖ = 0)")
     if np.hypot(ku[1], ku[2]) / norm < _MIN_SIN_ALPHA_Z:
-        raise StrapcalError("", where, "the axis is along x (α_Z = 0 or 180°): α_X is "
-                            "undefined in the parameterisation of eq. (7)")
+        raise StrapcalError(
+            "",
+            where,
+            "the axis is along x (α_Z = 0 or 180°): α_X is "
+            "undefined in the parameterisation of eq. (7)",
+        )
 
 
-def physical_view(kind: str, k_linear: np.ndarray, cov: np.ndarray | None = None,
-                  *, channel: str = "") -> PhysicalView:
+def physical_view(
+    kind: str, k_linear: np.ndarray, cov: np.ndarray | None = None, *, channel: str = ""
+) -> PhysicalView:
     """The physical view of a linear K row [K1, K_a(3), K_ω(3)] (reading units per SI).
 
     `cov` (7, 7) is the covariance of the row; the parameters' covariance is
@@ -110,13 +124,17 @@ def physical_view(kind: str, k_linear: np.ndarray, cov: np.ndarray | None = None
         return PhysicalView(kind, NAMES[kind], tuple(float(v) for v in values))
     C_k = np.asarray(cov, dtype=float)
     if C_k.shape != (7, 7):
-        raise StrapcalError("", f"channel {channel}" if channel else "K row",
-                            f"the K covariance must be 7×7, got {C_k.shape}")
+        raise StrapcalError(
+            "",
+            f"channel {channel}" if channel else "K row",
+            f"the K covariance must be 7×7, got {C_k.shape}",
+        )
     Jm = np.asarray(f_jac(*k), dtype=float)
     C_p = Jm @ C_k @ Jm.T
     sig = np.sqrt(np.clip(np.diag(C_p), 0.0, None))
-    return PhysicalView(kind, NAMES[kind], tuple(float(v) for v in values),
-                        tuple(float(s) for s in sig), C_p)
+    return PhysicalView(
+        kind, NAMES[kind], tuple(float(v) for v in values), tuple(float(s) for s in sig), C_p
+    )
 
 
 def physical_values(kind: str, K: np.ndarray) -> np.ndarray:

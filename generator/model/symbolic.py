@@ -18,12 +18,11 @@ gyro n = (e·ω − μ − [τ,ρ,ε]·C·a)/β, with C = [e; (−p−q)/√2; (
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import sympy as sp
-
-from strapcal.service.features import INPUTS, Feature
 from strapcal.service import AxisRotation, Stand
+from strapcal.service.features import INPUTS, Feature
 
 # Stand parameters (eq. 12) and channel parameters (eq. 13), in that order.
 g, Omega_E, Omega_c, phi = sp.symbols("g Omega_E Omega_c phi", real=True)
@@ -70,8 +69,12 @@ def _split(sequence: Sequence[AxisRotation]) -> tuple[sp.Matrix, sp.Matrix, int,
     if len(where) != 1:
         raise ValueError("a turning position needs exactly one inner-axis (I) rotation")
     n = where[0]
-    return (orientation(sequence[:n]), orientation(sequence[n + 1:]),
-            sequence[n].axis - 1, sequence[n].sign)
+    return (
+        orientation(sequence[:n]),
+        orientation(sequence[n + 1 :]),
+        sequence[n].axis - 1,
+        sequence[n].sign,
+    )
 
 
 def level_vectors(stand: Stand) -> tuple[sp.Matrix, sp.Matrix]:
@@ -96,7 +99,7 @@ def inputs(stand: Stand, view: str) -> tuple[sp.Matrix, sp.Matrix]:
     elif view == "full-turn":
         A, B, k, s = _split(stand.sequence)
         e_k = sp.eye(3)[:, k]
-        a = A[:, k] * (e_k.T * B * RA0)[0]                  # ⟨R_k⟩ over a turn = e_k e_kᵀ
+        a = A[:, k] * (e_k.T * B * RA0)[0]  # ⟨R_k⟩ over a turn = e_k e_kᵀ
         w = A[:, k] * ((e_k.T * B * RG0)[0] + s * chi * Omega_c)
     else:
         raise ValueError(f"unknown view {view!r}: one of {VIEWS}")
@@ -155,8 +158,11 @@ def k_row(kind: str) -> list[sp.Expr]:
     return [n.subs(zero)] + [sp.diff(n, s) for s in x[:6]]
 
 
-def unified_row(features: Sequence[Feature], coeffs: Sequence[sp.Expr | float],
-                R: Sequence[sp.Expr] | None = None) -> sp.Expr:
+def unified_row(
+    features: Sequence[Feature],
+    coeffs: Sequence[sp.Expr | float],
+    R: Sequence[sp.Expr] | None = None,
+) -> sp.Expr:
     """Σ_j c_j·φ_j(R): a channel as a K row over monomials of R (the unified view).
 
     `R` are the inputs a_x..w_z(, T) (default: INPUT_SYMBOLS), `features` from
@@ -169,7 +175,7 @@ def unified_row(features: Sequence[Feature], coeffs: Sequence[sp.Expr | float],
     for f, c in zip(features, coeffs):
         term = sp.Integer(1)
         for s, k in zip(x, f.exponents):
-            term = term * s ** k
+            term = term * s**k
         total += sp.sympify(c) * term
     return total
 

@@ -9,9 +9,9 @@ makes that pass for all positions and checks the service file's QualityLimits.
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterator
 
 from strapcal.errors import StrapcalError
 from strapcal.readers import binary, layout, text
@@ -44,46 +44,54 @@ def sha256_file(path: Path, block: int = 1 << 20) -> str:
     return h.hexdigest()
 
 
-def _binary_chunks(src: layout.Source, iface: Interface, dec: Decoder, chunk: int,
-                   tally: Tally) -> Iterator[SampleChunk]:
+def _binary_chunks(
+    src: layout.Source, iface: Interface, dec: Decoder, chunk: int, tally: Tally
+) -> Iterator[SampleChunk]:
     state: dict[str, float] = {}
     assert iface.binary is not None
-    for frames, slots, offs in binary.iter_frames(src.path, src.begin, src.end, iface.binary,
-                                                  chunk, tally):
-        out = dec.decode(lambda name: frames[name], slots,
-                         lambda i: f"byte {int(offs[i])}", tally, state)
+    for frames, slots, offs in binary.iter_frames(
+        src.path, src.begin, src.end, iface.binary, chunk, tally
+    ):
+        out = dec.decode(
+            lambda name: frames[name], slots, lambda i: f"byte {int(offs[i])}", tally, state
+        )
         if out is not None:
             yield out
 
 
-def _text_chunks(src: layout.Source, iface: Interface, dec: Decoder, chunk: int,
-                 tally: Tally) -> Iterator[SampleChunk]:
+def _text_chunks(
+    src: layout.Source, iface: Interface, dec: Decoder, chunk: int, tally: Tally
+) -> Iterator[SampleChunk]:
     state: dict[str, float] = {}
     assert iface.text is not None
     col = {c.name: i for i, c in enumerate(iface.text.columns)}
-    for vals, index, lines in text.iter_records(src.path, src.begin, src.end, src.first_line,
-                                                src.skip_lines, iface.text, chunk, tally):
-        out = dec.decode(lambda name: vals[:, col[name]], index,
-                         lambda i: f"line {int(lines[i])}", tally, state)
+    for vals, index, lines in text.iter_records(
+        src.path, src.begin, src.end, src.first_line, src.skip_lines, iface.text, chunk, tally
+    ):
+        out = dec.decode(
+            lambda name: vals[:, col[name]], index, lambda i: f"line {int(lines[i])}", tally, state
+        )
         if out is not None:
             yield out
 
 
-def _position(src: layout.Source, iface: Interface, dec: Decoder, chunk: int,
-              places: dict[str, str]) -> PositionSamples:
+def _position(
+    src: layout.Source, iface: Interface, dec: Decoder, chunk: int, places: dict[str, str]
+) -> PositionSamples:
     quality = Quality(position=src.position.name, source=src.label)
     reader = _binary_chunks if iface.binary is not None else _text_chunks
 
     def chunks() -> Iterator[SampleChunk]:
         tally = Tally(Quality(position=quality.position, source=quality.source))
         yield from reader(src, iface, dec, chunk, tally)
-        tally.publish(quality, places)     # only a complete pass sets the counts
+        tally.publish(quality, places)  # only a complete pass sets the counts
 
     return PositionSamples(src.position.name, quality, chunks)
 
 
-def read_data(service: ServiceFile, directory: str | Path,
-              chunk_samples: int = 65536) -> ServiceRawData:
+def read_data(
+    service: ServiceFile, directory: str | Path, chunk_samples: int = 65536
+) -> ServiceRawData:
     """The raw data of a run: positions in plan order, hashes of every raw file.
 
     `chunk_samples` bounds the samples per chunk (frames or records). Raises
@@ -122,4 +130,3 @@ def scan(raw: RawData, limits: QualityLimits | None = None) -> list[Quality]:
     for pos in raw.positions:
         check_limits(pos.quality, info.places.get(pos.position, {}), lim, info.checksum_name)
     return [p.quality for p in raw.positions]
-

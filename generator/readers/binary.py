@@ -11,16 +11,15 @@ bad checksum is counted and skipped without leaving the chain.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Iterator
 
 import numpy as np
-
 from strapcal.readers import checksums
 from strapcal.readers.quality import Tally
 from strapcal.service import BinaryFormat, Field
 
-_FIRST_WINDOW = 4096          # frames validated before the window grows
+_FIRST_WINDOW = 4096  # frames validated before the window grows
 
 
 def field_dtype(f: Field, byte_order: str) -> np.dtype:
@@ -55,8 +54,8 @@ class FrameScanner:
         self.cs_at = self.L - checksums.checksum_size(fmt.checksum)
         self.sync = np.frombuffer(fmt.sync, np.uint8)
         self.tally = tally
-        self.expected = begin           # file offset where the next frame should start
-        self.pending = 0                # bad frames since the last good one
+        self.expected = begin  # file offset where the next frame should start
+        self.pending = 0  # bad frames since the last good one
         self.counter = next((f.name for f in fmt.fields if f.role == "counter"), None)
         self.modulo = counter_modulo(fmt)
         self.last_count: int | None = None
@@ -66,11 +65,14 @@ class FrameScanner:
         sync_ok = np.ones(rows.shape[0], bool)
         for i, s in enumerate(self.sync):
             sync_ok &= rows[:, i] == s
-        ok = sync_ok & checksums.valid(self.fmt.checksum, rows, self.fmt.checksum_from,
-                                       self.cs_at, self.fmt.byte_order)
+        ok = sync_ok & checksums.valid(
+            self.fmt.checksum, rows, self.fmt.checksum_from, self.cs_at, self.fmt.byte_order
+        )
         return sync_ok, ok
 
-    def feed(self, u8: np.ndarray, abs0: int, final: bool) -> tuple[list[tuple[int, int, int]], int]:
+    def feed(
+        self, u8: np.ndarray, abs0: int, final: bool
+    ) -> tuple[list[tuple[int, int, int]], int]:
         """Scan buffer `u8` (file offset `abs0`): good runs and where to carry from.
 
         A run is (offset in u8, frames, bad frames just before it). Bytes from
@@ -81,7 +83,7 @@ class FrameScanner:
         cur, window = 0, _FIRST_WINDOW
         while (n := (u8.size - cur) // self.L) > 0:
             m = min(n, window)
-            sync_ok, ok = self._ok(u8[cur:cur + m * self.L].reshape(m, self.L))
+            sync_ok, ok = self._ok(u8[cur : cur + m * self.L].reshape(m, self.L))
             lost = np.flatnonzero(~sync_ok)
             k = int(lost[0]) if lost.size else m
             # A bad last row is decided by the row after it: a corrupted frame
@@ -128,7 +130,9 @@ class FrameScanner:
             self._run(runs, cur + prev * self.L, b - prev)
             self.pending += 1
             q.bad_checksums += 1
-            self.tally.note("bad_checksum", f"frame {before + b + 1} at byte {abs0 + cur + b * self.L}")
+            self.tally.note(
+                "bad_checksum", f"frame {before + b + 1} at byte {abs0 + cur + b * self.L}"
+            )
             prev = b + 1
         self._run(runs, cur + prev * self.L, k - prev)
         self.expected = abs0 + cur + k * self.L
@@ -169,9 +173,9 @@ class FrameScanner:
 
     def _candidates(self, seg: np.ndarray) -> np.ndarray:
         k = self.sync.size
-        hit = seg[:seg.size - k + 1] == self.sync[0]
+        hit = seg[: seg.size - k + 1] == self.sync[0]
         for i in range(1, k):
-            hit &= seg[i:seg.size - k + 1 + i] == self.sync[i]
+            hit &= seg[i : seg.size - k + 1 + i] == self.sync[i]
         return np.flatnonzero(hit)
 
     def _next_sync(self, u8: np.ndarray, starts: np.ndarray) -> np.ndarray:
@@ -183,8 +187,9 @@ class FrameScanner:
             ok[inside] &= u8[nxt[inside] + i] == s
         return ok
 
-    def frames(self, u8: np.ndarray, runs: list[tuple[int, int, int]], abs0: int
-               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def frames(
+        self, u8: np.ndarray, runs: list[tuple[int, int, int]], abs0: int
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Good frames of `runs` as a structured array, their slots and file offsets."""
         views = [np.ndarray((c,), dtype=self.dtype, buffer=u8, offset=a) for a, c, _ in runs]
         arr = views[0] if len(views) == 1 else np.concatenate(views)
@@ -219,9 +224,9 @@ class FrameScanner:
         return slots
 
 
-def iter_frames(path: Path, begin: int, end: int | None, fmt: BinaryFormat,
-                chunk_frames: int, tally: Tally
-                ) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+def iter_frames(
+    path: Path, begin: int, end: int | None, fmt: BinaryFormat, chunk_frames: int, tally: Tally
+) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Good frames of bytes [begin, end) of `path`, block by block.
 
     Yields (structured frames, sample slots, file offsets); the frames are a view
@@ -230,14 +235,14 @@ def iter_frames(path: Path, begin: int, end: int | None, fmt: BinaryFormat,
     """
     scanner = FrameScanner(fmt, tally, begin)
     size = max(chunk_frames, 1) * scanner.L
-    buf = bytearray(size + 2 * scanner.L)       # carry: a held frame + a partial one
+    buf = bytearray(size + 2 * scanner.L)  # carry: a held frame + a partial one
     carry, abs0 = 0, begin
     with open(path, "rb") as f:
         f.seek(begin)
         remaining = (end - begin) if end is not None else None
         while True:
             want = size if remaining is None else min(size, remaining)
-            got = f.readinto(memoryview(buf)[carry:carry + want]) if want else 0
+            got = f.readinto(memoryview(buf)[carry : carry + want]) if want else 0
             if remaining is not None:
                 remaining -= got
             final = got < want or remaining == 0
@@ -246,7 +251,7 @@ def iter_frames(path: Path, begin: int, end: int | None, fmt: BinaryFormat,
             if runs:
                 yield scanner.frames(u8, runs, abs0)
             tail = carry + got - keep
-            buf[:tail] = buf[keep:carry + got]
+            buf[:tail] = buf[keep : carry + got]
             abs0, carry = abs0 + keep, tail
             if final:
                 break

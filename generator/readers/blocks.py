@@ -13,8 +13,8 @@ from pathlib import Path
 
 from strapcal.errors import StrapcalError
 
-_READ = 8 << 20               # bytes per read in the index pass
-_HEADER_MAX = 64 << 10        # bytes of a block searched for its data-start line
+_READ = 8 << 20  # bytes per read in the index pass
+_HEADER_MAX = 64 << 10  # bytes of a block searched for its data-start line
 
 
 @dataclass(frozen=True)
@@ -39,10 +39,15 @@ def compile_pattern(pattern: str, what: str, service_path: str) -> re.Pattern[by
     try:
         rx = re.compile(pattern.encode("utf-8"), re.MULTILINE)
     except re.error as err:
-        raise StrapcalError(service_path, "interface/layout", f"bad {what} regex {pattern!r}: {err}")
+        raise StrapcalError(
+            service_path, "interface/layout", f"bad {what} regex {pattern!r}: {err}"
+        )
     if what != "data-start" and "position" not in rx.groupindex:
-        raise StrapcalError(service_path, "interface/layout",
-                            f"{what} regex {pattern!r} has no named group 'position'")
+        raise StrapcalError(
+            service_path,
+            "interface/layout",
+            f"{what} regex {pattern!r} has no named group 'position'",
+        )
     return rx
 
 
@@ -60,20 +65,28 @@ def find_starts(path: Path, rx: re.Pattern[bytes]) -> list[tuple[str, int, int, 
             for m in rx.finditer(chunk):
                 ls = chunk.rfind(b"\n", 0, m.start()) + 1
                 if hits and hits[-1][2] == base + ls:
-                    continue                     # one block per line
+                    continue  # one block per line
                 line += chunk.count(b"\n", pos, ls)
                 pos = ls
                 le = chunk.find(b"\n", m.end())
                 le = len(chunk) if le < 0 else le + 1
-                hits.append((m.group("position").decode("utf-8", "replace"), line, base + ls, base + le))
+                hits.append(
+                    (m.group("position").decode("utf-8", "replace"), line, base + ls, base + le)
+                )
             line += chunk.count(b"\n", pos)
             base += cut
             if not data:
                 return hits
 
 
-def _header(path: Path, rel: str, hit: tuple[str, int, int, int], stop: int,
-            data_rx: re.Pattern[bytes] | None, fields: tuple[tuple[str, str], ...]) -> BlockHit:
+def _header(
+    path: Path,
+    rel: str,
+    hit: tuple[str, int, int, int],
+    stop: int,
+    data_rx: re.Pattern[bytes] | None,
+    fields: tuple[tuple[str, str], ...],
+) -> BlockHit:
     token, line, start, after = hit
     with open(path, "rb") as f:
         f.seek(start)
@@ -82,8 +95,9 @@ def _header(path: Path, rel: str, hit: tuple[str, int, int, int], stop: int,
     if data_rx is not None:
         m = data_rx.search(text, after - start)
         if m is None:
-            raise StrapcalError(rel, f"line {line}",
-                                f"block of position '{token}' has no data-start line")
+            raise StrapcalError(
+                rel, f"line {line}", f"block of position '{token}' has no data-start line"
+            )
         le = text.find(b"\n", m.end())
         le = len(text) if le < 0 else le + 1
         data = start + le
@@ -97,9 +111,13 @@ def _header(path: Path, rel: str, hit: tuple[str, int, int, int], stop: int,
     return BlockHit(token, line, start, data, data_line, tuple(values))
 
 
-def index_blocks(path: Path, rel: str, start: re.Pattern[bytes],
-                 data_start: re.Pattern[bytes] | None = None,
-                 fields: tuple[tuple[str, str], ...] = ()) -> list[BlockHit]:
+def index_blocks(
+    path: Path,
+    rel: str,
+    start: re.Pattern[bytes],
+    data_start: re.Pattern[bytes] | None = None,
+    fields: tuple[tuple[str, str], ...] = (),
+) -> list[BlockHit]:
     """All blocks of `path` in file order (`rel` names the file in messages)."""
     starts = find_starts(path, start)
     size = path.stat().st_size

@@ -14,10 +14,9 @@ NumPy passes per pair of frame bytes instead of a Python loop per frame.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
-
 from strapcal.service import Checksum
 
 CHECKSUM_NAMES: dict[str, str] = {
@@ -41,7 +40,7 @@ def checksum_dtype(kind: Checksum, byte_order: str) -> np.dtype:
     return np.dtype({1: "u1", 2: f"{end}u2", 4: f"{end}u4"}[_SIZES[kind]])
 
 
-@lru_cache(maxsize=None)
+@cache
 def _crc16_tables() -> tuple[np.ndarray, np.ndarray]:
     """Byte table and two-byte table of the non-reflected poly 0x1021."""
     t1 = np.zeros(256, np.uint16)
@@ -57,7 +56,7 @@ def _crc16_tables() -> tuple[np.ndarray, np.ndarray]:
     return t1, t2
 
 
-@lru_cache(maxsize=None)
+@cache
 def _crc32_tables() -> tuple[np.ndarray, np.ndarray]:
     """Byte table and two-byte table of the reflected poly 0xEDB88320."""
     t1 = np.zeros(256, np.uint32)
@@ -67,15 +66,16 @@ def _crc32_tables() -> tuple[np.ndarray, np.ndarray]:
             c = (c >> 1) ^ 0xEDB88320 if c & 1 else c >> 1
         t1[i] = c
     x = np.arange(65536, dtype=np.uint32)
-    r = t1[x & 0xFF] ^ (x >> 8)          # first byte, register = x (low 16 bits)
-    t2 = t1[r & 0xFF] ^ (r >> 8)         # second byte
+    r = t1[x & 0xFF] ^ (x >> 8)  # first byte, register = x (low 16 bits)
+    t2 = t1[r & 0xFF] ^ (r >> 8)  # second byte
     return t1, t2
 
 
 def _word(rows: np.ndarray, j: int, order: str) -> np.ndarray:
     """Column of 16-bit words at byte offset j of every frame (unaligned view)."""
-    return np.ndarray((rows.shape[0],), dtype=f"{order}u2", buffer=rows,
-                      offset=j, strides=(rows.strides[0],))
+    return np.ndarray(
+        (rows.shape[0],), dtype=f"{order}u2", buffer=rows, offset=j, strides=(rows.strides[0],)
+    )
 
 
 def _crc16(rows: np.ndarray, a: int, b: int) -> np.ndarray:
@@ -119,8 +119,9 @@ def stored(kind: Checksum, rows: np.ndarray, at: int, byte_order: str) -> np.nda
     """The checksum each frame carries at byte offset `at`."""
     dt = checksum_dtype(kind, byte_order)
     rows = np.ascontiguousarray(rows)
-    return np.ndarray((rows.shape[0],), dtype=dt, buffer=rows, offset=at,
-                      strides=(rows.strides[0],))
+    return np.ndarray(
+        (rows.shape[0],), dtype=dt, buffer=rows, offset=at, strides=(rows.strides[0],)
+    )
 
 
 def valid(kind: Checksum, rows: np.ndarray, a: int, at: int, byte_order: str) -> np.ndarray:

@@ -6,10 +6,9 @@ Shared by the binary and the text readers: both hand over a column getter
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
-
 from strapcal.errors import StrapcalError
 from strapcal.readers.quality import Tally
 from strapcal.readers.samples import SampleChunk
@@ -40,25 +39,31 @@ class Decoder:
         for ch in device.channels:
             rf = [f for f in fields if f.role == "reading" and f.channel == ch.id]
             if len(rf) != 1:
-                raise StrapcalError(service_path, "interface",
-                                    f"channel {ch.id} has {len(rf)} reading fields, needs one")
+                raise StrapcalError(
+                    service_path,
+                    "interface",
+                    f"channel {ch.id} has {len(rf)} reading fields, needs one",
+                )
             self.pairs.append((rf[0], self._ticks(fields, ch.id, ch.reading, service_path)))
         self.timestamp = _one(fields, "timestamp")
         self.angle = _one(fields, "table-angle")
         self.temperature = _one(fields, "temperature")
         self.check_finite = any(f.type.startswith("float") for f in fields) or any(
-            t is not None for _, t in self.pairs)
+            t is not None for _, t in self.pairs
+        )
 
     @staticmethod
-    def _ticks(fields: tuple[Field, ...], channel: str, reading: str,
-               service_path: str) -> Field | None:
+    def _ticks(
+        fields: tuple[Field, ...], channel: str, reading: str, service_path: str
+    ) -> Field | None:
         if reading != "tick-ratio":
             return None
         own = [f for f in fields if f.role == "time-ticks" and f.channel == channel]
         shared = [f for f in fields if f.role == "time-ticks" and f.channel is None]
         if not own and not shared:
-            raise StrapcalError(service_path, "interface",
-                                f"tick-ratio channel {channel} has no time-ticks field")
+            raise StrapcalError(
+                service_path, "interface", f"tick-ratio channel {channel} has no time-ticks field"
+            )
         return (own or shared)[0]
 
     @staticmethod
@@ -70,8 +75,14 @@ class Decoder:
             raw += f.offset
         return raw
 
-    def decode(self, get: Getter, index: np.ndarray, place: Callable[[int], str],
-               tally: Tally, state: dict[str, float]) -> SampleChunk | None:
+    def decode(
+        self,
+        get: Getter,
+        index: np.ndarray,
+        place: Callable[[int], str],
+        tally: Tally,
+        state: dict[str, float],
+    ) -> SampleChunk | None:
         """One chunk from raw columns; rows with NaN/Inf are dropped and counted.
 
         `index` is each row's sample index in the position (frame slot or record
@@ -104,8 +115,9 @@ class Decoder:
         tally.quality.samples_kept += readings.shape[0]
         return SampleChunk(readings, self._time(stamp, index, state), angle, temp)
 
-    def _time(self, stamp: np.ndarray | None, index: np.ndarray,
-              state: dict[str, float]) -> np.ndarray:
+    def _time(
+        self, stamp: np.ndarray | None, index: np.ndarray, state: dict[str, float]
+    ) -> np.ndarray:
         if stamp is None:
             return index / self.rate
         t0 = state.setdefault("t0", float(stamp[0]))

@@ -48,8 +48,9 @@ def _per_position(service: ServiceFile, root: Path) -> list[Source]:
         try:
             rel = lay.file_pattern.format(index=p.index, name=p.name)
         except (KeyError, IndexError, ValueError) as err:
-            raise StrapcalError(service.path, "interface/layout",
-                                f"bad file pattern {lay.file_pattern!r}: {err}")
+            raise StrapcalError(
+                service.path, "interface/layout", f"bad file pattern {lay.file_pattern!r}: {err}"
+            )
         _require(root / rel, rel, f"position {p.name}")
         out.append(Source(p, root / rel, rel, rel, skip_lines=text.header_lines if text else 0))
     return out
@@ -67,39 +68,56 @@ def resolve(plan: Plan, token: str, rel: str, line: int) -> Position:
     raise StrapcalError(rel, f"line {line}", f"names position '{token}', which is not in the plan")
 
 
-def _from_hits(service: ServiceFile, hits: list[BlockHit], path: Path, rel: str,
-               skip: int, what: str) -> list[Source]:
+def _from_hits(
+    service: ServiceFile, hits: list[BlockHit], path: Path, rel: str, skip: int, what: str
+) -> list[Source]:
     found: dict[str, Source] = {}
     size = path.stat().st_size
     ends = [h.start for h in hits[1:]] + [size]
     for h, end in zip(hits, ends):
         p = resolve(service.plan, h.token, rel, h.line)
         if p.name in found:
-            raise StrapcalError(rel, f"line {h.line}",
-                                f"second {what} for position {p.name} (first at {found[p.name].label})")
-        found[p.name] = Source(p, path, rel, f"{rel} line {h.line}", h.data, end,
-                               h.data_line, skip, h.header)
+            raise StrapcalError(
+                rel,
+                f"line {h.line}",
+                f"second {what} for position {p.name} (first at {found[p.name].label})",
+            )
+        found[p.name] = Source(
+            p, path, rel, f"{rel} line {h.line}", h.data, end, h.data_line, skip, h.header
+        )
     missing = [p.name for p in service.plan.positions if p.name not in found]
     if missing:
-        raise StrapcalError(rel, f"position {missing[0]}",
-                            f"no {what} for this position ({len(missing)} positions missing)")
+        raise StrapcalError(
+            rel,
+            f"position {missing[0]}",
+            f"no {what} for this position ({len(missing)} positions missing)",
+        )
     return [found[p.name] for p in service.plan.positions]
 
 
 def _blocks(service: ServiceFile, root: Path) -> list[Source]:
     lay, text = service.interface.layout, service.interface.text
     if lay.blocks is None or text is None:
-        raise StrapcalError(service.path, "interface/layout", "blocks layout needs a block pattern and a text format")
+        raise StrapcalError(
+            service.path,
+            "interface/layout",
+            "blocks layout needs a block pattern and a text format",
+        )
     rel = lay.file
     _require(root / rel, rel, "")
     start = compile_pattern(lay.blocks.start, "block start", service.path)
-    data = compile_pattern(lay.blocks.data_start, "data-start", service.path) if lay.blocks.data_start else None
+    data = (
+        compile_pattern(lay.blocks.data_start, "data-start", service.path)
+        if lay.blocks.data_start
+        else None
+    )
     hits = index_blocks(root / rel, rel, start, data, lay.blocks.fields)
     return _from_hits(service, hits, root / rel, rel, text.header_lines, "block")
 
 
-def _record_offsets(path: Path, skip: int, comment: str | None, wanted: set[int]
-                    ) -> tuple[dict[int, tuple[int, int]], int]:
+def _record_offsets(
+    path: Path, skip: int, comment: str | None, wanted: set[int]
+) -> tuple[dict[int, tuple[int, int]], int]:
     """Byte offset and line number of each wanted record index; total records."""
     found: dict[int, tuple[int, int]] = {}
     mark = comment.encode() if comment else None
@@ -125,8 +143,11 @@ def _ranges(service: ServiceFile, root: Path) -> list[Source]:
     names = {p.name for p in service.plan.positions}
     for name, first, count in iface.layout.ranges:
         if name not in names:
-            raise StrapcalError(service.path, "interface/layout",
-                                f"section range names position '{name}', which is not in the plan")
+            raise StrapcalError(
+                service.path,
+                "interface/layout",
+                f"section range names position '{name}', which is not in the plan",
+            )
         by_name[name] = (first, count)
     if iface.binary is not None:
         frame = binary.frame_dtype(iface.binary).itemsize
@@ -143,11 +164,16 @@ def _ranges(service: ServiceFile, root: Path) -> list[Source]:
         first, count = by_name[p.name]
         unit = "frames" if iface.binary is not None else "records"
         if first < 0 or count <= 0 or first + count > total:
-            raise StrapcalError(rel, f"position {p.name}",
-                                f"section {unit} {first}..{first + count - 1} run past the end of "
-                                f"the file ({total} {unit})")
+            raise StrapcalError(
+                rel,
+                f"position {p.name}",
+                f"section {unit} {first}..{first + count - 1} run past the end of "
+                f"the file ({total} {unit})",
+            )
         (b, line), (e, _) = offsets(first), offsets(first + count)
-        out.append(Source(p, path, rel, f"{rel} {unit} {first}..{first + count - 1}", b, e, line, 0))
+        out.append(
+            Source(p, path, rel, f"{rel} {unit} {first}..{first + count - 1}", b, e, line, 0)
+        )
     return out
 
 
@@ -174,6 +200,6 @@ def sources(service: ServiceFile, directory: str | Path) -> list[Source]:
         return _ranges(service, root)
     if lay.kind == "sections" and lay.marker:
         return _markers(service, root)
-    raise StrapcalError(service.path, "interface/layout",
-                        f"layout {lay.kind!r} needs ranges or a marker")
-
+    raise StrapcalError(
+        service.path, "interface/layout", f"layout {lay.kind!r} needs ranges or a marker"
+    )

@@ -42,8 +42,9 @@ def _pct(x: float) -> str:
     return f"{100.0 * x:.3g} %"
 
 
-def check_limits(q: Quality, first: dict[str, str], limits: QualityLimits,
-                 checksum_name: str) -> None:
+def check_limits(
+    q: Quality, first: dict[str, str], limits: QualityLimits, checksum_name: str
+) -> None:
     """Raise StrapcalError (file, position, limit) if `q` is beyond `limits`.
 
     Fractions are of the frames or records found; the kept fraction is of the
@@ -54,22 +55,36 @@ def check_limits(q: Quality, first: dict[str, str], limits: QualityLimits,
     expected = max(q.frames + q.missing_frames, 1)
     checks = [
         (q.samples_kept == 0, f"no samples kept ({q.frames} frames or records found)", ""),
-        (q.malformed / found > limits.max_malformed_fraction,
-         f"{q.malformed} malformed records ({_pct(q.malformed / found)}), "
-         f"limit {_pct(limits.max_malformed_fraction)}", "malformed"),
-        (q.bad_checksums / found > limits.max_bad_checksum_fraction,
-         f"{_pct(q.bad_checksums / found)} frames with a bad {checksum_name} checksum "
-         f"({q.bad_checksums} of {q.frames}), limit {_pct(limits.max_bad_checksum_fraction)}",
-         "bad_checksum"),
-        (q.nonfinite / found > limits.max_nonfinite_fraction,
-         f"{q.nonfinite} non-finite samples ({_pct(q.nonfinite / found)}), "
-         f"limit {_pct(limits.max_nonfinite_fraction)}", "nonfinite"),
-        (q.counter_gaps > limits.max_counter_gaps,
-         f"{q.counter_gaps} frame-counter gaps ({q.missing_frames} frames missing), "
-         f"limit {limits.max_counter_gaps}", "counter_gap"),
-        (q.samples_kept / expected < limits.min_samples_kept_fraction,
-         f"{_pct(q.samples_kept / expected)} of the samples kept ({q.samples_kept} of "
-         f"{q.frames + q.missing_frames}), limit {_pct(limits.min_samples_kept_fraction)}", ""),
+        (
+            q.malformed / found > limits.max_malformed_fraction,
+            f"{q.malformed} malformed records ({_pct(q.malformed / found)}), "
+            f"limit {_pct(limits.max_malformed_fraction)}",
+            "malformed",
+        ),
+        (
+            q.bad_checksums / found > limits.max_bad_checksum_fraction,
+            f"{_pct(q.bad_checksums / found)} frames with a bad {checksum_name} checksum "
+            f"({q.bad_checksums} of {q.frames}), limit {_pct(limits.max_bad_checksum_fraction)}",
+            "bad_checksum",
+        ),
+        (
+            q.nonfinite / found > limits.max_nonfinite_fraction,
+            f"{q.nonfinite} non-finite samples ({_pct(q.nonfinite / found)}), "
+            f"limit {_pct(limits.max_nonfinite_fraction)}",
+            "nonfinite",
+        ),
+        (
+            q.counter_gaps > limits.max_counter_gaps,
+            f"{q.counter_gaps} frame-counter gaps ({q.missing_frames} frames missing), "
+            f"limit {limits.max_counter_gaps}",
+            "counter_gap",
+        ),
+        (
+            q.samples_kept / expected < limits.min_samples_kept_fraction,
+            f"{_pct(q.samples_kept / expected)} of the samples kept ({q.samples_kept} of "
+            f"{q.frames + q.missing_frames}), limit {_pct(limits.min_samples_kept_fraction)}",
+            "",
+        ),
     ]
     for failed, reason, kind in checks:
         if failed:

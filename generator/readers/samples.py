@@ -6,8 +6,8 @@ position in memory unless the caller asks for it (`PositionSamples.load`).
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from typing import Callable, Iterator
 
 import numpy as np
 
@@ -36,15 +36,15 @@ class Quality:
     """Data-quality counts of one position. Every exclusion is counted here."""
 
     position: str
-    source: str = ""                 # file (and section) the samples came from
-    frames: int = 0                  # frames or records found
+    source: str = ""  # file (and section) the samples came from
+    frames: int = 0  # frames or records found
     bad_checksums: int = 0
     resyncs: int = 0
-    counter_gaps: int = 0            # gaps found by the frame counter
-    missing_frames: int = 0          # frames the gaps account for
-    nonfinite: int = 0               # samples excluded for NaN / Inf
-    malformed: int = 0               # text records that did not parse
-    truncated_bytes: int = 0         # trailing bytes of an incomplete frame
+    counter_gaps: int = 0  # gaps found by the frame counter
+    missing_frames: int = 0  # frames the gaps account for
+    nonfinite: int = 0  # samples excluded for NaN / Inf
+    malformed: int = 0  # text records that did not parse
+    truncated_bytes: int = 0  # trailing bytes of an incomplete frame
     samples_kept: int = 0
 
 
@@ -88,7 +88,7 @@ class RawData:
 
     directory: str
     positions: list[PositionSamples]
-    file_sha256: dict[str, str]          # relative path -> SHA-256 hex
+    file_sha256: dict[str, str]  # relative path -> SHA-256 hex
 
     def by_name(self, name: str) -> PositionSamples:
         """The samples of position `name`."""

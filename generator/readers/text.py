@@ -9,16 +9,15 @@ blank lines) is re-parsed line by line to count and locate the bad records.
 from __future__ import annotations
 
 import io
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Iterator
 
 import numpy as np
-
 from strapcal.readers.quality import Tally
 from strapcal.service import TextFormat
 
 _INT_TYPES = {"int8", "uint8", "int16", "uint16", "int32", "uint32", "int64"}
-_LINE_GUESS = 96              # bytes per line assumed when sizing a read block
+_LINE_GUESS = 96  # bytes per line assumed when sizing a read block
 
 
 def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
@@ -27,17 +26,23 @@ def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
         return None
     integer = all(c.type in _INT_TYPES for c in fmt.columns)
     try:
-        arr = np.loadtxt(io.BytesIO(block), delimiter=fmt.delimiter, comments=None,
-                         dtype=np.int64 if integer else np.float64, ndmin=2)
+        arr = np.loadtxt(
+            io.BytesIO(block),
+            delimiter=fmt.delimiter,
+            comments=None,
+            dtype=np.int64 if integer else np.float64,
+            ndmin=2,
+        )
     except ValueError:
         return None
-    if arr.shape != (n_lines, len(fmt.columns)):    # blank lines skipped, or ragged
+    if arr.shape != (n_lines, len(fmt.columns)):  # blank lines skipped, or ragged
         return None
     return arr
 
 
-def _slow(block: bytes, fmt: TextFormat, line0: int, tally: Tally
-          ) -> tuple[np.ndarray, np.ndarray, int]:
+def _slow(
+    block: bytes, fmt: TextFormat, line0: int, tally: Tally
+) -> tuple[np.ndarray, np.ndarray, int]:
     """Line-by-line parse: (values of good records, their line numbers, records seen)."""
     ncol = len(fmt.columns)
     delim = fmt.delimiter.encode() if fmt.delimiter else None
@@ -65,8 +70,7 @@ def _slow(block: bytes, fmt: TextFormat, line0: int, tally: Tally
     return vals, np.array(lines, dtype=np.int64), seen
 
 
-def _blocks(f: io.BufferedReader, remaining: int | None, size: int
-            ) -> Iterator[bytes]:
+def _blocks(f: io.BufferedReader, remaining: int | None, size: int) -> Iterator[bytes]:
     """Blocks of whole lines from the current position (the last may lack '\\n')."""
     carry = b""
     while True:
@@ -80,16 +84,23 @@ def _blocks(f: io.BufferedReader, remaining: int | None, size: int
                 yield buf
             return
         cut = buf.rfind(b"\n") + 1
-        if cut == 0:                      # a line longer than the block: read on
+        if cut == 0:  # a line longer than the block: read on
             carry = buf
             continue
         carry = buf[cut:]
         yield buf[:cut]
 
 
-def iter_records(path: Path, begin: int, end: int | None, first_line: int, skip_lines: int,
-                 fmt: TextFormat, chunk_records: int, tally: Tally
-                 ) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+def iter_records(
+    path: Path,
+    begin: int,
+    end: int | None,
+    first_line: int,
+    skip_lines: int,
+    fmt: TextFormat,
+    chunk_records: int,
+    tally: Tally,
+) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Records of bytes [begin, end) of `path` after `skip_lines` header lines.
 
     Yields (values (n, columns), record index in the position (n,), line numbers
@@ -126,7 +137,9 @@ def iter_records(path: Path, begin: int, end: int | None, first_line: int, skip_
 def _record_numbers(lines: np.ndarray, block: bytes, fmt: TextFormat, line0: int) -> np.ndarray:
     """Record index (within the block) of each good line: malformed ones count too."""
     comment = fmt.comment.encode() if fmt.comment else None
-    is_rec = [bool(s) and not (comment and s.startswith(comment))
-              for s in (r.strip() for r in block.split(b"\n"))]
+    is_rec = [
+        bool(s) and not (comment and s.startswith(comment))
+        for s in (r.strip() for r in block.split(b"\n"))
+    ]
     rec_of_line = np.cumsum(np.array(is_rec, dtype=np.int64)) - 1
     return rec_of_line[lines - line0]

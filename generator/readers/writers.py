@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping, Sequence
 
 import numpy as np
-
 from strapcal.atomic import write_bytes
 from strapcal.readers import checksums
 from strapcal.readers.binary import counter_modulo, frame_dtype
@@ -70,8 +69,13 @@ def _n_samples(vals: Mapping[str, np.ndarray]) -> int:
     return lengths.pop()
 
 
-def encode_frames(fmt: BinaryFormat, vals: Mapping[str, np.ndarray], name: str,
-                  faults: Faults, rng: np.random.Generator) -> bytes:
+def encode_frames(
+    fmt: BinaryFormat,
+    vals: Mapping[str, np.ndarray],
+    name: str,
+    faults: Faults,
+    rng: np.random.Generator,
+) -> bytes:
     """The bytes of one position's frames (sync, fields, checksum), with faults."""
     n = _n_samples(vals)
     arr = np.zeros(n, frame_dtype(fmt))
@@ -91,7 +95,7 @@ def encode_frames(fmt: BinaryFormat, vals: Mapping[str, np.ndarray], name: str,
         at = arr.dtype.itemsize - checksums.checksum_size(fmt.checksum)
         arr["_checksum"] = checksums.compute(fmt.checksum, rows, fmt.checksum_from, at)
         bad = _pick(faults.bad_checksum_frames, name, n, rng)
-        arr["_checksum"][bad] ^= 0x5A     # any change of the stored value will do
+        arr["_checksum"][bad] ^= 0x5A  # any change of the stored value will do
     drop = _pick(faults.dropped_frames, name, n, rng)
     return np.delete(arr, drop).tobytes()
 
@@ -102,8 +106,13 @@ def _format(f: Field, col: np.ndarray) -> list[str]:
     return [str(int(x)) for x in col.tolist()]
 
 
-def encode_records(fmt: TextFormat, vals: Mapping[str, np.ndarray], name: str,
-                   faults: Faults, rng: np.random.Generator) -> list[str]:
+def encode_records(
+    fmt: TextFormat,
+    vals: Mapping[str, np.ndarray],
+    name: str,
+    faults: Faults,
+    rng: np.random.Generator,
+) -> list[str]:
     """The data lines of one position (no header), with faults."""
     n = _n_samples(vals)
     cols = [_format(f, _column(vals, f, n)) for f in fmt.columns]
@@ -129,9 +138,16 @@ def header_lines(fmt: TextFormat) -> list[str]:
 
 def template_keys(p: Position) -> dict[str, object]:
     """The keys a block template or marker template may use."""
-    return dict(index=p.index, name=p.name, psi_i_deg=math.degrees(p.psi_i),
-                psi_m_deg=math.degrees(p.psi_m), psi_o_deg=math.degrees(p.psi_o),
-                rate_dps=math.degrees(p.rate), duration_s=p.duration, kind=p.kind)
+    return dict(
+        index=p.index,
+        name=p.name,
+        psi_i_deg=math.degrees(p.psi_i),
+        psi_m_deg=math.degrees(p.psi_m),
+        psi_o_deg=math.degrees(p.psi_o),
+        rate_dps=math.degrees(p.rate),
+        duration_s=p.duration,
+        kind=p.kind,
+    )
 
 
 def _text(lines: list[str]) -> bytes:
@@ -159,8 +175,13 @@ def _single_file(interface: Interface, plan: Plan, data: dict[str, bytes | list[
     return _text(out)
 
 
-def write_raw(interface: Interface, plan: Plan, directory: str | Path,
-              values: dict[str, dict[str, np.ndarray]], faults: Faults | None = None) -> list[Path]:
+def write_raw(
+    interface: Interface,
+    plan: Plan,
+    directory: str | Path,
+    values: dict[str, dict[str, np.ndarray]],
+    faults: Faults | None = None,
+) -> list[Path]:
     """Write the raw files of a run; returns the files written, in order.
 
     `values[position name][field name]` holds the raw value of every field of

@@ -13,7 +13,7 @@ The price is that figure text is not searchable in the PDF.
 from __future__ import annotations
 
 import io
-from typing import Sequence
+from collections.abc import Sequence
 
 import matplotlib
 import matplotlib.ticker
@@ -57,13 +57,22 @@ def _check_rows(name: str, values: np.ndarray, rows: int, cols: int | None = Non
     """`values` as a 2-D float array of `rows` rows (and `cols` columns), or ValueError."""
     arr = np.atleast_2d(np.asarray(values, dtype=float))
     if arr.shape[0] != rows or (cols is not None and arr.shape[1] != cols):
-        raise ValueError(f"{name}: shape {arr.shape}, expected ({rows}, {cols if cols is not None else 'n'})")
+        raise ValueError(
+            f"{name}: shape {arr.shape}, expected ({rows}, {cols if cols is not None else 'n'})"
+        )
     return arr
 
 
-def noise_vs_averaging_time(tau: np.ndarray, sigma_mean: np.ndarray, allan_deviation: np.ndarray,
-                            channels: Sequence[str], xlabel: str, ylabel: str,
-                            sigma_label: str, allan_label: str) -> bytes:
+def noise_vs_averaging_time(
+    tau: np.ndarray,
+    sigma_mean: np.ndarray,
+    allan_deviation: np.ndarray,
+    channels: Sequence[str],
+    xlabel: str,
+    ylabel: str,
+    sigma_label: str,
+    allan_label: str,
+) -> bytes:
     """Paper Fig. 1: σ of the mean and Allan deviation per channel versus τ (log-log).
 
     `tau` in s, shape (m,); `sigma_mean`, `allan_deviation` shape (channels, m) in
@@ -77,7 +86,7 @@ def noise_vs_averaging_time(tau: np.ndarray, sigma_mean: np.ndarray, allan_devia
         ax = fig.add_subplot()
         for i, ch in enumerate(channels):
             ok = (s[i] > 0) & (a[i] > 0)
-            line, = ax.loglog(tau[ok], s[i][ok], "-", label=f"{ch}: {sigma_label}")
+            (line,) = ax.loglog(tau[ok], s[i][ok], "-", label=f"{ch}: {sigma_label}")
             ax.loglog(tau[ok], a[i][ok], "--", color=line.get_color(), label=f"{ch}: {allan_label}")
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
@@ -93,8 +102,9 @@ def _position_ticks(ax: matplotlib.axes.Axes, positions: Sequence[str], most: in
     ax.set_xticks(idx, [positions[i] for i in idx], rotation=90)
 
 
-def error_per_position(positions: Sequence[str], errors: np.ndarray, channels: Sequence[str],
-                       xlabel: str, ylabel: str) -> bytes:
+def error_per_position(
+    positions: Sequence[str], errors: np.ndarray, channels: Sequence[str], xlabel: str, ylabel: str
+) -> bytes:
     """Paper Fig. 2: the predicted error σN per position, one line per channel.
 
     `errors` shape (channels, positions), in the unit `ylabel` names (log axis
@@ -117,8 +127,13 @@ def error_per_position(positions: Sequence[str], errors: np.ndarray, channels: S
         return _svg(fig)
 
 
-def contributions_polar(names: Sequence[str], static: np.ndarray, dynamic: np.ndarray,
-                        static_label: str, dynamic_label: str) -> bytes:
+def contributions_polar(
+    names: Sequence[str],
+    static: np.ndarray,
+    dynamic: np.ndarray,
+    static_label: str,
+    dynamic_label: str,
+) -> bytes:
     """Paper Fig. 3: partial error contributions, one spoke per source, log radius.
 
     `static`, `dynamic`: |contribution| of each named source (stand or channel
@@ -145,7 +160,7 @@ def contributions_polar(names: Sequence[str], static: np.ndarray, dynamic: np.nd
         # per decade over ten decades piles up on the 0° spoke.
         lo, hi = int(np.floor(np.log10(floor))), int(np.ceil(np.log10(vals.max() * 2)))
         step = max(1, (hi - lo) // 4)
-        ax.set_yticks([10.0 ** k for k in range(lo, hi + 1, step)])
+        ax.set_yticks([10.0**k for k in range(lo, hi + 1, step)])
         ax.yaxis.set_minor_locator(matplotlib.ticker.NullLocator())
         ax.set_rlabel_position(float(np.degrees(theta[1] / 2)) if len(theta) > 1 else 22.5)
         ax.tick_params(axis="y", labelsize=7)
@@ -160,9 +175,14 @@ def _decimate(x: np.ndarray, y: np.ndarray, most: int) -> tuple[np.ndarray, np.n
     return x[::step], y[::step]
 
 
-def residuals_per_channel(residuals: Sequence[np.ndarray], positions: Sequence[np.ndarray],
-                          channels: Sequence[str], xlabel: str, ylabel: str,
-                          max_points: int = 4000) -> bytes:
+def residuals_per_channel(
+    residuals: Sequence[np.ndarray],
+    positions: Sequence[np.ndarray],
+    channels: Sequence[str],
+    xlabel: str,
+    ylabel: str,
+    max_points: int = 4000,
+) -> bytes:
     """Paper Fig. 4–6: calibration residuals of each channel versus sample index.
 
     `residuals[i]`: the residuals of channel i (unit of `ylabel`), `positions[i]`:
@@ -180,17 +200,33 @@ def residuals_per_channel(residuals: Sequence[np.ndarray], positions: Sequence[n
             if r.shape != p.shape:
                 raise ValueError(f"channel {ch}: {r.size} residuals but {p.size} position indices")
             x, y = _decimate(np.arange(r.size), r, max_points)
-            ax.scatter(x, y, c=p[x] % 10, cmap="tab10", vmin=0, vmax=9, s=1.5, linewidths=0,
-                       rasterized=True)  # vector dots: ~100 bytes each
+            ax.scatter(
+                x,
+                y,
+                c=p[x] % 10,
+                cmap="tab10",
+                vmin=0,
+                vmax=9,
+                s=1.5,
+                linewidths=0,
+                rasterized=True,
+            )  # vector dots: ~100 bytes each
             ax.set_ylabel(f"{ch}\n{ylabel}")
         axes[-1].set_xlabel(xlabel)
         fig.tight_layout()
         return _svg(fig)
 
 
-def error_vs_degree(degrees: np.ndarray, in_sample: np.ndarray, held_out: np.ndarray,
-                    channels: Sequence[str], xlabel: str, ylabel: str,
-                    in_label: str, held_label: str) -> bytes:
+def error_vs_degree(
+    degrees: np.ndarray,
+    in_sample: np.ndarray,
+    held_out: np.ndarray,
+    channels: Sequence[str],
+    xlabel: str,
+    ylabel: str,
+    in_label: str,
+    held_label: str,
+) -> bytes:
     """Error versus polynomial degree: in-sample (solid) and held-out (dashed) per channel.
 
     `in_sample`, `held_out` shape (channels, degrees), e.g. residual RMS in the
@@ -203,7 +239,7 @@ def error_vs_degree(degrees: np.ndarray, in_sample: np.ndarray, held_out: np.nda
         fig = _new_figure()
         ax = fig.add_subplot()
         for i, ch in enumerate(channels):
-            line, = ax.plot(d, a[i], "-o", label=f"{ch}: {in_label}")
+            (line,) = ax.plot(d, a[i], "-o", label=f"{ch}: {in_label}")
             ax.plot(d, b[i], "--s", color=line.get_color(), label=f"{ch}: {held_label}")
         if np.all(a > 0) and np.all(b > 0):
             ax.set_yscale("log")

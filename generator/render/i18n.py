@@ -46,8 +46,10 @@ _WORDS: dict[str, tuple[str, str]] = {
     "rejected": ("Rejected", "Отбраковано"),
     "coefficients": ("Transformation matrix K", "Матрица преобразования K"),
     "parameters": ("Channel parameters", "Параметры измерительных каналов"),
-    "canonical-vs-regression": ("Canonical and regression calibration",
-                                "Каноническая и регрессионная калибровка"),
+    "canonical-vs-regression": (
+        "Canonical and regression calibration",
+        "Каноническая и регрессионная калибровка",
+    ),
     "canonical": ("Canonical", "Канонический метод"),
     "regression": ("Regression", "Регрессия"),
     "error-budget": ("Error budget", "Бюджет погрешностей"),
@@ -89,18 +91,24 @@ _WORDS: dict[str, tuple[str, str]] = {
     "gyro": ("gyro", "гироскоп"),
     "accuracy": ("Accuracy (1σ)", "Погрешность (1σ)"),
     "admissible": ("Admissible (1σ)", "Допустимая (1σ)"),
-    "all-channels-passed": ("Every channel meets every tolerance.",
-                            "Все каналы соответствуют всем допускам."),
+    "all-channels-passed": (
+        "Every channel meets every tolerance.",
+        "Все каналы соответствуют всем допускам.",
+    ),
     "bound-19": ("Bound, eq. (19)", "Оценка по (19)"),
-    "canonical-checks": ("Consistency checks of the canonical method",
-                         "Контроль согласованности канонического метода"),
+    "canonical-checks": (
+        "Consistency checks of the canonical method",
+        "Контроль согласованности канонического метода",
+    ),
     "check": ("Check", "Проверка"),
     "code-files": ("Generated code", "Сгенерированный код"),
     "coefficient": ("Coefficient", "Коэффициент"),
-    "coefficients-note": ("Each row of K maps the features of R to the reading (reading units per SI "
-                          "unit of the feature); σ from the least-squares covariance.",
-                          "Строка матрицы K связывает признаки вектора R с показанием (единицы "
-                          "показания на единицу СИ признака); σ — из ковариации МНК."),
+    "coefficients-note": (
+        "Each row of K maps the features of R to the reading (reading units per SI "
+        "unit of the feature); σ from the least-squares covariance.",
+        "Строка матрицы K связывает признаки вектора R с показанием (единицы "
+        "показания на единицу СИ признака); σ — из ковариации МНК.",
+    ),
     "condition-number": ("Condition number", "Число обусловленности"),
     "convention-gravity": ("gravity vector (down)", "вектор тяготения (вниз)"),
     "convention-specific-force": ("specific force (up)", "кажущееся ускорение (вверх)"),
@@ -108,10 +116,12 @@ _WORDS: dict[str, tuple[str, str]] = {
     "created-from": ("Results dated by", "Источник даты результатов"),
     "current": ("Current (1σ)", "Текущая (1σ)"),
     "date-not-recorded": ("date not recorded", "дата не записана"),
-    "date-not-recorded-note": ("The data record no date of test and SOURCE_DATE_EPOCH is not set: "
-                               "the document is dated 1970-01-01.",
-                               "Дата испытаний в данных не записана, SOURCE_DATE_EPOCH не задан: "
-                               "документ датирован 1970-01-01."),
+    "date-not-recorded-note": (
+        "The data record no date of test and SOURCE_DATE_EPOCH is not set: "
+        "the document is dated 1970-01-01.",
+        "Дата испытаний в данных не записана, SOURCE_DATE_EPOCH не задан: "
+        "документ датирован 1970-01-01.",
+    ),
     "device-id": ("Device identifier", "Идентификатор прибора"),
     "dof": ("degrees of freedom", "степеней свободы"),
     "dwell-s": ("Dwell, s", "Длительность, с"),
@@ -129,10 +139,14 @@ _WORDS: dict[str, tuple[str, str]] = {
     "limiting-parameter": ("Limiting parameter", "Ограничивающий параметр"),
     "model-hash": ("Model hash", "Хеш модели"),
     "monte-carlo": ("Monte Carlo", "Метод Монте-Карло"),
-    "no-budget": ("The results file has no error budget: section left out.",
-                  "В файле результатов нет бюджета погрешностей: раздел опущен."),
-    "no-canonical": ("The results file has no canonical calibration: section left out.",
-                     "В файле результатов нет канонической калибровки: раздел опущен."),
+    "no-budget": (
+        "The results file has no error budget: section left out.",
+        "В файле результатов нет бюджета погрешностей: раздел опущен.",
+    ),
+    "no-canonical": (
+        "The results file has no canonical calibration: section left out.",
+        "В файле результатов нет канонической калибровки: раздел опущен.",
+    ),
     "no-exclusions": ("No sample was excluded.", "Ни один отсчёт не отбракован."),
     "no-monte-carlo": ("Monte Carlo not run.", "Моделирование методом Монте-Карло не проводилось."),
     "noise": ("noise", "шум"),
@@ -180,8 +194,10 @@ _WORDS: dict[str, tuple[str, str]] = {
     "sigma-stand": ("σ stand", "σ стенд"),
     "sigma-total": ("σ total", "σ полная"),
     "stand-accuracy": ("Stand accuracy", "Точность стенда"),
-    "table-1": ("Canonical errors normalised to the largest (the paper's Table 1)",
-                "Погрешности канонического метода, нормированные к наибольшей (табл. 1 статьи)"),
+    "table-1": (
+        "Canonical errors normalised to the largest (the paper's Table 1)",
+        "Погрешности канонического метода, нормированные к наибольшей (табл. 1 статьи)",
+    ),
     "test-date": ("Date of test", "Дата испытаний"),
     "time-s": ("Time, s", "Время, с"),
     "total": ("Total", "Всего"),
@@ -207,33 +223,50 @@ _WORDS: dict[str, tuple[str, str]] = {
     "measurement-model": ("Measurement model", "Модель измерений"),
     "stand-requirements": ("Stand requirements", "Требования к стенду"),
     "docs-title": ("Calibration documentation", "Документация по калибровке"),
-    "docs-model-intro": ("Printed from the symbolic derivation (SymPy); symbols as in the paper.",
-                         "Формулы выведены символьно (SymPy); обозначения — как в статье."),
-    "eq-kinematics": ("Table orientation, L → body (eq. 2)", "Ориентация стола, L → связанные оси (2)"),
+    "docs-model-intro": (
+        "Printed from the symbolic derivation (SymPy); symbols as in the paper.",
+        "Формулы выведены символьно (SymPy); обозначения — как в статье.",
+    ),
+    "eq-kinematics": (
+        "Table orientation, L → body (eq. 2)",
+        "Ориентация стола, L → связанные оси (2)",
+    ),
     "eq-gravity": ("Accelerometric input at rest, frame L", "Входное ускорение в покое, система L"),
     "eq-earth-rate": ("Earth rate, frame L", "Угловая скорость Земли, система L"),
-    "eq-acceleration": ("Accelerometric input of a position (eq. 4)", "Входное ускорение в положении (4)"),
+    "eq-acceleration": (
+        "Accelerometric input of a position (eq. 4)",
+        "Входное ускорение в положении (4)",
+    ),
     "eq-rate": ("Body rate of a position (eq. 4)", "Угловая скорость в положении (4)"),
     "eq-axis": ("Sensitive axis (eq. 7)", "Ось чувствительности (7)"),
     "eq-frame": ("Channel frame C (eq. 8)", "Базис канала C (8)"),
     "eq-reading": ("Reading", "Показание"),
     "eq-k-row": ("Row of K over R = [1, a, ω] (eq. 9)", "Строка K по R = [1, a, ω] (9)"),
-    "eq-unified": ("Unified row over the fitted features, channel", "Обобщённая строка по признакам, канал"),
-    "unified-note": ("k_j: the coefficients of the channel's table in the parameters section.",
-                     "k_j — коэффициенты из таблицы канала в разделе параметров."),
+    "eq-unified": (
+        "Unified row over the fitted features, channel",
+        "Обобщённая строка по признакам, канал",
+    ),
+    "unified-note": (
+        "k_j: the coefficients of the channel's table in the parameters section.",
+        "k_j — коэффициенты из таблицы канала в разделе параметров.",
+    ),
     "nominal-parameters": ("Nominal parameters and tolerances", "Номинальные параметры и допуски"),
     "relative": ("relative", "относит."),
     "noise-density": ("Noise density", "Спектральная плотность шума"),
     "bias-instability": ("Bias instability", "Нестабильность смещения"),
-    "no-stand-requirements": ("The results have no stand requirements.",
-                              "В результатах нет требований к стенду."),
+    "no-stand-requirements": (
+        "The results have no stand requirements.",
+        "В результатах нет требований к стенду.",
+    ),
 }
 
 
 def _index(lang: str) -> int:
     """Column of `lang` in the table (0 English, 1 Russian)."""
     if lang not in LANGUAGES:
-        raise StrapcalError("", "protocol language", f"unknown language {lang!r}; use one of en, ru")
+        raise StrapcalError(
+            "", "protocol language", f"unknown language {lang!r}; use one of en, ru"
+        )
     return 0 if lang == "en" else 1
 
 
@@ -257,5 +290,7 @@ def lib_words(lang: str) -> str:
     the other functions take pass-word/fail-word and role-word/... from `words`.
     """
     w = words(lang)
-    return (f'page-word: [{markup(w["page"])}], of-word: [{markup(w["of"])}], '
-            f'serial-word: [{markup(w["serial-word"])}], lang: "{lang}"')
+    return (
+        f"page-word: [{markup(w['page'])}], of-word: [{markup(w['of'])}], "
+        f'serial-word: [{markup(w["serial-word"])}], lang: "{lang}"'
+    )

@@ -16,9 +16,9 @@ import logging
 import os
 import sys
 import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
 
 from asn1crypto import x509 as asn1_x509
 from cryptography import x509
@@ -33,12 +33,12 @@ from pyhanko.pdf_utils.misc import PdfError
 from pyhanko.pdf_utils.reader import PdfFileReader
 from pyhanko.sign import fields, signers
 from pyhanko.sign.general import SigningError
+from pyhanko.sign.validation import validate_pdf_signature
 from pyhanko.sign.validation.errors import SignatureValidationError
 from pyhanko.sign.validation.pdf_embedded import EmbeddedPdfSignature
-from pyhanko.sign.validation.status import PdfSignatureStatus, SignatureCoverageLevel as Level
-from pyhanko.sign.validation import validate_pdf_signature
+from pyhanko.sign.validation.status import PdfSignatureStatus
+from pyhanko.sign.validation.status import SignatureCoverageLevel as Level
 from pyhanko_certvalidator import ValidationContext
-
 from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.render.typst.compile import compile_pdf
@@ -46,8 +46,8 @@ from strapcal.render.typst.escape import markup
 
 DEMO_MARK = "DEMO \u2014 not for release"
 # A fixed validity window: a demo certificate must not depend on the clock.
-_VALID_FROM = dt.datetime(2020, 1, 1, tzinfo=dt.timezone.utc)
-_VALID_UNTIL = dt.datetime(2050, 1, 1, tzinfo=dt.timezone.utc)
+_VALID_FROM = dt.datetime(2020, 1, 1, tzinfo=dt.UTC)
+_VALID_UNTIL = dt.datetime(2050, 1, 1, tzinfo=dt.UTC)
 _BOX_SIZE = (230.0, 56.0)  # pt: default stamp box when the caller gives none
 
 
@@ -68,30 +68,56 @@ def read_passphrase(env: str = "STRAPCAL_SIGN_PASSPHRASE") -> bytes:
 def _name(common_name: str, unit: str) -> x509.Name:
     """A subject marked as a demo identity (X.520 limits CN and OU to 64 characters)."""
     if not 0 < len(common_name) <= 64 or len(unit) > 64:
-        raise StrapcalError("", "demo identity", f"name too long for a certificate: {common_name!r}")
-    attrs = [x509.NameAttribute(NameOID.COMMON_NAME, common_name),
-             x509.NameAttribute(NameOID.ORGANIZATION_NAME, f"strapcal {DEMO_MARK}")]
+        raise StrapcalError(
+            "", "demo identity", f"name too long for a certificate: {common_name!r}"
+        )
+    attrs = [
+        x509.NameAttribute(NameOID.COMMON_NAME, common_name),
+        x509.NameAttribute(NameOID.ORGANIZATION_NAME, f"strapcal {DEMO_MARK}"),
+    ]
     if unit:
         attrs.append(x509.NameAttribute(NameOID.ORGANIZATIONAL_UNIT_NAME, unit))
     return x509.Name(attrs)
 
 
-def _certificate(subject: x509.Name, issuer: x509.Name, key: rsa.RSAPrivateKey,
-                 signing_key: rsa.RSAPrivateKey, ca: bool, serial: int) -> x509.Certificate:
+def _certificate(
+    subject: x509.Name,
+    issuer: x509.Name,
+    key: rsa.RSAPrivateKey,
+    signing_key: rsa.RSAPrivateKey,
+    ca: bool,
+    serial: int,
+) -> x509.Certificate:
     """A certificate for `key`, signed by `signing_key`; CA or end-entity signer."""
-    usage = x509.KeyUsage(digital_signature=not ca, content_commitment=not ca,
-                          key_encipherment=False, data_encipherment=False, key_agreement=False,
-                          key_cert_sign=ca, crl_sign=ca, encipher_only=False, decipher_only=False)
-    builder = (x509.CertificateBuilder().subject_name(subject).issuer_name(issuer)
-               .public_key(key.public_key()).serial_number(serial)
-               .not_valid_before(_VALID_FROM).not_valid_after(_VALID_UNTIL)
-               .add_extension(x509.BasicConstraints(ca=ca, path_length=0 if ca else None), critical=True)
-               .add_extension(usage, critical=True)
-               .add_extension(x509.SubjectKeyIdentifier.from_public_key(key.public_key()), critical=False))
+    usage = x509.KeyUsage(
+        digital_signature=not ca,
+        content_commitment=not ca,
+        key_encipherment=False,
+        data_encipherment=False,
+        key_agreement=False,
+        key_cert_sign=ca,
+        crl_sign=ca,
+        encipher_only=False,
+        decipher_only=False,
+    )
+    builder = (
+        x509.CertificateBuilder()
+        .subject_name(subject)
+        .issuer_name(issuer)
+        .public_key(key.public_key())
+        .serial_number(serial)
+        .not_valid_before(_VALID_FROM)
+        .not_valid_after(_VALID_UNTIL)
+        .add_extension(x509.BasicConstraints(ca=ca, path_length=0 if ca else None), critical=True)
+        .add_extension(usage, critical=True)
+        .add_extension(x509.SubjectKeyIdentifier.from_public_key(key.public_key()), critical=False)
+    )
     return builder.sign(signing_key, hashes.SHA256())
 
 
-def make_demo_identity(out_dir: Path, name: str, passphrase: bytes | None = None) -> tuple[Path, Path]:
+def make_demo_identity(
+    out_dir: Path, name: str, passphrase: bytes | None = None
+) -> tuple[Path, Path]:
     """Create a demo CA and signer: returns (PKCS#12 path, CA certificate PEM path).
 
     The signer's subject is "`name` (DEMO — not for release)". The keys are new
@@ -107,9 +133,12 @@ def make_demo_identity(out_dir: Path, name: str, passphrase: bytes | None = None
     # never share a subject (path building would confuse them).
     ca_name = _name("strapcal demo CA", f"for {name}")
     ca_cert = _certificate(ca_name, ca_name, ca_key, ca_key, ca=True, serial=1)
-    cert = _certificate(_name(f"{name} ({DEMO_MARK})", ""), ca_name, key, ca_key, ca=False, serial=2)
+    cert = _certificate(
+        _name(f"{name} ({DEMO_MARK})", ""), ca_name, key, ca_key, ca=False, serial=2
+    )
     p12 = pkcs12.serialize_key_and_certificates(
-        name.encode("utf-8"), key, cert, [ca_cert], serialization.BestAvailableEncryption(secret))
+        name.encode("utf-8"), key, cert, [ca_cert], serialization.BestAvailableEncryption(secret)
+    )
     stem = "".join(c if c.isalnum() else "-" for c in name).strip("-").lower() or "signer"
     p12_path, pem_path = out_dir / f"{stem}.p12", out_dir / f"{stem}-ca.pem"
     write_bytes(p12_path, p12)
@@ -117,27 +146,33 @@ def make_demo_identity(out_dir: Path, name: str, passphrase: bytes | None = None
     return p12_path, pem_path
 
 
-def _stamp_pdf(lines: list[str], box: tuple[float, float, float, float],
-               when: dt.datetime) -> bytes:
+def _stamp_pdf(
+    lines: list[str], box: tuple[float, float, float, float], when: dt.datetime
+) -> bytes:
     """A one-page PDF of the box's size holding the stamp text (first line bold)."""
     w, h = box[2] - box[0], box[3] - box[1]
     body = " \\\n".join([f"*{markup(lines[0])}*"] + [markup(x) for x in lines[1:]])
     # The margin keeps the frame's stroke (centred on the edge) on the page.
-    src = (f"#set page(width: {w:.3f}pt, height: {h:.3f}pt, margin: 0.6pt)\n"
-           f'#set text(font: "Libertinus Serif", size: {min(8.0, h / 6.2):.2f}pt)\n'
-           f'#rect(width: 100%, height: 100%, inset: 4pt, stroke: 0.8pt + rgb("#1f3b73"))[{body}]\n')
+    src = (
+        f"#set page(width: {w:.3f}pt, height: {h:.3f}pt, margin: 0.6pt)\n"
+        f'#set text(font: "Libertinus Serif", size: {min(8.0, h / 6.2):.2f}pt)\n'
+        f'#rect(width: 100%, height: 100%, inset: 4pt, stroke: 0.8pt + rgb("#1f3b73"))[{body}]\n'
+    )
     return compile_pdf(src, date=when)
 
 
-def _stamp_style(lines: list[str], box: tuple[float, float, float, float],
-                 when: dt.datetime, workdir: Path) -> stamp.StaticStampStyle:
+def _stamp_style(
+    lines: list[str], box: tuple[float, float, float, float], when: dt.datetime, workdir: Path
+) -> stamp.StaticStampStyle:
     """The visible stamp as a static appearance imported from a Typst page."""
     path = workdir / "stamp.pdf"
     path.write_bytes(_stamp_pdf(lines, box, when))
     # No margins: the Typst page already has the box's size, so it fills it 1:1.
-    fit = layout.SimpleBoxLayoutRule(x_align=layout.AxisAlignment.ALIGN_MID,
-                                     y_align=layout.AxisAlignment.ALIGN_MID,
-                                     margins=layout.Margins.uniform(0))
+    fit = layout.SimpleBoxLayoutRule(
+        x_align=layout.AxisAlignment.ALIGN_MID,
+        y_align=layout.AxisAlignment.ALIGN_MID,
+        margins=layout.Margins.uniform(0),
+    )
     return stamp.StaticStampStyle.from_pdf_file(str(path), border_width=0, background_layout=fit)
 
 
@@ -191,9 +226,19 @@ def _count_signatures(data: bytes, path: Path) -> int:
         raise StrapcalError(str(path), "", f"not a readable PDF: {err}") from None
 
 
-def sign_pdf(pdf_in: Path, pdf_out: Path, p12: Path, passphrase: bytes, field_name: str,
-             reason: str, location: str, signer_label: str, timestamp: dt.datetime,
-             box: tuple[float, float, float, float] | None = None, page: int = -1) -> None:
+def sign_pdf(
+    pdf_in: Path,
+    pdf_out: Path,
+    p12: Path,
+    passphrase: bytes,
+    field_name: str,
+    reason: str,
+    location: str,
+    signer_label: str,
+    timestamp: dt.datetime,
+    box: tuple[float, float, float, float] | None = None,
+    page: int = -1,
+) -> None:
     """Add a PAdES signature (incremental update) with a visible stamp.
 
     `box` is (x1, y1, x2, y2) in pt from the page's bottom-left (e.g. from
@@ -201,22 +246,32 @@ def sign_pdf(pdf_in: Path, pdf_out: Path, p12: Path, passphrase: bytes, field_na
     `timestamp` is the signing time written into the signature (naive = UTC),
     never the clock. Writes `pdf_out` atomically; it may be `pdf_in`.
     """
-    when = timestamp if timestamp.tzinfo else timestamp.replace(tzinfo=dt.timezone.utc)
+    when = timestamp if timestamp.tzinfo else timestamp.replace(tzinfo=dt.UTC)
     signer = _load_signer(p12, passphrase)
     data = _read_pdf(pdf_in)
-    meta = signers.PdfSignatureMetadata(field_name=field_name, reason=reason, location=location,
-                                        name=signer_label, md_algorithm="sha256",
-                                        subfilter=fields.SigSeedSubFilter.PADES)
+    meta = signers.PdfSignatureMetadata(
+        field_name=field_name,
+        reason=reason,
+        location=location,
+        name=signer_label,
+        md_algorithm="sha256",
+        subfilter=fields.SigSeedSubFilter.PADES,
+    )
     rect = box or _default_box(_count_signatures(data, pdf_in))
     spec = fields.SigFieldSpec(field_name, on_page=page, box=rect)
     cn = signer.signing_cert.subject.native.get("common_name", "")
-    lines = [signer_label, cn, when.astimezone(dt.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC"),
-             f"{reason} \u2014 {location}" if location else reason]
+    lines = [
+        signer_label,
+        cn,
+        when.astimezone(dt.UTC).strftime("%Y-%m-%d %H:%M:%S UTC"),
+        f"{reason} \u2014 {location}" if location else reason,
+    ]
     out = io.BytesIO()
     with tempfile.TemporaryDirectory(prefix="strapcal-sign-") as tmp:
         style = _stamp_style(lines, rect, when, Path(tmp))
-        pdf_signer = _FixedTimePdfSigner(meta, signer, stamp_style=style,
-                                         new_field_spec=spec, signing_time=when)
+        pdf_signer = _FixedTimePdfSigner(
+            meta, signer, stamp_style=style, new_field_spec=spec, signing_time=when
+        )
         try:
             pdf_signer.sign_pdf(IncrementalPdfFileWriter(io.BytesIO(data)), output=out)
         except (PdfError, SigningError) as err:
@@ -249,8 +304,9 @@ class SignatureReport:
 def _coverage(status: PdfSignatureStatus) -> str:
     """The coverage level in words."""
     level = getattr(status, "coverage", None)
-    return {Level.ENTIRE_FILE: "whole document",
-            Level.ENTIRE_REVISION: "earlier revision"}.get(level, "partial")
+    return {Level.ENTIRE_FILE: "whole document", Level.ENTIRE_REVISION: "earlier revision"}.get(
+        level, "partial"
+    )
 
 
 def _failure(status: PdfSignatureStatus) -> str:
@@ -274,14 +330,33 @@ def _report(sig: EmbeddedPdfSignature, context: ValidationContext) -> SignatureR
     try:
         status = validate_pdf_signature(sig, context)
     except (SignatureValidationError, PdfError, ValueError) as err:
-        return SignatureReport(sig.field_name, "", None, False, False, False, "partial",
-                               "", False, f"cannot validate: {err}")
+        return SignatureReport(
+            sig.field_name,
+            "",
+            None,
+            False,
+            False,
+            False,
+            "partial",
+            "",
+            False,
+            f"cannot validate: {err}",
+        )
     reason = _failure(status)
     cn = status.signing_cert.subject.native.get("common_name", "")
     mod = status.modification_level.name.lower() if status.modification_level else ""
-    return SignatureReport(sig.field_name, cn, status.signer_reported_dt, status.intact,
-                           status.valid, status.trusted, _coverage(status), mod,
-                           not reason and status.bottom_line, reason)
+    return SignatureReport(
+        sig.field_name,
+        cn,
+        status.signer_reported_dt,
+        status.intact,
+        status.valid,
+        status.trusted,
+        _coverage(status),
+        mod,
+        not reason and status.bottom_line,
+        reason,
+    )
 
 
 def _anchor(pem: Path) -> asn1_x509.Certificate:

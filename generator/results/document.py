@@ -8,16 +8,15 @@ The XML form is fixed by `schema/results.xsd`; `strapcal.results.write` maps
 fields to it by their type (scalars become attributes, the rest child elements).
 """
 
-
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 from strapcal.model.apply.spec import ApplyModel
-
 from strapcal.results.analyses import Budget, BudgetEntry, Canonical, Noise, Verdict
 from strapcal.results.fits import ChannelFit
 from strapcal.results.header import FileHash, Header, PositionQuality
+
 
 @dataclass(frozen=True)
 class Results:

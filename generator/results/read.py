@@ -13,12 +13,21 @@ from pathlib import Path
 from typing import Any, Literal
 
 from lxml import etree
-
 from strapcal.errors import StrapcalError
 from strapcal.results import Results
 from strapcal.results.write import (
-    ATTR, FLOATS, MATRIX, NODE, NODES, NS, ROOT, STRS, FieldSpec, field_specs,
-    record_tag, results_schema,
+    ATTR,
+    FLOATS,
+    MATRIX,
+    NODE,
+    NODES,
+    NS,
+    ROOT,
+    STRS,
+    FieldSpec,
+    field_specs,
+    record_tag,
+    results_schema,
 )
 
 _Q = f"{{{NS}}}"
@@ -40,13 +49,18 @@ def _parse(data: bytes, name: str) -> etree._Element:
     if found:
         line = data.count(b"\n", 0, found.start()) + 1
         raise StrapcalError(name, f"line {line}", "DOCTYPE is not allowed in a results file")
-    parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False,
-                             dtd_validation=False, huge_tree=False)
+    parser = etree.XMLParser(
+        resolve_entities=False,
+        no_network=True,
+        load_dtd=False,
+        dtd_validation=False,
+        huge_tree=False,
+    )
     try:
         root = etree.fromstring(data, parser)
     except etree.XMLSyntaxError as exc:
         raise StrapcalError(name, f"line {exc.lineno}", f"not well-formed XML: {exc.msg}") from exc
-    if root.getroottree().docinfo.doctype:   # e.g. a DOCTYPE hidden by a UTF-16 encoding
+    if root.getroottree().docinfo.doctype:  # e.g. a DOCTYPE hidden by a UTF-16 encoding
         raise StrapcalError(name, "line 1", "DOCTYPE is not allowed in a results file")
     return root
 
@@ -126,7 +140,7 @@ def _record(cls: type, el: etree._Element) -> Any:
             value = _child(spec, child) if found else None
         if found or spec.optional:
             kwargs[spec.name] = value
-        elif not spec.has_default:   # older files lack fields added later with a default
+        elif not spec.has_default:  # older files lack fields added later with a default
             raise _Bad(el, f"<{_local(el)}> lacks {spec.xml}")
     return cls(**kwargs)
 
@@ -135,8 +149,9 @@ def results_from_bytes(data: bytes, name: str = "") -> Results:
     """Results from the bytes of a results file; `name` is used in messages."""
     root = _parse(data, name)
     if root.tag != _Q + ROOT:
-        raise StrapcalError(name, f"line {root.sourceline}",
-                            f"root element is {root.tag}, not {{{NS}}}{ROOT}")
+        raise StrapcalError(
+            name, f"line {root.sourceline}", f"root element is {root.tag}, not {{{NS}}}{ROOT}"
+        )
     _validate(root, name)
     try:
         return _record(Results, root)

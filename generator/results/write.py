@@ -25,7 +25,6 @@ from typing import Any, Literal
 import numpy as np
 import xmlschema
 from lxml import etree
-
 from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.results import Results
@@ -35,12 +34,12 @@ _Q = f"{{{NS}}}"
 ROOT = "results"
 
 # Field kinds: how a field maps to XML.
-ATTR = "attr"        # str, int, float, bool, Literal: an attribute
-NODE = "node"        # a dataclass: a child element
-NODES = "nodes"      # tuple of dataclasses: wrapper element, one element per record
-FLOATS = "floats"    # tuple of floats: element with a whitespace-separated list
-STRS = "strs"        # tuple of str: wrapper element of <item> elements
-MATRIX = "matrix"    # tuple of tuples of floats: wrapper of <row> lists
+ATTR = "attr"  # str, int, float, bool, Literal: an attribute
+NODE = "node"  # a dataclass: a child element
+NODES = "nodes"  # tuple of dataclasses: wrapper element, one element per record
+FLOATS = "floats"  # tuple of floats: element with a whitespace-separated list
+STRS = "strs"  # tuple of str: wrapper element of <item> elements
+MATRIX = "matrix"  # tuple of tuples of floats: wrapper of <row> lists
 
 
 @dataclass(frozen=True)
@@ -104,8 +103,9 @@ def field_specs(cls: type) -> tuple[FieldSpec, ...]:
     for f in dataclasses.fields(cls):
         hint, optional = _strip_optional(hints[f.name])
         kind, typ, length = _classify(hint)
-        has_default = (f.default is not dataclasses.MISSING
-                       or f.default_factory is not dataclasses.MISSING)
+        has_default = (
+            f.default is not dataclasses.MISSING or f.default_factory is not dataclasses.MISSING
+        )
         specs.append(FieldSpec(f.name, kebab(f.name), kind, typ, optional, length, has_default))
     return tuple(specs)
 
@@ -129,14 +129,20 @@ def format_float(x: Any) -> str:
 
 
 def _is_number(x: Any) -> bool:
-    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, (bool, np.bool_))
+    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(
+        x, (bool, np.bool_)
+    )
 
 
 def _format_scalar(value: Any, spec: FieldSpec, where: str) -> str:
     typ = spec.type
     if typ is bool and isinstance(value, (bool, np.bool_)):
         return "true" if value else "false"
-    if typ is int and isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)):
+    if (
+        typ is int
+        and isinstance(value, (int, np.integer))
+        and not isinstance(value, (bool, np.bool_))
+    ):
         return str(int(value))
     if typ is float and _is_number(value):
         return format_float(value)
@@ -201,7 +207,7 @@ def results_to_tree(results: Results, path: str = "") -> etree._Element:
     root = etree.Element(_Q + ROOT, nsmap={None: NS})
     try:
         _fill(root, results, ROOT)
-    except (TypeError, ValueError) as exc:   # ValueError: lxml refuses non-XML characters
+    except (TypeError, ValueError) as exc:  # ValueError: lxml refuses non-XML characters
         raise StrapcalError(path, "", f"cannot write results: {exc}") from exc
     error = next(iter(results_schema().iter_errors(root)), None)
     if error is not None:
@@ -226,5 +232,7 @@ def write_results(results: Results, path: str | os.PathLike[str]) -> str:
     try:
         write_bytes(target, data)
     except OSError as exc:
-        raise StrapcalError(str(target), "", f"cannot write results: {exc.strerror or exc}") from exc
+        raise StrapcalError(
+            str(target), "", f"cannot write results: {exc.strerror or exc}"
+        ) from exc
     return hashlib.sha256(data).hexdigest()

@@ -49,8 +49,8 @@ class Channel:
     bias_instability: float
     tolerances: tuple[Tolerance, ...] = ()
     description: str = ""
-    line: int = 0          # source line in the service file, for messages
-    bias: float = 0.0      # nominal μ (SI, as scale); tolerances on mu bound |μ - bias|
+    line: int = 0  # source line in the service file, for messages
+    bias: float = 0.0  # nominal μ (SI, as scale); tolerances on mu bound |μ - bias|
 
 
 @dataclass(frozen=True)

@@ -16,16 +16,29 @@ from dataclasses import dataclass
 
 import numpy as np
 from lxml import etree
-
 from strapcal.errors import StrapcalError
-from strapcal.service.features import feature_set
 from strapcal.service import (
-    DEFAULT_SEQUENCE, AxisRotation, ChannelModel, Plan, Position, ServiceFile, Stand,
+    DEFAULT_SEQUENCE,
+    AxisRotation,
+    ChannelModel,
+    Plan,
+    Position,
+    ServiceFile,
+    Stand,
 )
-from strapcal.service.xmlsafe import child, local_name, opt_quantity, quantity, quantity_list, req_quantity, where
+from strapcal.service.features import feature_set
+from strapcal.service.xmlsafe import (
+    child,
+    local_name,
+    opt_quantity,
+    quantity,
+    quantity_list,
+    req_quantity,
+    where,
+)
 
 FULL_TURN = 2.0 * math.pi
-_MAX_ANGLE = FULL_TURN * (1.0 + 1e-12)         # |angle| > 360° is refused
+_MAX_ANGLE = FULL_TURN * (1.0 + 1e-12)  # |angle| > 360° is refused
 _AXIS = {"x": 0, "y": 1, "z": 2}
 # tumble about axis j: the up direction is cos t·u + sin t·v
 _TUMBLE_PLANE = {"x": (1, 2), "y": (2, 0), "z": (0, 1)}
@@ -58,8 +71,9 @@ def elementary(axis: int, angle: float) -> np.ndarray:
     return R
 
 
-def table_matrix(sequence: tuple[AxisRotation, ...], psi_i: float, psi_m: float,
-                 psi_o: float) -> np.ndarray:
+def table_matrix(
+    sequence: tuple[AxisRotation, ...], psi_i: float, psi_m: float, psi_o: float
+) -> np.ndarray:
     """M (local level → body) for table angles in rad: the product of the sequence."""
     angles = {"I": psi_i, "M": psi_m, "O": psi_o}
     M = np.eye(3)
@@ -78,8 +92,7 @@ def direction_vector(text: str, elem: etree._Element, path: str) -> np.ndarray:
     d = np.zeros(3)
     for sign, axis in re.findall(r"([+\-])([xyz])", text):
         if d[_AXIS[axis]] != 0.0:
-            raise StrapcalError(path, where(elem),
-                                f"direction {text!r} names axis {axis} twice")
+            raise StrapcalError(path, where(elem), f"direction {text!r} names axis {axis} twice")
         d[_AXIS[axis]] = 1.0 if sign == "+" else -1.0
     if not d.any():
         raise StrapcalError(path, where(elem), f"malformed direction {text!r}")
@@ -88,26 +101,33 @@ def direction_vector(text: str, elem: etree._Element, path: str) -> np.ndarray:
 
 def direction_angles(d: np.ndarray) -> tuple[float, float]:
     """(ψM, ψO) in rad putting unit body vector d up with the default kinematics."""
-    d = np.where(np.abs(d) < 1e-12, 0.0, d)     # no -0.0: ψO = 180°, not -180°
+    d = np.where(np.abs(d) < 1e-12, 0.0, d)  # no -0.0: ψO = 180°, not -180°
     horizontal = math.hypot(d[1], d[2])
-    psi_m = math.atan2(horizontal, d[0])          # in [0, π]
+    psi_m = math.atan2(horizontal, d[0])  # in [0, π]
     psi_o = math.atan2(d[1], d[2]) if horizontal > 1e-12 else 0.0
     return psi_m, psi_o
 
 
-def _angles_for(text: str, elem: etree._Element, stand: Stand,
-                path: str) -> tuple[float, float]:
+def _angles_for(text: str, elem: etree._Element, stand: Stand, path: str) -> tuple[float, float]:
     if stand.sequence != DEFAULT_SEQUENCE:
-        raise StrapcalError(path, where(elem), "body directions need the default kinematics "
-                            "x(O)-y(M)-x(I); give psi-m and psi-o explicitly")
+        raise StrapcalError(
+            path,
+            where(elem),
+            "body directions need the default kinematics "
+            "x(O)-y(M)-x(I); give psi-m and psi-o explicitly",
+        )
     return direction_angles(direction_vector(text, elem, path))
 
 
 def check_angle(value: float, elem: etree._Element, path: str) -> float:
     """`value` (rad) if |value| ≤ 360°, else StrapcalError naming `elem`."""
     if abs(value) > _MAX_ANGLE:
-        raise StrapcalError(path, where(elem), f"<{local_name(elem)}>: angle "
-                            f"{math.degrees(value):g} deg is out of range (|angle| <= 360 deg)")
+        raise StrapcalError(
+            path,
+            where(elem),
+            f"<{local_name(elem)}>: angle "
+            f"{math.degrees(value):g} deg is out of range (|angle| <= 360 deg)",
+        )
     return value
 
 
@@ -138,8 +158,10 @@ def _static_grid(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
     out = []
     for text in elem.get("directions", "").split():
         psi_m, psi_o = _angles_for(text, elem, stand, path)
-        out += [_Spec("static", h, psi_m, psi_o, dwell, elem.sourceline,
-                      elem.get("prefix", "S")) for h in headings]
+        out += [
+            _Spec("static", h, psi_m, psi_o, dwell, elem.sourceline, elem.get("prefix", "S"))
+            for h in headings
+        ]
     return out
 
 
@@ -157,16 +179,17 @@ def _tumble(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
         d = np.zeros(3)
         d[u], d[v] = math.cos(k * step), math.sin(k * step)
         psi_m, psi_o = direction_angles(d)
-        out += [_Spec("static", h, psi_m, psi_o, dwell, elem.sourceline,
-                      elem.get("prefix", "S")) for h in headings]
+        out += [
+            _Spec("static", h, psi_m, psi_o, dwell, elem.sourceline, elem.get("prefix", "S"))
+            for h in headings
+        ]
     return out
 
 
 def _dynamic_grid(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
     rates = quantity_list(child(elem, "rates"), "angular-rate", path)
     if not rates or any(r == 0.0 for r in rates):
-        raise StrapcalError(path, where(child(elem, "rates")),
-                            "<rates> must list nonzero rates")
+        raise StrapcalError(path, where(child(elem, "rates")), "<rates> must list nonzero rates")
     heading = _angle(elem, "heading", path, 0.0)
     dwell = opt_quantity(elem, "dwell", "time", path, None)
     turns = int(elem.get("revolutions", "1"))
@@ -175,8 +198,18 @@ def _dynamic_grid(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
         psi_m, psi_o = _angles_for(text, elem, stand, path)
         for rate in rates:
             t = dwell if dwell is not None else turns * FULL_TURN / abs(rate)
-            out.append(_Spec("dynamic", heading, psi_m, psi_o, t, elem.sourceline,
-                             elem.get("prefix", "D"), rate=rate))
+            out.append(
+                _Spec(
+                    "dynamic",
+                    heading,
+                    psi_m,
+                    psi_o,
+                    t,
+                    elem.sourceline,
+                    elem.get("prefix", "D"),
+                    rate=rate,
+                )
+            )
     return out
 
 
@@ -188,9 +221,17 @@ def _position(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
         psi_m, psi_o = _angles_for(elem.get("direction", ""), elem, stand, path)
     else:
         psi_m, psi_o = _angle(elem, "psi-m", path, 0.0), _angle(elem, "psi-o", path, 0.0)
-    spec = _Spec(kind, _angle(elem, "psi-i", path, 0.0), psi_m, psi_o, 0.0,
-                 elem.sourceline, _PREFIX[kind], name=elem.get("name"),
-                 temperature=opt_quantity(elem, "temperature", "temperature", path, None))
+    spec = _Spec(
+        kind,
+        _angle(elem, "psi-i", path, 0.0),
+        psi_m,
+        psi_o,
+        0.0,
+        elem.sourceline,
+        _PREFIX[kind],
+        name=elem.get("name"),
+        temperature=opt_quantity(elem, "temperature", "temperature", path, None),
+    )
     if kind == "dynamic":
         spec.rate = opt_quantity(elem, "rate", "angular-rate", path, 0.0) or 0.0
         if spec.rate == 0.0:
@@ -201,13 +242,19 @@ def _position(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
     if kind == "rotation":
         spec.total_angle = opt_quantity(elem, "total-angle", "angle", path, 0.0) or 0.0
         if spec.total_angle == 0.0:
-            raise StrapcalError(path, where(elem), "a rotation position needs a nonzero <total-angle>")
+            raise StrapcalError(
+                path, where(elem), "a rotation position needs a nonzero <total-angle>"
+            )
     spec.duration = _dwell(elem, path)
     return [spec]
 
 
-_GENERATORS = {"static-grid": _static_grid, "tumble": _tumble,
-               "dynamic-grid": _dynamic_grid, "position": _position}
+_GENERATORS = {
+    "static-grid": _static_grid,
+    "tumble": _tumble,
+    "dynamic-grid": _dynamic_grid,
+    "position": _position,
+}
 
 
 def _name(specs: list[_Spec], path: str) -> tuple[Position, ...]:
@@ -225,11 +272,27 @@ def _name(specs: list[_Spec], path: str) -> tuple[Position, ...]:
             running[s.prefix] = running.get(s.prefix, 0) + 1
             name = f"{s.prefix}{running[s.prefix]:0{width[s.prefix]}d}"
         if name in seen:
-            raise StrapcalError(path, f"line {s.line}", f"duplicate position name {name!r} "
-                                f"(first at line {seen[name]})")
+            raise StrapcalError(
+                path,
+                f"line {s.line}",
+                f"duplicate position name {name!r} (first at line {seen[name]})",
+            )
         seen[name] = s.line
-        out.append(Position(index, name, s.kind, s.psi_i, s.psi_m, s.psi_o, s.duration,  # type: ignore[arg-type]
-                            s.rate, s.total_angle, s.temperature, s.line))
+        out.append(
+            Position(
+                index,
+                name,
+                s.kind,
+                s.psi_i,
+                s.psi_m,
+                s.psi_o,
+                s.duration,  # type: ignore[arg-type]
+                s.rate,
+                s.total_angle,
+                s.temperature,
+                s.line,
+            )
+        )
     return tuple(out)
 
 
@@ -249,11 +312,14 @@ def expand_plan(plan: etree._Element, stand: Stand, path: str) -> Plan:
 
 # ---------------------------------------------------------------- can the plan determine the model?
 
+
 def _monomials(points: np.ndarray, degree: int) -> np.ndarray:
     """Every monomial of degree 1..`degree` of the 3-vectors `points` (n, 3)."""
-    cols = [np.prod(points[:, list(combo)], axis=1)
-            for d in range(1, degree + 1)
-            for combo in itertools.combinations_with_replacement(range(3), d)]
+    cols = [
+        np.prod(points[:, list(combo)], axis=1)
+        for d in range(1, degree + 1)
+        for combo in itertools.combinations_with_replacement(range(3), d)
+    ]
     return np.column_stack(cols)
 
 
@@ -276,7 +342,7 @@ def _mean_rate(p: Position) -> float:
 
 def _group_degree(group: str, cm: ChannelModel) -> int:
     """The degree the channel asks for in input group `group` (1: linear only)."""
-    if cm.terms is not None:     # explicit terms: only the linear part is checked by rank
+    if cm.terms is not None:  # explicit terms: only the linear part is checked by rank
         return 1
     return (cm.degree or cm.max_degree) if group in cm.nonlinear else 1
 
@@ -292,8 +358,12 @@ def check_plan(service: ServiceFile, plan_elem: etree._Element, path: str) -> No
     statics = [p for p in plan.positions if p.kind == "static"]
     moving = [p for p in plan.positions if p.kind != "static"]
     gyros = [ch.id for ch in service.device.channels if ch.kind == "gyro"]
-    _need(not gyros or bool(moving), plan_elem, path, f"gyro channels {', '.join(gyros)} need "
-          "a dynamic or rotation position; the plan has none")
+    _need(
+        not gyros or bool(moving),
+        plan_elem,
+        path,
+        f"gyro channels {', '.join(gyros)} need a dynamic or rotation position; the plan has none",
+    )
     ups = np.array([body_up(stand, p) for p in statics]).reshape(-1, 3)
     rates = np.array([body_up(stand, p) * _mean_rate(p) for p in moving]).reshape(-1, 3)
     temperature = any(p.temperature is not None for p in plan.positions)
@@ -303,14 +373,29 @@ def check_plan(service: ServiceFile, plan_elem: etree._Element, path: str) -> No
         cm = service.model.for_channel(ch.id)
         da, dw = _group_degree("a", cm), _group_degree("w", cm)
         if ch.kind == "accelerometer" or da > 1:
-            _need(_determined(ups, da), plan_elem, path, f"channel {ch.id} needs degree {da} in "
-                  f"acceleration but the static positions have only {len(np.unique(ups.round(9), axis=0))} "
-                  "distinct up-directions; add static positions at other faces, edges or corners")
+            _need(
+                _determined(ups, da),
+                plan_elem,
+                path,
+                f"channel {ch.id} needs degree {da} in "
+                f"acceleration but the static positions have only {len(np.unique(ups.round(9), axis=0))} "
+                "distinct up-directions; add static positions at other faces, edges or corners",
+            )
         if ch.kind == "gyro" or dw > 1:
             distinct = len(np.unique(rates.round(9), axis=0))
-            _need(_determined(rates, dw), plan_elem, path, f"channel {ch.id} needs degree {dw} in "
-                  f"rate but the plan has only {distinct} distinct body rates (direction x rate); "
-                  "add dynamic positions at more body directions (edges, corners) or rates")
+            _need(
+                _determined(rates, dw),
+                plan_elem,
+                path,
+                f"channel {ch.id} needs degree {dw} in "
+                f"rate but the plan has only {distinct} distinct body rates (direction x rate); "
+                "add dynamic positions at more body directions (edges, corners) or rates",
+            )
         n_feat = len(feature_set(cm.degree or cm.max_degree, cm.nonlinear, cm.terms, temperature))
-        _need(n_feat <= len(plan.positions), plan_elem, path, f"channel {ch.id} has {n_feat} "
-              f"features but the plan only {len(plan.positions)} positions")
+        _need(
+            n_feat <= len(plan.positions),
+            plan_elem,
+            path,
+            f"channel {ch.id} has {n_feat} "
+            f"features but the plan only {len(plan.positions)} positions",
+        )

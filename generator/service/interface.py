@@ -7,19 +7,26 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Literal
 
-
 FieldType = Literal[
-    "int8", "uint8", "int16", "uint16", "int32", "uint32", "int64", "uint64",
-    "float32", "float64",
+    "int8",
+    "uint8",
+    "int16",
+    "uint16",
+    "int32",
+    "uint32",
+    "int64",
+    "uint64",
+    "float32",
+    "float64",
 ]
 FieldRole = Literal[
-    "reading",             # a channel's LSB count, or its measurement ticks
-    "time-ticks",          # the time ticks a tick-ratio channel divides by
-    "counter",             # frame counter (gap detection)
-    "timestamp",           # sample time, scaled to s by Field.scale
-    "table-angle",         # logged inner-axis table angle, scaled to rad by Field.scale
-    "temperature",         # logged temperature, scaled to K by Field.scale (+ offset)
-    "status",              # device status word, kept for the record only
+    "reading",  # a channel's LSB count, or its measurement ticks
+    "time-ticks",  # the time ticks a tick-ratio channel divides by
+    "counter",  # frame counter (gap detection)
+    "timestamp",  # sample time, scaled to s by Field.scale
+    "table-angle",  # logged inner-axis table angle, scaled to rad by Field.scale
+    "temperature",  # logged temperature, scaled to K by Field.scale (+ offset)
+    "status",  # device status word, kept for the record only
     "ignore",
 ]
 Checksum = Literal["none", "crc16-ccitt", "crc32", "sum8", "xor8"]
@@ -112,7 +119,7 @@ class Layout:
     file: str = ""
     ranges: tuple[tuple[str, int, int], ...] = ()
     marker: str | None = None
-    marker_template: str = ""           # how the device writes a marker line
+    marker_template: str = ""  # how the device writes a marker line
     blocks: BlockPattern | None = None
 
 
@@ -131,7 +138,7 @@ class QualityLimits:
 class Interface:
     """How raw data is laid out. Exactly one of `binary`, `text` is set."""
 
-    sample_rate: float                  # Hz
+    sample_rate: float  # Hz
     layout: Layout
     binary: BinaryFormat | None = None
     text: TextFormat | None = None

@@ -12,12 +12,22 @@ from dataclasses import dataclass
 from typing import TextIO
 
 from lxml import etree
-
 from strapcal.service import ServiceFile
 
 PROGRAM_NS = "urn:strapcal:stand-program:1"
-COLUMNS = ("step", "name", "kind", "psi_i_deg", "psi_m_deg", "psi_o_deg", "rate_dps",
-           "total_angle_deg", "settle_s", "dwell_s", "start_s")
+COLUMNS = (
+    "step",
+    "name",
+    "kind",
+    "psi_i_deg",
+    "psi_m_deg",
+    "psi_o_deg",
+    "rate_dps",
+    "total_angle_deg",
+    "settle_s",
+    "dwell_s",
+    "start_s",
+)
 
 
 @dataclass(frozen=True)
@@ -53,8 +63,21 @@ def stand_program(service: ServiceFile) -> list[Step]:
     steps = []
     for p in service.plan.positions:
         clock += settle
-        steps.append(Step(p.index, p.name, p.kind, _deg(p.psi_i), _deg(p.psi_m), _deg(p.psi_o),
-                          _deg(p.rate), _deg(p.total_angle), settle, p.duration, round(clock, 9)))
+        steps.append(
+            Step(
+                p.index,
+                p.name,
+                p.kind,
+                _deg(p.psi_i),
+                _deg(p.psi_m),
+                _deg(p.psi_o),
+                _deg(p.rate),
+                _deg(p.total_angle),
+                settle,
+                p.duration,
+                round(clock, 9),
+            )
+        )
         clock += p.duration
     return steps
 
@@ -95,6 +118,7 @@ def program_tree(service: ServiceFile) -> etree._ElementTree:
 
 def write_program_xml(service: ServiceFile, out: TextIO) -> None:
     """Write the stand program as XML (UTF-8 text) to the text stream `out`."""
-    text = etree.tostring(program_tree(service), pretty_print=True, xml_declaration=False,
-                          encoding="unicode")
+    text = etree.tostring(
+        program_tree(service), pretty_print=True, xml_declaration=False, encoding="unicode"
+    )
     out.write('<?xml version="1.0" encoding="UTF-8"?>\n' + text)

@@ -38,7 +38,7 @@ class ModelSettings:
     averaging_time: float = 50.0
     gauss_newton_steps: int = 3
     residual_flag_sigma: float = 5.0
-    cv_folds: int = 0                    # 0: leave one position out
+    cv_folds: int = 0  # 0: leave one position out
 
     def for_channel(self, channel_id: str) -> ChannelModel:
         """The settings of `channel_id` (defaults if the file names none)."""
@@ -55,7 +55,7 @@ class ProtocolSettings:
     language: Literal["ru", "en"] = "en"
     operator: str = ""
     organisation: str = ""
-    approvers: tuple[tuple[str, str], ...] = ()   # (role, name)
+    approvers: tuple[tuple[str, str], ...] = ()  # (role, name)
 
 
 @dataclass(frozen=True)

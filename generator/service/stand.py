@@ -88,7 +88,7 @@ class Plan:
     """The test plan: positions in the order the stand runs them."""
 
     positions: tuple[Position, ...]
-    settle_time: float = 0.0            # s between positions, for the stand program
+    settle_time: float = 0.0  # s between positions, for the stand program
 
     def position(self, name: str) -> Position:
         """The position called `name`; KeyError if there is none."""

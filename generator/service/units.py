@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import math
 
-STANDARD_GRAVITY = 9.80665          # m/s^2, the "g" of unit conversions (not the site's g)
-ZERO_CELSIUS = 273.15               # K
+STANDARD_GRAVITY = 9.80665  # m/s^2, the "g" of unit conversions (not the site's g)
+ZERO_CELSIUS = 273.15  # K
 
 _DEG = math.pi / 180.0
 _HOUR = 3600.0
@@ -18,25 +18,34 @@ _HOUR = 3600.0
 # kind -> unit -> factor to SI. Absolute temperature is affine and handled apart.
 UNITS: dict[str, dict[str, float]] = {
     "angle": {
-        "rad": 1.0, "mrad": 1e-3, "urad": 1e-6,
-        "deg": _DEG, "arcmin": _DEG / 60.0, "arcsec": _DEG / 3600.0,
+        "rad": 1.0,
+        "mrad": 1e-3,
+        "urad": 1e-6,
+        "deg": _DEG,
+        "arcmin": _DEG / 60.0,
+        "arcsec": _DEG / 3600.0,
     },
     "angular-rate": {
-        "rad/s": 1.0, "deg/s": _DEG, "deg/h": _DEG / _HOUR,
+        "rad/s": 1.0,
+        "deg/s": _DEG,
+        "deg/h": _DEG / _HOUR,
     },
     "acceleration": {
-        "m/s^2": 1.0, "g": STANDARD_GRAVITY,
-        "mg": 1e-3 * STANDARD_GRAVITY, "ug": 1e-6 * STANDARD_GRAVITY,
+        "m/s^2": 1.0,
+        "g": STANDARD_GRAVITY,
+        "mg": 1e-3 * STANDARD_GRAVITY,
+        "ug": 1e-6 * STANDARD_GRAVITY,
     },
     "time": {"s": 1.0, "ms": 1e-3, "min": 60.0, "h": _HOUR},
     "frequency": {"Hz": 1.0, "kHz": 1e3},
     "length": {"m": 1.0, "mm": 1e-3},
-    "temperature": {"K": 1.0, "degC": 1.0},          # degC: + 273.15, see to_si
+    "temperature": {"K": 1.0, "degC": 1.0},  # degC: + 273.15, see to_si
     "temperature-interval": {"K": 1.0, "degC": 1.0},
     "ratio": {"1": 1.0, "ppm": 1e-6},
     # white noise densities: SI of the quantity per sqrt(Hz)
     "acceleration-noise-density": {
-        "m/s^2/sqrt(Hz)": 1.0, "ug/sqrt(Hz)": 1e-6 * STANDARD_GRAVITY,
+        "m/s^2/sqrt(Hz)": 1.0,
+        "ug/sqrt(Hz)": 1e-6 * STANDARD_GRAVITY,
     },
     "rate-noise-density": {
         "rad/s/sqrt(Hz)": 1.0,
@@ -54,21 +63,35 @@ UNITS: dict[str, dict[str, float]] = {
     # accelerometer sensitivity to body rate (truth files): acceleration per rate
     "rate-sensitivity": {"m/s^2/(rad/s)": 1.0, "mg/(deg/s)": 1e-3 * STANDARD_GRAVITY / _DEG},
     # random walks of a bias: quantity per sqrt(time)
-    "acceleration-random-walk": {"m/s^2/sqrt(s)": 1.0, "m/s^2/sqrt(h)": 1.0 / 60.0,
-                                 "ug/sqrt(h)": 1e-6 * STANDARD_GRAVITY / 60.0},
+    "acceleration-random-walk": {
+        "m/s^2/sqrt(s)": 1.0,
+        "m/s^2/sqrt(h)": 1.0 / 60.0,
+        "ug/sqrt(h)": 1e-6 * STANDARD_GRAVITY / 60.0,
+    },
     "rate-random-walk": {"rad/s/sqrt(s)": 1.0, "deg/h/sqrt(h)": _DEG / _HOUR / 60.0},
     "temperature-random-walk": {"K/sqrt(s)": 1.0},
     "temperature-noise-density": {"K/sqrt(Hz)": 1.0},
 }
 
 SI_UNIT: dict[str, str] = {
-    "angle": "rad", "angular-rate": "rad/s", "acceleration": "m/s^2", "time": "s",
-    "frequency": "Hz", "length": "m", "temperature": "K", "temperature-interval": "K",
-    "ratio": "1", "acceleration-noise-density": "m/s^2/sqrt(Hz)",
-    "rate-noise-density": "rad/s/sqrt(Hz)", "g-sensitivity": "rad/s/(m/s^2)",
-    "temperature-sensitivity": "1/K", "rate-sensitivity": "m/s^2/(rad/s)",
-    "acceleration-random-walk": "m/s^2/sqrt(s)", "rate-random-walk": "rad/s/sqrt(s)",
-    "temperature-random-walk": "K/sqrt(s)", "temperature-noise-density": "K/sqrt(Hz)",
+    "angle": "rad",
+    "angular-rate": "rad/s",
+    "acceleration": "m/s^2",
+    "time": "s",
+    "frequency": "Hz",
+    "length": "m",
+    "temperature": "K",
+    "temperature-interval": "K",
+    "ratio": "1",
+    "acceleration-noise-density": "m/s^2/sqrt(Hz)",
+    "rate-noise-density": "rad/s/sqrt(Hz)",
+    "g-sensitivity": "rad/s/(m/s^2)",
+    "temperature-sensitivity": "1/K",
+    "rate-sensitivity": "m/s^2/(rad/s)",
+    "acceleration-random-walk": "m/s^2/sqrt(s)",
+    "rate-random-walk": "rad/s/sqrt(s)",
+    "temperature-random-walk": "K/sqrt(s)",
+    "temperature-noise-density": "K/sqrt(Hz)",
 }
 
 
@@ -93,11 +116,11 @@ def factor(unit: str, kind: str) -> float:
         return table[unit]
     kinds = kind_of(unit)
     if not kinds:
-        raise UnitError(
-            f"unknown unit {unit!r} (expected a unit of {kind}: {', '.join(table)})")
+        raise UnitError(f"unknown unit {unit!r} (expected a unit of {kind}: {', '.join(table)})")
     raise UnitError(
         f"unit {unit!r} is a unit of {' / '.join(kinds)}, but a unit of {kind} is "
-        f"expected ({', '.join(table)})")
+        f"expected ({', '.join(table)})"
+    )
 
 
 def to_si(value: float, unit: str, quantity_kind: str) -> float:

@@ -15,18 +15,22 @@ import re
 
 import xmlschema
 from lxml import etree
-
-from strapcal.service import units
 from strapcal.errors import StrapcalError
+from strapcal.service import units
 
 _DECLARATION = re.compile(rb"<!\s*(DOCTYPE|ENTITY)", re.IGNORECASE)
-_MAX_BYTES = 64 * 1024 * 1024       # a service or results file is small; refuse anything huge
+_MAX_BYTES = 64 * 1024 * 1024  # a service or results file is small; refuse anything huge
 
 
 def _parser() -> etree.XMLParser:
     return etree.XMLParser(
-        resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False,
-        dtd_validation=False, remove_comments=False)
+        resolve_entities=False,
+        no_network=True,
+        load_dtd=False,
+        huge_tree=False,
+        dtd_validation=False,
+        remove_comments=False,
+    )
 
 
 def read_bytes(path: str) -> bytes:
@@ -46,9 +50,11 @@ def _refuse_declarations(data: bytes, path: str) -> None:
     if m is not None:
         line = data.count(b"\n", 0, m.start()) + 1
         raise StrapcalError(
-            path, f"line {line}",
+            path,
+            f"line {line}",
             f"<!{m.group(1).decode().upper()}> declarations are not allowed "
-            "(DTDs and entities are refused for safety: XXE, entity expansion)")
+            "(DTDs and entities are refused for safety: XXE, entity expansion)",
+        )
 
 
 def parse_bytes(data: bytes, path: str) -> etree._ElementTree:
@@ -107,12 +113,14 @@ def where(elem: etree._Element) -> str:
 def _schema_reason(err: xmlschema.XMLSchemaValidationError) -> str:
     reason = err.reason or err.message
     value = getattr(err, "obj", None)
-    if "doesn't match any pattern" in reason and "[eE]" in reason:   # our finiteDouble
-        reason = ("not a finite decimal number (write digits with '.' as the decimal "
-                  "separator; NaN and INF are refused)")
+    if "doesn't match any pattern" in reason and "[eE]" in reason:  # our finiteDouble
+        reason = (
+            "not a finite decimal number (write digits with '.' as the decimal "
+            "separator; NaN and INF are refused)"
+        )
     if isinstance(value, str) and len(value) < 80:
         reason = f"value {value!r}: {reason}"
-    return f"schema violation: {re.sub(r'{[^}]*}', '', reason)}"   # no namespace noise
+    return f"schema violation: {re.sub(r'{[^}]*}', '', reason)}"  # no namespace noise
 
 
 def validate(tree: etree._ElementTree, xsd_name: str, path: str) -> None:
@@ -127,6 +135,7 @@ def validate(tree: etree._ElementTree, xsd_name: str, path: str) -> None:
 
 
 # ---- reading typed values from a validated tree (shared by every XML reader) ----
+
 
 def child(parent: etree._Element, name: str) -> etree._Element | None:
     """The first child `name` of `parent` in the parent's namespace, or None."""
@@ -165,12 +174,14 @@ def quantity(elem: etree._Element, kind: str, path: str) -> float:
 
 def quantity_list(elem: etree._Element, kind: str, path: str) -> tuple[float, ...]:
     """The SI values of a quantity-list element (whitespace-separated numbers, one unit)."""
-    return tuple(_to_si(_number(t, elem, path), elem, kind, path)
-                 for t in (elem.text or "").split())
+    return tuple(
+        _to_si(_number(t, elem, path), elem, kind, path) for t in (elem.text or "").split()
+    )
 
 
-def opt_quantity(parent: etree._Element, name: str, kind: str, path: str,
-                 default: float | None) -> float | None:
+def opt_quantity(
+    parent: etree._Element, name: str, kind: str, path: str, default: float | None
+) -> float | None:
     """The SI value of child quantity `name`, or `default` when it is absent."""
     elem = child(parent, name)
     return default if elem is None else quantity(elem, kind, path)
@@ -180,6 +191,5 @@ def req_quantity(parent: etree._Element, name: str, kind: str, path: str) -> flo
     """The SI value of the child quantity `name`; StrapcalError when it is absent."""
     elem = child(parent, name)
     if elem is None:
-        raise StrapcalError(path, where(parent),
-                            f"<{local_name(parent)}> needs a <{name}> element")
+        raise StrapcalError(path, where(parent), f"<{local_name(parent)}> needs a <{name}> element")
     return quantity(elem, kind, path)

@@ -14,21 +14,21 @@ from pathlib import Path
 
 import numpy as np
 from scipy.signal import lfilter
-
 from strapcal.fit.channels import uses_temperature
 from strapcal.model.kinematics import inner_angle, input_vectors
-from strapcal.service import Channel, Field, Position, ServiceFile
-from strapcal.simulate.truth import ChannelNoise, Truth
-from strapcal.simulate.forward import true_reading
 from strapcal.readers.writers import Faults, write_raw
+from strapcal.service import Channel, Field, Position, ServiceFile
+from strapcal.simulate.forward import true_reading
+from strapcal.simulate.truth import ChannelNoise, Truth
 
 
 def _rng(seed: int, position: Position, channel: int) -> np.random.Generator:
     return np.random.default_rng([seed, position.index, channel])
 
 
-def physical_noise(noise: ChannelNoise, n: int, rate: float,
-                   rng: np.random.Generator) -> np.ndarray:
+def physical_noise(
+    noise: ChannelNoise, n: int, rate: float, rng: np.random.Generator
+) -> np.ndarray:
     """(n,) noise of the physical quantity (SI): white (σ = N·√f_s per sample),
     Gauss–Markov bias instability and random walk."""
     dt = 1.0 / rate
@@ -70,8 +70,14 @@ class SimulatedPosition:
     temperature: np.ndarray
 
 
-def simulate_readings(service: ServiceFile, truth: Truth, position: Position, seed: int,
-                      noise: bool = True, quantise: bool = True) -> SimulatedPosition:
+def simulate_readings(
+    service: ServiceFile,
+    truth: Truth,
+    position: Position,
+    seed: int,
+    noise: bool = True,
+    quantise: bool = True,
+) -> SimulatedPosition:
     """The samples of `position` from the truth: model, noise, quantisation.
 
     `noise` False leaves the noise out, `quantise` False gives the exact readings
@@ -80,8 +86,9 @@ def simulate_readings(service: ServiceFile, truth: Truth, position: Position, se
     rate = service.interface.sample_rate
     n = max(int(round(position.duration * rate)), 1)
     t = np.arange(n) / rate
-    temperature = np.full(n, position.temperature if position.temperature is not None
-                          else truth.temperature)
+    temperature = np.full(
+        n, position.temperature if position.temperature is not None else truth.temperature
+    )
     T = temperature if uses_temperature(service) else None
     R = input_vectors(service.stand, position, t, None, T, errors=truth.stand)
     tick_rng = np.random.default_rng([seed, position.index, 10_000])
@@ -99,22 +106,29 @@ def simulate_readings(service: ServiceFile, truth: Truth, position: Position, se
     return SimulatedPosition(t, logged, ticks, readings, temperature)
 
 
-def simulate_position(service: ServiceFile, truth: Truth, position: Position,
-                      seed: int) -> dict[str, np.ndarray]:
+def simulate_position(
+    service: ServiceFile, truth: Truth, position: Position, seed: int
+) -> dict[str, np.ndarray]:
     """The raw value of every interface field for the samples of `position`."""
     sim = simulate_readings(service, truth, position, seed)
-    counts = {ch.id: sim.readings[:, c] * (sim.ticks if ch.reading == "tick-ratio" else 1)
-              for c, ch in enumerate(service.device.channels)}
-    return _field_values(service, sim.time, sim.ticks, counts, sim.table_angle,
-                         sim.temperature)
+    counts = {
+        ch.id: sim.readings[:, c] * (sim.ticks if ch.reading == "tick-ratio" else 1)
+        for c, ch in enumerate(service.device.channels)
+    }
+    return _field_values(service, sim.time, sim.ticks, counts, sim.table_angle, sim.temperature)
 
 
-def _field_values(service: ServiceFile, t: np.ndarray,
-                  ticks: np.ndarray, readings: dict[str, np.ndarray],
-                  logged: np.ndarray, temperature: np.ndarray) -> dict[str, np.ndarray]:
+def _field_values(
+    service: ServiceFile,
+    t: np.ndarray,
+    ticks: np.ndarray,
+    readings: dict[str, np.ndarray],
+    logged: np.ndarray,
+    temperature: np.ndarray,
+) -> dict[str, np.ndarray]:
     fmt = service.interface.binary or service.interface.text
     assert fmt is not None
-    modulo = getattr(fmt, "counter_modulo", 0) or 2 ** 16
+    modulo = getattr(fmt, "counter_modulo", 0) or 2**16
     n = t.shape[0]
     by_role = {
         "timestamp": lambda f: _raw(t, f),
@@ -134,9 +148,9 @@ def _field_values(service: ServiceFile, t: np.ndarray,
     return out
 
 
-def simulate(service: ServiceFile, truth: Truth, out_dir: str | Path, seed: int,
-             faults: Faults | None = None) -> list[Path]:
+def simulate(
+    service: ServiceFile, truth: Truth, out_dir: str | Path, seed: int, faults: Faults | None = None
+) -> list[Path]:
     """Write the raw files of the whole plan to `out_dir`; returns the files written."""
-    values = {p.name: simulate_position(service, truth, p, seed)
-              for p in service.plan.positions}
+    values = {p.name: simulate_position(service, truth, p, seed) for p in service.plan.positions}
     return write_raw(service.interface, service.plan, out_dir, values, faults)

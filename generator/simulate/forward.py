@@ -12,15 +12,14 @@ represents this model exactly, so a fit can be compared with the truth.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
-
-from strapcal.service.features import Feature
 from strapcal.model.physical import axis_and_frame
+from strapcal.service.features import Feature
 
-Poly = dict[tuple[int, ...], float]       # exponents over features.INPUTS → coefficient
+Poly = dict[tuple[int, ...], float]  # exponents over features.INPUTS → coefficient
 
 
 @dataclass(frozen=True)
@@ -51,8 +50,9 @@ def _parts(kind: str, p: TrueChannel) -> tuple[np.ndarray, np.ndarray, np.ndarra
         raise ValueError(f"no forward model for channel kind {kind!r}")
     _check_beta(p)
     e, C = axis_and_frame(p.alpha_x, p.alpha_z)
-    cross = np.array(p.rate_cross if kind == "accelerometer" else (p.tau, p.rho, p.epsilon),
-                     dtype=float)
+    cross = np.array(
+        p.rate_cross if kind == "accelerometer" else (p.tau, p.rho, p.epsilon), dtype=float
+    )
     return e, C, cross
 
 
@@ -67,8 +67,9 @@ def _sign(convention: str) -> float:
     return -1.0 if convention == "gravity" else 1.0
 
 
-def true_reading(kind: str, params: TrueChannel, R: np.ndarray,
-                 *, convention: str = "gravity") -> np.ndarray:
+def true_reading(
+    kind: str, params: TrueChannel, R: np.ndarray, *, convention: str = "gravity"
+) -> np.ndarray:
     """Noise-free readings n (n,) for input vectors R (n, 7) or (n, 8) (SI).
 
     `convention` is the stand's gravity convention (for the lever-arm sign). A
@@ -127,8 +128,7 @@ def _polynomial(kind: str, p: TrueChannel, convention: str) -> Poly:
     e, C, cross = _parts(kind, p)
     if kind == "accelerometer":
         r = np.asarray(p.lever_arm, dtype=float)
-        w_sq = _add(*((1.0, _mul(_linear([1.0], 3 + j), _linear([1.0], 3 + j)))
-                      for j in range(3)))
+        w_sq = _add(*((1.0, _mul(_linear([1.0], 3 + j), _linear([1.0], 3 + j))) for j in range(3)))
         # e·(ω×(ω×r)) = (e·ω)(r·ω) − (e·r)|ω|²
         cent = _add((1.0, _mul(_linear(e, 3), _linear(r, 3))), (-float(e @ r), w_sq))
         u = _add((1.0, _linear(e, 0)), (_sign(convention), cent))
@@ -142,17 +142,28 @@ def _polynomial(kind: str, p: TrueChannel, convention: str) -> Poly:
     return {k: c / p.beta for k, c in n.items()}
 
 
-def true_k_row(kind: str, params: TrueChannel, features: Sequence[Feature],
-               *, convention: str = "gravity", rel_tol: float = 1e-12) -> np.ndarray:
+def true_k_row(
+    kind: str,
+    params: TrueChannel,
+    features: Sequence[Feature],
+    *,
+    convention: str = "gravity",
+    rel_tol: float = 1e-12,
+) -> np.ndarray:
     """Coefficients over `features` (reading units per SI unit of each feature)
     that reproduce `true_reading` exactly. ValueError if the truth needs a
     monomial the features lack (e.g. k2 with a lever arm gives degree 4)."""
     poly = _polynomial(kind, params, convention)
     scale = max((abs(c) for c in poly.values()), default=0.0)
     wanted = {f.exponents for f in features}
-    missing = [Feature(k).name for k, c in sorted(poly.items())
-               if k not in wanted and abs(c) > rel_tol * scale]
+    missing = [
+        Feature(k).name
+        for k, c in sorted(poly.items())
+        if k not in wanted and abs(c) > rel_tol * scale
+    ]
     if missing:
-        shown = ", ".join(missing[:6]) + (f" and {len(missing) - 6} more" if len(missing) > 6 else "")
+        shown = ", ".join(missing[:6]) + (
+            f" and {len(missing) - 6} more" if len(missing) > 6 else ""
+        )
         raise ValueError(f"the true model needs features not in the set: {shown}")
     return np.array([poly.get(f.exponents, 0.0) for f in features])

@@ -14,12 +14,12 @@ has are given (no table angle where the device logs none).
 from __future__ import annotations
 
 import dataclasses
-from typing import Iterator, NamedTuple, Sequence
+from collections.abc import Iterator, Sequence
+from typing import NamedTuple
 
 import numpy as np
-
-from strapcal.fit.collect import Collected, collect
 from strapcal.fit.channels import ChannelFit, ChannelSpec, fit_channels, specs_from_service
+from strapcal.fit.collect import Collected, collect
 from strapcal.model.kinematics import StandErrors
 from strapcal.readers import ServiceRawData
 from strapcal.readers.samples import PositionSamples, Quality, SampleChunk
@@ -60,16 +60,18 @@ def _chunk(service: ServiceFile, sim: SimulatedPosition, quantise: bool) -> Samp
     time = sim.time if stamp is None else as_logged(sim.time, stamp, quantise)
     assert time is not None
     return SampleChunk(
-        readings=sim.readings, time=time - time[0],
+        readings=sim.readings,
+        time=time - time[0],
         table_angle=as_logged(sim.table_angle, _field(service, "table-angle"), quantise),
-        temperature=as_logged(sim.temperature, _field(service, "temperature"), quantise))
+        temperature=as_logged(sim.temperature, _field(service, "temperature"), quantise),
+    )
 
 
-def _position_samples(service: ServiceFile, truth: Truth, position: Position, seed: int,
-                      noise: bool, quantise: bool) -> PositionSamples:
+def _position_samples(
+    service: ServiceFile, truth: Truth, position: Position, seed: int, noise: bool, quantise: bool
+) -> PositionSamples:
     n = max(int(round(position.duration * service.interface.sample_rate)), 1)
-    quality = Quality(position.name, source="in-memory simulation", frames=n,
-                      samples_kept=n)
+    quality = Quality(position.name, source="in-memory simulation", frames=n, samples_kept=n)
 
     def chunks() -> Iterator[SampleChunk]:
         # Simulated on demand, like a reader re-reading its file: nothing is kept.
@@ -79,19 +81,32 @@ def _position_samples(service: ServiceFile, truth: Truth, position: Position, se
     return PositionSamples(position.name, quality, chunks)
 
 
-def simulated_raw(service: ServiceFile, truth: Truth, seed: int, *, noise: bool = True,
-                  quantise: bool = True) -> ServiceRawData:
+def simulated_raw(
+    service: ServiceFile, truth: Truth, seed: int, *, noise: bool = True, quantise: bool = True
+) -> ServiceRawData:
     """The run's samples as a reader would deliver them (no files, no hashes).
     Same seed, same samples as `strapcal.simulate.files.simulate` writes."""
     return ServiceRawData(
-        directory="", file_sha256={}, limits=service.interface.quality,
-        positions=[_position_samples(service, truth, p, seed, noise, quantise)
-                   for p in service.plan.positions])
+        directory="",
+        file_sha256={},
+        limits=service.interface.quality,
+        positions=[
+            _position_samples(service, truth, p, seed, noise, quantise)
+            for p in service.plan.positions
+        ],
+    )
 
 
-def fit_in_memory(service: ServiceFile, truth: Truth, seed: int, *, noise: bool = True,
-                  quantise: bool = True, stand_errors: StandErrors | None = None,
-                  specs: Sequence[ChannelSpec] | None = None) -> InMemoryRun:
+def fit_in_memory(
+    service: ServiceFile,
+    truth: Truth,
+    seed: int,
+    *,
+    noise: bool = True,
+    quantise: bool = True,
+    stand_errors: StandErrors | None = None,
+    specs: Sequence[ChannelSpec] | None = None,
+) -> InMemoryRun:
     """Simulate the plan from `truth` and calibrate it as the pipeline does.
 
     `noise` / `quantise` False leave the truth's noise / the device's rounding out;
@@ -111,16 +126,14 @@ def fit_in_memory(service: ServiceFile, truth: Truth, seed: int, *, noise: bool 
 def white_noise_only(truth: Truth) -> Truth:
     """`truth` with each channel's noise reduced to its white part (no bias
     instability, no random walk): the noise σ²(XᵀX)⁻¹ alone assumes."""
-    return dataclasses.replace(truth, noise=tuple(ChannelNoise(white=n.white)
-                                                  for n in truth.noise))
+    return dataclasses.replace(truth, noise=tuple(ChannelNoise(white=n.white) for n in truth.noise))
 
 
 def without_bias_instability(service: ServiceFile) -> ServiceFile:
     """`service` whose channels declare no bias instability: the fit then reports
     the white-noise covariance alone (to pair with `white_noise_only`)."""
     chans = tuple(dataclasses.replace(c, bias_instability=0.0) for c in service.device.channels)
-    return dataclasses.replace(service, device=dataclasses.replace(service.device,
-                                                                   channels=chans))
+    return dataclasses.replace(service, device=dataclasses.replace(service.device, channels=chans))
 
 
 def fixed_degree(specs: Sequence[ChannelSpec], degrees: Sequence[int]) -> list[ChannelSpec]:

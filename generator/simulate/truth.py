@@ -11,19 +11,26 @@ import math
 from dataclasses import dataclass, field
 
 from lxml import etree
-
-from strapcal.service import xmlsafe
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import StandErrors
-from strapcal.service import Channel, ServiceFile
+from strapcal.service import Channel, ServiceFile, xmlsafe
 from strapcal.simulate.forward import TrueChannel
 
-_BIAS_KIND = {"accelerometer": "acceleration", "gyro": "angular-rate",
-              "temperature": "temperature-interval"}
-_WALK_KIND = {"accelerometer": "acceleration-random-walk", "gyro": "rate-random-walk",
-              "temperature": "temperature-random-walk"}
-_NOISE_KIND = {"accelerometer": "acceleration-noise-density", "gyro": "rate-noise-density",
-               "temperature": "temperature-noise-density"}
+_BIAS_KIND = {
+    "accelerometer": "acceleration",
+    "gyro": "angular-rate",
+    "temperature": "temperature-interval",
+}
+_WALK_KIND = {
+    "accelerometer": "acceleration-random-walk",
+    "gyro": "rate-random-walk",
+    "temperature": "temperature-random-walk",
+}
+_NOISE_KIND = {
+    "accelerometer": "acceleration-noise-density",
+    "gyro": "rate-noise-density",
+    "temperature": "temperature-noise-density",
+}
 
 
 @dataclass(frozen=True)
@@ -50,8 +57,8 @@ class Truth:
     stand: StandErrors
     channels: tuple[TrueChannel, ...]
     noise: tuple[ChannelNoise, ...]
-    clock: float = 16.0e6                 # Hz, time-tick clock of tick-ratio channels
-    temperature: float = 298.15           # K
+    clock: float = 16.0e6  # Hz, time-tick clock of tick-ratio channels
+    temperature: float = 298.15  # K
     extra: dict[str, float] = field(default_factory=dict)
 
 
@@ -94,7 +101,7 @@ def _nonlinearity(elem: etree._Element | None, ch: Channel, path: str) -> tuple[
         raise StrapcalError(path, xmlsafe.where(elem), "full-scale must be positive")
     quad = _q(elem, "quadratic", "ratio", path, 0.0)
     cubic = _q(elem, "cubic", "ratio", path, 0.0)
-    return quad / full, cubic / full ** 2
+    return quad / full, cubic / full**2
 
 
 def _channel(elem: etree._Element, ch: Channel, path: str) -> tuple[TrueChannel, ChannelNoise]:
@@ -106,16 +113,24 @@ def _channel(elem: etree._Element, ch: Channel, path: str) -> tuple[TrueChannel,
         beta=ch.scale * (1.0 + _q(elem, "scale-error", "ratio", path, 0.0)),
         alpha_x=ch.alpha_x + _q(elem, "alpha-x-error", "angle", path, 0.0),
         alpha_z=ch.alpha_z + _q(elem, "alpha-z-error", "angle", path, 0.0),
-        tau=tau, rho=rho, epsilon=eps, k2=k2, k3=k3,
+        tau=tau,
+        rho=rho,
+        epsilon=eps,
+        k2=k2,
+        k3=k3,
         lever_arm=_vector(elem, "lever-arm", "length", path),
         rate_cross=_vector(elem, "rate-sensitivity", "rate-sensitivity", path),
     )
     n = xmlsafe.child(elem, "noise")
-    noise = ChannelNoise() if n is None else ChannelNoise(
-        white=_q(n, "white", _NOISE_KIND[ch.kind], path, 0.0),
-        bias_instability=_q(n, "bias-instability", bias_kind, path, 0.0),
-        correlation_time=_q(n, "correlation-time", "time", path, 100.0),
-        random_walk=_q(n, "random-walk", _WALK_KIND[ch.kind], path, 0.0),
+    noise = (
+        ChannelNoise()
+        if n is None
+        else ChannelNoise(
+            white=_q(n, "white", _NOISE_KIND[ch.kind], path, 0.0),
+            bias_instability=_q(n, "bias-instability", bias_kind, path, 0.0),
+            correlation_time=_q(n, "correlation-time", "time", path, 100.0),
+            random_walk=_q(n, "random-walk", _WALK_KIND[ch.kind], path, 0.0),
+        )
     )
     return true, noise
 
@@ -130,28 +145,37 @@ def load_truth(path: str, service: ServiceFile) -> Truth:
     xmlsafe.validate(tree, "truth.xsd", path)
     root = tree.getroot()
     if root.get("device") != service.device.id:
-        raise StrapcalError(path, xmlsafe.where(root),
-                            f"truth is for device {root.get('device')!r}, "
-                            f"the service file describes {service.device.id!r}")
+        raise StrapcalError(
+            path,
+            xmlsafe.where(root),
+            f"truth is for device {root.get('device')!r}, "
+            f"the service file describes {service.device.id!r}",
+        )
     by_id: dict[str, etree._Element] = {}
     for elem in xmlsafe.children(root, "channel"):
         ref = elem.get("ref", "")
         if ref in by_id:
             raise StrapcalError(path, xmlsafe.where(elem), f"channel {ref!r} given twice")
         if ref not in {c.id for c in service.device.channels}:
-            raise StrapcalError(path, xmlsafe.where(elem),
-                                f"channel {ref!r} is not in the service file")
+            raise StrapcalError(
+                path, xmlsafe.where(elem), f"channel {ref!r} is not in the service file"
+            )
         by_id[ref] = elem
     missing = [c.id for c in service.device.channels if c.id not in by_id]
     if missing:
-        raise StrapcalError(path, xmlsafe.where(root),
-                            f"no truth for channel(s) {', '.join(missing)}")
+        raise StrapcalError(
+            path, xmlsafe.where(root), f"no truth for channel(s) {', '.join(missing)}"
+        )
     pairs = [_channel(by_id[c.id], c, path) for c in service.device.channels]
     clock = _q(root, "clock", "frequency", path, 16.0e6)
     if not math.isfinite(clock) or clock <= 0:
         raise StrapcalError(path, xmlsafe.where(root), "clock must be positive")
     return Truth(
-        path=path, device=service.device.id, stand=_stand_errors(root, path),
-        channels=tuple(p[0] for p in pairs), noise=tuple(p[1] for p in pairs),
-        clock=clock, temperature=_q(root, "temperature", "temperature", path, 298.15),
+        path=path,
+        device=service.device.id,
+        stand=_stand_errors(root, path),
+        channels=tuple(p[0] for p in pairs),
+        noise=tuple(p[1] for p in pairs),
+        clock=clock,
+        temperature=_q(root, "temperature", "temperature", path, 298.15),
     )

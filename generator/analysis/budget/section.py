@@ -4,23 +4,30 @@
 
 from __future__ import annotations
 
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
-
 from strapcal import results as R
 from strapcal.analysis.allan import NoiseCurve
 from strapcal.analysis.budget.variations import position_budget, sigmas_from_errors
 from strapcal.analysis.canonical.errors import CanonicalErrors
+from strapcal.analysis.regression_errors import (
+    channel_errors,
+    parameter_errors,
+    plan_design,
+    rate_immune,
+)
+from strapcal.analysis.stand_requirements import stand_requirements
 from strapcal.fit.channels import ChannelFit as Fit
 from strapcal.fit.channels import uses_temperature
-from strapcal.analysis.regression_errors import channel_errors, parameter_errors, plan_design, rate_immune
 from strapcal.service import ServiceFile
-from strapcal.analysis.stand_requirements import stand_requirements
 
 # Where an accelerometer's rate cross-sensitivity sits in CHANNEL_PARAMETERS (τ, ρ, ε slots).
-_SLOT_NAME = {"tau": ("tau", "rate_cross_1"), "rho": ("rho", "rate_cross_2"),
-              "epsilon": ("epsilon", "rate_cross_3")}
+_SLOT_NAME = {
+    "tau": ("tau", "rate_cross_1"),
+    "rho": ("rho", "rate_cross_2"),
+    "epsilon": ("epsilon", "rate_cross_3"),
+}
 
 
 def _canonical_sigma(errors: CanonicalErrors, channel: str) -> dict[str, float]:
@@ -46,20 +53,27 @@ def _estimated(fit: R.ChannelFit) -> np.ndarray:
     return np.array(out)
 
 
-def budget_section(service: ServiceFile, fits: Sequence[Fit], chans: Sequence[R.ChannelFit],
-                   curve: NoiseCurve, canonical: CanonicalErrors | None,
-                   temperatures: Mapping[str, float] | None = None) -> R.Budget:
+def budget_section(
+    service: ServiceFile,
+    fits: Sequence[Fit],
+    chans: Sequence[R.ChannelFit],
+    curve: NoiseCurve,
+    canonical: CanonicalErrors | None,
+    temperatures: Mapping[str, float] | None = None,
+) -> R.Budget:
     """Budget, parameter errors side by side, and stand requirements of the run.
     `temperatures`: position → mean logged T (K), where the model uses T."""
-    design = plan_design(service, with_temperature=uses_temperature(service),
-                         temperatures=temperatures)
+    design = plan_design(
+        service, with_temperature=uses_temperature(service), temperatures=temperatures
+    )
     accuracy = service.stand.accuracy
     analyses, params = [], []
     for fit, chan in zip(fits, chans):
         if chan.kind not in ("accelerometer", "gyro"):
             continue
-        analysis = channel_errors(service, design, fit.channel, fit.features,
-                                  fit.coefficients, fit.covariance, fit.sigma)
+        analysis = channel_errors(
+            service, design, fit.channel, fit.features, fit.coefficients, fit.covariance, fit.sigma
+        )
         analyses.append(analysis)
         canon = _canonical_sigma(canonical, fit.channel) if canonical else None
         params += parameter_errors(analysis, accuracy, canon)
@@ -69,6 +83,6 @@ def budget_section(service: ServiceFile, fits: Sequence[Fit], chans: Sequence[R.
         rate_immune(service),
         channel_params={c.channel: _estimated(c) for c in measured},
         channel_sigma={c.channel: sigmas_from_errors(params, c.channel) for c in measured},
-        noise_sigma_mean={c.channel: float(curve.adev_at[ids.index(c.channel)])
-                          for c in measured})
+        noise_sigma_mean={c.channel: float(curve.adev_at[ids.index(c.channel)]) for c in measured},
+    )
     return R.Budget(tuple(entries), tuple(params), tuple(stand_requirements(service, analyses)))

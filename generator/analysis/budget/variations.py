@@ -22,12 +22,11 @@ are not whole turns it is the only right one. A static position needs one time.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from os import PathLike
-from typing import Mapping, Sequence
 
 import numpy as np
-
 from strapcal.errors import StrapcalError
 from strapcal.model.jacobians import ChannelJacobians, PositionArrays, StandValues, model_jacobians
 from strapcal.model.kinematics import rate_of
@@ -53,16 +52,24 @@ def sample_times(position: Position, sample_rate: float) -> np.ndarray:
 def nominal_channel_values(channel: Channel) -> np.ndarray:
     """The nominal physical parameters of `channel` in CHANNEL_PARAMETERS order:
     μ = bias (SI), β = scale (SI per reading unit), τ = ρ = ε = 0, α_X, α_Z (rad)."""
-    return np.array([channel.bias, channel.scale, 0.0, 0.0, 0.0,
-                     channel.alpha_x, channel.alpha_z])
+    return np.array([channel.bias, channel.scale, 0.0, 0.0, 0.0, channel.alpha_x, channel.alpha_z])
 
 
 def stand_deltas(accuracy: StandAccuracy, omega_c: float) -> np.ndarray:
     """δs of eq. (12) in the Jacobian's units, STAND_PARAMETERS order: δg (m/s^2),
     δΩ_E (rad/s), δΩ_c = rate·|Ω_c| (rad/s, `omega_c` rad/s), δφ, δψI, δψM, δψO (rad), δχ."""
-    return np.array([accuracy.g, accuracy.earth_rate, accuracy.rate * abs(omega_c),
-                     accuracy.latitude, accuracy.psi_i, accuracy.psi_m, accuracy.psi_o,
-                     accuracy.chi])
+    return np.array(
+        [
+            accuracy.g,
+            accuracy.earth_rate,
+            accuracy.rate * abs(omega_c),
+            accuracy.latitude,
+            accuracy.psi_i,
+            accuracy.psi_m,
+            accuracy.psi_o,
+            accuracy.chi,
+        ]
+    )
 
 
 def channel_deltas(values: Sequence[float], sigma: Sequence[float]) -> np.ndarray:
@@ -74,8 +81,12 @@ def channel_deltas(values: Sequence[float], sigma: Sequence[float]) -> np.ndarra
 
 
 # An accelerometer's rate cross-sensitivity sits where a gyro's τ, ρ, ε do (eq. 13).
-_SLOT = {**{n: k for k, n in enumerate(CHANNEL_PARAMETERS)},
-         "rate_cross_1": 2, "rate_cross_2": 3, "rate_cross_3": 4}
+_SLOT = {
+    **{n: k for k, n in enumerate(CHANNEL_PARAMETERS)},
+    "rate_cross_1": 2,
+    "rate_cross_2": 3,
+    "rate_cross_3": 4,
+}
 
 
 def sigmas_from_errors(errors: Sequence[ParameterErrors], channel_id: str) -> np.ndarray:
@@ -105,9 +116,15 @@ def _plan_grid(service: ServiceFile, chi: float) -> _PlanGrid:
         t = sample_times(p, service.interface.sample_rate)
         starts.append(row)
         row += t.shape[0]
-        parts.append((t, np.full_like(t, p.psi_i) + chi * rate_of(p) * t,
-                      np.full_like(t, p.psi_m), np.full_like(t, p.psi_o),
-                      np.full_like(t, rate_of(p))))
+        parts.append(
+            (
+                t,
+                np.full_like(t, p.psi_i) + chi * rate_of(p) * t,
+                np.full_like(t, p.psi_m),
+                np.full_like(t, p.psi_o),
+                np.full_like(t, rate_of(p)),
+            )
+        )
     t, psi_i, psi_m, psi_o, omega_c = (np.concatenate(c) for c in zip(*parts))
     return _PlanGrid(np.array(starts), t, PositionArrays(psi_i, psi_m, psi_o, omega_c))
 
@@ -118,9 +135,12 @@ def _segment_mean(x: np.ndarray, start: np.ndarray) -> np.ndarray:
     return np.add.reduceat(x, start, axis=0) / counts[:, None]
 
 
-def mean_sensitivities(jac: ChannelJacobians, stand_values: StandValues,
-                       channel_values: Sequence[float], grid: _PlanGrid
-                       ) -> tuple[np.ndarray, np.ndarray]:
+def mean_sensitivities(
+    jac: ChannelJacobians,
+    stand_values: StandValues,
+    channel_values: Sequence[float],
+    grid: _PlanGrid,
+) -> tuple[np.ndarray, np.ndarray]:
     """∂N̄/∂s (npos, 8) and ∂N̄/∂p (npos, 7) of each position's mean reading, reading
     units per SI unit (Ω_c per rad/s), with the chain term through ψI(t) (module doc)."""
     ds = jac.d_stand(stand_values, channel_values, grid.arrays)
@@ -137,25 +157,43 @@ def _lookup(table: Mapping[str, object], ch: Channel, what: str, path: str) -> o
     return table[ch.id]
 
 
-def _entries(service: ServiceFile, ch: Channel, values: np.ndarray, dp: np.ndarray,
-             noise: float, grid: _PlanGrid, cache_dir: str | PathLike[str] | None,
-             chi: float) -> list[BudgetEntry]:
+def _entries(
+    service: ServiceFile,
+    ch: Channel,
+    values: np.ndarray,
+    dp: np.ndarray,
+    noise: float,
+    grid: _PlanGrid,
+    cache_dir: str | PathLike[str] | None,
+    chi: float,
+) -> list[BudgetEntry]:
     jac = model_jacobians(service.stand, ch.kind, "instant", cache_dir)
     sv = StandValues.from_stand(service.stand, chi)
     d_stand, d_chan = mean_sensitivities(jac, sv, values, grid)
     out = []
     for k, p in enumerate(service.plan.positions):
         ds = np.abs(d_stand[k] * stand_deltas(service.stand.accuracy, rate_of(p)))  # Eq. 12
-        dk = np.abs(d_chan[k] * dp)                                                   # Eq. 13
+        dk = np.abs(d_chan[k] * dp)  # Eq. 13
         s_r, s_k = float(np.linalg.norm(ds)), float(np.linalg.norm(dk))
-        total = float(np.sqrt(s_r ** 2 + s_k ** 2 + noise ** 2))                    # Eq. 11, 15
-        out.append(BudgetEntry(p.name, ch.id, s_r, tuple(float(x) for x in ds), s_k,
-                               tuple(float(x) for x in dk), noise, total))
+        total = float(np.sqrt(s_r**2 + s_k**2 + noise**2))  # Eq. 11, 15
+        out.append(
+            BudgetEntry(
+                p.name,
+                ch.id,
+                s_r,
+                tuple(float(x) for x in ds),
+                s_k,
+                tuple(float(x) for x in dk),
+                noise,
+                total,
+            )
+        )
     return out
 
 
-def _checked(ch: Channel, values: object, sigma: object, noise: object,
-             path: str) -> tuple[np.ndarray, np.ndarray, float]:
+def _checked(
+    ch: Channel, values: object, sigma: object, noise: object, path: str
+) -> tuple[np.ndarray, np.ndarray, float]:
     v = np.asarray(values, dtype=float).reshape(-1)
     s = np.asarray(sigma, dtype=float).reshape(-1)
     where = f"line {ch.line}: channel {ch.id}"
@@ -171,10 +209,15 @@ def _checked(ch: Channel, values: object, sigma: object, noise: object,
     return v, channel_deltas(v, s), float(noise)  # type: ignore[arg-type]
 
 
-def position_budget(service: ServiceFile, channel_params: Mapping[str, Sequence[float]],
-                    channel_sigma: Mapping[str, Sequence[float]],
-                    noise_sigma_mean: Mapping[str, float], *, chi: float = 1.0,
-                    cache_dir: str | PathLike[str] | None = None) -> list[BudgetEntry]:
+def position_budget(
+    service: ServiceFile,
+    channel_params: Mapping[str, Sequence[float]],
+    channel_sigma: Mapping[str, Sequence[float]],
+    noise_sigma_mean: Mapping[str, float],
+    *,
+    chi: float = 1.0,
+    cache_dir: str | PathLike[str] | None = None,
+) -> list[BudgetEntry]:
     """The error budget of every plan position × accelerometer/gyro channel (eq. 10–15).
 
     `channel_params[id]`: (7,) physical parameters in CHANNEL_PARAMETERS order (μ SI,
@@ -192,9 +235,12 @@ def position_budget(service: ServiceFile, channel_params: Mapping[str, Sequence[
         if ch.kind == "temperature":
             continue
         values, dp, noise = _checked(
-            ch, _lookup(channel_params, ch, "channel parameters", service.path),
+            ch,
+            _lookup(channel_params, ch, "channel parameters", service.path),
             _lookup(channel_sigma, ch, "channel-parameter σ", service.path),
-            _lookup(noise_sigma_mean, ch, "noise σ of the mean", service.path), service.path)
+            _lookup(noise_sigma_mean, ch, "noise σ of the mean", service.path),
+            service.path,
+        )
         out += _entries(service, ch, values, dp, noise, grid, cache_dir, chi)
     order = {p.name: k for k, p in enumerate(service.plan.positions)}
     return sorted(out, key=lambda e: order[e.position])

@@ -26,22 +26,30 @@ element-wise squares) or one common offset ("common").
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 from types import SimpleNamespace
-from typing import Any, Callable, Literal, Mapping
+from typing import Any, Literal
 
 import numpy as np
 import sympy as sp
-
-from strapcal.model import symbolic
 from strapcal.analysis.allan import NoiseCurve
 from strapcal.analysis.canonical.method import (
-    K_ROW_NAMES, PHYSICAL_NAMES, STAND_NAMES, CanonicalChannel, CanonicalInputs, CanonicalResult,
-    accelerometer_row, alpha_x_fallback, gyro_row, physical_view,
+    K_ROW_NAMES,
+    PHYSICAL_NAMES,
+    STAND_NAMES,
+    CanonicalChannel,
+    CanonicalInputs,
+    CanonicalResult,
+    accelerometer_row,
+    alpha_x_fallback,
+    gyro_row,
+    physical_view,
 )
 from strapcal.analysis.canonical.positions import CanonicalPosition, CanonicalSubset
 from strapcal.errors import StrapcalError
+from strapcal.model import symbolic
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import Device, Stand, StandAccuracy
 
@@ -66,16 +74,20 @@ class CanonicalFormulas:
     dk_ds: Callable[..., np.ndarray]
 
 
-def canonical_formulas(kind: str, subset: CanonicalSubset,
-                       inp: CanonicalInputs) -> CanonicalFormulas:
+def canonical_formulas(
+    kind: str, subset: CanonicalSubset, inp: CanonicalInputs
+) -> CanonicalFormulas:
     """Build f symbolically from `strapcal.analysis.canonical.method`'s formulas and differentiate it."""
     positions = subset.static if kind == "accelerometer" else (*subset.static, *subset.dynamic)
     labels = tuple(p.label for p in positions)
     y = sp.symbols(" ".join(f"Y_{label}" for label in labels), real=True)
     s = sp.symbols(" ".join(STAND_NAMES), real=True)
     ys, ss = dict(zip(labels, y)), dict(zip(STAND_NAMES, s))
-    K = sp.Matrix(accelerometer_row(ys, ss, inp) if kind == "accelerometer"
-                  else gyro_row(ys, ss, inp, SYMPY_LIB))
+    K = sp.Matrix(
+        accelerometer_row(ys, ss, inp)
+        if kind == "accelerometer"
+        else gyro_row(ys, ss, inp, SYMPY_LIB)
+    )
     args = [list(y), list(s)]
     lam = lambda e: sp.lambdify(args, e, modules="numpy", cse=True)  # noqa: E731
     return CanonicalFormulas(kind, labels, lam(K), lam(K.jacobian(y)), lam(K.jacobian(s)))
@@ -99,14 +111,23 @@ def _input_jacobians(stand: Stand) -> dict[str, Callable[..., np.ndarray]]:
     for view in ("instant", "full-turn"):
         R = symbolic.input_vector(stand, view)
         if view == "instant":
-            R = R.subs(symbolic.Omega_c, 0)        # a static position does not turn
-        out[view] = sp.lambdify(list(symbolic.STAND_SYMBOLS),
-                                R.jacobian(list(symbolic.STAND_SYMBOLS)), modules="numpy", cse=True)
+            R = R.subs(symbolic.Omega_c, 0)  # a static position does not turn
+        out[view] = sp.lambdify(
+            list(symbolic.STAND_SYMBOLS),
+            R.jacobian(list(symbolic.STAND_SYMBOLS)),
+            modules="numpy",
+            cse=True,
+        )
     return out
 
 
-def mean_sensitivities(stand: Stand, positions: tuple[CanonicalPosition, ...], K: np.ndarray,
-                       rates: Mapping[str, float], chi: float = 1.0) -> np.ndarray:
+def mean_sensitivities(
+    stand: Stand,
+    positions: tuple[CanonicalPosition, ...],
+    K: np.ndarray,
+    rates: Mapping[str, float],
+    chi: float = 1.0,
+) -> np.ndarray:
     """∂Ȳ_k/∂s for each position (n, 8) in reading units per SI stand unit (STAND_PARAMETERS),
     the Ω_c column per unit *relative* rate error (the service file's accuracy)."""
     jac = _input_jacobians(stand)
@@ -115,8 +136,12 @@ def mean_sensitivities(stand: Stand, positions: tuple[CanonicalPosition, ...], K
         src = p.source
         w = 0.0 if src.kind == "static" else rates.get(p.position, p.rate)
         view = "instant" if src.kind == "static" else "full-turn"
-        dR = np.asarray(jac[view](stand.g, stand.earth_rate, w, stand.latitude,
-                                  src.psi_i, src.psi_m, src.psi_o, chi), dtype=float)
+        dR = np.asarray(
+            jac[view](
+                stand.g, stand.earth_rate, w, stand.latitude, src.psi_i, src.psi_m, src.psi_o, chi
+            ),
+            dtype=float,
+        )
         G[n] = K @ dR
         G[n, 2] *= w
     return G
@@ -165,62 +190,87 @@ class CanonicalErrors:
 
 
 def _stand_deltas(acc: StandAccuracy) -> np.ndarray:
-    return np.array([acc.g, acc.earth_rate, acc.rate, acc.latitude,
-                     acc.psi_i, acc.psi_m, acc.psi_o, acc.chi])
+    return np.array(
+        [acc.g, acc.earth_rate, acc.rate, acc.latitude, acc.psi_i, acc.psi_m, acc.psi_o, acc.chi]
+    )
 
 
-def _budget(H: np.ndarray, sigma: np.ndarray, G: np.ndarray, delta: np.ndarray,
-            angles: AngleErrors) -> tuple[np.ndarray, np.ndarray]:
+def _budget(
+    H: np.ndarray, sigma: np.ndarray, G: np.ndarray, delta: np.ndarray, angles: AngleErrors
+) -> tuple[np.ndarray, np.ndarray]:
     """σ_noise (m,) and σ per stand parameter (m, 8) for parameters p = H·Ȳ (eq. 16)."""
-    noise = np.sqrt((H ** 2) @ (sigma ** 2))
+    noise = np.sqrt((H**2) @ (sigma**2))
     stand = np.abs(H @ G) * delta
     if angles == "per-position":
         k = [STAND_PARAMETERS.index(a) for a in _ANGLES]
-        stand[:, k] = np.sqrt((H ** 2) @ (G[:, k] ** 2)) * delta[k]
+        stand[:, k] = np.sqrt((H**2) @ (G[:, k] ** 2)) * delta[k]
     return noise, stand
 
 
-def _entries(names: tuple[str, ...], values: np.ndarray, noise: np.ndarray,
-             stand: np.ndarray) -> tuple[ParameterError, ...]:
-    s_stand = np.sqrt((stand ** 2).sum(axis=1))
-    return tuple(ParameterError(n, float(v), float(a), float(b),
-                                dict(zip(STAND_PARAMETERS, map(float, st))),
-                                float(np.hypot(a, b)))
-                 for n, v, a, b, st in zip(names, values, noise, s_stand, stand))
+def _entries(
+    names: tuple[str, ...], values: np.ndarray, noise: np.ndarray, stand: np.ndarray
+) -> tuple[ParameterError, ...]:
+    s_stand = np.sqrt((stand**2).sum(axis=1))
+    return tuple(
+        ParameterError(
+            n,
+            float(v),
+            float(a),
+            float(b),
+            dict(zip(STAND_PARAMETERS, map(float, st))),
+            float(np.hypot(a, b)),
+        )
+        for n, v, a, b, st in zip(names, values, noise, s_stand, stand)
+    )
 
 
-def _sigmas(labels: tuple[str, ...], names: dict[str, str], c: int,
-            sigma_means: Mapping[str, np.ndarray]) -> np.ndarray:
+def _sigmas(
+    labels: tuple[str, ...], names: dict[str, str], c: int, sigma_means: Mapping[str, np.ndarray]
+) -> np.ndarray:
     try:
         return np.array([float(np.asarray(sigma_means[names[lb]]).reshape(-1)[c]) for lb in labels])
     except (KeyError, IndexError) as err:
         raise StrapcalError("", "canonical errors", f"no noise σ for a canonical mean: {err}")
 
 
-def _channel_errors(ch: CanonicalChannel, c: int, device: Device, stand: Stand,
-                    f: CanonicalFormulas, ctx: dict[str, Any]) -> ChannelErrors:
+def _channel_errors(
+    ch: CanonicalChannel,
+    c: int,
+    device: Device,
+    stand: Stand,
+    f: CanonicalFormulas,
+    ctx: dict[str, Any],
+) -> ChannelErrors:
     """The budget of one channel (K row, then physical view by J = ∂phys/∂K)."""
     K = np.array(ch.k_row)
-    H = np.asarray(f.dk_dy(np.zeros(len(f.labels)), ctx["s"]), dtype=float)   # Eq. 16
-    G = mean_sensitivities(stand, tuple(ctx["by_label"][lb] for lb in f.labels), K,
-                           ctx["rates"], ctx["chi"])
+    H = np.asarray(f.dk_dy(np.zeros(len(f.labels)), ctx["s"]), dtype=float)  # Eq. 16
+    G = mean_sensitivities(
+        stand, tuple(ctx["by_label"][lb] for lb in f.labels), K, ctx["rates"], ctx["chi"]
+    )
     sig = _sigmas(f.labels, ctx["names"], c, ctx["sigma_means"])
     fixed = alpha_x_fallback(ch.k_row, ch.kind, device.channels[c])
     J = np.asarray(_physical_jacobian(ch.kind, fixed)(K), dtype=float)
     k_entries = _entries(K_ROW_NAMES, K, *_budget(H, sig, G, ctx["delta"], ctx["angles"]))
     noise, st = _budget(J @ H, sig, G, ctx["delta"], ctx["angles"])
-    if fixed is not None:                     # α_X undefined: no error either
+    if fixed is not None:  # α_X undefined: no error either
         noise[PHYSICAL_NAMES.index("alpha_x")] = np.nan
         st[PHYSICAL_NAMES.index("alpha_x")] = np.nan
     phys_vals = np.array([ch.physical[n] for n in PHYSICAL_NAMES])
-    return ChannelErrors(ch.channel, ch.kind, k_entries,
-                         _entries(PHYSICAL_NAMES, phys_vals, noise, st))
+    return ChannelErrors(
+        ch.channel, ch.kind, k_entries, _entries(PHYSICAL_NAMES, phys_vals, noise, st)
+    )
 
 
 def canonical_errors(
-    device: Device, stand: Stand, subset: CanonicalSubset, result: CanonicalResult,
-    sigma_means: Mapping[str, np.ndarray], *, angle_errors: AngleErrors = "per-position",
-    rates_used: Mapping[str, float] | None = None, chi: float = 1.0,
+    device: Device,
+    stand: Stand,
+    subset: CanonicalSubset,
+    result: CanonicalResult,
+    sigma_means: Mapping[str, np.ndarray],
+    *,
+    angle_errors: AngleErrors = "per-position",
+    rates_used: Mapping[str, float] | None = None,
+    chi: float = 1.0,
 ) -> CanonicalErrors:
     """The error budget of every canonical parameter (eq. 16, see the module notes).
 
@@ -230,15 +280,26 @@ def canonical_errors(
     `stand.accuracy`. H_R uses each channel's estimated K row from `result`.
     """
     canon = (*subset.static, *subset.dynamic)
-    ctx = {"s": np.array([result.stand[n] for n in STAND_NAMES]),
-           "delta": _stand_deltas(stand.accuracy), "angles": angle_errors,
-           "names": {p.label: p.position for p in canon}, "by_label": {p.label: p for p in canon},
-           "rates": dict(rates_used or {}), "chi": chi, "sigma_means": sigma_means}
-    formulas = {k: canonical_formulas(k, subset, result.inputs)
-                for k in ("accelerometer", "gyro") if any(c.kind == k for c in result.channels)}
+    ctx = {
+        "s": np.array([result.stand[n] for n in STAND_NAMES]),
+        "delta": _stand_deltas(stand.accuracy),
+        "angles": angle_errors,
+        "names": {p.label: p.position for p in canon},
+        "by_label": {p.label: p for p in canon},
+        "rates": dict(rates_used or {}),
+        "chi": chi,
+        "sigma_means": sigma_means,
+    }
+    formulas = {
+        k: canonical_formulas(k, subset, result.inputs)
+        for k in ("accelerometer", "gyro")
+        if any(c.kind == k for c in result.channels)
+    }
     ids = [d.id for d in device.channels]
-    out = [_channel_errors(ch, ids.index(ch.channel), device, stand, formulas[ch.kind], ctx)
-           for ch in result.channels]
+    out = [
+        _channel_errors(ch, ids.index(ch.channel), device, stand, formulas[ch.kind], ctx)
+        for ch in result.channels
+    ]
     return CanonicalErrors(tuple(out), _table(out), angle_errors)
 
 
@@ -247,17 +308,20 @@ def _table(channels: list[ChannelErrors]) -> tuple[tuple[str, tuple[float, ...]]
     rows = []
     for ch in channels:
         beta = ch.parameter("beta").value
-        rows.append([p.sigma_total / abs(beta) if p.name == "beta" else p.sigma_total
-                     for p in ch.physical])
+        rows.append(
+            [p.sigma_total / abs(beta) if p.name == "beta" else p.sigma_total for p in ch.physical]
+        )
     arr = np.array(rows, dtype=float)
     top = np.nanmax(arr) if np.isfinite(arr).any() else 1.0
     arr = arr / (top if top > 0 else 1.0)
     return tuple((ch.channel, tuple(map(float, r))) for ch, r in zip(channels, arr))
 
 
-def mean_sigmas(curve: NoiseCurve, subset: CanonicalSubset,
-                which: str = "adev") -> dict[str, np.ndarray]:
+def mean_sigmas(
+    curve: NoiseCurve, subset: CanonicalSubset, which: str = "adev"
+) -> dict[str, np.ndarray]:
     """σ of each canonical position's mean at its own dwell, (C,) reading units, from
     the median noise curve (`which`: "adev" or "std_mean"), log-log interpolated."""
-    return {p.position: curve.at(p.source.duration, which)
-            for p in (*subset.static, *subset.dynamic)}
+    return {
+        p.position: curve.at(p.source.duration, which) for p in (*subset.static, *subset.dynamic)
+    }

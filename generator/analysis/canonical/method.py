@@ -13,12 +13,12 @@ NumPy arrays (vectorised, e.g. Monte Carlo draws) or SymPy symbols
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from types import SimpleNamespace
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
-
 from strapcal.analysis.canonical.positions import FACES, CanonicalSubset
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import gravity_level, orientation, spin_axis
@@ -27,9 +27,8 @@ from strapcal.service import Channel, Device, Stand
 K_ROW_NAMES: tuple[str, ...] = ("K1", "K_a_x", "K_a_y", "K_a_z", "K_w_x", "K_w_y", "K_w_z")
 PHYSICAL_NAMES: tuple[str, ...] = ("mu", "beta", "tau", "rho", "epsilon", "alpha_x", "alpha_z")
 STAND_NAMES: tuple[str, ...] = ("g", "earth_rate", "omega_c", "latitude", "chi")
-NUMPY_LIB = SimpleNamespace(sqrt=np.sqrt, acos=np.arccos, atan2=np.arctan2,
-                            sin=np.sin, cos=np.cos)
-_SINGULAR = 1e-6          # |sin α_Z| below this: α_X undefined (SPEC §3)
+NUMPY_LIB = SimpleNamespace(sqrt=np.sqrt, acos=np.arccos, atan2=np.arctan2, sin=np.sin, cos=np.cos)
+_SINGULAR = 1e-6  # |sin α_Z| below this: α_X undefined (SPEC §3)
 
 
 @dataclass(frozen=True)
@@ -60,8 +59,9 @@ class CanonicalInputs:
     pairs: tuple[PairInputs, ...]
 
 
-def canonical_inputs(stand: Stand, subset: CanonicalSubset,
-                     rates_used: Mapping[str, float] | None = None) -> CanonicalInputs:
+def canonical_inputs(
+    stand: Stand, subset: CanonicalSubset, rates_used: Mapping[str, float] | None = None
+) -> CanonicalInputs:
     """The nominal inputs of `subset` from the stand's kinematics (SPEC §2).
 
     `rates_used`: position name → the realised mean inner-axis rate, rad/s (e.g.
@@ -78,8 +78,10 @@ def canonical_inputs(stand: Stand, subset: CanonicalSubset,
     rates = dict(rates_used or {})
     pairs = []
     for plus, minus in subset.pairs():
-        parts = [_turning_inputs(stand, p, rates.get(p.position, p.rate) / subset.omega_c)
-                 for p in (plus, minus)]
+        parts = [
+            _turning_inputs(stand, p, rates.get(p.position, p.rate) / subset.omega_c)
+            for p in (plus, minus)
+        ]
         spin, e_sin, e_cos = (parts[0][k] - parts[1][k] for k in range(3))
         axis = int(np.argmax(np.abs(spin)))
         pairs.append(PairInputs(plus.label, minus.label, plus.face, axis, spin, e_sin, e_cos))
@@ -105,49 +107,61 @@ def _delta_a(inp: CanonicalInputs, j: int, g: Any) -> Any:
     return g * (inp.a_unit["+" + ax][j] - inp.a_unit["-" + ax][j])
 
 
-def accelerometer_row(y: Mapping[str, Any], s: Mapping[str, Any],
-                      inp: CanonicalInputs) -> list[Any]:
+def accelerometer_row(
+    y: Mapping[str, Any], s: Mapping[str, Any], inp: CanonicalInputs
+) -> list[Any]:
     """K row [K1, K_a, K_ω] of an accelerometer channel from its S-label means `y`
     (reading units) and stand values `s` (STAND_NAMES, SI). K_ω is 0 by the canonical
     model (accelerometers insensitive to rate, as the paper assumes)."""
     A = _face_means(y, inp)
     # K_a,j = [A(+j) − A(−j)] / Δa_j
     Ka = [(A["+" + ax] - A["-" + ax]) / _delta_a(inp, j, s["g"]) for j, ax in enumerate("xyz")]
-    K1 = sum(A[f] for f in FACES) / 6        # the up/down sums cancel the input
+    K1 = sum(A[f] for f in FACES) / 6  # the up/down sums cancel the input
     return [K1, *Ka, K1 * 0, K1 * 0, K1 * 0]
 
 
-def gyro_row(y: Mapping[str, Any], s: Mapping[str, Any], inp: CanonicalInputs,
-             lib: Any = NUMPY_LIB) -> list[Any]:
+def gyro_row(
+    y: Mapping[str, Any], s: Mapping[str, Any], inp: CanonicalInputs, lib: Any = NUMPY_LIB
+) -> list[Any]:
     """K row of a gyro channel from its S- and D-label means `y` (reading units) and
     stand values `s` (SI), in the canonical sequence: rate test, bias, g-sensitivity."""
     sin_phi, cos_phi = lib.sin(s["latitude"]), lib.cos(s["latitude"])
     Kw = []
     for j in range(3):
-        est = [(y[p.plus] - y[p.minus])                 # K_ω,j = [D+ − D−]/(2χΩ_c)
-               / (s["chi"] * s["omega_c"] * p.spin[j]
-                  + s["earth_rate"] * (sin_phi * p.earth_sin[j] + cos_phi * p.earth_cos[j]))
-               for p in inp.pairs if p.axis == j]
+        est = [
+            (y[p.plus] - y[p.minus])  # K_ω,j = [D+ − D−]/(2χΩ_c)
+            / (
+                s["chi"] * s["omega_c"] * p.spin[j]
+                + s["earth_rate"] * (sin_phi * p.earth_sin[j] + cos_phi * p.earth_cos[j])
+            )
+            for p in inp.pairs
+            if p.axis == j
+        ]
         if not est:
-            raise StrapcalError("", "canonical subset",
-                                f"no turning pair measures axis {'xyz'[j]}")
+            raise StrapcalError("", "canonical subset", f"no turning pair measures axis {'xyz'[j]}")
         Kw.append(sum(est) / len(est))
     S = _face_means(y, inp)
     K1 = sum(S[f] for f in FACES) / 6
     Ka = []
     for j, ax in enumerate("xyz"):
         # Earth rate seen by the up/down faces: Δω̄ = Ω_E·(sinφ·Δw_sin + cosφ·Δw_cos)
-        dw = [s["earth_rate"] * (sin_phi * (inp.w_sin["+" + ax][k] - inp.w_sin["-" + ax][k])
-                                 + cos_phi * (inp.w_cos["+" + ax][k] - inp.w_cos["-" + ax][k]))
-              for k in range(3)]
+        dw = [
+            s["earth_rate"]
+            * (
+                sin_phi * (inp.w_sin["+" + ax][k] - inp.w_sin["-" + ax][k])
+                + cos_phi * (inp.w_cos["+" + ax][k] - inp.w_cos["-" + ax][k])
+            )
+            for k in range(3)
+        ]
         earth = sum(Kw[k] * dw[k] for k in range(3))
         # K_a,j = [S(+j) − S(−j) − 2Ω_E sinφ K_ω,j] / Δa_j
         Ka.append((S["+" + ax] - S["-" + ax] - earth) / _delta_a(inp, j, s["g"]))
     return [K1, *Ka, *Kw]
 
 
-def physical_view(K: Sequence[Any], kind: str, lib: Any = NUMPY_LIB,
-                  alpha_x_fixed: float | None = None) -> dict[str, Any]:
+def physical_view(
+    K: Sequence[Any], kind: str, lib: Any = NUMPY_LIB, alpha_x_fixed: float | None = None
+) -> dict[str, Any]:
     """The physical parameters of a K row (SPEC §3): β = 1/‖K_own‖ (SI per reading),
     e = β·K_own, μ = −β·K1 (SI), α_Z = acos e_x, α_X = atan2(e_z, −e_y) (rad), and for
     gyros (τ, ρ, ε) = −β·C·K_a (rad/s per m/s^2). `alpha_x_fixed` replaces α_X in the
@@ -161,26 +175,35 @@ def physical_view(K: Sequence[Any], kind: str, lib: Any = NUMPY_LIB,
     out = {"mu": -beta * k1, "beta": beta, "alpha_x": ax, "alpha_z": az}
     if kind == "accelerometer":
         return {**out, "tau": beta * 0, "rho": beta * 0, "epsilon": beta * 0}
-    p = [-lib.sin(az), -lib.cos(az) * lib.cos(ax), lib.cos(az) * lib.sin(ax)]   # ∂e/∂α_Z
+    p = [-lib.sin(az), -lib.cos(az) * lib.cos(ax), lib.cos(az) * lib.sin(ax)]  # ∂e/∂α_Z
     q = [0, lib.sin(ax), lib.cos(ax)]
     c2 = [(-p[k] - q[k]) / np.sqrt(2.0) for k in range(3)]
     c3 = [(-p[k] + q[k]) / np.sqrt(2.0) for k in range(3)]
     dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]  # noqa: E731
-    return {**out, "tau": -beta * dot(e, ka), "rho": -beta * dot(c2, ka),
-            "epsilon": -beta * dot(c3, ka)}
+    return {
+        **out,
+        "tau": -beta * dot(e, ka),
+        "rho": -beta * dot(c2, ka),
+        "epsilon": -beta * dot(c3, ka),
+    }
 
 
 def alpha_x_fallback(K: Sequence[float], kind: str, channel: Channel) -> float | None:
     """The nominal α_X where the estimated axis makes α_X undefined, else None."""
     own = np.asarray(K[1:4] if kind == "accelerometer" else K[4:7], dtype=float)
     e_x = own[0] / np.linalg.norm(own)
-    return channel.alpha_x if np.sqrt(max(0.0, 1.0 - e_x ** 2)) < _SINGULAR else None
+    return channel.alpha_x if np.sqrt(max(0.0, 1.0 - e_x**2)) < _SINGULAR else None
 
 
 def stand_values(stand: Stand, subset: CanonicalSubset, chi: float = 1.0) -> dict[str, float]:
     """The nominal stand values the formulas use (SI): g, Ω_E, |Ω_c|, φ, χ."""
-    return {"g": stand.g, "earth_rate": stand.earth_rate, "omega_c": subset.omega_c,
-            "latitude": stand.latitude, "chi": chi}
+    return {
+        "g": stand.g,
+        "earth_rate": stand.earth_rate,
+        "omega_c": subset.omega_c,
+        "latitude": stand.latitude,
+        "chi": chi,
+    }
 
 
 @dataclass(frozen=True)
@@ -225,8 +248,9 @@ def _labels_for(kind: str, subset: CanonicalSubset) -> list[str]:
     return static if kind == "accelerometer" else static + [p.label for p in subset.dynamic]
 
 
-def _label_means(kind: str, c: int, subset: CanonicalSubset, means: Mapping[str, np.ndarray],
-                 source: str) -> dict[str, float]:
+def _label_means(
+    kind: str, c: int, subset: CanonicalSubset, means: Mapping[str, np.ndarray], source: str
+) -> dict[str, float]:
     """Channel c's mean at each canonical label, checked for presence and finiteness."""
     by_label = {p.label: p.position for p in (*subset.static, *subset.dynamic)}
     out = {}
@@ -236,14 +260,16 @@ def _label_means(kind: str, c: int, subset: CanonicalSubset, means: Mapping[str,
             raise StrapcalError(source, f"position {name}", f"no mean for canonical {label}")
         v = np.asarray(means[name], dtype=float).reshape(-1)
         if c >= v.shape[0] or not np.isfinite(v[c]):
-            raise StrapcalError(source, f"position {name}",
-                                f"no finite mean of channel {c + 1} (canonical {label})")
+            raise StrapcalError(
+                source, f"position {name}", f"no finite mean of channel {c + 1} (canonical {label})"
+            )
         out[label] = float(v[c])
     return out
 
 
-def _checks(kind: str, y: dict[str, float], K: list[float],
-            inp: CanonicalInputs) -> dict[str, float]:
+def _checks(
+    kind: str, y: dict[str, float], K: list[float], inp: CanonicalInputs
+) -> dict[str, float]:
     """Linear-model checks: zero in a linear, lever-arm-free model."""
     faces = _face_means(y, inp)
     if kind == "accelerometer":
@@ -257,9 +283,15 @@ def _checks(kind: str, y: dict[str, float], K: list[float],
     return out
 
 
-def _calibrate_channel(ch: Channel, c: int, subset: CanonicalSubset,
-                       means: Mapping[str, np.ndarray], s: dict[str, float],
-                       inp: CanonicalInputs, source: str) -> tuple[CanonicalChannel, str | None]:
+def _calibrate_channel(
+    ch: Channel,
+    c: int,
+    subset: CanonicalSubset,
+    means: Mapping[str, np.ndarray],
+    s: dict[str, float],
+    inp: CanonicalInputs,
+    source: str,
+) -> tuple[CanonicalChannel, str | None]:
     """One channel's K row, physical view and checks; a note where α_X is undefined."""
     if ch.kind == "gyro" and not subset.pairs():
         raise StrapcalError(source, "test plan", f"gyro channel {ch.id} needs turning positions")
@@ -271,13 +303,20 @@ def _calibrate_channel(ch: Channel, c: int, subset: CanonicalSubset,
     if fixed is not None:
         phys["alpha_x"] = float("nan")
         note = f"{ch.id}: axis along body x, α_X undefined (frame uses nominal α_X)"
-    return CanonicalChannel(ch.id, ch.kind, tuple(float(k) for k in K), phys,
-                            _checks(ch.kind, y, K, inp), len(y)), note
+    return CanonicalChannel(
+        ch.id, ch.kind, tuple(float(k) for k in K), phys, _checks(ch.kind, y, K, inp), len(y)
+    ), note
 
 
 def canonical_calibration(
-    device: Device, stand: Stand, subset: CanonicalSubset, means: Mapping[str, np.ndarray],
-    rates_used: Mapping[str, float] | None = None, *, chi: float = 1.0, source: str = "",
+    device: Device,
+    stand: Stand,
+    subset: CanonicalSubset,
+    means: Mapping[str, np.ndarray],
+    rates_used: Mapping[str, float] | None = None,
+    *,
+    chi: float = 1.0,
+    source: str = "",
 ) -> CanonicalResult:
     """Strict-formula calibration of every accelerometer and gyro channel of `device`.
 
@@ -288,11 +327,18 @@ def canonical_calibration(
     """
     inp = canonical_inputs(stand, subset, rates_used)
     s = stand_values(stand, subset, chi)
-    done = [_calibrate_channel(ch, c, subset, means, s, inp, source)
-            for c, ch in enumerate(device.channels) if ch.kind in ("accelerometer", "gyro")]
+    done = [
+        _calibrate_channel(ch, c, subset, means, s, inp, source)
+        for c, ch in enumerate(device.channels)
+        if ch.kind in ("accelerometer", "gyro")
+    ]
     channels = tuple(d[0] for d in done)
-    used = {kind: f"{n} of {subset.plan_size}" for kind, n in
-            (("accelerometer", len(subset.static)),
-             ("gyro", len(subset.static) + len(subset.dynamic)))
-            if any(ch.kind == kind for ch in channels)}
+    used = {
+        kind: f"{n} of {subset.plan_size}"
+        for kind, n in (
+            ("accelerometer", len(subset.static)),
+            ("gyro", len(subset.static) + len(subset.dynamic)),
+        )
+        if any(ch.kind == kind for ch in channels)
+    }
     return CanonicalResult(channels, used, inp, s, tuple(d[1] for d in done if d[1]))

@@ -17,7 +17,6 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import orientation, rate_of, whole_revolutions
 from strapcal.service import Plan, Position, Stand
@@ -107,7 +106,9 @@ def _static_slots(plan: Plan, ups: np.ndarray, tol: float) -> dict[tuple[str, in
 
 
 def _turning_groups(
-    plan: Plan, ups: np.ndarray, tol: float,
+    plan: Plan,
+    ups: np.ndarray,
+    tol: float,
 ) -> dict[tuple[str, float], dict[tuple[str, int], Position]]:
     """(kind, |Ω| rounded) → {(face, sign of Ω): first position} over whole turns."""
     groups: dict[tuple[str, float], dict[tuple[str, int], Position]] = {}
@@ -153,8 +154,12 @@ def _dynamic_labels(face: str) -> str:
 
 
 def find_canonical(
-    plan: Plan, stand: Stand, *, require_turning: bool = True,
-    tolerance: float = DEFAULT_TOLERANCE, source: str = "",
+    plan: Plan,
+    stand: Stand,
+    *,
+    require_turning: bool = True,
+    tolerance: float = DEFAULT_TOLERANCE,
+    source: str = "",
 ) -> CanonicalSubset:
     """The canonical subset of `plan` (S1–S24, D1–D6, optional D7–D12).
 
@@ -166,22 +171,33 @@ def find_canonical(
     """
     ups = _up_directions(stand, plan.positions)
     slots = _static_slots(plan, ups, tolerance)
-    missing = [f"{_static_label(f, h)} (face {f} up, heading {h}°)"
-               for f in FACES for h in HEADINGS_DEG if (f, h) not in slots]
+    missing = [
+        f"{_static_label(f, h)} (face {f} up, heading {h}°)"
+        for f in FACES
+        for h in HEADINGS_DEG
+        if (f, h) not in slots
+    ]
     groups = _turning_groups(plan, ups, tolerance) if require_turning else {}
     key, lacking = _choose_group(groups) if require_turning else (None, [])
     rate_txt = f" = {np.degrees(key[1]):g} °/s" if key else ""
-    missing += [f"{_dynamic_labels(f)} (face {f} up, ±Ω_c{rate_txt}, whole revolutions)"
-                for f in lacking]
+    missing += [
+        f"{_dynamic_labels(f)} (face {f} up, ±Ω_c{rate_txt}, whole revolutions)" for f in lacking
+    ]
     if missing:
-        raise StrapcalError(source, "test plan",
-                            "the canonical method needs positions the plan lacks: missing "
-                            + "; ".join(missing))
-    static = tuple(_canonical(_static_label(f, h), slots[(f, h)], f, np.radians(h))
-                   for f in FACES for h in HEADINGS_DEG)
+        raise StrapcalError(
+            source,
+            "test plan",
+            "the canonical method needs positions the plan lacks: missing " + "; ".join(missing),
+        )
+    static = tuple(
+        _canonical(_static_label(f, h), slots[(f, h)], f, np.radians(h))
+        for f in FACES
+        for h in HEADINGS_DEG
+    )
     dynamic = _dynamic_subset(groups[key]) if key else ()
-    return CanonicalSubset(static, dynamic, key[1] if key else 0.0,
-                           key[0] if key else "none", len(plan.positions))  # type: ignore[arg-type]
+    return CanonicalSubset(
+        static, dynamic, key[1] if key else 0.0, key[0] if key else "none", len(plan.positions)
+    )  # type: ignore[arg-type]
 
 
 def _canonical(label: str, p: Position, face: str, heading: float) -> CanonicalPosition:

@@ -9,12 +9,11 @@ still determines every sensed quantity.
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
-
-from strapcal.model.apply.spec import ApplyModel, ApplyRow, MaskTable
 from strapcal.errors import StrapcalError
+from strapcal.model.apply.spec import ApplyModel, ApplyRow, MaskTable
 from strapcal.service.features import GROUPS, INPUTS, parse_feature
 
 # Which inputs each channel kind senses (SPEC §3: a channel is a row of K).
@@ -41,16 +40,22 @@ def _ordered_rows(
         if row.channel in by_id:
             raise _fail(source, f"channel {row.channel}", "two K rows for one channel")
         if len(row.features) != len(row.coefficients):
-            raise _fail(source, f"channel {row.channel}",
-                        f"{len(row.features)} features but {len(row.coefficients)} coefficients")
+            raise _fail(
+                source,
+                f"channel {row.channel}",
+                f"{len(row.features)} features but {len(row.coefficients)} coefficients",
+            )
         for name, value in zip(row.features, row.coefficients):
             try:
                 parse_feature(name)
             except ValueError as err:
                 raise _fail(source, f"channel {row.channel}", str(err)) from None
             if not np.isfinite(value):
-                raise _fail(source, f"channel {row.channel}, feature {name}",
-                            f"coefficient {value!r} is not finite")
+                raise _fail(
+                    source,
+                    f"channel {row.channel}, feature {name}",
+                    f"coefficient {value!r} is not finite",
+                )
         by_id[row.channel] = row
     ids = [cid for cid, _ in channels]
     for cid in by_id:
@@ -62,8 +67,9 @@ def _ordered_rows(
     return tuple(by_id[cid] for cid in ids)
 
 
-def _inputs(channels: Sequence[tuple[str, str]], rows: tuple[ApplyRow, ...],
-            source: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+def _inputs(
+    channels: Sequence[tuple[str, str]], rows: tuple[ApplyRow, ...], source: str
+) -> tuple[tuple[str, ...], tuple[str, ...]]:
     """(unknowns, auxiliary), each in INPUTS order."""
     sensed: set[int] = set()
     for cid, kind in channels:
@@ -107,8 +113,7 @@ def _determines(block: np.ndarray, need: int) -> bool:
     return bool(s[need - 1] > 0.0 and s[0] / s[need - 1] <= MAX_CONDITION)
 
 
-def admissible(mask: int, kinds: Sequence[str], L: np.ndarray,
-               unknowns: Sequence[str]) -> bool:
+def admissible(mask: int, kinds: Sequence[str], L: np.ndarray, unknowns: Sequence[str]) -> bool:
     """True if the healthy channels of `mask` determine every sensed quantity:
     per quantity (a, w, T), the healthy channels of the kind that senses it have
     full column rank on its unknowns, and the whole healthy L has rank U."""
@@ -157,8 +162,12 @@ def build_apply_model(
     C = len(channels)
     full = (1 << C) - 1
     if not admissible(full, kinds, L, unknowns):
-        raise _fail(source, "K rows", "the channels do not determine every sensed "
-                    f"quantity ({', '.join(unknowns)}): the linear block is rank deficient")
+        raise _fail(
+            source,
+            "K rows",
+            "the channels do not determine every sensed "
+            f"quantity ({', '.join(unknowns)}): the linear block is rank deficient",
+        )
     masks = [full] + [m for m in range(full) if admissible(m, kinds, L, unknowns)]
     return ApplyModel(
         channels=tuple(cid for cid, _ in channels),

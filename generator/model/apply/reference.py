@@ -23,9 +23,11 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-
 from strapcal.model.apply.spec import (
-    STATUS_NONFINITE_INPUT, STATUS_OK, STATUS_TOO_FEW_CHANNELS, ApplyModel,
+    STATUS_NONFINITE_INPUT,
+    STATUS_OK,
+    STATUS_TOO_FEW_CHANNELS,
+    ApplyModel,
 )
 from strapcal.service.features import INPUTS, parse_feature
 
@@ -56,8 +58,9 @@ class RowParts:
     terms: tuple[tuple[Term, ...], ...]
 
 
-def _row_terms(model: ApplyModel, features: tuple[str, ...],
-               coefficients: tuple[float, ...]) -> tuple[Term, ...]:
+def _row_terms(
+    model: ApplyModel, features: tuple[str, ...], coefficients: tuple[float, ...]
+) -> tuple[Term, ...]:
     order = model.unknowns + model.auxiliary
     terms = []
     for name, value in zip(features, coefficients):
@@ -151,8 +154,9 @@ def _table(model: ApplyModel, mask: int) -> np.ndarray | None:
     return None
 
 
-def _linear(parts: RowParts, P: np.ndarray, N: np.ndarray, aux: np.ndarray,
-            healthy: list[int]) -> list[np.ndarray]:
+def _linear(
+    parts: RowParts, P: np.ndarray, N: np.ndarray, aux: np.ndarray, healthy: list[int]
+) -> list[np.ndarray]:
     """x0 = P·(N − K1 − K_aux·aux), summed over healthy channels in order."""
     y = {}
     for c in healthy:
@@ -169,8 +173,9 @@ def _linear(parts: RowParts, P: np.ndarray, N: np.ndarray, aux: np.ndarray,
     return x
 
 
-def cholesky_solve(A: list[list[np.ndarray]], b: list[np.ndarray]
-                   ) -> tuple[list[np.ndarray], np.ndarray]:
+def cholesky_solve(
+    A: list[list[np.ndarray]], b: list[np.ndarray]
+) -> tuple[list[np.ndarray], np.ndarray]:
     """Solve A δ = b (A symmetric, lower triangle used) by Cholesky, per sample.
 
     Returns (δ, ok); ok is False where a pivot is not positive (δ then invalid).
@@ -204,9 +209,14 @@ def cholesky_solve(A: list[list[np.ndarray]], b: list[np.ndarray]
     return delta, ok
 
 
-def _gauss_newton_step(model: ApplyModel, parts: RowParts, x: list[np.ndarray],
-                       N: np.ndarray, aux: np.ndarray, healthy: list[int]
-                       ) -> tuple[list[np.ndarray], np.ndarray]:
+def _gauss_newton_step(
+    model: ApplyModel,
+    parts: RowParts,
+    x: list[np.ndarray],
+    N: np.ndarray,
+    aux: np.ndarray,
+    healthy: list[int],
+) -> tuple[list[np.ndarray], np.ndarray]:
     """One step: (δ in SI, ok) from the scaled normal equations JᵀJ δ = Jᵀr."""
     U = len(x)
     xs = np.stack(x, axis=1)
@@ -255,13 +265,20 @@ def apply(
     bad = ~np.all(np.isfinite(N[:, healthy]), axis=1) | ~np.all(np.isfinite(aux), axis=1)
     good = ~bad
     parts = row_parts(model)
-    xs = _linear(parts, P, np.where(good[:, None], N, 0.0), np.where(good[:, None], aux, 0.0),
-                 healthy)
+    xs = _linear(
+        parts, P, np.where(good[:, None], N, 0.0), np.where(good[:, None], aux, 0.0), healthy
+    )
     if mask & parts.nonlinear:
         active = good.copy()
         for _ in range(model.gauss_newton_steps):
-            d, ok = _gauss_newton_step(model, parts, xs, np.where(good[:, None], N, 0.0),
-                                       np.where(good[:, None], aux, 0.0), healthy)
+            d, ok = _gauss_newton_step(
+                model,
+                parts,
+                xs,
+                np.where(good[:, None], N, 0.0),
+                np.where(good[:, None], aux, 0.0),
+                healthy,
+            )
             active &= ok
             xs = [np.where(active, xs[u] + d[u], xs[u]) for u in range(U)]
     x = np.where(good[:, None], np.stack(xs, axis=1), 0.0)

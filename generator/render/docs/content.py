@@ -6,25 +6,28 @@ nothing is typed in from the paper. Inputs ω print as ω (the code names them w
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 import sympy as sp
-
 from strapcal.model import symbolic as S
-from strapcal.service.features import parse_feature
 from strapcal.render.protocol.cells import Table, parameter_name, table
 from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.tables import unit_text
-from strapcal.service import ServiceFile, Stand
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.render.typst.math import typst_math
+from strapcal.service import ServiceFile, Stand
+from strapcal.service.features import parse_feature
 
 Words = Callable[[str], TypstSafe]
 _QUANTITY = {"accelerometer": "m/s^2", "gyro": "rad/s", "temperature": "K"}
 # Display names of the inputs: the code's w_x is the paper's ω_x.
-_OMEGA = {s: sp.Symbol(s.name.replace("w_", "omega_"), real=True) for s in S.INPUT_SYMBOLS
-          if s.name.startswith("w_")}
+_OMEGA = {
+    s: sp.Symbol(s.name.replace("w_", "omega_"), real=True)
+    for s in S.INPUT_SYMBOLS
+    if s.name.startswith("w_")
+}
 
 
 @dataclass(frozen=True)
@@ -40,9 +43,16 @@ def stand_of(src: Any) -> Stand:
     if src.service is not None:
         return src.service.stand
     s = src.results.header.stand
-    return Stand(name=s.name, latitude=s.latitude, g=s.g, earth_rate=s.earth_rate,
-                 lever_arm=s.lever_arm, sequence=s.sequence, gravity_convention=s.gravity_convention,
-                 accuracy=s.accuracy)
+    return Stand(
+        name=s.name,
+        latitude=s.latitude,
+        g=s.g,
+        earth_rate=s.earth_rate,
+        lever_arm=s.lever_arm,
+        sequence=s.sequence,
+        gravity_convention=s.gravity_convention,
+        accuracy=s.accuracy,
+    )
 
 
 def _eq(label: TypstSafe, lhs: Any, rhs: Any) -> Equation:
@@ -54,8 +64,10 @@ def _lines(lhs: str, terms: list[str], per_line: int) -> TypstSafe:
     """`lhs = t1 + t2 ...` broken into aligned lines of `per_line` terms (Typst `&`, `\\`)."""
     lines = []
     for start in range(0, len(terms), per_line):
-        chunk = " ".join(t if t.startswith("-") or i == 0 and start == 0 else f"+ {t}"
-                         for i, t in enumerate(terms[start:start + per_line]))
+        chunk = " ".join(
+            t if t.startswith("-") or i == 0 and start == 0 else f"+ {t}"
+            for i, t in enumerate(terms[start : start + per_line])
+        )
         lines.append(("&= " if start == 0 else "& ") + chunk)
     return TypstSafe(f"{lhs} " + " \\\n".join(lines))
 
@@ -85,15 +97,31 @@ def model_equations(stand: Stand, src: Any, w: Words) -> list[Equation]:
     RA0, RG0 = S.level_vectors(stand)
     a, om = S.inputs(stand, "instant")
     x = S.INPUT_SYMBOLS
-    out = [_eq(w("eq-kinematics"), sp.Symbol("M"), S.orientation(stand.sequence)),
-           _eq(w("eq-gravity"), sp.Symbol("R_A0"), RA0), _eq(w("eq-earth-rate"), sp.Symbol("R_G0"), RG0),
-           _eq(w("eq-acceleration"), sp.Matrix(x[0:3]), a), _eq(w("eq-rate"), sp.Matrix(x[3:6]), om),
-           _eq(w("eq-axis"), sp.Symbol("e"), S.sensitive_axis()), _eq(w("eq-frame"), sp.Symbol("C"), S.channel_frame())]
+    out = [
+        _eq(w("eq-kinematics"), sp.Symbol("M"), S.orientation(stand.sequence)),
+        _eq(w("eq-gravity"), sp.Symbol("R_A0"), RA0),
+        _eq(w("eq-earth-rate"), sp.Symbol("R_G0"), RG0),
+        _eq(w("eq-acceleration"), sp.Matrix(x[0:3]), a),
+        _eq(w("eq-rate"), sp.Matrix(x[3:6]), om),
+        _eq(w("eq-axis"), sp.Symbol("e"), S.sensitive_axis()),
+        _eq(w("eq-frame"), sp.Symbol("C"), S.channel_frame()),
+    ]
     for kind in _kinds(src):
-        out.append(_sum_equation(TypstSafe(f"{w('eq-reading')} ({w(kind)})"), S.beta * sp.Symbol("n"),
-                                 _reading_terms(kind), 1))
-        out.append(_eq(TypstSafe(f"{w('eq-k-row')} ({w(kind)})"), sp.Matrix(S.K_SYMBOLS),
-                       sp.Matrix(S.k_row(kind))))
+        out.append(
+            _sum_equation(
+                TypstSafe(f"{w('eq-reading')} ({w(kind)})"),
+                S.beta * sp.Symbol("n"),
+                _reading_terms(kind),
+                1,
+            )
+        )
+        out.append(
+            _eq(
+                TypstSafe(f"{w('eq-k-row')} ({w(kind)})"),
+                sp.Matrix(S.K_SYMBOLS),
+                sp.Matrix(S.k_row(kind)),
+            )
+        )
     return out
 
 
@@ -128,26 +156,52 @@ def nominal_table(sf: ServiceFile, f: Formatter, w: Words) -> Table:
     rows = []
     for c, ch in enumerate(sf.device.channels):
         q, p = _QUANTITY.get(ch.kind, ""), f"device.channels[{c}]"
-        noms = [("mu", ch.bias, q), ("beta", ch.scale, f"{q} per reading unit"),
-                ("alpha_x", ch.alpha_x, "rad"), ("alpha_z", ch.alpha_z, "rad")]
+        noms = [
+            ("mu", ch.bias, q),
+            ("beta", ch.scale, f"{q} per reading unit"),
+            ("alpha_x", ch.alpha_x, "rad"),
+            ("alpha_z", ch.alpha_z, "rad"),
+        ]
         noms += [(n, 0.0, "rad/s/(m/s^2)") for n in ("tau", "rho", "epsilon") if _tolerance(ch, n)]
         attr = {"mu": "bias", "beta": "scale", "alpha_x": "alpha_x", "alpha_z": "alpha_z"}
         for name, value, unit in noms:
             tol = _tolerance(ch, name)
             k = [t.parameter for t in ch.tolerances].index(name) if tol else -1
-            tcell = ("—" if tol is None else f.num(tol[0], f"{p}.tolerances[{k}].limit",
-                                                   "" if tol[1] else unit)
-                     + (f" ({w('relative')})" if tol and tol[1] else ""))
+            tcell = (
+                "—"
+                if tol is None
+                else f.num(tol[0], f"{p}.tolerances[{k}].limit", "" if tol[1] else unit)
+                + (f" ({w('relative')})" if tol and tol[1] else "")
+            )
             src = f"{p}.{attr[name]}" if name in attr else "0"
-            rows.append([markup(ch.id), parameter_name(name),
-                         f.num(value, src, unit, 7) if name in attr else "0", tcell,
-                         _unit(unit, w)])
-        for name, label in (("noise_density", "noise-density"), ("bias_instability", "bias-instability")):
+            rows.append(
+                [
+                    markup(ch.id),
+                    parameter_name(name),
+                    f.num(value, src, unit, 7) if name in attr else "0",
+                    tcell,
+                    _unit(unit, w),
+                ]
+            )
+        for name, label in (
+            ("noise_density", "noise-density"),
+            ("bias_instability", "bias-instability"),
+        ):
             unit = f"{q}/sqrtHz" if name == "noise_density" else q
-            rows.append([markup(ch.id), w(label), f.num(getattr(ch, name), f"{p}.{name}", unit), "—",
-                         _unit(unit, w)])
-    return table([w("channel"), w("parameter"), w("nominal"), w("tolerance"), w("unit")], rows,
-                 ["left", "left", "right", "right", "left"])
+            rows.append(
+                [
+                    markup(ch.id),
+                    w(label),
+                    f.num(getattr(ch, name), f"{p}.{name}", unit),
+                    "—",
+                    _unit(unit, w),
+                ]
+            )
+    return table(
+        [w("channel"), w("parameter"), w("nominal"), w("tolerance"), w("unit")],
+        rows,
+        ["left", "left", "right", "right", "left"],
+    )
 
 
 def _unit(unit: str, w: Words) -> TypstSafe:

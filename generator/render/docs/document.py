@@ -15,25 +15,26 @@ same bytes (the date as in the protocol, or SOURCE_DATE_EPOCH, or 1970-01-01).
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
-from strapcal.render import i18n
 from strapcal.atomic import write_bytes
-from strapcal.render.docs.content import equations, nominal_table, stand_of
 from strapcal.errors import StrapcalError
-from strapcal.render.protocol.document import EPOCH_DATE, protocol_date
+from strapcal.render import i18n
+from strapcal.render.docs.content import equations, nominal_table, stand_of
 from strapcal.render.protocol.analysis import stand_requirements_table
+from strapcal.render.protocol.document import EPOCH_DATE, protocol_date
 from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.tables import coefficient_table, parameter_table
+from strapcal.render.typst.compile import compile_pdf, library_source
+from strapcal.render.typst.escape import TypstSafe, markup
+from strapcal.render.typst.templates import render
 from strapcal.results import Results
 from strapcal.results.read import load_results
 from strapcal.results.write import NS
 from strapcal.service import ServiceFile
-from strapcal.render.typst.compile import compile_pdf, library_source
-from strapcal.render.typst.escape import TypstSafe, markup
-from strapcal.render.typst.templates import render
 
 SECTIONS = ("model", "parameters", "stand")
 
@@ -55,6 +56,7 @@ def load_input(path: Path) -> DocsInput:
     if NS.encode() in head:
         return DocsInput(load_results(path), None)
     from strapcal.service.loader import load_service_file
+
     return DocsInput(None, load_service_file(str(path)))
 
 
@@ -70,10 +72,18 @@ def _parameters_context(src: DocsInput, w: Callable[[str], TypstSafe]) -> dict[s
     f = Formatter()
     if src.results is not None:
         r = src.results
-        return {"channels": [{"name": markup(fit.channel), "kind": w(fit.kind),
-                              "coefficients": coefficient_table(r, i, f, w),
-                              "parameters": parameter_table(r, i, f, w)} for i, fit in enumerate(r.fits)],
-                "nominal": None}
+        return {
+            "channels": [
+                {
+                    "name": markup(fit.channel),
+                    "kind": w(fit.kind),
+                    "coefficients": coefficient_table(r, i, f, w),
+                    "parameters": parameter_table(r, i, f, w),
+                }
+                for i, fit in enumerate(r.fits)
+            ],
+            "nominal": None,
+        }
     return {"channels": [], "nominal": nominal_table(src.service, f, w)}
 
 
@@ -83,33 +93,53 @@ def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[s
     words = i18n.words(lang)
     stand = stand_of(src)
     device = src.results.header.device if src.results else src.service.device
-    out = {"model.typ": render("docs/model.typ.j2", templates, w=words,
-                               equations=equations(stand, src, w))}
-    out["parameters.typ"] = render("docs/parameters.typ.j2", templates, w=words,
-                                   **_parameters_context(src, w))
+    out = {
+        "model.typ": render(
+            "docs/model.typ.j2", templates, w=words, equations=equations(stand, src, w)
+        )
+    }
+    out["parameters.typ"] = render(
+        "docs/parameters.typ.j2", templates, w=words, **_parameters_context(src, w)
+    )
     budget = src.results.budget if src.results else None
     sections = ["model.typ", "parameters.typ"]
     if budget is not None and budget.stand_requirements:
-        out["stand.typ"] = render("docs/stand.typ.j2", templates, w=words,
-                                  table=stand_requirements_table(src.results, Formatter(), w))
+        out["stand.typ"] = render(
+            "docs/stand.typ.j2",
+            templates,
+            w=words,
+            table=stand_requirements_table(src.results, Formatter(), w),
+        )
         sections.append("stand.typ")
-    out["docs.typ"] = render("docs/docs.typ.j2", templates, w=words, sections=sections,
-                             lib_words=TypstSafe(i18n.lib_words(lang)),
-                             device_type=markup(device.type), serial=markup(device.serial),
-                             model=markup(device.model))
+    out["docs.typ"] = render(
+        "docs/docs.typ.j2",
+        templates,
+        w=words,
+        sections=sections,
+        lib_words=TypstSafe(i18n.lib_words(lang)),
+        device_type=markup(device.type),
+        serial=markup(device.serial),
+        model=markup(device.model),
+    )
     return out
 
 
-def write_docs(path: Path, out: Path, lang: str | None = None, templates: Path | None = None) -> list[Path]:
+def write_docs(
+    path: Path, out: Path, lang: str | None = None, templates: Path | None = None
+) -> list[Path]:
     """Write the section files, lib.typ and docs.pdf into `out`; returns the paths written."""
     src = load_input(Path(path))
-    lang = lang or (src.results.header.protocol.language if src.results else src.service.protocol.language)
+    lang = lang or (
+        src.results.header.protocol.language if src.results else src.service.protocol.language
+    )
     sources = section_sources(src, lang, templates)
     files = {name: text.encode("utf-8") for name, text in sources.items() if name != "docs.typ"}
     pdf = compile_pdf(sources["docs.typ"], files=files, date=_date(src))
     out = Path(out)
     written = []
-    for name, data in [("lib.typ", library_source())] + [(n, t.encode("utf-8")) for n, t in sources.items()]:
+    for name, data in [("lib.typ", library_source())] + [
+        (n, t.encode("utf-8")) for n, t in sources.items()
+    ]:
         write_bytes(out / name, data)
         written.append(out / name)
     write_bytes(out / "docs.pdf", pdf)

@@ -6,17 +6,30 @@ the one `Formatter`. Sections whose data the results lack return None.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 from strapcal.render.protocol.cells import Table, kv_rows, parameter_name, stand_name, table
 from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.tables import Words, unit_text
-from strapcal.results import STAND_PARAMETERS, FileHash, Results
 from strapcal.render.typst.escape import TypstSafe, markup
+from strapcal.results import STAND_PARAMETERS, FileHash, Results
 
-_ACCURACY_UNIT = dict(zip(STAND_PARAMETERS, ("m/s^2", "rad/s:deg/h", "rad/s:deg/h", "rad:arcsec",
-                                            "rad:arcsec", "rad:arcsec", "rad:arcsec", "")))
+_ACCURACY_UNIT = dict(
+    zip(
+        STAND_PARAMETERS,
+        (
+            "m/s^2",
+            "rad/s:deg/h",
+            "rad/s:deg/h",
+            "rad:arcsec",
+            "rad:arcsec",
+            "rad:arcsec",
+            "rad:arcsec",
+            "",
+        ),
+    )
+)
 
 
 @dataclass(frozen=True)
@@ -48,15 +61,32 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
             continue  # e.g. an accelerometer's τ, ρ, ε: the regression names its cross terms otherwise
         rp, q = r.fits[i].parameters[names[cp.name]], f"fits[{i}].parameters[{names[cp.name]}]"
         cq = f"canonical.channels[{c}].parameters[{k}]"
-        rows.append([parameter_name(cp.name), f.num(rp.value, q + ".value", rp.unit, 7),
-                     f.num(rp.sigma, q + ".sigma", rp.unit), f.num(cp.value, cq + ".value", cp.unit, 7),
-                     f.num(cp.sigma_noise, cq + ".sigma_noise", cp.unit),
-                     f.num(cp.sigma_stand, cq + ".sigma_stand", cp.unit),
-                     f.num(cp.sigma_total, cq + ".sigma_total", cp.unit), unit_text(cp.unit, w)])
-    head = [w("parameter"), w("regression"), w("sigma"), w("canonical"), w("sigma-noise"),
-            w("sigma-stand"), w("sigma-total"), w("unit")]
-    return ChannelComparison(f.text(ch.channel, f"canonical.channels[{c}].channel"),
-                             table(head, rows, ["left"] + ["right"] * 6 + ["left"]))
+        rows.append(
+            [
+                parameter_name(cp.name),
+                f.num(rp.value, q + ".value", rp.unit, 7),
+                f.num(rp.sigma, q + ".sigma", rp.unit),
+                f.num(cp.value, cq + ".value", cp.unit, 7),
+                f.num(cp.sigma_noise, cq + ".sigma_noise", cp.unit),
+                f.num(cp.sigma_stand, cq + ".sigma_stand", cp.unit),
+                f.num(cp.sigma_total, cq + ".sigma_total", cp.unit),
+                unit_text(cp.unit, w),
+            ]
+        )
+    head = [
+        w("parameter"),
+        w("regression"),
+        w("sigma"),
+        w("canonical"),
+        w("sigma-noise"),
+        w("sigma-stand"),
+        w("sigma-total"),
+        w("unit"),
+    ]
+    return ChannelComparison(
+        f.text(ch.channel, f"canonical.channels[{c}].channel"),
+        table(head, rows, ["left"] + ["right"] * 6 + ["left"]),
+    )
 
 
 def usage_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:
@@ -64,19 +94,31 @@ def usage_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:
     out = []
     for k, u in enumerate(r.canonical.usage):
         p = f"canonical.usage[{k}]"
-        out.append(TypstSafe(f"{w(u.kind)}: {w('positions-used')} {f.count(u.used, p + '.used')} "
-                             f"{w('of')} {f.count(u.total, p + '.total')}"))
+        out.append(
+            TypstSafe(
+                f"{w(u.kind)}: {w('positions-used')} {f.count(u.used, p + '.used')} "
+                f"{w('of')} {f.count(u.total, p + '.total')}"
+            )
+        )
     return out
 
 
 def checks_table(r: Results, f: Formatter, w: Words) -> Table | None:
     """The canonical consistency checks (square-law term, D± versus S)."""
-    rows = [[f.text(c.channel, f"canonical.checks[{k}].channel"), f.text(c.name, f"canonical.checks[{k}].name"),
-             f.num(c.value, f"canonical.checks[{k}].value", c.unit), unit_text(c.unit, w)]
-            for k, c in enumerate(r.canonical.checks)]
+    rows = [
+        [
+            f.text(c.channel, f"canonical.checks[{k}].channel"),
+            f.text(c.name, f"canonical.checks[{k}].name"),
+            f.num(c.value, f"canonical.checks[{k}].value", c.unit),
+            unit_text(c.unit, w),
+        ]
+        for k, c in enumerate(r.canonical.checks)
+    ]
     if not rows:
         return None
-    return table([w("channel"), w("check"), w("value"), w("unit")], rows, ["left", "left", "right", "left"])
+    return table(
+        [w("channel"), w("check"), w("value"), w("unit")], rows, ["left", "left", "right", "left"]
+    )
 
 
 def normalised_table(r: Results, f: Formatter, w: Words) -> Table | None:
@@ -92,7 +134,9 @@ def normalised_table(r: Results, f: Formatter, w: Words) -> Table | None:
         row = [markup(ch)]
         for p in params:
             k = where.get((ch, p))
-            row.append("—" if k is None else f.num(cells[k].value, f"canonical.table[{k}].value", "", 3))
+            row.append(
+                "—" if k is None else f.num(cells[k].value, f"canonical.table[{k}].value", "", 3)
+            )
         rows.append(row)
     return table([w("channel")] + [parameter_name(p) for p in params], rows)
 
@@ -102,14 +146,34 @@ def budget_table(r: Results, f: Formatter, w: Words) -> Table:
     rows = []
     for k, e in enumerate(r.budget.parameters):
         p = f"budget.parameters[{k}]"
-        opt = [("—" if v is None else f.num(v, f"{p}.{n}", e.unit))
-               for n, v in (("sigma_canonical", e.sigma_canonical), ("sigma_monte_carlo", e.sigma_monte_carlo))]
-        rows.append([f.text(e.channel, p + ".channel"), parameter_name(e.parameter),
-                     f.num(e.sigma_noise, p + ".sigma_noise", e.unit),
-                     f.num(e.sigma_stand, p + ".sigma_stand", e.unit),
-                     f.num(e.bound, p + ".bound", e.unit), *opt, unit_text(e.unit, w)])
-    head = [w("channel"), w("parameter"), w("sigma-noise"), w("sigma-stand"), w("bound-19"),
-            w("sigma-canonical"), w("sigma-mc"), w("unit")]
+        opt = [
+            ("—" if v is None else f.num(v, f"{p}.{n}", e.unit))
+            for n, v in (
+                ("sigma_canonical", e.sigma_canonical),
+                ("sigma_monte_carlo", e.sigma_monte_carlo),
+            )
+        ]
+        rows.append(
+            [
+                f.text(e.channel, p + ".channel"),
+                parameter_name(e.parameter),
+                f.num(e.sigma_noise, p + ".sigma_noise", e.unit),
+                f.num(e.sigma_stand, p + ".sigma_stand", e.unit),
+                f.num(e.bound, p + ".bound", e.unit),
+                *opt,
+                unit_text(e.unit, w),
+            ]
+        )
+    head = [
+        w("channel"),
+        w("parameter"),
+        w("sigma-noise"),
+        w("sigma-stand"),
+        w("bound-19"),
+        w("sigma-canonical"),
+        w("sigma-mc"),
+        w("unit"),
+    ]
     return table(head, rows, ["left", "left"] + ["right"] * 5 + ["left"])
 
 
@@ -118,14 +182,30 @@ def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None
     rows = []
     for k, s in enumerate(r.budget.stand_requirements):
         p, unit = f"budget.stand_requirements[{k}]", _ACCURACY_UNIT.get(s.parameter, "")
-        rows.append([stand_name(s.parameter), f.num(s.admissible, p + ".admissible", unit),
-                     f.num(s.current, p + ".current", unit), unit_text(unit, w),
-                     f.text(s.limiting_channel, p + ".limiting_channel"),
-                     parameter_name(s.limiting_parameter)])
+        rows.append(
+            [
+                stand_name(s.parameter),
+                f.num(s.admissible, p + ".admissible", unit),
+                f.num(s.current, p + ".current", unit),
+                unit_text(unit, w),
+                f.text(s.limiting_channel, p + ".limiting_channel"),
+                parameter_name(s.limiting_parameter),
+            ]
+        )
     if not rows:
         return None
-    return table([w("parameter"), w("admissible"), w("current"), w("unit"), w("channel"),
-                  w("limiting-parameter")], rows, ["left", "right", "right", "left", "left", "left"])
+    return table(
+        [
+            w("parameter"),
+            w("admissible"),
+            w("current"),
+            w("unit"),
+            w("channel"),
+            w("limiting-parameter"),
+        ],
+        rows,
+        ["left", "right", "right", "left", "left", "left"],
+    )
 
 
 def acceptance_table(r: Results, f: Formatter, w: Words) -> Table:
@@ -137,32 +217,55 @@ def acceptance_table(r: Results, f: Formatter, w: Words) -> Table:
                 continue
             p = f"fits[{i}].parameters[{k}]"
             verdict = "—" if par.passed is None else w("pass" if par.passed else "fail")
-            rows.append([f.text(fit.channel, f"fits[{i}].channel"), parameter_name(par.name),
-                         f.num(par.value, p + ".value", par.unit, 7), f.num(par.nominal, p + ".nominal", par.unit),
-                         f.num(par.tolerance, p + ".tolerance", par.unit), unit_text(par.unit, w), verdict])
-    head = [w("channel"), w("parameter"), w("estimate"), w("nominal"), w("tolerance"), w("unit"), w("verdict")]
+            rows.append(
+                [
+                    f.text(fit.channel, f"fits[{i}].channel"),
+                    parameter_name(par.name),
+                    f.num(par.value, p + ".value", par.unit, 7),
+                    f.num(par.nominal, p + ".nominal", par.unit),
+                    f.num(par.tolerance, p + ".tolerance", par.unit),
+                    unit_text(par.unit, w),
+                    verdict,
+                ]
+            )
+    head = [
+        w("channel"),
+        w("parameter"),
+        w("estimate"),
+        w("nominal"),
+        w("tolerance"),
+        w("unit"),
+        w("verdict"),
+    ]
     return table(head, rows, ["left", "left", "right", "right", "right", "left", "center"])
 
 
 def failed_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:
     """'channel: parameters' of every failed channel."""
-    return [TypstSafe(f"{f.text(c.channel, f'verdict.channels[{k}].channel')}: "
-                      + ", ".join(parameter_name(p) for p in c.failed_parameters))
-            for k, c in enumerate(r.verdict.channels) if not c.passed]
+    return [
+        TypstSafe(
+            f"{f.text(c.channel, f'verdict.channels[{k}].channel')}: "
+            + ", ".join(parameter_name(p) for p in c.failed_parameters)
+        )
+        for k, c in enumerate(r.verdict.channels)
+        if not c.passed
+    ]
 
 
 def provenance_rows(r: Results, f: Formatter, w: Words, results_sha: str) -> TypstSafe:
     """Tool and format version, model hash, service and results file hashes."""
     h = r.header
-    return kv_rows([
-        (w("tool-version"), f.text(h.tool_version, "header.tool_version")),
-        (w("format-version"), f.text(h.format_version, "header.format_version")),
-        (w("created-from"), f.text(h.created_from, "header.created_from")),
-        (w("model-hash"), _mono(f.text(h.model_hash, "header.model_hash"))),
-        (w("service-file"), f.text(h.service_file.path, "header.service_file.path")),
-        (w("service-sha"), _mono(f.text(h.service_file.sha256, "header.service_file.sha256"))),
-        (w("results-sha"), _mono(f.text(results_sha, "sha256(results file)"))),
-    ])
+    return kv_rows(
+        [
+            (w("tool-version"), f.text(h.tool_version, "header.tool_version")),
+            (w("format-version"), f.text(h.format_version, "header.format_version")),
+            (w("created-from"), f.text(h.created_from, "header.created_from")),
+            (w("model-hash"), _mono(f.text(h.model_hash, "header.model_hash"))),
+            (w("service-file"), f.text(h.service_file.path, "header.service_file.path")),
+            (w("service-sha"), _mono(f.text(h.service_file.sha256, "header.service_file.sha256"))),
+            (w("results-sha"), _mono(f.text(results_sha, "sha256(results file)"))),
+        ]
+    )
 
 
 def _mono(text: TypstSafe) -> TypstSafe:

@@ -6,26 +6,47 @@ Everything returned is `TypstSafe` source built from already escaped cells
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
-from strapcal.service.features import INPUTS, parse_feature
 from strapcal.render.typst.escape import TypstSafe, markup
+from strapcal.service.features import INPUTS, parse_feature
 
 # Parameter and stand-parameter names as Typst math (symbols of the paper).
 _PARAMETER_MATH = {
-    "mu": "mu", "beta": "beta", "tau": "tau", "rho": "rho", "epsilon": "epsilon",
-    "alpha_x": "alpha_X", "alpha_z": "alpha_Z",
-    "rate_cross_1": "kappa_(omega 1)", "rate_cross_2": "kappa_(omega 2)",
+    "mu": "mu",
+    "beta": "beta",
+    "tau": "tau",
+    "rho": "rho",
+    "epsilon": "epsilon",
+    "alpha_x": "alpha_X",
+    "alpha_z": "alpha_Z",
+    "rate_cross_1": "kappa_(omega 1)",
+    "rate_cross_2": "kappa_(omega 2)",
     "rate_cross_3": "kappa_(omega 3)",
-    "cross_w_1": "kappa_(omega 1)", "cross_w_2": "kappa_(omega 2)", "cross_w_3": "kappa_(omega 3)",
+    "cross_w_1": "kappa_(omega 1)",
+    "cross_w_2": "kappa_(omega 2)",
+    "cross_w_3": "kappa_(omega 3)",
 }
 _STAND_MATH = {
-    "g": "g", "earth_rate": "Omega_E", "rate": "Omega_c", "latitude": "phi",
-    "psi_i": "psi_I", "psi_m": "psi_M", "psi_o": "psi_O", "chi": "chi",
+    "g": "g",
+    "earth_rate": "Omega_E",
+    "rate": "Omega_c",
+    "latitude": "phi",
+    "psi_i": "psi_I",
+    "psi_m": "psi_M",
+    "psi_o": "psi_O",
+    "chi": "chi",
 }
-_INPUT_MATH = {"a_x": "a_x", "a_y": "a_y", "a_z": "a_z", "w_x": "omega_x", "w_y": "omega_y",
-               "w_z": "omega_z", "T": "T"}
+_INPUT_MATH = {
+    "a_x": "a_x",
+    "a_y": "a_y",
+    "a_z": "a_z",
+    "w_x": "omega_x",
+    "w_y": "omega_y",
+    "w_z": "omega_z",
+    "T": "T",
+}
 
 
 def cell(content: str) -> TypstSafe:
@@ -81,8 +102,9 @@ class Table:
         return TypstSafe(f"#data-table({self.head}, {self.rows}, align: {self.align})")
 
 
-def table(head: Sequence[str], rows: Sequence[Sequence[str]],
-          align: Sequence[str] | None = None) -> Table:
+def table(
+    head: Sequence[str], rows: Sequence[Sequence[str]], align: Sequence[str] | None = None
+) -> Table:
     """A Table from escaped head cells and rows; default: first column left, rest right."""
     n = len(head)
     for r in rows:

@@ -6,31 +6,48 @@ None and the template prints a one-line note instead.
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from strapcal.render.protocol import analysis as A
 from strapcal.render.protocol import tables as T
-from strapcal.render.protocol.figures import (Figure, budget_figures, degree_figures, noise_figures,
-                               residual_figures)
+from strapcal.render.protocol.figures import (
+    Figure,
+    budget_figures,
+    degree_figures,
+    noise_figures,
+    residual_figures,
+)
 from strapcal.render.protocol.format import Formatter
-from strapcal.results import Results
 from strapcal.render.typst.escape import TypstSafe
+from strapcal.results import Results
 
 Words = Callable[[str], TypstSafe]
 
 
 def _channels(r: Results, f: Formatter, w: Words) -> list[dict[str, Any]]:
-    return [{"name": f.text(fit.channel, f"fits[{i}].channel"), "kind": w(fit.kind),
-             "fit": T.fit_rows(r, i, f, w), "coefficients": T.coefficient_table(r, i, f, w),
-             "parameters": T.parameter_table(r, i, f, w)} for i, fit in enumerate(r.fits)]
+    return [
+        {
+            "name": f.text(fit.channel, f"fits[{i}].channel"),
+            "kind": w(fit.kind),
+            "fit": T.fit_rows(r, i, f, w),
+            "coefficients": T.coefficient_table(r, i, f, w),
+            "parameters": T.parameter_table(r, i, f, w),
+        }
+        for i, fit in enumerate(r.fits)
+    ]
 
 
 def _canonical(r: Results, f: Formatter, w: Words) -> dict[str, Any] | None:
     if r.canonical is None:
         return None
     comps = [A.comparison(r, c, f, w) for c in range(len(r.canonical.channels))]
-    return {"usage": A.usage_lines(r, f, w), "comparisons": [c for c in comps if c is not None],
-            "normalised": A.normalised_table(r, f, w), "checks": A.checks_table(r, f, w)}
+    return {
+        "usage": A.usage_lines(r, f, w),
+        "comparisons": [c for c in comps if c is not None],
+        "normalised": A.normalised_table(r, f, w),
+        "checks": A.checks_table(r, f, w),
+    }
 
 
 def _budget(r: Results, f: Formatter, w: Words) -> dict[str, Any] | None:
@@ -38,19 +55,37 @@ def _budget(r: Results, f: Formatter, w: Words) -> dict[str, Any] | None:
         return None
     b = r.budget
     if b.monte_carlo_runs:
-        seed = "—" if b.monte_carlo_seed is None else f.count(b.monte_carlo_seed, "budget.monte_carlo_seed")
-        note = TypstSafe(f"{w('monte-carlo')}: {f.count(b.monte_carlo_runs, 'budget.monte_carlo_runs')} "
-                         f"{w('runs')}, {w('seed')} {seed}")
+        seed = (
+            "—"
+            if b.monte_carlo_seed is None
+            else f.count(b.monte_carlo_seed, "budget.monte_carlo_seed")
+        )
+        note = TypstSafe(
+            f"{w('monte-carlo')}: {f.count(b.monte_carlo_runs, 'budget.monte_carlo_runs')} "
+            f"{w('runs')}, {w('seed')} {seed}"
+        )
     else:
         note = w("no-monte-carlo")
-    return {"note": note, "parameters": A.budget_table(r, f, w),
-            "stand": A.stand_requirements_table(r, f, w)}
+    return {
+        "note": note,
+        "parameters": A.budget_table(r, f, w),
+        "stand": A.stand_requirements_table(r, f, w),
+    }
 
 
-def _figures(r: Results, word: Callable[[str], str], w: Words) -> tuple[list[dict[str, Any]], dict[str, bytes]]:
-    figs: list[Figure] = (noise_figures(r, word) + budget_figures(r, word)
-                          + residual_figures(r, word) + degree_figures(r, word))
-    listed = [{"name": fig.name, "caption": TypstSafe(f"{w(fig.caption)} ({w(fig.kind)})")} for fig in figs]
+def _figures(
+    r: Results, word: Callable[[str], str], w: Words
+) -> tuple[list[dict[str, Any]], dict[str, bytes]]:
+    figs: list[Figure] = (
+        noise_figures(r, word)
+        + budget_figures(r, word)
+        + residual_figures(r, word)
+        + degree_figures(r, word)
+    )
+    listed = [
+        {"name": fig.name, "caption": TypstSafe(f"{w(fig.caption)} ({w(fig.kind)})")}
+        for fig in figs
+    ]
     return listed, {fig.name: fig.svg for fig in figs}
 
 
@@ -61,25 +96,40 @@ def _verdict_text(r: Results, f: Formatter, w: Words) -> TypstSafe:
     return TypstSafe(f"{w('failed-channels')}: " + "; ".join(failed))
 
 
-def sections(r: Results, f: Formatter, w: Words, word: Callable[[str], str], date: TypstSafe,
-             results_sha: str) -> tuple[dict[str, Any], dict[str, bytes]]:
+def sections(
+    r: Results,
+    f: Formatter,
+    w: Words,
+    word: Callable[[str], str],
+    date: TypstSafe,
+    results_sha: str,
+) -> tuple[dict[str, Any], dict[str, bytes]]:
     """The template context (without signatories and code files) and the SVG files."""
     figures, files = _figures(r, word, w)
     ctx: dict[str, Any] = {
         "device_type": f.text(r.header.device.type, "header.device.type"),
         "serial": f.text(r.header.device.serial, "header.device.serial"),
-        "subtitle": TypstSafe(f"{f.text(r.header.device.type, 'header.device.type')} "
-                              f"{f.text(r.header.device.model, 'header.device.model')}, "
-                              f"{w('serial-word')} {f.text(r.header.device.serial, 'header.device.serial')}"),
+        "subtitle": TypstSafe(
+            f"{f.text(r.header.device.type, 'header.device.type')} "
+            f"{f.text(r.header.device.model, 'header.device.model')}, "
+            f"{w('serial-word')} {f.text(r.header.device.serial, 'header.device.serial')}"
+        ),
         "title_fields": T.title_fields(r, f, w, date),
-        "site": T.site_rows(r, f, w), "accuracy": T.accuracy_table(r, f, w),
+        "site": T.site_rows(r, f, w),
+        "accuracy": T.accuracy_table(r, f, w),
         "plan": T.plan_table(r, f, w),
-        "quality": T.quality_summary(r, f, w), "exclusions": T.quality_exclusions(r, f, w),
-        "channels": _channels(r, f, w), "canonical": _canonical(r, f, w), "budget": _budget(r, f, w),
-        "figures": figures, "acceptance": A.acceptance_table(r, f, w), "passed": r.verdict.passed,
+        "quality": T.quality_summary(r, f, w),
+        "exclusions": T.quality_exclusions(r, f, w),
+        "channels": _channels(r, f, w),
+        "canonical": _canonical(r, f, w),
+        "budget": _budget(r, f, w),
+        "figures": figures,
+        "acceptance": A.acceptance_table(r, f, w),
+        "passed": r.verdict.passed,
         "verdict_text": _verdict_text(r, f, w),
         "provenance": A.provenance_rows(r, f, w, results_sha),
-        "raw_files": A.hash_table(r.header.raw_files, "header.raw_files", f, w), "code_files": None,
+        "raw_files": A.hash_table(r.header.raw_files, "header.raw_files", f, w),
+        "code_files": None,
     }
     if r.generated_code:
         ctx["code_files"] = A.hash_table(r.generated_code, "generated_code", f, w)

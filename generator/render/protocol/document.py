@@ -19,21 +19,21 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from strapcal.render import i18n
 from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
+from strapcal.render import i18n
 from strapcal.render.protocol.analysis import hash_table
 from strapcal.render.protocol.context import sections
 from strapcal.render.protocol.format import Formatter
-from strapcal.results import FileHash, Results
-from strapcal.results.read import results_from_bytes
 from strapcal.render.typst.compile import SignatureBox, compile_pdf, signature_boxes
 from strapcal.render.typst.escape import TypstSafe, markup, string
 from strapcal.render.typst.templates import render
+from strapcal.results import FileHash, Results
+from strapcal.results.read import results_from_bytes
 
 TEMPLATE = "protocol/protocol.typ.j2"
 _ISO_DATE = re.compile(r"^(\d{4})-(\d{2})-(\d{2})")
-EPOCH_DATE = dt.datetime(1970, 1, 1, tzinfo=dt.timezone.utc)
+EPOCH_DATE = dt.datetime(1970, 1, 1, tzinfo=dt.UTC)
 
 
 @dataclass(frozen=True)
@@ -63,11 +63,15 @@ def protocol_date(r: Results) -> ProtocolDate:
     found = _ISO_DATE.match(r.header.test_date or "")
     if found:
         y, m, d = (int(x) for x in found.groups())
-        return ProtocolDate(dt.datetime(y, m, d, tzinfo=dt.timezone.utc), r.header.test_date or "",
-                            "header.test_date", True)
+        return ProtocolDate(
+            dt.datetime(y, m, d, tzinfo=dt.UTC),
+            r.header.test_date or "",
+            "header.test_date",
+            True,
+        )
     epoch = os.environ.get("SOURCE_DATE_EPOCH")
     if epoch is not None and epoch.strip().isdigit():
-        when = dt.datetime.fromtimestamp(int(epoch), tz=dt.timezone.utc)
+        when = dt.datetime.fromtimestamp(int(epoch), tz=dt.UTC)
         return ProtocolDate(when, when.strftime("%Y-%m-%d"), "SOURCE_DATE_EPOCH", True)
     return ProtocolDate(EPOCH_DATE, EPOCH_DATE.strftime("%Y-%m-%d"), "no date", False)
 
@@ -75,29 +79,41 @@ def protocol_date(r: Results) -> ProtocolDate:
 def code_hashes(code_dir: Path) -> tuple[FileHash, ...]:
     """SHA-256 of every file under `code_dir` (relative paths, sorted)."""
     files = sorted(p for p in Path(code_dir).rglob("*") if p.is_file())
-    return tuple(FileHash(p.relative_to(code_dir).as_posix(), hashlib.sha256(p.read_bytes()).hexdigest())
-                 for p in files)
+    return tuple(
+        FileHash(p.relative_to(code_dir).as_posix(), hashlib.sha256(p.read_bytes()).hexdigest())
+        for p in files
+    )
 
 
 def _signatories(r: Results, f: Formatter, w: Any, date: TypstSafe) -> TypstSafe:
     """The approval block's rows: the engineer (operator), then each approver."""
     rows = [(w("engineer"), f.text(r.header.protocol.operator, "header.protocol.operator"))]
-    rows += [(f.text(a.role, f"header.protocol.approvers[{k}].role"),
-              f.text(a.name, f"header.protocol.approvers[{k}].name"))
-             for k, a in enumerate(r.header.protocol.approvers)]
-    return TypstSafe("(" + "".join(f"(role: [{role}], name: [{name}], date: [{date}]), "
-                                   for role, name in rows) + ")")
+    rows += [
+        (
+            f.text(a.role, f"header.protocol.approvers[{k}].role"),
+            f.text(a.name, f"header.protocol.approvers[{k}].name"),
+        )
+        for k, a in enumerate(r.header.protocol.approvers)
+    ]
+    return TypstSafe(
+        "("
+        + "".join(f"(role: [{role}], name: [{name}], date: [{date}]), " for role, name in rows)
+        + ")"
+    )
 
 
 def keywords(boxes: list[SignatureBox], date: ProtocolDate) -> TypstSafe:
     """The PDF keywords: the document date (when recorded) and each signature box."""
     items = [f"strapcal-date:{date.when.isoformat()}"] if date.recorded else []
-    items += [f"strapcal-sig:{b.index}:{b.page}:" + ":".join(f"{x:.3f}" for x in b.box) for b in boxes]
+    items += [
+        f"strapcal-sig:{b.index}:{b.page}:" + ":".join(f"{x:.3f}" for x in b.box) for b in boxes
+    ]
     return TypstSafe("(" + "".join(f"{string(i)}, " for i in items) + ")")
 
 
-def protocol_source(r: Results, results_sha: str, lang: str, code: tuple[FileHash, ...] = (),
-                    demo: str = "") -> tuple[str, dict[str, bytes], ProtocolDate, Formatter, TypstSafe]:
+def protocol_source(
+    r: Results, results_sha: str, lang: str, code: tuple[FileHash, ...] = (), demo: str = ""
+) -> tuple[str, dict[str, bytes], ProtocolDate, Formatter, TypstSafe]:
     """The Typst source (keywords still a placeholder `#strapcal-keywords#`), figures, date, log."""
     f = Formatter()
     wm = lambda key: markup(i18n.word(key, lang))  # noqa: E731 - escaped word lookup
@@ -107,14 +123,21 @@ def protocol_source(r: Results, results_sha: str, lang: str, code: tuple[FileHas
     if code:
         ctx["code_files"] = hash_table(code, None, f, wm)
     ctx["signatories"] = _signatories(r, f, wm, date_text)
-    source = render(TEMPLATE, w=i18n.words(lang), lib_words=TypstSafe(i18n.lib_words(lang)),
-                    demo=markup(demo) if demo else "", keywords=TypstSafe("#strapcal-keywords#"),
-                    date_note="" if date.recorded else wm("date-not-recorded-note"), **ctx)
+    source = render(
+        TEMPLATE,
+        w=i18n.words(lang),
+        lib_words=TypstSafe(i18n.lib_words(lang)),
+        demo=markup(demo) if demo else "",
+        keywords=TypstSafe("#strapcal-keywords#"),
+        date_note="" if date.recorded else wm("date-not-recorded-note"),
+        **ctx,
+    )
     return source, files, date, f, ctx["signatories"]
 
 
-def render_protocol(results_path: Path, lang: str | None = None, code_dir: Path | None = None,
-                    demo: str = "") -> Rendered:
+def render_protocol(
+    results_path: Path, lang: str | None = None, code_dir: Path | None = None, demo: str = ""
+) -> Rendered:
     """Render the protocol of the results file at `results_path` in `lang` (ru or en;
     None: the language the service file set)."""
     try:
@@ -126,16 +149,25 @@ def render_protocol(results_path: Path, lang: str | None = None, code_dir: Path 
     if code_dir is not None and not Path(code_dir).is_dir():
         raise StrapcalError(str(code_dir), "", "--code is not a directory")
     code = code_hashes(code_dir) if code_dir is not None else ()
-    source, files, date, f, _ = protocol_source(r, hashlib.sha256(data).hexdigest(), lang, code, demo)
+    source, files, date, f, _ = protocol_source(
+        r, hashlib.sha256(data).hexdigest(), lang, code, demo
+    )
     # Keywords do not change the layout: query the boxes first, then compile with them.
-    boxes = signature_boxes(source.replace("#strapcal-keywords#", "()"), files=files, date=date.when)
+    boxes = signature_boxes(
+        source.replace("#strapcal-keywords#", "()"), files=files, date=date.when
+    )
     source = source.replace("#strapcal-keywords#", keywords(boxes, date))
     pdf = compile_pdf(source, files=files, date=date.when)
     return Rendered(source, files, date, pdf, f, boxes)
 
 
-def write_protocol(results_path: Path, out: Path, lang: str | None = None, code_dir: Path | None = None,
-                   demo: str = "") -> Rendered:
+def write_protocol(
+    results_path: Path,
+    out: Path,
+    lang: str | None = None,
+    code_dir: Path | None = None,
+    demo: str = "",
+) -> Rendered:
     """Render and write the PDF atomically to `out`; returns what was rendered."""
     rendered = render_protocol(results_path, lang, code_dir, demo)
     write_bytes(out, rendered.pdf)

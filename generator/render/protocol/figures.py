@@ -6,19 +6,32 @@ different units. Nothing is computed here beyond arranging Results arrays.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Callable, Sequence
 
 import matplotlib
 import numpy as np
-
 from strapcal.render import figures
 from strapcal.results import CHANNEL_PARAMETERS, STAND_PARAMETERS, ChannelFit, Results
 
 Word = Callable[[str], str]
-_SYMBOLS = {"g": "g", "earth_rate": "Ω_E", "rate": "Ω_c", "latitude": "φ", "psi_i": "ψ_I",
-            "psi_m": "ψ_M", "psi_o": "ψ_O", "chi": "χ", "mu": "μ", "beta": "β", "tau": "τ",
-            "rho": "ρ", "epsilon": "ε", "alpha_x": "α_X", "alpha_z": "α_Z"}
+_SYMBOLS = {
+    "g": "g",
+    "earth_rate": "Ω_E",
+    "rate": "Ω_c",
+    "latitude": "φ",
+    "psi_i": "ψ_I",
+    "psi_m": "ψ_M",
+    "psi_o": "ψ_O",
+    "chi": "χ",
+    "mu": "μ",
+    "beta": "β",
+    "tau": "τ",
+    "rho": "ρ",
+    "epsilon": "ε",
+    "alpha_x": "α_X",
+    "alpha_z": "α_Z",
+}
 
 
 @dataclass(frozen=True)
@@ -61,9 +74,15 @@ def noise_figures(r: Results, w: Word) -> list[Figure]:
         if not chans or not chans[0].taus:
             continue
         svg = figures.noise_vs_averaging_time(
-            np.array(chans[0].taus), np.array([c.sigma_of_mean for c in chans]),
-            np.array([c.allan_deviation for c in chans]), [_mpl(c.channel) for c in chans],
-            w("averaging-time"), _reading_label(_fits(r, kind), w), w("sigma-mean"), w("allan-deviation"))
+            np.array(chans[0].taus),
+            np.array([c.sigma_of_mean for c in chans]),
+            np.array([c.allan_deviation for c in chans]),
+            [_mpl(c.channel) for c in chans],
+            w("averaging-time"),
+            _reading_label(_fits(r, kind), w),
+            w("sigma-mean"),
+            w("allan-deviation"),
+        )
         out.append(Figure(f"fig-noise-{kind}.svg", svg, "fig-noise", kind))
     return out
 
@@ -117,8 +136,16 @@ def degree_figures(r: Results, w: Word) -> list[Figure]:
                 ins[i, degrees.index(d.degree)] = d.rms_in_sample
                 if d.rms_held_out is not None:
                     held[i, degrees.index(d.degree)] = d.rms_held_out
-        svg = figures.error_vs_degree(np.array(degrees), ins, held, [_mpl(f.channel) for f in fits],
-                                      w("degree"), _reading_label(fits, w), w("in-sample"), w("held-out"))
+        svg = figures.error_vs_degree(
+            np.array(degrees),
+            ins,
+            held,
+            [_mpl(f.channel) for f in fits],
+            w("degree"),
+            _reading_label(fits, w),
+            w("in-sample"),
+            w("held-out"),
+        )
         out.append(Figure(f"fig-degree-{kind}.svg", svg, "fig-degree", kind))
     return out
 
@@ -137,18 +164,28 @@ def budget_figures(r: Results, w: Word) -> list[Figure]:
         if not pos:
             continue
         err = np.array([[table[(f.channel, n)].total for n in pos] for f in fits])
-        svg = figures.error_per_position([_mpl(n) for n in pos], err, [_mpl(f.channel) for f in fits], w("position"),
-                                         _reading_label(fits, w))
+        svg = figures.error_per_position(
+            [_mpl(n) for n in pos],
+            err,
+            [_mpl(f.channel) for f in fits],
+            w("position"),
+            _reading_label(fits, w),
+        )
         out.append(Figure(f"fig-budget-{kind}.svg", svg, "fig-error-per-position", kind))
         static = next((n for n in pos if kinds[n] == "static"), None)
         dynamic = next((n for n in pos if kinds[n] == "dynamic"), None)
         if static and dynamic:
             ch = fits[0].channel
-            labels = [_SYMBOLS.get(n, n) for n in STAND_PARAMETERS + CHANNEL_PARAMETERS] + [w("noise")]
+            labels = [_SYMBOLS.get(n, n) for n in STAND_PARAMETERS + CHANNEL_PARAMETERS] + [
+                w("noise")
+            ]
             s, d = table[(ch, static)], table[(ch, dynamic)]
             svg = figures.contributions_polar(
-                labels, np.array([*s.stand, *s.channel_parameters, s.sigma_noise]),
+                labels,
+                np.array([*s.stand, *s.channel_parameters, s.sigma_noise]),
                 np.array([*d.stand, *d.channel_parameters, d.sigma_noise]),
-                _mpl(f"{ch} {static} ({w('static')})"), _mpl(f"{ch} {dynamic} ({w('dynamic')})"))
+                _mpl(f"{ch} {static} ({w('static')})"),
+                _mpl(f"{ch} {dynamic} ({w('dynamic')})"),
+            )
             out.append(Figure(f"fig-contributions-{kind}.svg", svg, "fig-contributions", kind))
     return out

@@ -13,15 +13,14 @@ import datetime as dt
 import io
 import os
 import warnings
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
 
 with warnings.catch_warnings():  # pyHanko imports cryptography's deprecated DSA
     warnings.simplefilter("ignore")
     from pyhanko.pdf_utils.misc import PdfError
     from pyhanko.pdf_utils.reader import PdfFileReader
-
     from strapcal.render.signing import SignatureReport, sign_pdf, verify_pdf
 
 
@@ -72,14 +71,19 @@ def signing_time(explicit: str | None, marks: ProtocolMarks) -> dt.datetime:
         try:
             when = dt.datetime.fromisoformat(explicit)
         except ValueError:
-            raise StrapcalError("--time", "", f"not an ISO 8601 date and time: {explicit!r}") from None
-        return when if when.tzinfo else when.replace(tzinfo=dt.timezone.utc)
+            raise StrapcalError(
+                "--time", "", f"not an ISO 8601 date and time: {explicit!r}"
+            ) from None
+        return when if when.tzinfo else when.replace(tzinfo=dt.UTC)
     epoch = os.environ.get("SOURCE_DATE_EPOCH")
     if epoch is not None and epoch.strip().isdigit():
-        return dt.datetime.fromtimestamp(int(epoch), tz=dt.timezone.utc)
+        return dt.datetime.fromtimestamp(int(epoch), tz=dt.UTC)
     if marks.date is None:
-        raise StrapcalError("", "signing time", "give --time: the PDF records no date "
-                                                "and SOURCE_DATE_EPOCH is not set")
+        raise StrapcalError(
+            "",
+            "signing time",
+            "give --time: the PDF records no date and SOURCE_DATE_EPOCH is not set",
+        )
     return marks.date
 
 
@@ -102,8 +106,19 @@ def sign_protocol(pdf_in: Path, pdf_out: Path, req: SignRequest) -> str:
     n = marks.signatures
     page, box = marks.boxes.get(n, (-1, None))  # no box recorded: signing.py's default place
     name = req.field or f"signature-{n + 1}"
-    sign_pdf(pdf_in, pdf_out, req.p12, req.passphrase, name, req.reason, req.location,
-             req.signer_label, signing_time(req.time, marks), box=box, page=page)
+    sign_pdf(
+        pdf_in,
+        pdf_out,
+        req.p12,
+        req.passphrase,
+        name,
+        req.reason,
+        req.location,
+        req.signer_label,
+        signing_time(req.time, marks),
+        box=box,
+        page=page,
+    )
     return name
 
 

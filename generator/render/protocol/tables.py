@@ -6,19 +6,41 @@ every number goes through the one `Formatter`, with its path into the Results.
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
-from strapcal.render.protocol.cells import Table, feature_math, kv_rows, parameter_name, stand_name, table
+from strapcal.render.protocol.cells import (
+    Table,
+    feature_math,
+    kv_rows,
+    parameter_name,
+    stand_name,
+    table,
+)
 from strapcal.render.protocol.format import Formatter, display_unit
-from strapcal.results import STAND_PARAMETERS, ChannelFit, Results
 from strapcal.render.typst.escape import TypstSafe, markup
+from strapcal.results import STAND_PARAMETERS, ChannelFit, Results
 
 Words = Callable[[str], TypstSafe]
-_QUALITY_FIELDS = ("bad_checksums", "resyncs", "counter_gaps", "missing_frames", "nonfinite",
-                   "malformed", "truncated_bytes")
+_QUALITY_FIELDS = (
+    "bad_checksums",
+    "resyncs",
+    "counter_gaps",
+    "missing_frames",
+    "nonfinite",
+    "malformed",
+    "truncated_bytes",
+)
 # Display unit keys of the stand accuracies (STAND_PARAMETERS order).
-_ACCURACY_UNITS = ("m/s^2", "rad/s:deg/h", "rad/s:deg/h", "rad:arcsec", "rad:arcsec",
-                   "rad:arcsec", "rad:arcsec", "")
+_ACCURACY_UNITS = (
+    "m/s^2",
+    "rad/s:deg/h",
+    "rad/s:deg/h",
+    "rad:arcsec",
+    "rad:arcsec",
+    "rad:arcsec",
+    "rad:arcsec",
+    "",
+)
 
 
 def unit_text(unit: str, w: Words) -> TypstSafe:
@@ -38,32 +60,43 @@ def reading_unit(fit: ChannelFit, w: Words) -> TypstSafe:
 def title_fields(r: Results, f: Formatter, w: Words, date: TypstSafe) -> TypstSafe:
     """Title block fields: device, serial, date of test, operator, stand."""
     h = r.header
-    pairs = [(w("device-type"), f.text(h.device.type, "header.device.type")),
-             (w("model"), f.text(h.device.model, "header.device.model")),
-             (w("serial"), f.text(h.device.serial, "header.device.serial")),
-             (w("device-id"), f.text(h.device.id, "header.device.id")),
-             (w("test-date"), date),
-             (w("operator"), f.text(h.protocol.operator, "header.protocol.operator")),
-             (w("organisation"), f.text(h.protocol.organisation, "header.protocol.organisation")),
-             (w("stand"), f.text(h.stand.name, "header.stand.name"))]
+    pairs = [
+        (w("device-type"), f.text(h.device.type, "header.device.type")),
+        (w("model"), f.text(h.device.model, "header.device.model")),
+        (w("serial"), f.text(h.device.serial, "header.device.serial")),
+        (w("device-id"), f.text(h.device.id, "header.device.id")),
+        (w("test-date"), date),
+        (w("operator"), f.text(h.protocol.operator, "header.protocol.operator")),
+        (w("organisation"), f.text(h.protocol.organisation, "header.protocol.organisation")),
+        (w("stand"), f.text(h.stand.name, "header.stand.name")),
+    ]
     return kv_rows([(k, v) for k, v in pairs if v])
 
 
 def site_rows(r: Results, f: Formatter, w: Words) -> TypstSafe:
     """Latitude, g, Earth rate, lever arm, conventions of the stand."""
     s = r.header.stand
-    arm = ", ".join(f.num(x, f"header.stand.lever_arm[{i}]", "m") for i, x in enumerate(s.lever_arm))
-    seq = " · ".join(f"R{rot.axis}({'−' if rot.sign < 0 else ''}ψ{rot.angle})" for rot in s.sequence)
-    return kv_rows([
-        (w("latitude"), f"{f.num(s.latitude, 'header.stand.latitude', 'rad', 8)} °"),
-        (w("gravity"), f"{f.num(s.g, 'header.stand.g', 'm/s^2', 7)} {unit_text('m/s^2', w)}"),
-        (w("earth-rate"), f"{f.num(s.earth_rate, 'header.stand.earth_rate', 'rad/s', 6)} "
-                          f"{unit_text('rad/s', w)}"),
-        (w("lever-arm"), f"({arm}) {unit_text('m', w)}"),
-        (w("sequence"), markup(f"M = {seq}")),
-        (w("gravity-convention"), w(f"convention-{s.gravity_convention}")),
-        (w("dynamic-kinematics"), w(f"kinematics-{s.dynamic_kinematics}")),
-    ])
+    arm = ", ".join(
+        f.num(x, f"header.stand.lever_arm[{i}]", "m") for i, x in enumerate(s.lever_arm)
+    )
+    seq = " · ".join(
+        f"R{rot.axis}({'−' if rot.sign < 0 else ''}ψ{rot.angle})" for rot in s.sequence
+    )
+    return kv_rows(
+        [
+            (w("latitude"), f"{f.num(s.latitude, 'header.stand.latitude', 'rad', 8)} °"),
+            (w("gravity"), f"{f.num(s.g, 'header.stand.g', 'm/s^2', 7)} {unit_text('m/s^2', w)}"),
+            (
+                w("earth-rate"),
+                f"{f.num(s.earth_rate, 'header.stand.earth_rate', 'rad/s', 6)} "
+                f"{unit_text('rad/s', w)}",
+            ),
+            (w("lever-arm"), f"({arm}) {unit_text('m', w)}"),
+            (w("sequence"), markup(f"M = {seq}")),
+            (w("gravity-convention"), w(f"convention-{s.gravity_convention}")),
+            (w("dynamic-kinematics"), w(f"kinematics-{s.dynamic_kinematics}")),
+        ]
+    )
 
 
 def accuracy_table(r: Results, f: Formatter, w: Words) -> Table:
@@ -71,8 +104,13 @@ def accuracy_table(r: Results, f: Formatter, w: Words) -> Table:
     acc = r.header.stand.accuracy
     rows = []
     for name, unit in zip(STAND_PARAMETERS, _ACCURACY_UNITS):
-        rows.append([stand_name(name), f.num(getattr(acc, name), f"header.stand.accuracy.{name}", unit),
-                     unit_text(unit, w)])
+        rows.append(
+            [
+                stand_name(name),
+                f.num(getattr(acc, name), f"header.stand.accuracy.{name}", unit),
+                unit_text(unit, w),
+            ]
+        )
     return table([w("parameter"), w("accuracy"), w("unit")], rows, ["left", "right", "left"])
 
 
@@ -88,24 +126,44 @@ def plan_table(r: Results, f: Formatter, w: Words) -> Table:
         for p in r.header.plan:
             if p.kind == kind and p.rate != 0.0:
                 first.setdefault(p.rate, p.index - 1)
-        rates = ", ".join(f.num(v, f"header.plan[{i}].rate", "rad/s:deg/s") for v, i in sorted(first.items()))
+        rates = ", ".join(
+            f.num(v, f"header.plan[{i}].rate", "rad/s:deg/s") for v, i in sorted(first.items())
+        )
         lo, hi = min(p.duration for p in plan), max(p.duration for p in plan)
         dwell = f.num(lo, f"min({sel}.duration)", "s")
         if hi != lo:
             dwell = TypstSafe(f"{dwell} – {f.num(hi, f'max({sel}.duration)', 's')}")
-        rows.append([w(kind), f.count(len(plan), f"count({sel})"), rates or "—", dwell,
-                     f.num(sum(p.duration for p in plan), f"sum({sel}.duration)", "s")])
-    rows.append([w("total"), f.count(len(r.header.plan), "len(header.plan)"), "", "",
-                 f.num(sum(p.duration for p in r.header.plan), "sum(header.plan[*].duration)", "s")])
+        rows.append(
+            [
+                w(kind),
+                f.count(len(plan), f"count({sel})"),
+                rates or "—",
+                dwell,
+                f.num(sum(p.duration for p in plan), f"sum({sel}.duration)", "s"),
+            ]
+        )
+    rows.append(
+        [
+            w("total"),
+            f.count(len(r.header.plan), "len(header.plan)"),
+            "",
+            "",
+            f.num(sum(p.duration for p in r.header.plan), "sum(header.plan[*].duration)", "s"),
+        ]
+    )
     return table([w("kind"), w("positions"), w("rates-deg-s"), w("dwell-s"), w("time-s")], rows)
 
 
 def quality_summary(r: Results, f: Formatter, w: Words) -> Table:
     """Totals of every data-quality count over all positions."""
-    rows = [[w("positions"), f.count(len(r.quality), "len(quality)")],
-            [w("frames"), f.count(sum(q.frames for q in r.quality), "sum(quality[*].frames)")],
-            [w("samples-kept"), f.count(sum(q.samples_kept for q in r.quality),
-                                        "sum(quality[*].samples_kept)")]]
+    rows = [
+        [w("positions"), f.count(len(r.quality), "len(quality)")],
+        [w("frames"), f.count(sum(q.frames for q in r.quality), "sum(quality[*].frames)")],
+        [
+            w("samples-kept"),
+            f.count(sum(q.samples_kept for q in r.quality), "sum(quality[*].samples_kept)"),
+        ],
+    ]
     for name in _QUALITY_FIELDS:
         total = sum(getattr(q, name) for q in r.quality)
         rows.append([w(f"q-{name}"), f.count(total, f"sum(quality[*].{name})")])
@@ -118,9 +176,11 @@ def quality_exclusions(r: Results, f: Formatter, w: Words) -> Table | None:
     for i, q in enumerate(r.quality):
         if not any(getattr(q, n) for n in _QUALITY_FIELDS):
             continue
-        rows.append([f.text(q.position, f"quality[{i}].position")]
-                    + [f.count(getattr(q, n), f"quality[{i}].{n}") for n in _QUALITY_FIELDS]
-                    + [f.count(q.samples_kept, f"quality[{i}].samples_kept")])
+        rows.append(
+            [f.text(q.position, f"quality[{i}].position")]
+            + [f.count(getattr(q, n), f"quality[{i}].{n}") for n in _QUALITY_FIELDS]
+            + [f.count(q.samples_kept, f"quality[{i}].samples_kept")]
+        )
     if not rows:
         return None
     head = [w("position")] + [w(f"q-short-{n}") for n in _QUALITY_FIELDS] + [w("q-short-kept")]
@@ -132,8 +192,13 @@ def coefficient_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
     fit = r.fits[i]
     rows = []
     for j, name in enumerate(fit.features):
-        rows.append([feature_math(name), f.num(fit.coefficients[j], f"fits[{i}].coefficients[{j}]"),
-                     f.num(fit.covariance[j][j] ** 0.5, f"sqrt(fits[{i}].covariance[{j}][{j}])")])
+        rows.append(
+            [
+                feature_math(name),
+                f.num(fit.coefficients[j], f"fits[{i}].coefficients[{j}]"),
+                f.num(fit.covariance[j][j] ** 0.5, f"sqrt(fits[{i}].covariance[{j}][{j}])"),
+            ]
+        )
     return table([w("feature"), w("coefficient"), w("uncertainty")], rows)
 
 
@@ -141,14 +206,22 @@ def fit_rows(r: Results, i: int, f: Formatter, w: Words) -> TypstSafe:
     """Fit statistics of one channel (degree, residual σ, noise σ, condition...)."""
     fit, p = r.fits[i], f"fits[{i}]"
     ru = reading_unit(fit, w)
-    return kv_rows([
-        (w("degree"), f"{f.count(fit.degree, p + '.degree')} ({w('selection-' + fit.degree_selection)})"),
-        (w("residual-sigma"), f"{f.num(fit.residual_sigma, p + '.residual_sigma')} {ru}"),
-        (w("noise-sigma"), f"{f.num(fit.noise_sigma, p + '.noise_sigma')} {ru}"),
-        (w("condition-number"), f.num(fit.condition_number, p + ".condition_number")),
-        (w("samples"), f"{f.count(fit.n_samples, p + '.n_samples')} ({w('dof')} "
-                       f"{f.count(fit.dof, p + '.dof')}, {w('rank')} {f.count(fit.rank, p + '.rank')})"),
-    ])
+    return kv_rows(
+        [
+            (
+                w("degree"),
+                f"{f.count(fit.degree, p + '.degree')} ({w('selection-' + fit.degree_selection)})",
+            ),
+            (w("residual-sigma"), f"{f.num(fit.residual_sigma, p + '.residual_sigma')} {ru}"),
+            (w("noise-sigma"), f"{f.num(fit.noise_sigma, p + '.noise_sigma')} {ru}"),
+            (w("condition-number"), f.num(fit.condition_number, p + ".condition_number")),
+            (
+                w("samples"),
+                f"{f.count(fit.n_samples, p + '.n_samples')} ({w('dof')} "
+                f"{f.count(fit.dof, p + '.dof')}, {w('rank')} {f.count(fit.rank, p + '.rank')})",
+            ),
+        ]
+    )
 
 
 def parameter_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
@@ -158,8 +231,27 @@ def parameter_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
         p = f"fits[{i}].parameters[{k}]"
         tol = f.num(par.tolerance, p + ".tolerance", par.unit) if par.tolerance is not None else "—"
         verdict = "—" if par.passed is None else w("pass" if par.passed else "fail")
-        rows.append([parameter_name(par.name), f.num(par.value, p + ".value", par.unit, 7),
-                     f.num(par.sigma, p + ".sigma", par.unit), f.num(par.nominal, p + ".nominal", par.unit),
-                     tol, unit_text(par.unit, w), verdict])
-    return table([w("parameter"), w("estimate"), w("uncertainty"), w("nominal"), w("tolerance"),
-                  w("unit"), w("verdict")], rows, ["left"] + ["right"] * 4 + ["left", "center"])
+        rows.append(
+            [
+                parameter_name(par.name),
+                f.num(par.value, p + ".value", par.unit, 7),
+                f.num(par.sigma, p + ".sigma", par.unit),
+                f.num(par.nominal, p + ".nominal", par.unit),
+                tol,
+                unit_text(par.unit, w),
+                verdict,
+            ]
+        )
+    return table(
+        [
+            w("parameter"),
+            w("estimate"),
+            w("uncertainty"),
+            w("nominal"),
+            w("tolerance"),
+            w("unit"),
+            w("verdict"),
+        ],
+        rows,
+        ["left"] + ["right"] * 4 + ["left", "center"],
+    )

@@ -20,13 +20,12 @@ import re
 import shutil
 import tempfile
 import zlib
-from importlib import resources
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
-from typing import Iterator, Mapping, Sequence
 
 import typst
-
 from strapcal.errors import StrapcalError
 from strapcal.render.typst.escape import string
 
@@ -34,7 +33,9 @@ LIBRARY_NAME = "lib.typ"
 _FONT_WARNINGS = ("unknown font", "font family", "glyph")
 _STREAM = re.compile(rb"stream\r?\n(.*?)\r?\nendstream", re.S)
 # A literal or hex string followed by Tj, or a TJ array: the shown glyph codes.
-_SHOW = re.compile(rb"(\((?:\\.|[^\\)])*\))\s*Tj|(<[0-9A-Fa-f\s]*>)\s*Tj|\[((?:[^\]\\]|\\.)*)\]\s*TJ", re.S)
+_SHOW = re.compile(
+    rb"(\((?:\\.|[^\\)])*\))\s*Tj|(<[0-9A-Fa-f\s]*>)\s*Tj|\[((?:[^\]\\]|\\.)*)\]\s*TJ", re.S
+)
 _LITERAL = re.compile(rb"\((?:\\.|[^\\)])*\)", re.S)
 _OCTAL = re.compile(rb"\\([0-7]{1,3}|.)", re.S)
 _SIMPLE_ESCAPES = {b"n": b"\n", b"r": b"\r", b"t": b"\t", b"b": b"\b", b"f": b"\f"}
@@ -52,32 +53,36 @@ def source_date(date: dt.datetime | dt.date | None = None) -> dt.datetime:
     source would not be reproducible.
     """
     if isinstance(date, dt.datetime):
-        return date if date.tzinfo else date.replace(tzinfo=dt.timezone.utc)
+        return date if date.tzinfo else date.replace(tzinfo=dt.UTC)
     if isinstance(date, dt.date):
-        return dt.datetime(date.year, date.month, date.day, tzinfo=dt.timezone.utc)
+        return dt.datetime(date.year, date.month, date.day, tzinfo=dt.UTC)
     epoch = os.environ.get("SOURCE_DATE_EPOCH")
     if epoch is None:
         raise StrapcalError("", "document date", "no date given and SOURCE_DATE_EPOCH unset")
     try:
-        return dt.datetime.fromtimestamp(int(epoch), tz=dt.timezone.utc)
+        return dt.datetime.fromtimestamp(int(epoch), tz=dt.UTC)
     except ValueError:
         raise StrapcalError("SOURCE_DATE_EPOCH", "", f"not an integer: {epoch!r}") from None
 
 
 def _date_preamble(when: dt.datetime) -> str:
     """A `#set document(date: ...)` line for `when` (UTC, seconds)."""
-    w = when.astimezone(dt.timezone.utc)
-    return (f"#set document(date: datetime(year: {w.year}, month: {w.month}, day: {w.day}, "
-            f"hour: {w.hour}, minute: {w.minute}, second: {w.second}))\n")
+    w = when.astimezone(dt.UTC)
+    return (
+        f"#set document(date: datetime(year: {w.year}, month: {w.month}, day: {w.day}, "
+        f"hour: {w.hour}, minute: {w.minute}, second: {w.second}))\n"
+    )
 
 
 def _unescape_literal(lit: bytes) -> bytes:
     """Decode a PDF literal string `( ... )` into its bytes."""
+
     def repl(m: re.Match[bytes]) -> bytes:
         tok = m.group(1)
         if tok[:1].isdigit():
             return bytes([int(tok, 8) & 0xFF])
         return _SIMPLE_ESCAPES.get(tok, tok if tok not in (b"\n", b"\r") else b"")
+
     return _OCTAL.sub(repl, lit[1:-1])
 
 
@@ -102,7 +107,7 @@ def missing_glyphs(pdf: bytes) -> int:
     """
     count = 0
     for m in _STREAM.finditer(pdf):
-        header = pdf[pdf.rfind(b" obj", 0, m.start()):m.start()]
+        header = pdf[pdf.rfind(b" obj", 0, m.start()) : m.start()]
         if b"/Image" in header:
             continue  # the regexes below crawl over raster bytes for nothing
         try:
@@ -112,7 +117,7 @@ def missing_glyphs(pdf: bytes) -> int:
         if b"Tj" not in content and b"TJ" not in content:
             continue
         for codes in _shown_codes(content):
-            count += sum(1 for i in range(0, len(codes) - 1, 2) if codes[i:i + 2] == b"\0\0")
+            count += sum(1 for i in range(0, len(codes) - 1, 2) if codes[i : i + 2] == b"\0\0")
     return count
 
 
@@ -138,8 +143,12 @@ def _check_warnings(warnings: Sequence[typst.TypstWarning], strict: bool) -> Non
 
 
 @contextlib.contextmanager
-def _prepared(source: str | bytes, root: Path | None, files: Mapping[str, bytes] | None,
-              date: dt.datetime | dt.date | None) -> Iterator[tuple[Path, dt.datetime]]:
+def _prepared(
+    source: str | bytes,
+    root: Path | None,
+    files: Mapping[str, bytes] | None,
+    date: dt.datetime | dt.date | None,
+) -> Iterator[tuple[Path, dt.datetime]]:
     """A temporary compile root with `main.typ` (date preamble + source) and the files."""
     when = source_date(date)
     text = source.decode("utf-8") if isinstance(source, bytes) else source
@@ -151,13 +160,20 @@ def _prepared(source: str | bytes, root: Path | None, files: Mapping[str, bytes]
         try:
             yield main, when
         except typst.TypstError as err:
-            raise StrapcalError("<typst source>", "", f"typst error: {err.diagnostic or err.message}") from None
+            raise StrapcalError(
+                "<typst source>", "", f"typst error: {err.diagnostic or err.message}"
+            ) from None
 
 
-def compile_pdf(source: str | bytes, root: Path | None = None,
-                files: Mapping[str, bytes] | None = None, *,
-                date: dt.datetime | dt.date | None = None,
-                font_paths: Sequence[Path] = (), strict: bool = True) -> bytes:
+def compile_pdf(
+    source: str | bytes,
+    root: Path | None = None,
+    files: Mapping[str, bytes] | None = None,
+    *,
+    date: dt.datetime | dt.date | None = None,
+    font_paths: Sequence[Path] = (),
+    strict: bool = True,
+) -> bytes:
     """Compile Typst `source` to PDF bytes, the same bytes for the same inputs.
 
     The source is compiled as `main.typ` in a fresh root holding a copy of `root`
@@ -170,8 +186,12 @@ def compile_pdf(source: str | bytes, root: Path | None = None,
     """
     with _prepared(source, root, files, date) as (main, when):
         pdf, warnings = typst.compile_with_warnings(
-            str(main), root=str(main.parent), font_paths=[str(p) for p in font_paths],
-            ignore_system_fonts=True, timestamp=when)
+            str(main),
+            root=str(main.parent),
+            font_paths=[str(p) for p in font_paths],
+            ignore_system_fonts=True,
+            timestamp=when,
+        )
     _check_warnings(warnings, strict)
     missing = missing_glyphs(pdf)
     if missing:
@@ -189,19 +209,33 @@ class SignatureBox:
     box: tuple[float, float, float, float]
 
 
-def signature_boxes(source: str | bytes, root: Path | None = None,
-                    files: Mapping[str, bytes] | None = None, *,
-                    date: dt.datetime | dt.date | None = None) -> list[SignatureBox]:
+def signature_boxes(
+    source: str | bytes,
+    root: Path | None = None,
+    files: Mapping[str, bytes] | None = None,
+    *,
+    date: dt.datetime | dt.date | None = None,
+) -> list[SignatureBox]:
     """Where `approval-block` left its signature boxes, for placing PAdES stamps (pt)."""
     with _prepared(source, root, files, date) as (main, _):
-        found = json.loads(typst.query(str(main), "<strapcal-signature>", field="value",
-                                       format="json", root=str(main.parent),
-                                       ignore_system_fonts=True))
+        found = json.loads(
+            typst.query(
+                str(main),
+                "<strapcal-signature>",
+                field="value",
+                format="json",
+                root=str(main.parent),
+                ignore_system_fonts=True,
+            )
+        )
     boxes = []
     for m in found:
         top = m["page-height"] - m["y"]  # Typst measures y downwards from the top
-        boxes.append(SignatureBox(m["index"], m["page"] - 1,
-                                  (m["x"], top - m["height"], m["x"] + m["width"], top)))
+        boxes.append(
+            SignatureBox(
+                m["index"], m["page"] - 1, (m["x"], top - m["height"], m["x"] + m["width"], top)
+            )
+        )
     return sorted(boxes, key=lambda b: b.index)
 
 

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 # Characters with a meaning in Typst markup. `.` (enum markers "1.", "...") and
 # `'` (smart quotes) are included so the printed text is the input, byte for

@@ -19,16 +19,59 @@ from sympy.printing.str import StrPrinter
 # Typst's names for Greek letters where they are not the English spelling, and
 # modifier names for superscripts (the paper's a□, a⊗, a⊥ of eq. 8).
 _GREEK = {
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota",
-    "kappa", "lambda", "mu", "nu", "xi", "omicron", "pi", "rho", "sigma", "tau",
-    "upsilon", "phi", "chi", "psi", "omega",
+    "alpha",
+    "beta",
+    "gamma",
+    "delta",
+    "epsilon",
+    "zeta",
+    "eta",
+    "theta",
+    "iota",
+    "kappa",
+    "lambda",
+    "mu",
+    "nu",
+    "xi",
+    "omicron",
+    "pi",
+    "rho",
+    "sigma",
+    "tau",
+    "upsilon",
+    "phi",
+    "chi",
+    "psi",
+    "omega",
 }
-_RENAMED = {"varepsilon": "epsilon", "lamda": "lambda", "varphi": "phi.alt",
-            # the eq. 8 marks as characters: Typst renames its symbol names between versions
-            "square": "□", "otimes": "⊗", "perp": "⊥", "prime": "prime"}
+_RENAMED = {
+    "varepsilon": "epsilon",
+    "lamda": "lambda",
+    "varphi": "phi.alt",
+    # the eq. 8 marks as characters: Typst renames its symbol names between versions
+    "square": "□",
+    "otimes": "⊗",
+    "perp": "⊥",
+    "prime": "prime",
+}
 _TOKEN = re.compile(r"[A-Za-z]+|\d+|.", re.S)
-_FUNCTIONS = {"sin", "cos", "tan", "cot", "sec", "csc", "exp", "log", "ln",
-              "sinh", "cosh", "tanh", "arcsin", "arccos", "arctan"}
+_FUNCTIONS = {
+    "sin",
+    "cos",
+    "tan",
+    "cot",
+    "sec",
+    "csc",
+    "exp",
+    "log",
+    "ln",
+    "sinh",
+    "cosh",
+    "tanh",
+    "arcsin",
+    "arccos",
+    "arctan",
+}
 _SYMPY_TO_TYPST_FN = {"asin": "arcsin", "acos": "arccos", "atan": "arctan"}
 
 
@@ -160,8 +203,9 @@ class TypstMathPrinter(StrPrinter):
 
     def _print_Derivative(self, expr: sympy.Derivative) -> str:
         """`(partial f)/(partial x)`; repeated variables as powers of partial."""
-        den = " ".join(f"partial {self._print(v)}" + (f"^{n}" if n > 1 else "")
-                       for v, n in expr.variable_count)
+        den = " ".join(
+            f"partial {self._print(v)}" + (f"^{n}" if n > 1 else "") for v, n in expr.variable_count
+        )
         order = sum(n for _, n in expr.variable_count)
         top = "partial" + (f"^{order}" if order > 1 else "")
         return f"({top} {self._print(expr.expr)})/({den})"
@@ -175,11 +219,14 @@ class TypstMathPrinter(StrPrinter):
         delim = f'delim: "{self._settings["mat_delim"]}", '
         if expr.cols == 1 and expr.rows > 1:
             return f"vec({delim}{', '.join(self._print(x) for x in expr)})"
-        rows = ("; ".join(", ".join(self._print(expr[i, j]) for j in range(expr.cols))
-                          for i in range(expr.rows)))
+        rows = "; ".join(
+            ", ".join(self._print(expr[i, j]) for j in range(expr.cols)) for i in range(expr.rows)
+        )
         return f"mat({delim}{rows})"
 
-    _print_ImmutableMatrix = _print_MutableDenseMatrix = _print_ImmutableDenseMatrix = _print_MatrixBase
+    _print_ImmutableMatrix = _print_MutableDenseMatrix = _print_ImmutableDenseMatrix = (
+        _print_MatrixBase
+    )
 
     def _print_Transpose(self, expr: sympy.Transpose) -> str:
         return f"{self.parenthesize(expr.arg, PRECEDENCE['Pow'])}^T"

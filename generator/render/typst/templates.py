@@ -14,7 +14,6 @@ from importlib import resources
 from pathlib import Path
 
 import jinja2
-
 from strapcal.errors import StrapcalError
 from strapcal.render.typst.escape import install_filters
 
@@ -51,9 +50,14 @@ def environment(user_dir: str | None = None) -> jinja2.Environment:
         if not folder.is_dir():
             raise StrapcalError(str(folder), "", "template folder does not exist")
         loaders.insert(0, _UserLoader(folder))
-    env = jinja2.Environment(loader=jinja2.ChoiceLoader(loaders), undefined=jinja2.StrictUndefined,
-                             trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
-                             autoescape=False)
+    env = jinja2.Environment(
+        loader=jinja2.ChoiceLoader(loaders),
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        autoescape=False,
+    )
     install_filters(env)
     return env
 
@@ -65,7 +69,9 @@ def render(name: str, user_dir: Path | None = None, **context: object) -> str:
         template = env.get_template(name)
         text = template.render(generated=GENERATED.format(name=name), **context)
     except jinja2.TemplateSyntaxError as err:
-        raise StrapcalError(err.filename or name, f"line {err.lineno}", f"template error: {err.message}") from None
+        raise StrapcalError(
+            err.filename or name, f"line {err.lineno}", f"template error: {err.message}"
+        ) from None
     except (jinja2.UndefinedError, ValueError) as err:
         raise StrapcalError(name, "", f"template error: {err}") from None
     return text
