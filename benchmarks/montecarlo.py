@@ -18,7 +18,7 @@ import argparse
 import time
 from pathlib import Path
 
-from strapcal.analysis.montecarlo import run_montecarlo
+from strapcal.analysis.montecarlo.report import run_montecarlo
 from strapcal.cli.analysis import montecarlo_text, write_montecarlo_csv
 from strapcal.cli.demo import EXAMPLES, example_file
 from strapcal.service.loader import load_service_file

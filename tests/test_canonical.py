@@ -10,7 +10,8 @@ import itertools
 
 import numpy as np
 import pytest
-from strapcal.analysis.canonical.method import canonical_calibration, physical_view
+from strapcal.analysis.canonical.formulas import physical_view
+from strapcal.analysis.canonical.method import canonical_calibration
 from strapcal.analysis.canonical.positions import FACES, find_canonical
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import input_vectors, orientation

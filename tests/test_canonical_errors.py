@@ -5,24 +5,20 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from strapcal.analysis.allan import noise_vs_averaging_time
-from strapcal.analysis.canonical.errors import (
-    STAND_PARAMETERS,
-    canonical_errors,
-    canonical_formulas,
-    mean_sensitivities,
-    mean_sigmas,
-)
-from strapcal.analysis.canonical.method import (
+from strapcal.analysis.canonical.derivatives import canonical_formulas, mean_sensitivities
+from strapcal.analysis.canonical.errors import canonical_errors, mean_sigmas
+from strapcal.analysis.canonical.formulas import (
     K_ROW_NAMES,
     PHYSICAL_NAMES,
     STAND_NAMES,
     accelerometer_row,
-    canonical_calibration,
     gyro_row,
     physical_view,
 )
+from strapcal.analysis.canonical.method import canonical_calibration
 from strapcal.analysis.canonical.positions import find_canonical
 from strapcal.model.kinematics import StandErrors, full_turn_average_inputs, input_vectors
+from strapcal.results import STAND_PARAMETERS
 from strapcal.service import Stand, StandAccuracy
 from test_canonical import DEVICE, OMEGA_E, PHI, G, canonical_plan, synthetic_means, true_rows
 

@@ -10,10 +10,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from strapcal.analysis.montecarlo import draw_stand_errors, parallel_map, run_montecarlo, run_seeds
-from strapcal.analysis.stand_requirements import stand_requirements, tolerance_budget, with_accuracy
+from strapcal.analysis.montecarlo.parallel import parallel_map
+from strapcal.analysis.montecarlo.report import run_montecarlo
+from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds
+from strapcal.analysis.stand_requirements import (
+    nominal_analyses,
+    stand_requirements,
+    tolerance_budget,
+    with_accuracy,
+)
 from strapcal.cli import app as cli
-from strapcal.cli.analysis import nominal_analyses
 from strapcal.cli.demo import example_file
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import fit_channels, specs_from_service
@@ -189,7 +195,8 @@ def test_nominal_budget_predicts_the_calibrations_sigma() -> None:
     """The budget's σ_noise (nominal parameters, noise from the noise density) is the
     σ a white-noise calibration of the same plan reports, within 3 % (the true β, the
     estimated σ and the nonlinear terms differ a little)."""
-    from strapcal.analysis.regression_errors import channel_errors, plan_design
+    from strapcal.analysis.plan_design import plan_design
+    from strapcal.analysis.regression_errors import channel_errors
 
     service, truth = example("bdus-v")
     truth = white_noise_only(truth)

@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 from strapcal.analysis import regression_errors as RE
+from strapcal.analysis.plan_design import PlanDesign, plan_design
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import StandErrors, input_vectors
 from strapcal.model.physical import (
@@ -171,12 +172,12 @@ def service() -> ServiceFile:
 
 
 @pytest.fixture(scope="module")
-def design(service: ServiceFile) -> RE.PlanDesign:
-    return RE.plan_design(service)
+def design(service: ServiceFile) -> PlanDesign:
+    return plan_design(service)
 
 
 def analyse(
-    service: ServiceFile, design: RE.PlanDesign, channel: str, cov_scale: float = 1e-3
+    service: ServiceFile, design: PlanDesign, channel: str, cov_scale: float = 1e-3
 ) -> RE.ChannelErrors:
     feats = FEATURES[channel]
     K = true_row(service, channel)
@@ -218,7 +219,7 @@ def every_sample(service: ServiceFile, errors: StandErrors | None) -> np.ndarray
     ],
 )
 def test_stand_propagation_equals_a_direct_experiment(
-    service: ServiceFile, design: RE.PlanDesign, channel: str, name: str, delta: float
+    service: ServiceFile, design: PlanDesign, channel: str, name: str, delta: float
 ) -> None:
     """Noise-free data from a stand off by δs (not linearised), fitted by plain LS with
     the nominal X. LS is linear in the data, so K̂ − K is fitted to N − X·K, formed as
@@ -247,7 +248,7 @@ def test_stand_propagation_equals_a_direct_experiment(
     assert np.all(np.abs(dp - want) <= 1e-3 * (np.abs(want) + abs(want).max()) + floor)
 
 
-def test_noise_part_matches_sampled_rows(service: ServiceFile, design: RE.PlanDesign) -> None:
+def test_noise_part_matches_sampled_rows(service: ServiceFile, design: PlanDesign) -> None:
     """σ_noise by the delta method against the spread of rows drawn from N(K, C)."""
     for channel in ("A1", "G1"):
         a = analyse(service, design, channel, cov_scale=1e-5)
@@ -262,7 +263,7 @@ def test_noise_part_matches_sampled_rows(service: ServiceFile, design: RE.PlanDe
         np.testing.assert_allclose(a.sigma_noise, spread, rtol=0.03)
 
 
-def test_exact_stand_has_no_stand_part(service: ServiceFile, design: RE.PlanDesign) -> None:
+def test_exact_stand_has_no_stand_part(service: ServiceFile, design: PlanDesign) -> None:
     a = analyse(service, design, "G1")
     assert not np.any(a.sigma_stand(StandAccuracy()))
     errs = RE.parameter_errors(a, ACCURACY, {"beta": 1e-5})
@@ -272,7 +273,7 @@ def test_exact_stand_has_no_stand_part(service: ServiceFile, design: RE.PlanDesi
     assert errs[1].unit == "1" and errs[0].unit == "rad/s"
 
 
-def test_eq19_shares_the_residual(service: ServiceFile, design: RE.PlanDesign) -> None:
+def test_eq19_shares_the_residual(service: ServiceFile, design: PlanDesign) -> None:
     """|δK_j·R_j| < w_j·Δ: the reduced bounds add up to Δ and follow |K_j·R_j|."""
     a = analyse(service, design, "G1")
     K = true_row(service, "G1")
@@ -305,7 +306,7 @@ def test_alpha_x_at_180_degrees_is_regular() -> None:
     ],
 )
 def test_bad_rows_are_user_errors(
-    service: ServiceFile, design: RE.PlanDesign, mutate, needle: str
+    service: ServiceFile, design: PlanDesign, mutate, needle: str
 ) -> None:  # type: ignore[no-untyped-def]
     feats = tuple(f.name for f in FEATURES["G1"])
     K = true_row(service, "G1")
@@ -317,7 +318,7 @@ def test_bad_rows_are_user_errors(
 
 def test_unidentifiable_and_unknown_channels(service: ServiceFile) -> None:
     statics = dataclasses.replace(service, plan=Plan(service.plan.positions[:24]))
-    design = RE.plan_design(statics)
+    design = plan_design(statics)
     feats = tuple(f.name for f in FEATURES["G1"])
     with pytest.raises(StrapcalError, match="line 4: channel G1"):
         RE.channel_errors(
@@ -329,12 +330,10 @@ def test_unidentifiable_and_unknown_channels(service: ServiceFile) -> None:
         )
 
 
-def test_temperature_terms_need_a_design_with_t(
-    service: ServiceFile, design: RE.PlanDesign
-) -> None:
+def test_temperature_terms_need_a_design_with_t(service: ServiceFile, design: PlanDesign) -> None:
     feats = tuple(f.name for f in FEATURES["A1"]) + ("T",)
     K = np.append(true_row(service, "A1"), 1e-3)
     with pytest.raises(StrapcalError, match="temperature terms"):
         RE.channel_errors(service, design, "A1", feats, K, np.eye(len(feats)), 1e-3)
     with pytest.raises(StrapcalError, match="sets none"):
-        RE.plan_design(service, with_temperature=True)
+        plan_design(service, with_temperature=True)

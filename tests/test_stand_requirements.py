@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from strapcal.analysis import regression_errors as RE
 from strapcal.analysis import stand_requirements as SR
+from strapcal.analysis.plan_design import PlanDesign, plan_design
 from strapcal.errors import StrapcalError
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import Channel, ServiceFile, Tolerance
@@ -16,7 +17,7 @@ from test_regression_errors import FEATURES, make_service, true_row
 
 
 def analyses(
-    service: ServiceFile, design: RE.PlanDesign, relative_sigma: float = 1e-6
+    service: ServiceFile, design: PlanDesign, relative_sigma: float = 1e-6
 ) -> list[RE.ChannelErrors]:
     """Each channel's analysis with a correlated K covariance of `relative_sigma`·|K|."""
     out = []
@@ -36,7 +37,7 @@ def analyses(
 @pytest.fixture(scope="module")
 def setup() -> tuple[ServiceFile, list[RE.ChannelErrors]]:
     service = make_service()
-    return service, analyses(service, RE.plan_design(service))
+    return service, analyses(service, plan_design(service))
 
 
 def by_key(budget: list[SR.ToleranceBudget]) -> dict[tuple[str, str], SR.ToleranceBudget]:
@@ -104,7 +105,7 @@ def test_noise_beyond_tolerance_admits_nothing(setup) -> None:  # type: ignore[n
     service = dataclasses.replace(
         service, device=dataclasses.replace(service.device, channels=tight)
     )
-    an = analyses(service, RE.plan_design(service))
+    an = analyses(service, plan_design(service))
     for r in SR.stand_requirements(service, an):
         assert r.admissible == 0.0
         assert (r.limiting_channel, r.limiting_parameter) == ("G1", "mu")
@@ -122,7 +123,7 @@ def test_independent_parameter_has_no_limit() -> None:
     an = [
         RE.channel_errors(
             service,
-            RE.plan_design(service),
+            plan_design(service),
             "A1",
             tuple(f.name for f in FEATURES["A1"]),
             K,
@@ -168,8 +169,7 @@ def test_heading_is_unconstrained_on_the_bib_plan():
     import math
 
     from conftest import EXAMPLES
-    from strapcal.analysis.stand_requirements import stand_requirements
-    from strapcal.cli.analysis import nominal_analyses
+    from strapcal.analysis.stand_requirements import nominal_analyses, stand_requirements
     from strapcal.service.loader import load_service_file
 
     service = load_service_file(str(EXAMPLES / "bib" / "service.xml"))

@@ -16,7 +16,8 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from strapcal.analysis.montecarlo import linear_row, run_montecarlo
+from strapcal.analysis.montecarlo.report import run_montecarlo
+from strapcal.analysis.montecarlo.runs import linear_row
 from strapcal.fit.channels import specs_from_service
 from strapcal.model.kinematics import input_vectors
 from strapcal.model.physical import physical_view, view_jacobian

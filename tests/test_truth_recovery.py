@@ -19,7 +19,7 @@ from functools import cache
 import numpy as np
 import pytest
 from strapcal.analysis.canonical.positions import find_canonical
-from strapcal.analysis.montecarlo import parallel_map
+from strapcal.analysis.montecarlo.parallel import parallel_map
 from strapcal.cli.demo import example_file
 from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
 from strapcal.model.kinematics import StandErrors

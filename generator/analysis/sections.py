@@ -12,7 +12,7 @@ from strapcal.analysis.allan import NoiseCurve, noise_vs_averaging_time
 from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors, mean_sigmas
 from strapcal.analysis.canonical.method import CanonicalResult, canonical_calibration
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
-from strapcal.analysis.regression_errors import rate_immune
+from strapcal.analysis.plan_design import rate_immune
 from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import parameter_units
 from strapcal.fit.collect import Collected

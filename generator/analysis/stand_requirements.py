@@ -18,6 +18,9 @@ the largest admissible δs for p is, in closed form (the model is linear in δs)
 (0 when the rest alone already exceeds L/3; ∞ when p does not depend on s). The
 requirement on s is the smallest δs_max over all toleranced parameters of all
 channels, and that parameter is the limiting one.
+
+`nominal_analyses` gives the analyses these take before any data exists: the device's
+nominal channel parameters, the noise of the service file's noise densities.
 """
 
 from __future__ import annotations
@@ -28,10 +31,14 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from strapcal.analysis.regression_errors import ChannelErrors, accuracy_vector
+from strapcal.analysis.plan_design import inverse_normal, plan_design
+from strapcal.analysis.regression_errors import ChannelErrors, accuracy_vector, channel_errors
 from strapcal.errors import StrapcalError
-from strapcal.results import STAND_PARAMETERS, StandRequirement
+from strapcal.fit.channels import specs_from_service
+from strapcal.model.physical import NAMES, k_row_from_physical
+from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS, StandRequirement
 from strapcal.service import ServiceFile, StandAccuracy
+from strapcal.service.features import evaluate
 
 COVERAGE = 3.0  # the 3σ rule: σ ≤ tolerance / 3
 
@@ -192,3 +199,36 @@ def with_accuracy(accuracy: StandAccuracy, parameter: str, value: float) -> Stan
     if parameter not in STAND_PARAMETERS:
         raise StrapcalError("", "stand/accuracy", f"no stand parameter {parameter!r}")
     return dataclasses.replace(accuracy, **{parameter: value})
+
+
+def nominal_analyses(service: ServiceFile) -> list[ChannelErrors]:
+    """regression_errors.ChannelErrors of every accelerometer / gyro channel for its
+    nominal parameters (μ = bias, β = scale, nominal axis, no cross terms), at its
+    fixed degree (else its highest), with white noise σ = N·√f_s / β per sample
+    (reading units; N the service file's noise density) and LS covariance σ²(XᵀX)⁻¹
+    plus the datasheet bias instability's part (`fit.position_bias_covariance`)."""
+    design = plan_design(service)
+    out = []
+    for ch, spec in zip(service.device.channels, specs_from_service(service)):
+        if ch.kind not in NAMES:
+            continue
+        feats = spec.features(spec.degree or spec.max_degree)
+        names = tuple(f.name for f in feats)
+        K = np.zeros(len(feats))
+        K[[names.index(n) for n in CANONICAL_FEATURES]] = k_row_from_physical(
+            ch.kind, {"mu": ch.bias, "beta": ch.scale, "alpha_x": ch.alpha_x, "alpha_z": ch.alpha_z}
+        )
+        sigma = ch.noise_density * math.sqrt(service.interface.sample_rate) / ch.scale
+        where = f"line {ch.line}: channel {ch.id}"
+        X = evaluate(feats, design.R)
+        try:
+            inv = inverse_normal(X, design.weight, where)
+        except StrapcalError as exc:
+            raise StrapcalError(service.path, where, exc.reason) from None
+        # σ²(XᵀX)⁻¹ and, as the calibration reports it, the bias instability's part
+        sums = np.zeros((len(service.plan.positions), X.shape[1]))
+        np.add.at(sums, design.position, X * design.weight[:, None])
+        middle = inv @ sums.T
+        cov = sigma**2 * inv + spec.position_bias**2 * (middle @ middle.T)
+        out.append(channel_errors(service, design, ch.id, names, K, cov, sigma))
+    return out

@@ -16,8 +16,7 @@ import sys
 from collections.abc import Sequence
 from typing import IO
 
-import numpy as np
-from strapcal.analysis.montecarlo import MonteCarloReport
+from strapcal.analysis.montecarlo.report import MonteCarloReport
 from strapcal.cli.command import command
 from strapcal.errors import StrapcalError
 from strapcal.service import ServiceFile
@@ -140,7 +139,7 @@ def _mc_args(p: argparse.ArgumentParser) -> None:
     _mc_args,
 )
 def _montecarlo(args: argparse.Namespace) -> int:
-    from strapcal.analysis.montecarlo import run_montecarlo
+    from strapcal.analysis.montecarlo.report import run_montecarlo
     from strapcal.service.loader import load_service_file
     from strapcal.simulate.truth import load_truth
 
@@ -160,63 +159,13 @@ def _montecarlo(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------- budget
-def inverse_normal(X: np.ndarray, weight: np.ndarray, where: str) -> np.ndarray:
-    """(XᵀWX)⁻¹ from the QR factor of the column-scaled √W·X (no normal equations);
-    StrapcalError if the plan leaves a coefficient undetermined."""
-    A = X * np.sqrt(weight)[:, None]
-    scale = np.linalg.norm(A, axis=0)
-    if np.any(scale == 0):
-        raise StrapcalError("", where, "a feature is zero over the whole plan")
-    R = np.linalg.qr(A / scale, mode="r")
-    d = np.abs(np.diag(R))
-    if d.min() <= 1e-10 * d.max():
-        raise StrapcalError("", where, "the plan cannot determine every coefficient")
-    Rinv = np.linalg.solve(R, np.eye(R.shape[0]))
-    return (Rinv @ Rinv.T) / np.outer(scale, scale)
-
-
-def nominal_analyses(service: ServiceFile) -> list:
-    """regression_errors.ChannelErrors of every accelerometer / gyro channel for its
-    nominal parameters (μ = bias, β = scale, nominal axis, no cross terms), at its
-    fixed degree (else its highest), with white noise σ = N·√f_s / β per sample
-    (reading units; N the service file's noise density) and LS covariance σ²(XᵀX)⁻¹
-    plus the datasheet bias instability's part (`fit.position_bias_covariance`)."""
-    from strapcal.analysis.regression_errors import channel_errors, plan_design
-    from strapcal.fit.channels import specs_from_service
-    from strapcal.model.physical import NAMES, k_row_from_physical
-    from strapcal.results import CANONICAL_FEATURES
-    from strapcal.service.features import evaluate
-
-    design = plan_design(service)
-    out = []
-    for ch, spec in zip(service.device.channels, specs_from_service(service)):
-        if ch.kind not in NAMES:
-            continue
-        feats = spec.features(spec.degree or spec.max_degree)
-        names = tuple(f.name for f in feats)
-        K = np.zeros(len(feats))
-        K[[names.index(n) for n in CANONICAL_FEATURES]] = k_row_from_physical(
-            ch.kind, {"mu": ch.bias, "beta": ch.scale, "alpha_x": ch.alpha_x, "alpha_z": ch.alpha_z}
-        )
-        sigma = ch.noise_density * math.sqrt(service.interface.sample_rate) / ch.scale
-        where = f"line {ch.line}: channel {ch.id}"
-        X = evaluate(feats, design.R)
-        try:
-            inv = inverse_normal(X, design.weight, where)
-        except StrapcalError as exc:
-            raise StrapcalError(service.path, where, exc.reason) from None
-        # σ²(XᵀX)⁻¹ and, as the calibration reports it, the bias instability's part
-        sums = np.zeros((len(service.plan.positions), X.shape[1]))
-        np.add.at(sums, design.position, X * design.weight[:, None])
-        middle = inv @ sums.T
-        cov = sigma**2 * inv + spec.position_bias**2 * (middle @ middle.T)
-        out.append(channel_errors(service, design, ch.id, names, K, cov, sigma))
-    return out
-
-
 def budget_tables(service: ServiceFile) -> tuple[list[list[str]], list[list[str]]]:
     """(stand requirements, tolerance budget) as text cells; see `budget_text`."""
-    from strapcal.analysis.stand_requirements import stand_requirements, tolerance_budget
+    from strapcal.analysis.stand_requirements import (
+        nominal_analyses,
+        stand_requirements,
+        tolerance_budget,
+    )
 
     analyses = nominal_analyses(service)
     req = []

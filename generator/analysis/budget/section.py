@@ -11,12 +11,8 @@ from strapcal import results as R
 from strapcal.analysis.allan import NoiseCurve
 from strapcal.analysis.budget.variations import position_budget, sigmas_from_errors
 from strapcal.analysis.canonical.errors import CanonicalErrors
-from strapcal.analysis.regression_errors import (
-    channel_errors,
-    parameter_errors,
-    plan_design,
-    rate_immune,
-)
+from strapcal.analysis.plan_design import plan_design, rate_immune
+from strapcal.analysis.regression_errors import channel_errors, parameter_errors
 from strapcal.analysis.stand_requirements import stand_requirements
 from strapcal.fit.channels import ChannelFit as Fit
 from strapcal.fit.channels import uses_temperature

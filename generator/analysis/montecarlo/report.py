@@ -1,0 +1,158 @@
+"""The Monte Carlo report: the spread of the estimates over the runs against the
+predicted σ (strapcal.analysis.montecarlo)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from strapcal.analysis.montecarlo.parallel import parallel_map
+from strapcal.analysis.montecarlo.prediction import canonical_prediction, regression_prediction
+from strapcal.analysis.montecarlo.runs import (
+    Context,
+    RunEstimates,
+    estimates_only,
+    make_context,
+    one_run,
+    run_seeds,
+)
+from strapcal.errors import StrapcalError
+from strapcal.fit.channels import ChannelSpec
+from strapcal.model.physical import NAMES, angle_deviation
+from strapcal.service import ServiceFile
+from strapcal.simulate.forward import TrueChannel
+from strapcal.simulate.truth import Truth
+
+METHODS: tuple[str, ...] = ("regression", "canonical")
+_ANGLES = ("alpha_x", "alpha_z")
+
+
+@dataclass(frozen=True)
+class ParameterSpread:
+    """One method × channel × parameter over the runs. `truth` the true value;
+    `mean_error`, `rms_error`, `empirical` (std of the estimates, ddof 1) and
+    `predicted` (1σ) in `unit` — β relative (per unit β), angles rad; `ratio` =
+    empirical / predicted."""
+
+    method: str
+    channel: str
+    parameter: str
+    unit: str
+    truth: float
+    mean_error: float
+    rms_error: float
+    empirical: float
+    predicted: float
+    ratio: float
+
+
+@dataclass(frozen=True)
+class MonteCarloReport:
+    """The Monte Carlo result: `rows` in method, channel, parameter order; `errors`
+    method → channel → (runs, P) estimate − truth (β relative, angles wrapped);
+    `degrees` channel → the fixed degree; `notes` anything the table should say."""
+
+    runs: int
+    seed: int
+    rows: tuple[ParameterSpread, ...]
+    errors: dict[str, dict[str, np.ndarray]]
+    degrees: dict[str, int]
+    notes: tuple[str, ...]
+
+
+def true_values(kind: str, t: TrueChannel) -> np.ndarray:
+    """The truth's physical parameters in NAMES[kind] order (SI)."""
+    cross = t.rate_cross if kind == "accelerometer" else (t.tau, t.rho, t.epsilon)
+    return np.array([t.mu, t.beta, t.alpha_x, t.alpha_z, *cross])
+
+
+def relative_errors(kind: str, values: np.ndarray, truth: np.ndarray) -> np.ndarray:
+    """estimate − truth per parameter (runs, P): β relative, angles wrapped to ±π."""
+    err = np.asarray(values, dtype=float) - truth
+    names = NAMES[kind]
+    err[..., names.index("beta")] /= abs(truth[names.index("beta")])
+    for a in _ANGLES:
+        k = names.index(a)
+        err[..., k] = [angle_deviation(v, truth[k]) for v in np.atleast_1d(values[..., k])]
+    return err
+
+
+def run_montecarlo(
+    service: ServiceFile,
+    truth: Truth,
+    runs: int,
+    seed: int,
+    jobs: int | None = None,
+    *,
+    quiet: bool = True,
+    specs: Sequence[ChannelSpec] | None = None,
+) -> MonteCarloReport:
+    """`runs` simulated calibrations (module doc) over `jobs` processes (default
+    os.cpu_count()). `specs` overrides the service file's model settings. The
+    report does not depend on `jobs`. Raises StrapcalError for fewer than 2 runs or
+    a plan the regression cannot fit."""
+    if runs < 2:
+        raise StrapcalError(service.path, "monte carlo", f"{runs} runs: need at least 2")
+    ctx, notes = make_context(service, truth, specs)
+    seeds = run_seeds(seed, runs)
+    est0, run0 = one_run(ctx, seeds[0])
+    reg = regression_prediction(service, run0.fits)
+    predicted = {
+        "regression": {c: v[0] for c, v in reg.items()},
+        "canonical": canonical_prediction(ctx, run0),
+    }
+    units = {c: v[1] for c, v in reg.items()}
+    rest = list(parallel_map(estimates_only, ctx, seeds[1:], jobs, quiet=quiet))
+    errors = _stack(ctx, [est0, *rest])
+    rows = _rows(ctx, errors, predicted, units)
+    degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
+    return MonteCarloReport(runs, seed, rows, errors, degrees, notes)
+
+
+def _stack(ctx: Context, estimates: list[RunEstimates]) -> dict[str, dict[str, np.ndarray]]:
+    """method → channel → (runs, P) errors against the truth."""
+    truths = {c.id: (c.kind, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
+    out: dict[str, dict[str, np.ndarray]] = {}
+    for method in METHODS:
+        out[method] = {}
+        for cid in estimates[0].values[method]:
+            kind, t = truths[cid]
+            values = np.array([e.values[method][cid] for e in estimates])
+            out[method][cid] = relative_errors(kind, values, true_values(kind, t))
+    return out
+
+
+def _rows(
+    ctx: Context,
+    errors: dict[str, dict[str, np.ndarray]],
+    predicted: dict[str, dict[str, np.ndarray]],
+    units: dict[str, tuple[str, ...]],
+) -> tuple[ParameterSpread, ...]:
+    truths = {c.id: (c.kind, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
+    rows = []
+    for method in METHODS:
+        for cid, err in errors[method].items():
+            kind, t = truths[cid]
+            tv = true_values(kind, t)
+            for k, name in enumerate(NAMES[kind]):
+                e = err[:, k]
+                if not np.all(np.isfinite(e)):
+                    continue  # a parameter this method does not estimate
+                spread = float(np.std(e, ddof=1))
+                pred = float(predicted[method][cid][k])
+                rows.append(
+                    ParameterSpread(
+                        method,
+                        cid,
+                        name,
+                        units[cid][k],
+                        float(tv[k]),
+                        float(np.mean(e)),
+                        float(np.sqrt(np.mean(e**2))),
+                        spread,
+                        pred,
+                        spread / pred if pred > 0 else float("inf"),
+                    )
+                )
+    return tuple(rows)

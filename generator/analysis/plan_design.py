@@ -1,0 +1,184 @@
+"""The regression's design over the plan (strapcal.analysis.regression_errors): the
+inputs R, the row weights, ∂R/∂s, and the weighted least-squares solves over them.
+
+X is built on the plan's sample times (strapcal.analysis.budget.variations.sample_times:
+k/f_s over the dwell), with the commanded table angle ψI0 + χ·Ω_c·t (not a logged one). A static
+position is one row weighted by its sample count: its R is constant, so this is
+exactly the sum over its samples. ∂X/∂s is exact in φ (the monomials' derivative)
+and a central difference in R (step 1e-6 of the parameter's scale).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from strapcal.analysis.budget.variations import sample_times
+from strapcal.errors import StrapcalError
+from strapcal.model.kinematics import StandErrors, input_vectors
+from strapcal.results import STAND_PARAMETERS
+from strapcal.service import Position, ServiceFile
+from strapcal.service.features import Feature, evaluate
+
+_STEP = 1e-6
+
+
+@dataclass(frozen=True)
+class PlanDesign:
+    """Inputs of the regression over the plan: R (m, 7|8), row weights (m,) (sample
+    counts), dR (8, m, 7|8) = ∂R/∂s per unit of each stand parameter (STAND_PARAMETERS
+    order, units as StandAccuracy: rate relative, angles rad, g m/s^2, Ω_E rad/s),
+    `position` (m,) the plan index (0-based) of each row's position."""
+
+    R: np.ndarray
+    weight: np.ndarray
+    dR: np.ndarray
+    position: np.ndarray
+
+
+def _position_inputs(
+    service: ServiceFile,
+    p: Position,
+    temperatures: Mapping[str, float] | None,
+    chi: float,
+    errors: StandErrors | None,
+) -> np.ndarray:
+    t = sample_times(p, service.interface.sample_rate)
+    temp = None
+    if temperatures is not None:
+        T = p.temperature if p.temperature is not None else temperatures.get(p.name)
+        if T is None:
+            raise StrapcalError(
+                service.path,
+                f"line {p.line}: position {p.name}",
+                "the model has temperature terms but the position sets none",
+            )
+        temp = np.full(t.shape, T)
+    return input_vectors(service.stand, p, t, None, temp, chi=chi, errors=errors)
+
+
+def _plan_inputs(
+    service: ServiceFile,
+    temperatures: Mapping[str, float] | None,
+    chi: float,
+    errors: StandErrors | None,
+) -> np.ndarray:
+    return np.vstack(
+        [_position_inputs(service, p, temperatures, chi, errors) for p in service.plan.positions]
+    )
+
+
+def logs_table_angle(service: ServiceFile) -> bool:
+    """Whether the raw data carries the table's inner-axis angle."""
+    iface = service.interface
+    if iface.binary is None and iface.text is None:
+        return False  # an interface under construction (tests): nothing logged
+    return any(f.role == "table-angle" for f in iface.reading_fields())
+
+
+def rate_immune(service: ServiceFile) -> ServiceFile:
+    """`service` with no rate or turn-angle error where the data logs the table
+    angle: the fit and the canonical formulas then take the turning rate from the
+    log, so the stand's rate and χ errors do not reach them."""
+    if not logs_table_angle(service):
+        return service
+    acc = dataclasses.replace(service.stand.accuracy, rate=0.0, chi=0.0)
+    return dataclasses.replace(service, stand=dataclasses.replace(service.stand, accuracy=acc))
+
+
+def plan_design(
+    service: ServiceFile,
+    *,
+    with_temperature: bool = False,
+    chi: float = 1.0,
+    temperatures: Mapping[str, float] | None = None,
+) -> PlanDesign:
+    """R, weights and ∂R/∂s over the plan's sample times (module doc), for a nominal
+    rotation-angle factor `chi`. With temperature terms, T of a position is the
+    plan's set temperature, else `temperatures` (position → K, e.g. the mean the
+    data logged). Raises StrapcalError on an empty plan."""
+    temps = dict(temperatures or {}) if with_temperature else None
+    if not service.plan.positions:
+        raise StrapcalError(service.path, "plan", "the plan has no positions")
+    fs = service.interface.sample_rate
+    weight = [
+        np.full(1, float(max(1, round(p.duration * fs))))
+        if p.kind == "static"
+        else np.ones(sample_times(p, fs).shape[0])
+        for p in service.plan.positions
+    ]
+    position = np.concatenate([np.full(w.shape[0], k) for k, w in enumerate(weight)])
+    weight = np.concatenate(weight)
+    R = _plan_inputs(service, temps, chi, None)
+    scale = {"g": service.stand.g, "earth_rate": service.stand.earth_rate}
+    # Where the data logs the table angle, the fit takes the turning rate from it
+    # (strapcal.fit.collect): a rate or turn-angle error of the stand does not enter.
+    immune = {"rate", "chi"} if logs_table_angle(service) else set()
+    dR = []
+    for name in STAND_PARAMETERS:
+        if name in immune:
+            dR.append(np.zeros_like(R))
+            continue
+        h = _STEP * scale.get(name, 1.0)
+        plus = _plan_inputs(service, temps, chi, StandErrors(**{name: h}))
+        minus = _plan_inputs(service, temps, chi, StandErrors(**{name: -h}))
+        dR.append((plus - minus) / (2.0 * h))
+    return PlanDesign(R, weight, np.stack(dR), position)
+
+
+def feature_increment(features: Sequence[Feature], R: np.ndarray, dR: np.ndarray) -> np.ndarray:
+    """dX = Σ_k ∂φ/∂x_k · dx_k, (m, F), for input increments dR shaped like R."""
+    out = np.zeros((R.shape[0], len(features)))
+    for j, f in enumerate(features):
+        for k, e in enumerate(f.exponents):
+            if e == 0:
+                continue
+            lowered = list(f.exponents)
+            lowered[k] -= 1
+            out[:, j] += e * evaluate((Feature(tuple(lowered)),), R)[:, 0] * dR[:, k + 1]
+    return out
+
+
+def weighted_solve(X: np.ndarray, weight: np.ndarray, B: np.ndarray, where: str) -> np.ndarray:
+    """(XᵀWX)⁻¹XᵀW·B by least squares on column-scaled √W·X (no normal equations)."""
+    sw = np.sqrt(weight)[:, None]
+    A = X * sw
+    scale = np.linalg.norm(A, axis=0)
+    if np.any(scale == 0):
+        raise StrapcalError("", where, "a feature is zero over the whole plan")
+    sol, _, rank, _ = np.linalg.lstsq(A / scale, B * sw, rcond=None)
+    if rank < X.shape[1]:
+        raise StrapcalError(
+            "", where, f"the plan determines only {rank} of {X.shape[1]} coefficients"
+        )
+    return sol / scale[:, None]
+
+
+def coefficient_sensitivity(
+    design: PlanDesign, features: Sequence[Feature], coefficients: np.ndarray, where: str = ""
+) -> np.ndarray:
+    """∂K/∂s, (F, 8): the estimator's response to each stand parameter per unit
+    (STAND_PARAMETERS order), δK = (XᵀX)⁻¹Xᵀ·(∂X/∂s)·K (linearised, reading units
+    per feature unit per unit of s)."""
+    X = evaluate(tuple(features), design.R)
+    B = np.column_stack(
+        [feature_increment(features, design.R, d) @ coefficients for d in design.dR]
+    )
+    return weighted_solve(X, design.weight, B, where)
+
+
+def inverse_normal(X: np.ndarray, weight: np.ndarray, where: str) -> np.ndarray:
+    """(XᵀWX)⁻¹ from the QR factor of the column-scaled √W·X (no normal equations);
+    StrapcalError if the plan leaves a coefficient undetermined."""
+    A = X * np.sqrt(weight)[:, None]
+    scale = np.linalg.norm(A, axis=0)
+    if np.any(scale == 0):
+        raise StrapcalError("", where, "a feature is zero over the whole plan")
+    R = np.linalg.qr(A / scale, mode="r")
+    d = np.abs(np.diag(R))
+    if d.min() <= 1e-10 * d.max():
+        raise StrapcalError("", where, "the plan cannot determine every coefficient")
+    Rinv = np.linalg.solve(R, np.eye(R.shape[0]))
+    return (Rinv @ Rinv.T) / np.outer(scale, scale)
