@@ -19,8 +19,8 @@ import time
 from pathlib import Path
 
 from strapcal.analysis.montecarlo import run_montecarlo
-from strapcal.cli.analysis import montecarlo_text, write_montecarlo_csv
 from strapcal.cli.demo import EXAMPLES, example_file
+from strapcal.cli.montecarlo import montecarlo_text, write_montecarlo_csv
 from strapcal.service.loader import load_service_file
 from strapcal.simulate.inmemory import white_noise_only
 from strapcal.simulate.truth import load_truth

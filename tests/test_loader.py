@@ -17,9 +17,9 @@ import pytest
 from lxml import etree
 from strapcal.errors import StrapcalError
 from strapcal.service import DEFAULT_SEQUENCE, ServiceFile
-from strapcal.service.expand import body_up, direction_angles
 from strapcal.service.loader import load_service_file
 from strapcal.service.program import stand_program, total_time, write_program_csv, write_program_xml
+from strapcal.service.table_angles import body_up, direction_angles
 from strapcal.service.xmlsafe import parse_xml, validate
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"

@@ -13,7 +13,7 @@ import pytest
 from strapcal.analysis.montecarlo import draw_stand_errors, parallel_map, run_montecarlo, run_seeds
 from strapcal.analysis.stand_requirements import stand_requirements, tolerance_budget, with_accuracy
 from strapcal.cli import app as cli
-from strapcal.cli.analysis import nominal_analyses
+from strapcal.cli.budget import nominal_analyses
 from strapcal.cli.demo import example_file
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import fit_channels, specs_from_service

@@ -169,7 +169,7 @@ def test_heading_is_unconstrained_on_the_bib_plan():
 
     from conftest import EXAMPLES
     from strapcal.analysis.stand_requirements import stand_requirements
-    from strapcal.cli.analysis import nominal_analyses
+    from strapcal.cli.budget import nominal_analyses
     from strapcal.service.loader import load_service_file
 
     service = load_service_file(str(EXAMPLES / "bib" / "service.xml"))

@@ -149,8 +149,12 @@ def _demo(args: argparse.Namespace) -> int:
 
 def _register_all() -> None:
     """Import the modules that register the remaining sub-commands, after this
-    module's own so that `--help` lists the commands in the order of the chain."""
-    from strapcal.cli import analysis, codegen, render  # noqa: F401
+    module's own so that `--help` lists the commands in the order of the chain
+    (montecarlo before budget: the split keeps the sorter from reordering them)."""
+    from strapcal.cli import montecarlo  # noqa: F401
+
+    # isort: split
+    from strapcal.cli import budget, codegen, render  # noqa: F401
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,6 +1,7 @@
 """The service file stage: one XML file describes the device, its raw-data interface,
-the stand and the test plan. It reads the XML (`loader`, the one place that parses it)
-and hands on typed, SI-valued dataclasses, re-exported here, to every later stage.
+the stand and the test plan. It reads the XML (`loader` and the `*_xml`, `expand`
+modules it calls, the one place that parses it) and hands on typed, SI-valued
+dataclasses, re-exported here, to every later stage.
 """
 
 from strapcal.service.device import Channel, ChannelKind, Device, ReadingKind, Tolerance

@@ -9,24 +9,14 @@ kinematics: d = M·[1,0,0] = [cos ψM, sin ψO·sin ψM, cos ψO·sin ψM].
 
 from __future__ import annotations
 
-import itertools
 import math
-import re
 from dataclasses import dataclass
 
 import numpy as np
 from lxml import etree
 from strapcal.errors import StrapcalError
-from strapcal.service import (
-    DEFAULT_SEQUENCE,
-    AxisRotation,
-    ChannelModel,
-    Plan,
-    Position,
-    ServiceFile,
-    Stand,
-)
-from strapcal.service.features import feature_set
+from strapcal.service import DEFAULT_SEQUENCE, Plan, Position, Stand
+from strapcal.service.table_angles import FULL_TURN, check_angle, direction_angles, direction_vector
 from strapcal.service.xmlsafe import (
     child,
     local_name,
@@ -37,9 +27,6 @@ from strapcal.service.xmlsafe import (
     where,
 )
 
-FULL_TURN = 2.0 * math.pi
-_MAX_ANGLE = FULL_TURN * (1.0 + 1e-12)  # |angle| > 360° is refused
-_AXIS = {"x": 0, "y": 1, "z": 2}
 # tumble about axis j: the up direction is cos t·u + sin t·v
 _TUMBLE_PLANE = {"x": (1, 2), "y": (2, 0), "z": (0, 1)}
 _PREFIX = {"static": "S", "dynamic": "D", "rotation": "R"}
@@ -62,52 +49,6 @@ class _Spec:
     temperature: float | None = None
 
 
-def elementary(axis: int, angle: float) -> np.ndarray:
-    """The passive elementary rotation R_axis(angle) (axis 1, 2, 3; angle rad)."""
-    c, s = math.cos(angle), math.sin(angle)
-    i, j = [(1, 2), (2, 0), (0, 1)][axis - 1]
-    R = np.eye(3)
-    R[i, i], R[i, j], R[j, i], R[j, j] = c, s, -s, c
-    return R
-
-
-def table_matrix(
-    sequence: tuple[AxisRotation, ...], psi_i: float, psi_m: float, psi_o: float
-) -> np.ndarray:
-    """M (local level → body) for table angles in rad: the product of the sequence."""
-    angles = {"I": psi_i, "M": psi_m, "O": psi_o}
-    M = np.eye(3)
-    for rot in sequence:
-        M = M @ elementary(rot.axis, rot.sign * angles[rot.angle])
-    return M
-
-
-def body_up(stand: Stand, p: Position) -> np.ndarray:
-    """The unit body vector pointing up (local x) in position `p`: M·[1,0,0]."""
-    return table_matrix(stand.sequence, p.psi_i, p.psi_m, p.psi_o)[:, 0]
-
-
-def direction_vector(text: str, elem: etree._Element, path: str) -> np.ndarray:
-    """The unit body vector of a direction like "+x", "+x-y", "+x+y+z"."""
-    d = np.zeros(3)
-    for sign, axis in re.findall(r"([+\-])([xyz])", text):
-        if d[_AXIS[axis]] != 0.0:
-            raise StrapcalError(path, where(elem), f"direction {text!r} names axis {axis} twice")
-        d[_AXIS[axis]] = 1.0 if sign == "+" else -1.0
-    if not d.any():
-        raise StrapcalError(path, where(elem), f"malformed direction {text!r}")
-    return d / np.linalg.norm(d)
-
-
-def direction_angles(d: np.ndarray) -> tuple[float, float]:
-    """(ψM, ψO) in rad putting unit body vector d up with the default kinematics."""
-    d = np.where(np.abs(d) < 1e-12, 0.0, d)  # no -0.0: ψO = 180°, not -180°
-    horizontal = math.hypot(d[1], d[2])
-    psi_m = math.atan2(horizontal, d[0])  # in [0, π]
-    psi_o = math.atan2(d[1], d[2]) if horizontal > 1e-12 else 0.0
-    return psi_m, psi_o
-
-
 def _angles_for(text: str, elem: etree._Element, stand: Stand, path: str) -> tuple[float, float]:
     if stand.sequence != DEFAULT_SEQUENCE:
         raise StrapcalError(
@@ -117,18 +58,6 @@ def _angles_for(text: str, elem: etree._Element, stand: Stand, path: str) -> tup
             "x(O)-y(M)-x(I); give psi-m and psi-o explicitly",
         )
     return direction_angles(direction_vector(text, elem, path))
-
-
-def check_angle(value: float, elem: etree._Element, path: str) -> float:
-    """`value` (rad) if |value| ≤ 360°, else StrapcalError naming `elem`."""
-    if abs(value) > _MAX_ANGLE:
-        raise StrapcalError(
-            path,
-            where(elem),
-            f"<{local_name(elem)}>: angle "
-            f"{math.degrees(value):g} deg is out of range (|angle| <= 360 deg)",
-        )
-    return value
 
 
 def _angle(parent: etree._Element, name: str, path: str, default: float) -> float:
@@ -308,94 +237,3 @@ def expand_plan(plan: etree._Element, stand: Stand, path: str) -> Plan:
     if not specs:
         raise StrapcalError(path, where(plan), "the plan has no positions")
     return Plan(_name(specs, path), settle_time=settle)
-
-
-# ---------------------------------------------------------------- can the plan determine the model?
-
-
-def _monomials(points: np.ndarray, degree: int) -> np.ndarray:
-    """Every monomial of degree 1..`degree` of the 3-vectors `points` (n, 3)."""
-    cols = [
-        np.prod(points[:, list(combo)], axis=1)
-        for d in range(1, degree + 1)
-        for combo in itertools.combinations_with_replacement(range(3), d)
-    ]
-    return np.column_stack(cols)
-
-
-def _determined(points: np.ndarray, degree: int) -> bool:
-    """True if the polynomial of `degree` (no constant) in a 3-vector is identifiable
-    from its values at `points`: full column rank of the column-scaled monomials."""
-    if points.shape[0] == 0:
-        return False
-    X = _monomials(points, degree)
-    norms = np.linalg.norm(X, axis=0)
-    if X.shape[0] < X.shape[1] or not np.all(norms > 0.0):
-        return False
-    s = np.linalg.svd(X / norms, compute_uv=False)
-    return bool(s[-1] > 1e-9 * s[0])
-
-
-def _mean_rate(p: Position) -> float:
-    return p.rate if p.kind == "dynamic" else p.total_angle / p.duration
-
-
-def _group_degree(group: str, cm: ChannelModel) -> int:
-    """The degree the channel asks for in input group `group` (1: linear only)."""
-    if cm.terms is not None:  # explicit terms: only the linear part is checked by rank
-        return 1
-    return (cm.degree or cm.max_degree) if group in cm.nonlinear else 1
-
-
-def _need(ok: bool, plan: etree._Element, path: str, reason: str) -> None:
-    if not ok:
-        raise StrapcalError(path, where(plan), f"the plan cannot determine the model: {reason}")
-
-
-def check_plan(service: ServiceFile, plan_elem: etree._Element, path: str) -> None:
-    """Refuse a plan that cannot determine the model the service file asks for."""
-    plan, stand = service.plan, service.stand
-    statics = [p for p in plan.positions if p.kind == "static"]
-    moving = [p for p in plan.positions if p.kind != "static"]
-    gyros = [ch.id for ch in service.device.channels if ch.kind == "gyro"]
-    _need(
-        not gyros or bool(moving),
-        plan_elem,
-        path,
-        f"gyro channels {', '.join(gyros)} need a dynamic or rotation position; the plan has none",
-    )
-    ups = np.array([body_up(stand, p) for p in statics]).reshape(-1, 3)
-    rates = np.array([body_up(stand, p) * _mean_rate(p) for p in moving]).reshape(-1, 3)
-    temperature = any(p.temperature is not None for p in plan.positions)
-    for ch in service.device.channels:
-        if ch.kind == "temperature":
-            continue
-        cm = service.model.for_channel(ch.id)
-        da, dw = _group_degree("a", cm), _group_degree("w", cm)
-        if ch.kind == "accelerometer" or da > 1:
-            _need(
-                _determined(ups, da),
-                plan_elem,
-                path,
-                f"channel {ch.id} needs degree {da} in "
-                f"acceleration but the static positions have only {len(np.unique(ups.round(9), axis=0))} "
-                "distinct up-directions; add static positions at other faces, edges or corners",
-            )
-        if ch.kind == "gyro" or dw > 1:
-            distinct = len(np.unique(rates.round(9), axis=0))
-            _need(
-                _determined(rates, dw),
-                plan_elem,
-                path,
-                f"channel {ch.id} needs degree {dw} in "
-                f"rate but the plan has only {distinct} distinct body rates (direction x rate); "
-                "add dynamic positions at more body directions (edges, corners) or rates",
-            )
-        n_feat = len(feature_set(cm.degree or cm.max_degree, cm.nonlinear, cm.terms, temperature))
-        _need(
-            n_feat <= len(plan.positions),
-            plan_elem,
-            path,
-            f"channel {ch.id} has {n_feat} "
-            f"features but the plan only {len(plan.positions)} positions",
-        )

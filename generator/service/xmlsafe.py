@@ -149,6 +149,11 @@ def children(parent: etree._Element, name: str) -> list[etree._Element]:
     return parent.findall(f"{{{ns}}}{name}" if ns else name)
 
 
+def text_of(elem: etree._Element | None) -> str:
+    """The text of `elem` with runs of whitespace collapsed to one space ("" if None)."""
+    return "" if elem is None else " ".join((elem.text or "").split())
+
+
 def _number(text: str, elem: etree._Element, path: str) -> float:
     try:
         value = float(text)

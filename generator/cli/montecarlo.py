@@ -1,0 +1,122 @@
+"""Command `strapcal montecarlo` (SPEC §6): many simulated calibrations, the spread
+of the estimates against the predicted σ (strapcal.analysis.montecarlo).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from typing import IO
+
+from strapcal.analysis.montecarlo import MonteCarloReport
+from strapcal.cli.command import command
+from strapcal.cli.text_table import short, text_table
+from strapcal.errors import StrapcalError
+
+MC_COLUMNS = (
+    "method",
+    "channel",
+    "parameter",
+    "unit",
+    "truth",
+    "mean_error",
+    "empirical",
+    "predicted",
+    "ratio",
+)
+
+
+def montecarlo_rows(report: MonteCarloReport) -> list[list[str]]:
+    """The report's rows as text cells in MC_COLUMNS order."""
+    return [
+        [
+            r.method,
+            r.channel,
+            r.parameter,
+            r.unit,
+            short(r.truth),
+            short(r.mean_error),
+            short(r.empirical),
+            short(r.predicted),
+            f"{r.ratio:.3f}",
+        ]
+        for r in report.rows
+    ]
+
+
+def montecarlo_text(report: MonteCarloReport, low: float = 0.85, high: float = 1.15) -> str:
+    """The Monte Carlo table, then the ratios outside [low, high] and the notes.
+    Errors are estimate − truth; β relative (per unit β), angles rad."""
+    out = [
+        f"Monte Carlo: {report.runs} runs, seed {report.seed}; degrees "
+        + ", ".join(f"{c} {d}" for c, d in report.degrees.items()),
+        "spread = std over runs of (estimate − truth); predicted = the 1σ one "
+        "calibration reports; β relative",
+        text_table(MC_COLUMNS, montecarlo_rows(report)),
+    ]
+    off = [r for r in report.rows if not low <= r.ratio <= high]
+    out.append(
+        f"{len(off)} of {len(report.rows)} ratios outside [{low:g}, {high:g}]"
+        + (
+            ": " + ", ".join(f"{r.method} {r.channel} {r.parameter} {r.ratio:.2f}" for r in off)
+            if off
+            else ""
+        )
+    )
+    out += [f"note: {n}" for n in report.notes]
+    return "\n".join(out)
+
+
+def write_montecarlo_csv(report: MonteCarloReport, fh: IO[str]) -> None:
+    """The Monte Carlo table as CSV (MC_COLUMNS; full precision)."""
+    w = csv.writer(fh, lineterminator="\n")
+    w.writerow(MC_COLUMNS)
+    for r in report.rows:
+        w.writerow(
+            [
+                r.method,
+                r.channel,
+                r.parameter,
+                r.unit,
+                repr(r.truth),
+                repr(r.mean_error),
+                repr(r.empirical),
+                repr(r.predicted),
+                repr(r.ratio),
+            ]
+        )
+
+
+def _mc_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("service", help="the service file (XML)")
+    p.add_argument("--truth", required=True, help="the truth file (XML)")
+    p.add_argument("--runs", type=int, default=100, help="simulated calibrations (default 100)")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
+    p.add_argument("--out", help="also write the table as CSV to this file")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+@command(
+    "montecarlo",
+    "simulated calibrations: spread of the estimates against the predicted σ",
+    _mc_args,
+)
+def _montecarlo(args: argparse.Namespace) -> int:
+    from strapcal.analysis.montecarlo import run_montecarlo
+    from strapcal.service.loader import load_service_file
+    from strapcal.simulate.truth import load_truth
+
+    if args.jobs is not None and args.jobs < 1:
+        raise StrapcalError("", "--jobs", f"{args.jobs}: need at least 1 process")
+    sf = load_service_file(args.service)
+    report = run_montecarlo(
+        sf, load_truth(args.truth, sf), args.runs, args.seed, args.jobs, quiet=args.quiet
+    )
+    print(montecarlo_text(report))
+    if args.out:
+        from strapcal.atomic import atomic_text
+
+        with atomic_text(args.out) as fh:
+            write_montecarlo_csv(report, fh)
+    return 0

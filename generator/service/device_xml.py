@@ -1,0 +1,122 @@
+"""XML to `Device`: the channels, their axis angles, scales, noise and tolerances, in SI."""
+
+from __future__ import annotations
+
+import math
+
+from lxml import etree
+from strapcal.errors import StrapcalError
+from strapcal.service import Channel, Device, Tolerance
+from strapcal.service.table_angles import check_angle
+from strapcal.service.xmlsafe import (
+    child,
+    children,
+    opt_quantity,
+    quantity,
+    req_quantity,
+    text_of,
+    where,
+)
+
+_PHYSICAL = {
+    "accelerometer": "acceleration",
+    "gyro": "angular-rate",
+    "temperature": "temperature-interval",
+}
+_NOISE = {
+    "accelerometer": "acceleration-noise-density",
+    "gyro": "rate-noise-density",
+    "temperature": "temperature-noise-density",
+}
+_TOLERANCE_KIND = {
+    "beta": "ratio",
+    "alpha_x": "angle",
+    "alpha_z": "angle",
+    "tau": "g-sensitivity",
+    "rho": "g-sensitivity",
+    "epsilon": "g-sensitivity",
+}
+_SINGULAR = 1e-9  # rad: α_Z this close to 0 or 180° leaves α_X undefined
+
+
+def device_from_xml(elem: etree._Element, path: str) -> Device:
+    """The `Device` of a validated <device> element; angles rad, values SI."""
+    channels: list[Channel] = []
+    seen: dict[str, int] = {}
+    for ch_elem in children(elem, "channel"):
+        ch = _channel(ch_elem, path)
+        if ch.id in seen:
+            raise StrapcalError(
+                path,
+                where(ch_elem),
+                f"duplicate channel id {ch.id!r} (first at line {seen[ch.id]})",
+            )
+        seen[ch.id] = ch.line
+        channels.append(ch)
+    return Device(
+        elem.get("id", ""),
+        elem.get("type", ""),
+        elem.get("model", ""),
+        elem.get("serial", ""),
+        tuple(channels),
+        text_of(child(elem, "description")),
+    )
+
+
+def _axis_angles(elem: etree._Element, kind: str, path: str) -> tuple[float, float]:
+    ax, az = child(elem, "alpha-x"), child(elem, "alpha-z")
+    if kind == "temperature":
+        return 0.0, 0.0
+    if ax is None or az is None:
+        raise StrapcalError(path, where(elem), f"a {kind} channel needs <alpha-x> and <alpha-z>")
+    alpha_x = check_angle(quantity(ax, "angle", path), ax, path)
+    alpha_z = check_angle(quantity(az, "angle", path), az, path)
+    if abs(math.sin(alpha_z)) < _SINGULAR:
+        raise StrapcalError(
+            path,
+            where(az),
+            (
+                f"alpha_z = {math.degrees(alpha_z):g} deg is the singularity of the axis "
+                "parameterisation e = [cos aZ, -sin aZ cos aX, sin aZ sin aX] (eq. 7): alpha_x "
+                "is undefined there. Rotate the body frame so that no sensitive axis lies "
+                "along body x"
+            ),
+        )
+    return alpha_x, alpha_z
+
+
+def _channel(elem: etree._Element, path: str) -> Channel:
+    kind = elem.get("kind", "")
+    alpha_x, alpha_z = _axis_angles(elem, kind, path)
+    scale = req_quantity(elem, "scale", _PHYSICAL[kind], path)
+    if scale == 0.0:
+        raise StrapcalError(path, where(child(elem, "scale")), "scale must be nonzero")
+    bias_kind = "temperature" if kind == "temperature" else _PHYSICAL[kind]
+    return Channel(
+        id=elem.get("id", ""),
+        kind=kind,
+        alpha_x=alpha_x,
+        alpha_z=alpha_z,  # type: ignore[arg-type]
+        scale=scale,
+        reading=elem.get("reading", "lsb"),  # type: ignore[arg-type]
+        noise_density=req_quantity(elem, "noise-density", _NOISE[kind], path),
+        bias_instability=opt_quantity(elem, "bias-instability", _PHYSICAL[kind], path, 0.0) or 0.0,
+        tolerances=tuple(_tolerance(t, kind, path) for t in children(elem, "tolerance")),
+        description=text_of(child(elem, "description")),
+        line=elem.sourceline,
+        bias=opt_quantity(elem, "bias", bias_kind, path, 0.0) or 0.0,
+    )
+
+
+def _tolerance(elem: etree._Element, kind: str, path: str) -> Tolerance:
+    parameter = elem.get("parameter", "")
+    if parameter in ("tau", "rho", "epsilon") and kind != "gyro":
+        raise StrapcalError(
+            path,
+            where(elem),
+            f"tolerance on {parameter} applies to gyro channels only, not to a {kind} channel",
+        )
+    limit = quantity(elem, _TOLERANCE_KIND.get(parameter, _PHYSICAL[kind]), path)
+    if limit <= 0.0:
+        raise StrapcalError(path, where(elem), f"tolerance on {parameter} must be positive")
+    return Tolerance(parameter, limit)

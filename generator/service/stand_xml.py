@@ -1,0 +1,82 @@
+"""XML to `Stand`: site, g, Earth rate, lever arm, kinematics and stand accuracy, in SI."""
+
+from __future__ import annotations
+
+import math
+
+from lxml import etree
+from strapcal.errors import StrapcalError
+from strapcal.service import AxisRotation, Stand, StandAccuracy
+from strapcal.service.xmlsafe import (
+    child,
+    children,
+    opt_quantity,
+    quantity,
+    quantity_list,
+    req_quantity,
+    where,
+)
+
+
+def stand_from_xml(elem: etree._Element, path: str) -> Stand:
+    """The `Stand` of a validated <stand> element; angles rad, g m/s^2, rates rad/s."""
+    lat_elem = child(elem, "latitude")
+    latitude = quantity(lat_elem, "angle", path)
+    if abs(latitude) > math.pi / 2 * (1 + 1e-12):
+        raise StrapcalError(path, where(lat_elem), "latitude must lie within +-90 deg")
+    g = req_quantity(elem, "g", "acceleration", path)
+    if g <= 0.0:
+        raise StrapcalError(path, where(child(elem, "g")), "g must be positive")
+    arm = child(elem, "lever-arm")
+    lever = (0.0, 0.0, 0.0) if arm is None else quantity_list(arm, "length", path)
+    if len(lever) != 3:
+        raise StrapcalError(path, where(arm), "lever-arm needs exactly three lengths x y z")
+    kin = child(elem, "kinematics")
+    return Stand(
+        elem.get("name", ""),
+        latitude,
+        g,
+        req_quantity(elem, "earth-rate", "angular-rate", path),
+        lever,  # type: ignore[arg-type]
+        *_kinematics(kin, path),
+        accuracy=_accuracy(child(elem, "accuracy"), path),
+    )
+
+
+def _kinematics(kin: etree._Element | None, path: str) -> tuple:
+    if kin is None:
+        return Stand.__dataclass_fields__["sequence"].default, "gravity"
+    seq = tuple(
+        AxisRotation(
+            "xyz".index(r.get("axis", "x")) + 1,
+            r.get("angle", "I"),  # type: ignore[arg-type]
+            -1 if r.get("sign", "+") == "-" else 1,
+        )
+        for r in children(kin, "rotation")
+    )
+    if sorted(r.angle for r in seq) != ["I", "M", "O"]:
+        raise StrapcalError(path, where(kin), "kinematics must use each table angle I, M, O once")
+    return seq, kin.get("gravity-convention", "gravity")
+
+
+def _accuracy(elem: etree._Element | None, path: str) -> StandAccuracy:
+    if elem is None:
+        return StandAccuracy()
+    kinds = {
+        "g": "acceleration",
+        "earth-rate": "angular-rate",
+        "rate": "ratio",
+        "latitude": "angle",
+        "psi-i": "angle",
+        "psi-m": "angle",
+        "psi-o": "angle",
+        "chi": "ratio",
+    }
+    values = {
+        name.replace("-", "_"): opt_quantity(elem, name, kind, path, 0.0) or 0.0
+        for name, kind in kinds.items()
+    }
+    for name, value in values.items():
+        if value < 0.0:
+            raise StrapcalError(path, where(elem), f"accuracy {name} must not be negative")
+    return StandAccuracy(**values)
