@@ -8,7 +8,7 @@ For each example X (bib, bdus-d, bdus-v):
    generated/c-float32/ for the examples in FLOAT32_EXAMPLES.
 
 The results record the tool version and the model hash (the content of
-symbolic.py / jacobians.py), so they change whenever those do: run this, review
+symbolic.py and the jacobian modules), so they change whenever those do: run this, review
 `git diff examples/`, commit. SOURCE_DATE_EPOCH is removed from the environment
 so the results file is dated "undated", as the tests expect.
 

@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from strapcal.errors import StrapcalError
-from strapcal.fit.accumulate import BLOCK, Accumulator, nominal_input_scale, power_of_two, remove
+from strapcal.fit.accumulate import BLOCK, Accumulator, nominal_input_scale, power_of_two
+from strapcal.fit.moments import remove
 from strapcal.service.features import evaluate, feature_set, parse_feature
 
 G = 9.80665

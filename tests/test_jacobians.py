@@ -11,6 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 from strapcal.errors import StrapcalError
+from strapcal.model import jacobian_cache as C
+from strapcal.model import jacobian_source as D
 from strapcal.model import jacobians as J
 from strapcal.model.kinematics import full_turn_average_inputs, input_vectors
 from strapcal.service import AxisRotation, Position, Stand
@@ -126,25 +128,25 @@ def test_cache_is_reused_without_sympy(cache: Path, monkeypatch: pytest.MonkeyPa
 
 def test_model_hash_tracks_content(cache: Path) -> None:
     keys = {
-        J.model_key(st, kind, view)
+        C.model_key(st, kind, view)
         for st in (STAND, ARM)
         for kind in ("accelerometer", "gyro")
         for view in ("instant", "full-turn")
     }
     assert len(keys) == 8
     sf = Stand("x", PHI, 9.8, 7e-5, gravity_convention="specific-force")
-    assert J.model_key(sf, "gyro") != J.model_key(STAND, "gyro")
+    assert C.model_key(sf, "gyro") != C.model_key(STAND, "gyro")
     # Site values are inputs, not model content.
-    assert J.model_key(Stand("y", 0.1, 9.7, 7e-5), "gyro") == J.model_key(STAND, "gyro")
+    assert C.model_key(Stand("y", 0.1, 9.7, 7e-5), "gyro") == C.model_key(STAND, "gyro")
     jac = J.model_jacobians(STAND, "accelerometer", "instant", cache)
     ns: dict = {}
     exec(Path(jac.source_file).read_text(), ns)
-    exprs = J.model_expressions(STAND, "accelerometer", "instant")
-    assert ns["EXPR_SHA256"] == J.expression_hash(exprs)
+    exprs = D.model_expressions(STAND, "accelerometer", "instant")
+    assert ns["EXPR_SHA256"] == D.expression_hash(exprs)
 
 
 def test_corrupt_or_foreign_cache_file_is_rebuilt(tmp_path: Path) -> None:
-    key = J.model_key(STAND, "accelerometer", "full-turn")
+    key = C.model_key(STAND, "accelerometer", "full-turn")
     path = tmp_path / f"jac-{key}.py"
     path.write_text("def reading(:\n")  # truncated / corrupt
     jac = J.model_jacobians(STAND, "accelerometer", "full-turn", tmp_path)
@@ -159,8 +161,8 @@ def test_corrupt_or_foreign_cache_file_is_rebuilt(tmp_path: Path) -> None:
 
 def test_env_cache_dir_and_bad_kind(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("STRAPCAL_CACHE_DIR", str(tmp_path / "env"))
-    assert J.cache_directory() == tmp_path / "env"
-    assert J.cache_directory(tmp_path) == tmp_path
+    assert C.cache_directory() == tmp_path / "env"
+    assert C.cache_directory(tmp_path) == tmp_path
     with pytest.raises(StrapcalError, match="temperature"):
         J.model_jacobians(STAND, "temperature")
     with pytest.raises(StrapcalError, match="view"):

@@ -14,7 +14,7 @@ from strapcal import results as R
 from strapcal.fit.channels import ChannelFit as Fit
 from strapcal.model.apply.build import build_apply_model
 from strapcal.model.apply.spec import ApplyRow
-from strapcal.model.jacobians import model_key
+from strapcal.model.jacobian_cache import model_key
 from strapcal.model.physical import angle_deviation, physical_view
 from strapcal.readers.samples import Quality
 from strapcal.service import Channel, ServiceFile

@@ -1,7 +1,7 @@
 """Degree selection by leave-positions-out cross-validation (SPEC §4).
 
 All folds come from the one union accumulator: a fold's training statistics are
-the totals minus the held-out positions' moments (`accumulate.remove`), and the
+the totals minus the held-out positions' moments (`moments.remove`), and the
 held-out error is the held-out positions' own residual sum of squares under the
 fold's coefficients (`solve.position_residuals`). No sample is read twice.
 
@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from strapcal.errors import StrapcalError
-from strapcal.fit.accumulate import Accumulator, NormalStats, remove
+from strapcal.fit.accumulate import Accumulator
+from strapcal.fit.moments import NormalStats, remove
 from strapcal.fit.solve import coefficients, factor, position_residuals, solve_channels
 from strapcal.service.features import Feature
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve, eigh
 from strapcal.errors import StrapcalError
-from strapcal.fit.accumulate import NormalStats, PositionStats
+from strapcal.fit.moments import NormalStats, PositionStats
 from strapcal.service.features import Feature
 
 RANK_TOL = 1e-10  # relative, on eigenvalues of the equilibrated normal matrix

@@ -1,0 +1,102 @@
+"""Per-position residuals of a channel fit, their outlier flags and the noise
+estimate from first differences (reading units throughout)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from strapcal.fit.accumulate import Accumulator
+from strapcal.fit.solve import LstsqResult, position_residuals
+
+
+@dataclass(frozen=True)
+class PositionResidual:
+    """Residuals of one channel at one position, reading units. `flagged` with
+    the rule that fired in `reason` (see `flag_positions`)."""
+
+    position: str
+    samples: int
+    mean_residual: float
+    rms_residual: float
+    flagged: bool
+    reason: str = ""
+
+
+def noise_sigma(acc: Accumulator, channel: int) -> float:
+    """White-noise std per sample of `channel` (reading units) from the
+    within-position first differences: √(Σ(ΔN)²/(2·Σ(n−1))); NaN without pairs."""
+    sq = sum(acc.position(p).diff_sq[channel] for p in acc.positions)
+    pairs = sum(acc.position(p).n_diff for p in acc.positions)
+    return float(np.sqrt(sq / (2.0 * pairs))) if pairs else float("nan")
+
+
+def flag_positions(
+    acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqResult, noise: float, k: float
+) -> tuple[PositionResidual, ...]:
+    """Residual summary per position, with two flags (reading units throughout):
+
+    * offset: |r̄_p| > k·max(σ_p/√n_p, s_b), with σ_p the position's own
+      first-difference noise and s_b = 1.4826·MAD of the positions' mean residuals.
+      σ_p/√n_p is the spread of a mean under white noise; s_b is the spread actually
+      seen between positions (bias instability, stand errors), so correlated noise
+      does not flag every position of a long dwell;
+    * scatter: the position's residual RMS > k·σ_m, σ_m the median over positions of
+      the first-difference noise (robust to the few bad positions being looked for):
+      noise or disturbances far above the channel's, e.g. vibration.
+
+    `noise` (the channel's overall estimate) stands in where a position has a
+    single sample; the residual σ where no position has two.
+    """
+    fallback = noise if np.isfinite(noise) else float(np.sqrt(res.sigma2))
+    rows = _position_rows(acc, cols, channel, res, fallback)
+    means = np.array([r[2] for r in rows])
+    s_b = 1.4826 * float(np.median(np.abs(means - np.median(means))))
+    s_m = float(np.median([r[4] for r in rows]))
+    floor = 64 * np.finfo(float).eps * max(r[5] for r in rows)  # exact data: rounding
+    return tuple(_flag(*r[:5], s_b, s_m, floor, k) for r in rows)
+
+
+def _position_rows(
+    acc: Accumulator, cols: np.ndarray, channel: int, res: LstsqResult, fallback: float
+) -> list[tuple[str, int, float, float, float, float]]:
+    """Per position: name, samples, mean residual, residual RMS, first-difference
+    noise (`fallback` for a single sample), |mean reading|."""
+    K = (res.coefficients * acc.feature_scale[cols])[:, None]
+    p = len(acc.features)
+    rows = []
+    for name in acc.positions:
+        part = acc.position(name)
+        mean_r, sse = position_residuals(part, cols, p, [channel], K)
+        s_p = float(np.sqrt(part.diff_sq[channel] / (2 * part.n_diff))) if part.n_diff else fallback
+        rows.append(
+            (
+                name,
+                part.count,
+                float(mean_r[0]),
+                float(np.sqrt(sse[0] / part.count)),
+                s_p,
+                abs(float(part.mean[p + channel])),
+            )
+        )
+    return rows
+
+
+def _flag(
+    name: str,
+    n: int,
+    mean_r: float,
+    rms: float,
+    s_p: float,
+    s_b: float,
+    s_m: float,
+    floor: float,
+    k: float,
+) -> PositionResidual:
+    limit = k * max(s_p / np.sqrt(n), s_b, floor)
+    why = []
+    if abs(mean_r) > limit:
+        why.append(f"mean residual {mean_r:.4g} exceeds {limit:.3g}")
+    if rms > k * max(s_m, floor):
+        why.append(f"residual RMS {rms:.4g} exceeds {k:g}·noise {s_m:.3g}")
+    return PositionResidual(name, n, mean_r, rms, bool(why), "; ".join(why))
