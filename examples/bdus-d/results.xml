@@ -1,6 +1,6 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <results xmlns="urn:strapcal:results:1">
-  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="66c5d9fc6d0b2165f3804b6d16851072d8cfd3e7a03cfc60be5116e813bc99b4" test-date="2026-11-20">
+  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="0bdc0272ac2f6956f7eb105e675aec9a65f775bb908adfef3095ad719fd6a765" test-date="2026-11-20">
     <service-file path="service.xml" sha256="776f1c2c2999bde111676e9e64e2895f033761fe098bdabb60bec0a311dee7ea"/>
     <raw-files>
       <file-hash path="bdus_d_run.txt" sha256="8862ad49d1fd30c02f8e01b64135026ccf7f62758e47c37582a2670b43d6f467"/>

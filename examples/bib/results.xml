@@ -1,6 +1,6 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <results xmlns="urn:strapcal:results:1">
-  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="ef4002d0fc954eb507661eebe785f6a301cff9c09607f823a2fbb66bbc6e5160">
+  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="6056fef326860c0b0649ce17ba58dfbdebd7b00d40d3ee3279325636e12b5474">
     <service-file path="service.xml" sha256="a3f7973ed301062dec93ba75a7d878ec6ca12c3678eed8ae255342b0031206f1"/>
     <raw-files>
       <file-hash path="bib_001.csv" sha256="84f74253ef2dc3a4289156512cfb9d75d0fe249bf1d567b9d2aa844e595b644e"/>
