@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 from strapcal.model.jacobian_cache import (
     cache_directory,
     exec_source,
@@ -83,9 +84,7 @@ class ChannelJacobians:
             k: namespace[k] for k in ("reading", "d_stand", "d_channel")
         }
 
-    def _call(
-        self, name: str, sv: StandValues, cv: Sequence[float], pos: PositionArrays
-    ) -> np.ndarray:
+    def _call(self, name: str, sv: StandValues, cv: ArrayLike, pos: PositionArrays) -> np.ndarray:
         ch = np.asarray(cv, dtype=float).reshape(-1)
         if ch.shape[0] != len(CHANNEL_PARAMETERS):
             raise ValueError(f"channel_values needs {len(CHANNEL_PARAMETERS)} values")
@@ -105,19 +104,19 @@ class ChannelJacobians:
         return np.stack([np.broadcast_to(np.asarray(x, float), shape) for x in out], -1)
 
     def reading(
-        self, stand_values: StandValues, channel_values: Sequence[float], positions: PositionArrays
+        self, stand_values: StandValues, channel_values: ArrayLike, positions: PositionArrays
     ) -> np.ndarray:
         """The reading n (LSB or tick ratio) at each position, (npos,)."""
         return self._call("reading", stand_values, channel_values, positions)[..., 0]
 
     def d_stand(
-        self, stand_values: StandValues, channel_values: Sequence[float], positions: PositionArrays
+        self, stand_values: StandValues, channel_values: ArrayLike, positions: PositionArrays
     ) -> np.ndarray:
         """∂n/∂[g, Ω_E, Ω_c, φ, ψI, ψM, ψO, χ] (eq. 12), (npos, 8), reading units per SI."""
         return self._call("d_stand", stand_values, channel_values, positions)
 
     def d_channel(
-        self, stand_values: StandValues, channel_values: Sequence[float], positions: PositionArrays
+        self, stand_values: StandValues, channel_values: ArrayLike, positions: PositionArrays
     ) -> np.ndarray:
         """∂n/∂[μ, β, τ, ρ, ε, α_X, α_Z] (eq. 13), (npos, 7), reading units per SI."""
         return self._call("d_channel", stand_values, channel_values, positions)
