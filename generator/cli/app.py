@@ -1,160 +1,173 @@
 """The `strapcal` command line: one sub-command per job.
 
-Exit codes: 0 success, 1 a user error (one paragraph on stderr, no traceback),
-2 a usage error (argparse's own).
+The parser is built from the table below (name, help line, argument specs, and the
+"module:function" that runs the command); a command's module is imported only when
+it runs. Exit codes: 0 success, 1 a user error (one paragraph on stderr, no
+traceback), 2 a usage error (argparse's own).
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
-from strapcal.cli.command import COMMANDS, command
+from strapcal.cli.command import COMMANDS, arg, lazy
 from strapcal.errors import StrapcalError
 
-
-def _service(p: argparse.ArgumentParser) -> None:
-    p.add_argument("service", help="the service file (XML)")
-
-
-@command("validate", "check a service file against the schema and its semantics", _service)
-def _validate(args: argparse.Namespace) -> int:
-    from strapcal.service.loader import load_service_file
-
-    sf = load_service_file(args.service)
-    print(
-        f"{args.service}: valid — device {sf.device.id} ({sf.device.type}, serial "
-        f"{sf.device.serial}), {len(sf.device.channels)} channels, "
-        f"{len(sf.plan.positions)} positions"
-    )
-    return 0
+SERVICE = arg("service", help="the service file (XML)")
+RESULTS = arg("results", help="the results file (XML)")
+DATA = arg("--data", required=True, help="directory of the raw files")
+TRUTH = arg("--truth", required=True, help="the truth file (XML)")
+QUIET = arg("--quiet", action="store_true", help="no progress bar")
+SEED = arg("--seed", type=int, default=1)
+FAULT_HELP = "inject faults: bad-checksum=N, drop=N, truncate=BYTES, nan=N (repeatable)"
+FAULT = arg("--fault", action="append", default=[], metavar="KIND=N", help=FAULT_HELP)
 
 
-def _inspect_args(p: argparse.ArgumentParser) -> None:
-    _service(p)
-    p.add_argument("--data", required=True, help="directory of the raw files")
-
-
-@command("inspect", "table of positions, samples and data quality", _inspect_args)
-def _inspect(args: argparse.Namespace) -> int:
-    from strapcal.cli.inspect_table import quality_table
-    from strapcal.readers import read_data, scan
-    from strapcal.readers.quality import check_limits
-    from strapcal.service import QualityLimits
-    from strapcal.service.loader import load_service_file
-
-    sf = load_service_file(args.service)
-    raw = read_data(sf, args.data)
-    # Show every position first, then judge them against the service file's limits.
-    anything = QualityLimits(1.0, 2**62, 1.0, 0.0, 1.0)
-    print(quality_table(scan(raw, anything)))
-    problems = []
-    for pos in raw.positions:
-        try:
-            check_limits(
-                pos.quality, raw.places.get(pos.position, {}), raw.limits, raw.checksum_name
-            )
-        except StrapcalError as err:
-            problems.append(str(err))
-    for text in problems:
-        sys.stderr.write(f"strapcal: {text}\n")
-    return 1 if problems else 0
-
-
-def _plan_args(p: argparse.ArgumentParser) -> None:
-    _service(p)
-    p.add_argument("--format", choices=("csv", "xml"), default="csv")
-    p.add_argument("--out", help="file to write (default: standard output)")
-
-
-@command("plan", "the test plan as the stand's program (CSV or XML)", _plan_args)
-def _plan(args: argparse.Namespace) -> int:
-    from strapcal.service.loader import load_service_file
-    from strapcal.service.program import write_program_csv, write_program_xml
-
-    sf = load_service_file(args.service)
-    write = write_program_csv if args.format == "csv" else write_program_xml
-    if args.out:
-        from strapcal.atomic import atomic_text
-
-        with atomic_text(args.out) as fh:
-            write(sf, fh)
-    else:
-        write(sf, sys.stdout)
-    return 0
-
-
-def _simulate_args(p: argparse.ArgumentParser) -> None:
-    _service(p)
-    p.add_argument("--truth", required=True, help="the truth file (XML)")
-    p.add_argument("--out", required=True, help="directory for the raw files")
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument(
-        "--fault",
-        action="append",
-        default=[],
-        metavar="KIND=N",
-        help="inject faults: bad-checksum=N, drop=N, truncate=BYTES, nan=N (repeatable)",
+def _signer(default_label: str) -> tuple:
+    """The signature options shared by `protocol --sign` and `sign`."""
+    return (
+        arg("--signer-label", default=default_label, help="role shown in the stamp"),
+        arg("--reason", default="Calibration protocol approved", help="signature reason"),
+        arg("--location", default="", help="signature location"),
+        arg("--field", help="signature field name (default signature-N)"),
+        arg(
+            "--time",
+            help="signing time, ISO 8601 (default SOURCE_DATE_EPOCH, else the protocol's date)",
+        ),
     )
 
 
-@command("simulate", "write raw files in the device's format from a truth file", _simulate_args)
-def _simulate(args: argparse.Namespace) -> int:
-    from strapcal.cli.faults import parse_faults
-    from strapcal.service.loader import load_service_file
-    from strapcal.simulate.files import simulate
-    from strapcal.simulate.truth import load_truth
-
-    sf = load_service_file(args.service)
-    truth = load_truth(args.truth, sf)
-    files = simulate(sf, truth, args.out, args.seed, parse_faults(args.fault, args.seed))
-    print(f"wrote {len(files)} raw file(s) to {args.out}")
-    return 0
-
-
-def _calibrate_args(p: argparse.ArgumentParser) -> None:
-    _service(p)
-    p.add_argument("--data", required=True, help="directory of the raw files")
-    p.add_argument("--out", required=True, help="directory for the results file")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
-
-
-@command(
-    "calibrate", "fit K by regression over all samples; write the results file", _calibrate_args
-)
-def _calibrate(args: argparse.Namespace) -> int:
-    from strapcal.analysis.pipeline import calibrate_to_file
-
-    path = calibrate_to_file(args.service, args.data, args.out, quiet=args.quiet)
-    print(f"results: {path}")
-    return 0
-
-
-def _demo_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--example", default="bib", help="bundled example: bib, bdus-d, bdus-v")
-    p.add_argument("--out", default="demo-out", help="working folder (default demo-out)")
-    p.add_argument("--data", help="raw data directory (default: simulate into the folder)")
-    p.add_argument("--quiet", action="store_true")
-
-
-@command("demo", "run the whole chain on a bundled example", _demo_args)
-def _demo(args: argparse.Namespace) -> int:
-    from strapcal.cli.demo import run_demo
-
-    for line in run_demo(args.example, Path(args.out), args.data, quiet=args.quiet):
-        print(line)
-    return 0
+def _table() -> None:
+    """The bundled commands, in the order of the chain (the order `--help` lists)."""
+    chain = "strapcal.cli.chain"
+    lazy(
+        "validate",
+        "check a service file against the schema and its semantics",
+        f"{chain}:validate",
+        SERVICE,
+    )
+    lazy(
+        "inspect", "table of positions, samples and data quality", f"{chain}:inspect", SERVICE, DATA
+    )
+    lazy(
+        "plan",
+        "the test plan as the stand's program (CSV or XML)",
+        f"{chain}:plan",
+        SERVICE,
+        arg("--format", choices=("csv", "xml"), default="csv"),
+        arg("--out", help="file to write (default: standard output)"),
+    )
+    lazy(
+        "simulate",
+        "write raw files in the device's format from a truth file",
+        f"{chain}:simulate",
+        SERVICE,
+        TRUTH,
+        arg("--out", required=True, help="directory for the raw files"),
+        SEED,
+        FAULT,
+    )
+    lazy(
+        "calibrate",
+        "fit K by regression over all samples; write the results file",
+        f"{chain}:calibrate",
+        SERVICE,
+        DATA,
+        arg("--out", required=True, help="directory for the results file"),
+        QUIET,
+    )
+    lazy(
+        "demo",
+        "run the whole chain on a bundled example",
+        f"{chain}:demo",
+        arg("--example", default="bib", help="bundled example: bib, bdus-d, bdus-v"),
+        arg("--out", default="demo-out", help="working folder (default demo-out)"),
+        arg("--data", help="raw data directory (default: simulate into the folder)"),
+        arg("--quiet", action="store_true"),
+    )
+    lazy(
+        "montecarlo",
+        "simulated calibrations: spread of the estimates against the predicted σ",
+        "strapcal.cli.montecarlo:montecarlo_command",
+        SERVICE,
+        TRUTH,
+        arg("--runs", type=int, default=100, help="simulated calibrations (default 100)"),
+        SEED,
+        arg("--jobs", type=int, default=None, help="processes (default: all cores)"),
+        arg("--out", help="also write the table as CSV to this file"),
+        QUIET,
+    )
+    lazy(
+        "budget",
+        "error budget of the plan and the stand requirements (no data needed)",
+        "strapcal.cli.budget:budget_command",
+        SERVICE,
+        arg("--format", choices=("text", "csv"), default="text"),
+    )
+    lazy(
+        "codegen",
+        "generate C or Ada code that applies the calibration on board",
+        "strapcal.cli.codegen:codegen_command",
+        arg("results", help="the results file (results.xml of `strapcal calibrate`)"),
+        arg("--lang", required=True, choices=("c", "ada"), help="target language"),
+        arg("--out", required=True, help="directory for the generated sources"),
+        arg(
+            "--float32",
+            action="store_true",
+            help="32-bit floating point instead of 64-bit (double)",
+        ),
+    )
+    render = "strapcal.cli.render"
+    lazy(
+        "protocol",
+        "render the calibration protocol (PDF) from a results file",
+        f"{render}:protocol_command",
+        RESULTS,
+        arg("--out", required=True, help="the PDF to write"),
+        arg("--lang", choices=("ru", "en"), help="language (default: the service file's)"),
+        arg("--code", help="folder of generated code to hash into the traceability section"),
+        arg("--sign", metavar="KEY.p12", help="sign with this PKCS#12 key (engineer)"),
+        *_signer("Calibration engineer"),
+    )
+    lazy(
+        "sign",
+        "add a signature to a protocol (incremental: earlier ones stay valid)",
+        f"{render}:sign_command",
+        arg("pdf", help="the protocol PDF (signed or not)"),
+        arg("--key", required=True, metavar="KEY.p12", help="PKCS#12 key of the signer"),
+        arg("--out", required=True, help="the signed PDF to write (may be the input)"),
+        *_signer("QA"),
+    )
+    lazy(
+        "verify",
+        "check every signature of a PDF: integrity and trust",
+        f"{render}:verify_command",
+        arg("pdf", help="the signed PDF"),
+        arg(
+            "--trust",
+            required=True,
+            action="append",
+            metavar="CERT.pem",
+            help="trusted CA certificate (repeatable)",
+        ),
+    )
+    lazy(
+        "docs",
+        "documentation sections (Typst and PDF): model, parameters, stand",
+        f"{render}:docs_command",
+        arg("input", help="a results file or a service file (XML)"),
+        arg("--out", required=True, help="folder for the .typ sections and docs.pdf"),
+        arg("--lang", choices=("ru", "en"), help="language (default: the file's)"),
+        arg("--templates", help="folder of templates overriding the bundled ones"),
+    )
 
 
 def _register_all() -> None:
-    """Import the modules that register the remaining sub-commands, after this
-    module's own so that `--help` lists the commands in the order of the chain
-    (montecarlo before budget: the split keeps the sorter from reordering them)."""
-    from strapcal.cli import montecarlo  # noqa: F401
-
-    # isort: split
-    from strapcal.cli import budget, codegen, render  # noqa: F401
+    """Register the sub-commands: the table, then the modules that register their own
+    with `strapcal.cli.command.command` (one import line per module; they are imported
+    at start, so their top-level imports must stay light)."""
+    _table()
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -167,10 +180,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"strapcal {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for name, (help_text, configure, fn) in COMMANDS.items():
-        p = sub.add_parser(name, help=help_text, description=help_text)
-        configure(p)
-        p.set_defaults(handler=fn)
+    for entry in COMMANDS.values():
+        entry.add_to(sub)
     return parser
 
 
@@ -178,7 +189,7 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of the `strapcal` console script."""
     args = build_parser().parse_args(argv)
     try:
-        return args.handler(args)
+        return args.command_entry.run(args)
     except BrokenPipeError:
         # The reader of our output went away (strapcal plan … | head): not an error.
         sys.stderr.close()

@@ -11,7 +11,6 @@ import csv
 import math
 import sys
 
-from strapcal.cli.command import command
 from strapcal.cli.text_table import short, text_table
 from strapcal.service import ServiceFile
 
@@ -102,15 +101,8 @@ def budget_text(service: ServiceFile) -> str:
     )
 
 
-def _budget_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("service", help="the service file (XML)")
-    p.add_argument("--format", choices=("text", "csv"), default="text")
-
-
-@command(
-    "budget", "error budget of the plan and the stand requirements (no data needed)", _budget_args
-)
-def _budget(args: argparse.Namespace) -> int:
+def budget_command(args: argparse.Namespace) -> int:
+    """`strapcal budget`: the budget as text or CSV on standard output."""
     from strapcal.service.loader import load_service_file
 
     sf = load_service_file(args.service)

@@ -6,12 +6,13 @@ from __future__ import annotations
 
 import argparse
 import csv
-from typing import IO
+from typing import IO, TYPE_CHECKING
 
-from strapcal.analysis.montecarlo.report import MonteCarloReport
-from strapcal.cli.command import command
 from strapcal.cli.text_table import short, text_table
 from strapcal.errors import StrapcalError
+
+if TYPE_CHECKING:  # the analysis loads only when the command runs
+    from strapcal.analysis.montecarlo.report import MonteCarloReport
 
 MC_COLUMNS = (
     "method",
@@ -87,22 +88,8 @@ def write_montecarlo_csv(report: MonteCarloReport, fh: IO[str]) -> None:
         )
 
 
-def _mc_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("service", help="the service file (XML)")
-    p.add_argument("--truth", required=True, help="the truth file (XML)")
-    p.add_argument("--runs", type=int, default=100, help="simulated calibrations (default 100)")
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--jobs", type=int, default=None, help="processes (default: all cores)")
-    p.add_argument("--out", help="also write the table as CSV to this file")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
-
-
-@command(
-    "montecarlo",
-    "simulated calibrations: spread of the estimates against the predicted σ",
-    _mc_args,
-)
-def _montecarlo(args: argparse.Namespace) -> int:
+def montecarlo_command(args: argparse.Namespace) -> int:
+    """`strapcal montecarlo`: the table on standard output, optionally as CSV."""
     from strapcal.analysis.montecarlo.report import run_montecarlo
     from strapcal.service.loader import load_service_file
     from strapcal.simulate.truth import load_truth

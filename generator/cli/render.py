@@ -1,4 +1,4 @@
-"""Sub-commands `protocol`, `sign`, `verify` and `docs` (registered with `cli.command`).
+"""Sub-commands `protocol`, `sign`, `verify` and `docs` (listed in `strapcal.cli.app`).
 
 Passphrases come from STRAPCAL_SIGN_PASSPHRASE or a prompt (signing.read_passphrase),
 never from the command line, and are never printed.
@@ -10,28 +10,6 @@ import argparse
 import os
 import tempfile
 from pathlib import Path
-
-from strapcal.cli.command import command
-
-
-def _signer_options(p: argparse.ArgumentParser, default_label: str) -> None:
-    p.add_argument("--signer-label", default=default_label, help="role shown in the stamp")
-    p.add_argument("--reason", default="Calibration protocol approved", help="signature reason")
-    p.add_argument("--location", default="", help="signature location")
-    p.add_argument("--field", help="signature field name (default signature-N)")
-    p.add_argument(
-        "--time",
-        help="signing time, ISO 8601 (default SOURCE_DATE_EPOCH, else the protocol's date)",
-    )
-
-
-def _protocol_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("results", help="the results file (XML)")
-    p.add_argument("--out", required=True, help="the PDF to write")
-    p.add_argument("--lang", choices=("ru", "en"), help="language (default: the service file's)")
-    p.add_argument("--code", help="folder of generated code to hash into the traceability section")
-    p.add_argument("--sign", metavar="KEY.p12", help="sign with this PKCS#12 key (engineer)")
-    _signer_options(p, "Calibration engineer")
 
 
 def _request(args: argparse.Namespace, p12: str):
@@ -49,8 +27,8 @@ def _request(args: argparse.Namespace, p12: str):
     )
 
 
-@command("protocol", "render the calibration protocol (PDF) from a results file", _protocol_args)
-def _protocol(args: argparse.Namespace) -> int:
+def protocol_command(args: argparse.Namespace) -> int:
+    """`strapcal protocol`: render (and optionally sign) the PDF."""
     from strapcal.render.protocol.document import write_protocol
     from strapcal.render.protocol.sign import sign_protocol
 
@@ -73,15 +51,8 @@ def _protocol(args: argparse.Namespace) -> int:
     return 0
 
 
-def _sign_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("pdf", help="the protocol PDF (signed or not)")
-    p.add_argument("--key", required=True, metavar="KEY.p12", help="PKCS#12 key of the signer")
-    p.add_argument("--out", required=True, help="the signed PDF to write (may be the input)")
-    _signer_options(p, "QA")
-
-
-@command("sign", "add a signature to a protocol (incremental: earlier ones stay valid)", _sign_args)
-def _sign(args: argparse.Namespace) -> int:
+def sign_command(args: argparse.Namespace) -> int:
+    """`strapcal sign`: add a signature to a PDF."""
     from strapcal.render.protocol.sign import sign_protocol
 
     field = sign_protocol(Path(args.pdf), Path(args.out), _request(args, args.key))
@@ -89,19 +60,8 @@ def _sign(args: argparse.Namespace) -> int:
     return 0
 
 
-def _verify_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("pdf", help="the signed PDF")
-    p.add_argument(
-        "--trust",
-        required=True,
-        action="append",
-        metavar="CERT.pem",
-        help="trusted CA certificate (repeatable)",
-    )
-
-
-@command("verify", "check every signature of a PDF: integrity and trust", _verify_args)
-def _verify(args: argparse.Namespace) -> int:
+def verify_command(args: argparse.Namespace) -> int:
+    """`strapcal verify`: one line per signature, then the verdict."""
     from strapcal.render.protocol.sign import verify_protocol
 
     reports = verify_protocol(Path(args.pdf), [Path(t) for t in args.trust])
@@ -121,15 +81,8 @@ def _verify(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
-def _docs_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("input", help="a results file or a service file (XML)")
-    p.add_argument("--out", required=True, help="folder for the .typ sections and docs.pdf")
-    p.add_argument("--lang", choices=("ru", "en"), help="language (default: the file's)")
-    p.add_argument("--templates", help="folder of templates overriding the bundled ones")
-
-
-@command("docs", "documentation sections (Typst and PDF): model, parameters, stand", _docs_args)
-def _docs(args: argparse.Namespace) -> int:
+def docs_command(args: argparse.Namespace) -> int:
+    """`strapcal docs`: the documentation sections."""
     from strapcal.render.docs.document import write_docs
 
     paths = write_docs(

@@ -1,0 +1,100 @@
+"""The handlers of the chain's commands: validate, inspect, plan, simulate, calibrate,
+demo (their names, help lines and arguments are in `strapcal.cli.app`). Each imports
+its stage only when it runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from strapcal.errors import StrapcalError
+
+
+def validate(args: argparse.Namespace) -> int:
+    """`strapcal validate SERVICE`: one line naming the device and the plan."""
+    from strapcal.service.loader import load_service_file
+
+    sf = load_service_file(args.service)
+    print(
+        f"{args.service}: valid — device {sf.device.id} ({sf.device.type}, serial "
+        f"{sf.device.serial}), {len(sf.device.channels)} channels, "
+        f"{len(sf.plan.positions)} positions"
+    )
+    return 0
+
+
+def inspect(args: argparse.Namespace) -> int:
+    """`strapcal inspect SERVICE --data DIR`: the quality table, then every limit broken."""
+    from strapcal.cli.inspect_table import quality_table
+    from strapcal.readers import read_data, scan
+    from strapcal.readers.quality import check_limits
+    from strapcal.service import QualityLimits
+    from strapcal.service.loader import load_service_file
+
+    sf = load_service_file(args.service)
+    raw = read_data(sf, args.data)
+    # Show every position first, then judge them against the service file's limits.
+    anything = QualityLimits(1.0, 2**62, 1.0, 0.0, 1.0)
+    print(quality_table(scan(raw, anything)))
+    problems = []
+    for pos in raw.positions:
+        try:
+            check_limits(
+                pos.quality, raw.places.get(pos.position, {}), raw.limits, raw.checksum_name
+            )
+        except StrapcalError as err:
+            problems.append(str(err))
+    for text in problems:
+        sys.stderr.write(f"strapcal: {text}\n")
+    return 1 if problems else 0
+
+
+def plan(args: argparse.Namespace) -> int:
+    """`strapcal plan SERVICE`: the stand's program as CSV or XML."""
+    from strapcal.service.loader import load_service_file
+    from strapcal.service.program import write_program_csv, write_program_xml
+
+    sf = load_service_file(args.service)
+    write = write_program_csv if args.format == "csv" else write_program_xml
+    if args.out:
+        from strapcal.atomic import atomic_text
+
+        with atomic_text(args.out) as fh:
+            write(sf, fh)
+    else:
+        write(sf, sys.stdout)
+    return 0
+
+
+def simulate(args: argparse.Namespace) -> int:
+    """`strapcal simulate`: raw files in the device's format from a truth file."""
+    from strapcal.cli.faults import parse_faults
+    from strapcal.service.loader import load_service_file
+    from strapcal.simulate.files import simulate as write_raw
+    from strapcal.simulate.truth import load_truth
+
+    sf = load_service_file(args.service)
+    truth = load_truth(args.truth, sf)
+    files = write_raw(sf, truth, args.out, args.seed, parse_faults(args.fault, args.seed))
+    print(f"wrote {len(files)} raw file(s) to {args.out}")
+    return 0
+
+
+def calibrate(args: argparse.Namespace) -> int:
+    """`strapcal calibrate`: the results file of a run."""
+    from strapcal.analysis.pipeline import calibrate_to_file
+
+    path = calibrate_to_file(args.service, args.data, args.out, quiet=args.quiet)
+    print(f"results: {path}")
+    return 0
+
+
+def demo(args: argparse.Namespace) -> int:
+    """`strapcal demo`: the whole chain on a bundled example."""
+    from strapcal.cli.demo import run_demo
+
+    for line in run_demo(args.example, Path(args.out), args.data, quiet=args.quiet):
+        print(line)
+    return 0
