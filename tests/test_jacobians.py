@@ -185,5 +185,5 @@ def test_concurrent_writers(tmp_path: Path) -> None:
     ]
     hashes = {p.communicate(timeout=120)[0].strip() for p in procs}
     assert all(p.returncode == 0 for p in procs) and len(hashes) == 1
-    files = list(tmp_path.iterdir())
+    files = [f for f in tmp_path.iterdir() if f.name != ".secret"]  # the cache's HMAC key
     assert [f.name for f in files] == [f"jac-{hashes.pop()}.py"]

@@ -4,7 +4,7 @@
 position view ("instant", "full-turn"): the reading n and its derivatives with
 respect to the stand parameters (eq. 12) and the channel parameters (eq. 13),
 derived by strapcal.model.jacobian_source and kept as text in the on-disk cache of
-strapcal.model.jacobian_cache (see there for its directory and key).
+strapcal.model.derived (key: strapcal.model.jacobian_cache.model_key).
 """
 
 from __future__ import annotations
@@ -15,18 +15,13 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from strapcal.model.jacobian_cache import (
-    cache_directory,
-    exec_source,
-    load_cached,
-    model_key,
-    store_source,
-)
+from strapcal.model import derived
+from strapcal.model.jacobian_cache import model_key
 from strapcal.model.jacobian_source import CHANNEL_PARAMETERS, generate_source, normalise_model
 from strapcal.model.kinematics import rate_of
 from strapcal.service import Position, Stand
 
-_MEMORY: dict[str, ChannelJacobians] = {}
+_MEMORY: dict[tuple[str, str], ChannelJacobians] = {}
 
 
 @dataclass(frozen=True)
@@ -133,21 +128,20 @@ def model_jacobians(
     """
     kind, view = normalise_model(kind, view)
     key = model_key(stand, kind, view)
-    directory = cache_directory(cache_dir)
-    memo = f"{directory}/{key}"
-    if memo in _MEMORY:
-        return _MEMORY[memo]
-    path = directory / f"jac-{key}.py"
-    namespace = load_cached(path, key)
-    if namespace is None:
-        source = generate_source(stand, kind, view, key)
-        store_source(path, source)
-        namespace = exec_source(source, str(path))
-    jac = ChannelJacobians(kind, view, key, namespace, str(path))
-    _MEMORY[memo] = jac
-    return jac
+    path = derived.cache_file("jac", key, cache_dir)
+    if (str(path), key) not in _MEMORY:
+        namespace = derived.cached_namespace(
+            "jac",
+            key,
+            lambda: generate_source(stand, kind, view, key),
+            cache_dir,
+            ("reading", "d_stand", "d_channel"),
+        )
+        _MEMORY[(str(path), key)] = ChannelJacobians(kind, view, key, namespace, str(path))
+    return _MEMORY[(str(path), key)]
 
 
 def clear_memory() -> None:
     """Forget the models loaded in this process (the disk cache stays)."""
     _MEMORY.clear()
+    derived.clear_memory()

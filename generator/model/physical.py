@@ -7,7 +7,7 @@ the frame C = [e; (−p−q)/√2; (−p+q)/√2] of eq. (8): a gyro's τ, ρ, �
 ((rad/s)/(m/s^2)) and an accelerometer's rate cross-sensitivity
 rate_cross_1..3 ((m/s^2)/(rad/s), same sign convention: e·a = μ + β·n + c·C·ω).
 σ by the delta method, Cov_p = J·Cov_K·Jᵀ, J the exact derivative of the view
-(SymPy-derived once per process, lambdified).
+(SymPy-derived once, kept in the derivation cache: strapcal.model.view_source).
 
 The view is singular at α_Z = 0 or 180° (α_X undefined): refused there.
 """
@@ -77,17 +77,11 @@ def _check_kind(kind: str) -> None:
 
 @cache
 def _view_functions(kind: str) -> tuple[Callable[..., object], Callable[..., object]]:
-    """Lambdified view values and their Jacobian with respect to the K row."""
-    import sympy as sp
-    from strapcal.model import symbolic as S
+    """The view's values and their Jacobian with respect to the K row, as NumPy
+    functions (SymPy-derived once, then from the derivation cache)."""
+    from strapcal.model.view_source import view_functions
 
-    exprs = S.inverse_view(kind)
-    vec = sp.Matrix([exprs[n] for n in NAMES[kind]])
-    jac = vec.jacobian(sp.Matrix(S.K_SYMBOLS))
-    return (
-        sp.lambdify(S.K_SYMBOLS, vec, "numpy", cse=True),
-        sp.lambdify(S.K_SYMBOLS, jac, "numpy", cse=True),
-    )
+    return view_functions(kind, NAMES[kind])
 
 
 def _validate(kind: str, k: np.ndarray, channel: str) -> None:
