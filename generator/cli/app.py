@@ -161,6 +161,12 @@ def _table() -> None:
         arg("--lang", choices=("ru", "en"), help="language (default: the file's)"),
         arg("--templates", help="folder of templates overriding the bundled ones"),
     )
+    lazy(
+        "cache",
+        "fill the derivation cache ahead of time, or show where it lives",
+        "strapcal.cli.cache:cache_command",
+        arg("--warm", metavar="SERVICE", help="derive every model this service file needs"),
+    )
 
 
 def _register_all() -> None:

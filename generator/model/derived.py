@@ -43,6 +43,8 @@ _HEADER = re.compile(
 )
 _SECRET_NAME = ".secret"
 _MEMORY: dict[str, dict[str, Any]] = {}
+# (file, derived now?) of every product this process took from disk or derived.
+_LOADED: list[tuple[Path, bool]] = []
 
 
 def cache_directory(cache_dir: str | os.PathLike[str] | None = None) -> Path:
@@ -128,6 +130,7 @@ def cached_namespace(
         return _MEMORY[memo]
     secret = _secret(directory)
     namespace = _load_verified(path, name, key, secret, tuple(required))
+    _LOADED.append((path, namespace is None))
     if namespace is None:
         source = derive()
         namespace = _execute(source, str(path))
@@ -142,9 +145,15 @@ def cache_file(name: str, key: str, cache_dir: str | os.PathLike[str] | None = N
     return cache_directory(cache_dir) / f"{name}-{key}.py"
 
 
+def loaded_products() -> list[tuple[Path, bool]]:
+    """(cache file, derived in this process?) of each product loaded so far."""
+    return list(_LOADED)
+
+
 def clear_memory() -> None:
     """Forget the products loaded in this process (the disk cache stays)."""
     _MEMORY.clear()
+    _LOADED.clear()
 
 
 def _execute(source: str, filename: str) -> dict[str, Any]:

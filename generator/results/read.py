@@ -26,8 +26,8 @@ from strapcal.results.write import (
     STRS,
     FieldSpec,
     field_specs,
+    first_schema_error,
     record_tag,
-    results_schema,
 )
 
 _Q = f"{{{NS}}}"
@@ -67,7 +67,7 @@ def _parse(data: bytes, name: str) -> etree._Element:
 
 def _validate(root: etree._Element, name: str) -> None:
     """Check against schema/results.xsd; the first violation is the error."""
-    error = next(iter(results_schema().iter_errors(root)), None)
+    error = first_schema_error(root)
     if error is None:
         return
     line = getattr(error, "sourceline", None)

@@ -23,11 +23,14 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-import xmlschema
 from lxml import etree
 from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.results import Results
+from strapcal.service.xmlsafe import passes_fast
+
+if typing.TYPE_CHECKING:  # loaded only to explain a violation
+    import xmlschema
 
 NS = "urn:strapcal:results:1"
 _Q = f"{{{NS}}}"
@@ -113,8 +116,18 @@ def field_specs(cls: type) -> tuple[FieldSpec, ...]:
 @functools.cache
 def results_schema() -> xmlschema.XMLSchema10:
     """The results XSD (package data `strapcal.schema/results.xsd`)."""
+    import xmlschema
+
     text = importlib.resources.files("strapcal.schema").joinpath("results.xsd").read_text("utf-8")
     return xmlschema.XMLSchema10(text)
+
+
+def first_schema_error(root: etree._Element) -> Any:
+    """The first violation of results.xsd in `root` (xmlschema's error), or None;
+    libxml2 checks first, so a valid tree never waits on xmlschema."""
+    if passes_fast(root, "results.xsd"):
+        return None
+    return next(iter(results_schema().iter_errors(root)), None)
 
 
 # ---------------------------------------------------------------- dataclass -> tree
@@ -209,7 +222,7 @@ def results_to_tree(results: Results, path: str = "") -> etree._Element:
         _fill(root, results, ROOT)
     except (TypeError, ValueError) as exc:  # ValueError: lxml refuses non-XML characters
         raise StrapcalError(path, "", f"cannot write results: {exc}") from exc
-    error = next(iter(results_schema().iter_errors(root)), None)
+    error = first_schema_error(root)
     if error is not None:
         raise StrapcalError(path, error.path or "", f"results break the schema: {error.reason}")
     return root

@@ -12,11 +12,14 @@ import functools
 import importlib.resources
 import math
 import re
+from typing import TYPE_CHECKING
 
-import xmlschema
 from lxml import etree
 from strapcal.errors import StrapcalError
 from strapcal.service import units
+
+if TYPE_CHECKING:  # xmlschema loads only to explain a violation
+    import xmlschema
 
 _DECLARATION = re.compile(rb"<!\s*(DOCTYPE|ENTITY)", re.IGNORECASE)
 _MAX_BYTES = 64 * 1024 * 1024  # a service or results file is small; refuse anything huge
@@ -77,11 +80,28 @@ def parse_xml(path: str) -> etree._ElementTree:
     return parse_bytes(read_bytes(path), path)
 
 
+def _schema_text(xsd_name: str) -> str:
+    return importlib.resources.files("strapcal.schema").joinpath(xsd_name).read_text("utf-8")
+
+
 @functools.lru_cache(maxsize=8)
 def schema(xsd_name: str) -> xmlschema.XMLSchema10:
     """The XSD 1.0 schema `xsd_name` shipped in strapcal.schema (cached)."""
-    text = importlib.resources.files("strapcal.schema").joinpath(xsd_name).read_text("utf-8")
-    return xmlschema.XMLSchema10(text)
+    import xmlschema
+
+    return xmlschema.XMLSchema10(_schema_text(xsd_name))
+
+
+def passes_fast(tree: etree._ElementTree | etree._Element, xsd_name: str) -> bool:
+    """True when libxml2 finds `tree` valid against `xsd_name` (then xmlschema, slow to
+    load and run, is not needed; a rejection is explained by xmlschema)."""
+    return bool(_fast_schema(xsd_name).validate(tree))
+
+
+@functools.lru_cache(maxsize=8)
+def _fast_schema(xsd_name: str) -> etree.XMLSchema:
+    """The same schema compiled by libxml2: a valid file passes in milliseconds."""
+    return etree.XMLSchema(etree.fromstring(_schema_text(xsd_name).encode("utf-8"), _parser()))
 
 
 def local_name(elem: etree._Element) -> str:
@@ -125,7 +145,12 @@ def _schema_reason(err: xmlschema.XMLSchemaValidationError) -> str:
 
 def validate(tree: etree._ElementTree, xsd_name: str, path: str) -> None:
     """Validate `tree` against the shipped schema `xsd_name`; StrapcalError naming
-    the line and element of the first violation."""
+    the line and element of the first violation.
+
+    libxml2 checks first; only a file it rejects goes through xmlschema, whose
+    messages name the violation (a file either accepts is valid)."""
+    if passes_fast(tree, xsd_name):
+        return
     for err in schema(xsd_name).iter_errors(tree):
         elem = err.elem if isinstance(err.elem, etree._Element) else None
         if elem is None:

@@ -154,7 +154,7 @@ def _inputs_source(stand: Stand) -> str:
 
 
 @lru_cache(maxsize=8)
-def _input_jacobians(stand: Stand) -> dict[str, Callable[..., np.ndarray]]:
+def input_jacobians(stand: Stand) -> dict[str, Callable[..., np.ndarray]]:
     """∂R̄/∂s (7, 8) of a static and a turning position's mean input, over STAND_SYMBOLS."""
     key = derivation_key(
         "rbar",
@@ -176,7 +176,7 @@ def mean_sensitivities(
 ) -> np.ndarray:
     """∂Ȳ_k/∂s for each position (n, 8) in reading units per SI stand unit (STAND_PARAMETERS),
     the Ω_c column per unit *relative* rate error (the service file's accuracy)."""
-    jac = _input_jacobians(stand)
+    jac = input_jacobians(stand)
     G = np.zeros((len(positions), 8))
     for n, p in enumerate(positions):
         src = p.source

@@ -1,0 +1,122 @@
+"""Latency benchmark: each command of issue 16 timed as a whole process.
+
+    python benchmarks/latency.py [--runs 5] [--only calibrate,codegen] [--cold/--no-cold]
+
+Every command runs `--runs` times with a warm derivation cache (filled once before
+the timing) and, unless `--no-cold`, `--runs` times with a cold one (a fresh empty
+cache directory per run). The baseline `python -c "import numpy"` runs once before
+each timed run, in the same loop, so both see the same load; the ratio is the
+command's median over the baseline's median. The commands run on the bundled bib
+example (210 positions), the results file that `calibrate` writes, in a temporary
+folder. Goals from the issue's table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+BIB = ROOT / "examples" / "bib"
+
+# (name, arguments after `strapcal`, goal ratio to `import numpy`)
+COMMANDS = (
+    ("--help", ["--help"], 3.0),
+    ("validate", ["validate", str(BIB / "service.xml")], 5.0),
+    (
+        "calibrate",
+        ["calibrate", str(BIB / "service.xml"), "--data", str(BIB / "data"), "--out", "{tmp}/cal"],
+        15.0,
+    ),
+    ("protocol", ["protocol", "{results}", "--out", "{tmp}/protocol.pdf", "--lang", "en"], 20.0),
+    ("codegen", ["codegen", "{results}", "--lang", "c", "--out", "{tmp}/code"], 6.0),
+    ("demo", ["demo", "--example", "bib", "--out", "{tmp}/demo", "--quiet"], 80.0),
+)
+
+
+def strapcal() -> list[str]:
+    """The installed console script next to this Python, else `python -m strapcal`."""
+    script = Path(sys.executable).with_name("strapcal")
+    return [str(script)] if script.exists() else [sys.executable, "-m", "strapcal"]
+
+
+def timed(cmd: list[str], env: dict[str, str]) -> float:
+    """Wall time (s) of one whole process; its output is discarded, failure is fatal."""
+    t0 = time.perf_counter()
+    done = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    dt = time.perf_counter() - t0
+    if done.returncode != 0:
+        raise SystemExit(f"{' '.join(cmd)} failed:\n{done.stderr.decode()}")
+    return dt
+
+
+def measure(
+    args: list[str], runs: int, env: dict[str, str], cold_root: Path | None
+) -> tuple[float, float]:
+    """(median of the command, median of the baseline run before each), seconds."""
+    base, cmd = [], []
+    for n in range(runs):
+        base.append(timed([sys.executable, "-c", "import numpy"], env))
+        run_env = dict(env)
+        if cold_root is not None:  # a fresh, empty derivation cache
+            fresh = cold_root / f"cold-{n}"
+            shutil.rmtree(fresh, ignore_errors=True)
+            run_env["STRAPCAL_CACHE_DIR"] = str(fresh)
+        cmd.append(timed(strapcal() + args, run_env))
+    return statistics.median(cmd), statistics.median(base)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--only", help="comma-separated command names (default: all)")
+    ap.add_argument("--no-cold", dest="cold", action="store_false", help="warm cache only")
+    opts = ap.parse_args()
+    chosen = set(opts.only.split(",")) if opts.only else None
+    with tempfile.TemporaryDirectory(prefix="strapcal-latency-") as tmp_name:
+        tmp = Path(tmp_name)
+        env = {**os.environ, "STRAPCAL_CACHE_DIR": str(tmp / "warm-cache")}
+        env.pop("SOURCE_DATE_EPOCH", None)
+        # Fill the warm cache and make the results file the later commands read.
+        subprocess.run(
+            strapcal()
+            + ["calibrate", str(BIB / "service.xml"), "--data", str(BIB / "data")]
+            + ["--out", str(tmp / "results"), "--quiet"],
+            env=env,
+            check=True,
+            stdout=subprocess.DEVNULL,
+        )
+        fill = {"tmp": str(tmp), "results": str(tmp / "results" / "results.xml")}
+        print(
+            f"{'command':10s} {'cache':5s} {'median s':>9s} {'numpy s':>8s} {'ratio':>7s} "
+            f"{'goal':>6s}  verdict"
+        )
+        for name, template, goal in COMMANDS:
+            if chosen and name not in chosen:
+                continue
+            args = [a.format(**fill) for a in template]
+            if name == "calibrate":
+                args.append("--quiet")
+            for label, cold in (("warm", None), ("cold", tmp / "cold")):
+                if label == "cold" and not opts.cold:
+                    continue
+                t_cmd, t_np = measure(args, opts.runs, env, cold)
+                ratio = t_cmd / t_np
+                # The goals are for the warm cache; a cold run pays the derivation once.
+                verdict = ("met" if ratio <= goal else "NOT met") if label == "warm" else "-"
+                print(
+                    f"{name:10s} {label:5s} {t_cmd:9.3f} {t_np:8.3f} {ratio:6.1f}x "
+                    f"{goal:5.0f}x  {verdict}",
+                    flush=True,
+                )
+
+
+if __name__ == "__main__":
+    main()
