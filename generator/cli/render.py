@@ -30,7 +30,6 @@ def _request(args: argparse.Namespace, p12: str):
 def protocol_command(args: argparse.Namespace) -> int:
     """`strapcal protocol`: render (and optionally sign) the PDF."""
     from strapcal.render.protocol.document import write_protocol
-    from strapcal.render.protocol.sign import sign_protocol
 
     out = Path(args.out)
     code = Path(args.code) if args.code else None
@@ -38,6 +37,8 @@ def protocol_command(args: argparse.Namespace) -> int:
         write_protocol(Path(args.results), out, args.lang, code)
         print(f"protocol: {out}")
         return 0
+    from strapcal.render.protocol.sign import sign_protocol  # pyHanko only when signing
+
     req = _request(args, args.sign)  # ask before the render, not after it
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.", suffix=".unsigned.pdf")
