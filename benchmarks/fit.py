@@ -9,6 +9,7 @@ seeds, so peak memory (ru_maxrss of the worker) is the fit's own.
 
     /opt/venv/bin/python benchmarks/fit.py            # the full run (minutes)
     /opt/venv/bin/python benchmarks/fit.py --quick    # small sizes, a smoke test
+    /opt/venv/bin/python benchmarks/fit.py --static-only   # the static plan alone, 10 M, d 2
 
 Compared: strapcal (Accumulator over chunks of 65536 samples, then one
 factorisation for all channels) against PolynomialFeatures + LinearRegression on
@@ -78,9 +79,10 @@ def truth(degree: int) -> np.ndarray:
 
 
 def chunks(
-    n_samples: int, degree: int, chunk: int = CHUNK
+    n_samples: int, degree: int, chunk: int = CHUNK, static: bool = False
 ) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:
-    """The benchmark data, position by position, in chunks of ≤ `chunk` samples."""
+    """The benchmark data, position by position, in chunks of ≤ `chunk` samples;
+    `static`: no vibration or jitter, each position's R is one vector (a static plan)."""
     rng = np.random.default_rng(SEED + 1)
     u = rng.normal(size=(POSITIONS, 3))
     u *= (G * rng.uniform(0.6, 1.4, POSITIONS) / np.linalg.norm(u, axis=1))[:, None]
@@ -93,21 +95,22 @@ def chunks(
             n = min(chunk, per[p] - start)
             r = np.random.default_rng([SEED, p, c])
             X = np.empty((n, 7))
-            X[:, 0:3] = u[p] + 0.05 * G * r.normal(size=(n, 3))
-            X[:, 3:6] = w[p] + 0.01 * r.normal(size=(n, 3))
+            shake = 0.0 if static else 1.0
+            X[:, 0:3] = u[p] + shake * 0.05 * G * r.normal(size=(n, 3))
+            X[:, 3:6] = w[p] + shake * 0.01 * r.normal(size=(n, 3))
             X[:, 6] = 0.0
             N = _monomials(feats, X) @ K.T + r.normal(size=(n, C))
             yield f"P{p + 1}", np.column_stack([np.ones(n), X[:, :6]]), N
 
 
-def work_strapcal(n_samples: int, degree: int, chunk: int) -> dict:
+def work_strapcal(n_samples: int, degree: int, chunk: int, static: bool = False) -> dict:
     from strapcal.fit.accumulate import Accumulator, nominal_input_scale
     from strapcal.fit.solve import solve_channels
 
     feats = features(degree)
     acc = Accumulator(feats, C, nominal_input_scale(G * 1.5, 2.0))
     t_acc = 0.0
-    for name, R, N in chunks(n_samples, degree, chunk):
+    for name, R, N in chunks(n_samples, degree, chunk, static):
         t0 = time.perf_counter()
         acc.add(name, R, N)
         t_acc += time.perf_counter() - t0
@@ -122,7 +125,7 @@ def work_strapcal(n_samples: int, degree: int, chunk: int) -> dict:
     }
 
 
-def work_sklearn(n_samples: int, degree: int, chunk: int) -> dict:
+def work_sklearn(n_samples: int, degree: int, chunk: int, static: bool = False) -> dict:
     from sklearn.linear_model import LinearRegression
     from sklearn.preprocessing import PolynomialFeatures
 
@@ -130,7 +133,7 @@ def work_sklearn(n_samples: int, degree: int, chunk: int) -> dict:
     resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     R, N = np.empty((n_samples, 6)), np.empty((n_samples, C))
     at = 0
-    for _, Rc, Nc in chunks(n_samples, degree, chunk):  # filled in place: no copies
+    for _, Rc, Nc in chunks(n_samples, degree, chunk, static):  # filled in place: no copies
         R[at : at + len(Rc)], N[at : at + len(Rc)] = Rc[:, 1:], Nc
         at += len(Rc)
     t0 = time.perf_counter()
@@ -145,9 +148,12 @@ def work_sklearn(n_samples: int, degree: int, chunk: int) -> dict:
     return {"seconds": seconds, "coef": coef}
 
 
-def run(which: str, n_samples: int, degree: int, chunk: int = CHUNK) -> dict | None:
+def run(
+    which: str, n_samples: int, degree: int, chunk: int = CHUNK, static: bool = False
+) -> dict | None:
     """One worker in a subprocess; None if it ran out of memory."""
-    cmd = [sys.executable, __file__, "--worker", which, str(n_samples), str(degree), str(chunk)]
+    kind = f"{which}-static" if static else which
+    cmd = [sys.executable, __file__, "--worker", kind, str(n_samples), str(degree), str(chunk)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         tail = proc.stderr.strip().splitlines()[-1:] or ["?"]
@@ -155,7 +161,7 @@ def run(which: str, n_samples: int, degree: int, chunk: int = CHUNK) -> dict | N
         return None
     out = json.loads(proc.stdout.strip().splitlines()[-1])
     print(
-        f"  {which:8s} n={n_samples:>11,d} d={degree}: {out['seconds']:8.2f} s, "
+        f"  {kind:15s} n={n_samples:>11,d} d={degree}: {out['seconds']:8.2f} s, "
         f"peak {out['maxrss_mb']:9.1f} MB",
         flush=True,
     )
@@ -167,16 +173,18 @@ def max_relative_difference(a: dict, b: dict) -> float:
     return max(abs(x - y) / abs(y) for k in b for x, y in zip(a[k], b[k]))
 
 
-def compare(degree: int, sizes: list[int]) -> dict:
+def compare(degree: int, sizes: list[int], static: bool = False) -> dict:
     """sklearn at the largest size that fits, strapcal at the same size."""
     for n in sizes:
-        sk = run("sklearn", n, degree)
+        sk = run("sklearn", n, degree, static=static)
         if sk is not None:
             break
     else:
         return {"degree": degree, "sklearn": "did not fit at any size"}
     # Best of three: the machine is shared, and the first run pays for cold caches.
-    st = min((run("strapcal", n, degree) for _ in range(3)), key=lambda r: r["seconds"])
+    st = min(
+        (run("strapcal", n, degree, static=static) for _ in range(3)), key=lambda r: r["seconds"]
+    )
     K = truth(degree)
     names = [f.name for f in features(degree)]
     truth_err = max(
@@ -186,6 +194,7 @@ def compare(degree: int, sizes: list[int]) -> dict:
     )
     return {
         "degree": degree,
+        "static": static,
         "n_samples": n,
         "time_ratio": sk["seconds"] / st["seconds"],
         "memory_ratio": sk["maxrss_mb"] / st["maxrss_mb"],
@@ -203,10 +212,13 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--worker", nargs=4, metavar=("WHICH", "N", "DEGREE", "CHUNK"))
     ap.add_argument("--quick", action="store_true", help="small sizes only")
+    ap.add_argument("--static-only", action="store_true", help="the static comparison alone")
     args = ap.parse_args()
     if args.worker:
         which, (n, d, chunk) = args.worker[0], map(int, args.worker[1:])
-        out = (work_strapcal if which == "strapcal" else work_sklearn)(n, d, chunk)
+        static = which.endswith("-static")
+        work = work_strapcal if which.startswith("strapcal") else work_sklearn
+        out = work(n, d, chunk, static)
         out["maxrss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         print(json.dumps(out))
         return
@@ -215,7 +227,12 @@ def main() -> None:
         if args.quick
         else ([10_000_000, 7_000_000, 5_000_000, 3_000_000], [1_000_000, 100_000_000])
     )
+    if args.static_only:
+        print(json.dumps(compare(2, big, static=True), indent=2))
+        return
     results = [compare(d, big) for d in (2, 3)]
+    # A static plan (R one vector per position): the readings-only pass, degree 2.
+    results.append(compare(2, big, static=True))
     small, large = (run("strapcal", n, 3, STREAM_CHUNK) for n in stream)
     summary = {
         "comparisons": results,

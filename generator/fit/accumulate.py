@@ -182,6 +182,9 @@ class Accumulator:
                 np.zeros((self._m, self._m)),
                 np.zeros(self.n_channels),
             )
+        if R.shape[0] > 1 and np.array_equal(R, np.broadcast_to(R[0], R.shape)):
+            self._add_constant(part, R[0], N)  # a static position: R does not vary
+            return
         for start in range(0, R.shape[0], BLOCK):
             self._add_block(part, R[start : start + BLOCK], N[start : start + BLOCK])
 
@@ -226,7 +229,27 @@ class Accumulator:
         mean = (Zm @ self._ones[:b]) / b
         W = self._W[:, :b]
         np.subtract(Zm, mean[:, None], out=W)
-        M2 = W @ W.T
+        self._merge(part, b, mean, W @ W.T)
+
+    def _add_constant(self, part: PositionStats, r: np.ndarray, N: np.ndarray) -> None:
+        """Samples that share one input vector r: φ̃ is constant, so its centred
+        moments and its co-moments with N vanish (Σφφᵀ = n·φφᵀ); only the readings'
+        mean and co-moment need a pass over the samples."""
+        b, p = N.shape[0], len(self.features)
+        Z = np.empty((self._plan.n_rows, 1))
+        self._plan.build(Z, r[None, :], 1.0 / self._scale)
+        self._add_differences(part, N.T)
+        mean = np.empty(self._m)
+        mean[:p] = Z[:p, 0]
+        mean[p:] = N.sum(axis=0) / b
+        W = N - mean[p:]
+        M2 = np.zeros((self._m, self._m))
+        M2[p:, p:] = W.T @ W
+        self._merge(part, b, mean, M2)
+
+    @staticmethod
+    def _merge(part: PositionStats, b: int, mean: np.ndarray, M2: np.ndarray) -> None:
+        """Fold b samples' mean and centred co-moment into the position's."""
         if part.count == 0:
             part.count, part.mean, part.M2 = b, mean, M2
             return
