@@ -236,7 +236,8 @@ def test_wrong_column_count(tmp_path: Path) -> None:
     assert (q.malformed, q.frames, q.samples_kept) == (1, N, N - 1)
     _fails(
         raw,
-        r"^bib_002\.csv: position S02: 1 malformed records \(0\.5 %\), limit 0 %, first at line 17$",
+        r"^bib_002\.csv: position S02: 1 malformed records \(0\.5 %\), limit 0 %, "
+        r"first at line 17 \(10 columns, expected 9\)$",
     )
 
 
@@ -248,7 +249,10 @@ def test_unparsable_number(tmp_path: Path) -> None:
     assert (q.malformed, q.samples_kept) == (1, N - 1)
     got = raw.by_name("S01").load()
     assert got.time.size == N - 1
-    _fails(raw, r"^bib_001\.csv: position S01: 1 malformed records .* first at line 123$")
+    _fails(
+        raw,
+        r"^bib_001\.csv: position S01: 1 malformed records .* first at line 123 \(t_ms = '12x4' is not an integer\)$",
+    )
 
 
 def test_nan_in_text(tmp_path: Path) -> None:
@@ -278,7 +282,7 @@ def test_comments_and_blank_lines_are_not_records(tmp_path: Path) -> None:
     raw = _read(tmp_path, iface, bib_device())
     q = _quality(raw)
     assert (q.frames, q.malformed, q.samples_kept) == (N, 1, N - 1)
-    _fails(raw, r"first at line 30$")
+    _fails(raw, r"first at line 30 \(8 columns, expected 9\)$")
     assert raw.by_name("S01").load().time.size == N - 1
 
 
@@ -338,7 +342,10 @@ def test_malformed_line_inside_block(tmp_path: Path) -> None:
     _edit_line(path, 45, lambda s: s.replace(" ", "  oops ", 1))
     raw = _read(tmp_path, bdus_d_interface())
     assert _quality(raw, "S02").malformed == 1
-    _fails(raw, r"^bdus_d_run\.txt line 36: position S02: 1 malformed records .* first at line 45$")
+    _fails(
+        raw,
+        r"^bdus_d_run\.txt line 36: position S02: 1 malformed records .* first at line 45 \(7 columns, expected 6\)$",
+    )
 
 
 def test_missing_single_file(tmp_path: Path) -> None:

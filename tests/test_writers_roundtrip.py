@@ -61,6 +61,14 @@ def plan(n_static: int = 2, n_dynamic: int = 1) -> Plan:
 def service(device: Device, iface: Interface, pl: Plan) -> ServiceFile:
     stand = Stand("stand", 55.7558 * DEG, 9.81552, 7.292115e-5)
     model = ModelSettings(tuple(ChannelModel(c.id) for c in device.channels))
+    # The fixtures write any number of samples whatever the plan's dwell: completeness
+    # has its own tests (test_completeness.py); values span their whole type (saturated).
+    iface = dataclasses.replace(
+        iface,
+        quality=dataclasses.replace(
+            iface.quality, sample_count_tolerance=100.0, max_saturated_fraction=1.0
+        ),
+    )
     return ServiceFile("svc.xml", "0" * 64, device, iface, stand, pl, model, ProtocolSettings())
 
 

@@ -17,7 +17,6 @@ from strapcal.fit.channels import ChannelSpec, union_features
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
-from strapcal.readers.quality import check_limits
 from strapcal.readers.samples import Quality, SampleChunk
 from strapcal.service import Position, ServiceFile
 
@@ -155,7 +154,7 @@ def collect(
         )
         if with_temperature:
             out.mean_temperature[pos.name] = temperature
-        check_limits(samples.quality, raw.places.get(pos.name, {}), raw.limits, raw.checksum_name)
+        raw.check(samples.quality)
         out.quality.append(samples.quality)
         out.means[pos.name] = mean
         if series is not None and series.parts:

@@ -21,7 +21,10 @@ from strapcal.readers.quality import Tally, check_limits
 from strapcal.readers.samples import PositionSamples, Quality, RawData, SampleChunk
 from strapcal.service import Interface, QualityLimits, ServiceFile
 
-__all__ = ["ServiceRawData", "read_data", "scan", "sha256_file"]
+__all__ = ["SIMULATED_MARKER", "ServiceRawData", "read_data", "scan", "sha256_file"]
+
+# The file `strapcal simulate` writes into its data folder: the data are not measured.
+SIMULATED_MARKER = "SIMULATED"
 
 
 @dataclass
@@ -33,6 +36,23 @@ class ServiceRawData(RawData):
     checksum_name: str = "no"
     places: dict[str, dict[str, str]] = field(default_factory=dict)
     headers: dict[str, dict[str, str]] = field(default_factory=dict)
+    spans: dict[str, float] = field(default_factory=dict)  # s, first to last sample + 1/rate
+    durations: dict[str, float] = field(default_factory=dict)  # s, each position's dwell
+    allow_incomplete: bool = False  # incomplete positions become `warnings`, not errors
+    warnings: list[str] = field(default_factory=list)
+    simulated: bool = False  # the folder holds the simulator's SIMULATED marker
+
+    def check(self, q: Quality) -> None:
+        """Check one read position against the limits (see `check_limits`)."""
+        check_limits(
+            q,
+            self.places.get(q.position, {}),
+            self.limits,
+            self.checksum_name,
+            self.spans.get(q.position),
+            self.durations.get(q.position, 0.0),
+            self.warnings if self.allow_incomplete else None,
+        )
 
 
 def sha256_file(path: Path, block: int = 1 << 20) -> str:
@@ -76,43 +96,71 @@ def _text_chunks(
 
 
 def _position(
-    src: layout.Source, iface: Interface, dec: Decoder, chunk: int, places: dict[str, str]
+    src: layout.Source,
+    iface: Interface,
+    dec: Decoder,
+    chunk: int,
+    places: dict[str, str],
+    spans: dict[str, float],
 ) -> PositionSamples:
-    quality = Quality(position=src.position.name, source=src.label)
+    expected = int(round(src.position.duration * iface.sample_rate))
+    name = src.position.name
+    quality = Quality(position=name, source=src.label, expected=expected)
     reader = _binary_chunks if iface.binary is not None else _text_chunks
 
     def chunks() -> Iterator[SampleChunk]:
-        tally = Tally(Quality(position=quality.position, source=quality.source))
-        yield from reader(src, iface, dec, chunk, tally)
+        tally = Tally(Quality(position=name, source=quality.source, expected=expected))
+        t0: float | None = None
+        t1 = 0.0
+        for part in reader(src, iface, dec, chunk, tally):
+            t0 = float(part.time[0]) if t0 is None else t0
+            t1 = float(part.time[-1])
+            yield part
         tally.publish(quality, places)  # only a complete pass sets the counts
+        if t0 is not None:
+            spans[name] = t1 - t0 + 1.0 / iface.sample_rate
 
     return PositionSamples(src.position.name, quality, chunks)
 
 
 def read_data(
-    service: ServiceFile, directory: str | Path, chunk_samples: int = 65536
+    service: ServiceFile,
+    directory: str | Path,
+    chunk_samples: int = 65536,
+    *,
+    allow_incomplete: bool = False,
+    follow_symlinks: bool = False,
 ) -> ServiceRawData:
     """The raw data of a run: positions in plan order, hashes of every raw file.
 
     `chunk_samples` bounds the samples per chunk (frames or records). Raises
-    StrapcalError for a missing file, block or section; the samples themselves
-    are read lazily (see `scan`).
+    StrapcalError for a missing file, block or section, or a raw-file path that
+    leaves `directory` (a symbolic link only with `follow_symlinks`); the samples
+    themselves are read lazily (see `scan`). `allow_incomplete` turns incomplete
+    positions into warnings (`ServiceRawData.warnings`).
     """
     iface = service.interface
     if (iface.binary is None) == (iface.text is None):
         raise StrapcalError(service.path, "interface", "needs exactly one of binary, text")
     dec = Decoder(service.device, iface, service.path)
-    srcs = layout.sources(service, directory)
+    srcs = layout.sources(service, directory, follow_symlinks)
     places: dict[str, dict[str, str]] = {s.position.name: {} for s in srcs}
+    spans: dict[str, float] = {}
     rels = sorted({s.rel: s.path for s in srcs}.items())
     return ServiceRawData(
         directory=str(directory),
-        positions=[_position(s, iface, dec, chunk_samples, places[s.position.name]) for s in srcs],
+        positions=[
+            _position(s, iface, dec, chunk_samples, places[s.position.name], spans) for s in srcs
+        ],
         file_sha256={rel: sha256_file(path) for rel, path in rels},
         limits=iface.quality,
         checksum_name=CHECKSUM_NAMES[iface.binary.checksum] if iface.binary else "no",
         places=places,
         headers={s.position.name: dict(s.header) for s in srcs if s.header},
+        spans=spans,
+        durations={s.position.name: s.position.duration for s in srcs},
+        allow_incomplete=allow_incomplete,
+        simulated=(Path(directory) / SIMULATED_MARKER).is_file(),
     )
 
 
@@ -128,5 +176,13 @@ def scan(raw: RawData, limits: QualityLimits | None = None) -> list[Quality]:
     info = raw if isinstance(raw, ServiceRawData) else ServiceRawData(raw.directory, [], {})
     lim = limits if limits is not None else info.limits
     for pos in raw.positions:
-        check_limits(pos.quality, info.places.get(pos.position, {}), lim, info.checksum_name)
+        check_limits(
+            pos.quality,
+            info.places.get(pos.position, {}),
+            lim,
+            info.checksum_name,
+            info.spans.get(pos.position),
+            info.durations.get(pos.position, 0.0),
+            info.warnings if info.allow_incomplete else None,
+        )
     return [p.quality for p in raw.positions]

@@ -17,6 +17,14 @@ from strapcal.service import Device, Field, Interface
 Getter = Callable[[str], np.ndarray]
 
 
+def _int_limits(f: Field) -> tuple[int | None, int | None]:
+    """The smallest and largest raw value of an integer field (None for floats)."""
+    if not f.type.startswith(("int", "uint")):
+        return None, None
+    info = np.iinfo(np.dtype(f.type))
+    return int(info.min), int(info.max)
+
+
 def _one(fields: tuple[Field, ...], role: str) -> Field | None:
     found = [f for f in fields if f.role == role]
     return found[0] if found else None
@@ -48,6 +56,11 @@ class Decoder:
         self.timestamp = _one(fields, "timestamp")
         self.angle = _one(fields, "table-angle")
         self.temperature = _one(fields, "temperature")
+        # Readings at a limit of their field's integer range are saturated.
+        self.limits = [
+            (f.name, *_int_limits(f)) for pair in self.pairs for f in pair if f is not None
+        ]
+        self.limits = [x for x in self.limits if x[1] is not None]
         self.check_finite = any(f.type.startswith("float") for f in fields) or any(
             t is not None for _, t in self.pairs
         )
@@ -90,6 +103,15 @@ class Decoder:
         timestamp across the chunks of a position. None if no row is kept.
         """
         n = index.shape[0]
+        if self.limits:
+            sat = np.zeros(n, bool)
+            for name, lo, hi in self.limits:
+                raw = get(name)
+                sat |= (raw <= lo) | (raw >= hi)
+            if sat.any():
+                tally.quality.saturated += int(sat.sum())
+                tally.note("saturated", place(int(np.flatnonzero(sat)[0])))
+        rows = np.arange(n)  # each kept row's row in the chunk, for messages
         readings = np.empty((n, len(self.pairs)))
         for c, (rf, tf) in enumerate(self.pairs):
             readings[:, c] = self._value(get, rf)
@@ -108,12 +130,30 @@ class Decoder:
             if bad.size:
                 tally.quality.nonfinite += int(bad.size)
                 tally.note("nonfinite", place(int(bad[0])))
-                readings, index = readings[ok], index[ok]
+                readings, index, rows = readings[ok], index[ok], rows[ok]
                 stamp, angle, temp = (None if x is None else x[ok] for x in (stamp, angle, temp))
         if readings.shape[0] == 0:
             return None
         tally.quality.samples_kept += readings.shape[0]
-        return SampleChunk(readings, self._time(stamp, index, state), angle, temp)
+        time = self._time(stamp, index, state)
+        self._monotonic(time, lambda i: place(int(rows[i])), tally, state)
+        return SampleChunk(readings, time, angle, temp)
+
+    @staticmethod
+    def _monotonic(
+        time: np.ndarray, place: Callable[[int], str], tally: Tally, state: dict[str, float]
+    ) -> None:
+        """Count samples whose time repeats (a duplicated frame or record) or runs back
+        (shuffled samples) against the one before, across chunks."""
+        prev = state.get("last")
+        step = np.diff(time, prepend=time[0] if prev is None else prev)
+        if prev is None:
+            step[0] = 1.0
+        state["last"] = float(time[-1])
+        for kind, bad in (("duplicates", step == 0.0), ("backwards", step < 0.0)):
+            if bad.any():
+                setattr(tally.quality, kind, getattr(tally.quality, kind) + int(bad.sum()))
+                tally.note(kind, place(int(np.flatnonzero(bad)[0])))
 
     def _time(
         self, stamp: np.ndarray | None, index: np.ndarray, state: dict[str, float]

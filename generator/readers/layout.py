@@ -14,6 +14,7 @@ from pathlib import Path
 from strapcal.errors import StrapcalError
 from strapcal.readers import binary
 from strapcal.readers.blocks import BlockHit, compile_pattern, index_blocks
+from strapcal.readers.confine import check_pattern, confine
 from strapcal.service import Plan, Position, ServiceFile
 
 
@@ -41,16 +42,13 @@ def _require(path: Path, rel: str, where: str) -> None:
         raise StrapcalError(rel, where, "raw data file is missing")
 
 
-def _per_position(service: ServiceFile, root: Path) -> list[Source]:
+def _per_position(service: ServiceFile, root: Path, follow: bool) -> list[Source]:
     lay, text = service.interface.layout, service.interface.text
     out = []
+    check_pattern(lay.file_pattern, service.path)
     for p in service.plan.positions:
-        try:
-            rel = lay.file_pattern.format(index=p.index, name=p.name)
-        except (KeyError, IndexError, ValueError) as err:
-            raise StrapcalError(
-                service.path, "interface/layout", f"bad file pattern {lay.file_pattern!r}: {err}"
-            )
+        rel = lay.file_pattern.format(index=p.index, name=p.name)
+        confine(root, rel, service.path, follow)
         _require(root / rel, rel, f"position {p.name}")
         out.append(Source(p, root / rel, rel, rel, skip_lines=text.header_lines if text else 0))
     return out
@@ -95,7 +93,7 @@ def _from_hits(
     return [found[p.name] for p in service.plan.positions]
 
 
-def _blocks(service: ServiceFile, root: Path) -> list[Source]:
+def _blocks(service: ServiceFile, root: Path, follow: bool) -> list[Source]:
     lay, text = service.interface.layout, service.interface.text
     if lay.blocks is None or text is None:
         raise StrapcalError(
@@ -104,6 +102,7 @@ def _blocks(service: ServiceFile, root: Path) -> list[Source]:
             "blocks layout needs a block pattern and a text format",
         )
     rel = lay.file
+    confine(root, rel, service.path, follow)
     _require(root / rel, rel, "")
     start = compile_pattern(lay.blocks.start, "block start", service.path)
     data = (
@@ -134,9 +133,10 @@ def _record_offsets(
     return found, record
 
 
-def _ranges(service: ServiceFile, root: Path) -> list[Source]:
+def _ranges(service: ServiceFile, root: Path, follow: bool) -> list[Source]:
     iface = service.interface
     rel = iface.layout.file
+    confine(root, rel, service.path, follow)
     path = root / rel
     _require(path, rel, "")
     by_name: dict[str, tuple[int, int]] = {}
@@ -177,29 +177,33 @@ def _ranges(service: ServiceFile, root: Path) -> list[Source]:
     return out
 
 
-def _markers(service: ServiceFile, root: Path) -> list[Source]:
+def _markers(service: ServiceFile, root: Path, follow: bool) -> list[Source]:
     lay, text = service.interface.layout, service.interface.text
     if text is None:
         raise StrapcalError(service.path, "interface/layout", "marker sections need a text format")
     rel = lay.file
+    confine(root, rel, service.path, follow)
     _require(root / rel, rel, "")
     rx = compile_pattern(lay.marker or "", "marker", service.path)
     hits = index_blocks(root / rel, rel, rx)
     return _from_hits(service, hits, root / rel, rel, text.header_lines, "section marker")
 
 
-def sources(service: ServiceFile, directory: str | Path) -> list[Source]:
-    """Per-position sources in plan order; StrapcalError for a missing file or part."""
+def sources(
+    service: ServiceFile, directory: str | Path, follow_symlinks: bool = False
+) -> list[Source]:
+    """Per-position sources in plan order; StrapcalError for a missing file or part,
+    or a path that leaves `directory` (see `confine`)."""
     root = Path(directory)
     lay = service.interface.layout
     if lay.kind == "file-per-position":
-        return _per_position(service, root)
+        return _per_position(service, root, follow_symlinks)
     if lay.kind == "blocks":
-        return _blocks(service, root)
+        return _blocks(service, root, follow_symlinks)
     if lay.kind == "sections" and lay.ranges:
-        return _ranges(service, root)
+        return _ranges(service, root, follow_symlinks)
     if lay.kind == "sections" and lay.marker:
-        return _markers(service, root)
+        return _markers(service, root, follow_symlinks)
     raise StrapcalError(
         service.path, "interface/layout", f"layout {lay.kind!r} needs ranges or a marker"
     )

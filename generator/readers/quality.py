@@ -21,6 +21,7 @@ class Tally:
 
     quality: Quality
     first: dict[str, str] = field(default_factory=dict)
+    span: float | None = None  # s from the first to the last kept sample, + 1/rate
 
     def note(self, kind: str, place: str) -> None:
         """Remember `place` if it is the first occurrence of `kind`."""
@@ -42,15 +43,56 @@ def _pct(x: float) -> str:
     return f"{100.0 * x:.3g} %"
 
 
+def completeness(
+    q: Quality, first: dict[str, str], limits: QualityLimits, span: float | None, duration: float
+) -> list[str]:
+    """What makes position `q` incomplete: its sample count (found + missing by the
+    counter) or its time span `span` (s) off the planned `duration` (s) by more than
+    the tolerance, repeated or backward sample times. Empty if complete."""
+    tol = limits.sample_count_tolerance
+    out = []
+    count = q.frames + q.missing_frames
+    if q.expected and abs(count - q.expected) > tol * q.expected:
+        out.append(
+            f"{count} samples where the plan's dwell gives {q.expected} (tolerance {_pct(tol)})"
+        )
+    elif span is not None and duration > 0 and abs(span - duration) > tol * duration:
+        out.append(
+            f"its samples span {span:.6g} s where the plan's dwell is {duration:.6g} s "
+            f"(tolerance {_pct(tol)})"
+        )
+    if q.duplicates:
+        out.append(f"{q.duplicates} duplicated samples (time repeats){_at(first, 'duplicates')}")
+    if q.backwards:
+        out.append(f"{q.backwards} samples whose time runs backwards{_at(first, 'backwards')}")
+    return out
+
+
 def check_limits(
-    q: Quality, first: dict[str, str], limits: QualityLimits, checksum_name: str
+    q: Quality,
+    first: dict[str, str],
+    limits: QualityLimits,
+    checksum_name: str,
+    span: float | None = None,
+    duration: float = 0.0,
+    incomplete: list[str] | None = None,
 ) -> None:
     """Raise StrapcalError (file, position, limit) if `q` is beyond `limits`.
 
     Fractions are of the frames or records found; the kept fraction is of the
-    samples expected (found + missing by the counter).
+    samples expected (found + missing by the counter). An incomplete position
+    (see `completeness`; `span` and `duration` in s) is an error too, unless
+    `incomplete` is a list: then each problem is appended to it as a warning.
     """
     where = f"position {q.position}"
+    gaps = completeness(q, first, limits, span, duration)
+    if gaps and incomplete is None:
+        raise StrapcalError(
+            q.source, where, "incomplete: " + "; ".join(gaps) + " (--allow-incomplete accepts it)"
+        )
+    for gap in gaps:
+        assert incomplete is not None
+        incomplete.append(f"{q.source}: {where}: incomplete: {gap}")
     found = max(q.frames, 1)
     expected = max(q.frames + q.missing_frames, 1)
     checks = [
@@ -78,6 +120,12 @@ def check_limits(
             f"{q.counter_gaps} frame-counter gaps ({q.missing_frames} frames missing), "
             f"limit {limits.max_counter_gaps}",
             "counter_gap",
+        ),
+        (
+            q.saturated / found > limits.max_saturated_fraction,
+            f"{q.saturated} samples with a reading at a limit of its raw range (saturated, "
+            f"{_pct(q.saturated / found)}), limit {_pct(limits.max_saturated_fraction)}",
+            "saturated",
         ),
         (
             q.samples_kept / expected < limits.min_samples_kept_fraction,

@@ -46,6 +46,10 @@ class Quality:
     malformed: int = 0  # text records that did not parse
     truncated_bytes: int = 0  # trailing bytes of an incomplete frame
     samples_kept: int = 0
+    expected: int = 0  # samples the plan expects (dwell × sample rate); 0: not checked
+    duplicates: int = 0  # samples whose time repeats the previous one
+    backwards: int = 0  # samples whose timestamp runs back
+    saturated: int = 0  # samples with a reading at a limit of its raw range
 
 
 @dataclass

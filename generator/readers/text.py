@@ -17,6 +17,7 @@ from strapcal.readers.quality import Tally
 from strapcal.service import TextFormat
 
 _INT_TYPES = {"int8", "uint8", "int16", "uint16", "int32", "uint32", "int64"}
+_NONFINITE = {b"nan", b"inf", b"infinity"}
 _LINE_GUESS = 96  # bytes per line assumed when sizing a read block
 
 
@@ -37,7 +38,35 @@ def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
         return None
     if arr.shape != (n_lines, len(fmt.columns)):  # blank lines skipped, or ragged
         return None
-    return arr
+    return arr if in_types(arr, fmt) else None
+
+
+def in_types(arr: np.ndarray, fmt: TextFormat) -> bool:
+    """True if every integer column of `arr` holds integers within its declared type."""
+    for j, c in enumerate(fmt.columns):
+        if c.type in _INT_TYPES:
+            col = arr[:, j]
+            info = np.iinfo(np.dtype(c.type))
+            if col.size and (col.min() < info.min or col.max() > info.max):
+                return False
+            if col.dtype.kind == "f" and not np.array_equal(col, np.floor(col)):
+                return False
+    return True
+
+
+def _token(tok: bytes, c) -> float:
+    """One token as its column's declared type (ValueError naming what is wrong)."""
+    if c.type not in _INT_TYPES or tok.lower().lstrip(b"+-") in _NONFINITE:
+        return float(tok)  # a device's NaN / Inf marks a missing value: counted as non-finite
+    try:
+        value = int(tok)
+    except ValueError:
+        shown = tok[:40].decode("utf-8", "replace")
+        raise ValueError(f"{c.name} = {shown!r} is not an integer") from None
+    info = np.iinfo(np.dtype(c.type))
+    if not info.min <= value <= info.max:
+        raise ValueError(f"{c.name} = {value} is outside {c.type}") from None
+    return float(value)
 
 
 def _slow(
@@ -61,11 +90,11 @@ def _slow(
         try:
             if len(toks) != ncol:
                 raise ValueError(f"{len(toks)} columns, expected {ncol}")
-            rows.append([float(t) for t in toks])
+            rows.append([_token(t, c) for t, c in zip(toks, fmt.columns)])
             lines.append(line0 + i)
-        except ValueError:
+        except ValueError as err:
             tally.quality.malformed += 1
-            tally.note("malformed", f"line {line0 + i}")
+            tally.note("malformed", f"line {line0 + i} ({err})")
     vals = np.array(rows, dtype=np.float64).reshape(len(rows), ncol)
     return vals, np.array(lines, dtype=np.int64), seen
 

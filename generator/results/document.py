@@ -31,6 +31,8 @@ class Results:
     noise: Noise | None = None
     budget: Budget | None = None
     generated_code: tuple[FileHash, ...] | None = None
+    warnings: tuple[str, ...] | None = None  # accepted defects (--allow-incomplete)
+    simulated: bool = False  # the raw data carry the simulator's SIMULATED marker
 
     def channel(self, channel_id: str) -> ChannelFit:
         """The regression fit of `channel_id`; KeyError if there is none."""

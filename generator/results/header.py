@@ -116,6 +116,10 @@ class PositionQuality:
     malformed: int
     truncated_bytes: int
     samples_kept: int
+    expected: int = 0
+    duplicates: int = 0
+    backwards: int = 0
+    saturated: int = 0
 
     @classmethod
     def from_quality(cls, q: Quality) -> PositionQuality:

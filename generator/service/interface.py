@@ -132,6 +132,10 @@ class QualityLimits:
     max_nonfinite_fraction: float = 0.0
     min_samples_kept_fraction: float = 0.95
     max_malformed_fraction: float = 0.0  # text records that do not parse
+    # A position's sample count may differ from its planned dwell × sample rate by
+    # this fraction (and a turning position's span from its planned turns).
+    sample_count_tolerance: float = 0.02
+    max_saturated_fraction: float = 0.0  # readings at the limit of their raw range
 
 
 @dataclass(frozen=True)

@@ -41,6 +41,8 @@ def interface_from_xml(elem: etree._Element, device: Device, path: str) -> Inter
             max_nonfinite_fraction=float(q.get("max-nonfinite-fraction", "0")),
             min_samples_kept_fraction=float(q.get("min-samples-kept-fraction", "0.95")),
             max_malformed_fraction=float(q.get("max-malformed-fraction", "0")),
+            sample_count_tolerance=float(q.get("sample-count-tolerance", "0.02")),
+            max_saturated_fraction=float(q.get("max-saturated-fraction", "0")),
         )
     )
     return Interface(
