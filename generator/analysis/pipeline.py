@@ -13,10 +13,12 @@ from pathlib import Path
 from strapcal import results as R
 from strapcal.analysis.budget.section import budget_section
 from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
+from strapcal.atomic import refuse_own_input
 from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import apply_model, channel_fit, header, quality, verdict
 from strapcal.fit.channels import fit_channels, specs_from_service
 from strapcal.fit.collect import collect
+from strapcal.fit.plausibility import check_plausible
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData, read_data
 from strapcal.results.write import write_results
@@ -45,6 +47,9 @@ def calibrate(
     """
     specs = specs_from_service(service)
     data = collect(service, raw, specs, quiet)
+    check_plausible(
+        service, data.means, data.mean_inputs, {q.position: q.source for q in data.quality}
+    )
     bar = Progress("fitting", 3, quiet)
     fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path)
     bar.step()
@@ -70,20 +75,41 @@ def calibrate(
         canonical=section,
         noise=noise_section(service, curve),
         budget=budget_section(service, fits, chans, curve, canon_err, data.mean_temperature),
+        warnings=tuple(raw.warnings) or None,
+        simulated=raw.simulated,
     )
     bar.step()
     return results
 
 
-def calibrate_to_file(service_path: str, data_dir: str, out_dir: str, quiet: bool = False) -> Path:
-    """Run `calibrate` and write `out_dir`/results.xml atomically; returns its path."""
+def calibrate_to_file(
+    service_path: str,
+    data_dir: str,
+    out_dir: str,
+    quiet: bool = False,
+    *,
+    allow_incomplete: bool = False,
+    follow_symlinks: bool = False,
+) -> Path:
+    """Run `calibrate` and write `out_dir`/results.xml atomically; returns its path.
+
+    `allow_incomplete`: incomplete positions become warnings in the results (and on
+    stderr) instead of errors; `follow_symlinks`: raw files may be linked from
+    outside `data_dir`.
+    """
     service = load_service_file(service_path)
-    raw = read_data(service, data_dir)
+    raw = read_data(
+        service, data_dir, allow_incomplete=allow_incomplete, follow_symlinks=follow_symlinks
+    )
+    path = Path(out_dir) / RESULTS_NAME
+    inputs = [service_path] + [Path(data_dir) / rel for rel in raw.file_sha256]
+    refuse_own_input(path, inputs, "results file")
     notes: list[str] = []
     results = calibrate(service, raw, quiet, notes)
     for note in notes:
         sys.stderr.write(f"strapcal: note: {note}\n")
-    path = Path(out_dir) / RESULTS_NAME
+    for warning in raw.warnings:
+        sys.stderr.write(f"strapcal: warning: {warning}\n")
     path.parent.mkdir(parents=True, exist_ok=True)
     write_results(results, path)
     return path

@@ -34,6 +34,9 @@ def _validate(args: argparse.Namespace) -> int:
 def _inspect_args(p: argparse.ArgumentParser) -> None:
     _service(p)
     p.add_argument("--data", required=True, help="directory of the raw files")
+    p.add_argument(
+        "--follow-symlinks", action="store_true", help="allow raw files linked from outside --data"
+    )
 
 
 @command("inspect", "table of positions, samples and data quality", _inspect_args)
@@ -45,7 +48,7 @@ def _inspect(args: argparse.Namespace) -> int:
     from strapcal.service.loader import load_service_file
 
     sf = load_service_file(args.service)
-    raw = read_data(sf, args.data)
+    raw = read_data(sf, args.data, follow_symlinks=args.follow_symlinks)
     # Show every position first, then judge them against the service file's limits.
     anything = QualityLimits(1.0, 2**62, 1.0, 0.0, 1.0)
     print(quality_table(scan(raw, anything)))
@@ -97,6 +100,7 @@ def _simulate_args(p: argparse.ArgumentParser) -> None:
         metavar="KIND=N",
         help="inject faults: bad-checksum=N, drop=N, truncate=BYTES, nan=N (repeatable)",
     )
+    p.add_argument("--force", action="store_true", help="write into a folder that is not empty")
 
 
 @command("simulate", "write raw files in the device's format from a truth file", _simulate_args)
@@ -108,7 +112,8 @@ def _simulate(args: argparse.Namespace) -> int:
 
     sf = load_service_file(args.service)
     truth = load_truth(args.truth, sf)
-    files = simulate(sf, truth, args.out, args.seed, parse_faults(args.fault, args.seed))
+    faults = parse_faults(args.fault, args.seed)
+    files = simulate(sf, truth, args.out, args.seed, faults, force=args.force)
     print(f"wrote {len(files)} raw file(s) to {args.out}")
     return 0
 
@@ -118,6 +123,14 @@ def _calibrate_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--data", required=True, help="directory of the raw files")
     p.add_argument("--out", required=True, help="directory for the results file")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--allow-incomplete",
+        action="store_true",
+        help="calibrate incomplete positions; each is a warning in the results",
+    )
+    p.add_argument(
+        "--follow-symlinks", action="store_true", help="allow raw files linked from outside --data"
+    )
 
 
 @command(
@@ -126,7 +139,14 @@ def _calibrate_args(p: argparse.ArgumentParser) -> None:
 def _calibrate(args: argparse.Namespace) -> int:
     from strapcal.analysis.pipeline import calibrate_to_file
 
-    path = calibrate_to_file(args.service, args.data, args.out, quiet=args.quiet)
+    path = calibrate_to_file(
+        args.service,
+        args.data,
+        args.out,
+        quiet=args.quiet,
+        allow_incomplete=args.allow_incomplete,
+        follow_symlinks=args.follow_symlinks,
+    )
     print(f"results: {path}")
     return 0
 

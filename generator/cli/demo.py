@@ -15,7 +15,7 @@ from strapcal.analysis.pipeline import RESULTS_NAME, calibrate
 from strapcal.cli.demo_render import demo_outputs
 from strapcal.codegen.run import generate_code
 from strapcal.errors import StrapcalError
-from strapcal.readers import read_data
+from strapcal.readers import SIMULATED_MARKER, read_data
 from strapcal.results.write import write_results
 from strapcal.service.loader import load_service_file
 from strapcal.simulate.files import simulate
@@ -44,7 +44,9 @@ def run_demo(
     if data is None:
         truth = load_truth(str(example_file(example, "truth.xml")), service)
         data_dir = out / "data"
-        files = simulate(service, truth, data_dir, DEMO_SEED)
+        # A folder the demo simulated before (it holds the marker) may be replaced.
+        again = (data_dir / SIMULATED_MARKER).is_file()
+        files = simulate(service, truth, data_dir, DEMO_SEED, force=again)
         yield f"simulated {len(files)} raw file(s) into {data_dir} (seed {DEMO_SEED})"
         data = str(data_dir)
     notes: list[str] = []

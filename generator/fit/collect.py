@@ -48,6 +48,9 @@ class Collected:
     realised_rate: dict[str, float]
     has_table_angle: bool
     mean_temperature: dict[str, float] = field(default_factory=dict)
+    # The mean nominal input vector R (7 or 8) of each position's samples, for the
+    # plausibility check against the means (`strapcal.fit.plausibility`).
+    mean_inputs: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def _max_rate(service: ServiceFile) -> float:
@@ -95,8 +98,9 @@ def _position_pass(
     acc: Accumulator,
     noise: _Series | None,
     with_temperature: bool,
-) -> tuple[np.ndarray, float | None, bool, float]:
+) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
+    r_sum: np.ndarray | None = None
     count = 0
     first: tuple[float, float] | None = None
     last: tuple[float, float] | None = None
@@ -127,11 +131,14 @@ def _position_pass(
         # and turn-angle errors then do not reach the fit.
         R = input_vectors(service.stand, turning, chunk.time, chunk.table_angle, T)
         acc.add(pos.name, R, chunk.readings)
+        r_sum = R.sum(axis=0) if r_sum is None else r_sum + R.sum(axis=0)
         total += chunk.readings.sum(axis=0)
         count += len(chunk)
         if noise is not None:
             noise.add(chunk.readings)
-    return total / max(count, 1), _realised_rate(first, last), logged, t_sum / max(count, 1)
+    mean_r = np.zeros(7) if r_sum is None else r_sum / max(count, 1)
+    mean = total / max(count, 1)
+    return mean, _realised_rate(first, last), logged, t_sum / max(count, 1), mean_r
 
 
 def collect(
@@ -149,7 +156,7 @@ def collect(
     out = Collected(acc, [], {}, {}, {}, False)
     for pos, samples in zip(service.plan.positions, raw.positions):
         series = _Series() if pos.kind == "static" else None
-        mean, rate, logged, temperature = _position_pass(
+        mean, rate, logged, temperature, mean_r = _position_pass(
             service, pos, samples, acc, series, with_temperature
         )
         if with_temperature:
@@ -157,6 +164,7 @@ def collect(
         raw.check(samples.quality)
         out.quality.append(samples.quality)
         out.means[pos.name] = mean
+        out.mean_inputs[pos.name] = mean_r
         if series is not None and series.parts:
             out.static_series[pos.name] = np.concatenate(series.parts)
         if rate is not None and pos.kind != "static":

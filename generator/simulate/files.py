@@ -14,8 +14,11 @@ from pathlib import Path
 
 import numpy as np
 from scipy.signal import lfilter
+from strapcal.atomic import write_bytes
+from strapcal.errors import StrapcalError
 from strapcal.fit.channels import uses_temperature
 from strapcal.model.kinematics import inner_angle, input_vectors
+from strapcal.readers import SIMULATED_MARKER
 from strapcal.readers.writers import Faults, write_raw
 from strapcal.service import Channel, Field, Position, ServiceFile
 from strapcal.simulate.forward import true_reading
@@ -149,8 +152,31 @@ def _field_values(
 
 
 def simulate(
-    service: ServiceFile, truth: Truth, out_dir: str | Path, seed: int, faults: Faults | None = None
+    service: ServiceFile,
+    truth: Truth,
+    out_dir: str | Path,
+    seed: int,
+    faults: Faults | None = None,
+    force: bool = False,
 ) -> list[Path]:
-    """Write the raw files of the whole plan to `out_dir`; returns the files written."""
+    """Write the raw files of the whole plan to `out_dir`; returns the files written.
+
+    Refuses (StrapcalError) a folder that is not empty unless `force`: measured data
+    there must not be replaced by simulated ones without a word. Writes the
+    SIMULATED marker last, so the calibration records the data as simulated.
+    """
+    out = Path(out_dir)
+    if out.exists() and (not out.is_dir() or (any(out.iterdir()) and not force)):
+        raise StrapcalError(
+            str(out),
+            "",
+            "is not an empty folder: simulate would write over the files there "
+            "(measured data?); --force allows it",
+        )
     values = {p.name: simulate_position(service, truth, p, seed) for p in service.plan.positions}
-    return write_raw(service.interface, service.plan, out_dir, values, faults)
+    files = write_raw(service.interface, service.plan, out, values, faults)
+    write_bytes(
+        out / SIMULATED_MARKER,
+        f"SIMULATED by strapcal simulate, seed {seed}: these are not measured data.\n".encode(),
+    )
+    return files
