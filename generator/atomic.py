@@ -51,20 +51,3 @@ def write_bytes(path: str | Path, data: bytes) -> None:
     """Write `data` to `path` atomically."""
     with atomic_bytes(path) as fh:
         fh.write(data)
-
-
-def refuse_own_input(out: str | Path, inputs: list[str | Path], what: str = "output") -> None:
-    """Raise StrapcalError if writing `out` would replace one of `inputs` (same file,
-    by resolved path or inode), or if `out` is a folder holding one of them."""
-    from strapcal.errors import StrapcalError
-
-    target = Path(out)
-    for src in inputs:
-        if src is None:
-            continue
-        s = Path(src)
-        if not s.exists():
-            continue
-        same = target.exists() and os.path.samefile(target, s) if target.exists() else False
-        if same or target.resolve() == s.resolve():
-            raise StrapcalError(str(out), "", f"the {what} would overwrite its own input {src}")

@@ -13,7 +13,6 @@ from pathlib import Path
 from strapcal import results as R
 from strapcal.analysis.budget.section import budget_section
 from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
-from strapcal.atomic import refuse_own_input
 from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import apply_model, channel_fit, header, quality, verdict
 from strapcal.fit.channels import fit_channels, specs_from_service
@@ -21,6 +20,7 @@ from strapcal.fit.collect import collect
 from strapcal.fit.plausibility import check_plausible
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData, read_data
+from strapcal.readers.confine import refuse_own_input
 from strapcal.results.write import write_results
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file

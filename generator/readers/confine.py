@@ -10,6 +10,7 @@ with --follow-symlinks).
 
 from __future__ import annotations
 
+import os
 import re
 import string
 from pathlib import Path, PurePosixPath
@@ -82,3 +83,16 @@ def confine(root: Path, rel: str, service_path: str, follow_symlinks: bool = Fal
                 "link; --follow-symlinks allows it",
             )
     return path
+
+
+def refuse_own_input(out: str | Path, inputs: list, what: str = "output") -> None:
+    """Raise StrapcalError if writing `out` would replace one of `inputs` (the same
+    file by resolved path or inode): no command writes over its own input."""
+    target = Path(out)
+    for src in inputs:
+        if src is None or not Path(src).exists():
+            continue
+        s = Path(src)
+        same = target.exists() and os.path.samefile(target, s)
+        if same or target.resolve() == s.resolve():
+            raise StrapcalError(str(out), "", f"the {what} would overwrite its own input {src}")
