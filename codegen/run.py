@@ -20,7 +20,7 @@ from strapcal.codegen import CodeMeta, emit
 from strapcal.errors import StrapcalError
 from strapcal.model.apply.spec import ApplyModel
 from strapcal.results import Results
-from strapcal.results.read import results_from_bytes
+from strapcal.results.trust import checked_results
 from strapcal.service.features import INPUTS, parse_feature
 from strapcal.version import __version__
 
@@ -138,7 +138,7 @@ def generate_code(
         data = Path(results_path).read_bytes()
     except OSError as exc:
         raise StrapcalError(name, "", f"cannot read results: {exc.strerror or exc}") from exc
-    results = results_from_bytes(data, name)
+    results = checked_results(data, name)
     check_apply_model(results.apply_model, name)
     meta = code_meta(results, hashlib.sha256(data).hexdigest())
     try:

@@ -66,10 +66,11 @@ def write_results(results, path) -> str:
 
 
 def load_results(path):
-    """Load and validate a results file."""
-    from strapcal.results.read import load_results as load
+    """Load and validate a results file: its seal, verdict and apply model are
+    checked against its values (`strapcal.results.trust`)."""
+    from strapcal.results.trust import load_checked
 
-    return load(str(path))
+    return load_checked(str(path))
 
 
 def apply(model, readings, mask: int | None = None, auxiliary=None):
@@ -81,7 +82,15 @@ def apply(model, readings, mask: int | None = None, auxiliary=None):
     rate-only unit's g-sensitivity).
     """
     from strapcal.model.apply.reference import apply as run
+    from strapcal.results import Results
 
+    if isinstance(model, Results):
+        from strapcal.errors import StrapcalError
+        from strapcal.results.trust import consistency_problems
+
+        problems = consistency_problems(model)
+        if problems:
+            raise StrapcalError("results", "apply", "refused: " + "; ".join(problems[:3]))
     m = getattr(model, "apply_model", model)
     return run(m, readings, mask, auxiliary)
 

@@ -14,12 +14,21 @@ def _codegen_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--float32", action="store_true", help="32-bit floating point instead of 64-bit (double)"
     )
+    p.add_argument(
+        "--accept-edited",
+        action="store_true",
+        help="emit code from a results file whose seal or values disagree, marked EDITED",
+    )
 
 
 @command("codegen", "generate C or Ada code that applies the calibration on board", _codegen_args)
 def _codegen(args: argparse.Namespace) -> int:
     from strapcal.codegen.run import generate_code
+    from strapcal.readers.confine import refuse_own_input
+    from strapcal.results.trust import accept_edited
 
+    accept_edited(args.accept_edited)
+    refuse_own_input(args.out, [args.results])
     scalar = "float" if args.float32 else "double"
     for path in generate_code(args.results, args.lang, args.out, scalar):
         print(path)

@@ -25,12 +25,30 @@ def _signer_options(p: argparse.ArgumentParser, default_label: str) -> None:
     )
 
 
+def _accept_edited(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--accept-edited",
+        action="store_true",
+        help="render a results file whose seal or values disagree, marked EDITED",
+    )
+
+
+def _trust(args: argparse.Namespace, out: Path, inputs: list) -> None:
+    """Set the results check for --accept-edited; refuse an output that is an input."""
+    from strapcal.readers.confine import refuse_own_input
+    from strapcal.results.trust import accept_edited
+
+    accept_edited(getattr(args, "accept_edited", False))
+    refuse_own_input(out, inputs)
+
+
 def _protocol_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("results", help="the results file (XML)")
     p.add_argument("--out", required=True, help="the PDF to write")
     p.add_argument("--lang", choices=("ru", "en"), help="language (default: the service file's)")
     p.add_argument("--code", help="folder of generated code to hash into the traceability section")
     p.add_argument("--sign", metavar="KEY.p12", help="sign with this PKCS#12 key (engineer)")
+    _accept_edited(p)
     _signer_options(p, "Calibration engineer")
 
 
@@ -56,6 +74,7 @@ def _protocol(args: argparse.Namespace) -> int:
 
     out = Path(args.out)
     code = Path(args.code) if args.code else None
+    _trust(args, out, [args.results])
     if not args.sign:
         write_protocol(Path(args.results), out, args.lang, code)
         print(f"protocol: {out}")
@@ -126,12 +145,14 @@ def _docs_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", required=True, help="folder for the .typ sections and docs.pdf")
     p.add_argument("--lang", choices=("ru", "en"), help="language (default: the file's)")
     p.add_argument("--templates", help="folder of templates overriding the bundled ones")
+    _accept_edited(p)
 
 
 @command("docs", "documentation sections (Typst and PDF): model, parameters, stand", _docs_args)
 def _docs(args: argparse.Namespace) -> int:
     from strapcal.render.docs.document import write_docs
 
+    _trust(args, Path(args.out), [args.input])
     paths = write_docs(
         Path(args.input),
         Path(args.out),

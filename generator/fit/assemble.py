@@ -17,6 +17,7 @@ from strapcal.model.apply.spec import ApplyRow
 from strapcal.model.jacobian_cache import model_key
 from strapcal.model.physical import angle_deviation, physical_view
 from strapcal.readers.samples import Quality
+from strapcal.results.rule import passes
 from strapcal.service import Channel, ServiceFile
 from strapcal.service.features import linear_features
 from strapcal.version import __version__
@@ -85,7 +86,7 @@ def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...
             # α_X comes back in (−π, π]; print it next to its nominal (240° not −120°).
             value = nominal + angle_deviation(value, nominal)
         tol = _tolerance(ch, name)
-        passed = None if tol is None else bool(abs(value - nominal) <= tol)
+        passed = passes(float(value), float(nominal), tol)
         out.append(
             R.PhysicalParameter(
                 name, float(value), float(sigma), units[name], float(nominal), tol, passed

@@ -145,14 +145,25 @@ def _record(cls: type, el: etree._Element) -> Any:
     return cls(**kwargs)
 
 
-def results_from_bytes(data: bytes, name: str = "") -> Results:
-    """Results from the bytes of a results file; `name` is used in messages."""
+def parse_checked(data: bytes, name: str = "") -> etree._Element:
+    """The root of a results file after the safe parse and the XSD check."""
     root = _parse(data, name)
     if root.tag != _Q + ROOT:
         raise StrapcalError(
             name, f"line {root.sourceline}", f"root element is {root.tag}, not {{{NS}}}{ROOT}"
         )
     _validate(root, name)
+    return root
+
+
+def results_from_bytes(data: bytes, name: str = "") -> Results:
+    """Results from the bytes of a results file; `name` is used in messages. The
+    seal and the consistency are checked by `strapcal.results.trust`."""
+    return results_from_root(parse_checked(data, name), name)
+
+
+def results_from_root(root: etree._Element, name: str = "") -> Results:
+    """Results from the root `parse_checked` returned."""
     try:
         return _record(Results, root)
     except _Bad as bad:

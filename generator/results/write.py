@@ -28,6 +28,7 @@ from lxml import etree
 from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.results import Results
+from strapcal.results.seal import apply_seal
 
 NS = "urn:strapcal:results:1"
 _Q = f"{{{NS}}}"
@@ -216,8 +217,10 @@ def results_to_tree(results: Results, path: str = "") -> etree._Element:
 
 
 def results_to_bytes(results: Results, path: str = "") -> bytes:
-    """The exact bytes `write_results` writes (UTF-8 XML, pretty-printed)."""
+    """The exact bytes `write_results` writes (UTF-8 XML, pretty-printed), sealed
+    last (`strapcal.results.seal`)."""
     root = results_to_tree(results, path)
+    apply_seal(root)
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
 
 

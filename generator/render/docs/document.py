@@ -32,7 +32,7 @@ from strapcal.render.typst.compile import compile_pdf, library_source
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.render.typst.templates import render
 from strapcal.results import Results
-from strapcal.results.read import load_results
+from strapcal.results.trust import load_checked
 from strapcal.results.write import NS
 from strapcal.service import ServiceFile
 
@@ -54,7 +54,7 @@ def load_input(path: Path) -> DocsInput:
     except OSError as err:
         raise StrapcalError(str(path), "", f"cannot read: {err.strerror}") from None
     if NS.encode() in head:
-        return DocsInput(load_results(path), None)
+        return DocsInput(load_checked(path), None)
     from strapcal.service.loader import load_service_file
 
     return DocsInput(None, load_service_file(str(path)))

@@ -29,7 +29,7 @@ from strapcal.render.typst.compile import SignatureBox, compile_pdf, signature_b
 from strapcal.render.typst.escape import TypstSafe, markup, string
 from strapcal.render.typst.templates import render
 from strapcal.results import FileHash, Results
-from strapcal.results.read import results_from_bytes
+from strapcal.results.trust import checked_results
 
 TEMPLATE = "protocol/protocol.typ.j2"
 _ISO_DATE = re.compile(r"^(\d{4})-(\d{2})-(\d{2})")
@@ -144,7 +144,7 @@ def render_protocol(
         data = Path(results_path).read_bytes()
     except OSError as err:
         raise StrapcalError(str(results_path), "", f"cannot read results: {err.strerror}") from None
-    r = results_from_bytes(data, str(results_path))
+    r = checked_results(data, str(results_path))
     lang = lang or r.header.protocol.language
     if code_dir is not None and not Path(code_dir).is_dir():
         raise StrapcalError(str(code_dir), "", "--code is not a directory")

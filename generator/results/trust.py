@@ -1,0 +1,179 @@
+"""Trust nothing a results file says that its own values contradict.
+
+`checked_results` is what every consumer of a results file (protocol, docs,
+codegen, the Python API) calls instead of reading it blindly: the seal must match
+(`strapcal.results.seal`), every parameter's pass/fail must follow from its
+estimate, nominal and tolerance (`strapcal.results.rule`), each channel's and the
+overall verdict from those, the physical parameters from the fitted K row, and the
+apply model from the fitted rows. A mismatch is a StrapcalError; with
+`accept_edited(True)` (the CLI's --accept-edited) the results come back with the
+recomputed verdict and an "EDITED" mark in the device type and the provenance, so
+that every page and file made from them shows it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+from strapcal.errors import StrapcalError
+from strapcal.results import ChannelVerdict, Results, Verdict
+from strapcal.results.rule import passes
+from strapcal.results.seal import seal_problem
+
+_ACCEPT = {"edited": False}
+_LINEAR = ("1", "a_x", "a_y", "a_z", "w_x", "w_y", "w_z")
+EDITED = "EDITED"
+
+
+def accept_edited(flag: bool) -> None:
+    """Let `checked_results` return edited results (marked EDITED) instead of refusing."""
+    _ACCEPT["edited"] = bool(flag)
+
+
+def recomputed_verdict(r: Results) -> Verdict:
+    """The verdict that follows from the parameter values and tolerances of `r`."""
+    chans = []
+    for f in r.fits:
+        failed = tuple(
+            p.name for p in f.parameters if passes(p.value, p.nominal, p.tolerance) is False
+        )
+        chans.append(ChannelVerdict(f.channel, not failed, failed))
+    return Verdict(all(c.passed for c in chans), tuple(chans))
+
+
+def _verdict_problems(r: Results) -> list[str]:
+    out = []
+    for f in r.fits:
+        for p in f.parameters:
+            want = passes(p.value, p.nominal, p.tolerance)
+            if p.passed != want:
+                out.append(
+                    f"channel {f.channel} {p.name} = {p.value!r} (nominal {p.nominal!r}, "
+                    f"tolerance {p.tolerance!r}) is marked passed={p.passed} but the rule "
+                    f"gives {want}"
+                )
+    if r.verdict != recomputed_verdict(r):
+        out.append(
+            f"the verdict says {'PASS' if r.verdict.passed else 'FAIL'} but the parameters "
+            f"give {'PASS' if recomputed_verdict(r).passed else 'FAIL'} (or differ per channel)"
+        )
+    return out
+
+
+def _close(a: float, b: float) -> bool:
+    return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-7, abs_tol=1e-12)
+
+
+def _parameter_problems(r: Results) -> list[str]:
+    """The physical parameters must be the view of the fitted K row (eq. 7-8)."""
+    from strapcal.model.physical import angle_deviation, physical_view
+
+    out = []
+    for f in r.fits:
+        if f.kind not in ("accelerometer", "gyro") or not set(_LINEAR) <= set(f.features):
+            continue
+        k = np.array([f.coefficients[f.features.index(n)] for n in _LINEAR])
+        try:
+            view = physical_view(f.kind, k, channel=f.channel).as_dict()
+        except StrapcalError as err:
+            out.append(f"channel {f.channel}: its K row has no physical view ({err.reason})")
+            continue
+        for p in f.parameters:
+            if p.name not in view:
+                continue
+            v = view[p.name]
+            if p.name.startswith("alpha"):
+                v = p.nominal + angle_deviation(v, p.nominal)
+            if not _close(v, p.value):
+                out.append(
+                    f"channel {f.channel} {p.name} = {p.value!r} but its fitted K row gives {v!r}"
+                )
+    return out
+
+
+def _apply_problems(r: Results) -> list[str]:
+    """The apply model must be the one the fitted rows give."""
+    from strapcal.model.apply.build import build_apply_model
+    from strapcal.model.apply.spec import ApplyRow
+
+    m = r.apply_model
+    rows = [ApplyRow(f.channel, f.features, f.coefficients) for f in r.fits]
+    mine = {row.channel: row for row in m.rows}
+    for row in rows:
+        if mine.get(row.channel) != row:
+            return [f"the apply model's row of channel {row.channel} is not its fitted K row"]
+    try:
+        again = build_apply_model(
+            [(f.channel, f.kind) for f in r.fits], rows, m.gauss_newton_steps, "results"
+        )
+    except StrapcalError as err:
+        return [f"the fitted rows give no apply model ({err.reason})"]
+    same = (again.channels, again.unknowns, again.auxiliary, again.redundant) == (
+        m.channels,
+        m.unknowns,
+        m.auxiliary,
+        m.redundant,
+    ) and [t.mask for t in again.masks] == [t.mask for t in m.masks]
+    if same:
+        for a, b in zip(again.masks, m.masks):
+            pa, pb = np.array(a.pinv, dtype=float), np.array(b.pinv, dtype=float)
+            if pa.shape != pb.shape or not np.allclose(
+                pa,
+                pb,
+                rtol=1e-7,
+                atol=1e-12 * (1.0 + float(np.nanmax(np.abs(pa))) if pa.size else 1.0),
+            ):
+                same = False
+                break
+    return [] if same else ["the apply model's tables are not those of the fitted rows"]
+
+
+def consistency_problems(r: Results) -> list[str]:
+    """Everything in `r` that its own values contradict (empty if nothing)."""
+    return _verdict_problems(r) + _parameter_problems(r) + _apply_problems(r)
+
+
+def mark_edited(r: Results, problems: list[str]) -> Results:
+    """`r` with the recomputed verdict and the EDITED mark where every output shows it."""
+    h = r.header
+    device = dataclasses.replace(h.device, type=f"[{EDITED}] {h.device.type}")
+    why = "; ".join(problems)[:500]
+    header = dataclasses.replace(h, device=device, created_from=f"{EDITED}: {why}")
+    return dataclasses.replace(r, header=header, verdict=recomputed_verdict(r))
+
+
+def checked_results(data: bytes, name: str) -> Results:
+    """The results in the bytes of a results file, after checking its seal and its
+    consistency (see the module docstring). `name` names the file in messages."""
+    from strapcal.results.read import parse_checked, results_from_root
+
+    root = parse_checked(data, name)
+    problems = [p for p in (seal_problem(root),) if p]
+    r = results_from_root(root, name)
+    problems += consistency_problems(r)
+    if not problems:
+        return r
+    if not _ACCEPT["edited"]:
+        raise StrapcalError(
+            name,
+            "",
+            "refused: "
+            + "; ".join(problems[:3])
+            + (f" (and {len(problems) - 3} more)" if len(problems) > 3 else "")
+            + ". --accept-edited renders it marked EDITED",
+        )
+    return mark_edited(r, problems)
+
+
+def load_checked(path: str | os.PathLike[str]) -> Results:
+    """`checked_results` of the file at `path`."""
+    name = str(path)
+    try:
+        data = Path(path).read_bytes()
+    except OSError as exc:
+        raise StrapcalError(name, "", f"cannot read results: {exc.strerror or exc}") from exc
+    return checked_results(data, name)
