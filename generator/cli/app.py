@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 from strapcal.cli.command import COMMANDS, command
-from strapcal.errors import StrapcalError
+from strapcal.errors import StrapcalError, printable
 
 
 def _service(p: argparse.ArgumentParser) -> None:
@@ -204,7 +204,7 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
     except StrapcalError as err:
-        sys.stderr.write(f"strapcal: {err}\n")
+        sys.stderr.write(f"strapcal: {printable(str(err))}\n")
         return 1
     except KeyboardInterrupt:
         sys.stderr.write("strapcal: interrupted\n")

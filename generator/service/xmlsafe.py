@@ -11,15 +11,18 @@ from __future__ import annotations
 import functools
 import importlib.resources
 import math
+import os
 import re
 
 import xmlschema
 from lxml import etree
-from strapcal.errors import StrapcalError
+from strapcal.errors import StrapcalError, hidden_character, printable
 from strapcal.service import units
 
 _DECLARATION = re.compile(rb"<!\s*(DOCTYPE|ENTITY)", re.IGNORECASE)
-_MAX_BYTES = 64 * 1024 * 1024  # a service or results file is small; refuse anything huge
+# A service or truth file is small (the plan expands lazily from grids): a few MB at
+# most. Anything larger is refused from its size, before a byte is parsed.
+_MAX_BYTES = 8 * 1024 * 1024
 
 
 def _parser() -> etree.XMLParser:
@@ -37,6 +40,11 @@ def read_bytes(path: str) -> bytes:
     """The bytes of `path`; StrapcalError if it cannot be read or is too large."""
     try:
         with open(path, "rb") as fh:
+            size = os.fstat(fh.fileno()).st_size
+            if size > _MAX_BYTES:
+                raise StrapcalError(
+                    path, "", f"file of {size} bytes is larger than {_MAX_BYTES}: refused"
+                )
             data = fh.read(_MAX_BYTES + 1)
     except OSError as exc:
         raise StrapcalError(path, "", f"cannot read the file: {exc.strerror}") from None
@@ -69,7 +77,26 @@ def parse_bytes(data: bytes, path: str) -> etree._ElementTree:
     # A declaration in another encoding (UTF-16) escapes the byte scan: check again.
     if tree.docinfo.doctype or tree.docinfo.internalDTD is not None:
         raise StrapcalError(path, "line 1", "a DOCTYPE is not allowed (refused for safety)")
+    _refuse_hidden(root, path)
     return tree
+
+
+def _refuse_hidden(root: etree._Element, path: str) -> None:
+    """Refuse control and bidi characters in any text or attribute: a serial
+    "abc\u202edcba" must not print as something else than it is."""
+    for el in root.iter(etree.Element):
+        values = [(f"<{local_name(el)}>", el.text or "")]
+        values += [(f"attribute {k}", v) for k, v in el.attrib.items()]
+        for what, value in values:
+            i = hidden_character(value)
+            if i is not None:
+                code = ord(value[i])
+                raise StrapcalError(
+                    path,
+                    f"line {el.sourceline}",
+                    f"{what} holds the control or bidi character U+{code:04X} at position "
+                    f"{i + 1} ('{printable(value[:60])}'): text must display as stored",
+                )
 
 
 def parse_xml(path: str) -> etree._ElementTree:

@@ -14,6 +14,7 @@ from importlib import resources
 from pathlib import Path
 
 import jinja2
+import jinja2.sandbox
 from strapcal.errors import StrapcalError
 from strapcal.render.typst.escape import install_filters
 
@@ -34,7 +35,8 @@ class _UserLoader(jinja2.BaseLoader):
 
     def get_source(self, environment: jinja2.Environment, template: str):  # type: ignore[override]
         for candidate in (self.folder / template, self.folder / Path(template).name):
-            if candidate.is_file():
+            inside = self.folder.resolve() in candidate.resolve().parents
+            if inside and candidate.is_file():
                 text = candidate.read_text(encoding="utf-8")
                 mtime = candidate.stat().st_mtime
                 return text, str(candidate), lambda: candidate.stat().st_mtime == mtime
@@ -50,7 +52,8 @@ def environment(user_dir: str | None = None) -> jinja2.Environment:
         if not folder.is_dir():
             raise StrapcalError(str(folder), "", "template folder does not exist")
         loaders.insert(0, _UserLoader(folder))
-    env = jinja2.Environment(
+    # Sandboxed: a user template may not reach Python (cycler.__init__.__globals__...).
+    env = jinja2.sandbox.ImmutableSandboxedEnvironment(
         loader=jinja2.ChoiceLoader(loaders),
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
@@ -72,6 +75,6 @@ def render(name: str, user_dir: Path | None = None, **context: object) -> str:
         raise StrapcalError(
             err.filename or name, f"line {err.lineno}", f"template error: {err.message}"
         ) from None
-    except (jinja2.UndefinedError, ValueError) as err:
+    except (jinja2.UndefinedError, jinja2.exceptions.SecurityError, ValueError) as err:
         raise StrapcalError(name, "", f"template error: {err}") from None
     return text
