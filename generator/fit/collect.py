@@ -14,6 +14,7 @@ import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.fit.channels import ChannelSpec, union_features
+from strapcal.fit.spikes import check_spikes
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
@@ -100,6 +101,8 @@ def _position_pass(
     with_temperature: bool,
 ) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
+    ids = [c.id for c in service.device.channels]
+    lsb = np.array([1.0 if c.reading == "lsb" else 0.0 for c in service.device.channels])
     r_sum: np.ndarray | None = None
     count = 0
     first: tuple[float, float] | None = None
@@ -130,6 +133,7 @@ def _position_pass(
         # A turning table's rate is the logged angle's (chi = 1): the stand's rate
         # and turn-angle errors then do not reach the fit.
         R = input_vectors(service.stand, turning, chunk.time, chunk.table_angle, T)
+        check_spikes(chunk.readings, R, chunk.time, lsb, ids, samples.quality.source, pos.name)
         acc.add(pos.name, R, chunk.readings)
         r_sum = R.sum(axis=0) if r_sum is None else r_sum + R.sum(axis=0)
         total += chunk.readings.sum(axis=0)
