@@ -12,7 +12,7 @@ import argparse
 import sys
 
 from strapcal.cli.command import COMMANDS, arg, lazy
-from strapcal.errors import StrapcalError
+from strapcal.errors import StrapcalError, printable
 
 SERVICE = arg("service", help="the service file (XML)")
 RESULTS = arg("results", help="the results file (XML)")
@@ -22,6 +22,14 @@ QUIET = arg("--quiet", action="store_true", help="no progress bar")
 SEED = arg("--seed", type=int, default=1)
 FAULT_HELP = "inject faults: bad-checksum=N, drop=N, truncate=BYTES, nan=N (repeatable)"
 FAULT = arg("--fault", action="append", default=[], metavar="KIND=N", help=FAULT_HELP)
+FOLLOW = arg(
+    "--follow-symlinks", action="store_true", help="allow raw files linked from outside --data"
+)
+ACCEPT_EDITED = arg(
+    "--accept-edited",
+    action="store_true",
+    help="use a results file whose seal or values disagree; the output is marked EDITED",
+)
 
 
 def _signer(default_label: str) -> tuple:
@@ -48,7 +56,12 @@ def _table() -> None:
         SERVICE,
     )
     lazy(
-        "inspect", "table of positions, samples and data quality", f"{chain}:inspect", SERVICE, DATA
+        "inspect",
+        "table of positions, samples and data quality",
+        f"{chain}:inspect",
+        SERVICE,
+        DATA,
+        FOLLOW,
     )
     lazy(
         "plan",
@@ -67,6 +80,7 @@ def _table() -> None:
         arg("--out", required=True, help="directory for the raw files"),
         SEED,
         FAULT,
+        arg("--force", action="store_true", help="write into a folder that is not empty"),
     )
     lazy(
         "calibrate",
@@ -76,6 +90,12 @@ def _table() -> None:
         DATA,
         arg("--out", required=True, help="directory for the results file"),
         QUIET,
+        arg(
+            "--allow-incomplete",
+            action="store_true",
+            help="calibrate incomplete positions; each is a warning in the results",
+        ),
+        FOLLOW,
     )
     lazy(
         "demo",
@@ -117,6 +137,7 @@ def _table() -> None:
             action="store_true",
             help="32-bit floating point instead of 64-bit (double)",
         ),
+        ACCEPT_EDITED,
     )
     render = "strapcal.cli.render"
     lazy(
@@ -128,6 +149,7 @@ def _table() -> None:
         arg("--lang", choices=("ru", "en"), help="language (default: the service file's)"),
         arg("--code", help="folder of generated code to hash into the traceability section"),
         arg("--sign", metavar="KEY.p12", help="sign with this PKCS#12 key (engineer)"),
+        ACCEPT_EDITED,
         *_signer("Calibration engineer"),
     )
     lazy(
@@ -160,6 +182,7 @@ def _table() -> None:
         arg("--out", required=True, help="folder for the .typ sections and docs.pdf"),
         arg("--lang", choices=("ru", "en"), help="language (default: the file's)"),
         arg("--templates", help="folder of templates overriding the bundled ones"),
+        ACCEPT_EDITED,
     )
     lazy(
         "cache",
@@ -201,7 +224,7 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
     except StrapcalError as err:
-        sys.stderr.write(f"strapcal: {err}\n")
+        sys.stderr.write(f"strapcal: {printable(str(err))}\n")
         return 1
     except KeyboardInterrupt:
         sys.stderr.write("strapcal: interrupted\n")

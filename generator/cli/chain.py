@@ -34,7 +34,7 @@ def inspect(args: argparse.Namespace) -> int:
     from strapcal.service.loader import load_service_file
 
     sf = load_service_file(args.service)
-    raw = read_data(sf, args.data)
+    raw = read_data(sf, args.data, follow_symlinks=args.follow_symlinks)
     # Show every position first, then judge them against the service file's limits.
     anything = QualityLimits(1.0, 2**62, 1.0, 0.0, 1.0)
     print(quality_table(scan(raw, anything)))
@@ -77,7 +77,8 @@ def simulate(args: argparse.Namespace) -> int:
 
     sf = load_service_file(args.service)
     truth = load_truth(args.truth, sf)
-    files = write_raw(sf, truth, args.out, args.seed, parse_faults(args.fault, args.seed))
+    faults = parse_faults(args.fault, args.seed)
+    files = write_raw(sf, truth, args.out, args.seed, faults, force=args.force)
     print(f"wrote {len(files)} raw file(s) to {args.out}")
     return 0
 
@@ -86,7 +87,14 @@ def calibrate(args: argparse.Namespace) -> int:
     """`strapcal calibrate`: the results file of a run."""
     from strapcal.analysis.pipeline import calibrate_to_file
 
-    path = calibrate_to_file(args.service, args.data, args.out, quiet=args.quiet)
+    path = calibrate_to_file(
+        args.service,
+        args.data,
+        args.out,
+        quiet=args.quiet,
+        allow_incomplete=args.allow_incomplete,
+        follow_symlinks=args.follow_symlinks,
+    )
     print(f"results: {path}")
     return 0
 

@@ -27,12 +27,22 @@ def _request(args: argparse.Namespace, p12: str):
     )
 
 
+def _trust(args: argparse.Namespace, out: Path, inputs: list) -> None:
+    """Set the results check for --accept-edited; refuse an output that is an input."""
+    from strapcal.readers.confine import refuse_own_input
+    from strapcal.results.trust import accept_edited
+
+    accept_edited(getattr(args, "accept_edited", False))
+    refuse_own_input(out, inputs)
+
+
 def protocol_command(args: argparse.Namespace) -> int:
     """`strapcal protocol`: render (and optionally sign) the PDF."""
     from strapcal.render.protocol.document import write_protocol
 
     out = Path(args.out)
     code = Path(args.code) if args.code else None
+    _trust(args, out, [args.results])
     if not args.sign:
         write_protocol(Path(args.results), out, args.lang, code)
         print(f"protocol: {out}")
@@ -86,6 +96,7 @@ def docs_command(args: argparse.Namespace) -> int:
     """`strapcal docs`: the documentation sections."""
     from strapcal.render.docs.document import write_docs
 
+    _trust(args, Path(args.out), [args.input])
     paths = write_docs(
         Path(args.input),
         Path(args.out),

@@ -14,10 +14,10 @@ import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.fit.channels import ChannelSpec, union_features
+from strapcal.fit.spikes import check_spikes
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
-from strapcal.readers.quality import check_limits
 from strapcal.readers.samples import Quality, SampleChunk
 from strapcal.service import Position, ServiceFile
 
@@ -49,6 +49,9 @@ class Collected:
     realised_rate: dict[str, float]
     has_table_angle: bool
     mean_temperature: dict[str, float] = field(default_factory=dict)
+    # The mean nominal input vector R (7 or 8) of each position's samples, for the
+    # plausibility check against the means (`strapcal.fit.plausibility`).
+    mean_inputs: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def _max_rate(service: ServiceFile) -> float:
@@ -96,8 +99,11 @@ def _position_pass(
     acc: Accumulator,
     noise: _Series | None,
     with_temperature: bool,
-) -> tuple[np.ndarray, float | None, bool, float]:
+) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
+    ids = [c.id for c in service.device.channels]
+    lsb = np.array([1.0 if c.reading == "lsb" else 0.0 for c in service.device.channels])
+    r_sum: np.ndarray | None = None
     count = 0
     first: tuple[float, float] | None = None
     last: tuple[float, float] | None = None
@@ -127,12 +133,16 @@ def _position_pass(
         # A turning table's rate is the logged angle's (chi = 1): the stand's rate
         # and turn-angle errors then do not reach the fit.
         R = input_vectors(service.stand, turning, chunk.time, chunk.table_angle, T)
+        check_spikes(chunk.readings, R, chunk.time, lsb, ids, samples.quality.source, pos.name)
         acc.add(pos.name, R, chunk.readings)
+        r_sum = R.sum(axis=0) if r_sum is None else r_sum + R.sum(axis=0)
         total += chunk.readings.sum(axis=0)
         count += len(chunk)
         if noise is not None:
             noise.add(chunk.readings)
-    return total / max(count, 1), _realised_rate(first, last), logged, t_sum / max(count, 1)
+    mean_r = np.zeros(7) if r_sum is None else r_sum / max(count, 1)
+    mean = total / max(count, 1)
+    return mean, _realised_rate(first, last), logged, t_sum / max(count, 1), mean_r
 
 
 def collect(
@@ -150,14 +160,15 @@ def collect(
     out = Collected(acc, [], {}, {}, {}, False)
     for pos, samples in zip(service.plan.positions, raw.positions):
         series = _Series() if pos.kind == "static" else None
-        mean, rate, logged, temperature = _position_pass(
+        mean, rate, logged, temperature, mean_r = _position_pass(
             service, pos, samples, acc, series, with_temperature
         )
         if with_temperature:
             out.mean_temperature[pos.name] = temperature
-        check_limits(samples.quality, raw.places.get(pos.name, {}), raw.limits, raw.checksum_name)
+        raw.check(samples.quality)
         out.quality.append(samples.quality)
         out.means[pos.name] = mean
+        out.mean_inputs[pos.name] = mean_r
         if series is not None and series.parts:
             out.static_series[pos.name] = np.concatenate(series.parts)
         if rate is not None and pos.kind != "static":

@@ -31,6 +31,7 @@ from strapcal.service.xmlsafe import passes_fast
 
 if typing.TYPE_CHECKING:  # loaded only to explain a violation
     import xmlschema
+from strapcal.results.seal import apply_seal
 
 NS = "urn:strapcal:results:1"
 _Q = f"{{{NS}}}"
@@ -230,8 +231,10 @@ def results_to_tree(results: Results, path: str = "") -> etree._Element:
 
 
 def results_to_bytes(results: Results, path: str = "") -> bytes:
-    """The exact bytes `write_results` writes (UTF-8 XML, pretty-printed)."""
+    """The exact bytes `write_results` writes (UTF-8 XML, pretty-printed), sealed
+    last (`strapcal.results.seal`)."""
     root = results_to_tree(results, path)
+    apply_seal(root)
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
 
 
