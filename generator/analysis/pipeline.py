@@ -8,14 +8,16 @@ Results → results file. Renderers and emitters start from the file.
 from __future__ import annotations
 
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 
 from strapcal import results as R
 from strapcal.analysis.budget.section import budget_section
 from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
+from strapcal.analysis.uncertainty import annotate, combine
 from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import apply_model, channel_fit, header, quality, verdict
-from strapcal.fit.channels import fit_channels, specs_from_service
+from strapcal.fit.channels import ChannelSpec, fit_channels, specs_from_service
 from strapcal.fit.collect import collect
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData, read_data
@@ -36,19 +38,29 @@ def _test_date(raw: ServiceRawData) -> str | None:
 
 
 def calibrate(
-    service: ServiceFile, raw: ServiceRawData, quiet: bool = True, notes: list[str] | None = None
+    service: ServiceFile,
+    raw: ServiceRawData,
+    quiet: bool = True,
+    notes: list[str] | None = None,
+    specs: Sequence[ChannelSpec] | None = None,
 ) -> R.Results:
     """Fit, analyse and assemble the results of one calibration run (in memory).
 
     What could not be done and why (a plan without the canonical positions) is
-    appended to `notes`; the results then leave that section out.
+    appended to `notes`; the results then leave that section out. `specs` replaces
+    the service file's model settings (e.g. a fixed degree, for the Monte Carlo).
     """
-    specs = specs_from_service(service)
+    specs = list(specs) if specs is not None else specs_from_service(service)
     data = collect(service, raw, specs, quiet)
     bar = Progress("fitting", 3, quiet)
     fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path)
+    # Every σ from here on is the combined one (strapcal.analysis.uncertainty).
+    fits, found = combine(service, data, fits, specs, notes)
     bar.step()
-    chans = [channel_fit(service.device.channel(f.channel), f) for f in fits]
+    chans = [
+        annotate(channel_fit(service.device.channel(f.channel), f), f, found.get(f.channel))
+        for f in fits
+    ]
     model = apply_model(service, fits)
     curve = noise_curve(service, data)
     canonical = run_canonical(service, data, curve)

@@ -190,6 +190,7 @@ def header(
             st.sequence,
             st.gravity_convention,
             kinematics,
+            st.error_model,  # type: ignore[arg-type]
         ),
         plan=tuple(
             R.PlanPosition(

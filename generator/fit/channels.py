@@ -41,6 +41,7 @@ class ChannelSpec:
     residual_flag_sigma: float = 5.0
     with_temperature: bool = False
     position_bias: float = 0.0  # σ of a bias constant within a position, reading units
+    resolution: float = 0.0  # Δ, one step of the reading (reading units; 0: unquantised)
 
     def features(self, degree: int) -> tuple[Feature, ...]:
         """The channel's features at `degree`."""
@@ -82,6 +83,13 @@ class ChannelFit:
     flagged: tuple[str, ...]
     # the part of `covariance` from position-constant bias (`position_bias_covariance`)
     correlated_covariance: np.ndarray | None = None
+    # the white-noise part σ_w²(XᵀX)⁻¹ of `covariance`, σ_w from first differences
+    noise_covariance: np.ndarray | None = None
+    # σ of the position-constant offset in `correlated_covariance`, reading units:
+    # bias instability ⊕ the quantisation floor Δ/√12 where noise does not dither it
+    position_bias: float = 0.0
+    quantisation: float = 0.0  # the quantisation part of `position_bias`
+    inverse: np.ndarray | None = None  # (XᵀX)⁻¹, SI feature units
 
 
 def uses_temperature(service: ServiceFile) -> bool:
@@ -118,6 +126,7 @@ def specs_from_service(
                 service.model.residual_flag_sigma,
                 with_temperature,
                 ch.bias_instability / abs(ch.scale),
+                1.0 if ch.reading == "lsb" else 0.0,
             )
         )
     return out
@@ -191,8 +200,16 @@ def _fit_one(
     cols = acc.columns(feats)
     res = solve_channel(total, cols, feats, index, source, where)  # Eq. 18
     noise = noise_sigma(acc, index)
+    # The noise comes from the data (first differences), never from the misfit: the
+    # residual also holds stand errors and model error, which are counted apart.
+    # Without any pair of samples only the residual is left to stand for it.
+    white = noise if np.isfinite(noise) else float(np.sqrt(res.sigma2))
+    assert res.inverse is not None
+    q = quantisation_offset(spec.resolution, white)
+    b = float(np.hypot(spec.position_bias, q))
     rows = flag_positions(acc, cols, index, res, noise, spec.residual_flag_sigma)
-    correlated = position_bias_covariance(acc, cols, res.inverse, spec.position_bias)
+    correlated = position_bias_covariance(acc, cols, res.inverse, b)
+    white_cov = white**2 * res.inverse
     return ChannelFit(
         spec.channel,
         spec.kind,
@@ -200,7 +217,7 @@ def _fit_one(
         how,
         tuple(f.name for f in feats),
         res.coefficients,
-        res.covariance + correlated,
+        white_cov + correlated,
         float(np.sqrt(res.sigma2)),
         noise,
         res.condition_number,
@@ -211,7 +228,22 @@ def _fit_one(
         rows,
         tuple(r.position for r in rows if r.flagged),
         correlated,
+        white_cov,
+        b,
+        q,
+        res.inverse,
     )
+
+
+def quantisation_offset(resolution: float, white: float) -> float:
+    """σ of the offset a reading's rounding leaves in a position's mean (reading
+    units): Δ/√12 when the noise σ_w is far below one step Δ (constant readings:
+    the rounding error stays put over the dwell), fading as the noise dithers it,
+    by the first Fourier term of the rounding error: ·exp(−2π²σ_w²/Δ²). Above
+    σ_w ≈ Δ/2 the rounding is part of the white noise the first differences see."""
+    if resolution <= 0.0:
+        return 0.0
+    return float(resolution / np.sqrt(12.0) * np.exp(-2.0 * np.pi**2 * (white / resolution) ** 2))
 
 
 def position_bias_covariance(

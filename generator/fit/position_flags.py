@@ -21,6 +21,8 @@ class PositionResidual:
     rms_residual: float
     flagged: bool
     reason: str = ""
+    noise: float = float("nan")  # the position's own first-difference σ per sample
+    floor: float = 0.0  # rounding floor of a residual, reading units
 
 
 def noise_sigma(acc: Accumulator, channel: int) -> float:
@@ -55,6 +57,37 @@ def flag_positions(
     s_m = float(np.median([r[4] for r in rows]))
     floor = 64 * np.finfo(float).eps * max(r[5] for r in rows)  # exact data: rounding
     return tuple(_flag(*r[:5], s_b, s_m, floor, k) for r in rows)
+
+
+def reflag(
+    rows: tuple[PositionResidual, ...], expected: np.ndarray, k: float
+) -> tuple[PositionResidual, ...]:
+    """`rows` flagged against what the error model predicts: the offset rule
+    |r̄_p| > k·σ_p with σ_p = `expected`[p] (reading units, the 1σ of the position's
+    mean residual from noise ⊕ bias instability ⊕ the stand model), the scatter
+    rule as in `flag_positions`."""
+    s_m = float(np.median([r.noise for r in rows]))
+    out = []
+    for r, sd in zip(rows, expected):
+        limit = k * max(float(sd), r.floor)
+        why = []
+        if abs(r.mean_residual) > limit:
+            why.append(f"mean residual {r.mean_residual:.4g} exceeds {limit:.3g}")
+        if r.rms_residual > k * max(s_m, r.floor):
+            why.append(f"residual RMS {r.rms_residual:.4g} exceeds {k:g}·noise {s_m:.3g}")
+        out.append(
+            PositionResidual(
+                r.position,
+                r.samples,
+                r.mean_residual,
+                r.rms_residual,
+                bool(why),
+                "; ".join(why),
+                r.noise,
+                r.floor,
+            )
+        )
+    return tuple(out)
 
 
 def _position_rows(
@@ -99,4 +132,4 @@ def _flag(
         why.append(f"mean residual {mean_r:.4g} exceeds {limit:.3g}")
     if rms > k * max(s_m, floor):
         why.append(f"residual RMS {rms:.4g} exceeds {k:g}·noise {s_m:.3g}")
-    return PositionResidual(name, n, mean_r, rms, bool(why), "; ".join(why))
+    return PositionResidual(name, n, mean_r, rms, bool(why), "; ".join(why), s_p, floor)

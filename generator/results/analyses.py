@@ -10,7 +10,8 @@ from strapcal.service import ChannelKind
 # ---------------------------------------------------------------- canonical
 @dataclass(frozen=True)
 class CanonicalParameter:
-    """A canonical parameter with its 1σ parts in `unit`: noise, stand, total, and
+    """A canonical parameter with its 1σ parts in `unit`: noise, stand, model bias,
+    total (their root-sum-square), and
     `stand_contributions` per stand parameter in STAND_PARAMETERS order (eq. 16–17)."""
 
     name: str
@@ -20,6 +21,7 @@ class CanonicalParameter:
     sigma_total: float
     unit: str
     stand_contributions: tuple[float, ...]
+    sigma_model: float = 0.0  # the formulas' bias from the regression's higher terms
 
 
 @dataclass(frozen=True)
@@ -112,8 +114,10 @@ class BudgetEntry:
 
 @dataclass(frozen=True)
 class ParameterErrors:
-    """1σ of one regression parameter in `unit`, by every route side by side: LS
-    covariance (noise), propagated stand errors, the eq. (19) bound, the canonical
+    """1σ of one regression parameter in `unit`, by every route side by side: white
+    noise, propagated stand errors (the stand-error model), the position-constant
+    offset (bias instability ⊕ quantisation), their combination `sigma_total` (what
+    the fits section prints), the eq. (19) bound, the canonical
     σ (None: no canonical value) and the Monte Carlo spread (None: not run)."""
 
     channel: str
@@ -124,6 +128,8 @@ class ParameterErrors:
     bound: float
     sigma_canonical: float | None = None
     sigma_monte_carlo: float | None = None
+    sigma_bias_instability: float = 0.0
+    sigma_total: float = 0.0  # combined: noise ⊕ bias instability ⊕ stand (GUM 5.1.2)
 
 
 @dataclass(frozen=True)

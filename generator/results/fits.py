@@ -34,7 +34,8 @@ class PositionResidual:
 
 @dataclass(frozen=True)
 class PhysicalParameter:
-    """One physical parameter: value, 1σ and nominal in `unit` (SI: m/s^2, rad/s,
+    """One physical parameter: value, combined 1σ (noise ⊕ bias instability ⊕ stand,
+    GUM) and nominal in `unit` (SI: m/s^2, rad/s,
     rad, s^-1 ...); `tolerance` bounds |value − nominal|; `passed` None without one."""
 
     name: str
@@ -51,7 +52,9 @@ class ChannelFit:
     """The regression row of one channel, eq. (5), (18).
 
     `coefficients[j]` multiplies feature `features[j]` (reading units per SI unit of
-    the feature); `covariance` is their full LS covariance σ²(XᵀX)⁻¹. Nominal scale
+    the feature); `covariance` is their combined covariance (GUM): white noise
+    σ_w²(XᵀX)⁻¹ (σ_w from first differences) ⊕ position-constant offset (bias
+    instability, quantisation) ⊕ stand errors under the stand-error model. Nominal scale
     is SI per reading unit, angles rad. residual_sigma and noise_sigma are per sample,
     reading units. `degree_selection`: "fixed", "terms" or "cross-validation".
     """
@@ -77,6 +80,17 @@ class ChannelFit:
     residuals: tuple[PositionResidual, ...]
     flagged_positions: tuple[str, ...]
     parameters: tuple[PhysicalParameter, ...]
+    # What the combined covariance holds beside the white noise (reading units):
+    # σ of the position-constant offset used (bias instability, the larger of data and
+    # datasheet), the one the data show, and the quantisation floor Δ/√12 part.
+    bias_instability: float = 0.0
+    bias_instability_data: float = 0.0
+    quantisation_floor: float = 0.0
+    # Model adequacy: Σ r̄_p²/v_p over positions against χ² at `adequacy_dof`.
+    adequacy_chi2: float | None = None
+    adequacy_dof: int | None = None
+    adequacy_p: float | None = None
+    adequate: bool | None = None
 
     def parameter(self, name: str) -> PhysicalParameter:
         """The physical parameter `name` ("mu", "beta", "cross_w_1"...); KeyError if none."""

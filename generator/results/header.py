@@ -34,7 +34,8 @@ class DeviceInfo:
 class StandInfo:
     """The stand and site. latitude rad, g m/s^2, earth_rate rad/s, lever_arm m
     (body axes). `dynamic_kinematics` says how dynamic positions were modelled:
-    instantaneous M(t) from logged or timed table angles, or the full-turn average."""
+    instantaneous M(t) from logged or timed table angles, or the full-turn average.
+    `stand_error_model`: how the accuracies acted in every σ of the file."""
 
     name: str
     latitude: float
@@ -45,6 +46,8 @@ class StandInfo:
     sequence: tuple[AxisRotation, ...]
     gravity_convention: Literal["gravity", "specific-force"] = "gravity"
     dynamic_kinematics: Literal["instantaneous", "full-turn-average"] = "instantaneous"
+    # How the accuracies act on the run (strapcal.service.stand_model)
+    stand_error_model: Literal["common", "per-position", "both"] = "both"
 
 
 @dataclass(frozen=True)

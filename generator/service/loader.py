@@ -16,6 +16,7 @@ from strapcal.service.expand import expand_plan
 from strapcal.service.interface_xml import check_ranges, interface_from_xml
 from strapcal.service.plan_check import check_plan
 from strapcal.service.settings_xml import model_from_xml, protocol_from_xml
+from strapcal.service.stand_model import with_error_model
 from strapcal.service.stand_xml import stand_from_xml
 from strapcal.service.xmlsafe import child, parse_bytes, read_bytes, validate
 
@@ -31,7 +32,7 @@ def load_service_file(path: str) -> ServiceFile:
     root = tree.getroot()
     device = device_from_xml(child(root, "device"), path)
     interface = interface_from_xml(child(root, "interface"), device, path)
-    stand = stand_from_xml(child(root, "stand"), path)
+    stand = with_error_model(stand_from_xml(child(root, "stand"), path), child(root, "stand"), path)
     plan = expand_plan(child(root, "plan"), stand, path)
     model = model_from_xml(child(root, "model"), device, path)
     service = ServiceFile(

@@ -58,6 +58,8 @@ class Stand:
     sequence: tuple[AxisRotation, ...] = DEFAULT_SEQUENCE
     gravity_convention: Literal["gravity", "specific-force"] = "gravity"
     accuracy: StandAccuracy = field(default_factory=StandAccuracy)
+    # How the accuracies act: "common", "per-position" or "both" (strapcal.service.stand_model)
+    error_model: str = "both"
 
 
 @dataclass(frozen=True)

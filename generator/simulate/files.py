@@ -90,7 +90,8 @@ def simulate_readings(
         n, position.temperature if position.temperature is not None else truth.temperature
     )
     T = temperature if uses_temperature(service) else None
-    R = input_vectors(service.stand, position, t, None, T, errors=truth.stand)
+    errors = truth.stand_at(position.name)
+    R = input_vectors(service.stand, position, t, None, T, errors=errors)
     tick_rng = np.random.default_rng([seed, position.index, 10_000])
     # The time-tick count of a sample jitters by a tick as the clocks beat.
     ticks = round(truth.clock / rate) + tick_rng.integers(-1, 2, n)
@@ -102,7 +103,7 @@ def simulate_readings(
             n_phys = n_phys + physical_noise(spec, n, rate, _rng(seed, position, c)) / true.beta
         readings[:, c] = _readings(ch, n_phys, ticks) if quantise else n_phys
     # The encoder logs the angle it sees: the true rotation less its own zero offset.
-    logged = inner_angle(position, t, None, 1.0 + truth.stand.chi, rate_error=truth.stand.rate)
+    logged = inner_angle(position, t, None, 1.0 + errors.chi, rate_error=errors.rate)
     return SimulatedPosition(t, logged, ticks, readings, temperature)
 
 

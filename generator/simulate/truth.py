@@ -7,6 +7,7 @@ parameters (`strapcal.simulate.forward.TrueChannel`).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -60,6 +61,17 @@ class Truth:
     clock: float = 16.0e6  # Hz, time-tick clock of tick-ratio channels
     temperature: float = 298.15  # K
     extra: dict[str, float] = field(default_factory=dict)
+    # Per-position stand errors on top of `stand` (position name → errors): the
+    # independent part of the stand-error model (strapcal.service.stand_model).
+    position_stand: dict[str, StandErrors] = field(default_factory=dict)
+
+    def stand_at(self, position: str) -> StandErrors:
+        """The stand errors acting at `position`: the run's common ones plus its own."""
+        extra = self.position_stand.get(position)
+        if extra is None:
+            return self.stand
+        names = [f.name for f in dataclasses.fields(StandErrors)]
+        return StandErrors(**{n: getattr(self.stand, n) + getattr(extra, n) for n in names})
 
 
 def _q(parent: etree._Element, name: str, kind: str, path: str, default: float) -> float:

@@ -9,6 +9,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from strapcal import results as R
 from strapcal.analysis.allan import NoiseCurve
+from strapcal.analysis.budget.parts import combined_parameter_errors, combined_parts
 from strapcal.analysis.budget.variations import position_budget, sigmas_from_errors
 from strapcal.analysis.canonical.errors import CanonicalErrors
 from strapcal.analysis.plan_design import plan_design, rate_immune
@@ -67,12 +68,15 @@ def budget_section(
     for fit, chan in zip(fits, chans):
         if chan.kind not in ("accelerometer", "gyro"):
             continue
+        noise = fit.noise_covariance if fit.noise_covariance is not None else fit.covariance
         analysis = channel_errors(
-            service, design, fit.channel, fit.features, fit.coefficients, fit.covariance, fit.sigma
+            service, design, fit.channel, fit.features, fit.coefficients, noise, fit.sigma
         )
         analyses.append(analysis)
         canon = _canonical_sigma(canonical, fit.channel) if canonical else None
-        params += parameter_errors(analysis, accuracy, canon)
+        params += combined_parameter_errors(
+            parameter_errors(analysis, accuracy, canon), combined_parts(fit)
+        )
     ids = [c.id for c in service.device.channels]
     measured = [c for c in chans if c.kind in ("accelerometer", "gyro")]
     entries = position_budget(

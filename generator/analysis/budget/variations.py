@@ -91,12 +91,12 @@ _SLOT = {
 
 def sigmas_from_errors(errors: Sequence[ParameterErrors], channel_id: str) -> np.ndarray:
     """The 1σ of a channel's parameters (CHANNEL_PARAMETERS order; β relative, others
-    SI) from its ParameterErrors: √(σ_noise² + σ_stand²), an accelerometer's
+    SI) from its ParameterErrors: the combined σ_total, an accelerometer's
     rate_cross_1..3 in the τ, ρ, ε slots; a parameter not listed is 0."""
     out = np.zeros(len(CHANNEL_PARAMETERS))
     for e in errors:
         if e.channel == channel_id and e.parameter in _SLOT:
-            out[_SLOT[e.parameter]] = np.hypot(e.sigma_noise, e.sigma_stand)
+            out[_SLOT[e.parameter]] = e.sigma_total
     return out
 
 

@@ -7,12 +7,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.stats import chi2
 from strapcal.analysis.montecarlo.parallel import parallel_map
-from strapcal.analysis.montecarlo.prediction import canonical_prediction, regression_prediction
 from strapcal.analysis.montecarlo.runs import (
     Context,
     RunEstimates,
-    estimates_only,
     make_context,
     one_run,
     run_seeds,
@@ -32,8 +31,10 @@ _ANGLES = ("alpha_x", "alpha_z")
 class ParameterSpread:
     """One method × channel × parameter over the runs. `truth` the true value;
     `mean_error`, `rms_error`, `empirical` (std of the estimates, ddof 1) and
-    `predicted` (1σ) in `unit` — β relative (per unit β), angles rad; `ratio` =
-    empirical / predicted."""
+    `predicted` (the RMS over the runs of the 1σ each run's results file prints) in
+    `unit` — β relative (per unit β), angles rad; `ratio` = empirical / predicted,
+    `bias_ratio` = mean_error / predicted, `coverage` the share of runs whose truth
+    lies within their own printed 3σ; `passed` by `spread_band` and `BIAS_LIMIT`."""
 
     method: str
     channel: str
@@ -45,6 +46,28 @@ class ParameterSpread:
     empirical: float
     predicted: float
     ratio: float
+    bias_ratio: float = 0.0
+    coverage: float = 1.0
+    passed: bool = True
+
+
+BIAS_LIMIT = 0.3  # |bias|/σ a parameter may show (beyond the runs' sampling error)
+
+
+def spread_band(runs: int, p: float = 0.0027) -> tuple[float, float]:
+    """The two-sided (1 − p) band of spread/σ for `runs` runs when σ is right:
+    √(χ²_{n−1}(p/2)/(n−1)) … √(χ²_{n−1}(1 − p/2)/(n−1)); 0.86–1.15 at 200 runs."""
+    dof = runs - 1
+    return (
+        float(np.sqrt(chi2.ppf(p / 2, dof) / dof)),
+        float(np.sqrt(chi2.ppf(1 - p / 2, dof) / dof)),
+    )
+
+
+def bias_limit(runs: int) -> float:
+    """|mean error|/σ allowed: BIAS_LIMIT, or the 3.29σ sampling error of a mean of
+    `runs` runs where that is larger."""
+    return max(BIAS_LIMIT, 3.29 / np.sqrt(runs))
 
 
 @dataclass(frozen=True)
@@ -96,18 +119,27 @@ def run_montecarlo(
         raise StrapcalError(service.path, "monte carlo", f"{runs} runs: need at least 2")
     ctx, notes = make_context(service, truth, specs)
     seeds = run_seeds(seed, runs)
-    est0, run0 = one_run(ctx, seeds[0])
-    reg = regression_prediction(service, run0.fits)
-    predicted = {
-        "regression": {c: v[0] for c, v in reg.items()},
-        "canonical": canonical_prediction(ctx, run0),
+    estimates = list(parallel_map(one_run, ctx, seeds, jobs, quiet=quiet))
+    errors = _stack(ctx, estimates)
+    sigmas = {
+        m: {c: np.array([e.sigmas[m][c] for e in estimates]) for c in estimates[0].sigmas[m]}
+        for m in METHODS
     }
-    units = {c: v[1] for c, v in reg.items()}
-    rest = list(parallel_map(estimates_only, ctx, seeds[1:], jobs, quiet=quiet))
-    errors = _stack(ctx, [est0, *rest])
-    rows = _rows(ctx, errors, predicted, units)
+    units = _units(ctx)
+    rows = _rows(ctx, errors, sigmas, units, runs)
     degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
     return MonteCarloReport(runs, seed, rows, errors, degrees, notes)
+
+
+def _units(ctx: Context) -> dict[str, tuple[str, ...]]:
+    """channel → the unit of each parameter as the budget prints it (β relative)."""
+    from strapcal.analysis.regression_errors import _COMMON_UNITS, _UNITS
+
+    return {
+        c.id: tuple({**_COMMON_UNITS, **_UNITS[c.kind]}[n] for n in NAMES[c.kind])
+        for c in ctx.service.device.channels
+        if c.kind in NAMES
+    }
 
 
 def _stack(ctx: Context, estimates: list[RunEstimates]) -> dict[str, dict[str, np.ndarray]]:
@@ -126,21 +158,26 @@ def _stack(ctx: Context, estimates: list[RunEstimates]) -> dict[str, dict[str, n
 def _rows(
     ctx: Context,
     errors: dict[str, dict[str, np.ndarray]],
-    predicted: dict[str, dict[str, np.ndarray]],
+    sigmas: dict[str, dict[str, np.ndarray]],
     units: dict[str, tuple[str, ...]],
+    runs: int,
 ) -> tuple[ParameterSpread, ...]:
     truths = {c.id: (c.kind, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
+    low, high = spread_band(runs)
     rows = []
     for method in METHODS:
         for cid, err in errors[method].items():
             kind, t = truths[cid]
             tv = true_values(kind, t)
             for k, name in enumerate(NAMES[kind]):
-                e = err[:, k]
+                e, s = err[:, k], sigmas[method][cid][:, k]
                 if not np.all(np.isfinite(e)):
                     continue  # a parameter this method does not estimate
                 spread = float(np.std(e, ddof=1))
-                pred = float(predicted[method][cid][k])
+                pred = float(np.sqrt(np.mean(s**2)))
+                ratio = spread / pred if pred > 0 else float("inf")
+                bias = float(np.mean(e)) / pred if pred > 0 else float("inf")
+                cover = float(np.mean(np.abs(e) <= 3.0 * s))
                 rows.append(
                     ParameterSpread(
                         method,
@@ -152,7 +189,10 @@ def _rows(
                         float(np.sqrt(np.mean(e**2))),
                         spread,
                         pred,
-                        spread / pred if pred > 0 else float("inf"),
+                        ratio,
+                        bias,
+                        cover,
+                        bool(low <= ratio <= high and abs(bias) <= bias_limit(runs)),
                     )
                 )
     return tuple(rows)

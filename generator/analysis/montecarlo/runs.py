@@ -1,20 +1,24 @@
 """One Monte Carlo run (strapcal.analysis.montecarlo): its context, seeds, stand-error
-draw and both methods' estimates."""
+draw (the service file's stand-error model) and both methods' estimates with the σ
+their results file prints."""
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from strapcal import results as R
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
 from strapcal.model.kinematics import StandErrors
-from strapcal.model.physical import NAMES, physical_view
+from strapcal.model.physical import NAMES
 from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS
 from strapcal.service import ServiceFile
-from strapcal.simulate.inmemory import InMemoryRun, fit_in_memory, fixed_degree
+from strapcal.service.stand_model import variance_split
+from strapcal.simulate.inmemory import fit_in_memory, fixed_degree, simulated_raw
 from strapcal.simulate.truth import Truth
 
 
@@ -31,10 +35,12 @@ class Context:
 
 @dataclass(frozen=True)
 class RunEstimates:
-    """One run's estimates: method → channel → parameter values (NAMES order; SI,
-    β SI per reading unit; NaN where a method does not estimate the parameter)."""
+    """One run's estimates and the σ its results file prints: method → channel →
+    parameter values / 1σ (NAMES order; SI, β SI per reading unit and its σ relative;
+    NaN where a method does not estimate the parameter)."""
 
     values: dict[str, dict[str, np.ndarray]]
+    sigmas: dict[str, dict[str, np.ndarray]]
 
 
 def run_seeds(seed: int, runs: int) -> list[tuple[int, np.random.SeedSequence]]:
@@ -46,13 +52,28 @@ def run_seeds(seed: int, runs: int) -> list[tuple[int, np.random.SeedSequence]]:
     return out
 
 
-def draw_stand_errors(service: ServiceFile, seq: np.random.SeedSequence) -> StandErrors:
-    """One draw of every stand error, N(0, accuracy²) (SI; rate relative)."""
+def draw_stand_errors(
+    service: ServiceFile, seq: np.random.SeedSequence
+) -> tuple[StandErrors, dict[str, StandErrors]]:
+    """One draw of the stand errors under the service file's stand-error model
+    (strapcal.service.stand_model): the run's common offsets N(0, f_c·δs²) and each
+    plan position's own N(0, f_i·δs²) (SI; rate relative)."""
     rng = np.random.default_rng(seq)
-    acc = service.stand.accuracy
-    return StandErrors(
-        **{n: float(getattr(acc, n) * rng.standard_normal()) for n in STAND_PARAMETERS}
-    )
+    acc, model = service.stand.accuracy, service.stand.error_model
+    split = {n: variance_split(model, n) for n in STAND_PARAMETERS}
+    z = rng.standard_normal((1 + len(service.plan.positions), len(STAND_PARAMETERS)))
+
+    def errors(row: np.ndarray, part: int) -> StandErrors:
+        return StandErrors(
+            **{
+                n: float(getattr(acc, n) * np.sqrt(split[n][part]) * row[j])
+                for j, n in enumerate(STAND_PARAMETERS)
+            }
+        )
+
+    common = errors(z[0], 0)
+    own = {p.name: errors(z[1 + k], 1) for k, p in enumerate(service.plan.positions)}
+    return common, own
 
 
 def linear_row(fit: ChannelFit) -> tuple[np.ndarray, np.ndarray]:
@@ -61,57 +82,46 @@ def linear_row(fit: ChannelFit) -> tuple[np.ndarray, np.ndarray]:
     return fit.coefficients[idx], fit.covariance[np.ix_(idx, idx)]
 
 
-def regression_values(service: ServiceFile, fits: Sequence[ChannelFit]) -> dict[str, np.ndarray]:
-    """The physical view of each accelerometer / gyro fit's linear part (NAMES order)."""
-    out = {}
-    for f in fits:
+def printed(results: R.Results) -> tuple[dict[str, dict], dict[str, dict]]:
+    """The values and the 1σ a results file prints, method → channel → (P,) in NAMES
+    order (β's σ relative; NaN where the method has no such parameter)."""
+    values: dict[str, dict] = {"regression": {}, "canonical": {}}
+    sigmas: dict[str, dict] = {"regression": {}, "canonical": {}}
+    for f in results.fits:
         if f.kind in NAMES:
-            out[f.channel] = np.array(
-                physical_view(f.kind, linear_row(f)[0], channel=f.channel).values
-            )
-    return out
+            got = {p.name: (p.value, p.sigma) for p in f.parameters}
+            values["regression"][f.channel], sigmas["regression"][f.channel] = _arrays(f.kind, got)
+    kinds = {f.channel: f.kind for f in results.fits}
+    for ch in results.canonical.channels if results.canonical else ():
+        got = {p.name: (p.value, p.sigma_total) for p in ch.parameters}
+        values["canonical"][ch.channel], sigmas["canonical"][ch.channel] = _arrays(
+            kinds[ch.channel], got
+        )
+    return values, sigmas
 
 
-def canonical_values(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray]:
-    """The canonical estimates of the run, in NAMES order (cross terms NaN for
-    accelerometers: the canonical model has none)."""
-    from strapcal.analysis.canonical.method import canonical_calibration
-
-    if ctx.subset is None:
-        return {}
-    service = ctx.service
-    result = canonical_calibration(
-        service.device,
-        service.stand,
-        ctx.subset,
-        run.means,
-        run.realised_rate or None,
-        source=service.path,
-    )
-    out = {}
-    for ch in result.channels:
-        names = NAMES[ch.kind]
-        out[ch.channel] = np.array([ch.physical.get(n, np.nan) for n in names])
-    return out
+def _arrays(kind: str, got: dict[str, tuple[float, float]]) -> tuple[np.ndarray, np.ndarray]:
+    v = np.array([got.get(n, (np.nan, np.nan))[0] for n in NAMES[kind]], dtype=float)
+    s = np.array([got.get(n, (np.nan, np.nan))[1] for n in NAMES[kind]], dtype=float)
+    b = NAMES[kind].index("beta")
+    s[b] /= abs(v[b])
+    return v, s
 
 
-def one_run(
-    ctx: Context, seeds: tuple[int, np.random.SeedSequence]
-) -> tuple[RunEstimates, InMemoryRun]:
-    """Simulate and calibrate one run (both methods)."""
+def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> RunEstimates:
+    """Simulate one run and calibrate it as `strapcal calibrate` does (both methods):
+    the estimates and the σ its results file would print."""
+    from strapcal.analysis.pipeline import calibrate
+
     sim_seed, stand_seq = seeds
-    errors = draw_stand_errors(ctx.service, stand_seq)
-    run = fit_in_memory(ctx.service, ctx.truth, sim_seed, stand_errors=errors, specs=ctx.specs)
-    values = {
-        "regression": regression_values(ctx.service, run.fits),
-        "canonical": canonical_values(ctx, run),
-    }
-    return RunEstimates(values), run
-
-
-def estimates_only(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> RunEstimates:
-    """One run's estimates only (the runs after run 0)."""
-    return one_run(ctx, seeds)[0]
+    common, own = draw_stand_errors(ctx.service, stand_seq)
+    truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own)
+    raw = simulated_raw(ctx.service, truth, sim_seed)
+    results = calibrate(ctx.service, raw, quiet=True, notes=[], specs=ctx.specs)
+    values, sigmas = printed(results)
+    if ctx.subset is None:
+        values["canonical"], sigmas["canonical"] = {}, {}
+    return RunEstimates(values, sigmas)
 
 
 def make_context(

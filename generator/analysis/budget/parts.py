@@ -1,0 +1,55 @@
+"""The parts of a regression parameter's combined uncertainty, side by side.
+
+The fit's covariance (strapcal.analysis.uncertainty) is the sum of the white-noise,
+the position-constant offset (bias instability ⊕ quantisation) and the stand parts;
+each goes through the same Jacobian of the physical view (delta method, β relative
+as the budget reports it), so the parts add in quadrature to the printed σ.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+
+import numpy as np
+from strapcal import results as R
+from strapcal.analysis.regression_errors import PARAMETERS, physical_jacobian
+from strapcal.fit.channels import ChannelFit
+from strapcal.results import CANONICAL_FEATURES
+
+
+def combined_parts(fit: ChannelFit) -> dict[str, np.ndarray]:
+    """Per part ("noise", "bias", "stand", "total"): the 1σ of each physical parameter
+    (PARAMETERS[kind] order; β relative, others SI)."""
+    lin = [fit.features.index(n) for n in CANONICAL_FEATURES]
+    _, J = physical_jacobian(fit.kind, fit.coefficients[lin])
+    total = fit.covariance
+    noise = fit.noise_covariance if fit.noise_covariance is not None else total
+    bias = fit.correlated_covariance if fit.correlated_covariance is not None else 0.0 * total
+    stand = total - noise - bias
+    out = {}
+    for name, C in (("noise", noise), ("bias", bias), ("stand", stand), ("total", total)):
+        Cl = C[np.ix_(lin, lin)]
+        out[name] = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, Cl, J), 0.0))
+    return out
+
+
+def combined_parameter_errors(
+    errors: Sequence[R.ParameterErrors], parts: dict[str, np.ndarray]
+) -> list[R.ParameterErrors]:
+    """`errors` (one channel, PARAMETERS order) with σ_stand under the stand-error
+    model, σ_bias_instability and σ_total from `parts`."""
+    out = []
+    for k, e in enumerate(errors):
+        out.append(
+            dataclasses.replace(
+                e,
+                sigma_stand=float(parts["stand"][k]),
+                sigma_bias_instability=float(parts["bias"][k]),
+                sigma_total=float(parts["total"][k]),
+            )
+        )
+    return out
+
+
+__all__ = ["PARAMETERS", "combined_parameter_errors", "combined_parts"]

@@ -1,0 +1,162 @@
+"""One error model for the regression: every σ the results print is the combined
+standard uncertainty (GUM 5.1.2) of the row, noise ⊕ bias instability ⊕ stand.
+
+Per accelerometer / gyro channel, from the fit (strapcal.fit.channels: the white
+noise from first differences and the position-constant offset, datasheet bias
+instability ⊕ quantisation floor) and the plan:
+
+* stand: the row's covariance under the service file's stand-error model
+  (`strapcal.analysis.stand_covariance`), added to the K covariance;
+* bias instability from the data: the scatter of the static positions' mean
+  residuals beyond what white noise, quantisation and the stand model predict,
+  s² = Σ_p (r̄_p² − v_p)/(P_s·(1 − F/P)) (method of moments, the fit's F
+  coefficients taking their share); the larger of it and the datasheet figure is
+  used, and a note says when the data exceed the datasheet significantly;
+* model adequacy: T = Σ_p r̄_p²/v_p over all positions, v_p the mean residual's
+  predicted variance, against χ² at the plan's P − F degrees of freedom; p < 0.001
+  marks the channel (its σ then holds for the model, not for the device);
+* outlier flags against the same v_p (`strapcal.fit.position_flags.reflag`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.stats import chi2
+from strapcal import results as R
+from strapcal.analysis.plan_design import PlanDesign, plan_design
+from strapcal.analysis.stand_covariance import stand_covariance
+from strapcal.fit.channels import (
+    ChannelFit,
+    ChannelSpec,
+    position_bias_covariance,
+    uses_temperature,
+)
+from strapcal.fit.collect import Collected
+from strapcal.fit.position_flags import reflag
+from strapcal.service import ServiceFile
+from strapcal.service.features import parse_feature
+
+ADEQUACY_P = 1e-3  # a channel whose χ² p-value falls below this is marked
+WARN_P = 1e-2  # the data's bias instability exceeds the datasheet's at this level
+
+
+@dataclass(frozen=True)
+class Uncertainty:
+    """What the combination found for one channel (reading units): `bias_data` the
+    bias instability the residuals show (0: none beyond the model), `bias_used` the
+    σ used, `adequacy` (T, dof, p) (dof 0: not testable), `note` a warning or ''."""
+
+    channel: str
+    bias_data: float
+    bias_used: float
+    adequacy: tuple[float, int, float]
+    stand_covariance: np.ndarray
+    note: str = ""
+
+
+def combine(
+    service: ServiceFile,
+    data: Collected,
+    fits: Sequence[ChannelFit],
+    specs: Sequence[ChannelSpec],
+    notes: list[str] | None = None,
+) -> tuple[list[ChannelFit], dict[str, Uncertainty]]:
+    """`fits` with their covariance the combined one (module doc), flags against the
+    error model; and what was found per channel. Notes go to `notes`."""
+    design = plan_design(
+        service, with_temperature=uses_temperature(service), temperatures=data.mean_temperature
+    )
+    out, found = [], {}
+    for fit, spec in zip(fits, specs):
+        if fit.kind not in ("accelerometer", "gyro"):
+            out.append(fit)
+            continue
+        new, u = _combine_one(service, data, design, fit, spec)
+        out.append(new)
+        found[fit.channel] = u
+        if u.note and notes is not None:
+            notes.append(u.note)
+    return out, found
+
+
+def _combine_one(
+    service: ServiceFile, data: Collected, design: PlanDesign, fit: ChannelFit, spec: ChannelSpec
+) -> tuple[ChannelFit, Uncertainty]:
+    acc = data.accumulator
+    feats = tuple(parse_feature(f) for f in fit.features)
+    where = f"channel {fit.channel}"
+    st = stand_covariance(service, design, feats, fit.coefficients, where)
+    index = {p.name: k for k, p in enumerate(service.plan.positions)}
+    kinds = {p.name: p.kind for p in service.plan.positions}
+    rows = fit.positions
+    k = np.array([index[r.position] for r in rows])
+    n = np.array([r.samples for r in rows], dtype=float)
+    rbar = np.array([r.mean_residual for r in rows])
+    white = fit.noise_sigma if np.isfinite(fit.noise_sigma) else fit.sigma
+    base = white**2 / n + fit.quantisation**2 + st.residual_var[k]
+    static = np.array([kinds[r.position] == "static" for r in rows])
+    P, F = len(rows), len(feats)
+    bias_data = 0.0
+    if static.sum() > 1 and P > F:
+        excess = np.sum(rbar[static] ** 2 - base[static]) / (static.sum() * (1.0 - F / P))
+        bias_data = float(np.sqrt(max(excess, 0.0)))
+    datasheet = spec.position_bias
+    bias = max(datasheet, bias_data)
+    note = ""
+    if bias_data > datasheet and static.sum() > F:
+        t_ds = float(np.sum(rbar[static] ** 2 / (base[static] + datasheet**2)))
+        dof_s = int(static.sum())
+        if chi2.sf(t_ds, dof_s) < WARN_P:
+            note = (
+                f"channel {fit.channel}: the static residuals show a bias instability of "
+                f"{bias_data:.3g} reading units, above the datasheet's {datasheet:.3g}; "
+                "the larger is used"
+            )
+    b = float(np.hypot(bias, fit.quantisation))
+    correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b)
+    v = base + bias**2
+    dof = P - F
+    if dof > 0:
+        t = float(np.sum(rbar**2 / v))
+        adequacy = (t, dof, float(chi2.sf(t, dof)))
+    else:
+        adequacy = (0.0, 0, 1.0)
+    noise_cov = fit.noise_covariance if fit.noise_covariance is not None else 0.0
+    flagged = reflag(rows, np.sqrt(v), spec.residual_flag_sigma)
+    new = dataclasses.replace(
+        fit,
+        covariance=noise_cov + correlated + st.total,
+        correlated_covariance=correlated,
+        position_bias=b,
+        positions=flagged,
+        flagged=tuple(r.position for r in flagged if r.flagged),
+    )
+    return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note)
+
+
+def _inverse(fit: ChannelFit) -> np.ndarray:
+    """(XᵀX)⁻¹ of the fit, SI feature units."""
+    if fit.inverse is None:
+        raise ValueError(f"channel {fit.channel}: the fit kept no (XᵀX)⁻¹")
+    return fit.inverse
+
+
+def annotate(chan: R.ChannelFit, fit: ChannelFit, found: Uncertainty | None) -> R.ChannelFit:
+    """The results-file fit `chan` with the error model's findings (module doc)."""
+    if found is None:
+        return chan
+    t, dof, p = found.adequacy
+    return dataclasses.replace(
+        chan,
+        bias_instability=float(fit.position_bias),
+        bias_instability_data=float(found.bias_data),
+        quantisation_floor=float(fit.quantisation),
+        adequacy_chi2=float(t) if dof else None,
+        adequacy_dof=int(dof) if dof else None,
+        adequacy_p=float(p) if dof else None,
+        adequate=bool(p >= ADEQUACY_P) if dof else None,
+    )

@@ -1,0 +1,54 @@
+"""How the stand's accuracies act on a run: the stand-error model (one for everything).
+
+A 1σ accuracy δs of a stand parameter can act as
+
+* ``common``: one offset for the whole run (an encoder zero, a mis-set g);
+* ``per-position``: an independent error at each placement of the table;
+* ``both`` (the default): a common offset *and* an independent per-position error,
+  the variance split evenly: σ_common² = σ_position² = δs²/2, so the total 1σ of
+  any single position is still δs.
+
+The site constants (g, Earth rate, latitude) are one value for the whole run
+whatever the setting: they cannot change between placements. The setting acts on
+the table's parameters (rate, ψI, ψM, ψO, χ). The regression's σ_stand, the
+canonical propagation, the simulator's draws and the Monte Carlo all read
+`variance_split`; the results file records the setting.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Literal
+
+from lxml import etree
+from strapcal.errors import StrapcalError
+from strapcal.service.stand import Stand
+from strapcal.service.xmlsafe import child, where
+
+StandErrorModel = Literal["common", "per-position", "both"]
+MODELS: tuple[str, ...] = ("common", "per-position", "both")
+DEFAULT_MODEL: StandErrorModel = "both"
+SITE_PARAMETERS = ("g", "earth_rate", "latitude")  # always common to the run
+
+
+def variance_split(model: str, name: str) -> tuple[float, float]:
+    """(common, per-position) fractions of the variance δs² of stand parameter
+    `name` (STAND_PARAMETERS spelling) under `model`; they add up to 1."""
+    if name in SITE_PARAMETERS or model == "common":
+        return 1.0, 0.0
+    if model == "per-position":
+        return 0.0, 1.0
+    if model == "both":
+        return 0.5, 0.5
+    raise ValueError(f"unknown stand-error model {model!r}")
+
+
+def with_error_model(stand: Stand, stand_elem: etree._Element | None, path: str) -> Stand:
+    """`stand` with the error model of <accuracy model="..."> (default both)."""
+    acc = None if stand_elem is None else child(stand_elem, "accuracy")
+    model = DEFAULT_MODEL if acc is None else acc.get("model", DEFAULT_MODEL)
+    if model not in MODELS:
+        raise StrapcalError(
+            path, where(acc), f"stand-error model {model!r}: use common, per-position or both"
+        )
+    return dataclasses.replace(stand, error_model=model)
