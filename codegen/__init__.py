@@ -13,6 +13,14 @@ from pathlib import Path
 from typing import Literal
 
 from strapcal.codegen.names import identifier
+from strapcal.model.apply.limits import (
+    EPSILON,
+    GUARD,
+    PIVOT_MIN,
+    ROUNDING_ULPS,
+    chi2_of_mask,
+    reading_limits,
+)
 from strapcal.model.apply.reference import row_parts
 from strapcal.model.apply.spec import ApplyModel
 
@@ -36,7 +44,11 @@ class Tables:
 
     `pinv[t]` U × C for admissible mask `masks[t]`; `table_of_mask[m]` the index
     t of mask m, or -1 (length 2^C); `K1` (C), `K_aux` C × A, `scales` (U) the
-    Gauss–Newton column scales; `nonlinear` the bit mask of nonlinear rows.
+    Gauss–Newton column scales; `nonlinear` the bit mask of nonlinear rows;
+    `K_lin` C × U the first-power unknown terms. The status limits
+    (`strapcal.model.apply.limits`): `reading_limit` (C), `sigma2` (C, σ²),
+    `chi2` (per mask table, 0 without redundancy), `output_range` (U),
+    `aux_range` (A), `guard_box` (U), `step_tolerance`, `pivot_min`.
     """
 
     masks: tuple[int, ...]
@@ -46,11 +58,30 @@ class Tables:
     K_aux: tuple[tuple[float, ...], ...]
     scales: tuple[float, ...]
     nonlinear: int
+    K_lin: tuple[tuple[float, ...], ...]
+    reading_limit: tuple[float, ...]
+    sigma2: tuple[float, ...]
+    chi2: tuple[float, ...]
+    output_range: tuple[float, ...]
+    aux_range: tuple[float, ...]
+    guard_box: tuple[float, ...]
+    step_tolerance: float
+    pivot_min: float
+
+
+def rounding(scalar: str) -> float:
+    """ROUNDING_ULPS·ε of the scalar: the rounding allowance per unit of reading."""
+    return ROUNDING_ULPS * EPSILON[scalar]
 
 
 def tables(model: ApplyModel) -> Tables:
     """The model's numeric tables, as the generated code declares them."""
     parts = row_parts(model)
+    lim = model.limits
+    if lim is None:
+        raise ValueError("the apply model has no limits")
+    terms = [[(t.coefficient, t.exponents) for t in row] for row in parts.terms]
+    U = len(model.unknowns)
     masks = tuple(t.mask for t in model.masks)
     index = [-1] * (1 << len(model.channels))
     for t, m in enumerate(masks):
@@ -63,6 +94,15 @@ def tables(model: ApplyModel) -> Tables:
         K_aux=tuple(tuple(float(v) for v in row) for row in parts.K_aux),
         scales=tuple(float(v) for v in parts.scales),
         nonlinear=parts.nonlinear,
+        K_lin=tuple(tuple(float(v) for v in row) for row in parts.L),
+        reading_limit=reading_limits(lim, terms),
+        sigma2=tuple(s * s for s in lim.residual_sigma),
+        chi2=tuple(chi2_of_mask(lim, m, U) for m in masks),
+        output_range=lim.output_range,
+        aux_range=lim.auxiliary_range,
+        guard_box=tuple(GUARD * r for r in lim.output_range),
+        step_tolerance=lim.step_tolerance,
+        pivot_min=PIVOT_MIN,
     )
 
 

@@ -13,6 +13,7 @@ from functools import lru_cache
 from importlib import resources
 
 import jinja2
+from strapcal.codegen.layout import wrapped
 
 
 def _load(name: str) -> str:
@@ -26,7 +27,7 @@ def _load(name: str) -> str:
 @lru_cache(maxsize=1)
 def environment() -> jinja2.Environment:
     """The cached environment every emitter renders with."""
-    return jinja2.Environment(
+    env = jinja2.Environment(
         loader=jinja2.FunctionLoader(_load),
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
@@ -34,6 +35,8 @@ def environment() -> jinja2.Environment:
         keep_trailing_newline=True,
         autoescape=False,
     )
+    env.filters["wrapped"] = wrapped  # long statements broken to <= 100 columns
+    return env
 
 
 def render(template: str, **context: object) -> str:

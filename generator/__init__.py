@@ -80,7 +80,7 @@ def apply(model, readings, mask: int | None = None, auxiliary=None):
     `auxiliary` the inputs no channel senses (e.g. acceleration, m/s^2, for a
     rate-only unit's g-sensitivity).
     """
-    from strapcal.model.apply.reference import apply as run
+    from strapcal.model.apply.solve import apply as run
 
     m = getattr(model, "apply_model", model)
     return run(m, readings, mask, auxiliary)

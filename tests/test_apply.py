@@ -6,14 +6,20 @@ import numpy as np
 import pytest
 from strapcal.errors import StrapcalError
 from strapcal.model.apply.build import build_apply_model
-from strapcal.model.apply.reference import apply, cholesky_solve, forward, jacobian
+from strapcal.model.apply.reference import cholesky_solve, forward, jacobian
+from strapcal.model.apply.solve import apply
 from strapcal.model.apply.spec import (
+    STATUS_BAD_MASK,
     STATUS_NONFINITE_INPUT,
     STATUS_OK,
     STATUS_TOO_FEW_CHANNELS,
     ApplyRow,
 )
 from vectors import SHAPES, gyro4_masks, imu6, random_inputs, rate4_cubic
+
+
+LIMITS = {"residual_sigma": [4.0] * 4, "magnitude": {"a": 10.0, "w": 1.5}}
+ONE = {"residual_sigma": [4.0], "magnitude": {"w": 1.0}}
 
 
 def _aux(a: np.ndarray) -> np.ndarray | None:
@@ -49,7 +55,10 @@ def test_gauss_newton_steps_do_the_nonlinear_work() -> None:
     x, aux = random_inputs(shape, 20, seed=3)
     N = forward(shape.model, x, aux)
     linear_only = build_apply_model(
-        [(c, "gyro") for c in shape.model.channels], list(shape.model.rows), gauss_newton_steps=0
+        [(c, "gyro") for c in shape.model.channels],
+        list(shape.model.rows),
+        gauss_newton_steps=0,
+        **LIMITS,
     )
     x0, _ = apply(linear_only, N, None, aux)
     x4, _ = apply(shape.model, N, None, aux)
@@ -87,7 +96,7 @@ def test_statuses_and_zero_output() -> None:
     a = aux[0].copy()
     a[2] = np.nan
     assert apply(shape.model, n, None, a)[1] == STATUS_NONFINITE_INPUT
-    assert apply(shape.model, n, 0xF | 0x30, aux[0])[1] == STATUS_OK  # bits above C ignored
+    assert apply(shape.model, n, 0xF | 0x30, aux[0])[1] == STATUS_BAD_MASK  # bits above C
 
 
 def test_jacobian_matches_finite_differences() -> None:
@@ -119,10 +128,12 @@ def test_cholesky_solve_matches_numpy_and_flags_indefinite() -> None:
 def test_build_rejects_bad_rows() -> None:
     row = ApplyRow("g1", ("1", "w_x"), (0.0, 1e6))
     with pytest.raises(StrapcalError, match="g2: the channel has no K row"):
-        build_apply_model([("g1", "gyro"), ("g2", "gyro")], [row], 2)
+        build_apply_model(
+            [("g1", "gyro"), ("g2", "gyro")], [row], 2, residual_sigma=[1.0] * 2, magnitude={}
+        )
     with pytest.raises(StrapcalError, match="rank deficient"):
-        build_apply_model([("g1", "gyro")], [row], 2)
+        build_apply_model([("g1", "gyro")], [row], 2, **ONE)
     with pytest.raises(StrapcalError, match="malformed feature"):
-        build_apply_model([("g1", "gyro")], [ApplyRow("g1", ("w_q",), (1.0,))], 2)
+        build_apply_model([("g1", "gyro")], [ApplyRow("g1", ("w_q",), (1.0,))], 2, **ONE)
     with pytest.raises(StrapcalError, match="not finite"):
-        build_apply_model([("g1", "gyro")], [ApplyRow("g1", ("w_x",), (np.nan,))], 2)
+        build_apply_model([("g1", "gyro")], [ApplyRow("g1", ("w_x",), (np.nan,))], 2, **ONE)

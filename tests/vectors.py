@@ -2,10 +2,11 @@
 compiled C and Ada test mains read (expected values from strapcal.model.apply.reference).
 
 Vector file (text, one value per line, so C's fgets and Ada's Get_Line read it
-alike): the line "strapcal-apply-vectors 1", then C, U, A, the number of cases,
-and per case: mask, expected status, C readings, A auxiliary inputs, U expected
-outputs. Reals are the 16 hex digits of their IEEE-754 binary64 bits (exact, and
-NaN / infinity need no spelling).
+alike): the line "strapcal-apply-vectors 2", then C, U, A, the number of cases,
+and per case: mask, expected status, expected worst channel (0-based; -1 none;
+-2 any, where the reference cannot isolate one), C readings, A auxiliary inputs,
+U expected outputs. Reals are the 16 hex digits of their IEEE-754 binary64 bits
+(exact, and NaN / infinity need no spelling).
 """
 
 from __future__ import annotations
@@ -16,7 +17,8 @@ from pathlib import Path
 
 import numpy as np
 from strapcal.model.apply.build import build_apply_model
-from strapcal.model.apply.reference import apply, forward
+from strapcal.model.apply.reference import forward
+from strapcal.model.apply.solve import solve
 from strapcal.model.apply.spec import ApplyModel, ApplyRow
 from strapcal.service.features import feature_set, linear_features, monomials
 
@@ -63,7 +65,13 @@ def imu6(seed: int = 1) -> Shape:
         coef = [30 * rng.normal(), *(K * 1e-5 * rng.normal(size=3)), *(K * e)]
         rows.append(_row(f"g{axis}", linear_features(), coef))
         channels.append((f"g{axis}", "gyro"))
-    model = build_apply_model(channels, rows, gauss_newton_steps=3)
+    model = build_apply_model(
+        channels,
+        rows,
+        gauss_newton_steps=3,
+        residual_sigma=[2.0] * 3 + [4.0] * 3,
+        magnitude={"a": 10.0, "w": 2.0},
+    )
     return Shape("imu6", model, (10.0,) * 3 + (2.0,) * 3, ())
 
 
@@ -92,7 +100,13 @@ def rate4_cubic(seed: int = 2) -> Shape:
         ]
         rows.append(_row(f"g{k + 1}", feats, coef))
         channels.append((f"g{k + 1}", "gyro"))
-    model = build_apply_model(channels, rows, gauss_newton_steps=4)
+    model = build_apply_model(
+        channels,
+        rows,
+        gauss_newton_steps=4,
+        residual_sigma=[4.0] * 4,
+        magnitude={"a": 10.0, "w": 1.5},
+    )
     return Shape("rate4", model, (1.5,) * 3, (10.0,) * 3)
 
 
@@ -107,7 +121,9 @@ def gyro4_masks(seed: int = 3) -> Shape:
         K = 1e6 * (1 + 1e-3 * rng.normal())
         rows.append(_row(f"g{k + 1}", feats, [10 * rng.normal(), *(K * e)]))
         channels.append((f"g{k + 1}", "gyro"))
-    model = build_apply_model(channels, rows, gauss_newton_steps=2)
+    model = build_apply_model(
+        channels, rows, gauss_newton_steps=2, residual_sigma=[3.0] * 4, magnitude={"w": 1.0}
+    )
     return Shape("gyro4", model, (1.0,) * 3, ())
 
 
@@ -133,6 +149,15 @@ class Case:
     aux: np.ndarray
     status: int
     x: np.ndarray
+    worst: int = -1
+
+
+def reference_case(model: ApplyModel, mask: int, n: np.ndarray, aux: np.ndarray) -> Case:
+    """A case with its expected outcome from the Python reference (`solve`);
+    worst -2 ("any channel") where the reference cannot isolate one."""
+    s = solve(model, n, mask, aux if aux.size else None)
+    worst = int(s.worst) if s.isolated or s.worst < 0 else -2
+    return Case(mask, n, aux, int(s.status), s.x, worst)
 
 
 def cases(shape: Shape, per_mask: int = 4, seed: int = 7) -> list[Case]:
@@ -162,11 +187,12 @@ def cases(shape: Shape, per_mask: int = 4, seed: int = 7) -> list[Case]:
     if model.redundant:
         admissible = {t.mask for t in model.masks}
         out += [(m, N[k], aux[k]) for m in range(1 << C) if m not in admissible][:4]
-    result = []
-    for mask, n, a in out:
-        xe, st = apply(model, n, mask, a if a.size else None)
-        result.append(Case(mask, n, a, int(st), xe))
-    return result
+    if model.redundant:
+        n = N[k].copy()
+        n[0] += 1000.0 * model.limits.residual_sigma[0]  # a stuck channel
+        out.append((full, n, aux[k]))
+        out.append((full | 1 << C, N[k], aux[k]))  # a bit beyond the channels
+    return [reference_case(model, mask, n, a) for mask, n, a in out]
 
 
 def _hex(v: float) -> str:
@@ -176,14 +202,14 @@ def _hex(v: float) -> str:
 def write_vectors(path: Path, model: ApplyModel, case_list: list[Case]) -> Path:
     """Write the vector file of `case_list` for `model` (format in the module doc)."""
     lines = [
-        "strapcal-apply-vectors 1",
+        "strapcal-apply-vectors 2",
         str(len(model.channels)),
         str(len(model.unknowns)),
         str(len(model.auxiliary)),
         str(len(case_list)),
     ]
     for case in case_list:
-        lines += [str(case.mask), str(case.status)]
+        lines += [str(case.mask), str(case.status), str(case.worst)]
         lines += [_hex(v) for v in case.readings] + [_hex(v) for v in case.aux]
         lines += [_hex(v) for v in case.x]
     path.write_text("\n".join(lines) + "\n", encoding="ascii")

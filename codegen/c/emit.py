@@ -5,18 +5,39 @@ from __future__ import annotations
 from pathlib import Path
 
 from strapcal.atomic import write_bytes
-from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_context, tables
+from strapcal.codegen import (
+    CodeMeta,
+    Tables,
+    preamble_lines,
+    prefix,
+    rounding,
+    shape_context,
+    tables,
+)
 from strapcal.codegen.c.config import CConfig
 from strapcal.codegen.c.printer import CPrinter
 from strapcal.codegen.expressions import printed_rows
 from strapcal.codegen.names import c_comment_text
 from strapcal.codegen.templates import render
+from strapcal.model.apply.limits import GUARD, ROUNDING_ULPS
 from strapcal.model.apply.spec import ApplyModel
 
 
-def _numbers(t: Tables, p: CPrinter) -> dict[str, object]:
+def _numbers(t: Tables, p: CPrinter, scalar: str) -> dict[str, object]:
     lit = p.literal
     return {
+        "K_lin": [[lit(v) for v in row] for row in t.K_lin],
+        "reading_limit": [lit(v) for v in t.reading_limit],
+        "sigma2": [lit(v) for v in t.sigma2],
+        "chi2": [lit(v) for v in t.chi2],
+        "output_range": [lit(v) for v in t.output_range],
+        "aux_range": [lit(v) for v in t.aux_range],
+        "guard_box": [lit(v) for v in t.guard_box],
+        "step_tolerance": lit(t.step_tolerance),
+        "pivot_min": lit(t.pivot_min),
+        "rounding": lit(rounding(scalar)),
+        "rounding_ulps": f"{ROUNDING_ULPS:g}",
+        "guard": f"{GUARD:g}",
         "pinv": [[[lit(v) for v in row] for row in table] for table in t.pinv],
         "table_of_mask": list(t.table_of_mask),
         "K1": [lit(v) for v in t.K1],
@@ -37,6 +58,8 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
         {
             "name": name,
             "NAME": name.upper(),
+            "P": name.upper() + "_",
+            "f": config.math_suffix,
             "real": config.scalar,
             "zero": p.literal(0.0),
             "sqrt": "sqrt" + config.math_suffix,
@@ -44,7 +67,7 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
             "masks": [f"0x{m:X}" for m in t.masks],
         }
     )
-    ctx.update(_numbers(t, p))
+    ctx.update(_numbers(t, p, config.scalar))
     if ctx["gauss_newton"]:
         ctx.update(printed_rows(model, p))
     return ctx

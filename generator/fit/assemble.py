@@ -13,6 +13,7 @@ import numpy as np
 from strapcal import results as R
 from strapcal.fit.channels import ChannelFit as Fit
 from strapcal.model.apply.build import build_apply_model
+from strapcal.model.apply.magnitudes import plan_magnitudes
 from strapcal.model.apply.spec import ApplyRow
 from strapcal.model.jacobians import model_key
 from strapcal.model.physical import angle_deviation, physical_view
@@ -217,10 +218,19 @@ def header(
 
 
 def apply_model(service: ServiceFile, fits: Sequence[Fit]):
-    """The apply model of the fitted rows (pseudo-inverse tables for every mask)."""
+    """The apply model of the fitted rows (pseudo-inverse tables for every mask),
+    its status limits from the fits' residual σ and the plan's largest inputs."""
     rows = [ApplyRow(f.channel, f.features, tuple(map(float, f.coefficients))) for f in fits]
     channels = [(c.id, c.kind) for c in service.device.channels]
-    return build_apply_model(channels, rows, service.model.gauss_newton_steps, service.path)
+    sigma = {f.channel: f.sigma for f in fits}
+    return build_apply_model(
+        channels,
+        rows,
+        service.model.gauss_newton_steps,
+        service.path,
+        residual_sigma=[sigma.get(c, float("nan")) for c, _ in channels],
+        magnitude=plan_magnitudes(service),
+    )
 
 
 def quality(rows: Sequence[Quality]) -> tuple[R.PositionQuality, ...]:

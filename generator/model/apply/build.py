@@ -9,10 +9,11 @@ still determines every sensed quantity.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.model.apply.limits import derive_limits
 from strapcal.model.apply.spec import ApplyModel, ApplyRow, MaskTable
 from strapcal.service.features import GROUPS, INPUTS, parse_feature
 
@@ -143,6 +144,9 @@ def build_apply_model(
     rows: Sequence[ApplyRow],
     gauss_newton_steps: int,
     source: str = "calibration results",
+    *,
+    residual_sigma: Sequence[float],
+    magnitude: Mapping[str, float],
 ) -> ApplyModel:
     """The ApplyModel of a device.
 
@@ -150,6 +154,10 @@ def build_apply_model(
     temperature. `rows`: one fitted K row per channel (reading units per SI unit
     of each feature). `gauss_newton_steps`: fixed number of Gauss-Newton steps
     for nonlinear rows (0..20). `source` names the file in error messages.
+    `residual_sigma`: the fit's residual σ per sample of each channel (device
+    order, reading units); `magnitude`: the largest input magnitude the plan
+    applied per quantity ({"a": m/s², "w": rad/s, "T": K}); both set the limits
+    behind the statuses (`strapcal.model.apply.limits`).
     """
     if not 0 <= gauss_newton_steps <= 20:
         raise _fail(source, "gauss-newton-steps", f"{gauss_newton_steps} is outside 0..20")
@@ -169,6 +177,10 @@ def build_apply_model(
             f"quantity ({', '.join(unknowns)}): the linear block is rank deficient",
         )
     masks = [full] + [m for m in range(full) if admissible(m, kinds, L, unknowns)]
+    try:
+        limits = derive_limits(C, unknowns, auxiliary, residual_sigma, magnitude)
+    except ValueError as err:
+        raise _fail(source, "residual sigma", str(err)) from None
     return ApplyModel(
         channels=tuple(cid for cid, _ in channels),
         unknowns=unknowns,
@@ -177,4 +189,5 @@ def build_apply_model(
         masks=tuple(mask_table(m, L) for m in masks),
         gauss_newton_steps=gauss_newton_steps,
         redundant=C > len(unknowns),
+        limits=limits,
     )

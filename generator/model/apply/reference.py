@@ -1,20 +1,11 @@
-"""The apply step, Python reference: readings → physical vector.
+"""The apply step's building blocks, Python reference: the rows split into
+constant, linear and nonlinear parts, the forward model f(x) (eq. 5) and its
+Jacobian, the linear inverse x0 = P_mask·(N − K1 − K_aux·aux), one scaled
+Gauss–Newton step and the written-out Cholesky. `strapcal.model.apply.solve`
+puts them together with the statuses.
 
-The generated C and Ada run the same algorithm, operation for operation where it
-matters (the order of the sums, the Cholesky), so they agree with this to 1e-12:
-
-1. the mask must be admissible, else STATUS_TOO_FEW_CHANNELS and x = 0;
-2. every healthy reading and every auxiliary input must be finite, else
-   STATUS_NONFINITE_INPUT and x = 0 (zeros rather than NaN: Ada has no portable
-   NaN literal and a caller testing only x would not miss a NaN-free failure —
-   the status is the signal);
-3. x0 = P_mask·(N − K1 − K_aux·aux)  (the linear inverse of eq. 5);
-4. when a healthy row is nonlinear, exactly `gauss_newton_steps` Gauss–Newton
-   steps on the healthy rows, δ from JᵀJ δ = Jᵀr with the columns of J scaled by
-   fixed per-unknown scales and a written-out Cholesky; a non-positive pivot
-   stops the iteration at the last iterate.
-
-Mask bits above the channel count are ignored.
+The generated C and Ada run the same operations in the same order where it
+matters (the order of the sums, the Cholesky), so they agree with this to 1e-12.
 """
 
 from __future__ import annotations
@@ -23,12 +14,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from strapcal.model.apply.spec import (
-    STATUS_NONFINITE_INPUT,
-    STATUS_OK,
-    STATUS_TOO_FEW_CHANNELS,
-    ApplyModel,
-)
+from strapcal.model.apply.limits import PIVOT_MIN
+from strapcal.model.apply.spec import ApplyModel
 from strapcal.service.features import INPUTS, parse_feature
 
 
@@ -178,7 +165,7 @@ def cholesky_solve(
 ) -> tuple[list[np.ndarray], np.ndarray]:
     """Solve A δ = b (A symmetric, lower triangle used) by Cholesky, per sample.
 
-    Returns (δ, ok); ok is False where a pivot is not positive (δ then invalid).
+    Returns (δ, ok); ok is False where a pivot is not above PIVOT_MIN (δ then invalid).
     """
     U = len(b)
     L = [[np.zeros_like(b[0]) for _ in range(U)] for _ in range(U)]
@@ -187,8 +174,8 @@ def cholesky_solve(
         d = A[j][j]
         for k in range(j):
             d = d - L[j][k] * L[j][k]
-        ok &= d > 0.0
-        L[j][j] = np.sqrt(np.where(d > 0.0, d, 1.0))
+        ok &= d > PIVOT_MIN
+        L[j][j] = np.sqrt(np.where(d > PIVOT_MIN, d, 1.0))
         for i in range(j + 1, U):
             e = A[i][j]
             for k in range(j):
@@ -234,57 +221,3 @@ def _gauss_newton_step(
                 A[u][w] = A[u][w] + js[u] * js[w]
     d, ok = cholesky_solve(A, b)
     return [parts.scales[u] * d[u] for u in range(U)], ok
-
-
-def apply(
-    model: ApplyModel,
-    readings: np.ndarray,
-    mask: int | None = None,
-    auxiliary: np.ndarray | None = None,
-) -> tuple[np.ndarray, int | np.ndarray]:
-    """Physical vector x (U,) or (n, U) in SI (m/s², rad/s, K) from readings
-    (C,) or (n, C) in reading units, and the status (int, or (n,) ints).
-
-    `mask`: bit c set when channel c is healthy (None: all healthy).
-    `auxiliary`: (A,) or (n, A) SI values of model.auxiliary.
-    """
-    N = np.asarray(readings, dtype=float)
-    single = N.ndim == 1
-    N = np.atleast_2d(N)
-    n, C, U = N.shape[0], len(model.channels), len(model.unknowns)
-    full = (1 << C) - 1
-    mask = full if mask is None else int(mask) & full
-    x = np.zeros((n, U))
-    status = np.full(n, STATUS_OK)
-    P = _table(model, mask)
-    if P is None:
-        status[:] = STATUS_TOO_FEW_CHANNELS
-        return _out(x, status, single)
-    aux = _aux(model, auxiliary, n)
-    healthy = [c for c in range(C) if mask >> c & 1]
-    bad = ~np.all(np.isfinite(N[:, healthy]), axis=1) | ~np.all(np.isfinite(aux), axis=1)
-    good = ~bad
-    parts = row_parts(model)
-    xs = _linear(
-        parts, P, np.where(good[:, None], N, 0.0), np.where(good[:, None], aux, 0.0), healthy
-    )
-    if mask & parts.nonlinear:
-        active = good.copy()
-        for _ in range(model.gauss_newton_steps):
-            d, ok = _gauss_newton_step(
-                model,
-                parts,
-                xs,
-                np.where(good[:, None], N, 0.0),
-                np.where(good[:, None], aux, 0.0),
-                healthy,
-            )
-            active &= ok
-            xs = [np.where(active, xs[u] + d[u], xs[u]) for u in range(U)]
-    x = np.where(good[:, None], np.stack(xs, axis=1), 0.0)
-    status[bad] = STATUS_NONFINITE_INPUT
-    return _out(x, status, single)
-
-
-def _out(x: np.ndarray, status: np.ndarray, single: bool) -> tuple[np.ndarray, int | np.ndarray]:
-    return (x[0], int(status[0])) if single else (x, status)

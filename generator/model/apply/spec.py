@@ -7,9 +7,23 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+# The status of one apply call; the generated C and Ada number theirs alike.
 STATUS_OK = 0
-STATUS_TOO_FEW_CHANNELS = 1
-STATUS_NONFINITE_INPUT = 2
+STATUS_TOO_FEW_CHANNELS = 1  # the healthy channels do not determine every unknown
+STATUS_NONFINITE_INPUT = 2  # a healthy reading or an auxiliary input is NaN or infinite
+STATUS_BAD_MASK = 3  # the mask has a bit at or above the channel count
+STATUS_OUT_OF_RANGE = 4  # an input beyond its limit, or the output beyond output_range
+STATUS_NOT_CONVERGED = 5  # Gauss-Newton: last step above tolerance, pivot, or divergence
+STATUS_RESIDUAL_TOO_LARGE = 6  # chi^2 of the used channels above the threshold
+STATUS_NAMES = (
+    "OK",
+    "TOO_FEW_CHANNELS",
+    "NONFINITE_INPUT",
+    "BAD_MASK",
+    "OUT_OF_RANGE",
+    "NOT_CONVERGED",
+    "RESIDUAL_TOO_LARGE",
+)
 
 
 @dataclass(frozen=True)
@@ -40,6 +54,27 @@ class MaskTable:
 
 
 @dataclass(frozen=True)
+class ApplyLimits:
+    """What makes a status OK mean something (derived in `strapcal.model.apply.limits`).
+
+    `residual_sigma` (per channel, reading units): the fit's residual σ per sample,
+    the calibration's noise. `output_range` (per unknown, SI): OK only when
+    |x_u| <= output_range[u]. `auxiliary_range` (per auxiliary input, SI): larger
+    inputs are OUT_OF_RANGE. `chi2_threshold[d - 1]`: the largest admissible
+    Σ (r_c/σ_c)² over the used channels when they exceed the unknowns by d
+    (upper quantile `false_alarm` of χ²_d). `step_tolerance` (reading units): the
+    largest admissible scaled last Gauss–Newton step.
+    """
+
+    residual_sigma: tuple[float, ...]
+    output_range: tuple[float, ...]
+    auxiliary_range: tuple[float, ...]
+    chi2_threshold: tuple[float, ...]
+    step_tolerance: float
+    false_alarm: float
+
+
+@dataclass(frozen=True)
 class ApplyModel:
     """Everything the apply step uses.
 
@@ -47,7 +82,8 @@ class ApplyModel:
     output vector. `auxiliary`: inputs some row uses that no channel senses (the
     caller supplies them, e.g. acceleration for a rate-only unit). `masks`: every
     admissible mask, the all-healthy mask first. `redundant`: a health mask is an
-    input of the generated API.
+    input of the generated API. `limits`: the status thresholds (None only in a
+    results file written before they existed: such a model cannot be applied).
     """
 
     channels: tuple[str, ...]
@@ -57,3 +93,4 @@ class ApplyModel:
     masks: tuple[MaskTable, ...]
     gauss_newton_steps: int
     redundant: bool
+    limits: ApplyLimits | None = None
