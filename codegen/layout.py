@@ -20,7 +20,7 @@ def _breaks(text: str) -> list[int]:
             depth -= 1
         elif depth == 0 and text.startswith((" + ", " - "), i):
             out.append(i + 1)
-        elif depth == 0 and text.startswith(", ", i):
+        elif text.startswith(", ", i):
             out.append(i + 2)
     return out
 

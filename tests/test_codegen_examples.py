@@ -36,7 +36,7 @@ EXAMPLES_DIR = Path(__file__).resolve().parents[1] / "examples"
 EXAMPLES = ("bib", "bdus-d", "bdus-v")
 C_FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2"]
 SANITIZE = ["-g", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
-ADA_FLAGS = ["-gnat2012", "-gnatwa", "-gnatwe", "-gnata"]
+ADA_FLAGS = ["-gnat2012", "-gnatwa", "-gnatwe", "-gnata", "-gnatVa"]
 TOLERANCE = {"double": 1e-12, "float": 1e-5}
 # Fractions of a dynamic position's dwell at which its inputs are taken.
 INSTANTS = (0.0, 0.3, 0.55, 0.8)

@@ -6,12 +6,21 @@ from __future__ import annotations
 from pathlib import Path
 
 from strapcal.atomic import write_bytes
-from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_context, tables
+from strapcal.codegen import (
+    CodeMeta,
+    Tables,
+    preamble_lines,
+    prefix,
+    rounding,
+    shape_context,
+    tables,
+)
 from strapcal.codegen.ada.config import AdaConfig
 from strapcal.codegen.ada.printer import AdaPrinter
 from strapcal.codegen.expressions import printed_rows
 from strapcal.codegen.names import ada_comment_text, ada_name
 from strapcal.codegen.templates import render
+from strapcal.model.apply.limits import GUARD, ROUNDING_ULPS
 from strapcal.model.apply.spec import ApplyModel
 
 
@@ -27,20 +36,32 @@ def _aggregate(values: list, depth: int = 1) -> str:
     )
 
 
-def _numbers(t: Tables, p: AdaPrinter) -> dict[str, object]:
+def _numbers(t: Tables, p: AdaPrinter, scalar: str) -> dict[str, object]:
     lit = p.literal
     C = len(t.K1)
     return {
-        "pinv": [_aggregate([[lit(v) for v in row] for row in table], 2) for table in t.pinv],
+        "pinv": [[_aggregate([lit(v) for v in row]) for row in table] for table in t.pinv],
         "table_of_mask": ", ".join(
             f"{m} => {i + 1}" for m, i in enumerate(t.table_of_mask) if i >= 0
         )
         + ", others => 0",
-        "K1": _aggregate([lit(v) for v in t.K1]),
-        "K_aux": _aggregate([[lit(v) for v in row] for row in t.K_aux], 2),
+        "K1": [lit(v) for v in t.K1],
+        "K_aux": [[lit(v) for v in row] for row in t.K_aux],
+        "K_lin": [[lit(v) for v in row] for row in t.K_lin],
         "scales": _aggregate([lit(v) for v in t.scales]),
+        "guard_box": _aggregate([lit(v) for v in t.guard_box]),
         "bits": _aggregate([str(1 << c) for c in range(C)]),
         "nonlinear": str(t.nonlinear),
+        "reading_limit": [lit(v) for v in t.reading_limit],
+        "sigma2": [lit(v) for v in t.sigma2],
+        "chi2": [lit(v) for v in t.chi2],
+        "output_range": [lit(v) for v in t.output_range],
+        "aux_range": [lit(v) for v in t.aux_range],
+        "step_tolerance": lit(t.step_tolerance),
+        "pivot_min": lit(t.pivot_min),
+        "rounding": lit(rounding(scalar)),
+        "rounding_ulps": f"{ROUNDING_ULPS:g}",
+        "guard": f"{GUARD:g}",
     }
 
 
@@ -60,7 +81,7 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
             "masks": [f"16#{m:X}#" for m in t.masks],
         }
     )
-    ctx.update(_numbers(t, p))
+    ctx.update(_numbers(t, p, config.scalar))
     if ctx["gauss_newton"]:
         ctx.update(printed_rows(model, p))
     return ctx
