@@ -17,7 +17,6 @@ from strapcal.model.apply.spec import (
 )
 from vectors import SHAPES, gyro4_masks, imu6, random_inputs, rate4_cubic
 
-
 LIMITS = {"residual_sigma": [4.0] * 4, "magnitude": {"a": 10.0, "w": 1.5}}
 ONE = {"residual_sigma": [4.0], "magnitude": {"w": 1.0}}
 

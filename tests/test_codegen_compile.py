@@ -84,7 +84,9 @@ def test_ada_matches_reference(shape_dir, scalar: str) -> None:
     d = root / f"ada-{scalar}"
     emit(shape.model, META, "ada", d, scalar)
     main = emit_ada_test_main(shape.model, META, d, scalar, TOLERANCE[scalar])
-    res = _run(["gnatmake", "-q", "-gnat2012", "-gnatwa", "-gnatwe", "-gnata", "-gnatVa", main.name], d)
+    res = _run(
+        ["gnatmake", "-q", "-gnat2012", "-gnatwa", "-gnatwe", "-gnata", "-gnatVa", main.name], d
+    )
     assert res.returncode == 0, res.stdout + res.stderr
     res = _run([f"./{main.stem}", str(root / "vectors.txt")], d)
     assert res.returncode == 0, res.stdout + res.stderr

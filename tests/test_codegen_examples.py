@@ -19,18 +19,20 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from robust import robust_cases
 from strapcal.codegen import emit
 from strapcal.codegen.ada.emit import emit_ada_test_main
 from strapcal.codegen.c.emit import emit_c_test_main
 from strapcal.codegen.run import code_meta
-from strapcal.model.apply.reference import apply, forward
+from strapcal.model.apply.reference import forward
+from strapcal.model.apply.solve import solve
 from strapcal.model.apply.spec import STATUS_NONFINITE_INPUT, STATUS_TOO_FEW_CHANNELS, ApplyModel
 from strapcal.model.kinematics import input_vectors
 from strapcal.results.read import load_results
 from strapcal.service import ServiceFile
 from strapcal.service.features import INPUTS
 from strapcal.service.loader import load_service_file
-from vectors import Case, write_vectors
+from vectors import Case, reference_case, write_vectors
 
 EXAMPLES_DIR = Path(__file__).resolve().parents[1] / "examples"
 EXAMPLES = ("bib", "bdus-d", "bdus-v")
@@ -58,8 +60,7 @@ def position_inputs(service: ServiceFile, model: ApplyModel) -> tuple[np.ndarray
 
 
 def _case(model: ApplyModel, mask: int, n: np.ndarray, aux: np.ndarray) -> Case:
-    x, status = apply(model, n, mask, aux if aux.size else None)
-    return Case(mask, n, aux, int(status), x)
+    return reference_case(model, mask, n, aux)
 
 
 def _masked_batch(model: ApplyModel, mask: int, N: np.ndarray, aux: np.ndarray) -> list[Case]:
@@ -67,8 +68,10 @@ def _masked_batch(model: ApplyModel, mask: int, N: np.ndarray, aux: np.ndarray) 
     (elementwise numpy: the same numbers as one call per row)."""
     n = N.copy()
     n[:, [c for c in range(N.shape[1]) if not mask >> c & 1]] = np.nan
-    x, status = apply(model, n, mask, aux if aux.shape[1] else None)
-    return [Case(mask, n[k], aux[k], int(status[k]), x[k]) for k in range(len(n))]
+    s = solve(model, n, mask, aux if aux.shape[1] else None)
+    return [
+        Case(mask, n[k], aux[k], int(s.status[k]), s.x[k], int(s.worst[k])) for k in range(len(n))
+    ]
 
 
 def example_cases(service: ServiceFile, model: ApplyModel) -> list[Case]:
@@ -106,10 +109,22 @@ class Example:
         service = load_service_file(str(EXAMPLES_DIR / name / "service.xml"))
         self.cases = example_cases(service, self.model)
         self.vectors = write_vectors(work / "vectors.txt", self.model, self.cases)
+        x, aux = position_inputs(service, self.model)
+        N = forward(self.model, x, aux if aux.shape[1] else None)
+        self.robust = robust_cases(self.model, N, aux)
+        self.robust_vectors = write_vectors(work / "robust.txt", self.model, self.robust)
+        self.robust_invariants = write_vectors(
+            work / "robust-invariants.txt", self.model, self.robust, invariants_only=True
+        )
 
-    def expect_line(self) -> str:
+    def robust_file(self, scalar: str) -> Path:
+        """Hostile inputs: compared with the reference in binary64, invariants
+        only in float32 (1e300 becomes an infinity there)."""
+        return self.robust_vectors if scalar == "double" else self.robust_invariants
+
+    def expect_line(self, cases: list[Case] | None = None) -> str:
         """The summary line the test mains print when every case agrees."""
-        return f"{len(self.cases)} cases, 0 failures"
+        return f"{len(self.cases if cases is None else cases)} cases, 0 failures"
 
 
 @pytest.fixture(scope="module", params=EXAMPLES)
@@ -152,6 +167,9 @@ def test_c_matches_reference(example: Example, scalar: str) -> None:
     res = _run(["./apply_test", str(example.vectors)], d)
     assert res.returncode == 0, res.stdout[-4000:] + res.stderr
     assert example.expect_line() in res.stdout
+    res = _run(["./apply_test", str(example.robust_file(scalar))], d)
+    assert res.returncode == 0, res.stdout[-4000:] + res.stderr
+    assert example.expect_line(example.robust) in res.stdout
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
@@ -165,9 +183,11 @@ def test_c_under_sanitizers(example: Example) -> None:
     ):
         pytest.skip("this gcc cannot build or run -fsanitize=address,undefined programs")
     d = _build_c(example, "double", SANITIZE)
-    res = _run(["./apply_test", str(example.vectors)], d)
-    assert res.returncode == 0, res.stdout[-4000:] + res.stderr
-    assert example.expect_line() in res.stdout
+    for vectors, cases in ((example.vectors, None), (example.robust_vectors, example.robust)):
+        res = _run(["./apply_test", str(vectors)], d)
+        assert res.returncode == 0, res.stdout[-4000:] + res.stderr
+        assert example.expect_line(cases) in res.stdout
+        assert "runtime error" not in res.stderr and "Sanitizer" not in res.stderr
 
 
 @pytest.mark.skipif(shutil.which("gnatmake") is None, reason="gnatmake not installed")
@@ -178,9 +198,10 @@ def test_ada_matches_reference(example: Example, scalar: str) -> None:
     main = emit_ada_test_main(example.model, example.meta, d, scalar, TOLERANCE[scalar])
     res = _run(["gnatmake", "-q", *ADA_FLAGS, main.name], d)
     assert res.returncode == 0, res.stdout + res.stderr
-    res = _run([f"./{main.stem}", str(example.vectors)], d)
-    assert res.returncode == 0, res.stdout[-4000:] + res.stderr
-    assert example.expect_line() in " ".join(res.stdout.split())
+    for vectors, cases in ((example.vectors, None), (example.robust_file(scalar), example.robust)):
+        res = _run([f"./{main.stem}", str(vectors)], d)
+        assert res.returncode == 0, res.stdout[-4000:] + res.stderr
+        assert example.expect_line(cases) in " ".join(res.stdout.split())
 
 
 @pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")

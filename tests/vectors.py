@@ -199,8 +199,13 @@ def _hex(v: float) -> str:
     return struct.pack(">d", float(v)).hex()
 
 
-def write_vectors(path: Path, model: ApplyModel, case_list: list[Case]) -> Path:
-    """Write the vector file of `case_list` for `model` (format in the module doc)."""
+def write_vectors(
+    path: Path, model: ApplyModel, case_list: list[Case], invariants_only: bool = False
+) -> Path:
+    """Write the vector file of `case_list` for `model` (format in the module doc).
+    `invariants_only`: expected status -1, the mains then check only that the
+    status is valid, OK outputs finite, other outputs zero (for a float32 build,
+    whose rounding of hostile inputs differs from the binary64 reference)."""
     lines = [
         "strapcal-apply-vectors 2",
         str(len(model.channels)),
@@ -209,7 +214,8 @@ def write_vectors(path: Path, model: ApplyModel, case_list: list[Case]) -> Path:
         str(len(case_list)),
     ]
     for case in case_list:
-        lines += [str(case.mask), str(case.status), str(case.worst)]
+        status, worst = (-1, -1) if invariants_only else (case.status, case.worst)
+        lines += [str(case.mask), str(status), str(worst)]
         lines += [_hex(v) for v in case.readings] + [_hex(v) for v in case.aux]
         lines += [_hex(v) for v in case.x]
     path.write_text("\n".join(lines) + "\n", encoding="ascii")
