@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
+import numpy as np
 from strapcal.codegen.names import identifier
 from strapcal.model.apply.limits import (
     EPSILON,
@@ -19,6 +20,7 @@ from strapcal.model.apply.limits import (
     PIVOT_MIN,
     ROUNDING_ULPS,
     chi2_of_mask,
+    isolation_weights,
     reading_limits,
 )
 from strapcal.model.apply.reference import row_parts
@@ -47,7 +49,8 @@ class Tables:
     Gauss–Newton column scales; `nonlinear` the bit mask of nonlinear rows;
     `K_lin` C × U the first-power unknown terms. The status limits
     (`strapcal.model.apply.limits`): `reading_limit` (C), `sigma2` (C, σ²),
-    `chi2` (per mask table, 0 without redundancy), `output_range` (U),
+    `chi2` (per mask table, 0 without redundancy), `isolation` (per mask table
+    and channel, `isolation_weights`), `output_range` (U),
     `aux_range` (A), `guard_box` (U), `step_tolerance`, `pivot_min`.
     """
 
@@ -62,6 +65,7 @@ class Tables:
     reading_limit: tuple[float, ...]
     sigma2: tuple[float, ...]
     chi2: tuple[float, ...]
+    isolation: tuple[tuple[float, ...], ...]
     output_range: tuple[float, ...]
     aux_range: tuple[float, ...]
     guard_box: tuple[float, ...]
@@ -98,6 +102,7 @@ def tables(model: ApplyModel) -> Tables:
         reading_limit=reading_limits(lim, terms),
         sigma2=tuple(s * s for s in lim.residual_sigma),
         chi2=tuple(chi2_of_mask(lim, m, U) for m in masks),
+        isolation=tuple(isolation_weights(parts.L, np.array(t.pinv), t.mask) for t in model.masks),
         output_range=lim.output_range,
         aux_range=lim.auxiliary_range,
         guard_box=tuple(GUARD * r for r in lim.output_range),

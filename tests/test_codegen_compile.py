@@ -12,7 +12,8 @@ from strapcal.codegen import CodeMeta, emit
 from strapcal.codegen.ada.emit import emit_ada_test_main
 from strapcal.codegen.c.emit import emit_c_test_main
 from strapcal.codegen.names import identifier
-from vectors import SHAPES, cases, imu6, write_vectors
+from strapcal.model.apply.spec import STATUS_NOT_CONVERGED
+from vectors import SHAPES, cases, imu6, rate4_cubic, write_vectors
 
 META = CodeMeta(
     device_id="IMU-6 */ #x\n",
@@ -124,3 +125,56 @@ def test_identifier_rules() -> None:
     assert identifier("__A__b__") == "a_b"
     assert identifier("БИНС") == "device"
     assert identifier("Żuraw") == "zuraw"
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
+@pytest.mark.parametrize("flag", ["-ffast-math", "-ffinite-math-only"])
+def test_c_refuses_fast_math(tmp_path, flag: str) -> None:
+    """The isfinite() and NaN-failing comparisons must not be optimised away."""
+    model = rate4_cubic().model
+    src = [p.name for p in emit(model, META, "c", tmp_path) if p.suffix == ".c"]
+    res = _run(["gcc", *C_FLAGS, flag, "-c", *src], tmp_path)
+    assert res.returncode != 0 and "must not be compiled with -ffast-math" in res.stderr
+
+
+@pytest.mark.skipif(shutil.which("g++") is None, reason="g++ not installed")
+def test_c_header_links_from_cxx(tmp_path) -> None:
+    """extern "C": a C++ caller gets the unmangled symbol."""
+    model = rate4_cubic().model
+    files = emit(model, META, "c", tmp_path)
+    (tmp_path / "caller.cpp").write_text(
+        f'#include "{files[0].name}"\n'
+        "int main() { double n[4] = {0}, a[3] = {0}, x[3]; int32_t w;\n"
+        "  return (int)imu_6_x_apply(n, 15u, a, x, &w) <= 6 ? 0 : 1; }\n"
+    )
+    assert _run(["gcc", *C_FLAGS, "-c", files[1].name], tmp_path).returncode == 0
+    res = _run(["g++", "-Wall", "-Werror", "caller.cpp", files[1].stem + ".o", "-o", "c"], tmp_path)
+    assert res.returncode == 0, res.stderr
+    assert _run(["./c"], tmp_path).returncode == 0
+
+
+@pytest.mark.parametrize("make", SHAPES, ids=lambda f: f.__name__)
+def test_lines_fit_in_100_columns(make, tmp_path) -> None:
+    model = make().model
+    for lang in ("c", "ada"):
+        for path in emit(model, META, lang, tmp_path / lang):
+            long = [n for n, line in enumerate(path.read_text().splitlines(), 1) if len(line) > 100]
+            assert not long, f"{path.name}: lines {long[:5]}"
+
+
+@pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
+def test_c_reports_a_failed_cholesky(tmp_path, monkeypatch) -> None:
+    """With a pivot floor no pivot passes, C and the reference both return
+    NOT_CONVERGED (the pivot test is a status, not a silent break)."""
+    from strapcal.model.apply import limits, reference
+
+    monkeypatch.setattr(limits, "PIVOT_MIN", 1e300)
+    monkeypatch.setattr(reference, "PIVOT_MIN", 1e300)
+    monkeypatch.setattr("strapcal.codegen.PIVOT_MIN", 1e300)
+    shape = rate4_cubic()
+    case_list = cases(shape)
+    assert any(c.status == STATUS_NOT_CONVERGED for c in case_list)
+    write_vectors(tmp_path / "v.txt", shape.model, case_list)
+    d = _compile_c(shape, tmp_path, "double", [])
+    res = _run(["./apply_test", str(tmp_path / "v.txt")], d)
+    assert res.returncode == 0, res.stdout + res.stderr

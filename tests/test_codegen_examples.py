@@ -26,7 +26,12 @@ from strapcal.codegen.c.emit import emit_c_test_main
 from strapcal.codegen.run import code_meta
 from strapcal.model.apply.reference import forward
 from strapcal.model.apply.solve import solve
-from strapcal.model.apply.spec import STATUS_NONFINITE_INPUT, STATUS_TOO_FEW_CHANNELS, ApplyModel
+from strapcal.model.apply.spec import (
+    STATUS_NONFINITE_INPUT,
+    STATUS_RESIDUAL_TOO_LARGE,
+    STATUS_TOO_FEW_CHANNELS,
+    ApplyModel,
+)
 from strapcal.model.kinematics import input_vectors
 from strapcal.results.read import load_results
 from strapcal.service import ServiceFile
@@ -89,6 +94,12 @@ def example_cases(service: ServiceFile, model: ApplyModel) -> list[Case]:
         a[-1] = np.nan
         out.append(_case(model, full, N[0], a))
     if model.redundant:
+        sigma = model.limits.residual_sigma
+        for c in range(C):  # one channel 50 sigma off: RESIDUAL_TOO_LARGE
+            n = N[c].copy()
+            n[c] += 50.0 * sigma[c]
+            out.append(_case(model, full, n, aux[c]))
+        out.append(_case(model, full | 1 << C, N[0], aux[0]))  # BAD_MASK
         admissible = {t.mask for t in model.masks}
         out += [
             _case(model, m, N[m % len(N)], aux[m % len(N)])
@@ -152,6 +163,7 @@ def test_cases_cover_what_they_claim(example: Example) -> None:
     assert {t.mask for t in example.model.masks} <= masks
     assert STATUS_NONFINITE_INPUT in statuses
     assert (STATUS_TOO_FEW_CHANNELS in statuses) == example.model.redundant
+    assert (STATUS_RESIDUAL_TOO_LARGE in statuses) == example.model.redundant
     finite = np.array([c.x for c in example.cases if c.status == 0])
     assert len(finite) > 100 and np.all(np.isfinite(finite))
     w = [example.model.unknowns.index(n) for n in ("w_x", "w_y", "w_z")]

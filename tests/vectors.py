@@ -127,7 +127,20 @@ def gyro4_masks(seed: int = 3) -> Shape:
     return Shape("gyro4", model, (1.0,) * 3, ())
 
 
-SHAPES = (imu6, rate4_cubic, gyro4_masks)
+def gyro5(seed: int = 21) -> Shape:
+    """Five linear gyros in general directions: two redundant, so a single
+    faulty channel is isolable (the worst channel is unambiguous)."""
+    rng = np.random.default_rng(seed)
+    feats = (linear_features()[0],) + linear_features()[4:7]
+    rows, channels = [], []
+    for k in range(5):
+        rows.append(_row(f"g{k + 1}", feats, [5.0 * k, *(1e6 * _unit(rng.normal(size=3)))]))
+        channels.append((f"g{k + 1}", "gyro"))
+    model = build_apply_model(channels, rows, 2, residual_sigma=[4.0] * 5, magnitude={"w": 2.0})
+    return Shape("gyro5", model, (3.0,) * 3, ())
+
+
+SHAPES = (imu6, rate4_cubic, gyro4_masks, gyro5)
 
 
 def random_inputs(shape: Shape, n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:

@@ -55,6 +55,8 @@ def _numbers(t: Tables, p: AdaPrinter, scalar: str) -> dict[str, object]:
         "reading_limit": [lit(v) for v in t.reading_limit],
         "sigma2": [lit(v) for v in t.sigma2],
         "chi2": [lit(v) for v in t.chi2],
+        "isolation": [[lit(v) for v in row] for row in t.isolation],
+        "aggregate": _aggregate,
         "output_range": [lit(v) for v in t.output_range],
         "aux_range": [lit(v) for v in t.aux_range],
         "step_tolerance": lit(t.step_tolerance),

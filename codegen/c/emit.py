@@ -30,6 +30,7 @@ def _numbers(t: Tables, p: CPrinter, scalar: str) -> dict[str, object]:
         "reading_limit": [lit(v) for v in t.reading_limit],
         "sigma2": [lit(v) for v in t.sigma2],
         "chi2": [lit(v) for v in t.chi2],
+        "isolation": [[lit(v) for v in row] for row in t.isolation],
         "output_range": [lit(v) for v in t.output_range],
         "aux_range": [lit(v) for v in t.aux_range],
         "guard_box": [lit(v) for v in t.guard_box],

@@ -108,3 +108,23 @@ def chi2_of_mask(limits: ApplyLimits, mask: int, unknowns: int) -> float:
     """χ² threshold of a mask (0.0: no redundancy, nothing to check)."""
     d = bin(mask).count("1") - unknowns
     return limits.chi2_threshold[d - 1] if d > 0 else 0.0
+
+
+# A channel whose redundancy number is below this is not checked by the others
+# (it alone determines a direction): it cannot be named the worst.
+REDUNDANCY_MIN = 1e-6
+
+
+def isolation_weights(L: np.ndarray, pinv: np.ndarray, mask: int) -> tuple[float, ...]:
+    """Per channel, 1/(I − L·P)_cc for the healthy channels of `mask` (0 for the
+    others and below REDUNDANCY_MIN): z_c times this is Baarda's w-test² of
+    channel c, largest at a single faulty channel (the raw residual spreads a
+    fault over the channels its error projects onto)."""
+    C = L.shape[0]
+    healthy = [c for c in range(C) if mask >> c & 1]
+    H = L[healthy] @ pinv[:, healthy]
+    out = [0.0] * C
+    for i, c in enumerate(healthy):
+        r = 1.0 - float(H[i, i])
+        out[c] = 1.0 / r if r > REDUNDANCY_MIN else 0.0
+    return tuple(out)

@@ -15,7 +15,8 @@ that means something (the generated C and Ada run this algorithm):
 6. OUT_OF_RANGE: some |x_u| > output_range[u] (NaN fails the test too);
 7. RESIDUAL_TOO_LARGE: with d = healthy − U > 0 redundant channels,
    Σ r_c²/(σ_c² + (k ε n_c)²) over the healthy channels above the χ²_d
-   threshold; `worst` names the channel of the largest term.
+   threshold; `worst` names the channel of the largest w-test (the term over
+   its redundancy number, `limits.isolation_weights`).
 
 x is zero on every status but OK (zeros rather than NaN: Ada has no portable
 NaN literal; the status is the signal).
@@ -31,6 +32,7 @@ from strapcal.model.apply.limits import (
     GUARD,
     ROUNDING_ULPS,
     chi2_of_mask,
+    isolation_weights,
     reading_limits,
 )
 from strapcal.model.apply.reference import (
@@ -139,8 +141,10 @@ def solve(
             z = r * r / (sigma * sigma + _rounding(N, healthy, scalar) ** 2)
             high = (status == STATUS_OK) & ~(np.sum(z, axis=1) <= threshold)
             status[high] = STATUS_RESIDUAL_TOO_LARGE
-            worst[high] = np.array(healthy)[np.argmax(z[high], axis=1)]
-            top = np.sort(z[high], axis=1)
+            weight = np.array(isolation_weights(parts.L, P, mask))[healthy]
+            score = z[high] * weight  # w-test²: the faulty channel's is largest
+            worst[high] = np.array(healthy)[np.argmax(score, axis=1)]
+            top = np.sort(score, axis=1)
             isolated[high] = top[:, -1] > ISOLATION * top[:, -2]
     x = np.where((status == STATUS_OK)[:, None], x, 0.0)
     return _solution(x, status, worst, isolated, single)
