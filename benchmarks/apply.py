@@ -1,11 +1,17 @@
-"""Instructions per call of the generated C apply function against a plain
-generic reference in C, measured with valgrind --tool=callgrind.
+"""Instructions per call of the generated C apply function against two plain
+dense references in C, measured with valgrind --tool=callgrind.
 
-The reference evaluates every monomial of every K row from exponent tables,
+"per-term": evaluates every monomial of every K row from exponent tables,
 differentiates them the same generic way, and solves each Gauss-Newton step by
-normal equations and Gaussian elimination with partial pivoting; its linear
-start uses the same pseudo-inverse. Both run the same number of steps on the
-same inputs (all channels healthy). Goal: generated / reference <= 0.5.
+normal equations and Gaussian elimination with partial pivoting.
+"shared": what a good hand-written dense C does — the feature vector φ(x) and
+its derivatives ∂φ/∂x_u are computed once per step over the distinct features
+of all rows, and shared by every row (r = n − K·φ, J = K·∂φ/∂x).
+Both start from the same pseudo-inverse and run the same number of steps on the
+same inputs (all channels healthy). Neither checks anything beyond finiteness;
+the generated code also runs its status checks (reading limits, guard box,
+step tolerance, output range, and on redundant units the residual χ² with one
+more row evaluation). Goal: generated / shared <= 0.5.
 
 Run: /opt/venv/bin/python benchmarks/apply.py
 """
@@ -117,23 +123,116 @@ int reference_apply(const double n[NC], const double aux[], double x[NU])
 }
 """
 
+SHARED = r"""
+#include <math.h>
+#define NC %(C)d
+#define NU %(U)d
+#define NV %(V)d
+#define NF %(F)d
+static const double K[NC][NF] = { %(kdense)s };
+static const int FEXPO[NF][NV] = { %(fexpo)s };
+static const double PINV[NU][NC] = { %(pinv)s };
+
+static double monomial(const double v[NV], const int e[NV])
+{
+    double p = 1.0; int k, j;
+    for (k = 0; k < NV; ++k) for (j = 0; j < e[k]; ++j) p *= v[k];
+    return p;
+}
+
+static double dmonomial(const double v[NV], const int e[NV], int u)
+{
+    double p; int k, j;
+    if (e[u] == 0) return 0.0;
+    p = (double)e[u];
+    for (k = 0; k < NV; ++k) for (j = 0; j < e[k] - (k == u); ++j) p *= v[k];
+    return p;
+}
+
+static int solve(double A[NU][NU + 1], double d[NU])
+{
+    int i, j, k, piv; double t;
+    for (k = 0; k < NU; ++k) {
+        piv = k;
+        for (i = k + 1; i < NU; ++i) if (fabs(A[i][k]) > fabs(A[piv][k])) piv = i;
+        if (A[piv][k] == 0.0) return 0;
+        for (j = 0; j <= NU; ++j) { t = A[k][j]; A[k][j] = A[piv][j]; A[piv][j] = t; }
+        for (i = k + 1; i < NU; ++i) {
+            t = A[i][k] / A[k][k];
+            for (j = k; j <= NU; ++j) A[i][j] -= t * A[k][j];
+        }
+    }
+    for (i = NU - 1; i >= 0; --i) {
+        t = A[i][NU];
+        for (j = i + 1; j < NU; ++j) t -= A[i][j] * d[j];
+        d[i] = t / A[i][i];
+    }
+    return 1;
+}
+
+int shared_apply(const double n[NC], const double aux[], double x[NU])
+{
+    double v[NV], phi[NF], dphi[NF][NU], y[NC], J[NC][NU], r[NC], A[NU][NU + 1], d[NU];
+    int c, f, u, w, k, step, known;
+    for (c = 0; c < NC; ++c) if (!isfinite(n[c])) return 2;
+    for (k = NU; k < NV; ++k) { v[k] = aux[k - NU]; if (!isfinite(v[k])) return 2; }
+    for (u = 0; u < NU; ++u) v[u] = 0.0;
+    for (f = 0; f < NF; ++f) {
+        known = 1;
+        for (u = 0; u < NU; ++u) if (FEXPO[f][u]) known = 0;
+        phi[f] = known ? monomial(v, FEXPO[f]) : 0.0;
+    }
+    for (c = 0; c < NC; ++c) { y[c] = n[c]; for (f = 0; f < NF; ++f) y[c] -= K[c][f] * phi[f]; }
+    for (u = 0; u < NU; ++u) { x[u] = 0.0; for (c = 0; c < NC; ++c) x[u] += PINV[u][c] * y[c]; }
+    for (step = 0; step < %(steps)d; ++step) {
+        for (u = 0; u < NU; ++u) v[u] = x[u];
+        for (f = 0; f < NF; ++f) {
+            phi[f] = monomial(v, FEXPO[f]);
+            for (u = 0; u < NU; ++u) dphi[f][u] = dmonomial(v, FEXPO[f], u);
+        }
+        for (c = 0; c < NC; ++c) {
+            r[c] = n[c];
+            for (u = 0; u < NU; ++u) J[c][u] = 0.0;
+            for (f = 0; f < NF; ++f) {
+                r[c] -= K[c][f] * phi[f];
+                for (u = 0; u < NU; ++u) J[c][u] += K[c][f] * dphi[f][u];
+            }
+        }
+        for (u = 0; u < NU; ++u) {
+            for (w = 0; w <= NU; ++w) A[u][w] = 0.0;
+            for (c = 0; c < NC; ++c) {
+                for (w = 0; w < NU; ++w) A[u][w] += J[c][u] * J[c][w];
+                A[u][NU] += J[c][u] * r[c];
+            }
+        }
+        if (!solve(A, d)) break;
+        for (u = 0; u < NU; ++u) x[u] += d[u];
+    }
+    return 0;
+}
+"""
+
 DRIVER = r"""
 #include <stdlib.h>
 #include "bench_apply.h"
 int reference_apply(const double n[], const double aux[], double x[]);
+int shared_apply(const double n[], const double aux[], double x[]);
 static const double READINGS[%(S)d][%(C)d] = { %(readings)s };
 static const double AUX[%(S)d][%(A1)d] = { %(aux)s };
 volatile double sink;
 int main(int argc, char **argv)
 {
-    long calls = atol(argv[2]), k; double x[%(U)d]; int impl = atoi(argv[1]);
+    long calls = atol(argv[2]), k, bad = 0; double x[%(U)d]; int impl = atoi(argv[1]);
+    int32_t worst = -1;
     for (k = 0; k < calls; ++k) {
         const double *n = READINGS[k %% %(S)d];
-        if (impl == 0) { %(generated_call)s; }
-        else { reference_apply(n, AUX[k %% %(S)d], x); }
+        if (impl == 0) { bad += %(generated_call)s != 0; }
+        else if (impl == 1) { reference_apply(n, AUX[k %% %(S)d], x); }
+        else { shared_apply(n, AUX[k %% %(S)d], x); }
         sink = x[0];
     }
-    return 0;
+    (void)worst;
+    return bad != 0;  /* every generated call must be OK, or the count is short */
 }
 """
 
@@ -170,6 +269,28 @@ def reference_source(shape: Shape) -> str:
     )
 
 
+def shared_source(shape: Shape) -> str:
+    """The feature-sharing dense reference of `shape`'s apply step."""
+    model = shape.model
+    terms = row_parts(model).terms
+    U, V = len(model.unknowns), len(model.unknowns) + len(model.auxiliary)
+    features = sorted({t.exponents for row in terms for t in row})
+    K = [[0.0] * len(features) for _ in terms]
+    for c, row in enumerate(terms):
+        for t in row:
+            K[c][features.index(t.exponents)] += t.coefficient
+    return SHARED % dict(
+        C=len(model.channels),
+        U=U,
+        V=V,
+        F=len(features),
+        steps=model.gauss_newton_steps,
+        kdense=_c_list(K),
+        fexpo=_c_list([list(e) for e in features]),
+        pinv=_c_list([list(r) for r in model.masks[0].pinv]),
+    )
+
+
 def driver_source(shape: Shape) -> str:
     """A main calling either implementation argv[2] times over fixed inputs."""
     model = shape.model
@@ -179,9 +300,10 @@ def driver_source(shape: Shape) -> str:
     aux_rows = aux.tolist() if aux.shape[1] else [[0.0]] * SAMPLES
     args = (
         ["n"]
-        + (["0xFFFu"] if model.redundant else [])
+        + ([f"0x{(1 << len(model.channels)) - 1:X}u"] if model.redundant else [])
         + ([f"AUX[k % {SAMPLES}]"] if model.auxiliary else [])
         + ["x"]
+        + (["&worst"] if model.redundant else [])
     )
     return DRIVER % dict(
         S=SAMPLES,
@@ -190,7 +312,7 @@ def driver_source(shape: Shape) -> str:
         A1=A1,
         readings=_c_list(N.tolist()),
         aux=_c_list(aux_rows),
-        generated_call=f"bench_apply({', '.join(args)})",
+        generated_call=f"(int)bench_apply({', '.join(args)})",
     )
 
 
@@ -214,10 +336,11 @@ def instructions(binary: Path, impl: int, calls: int, work: Path) -> int:
     return int(m.group(1))
 
 
-def measure(shape: Shape, work: Path) -> tuple[float, float]:
-    """(generated, reference) instructions per call."""
+def measure(shape: Shape, work: Path) -> tuple[float, float, float]:
+    """(generated, per-term reference, shared reference) instructions per call."""
     emit(shape.model, META, "c", work)
     (work / "reference.c").write_text(reference_source(shape))
+    (work / "shared.c").write_text(shared_source(shape))
     (work / "driver.c").write_text(driver_source(shape))
     subprocess.run(
         [
@@ -228,6 +351,7 @@ def measure(shape: Shape, work: Path) -> tuple[float, float]:
             "bench",
             "bench_apply.c",
             "reference.c",
+            "shared.c",
             "driver.c",
             "-lm",
         ],
@@ -235,21 +359,30 @@ def measure(shape: Shape, work: Path) -> tuple[float, float]:
         check=True,
     )
     per_call = []
-    for impl in (0, 1):
+    for impl in (0, 1, 2):
         lo, hi = (instructions(work / "bench", impl, n, work) for n in CALLS)
         per_call.append((hi - lo) / (CALLS[1] - CALLS[0]))
-    return per_call[0], per_call[1]
+    return per_call[0], per_call[1], per_call[2]
 
 
 def main() -> None:
-    print(
-        f"{'shape':8} {'generated':>10} {'reference':>10} {'ratio':>6}  (instructions per call, gcc -O2)"
-    )
+    print(HEADER)
     for make in SHAPES:
         shape = make()
         with tempfile.TemporaryDirectory() as tmp:
-            gen, ref = measure(shape, Path(tmp))
-        print(f"{shape.name:8} {gen:10.0f} {ref:10.0f} {gen / ref:6.3f}")
+            gen, ref, shared = measure(shape, Path(tmp))
+        print(row(shape.name, gen, ref, shared))
+
+
+HEADER = (
+    f"{'shape':8} {'generated':>10} {'per-term':>10} {'shared':>10} {'/per-term':>9} "
+    f"{'/shared':>8}  (instructions per call, gcc -O2)"
+)
+
+
+def row(name: str, gen: float, ref: float, shared: float) -> str:
+    """One line of the table."""
+    return f"{name:8} {gen:10.0f} {ref:10.0f} {shared:10.0f} {gen / ref:9.3f} {gen / shared:8.3f}"
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """benchmarks/apply.py on the three real examples' apply models: instructions
-per call (callgrind) of the generated C apply function against the plain
-generic reference in C, from examples/X/results.xml.
+per call (callgrind) of the generated C apply function against the two plain
+dense references in C (per-term and feature-sharing), from examples/X/results.xml.
 
 Inputs: each unknown drawn at 0.2..1 of its range with a random sign (seed 1),
 the range g for accelerations and the plan's largest table rate for rates
@@ -53,19 +53,12 @@ def example_shape(example: str) -> Shape:
 
 def main() -> None:
     bench = _bench_module()
-    print(
-        f"{'example':8} {'C':>2} {'U':>2} {'A':>2} {'generated':>10} {'reference':>10} "
-        f"{'ratio':>6}  (instructions per call, gcc -O2)"
-    )
+    print(bench.HEADER)
     for example in EXAMPLES:
         shape = example_shape(example)
-        m = shape.model
         with tempfile.TemporaryDirectory() as tmp:
-            gen, ref = bench.measure(shape, Path(tmp))
-        print(
-            f"{example:8} {len(m.channels):2} {len(m.unknowns):2} {len(m.auxiliary):2} "
-            f"{gen:10.0f} {ref:10.0f} {gen / ref:6.3f}"
-        )
+            gen, ref, shared = bench.measure(shape, Path(tmp))
+        print(bench.row(example, gen, ref, shared))
 
 
 if __name__ == "__main__":

@@ -23,6 +23,33 @@ AUX = sympy.IndexedBase("aux")  # auxiliary inputs, SI
 N = sympy.IndexedBase("n")  # readings, reading units
 R = sympy.IndexedBase("r")  # residuals
 J = sympy.IndexedBase("J")  # Jacobian of f, C × U
+KROW = sympy.IndexedBase("KROW")  # every nonzero K entry, row by row (`coefficients`)
+
+
+@dataclass(frozen=True)
+class Coefficient:
+    """One K entry the generated rows read: `channel`'s coefficient of `feature`
+    (reading units per SI unit of the feature), for the table comment."""
+
+    channel: str
+    feature: str
+    value: float
+
+
+def _feature_name(names: tuple[str, ...], exponents: tuple[int, ...]) -> str:
+    """ "1", "w_x", "w_x^2*w_y" — the service file's spelling of a monomial."""
+    parts = [n if e == 1 else f"{n}^{e}" for n, e in zip(names, exponents) if e]
+    return "*".join(parts) or "1"
+
+
+def coefficients(model: ApplyModel) -> tuple[Coefficient, ...]:
+    """The K entries in KROW order: channel by channel, the row's nonzero terms."""
+    names = model.unknowns + model.auxiliary
+    return tuple(
+        Coefficient(model.channels[c], _feature_name(names, t.exponents), t.coefficient)
+        for c, terms in enumerate(row_parts(model).terms)
+        for t in terms
+    )
 
 
 @dataclass(frozen=True)
@@ -43,13 +70,17 @@ class ExprResult:
 
 
 def row_expression(model: ApplyModel, c: int) -> sympy.Expr:
-    """f_c(x, aux): channel c's predicted reading as a SymPy expression."""
+    """f_c(x, aux): channel c's predicted reading as a SymPy expression, each
+    coefficient the KROW entry it is (so the code names the K entry, not a
+    folded literal)."""
     U = len(model.unknowns)
     v = [X[u] for u in range(U)] + [AUX[a] for a in range(len(model.auxiliary))]
+    terms = row_parts(model).terms
+    j = sum(len(t) for t in terms[:c])
     f = sympy.Integer(0)
-    for t in row_parts(model).terms[c]:
-        mono = sympy.Mul(*[v[k] ** e for k, e in enumerate(t.exponents) if e])
-        f += sympy.Float(t.coefficient) * mono
+    for k, t in enumerate(terms[c]):
+        mono = sympy.Mul(*[v[i] ** e for i, e in enumerate(t.exponents) if e])
+        f += KROW[j + k] * mono
     return f
 
 
@@ -80,10 +111,13 @@ class StatementPrinter(Protocol):
 
     def assignment(self, target: sympy.Expr, value: sympy.Expr) -> str: ...
 
+    def literal(self, value: float) -> str: ...
+
 
 def printed_rows(model: ApplyModel, printer: StatementPrinter) -> dict[str, object]:
     """The cse temporaries, residuals and Jacobian of the nonlinear rows printed as
-    statements of one language, for its Evaluate_Rows template."""
+    statements of one language, for its Evaluate_Rows template, and the KROW
+    table they read."""
     e = residual_jacobian(model)
     U = len(model.unknowns)
     return {
@@ -96,4 +130,6 @@ def printed_rows(model: ApplyModel, printer: StatementPrinter) -> dict[str, obje
         ],
         "uses_x": e.uses_x,
         "uses_aux": e.uses_aux,
+        # (literal, channel, feature) of each KROW entry, for its table comment
+        "krow": [(printer.literal(k.value), k.channel, k.feature) for k in coefficients(model)],
     }

@@ -14,6 +14,7 @@ from importlib import resources
 
 import jinja2
 from strapcal.codegen.layout import wrapped
+from strapcal.codegen.names import ada_comment_text, c_comment_text
 
 
 def _load(name: str) -> str:
@@ -36,6 +37,8 @@ def environment() -> jinja2.Environment:
         autoescape=False,
     )
     env.filters["wrapped"] = wrapped  # long statements broken to <= 100 columns
+    env.filters["c_comment"] = c_comment_text
+    env.filters["ada_comment"] = ada_comment_text
     return env
 
 
