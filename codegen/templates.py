@@ -13,6 +13,8 @@ from functools import lru_cache
 from importlib import resources
 
 import jinja2
+from strapcal.codegen.layout import wrapped
+from strapcal.codegen.names import ada_comment_text, c_comment_text
 
 
 def _load(name: str) -> str:
@@ -26,7 +28,7 @@ def _load(name: str) -> str:
 @lru_cache(maxsize=1)
 def environment() -> jinja2.Environment:
     """The cached environment every emitter renders with."""
-    return jinja2.Environment(
+    env = jinja2.Environment(
         loader=jinja2.FunctionLoader(_load),
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
@@ -34,6 +36,10 @@ def environment() -> jinja2.Environment:
         keep_trailing_newline=True,
         autoescape=False,
     )
+    env.filters["wrapped"] = wrapped  # long statements broken to <= 100 columns
+    env.filters["c_comment"] = c_comment_text
+    env.filters["ada_comment"] = ada_comment_text
+    return env
 
 
 def render(template: str, **context: object) -> str:
