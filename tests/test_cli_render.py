@@ -70,7 +70,8 @@ def test_protocol_sign_then_qa_both_verify(signed, capsys) -> None:
     out = capsys.readouterr().out
     assert rc == 0, out
     assert "signature-1: signer 'Engineer" in out and "signature-2: signer 'QA person" in out
-    assert "time 2025-02-03T00:00:00+00:00" in out  # the date of test, not the clock
+    assert "time 2025-02-03" not in out  # the clock's time, not the date of test
+    assert ", no timestamp," in out
     assert SECRET not in out
 
 

@@ -16,6 +16,7 @@ from strapcal.render.signing import (
     sign_pdf,
     verify_pdf,
 )
+from strapcal.render.signing.clock import TEST_CLOCK_ENV
 from strapcal.render.typst.compile import compile_pdf, signature_boxes
 
 SECRET = b"correct horse"
@@ -28,9 +29,17 @@ Text.
 """
 
 
+def _at(when: dt.datetime) -> pytest.MonkeyPatch:
+    """Pin the signing clock through the test-only variable (undo() to release)."""
+    mp = pytest.MonkeyPatch()
+    mp.setenv(TEST_CLOCK_ENV, when.isoformat())
+    return mp
+
+
 @pytest.fixture(scope="module")
 def setup(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     d = tmp_path_factory.mktemp("sign")
+    mp = _at(T0)
     pdf = d / "protocol.pdf"
     pdf.write_bytes(compile_pdf(SOURCE, date=T0))
     boxes = signature_boxes(SOURCE, date=T0)
@@ -46,10 +55,10 @@ def setup(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
         "Калибровка",
         "Москва",
         "Инженер",
-        T0,
         box=boxes[0].box,
         page=boxes[0].page,
     )
+    mp.setenv(TEST_CLOCK_ENV, (T0 + dt.timedelta(hours=2)).isoformat())
     sign_pdf(
         one,
         two,
@@ -59,10 +68,10 @@ def setup(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
         "Approved",
         "Moscow",
         "QA",
-        T0 + dt.timedelta(hours=2),
         box=boxes[1].box,
         page=boxes[1].page,
     )
+    mp.undo()
     return {
         "dir": d,
         "pdf": pdf,
@@ -106,7 +115,7 @@ def test_two_signatures_both_valid(setup: dict[str, Path]) -> None:
     assert eng.coverage == "earlier revision" and eng.modification == "form_filling"
     assert qa.intact and qa.valid and qa.coverage == "whole document"
     # QA's key comes from another demo CA: intact, but not trusted by the engineer's CA
-    assert not qa.trusted and not qa.ok and "chain" in qa.reason
+    assert not qa.trusted and not qa.ok and "does not chain to a trusted CA" in qa.reason
 
 
 @pytest.mark.skipif(shutil.which("pdfsig") is None, reason="poppler-utils missing")
@@ -121,16 +130,14 @@ def test_pdfsig_reports_both_signatures_valid(setup: dict[str, Path]) -> None:
 
 def test_wrong_passphrase_is_a_user_error(setup: dict[str, Path], tmp_path: Path) -> None:
     with pytest.raises(StrapcalError, match="PKCS#12"):
-        sign_pdf(
-            setup["pdf"], tmp_path / "x.pdf", setup["eng_p12"], b"wrong", "f", "r", "l", "s", T0
-        )
+        sign_pdf(setup["pdf"], tmp_path / "x.pdf", setup["eng_p12"], b"wrong", "f", "r", "l", "s")
     assert not (tmp_path / "x.pdf").exists()
 
 
 def test_default_box_and_in_place_signing(setup: dict[str, Path], tmp_path: Path) -> None:
     target = tmp_path / "inplace.pdf"
     shutil.copy(setup["pdf"], target)
-    sign_pdf(target, target, setup["eng_p12"], SECRET, "engineer", "r", "", "Eng", T0)
+    sign_pdf(target, target, setup["eng_p12"], SECRET, "engineer", "r", "", "Eng")
     (r,) = verify_pdf(target, setup["ca"])
     assert r.ok, r.reason
     assert [p.name for p in tmp_path.iterdir()] == ["inplace.pdf"]  # no temp file left
@@ -139,3 +146,32 @@ def test_default_box_and_in_place_signing(setup: dict[str, Path], tmp_path: Path
 def test_read_passphrase_from_environment(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("STRAPCAL_SIGN_PASSPHRASE", "пароль")
     assert read_passphrase() == "пароль".encode()
+
+
+def test_signing_time_is_the_clock(setup: dict[str, Path], tmp_path: Path) -> None:
+    before = dt.datetime.now(dt.UTC).replace(microsecond=0)
+    out = sign_pdf(setup["pdf"], tmp_path / "now.pdf", setup["eng_p12"], SECRET, "e", "r", "", "E")
+    after = dt.datetime.now(dt.UTC)
+    assert before <= out.signing_time <= after and out.timestamp is None
+    (r,) = verify_pdf(tmp_path / "now.pdf", setup["ca"])
+    assert r.ok and r.signing_time == out.signing_time, r.reason
+
+
+def test_pinned_clock_is_the_recorded_time(setup: dict[str, Path], tmp_path: Path) -> None:
+    mp = _at(T0 + dt.timedelta(days=3))
+    try:
+        out = sign_pdf(
+            setup["pdf"], tmp_path / "a.pdf", setup["eng_p12"], SECRET, "e", "r", "", "E"
+        )
+    finally:
+        mp.undo()
+    assert out.signing_time == T0 + dt.timedelta(days=3)
+    (r,) = verify_pdf(tmp_path / "a.pdf", setup["ca"])
+    assert r.signing_time == out.signing_time and r.ok, r.reason
+
+
+def test_wrong_passphrase_logs_nothing(setup, tmp_path, capfd) -> None:
+    with pytest.raises(StrapcalError):
+        sign_pdf(setup["pdf"], tmp_path / "x.pdf", setup["eng_p12"], b"bad", "f", "r", "", "s")
+    captured = capfd.readouterr()
+    assert "Traceback" not in captured.err + captured.out

@@ -2,9 +2,8 @@
 
 The demo signs with throw-away identities made by `signing.make_demo_identity`
 (certificates marked DEMO) and the fixed, public demo passphrase below: it
-protects nothing and must never be used for a real key. Without a date in the
-data or SOURCE_DATE_EPOCH the signatures get DEMO_SIGNING_TIME, a fixed time
-inside the demo certificates' validity (2020–2050), never the clock.
+protects nothing and must never be used for a real key. The signatures carry the
+clock's time, as every signature does (the demo certificates are valid 2020–2050).
 """
 
 from __future__ import annotations
@@ -14,24 +13,16 @@ from pathlib import Path
 
 from strapcal.render.docs.document import write_docs
 from strapcal.render.protocol.document import write_protocol
-from strapcal.render.protocol.sign import SignRequest, protocol_marks, sign_protocol
+from strapcal.render.protocol.sign import SignRequest, sign_protocol
 from strapcal.render.signing import DEMO_MARK, make_demo_identity
 
 DEMO_PASSPHRASE = b"strapcal-demo"  # public, documented: demo keys only
-DEMO_SIGNING_TIME = "2025-01-01T12:00:00+00:00"
-
-
-def _demo_time(pdf: Path) -> str | None:
-    """None (the usual rule) when the protocol has a date the certificates accept."""
-    marks = protocol_marks(pdf)
-    return None if marks.date is not None and marks.date.year >= 2020 else DEMO_SIGNING_TIME
 
 
 def _sign_demo(unsigned: Path, signed: Path, keys: Path) -> list[Path]:
     """Engineer then QA sign (two incremental signatures); returns the CA certificates."""
     eng, eng_ca = make_demo_identity(keys, "Demo engineer", DEMO_PASSPHRASE)
     qa, qa_ca = make_demo_identity(keys, "Demo QA", DEMO_PASSPHRASE)
-    when = _demo_time(unsigned)
     sign_protocol(
         unsigned,
         signed,
@@ -42,13 +33,12 @@ def _sign_demo(unsigned: Path, signed: Path, keys: Path) -> list[Path]:
             "Calibration performed (DEMO)",
             "",
             None,
-            when,
         ),
     )
     sign_protocol(
         signed,
         signed,
-        SignRequest(qa, DEMO_PASSPHRASE, "QA (DEMO)", "Protocol approved (DEMO)", "", None, when),
+        SignRequest(qa, DEMO_PASSPHRASE, "QA (DEMO)", "Protocol approved (DEMO)", "", None),
     )
     return [eng_ca, qa_ca]
 

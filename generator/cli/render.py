@@ -20,8 +20,9 @@ def _signer_options(p: argparse.ArgumentParser, default_label: str) -> None:
     p.add_argument("--location", default="", help="signature location")
     p.add_argument("--field", help="signature field name (default signature-N)")
     p.add_argument(
-        "--time",
-        help="signing time, ISO 8601 (default SOURCE_DATE_EPOCH, else the protocol's date)",
+        "--tsa",
+        metavar="URL",
+        help="RFC 3161 time stamping authority: embed its timestamp (PAdES B-T)",
     )
 
 
@@ -45,8 +46,16 @@ def _request(args: argparse.Namespace, p12: str):
         args.reason,
         args.location,
         args.field,
-        args.time,
+        args.tsa,
     )
+
+
+def _signed_line(outcome) -> str:
+    """What the signature recorded: field, the clock's time and the TSA's, if any."""
+    line = f"field {outcome.field_name}, signed {outcome.signing_time.isoformat()}"
+    if outcome.timestamp is not None:
+        line += f", timestamp {outcome.timestamp.isoformat()} from {outcome.tsa_url}"
+    return line
 
 
 @command("protocol", "render the calibration protocol (PDF) from a results file", _protocol_args)
@@ -66,10 +75,10 @@ def _protocol(args: argparse.Namespace) -> int:
     os.close(fd)
     try:
         write_protocol(Path(args.results), Path(tmp), args.lang, code)
-        field = sign_protocol(Path(tmp), out, req)
+        outcome = sign_protocol(Path(tmp), out, req)
     finally:
         os.unlink(tmp)
-    print(f"protocol: {out} (signed, field {field})")
+    print(f"protocol: {out} (signed, {_signed_line(outcome)})")
     return 0
 
 
@@ -84,8 +93,8 @@ def _sign_args(p: argparse.ArgumentParser) -> None:
 def _sign(args: argparse.Namespace) -> int:
     from strapcal.render.protocol.sign import sign_protocol
 
-    field = sign_protocol(Path(args.pdf), Path(args.out), _request(args, args.key))
-    print(f"signed: {args.out} (field {field})")
+    outcome = sign_protocol(Path(args.pdf), Path(args.out), _request(args, args.key))
+    print(f"signed: {args.out} ({_signed_line(outcome)})")
     return 0
 
 
@@ -96,22 +105,36 @@ def _verify_args(p: argparse.ArgumentParser) -> None:
         required=True,
         action="append",
         metavar="CERT.pem",
-        help="trusted CA certificate (repeatable)",
+        help="trusted CA certificate (repeatable; the TSA's CA too for a timestamp)",
+    )
+    p.add_argument(
+        "--crl",
+        action="append",
+        default=[],
+        metavar="LIST.crl",
+        help="revocation list (repeatable)",
     )
 
 
-@command("verify", "check every signature of a PDF: integrity and trust", _verify_args)
+@command(
+    "verify",
+    "check every signature of a PDF: integrity, trust, key usage, validity at its time, order",
+    _verify_args,
+)
 def _verify(args: argparse.Namespace) -> int:
     from strapcal.render.protocol.sign import verify_protocol
 
-    reports = verify_protocol(Path(args.pdf), [Path(t) for t in args.trust])
+    reports = verify_protocol(
+        Path(args.pdf), [Path(t) for t in args.trust], [Path(c) for c in args.crl]
+    )
     if not reports:
         print(f"{args.pdf}: no signatures")
         return 1
     for r in reports:
         when = r.signing_time.isoformat() if r.signing_time else "unknown"
+        stamp = f", timestamp {r.timestamp.isoformat()}" if r.timestamp else ", no timestamp"
         print(
-            f"{r.field_name}: signer {r.signer_cn!r}, time {when}, "
+            f"{r.field_name}: signer {r.signer_cn!r}, time {when}{stamp}, "
             f"integrity {'ok' if r.intact and r.valid else 'FAILED'}, "
             f"trust {'ok' if r.trusted else 'FAILED'}, covers {r.coverage}"
             + ("" if r.ok else f" — {r.reason}")

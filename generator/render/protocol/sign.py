@@ -3,15 +3,14 @@
 A protocol PDF carries its own signature boxes and date in its keywords (see
 `strapcal.render.protocol.document`), so a later signer (QA after the engineer) needs only the
 PDF: the n-th signature goes into box n, as an incremental update that keeps
-the earlier signatures valid. The signing time is given, or SOURCE_DATE_EPOCH,
-or the protocol's own date — never the clock (deterministic outputs).
+the earlier signatures valid. The signing time is the clock's at the moment of
+signing (`strapcal.render.signing.clock`), never the protocol's date or the caller's.
 """
 
 from __future__ import annotations
 
 import datetime as dt
 import io
-import os
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -21,7 +20,7 @@ with warnings.catch_warnings():  # pyHanko imports cryptography's deprecated DSA
     warnings.simplefilter("ignore")
     from pyhanko.pdf_utils.misc import PdfError
     from pyhanko.pdf_utils.reader import PdfFileReader
-    from strapcal.render.signing import SignatureReport, sign_pdf, verify_pdf
+    from strapcal.render.signing import SignatureReport, SignOutcome, sign_pdf, verify_pdf
 
 
 from strapcal.errors import StrapcalError
@@ -65,28 +64,6 @@ def protocol_marks(pdf: Path) -> ProtocolMarks:
     return ProtocolMarks(date, boxes, n)
 
 
-def signing_time(explicit: str | None, marks: ProtocolMarks) -> dt.datetime:
-    """`explicit` (ISO 8601), else SOURCE_DATE_EPOCH, else the protocol's date (UTC)."""
-    if explicit:
-        try:
-            when = dt.datetime.fromisoformat(explicit)
-        except ValueError:
-            raise StrapcalError(
-                "--time", "", f"not an ISO 8601 date and time: {explicit!r}"
-            ) from None
-        return when if when.tzinfo else when.replace(tzinfo=dt.UTC)
-    epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    if epoch is not None and epoch.strip().isdigit():
-        return dt.datetime.fromtimestamp(int(epoch), tz=dt.UTC)
-    if marks.date is None:
-        raise StrapcalError(
-            "",
-            "signing time",
-            "give --time: the PDF records no date and SOURCE_DATE_EPOCH is not set",
-        )
-    return marks.date
-
-
 @dataclass(frozen=True)
 class SignRequest:
     """Who signs and why; `field` None names it after the box ("signature-1")."""
@@ -97,16 +74,16 @@ class SignRequest:
     reason: str
     location: str
     field: str | None = None
-    time: str | None = None
+    tsa_url: str | None = None
 
 
-def sign_protocol(pdf_in: Path, pdf_out: Path, req: SignRequest) -> str:
-    """Sign the next free approval box of a protocol (incremental); returns the field name."""
+def sign_protocol(pdf_in: Path, pdf_out: Path, req: SignRequest) -> SignOutcome:
+    """Sign the next free approval box of a protocol (incremental); returns what was signed."""
     marks = protocol_marks(pdf_in)
     n = marks.signatures
     page, box = marks.boxes.get(n, (-1, None))  # no box recorded: signing.py's default place
     name = req.field or f"signature-{n + 1}"
-    sign_pdf(
+    return sign_pdf(
         pdf_in,
         pdf_out,
         req.p12,
@@ -115,13 +92,14 @@ def sign_protocol(pdf_in: Path, pdf_out: Path, req: SignRequest) -> str:
         req.reason,
         req.location,
         req.signer_label,
-        signing_time(req.time, marks),
         box=box,
         page=page,
+        tsa_url=req.tsa_url,
     )
-    return name
 
 
-def verify_protocol(pdf: Path, trust: Sequence[Path]) -> list[SignatureReport]:
+def verify_protocol(
+    pdf: Path, trust: Sequence[Path], crls: Sequence[Path] = ()
+) -> list[SignatureReport]:
     """Every signature checked once against all trusted certificates together (offline)."""
-    return verify_pdf(pdf, trust)
+    return verify_pdf(pdf, trust, crls)
