@@ -111,7 +111,8 @@ def test_wrong_passphrase_is_a_user_error(signed, tmp_path, monkeypatch, capsys)
     assert (
         main(["sign", str(signed["one"]), "--key", str(key), "--out", str(tmp_path / "x.pdf")]) == 1
     )
-    assert "passphrase" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "passphrase" in err and err.strip().count("\n") == 0, err  # one clean line
 
 
 def test_docs_command(signed, tmp_path, capsys) -> None:
