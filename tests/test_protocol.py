@@ -126,9 +126,16 @@ def files(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     return results_files(base)
 
 
+_RENDERED: dict[str, dict[str, Rendered]] = {}  # shared with test_certificate: render once
+
+
 @pytest.fixture(scope="module")
 def rendered(files: dict[str, Path]) -> dict[str, Rendered]:
-    return {lang: render_protocol(files["hostile"], lang) for lang in ("en", "ru")}
+    if "hostile" not in _RENDERED:
+        _RENDERED["hostile"] = {
+            lang: render_protocol(files["hostile"], lang) for lang in ("en", "ru")
+        }
+    return _RENDERED["hostile"]
 
 
 def pdf_text(pdf: bytes, tmp: Path) -> str:
@@ -222,29 +229,50 @@ def test_sections_from_the_data(rendered, files, tmp_path) -> None:
     } <= names
 
 
-def test_absent_budget_is_a_note_and_no_date_is_said(files, tmp_path, monkeypatch) -> None:
-    monkeypatch.delenv("SOURCE_DATE_EPOCH", raising=False)
+def test_absent_budget_is_a_note(files, tmp_path) -> None:
     rnd = render_protocol(files["plain"], "en")
     text = pdf_text(rnd.pdf, tmp_path)
     assert "no error budget: section left out" in text
-    assert "date not recorded" in text
     assert not any(name.startswith("fig-budget") for name in rnd.files)
     path = tmp_path / "p.pdf"
     marks = protocol_marks(path)
-    assert marks.date is None and len(marks.boxes) == 2 and marks.signatures == 0
+    assert marks.date is not None and len(marks.boxes) == 2 and marks.signatures == 0
+
+
+def _undated(r: Results) -> Results:
+    h = dataclasses.replace(r.header, test_date=None, certificate=None)
+    return dataclasses.replace(r, header=h)
 
 
 def test_protocol_date_rules(files, monkeypatch) -> None:
     r = load_results(files["plain"])
-    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
+    # the service file's <test> element when the data has no date
     d = protocol_date(r)
-    assert d.recorded and d.text == "2023-11-14" and d.source == "SOURCE_DATE_EPOCH"
-    monkeypatch.delenv("SOURCE_DATE_EPOCH")
-    assert not protocol_date(r).recorded
+    assert d.recorded and d.source == "header.certificate.test_start"
+    assert d.text == "2025-02-03 … 2025-02-04"
+    # the data's date wins
     dated = dataclasses.replace(
         r, header=dataclasses.replace(r.header, test_date="2024-05-06 10:00")
     )
     assert protocol_date(dated).text == "2024-05-06 10:00"
+    # neither: no date at all, SOURCE_DATE_EPOCH is not a date of test
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
+    d = protocol_date(_undated(r))
+    assert not d.recorded and d.when is None
+
+
+def test_undated_protocol_is_a_marked_draft(files, tmp_path, monkeypatch) -> None:
+    monkeypatch.delenv("SOURCE_DATE_EPOCH", raising=False)
+    path = tmp_path / "undated.xml"
+    write_results(_undated(load_results(files["plain"])), path)
+    rnd = render_protocol(path, "en")
+    text = " ".join(pdf_text(rnd.pdf, tmp_path).split())
+    assert "DRAFT — no date of test is known" in text and "1970" not in text
+    assert "this is a protocol, not a certificate" in text
+    (tmp_path / "u.pdf").write_bytes(rnd.pdf)
+    info = subprocess.run(["pdfinfo", str(tmp_path / "u.pdf")], capture_output=True, text=True)
+    assert "CreationDate" not in info.stdout
+    assert protocol_marks(tmp_path / "u.pdf").date is None
 
 
 def test_plain_matches_number_rendering() -> None:

@@ -144,4 +144,14 @@
     <organisation>strapcal example</organisation>
     <approver role="QA engineer">Demo QA</approver>
   </protocol>
+  <certificate number-pattern="SC-{year}-{serial}-{seq:04d}" sequence="17" issued="2025-02-05" decision-rule="simple">
+    <laboratory name="Demo calibration laboratory" address="1 Example Street, Moscow" accreditation="RA.RU.000000 (demo)"/>
+    <customer name="Demo customer" address="2 Example Avenue, Moscow"/>
+    <test start="2025-02-03" end="2025-02-04" location="Room 101, rate-table hall">
+      <environment temperature-min="20.5" temperature-max="21.8" humidity-min="38" humidity-max="45"/>
+    </test>
+    <reference role="stand" name="three-axis rate table (demo)" serial="RT-0001" certificate="DEMO-RT-2024-117" due="2025-12-31"/>
+    <reference role="thermometer" name="room thermometer (demo)" serial="TH-42" certificate="DEMO-TH-2023-009" due="2026-01-31"/>
+    <deviation>Demo: no deviations from the procedure other than those listed from the data.</deviation>
+  </certificate>
 </service-file>

@@ -180,4 +180,14 @@
     <organisation>strapcal example</organisation>
     <approver role="QA engineer">Demo QA</approver>
   </protocol>
+  <certificate number-pattern="SC-{year}-{serial}-{seq:04d}" sequence="17" issued="2025-02-05" decision-rule="simple">
+    <laboratory name="Демонстрационная калибровочная лаборатория" address="Москва, ул. Примерная, д. 1" accreditation="RA.RU.000000 (демо)"/>
+    <customer name="Демонстрационный заказчик" address="Москва, пр. Примерный, д. 2"/>
+    <test start="2025-02-03" end="2025-02-04" location="Зал поворотных стендов, помещение 101">
+      <environment temperature-min="20.5" temperature-max="21.8" humidity-min="38" humidity-max="45"/>
+    </test>
+    <reference role="стенд" name="трёхосный поворотный стенд (демо)" serial="RT-0001" certificate="DEMO-RT-2024-117" due="2025-12-31"/>
+    <reference role="термометр" name="комнатный термометр (демо)" serial="TH-42" certificate="DEMO-TH-2023-009" due="2026-01-31"/>
+    <deviation>Демо: иных отступлений от методики, кроме перечисленных по данным, нет.</deviation>
+  </certificate>
 </service-file>

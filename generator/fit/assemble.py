@@ -17,6 +17,7 @@ from strapcal.model.apply.spec import ApplyRow
 from strapcal.model.jacobian_cache import model_key
 from strapcal.model.physical import angle_deviation, physical_view
 from strapcal.readers.samples import Quality
+from strapcal.results.certificate import certificate_record
 from strapcal.service import Channel, ServiceFile
 from strapcal.service.features import linear_features
 from strapcal.version import __version__
@@ -213,6 +214,7 @@ def header(
             tuple(R.Approver(r, n) for r, n in pr.approvers),
         ),
         test_date=test_date,
+        certificate=certificate_record(service),
     )
 
 

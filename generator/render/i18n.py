@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Literal
 
 from strapcal.errors import StrapcalError
+from strapcal.render.i18n_certificate import CERTIFICATE_WORDS
 from strapcal.render.typst.escape import markup
 
 Language = Literal["ru", "en"]
@@ -259,6 +260,8 @@ _WORDS: dict[str, tuple[str, str]] = {
         "В результатах нет требований к стенду.",
     ),
 }
+
+_WORDS.update(CERTIFICATE_WORDS)
 
 
 def _index(lang: str) -> int:

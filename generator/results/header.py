@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from strapcal.readers.samples import Quality
+from strapcal.results.certificate import CertificateRecord
 from strapcal.service import AxisRotation, PositionKind, StandAccuracy
 
 
@@ -98,6 +99,7 @@ class Header:
     plan: tuple[PlanPosition, ...]
     protocol: ProtocolInfo
     test_date: str | None = None
+    certificate: CertificateRecord | None = None  # the service file's <certificate>
 
 
 # ---------------------------------------------------------------- quality

@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 
 from strapcal.service import ServiceFile
+from strapcal.service.certificate_xml import with_certificate
 from strapcal.service.device_xml import device_from_xml
 from strapcal.service.expand import expand_plan
 from strapcal.service.interface_xml import check_ranges, interface_from_xml
@@ -44,6 +45,7 @@ def load_service_file(path: str) -> ServiceFile:
         model,
         protocol_from_xml(child(root, "protocol")),
     )
+    service = with_certificate(service, root, path)
     check_ranges(child(root, "interface"), service, path)
     check_plan(service, child(root, "plan"), path)
     return service

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal
 
+from strapcal.service.certificate import CertificateSettings
 from strapcal.service.device import Device
 from strapcal.service.interface import Interface
 from strapcal.service.stand import Plan, Stand
@@ -70,3 +71,4 @@ class ServiceFile:
     plan: Plan
     model: ModelSettings
     protocol: ProtocolSettings
+    certificate: CertificateSettings | None = None  # the <certificate> element

@@ -9,7 +9,7 @@
 * stand.typ — the stand requirements (results with a budget only);
 * docs.typ — includes them; docs.pdf is its compilation.
 A user template folder overrides any template of the same name. Same input →
-same bytes (the date as in the protocol, or SOURCE_DATE_EPOCH, or 1970-01-01).
+same bytes (the date as in the protocol, or SOURCE_DATE_EPOCH, or no date at all).
 """
 
 from __future__ import annotations
@@ -25,10 +25,10 @@ from strapcal.errors import StrapcalError
 from strapcal.render import i18n
 from strapcal.render.docs.content import equations, nominal_table, stand_of
 from strapcal.render.protocol.analysis import stand_requirements_table
-from strapcal.render.protocol.document import EPOCH_DATE, protocol_date
+from strapcal.render.protocol.document import protocol_date
 from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.tables import coefficient_table, parameter_table
-from strapcal.render.typst.compile import compile_pdf, library_source
+from strapcal.render.typst.compile import UNDATED, compile_pdf, library_source
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.render.typst.templates import render
 from strapcal.results import Results
@@ -61,10 +61,11 @@ def load_input(path: Path) -> DocsInput:
 
 
 def _date(src: DocsInput) -> Any:
+    """The date of test of the results; for a service file SOURCE_DATE_EPOCH; else undated."""
     if src.results is not None:
-        return protocol_date(src.results).when
+        return protocol_date(src.results).when or UNDATED
     epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    return None if epoch is not None and epoch.strip().isdigit() else EPOCH_DATE
+    return None if epoch is not None and epoch.strip().isdigit() else UNDATED
 
 
 def _parameters_context(src: DocsInput, w: Callable[[str], TypstSafe]) -> dict[str, Any]:

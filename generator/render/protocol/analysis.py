@@ -10,26 +10,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from strapcal.render.protocol.cells import Table, kv_rows, parameter_name, stand_name, table
-from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.format import STAND_DISPLAY_UNITS, Formatter
 from strapcal.render.protocol.tables import Words, unit_text
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.results import STAND_PARAMETERS, FileHash, Results
 
-_ACCURACY_UNIT = dict(
-    zip(
-        STAND_PARAMETERS,
-        (
-            "m/s^2",
-            "rad/s:deg/h",
-            "rad/s:deg/h",
-            "rad:arcsec",
-            "rad:arcsec",
-            "rad:arcsec",
-            "rad:arcsec",
-            "",
-        ),
-    )
-)
+_ACCURACY_UNIT = dict(zip(STAND_PARAMETERS, STAND_DISPLAY_UNITS, strict=True))
 
 
 @dataclass(frozen=True)

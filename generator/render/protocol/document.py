@@ -2,18 +2,18 @@
 
 Rendered from the results file alone (STYLE: a renderer never recomputes a
 number): every value passes through `protocol_format.Formatter`, whose log a test
-traces back to the Results. The date is the date of test found in the data, else
-SOURCE_DATE_EPOCH, else 1970-01-01 with "date not recorded" — never the clock — so
-the same results give the same PDF bytes. The approval block's signature boxes
-are written into the PDF's keywords (`strapcal-sig:i:page:x1:y1:x2:y2`, pt), so
-`strapcal sign` can place a later signature on the PDF alone.
+traces back to the Results. The date of test is the data's, else the service
+file's <test> element; without one the protocol is a marked draft and the PDF is
+undated — never the clock, never 1970 — so the same results give the same bytes.
+The approval block's signature boxes are written into the PDF's keywords
+(`strapcal-sig:i:page:x1:y1:x2:y2`, pt), so `strapcal sign` can place a later
+signature on the PDF alone.
 """
 
 from __future__ import annotations
 
 import datetime as dt
 import hashlib
-import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,9 +23,10 @@ from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.render import i18n
 from strapcal.render.protocol.analysis import hash_table
+from strapcal.render.protocol.certificate import certificate_dates, certificate_section
 from strapcal.render.protocol.context import sections
 from strapcal.render.protocol.format import Formatter
-from strapcal.render.typst.compile import SignatureBox, compile_pdf, signature_boxes
+from strapcal.render.typst.compile import UNDATED, SignatureBox, compile_pdf, signature_boxes
 from strapcal.render.typst.escape import TypstSafe, markup, string
 from strapcal.render.typst.templates import render
 from strapcal.results import FileHash, Results
@@ -33,14 +34,13 @@ from strapcal.results.read import results_from_bytes
 
 TEMPLATE = "protocol/protocol.typ.j2"
 _ISO_DATE = re.compile(r"^(\d{4})-(\d{2})-(\d{2})")
-EPOCH_DATE = dt.datetime(1970, 1, 1, tzinfo=dt.UTC)
 
 
 @dataclass(frozen=True)
 class ProtocolDate:
     """The document date and how it is printed; `recorded` False prints the note."""
 
-    when: dt.datetime
+    when: dt.datetime | None
     text: str
     source: str
     recorded: bool
@@ -59,21 +59,37 @@ class Rendered:
 
 
 def protocol_date(r: Results) -> ProtocolDate:
-    """Date of test from the data, else SOURCE_DATE_EPOCH, else 1970-01-01 (not recorded)."""
+    """Date of test from the data, else the service file's <test> element, else none.
+
+    Never the clock and never SOURCE_DATE_EPOCH (the time a build ran is not the
+    time a unit was tested): without either date the protocol is a draft.
+    """
     found = _ISO_DATE.match(r.header.test_date or "")
     if found:
         y, m, d = (int(x) for x in found.groups())
         return ProtocolDate(
-            dt.datetime(y, m, d, tzinfo=dt.UTC),
-            r.header.test_date or "",
-            "header.test_date",
-            True,
+            dt.datetime(y, m, d, tzinfo=dt.UTC), r.header.test_date or "", "header.test_date", True
         )
-    epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    if epoch is not None and epoch.strip().isdigit():
-        when = dt.datetime.fromtimestamp(int(epoch), tz=dt.UTC)
-        return ProtocolDate(when, when.strftime("%Y-%m-%d"), "SOURCE_DATE_EPOCH", True)
-    return ProtocolDate(EPOCH_DATE, EPOCH_DATE.strftime("%Y-%m-%d"), "no date", False)
+    c = r.header.certificate
+    if c is not None and _ISO_DATE.match(c.test_start):
+        y, m, d = (int(x) for x in c.test_start[:10].split("-"))
+        text = (
+            c.test_start if c.test_end in ("", c.test_start) else f"{c.test_start} … {c.test_end}"
+        )
+        return ProtocolDate(
+            dt.datetime(y, m, d, tzinfo=dt.UTC), text, "header.certificate.test_start", True
+        )
+    return ProtocolDate(None, "", "no date", False)
+
+
+def document_date(r: Results, date: ProtocolDate) -> dt.datetime | None:
+    """The PDF's date: the certificate's date of issue, else its last date of test,
+    else the date of test; None (an undated PDF) for a draft."""
+    c = r.header.certificate
+    for text in (c.issued, c.test_end) if c is not None else ():
+        if _ISO_DATE.match(text):
+            return dt.datetime(*(int(x) for x in text[:10].split("-")), tzinfo=dt.UTC)
+    return date.when
 
 
 def code_hashes(code_dir: Path) -> tuple[FileHash, ...]:
@@ -104,7 +120,7 @@ def _signatories(r: Results, f: Formatter, w: Any, date: TypstSafe) -> TypstSafe
 
 def keywords(boxes: list[SignatureBox], date: ProtocolDate) -> TypstSafe:
     """The PDF keywords: the document date (when recorded) and each signature box."""
-    items = [f"strapcal-date:{date.when.isoformat()}"] if date.recorded else []
+    items = [f"strapcal-date:{date.when.isoformat()}"] if date.when is not None else []
     items += [
         f"strapcal-sig:{b.index}:{b.page}:" + ":".join(f"{x:.3f}" for x in b.box) for b in boxes
     ]
@@ -118,10 +134,16 @@ def protocol_source(
     f = Formatter()
     wm = lambda key: markup(i18n.word(key, lang))  # noqa: E731 - escaped word lookup
     date = protocol_date(r)
-    date_text = f.text(date.text, date.source) if date.recorded else wm("date-not-recorded")
+    if not date.recorded:
+        date_text = wm("date-not-recorded")
+    elif date.source == "header.certificate.test_start":
+        date_text = certificate_dates(r, f)
+    else:
+        date_text = f.text(date.text, date.source)
     ctx, files = sections(r, f, wm, lambda k: i18n.word(k, lang), date_text, results_sha)
     if code:
         ctx["code_files"] = hash_table(code, None, f, wm)
+    ctx["certificate"] = certificate_section(r, f, wm, bool(ctx["exclusions"]))
     ctx["signatories"] = _signatories(r, f, wm, date_text)
     source = render(
         TEMPLATE,
@@ -129,7 +151,7 @@ def protocol_source(
         lib_words=TypstSafe(i18n.lib_words(lang)),
         demo=markup(demo) if demo else "",
         keywords=TypstSafe("#strapcal-keywords#"),
-        date_note="" if date.recorded else wm("date-not-recorded-note"),
+        date_note="" if date.recorded else wm("draft"),
         **ctx,
     )
     return source, files, date, f, ctx["signatories"]
@@ -153,11 +175,10 @@ def render_protocol(
         r, hashlib.sha256(data).hexdigest(), lang, code, demo
     )
     # Keywords do not change the layout: query the boxes first, then compile with them.
-    boxes = signature_boxes(
-        source.replace("#strapcal-keywords#", "()"), files=files, date=date.when
-    )
+    when = document_date(r, date) or UNDATED
+    boxes = signature_boxes(source.replace("#strapcal-keywords#", "()"), files=files, date=when)
     source = source.replace("#strapcal-keywords#", keywords(boxes, date))
-    pdf = compile_pdf(source, files=files, date=date.when)
+    pdf = compile_pdf(source, files=files, date=when)
     return Rendered(source, files, date, pdf, f, boxes)
 
 

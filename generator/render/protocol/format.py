@@ -37,11 +37,24 @@ DISPLAY_UNITS: dict[str, tuple[str, float]] = {
     "m/s^2/sqrtHz": ("(m/s²)/√Hz", 1.0),
     "K/sqrtHz": ("K/√Hz", 1.0),
     "relative": ("", 1.0),
+    "relative:ppm": ("ppm", 1e6),
     "s": ("s", 1.0),
     "m": ("m", 1.0),
     "reading units": ("reading units", 1.0),
     "": ("", 1.0),
 }
+# Display unit of each stand accuracy (STAND_PARAMETERS order): the table-rate
+# accuracy is relative to Ω_c, so it prints in ppm, never in °/h.
+STAND_DISPLAY_UNITS: tuple[str, ...] = (
+    "m/s^2",
+    "rad/s:deg/h",
+    "relative:ppm",
+    "rad:arcsec",
+    "rad:arcsec",
+    "rad:arcsec",
+    "rad:arcsec",
+    "",
+)
 DIGITS = 4
 _SUPER = re.compile(r"#super\[([^\]]*)\]")
 

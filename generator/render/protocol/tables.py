@@ -16,7 +16,7 @@ from strapcal.render.protocol.cells import (
     stand_name,
     table,
 )
-from strapcal.render.protocol.format import Formatter, display_unit
+from strapcal.render.protocol.format import STAND_DISPLAY_UNITS, Formatter, display_unit
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.results import STAND_PARAMETERS, ChannelFit, Results
 
@@ -31,16 +31,7 @@ _QUALITY_FIELDS = (
     "truncated_bytes",
 )
 # Display unit keys of the stand accuracies (STAND_PARAMETERS order).
-_ACCURACY_UNITS = (
-    "m/s^2",
-    "rad/s:deg/h",
-    "rad/s:deg/h",
-    "rad:arcsec",
-    "rad:arcsec",
-    "rad:arcsec",
-    "rad:arcsec",
-    "",
-)
+_ACCURACY_UNITS = STAND_DISPLAY_UNITS
 
 
 def unit_text(unit: str, w: Words) -> TypstSafe:

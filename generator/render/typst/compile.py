@@ -46,6 +46,16 @@ def library_source() -> bytes:
     return resources.files("strapcal.templates").joinpath("protocol", LIBRARY_NAME).read_bytes()
 
 
+class _Undated:
+    """The `date` of an undated document (a draft): no creation date in the PDF."""
+
+    def __repr__(self) -> str:
+        return "UNDATED"
+
+
+UNDATED = _Undated()
+
+
 def source_date(date: dt.datetime | dt.date | None = None) -> dt.datetime:
     """The document date: `date`, else SOURCE_DATE_EPOCH (UTC), never the clock.
 
@@ -147,16 +157,17 @@ def _prepared(
     source: str | bytes,
     root: Path | None,
     files: Mapping[str, bytes] | None,
-    date: dt.datetime | dt.date | None,
-) -> Iterator[tuple[Path, dt.datetime]]:
+    date: dt.datetime | dt.date | _Undated | None,
+) -> Iterator[tuple[Path, dt.datetime | None]]:
     """A temporary compile root with `main.typ` (date preamble + source) and the files."""
-    when = source_date(date)
+    when = None if isinstance(date, _Undated) else source_date(date)
+    preamble = "#set document(date: none)\n" if when is None else _date_preamble(when)
     text = source.decode("utf-8") if isinstance(source, bytes) else source
     with tempfile.TemporaryDirectory(prefix="strapcal-typst-") as tmp:
         workdir = Path(tmp)
         _populate(workdir, root, files or {})
         main = workdir / "main.typ"
-        main.write_text(_date_preamble(when) + text, encoding="utf-8")
+        main.write_text(preamble + text, encoding="utf-8")
         try:
             yield main, when
         except typst.TypstError as err:
@@ -170,7 +181,7 @@ def compile_pdf(
     root: Path | None = None,
     files: Mapping[str, bytes] | None = None,
     *,
-    date: dt.datetime | dt.date | None = None,
+    date: dt.datetime | dt.date | _Undated | None = None,
     font_paths: Sequence[Path] = (),
     strict: bool = True,
 ) -> bytes:
@@ -179,8 +190,8 @@ def compile_pdf(
     The source is compiled as `main.typ` in a fresh root holding a copy of `root`
     (if given), the layout library as `lib.typ`, and `files` (relative path →
     bytes, e.g. SVG figures). The document date comes from `date` or
-    SOURCE_DATE_EPOCH (see `source_date`); line numbers in Typst messages are one
-    more than in `source` (the date line comes first). Typst errors, font
+    SOURCE_DATE_EPOCH (see `source_date`), or none for `UNDATED`; line numbers in
+    Typst messages are one more than in `source` (the date line comes first). Typst errors, font
     warnings, missing glyphs and (when `strict`) any other warning raise
     StrapcalError.
     """
@@ -214,7 +225,7 @@ def signature_boxes(
     root: Path | None = None,
     files: Mapping[str, bytes] | None = None,
     *,
-    date: dt.datetime | dt.date | None = None,
+    date: dt.datetime | dt.date | _Undated | None = None,
 ) -> list[SignatureBox]:
     """Where `approval-block` left its signature boxes, for placing PAdES stamps (pt)."""
     with _prepared(source, root, files, date) as (main, _):
