@@ -64,7 +64,7 @@ _WORDS: dict[str, tuple[str, str]] = {
     "channel": ("Channel", "Канал"),
     "parameter": ("Parameter", "Параметр"),
     "estimate": ("Estimate", "Оценка"),
-    "uncertainty": ("Uncertainty (1σ)", "Погрешность (1σ)"),
+    "uncertainty": ("Standard uncertainty u", "Стандартная неопределённость u"),
     "tolerance": ("Tolerance", "Допуск"),
     "verdict": ("Verdict", "Заключение"),
     "position": ("Position", "Положение"),

@@ -43,18 +43,18 @@ CERTIFICATE_WORDS: dict[str, tuple[str, str]] = {
     "people": ("Performed and approved by", "Выполнил и утвердил"),
     "decision-rule": ("Decision rule", "Правило принятия решения"),
     "rule-simple": (
-        "simple acceptance (ILAC-G8:09/2019 4.2.1): PASS when the value lies within the "
-        "tolerance; when the interval value ± U straddles the limit, the verdict is "
+        "simple acceptance (ILAC-G8:09/2019 4.2.1): PASS when |value − nominal| is within "
+        "the tolerance; when the interval ± U straddles the limit, the verdict is marked "
         "conditional",
-        "простое принятие (ILAC-G8:09/2019, 4.2.1): СООТВЕТСТВУЕТ, если значение в пределах "
-        "допуска; если интервал «значение ± U» пересекает границу, решение условное",
+        "простое принятие (ILAC-G8:09/2019, 4.2.1): СООТВЕТСТВУЕТ, если |значение − номинал| "
+        "в пределах допуска; если интервал ± U пересекает границу, решение помечено как "
+        "условное",
     ),
     "rule-guarded": (
         "guarded acceptance (ILAC-G8:09/2019 4.2.2), guard band w = U: PASS when "
-        "|value| + U ≤ tolerance, FAIL when |value| − U > tolerance, otherwise conditional",
+        "|value − nominal| + U ≤ tolerance, otherwise FAIL",
         "принятие с защитной полосой (ILAC-G8:09/2019, 4.2.2), w = U: СООТВЕТСТВУЕТ, если "
-        "|значение| + U ≤ допуска, НЕ СООТВЕТСТВУЕТ, если |значение| − U > допуска, "
-        "иначе решение условное",
+        "|значение − номинал| + U ≤ допуска, иначе НЕ СООТВЕТСТВУЕТ",
     ),
     "coverage": (
         "U is the expanded uncertainty, k = 2 (coverage probability about 95 % for a normal "
@@ -74,7 +74,9 @@ CERTIFICATE_WORDS: dict[str, tuple[str, str]] = {
         "В служебном файле нет элемента <certificate>: номер, лаборатория, заказчик и эталоны "
         "не указаны; это протокол, а не сертификат.",
     ),
-    "conditional": ("CONDITIONAL", "УСЛОВНО"),
+    "conditional-pass": ("PASS (conditional)", "СООТВЕТСТВУЕТ (условно)"),
+    "conditional-fail": ("FAIL (conditional)", "НЕ СООТВЕТСТВУЕТ (условно)"),
+    "expanded-u": ("U (k = 2)", "U (k = 2)"),
     "scope-statement": (
         "The results relate only to the item calibrated. This certificate shall not be "
         "reproduced except in full without the written approval of the laboratory.",

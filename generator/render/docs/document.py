@@ -25,9 +25,10 @@ from strapcal.errors import StrapcalError
 from strapcal.render import i18n
 from strapcal.render.docs.content import equations, nominal_table, stand_of
 from strapcal.render.protocol.analysis import stand_requirements_table
+from strapcal.render.protocol.conformity import parameter_table
 from strapcal.render.protocol.document import protocol_date
 from strapcal.render.protocol.format import Formatter
-from strapcal.render.protocol.tables import coefficient_table, parameter_table
+from strapcal.render.protocol.tables import coefficient_table
 from strapcal.render.typst.compile import UNDATED, compile_pdf, library_source
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.render.typst.templates import render

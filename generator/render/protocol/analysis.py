@@ -194,38 +194,6 @@ def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None
     )
 
 
-def acceptance_table(r: Results, f: Formatter, w: Words) -> Table:
-    """Every toleranced parameter: estimate, nominal, tolerance on |value − nominal|, verdict."""
-    rows = []
-    for i, fit in enumerate(r.fits):
-        for k, par in enumerate(fit.parameters):
-            if par.tolerance is None:
-                continue
-            p = f"fits[{i}].parameters[{k}]"
-            verdict = "—" if par.passed is None else w("pass" if par.passed else "fail")
-            rows.append(
-                [
-                    f.text(fit.channel, f"fits[{i}].channel"),
-                    parameter_name(par.name),
-                    f.num(par.value, p + ".value", par.unit, 7),
-                    f.num(par.nominal, p + ".nominal", par.unit),
-                    f.num(par.tolerance, p + ".tolerance", par.unit),
-                    unit_text(par.unit, w),
-                    verdict,
-                ]
-            )
-    head = [
-        w("channel"),
-        w("parameter"),
-        w("estimate"),
-        w("nominal"),
-        w("tolerance"),
-        w("unit"),
-        w("verdict"),
-    ]
-    return table(head, rows, ["left", "left", "right", "right", "right", "left", "center"])
-
-
 def failed_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:
     """'channel: parameters' of every failed channel."""
     return [

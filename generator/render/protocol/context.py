@@ -10,6 +10,7 @@ from collections.abc import Callable
 from typing import Any
 
 from strapcal.render.protocol import analysis as A
+from strapcal.render.protocol import conformity as C
 from strapcal.render.protocol import tables as T
 from strapcal.render.protocol.figures import (
     Figure,
@@ -32,7 +33,7 @@ def _channels(r: Results, f: Formatter, w: Words) -> list[dict[str, Any]]:
             "kind": w(fit.kind),
             "fit": T.fit_rows(r, i, f, w),
             "coefficients": T.coefficient_table(r, i, f, w),
-            "parameters": T.parameter_table(r, i, f, w),
+            "parameters": C.parameter_table(r, i, f, w),
         }
         for i, fit in enumerate(r.fits)
     ]
@@ -124,7 +125,7 @@ def sections(
         "canonical": _canonical(r, f, w),
         "budget": _budget(r, f, w),
         "figures": figures,
-        "acceptance": A.acceptance_table(r, f, w),
+        "acceptance": C.acceptance_table(r, f, w),
         "passed": r.verdict.passed,
         "verdict_text": _verdict_text(r, f, w),
         "provenance": A.provenance_rows(r, f, w, results_sha),

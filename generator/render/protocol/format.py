@@ -17,7 +17,9 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
+from strapcal.render.rounding import Place, rounded_text, rounding_place
 from strapcal.render.typst.escape import TypstSafe, markup, number
+from strapcal.results.decision import COVERAGE_FACTOR
 
 _DEG = 180.0 / math.pi
 _DEG_H = _DEG * 3600.0
@@ -78,6 +80,7 @@ class Formatted:
     scale: float
     digits: int
     text: str
+    place: tuple[int, int] | None = None  # (decimals, exponent): rounded to an uncertainty
 
 
 @dataclass(frozen=True)
@@ -102,6 +105,29 @@ class Formatter:
         self.numbers.append(Formatted(source, float(value), scale, digits, str(text)))
         return text
 
+    def measured(
+        self, value: float, u: float, source: str, unit: str = "", k: float = COVERAGE_FACTOR
+    ) -> tuple[TypstSafe, TypstSafe]:
+        """(value, U = k·u) in the display unit, rounded per GUM 7.2.6, both logged.
+
+        `source` is the parameter's path: its `.value` and `.sigma` (u) are logged;
+        U's scale includes k. Without a positive u the value prints with DIGITS.
+        """
+        scale = display_unit(unit)[1]
+        place = rounding_place(k * float(u) * scale, float(value) * scale)
+        if place is None:
+            return self.num(value, f"{source}.value", unit), TypstSafe("\u2014")
+        texts = []
+        for x, src, sc in ((value, "value", scale), (u, "sigma", k * scale)):
+            text = _markup(rounded_text(float(x) * sc, place))
+            self.numbers.append(
+                Formatted(
+                    f"{source}.{src}", float(x), sc, 0, text, (place.decimals, place.exponent)
+                )
+            )
+            texts.append(text)
+        return texts[0], texts[1]
+
     def count(self, value: int, source: str) -> TypstSafe:
         """An integer count (no unit), logged."""
         text = markup(str(int(value)))
@@ -118,8 +144,19 @@ class Formatter:
         return {plain(f.text) for f in self.numbers}
 
 
+def _markup(text: str) -> TypstSafe:
+    """A `rounded_text` string as markup: the power of ten as a superscript."""
+    if "·10^" not in text:
+        return TypstSafe(text)
+    mantissa, exp = text.split("·10^")
+    exp = exp.replace("-", "\u2212")
+    return TypstSafe(f"{mantissa}·10#super[{exp}]")
+
+
 def format_again(f: Formatted, value: float) -> str:
     """The text `Formatter` prints for `value` with the scale and digits of `f`."""
+    if f.place is not None:
+        return str(_markup(rounded_text(value * f.scale, Place(*f.place))))
     return str(int(value)) if f.digits == 0 else str(number(value * f.scale, f.digits))
 
 

@@ -12,7 +12,6 @@ from strapcal.render.protocol.cells import (
     Table,
     feature_math,
     kv_rows,
-    parameter_name,
     stand_name,
     table,
 )
@@ -212,37 +211,4 @@ def fit_rows(r: Results, i: int, f: Formatter, w: Words) -> TypstSafe:
                 f"{f.count(fit.dof, p + '.dof')}, {w('rank')} {f.count(fit.rank, p + '.rank')})",
             ),
         ]
-    )
-
-
-def parameter_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
-    """Physical parameters of one channel: value, σ, nominal, tolerance, verdict."""
-    fit, rows = r.fits[i], []
-    for k, par in enumerate(fit.parameters):
-        p = f"fits[{i}].parameters[{k}]"
-        tol = f.num(par.tolerance, p + ".tolerance", par.unit) if par.tolerance is not None else "—"
-        verdict = "—" if par.passed is None else w("pass" if par.passed else "fail")
-        rows.append(
-            [
-                parameter_name(par.name),
-                f.num(par.value, p + ".value", par.unit, 7),
-                f.num(par.sigma, p + ".sigma", par.unit),
-                f.num(par.nominal, p + ".nominal", par.unit),
-                tol,
-                unit_text(par.unit, w),
-                verdict,
-            ]
-        )
-    return table(
-        [
-            w("parameter"),
-            w("estimate"),
-            w("uncertainty"),
-            w("nominal"),
-            w("tolerance"),
-            w("unit"),
-            w("verdict"),
-        ],
-        rows,
-        ["left"] + ["right"] * 4 + ["left", "center"],
     )

@@ -1,0 +1,70 @@
+"""Results as a certificate states them: value ± U (k = 2) rounded per GUM 7.2.6, and
+each toleranced parameter's verdict under the stated decision rule (ILAC-G8).
+
+U = k·u with u the standard uncertainty the results file holds (σ) and k = 2; the
+rule is the certificate's ("simple" without a certificate), applied by
+`strapcal.results.decision.decide` to |value − nominal| against the tolerance.
+"""
+
+from __future__ import annotations
+
+from strapcal.render.protocol.cells import Table, parameter_name, table
+from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.tables import Words, unit_text
+from strapcal.render.typst.escape import TypstSafe
+from strapcal.results import Results
+from strapcal.results.decision import decide, expanded
+from strapcal.results.fits import PhysicalParameter
+from strapcal.service.certificate import DecisionRule
+
+
+def decision_rule(r: Results) -> DecisionRule:
+    """The certificate's decision rule; simple acceptance when the results have none."""
+    return r.header.certificate.decision_rule if r.header.certificate else "simple"
+
+
+def verdict_cell(par: PhysicalParameter, rule: DecisionRule, w: Words) -> TypstSafe:
+    """PASS / FAIL / conditional under `rule`; an em dash without a tolerance."""
+    if par.tolerance is None:
+        return TypstSafe("\u2014")
+    return w(decide(par.value - par.nominal, expanded(par.sigma), par.tolerance, rule))
+
+
+def _row(par: PhysicalParameter, p: str, f: Formatter, w: Words, rule: DecisionRule) -> list:
+    value, U = f.measured(par.value, par.sigma, p, par.unit)
+    tol = f.num(par.tolerance, p + ".tolerance", par.unit) if par.tolerance is not None else "—"
+    return [
+        parameter_name(par.name),
+        value,
+        U,
+        f.num(par.nominal, p + ".nominal", par.unit),
+        tol,
+        unit_text(par.unit, w),
+        verdict_cell(par, rule, w),
+    ]
+
+
+_HEAD = ("estimate", "expanded-u", "nominal", "tolerance", "unit", "verdict")
+
+
+def parameter_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
+    """Physical parameters of one channel: value ± U (k = 2), nominal, tolerance, verdict."""
+    rule = decision_rule(r)
+    rows = [
+        _row(par, f"fits[{i}].parameters[{k}]", f, w, rule)
+        for k, par in enumerate(r.fits[i].parameters)
+    ]
+    head = [w("parameter")] + [w(h) for h in _HEAD]
+    return table(head, rows, ["left"] + ["right"] * 4 + ["left", "center"])
+
+
+def acceptance_table(r: Results, f: Formatter, w: Words) -> Table:
+    """Every toleranced parameter of every channel with its verdict under the rule."""
+    rule, rows = decision_rule(r), []
+    for i, fit in enumerate(r.fits):
+        for k, par in enumerate(fit.parameters):
+            if par.tolerance is not None:
+                row = _row(par, f"fits[{i}].parameters[{k}]", f, w, rule)
+                rows.append([f.text(fit.channel, f"fits[{i}].channel"), *row])
+    head = [w("channel"), w("parameter")] + [w(h) for h in _HEAD]
+    return table(head, rows, ["left", "left"] + ["right"] * 4 + ["left", "center"])
