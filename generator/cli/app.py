@@ -40,8 +40,9 @@ def _signer(default_label: str) -> tuple:
         arg("--location", default="", help="signature location"),
         arg("--field", help="signature field name (default signature-N)"),
         arg(
-            "--time",
-            help="signing time, ISO 8601 (default SOURCE_DATE_EPOCH, else the protocol's date)",
+            "--tsa",
+            metavar="URL",
+            help="RFC 3161 time stamping authority: embed its timestamp (PAdES B-T)",
         ),
     )
 
@@ -163,7 +164,7 @@ def _table() -> None:
     )
     lazy(
         "verify",
-        "check every signature of a PDF: integrity and trust",
+        "check every signature of a PDF: integrity, trust, key usage, validity at its time, order",
         f"{render}:verify_command",
         arg("pdf", help="the signed PDF"),
         arg(
@@ -171,7 +172,14 @@ def _table() -> None:
             required=True,
             action="append",
             metavar="CERT.pem",
-            help="trusted CA certificate (repeatable)",
+            help="trusted CA certificate (repeatable; the TSA's CA too for a timestamp)",
+        ),
+        arg(
+            "--crl",
+            action="append",
+            default=[],
+            metavar="LIST.crl",
+            help="revocation list (repeatable)",
         ),
     )
     lazy(

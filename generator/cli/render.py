@@ -23,8 +23,16 @@ def _request(args: argparse.Namespace, p12: str):
         args.reason,
         args.location,
         args.field,
-        args.time,
+        args.tsa,
     )
+
+
+def _signed_line(outcome) -> str:
+    """What the signature recorded: field, the clock's time and the TSA's, if any."""
+    line = f"field {outcome.field_name}, signed {outcome.signing_time.isoformat()}"
+    if outcome.timestamp is not None:
+        line += f", timestamp {outcome.timestamp.isoformat()} from {outcome.tsa_url}"
+    return line
 
 
 def _trust(args: argparse.Namespace, out: Path, inputs: list) -> None:
@@ -55,10 +63,10 @@ def protocol_command(args: argparse.Namespace) -> int:
     os.close(fd)
     try:
         write_protocol(Path(args.results), Path(tmp), args.lang, code)
-        field = sign_protocol(Path(tmp), out, req)
+        outcome = sign_protocol(Path(tmp), out, req)
     finally:
         os.unlink(tmp)
-    print(f"protocol: {out} (signed, field {field})")
+    print(f"protocol: {out} (signed, {_signed_line(outcome)})")
     return 0
 
 
@@ -66,8 +74,8 @@ def sign_command(args: argparse.Namespace) -> int:
     """`strapcal sign`: add a signature to a PDF."""
     from strapcal.render.protocol.sign import sign_protocol
 
-    field = sign_protocol(Path(args.pdf), Path(args.out), _request(args, args.key))
-    print(f"signed: {args.out} (field {field})")
+    outcome = sign_protocol(Path(args.pdf), Path(args.out), _request(args, args.key))
+    print(f"signed: {args.out} ({_signed_line(outcome)})")
     return 0
 
 
@@ -75,14 +83,17 @@ def verify_command(args: argparse.Namespace) -> int:
     """`strapcal verify`: one line per signature, then the verdict."""
     from strapcal.render.protocol.sign import verify_protocol
 
-    reports = verify_protocol(Path(args.pdf), [Path(t) for t in args.trust])
+    reports = verify_protocol(
+        Path(args.pdf), [Path(t) for t in args.trust], [Path(c) for c in args.crl]
+    )
     if not reports:
         print(f"{args.pdf}: no signatures")
         return 1
     for r in reports:
         when = r.signing_time.isoformat() if r.signing_time else "unknown"
+        stamp = f", timestamp {r.timestamp.isoformat()}" if r.timestamp else ", no timestamp"
         print(
-            f"{r.field_name}: signer {r.signer_cn!r}, time {when}, "
+            f"{r.field_name}: signer {r.signer_cn!r}, time {when}{stamp}, "
             f"integrity {'ok' if r.intact and r.valid else 'FAILED'}, "
             f"trust {'ok' if r.trusted else 'FAILED'}, covers {r.coverage}"
             + ("" if r.ok else f" — {r.reason}")

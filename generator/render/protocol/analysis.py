@@ -10,26 +10,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from strapcal.render.protocol.cells import Table, kv_rows, parameter_name, stand_name, table
-from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.format import STAND_DISPLAY_UNITS, Formatter
 from strapcal.render.protocol.tables import Words, unit_text
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.results import STAND_PARAMETERS, Budget, Canonical, FileHash, Results
 
-_ACCURACY_UNIT = dict(
-    zip(
-        STAND_PARAMETERS,
-        (
-            "m/s^2",
-            "rad/s:deg/h",
-            "rad/s:deg/h",
-            "rad:arcsec",
-            "rad:arcsec",
-            "rad:arcsec",
-            "rad:arcsec",
-            "",
-        ),
-    )
-)
+_ACCURACY_UNIT = dict(zip(STAND_PARAMETERS, STAND_DISPLAY_UNITS, strict=True))
 
 
 @dataclass(frozen=True)
@@ -221,38 +207,6 @@ def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None
         rows,
         ["left", "right", "right", "left", "left", "left"],
     )
-
-
-def acceptance_table(r: Results, f: Formatter, w: Words) -> Table:
-    """Every toleranced parameter: estimate, nominal, tolerance on |value − nominal|, verdict."""
-    rows = []
-    for i, fit in enumerate(r.fits):
-        for k, par in enumerate(fit.parameters):
-            if par.tolerance is None:
-                continue
-            p = f"fits[{i}].parameters[{k}]"
-            verdict = "—" if par.passed is None else w("pass" if par.passed else "fail")
-            rows.append(
-                [
-                    f.text(fit.channel, f"fits[{i}].channel"),
-                    parameter_name(par.name),
-                    f.num(par.value, p + ".value", par.unit, 7),
-                    f.num(par.nominal, p + ".nominal", par.unit),
-                    f.num(par.tolerance, p + ".tolerance", par.unit),
-                    unit_text(par.unit, w),
-                    verdict,
-                ]
-            )
-    head = [
-        w("channel"),
-        w("parameter"),
-        w("estimate"),
-        w("nominal"),
-        w("tolerance"),
-        w("unit"),
-        w("verdict"),
-    ]
-    return table(head, rows, ["left", "left", "right", "right", "right", "left", "center"])
 
 
 def failed_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:

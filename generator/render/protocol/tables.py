@@ -12,11 +12,10 @@ from strapcal.render.protocol.cells import (
     Table,
     feature_math,
     kv_rows,
-    parameter_name,
     stand_name,
     table,
 )
-from strapcal.render.protocol.format import Formatter, display_unit
+from strapcal.render.protocol.format import STAND_DISPLAY_UNITS, Formatter, display_unit
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.results import STAND_PARAMETERS, ChannelFit, Results
 
@@ -31,16 +30,7 @@ _QUALITY_FIELDS = (
     "truncated_bytes",
 )
 # Display unit keys of the stand accuracies (STAND_PARAMETERS order).
-_ACCURACY_UNITS = (
-    "m/s^2",
-    "rad/s:deg/h",
-    "rad/s:deg/h",
-    "rad:arcsec",
-    "rad:arcsec",
-    "rad:arcsec",
-    "rad:arcsec",
-    "",
-)
+_ACCURACY_UNITS = STAND_DISPLAY_UNITS
 
 
 def unit_text(unit: str, w: Words) -> TypstSafe:
@@ -221,37 +211,4 @@ def fit_rows(r: Results, i: int, f: Formatter, w: Words) -> TypstSafe:
                 f"{f.count(fit.dof, p + '.dof')}, {w('rank')} {f.count(fit.rank, p + '.rank')})",
             ),
         ]
-    )
-
-
-def parameter_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
-    """Physical parameters of one channel: value, σ, nominal, tolerance, verdict."""
-    fit, rows = r.fits[i], []
-    for k, par in enumerate(fit.parameters):
-        p = f"fits[{i}].parameters[{k}]"
-        tol = f.num(par.tolerance, p + ".tolerance", par.unit) if par.tolerance is not None else "—"
-        verdict = "—" if par.passed is None else w("pass" if par.passed else "fail")
-        rows.append(
-            [
-                parameter_name(par.name),
-                f.num(par.value, p + ".value", par.unit, 7),
-                f.num(par.sigma, p + ".sigma", par.unit),
-                f.num(par.nominal, p + ".nominal", par.unit),
-                tol,
-                unit_text(par.unit, w),
-                verdict,
-            ]
-        )
-    return table(
-        [
-            w("parameter"),
-            w("estimate"),
-            w("uncertainty"),
-            w("nominal"),
-            w("tolerance"),
-            w("unit"),
-            w("verdict"),
-        ],
-        rows,
-        ["left"] + ["right"] * 4 + ["left", "center"],
     )
