@@ -151,6 +151,7 @@ def _register_all() -> None:
     """Import the modules that register the remaining sub-commands, after this
     module's own so that `--help` lists the commands in the order of the chain."""
     from strapcal.cli import analysis, codegen, render  # noqa: F401
+    from strapcal.cli import archive  # noqa: F401
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,1 @@
+"""Alembic migrations of the archive schema (one file per version in versions/)."""

@@ -1,0 +1,1 @@
+"""The archive schema versions, oldest first."""

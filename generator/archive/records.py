@@ -1,0 +1,87 @@
+"""What the archive hands back: plain frozen records, detached from the database."""
+
+from __future__ import annotations
+
+import datetime as dt
+from dataclasses import dataclass
+
+DEFAULT_INTERVAL_DAYS = 365  # recalibration interval when none was recorded (days)
+COVERAGE_K = 2.0  # expanded uncertainty U = k·σ, k = 2 (GUM 6.2.1, ~95 %)
+
+
+@dataclass(frozen=True)
+class ParameterRecord:
+    """One physical parameter of one channel: value, 1σ, nominal, tolerance (bound
+    on |value − nominal|, None: none) in `unit` (SI), as the results file gives them."""
+
+    channel: str
+    name: str
+    value: float
+    sigma: float
+    unit: str
+    nominal: float
+    tolerance: float | None
+    passed: bool | None
+
+    @property
+    def expanded(self) -> float:
+        """U = k·σ with k = COVERAGE_K, in `unit`."""
+        return COVERAGE_K * self.sigma
+
+
+@dataclass(frozen=True)
+class DocumentRecord:
+    """A stored certificate, DCC or service file; `supersedes` is the id of the
+    document it amends (None: first issue); `current` False once amended."""
+
+    id: int
+    kind: str
+    name: str
+    sha256: str
+    supersedes: int | None
+    current: bool
+
+
+@dataclass(frozen=True)
+class CalibrationRecord:
+    """One archived calibration and its index (all from its results file).
+    `due_date` = test_date + interval_days (recorded, else the archive default)."""
+
+    id: int
+    device_type: str
+    device_id: str
+    model: str
+    serial: str
+    test_date: dt.date
+    issue_date: dt.date | None
+    stand: str
+    operator: str
+    passed: bool
+    results_sha256: str
+    interval_days: int
+    parameters: tuple[ParameterRecord, ...]
+    documents: tuple[DocumentRecord, ...]
+
+    @property
+    def due_date(self) -> dt.date:
+        """The date this calibration falls due for renewal."""
+        return self.test_date + dt.timedelta(days=self.interval_days)
+
+    def parameter(self, channel: str, name: str) -> ParameterRecord:
+        """The parameter `name` of `channel`; KeyError if absent."""
+        for p in self.parameters:
+            if p.channel == channel and p.name == name:
+                return p
+        raise KeyError((channel, name))
+
+
+@dataclass(frozen=True)
+class AddOutcome:
+    """What one `add` did: the calibration's id, whether it is new (False: that
+    results file was already archived), the documents stored and, of those, the
+    ones recorded as amendments of an earlier issue."""
+
+    calibration_id: int
+    new: bool
+    stored: tuple[str, ...]
+    amended: tuple[str, ...]
