@@ -1,12 +1,15 @@
 """Population statistics of one device type: each unit counted once, by its newest
 calibration.
 
-Per parameter: the mean and standard deviation (ddof = 1) of the population, and
-for naming outliers the robust centre and scale, median and 1.4826·MAD (the MAD
-scaled to σ for a normal population): an outlier inflates a plain standard
-deviation and can hide itself, it barely moves the median and MAD. Rule: a unit
-is an outlier in a parameter when |value − median| > 3 · 1.4826·MAD. At least
-MIN_UNITS units are needed to judge.
+Per parameter: the mean and standard deviation (ddof = 1) of the whole
+population, and for naming outliers a robust centre and scale that an outlier
+cannot inflate to hide itself: start from the median and 1.4826·MAD, then
+iterate the mean and standard deviation of the units within 3 scales (3σ
+clipping, the standard deviation divided by 0.98658, its expectation for a
+normal population truncated at ±3σ) until the inlier set stops changing.
+Rule: a unit is an outlier in a parameter when |value − centre| > 3·scale.
+With a normal population 0.27 % of unit-parameters pass that rule by chance;
+the report prints how many to expect. At least MIN_UNITS units are needed.
 """
 
 from __future__ import annotations
@@ -18,12 +21,15 @@ from strapcal.archive.records import CalibrationRecord
 
 MAD_TO_SIGMA = 1.482602218505602  # 1/Φ⁻¹(3/4)
 THRESHOLD = 3.0
+TRUNCATED_SD = 0.98658  # sd of N(0,1) truncated to ±3: sqrt(1 − 6φ(3)/(2Φ(3) − 1))
+CHANCE = 0.0026998  # P(|z| > 3) for a normal population
 MIN_UNITS = 5
+_ITERATIONS = 20
 
 
 @dataclass(frozen=True)
 class Outlier:
-    """A unit far from its population in one parameter; `z` = (value − median)/scale."""
+    """A unit far from its population in one parameter; `z` = (value − centre)/scale."""
 
     serial: str
     channel: str
@@ -34,7 +40,8 @@ class Outlier:
 
 @dataclass(frozen=True)
 class Population:
-    """One parameter over the fleet, in `unit`; `values` by `serials` order."""
+    """One parameter over the fleet, in `unit`; `values` in `serials` order;
+    `centre` and `scale` the clipped estimates the outliers are judged by."""
 
     channel: str
     name: str
@@ -43,16 +50,33 @@ class Population:
     values: tuple[float, ...]
     mean: float
     std: float
-    median: float
+    centre: float
     scale: float
     outliers: tuple[Outlier, ...]
 
 
+def robust_centre_scale(x: np.ndarray) -> tuple[float, float]:
+    """Centre and scale of `x` by 3σ clipping from the median and MAD (see module)."""
+    centre = float(np.median(x))
+    scale = MAD_TO_SIGMA * float(np.median(np.abs(x - centre)))
+    inliers = None
+    for _ in range(_ITERATIONS):
+        if scale <= 0:
+            break
+        keep = np.abs(x - centre) <= THRESHOLD * scale
+        if inliers is not None and np.array_equal(keep, inliers):
+            break
+        inliers = keep
+        if keep.sum() < 2:
+            break
+        centre = float(np.mean(x[keep]))
+        scale = float(np.std(x[keep], ddof=1)) / TRUNCATED_SD
+    return centre, scale
+
+
 def populations(latest: list[CalibrationRecord]) -> list[Population]:
     """The population of every parameter over the units in `latest` (one record
-    per unit), in the parameter order of the first record."""
-    if not latest:
-        return []
+    per unit), in the parameter order of the records."""
     keys = list(dict.fromkeys((p.channel, p.name) for r in latest for p in r.parameters))
     out = []
     for channel, name in keys:
@@ -66,11 +90,10 @@ def populations(latest: list[CalibrationRecord]) -> list[Population]:
             values.append(p.value)
             unit = p.unit
         x = np.array(values)
-        median = float(np.median(x))
-        scale = MAD_TO_SIGMA * float(np.median(np.abs(x - median)))
+        centre, scale = robust_centre_scale(x)
         outliers: list[Outlier] = []
         if len(x) >= MIN_UNITS and scale > 0:
-            z = (x - median) / scale
+            z = (x - centre) / scale
             outliers = [
                 Outlier(s, channel, name, float(v), float(zi))
                 for s, v, zi in zip(serials, x, z)
@@ -80,7 +103,12 @@ def populations(latest: list[CalibrationRecord]) -> list[Population]:
         out.append(
             Population(
                 channel, name, unit, tuple(serials), tuple(values), float(np.mean(x)), std,
-                median, scale, tuple(outliers),
+                centre, scale, tuple(outliers),
             )
         )  # fmt: skip
     return out
+
+
+def expected_by_chance(pops: list[Population]) -> float:
+    """How many unit-parameters a normal population would flag by chance."""
+    return CHANCE * sum(len(p.values) for p in pops if len(p.values) >= MIN_UNITS)

@@ -52,18 +52,24 @@ def history_plots(
         d = by_key.get((channel, name))
         if d is not None:
             t_due = years([d.due_date], origin)[0]
-            ax.plot([t[-1], t_due], [y[-1], d.predicted], ":", color="C1")
+            line_t = np.array([t[0], t_due])  # the WLS line: predicted + rate·(t − t_due)
+            ax.plot(line_t, d.predicted + d.rate * (line_t - t_due), ":", color="C1")
             ax.errorbar([t_due], [d.predicted], yerr=[COVERAGE_K * d.sigma_predicted], fmt="s",
                         color="C1", capsize=3, label=f"predicted at due {d.due_date}")  # fmt: skip
         last = pts[-1][1]
         if last.tolerance is not None:
-            ax.axhline(last.nominal + last.tolerance, color="C3", lw=0.8, ls="--")
-            ax.axhline(last.nominal - last.tolerance, color="C3", lw=0.8, ls="--")
+            # Draw the tolerance only when it is near the data: a far band would
+            # flatten the points and their U bars into a line.
+            lo, hi = ax.get_ylim()
+            span = hi - lo
+            for edge in (last.nominal - last.tolerance, last.nominal + last.tolerance):
+                if lo - span <= edge <= hi + span:
+                    ax.axhline(edge, color="C3", lw=0.8, ls="--")
         ax.set_xlabel(f"years since {origin}")
         ax.set_ylabel(f"{name} / {last.unit}")
         ax.set_title(f"serial {history[-1].serial}: {channel} {name}")
         ax.legend(fontsize=7)
-        fig.tight_layout()
+        fig.subplots_adjust(left=0.2, right=0.97, bottom=0.15, top=0.9)
         path = folder / file_name(channel, name)
         _save(fig, path)
         written.append(path)
@@ -71,21 +77,21 @@ def history_plots(
 
 
 def fleet_plots(pops: list[Population], folder: Path) -> list[Path]:
-    """One histogram PNG per parameter, the ±3·scale band about the median and
+    """One histogram PNG per parameter, the ±3·scale band about the centre and
     the outliers marked. Returns the files written."""
     written = []
     for pop in pops:
         fig, ax = plt.subplots(figsize=(6.4, 3.6))
         ax.hist(pop.values, bins=max(5, min(30, len(pop.values) // 2)), color="C0")
         for k in (-3, 3):
-            ax.axvline(pop.median + k * pop.scale, color="C3", lw=0.8, ls="--")
+            ax.axvline(pop.centre + k * pop.scale, color="C3", lw=0.8, ls="--")
         for o in pop.outliers:
             ax.annotate(o.serial, (o.value, 0), xytext=(0, 12), textcoords="offset points",
                         ha="center", fontsize=7, arrowprops={"arrowstyle": "->"})  # fmt: skip
         ax.set_xlabel(f"{pop.name} / {pop.unit}")
         ax.set_ylabel("units")
         ax.set_title(f"{pop.channel} {pop.name}: {len(pop.values)} units")
-        fig.tight_layout()
+        fig.subplots_adjust(left=0.2, right=0.97, bottom=0.15, top=0.9)
         path = folder / file_name(pop.channel, pop.name)
         _save(fig, path)
         written.append(path)

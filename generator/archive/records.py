@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as dt
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 DEFAULT_INTERVAL_DAYS = 365  # recalibration interval when none was recorded (days)
@@ -85,3 +87,17 @@ class AddOutcome:
     new: bool
     stored: tuple[str, ...]
     amended: tuple[str, ...]
+
+
+def select_parameters(
+    record: CalibrationRecord,
+    channels: Sequence[str] | None = None,
+    names: Sequence[str] | None = None,
+) -> CalibrationRecord:
+    """`record` with only the parameters of `channels` and `names` (None: all)."""
+    kept = tuple(
+        p
+        for p in record.parameters
+        if (not channels or p.channel in channels) and (not names or p.name in names)
+    )
+    return dataclasses.replace(record, parameters=kept)

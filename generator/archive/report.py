@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from strapcal.archive.drift import Drift
 from strapcal.archive.due import DueUnit
-from strapcal.archive.fleet import THRESHOLD, Population
+from strapcal.archive.fleet import THRESHOLD, Population, expected_by_chance
 from strapcal.archive.records import COVERAGE_K, CalibrationRecord
 from strapcal.archive.verify import VerifyReport
 
@@ -65,15 +65,18 @@ def fleet_text(device_type: str, n_units: int, pops: list[Population]) -> list[s
     """Population statistics per parameter and the units named as outliers."""
     lines = [
         f"fleet {device_type}: {n_units} unit(s), newest calibration of each",
-        "channel parameter [unit]: n, mean, std, median, robust sigma (1.4826 MAD)",
+        "channel parameter [unit]: n, mean, std; clipped centre, clipped sigma",
     ]
     for p in pops:
         lines.append(
             f"  {p.channel} {p.name} [{p.unit}]: {len(p.values)}, {g(p.mean)}, {g(p.std)}, "
-            f"{g(p.median)}, {g(p.scale)}"
+            f"{g(p.centre)}, {g(p.scale)}"
         )
     outliers = [o for p in pops for o in p.outliers]
-    lines.append(f"outliers (|value - median| > {THRESHOLD:g} robust sigma): {len(outliers)}")
+    lines.append(
+        f"outliers (|value - centre| > {THRESHOLD:g} clipped sigma): {len(outliers)} "
+        f"(a normal population gives {expected_by_chance(pops):.1f} by chance)"
+    )
     for o in sorted(outliers, key=lambda o: (o.serial, o.channel, o.name)):
         lines.append(f"  serial {o.serial}: {o.channel} {o.name} = {g(o.value)} ({o.z:+.1f} sigma)")
     return lines

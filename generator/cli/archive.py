@@ -87,6 +87,8 @@ def _history_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("serial", help="the unit's serial number")
     p.add_argument("--type", help="device type, when the serial exists in several")
     p.add_argument("--plots", metavar="DIR", help="write one PNG per parameter into DIR")
+    p.add_argument("--channel", action="append", help="only this channel (repeatable)")
+    p.add_argument("--parameter", action="append", help="only this parameter (repeatable)")
     _common(p)
     _interval(p)
 
@@ -94,12 +96,16 @@ def _history_args(p: argparse.ArgumentParser) -> None:
 @command("history", "every calibration of a unit, drift per year, outlook", _history_args)
 def _history(args: argparse.Namespace) -> int:
     from strapcal.archive.drift import drifts
+    from strapcal.archive.records import select_parameters
     from strapcal.archive.report import history_text
 
     with _open(args) as archive:
         records = archive.history(args.serial, args.type)
     if not records:
         raise StrapcalError(archive.label, f"serial {args.serial}", "no calibration archived")
+    records = [select_parameters(r, args.channel, args.parameter) for r in records]
+    if not records[-1].parameters:
+        raise StrapcalError(archive.label, f"serial {args.serial}", "no parameter matches")
     found = drifts(records)
     print("\n".join(history_text(records, found)))
     if args.plots:
