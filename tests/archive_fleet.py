@@ -131,3 +131,9 @@ def build(folder: Path, seed: int = 17) -> Fleet:
         _write(r, path)
         files.append(Calib(path, DRIFTER, DRIFTER_TYPE, date, None))
     return Fleet(tuple(files), drift, frozenset(PLANTED))
+
+
+def small_copy(source: Path, target: Path) -> Path:
+    """`source` results file rewritten small (one position, no budget) at `target`."""
+    _write(_stripped(load_results(source)), target)
+    return target

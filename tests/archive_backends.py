@@ -1,0 +1,109 @@
+"""The archive tests' database backends: a SQLite file, and a real PostgreSQL
+cluster created in a temporary folder for the session (initdb/pg_ctl, as the
+postgres user when run as root, Unix socket only) and removed after.
+
+PostgreSQL is skipped with a reason when its binaries are missing, unless
+STRAPCAL_REQUIRE_POSTGRESQL=1 (set by .ci/run), which makes a missing server a failure.
+"""
+
+from __future__ import annotations
+
+import glob
+import itertools
+import os
+import pwd
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import pytest
+
+BACKENDS = ["sqlite", "postgresql"]
+_counter = itertools.count(1)
+
+
+def _pg_binary(name: str) -> str | None:
+    found = shutil.which(name)
+    if found:
+        return found
+    candidates = sorted(glob.glob(f"/usr/lib/postgresql/*/bin/{name}"))
+    return candidates[-1] if candidates else None
+
+
+def _unavailable(reason: str) -> None:
+    if os.environ.get("STRAPCAL_REQUIRE_POSTGRESQL") == "1":
+        pytest.fail(f"PostgreSQL required but {reason}")
+    pytest.skip(f"PostgreSQL not available: {reason}")
+
+
+@pytest.fixture(scope="session")
+def postgres_server():
+    """The socket folder of a PostgreSQL cluster running for the test session."""
+    initdb, pg_ctl = _pg_binary("initdb"), _pg_binary("pg_ctl")
+    if not initdb or not pg_ctl:
+        _unavailable("initdb/pg_ctl not found")
+    try:
+        import psycopg  # noqa: F401
+    except ImportError:
+        _unavailable("the psycopg driver is not installed")
+    folder = Path(tempfile.mkdtemp(prefix="strapcal-pg-"))
+    prefix: list[str] = []
+    if os.geteuid() == 0:  # initdb refuses root: run the cluster as postgres
+        try:
+            pw = pwd.getpwnam("postgres")
+        except KeyError:
+            shutil.rmtree(folder)
+            _unavailable("running as root and there is no postgres user")
+        os.chown(folder, pw.pw_uid, pw.pw_gid)
+        prefix = ["runuser", "-u", "postgres", "--"]
+    data = folder / "data"
+    opts = f"-k {folder} -c listen_addresses='' -c fsync=off -c max_connections=50"
+    try:
+        subprocess.run(
+            [*prefix, initdb, "-D", str(data), "-U", "postgres", "--auth=trust", "-E", "UTF8"],
+            check=True,
+            capture_output=True,
+        )
+        subprocess.run(
+            [*prefix, pg_ctl, "-D", str(data), "-l", str(folder / "log"), "-w", "-o", opts,
+             "start"],
+            check=True,
+            capture_output=True,
+        )  # fmt: skip
+    except subprocess.CalledProcessError as exc:
+        log = (folder / "log").read_text() if (folder / "log").exists() else ""
+        shutil.rmtree(folder, ignore_errors=True)
+        pytest.fail(f"cannot start PostgreSQL: {exc.stderr.decode()} {log}")
+    try:
+        yield folder
+    finally:
+        subprocess.run(
+            [*prefix, pg_ctl, "-D", str(data), "-m", "immediate", "-w", "stop"],
+            capture_output=True,
+        )
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def new_postgres_database(socket_folder: Path) -> str:
+    """A fresh, empty database on the session's cluster; its SQLAlchemy URL."""
+    import psycopg
+
+    name = f"strapcal_test_{os.getpid()}_{next(_counter)}"
+    with psycopg.connect(host=str(socket_folder), user="postgres", dbname="postgres",
+                         autocommit=True) as conn:  # fmt: skip
+        conn.execute(f'CREATE DATABASE "{name}"')
+    return f"postgresql+psycopg://postgres@/{name}?host={socket_folder}"
+
+
+def archive_url_for(backend: str, request: pytest.FixtureRequest, folder: Path) -> str:
+    """A URL of an empty archive on `backend` (a SQLite file in `folder`)."""
+    if backend == "sqlite":
+        return str(folder / "archive.sqlite")
+    return new_postgres_database(request.getfixturevalue("postgres_server"))
+
+
+@pytest.fixture(params=BACKENDS)
+def archive_url(request, tmp_path):
+    """An empty archive's URL, once per backend."""
+    return archive_url_for(request.param, request, tmp_path)
