@@ -8,6 +8,8 @@ from strapcal.archive.fleet import THRESHOLD, Population, expected_by_chance
 from strapcal.archive.records import COVERAGE_K, CalibrationRecord
 from strapcal.archive.verify import VerifyReport
 
+_OUTLOOK = {"leaves": "leaves", "at risk": "may leave (U reaches outside)", "stays": "stays in"}
+
 
 def g(x: float) -> str:
     """A number in 6 significant digits."""
@@ -50,7 +52,7 @@ def history_text(history: list[CalibrationRecord], drifts: list[Drift]) -> list[
         chi = f", chi2/dof {d.chi2_dof:.2f}" if d.chi2_dof is not None else ""
         lines.append(f"  drift {g(d.rate)} ± {g(d.sigma_rate)} per year (1 sigma{chi})")
         outlook = (
-            f"{d.verdict} within ±{g(d.tolerance)} of {g(d.nominal)}"
+            f"{_OUTLOOK[d.verdict]} the tolerance {g(d.nominal)} ± {g(d.tolerance)}"
             if d.tolerance is not None
             else "no tolerance"
         )
