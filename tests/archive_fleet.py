@@ -137,3 +137,16 @@ def small_copy(source: Path, target: Path) -> Path:
     """`source` results file rewritten small (one position, no budget) at `target`."""
     _write(_stripped(load_results(source)), target)
     return target
+
+
+def unit_copies(folder: Path, count: int, prefix: str = "R") -> list[Path]:
+    """`count` small results files of distinct units (serials prefix001…), one
+    calibration each, all dated 2025-06-01."""
+    base = _stripped(load_results(BASE))
+    paths = []
+    for i in range(count):
+        r = _variant(base, f"{prefix}{i + 1:03d}", base.header.device.type, dt.date(2025, 6, 1), {})
+        path = folder / f"{prefix}{i + 1:03d}.xml"
+        _write(r, path)
+        paths.append(path)
+    return paths
