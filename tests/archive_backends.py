@@ -8,6 +8,7 @@ STRAPCAL_REQUIRE_POSTGRESQL=1 (set by .ci/run), which makes a missing server a f
 
 from __future__ import annotations
 
+import contextlib
 import glob
 import itertools
 import os
@@ -15,6 +16,7 @@ import pwd
 import shutil
 import subprocess
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -31,51 +33,50 @@ def _pg_binary(name: str) -> str | None:
     return candidates[-1] if candidates else None
 
 
-def _unavailable(reason: str) -> None:
-    if os.environ.get("STRAPCAL_REQUIRE_POSTGRESQL") == "1":
-        pytest.fail(f"PostgreSQL required but {reason}")
-    pytest.skip(f"PostgreSQL not available: {reason}")
+class Unavailable(Exception):
+    """PostgreSQL cannot be started here (the reason is the message)."""
 
 
-@pytest.fixture(scope="session")
-def postgres_server():
-    """The socket folder of a PostgreSQL cluster running for the test session."""
+@contextlib.contextmanager
+def postgres_cluster() -> Iterator[Path]:
+    """A PostgreSQL cluster in a temporary folder, listening on a Unix socket in
+    that folder only; yields the folder; stopped and removed afterwards."""
     initdb, pg_ctl = _pg_binary("initdb"), _pg_binary("pg_ctl")
     if not initdb or not pg_ctl:
-        _unavailable("initdb/pg_ctl not found")
+        raise Unavailable("initdb/pg_ctl not found")
     try:
         import psycopg  # noqa: F401
     except ImportError:
-        _unavailable("the psycopg driver is not installed")
-    folder = Path(tempfile.mkdtemp(prefix="strapcal-pg-"))
+        raise Unavailable("the psycopg driver is not installed") from None
     prefix: list[str] = []
+    owner = None
     if os.geteuid() == 0:  # initdb refuses root: run the cluster as postgres
         try:
-            pw = pwd.getpwnam("postgres")
+            owner = pwd.getpwnam("postgres")
         except KeyError:
-            shutil.rmtree(folder)
-            _unavailable("running as root and there is no postgres user")
-        os.chown(folder, pw.pw_uid, pw.pw_gid)
+            raise Unavailable("running as root and there is no postgres user") from None
         prefix = ["runuser", "-u", "postgres", "--"]
+    folder = Path(tempfile.mkdtemp(prefix="strapcal-pg-"))
+    if owner is not None:
+        os.chown(folder, owner.pw_uid, owner.pw_gid)
     data = folder / "data"
     opts = f"-k {folder} -c listen_addresses='' -c fsync=off -c max_connections=50"
     try:
-        subprocess.run(
-            [*prefix, initdb, "-D", str(data), "-U", "postgres", "--auth=trust", "-E", "UTF8"],
-            check=True,
-            capture_output=True,
-        )
-        subprocess.run(
-            [*prefix, pg_ctl, "-D", str(data), "-l", str(folder / "log"), "-w", "-o", opts,
-             "start"],
-            check=True,
-            capture_output=True,
-        )  # fmt: skip
-    except subprocess.CalledProcessError as exc:
-        log = (folder / "log").read_text() if (folder / "log").exists() else ""
-        shutil.rmtree(folder, ignore_errors=True)
-        pytest.fail(f"cannot start PostgreSQL: {exc.stderr.decode()} {log}")
-    try:
+        try:
+            subprocess.run(
+                [*prefix, initdb, "-D", str(data), "-U", "postgres", "--auth=trust", "-E", "UTF8"],
+                check=True,
+                capture_output=True,
+            )
+            subprocess.run(
+                [*prefix, pg_ctl, "-D", str(data), "-l", str(folder / "log"), "-w", "-o", opts,
+                 "start"],
+                check=True,
+                capture_output=True,
+            )  # fmt: skip
+        except subprocess.CalledProcessError as exc:
+            log = (folder / "log").read_text() if (folder / "log").exists() else ""
+            raise RuntimeError(f"cannot start PostgreSQL: {exc.stderr.decode()} {log}") from None
         yield folder
     finally:
         subprocess.run(
@@ -83,6 +84,22 @@ def postgres_server():
             capture_output=True,
         )
         shutil.rmtree(folder, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def postgres_server():
+    """The socket folder of a PostgreSQL cluster running for the test session."""
+    try:
+        cluster = postgres_cluster()
+        folder = cluster.__enter__()
+    except Unavailable as why:
+        if os.environ.get("STRAPCAL_REQUIRE_POSTGRESQL") == "1":
+            pytest.fail(f"PostgreSQL required but {why}")
+        pytest.skip(f"PostgreSQL not available: {why}")
+    try:
+        yield folder
+    finally:
+        cluster.__exit__(None, None, None)
 
 
 def new_postgres_database(socket_folder: Path) -> str:
