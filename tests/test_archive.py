@@ -170,3 +170,35 @@ def test_cli_add_verify_and_errors(archive_url, tmp_path, capsys, small):  # noq
     assert main(["due", "--archive", str(missing)]) == 1
     assert "no archive here" in capsys.readouterr().err
     assert not missing.exists()
+
+
+def test_verify_checks_certificate_signatures_against_the_trust_anchors(tmp_path, small):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from strapcal.render.signing import make_demo_identity, sign_pdf
+
+    DTG, _ = small
+    fig = plt.figure(figsize=(8.27, 11.69))
+    fig.text(0.1, 0.9, "Calibration certificate")
+    fig.savefig(tmp_path / "plain.pdf")
+    plt.close(fig)
+    key, ca = make_demo_identity(tmp_path / "lab", "Lab engineer", b"pw")
+    _, other_ca = make_demo_identity(tmp_path / "other", "Someone else", b"pw")
+    signed = tmp_path / "certificate.pdf"
+    when = dt.datetime(2026, 11, 21, 9, 0)
+    sign_pdf(tmp_path / "plain.pdf", signed, key, b"pw", "Engineer", "issued", "lab", "Eng", when)
+    url = str(tmp_path / "a.sqlite")
+    with strapcal.archive.open(url) as archive:
+        archive.add(DTG, certificate=signed)
+        good = verify(archive, [ca])
+        assert good.signatures == 1 and good.problems == ()
+        bad = verify(archive, [other_ca])
+        (problem,) = bad.problems
+        assert problem.record.startswith("document 1 (certificate certificate.pdf")
+        assert "does not chain to the trusted certificate" in problem.reason
+        archive.add(DTG, certificate=tmp_path / "plain.pdf")  # an unsigned amendment
+        (unsigned,) = verify(archive, [ca]).problems
+        assert unsigned.record.startswith("document 2 (certificate plain.pdf")
+        assert unsigned.reason == "the certificate carries no signature"
