@@ -243,7 +243,8 @@ def measure(shape: Shape, work: Path) -> tuple[float, float]:
 
 def main() -> None:
     print(
-        f"{'shape':8} {'generated':>10} {'reference':>10} {'ratio':>6}  (instructions per call, gcc -O2)"
+        f"{'shape':8} {'generated':>10} {'reference':>10} {'ratio':>6}"
+        "  (instructions per call, gcc -O2)"
     )
     for make in SHAPES:
         shape = make()

@@ -50,7 +50,7 @@ def _monomials(feats, X: np.ndarray) -> np.ndarray:
     """φ(R) by products of cached lower-degree columns (the benchmark's own code)."""
     cache: dict[tuple[int, ...], np.ndarray] = {(0,) * 7: np.ones(len(X))}
     out = np.empty((len(X), len(feats)))
-    for j, f in enumerate(sorted(feats, key=lambda f: f.degree)):
+    for f in sorted(feats, key=lambda f: f.degree):
         e = list(f.exponents)
         if f.degree:
             k = max(i for i, v in enumerate(e) if v)

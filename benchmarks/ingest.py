@@ -126,7 +126,8 @@ def report(label: str, res: dict[str, float], ref: dict[str, float] | None) -> N
     ratio = f"{res['seconds'] / ref['seconds']:6.2f}x" if ref else "   ref"
     print(
         f"{label:34s} {res['mb']:7.0f} MB {res['mb'] / res['seconds']:8.0f} MB/s "
-        f"{res['samples'] / res['seconds'] / 1e6:7.2f} Msamples/s  scan {res['mb'] / res['scan_seconds']:6.0f} MB/s"
+        f"{res['samples'] / res['seconds'] / 1e6:7.2f} Msamples/s"
+        f"  scan {res['mb'] / res['scan_seconds']:6.0f} MB/s"
         f"  maxrss {res['maxrss_mb']:7.0f} MB  time {ratio}"
     )
 

@@ -8,6 +8,7 @@ and the numeric tables of the apply step.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -103,7 +104,7 @@ def emit(
     model: ApplyModel,
     meta: CodeMeta,
     lang: Literal["c", "ada"],
-    out_dir: str | Path,
+    out_dir: str | os.PathLike[str],
     scalar: Literal["double", "float"] = "double",
 ) -> list[Path]:
     """Write the apply sources of `lang` into `out_dir` (created if missing);

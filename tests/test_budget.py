@@ -1,4 +1,5 @@
-"""Per-position error budget (strapcal.analysis.budget.variations, eq. 10–15) against finite differences."""
+"""Per-position error budget (strapcal.analysis.budget.variations, eq. 10–15) against
+finite differences."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Physical view of a K row (strapcal.model.physical) and the truth model (strapcal.simulate.forward)."""
+"""Physical view of a K row (strapcal.model.physical) and the truth model
+(strapcal.simulate.forward)."""
 
 from __future__ import annotations
 

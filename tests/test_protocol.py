@@ -46,7 +46,7 @@ def _budget(r: Results) -> Budget:
     """A synthetic budget with values of plausible size, derived from the fit (test input)."""
     entries = []
     for fit in r.fits:
-        for k, res in enumerate(fit.residuals):
+        for res in fit.residuals:
             stand = tuple(res.rms * (j + 1) / 10 for j in range(len(STAND_PARAMETERS)))
             chan = tuple(res.rms * (j + 1) / 20 for j in range(7))
             total = (sum(x * x for x in stand + chan) + fit.noise_sigma**2) ** 0.5

@@ -236,7 +236,8 @@ def test_wrong_column_count(tmp_path: Path) -> None:
     assert (q.malformed, q.frames, q.samples_kept) == (1, N, N - 1)
     _fails(
         raw,
-        r"^bib_002\.csv: position S02: 1 malformed records \(0\.5 %\), limit 0 %, first at line 17$",
+        r"^bib_002\.csv: position S02: 1 malformed records \(0\.5 %\), limit 0 %, "
+        r"first at line 17$",
     )
 
 

@@ -31,9 +31,9 @@ class CPrinter(C99CodePrinter):
         if not math.isfinite(value):
             raise ValueError(f"literal {flt} is not finite in {self.config.scalar}")
         if self.config.scalar == "float":
-            text = "%.9g" % value
+            text = f"{value:.9g}"
         else:
-            text = "%.17g" % value
+            text = f"{value:.17g}"
         if not any(ch in text for ch in ".en"):
             text += ".0"
         return text + ("f" if self.config.scalar == "float" else "")

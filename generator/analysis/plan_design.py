@@ -13,6 +13,7 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 from strapcal.analysis.budget.variations import sample_times
@@ -103,14 +104,14 @@ def plan_design(
     if not service.plan.positions:
         raise StrapcalError(service.path, "plan", "the plan has no positions")
     fs = service.interface.sample_rate
-    weight = [
+    weights = [
         np.full(1, float(max(1, round(p.duration * fs))))
         if p.kind == "static"
         else np.ones(sample_times(p, fs).shape[0])
         for p in service.plan.positions
     ]
-    position = np.concatenate([np.full(w.shape[0], k) for k, w in enumerate(weight)])
-    weight = np.concatenate(weight)
+    position = np.concatenate([np.full(w.shape[0], k) for k, w in enumerate(weights)])
+    weight = np.concatenate(weights)
     R = _plan_inputs(service, temps, chi, None)
     scale = {"g": service.stand.g, "earth_rate": service.stand.earth_rate}
     # Where the data logs the table angle, the fit takes the turning rate from it
@@ -176,7 +177,8 @@ def inverse_normal(X: np.ndarray, weight: np.ndarray, where: str) -> np.ndarray:
     scale = np.linalg.norm(A, axis=0)
     if np.any(scale == 0):
         raise StrapcalError("", where, "a feature is zero over the whole plan")
-    R = np.linalg.qr(A / scale, mode="r")
+    # numpy's stubs type every mode as QRResult; mode "r" returns R alone.
+    R = cast(np.ndarray, np.linalg.qr(A / scale, mode="r"))
     d = np.abs(np.diag(R))
     if d.min() <= 1e-10 * d.max():
         raise StrapcalError("", where, "the plan cannot determine every coefficient")

@@ -20,6 +20,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 from strapcal.analysis.plan_design import PlanDesign, coefficient_sensitivity
 from strapcal.errors import StrapcalError
 from strapcal.model.physical import NAMES, physical_view, view_jacobian
@@ -112,7 +113,7 @@ class ChannelErrors:
 
 
 def _parsed(
-    features: Sequence[str], coefficients: Sequence[float], covariance: np.ndarray, where: str
+    features: Sequence[str], coefficients: ArrayLike, covariance: np.ndarray, where: str
 ) -> tuple[tuple[Feature, ...], np.ndarray, np.ndarray]:
     try:
         feats = tuple(parse_feature(f) for f in features)
@@ -144,7 +145,7 @@ def channel_errors(
     design: PlanDesign,
     channel_id: str,
     features: Sequence[str],
-    coefficients: Sequence[float],
+    coefficients: ArrayLike,
     covariance: np.ndarray,
     residual_rms: float,
 ) -> ChannelErrors:

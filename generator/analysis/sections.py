@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import numpy as np
 from strapcal import results as R
@@ -17,7 +18,7 @@ from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import parameter_units
 from strapcal.fit.collect import Collected
 from strapcal.model.physical import angle_deviation
-from strapcal.service import Channel, ServiceFile
+from strapcal.service import Channel, ChannelKind, ServiceFile
 
 
 def noise_curve(service: ServiceFile, data: Collected) -> NoiseCurve:
@@ -129,7 +130,7 @@ def canonical_section(
     usage = []
     for kind, text in sorted(result.used.items()):
         used, _, total = text.partition(" of ")
-        usage.append(R.CanonicalUsage(kind, int(used), int(total), ()))
+        usage.append(R.CanonicalUsage(cast(ChannelKind, kind), int(used), int(total), ()))
     checks = tuple(
         R.CanonicalCheck(name, ch.channel, float(v), "reading units")
         for ch in result.channels

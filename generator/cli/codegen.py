@@ -18,9 +18,9 @@ def _codegen_args(p: argparse.ArgumentParser) -> None:
 
 @command("codegen", "generate C or Ada code that applies the calibration on board", _codegen_args)
 def _codegen(args: argparse.Namespace) -> int:
-    from strapcal.codegen.run import generate_code
+    from strapcal.codegen.run import Scalar, generate_code
 
-    scalar = "float" if args.float32 else "double"
+    scalar: Scalar = "float" if args.float32 else "double"
     for path in generate_code(args.results, args.lang, args.out, scalar):
         print(path)
     return 0

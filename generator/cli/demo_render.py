@@ -67,6 +67,9 @@ def demo_outputs(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
     signed = out / "protocol-en-signed.pdf"
     cas = _sign_demo(out / "protocol-en.pdf", signed, out / "demo-keys")
     trust = " ".join(f"--trust {c}" for c in cas)
-    yield f"signed (DEMO keys, passphrase {DEMO_PASSPHRASE.decode()!r}): {signed}; check: strapcal verify {signed} {trust}"
+    yield (
+        f"signed (DEMO keys, passphrase {DEMO_PASSPHRASE.decode()!r}): {signed}; "
+        f"check: strapcal verify {signed} {trust}"
+    )
     write_docs(results_path, out / "docs", None)
     yield f"documentation: {out / 'docs'}"

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from strapcal.errors import StrapcalError
 from strapcal.readers.writers import Faults
 
@@ -18,7 +20,7 @@ def parse_faults(options: list[str], seed: int) -> Faults | None:
     (bytes off the last file); None when no option is given."""
     if not options:
         return None
-    values: dict[str, int] = {}
+    values: dict[str, Any] = {}  # Faults field → count
     for opt in options:
         kind, _, count = opt.partition("=")
         if kind not in _KINDS or not count.isdigit():

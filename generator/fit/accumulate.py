@@ -216,6 +216,7 @@ class Accumulator:
         part.last = N[:, -1].copy()
 
     def _add_block(self, part: PositionStats, R: np.ndarray, N: np.ndarray) -> None:
+        assert self._scale is not None  # add() sets it before the first block
         b = R.shape[0]
         Z = self._Z[:, :b]
         self._plan.build(Z, R, 1.0 / self._scale)

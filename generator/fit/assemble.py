@@ -8,6 +8,7 @@ import hashlib
 import os
 from collections.abc import Sequence
 from datetime import UTC, datetime
+from typing import Literal
 
 import numpy as np
 from strapcal import results as R
@@ -71,6 +72,8 @@ def temperature_view(fit: Fit) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]
 
 def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...]:
     """The physical view of a fit's linear part, with σ, nominal and pass/fail."""
+    values: Sequence[float] | np.ndarray
+    sigmas: Sequence[float] | np.ndarray
     if ch.kind == "temperature":
         names, values, sigmas = temperature_view(fit)
     else:
@@ -97,7 +100,9 @@ def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...
 def channel_fit(ch: Channel, fit: Fit) -> R.ChannelFit:
     """The results-file form of one channel's fit."""
     # "lowest identifiable" is still the cross-validation's choice among what the plan sees
-    selection = "fixed" if fit.degree_source == "service file" else "cross-validation"
+    selection: Literal["fixed", "cross-validation"] = (
+        "fixed" if fit.degree_source == "service file" else "cross-validation"
+    )
     return R.ChannelFit(
         channel=ch.id,
         kind=ch.kind,
@@ -168,7 +173,10 @@ def model_hash(service: ServiceFile) -> str:
 
 
 def header(
-    service: ServiceFile, raw_sha: dict[str, str], kinematics: str, test_date: str | None
+    service: ServiceFile,
+    raw_sha: dict[str, str],
+    kinematics: Literal["instantaneous", "full-turn-average"],
+    test_date: str | None,
 ) -> R.Header:
     """Provenance, device, stand, plan and protocol settings."""
     st, dev, pr = service.stand, service.device, service.protocol

@@ -192,6 +192,7 @@ def _fit_one(
     res = solve_channel(total, cols, feats, index, source, where)  # Eq. 18
     noise = noise_sigma(acc, index)
     rows = flag_positions(acc, cols, index, res, noise, spec.residual_flag_sigma)
+    assert res.inverse is not None  # solve_channel always returns (XᵀX)⁻¹
     correlated = position_bias_covariance(acc, cols, res.inverse, spec.position_bias)
     return ChannelFit(
         spec.channel,

@@ -76,7 +76,7 @@ def check_rank(
     A = stats.normal_matrix(cols)
     d = np.sqrt(np.diag(A))
     if np.any(d == 0.0):
-        zero = ", ".join(features[j].name for j in np.flatnonzero(d == 0.0))
+        zero = ", ".join(features[int(j)].name for j in np.flatnonzero(d == 0.0))
         raise StrapcalError(
             source,
             where,
@@ -213,7 +213,7 @@ def solve_channels(
     try:
         f = factor(stats, cols, const)
     except np.linalg.LinAlgError as exc:
-        raise StrapcalError(source, where, f"the feature set cannot be solved: {exc}")
+        raise StrapcalError(source, where, f"the feature set cannot be solved: {exc}") from exc
     dof = stats.count - len(cols)
     if dof <= 0:
         raise StrapcalError(

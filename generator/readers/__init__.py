@@ -9,10 +9,11 @@ makes that pass for all positions and checks the service file's QualityLimits.
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.readers import binary, layout, text
 from strapcal.readers.checksums import CHECKSUM_NAMES
@@ -44,6 +45,16 @@ def sha256_file(path: Path, block: int = 1 << 20) -> str:
     return h.hexdigest()
 
 
+def _place(unit: str, where: np.ndarray) -> Callable[[int], str]:
+    """Names row i of a chunk for messages: "byte 1234" or "line 17"."""
+    return lambda i: f"{unit} {int(where[i])}"
+
+
+def _columns(vals: np.ndarray, col: dict[str, int]) -> Callable[[str], np.ndarray]:
+    """A field's column of a chunk of text records, by field name."""
+    return lambda name: vals[:, col[name]]
+
+
 def _binary_chunks(
     src: layout.Source, iface: Interface, dec: Decoder, chunk: int, tally: Tally
 ) -> Iterator[SampleChunk]:
@@ -52,9 +63,7 @@ def _binary_chunks(
     for frames, slots, offs in binary.iter_frames(
         src.path, src.begin, src.end, iface.binary, chunk, tally
     ):
-        out = dec.decode(
-            lambda name: frames[name], slots, lambda i: f"byte {int(offs[i])}", tally, state
-        )
+        out = dec.decode(frames.__getitem__, slots, _place("byte", offs), tally, state)
         if out is not None:
             yield out
 
@@ -68,9 +77,7 @@ def _text_chunks(
     for vals, index, lines in text.iter_records(
         src.path, src.begin, src.end, src.first_line, src.skip_lines, iface.text, chunk, tally
     ):
-        out = dec.decode(
-            lambda name: vals[:, col[name]], index, lambda i: f"line {int(lines[i])}", tally, state
-        )
+        out = dec.decode(_columns(vals, col), index, _place("line", lines), tally, state)
         if out is not None:
             yield out
 

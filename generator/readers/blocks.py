@@ -41,7 +41,7 @@ def compile_pattern(pattern: str, what: str, service_path: str) -> re.Pattern[by
     except re.error as err:
         raise StrapcalError(
             service_path, "interface/layout", f"bad {what} regex {pattern!r}: {err}"
-        )
+        ) from err
     if what != "data-start" and "position" not in rx.groupindex:
         raise StrapcalError(
             service_path,
@@ -105,9 +105,9 @@ def _header(
     head = text[: data - start].decode("utf-8", "replace")
     values = []
     for key, pattern in fields:
-        m = re.search(pattern, head, re.MULTILINE)
-        if m is not None:
-            values.append((key, m.group(1) if m.groups() else m.group(0)))
+        fm = re.search(pattern, head, re.MULTILINE)
+        if fm is not None:
+            values.append((key, fm.group(1) if fm.groups() else fm.group(0)))
     return BlockHit(token, line, start, data, data_line, tuple(values))
 
 

@@ -50,7 +50,7 @@ def _per_position(service: ServiceFile, root: Path) -> list[Source]:
         except (KeyError, IndexError, ValueError) as err:
             raise StrapcalError(
                 service.path, "interface/layout", f"bad file pattern {lay.file_pattern!r}: {err}"
-            )
+            ) from err
         _require(root / rel, rel, f"position {p.name}")
         out.append(Source(p, root / rel, rel, rel, skip_lines=text.header_lines if text else 0))
     return out
@@ -154,9 +154,10 @@ def _ranges(service: ServiceFile, root: Path) -> list[Source]:
         total = path.stat().st_size // frame
         offsets = lambda k: (k * frame, 0)  # noqa: E731 - fixed-length frame slots
     else:
+        assert iface.text is not None  # an interface has a binary or a text format
         wanted = {v for f, c in by_name.values() for v in (f, f + c)}
         table, total = _record_offsets(path, iface.text.header_lines, iface.text.comment, wanted)
-        offsets = table.get
+        offsets = table.__getitem__
     out = []
     for p in service.plan.positions:
         if p.name not in by_name:

@@ -171,7 +171,9 @@ def _single_file(interface: Interface, plan: Plan, data: dict[str, bytes | list[
             out += [t.format(**keys) for t in lay.blocks.template]
         else:
             out.append(lay.marker_template.format(**keys))
-        out += header_lines(fmt) + list(data[p.name])
+        lines = data[p.name]
+        assert isinstance(lines, list), "text formats encode to lines"
+        out += header_lines(fmt) + lines
     return _text(out)
 
 
@@ -204,7 +206,11 @@ def write_raw(
     if lay.kind == "file-per-position":
         for p in plan.positions:
             d = data[p.name]
-            body = d if isinstance(d, bytes) else _text(header_lines(interface.text) + d)
+            if isinstance(d, bytes):
+                body = d
+            else:
+                assert interface.text is not None  # lines come from a text format
+                body = _text(header_lines(interface.text) + d)
             files[p.name] = root / lay.file_pattern.format(index=p.index, name=p.name)
             write_bytes(files[p.name], body)
     else:

@@ -14,14 +14,19 @@ from __future__ import annotations
 
 import io
 from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, cast
 
 import matplotlib
 import matplotlib.ticker
 import numpy as np
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
+from matplotlib.projections.polar import PolarAxes
 
-_RC = {
+if TYPE_CHECKING:
+    from matplotlib.typing import RcKeyType
+
+_RC: dict[RcKeyType, Any] = {
     "svg.hashsalt": "strapcal",
     "svg.fonttype": "path",
     "font.family": "DejaVu Sans",
@@ -99,7 +104,7 @@ def _position_ticks(ax: matplotlib.axes.Axes, positions: Sequence[str], most: in
     """Label at most `most` positions on the x axis: 217 labels would overlap."""
     step = max(1, int(np.ceil(len(positions) / most)))
     idx = np.arange(0, len(positions), step)
-    ax.set_xticks(idx, [positions[i] for i in idx], rotation=90)
+    ax.set_xticks(idx, [positions[int(i)] for i in idx], rotation=90)
 
 
 def error_per_position(
@@ -150,7 +155,7 @@ def contributions_polar(
     closed = np.append(theta, theta[0])
     with matplotlib.rc_context(_RC):
         fig = _new_figure((6.3, 4.6))
-        ax = fig.add_subplot(projection="polar")
+        ax = cast(PolarAxes, fig.add_subplot(projection="polar"))
         ax.set_rscale("log")
         ax.set_rlim(floor, vals.max() * 2)
         for row, label, style in ((vals[0], static_label, "-o"), (vals[1], dynamic_label, "--s")):

@@ -31,8 +31,10 @@ from pyhanko.pdf_utils import layout
 from pyhanko.pdf_utils.incremental_writer import IncrementalPdfFileWriter
 from pyhanko.pdf_utils.misc import PdfError
 from pyhanko.pdf_utils.reader import PdfFileReader
+from pyhanko.pdf_utils.writer import BasePdfFileWriter
 from pyhanko.sign import fields, signers
 from pyhanko.sign.general import SigningError
+from pyhanko.sign.signers.pdf_signer import PdfSigningSession
 from pyhanko.sign.validation import validate_pdf_signature
 from pyhanko.sign.validation.errors import SignatureValidationError
 from pyhanko.sign.validation.pdf_embedded import EmbeddedPdfSignature
@@ -202,8 +204,10 @@ class _FixedTimePdfSigner(signers.PdfSigner):
         super().__init__(*args, **kwargs)  # type: ignore[arg-type]
         self._signing_time = signing_time
 
-    def init_signing_session(self, pdf_out: object, existing_fields_only: bool = False) -> object:
-        session = super().init_signing_session(pdf_out, existing_fields_only)  # type: ignore[arg-type]
+    def init_signing_session(
+        self, pdf_out: BasePdfFileWriter, existing_fields_only: bool = False
+    ) -> PdfSigningSession:
+        session = super().init_signing_session(pdf_out, existing_fields_only)
         # The session's system_time becomes the CMS signingTime and the stamp's
         # time; pyHanko has no public way to set it.
         session.system_time = self._signing_time
@@ -258,7 +262,9 @@ def sign_pdf(
         subfilter=fields.SigSeedSubFilter.PADES,
     )
     rect = box or _default_box(_count_signatures(data, pdf_in))
-    spec = fields.SigFieldSpec(field_name, on_page=page, box=rect)
+    # pyHanko hints the box as ints; a PDF rectangle takes reals, and the stamp's is.
+    spec = fields.SigFieldSpec(field_name, on_page=page, box=rect)  # type: ignore[arg-type]
+    assert signer.signing_cert is not None  # _load_signer keeps the PKCS#12 certificate
     cn = signer.signing_cert.subject.native.get("common_name", "")
     lines = [
         signer_label,
@@ -303,10 +309,11 @@ class SignatureReport:
 
 def _coverage(status: PdfSignatureStatus) -> str:
     """The coverage level in words."""
-    level = getattr(status, "coverage", None)
-    return {Level.ENTIRE_FILE: "whole document", Level.ENTIRE_REVISION: "earlier revision"}.get(
-        level, "partial"
-    )
+    names: dict[Level | None, str] = {
+        Level.ENTIRE_FILE: "whole document",
+        Level.ENTIRE_REVISION: "earlier revision",
+    }
+    return names.get(getattr(status, "coverage", None), "partial")
 
 
 def _failure(status: PdfSignatureStatus) -> str:
@@ -321,7 +328,8 @@ def _failure(status: PdfSignatureStatus) -> str:
     if _coverage(status) == "partial":
         reasons.append("the signature does not cover the whole revision")
     if status.docmdp_ok is False:
-        reasons.append(f"later changes are not allowed ({status.modification_level.name})")
+        level = getattr(status.modification_level, "name", "unknown")
+        reasons.append(f"later changes are not allowed ({level})")
     return "; ".join(reasons)
 
 

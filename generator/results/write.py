@@ -187,7 +187,8 @@ def _add_child(parent: etree._Element, spec: FieldSpec, value: Any, where: str) 
 
 def _fill(el: etree._Element, obj: Any, where: str) -> None:
     """Set the attributes and children of `el` from dataclass instance `obj`."""
-    for spec in field_specs(type(obj)):
+    cls: type = type(obj)
+    for spec in field_specs(cls):
         value = getattr(obj, spec.name)
         if value is None:
             if not spec.optional:

@@ -96,9 +96,9 @@ def _channel(elem: etree._Element, path: str) -> Channel:
         id=elem.get("id", ""),
         kind=kind,
         alpha_x=alpha_x,
-        alpha_z=alpha_z,  # type: ignore[arg-type]
+        alpha_z=alpha_z,
         scale=scale,
-        reading=elem.get("reading", "lsb"),  # type: ignore[arg-type]
+        reading=elem.get("reading", "lsb"),
         noise_density=req_quantity(elem, "noise-density", _NOISE[kind], path),
         bias_instability=opt_quantity(elem, "bias-instability", _PHYSICAL[kind], path, 0.0) or 0.0,
         tolerances=tuple(_tolerance(t, kind, path) for t in children(elem, "tolerance")),

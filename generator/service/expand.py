@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from lxml import etree
 from strapcal.errors import StrapcalError
-from strapcal.service import DEFAULT_SEQUENCE, Plan, Position, Stand
+from strapcal.service import DEFAULT_SEQUENCE, Plan, Position, PositionKind, Stand
 from strapcal.service.table_angles import FULL_TURN, check_angle, direction_angles, direction_vector
 from strapcal.service.xmlsafe import (
     child,
@@ -36,7 +36,7 @@ _PREFIX = {"static": "S", "dynamic": "D", "rotation": "R"}
 class _Spec:
     """A position before naming (SI units)."""
 
-    kind: str
+    kind: PositionKind
     psi_i: float
     psi_m: float
     psi_o: float
@@ -215,7 +215,7 @@ def _name(specs: list[_Spec], path: str) -> tuple[Position, ...]:
                 s.psi_i,
                 s.psi_m,
                 s.psi_o,
-                s.duration,  # type: ignore[arg-type]
+                s.duration,
                 s.rate,
                 s.total_angle,
                 s.temperature,

@@ -55,9 +55,9 @@ def interface_from_xml(elem: etree._Element, device: Device, path: str) -> Inter
 def _binary(elem: etree._Element, fields: tuple[Field, ...]) -> BinaryFormat:
     return BinaryFormat(
         sync=bytes.fromhex(elem.get("sync", "")),
-        byte_order=elem.get("byte-order", "little"),  # type: ignore[arg-type]
+        byte_order=elem.get("byte-order", "little"),
         fields=fields,
-        checksum=elem.get("checksum", "none"),  # type: ignore[arg-type]
+        checksum=elem.get("checksum", "none"),
         checksum_from=int(elem.get("checksum-from", "0")),
         counter_modulo=int(elem.get("counter-modulo", "0")),
     )
@@ -88,7 +88,7 @@ def _field(elem: etree._Element, path: str) -> Field:
     return Field(
         name,
         elem.get("type", "float64"),
-        role,  # type: ignore[arg-type]
+        role,
         elem.get("channel"),
         scale,
         offset,
@@ -185,6 +185,8 @@ def _layout(elem: etree._Element, path: str) -> Layout:
             marker=_regex(marker, path, "position"),
             marker_template="" if marker is None else marker.get("template", ""),
         )
+    if blk is None:
+        raise StrapcalError(path, where(elem), "layout needs file-per-position, sections or blocks")
     template = child(blk, "template")
     blocks = BlockPattern(
         start=_regex(child(blk, "start"), path, "position") or "",

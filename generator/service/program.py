@@ -9,7 +9,7 @@ from __future__ import annotations
 import csv
 import math
 from dataclasses import dataclass
-from typing import TextIO
+from typing import IO
 
 from lxml import etree
 from strapcal.service import ServiceFile
@@ -91,7 +91,7 @@ def _fmt(value: object) -> str:
     return f"{value:.10g}" if isinstance(value, float) else str(value)
 
 
-def write_program_csv(service: ServiceFile, out: TextIO) -> None:
+def write_program_csv(service: ServiceFile, out: IO[str]) -> None:
     """Write the stand program as CSV to the text stream `out` (one header line, a
     row per step, then a '# total_time_s' comment line)."""
     writer = csv.writer(out, lineterminator="\n")
@@ -116,7 +116,7 @@ def program_tree(service: ServiceFile) -> etree._ElementTree:
     return root.getroottree()
 
 
-def write_program_xml(service: ServiceFile, out: TextIO) -> None:
+def write_program_xml(service: ServiceFile, out: IO[str]) -> None:
     """Write the stand program as XML (UTF-8 text) to the text stream `out`."""
     text = etree.tostring(
         program_tree(service), pretty_print=True, xml_declaration=False, encoding="unicode"

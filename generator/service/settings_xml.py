@@ -33,7 +33,7 @@ def model_from_xml(elem: etree._Element, device: Device, path: str) -> ModelSett
                 int(cm.get("max-degree", "3")),
                 tuple(cm.get("nonlinear", "").split()),
                 terms,
-            )  # type: ignore[arg-type]
+            )
     averaging = opt_quantity(elem, "averaging-time", "time", path, 50.0) or 0.0
     if averaging <= 0.0:
         raise StrapcalError(path, where(elem), "averaging-time must be positive")
@@ -52,7 +52,7 @@ def protocol_from_xml(elem: etree._Element | None) -> ProtocolSettings:
         return ProtocolSettings()
     return ProtocolSettings(
         elem.get("language", "en"),
-        text_of(child(elem, "operator")),  # type: ignore[arg-type]
+        text_of(child(elem, "operator")),
         text_of(child(elem, "organisation")),
         tuple((a.get("role", ""), text_of(a)) for a in children(elem, "approver")),
     )

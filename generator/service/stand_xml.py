@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import math
+from typing import Literal
 
 from lxml import etree
 from strapcal.errors import StrapcalError
-from strapcal.service import AxisRotation, Stand, StandAccuracy
+from strapcal.service import DEFAULT_SEQUENCE, AxisRotation, Stand, StandAccuracy
 from strapcal.service.xmlsafe import (
     child,
     children,
@@ -37,19 +38,21 @@ def stand_from_xml(elem: etree._Element, path: str) -> Stand:
         latitude,
         g,
         req_quantity(elem, "earth-rate", "angular-rate", path),
-        lever,  # type: ignore[arg-type]
+        lever,
         *_kinematics(kin, path),
         accuracy=_accuracy(child(elem, "accuracy"), path),
     )
 
 
-def _kinematics(kin: etree._Element | None, path: str) -> tuple:
+def _kinematics(
+    kin: etree._Element | None, path: str
+) -> tuple[tuple[AxisRotation, ...], Literal["gravity", "specific-force"]]:
     if kin is None:
-        return Stand.__dataclass_fields__["sequence"].default, "gravity"
+        return DEFAULT_SEQUENCE, "gravity"
     seq = tuple(
         AxisRotation(
             "xyz".index(r.get("axis", "x")) + 1,
-            r.get("angle", "I"),  # type: ignore[arg-type]
+            r.get("angle", "I"),
             -1 if r.get("sign", "+") == "-" else 1,
         )
         for r in children(kin, "rotation")

@@ -140,6 +140,7 @@ def _field_values(
     out: dict[str, np.ndarray] = {}
     for f in service.interface.reading_fields():
         if f.role == "reading":
+            assert f.channel is not None  # the loader requires a reading field's channel
             out[f.name] = np.rint(readings[f.channel])
         elif f.role in by_role:
             out[f.name] = by_role[f.role](f)

@@ -92,7 +92,7 @@ def true_reading(
     return (u_nl - params.mu - (y @ C.T) @ cross) / params.beta
 
 
-def _linear(coeffs: Sequence[float], first: int) -> Poly:
+def _linear(coeffs: Sequence[float] | np.ndarray, first: int) -> Poly:
     """Σ c_j·x_{first+j} as a polynomial over the 7 inputs."""
     out: Poly = {}
     for j, c in enumerate(coeffs):

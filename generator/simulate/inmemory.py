@@ -3,12 +3,12 @@
 No raw files: `simulate_readings` gives each position's samples as the device would
 record them, they are wrapped in the readers' own containers (`ServiceRawData`,
 `PositionSamples`, `SampleChunk`) and handed to `strapcal.fit.collect.collect` and
-`strapcal.fit.channels.fit_channels` — the very functions `strapcal.analysis.pipeline.calibrate` runs
-on data read from disk. So a Monte Carlo run or a test exercises the real chain,
-minus parsing. What a reader would add is reproduced here: the logged table angle,
-timestamp and temperature are rounded to their field's resolution (an integer
-field of scale s holds whole multiples of s), and only the fields the interface
-has are given (no table angle where the device logs none).
+`strapcal.fit.channels.fit_channels` — the very functions
+`strapcal.analysis.pipeline.calibrate` runs on data read from disk. So a Monte Carlo
+run or a test exercises the real chain, minus parsing. What a reader would add is
+reproduced here: the logged table angle, timestamp and temperature are rounded to
+their field's resolution (an integer field of scale s holds whole multiples of s),
+and only the fields the interface has are given (no table angle where the device logs none).
 """
 
 from __future__ import annotations

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from os import PathLike
 
 import numpy as np
+from numpy.typing import ArrayLike
 from strapcal.errors import StrapcalError
 from strapcal.model.jacobians import ChannelJacobians, PositionArrays, StandValues, model_jacobians
 from strapcal.model.kinematics import rate_of
@@ -72,11 +73,11 @@ def stand_deltas(accuracy: StandAccuracy, omega_c: float) -> np.ndarray:
     )
 
 
-def channel_deltas(values: Sequence[float], sigma: Sequence[float]) -> np.ndarray:
+def channel_deltas(values: ArrayLike, sigma: ArrayLike) -> np.ndarray:
     """δp of eq. (13) in SI, CHANNEL_PARAMETERS order, from `sigma` whose β entry is
     relative (as ParameterErrors reports it) and the channel's `values` (β in SI)."""
     d = np.abs(np.asarray(sigma, dtype=float)).copy()
-    d[_BETA] *= abs(float(values[_BETA]))
+    d[_BETA] *= abs(float(np.asarray(values, dtype=float).reshape(-1)[_BETA]))
     return d
 
 
@@ -138,13 +139,14 @@ def _segment_mean(x: np.ndarray, start: np.ndarray) -> np.ndarray:
 def mean_sensitivities(
     jac: ChannelJacobians,
     stand_values: StandValues,
-    channel_values: Sequence[float],
+    channel_values: ArrayLike,
     grid: _PlanGrid,
 ) -> tuple[np.ndarray, np.ndarray]:
     """∂N̄/∂s (npos, 8) and ∂N̄/∂p (npos, 7) of each position's mean reading, reading
     units per SI unit (Ω_c per rad/s), with the chain term through ψI(t) (module doc)."""
-    ds = jac.d_stand(stand_values, channel_values, grid.arrays)
-    dc = jac.d_channel(stand_values, channel_values, grid.arrays)
+    cv = [float(x) for x in np.asarray(channel_values, dtype=float).reshape(-1)]
+    ds = jac.d_stand(stand_values, cv, grid.arrays)
+    dc = jac.d_channel(stand_values, cv, grid.arrays)
     # ψI(t) = ψI0 + χ·Ω_c·t: Ω_c and χ also move the table angle.
     ds[:, _RATE] += ds[:, _PSI_I] * stand_values.chi * grid.t
     ds[:, _CHI] += ds[:, _PSI_I] * grid.arrays.omega_c * grid.t
@@ -196,23 +198,24 @@ def _checked(
 ) -> tuple[np.ndarray, np.ndarray, float]:
     v = np.asarray(values, dtype=float).reshape(-1)
     s = np.asarray(sigma, dtype=float).reshape(-1)
+    n = np.asarray(noise, dtype=float)
     where = f"line {ch.line}: channel {ch.id}"
     n7 = len(CHANNEL_PARAMETERS)
     if v.shape[0] != n7 or s.shape[0] != n7:
         raise StrapcalError(path, where, f"channel parameters and their σ need {n7} values")
-    if not (np.all(np.isfinite(v)) and np.all(np.isfinite(s)) and np.isfinite(noise)):
+    if not (np.all(np.isfinite(v)) and np.all(np.isfinite(s)) and np.all(np.isfinite(n))):
         raise StrapcalError(path, where, "channel parameters, σ and noise must be finite")
-    if np.any(s < 0) or float(noise) < 0:  # type: ignore[arg-type]
+    if np.any(s < 0) or np.any(n < 0):
         raise StrapcalError(path, where, "a σ must not be negative")
     if v[_BETA] == 0:
         raise StrapcalError(path, where, "the scale β must not be zero")
-    return v, channel_deltas(v, s), float(noise)  # type: ignore[arg-type]
+    return v, channel_deltas(v, s), float(n)
 
 
 def position_budget(
     service: ServiceFile,
-    channel_params: Mapping[str, Sequence[float]],
-    channel_sigma: Mapping[str, Sequence[float]],
+    channel_params: Mapping[str, ArrayLike],
+    channel_sigma: Mapping[str, ArrayLike],
     noise_sigma_mean: Mapping[str, float],
     *,
     chi: float = 1.0,

@@ -14,7 +14,7 @@ position in plan order is taken.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, cast
 
 import numpy as np
 from strapcal.errors import StrapcalError
@@ -195,9 +195,11 @@ def find_canonical(
         for h in HEADINGS_DEG
     )
     dynamic = _dynamic_subset(groups[key]) if key else ()
-    return CanonicalSubset(
-        static, dynamic, key[1] if key else 0.0, key[0] if key else "none", len(plan.positions)
-    )  # type: ignore[arg-type]
+    # key[0] is the kind of the turning group's positions: "dynamic" or "rotation".
+    turning: Literal["dynamic", "rotation", "none"] = (
+        cast(Literal["dynamic", "rotation"], key[0]) if key else "none"
+    )
+    return CanonicalSubset(static, dynamic, key[1] if key else 0.0, turning, len(plan.positions))
 
 
 def _canonical(label: str, p: Position, face: str, heading: float) -> CanonicalPosition:

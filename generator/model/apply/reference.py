@@ -194,7 +194,7 @@ def cholesky_solve(
             for k in range(j):
                 e = e - L[i][k] * L[j][k]
             L[i][j] = e / L[j][j]
-    y = []
+    y: list[np.ndarray] = []
     for i in range(U):
         z = b[i]
         for k in range(i):

@@ -46,6 +46,13 @@ class DocsInput:
     results: Results | None
     service: ServiceFile | None
 
+    @property
+    def service_file(self) -> ServiceFile:
+        """The service file, when the input is one (exactly one of the two is set)."""
+        if self.service is None:
+            raise ValueError("the documentation input is a results file")
+        return self.service
+
 
 def load_input(path: Path) -> DocsInput:
     """A results file (by its namespace) or else a service file."""
@@ -84,7 +91,7 @@ def _parameters_context(src: DocsInput, w: Callable[[str], TypstSafe]) -> dict[s
             ],
             "nominal": None,
         }
-    return {"channels": [], "nominal": nominal_table(src.service, f, w)}
+    return {"channels": [], "nominal": nominal_table(src.service_file, f, w)}
 
 
 def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[str, str]:
@@ -92,7 +99,7 @@ def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[s
     w = lambda key: markup(i18n.word(key, lang))  # noqa: E731 - escaped word lookup
     words = i18n.words(lang)
     stand = stand_of(src)
-    device = src.results.header.device if src.results else src.service.device
+    device = src.results.header.device if src.results else src.service_file.device
     out = {
         "model.typ": render(
             "docs/model.typ.j2", templates, w=words, equations=equations(stand, src, w)
@@ -103,7 +110,7 @@ def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[s
     )
     budget = src.results.budget if src.results else None
     sections = ["model.typ", "parameters.typ"]
-    if budget is not None and budget.stand_requirements:
+    if src.results is not None and budget is not None and budget.stand_requirements:
         out["stand.typ"] = render(
             "docs/stand.typ.j2",
             templates,
@@ -130,7 +137,7 @@ def write_docs(
     """Write the section files, lib.typ and docs.pdf into `out`; returns the paths written."""
     src = load_input(Path(path))
     lang = lang or (
-        src.results.header.protocol.language if src.results else src.service.protocol.language
+        src.results.header.protocol.language if src.results else src.service_file.protocol.language
     )
     sources = section_sources(src, lang, templates)
     files = {name: text.encode("utf-8") for name, text in sources.items() if name != "docs.typ"}

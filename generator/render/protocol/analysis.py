@@ -13,7 +13,7 @@ from strapcal.render.protocol.cells import Table, kv_rows, parameter_name, stand
 from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.tables import Words, unit_text
 from strapcal.render.typst.escape import TypstSafe, markup
-from strapcal.results import STAND_PARAMETERS, FileHash, Results
+from strapcal.results import STAND_PARAMETERS, Budget, Canonical, FileHash, Results
 
 _ACCURACY_UNIT = dict(
     zip(
@@ -40,6 +40,20 @@ class ChannelComparison:
     table: Table
 
 
+def _canonical(r: Results) -> Canonical:
+    """The canonical section: the protocol builds these tables only when it is present."""
+    if r.canonical is None:
+        raise ValueError("the results file has no canonical section")
+    return r.canonical
+
+
+def _budget(r: Results) -> Budget:
+    """The budget section: the protocol builds these tables only when it is present."""
+    if r.budget is None:
+        raise ValueError("the results file has no budget section")
+    return r.budget
+
+
 def _regression_index(r: Results, channel: str) -> int | None:
     """Index of the channel's regression fit, None if it has none."""
     for i, fit in enumerate(r.fits):
@@ -50,7 +64,7 @@ def _regression_index(r: Results, channel: str) -> int | None:
 
 def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison | None:
     """Parameters both methods estimate, value and σ side by side (eq. 16–17)."""
-    ch = r.canonical.channels[c]
+    ch = _canonical(r).channels[c]
     i = _regression_index(r, ch.channel)
     if i is None:
         return None
@@ -58,7 +72,8 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
     rows = []
     for k, cp in enumerate(ch.parameters):
         if cp.name not in names:
-            continue  # e.g. an accelerometer's τ, ρ, ε: the regression names its cross terms otherwise
+            # e.g. an accelerometer's τ, ρ, ε: the regression names its cross terms otherwise
+            continue
         rp, q = r.fits[i].parameters[names[cp.name]], f"fits[{i}].parameters[{names[cp.name]}]"
         cq = f"canonical.channels[{c}].parameters[{k}]"
         rows.append(
@@ -92,7 +107,7 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
 def usage_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:
     """'accelerometer: positions used: 24 of 210' per channel kind."""
     out = []
-    for k, u in enumerate(r.canonical.usage):
+    for k, u in enumerate(_canonical(r).usage):
         p = f"canonical.usage[{k}]"
         out.append(
             TypstSafe(
@@ -112,7 +127,7 @@ def checks_table(r: Results, f: Formatter, w: Words) -> Table | None:
             f.num(c.value, f"canonical.checks[{k}].value", c.unit),
             unit_text(c.unit, w),
         ]
-        for k, c in enumerate(r.canonical.checks)
+        for k, c in enumerate(_canonical(r).checks)
     ]
     if not rows:
         return None
@@ -123,7 +138,7 @@ def checks_table(r: Results, f: Formatter, w: Words) -> Table | None:
 
 def normalised_table(r: Results, f: Formatter, w: Words) -> Table | None:
     """The paper's Table 1: canonical errors normalised to the largest, channel × parameter."""
-    cells = r.canonical.table
+    cells = _canonical(r).table
     if not cells:
         return None
     channels = list(dict.fromkeys(c.channel for c in cells))
@@ -131,7 +146,7 @@ def normalised_table(r: Results, f: Formatter, w: Words) -> Table | None:
     where = {(c.channel, c.parameter): k for k, c in enumerate(cells)}
     rows = []
     for ch in channels:
-        row = [markup(ch)]
+        row: list[str] = [markup(ch)]
         for p in params:
             k = where.get((ch, p))
             row.append(
@@ -144,7 +159,7 @@ def normalised_table(r: Results, f: Formatter, w: Words) -> Table | None:
 def budget_table(r: Results, f: Formatter, w: Words) -> Table:
     """Every regression parameter's σ by each route: noise, stand, eq. (19), canonical, MC."""
     rows = []
-    for k, e in enumerate(r.budget.parameters):
+    for k, e in enumerate(_budget(r).parameters):
         p = f"budget.parameters[{k}]"
         opt = [
             ("—" if v is None else f.num(v, f"{p}.{n}", e.unit))
@@ -180,7 +195,7 @@ def budget_table(r: Results, f: Formatter, w: Words) -> Table:
 def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None:
     """Largest admissible stand errors against the current ones, and what limits them."""
     rows = []
-    for k, s in enumerate(r.budget.stand_requirements):
+    for k, s in enumerate(_budget(r).stand_requirements):
         p, unit = f"budget.stand_requirements[{k}]", _ACCURACY_UNIT.get(s.parameter, "")
         rows.append(
             [

@@ -151,4 +151,6 @@ def resolve(obj: Any, source: str) -> Any:
     vals = _values(obj, inner)
     if fn == "count":
         return len(vals)
-    return {"sum": sum, "min": min, "max": max}[fn](vals)
+    if fn == "sum":
+        return sum(vals)
+    return min(vals) if fn == "min" else max(vals)

@@ -60,8 +60,8 @@ def protocol_marks(pdf: Path) -> ProtocolMarks:
         elif item.startswith("strapcal-sig:"):
             parts = item.split(":")[1:]
             if len(parts) == 6:
-                i, page, *box = parts
-                boxes[int(i)] = (int(page), tuple(float(x) for x in box))  # type: ignore[assignment]
+                i, page, x0, y0, x1, y1 = parts
+                boxes[int(i)] = (int(page), (float(x0), float(y0), float(x1), float(y1)))
     return ProtocolMarks(date, boxes, n)
 
 

@@ -32,12 +32,13 @@ class _UserLoader(jinja2.BaseLoader):
     def __init__(self, folder: Path) -> None:
         self.folder = folder
 
-    def get_source(self, environment: jinja2.Environment, template: str):  # type: ignore[override]
+    def get_source(self, environment: jinja2.Environment, template: str):
         for candidate in (self.folder / template, self.folder / Path(template).name):
             if candidate.is_file():
                 text = candidate.read_text(encoding="utf-8")
                 mtime = candidate.stat().st_mtime
-                return text, str(candidate), lambda: candidate.stat().st_mtime == mtime
+                # jinja2 calls uptodate() later: bind this candidate and its mtime now.
+                return text, str(candidate), lambda c=candidate, m=mtime: c.stat().st_mtime == m
         raise jinja2.TemplateNotFound(template)
 
 
