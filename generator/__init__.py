@@ -9,6 +9,14 @@ The public API (each imported on first use, so `import strapcal` stays fast):
 * `write_results(results, path) -> str` and `load_results(path) -> Results`
 * `apply(model, readings, mask=None, auxiliary=None) -> (x, status)`: the physical
   vector from raw readings (model: Results or its ApplyModel)
+
+For studies (simulation from a known truth):
+
+* `load_truth(path, service) -> Truth`
+* `simulate(service, truth, seed=1, stand_errors=None, faults=None) -> SimulatedRaw`:
+  raw data `calibrate` accepts, `.write(folder)` writes them as the device's files
+* `draw_stand_errors(service, seed) -> StandErrors`: the draw `montecarlo` makes
+* `StandErrors`, `Faults`: the dataclasses the two arguments of `simulate` take
 """
 
 from __future__ import annotations
@@ -24,6 +32,11 @@ __all__ = [
     "write_results",
     "load_results",
     "apply",
+    "load_truth",
+    "simulate",
+    "draw_stand_errors",
+    "StandErrors",
+    "Faults",
     "StrapcalError",
     "__version__",
 ]
@@ -86,9 +99,43 @@ def apply(model, readings, mask: int | None = None, auxiliary=None):
     return run(m, readings, mask, auxiliary)
 
 
-def __getattr__(name: str) -> Any:
-    if name == "StrapcalError":
-        from strapcal.errors import StrapcalError
+def _service(service):
+    from strapcal.service import ServiceFile
 
-        return StrapcalError
+    return service if isinstance(service, ServiceFile) else load_service_file(service)
+
+
+def load_truth(path, service):
+    """Load and validate a truth file (the true device and stand of a simulation),
+    its channels matched to `service` (a ServiceFile or the path of one)."""
+    from strapcal.simulate.truth import load_truth as load
+
+    return load(str(path), _service(service))
+
+
+def draw_stand_errors(service, seed):
+    """One draw of every stand error, N(0, accuracy²) of the service file's stand
+    accuracy (SI; rate relative), as each `montecarlo` run draws them. `seed`: an int
+    or a numpy SeedSequence."""
+    from strapcal.analysis.montecarlo.runs import draw_stand_errors as draw
+
+    return draw(_service(service), seed)
+
+
+_LAZY = {
+    "StrapcalError": "strapcal.errors",
+    "StandErrors": "strapcal.model.kinematics",
+    "Faults": "strapcal.readers.writers",
+}
+
+
+def __getattr__(name: str) -> Any:
+    import importlib
+
+    if name == "simulate":
+        # The stage package itself, made callable (strapcal/simulate/__init__.py): a
+        # function of that name here would be replaced by the package on its first import.
+        return importlib.import_module("strapcal.simulate")
+    if name in _LAZY:
+        return getattr(importlib.import_module(_LAZY[name]), name)
     raise AttributeError(name)

@@ -46,7 +46,7 @@ def run_seeds(seed: int, runs: int) -> list[tuple[int, np.random.SeedSequence]]:
     return out
 
 
-def draw_stand_errors(service: ServiceFile, seq: np.random.SeedSequence) -> StandErrors:
+def draw_stand_errors(service: ServiceFile, seq: int | np.random.SeedSequence) -> StandErrors:
     """One draw of every stand error, N(0, accuracy²) (SI; rate relative)."""
     rng = np.random.default_rng(seq)
     acc = service.stand.accuracy
