@@ -125,6 +125,19 @@ def test_console_script_runs():
     assert proc.returncode == 0, proc.stderr
 
 
+@pytest.mark.parametrize("module", ["strapcal", "strapcal.cli"])
+def test_python_m_runs_the_commands_registered_late(module):
+    # protocol is registered by strapcal.cli.render, imported after app's own commands.
+    proc = subprocess.run(
+        [sys.executable, "-m", module, "protocol", "--help"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.startswith("usage: strapcal protocol")
+
+
 def test_demo_runs_the_whole_chain(capsys, tmp_path):
     """What the README's first command does, on the smallest example."""
     out = tmp_path / "demo"
