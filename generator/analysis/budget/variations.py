@@ -144,8 +144,9 @@ def mean_sensitivities(
 ) -> tuple[np.ndarray, np.ndarray]:
     """∂N̄/∂s (npos, 8) and ∂N̄/∂p (npos, 7) of each position's mean reading, reading
     units per SI unit (Ω_c per rad/s), with the chain term through ψI(t) (module doc)."""
-    ds = jac.d_stand(stand_values, channel_values, grid.arrays)
-    dc = jac.d_channel(stand_values, channel_values, grid.arrays)
+    cv = [float(x) for x in np.asarray(channel_values, dtype=float).reshape(-1)]
+    ds = jac.d_stand(stand_values, cv, grid.arrays)
+    dc = jac.d_channel(stand_values, cv, grid.arrays)
     # ψI(t) = ψI0 + χ·Ω_c·t: Ω_c and χ also move the table angle.
     ds[:, _RATE] += ds[:, _PSI_I] * stand_values.chi * grid.t
     ds[:, _CHI] += ds[:, _PSI_I] * grid.arrays.omega_c * grid.t

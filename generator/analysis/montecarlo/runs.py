@@ -53,7 +53,7 @@ def run_seeds(seed: int, runs: int) -> list[tuple[int, np.random.SeedSequence]]:
 
 
 def draw_stand_errors(
-    service: ServiceFile, seq: np.random.SeedSequence
+    service: ServiceFile, seq: int | np.random.SeedSequence
 ) -> tuple[StandErrors, dict[str, StandErrors]]:
     """One draw of the stand errors under the service file's stand-error model
     (strapcal.service.stand_model): the run's common offsets N(0, f_c·δs²) and each
