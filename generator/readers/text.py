@@ -1,7 +1,8 @@
 """Delimited text records, parsed a block of lines at a time.
 
-Fast path: a whole block of lines goes through `np.loadtxt` (C parser) as int64
-when every column is an integer field, else float64. A block that fails there
+Fast path: a whole block of lines goes through one `np.fromstring` call
+(strapcal.readers.text_fast) as int64 when every column is an integer field, else
+float64; a block it refuses goes through `np.loadtxt` (C parser). A block that fails there
 (wrong column count, an unparsable token, NaN in an integer column, comment or
 blank lines) is re-parsed line by line to count and locate the bad records.
 """
@@ -14,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 from strapcal.readers.quality import Tally
+from strapcal.readers.text_fast import parse_block
 from strapcal.service import TextFormat
 
 _INT_TYPES = {"int8", "uint8", "int16", "uint16", "int32", "uint32", "int64"}
@@ -25,6 +27,9 @@ def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
     if fmt.comment and fmt.comment.encode() in block:
         return None
     integer = all(c.type in _INT_TYPES for c in fmt.columns)
+    arr = parse_block(block, fmt.delimiter, [c.type for c in fmt.columns], integer, n_lines)
+    if arr is not None:
+        return arr
     try:
         arr = np.loadtxt(
             io.BytesIO(block),
