@@ -66,3 +66,18 @@ def test_a_varying_chunk_takes_the_general_pass() -> None:
     acc = Accumulator(FEATS, 3, nominal_input_scale(G, 2.0))
     acc.add(name, R, N)
     assert acc.position(name).M2[1, 1] > 0  # the a_x feature varies
+
+
+def test_a_nan_reading_in_a_static_chunk_is_refused_and_adds_nothing() -> None:
+    import pytest
+    from strapcal.errors import StrapcalError
+
+    name, R, N = _static(np.random.default_rng(6), 1, 3 * BLOCK)[0]
+    acc = Accumulator(FEATS, 3, nominal_input_scale(G, 2.0))
+    acc.add(name, R[:100], N[:100])
+    before = acc.position(name).count
+    N = N.copy()
+    N[2 * BLOCK + 5, 1] = np.nan
+    with pytest.raises(StrapcalError, match="non-finite"):
+        acc.add(name, R[100:], N[100:])
+    assert acc.position(name).count == before

@@ -3,13 +3,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 from strapcal.atomic import write_bytes
 from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_context, tables
 from strapcal.codegen.ada.config import AdaConfig
-from strapcal.codegen.ada.printer import AdaPrinter
-from strapcal.codegen.expressions import printed_rows
+from strapcal.codegen.literals import ada_real
 from strapcal.codegen.names import ada_comment_text, ada_name
 from strapcal.codegen.templates import render
 from strapcal.model.apply.spec import ApplyModel
@@ -27,8 +27,7 @@ def _aggregate(values: list, depth: int = 1) -> str:
     )
 
 
-def _numbers(t: Tables, p: AdaPrinter) -> dict[str, object]:
-    lit = p.literal
+def _numbers(t: Tables, lit: Callable[[float], str]) -> dict[str, object]:
     C = len(t.K1)
     return {
         "pinv": [_aggregate([[lit(v) for v in row] for row in table], 2) for table in t.pinv],
@@ -46,7 +45,10 @@ def _numbers(t: Tables, p: AdaPrinter) -> dict[str, object]:
 
 def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, object]:
     """Everything the Ada templates read."""
-    p = AdaPrinter(config)
+
+    def lit(v: float) -> str:
+        return ada_real(v, config.scalar)
+
     t = tables(model)
     unit = prefix(meta) + "_apply"
     ctx = shape_context(model, t)
@@ -55,14 +57,17 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
             "file": unit,
             "package": ada_name(unit),
             "real_type": config.real_type,
-            "zero": p.literal(0.0),
+            "zero": lit(0.0),
             "channels": [ada_comment_text(c) for c in model.channels],
             "masks": [f"16#{m:X}#" for m in t.masks],
         }
     )
-    ctx.update(_numbers(t, p))
-    if ctx["gauss_newton"]:
-        ctx.update(printed_rows(model, p))
+    ctx.update(_numbers(t, lit))
+    if ctx["gauss_newton"]:  # SymPy only for nonlinear rows
+        from strapcal.codegen.ada.printer import AdaPrinter
+        from strapcal.codegen.expressions import printed_rows
+
+        ctx.update(printed_rows(model, AdaPrinter(config)))
     return ctx
 
 
@@ -100,5 +105,5 @@ def emit_ada_test_main(
         meta,
         ctx,
         out_dir / f"{ctx['file']}_test.adb",
-        tolerance=AdaPrinter().literal(tolerance),
+        tolerance=ada_real(tolerance),
     )

@@ -10,35 +10,18 @@ and an exponent (`1.0E-05`: Ada has no implicit Integer → Real conversion),
 
 from __future__ import annotations
 
-import math
 import re
-from decimal import Decimal
 from typing import Any
 
-import numpy as np
 import sympy
 from strapcal.codegen.ada.config import AdaConfig
+from strapcal.codegen.literals import ada_real
 from strapcal.codegen.names import ADA_RESERVED, ada_comment_text, ada_name, identifier
 from sympy.printing.codeprinter import CodePrinter
 from sympy.printing.precedence import PRECEDENCE
 
 _BARE_MUL = re.compile(r"(?<![\s*])\*(?![\s*])")
 _BARE_DIV = re.compile(r"(?<!\s)/(?!\s)")
-
-
-def ada_real(value: float, scalar: str = "double") -> str:
-    """`value` as an Ada real literal, shortest digits that round-trip in the
-    scalar: 1e-05 → "1.0E-05", -9.8 → "-9.8E+00"."""
-    if not math.isfinite(value):
-        raise ValueError(f"literal {value!r} is not finite")
-    text = str(np.float32(value)) if scalar == "float" else repr(float(value))
-    sign, digits, exp = Decimal(text).as_tuple()
-    significant = "".join(map(str, digits)).lstrip("0")
-    if not significant:
-        return "0.0E+00"
-    exponent = int(exp) + len(significant) - 1
-    mantissa = significant[0] + "." + (significant[1:].rstrip("0") or "0")
-    return f"{'-' if sign else ''}{mantissa}E{exponent:+03d}"
 
 
 class AdaPrinter(CodePrinter):

@@ -2,20 +2,19 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 from strapcal.atomic import write_bytes
 from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_context, tables
 from strapcal.codegen.c.config import CConfig
-from strapcal.codegen.c.printer import CPrinter
-from strapcal.codegen.expressions import printed_rows
+from strapcal.codegen.literals import c_real
 from strapcal.codegen.names import c_comment_text
 from strapcal.codegen.templates import render
 from strapcal.model.apply.spec import ApplyModel
 
 
-def _numbers(t: Tables, p: CPrinter) -> dict[str, object]:
-    lit = p.literal
+def _numbers(t: Tables, lit: Callable[[float], str]) -> dict[str, object]:
     return {
         "pinv": [[[lit(v) for v in row] for row in table] for table in t.pinv],
         "table_of_mask": list(t.table_of_mask),
@@ -29,7 +28,10 @@ def _numbers(t: Tables, p: CPrinter) -> dict[str, object]:
 
 def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, object]:
     """Everything the C templates read."""
-    p = CPrinter(config)
+
+    def lit(v: float) -> str:
+        return c_real(v, config.scalar)
+
     t = tables(model)
     name = prefix(meta) + "_apply"
     ctx = shape_context(model, t)
@@ -38,15 +40,18 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
             "name": name,
             "NAME": name.upper(),
             "real": config.scalar,
-            "zero": p.literal(0.0),
+            "zero": lit(0.0),
             "sqrt": "sqrt" + config.math_suffix,
             "channels": [c_comment_text(c) for c in model.channels],
             "masks": [f"0x{m:X}" for m in t.masks],
         }
     )
-    ctx.update(_numbers(t, p))
-    if ctx["gauss_newton"]:
-        ctx.update(printed_rows(model, p))
+    ctx.update(_numbers(t, lit))
+    if ctx["gauss_newton"]:  # SymPy only for nonlinear rows
+        from strapcal.codegen.c.printer import CPrinter
+        from strapcal.codegen.expressions import printed_rows
+
+        ctx.update(printed_rows(model, CPrinter(config)))
     return ctx
 
 

@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import math
-
-import numpy as np
 import sympy
 from strapcal.codegen.c.config import CConfig
+from strapcal.codegen.literals import c_real
 from sympy.codegen.ast import float32, real
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import PRECEDENCE
@@ -24,19 +22,8 @@ class CPrinter(C99CodePrinter):
         self.config = config
 
     def _print_Float(self, flt: sympy.Float) -> str:
-        """Customization: literals exact in the scalar — shortest-safe %.17g for
-        double, %.9g with an `f` suffix for float (no double promotion), and
-        always a point or exponent so `1` never becomes an int literal."""
-        value = float(np.float32(flt)) if self.config.scalar == "float" else float(flt)
-        if not math.isfinite(value):
-            raise ValueError(f"literal {flt} is not finite in {self.config.scalar}")
-        if self.config.scalar == "float":
-            text = "%.9g" % value
-        else:
-            text = "%.17g" % value
-        if not any(ch in text for ch in ".en"):
-            text += ".0"
-        return text + ("f" if self.config.scalar == "float" else "")
+        """Customization: literals exact in the scalar (strapcal.codegen.literals)."""
+        return c_real(float(flt), self.config.scalar)
 
     def _print_Rational(self, expr: sympy.Rational) -> str:
         """Customization: one literal rounded once, as the reference's float(p/q)."""

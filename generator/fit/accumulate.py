@@ -168,9 +168,13 @@ class Accumulator:
         1), N (n, C) readings (reading units). Chunks of a position arrive in order."""
         R = np.asarray(R, dtype=float)
         N = np.asarray(N, dtype=float)
-        self._check_chunk(position, R, N)
+        self._check_shapes(R, N)
         if R.shape[0] == 0:
             return
+        # A static position: one input vector (a NaN in R compares unequal).
+        constant = R.shape[0] > 1 and np.array_equal(R, np.broadcast_to(R[0], R.shape))
+        # The constant pass checks N block by block, while the block is in cache.
+        self._check_finite(position, R[:1] if constant else R, None if constant else N)
         if self._scale is None:
             self._scale = self._scale_from(R)
         part = self._parts.get(position)
@@ -182,19 +186,22 @@ class Accumulator:
                 np.zeros((self._m, self._m)),
                 np.zeros(self.n_channels),
             )
-        if R.shape[0] > 1 and np.array_equal(R, np.broadcast_to(R[0], R.shape)):
-            self._add_constant(part, R[0], N)  # a static position: R does not vary
+        if constant:
+            self._add_constant(part, R[0], N)
             return
         for start in range(0, R.shape[0], BLOCK):
             self._add_block(part, R[start : start + BLOCK], N[start : start + BLOCK])
 
-    def _check_chunk(self, position: str, R: np.ndarray, N: np.ndarray) -> None:
+    def _check_shapes(self, R: np.ndarray, N: np.ndarray) -> None:
         width = 8 if self._needs_T else 7
         if R.ndim != 2 or R.shape[1] not in (7, 8) or R.shape[1] < width:
             raise ValueError(f"R must be (n, {width}) or wider, got {R.shape}")
         if N.shape != (R.shape[0], self.n_channels):
             raise ValueError(f"N must be ({R.shape[0]}, {self.n_channels}), got {N.shape}")
-        if not (np.all(np.isfinite(R)) and np.all(np.isfinite(N))):
+
+    @staticmethod
+    def _check_finite(position: str, R: np.ndarray, N: np.ndarray | None) -> None:
+        if not (np.all(np.isfinite(R)) and (N is None or np.all(np.isfinite(N)))):
             raise StrapcalError(
                 "", f"position {position}", "non-finite input vector or reading among the samples"
             )
@@ -234,18 +241,34 @@ class Accumulator:
     def _add_constant(self, part: PositionStats, r: np.ndarray, N: np.ndarray) -> None:
         """Samples that share one input vector r: φ̃ is constant, so its centred
         moments and its co-moments with N vanish (Σφφᵀ = n·φφᵀ); only the readings'
-        mean and co-moment need a pass over the samples."""
-        b, p = N.shape[0], len(self.features)
+        mean, co-moment and first differences need a pass, block by block (in cache).
+        Nothing is merged unless every reading is finite."""
+        p = len(self.features)
         Z = np.empty((self._plan.n_rows, 1))
         self._plan.build(Z, r[None, :], 1.0 / self._scale)
-        self._add_differences(part, N.T)
-        mean = np.empty(self._m)
-        mean[:p] = Z[:p, 0]
-        mean[p:] = N.sum(axis=0) / b
-        W = N - mean[p:]
-        M2 = np.zeros((self._m, self._m))
-        M2[p:, p:] = W.T @ W
-        self._merge(part, b, mean, M2)
+        blocks = []
+        for start in range(0, N.shape[0], BLOCK):
+            Nb = N[start : start + BLOCK]
+            b = Nb.shape[0]
+            mean = np.empty(self._m)
+            mean[:p] = Z[:p, 0]
+            mean[p:] = (self._ones[:b] @ Nb) / b
+            W = Nb - mean[p:]
+            M2 = np.zeros((self._m, self._m))
+            M2[p:, p:] = W.T @ W
+            d = np.diff(Nb, axis=0)
+            blocks.append((b, mean, M2, np.einsum("ij,ij->j", d, d)))
+            self._check_finite(part.name, mean[p:], None)
+        for n, (b, mean, M2, dd) in enumerate(blocks):
+            # First differences cancel slow drift, so Σ(ΔN)²/2 estimates the white noise.
+            last = part.last if n == 0 else N[n * BLOCK - 1]
+            if last is not None:
+                part.diff_sq += (N[n * BLOCK] - last) ** 2
+                part.n_diff += 1
+            part.diff_sq += dd
+            part.n_diff += b - 1
+            self._merge(part, b, mean, M2)
+        part.last = N[-1].copy()
 
     @staticmethod
     def _merge(part: PositionStats, b: int, mean: np.ndarray, M2: np.ndarray) -> None:
