@@ -17,8 +17,9 @@ from strapcal.codegen import (
 )
 from strapcal.codegen.ada.config import AdaConfig
 from strapcal.codegen.ada.printer import AdaPrinter
-from strapcal.codegen.expressions import printed_rows
+from strapcal.codegen.literals import ada_real
 from strapcal.codegen.names import ada_comment_text, ada_name
+from strapcal.codegen.rows_cache import printed_rows_cached
 from strapcal.codegen.templates import render
 from strapcal.model.apply.limits import GUARD, ROUNDING_ULPS
 from strapcal.model.apply.spec import ApplyModel
@@ -69,7 +70,10 @@ def _numbers(t: Tables, p: AdaPrinter, scalar: str) -> dict[str, object]:
 
 def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, object]:
     """Everything the Ada templates read."""
-    p = AdaPrinter(config)
+
+    def lit(v: float) -> str:
+        return ada_real(v, config.scalar)
+
     t = tables(model)
     unit = prefix(meta) + "_apply"
     ctx = shape_context(model, t)
@@ -78,14 +82,14 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
             "file": unit,
             "package": ada_name(unit),
             "real_type": config.real_type,
-            "zero": p.literal(0.0),
+            "zero": lit(0.0),
             "channels": [ada_comment_text(c) for c in model.channels],
             "masks": [f"16#{m:X}#" for m in t.masks],
         }
     )
-    ctx.update(_numbers(t, p, config.scalar))
-    if ctx["gauss_newton"]:
-        ctx.update(printed_rows(model, p))
+    ctx.update(_numbers(t, AdaPrinter(config), config.scalar))
+    if ctx["gauss_newton"]:  # SymPy only for nonlinear rows not printed before
+        ctx.update(printed_rows_cached(model, "ada", config.scalar))
     return ctx
 
 
@@ -123,5 +127,5 @@ def emit_ada_test_main(
         meta,
         ctx,
         out_dir / f"{ctx['file']}_test.adb",
-        tolerance=AdaPrinter().literal(tolerance),
+        tolerance=ada_real(tolerance),
     )

@@ -16,8 +16,9 @@ from strapcal.codegen import (
 )
 from strapcal.codegen.c.config import CConfig
 from strapcal.codegen.c.printer import CPrinter
-from strapcal.codegen.expressions import printed_rows
+from strapcal.codegen.literals import c_real
 from strapcal.codegen.names import c_comment_text
+from strapcal.codegen.rows_cache import printed_rows_cached
 from strapcal.codegen.templates import render
 from strapcal.model.apply.limits import GUARD, ROUNDING_ULPS
 from strapcal.model.apply.spec import ApplyModel
@@ -51,7 +52,10 @@ def _numbers(t: Tables, p: CPrinter, scalar: str) -> dict[str, object]:
 
 def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, object]:
     """Everything the C templates read."""
-    p = CPrinter(config)
+
+    def lit(v: float) -> str:
+        return c_real(v, config.scalar)
+
     t = tables(model)
     name = prefix(meta) + "_apply"
     ctx = shape_context(model, t)
@@ -62,15 +66,15 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
             "P": name.upper() + "_",
             "f": config.math_suffix,
             "real": config.scalar,
-            "zero": p.literal(0.0),
+            "zero": lit(0.0),
             "sqrt": "sqrt" + config.math_suffix,
             "channels": [c_comment_text(c) for c in model.channels],
             "masks": [f"0x{m:X}" for m in t.masks],
         }
     )
-    ctx.update(_numbers(t, p, config.scalar))
-    if ctx["gauss_newton"]:
-        ctx.update(printed_rows(model, p))
+    ctx.update(_numbers(t, CPrinter(config), config.scalar))
+    if ctx["gauss_newton"]:  # SymPy only for nonlinear rows not printed before
+        ctx.update(printed_rows_cached(model, "c", config.scalar))
     return ctx
 
 

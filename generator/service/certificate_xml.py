@@ -74,8 +74,11 @@ def certificate_from_xml(
         raise StrapcalError(path, where(test), f"end {end} is before start {start}")
     refs = tuple(
         ReferenceInstrument(
-            r.get("role", ""), r.get("name", ""), r.get("serial", ""),
-            r.get("certificate", ""), r.get("due", ""),
+            r.get("role", ""),
+            r.get("name", ""),
+            r.get("serial", ""),
+            r.get("certificate", ""),
+            r.get("due", ""),
         )
         for r in children(elem, "reference")
     )
