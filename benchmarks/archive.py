@@ -2,7 +2,7 @@
 INSERT / SELECT of the same rows in the same run; and (--kills N) N SIGKILLs
 during `archive add` followed by `archive verify`.
 
-The fill uses the archive's own storage code (`Archive._store`, one transaction
+The fill uses the archive's own storage code (`insert.store_incoming`, one transaction
 per 500 calibrations) on copies of the small bdus-d results file that differ in
 serial and date, without re-parsing each (parsing is what `add` measures).
 Timed per calibration, one transaction each, same durability settings:
@@ -37,6 +37,7 @@ from archive_backends import new_postgres_database, postgres_cluster  # noqa: E4
 from sqlalchemy import bindparam, text  # noqa: E402
 from sqlalchemy.orm import Session  # noqa: E402
 from strapcal.archive.ingest import Incoming, StoredFile, prepare, sha256  # noqa: E402
+from strapcal.archive.insert import store_incoming  # noqa: E402
 from strapcal.archive.verify import verify  # noqa: E402
 
 SERIAL = "0001"  # the serial in the bdus-d results file
@@ -70,7 +71,7 @@ def _fill(archive, base: Incoming, n: int) -> float:
     for start in range(0, n, 500):
         with Session(archive.engine) as s, s.begin():
             for i in range(start, min(n, start + 500)):
-                archive._store(s, _sealed(_variant(base, i)), None)
+                store_incoming(s, _sealed(_variant(base, i)), None)
     return time.perf_counter() - t0
 
 
@@ -146,7 +147,7 @@ def bench(url: str, n: int, folder: Path) -> None:
         t0 = time.perf_counter()
         for inc in stores:
             with Session(archive.engine) as s, s.begin():
-                archive._store(s, inc, None)
+                store_incoming(s, inc, None)
         t_store = time.perf_counter() - t0
         bare = [_sealed(_variant(base, n + 200 + i)) for i in range(20)]
         t0 = time.perf_counter()

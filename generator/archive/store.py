@@ -12,12 +12,13 @@ import datetime as dt
 import os
 from collections.abc import Sequence
 
-from sqlalchemy import Engine, func, select
+from sqlalchemy import ColumnElement, Engine, func, select
 from sqlalchemy.exc import IntegrityError, OperationalError
 from sqlalchemy.orm import Session
 from strapcal.archive.engine import make_engine, resolve_url, upgrade
-from strapcal.archive.ingest import Incoming, prepare, sha256
-from strapcal.archive.models import Blob, Calibration, Document, Parameter, RawFile
+from strapcal.archive.ingest import prepare, sha256
+from strapcal.archive.insert import store_incoming
+from strapcal.archive.models import Blob, Calibration, Document, Parameter
 from strapcal.archive.records import (
     DEFAULT_INTERVAL_DAYS,
     AddOutcome,
@@ -28,22 +29,6 @@ from strapcal.archive.records import (
 from strapcal.errors import StrapcalError
 
 _RETRIES = 5  # a concurrent writer's unique-key conflict is retried, then reported
-
-
-def _now() -> dt.datetime:
-    # Audit time of an add only; never printed in a report or a file.
-    return dt.datetime.now(dt.UTC).replace(tzinfo=None, microsecond=0)
-
-
-def _current(session: Session, calibration_id: int, kind: str) -> Document | None:
-    """The document of `kind` no later document supersedes (None: none yet)."""
-    successors = select(Document.supersedes_id).where(Document.supersedes_id.is_not(None))
-    return session.scalars(
-        select(Document)
-        .where(Document.calibration_id == calibration_id, Document.kind == kind)
-        .where(Document.id.not_in(successors))
-        .order_by(Document.id.desc())
-    ).first()
 
 
 class Archive:
@@ -78,7 +63,7 @@ class Archive:
         for attempt in range(_RETRIES):
             try:
                 with Session(self.engine) as session, session.begin():
-                    return self._store(session, incoming, interval_days)
+                    return store_incoming(session, incoming, interval_days)
             except IntegrityError:
                 # Another writer archived the same results file or amended the same
                 # document between our read and our insert: read again and redo.
@@ -89,75 +74,6 @@ class Archive:
             except OperationalError as exc:
                 raise StrapcalError(self.label, "", f"cannot write: {exc.orig}") from None
         raise AssertionError("unreachable")
-
-    def _blob(self, session: Session, data: bytes) -> Blob:
-        blob = Blob(sha256=sha256(data), size=len(data), data=data)
-        session.add(blob)
-        session.flush()
-        return blob
-
-    def _store(self, session: Session, inc: Incoming, interval: int | None) -> AddOutcome:
-        now = _now()
-        cal = session.scalars(
-            select(Calibration).where(Calibration.results_sha256 == inc.results_file.sha256)
-        ).first()
-        new = cal is None
-        if cal is None:
-            r = inc.results
-            h = r.header
-            cal = Calibration(
-                results_blob_id=self._blob(session, inc.results_file.data).id,
-                results_sha256=inc.results_file.sha256,
-                device_type=h.device.type,
-                device_id=h.device.id,
-                model=h.device.model,
-                serial=h.device.serial,
-                test_date=inc.test_date,
-                issue_date=inc.issue_date,
-                stand=h.stand.name,
-                operator=h.protocol.operator,
-                passed=r.verdict.passed,
-                service_sha256=h.service_file.sha256,
-                model_hash=h.model_hash,
-                tool_version=h.tool_version,
-                interval_days=interval,
-                recorded_at=now,
-            )
-            session.add(cal)
-            session.flush()
-            session.add_all(
-                Parameter(calibration_id=cal.id, **_param_columns(fit.channel, p))
-                for fit in r.fits
-                for p in fit.parameters
-            )
-            for raw in inc.raw:
-                blob_id = self._blob(session, raw.data).id if raw.data is not None else None
-                session.add(
-                    RawFile(
-                        calibration_id=cal.id, path=raw.path, sha256=raw.sha256, blob_id=blob_id
-                    )
-                )
-        stored, amended = [], []
-        for doc in inc.documents:
-            previous = _current(session, cal.id, doc.kind)
-            if previous is not None and previous.sha256 == doc.sha256:
-                continue  # the same document again: nothing to record
-            session.add(
-                Document(
-                    calibration_id=cal.id,
-                    kind=doc.kind,
-                    name=os.path.basename(doc.name),
-                    blob_id=self._blob(session, doc.data).id,
-                    sha256=doc.sha256,
-                    supersedes_id=previous.id if previous is not None else None,
-                    recorded_at=now,
-                )
-            )
-            stored.append(doc.kind)
-            if previous is not None:
-                amended.append(doc.kind)
-        session.flush()
-        return AddOutcome(cal.id, new, tuple(stored), tuple(amended))
 
     # ------------------------------------------------------------ reading
     def read_blob(self, blob_id: int, what: str) -> bytes:
@@ -233,7 +149,7 @@ class Archive:
             )  # fmt: skip
         return out
 
-    def _query(self, *where: object) -> list[CalibrationRecord]:
+    def _query(self, *where: ColumnElement[bool]) -> list[CalibrationRecord]:
         with Session(self.engine) as session:
             cals = session.scalars(
                 select(Calibration).where(*where).order_by(Calibration.test_date, Calibration.id)
@@ -297,11 +213,6 @@ class Archive:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
-
-
-def _param_columns(channel: str, p: object) -> dict[str, object]:
-    names = ("name", "value", "sigma", "unit", "nominal", "tolerance", "passed")
-    return {"channel": channel, **{n: getattr(p, n) for n in names}}
 
 
 def _param_record(p: Parameter) -> ParameterRecord:
