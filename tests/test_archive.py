@@ -169,6 +169,9 @@ def test_cli_add_verify_and_errors(archive_url, tmp_path, capsys, small):  # noq
     missing = tmp_path / "none.sqlite"
     assert main(["due", "--archive", str(missing)]) == 1
     assert "no archive here" in capsys.readouterr().err
+    # A failed first add creates no archive: the files are checked before it is opened.
+    assert main(["archive", "add", str(tmp_path / "no.xml"), "--archive", str(missing)]) == 1
+    assert "no.xml: cannot read the results file" in capsys.readouterr().err
     assert not missing.exists()
 
 

@@ -27,6 +27,11 @@ BUSY_TIMEOUT_S = 60.0  # how long a writer waits for another writer's transactio
 _PG_LOCK = 0x5354_5243  # advisory lock id serialising schema upgrades ("STRC")
 
 
+def one_line(exc: object) -> str:
+    """A driver's message on one line (the CLI prints errors on one line)."""
+    return " ".join(str(exc).split())
+
+
 def resolve_url(archive: str | os.PathLike[str] | None = None) -> str:
     """The SQLAlchemy URL of the archive: `archive` (a URL or a SQLite file path),
     else $STRAPCAL_ARCHIVE, else ./strapcal-archive.sqlite. A bare `postgresql://`
@@ -81,7 +86,7 @@ def make_engine(url: str, create: bool) -> Engine:
         else:
             engine = create_engine(url, pool_pre_ping=True)
     except (ArgumentError, NoSuchModuleError, ImportError) as exc:
-        raise StrapcalError(url, "", f"not a usable archive URL: {exc}") from None
+        raise StrapcalError(url, "", f"not a usable archive URL: {one_line(exc)}") from None
     return engine
 
 
@@ -101,7 +106,7 @@ def upgrade(engine: Engine, label: str) -> None:
                 conn.execute(text("SELECT pg_advisory_xact_lock(:k)"), {"k": _PG_LOCK})
             command.upgrade(_alembic_config(conn), "head")
     except DBAPIError as exc:
-        raise StrapcalError(label, "", f"cannot open the archive: {exc.orig}") from None
+        raise StrapcalError(label, "", f"cannot open the archive: {one_line(exc.orig)}") from None
 
 
 def head_revision() -> str:

@@ -15,8 +15,8 @@ from collections.abc import Sequence
 from sqlalchemy import ColumnElement, Engine, func, select
 from sqlalchemy.exc import IntegrityError, OperationalError
 from sqlalchemy.orm import Session
-from strapcal.archive.engine import make_engine, resolve_url, upgrade
-from strapcal.archive.ingest import prepare, sha256
+from strapcal.archive.engine import make_engine, one_line, resolve_url, upgrade
+from strapcal.archive.ingest import Incoming, prepare, sha256
 from strapcal.archive.insert import store_incoming
 from strapcal.archive.models import Blob, Calibration, Document, Parameter
 from strapcal.archive.records import (
@@ -29,6 +29,11 @@ from strapcal.archive.records import (
 from strapcal.errors import StrapcalError
 
 _RETRIES = 5  # a concurrent writer's unique-key conflict is retried, then reported
+
+
+def _check_interval(days: int | None) -> None:
+    if days is not None and days <= 0:
+        raise StrapcalError("--interval", "", f"must be a positive number of days, not {days}")
 
 
 class Archive:
@@ -55,11 +60,14 @@ class Archive:
         """Archive one results file with its certificate PDF, DCC XML, service file
         and raw files (all optional but the results). `interval_days` is the
         recalibration interval of this run (None: the archive default applies)."""
-        if interval_days is not None and interval_days <= 0:
-            raise StrapcalError(
-                "--interval", "", f"must be a positive number of days, not {interval_days}"
-            )
+        _check_interval(interval_days)
         incoming = prepare(results, certificate, dcc, service, raw_dir, test_date, issue_date)
+        return self.store(incoming, interval_days)
+
+    def store(self, incoming: Incoming, interval_days: int | None = None) -> AddOutcome:
+        """Store a calibration already read and checked by `ingest.prepare`, in one
+        transaction (what `add` does after reading the files)."""
+        _check_interval(interval_days)
         for attempt in range(_RETRIES):
             try:
                 with Session(self.engine) as session, session.begin():
@@ -72,7 +80,7 @@ class Archive:
                         self.label, "", "concurrent writers kept conflicting"
                     ) from None
             except OperationalError as exc:
-                raise StrapcalError(self.label, "", f"cannot write: {exc.orig}") from None
+                raise StrapcalError(self.label, "", f"cannot write: {one_line(exc.orig)}") from None
         raise AssertionError("unreachable")
 
     # ------------------------------------------------------------ reading

@@ -63,12 +63,15 @@ def _archive_args(p: argparse.ArgumentParser) -> None:
 @command("archive", "the calibration archive: add a calibration, verify the archive", _archive_args)
 def _archive(args: argparse.Namespace) -> int:
     if args.archive_command == "add":
+        from strapcal.archive.ingest import prepare
+
+        # Read and check every file before the archive is opened (or created).
+        incoming = prepare(
+            args.results, args.certificate, args.dcc, args.service, args.raw, args.test_date,
+            args.issue_date,
+        )  # fmt: skip
         with _open(args, create=True) as archive:
-            out = archive.add(
-                args.results, args.certificate, args.dcc, service=args.service,
-                raw_dir=args.raw, interval_days=args.interval, test_date=args.test_date,
-                issue_date=args.issue_date,
-            )  # fmt: skip
+            out = archive.store(incoming, args.interval)
         what = "archived as" if out.new else "already archived as"
         docs = ", ".join(f"{k} (amendment)" if k in out.amended else k for k in out.stored)
         print(f"{args.results}: {what} calibration {out.calibration_id}"
