@@ -15,6 +15,7 @@ import strapcal.archive
 from archive_backends import BACKENDS, archive_url_for, postgres_server  # noqa: F401
 from strapcal.archive.drift import drifts, weighted_line
 from strapcal.archive.fleet import populations
+from strapcal.archive.ingest import prepare
 from strapcal.archive.plots import fleet_plots
 from strapcal.cli.app import main
 
@@ -26,12 +27,19 @@ def fleet(tmp_path_factory):
     return af.build(tmp_path_factory.mktemp("fleet"))
 
 
+@pytest.fixture(scope="session")
+def prepared(fleet):
+    """Each fleet file read and checked once (the read half of `add`, ~50 ms a file),
+    stored into each backend's archive by the other half."""
+    return [prepare(c.path) for c in fleet.files]
+
+
 @pytest.fixture(scope="module", params=BACKENDS)
-def fleet_url(request, fleet, tmp_path_factory):
+def fleet_url(request, fleet, prepared, tmp_path_factory):
     url = archive_url_for(request.param, request, tmp_path_factory.mktemp("fleet-archive"))
     with strapcal.archive.open(url) as archive:
-        for c in fleet.files:
-            assert archive.add(c.path, interval_days=c.interval_days).new
+        for c, incoming in zip(fleet.files, prepared):
+            assert archive.store(incoming, c.interval_days).new
     return url
 
 
