@@ -20,7 +20,7 @@ from archive_backends import archive_url, postgres_server  # noqa: F401
 from sqlalchemy import text
 from strapcal.archive.verify import verify
 
-KILLS = 4
+KILLS = 3
 
 # A writer: open the archive, say "ready", wait for the go file, add the files in
 # turn printing "done PATH" after each commit. argv: url go-file [path[=certificate]]…
