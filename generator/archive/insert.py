@@ -10,7 +10,7 @@ from __future__ import annotations
 import datetime as dt
 import os
 
-from sqlalchemy import select
+from sqlalchemy import insert, select
 from sqlalchemy.orm import Session
 from strapcal.archive.ingest import Incoming, sha256
 from strapcal.archive.models import Blob, Calibration, Document, Parameter, RawFile
@@ -77,10 +77,14 @@ def store_incoming(session: Session, inc: Incoming, interval: int | None) -> Add
         )
         session.add(cal)
         session.flush()
-        session.add_all(
-            Parameter(calibration_id=cal.id, **_param_columns(fit.channel, p))
-            for fit in r.fits
-            for p in fit.parameters
+        # One executemany for the parameter rows: no ORM objects are needed back.
+        session.execute(
+            insert(Parameter),
+            [
+                {"calibration_id": cal.id, **_param_columns(fit.channel, p)}
+                for fit in r.fits
+                for p in fit.parameters
+            ],
         )
         for raw in inc.raw:
             blob_id = _blob(session, raw.data).id if raw.data is not None else None

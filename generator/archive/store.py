@@ -31,6 +31,19 @@ from strapcal.errors import StrapcalError
 _RETRIES = 5  # a concurrent writer's unique-key conflict is retried, then reported
 
 
+_PARAM_COLUMNS = (
+    Parameter.calibration_id,
+    Parameter.channel,
+    Parameter.name,
+    Parameter.value,
+    Parameter.sigma,
+    Parameter.unit,
+    Parameter.nominal,
+    Parameter.tolerance,
+    Parameter.passed,
+)
+
+
 def _check_interval(days: int | None) -> None:
     if days is not None and days <= 0:
         raise StrapcalError("--interval", "", f"must be a positive number of days, not {days}")
@@ -130,10 +143,13 @@ class Archive:
         docs: dict[int, list[Document]] = {i: [] for i in ids}
         for chunk in range(0, len(ids), 500):  # keep IN lists within driver limits
             part = ids[chunk : chunk + 500]
-            for p in session.scalars(
-                select(Parameter).where(Parameter.calibration_id.in_(part)).order_by(Parameter.id)
+            # Plain rows, not ORM objects: a history reads hundreds of them.
+            for row in session.execute(
+                select(*_PARAM_COLUMNS)
+                .where(Parameter.calibration_id.in_(part))
+                .order_by(Parameter.id)
             ):
-                params[p.calibration_id].append(_param_record(p))
+                params[row[0]].append(ParameterRecord(*row[1:]))
             for d in session.scalars(
                 select(Document).where(Document.calibration_id.in_(part)).order_by(Document.id)
             ):
@@ -221,12 +237,6 @@ class Archive:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
-
-
-def _param_record(p: Parameter) -> ParameterRecord:
-    return ParameterRecord(
-        p.channel, p.name, p.value, p.sigma, p.unit, p.nominal, p.tolerance, p.passed
-    )
 
 
 def open_archive(
