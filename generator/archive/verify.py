@@ -13,6 +13,7 @@ import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from sqlalchemy import select
 from sqlalchemy.orm import Session
@@ -58,7 +59,7 @@ def _same(a: object, b: object) -> bool:
     return a == b
 
 
-def _index_problems(cal: Calibration, r: Results, params: list[Parameter]) -> list[str]:
+def _index_problems(cal: Calibration, r: Results, params: Sequence[Any]) -> list[str]:
     h = r.header
     expected = {
         "device_type": h.device.type,
@@ -89,6 +90,14 @@ def _index_problems(cal: Calibration, r: Results, params: list[Parameter]) -> li
     return bad
 
 
+def _blob_row(session: Session, blob_id: int) -> Any:
+    # Plain rows, not ORM objects: the session would otherwise keep every blob
+    # of the archive in memory until the end of the check.
+    return session.execute(
+        select(Blob.id, Blob.sha256, Blob.data).where(Blob.id == blob_id)
+    ).first()
+
+
 def verify(archive: Archive, trust: Sequence[Path] = ()) -> VerifyReport:
     """Check the whole archive; problems are reported, not raised."""
     problems: list[Problem] = []
@@ -103,7 +112,7 @@ def verify(archive: Archive, trust: Sequence[Path] = ()) -> VerifyReport:
         for cal in session.scalars(select(Calibration).order_by(Calibration.id)):
             n_cals += 1
             where = f"calibration {cal.id} (serial {cal.serial}, {cal.test_date})"
-            blob = session.get(Blob, cal.results_blob_id)
+            blob = _blob_row(session, cal.results_blob_id)
             if blob is None or blob.sha256 != cal.results_sha256 or blob.id in bad_blobs:
                 problems.append(Problem(where, "results file fails its SHA-256 check"))
                 continue
@@ -112,23 +121,21 @@ def verify(archive: Archive, trust: Sequence[Path] = ()) -> VerifyReport:
             except StrapcalError as err:
                 problems.append(Problem(where, f"results file no longer loads: {err.reason}"))
                 continue
-            params = list(
-                session.scalars(
-                    select(Parameter)
-                    .where(Parameter.calibration_id == cal.id)
-                    .order_by(Parameter.id)
-                )
-            )
+            params = session.execute(
+                select(*Parameter.__table__.c)
+                .where(Parameter.calibration_id == cal.id)
+                .order_by(Parameter.id)
+            ).all()
             problems += [Problem(where, b) for b in _index_problems(cal, results, params)]
             for raw in session.scalars(select(RawFile).where(RawFile.calibration_id == cal.id)):
                 if raw.blob_id is not None:
-                    rb = session.get(Blob, raw.blob_id)
+                    rb = _blob_row(session, raw.blob_id)
                     if rb is None or rb.sha256 != raw.sha256 or rb.id in bad_blobs:
                         problems.append(Problem(where, f"raw file {raw.path} fails its SHA-256"))
         for doc in session.scalars(select(Document).order_by(Document.id)):
             n_docs += 1
             where = f"document {doc.id} ({doc.kind} {doc.name}, calibration {doc.calibration_id})"
-            blob = session.get(Blob, doc.blob_id)
+            blob = _blob_row(session, doc.blob_id)
             if blob is None or blob.sha256 != doc.sha256 or blob.id in bad_blobs:
                 problems.append(Problem(where, "fails its SHA-256 check"))
                 continue
