@@ -12,12 +12,13 @@ import datetime as dt
 import os
 from collections.abc import Sequence
 
-from sqlalchemy import Engine, func, select
+from sqlalchemy import ColumnElement, Engine, func, select
 from sqlalchemy.exc import IntegrityError, OperationalError
 from sqlalchemy.orm import Session
-from strapcal.archive.engine import make_engine, resolve_url, upgrade
+from strapcal.archive.engine import make_engine, one_line, resolve_url, upgrade
 from strapcal.archive.ingest import Incoming, prepare, sha256
-from strapcal.archive.models import Blob, Calibration, Document, Parameter, RawFile
+from strapcal.archive.insert import store_incoming
+from strapcal.archive.models import Blob, Calibration, Document, Parameter
 from strapcal.archive.records import (
     DEFAULT_INTERVAL_DAYS,
     AddOutcome,
@@ -30,20 +31,22 @@ from strapcal.errors import StrapcalError
 _RETRIES = 5  # a concurrent writer's unique-key conflict is retried, then reported
 
 
-def _now() -> dt.datetime:
-    # Audit time of an add only; never printed in a report or a file.
-    return dt.datetime.now(dt.UTC).replace(tzinfo=None, microsecond=0)
+_PARAM_COLUMNS = (
+    Parameter.calibration_id,
+    Parameter.channel,
+    Parameter.name,
+    Parameter.value,
+    Parameter.sigma,
+    Parameter.unit,
+    Parameter.nominal,
+    Parameter.tolerance,
+    Parameter.passed,
+)
 
 
-def _current(session: Session, calibration_id: int, kind: str) -> Document | None:
-    """The document of `kind` no later document supersedes (None: none yet)."""
-    successors = select(Document.supersedes_id).where(Document.supersedes_id.is_not(None))
-    return session.scalars(
-        select(Document)
-        .where(Document.calibration_id == calibration_id, Document.kind == kind)
-        .where(Document.id.not_in(successors))
-        .order_by(Document.id.desc())
-    ).first()
+def _check_interval(days: int | None) -> None:
+    if days is not None and days <= 0:
+        raise StrapcalError("--interval", "", f"must be a positive number of days, not {days}")
 
 
 class Archive:
@@ -70,15 +73,18 @@ class Archive:
         """Archive one results file with its certificate PDF, DCC XML, service file
         and raw files (all optional but the results). `interval_days` is the
         recalibration interval of this run (None: the archive default applies)."""
-        if interval_days is not None and interval_days <= 0:
-            raise StrapcalError(
-                "--interval", "", f"must be a positive number of days, not {interval_days}"
-            )
+        _check_interval(interval_days)
         incoming = prepare(results, certificate, dcc, service, raw_dir, test_date, issue_date)
+        return self.store(incoming, interval_days)
+
+    def store(self, incoming: Incoming, interval_days: int | None = None) -> AddOutcome:
+        """Store a calibration already read and checked by `ingest.prepare`, in one
+        transaction (what `add` does after reading the files)."""
+        _check_interval(interval_days)
         for attempt in range(_RETRIES):
             try:
                 with Session(self.engine) as session, session.begin():
-                    return self._store(session, incoming, interval_days)
+                    return store_incoming(session, incoming, interval_days)
             except IntegrityError:
                 # Another writer archived the same results file or amended the same
                 # document between our read and our insert: read again and redo.
@@ -87,77 +93,8 @@ class Archive:
                         self.label, "", "concurrent writers kept conflicting"
                     ) from None
             except OperationalError as exc:
-                raise StrapcalError(self.label, "", f"cannot write: {exc.orig}") from None
+                raise StrapcalError(self.label, "", f"cannot write: {one_line(exc.orig)}") from None
         raise AssertionError("unreachable")
-
-    def _blob(self, session: Session, data: bytes) -> Blob:
-        blob = Blob(sha256=sha256(data), size=len(data), data=data)
-        session.add(blob)
-        session.flush()
-        return blob
-
-    def _store(self, session: Session, inc: Incoming, interval: int | None) -> AddOutcome:
-        now = _now()
-        cal = session.scalars(
-            select(Calibration).where(Calibration.results_sha256 == inc.results_file.sha256)
-        ).first()
-        new = cal is None
-        if cal is None:
-            r = inc.results
-            h = r.header
-            cal = Calibration(
-                results_blob_id=self._blob(session, inc.results_file.data).id,
-                results_sha256=inc.results_file.sha256,
-                device_type=h.device.type,
-                device_id=h.device.id,
-                model=h.device.model,
-                serial=h.device.serial,
-                test_date=inc.test_date,
-                issue_date=inc.issue_date,
-                stand=h.stand.name,
-                operator=h.protocol.operator,
-                passed=r.verdict.passed,
-                service_sha256=h.service_file.sha256,
-                model_hash=h.model_hash,
-                tool_version=h.tool_version,
-                interval_days=interval,
-                recorded_at=now,
-            )
-            session.add(cal)
-            session.flush()
-            session.add_all(
-                Parameter(calibration_id=cal.id, **_param_columns(fit.channel, p))
-                for fit in r.fits
-                for p in fit.parameters
-            )
-            for raw in inc.raw:
-                blob_id = self._blob(session, raw.data).id if raw.data is not None else None
-                session.add(
-                    RawFile(
-                        calibration_id=cal.id, path=raw.path, sha256=raw.sha256, blob_id=blob_id
-                    )
-                )
-        stored, amended = [], []
-        for doc in inc.documents:
-            previous = _current(session, cal.id, doc.kind)
-            if previous is not None and previous.sha256 == doc.sha256:
-                continue  # the same document again: nothing to record
-            session.add(
-                Document(
-                    calibration_id=cal.id,
-                    kind=doc.kind,
-                    name=os.path.basename(doc.name),
-                    blob_id=self._blob(session, doc.data).id,
-                    sha256=doc.sha256,
-                    supersedes_id=previous.id if previous is not None else None,
-                    recorded_at=now,
-                )
-            )
-            stored.append(doc.kind)
-            if previous is not None:
-                amended.append(doc.kind)
-        session.flush()
-        return AddOutcome(cal.id, new, tuple(stored), tuple(amended))
 
     # ------------------------------------------------------------ reading
     def read_blob(self, blob_id: int, what: str) -> bytes:
@@ -206,10 +143,13 @@ class Archive:
         docs: dict[int, list[Document]] = {i: [] for i in ids}
         for chunk in range(0, len(ids), 500):  # keep IN lists within driver limits
             part = ids[chunk : chunk + 500]
-            for p in session.scalars(
-                select(Parameter).where(Parameter.calibration_id.in_(part)).order_by(Parameter.id)
+            # Plain rows, not ORM objects: a history reads hundreds of them.
+            for row in session.execute(
+                select(*_PARAM_COLUMNS)
+                .where(Parameter.calibration_id.in_(part))
+                .order_by(Parameter.id)
             ):
-                params[p.calibration_id].append(_param_record(p))
+                params[row[0]].append(ParameterRecord(*row[1:]))
             for d in session.scalars(
                 select(Document).where(Document.calibration_id.in_(part)).order_by(Document.id)
             ):
@@ -233,7 +173,7 @@ class Archive:
             )  # fmt: skip
         return out
 
-    def _query(self, *where: object) -> list[CalibrationRecord]:
+    def _query(self, *where: ColumnElement[bool]) -> list[CalibrationRecord]:
         with Session(self.engine) as session:
             cals = session.scalars(
                 select(Calibration).where(*where).order_by(Calibration.test_date, Calibration.id)
@@ -297,17 +237,6 @@ class Archive:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
-
-
-def _param_columns(channel: str, p: object) -> dict[str, object]:
-    names = ("name", "value", "sigma", "unit", "nominal", "tolerance", "passed")
-    return {"channel": channel, **{n: getattr(p, n) for n in names}}
-
-
-def _param_record(p: Parameter) -> ParameterRecord:
-    return ParameterRecord(
-        p.channel, p.name, p.value, p.sigma, p.unit, p.nominal, p.tolerance, p.passed
-    )
 
 
 def open_archive(
