@@ -122,7 +122,7 @@ def test_report_does_not_depend_on_jobs_and_matches_its_prediction() -> None:
             np.testing.assert_array_equal(one.errors[method][ch], two.errors[method][ch])
     assert one.degrees == {"A1": 2, "A2": 2, "A3": 2, "G1": 1, "G2": 1, "G3": 1}
     row = next(
-        r for r in one.rows if (r.method, r.channel, r.parameter) == ("regression", "G1", "alpha_z")
+        r for r in one.rows if (r.method, r.channel, r.parameter) == ("regression", "G1", "delta_1")
     )
     assert row.empirical > 100 * 4.5e-8  # the white-noise part alone is 4.5e-8
     assert len(one.rows) == 6 * 7 + 3 * 4 + 3 * 7

@@ -235,14 +235,15 @@ def test_stand_propagation_equals_a_direct_experiment(
     assert np.any(predicted)
     np.testing.assert_allclose(dK, predicted, rtol=1e-3, atol=1e-3 * abs(predicted).max())
     K_hat = K + dK
-    kind = service.device.channel(channel).kind
-    p_hat, p_0 = physical_values(kind, np.vstack([K_hat[:7], K[:7]]))
+    ch = service.device.channel(channel)
+    kind, nominal = ch.kind, (ch.alpha_x, ch.alpha_z)
+    p_hat, p_0 = physical_values(kind, np.vstack([K_hat[:7], K[:7]]), nominal)
     dp = p_hat - p_0
     dp[1] /= p_0[1]  # β relative
     dp[2] = angle_deviation(p_hat[2], p_0[2])  # α_X across ±π
     want = analysis.sensitivity[:, s] * delta
     # Differencing two physical values resolves nothing below their round-off.
-    J = np.abs(view_jacobian(kind, K[:7])) @ np.abs(K[:7])
+    J = np.abs(view_jacobian(kind, K[:7], nominal)) @ np.abs(K[:7])
     J[1] /= p_0[1]
     floor = 16 * np.finfo(float).eps * (np.abs(np.where(np.arange(7) == 1, 1.0, p_0)) + J)
     assert np.all(np.abs(dp - want) <= 1e-3 * (np.abs(want) + abs(want).max()) + floor)
@@ -256,7 +257,8 @@ def test_noise_part_matches_sampled_rows(service: ServiceFile, design: PlanDesig
         K = true_row(service, channel)
         C = covariance(len(feats), 3, 1e-5 * abs(K[1:7]).max())
         draws = np.random.default_rng(11).multivariate_normal(K, C, 20000)[:, :7]
-        p = physical_values(a.kind, draws)
+        ch = service.device.channel(channel)
+        p = physical_values(a.kind, draws, (ch.alpha_x, ch.alpha_z))
         p[:, 2] = (p[:, 2] - a.values[2] + np.pi) % (2 * np.pi) - np.pi
         spread = p.std(axis=0)
         spread[1] /= a.values[1]
@@ -288,9 +290,12 @@ def test_eq19_shares_the_residual(service: ServiceFile, design: PlanDesign) -> N
 
 
 def test_alpha_x_at_180_degrees_is_regular() -> None:
-    at = RE.physical_jacobian("gyro", k_row_from_physical("gyro", PHYSICAL["G1"]))[1]
+    nominal = (180 * DEG, 45.2 * DEG)
+    at = RE.physical_jacobian("gyro", k_row_from_physical("gyro", PHYSICAL["G1"]), nominal)[1]
     near = RE.physical_jacobian(
-        "gyro", k_row_from_physical("gyro", {**PHYSICAL["G1"], "alpha_x": 179.99 * DEG})
+        "gyro",
+        k_row_from_physical("gyro", {**PHYSICAL["G1"], "alpha_x": 179.99 * DEG}),
+        nominal,
     )[1]
     assert np.all(np.isfinite(at))
     np.testing.assert_allclose(at, near, rtol=1e-3, atol=1e-3 * abs(at).max())

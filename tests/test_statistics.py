@@ -67,9 +67,11 @@ def test_reported_sigma_is_the_cramer_rao_bound() -> None:
         assert np.all(np.abs(ratio - 1.0) < 0.01), (fit.channel, ratio)
         K_lin, C_lin = linear_row(fit)
         lin = [fit.features.index(n) for n in ("1", "a_x", "a_y", "a_z", "w_x", "w_y", "w_z")]
-        J = view_jacobian(fit.kind, K_lin)
+        ch = service.device.channel(fit.channel)
+        nominal = (ch.alpha_x, ch.alpha_z)
+        J = view_jacobian(fit.kind, K_lin, nominal)
         crb_p = np.sqrt(np.diag(J @ crb[np.ix_(lin, lin)] @ J.T))
-        reported = np.array(physical_view(fit.kind, K_lin, C_lin).sigmas)
+        reported = np.array(physical_view(fit.kind, K_lin, C_lin, nominal=nominal).sigmas)
         assert np.all(np.abs(reported / crb_p - 1.0) < 0.01), (fit.channel, reported / crb_p)
 
 

@@ -44,7 +44,7 @@ _UNITS: dict[str, dict[str, str]] = {
         "epsilon": "rad/s/(m/s^2)",
     },
 }
-_COMMON_UNITS = {"beta": "1", "alpha_x": "rad", "alpha_z": "rad"}
+_COMMON_UNITS = {"beta": "1", "delta_1": "rad", "delta_2": "rad"}
 
 
 def accuracy_vector(accuracy: StandAccuracy) -> np.ndarray:
@@ -52,13 +52,15 @@ def accuracy_vector(accuracy: StandAccuracy) -> np.ndarray:
     return np.array([getattr(accuracy, n) for n in STAND_PARAMETERS], dtype=float)
 
 
-def physical_jacobian(kind: str, k_linear: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+def physical_jacobian(
+    kind: str, k_linear: Sequence[float], nominal: tuple[float, float]
+) -> tuple[np.ndarray, np.ndarray]:
     """Physical parameters (PARAMETERS[kind]; β SI per reading unit) of a linear K row
     over CANONICAL_FEATURES and J = ∂p/∂K (P, 7), the exact Jacobian of the delta
     method (strapcal.model.physical), its β row relative (∂β/∂K / β, so σ_β comes out
-    relative like the tolerance). StrapcalError at α_Z = 0 or 180°."""
-    view = physical_view(kind, np.asarray(k_linear, dtype=float))
-    J = view_jacobian(kind, np.asarray(k_linear, dtype=float))
+    relative like the tolerance); angles about the nominal axis `nominal` (rad)."""
+    view = physical_view(kind, np.asarray(k_linear, dtype=float), nominal=nominal)
+    J = view_jacobian(kind, np.asarray(k_linear, dtype=float), nominal)
     values = np.array(view.values)
     b = PARAMETERS[kind].index("beta")
     J[b] /= values[b]
@@ -161,7 +163,7 @@ def channel_errors(
         if any(f.exponents[6] for f in feats) and design.R.shape[1] < 8:
             raise StrapcalError("", where, "temperature terms need a design with T")
         lin = _linear_index(feats, where)
-        values, J = physical_jacobian(ch.kind, K[lin])
+        values, J = physical_jacobian(ch.kind, K[lin], (ch.alpha_x, ch.alpha_z))
         dK = coefficient_sensitivity(design, feats, K, where)
         b_coef, R_rms = eq19_bound(evaluate(feats, design.R), design.weight, K, float(residual_rms))
     except StrapcalError as exc:

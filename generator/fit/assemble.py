@@ -15,7 +15,13 @@ from strapcal.fit.channels import ChannelFit as Fit
 from strapcal.model.apply.build import build_apply_model
 from strapcal.model.apply.spec import ApplyRow
 from strapcal.model.jacobian_cache import model_key
-from strapcal.model.physical import angle_deviation, physical_view
+from strapcal.model.physical import (
+    PAPER_ANGLES,
+    angle_deviation,
+    paper_angles,
+    paper_view_defined,
+    physical_view,
+)
 from strapcal.readers.samples import Quality
 from strapcal.service import Channel, ServiceFile
 from strapcal.service.features import linear_features
@@ -29,6 +35,7 @@ def parameter_units(kind: str) -> dict[str, str]:
     """The unit of each physical parameter of a channel kind, as the results print it."""
     q = _UNIT[kind]
     u = {"mu": q, "beta": f"{q} per reading unit", "alpha_x": "rad", "alpha_z": "rad"}
+    u.update({"delta_1": "rad", "delta_2": "rad"})
     cross = "rad/s/(m/s^2)" if kind == "gyro" else "(m/s^2)/(rad/s)"
     u.update(
         {
@@ -75,8 +82,14 @@ def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...
         names, values, sigmas = temperature_view(fit)
     else:
         k, cov = linear_part(fit)
-        view = physical_view(ch.kind, k, cov, channel=ch.id)
+        nominal = (ch.alpha_x, ch.alpha_z)
+        view = physical_view(ch.kind, k, cov, nominal=nominal, channel=ch.id)
         names, values, sigmas = view.names, view.values, view.sigmas or ()
+        # The paper's (α_X, α_Z) as a second view, where eq. (7) defines them.
+        paper = paper_angles(ch.kind, k, cov) if paper_view_defined(nominal) else None
+        if paper is not None and paper[1] is not None:
+            names, values = (*names, *PAPER_ANGLES), (*values, *paper[0])
+            sigmas = (*sigmas, *paper[1])
     units = parameter_units(ch.kind)
     out = []
     for name, value, sigma in zip(names, values, sigmas):

@@ -201,6 +201,42 @@ def inverse_view(kind: str) -> dict[str, sp.Expr]:
     return out
 
 
+def nominal_frame(ax0: sp.Expr, az0: sp.Expr) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    """(e0, p0, q0): the nominal axis (eq. 7) and the unit directions it moves in
+    when α_Z, resp. α_X, increase (p0 = ∂e/∂α_Z, q0 = ∂e/∂α_X / sin α_Z). An
+    orthonormal right-handed triad for every nominal (α_X0, α_Z0), α_Z0 = 0 included."""
+    e0 = sensitive_axis(ax0, az0)
+    p0 = sp.Matrix([-sp.sin(az0), -sp.cos(az0) * sp.cos(ax0), sp.cos(az0) * sp.sin(ax0)])
+    q0 = sp.Matrix([0, sp.sin(ax0), sp.cos(ax0)])
+    return e0, p0, q0
+
+
+def nominal_view(kind: str) -> dict[str, sp.Expr]:
+    """Physical parameters of a linear K row about the nominal axis (IEEE Std 952/1293
+    style), in K_SYMBOLS and the nominal angles alpha_X0, alpha_Z0.
+
+    β = 1/‖K_u‖, e = β·K_u, μ = −β·K_1 as in `inverse_view`; the two misalignment
+    angles δ1 = atan2(e·p0, e·e0) (towards increasing α_Z) and δ2 = atan2(e·q0, e·e0)
+    (towards increasing α_X), both 0 at the nominal and defined for every nominal
+    direction; the cross terms −β·C0·K_other in the fixed frame C0 of eq. (8) at the
+    nominal angles (equal to the paper's τ, ρ, ε where the axis is nominal).
+    """
+    K1, Ka, Kw = K_SYMBOLS[0], sp.Matrix(K_SYMBOLS[1:4]), sp.Matrix(K_SYMBOLS[4:7])
+    Ku, Kother = (Ka, Kw) if kind == "accelerometer" else (Kw, Ka)
+    b = 1 / sp.sqrt((Ku.T * Ku)[0])
+    e0, p0, q0 = nominal_frame(alpha_X0, alpha_Z0)
+    # atan2 is homogeneous: the K_u components need not be normalised first.
+    along = (Ku.T * e0)[0]
+    d1 = sp.atan2((Ku.T * p0)[0], along)
+    d2 = sp.atan2((Ku.T * q0)[0], along)
+    cross = -b * channel_frame(alpha_X0, alpha_Z0) * Kother
+    out = {"mu": -b * K1, "beta": b, "delta_1": d1, "delta_2": d2}
+    out.update({name: cross[j] for j, name in enumerate(CROSS_NAMES[kind])})
+    return out
+
+
+alpha_X0, alpha_Z0 = sp.symbols("alpha_X0 alpha_Z0", real=True)
+
 CROSS_NAMES: dict[str, tuple[str, str, str]] = {
     "gyro": ("tau", "rho", "epsilon"),
     "accelerometer": ("rate_cross_1", "rate_cross_2", "rate_cross_3"),

@@ -32,11 +32,13 @@ _TOLERANCE_KIND = {
     "beta": "ratio",
     "alpha_x": "angle",
     "alpha_z": "angle",
+    "delta_1": "angle",
+    "delta_2": "angle",
     "tau": "g-sensitivity",
     "rho": "g-sensitivity",
     "epsilon": "g-sensitivity",
 }
-_SINGULAR = 1e-9  # rad: α_Z this close to 0 or 180° leaves α_X undefined
+_SINGULAR = 1e-9  # rad: α_Z this close to 0 or 180° leaves the paper's α_X undefined
 
 
 def device_from_xml(elem: etree._Element, path: str) -> Device:
@@ -72,16 +74,18 @@ def _axis_angles(elem: etree._Element, kind: str, path: str) -> tuple[float, flo
     alpha_x = check_angle(quantity(ax, "angle", path), ax, path)
     alpha_z = check_angle(quantity(az, "angle", path), az, path)
     if abs(math.sin(alpha_z)) < _SINGULAR:
-        raise StrapcalError(
-            path,
-            where(az),
-            (
-                f"alpha_z = {math.degrees(alpha_z):g} deg is the singularity of the axis "
-                "parameterisation e = [cos aZ, -sin aZ cos aX, sin aZ sin aX] (eq. 7): alpha_x "
-                "is undefined there. Rotate the body frame so that no sensitive axis lies "
-                "along body x"
-            ),
-        )
+        # Along body ±x the paper's α_X is undefined: α_X then only orients the
+        # nominal frame in which δ1, δ2 and the cross terms are measured, and
+        # tolerances on alpha_x / alpha_z have nothing to bound.
+        for t in children(elem, "tolerance"):
+            if t.get("parameter", "") in ("alpha_x", "alpha_z"):
+                raise StrapcalError(
+                    path,
+                    where(t),
+                    "a channel along body x (alpha_z = 0 or 180 deg) has no paper angles "
+                    "alpha_x, alpha_z to bound: give the tolerance on delta_1 and delta_2 "
+                    "(the misalignment about the nominal axis)",
+                )
     return alpha_x, alpha_z
 
 

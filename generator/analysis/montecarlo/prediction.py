@@ -77,5 +77,10 @@ def canonical_prediction(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray
     for ch in errors.channels:
         beta = abs(ch.parameter("beta").value)
         sig = {p.name: p.sigma_total / (beta if p.name == "beta" else 1.0) for p in ch.physical}
+        # The paper's angles to the misalignment about the nominal, to first order:
+        # δ1 = Δα_Z, δ2 = sin α_Z0 · Δα_X (symbolic.nominal_view).
+        nominal = sf.device.channel(ch.channel)
+        sig["delta_1"] = sig.get("alpha_z", np.nan)
+        sig["delta_2"] = abs(np.sin(nominal.alpha_z)) * sig.get("alpha_x", np.nan)
         out[ch.channel] = np.array([sig.get(n, np.nan) for n in NAMES[ch.kind]])
     return out

@@ -19,7 +19,7 @@ from strapcal.analysis.montecarlo.runs import (
 )
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import ChannelSpec
-from strapcal.model.physical import NAMES, angle_deviation
+from strapcal.model.physical import NAMES, angle_deviation, k_row_from_physical, physical_values
 from strapcal.service import ServiceFile
 from strapcal.simulate.forward import TrueChannel
 from strapcal.simulate.truth import Truth
@@ -61,10 +61,15 @@ class MonteCarloReport:
     notes: tuple[str, ...]
 
 
-def true_values(kind: str, t: TrueChannel) -> np.ndarray:
-    """The truth's physical parameters in NAMES[kind] order (SI)."""
+def true_values(kind: str, t: TrueChannel, nominal: tuple[float, float]) -> np.ndarray:
+    """The truth's physical parameters in NAMES[kind] order (SI): the view about the
+    nominal axis of the truth's exact linear K row (its cross terms are in the frame
+    of its own axis, the view's in the nominal frame)."""
+    names = NAMES[kind]
     cross = t.rate_cross if kind == "accelerometer" else (t.tau, t.rho, t.epsilon)
-    return np.array([t.mu, t.beta, t.alpha_x, t.alpha_z, *cross])
+    params = {"mu": t.mu, "beta": t.beta, "alpha_x": t.alpha_x, "alpha_z": t.alpha_z}
+    params.update(zip(names[4:7], cross))
+    return physical_values(kind, k_row_from_physical(kind, params), nominal)[0]
 
 
 def relative_errors(kind: str, values: np.ndarray, truth: np.ndarray) -> np.ndarray:
@@ -72,7 +77,7 @@ def relative_errors(kind: str, values: np.ndarray, truth: np.ndarray) -> np.ndar
     err = np.asarray(values, dtype=float) - truth
     names = NAMES[kind]
     err[..., names.index("beta")] /= abs(truth[names.index("beta")])
-    for a in _ANGLES:
+    for a in (n for n in _ANGLES if n in names):
         k = names.index(a)
         err[..., k] = [angle_deviation(v, truth[k]) for v in np.atleast_1d(values[..., k])]
     return err
@@ -112,14 +117,15 @@ def run_montecarlo(
 
 def _stack(ctx: Context, estimates: list[RunEstimates]) -> dict[str, dict[str, np.ndarray]]:
     """method → channel → (runs, P) errors against the truth."""
-    truths = {c.id: (c.kind, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
+    truths = {c.id: (c, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
     out: dict[str, dict[str, np.ndarray]] = {}
     for method in METHODS:
         out[method] = {}
         for cid in estimates[0].values[method]:
-            kind, t = truths[cid]
+            c, t = truths[cid]
             values = np.array([e.values[method][cid] for e in estimates])
-            out[method][cid] = relative_errors(kind, values, true_values(kind, t))
+            tv = true_values(c.kind, t, (c.alpha_x, c.alpha_z))
+            out[method][cid] = relative_errors(c.kind, values, tv)
     return out
 
 
@@ -129,12 +135,12 @@ def _rows(
     predicted: dict[str, dict[str, np.ndarray]],
     units: dict[str, tuple[str, ...]],
 ) -> tuple[ParameterSpread, ...]:
-    truths = {c.id: (c.kind, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
+    truths = {c.id: (c, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
     rows = []
     for method in METHODS:
         for cid, err in errors[method].items():
-            kind, t = truths[cid]
-            tv = true_values(kind, t)
+            c, t = truths[cid]
+            kind, tv = c.kind, true_values(c.kind, t, (c.alpha_x, c.alpha_z))
             for k, name in enumerate(NAMES[kind]):
                 e = err[:, k]
                 if not np.all(np.isfinite(e)):

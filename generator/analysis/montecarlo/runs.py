@@ -11,7 +11,7 @@ from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonica
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
 from strapcal.model.kinematics import StandErrors
-from strapcal.model.physical import NAMES, physical_view
+from strapcal.model.physical import NAMES, physical_values, physical_view
 from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.simulate.inmemory import InMemoryRun, fit_in_memory, fixed_degree
@@ -66,8 +66,11 @@ def regression_values(service: ServiceFile, fits: Sequence[ChannelFit]) -> dict[
     out = {}
     for f in fits:
         if f.kind in NAMES:
+            ch = service.device.channel(f.channel)
             out[f.channel] = np.array(
-                physical_view(f.kind, linear_row(f)[0], channel=f.channel).values
+                physical_view(
+                    f.kind, linear_row(f)[0], nominal=(ch.alpha_x, ch.alpha_z), channel=f.channel
+                ).values
             )
     return out
 
@@ -91,7 +94,12 @@ def canonical_values(ctx: Context, run: InMemoryRun) -> dict[str, np.ndarray]:
     out = {}
     for ch in result.channels:
         names = NAMES[ch.kind]
-        out[ch.channel] = np.array([ch.physical.get(n, np.nan) for n in names])
+        phys = dict(ch.physical)
+        # The misalignment about the nominal axis, from the canonical K row itself.
+        nominal = service.device.channel(ch.channel)
+        view = physical_values(ch.kind, np.array(ch.k_row), (nominal.alpha_x, nominal.alpha_z))[0]
+        phys.update({n: float(view[names.index(n)]) for n in ("delta_1", "delta_2")})
+        out[ch.channel] = np.array([phys.get(n, np.nan) for n in names])
     return out
 
 

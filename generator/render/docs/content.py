@@ -163,6 +163,7 @@ def nominal_table(sf: ServiceFile, f: Formatter, w: Words) -> Table:
             ("alpha_z", ch.alpha_z, "rad"),
         ]
         noms += [(n, 0.0, "rad/s/(m/s^2)") for n in ("tau", "rho", "epsilon") if _tolerance(ch, n)]
+        noms += [(n, 0.0, "rad") for n in ("delta_1", "delta_2") if _tolerance(ch, n)]
         attr = {"mu": "bias", "beta": "scale", "alpha_x": "alpha_x", "alpha_z": "alpha_z"}
         for name, value, unit in noms:
             tol = _tolerance(ch, name)

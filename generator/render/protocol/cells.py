@@ -21,6 +21,8 @@ _PARAMETER_MATH = {
     "epsilon": "epsilon",
     "alpha_x": "alpha_X",
     "alpha_z": "alpha_Z",
+    "delta_1": "delta_1",
+    "delta_2": "delta_2",
     "rate_cross_1": "kappa_(omega 1)",
     "rate_cross_2": "kappa_(omega 2)",
     "rate_cross_3": "kappa_(omega 3)",

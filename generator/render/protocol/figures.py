@@ -31,6 +31,8 @@ _SYMBOLS = {
     "epsilon": "ε",
     "alpha_x": "α_X",
     "alpha_z": "α_Z",
+    "delta_1": "δ_1",
+    "delta_2": "δ_2",
 }
 
 

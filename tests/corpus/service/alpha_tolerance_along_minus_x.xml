@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- expect: Rotate the body frame -->
+<!-- expect: give the tolerance on delta_1 -->
 <service-file xmlns="urn:strapcal:service:1" format="1">
   <device id="mini" type="test unit" model="M-1" serial="0001">
     <channel id="A1" kind="accelerometer" reading="lsb">
@@ -7,6 +7,7 @@
       <alpha-z unit="deg">180</alpha-z>
       <scale unit="m/s^2">1e-4</scale>
       <noise-density unit="ug/sqrt(Hz)">20</noise-density>
+      <tolerance parameter="alpha_z" unit="deg">0.1</tolerance>
     </channel>
     <channel id="G1" kind="gyro">
       <alpha-x unit="deg">90</alpha-x>
