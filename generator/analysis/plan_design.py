@@ -121,7 +121,9 @@ def plan_design(
         if name in immune:
             dR.append(np.zeros_like(R))
             continue
-        h = _STEP * scale.get(name, 1.0)
+        # R is linear in g and Ω_E: any step is exact, one of 0 (a bench without
+        # Earth rate) is not a step.
+        h = _STEP * (scale.get(name, 1.0) or 1.0)
         plus = _plan_inputs(service, temps, chi, StandErrors(**{name: h}))
         minus = _plan_inputs(service, temps, chi, StandErrors(**{name: -h}))
         dR.append((plus - minus) / (2.0 * h))

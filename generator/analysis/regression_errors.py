@@ -22,7 +22,15 @@ from dataclasses import dataclass
 import numpy as np
 from strapcal.analysis.plan_design import PlanDesign, coefficient_sensitivity
 from strapcal.errors import StrapcalError
-from strapcal.model.physical import NAMES, physical_view, view_jacobian
+from strapcal.model.physical import (
+    NAMES,
+    PAPER_ANGLES,
+    angle_deviation,
+    paper_jacobian,
+    paper_view_defined,
+    physical_view,
+    view_jacobian,
+)
 from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS, ParameterErrors
 from strapcal.service import Channel, ServiceFile, StandAccuracy
 from strapcal.service.features import Feature, evaluate, parse_feature
@@ -44,7 +52,18 @@ _UNITS: dict[str, dict[str, str]] = {
         "epsilon": "rad/s/(m/s^2)",
     },
 }
-_COMMON_UNITS = {"beta": "1", "delta_1": "rad", "delta_2": "rad"}
+_COMMON_UNITS = {
+    "beta": "1",
+    "delta_1": "rad",
+    "delta_2": "rad",
+    "alpha_x": "rad",
+    "alpha_z": "rad",
+}
+
+
+def parameter_names(kind: str, nominal: tuple[float, float]) -> tuple[str, ...]:
+    """NAMES[kind], then the paper's alpha_x, alpha_z where they are defined."""
+    return NAMES[kind] + (PAPER_ANGLES if paper_view_defined(nominal) else ())
 
 
 def accuracy_vector(accuracy: StandAccuracy) -> np.ndarray:
@@ -62,6 +81,10 @@ def physical_jacobian(
     view = physical_view(kind, np.asarray(k_linear, dtype=float), nominal=nominal)
     J = view_jacobian(kind, np.asarray(k_linear, dtype=float), nominal)
     values = np.array(view.values)
+    if paper_view_defined(nominal):  # the paper's angles as two more rows
+        paper, J_paper = paper_jacobian(kind, np.asarray(k_linear, dtype=float))
+        paper[0] = nominal[0] + angle_deviation(paper[0], nominal[0])
+        values, J = np.concatenate([values, paper]), np.vstack([J, J_paper])
     b = PARAMETERS[kind].index("beta")
     J[b] /= values[b]
     return values, J
@@ -134,11 +157,16 @@ def _parsed(
 
 
 def _linear_index(feats: tuple[Feature, ...], where: str) -> np.ndarray:
+    """S (7, F): the linear sub-row is S·K; a linear term the channel model drops
+    (held at 0) is a zero row."""
     names = [f.name for f in feats]
-    missing = [n for n in CANONICAL_FEATURES if n not in names]
-    if missing:
-        raise StrapcalError("", where, f"the row lacks the linear terms {missing}")
-    return np.array([names.index(n) for n in CANONICAL_FEATURES])
+    S = np.zeros((len(CANONICAL_FEATURES), len(names)))
+    for i, n in enumerate(CANONICAL_FEATURES):
+        if n in names:
+            S[i, names.index(n)] = 1.0
+    if not S.any():
+        raise StrapcalError("", where, "the row has no linear terms")
+    return S
 
 
 def channel_errors(
@@ -163,19 +191,19 @@ def channel_errors(
         if any(f.exponents[6] for f in feats) and design.R.shape[1] < 8:
             raise StrapcalError("", where, "temperature terms need a design with T")
         lin = _linear_index(feats, where)
-        values, J = physical_jacobian(ch.kind, K[lin], (ch.alpha_x, ch.alpha_z))
+        values, J = physical_jacobian(ch.kind, lin @ K, (ch.alpha_x, ch.alpha_z))
         dK = coefficient_sensitivity(design, feats, K, where)
         b_coef, R_rms = eq19_bound(evaluate(feats, design.R), design.weight, K, float(residual_rms))
     except StrapcalError as exc:
         raise StrapcalError(service.path, where, exc.reason) from None
-    names = PARAMETERS[ch.kind]
+    names = parameter_names(ch.kind, (ch.alpha_x, ch.alpha_z))
     units = tuple({**_COMMON_UNITS, **_UNITS[ch.kind]}[n] for n in names)
     # Delta method: Cov_p = J·Cov_K·Jᵀ over the linear sub-row.
-    sigma_noise = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, C[np.ix_(lin, lin)], J), 0.0))
+    sigma_noise = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, lin @ C @ lin.T, J), 0.0))
     # Eq. 19 for p: the worst case of the coefficient bounds, Σ_j |∂p/∂K_j|·b_j.
-    bound = np.abs(J) @ b_coef[lin]
+    bound = np.abs(J) @ (lin @ b_coef)
     return ChannelErrors(
-        ch.id, ch.kind, names, units, values, sigma_noise, J @ dK[lin], bound, dK, b_coef, R_rms
+        ch.id, ch.kind, names, units, values, sigma_noise, J @ (lin @ dK), bound, dK, b_coef, R_rms
     )
 
 

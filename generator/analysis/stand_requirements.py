@@ -215,9 +215,12 @@ def nominal_analyses(service: ServiceFile) -> list[ChannelErrors]:
         feats = spec.features(spec.degree or spec.max_degree)
         names = tuple(f.name for f in feats)
         K = np.zeros(len(feats))
-        K[[names.index(n) for n in CANONICAL_FEATURES]] = k_row_from_physical(
+        nominal_row = k_row_from_physical(
             ch.kind, {"mu": ch.bias, "beta": ch.scale, "alpha_x": ch.alpha_x, "alpha_z": ch.alpha_z}
         )
+        for n, value in zip(CANONICAL_FEATURES, nominal_row):
+            if n in names:  # a dropped linear term is held at 0
+                K[names.index(n)] = value
         sigma = ch.noise_density * math.sqrt(service.interface.sample_rate) / ch.scale
         where = f"line {ch.line}: channel {ch.id}"
         X = evaluate(feats, design.R)

@@ -47,9 +47,13 @@ def parameter_units(kind: str) -> dict[str, str]:
 
 
 def linear_part(fit: Fit) -> tuple[np.ndarray, np.ndarray]:
-    """The degree-1 K row [K1, K_a, K_ω] of a fit and its covariance (7, 7)."""
-    idx = [fit.features.index(n) for n in _LINEAR]
-    return fit.coefficients[idx], fit.covariance[np.ix_(idx, idx)]
+    """The degree-1 K row [K1, K_a, K_ω] of a fit and its covariance (7, 7); a linear
+    term the channel model drops is held at 0 (σ 0)."""
+    S = np.zeros((len(_LINEAR), len(fit.features)))
+    for i, n in enumerate(_LINEAR):
+        if n in fit.features:
+            S[i, fit.features.index(n)] = 1.0
+    return S @ fit.coefficients, S @ fit.covariance @ S.T
 
 
 def _nominal(ch: Channel, name: str) -> float:

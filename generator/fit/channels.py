@@ -41,10 +41,11 @@ class ChannelSpec:
     residual_flag_sigma: float = 5.0
     with_temperature: bool = False
     position_bias: float = 0.0  # σ of a bias constant within a position, reading units
+    drop: tuple[str, ...] = ()  # features left out (ChannelModel.drop)
 
     def features(self, degree: int) -> tuple[Feature, ...]:
         """The channel's features at `degree`."""
-        return feature_set(degree, self.nonlinear, self.terms, self.with_temperature)
+        return feature_set(degree, self.nonlinear, self.terms, self.with_temperature, self.drop)
 
     def degrees(self) -> range:
         """The degrees cross-validation scores: 1..max_degree (and a fixed degree)."""
@@ -118,6 +119,7 @@ def specs_from_service(
                 service.model.residual_flag_sigma,
                 with_temperature,
                 ch.bias_instability / abs(ch.scale),
+                cm.drop,
             )
         )
     return out

@@ -213,6 +213,18 @@ def angle_deviation(value: float, nominal: float) -> float:
     return float((value - nominal + np.pi) % (2.0 * np.pi) - np.pi)
 
 
+def paper_jacobian(kind: str, k_linear: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The paper's (α_X, α_Z) (2,) of a linear K row and ∂(α_X, α_Z)/∂K (2, 7), rad;
+    the caller checks `paper_view_defined` first."""
+    _check_kind(kind)
+    k = np.asarray(k_linear, dtype=float).reshape(-1)
+    f_val, f_jac = _paper_functions(kind)
+    return (
+        np.asarray(f_val(*k), dtype=float).reshape(-1),
+        np.asarray(f_jac(*k), dtype=float).reshape(2, 7),
+    )
+
+
 def view_jacobian(kind: str, k_linear: np.ndarray, nominal: Nominal) -> np.ndarray:
     """J = ∂(physical parameters)/∂(K row), (7, 7), rows in NAMES[kind] order."""
     _check_kind(kind)

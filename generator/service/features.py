@@ -86,9 +86,11 @@ def feature_set(
     nonlinear: tuple[str, ...] = (),
     terms: tuple[str, ...] | None = None,
     with_temperature: bool = False,
+    drop: tuple[str, ...] = (),
 ) -> tuple[Feature, ...]:
     """The features of a channel at `degree`: linear terms, then the monomials of
-    degree 2..`degree` of the `nonlinear` inputs, or of `terms` up to that degree."""
+    degree 2..`degree` of the `nonlinear` inputs, or of `terms` up to that degree;
+    without the features named in `drop`."""
     feats = list(linear_features(with_temperature))
     if terms is not None:
         extra = [parse_feature(t) for t in terms]
@@ -96,9 +98,11 @@ def feature_set(
     else:
         for d in range(2, degree + 1):
             feats += monomials(nonlinear, d)
+    gone = {parse_feature(t) for t in drop}
     seen: dict[Feature, None] = {}
     for f in feats:
-        seen.setdefault(f, None)
+        if f not in gone:
+            seen.setdefault(f, None)
     return tuple(seen)
 
 

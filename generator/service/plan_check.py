@@ -57,8 +57,29 @@ def _need(ok: bool, plan: etree._Element, path: str, reason: str) -> None:
         raise StrapcalError(path, where(plan), f"the plan cannot determine the model: {reason}")
 
 
+def check_section_dwells(service: ServiceFile, plan_elem: etree._Element, path: str) -> None:
+    """Refuse a rotation position whose section (sample range of a "sections" layout)
+    and plan dwell disagree by more than 1.5 sample periods: its rate is
+    total angle ÷ dwell, so a wrong dwell would scale every gyro reading of it."""
+    fs = service.interface.sample_rate
+    ranges = {name: count for name, _, count in service.interface.layout.ranges}
+    for p in service.plan.positions:
+        if p.kind != "rotation" or p.name not in ranges:
+            continue
+        section = ranges[p.name] / fs
+        if abs(section - p.duration) > 1.5 / fs:
+            raise StrapcalError(
+                path,
+                f"line {p.line}: position {p.name}" if p.line else where(plan_elem),
+                f"rotation section of {ranges[p.name]} samples is {section:g} s at "
+                f"{fs:g} Hz but the plan's dwell is {p.duration:g} s: the turn rate "
+                "(total angle ÷ dwell) would be wrong; make the dwell the section's length",
+            )
+
+
 def check_plan(service: ServiceFile, plan_elem: etree._Element, path: str) -> None:
     """Refuse a plan that cannot determine the model the service file asks for."""
+    check_section_dwells(service, plan_elem, path)
     plan, stand = service.plan, service.stand
     statics = [p for p in plan.positions if p.kind == "static"]
     moving = [p for p in plan.positions if p.kind != "static"]
@@ -97,7 +118,9 @@ def check_plan(service: ServiceFile, plan_elem: etree._Element, path: str) -> No
                 f"rate but the plan has only {distinct} distinct body rates (direction x rate); "
                 "add dynamic positions at more body directions (edges, corners) or rates",
             )
-        n_feat = len(feature_set(cm.degree or cm.max_degree, cm.nonlinear, cm.terms, temperature))
+        n_feat = len(
+            feature_set(cm.degree or cm.max_degree, cm.nonlinear, cm.terms, temperature, cm.drop)
+        )
         _need(
             n_feat <= len(plan.positions),
             plan_elem,

@@ -20,7 +20,8 @@ class ChannelModel:
     the plan has temperature). `degree` None means: choose 1..`max_degree` by
     cross-validation. Degree d adds all monomials of degree 2..d of the inputs in
     `nonlinear` ("a", "w", "T"), unless `terms` names the extra monomials
-    explicitly (e.g. ("w_x^2", "w_x*w_y", "w_z^3")).
+    explicitly (e.g. ("w_x^2", "w_x*w_y", "w_z^3")). `drop` names features left
+    out of the fit, linear ones included (an accelerometer's w_x, w_y, w_z).
     """
 
     channel: str
@@ -28,6 +29,7 @@ class ChannelModel:
     max_degree: int = 3
     nonlinear: tuple[InputName, ...] = ()
     terms: tuple[str, ...] | None = None
+    drop: tuple[str, ...] = ()  # feature names left out (held at 0), linear ones included
 
 
 @dataclass(frozen=True)

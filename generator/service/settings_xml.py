@@ -21,18 +21,35 @@ def model_from_xml(elem: etree._Element, device: Device, path: str) -> ModelSett
                 parse_feature(t)
             except ValueError as exc:
                 raise StrapcalError(path, where(terms_elem), str(exc)) from None
+        drop = tuple(cm.get("drop", "").split())
+        for t in drop:
+            try:
+                parse_feature(t)
+            except ValueError as exc:
+                raise StrapcalError(path, where(cm), f"drop: {exc}") from None
         degree = cm.get("degree", "1")
         for cid in cm.get("channels", "").split():
             if cid not in ids:
                 raise StrapcalError(path, where(cm), f"channel-model names unknown channel {cid!r}")
             if cid in given:
                 raise StrapcalError(path, where(cm), f"channel {cid!r} has two channel-models")
+            own = {"accelerometer": "a_", "gyro": "w_", "temperature": "T"}
+            kind = next(ch.kind for ch in device.channels if ch.id == cid)
+            kept = [t for t in drop if t.startswith(own[kind]) and parse_feature(t).degree == 1]
+            if kept:
+                raise StrapcalError(
+                    path,
+                    where(cm),
+                    f"drop names {' '.join(kept)}, the own input of {kind} channel {cid}: "
+                    "its sensitivity cannot be left out",
+                )
             given[cid] = ChannelModel(
                 cid,
                 None if degree == "auto" else int(degree),
                 int(cm.get("max-degree", "3")),
                 tuple(cm.get("nonlinear", "").split()),
                 terms,
+                drop,
             )  # type: ignore[arg-type]
     averaging = opt_quantity(elem, "averaging-time", "time", path, 50.0) or 0.0
     if averaging <= 0.0:

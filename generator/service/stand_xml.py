@@ -20,8 +20,19 @@ from strapcal.service.xmlsafe import (
 
 def stand_from_xml(elem: etree._Element, path: str) -> Stand:
     """The `Stand` of a validated <stand> element; angles rad, g m/s^2, rates rad/s."""
+    earth_rate = req_quantity(elem, "earth-rate", "angular-rate", path)
     lat_elem = child(elem, "latitude")
-    latitude = quantity(lat_elem, "angle", path)
+    if lat_elem is None:
+        if earth_rate != 0.0:
+            raise StrapcalError(
+                path,
+                where(child(elem, "earth-rate")),
+                f"earth-rate is {earth_rate:g} rad/s but the stand has no <latitude>: "
+                "give the site latitude, or earth-rate 0 to leave the Earth rate out",
+            )
+        latitude = 0.0  # unused: Ω_E = 0 makes R_G0 = 0 whatever φ is (eq. 2)
+    else:
+        latitude = quantity(lat_elem, "angle", path)
     if abs(latitude) > math.pi / 2 * (1 + 1e-12):
         raise StrapcalError(path, where(lat_elem), "latitude must lie within +-90 deg")
     g = req_quantity(elem, "g", "acceleration", path)
@@ -36,7 +47,7 @@ def stand_from_xml(elem: etree._Element, path: str) -> Stand:
         elem.get("name", ""),
         latitude,
         g,
-        req_quantity(elem, "earth-rate", "angular-rate", path),
+        earth_rate,
         lever,  # type: ignore[arg-type]
         *_kinematics(kin, path),
         accuracy=_accuracy(child(elem, "accuracy"), path),

@@ -9,10 +9,11 @@ from dataclasses import dataclass
 import numpy as np
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
 from strapcal.errors import StrapcalError
+from strapcal.fit.assemble import linear_part
 from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
 from strapcal.model.kinematics import StandErrors
 from strapcal.model.physical import NAMES, physical_values, physical_view
-from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS
+from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.simulate.inmemory import InMemoryRun, fit_in_memory, fixed_degree
 from strapcal.simulate.truth import Truth
@@ -57,8 +58,7 @@ def draw_stand_errors(service: ServiceFile, seq: np.random.SeedSequence) -> Stan
 
 def linear_row(fit: ChannelFit) -> tuple[np.ndarray, np.ndarray]:
     """The linear sub-row of a fit (CANONICAL_FEATURES order) and its covariance."""
-    idx = [fit.features.index(n) for n in CANONICAL_FEATURES]
-    return fit.coefficients[idx], fit.covariance[np.ix_(idx, idx)]
+    return linear_part(fit)
 
 
 def regression_values(service: ServiceFile, fits: Sequence[ChannelFit]) -> dict[str, np.ndarray]:
