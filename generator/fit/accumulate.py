@@ -237,6 +237,21 @@ class Accumulator:
         part.mean += delta * (b / n)
         part.count = n
 
+    def integrate(self, position: str, white: np.ndarray) -> None:
+        """Keep only the section mean of `position` (the integral formulation of a
+        rotation by a known angle): its features enter through their means over the
+        section, so the rate profile within it does not. Its readings' scatter about
+        their mean (which holds the profile) is replaced by its white-noise part,
+        (n − 1)·σ² per channel, `white` (C,) = σ² in reading units², so the residual
+        variance and its n − 1 degrees of freedom stay consistent; the first-difference
+        sums are set to the same σ²."""
+        part = self._parts[position]
+        p = len(self.features)
+        white = np.asarray(white, dtype=float)
+        part.M2[:] = 0.0
+        part.M2[p:, p:] = np.diag(white * max(part.count - 1, 0))
+        part.diff_sq = 2.0 * white * part.n_diff
+
     def stats(self, position_subset: Sequence[str] | None = None) -> NormalStats:
         """The moments summed over `position_subset` (names; None: every position)."""
         names = self.positions if position_subset is None else tuple(position_subset)
