@@ -35,7 +35,7 @@ def warm_cache(service: ServiceFile) -> Warmed:
     from strapcal.analysis.canonical.positions import find_canonical
     from strapcal.model import derived
     from strapcal.model.jacobians import model_jacobians
-    from strapcal.model.physical import NAMES
+    from strapcal.model.physical import NAMES, PAPER_ANGLES
     from strapcal.model.view_source import view_functions
 
     derived.clear_memory()
@@ -43,7 +43,8 @@ def warm_cache(service: ServiceFile) -> Warmed:
     for kind in kinds:
         for view in ("instant", "full-turn"):
             model_jacobians(service.stand, kind, view)
-        view_functions(kind, NAMES[kind])
+        view_functions(kind, NAMES[kind], "nominal")
+        view_functions(kind, PAPER_ANGLES, "paper")
     notes = []
     try:
         subset = find_canonical(

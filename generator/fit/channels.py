@@ -42,10 +42,11 @@ class ChannelSpec:
     with_temperature: bool = False
     position_bias: float = 0.0  # σ of a bias constant within a position, reading units
     resolution: float = 0.0  # Δ, one step of the reading (reading units; 0: unquantised)
+    drop: tuple[str, ...] = ()  # features left out (ChannelModel.drop)
 
     def features(self, degree: int) -> tuple[Feature, ...]:
         """The channel's features at `degree`."""
-        return feature_set(degree, self.nonlinear, self.terms, self.with_temperature)
+        return feature_set(degree, self.nonlinear, self.terms, self.with_temperature, self.drop)
 
     def degrees(self) -> range:
         """The degrees cross-validation scores: 1..max_degree (and a fixed degree)."""
@@ -127,6 +128,7 @@ def specs_from_service(
                 with_temperature,
                 ch.bias_instability / abs(ch.scale),
                 1.0 if ch.reading == "lsb" else 0.0,
+                cm.drop,
             )
         )
     return out

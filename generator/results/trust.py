@@ -78,7 +78,8 @@ def _parameter_problems(r: Results) -> list[str]:
             continue
         k = np.array([f.coefficients[f.features.index(n)] for n in _LINEAR])
         try:
-            view = physical_view(f.kind, k, channel=f.channel).as_dict()
+            nominal = (f.nominal_alpha_x, f.nominal_alpha_z)
+            view = physical_view(f.kind, k, nominal=nominal, channel=f.channel).as_dict()
         except StrapcalError as err:
             out.append(f"channel {f.channel}: its K row has no physical view ({err.reason})")
             continue

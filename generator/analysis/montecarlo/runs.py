@@ -12,10 +12,11 @@ import numpy as np
 from strapcal import results as R
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
 from strapcal.errors import StrapcalError
+from strapcal.fit.assemble import linear_part
 from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
 from strapcal.model.kinematics import StandErrors
 from strapcal.model.physical import NAMES
-from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS
+from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.stand_model import variance_split
 from strapcal.simulate.inmemory import fit_in_memory, fixed_degree, simulated_raw
@@ -78,8 +79,7 @@ def draw_stand_errors(
 
 def linear_row(fit: ChannelFit) -> tuple[np.ndarray, np.ndarray]:
     """The linear sub-row of a fit (CANONICAL_FEATURES order) and its covariance."""
-    idx = [fit.features.index(n) for n in CANONICAL_FEATURES]
-    return fit.coefficients[idx], fit.covariance[np.ix_(idx, idx)]
+    return linear_part(fit)
 
 
 def printed(results: R.Results) -> tuple[dict[str, dict], dict[str, dict]]:

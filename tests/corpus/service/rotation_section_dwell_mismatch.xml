@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- expect: Rotate the body frame -->
+<!-- expect: rotation section of 32 samples is 3.2 s at 10 Hz but the plan's dwell is 10 s -->
 <service-file xmlns="urn:strapcal:service:1" format="1">
   <device id="mini" type="test unit" model="M-1" serial="0001">
     <channel id="A1" kind="accelerometer" reading="lsb">
       <alpha-x unit="deg">0</alpha-x>
-      <alpha-z unit="deg">180</alpha-z>
+      <alpha-z unit="deg">0</alpha-z>
       <scale unit="m/s^2">1e-4</scale>
       <noise-density unit="ug/sqrt(Hz)">20</noise-density>
     </channel>
@@ -17,7 +17,7 @@
   </device>
   <interface>
     <sample-rate unit="Hz">10</sample-rate>
-    <layout><file-per-position pattern="pos{index:03d}.csv"/></layout>
+    <layout><sections file="log.csv"><range position="R1" first="0" count="32"/></sections></layout>
     <text delimiter=",">
       <column name="t" type="float64" role="timestamp" unit="s"/>
       <column name="a1" type="int32" role="reading" channel="A1"/>
@@ -37,6 +37,10 @@
     <dynamic-grid directions="+x +y +z">
       <rates unit="deg/s">30 -30</rates>
     </dynamic-grid>
+    <position kind="rotation" name="R1" direction="+z">
+      <total-angle unit="deg">90</total-angle>
+      <dwell unit="s">10</dwell>
+    </position>
   </plan>
   <model>
     <averaging-time unit="s">10</averaging-time>
