@@ -108,8 +108,16 @@ def _apply_problems(r: Results) -> list[str]:
         if mine.get(row.channel) != row:
             return [f"the apply model's row of channel {row.channel} is not its fitted K row"]
     try:
+        # The limits are not compared here (only the structure and the solves), so
+        # the stored ones, or neutral ones, serve to rebuild the model.
+        sigma = m.limits.residual_sigma if m.limits else (1.0,) * len(r.fits)
         again = build_apply_model(
-            [(f.channel, f.kind) for f in r.fits], rows, m.gauss_newton_steps, "results"
+            [(f.channel, f.kind) for f in r.fits],
+            rows,
+            m.gauss_newton_steps,
+            "results",
+            residual_sigma=sigma,
+            magnitude={"a": 1.0, "w": 1.0, "T": 1.0},
         )
     except StrapcalError as err:
         return [f"the fitted rows give no apply model ({err.reason})"]

@@ -18,11 +18,12 @@ from strapcal.fit.channels import ChannelFit
 from strapcal.results import CANONICAL_FEATURES
 
 
-def combined_parts(fit: ChannelFit) -> dict[str, np.ndarray]:
+def combined_parts(fit: ChannelFit, nominal: tuple[float, float]) -> dict[str, np.ndarray]:
     """Per part ("noise", "bias", "stand", "total"): the 1σ of each physical parameter
-    (PARAMETERS[kind] order; β relative, others SI)."""
+    (PARAMETERS[kind] order, then the paper angles where defined; β relative, others
+    SI); `nominal` the channel's nominal (α_X0, α_Z0), rad."""
     lin = [fit.features.index(n) for n in CANONICAL_FEATURES]
-    _, J = physical_jacobian(fit.kind, fit.coefficients[lin])
+    _, J = physical_jacobian(fit.kind, fit.coefficients[lin], nominal)
     total = fit.covariance
     noise = fit.noise_covariance if fit.noise_covariance is not None else total
     bias = fit.correlated_covariance if fit.correlated_covariance is not None else 0.0 * total

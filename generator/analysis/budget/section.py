@@ -75,7 +75,7 @@ def budget_section(
         analyses.append(analysis)
         canon = _canonical_sigma(canonical, fit.channel) if canonical else None
         params += combined_parameter_errors(
-            parameter_errors(analysis, accuracy, canon), combined_parts(fit)
+            parameter_errors(analysis, accuracy, canon), combined_parts(fit, (chan.nominal_alpha_x, chan.nominal_alpha_z))
         )
     ids = [c.id for c in service.device.channels]
     measured = [c for c in chans if c.kind in ("accelerometer", "gyro")]
