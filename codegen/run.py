@@ -101,6 +101,31 @@ def _check_masks(model: ApplyModel, source: str) -> None:
             raise StrapcalError(source, where, "pinv has a non-finite entry")
 
 
+def _check_limits(model: ApplyModel, source: str) -> None:
+    """The status limits exist, fit the model's sizes and are positive and finite."""
+    lim = model.limits
+    where = "apply-model, limits"
+    if lim is None:
+        raise StrapcalError(
+            source,
+            "apply-model",
+            "no limits (the results file predates them): recalibrate to generate apply code",
+        )
+    C, U, A = len(model.channels), len(model.unknowns), len(model.auxiliary)
+    sizes = {
+        "residual-sigma": (lim.residual_sigma, C),
+        "output-range": (lim.output_range, U),
+        "auxiliary-range": (lim.auxiliary_range, A),
+        "chi2-threshold": (lim.chi2_threshold, max(C - U, 0)),
+        "step-tolerance": ((lim.step_tolerance,), 1),
+    }
+    for name, (values, n) in sizes.items():
+        if len(values) != n:
+            raise StrapcalError(source, f"{where}, {name}", f"{len(values)} values, need {n}")
+        if not all(math.isfinite(v) and v > 0.0 for v in values):
+            raise StrapcalError(source, f"{where}, {name}", "a value is not positive and finite")
+
+
 def check_apply_model(model: ApplyModel, source: str) -> None:
     """Raise StrapcalError (naming `source` and the element) unless `model` is
     consistent enough to emit: rows, inputs, mask tables, step count."""
@@ -122,6 +147,7 @@ def check_apply_model(model: ApplyModel, source: str) -> None:
         )
     _check_rows(model, source)
     _check_masks(model, source)
+    _check_limits(model, source)
 
 
 def generate_code(

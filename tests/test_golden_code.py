@@ -8,6 +8,7 @@ import importlib.util
 from pathlib import Path
 
 import golden
+import numpy as np
 import pytest
 from strapcal.cli.app import main
 from strapcal.codegen.run import generate_code
@@ -145,3 +146,35 @@ def test_golden_helper_updates_a_tree(tmp_path: Path, monkeypatch) -> None:
     assert (ref / "a.c").read_text() == "new\n"
     monkeypatch.delenv(golden.UPDATE_ENV)
     golden.compare_tree(ref, produced)
+
+
+def test_results_without_limits_are_a_user_error(tmp_path: Path, capsys) -> None:
+    text = (EXAMPLES_DIR / "bdus-d" / "results.xml").read_text()
+    start, end = text.index("<limits"), text.index("</limits>") + len("</limits>")
+    path = tmp_path / "old.xml"
+    path.write_text(text[:start] + text[end:])
+    assert main(["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "o")]) == 1
+    assert "old.xml" in (err := capsys.readouterr().err) and "recalibrate" in err
+
+
+def test_limits_come_from_the_fit_and_the_plan() -> None:
+    """Independent of the derivation code: σ equals each fit's residual σ, the
+    output range is twice the largest rate / acceleration norm the plan applies."""
+    from strapcal.model.apply.limits import RANGE_MARGIN
+    from strapcal.model.kinematics import input_vectors
+    from strapcal.results.read import load_results
+    from strapcal.service.loader import load_service_file
+
+    for example in REGENERATE.EXAMPLES:
+        r = load_results(EXAMPLES_DIR / example / "results.xml")
+        service = load_service_file(str(EXAMPLES_DIR / example / "service.xml"))
+        lim = r.apply_model.limits
+        assert lim.residual_sigma == tuple(f.residual_sigma for f in r.fits)
+        peak = {"a": 0.0, "w": 0.0}
+        for pos in service.plan.positions:
+            t = np.linspace(0.0, pos.duration, 101) if pos.kind != "static" else np.zeros(1)
+            R = input_vectors(service.stand, pos, t, None, np.full(t.shape, 293.15))
+            peak["a"] = max(peak["a"], np.linalg.norm(R[:, 1:4], axis=1).max())
+            peak["w"] = max(peak["w"], np.linalg.norm(R[:, 4:7], axis=1).max())
+        for name, value in zip(r.apply_model.unknowns, lim.output_range):
+            assert value == pytest.approx(RANGE_MARGIN * max(peak[name[0]], 1.0), rel=1e-3)
