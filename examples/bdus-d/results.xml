@@ -1231,6 +1231,12 @@
         </pinv>
       </mask-table>
     </masks>
+    <limits step-tolerance="0.4497042728513305" false-alarm="1e-06">
+      <residual-sigma>4.539230920810948 4.507770415930626 4.504468905299224 4.497042728513305</residual-sigma>
+      <output-range>4.188910765648842 4.188910765648842 4.188910765648842</output-range>
+      <auxiliary-range>19.63104 19.63104 19.63104</auxiliary-range>
+      <chi2-threshold>23.928126976934827</chi2-threshold>
+    </limits>
   </apply-model>
   <verdict passed="true">
     <channels>

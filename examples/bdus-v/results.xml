@@ -1415,6 +1415,12 @@
         </pinv>
       </mask-table>
     </masks>
+    <limits step-tolerance="0.39562258180812737" false-alarm="1e-06">
+      <residual-sigma>4.034188230334176 4.1022848579050315 4.011496300686348 3.9562258180812733</residual-sigma>
+      <output-range>6.9814375685182 6.9814375685182 6.9814375685182</output-range>
+      <auxiliary-range>19.63104 19.63104 19.63104</auxiliary-range>
+      <chi2-threshold>23.928126976934827</chi2-threshold>
+    </limits>
   </apply-model>
   <verdict passed="true">
     <channels>

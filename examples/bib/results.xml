@@ -2300,6 +2300,12 @@
         </pinv>
       </mask-table>
     </masks>
+    <limits step-tolerance="2.53156831477567e-07" false-alarm="1e-06">
+      <residual-sigma>2.5315683147756697e-06 2.6744455534092335e-06 2.675886870188836e-06 1.001427562542404 1.0035521590801608 0.9999586394012542</residual-sigma>
+      <output-range>19.631040000000002 19.631040000000002 19.631040000000002 2.0 2.0 2.0</output-range>
+      <auxiliary-range></auxiliary-range>
+      <chi2-threshold></chi2-threshold>
+    </limits>
   </apply-model>
   <verdict passed="true">
     <channels>
