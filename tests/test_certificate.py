@@ -4,6 +4,7 @@ in the PDF's text layer, in English and Russian; an overdue reference is marked.
 from __future__ import annotations
 
 import dataclasses
+import subprocess
 
 import pytest
 from strapcal.render import i18n
@@ -118,3 +119,21 @@ def test_overdue_reference_is_marked(files) -> None:  # noqa: F811
     assert tab is not None and "OVERDUE at the date of test" in str(tab.rows)
     assert str(tab.rows).count("OVERDUE") == 1
     assert overdue("2025-02-02", "2025-02-03") and not overdue("2025-02-03", "2025-02-03")
+
+
+def test_attachments_extract_to_the_same_bytes(rendered, files, tmp_path) -> None:  # noqa: F811
+    from strapcal.render.dcc.write import dcc_bytes
+
+    (tmp_path / "p.pdf").write_bytes(rendered["en"].pdf)
+    subprocess.run(
+        ["pdfdetach", "-saveall", "p.pdf"], cwd=tmp_path, check=True, capture_output=True
+    )
+    assert (tmp_path / "results.xml").read_bytes() == files["hostile"].read_bytes()
+    dcc = (tmp_path / "dcc.xml").read_bytes()
+    assert dcc == rendered["en"].dcc == dcc_bytes(load_results(files["hostile"]))
+
+
+@pytest.mark.parametrize("lang", LANGS)
+def test_pdf_a_3b(rendered, lang) -> None:  # noqa: F811
+    pdf = rendered[lang].pdf
+    assert b"<pdfaid:part>3</pdfaid:part>" in pdf and b"<pdfaid:conformance>B<" in pdf

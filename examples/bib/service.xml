@@ -181,7 +181,7 @@
     <approver role="QA engineer">Demo QA</approver>
   </protocol>
   <certificate number-pattern="SC-{year}-{serial}-{seq:04d}" sequence="17" issued="2025-02-05" decision-rule="simple">
-    <laboratory name="Демонстрационная калибровочная лаборатория" address="Москва, ул. Примерная, д. 1" accreditation="RA.RU.000000 (демо)"/>
+    <laboratory name="Демонстрационная калибровочная лаборатория" address="Москва, ул. Примерная, д. 1" accreditation="RA.RU.000000 (демо)" country="RU"/>
     <customer name="Демонстрационный заказчик" address="Москва, пр. Примерный, д. 2"/>
     <test start="2025-02-03" end="2025-02-04" location="Зал поворотных стендов, помещение 101">
       <environment temperature-min="20.5" temperature-max="21.8" humidity-min="38" humidity-max="45"/>

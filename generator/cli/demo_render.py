@@ -12,7 +12,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from strapcal.render.docs.document import write_docs
-from strapcal.render.protocol.document import write_protocol
+from strapcal.render.protocol.document import dcc_path, write_protocol
 from strapcal.render.protocol.sign import SignRequest, sign_protocol
 from strapcal.render.signing import DEMO_MARK, make_demo_identity
 
@@ -52,11 +52,14 @@ def demo_outputs(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
     code = out / "generated" if (out / "generated").is_dir() else None
     for lang in ("en", "ru"):
         path = out / f"protocol-{lang}.pdf"
-        write_protocol(results_path, path, lang, code, demo=DEMO_MARK)
+        rendered = write_protocol(results_path, path, lang, code, demo=DEMO_MARK)
         yield f"protocol ({lang}): {path}"
+        if rendered.dcc is not None:
+            yield f"digital calibration certificate ({lang}): {dcc_path(path)}"
     signed = out / "protocol-en-signed.pdf"
     cas = _sign_demo(out / "protocol-en.pdf", signed, out / "demo-keys")
     trust = " ".join(f"--trust {c}" for c in cas)
-    yield f"signed (DEMO keys, passphrase {DEMO_PASSPHRASE.decode()!r}): {signed}; check: strapcal verify {signed} {trust}"
+    secret = DEMO_PASSPHRASE.decode()
+    yield f"signed (DEMO keys, passphrase {secret!r}): {signed}; check: strapcal verify {signed} {trust}"
     write_docs(results_path, out / "docs", None)
     yield f"documentation: {out / 'docs'}"

@@ -60,25 +60,32 @@ def _signed_line(outcome) -> str:
 
 @command("protocol", "render the calibration protocol (PDF) from a results file", _protocol_args)
 def _protocol(args: argparse.Namespace) -> int:
-    from strapcal.render.protocol.document import write_protocol
+    from strapcal.atomic import write_bytes
+    from strapcal.render.protocol.document import dcc_path, render_protocol, write_protocol
     from strapcal.render.protocol.sign import sign_protocol
 
     out = Path(args.out)
     code = Path(args.code) if args.code else None
     if not args.sign:
-        write_protocol(Path(args.results), out, args.lang, code)
+        rendered = write_protocol(Path(args.results), out, args.lang, code)
         print(f"protocol: {out}")
+        if rendered.dcc is not None:
+            print(f"digital calibration certificate: {dcc_path(out)}")
         return 0
     req = _request(args, args.sign)  # ask before the render, not after it
+    rendered = render_protocol(Path(args.results), args.lang, code)
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.", suffix=".unsigned.pdf")
     os.close(fd)
     try:
-        write_protocol(Path(args.results), Path(tmp), args.lang, code)
+        Path(tmp).write_bytes(rendered.pdf)
         outcome = sign_protocol(Path(tmp), out, req)
     finally:
         os.unlink(tmp)
     print(f"protocol: {out} (signed, {_signed_line(outcome)})")
+    if rendered.dcc is not None:
+        write_bytes(dcc_path(out), rendered.dcc)
+        print(f"digital calibration certificate: {dcc_path(out)}")
     return 0
 
 

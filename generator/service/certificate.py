@@ -16,11 +16,13 @@ DecisionRule = Literal["simple", "guarded"]
 
 @dataclass(frozen=True)
 class Party:
-    """A laboratory or a customer: name, address, accreditation (the lab's, may be empty)."""
+    """A laboratory or a customer: name, address, accreditation (the lab's, may be empty),
+    country (ISO 3166-1 alpha-2, may be empty; the DCC needs the lab's)."""
 
     name: str
     address: str = ""
     accreditation: str = ""
+    country: str = ""
 
 
 @dataclass(frozen=True)

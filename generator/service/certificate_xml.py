@@ -43,7 +43,12 @@ def _number(elem: etree._Element, year: str, device: str, serial: str, path: str
 def _party(elem: etree._Element | None) -> Party:
     if elem is None:
         return Party("")
-    return Party(elem.get("name", ""), elem.get("address", ""), elem.get("accreditation", ""))
+    return Party(
+        elem.get("name", ""),
+        elem.get("address", ""),
+        elem.get("accreditation", ""),
+        elem.get("country", ""),
+    )
 
 
 def _kelvin(value: str | None) -> float | None:

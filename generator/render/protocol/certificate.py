@@ -29,6 +29,15 @@ def last_test_date(r: Results) -> str:
     return c.test_end if c is not None else ""
 
 
+def test_period(r: Results) -> tuple[str, str]:
+    """(first, last) date of test, YYYY-MM-DD: the data's date for both, else the
+    certificate's start and end; ("", "") when neither is known."""
+    if r.header.test_date:
+        return r.header.test_date[:10], r.header.test_date[:10]
+    c = r.header.certificate
+    return (c.test_start, c.test_end or c.test_start) if c is not None else ("", "")
+
+
 def overdue(due: str, tested: str) -> bool:
     """True when a reference due on `due` had expired by `tested` (ISO dates compare as text)."""
     return bool(due and tested) and due < tested

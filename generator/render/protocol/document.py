@@ -23,6 +23,7 @@ from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.render import i18n
 from strapcal.render.protocol.analysis import hash_table
+from strapcal.render.protocol.attach import PDF_STANDARD, attachments
 from strapcal.render.protocol.certificate import certificate_dates, certificate_section
 from strapcal.render.protocol.context import sections
 from strapcal.render.protocol.format import Formatter
@@ -56,6 +57,7 @@ class Rendered:
     pdf: bytes
     formatter: Formatter
     boxes: list[SignatureBox] = field(default_factory=list)
+    dcc: bytes | None = None  # the DCC twin, also attached to the PDF
 
 
 def protocol_date(r: Results) -> ProtocolDate:
@@ -175,11 +177,14 @@ def render_protocol(
         r, hashlib.sha256(data).hexdigest(), lang, code, demo
     )
     # Keywords do not change the layout: query the boxes first, then compile with them.
+    att = attachments(r, data)
+    files = {**files, **att.files}
+    source += "\n" + att.typst
     when = document_date(r, date) or UNDATED
     boxes = signature_boxes(source.replace("#strapcal-keywords#", "()"), files=files, date=when)
     source = source.replace("#strapcal-keywords#", keywords(boxes, date))
-    pdf = compile_pdf(source, files=files, date=when)
-    return Rendered(source, files, date, pdf, f, boxes)
+    pdf = compile_pdf(source, files=files, date=when, pdf_standards=(PDF_STANDARD,))
+    return Rendered(source, files, date, pdf, f, boxes, att.dcc)
 
 
 def write_protocol(
@@ -189,7 +194,15 @@ def write_protocol(
     code_dir: Path | None = None,
     demo: str = "",
 ) -> Rendered:
-    """Render and write the PDF atomically to `out`; returns what was rendered."""
+    """Render and write the PDF atomically to `out`, and its DCC beside it
+    (`dcc_path(out)`) when the results have a certificate; returns what was rendered."""
     rendered = render_protocol(results_path, lang, code_dir, demo)
     write_bytes(out, rendered.pdf)
+    if rendered.dcc is not None:
+        write_bytes(dcc_path(out), rendered.dcc)
     return rendered
+
+
+def dcc_path(pdf: Path) -> Path:
+    """Where the DCC of the protocol `pdf` is written: `name.dcc.xml` beside it."""
+    return Path(pdf).with_suffix(".dcc.xml")

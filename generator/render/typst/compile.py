@@ -184,6 +184,7 @@ def compile_pdf(
     date: dt.datetime | dt.date | _Undated | None = None,
     font_paths: Sequence[Path] = (),
     strict: bool = True,
+    pdf_standards: Sequence[str] = (),
 ) -> bytes:
     """Compile Typst `source` to PDF bytes, the same bytes for the same inputs.
 
@@ -193,7 +194,7 @@ def compile_pdf(
     SOURCE_DATE_EPOCH (see `source_date`), or none for `UNDATED`; line numbers in
     Typst messages are one more than in `source` (the date line comes first). Typst errors, font
     warnings, missing glyphs and (when `strict`) any other warning raise
-    StrapcalError.
+    StrapcalError. `pdf_standards` (e.g. "a-3b") makes Typst check and mark the PDF.
     """
     with _prepared(source, root, files, date) as (main, when):
         pdf, warnings = typst.compile_with_warnings(
@@ -202,6 +203,7 @@ def compile_pdf(
             font_paths=[str(p) for p in font_paths],
             ignore_system_fonts=True,
             timestamp=when,
+            pdf_standards=list(pdf_standards),
         )
     _check_warnings(warnings, strict)
     missing = missing_glyphs(pdf)

@@ -1,0 +1,214 @@
+"""Write a results file's certificate as a PTB Digital Calibration Certificate (DCC 3.3.0).
+
+Values are the results file's floats written the same way (repr: bit-exact), in
+SI with D-SI 2.2.1 units; each parameter carries its expanded uncertainty
+U = k·u (k = 2, coverage probability 0.95) and, where toleranced, the conformity
+under the certificate's decision rule. Only a results file with a certificate
+(number, laboratory with a country, dates of test) can have a DCC.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from lxml import etree
+from strapcal.atomic import write_bytes
+from strapcal.errors import StrapcalError
+from strapcal.render.dcc.units import d_si_unit
+from strapcal.render.protocol.certificate import test_period
+from strapcal.render.protocol.conformity import decision_rule
+from strapcal.results import Results
+from strapcal.results.certificate import CertificateRecord
+from strapcal.results.decision import COVERAGE_FACTOR, decide, expanded
+from strapcal.results.write import format_float
+from strapcal.service.certificate import Party
+
+DCC = "https://ptb.de/dcc"
+SI = "https://ptb.de/si"
+_D, _S = f"{{{DCC}}}", f"{{{SI}}}"
+_CONFORMITY = {
+    "pass": "pass",
+    "fail": "fail",
+    "conditional-pass": "conditionalPass",
+    "conditional-fail": "conditionalFail",
+}
+_DATE = re.compile(r"^\d{4}-\d{2}-\d{2}$")
+COVERAGE_PROBABILITY = 0.95  # for k = 2 and a normal distribution (GUM G.2.3)
+
+
+def _el(parent: etree._Element, tag: str, text: str | None = None) -> etree._Element:
+    ns = _S if tag.startswith("si:") else _D
+    e = etree.SubElement(parent, ns + tag.split(":", 1)[-1])
+    if text is not None:
+        e.text = text
+    return e
+
+
+def _text(parent: etree._Element, tag: str, text: str) -> etree._Element:
+    """A dcc:textType / richContentType element holding one content."""
+    e = _el(parent, tag)
+    _el(e, "content", text)
+    return e
+
+
+def _location(parent: etree._Element, p: Party) -> None:
+    loc = _el(parent, "location")
+    if p.country:
+        _el(loc, "countryCode", p.country)
+    _text(loc, "further", p.address or "—")
+
+
+def _contact(parent: etree._Element, tag: str, p: Party) -> None:
+    c = _el(parent, tag)
+    _text(c, "name", p.name)
+    _location(c, p)
+
+
+def _real(parent: etree._Element, value: float, unit: str, U: float | None) -> None:
+    real = _el(parent, "si:real")
+    _el(real, "si:value", format_float(value))
+    _el(real, "si:unit", unit)
+    if U is not None:
+        mu = _el(_el(real, "si:measurementUncertaintyUnivariate"), "si:expandedMU")
+        _el(mu, "si:valueExpandedMU", format_float(U))
+        _el(mu, "si:coverageFactor", format_float(COVERAGE_FACTOR))
+        _el(mu, "si:coverageProbability", format_float(COVERAGE_PROBABILITY))
+
+
+def _core(admin: etree._Element, r: Results, c: CertificateRecord, lang: str) -> None:
+    start, end = test_period(r)
+    if not (_DATE.match(start) and _DATE.match(end)):
+        raise StrapcalError("results", "date of test", f"not YYYY-MM-DD: {start!r} … {end!r}")
+    core = _el(admin, "coreData")
+    _el(core, "countryCodeISO3166_1", c.laboratory.country)
+    _el(core, "usedLangCodeISO639_1", lang)
+    _el(core, "mandatoryLangCodeISO639_1", lang)
+    _el(core, "uniqueIdentifier", c.number)
+    _el(core, "beginPerformanceDate", start)
+    _el(core, "endPerformanceDate", end)
+    _el(core, "performanceLocation", "laboratory")
+    _el(core, "issueDate", c.issued or end)
+
+
+def _administrative(root: etree._Element, r: Results, c: CertificateRecord, lang: str) -> None:
+    h = r.header
+    admin = _el(root, "administrativeData")
+    sw = _el(_el(admin, "dccSoftware"), "software")
+    _text(sw, "name", "strapcal")
+    _el(sw, "release", h.tool_version)
+    _core(admin, r, c, lang)
+    item = _el(_el(admin, "items"), "item")
+    _text(item, "name", f"{h.device.type} {h.device.model}".strip())
+    ids = _el(item, "identifications")
+    for issuer, value, name in (
+        ("manufacturer", h.device.serial, "serial number"),
+        ("customer", h.device.id, "device identifier"),
+    ):
+        i = _el(ids, "identification")
+        _el(i, "issuer", issuer)
+        _el(i, "value", value)
+        _text(i, "name", name)
+    _contact(_el(admin, "calibrationLaboratory"), "contact", c.laboratory)
+    persons = _el(admin, "respPersons")
+    people = [("calibration engineer", h.protocol.operator)]
+    people += [(a.role, a.name) for a in h.protocol.approvers]
+    for k, (role, name) in enumerate(people):
+        rp = _el(persons, "respPerson")
+        _text(_el(rp, "person"), "name", name)
+        _el(rp, "role", role)
+        _el(rp, "mainSigner", "true" if k == len(people) - 1 else "false")
+    cust = _el(admin, "customer")
+    _text(cust, "name", c.customer.name)
+    _location(cust, c.customer)
+    st = _el(_el(admin, "statements"), "statement")
+    _text(st, "name", "decision rule")
+    rule = "guarded acceptance, w = U" if c.decision_rule == "guarded" else "simple acceptance"
+    _text(
+        st,
+        "declaration",
+        f"ILAC-G8:09/2019 {rule}; U = k·u, k = 2; "
+        f"procedure {h.service_file.path} SHA-256 {h.service_file.sha256}",
+    )
+
+
+def _equipment(mr: etree._Element, c: CertificateRecord) -> None:
+    if not c.references:
+        return
+    eqs = _el(mr, "measuringEquipments")
+    for ref in c.references:
+        eq = _el(eqs, "measuringEquipment")
+        _text(eq, "name", f"{ref.role}: {ref.name}")
+        _text(eq, "description", f"calibration certificate {ref.certificate}, due {ref.due}")
+        i = _el(_el(eq, "identifications"), "identification")
+        _el(i, "issuer", "calibrationLaboratory")
+        _el(i, "value", ref.serial or "—")
+
+
+def _environment(mr: etree._Element, c: CertificateRecord) -> None:
+    e = c.environment
+    pairs = [
+        ("ambient temperature, lowest", e.temperature_min, r"\kelvin"),
+        ("ambient temperature, highest", e.temperature_max, r"\kelvin"),
+        ("relative humidity, lowest", e.humidity_min, r"\percent"),
+        ("relative humidity, highest", e.humidity_max, r"\percent"),
+    ]
+    pairs = [p for p in pairs if p[1] is not None]
+    if not pairs:
+        return
+    conds = _el(mr, "influenceConditions")
+    for name, value, unit in pairs:
+        cond = _el(conds, "influenceCondition")
+        _text(cond, "name", name)
+        _real(_el(_el(cond, "data"), "quantity"), float(value), unit, None)  # type: ignore[arg-type]
+
+
+def dcc_tree(r: Results) -> etree._ElementTree:
+    """The DCC of `r` as an lxml tree; StrapcalError when `r` has no certificate."""
+    c = r.header.certificate
+    if c is None:
+        raise StrapcalError("results", "header", "no <certificate> in the service file: no DCC")
+    if not c.laboratory.country:
+        raise StrapcalError("results", "header.certificate.laboratory", "no country: no DCC")
+    lang = r.header.protocol.language
+    root = etree.Element(_D + "digitalCalibrationCertificate", nsmap={"dcc": DCC, "si": SI})
+    root.set("schemaVersion", "3.3.0")
+    _administrative(root, r, c, lang)
+    rule = decision_rule(r)
+    results = _el(root, "measurementResults")
+    for i, fit in enumerate(r.fits):
+        mr = _el(results, "measurementResult")
+        _text(mr, "name", f"channel {fit.channel} ({fit.kind})")
+        _equipment(mr, c)
+        _environment(mr, c)
+        lst = _el(mr, "results")
+        for k, p in enumerate(fit.parameters):
+            res = _el(lst, "result")
+            _text(res, "name", p.name)
+            q = _el(_el(res, "data"), "quantity")
+            U = expanded(p.sigma)
+            _real(q, p.value, d_si_unit(p.unit, f"fits[{i}].parameters[{k}].unit"), U)
+            if p.tolerance is None:
+                continue
+            md = _el(_el(q, "measurementMetaData"), "metaData")
+            _text(md, "name", "conformity")
+            _text(
+                md,
+                "declaration",
+                f"nominal {format_float(p.nominal)}, tolerance on |value − nominal| "
+                f"{format_float(p.tolerance)} ({p.unit or '1'})",
+            )
+            _el(md, "conformity", _CONFORMITY[decide(p.value - p.nominal, U, p.tolerance, rule)])
+    return etree.ElementTree(root)
+
+
+def dcc_bytes(r: Results) -> bytes:
+    """The DCC XML document (UTF-8, declaration, pretty-printed): same results, same bytes."""
+    return etree.tostring(dcc_tree(r), xml_declaration=True, encoding="UTF-8", pretty_print=True)
+
+
+def write_dcc(r: Results, out: Path) -> bytes:
+    """Write the DCC of `r` atomically to `out`; returns its bytes."""
+    data = dcc_bytes(r)
+    write_bytes(Path(out), data)
+    return data
