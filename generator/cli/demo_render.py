@@ -60,6 +60,7 @@ def demo_outputs(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
     cas = _sign_demo(out / "protocol-en.pdf", signed, out / "demo-keys")
     trust = " ".join(f"--trust {c}" for c in cas)
     secret = DEMO_PASSPHRASE.decode()
-    yield f"signed (DEMO keys, passphrase {secret!r}): {signed}; check: strapcal verify {signed} {trust}"
+    check = f"strapcal verify {signed} {trust}"
+    yield f"signed (DEMO keys, passphrase {secret!r}): {signed}; check: {check}"
     write_docs(results_path, out / "docs", None)
     yield f"documentation: {out / 'docs'}"
