@@ -97,7 +97,10 @@ def test_o_people_and_roles(texts, files, lang) -> None:  # noqa: F811
 
 @pytest.mark.parametrize("lang", LANGS)
 def test_7_8_4_environment_uncertainty_traceability(texts, cert, lang) -> None:
-    _has(texts[lang], i18n.word("environment", lang), "293.6", "294.9", "38.0", "45.0")
+    numbers = ["293.6", "294.9", "38.0", "45.0"]  # K and %RH: 20.5…21.8 °C, 38…45 %
+    if lang == "ru":
+        numbers = [n.replace(".", ",") for n in numbers]  # decimal comma, GOST 8.417
+    _has(texts[lang], i18n.word("environment", lang), *numbers)
     _has(texts[lang], i18n.word("coverage", lang), i18n.word("decision-rule", lang))
     _has(texts[lang], i18n.word("references", lang))
     for ref in cert.references:

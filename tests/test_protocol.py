@@ -147,7 +147,7 @@ def pdf_text(pdf: bytes, tmp: Path) -> str:
     return text.replace("\u200b", "")
 
 
-_NUMBER = re.compile(r"(?<![\w.·])[−-]?\d+(?:\.\d+)?(?:·10[−-]?\d+)?(?![\w])")
+_NUMBER = re.compile(r"(?<![\w.,·])[−-]?\d+(?:[.,]\d+)?(?:·10[−-]?\d+)?(?![\w])")  # ru: comma
 
 
 def _tokens(text: str) -> list[str]:

@@ -111,7 +111,7 @@
              max-nonfinite-fraction="0.001" min-samples-kept-fraction="0.95"/>
   </interface>
 
-  <stand name="three-axis rate table">
+  <stand name="трёхосный поворотный стенд">
     <latitude unit="deg">55.7558</latitude>
     <g unit="m/s^2">9.81552</g>
     <earth-rate unit="rad/s">7.292115e-5</earth-rate>
@@ -176,9 +176,9 @@
   </model>
 
   <protocol language="ru">
-    <operator>Demo operator</operator>
-    <organisation>strapcal example</organisation>
-    <approver role="QA engineer">Demo QA</approver>
+    <operator>Демо-оператор</operator>
+    <organisation>пример strapcal</organisation>
+    <approver role="Инженер ОТК">Демо-контролёр</approver>
   </protocol>
   <certificate number-pattern="SC-{year}-{serial}-{seq:04d}" sequence="17" issued="2025-02-05" decision-rule="simple">
     <laboratory name="Демонстрационная калибровочная лаборатория" address="Москва, ул. Примерная, д. 1" accreditation="RA.RU.000000 (демо)" country="RU"/>

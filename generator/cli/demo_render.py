@@ -11,10 +11,11 @@ from __future__ import annotations
 from collections.abc import Iterator
 from pathlib import Path
 
+from strapcal.render import i18n
 from strapcal.render.docs.document import write_docs
 from strapcal.render.protocol.document import dcc_path, write_protocol
 from strapcal.render.protocol.sign import SignRequest, sign_protocol
-from strapcal.render.signing import DEMO_MARK, make_demo_identity
+from strapcal.render.signing import make_demo_identity
 
 DEMO_PASSPHRASE = b"strapcal-demo"  # public, documented: demo keys only
 
@@ -52,7 +53,8 @@ def demo_outputs(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
     code = out / "generated" if (out / "generated").is_dir() else None
     for lang in ("en", "ru"):
         path = out / f"protocol-{lang}.pdf"
-        rendered = write_protocol(results_path, path, lang, code, demo=DEMO_MARK)
+        mark = i18n.word("demo-mark", lang)  # the same words as DEMO_MARK, in the language
+        rendered = write_protocol(results_path, path, lang, code, demo=mark)
         yield f"protocol ({lang}): {path}"
         if rendered.dcc is not None:
             yield f"digital calibration certificate ({lang}): {dcc_path(path)}"

@@ -84,4 +84,10 @@ CERTIFICATE_WORDS: dict[str, tuple[str, str]] = {
         "воспроизведение сертификата без письменного разрешения лаборатории не допускается.",
     ),
     "unit:ppm": ("ppm", "млн⁻¹"),
+    "check-tumble": ("tumble", "кантование"),
+    "demo-mark": ("DEMO — not for release", "ДЕМО — не для выпуска"),
+    "created-undated": (
+        "undated (SOURCE_DATE_EPOCH not set)",
+        "без даты (SOURCE_DATE_EPOCH не задан)",
+    ),
 }

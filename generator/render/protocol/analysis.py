@@ -89,12 +89,19 @@ def usage_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:
     return out
 
 
+def _check_name(name: str, source: str, f: Formatter, w: Words) -> TypstSafe:
+    """A check's name in the protocol's language ("tumble y/x" → the word, the axes)."""
+    if name.startswith("tumble "):
+        return TypstSafe(f"{w('check-tumble')} {markup(name.split(' ', 1)[1])}")
+    return f.text(name, source)
+
+
 def checks_table(r: Results, f: Formatter, w: Words) -> Table | None:
     """The canonical consistency checks (square-law term, D± versus S)."""
     rows = [
         [
             f.text(c.channel, f"canonical.checks[{k}].channel"),
-            f.text(c.name, f"canonical.checks[{k}].name"),
+            _check_name(c.name, f"canonical.checks[{k}].name", f, w),
             f.num(c.value, f"canonical.checks[{k}].value", c.unit),
             unit_text(c.unit, w),
         ]
@@ -213,13 +220,20 @@ def provenance_rows(r: Results, f: Formatter, w: Words, results_sha: str) -> Typ
         [
             (w("tool-version"), f.text(h.tool_version, "header.tool_version")),
             (w("format-version"), f.text(h.format_version, "header.format_version")),
-            (w("created-from"), f.text(h.created_from, "header.created_from")),
+            (w("created-from"), _created_from(h.created_from, f, w)),
             (w("model-hash"), _mono(f.text(h.model_hash, "header.model_hash"))),
             (w("service-file"), f.text(h.service_file.path, "header.service_file.path")),
             (w("service-sha"), _mono(f.text(h.service_file.sha256, "header.service_file.sha256"))),
             (w("results-sha"), _mono(f.text(results_sha, "sha256(results file)"))),
         ]
     )
+
+
+def _created_from(text: str, f: Formatter, w: Words) -> TypstSafe:
+    """What dated the results file; the fit stage's "undated" note in the protocol's language."""
+    if text == "undated (SOURCE_DATE_EPOCH not set)":
+        return w("created-undated")
+    return f.text(text, "header.created_from")
 
 
 def _mono(text: TypstSafe) -> TypstSafe:

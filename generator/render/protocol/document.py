@@ -133,7 +133,7 @@ def protocol_source(
     r: Results, results_sha: str, lang: str, code: tuple[FileHash, ...] = (), demo: str = ""
 ) -> tuple[str, dict[str, bytes], ProtocolDate, Formatter, TypstSafe]:
     """The Typst source (keywords still a placeholder `#strapcal-keywords#`), figures, date, log."""
-    f = Formatter()
+    f = Formatter(decimal="," if lang == "ru" else ".")  # GOST 8.417: decimal comma
     wm = lambda key: markup(i18n.word(key, lang))  # noqa: E731 - escaped word lookup
     date = protocol_date(r)
     if not date.recorded:

@@ -15,22 +15,23 @@ from strapcal.render import figures
 from strapcal.results import CHANNEL_PARAMETERS, STAND_PARAMETERS, ChannelFit, Results
 
 Word = Callable[[str], str]
+# Matplotlib mathtext: subscripts typeset, never a raw underscore in a label.
 _SYMBOLS = {
-    "g": "g",
-    "earth_rate": "Ω_E",
-    "rate": "Ω_c",
-    "latitude": "φ",
-    "psi_i": "ψ_I",
-    "psi_m": "ψ_M",
-    "psi_o": "ψ_O",
-    "chi": "χ",
-    "mu": "μ",
-    "beta": "β",
-    "tau": "τ",
-    "rho": "ρ",
-    "epsilon": "ε",
-    "alpha_x": "α_X",
-    "alpha_z": "α_Z",
+    "g": "$g$",
+    "earth_rate": r"$\Omega_E$",
+    "rate": r"$\Omega_c$",
+    "latitude": r"$\varphi$",
+    "psi_i": r"$\psi_I$",
+    "psi_m": r"$\psi_M$",
+    "psi_o": r"$\psi_O$",
+    "chi": r"$\chi$",
+    "mu": r"$\mu$",
+    "beta": r"$\beta$",
+    "tau": r"$\tau$",
+    "rho": r"$\rho$",
+    "epsilon": r"$\varepsilon$",
+    "alpha_x": r"$\alpha_X$",
+    "alpha_z": r"$\alpha_Z$",
 }
 
 

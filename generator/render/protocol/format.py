@@ -30,6 +30,7 @@ DISPLAY_UNITS: dict[str, tuple[str, float]] = {
     "rad/s per reading unit": ("(°/h) per reading unit", _DEG_H),
     "rad/s/(m/s^2)": ("(°/h)/(m/s²)", _DEG_H),
     "(m/s^2)/(rad/s)": ("(m/s²)/(°/h)", 1.0 / _DEG_H),
+    "m/s^2/(rad/s)": ("(m/s²)/(°/h)", 1.0 / _DEG_H),  # the same unit, one display
     "m/s^2": ("m/s²", 1.0),
     "m/s^2 per reading unit": ("(m/s²) per reading unit", 1.0),
     "rad/s:deg/h": ("°/h", _DEG_H),
@@ -81,6 +82,7 @@ class Formatted:
     digits: int
     text: str
     place: tuple[int, int] | None = None  # (decimals, exponent): rounded to an uncertainty
+    decimal: str = "."  # the decimal sign printed ("," in Russian, GOST 8.417)
 
 
 @dataclass(frozen=True)
@@ -93,16 +95,20 @@ class PrintedText:
 
 @dataclass
 class Formatter:
-    """Formats and logs every value a protocol prints."""
+    """Formats and logs every value a protocol prints; `decimal` is the decimal sign
+    (a comma for Russian: GOST 8.417, ESKD)."""
 
     numbers: list[Formatted] = field(default_factory=list)
     texts: list[PrintedText] = field(default_factory=list)
+    decimal: str = "."
 
     def num(self, value: float, source: str, unit: str = "", digits: int = DIGITS) -> TypstSafe:
         """`value` (SI `unit`) in the display unit, `digits` significant digits, logged."""
         scale = display_unit(unit)[1]
-        text = number(float(value) * scale, digits)
-        self.numbers.append(Formatted(source, float(value), scale, digits, str(text)))
+        text = TypstSafe(number(float(value) * scale, digits).replace(".", self.decimal))
+        self.numbers.append(
+            Formatted(source, float(value), scale, digits, str(text), decimal=self.decimal)
+        )
         return text
 
     def measured(
@@ -119,10 +125,16 @@ class Formatter:
             return self.num(value, f"{source}.value", unit), TypstSafe("\u2014")
         texts = []
         for x, src, sc in ((value, "value", scale), (u, "sigma", k * scale)):
-            text = _markup(rounded_text(float(x) * sc, place))
+            text = _markup(rounded_text(float(x) * sc, place).replace(".", self.decimal))
             self.numbers.append(
                 Formatted(
-                    f"{source}.{src}", float(x), sc, 0, text, (place.decimals, place.exponent)
+                    f"{source}.{src}",
+                    float(x),
+                    sc,
+                    0,
+                    text,
+                    (place.decimals, place.exponent),
+                    self.decimal,
                 )
             )
             texts.append(text)
@@ -156,7 +168,9 @@ def _markup(text: str) -> TypstSafe:
 def format_again(f: Formatted, value: float) -> str:
     """The text `Formatter` prints for `value` with the scale and digits of `f`."""
     if f.place is not None:
-        return str(_markup(rounded_text(value * f.scale, Place(*f.place))))
+        return str(_markup(rounded_text(value * f.scale, Place(*f.place)).replace(".", f.decimal)))
+    if f.digits != 0:
+        return str(number(value * f.scale, f.digits)).replace(".", f.decimal)
     return str(int(value)) if f.digits == 0 else str(number(value * f.scale, f.digits))
 
 

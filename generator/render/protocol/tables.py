@@ -66,7 +66,7 @@ def title_fields(r: Results, f: Formatter, w: Words, date: TypstSafe) -> TypstSa
 def site_rows(r: Results, f: Formatter, w: Words) -> TypstSafe:
     """Latitude, g, Earth rate, lever arm, conventions of the stand."""
     s = r.header.stand
-    arm = ", ".join(
+    arm = ("; " if f.decimal == "," else ", ").join(
         f.num(x, f"header.stand.lever_arm[{i}]", "m") for i, x in enumerate(s.lever_arm)
     )
     seq = " · ".join(
