@@ -191,7 +191,10 @@ def test_every_formatted_value_is_its_results_field(rendered, files) -> None:
         assert format_again(f, value) == f.text, f.source
     for t in rendered["en"].formatter.texts:
         if not t.source.startswith(("sha256", "code file", "SOURCE_DATE_EPOCH")):
-            assert resolve(r, t.source) == t.text, t.source
+            value = resolve(r, t.source)
+            if t.source.startswith("header.raw_files"):  # the annex prints 16 hex digits
+                value = value[: len(t.text)]
+            assert value == t.text, t.source
 
 
 def test_hostile_strings_print_literally(rendered, tmp_path) -> None:
@@ -219,7 +222,7 @@ def test_sections_from_the_data(rendered, files, tmp_path) -> None:
     assert f"positions used: {used.used} of {used.total}" in text
     assert "Positions with exclusions" in text  # the NaN faults
     assert "2025-02-03" in text and "date not recorded" not in text
-    assert r.header.raw_files[5].sha256 in text and r.header.service_file.sha256 in text
+    assert r.header.raw_files[5].sha256[:16] in text and r.header.service_file.sha256 in text
     names = {name for name in rendered["en"].files}
     assert {
         "fig-budget-gyro.svg",

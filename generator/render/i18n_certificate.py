@@ -85,6 +85,12 @@ CERTIFICATE_WORDS: dict[str, tuple[str, str]] = {
     ),
     "unit:ppm": ("ppm", "млн⁻¹"),
     "check-tumble": ("tumble", "кантование"),
+    "sha256-prefix": ("SHA-256 (first 16)", "SHA-256 (первые 16)"),
+    "annex": ("Annex A. Traceability", "Приложение А. Прослеживаемость"),
+    "annex-note": (
+        "Full SHA-256 digests of every file are in the results file attached to this PDF.",
+        "Полные значения SHA-256 всех файлов — в файле результатов, вложенном в этот PDF.",
+    ),
     "demo-mark": ("DEMO — not for release", "ДЕМО — не для выпуска"),
     "created-undated": (
         "undated (SOURCE_DATE_EPOCH not set)",

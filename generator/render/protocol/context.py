@@ -12,6 +12,7 @@ from typing import Any
 from strapcal.render.protocol import analysis as A
 from strapcal.render.protocol import conformity as C
 from strapcal.render.protocol import tables as T
+from strapcal.render.protocol.annex import compact_hash_table
 from strapcal.render.protocol.figures import (
     Figure,
     budget_figures,
@@ -129,7 +130,7 @@ def sections(
         "passed": r.verdict.passed,
         "verdict_text": _verdict_text(r, f, w),
         "provenance": A.provenance_rows(r, f, w, results_sha),
-        "raw_files": A.hash_table(r.header.raw_files, "header.raw_files", f, w),
+        "raw_files": compact_hash_table(r.header.raw_files, "header.raw_files", f, w),
         "code_files": None,
     }
     if r.generated_code:
