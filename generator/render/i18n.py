@@ -117,12 +117,6 @@ _WORDS: dict[str, tuple[str, str]] = {
     "created-from": ("Results dated by", "Источник даты результатов"),
     "current": ("Current (1σ)", "Текущая (1σ)"),
     "date-not-recorded": ("date not recorded", "дата не записана"),
-    "date-not-recorded-note": (
-        "The data record no date of test and SOURCE_DATE_EPOCH is not set: "
-        "the document is dated 1970-01-01.",
-        "Дата испытаний в данных не записана, SOURCE_DATE_EPOCH не задан: "
-        "документ датирован 1970-01-01.",
-    ),
     "device-id": ("Device identifier", "Идентификатор прибора"),
     "dof": ("degrees of freedom", "степеней свободы"),
     "dwell-s": ("Dwell, s", "Длительность, с"),

@@ -183,7 +183,9 @@ def render_protocol(
     when = document_date(r, date) or UNDATED
     boxes = signature_boxes(source.replace("#strapcal-keywords#", "()"), files=files, date=when)
     source = source.replace("#strapcal-keywords#", keywords(boxes, date))
-    pdf = compile_pdf(source, files=files, date=when, pdf_standards=(PDF_STANDARD,))
+    # PDF/A-3 needs a document date: an undated draft is not archived as PDF/A.
+    standards = () if when is UNDATED else (PDF_STANDARD,)
+    pdf = compile_pdf(source, files=files, date=when, pdf_standards=standards)
     return Rendered(source, files, date, pdf, f, boxes, att.dcc)
 
 

@@ -81,7 +81,7 @@ def sign_protocol(pdf_in: Path, pdf_out: Path, req: SignRequest) -> SignOutcome:
     """Sign the next free approval box of a protocol (incremental); returns what was signed."""
     marks = protocol_marks(pdf_in)
     n = marks.signatures
-    page, box = marks.boxes.get(n, (-1, None))  # no box recorded: signing.py's default place
+    page, box = marks.boxes.get(n, (-1, None))  # no box: stamp.default_box
     name = req.field or f"signature-{n + 1}"
     return sign_pdf(
         pdf_in,
