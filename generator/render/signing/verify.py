@@ -10,6 +10,7 @@ one before it (QA signs after the engineer). Offline: nothing is fetched.
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as dt
 import logging
 from collections.abc import Sequence
@@ -170,15 +171,14 @@ def _in_order(reports: list[SignatureReport]) -> list[SignatureReport]:
     """Mark a signature whose time precedes the previous signature's (revision order)."""
     out: list[SignatureReport] = []
     for r in reports:
-        prev = out[-1] if out else None
-        t, tp = (r.timestamp or r.signing_time), prev and (prev.timestamp or prev.signing_time)
-        if prev is not None and t is not None and tp is not None and t < tp:
-            why = (
-                f"out of order: signed {t.isoformat()}, before {prev.field_name} ({tp.isoformat()})"
-            )
-            r = SignatureReport(
-                **{**r.__dict__, "ok": False, "reason": "; ".join(x for x in (r.reason, why) if x)}
-            )
+        if out:
+            prev = out[-1]
+            t, tp = r.timestamp or r.signing_time, prev.timestamp or prev.signing_time
+            if t is not None and tp is not None and t < tp:
+                why = f"out of order: signed {t.isoformat()}, before {prev.field_name}"
+                why += f" ({tp.isoformat()})"
+                reason = "; ".join(x for x in (r.reason, why) if x)
+                r = dataclasses.replace(r, ok=False, reason=reason)
         out.append(r)
     return out
 
