@@ -45,28 +45,35 @@ def _trust(args: argparse.Namespace, out: Path, inputs: list) -> None:
 
 
 def protocol_command(args: argparse.Namespace) -> int:
-    """`strapcal protocol`: render (and optionally sign) the PDF."""
-    from strapcal.render.protocol.document import write_protocol
+    """`strapcal protocol`: render (and optionally sign) the PDF, and write the DCC."""
+    from strapcal.atomic import write_bytes
+    from strapcal.render.protocol.document import dcc_path, render_protocol, write_protocol
 
     out = Path(args.out)
     code = Path(args.code) if args.code else None
     _trust(args, out, [args.results])
     if not args.sign:
-        write_protocol(Path(args.results), out, args.lang, code)
+        rendered = write_protocol(Path(args.results), out, args.lang, code)
         print(f"protocol: {out}")
+        if rendered.dcc is not None:
+            print(f"digital calibration certificate: {dcc_path(out)}")
         return 0
     from strapcal.render.protocol.sign import sign_protocol  # pyHanko only when signing
 
     req = _request(args, args.sign)  # ask before the render, not after it
+    rendered = render_protocol(Path(args.results), args.lang, code)
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.", suffix=".unsigned.pdf")
     os.close(fd)
     try:
-        write_protocol(Path(args.results), Path(tmp), args.lang, code)
+        Path(tmp).write_bytes(rendered.pdf)
         outcome = sign_protocol(Path(tmp), out, req)
     finally:
         os.unlink(tmp)
     print(f"protocol: {out} (signed, {_signed_line(outcome)})")
+    if rendered.dcc is not None:
+        write_bytes(dcc_path(out), rendered.dcc)
+        print(f"digital calibration certificate: {dcc_path(out)}")
     return 0
 
 
