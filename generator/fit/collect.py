@@ -160,12 +160,20 @@ def collect(
     out = Collected(acc, [], {}, {}, {}, False)
     for pos, samples in zip(service.plan.positions, raw.positions):
         series = _Series() if pos.kind == "static" else None
-        mean, rate, logged, temperature, mean_r = _position_pass(
-            service, pos, samples, acc, series, with_temperature
-        )
+        with np.errstate(all="ignore"):  # a wild value is named below, never warned about
+            mean, rate, logged, temperature, mean_r = _position_pass(
+                service, pos, samples, acc, series, with_temperature
+            )
         if with_temperature:
             out.mean_temperature[pos.name] = temperature
         raw.check(samples.quality)
+        if not (np.isfinite(mean).all() and np.isfinite(mean_r).all() and np.isfinite(temperature)):
+            raise StrapcalError(
+                samples.quality.source,
+                f"position {pos.name}",
+                "a logged time, table angle, temperature or reading is so large that the "
+                "position's inputs overflow: a corrupted value",
+            )
         out.quality.append(samples.quality)
         out.means[pos.name] = mean
         out.mean_inputs[pos.name] = mean_r

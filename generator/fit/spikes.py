@@ -38,6 +38,8 @@ def check_spikes(
     if n < _MIN_SAMPLES:
         return
     X = R[:, :7]
+    if not (np.isfinite(X).all() and np.isfinite(readings).all()):
+        return  # non-finite inputs: `collect` names the position after its pass
     scale = np.maximum(np.abs(X).max(axis=0), 1e-300)
     with np.errstate(all="ignore"):
         coef, *_ = np.linalg.lstsq(X / scale, readings, rcond=1e-10)

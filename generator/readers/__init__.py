@@ -123,6 +123,42 @@ def _position(
     return PositionSamples(src.position.name, quality, chunks)
 
 
+def _refuse_copies(srcs: list[layout.Source], hashes: dict[str, str]) -> None:
+    """Two positions with byte-identical samples are one recording filed twice (a
+    copied file): real samples carry noise and never repeat. `hashes`: of whole files."""
+    seen: dict[str, layout.Source] = {}
+    for s in srcs:
+        if s.begin == 0 and s.end is None:
+            first = seen.setdefault(hashes[s.rel], s)
+            if first is not s and first.rel != s.rel:
+                raise StrapcalError(
+                    s.label,
+                    f"position {s.position.name}",
+                    f"its file is byte for byte that of position {first.position.name} "
+                    f"({first.label}): a copied or duplicated file?",
+                )
+            continue
+        h = hashlib.sha256()
+        with open(s.path, "rb") as f:
+            f.seek(s.begin)
+            left = None if s.end is None else s.end - s.begin
+            while left is None or left > 0:
+                data = f.read(1 << 20 if left is None else min(1 << 20, left))
+                if not data:
+                    break
+                h.update(data)
+                left = None if left is None else left - len(data)
+        key = h.hexdigest()
+        first = seen.setdefault(key, s)
+        if first is not s and s.end != s.begin:
+            raise StrapcalError(
+                s.label,
+                f"position {s.position.name}",
+                f"its samples are byte for byte those of position {first.position.name} "
+                f"({first.label}): a copied or duplicated file?",
+            )
+
+
 def read_data(
     service: ServiceFile,
     directory: str | Path,
@@ -147,12 +183,14 @@ def read_data(
     places: dict[str, dict[str, str]] = {s.position.name: {} for s in srcs}
     spans: dict[str, float] = {}
     rels = sorted({s.rel: s.path for s in srcs}.items())
+    hashes = {rel: sha256_file(path) for rel, path in rels}
+    _refuse_copies(srcs, hashes)
     return ServiceRawData(
         directory=str(directory),
         positions=[
             _position(s, iface, dec, chunk_samples, places[s.position.name], spans) for s in srcs
         ],
-        file_sha256={rel: sha256_file(path) for rel, path in rels},
+        file_sha256=hashes,
         limits=iface.quality,
         checksum_name=CHECKSUM_NAMES[iface.binary.checksum] if iface.binary else "no",
         places=places,
