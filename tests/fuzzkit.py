@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import dataclasses
 import re
-import shutil
 import struct
 from dataclasses import dataclass
 from functools import cache

@@ -57,7 +57,7 @@ def check_spikes(
             source,
             f"position {position}",
             f"{count} reading(s) depart from the position's own trend by more than "
-            f"{LIMIT:g} robust σ: channel {channels[c]} reads {readings[i, c]!r} at "
+            f"{LIMIT:g} robust σ: channel {channels[c]} reads {float(readings[i, c])!r} at "
             f"t = {float(time[i]):.6g} s, {float(z[i, c]):.3g} σ from the trend "
             "(a corrupted sample: a bit flip or an extreme value?)",
         )

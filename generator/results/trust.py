@@ -27,6 +27,7 @@ from strapcal.results.seal import seal_problem
 _ACCEPT = {"edited": False}
 _LINEAR = ("1", "a_x", "a_y", "a_z", "w_x", "w_y", "w_z")
 EDITED = "EDITED"
+_ACCEPT_HINT = "--accept-edited renders it marked EDITED"
 
 
 def accept_edited(flag: bool) -> None:
@@ -68,20 +69,33 @@ def _close(a: float, b: float) -> bool:
     return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-7, abs_tol=1e-12)
 
 
+def _view(kind: str, k: np.ndarray) -> dict[str, float]:
+    """μ, β, α_X, α_Z of a linear K row [K1, K_a, K_ω] (SPEC §3): β = 1/‖K_u‖,
+    e = β·K_u, μ = −β·K1, α_Z = acos(e_x), α_X = atan2(e_z, −e_y) (u = a or ω)."""
+    ku = k[1:4] if kind == "accelerometer" else k[4:7]
+    norm = float(np.linalg.norm(ku))
+    if not np.isfinite(norm) or norm == 0.0:
+        return {}
+    beta = 1.0 / norm
+    e = beta * ku
+    return {
+        "mu": -beta * float(k[0]),
+        "beta": beta,
+        "alpha_z": float(np.arccos(np.clip(e[0], -1.0, 1.0))),
+        "alpha_x": float(np.arctan2(e[2], -e[1])),
+    }
+
+
 def _parameter_problems(r: Results) -> list[str]:
-    """The physical parameters must be the view of the fitted K row (eq. 7-8)."""
-    from strapcal.model.physical import angle_deviation, physical_view
+    """μ, β, α_X, α_Z must be the view of the fitted K row (eq. 7-8)."""
+    from strapcal.model.physical import angle_deviation
 
     out = []
     for f in r.fits:
         if f.kind not in ("accelerometer", "gyro") or not set(_LINEAR) <= set(f.features):
             continue
         k = np.array([f.coefficients[f.features.index(n)] for n in _LINEAR])
-        try:
-            view = physical_view(f.kind, k, channel=f.channel).as_dict()
-        except StrapcalError as err:
-            out.append(f"channel {f.channel}: its K row has no physical view ({err.reason})")
-            continue
+        view = _view(f.kind, k)
         for p in f.parameters:
             if p.name not in view:
                 continue
@@ -153,6 +167,8 @@ def checked_results(data: bytes, name: str) -> Results:
 
     root = parse_checked(data, name)
     problems = [p for p in (seal_problem(root),) if p]
+    if problems and not _ACCEPT["edited"]:
+        raise StrapcalError(name, "", f"refused: {problems[0]}. {_ACCEPT_HINT}")
     r = results_from_root(root, name)
     problems += consistency_problems(r)
     if not problems:
@@ -164,7 +180,7 @@ def checked_results(data: bytes, name: str) -> Results:
             "refused: "
             + "; ".join(problems[:3])
             + (f" (and {len(problems) - 3} more)" if len(problems) > 3 else "")
-            + ". --accept-edited renders it marked EDITED",
+            + f". {_ACCEPT_HINT}",
         )
     return mark_edited(r, problems)
 
