@@ -69,12 +69,12 @@ def _request(args: argparse.Namespace, p12: str):
 
 @command("protocol", "render the calibration protocol (PDF) from a results file", _protocol_args)
 def _protocol(args: argparse.Namespace) -> int:
+    out = Path(args.out)
+    _trust(args, out, [args.results])
     from strapcal.render.protocol.document import write_protocol
     from strapcal.render.protocol.sign import sign_protocol
 
-    out = Path(args.out)
     code = Path(args.code) if args.code else None
-    _trust(args, out, [args.results])
     if not args.sign:
         write_protocol(Path(args.results), out, args.lang, code)
         print(f"protocol: {out}")

@@ -145,6 +145,11 @@ def _record(cls: type, el: etree._Element) -> Any:
     return cls(**kwargs)
 
 
+def parse_safe(data: bytes, name: str = "") -> etree._Element:
+    """The root of a results file after the safe parse (no DTD, no entities)."""
+    return _parse(data, name)
+
+
 def parse_checked(data: bytes, name: str = "") -> etree._Element:
     """The root of a results file after the safe parse and the XSD check."""
     root = _parse(data, name)

@@ -163,12 +163,13 @@ def mark_edited(r: Results, problems: list[str]) -> Results:
 def checked_results(data: bytes, name: str) -> Results:
     """The results in the bytes of a results file, after checking its seal and its
     consistency (see the module docstring). `name` names the file in messages."""
-    from strapcal.results.read import parse_checked, results_from_root
+    from strapcal.results.read import parse_checked, parse_safe, results_from_root
 
-    root = parse_checked(data, name)
-    problems = [p for p in (seal_problem(root),) if p]
+    # The seal first: it is cheap, and an edited file need not reach the schema.
+    problems = [p for p in (seal_problem(parse_safe(data, name)),) if p]
     if problems and not _ACCEPT["edited"]:
         raise StrapcalError(name, "", f"refused: {problems[0]}. {_ACCEPT_HINT}")
+    root = parse_checked(data, name)
     r = results_from_root(root, name)
     problems += consistency_problems(r)
     if not problems:
