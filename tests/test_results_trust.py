@@ -41,7 +41,10 @@ def _edit(data: bytes, pattern: bytes, repl: bytes) -> bytes:
     return out
 
 
-_MU = rb'(<physical-parameter name="mu" value=")[^"]*(" sigma="[^"]*" unit="rad/s" nominal="0.0" tolerance=")([^"]*)(" passed=")true"'
+_MU = (
+    rb'(<physical-parameter name="mu" value=")[^"]*(" sigma="[^"]*" unit="rad/s" '
+    rb'nominal="0.0" tolerance=")([^"]*)(" passed=")true"'
+)
 
 
 def test_clean_file_passes_and_reindenting_keeps_the_seal() -> None:
