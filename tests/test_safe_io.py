@@ -115,3 +115,32 @@ def test_simulated_marker_is_recorded(tmp_path: Path) -> None:
     assert read_data(sf, tmp_path).simulated
     (tmp_path / SIMULATED_MARKER).unlink()
     assert not read_data(sf, tmp_path).simulated
+
+
+def test_stale_temporary_files_are_removed(tmp_path: Path) -> None:
+    import os
+
+    from strapcal.atomic import write_bytes
+
+    stale = tmp_path / ".out.pdf.abc123.tmp"
+    fresh = tmp_path / ".out.pdf.def456.tmp"
+    stale.write_bytes(b"half")
+    fresh.write_bytes(b"half")
+    os.utime(stale, (0, 0))  # a killed run long ago
+    write_bytes(tmp_path / "out.pdf", b"whole")
+    assert not stale.exists() and fresh.exists()
+    assert (tmp_path / "out.pdf").read_bytes() == b"whole"
+
+
+def test_inspect_shows_an_incomplete_position_then_fails(tmp_path: Path, capsys) -> None:
+    from strapcal.cli.app import main
+
+    data = ROOT / "examples" / "bdus-v" / "data"
+    for f in data.iterdir():
+        (tmp_path / f.name).write_bytes(f.read_bytes())
+    (tmp_path / "pos002.bin").write_bytes((data / "pos002.bin").read_bytes()[:2500])
+    svc = str(ROOT / "examples" / "bdus-v" / "service.xml")
+    assert main(["inspect", svc, "--data", str(tmp_path)]) == 1
+    out = capsys.readouterr()
+    assert "S02" in out.out
+    assert "pos002.bin: position S02: incomplete: 100 samples where the plan's dwell" in out.err

@@ -7,6 +7,7 @@ Exit codes: 0 success, 1 a user error (one paragraph on stderr, no traceback),
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
 
@@ -43,21 +44,20 @@ def _inspect_args(p: argparse.ArgumentParser) -> None:
 def _inspect(args: argparse.Namespace) -> int:
     from strapcal.cli.inspect_table import quality_table
     from strapcal.readers import read_data, scan
-    from strapcal.readers.quality import check_limits
     from strapcal.service import QualityLimits
     from strapcal.service.loader import load_service_file
 
     sf = load_service_file(args.service)
-    raw = read_data(sf, args.data, follow_symlinks=args.follow_symlinks)
+    # Incomplete positions are shown in the table first, then reported below.
+    raw = read_data(sf, args.data, allow_incomplete=True, follow_symlinks=args.follow_symlinks)
     # Show every position first, then judge them against the service file's limits.
-    anything = QualityLimits(1.0, 2**62, 1.0, 0.0, 1.0)
+    anything = QualityLimits(1.0, 2**62, 1.0, 0.0, 1.0, max_saturated_fraction=1.0)
     print(quality_table(scan(raw, anything)))
     problems = []
+    raw.allow_incomplete = False
     for pos in raw.positions:
         try:
-            check_limits(
-                pos.quality, raw.places.get(pos.position, {}), raw.limits, raw.checksum_name
-            )
+            raw.check(pos.quality)
         except StrapcalError as err:
             problems.append(str(err))
     for text in problems:
@@ -194,9 +194,15 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the `strapcal` console script."""
     args = build_parser().parse_args(argv)
+    # SIGTERM unwinds like Ctrl-C, so half-written temporary files are removed.
+    signal.signal(signal.SIGTERM, _terminate)
     try:
         return args.handler(args)
     except BrokenPipeError:
