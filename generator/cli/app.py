@@ -80,6 +80,9 @@ def _plan(args: argparse.Namespace) -> int:
     write = write_program_csv if args.format == "csv" else write_program_xml
     if args.out:
         from strapcal.atomic import atomic_text
+        from strapcal.readers.confine import refuse_own_input
+
+        refuse_own_input(args.out, [args.service], "program")
 
         with atomic_text(args.out) as fh:
             write(sf, fh)
