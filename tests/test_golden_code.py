@@ -101,7 +101,9 @@ def _edit(tmp_path: Path, old: str, new: str) -> Path:
 
 def test_inconsistent_apply_model_is_a_user_error(tmp_path: Path, capsys) -> None:
     path = _edit(tmp_path, '<mask-table mask="15">', '<mask-table mask="99">')
-    assert main(["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "o")]) == 1
+    # --accept-edited: past the seal (test_results_trust.py), to codegen's own check
+    args = ["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "o")]
+    assert main([*args, "--accept-edited"]) == 1
     err = capsys.readouterr().err
     assert "edited.xml" in err and "all-healthy mask 15" in err
 
@@ -113,7 +115,8 @@ def test_pinv_of_wrong_shape_is_named(tmp_path: Path, capsys) -> None:
     end = text.index("</row>", row) + len("</row>")
     path = tmp_path / "edited.xml"
     path.write_text(text[:row] + text[end:])
-    assert main(["codegen", str(path), "--lang", "ada", "--out", str(tmp_path / "o")]) == 1
+    args = ["codegen", str(path), "--lang", "ada", "--out", str(tmp_path / "o")]
+    assert main([*args, "--accept-edited"]) == 1
     assert "mask-table 7" in capsys.readouterr().err
 
 

@@ -185,6 +185,9 @@ def read_data(
     rels = sorted({s.rel: s.path for s in srcs}.items())
     hashes = {rel: sha256_file(path) for rel, path in rels}
     _refuse_copies(srcs, hashes)
+    marker = Path(directory) / SIMULATED_MARKER
+    if marker.is_file():  # recorded with the raw files: the results say what they came from
+        hashes[SIMULATED_MARKER] = sha256_file(marker)
     return ServiceRawData(
         directory=str(directory),
         positions=[
@@ -198,7 +201,7 @@ def read_data(
         spans=spans,
         durations={s.position.name: s.position.duration for s in srcs},
         allow_incomplete=allow_incomplete,
-        simulated=(Path(directory) / SIMULATED_MARKER).is_file(),
+        simulated=marker.is_file(),
     )
 
 

@@ -134,7 +134,12 @@ def _apply_problems(r: Results) -> list[str]:
     ) and [t.mask for t in again.masks] == [t.mask for t in m.masks]
     if same:
         for a, b in zip(again.masks, m.masks):
-            pa, pb = np.array(a.pinv, dtype=float), np.array(b.pinv, dtype=float)
+            pa = np.array(a.pinv, dtype=float)
+            try:
+                pb = np.array(b.pinv, dtype=float)
+            except ValueError:  # ragged rows
+                same = False
+                break
             if pa.shape != pb.shape or not np.allclose(
                 pa,
                 pb,
@@ -148,7 +153,15 @@ def _apply_problems(r: Results) -> list[str]:
 
 def consistency_problems(r: Results) -> list[str]:
     """Everything in `r` that its own values contradict (empty if nothing)."""
-    return _verdict_problems(r) + _parameter_problems(r) + _apply_problems(r)
+    out: list[str] = []
+    for check in (_verdict_problems, _parameter_problems, _apply_problems):
+        try:
+            with np.errstate(all="ignore"):
+                out += check(r)
+        except (ValueError, IndexError, TypeError, ZeroDivisionError, np.linalg.LinAlgError):
+            # Lengths that disagree (features against coefficients, ragged tables).
+            out.append(f"its {check.__name__.strip('_').split('_')[0]} data do not fit together")
+    return out
 
 
 def mark_edited(r: Results, problems: list[str]) -> Results:
