@@ -9,6 +9,7 @@ traceback), 2 a usage error (argparse's own).
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 
 from strapcal.cli.command import COMMANDS, arg, lazy
@@ -223,9 +224,15 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the `strapcal` console script."""
     args = build_parser().parse_args(argv)
+    # SIGTERM unwinds like Ctrl-C, so half-written temporary files are removed.
+    signal.signal(signal.SIGTERM, _terminate)
     try:
         return args.command_entry.run(args)
     except BrokenPipeError:

@@ -29,21 +29,20 @@ def inspect(args: argparse.Namespace) -> int:
     """`strapcal inspect SERVICE --data DIR`: the quality table, then every limit broken."""
     from strapcal.cli.inspect_table import quality_table
     from strapcal.readers import read_data, scan
-    from strapcal.readers.quality import check_limits
     from strapcal.service import QualityLimits
     from strapcal.service.loader import load_service_file
 
     sf = load_service_file(args.service)
-    raw = read_data(sf, args.data, follow_symlinks=args.follow_symlinks)
+    # Incomplete positions are shown in the table first, then reported below.
+    raw = read_data(sf, args.data, allow_incomplete=True, follow_symlinks=args.follow_symlinks)
     # Show every position first, then judge them against the service file's limits.
-    anything = QualityLimits(1.0, 2**62, 1.0, 0.0, 1.0)
+    anything = QualityLimits(1.0, 2**62, 1.0, 0.0, 1.0, max_saturated_fraction=1.0)
     print(quality_table(scan(raw, anything)))
     problems = []
+    raw.allow_incomplete = False
     for pos in raw.positions:
         try:
-            check_limits(
-                pos.quality, raw.places.get(pos.position, {}), raw.limits, raw.checksum_name
-            )
+            raw.check(pos.quality)
         except StrapcalError as err:
             problems.append(str(err))
     for text in problems:
@@ -60,6 +59,9 @@ def plan(args: argparse.Namespace) -> int:
     write = write_program_csv if args.format == "csv" else write_program_xml
     if args.out:
         from strapcal.atomic import atomic_text
+        from strapcal.readers.confine import refuse_own_input
+
+        refuse_own_input(args.out, [args.service], "program")
 
         with atomic_text(args.out) as fh:
             write(sf, fh)

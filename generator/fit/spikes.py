@@ -38,6 +38,8 @@ def check_spikes(
     if n < _MIN_SAMPLES:
         return
     X = R[:, :7]
+    if not (np.isfinite(X).all() and np.isfinite(readings).all()):
+        return  # non-finite inputs: `collect` names the position after its pass
     scale = np.maximum(np.abs(X).max(axis=0), 1e-300)
     with np.errstate(all="ignore"):
         coef, *_ = np.linalg.lstsq(X / scale, readings, rcond=1e-10)
@@ -55,7 +57,7 @@ def check_spikes(
             source,
             f"position {position}",
             f"{count} reading(s) depart from the position's own trend by more than "
-            f"{LIMIT:g} robust σ: channel {channels[c]} reads {readings[i, c]!r} at "
+            f"{LIMIT:g} robust σ: channel {channels[c]} reads {float(readings[i, c])!r} at "
             f"t = {float(time[i]):.6g} s, {float(z[i, c]):.3g} σ from the trend "
             "(a corrupted sample: a bit flip or an extreme value?)",
         )

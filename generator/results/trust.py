@@ -27,6 +27,7 @@ from strapcal.results.seal import seal_problem
 _ACCEPT = {"edited": False}
 _LINEAR = ("1", "a_x", "a_y", "a_z", "w_x", "w_y", "w_z")
 EDITED = "EDITED"
+_ACCEPT_HINT = "--accept-edited renders it marked EDITED"
 
 
 def accept_edited(flag: bool) -> None:
@@ -68,21 +69,33 @@ def _close(a: float, b: float) -> bool:
     return (math.isnan(a) and math.isnan(b)) or math.isclose(a, b, rel_tol=1e-7, abs_tol=1e-12)
 
 
+def _view(kind: str, k: np.ndarray) -> dict[str, float]:
+    """μ, β, α_X, α_Z of a linear K row [K1, K_a, K_ω] (SPEC §3): β = 1/‖K_u‖,
+    e = β·K_u, μ = −β·K1, α_Z = acos(e_x), α_X = atan2(e_z, −e_y) (u = a or ω)."""
+    ku = k[1:4] if kind == "accelerometer" else k[4:7]
+    norm = float(np.linalg.norm(ku))
+    if not np.isfinite(norm) or norm == 0.0:
+        return {}
+    beta = 1.0 / norm
+    e = beta * ku
+    return {
+        "mu": -beta * float(k[0]),
+        "beta": beta,
+        "alpha_z": float(np.arccos(np.clip(e[0], -1.0, 1.0))),
+        "alpha_x": float(np.arctan2(e[2], -e[1])),
+    }
+
+
 def _parameter_problems(r: Results) -> list[str]:
-    """The physical parameters must be the view of the fitted K row (eq. 7-8)."""
-    from strapcal.model.physical import angle_deviation, physical_view
+    """μ, β, α_X, α_Z must be the view of the fitted K row (eq. 7-8)."""
+    from strapcal.model.physical import angle_deviation
 
     out = []
     for f in r.fits:
         if f.kind not in ("accelerometer", "gyro") or not set(_LINEAR) <= set(f.features):
             continue
         k = np.array([f.coefficients[f.features.index(n)] for n in _LINEAR])
-        try:
-            nominal = (f.nominal_alpha_x, f.nominal_alpha_z)
-            view = physical_view(f.kind, k, nominal=nominal, channel=f.channel).as_dict()
-        except StrapcalError as err:
-            out.append(f"channel {f.channel}: its K row has no physical view ({err.reason})")
-            continue
+        view = _view(f.kind, k)
         for p in f.parameters:
             if p.name not in view:
                 continue
@@ -129,7 +142,12 @@ def _apply_problems(r: Results) -> list[str]:
     ) and [t.mask for t in again.masks] == [t.mask for t in m.masks]
     if same:
         for a, b in zip(again.masks, m.masks):
-            pa, pb = np.array(a.pinv, dtype=float), np.array(b.pinv, dtype=float)
+            pa = np.array(a.pinv, dtype=float)
+            try:
+                pb = np.array(b.pinv, dtype=float)
+            except ValueError:  # ragged rows
+                same = False
+                break
             if pa.shape != pb.shape or not np.allclose(
                 pa,
                 pb,
@@ -143,7 +161,15 @@ def _apply_problems(r: Results) -> list[str]:
 
 def consistency_problems(r: Results) -> list[str]:
     """Everything in `r` that its own values contradict (empty if nothing)."""
-    return _verdict_problems(r) + _parameter_problems(r) + _apply_problems(r)
+    out: list[str] = []
+    for check in (_verdict_problems, _parameter_problems, _apply_problems):
+        try:
+            with np.errstate(all="ignore"):
+                out += check(r)
+        except (ValueError, IndexError, TypeError, ZeroDivisionError, np.linalg.LinAlgError):
+            # Lengths that disagree (features against coefficients, ragged tables).
+            out.append(f"its {check.__name__.strip('_').split('_')[0]} data do not fit together")
+    return out
 
 
 def mark_edited(r: Results, problems: list[str]) -> Results:
@@ -158,10 +184,13 @@ def mark_edited(r: Results, problems: list[str]) -> Results:
 def checked_results(data: bytes, name: str) -> Results:
     """The results in the bytes of a results file, after checking its seal and its
     consistency (see the module docstring). `name` names the file in messages."""
-    from strapcal.results.read import parse_checked, results_from_root
+    from strapcal.results.read import parse_checked, parse_safe, results_from_root
 
+    # The seal first: it is cheap, and an edited file need not reach the schema.
+    problems = [p for p in (seal_problem(parse_safe(data, name)),) if p]
+    if problems and not _ACCEPT["edited"]:
+        raise StrapcalError(name, "", f"refused: {problems[0]}. {_ACCEPT_HINT}")
     root = parse_checked(data, name)
-    problems = [p for p in (seal_problem(root),) if p]
     r = results_from_root(root, name)
     problems += consistency_problems(r)
     if not problems:
@@ -173,7 +202,7 @@ def checked_results(data: bytes, name: str) -> Results:
             "refused: "
             + "; ".join(problems[:3])
             + (f" (and {len(problems) - 3} more)" if len(problems) > 3 else "")
-            + ". --accept-edited renders it marked EDITED",
+            + f". {_ACCEPT_HINT}",
         )
     return mark_edited(r, problems)
 
