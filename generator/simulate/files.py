@@ -13,7 +13,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.signal import lfilter
 from strapcal.fit.channels import uses_temperature
 from strapcal.model.kinematics import inner_angle, input_vectors
 from strapcal.readers.writers import Faults, write_raw
@@ -37,6 +36,8 @@ def physical_noise(
         phi = np.exp(-dt / noise.correlation_time)
         drive = noise.bias_instability * np.sqrt(1.0 - phi * phi) * rng.standard_normal(n)
         drive[0] = noise.bias_instability * rng.standard_normal()
+        from scipy.signal import lfilter  # scipy.signal (and scipy.stats) only when used
+
         out += lfilter([1.0], [1.0, -phi], drive)
     if noise.random_walk > 0.0:
         out += np.cumsum(noise.random_walk * np.sqrt(dt) * rng.standard_normal(n))
