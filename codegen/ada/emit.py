@@ -11,6 +11,7 @@ from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_con
 from strapcal.codegen.ada.config import AdaConfig
 from strapcal.codegen.literals import ada_real
 from strapcal.codegen.names import ada_comment_text, ada_name
+from strapcal.codegen.rows_cache import printed_rows_cached
 from strapcal.codegen.templates import render
 from strapcal.model.apply.spec import ApplyModel
 
@@ -63,11 +64,8 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
         }
     )
     ctx.update(_numbers(t, lit))
-    if ctx["gauss_newton"]:  # SymPy only for nonlinear rows
-        from strapcal.codegen.ada.printer import AdaPrinter
-        from strapcal.codegen.expressions import printed_rows
-
-        ctx.update(printed_rows(model, AdaPrinter(config)))
+    if ctx["gauss_newton"]:  # SymPy only for nonlinear rows not printed before
+        ctx.update(printed_rows_cached(model, "ada", config.scalar))
     return ctx
 
 

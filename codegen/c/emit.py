@@ -10,6 +10,7 @@ from strapcal.codegen import CodeMeta, Tables, preamble_lines, prefix, shape_con
 from strapcal.codegen.c.config import CConfig
 from strapcal.codegen.literals import c_real
 from strapcal.codegen.names import c_comment_text
+from strapcal.codegen.rows_cache import printed_rows_cached
 from strapcal.codegen.templates import render
 from strapcal.model.apply.spec import ApplyModel
 
@@ -47,11 +48,8 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
         }
     )
     ctx.update(_numbers(t, lit))
-    if ctx["gauss_newton"]:  # SymPy only for nonlinear rows
-        from strapcal.codegen.c.printer import CPrinter
-        from strapcal.codegen.expressions import printed_rows
-
-        ctx.update(printed_rows(model, CPrinter(config)))
+    if ctx["gauss_newton"]:  # SymPy only for nonlinear rows not printed before
+        ctx.update(printed_rows_cached(model, "c", config.scalar))
     return ctx
 
 

@@ -78,9 +78,17 @@ def sympy_version() -> str:
 @lru_cache(maxsize=64)
 def code_digest(relative: str) -> bytes:
     """What a module under the package does, not how its file looks: the syntax tree
-    without docstrings, imports and positions (`relative` to the package root)."""
+    without docstrings, imports and positions. `relative`: a path relative to the
+    package root, or a dotted module name (found without importing the module)."""
     try:
-        source = (PACKAGE_ROOT / relative).read_bytes()
+        if "/" in relative:
+            path = PACKAGE_ROOT / relative
+        else:
+            spec = importlib.util.find_spec(relative)
+            if spec is None or not spec.origin:
+                raise OSError(relative)
+            path = Path(spec.origin)
+        source = path.read_bytes()
     except OSError:  # no source on disk (zipped install): the version must do
         from strapcal.version import __version__
 
