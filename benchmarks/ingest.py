@@ -152,7 +152,18 @@ def main() -> None:
                 res = run(kind, big)
                 report(kind, res, ref)
                 ref = ref or res
-            report(readers[-1] + " (100 MB)", run(readers[-1], small), None)
+            small_res = run(readers[-1], small)
+            report(readers[-1] + " (100 MB)", small_res, None)
+            # Goals (issue 16): text at least as fast as pandas.read_csv, binary within
+            # 2x of numpy.fromfile, memory flat (the 100 MB run's peak against the big one's).
+            speed = ref["seconds"] / res["seconds"]
+            goal, what = (1.0, "speed vs pandas") if name == "csv" else (0.5, "speed vs fromfile")
+            print(
+                f"{what}: {speed:.2f}x (goal >= {goal:g}x: {'met' if speed >= goal else 'NOT met'}); "
+                f"peak memory {small_res['maxrss_mb']:.0f} MB at 100 MB, "
+                f"{res['maxrss_mb']:.0f} MB at {res['mb']:.0f} MB",
+                flush=True,
+            )
             small.unlink()
             big.unlink()
 
