@@ -159,7 +159,8 @@ def main() -> None:
             speed = ref["seconds"] / res["seconds"]
             goal, what = (1.0, "speed vs pandas") if name == "csv" else (0.5, "speed vs fromfile")
             print(
-                f"{what}: {speed:.2f}x (goal >= {goal:g}x: {'met' if speed >= goal else 'NOT met'}); "
+                f"{what}: {speed:.2f}x (goal >= {goal:g}x: "
+                f"{'met' if speed >= goal else 'NOT met'}); "
                 f"peak memory {small_res['maxrss_mb']:.0f} MB at 100 MB, "
                 f"{res['maxrss_mb']:.0f} MB at {res['mb']:.0f} MB",
                 flush=True,
