@@ -205,3 +205,22 @@ def test_verify_checks_certificate_signatures_against_the_trust_anchors(tmp_path
         (unsigned,) = verify(archive, [ca]).problems
         assert unsigned.record.startswith("document 2 (certificate plain.pdf")
         assert unsigned.reason == "the certificate carries no signature"
+
+
+def test_raw_files_stored_on_request_and_checked_by_verify(archive_url, small):  # noqa: F811
+    DTG, _ = small
+    raw = ROOT / "examples" / "bdus-d" / "data"
+    with strapcal.archive.open(archive_url) as archive:
+        archive.add(DTG, raw_dir=raw, service=ROOT / "examples" / "bdus-d" / "service.xml")
+        (rec,) = archive.history("0001")
+        assert [d.kind for d in rec.documents] == ["service"]
+        with archive.engine.begin() as conn:
+            blob_id = conn.execute(text("SELECT blob_id FROM raw_file")).scalar_one()
+            stored = conn.execute(text("SELECT data FROM blob WHERE id = :b"), {"b": blob_id})
+            assert stored.scalar_one() == (raw / "bdus_d_run.txt").read_bytes()
+            conn.execute(text("UPDATE blob SET data = :d WHERE id = :b"), {"d": b"x", "b": blob_id})
+        reasons = {p.record.split(" (")[0]: p.reason for p in verify(archive).problems}
+    assert reasons == {
+        f"blob {blob_id}": "SHA-256 of the bytes differs",
+        "calibration 1": "raw file bdus_d_run.txt fails its SHA-256",
+    }
