@@ -71,7 +71,8 @@ def test_two_concurrent_writers_lose_nothing(archive_url, tmp_path):  # noqa: F8
     for i, cert in enumerate(certs):
         cert.write_bytes(b"%PDF-1.4\n" + bytes([65 + i]) * 100 + b"\n%%EOF\n")
     go = tmp_path / "go"
-    strapcal.archive.open(archive_url).close()  # the schema first, then the race
+    with strapcal.archive.open(archive_url) as archive:  # the schema first, then the race
+        archive.add(common)  # both writers then attach a first certificate to it at once
     procs = [
         _start(archive_url, go, [f"{common}={certs[k]}", *map(str, files[1 + 6 * k : 7 + 6 * k])])
         for k in range(2)

@@ -5,7 +5,8 @@ SQLite (the default, one file) runs in WAL mode with a busy timeout, and every
 transaction starts with BEGIN IMMEDIATE: a writer takes the write lock up front,
 so two processes never deadlock upgrading a read lock (which a busy timeout
 cannot resolve) and a second writer simply waits. PostgreSQL is reached by URL;
-its schema upgrades are serialised by a transaction-level advisory lock.
+its schema upgrades, and its adds, are serialised by transaction-level advisory
+locks.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ ENV_VAR = "STRAPCAL_ARCHIVE"
 DEFAULT_FILE = "strapcal-archive.sqlite"
 BUSY_TIMEOUT_S = 60.0  # how long a writer waits for another writer's transaction
 _PG_LOCK = 0x5354_5243  # advisory lock id serialising schema upgrades ("STRC")
+WRITE_LOCK = 0x5354_5244  # advisory lock id serialising adds on PostgreSQL
 
 
 def one_line(exc: object) -> str:

@@ -12,10 +12,10 @@ import datetime as dt
 import os
 from collections.abc import Sequence
 
-from sqlalchemy import ColumnElement, Engine, func, select
+from sqlalchemy import ColumnElement, Engine, func, select, text
 from sqlalchemy.exc import IntegrityError, OperationalError
 from sqlalchemy.orm import Session
-from strapcal.archive.engine import make_engine, one_line, resolve_url, upgrade
+from strapcal.archive.engine import WRITE_LOCK, make_engine, one_line, resolve_url, upgrade
 from strapcal.archive.ingest import Incoming, prepare, sha256
 from strapcal.archive.insert import store_incoming
 from strapcal.archive.models import Blob, Calibration, Document, Parameter
@@ -84,6 +84,11 @@ class Archive:
         for attempt in range(_RETRIES):
             try:
                 with Session(self.engine) as session, session.begin():
+                    if self.engine.dialect.name == "postgresql":
+                        # Writers take turns, as SQLite's BEGIN IMMEDIATE makes them:
+                        # two first certificates for one calibration cannot both
+                        # read "none yet" and both become current.
+                        session.execute(text("SELECT pg_advisory_xact_lock(:k)"), {"k": WRITE_LOCK})
                     return store_incoming(session, incoming, interval_days)
             except IntegrityError:
                 # Another writer archived the same results file or amended the same
