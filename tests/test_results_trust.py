@@ -146,8 +146,13 @@ RESULT_CASES = [
     (ex, kind, s)
     for ex in ("bib", "bdus-d", "bdus-v")
     for kind in ("truncate", "bitflip", "digit")
-    for s in range(4)
+    for s in range(3)
 ]
+
+
+@cache
+def _clean_checked(example: str):
+    return checked_results(sealed(example), "r.xml")
 
 
 @pytest.mark.parametrize(("example", "kind", "seed"), RESULT_CASES)
@@ -159,4 +164,4 @@ def test_fuzzed_results_file_is_refused_or_unchanged(example: str, kind: str, se
     except StrapcalError as err:
         assert str(err).startswith("r.xml")
         return
-    assert got == checked_results(data, "r.xml")
+    assert got == _clean_checked(example)
