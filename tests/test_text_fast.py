@@ -34,7 +34,7 @@ def test_values(block: bytes, delimiter: str | None) -> None:
         (b"1,2,x\n4,5,6\n", 2),
         (b"1,,3\n4,5,6\n", 2),
         (b"1,2.5,3\n4,5,6\n", 2),  # a decimal in an integer column
-        (b"1,2147483648,3\n4,5,6\n", 2),  # the int32 sentinel value itself
+        (b"1,-99999989,3\n4,5,6\n", 2),  # the sentinel value itself
     ],
 )
 def test_refused(block: bytes, n_lines: int) -> None:

@@ -4,9 +4,9 @@ Each newline becomes a separator plus a sentinel token, so the parsed values com
 back as a (lines, columns + 1) table whose last column must be the sentinel, and
 nowhere else: a line with a field too many or too few shifts the sentinel out of
 place and the block is refused (the caller's slower paths then locate the bad
-records and their line numbers). The sentinel lies outside the columns' integer
-range (integer formats) or is NaN (float formats), so data never imitates it; a
-block holding the sentinel value itself is only refused, never misread. Anything
+records and their line numbers). The sentinel is short and rare (outside the range
+of 8- and 16-bit columns, NaN for floats); a block whose data holds the sentinel
+value itself is only refused (the count of sentinels is off), never misread. Anything
 the C parser cannot read to its end (a malformed token, an empty field, a blank
 line) is refused the same way.
 """
@@ -17,18 +17,19 @@ import warnings
 
 import numpy as np
 
-_RANGE_TOP = {"int8": 2**7, "uint8": 2**8, "int16": 2**15, "uint16": 2**16}
-_RANGE_TOP.update({"int32": 2**31, "uint32": 2**32})
+_SHORT_TOP = {"int8": 2**7, "uint8": 2**8, "int16": 2**15, "uint16": 2**16}
+_RARE = -99999989  # short, and rare in readings; should data hold it, the block is refused
 
 
 def _sentinel(types: list[str], integer: bool) -> tuple[bytes, float]:
-    """(token, value): one past the largest of the columns' ranges, or NaN."""
+    """(token, value): one past the columns' range for 8- and 16-bit integers, a
+    short rare number for wider integers, NaN for floats."""
     if not integer:
         return b"nan", float("nan")
-    if all(t in _RANGE_TOP for t in types):
-        top = max(_RANGE_TOP[t] for t in types)
+    if all(t in _SHORT_TOP for t in types):
+        top = max(_SHORT_TOP[t] for t in types)
         return str(top).encode(), float(top)
-    return str(-(2**63)).encode(), float(-(2**63))  # int64: only its minimum is left
+    return str(_RARE).encode(), float(_RARE)
 
 
 def parse_block(
@@ -55,10 +56,10 @@ def parse_block(
         return None
     if flat.size != n_lines * (ncol + 1):
         return None
+    # Exactly n_lines sentinels, all in the last column: then no data value equals
+    # the sentinel, and every line gave exactly ncol values.
+    hit = np.isnan(flat) if not integer else flat == int(value)
     table = flat.reshape(n_lines, ncol + 1)
-    marks, values = table[:, ncol], table[:, :ncol]
-    if integer:
-        ok = bool((marks == int(value)).all()) and not bool((values == int(value)).any())
-    else:
-        ok = bool(np.isnan(marks).all()) and not bool(np.isnan(values).any())
-    return values if ok else None
+    if np.count_nonzero(hit) != n_lines or not hit[ncol :: ncol + 1].all():
+        return None
+    return table[:, :ncol]
