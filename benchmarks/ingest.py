@@ -134,6 +134,7 @@ def report(label: str, res: dict[str, float], ref: dict[str, float] | None) -> N
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size-mb", type=float, default=500.0)
+    ap.add_argument("--only", choices=("bin", "csv"), help="one format only")
     ap.add_argument("--measure", nargs=2, metavar=("READER", "FILE"), help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.measure:
@@ -144,6 +145,8 @@ def main() -> None:
             ("bin", make_binary, ["numpy.fromfile", "strapcal-binary"]),
             ("csv", make_text, ["pandas.read_csv", "numpy.loadtxt", "strapcal-text"]),
         ):
+            if args.only and name != args.only:
+                continue
             small, big = Path(tmp) / f"small.{name}", Path(tmp) / f"big.{name}"
             make(small, 100.0)
             make(big, args.size_mb)
