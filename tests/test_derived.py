@@ -68,7 +68,9 @@ def test_cache_without_a_trusted_secret_is_not_read(tmp_path: Path) -> None:
 
 
 def test_warm_calibrate_imports_no_sympy(tmp_path: Path) -> None:
-    env = {**os.environ, "STRAPCAL_CACHE_DIR": str(tmp_path / "cache")}
+    # The session's cache (the other tests fill it): `cache --warm` then only
+    # verifies what is there and derives what is missing.
+    env = dict(os.environ)
     env.pop("SOURCE_DATE_EPOCH", None)
     service = str(BIB / "service.xml")
     warm = subprocess.run(
@@ -79,7 +81,7 @@ def test_warm_calibrate_imports_no_sympy(tmp_path: Path) -> None:
         timeout=300,
     )
     assert warm.returncode == 0, warm.stderr
-    assert "derived" in warm.stdout
+    assert "product(s)" in warm.stdout
     run = subprocess.run(
         [sys.executable, "-X", "importtime", "-m", "strapcal", "calibrate", service]
         + ["--data", str(BIB / "data"), "--out", str(tmp_path / "out"), "--quiet"],
