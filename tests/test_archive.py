@@ -190,8 +190,7 @@ def test_verify_checks_certificate_signatures_against_the_trust_anchors(tmp_path
     key, ca = make_demo_identity(tmp_path / "lab", "Lab engineer", b"pw")
     _, other_ca = make_demo_identity(tmp_path / "other", "Someone else", b"pw")
     signed = tmp_path / "certificate.pdf"
-    when = dt.datetime(2026, 11, 21, 9, 0)
-    sign_pdf(tmp_path / "plain.pdf", signed, key, b"pw", "Engineer", "issued", "lab", "Eng", when)
+    sign_pdf(tmp_path / "plain.pdf", signed, key, b"pw", "Engineer", "issued", "lab", "Eng")
     url = str(tmp_path / "a.sqlite")
     with strapcal.archive.open(url) as archive:
         archive.add(DTG, certificate=signed)

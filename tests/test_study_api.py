@@ -95,4 +95,7 @@ def test_draw_stand_errors_is_the_montecarlo_draw(service) -> None:
     assert strapcal.draw_stand_errors(service, seq) == draw_stand_errors(service, seq)
     a, b = strapcal.draw_stand_errors(service, 5), strapcal.draw_stand_errors(service, 5)
     assert a == b and a != strapcal.draw_stand_errors(service, 6)
-    assert isinstance(a, strapcal.StandErrors)
+    common, own = a  # the run's common offsets and each plan position's own
+    assert isinstance(common, strapcal.StandErrors)
+    assert set(own) == {p.name for p in service.plan.positions}
+    assert all(isinstance(e, strapcal.StandErrors) for e in own.values())

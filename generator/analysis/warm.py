@@ -43,8 +43,8 @@ def warm_cache(service: ServiceFile) -> Warmed:
     for kind in kinds:
         for view in ("instant", "full-turn"):
             model_jacobians(service.stand, kind, view)
-        view_functions(kind, NAMES[kind], "nominal")
-        view_functions(kind, PAPER_ANGLES, "paper")
+        view_functions(kind, NAMES[kind], view="nominal")
+        view_functions(kind, PAPER_ANGLES, view="paper")
     notes = []
     try:
         subset = find_canonical(

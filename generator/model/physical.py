@@ -87,7 +87,7 @@ def _view_functions(kind: str) -> tuple[Callable[..., object], Callable[..., obj
     functions of the 7 K entries, then the nominal α_X0, α_Z0."""
     from strapcal.model.view_source import view_functions
 
-    return view_functions(kind, NAMES[kind], "nominal")
+    return view_functions(kind, NAMES[kind], view="nominal")
 
 
 @cache
@@ -96,7 +96,7 @@ def _paper_functions(kind: str) -> tuple[Callable[..., object], Callable[..., ob
     functions of the 7 K entries."""
     from strapcal.model.view_source import view_functions
 
-    return view_functions(kind, PAPER_ANGLES, "paper")
+    return view_functions(kind, PAPER_ANGLES, view="paper")
 
 
 def _where(channel: str) -> str:

@@ -44,8 +44,8 @@ def view_source(kind: str, names: Sequence[str], view: str = "nominal") -> str:
 def view_functions(
     kind: str,
     names: Sequence[str],
-    view: str = "nominal",
     cache_dir: str | os.PathLike[str] | None = None,
+    view: str = "nominal",
 ) -> tuple[Callable[..., object], Callable[..., object]]:
     """(values, jacobian) of the view, each taking the 7 K values (reading units per SI)
     and, for the nominal view, the nominal α_X0, α_Z0 (rad)."""

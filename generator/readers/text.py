@@ -30,7 +30,11 @@ def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
     integer = all(c.type in _INT_TYPES for c in fmt.columns)
     arr = parse_block(block, fmt.delimiter, [c.type for c in fmt.columns], integer, n_lines)
     if arr is not None:
-        return arr
+        top = np.iinfo(np.int64)
+        if integer and arr.size and (arr.max() == top.max or arr.min() == top.min):
+            return None  # the C parser clamps an overflow: the exact path judges it
+        # A declared type the block breaks is judged record by record, with its line.
+        return arr if in_types(arr, fmt) else None
     try:
         arr = np.loadtxt(
             io.BytesIO(block),
