@@ -1,7 +1,7 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <results xmlns="urn:strapcal:results:1">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="0bdc0272ac2f6956f7eb105e675aec9a65f775bb908adfef3095ad719fd6a765" test-date="2026-11-20">
-    <service-file path="service.xml" sha256="776f1c2c2999bde111676e9e64e2895f033761fe098bdabb60bec0a311dee7ea"/>
+    <service-file path="service.xml" sha256="927946161835b0d9e987d105788e1b516ea8342f33cb9f2770363be518baec87"/>
     <raw-files>
       <file-hash path="bdus_d_run.txt" sha256="8862ad49d1fd30c02f8e01b64135026ccf7f62758e47c37582a2670b43d6f467"/>
     </raw-files>
@@ -150,6 +150,18 @@
         <approver role="QA engineer" name="Demo QA"/>
       </approvers>
     </protocol>
+    <certificate number="SC-2025-0001-0017" issued="2025-02-05" test-start="2025-02-03" test-end="2025-02-04" location="Room 101, rate-table hall" decision-rule="simple">
+      <laboratory name="Demo calibration laboratory" address="1 Example Street, Moscow" accreditation="RA.RU.000000 (demo)" country="RU"/>
+      <customer name="Demo customer" address="2 Example Avenue, Moscow" accreditation="" country=""/>
+      <references>
+        <reference-instrument role="stand" name="three-axis rate table (demo)" serial="RT-0001" certificate="DEMO-RT-2024-117" due="2025-12-31"/>
+        <reference-instrument role="thermometer" name="room thermometer (demo)" serial="TH-42" certificate="DEMO-TH-2023-009" due="2026-01-31"/>
+      </references>
+      <environment temperature-min="293.65" temperature-max="294.95" humidity-min="38.0" humidity-max="45.0"/>
+      <deviations>
+        <item>Demo: no deviations from the procedure other than those listed from the data.</item>
+      </deviations>
+    </certificate>
   </header>
   <quality>
     <position-quality position="S01" source="bdus_d_run.txt line 1" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>

@@ -1,7 +1,7 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <results xmlns="urn:strapcal:results:1">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="0bdc0272ac2f6956f7eb105e675aec9a65f775bb908adfef3095ad719fd6a765">
-    <service-file path="service.xml" sha256="d769405f524c17963ab779194f0938cb13c8e20d7955f3f8be919c6553c9ffaf"/>
+    <service-file path="service.xml" sha256="09f2045854fe39b9a91c562d0e530183f9c8ee7548ab78a79a652cc58c77b357"/>
     <raw-files>
       <file-hash path="pos001.bin" sha256="75d58c5bf286e11e12bffa1e4e3bb5a55efc22bdeb977b0a195f7144deae87c8"/>
       <file-hash path="pos002.bin" sha256="b28552eaf4877ff17555b86368494b66d5a0417e5c848c681ad899dc344f8a12"/>
@@ -277,6 +277,18 @@
         <approver role="QA engineer" name="Demo QA"/>
       </approvers>
     </protocol>
+    <certificate number="SC-2025-0001-0017" issued="2025-02-05" test-start="2025-02-03" test-end="2025-02-04" location="Room 101, rate-table hall" decision-rule="simple">
+      <laboratory name="Demo calibration laboratory" address="1 Example Street, Moscow" accreditation="RA.RU.000000 (demo)" country="RU"/>
+      <customer name="Demo customer" address="2 Example Avenue, Moscow" accreditation="" country=""/>
+      <references>
+        <reference-instrument role="stand" name="three-axis rate table (demo)" serial="RT-0001" certificate="DEMO-RT-2024-117" due="2025-12-31"/>
+        <reference-instrument role="thermometer" name="room thermometer (demo)" serial="TH-42" certificate="DEMO-TH-2023-009" due="2026-01-31"/>
+      </references>
+      <environment temperature-min="293.65" temperature-max="294.95" humidity-min="38.0" humidity-max="45.0"/>
+      <deviations>
+        <item>Demo: no deviations from the procedure other than those listed from the data.</item>
+      </deviations>
+    </certificate>
   </header>
   <quality>
     <position-quality position="S01" source="pos001.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>

@@ -1,7 +1,7 @@
 <?xml version='1.0' encoding='UTF-8'?>
 <results xmlns="urn:strapcal:results:1">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="6056fef326860c0b0649ce17ba58dfbdebd7b00d40d3ee3279325636e12b5474">
-    <service-file path="service.xml" sha256="a3f7973ed301062dec93ba75a7d878ec6ca12c3678eed8ae255342b0031206f1"/>
+    <service-file path="service.xml" sha256="335fd00a7802970e597f74c5943795e79cd746c2bb7a71fbdd8487ab5a37ce6a"/>
     <raw-files>
       <file-hash path="bib_001.csv" sha256="84f74253ef2dc3a4289156512cfb9d75d0fe249bf1d567b9d2aa844e595b644e"/>
       <file-hash path="bib_002.csv" sha256="128bd314cc935d35b95ebead063e42bb261560c900602affd8babdbd12874190"/>
@@ -215,7 +215,7 @@
       <file-hash path="bib_210.csv" sha256="2956e0e382775af0f83b81cc27a093325a0c2ab04e29651b39d65e0e95da9239"/>
     </raw-files>
     <device id="bib" type="precision strapdown IMU" model="BIB-1" serial="0001" description="Three vibrating-string accelerometers and three FOGs on a skewed triad (all axes at alpha_Z = 54.7356 deg); A_i and G_i share the axis."/>
-    <stand name="three-axis rate table" latitude="0.9731222870834544" g="9.81552" earth-rate="7.292115e-05" gravity-convention="gravity" dynamic-kinematics="instantaneous">
+    <stand name="трёхосный поворотный стенд" latitude="0.9731222870834544" g="9.81552" earth-rate="7.292115e-05" gravity-convention="gravity" dynamic-kinematics="instantaneous">
       <lever-arm>0.0 0.0 0.0</lever-arm>
       <accuracy g="2e-05" earth-rate="1e-10" rate="1e-05" latitude="4.84813681109536e-06" psi-i="1.454441043328608e-05" psi-m="1.454441043328608e-05" psi-o="1.454441043328608e-05" chi="1e-06"/>
       <sequence>
@@ -436,11 +436,23 @@
       <plan-position index="209" name="D63" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
       <plan-position index="210" name="D64" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
     </plan>
-    <protocol language="ru" operator="Demo operator" organisation="strapcal example">
+    <protocol language="ru" operator="Демо-оператор" organisation="пример strapcal">
       <approvers>
-        <approver role="QA engineer" name="Demo QA"/>
+        <approver role="Инженер ОТК" name="Демо-контролёр"/>
       </approvers>
     </protocol>
+    <certificate number="SC-2025-0001-0017" issued="2025-02-05" test-start="2025-02-03" test-end="2025-02-04" location="Зал поворотных стендов, помещение 101" decision-rule="simple">
+      <laboratory name="Демонстрационная калибровочная лаборатория" address="Москва, ул. Примерная, д. 1" accreditation="RA.RU.000000 (демо)" country="RU"/>
+      <customer name="Демонстрационный заказчик" address="Москва, пр. Примерный, д. 2" accreditation="" country=""/>
+      <references>
+        <reference-instrument role="стенд" name="трёхосный поворотный стенд (демо)" serial="RT-0001" certificate="DEMO-RT-2024-117" due="2025-12-31"/>
+        <reference-instrument role="термометр" name="комнатный термометр (демо)" serial="TH-42" certificate="DEMO-TH-2023-009" due="2026-01-31"/>
+      </references>
+      <environment temperature-min="293.65" temperature-max="294.95" humidity-min="38.0" humidity-max="45.0"/>
+      <deviations>
+        <item>Демо: иных отступлений от методики, кроме перечисленных по данным, нет.</item>
+      </deviations>
+    </certificate>
   </header>
   <quality>
     <position-quality position="S001" source="bib_001.csv" frames="100" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="100"/>
