@@ -199,7 +199,7 @@ def test_verify_checks_certificate_signatures_against_the_trust_anchors(tmp_path
         bad = verify(archive, [other_ca])
         (problem,) = bad.problems
         assert problem.record.startswith("document 1 (certificate certificate.pdf")
-        assert "does not chain to the trusted certificate" in problem.reason
+        assert "does not chain to a trusted CA certificate" in problem.reason
         archive.add(DTG, certificate=tmp_path / "plain.pdf")  # an unsigned amendment
         (unsigned,) = verify(archive, [ca]).problems
         assert unsigned.record.startswith("document 2 (certificate plain.pdf")

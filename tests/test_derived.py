@@ -19,13 +19,14 @@ from strapcal.model.view_source import view_functions, view_key
 ROOT = Path(__file__).resolve().parent.parent
 BIB = ROOT / "examples" / "bib"
 K_ROW = np.array([0.1, 0.0, 0.0, 0.0, 0.9, 0.3, -0.2])
+NOMINAL = (0.3, 1.2)  # α_X0, α_Z0 (rad) of the view about the nominal axis
 
 
 def _fresh_view(cache: Path) -> tuple[Path, np.ndarray]:
     derived.clear_memory()
     values, _ = view_functions("gyro", NAMES["gyro"], cache)
     path = derived.cache_file("view", view_key("gyro", NAMES["gyro"]), cache)
-    return path, np.asarray(values(*K_ROW), dtype=float).ravel()
+    return path, np.asarray(values(*K_ROW, *NOMINAL), dtype=float).ravel()
 
 
 def _tamper(path: Path, marker: Path, rehash: bool) -> None:
