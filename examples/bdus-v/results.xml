@@ -1,8 +1,9 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1">
-  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="dc271cf94fbd94397e8baca6af45129a757091884e37ad1f8af8de05a71ae423">
-    <service-file path="service.xml" sha256="d769405f524c17963ab779194f0938cb13c8e20d7955f3f8be919c6553c9ffaf"/>
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="a713a876e11983eb2706687ea467019cadb85cac0cde0c3ea2d16e9ca1911536">
+  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd28512b8801bdb793e809b3a70018c70bf5d2ed95bc844f77c539a4a682a040">
+    <service-file path="service.xml" sha256="09f2045854fe39b9a91c562d0e530183f9c8ee7548ab78a79a652cc58c77b357"/>
     <raw-files>
+      <file-hash path="SIMULATED" sha256="34fe6410e5f652e14c8e1dd8e7c06975c0cd89027a9c77dac76861231c95ce3a"/>
       <file-hash path="pos001.bin" sha256="75d58c5bf286e11e12bffa1e4e3bb5a55efc22bdeb977b0a195f7144deae87c8"/>
       <file-hash path="pos002.bin" sha256="b28552eaf4877ff17555b86368494b66d5a0417e5c848c681ad899dc344f8a12"/>
       <file-hash path="pos003.bin" sha256="4b771d18fc2938fc946b0f0880ad5af709f7668ce9fe133c854754c8df5b9000"/>
@@ -133,7 +134,7 @@
       <file-hash path="pos128.bin" sha256="1f73ae9bafc1c5842816c3804a9fbc86f7dbd40441f44f418dc165e70dfc949c"/>
     </raw-files>
     <device id="bdus_v" type="FOG rate-sensor unit" model="BDUS-V" serial="0001" description="Four FOGs at alpha_Z = 54.7356 deg, alpha_X = 0, 90, 180, 270 deg."/>
-    <stand name="three-axis rate table" latitude="0.9731222870834544" g="9.81552" earth-rate="7.292115e-05" gravity-convention="gravity" dynamic-kinematics="instantaneous">
+    <stand name="three-axis rate table" latitude="0.9731222870834544" g="9.81552" earth-rate="7.292115e-05" gravity-convention="gravity" dynamic-kinematics="instantaneous" stand-error-model="both">
       <lever-arm>0.0 0.0 0.0</lever-arm>
       <accuracy g="2e-05" earth-rate="1e-10" rate="1e-05" latitude="4.84813681109536e-06" psi-i="1.454441043328608e-05" psi-m="1.454441043328608e-05" psi-o="1.454441043328608e-05" chi="1e-06"/>
       <sequence>
@@ -277,139 +278,151 @@
         <approver role="QA engineer" name="Demo QA"/>
       </approvers>
     </protocol>
+    <certificate number="SC-2025-0001-0017" issued="2025-02-05" test-start="2025-02-03" test-end="2025-02-04" location="Room 101, rate-table hall" decision-rule="simple">
+      <laboratory name="Demo calibration laboratory" address="1 Example Street, Moscow" accreditation="RA.RU.000000 (demo)" country="RU"/>
+      <customer name="Demo customer" address="2 Example Avenue, Moscow" accreditation="" country=""/>
+      <references>
+        <reference-instrument role="stand" name="three-axis rate table (demo)" serial="RT-0001" certificate="DEMO-RT-2024-117" due="2025-12-31"/>
+        <reference-instrument role="thermometer" name="room thermometer (demo)" serial="TH-42" certificate="DEMO-TH-2023-009" due="2026-01-31"/>
+      </references>
+      <environment temperature-min="293.65" temperature-max="294.95" humidity-min="38.0" humidity-max="45.0"/>
+      <deviations>
+        <item>Demo: no deviations from the procedure other than those listed from the data.</item>
+      </deviations>
+    </certificate>
   </header>
   <quality>
-    <position-quality position="S01" source="pos001.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S02" source="pos002.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S03" source="pos003.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S04" source="pos004.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S05" source="pos005.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S06" source="pos006.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S07" source="pos007.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S08" source="pos008.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S09" source="pos009.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S10" source="pos010.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S11" source="pos011.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S12" source="pos012.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S13" source="pos013.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S14" source="pos014.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S15" source="pos015.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S16" source="pos016.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S17" source="pos017.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S18" source="pos018.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S19" source="pos019.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S20" source="pos020.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S21" source="pos021.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S22" source="pos022.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S23" source="pos023.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S24" source="pos024.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="D001" source="pos025.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D002" source="pos026.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D003" source="pos027.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D004" source="pos028.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D005" source="pos029.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D006" source="pos030.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D007" source="pos031.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D008" source="pos032.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D009" source="pos033.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D010" source="pos034.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D011" source="pos035.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D012" source="pos036.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D013" source="pos037.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D014" source="pos038.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D015" source="pos039.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D016" source="pos040.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D017" source="pos041.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D018" source="pos042.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D019" source="pos043.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D020" source="pos044.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D021" source="pos045.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D022" source="pos046.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D023" source="pos047.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D024" source="pos048.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D025" source="pos049.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D026" source="pos050.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D027" source="pos051.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D028" source="pos052.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D029" source="pos053.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D030" source="pos054.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D031" source="pos055.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D032" source="pos056.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D033" source="pos057.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D034" source="pos058.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D035" source="pos059.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D036" source="pos060.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D037" source="pos061.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D038" source="pos062.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D039" source="pos063.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D040" source="pos064.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D041" source="pos065.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D042" source="pos066.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D043" source="pos067.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D044" source="pos068.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D045" source="pos069.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D046" source="pos070.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D047" source="pos071.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D048" source="pos072.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D049" source="pos073.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D050" source="pos074.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D051" source="pos075.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D052" source="pos076.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D053" source="pos077.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D054" source="pos078.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D055" source="pos079.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D056" source="pos080.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D057" source="pos081.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D058" source="pos082.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D059" source="pos083.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D060" source="pos084.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D061" source="pos085.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D062" source="pos086.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D063" source="pos087.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D064" source="pos088.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D065" source="pos089.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D066" source="pos090.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D067" source="pos091.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D068" source="pos092.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D069" source="pos093.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D070" source="pos094.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D071" source="pos095.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D072" source="pos096.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D073" source="pos097.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D074" source="pos098.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D075" source="pos099.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D076" source="pos100.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D077" source="pos101.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D078" source="pos102.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D079" source="pos103.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D080" source="pos104.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D081" source="pos105.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D082" source="pos106.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D083" source="pos107.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D084" source="pos108.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D085" source="pos109.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D086" source="pos110.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D087" source="pos111.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D088" source="pos112.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D089" source="pos113.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D090" source="pos114.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D091" source="pos115.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D092" source="pos116.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D093" source="pos117.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D094" source="pos118.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D095" source="pos119.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D096" source="pos120.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D097" source="pos121.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D098" source="pos122.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D099" source="pos123.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D100" source="pos124.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D101" source="pos125.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D102" source="pos126.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D103" source="pos127.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D104" source="pos128.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
+    <position-quality position="S01" source="pos001.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S02" source="pos002.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S03" source="pos003.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S04" source="pos004.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S05" source="pos005.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S06" source="pos006.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S07" source="pos007.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S08" source="pos008.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S09" source="pos009.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S10" source="pos010.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S11" source="pos011.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S12" source="pos012.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S13" source="pos013.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S14" source="pos014.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S15" source="pos015.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S16" source="pos016.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S17" source="pos017.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S18" source="pos018.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S19" source="pos019.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S20" source="pos020.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S21" source="pos021.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S22" source="pos022.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S23" source="pos023.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S24" source="pos024.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D001" source="pos025.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D002" source="pos026.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D003" source="pos027.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D004" source="pos028.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D005" source="pos029.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D006" source="pos030.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D007" source="pos031.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D008" source="pos032.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D009" source="pos033.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D010" source="pos034.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D011" source="pos035.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D012" source="pos036.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D013" source="pos037.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D014" source="pos038.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D015" source="pos039.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D016" source="pos040.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D017" source="pos041.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D018" source="pos042.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D019" source="pos043.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D020" source="pos044.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D021" source="pos045.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D022" source="pos046.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D023" source="pos047.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D024" source="pos048.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D025" source="pos049.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D026" source="pos050.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D027" source="pos051.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D028" source="pos052.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D029" source="pos053.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D030" source="pos054.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D031" source="pos055.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D032" source="pos056.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D033" source="pos057.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D034" source="pos058.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D035" source="pos059.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D036" source="pos060.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D037" source="pos061.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D038" source="pos062.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D039" source="pos063.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D040" source="pos064.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D041" source="pos065.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D042" source="pos066.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D043" source="pos067.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D044" source="pos068.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D045" source="pos069.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D046" source="pos070.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D047" source="pos071.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D048" source="pos072.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D049" source="pos073.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D050" source="pos074.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D051" source="pos075.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D052" source="pos076.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D053" source="pos077.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D054" source="pos078.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D055" source="pos079.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D056" source="pos080.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D057" source="pos081.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D058" source="pos082.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D059" source="pos083.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D060" source="pos084.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D061" source="pos085.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D062" source="pos086.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D063" source="pos087.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D064" source="pos088.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D065" source="pos089.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D066" source="pos090.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D067" source="pos091.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D068" source="pos092.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D069" source="pos093.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D070" source="pos094.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D071" source="pos095.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D072" source="pos096.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D073" source="pos097.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D074" source="pos098.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D075" source="pos099.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D076" source="pos100.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D077" source="pos101.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D078" source="pos102.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D079" source="pos103.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D080" source="pos104.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D081" source="pos105.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D082" source="pos106.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D083" source="pos107.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D084" source="pos108.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D085" source="pos109.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D086" source="pos110.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D087" source="pos111.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D088" source="pos112.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D089" source="pos113.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D090" source="pos114.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D091" source="pos115.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D092" source="pos116.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D093" source="pos117.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D094" source="pos118.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D095" source="pos119.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D096" source="pos120.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D097" source="pos121.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D098" source="pos122.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D099" source="pos123.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D100" source="pos124.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D101" source="pos125.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D102" source="pos126.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D103" source="pos127.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D104" source="pos128.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
   </quality>
   <fits>
-    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.034188230334937" noise-sigma="3.5624526819267235" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417">
+    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.034188230334937" noise-sigma="3.5624526819267235" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="4.619302871968123e-110" adequacy-chi2="21.94596271927381" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -437,29 +450,29 @@
       </features>
       <coefficients>-0.22319730950260475 -0.004415778805996514 0.0049240186720812505 -0.0015943398952755602 288689.5621981204 -408210.1300313991 41.958053888014646 2.8747518355133095 -8.130941887373657 -0.035280467834026566 5.721581215284881 0.014992112470515165 0.016744123435438553 2.5344434671555507 -10.583154293623101 -0.503614677584587 13.845351066842639 0.5621554146085452 0.1982158395479265 -6.498352703788114 0.005656218047886231 -0.48896981805593276 0.055240222120472575</coefficients>
       <covariance>
-        <row>0.0007198418415847257 3.550023570636753e-05 1.0734347084282934e-05 1.692959679395461e-05 -7.642940443042692e-09 -1.6547478567771528e-09 -1.6066996212692518e-09 -7.710397109741428e-05 2.879044445069075e-05 5.8925793826635837e-05 -7.509786599741105e-05 -2.430948100043813e-06 -8.195138076518054e-05 1.4633468335105463e-09 -7.709708365195324e-10 1.4896672395790163e-09 3.187454215288167e-09 -2.9533153789567912e-09 1.2096826602288156e-10 3.809422170104378e-10 -2.9157872464677594e-10 3.1943820540654096e-09 5.066539749648675e-10</row>
-        <row>3.550023570636753e-05 1.856532978073302e-05 -2.6791887773857735e-07 -1.2612983761096765e-06 1.5819151444795658e-08 -1.1944683987037025e-09 -3.1117437902298317e-09 2.47827377223012e-06 7.100183377630446e-06 1.612363293427129e-05 2.2330198144411734e-06 -1.4670927242242928e-05 -1.9008631000899607e-06 -1.092085056274729e-09 -1.7782546263590952e-10 -3.007496992470532e-11 -1.4954644173363704e-09 2.6009109180662044e-10 -1.6801368344749459e-09 1.0631112473499539e-10 2.2897664748259718e-10 5.014629612238949e-10 2.6510758952199424e-10</row>
-        <row>1.0734347084282934e-05 -2.6791887773857735e-07 1.730403032935546e-05 -2.181009767361744e-07 -1.2333144117455585e-09 1.679541103603498e-08 -7.380759559053919e-10 -8.125138731740266e-07 2.950211309074337e-05 -7.236097177664935e-06 1.5953789210162335e-07 1.4832825189844183e-05 1.2013204706679998e-06 1.0996074291043403e-10 -2.390997150991066e-09 -1.0484862633774675e-10 7.110353690020908e-11 -2.4112519568651893e-10 4.885359717671896e-10 -1.2101491939241387e-09 1.028586120957004e-10 -1.9615389833106707e-09 6.462781586279134e-11</row>
-        <row>1.692959679395461e-05 -1.2612983761096765e-06 -2.1810097673617443e-07 1.9017354808571166e-05 -3.2864605677963293e-09 -7.454760252300145e-10 1.9140651198385264e-08 -2.4543030736000584e-06 -4.748008580992296e-06 3.080789593370647e-05 -6.553995084055103e-07 1.6440340990339926e-05 -1.2698973178927565e-10 2.815263337064246e-10 2.5536872365790584e-10 -3.01982561965836e-09 3.034528871678962e-10 -3.595524955135969e-10 6.699904759507733e-10 6.532225560225983e-11 -1.724678874377649e-09 -3.382816631373804e-10 -1.3939987551249166e-09</row>
-        <row>-7.642940443042692e-09 1.5819151444795658e-08 -1.2333144117455585e-09 -3.2864605677963293e-09 0.003970229776883396 -0.0002638638009946531 -0.0008161368705365779 1.3456408689030905e-08 1.0525975289490854e-08 2.2122708951386022e-08 1.2458697659385578e-08 -3.210279328786221e-08 4.759545215740428e-09 -0.00037244147744903966 2.475267906982709e-05 7.656061743202669e-05 -0.00037244147796504075 -3.046841192186167e-12 -0.00037244148359662433 2.4752679120396884e-05 7.656060975945431e-05 2.4752682831807254e-05 7.656061204147849e-05</row>
-        <row>-1.6547478567771528e-09 -1.1944683987037032e-09 1.6795411036034986e-08 -7.454760252300141e-10 -0.00026386380099465323 0.003822956961685563 -0.00010431824776684461 5.680561117217025e-10 5.730588056254881e-08 -1.7321085290792748e-08 2.411584505709555e-09 2.9786077613610596e-08 4.847354536720985e-09 2.475267920182574e-05 -0.00035862603141180086 9.785938054958186e-06 2.4752678658230924e-05 2.564695949125539e-12 2.4752683879174888e-05 -0.00035862602888067044 9.785945194188079e-06 -0.00035862603313780616 9.785943038900015e-06</row>
-        <row>-1.6066996212692518e-09 -3.1117437902298338e-09 -7.380759559053918e-10 1.914065119838527e-08 -0.0008161368705365783 -0.00010431824776684464 0.00444886644027626 -2.054031977772191e-09 -1.270186213261068e-08 5.955782814390505e-08 1.6271541701319288e-09 3.618483760755321e-08 3.854428782659131e-09 7.656061212072558e-05 9.785943133076379e-06 -0.0004173416937914996 7.656061180481715e-05 2.2388776785336e-12 7.656061664179423e-05 9.785943042118132e-06 -0.00041734168543138965 9.785939974316252e-06 -0.0004173416861529854</row>
-        <row>-7.710397109741428e-05 2.47827377223012e-06 -8.125138731740268e-07 -2.454303073600057e-06 1.3456408689030898e-08 5.680561117217035e-10 -2.0540319777721916e-09 0.00022311383185317281 -4.967158191500524e-05 -0.00013899789962216018 -4.109471913617573e-05 8.824485889646845e-05 -8.547507695325753e-06 -1.2103040569344198e-09 1.9128690804028774e-09 -1.1629352201071225e-08 -8.012559436563246e-09 5.729742222328073e-09 8.008380160964427e-09 -7.032329438553105e-11 8.664422506107063e-09 -9.66910369306275e-09 1.4123517040120262e-10</row>
-        <row>2.879044445069075e-05 7.1001833776304445e-06 2.950211309074337e-05 -4.748008580992296e-06 1.0525975289490844e-08 5.73058805625488e-08 -1.2701862132610673e-08 -4.967158191500524e-05 0.0007630373827020936 0.0002107288952119386 -4.017773504123578e-06 -0.00016093114670609194 -3.489543542448391e-05 -8.38526669095434e-10 -3.5227219337371524e-08 1.154194633079105e-08 1.1311947515570173e-09 -9.834718269453123e-09 -1.649859224995839e-08 -4.756716419521419e-09 -1.958793568531882e-09 6.097752284256459e-09 1.09197611430306e-09</row>
-        <row>5.8925793826635837e-05 1.612363293427129e-05 -7.236097177664936e-06 3.080789593370647e-05 2.212270895138601e-08 -1.732108529079275e-08 5.955782814390505e-08 -0.0001389978996221602 0.00021072889521193866 0.0012386024865943404 2.298630323339903e-05 -0.0002601260067517423 -0.00012302359623755417 -1.7369934287106241e-09 -6.939626545781338e-09 -2.0676170931714067e-08 2.5392224974233214e-09 -1.7657853566565364e-08 -2.535502936233901e-08 1.4730295885561739e-09 -1.9403494669697233e-08 2.995967233352663e-08 -4.940753968402307e-09</row>
-        <row>-7.509786599741105e-05 2.2330198144411734e-06 1.595378921016237e-07 -6.553995084055103e-07 1.2458697659385575e-08 2.411584505709556e-09 1.6271541701319304e-09 -4.109471913617573e-05 -4.017773504123581e-06 2.2986303233399023e-05 0.00020541740806533332 -5.4392743362369e-05 -1.9865080954983955e-05 -1.1218481119276276e-09 -6.259738242123579e-11 3.2425195313743707e-10 -7.229627393979298e-09 4.262338652893104e-09 3.5672981118933367e-10 -2.2286378033593232e-10 -3.383525887007414e-09 -1.789146621925313e-09 -1.6635708214714896e-10</row>
-        <row>-2.430948100043813e-06 -1.4670927242242928e-05 1.4832825189844183e-05 1.6440340990339926e-05 -3.2102793287862225e-08 2.9786077613610593e-08 3.61848376075532e-08 8.824485889646846e-05 -0.00016093114670609194 -0.0002601260067517423 -5.4392743362369e-05 0.0010752258012857781 -1.5750248919329488e-05 2.7038511443938494e-09 3.941138410274364e-09 -4.3277100178506876e-08 1.367339977586425e-09 -5.328165451154469e-09 5.0436999065303494e-08 -2.482925866864073e-09 2.6427032673788597e-09 -4.829380334029736e-08 -3.049617233189094e-09</row>
-        <row>-8.195138076518054e-05 -1.9008631000899607e-06 1.2013204706679994e-06 -1.269897317887595e-10 4.759545215740431e-09 4.847354536720985e-09 3.854428782659129e-09 -8.547507695325757e-06 -3.489543542448391e-05 -0.00012302359623755414 -1.9865080954983958e-05 -1.5750248919329488e-05 0.0002270369041092554 -4.863074199025848e-10 9.636085394983243e-10 3.9329438922959076e-10 1.1427240642561448e-09 7.131358086865962e-09 -4.558159793467611e-09 -4.2949725136805036e-10 -1.4617839536801868e-09 -6.477806011938027e-09 -3.6155911482882906e-10</row>
-        <row>1.4633468335105463e-09 -1.0920850562747288e-09 1.0996074291043404e-10 2.815263337064244e-10 -0.00037244147744903966 2.4752679201825732e-05 7.656061212072555e-05 -1.2103040569344196e-09 -8.385266690954346e-10 -1.7369934287106231e-09 -1.1218481119276276e-09 2.7038511443938494e-09 -4.863074199025847e-10 6.005040818505667e-05 -2.3218809531790132e-06 -5.741002464051927e-05 9.822013365157038e-06 2.51141958938911e-05 6.0050406099280176e-05 -2.321881071561996e-06 1.7932564293522293e-05 -2.743607727470189e-05 -7.181632117349542e-06</row>
-        <row>-7.709708365195324e-10 -1.778254626359095e-10 -2.3909971509910666e-09 2.553687236579062e-10 2.4752679069827082e-05 -0.0003586260314118008 9.785943133076365e-06 1.9128690804028778e-09 -3.5227219337371524e-08 -6.939626545781346e-09 -6.259738242123593e-11 3.941138410274365e-09 9.636085394983237e-10 -2.321880953179013e-06 0.00025966805615649363 0.00022510981191621552 -2.321882252482842e-06 -0.0002260277693655936 -0.00022834964757215706 8.526079724689782e-06 -9.179474764122037e-07 5.875446779613371e-05 -9.179529046153065e-07</row>
-        <row>1.4896672395790163e-09 -3.0074969924711215e-11 -1.0484862633774678e-10 -3.0198256196583502e-09 7.656061743202667e-05 9.785938054958743e-06 -0.0004173416937914991 -1.1629352201071223e-08 1.1541946330791055e-08 -2.0676170931714286e-08 3.242519531374347e-10 -4.3277100178506823e-08 3.9329438922959366e-10 -5.741002464051927e-05 0.00022510981191621558 0.005313129139013309 0.0004448738929747387 -0.0032899596589583305 -0.00437705171459782 -2.603214864649934e-05 -0.002233686729460563 0.0027490864938531367 -1.1080397067166502e-05</row>
-        <row>3.187454215288167e-09 -1.4954644173363717e-09 7.110353690020884e-11 3.0345288716789723e-10 -0.00037244147796504064 2.4752678658230914e-05 7.656061180481722e-05 -8.012559436563248e-09 1.1311947515570165e-09 2.5392224974233103e-09 -7.229627393979301e-09 1.3673399775864266e-09 1.1427240642561456e-09 9.822013365157041e-06 -2.32188225248282e-06 0.0004448738929747387 0.00026096398656657286 -0.00022602775845390727 -0.00039200512137570036 -2.321880885380471e-06 -0.00023320939632319796 0.0002237058803426969 -7.181631840347095e-06</row>
-        <row>-2.9533153789567912e-09 2.6009109180662147e-10 -2.411251956865148e-10 -3.595524955136074e-10 -3.046841460691176e-12 2.564696113950898e-12 2.2388769168281087e-12 5.729742222328065e-09 -9.834718269453126e-09 -1.765785356656534e-08 4.262338652893113e-09 -5.328165451154464e-09 7.131358086865966e-09 2.51141958938911e-05 -0.00022602776936559365 -0.00328995965895833 -0.00022602775845390722 0.0026369906037554125 0.0028379041362338246 2.5114196388679452e-05 0.001305938174983911 -0.0017579937100382988 2.5114195733514832e-05</row>
-        <row>1.2096826602288156e-10 -1.6801368344749459e-09 4.885359717671931e-10 6.699904759507629e-10 -0.0003724414835966249 2.475268387917486e-05 7.65606166417929e-05 8.008380160964424e-09 -1.6498592249958394e-08 -2.5355029362338805e-08 3.5672981118934257e-10 5.04369990653035e-08 -4.558159793467602e-09 6.005040609928016e-05 -0.00022834964757215706 -0.00437705171459782 -0.0003920051213757002 0.0028379041362338246 0.003952750782335938 2.2792314835872967e-05 0.0018387117577392418 -0.002300270800795611 1.7932562891014348e-05</row>
-        <row>3.809422170104378e-10 1.0631112473499539e-10 -1.210149193924139e-09 6.532225560225974e-11 2.4752679120396884e-05 -0.00035862602888067044 9.785943042118119e-06 -7.032329438553116e-11 -4.756716419521419e-09 1.4730295885561743e-09 -2.2286378033593216e-10 -2.4829258668640733e-09 -4.294972513680504e-10 -2.321881071561996e-06 8.526079724689782e-06 -2.6032148646499333e-05 -2.3218808853804713e-06 2.5114196388679452e-05 2.279231483587297e-05 5.875447460579738e-05 -9.179538175956377e-07 8.526080594989603e-06 -9.179530007385758e-07</row>
-        <row>-2.9157872464677594e-10 2.289766474825987e-10 1.0285861209570068e-10 -1.7246788743776545e-09 7.656060975945414e-05 9.78594519418792e-06 -0.0004173416854313901 8.66442250610706e-09 -1.958793568531905e-09 -1.940349466969722e-08 -3.3835258870074077e-09 2.6427032673788452e-09 -1.4617839536801891e-09 1.7932564293522297e-05 -9.179474764121875e-07 -0.002233686729460563 -0.00023320939632319804 0.001305938174983911 0.001838711757739242 -9.17953817595637e-07 0.0013450861993577212 -0.0013068561424857993 3.914799364174304e-05</row>
-        <row>3.1943820540654096e-09 5.014629612238943e-10 -1.961538983310672e-09 -3.382816631373735e-10 2.475268283180761e-05 -0.0003586260331378061 9.785939974316694e-06 -9.669103693062756e-09 6.097752284256473e-09 2.99596723335266e-08 -1.7891466219253148e-09 -4.829380334029732e-08 -6.477806011938029e-09 -2.743607727470189e-05 5.875446779613379e-05 0.0027490864938531367 0.0002237058803426969 -0.0017579937100382992 -0.002300270800795611 8.526080594989601e-06 -0.0013068561424857993 0.001791634007315582 -2.603214890165503e-05</row>
-        <row>5.066539749648675e-10 2.6510758952199424e-10 6.462781586279133e-11 -1.393998755124917e-09 7.65606120414785e-05 9.785943038900017e-06 -0.0004173416861529854 1.4123517040120267e-10 1.0919761143030597e-09 -4.9407539684023065e-09 -1.6635708214714888e-10 -3.049617233189094e-09 -3.6155911482882906e-10 -7.181632117349542e-06 -9.179529046153066e-07 -1.1080397067166499e-05 -7.181631840347095e-06 2.5114195733514832e-05 1.7932562891014348e-05 -9.179530007385758e-07 3.914799364174303e-05 -2.6032148901655035e-05 6.426219243299626e-05</row>
+        <row>0.05807974286181498 0.0007317732600812601 -0.00012695565863809417 0.002384181768359043 0.00012916090137705618 0.00035301261657714415 5.422033799600518e-05 -0.016860629745948312 -0.008553392665400375 0.01819410478910615 -0.018942655435991013 0.0013113392315073989 -0.022936109904053963 -2.020115129556709e-05 6.46938660520308e-05 6.08929079192875e-05 3.81526837616762e-05 -7.47700667801653e-05 -2.7056777445340327e-05 -2.1607379103769466e-05 3.010996356293469e-06 5.769873655186932e-05 -5.171396550014425e-06</row>
+        <row>0.0007317732600812601 0.0012019696505840187 0.00010335804408463938 -0.00019924451545663392 5.202516647038672e-05 -1.8472690393773433e-05 3.590974023903953e-06 -0.0017957574365472454 -0.00032769466256892714 0.004209363789815497 0.0010955389856651529 -0.003547238747018762 0.00028584000907106783 -2.1098861454642883e-06 6.663242619240647e-06 5.584778142862093e-06 2.9307885321533954e-06 -7.3777810737195335e-06 -2.541210273649125e-06 -2.3357062839974325e-06 1.0981379007791072e-06 5.088247231568299e-06 -3.103978757816067e-07</row>
+        <row>-0.00012695565863809417 0.00010335804408463938 0.0021459853639874834 1.3892355332122768e-05 -9.634852271164215e-06 6.897908054081868e-05 5.392692310575055e-06 2.158750641571085e-05 0.00879908802099976 -0.0005956362933693649 0.00045461713533512374 0.00337722367827347 0.001042311946197422 -1.8286007938325228e-06 5.355853854955504e-06 5.935415914789499e-06 3.5961034704049193e-06 -6.927002016085704e-06 -2.7196114312366757e-06 -2.72204166333025e-06 -1.735223601834532e-07 5.044809798109185e-06 -5.10474228598438e-07</row>
+        <row>0.002384181768359043 -0.00019924451545663392 1.3892355332122768e-05 0.003138361313349679 5.986359921797133e-06 7.694014479936106e-06 8.829757469928357e-06 -0.0007029441505935236 -0.0013570121238482477 0.010902503041098922 -0.0005052208709379967 0.005627408995173877 0.00026262729660999793 -5.372504482197101e-07 2.0701726476318786e-06 2.4836614479382656e-06 1.7437662842151945e-06 -3.425633539074527e-06 -1.6688800921941878e-06 -8.067750206264462e-07 -1.4390593554308088e-06 2.8287442414244618e-06 -1.0523826446682874e-06</row>
+        <row>0.00012916090137705618 5.202516647038672e-05 -9.634852271164215e-06 5.986359921797133e-06 8.772525598705348 -1.660491577943275 0.6121082297087975 1.0127559570859983e-05 -0.0002667945599154947 8.653117519481718e-05 0.0001856624451167687 -0.0001514562637320765 4.811494493145887e-05 -0.43578067703870255 1.076542178049781 1.0710924064020257 0.5900368965321059 -1.2630252813163756 -0.5303871818749708 -0.4046030715606639 0.08562359605572463 0.9519240078411941 -0.05201249690133886</row>
+        <row>0.00035301261657714415 -1.8472690393773433e-05 6.897908054081868e-05 7.694014479936106e-06 -1.660491577943275 14.781414339240127 1.1033352873546463 -0.0002236486328845628 0.0003813798169395534 0.00011586230720015213 -0.00017138515178700137 -0.00018956115118016331 8.466839069383821e-05 -0.40547700951771026 1.132850456718168 1.2360673395021489 0.8239658399364116 -1.4900871184286077 -0.5024817553365668 -0.6189928492660693 0.046623597016146205 0.9767696125799108 -0.10345731255614939</row>
+        <row>5.422033799600518e-05 3.590974023903953e-06 5.392692310575055e-06 8.829757469928357e-06 0.6121082297087975 1.1033352873546463 20.0311873648029 -2.0555405597173942e-05 -7.0708531594828625e-06 0.0003901253994479481 8.752987969733534e-06 -0.0005110906030233185 1.751945779731734e-05 -0.05689302428451636 0.3070626652721343 0.09581180808759172 0.2385912774225211 -0.377595801346016 -0.09144301755174958 -0.10371013336700273 -0.22460541384556473 0.2818976706670891 -0.25890797956498574</row>
+        <row>-0.016860629745948312 -0.0017957574365472454 2.158750641571085e-05 -0.0007029441505935236 1.0127559570859983e-05 -0.0002236486328845628 -2.0555405597173942e-05 0.08470083114421072 0.023029955255354267 -0.050502784469167235 -0.013289115083890725 0.023176926892884125 -0.00961117099334152 1.0104425824857212e-05 -3.5661655064783765e-05 -2.1344949617102622e-05 -1.2057953348351997e-05 3.358064513071812e-05 8.061243185336448e-06 1.1152006148406829e-05 -7.063627213190756e-06 -1.893545758763872e-05 1.9633547151136674e-06</row>
+        <row>-0.008553392665400375 -0.00032769466256892714 0.00879908802099976 -0.0013570121238482477 -0.0002667945599154947 0.0003813798169395534 -7.0708531594828625e-06 0.023029955255354267 0.7963879673525965 0.20833418969381998 0.03487792615611529 -0.19886516564620416 -0.056073240940587306 -5.897097101666585e-07 -7.4846525002051045e-06 1.632502151258225e-05 -3.479365567343925e-05 -2.0983638623728487e-05 -1.868171724134611e-05 -1.7482777836971535e-07 5.1349401777232926e-06 1.3876284197419644e-05 6.159617869143502e-07</row>
+        <row>0.01819410478910615 0.004209363789815497 -0.0005956362933693649 0.010902503041098922 8.653117519481718e-05 0.00011586230720015213 0.0003901253994479481 -0.050502784469167235 0.20833418969381998 1.1961593292077453 0.005853828205290426 -0.11174405516217684 -0.20916445657207625 -1.0047789581610176e-05 3.390792338180322e-05 5.601290967492824e-05 8.258143493372393e-06 -0.00011843954826737067 -3.5873927521542136e-05 -1.1490300774635273e-05 1.8358380043095773e-06 5.873011493660412e-05 -4.040636279404048e-06</row>
+        <row>-0.018942655435991013 0.0010955389856651529 0.00045461713533512374 -0.0005052208709379967 0.0001856624451167687 -0.00017138515178700137 8.752987969733534e-06 -0.013289115083890725 0.03487792615611529 0.005853828205290426 0.19270179099816198 -0.032421851503243365 -0.03677301057624165 -3.340983030182373e-06 1.1830378991645852e-05 4.315120408207486e-06 5.003749689998811e-06 -8.400169779766557e-06 1.0815884137268914e-06 -1.5494955846899194e-05 3.785534286383871e-06 3.125950270410658e-06 -7.754362812539325e-07</row>
+        <row>0.0013113392315073989 -0.003547238747018762 0.00337722367827347 0.005627408995173877 -0.0001514562637320765 -0.00018956115118016331 -0.0005110906030233185 0.023176926892884125 -0.19886516564620416 -0.11174405516217684 -0.032421851503243365 1.1602693020433292 -0.010288647631617928 1.606399124809651e-05 -5.180615049625955e-05 -0.00011250037186806936 -2.266850271761251e-05 0.00011478352403125613 7.813196243201611e-05 1.9544567042236036e-05 -5.035283576026641e-05 -0.00010037324374426977 1.511993862609005e-06</row>
+        <row>-0.022936109904053963 0.00028584000907106783 0.001042311946197422 0.00026262729660999793 4.811494493145887e-05 8.466839069383821e-05 1.751945779731734e-05 -0.00961117099334152 -0.056073240940587306 -0.20916445657207625 -0.03677301057624165 -0.010288647631617928 0.31542277476680003 -5.655008395571741e-06 1.8758444519456514e-05 9.843447387761258e-06 1.3838520993699497e-05 -2.766861255691707e-06 3.127978770054409e-07 -5.146069829592802e-06 2.843343412538718e-07 -6.494457268744235e-06 -1.7824966953877281e-06</row>
+        <row>-2.020115129556709e-05 -2.1098861454642883e-06 -1.8286007938325228e-06 -5.372504482197101e-07 -0.43578067703870255 -0.40547700951771026 -0.05689302428451636 1.0104425824857212e-05 -5.897097101666585e-07 -1.0047789581610176e-05 -3.340983030182373e-06 1.606399124809651e-05 -5.655008395571741e-06 0.048013548504387375 -0.10184226770054836 -0.11411458049883644 -0.06168603521487329 0.125787017553663 0.05694734809503838 0.038193563210532876 -0.0017949003420904724 -0.0964053278453491 0.004830905341948702</row>
+        <row>6.46938660520308e-05 6.663242619240647e-06 5.355853854955504e-06 2.0701726476318786e-06 1.076542178049781 1.132850456718168 0.3070626652721343 -3.5661655064783765e-05 -7.4846525002051045e-06 3.390792338180322e-05 1.1830378991645852e-05 -5.180615049625955e-05 1.8758444519456514e-05 -0.10184226770054836 0.6216154331377238 0.7479468734187283 0.3059708752846925 -0.7383380472406694 -0.5508153931645502 -0.13143146083950416 -0.06782944404220101 0.42456365731275647 -0.029093972826708038</row>
+        <row>6.08929079192875e-05 5.584778142862093e-06 5.935415914789499e-06 2.4836614479382656e-06 1.0710924064020257 1.2360673395021489 0.09581180808759172 -2.1344949617102622e-05 1.632502151258225e-05 5.601290967492824e-05 4.315120408207486e-06 -0.00011250037186806936 9.843447387761258e-06 -0.11411458049883644 0.7479468734187283 6.723381273183428 0.7772120448730526 -4.610444087970991 -5.684056998323127 -0.14296270000392355 -2.520624636597828 3.476825661163363 -0.08600471822818968</row>
+        <row>3.81526837616762e-05 2.9307885321533954e-06 3.5961034704049193e-06 1.7437662842151945e-06 0.5900368965321059 0.8239658399364116 0.2385912774225211 -1.2057953348351997e-05 -3.479365567343925e-05 8.258143493372393e-06 5.003749689998811e-06 -2.266850271761251e-05 1.3838520993699497e-05 -0.06168603521487329 0.3059708752846925 0.7772120448730526 0.40562938688296096 -0.5825115909390832 -0.631442039490513 -0.078073573952061 -0.24072926824737748 0.4439147522858136 -0.023094539072409194</row>
+        <row>-7.47700667801653e-05 -7.3777810737195335e-06 -6.927002016085704e-06 -3.425633539074527e-06 -1.2630252813163756 -1.4900871184286077 -0.377595801346016 3.358064513071812e-05 -2.0983638623728487e-05 -0.00011843954826737067 -8.400169779766557e-06 0.00011478352403125613 -2.766861255691707e-06 0.125787017553663 -0.7383380472406694 -4.610444087970991 -0.5825115909390832 3.959769883501977 3.9675855981563677 0.16692544879320267 1.6308723125047322 -2.587373540410493 0.07556237233320912</row>
+        <row>-2.7056777445340327e-05 -2.541210273649125e-06 -2.7196114312366757e-06 -1.6688800921941878e-06 -0.5303871818749708 -0.5024817553365668 -0.09144301755174958 8.061243185336448e-06 -1.868171724134611e-05 -3.5873927521542136e-05 1.0815884137268914e-06 7.813196243201611e-05 3.127978770054409e-07 0.05694734809503838 -0.5508153931645502 -5.684056998323127 -0.631442039490513 3.9675855981563677 5.200987435438064 0.07346856686752808 2.1673474438345095 -2.8862164560544885 0.048079335072416934</row>
+        <row>-2.1607379103769466e-05 -2.3357062839974325e-06 -2.72204166333025e-06 -8.067750206264462e-07 -0.4046030715606639 -0.6189928492660693 -0.10371013336700273 1.1152006148406829e-05 -1.7482777836971535e-07 -1.1490300774635273e-05 -1.5494955846899194e-05 1.9544567042236036e-05 -5.146069829592802e-06 0.038193563210532876 -0.13143146083950416 -0.14296270000392355 -0.078073573952061 0.16692544879320267 0.07346856686752808 0.08630624260649099 -0.004452254831943934 -0.11673849018072917 0.009732364736155597</row>
+        <row>3.010996356293469e-06 1.0981379007791072e-06 -1.735223601834532e-07 -1.4390593554308088e-06 0.08562359605572463 0.046623597016146205 -0.22460541384556473 -7.063627213190756e-06 5.1349401777232926e-06 1.8358380043095773e-06 3.785534286383871e-06 -5.035283576026641e-05 2.843343412538718e-07 -0.0017949003420904724 -0.06782944404220101 -2.520624636597828 -0.24072926824737748 1.6308723125047322 2.1673474438345095 -0.004452254831943934 1.4117148246596525 -1.3773994850975466 0.02428240112289725</row>
+        <row>5.769873655186932e-05 5.088247231568299e-06 5.044809798109185e-06 2.8287442414244618e-06 0.9519240078411941 0.9767696125799108 0.2818976706670891 -1.893545758763872e-05 1.3876284197419644e-05 5.873011493660412e-05 3.125950270410658e-06 -0.00010037324374426977 -6.494457268744235e-06 -0.0964053278453491 0.42456365731275647 3.476825661163363 0.4439147522858136 -2.587373540410493 -2.8862164560544885 -0.11673849018072917 -1.3773994850975466 2.2659920412704793 -0.06669803741738746</row>
+        <row>-5.171396550014425e-06 -3.103978757816067e-07 -5.10474228598438e-07 -1.0523826446682874e-06 -0.05201249690133886 -0.10345731255614939 -0.25890797956498574 1.9633547151136674e-06 6.159617869143502e-07 -4.040636279404048e-06 -7.754362812539325e-07 1.511993862609005e-06 -1.7824966953877281e-06 0.004830905341948702 -0.029093972826708038 -0.08600471822818968 -0.023094539072409194 0.07556237233320912 0.048079335072416934 0.009732364736155597 0.02428240112289725 -0.06669803741738746 0.06743617910463919</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="29.982641943899" rms-held-out="31.88790409210753" identifiable="true"/>
@@ -513,32 +526,32 @@
         <position-residual position="D020" samples="300" mean="0.7415845908690244" rms="3.5139309346821497" flagged="false"/>
         <position-residual position="D021" samples="150" mean="-3.2377622491912916" rms="4.868231298032643" flagged="false"/>
         <position-residual position="D022" samples="150" mean="3.5029733668779954" rms="4.99159314856051" flagged="false"/>
-        <position-residual position="D023" samples="90" mean="-10.882739089196548" rms="11.477217684064358" flagged="true"/>
-        <position-residual position="D024" samples="90" mean="10.992363436846063" rms="11.5253517911701" flagged="true"/>
+        <position-residual position="D023" samples="90" mean="-10.882739089196548" rms="11.477217684064358" flagged="false"/>
+        <position-residual position="D024" samples="90" mean="10.992363436846063" rms="11.5253517911701" flagged="false"/>
         <position-residual position="D025" samples="900" mean="-1.7599449794506654" rms="4.055766190964134" flagged="false"/>
         <position-residual position="D026" samples="900" mean="1.6701266464660875" rms="3.8479817305369663" flagged="false"/>
         <position-residual position="D027" samples="300" mean="-5.139604966447223" rms="6.1020798733417045" flagged="false"/>
         <position-residual position="D028" samples="300" mean="4.857422873436008" rms="6.045907791588432" flagged="false"/>
-        <position-residual position="D029" samples="150" mean="-8.054059820249677" rms="8.797227716978144" flagged="true"/>
-        <position-residual position="D030" samples="150" mean="8.804316703346558" rms="9.520821300153335" flagged="true"/>
-        <position-residual position="D031" samples="90" mean="-9.15159100620076" rms="9.951976159651563" flagged="true"/>
-        <position-residual position="D032" samples="90" mean="8.316271144663915" rms="8.973459431838306" flagged="true"/>
+        <position-residual position="D029" samples="150" mean="-8.054059820249677" rms="8.797227716978144" flagged="false"/>
+        <position-residual position="D030" samples="150" mean="8.804316703346558" rms="9.520821300153335" flagged="false"/>
+        <position-residual position="D031" samples="90" mean="-9.15159100620076" rms="9.951976159651563" flagged="false"/>
+        <position-residual position="D032" samples="90" mean="8.316271144663915" rms="8.973459431838306" flagged="false"/>
         <position-residual position="D033" samples="900" mean="-0.8821632875332117" rms="3.5835590899826677" flagged="false"/>
         <position-residual position="D034" samples="900" mean="0.9981180004943493" rms="3.6775366482061878" flagged="false"/>
         <position-residual position="D035" samples="300" mean="-2.7318310122876213" rms="4.50645451524615" flagged="false"/>
         <position-residual position="D036" samples="300" mean="2.4751227191823872" rms="4.551679100097877" flagged="false"/>
         <position-residual position="D037" samples="150" mean="-4.992714169859326" rms="6.234291129838504" flagged="false"/>
         <position-residual position="D038" samples="150" mean="5.249101564613312" rms="6.404933585235978" flagged="false"/>
-        <position-residual position="D039" samples="90" mean="-9.743214115227602" rms="10.450832498391547" flagged="true"/>
-        <position-residual position="D040" samples="90" mean="10.156075239228471" rms="10.715843097657572" flagged="true"/>
+        <position-residual position="D039" samples="90" mean="-9.743214115227602" rms="10.450832498391547" flagged="false"/>
+        <position-residual position="D040" samples="90" mean="10.156075239228471" rms="10.715843097657572" flagged="false"/>
         <position-residual position="D041" samples="900" mean="-1.059968403138475" rms="3.613823634967867" flagged="false"/>
         <position-residual position="D042" samples="900" mean="1.28975312742228" rms="3.781509837090413" flagged="false"/>
         <position-residual position="D043" samples="300" mean="-3.6351692499305557" rms="5.064154615101058" flagged="false"/>
         <position-residual position="D044" samples="300" mean="3.401218807697717" rms="4.981819161009468" flagged="false"/>
-        <position-residual position="D045" samples="150" mean="-6.6877955698085145" rms="7.585967580835364" flagged="true"/>
-        <position-residual position="D046" samples="150" mean="6.690405607248735" rms="7.599888520088012" flagged="true"/>
-        <position-residual position="D047" samples="90" mean="-9.62956061861567" rms="10.32668673221539" flagged="true"/>
-        <position-residual position="D048" samples="90" mean="8.971178212811424" rms="9.731879087210455" flagged="true"/>
+        <position-residual position="D045" samples="150" mean="-6.6877955698085145" rms="7.585967580835364" flagged="false"/>
+        <position-residual position="D046" samples="150" mean="6.690405607248735" rms="7.599888520088012" flagged="false"/>
+        <position-residual position="D047" samples="90" mean="-9.62956061861567" rms="10.32668673221539" flagged="false"/>
+        <position-residual position="D048" samples="90" mean="8.971178212811424" rms="9.731879087210455" flagged="false"/>
         <position-residual position="D049" samples="900" mean="-0.6792758539922943" rms="3.592457065238892" flagged="false"/>
         <position-residual position="D050" samples="900" mean="0.96168571151793" rms="3.721687213369619" flagged="false"/>
         <position-residual position="D051" samples="300" mean="-1.7604374844231643" rms="3.973362433771783" flagged="false"/>
@@ -596,31 +609,20 @@
         <position-residual position="D103" samples="90" mean="0.8278562338091433" rms="3.6221034170317052" flagged="false"/>
         <position-residual position="D104" samples="90" mean="-1.1379680591635406" rms="3.9333091940376663" flagged="false"/>
       </residuals>
-      <flagged-positions>
-        <item>D023</item>
-        <item>D024</item>
-        <item>D029</item>
-        <item>D030</item>
-        <item>D031</item>
-        <item>D032</item>
-        <item>D039</item>
-        <item>D040</item>
-        <item>D045</item>
-        <item>D046</item>
-        <item>D047</item>
-        <item>D048</item>
-      </flagged-positions>
+      <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="4.464149980088962e-07" sigma="5.366218661800652e-08" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="2.0000913048805656e-06" sigma="2.567965766643004e-13" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="0.00010278542998687357" sigma="1.6339541163989908e-07" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.9552489934778394" sigma="1.2120669853681523e-07" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="1.3140761525798638e-08" sigma="8.480259762518869e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="-1.1763793944647603e-09" sigma="8.857194021991685e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="3.331869074611885e-09" sigma="8.318786825867916e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="4.464149980088962e-07" sigma="4.820167870891911e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="2.0000913048805656e-06" sigma="1.5150549686259795e-11" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="-6.744706704551671e-05" sigma="6.069962553418262e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="8.391993904051049e-05" sigma="8.951672089218195e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="1.314039112317784e-08" sigma="8.328324452022627e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="-1.1763347216328894e-09" sigma="1.0062043023449147e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="3.3333453527313955e-09" sigma="9.427122840359041e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="0.00010278542998687357" sigma="1.096407567996836e-05" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.9552489934778394" sigma="6.0699180715318724e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.1022848579050315" noise-sigma="3.5527352456245485" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417">
+    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.1022848579050315" noise-sigma="3.5527352456245485" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="1.8084225604873712e-109" adequacy-chi2="22.595331886868532" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -648,29 +650,29 @@
       </features>
       <coefficients>0.23599944206037282 0.0019625426339804986 -0.0038805767154089076 0.013501363141419481 288652.61495744454 -47.594279076437395 408290.8445445646 -2.3844745168743025 0.006359533809424161 -6.7328171785851945 0.029378167662842018 0.014641274410531481 -4.822542964107757 2.2803223289705348 0.10027104035044063 7.680213023771716 -0.9844986013078799 1.1496650863700455 12.338335406626483 0.09753745485171024 0.39111754131132603 -1.047215384177582 5.585875347395441</coefficients>
       <covariance>
-        <row>0.000735328397659736 3.6313783751654264e-05 1.0977899260561828e-05 1.7311724532252564e-05 -7.797280705174291e-09 -1.6877694648715993e-09 -1.6381416517436103e-09 -7.881516989806003e-05 2.9478189132669847e-05 6.033036661519819e-05 -7.676167526843888e-05 -2.4968676415810858e-06 -8.377996682513221e-05 1.4959432452489627e-09 -7.901653093787774e-10 1.5194910746508403e-09 3.2572330329694965e-09 -3.0193078732602627e-09 1.224067915660276e-10 3.8945459569341546e-10 -2.9859893215795454e-10 3.2659124727167126e-09 5.180846053031126e-10</row>
-        <row>3.6313783751654264e-05 1.8973465433271533e-05 -2.730401805417466e-07 -1.2896289800075324e-06 1.628006634162523e-08 -1.2279915678497272e-09 -3.2037177649049826e-09 2.5306819351417175e-06 7.2649127565994975e-06 1.6492726887766548e-05 2.279777706257244e-06 -1.500788933331085e-05 -1.9490671689992164e-06 -1.1266139022184487e-09 -1.8140675760344874e-10 -2.8591857498405556e-11 -1.53917774563565e-09 2.6593502746808173e-10 -1.7283113025932784e-09 1.0936620594485283e-10 2.36195792325015e-10 5.138085705688637e-10 2.7317339075575197e-10</row>
-        <row>1.0977899260561828e-05 -2.7304018054174653e-07 1.7677362273967356e-05 -2.2203545763000604e-07 -1.2676453869355783e-09 1.7270599004431178e-08 -7.565161385762211e-10 -8.321935643590112e-07 3.0167010604572306e-05 -7.39703520970686e-06 1.618374669056925e-07 1.5167236867138626e-05 1.2269537046816219e-06 1.1309217403926681e-10 -2.4544318609407022e-09 -1.0706841883853792e-10 7.338159255062846e-11 -2.466515972685011e-10 5.002332056852477e-10 -1.2467974857105969e-09 1.0535705420793548e-10 -2.0151810997475966e-09 6.628359798062596e-11</row>
-        <row>1.7311724532252564e-05 -1.2896289800075324e-06 -2.2203545763000604e-07 1.9430766070545702e-05 -3.381922413255186e-09 -7.640997035699128e-10 1.9685447917513104e-08 -2.5123308520820997e-06 -4.854734098599502e-06 3.1506302923951656e-05 -6.725138463149417e-07 1.6815210187224814e-05 -2.0889288613261087e-09 2.899217916019924e-10 2.613414504154388e-10 -3.0992309585595266e-09 3.1243806074156204e-10 -3.678774457222087e-10 6.872939842537237e-10 6.699538084209672e-11 -1.774585150474309e-09 -3.458135939583379e-10 -1.4363389227377947e-09</row>
-        <row>-7.797280705174291e-09 1.6280066341625234e-08 -1.2676453869355783e-09 -3.381922413255186e-09 0.004073621514278927 -0.00027073527654681857 -0.0008373905041701644 1.379884081262525e-08 1.0798820052792291e-08 2.2693122341730462e-08 1.2775463774475335e-08 -3.292979494506839e-08 4.877821829256884e-09 -0.0003822135641777014 2.540213768760969e-05 7.85694081940036e-05 -0.0003822135647057199 -3.1350657237141217e-12 -0.0003822135704967154 2.5402137738724525e-05 7.856940030233865e-05 2.5402141553982703e-05 7.85694026494108e-05</row>
-        <row>-1.6877694648715993e-09 -1.2279915678497278e-09 1.727059900443118e-08 -7.640997035699126e-10 -0.00027073527654681873 0.003922513456999715 -0.00010703487765516558 5.816389971957804e-10 5.8770460635453657e-08 -1.7761240493130167e-08 2.472428361135801e-09 3.0548555547581355e-08 4.970458159761013e-09 2.5402137822417797e-05 -0.0003680356296798432 1.0042700629302787e-05 2.5402137264047254e-05 2.6373517200205456e-12 2.540214262850032e-05 -0.00036803562708302825 1.0042707966812068e-05 -0.0003680356314555439 1.0042705751687776e-05</row>
-        <row>-1.6381416517436103e-09 -3.2037177649049847e-09 -7.56516138576221e-10 1.968544791751311e-08 -0.0008373905041701648 -0.0001070348776551656 0.004564722714744322 -2.1083762908051006e-09 -1.302529790347699e-08 6.108049510498305e-08 1.667175816714839e-09 3.711416057412379e-08 3.952001916676496e-09 7.856940273086022e-05 1.0042705847403736e-05 -0.00042829186845472184 7.856940240594513e-05 2.3031892291267657e-12 7.856940737725367e-05 1.004270575498353e-05 -0.0004282918598654363 1.0042702603041432e-05 -0.0004282918606093405</row>
-        <row>-7.881516989806003e-05 2.5306819351417175e-06 -8.321935643590114e-07 -2.5123308520820984e-06 1.3798840812625243e-08 5.816389971957816e-10 -2.108376290805101e-09 0.00022996381131635464 -5.1219578358530866e-05 -0.00014331593180042285 -4.245483100512933e-05 9.102037465356022e-05 -8.890501963608025e-06 -1.2415089635175145e-09 1.973513073374071e-09 -1.1992108772792747e-08 -8.254016771846131e-09 5.905779986204988e-09 8.26651365865289e-09 -7.204271797963274e-11 8.93495388337106e-09 -9.969790996406041e-09 1.450870133270834e-10</row>
-        <row>2.9478189132669847e-05 7.264912756599497e-06 3.0167010604572306e-05 -4.854734098599503e-06 1.0798820052792283e-08 5.8770460635453643e-08 -1.302529790347698e-08 -5.1219578358530866e-05 0.0007863503371972408 0.00021737624568894388 -4.15574909395023e-06 -0.00016605789173373237 -3.599441334289725e-05 -8.606681420452569e-10 -3.629012421060059e-08 1.1898472206962258e-08 1.1725882936107931e-09 -1.0141445084653752e-08 -1.7014600780491798e-08 -4.880423092232031e-09 -2.0272062501480344e-09 6.322649788884877e-09 1.120183194007611e-09</row>
-        <row>6.033036661519819e-05 1.6492726887766548e-05 -7.3970352097068615e-06 3.1506302923951656e-05 2.269312234173045e-08 -1.776124049313017e-08 6.108049510498305e-08 -0.00014331593180042288 0.00021737624568894396 0.0012765867415699807 2.3685425176438407e-05 -0.00026826692919567014 -0.00012683884663643484 -1.7827357795747731e-09 -7.169386503535014e-09 -2.127585091191322e-08 2.6303140751397764e-09 -1.821001471819443e-08 -2.614109845523824e-08 1.5110683612769667e-09 -1.9981055308636505e-08 3.089136491954629e-08 -5.069208957808056e-09</row>
-        <row>-7.676167526843888e-05 2.279777706257244e-06 1.6183746690569286e-07 -6.725138463149417e-07 1.2775463774475331e-08 2.472428361135802e-09 1.6671758167148408e-09 -4.245483100512933e-05 -4.155749093950233e-06 2.36854251764384e-05 0.00021171940202930305 -5.6068762139178223e-05 -2.0560701559213043e-05 -1.1507522671784062e-09 -6.273858649765639e-11 3.3921733105780554e-10 -7.4470098289710715e-09 4.3927119079280845e-09 3.73964953467864e-10 -2.2856354315777317e-10 -3.4889867175360856e-09 -1.8412743933893526e-09 -1.7051858208301496e-10</row>
-        <row>-2.4968676415810858e-06 -1.500788933331085e-05 1.5167236867138626e-05 1.6815210187224814e-05 -3.2929794945068406e-08 3.0548555547581355e-08 3.7114160574123784e-08 9.102037465356023e-05 -0.00016605789173373237 -0.00026826692919567014 -5.6068762139178223e-05 0.0011083783571313416 -1.6256624181463336e-05 2.7745562556312314e-09 4.083014117186316e-09 -4.460880989613455e-08 1.3941706570972896e-09 -5.490171510021391e-09 5.199685124791844e-08 -2.5475889658770382e-09 2.7432529906616133e-09 -4.978581313792247e-08 -3.1291541392312253e-09</row>
-        <row>-8.377996682513221e-05 -1.9490671689992164e-06 1.2269537046816217e-06 -2.0889288613255727e-09 4.8778218292568854e-09 4.970458159761013e-09 3.952001916676495e-09 -8.890501963608028e-06 -3.599441334289725e-05 -0.00012683884663643484 -2.0560701559213046e-05 -1.6256624181463336e-05 0.0002340128416897373 -4.985534112551553e-10 9.968148192007311e-10 4.112408579357281e-10 1.1839843757443943e-09 7.352309793958808e-09 -4.699468806679889e-09 -4.40564986027432e-10 -1.5059811084046068e-09 -6.674890171266822e-09 -3.708246853720786e-10</row>
-        <row>1.4959432452489627e-09 -1.1266139022184485e-09 1.1309217403926683e-10 2.8992179160199224e-10 -0.0003822135641777014 2.540213782241779e-05 7.856940273086019e-05 -1.2415089635175141e-09 -8.606681420452576e-10 -1.7827357795747723e-09 -1.150752267178406e-09 2.7745562556312314e-09 -4.985534112551552e-10 6.17616280284486e-05 -2.3832646362004835e-06 -5.917510471418593e-05 9.958014235817391e-06 2.5901805335567888e-05 6.176162588083374e-05 -2.383264758015138e-06 1.853031258150516e-05 -2.8285070411653848e-05 -7.371493286203911e-06</row>
-        <row>-7.901653093787774e-10 -1.8140675760344874e-10 -2.4544318609407027e-09 2.613414504154392e-10 2.5402137687609684e-05 -0.00036803562967984316 1.0042705847403722e-05 1.973513073374071e-09 -3.629012421060059e-08 -7.169386503535022e-09 -6.273858649765655e-11 4.083014117186317e-09 9.968148192007305e-10 -2.3832646362004835e-06 0.00026764589129633134 0.0002321740289788824 -2.38326597368039e-06 -0.00023311625452779195 -0.0002354995163362552 8.627819931989225e-06 -9.422152845078305e-07 6.043142677742199e-05 -9.422208713339293e-07</row>
-        <row>1.5194910746508403e-09 -2.859185749841165e-11 -1.0706841883853795e-10 -3.0992309585595162e-09 7.856940819400357e-05 1.0042700629303363e-05 -0.0004282918684547213 -1.1992108772792745e-08 1.1898472206962263e-08 -2.1275850911913444e-08 3.3921733105780305e-10 -4.4608809896134496e-08 4.112408579357311e-10 -5.917510471418593e-05 0.00023217402897888245 0.005479562079572326 0.0004588610017386488 -0.003393136495796619 -0.0045142856186258275 -2.6844026052129345e-05 -0.0023039304263610134 0.0028353054597060993 -1.162065845340231e-05</row>
-        <row>3.2572330329694965e-09 -1.5391777456356511e-09 7.33815925506282e-11 3.1243806074156313e-10 -0.0003822135647057198 2.5402137264047244e-05 7.856940240594521e-05 -8.254016771846133e-09 1.1725882936107923e-09 2.6303140751397652e-09 -7.447009828971075e-09 1.3941706570972913e-09 1.1839843757443952e-09 9.958014235817395e-06 -2.3832659736803676e-06 0.0004588610017386488 0.000268976082274981 -0.00023311624330176633 -0.0004044708715955788 -2.3832645665528767e-06 -0.0002404877425067299 0.00023073298159039988 -7.371493001209903e-06</row>
-        <row>-3.0193078732602627e-09 2.659350274680828e-10 -2.466515972684969e-10 -3.678774457222196e-10 -3.1350660013603026e-12 2.637351890457334e-12 2.303188441489241e-12 5.905779986204981e-09 -1.0141445084653756e-08 -1.8210014718194405e-08 4.392711907928093e-09 -5.490171510021386e-09 7.352309793958812e-09 2.5901805335567888e-05 -0.000233116254527792 -0.0033931364957966188 -0.00023311624330176628 0.0027196895962043268 0.002926904003210565 2.5901805845812935e-05 0.0013468938656458424 -0.0018131263709204044 2.5901805171513106e-05</row>
-        <row>1.224067915660276e-10 -1.7283113025932784e-09 5.002332056852513e-10 6.87293984253713e-10 -0.000382213570496716 2.5402142628500294e-05 7.856940737725229e-05 8.266513658652887e-09 -1.70146007804918e-08 -2.6141098455238027e-08 3.739649534678732e-10 5.1996851247918445e-08 -4.69946880667988e-09 6.176162588083373e-05 -0.0002354995163362552 -0.0045142856186258275 -0.0004044708715955787 0.002926904003210565 0.0040765414660347285 2.3518540593062083e-05 0.0018964111903325375 -0.002372398448315934 1.8530311139563682e-05</row>
-        <row>3.8945459569341546e-10 1.0936620594485285e-10 -1.246797485710597e-09 6.699538084209661e-11 2.5402137738724525e-05 -0.00036803562708302825 1.0042705754983517e-05 -7.204271797963287e-11 -4.88042309223203e-09 1.511068361276967e-09 -2.28563543157773e-10 -2.5475889658770386e-09 -4.4056498602743205e-10 -2.3832647580151386e-06 8.627819931989223e-06 -2.684402605212934e-05 -2.3832645665528776e-06 2.5901805845812935e-05 2.3518540593062086e-05 6.0431433788046626e-05 -9.422218104184448e-07 8.627820827225736e-06 -9.422209702901648e-07</row>
-        <row>-2.9859893215795454e-10 2.3619579232501655e-10 1.0535705420793576e-10 -1.7745851504743143e-09 7.856940030233848e-05 1.0042707966811904e-05 -0.00042829185986543674 8.934953883371056e-09 -2.0272062501480584e-09 -1.9981055308636492e-08 -3.4889867175360794e-09 2.7432529906615984e-09 -1.505981108404609e-09 1.8530312581505165e-05 -9.422152845078137e-07 -0.0023039304263610134 -0.00024048774250672999 0.0013468938656458424 0.0018964111903325377 -9.422218104184441e-07 0.0013870768483817929 -0.0013478361015392736 4.018295111034177e-05</row>
-        <row>3.2659124727167126e-09 5.138085705688631e-10 -2.015181099747598e-09 -3.458135939583308e-10 2.540214155398307e-05 -0.00036803563145554384 1.0042702603041892e-05 -9.969790996406048e-09 6.322649788884892e-09 3.089136491954626e-08 -1.8412743933893545e-09 -4.9785813137922444e-08 -6.674890171266823e-09 -2.8285070411653854e-05 6.043142677742207e-05 0.0028353054597060993 0.00023073298159039982 -0.0018131263709204048 -0.002372398448315934 8.627820827225734e-06 -0.0013478361015392736 0.001847656018481008 -2.68440263142768e-05</row>
-        <row>5.180846053031126e-10 2.7317339075575197e-10 6.628359798062594e-11 -1.4363389227377947e-09 7.856940264941082e-05 1.004270575168778e-05 -0.0004282918606093405 1.4508701332708346e-10 1.1201831940076106e-09 -5.069208957808055e-09 -1.7051858208301488e-10 -3.1291541392312253e-09 -3.708246853720787e-10 -7.371493286203911e-06 -9.422208713339294e-07 -1.1620658453402307e-05 -7.371493001209903e-06 2.5901805171513106e-05 1.8530311139563682e-05 -9.422209702901648e-07 4.0182951110341766e-05 -2.6844026314276803e-05 6.608475942794346e-05</row>
+        <row>0.07342031815512688 0.004557534304644716 0.0010627174186374447 0.0019216756219970846 -0.00019267645422790824 0.00014173890145929187 -0.00013457503371073178 -0.018980231361714516 0.005453632456590488 0.02619660336192417 -0.018790420433852848 -0.0023066616056357215 -0.02197261974733106 -4.290395802707395e-05 -1.3739999579852092e-05 9.732123111044183e-05 0.00013771433964526188 -0.00015762726402796036 -6.566219364853607e-05 -1.343265992623907e-05 -4.965806539430894e-05 0.00014409286928153948 7.131791284965849e-07</row>
+        <row>0.004557534304644716 0.0027218521031269483 -5.9845905130340796e-06 -0.00026589098218668996 1.2446947990662763e-05 1.4545838027180497e-05 2.3185382239977577e-05 0.0013841109314182115 0.0013463221777585922 0.0048610017611871205 0.0020786322579461236 -0.003783711468296645 -0.0011633134885304986 -5.662178574221344e-06 -1.5489384599337797e-06 1.1365528516130868e-05 1.4578050198735422e-05 -1.7180315611628058e-05 -8.51800394819554e-06 -1.3642212937582608e-06 -5.9776568050742275e-06 1.6452846296798663e-05 -1.2732152412405643e-08</row>
+        <row>0.0010627174186374447 -5.9845905130340796e-06 0.0026740702442133103 3.210176074812735e-08 -1.1915245703953837e-06 1.165538401565752e-05 4.268950758058856e-06 -0.00026380666659408923 0.00837299796622587 -0.0013463405820723193 0.00039987459193795415 0.003541952580517459 0.0003381882810857932 -1.2877048409581782e-06 -1.3199486563037504e-06 3.7159026903483606e-06 4.323785153046835e-06 -6.039059269096076e-06 -2.398921249554689e-06 -1.2225682531728094e-06 -1.6400031811041372e-06 4.005323200574608e-06 -1.2444387760997355e-07</row>
+        <row>0.0019216756219970846 -0.00026589098218668996 3.210176074812733e-08 0.002301725489198121 2.784732237479756e-05 8.79688549129168e-06 5.726085319312547e-05 -0.0011104237815208278 -0.0016931444470098327 0.008718692034155977 -5.734402641322167e-05 0.004111491329337725 -0.0003780130292696786 -2.452193071245219e-06 -6.771048475878041e-07 4.722083189512484e-06 8.186104002554142e-06 -1.0011785416334548e-05 -4.255440950573886e-06 -8.098636903748069e-07 -3.6573608670287203e-06 8.357545754834326e-06 -8.909724233613422e-07</row>
+        <row>-0.00019267645422790824 1.2446947990662763e-05 -1.1915245703953837e-06 2.784732237479756e-05 6.3019759735614835 -0.8465365009698311 5.44260792131949 -5.892888089940297e-05 -7.343417543187372e-06 -0.00015773214376488135 -7.152207787713256e-06 3.798783606394868e-05 -0.00017277897907709742 0.06618831309075089 0.08017967734458364 -0.4234672839188758 -0.9008050259234271 0.8355881094807186 0.153078252989127 0.08181856435834994 0.3152974050227442 -0.7547344576654371 0.052129167515106656</row>
+        <row>0.00014173890145929187 1.4545838027180497e-05 1.165538401565752e-05 8.79688549129168e-06 -0.8465365009698311 20.433520767915883 0.051859714217851564 1.2959475827820002e-05 -0.0002574963331028584 -8.702864723052471e-06 -4.299936379595351e-07 -0.0004517732438662359 2.632950446054624e-05 -0.334524512632983 -0.26868135060876625 0.7423055559224527 1.084822945114792 -1.2209606941677655 -0.494563248166186 -0.2918497842490793 -0.39869477725946445 0.9446511509444852 -0.004272094694355654</row>
+        <row>-0.00013457503371073178 2.3185382239977577e-05 4.268950758058856e-06 5.726085319312547e-05 5.44260792131949 0.051859714217851564 10.087573514696079 -8.891507410408296e-05 -2.638089251593264e-06 -0.0002245901523854859 -1.9166811238107153e-05 2.0264853900148873e-05 -0.0002024201506422395 0.019042479841234083 -0.00466691247383938 -0.14036048030221188 0.1320188973041391 -0.08783769121886871 0.036396162638610056 -0.004054706549329301 -0.20908670859212575 0.0834105092332835 -0.17798620972365067</row>
+        <row>-0.018980231361714516 0.0013841109314182115 -0.00026380666659408923 -0.0011104237815208278 -5.892888089940297e-05 1.2959475827820002e-05 -8.891507410408296e-05 0.2580088514808539 -0.05073268455410861 -0.17866290408856786 -0.0750375003279834 0.10294949931805349 -0.01123780629984486 -1.5014003506115005e-05 1.8798795523602869e-06 -1.967386451699752e-06 1.1143478073169463e-05 -1.380013808370262e-05 6.033708218231561e-06 -1.2327146791907172e-06 2.6229108249255675e-06 4.207882315663846e-06 8.673024854731052e-07</row>
+        <row>0.005453632456590488 0.0013463221777585922 0.00837299796622587 -0.0016931444470098327 -7.343417543187372e-06 -0.0002574963331028584 -2.638089251593264e-06 -0.05073268455410861 0.6705580791535052 0.15418463379315053 0.0023815895660001052 -0.2432534398748253 -0.024653332873422373 -9.84959053198946e-07 -4.542974270350943e-05 1.530293164343182e-05 1.0711286230222097e-05 -4.854427559683266e-05 -2.7857587402506133e-05 -3.5459626613548e-06 -5.576343406668964e-06 3.05903985324931e-05 1.9623085079566355e-06</row>
+        <row>0.02619660336192417 0.0048610017611871205 -0.0013463405820723193 0.008718692034155977 -0.00015773214376488135 -8.702864723052471e-06 -0.0002245901523854859 -0.17866290408856786 0.15418463379315053 1.1087539074671626 0.02306754663190202 -0.21364578843745133 -0.1548953779691352 6.423025656013565e-06 -1.0277395235411753e-05 -2.334086891552359e-05 -3.6589657942165713e-06 -1.9797262629550957e-05 -8.132073461019639e-05 9.373669551224768e-07 -1.6078417607762594e-05 3.72093363665215e-05 3.99873344035373e-06</row>
+        <row>-0.018790420433852848 0.0020786322579461236 0.00039987459193795415 -5.734402641322167e-05 -7.152207787713256e-06 -4.299936379595351e-07 -1.9166811238107153e-05 -0.0750375003279834 0.0023815895660001052 0.02306754663190202 0.2701541470297032 -0.06907120384589835 -0.029264877572257295 2.015205729656953e-06 9.639079684373245e-08 -2.977369605196418e-06 -1.537739690894285e-05 1.1001919182890306e-05 5.149520707188342e-06 1.1183760253266498e-07 -1.1873935951186144e-05 -3.755362917000868e-06 1.1898997279774146e-06</row>
+        <row>-0.0023066616056357215 -0.003783711468296645 0.003541952580517459 0.004111491329337725 3.798783606394868e-05 -0.0004517732438662359 2.0264853900148873e-05 0.10294949931805349 -0.2432534398748253 -0.21364578843745133 -0.06907120384589835 1.1509942130129323 -0.007973657846545882 1.2237658124403044e-05 1.6944940158558202e-05 -7.343619256441115e-05 -4.5756610552745725e-05 3.8330745977244285e-05 8.234606171674952e-05 2.8620681246047193e-06 2.4635029088008363e-05 -0.00015215330921334035 3.2041014045931333e-07</row>
+        <row>-0.02197261974733106 -0.0011633134885304986 0.0003381882810857932 -0.0003780130292696786 -0.00017277897907709742 2.632950446054624e-05 -0.0002024201506422395 -0.01123780629984486 -0.024653332873422373 -0.1548953779691352 -0.029264877572257295 -0.007973657846545882 0.22412418381538887 -7.430200384999175e-06 -7.475254208393413e-07 2.0282983039600737e-05 2.8009433976093938e-05 -2.0578002418207814e-05 -1.239710342676113e-05 -2.5820981873889432e-06 -1.0253290282432758e-05 2.1348988759633407e-05 -1.244662927975019e-05</row>
+        <row>-4.290395802707395e-05 -5.662178574221344e-06 -1.2877048409581782e-06 -2.452193071245219e-06 0.06618831309075089 -0.334524512632983 0.019042479841234083 -1.5014003506115005e-05 -9.84959053198946e-07 6.423025656013565e-06 2.015205729656953e-06 1.2237658124403044e-05 -7.430200384999175e-06 0.1594160993914538 0.03155996424545862 -0.30333559517678566 -0.3532233771303048 0.41873550800360376 0.20854743533018452 0.031440977751806536 0.1555857761210055 -0.3872154229848382 -0.002143148576710155</row>
+        <row>-1.3739999579852092e-05 -1.5489384599337797e-06 -1.3199486563037504e-06 -6.771048475878041e-07 0.08017967734458364 -0.26868135060876625 -0.00466691247383938 1.8798795523602869e-06 -4.542974270350943e-05 -1.0277395235411753e-05 9.639079684373245e-08 1.6944940158558202e-05 -7.475254208393413e-07 0.03155996424545862 0.25134670501298895 0.15543972867530945 -0.10244951675582692 -0.1101322708853351 -0.17887904548760486 -0.012005508378199395 0.03761393662858392 -0.04870937879056939 0.0003961152756765006</row>
+        <row>9.732123111044183e-05 1.1365528516130868e-05 3.7159026903483606e-06 4.722083189512484e-06 -0.4234672839188758 0.7423055559224527 -0.14036048030221188 -1.967386451699752e-06 1.530293164343182e-05 -2.334086891552359e-05 -2.977369605196418e-06 -7.343619256441115e-05 2.0282983039600737e-05 -0.30333559517678566 0.15543972867530945 5.4677696019618685 1.1453162678109385 -3.8829716665669762 -4.549324792048303 -0.11022019985682883 -2.209021366896693 3.3296126310138177 -0.03692610341101578</row>
+        <row>0.00013771433964526188 1.4578050198735422e-05 4.323785153046835e-06 8.186104002554142e-06 -0.9008050259234271 1.084822945114792 0.1320188973041391 1.1143478073169463e-05 1.0711286230222097e-05 -3.6589657942165713e-06 -1.537739690894285e-05 -4.5756610552745725e-05 2.8009433976093938e-05 -0.3532233771303048 -0.10244951675582692 1.1453162678109385 1.2882768026601235 -1.4191938162434936 -0.8707887411068699 -0.10270418079881864 -0.6173739538396229 1.3165971135426533 -0.012840229175807105</row>
+        <row>-0.00015762726402796036 -1.7180315611628058e-05 -6.039059269096076e-06 -1.0011785416334548e-05 0.8355881094807186 -1.2209606941677655 -0.08783769121886871 -1.380013808370262e-05 -4.854427559683266e-05 -1.9797262629550957e-05 1.1001919182890306e-05 3.8330745977244285e-05 -2.0578002418207814e-05 0.41873550800360376 -0.1101322708853351 -3.8829716665669762 -1.4191938162434936 3.8752836588796082 3.245262448675178 0.1554988706256077 1.5788848508662603 -2.979051524071833 0.034399502729222584</row>
+        <row>-6.566219364853607e-05 -8.51800394819554e-06 -2.398921249554689e-06 -4.255440950573886e-06 0.153078252989127 -0.494563248166186 0.036396162638610056 6.033708218231561e-06 -2.7857587402506133e-05 -8.132073461019639e-05 5.149520707188342e-06 8.234606171674952e-05 -1.239710342676113e-05 0.20854743533018452 -0.17887904548760486 -4.549324792048303 -0.8707887411068699 3.245262448675178 4.079305643637098 0.08655318086598904 1.7879583895630007 -2.7154389580740124 0.022366260199470436</row>
+        <row>-1.343265992623907e-05 -1.3642212937582608e-06 -1.2225682531728094e-06 -8.098636903748069e-07 0.08181856435834994 -0.2918497842490793 -0.004054706549329301 -1.2327146791907172e-06 -3.5459626613548e-06 9.373669551224768e-07 1.1183760253266498e-07 2.8620681246047193e-06 -2.5820981873889432e-06 0.031440977751806536 -0.012005508378199395 -0.11022019985682883 -0.10270418079881864 0.1554988706256077 0.08655318086598904 0.07013614472042062 0.037603114214127396 -0.12664996440516196 0.00033820661225488803</row>
+        <row>-4.965806539430894e-05 -5.9776568050742275e-06 -1.6400031811041372e-06 -3.6573608670287203e-06 0.3152974050227442 -0.39869477725946445 -0.20908670859212575 2.6229108249255675e-06 -5.576343406668964e-06 -1.6078417607762594e-05 -1.1873935951186144e-05 2.4635029088008363e-05 -1.0253290282432758e-05 0.1555857761210055 0.03761393662858392 -2.209021366896693 -0.6173739538396229 1.5788848508662603 1.7879583895630007 0.037603114214127396 1.296060486739505 -1.5412231623575936 0.021708474542346246</row>
+        <row>0.00014409286928153948 1.6452846296798663e-05 4.005323200574608e-06 8.357545754834326e-06 -0.7547344576654371 0.9446511509444852 0.0834105092332835 4.207882315663846e-06 3.05903985324931e-05 3.72093363665215e-05 -3.755362917000868e-06 -0.00015215330921334035 2.1348988759633407e-05 -0.3872154229848382 -0.04870937879056939 3.3296126310138177 1.3165971135426533 -2.979051524071833 -2.7154389580740124 -0.12664996440516196 -1.5412231623575936 2.89109691787363 -0.03402604323218674</row>
+        <row>7.131791284965849e-07 -1.2732152412405643e-08 -1.2444387760997355e-07 -8.909724233613422e-07 0.052129167515106656 -0.004272094694355654 -0.17798620972365067 8.673024854731052e-07 1.9623085079566355e-06 3.99873344035373e-06 1.1898997279774146e-06 3.2041014045931333e-07 -1.244662927975019e-05 -0.002143148576710155 0.0003961152756765006 -0.03692610341101578 -0.012840229175807105 0.034399502729222584 0.022366260199470436 0.00033820661225488803 0.021708474542346246 -0.03402604323218674 0.044890168918479835</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="26.641258000709072" rms-held-out="28.184178915309584" identifiable="true"/>
@@ -724,7 +726,7 @@
         <position-residual position="D020" samples="300" mean="1.7512782267249278" rms="4.051260642061173" flagged="false"/>
         <position-residual position="D021" samples="150" mean="-4.775028165637778" rms="5.989550699035437" flagged="false"/>
         <position-residual position="D022" samples="150" mean="5.108031968298334" rms="6.1993121998403495" flagged="false"/>
-        <position-residual position="D023" samples="90" mean="-10.142559743698229" rms="10.75329514346486" flagged="true"/>
+        <position-residual position="D023" samples="90" mean="-10.142559743698229" rms="10.75329514346486" flagged="false"/>
         <position-residual position="D024" samples="90" mean="9.717094442677023" rms="10.325994438151612" flagged="false"/>
         <position-residual position="D025" samples="900" mean="-1.3826351357259377" rms="3.757386482075924" flagged="false"/>
         <position-residual position="D026" samples="900" mean="1.2994786238700637" rms="3.8214915448327225" flagged="false"/>
@@ -740,7 +742,7 @@
         <position-residual position="D036" samples="300" mean="2.602160408801865" rms="4.306612512169015" flagged="false"/>
         <position-residual position="D037" samples="150" mean="-5.9406207877909765" rms="6.789255224594922" flagged="false"/>
         <position-residual position="D038" samples="150" mean="5.549318727222271" rms="6.712466127308114" flagged="false"/>
-        <position-residual position="D039" samples="90" mean="-9.96592545742169" rms="10.534534605174043" flagged="true"/>
+        <position-residual position="D039" samples="90" mean="-9.96592545742169" rms="10.534534605174043" flagged="false"/>
         <position-residual position="D040" samples="90" mean="9.422124008182436" rms="10.053314011172723" flagged="false"/>
         <position-residual position="D041" samples="900" mean="-1.3192459550045896" rms="3.7882675964795065" flagged="false"/>
         <position-residual position="D042" samples="900" mean="1.4223511720774695" rms="3.6737983349507624" flagged="false"/>
@@ -807,21 +809,20 @@
         <position-residual position="D103" samples="90" mean="1.8698092631238978" rms="3.9168976146339842" flagged="false"/>
         <position-residual position="D104" samples="90" mean="-2.1479010717594065" rms="3.802185138509327" flagged="false"/>
       </residuals>
-      <flagged-positions>
-        <item>D023</item>
-        <item>D039</item>
-      </flagged-positions>
+      <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-4.7197835527781446e-07" sigma="5.423151980802413e-08" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="1.9999130131717603e-06" sigma="2.403673463134966e-13" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="1.57067975724773" sigma="1.5339499715950787e-07" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.9554025292247761" sigma="1.4179245128731297e-07" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="-2.431452768247557e-08" sigma="8.49966185599993e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="3.270679295420626e-09" sigma="8.741357341835015e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="1.424167896162001e-08" sigma="8.697774556753597e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="-4.7197835527781446e-07" sigma="5.419001085264191e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="1.9999130131717603e-06" sigma="1.494239577031066e-11" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="8.608796753196767e-05" sigma="3.1191636528980506e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-9.518441857388764e-05" sigma="9.040278420040723e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="-2.4312723002186637e-08" sigma="9.361394589919917e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="3.269564471156775e-09" sigma="1.0503232403219148e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="1.4245015532076747e-08" sigma="1.0484537689342626e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="1.57067975724773" sigma="1.1071388339928985e-05" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.9554025292247761" sigma="3.1191014612563855e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.011496300686349" noise-sigma="3.525014612384052" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417">
+    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.011496300686349" noise-sigma="3.525014612384052" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="8.6945540772802e-108" adequacy-chi2="19.1699332233102" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -849,29 +850,29 @@
       </features>
       <coefficients>-0.2655182331526742 0.00048595703224975514 -0.006861785868327098 0.0008233188470265826 288622.37746672635 408268.8599056856 -33.781519618991226 1.896529654621522 5.403911164673511 -0.008043105472156817 3.828325932459209 -0.05699262313672164 -0.010537001761955246 -2.621814257897682 -11.05768961096568 -0.61959822025274 -16.981858246596467 0.7211710707788772 0.3072559812168055 -7.906054442930033 0.07925487559168634 -0.8143331691628589 0.10950074677112616</coefficients>
       <covariance>
-        <row>0.0007147388191086554 3.523216100077432e-05 1.0654093461487322e-05 1.680368071372222e-05 -7.592083311037014e-09 -1.6438668056586374e-09 -1.596339061605322e-09 -7.654010874490515e-05 2.8563823596258156e-05 5.846296874954358e-05 -7.454961911380277e-05 -2.4092267502196416e-06 -8.134883777769092e-05 1.4526058901442679e-09 -7.64646007038877e-10 1.4798398964333243e-09 3.1644611835736448e-09 -2.9315699902434184e-09 1.2049425306974209e-10 3.7813727706551673e-10 -2.892654745902299e-10 3.1708118469559467e-09 5.028874329881242e-10</row>
-        <row>3.523216100077432e-05 1.8430843753103523e-05 -2.662313415823944e-07 -1.2519630721369173e-06 1.5667273966892594e-08 -1.1834220766684687e-09 -3.0814371644243585e-09 2.461004598117292e-06 7.0459028959483616e-06 1.600201165634836e-05 2.217612478445013e-06 -1.455989383262141e-05 -1.884979229854996e-06 -1.080707350600845e-09 -1.7664537917356504e-10 -3.056367483813403e-11 -1.4810603047799957e-09 2.581654386862817e-10 -1.664262718087167e-09 1.0530443557798653e-10 2.2659784497735134e-10 4.973949217151098e-10 2.6244980267874645e-10</row>
-        <row>1.0654093461487322e-05 -2.662313415823944e-07 1.7181012578012816e-05 -2.1680451389862397e-07 -1.2220019070691456e-09 1.6638830394649074e-08 -7.319996748926024e-10 -8.060291579182475e-07 2.92830206765928e-05 -7.183065994309089e-06 1.5878015217198815e-07 1.4722632174868594e-05 1.1928739852988635e-06 1.0892889545801785e-10 -2.370094585626108e-09 -1.0411717571897244e-10 7.03528878127346e-11 -2.3930417419225966e-10 4.846815804291424e-10 -1.1980731031658034e-09 1.0203534279088259e-10 -1.9438632053962175e-09 6.408221403099225e-11</row>
-        <row>1.680368071372222e-05 -1.2519630721369173e-06 -2.16804513898624e-07 1.8881130398734766e-05 -3.255004643017174e-09 -7.393392799978735e-10 1.8961133564565773e-08 -2.4351821627664287e-06 -4.712841129140388e-06 3.057776170945394e-05 -6.497601105567002e-07 1.631681669429732e-05 5.194948336760895e-10 2.787599206879023e-10 2.5340063218944186e-10 -2.9936605234826856e-09 3.0049215513194683e-10 -3.5680931569873397e-10 6.642887439867953e-10 6.477093898526548e-11 -1.708234104644166e-09 -3.3579979356732316e-10 -1.38004711694774e-09</row>
-        <row>-7.592083311037014e-09 1.5667273966892598e-08 -1.2220019070691456e-09 -3.255004643017174e-09 0.003936160849149313 -0.00026159956006099254 -0.0008091335206888112 1.3343572832255094e-08 1.0436069376719709e-08 2.193475028985532e-08 1.2354319087601703e-08 -3.183028544144177e-08 4.72057152693289e-09 -0.00036922144725169085 2.453867397355071e-05 7.589869464180534e-05 -0.0003692214477637321 -3.017770056864196e-12 -0.00036922145334278734 2.4538674023940907e-05 7.589868704142681e-05 2.4538677701132067e-05 7.589868930201684e-05</row>
-        <row>-1.6438668056586374e-09 -1.1834220766684693e-09 1.663883039464908e-08 -7.393392799978731e-10 -0.00026159956006099275 0.0037901517963043014 -0.00010342308274034553 5.635803735699545e-10 5.68232823015902e-08 -1.7176048403339666e-08 2.3915356607457665e-09 2.9534831176654933e-08 4.806790285236264e-09 2.453867410462361e-05 -0.0003555254458962068 9.701331433476444e-06 2.4538673565897588e-05 2.5407549237550436e-12 2.4538678739553427e-05 -0.0003555254433867202 9.70133850737069e-06 -0.00035552544760583687 9.701336371799444e-06</row>
-        <row>-1.596339061605322e-09 -3.0814371644243606e-09 -7.319996748926023e-10 1.896113356456578e-08 -0.0008091335206888116 -0.00010342308274034556 0.004410690284794003 -2.0361248169089036e-09 -1.2595285822144909e-08 5.9056089494697637e-08 1.6139665149132526e-09 3.587861355341438e-08 3.822277160727209e-09 7.589868938053822e-05 9.701336465468492e-06 -0.00041373346823427026 7.58986890675976e-05 2.217686182725347e-12 7.58986938603107e-05 9.701336374991979e-06 -0.0004137334599496766 9.701333334915398e-06 -0.00041373346066392146</row>
-        <row>-7.654010874490515e-05 2.461004598117292e-06 -8.060291579182478e-07 -2.435182162766427e-06 1.3343572832255087e-08 5.635803735699555e-10 -2.036124816908904e-09 0.00022085667416156426 -4.9161496870536576e-05 -0.00013757505162733546 -4.06465445127396e-05 8.73302902071792e-05 -8.434486604533845e-06 -1.200021632689422e-09 1.8928860927281668e-09 -1.150981917320687e-08 -7.932996091233754e-09 5.671735480135041e-09 7.923321802337074e-09 -6.975672185616507e-11 8.57527888424732e-09 -9.570023299733353e-09 1.3996593785331681e-10</row>
-        <row>2.8563823596258156e-05 7.045902895948361e-06 2.92830206765928e-05 -4.712841129140388e-06 1.04360693767197e-08 5.6823282301590186e-08 -1.2595285822144902e-08 -4.9161496870536576e-05 0.0007553554597363861 0.00020853850641754345 -3.972308745359646e-06 -0.0001592418172658721 -3.453330784807474e-05 -8.312307645980764e-10 -3.487697830045274e-08 1.1424466398481368e-08 1.117555038864185e-09 -9.733647778092684e-09 -1.6328560700245088e-08 -4.71595345529461e-09 -1.9362506964921256e-09 6.023645619393582e-09 1.0826815131651803e-09</row>
-        <row>5.846296874954358e-05 1.600201165634836e-05 -7.183065994309091e-06 3.0577761709453936e-05 2.1934750289855307e-08 -1.717604840333967e-08 5.9056089494697637e-08 -0.0001375750516273355 0.0002085385064175435 0.0012260861785179274 2.2755933422863767e-05 -0.0002574434664886851 -0.0001217664214052013 -1.7219207267207539e-09 -6.863917639111643e-09 -2.0478568546614153e-08 2.509206632939554e-09 -1.7475909256059643e-08 -2.5096009330423604e-08 1.4604953161707488e-09 -1.9213180896413806e-08 2.9652667458832874e-08 -4.898426371812988e-09</row>
-        <row>-7.454961911380277e-05 2.2176124784450124e-06 1.587801521719885e-07 -6.497601105567002e-07 1.23543190876017e-08 2.3915356607457677e-09 1.6139665149132542e-09 -4.06465445127396e-05 -3.972308745359648e-06 2.275593342286376e-05 0.00020334081875222646 -5.3840473287153615e-05 -1.9635864881313022e-05 -1.1123238152936875e-09 -6.255085383397616e-11 3.1932066566973744e-10 -7.157997042706046e-09 4.219378962727032e-09 3.5105060672324e-10 -2.2098563404909855e-10 -3.3487751660642816e-09 -1.7719698404562755e-09 -1.649858135704538e-10</row>
-        <row>-2.4092267502196416e-06 -1.455989383262141e-05 1.4722632174868594e-05 1.6316816694297318e-05 -3.1830285441441785e-08 2.953483117665493e-08 3.5878613553414375e-08 8.733029020717922e-05 -0.0001592418172658721 -0.0002574434664886851 -5.3840473287153615e-05 0.0010643016011731348 -1.5583391657361175e-05 2.6805528868555176e-09 3.894388511996573e-09 -4.283828443485545e-08 1.3584989182877011e-09 -5.274782339011706e-09 4.992300739997283e-08 -2.4616185312603886e-09 2.6095708204107114e-09 -4.7802166626820184e-08 -3.0234087839222472e-09</row>
-        <row>-8.134883777769092e-05 -1.884979229854996e-06 1.192873985298863e-06 5.194948336766057e-10 4.720571526932893e-09 4.806790285236264e-09 3.8222771607272075e-09 -8.434486604533849e-06 -3.453330784807474e-05 -0.00012176642140520129 -1.9635864881313026e-05 -1.5583391657361175e-05 0.0002247382415730247 -4.822722058232734e-10 9.526666366732352e-10 3.8738079341591023e-10 1.129128252774601e-09 7.058551613821881e-09 -4.511596628164696e-09 -4.258502882567914e-10 -1.4472204139981134e-09 -6.4128642075845644e-09 -3.585059883295091e-10</row>
-        <row>1.4526058901442679e-09 -1.0807073506008448e-09 1.0892889545801786e-10 2.7875992068790215e-10 -0.00036922144725169085 2.4538674104623597e-05 7.58986893805382e-05 -1.2000216326894218e-09 -8.31230764598077e-10 -1.721920726720753e-09 -1.1123238152936875e-09 2.6805528868555176e-09 -4.822722058232732e-10 5.948653889868786e-05 -2.3016542279726263e-06 -5.682840770487796e-05 9.777199302147587e-06 2.4854668296937032e-05 5.9486536833287926e-05 -2.301654345224828e-06 1.7735598426234912e-05 -2.7156322948503676e-05 -7.119070382687294e-06</row>
-        <row>-7.64646007038877e-10 -1.7664537917356504e-10 -2.370094585626109e-09 2.534006321894422e-10 2.4538673973550703e-05 -0.00035552544589620677 9.701336465468479e-06 1.892886092728167e-09 -3.487697830045274e-08 -6.863917639111651e-09 -6.25508538339763e-11 3.894388511996574e-09 9.526666366732346e-10 -2.301654227972626e-06 0.0002570392552900009 0.00022278206013770372 -2.3016555146969384e-06 -0.00022369202093135273 -0.0002259936724394405 8.492554997690803e-06 -9.099509167150626e-07 5.820188791126373e-05 -9.099562926498167e-07</row>
-        <row>1.4798398964333243e-09 -3.0563674838139854e-11 -1.0411717571897247e-10 -2.9936605234826757e-09 7.589869464180531e-05 9.701331433476995e-06 -0.0004137334682342697 -1.1509819173206868e-08 1.1424466398481373e-08 -2.0478568546614368e-08 3.193206656697351e-10 -4.28382844348554e-08 3.8738079341591313e-10 -5.682840770487796e-05 0.00022278206013770377 0.005258287311539375 0.0004402649579699672 -0.0032559615437643898 -0.004331831350990714 -2.5764624438491023e-05 -0.0022105405139721704 0.0027206762186131068 -1.09023738847649e-05</row>
-        <row>3.1644611835736448e-09 -1.4810603047799967e-09 7.035288781273436e-11 3.0049215513194787e-10 -0.000369221447763732 2.4538673565897578e-05 7.589868906759768e-05 -7.932996091233756e-09 1.1175550388641845e-09 2.5092066329395434e-09 -7.157997042706051e-09 1.3584989182877026e-09 1.1291282527746019e-09 9.77719930214759e-06 -2.3016555146969172e-06 0.0004402649579699672 0.00025832389639530437 -0.00022369201012324534 -0.0003878974938796319 -2.3016541607833747e-06 -0.00023081108620290488 0.00022139035870993612 -7.119070108318172e-06</row>
-        <row>-2.9315699902434184e-09 2.5816543868628266e-10 -2.3930417419225563e-10 -3.568093156987443e-10 -3.0177703223570692e-12 2.5407550867313628e-12 2.2176854295647992e-12 5.6717354801350346e-09 -9.733647778092687e-09 -1.747590925605962e-08 4.219378962727041e-09 -5.274782339011701e-09 7.058551613821885e-09 2.4854668296937032e-05 -0.0002236920209313528 -0.0032559615437643893 -0.00022369201012324529 0.002609740205721717 0.0028085775177558512 2.4854668786632204e-05 0.0012924427400428872 -0.001739826778263136 2.4854668137772887e-05</row>
-        <row>1.2049425306974209e-10 -1.664262718087167e-09 4.846815804291458e-10 6.64288743986785e-10 -0.0003692214533427879 2.4538678739553397e-05 7.589869386030939e-05 7.92332180233707e-09 -1.632856070024509e-08 -2.50960093304234e-08 3.5105060672324877e-10 4.992300739997284e-08 -4.511596628164687e-09 5.948653683328791e-05 -0.0002259936724394405 -0.004331831350990714 -0.0003878974938796318 0.0028085775177558512 0.003911960135391367 2.255301396460842e-05 0.0018196990411640435 -0.002276503798974192 1.7735597036720832e-05</row>
-        <row>3.7813727706551673e-10 1.0530443557798655e-10 -1.1980731031658036e-09 6.477093898526539e-11 2.4538674023940907e-05 -0.0003555254433867202 9.701336374991967e-06 -6.975672185616519e-11 -4.715953455294609e-09 1.4604953161707492e-09 -2.209856340490984e-10 -2.461618531260389e-09 -4.2585028825679144e-10 -2.3016543452248286e-06 8.492554997690803e-06 -2.5764624438491016e-05 -2.3016541607833755e-06 2.4854668786632204e-05 2.2553013964608423e-05 5.820189465470812e-05 -9.099571970284783e-07 8.492555859773659e-06 -9.099563878395867e-07</row>
-        <row>-2.892654745902299e-10 2.2659784497735284e-10 1.0203534279088284e-10 -1.7082341046441709e-09 7.589868704142664e-05 9.701338507370532e-06 -0.00041373345994967704 8.575278884247317e-09 -1.9362506964921483e-09 -1.9213180896413793e-08 -3.3487751660642758e-09 2.6095708204106973e-09 -1.4472204139981155e-09 1.7735598426234915e-05 -9.099509167150466e-07 -0.0022105405139721704 -0.00023081108620290496 0.0012924427400428872 0.0018196990411640437 -9.099571970284775e-07 0.0013312497321201547 -0.001293352710792825 3.8806961639633904e-05</row>
-        <row>3.1708118469559467e-09 4.973949217151091e-10 -1.9438632053962187e-09 -3.3579979356731634e-10 2.453867770113242e-05 -0.0003555254476058368 9.701333334915836e-06 -9.57002329973336e-09 6.023645619393596e-09 2.9652667458832845e-08 -1.7719698404562773e-09 -4.780216662682016e-08 -6.412864207584566e-09 -2.7156322948503682e-05 5.820188791126381e-05 0.0027206762186131068 0.00022139035870993607 -0.0017398267782631365 -0.002276503798974192 8.492555859773657e-06 -0.001293352710792825 0.0017731740230074416 -2.5764624691342836e-05</row>
-        <row>5.028874329881242e-10 2.6244980267874645e-10 6.408221403099223e-11 -1.3800471169477403e-09 7.589868930201686e-05 9.701336371799444e-06 -0.00041373346066392146 1.3996593785331687e-10 1.08268151316518e-09 -4.898426371812987e-09 -1.6498581357045373e-10 -3.0234087839222472e-09 -3.5850598832950923e-10 -7.119070382687294e-06 -9.099562926498168e-07 -1.0902373884764896e-05 -7.119070108318172e-06 2.4854668137772887e-05 1.7735597036720832e-05 -9.099563878395867e-07 3.8806961639633904e-05 -2.576462469134284e-05 6.366163280603263e-05</row>
+        <row>0.058394802417815014 0.0008961223390343625 0.0016574429491102406 0.0018201864040198901 8.051527398542675e-05 -0.00020787551859213503 0.00012005370282456237 -0.018098068070834257 0.023029723154229444 0.015977365687994065 -0.019546844147995433 -0.0034327948023192404 -0.021931135576764883 -1.5301229382750368e-05 -6.972225571806941e-05 5.630762700840965e-05 3.9114721348402355e-05 -7.351974225080708e-05 -2.8624489782517013e-05 8.469833417716117e-06 -4.3429545718826755e-06 7.750791657952424e-05 -1.140233848545098e-05</row>
+        <row>0.0008961223390343625 0.0012441768698929752 -0.0001694844868123538 -0.00017850270588587862 4.595573679533214e-05 3.0099793278675527e-05 9.700061655367823e-06 -0.002619917629333122 0.005255625868199165 0.006429922116548295 0.00077244717970666 -0.006466435906917666 0.0004972967563641892 -1.6583888961836315e-06 -6.683724551821765e-06 5.410141507193636e-06 3.2386007778102526e-06 -6.708701892434028e-06 -3.1653344226844303e-06 1.0167297074925658e-06 -3.9772798566790385e-07 7.335195586461265e-06 -8.88134840974363e-07</row>
+        <row>0.0016574429491102406 -0.0001694844868123538 0.002184597254137912 3.645748538890449e-05 2.7224423174262046e-05 5.2517197431780816e-05 -3.3414439481487734e-06 -0.0006500368996855692 0.008330459183553802 -0.003044378253052659 -0.0005279033265273629 0.0042833352496475805 0.0008871117160629222 4.094741923397816e-07 1.1844803700200948e-06 -1.9176153923723692e-06 -7.889606780898703e-07 2.4671145599867714e-06 1.1719377214387083e-06 -7.537335712017835e-07 3.5669431203122256e-07 -3.1754612907133448e-06 3.1860225000318687e-07</row>
+        <row>0.0018201864040198901 -0.00017850270588587862 3.645748538890449e-05 0.003026979608440387 8.542275169731716e-06 -2.44460210368578e-07 1.1785355288633366e-05 -8.325391230541151e-05 -0.0019216315536214447 0.007563040598905798 -0.0001790774192610435 0.004928004163132478 0.0004933398403813397 -5.411344539449973e-07 -3.0710585184017988e-06 1.7479443741707928e-06 1.8780654830237016e-06 -2.7581275071538566e-06 -8.240702657462377e-07 4.3124596801996185e-07 -7.658985749245521e-07 3.276605792315942e-06 -1.3421557636702366e-06</row>
+        <row>8.051527398542675e-05 4.595573679533214e-05 2.7224423174262046e-05 8.542275169731716e-06 7.600284809046228 4.179178190559929 1.6181715854620338 4.5418185292888705e-06 0.0002168501419400477 1.2478718842646476e-05 0.00014296966933923828 -1.627777208126783e-07 5.74826726087378e-05 -0.3252562830943381 -1.0481286692808942 0.9221144314312085 0.5107098439567024 -1.1917478930964012 -0.5530953339549309 0.1683039321503887 -0.03251490119993825 1.2826328541904928 -0.14720347686559535</row>
+        <row>-0.00020787551859213503 3.0099793278675527e-05 5.251719743178082e-05 -2.44460210368578e-07 4.179178190559929 10.846964451531397 -1.1938271063219759 0.00012289819060706147 0.0002658016865766561 2.4994378288149157e-06 0.00010327218015672698 -5.260751583335571e-06 -6.070513123596796e-05 0.1675315490672164 0.5203054175081484 -0.5832428113070531 -0.36500533600497115 0.7627709486381017 0.31843145909492815 -0.24770532927557326 0.0467216597734301 -0.9636769240997588 0.11365208111874338</row>
+        <row>0.00012005370282456237 9.700061655367823e-06 -3.3414439481487734e-06 1.1785355288633366e-05 1.6181715854620338 -1.1938271063219759 21.139042770998156 -3.838107056113052e-05 1.4442172814838738e-05 0.0002421113168265338 3.663783814646102e-05 0.00034214306835471587 5.331846935780901e-05 -0.15202296048724984 -0.8500969952746277 0.5318987448021519 0.5336209963435767 -0.9352430135233645 -0.3369471567443362 0.1133832318978074 -0.2832102963154797 1.004213121085638 -0.36319240104033795</row>
+        <row>-0.018098068070834257 -0.002619917629333122 -0.0006500368996855692 -8.325391230541151e-05 4.5418185292888705e-06 0.00012289819060706147 -3.838107056113052e-05 0.09317516757309792 -0.06960175713831157 -0.07288535148211556 -0.011004767155690749 0.05842075775761656 -0.011408369635257496 7.0036055813666365e-06 3.0029030329668447e-05 -1.9210447045157193e-05 -1.4187995972645184e-05 2.1586224141090318e-05 1.02907693569544e-05 -4.773777629918504e-06 2.7821250296165316e-06 -2.6102189165926625e-05 3.66168929137157e-06</row>
+        <row>0.023029723154229444 0.005255625868199165 0.008330459183553802 -0.0019216315536214447 0.0002168501419400477 0.0002658016865766561 1.4442172814838738e-05 -0.06960175713831157 0.7908738033047017 0.22878007028707956 -0.059588043042396024 -0.17270258550978776 -0.05686842232364616 -2.6956038766321646e-06 -2.523868227470932e-05 1.157480478867895e-05 2.6591495989366616e-05 -9.430667674396575e-06 -6.709195188572046e-06 1.6696332573971369e-07 -4.561788438678032e-06 1.3794310293721954e-05 -1.2472198518467126e-06</row>
+        <row>0.015977365687994065 0.006429922116548295 -0.003044378253052659 0.007563040598905798 1.2478718842646476e-05 2.4994378288149157e-06 0.0002421113168265338 -0.07288535148211556 0.22878007028707956 1.1575492818551425 0.009475319925956825 -0.3928736427026849 -0.16849050354494957 -1.448792089881877e-06 -5.435888496348479e-06 5.508977952849629e-06 3.510066881196776e-06 2.526239151663079e-05 -1.3395640434962415e-05 1.4145154143191042e-06 -1.5088511879779583e-05 1.2765287560681204e-05 -1.2371053481898661e-06</row>
+        <row>-0.019546844147995433 0.00077244717970666 -0.0005279033265273629 -0.0001790774192610435 0.00014296966933923828 0.00010327218015672698 3.663783814646102e-05 -0.011004767155690749 -0.059588043042396024 0.009475319925956825 0.19440533372626587 -0.028980299802672926 -0.03518203253898357 -4.540218212374906e-06 -2.0507442770861098e-05 1.221502206109831e-05 8.511159317991024e-06 -1.719298720729845e-05 -3.6971808761430406e-06 1.045648032108616e-05 -2.375430540803956e-06 1.967288530926435e-05 -3.232375658836907e-06</row>
+        <row>-0.0034327948023192404 -0.006466435906917666 0.0042833352496475805 0.004928004163132478 -1.627777208126783e-07 -5.260751583335571e-06 0.00034214306835471587 0.05842075775761656 -0.17270258550978776 -0.3928736427026849 -0.028980299802672926 1.1721495447427372 -0.0005210488331478233 2.311532531210619e-07 -8.698552798519222e-07 -4.315915919384917e-06 -2.456492509293548e-07 -1.8920415216688833e-05 1.4396513897306075e-05 -1.8378444023262137e-06 2.943954864730068e-05 -1.0958633375181385e-05 -1.2484276946636603e-06</row>
+        <row>-0.021931135576764883 0.0004972967563641892 0.0008871117160629222 0.0004933398403813397 5.74826726087378e-05 -6.070513123596796e-05 5.331846935780901e-05 -0.011408369635257496 -0.05686842232364616 -0.16849050354494957 -0.03518203253898357 -0.0005210488331478233 0.3064672852189241 -6.795623343565657e-06 -3.039105717949339e-05 2.85173387629967e-05 1.8743227786604168e-05 -3.495863815831585e-05 -1.7329020958411408e-05 2.963202991991259e-06 -3.907062696535214e-06 3.891135415299233e-05 -5.3576576174053e-06</row>
+        <row>-1.5301229382750368e-05 -1.6583888961836315e-06 4.094741923397816e-07 -5.411344539449973e-07 -0.3252562830943381 0.1675315490672164 -0.15202296048724984 7.0036055813666365e-06 -2.6956038766321646e-06 -1.448792089881877e-06 -4.540218212374906e-06 2.311532531210619e-07 -6.795623343565657e-06 0.03752132647409109 0.09896280745208771 -0.09996821585400072 -0.05427573003947761 0.11898501930935208 0.05906200034532485 -0.01596437896443936 0.009359015257896288 -0.12760174694923587 0.013822154336308264</row>
+        <row>-6.972225571806941e-05 -6.683724551821765e-06 1.1844803700200948e-06 -3.0710585184017988e-06 -1.0481286692808942 0.5203054175081484 -0.8500969952746277 3.0029030329668447e-05 -2.523868227470932e-05 -5.435888496348479e-06 -2.0507442770861098e-05 -8.698552798519222e-07 -3.039105717949339e-05 0.09896280745208771 0.7717817784117734 -0.30947228843205776 -0.37497630553968786 0.35853613905619264 0.09514009142281647 -0.07360270704520515 0.11155376377315636 -0.608322937593986 0.08027975762083192</row>
+        <row>5.630762700840965e-05 5.410141507193636e-06 -1.9176153923723692e-06 1.7479443741707928e-06 0.9221144314312085 -0.5832428113070531 0.5318987448021519 -1.9210447045157193e-05 1.157480478867895e-05 5.508977952849629e-06 1.221502206109831e-05 -4.315915919384917e-06 2.85173387629967e-05 -0.09996821585400072 -0.30947228843205776 5.412872244740833 0.650167503564163 -3.50545683582073 -4.3843906465445945 0.029051769330774503 -2.223029079621684 3.332764226583977 -0.1273084063922628</row>
+        <row>3.9114721348402355e-05 3.2386007778102526e-06 -7.889606780898703e-07 1.8780654830237016e-06 0.5107098439567024 -0.36500533600497115 0.5336209963435767 -1.4187995972645184e-05 2.6591495989366616e-05 3.510066881196776e-06 8.511159317991024e-06 -2.456492509293548e-07 1.8743227786604168e-05 -0.05427573003947761 -0.37497630553968786 0.650167503564163 0.43045998315263695 -0.4851448916759198 -0.5073955707646394 0.03428453353582707 -0.26623096413448255 0.5785585471370425 -0.05098453111542776</row>
+        <row>-7.351974225080708e-05 -6.708701892434028e-06 2.4671145599867714e-06 -2.7581275071538566e-06 -1.1917478930964012 0.7627709486381017 -0.9352430135233645 2.1586224141090318e-05 -9.430667674396575e-06 2.526239151663079e-05 -1.719298720729845e-05 -1.8920415216688833e-05 -3.495863815831585e-05 0.11898501930935208 0.35853613905619264 -3.50545683582073 -0.4851448916759198 3.071828051907325 2.8551636386601085 -0.04606472648913132 1.1638871333356555 -2.3554703541346425 0.12823794245213008</row>
+        <row>-2.8624489782517013e-05 -3.1653344226844303e-06 1.1719377214387083e-06 -8.240702657462377e-07 -0.5530953339549309 0.31843145909492815 -0.3369471567443362 1.02907693569544e-05 -6.709195188572046e-06 -1.3395640434962415e-05 -3.6971808761430406e-06 1.4396513897306075e-05 -1.7329020958411408e-05 0.05906200034532485 0.09514009142281647 -4.3843906465445945 -0.5073955707646394 2.8551636386601085 3.8905495602750757 -0.004185103906326978 1.849478907850944 -2.673311979713483 0.07128765877108524</row>
+        <row>8.469833417716117e-06 1.0167297074925658e-06 -7.537335712017835e-07 4.3124596801996185e-07 0.1683039321503887 -0.24770532927557326 0.1133832318978074 -4.773777629918504e-06 1.6696332573971369e-07 1.4145154143191042e-06 1.045648032108616e-05 -1.8378444023262137e-06 2.963202991991259e-06 -0.01596437896443936 -0.07360270704520515 0.029051769330774503 0.03428453353582707 -0.04606472648913132 -0.004185103906326978 0.051053343245949685 -0.004460825006570619 0.06671596770398551 -0.010786585016552944</row>
+        <row>-4.3429545718826755e-06 -3.9772798566790385e-07 3.5669431203122256e-07 -7.658985749245521e-07 -0.03251490119993825 0.0467216597734301 -0.2832102963154797 2.7821250296165316e-06 -4.561788438678032e-06 -1.5088511879779583e-05 -2.375430540803956e-06 2.943954864730068e-05 -3.907062696535214e-06 0.009359015257896288 0.11155376377315636 -2.223029079621684 -0.26623096413448255 1.1638871333356555 1.849478907850944 -0.004460825006570619 1.4113103334128922 -1.4240279628105883 0.029655577224014355</row>
+        <row>7.750791657952424e-05 7.335195586461265e-06 -3.1754612907133448e-06 3.276605792315942e-06 1.2826328541904928 -0.9636769240997588 1.004213121085638 -2.6102189165926625e-05 1.3794310293721954e-05 1.2765287560681204e-05 1.967288530926435e-05 -1.0958633375181385e-05 3.891135415299233e-05 -0.12760174694923587 -0.608322937593986 3.332764226583977 0.5785585471370425 -2.3554703541346425 -2.673311979713483 0.06671596770398551 -1.4240279628105883 2.665231963586783 -0.13496831288989772</row>
+        <row>-1.140233848545098e-05 -8.88134840974363e-07 3.1860225000318687e-07 -1.3421557636702366e-06 -0.14720347686559535 0.11365208111874338 -0.36319240104033795 3.66168929137157e-06 -1.2472198518467126e-06 -1.2371053481898661e-06 -3.232375658836907e-06 -1.2484276946636603e-06 -5.3576576174053e-06 0.013822154336308264 0.08027975762083192 -0.1273084063922628 -0.05098453111542776 0.12823794245213008 0.07128765877108524 -0.010786585016552944 0.029655577224014355 -0.13496831288989772 0.0772863598300735</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="35.19999599259761" rms-held-out="37.2786273546678" identifiable="true"/>
@@ -925,32 +926,32 @@
         <position-residual position="D020" samples="300" mean="3.849359382991679" rms="5.329494769074661" flagged="false"/>
         <position-residual position="D021" samples="150" mean="-6.827272838563658" rms="7.6940764029028355" flagged="false"/>
         <position-residual position="D022" samples="150" mean="6.809397342149168" rms="7.682453722495397" flagged="false"/>
-        <position-residual position="D023" samples="90" mean="-9.346043213503435" rms="9.801497792056237" flagged="true"/>
-        <position-residual position="D024" samples="90" mean="8.940096074482426" rms="9.538076158092279" flagged="true"/>
+        <position-residual position="D023" samples="90" mean="-9.346043213503435" rms="9.801497792056237" flagged="false"/>
+        <position-residual position="D024" samples="90" mean="8.940096074482426" rms="9.538076158092279" flagged="false"/>
         <position-residual position="D025" samples="900" mean="-0.7463003775628749" rms="3.526839946538641" flagged="false"/>
         <position-residual position="D026" samples="900" mean="0.4174479909706861" rms="3.7253288004330805" flagged="false"/>
         <position-residual position="D027" samples="300" mean="-2.245788058382459" rms="4.293740255287243" flagged="false"/>
         <position-residual position="D028" samples="300" mean="2.356185379147064" rms="4.091616865192749" flagged="false"/>
         <position-residual position="D029" samples="150" mean="-4.296124008717015" rms="5.482984885454537" flagged="false"/>
         <position-residual position="D030" samples="150" mean="5.031072425772436" rms="6.091083251802217" flagged="false"/>
-        <position-residual position="D031" samples="90" mean="-10.220123942475766" rms="10.859020742764534" flagged="true"/>
-        <position-residual position="D032" samples="90" mean="9.93351446185261" rms="10.762656362128006" flagged="true"/>
+        <position-residual position="D031" samples="90" mean="-10.220123942475766" rms="10.859020742764534" flagged="false"/>
+        <position-residual position="D032" samples="90" mean="9.93351446185261" rms="10.762656362128006" flagged="false"/>
         <position-residual position="D033" samples="900" mean="-0.43243133222693864" rms="3.5283043627796316" flagged="false"/>
         <position-residual position="D034" samples="900" mean="0.5162660739433971" rms="3.6199100196042937" flagged="false"/>
         <position-residual position="D035" samples="300" mean="-1.975986636392534" rms="3.994000389657963" flagged="false"/>
         <position-residual position="D036" samples="300" mean="1.6436585336304503" rms="3.916845659121628" flagged="false"/>
         <position-residual position="D037" samples="150" mean="-4.60570023281376" rms="6.07803472169733" flagged="false"/>
         <position-residual position="D038" samples="150" mean="4.615905863270029" rms="5.892865757875399" flagged="false"/>
-        <position-residual position="D039" samples="90" mean="-10.48937077402384" rms="11.180261015437305" flagged="true"/>
-        <position-residual position="D040" samples="90" mean="9.874718093096263" rms="10.517387474092455" flagged="true"/>
+        <position-residual position="D039" samples="90" mean="-10.48937077402384" rms="11.180261015437305" flagged="false"/>
+        <position-residual position="D040" samples="90" mean="9.874718093096263" rms="10.517387474092455" flagged="false"/>
         <position-residual position="D041" samples="900" mean="-1.0961857429858135" rms="3.5839908883834624" flagged="false"/>
         <position-residual position="D042" samples="900" mean="1.6273372993942363" rms="3.816671042908189" flagged="false"/>
         <position-residual position="D043" samples="300" mean="-3.9731973488098085" rms="5.057082188412102" flagged="false"/>
         <position-residual position="D044" samples="300" mean="4.273818826818385" rms="5.423972685663107" flagged="false"/>
-        <position-residual position="D045" samples="150" mean="-7.284150399238129" rms="8.021838179465792" flagged="true"/>
-        <position-residual position="D046" samples="150" mean="7.7542328626471" rms="8.442632801849252" flagged="true"/>
-        <position-residual position="D047" samples="90" mean="-9.000581335531251" rms="9.819005519821816" flagged="true"/>
-        <position-residual position="D048" samples="90" mean="8.835312060630315" rms="9.52385269854505" flagged="true"/>
+        <position-residual position="D045" samples="150" mean="-7.284150399238129" rms="8.021838179465792" flagged="false"/>
+        <position-residual position="D046" samples="150" mean="7.7542328626471" rms="8.442632801849252" flagged="false"/>
+        <position-residual position="D047" samples="90" mean="-9.000581335531251" rms="9.819005519821816" flagged="false"/>
+        <position-residual position="D048" samples="90" mean="8.835312060630315" rms="9.52385269854505" flagged="false"/>
         <position-residual position="D049" samples="900" mean="0.3471347742015496" rms="3.513516776405722" flagged="false"/>
         <position-residual position="D050" samples="900" mean="-0.5313966066751163" rms="3.5625772616739737" flagged="false"/>
         <position-residual position="D051" samples="300" mean="1.164182293403428" rms="3.4971981030377637" flagged="false"/>
@@ -1008,29 +1009,20 @@
         <position-residual position="D103" samples="90" mean="0.740245709894225" rms="3.3222289617392544" flagged="false"/>
         <position-residual position="D104" samples="90" mean="-0.29917208570986986" rms="3.4735619160388573" flagged="false"/>
       </residuals>
-      <flagged-positions>
-        <item>D023</item>
-        <item>D024</item>
-        <item>D031</item>
-        <item>D032</item>
-        <item>D039</item>
-        <item>D040</item>
-        <item>D045</item>
-        <item>D046</item>
-        <item>D047</item>
-        <item>D048</item>
-      </flagged-positions>
+      <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="5.310509749389286e-07" sigma="5.347066017535654e-08" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="2.0000546427015878e-06" sigma="2.397550157871682e-13" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="3.1416753969064146" sigma="1.6266951850555454e-07" unit="rad" nominal="3.141592653589793" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.9554265263162465" sigma="1.2859695233919824e-07" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="1.0645474603037853e-08" sigma="8.330084545113287e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="-7.3267337813232275e-09" sigma="8.408818590750524e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="-4.9995787381251165e-09" sigma="8.825265947415086e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="5.310509749389286e-07" sigma="4.833135346091475e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="2.0000546427015878e-06" sigma="1.4808882923309727e-11" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="0.00011008664803848305" sigma="4.3554900653225695e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="6.756488561239573e-05" sigma="9.195693041833128e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="1.0644403796224783e-08" sigma="8.273876046644916e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="-7.3283097960907815e-09" sigma="9.392626362584123e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="-4.999548813688589e-09" sigma="1.0077986164015679e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="3.1416753969064146" sigma="1.1261451507236427e-05" unit="rad" nominal="3.141592653589793" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.9554265263162465" sigma="4.35557826789249e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="4.71238898038469" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="3.9562258180812724" noise-sigma="3.5538395734504102" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417">
+    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="4.71238898038469" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="3.9562258180812724" noise-sigma="3.5538395734504102" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="1.54889515204873e-109" adequacy-chi2="12.867487093973196" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1058,29 +1050,29 @@
       </features>
       <coefficients>0.14553323302114318 0.004358165439586305 0.007612197706062279 0.0024808560563793205 288729.02809922583 32.537416885067046 -408247.40660669433 -3.3416984485949683 0.0017713919081094008 9.50187826677051 -0.019796903783892917 0.002181121742490523 -6.69031569640057 2.2069196464215364 -0.0005015407808351621 -9.78302493419364 0.21540444829786048 0.27285600372496494 13.28459934361739 0.013396533738004878 -0.3906273906629349 -0.20932577951176023 -6.108159413945348</coefficients>
       <covariance>
-        <row>0.0007024298838137281 3.458554142956394e-05 1.04605147236301e-05 1.649996014587459e-05 -7.469411472909912e-09 -1.6176207613218422e-09 -1.5713484880539493e-09 -7.518002357090746e-05 2.8017194329627913e-05 5.73465942962636e-05 -7.322719981276603e-05 -2.3568329599202694e-06 -7.989545153841784e-05 1.426697797925985e-09 -7.493899666835958e-10 1.4561354876307743e-09 3.108999985639395e-09 -2.879118216046634e-09 1.1935089248363628e-10 3.713715172731402e-10 -2.8368571369351927e-10 3.1139584516281956e-09 4.938022052246237e-10</row>
-        <row>3.458554142956394e-05 1.8106451724668236e-05 -2.6216085718776137e-07 -1.2294455047348512e-06 1.5300932243525318e-08 -1.1567773844657162e-09 -3.0083349396553215e-09 2.4193498439498504e-06 6.914973639819203e-06 1.5708650526261276e-05 2.180448640203408e-06 -1.4292071564345043e-05 -1.8466659494663582e-06 -1.05326333215858e-09 -1.737989149361985e-10 -3.174247371388175e-11 -1.4463163289757184e-09 2.535205954056818e-10 -1.6259729648286659e-09 1.0287621352843972e-10 2.208599658569305e-10 4.875824556078853e-10 2.5603898900221367e-10</row>
-        <row>1.04605147236301e-05 -2.6216085718776137e-07 1.68842830322378e-05 -2.1367733245771935e-07 -1.1947151591195745e-09 1.6261144230753998e-08 -7.173431551200666e-10 -7.903874591282238e-07 2.8754550664548956e-05 -7.055150154705889e-06 1.569524173720731e-07 1.4456837011776944e-05 1.1725003258909766e-06 1.064399894056567e-10 -2.3196757748562628e-09 -1.0235285302979218e-10 6.85422567425703e-11 -2.34911711519673e-10 4.753844523440069e-10 -1.1689445189871016e-09 1.0004954542259313e-10 -1.9012276873955097e-09 6.276617482561907e-11</row>
-        <row>1.649996014587459e-05 -1.2294455047348512e-06 -2.136773324577194e-07 1.855254524079575e-05 -3.1791302088824292e-09 -7.245369152546073e-10 1.8528121374369787e-08 -2.389060858121016e-06 -4.628014167988934e-06 3.0022657888383953e-05 -6.361573910803771e-07 1.601886531852546e-05 2.0788719915855157e-09 2.7208709120229565e-10 2.486534239117161e-10 -2.9305480294025213e-09 2.933506112279147e-10 -3.501925267267401e-10 6.505356691879421e-10 6.344111521956113e-11 -1.668567885743774e-09 -3.29813307697128e-10 -1.346394548810641e-09</row>
-        <row>-7.469411472909912e-09 1.530093224352532e-08 -1.1947151591195745e-09 -3.1791302088824292e-09 0.0038539836239826876 -0.000256138013443229 -0.0007922408300279064 1.3071402904234186e-08 1.0219208473574404e-08 2.148137760459837e-08 1.2102548868620807e-08 -3.117297274790015e-08 4.626563590266689e-09 -0.0003614544535665288 2.4022475015932328e-05 7.430207913927149e-05 -0.0003614544540690184 -2.947647942900124e-12 -0.00036145445952137076 2.402247506588933e-05 7.430207171303087e-05 2.402247866054077e-05 7.430207392191984e-05</row>
-        <row>-1.6176207613218422e-09 -1.1567773844657169e-09 1.6261144230754e-08 -7.245369152546071e-10 -0.00025613801344322916 0.003711022876157296 -0.00010126386662065795 5.527845027766657e-10 5.565921320421901e-08 -1.6826206780770054e-08 2.343176098044537e-09 2.8928802857150104e-08 4.70894577266475e-09 2.4022475144772236e-05 -0.00034804656320133265 9.497252883122277e-06 2.4022474617790176e-05 2.4830070824391304e-12 2.402247967738293e-05 -0.00034804656074405315 9.497259799421241e-06 -0.00034804656487146413 9.497257711408682e-06</row>
-        <row>-1.5713484880539493e-09 -3.0083349396553235e-09 -7.173431551200665e-10 1.8528121374369793e-08 -0.0007922408300279068 -0.00010126386662065798 0.004318606068068771 -1.9929311830545215e-09 -1.2338214465777793e-08 5.784585211145684e-08 1.5821567403062047e-09 3.513997442614803e-08 3.744724644381691e-09 7.430207399869077e-05 9.497257803854037e-06 -0.0004050301134829032 7.430207369290877e-05 2.16657044652593e-12 7.430207837885332e-05 9.49725771453951e-06 -0.00040503010538046154 9.497254741338772e-06 -0.0004050301060769753</row>
-        <row>-7.518002357090746e-05 2.4193498439498504e-06 -7.90387459128224e-07 -2.3890608581210146e-06 1.307140290423418e-08 5.527845027766668e-10 -1.992931183054522e-09 0.00021541221294142635 -4.7931127253957926e-05 -0.00013414301816384552 -3.956550823148226e-05 8.512427076046561e-05 -8.161869875910107e-06 -1.1752195285834385e-09 1.8446853835522281e-09 -1.122149508439703e-08 -7.741082362830419e-09 5.5318181586512085e-09 7.71815362258744e-09 -6.839009949920861e-11 8.360256693266885e-09 -9.331032749288698e-09 1.3690443824609327e-10</row>
-        <row>2.8017194329627913e-05 6.9149736398192025e-06 2.8754550664548956e-05 -4.6280141679889345e-06 1.0219208473574396e-08 5.5659213204218996e-08 -1.2338214465777786e-08 -4.7931127253957926e-05 0.0007368259915302564 0.00020325509760102858 -3.8626437818112835e-06 -0.0001551670073137328 -3.36598245492197e-05 -8.136324066059126e-10 -3.4032166371585555e-08 1.1141094555219198e-08 1.0846548622012832e-09 -9.489856937621968e-09 -1.591842977228395e-08 -4.6176296302575684e-09 -1.881875322956075e-09 5.8448938802042135e-09 1.0602621245509212e-09</row>
-        <row>5.73465942962636e-05 1.5708650526261276e-05 -7.055150154705891e-06 3.0022657888383946e-05 2.1481377604598363e-08 -1.682620678077006e-08 5.784585211145684e-08 -0.00013414301816384554 0.00020325509760102864 0.0011958957517725244 2.2200261347132128e-05 -0.00025097294540459307 -0.00011873400605951019 -1.6855640548889056e-09 -6.68130115293763e-09 -2.0001934358988314e-08 2.4368057498385044e-09 -1.703704371004314e-08 -2.4471230421867444e-08 1.4302615579451732e-09 -1.875412747619781e-08 2.8912144924285324e-08 -4.79632851705125e-09</row>
-        <row>-7.322719981276603e-05 2.180448640203408e-06 1.5695241737207345e-07 -6.361573910803771e-07 1.2102548868620804e-08 2.343176098044538e-09 1.5821567403062063e-09 -3.956550823148226e-05 -3.862643781811286e-06 2.220026134713212e-05 0.00019833190421010327 -5.250834969706007e-05 -1.90829757195264e-05 -1.0893503811090232e-09 -6.24386228233097e-11 3.0742597019362755e-10 -6.985218387877479e-09 4.115756443127332e-09 3.3735187021411905e-10 -2.1645538139443119e-10 -3.2649533962118236e-09 -1.7305379454040899e-09 -1.6167819416221917e-10</row>
-        <row>-2.3568329599202694e-06 -1.4292071564345043e-05 1.4456837011776944e-05 1.6018865318525457e-05 -3.1172972747900163e-08 2.89288028571501e-08 3.513997442614802e-08 8.512427076046562e-05 -0.0001551670073137328 -0.00025097294540459307 -5.250834969706007e-05 0.0010379514776990733 -1.5180917388300476e-05 2.6243554576126197e-09 3.781623679851663e-09 -4.177982258791484e-08 1.3371735121471406e-09 -5.146017616479438e-09 4.868321467314183e-08 -2.4102233793709115e-09 2.529652468530826e-09 -4.661629599364569e-08 -2.9601917184049457e-09</row>
-        <row>-7.989545153841784e-05 -1.8466659494663582e-06 1.1725003258909764e-06 2.0788719915860186e-09 4.626563590266691e-09 4.70894577266475e-09 3.7447246443816905e-09 -8.16186987591011e-06 -3.36598245492197e-05 -0.00011873400605951017 -1.9082975719526403e-05 -1.5180917388300476e-05 0.00021919366704762977 -4.725389175149542e-10 9.262738127127338e-10 3.7311668453293295e-10 1.0963339696623653e-09 6.882936050701419e-09 -4.399282212241931e-09 -4.1705349514643804e-10 -1.4120918860615104e-09 -6.256218911297692e-09 -3.511415809212361e-10</row>
-        <row>1.426697797925985e-09 -1.0532633321585798e-09 1.0643998940565671e-10 2.720870912022955e-10 -0.0003614544535665288 2.402247514477223e-05 7.430207399869075e-05 -1.175219528583438e-09 -8.136324066059132e-10 -1.6855640548889048e-09 -1.0893503811090232e-09 2.6243554576126197e-09 -4.725389175149542e-10 5.812643699961584e-05 -2.252865602611639e-06 -5.542549692782104e-05 9.66910387351234e-06 2.4228665097238103e-05 5.812643498336593e-05 -2.2528657171362996e-06 1.7260499575089617e-05 -2.6481531113704346e-05 -6.9681660220839234e-06</row>
-        <row>-7.493899666835958e-10 -1.7379891493619848e-10 -2.319675774856263e-09 2.4865342391171644e-10 2.402247501593232e-05 -0.0003480465632013326 9.497257803854025e-06 1.8446853835522284e-09 -3.4032166371585555e-08 -6.681301152937638e-09 -6.243862282330985e-11 3.781623679851664e-09 9.262738127127332e-10 -2.2528656026116387e-06 0.0002506983583175413 0.00021716731982278 -2.2528668589930613e-06 -0.00021805799198534685 -0.00022031085493255033 8.41169043216212e-06 -8.906625172702829e-07 5.6869017033261846e-05 -8.906677671292209e-07</row>
-        <row>1.4561354876307743e-09 -3.174247371388742e-11 -1.023528530297922e-10 -2.9305480294025114e-09 7.430207913927148e-05 9.497252883122812e-06 -0.00040503011348290267 -1.1221495084397028e-08 1.1141094555219203e-08 -2.0001934358988523e-08 3.074259701936253e-10 -4.1779822587914786e-08 3.7311668453293574e-10 -5.542549692782104e-05 0.00021716731982278007 0.005126004040400022 0.0004291478047498337 -0.0031739551246208163 -0.004222755889876622 -2.5119332715469485e-05 -0.002154709823414745 0.002652148156806509 -1.0472966441734038e-05</row>
-        <row>3.108999985639395e-09 -1.4463163289757194e-09 6.854225674257007e-11 2.9335061122791566e-10 -0.00036145445406901826 2.4022474617790166e-05 7.430207369290885e-05 -7.74108236283042e-09 1.0846548622012828e-09 2.436805749838494e-09 -6.985218387877484e-09 1.337173512147142e-09 1.0963339696623662e-09 9.669103873512343e-06 -2.25286685899304e-06 0.0004291478047498337 0.00025195576863507903 -0.00021805798142708084 -0.00037798953809423916 -2.2528655368920506e-06 -0.00022502615301354728 0.00021580511857327003 -6.968165754066609e-06</row>
-        <row>-2.879118216046634e-09 2.535205954056828e-10 -2.3491171151966906e-10 -3.5019252672675016e-10 -2.947648201127464e-12 2.483007240955406e-12 2.1665697139765315e-12 5.531818158651202e-09 -9.489856937621971e-09 -1.7037043710043115e-08 4.1157564431273405e-09 -5.146017616479434e-09 6.882936050701423e-09 2.4228665097238103e-05 -0.0002180579919853469 -0.003173955124620816 -0.0002180579814270808 0.0025440098689006123 0.002737839156136411 2.4228665574648075e-05 0.0012598905739011693 -0.001696006554312244 2.4228664940997696e-05</row>
-        <row>1.1935089248363628e-10 -1.6259729648286659e-09 4.753844523440102e-10 6.50535669187932e-10 -0.0003614544595213713 2.4022479677382905e-05 7.430207837885203e-05 7.718153622587437e-09 -1.5918429772283952e-08 -2.4471230421867246e-08 3.373518702141275e-10 4.8683214673141836e-08 -4.399282212241922e-09 5.8126434983365915e-05 -0.00022031085493255033 -0.004222755889876622 -0.00037798953809423905 0.002737839156136411 0.0038135695372246156 2.1975799391435837e-05 0.001773838710506608 -0.0022191757176368843 1.726049821691787e-05</row>
-        <row>3.713715172731402e-10 1.0287621352843972e-10 -1.1689445189871018e-09 6.344111521956104e-11 2.402247506588933e-05 -0.00034804656074405315 9.497257714539498e-06 -6.839009949920873e-11 -4.6176296302575684e-09 1.4302615579451737e-09 -2.1645538139443103e-10 -2.410223379370912e-09 -4.170534951464381e-10 -2.2528657171362996e-06 8.411690432162119e-06 -2.511933271546948e-05 -2.252865536892051e-06 2.4228665574648075e-05 2.197579939143584e-05 5.6869023616979595e-05 -8.906686507599051e-07 8.411691274424938e-06 -8.906678600673091e-07</row>
-        <row>-2.8368571369351927e-10 2.2085996585693197e-10 1.0004954542259339e-10 -1.6685678857437786e-09 7.430207171303069e-05 9.497259799421087e-06 -0.00040503010538046197 8.360256693266881e-09 -1.8818753229560974e-09 -1.8754127476197798e-08 -3.264953396211818e-09 2.5296524685308126e-09 -1.4120918860615122e-09 1.726049957508962e-05 -8.906625172702673e-07 -0.002154709823414745 -0.00022502615301354736 0.0012598905739011693 0.0017738387105066082 -8.906686507599044e-07 0.0012978749663345374 -0.0012607812557879302 3.798436270593425e-05</row>
-        <row>3.1139584516281956e-09 4.875824556078847e-10 -1.9012276873955113e-09 -3.2981330769712135e-10 2.4022478660541113e-05 -0.00034804656487146413 9.497254741339197e-06 -9.331032749288705e-09 5.844893880204227e-09 2.8912144924285294e-08 -1.7305379454040917e-09 -4.661629599364565e-08 -6.256218911297693e-09 -2.6481531113704353e-05 5.686901703326193e-05 0.002652148156806509 0.00021580511857327003 -0.0016960065543122444 -0.0022191757176368843 8.411691274424938e-06 -0.0012607812557879302 0.0017286469307871363 -2.5119332962764146e-05</row>
-        <row>4.938022052246237e-10 2.5603898900221367e-10 6.276617482561906e-11 -1.3463945488106414e-09 7.430207392191985e-05 9.497257711408682e-06 -0.0004050301060769753 1.3690443824609332e-10 1.060262124550921e-09 -4.796328517051249e-09 -1.616781941622191e-10 -2.9601917184049457e-09 -3.511415809212361e-10 -6.9681660220839234e-06 -8.90667767129221e-07 -1.0472966441734035e-05 -6.968165754066609e-06 2.4228664940997696e-05 1.726049821691787e-05 -8.906678600673091e-07 3.798436270593425e-05 -2.511933296276415e-05 6.221303060533579e-05</row>
+        <row>0.07445722668661747 0.004193325815563293 0.0015161649971515004 0.0007410863400886995 0.000201159699567902 1.3775736242714175e-05 0.00023143382564534936 -0.018651155012768438 0.009216193716292157 0.0045164030744439376 -0.018762797836321888 -0.005152235132617361 -0.021257654557068326 1.3355074112967028e-06 -1.9552353418248387e-06 2.4353386488989886e-05 -1.2675840908600812e-05 -1.678490652878842e-05 7.141697920671847e-07 -1.3298851064172028e-06 1.913594447567535e-05 1.6557851695312164e-05 -1.349016008041019e-05</row>
+        <row>0.004193325815563293 0.0027861243677577544 -7.694755804720067e-05 -9.975410962504222e-05 6.558696999993152e-05 7.057887382596538e-07 -5.125873617381312e-05 0.0015523226805164003 0.001246108152437051 0.004183407107462893 0.0023781996440148364 -0.0056386555595714545 -0.0007540348725674855 -9.487068406589372e-07 -3.0559467454543224e-07 2.2102915867632123e-06 -1.2263260232686321e-06 -1.2041348113616329e-06 -8.614666250135013e-07 -5.741184984456648e-08 1.1085906465262732e-06 1.3408546348684147e-06 -4.831943508193602e-07</row>
+        <row>0.0015161649971515004 -7.694755804720067e-05 0.0027686511526434704 4.84586359142449e-05 5.6885022602731994e-06 5.889190320793811e-06 1.857198447180821e-06 -0.0002729818598096916 0.009627310390480575 -0.0029997853198397277 0.0002496008701091864 0.005592140305368336 0.00015513034849906735 2.335416151114517e-08 -9.676231657144402e-07 -3.3924889996135037e-07 -3.5515313187092603e-07 5.414631204883579e-07 8.464610773663596e-07 -7.41578731489869e-07 6.662978082009422e-07 -6.370155651167273e-07 -5.528888592608457e-08</row>
+        <row>0.0007410863400886995 -9.975410962504222e-05 4.84586359142449e-05 0.0023851341134247354 -4.249553401941095e-05 -8.83279989854263e-07 4.800035274161412e-05 -0.0005592060581512568 0.00030471495387242623 0.009805610949144903 0.0001716569250095191 0.004210922614260874 0.00017353843905663755 3.0426506373291526e-07 2.1307153747301086e-07 -3.0477210334434196e-06 6.436009917127479e-07 1.0653852989509919e-06 1.5999544296898324e-06 1.2147703699990582e-07 -1.603495158446386e-06 -8.29158872271638e-07 -3.274585925800882e-07</row>
+        <row>0.000201159699567902 6.558696999993152e-05 5.6885022602731994e-06 -4.249553401941095e-05 23.14616410598735 0.6159614084662546 0.6717427136686146 -0.0005272287651020543 1.9102243963699517e-05 0.0005268873777463231 0.0002207930983586351 -2.526145402349524e-05 4.780344536697993e-05 -0.16249395923304713 -0.05813815965731932 1.918858446066489 -1.1153727291636257 -1.1777222659809103 -0.37555322086692283 -0.056303210814754166 1.5018547089861245 1.1223157030091562 -0.622591088778377</row>
+        <row>1.3775736242714175e-05 7.057887382596538e-07 5.889190320793811e-06 -8.83279989854263e-07 0.6159614084662546 19.424787590228515 0.317756087725469 -2.1949584394183133e-05 -0.0003822750884402781 8.342993358857416e-06 1.0685960987091942e-05 0.0005703679309729261 1.2083245127244308e-05 0.018361746015571296 -0.1737146073350678 0.09472890340385173 -0.026493557507902585 -0.07613303229896938 0.0012579237867593495 -0.1968663985574999 0.06811121555324591 -0.13404454215656014 -0.02948954960726993</row>
+        <row>0.00023143382564534936 -5.125873617381312e-05 1.857198447180821e-06 4.800035274161412e-05 0.6717427136686146 0.317756087725469 12.860810201544455 -6.79764136591988e-05 3.030193992355152e-06 -0.00021608982206328535 9.878098828272759e-05 5.122096118190689e-06 0.0003753353640514908 0.029115272656681724 -0.029949362330367515 0.5417482086321216 -0.354662419104944 -0.4473530958573759 -0.052749253343903305 -0.029224858413626403 0.4018921739493238 0.41847975466265835 -0.44024280838177376</row>
+        <row>-0.018651155012768438 0.0015523226805164003 -0.0002729818598096916 -0.0005592060581512568 -0.0005272287651020543 -2.1949584394183133e-05 -6.79764136591988e-05 0.2575604868849022 -0.05167799876261832 -0.14453349826296333 -0.07837007367961031 0.11936889318537092 -0.013892380972245908 -1.5149358049363884e-05 5.80740813209875e-06 -3.139656559486859e-05 2.409279064304655e-05 2.31190579128199e-05 -1.5605036714744935e-06 2.069793602403346e-06 -3.884339832959082e-05 -2.6144739597161288e-05 1.661541011939422e-05</row>
+        <row>0.009216193716292157 0.001246108152437051 0.009627310390480575 0.00030471495387242623 1.9102243963699517e-05 -0.0003822750884402781 3.030193992355152e-06 -0.05167799876261832 0.7081030610653269 0.2690539783963079 -0.011269684135617929 -0.10723213924518077 -0.04151529760497427 2.920148546679637e-06 -5.52131938631021e-05 -1.8272493801434788e-05 6.44413360940058e-07 5.9792218774603074e-05 1.9021245710704654e-05 -3.024168594678334e-06 -1.4395829444974045e-06 -1.2064706953011493e-05 -2.8997017272571964e-06</row>
+        <row>0.0045164030744439376 0.004183407107462893 -0.0029997853198397277 0.009805610949144903 0.0005268873777463231 8.342993358857416e-06 -0.00021608982206328535 -0.14453349826296333 0.2690539783963079 1.486001172827774 0.04655764712526378 -0.41583042270139603 -0.09239613959449158 9.704374125168515e-06 -1.91938499321721e-05 -4.472112689680886e-05 -1.4440441013176184e-05 1.312133185193282e-06 6.816508128924763e-05 -6.793190514210779e-07 7.642116255667742e-06 2.1544281876567557e-05 -2.194349208946645e-05</row>
+        <row>-0.018762797836321888 0.0023781996440148364 0.0002496008701091864 0.0001716569250095191 0.0002207930983586351 1.0685960987091942e-05 9.878098828272759e-05 -0.07837007367961031 -0.011269684135617929 0.04655764712526378 0.2739689346763268 -0.06931096387143508 -0.0326287305860511 2.4267643652545144e-06 -4.0814036626138707e-07 1.7793200726405245e-05 -2.858207046845555e-05 -8.95803236163372e-06 2.693136358266227e-06 -1.0316632014313765e-06 3.213775250105054e-05 8.399588157759157e-06 -9.95353581151293e-06</row>
+        <row>-0.005152235132617361 -0.0056386555595714545 0.005592140305368336 0.004210922614260874 -2.526145402349524e-05 0.0005703679309729261 5.122096118190689e-06 0.11936889318537092 -0.10723213924518077 -0.41583042270139603 -0.06931096387143508 1.2459646216817613 0.0008098217384884414 -4.458073250143133e-06 1.1143215618680432e-05 6.209460822197534e-07 3.276519594250243e-06 -7.171245402432715e-05 6.902828128578105e-06 3.603862298741536e-07 1.6440486352390036e-07 4.928788801561815e-05 -1.3984976972723658e-06</row>
+        <row>-0.021257654557068326 -0.0007540348725674855 0.00015513034849906735 0.00017353843905663755 4.780344536697993e-05 1.2083245127244308e-05 0.0003753353640514908 -0.013892380972245908 -0.04151529760497427 -0.09239613959449158 -0.0326287305860511 0.0008098217384884414 0.21980518670261617 8.821845689837781e-07 1.7725652282410008e-06 3.610630494348995e-05 -1.1664097638273047e-05 -1.859458031145175e-05 -2.677598899909219e-05 -1.172613870869565e-06 1.9924187588135253e-05 1.3910880745538598e-05 7.518902628271393e-06</row>
+        <row>1.3355074112967028e-06 -9.487068406589372e-07 2.335416151114517e-08 3.0426506373291526e-07 -0.16249395923304713 0.018361746015571296 0.029115272656681724 -1.5149358049363884e-05 2.920148546679637e-06 9.704374125168515e-06 2.4267643652545144e-06 -4.458073250143133e-06 8.821845689837781e-07 0.05217669272789738 -0.0017640573786245999 -0.06749811248210623 -0.016145757075950253 0.032863005121993465 0.05315169217623119 -0.0019121382197355566 0.03282788777462938 -0.03485934430499463 -0.0031215405989956867</row>
+        <row>-1.9552353418248387e-06 -3.0559467454543224e-07 -9.676231657144402e-07 2.1307153747301086e-07 -0.05813815965731932 -0.1737146073350678 -0.029949362330367515 5.80740813209875e-06 -5.52131938631021e-05 -1.91938499321721e-05 -4.0814036626138707e-07 1.1143215618680432e-05 1.7725652282410008e-06 -0.0017640573786245999 0.24241859846251113 0.2165422599068121 0.0024819227534764662 -0.21843597164427964 -0.2256789477052726 -0.020975185310512706 -0.006462379001650987 0.05311914725492826 0.0027850902246000617</row>
+        <row>2.4353386488989886e-05 2.2102915867632123e-06 -3.3924889996135037e-07 -3.0477210334434196e-06 1.918858446066489 0.09472890340385173 0.5417482086321216 -3.139656559486859e-05 -1.8272493801434788e-05 -4.472112689680886e-05 1.7793200726405245e-05 6.209460822197534e-07 3.610630494348995e-05 -0.06749811248210623 0.2165422599068121 7.154668929388516 0.33037396789299756 -4.531737650443435 -5.569372070745483 -0.0490166903780548 -2.937765009348097 3.862559530824895 -0.10139588906826529</row>
+        <row>-1.2675840908600812e-05 -1.2263260232686321e-06 -3.5515313187092603e-07 6.436009917127479e-07 -1.1153727291636257 -0.026493557507902585 -0.354662419104944 2.409279064304655e-05 6.44413360940058e-07 -1.4440441013176184e-05 -2.858207046845555e-05 3.276519594250243e-06 -1.1664097638273047e-05 -0.016145757075950253 0.0024819227534764662 0.33037396789299756 0.2873266545557405 -0.1534746623736036 -0.3750262351120375 0.002326253841955944 -0.3018307139422876 0.15572373725755836 0.03316291674268379</row>
+        <row>-1.678490652878842e-05 -1.2041348113616329e-06 5.414631204883579e-07 1.0653852989509919e-06 -1.1777222659809103 -0.07613303229896938 -0.4473530958573759 2.31190579128199e-05 5.9792218774603074e-05 1.312133185193282e-06 -8.95803236163372e-06 -7.171245402432715e-05 -1.859458031145175e-05 0.032863005121993465 -0.21843597164427964 -4.531737650443435 -0.1534746623736036 3.6066580833233735 3.7267124388791304 0.047082568075685366 1.6962777883265407 -2.464842321041258 0.06837736379414612</row>
+        <row>7.141697920671847e-07 -8.614666250135013e-07 8.464610773663596e-07 1.5999544296898324e-06 -0.37555322086692283 0.0012579237867593495 -0.052749253343903305 -1.5605036714744935e-06 1.9021245710704654e-05 6.816508128924763e-05 2.693136358266227e-06 6.902828128578105e-06 -2.677598899909219e-05 0.05315169217623119 -0.2256789477052726 -5.569372070745483 -0.3750262351120375 3.7267124388791304 4.880065297603007 0.03969906935260104 2.4409082024627313 -3.066969179959404 0.030648426900379753</row>
+        <row>-1.3298851064172028e-06 -5.741184984456648e-08 -7.41578731489869e-07 1.2147703699990582e-07 -0.056303210814754166 -0.1968663985574999 -0.029224858413626403 2.069793602403346e-06 -3.024168594678334e-06 -6.793190514210779e-07 -1.0316632014313765e-06 3.603862298741536e-07 -1.172613870869565e-06 -0.0019121382197355566 -0.020975185310512706 -0.0490166903780548 0.002326253841955944 0.047082568075685366 0.03969906935260104 0.06116172071912403 -0.006505520493819401 -0.024692934693634764 0.002716503735417507</row>
+        <row>1.913594447567535e-05 1.1085906465262732e-06 6.662978082009422e-07 -1.603495158446386e-06 1.5018547089861245 0.06811121555324591 0.4018921739493238 -3.884339832959082e-05 -1.4395829444974048e-06 7.642116255667742e-06 3.213775250105054e-05 1.6440486352390033e-07 1.9924187588135253e-05 0.03282788777462938 -0.006462379001650987 -2.937765009348097 -0.3018307139422876 1.6962777883265407 2.4409082024627313 -0.006505520493819401 1.9457667834659018 -1.7028325918302236 -0.036037666101677086</row>
+        <row>1.6557851695312164e-05 1.3408546348684147e-06 -6.370155651167273e-07 -8.29158872271638e-07 1.1223157030091562 -0.13404454215656014 0.41847975466265835 -2.6144739597161288e-05 -1.2064706953011493e-05 2.1544281876567557e-05 8.399588157759157e-06 4.928788801561815e-05 1.3910880745538598e-05 -0.03485934430499463 0.05311914725492826 3.862559530824895 0.15572373725755836 -2.464842321041258 -3.066969179959404 -0.024692934693634764 -1.7028325918302236 2.4813807606764984 -0.06569438461299898</row>
+        <row>-1.349016008041019e-05 -4.831943508193602e-07 -5.528888592608457e-08 -3.274585925800882e-07 -0.622591088778377 -0.02948954960726993 -0.44024280838177376 1.661541011939422e-05 -2.8997017272571964e-06 -2.194349208946645e-05 -9.95353581151293e-06 -1.3984976972723658e-06 7.518902628271393e-06 -0.0031215405989956867 0.0027850902246000617 -0.10139588906826529 0.03316291674268379 0.06837736379414612 0.030648426900379753 0.002716503735417507 -0.036037666101677086 -0.06569438461299898 0.06968762212047476</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="21.172323000376657" rms-held-out="22.626065020583884" identifiable="true"/>
@@ -1132,34 +1124,34 @@
         <position-residual position="D018" samples="900" mean="0.9945717133118528" rms="3.644074812724325" flagged="false"/>
         <position-residual position="D019" samples="300" mean="-2.3762215957863155" rms="4.142301901858113" flagged="false"/>
         <position-residual position="D020" samples="300" mean="2.5074152800655085" rms="4.3524969116100065" flagged="false"/>
-        <position-residual position="D021" samples="150" mean="-5.941891385750452" rms="7.061329925735636" flagged="true"/>
-        <position-residual position="D022" samples="150" mean="5.9499942022365175" rms="6.763447958709948" flagged="true"/>
-        <position-residual position="D023" samples="90" mean="-10.222823830060534" rms="10.858857399472445" flagged="true"/>
-        <position-residual position="D024" samples="90" mean="9.748538416716201" rms="10.338289982641669" flagged="true"/>
+        <position-residual position="D021" samples="150" mean="-5.941891385750452" rms="7.061329925735636" flagged="false"/>
+        <position-residual position="D022" samples="150" mean="5.9499942022365175" rms="6.763447958709948" flagged="false"/>
+        <position-residual position="D023" samples="90" mean="-10.222823830060534" rms="10.858857399472445" flagged="false"/>
+        <position-residual position="D024" samples="90" mean="9.748538416716201" rms="10.338289982641669" flagged="false"/>
         <position-residual position="D025" samples="900" mean="-0.9976053414995363" rms="3.614187010039199" flagged="false"/>
         <position-residual position="D026" samples="900" mean="1.1269623346127418" rms="3.5861117961931126" flagged="false"/>
         <position-residual position="D027" samples="300" mean="-3.1547537192090473" rms="4.729255514905175" flagged="false"/>
         <position-residual position="D028" samples="300" mean="3.214932740789706" rms="4.626382848772594" flagged="false"/>
-        <position-residual position="D029" samples="150" mean="-5.975487191361225" rms="6.989710860092562" flagged="true"/>
-        <position-residual position="D030" samples="150" mean="6.065940559019623" rms="7.109642626886575" flagged="true"/>
-        <position-residual position="D031" samples="90" mean="-9.730231860885837" rms="10.317357815771471" flagged="true"/>
-        <position-residual position="D032" samples="90" mean="10.05392812295048" rms="10.820313068402326" flagged="true"/>
+        <position-residual position="D029" samples="150" mean="-5.975487191361225" rms="6.989710860092562" flagged="false"/>
+        <position-residual position="D030" samples="150" mean="6.065940559019623" rms="7.109642626886575" flagged="false"/>
+        <position-residual position="D031" samples="90" mean="-9.730231860885837" rms="10.317357815771471" flagged="false"/>
+        <position-residual position="D032" samples="90" mean="10.05392812295048" rms="10.820313068402326" flagged="false"/>
         <position-residual position="D033" samples="900" mean="-0.5140051103953738" rms="3.593397851066065" flagged="false"/>
         <position-residual position="D034" samples="900" mean="0.27063025897950865" rms="3.6756458840851542" flagged="false"/>
         <position-residual position="D035" samples="300" mean="-1.9375690596643835" rms="3.9143982506932176" flagged="false"/>
         <position-residual position="D036" samples="300" mean="1.2661292616976425" rms="3.726792931362621" flagged="false"/>
         <position-residual position="D037" samples="150" mean="-3.5402431963011622" rms="4.99483653640878" flagged="false"/>
-        <position-residual position="D038" samples="150" mean="4.393250871333294" rms="5.842229898515982" flagged="true"/>
-        <position-residual position="D039" samples="90" mean="-10.554230484878644" rms="11.16600692031425" flagged="true"/>
-        <position-residual position="D040" samples="90" mean="10.518274141708389" rms="11.115541265049956" flagged="true"/>
+        <position-residual position="D038" samples="150" mean="4.393250871333294" rms="5.842229898515982" flagged="false"/>
+        <position-residual position="D039" samples="90" mean="-10.554230484878644" rms="11.16600692031425" flagged="false"/>
+        <position-residual position="D040" samples="90" mean="10.518274141708389" rms="11.115541265049956" flagged="false"/>
         <position-residual position="D041" samples="900" mean="-1.6883310570847243" rms="4.145510558421444" flagged="false"/>
         <position-residual position="D042" samples="900" mean="1.490351813059533" rms="3.7794403982953884" flagged="false"/>
-        <position-residual position="D043" samples="300" mean="-4.238303768797778" rms="5.4873757572128135" flagged="true"/>
-        <position-residual position="D044" samples="300" mean="4.131285961775575" rms="5.430496388639438" flagged="true"/>
-        <position-residual position="D045" samples="150" mean="-7.700094163650647" rms="8.615962104714784" flagged="true"/>
-        <position-residual position="D046" samples="150" mean="8.0129878729349" rms="8.634866586413441" flagged="true"/>
-        <position-residual position="D047" samples="90" mean="-9.314490724820644" rms="9.97119176862448" flagged="true"/>
-        <position-residual position="D048" samples="90" mean="8.468409266322851" rms="9.276913083771557" flagged="true"/>
+        <position-residual position="D043" samples="300" mean="-4.238303768797778" rms="5.4873757572128135" flagged="false"/>
+        <position-residual position="D044" samples="300" mean="4.131285961775575" rms="5.430496388639438" flagged="false"/>
+        <position-residual position="D045" samples="150" mean="-7.700094163650647" rms="8.615962104714784" flagged="false"/>
+        <position-residual position="D046" samples="150" mean="8.0129878729349" rms="8.634866586413441" flagged="false"/>
+        <position-residual position="D047" samples="90" mean="-9.314490724820644" rms="9.97119176862448" flagged="false"/>
+        <position-residual position="D048" samples="90" mean="8.468409266322851" rms="9.276913083771557" flagged="false"/>
         <position-residual position="D049" samples="900" mean="0.563338234773255" rms="3.5536284014575337" flagged="false"/>
         <position-residual position="D050" samples="900" mean="-0.2432717444607988" rms="3.566364356449564" flagged="false"/>
         <position-residual position="D051" samples="300" mean="0.5239671927120071" rms="3.6117585636690217" flagged="false"/>
@@ -1217,33 +1209,17 @@
         <position-residual position="D103" samples="90" mean="-0.03994064521975815" rms="2.907177627233426" flagged="false"/>
         <position-residual position="D104" samples="90" mean="0.7435207795351744" rms="3.7055025171208604" flagged="false"/>
       </residuals>
-      <flagged-positions>
-        <item>D021</item>
-        <item>D022</item>
-        <item>D023</item>
-        <item>D024</item>
-        <item>D029</item>
-        <item>D030</item>
-        <item>D031</item>
-        <item>D032</item>
-        <item>D038</item>
-        <item>D039</item>
-        <item>D040</item>
-        <item>D043</item>
-        <item>D044</item>
-        <item>D045</item>
-        <item>D046</item>
-        <item>D047</item>
-        <item>D048</item>
-      </flagged-positions>
+      <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-2.9104877213794524e-07" sigma="5.300356535602182e-08" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="1.9998784201795436e-06" sigma="2.8027042046966307e-13" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="4.712309280143391" sigma="1.49218419445573e-07" unit="rad" nominal="4.71238898038469" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.9552275967190085" sigma="1.1421989322769244e-07" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="-9.829744861848576e-10" sigma="8.845482426899663e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="-1.7821898614356232e-08" sigma="8.161049177621014e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="3.7078981643003255e-09" sigma="8.324770183574008e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="-2.9104877213794524e-07" sigma="5.45703855618455e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="1.9998784201795436e-06" sigma="1.5825531588226927e-11" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="-8.884283290503886e-05" sigma="9.021693955817354e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-6.507087817940566e-05" sigma="8.814173499950359e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="-9.810971567549126e-10" sigma="1.0222580942421587e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="-1.7822176103343392e-08" sigma="1.0253510795327196e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="3.7070615274267638e-09" sigma="1.038855757209308e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="4.712309280143391" sigma="1.079581090573661e-05" unit="rad" nominal="4.71238898038469" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.9552275967190085" sigma="9.021679938919405e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
   </fits>
@@ -1415,8 +1391,8 @@
         </pinv>
       </mask-table>
     </masks>
-    <limits step-tolerance="0.39562258180812737" false-alarm="1e-06">
-      <residual-sigma>4.034188230334176 4.1022848579050315 4.011496300686348 3.9562258180812733</residual-sigma>
+    <limits step-tolerance="0.39562258180812726" false-alarm="1e-06">
+      <residual-sigma>4.034188230334937 4.1022848579050315 4.011496300686349 3.9562258180812724</residual-sigma>
       <output-range>6.9814375685182 6.9814375685182 6.9814375685182</output-range>
       <auxiliary-range>19.63104 19.63104 19.63104</auxiliary-range>
       <chi2-threshold>23.928126976934827</chi2-threshold>
@@ -1443,25 +1419,25 @@
       <canonical-channel channel="G1">
         <coefficients>-0.180583333333333 -0.008984720700270633 0.021322292805299355 -0.0033045421772977404 288720.16999516287 -408289.6261341599 42.53813741488632</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="3.6112350980007245e-07" sigma-noise="8.040670785762696e-08" sigma-stand="1.586257657438389e-10" sigma-total="8.040686432535053e-08" unit="rad/s">
+          <canonical-parameter name="mu" value="3.6112350980007245e-07" sigma-noise="8.040670785762696e-08" sigma-stand="1.586257657438389e-10" sigma-total="8.040686432535053e-08" unit="rad/s" sigma-model="0.0">
             <stand-contributions>1.050165904693607e-29 1.5302694084004598e-28 3.611235098000725e-12 5.188702612687973e-27 7.033584316001256e-11 9.831201102568579e-11 1.0264784354165677e-10 3.611235098000724e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.9997610141213092e-06" sigma-noise="2.2084241786595047e-13" sigma-stand="2.1234471984193516e-11" sigma-total="2.1235620354042596e-11" unit="rad/s per reading unit">
+          <canonical-parameter name="beta" value="1.9997610141213092e-06" sigma-noise="2.2084241786595047e-13" sigma-stand="2.1234471984193516e-11" sigma-total="2.1235620354042596e-11" unit="rad/s per reading unit" sigma-model="0.0">
             <stand-contributions>5.018476769164562e-38 6.138467852388321e-34 1.9997610141213097e-11 1.708290107424828e-33 0.0 6.85560667873441e-12 1.4284407708406611e-15 1.9997610141213097e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="4.518872505607375e-08" sigma-noise="1.4188601667582768e-08" sigma-stand="7.351890706401021e-11" sigma-total="1.4188792137142203e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="tau" value="4.518872505607375e-08" sigma-noise="1.4188601667582768e-08" sigma-stand="7.351890706401021e-11" sigma-total="1.4188792137142203e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>9.207606944119874e-14 8.421833149199672e-12 6.186486308533692e-11 2.0267882561053646e-11 1.0134126300952625e-11 2.8302486278366893e-11 1.2411355201927902e-11 6.186486308533691e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-1.1704810933138742e-08" sigma-noise="1.4188601667589043e-08" sigma-stand="4.468017004466068e-11" sigma-total="1.4188672016757093e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="rho" value="-1.1704810933138742e-08" sigma-noise="1.4188601667589043e-08" sigma-stand="4.468017004466068e-11" sigma-total="1.4188672016757093e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>2.3849599273678296e-14 3.294991660521366e-28 1.1704810933138782e-13 3.297483525191367e-27 1.3406219877094375e-11 2.694761347000063e-11 3.3021244465228006e-11 1.170481093313878e-14</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-2.3655536810858423e-09" sigma-noise="1.418860166761385e-08" sigma-stand="4.470410094732247e-11" sigma-total="1.4188672092160565e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="epsilon" value="-2.3655536810858423e-09" sigma-noise="1.418860166761385e-08" sigma-stand="4.470410094732247e-11" sigma-total="1.4188672092160565e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>4.820027224407566e-15 1.403206535357064e-28 2.365553681085105e-14 2.2804904015662176e-27 1.3405528679264565e-11 2.695424996479112e-11 3.3048695326146266e-11 2.3655536810851047e-15</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00010418618191154749" sigma-noise="1.3525643942960135e-07" sigma-stand="8.90675851298278e-06" sigma-total="8.90778544381253e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="0.00010418618191154749" sigma-noise="1.3525643942960135e-07" sigma-stand="8.90675851298278e-06" sigma-total="8.90778544381253e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>1.1247481862038528e-30 6.161352820395311e-32 6.122454276702001e-22 9.40578561608202e-33 0.0 5.142507134432362e-06 7.272205138807861e-06 6.122454276702001e-23</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552908115872578" sigma-noise="1.1043440506464126e-07" sigma-stand="2.42424545015104e-06" sigma-total="2.426759518452539e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.9552908115872578" sigma-noise="1.1043440506464126e-07" sigma-stand="2.42424545015104e-06" sigma-total="2.426759518452539e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>1.0035943181221828e-30 8.681027415521491e-29 9.346461638061702e-22 3.5328333514238427e-28 0.0 2.4242453975275976e-06 5.051180836739164e-10 9.346461638061701e-23</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1469,25 +1445,25 @@
       <canonical-channel channel="G2">
         <coefficients>0.18933333333333321 0.003553832169508877 0.0016499423157736346 0.004190894668810077 288679.8982241376 -46.53213071177744 408358.8895696188</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-3.785962024669021e-07" sigma-noise="8.013066150881845e-08" sigma-stand="1.789219349930055e-10" sigma-total="8.013086126393289e-08" unit="rad/s">
+          <canonical-parameter name="mu" value="-3.785962024669021e-07" sigma-noise="8.013066150881845e-08" sigma-stand="1.789219349930055e-10" sigma-total="8.013086126393289e-08" unit="rad/s" sigma-model="0.0">
             <stand-contributions>7.914424317568937e-30 4.657310718376992e-27 3.7859620246690204e-12 4.246930343359512e-27 7.033584316001257e-11 1.2906611986265212e-10 1.0194796637831556e-10 3.78596202466902e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.9996278299308222e-06" sigma-noise="2.1973404108893104e-13" sigma-stand="2.2311800727928927e-11" sigma-total="2.2312882708686994e-11" unit="rad/s per reading unit">
+          <canonical-parameter name="beta" value="1.9996278299308222e-06" sigma-noise="2.1973404108893104e-13" sigma-stand="2.2311800727928927e-11" sigma-total="2.2312882708686994e-11" unit="rad/s per reading unit" sigma-model="0.0">
             <stand-contributions>5.942466072022247e-37 3.98839473469602e-34 1.999627829930822e-11 1.544768809403007e-33 0.0 9.693646991702591e-12 1.5625128445441576e-15 1.9996278299308216e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-1.0944854423212579e-08" sigma-noise="1.4139890411803695e-08" sigma-stand="7.737810172593242e-11" sigma-total="1.4140102129349871e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="tau" value="-1.0944854423212579e-08" sigma-noise="1.4139890411803695e-08" sigma-stand="7.737810172593242e-11" sigma-total="1.4140102129349871e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>2.2301119906459516e-14 8.421833149199672e-12 6.130352729054406e-11 2.026788256105365e-11 1.0133081867820149e-11 3.8120872881319e-11 1.2412566698650315e-11 6.1303527290544056e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.6508964063213563e-09" sigma-noise="1.413989041181158e-08" sigma-stand="5.126349401669918e-11" sigma-total="1.413998333817476e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="rho" value="1.6508964063213563e-09" sigma-noise="1.413989041181158e-08" sigma-stand="5.126349401669918e-11" sigma-total="1.413998333817476e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>3.363849100855292e-15 7.779636459033067e-28 1.650896406320775e-14 2.4814403181354705e-27 1.3405891046398071e-11 3.710360273105652e-11 3.273454263986833e-11 1.6508964063209864e-15</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-3.0163272131675718e-09" sigma-noise="1.4139890411799362e-08" sigma-stand="5.1247815465331445e-11" sigma-total="1.4139983281329773e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="epsilon" value="-3.0163272131675718e-09" sigma-noise="1.4139890411799362e-08" sigma-stand="5.1247815465331445e-11" sigma-total="1.4139983281329773e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>6.146036507831625e-15 4.4649222975928945e-28 3.016327213167752e-14 5.924072757056141e-29 1.3406646991675576e-11 3.709200226849762e-11 3.272281799338267e-11 3.01632721316754e-15</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.5706823776886107" sigma-noise="1.3457270463676245e-07" sigma-stand="8.905840908252377e-06" sigma-total="8.906857588169623e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="1.5706823776886107" sigma-noise="1.3457270463676245e-07" sigma-stand="8.905840908252377e-06" sigma-total="8.906857588169623e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>1.3925522556983646e-32 1.1147238322399203e-33 3.387148539537202e-27 2.7231229622948925e-32 0.0 5.1409177126046046e-06 7.272205123298556e-06 3.387148539537202e-28</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554365287412014" sigma-noise="1.0988746895792747e-07" sigma-stand="5.420749507970525e-06" sigma-total="5.421863193035828e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.9554365287412014" sigma-noise="1.0988746895792747e-07" sigma-stand="5.420749507970525e-06" sigma-total="5.421863193035828e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>4.2287388827352335e-32 5.175781189373824e-29 1.121582730051702e-21 1.3466713834353171e-28 0.0 5.420749479825051e-06 5.523939967941162e-10 1.399138486207991e-22</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1495,25 +1471,25 @@
       <canonical-channel channel="G3">
         <coefficients>-0.25758333333333416 0.003181214326702678 -0.01378837458410983 -0.004963245776785933 288590.192927788 408172.66077915754 -32.628354883269466</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="5.152808433671577e-07" sigma-noise="7.973222408197594e-08" sigma-stand="1.5822798252900823e-10" sigma-total="7.973238108292565e-08" unit="rad/s">
+          <canonical-parameter name="mu" value="5.152808433671577e-07" sigma-noise="7.973222408197594e-08" sigma-stand="1.5822798252900823e-10" sigma-total="7.973238108292565e-08" unit="rad/s" sigma-model="0.0">
             <stand-contributions>2.1005797325628688e-29 4.143416095856409e-27 5.152808433671576e-12 6.474090071323733e-27 7.033584316001257e-11 9.78133685225292e-11 1.0244360210059232e-10 5.152808433671575e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="2.000443261211864e-06" sigma-noise="2.1819075499600213e-13" sigma-stand="2.124159553650311e-11" sigma-total="2.1242716119695112e-11" unit="rad/s per reading unit">
+          <canonical-parameter name="beta" value="2.000443261211864e-06" sigma-noise="2.1819075499600213e-13" sigma-stand="2.124159553650311e-11" sigma-total="2.1242716119695112e-11" unit="rad/s per reading unit" sigma-model="0.0">
             <stand-contributions>3.881916183834198e-37 4.2286380725829073e-35 2.0004432612118644e-11 2.5792033893249793e-33 0.0 6.857571170611822e-12 1.0964755342314107e-15 2.0004432612118643e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.8847584998734435e-08" sigma-noise="1.4069581975064935e-08" sigma-stand="7.32401382204511e-11" sigma-total="1.4069772601961933e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="tau" value="1.8847584998734435e-08" sigma-noise="1.4069581975064935e-08" sigma-stand="7.32401382204511e-11" sigma-total="1.4069772601961933e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>3.840364035473295e-14 8.421833149199675e-12 6.160145168476355e-11 2.0267882561053652e-11 1.0133573025080476e-11 2.8159630289331444e-11 1.2412160011703696e-11 6.160145168476354e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-7.911606707640702e-09" sigma-noise="1.4069581975122004e-08" sigma-stand="4.4583832874569025e-11" sigma-total="1.4069652613793696e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="rho" value="-7.911606707640702e-09" sigma-noise="1.4069581975122004e-08" sigma-stand="4.4583832874569025e-11" sigma-total="1.4069652613793696e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>1.6120606361437175e-14 4.789638642336409e-29 7.91160670764126e-14 1.8627631373603066e-27 1.3406348555428637e-11 2.6850885443583704e-11 3.296985503871474e-11 7.911606707641259e-15</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-2.1956015146260964e-08" sigma-noise="1.4069581975085517e-08" sigma-stand="4.454240195204862e-11" sigma-total="1.4069652482532145e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="epsilon" value="-2.1956015146260964e-08" sigma-noise="1.4069581975085517e-08" sigma-stand="4.454240195204862e-11" sigma-total="1.4069652482532145e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>4.4737344829944723e-14 7.548755849805574e-28 2.195601514626106e-13 2.0216425645786727e-28 1.3405818236980654e-11 2.6841708770798284e-11 3.29208382208263e-11 2.195601514626106e-14</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.1416725912190095" sigma-noise="1.3357954359777976e-07" sigma-stand="8.906272364658338e-06" sigma-total="8.907274045854018e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="3.1416725912190095" sigma-noise="1.3357954359777976e-07" sigma-stand="8.906272364658338e-06" sigma-total="8.907274045854018e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>6.185418374017992e-31 2.1488989434297097e-32 6.12176462768368e-22 1.8593305846158147e-31 0.0 5.141665039696175e-06 7.272205171269781e-06 6.121764627683679e-23</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9553680105417663" sigma-noise="1.0907120398097306e-07" sigma-stand="2.423716112408376e-06" sigma-total="2.4261690627583706e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.9553680105417663" sigma-noise="1.0907120398097306e-07" sigma-stand="2.423716112408376e-06" sigma-total="2.4261690627583706e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>1.968772181779648e-30 6.93408749758393e-29 1.5377544712218453e-21 1.6778133619138297e-28 0.0 2.4237160814264095e-06 3.8753449196542477e-10 1.537754471221845e-22</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1521,25 +1497,25 @@
       <canonical-channel channel="G4">
         <coefficients>0.15749999999999886 0.0011935257904892034 0.0005318503672622466 0.006783520191587221 288755.9161953813 32.68724221221346 -408322.06827775977</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-3.149326798482968e-07" sigma-noise="7.850379129466857e-08" sigma-stand="1.7930520001788912e-10" sigma-total="7.850399606384145e-08" unit="rad/s">
+          <canonical-parameter name="mu" value="-3.149326798482968e-07" sigma-noise="7.850379129466857e-08" sigma-stand="1.7930520001788912e-10" sigma-total="7.850399606384145e-08" unit="rad/s" sigma-model="0.0">
             <stand-contributions>8.30179248372821e-30 4.635473977131136e-28 3.1493267984829686e-12 1.0510731897393812e-26 7.033584316001256e-11 1.2938295432848772e-10 1.0224117374023694e-10 3.149326798482968e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.999572570465391e-06" sigma-noise="2.132105464790753e-13" sigma-stand="2.2311680483447365e-11" sigma-total="2.2312699180793344e-11" unit="rad/s per reading unit">
+          <canonical-parameter name="beta" value="1.999572570465391e-06" sigma-noise="2.132105464790753e-13" sigma-stand="2.2311680483447365e-11" sigma-total="2.2312699180793344e-11" unit="rad/s per reading unit" sigma-model="0.0">
             <stand-contributions>5.429293293685171e-37 6.526374876139442e-34 1.9995725704653912e-11 2.2436776632736875e-33 0.0 9.694521539034083e-12 1.0974222706363023e-15 1.999572570465391e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="9.69667793232932e-09" sigma-noise="1.385281220572473e-08" sigma-stand="7.760569005441716e-11" sigma-total="1.3853029583820461e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="tau" value="9.69667793232932e-09" sigma-noise="1.385281220572473e-08" sigma-stand="7.760569005441716e-11" sigma-total="1.3853029583820461e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>1.9757848656677026e-14 8.421833149199675e-12 6.150994261409949e-11 2.0267882561053655e-11 1.0134276036417547e-11 3.82476406717013e-11 1.2411086286883233e-11 6.150994261409949e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-7.668450263957983e-09" sigma-noise="1.385281220574027e-08" sigma-stand="5.142019582323192e-11" sigma-total="1.3852907638616706e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="rho" value="-7.668450263957983e-09" sigma-noise="1.385281220574027e-08" sigma-stand="5.142019582323192e-11" sigma-total="1.3852907638616706e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>1.5625153357046758e-14 7.161337152321608e-28 7.668450263957297e-14 7.4430544306627185e-28 1.3405552137606201e-11 3.72145663535734e-11 3.285418661354181e-11 7.668450263957296e-15</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-6.162936138516421e-09" sigma-noise="1.3852812205744064e-08" sigma-stand="5.1427660567173574e-11" sigma-total="1.3852907666330674e-08" unit="rad/s/(m/s^2)">
+          <canonical-parameter name="epsilon" value="-6.162936138516421e-09" sigma-noise="1.3852812205744064e-08" sigma-stand="5.1427660567173574e-11" sigma-total="1.3852907666330674e-08" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>1.2557533657954785e-14 4.0517066344220185e-28 6.162936138514972e-14 9.022213173404635e-29 1.3406083229297806e-11 3.721802643813468e-11 3.28617668128214e-11 6.162936138515183e-15</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="4.712308927787287" sigma-noise="1.3059648502639413e-07" sigma-stand="8.906890220136662e-06" sigma-total="8.907847598352105e-06" unit="rad">
+          <canonical-parameter name="alpha_x" value="4.712308927787287" sigma-noise="1.3059648502639413e-07" sigma-stand="8.906890220136662e-06" sigma-total="8.907847598352105e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>4.8690688814480294e-33 4.32192969574819e-32 1.0790379204505395e-26 1.058708670320318e-31 0.0 5.142735200509281e-06 7.27220517112993e-06 1.0790379204505394e-27</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552699051007358" sigma-noise="1.0662806123083171e-07" sigma-stand="5.420238519477051e-06" sigma-total="5.421287222741904e-06" unit="rad">
+          <canonical-parameter name="alpha_z" value="0.9552699051007358" sigma-noise="1.0662806123083171e-07" sigma-stand="5.420238519477051e-06" sigma-total="5.421287222741904e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>1.069347978319192e-31 2.342114686167509e-29 1.14156765004841e-21 3.432798709445865e-28 0.0 5.420238505581337e-06 3.8811876061115486e-10 8.640118938921208e-23</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1633,2094 +1609,2102 @@
   </noise>
   <budget monte-carlo-runs="0">
     <entries>
-      <budget-entry position="S01" channel="G1" sigma-stand="0.00039009011545461576" sigma-channel="0.04982684966915858" sigma-noise="0.15527535281058666" total="0.16307452992022778">
-        <stand>8.831557611993026e-08 2.3866788954823823e-05 0.0 5.741958361519738e-05 0.00024362773300550872 0.00017203114136513437 0.00024362773300550872 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00017661481677675676 0.02403059815441777 0.025094561212729745 0.023569278069318886 0.00024546265872151077 0.00019630717702581334</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S01" channel="G2" sigma-stand="0.00019948362385360867" sigma-channel="0.05036458086342256" sigma-noise="0.15443319089880647" total="0.16243842294990313">
-        <stand>3.925085267961e-08 4.683676709003667e-05 0.0 6.189680085605315e-05 2.840519002927512e-08 0.00018376293511959563 2.840519002927512e-08 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00034709758761436156 0.024082704234255112 0.02477120685520334 0.02464776983671581 2.9278094888654895e-08 2.295080198952568e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S01" channel="G3" sigma-stand="0.00039029851460747" sigma-channel="0.04964829587412464" sigma-noise="0.15308884479350324" total="0.16093880829788834">
-        <stand>9.719140644995129e-09 2.3856973124312122e-05 0.0 5.742835247215843e-05 0.00024366278413501165 0.00017240259519846147 0.00024366278413501165 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0001721977663220948 0.02359961679588016 0.023827687731634305 0.025007634538852058 0.00025360320922928904 0.00012772264536774704</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S01" channel="G4" sigma-stand="0.0005592639255062236" sigma-channel="0.04921625887149755" sigma-noise="0.14934059247053816" total="0.15724237810748093">
-        <stand>8.716330879172612e-08 8.947412312123196e-07 0.0 0.0001767482987245797 1.9418962270732205e-08 0.0005305990655448727 1.9418962270732205e-08 0.0</stand>
-        <channel-parameters>0.02650360374481553 7.922668196989542e-06 0.025069150104320082 0.02312430006663611 0.023588193692272132 1.943965927977401e-08 0.00044792955484877306</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G1" sigma-stand="0.0001767320358753305" sigma-channel="0.04982639323431623" sigma-noise="0.15527535281058666" total="0.163074019657962">
-        <stand>8.831557611993026e-08 8.935764275577355e-07 0.0 0.0001767295534622026 2.5041381381899463e-08 2.6439567915939763e-07 2.5041381381899463e-08 0.0</stand>
-        <channel-parameters>0.026830345653893875 4.8373202194532e-06 0.02403059815441777 0.025094561212729745 0.023569278069318886 2.522998501127701e-08 0.00029064171339503533</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G2" sigma-stand="0.0004993858587107335" sigma-channel="0.05036433962963215" sigma-noise="0.15443319089880647" total="0.1624389932982596">
-        <stand>3.925085267961e-08 2.385869542322915e-05 0.0 5.7438404634050903e-05 0.00024367590499443435 0.0003560364213331421 0.00024367590499443435 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00017788564996760477 0.024082704234255112 0.02477120685520334 0.02464776983671581 0.00025116418024850537 4.4469161210932635e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G3" sigma-stand="7.761777221555127e-05" sigma-channel="0.04964839837230444" sigma-noise="0.15308884479350324" total="0.160938385370498">
-        <stand>9.719140644995129e-09 4.683303039544622e-05 0.0 6.189639137759942e-05 2.016146694255683e-08 1.4715530658497373e-07 2.016146694255683e-08 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0003406544074786631 0.02359961679588016 0.023827687731634305 0.025007634538852058 2.0983970685361428e-08 6.64231679682987e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G4" sigma-stand="0.0005009622282688254" sigma-channel="0.04921609632230624" sigma-noise="0.14934059247053816" total="0.15724213067690235">
-        <stand>8.716330879172612e-08 2.3869521271319652e-05 0.0 5.743018809580081e-05 0.0002436499803895526 0.00035827997448437517 0.0002436499803895526 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00018367776790239118 0.025069150104320082 0.02312430006663611 0.023588193692272132 0.00024390966603994178 0.0003024468677488482</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G1" sigma-stand="0.0003903269226016578" sigma-channel="0.04982684962041444" sigma-noise="0.15527535281058666" total="0.16307453047197182">
-        <stand>8.831557611993026e-08 2.3862066817118552e-05 0.0 5.744410774766515e-05 0.00024362773300550872 0.0001725599327234532 0.00024362773300550872 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00017657950795817306 0.02403059815441777 0.025094561212729745 0.023569278069318886 0.00024546265872151077 0.00019632656746459368</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G2" sigma-stand="0.0005570917531238416" sigma-channel="0.05036342355006828" sigma-noise="0.15443319089880647" total="0.16243889692463492">
-        <stand>3.925085267961e-08 8.859802188633969e-07 0.0 0.00017674579166508412 2.8405190029245275e-08 0.0005283099075466887 2.8405190029245275e-08 0.0</stand>
-        <channel-parameters>0.027117671578716578 8.713157640796946e-06 0.024082704234255112 0.02477120685520334 0.02464776983671581 2.9278094888624134e-08 6.598250424627098e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G3" sigma-stand="0.00039016592785342977" sigma-channel="0.04964829594471947" sigma-noise="0.15308884479350324" total="0.16093880799817994">
-        <stand>9.719140644995129e-09 2.3860775040100673e-05 0.0 5.7408607455759254e-05 0.00024366278413501165 0.00017210828458529164 0.00024366278413501165 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00017222564133807957 0.02359961679588016 0.023827687731634305 0.025007634538852058 0.00025360320922928904 0.00012771250196288848</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G4" sigma-stand="0.00020150251954454643" sigma-channel="0.04921578253502437" sigma-noise="0.14934059247053816" total="0.15724136355695836">
-        <stand>8.716330879172612e-08 4.684063941224749e-05 0.0 6.186890468424795e-05 1.9418962270702367e-08 0.00018596088342387752 1.9418962270702367e-08 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0003594048543926814 0.025069150104320082 0.02312430006663611 0.023588193692272132 1.943965927974414e-08 0.00015698736881140381</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G1" sigma-stand="7.759514961270976e-05" sigma-channel="0.049826867468389824" sigma-noise="0.15527535281058666" total="0.1630740872523035">
-        <stand>8.831557611993026e-08 4.6835279344384634e-05 0.0 6.186586209934008e-05 2.50413813819293e-08 2.643956791594399e-07 2.50413813819293e-08 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00034835700451547663 0.02403059815441777 0.025094561212729745 0.023569278069318886 2.522998501130707e-08 0.00010199203109537174</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G2" sigma-stand="0.0004993829157904885" sigma-channel="0.05036433976453874" sigma-noise="0.15443319089880647" total="0.1624389933310401">
-        <stand>3.925085267961e-08 2.3864051885670918e-05 0.0 5.741058617498008e-05 0.00024367590499443435 0.00035603642133314215 0.00024367590499443435 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0001779250952875537 0.024082704234255112 0.02477120685520334 0.02464776983671581 0.00025116418024850537 4.446414502486404e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G3" sigma-stand="0.0001767356295468616" sigma-channel="0.0496475451881175" sigma-noise="0.15308884479350324" total="0.16093820049602345">
-        <stand>9.719140644995129e-09 8.847177689665736e-07 0.0 0.00017673335130551708 2.0161466942586672e-08 1.4715530658493154e-07 2.0161466942586672e-08 0.0</stand>
-        <channel-parameters>0.026735007063671656 3.7690001815112775e-06 0.02359961679588016 0.023827687731634305 0.025007634538852058 2.0983970685392487e-08 0.00018901197936233683</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G4" sigma-stand="0.0005009642343609507" sigma-channel="0.04921609636027031" sigma-noise="0.14934059247053816" total="0.15724213069517623">
-        <stand>8.716330879172612e-08 2.3865859372140164e-05 0.0 5.74492059445309e-05 0.0002436499803895526 0.0003582799744843751 0.0002436499803895526 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00018364975468727974 0.025069150104320082 0.02312430006663611 0.023588193692272132 0.00024390966603994178 0.00030247005591132857</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G1" sigma-stand="0.00039009011545461576" sigma-channel="0.04982686610398962" sigma-noise="0.15527535281058666" total="0.1630745349418334">
-        <stand>8.831557611993026e-08 2.3866788954823826e-05 0.0 5.741958361519737e-05 0.00024362773300550872 0.00017203114136513434 0.00024362773300550872 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00018119212313470019 0.02403059815441777 0.02509456121272975 0.02356927806931888 0.00024546265872151077 0.00019630717702581336</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G2" sigma-stand="0.0001994836238536087" sigma-channel="0.05036454823927978" sigma-noise="0.15443319089880647" total="0.1624384128346806">
-        <stand>3.925085267960997e-08 4.683676709003667e-05 0.0 6.189680085605315e-05 2.840519002927512e-08 0.00018376293511959566 2.840519002927518e-08 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00034233102961578045 0.02408270423425511 0.024771206855203343 0.024647769836715815 2.9278094888654958e-08 2.2950801989525688e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G3" sigma-stand="0.00039029851460746994" sigma-channel="0.049648314679756056" sigma-noise="0.15308884479350324" total="0.1609388140992716">
-        <stand>9.719140644995127e-09 2.3856973124312126e-05 0.0 5.742835247215841e-05 0.00024366278413501165 0.00017240259519846145 0.0002436627841350116 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00017753705580735168 0.02359961679588016 0.023827687731634302 0.02500763453885206 0.000253603209229289 0.00012772264536774704</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G4" sigma-stand="0.0005592639255062237" sigma-channel="0.04921625847468063" sigma-noise="0.14934059247053816" total="0.15724237798327875">
-        <stand>8.716330879172612e-08 8.947412312123279e-07 0.0 0.0001767482987245797 1.9418962270732205e-08 0.0005305990655448728 1.9418962270732335e-08 0.0</stand>
-        <channel-parameters>0.02650360374481553 4.869187090659417e-06 0.025069150104320086 0.023124300066636107 0.02358819369227213 1.943965927977414e-08 0.00044792955484877306</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G1" sigma-stand="7.759514961270976e-05" sigma-channel="0.049826899680169554" sigma-noise="0.15527535281058666" total="0.16307409709453272">
-        <stand>8.831557611993026e-08 4.6835279344384634e-05 0.0 6.186586209934008e-05 2.504138138189073e-08 2.643956791594287e-07 2.5041381381913545e-08 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00035293431087342006 0.02403059815441777 0.02509456121272975 0.02356927806931888 2.5229985011291197e-08 0.00010199203109537174</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G2" sigma-stand="0.0004993829157904885" sigma-channel="0.050364323150990535" sigma-noise="0.15443319089880647" total="0.16243898817999694">
-        <stand>3.925085267960997e-08 2.386405188567092e-05 0.0 5.7410586174980036e-05 0.00024367590499443435 0.00035603642133314215 0.00024367590499443435 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0001731585372889726 0.02408270423425511 0.024771206855203343 0.024647769836715815 0.00025116418024850537 4.446414502486404e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G3" sigma-stand="0.0001767356295468616" sigma-channel="0.04964754588055434" sigma-noise="0.15308884479350324" total="0.1609382007096321">
-        <stand>9.719140644995127e-09 8.847177689665736e-07 0.0 0.00017673335130551708 2.0161466942505893e-08 1.4715530658494274e-07 2.016146694257095e-08 0.0</stand>
-        <channel-parameters>0.026735007063671656 9.108289666768155e-06 0.02359961679588016 0.023827687731634302 0.02500763453885206 2.098397068537612e-08 0.00018901197936233683</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G4" sigma-stand="0.0005009642343609507" sigma-channel="0.049216085060933557" sigma-noise="0.14934059247053816" total="0.1572421271585338">
-        <stand>8.716330879172612e-08 2.3865859372140164e-05 0.0 5.744920594453093e-05 0.0002436499803895526 0.0003582799744843751 0.0002436499803895526 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00018059627358094958 0.025069150104320086 0.023124300066636107 0.02358819369227213 0.00024390966603994178 0.0003024700559113286</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G1" sigma-stand="0.0003903269226016578" sigma-channel="0.04982686605200187" sigma-noise="0.15527535281058666" total="0.16307453549258635">
-        <stand>8.831557611993026e-08 2.3862066817118556e-05 0.0 5.744410774766512e-05 0.00024362773300550872 0.00017255993272345321 0.00024362773300550878 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00018115681431611652 0.02403059815441777 0.02509456121272975 0.02356927806931888 0.0002454626587215108 0.00019632656746459366</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G2" sigma-stand="0.0005570917531238416" sigma-channel="0.05036342295098801" sigma-noise="0.15443319089880647" total="0.1624388967388929">
-        <stand>3.925085267960997e-08 8.859802188633913e-07 0.0 0.00017674579166508412 2.8405190029304964e-08 0.0005283099075466887 2.8405190029304898e-08 0.0</stand>
-        <channel-parameters>0.027117671578716578 3.946599642215799e-06 0.02408270423425511 0.024771206855203343 0.024647769836715815 2.9278094888685593e-08 6.598250424627098e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G3" sigma-stand="0.0003901659278534298" sigma-channel="0.0496483147533486" sigma-noise="0.15308884479350324" total="0.16093881380048802">
-        <stand>9.719140644995127e-09 2.3860775040100663e-05 0.0 5.740860745575929e-05 0.00024366278413501165 0.00017210828458529167 0.0002436627841350117 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00017756493082333633 0.02359961679588016 0.023827687731634302 0.02500763453885206 0.0002536032092292891 0.00012771250196288845</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G4" sigma-stand="0.00020150251954454635" sigma-channel="0.04921576033128709" sigma-noise="0.14934059247053816" total="0.15724135660729793">
-        <stand>8.716330879172612e-08 4.68406394122475e-05 0.0 6.186890468424792e-05 1.9418962270762044e-08 0.00018596088342387744 1.9418962270761915e-08 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0003563513732863512 0.025069150104320086 0.023124300066636107 0.02358819369227213 1.943965927980375e-08 0.00015698736881140376</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G1" sigma-stand="0.0001767320358753305" sigma-channel="0.04982639388894445" sigma-noise="0.15527535281058666" total="0.16307401985798017">
-        <stand>8.831557611993026e-08 8.935764275577355e-07 0.0 0.0001767295534622026 2.5041381381860897e-08 2.6439567915947095e-07 2.5041381381795877e-08 0.0</stand>
-        <channel-parameters>0.026830345653893875 9.414626577396604e-06 0.02403059815441777 0.02509456121272975 0.02356927806931888 2.5229985011172643e-08 0.00029064171339503533</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G2" sigma-stand="0.0004993858587107336" sigma-channel="0.050364323019817074" sigma-noise="0.15443319089880647" total="0.1624389881483739">
-        <stand>3.925085267960997e-08 2.3858695423229135e-05 0.0 5.7438404634050924e-05 0.00024367590499443435 0.0003560364213331422 0.00024367590499443435 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00017311909196902363 0.02408270423425511 0.024771206855203343 0.024647769836715815 0.00025116418024850537 4.4469161210932635e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G3" sigma-stand="7.761777221555127e-05" sigma-channel="0.04964843529405581" sigma-noise="0.15308884479350324" total="0.16093839676061128">
-        <stand>9.719140644995127e-09 4.683303039544622e-05 0.0 6.189639137759942e-05 2.0161466942476055e-08 1.4715530658490057e-07 2.0161466942453195e-08 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0003459936969639199 0.02359961679588016 0.023827687731634302 0.02500763453885206 2.0983970685253567e-08 6.64231679682987e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G4" sigma-stand="0.0005009622282688253" sigma-channel="0.04921608502123146" sigma-noise="0.14934059247053816" total="0.15724212713971594">
-        <stand>8.716330879172612e-08 2.3869521271319666e-05 0.0 5.74301880958008e-05 0.0002436499803895526 0.00035827997448437506 0.0002436499803895526 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001806242867960611 0.025069150104320086 0.023124300066636107 0.02358819369227213 0.00024390966603994178 0.00030244686774884814</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G1" sigma-stand="5.109987681923712e-05" sigma-channel="0.04967291055512228" sigma-noise="0.15527535281058666" total="0.16302710156494457">
-        <stand>9.848037344162501e-08 4.9989731515502807e-05 0.0 3.159076038999217e-06 2.5041381381899463e-08 1.010762890093816e-05 2.6439567915943014e-07 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0003765722348410076 0.03397952292648231 0.017743920745458615 0.016671354355254988 2.6638702236533065e-07 5.533516793622176e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G2" sigma-stand="0.0005073539988321767" sigma-channel="0.05066538757970716" sigma-noise="0.15443319089880647" total="0.16253261013676387">
-        <stand>7.761153430817811e-08 1.6247030392396213e-05 0.0 8.434805430051871e-05 0.00024367590499443435 0.0002527639884477774 0.0003560364213331421 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00011687619848283826 3.9708593889153004e-06 0.03033452411739956 0.030187427167295493 0.0003669775881402496 3.04298743530086e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G3" sigma-stand="0.000523803997691654" sigma-channel="0.049249482724257436" sigma-noise="0.15308884479350324" total="0.16081660461359162">
-        <stand>1.3723571736654197e-07 1.7508016775510247e-05 0.0 0.00016556961396166283 2.016146694255683e-08 0.0004966394661966783 1.4715530658498517e-07 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00012637341895089594 0.033382680608594964 0.01684237703831926 0.017681479470941036 1.5315862919958254e-07 0.0001767213914844772</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G4" sigma-stand="0.000508812005599372" sigma-channel="0.04836879681525642" sigma-noise="0.14934059247053816" total="0.1569790175611504">
-        <stand>1.5224395412124566e-07 1.6244706261920795e-05 0.0 8.438632710657077e-05 0.0002436499803895526 0.0002525368054747794 0.00035827997448437517 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00012352770934459412 2.8250896464170263e-06 0.028321847356287188 0.028892667515250433 0.0003586618344297223 0.00020570533813368022</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G1" sigma-stand="0.0004012790973719616" sigma-channel="0.049672937417695844" sigma-noise="0.15527535281058666" total="0.16302759559985075">
-        <stand>9.848037344162501e-08 3.3746917457669215e-05 0.0 8.119698226893569e-05 0.0001722955370442938 0.0002537353619064469 0.00024336333732634933 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00025511991585911055 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0002451962716991455 0.00013891954811806297</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G2" sigma-stand="0.00048485794176172535" sigma-channel="0.05066552142104444" sigma-noise="0.15443319089880647" total="0.16253258319265465">
-        <stand>7.761153430817811e-08 2.2979327801041887e-05 0.0 0.00011931182786389222 0.00017227348621354644 0.00025279239363780665 0.0003560080161431128 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00016645325202544506 3.9708593889153004e-06 0.03033452411739956 0.030187427167295493 0.0003669483100453609 2.1519531479049598e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G3" sigma-stand="0.00040087829222275995" sigma-channel="0.049250349671581546" sigma-noise="0.15308884479350324" total="0.1608165167089113">
-        <stand>1.3723571736654197e-07 3.375131223248847e-05 0.0 8.121105553680429e-05 0.00017225543989187652 0.0002529766820616667 0.00024351562882842667 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0002454665671662787 0.033382680608594964 0.01684237703831926 0.017681479470941036 0.00025345005060008945 9.002286964196978e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G4" sigma-stand="0.0004863850597523065" sigma-channel="0.04836874236814846" sigma-noise="0.14934059247053816" total="0.1569789296948926">
-        <stand>1.5224395412124566e-07 2.2975638785402787e-05 0.0 0.00011930212871699024 0.00017231909106049762 0.0002525173865125087 0.0003582605555221044 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001765045713666517 2.8250896464170263e-06 0.028321847356287188 0.028892667515250433 0.0003586423947704425 0.00014548808305197558</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G1" sigma-stand="0.0005244924086109938" sigma-channel="0.049672408871590384" sigma-noise="0.15527535281058666" total="0.16302778439838192">
-        <stand>9.848037344162501e-08 1.749938126213035e-05 0.0 0.0001655775647093384 2.5041381381920566e-08 0.0004973630949119558 2.643956791594003e-07 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00013363228805862986 0.03397952292648231 0.017743920745458615 0.016671354355254988 2.663870223653006e-07 0.0002722861890037234</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G2" sigma-stand="0.00050738520070235" sigma-channel="0.05066540051688091" sigma-noise="0.15443319089880647" total="0.1625326142669989">
-        <stand>7.761153430817811e-08 1.6239161661485713e-05 0.0 8.436699109387155e-05 0.00024367590499443435 0.000252820798827836 0.0003560364213331421 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00012235412440551272 3.9708593889153004e-06 0.03033452411739956 0.030187427167295493 0.0003669775881402496 3.0437235054362513e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G3" sigma-stand="5.094755264587875e-05" sigma-channel="0.049250352713075034" sigma-noise="0.15308884479350324" total="0.16081602606153636">
-        <stand>1.3723571736654197e-07 4.999080577367814e-05 0.0 3.127757871655077e-06 2.0161466942535734e-08 9.313897926655014e-06 1.471553065849553e-07 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0003645318403656767 0.033382680608594964 0.01684237703831926 0.017681479470941036 1.5315862919955147e-07 3.3142043946037333e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G4" sigma-stand="0.000508790755205775" sigma-channel="0.048368800594509626" sigma-noise="0.14934059247053816" total="0.15697901865674718">
-        <stand>1.5224395412124566e-07 1.6250085651691182e-05 0.0 8.437338113172362e-05 0.0002436499803895526 0.000252497967550238 0.00035827997448437517 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00012505466588220572 2.8250896464170263e-06 0.028321847356287188 0.028892667515250433 0.0003586618344297223 0.00020567135806709834</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G1" sigma-stand="0.00040160457535618756" sigma-channel="0.0496729398148814" sigma-noise="0.15527535281058666" total="0.16302759713171244">
-        <stand>9.848037344162501e-08 3.374219531996394e-05 0.0 8.122150640140348e-05 0.0001722955370442938 0.00025373536190644697 0.00024389212868466818 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0002550846070405268 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0002457290457438761 0.00013890015767928265</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G2" sigma-stand="0.00048490394344583406" sigma-channel="0.050665540135007237" sigma-noise="0.15443319089880647" total="0.16253258916350777">
-        <stand>7.761153430817811e-08 2.2971459070131394e-05 0.0 0.00011933076465724509 0.00017227348621354642 0.00025279239363780665 0.00035606482652317137 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0001719311779481196 3.9708593889153004e-06 0.03033452411739956 0.030187427167295493 0.0003670068662351382 2.1512170777695696e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G3" sigma-stand="0.00040106081964525115" sigma-channel="0.049250351091428446" sigma-noise="0.15308884479350324" total="0.16081651759884413">
-        <stand>1.3723571736654197e-07 3.374751031669992e-05 0.0 8.123080055320347e-05 0.00017225543989187652 0.00025297668206166667 0.00024380993944159664 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00024543869215029395 0.033382680608594964 0.01684237703831926 0.017681479470941036 0.0002537563678584886 9.00127262371112e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G4" sigma-stand="0.0004864165889676266" sigma-channel="0.04836873700626386" sigma-noise="0.14934059247053816" total="0.1569789281404689">
-        <stand>1.5224395412124566e-07 2.2970259395632387e-05 0.0 0.00011931507469183737 0.00017231909106049764 0.0002525173865125087 0.00035829939344664583 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00017497761482904007 2.8250896464170263e-06 0.028321847356287188 0.028892667515250433 0.00035868127408900205 0.00014545410298539367</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G1" sigma-stand="0.0005244924086109937" sigma-channel="0.04967239676828914" sigma-noise="0.15527535281058666" total="0.1630277807106666">
-        <stand>9.848037344162501e-08 1.749938126213035e-05 0.0 0.00016557756470933835 2.504138138186963e-08 0.0004973630949119557 2.643956791593862e-07 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00012905498170068646 0.03397952292648231 0.017743920745458615 0.016671354355254988 2.663870223652864e-07 0.00027228618900372337</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G2" sigma-stand="0.00050738520070235" sigma-channel="0.050665389230124064" sigma-noise="0.15443319089880647" total="0.16253261074864042">
-        <stand>7.761153430817815e-08 1.623916166148571e-05 0.0 8.436699109387158e-05 0.00024367590499443435 0.000252820798827836 0.0003560364213331421 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00011758756640693162 3.970859388922422e-06 0.03033452411739956 0.030187427167295493 0.0003669775881402496 3.04372350543625e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G3" sigma-stand="5.094755264587877e-05" sigma-channel="0.04925039252180996" sigma-noise="0.15308884479350324" total="0.160816038253076">
-        <stand>1.3723571736654197e-07 4.999080577367814e-05 0.0 3.12775787165511e-06 2.016146694252699e-08 9.313897926655114e-06 1.471553065849412e-07 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0003698711298509335 0.033382680608594964 0.01684237703831926 0.017681479470941036 1.531586291995368e-07 3.314204394603768e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G4" sigma-stand="0.000508790755205775" sigma-channel="0.04836879279629649" sigma-noise="0.14934059247053816" total="0.15697901625394078">
-        <stand>1.5224395412124566e-07 1.6250085651691186e-05 0.0 8.437338113172362e-05 0.0002436499803895526 0.000252497967550238 0.00035827997448437517 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00012200118477587558 2.8250896464182973e-06 0.028321847356287188 0.028892667515250433 0.0003586618344297223 0.00020567135806709826</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G1" sigma-stand="0.00040127909737196167" sigma-channel="0.04967291411956858" sigma-noise="0.15527535281058666" total="0.16302758850113738">
-        <stand>9.848037344162501e-08 3.3746917457669215e-05 0.0 8.119698226893572e-05 0.00017229553704429376 0.0002537353619064469 0.00024336333732634938 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0002505426095011671 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.00024519627169914554 0.00013891954811806297</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G2" sigma-stand="0.00048485794176172535" sigma-channel="0.050665537305001986" sigma-noise="0.15443319089880647" total="0.16253258814408708">
-        <stand>7.761153430817815e-08 2.2979327801041887e-05 0.0 0.00011931182786389218 0.0001722734862135465 0.00025279239363780665 0.0003560080161431128 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00017121981002402622 3.970859388922422e-06 0.03033452411739956 0.030187427167295493 0.0003669483100453609 2.1519531479049608e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G3" sigma-stand="0.00040087829222276" sigma-channel="0.04925037657231858" sigma-noise="0.15308884479350324" total="0.16081652494731283">
-        <stand>1.3723571736654197e-07 3.375131223248847e-05 0.0 8.12110555368043e-05 0.00017225543989187657 0.0002529766820616667 0.00024351562882842675 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00025080585665153556 0.033382680608594964 0.01684237703831926 0.017681479470941036 0.00025345005060008956 9.002286964196979e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G4" sigma-stand="0.0004863850597523065" sigma-channel="0.04836873132193276" sigma-noise="0.14934059247053816" total="0.1569789262913052">
-        <stand>1.5224395412124566e-07 2.2975638785402787e-05 0.0 0.00011930212871699026 0.0001723190910604976 0.0002525173865125087 0.0003582605555221044 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001734510902603216 2.8250896464182973e-06 0.028321847356287188 0.028892667515250433 0.0003586423947704425 0.0001454880830519756</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G1" sigma-stand="5.109987681923711e-05" sigma-channel="0.04967287606527271" sigma-noise="0.15527535281058666" total="0.1630270910561969">
-        <stand>9.848037344162501e-08 4.9989731515502807e-05 0.0 3.1590760389992e-06 2.504138138184853e-08 1.0107628900938113e-05 2.643956791593564e-07 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00037199492848306414 0.03397952292648231 0.017743920745458615 0.016671354355254988 2.6638702236525637e-07 5.533516793622149e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G2" sigma-stand="0.0005073539988321767" sigma-channel="0.05066539879953949" sigma-noise="0.15443319089880647" total="0.16253261363426022">
-        <stand>7.761153430817815e-08 1.624703039239622e-05 0.0 8.434805430051873e-05 0.00024367590499443435 0.0002527639884477774 0.0003560364213331421 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00012164275648141937 3.970859388922422e-06 0.03033452411739956 0.030187427167295493 0.0003669775881402496 3.0429874353008608e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G3" sigma-stand="0.0005238039976916542" sigma-channel="0.04924949671421504" sigma-noise="0.15308884479350324" total="0.16081660889796426">
-        <stand>1.3723571736654197e-07 1.7508016775510247e-05 0.0 0.00016556961396166288 2.0161466942548086e-08 0.0004966394661966785 1.471553065849114e-07 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00013171270843615276 0.033382680608594964 0.01684237703831926 0.017681479470941036 1.5315862919950575e-07 0.00017672139148447726</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G4" sigma-stand="0.000508812005599372" sigma-channel="0.0483688047098371" sigma-noise="0.14934059247053816" total="0.15697901999365">
-        <stand>1.5224395412124566e-07 1.624470626192079e-05 0.0 8.438632710657074e-05 0.0002436499803895526 0.0002525368054747794 0.00035827997448437517 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001265811904509242 2.8250896464182973e-06 0.028321847356287188 0.028892667515250433 0.0003586618344297223 0.00020570533813368035</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G1" sigma-stand="0.00040160457535618746" sigma-channel="0.04967291652000893" sigma-noise="0.15527535281058666" total="0.16302759003399053">
-        <stand>9.848037344162501e-08 3.3742195319963955e-05 0.0 8.122150640140342e-05 0.00017229553704429376 0.00025373536190644686 0.00024389212868466815 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0002505073006825835 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.00024572904574387606 0.0001389001576792826</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G2" sigma-stand="0.0004849039434458341" sigma-channel="0.05066552418412584" sigma-noise="0.15443319089880647" total="0.16253258419121322">
-        <stand>7.761153430817815e-08 2.297145907013138e-05 0.0 0.00011933076465724505 0.00017227348621354652 0.00025279239363780665 0.00035606482652317137 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00016716461994953837 3.970859388922422e-06 0.03033452411739956 0.030187427167295493 0.0003670068662351382 2.1512170777695706e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G3" sigma-stand="0.0004010608196452512" sigma-channel="0.04925037798914274" sigma-noise="0.15308884479350324" total="0.1608165258363201">
-        <stand>1.3723571736654197e-07 3.3747510316699916e-05 0.0 8.123080055320346e-05 0.00017225543989187657 0.0002529766820616668 0.00024380993944159653 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0002507779816355508 0.033382680608594964 0.01684237703831926 0.017681479470941036 0.0002537563678584885 9.001272623711125e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G4" sigma-stand="0.0004864165889676266" sigma-channel="0.04836874814884656" sigma-noise="0.14934059247053816" total="0.1569789315737495">
-        <stand>1.5224395412124566e-07 2.29702593956324e-05 0.0 0.00011931507469183741 0.00017231909106049756 0.0002525173865125087 0.00035829939344664583 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00017803109593537023 2.8250896464182973e-06 0.028321847356287188 0.028892667515250433 0.00035868127408900205 0.0001454541029853935</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G1" sigma-stand="0.0005096304346269026" sigma-channel="0.049980857518151414" sigma-noise="0.15527535281058666" total="0.1631219820621421">
-        <stand>3.1886797905511226e-08 1.6241706677935874e-05 0.0 8.437666750129609e-05 0.00024362773300550872 0.00025376040328782876 0.00035859608093312504 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0001235722251307316 3.4925998870483765e-06 0.030737728919057274 0.028866019476779393 0.0003612969112632536 0.00013339061401406048</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G2" sigma-stand="0.0005236461726364926" sigma-channel="0.050061026395620795" sigma-noise="0.15443319089880647" total="0.16234528333242196">
-        <stand>2.7002726282838966e-07 1.750813260060889e-05 0.0 0.00016558282436200656 2.840519002927512e-08 0.000496468298632241 5.122671356392093e-07 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00012997594363335394 0.03406429438434363 0.017516232557676443 0.017421910293723582 5.280093458317541e-07 6.200569982852446e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G3" sigma-stand="0.0005094728477364993" sigma-channel="0.050043449790616625" sigma-noise="0.15308884479350324" total="0.16106148152099517">
-        <stand>1.646637694053163e-08 1.6244187037313205e-05 0.0 8.434196542767813e-05 0.00024366278413501165 0.0002529565205947242 0.0003589242091041999 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00012185058308062681 2.762193717569696e-06 0.029181964395337764 0.03062412928878314 0.0003735668194962166 8.669614517376324e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G4" sigma-stand="5.0884798456355154e-05" sigma-channel="0.050048051788138766" sigma-noise="0.14934059247053816" total="0.1575037226115697">
-        <stand>4.961712112758654e-08 4.999503380148193e-05 0.0 3.1631939892963266e-06 1.9418962270732205e-08 8.867406122956098e-06 1.0581978143989252e-06 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00038118644344325715 0.03544643773193949 0.016356694728258934 0.01668021899568017 1.0593256568359866e-06 7.485827762108504e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G1" sigma-stand="0.00048727603242316433" sigma-channel="0.04998091831730104" sigma-noise="0.15527535281058666" total="0.1631219323825728">
-        <stand>3.1886797905511226e-08 2.2967383009663097e-05 0.0 0.00011930605490789863 0.00017229553704429376 0.0002537353619064469 0.00035862112231450693 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0001738620938875545 3.4925998870483765e-06 0.030737728919057274 0.028866019476779393 0.00036132214124826484 9.43105632408219e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G2" sigma-stand="0.00040056154341790775" sigma-channel="0.05006207872290745" sigma-noise="0.15443319089880647" total="0.16234525748168885">
-        <stand>2.7002726282838966e-07 3.374855039632896e-05 0.0 8.123921089434688e-05 0.00017227348621354644 0.00025279239363780665 0.00024316363785879512 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00024957138241755495 0.03406429438434363 0.017516232557676443 0.017421910293723582 0.0002506361709026736 3.156963703180462e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G3" sigma-stand="0.00048710935682430323" sigma-channel="0.05004353826338819" sigma-noise="0.15308884479350324" total="0.16106143982236726">
-        <stand>1.646637694053163e-08 2.297136377501057e-05 0.0 0.0001193215918305391 0.00017225543989187657 0.0002529766820616667 0.00035894437057114244 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00016567133127533943 2.762193717569696e-06 0.029181964395337764 0.03062412928878314 0.00037358780346690194 6.12869573258456e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G4" sigma-stand="0.0004000576772067968" sigma-channel="0.05004830196993765" sigma-noise="0.14934059247053816" total="0.15750430195924972">
-        <stand>4.961712112758654e-08 3.374580689508619e-05 0.0 8.122616905421592e-05 0.00017231909106049762 0.0002525173865125087 0.0002425917825751537 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00025688124922230147 0.03544643773193949 0.016356694728258934 0.01668021899568017 0.0002428503403831058 0.00021316258178125756</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G1" sigma-stand="0.0005096029560471388" sigma-channel="0.049980847223617175" sigma-noise="0.15527535281058666" total="0.16312197882203225">
-        <stand>3.1886797905511226e-08 1.6248643575436583e-05 0.0 8.435997324704148e-05 0.00024362773300550872 0.000253710320525065 0.00035859608093312504 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00011936772165164606 3.4925998870483765e-06 0.030737728919057274 0.028866019476779393 0.0003612969112632536 0.00013336205819604075</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G2" sigma-stand="5.091846237500518e-05" sigma-channel="0.05006218073450192" sigma-noise="0.15443319089880647" total="0.16234480276180988">
-        <stand>2.7002726282838966e-07 4.9994324654490814e-05 0.0 3.1322210323836914e-06 2.8405190029296216e-08 9.116488643372302e-06 5.122671356391796e-07 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00036920626652170495 0.03406429438434363 0.017516232557676443 0.017421910293723582 5.280093458317234e-07 1.1385904211533647e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G3" sigma-stand="0.0005094949167004373" sigma-channel="0.050043436627372324" sigma-noise="0.15308884479350324" total="0.1610614775008515">
-        <stand>1.646637694053163e-08 1.62386019608547e-05 0.0 8.435540640563983e-05 0.00024366278413501165 0.00025299684352860923 0.0003589242091041999 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00011630783833415402 2.762193717569696e-06 0.029181964395337764 0.03062412928878314 0.0003735668194962166 8.671104191611025e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G4" sigma-stand="0.00052336568725667" sigma-channel="0.05004852803328811" sigma-noise="0.14934059247053816" total="0.15750473526022252">
-        <stand>4.961712112758654e-08 1.7500241887869952e-05 0.0 0.00016559651424899804 1.9418962270711102e-08 0.0004961673669020614 1.0581978143988956e-06 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001326040682164573 0.03544643773193949 0.016356694728258934 0.01668021899568017 1.059325656835957e-06 0.00041886252396288696</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G1" sigma-stand="0.00048723541366521654" sigma-channel="0.04998090355761883" sigma-noise="0.15527535281058666" total="0.16312192773884351">
-        <stand>3.1886797905511226e-08 2.2974319907163813e-05 0.0 0.00011928936065364405 0.00017229553704429374 0.0002537353619064469 0.00035857103955174314 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00016965759040846897 3.4925998870483765e-06 0.030737728919057274 0.028866019476779393 0.00036127168127824235 9.433911905884162e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G2" sigma-stand="0.0004011791384727735" sigma-channel="0.05006208422083389" sigma-noise="0.15443319089880647" total="0.16234526070206734">
-        <stand>2.7002726282838966e-07 3.3753906858770756e-05 0.0 8.121139243527599e-05 0.00017227348621354644 0.0002527923936378066 0.0002441881721300735 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0002496108277375039 0.03406429438434363 0.017516232557676443 0.017421910293723582 0.0002516921895943371 3.157465321787322e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G3" sigma-stand="0.0004870766150814532" sigma-channel="0.05004355662479968" sigma-noise="0.15308884479350324" total="0.1610614454284383">
-        <stand>1.646637694053163e-08 2.297694885146907e-05 0.0 0.0001193081508525774 0.0001722554398918766 0.0002529766820616667 0.00035890404763725726 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0001712140760218123 2.762193717569696e-06 0.029181964395337764 0.03062412928878314 0.0003735458355255312 6.130185406819255e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G4" sigma-stand="0.00040134103033154385" sigma-channel="0.05004831253770992" sigma-noise="0.14934059247053816" total="0.15750430858216635">
-        <stand>4.961712112758654e-08 3.374946879426568e-05 0.0 8.120715120548583e-05 0.00017231909106049762 0.00025251738651250875 0.0002447081782039516 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00025690926243741294 0.03544643773193949 0.016356694728258934 0.01668021899568017 0.0002449689916967778 0.00021318576994373798</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G1" sigma-stand="0.0005096029560471388" sigma-channel="0.04998085836505368" sigma-noise="0.15527535281058666" total="0.16312198223578736">
-        <stand>3.1886797905511226e-08 1.6248643575436586e-05 0.0 8.435997324704148e-05 0.00024362773300550872 0.00025371032052506497 0.00035859608093312504 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0001239450280095895 3.4925998870495946e-06 0.030737728919057277 0.02886601947677939 0.0003612969112632536 0.0001333620581960407</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G2" sigma-stand="5.09184623750052e-05" sigma-channel="0.0500621458082636" sigma-noise="0.15443319089880647" total="0.16234479199162768">
-        <stand>2.7002726282838966e-07 4.9994324654490814e-05 0.0 3.1322210323837245e-06 2.8405190029245275e-08 9.1164886433724e-06 5.12267135639253e-07 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00036443970852312384 0.03406429438434363 0.01751623255767644 0.017421910293723586 5.28009345831799e-07 1.138590421153377e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G3" sigma-stand="0.0005094949167004373" sigma-channel="0.05004344932144745" sigma-noise="0.15308884479350324" total="0.16106148144503002">
-        <stand>1.6466376940531644e-08 1.6238601960854697e-05 0.0 8.435540640563983e-05 0.00024366278413501165 0.0002529968435286093 0.0003589242091041999 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0001216471278194108 2.762193717576674e-06 0.029181964395337767 0.030624129288783136 0.0003735668194962166 8.671104191611022e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G4" sigma-stand="0.00052336568725667" sigma-channel="0.05004853621666278" sigma-noise="0.14934059247053816" total="0.15750473786056268">
-        <stand>4.9617121127586504e-08 1.7500241887869952e-05 0.0 0.00016559651424899804 1.9418962270702367e-08 0.0004961673669020613 1.0581978143989692e-06 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00013565754932278747 0.03544643773193949 0.01635669472825893 0.016680218995680174 1.0593256568360307e-06 0.00041886252396288696</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G1" sigma-stand="0.0004872760324231644" sigma-channel="0.04998090260441799" sigma-noise="0.15527535281058666" total="0.1631219275681116">
-        <stand>3.1886797905511226e-08 2.296738300966309e-05 0.0 0.00011930605490789863 0.0001722955370442938 0.0002537353619064469 0.000358621122314507 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0001692847875296111 3.4925998870495946e-06 0.030737728919057277 0.02886601947677939 0.0003613221412482649 9.431056324082186e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G2" sigma-stand="0.00040056154341790775" sigma-channel="0.05006205518739437" sigma-noise="0.15443319089880647" total="0.16234525022409182">
-        <stand>2.7002726282838966e-07 3.3748550396328966e-05 0.0 8.123921089434684e-05 0.0001722734862135465 0.00025279239363780665 0.0002431636378587951 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0002448048244189739 0.03406429438434363 0.01751623255767644 0.017421910293723586 0.00025063617090267357 3.156963703180462e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G3" sigma-stand="0.00048710935682430323" sigma-channel="0.0500435562241694" sigma-noise="0.15308884479350324" total="0.1610614454029779">
-        <stand>1.6466376940531644e-08 2.2971363775010566e-05 0.0 0.00011932159183053913 0.00017225543989187652 0.0002529766820616667 0.0003589443705711425 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00017101062076059628 2.762193717576674e-06 0.029181964395337767 0.030624129288783136 0.00037358780346690194 6.128695732584559e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G4" sigma-stand="0.00040005767720679677" sigma-channel="0.050048317735583214" sigma-noise="0.14934059247053816" total="0.15750430696891543">
-        <stand>4.9617121127586504e-08 3.374580689508619e-05 0.0 8.122616905421592e-05 0.0001723190910604976 0.0002525173865125087 0.00024259178257515364 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0002599347303286317 0.03544643773193949 0.01635669472825893 0.016680218995680174 0.00024285034038310576 0.00021316258178125756</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G1" sigma-stand="0.0005096304346269026" sigma-channel="0.049980846410856455" sigma-noise="0.15527535281058666" total="0.16312197865884806">
-        <stand>3.1886797905511226e-08 1.6241706677935874e-05 0.0 8.43766675012961e-05 0.00024362773300550872 0.0002537604032878288 0.00035859608093312504 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00011899491877278816 3.4925998870495946e-06 0.030737728919057277 0.02886601947677939 0.0003612969112632536 0.0001333906140140605</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G2" sigma-stand="0.0005236461726364928" sigma-channel="0.05006101424689047" sigma-noise="0.15443319089880647" total="0.1623452795862223">
-        <stand>2.7002726282838966e-07 1.750813260060889e-05 0.0 0.00016558282436200664 2.8405190029224178e-08 0.0004964682986322411 5.122671356392232e-07 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00012520938563477288 0.03406429438434363 0.01751623255767644 0.017421910293723586 5.280093458317683e-07 6.200569982852448e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G3" sigma-stand="0.0005094728477364993" sigma-channel="0.05004343707483435" sigma-noise="0.15308884479350324" total="0.161061477570072">
-        <stand>1.6466376940531644e-08 1.6244187037313205e-05 0.0 8.434196542767812e-05 0.00024366278413501165 0.00025295652059472416 0.0003589242091041999 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00011651129359537 2.762193717576674e-06 0.029181964395337767 0.030624129288783136 0.0003735668194962166 8.669614517376327e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G4" sigma-stand="5.0884798456355134e-05" sigma-channel="0.05004807513784294" sigma-noise="0.14934059247053816" total="0.15750373003112417">
-        <stand>4.9617121127586504e-08 4.999503380148193e-05 0.0 3.163193989296294e-06 1.941896227072347e-08 8.867406122956e-06 1.0581978143989392e-06 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0003842399245495873 0.03544643773193949 0.01635669472825893 0.016680218995680174 1.0593256568360008e-06 7.485827762108421e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G1" sigma-stand="0.0004872354136652165" sigma-channel="0.049980919304643275" sigma-noise="0.15527535281058666" total="0.16312193256376578">
-        <stand>3.1886797905511226e-08 2.297431990716381e-05 0.0 0.000119289360653644 0.00017229553704429382 0.0002537353619064469 0.0003585710395517431 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00017423489676641238 3.4925998870495946e-06 0.030737728919057277 0.02886601947677939 0.0003612716812782423 9.43391190588417e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G2" sigma-stand="0.00040117913847277366" sigma-channel="0.05006206068156769" sigma-noise="0.15443319089880647" total="0.16234525344331233">
-        <stand>2.7002726282838966e-07 3.3753906858770735e-05 0.0 8.121139243527604e-05 0.0001722734862135465 0.0002527923936378067 0.00024418817213007354 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00024484426973892274 0.03406429438434363 0.01751623255767644 0.017421910293723586 0.00025169218959433717 3.157465321787322e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G3" sigma-stand="0.00048707661508145313" sigma-channel="0.05004353864231139" sigma-noise="0.15308884479350324" total="0.16106143984108298">
-        <stand>1.6466376940531644e-08 2.2976948851469084e-05 0.0 0.00011930815085257744 0.00017225543989187652 0.0002529766820616667 0.00035890404763725726 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00016587478653655552 2.762193717576674e-06 0.029181964395337767 0.030624129288783136 0.0003735458355255312 6.130185406819251e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G4" sigma-stand="0.0004013410303315438" sigma-channel="0.05004832830506127" sigma-noise="0.14934059247053816" total="0.15750431359237493">
-        <stand>4.9617121127586504e-08 3.3749468794265687e-05 0.0 8.120715120548582e-05 0.0001723190910604976 0.00025251738651250864 0.00024470817820395165 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0002599627435437431 0.03544643773193949 0.01635669472825893 0.016680218995680174 0.00024496899169677784 0.00021318576994373785</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G1" sigma-stand="1.0127433541032702" sigma-channel="1.5356801812481131" sigma-noise="0.15527535281058666" total="1.846096735154751">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 1.007717277223307 5.743184568143127e-05 1.7798176697657218e-20 0.00021328363092324118 1.0449252125721334e-20 0.10077172772233069</stand>
-        <channel-parameters>0.026830345653893865 1.0334838433683946 0.024030598154417764 0.025094561212729752 0.023569278069318893 1.7932226839312236e-20 1.1347872838589594</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G2" sigma-stand="2.3073823956378368" sigma-channel="1.0513372976998492" sigma-noise="0.15443319089880647" total="2.5403096747612115">
-        <stand>3.925085267961001e-08 2.3861373654450037e-05 1.0077552436985708 5.7424495404515504e-05 1.4175268795111327e-20 2.073231096216357 1.4175268795111327e-20 0.1007755243698571</stand>
-        <channel-parameters>0.02711767157871658 1.017706843806856 0.024082704234255105 0.024771206855203346 0.024647769836715818 1.4610881477213245e-20 0.2589332415921838</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G3" sigma-stand="1.0125064509986417" sigma-channel="1.2542349839295155" sigma-noise="0.15308884479350324" total="1.6191698189586992">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 1.0074815576930236 5.7418479963958854e-05 1.940575394776819e-20 0.00017165447768641365 1.940575394776819e-20 0.10074815576930238</stand>
-        <channel-parameters>0.02673500706367166 1.0131419840785911 0.023599616795880154 0.023827687731634312 0.025007634538852068 1.2548697716376822e-20 0.7376881942978994</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G4" sigma-stand="2.3071561182024967" sigma-channel="2.045314046482692" sigma-noise="0.14934059247053816" total="3.0868400533649405">
-        <stand>8.716330879172615e-08 2.3867690321729908e-05 1.00768691653008 5.743969702016586e-05 7.516266063639025e-21 2.073012807226926 2.1879432224104508e-20 0.10076869165300799</stand>
-        <channel-parameters>0.02650360374481553 1.0574901010227282 0.02506915010432009 0.023124300066636124 0.023588193692272143 2.1902751637379972e-20 1.7500291984834688</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G1" sigma-stand="1.0127433193860713" sigma-channel="1.5351523524290474" sigma-noise="0.15527535281058666" total="1.845657663631045">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 1.0077172427890755 5.743184568143125e-05 1.0449252125721334e-20 0.00021275483956492233 1.0449252125721334e-20 0.10077172427890754</stand>
-        <channel-parameters>0.026830345653893865 1.0331306490436598 0.024030598154417764 0.025094561212729752 0.023569278069318893 1.0527952531467184e-20 1.1343946501144693</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G2" sigma-stand="2.306594774159908" sigma-channel="1.0509709655388249" sigma-noise="0.15443319089880647" total="2.539442661892289">
-        <stand>3.925085267961001e-08 2.3861373654450037e-05 1.00742016663731 5.7424495404515504e-05 5.225803487604401e-22 2.072519023373691 5.225803487604401e-22 0.10074201666373099</stand>
-        <channel-parameters>0.02711767157871658 1.0173510330616007 0.024082704234255105 0.024771206855203346 0.024647769836715818 5.386394888464326e-22 0.25884430828594807</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G3" sigma-stand="1.0125064788109575" sigma-channel="1.2538065305990722" sigma-noise="0.15308884479350324" total="1.618837972190934">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 1.0074815854169183 5.7418479963958854e-05 1.940575394776819e-20 0.00017136016707324376 1.940575394776819e-20 0.10074815854169183</stand>
-        <channel-parameters>0.02673500706367166 1.0127975606709314 0.023599616795880154 0.023827687731634312 0.025007634538852068 2.019742775302555e-20 0.737432759150569</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G4" sigma-stand="2.306660159347854" sigma-channel="2.0446065427356257" sigma-noise="0.14934059247053816" total="3.0860005861761346">
-        <stand>8.716330879172615e-08 2.3867690321729908e-05 1.008021957942595 5.743969702016586e-05 7.516266063639025e-21 2.072296247277958 7.516266063639025e-21 0.1008021957942595</stand>
-        <channel-parameters>0.02650360374481553 1.0571227735001385 0.02506915010432009 0.023124300066636124 0.023588193692272143 7.524277008019621e-21 1.7494242815598084</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G1" sigma-stand="3.038230022499603" sigma-channel="4.6043564927605125" sigma-noise="0.15527535281058666" total="5.518609500339219">
-        <stand>8.831557611993029e-08 2.386442788597119e-05 3.0231517972351294 5.743184568143125e-05 2.0324369519260175e-20 0.0006393221014114047 2.0324369519260175e-20 0.3023151797235129</stand>
-        <channel-parameters>0.026830345653893868 3.1000983357804497 0.02403059815441777 0.02509456121272975 0.02356927806931889 3.158385759440155e-20 3.403969217832388</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G2" sigma-stand="6.921359560785028" sigma-channel="3.1504267271892457" sigma-noise="0.15443319089880647" total="7.606198547468363">
-        <stand>3.925085267961e-08 2.386137365445003e-05 3.022930648590635 5.74244954045155e-05 1.56774104628132e-21 6.218981215806404 1.56774104628132e-21 0.3022930648590636</stand>
-        <channel-parameters>0.02711767157871658 3.0527647206753135 0.02408270423425511 0.024771206855203343 0.024647769836715815 1.6159184665392975e-21 0.7767107914703156</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G3" sigma-stand="3.0375193757174994" sigma-channel="3.7596549982967464" sigma-noise="0.15308884479350324" total="4.83580043617157">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 3.022444700803416 5.7418479963958834e-05 2.5147101269593102e-20 0.000514669122446071 2.5147101269593102e-20 0.30224447008034155</stand>
-        <channel-parameters>0.026735007063671656 3.0390815288281146 0.023599616795880164 0.023827687731634305 0.025007634538852058 2.617299809415737e-20 2.2128091477463676</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G4" sigma-stand="6.920972340888796" sigma-channel="6.1336553309630295" sigma-noise="0.14934059247053816" total="9.248993916905686">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 3.0233957964459917 5.743969702016585e-05 5.020244751094239e-22 6.218321861731812 1.1525411333013249e-20 0.3023395796445991</stand>
-        <channel-parameters>0.02650360374481553 3.172102975545594 0.025069150104320086 0.023124300066636117 0.023588193692272136 1.1537695282034017e-20 5.249482678526745</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G1" sigma-stand="3.038229987783529" sigma-channel="4.603828416730633" sigma-noise="0.15527535281058666" total="5.518168897791553">
-        <stand>8.831557611993029e-08 2.386442788597119e-05 3.023151762802017 5.743184568143125e-05 2.583606294821209e-20 0.0006387933100530859 3.1347756377164e-20 0.3023151762802017</stand>
-        <channel-parameters>0.026830345653893868 3.0997451414557147 0.02403059815441777 0.02509456121272975 0.02356927806931889 3.158385759440155e-20 3.4035765840878978</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G2" sigma-stand="6.920571944109619" sigma-channel="3.1500600206981293" sigma-noise="0.15443319089880647" total="7.6053299585257355">
-        <stand>3.925085267961e-08 2.3861373654450026e-05 3.0225955824170065 5.742449540451552e-05 1.56774104628132e-21 6.218269142963738 9.455645811622505e-21 0.30225955824170075</stand>
-        <channel-parameters>0.02711767157871658 3.052408909930057 0.02408270423425511 0.024771206855203343 0.024647769836715815 9.74622225800546e-21 0.7766218581640799</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G3" sigma-stand="3.037519403528911" sigma-channel="3.7592262461839585" sigma-noise="0.15308884479350324" total="4.835467122338149">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 3.02244472852641 5.741847996395885e-05 1.9635407840641187e-20 0.0005143748118329011 1.9635407840641187e-20 0.30224447285264094</stand>
-        <channel-parameters>0.026735007063671656 3.038737105420454 0.023599616795880164 0.023827687731634305 0.025007634538852058 2.617299809415737e-20 2.2125537125990378</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G4" sigma-stand="6.920476377226344" sigma-channel="6.132947645025594" sigma-noise="0.14934059247053816" total="9.24815347606928">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 3.023730826972032 5.743969702016585e-05 1.05213623827944e-20 6.217605301782841 5.020244751094239e-22 0.30237308269720325</stand>
-        <channel-parameters>0.02650360374481553 3.171735648023006 0.025069150104320086 0.023124300066636117 0.023588193692272136 5.025595400091691e-22 5.248877761603086</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G1" sigma-stand="6.076460026684437" sigma-channel="9.20804454072054" sigma-noise="0.15527535281058666" total="11.033383939434792">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 6.046303577251813 5.743184568143125e-05 2.4802620430283605e-20 0.00127837980714365 2.4113658751664618e-20 0.6046303577251813</stand>
-        <channel-parameters>0.026830345653893868 6.200020074398531 0.024030598154417774 0.02509456121272975 0.02356927806931889 2.290697363989563e-20 6.8077421187925315</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G2" sigma-stand="13.842325304705708" sigma-channel="6.30006621499145" sigma-noise="0.15443319089880647" total="15.209360728348312">
-        <stand>3.9250852679609994e-08 2.3861373654450033e-05 6.045693745721053 5.74244954045155e-05 3.13548209256264e-21 12.437606395191475 3.13548209256264e-21 0.6045693745721054</stand>
-        <channel-parameters>0.02711767157871658 6.105351535977998 0.02408270423425511 0.02477120685520334 0.02464776983671581 3.231836933078595e-21 1.5533771162875136</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G3" sigma-stand="6.075038764387636" sigma-channel="7.518603887806238" sigma-noise="0.15308884479350324" total="9.667416232114336">
-        <stand>9.719140644995126e-09 2.385887408220639e-05 6.04488941546985 5.741847996395885e-05 2.6180543787521586e-20 0.001029191089585557 2.3424697073045627e-20 0.604488941546985</stand>
-        <channel-parameters>0.026735007063671663 6.077990845952397 0.02359961679588016 0.023827687731634302 0.025007634538852054 2.653153231462528e-20 4.425490577919071</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G4" sigma-stand="13.841696697315294" sigma-channel="12.266660649086088" sigma-noise="0.14934059247053816" total="18.49556253680503">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 6.046959126526451 5.743969702016585e-05 1.0019337907684977e-20 12.436285443489137 1.0040489502188477e-21 0.604695912652645</stand>
-        <channel-parameters>0.02650360374481553 6.344022287329895 0.025069150104320086 0.02312430006663611 0.023588193692272132 1.0051190800183383e-21 10.498662898591661</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G1" sigma-stand="6.076459991972158" sigma-channel="9.207516441496834" sigma-noise="0.15527535281058666" total="11.032943192533136">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 6.046303542822478 5.743184568143126e-05 2.4113658751664618e-20 0.001277851015785331 2.4113658751664618e-20 0.6046303542822477</stand>
-        <channel-parameters>0.026830345653893868 6.199666880073796 0.024030598154417774 0.02509456121272975 0.02356927806931889 2.1518672207174683e-20 6.80734948504804</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G2" sigma-stand="13.841537704240105" sigma-channel="6.299699473348026" sigma-noise="0.15443319089880647" total="15.20849200554917">
-        <stand>3.9250852679609994e-08 2.386137365445003e-05 6.04535871629423 5.742449540451552e-05 7.887904765341185e-21 12.436894322348811 3.13548209256264e-21 0.604535871629423</stand>
-        <channel-parameters>0.02711767157871658 6.10499572523274 0.02408270423425511 0.02477120685520334 0.02464776983671581 3.231836933078595e-21 1.5532881829812775</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G3" sigma-stand="6.075038792195991" sigma-channel="7.518175107650547" sigma-noise="0.15308884479350324" total="9.667082779741914">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 6.0448894431898035 5.7418479963958834e-05 2.962535218061653e-20 0.001028896778972387 2.7558467144759564e-20 0.6044889443189801</stand>
-        <channel-parameters>0.026735007063671663 6.077646422544737 0.02359961679588016 0.023827687731634302 0.025007634538852054 2.5097395432753644e-20 4.425235142771739</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G4" sigma-stand="13.8412007174395" sigma-channel="12.265952946061086" sigma-noise="0.14934059247053816" total="18.494721992719754">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 6.047294120309598 5.743969702016585e-05 1.2027435808122673e-20 12.435568883540167 1.0040489502188477e-21 0.6047294120309599</stand>
-        <channel-parameters>0.02650360374481553 6.343654959807304 0.025069150104320086 0.02312430006663611 0.023588193692272132 1.0051190800183383e-21 10.498057981668</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G1" sigma-stand="10.127433365892642" sigma-channel="15.34642107356682" sigma-noise="0.15527535281058666" total="18.387540803027516">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 10.077172617272105 5.743184568143125e-05 2.2965389287299634e-21 0.002130456748119977 1.7224041965474727e-21 1.00771726172721</stand>
-        <channel-parameters>0.026830345653893865 10.333249059222643 0.024030598154417774 0.025094561212729752 0.023569278069318893 4.049212512102763e-21 11.34610598673939</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G2" sigma-stand="23.070279621657964" sigma-channel="10.499773381046353" sigma-noise="0.15443319089880647" total="25.347719670322764">
-        <stand>3.925085267961e-08 2.3861373654450033e-05 10.07604452283783 5.742449540451548e-05 5.369337170650023e-21 20.72910663437157 5.189920066842994e-21 1.0076044522837828</stand>
-        <channel-parameters>0.02711767157871658 10.175467289714913 0.024082704234255105 0.024771206855203343 0.024647769836715815 5.349408753293281e-21 2.5889322160437773</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G3" sigma-stand="10.125064616246386" sigma-channel="12.530688705723108" sigma-noise="0.15308884479350324" total="16.110820249673864">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 10.074815701693337 5.741847996395885e-05 5.7413473218249085e-22 0.001715220379104872 1.7224041965474727e-21 1.0074815701693336</stand>
-        <channel-parameters>0.02673500706367166 10.129869935451445 0.023599616795880164 0.023827687731634305 0.025007634538852058 5.97557034113182e-22 7.375732484816008</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G4" sigma-stand="23.06932918429919" sigma-channel="20.44409320653472" sigma-noise="0.14934059247053816" total="30.82494442271708">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 10.078376919022155 5.743969702016586e-05 3.0728683267262343e-21 20.72690355249891 7.307742739827676e-22 1.0078376919022154</stand>
-        <channel-parameters>0.02650360374481553 10.57324803637563 0.02506915010432009 0.023124300066636117 0.023588193692272136 7.31553143705324e-22 17.497569858678215</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G1" sigma-stand="10.127433331189357" sigma-channel="15.345892969394702" sigma-noise="0.15527535281058666" total="18.38710002531648">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 10.077172582851718 5.743184568143125e-05 4.0189431252774365e-21 0.0021299279567616584 1.1482694643649817e-21 1.0077172582851717</stand>
-        <channel-parameters>0.026830345653893865 10.332895864897907 0.024030598154417774 0.025094561212729752 0.023569278069318893 1.1569178606007894e-21 11.345713352994899</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G2" sigma-stand="23.069492059618483" sigma-channel="10.499406631902463" sigma-noise="0.15443319089880647" total="25.346850950784575">
-        <stand>3.925085267961e-08 2.3861373654450033e-05 10.075709580520979 5.742449540451548e-05 3.2163319249656824e-21 20.728394561528905 3.3957490287727116e-21 1.007570958052098</stand>
-        <channel-parameters>0.02711767157871658 10.175111478969656 0.024082704234255105 0.024771206855203343 0.024647769836715815 3.500101994741075e-21 2.588843282737541</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G3" sigma-stand="10.125064644047498" sigma-channel="12.530259919584218" sigma-noise="0.15308884479350324" total="16.11048676771995">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 10.074815729406085 5.741847996395885e-05 1.7224041965474727e-21 0.001714926068491702 5.167212589642418e-21 1.0074815729406081</stand>
-        <channel-parameters>0.02673500706367166 10.129525512043783 0.023599616795880164 0.023827687731634305 0.025007634538852058 1.792671102339546e-21 7.375477049668677</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G4" sigma-stand="23.068833165989755" sigma-channel="20.443385499864213" sigma-noise="0.14934059247053816" total="30.824103830426065">
-        <stand>8.716330879172612e-08 2.386769032172991e-05 10.078711825704593 5.743969702016586e-05 1.914927159109155e-21 20.72618699254994 7.404459772348652e-22 1.0078711825704594</stand>
-        <channel-parameters>0.02650360374481553 10.572880708853036 0.02506915010432009 0.023124300066636117 0.023588193692272136 7.412351551977317e-22 17.496964941754555</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G1" sigma-stand="1.0127421788576594" sigma-channel="1.5356832616928284" sigma-noise="0.15527535281058666" total="1.8460986529087051">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 1.0077161078101884 5.743184568143127e-05 3.1003275537854506e-21 0.0002132836309234207 2.538597576626495e-16 0.10077161078101883</stand>
-        <channel-parameters>0.026830345653893865 1.0334884206747526 0.024030598154417764 0.025094561212729752 0.02356927806931889 2.5577915197128855e-16 1.1347872838589597</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G2" sigma-stand="2.307382395577692" sigma-channel="1.0513326836164412" sigma-noise="0.15443319089880647" total="2.540307765116893">
-        <stand>3.9250852679609954e-08 2.3861373654450033e-05 1.0077552435622257 5.742449540451548e-05 1.5220429492632207e-20 2.073231096216357 2.890592814099374e-20 0.10077552435622256</stand>
-        <channel-parameters>0.02711767157871658 1.0177020772488572 0.024082704234255105 0.02477120685520335 0.024647769836715825 2.979422091823449e-20 0.2589332415921838</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G3" sigma-stand="1.0125076264133461" sigma-channel="1.2542392968879046" sigma-noise="0.15308884479350324" total="1.6191738948622112">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 1.0074827272743876 5.7418479963958854e-05 1.2056829375832309e-20 0.0001716544776862342 2.539128651253763e-16 0.10074827272743875</stand>
-        <channel-parameters>0.02673500706367166 1.0131473233680766 0.023599616795880154 0.02382768773163429 0.025007634538852068 2.6426380203332383e-16 0.7376881942978994</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G4" sigma-stand="2.3071561182436153" sigma-channel="2.0453124677409655" sigma-noise="0.14934059247053816" total="3.086839007335018">
-        <stand>8.716330879172615e-08 2.3867690321729915e-05 1.0076869166232914 5.7439697020165866e-05 7.181583080232742e-21 2.073012807226926 2.190176825183236e-20 0.1007686916623291</stand>
-        <channel-parameters>0.02650360374481553 1.0574870475416218 0.02506915010432009 0.02312430006663611 0.023588193692272132 2.1925111471167148e-20 1.7500291984834684</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G1" sigma-stand="1.0127421441404605" sigma-channel="1.5351492719857613" sigma-noise="0.15527535281058666" total="1.8456544565511395">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 1.0077160733759571 5.743184568143126e-05 1.0449252125721334e-20 0.00021275483956510185 2.537506720635348e-16 0.1007716073375957</stand>
-        <channel-parameters>0.026830345653893865 1.033126071737302 0.024030598154417764 0.025094561212729752 0.02356927806931889 2.5563956983140704e-16 1.1343946501144693</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G2" sigma-stand="2.3065947740997634" sigma-channel="1.0509755796181652" sigma-noise="0.15443319089880647" total="2.5394445714189677">
-        <stand>3.9250852679609954e-08 2.386137365445003e-05 1.0074201665009648 5.742449540451548e-05 1.4175268795111327e-20 2.072519023373691 1.5253383368495513e-20 0.10074201665009645</stand>
-        <channel-parameters>0.02711767157871658 1.0173557996195994 0.024082704234255105 0.02477120685520335 0.024647769836715825 1.5722119795030927e-20 0.25884430828594807</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G3" sigma-stand="1.012507654225662" sigma-channel="1.2538022176414656" sigma-noise="0.15308884479350324" total="1.618835366931554">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 1.007482754998282 5.7418479963958854e-05 1.940575394776819e-20 0.00017136016707306433 2.5380785588286016e-16 0.1007482754998282</stand>
-        <channel-parameters>0.02673500706367166 1.012792221381446 0.023599616795880154 0.02382768773163429 0.025007634538852068 2.641315029059712e-16 0.737432759150569</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G4" sigma-stand="2.306660159388995" sigma-channel="2.044608121478413" sigma-noise="0.14934059247053816" total="3.086001632191305">
-        <stand>8.716330879172615e-08 2.386769032172991e-05 1.0080219580358063 5.7439697020165866e-05 7.516266063639025e-21 2.0722962472779574 2.2236738582943958e-20 0.10080219580358063</stand>
-        <channel-parameters>0.02650360374481553 1.0571258269812451 0.02506915010432009 0.02312430006663611 0.023588193692272132 2.2260435310496044e-20 1.7494242815598084</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G1" sigma-stand="3.038226496762765" sigma-channel="4.604359574647323" sigma-noise="0.15527535281058666" total="5.518610130591604">
-        <stand>8.831557611993029e-08 2.386442788597119e-05 3.0231482889957744 5.743184568143127e-05 3.1347756377164e-20 0.0006393221014119432 7.614745508127983e-16 0.30231482889957745</stand>
-        <channel-parameters>0.026830345653893868 3.100102913086807 0.02403059815441777 0.025094561212729752 0.023569278069318886 7.6720417897632445e-16 3.403969217832388</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G2" sigma-stand="6.921359560604595" sigma-channel="3.1504221083929154" sigma-noise="0.15443319089880647" total="7.606196634236764">
-        <stand>3.925085267960997e-08 2.3861373654450026e-05 3.0229306481816005 5.74244954045155e-05 1.56774104628132e-21 6.218981215806404 8.691506614388217e-20 0.30229306481816004</stand>
-        <channel-parameters>0.02711767157871658 3.052759954117314 0.024082704234255105 0.02477120685520335 0.024647769836715825 8.958600703574444e-20 0.7767107914703157</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G3" sigma-stand="3.037522901961619" sigma-channel="3.759659314262174" sigma-noise="0.15308884479350324" total="4.835806006619772">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 3.022448209547507 5.741847996395885e-05 1.9635407840641187e-20 0.0005146691224455327 7.615956358278156e-16 0.3022448209547507</stand>
-        <channel-parameters>0.026735007063671656 3.0390868681175998 0.023599616795880164 0.02382768773163429 0.025007634538852068 7.926712971361147e-16 2.212809147746368</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G4" sigma-stand="6.920972341012174" sigma-channel="6.133653751814453" sigma-noise="0.14934059247053816" total="9.248992869754117">
-        <stand>8.716330879172612e-08 2.3867690321729915e-05 3.0233957967256253 5.743969702016586e-05 5.020244751094239e-22 6.218321861731811 5.481679610707631e-20 0.3023395796725625</stand>
-        <channel-parameters>0.02650360374481553 3.172099922064489 0.02506915010432009 0.023124300066636107 0.02358819369227213 5.487522063609353e-20 5.249482678526745</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G1" sigma-stand="3.0382264620466906" sigma-channel="4.6038253348439655" sigma-noise="0.15527535281058666" total="5.518164385338874">
-        <stand>8.831557611993029e-08 2.386442788597119e-05 3.023148254562662 5.743184568143125e-05 2.583606294821209e-20 0.0006387933100536243 7.613512266723255e-16 0.30231482545626615</stand>
-        <channel-parameters>0.026830345653893868 3.0997405641493567 0.02403059815441777 0.025094561212729752 0.023569278069318886 7.670630928432242e-16 3.403576584087898</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G2" sigma-stand="6.9205719439291835" sigma-channel="3.1500646394941842" sigma-noise="0.15443319089880647" total="7.605331871426951">
-        <stand>3.925085267960997e-08 2.3861373654450026e-05 3.022595582007971 5.742449540451548e-05 1.2591127904185145e-20 6.218269142963738 9.005096874528185e-20 0.3022595582007972</stand>
-        <channel-parameters>0.02711767157871658 3.0524136764880554 0.024082704234255105 0.02477120685520335 0.024647769836715825 9.281825572853098e-20 0.7766218581640798</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G3" sigma-stand="3.0375229297730297" sigma-channel="3.7592219302180987" sigma-noise="0.15308884479350324" total="4.835465982087954">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 3.0224482372705013 5.7418479963958834e-05 3.0658794698545013e-20 0.0005143748118323628 7.614680056768514e-16 0.3022448237270501</stand>
-        <channel-parameters>0.026735007063671656 3.038731766130968 0.023599616795880164 0.02382768773163429 0.025007634538852068 7.925038616551562e-16 2.2125537125990373</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G4" sigma-stand="6.920476377349745" sigma-channel="6.132949224174618" sigma-noise="0.14934059247053816" total="9.248154523380293">
-        <stand>8.716330879172612e-08 2.3867690321729915e-05 3.0237308272516668 5.743969702016586e-05 5.020244751094239e-22 6.21760530178284 6.684507293287308e-20 0.30237308272516655</stand>
-        <channel-parameters>0.02650360374481553 3.171738701504112 0.02506915010432009 0.023124300066636107 0.02358819369227213 6.6916306848254e-20 5.248877761603085</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G1" sigma-stand="6.076452975210761" sigma-channel="9.208047622742667" sigma-noise="0.15527535281058666" total="11.033382628089857">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 6.046296560773104 5.743184568143126e-05 2.824742882337855e-20 0.001278379807144727 1.5228833057852886e-15 0.6046296560773103</stand>
-        <channel-parameters>0.026830345653893868 6.200024651704888 0.024030598154417774 0.025094561212729752 0.023569278069318886 1.534358726176429e-15 6.8077421187925315</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G2" sigma-stand="13.842325304344842" sigma-channel="6.300061595752458" sigma-noise="0.15443319089880647" total="15.209358814625674">
-        <stand>3.9250852679609954e-08 2.3861373654450026e-05 6.045693744902984 5.742449540451548e-05 3.13548209256264e-21 12.437606395191477 1.8544534328292913e-19 0.6045693744902984</stand>
-        <channel-parameters>0.02711767157871658 6.10534676942 0.0240827042342551 0.024771206855203346 0.024647769836715818 1.9114416596759293e-19 1.5533771162875136</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G3" sigma-stand="6.075045816875875" sigma-channel="7.518608204054047" sigma-noise="0.15308884479350324" total="9.667424020782894">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 6.044896432958033 5.741847996395885e-05 2.6869505466140573e-20 0.0010291910895844803 1.5231058404074825e-15 0.6044896432958031</stand>
-        <channel-parameters>0.026735007063671663 6.077996185241883 0.02359961679588016 0.02382768773163429 0.02500763453885206 1.5852379022798529e-15 4.425490577919071</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G4" sigma-stand="13.84169669756206" sigma-channel="12.266659069899271" sigma-noise="0.14934059247053816" total="18.495561489638586">
-        <stand>8.716330879172612e-08 2.3867690321729915e-05 6.046959127085718 5.7439697020165866e-05 2.3050822666026497e-20 12.436285443489135 9.901477690837241e-20 0.6046959127085718</stand>
-        <channel-parameters>0.02650360374481553 6.344019233848787 0.025069150104320096 0.023124300066636103 0.023588193692272122 9.912030828045986e-20 10.498662898591661</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G1" sigma-stand="6.0764529404984815" sigma-channel="9.207513359474762" sigma-noise="0.15527535281058666" total="11.032936736798108">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 6.0462965263437685 5.743184568143125e-05 2.5491582108902595e-20 0.0012778510157864082 1.522751369623833e-15 0.6046296526343767</stand>
-        <channel-parameters>0.026830345653893868 6.199662302767438 0.024030598154417774 0.025094561212729752 0.023569278069318886 1.534223713862097e-15 6.80734948504804</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G2" sigma-stand="13.841537703879235" sigma-channel="6.299704092586933" sigma-noise="0.15443319089880647" total="15.208493918613971">
-        <stand>3.9250852679609954e-08 2.3861373654450026e-05 6.045358715476159 5.742449540451548e-05 3.13548209256264e-21 12.436894322348811 1.917171484857285e-19 0.6045358715476159</stand>
-        <channel-parameters>0.02711767157871658 6.105000491790741 0.0240827042342551 0.024771206855203346 0.024647769836715818 1.976087066962932e-19 1.553288182981278</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G3" sigma-stand="6.0750458446842295" sigma-channel="7.518170791402491" sigma-noise="0.15308884479350324" total="9.667083854922998">
-        <stand>9.719140644995126e-09 2.385887408220639e-05 6.044896460677986 5.741847996395885e-05 3.238119889509249e-20 0.0010288967789713107 1.5229656367058835e-15 0.6044896460677984</stand>
-        <channel-parameters>0.026735007063671663 6.077641083255252 0.02359961679588016 0.02382768773163429 0.02500763453885206 1.58509771539965e-15 4.425235142771739</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G4" sigma-stand="13.841200717686293" sigma-channel="12.265954525248132" sigma-noise="0.14934059247053816" total="18.49472304024297">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 6.047294120868866 5.7439697020165866e-05 1.0019337907684977e-20 12.435568883540167 1.2307137261084965e-19 0.6047294120868866</stand>
-        <channel-parameters>0.02650360374481553 6.3436580132884135 0.025069150104320096 0.023124300066636103 0.023588193692272122 1.23202543848334e-19 10.498057981667998</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G1" sigma-stand="10.127421613436512" sigma-channel="15.346424155617813" sigma-noise="0.15527535281058666" total="18.387536902359198">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 10.07716092314092 5.743184568143125e-05 1.7224041965474727e-21 0.002130456748121772 2.538075114020209e-15 1.007716092314092</stand>
-        <channel-parameters>0.026830345653893865 10.333253636528998 0.024030598154417774 0.025094561212729752 0.023569278069318886 2.557189922425373e-15 11.34610598673939</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G2" sigma-stand="23.070279621056514" sigma-channel="10.499768761712913" sigma-noise="0.15443319089880647" total="25.347717756311493">
-        <stand>3.9250852679609954e-08 2.386137365445003e-05 10.076044521474376 5.742449540451548e-05 2.4268966682147575e-21 20.729106634371572 2.985850680955795e-19 1.0076044521474379</stand>
-        <channel-parameters>0.02711767157871658 10.175462523156915 0.0240827042342551 0.024771206855203346 0.024647769836715818 3.077607277764425e-19 2.5889322160437773</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G3" sigma-stand="10.125076370393451" sigma-channel="12.530693022031192" sigma-noise="0.15308884479350324" total="16.11083099387121">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 10.074827397506976 5.741847996395885e-05 4.0189431252774365e-21 0.0017152203791030774 2.538440837844609e-15 1.0074827397506976</stand>
-        <channel-parameters>0.02673500706367166 10.129875274740929 0.023599616795880164 0.02382768773163429 0.025007634538852068 2.6419998294208053e-15 7.375732484816008</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G4" sigma-stand="23.06932918471047" sigma-channel="20.444091627339727" sigma-noise="0.14934059247053816" total="30.82494337565206">
-        <stand>8.716330879172612e-08 2.386769032172991e-05 10.07837691995427 5.743969702016587e-05 1.1710470263717334e-21 20.726903552498904 2.0302716818392526e-19 1.0078376919954268</stand>
-        <channel-parameters>0.02650360374481553 10.573244982894526 0.025069150104320096 0.023124300066636107 0.02358819369227213 2.0324355745730924e-19 17.497569858678215</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G1" sigma-stand="10.12742157873323" sigma-channel="15.345889887343738" sigma-noise="0.15527535281058666" total="18.38709097989839">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 10.077160888720536 5.743184568143125e-05 0.0 0.0021299279567634534 2.537993586888239e-15 1.0077160888720533</stand>
-        <channel-parameters>0.026830345653893865 10.332891287591549 0.024030598154417774 0.025094561212729752 0.023569278069318886 2.5571008397501065e-15 11.345713352994899</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G2" sigma-stand="23.069492059017033" sigma-channel="10.499411251235856" sigma-noise="0.15443319089880647" total="25.34685286370044">
-        <stand>3.9250852679609954e-08 2.386137365445003e-05 10.075709579157525 5.742449540451547e-05 2.713964034306003e-21 20.728394561528905 2.9084521748328217e-19 1.007570957915753</stand>
-        <channel-parameters>0.02711767157871658 10.17511624552765 0.0240827042342551 0.024771206855203346 0.024647769836715818 2.9978302791182953e-19 2.5888432827375416</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G3" sigma-stand="10.125076398194565" sigma-channel="12.53025560327598" sigma-noise="0.15308884479350324" total="16.110490797834373">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 10.074827425219723 5.741847996395885e-05 1.7224041965474727e-21 0.0017149260684899072 2.538355865904246e-15 1.007482742521972</stand>
-        <channel-parameters>0.02673500706367166 10.129520172754297 0.023599616795880164 0.02382768773163429 0.025007634538852068 2.641904220295347e-15 7.375477049668677</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G4" sigma-stand="23.068833166401067" sigma-channel="20.44338707905935" sigma-noise="0.14934059247053816" total="30.824104878099153">
-        <stand>8.716330879172612e-08 2.3867690321729918e-05 10.078711826636708 5.743969702016587e-05 4.292904632614027e-21 20.72618699254994 2.0730984043483784e-19 1.0078711826636704</stand>
-        <channel-parameters>0.02650360374481553 10.572883762334145 0.025069150104320096 0.023124300066636107 0.02358819369227213 2.0753079424184953e-19 17.496964941754555</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G1" sigma-stand="2.049381489410126" sigma-channel="1.667964004253662" sigma-noise="0.15527535281058666" total="2.646918745223062">
-        <stand>9.848037344162505e-08 3.374455638881658e-05 1.4250406229523986 8.12092443351696e-05 1.0809950589179636e-21 1.4659182279643388 0.0002132836309233681 0.14250406229523985</stand>
-        <channel-parameters>0.026830345653893865 1.4613626051599233 0.033979522926482306 0.01774392074545862 0.01667135435525499 0.00021489001462343205 0.8025309672172881</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G2" sigma-stand="2.5390255668661768" sigma-channel="2.137542970985959" sigma-noise="0.15443319089880647" total="3.322587905904489">
-        <stand>7.76115343081781e-08 3.934365455246369e-09 0.0002839965959329183 9.468396676427128e-09 3.117551595750926e-20 1.465729705444022 2.073231096216357 2.8399659593291834e-05</stand>
-        <channel-parameters>0.02711767157871658 0.00016503556515529513 3.970859388915301e-06 0.030334524117399557 0.030187427167295507 2.136942463633345 2.1339246945017383e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G3" sigma-stand="2.0491145746600634" sigma-channel="1.5258658147861146" sigma-noise="0.15308884479350324" total="2.5594087636048672">
-        <stand>1.37235717366542e-07 3.3749411274594206e-05 1.425008734059729 8.122092804500388e-05 3.211881539773594e-22 1.4655763752923885 0.00017165447768654058 0.14250087340597287</stand>
-        <channel-parameters>0.02673500706367166 1.4331350910432397 0.03338268060859497 0.01684237703831926 0.017681479470941036 0.00017865726427784422 0.5215024441812983</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G4" sigma-stand="2.5390711414089857" sigma-channel="2.075785822809181" sigma-noise="0.14934059247053816" total="3.2829973584928407">
-        <stand>1.522439541212456e-07 2.689694885196106e-09 5.485147566105468e-06 6.472987423571255e-09 2.899380397521579e-20 1.4661173766716828 2.0730128072269265 5.485147566105487e-07</stand>
-        <channel-parameters>0.02650360374481553 0.00011991332804702432 2.8250896464170267e-06 0.028321847356287184 0.028892667515250423 2.0752222540664014 9.864422954050737e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G1" sigma-stand="2.048852113103806" sigma-channel="1.6673833246418637" sigma-noise="0.15527535281058666" total="2.6461429605851112">
-        <stand>9.848037344162505e-08 3.374455638881657e-05 1.4248037005442413 8.12092443351696e-05 8.429919630853846e-21 1.4654107572405266 0.00021275483956504924 0.1424803700544241</stand>
-        <channel-parameters>0.026830345653893865 1.4608524006370238 0.033979522926482306 0.01774392074545862 0.01667135435525499 0.0002143572405787014 0.8022531475114907</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G2" sigma-stand="2.538152246860145" sigma-channel="2.136809222503096" sigma-noise="0.15443319089880647" total="3.321448493062428">
-        <stand>7.76115343081781e-08 3.934365455248025e-09 4.710450972136209e-05 9.468396676436926e-09 2.3826591385573373e-20 1.4652241206567467 2.0725190233736908 4.710450972136213e-06</stand>
-        <channel-parameters>0.02711767157871658 0.0001705134910779696 3.970859388915301e-06 0.030334524117399557 0.030187427167295507 2.136208508457065 2.1331886243663478e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G3" sigma-stand="2.0489191425389395" sigma-channel="1.525343211513637" sigma-noise="0.15308884479350324" total="2.558940749601961">
-        <stand>1.37235717366542e-07 3.3749411274594206e-05 1.4252456013305674 8.122092804500388e-05 7.027736417958523e-21 1.465070421928265 0.00017136016707337064 0.14252456013305673</stand>
-        <channel-parameters>0.02673500706367166 1.4326441857839232 0.03338268060859497 0.01684237703831926 0.017681479470941036 0.00017835094701944507 0.5213224085854192</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G4" sigma-stand="2.538194501475799" sigma-channel="2.0750686938692624" sigma-noise="0.14934059247053816" total="3.2818659363474487">
-        <stand>1.522439541212456e-07 2.689694885196106e-09 0.00023146964955688044 6.4729874235663546e-09 2.1644879403279904e-20 1.4656123418986584 2.072296247277958 2.3146964955688035e-05</stand>
-        <channel-parameters>0.02650360374481553 0.00011838637150941268 2.8250896464170267e-06 0.028321847356287184 0.028892667515250423 2.074504930397542 9.861024947392548e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G1" sigma-stand="6.147615078661209" sigma-channel="5.001338445472957" sigma-noise="0.15527535281058666" total="7.926579832231488">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 4.274884942599889 8.12092443351696e-05 1.880378853905376e-20 4.397247213169204 0.0006393221014117854 0.42748849425998875</stand>
-        <channel-parameters>0.026830345653893868 4.383577610956872 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0006441372698255653 2.407315081946067</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G2" sigma-stand="7.616203373153447" sigma-channel="6.410293670467142" sigma-noise="0.15443319089880647" total="9.956016692097108">
-        <stand>7.761153430817811e-08 3.934365455245425e-09 0.0006150938529293137 9.46839667642885e-09 1.6362839867200988e-20 4.396683531544791 6.218981215806405 6.150938529293136e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0005005846213885597 3.9708593889153004e-06 0.03033452411739956 0.0301874271672955 6.410093435723756 6.401038013369823e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G3" sigma-stand="6.147148244879716" sigma-channel="4.574954686720368" sigma-noise="0.15308884479350324" total="7.664272837293349">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 4.275263073298281 8.122092804500387e-05 9.63564461932078e-22 4.396223172513042 0.0005146691224464518 0.4275263073298279</stand>
-        <channel-parameters>0.026735007063671656 4.298914367870402 0.03338268060859497 0.016842377038319263 0.01768147947094104 0.0005356654755751334 1.5643272969480162</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G4" sigma-stand="7.616336776845439" sigma-channel="6.22513735450272" sigma-noise="0.14934059247053816" total="9.837846491652172">
-        <stand>1.522439541212456e-07 2.689694885199715e-09 0.0002205032041013849 6.472987423571178e-09 3.186447763612825e-20 4.397847095242024 6.21832186173181 2.2050320410138485e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0003582130276034613 2.8250896464170267e-06 0.028321847356287188 0.028892667515250423 6.224949438530343 0.00029589870855494026</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G1" sigma-stand="6.147085707760783" sigma-channel="5.000757536772741" sigma-noise="0.15527535281058666" total="7.925802740122713">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 4.274648027890032 8.12092443351696e-05 3.2429851767538905e-21 4.396739742445392 0.0006387933100534664 0.4274648027890032</stand>
-        <channel-parameters>0.026830345653893868 4.3830674064339705 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0006436044957808347 2.4070372622402694</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G2" sigma-stand="7.6153300531470665" sigma-channel="6.409559738649721" sigma-noise="0.15443319089880647" total="9.954876065131879">
-        <stand>7.761153430817811e-08 3.934365455246666e-09 0.00037820946403352765 9.468396676436198e-09 2.7386226725104817e-20 4.396177946757514 6.218269142963736 3.7820946403352754e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0005060625473112343 3.9708593889153004e-06 0.03033452411739956 0.0301874271672955 6.409359480547472 6.400301943234431e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G3" sigma-stand="6.1469528073504245" sigma-channel="4.5744318412321086" sigma-noise="0.15308884479350324" total="7.6638039954236605">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 4.275499932872609 8.122092804500387e-05 1.0059822395971746e-20 4.39571721914892 0.0005143748118332819 0.42754999328726084</stand>
-        <channel-parameters>0.026735007063671656 4.298423462611085 0.03338268060859497 0.016842377038319263 0.01768147947094104 0.0005353591583167342 1.564147261352137</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G4" sigma-stand="7.61546013691105" sigma-channel="6.224420052400644" sigma-noise="0.14934059247053816" total="9.836713917674334">
-        <stand>1.522439541212456e-07 2.689694885198473e-09 0.00045745030187093985 6.472987423563828e-09 4.2887864494032064e-20 4.397342060468999 6.217605301782843 4.574503018709398e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0003566860710658496 2.8250896464170267e-06 0.028321847356287188 0.028892667515250423 6.224232114861485 0.0002958647284883583</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G1" sigma-stand="12.294965460768022" sigma-channel="10.002016429618097" sigma-noise="0.15527535281058666" total="15.850256110707468">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 8.549651414853596 8.120924433516957e-05 4.537416504396044e-21 8.794240690976503 0.0012783798071444115 0.8549651414853595</stand>
-        <channel-parameters>0.026830345653893868 8.766900119652291 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0012880081526287655 4.814491254039235</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G2" sigma-stand="15.231970084908033" sigma-channel="12.819920045283144" sigma-noise="0.15443319089880647" total="19.90947292736392">
-        <stand>7.761153430817814e-08 3.934365455245871e-09 0.0011117325218210597 9.468396676435108e-09 3.2725679734401976e-20 8.793114270695941 12.437606395191477 0.00011117325218210595</stand>
-        <channel-parameters>0.02711767157871658 0.0010039082057384568 3.9708593889153004e-06 0.030334524117399557 0.030187427167295496 12.81981989385937 0.00012801707991671953</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G3" sigma-stand="12.29419877080309" sigma-channel="9.149250309649302" sigma-noise="0.15308884479350324" total="15.325780268522522">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 8.550644589371954 8.122092804500387e-05 1.927128923864156e-21 8.792193368344023 0.0010291910895863184 0.8550644589371952</stand>
-        <channel-parameters>0.026735007063671663 8.597583283111147 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.001071177792521067 3.1285645760980922</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G4" sigma-stand="15.232235232327634" sigma-channel="12.449634202947736" sigma-noise="0.14934059247053816" total="19.673247941626947">
-        <stand>1.5224395412124563e-07 2.689694885196436e-09 0.0005594929501158723 6.472987423563714e-09 3.0658794698545013e-20 8.795441673097537 12.436285443489137 5.5949295011587224e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0007156625769381167 2.8250896464170267e-06 0.02832184735628719 0.028892667515250423 12.449540215226259 0.0005917804270765893</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G1" sigma-stand="12.294436108115995" sigma-channel="10.00143549942694" sigma-noise="0.15527535281058666" total="15.849478909444759">
-        <stand>9.848037344162504e-08 3.374455638881657e-05 8.549414526126244 8.120924433516957e-05 1.7509357211411606e-20 8.793733220252689 0.0012778510157860925 0.8549414526126242</stand>
-        <channel-parameters>0.026830345653893868 8.766389915129391 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.001287475378584035 4.814213434333437</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G2" sigma-stand="15.231096764903285" sigma-channel="12.81918609627106" sigma-noise="0.15443319089880647" total="19.908332186376832">
-        <stand>7.761153430817814e-08 3.934365455247112e-09 0.0008748741121046232 9.468396676442457e-09 3.2725679734401976e-20 8.792608685908666 12.436894322348808 8.748741121046231e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0010093861316611314 3.9708593889153004e-06 0.030334524117399557 0.030187427167295496 12.819085938683086 0.00012800971921536557</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G3" sigma-stand="12.294003315025899" sigma-channel="9.148727441436042" sigma-noise="0.15308884479350324" total="15.325311334584784">
-        <stand>1.37235717366542e-07 3.3749411274594206e-05 8.550881422969825 8.122092804500387e-05 9.096257934039667e-21 8.7916874149799 0.0010288967789731486 0.8550881422969824</stand>
-        <channel-parameters>0.026735007063671663 8.59709237785183 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0010708714752626681 3.1283845405022133</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G4" sigma-stand="15.231358592391995" sigma-channel="12.448916884605277" sigma-noise="0.14934059247053816" total="19.672115259483494">
-        <stand>1.5224395412124563e-07 2.6896948851976778e-09 0.0007964140618287774 6.472987423563714e-09 3.0658794698545013e-20 8.794936638324511 12.435568883540167 7.964140618287773e-05</stand>
-        <channel-parameters>0.02650360374481553 0.000714135620400505 2.8250896464170267e-06 0.02832184735628719 0.028892667515250423 12.4488228915574 0.0005917464470100076</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G1" sigma-stand="20.49143262806261" sigma-channel="16.66970217678279" sigma-noise="0.15527535281058666" total="26.4159401166844">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 14.24934003105052 8.120924433516957e-05 1.8831787419120518e-22 14.656898661386233 0.0021304567481212457 1.424934003105052</stand>
-        <channel-parameters>0.026830345653893865 14.611330131246184 0.03397952292648231 0.01774392074545862 0.016671354355254988 0.002146502663033032 8.02405948349679</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G2" sigma-stand="25.386325701013842" sigma-channel="21.366181972486014" sigma-noise="0.15443319089880647" total="33.18136697439986">
-        <stand>7.761153430817811e-08 3.9343654552473324e-09 0.0017739039407148102 9.468396676426151e-09 8.037886250554873e-21 14.65502192289748 20.729106634371572 0.00017739039407148102</stand>
-        <channel-parameters>0.02711767157871658 0.001675006318204986 3.9708593889153004e-06 0.03033452411739956 0.030187427167295507 21.36612183804019 0.0002133593462940813</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G3" sigma-stand="20.490266151062446" sigma-channel="15.248434837850706" sigma-noise="0.15308884479350324" total="25.541910816145975">
-        <stand>1.3723571736654197e-07 3.374941127459419e-05 14.251153290941735 8.122092804500388e-05 2.8738274771903124e-22 14.653486962785339 0.0017152203791061412 1.4251153290941736</stand>
-        <channel-parameters>0.02673500706367166 14.329141836765473 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.001785194215115646 5.214214281631528</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G4" sigma-stand="25.38676650673898" sigma-channel="20.749051014487552" sigma-noise="0.14934059247053816" total="32.78770096060489">
-        <stand>1.522439541212456e-07 2.6896948851963195e-09 0.0010114927546637103 6.472987423572748e-09 5.7413473218249085e-22 14.658901110238222 20.726903552498907 0.00010114927546637098</stand>
-        <channel-parameters>0.02650360374481553 0.001192261976050991 2.8250896464170267e-06 0.028321847356287188 0.028892667515250416 20.74899458415415 0.0009862893851054553</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G1" sigma-stand="20.490903318669435" sigma-channel="16.66912124200659" sigma-noise="0.15527535281058666" total="26.41516292266553">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 14.249103203915881 8.120924433516957e-05 1.8211536884475128e-21 14.656391190662422 0.002129927956762927 1.4249103203915878</stand>
-        <channel-parameters>0.026830345653893865 14.610819926723286 0.03397952292648231 0.01774392074545862 0.016671354355254988 0.0021459698889883016 8.023781663790993</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G2" sigma-stand="25.38545238101313" sigma-channel="21.365448019805584" sigma-noise="0.15443319089880647" total="33.1802262090865">
-        <stand>7.761153430817811e-08 3.934365455246848e-09 0.001537107115827995 9.468396676423473e-09 5.7413473218249085e-22 14.654516338110202 20.728394561528905 0.0001537107115827995</stand>
-        <channel-parameters>0.02711767157871658 0.0016804842441276607 3.9708593889153004e-06 0.03033452411739956 0.030187427167295507 21.36538788286391 0.00021335198559272733</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G3" sigma-stand="20.490070652028088" sigma-channel="15.247911964789065" sigma-noise="0.15308884479350324" total="25.541441830982457">
-        <stand>1.3723571736654197e-07 3.37494112745942e-05 14.251390062961232 8.122092804500388e-05 7.718089279980079e-22 14.652981009421211 0.0017149260684929714 1.425139006296123</stand>
-        <channel-parameters>0.02673500706367166 14.328650931506157 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0017848878978572469 5.214034246035649</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G4" sigma-stand="25.385889866800554" sigma-channel="20.74833369268033" sigma-noise="0.14934059247053816" total="32.78656825538013">
-        <stand>1.522439541212456e-07 2.6896948851961255e-09 0.00124835226524404 6.472987423574852e-09 4.0189431252774365e-21 14.658396075465193 20.72618699254994 0.000124835226524404</stand>
-        <channel-parameters>0.02650360374481553 0.001190735019513379 2.8250896464170267e-06 0.028321847356287188 0.028892667515250416 20.74827726048529 0.0009862554050388732</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G1" sigma-stand="2.049215104677171" sigma-channel="1.667959993914175" sigma-noise="0.15527535281058666" total="2.646787396396941">
-        <stand>9.848037344162505e-08 3.374455638881658e-05 1.4248037005442413 8.120924433516957e-05 1.047844945597368e-21 1.4659182279643388 0.00021328363092311422 0.1424803700544241</stand>
-        <channel-parameters>0.026830345653893865 1.4613580278535654 0.033979522926482306 0.01774392074545862 0.01667135435525499 0.00021489001462317623 0.802530967217288</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G2" sigma-stand="2.5390255512657856" sigma-channel="2.13754297135929" sigma-noise="0.15443319089880647" total="3.322587894223299">
-        <stand>7.761153430817817e-08 3.9343654552539424e-09 4.710450972166002e-05 9.46839667642822e-09 2.3826591385573373e-20 1.4657297054440221 2.073231096216357 4.710450972165999e-06</stand>
-        <channel-parameters>0.02711767157871658 0.0001698021231541771 3.970859388922423e-06 0.030334524117399557 0.030187427167295507 2.136942463633345 2.133924694500808e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G3" sigma-stand="2.049280952766011" sigma-channel="1.525870829594578" sigma-noise="0.15308884479350324" total="2.5595449608040535">
-        <stand>1.37235717366542e-07 3.3749411274594186e-05 1.4252456013305674 8.12209280450039e-05 7.636955604112029e-21 1.465576375292389 0.00017165447768628666 0.14252456013305673</stand>
-        <channel-parameters>0.02673500706367166 1.4331404303327246 0.03338268060859497 0.01684237703831926 0.017681479470941036 0.00017865726427757994 0.5215024441812985</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G4" sigma-stand="2.539071152059257" sigma-channel="2.075785822635034" sigma-noise="0.14934059247053816" total="3.2829973666196537">
-        <stand>1.522439541212456e-07 2.6896948851958766e-09 0.00023146964955693148 6.472987423576326e-09 2.1644879403279904e-20 1.466117376671683 2.0730128072269265 2.314696495569314e-05</stand>
-        <channel-parameters>0.02650360374481553 0.00011685984694074777 2.8250896464182977e-06 0.028321847356287184 0.028892667515250423 2.0752222540664014 9.864422954087329e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G1" sigma-stand="2.049018527312461" sigma-channel="1.6673873349802886" sigma-noise="0.15527535281058666" total="2.6462743405234552">
-        <stand>9.848037344162505e-08 3.374455638881658e-05 1.4250406229523986 8.120924433516957e-05 1.047844945597368e-21 1.4654107572405264 0.00021275483956479546 0.14250406229523985</stand>
-        <channel-parameters>0.026830345653893865 1.460856977943382 0.033979522926482306 0.01774392074545862 0.01667135435525499 0.0002143572405784457 0.8022531475114907</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G2" sigma-stand="2.538152262465904" sigma-channel="2.1368092221280497" sigma-noise="0.15443319089880647" total="3.3214485047466042">
-        <stand>7.761153430817817e-08 3.9343654552539424e-09 0.00028399659593321625 9.46839667642822e-09 3.117551595750926e-20 1.4652241206567462 2.0725190233736908 2.8399659593321622e-05</stand>
-        <channel-parameters>0.02711767157871658 0.00016574693307968934 3.970859388922423e-06 0.030334524117399557 0.030187427167295507 2.136208508457065 2.133188624365419e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G3" sigma-stand="2.0487527350505794" sigma-channel="1.5253381967075923" sigma-noise="0.15308884479350324" total="2.5588045212779753">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 1.425008734059729 8.122092804500388e-05 7.060893539759737e-21 1.4650704219282655 0.00017136016707311688 0.14250087340597287</stand>
-        <channel-parameters>0.02673500706367166 1.432638846494438 0.03338268060859497 0.01684237703831926 0.017681479470941036 0.00017835094701918087 0.5213224085854195</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G4" sigma-stand="2.5381944908218492" sigma-channel="2.0750686940457155" sigma-noise="0.14934059247053816" total="3.2818659282192546">
-        <stand>1.522439541212456e-07 2.6896948851958766e-09 5.48514756605439e-06 6.472987423571426e-09 2.899380397521579e-20 1.4656123418986584 2.072296247277958 5.485147566054407e-07</stand>
-        <channel-parameters>0.02650360374481553 0.00012143985261579642 2.8250896464182977e-06 0.028321847356287184 0.028892667515250423 2.074504930397542 9.861024947429122e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G1" sigma-stand="6.147448689510007" sigma-channel="5.001334433551856" sigma-noise="0.15527535281058666" total="7.926448255150614">
-        <stand>9.848037344162504e-08 3.3744556388816585e-05 4.274648027890032 8.120924433516956e-05 1.4166921694695928e-20 4.397247213169204 0.0006393221014110239 0.4274648027890032</stand>
-        <channel-parameters>0.026830345653893868 4.383573033650513 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0006441372698247982 2.407315081946067</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G2" sigma-stand="7.616203357551773" sigma-channel="6.410293670841138" sigma-noise="0.15443319089880647" total="9.956016680402863">
-        <stand>7.761153430817817e-08 3.9343654552532435e-09 0.0003782094640344215 9.468396676424773e-09 2.7386226725104817e-20 4.39668353154479 6.218981215806405 3.782094640344214e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0005053511793880436 3.970859388922422e-06 0.03033452411739956 0.0301874271672955 6.410093435723756 6.401038013367037e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G3" sigma-stand="6.147314627373032" sigma-channel="4.5749597038520164" sigma-noise="0.15308884479350324" total="7.664409280184898">
-        <stand>1.37235717366542e-07 3.3749411274594186e-05 4.275499932872609 8.12209280450039e-05 1.0159293761375385e-20 4.396223172513042 0.0005146691224456901 0.42754999328726084</stand>
-        <channel-parameters>0.026735007063671656 4.298919707159887 0.03338268060859497 0.016842377038319263 0.01768147947094104 0.0005356654755743408 1.5643272969480162</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G4" sigma-stand="7.61633678749659" sigma-channel="6.225137354327762" sigma-noise="0.14934059247053816" total="9.83784649978745">
-        <stand>1.522439541212456e-07 2.689694885194059e-09 0.0004574503018710932 6.472987423586392e-09 4.2887864494032064e-20 4.397847095242024 6.21832186173181 4.5745030187109306e-05</stand>
-        <channel-parameters>0.02650360374481553 0.00035515954649729205 2.8250896464182977e-06 0.028321847356287188 0.028892667515250423 6.224949438530343 0.00029589870855603774</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G1" sigma-stand="6.147252106736898" sigma-channel="5.000761548693853" sigma-noise="0.15527535281058666" total="7.925934327627666">
-        <stand>9.848037344162504e-08 3.3744556388816585e-05 4.274884942599889 8.120924433516956e-05 3.1435348367921044e-21 4.396739742445392 0.0006387933100527051 0.42748849425998875</stand>
-        <channel-parameters>0.026830345653893868 4.383071983740329 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0006436044957800676 2.4070372622402685</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G2" sigma-stand="7.615330068750529" sigma-channel="6.409559738275153" sigma-noise="0.15443319089880647" total="9.954876076827123">
-        <stand>7.761153430817817e-08 3.9343654552532435e-09 0.0006150938529302075 9.468396676424773e-09 1.6362839867200988e-20 4.396177946757514 6.218269142963736 6.150938529302075e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0005012959893135558 3.970859388922422e-06 0.03033452411739956 0.0301874271672955 6.409359480547472 6.400301943231645e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G3" sigma-stand="6.146786415063288" sigma-channel="4.574426824100731" sigma-noise="0.15308884479350324" total="7.663667542101439">
-        <stand>1.37235717366542e-07 3.3749411274594186e-05 4.275263073298281 8.122092804500388e-05 1.0159293761375385e-20 4.395717219148921 0.0005143748118325204 0.4275263073298279</stand>
-        <channel-parameters>0.026735007063671656 4.2984181233216 0.03338268060859497 0.016842377038319263 0.01768147947094104 0.0005353591583159417 1.5641472613521377</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G4" sigma-stand="7.615460126258673" sigma-channel="6.22442005257637" sigma-noise="0.14934059247053816" total="9.836713909538593">
-        <stand>1.522439541212456e-07 2.689694885195301e-09 0.00022050320410153817 6.472987423571694e-09 3.186447763612825e-20 4.397342060469 6.217605301782843 2.205032041015381e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0003597395521723406 2.8250896464182977e-06 0.028321847356287188 0.028892667515250423 6.224232114861485 0.0002958647284894557</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G1" sigma-stand="12.294799087408842" sigma-channel="10.002012417548581" sigma-noise="0.15527535281058666" total="15.85012452429746">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 8.549414526126244 8.120924433516957e-05 6.287069673584209e-21 8.794240690976503 0.0012783798071428884 0.8549414526126242</stand>
-        <channel-parameters>0.026830345653893868 8.766895542345935 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.001288008152627231 4.814491254039235</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G2" sigma-stand="15.231970069307625" sigma-channel="12.819920045657291" sigma-noise="0.15443319089880647" total="19.90947291566957">
-        <stand>7.761153430817817e-08 3.9343654552528175e-09 0.000874874112106411 9.468396676426955e-09 3.2725679734401976e-20 8.793114270695943 12.437606395191477 8.748741121064107e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0010086747637388434 3.9708593889224214e-06 0.030334524117399557 0.030187427167295496 12.81981989385937 0.00012801707991666377</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G3" sigma-stand="12.294365137497346" sigma-channel="9.149255326998933" sigma-noise="0.15308884479350324" total="15.32591672191679">
-        <stand>1.37235717366542e-07 3.374941127459419e-05 8.550881422969825 8.12209280450039e-05 1.728186193056879e-21 8.792193368344023 0.0010291910895847956 0.8550881422969824</stand>
-        <channel-parameters>0.026735007063671663 8.59758862240063 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0010711777925194819 3.128564576098093</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G4" sigma-stand="15.232235242977923" sigma-channel="12.449634202772582" sigma-noise="0.14934059247053816" total="19.673247949762214">
-        <stand>1.5224395412124563e-07 2.689694885193817e-09 0.0007964140618290841 6.4729874235794455e-09 3.0658794698545013e-20 8.795441673097535 12.436285443489137 7.96414061829084e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0007126090958321082 2.8250896464182973e-06 0.02832184735628719 0.028892667515250423 12.449540215226259 0.0005917804270787845</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G1" sigma-stand="12.294602486387095" sigma-channel="10.001439511496477" sigma-noise="0.15527535281058666" total="15.84961050106876">
-        <stand>9.848037344162504e-08 3.3744556388816585e-05 8.549651414853596 8.120924433516957e-05 6.287069673584209e-21 8.793733220252687 0.0012778510157845696 0.8549651414853595</stand>
-        <channel-parameters>0.026830345653893868 8.766394492435747 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0012874753785825006 4.814213434333436</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G2" sigma-stand="15.231096780504588" sigma-channel="12.819186095896628" sigma-noise="0.15443319089880647" total="19.908332198071687">
-        <stand>7.761153430817817e-08 3.934365455254058e-09 0.0011117325218228476 9.468396676426955e-09 3.2725679734401976e-20 8.792608685908665 12.436894322348808 0.0001111732521822847</stand>
-        <channel-parameters>0.02711767157871658 0.0010046195736643554 3.9708593889224214e-06 0.030334524117399557 0.030187427167295496 12.819085938683086 0.00012800971921530987</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G3" sigma-stand="12.293836943435268" sigma-channel="9.148722424086516" sigma-noise="0.15308884479350324" total="15.325174875973111">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 8.550644589371954 8.122092804500388e-05 1.728186193056879e-21 8.791687414979899 0.0010288967789716258 0.8550644589371952</stand>
-        <channel-parameters>0.026735007063671663 8.597087038562343 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.001070871475261083 3.1283845405022137</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G4" sigma-stand="15.231358581741091" sigma-channel="12.448916884780814" sigma-noise="0.14934059247053816" total="19.672115251347993">
-        <stand>1.5224395412124563e-07 2.689694885193817e-09 0.000559492950116179 6.4729874235794455e-09 3.0658794698545013e-20 8.794936638324511 12.435568883540167 5.5949295011617886e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0007171891015071568 2.8250896464182973e-06 0.02832184735628719 0.028892667515250423 12.4488228915574 0.0005917464470122024</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G1" sigma-stand="20.491266296979536" sigma-channel="16.669698164681602" sigma-noise="0.15527535281058666" total="26.41580855833319">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 14.249103203915881 8.12092443351696e-05 1.6860301821428446e-21 14.656898661386233 0.0021304567481187087 1.4249103203915878</stand>
-        <channel-parameters>0.026830345653893865 14.611325553939826 0.03397952292648231 0.01774392074545862 0.016671354355254988 0.002146502663030476 8.02405948349679</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G2" sigma-stand="25.386325685417308" sigma-channel="21.366181972860222" sigma-noise="0.15443319089880647" total="33.18136696270825">
-        <stand>7.761153430817817e-08 3.934365455252798e-09 0.0015371071158309746 9.468396676429596e-09 5.7413473218249085e-22 14.655021922897483 20.729106634371572 0.00015371071158309745</stand>
-        <channel-parameters>0.02711767157871658 0.0016797728762065758 3.970859388922422e-06 0.03033452411739956 0.030187427167295507 21.36612183804019 0.00021335934629398835</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G3" sigma-stand="20.490432475479217" sigma-channel="15.24843985524684" sigma-noise="0.15308884479350324" total="25.542047240690277">
-        <stand>1.3723571736654197e-07 3.374941127459419e-05 14.251390062961232 8.122092804500388e-05 1.407758459226514e-21 14.653486962785335 0.0017152203791036024 1.425139006296123</stand>
-        <channel-parameters>0.02673500706367166 14.329147176054958 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0017851942151130037 5.21421428163153</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G4" sigma-stand="25.386766517386622" sigma-channel="20.74905101431232" sigma-noise="0.14934059247053816" total="32.78770096873822">
-        <stand>1.522439541212456e-07 2.6896948851966752e-09 0.0012483522652445508 6.472987423574087e-09 4.0189431252774365e-21 14.658901110238222 20.726903552498907 0.0001248352265244551</stand>
-        <channel-parameters>0.02650360374481553 0.0011892084949451966 2.8250896464182977e-06 0.028321847356287188 0.028892667515250416 20.74899458415415 0.0009862893851091134</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G1" sigma-stand="20.491069652698894" sigma-channel="16.669125254107794" sigma-noise="0.15527535281058666" total="26.41529448414464">
-        <stand>9.848037344162504e-08 3.3744556388816585e-05 14.24934003105052 8.12092443351696e-05 1.920253604378426e-21 14.656391190662417 0.00212992795676039 1.424934003105052</stand>
-        <channel-parameters>0.026830345653893865 14.610824504029644 0.03397952292648231 0.01774392074545862 0.016671354355254988 0.002145969888985745 8.023781663790997</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G2" sigma-stand="25.385452396610198" sigma-channel="21.365448019431206" sigma-noise="0.15443319089880647" total="33.180226220778394">
-        <stand>7.761153430817817e-08 3.934365455252668e-09 0.00177390394071779 9.468396676430746e-09 8.037886250554873e-21 14.654516338110202 20.728394561528905 0.000177390394071779</stand>
-        <channel-parameters>0.02711767157871658 0.0016757176861320884 3.970859388922422e-06 0.03033452411739956 0.030187427167295507 21.36538788286391 0.0002133519855926344</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G3" sigma-stand="20.48990432467425" sigma-channel="15.247906947392995" sigma-noise="0.15308884479350324" total="25.54130540330819">
-        <stand>1.3723571736654197e-07 3.374941127459419e-05 14.251153290941735 8.12209280450039e-05 3.491975467650465e-22 14.652981009421211 0.0017149260684904328 1.4251153290941736</stand>
-        <channel-parameters>0.02673500706367166 14.328645592216674 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0017848878978546047 5.21403424603565</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G4" sigma-stand="25.385889856152545" sigma-channel="20.748333692855795" sigma-noise="0.14934059247053816" total="32.78656824724666">
-        <stand>1.522439541212456e-07 2.6896948851962227e-09 0.001011492754664221 6.472987423574661e-09 5.7413473218249085e-22 14.658396075465198 20.72618699254994 0.0001011492754664221</stand>
-        <channel-parameters>0.02650360374481553 0.0011937885006202454 2.8250896464182977e-06 0.028321847356287188 0.028892667515250416 20.74827726048529 0.0009862554050425313</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G1" sigma-stand="2.538801893660968" sigma-channel="2.089033672392528" sigma-noise="0.15527535281058666" total="3.291456694966042">
-        <stand>3.1886797905511226e-08 3.468448750356992e-09 2.8584740095719402e-05 8.347127127290283e-09 3.1003275537854506e-21 1.4659182279643392 2.0728238717636263 2.85847400957194e-06</stand>
-        <channel-parameters>0.026830345653893865 0.0001480783117318653 3.492599887048378e-06 0.03073772891905726 0.0288660194767794 2.0884357143897523 8.248849083363369e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G2" sigma-stand="2.0492781404362934" sigma-channel="1.4519713781764547" sigma-noise="0.15443319089880647" total="2.5162693397895333">
-        <stand>2.7002726282838955e-07 3.375122862754985e-05 1.4250854626352627 8.122530166481143e-05 1.4175268795111327e-20 1.465729705444022 0.0002411218410120971 0.14250854626352624</stand>
-        <channel-parameters>0.02711767157871658 1.439515089126268 0.03406429438434363 0.017516232557676446 0.017421910293723593 0.00024853162867784185 0.18306021913131318</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G3" sigma-stand="2.5388482674447475" sigma-channel="2.158277330009256" sigma-noise="0.15308884479350324" total="3.3357679404807654">
-        <stand>1.6466376940531624e-08 2.7925382292496605e-09 0.00023693817483667187 6.720488980845542e-09 1.940575394776819e-20 1.4655763752923887 2.0731223689379563 2.3693817483667177e-05</stand>
-        <channel-parameters>0.02673500706367166 0.00012133341367850149 2.762193717569697e-06 0.02918196439533776 0.03062412928878314 2.1576971130575995 4.3150841956238987e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G4" sigma-stand="2.0496153312813647" sigma-channel="1.9416745643910893" sigma-noise="0.14934059247053816" total="2.827247023658597">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 1.4251707590481408 8.121666012985088e-05 1.673414917031413e-22 1.466117376671683 0.000164132868487461 0.14251707590481402</stand>
-        <channel-parameters>0.02650360374481553 1.4952316604955882 0.035446437731939485 0.016356694728258937 0.01668021899568017 0.0001643078036573111 1.2376904727476712</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G1" sigma-stand="2.5379233342016994" sigma-channel="2.0883112857756347" sigma-noise="0.15527535281058666" total="3.2903205484836593">
-        <stand>3.1886797905511226e-08 3.468448750356992e-09 0.00026550714825299837 8.347127127295181e-09 1.7798176697657218e-20 1.4654107572405262 2.07210667960176 2.6550714825299835e-05</stand>
-        <channel-parameters>0.026830345653893865 0.00015228281521095086 3.492599887048378e-06 0.03073772891905726 0.0288660194767794 2.087713120567227 8.245993501561397e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G2" sigma-stand="2.0490829761489473" sigma-channel="1.4514685176320685" sigma-noise="0.15443319089880647" total="2.5158202462162613">
-        <stand>2.7002726282838955e-07 3.3751228627549864e-05 1.4253223547214746 8.122530166481143e-05 5.225803487604401e-22 1.4652241206567462 0.00024214637528337558 0.1425322354721474</stand>
-        <channel-parameters>0.02711767157871658 1.4390159069161135 0.03406429438434363 0.017516232557676446 0.017421910293723593 0.00024958764736950534 0.18299707484106348</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G3" sigma-stand="2.53797002304593" sigma-channel="2.157530396989371" sigma-noise="0.15308884479350324" total="3.334616236722463">
-        <stand>1.6466376940531624e-08 2.792538229250488e-09 7.090399794402121e-08 6.720488980850442e-09 1.940575394776819e-20 1.4650704219282653 2.0724045205197483 7.0903997943948e-09</stand>
-        <channel-parameters>0.02673500706367166 0.00011579066893202863 2.762193717569697e-06 0.02918196439533776 0.03062412928878314 2.156949979418608 4.3135945213892006e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G4" sigma-stand="2.0490876706626757" sigma-channel="1.9410071391398458" sigma-noise="0.14934059247053816" total="2.8264061294890177">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 1.4249338042510178 8.121666012985088e-05 1.673414917031413e-22 1.4656123418986586 0.00016624926411625888 0.14249338042510176</stand>
-        <channel-parameters>0.02650360374481553 1.4947178699839285 0.035446437731939485 0.016356694728258937 0.01668021899568017 0.00016642645497098307 1.2372641243959461</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G1" sigma-stand="7.6155271140761265" sigma-channel="6.2647839356801756" sigma-noise="0.15527535281058666" total="9.862448044029206">
-        <stand>3.188679790551122e-08 3.468448750354825e-09 0.00032268047759494644 8.347127127287794e-09 2.0324369519260175e-20 4.397247213169205 6.217754423129012 3.226804775949464e-05</stand>
-        <channel-parameters>0.026830345653893868 0.00044843943867468145 3.4925998870483774e-06 0.030737728919057263 0.028866019476779397 6.264584549346732 0.0002474369166828813</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G2" sigma-stand="6.147639210087326" sigma-channel="4.353109082018289" sigma-noise="0.15443319089880647" total="7.5343796126691425">
-        <stand>2.7002726282838966e-07 3.375122862754986e-05 4.275493283840658 8.122530166481143e-05 1.56774104628132e-21 4.39668353154479 0.0007243900573075698 0.42754932838406573</stand>
-        <channel-parameters>0.02711767157871658 4.31804608516865 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.000746650904725189 0.5491175131036898</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G3" sigma-stand="7.615666550496687" sigma-channel="6.472537666565096" sigma-noise="0.15308884479350324" total="9.995776960689863">
-        <stand>1.646637694053163e-08 2.7925382292489036e-09 0.0004739434054165646 6.720488980855763e-09 2.5147101269593102e-20 4.396223172513042 6.218649258395661 4.7394340541656445e-05</stand>
-        <channel-parameters>0.026735007063671656 0.0003584574962890316 2.7621937175696965e-06 0.029181964395337764 0.03062412928878314 6.472344205533809 0.00012943762912637</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G4" sigma-stand="6.148318320065523" sigma-channel="5.822635884035607" sigma-noise="0.14934059247053816" total="8.469191780534429">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 4.275275318497622 8.12166601298509e-05 5.020244751094239e-22 4.3978470952420246 0.0004945150010911811 0.4275275318497621</stand>
-        <channel-parameters>0.02650360374481553 4.485181190975106 0.03544643773193948 0.016356694728258937 0.01668021899568017 0.0004950420622856054 3.7126450698912885</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G1" sigma-stand="7.614648554615546" sigma-channel="6.264061365159235" sigma-noise="0.15527535281058666" total="9.861310654876442">
-        <stand>3.188679790551122e-08 3.468448750357309e-09 0.0005595951874512065 8.347127127280446e-09 9.300982661356351e-21 4.396739742445392 6.2170372309671444 5.595951874512066e-05</stand>
-        <channel-parameters>0.026830345653893868 0.00045264394215376686 3.4925998870483774e-06 0.030737728919057263 0.028866019476779397 6.263861955524204 0.0002474083608648616</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G2" sigma-stand="6.147444040391389" sigma-channel="4.352605955499567" sigma-noise="0.15443319089880647" total="7.533929681384417">
-        <stand>2.7002726282838966e-07 3.375122862754986e-05 4.275730168229553 8.122530166481143e-05 1.56774104628132e-21 4.396177946757513 0.0007254145915788482 0.42757301682295534</stand>
-        <channel-parameters>0.02711767157871658 4.317546902958493 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0007477069234168524 0.5490543688134399</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G3" sigma-stand="7.614788306097376" sigma-channel="6.471790554955222" sigma-noise="0.15308884479350324" total="9.994624061378454">
-        <stand>1.646637694053163e-08 2.7925382292489036e-09 0.0002370838310872828 6.720488980855763e-09 2.5147101269593102e-20 4.395717219148921 6.217931409977452 2.3708383108728285e-05</stand>
-        <channel-parameters>0.026735007063671656 0.0003529147515425588 2.7621937175696965e-06 0.029181964395337764 0.03062412928878314 6.471597071894816 0.00012942273238402302</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G4" sigma-stand="6.147790664853355" sigma-channel="5.821968261561092" sigma-noise="0.14934059247053816" total="8.4683497276649">
-        <stand>4.9617121127586544e-08 3.374763784467593e-05 4.2750383713998525 8.12166601298509e-05 1.05213623827944e-20 4.397342060469001 0.0004966313967199788 0.4275038371399852</stand>
-        <channel-parameters>0.02650360374481553 4.4846674004634455 0.03544643773193948 0.016356694728258937 0.01668021899568017 0.0004971607135992771 3.712218721539563</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G1" sigma-stand="15.230614947026233" sigma-channel="12.528907530569903" sigma-noise="0.15527535281058666" total="19.72230377033425">
-        <stand>3.188679790551121e-08 3.468448750357784e-09 0.0007638313013703519 8.34712712729876e-09 2.962535218061653e-20 8.794240690976501 12.435150250177092 7.638313013703518e-05</stand>
-        <channel-parameters>0.026830345653893868 0.0008989811290889057 3.4925998870483774e-06 0.030737728919057263 0.0288660194767794 12.5288078017822 0.0004948595554567528</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G2" sigma-stand="12.295180835144132" sigma-channel="8.70553480246602" sigma-noise="0.15443319089880647" total="15.065910446312026">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 8.551105022865352 8.122530166481143e-05 1.4158868950466463e-20 8.793114270695943 0.0014492923817507788 0.8551105022865353</stand>
-        <channel-parameters>0.02711767157871658 8.635842579232223 0.03406429438434363 0.017516232557676446 0.017421910293723582 0.0014938298187962098 1.0982034540622547</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G3" sigma-stand="15.230893977398338" sigma-channel="12.944411595317378" sigma-noise="0.15308884479350324" total="19.989030969362577">
-        <stand>1.646637694053163e-08 2.7925382292483895e-09 0.0008294440354395237 6.720488980852719e-09 2.824742882337855e-20 8.792193368344023 12.436939592582219 8.294440354395233e-05</stand>
-        <channel-parameters>0.026735007063671663 0.0007141436202048266 2.7621937175696965e-06 0.02918196439533777 0.030624129288783143 12.944314844248124 0.0002588678098815665</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G4" sigma-stand="12.296372801439112" sigma-channel="11.644615323491836" sigma-noise="0.14934059247053816" total="16.935765489538163">
-        <stand>4.961712112758654e-08 3.374763784467593e-05 8.550432150453332 8.121666012985088e-05 1.2027435808122673e-20 8.795441673097537 0.0009900881999967608 0.8550432150453329</stand>
-        <channel-parameters>0.02650360374481553 8.97010548669438 0.035446437731939485 0.016356694728258937 0.016680218995680174 0.0009911434502280464 7.4250769656067135</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G1" sigma-stand="15.22973638756405" sigma-channel="12.528184942800756" sigma-noise="0.15527535281058666" total="19.721166264470835">
-        <stand>3.188679790551121e-08 3.4684487503590257e-09 0.0010007200287219542 8.347127127291413e-09 4.064873903852035e-20 8.793733220252687 12.434433058015221 0.00010007200287219539</stand>
-        <channel-parameters>0.026830345653893868 0.0009031856325679913 3.4925998870483774e-06 0.030737728919057263 0.0288660194767794 12.528085207959672 0.0004948309996387329</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G2" sigma-stand="12.294985647198859" sigma-channel="8.705031650990561" sigma-noise="0.15443319089880647" total="15.065460421773526">
-        <stand>2.7002726282838966e-07 3.3751228627549864e-05 8.551341881275068 8.122530166481143e-05 1.891129162324501e-20 8.792608685908665 0.0014503169160220574 0.855134188127507</stand>
-        <channel-parameters>0.02711767157871658 8.635343397022066 0.03406429438434363 0.017516232557676446 0.017421910293723582 0.0014948858374878734 1.0981403097720053</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G3" sigma-stand="15.230015733000167" sigma-channel="12.94366446695812" sigma-noise="0.15308884479350324" total="19.987877957777986">
-        <stand>1.646637694053163e-08 2.7925382292483895e-09 0.000592610437568171 6.720488980860068e-09 1.7224041965474725e-20 8.791687414979899 12.436221744164008 5.9261043756817086e-05</stand>
-        <channel-parameters>0.026735007063671663 0.0007086008754583538 2.7621937175696965e-06 0.02918196439533777 0.030624129288783143 12.943567710609127 0.00025885291313921947</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G4" sigma-stand="12.295845164477415" sigma-channel="11.643947682518675" sigma-noise="0.14934059247053816" total="16.93492334067663">
-        <stand>4.961712112758654e-08 3.374763784467593e-05 8.55019522934162 8.121666012985088e-05 1.0040489502188477e-21 8.794936638324511 0.0009922045956255584 0.8550195229341615</stand>
-        <channel-parameters>0.02650360374481553 8.969591696182722 0.035446437731939485 0.016356694728258937 0.016680218995680174 0.0009932621015417181 7.424650617254988</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G1" sigma-stand="25.384065391394927" sigma-channel="20.881165354738997" sigma-noise="0.15527535281058666" total="32.869407551730475">
-        <stand>3.188679790551121e-08 3.4684487503551326e-09 0.0013520458744239955 8.347127127294741e-09 3.4448083930949455e-21 14.656898661386235 20.725011352907863 0.00013520458744239954</stand>
-        <channel-parameters>0.026830345653893865 0.0014997033829745386 3.4925998870483774e-06 0.030737728919057263 0.0288660194767794 20.881105471696156 0.0008247564071552482</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G2" sigma-stand="20.491903014246184" sigma-channel="14.508903418935535" sigma-noise="0.15443319089880647" total="25.108767735110426">
-        <stand>2.7002726282838966e-07 3.375122862754986e-05 14.251920688371241 8.122530166481144e-05 6.1312991833804975e-21 14.65502192289748 0.0024158288143417243 1.4251920688371242</stand>
-        <channel-parameters>0.02711767157871658 14.392904571316985 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0024900683708909046 1.8303180420070086</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G3" sigma-stand="25.3845305470338" sigma-channel="21.57366710432352" sigma-noise="0.15308884479350324" total="33.31397513980976">
-        <stand>1.6466376940531628e-08 2.79253822925119e-09 0.0013034314039195704 6.720488980845868e-09 2.2965389287299634e-21 14.653486962785333 20.72799337149763 0.00013034314039195703</stand>
-        <channel-parameters>0.02673500706367166 0.001188391785425887 2.7621937175696965e-06 0.029181964395337764 0.030624129288783147 21.57360902920054 0.0004314413842218284</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G4" sigma-stand="20.493778767748967" sigma-channel="19.40735494150809" sigma-noise="0.14934059247053816" total="28.225213845419777">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 14.250641246251085 8.121666012985086e-05 1.4581143924629788e-21 14.65890111023822 0.001650852465204201 1.4250641246251081</stand>
-        <channel-parameters>0.02650360374481553 14.950004547653416 0.03544643773193949 0.016356694728258937 0.01668021899568017 0.001652611967484635 12.37498615989395</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G1" sigma-stand="25.383186831929127" sigma-channel="20.880442763290077" sigma-noise="0.15527535281058666" total="32.86827002096161">
-        <stand>3.188679790551121e-08 3.468448750356523e-09 0.001588873009063181 8.347127127297039e-09 1.1482694643649817e-21 14.656391190662422 20.724294160745995 0.0001588873009063181</stand>
-        <channel-parameters>0.026830345653893865 0.0015039078864536237 3.4925998870483774e-06 0.030737728919057263 0.0288660194767794 20.880382877873632 0.0008247278513372285</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G2" sigma-stand="20.49170778304034" sigma-channel="14.508400262135495" sigma-noise="0.15443319089880647" total="25.108317658542965">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 14.25215748519613 8.122530166481144e-05 5.441104012172835e-21 14.6545163381102 0.002416853348613003 1.425215748519613</stand>
-        <channel-parameters>0.02711767157871658 14.39240538910683 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.002491124389582568 1.830254897716758</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G3" sigma-stand="25.383652302638517" sigma-channel="21.572919972390917" sigma-noise="0.15308884479350324" total="33.31282210427133">
-        <stand>1.6466376940531628e-08 2.792538229250511e-09 0.001066659384426587 6.72048898084625e-09 1.1482694643649817e-21 14.65298100942121 20.727275523079417 0.00010666593844265867</stand>
-        <channel-parameters>0.02673500706367166 0.0011828490406794146 2.7621937175696965e-06 0.029181964395337764 0.030624129288783147 21.572861895561545 0.0004314264874794815</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G4" sigma-stand="20.49325117405103" sigma-channel="19.40668729658835" sigma-noise="0.14934059247053816" total="28.22437170466097">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 14.250404386740504 8.121666012985086e-05 4.526146867563165e-21 14.658396075465195 0.0016529688608329985 1.42504043867405</stand>
-        <channel-parameters>0.02650360374481553 14.949490757141755 0.03544643773193949 0.016356694728258937 0.01668021899568017 0.0016547306187983067 12.374559811542223</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G1" sigma-stand="2.538801907520601" sigma-channel="2.089033672721999" sigma-noise="0.15527535281058666" total="3.291456705865514">
-        <stand>3.188679790551124e-08 3.4684487503567944e-09 0.00026550714825304944 8.347127127317995e-09 1.7798176697657218e-20 1.4659182279643388 2.0728238717636263 2.6550714825304937e-05</stand>
-        <channel-parameters>0.026830345653893865 0.00015265561808986116 3.4925998870495954e-06 0.030737728919057277 0.0288660194767794 2.0884357143897523 8.248849083387096e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G2" sigma-stand="2.0494445316511953" sigma-channel="1.4519666525103214" sigma-noise="0.15443319089880647" total="2.51640212580744">
-        <stand>2.7002726282838955e-07 3.375122862754985e-05 1.4253223547214746 8.122530166481144e-05 4.894197227189184e-22 1.4657297054440221 0.00024112184101184324 0.1425322354721474</stand>
-        <channel-parameters>0.02711767157871658 1.4395103225682693 0.03406429438434363 0.017516232557676446 0.017421910293723593 0.0002485316286775801 0.18306021913131318</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G3" sigma-stand="2.5388482562780523" sigma-channel="2.1582773297156974" sigma-noise="0.15308884479350324" total="3.335767931791874">
-        <stand>1.646637694053165e-08 2.792538229258838e-09 7.090399824195896e-08 6.7204889808526816e-09 1.940575394776819e-20 1.465576375292389 2.0731223689379563 7.090399824194655e-09</stand>
-        <channel-parameters>0.02673500706367166 0.0001159941241935442 2.7621937175766744e-06 0.02918196439533776 0.030624129288783126 2.1576971130575995 4.31508419562125e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G4" sigma-stand="2.0494489275938443" sigma-channel="1.9416769157962146" sigma-noise="0.14934059247053816" total="2.827128006424702">
-        <stand>4.9617121127586484e-08 3.3747637844675936e-05 1.4249338042510178 8.121666012985088e-05 7.214736697793646e-21 1.4661173766716828 0.00016413286848720714 0.14249338042510176</stand>
-        <channel-parameters>0.02650360374481553 1.495234713976695 0.035446437731939485 0.016356694728258934 0.01668021899568017 0.00016430780365705693 1.237690472747671</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G1" sigma-stand="2.5379233203372684" sigma-channel="2.0883112854468675" sigma-noise="0.15527535281058666" total="3.2903205375809432">
-        <stand>3.188679790551124e-08 3.4684487503576224e-09 2.858474009577051e-05 8.347127127308196e-09 3.1003275537854506e-21 1.4654107572405266 2.07210667960176 2.8584740095770487e-06</stand>
-        <channel-parameters>0.026830345653893865 0.00014770550885305985 3.4925998870495954e-06 0.030737728919057277 0.0288660194767794 2.087713120567227 8.245993501585114e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G2" sigma-stand="2.048916555572353" sigma-channel="1.4514732432963815" sigma-noise="0.15443319089880647" total="2.5156874285481052">
-        <stand>2.7002726282838955e-07 3.375122862754985e-05 1.4250854626352627 8.122530166481144e-05 4.894197227189184e-22 1.4652241206567467 0.00024214637528312177 0.14250854626352624</stand>
-        <channel-parameters>0.02711767157871658 1.439020673474112 0.03406429438434363 0.017516232557676446 0.017421910293723593 0.0002495876473692437 0.1829970748410635</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G3" sigma-stand="2.5379700342164897" sigma-channel="2.1575303972825277" sigma-noise="0.15308884479350324" total="3.33461624541403">
-        <stand>1.646637694053165e-08 2.79253822925801e-09 0.00023693817483696984 6.7204889808526816e-09 1.940575394776819e-20 1.4650704219282655 2.0724045205197483 2.3693817483696982e-05</stand>
-        <channel-parameters>0.02673500706367166 0.00012112995841758501 2.7621937175766744e-06 0.02918196439533776 0.030624129288783126 2.156949979418608 4.3135945213865544e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G4" sigma-stand="2.0492541036850094" sigma-channel="1.9410047877363987" sigma-noise="0.14934059247053816" total="2.8265251776775178">
-        <stand>4.9617121127586484e-08 3.3747637844675936e-05 1.4251707590481408 8.121666012985086e-05 7.483112446078121e-21 1.4656123418986584 0.00016624926411600512 0.14251707590481402</stand>
-        <channel-parameters>0.02650360374481553 1.4947148165028226 0.035446437731939485 0.016356694728258934 0.01668021899568017 0.00016642645497072901 1.2372641243959461</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G1" sigma-stand="7.6155271279369074" sigma-channel="6.264783936009496" sigma-noise="0.15527535281058666" total="9.862448054941332">
-        <stand>3.188679790551123e-08 3.468448750356717e-09 0.0005595951874513599 8.347127127319485e-09 9.300982661356351e-21 4.397247213169204 6.217754423129012 5.5959518745135996e-05</stand>
-        <channel-parameters>0.026830345653893868 0.00045301674503278215 3.492599887049594e-06 0.03073772891905728 0.028866019476779397 6.264584549346732 0.000247436916683593</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G2" sigma-stand="6.147805605682266" sigma-channel="4.353104353853537" sigma-noise="0.15443319089880647" total="7.534512651210302">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 4.275730168229553 8.122530166481144e-05 1.4682591681567552e-21 4.396683531544791 0.0007243900573068082 0.42757301682295534</stand>
-        <channel-parameters>0.02711767157871658 4.318041318610651 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.000746650904724404 0.54911751310369</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G3" sigma-stand="7.615666539329068" sigma-channel="6.472537666271601" sigma-noise="0.15308884479350324" total="9.995776951991337">
-        <stand>1.6466376940531648e-08 2.792538229256568e-09 0.00023708383108817662 6.720488980855131e-09 2.5147101269593102e-20 4.396223172513042 6.218649258395661 2.3708383108817657e-05</stand>
-        <channel-parameters>0.026735007063671656 0.00035311820680467335 2.7621937175766744e-06 0.029181964395337767 0.03062412928878314 6.472344205533809 0.00012943762912629057</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G4" sigma-stand="6.148151912007327" sigma-channel="5.822638236134931" sigma-noise="0.14934059247053816" total="8.469072592355039">
-        <stand>4.961712112758651e-08 3.3747637844675936e-05 4.2750383713998525 8.121666012985088e-05 1.1425950480330535e-20 4.397847095242024 0.0004945150010904195 0.4275038371399852</stand>
-        <channel-parameters>0.02650360374481553 4.485184244456212 0.03544643773193948 0.01635669472825893 0.01668021899568017 0.0004950420622848429 3.7126450698912885</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G1" sigma-stand="7.614648540753165" sigma-channel="6.264061364830149" sigma-noise="0.15527535281058666" total="9.86131064396323">
-        <stand>3.188679790551123e-08 3.468448750356717e-09 0.0003226804775950997 8.347127127304788e-09 2.0324369519260175e-20 4.396739742445392 6.2170372309671444 3.226804775950997e-05</stand>
-        <channel-parameters>0.026830345653893868 0.00044806663579598075 3.492599887049594e-06 0.03073772891905728 0.028866019476779397 6.263861955524204 0.00024740836086557317</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G2" sigma-stand="6.147277635009537" sigma-channel="4.352610683664284" sigma-noise="0.15443319089880647" total="7.533796632235841">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 4.275493283840658 8.122530166481144e-05 1.4682591681567552e-21 4.396177946757515 0.0007254145915780866 0.42754932838406573</stand>
-        <channel-parameters>0.02711767157871658 4.317551669516491 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0007477069234160676 0.5490543688134402</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G3" sigma-stand="7.614788317266283" sigma-channel="6.471790555248582" sigma-noise="0.15308884479350324" total="9.994624070077876">
-        <stand>1.6466376940531648e-08 2.7925382292590514e-09 0.00047394340541745823 6.720488980847781e-09 2.5147101269593102e-20 4.39571721914892 6.217931409977452 4.739434054174582e-05</stand>
-        <channel-parameters>0.026735007063671656 0.00035825404102871413 2.7621937175766744e-06 0.029181964395337767 0.03062412928878314 6.471597071894816 0.0001294227323839436</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G4" sigma-stand="6.147957082689502" sigma-channel="5.821965909462168" sigma-noise="0.14934059247053816" total="8.468468926204496">
-        <stand>4.961712112758651e-08 3.374763784467594e-05 4.275275318497622 8.121666012985088e-05 4.0256362242671125e-22 4.397342060468999 0.0004966313967192174 0.4275275318497621</stand>
-        <channel-parameters>0.02650360374481553 4.484664346982339 0.03544643773193948 0.01635669472825893 0.01668021899568017 0.000497160713598515 3.7122187215395623</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G1" sigma-stand="15.230614960885895" sigma-channel="12.528907530899172" sigma-noise="0.15527535281058666" total="19.722303781246595">
-        <stand>3.188679790551124e-08 3.4684487503566004e-09 0.0010007200287222605 8.347127127318051e-09 4.064873903852035e-20 8.794240690976501 12.435150250177092 0.00010007200287222604</stand>
-        <channel-parameters>0.026830345653893868 0.0009035584354471635 3.4925998870495946e-06 0.030737728919057284 0.0288660194767794 12.5288078017822 0.000494859555458176</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G2" sigma-stand="12.295347214936848" sigma-channel="8.705530074066758" sigma-noise="0.15443319089880647" total="15.06604349578174">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 8.551341881275068 8.122530166481144e-05 2.9365183363135104e-21 8.793114270695945 0.0014492923817492557 0.855134188127507</stand>
-        <channel-parameters>0.02711767157871658 8.635837812674223 0.03406429438434363 0.017516232557676446 0.017421910293723582 0.00149382981879464 1.0982034540622547</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G3" sigma-stand="15.230893966231621" sigma-channel="12.94441159502391" sigma-noise="0.15308884479350324" total="19.989030960663914">
-        <stand>1.6466376940531648e-08 2.7925382292587504e-09 0.0005926104375699585 6.720488980858805e-09 1.7224041965474725e-20 8.792193368344023 12.436939592582219 5.926104375699583e-05</stand>
-        <channel-parameters>0.026735007063671663 0.000708804330721367 2.762193717576674e-06 0.02918196439533777 0.030624129288783136 12.944314844248124 0.0002588678098814076</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G4" sigma-stand="12.296206409186746" sigma-channel="11.644617675656228" sigma-noise="0.14934059247053816" total="16.935646296557156">
-        <stand>4.9617121127586504e-08 3.374763784467593e-05 8.55019522934162 8.121666012985088e-05 2.285190096066107e-20 8.795441673097535 0.000990088199995238 0.8550195229341615</stand>
-        <channel-parameters>0.02650360374481553 8.970108540175488 0.035446437731939485 0.01635669472825893 0.016680218995680174 0.0009911434502265217 7.425076965606711</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G1" sigma-stand="15.229736373703586" sigma-channel="12.528184942471604" sigma-noise="0.15527535281058666" total="19.721166253557943">
-        <stand>3.188679790551124e-08 3.4684487503566004e-09 0.0007638313013706587 8.347127127303354e-09 2.962535218061653e-20 8.793733220252685 12.434433058015221 7.638313013706584e-05</stand>
-        <channel-parameters>0.026830345653893868 0.0008986083262103624 3.4925998870495946e-06 0.030737728919057284 0.0288660194767794 12.528085207959672 0.0004948309996401563</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G2" sigma-stand="12.294819262513224" sigma-channel="8.705036379389833" sigma-noise="0.15443319089880647" total="15.065327366997964">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 8.551105022865352 8.122530166481144e-05 2.9365183363135104e-21 8.792608685908666 0.0014503169160205343 0.8551105022865353</stand>
-        <channel-parameters>0.02711767157871658 8.635348163580064 0.03406429438434363 0.017516232557676446 0.017421910293723582 0.0014948858374863037 1.0981403097720053</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G3" sigma-stand="15.23001574416753" sigma-channel="12.943664467251521" sigma-noise="0.15308884479350324" total="19.9878779664771">
-        <stand>1.6466376940531648e-08 2.792538229259992e-09 0.0008294440354413112 6.720488980844107e-09 2.824742882337855e-20 8.7916874149799 12.436221744164008 8.29444035441311e-05</stand>
-        <channel-parameters>0.026735007063671663 0.0007139401649454078 2.762193717576674e-06 0.02918196439533777 0.030624129288783136 12.943567710609127 0.0002588529131390607</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G4" sigma-stand="12.296011561618219" sigma-channel="11.643945330354477" sigma-noise="0.14934059247053816" total="16.935042538839166">
-        <stand>4.9617121127586504e-08 3.374763784467594e-05 8.550432150453332 8.121666012985088e-05 1.1828514102757247e-20 8.794936638324511 0.0009922045956240353 0.8550432150453329</stand>
-        <channel-parameters>0.02650360374481553 8.969588642701616 0.035446437731939485 0.01635669472825893 0.016680218995680174 0.0009932621015401933 7.424650617254988</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G1" sigma-stand="25.384065405251146" sigma-channel="20.881165355068244" sigma-noise="0.15527535281058666" total="32.86940756264038">
-        <stand>3.188679790551123e-08 3.468448750357655e-09 0.0015888730090636916 8.34712712730718e-09 1.1482694643649817e-21 14.656898661386233 20.725011352907863 0.00015888730090636916</stand>
-        <channel-parameters>0.026830345653893865 0.0015042806893330056 3.4925998870495946e-06 0.03073772891905728 0.0288660194767794 20.881105471696156 0.0008247564071576206</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G2" sigma-stand="20.492069351757323" sigma-channel="14.50889869048623" sigma-noise="0.15443319089880647" total="25.108900755279514">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 14.25215748519613 8.122530166481144e-05 2.759133691885546e-21 14.65502192289748 0.0024158288143391856 1.425215748519613</stand>
-        <channel-parameters>0.02711767157871658 14.392899804758983 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0024900683708882873 1.8303180420070086</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G3" sigma-stand="25.38453053586986" sigma-channel="21.573667104030065" sigma-noise="0.15308884479350324" total="33.31397513111305">
-        <stand>1.6466376940531648e-08 2.792538229257787e-09 0.0010666593844295665 6.720488980859647e-09 1.1482694643649817e-21 14.653486962785335 20.72799337149763 0.0001066659384429566</stand>
-        <channel-parameters>0.02673500706367166 0.0011830524959436256 2.7621937175766744e-06 0.029181964395337764 0.030624129288783136 21.57360902920054 0.0004314413842215637</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G4" sigma-stand="20.493612417782316" sigma-channel="19.407357293686346" sigma-noise="0.14934059247053816" total="28.225094679515987">
-        <stand>4.9617121127586504e-08 3.374763784467594e-05 14.250404386740504 8.121666012985086e-05 1.2237858430181354e-21 14.65890111023822 0.0016508524652016625 1.42504043867405</stand>
-        <channel-parameters>0.02650360374481553 14.950007601134523 0.03544643773193949 0.01635669472825893 0.01668021899568017 0.0016526119674820938 12.374986159893947</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G1" sigma-stand="25.383186818072428" sigma-channel="20.8804427629609" sigma-noise="0.15527535281058666" total="32.868270010051376">
-        <stand>3.188679790551123e-08 3.4684487503577514e-09 0.001352045874424506 8.347127127306416e-09 3.4448083930949455e-21 14.65639119066242 20.724294160745995 0.0001352045874424506</stand>
-        <channel-parameters>0.026830345653893865 0.001499330580096204 3.4925998870495946e-06 0.03073772891905728 0.0288660194767794 20.880382877873632 0.0008247278513396006</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G2" sigma-stand="20.491541442594215" sigma-channel="14.508404990584804" sigma-noise="0.15443319089880647" total="25.10818463519084">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 14.251920688371241 8.122530166481144e-05 3.610173493263962e-21 14.654516338110206 0.002416853348610464 1.4251920688371242</stand>
-        <channel-parameters>0.02711767157871658 14.392410155664829 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0024911243895799516 1.8302548977167588</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G3" sigma-stand="25.383652313802845" sigma-channel="21.572919972684332" sigma-noise="0.15308884479350324" total="33.31282211296832">
-        <stand>1.6466376940531648e-08 2.792538229257043e-09 0.00130343140392255 6.720488980859073e-09 2.2965389287299634e-21 14.65298100942121 20.727275523079417 0.00013034314039225495</stand>
-        <channel-parameters>0.02673500706367166 0.0011881883301676664 2.7621937175766744e-06 0.029181964395337764 0.030624129288783136 21.572861895561545 0.0004314264874792168</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G4" sigma-stand="20.49341752694998" sigma-channel="19.40668494441021" sigma-noise="0.14934059247053816" total="28.224490873673133">
-        <stand>4.9617121127586504e-08 3.3747637844675936e-05 14.250641246251085 8.121666012985088e-05 3.213388363106348e-23 14.658396075465193 0.00165296886083046 1.4250641246251081</stand>
-        <channel-parameters>0.02650360374481553 14.949487703660651 0.03544643773193949 0.01635669472825893 0.01668021899568017 0.0016547306187957654 12.374559811542223</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G1" sigma-stand="2.5197954082656557" sigma-channel="1.4037938416444307" sigma-noise="0.15527535281058666" total="2.8886184387256764">
-        <stand>7.187597115557194e-09 6.986305863356461e-06 0.2952110375306075 1.681315982703426e-05 1.0809950589179636e-21 2.5022685355879655 0.00015081430174200243 0.029521103753060742</stand>
-        <channel-parameters>0.026830345653893865 0.3025550259973069 0.007034952171841668 0.03029138108837256 0.028454424066651468 0.00015195018654950518 1.3698908726524772</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G2" sigma-stand="1.9328949105648447" sigma-channel="1.6843481571705599" sigma-noise="0.15443319089880647" total="2.568454994797948">
-        <stand>2.712509811049873e-08 1.686975710299458e-05 0.7122714404781494 4.059855493925177e-05 2.3826591385573373e-20 1.0365979129949006 1.4659957671014052 0.07122714404781492</stand>
-        <channel-parameters>0.02711767157871658 0.7195097255620437 0.017026235651750737 0.003933859361991126 0.038774339649236635 1.5110465070406254 0.18310854013066802</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G3" sigma-stand="1.781308149108881" sigma-channel="1.7372096103316839" sigma-noise="0.15308884479350324" total="2.4928682569904645">
-        <stand>9.016783611350043e-08 4.073520922832339e-05 1.7201492650181422 9.803286554282609e-05 1.5160429890066113e-21 0.4295998919895002 0.00012137804519318774 0.17201492650181416</stand>
-        <channel-parameters>0.02673500706367166 1.729780214282899 0.04029256890229296 0.004939360559937974 0.005180373928544076 0.00012632976307910078 0.15286640990334918</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G4" sigma-stand="1.9329145939879884" sigma-channel="2.0605884752535912" sigma-noise="0.14934059247053816" total="2.829220087684788">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 0.7126566666353508 4.062057636556175e-05 1.4295954831344022e-20 1.0365854795956557 1.4658414134767206 0.07126566666353505</stand>
-        <channel-parameters>0.02650360374481553 0.7478425806015916 0.017728563677394615 0.03637791970867189 0.003750829410854488 1.4674037283195844 1.2373877615184863</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G1" sigma-stand="2.518887628175287" sigma-channel="1.403307689297208" sigma-noise="0.15527535281058666" total="2.887590308441564">
-        <stand>7.187597115557194e-09 6.986305863356461e-06 0.2948066196663864 1.6813159827034253e-05 2.8314703228825574e-20 2.501402568156835 0.00015044038978670227 0.02948066196663862</stand>
-        <channel-parameters>0.026830345653893865 0.3024458990038419 0.007034952171841668 0.03029138108837256 0.028454424066651468 0.00015157345840963594 1.3694167904713088</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G2" sigma-stand="1.932384079465201" sigma-channel="1.6837674470918054" sigma-noise="0.15443319089880647" total="2.5676897509060193">
-        <stand>2.712509811049873e-08 1.6869757102994576e-05 0.7124389760981552 4.059855493925177e-05 2.3826591385573373e-20 1.0362411350184841 1.4654922555656573 0.07124389760981552</stand>
-        <channel-parameters>0.02711767157871658 0.7192562302656569 0.017026235651750737 0.003933859361991126 0.038774339649236635 1.5105275223583907 0.1830456495819535</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G3" sigma-stand="1.781204299822571" sigma-channel="1.7366145762238137" sigma-noise="0.15308884479350324" total="2.4923794130227526">
-        <stand>9.016783611350043e-08 4.073520922832339e-05 1.7200798329672617 9.803286554282609e-05 3.211881539773594e-22 0.42945005955985677 0.0001211699361628401 0.1720079832967261</stand>
-        <channel-parameters>0.02673500706367166 1.7291873361118422 0.04029256890229296 0.004939360559937974 0.005180373928544076 0.00012611316406849223 0.1528130943692193</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G4" sigma-stand="1.9324004551417489" sigma-channel="2.059876222160114" sigma-noise="0.14934059247053816" total="2.828350081268603">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 0.7128242000974424 4.062057636556176e-05 1.4295954831344022e-20 1.036226869565214 1.4653347290776784 0.07128242000974423</stand>
-        <channel-parameters>0.02650360374481553 0.7475830258914161 0.017728563677394615 0.03637791970867189 0.003750829410854488 1.4668965038890287 1.236960044687247</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G1" sigma-stand="7.558478431711288" sigma-channel="4.208523161168543" sigma-noise="0.15527535281058666" total="8.652535688220375">
-        <stand>7.187597115557191e-09 6.9863058633564595e-06 0.8852286881572424 1.681315982703426e-05 1.880378853905376e-20 7.505939639332767 0.0004520689932707071 0.08852286881572423</stand>
-        <channel-parameters>0.026830345653893868 0.9075559509984555 0.007034952171841667 0.030291381088372562 0.02845442406665146 0.0004554738315086462 4.109198535776262</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G2" sigma-stand="5.798173874712355" sigma-channel="5.050449145977482" sigma-noise="0.15443319089880647" total="7.690884634939777">
-        <stand>2.712509811049872e-08 1.6869757102994576e-05 2.136981859776315 4.0598554939251764e-05 2.7386226725104817e-20 3.109436961008285 4.397483789768468 0.21369818597763143</stand>
-        <channel-parameters>0.02711767157871658 2.158275681389745 0.01702623565175073 0.003933859361991124 0.038774339649236635 4.532620536439641 0.5492627298432896</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G3" sigma-stand="5.3438205854103" sigma-channel="5.209199300237187" sigma-noise="0.15308884479350324" total="7.464289115049516">
-        <stand>9.016783611350041e-08 4.073520922832338e-05 5.1603783618755195 9.803286554282609e-05 4.5481289670198335e-21 1.2886498435388574 0.0003639260265492156 0.516037836187552</stand>
-        <channel-parameters>0.026735007063671656 5.18874776467764 0.04029256890229296 0.004939360559937976 0.005180373928544075 0.0003787726902266937 0.4585459141759177</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G4" sigma-stand="5.798229617040524" sigma-channel="6.17952951322465" sigma-noise="0.14934059247053816" total="8.475161019667995">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 2.1381375360899697 4.062057636556175e-05 2.6352784207176333e-20 3.1093978287565256 4.39701755603112 0.2138137536089969</stand>
-        <channel-parameters>0.02650360374481553 2.2432681870945994 0.01772856367739462 0.03637791970867189 0.0037508294108544874 4.401703960528198 3.7117355677242196</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G1" sigma-stand="7.557570653173584" sigma-channel="4.20803673476095" sigma-noise="0.15527535281058666" total="8.65150609859339">
-        <stand>7.187597115557191e-09 6.986305863356458e-06 0.8848242834337388 1.681315982703426e-05 3.2429851767538905e-21 7.505073671901635 0.00045169508131540683 0.08848242834337387</stand>
-        <channel-parameters>0.026830345653893868 0.9074468240049903 0.007034952171841667 0.030291381088372562 0.02845442406665146 0.00045509710336877693 4.108724453595094</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G2" sigma-stand="5.797663041583765" sigma-channel="5.0498682042278356" sigma-noise="0.15443319089880647" total="7.69011802472945">
-        <stand>2.712509811049872e-08 1.686975710299458e-05 2.137149389952599 4.0598554939251764e-05 3.289792015405673e-20 3.1090801830318684 4.3969802782327205 0.2137149389952599</stand>
-        <channel-parameters>0.02711767157871658 2.1580221860933575 0.01702623565175073 0.003933859361991124 0.038774339649236635 4.532101551757407 0.5491998392945749</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G3" sigma-stand="5.343716738324165" sigma-channel="5.208604056555305" sigma-noise="0.15308884479350324" total="7.463799367065707">
-        <stand>9.016783611350041e-08 4.073520922832338e-05 5.1603089320806905 9.803286554282609e-05 1.7922822525438777e-21 1.2885000111092137 0.00036371791751886796 0.5160308932080689</stand>
-        <channel-parameters>0.026735007063671656 5.188154886506584 0.04029256890229296 0.004939360559937976 0.005180373928544075 0.00037855609121608525 0.45849259864178793</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G4" sigma-stand="5.797715476164253" sigma-channel="6.17881708449381" sigma-noise="0.14934059247053816" total="8.474289817957994">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 2.1383050641084096 4.062057636556176e-05 3.737617106508016e-20 3.109039218726084 4.396510871632077 0.21383050641084095</stand>
-        <channel-parameters>0.02650360374481553 2.243008632384424 0.01772856367739462 0.03637791970867189 0.0037508294108544874 4.401196736097642 3.71130785089298</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G1" sigma-stand="15.116502969240056" sigma-channel="8.416358169530646" sigma-noise="0.15527535281058666" total="17.302250064429746">
-        <stand>7.1875971155571905e-09 6.9863058633564595e-06 1.7702551517771419 1.681315982703426e-05 2.6584190220203693e-20 15.011446294949964 0.0009039510305637641 0.17702551517771417</stand>
-        <channel-parameters>0.026830345653893868 1.815057338500178 0.007034952171841667 0.03029138108837256 0.028454424066651465 0.0009107592989473576 8.218160030461942</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G2" sigma-stand="11.596092331237283" sigma-channel="10.10022998742029" sigma-noise="0.15443319089880647" total="15.378811812484583">
-        <stand>2.712509811049872e-08 1.686975710299458e-05 4.2740474938273145 4.0598554939251764e-05 2.7213986305450064e-20 6.21869553302836 8.794715823769062 0.4274047493827313</stand>
-        <channel-parameters>0.02711767157871658 4.316424615131295 0.017026235651750727 0.003933859361991124 0.03877433964923663 9.064981580538165 1.0984940144122217</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G3" sigma-stand="10.687589241402405" sigma-channel="10.417756934444872" sigma-noise="0.15308884479350324" total="14.925738157039834">
-        <stand>9.016783611350041e-08 4.073520922832338e-05 10.320722005046434 9.803286554282609e-05 1.927128923864156e-21 2.577224770862893 0.0007277479985832574 1.032072200504643</stand>
-        <channel-parameters>0.026735007063671663 10.377199090269754 0.04029256890229296 0.004939360559937975 0.005180373928544075 0.0007574370809480833 0.9170651705847704</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G4" sigma-stand="11.596202161984952" sigma-channel="12.35841707918738" sigma-noise="0.14934059247053816" total="16.947704266281445">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 4.276358845375582 4.0620576365561744e-05 1.9635407840641187e-20 6.218616352497831 8.793781769862719 0.42763588453755813</stand>
-        <channel-parameters>0.02650360374481553 4.486406596834111 0.01772856367739462 0.03637791970867189 0.0037508294108544874 8.803154308841115 7.423257277032818</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G1" sigma-stand="15.115595195947568" sigma-channel="8.415871717406125" sigma-noise="0.15527535281058666" total="17.30122034212558">
-        <stand>7.1875971155571905e-09 6.9863058633564595e-06 1.7698507914048214 1.681315982703426e-05 2.6584190220203693e-20 15.010580327518836 0.0009035771186084639 0.1769850791404821</stand>
-        <channel-parameters>0.026830345653893868 1.8149482115067135 0.007034952171841667 0.03029138108837256 0.028454424066651465 0.0009103825708074885 8.217685948280776</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G2" sigma-stand="11.595581491268579" sigma-channel="10.099649023937278" sigma-noise="0.15443319089880647" total="15.378045068792678">
-        <stand>2.712509811049872e-08 1.6869757102994576e-05 4.2742150056305155 4.059855493925177e-05 2.7213986305450064e-20 6.218338755051944 8.794212312233313 0.4274215005630514</stand>
-        <channel-parameters>0.02711767157871658 4.316171119834909 0.017026235651750727 0.003933859361991124 0.03877433964923663 9.064462595855929 1.0984311238635074</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G3" sigma-stand="10.687485401742796" sigma-channel="10.41716167110407" sigma-noise="0.15308884479350324" total="14.92524832921668">
-        <stand>9.016783611350041e-08 4.073520922832338e-05 10.320652582865986 9.803286554282609e-05 6.340411219563713e-21 2.57707493843325 0.0007275398895529098 1.032065258286599</stand>
-        <channel-parameters>0.026735007063671663 10.376606212098695 0.04029256890229296 0.004939360559937975 0.005180373928544075 0.0007572204819374747 0.9170118550506406</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G4" sigma-stand="11.595688014265018" sigma-channel="12.357704633983877" sigma-noise="0.14934059247053816" total="16.946832947707822">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 4.276526355021176 4.0620576365561744e-05 2.5147101269593102e-20 6.21825774246739 8.793275085463675 0.4276526355021175</stand>
-        <channel-parameters>0.02650360374481553 4.486147042123936 0.01772856367739462 0.03637791970867189 0.0037508294108544874 8.80264708441056 7.42282956020158</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G1" sigma-stand="25.193869017270842" sigma-channel="14.026943257526293" sigma-noise="0.15527535281058666" total="28.83592002424151">
-        <stand>7.1875971155571905e-09 6.986305863356461e-06 2.9502904136028785 1.6813159827034243e-05 3.3281171908142023e-21 25.018788502439566 0.0015064604136211736 0.2950290413602878</stand>
-        <channel-parameters>0.026830345653893865 3.0250591885024782 0.007034952171841667 0.03029138108837256 0.028454424066651465 0.0015178065888656396 13.696775356709514</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G2" sigma-stand="19.326650278386595" sigma-channel="16.833388645755313" sigma-noise="0.15443319089880647" total="25.63018208855637">
-        <stand>2.712509811049872e-08 1.6869757102994576e-05 7.123468348757038 4.059855493925177e-05 5.7413473218249085e-22 10.364373629055128 14.657691869103187 0.7123468348757037</stand>
-        <channel-parameters>0.02711767157871658 7.193956526786696 0.01702623565175073 0.003933859361991125 0.03877433964923663 15.108129639336198 1.8308023938374647</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G3" sigma-stand="17.812614112879654" sigma-channel="17.36260747229006" sigma-noise="0.15308884479350324" total="24.87514413959409">
-        <stand>9.016783611350043e-08 4.073520922832338e-05 17.201180191992115 9.803286554282609e-05 2.1561590619621986e-22 4.2953246739616056 0.0012128439612953132 1.7201180191992116</stand>
-        <channel-parameters>0.02673500706367166 17.295134191059237 0.04029256890229296 0.004939360559937974 0.005180373928544076 0.0012623229352432693 1.5284241791299065</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G4" sigma-stand="19.326832227040157" sigma-channel="20.59702272039624" sigma-noise="0.14934059247053816" total="28.24510739029392">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 7.127320600618002 4.062057636556175e-05 5.7413473218249085e-22 10.36424105081957 14.656134054971517 0.7127320600618001</stand>
-        <channel-parameters>0.02650360374481553 7.4772578098201254 0.017728563677394615 0.03637791970867189 0.0037508294108544874 14.671754773258343 12.371952889444284</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G1" sigma-stand="25.192961256412673" sigma-channel="14.026456799914964" sigma-noise="0.15527535281058666" total="28.83489028351211">
-        <stand>7.1875971155571905e-09 6.986305863356461e-06 2.9498861583670597 1.6813159827034247e-05 4.574435299017478e-22 25.01792253500844 0.0015060865016658734 0.29498861583670594</stand>
-        <channel-parameters>0.026830345653893865 3.024950061509012 0.007034952171841667 0.03029138108837256 0.028454424066651465 0.0015174298607257706 13.696301274528347</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G2" sigma-stand="19.326139422203575" sigma-channel="16.832807677635536" sigma-noise="0.15443319089880647" total="25.629415305253612">
-        <stand>2.712509811049872e-08 1.6869757102994576e-05 7.123635817006011 4.059855493925177e-05 5.7413473218249085e-22 10.364016851078713 14.657188357567442 0.7123635817006009</stand>
-        <channel-parameters>0.02711767157871658 7.193703031490311 0.01702623565175073 0.003933859361991125 0.03877433964923663 15.107610654653964 1.8307395032887503</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G3" sigma-stand="17.81251029082502" sigma-channel="17.362012204755104" sigma-noise="0.15308884479350324" total="24.874654306205194">
-        <stand>9.016783611350043e-08 4.0735209228323396e-05 17.201110787861918 9.803286554282609e-05 1.5298461915827028e-21 4.295174841531961 0.0012126358522649653 1.720111078786192</stand>
-        <channel-parameters>0.02673500706367166 17.294541312888178 0.04029256890229296 0.004939360559937974 0.005180373928544076 0.0012621063362326609 1.528370863595778</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G4" sigma-stand="19.3263180630975" sigma-channel="20.59631027167842" sigma-noise="0.14934059247053816" total="28.24423603668214">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 7.127488066709927 4.062057636556175e-05 5.7413473218249085e-22 10.363882440789132 14.655627370572477 0.7127488066709925</stand>
-        <channel-parameters>0.02650360374481553 7.476998255109952 0.017728563677394615 0.03637791970867189 0.0037508294108544874 14.67124754882779 12.371525172613044</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G1" sigma-stand="1.7812193238424285" sigma-channel="1.7803852785731418" sigma-noise="0.15527535281058666" total="2.523217084394463">
-        <stand>1.32084682633156e-07 4.0735703437971604e-05 1.7201700973274487 9.803405490183299e-05 1.047844945597368e-21 0.42914709627086334 0.0001508143017418229 0.17201700973274486</stand>
-        <channel-parameters>0.026830345653893865 1.7641205531203696 0.04101934999375713 0.005197687720471667 0.004877568634322081 0.00015195018654932425 0.23494069458939082</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G2" sigma-stand="1.9327990979636123" sigma-channel="1.6844504628835568" sigma-noise="0.15443319089880647" total="2.568449985000442">
-        <stand>8.263418630471156e-08 1.6875321135980726e-05 0.7125052493537558 4.061194527424551e-05 1.647766681363749e-20 1.0362569152171568 1.4659957671014052 0.07125052493537555</stand>
-        <channel-parameters>0.02711767157871658 0.7197464915620443 0.017031851294952816 0.038965636052969065 0.0039171292639026585 1.5110465070406254 0.18307836187822754</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G3" sigma-stand="2.5198017575760177" sigma-channel="0.9399362003228016" sigma-noise="0.15308884479350324" total="2.6937552139273273">
-        <stand>1.0391277662826412e-07 6.993665918315166e-06 0.2955218261186799 1.6830872446947663e-05 7.060893539759737e-21 2.5022378786215973 0.00012137804519300823 0.029552182611867976</stand>
-        <channel-parameters>0.02673500706367166 0.29698264363105226 0.00691767076275136 0.028758078590130277 0.030185761999170335 0.00012632976307891392 0.8903822392752593</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G4" sigma-stand="1.9329797100843185" sigma-channel="2.0606243722983644" sigma-noise="0.14934059247053816" total="2.8292907195739248">
-        <stand>4.601896563649987e-08 1.6875103776263106e-05 0.7124971951242111 4.0611422178958264e-05 2.1644879403279904e-20 1.0368175985243018 1.4658414134767206 0.07124971951242111</stand>
-        <channel-parameters>0.02650360374481553 0.7476751566839547 0.017724568397301736 0.0036752209340500342 0.037109572842349225 1.4674037283195844 1.2375272655257525</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G1" sigma-stand="1.7811159480973071" sigma-channel="1.7797741629752184" sigma-noise="0.15527535281058666" total="2.522712929952824">
-        <stand>1.32084682633156e-07 4.073570343797161e-05 1.7201007383460734 9.803405490183299e-05 7.893861973866027e-22 0.42899880081985553 0.00015044038978652283 0.17201007383460729</stand>
-        <channel-parameters>0.026830345653893865 1.7635146152466963 0.04101934999375713 0.005197687720471667 0.004877568634322081 0.0001515734584094551 0.23485950880405546</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G2" sigma-stand="1.9322875276331661" sigma-channel="1.683870184562145" sigma-noise="0.15443319089880647" total="2.567684462381473">
-        <stand>8.263418630471156e-08 1.6875321135980726e-05 0.7126727297348889 4.0611945274245504e-05 1.647766681363749e-20 1.0358986883304786 1.4654922555656573 0.07126727297348888</stand>
-        <channel-parameters>0.02711767157871658 0.7194940022918234 0.017031851294952816 0.038965636052969065 0.0039171292639026585 1.5105275223583907 0.1830154817391167</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G3" sigma-stand="2.518894545165484" sigma-channel="0.9396100964475609" sigma-noise="0.15308884479350324" total="2.6927927988263103">
-        <stand>1.0391277662826412e-07 6.993665918315167e-06 0.29511741316089685 1.683087244694767e-05 7.636955604112029e-21 2.5013725200824823 0.00012116993616266068 0.02951174131608968</stand>
-        <channel-parameters>0.02673500706367166 0.29687372603094003 0.00691767076275136 0.028758078590130277 0.030185761999170335 0.00012611316406830545 0.8900743149597273</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G4" sigma-stand="1.9324671508771551" sigma-channel="2.0599113115800463" sigma-noise="0.14934059247053816" total="2.828421205081405">
-        <stand>4.601896563649987e-08 1.6875103776263106e-05 0.71266476634988 4.0611422178958264e-05 1.4295954831344022e-20 1.0364619815292617 1.4653347290776784 0.07126647663498799</stand>
-        <channel-parameters>0.02650360374481553 0.7474134431420311 0.017724568397301736 0.0036752209340500342 0.037109572842349225 1.4668965038890287 1.2370995006394423</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G1" sigma-stand="5.343554583221722" sigma-channel="5.338706942490505" sigma-noise="0.15527535281058666" total="7.555096150073581">
-        <stand>1.3208468263315606e-07 4.073570343797161e-05 5.160440931874132 9.803405490183302e-05 3.1435348367921044e-21 1.287292993361582 0.00045206899327016867 0.5160440931874132</stand>
-        <channel-parameters>0.026830345653893868 5.291755721487436 0.041019349993757136 0.005197687720471668 0.004877568634322082 0.00045547383150810366 0.7047408979828369</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G2" sigma-stand="5.797885697630581" sigma-channel="5.050744792464137" sigma-noise="0.15443319089880647" total="7.690861533784368">
-        <stand>8.263418630471156e-08 1.687532113598073e-05 2.1376832311633636 4.061194527424549e-05 3.289792015405673e-20 3.1084125187647915 4.397483789768468 0.21376832311633634</stand>
-        <channel-parameters>0.02711767157871658 2.158986985415911 0.017031851294952816 0.038965636052969065 0.0039171292639026585 4.532620536439641 0.5491722054955717</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G3" sigma-stand="7.558498047324755" sigma-channel="2.815932345436602" sigma-noise="0.15308884479350324" total="8.067453371410858">
-        <stand>1.0391277662826412e-07 6.993665918315165e-06 0.8861610588279774 1.6830872446947673e-05 8.640930965284395e-22 7.5058482773256765 0.00036392602654867703 0.08861610588279777</stand>
-        <channel-parameters>0.026735007063671656 0.8908390132930445 0.006917670762751359 0.028758078590130274 0.030185761999170335 0.0003787726902261332 2.6708387935102453</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G4" sigma-stand="5.798426545056864" sigma-channel="6.179602075184562" sigma-noise="0.14934059247053816" total="8.475348654692906">
-        <stand>4.601896563649987e-08 1.6875103776263106e-05 2.137659159320741 4.061142217895825e-05 1.5329397349272507e-20 3.110097178577866 4.39701755603112 0.21376591593207409</stand>
-        <channel-parameters>0.02650360374481553 2.24276375650994 0.017724568397301743 0.0036752209340500342 0.037109572842349225 4.401703960528198 3.712154031690947</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G1" sigma-stand="5.343451209674597" sigma-channel="5.338095616500219" sigma-noise="0.15527535281058666" total="7.554591059499">
-        <stand>1.3208468263315606e-07 4.073570343797161e-05 5.160371575146433 9.8034054901833e-05 3.87688122316148e-22 1.287144697910575 0.0004516950813148686 0.5160371575146433</stand>
-        <channel-parameters>0.026830345653893868 5.291149783613763 0.041019349993757136 0.005197687720471668 0.004877568634322082 0.0004550971033682345 0.7046597121975021</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G2" sigma-stand="5.797374125271084" sigma-channel="5.050164281313013" sigma-noise="0.15443319089880647" total="7.690094643569976">
-        <stand>8.263418630471156e-08 1.6875321135980726e-05 2.13785070610257 4.0611945274245504e-05 1.6362839867200988e-20 3.108054291878114 4.3969802782327205 0.21378507061025698</stand>
-        <channel-parameters>0.02711767157871658 2.1587344961456916 0.017031851294952816 0.038965636052969065 0.0039171292639026585 4.532101551757407 0.549109325356461</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G3" sigma-stand="7.557590836468505" sigma-channel="2.815605830382313" sigma-noise="0.15308884479350324" total="8.066489424647862">
-        <stand>1.0391277662826412e-07 6.993665918315167e-06 0.8857566590107525 1.6830872446947673e-05 2.291086681233609e-20 7.504982918786563 0.00036371791751832954 0.08857566590107528</stand>
-        <channel-parameters>0.026735007063671656 0.8907300956929322 0.006917670762751359 0.028758078590130274 0.030185761999170335 0.0003785560912155249 2.6705308691947143</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G4" sigma-stand="5.797913983819751" sigma-channel="6.178888834670967" sigma-noise="0.14934059247053816" total="8.474477943068447">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 2.1378267251015313 4.0611422178958244e-05 3.737617106508016e-20 3.1097415615828257 4.396510871632077 0.21378267251015312</stand>
-        <channel-parameters>0.02650360374481553 2.2425020429680167 0.017724568397301743 0.0036752209340500342 0.037109572842349225 4.401196736097642 3.711726266804637</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G1" sigma-stand="10.687057473811274" sigma-channel="10.676763563950832" sigma-noise="0.15527535281058666" total="15.10730247543366">
-        <stand>1.3208468263315604e-07 4.0735703437971604e-05 10.320847181581229 9.8034054901833e-05 3.531222959108252e-21 2.574511838997661 0.0009039510305626871 1.0320847181581227</stand>
-        <channel-parameters>0.026830345653893868 10.583208474038033 0.04101934999375714 0.005197687720471668 0.004877568634322082 0.0009107592989462726 1.4094412030730068</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G2" sigma-stand="11.595515607449572" sigma-channel="10.100819300481422" sigma-noise="0.15443319089880647" total="15.378764006058349">
-        <stand>8.263418630471159e-08 1.687532113598073e-05 4.275450208979844 4.061194527424549e-05 2.7213986305450064e-20 6.216645924086245 8.794715823769062 0.42754502089798424</stand>
-        <channel-parameters>0.02711767157871658 4.317847726196714 0.017031851294952816 0.03896563605296907 0.003917129263902659 9.064981580538165 1.0983129709215882</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G3" sigma-stand="15.116542484305624" sigma-channel="5.6310353016165084" sigma-noise="0.15308884479350324" total="16.1320132482672">
-        <stand>1.0391277662826412e-07 6.993665918315166e-06 1.7721198955720199 1.6830872446947673e-05 9.295200664846946e-21 15.011263875381797 0.0007277479985821804 0.17721198955720202</stand>
-        <channel-parameters>0.026735007063671663 1.7816235677860328 0.006917670762751359 0.028758078590130274 0.03018576199917034 0.0007574370809469623 5.341523624862724</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G4" sigma-stand="11.59659680785366" sigma-channel="12.358555359975822" sigma-noise="0.14934059247053816" total="16.948075133243545">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 4.275402110720371 4.061142217895825e-05 3.0658794698545013e-20 6.2200165486582115 8.793781769862719 0.427540211072037</stand>
-        <channel-parameters>0.02650360374481553 4.485396656248918 0.017724568397301736 0.003675220934050035 0.037109572842349225 8.803154308841115 7.424094180938741</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G1" sigma-stand="10.686954107683324" sigma-channel="10.676152218225122" sigma-noise="0.15527535281058666" total="15.106797301931111">
-        <stand>1.3208468263315604e-07 4.073570343797161e-05 10.320777832459903 9.803405490183302e-05 1.98047046984366e-21 2.574363543546653 0.0009035771186073871 1.0320777832459902</stand>
-        <channel-parameters>0.026830345653893868 10.582602536164362 0.04101934999375714 0.005197687720471668 0.004877568634322082 0.0009103825708064035 1.4093600172876717</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G2" sigma-stand="11.595004028249631" sigma-channel="10.10023876748814" sigma-noise="0.15443319089880647" total="15.377996982242086">
-        <stand>8.263418630471159e-08 1.687532113598073e-05 4.2756176655520255 4.061194527424549e-05 2.7213986305450064e-20 6.216287697199568 8.794212312233313 0.4275617665552024</stand>
-        <channel-parameters>0.02711767157871658 4.3175952369264925 0.017031851294952816 0.03896563605296907 0.003917129263902659 9.064462595855929 1.0982500907824775</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G3" sigma-stand="15.115635278700038" sigma-channel="5.630708747934396" sigma-noise="0.15308884479350324" total="16.13104916231881">
-        <stand>1.0391277662826412e-07 6.993665918315165e-06 1.77171554010544 1.683087244694767e-05 1.728186193056879e-21 15.010398516842685 0.0007275398895518328 0.17717155401054405</stand>
-        <channel-parameters>0.026735007063671663 1.7815146501859205 0.006917670762751359 0.028758078590130274 0.03018576199917034 0.0007572204819363539 5.341215700547195</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G4" sigma-stand="11.596084239773107" sigma-channel="12.357842102599447" sigma-noise="0.14934059247053816" total="16.94720430458231">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 4.275569658124174 4.0611422178958244e-05 2.5147101269593102e-20 6.219660931663172 8.793275085463675 0.4275569658124173</stand>
-        <channel-parameters>0.02650360374481553 4.485134942706996 0.017724568397301736 0.003675220934050035 0.037109572842349225 8.80264708441056 7.42366641605243</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G1" sigma-stand="17.811727991418273" sigma-channel="17.794279609127305" sigma-noise="0.15527535281058666" total="25.177731257666316">
-        <stand>1.3208468263315604e-07 4.073570343797162e-05 17.201388843912646 9.8034054901833e-05 1.681544754547669e-21 4.290803633179096 0.001506460413619379 1.720138884391265</stand>
-        <channel-parameters>0.026830345653893865 17.638478810772163 0.041019349993757136 0.005197687720471667 0.0048775686343220815 0.001517806588863832 2.3490416098598983</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G2" sigma-stand="19.325688825660567" sigma-channel="16.8343701971244" sigma-noise="0.15443319089880647" total="25.63010179711628">
-        <stand>8.263418630471159e-08 1.6875321135980726e-05 7.1258061889270685 4.0611945274245504e-05 4.593077857459927e-21 10.360957131181516 14.657691869103187 0.7125806188927066</stand>
-        <channel-parameters>0.02711767157871658 7.196328713904448 0.01703185129495282 0.038965636052969065 0.0039171292639026585 15.108129639336198 1.8305006581562768</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G3" sigma-stand="25.19393506493618" sigma-channel="9.384713118218132" sigma-noise="0.15308884479350324" total="26.885509862412437">
-        <stand>1.0391277662826412e-07 6.993665918315169e-06 2.9533983215635606 1.6830872446947663e-05 1.2296729667368034e-21 25.01848467278995 0.0012128439612935184 0.29533983215635606</stand>
-        <channel-parameters>0.02673500706367166 2.9693363071100185 0.00691767076275136 0.028758078590130274 0.030185761999170335 0.0012623229352414012 8.902436733332701</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G4" sigma-stand="19.32749049670676" sigma-channel="20.597250628763586" sigma-noise="0.14934059247053816" total="28.24572401226337">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 7.125726055450296 4.0611422178958264e-05 1.7224041965474727e-21 10.36657570876534 14.656134054971517 0.7125726055450295</stand>
-        <channel-parameters>0.02650360374481553 7.4755738559008895 0.01772456839730174 0.0036752209340500347 0.037109572842349225 14.671754773258343 12.373347713269125</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G1" sigma-stand="17.811624642877863" sigma-channel="17.793668259191133" sigma-noise="0.15527535281058666" total="25.177226077789236">
-        <stand>1.3208468263315604e-07 4.0735703437971604e-05 17.201319512822575 9.8034054901833e-05 2.126583273756509e-21 4.29065533772809 0.001506086501664079 1.720131951282257</stand>
-        <channel-parameters>0.026830345653893865 17.6378728728985 0.041019349993757136 0.005197687720471667 0.0048775686343220815 0.0015174298607239628 2.348960424074563</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G2" sigma-stand="19.32517723024553" sigma-channel="16.83378965947114" sigma-noise="0.15443319089880647" total="25.629334733663473">
-        <stand>8.263418630471159e-08 1.6875321135980726e-05 7.12597360195938 4.0611945274245504e-05 4.0189431252774365e-21 10.360598904294838 14.657188357567442 0.7125973601959378</stand>
-        <channel-parameters>0.02711767157871658 7.196076224634227 0.01703185129495282 0.038965636052969065 0.0039171292639026585 15.107610654653964 1.8304377780171655</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G3" sigma-stand="25.19302787177783" sigma-channel="9.384386556293641" sigma-noise="0.15308884479350324" total="26.88454575737741">
-        <stand>1.0391277662826412e-07 6.993665918315167e-06 2.9529940712322067 1.6830872446947663e-05 4.136230048410664e-21 25.017619314250844 0.001212635852263171 0.2952994071232207</stand>
-        <channel-parameters>0.02673500706367166 2.9692273895099066 0.00691767076275136 0.028758078590130274 0.030185761999170335 0.001262106336230793 8.90212880901717</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G4" sigma-stand="19.326977912404004" sigma-channel="20.59653736778967" sigma-noise="0.14934059247053816" total="28.244853148527216">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 7.1258935592906125 4.0611422178958264e-05 1.7224041965474727e-21 10.3662200917703 14.655627370572477 0.7125893559290611</stand>
-        <channel-parameters>0.02650360374481553 7.475312142358965 0.01772456839730174 0.0036752209340500347 0.037109572842349225 14.67124754882779 12.372919948382822</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G1" sigma-stand="1.9326919482107556" sigma-channel="1.833345999119476" sigma-noise="0.15527535281058666" total="2.6684388983742027">
-        <stand>8.499591378811137e-08 1.687715135093915e-05 0.7125836905136176 4.06163498475945e-05 3.1003275537854506e-21 1.0364099053568094 1.4657078159294146 0.07125836905136176</stand>
-        <channel-parameters>0.026830345653893865 0.7308890890620862 0.016994668552021835 0.003990322152517127 0.03707735446838041 1.4767470557171658 0.8023574554496957</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G2" sigma-stand="1.7814262630959135" sigma-channel="1.7390581073309215" sigma-noise="0.15443319089880647" total="2.4943240050106694">
-        <stand>2.1869265274830294e-07 4.0738261755405676e-05 1.7202781609670859 9.804021171785977e-05 3.1518819372075017e-21 0.4295683529953768 0.00017049888887183846 0.17202781609670859</stand>
-        <channel-parameters>0.02711767157871658 1.7375173044708432 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.000175738399977439 0.053650328691200885</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G3" sigma-stand="1.9327365941850685" sigma-channel="1.7650702928449074" sigma-noise="0.15308884479350324" total="2.6219039028129756">
-        <stand>1.851595705360556e-08 1.6868797032285483e-05 0.7122297430032055 4.059624444460795e-05 1.2056829375832309e-20 1.0364403713612416 1.4659188853055485 0.07122297430032053</stand>
-        <channel-parameters>0.02673500706367166 0.7163148773702277 0.01668549590386215 0.03748348448732184 0.003971461524174908 1.5257222603896656 0.5216548368422654</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G4" sigma-stand="2.5200672781210667" sigma-channel="2.13574111034834" sigma-noise="0.14934059247053816" total="3.30672523643074">
-        <stand>9.67183695295573e-08 6.986177891242365e-06 0.29520565606103255 1.6812851850880647e-05 7.181583080232742e-21 2.5025429525367002 0.00011605946432308348 0.02952056560610325</stand>
-        <channel-parameters>0.02650360374481553 0.30953065750707714 0.007337850451812942 0.02791727914746107 0.028474067679269483 0.00011618316216795247 2.112636839811981</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G1" sigma-stand="1.9321775411142252" sigma-channel="1.832713799733788" sigma-noise="0.15527535281058666" total="2.6676319756127014">
-        <stand>8.499591378811137e-08 1.687715135093915e-05 0.7127511956063622 4.061634984759452e-05 1.7798176697657218e-20 1.036051443278703 1.4652006844883452 0.07127511956063623</stand>
-        <channel-parameters>0.026830345653893865 0.7306404200105385 0.016994668552021835 0.003990322152517127 0.03707735446838041 1.476236104725214 0.8020798416584564</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G2" sigma-stand="1.7813233447113197" sigma-channel="1.7384554818766436" sigma-noise="0.15443319089880647" total="2.4938303734078753">
-        <stand>2.1869265274830294e-07 4.0738261755405676e-05 1.7202087337054177 9.804021171785976e-05 5.225803487604401e-22 0.429422343891176 0.00017122334400261743 0.17202087337054175</stand>
-        <channel-parameters>0.02711767157871658 1.736914707527175 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.00017648511795537397 0.05363209310311697</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G3" sigma-stand="1.932222020083773" sigma-channel="1.7644621008248607" sigma-noise="0.15308884479350324" total="2.621115150950852">
-        <stand>1.851595705360556e-08 1.6868797032285483e-05 0.7123972530604107 4.059624444460795e-05 4.7079048038964255e-21 1.0360824001974753 1.4654112898211695 0.07123972530604104</stand>
-        <channel-parameters>0.02673500706367166 0.7160730409493501 0.01668549590386215 0.03748348448732184 0.003971461524174908 1.5251939571270818 0.5214742063838468</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G4" sigma-stand="2.5191616518314874" sigma-channel="2.135004591546183" sigma-noise="0.14934059247053816" total="3.305559354563322">
-        <stand>9.67183695295573e-08 6.986177891242365e-06 0.2948011936623845 1.681285185088064e-05 7.516266063639025e-21 2.5016791546249166 0.00011755598202388003 0.02948011936623844</stand>
-        <channel-parameters>0.02650360374481553 0.3094258277410263 0.007337850451812942 0.02791727914746107 0.028474067679269483 0.00011768127487881973 2.1119076251425546</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G1" sigma-stand="5.797561411444916" sigma-channel="5.4976603585012604" sigma-noise="0.15527535281058666" total="7.991251352078836">
-        <stand>8.499591378811138e-08 1.6877151350939148e-05 2.137918579354962 4.061634984759451e-05 3.685944980611592e-20 3.1088712539923224 4.396616316347174 0.21379185793549618</stand>
-        <channel-parameters>0.026830345653893868 2.1924185981347106 0.01699466855202184 0.0039903221525171275 0.03707735446838042 4.4297302161595455 2.4067947525578477</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G2" sigma-stand="5.344175858448324" sigma-channel="5.214670999693842" sigma-noise="0.15443319089880647" total="7.468390646686945">
-        <stand>2.186926527483029e-07 4.073826175540568e-05 5.160765054511643 9.804021171785976e-05 1.1881056681946362e-21 1.2885590498819295 0.0005122211217462942 0.5160765054511641</stand>
-        <channel-parameters>0.02711767157871658 5.2119493164688615 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.0005279619179102519 0.16093275048551875</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G3" sigma-stand="5.797695182373339" sigma-channel="5.292778665641778" sigma-noise="0.15308884479350324" total="7.851764873300015">
-        <stand>1.8515957053605563e-08 1.6868797032285483e-05 2.136856741788267 4.059624444460796e-05 3.0658794698545013e-20 3.1089631429199587 4.397249060432266 0.2136856741788267</stand>
-        <channel-parameters>0.026735007063671656 2.1487027956898053 0.016685495903862153 0.03748348448732184 0.003971461524174908 4.576638477906413 1.5647838800683773</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G4" sigma-stand="7.5592961950543165" sigma-channel="6.405021609514144" sigma-noise="0.14934059247053816" total="9.90906470841044">
-        <stand>9.67183695295573e-08 6.986177891242362e-06 0.8852124992133672 1.681285185088066e-05 1.05213623827944e-20 7.5067650596983135 0.000349674910670047 0.0885212499213367</stand>
-        <channel-parameters>0.02650360374481553 0.9284871427551804 0.007337850451812943 0.02791727914746107 0.028474067679269487 0.00035004759921472464 6.337181304766515</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G1" sigma-stand="5.79704700231867" sigma-channel="5.4970279583769655" sigma-noise="0.15527535281058666" total="7.99044308893195">
-        <stand>8.499591378811138e-08 1.6877151350939148e-05 2.1380860790049767 4.061634984759451e-05 1.4812676090308266e-20 3.1085127919142157 4.396109184906104 0.21380860790049766</stand>
-        <channel-parameters>0.026830345653893868 2.192169929083164 0.01699466855202184 0.0039903221525171275 0.03707735446838042 4.429219265167594 2.406517138766609</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G2" sigma-stand="5.344072942263775" sigma-channel="5.214068154563058" sigma-noise="0.15443319089880647" total="7.467896085452422">
-        <stand>2.186926527483029e-07 4.073826175540569e-05 5.160695629505868 9.804021171785976e-05 1.1881056681946362e-21 1.288413040777729 0.0005129455768770733 0.5160695629505868</stand>
-        <channel-parameters>0.02711767157871658 5.211346719525193 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.000528708635888187 0.16091451489743483</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G3" sigma-stand="5.797180606243322" sigma-channel="5.292170263999807" sigma-noise="0.15308884479350324" total="7.850974798008696">
-        <stand>1.8515957053605563e-08 1.6868797032285483e-05 2.1370242464025813 4.059624444460794e-05 2.5147101269593102e-20 3.1086051717561927 4.396741464947887 0.2137024246402581</stand>
-        <channel-parameters>0.026735007063671656 2.1484609592689288 0.016685495903862153 0.03748348448732184 0.003971461524174908 4.576110174643829 1.5646032496099593</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G4" sigma-stand="7.558390570317383" sigma-channel="6.40428492220772" sigma-noise="0.14934059247053816" total="9.907897657466963">
-        <stand>9.67183695295573e-08 6.986177891242362e-06 0.8848080499568838 1.6812851850880658e-05 5.020244751094239e-22 7.505901261786534 0.0003511714283708435 0.08848080499568836</stand>
-        <channel-parameters>0.02650360374481553 0.9283823129891295 0.007337850451812943 0.02791727914746107 0.028474067679269487 0.0003515457119255919 6.33645209009709</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G1" sigma-stand="11.594865616665691" sigma-channel="10.994677180810136" sigma-noise="0.15527535281058666" total="15.979610302318196">
-        <stand>8.499591378811141e-08 1.6877151350939148e-05 4.275920917719799 4.061634984759451e-05 2.4113658751664618e-20 6.21756327694559 8.792979066973814 0.4275920917719799</stand>
-        <channel-parameters>0.026830345653893868 4.384712861743648 0.016994668552021842 0.003990322152517128 0.037077354468380425 8.859204956823115 4.813450698220075</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G2" sigma-stand="10.688300252962303" sigma-channel="10.428684114830837" sigma-noise="0.15443319089880647" total="14.933889790501679">
-        <stand>2.186926527483029e-07 4.073826175540568e-05 10.321495392713464 9.804021171785976e-05 3.7963537808668415e-22 2.577045095211759 0.001024804471057978 1.0321495392713465</stand>
-        <channel-parameters>0.02711767157871658 10.423597334465889 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.0010562971948094712 0.3218563831769955</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G3" sigma-stand="11.595133075020993" sigma-channel="10.584911052268838" sigma-noise="0.15308884479350324" total="15.70066524725271">
-        <stand>1.851595705360556e-08 1.6868797032285483e-05 4.273797245068831 4.059624444460795e-05 3.9270815681282374e-20 6.217747300258035 8.794244323122344 0.42737972450688305</stand>
-        <channel-parameters>0.026735007063671663 4.297284673169172 0.016685495903862157 0.03748348448732184 0.003971461524174907 9.153012804181532 3.129477444907546</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G4" sigma-stand="15.118139572822043" sigma-channel="12.809400107600267" sigma-noise="0.14934059247053816" total="19.81568010118444">
-        <stand>9.67183695295573e-08 6.986177891242363e-06 1.7702227516204596 1.681285185088066e-05 1.0019337907684977e-20 15.013098220440737 0.0007000980801904922 0.17702227516204583</stand>
-        <channel-parameters>0.02650360374481553 1.8569218706273363 0.007337850451812942 0.027917279147461074 0.02847406767926948 0.0007008442547848829 12.673998002198319</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G1" sigma-stand="11.594351200696854" sigma-channel="10.99404476185679" sigma-noise="0.15527535281058666" total="15.978801908340994">
-        <stand>8.499591378811141e-08 1.6877151350939148e-05 4.27608839900008 4.061634984759451e-05 2.4113658751664618e-20 6.217204814867484 8.792471935532744 0.4276088399000078</stand>
-        <channel-parameters>0.026830345653893868 4.384464192692101 0.016994668552021842 0.003990322152517128 0.037077354468380425 8.858694005831163 4.813173084428836</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G2" sigma-stand="10.688197344203838" sigma-channel="10.428081249093067" sigma-noise="0.15443319089880647" total="14.933395147011398">
-        <stand>2.186926527483029e-07 4.0738261755405676e-05 10.321425975321553 9.804021171785976e-05 3.7963537808668415e-22 2.576899086107558 0.0010255289261887571 1.0321425975321552</stand>
-        <channel-parameters>0.02711767157871658 10.422994737522224 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.0010570439127874063 0.32183814758891177</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G3" sigma-stand="11.594618492051735" sigma-channel="10.584302630963702" sigma-noise="0.15308884479350324" total="15.699875042638187">
-        <stand>1.851595705360556e-08 1.6868797032285486e-05 4.273964731312866 4.059624444460796e-05 1.7224041965474725e-20 6.217389329094269 8.793736727637963 0.42739647313128654</stand>
-        <channel-parameters>0.026735007063671663 4.297042836748295 0.016685495903862157 0.03748348448732184 0.003971461524174907 9.152484500918952 3.129296814449128</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G4" sigma-stand="15.117233953330237" sigma-channel="12.808663404490632" sigma-noise="0.14934059247053816" total="19.814512944350096">
-        <stand>9.67183695295573e-08 6.986177891242365e-06 1.7698183467200428 1.6812851850880658e-05 1.0040489502188477e-21 15.012234422528957 0.0007015945978912887 0.1769818346720042</stand>
-        <channel-parameters>0.02650360374481553 1.856817040861284 0.007337850451812942 0.027917279147461074 0.02847406767926948 0.0007023423674957501 12.67326878752889</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G1" sigma-stand="19.324604562089593" sigma-channel="18.324134772078637" sigma-noise="0.15527535281058666" total="26.63152956669267">
-        <stand>8.499591378811138e-08 1.6877151350939148e-05 7.1265907117329075 4.061634984759451e-05 5.7413473218249085e-22 10.362485974216614 14.654796067809336 0.7126590711732905</stand>
-        <channel-parameters>0.026830345653893865 7.307771879888897 0.016994668552021835 0.0039903221525171275 0.03707735446838042 14.765171277707879 8.02232529243638</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G2" sigma-stand="17.813799442458745" sigma-channel="17.38081249000411" sigma-noise="0.15443319089880647" total="24.888711155848902">
-        <stand>2.186926527483029e-07 4.073826175540568e-05 17.20246917303397 9.804021171785976e-05 1.1241602910409124e-22 4.295026488984863 0.00170824893680689 1.7202469173033967</stand>
-        <channel-parameters>0.02711767157871658 17.372461358461926 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.0017607442306750974 0.536421226765631</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G3" sigma-stand="19.325050270345027" sigma-channel="17.64119398176151" sigma-noise="0.15308884479350324" total="26.1666338921899">
-        <stand>1.8515957053605563e-08 1.6868797032285483e-05 7.123051258969857 4.059624444460796e-05 1.1482694643649817e-21 10.36279284337547 14.656904673375779 0.7123051258969856</stand>
-        <channel-parameters>0.02673500706367166 7.162060509808327 0.016685495903862153 0.03748348448732184 0.003971461524174907 15.254845239215035 5.21573553135977</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G4" sigma-stand="25.19659740783956" sigma-channel="21.348656914026865" sigma-noise="0.14934059247053816" total="33.02508100789662">
-        <stand>9.67183695295573e-08 6.986177891242366e-06 2.9502363984932543 1.681285185088064e-05 9.916299225647049e-22 25.021542434763976 0.0011673289728844193 0.29502363984932545</stand>
-        <channel-parameters>0.02650360374481553 3.0948348411235442 0.007337850451812944 0.027917279147461074 0.028474067679269487 0.0011685731288784275 21.123086932107388</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G1" sigma-stand="19.32409012990056" sigma-channel="18.323502349108207" sigma-noise="0.15527535281058666" total="26.630721134086563">
-        <stand>8.499591378811138e-08 1.6877151350939148e-05 7.126758149466892 4.061634984759452e-05 2.2965389287299634e-21 10.36212751213851 14.654288936368262 0.7126758149466892</stand>
-        <channel-parameters>0.026830345653893865 7.307523210837351 0.016994668552021835 0.0039903221525171275 0.03707735446838042 14.764660326715921 8.02204767864514</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G2" sigma-stand="17.81369655130419" sigma-channel="17.38020961986991" sigma-noise="0.15443319089880647" total="24.888216506270922">
-        <stand>2.186926527483029e-07 4.0738261755405676e-05 17.202399773691063 9.804021171785976e-05 7.089778992624607e-22 4.294880479880663 0.0017089733919376695 1.7202399773691062</stand>
-        <channel-parameters>0.02711767157871658 17.37185876151826 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.001761490948653033 0.5364029911775474</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G3" sigma-stand="19.324535671163535" sigma-channel="17.640585556261314" sigma-noise="0.15308884479350324" total="26.165843649082813">
-        <stand>1.8515957053605563e-08 1.686879703228548e-05 7.123218701666308 4.059624444460796e-05 8.037886250554873e-21 10.362434872211706 14.656397077891404 0.7123218701666306</stand>
-        <channel-parameters>0.02673500706367166 7.161818673387452 0.016685495903862153 0.03748348448732184 0.003971461524174907 15.254316935952449 5.2155549009013535</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G4" sigma-stand="25.19569180078185" sigma-channel="21.347920207545762" sigma-noise="0.14934059247053816" total="33.023913837101226">
-        <stand>9.67183695295573e-08 6.986177891242366e-06 2.9498320987409166 1.681285185088064e-05 1.1613753231196358e-21 25.02067863685219 0.0011688254905852155 0.29498320987409177</stand>
-        <channel-parameters>0.02650360374481553 3.0947300113574934 0.007337850451812944 0.027917279147461074 0.028474067679269487 0.0011700712415892945 21.122357717437968</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G1" sigma-stand="2.3071716142494068" sigma-channel="1.8902864175532408" sigma-noise="0.15527535281058666" total="2.9866928253797598">
-        <stand>4.708876884504463e-08 2.3858552087032457e-05 1.0075866072550383 5.741770505423848e-05 1.09946801212947e-20 1.4659182279643392 1.4658586302311567 0.10075866072550387</stand>
-        <channel-parameters>0.026830345653893865 1.0332337527114626 0.024024681441735293 0.009188009872988798 0.032199785834058345 1.4768990059037155 0.5674167608603048</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G2" sigma-stand="2.307224923426835" sigma-channel="1.8272789380295513" sigma-noise="0.15443319089880647" total="2.947216445241095">
-        <stand>1.3605846644359132e-07 2.3862940619424966e-05 1.0075358404384083 5.742826644361427e-05 7.836939094291e-21 1.4657297054440221 1.466166265990277 0.10075358404384084</stand>
-        <channel-parameters>0.02711767157871658 1.0177731961877992 0.024084285733903164 0.03383559452985371 0.009026583546653996 1.5112222454406028 0.12942803318702667</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G3" sigma-stand="2.3070381910577313" sigma-channel="1.869078647855154" sigma-noise="0.15308884479350324" total="2.973098787673761">
-        <stand>8.539681957465853e-08 2.386246295060065e-05 1.0075148553315747 5.7427116891555616e-05 1.8027830590530213e-20 1.4655763752923887 1.466040263350742 0.10075148553315745</stand>
-        <channel-parameters>0.02673500706367166 1.0132948513565374 0.02360316666661353 0.008725405897191573 0.03415722352334526 1.525848590152745 0.36872740243299384</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G4" sigma-stand="2.307412161114649" sigma-channel="2.009854618341178" sigma-noise="0.14934059247053816" total="3.0636528982060924">
-        <stand>1.4273733516605717e-07 2.3861281667505472e-05 1.0077027117114403 5.742427402983892e-05 1.3061565157151667e-20 1.466117376671683 1.4659574729410438 0.10077027117114402</stand>
-        <channel-parameters>0.02650360374481553 1.0572042874504788 0.025062418849114684 0.03159250008151112 0.008635505163079744 1.4675199114817525 0.875109574286229</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G1" sigma-stand="2.3064222362613065" sigma-channel="1.889630163869035" sigma-noise="0.15527535281058666" total="2.985698598873432">
-        <stand>4.708876884504463e-08 2.3858552087032457e-05 1.0073496848468815 5.741770505423849e-05 1.8343604693230583e-20 1.4654107572405264 1.4653511248781317 0.10073496848468814</stand>
-        <channel-parameters>0.026830345653893865 1.032871906582979 0.024024681441735293 0.009188009872988798 0.032199785834058345 1.4763876781836236 0.5672203328544009</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G2" sigma-stand="2.3066887740342668" sigma-channel="1.8266495145241692" sigma-noise="0.15443319089880647" total="2.946406482415194">
-        <stand>1.3605846644359132e-07 2.3862940619424966e-05 1.0077727325246197 5.742826644361427e-05 4.880145223551172e-22 1.4652241206567462 1.46566347890966 0.10077727325246198</stand>
-        <channel-parameters>0.02711767157871658 1.0174183219563526 0.024084285733903164 0.03383559452985371 0.009026583546653996 1.510704007476346 0.12938338863599974</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G3" sigma-stand="2.306498624632357" sigma-channel="1.8684348093365215" sigma-noise="0.15308884479350324" total="2.9722753466951155">
-        <stand>8.539681957465853e-08 2.3862462950600655e-05 1.0077517226024135 5.742711689155561e-05 3.329981446658447e-21 1.465070421928265 1.4655324597573325 0.10077517226024131</stand>
-        <channel-parameters>0.02673500706367166 1.0129494366250327 0.02360316666661353 0.008725405897191573 0.03415722352334526 1.5253200702911505 0.3686001085758804</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G4" sigma-stand="2.3066657894562423" sigma-channel="2.009162902691401" sigma-noise="0.14934059247053816" total="3.0626369759340686">
-        <stand>1.4273733516605717e-07 2.3861281667505472e-05 1.0074657569143175 5.7424274029838905e-05 1.3061565157151667e-20 1.4656123418986586 1.465452285059702 0.10074657569143172</stand>
-        <channel-parameters>0.02650360374481553 1.0568407976236105 0.025062418849114684 0.03159250008151112 0.008635505163079744 1.4670141851639074 0.874808124503112</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G1" sigma-stand="6.920765459351904" sigma-channel="5.66849677260098" sigma-noise="0.15527535281058666" total="8.947232009931147">
-        <stand>4.708876884504463e-08 2.3858552087032453e-05 3.0225228955078074 5.7417705054238485e-05 1.0937266648076451e-20 4.397247213169205 4.397068385340444 0.30225228955078076</stand>
-        <channel-parameters>0.026830345653893868 3.0993394120059037 0.0240246814417353 0.009188009872988795 0.03219978583405835 4.430185689991053 1.7020538545750103</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G2" sigma-stand="6.92113858023663" sigma-channel="5.479352195026586" sigma-noise="0.15443319089880647" total="8.828890606097335">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 3.0228444172500946 5.742826644361426e-05 1.2487430424969176e-20 4.39668353154479 4.397996010890213 0.3022844417250094</stand>
-        <channel-parameters>0.02711767157871658 3.0529647143319507 0.024084285733903168 0.0338355945298537 0.009026583546653992 4.533148498357551 0.388239455010053</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G3" sigma-stand="6.920574965839517" sigma-channel="5.60479770215506" sigma-noise="0.15308884479350324" total="8.90682610890588">
-        <stand>8.539681957465856e-08 2.3862462950600648e-05 3.0227814371138177 5.742711689155563e-05 3.203671805578299e-20 4.396223172513042 4.397612986458816 0.3022781437113817</stand>
-        <channel-parameters>0.026735007063671656 3.0395391393381077 0.02360316666661352 0.008725405897191573 0.034157223523345256 4.577017250596639 1.106054913441868</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G4" sigma-stand="6.92149010632044" sigma-channel="6.027277451840051" sigma-noise="0.14934059247053816" total="9.179183045669735">
-        <stand>1.4273733516605717e-07 2.3861281667505472e-05 3.022871176487521 5.742427402983892e-05 6.114534897743528e-21 4.397847095242024 4.39736723094179 0.30228711764875205</stand>
-        <channel-parameters>0.02650360374481553 3.171249372524568 0.025062418849114684 0.03159250008151112 0.008635505163079746 4.402054008127412 2.62502727307557</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G1" sigma-stand="6.920016084759172" sigma-channel="5.667840321360519" sigma-noise="0.15527535281058666" total="8.94623646887093">
-        <stand>4.708876884504463e-08 2.3858552087032453e-05 3.0222859807979514 5.7417705054238506e-05 1.0937266648076451e-20 4.396739742445391 4.39656087998742 0.30222859807979513</stand>
-        <channel-parameters>0.026830345653893868 3.098977565877421 0.0240246814417353 0.009188009872988795 0.03219978583405835 4.429674362270963 1.7018574265691069</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G2" sigma-stand="6.920602427445054" sigma-channel="5.47872255838691" sigma-noise="0.15443319089880647" total="8.828079544328267">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 3.02308130163899 5.742826644361424e-05 1.2487430424969176e-20 4.396177946757514 4.3974932238095965 0.302308130163899</stand>
-        <channel-parameters>0.02711767157871658 3.052609840100504 0.024084285733903168 0.0338355945298537 0.009026583546653992 4.532630260393295 0.38819481045902615</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G3" sigma-stand="6.920035396015244" sigma-channel="5.604153657484751" sigma-noise="0.15308884479350324" total="8.906001588434833">
-        <stand>8.539681957465856e-08 2.3862462950600648e-05 3.023018296688147 5.742711689155563e-05 2.1013331197879165e-20 4.395717219148921 4.397105182865407 0.30230182966881464</stand>
-        <channel-parameters>0.026735007063671656 3.0391937246066028 0.02360316666661352 0.008725405897191573 0.034157223523345256 4.576488730735047 1.1059276195847547</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G4" sigma-stand="6.920743738057906" sigma-channel="6.0265855531562345" sigma-noise="0.14934059247053816" total="9.17816593497517">
-        <stand>1.4273733516605717e-07 2.3861281667505472e-05 3.022634229389752 5.742427402983892e-05 3.9184695471455e-20 4.397342060468999 4.396862043060448 0.3022634229389751</stand>
-        <channel-parameters>0.02650360374481553 3.170885882697701 0.025062418849114684 0.03159250008151112 0.008635505163079746 4.401548281809568 2.6247258232924535</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G1" sigma-stand="13.841156224981214" sigma-channel="11.336345340217694" sigma-noise="0.15527535281058666" total="17.89174227827469">
-        <stand>4.708876884504463e-08 2.3858552087032457e-05 6.0449273206694345 5.741770505423849e-05 2.1874533296152902e-20 8.794240690976503 8.793883018004378 0.6044927320669434</stand>
-        <channel-parameters>0.026830345653893868 6.198497900947565 0.024024681441735297 0.009188009872988795 0.032199785834058345 8.860115716122062 3.4040094951470694</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G2" sigma-stand="13.842009081867303" sigma-channel="10.95804164817028" sigma-noise="0.15443319089880647" total="17.655133581935385">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 6.045807289684226 5.742826644361427e-05 1.395147399203453e-20 8.793114270695943 8.79574062824012 0.6045807289684225</stand>
-        <channel-parameters>0.02711767157871658 6.105751991548177 0.024084285733903164 0.0338355945298537 0.009026583546653992 9.066037877732976 0.7764565877445927</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G3" sigma-stand="13.840880144508299" sigma-channel="11.208936862864942" sigma-noise="0.15308884479350324" total="17.811054571943146">
-        <stand>8.539681957465858e-08 2.3862462950600648e-05 6.0456813170030275 5.7427116891555616e-05 8.956501822046858e-21 8.792193368344023 8.794972071120926 0.6045681317003028</stand>
-        <channel-parameters>0.026735007063671663 6.078905571310463 0.02360316666661352 0.008725405897191573 0.034157223523345256 9.153770241262482 2.2120461799551796</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G4" sigma-stand="13.842607022090677" sigma-channel="12.05390989858645" sigma-noise="0.14934059247053816" total="18.355838733869778">
-        <stand>1.4273733516605714e-07 2.386128166750547e-05 6.0456238664331305 5.742427402983892e-05 1.2056829375832308e-21 8.795441673097537 8.79448186794291 0.604562386643313</stand>
-        <channel-parameters>0.02650360374481553 6.3423170001357025 0.025062418849114688 0.03159250008151111 0.008635505163079744 8.803855153095903 5.249903821259582</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G1" sigma-stand="13.840406861849493" sigma-channel="11.335688870447184" sigma-noise="0.15527535281058666" total="17.890746622326894">
-        <stand>4.708876884504463e-08 2.3858552087032457e-05 6.044690431942084 5.741770505423849e-05 1.0851146438249078e-20 8.79373322025269 8.793375512651354 0.6044690431942082</stand>
-        <channel-parameters>0.026830345653893868 6.1981360548190825 0.024024681441735297 0.009188009872988795 0.032199785834058345 8.859604388401971 3.4038130671411655</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G2" sigma-stand="13.841472917614515" sigma-channel="10.957411991538162" sigma-noise="0.15443319089880647" total="17.654322408175613">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 6.0460441480939435 5.742826644361425e-05 2.9280871341307034e-21 8.792608685908666 8.795237841159501 0.6046044148093941</stand>
-        <channel-parameters>0.02711767157871658 6.105397117316732 0.024084285733903164 0.0338355945298537 0.009026583546653992 9.065519639768718 0.7764119431935659</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G3" sigma-stand="13.840340563223313" sigma-channel="11.20829279885776" sigma-noise="0.15308884479350324" total="17.81022994139412">
-        <stand>8.539681957465858e-08 2.3862462950600648e-05 6.0459181506009 5.7427116891555616e-05 1.997988867995068e-20 8.791687414979899 8.794464267527518 0.6045918150600899</stand>
-        <channel-parameters>0.026735007063671663 6.07856015657896 0.02360316666661352 0.008725405897191573 0.034157223523345256 9.153241721400889 2.2119188860980663</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G4" sigma-stand="13.841860665290838" sigma-channel="12.053217982735742" sigma-noise="0.14934059247053816" total="18.354821519950267">
-        <stand>1.4273733516605714e-07 2.3861281667505472e-05 6.045386945321416 5.742427402983892e-05 1.2229069795487056e-20 8.794936638324511 8.793976680061569 0.6045386945321415</stand>
-        <channel-parameters>0.02650360374481553 6.341953510308832 0.025062418849114688 0.03159250008151111 0.008635505163079744 8.803349426778059 5.249602371476464</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G1" sigma-stand="23.068343906759615" sigma-channel="18.89357630339984" sigma-noise="0.15527535281058666" total="29.818447755845973">
-        <stand>4.708876884504463e-08 2.385855208703246e-05 10.07479987407692 5.741770505423848e-05 2.0094715626387183e-21 14.656898661386233 14.656302528222955 1.0074799874076916</stand>
-        <channel-parameters>0.026830345653893865 10.330709219536448 0.024024681441735293 0.009188009872988796 0.032199785834058345 14.766689084296742 5.673283682576482</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G2" sigma-stand="23.06983642578885" sigma-channel="18.263069151446434" sigma-noise="0.15443319089880647" total="29.42415499472533">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 10.076424466402697 5.7428266443614276e-05 1.435336830456227e-21 14.655021922897479 14.659400118039992 1.0076424466402698</stand>
-        <channel-parameters>0.02711767157871658 10.176135027836478 0.024084285733903164 0.0338355945298537 0.009026583546653994 15.10989038356687 1.2940794313906452</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G3" sigma-stand="23.067953724495396" sigma-channel="18.681227095312654" sigma-noise="0.15308884479350324" total="29.684038994323277">
-        <stand>8.539681957465856e-08 2.386246295060065e-05 10.076214503660195 5.742711689155563e-05 5.7413473218249085e-22 14.653486962785333 14.658117517337077 1.0076214503660192</stand>
-        <channel-parameters>0.02673500706367166 10.131394147273607 0.02360316666661352 0.008725405897191575 0.03415722352334526 15.256107562150277 3.686701201972929</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G4" sigma-stand="23.070762904053577" sigma-channel="20.08951285860564" sigma-noise="0.14934059247053816" total="30.59200762427493">
-        <stand>1.4273733516605717e-07 2.386128166750547e-05 10.075960772884079 5.742427402983892e-05 1.7224041965474727e-21 14.658901110238222 14.657301383944404 1.0075960772884078</stand>
-        <channel-parameters>0.02650360374481553 10.570407170283877 0.025062418849114688 0.03159250008151112 0.008635505163079744 14.672923346387226 8.749739218838265</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G1" sigma-stand="23.067594570796825" sigma-channel="18.892919829676053" sigma-noise="0.15527535281058666" total="29.817452094510223">
-        <stand>4.708876884504463e-08 2.385855208703246e-05 10.07456304694228 5.741770505423848e-05 2.0094715626387183e-21 14.656391190662422 14.655795022869928 1.0074563046942278</stand>
-        <channel-parameters>0.026830345653893865 10.330347373407967 0.024024681441735293 0.009188009872988796 0.032199785834058345 14.766177756576651 5.673087254570578</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G2" sigma-stand="23.0693002343674" sigma-channel="18.262439490549017" sigma-noise="0.15443319089880647" total="29.4233437776844">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 10.076661263227582 5.742826644361426e-05 2.8706736609124542e-22 14.6545163381102 14.658897330959377 1.0076661263227584</stand>
-        <channel-parameters>0.02711767157871658 10.175780153605036 0.024084285733903164 0.0338355945298537 0.009026583546653994 15.109372145602617 1.2940347868396187</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G3" sigma-stand="23.067414116042933" sigma-channel="18.68058302718004" sigma-noise="0.15308884479350324" total="29.68321432107352">
-        <stand>8.539681957465856e-08 2.386246295060065e-05 10.076451275679686 5.742711689155563e-05 8.612020982737364e-22 14.65298100942121 14.657609713743668 1.0076451275679685</stand>
-        <channel-parameters>0.02673500706367166 10.131048732542101 0.02360316666661352 0.008725405897191575 0.03415722352334526 15.25557904228868 3.686573908115815</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G4" sigma-stand="23.07001657442666" sigma-channel="20.088820939092503" sigma-noise="0.14934059247053816" total="30.590990406977703">
-        <stand>1.4273733516605717e-07 2.386128166750547e-05 10.0757239133735 5.742427402983892e-05 9.186155714919854e-21 14.658396075465193 14.656796196063064 1.00757239133735</stand>
-        <channel-parameters>0.02650360374481553 10.570043680457015 0.025062418849114688 0.03159250008151112 0.008635505163079744 14.672417620069382 8.749437769055147</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G1" sigma-stand="2.3801712935057755" sigma-channel="1.663878548631003" sigma-noise="0.15527535281058666" total="2.9082327359091846">
-        <stand>1.2541202884403648e-08 5.702292340926189e-06 0.24095382695238457 1.3723068297270968e-05 3.645755549358817e-21 2.0430569504549907 1.1968685597071391 0.02409538269523846</stand>
-        <channel-parameters>0.026830345653893865 0.2469487498373154 0.005741997941813848 0.006986373024539506 0.03989874407804009 1.2058829886959415 1.1184635890124583</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G2" sigma-stand="1.8836469775609377" sigma-channel="1.8813096667915303" sigma-noise="0.15443319089880647" total="2.6667023847607934">
-        <stand>1.337527630179573e-07 3.32603799292728e-05 1.404449066890615 8.004403107969296e-05 1.518586366622688e-20 0.35046867987178515 1.197119743252632 0.14044490668906146</stand>
-        <channel-parameters>0.02711767157871658 1.4185807164283073 0.03356889272827968 0.013324984301278866 0.021600571153453253 1.2339077964241727 0.04381763016198218</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G3" sigma-stand="1.8835023756562703" sigma-channel="1.8880429962823864" sigma-noise="0.15308884479350324" total="2.67127755003369">
-        <stand>6.411486273713088e-08 3.3258546785603224e-05 1.4043708408720628 8.00396194581428e-05 3.329981446658447e-21 0.35035951412043675 1.1970168625282638 0.1404370840872063</stand>
-        <channel-parameters>0.02673500706367166 1.41229063027054 0.03289714999223063 0.02088118600828896 0.01345109168799348 1.2458501568731073 0.12483981417500002</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G4" sigma-stand="2.380436459018643" sigma-channel="2.1159367324475347" sigma-noise="0.14934059247053816" total="3.188411611399227">
-        <stand>1.6686830592818204e-07 5.7026374658862625e-06 0.2409692485084266 1.3723898870856994e-05 1.3061565157151667e-20 2.0433167529882743 1.1969492644418118 0.024096924850842655</stand>
-        <channel-parameters>0.02650360374481553 0.2526620928565702 0.005989698738996404 0.039145989167806754 0.006567789537692012 1.1982249901682105 1.7249038041759595</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G1" sigma-stand="2.3793223757805957" sigma-channel="1.6633024643181726" sigma-noise="0.15527535281058666" total="2.9072083672980127">
-        <stand>1.2541202884403648e-08 5.702292340926189e-06 0.2406236270792247 1.3723068297270976e-05 3.645755549358817e-21 2.042350025748229 1.196454183321592 0.024062362707922464</stand>
-        <channel-parameters>0.026830345653893865 0.24685902330673978 0.005741997941813848 0.006986373024539506 0.03989874407804009 1.2054654913607525 1.118076519019165</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G2" sigma-stand="1.8834061245239362" sigma-channel="1.88065982227965" sigma-noise="0.15443319089880647" total="2.6660738188359274">
-        <stand>1.337527630179573e-07 3.32603799292728e-05 1.4045057097777112 8.004403107969296e-05 1.1511401380258942e-20 0.3503469924066747 1.1967092193203737 0.14045057097777108</stand>
-        <channel-parameters>0.02711767157871658 1.4180874126959724 0.03356889272827968 0.013324984301278866 0.021600571153453253 1.2334846568982503 0.043802736616957515</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G3" sigma-stand="1.8832591979010254" sigma-channel="1.8873940813857941" sigma-noise="0.15308884479350324" total="2.670647453208519">
-        <stand>6.411486273713088e-08 3.3258546785603224e-05 1.4044274662354157 8.00396194581428e-05 1.8027830590530213e-20 0.35023934516626215 1.1966022426304623 0.1404427466235416</stand>
-        <channel-parameters>0.02673500706367166 1.4118076445137913 0.03289714999223063 0.02088118600828896 0.01345109168799348 1.2454186222131631 0.12479627362303441</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G4" sigma-stand="2.3795894915294973" sigma-channel="2.1152072877446546" sigma-noise="0.14934059247053816" total="3.1872951904216777">
-        <stand>1.6686830592818204e-07 5.702637465886261e-06 0.24063900654425313 1.3723898870856994e-05 1.6334133130591866e-20 2.0426109954337703 1.1965367802639701 0.024063900654425308</stand>
-        <channel-parameters>0.02650360374481553 0.25257617869586263 0.005989698738996404 0.039145989167806754 0.006567789537692012 1.1978120663588043 1.7243084225100105</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G1" sigma-stand="7.139664953588706" sigma-channel="4.989140916954398" sigma-noise="0.15527535281058666" total="8.711512680006948">
-        <stand>1.2541202884403648e-08 5.702292340926188e-06 0.7225312756194147 1.3723068297270976e-05 2.1960653505980276e-20 6.128463926658211 3.590191302735871 0.07225312756194145</stand>
-        <channel-parameters>0.026830345653893868 0.7407565229813704 0.005741997941813847 0.006986373024539509 0.039898744078040074 3.6172314687526357 3.355003697044081</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G2" sigma-stand="5.650700052267756" sigma-channel="5.64150233554346" sigma-noise="0.15443319089880647" total="7.986288831058661">
-        <stand>1.3375276301795732e-07 3.326037992927281e-05 4.2134038444791875 8.004403107969295e-05 2.3510817282873e-20 1.051284352150245 3.5909487058256384 0.4213403844479187</stand>
-        <channel-parameters>0.02711767157871658 4.255248845552586 0.03356889272827968 0.013324984301278863 0.021600571153453256 3.701300249746596 0.13143799694092184</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G3" sigma-stand="5.650263921500082" sigma-channel="5.661774901602297" sigma-noise="0.15308884479350324" total="8.00028834564226">
-        <stand>6.411486273713088e-08 3.325854678560322e-05 4.213169148899503 8.00396194581428e-05 2.3769177912355124e-20 1.0509583734071357 3.5906359676869903 0.4213169148899502</stand>
-        <channel-parameters>0.026735007063671656 4.236388905054872 0.032897149992230625 0.020881186008288956 0.01345109168799348 3.737118935959378 0.3744759019730344</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G4" sigma-stand="7.140462400347141" sigma-channel="6.345622363908619" sigma-noise="0.14934059247053816" total="9.55381751388773">
-        <stand>1.6686830592818212e-07 5.702637465886259e-06 0.7225774981958433 1.3723898870857003e-05 6.114534897743528e-21 6.1292445014103185 3.590435309147594 0.07225774981958431</stand>
-        <channel-parameters>0.02650360374481553 0.7579003644090032 0.005989698738996403 0.03914598916780676 0.006567789537692012 3.5942620466952238 5.174116030861929</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G1" sigma-stand="7.138816036958955" sigma-channel="4.988564611074618" sigma-noise="0.15527535281058666" total="8.710486882120819">
-        <stand>1.2541202884403648e-08 5.702292340926187e-06 0.7222010864754129 1.3723068297270976e-05 1.0937266648076451e-20 6.12775700195145 3.5897769263503236 0.07222010864754129</stand>
-        <channel-parameters>0.026830345653893868 0.7406667964507951 0.005741997941813847 0.006986373024539509 0.039898744078040074 3.6168139714174465 3.3546166270507887</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G2" sigma-stand="5.650459197843445" sigma-channel="5.640852286336109" sigma-noise="0.15443319089880647" total="7.9856592259630075">
-        <stand>1.3375276301795732e-07 3.326037992927281e-05 4.2134604855257916 8.004403107969296e-05 2.0754970568397045e-20 1.0511626646851346 3.5905381818933786 0.42134604855257907</stand>
-        <channel-parameters>0.02711767157871658 4.254755541820252 0.03356889272827968 0.013324984301278863 0.021600571153453256 3.700877110220673 0.1314231033958972</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G3" sigma-stand="5.6500207423579" sigma-channel="5.6611257912478115" sigma-noise="0.15308884479350324" total="7.999657230644691">
-        <stand>6.411486273713088e-08 3.325854678560322e-05 4.213225772422933 8.00396194581428e-05 2.6525024626831077e-20 1.0508382044529612 3.590221347789188 0.4213225772422932</stand>
-        <channel-parameters>0.026735007063671656 4.235905919298122 0.032897149992230625 0.020881186008288956 0.01345109168799348 3.736687401299434 0.3744323614210689</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G4" sigma-stand="7.139615433953511" sigma-channel="6.344892751541138" sigma-noise="0.14934059247053816" total="9.552699889867048">
-        <stand>1.6686830592818212e-07 5.702637465886262e-06 0.7222472669621958 1.3723898870856998e-05 2.816130861355118e-20 6.128538743855814 3.590022824969751 0.07222472669621957</stand>
-        <channel-parameters>0.02650360374481553 0.7578144502482956 0.005989698738996403 0.03914598916780676 0.006567789537692012 3.593849122885819 5.17352064919598</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G1" sigma-stand="14.278905445389311" sigma-channel="9.977633849059217" sigma-noise="0.15527535281058666" total="17.420230434166225">
-        <stand>1.2541202884403647e-08 5.702292340926187e-06 1.4448974385608593 1.3723068297270983e-05 2.1874533296152902e-20 12.256574390963044 7.18017541727897 0.1444897438560859</stand>
-        <channel-parameters>0.026830345653893868 1.4814681826974532 0.005741997941813848 0.006986373024539508 0.039898744078040074 7.234254188837676 6.709813859091517</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G2" sigma-stand="11.301279674399098" sigma-channel="11.282346425698526" sigma-noise="0.15443319089880647" total="15.96978749886515">
-        <stand>1.337527630179573e-07 3.3260379929272806e-05 8.426836012587597 8.004403107969296e-05 1.8085244063748462e-20 2.1025078605679353 7.181692149685146 0.8426836012587596</stand>
-        <channel-parameters>0.02711767157871658 8.510251039239007 0.03356889272827969 0.013324984301278868 0.021600571153453253 7.402388929730231 0.2628685471093313</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G3" sigma-stand="11.300406250441286" sigma-channel="11.322905466394053" sigma-noise="0.15308884479350324" total="15.997837535751794">
-        <stand>6.411486273713086e-08 3.325854678560321e-05 8.42636661266568 8.00396194581428e-05 1.7224041965474725e-20 2.101856662337184 7.181064625425079 0.842636661266568</stand>
-        <channel-parameters>0.026735007063671663 8.472536317231368 0.03289714999223064 0.02088118600828896 0.01345109168799348 7.474022104588784 0.748930033670086</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G4" sigma-stand="14.280501314021063" sigma-channel="12.69060643152275" sigma-noise="0.14934059247053816" total="19.105143600405714">
-        <stand>1.6686830592818212e-07 5.70263746588626e-06 1.4449898626665856 1.3723898870857003e-05 2.325245665339088e-20 12.258136124043386 7.180664376206265 0.14449898626665852</stand>
-        <channel-parameters>0.02650360374481553 1.5157577717376527 0.005989698738996402 0.03914598916780676 0.006567789537692012 7.188317631485746 10.347934370890883</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G1" sigma-stand="14.278056532460113" sigma-channel="9.977057522394427" sigma-noise="0.15527535281058666" total="17.419204504927446">
-        <stand>1.2541202884403647e-08 5.702292340926188e-06 1.4445672856287965 1.3723068297270971e-05 3.289792015405673e-20 12.255867466256277 7.179761040893419 0.1444567285628796</stand>
-        <channel-parameters>0.026830345653893868 1.4813784561668784 0.005741997941813848 0.006986373024539508 0.039898744078040074 7.2338366915024865 6.709426789098224</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G2" sigma-stand="11.301038815296412" sigma-channel="11.281696357291056" sigma-noise="0.15443319089880647" total="15.969157792864394">
-        <stand>1.337527630179573e-07 3.3260379929272806e-05 8.42689264742236 8.004403107969296e-05 1.6707320706510482e-20 2.102386173102824 7.181281625752888 0.8426892647422358</stand>
-        <channel-parameters>0.02711767157871658 8.509757735506671 0.03356889272827969 0.013324984301278868 0.021600571153453253 7.401965790204308 0.26285365356430673</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G3" sigma-stand="11.300163066622071" sigma-channel="11.322256337706332" sigma-noise="0.15308884479350324" total="15.997206321835726">
-        <stand>6.411486273713086e-08 3.325854678560322e-05 8.426423229979191 8.00396194581428e-05 1.8601965322712703e-20 2.10173649338301 7.180650005527277 0.842642322997919</stand>
-        <channel-parameters>0.026735007063671663 8.472053331474617 0.03289714999223064 0.02088118600828896 0.01345109168799348 7.473590569928839 0.7488864931181204</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G4" sigma-stand="14.279654351328286" sigma-channel="12.689876803430785" sigma-noise="0.14934059247053816" total="19.10402586608956">
-        <stand>1.6686830592818212e-07 5.702637465886262e-06 1.444659667649493 1.3723898870857006e-05 1.2229069795487056e-20 12.25743036648888 7.180251892028426 0.14446596676494922</stand>
-        <channel-parameters>0.02650360374481553 1.5156718575769448 0.005989698738996402 0.03914598916780676 0.006567789537692012 7.18790470767634 10.347338989224934</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G1" sigma-stand="23.797892766375796" sigma-channel="16.629069695032264" sigma-noise="0.15527535281058666" total="29.03256394942328">
-        <stand>1.2541202884403648e-08 5.702292340926189e-06 2.4080523037030517 1.3723068297270963e-05 3.1577410270036996e-21 20.427388343369486 11.966820903336432 0.2408052303703051</stand>
-        <channel-parameters>0.026830345653893865 2.469083728985564 0.005741997941813848 0.006986373024539507 0.039898744078040074 12.056951148951063 11.182894075154765</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G2" sigma-stand="18.835385841304518" sigma-channel="18.803575538039215" sigma-noise="0.15443319089880647" total="26.615222381487115">
-        <stand>1.3375276301795732e-07 3.3260379929272806e-05 14.044745573286978 8.004403107969296e-05 3.4448083930949455e-21 3.5041392051248543 11.969350074831157 1.4044745573286972</stand>
-        <channel-parameters>0.02711767157871658 14.183587297487568 0.03356889272827968 0.013324984301278866 0.021600571153453256 12.337173836375078 0.4381092806672109</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G3" sigma-stand="18.833929359778715" sigma-channel="18.871179031039716" sigma-noise="0.15308884479350324" total="26.66199034852965">
-        <stand>6.411486273713089e-08 3.325854678560322e-05 14.043963234241089 8.00396194581428e-05 2.583606294821209e-21 3.503054380910582 11.968302835742533 1.4043963234241086</stand>
-        <channel-parameters>0.02673500706367166 14.12073286680003 0.03289714999223063 0.02088118600828896 0.013451091687993478 12.456559662761324 1.2482022092661549</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G4" sigma-stand="23.800553197506098" sigma-channel="21.150670266523058" sigma-noise="0.14934059247053816" total="31.840846217446224">
-        <stand>1.668683059281821e-07 5.702637465886264e-06 2.4082063298454472 1.3723898870856988e-05 2.8706736609124542e-22 20.429991620887474 11.967636465617833 0.2408206329845447</stand>
-        <channel-parameters>0.02650360374481553 2.526234314842517 0.005989698738996403 0.039145989167806754 0.006567789537692012 11.980391744539775 17.246358824262824</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G1" sigma-stand="23.79704386221915" sigma-channel="16.628493363933046" sigma-noise="0.15527535281058666" total="29.031537998699587">
-        <stand>1.2541202884403648e-08 5.702292340926191e-06 2.4077222366130413 1.3723068297270971e-05 2.870673660912454e-21 20.42668141866272 11.966406526950884 0.2407722236613041</stand>
-        <channel-parameters>0.026830345653893865 2.4689940024549877 0.005741997941813848 0.006986373024539507 0.039898744078040074 12.056533651615876 11.18250700516147</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G2" sigma-stand="18.835144971111777" sigma-channel="18.802925465535502" sigma-noise="0.15443319089880647" total="26.61459264681186">
-        <stand>1.3375276301795732e-07 3.32603799292728e-05 14.044802193396292 8.004403107969296e-05 2.583606294821209e-21 3.504017517659745 11.968939550898902 1.4044802193396284</stand>
-        <channel-parameters>0.02711767157871658 14.183093993755232 0.03356889272827968 0.013324984301278866 0.021600571153453256 12.336750696849156 0.4380943871221863</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G3" sigma-stand="18.833686164872628" sigma-channel="18.870529898440708" sigma-noise="0.15308884479350324" total="26.66135910637827">
-        <stand>6.411486273713089e-08 3.325854678560322e-05 14.044019836833703 8.00396194581428e-05 2.2965389287299634e-21 3.502934211956407 11.96788821584473 1.4044019836833703</stand>
-        <channel-parameters>0.02673500706367166 14.120249881043286 0.03289714999223063 0.02088118600828896 0.013451091687993478 12.456128128101382 1.2481586687141895</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G4" sigma-stand="23.799706243586567" sigma-channel="21.14994063507641" sigma-noise="0.14934059247053816" total="31.839728465563727">
-        <stand>1.668683059281821e-07 5.702637465886264e-06 2.4078762206813495 1.3723898870856986e-05 1.1769762009741063e-20 20.429285863332968 11.967223981439988 0.2407876220681349</stand>
-        <channel-parameters>0.02650360374481553 2.5261484006818105 0.005989698738996403 0.039145989167806754 0.006567789537692012 11.97997882073037 17.24576344259688</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G1" sigma-stand="1.8834254173237879" sigma-channel="1.8888573432459268" sigma-noise="0.15527535281058666" total="2.6719251114029743">
-        <stand>1.2625654311723772e-07 3.326256508860933e-05 1.4045413279460015 8.004928985792151e-05 3.3012747100493223e-21 0.3506033462946196 1.1966222809836846 0.14045413279460012</stand>
-        <channel-parameters>0.026830345653893865 1.440484794399096 0.033494175475265404 0.013502541813200328 0.02064832222851586 1.2056348550803637 0.19178064910063464</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G2" sigma-stand="1.8835772923683416" sigma-channel="1.8812674422792788" sigma-noise="0.15443319089880647" total="2.666623373511314">
-        <stand>2.2337084346805035e-07 3.326492294318217e-05 1.4046400923802123 8.00549642424328e-05 9.128742241701605e-21 0.35027180471301184 1.1968413197330006 0.14046400923802121</stand>
-        <channel-parameters>0.02711767157871658 1.418774035057788 0.03357347788175388 0.0217023070285608 0.013256867248907287 1.2336208168187346 0.04379298972204617</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G3" sigma-stand="2.3801877763691786" sigma-channel="1.4633657918626126" sigma-noise="0.15308884479350324" total="2.798244000435122">
-        <stand>9.435129399087795e-08 5.7119165831534815e-06 0.24136105418351841 1.374622988308563e-05 4.4495441744143044e-21 2.0430568402030653 1.1968186530104645 0.02413610541835184</stand>
-        <channel-parameters>0.02673500706367166 0.24255431356750784 0.00564984927905657 0.04032908784202255 0.006965722176443812 1.2456438612338612 0.7270189672372408</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G4" sigma-stand="2.3804695356394614" sigma-channel="2.115952764794363" sigma-noise="0.14934059247053816" total="3.1884469456943947">
-        <stand>8.927869860606306e-09 5.705743258018274e-06 0.24109957987006575 1.3731373232919922e-05 1.131045422399507e-20 2.0434507669142112 1.1967597401302035 0.02410995798700657</stand>
-        <channel-parameters>0.02650360374481553 0.25279879391288634 0.005992960871532092 0.0064427367776069755 0.039930168272764396 1.1980352638588672 1.7250177087209182</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G1" sigma-stand="1.8831826603785966" sigma-channel="1.888207695688382" sigma-noise="0.15527535281058666" total="2.671294755282144">
-        <stand>1.2625654311723772e-07 3.326256508860932e-05 1.4045979926298204 8.004928985792152e-05 1.799912385392109e-20 0.35048200653588946 1.1962085151938036 0.14045979926298202</stand>
-        <channel-parameters>0.026830345653893865 1.4399906729105114 0.033494175475265404 0.013502541813200328 0.02064832222851586 1.205217972939651 0.19171437767119778</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G2" sigma-stand="1.8833355785348864" sigma-channel="1.8806174173080605" sigma-noise="0.15443319089880647" total="2.6659940701563767">
-        <stand>2.2337084346805035e-07 3.3264922943182165e-05 1.4046967033751305 8.00549642424328e-05 9.128742241701605e-21 0.3501492807191717 1.1964296127704674 0.14046967033751304</stand>
-        <channel-parameters>0.02711767157871658 1.4182815527423775 0.03357347788175388 0.0217023070285608 0.013256867248907287 1.23319645790746 0.043778104676427315</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G3" sigma-stand="2.3793394096446603" sigma-channel="1.4628589280309083" sigma-noise="0.15308884479350324" total="2.797257311011654">
-        <stand>9.435129399087795e-08 5.711916583153484e-06 0.24103085427685933 1.374622988308563e-05 1.914739331828607e-20 2.0423505504698 1.196404372953286 0.02410308542768593</stand>
-        <channel-parameters>0.02673500706367166 0.2424642854765874 0.00564984927905657 0.04032908784202255 0.006965722176443812 1.2452126802786192 0.7267675394857863</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G4" sigma-stand="2.379622807317445" sigma-channel="2.1152221185152666" sigma-noise="0.14934059247053816" total="3.1873299057865068">
-        <stand>8.927869860606306e-09 5.705743258018274e-06 0.2407693161030808 1.3731373232919923e-05 1.131045422399507e-20 2.042746737389503 1.1963448121491898 0.024076931610308078</stand>
-        <channel-parameters>0.02650360374481553 0.25271464243091996 0.005992960871532092 0.0064427367776069755 0.039930168272764396 1.1976198936416487 1.7244222878181676</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G1" sigma-stand="5.65003346734902" sigma-channel="5.664192197270316" sigma-noise="0.15527535281058666" total="8.001878645978854">
-        <stand>1.2625654311723775e-07 3.326256508860932e-05 4.213680649442423 8.004928985792152e-05 1.541551755909988e-20 1.0516886991251293 3.589453077161173 0.4213680649442422</stand>
-        <channel-parameters>0.026830345653893868 4.320960261708702 0.033494175475265404 0.013502541813200326 0.02064832222851586 3.6164876831003774 0.5752756758724671</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G2" sigma-stand="5.6504901357565815" sigma-channel="5.641373383488927" sigma-noise="0.15443319089880647" total="7.986049213263772">
-        <stand>2.2337084346805035e-07 3.3264922943182165e-05 4.2139768890552824 8.005496424243282e-05 1.9118686581676947e-20 1.050692890145195 3.590112252236468 0.42139768890552826</stand>
-        <channel-parameters>0.02711767157871658 4.255829622857952 0.0335734778817539 0.021702307028560797 0.01325686724890729 3.700438091544928 0.13136408412051961</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G3" sigma-stand="7.139714953184166" sigma-channel="4.3873832470113605" sigma-noise="0.15308884479350324" total="8.381413816491687">
-        <stand>9.435129399087793e-08 5.7119165831534815e-06 0.7237529572793165 1.3746229883085634e-05 1.3348632523242915e-20 6.128464230875931 3.5900416789742144 0.07237529572793161</stand>
-        <channel-parameters>0.026735007063671656 0.7275729126116025 0.0056498492790565714 0.04032908784202253 0.0069657221764438115 3.736500402746341 2.180805473960268</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G4" sigma-stand="7.140561869375632" sigma-channel="6.3456311829824" sigma-noise="0.14934059247053816" total="9.553897714199126">
-        <stand>8.92786986060631e-09 5.705743258018274e-06 0.722968470477595 1.3731373232919925e-05 3.393136267198521e-20 6.129648271217926 3.5898642924095965 0.07229684704775947</stand>
-        <channel-parameters>0.02650360374481553 0.7583122302566929 0.005992960871532091 0.0064427367776069755 0.0399301682727644 3.5936904213593825 5.174457705260003</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G1" sigma-stand="5.64979070901571" sigma-channel="5.6635423512485765" sigma-noise="0.15527535281058666" total="8.001247243727502">
-        <stand>1.2625654311723775e-07 3.3262565088609316e-05 4.2137373122850414 8.004928985792151e-05 1.541551755909988e-20 1.0515673593663983 3.589039311371292 0.4213737312285041</stand>
-        <channel-parameters>0.026830345653893868 4.320466140220119 0.033494175475265404 0.013502541813200326 0.02064832222851586 3.616070800959666 0.5752094044430303</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G2" sigma-stand="5.650248420536348" sigma-channel="5.640723153518933" sigma-noise="0.15443319089880647" total="7.985418869343627">
-        <stand>2.2337084346805035e-07 3.3264922943182165e-05 4.214033498210744 8.00549642424328e-05 1.6362839867200988e-20 1.0505703661513555 3.589700545273936 0.4214033498210744</stand>
-        <channel-parameters>0.02711767157871658 4.255337140542543 0.0335734778817539 0.021702307028560797 0.01325686724890729 3.700013732633655 0.1313491990749008</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G3" sigma-stand="7.138866587556925" sigma-channel="4.386876128150201" sigma-noise="0.15308884479350324" total="8.380425676125942">
-        <stand>9.435129399087793e-08 5.711916583153481e-06 0.7234227681018167 1.3746229883085634e-05 2.4372019381146738e-20 6.127757941142665 3.5896273989170364 0.07234227681018164</stand>
-        <channel-parameters>0.026735007063671656 0.7274828845206829 0.0056498492790565714 0.04032908784202253 0.0069657221764438115 3.7360692217911002 2.180554046208813</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G4" sigma-stand="7.139715142149784" sigma-channel="6.344900364378037" sigma-noise="0.14934059247053816" total="9.552779467646415">
-        <stand>8.92786986060631e-09 5.705743258018273e-06 0.7226382174418443 1.3731373232919934e-05 8.612020982737364e-22 6.128944241693217 3.5894493644285834 0.07226382174418443</stand>
-        <channel-parameters>0.02650360374481553 0.7582280787747265 0.005992960871532091 0.0064427367776069755 0.0399301682727644 3.593275051142165 5.173862284357254</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G1" sigma-stand="11.299945552552304" sigma-channel="11.327734998367117" sigma-noise="0.15527535281058666" total="16.000951850407784">
-        <stand>1.2625654311723775e-07 3.326256508860932e-05 8.427389633413272 8.004928985792152e-05 1.5673878188582e-20 2.1033167283708925 7.178699271427404 0.842738963341327</stand>
-        <channel-parameters>0.026830345653893868 8.641673462673115 0.03349417547526541 0.013502541813200326 0.02064832222851586 7.232766925130398 1.1505182160302159</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G2" sigma-stand="11.300859410952254" sigma-channel="11.282088037671052" sigma-noise="0.15443319089880647" total="15.969307546863751">
-        <stand>2.233708434680503e-07 3.326492294318217e-05 8.42798208579247 8.005496424243282e-05 2.1702292876498155e-20 2.1013245182934708 7.180018650991671 0.8427982085792467</stand>
-        <channel-parameters>0.02711767157871658 8.511413004558202 0.033573477881753896 0.021702307028560797 0.01325686724890729 7.400664003634221 0.2627207257182298</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G3" sigma-stand="14.279005720079397" sigma-channel="8.774098946629215" sigma-noise="0.15308884479350324" total="16.760019477127713">
-        <stand>9.435129399087792e-08 5.711916583153482e-06 1.4473408018639113 1.3746229883085634e-05 2.669726504648583e-20 12.256575316885227 7.179876217919838 0.14473408018639114</stand>
-        <channel-parameters>0.026735007063671663 1.4551008111777457 0.0056498492790565714 0.04032908784202254 0.006965722176443812 7.472785215015062 4.361485234044808</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G4" sigma-stand="14.280700371660696" sigma-channel="12.690616325192197" sigma-noise="0.14934059247053816" total="19.105298962092796">
-        <stand>8.927869860606308e-09 5.705743258018274e-06 1.445771796327842 1.3731373232919923e-05 2.3769177912355124e-20 12.2589445276735 7.179521120828685 0.14457717963278416</stand>
-        <channel-parameters>0.02650360374481553 1.5165823847724027 0.005992960871532092 0.0064427367776069755 0.039930168272764396 7.1871731576101565 10.348617700068635</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G1" sigma-stand="11.299702789537955" sigma-channel="11.32708513373003" sigma-noise="0.15527535281058666" total="16.00032034660088">
-        <stand>1.2625654311723775e-07 3.326256508860932e-05 8.42744629004166 8.004928985792152e-05 1.4295954831344022e-20 2.1031953886121624 7.1782855056375245 0.8427446290041658</stand>
-        <channel-parameters>0.026830345653893868 8.641179341184527 0.03349417547526541 0.013502541813200326 0.02064832222851586 7.232350042989688 1.1504519446007788</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G2" sigma-stand="11.300617691055466" sigma-channel="11.281437788472475" sigma-noise="0.15443319089880647" total="15.968677101908652">
-        <stand>2.233708434680503e-07 3.326492294318217e-05 8.428038688739587 8.005496424243282e-05 1.8946446162022197e-20 2.1012019942996303 7.179606944029136 0.8428038688739585</stand>
-        <channel-parameters>0.02711767157871658 8.51092052224279 0.033573477881753896 0.021702307028560797 0.01325686724890729 7.400239644722945 0.26270584067261094</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G3" sigma-stand="14.278157358158948" sigma-channel="8.773591803839302" sigma-noise="0.15308884479350324" total="16.75903120347787">
-        <stand>9.435129399087792e-08 5.711916583153481e-06 1.4470106488983545 1.3746229883085634e-05 1.5673878188582e-20 12.255869027151961 7.17946193786266 0.14470106488983542</stand>
-        <channel-parameters>0.026735007063671663 1.4550107830868257 0.0056498492790565714 0.04032908784202254 0.006965722176443812 7.472354034059819 4.361233806293353</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G4" sigma-stand="14.279853648137895" sigma-channel="12.689885490426084" sigma-noise="0.14934059247053816" total="19.104180604907476">
-        <stand>8.927869860606308e-09 5.705743258018274e-06 1.4454415795110374 1.3731373232919925e-05 4.5815951628162773e-20 12.258240498148787 7.179106192847675 0.14454415795110367</stand>
-        <channel-parameters>0.02650360374481553 1.5164982332904362 0.005992960871532092 0.0064427367776069755 0.039930168272764396 7.186757787392939 10.348022279165882</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G1" sigma-stand="18.83316167023916" sigma-channel="18.879226337502256" sigma-noise="0.15527535281058666" total="26.667157254480554">
-        <stand>1.2625654311723775e-07 3.3262565088609316e-05 14.045668281930475 8.004928985792152e-05 8.612020982737364e-22 3.50548743403191 11.96436086378238 1.404566828193047</stand>
-        <channel-parameters>0.026830345653893865 14.402624397292326 0.03349417547526541 0.013502541813200325 0.02064832222851586 12.054472581170426 1.917508269573881</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G2" sigma-stand="18.834685115283804" sigma-channel="18.80314469113167" sigma-noise="0.15443319089880647" total="26.614422091752765">
-        <stand>2.2337084346805035e-07 3.326492294318217e-05 14.046655684661735 8.00549642424328e-05 1.7224041965474727e-21 3.5021666891578374 11.966560515998605 1.4046655684661729</stand>
-        <channel-parameters>0.02711767157871658 14.185524180158534 0.03357347788175389 0.021702307028560797 0.01325686724890729 12.334298553086608 0.43786291451517695</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G3" sigma-stand="23.798060074521842" sigma-channel="14.623181995150517" sigma-noise="0.15308884479350324" total="27.932213502840142">
-        <stand>9.435129399087792e-08 5.711916583153485e-06 2.4121245758636363 1.3746229883085627e-05 2.0094715626387183e-21 20.427390098230962 11.96632226984734 0.24121245758636364</stand>
-        <channel-parameters>0.02673500706367166 2.425138009265936 0.0056498492790565714 0.04032908784202254 0.006965722176443813 12.454498298040022 7.269058247490862</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G4" sigma-stand="23.80088503995949" sigma-channel="21.150683814498958" sigma-noise="0.14934059247053816" total="31.84110326478709">
-        <stand>8.927869860606308e-09 5.705743258018275e-06 2.4095095453448034 1.3731373232919913e-05 6.602549420098645e-21 20.431339536280927 11.965730225387475 0.24095095453448026</stand>
-        <channel-parameters>0.02650360374481553 2.5276092574600146 0.005992960871532091 0.006442736777606976 0.0399301682727644 11.978483472611186 17.247497693146805</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G1" sigma-stand="18.832918896128444" sigma-channel="18.878576468893698" sigma-noise="0.15527535281058666" total="26.66652572187103">
-        <stand>1.2625654311723775e-07 3.3262565088609316e-05 14.045724923827745 8.004928985792152e-05 1.7224041965474727e-21 3.505366094273181 11.9639470979925 1.404572492382774</stand>
-        <channel-parameters>0.026830345653893865 14.402130275803746 0.03349417547526541 0.013502541813200325 0.02064832222851586 12.05405569902972 1.9174419981444442</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G2" sigma-stand="18.83444338430128" sigma-channel="18.802494437830777" sigma-noise="0.15443319089880647" total="26.61379161809829">
-        <stand>2.2337084346805035e-07 3.3264922943182165e-05 14.046712272891694 8.005496424243282e-05 8.612020982737364e-22 3.5020441651639986 11.966148809036076 1.404671227289169</stand>
-        <channel-parameters>0.02711767157871658 14.185031697843122 0.03357347788175389 0.021702307028560797 0.01325686724890729 12.333874194175337 0.4378480294695581</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G3" sigma-stand="23.797211721388713" sigma-channel="14.622674847255368" sigma-noise="0.15308884479350324" total="27.931225207562154">
-        <stand>9.435129399087792e-08 5.711916583153482e-06 2.41179450874014 1.3746229883085622e-05 1.7224041965474727e-21 20.426683808497692 11.96590798979016 0.2411794508740141</stand>
-        <channel-parameters>0.02673500706367166 2.425047981175016 0.0056498492790565714 0.04032908784202254 0.006965722176443813 12.454067117084783 7.2688068197394085</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G4" sigma-stand="23.800038325215148" sigma-channel="21.149952976284872" sigma-noise="0.14934059247053816" total="31.83998488996706">
-        <stand>8.927869860606308e-09 5.705743258018275e-06 2.409179414386662 1.3731373232919918e-05 1.7224041965474727e-21 20.43063550675622 11.965315297406464 0.24091794143866613</stand>
-        <channel-parameters>0.02650360374481553 2.5275251059780484 0.005992960871532091 0.006442736777606976 0.0399301682727644 11.978068102393973 17.246902272244053</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G1" sigma-stand="2.3802143352670937" sigma-channel="1.6638507285514814" sigma-noise="0.15527535281058666" total="2.908252046144337">
-        <stand>2.4278499824280555e-08 5.7062973605655695e-06 0.2411237867799726 1.3732706729458777e-05 1.435336830456227e-20 2.043231095810408 1.1966222809836844 0.02411237867799726</stand>
-        <channel-parameters>0.026830345653893865 0.24712237865265252 0.005746030848783765 0.04247924515593043 0.00656713584733695 1.205634855080363 1.1185588385172345</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G2" sigma-stand="2.380370144420736" sigma-channel="1.2840778529522698" sigma-noise="0.15443319089880647" total="2.7090344345067474">
-        <stand>1.7804786274706e-07 5.71218193792022e-06 0.2413714484156361 1.374686848268194e-05 5.425573219124539e-21 2.043254781405482 1.1968413197330008 0.024137144841563613</stand>
-        <channel-parameters>0.02711767157871658 0.24362538001730719 0.005765166336831226 0.006901018863446289 0.041717660349210914 1.2336208168187348 0.25519736374873325</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G3" sigma-stand="1.8834535284352634" sigma-channel="1.888013384122194" sigma-noise="0.15308884479350324" total="2.671222178479355">
-        <stand>8.312859705551843e-08 3.326177133099998e-05 1.40450784120656 8.004737961038717e-05 8.15271319699137e-21 0.35021935882630467 1.1968186530104639 0.14045078412065595</stand>
-        <channel-parameters>0.02673500706367166 1.412427651388417 0.03290033949880342 0.012815243989971725 0.021910606889160213 1.2456438612338605 0.1247899878745616</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G4" sigma-stand="1.8836339595908664" sigma-channel="1.922909783150263" sigma-noise="0.14934059247053816" total="2.6959157146354573">
-        <stand>1.0957538944932943e-07 3.3265778122389047e-05 1.404676168426912 8.005702230644652e-05 7.607285201418004e-21 0.35070888366810116 1.196759740130204 0.14046761684269116</stand>
-        <channel-parameters>0.02650360374481553 1.4738844734475267 0.03494032199370076 0.020258904958981114 0.01269286831690371 1.1980352638588676 0.2957419489473534</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G1" sigma-stand="2.3793653336920757" sigma-channel="1.6632750250253439" sigma-noise="0.15527535281058666" total="2.9072278265108698">
-        <stand>2.4278499824280555e-08 5.7062973605655695e-06 0.24079355879138054 1.3732706729458775e-05 3.4448083930949457e-22 2.0425237393473097 1.1962085151938033 0.02407935587913805</stand>
-        <channel-parameters>0.026830345653893865 0.2470322216463921 0.005746030848783765 0.04247924515593043 0.00656713584733695 1.2052179729396508 1.1181717355505225</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G2" sigma-stand="2.3795258134704302" sigma-channel="1.283637995927384" sigma-noise="0.15443319089880647" total="2.7080840481808854">
-        <stand>1.7804786274706e-07 5.7121819379202184e-06 0.24104121625367309 1.3746868482681933e-05 5.425573219124539e-21 2.0425516888989623 1.1964296127704679 0.024104121625367316</stand>
-        <channel-parameters>0.02711767157871658 0.24354778172991398 0.005765166336831226 0.006901018863446289 0.041717660349210914 1.23319645790746 0.25510955745776176</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G3" sigma-stand="1.8832106446382342" sigma-channel="1.8873645310438079" sigma-noise="0.15308884479350324" total="2.6705923312106576">
-        <stand>8.312859705551843e-08 3.326177133099998e-05 1.4045644439334477 8.004737961038717e-05 2.2850562340863138e-20 0.35009943017573963 1.1964043729532856 0.14045644439334473</stand>
-        <channel-parameters>0.02673500706367166 1.4119444307017681 0.03290033949880342 0.012815243989971725 0.021910606889160213 1.245212680278619 0.12474646452387242</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G4" sigma-stand="1.8833905924555414" sigma-channel="1.9222435537823552" sigma-noise="0.14934059247053816" total="2.6952704903900284">
-        <stand>1.0957538944932943e-07 3.3265778122389047e-05 1.4047328502232979 8.005702230644652e-05 1.1281747487385945e-20 0.3505881948619606 1.1963448121491904 0.14047328502232972</stand>
-        <channel-parameters>0.02650360374481553 1.473373587571529 0.03494032199370076 0.020258904958981114 0.01269286831690371 1.1976198936416493 0.2956388719526782</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G1" sigma-stand="7.1397939950249905" sigma-channel="4.9888918871434855" sigma-noise="0.15527535281058666" total="8.711475821477752">
-        <stand>2.4278499824280555e-08 5.706297360565568e-06 0.72304112698629 1.3732706729458787e-05 9.98994433997534e-21 6.128985930968126 3.589453077161172 0.07230411269862894</stand>
-        <channel-parameters>0.026830345653893868 0.7412769789516973 0.0057460308487837656 0.04247924515593045 0.006567135847336951 3.6164876831003756 3.3552894125849906</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G2" sigma-stand="7.140266093082651" sigma-channel="3.8491378230439817" sigma-noise="0.15443319089880647" total="8.113144364009848">
-        <stand>1.7804786274705996e-07 5.712181937920217e-06 0.7237841077198416 1.3746868482681943e-05 1.6276719657373617e-20 6.129061251709926 3.5901122522364695 0.07237841077198413</stand>
-        <channel-parameters>0.02711767157871658 0.7307985417645284 0.005765166336831226 0.006901018863446289 0.04171766034921092 3.700438091544929 0.7655042849552283</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G3" sigma-stand="5.650117673828554" sigma-channel="5.6616666294766915" sigma-noise="0.15308884479350324" total="8.000108433380134">
-        <stand>8.31285970555184e-08 3.326177133099998e-05 4.2135801272661615 8.004737961038715e-05 2.445813959097411e-20 1.050538147828349 3.590041678974213 0.42135801272661594</stand>
-        <channel-parameters>0.026735007063671656 4.236799733478602 0.032900339498803416 0.012815243989971728 0.02191060688916021 3.7365004027463398 0.3743264402729954</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G4" sigma-stand="5.650658483872024" sigma-channel="5.766332782858635" sigma-noise="0.14934059247053816" total="8.074827408470385">
-        <stand>1.0957538944932941e-07 3.3265778122389047e-05 4.214085187998 8.005702230644652e-05 1.4554315460826143e-20 1.0520059621981632 3.5898642924095983 0.4214085187997999</stand>
-        <channel-parameters>0.02650360374481553 4.421142534466583 0.03494032199370076 0.02025890495898111 0.012692868316903708 3.5936904213593843 0.8871227698473845</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G1" sigma-stand="7.13894499454625" sigma-channel="4.9883159430334185" sigma-noise="0.15527535281058666" total="8.710450161608687">
-        <stand>2.4278499824280555e-08 5.7062973605655695e-06 0.7227109097277696 1.3732706729458787e-05 2.1013331197879165e-20 6.128278574505027 3.5890393113712906 0.07227109097277694</stand>
-        <channel-parameters>0.026830345653893868 0.7411868219454365 0.0057460308487837656 0.04247924515593045 0.006567135847336951 3.616070800959664 3.3549023096182795</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G2" sigma-stand="7.139421763229694" sigma-channel="3.848697662486059" sigma-noise="0.15443319089880647" total="8.112192454629923">
-        <stand>1.7804786274705996e-07 5.712181937920218e-06 0.7234538862880862 1.3746868482681941e-05 5.770054058434033e-21 6.128358159203406 3.5897005452739372 0.07234538862880856</stand>
-        <channel-parameters>0.02711767157871658 0.7307209434771353 0.005765166336831226 0.006901018863446289 0.04171766034921092 3.700013732633656 0.7654164786642565</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G3" sigma-stand="5.649874788644974" sigma-channel="5.661017578720544" sigma-noise="0.15308884479350324" total="7.999477567213331">
-        <stand>8.31285970555184e-08 3.326177133099998e-05 4.213636728153861 8.004737961038717e-05 1.6190599447546244e-20 1.0504182191777836 3.5896273989170355 0.421363672815386</stand>
-        <channel-parameters>0.026735007063671656 4.236316512791954 0.032900339498803416 0.012815243989971728 0.02191060688916021 3.736069221791099 0.3742829169223063</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G4" sigma-stand="5.650415115348174" sigma-channel="5.765666353548278" sigma-noise="0.14934059247053816" total="8.074181202372987">
-        <stand>1.0957538944932941e-07 3.326577812238904e-05 4.214141867952629 8.005702230644652e-05 2.0066008889778054e-20 1.0518852733920228 3.5894493644285848 0.42141418679526277</stand>
-        <channel-parameters>0.02650360374481553 4.420631648590585 0.03494032199370076 0.02025890495898111 0.012692868316903708 3.593275051142166 0.88701969285271</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G1" sigma-stand="14.27916348633644" sigma-channel="9.977104840079203" sigma-noise="0.15527535281058666" total="17.42013895738625">
-        <stand>2.4278499824280558e-08 5.706297360565568e-06 1.4459171272358085 1.3732706729458784e-05 1.997988867995068e-20 12.257618183704702 7.178699271427404 0.1445917127235808</stand>
-        <channel-parameters>0.026830345653893868 1.482508879400264 0.005746030848783766 0.04247924515593043 0.00656713584733695 7.232766925130398 6.710385273686627</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G2" sigma-stand="14.280110017757703" sigma-channel="7.697557386387367" sigma-noise="0.15443319089880647" total="16.223371457451186">
-        <stand>1.7804786274705996e-07 5.712181937920216e-06 1.4474030866160652 1.3746868482681957e-05 4.357682617265106e-20 12.257770957166594 7.180018650991671 0.1447403086616065</stand>
-        <channel-parameters>0.02711767157871658 1.4615582843853603 0.005765166336831226 0.006901018863446291 0.041717660349210914 7.400664003634224 1.5309646667649706</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G3" sigma-stand="11.300113902083156" sigma-channel="11.322685294851391" sigma-noise="0.15308884479350324" total="15.997475197064603">
-        <stand>8.31285970555184e-08 3.326177133099997e-05 8.427188558079889 8.004737961038717e-05 1.7224041965474725e-20 2.101016331331415 7.179876217919836 0.8427188558079888</stand>
-        <channel-parameters>0.026735007063671663 8.47335785661388 0.032900339498803416 0.012815243989971728 0.02191060688916021 7.472785215015059 0.7486311188706465</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G4" sigma-stand="11.301195280487155" sigma-channel="11.532007850222003" sigma-noise="0.14934059247053816" total="16.147028285038907">
-        <stand>1.0957538944932939e-07 3.3265778122389047e-05 8.428198719081369 8.005702230644652e-05 2.3596937492700374e-20 2.1039515799932555 7.179521120828688 0.8428198719081366</stand>
-        <channel-parameters>0.02650360374481553 8.842029625995167 0.03494032199370075 0.020258904958981108 0.01269286831690371 7.187173157610159 1.7741940011974318</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G1" sigma-stand="14.278314489561119" sigma-channel="9.976528873398925" sigma-noise="0.15527535281058666" total="17.41911316513455">
-        <stand>2.4278499824280558e-08 5.706297360565568e-06 1.4455869461923103 1.3732706729458784e-05 8.956501822046858e-21 12.256910827241605 7.178285505637522 0.14455869461923102</stand>
-        <channel-parameters>0.026830345653893868 1.482418722394004 0.005746030848783766 0.04247924515593043 0.00656713584733695 7.232350042989685 6.709998170719913</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G2" sigma-stand="14.27926569161177" sigma-channel="7.697117197340992" sigma-noise="0.15443319089880647" total="16.222419408081354">
-        <stand>1.7804786274705996e-07 5.712181937920218e-06 1.4470729013997898 1.374686848268194e-05 3.2553439314747235e-20 12.25706786466007 7.179606944029139 0.1447072901399789</stand>
-        <channel-parameters>0.02711767157871658 1.4614806860979672 0.005765166336831226 0.006901018863446291 0.041717660349210914 7.400239644722948 1.5308768604739993</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G3" sigma-stand="11.29987101222384" sigma-channel="11.322036225553687" sigma-noise="0.15308884479350324" total="15.996844231911705">
-        <stand>8.31285970555184e-08 3.326177133099998e-05 8.427245152760154 8.004737961038717e-05 1.5846118608236747e-20 2.10089640268085 7.179461937862658 0.8427245152760152</stand>
-        <channel-parameters>0.026735007063671663 8.47287463592723 0.032900339498803416 0.012815243989971728 0.02191060688916021 7.4723540340598165 0.7485875955199571</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G4" sigma-stand="11.300951907280924" sigma-channel="11.53134140215781" sigma-noise="0.14934059247053816" total="16.146381983477124">
-        <stand>1.0957538944932939e-07 3.3265778122389047e-05 8.42825539281989 8.005702230644652e-05 1.946316742098644e-20 2.103830891187116 7.179106192847677 0.8428255392819886</stand>
-        <channel-parameters>0.02650360374481553 8.841518740119167 0.03494032199370075 0.020258904958981108 0.01269286831690371 7.186757787392942 1.774090924202757</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G1" sigma-stand="23.798322806669088" sigma-channel="16.62817706423049" sigma-noise="0.15527535281058666" total="29.03240519359389">
-        <stand>2.4278499824280555e-08 5.706297360565572e-06 2.4097517754538345 1.3732706729458773e-05 2.870673660912454e-21 20.42912785402014 11.96436086378238 0.24097517754538336</stand>
-        <channel-parameters>0.026830345653893865 2.4708180799983537 0.005746030848783766 0.04247924515593044 0.0065671358473369515 12.054472581170424 11.18384642182214</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G2" sigma-stand="23.79990191590822" sigma-channel="12.828938441522139" sigma-noise="0.15443319089880647" total="27.037766963151142">
-        <stand>1.7804786274705996e-07 5.712181937920219e-06 2.412228373029461 1.3746868482681933e-05 4.880145223551172e-21 20.429383897775484 11.96656051599861 0.241222837302946</stand>
-        <channel-parameters>0.02711767157871658 2.4359046078798023 0.005765166336831226 0.00690101886344629 0.04171766034921092 12.334298553086612 2.551578509177961</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G3" sigma-stand="18.833442210502497" sigma-channel="18.870810797906735" sigma-noise="0.15308884479350324" total="26.661385595297382">
-        <stand>8.312859705551843e-08 3.326177133099998e-05 14.04533313571741 8.004737961038717e-05 1.1482694643649817e-21 3.5016539093355035 11.966322269847337 1.4045333135717406</stand>
-        <channel-parameters>0.02673500706367166 14.12210202079425 0.03290033949880342 0.012815243989971725 0.02191060688916021 12.454498298040019 1.2477040236675145</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G4" sigma-stand="18.83524434672899" sigma-channel="19.219675552969164" sigma-noise="0.14934059247053816" total="26.910679303483708">
-        <stand>1.0957538944932939e-07 3.326577812238905e-05 14.047016763749571 8.005702230644652e-05 2.2965389287299634e-21 3.506545737053379 11.965730225387476 1.4047016763749567</stand>
-        <channel-parameters>0.02650360374481553 14.736545748033278 0.03494032199370076 0.02025890495898111 0.012692868316903708 11.97848347261119 2.9569556429974955</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G1" sigma-stand="23.797473818673097" sigma-channel="16.627601092734892" sigma-noise="0.15527535281058666" total="29.03137937964265">
-        <stand>2.4278499824280555e-08 5.706297360565572e-06 2.409421680259698 1.373270672945877e-05 5.7413473218249085e-22 20.428420497557042 11.9639470979925 0.24094216802596974</stand>
-        <channel-parameters>0.026830345653893865 2.470727922992092 0.005746030848783766 0.04247924515593044 0.0065671358473369515 12.054055699029716 11.18345931885543</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G2" sigma-stand="23.799057598550164" sigma-channel="12.828498246397515" sigma-noise="0.15443319089880647" total="27.03681489094793">
-        <stand>1.7804786274705996e-07 5.712181937920219e-06 2.411898273663631 1.3746868482681928e-05 3.73187575918619e-21 20.42868080526896 11.966148809036076 0.24118982736636313</stand>
-        <channel-parameters>0.02711767157871658 2.43582700959241 0.005765166336831226 0.00690101886344629 0.04171766034921092 12.333874194175339 2.5514907028869893</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G3" sigma-stand="18.833199309559372" sigma-channel="18.870161724653297" sigma-noise="0.15308884479350324" total="26.660754601896738">
-        <stand>8.312859705551843e-08 3.326177133099998e-05 14.045389715682665 8.004737961038717e-05 5.7413473218249085e-22 3.501533980684939 11.965907989790159 1.4045389715682661</stand>
-        <channel-parameters>0.02673500706367166 14.121618800107605 0.03290033949880342 0.012815243989971725 0.02191060688916021 12.45406711708478 1.2476605003168255</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G4" sigma-stand="18.8350009624232" sigma-channel="19.219009100903957" sigma-noise="0.14934059247053816" total="26.91003297448131">
-        <stand>1.0957538944932939e-07 3.3265778122389047e-05 14.047073422752527 8.005702230644652e-05 3.4448083930949455e-21 3.506425048247238 11.965315297406464 1.4047073422752523</stand>
-        <channel-parameters>0.02650360374481553 14.736034862157288 0.03494032199370076 0.02025890495898111 0.012692868316903708 11.978068102393975 2.9568525660028198</channel-parameters>
+      <budget-entry position="S01" channel="G1" sigma-stand="0.0003900900835943981" sigma-channel="0.5161227496314442" sigma-noise="0.15527535281058666" total="0.5389742851452636">
+        <stand>8.832221788616837e-08 2.3866788954823823e-05 0.0 5.741958361519738e-05 0.00024362773300550872 0.0001720310691169089 0.00024362773300550872 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.0001304712297176486 0.2359945807227869 0.2850809941167936 0.267092234124581 0.00018365494529076065 0.00014964794209936506</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S01" channel="G2" sigma-stand="0.0001994836611376594" sigma-channel="0.5662448921843748" sigma-noise="0.15443319089880647" total="0.5869266804037899">
+        <stand>3.9227605571146986e-08 4.683676709003667e-05 0.0 6.189680085605315e-05 2.840519002927512e-08 0.00018376297559821348 2.840519002927512e-08 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00025680114650510175 0.26523410079437826 0.29763975203275866 0.29710998273994305 2.1622388279407947e-08 3.940862217206928e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S01" channel="G3" sigma-stand="0.0003902985504109734" sigma-channel="0.5154869288924161" sigma-noise="0.15308884479350324" total="0.5377388962982896">
+        <stand>9.73424862762894e-09 2.3856973124312122e-05 0.0 5.742835247215843e-05 0.00024366278413501165 0.00017240267625237245 0.00024366278413501165 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00012680858059467575 0.2343971475942196 0.2661531548722482 0.28557377976799264 0.0001886633109152908 0.00010749040287396035</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S01" channel="G4" sigma-stand="0.000559264060117918" sigma-channel="0.5739735378096922" sigma-noise="0.14934059247053816" total="0.5930839295087286">
+        <stand>8.71589003964418e-08 8.947412312123196e-07 0.0 0.0001767482987245797 1.9418962270732205e-08 0.0005305992074294947 1.9418962270732205e-08 0.0</stand>
+        <channel-parameters>0.2728685154617865 5.97618951150045e-06 0.2897105557662617 0.29053224728867094 0.29435878478651656 1.4414021497954445e-08 0.00032912268745240923</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G1" sigma-stand="0.0001767320359867496" sigma-channel="0.516122726338036" sigma-noise="0.15527535281058666" total="0.5389741506485">
+        <stand>8.832221788616837e-08 8.935764275577355e-07 0.0 0.0001767295534622026 2.5041381381899463e-08 2.6446792738487084e-07 2.5041381381899463e-08 0.0</stand>
+        <channel-parameters>0.2409973914255752 3.5735130863474584e-06 0.2359945807227869 0.2850809941167936 0.267092234124581 1.887705258741553e-08 0.00022156060492331263</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G2" sigma-stand="0.0004993858875680793" sigma-channel="0.5662448834053465" sigma-noise="0.15443319089880647" total="0.586926850484953">
+        <stand>3.9227605571146986e-08 2.385869542322915e-05 0.0 5.7438404634050903e-05 0.00024367590499443435 0.00035603646181175995 0.00024367590499443435 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00013160925028802368 0.26523410079437826 0.29763975203275866 0.29710998273994305 0.00018548916682815936 7.635760121127221e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G3" sigma-stand="7.761777237115672e-05" sigma-channel="0.5154869316357884" sigma-noise="0.15308884479350324" total="0.5377387628877129">
+        <stand>9.73424862762894e-09 4.683303039544622e-05 0.0 6.189639137759942e-05 2.016146694255683e-08 1.4723636049590972e-07 2.016146694255683e-08 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00025086220371240336 0.2343971475942196 0.2661531548722482 0.28557377976799264 1.5610628105539254e-08 5.5901228366651184e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G4" sigma-stand="0.0005009623297416242" sigma-channel="0.5739735316521919" sigma-noise="0.14934059247053816" total="0.5930838714380935">
+        <stand>8.71589003964418e-08 2.3869521271319652e-05 0.0 5.743018809580081e-05 0.0002436499803895526 0.0003582801163689971 0.0002436499803895526 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00013855056323340008 0.2897105557662617 0.29053224728867094 0.29435878478651656 0.0001808529213017915 0.00022222721776562885</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G1" sigma-stand="0.0003903269545434402" sigma-channel="0.5161227496291372" sigma-noise="0.15527535281058666" total="0.538974285314545">
+        <stand>8.832221788616837e-08 2.3862066817118552e-05 0.0 5.744410774766515e-05 0.00024362773300550872 0.00017256000497167866 0.00024362773300550872 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00013044514592585387 0.2359945807227869 0.2850809941167936 0.267092234124581 0.00018365494529076065 0.0001496627237280208</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G2" sigma-stand="0.0005570917915095163" sigma-channel="0.566244843952696" sigma-noise="0.15443319089880647" total="0.5869268643582984">
+        <stand>3.9227605571146986e-08 8.859802188633969e-07 0.0 0.00017674579166508412 2.8405190029245275e-08 0.0005283099480253065 2.8405190029245275e-08 0.0</stand>
+        <channel-parameters>0.27096183931869766 6.4465377944462285e-06 0.26523410079437826 0.29763975203275866 0.29710998273994305 2.162238827938523e-08 0.00011329796700296876</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G3" sigma-stand="0.00039016589209966713" sigma-channel="0.5154869288956863" sigma-noise="0.15308884479350324" total="0.5377388962051555">
+        <stand>9.73424862762894e-09 2.3860775040100673e-05 0.0 5.7408607455759254e-05 0.00024366278413501165 0.00017210820353138069 0.00024366278413501165 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00012682910811263903 0.2343971475942196 0.2661531548722482 0.28557377976799264 0.0001886633109152908 0.00010748186626148749</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G4" sigma-stand="0.00020150265048388634" sigma-channel="0.5739735190328313" sigma-noise="0.14934059247053816" total="0.5930836818811503">
+        <stand>8.71589003964418e-08 4.684063941224749e-05 0.0 6.186890468424795e-05 1.9418962270702367e-08 0.00018596102530849952 1.9418962270702367e-08 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00027110380622022824 0.2897105557662617 0.29053224728867094 0.29435878478651656 1.4414021497932296e-08 0.00011534878591042087</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G1" sigma-stand="7.759514986647977e-05" sigma-channel="0.5161227487828417" sigma-noise="0.15527535281058666" total="0.5389741487516964">
+        <stand>8.832221788616837e-08 4.6835279344384634e-05 0.0 6.186586209934008e-05 2.50413813819293e-08 2.6446792738491304e-07 2.50413813819293e-08 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00025734286255715507 0.2359945807227869 0.2850809941167936 0.267092234124581 1.887705258743802e-08 7.775006090407324e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G2" sigma-stand="0.0004993829446480044" sigma-channel="0.5662448834109689" sigma-noise="0.15443319089880647" total="0.5869268504878733">
+        <stand>3.9227605571146986e-08 2.3864051885670918e-05 0.0 5.741058617498008e-05 0.00024367590499443435 0.00035603646181175995 0.00024367590499443435 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00013163843401152434 0.26523410079437826 0.29763975203275866 0.29710998273994305 0.00018548916682815936 7.634898796376583e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G3" sigma-stand="0.00017673562961519954" sigma-channel="0.5154868921144229" sigma-noise="0.15308884479350324" total="0.5377387484434042">
+        <stand>9.73424862762894e-09 8.847177689665736e-07 0.0 0.00017673335130551708 2.0161466942586672e-08 1.4723636049586753e-07 2.0161466942586672e-08 0.0</stand>
+        <channel-parameters>0.24165016509564377 2.775484994911396e-06 0.2343971475942196 0.2661531548722482 0.28557377976799264 1.561062810556236e-08 0.00015907104076879665</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G4" sigma-stand="0.0005009643358333432" sigma-channel="0.5739735316536884" sigma-noise="0.14934059247053816" total="0.5930838714412362">
+        <stand>8.71589003964418e-08 2.3865859372140164e-05 0.0 5.74492059445309e-05 0.0002436499803895526 0.0003582801163689971 0.0002436499803895526 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.0001385294324983286 0.2897105557662617 0.29053224728867094 0.29435878478651656 0.0001808529213017915 0.00022224425559720128</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G1" sigma-stand="0.00039009008359439806" sigma-channel="0.5161227504973107" sigma-noise="0.15527535281058666" total="0.538974285974419">
+        <stand>8.832221788616837e-08 2.3866788954823826e-05 0.0 5.741958361519737e-05 0.00024362773300550872 0.00017203106911690887 0.00024362773300550872 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.0001338526372756007 0.2359945807227869 0.28508099411679366 0.26709223412458094 0.00018365494529076065 0.00014964794209936509</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G2" sigma-stand="0.00019948366113765943" sigma-channel="0.5662448905960092" sigma-noise="0.15443319089880647" total="0.5869266788713943">
+        <stand>3.9227605571146947e-08 4.683676709003667e-05 0.0 6.189680085605315e-05 2.840519002927512e-08 0.0001837629755982135 2.840519002927518e-08 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.0002532745960585442 0.2652341007943782 0.2976397520327587 0.2971099827399431 2.1622388279407993e-08 3.9408622172069296e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G3" sigma-stand="0.00039029855041097333" sigma-channel="0.515486929874655" sigma-noise="0.15308884479350324" total="0.5377388972398829">
+        <stand>9.734248627628939e-09 2.3856973124312126e-05 0.0 5.742835247215841e-05 0.00024366278413501165 0.0001724026762523724 0.0002436627841350116 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00013074050159804474 0.2343971475942196 0.26615315487224817 0.2855737797679927 0.00018866331091529077 0.00010749040287396035</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G4" sigma-stand="0.000559264060117918" sigma-channel="0.5739735377903319" sigma-noise="0.14934059247053816" total="0.593083929489992">
+        <stand>8.71589003964418e-08 8.947412312123279e-07 0.0 0.0001767482987245797 1.9418962270732205e-08 0.0005305992074294948 1.9418962270732335e-08 0.0</stand>
+        <channel-parameters>0.2728685154617865 3.672908718954958e-06 0.2897105557662617 0.2905322472886709 0.2943587847865165 1.441402149795454e-08 0.00032912268745240923</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G1" sigma-stand="7.759514986647977e-05" sigma-channel="0.5161227504799148" sigma-noise="0.15527535281058666" total="0.5389741503768172">
+        <stand>8.832221788616837e-08 4.6835279344384634e-05 0.0 6.186586209934008e-05 2.504138138189073e-08 2.644679273849019e-07 2.5041381381913545e-08 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.0002607242701151071 0.2359945807227869 0.28508099411679366 0.26709223412458094 1.8877052587426144e-08 7.775006090407324e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G2" sigma-stand="0.0004993829446480044" sigma-channel="0.5662448826021117" sigma-noise="0.15443319089880647" total="0.5869268497075184">
+        <stand>3.9227605571146947e-08 2.386405188567092e-05 0.0 5.7410586174980036e-05 0.00024367590499443435 0.00035603646181175995 0.00024367590499443435 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00012811188356496672 0.2652341007943782 0.2976397520327587 0.2971099827399431 0.00018548916682815936 7.634898796376582e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G3" sigma-stand="0.00017673562961519954" sigma-channel="0.5154868921505887" sigma-noise="0.15308884479350324" total="0.5377387484780735">
+        <stand>9.734248627628939e-09 8.847177689665736e-07 0.0 0.00017673335130551708 2.0161466942505893e-08 1.4723636049587873e-07 2.016146694257095e-08 0.0</stand>
+        <channel-parameters>0.24165016509564377 6.70740599828038e-06 0.2343971475942196 0.26615315487224817 0.2855737797679927 1.5610628105550182e-08 0.00015907104076879665</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G4" sigma-stand="0.0005009643358333432" sigma-channel="0.5739735311024092" sigma-noise="0.14934059247053816" total="0.5930838709077203">
+        <stand>8.71589003964418e-08 2.3865859372140164e-05 0.0 5.744920594453093e-05 0.0002436499803895526 0.0003582801163689971 0.0002436499803895526 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.0001362261517057831 0.2897105557662617 0.2905322472886709 0.2943587847865165 0.0001808529213017915 0.0002222442555972013</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G1" sigma-stand="0.00039032695454344025" sigma-channel="0.5161227504948327" sigma-noise="0.15527535281058666" total="0.5389742861435366">
+        <stand>8.832221788616837e-08 2.3862066817118556e-05 0.0 5.744410774766512e-05 0.00024362773300550872 0.00017256000497167868 0.00024362773300550878 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00013382655348380602 0.2359945807227869 0.28508099411679366 0.26709223412458094 0.00018365494529076068 0.00014966272372802077</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G2" sigma-stand="0.0005570917915095161" sigma-channel="0.5662448439235289" sigma-noise="0.15443319089880647" total="0.5869268643301592">
+        <stand>3.9227605571146947e-08 8.859802188633913e-07 0.0 0.00017674579166508412 2.8405190029304964e-08 0.0005283099480253064 2.8405190029304898e-08 0.0</stand>
+        <channel-parameters>0.27096183931869766 2.9199873478885824e-06 0.2652341007943782 0.2976397520327587 0.2971099827399431 2.162238827943062e-08 0.00011329796700296876</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G3" sigma-stand="0.0003901658920996672" sigma-channel="0.5154869298780818" sigma-noise="0.15308884479350324" total="0.5377388971468988">
+        <stand>9.734248627628939e-09 2.3860775040100663e-05 0.0 5.740860745575929e-05 0.00024366278413501165 0.00017210820353138069 0.0002436627841350117 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00013076102911600796 0.2343971475942196 0.26615315487224817 0.2855737797679927 0.00018866331091529085 0.00010748186626148748</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G4" sigma-stand="0.00020150265048388626" sigma-channel="0.5739735179495484" sigma-noise="0.14934059247053816" total="0.5930836808327726">
+        <stand>8.71589003964418e-08 4.68406394122475e-05 0.0 6.186890468424792e-05 1.9418962270762044e-08 0.00018596102530849944 1.9418962270761915e-08 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00026880052542768273 0.2897105557662617 0.2905322472886709 0.2943587847865165 1.4414021497976496e-08 0.00011534878591042083</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G1" sigma-stand="0.0001767320359867496" sigma-channel="0.5161227263725248" sigma-noise="0.15527535281058666" total="0.5389741506815264">
+        <stand>8.832221788616837e-08 8.935764275577355e-07 0.0 0.0001767295534622026 2.5041381381860897e-08 2.644679273849441e-07 2.5041381381795877e-08 0.0</stand>
+        <channel-parameters>0.2409973914255752 6.954920644299548e-06 0.2359945807227869 0.28508099411679366 0.26709223412458094 1.887705258733744e-08 0.00022156060492331263</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G2" sigma-stand="0.0004993858875680793" sigma-channel="0.566244882596671" sigma-noise="0.15443319089880647" total="0.5869268497047735">
+        <stand>3.9227605571146947e-08 2.3858695423229135e-05 0.0 5.7438404634050924e-05 0.00024367590499443435 0.00035603646181176 0.00024367590499443435 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00012808269984146604 0.2652341007943782 0.2976397520327587 0.2971099827399431 0.00018548916682815936 7.635760121127221e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G3" sigma-stand="7.761777237115672e-05" sigma-channel="0.515486933564257" sigma-noise="0.15308884479350324" total="0.5377387647363807">
+        <stand>9.734248627628939e-09 4.683303039544622e-05 0.0 6.189639137759942e-05 2.0161466942476055e-08 1.4723636049583654e-07 2.0161466942453195e-08 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.0002547941247157724 0.2343971475942196 0.26615315487224817 0.2855737797679927 1.561062810545901e-08 5.5901228366651184e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G4" sigma-stand="0.0005009623297416242" sigma-channel="0.5739735311008279" sigma-noise="0.14934059247053816" total="0.5930838709044955">
+        <stand>8.71589003964418e-08 2.3869521271319666e-05 0.0 5.74301880958008e-05 0.0002436499803895526 0.00035828011636899706 0.0002436499803895526 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00013624728244085462 0.2897105557662617 0.2905322472886709 0.2943587847865165 0.0001808529213017915 0.0002222272177656288</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G1" sigma-stand="5.109988655294853e-05" sigma-channel="0.4957414609422207" sigma-noise="0.15527535281058666" total="0.5194901672782439">
+        <stand>9.84711387925824e-08 4.9989731515502807e-05 0.0 3.159076038999217e-06 2.5041381381899463e-08 1.0107676310181537e-05 2.6446792738490335e-07 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.0002781863271298307 0.3336988623698205 0.2015757327957953 0.18892344803823247 1.9936499895082564e-07 4.218304442823416e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G2" sigma-stand="0.0005073541099138065" sigma-channel="0.5819654251324218" sigma-noise="0.15443319089880647" total="0.6021076514286632">
+        <stand>7.764301113033635e-08 1.6247030392396213e-05 0.0 8.434805430051871e-05 0.00024367590499443435 0.00025276415438674356 0.00035603646181175995 0.0</stand>
+        <channel-parameters>0.27096183931869766 8.647104680470083e-05 4.37329341902471e-05 0.36448608616895056 0.3638863079319278 0.00027101943732769777 5.225086067097058e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G3" sigma-stand="0.0005238038954649677" sigma-channel="0.4944603997987564" sigma-noise="0.15308884479350324" total="0.5176171903442507">
+        <stand>1.3723328361921215e-07 1.7508016775510247e-05 0.0 0.00016556961396166283 2.016146694255683e-08 0.0004966393583551796 1.4723636049592113e-07 0.0</stand>
+        <channel-parameters>0.24165016509564377 9.306299169448864e-05 0.33156492248931435 0.1881278550727895 0.20191301646551424 1.1400222383934586e-07 0.00014872734828374134</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G4" sigma-stand="0.0005088121211243204" sigma-channel="0.5753903606719599" sigma-noise="0.14934059247053816" total="0.5944551611378558">
+        <stand>1.5223999852402727e-07 1.6244706261920795e-05 0.0 8.438632710657077e-05 0.0002436499803895526 0.00025253683694211466 0.0003582801163689971 0.0</stand>
+        <channel-parameters>0.2728685154617865 9.317855374408097e-05 3.264802708297423e-05 0.3558339035593481 0.36055369944737614 0.000265938891462588 0.00015114491748424282</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G1" sigma-stand="0.0004012790835310376" sigma-channel="0.49574146395250157" sigma-noise="0.15527535281058666" total="0.5194903226212443">
+        <stand>9.84711387925824e-08 3.3746917457669215e-05 0.0 8.119698226893569e-05 0.0001722955370442938 0.0002537354093156903 0.00024336326507812386 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00018846548320521428 0.3336988623698205 0.2015757327957953 0.18892344803823247 0.00018345558029180984 0.00010590052036548097</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G2" sigma-stand="0.000484858058004582" sigma-channel="0.5819654305557436" sigma-noise="0.15443319089880647" total="0.6021076381349564">
+        <stand>7.764301113033635e-08 2.2979327801041887e-05 0.0 0.00011931182786389222 0.00017227348621354644 0.0002527925595767729 0.0003560080566217307 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00012315075999852653 4.37329341902471e-05 0.36448608616895056 0.3638863079319278 0.00027099781493941834 3.695099191629477e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G3" sigma-stand="0.00040087817493127435" sigma-channel="0.49446044346870754" sigma-noise="0.15308884479350324" total="0.5176171222619972">
+        <stand>1.3723328361921215e-07 3.375131223248847e-05 0.0 8.121105553680429e-05 0.00017225543989187652 0.0002529765742201679 0.0002435155477745157 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00018076470783450987 0.33156492248931435 0.1881278550727895 0.20191301646551424 0.00018854930869145143 7.576253092138124e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G4" sigma-stand="0.0004863851805971241" sigma-channel="0.5753903586029127" sigma-noise="0.14934059247053816" total="0.5944551403623184">
+        <stand>1.5223999852402727e-07 2.2975638785402787e-05 0.0 0.00011930212871699024 0.00017231909106049762 0.000252517417979844 0.0003582606974067264 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.0001331397253745312 3.264802708297423e-05 0.3558339035593481 0.36055369944737614 0.0002659244774410901 0.00010689943444070882</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G1" sigma-stand="0.0005244924536026906" sigma-channel="0.4957414361554919" sigma-noise="0.15527535281058666" total="0.5194904058828187">
+        <stand>9.84711387925824e-08 1.749938126213035e-05 0.0 0.0001655775647093384 2.5041381381920566e-08 0.0004973631423211991 2.6446792738487344e-07 0.0</stand>
+        <channel-parameters>0.2409973914255752 9.871855548880316e-05 0.3336988623698205 0.2015757327957953 0.18892344803823247 1.9936499895080312e-07 0.00020756795465948279</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G2" sigma-stand="0.0005073853117957283" sigma-channel="0.5819654257498967" sigma-noise="0.15443319089880647" total="0.6021076520517742">
+        <stand>7.764301113033635e-08 1.6239161661485713e-05 0.0 8.436699109387155e-05 0.00024367590499443435 0.00025282096476680215 0.00035603646181175995 0.0</stand>
+        <channel-parameters>0.27096183931869766 9.052413551830333e-05 4.37329341902471e-05 0.36448608616895056 0.3638863079319278 0.00027101943732769777 5.2263499672660674e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G3" sigma-stand="5.094753315873499e-05" sigma-channel="0.494460441551779" sigma-noise="0.15308884479350324" total="0.5176169677043448">
+        <stand>1.3723328361921215e-07 4.999080577367814e-05 0.0 3.127757871655077e-06 2.0161466942535734e-08 9.31379008515624e-06 1.4723636049589133e-07 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00026844589645656796 0.33156492248931435 0.1881278550727895 0.20191301646551424 1.1400222383932277e-07 2.7891769465482488e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G4" sigma-stand="0.0005087908707331466" sigma-channel="0.5753903608530826" sigma-noise="0.14934059247053816" total="0.5944551612949812">
+        <stand>1.5223999852402727e-07 1.6250085651691182e-05 0.0 8.437338113172362e-05 0.0002436499803895526 0.0002524979990175732 0.0003582801163689971 0.0</stand>
+        <channel-parameters>0.2728685154617865 9.433038778441565e-05 3.264802708297423e-05 0.3558339035593481 0.36055369944737614 0.000265938891462588 0.00015111995014481362</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G1" sigma-stand="0.0004016046491832017" sigma-channel="0.49574146408714415" sigma-noise="0.15527535281058666" total="0.5194903230013159">
+        <stand>9.84711387925824e-08 3.374219531996394e-05 0.0 8.122150640140348e-05 0.0001722955370442938 0.00025373540931569033 0.00024389220093289364 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00018843939941341956 0.3336988623698205 0.2015757327957953 0.18892344803823247 0.00018385431028971146 0.00010588573873682527</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G2" sigma-stand="0.0004849040596824055" sigma-channel="0.5819654314468753" sigma-noise="0.15443319089880647" total="0.6021076390333227">
+        <stand>7.764301113033635e-08 2.2971459070131394e-05 0.0 0.00011933076465724509 0.00017227348621354642 0.0002527925595767729 0.0003560648670017893 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.0001272038487121291 4.37329341902471e-05 0.36448608616895056 0.3638863079319278 0.0002710410597159772 3.693835291460469e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G3" sigma-stand="0.0004010608008950763" sigma-channel="0.49446044354689156" sigma-noise="0.15308884479350324" total="0.5176171224781538">
+        <stand>1.3723328361921215e-07 3.374751031669992e-05 0.0 8.123080055320347e-05 0.00017225543989187652 0.00025297657422016786 0.0002438100204955076 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00018074418031654665 0.33156492248931435 0.1881278550727895 0.20191301646551424 0.00018877731313913016 7.575399430890839e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G4" sigma-stand="0.0004864167098159399" sigma-channel="0.5753903583462283" sigma-noise="0.14934059247053816" total="0.5944551401396644">
+        <stand>1.5223999852402727e-07 2.2970259395632387e-05 0.0 0.00011931507469183737 0.00017231909106049764 0.000252517417979844 0.00035829953533126783 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00013198789133419655 3.264802708297423e-05 0.3558339035593481 0.36055369944737614 0.000265953305484086 0.0001068744671012796</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G1" sigma-stand="0.0005244924536026906" sigma-channel="0.4957414354936737" sigma-noise="0.15527535281058666" total="0.5194904052512561">
+        <stand>9.84711387925824e-08 1.749938126213035e-05 0.0 0.00016557756470933835 2.504138138186963e-08 0.0004973631423211991 2.644679273848594e-07 0.0</stand>
+        <channel-parameters>0.2409973914255752 9.53371479308511e-05 0.3336988623698205 0.2015757327957953 0.18892344803823247 1.993649989507925e-07 0.00020756795465948276</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G2" sigma-stand="0.0005073853117957283" sigma-channel="0.5819654252120303" sigma-noise="0.15443319089880647" total="0.6021076515319009">
+        <stand>7.764301113033638e-08 1.623916166148571e-05 0.0 8.436699109387158e-05 0.00024367590499443435 0.00025282096476680215 0.00035603646181175995 0.0</stand>
+        <channel-parameters>0.27096183931869766 8.699758507174571e-05 4.373293419032553e-05 0.36448608616895056 0.3638863079319278 0.00027101943732769777 5.2263499672660653e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G3" sigma-stand="5.094753315873501e-05" sigma-channel="0.49446044370207853" sigma-noise="0.15308884479350324" total="0.5176169697584468">
+        <stand>1.3723328361921215e-07 4.999080577367814e-05 0.0 3.12775787165511e-06 2.016146694252699e-08 9.313790085156339e-06 1.4723636049587722e-07 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.0002723778174599369 0.33156492248931435 0.1881278550727895 0.20191301646551424 1.1400222383931185e-07 2.7891769465482784e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G4" sigma-stand="0.0005087908707331466" sigma-channel="0.5753903604800891" sigma-noise="0.14934059247053816" total="0.59445516093395">
+        <stand>1.5223999852402727e-07 1.6250085651691186e-05 0.0 8.437338113172362e-05 0.0002436499803895526 0.0002524979990175732 0.0003582801163689971 0.0</stand>
+        <channel-parameters>0.2728685154617865 9.202710699187015e-05 3.2648027082988924e-05 0.3558339035593481 0.36055369944737614 0.000265938891462588 0.00015111995014481354</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G1" sigma-stand="0.00040127908353103766" sigma-channel="0.49574146267852776" sigma-noise="0.15527535281058666" total="0.519490321405511">
+        <stand>9.84711387925824e-08 3.3746917457669215e-05 0.0 8.119698226893572e-05 0.00017229553704429376 0.0002537354093156903 0.00024336326507812391 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.0001850840756472622 0.3336988623698205 0.2015757327957953 0.18892344803823247 0.0001834555802918099 0.00010590052036548097</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G2" sigma-stand="0.000484858058004582" sigma-channel="0.5819654313126882" sigma-noise="0.15443319089880647" total="0.6021076388665791">
+        <stand>7.764301113033638e-08 2.2979327801041887e-05 0.0 0.00011931182786389218 0.0001722734862135465 0.0002527925595767729 0.0003560080566217307 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00012667731044508417 4.373293419032553e-05 0.36448608616895056 0.3638863079319278 0.00027099781493941834 3.695099191629478e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G3" sigma-stand="0.00040087817493127446" sigma-channel="0.4944604449217713" sigma-noise="0.15308884479350324" total="0.5176171236500552">
+        <stand>1.3723328361921215e-07 3.375131223248847e-05 0.0 8.12110555368043e-05 0.00017225543989187657 0.0002529765742201679 0.0002435155477745158 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00018469662883787886 0.33156492248931435 0.1881278550727895 0.20191301646551424 0.0001885493086914515 7.576253092138126e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G4" sigma-stand="0.0004863851805971241" sigma-channel="0.5753903580745658" sigma-noise="0.14934059247053816" total="0.5944551398509162">
+        <stand>1.5223999852402727e-07 2.2975638785402787e-05 0.0 0.00011930212871699026 0.0001723190910604976 0.000252517417979844 0.0003582606974067264 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00013083644458198573 3.2648027082988924e-05 0.3558339035593481 0.36055369944737614 0.0002659244774410901 0.00010689943444070887</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G1" sigma-stand="5.109988655294852e-05" sigma-channel="0.49574145905626915" sigma-noise="0.15527535281058666" total="0.5194901654785095">
+        <stand>9.84711387925824e-08 4.9989731515502807e-05 0.0 3.1590760389992e-06 2.504138138184853e-08 1.0107676310181486e-05 2.644679273848296e-07 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00027480491957187857 0.3336988623698205 0.2015757327957953 0.18892344803823247 1.9936499895077003e-07 4.218304442823395e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G2" sigma-stand="0.0005073541099138065" sigma-channel="0.5819654256670975" sigma-noise="0.15443319089880647" total="0.6021076519454525">
+        <stand>7.764301113033638e-08 1.624703039239622e-05 0.0 8.434805430051873e-05 0.00024367590499443435 0.00025276415438674356 0.00035603646181175995 0.0</stand>
+        <channel-parameters>0.27096183931869766 8.999759725125846e-05 4.373293419032553e-05 0.36448608616895056 0.3638863079319278 0.00027101943732769777 5.225086067097059e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G3" sigma-stand="0.0005238038954649678" sigma-channel="0.4944604005544212" sigma-noise="0.15308884479350324" total="0.517617191066109">
+        <stand>1.3723328361921215e-07 1.7508016775510247e-05 0.0 0.00016556961396166288 2.0161466942548086e-08 0.0004966393583551796 1.4723636049584736e-07 0.0</stand>
+        <channel-parameters>0.24165016509564377 9.699491269785759e-05 0.33156492248931435 0.1881278550727895 0.20191301646551424 1.1400222383928874e-07 0.0001487273482837414</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G4" sigma-stand="0.0005088121211243204" sigma-channel="0.5753903610495625" sigma-noise="0.14934059247053816" total="0.5944551615033483">
+        <stand>1.5223999852402727e-07 1.624470626192079e-05 0.0 8.438632710657074e-05 0.0002436499803895526 0.00025253683694211466 0.0003582801163689971 0.0</stand>
+        <channel-parameters>0.2728685154617865 9.548183453662644e-05 3.2648027082988924e-05 0.3558339035593481 0.36055369944737614 0.000265938891462588 0.00015114491748424293</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G1" sigma-stand="0.00040160464918320157" sigma-channel="0.4957414628133482" sigma-noise="0.15527535281058666" total="0.5194903217857525">
+        <stand>9.84711387925824e-08 3.3742195319963955e-05 0.0 8.122150640140342e-05 0.00017229553704429376 0.0002537354093156902 0.0002438922009328936 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00018505799185546752 0.3336988623698205 0.2015757327957953 0.18892344803823247 0.00018385431028971144 0.00010588573873682522</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G2" sigma-stand="0.0004849040596824055" sigma-channel="0.58196543068674" sigma-noise="0.15443319089880647" total="0.6021076382986161">
+        <stand>7.764301113033638e-08 2.297145907013138e-05 0.0 0.00011933076465724505 0.00017227348621354652 0.0002527925595767729 0.0003560648670017893 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00012367729826557138 4.373293419032553e-05 0.36448608616895056 0.3638863079319278 0.0002710410597159772 3.69383529146047e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G3" sigma-stand="0.00040106080089507634" sigma-channel="0.4944604449997921" sigma-noise="0.15308884479350324" total="0.5176171238660557">
+        <stand>1.3723328361921215e-07 3.3747510316699916e-05 0.0 8.123080055320346e-05 0.00017225543989187657 0.00025297657422016797 0.00024381002049550748 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00018467610131991558 0.33156492248931435 0.1881278550727895 0.20191301646551424 0.00018877731313913008 7.575399430890843e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G4" sigma-stand="0.0004864167098159399" sigma-channel="0.5753903588791843" sigma-noise="0.14934059247053816" total="0.594455140655528">
+        <stand>1.5223999852402727e-07 2.29702593956324e-05 0.0 0.00011931507469183741 0.00017231909106049756 0.000252517417979844 0.00035829953533126783 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.0001342911721267421 3.2648027082988924e-05 0.3558339035593481 0.36055369944737614 0.000265953305484086 0.0001068744671012795</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G1" sigma-stand="0.0005096304118519795" sigma-channel="0.5357402820032943" sigma-noise="0.15527535281058666" total="0.5577887993448579">
+        <stand>3.189691947232848e-08 1.6241706677935874e-05 0.0 8.437666750129609e-05 0.00024362773300550872 0.0002537604506970722 0.00035859601501576086 0.0</stand>
+        <channel-parameters>0.2409973914255752 9.128685106484022e-05 3.429938117561621e-05 0.3491889036375052 0.32711607074520294 0.00027032198143761907 0.00010168570937922158</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G2" sigma-stand="0.0005236463301799514" sigma-channel="0.5500632761550746" sigma-noise="0.15443319089880647" total="0.571331333318172">
+        <stand>2.700215920035047e-07 1.750813260060889e-05 0.0 0.00016558282436200656 2.840519002927512e-08 0.0004964684645712072 5.124918186932785e-07 0.0</stand>
+        <channel-parameters>0.27096183931869766 9.616306385327749e-05 0.37516602796520737 0.2104672229128723 0.21000778167582707 3.901152248017119e-07 0.00010646945919338309</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G3" sigma-stand="0.0005094727819541435" sigma-channel="0.5356702931015868" sigma-noise="0.15308884479350324" total="0.5571167892590069">
+        <stand>1.647773213396324e-08 1.6244187037313205e-05 0.0 8.434196542767813e-05 0.00024366278413501165 0.0002529564127532254 0.0003589241917319956 0.0</stand>
+        <channel-parameters>0.24165016509564377 8.973236767255999e-05 2.7434781424672838e-05 0.3259599494783226 0.349711138793015 0.0002779079563591957 7.296281717867199e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G4" sigma-stand="5.088480337221428e-05" sigma-channel="0.5725542549673072" sigma-noise="0.14934059247053816" total="0.5917102247129779">
+        <stand>4.96369983587912e-08 4.999503380148193e-05 0.0 3.1631939892963266e-06 1.9418962270732205e-08 8.867437590291366e-06 1.0581695791577935e-06 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00028753400420834677 0.4096352342429319 0.20550448073765715 0.2081536660922862 7.854425406372002e-07 5.5003377392298164e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G1" sigma-stand="0.00048727600859758903" sigma-channel="0.5357402848049911" sigma-noise="0.15527535281058666" total="0.5577887820593864">
+        <stand>3.189691947232848e-08 2.2967383009663097e-05 0.0 0.00011930605490789863 0.00017229553704429376 0.0002537354093156903 0.00035862105639714275 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00012843763997973025 3.429938117561621e-05 0.3491889036375052 0.32711607074520294 0.00027034085849020643 7.189438773872779e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G2" sigma-stand="0.00040056151174204356" sigma-channel="0.5500633222507686" sigma-noise="0.15443319089880647" total="0.5713312781445322">
+        <stand>2.700215920035047e-07 3.374855039632896e-05 0.0 8.123921089434688e-05 0.00017227348621354644 0.0002527925595767729 0.00024316341317574106 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00018464606315302925 0.37516602796520737 0.2104672229128723 0.21000778167582707 0.00018509905160335767 5.420797239781426e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G3" sigma-stand="0.0004871092880166559" sigma-channel="0.5356702970015217" sigma-noise="0.15308884479350324" total="0.5571167730066707">
+        <stand>1.647773213396324e-08 2.297136377501057e-05 0.0 0.0001193215918305391 0.00017225543989187657 0.0002529765742201679 0.0003589443531989382 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00012200244406722562 2.7434781424672838e-05 0.3259599494783226 0.349711138793015 0.0002779235669873012 5.157863771114818e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G4" sigma-stand="0.0004000577141931472" sigma-channel="0.5725542652678088" sigma-noise="0.14934059247053816" total="0.5917103677323784">
+        <stand>4.96369983587912e-08 3.374580689508619e-05 0.0 8.122616905421592e-05 0.00017231909106049762 0.000252517417979844 0.00024259181081039485 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.0001937689680765627 0.4096352342429319 0.20550448073765715 0.2081536660922862 0.00018006747876115432 0.0001566242526379718</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G1" sigma-stand="0.0005096029332663284" sigma-channel="0.5357402814789347" sigma-noise="0.15527535281058666" total="0.55778879881612">
+        <stand>3.189691947232848e-08 1.6248643575436583e-05 0.0 8.435997324704148e-05 0.00024362773300550872 0.0002537103679343084 0.00035859601501576086 0.0</stand>
+        <channel-parameters>0.2409973914255752 8.818092057618726e-05 3.429938117561621e-05 0.3491889036375052 0.32711607074520294 0.00027032198143761907 0.0001016639408374378</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G2" sigma-stand="5.091849431598704e-05" sigma-channel="0.5500633252732117" sigma-noise="0.15443319089880647" total="0.5713311429061988">
+        <stand>2.700215920035047e-07 4.9994324654490814e-05 0.0 3.1322210323836914e-06 2.8405190029296216e-08 9.11665458233849e-06 5.124918186932488e-07 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.0002731582461762816 0.37516602796520737 0.2104672229128723 0.21000778167582707 3.9011522480168925e-07 1.955098849751815e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G3" sigma-stand="0.000509494850912396" sigma-channel="0.5356702924350819" sigma-noise="0.15308884479350324" total="0.5571167886383416">
+        <stand>1.647773213396324e-08 1.62386019608547e-05 0.0 8.435540640563983e-05 0.00024366278413501165 0.0002529967356871105 0.0003589241917319956 0.0</stand>
+        <channel-parameters>0.24165016509564377 8.565053708951928e-05 2.7434781424672838e-05 0.3259599494783226 0.349711138793015 0.0002779079563591957 7.297535415852115e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G4" sigma-stand="0.0005233657170335043" sigma-channel="0.5725542741955086" sigma-noise="0.14934059247053816" total="0.5917104725883012">
+        <stand>4.96369983587912e-08 1.7500241887869952e-05 0.0 0.00016559651424899804 1.9418962270711102e-08 0.0004961673983693967 1.0581695791577637e-06 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00010002506267985017 0.4096352342429319 0.20550448073765715 0.2081536660922862 7.854425406371781e-07 0.0003077652053682862</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G1" sigma-stand="0.00048723538984443064" sigma-channel="0.5357402840532548" sigma-noise="0.15527535281058666" total="0.5577887813018826">
+        <stand>3.189691947232848e-08 2.2974319907163813e-05 0.0 0.00011928936065364405 0.00017229553704429374 0.0002537354093156903 0.00035857097363437896 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00012533170949107736 3.429938117561621e-05 0.3491889036375052 0.32711607074520294 0.00027030310438503166 7.191615628051157e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G2" sigma-stand="0.0004011793797902352" sigma-channel="0.5500633225245194" sigma-noise="0.15443319089880647" total="0.5713312788416152">
+        <stand>2.700215920035047e-07 3.3753906858770756e-05 0.0 8.121139243527599e-05 0.00017227348621354644 0.00025279255957677283 0.0002441883968131276 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00018467524687652994 0.37516602796520737 0.2104672229128723 0.21000778167582707 0.00018587928205296105 5.4216585645320634e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G3" sigma-stand="0.00048707654627061877" sigma-channel="0.5356702979317469" sigma-noise="0.15308884479350324" total="0.55711677387246">
+        <stand>1.647773213396324e-08 2.297694885146907e-05 0.0 0.0001193081508525774 0.0001722554398918766 0.0002529765742201679 0.0003589040302650531 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00012608427465026636 2.7434781424672838e-05 0.3259599494783226 0.349711138793015 0.0002778923457310902 5.159117469099731e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G4" sigma-stand="0.00040134103291698136" sigma-channel="0.5725542657758176" sigma-noise="0.14934059247053816" total="0.5917103690929892">
+        <stand>4.96369983587912e-08 3.374946879426568e-05 0.0 8.120715120548583e-05 0.00017231909106049762 0.000252517417979844 0.0002447081499687104 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.0001937900988116342 0.4096352342429319 0.20550448073765715 0.2081536660922862 0.00018163836384242873 0.00015664129046954428</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G1" sigma-stand="0.0005096029332663284" sigma-channel="0.5357402820461734" sigma-noise="0.15527535281058666" total="0.5577887993609366">
+        <stand>3.189691947232849e-08 1.6248643575436586e-05 0.0 8.435997324704148e-05 0.00024362773300550872 0.0002537103679343084 0.00035859601501576086 0.0</stand>
+        <channel-parameters>0.2409973914255752 9.15623281341394e-05 3.429938117562817e-05 0.34918890363750527 0.3271160707452029 0.00027032198143761907 0.00010166394083743776</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G2" sigma-stand="5.091849431598706e-05" sigma-channel="0.5500633235332519" sigma-noise="0.15443319089880647" total="0.5713311412310091">
+        <stand>2.700215920035047e-07 4.9994324654490814e-05 0.0 3.1322210323837245e-06 2.8405190029245275e-08 9.116654582338588e-06 5.124918186933221e-07 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.000269631695729724 0.37516602796520737 0.21046722291287223 0.21000778167582712 3.901152248017451e-07 1.9550988497518363e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G3" sigma-stand="0.0005094948509123961" sigma-channel="0.5356702930782036" sigma-noise="0.15308884479350324" total="0.5571167892567059">
+        <stand>1.6477732133963258e-08 1.6238601960854697e-05 0.0 8.435540640563983e-05 0.00024366278413501165 0.00025299673568711053 0.0003589241917319956 0.0</stand>
+        <channel-parameters>0.24165016509564377 8.95824580928882e-05 2.7434781424742142e-05 0.32595994947832263 0.34971113879301496 0.0002779079563591957 7.297535415852113e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G4" sigma-stand="0.0005233657170335042" sigma-channel="0.572554274602524" sigma-noise="0.14934059247053816" total="0.5917104729821397">
+        <stand>4.963699835879117e-08 1.7500241887869952e-05 0.0 0.00016559651424899804 1.9418962270702367e-08 0.0004961673983693965 1.0581695791578376e-06 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.0001023283434723957 0.4096352342429319 0.2055044807376571 0.20815366609228625 7.854425406372329e-07 0.0003077652053682862</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G1" sigma-stand="0.00048727600859758903" sigma-channel="0.5357402840050084" sigma-noise="0.15527535281058666" total="0.5577887812910257">
+        <stand>3.189691947232849e-08 2.296738300966309e-05 0.0 0.00011930605490789863 0.0001722955370442938 0.0002537354093156903 0.00035862105639714275 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00012505623242177818 3.429938117562817e-05 0.34918890363750527 0.3271160707452029 0.0002703408584902065 7.189438773872776e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G2" sigma-stand="0.0004005615117420435" sigma-channel="0.5500633210782756" sigma-noise="0.15443319089880647" total="0.5713312770156855">
+        <stand>2.700215920035047e-07 3.3748550396328966e-05 0.0 8.123921089434684e-05 0.0001722734862135465 0.0002527925595767729 0.000243163413175741 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00018111951270647164 0.37516602796520737 0.21046722291287223 0.21000778167582712 0.0001850990516033576 5.420797239781426e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G3" sigma-stand="0.00048710928801665594" sigma-channel="0.5356702979114731" sigma-noise="0.15308884479350324" total="0.5571167738815931">
+        <stand>1.6477732133963258e-08 2.2971363775010566e-05 0.0 0.00011932159183053913 0.00017225543989187652 0.0002529765742201679 0.00035894435319893823 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00012593436507059457 2.7434781424742142e-05 0.32595994947832263 0.34971113879301496 0.00027792356698730125 5.157863771114817e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G4" sigma-stand="0.0004000577141931471" sigma-channel="0.5725542660519387" sigma-noise="0.14934059247053816" total="0.5917103684911228">
+        <stand>4.963699835879117e-08 3.374580689508619e-05 0.0 8.122616905421592e-05 0.0001723190910604976 0.000252517417979844 0.0002425918108103948 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00019607224886910825 0.4096352342429319 0.2055044807376571 0.20815366609228625 0.0001800674787611543 0.0001566242526379718</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G1" sigma-stand="0.0005096304118519796" sigma-channel="0.5357402814377944" sigma-noise="0.15527535281058666" total="0.5577887988017113">
+        <stand>3.189691947232849e-08 1.6241706677935874e-05 0.0 8.43766675012961e-05 0.00024362773300550872 0.00025376045069707223 0.00035859601501576086 0.0</stand>
+        <channel-parameters>0.2409973914255752 8.790544350688812e-05 3.429938117562817e-05 0.34918890363750527 0.3271160707452029 0.00027032198143761907 0.0001016857093792216</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G2" sigma-stand="0.0005236463301799516" sigma-channel="0.5500632755498612" sigma-noise="0.15443319089880647" total="0.571331332735488">
+        <stand>2.700215920035047e-07 1.750813260060889e-05 0.0 0.00016558282436200664 2.8405190029224178e-08 0.0004964684645712073 5.124918186932924e-07 0.0</stand>
+        <channel-parameters>0.27096183931869766 9.26365134067199e-05 0.37516602796520737 0.21046722291287223 0.21000778167582712 3.9011522480172244e-07 0.00010646945919338312</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G3" sigma-stand="0.0005094727819541435" sigma-channel="0.5356702924573647" sigma-noise="0.15308884479350324" total="0.5571167886395846">
+        <stand>1.6477732133963258e-08 1.6244187037313205e-05 0.0 8.434196542767812e-05 0.00024366278413501165 0.00025295641275322535 0.0003589241917319956 0.0</stand>
+        <channel-parameters>0.24165016509564377 8.580044666919104e-05 2.7434781424742142e-05 0.32595994947832263 0.34971113879301496 0.0002779079563591957 7.296281717867202e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G4" sigma-stand="5.088480337221426e-05" sigma-channel="0.5725542561286365" sigma-noise="0.14934059247053816" total="0.5917102258367105">
+        <stand>4.963699835879117e-08 4.999503380148193e-05 0.0 3.163193989296294e-06 1.941896227072347e-08 8.867437590291268e-06 1.0581695791578077e-06 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00028983728500089234 0.4096352342429319 0.2055044807376571 0.20815366609228625 7.854425406372108e-07 5.5003377392297554e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G1" sigma-stand="0.00048723538984443064" sigma-channel="0.5357402848549764" sigma-noise="0.15527535281058666" total="0.5577887820719134">
+        <stand>3.189691947232849e-08 2.297431990716381e-05 0.0 0.000119289360653644 0.00017229553704429382 0.0002537354093156903 0.0003585709736343789 0.0</stand>
+        <channel-parameters>0.2409973914255752 0.00012871311704902943 3.429938117562817e-05 0.34918890363750527 0.3271160707452029 0.0002703031043850316 7.191615628051164e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G2" sigma-stand="0.0004011793797902354" sigma-channel="0.5500633213518393" sigma-noise="0.15443319089880647" total="0.5713312777125884">
+        <stand>2.700215920035047e-07 3.3753906858770735e-05 0.0 8.121139243527604e-05 0.0001722734862135465 0.00025279255957677294 0.00024418839681312766 0.0</stand>
+        <channel-parameters>0.27096183931869766 0.00018114869642997227 0.37516602796520737 0.21046722291287223 0.21000778167582712 0.00018587928205296108 5.421658564532065e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G3" sigma-stand="0.00048707654627061877" sigma-channel="0.5356702970206951" sigma-noise="0.15308884479350324" total="0.5571167729964795">
+        <stand>1.6477732133963258e-08 2.2976948851469084e-05 0.0 0.00011930815085257744 0.00017225543989187652 0.0002529765742201679 0.0003589040302650531 0.0</stand>
+        <channel-parameters>0.24165016509564377 0.00012215235364689743 2.7434781424742142e-05 0.32595994947832263 0.34971113879301496 0.0002778923457310902 5.159117469099727e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G4" sigma-stand="0.00040134103291698136" sigma-channel="0.5725542665600324" sigma-noise="0.14934059247053816" total="0.5917103698518158">
+        <stand>4.963699835879117e-08 3.3749468794265687e-05 0.0 8.120715120548582e-05 0.0001723190910604976 0.00025251741797984394 0.00024470814996871047 0.0</stand>
+        <channel-parameters>0.2728685154617865 0.00019609337960417974 0.4096352342429319 0.2055044807376571 0.20815366609228625 0.00018163836384242876 0.00015664129046954418</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G1" sigma-stand="1.0127433541032855" sigma-channel="1.2639643143229577" sigma-noise="0.15527535281058666" total="1.6270726241789975">
+        <stand>8.832221788616839e-08 2.386442788597119e-05 1.007717277223307 5.743184568143127e-05 1.7798176697657218e-20 0.00021328370317146665 1.0449252125721334e-20 0.10077172772233069</stand>
+        <channel-parameters>0.2409973914255751 0.7634686878748553 0.2359945807227868 0.2850809941167937 0.2670922341245811 1.3416876343916138e-20 0.8650657379504845</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G2" sigma-stand="2.307382395674207" sigma-channel="1.0417539567184928" sigma-noise="0.15443319089880647" total="2.5363584992380446">
+        <stand>3.922760557114699e-08 2.3861373654450037e-05 1.0077552436985708 5.7424495404515504e-05 1.4175268795111327e-20 2.073231096256835 1.4175268795111327e-20 0.1007755243698571</stand>
+        <channel-parameters>0.2709618393186977 0.7529530797624803 0.26523410079437815 0.2976397520327588 0.29710998273994316 1.0790393077356016e-20 0.44461191570830166</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G3" sigma-stand="1.0125064509986552" sigma-channel="1.0990047265962508" sigma-noise="0.15308884479350324" total="1.5021374427112193">
+        <stand>9.734248627628942e-09 2.3858874082206396e-05 1.0074815576930236 5.7418479963958854e-05 1.940575394776819e-20 0.00017165455874032458 1.940575394776819e-20 0.10074815576930238</stand>
+        <channel-parameters>0.2416501650956438 0.7460907031357109 0.2343971475942195 0.2661531548722483 0.2855737797679927 9.33536632301172e-21 0.620832780340144</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G4" sigma-stand="2.3071561183299822" sigma-channel="1.6183848631100044" sigma-noise="0.14934059247053816" total="2.8221342158108835">
+        <stand>8.71589003964418e-08 2.3867690321729908e-05 1.00768691653008 5.743969702016586e-05 7.516266063639025e-21 2.0730128073688108 2.1879432224104508e-20 0.10076869165300799</stand>
+        <channel-parameters>0.2728685154617865 0.7976786340663821 0.28971055576626176 0.29053224728867105 0.2943587847865167 1.624034292072335e-20 1.285858797904833</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G1" sigma-stand="1.0127433193860562" sigma-channel="1.2636018739208161" sigma-noise="0.15527535281058666" total="1.62679106277596">
+        <stand>8.832221788616839e-08 2.3864427885971186e-05 1.0077172427890755 5.743184568143125e-05 1.0449252125721334e-20 0.0002127547673166969 1.0449252125721334e-20 0.10077172427890754</stand>
+        <channel-parameters>0.2409973914255751 0.7632077714992119 0.2359945807227868 0.2850809941167937 0.2670922341245811 7.877004821266893e-21 0.8647664272846569</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G2" sigma-stand="2.3065947741235373" sigma-channel="1.041498527271981" sigma-noise="0.15443319089880647" total="2.5355370722541024">
+        <stand>3.922760557114699e-08 2.3861373654450037e-05 1.00742016663731 5.7424495404515504e-05 5.225803487604401e-22 2.0725190233332125 5.225803487604401e-22 0.10074201666373099</stand>
+        <channel-parameters>0.2709618393186977 0.7526898320781809 0.26523410079437815 0.2976397520327588 0.29710998273994316 3.9779474090619244e-22 0.44445920911912673</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G3" sigma-stand="1.0125064788109437" sigma-channel="1.0987111096734887" sigma-noise="0.15308884479350324" total="1.5019226566485686">
+        <stand>9.734248627628942e-09 2.3858874082206396e-05 1.0074815854169183 5.7418479963958854e-05 1.940575394776819e-20 0.0001713600860193328 1.940575394776819e-20 0.10074815854169183</stand>
+        <channel-parameters>0.2416501650956438 0.7458370654470039 0.2343971475942195 0.2661531548722483 0.2855737797679927 1.5025494367514102e-20 0.6206178080710086</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G4" sigma-stand="2.3066601592203857" sigma-channel="1.6178951581539125" sigma-noise="0.14934059247053816" total="2.8214479342124923">
+        <stand>8.71589003964418e-08 2.3867690321729908e-05 1.008021957942595 5.743969702016586e-05 7.516266063639025e-21 2.0722962471360735 7.516266063639025e-21 0.1008021957942595</stand>
+        <channel-parameters>0.2728685154617865 0.7974015540706504 0.28971055576626176 0.29053224728867105 0.2943587847865167 5.579063346187412e-21 1.28541432643147</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G1" sigma-stand="3.038230022499618" sigma-channel="3.499234565296485" sigma-noise="0.15527535281058666" total="4.63676553728719">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 3.0231517972351294 5.743184568143125e-05 2.0324369519260175e-20 0.0006393221736596303 2.0324369519260175e-20 0.3023151797235129</stand>
+        <channel-parameters>0.24099739142557514 2.2901451472489227 0.2359945807227869 0.28508099411679366 0.26709223412458105 2.3631014463800683e-20 2.594897903185626</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G2" sigma-stand="6.921359560821399" sigma-channel="2.6833932839454286" sigma-noise="0.15443319089880647" total="7.424935507931931">
+        <stand>3.9227605571146986e-08 2.386137365445003e-05 3.022930648590635 5.74244954045155e-05 1.56774104628132e-21 6.218981215846882 1.56774104628132e-21 0.3022930648590636</stand>
+        <channel-parameters>0.2709618393186977 2.258595991603141 0.2652341007943782 0.2976397520327587 0.2971099827399431 1.1933842227185772e-21 1.3336830405357298</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G3" sigma-stand="3.037519375717513" sigma-channel="2.956780806199716" sigma-noise="0.15308884479350324" total="4.241758230754148">
+        <stand>9.734248627628942e-09 2.3858874082206396e-05 3.022444700803416 5.7418479963958834e-05 2.5147101269593102e-20 0.0005146692034999819 2.5147101269593102e-20 0.30224447008034155</stand>
+        <channel-parameters>0.24165016509564377 2.238018471718426 0.23439714759421962 0.2661531548722482 0.28557377976799264 1.9470906902281588e-20 1.8622833687512965</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G4" sigma-stand="6.920972341016275" sigma-channel="4.57517288859691" sigma-noise="0.14934059247053816" total="8.297853199365722">
+        <stand>8.715890039644182e-08 2.3867690321729908e-05 3.0233957964459917 5.743969702016585e-05 5.020244751094239e-22 6.218321861873695 1.1525411333013249e-20 0.3023395796445991</stand>
+        <channel-parameters>0.2728685154617865 2.392758822203415 0.2897105557662617 0.290532247288671 0.2943587847865166 8.554912688470701e-21 3.8571319222411367</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G1" sigma-stand="3.038229987783514" sigma-channel="3.498841846475567" sigma-noise="0.15527535281058666" total="4.636469148016195">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 3.023151762802017 5.743184568143125e-05 2.583606294821209e-20 0.0006387932378048604 3.1347756377164e-20 0.3023151762802017</stand>
+        <channel-parameters>0.24099739142557514 2.289884230873278 0.2359945807227869 0.28508099411679366 0.26709223412458105 2.3631014463800683e-20 2.594598592519798</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G2" sigma-stand="6.920571944073247" sigma-channel="2.683095813465602" sigma-noise="0.15443319089880647" total="7.424093802463812">
+        <stand>3.9227605571146986e-08 2.3861373654450026e-05 3.0225955824170065 5.742449540451552e-05 1.56774104628132e-21 6.218269142923258 9.455645811622505e-21 0.30225955824170075</stand>
+        <channel-parameters>0.2709618393186977 2.258332743918842 0.2652341007943782 0.2976397520327587 0.2971099827399431 7.197756640978079e-21 1.3335303339465547</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G3" sigma-stand="3.037519403528897" sigma-channel="2.956453428726417" sigma-noise="0.15308884479350324" total="4.241530053818191">
+        <stand>9.734248627628942e-09 2.3858874082206396e-05 3.02244472852641 5.741847996395885e-05 1.9635407840641187e-20 0.0005143747307789902 1.9635407840641187e-20 0.30224447285264094</stand>
+        <channel-parameters>0.24165016509564377 2.2377648340297185 0.23439714759421962 0.2661531548722482 0.28557377976799264 1.9470906902281588e-20 1.8620683964821612</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G4" sigma-stand="6.920476377098869" sigma-channel="4.574653264833855" sigma-noise="0.14934059247053816" total="8.297153029322649">
+        <stand>8.715890039644182e-08 2.3867690321729908e-05 3.023730826972032 5.743969702016585e-05 1.05213623827944e-20 6.217605301640956 5.020244751094239e-22 0.30237308269720325</stand>
+        <channel-parameters>0.2728685154617865 2.3924817422076825 0.2897105557662617 0.290532247288671 0.2943587847865166 3.726353383791649e-22 3.8566874507677733</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G1" sigma-stand="6.076460026684452" sigma-channel="6.940941861064333" sigma-noise="0.15527535281058666" total="9.226275023527082">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 6.046303577251813 5.743184568143125e-05 2.4802620430283605e-20 0.0012783798793918754 2.4113658751664618e-20 0.6046303577251813</stand>
+        <channel-parameters>0.24099739142557514 4.580159836310021 0.23599458072278692 0.28508099411679366 0.26709223412458105 1.71389775231961e-20 5.189646151038337</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G2" sigma-stand="13.842325304742076" sigma-channel="5.2762583326129775" sigma-noise="0.15443319089880647" total="14.814611754792018">
+        <stand>3.922760557114699e-08 2.3861373654450033e-05 6.045693745721053 5.74244954045155e-05 3.13548209256264e-21 12.43760639523195 3.13548209256264e-21 0.6045693745721054</stand>
+        <channel-parameters>0.2709618393186977 4.517060359364133 0.2652341007943782 0.29763975203275866 0.29710998273994305 2.3867684454371543e-21 2.667289727776872</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G3" sigma-stand="6.075038764387649" sigma-channel="5.845604747941908" sigma-noise="0.15308884479350324" total="8.432118775988263">
+        <stand>9.734248627628937e-09 2.385887408220639e-05 6.04488941546985 5.741847996395885e-05 2.6180543787521586e-20 0.001029191170639468 2.3424697073045627e-20 0.604488941546985</stand>
+        <channel-parameters>0.24165016509564383 4.475910124592497 0.2343971475942196 0.26615315487224817 0.2855737797679926 1.9737631654367637e-20 3.724459251368025</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G4" sigma-stand="13.841696697442774" sigma-channel="9.095918679722269" sigma-noise="0.14934059247053816" total="16.56353243437758">
+        <stand>8.715890039644178e-08 2.3867690321729908e-05 6.046959126526451 5.743969702016585e-05 1.0019337907684977e-20 12.436285443631023 1.0040489502188477e-21 0.604695912652645</stand>
+        <channel-parameters>0.2728685154617865 4.785379104408963 0.2897105557662617 0.29053224728867094 0.29435878478651656 7.452706767583298e-22 7.71404160874559</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G1" sigma-stand="6.0764599919721425" sigma-channel="6.940545898273492" sigma-noise="0.15527535281058666" total="9.225977120894543">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 6.046303542822478 5.743184568143126e-05 2.4113658751664618e-20 0.0012778509435371055 2.4113658751664618e-20 0.6046303542822477</stand>
+        <channel-parameters>0.24099739142557514 4.57989891993438 0.23599458072278692 0.28508099411679366 0.26709223412458105 1.6100251612699365e-20 5.189346840372511</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G2" sigma-stand="13.841537704203732" sigma-channel="5.2759557663322285" sigma-noise="0.15443319089880647" total="14.81376808498226">
+        <stand>3.922760557114699e-08 2.386137365445003e-05 6.04535871629423 5.742449540451552e-05 7.887904765341185e-21 12.436894322308332 3.13548209256264e-21 0.604535871629423</stand>
+        <channel-parameters>0.2709618393186977 4.516797111679833 0.2652341007943782 0.29763975203275866 0.29710998273994305 2.3867684454371543e-21 2.6671370211876977</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G3" sigma-stand="6.0750387921959765" sigma-channel="5.845273573563112" sigma-noise="0.15308884479350324" total="8.431889211255177">
+        <stand>9.734248627628937e-09 2.3858874082206396e-05 6.0448894431898035 5.7418479963958834e-05 2.962535218061653e-20 0.0010288966979184763 2.7558467144759564e-20 0.6044889443189801</stand>
+        <channel-parameters>0.24165016509564383 4.47565648690379 0.2343971475942196 0.26615315487224817 0.2855737797679926 1.867073264602344e-20 3.7242442790988903</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G4" sigma-stand="13.841200717312026" sigma-channel="9.095395961360131" sigma-noise="0.14934059247053816" total="16.56283090547641">
+        <stand>8.715890039644178e-08 2.3867690321729908e-05 6.047294120309598 5.743969702016585e-05 1.2027435808122673e-20 12.435568883398282 1.0040489502188477e-21 0.6047294120309599</stand>
+        <channel-parameters>0.2728685154617865 4.785102024413232 0.2897105557662617 0.29053224728867094 0.29435878478651656 7.452706767583298e-22 7.713597137272226</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G1" sigma-stand="10.127433365892658" sigma-channel="11.547617564100019" sigma-noise="0.15527535281058666" total="15.360224230866477">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 10.077172617272105 5.743184568143125e-05 2.2965389287299634e-21 0.002130456820368203 1.7224041965474727e-21 1.00771726172721</stand>
+        <channel-parameters>0.2409973914255751 7.63351275505816 0.23599458072278692 0.2850809941167937 0.2670922341245811 3.0296172389488053e-21 8.649310481508621</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G2" sigma-stand="23.070279621694336" sigma-channel="8.761192551711934" sigma-noise="0.15443319089880647" total="24.67833354101911">
+        <stand>3.922760557114699e-08 2.3861373654450033e-05 10.07604452283783 5.742449540451548e-05 5.369337170650023e-21 20.72910663441205 5.189920066842994e-21 1.0076044522837828</stand>
+        <channel-parameters>0.2709618393186977 7.528346183045455 0.26523410079437815 0.2976397520327587 0.2971099827399431 3.9506324973962445e-21 4.4454319774317295</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G3" sigma-stand="10.125064616246398" sigma-channel="9.718289660451392" sigma-noise="0.15308884479350324" total="14.035153137817964">
+        <stand>9.734248627628939e-09 2.3858874082206396e-05 10.074815701693337 5.741847996395885e-05 5.7413473218249085e-22 0.001715220460158783 1.7224041965474727e-21 1.0074815701693336</stand>
+        <channel-parameters>0.2416501650956438 7.4597656617579275 0.23439714759421962 0.2661531548722482 0.28557377976799264 4.4454125347674865e-22 6.207360428190331</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G4" sigma-stand="23.069329184426664" sigma-channel="15.140360856241015" sigma-noise="0.14934059247053816" total="27.59432511385619">
+        <stand>8.71589003964418e-08 2.3867690321729908e-05 10.078376919022155 5.743969702016586e-05 3.0728683267262343e-21 20.726903552640792 7.307742739827676e-22 1.0078376919022154</stand>
+        <channel-parameters>0.2728685154617865 7.975539480683032 0.28971055576626176 0.290532247288671 0.2943587847865166 5.424283722521746e-22 12.856587857418198</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G1" sigma-stand="10.127433331189343" sigma-channel="11.547220898798729" sigma-noise="0.15527535281058666" total="15.359926002378053">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 10.077172582851718 5.743184568143125e-05 4.0189431252774365e-21 0.0021299278845134328 1.1482694643649817e-21 1.0077172582851717</stand>
+        <channel-parameters>0.2409973914255751 7.633251838682512 0.23599458072278692 0.2850809941167937 0.2670922341245811 8.656049254139445e-22 8.649011170842794</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G2" sigma-stand="23.069492059582114" sigma-channel="8.760888864029914" sigma-noise="0.15443319089880647" total="24.677489483038116">
+        <stand>3.922760557114699e-08 2.3861373654450033e-05 10.075709580520979 5.742449540451548e-05 3.2163319249656824e-21 20.728394561488425 3.3957490287727116e-21 1.007570958052098</stand>
+        <channel-parameters>0.2709618393186977 7.528082935361155 0.26523410079437815 0.2976397520327587 0.2971099827399431 2.5848869141122846e-21 4.445279270842555</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G3" sigma-stand="10.125064644047484" sigma-channel="9.717957658830732" sigma-noise="0.15308884479350324" total="14.034923273725708">
+        <stand>9.734248627628939e-09 2.3858874082206396e-05 10.074815729406085 5.741847996395885e-05 1.7224041965474727e-21 0.001714925987437791 5.167212589642418e-21 1.0074815729406081</stand>
+        <channel-parameters>0.2416501650956438 7.459512024069218 0.23439714759421962 0.2661531548722482 0.28557377976799264 1.3336237604302459e-21 6.2071454559211965</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G4" sigma-stand="23.068833165862277" sigma-channel="15.139837470512619" sigma-noise="0.14934059247053816" total="27.593623264814003">
+        <stand>8.71589003964418e-08 2.386769032172991e-05 10.078711825704593 5.743969702016586e-05 1.914927159109155e-21 20.726186992408053 7.404459772348652e-22 1.0078711825704594</stand>
+        <channel-parameters>0.2728685154617865 7.9752624006872965 0.28971055576626176 0.290532247288671 0.2943587847865166 5.496073417899899e-22 12.856143385944835</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G1" sigma-stand="1.0127421788576745" sigma-channel="1.263966356787601" sigma-noise="0.15527535281058666" total="1.6270734793237713">
+        <stand>8.832221788616839e-08 2.386442788597119e-05 1.0077161078101884 5.743184568143127e-05 3.1003275537854506e-21 0.00021328370317164617 2.538597576626495e-16 0.10077161078101883</stand>
+        <channel-parameters>0.2409973914255751 0.763472069282413 0.2359945807227868 0.2850809941167937 0.26709223412458105 1.913737364635151e-16 0.8650657379504845</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G2" sigma-stand="2.307382395614063" sigma-channel="1.0417514078209986" sigma-noise="0.15443319089880647" total="2.536357452280319">
+        <stand>3.922760557114694e-08 2.3861373654450033e-05 1.0077552435622257 5.742449540451548e-05 1.5220429492632207e-20 2.0732310962568357 2.890592814099374e-20 0.10077552435622256</stand>
+        <channel-parameters>0.2709618393186977 0.7529495532120335 0.26523410079437815 0.29763975203275883 0.29710998273994316 2.200355643447816e-20 0.44461191570830166</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G3" sigma-stand="1.01250762641336" sigma-channel="1.0990073958967574" sigma-noise="0.15308884479350324" total="1.5021401879256135">
+        <stand>9.734248627628934e-09 2.3858874082206396e-05 1.0074827272743876 5.7418479963958854e-05 1.2056829375832309e-20 0.0001716545587401451 2.539128651253763e-16 0.10074827272743875</stand>
+        <channel-parameters>0.2416501650956438 0.7460946350567143 0.2343971475942195 0.26615315487224805 0.2855737797679927 1.9659405729993335e-16 0.620832780340144</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G4" sigma-stand="2.307156118371101" sigma-channel="1.618383727857253" sigma-noise="0.14934059247053816" total="2.8221335648210903">
+        <stand>8.71589003964418e-08 2.3867690321729915e-05 1.0076869166232914 5.7439697020165866e-05 7.181583080232742e-21 2.0730128073688108 2.190176825183236e-20 0.1007686916623291</stand>
+        <channel-parameters>0.2728685154617865 0.7976763307855897 0.28971055576626176 0.29053224728867094 0.29435878478651656 1.6256922178634232e-20 1.2858587979048328</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G1" sigma-stand="1.0127421441404454" sigma-channel="1.2635998315742918" sigma-noise="0.15527535281058666" total="1.6267887447555127">
+        <stand>8.832221788616839e-08 2.386442788597119e-05 1.0077160733759571 5.743184568143126e-05 1.0449252125721334e-20 0.00021275476731687635 2.537506720635348e-16 0.1007716073375957</stand>
+        <channel-parameters>0.2409973914255751 0.763204390091654 0.2359945807227868 0.2850809941167937 0.26709223412458105 1.912693012292639e-16 0.8647664272846569</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G2" sigma-stand="2.3065947740633925" sigma-channel="1.0415010759089347" sigma-noise="0.15443319089880647" total="2.5355381190798942">
+        <stand>3.922760557114694e-08 2.386137365445003e-05 1.0074201665009648 5.742449540451548e-05 1.4175268795111327e-20 2.0725190233332125 1.5253383368495513e-20 0.10074201665009645</stand>
+        <channel-parameters>0.2709618393186977 0.7526933586286272 0.26523410079437815 0.29763975203275883 0.29710998273994316 1.1611062129430188e-20 0.44445920911912673</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G3" sigma-stand="1.0125076542256481" sigma-channel="1.0987084405749157" sigma-noise="0.15308884479350324" total="1.501921496502496">
+        <stand>9.734248627628934e-09 2.3858874082206396e-05 1.007482754998282 5.7418479963958854e-05 1.940575394776819e-20 0.0001713600860191534 2.5380785588286016e-16 0.1007482754998282</stand>
+        <channel-parameters>0.2416501650956438 0.7458331335260003 0.2343971475942195 0.26615315487224805 0.2855737797679927 1.964956358664136e-16 0.6206178080710086</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G4" sigma-stand="2.3066601592615266" sigma-channel="1.6178962933583059" sigma-noise="0.14934059247053816" total="2.821448585203425">
+        <stand>8.71589003964418e-08 2.386769032172991e-05 1.0080219580358063 5.7439697020165866e-05 7.516266063639025e-21 2.0722962471360735 2.2236738582943958e-20 0.10080219580358063</stand>
+        <channel-parameters>0.2728685154617865 0.7974038573514433 0.28971055576626176 0.29053224728867094 0.29435878478651656 1.6505556424703155e-20 1.2854143264314697</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G1" sigma-stand="3.03822649676278" sigma-channel="3.499236778328288" sigma-noise="0.15527535281058666" total="4.6367648971699245">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 3.0231482889957744 5.743184568143127e-05 3.1347756377164e-20 0.0006393221736601686 7.614745508127983e-16 0.30231482889957745</stand>
+        <channel-parameters>0.24099739142557514 2.29014852865648 0.2359945807227869 0.2850809941167937 0.267092234124581 5.740214917031376e-16 2.594897903185626</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G2" sigma-stand="6.921359560640965" sigma-channel="2.6833903156697985" sigma-noise="0.15443319089880647" total="7.4249344350208055">
+        <stand>3.9227605571146947e-08 2.3861373654450026e-05 3.0229306481816005 5.74244954045155e-05 1.56774104628132e-21 6.218981215846882 8.691506614388217e-20 0.30229306481816004</stand>
+        <channel-parameters>0.2709618393186977 2.2585924650526943 0.26523410079437815 0.29763975203275883 0.29710998273994316 6.616084263321519e-20 1.33368304053573</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G3" sigma-stand="3.0375229019616325" sigma-channel="2.9567837823131695" sigma-noise="0.15308884479350324" total="4.241762830438755">
+        <stand>9.734248627628937e-09 2.3858874082206396e-05 3.022448209547507 5.741847996395885e-05 1.9635407840641187e-20 0.0005146692034994435 7.615956358278156e-16 0.3022448209547507</stand>
+        <channel-parameters>0.24165016509564377 2.2380224036394294 0.23439714759421962 0.26615315487224805 0.2855737797679927 5.896928191078512e-16 1.8622833687512965</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G4" sigma-stand="6.920972341139652" sigma-channel="4.57517168400997" sigma-noise="0.14934059247053816" total="8.297852535297682">
+        <stand>8.715890039644182e-08 2.3867690321729915e-05 3.0233957967256253 5.743969702016586e-05 5.020244751094239e-22 6.218321861873695 5.481679610707631e-20 0.3023395796725625</stand>
+        <channel-parameters>0.2728685154617865 2.392756518922623 0.28971055576626176 0.2905322472886709 0.2943587847865165 4.068860459795264e-20 3.8571319222411358</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G1" sigma-stand="3.0382264620466755" sigma-channel="3.4988396334493963" sigma-noise="0.15527535281058666" total="4.6364651676107105">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 3.023148254562662 5.743184568143125e-05 2.583606294821209e-20 0.0006387932378053988 7.613512266723255e-16 0.30231482545626615</stand>
+        <channel-parameters>0.24099739142557514 2.289880849465721 0.2359945807227869 0.2850809941167937 0.267092234124581 5.739159311824834e-16 2.594598592519798</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G2" sigma-stand="6.9205719438928135" sigma-channel="2.6830987817256684" sigma-noise="0.15443319089880647" total="7.42409487503664">
+        <stand>3.9227605571146947e-08 2.3861373654450026e-05 3.022595582007971 5.742449540451548e-05 1.2591127904185145e-20 6.218269142923259 9.005096874528185e-20 0.3022595582007972</stand>
+        <channel-parameters>0.2709618393186977 2.2583362704692873 0.26523410079437815 0.29763975203275883 0.29710998273994316 6.854791517044237e-20 1.333530333946555</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G3" sigma-stand="3.037522929773016" sigma-channel="2.9564504526229665" sigma-noise="0.15308884479350324" total="4.241530504677716">
+        <stand>9.734248627628937e-09 2.3858874082206396e-05 3.0224482372705013 5.7418479963958834e-05 3.0658794698545013e-20 0.0005143747307784518 7.614680056768514e-16 0.3022448237270501</stand>
+        <channel-parameters>0.24165016509564377 2.237760902108715 0.23439714759421962 0.26615315487224805 0.2855737797679927 5.89568258648627e-16 1.8620683964821612</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G4" sigma-stand="6.92047637722227" sigma-channel="4.574654469418957" sigma-noise="0.14934059247053816" total="8.297153693576234">
+        <stand>8.715890039644182e-08 2.3867690321729915e-05 3.0237308272516668 5.743969702016586e-05 5.020244751094239e-22 6.217605301640956 6.684507293287308e-20 0.30237308272516655</stand>
+        <channel-parameters>0.2728685154617865 2.3924840454884753 0.28971055576626176 0.2905322472886709 0.2943587847865165 4.961676907979543e-20 3.8566874507677724</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G1" sigma-stand="6.076452975210776" sigma-channel="6.94094409237395" sigma-noise="0.15527535281058666" total="9.226272058019923">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 6.046296560773104 5.743184568143126e-05 2.824742882337855e-20 0.0012783798793929524 1.5228833057852886e-15 0.6046296560773103</stand>
+        <channel-parameters>0.24099739142557514 4.580163217717581 0.23599458072278692 0.2850809941167937 0.267092234124581 1.148005848954975e-15 5.189646151038338</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G2" sigma-stand="13.842325304381212" sigma-channel="5.276255313496291" sigma-noise="0.15443319089880647" total="14.814610679189698">
+        <stand>3.922760557114696e-08 2.3861373654450026e-05 6.045693744902984 5.742449540451548e-05 3.13548209256264e-21 12.437606395231954 1.8544534328292913e-19 0.6045693744902984</stand>
+        <channel-parameters>0.2709618393186977 4.517056832813685 0.2652341007943781 0.2976397520327588 0.29710998273994316 1.4116333011463808e-19 2.667289727776873</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G3" sigma-stand="6.075045816875888" sigma-channel="5.845607758567668" sigma-noise="0.15308884479350324" total="8.43212594418323">
+        <stand>9.734248627628935e-09 2.3858874082206396e-05 6.044896432958033 5.741847996395885e-05 2.6869505466140573e-20 0.0010291911706383915 1.5231058404074825e-15 0.6044896432958031</stand>
+        <channel-parameters>0.24165016509564383 4.475914056513502 0.2343971475942196 0.26615315487224805 0.2855737797679927 1.1793077545880934e-15 3.724459251368025</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G4" sigma-stand="13.841696697689542" sigma-channel="9.095917467962328" sigma-noise="0.14934059247053816" total="16.563531769141846">
+        <stand>8.715890039644178e-08 2.3867690321729915e-05 6.046959127085718 5.7439697020165866e-05 2.3050822666026497e-20 12.436285443631023 9.901477690837241e-20 0.6046959127085718</stand>
+        <channel-parameters>0.2728685154617865 4.78537680112817 0.2897105557662618 0.29053224728867083 0.29435878478651645 7.349523126287167e-20 7.714041608745589</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G1" sigma-stand="6.076452940498466" sigma-channel="6.940543666964626" sigma-noise="0.15527535281058666" total="9.225970798042106">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 6.0462965263437685 5.743184568143125e-05 2.5491582108902595e-20 0.0012778509435381828 1.522751369623833e-15 0.6046296526343767</stand>
+        <channel-parameters>0.24099739142557514 4.57989553852682 0.23599458072278692 0.2850809941167937 0.267092234124581 1.1479048328601792e-15 5.189346840372511</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G2" sigma-stand="13.841537703842866" sigma-channel="5.275958785446723" sigma-noise="0.15443319089880647" total="14.81376915990955">
+        <stand>3.922760557114696e-08 2.3861373654450026e-05 6.045358715476159 5.742449540451548e-05 3.13548209256264e-21 12.436894322308333 1.917171484857285e-19 0.6045358715476159</stand>
+        <channel-parameters>0.2709618393186977 4.516800638230278 0.2652341007943781 0.2976397520327588 0.29710998273994316 1.4593750719875457e-19 2.6671370211876977</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G3" sigma-stand="6.075045844684215" sigma-channel="5.845270562938491" sigma-noise="0.15308884479350324" total="8.431892205393188">
+        <stand>9.734248627628935e-09 2.385887408220639e-05 6.044896460677986 5.741847996395885e-05 3.238119889509249e-20 0.0010288966979173995 1.5229656367058835e-15 0.6044896460677984</stand>
+        <channel-parameters>0.24165016509564383 4.475652554982788 0.2343971475942196 0.26615315487224805 0.2855737797679927 1.1792034652100276e-15 3.7242442790988903</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G4" sigma-stand="13.841200717558817" sigma-channel="9.095397173119967" sigma-noise="0.14934059247053816" total="16.562831571114547">
+        <stand>8.715890039644178e-08 2.3867690321729908e-05 6.047294120868866 5.7439697020165866e-05 1.0019337907684977e-20 12.435568883398282 1.2307137261084965e-19 0.6047294120868866</stand>
+        <channel-parameters>0.2728685154617865 4.785104327694026 0.2897105557662618 0.29053224728867083 0.29435878478651645 9.13516070459238e-20 7.713597137272226</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G1" sigma-stand="10.127421613436528" sigma-channel="11.547619799368096" sigma-noise="0.15527535281058666" total="15.360218162586424">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 10.07716092314092 5.743184568143125e-05 1.7224041965474727e-21 0.002130456820369998 2.538075114020209e-15 1.007716092314092</stand>
+        <channel-parameters>0.2409973914255751 7.6335161364657145 0.23599458072278692 0.2850809941167937 0.267092234124581 1.9132872500739357e-15 8.649310481508621</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G2" sigma-stand="23.070279621092887" sigma-channel="8.761189521406322" sigma-noise="0.15443319089880647" total="24.67833246465135">
+        <stand>3.9227605571146947e-08 2.386137365445003e-05 10.076044521474376 5.742449540451548e-05 2.4268966682147575e-21 20.72910663441205 2.985850680955795e-19 1.0076044521474379</stand>
+        <channel-parameters>0.2709618393186977 7.528342656495009 0.2652341007943781 0.2976397520327588 0.29710998273994316 2.272867131021562e-19 4.44543197743173</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G3" sigma-stand="10.125076370393465" sigma-channel="9.718292678596915" sigma-noise="0.15308884479350324" total="14.035163707188124">
+        <stand>9.734248627628935e-09 2.3858874082206396e-05 10.074827397506976 5.741847996395885e-05 4.0189431252774365e-21 0.0017152204601569882 2.538440837844609e-15 1.0074827397506976</stand>
+        <channel-parameters>0.2416501650956438 7.459769593678929 0.23439714759421962 0.26615315487224805 0.2855737797679927 1.96546580294062e-15 6.207360428190331</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G4" sigma-stand="23.069329184837947" sigma-channel="15.140359642934069" sigma-noise="0.14934059247053816" total="27.5943244484869">
+        <stand>8.71589003964418e-08 2.386769032172991e-05 10.07837691995427 5.743969702016587e-05 1.1710470263717334e-21 20.72690355264079 2.0302716818392526e-19 1.0078376919954268</stand>
+        <channel-parameters>0.2728685154617865 7.975537177402239 0.2897105557662618 0.2905322472886709 0.2943587847865165 1.5070001816124688e-19 12.856587857418198</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G1" sigma-stand="10.127421578733216" sigma-channel="11.547218663530828" sigma-noise="0.15527535281058666" total="15.359916573079957">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 10.077160888720536 5.743184568143125e-05 0.0 0.0021299278845152273 2.537993586888239e-15 1.0077160888720533</stand>
+        <channel-parameters>0.2409973914255751 7.633248457274957 0.23599458072278692 0.2850809941167937 0.267092234124581 1.913220598494679e-15 8.649011170842794</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G2" sigma-stand="23.069492058980664" sigma-channel="8.760891894334973" sigma-noise="0.15443319089880647" total="24.67749055828099">
+        <stand>3.9227605571146947e-08 2.386137365445003e-05 10.075709579157525 5.742449540451547e-05 2.713964034306003e-21 20.728394561488425 2.9084521748328217e-19 1.007570957915753</stand>
+        <channel-parameters>0.2709618393186977 7.5280864619116 0.2652341007943781 0.2976397520327588 0.29710998273994316 2.2139504136923604e-19 4.445279270842555</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G3" sigma-stand="10.125076398194551" sigma-channel="9.717954640685374" sigma-noise="0.15308884479350324" total="14.034929663596285">
+        <stand>9.734248627628935e-09 2.3858874082206396e-05 10.074827425219723 5.741847996395885e-05 1.7224041965474727e-21 0.0017149259874359966 2.538355865904246e-15 1.007482742521972</stand>
+        <channel-parameters>0.2416501650956438 7.4595080921482175 0.23439714759421962 0.26615315487224805 0.2855737797679927 1.9653946763400638e-15 6.2071454559211965</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G4" sigma-stand="23.06883316627358" sigma-channel="15.139838683819608" sigma-noise="0.14934059247053816" total="27.593623930864972">
+        <stand>8.71589003964418e-08 2.3867690321729918e-05 10.078711826636708 5.743969702016587e-05 4.292904632614027e-21 20.72618699240805 2.0730984043483784e-19 1.0078711826636704</stand>
+        <channel-parameters>0.2728685154617865 7.97526470396809 0.2897105557662618 0.2905322472886709 0.2943587847865165 1.5387889708550254e-19 12.856143385944833</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G1" sigma-stand="2.0493814894440456" sigma-channel="1.336218316736143" sigma-noise="0.15527535281058666" total="2.45143923327655">
+        <stand>9.847113879258241e-08 3.374455638881658e-05 1.4250406229523986 8.12092443351696e-05 1.0809950589179636e-21 1.4659182280117482 0.00021328370317159358 0.14250406229523985</stand>
+        <channel-parameters>0.2409973914255751 1.0795568772153126 0.33369886236982044 0.20157573279579533 0.1889234480382325 0.00016078057433840733 0.6117816557369467</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G2" sigma-stand="2.5390255669950226" sigma-channel="1.682053214406704" sigma-noise="0.15443319089880647" total="3.049557911632686">
+        <stand>7.764301113033636e-08 3.934365455246369e-09 0.0002839965959329183 9.468396676427128e-09 3.117551595750926e-20 1.4657297056099605 2.0732310962568357 2.8399659593291834e-05</stand>
+        <channel-parameters>0.2709618393186977 0.00012210188064648795 4.3732934190247106e-05 0.3644860861689505 0.36388630793192794 1.5781696130181417 3.6641426981510055e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G3" sigma-stand="2.0491145745829393" sigma-channel="1.2453684262320133" sigma-noise="0.15308884479350324" total="2.4027586751948333">
+        <stand>1.3723328361921215e-07 3.3749411274594206e-05 1.425008734059729 8.122092804500388e-05 3.211881539773594e-22 1.465576375184547 0.0001716545587404515 0.14250087340597287</stand>
+        <channel-parameters>0.2416501650956438 1.055378993899918 0.3315649224893144 0.18812785507278953 0.20191301646551427 0.00013290875543691 0.4388924953073042</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G4" sigma-stand="2.5390711415429967" sigma-channel="1.642787248317899" sigma-noise="0.14934059247053816" total="3.0278597750906173">
+        <stand>1.5223999852402724e-07 2.689694885196106e-09 5.485147566105468e-06 6.472987423571255e-09 2.899380397521579e-20 1.4661173767031503 2.0730128073688108 5.485147566105487e-07</stand>
+        <channel-parameters>0.2728685154617865 9.045220931486119e-05 3.264802708297424e-05 0.355833903559348 0.36055369944737603 1.5387254351888842 7.2480248055955e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G1" sigma-stand="2.04885211306989" sigma-channel="1.335816852098797" sigma-noise="0.15527535281058666" total="2.450777851779419">
+        <stand>9.847113879258241e-08 3.374455638881657e-05 1.4248037005442413 8.12092443351696e-05 8.429919630853846e-21 1.4654107571931172 0.0002127547673168238 0.1424803700544241</stand>
+        <channel-parameters>0.2409973914255751 1.0791799723326942 0.33369886236982044 0.20157573279579533 0.1889234480382325 0.00016038184434050568 0.6115698694778443</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G2" sigma-stand="2.538152246731299" sigma-channel="1.6815446626079358" sigma-noise="0.15443319089880647" total="3.048550293235059">
+        <stand>7.764301113033636e-08 3.934365455248025e-09 4.710450972136209e-05 9.468396676436926e-09 2.3826591385573373e-20 1.4652241204908074 2.072519023333212 4.710450972136213e-06</stand>
+        <channel-parameters>0.2709618393186977 0.00012615496936009045 4.3732934190247106e-05 0.3644860861689505 0.36388630793192794 1.5776275741434862 3.662878797981996e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G3" sigma-stand="2.048919142616045" sigma-channel="1.245008680265313" sigma-noise="0.15308884479350324" total="2.4024055572102423">
+        <stand>1.3723328361921215e-07 3.3749411274594206e-05 1.4252456013305674 8.122092804500388e-05 7.027736417958523e-21 1.465070422036107 0.0001713600860194597 0.14252456013305673</stand>
+        <channel-parameters>0.2416501650956438 1.055017485011767 0.3315649224893144 0.18812785507278953 0.20191301646551427 0.00013268075098923132 0.43874097878207396</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G4" sigma-stand="2.5381945013417884" sigma-channel="1.642289072658407" sigma-noise="0.14934059247053816" total="3.026854363423247">
+        <stand>1.5223999852402724e-07 2.689694885196106e-09 0.00023146964955688044 6.4729874235663546e-09 2.1644879403279904e-20 1.465612341867191 2.0722962471360735 2.3146964955688035e-05</stand>
+        <channel-parameters>0.2728685154617865 8.93003752745265e-05 3.264802708297424e-05 0.355833903559348 0.36055369944737603 1.5381935574059593 7.245528071652579e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G1" sigma-stand="6.147615078695128" sigma-channel="3.754999308067236" sigma-noise="0.15527535281058666" total="7.205366152706993">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 4.274884942599889 8.12092443351696e-05 1.880378853905376e-20 4.397247213216614 0.0006393221736600109 0.42748849425998875</stand>
+        <channel-parameters>0.24099739142557514 3.23829372676332 0.3336988623698205 0.2015757327957953 0.18892344803823244 0.0004819429930173203 1.8351331809517373</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G2" sigma-stand="7.616203373282292" sigma-channel="4.76960433231532" sigma-noise="0.15443319089880647" total="8.987743260712826">
+        <stand>7.764301113033635e-08 3.934365455245425e-09 0.0006150938529293137 9.46839667642885e-09 1.6362839867200988e-20 4.39668353171073 6.218981215846882 6.150938529293136e-05</stand>
+        <channel-parameters>0.2709618393186977 0.0003703587306530663 4.37329341902471e-05 0.36448608616895056 0.3638863079319279 4.733966800179769 0.0001099116419428401</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G3" sigma-stand="6.147148244802597" sigma-channel="3.4640823008902166" sigma-noise="0.15308884479350324" total="7.057671990488132">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 4.275263073298281 8.122092804500387e-05 9.63564461932078e-22 4.3962231724052 0.0005146692035003628 0.4275263073298279</stand>
+        <channel-parameters>0.24165016509564377 3.165775472811603 0.33156492248931435 0.18812785507278953 0.20191301646551427 0.00039849826186305127 1.3165259693966826</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G4" sigma-stand="7.61633677697945" sigma-channel="4.651370504369106" sigma-noise="0.14934059247053816" total="8.925588836701145">
+        <stand>1.5223999852402724e-07 2.689694885199715e-09 0.0002205032041013849 6.472987423571178e-09 3.186447763612825e-20 4.397847095273492 6.218321861873695 2.2050320410138485e-05</stand>
+        <channel-parameters>0.2728685154617865 0.0002702047939042489 3.264802708297424e-05 0.3558339035593481 0.36055369944737603 4.615644427783727 0.00021741577682843582</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G1" sigma-stand="6.147085707726865" sigma-channel="3.7545707638417634" sigma-noise="0.15527535281058666" total="7.204691162987187">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 4.274648027890032 8.12092443351696e-05 3.2429851767538905e-21 4.396739742397982 0.000638793237805241 0.4274648027890032</stand>
+        <channel-parameters>0.24099739142557514 3.2379168218807006 0.3336988623698205 0.2015757327957953 0.18892344803823244 0.00048154426301941856 1.8349213946926355</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G2" sigma-stand="7.615330053018221" sigma-channel="4.769066344221793" sigma-noise="0.15443319089880647" total="8.986717711291632">
+        <stand>7.764301113033635e-08 3.934365455246666e-09 0.00037820946403352765 9.468396676436198e-09 2.7386226725104817e-20 4.396177946591574 6.218269142923259 3.7820946403352754e-05</stand>
+        <channel-parameters>0.2709618393186977 0.0003744118193666688 4.37329341902471e-05 0.36448608616895056 0.3638863079319279 4.733424761305114 0.00010989900294114997</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G3" sigma-stand="6.146952807427536" sigma-channel="3.4636943395718363" sigma-noise="0.15308884479350324" total="7.05731134987847">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 4.275499932872609 8.122092804500387e-05 1.0059822395971746e-20 4.3957172192567615 0.0005143747307793709 0.42754999328726084</stand>
+        <channel-parameters>0.24165016509564377 3.1654139639234513 0.33156492248931435 0.18812785507278953 0.20191301646551427 0.0003982702574153726 1.316374452871452</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G4" sigma-stand="7.615460136777037" sigma-channel="4.650842712211073" sigma-noise="0.14934059247053816" total="8.924565739638341">
+        <stand>1.5223999852402724e-07 2.689694885198473e-09 0.00045745030187093985 6.472987423563828e-09 4.2887864494032064e-20 4.3973420604375315 6.2176053016409565 4.574503018709398e-05</stand>
+        <channel-parameters>0.2728685154617865 0.0002690529598639142 3.264802708297424e-05 0.3558339035593481 0.36055369944737603 4.615112550000802 0.00021739080948900656</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G1" sigma-stand="12.29496546080194" sigma-channel="7.460534989877968" sigma-noise="0.15527535281058666" total="14.382276191642843">
+        <stand>9.847113879258238e-08 3.374455638881658e-05 8.549651414853596 8.120924433516957e-05 4.537416504396044e-21 8.794240691023912 0.0012783798793926367 0.8549651414853595</stand>
+        <channel-parameters>0.24099739142557514 6.47639900108533 0.3336988623698205 0.2015757327957953 0.18892344803823244 0.0009636866210356897 3.6701604687739238</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G2" sigma-stand="15.231970085036878" sigma-channel="9.485532089375557" sigma-noise="0.15443319089880647" total="17.944695074045782">
+        <stand>7.764301113033635e-08 3.934365455245871e-09 0.0011117325218210597 9.468396676435108e-09 3.2725679734401976e-20 8.793114270861883 12.437606395231953 0.00011117325218210595</stand>
+        <channel-parameters>0.2709618393186977 0.000742744005662934 4.37329341902471e-05 0.3644860861689505 0.36388630793192783 9.46766258092221 0.00021981696438483513</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G3" sigma-stand="12.294198770725975" sigma-channel="6.874831180196667" sigma-noise="0.15308884479350324" total="14.086662605625385">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 8.550644589371954 8.122092804500387e-05 1.927128923864156e-21 8.792193368236182 0.0010291911706402294 0.8550644589371952</stand>
+        <channel-parameters>0.24165016509564383 6.33137019117913 0.33156492248931435 0.18812785507278953 0.20191301646551427 0.0007968825215022631 2.6329761805307497</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G4" sigma-stand="15.232235232461646" sigma-channel="9.248938238175722" sigma-noise="0.14934059247053816" total="17.82094698166162">
+        <stand>1.5223999852402721e-07 2.689694885196436e-09 0.0005594929501158723 6.472987423563714e-09 3.0658794698545013e-20 8.795441673129003 12.436285443631022 5.5949295011587224e-05</stand>
+        <channel-parameters>0.2728685154617865 0.0005398336707883305 3.264802708297424e-05 0.35583390355934813 0.36055369944737603 9.231022916675991 0.0004348190699871571</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G1" sigma-stand="12.294436108082078" sigma-channel="7.460103616533302" sigma-noise="0.15527535281058666" total="14.381599897797049">
+        <stand>9.847113879258238e-08 3.374455638881657e-05 8.549414526126244 8.120924433516957e-05 1.7509357211411606e-20 8.793733220205278 0.001277850943537867 0.8549414526126242</stand>
+        <channel-parameters>0.24099739142557514 6.47602209620271 0.3336988623698205 0.2015757327957953 0.18892344803823244 0.0009632878910377882 3.669948682514822</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G2" sigma-stand="15.231096764774438" sigma-channel="9.484991072007883" sigma-noise="0.15443319089880647" total="17.943667794083872">
+        <stand>7.764301113033635e-08 3.934365455247112e-09 0.0008748741121046232 9.468396676442457e-09 3.2725679734401976e-20 8.792608685742726 12.43689432230833 8.748741121046231e-05</stand>
+        <channel-parameters>0.2709618393186977 0.0007467970943765363 4.37329341902471e-05 0.3644860861689505 0.36388630793192783 9.467120542047555 0.00021980432538314503</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G3" sigma-stand="12.29400331510301" sigma-channel="6.8744402199369326" sigma-noise="0.15308884479350324" total="14.086301219399312">
+        <stand>1.3723328361921212e-07 3.3749411274594206e-05 8.550881422969825 8.122092804500387e-05 9.096257934039667e-21 8.79168741508774 0.0010288966979192377 0.8550881422969824</stand>
+        <channel-parameters>0.24165016509564383 6.331008682290979 0.33156492248931435 0.18812785507278953 0.20191301646551427 0.0007966545170545844 2.6328246640055197</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G4" sigma-stand="15.231358592257983" sigma-channel="9.24840739063829" sigma-noise="0.14934059247053816" total="17.81992217832961">
+        <stand>1.5223999852402721e-07 2.6896948851976778e-09 0.0007964140618287774 6.472987423563714e-09 3.0658794698545013e-20 8.794936638293045 12.435568883398282 7.964140618287773e-05</stand>
+        <channel-parameters>0.2728685154617865 0.0005386818367479956 3.264802708297424e-05 0.35583390355934813 0.36055369944737603 9.230491038893067 0.00043479410264772784</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G1" sigma-stand="20.491432628096533" sigma-channel="12.4164998803305" sigma-noise="0.15527535281058666" total="23.960225183943013">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 14.24934003105052 8.120924433516957e-05 1.8831787419120518e-22 14.656898661433644 0.0021304568203694718 1.424934003105052</stand>
+        <channel-parameters>0.2409973914255751 10.793872700181346 0.3336988623698205 0.20157573279579533 0.18892344803823247 0.0016060114583935161 6.1168635192035055</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G2" sigma-stand="25.386325701142688" sigma-channel="15.789985288214506" sigma-noise="0.15443319089880647" total="29.89670579874946">
+        <stand>7.764301113033635e-08 3.9343654552473324e-09 0.0017739039407148102 9.468396676426151e-09 8.037886250554873e-21 14.655021923063423 20.72910663441205 0.00017739039407148102</stand>
+        <channel-parameters>0.2709618393186977 0.0012392577056760906 4.37329341902471e-05 0.36448608616895056 0.36388630793192794 15.779256955245469 0.0003663573943074951</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G3" sigma-stand="20.490266150985324" sigma-channel="11.438938661421725" sigma-noise="0.15308884479350324" total="23.46750435884446">
+        <stand>1.3723328361921212e-07 3.374941127459419e-05 14.251153290941735 8.122092804500388e-05 2.8738274771903124e-22 14.653486962677489 0.001715220460160052 1.4251153290941736</stand>
+        <channel-parameters>0.2416501650956438 10.552163149002503 0.3315649224893144 0.18812785507278953 0.20191301646551427 0.001328061534354546 4.388243128709506</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G4" sigma-stand="25.386766506872988" sigma-channel="15.395616917442611" sigma-noise="0.14934059247053816" total="29.690659079173244">
+        <stand>1.5223999852402721e-07 2.6896948851963195e-09 0.0010114927546637103 6.472987423572748e-09 5.7413473218249085e-22 14.658901110269689 20.726903552640792 0.00010114927546637098</stand>
+        <channel-parameters>0.2728685154617865 0.000899338839967106 3.264802708297424e-05 0.3558339035593481 0.360553699447376 15.38486090186568 0.0007246901275321186</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G1" sigma-stand="20.490903318635514" sigma-channel="12.416067896155646" sigma-noise="0.15527535281058666" total="23.959548644555166">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 14.249103203915881 8.120924433516957e-05 1.8211536884475128e-21 14.65639119061501 0.0021299278845147017 1.4249103203915878</stand>
+        <channel-parameters>0.2409973914255751 10.793495795298723 0.3336988623698205 0.20157573279579533 0.18892344803823247 0.0016056127283956142 6.116651732944404</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G2" sigma-stand="25.385452380884285" sigma-channel="15.789443617953216" sigma-noise="0.15443319089880647" total="29.89567814847354">
+        <stand>7.764301113033635e-08 3.934365455246848e-09 0.001537107115827995 9.468396676423473e-09 5.7413473218249085e-22 14.654516337944264 20.728394561488425 0.0001537107115827995</stand>
+        <channel-parameters>0.2709618393186977 0.0012433107943896932 4.37329341902471e-05 0.36448608616895056 0.36388630793192794 15.778714916370811 0.0003663447553058052</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G3" sigma-stand="20.4900706521052" sigma-channel="11.438547052338963" sigma-noise="0.15308884479350324" total="23.467142778600795">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 14.251390062961232 8.122092804500388e-05 7.718089279980079e-22 14.65298100952905 0.00171492598743906 1.425139006296123</stand>
+        <channel-parameters>0.2416501650956438 10.551801640114352 0.3315649224893144 0.18812785507278953 0.20191301646551427 0.001327833529906867 4.388091612184275</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G4" sigma-stand="25.38588986666654" sigma-channel="15.395085411195943" sigma-noise="0.14934059247053816" total="29.689633910728848">
+        <stand>1.5223999852402721e-07 2.6896948851961255e-09 0.00124835226524404 6.472987423574852e-09 4.0189431252774365e-21 14.658396075433728 20.72618699240805 0.000124835226524404</stand>
+        <channel-parameters>0.2728685154617865 0.0008981870059267712 3.264802708297424e-05 0.3558339035593481 0.360553699447376 15.384329024082753 0.0007246651601926894</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G1" sigma-stand="2.0492151047110934" sigma-channel="1.3362155848324169" sigma-noise="0.15527535281058666" total="2.451298649637695">
+        <stand>9.847113879258241e-08 3.374455638881658e-05 1.4248037005442413 8.120924433516957e-05 1.047844945597368e-21 1.465918228011748 0.00021328370317133972 0.1424803700544241</stand>
+        <channel-parameters>0.2409973914255751 1.0795534958077548 0.33369886236982044 0.20157573279579533 0.1889234480382325 0.00016078057433821595 0.6117816557369465</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G2" sigma-stand="2.5390255513946314" sigma-channel="1.6820532146663967" sigma-noise="0.15443319089880647" total="3.0495578987872256">
+        <stand>7.764301113033638e-08 3.9343654552539424e-09 4.710450972166002e-05 9.46839667642822e-09 2.3826591385573373e-20 1.4657297056099607 2.0732310962568357 4.710450972165999e-06</stand>
+        <channel-parameters>0.2709618393186977 0.00012562843109326815 4.373293419032555e-05 0.3644860861689505 0.36388630793192794 1.5781696130181417 3.664142698149409e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G3" sigma-stand="2.0492809526888927" sigma-channel="1.245371758313447" sigma-noise="0.15308884479350324" total="2.402902293864324">
+        <stand>1.3723328361921215e-07 3.3749411274594186e-05 1.4252456013305674 8.12209280450039e-05 7.636955604112029e-21 1.4655763751845472 0.0001716545587401976 0.14252456013305673</stand>
+        <channel-parameters>0.2416501650956438 1.0553829258209213 0.3315649224893144 0.18812785507278953 0.20191301646551427 0.00013290875543671337 0.43889249530730434</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G4" sigma-stand="2.539071152193268" sigma-channel="1.6427872481926946" sigma-noise="0.14934059247053816" total="3.02785978395368">
+        <stand>1.5223999852402724e-07 2.6896948851958766e-09 0.00023146964955693148 6.472987423576326e-09 2.1644879403279904e-20 1.4661173767031506 2.0730128073688108 2.314696495569314e-05</stand>
+        <channel-parameters>0.2728685154617865 8.814892852235611e-05 3.2648027082988924e-05 0.355833903559348 0.36055369944737603 1.5387254351888842 7.248024805622389e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G1" sigma-stand="2.0490185272785473" sigma-channel="1.335819583872464" sigma-noise="0.15527535281058666" total="2.450918464775685">
+        <stand>9.847113879258241e-08 3.374455638881658e-05 1.4250406229523986 8.120924433516957e-05 1.047844945597368e-21 1.465410757193117 0.00021275476731657004 0.14250406229523985</stand>
+        <channel-parameters>0.2409973914255751 1.0791833537402522 0.33369886236982044 0.20157573279579533 0.1889234480382325 0.00016038184434031438 0.6115698694778443</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G2" sigma-stand="2.538152262337058" sigma-channel="1.6815446623470602" sigma-noise="0.15443319089880647" total="3.048550306084156">
+        <stand>7.764301113033638e-08 3.9343654552539424e-09 0.00028399659593321625 9.46839667642822e-09 3.117551595750926e-20 1.4652241204908074 2.072519023333212 2.8399659593321622e-05</stand>
+        <channel-parameters>0.2709618393186977 0.00012262841891375542 4.373293419032555e-05 0.3644860861689505 0.36388630793192794 1.5776275741434862 3.662878797980403e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G3" sigma-stand="2.0487527351276906" sigma-channel="1.245005348366271" sigma-noise="0.15308884479350324" total="2.4022619094416044">
+        <stand>1.3723328361921215e-07 3.37494112745942e-05 1.425008734059729 8.122092804500388e-05 7.060893539759737e-21 1.465070422036107 0.0001713600860192059 0.14250087340597287</stand>
+        <channel-parameters>0.2416501650956438 1.0550135530907634 0.3315649224893144 0.18812785507278953 0.20191301646551427 0.00013268075098903483 0.43874097878207413</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G4" sigma-stand="2.5381944906878386" sigma-channel="1.6422890727852641" sigma-noise="0.14934059247053816" total="3.026854354558117">
+        <stand>1.5223999852402724e-07 2.6896948851958766e-09 5.48514756605439e-06 6.472987423571426e-09 2.899380397521579e-20 1.465612341867191 2.0722962471360735 5.485147566054407e-07</stand>
+        <channel-parameters>0.2728685154617865 9.160365606711244e-05 3.2648027082988924e-05 0.355833903559348 0.36055369944737603 1.5381935574059593 7.24552807167945e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G1" sigma-stand="6.147448689543926" sigma-channel="3.754996391957665" sigma-noise="0.15527535281058666" total="7.2052226703538365">
+        <stand>9.84711387925824e-08 3.3744556388816585e-05 4.274648027890032 8.120924433516956e-05 1.4166921694695928e-20 4.3972472132166125 0.0006393221736592493 0.4274648027890032</stand>
+        <channel-parameters>0.24099739142557514 3.238290345355761 0.3336988623698205 0.2015757327957953 0.18892344803823244 0.0004819429930167463 1.8351331809517368</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G2" sigma-stand="7.616203357680618" sigma-channel="4.76960433259046" sigma-noise="0.15443319089880647" total="8.987743247637997">
+        <stand>7.764301113033639e-08 3.9343654552532435e-09 0.0003782094640344215 9.468396676424773e-09 2.7386226725104817e-20 4.39668353171073 6.218981215846882 3.782094640344214e-05</stand>
+        <channel-parameters>0.2709618393186977 0.0003738852811002917 4.3732934190325534e-05 0.36448608616895056 0.3638863079319279 4.733966800179769 0.00010991164194279223</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G3" sigma-stand="6.147314627295918" sigma-channel="3.4640858942171837" sigma-noise="0.15308884479350324" total="7.057818671790955">
+        <stand>1.3723328361921212e-07 3.3749411274594186e-05 4.275499932872609 8.12209280450039e-05 1.0159293761375385e-20 4.396223172405202 0.0005146692034996011 0.42754999328726084</stand>
+        <channel-parameters>0.24165016509564377 3.1657794047326067 0.33156492248931435 0.18812785507278953 0.20191301646551427 0.0003984982618624616 1.3165259693966826</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G4" sigma-stand="7.616336787630601" sigma-channel="4.651370504235874" sigma-noise="0.14934059247053816" total="8.925588845720497">
+        <stand>1.5223999852402724e-07 2.689694885194059e-09 0.0004574503018710932 6.472987423586392e-09 4.2887864494032064e-20 4.397847095273492 6.218321861873695 4.5745030187109306e-05</stand>
+        <channel-parameters>0.2728685154617865 0.0002679015131118247 3.2648027082988924e-05 0.3558339035593481 0.36055369944737603 4.615644427783727 0.00021741577682924228</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G1" sigma-stand="6.147252106702982" sigma-channel="3.7545736799455116" sigma-noise="0.15527535281058666" total="7.204834655749866">
+        <stand>9.84711387925824e-08 3.3744556388816585e-05 4.274884942599889 8.120924433516956e-05 3.1435348367921044e-21 4.396739742397982 0.0006387932378044796 0.42748849425998875</stand>
+        <channel-parameters>0.24099739142557514 3.2379202032882586 0.3336988623698205 0.2015757327957953 0.18892344803823244 0.00048154426301884464 1.8349213946926346</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G2" sigma-stand="7.615330068621684" sigma-channel="4.769066343946232" sigma-noise="0.15443319089880647" total="8.986717724367747">
+        <stand>7.764301113033639e-08 3.9343654552532435e-09 0.0006150938529302075 9.468396676424773e-09 1.6362839867200988e-20 4.396177946591575 6.218269142923259 6.150938529302075e-05</stand>
+        <channel-parameters>0.2709618393186977 0.000370885268920779 4.3732934190325534e-05 0.36448608616895056 0.3638863079319279 4.733424761305114 0.00010989900294110213</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G3" sigma-stand="6.146786415140402" sigma-channel="3.4636907462535023" sigma-noise="0.15308884479350324" total="7.057164658234704">
+        <stand>1.3723328361921212e-07 3.3749411274594186e-05 4.275263073298281 8.122092804500388e-05 1.0159293761375385e-20 4.395717219256762 0.0005143747307786095 0.4275263073298279</stand>
+        <channel-parameters>0.24165016509564377 3.1654100320024483 0.33156492248931435 0.18812785507278953 0.20191301646551427 0.000398270257414783 1.316374452871452</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G4" sigma-stand="7.615460126124661" sigma-channel="4.65084271234489" sigma-noise="0.14934059247053816" total="8.92456573061825">
+        <stand>1.5223999852402724e-07 2.689694885195301e-09 0.00022050320410153817 6.472987423571694e-09 3.186447763612825e-20 4.3973420604375315 6.2176053016409565 2.205032041015381e-05</stand>
+        <channel-parameters>0.2728685154617865 0.00027135624065658103 3.2648027082988924e-05 0.3558339035593481 0.36055369944737603 4.615112550000802 0.00021739080948981286</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G1" sigma-stand="12.294799087442758" sigma-channel="7.4605320545196925" sigma-noise="0.15527535281058666" total="14.382132441758753">
+        <stand>9.847113879258238e-08 3.374455638881658e-05 8.549414526126244 8.120924433516957e-05 6.287069673584209e-21 8.79424069102391 0.0012783798793911138 0.8549414526126242</stand>
+        <channel-parameters>0.24099739142557514 6.476395619677772 0.3336988623698205 0.2015757327957953 0.18892344803823244 0.0009636866210345418 3.6701604687739233</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G2" sigma-stand="15.231970069436471" sigma-channel="9.48553208965235" sigma-noise="0.15443319089880647" total="17.94469506095002">
+        <stand>7.764301113033639e-08 3.9343654552528175e-09 0.000874874112106411 9.468396676426955e-09 3.2725679734401976e-20 8.793114270861885 12.437606395231953 8.748741121064107e-05</stand>
+        <channel-parameters>0.2709618393186977 0.0007462705561108271 4.373293419032553e-05 0.3644860861689505 0.36388630793192783 9.46766258092221 0.0002198169643847394</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G3" sigma-stand="12.294365137420233" sigma-channel="6.874834801296292" sigma-noise="0.15308884479350324" total="14.086809570365066">
+        <stand>1.3723328361921212e-07 3.374941127459419e-05 8.550881422969825 8.12209280450039e-05 1.728186193056879e-21 8.792193368236184 0.0010291911706387063 0.8550881422969824</stand>
+        <channel-parameters>0.24165016509564383 6.331374123100134 0.33156492248931435 0.18812785507278953 0.20191301646551427 0.0007968825215010838 2.6329761805307497</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G4" sigma-stand="15.232235243111935" sigma-channel="9.248938238041573" sigma-noise="0.14934059247053816" total="17.820946990695198">
+        <stand>1.5223999852402721e-07 2.689694885193817e-09 0.0007964140618290841 6.4729874235794455e-09 3.0658794698545013e-20 8.795441673129003 12.436285443631022 7.96414061829084e-05</stand>
+        <channel-parameters>0.2728685154617865 0.0005375303899960276 3.2648027082988924e-05 0.35583390355934813 0.36055369944737603 9.231022916675991 0.00043481906998876985</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G1" sigma-stand="12.294602486353178" sigma-channel="7.460106551890852" sigma-noise="0.15527535281058666" total="14.381743652916256">
+        <stand>9.847113879258238e-08 3.3744556388816585e-05 8.549651414853596 8.120924433516957e-05 6.287069673584209e-21 8.793733220205278 0.0012778509435363442 0.8549651414853595</stand>
+        <channel-parameters>0.24099739142557514 6.4760254776102695 0.3336988623698205 0.2015757327957953 0.18892344803823244 0.0009632878910366403 3.6699486825148213</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G2" sigma-stand="15.231096780375742" sigma-channel="9.484991071730878" sigma-noise="0.15443319089880647" total="17.94366780718028">
+        <stand>7.764301113033639e-08 3.934365455254058e-09 0.0011117325218228476 9.468396676426955e-09 3.2725679734401976e-20 8.792608685742726 12.43689432230833 0.0001111732521822847</stand>
+        <channel-parameters>0.2709618393186977 0.0007432705439313144 4.373293419032553e-05 0.3644860861689505 0.36388630793192783 9.467120542047555 0.00021980432538304932</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G3" sigma-stand="12.293836943512384" sigma-channel="6.8744365988384795" sigma-noise="0.15308884479350324" total="14.086154249457872">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 8.550644589371954 8.122092804500388e-05 1.728186193056879e-21 8.791687415087743 0.0010288966979177146 0.8550644589371952</stand>
+        <channel-parameters>0.24165016509564383 6.331004750369974 0.33156492248931435 0.18812785507278953 0.20191301646551427 0.0007966545170534051 2.6328246640055197</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G4" sigma-stand="15.231358581607083" sigma-channel="9.248407390772732" sigma-noise="0.14934059247053816" total="17.81992216929566">
+        <stand>1.5223999852402721e-07 2.689694885193817e-09 0.000559492950116179 6.4729874235794455e-09 3.0658794698545013e-20 8.794936638293047 12.435568883398282 5.5949295011617886e-05</stand>
+        <channel-parameters>0.2728685154617865 0.0005409851175407837 3.2648027082988924e-05 0.35583390355934813 0.36055369944737603 9.230491038893067 0.0004347941026493405</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G1" sigma-stand="20.491266297013457" sigma-channel="12.416496940816005" sigma-noise="0.15527535281058666" total="23.96008140995358">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 14.249103203915881 8.12092443351696e-05 1.6860301821428446e-21 14.656898661433644 0.002130456820366934 1.4249103203915878</stand>
+        <channel-parameters>0.2409973914255751 10.793869318773785 0.3336988623698205 0.20157573279579533 0.18892344803823247 0.0016060114583916027 6.1168635192035055</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G2" sigma-stand="25.386325685546154" sigma-channel="15.789985288491676" sigma-noise="0.15443319089880647" total="29.89670578565229">
+        <stand>7.764301113033638e-08 3.934365455252798e-09 0.0015371071158309746 9.468396676429596e-09 5.7413473218249085e-22 14.655021923063419 20.72910663441205 0.00015371071158309745</stand>
+        <channel-parameters>0.2709618393186977 0.0012427842561248744 4.3732934190325534e-05 0.36448608616895056 0.36388630793192794 15.779256955245469 0.0003663573943073357</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G3" sigma-stand="20.490432475402105" sigma-channel="11.438942288530347" sigma-noise="0.15308884479350324" total="23.46765135039596">
+        <stand>1.3723328361921212e-07 3.374941127459419e-05 14.251390062961232 8.122092804500388e-05 1.407758459226514e-21 14.653486962677494 0.0017152204601575136 1.425139006296123</stand>
+        <channel-parameters>0.2416501650956438 10.552167080923503 0.3315649224893144 0.18812785507278953 0.20191301646551427 0.0013280615343525804 4.388243128709507</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G4" sigma-stand="25.386766517520634" sigma-channel="15.395616917308235" sigma-noise="0.14934059247053816" total="29.690659088207756">
+        <stand>1.5223999852402721e-07 2.6896948851966752e-09 0.0012483522652445508 6.472987423574087e-09 4.0189431252774365e-21 14.658901110269689 20.726903552640792 0.0001248352265244551</stand>
+        <channel-parameters>0.2728685154617865 0.0008970355591749647 3.2648027082988924e-05 0.3558339035593481 0.360553699447376 15.38486090186568 0.0007246901275348067</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G1" sigma-stand="20.491069652664972" sigma-channel="12.416070835669988" sigma-noise="0.15527535281058666" total="23.95969242168882">
+        <stand>9.84711387925824e-08 3.3744556388816585e-05 14.24934003105052 8.12092443351696e-05 1.920253604378426e-21 14.656391190615006 0.002129927884512164 1.424934003105052</stand>
+        <channel-parameters>0.2409973914255751 10.793499176706282 0.3336988623698205 0.20157573279579533 0.18892344803823247 0.001605612728393701 6.116651732944401</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G2" sigma-stand="25.38545239648135" sigma-channel="15.789443617675918" sigma-noise="0.15443319089880647" total="29.895678161571094">
+        <stand>7.764301113033638e-08 3.934365455252668e-09 0.00177390394071779 9.468396676430746e-09 8.037886250554873e-21 14.654516337944264 20.728394561488425 0.000177390394071779</stand>
+        <channel-parameters>0.2709618393186977 0.0012397842439453616 4.3732934190325534e-05 0.36448608616895056 0.36388630793192794 15.778714916370811 0.0003663447553056456</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G3" sigma-stand="20.489904324751368" sigma-channel="11.438543425230627" sigma-noise="0.15308884479350324" total="23.46699578392496">
+        <stand>1.3723328361921212e-07 3.374941127459419e-05 14.251153290941735 8.12209280450039e-05 3.491975467650465e-22 14.652981009529055 0.001714925987436522 1.4251153290941736</stand>
+        <channel-parameters>0.2416501650956438 10.551797708193346 0.3315649224893144 0.18812785507278953 0.20191301646551427 0.0013278335299049015 4.388091612184277</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G4" sigma-stand="25.385889856018526" sigma-channel="15.395085411330495" sigma-noise="0.14934059247053816" total="29.68963390169412">
+        <stand>1.5223999852402721e-07 2.6896948851962227e-09 0.001011492754664221 6.472987423574661e-09 5.7413473218249085e-22 14.658396075433727 20.72618699240805 0.0001011492754664221</stand>
+        <channel-parameters>0.2728685154617865 0.0009004902867197209 3.2648027082988924e-05 0.3558339035593481 0.360553699447376 15.384329024082753 0.0007246651601953775</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G1" sigma-stand="2.538801893634523" sigma-channel="1.6518563317498844" sigma-noise="0.15527535281058666" total="3.0328624813952376">
+        <stand>3.189691947232849e-08 3.468448750356992e-09 2.8584740095719402e-05 8.347127127290283e-09 3.1003275537854506e-21 1.4659182280117482 2.0728238716977083 2.85847400957194e-06</stand>
+        <channel-parameters>0.2409973914255751 0.00010939038280107034 3.429938117561622e-05 0.3491889036375051 0.32711607074520305 1.5625657639946005 6.288224076439755e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G2" sigma-stand="2.0492781405549536" sigma-channel="1.2392176685435077" sigma-noise="0.15443319089880647" total="2.3998022705710493">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 1.4250854626352627 8.122530166481143e-05 1.4175268795111327e-20 1.4657297056099605 0.00024112161632904307 0.14250854626352624</stand>
+        <channel-parameters>0.2709618393186977 1.0650290171639467 0.37516602796520737 0.21046722291287231 0.21000778167582715 0.0001835448101368695 0.3143310384758181</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G3" sigma-stand="2.538848267368309" sigma-channel="1.6921994136289167" sigma-noise="0.15308884479350324" total="3.054950993814029">
+        <stand>1.6477732133963238e-08 2.7925382292496605e-09 0.00023693817483667187 6.720488980845542e-09 1.940575394776819e-20 1.4655763751845472 2.0731223689205835 2.3693817483667177e-05</stand>
+        <channel-parameters>0.2416501650956438 8.93515175163489e-05 2.7434781424672845e-05 0.3259599494783225 0.349711138793015 1.6051779570752611 3.63154207848754e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G4" sigma-stand="2.0496153313038765" sigma-channel="1.557864930268779" sigma-noise="0.14934059247053816" total="2.578792112566792">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 1.4251707590481408 8.121666012985088e-05 1.673414917031413e-22 1.4661173767031508 0.00016413289672270216 0.14251707590481402</stand>
+        <channel-parameters>0.2728685154617865 1.1278728259105752 0.40963523424293186 0.2055044807376572 0.20815366609228617 0.00012183015080307693 0.9094106457023479</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G1" sigma-stand="2.537923334228144" sigma-channel="1.65134492164136" sigma-noise="0.15527535281058666" total="3.0318485014658734">
+        <stand>3.189691947232849e-08 3.468448750356992e-09 0.00026550714825299837 8.347127127295181e-09 1.7798176697657218e-20 1.465410757193117 2.0721066796676775 2.6550714825299835e-05</stand>
+        <channel-parameters>0.2409973914255751 0.0001124963132897233 3.429938117561622e-05 0.3491889036375051 0.32711607074520305 1.5620251200317257 6.286047222261381e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G2" sigma-stand="2.049082976030317" sigma-channel="1.2388727699969901" sigma-noise="0.15443319089880647" total="2.3994575206384594">
+        <stand>2.700215920035047e-07 3.3751228627549864e-05 1.4253223547214746 8.122530166481143e-05 5.225803487604401e-22 1.4652241204908074 0.0002421465999664296 0.1425322354721474</stand>
+        <channel-parameters>0.2709618393186977 1.0646596958539167 0.37516602796520737 0.21046722291287231 0.21000778167582715 0.00018432504058647292 0.3142226139177749</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G3" sigma-stand="2.537970023122368" sigma-channel="1.6916721895216933" sigma-noise="0.15308884479350324" total="3.053929080622057">
+        <stand>1.6477732133963238e-08 2.792538229250488e-09 7.090399794402121e-08 6.720488980850442e-09 1.940575394776819e-20 1.465070422036107 2.07240452053712 7.0903997943948e-09</stand>
+        <channel-parameters>0.2416501650956438 8.526968693330818e-05 2.7434781424672845e-05 0.3259599494783225 0.349711138793015 1.604622141162543 3.6302883805026274e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G4" sigma-stand="2.049087670640166" sigma-channel="1.5574014835501744" sigma-noise="0.14934059247053816" total="2.5780927592880123">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 1.4249338042510178 8.121666012985088e-05 1.673414917031413e-22 1.465612341867191 0.00016624923588101775 0.14249338042510176</stand>
+        <channel-parameters>0.2728685154617865 1.127485266843687 0.40963523424293186 0.2055044807376572 0.20815366609228617 0.0001234010358843513 0.9090973801592405</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G1" sigma-stand="7.615527114049681" sigma-channel="4.717674760559948" sigma-noise="0.15527535281058666" total="8.959733188351128">
+        <stand>3.189691947232849e-08 3.468448750354825e-09 0.00032268047759494644 8.347127127287794e-09 2.0324369519260175e-20 4.397247213216613 6.217754423063094 3.226804775949464e-05</stand>
+        <channel-parameters>0.24099739142557514 0.00033127707889186395 3.4299381175616215e-05 0.34918890363750515 0.327116070745203 4.687156648020927 0.0001886249537514089</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G2" sigma-stand="6.147639210205976" sigma-channel="3.376066173383346" sigma-noise="0.15443319089880647" total="7.015350331692382">
+        <stand>2.7002159200350464e-07 3.375122862754986e-05 4.275493283840658 8.122530166481143e-05 1.56774104628132e-21 4.396683531710729 0.0007243898326245156 0.42754932838406573</stand>
+        <channel-parameters>0.2709618393186977 3.19471773018181 0.37516602796520737 0.21046722291287231 0.2100077816758271 0.000551414660860212 0.9428846908694112</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G3" sigma-stand="7.615666550420251" sigma-channel="4.84468330512922" sigma-noise="0.15308884479350324" total="9.027334574977703">
+        <stand>1.6477732133963238e-08 2.7925382292489036e-09 0.0004739434054165646 6.720488980855763e-09 2.5147101269593102e-20 4.396223172405202 6.2186492583782895 4.7394340541656445e-05</stand>
+        <channel-parameters>0.24165016509564377 0.00026397272196600587 2.743478142467284e-05 0.3259599494783226 0.349711138793015 4.814978055313066 0.00010893372537477706</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G4" sigma-stand="6.148318320088035" sigma-channel="4.383561355175195" sigma-noise="0.14934059247053816" total="7.552465222182423">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 4.275275318497622 8.12166601298509e-05 5.020244751094239e-22 4.397847095273493 0.000494515029326422 0.4275275318497621</stand>
+        <channel-parameters>0.2728685154617865 3.3832309186648373 0.4096352342429318 0.2055044807376572 0.2081536660922862 0.00036706133749050507 2.7279186715639367</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G1" sigma-stand="7.614648554641992" sigma-channel="4.717137614580471" sigma-noise="0.15527535281058666" total="8.958703607151637">
+        <stand>3.189691947232849e-08 3.468448750357309e-09 0.0005595951874512065 8.347127127280446e-09 9.300982661356351e-21 4.396739742397982 6.217037231033063 5.595951874512066e-05</stand>
+        <channel-parameters>0.24099739142557514 0.00033438300938051687 3.4299381175616215e-05 0.34918890363750515 0.327116070745203 4.686616004058052 0.00018860318520962514</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G2" sigma-stand="6.147444040272749" sigma-channel="3.3756864098568298" sigma-noise="0.15443319089880647" total="7.014996548568518">
+        <stand>2.7002159200350464e-07 3.375122862754986e-05 4.275730168229553 8.122530166481143e-05 1.56774104628132e-21 4.396177946591575 0.0007254148162619023 0.42757301682295534</stand>
+        <channel-parameters>0.2709618393186977 3.1943484088717797 0.37516602796520737 0.21046722291287231 0.2100077816758271 0.0005521948913098154 0.9427762663113676</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G3" sigma-stand="7.614788306173813" sigma-channel="4.844130897379115" sigma-noise="0.15308884479350324" total="9.02629720833436">
+        <stand>1.6477732133963238e-08 2.7925382292489036e-09 0.0002370838310872828 6.720488980855763e-09 2.5147101269593102e-20 4.395717219256761 6.217931409994825 2.3708383108728285e-05</stand>
+        <channel-parameters>0.24165016509564377 0.0002598908913829652 2.743478142467284e-05 0.3259599494783226 0.349711138793015 4.814422239400347 0.00010892118839492788</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G4" sigma-stand="6.147790664830844" sigma-channel="4.383067290676039" sigma-noise="0.14934059247053816" total="7.551748906427896">
+        <stand>4.9636998358791195e-08 3.374763784467593e-05 4.2750383713998525 8.12166601298509e-05 1.05213623827944e-20 4.3973420604375315 0.0004966313684847377 0.4275038371399852</stand>
+        <channel-parameters>0.2728685154617865 3.3828433595979486 0.4096352342429318 0.2055044807376572 0.2081536660922862 0.0003686322225717796 2.7276054060208286</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G1" sigma-stand="15.230614946999788" sigma-channel="9.389339690355904" sigma-noise="0.15527535281058666" total="17.892888026248208">
+        <stand>3.189691947232849e-08 3.468448750357784e-09 0.0007638313013703519 8.34712712729876e-09 2.962535218061653e-20 8.794240691023912 12.435150250111175 7.638313013703518e-05</stand>
+        <channel-parameters>0.24099739142557514 0.0006641071230280544 3.4299381175616215e-05 0.34918890363750515 0.32711607074520305 9.374042974060416 0.00037723902323192596</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G2" sigma-stand="12.29518083526278" sigma-channel="6.684386156274352" sigma-noise="0.15443319089880647" total="13.995582862762683">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 8.551105022865352 8.122530166481143e-05 1.4158868950466463e-20 8.793114270861881 0.0014492921570677247 0.8551105022865353</stand>
+        <channel-parameters>0.2709618393186977 6.389250799708606 0.37516602796520737 0.21046722291287231 0.21000778167582707 0.001103219436945226 1.8857151694598</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G3" sigma-stand="15.2308939773219" sigma-channel="9.644565577739394" sigma-noise="0.15308884479350324" total="18.028344702887626">
+        <stand>1.6477732133963235e-08 2.7925382292483895e-09 0.0008294440354395237 6.720488980852719e-09 2.824742882337855e-20 8.792193368236182 12.436939592564846 8.294440354395233e-05</stand>
+        <channel-parameters>0.24165016509564383 0.0005259045286404914 2.743478142467284e-05 0.3259599494783227 0.3497111387930151 9.629678202669771 0.00021786118225962953</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G4" sigma-stand="12.296372801461622" sigma-channel="8.710605850087122" sigma-noise="0.14934059247053816" total="15.069762471938851">
+        <stand>4.9636998358791195e-08 3.374763784467593e-05 8.550432150453332 8.121666012985088e-05 1.2027435808122673e-20 8.795441673129003 0.0009900882282320017 0.8550432150453329</stand>
+        <channel-parameters>0.2728685154617865 6.766268057796228 0.40963523424293186 0.2055044807376572 0.20815366609228625 0.0007349081175216473 5.455680710356317</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G1" sigma-stand="15.229736387590496" sigma-channel="9.388799927457388" sigma-noise="0.15527535281058666" total="17.89185694522825">
+        <stand>3.189691947232849e-08 3.4684487503590257e-09 0.0010007200287219542 8.347127127291413e-09 4.064873903852035e-20 8.793733220205278 12.43443305808114 0.00010007200287219539</stand>
+        <channel-parameters>0.24099739142557514 0.0006672130535167073 3.4299381175616215e-05 0.34918890363750515 0.32711607074520305 9.373502330097539 0.0003772172546901422</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G2" sigma-stand="12.294985647080214" sigma-channel="6.684002554416765" sigma-noise="0.15443319089880647" total="13.99522818034095">
+        <stand>2.7002159200350464e-07 3.3751228627549864e-05 8.551341881275068 8.122530166481143e-05 1.891129162324501e-20 8.792608685742726 0.0014503171407051114 0.855134188127507</stand>
+        <channel-parameters>0.2709618393186977 6.388881478398575 0.37516602796520737 0.21046722291287231 0.21000778167582707 0.001103999667394829 1.8856067449017568</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G3" sigma-stand="15.230015733076607" sigma-channel="9.644010619612882" sigma-noise="0.15308884479350324" total="18.02730585127371">
+        <stand>1.6477732133963235e-08 2.7925382292483895e-09 0.000592610437568171 6.720488980860068e-09 1.7224041965474725e-20 8.791687415087742 12.436221744181381 5.9261043756817086e-05</stand>
+        <channel-parameters>0.24165016509564383 0.0005218226980574506 2.743478142467284e-05 0.3259599494783227 0.3497111387930151 9.629122386757052 0.00021784864527978038</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G4" sigma-stand="12.295845164454906" sigma-channel="8.710108593788577" sigma-noise="0.14934059247053816" total="15.069044516371905">
+        <stand>4.9636998358791195e-08 3.374763784467593e-05 8.55019522934162 8.121666012985088e-05 1.0040489502188477e-21 8.794936638293047 0.0009922045673903172 0.8550195229341615</stand>
+        <channel-parameters>0.2728685154617865 6.765880498729343 0.40963523424293186 0.2055044807376572 0.20815366609228625 0.0007364790026029217 5.455367444813208</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G1" sigma-stand="25.38406539136848" sigma-channel="15.632407700776016" sigma-noise="0.15527535281058666" total="29.811861007856297">
+        <stand>3.189691947232848e-08 3.4684487503551326e-09 0.0013520458744239955 8.347127127294741e-09 3.4448083930949455e-21 14.656898661433644 20.725011352841943 0.00013520458744239954</stand>
+        <channel-parameters>0.2409973914255751 0.0011078805152096418 3.4299381175616215e-05 0.34918890363750515 0.32711607074520305 15.623224742113067 0.0006287244492059488</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G2" sigma-stand="20.49190301436483" sigma-channel="11.11634783387569" sigma-noise="0.15443319089880647" total="23.313410902832263">
+        <stand>2.700215920035047e-07 3.375122862754986e-05 14.251920688371241 8.122530166481144e-05 6.1312991833804975e-21 14.65502192306342 0.0024158285896586705 1.4251920688371242</stand>
+        <channel-parameters>0.2709618393186977 10.648628225744332 0.3751660279652073 0.21046722291287231 0.2100077816758271 0.0018389591383919108 3.1428224742469864</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G3" sigma-stand="25.384530546957365" sigma-channel="16.0582153617175" sigma-noise="0.15308884479350324" total="30.037711428920673">
+        <stand>1.6477732133963235e-08 2.79253822925119e-09 0.0013034314039195704 6.720488980845868e-09 2.2965389287299634e-21 14.65348696267749 20.72799337148026 0.00013034314039195703</stand>
+        <channel-parameters>0.2416501650956438 0.0008751469375398057 2.743478142467284e-05 0.3259599494783226 0.34971113879301513 16.049278399145383 0.00036309779143943287</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G4" sigma-stand="20.49377876777148" sigma-channel="14.497424868733825" sigma-noise="0.14934059247053816" total="25.103637159174813">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 14.250641246251085 8.121666012985086e-05 1.4581143924629788e-21 14.658901110269689 0.0016508524934394418 1.4250641246251081</stand>
+        <channel-parameters>0.2728685154617865 11.276984243304756 0.4096352342429319 0.2055044807376572 0.2081536660922862 0.001225370490896504 9.092696762079493</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G1" sigma-stand="25.38318683195557" sigma-channel="15.631867374634629" sigma-noise="0.15527535281058666" total="29.8108296060227">
+        <stand>3.189691947232848e-08 3.468448750356523e-09 0.001588873009063181 8.347127127297039e-09 1.1482694643649817e-21 14.65639119061501 20.724294160811912 0.0001588873009063181</stand>
+        <channel-parameters>0.2409973914255751 0.0011109864456982947 3.4299381175616215e-05 0.34918890363750515 0.32711607074520305 15.622684098150192 0.0006287026806641651</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G2" sigma-stand="20.491707782921697" sigma-channel="11.115963398005988" sigma-noise="0.15443319089880647" total="23.313055993089232">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 14.25215748519613 8.122530166481144e-05 5.441104012172835e-21 14.654516337944264 0.0024168535732960565 1.425215748519613</stand>
+        <channel-parameters>0.2709618393186977 10.648258904434302 0.3751660279652073 0.21046722291287231 0.2100077816758271 0.001839739368841514 3.1427140496889425</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G3" sigma-stand="25.383652302714953" sigma-channel="16.057659854924395" sigma-noise="0.15308884479350324" total="30.036672259689105">
+        <stand>1.6477732133963235e-08 2.792538229250511e-09 0.001066659384426587 6.72048898084625e-09 1.1482694643649817e-21 14.65298100952905 20.72727552309679 0.00010666593844265867</stand>
+        <channel-parameters>0.2416501650956438 0.0008710651069567648 2.743478142467284e-05 0.3259599494783226 0.34971113879301513 16.04872258323266 0.0003630852544595837</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G4" sigma-stand="20.49325117402852" sigma-channel="14.496926923476277" sigma-noise="0.14934059247053816" total="25.102918884444335">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 14.250404386740504 8.121666012985086e-05 4.526146867563165e-21 14.658396075433728 0.0016529688325977576 1.42504043867405</stand>
+        <channel-parameters>0.2728685154617865 11.276596684237868 0.4096352342429319 0.2055044807376572 0.2081536660922862 0.0012269413759777785 9.092383496536387</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G1" sigma-stand="2.5388019074941566" sigma-channel="1.6518563319772714" sigma-noise="0.15527535281058666" total="3.0328624931209505">
+        <stand>3.189691947232849e-08 3.4684487503567944e-09 0.00026550714825304944 8.347127127317995e-09 1.7798176697657218e-20 1.4659182280117482 2.0728238716977083 2.6550714825304937e-05</stand>
+        <channel-parameters>0.2409973914255751 0.00011277179035906117 3.4299381175628176e-05 0.34918890363750527 0.32711607074520305 1.5625657639946005 6.288224076457844e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G2" sigma-stand="2.0494445317698458" sigma-channel="1.2392146376983006" sigma-noise="0.15443319089880647" total="2.3999427946387057">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 1.4253223547214746 8.122530166481144e-05 4.894197227189184e-22 1.4657297056099612 0.00024112161632878915 0.1425322354721474</stand>
+        <channel-parameters>0.2709618393186977 1.0650254906134997 0.37516602796520737 0.21046722291287231 0.21000778167582715 0.00018354481013667623 0.3143310384758181</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G3" sigma-stand="2.5388482562016135" sigma-channel="1.6921994134258715" sigma-noise="0.15308884479350324" total="3.054950984421362">
+        <stand>1.6477732133963268e-08 2.792538229258838e-09 7.090399824195896e-08 6.7204889808526816e-09 1.940575394776819e-20 1.465576375184547 2.0731223689205835 7.090399824194655e-09</stand>
+        <channel-parameters>0.2416501650956438 8.541959651320052e-05 2.7434781424742146e-05 0.3259599494783225 0.3497111387930149 1.6051779570752611 3.63154207848531e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G4" sigma-stand="2.0494489276163574" sigma-channel="1.5578665978132675" sigma-noise="0.14934059247053816" total="2.578660864877267">
+        <stand>4.9636998358791175e-08 3.3747637844675936e-05 1.4249338042510178 8.121666012985088e-05 7.214736697793646e-21 1.4661173767031503 0.0001641328967224483 0.14249338042510176</stand>
+        <channel-parameters>0.2728685154617865 1.1278751291913678 0.40963523424293186 0.20550448073765715 0.20815366609228617 0.00012183015080288846 0.9094106457023478</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G1" sigma-stand="2.5379233203637126" sigma-channel="1.6513449214144669" sigma-noise="0.15527535281058666" total="3.031848489736546">
+        <stand>3.189691947232849e-08 3.4684487503576224e-09 2.858474009577051e-05 8.347127127308196e-09 3.1003275537854506e-21 1.4654107571931172 2.0721066796676775 2.8584740095770487e-06</stand>
+        <channel-parameters>0.2409973914255751 0.00010911490573180989 3.4299381175628176e-05 0.34918890363750527 0.32711607074520305 1.5620251200317257 6.286047222279459e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G2" sigma-stand="2.0489165554537134" sigma-channel="1.2388758006372969" sigma-noise="0.15443319089880647" total="2.3993169676114494">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 1.4250854626352627 8.122530166481144e-05 4.894197227189184e-22 1.4652241204908079 0.00024214659996617578 0.14250854626352624</stand>
+        <channel-parameters>0.2709618393186977 1.0646632224043633 0.37516602796520737 0.21046722291287231 0.21000778167582715 0.00018432504058627972 0.31422261391777495</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G3" sigma-stand="2.5379700342929277" sigma-channel="1.6916721897244535" sigma-noise="0.15308884479350324" total="3.0539290900176748">
+        <stand>1.6477732133963268e-08 2.79253822925801e-09 0.00023693817483696984 6.7204889808526816e-09 1.940575394776819e-20 1.465070422036107 2.07240452053712 2.3693817483696982e-05</stand>
+        <channel-parameters>0.2416501650956438 8.920160793689768e-05 2.7434781424742146e-05 0.3259599494783225 0.3497111387930149 1.604622141162543 3.630288380500399e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G4" sigma-stand="2.0492541036625016" sigma-channel="1.5573998160842548" sigma-noise="0.14934059247053816" total="2.5782240362459437">
+        <stand>4.9636998358791175e-08 3.3747637844675936e-05 1.4251707590481408 8.121666012985086e-05 7.483112446078121e-21 1.465612341867191 0.00016624923588076394 0.14251707590481402</stand>
+        <channel-parameters>0.2728685154617865 1.1274829635628945 0.40963523424293186 0.20550448073765715 0.20815366609228617 0.00012340103588416294 0.9090973801592402</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G1" sigma-stand="7.615527127910464" sigma-channel="4.717674760798604" sigma-noise="0.15527535281058666" total="8.959733200258075">
+        <stand>3.189691947232849e-08 3.468448750356717e-09 0.0005595951874513599 8.347127127319485e-09 9.300982661356351e-21 4.397247213216613 6.217754423063094 5.5959518745135996e-05</stand>
+        <channel-parameters>0.24099739142557514 0.00033465848644993225 3.429938117562817e-05 0.3491889036375053 0.327116070745203 4.687156648020927 0.0001886249537519515</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G2" sigma-stand="6.147805605800913" sigma-channel="3.3760628362649334" sigma-noise="0.15443319089880647" total="7.015494540770276">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 4.275730168229553 8.122530166481144e-05 1.4682591681567552e-21 4.39668353171073 0.0007243898326237542 0.42757301682295534</stand>
+        <channel-parameters>0.2709618393186977 3.1947142036313627 0.37516602796520737 0.21046722291287231 0.2100077816758271 0.0005514146608596323 0.9428846908694112</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G3" sigma-stand="7.61566653925263" sigma-channel="4.844683304916577" sigma-noise="0.15308884479350324" total="9.027334565442324">
+        <stand>1.6477732133963264e-08 2.792538229256568e-09 0.00023708383108817662 6.720488980855131e-09 2.5147101269593102e-20 4.396223172405201 6.2186492583782895 2.3708383108817657e-05</stand>
+        <channel-parameters>0.24165016509564377 0.00026004080096329873 2.7434781424742146e-05 0.32595994947832263 0.349711138793015 4.814978055313066 0.00010893372537471019</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G4" sigma-stand="6.148151912029839" sigma-channel="4.383563132846644" sigma-noise="0.14934059247053816" total="7.552330784970153">
+        <stand>4.963699835879118e-08 3.3747637844675936e-05 4.2750383713998525 8.121666012985088e-05 1.1425950480330535e-20 4.397847095273491 0.0004945150293256607 0.4275038371399852</stand>
+        <channel-parameters>0.2728685154617865 3.3832332219456305 0.4096352342429318 0.20550448073765712 0.2081536660922862 0.00036706133748994 2.7279186715639354</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G1" sigma-stand="7.614648540779611" sigma-channel="4.717137614341986" sigma-noise="0.15527535281058666" total="8.958703595243428">
+        <stand>3.189691947232849e-08 3.468448750356717e-09 0.0003226804775950997 8.347127127304788e-09 2.0324369519260175e-20 4.396739742397982 6.217037231033063 3.226804775950997e-05</stand>
+        <channel-parameters>0.24099739142557514 0.00033100160182268087 3.429938117562817e-05 0.3491889036375053 0.327116070745203 4.686616004058052 0.0001886031852101676</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G2" sigma-stand="6.1472776348908935" sigma-channel="3.3756897469652247" sigma-noise="0.15443319089880647" total="7.014852329069167">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 4.275493283840658 8.122530166481144e-05 1.4682591681567552e-21 4.396177946591575 0.0007254148162611408 0.42754932838406573</stand>
+        <channel-parameters>0.2709618393186977 3.194351935422226 0.37516602796520737 0.21046722291287231 0.2100077816758271 0.0005521948913092357 0.942776266311368</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G3" sigma-stand="7.614788317342723" sigma-channel="4.844130897591661" sigma-noise="0.15308884479350324" total="9.02629721787077">
+        <stand>1.6477732133963264e-08 2.7925382292590514e-09 0.00047394340541745823 6.720488980847781e-09 2.5147101269593102e-20 4.395717219256762 6.217931409994825 4.739434054174582e-05</stand>
+        <channel-parameters>0.24165016509564377 0.00026382281238699587 2.7434781424742146e-05 0.32595994947832263 0.349711138793015 4.814422239400347 0.0001089211883948611</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G4" sigma-stand="6.147957082666993" sigma-channel="4.38306551300836" sigma-noise="0.14934059247053816" total="7.551883354117563">
+        <stand>4.963699835879118e-08 3.374763784467594e-05 4.275275318497622 8.121666012985088e-05 4.0256362242671125e-22 4.3973420604375315 0.0004966313684839762 0.4275275318497621</stand>
+        <channel-parameters>0.2728685154617865 3.3828410563171567 0.4096352342429318 0.20550448073765712 0.2081536660922862 0.0003686322225712143 2.7276054060208277</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G1" sigma-stand="15.230614960859452" sigma-channel="9.38933969059568" sigma-noise="0.15527535281058666" total="17.892888038171524">
+        <stand>3.189691947232849e-08 3.4684487503566004e-09 0.0010007200287222605 8.347127127318051e-09 4.064873903852035e-20 8.794240691023912 12.435150250111175 0.00010007200287222604</stand>
+        <channel-parameters>0.24099739142557514 0.0006674885305862387 3.429938117562817e-05 0.3491889036375054 0.32711607074520305 9.374042974060416 0.0003772390232330109</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G2" sigma-stand="12.295347215055497" sigma-channel="6.684382785431586" sigma-noise="0.15443319089880647" total="13.995727418444469">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 8.551341881275068 8.122530166481144e-05 2.9365183363135104e-21 8.793114270861885 0.0014492921570662017 0.855134188127507</stand>
+        <channel-parameters>0.2709618393186977 6.389247273158158 0.37516602796520737 0.21046722291287231 0.21000778167582707 0.0011032194369440661 1.8857151694598004</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G3" sigma-stand="15.230893966155183" sigma-channel="9.644565577525794" sigma-noise="0.15308884479350324" total="18.028344693339378">
+        <stand>1.647773213396326e-08 2.7925382292587504e-09 0.0005926104375699585 6.720488980858805e-09 1.7224041965474725e-20 8.792193368236182 12.436939592564846 5.926104375699583e-05</stand>
+        <channel-parameters>0.24165016509564383 0.0005219726076384461 2.7434781424742142e-05 0.3259599494783227 0.34971113879301496 9.629678202669771 0.00021786118225949587</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G4" sigma-stand="12.296206409209256" sigma-channel="8.710607639241239" sigma-noise="0.14934059247053816" total="15.069627736452087">
+        <stand>4.963699835879118e-08 3.374763784467593e-05 8.55019522934162 8.121666012985088e-05 2.285190096066107e-20 8.795441673129002 0.0009900882282304784 0.8550195229341615</stand>
+        <channel-parameters>0.2728685154617865 6.766270361077024 0.40963523424293186 0.20550448073765712 0.20815366609228625 0.0007349081175205167 5.455680710356317</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G1" sigma-stand="15.229736373730033" sigma-channel="9.388799927217697" sigma-noise="0.15527535281058666" total="17.8918569333043">
+        <stand>3.189691947232849e-08 3.4684487503566004e-09 0.0007638313013706587 8.347127127303354e-09 2.962535218061653e-20 8.793733220205278 12.43443305808114 7.638313013706584e-05</stand>
+        <channel-parameters>0.24099739142557514 0.0006638316459589875 3.429938117562817e-05 0.3491889036375054 0.32711607074520305 9.373502330097539 0.0003772172546912271</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G2" sigma-stand="12.294819262394581" sigma-channel="6.6840059252582895" sigma-noise="0.15443319089880647" total="13.995083619410352">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 8.551105022865352 8.122530166481144e-05 2.9365183363135104e-21 8.792608685742728 0.0014503171407035881 0.8551105022865353</stand>
+        <channel-parameters>0.2709618393186977 6.38888500494902 0.37516602796520737 0.21046722291287231 0.21000778167582707 0.0011039996673936694 1.885606744901758</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G3" sigma-stand="15.23001574424397" sigma-channel="9.644010619826432" sigma-noise="0.15308884479350324" total="18.027305860822477">
+        <stand>1.647773213396326e-08 2.792538229259992e-09 0.0008294440354413112 6.720488980844107e-09 2.824742882337855e-20 8.791687415087742 12.436221744181381 8.29444035441311e-05</stand>
+        <channel-parameters>0.24165016509564383 0.0005257546190621431 2.7434781424742142e-05 0.3259599494783227 0.34971113879301496 9.629122386757052 0.00021784864527964675</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G4" sigma-stand="12.296011561595709" sigma-channel="8.710106804635048" sigma-noise="0.14934059247053816" total="15.069179257132905">
+        <stand>4.963699835879118e-08 3.374763784467594e-05 8.550432150453332 8.121666012985088e-05 1.1828514102757247e-20 8.794936638293043 0.0009922045673887944 0.8550432150453329</stand>
+        <channel-parameters>0.2728685154617865 6.765878195448551 0.40963523424293186 0.20550448073765712 0.20815366609228625 0.0007364790026017915 5.455367444813208</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G1" sigma-stand="25.3840654052247" sigma-channel="15.632407701016025" sigma-noise="0.15527535281058666" total="29.81186101978038">
+        <stand>3.189691947232848e-08 3.468448750357655e-09 0.0015888730090636916 8.34712712730718e-09 1.1482694643649817e-21 14.656898661433644 20.725011352841943 0.00015888730090636916</stand>
+        <channel-parameters>0.2409973914255751 0.001111261922767981 3.429938117562817e-05 0.3491889036375053 0.32711607074520305 15.623224742113067 0.0006287244492077571</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G2" sigma-stand="20.49206935187597" sigma-channel="11.116344455704668" sigma-noise="0.15443319089880647" total="23.31355549868834">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 14.25215748519613 8.122530166481144e-05 2.759133691885546e-21 14.65502192306342 0.0024158285896561317 1.425215748519613</stand>
+        <channel-parameters>0.2709618393186977 10.648624699193885 0.3751660279652073 0.21046722291287231 0.2100077816758271 0.0018389591383899781 3.1428224742469877</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G3" sigma-stand="25.384530535793424" sigma-channel="16.058215361503702" sigma-noise="0.15308884479350324" total="30.037711419371856">
+        <stand>1.6477732133963264e-08 2.792538229257787e-09 0.0010666593844295665 6.720488980859647e-09 1.1482694643649817e-21 14.65348696267749 20.72799337148026 0.0001066659384429566</stand>
+        <channel-parameters>0.2416501650956438 0.0008712150165386425 2.7434781424742146e-05 0.3259599494783226 0.34971113879301496 16.049278399145383 0.00036309779143921006</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G4" sigma-stand="20.493612417804826" sigma-channel="14.497426660366651" sigma-noise="0.14934059247053816" total="25.103502391428837">
+        <stand>4.963699835879118e-08 3.374763784467594e-05 14.250404386740504 8.121666012985086e-05 1.2237858430181354e-21 14.658901110269687 0.0016508524934369035 1.42504043867405</stand>
+        <channel-parameters>0.2728685154617865 11.276986546585551 0.4096352342429319 0.20550448073765712 0.2081536660922862 0.0012253704908946198 9.092696762079493</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G1" sigma-stand="25.383186818098874" sigma-channel="15.631867374394671" sigma-noise="0.15527535281058666" total="29.81082959409824">
+        <stand>3.189691947232848e-08 3.4684487503577514e-09 0.001352045874424506 8.347127127306416e-09 3.4448083930949455e-21 14.656391190615011 20.724294160811912 0.0001352045874424506</stand>
+        <channel-parameters>0.2409973914255751 0.0011076050381407295 3.429938117562817e-05 0.3491889036375053 0.32711607074520305 15.622684098150192 0.0006287026806659732</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G2" sigma-stand="20.491541442475572" sigma-channel="11.115966776176764" sigma-noise="0.15443319089880647" total="23.31291139407969">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 14.251920688371241 8.122530166481144e-05 3.610173493263962e-21 14.654516337944266 0.002416853573293519 1.4251920688371242</stand>
+        <channel-parameters>0.2709618393186977 10.648262430984747 0.3751660279652073 0.21046722291287231 0.2100077816758271 0.0018397393688395819 3.142714049688944</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G3" sigma-stand="25.383652313879285" sigma-channel="16.05765985513817" sigma-noise="0.15308884479350324" total="30.036672269238238">
+        <stand>1.6477732133963264e-08 2.792538229257043e-09 0.00130343140392255 6.720488980859073e-09 2.2965389287299634e-21 14.652981009529055 20.72727552309679 0.00013034314039225495</stand>
+        <channel-parameters>0.2416501650956438 0.0008749970279623396 2.7434781424742146e-05 0.3259599494783226 0.34971113879301496 16.04872258323266 0.000363085254459361</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G4" sigma-stand="20.493417526927473" sigma-channel="14.496925131843634" sigma-noise="0.14934059247053816" total="25.10305365535869">
+        <stand>4.963699835879118e-08 3.3747637844675936e-05 14.250641246251085 8.121666012985088e-05 3.213388363106348e-23 14.658396075433727 0.001652968832595219 1.4250641246251081</stand>
+        <channel-parameters>0.2728685154617865 11.276594380957075 0.4096352342429319 0.20550448073765712 0.2081536660922862 0.0012269413759758944 9.092383496536387</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G1" sigma-stand="2.5197954082526635" sigma-channel="1.1940435611105158" sigma-noise="0.15527535281058666" total="2.792708248362356">
+        <stand>7.176370794651259e-09 6.986305863356461e-06 0.2952110375306075 1.681315982703426e-05 1.0809950589179636e-21 2.502268535574879 0.00015081435282921255 0.029521103753060742</stand>
+        <channel-parameters>0.2409973914255751 0.22350740182317955 0.06908736010357784 0.3441182717099414 0.32245178118473494 0.00011368903439775563 1.0442888068540612</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G2" sigma-stand="1.932894910564277" sigma-channel="1.3988630543199667" sigma-noise="0.15443319089880647" total="2.390972645280129">
+        <stand>2.716379377293418e-08 1.686975710299458e-05 0.7122714404781494 4.059855493925177e-05 2.3826591385573373e-20 1.0365979129533625 1.465995767130028 0.07122714404781492</stand>
+        <channel-parameters>0.2709618393186977 0.5323311591750327 0.18751790741929406 0.04726749616516308 0.467394959473234 1.1159344352276772 0.31441400999517277</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G3" sigma-stand="1.781308149124313" sigma-channel="1.3653917466546597" sigma-noise="0.15308884479350324" total="2.2496198653038157">
+        <stand>9.015543223728938e-08 4.073520922832339e-05 1.7201492650181422 9.803286554282609e-05 1.5160429890066113e-21 0.42959989205347154 0.00012137810250695783 0.17201492650181416</stand>
+        <channel-parameters>0.2416501650956438 1.2738322532034714 0.4001956176504428 0.05517221859231063 0.05915709305042514 9.398068224850348e-05 0.12865120931773438</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G4" sigma-stand="1.9329145940652985" sigma-channel="1.6297842500631519" sigma-noise="0.14934059247053816" total="2.5327175409555602">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 0.7126566666353508 4.062057636556175e-05 1.4295954831344022e-20 1.036585479597941 1.4658414135770483 0.07126566666353505</stand>
+        <channel-parameters>0.2728685154617865 0.5641074537014701 0.20487938420498977 0.4570498883940811 0.04680687303675865 1.0880431896062814 0.9091882243719873</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G1" sigma-stand="2.51888762818828" sigma-channel="1.19371240855184" sigma-noise="0.15527535281058666" total="2.791747594780206">
+        <stand>7.176370794651259e-09 6.986305863356461e-06 0.2948066196663864 1.6813159827034253e-05 2.8314703228825574e-20 2.501402568169922 0.00015044033869949212 0.02948066196663862</stand>
+        <channel-parameters>0.2409973914255751 0.22342678618822814 0.06908736010357784 0.3441182717099414 0.32245178118473494 0.00011340708971237687 1.0439274067525999</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G2" sigma-stand="1.9323840794657687" sigma-channel="1.3984616641114134" sigma-noise="0.15443319089880647" total="2.3903248454997112">
+        <stand>2.716379377293418e-08 1.6869757102994576e-05 0.7124389760981552 4.059855493925177e-05 2.3826591385573373e-20 1.0362411350600225 1.4654922555370344 0.07124389760981552</stand>
+        <channel-parameters>0.2709618393186977 0.5321436097308421 0.18751790741929406 0.04726749616516308 0.467394959473234 1.1155511558637417 0.3143060211933114</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G3" sigma-stand="1.7812042998071438" sigma-channel="1.3649802018305253" sigma-noise="0.15308884479350324" total="2.249287865845759">
+        <stand>9.015543223728938e-08 4.073520922832339e-05 1.7200798329672617 9.803286554282609e-05 3.211881539773594e-22 0.42945005949588533 0.00012116987884907003 0.1720079832967261</stand>
+        <channel-parameters>0.2416501650956438 1.2733956502325454 0.4001956176504428 0.05517221859231063 0.05915709305042514 9.381945875740915e-05 0.12860633933091375</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G4" sigma-stand="1.9324004550644454" sigma-channel="1.6292900954092067" sigma-noise="0.14934059247053816" total="2.532007177377518">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 0.7128242000974424 4.062057636556176e-05 1.4295954831344022e-20 1.0362268695629289 1.4653347289773508 0.07128242000974423</stand>
+        <channel-parameters>0.2728685154617865 0.5639116681380386 0.20487938420498977 0.4570498883940811 0.04680687303675865 1.0876670952192127 0.9088739532337036</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G1" sigma-stand="7.558478431698295" sigma-channel="3.247664558854553" sigma-noise="0.15527535281058666" total="8.228124435403169">
+        <stand>7.176370794651257e-09 6.9863058633564595e-06 0.8852286881572424 1.681315982703426e-05 1.880378853905376e-20 7.50593963931968 0.0004520690443579172 0.08852286881572423</stand>
+        <channel-parameters>0.24099739142557514 0.6704415898345872 0.06908736010357783 0.3441182717099414 0.3224517811847349 0.0003407851585078881 3.1325050204607217</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G2" sigma-stand="5.798173874711787" sigma-channel="3.869597830847603" sigma-noise="0.15443319089880647" total="6.9725502697608395">
+        <stand>2.7163793772934185e-08 1.6869757102994576e-05 2.136981859776315 4.0598554939251764e-05 2.7386226725104817e-20 3.109436960966746 4.39748378979709 0.21369818597763143</stand>
+        <channel-parameters>0.2709618393186977 1.5968059280809075 0.18751790741929397 0.04726749616516305 0.467394959473234 3.347420026319096 0.943134041183657</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G3" sigma-stand="5.343820585425731" sigma-channel="3.869692654407236" sigma-noise="0.15308884479350324" total="6.599573916791397">
+        <stand>9.015543223728938e-08 4.073520922832338e-05 5.1603783618755195 9.803286554282609e-05 4.5481289670198335e-21 1.2886498436028284 0.0003639260838629856 0.516037836187552</stand>
+        <channel-parameters>0.24165016509564377 3.8210601566394877 0.4001956176504428 0.055172218592310654 0.05915709305042512 0.00028178082325441606 0.38590875796638263</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G4" sigma-stand="5.798229617117832" sigma-channel="4.613110893665139" sigma-noise="0.14934059247053816" total="7.410975740254034">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 2.1381375360899697 4.062057636556175e-05 2.6352784207176333e-20 3.1093978287588113 4.3970175561314475 0.2138137536089969</stand>
+        <channel-parameters>0.2728685154617865 1.6921265755409785 0.20487938420498983 0.4570498883940811 0.046806873036758644 3.2637534744317747 2.7272504019776775</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G1" sigma-stand="7.557570653186578" sigma-channel="3.247299332113288" sigma-noise="0.15527535281058666" total="8.227146380455428">
+        <stand>7.176370794651257e-09 6.986305863356458e-06 0.8848242834337388 1.681315982703426e-05 3.2429851767538905e-21 7.505073671914722 0.00045169503022819685 0.08848242834337387</stand>
+        <channel-parameters>0.24099739142557514 0.6703609741996358 0.06908736010357783 0.3441182717099414 0.3224517811847349 0.00034050321382250937 3.132143620359262</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G2" sigma-stand="5.797663041584332" sigma-channel="3.8691625600695705" sigma-noise="0.15443319089880647" total="6.971883911142539">
+        <stand>2.7163793772934185e-08 1.686975710299458e-05 2.137149389952599 4.0598554939251764e-05 3.289792015405673e-20 3.1090801830734067 4.396980278204097 0.2137149389952599</stand>
+        <channel-parameters>0.2709618393186977 1.596618378636717 0.18751790741929397 0.04726749616516305 0.467394959473234 3.3470367469551614 0.9430260523817957</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G3" sigma-stand="5.343716738308736" sigma-channel="3.8692570641200934" sigma-noise="0.15308884479350324" total="6.599234425440909">
+        <stand>9.015543223728938e-08 4.073520922832338e-05 5.1603089320806905 9.803286554282609e-05 1.7922822525438777e-21 1.2885000110452425 0.00036371786020509785 0.5160308932080689</stand>
+        <channel-parameters>0.24165016509564377 3.820623553668563 0.4001956176504428 0.055172218592310654 0.05915709305042512 0.00028161959976332184 0.3858638879795619</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G4" sigma-stand="5.797715476086947" sigma-channel="4.612587197765032" sigma-noise="0.14934059247053816" total="7.4102474999964345">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 2.1383050641084096 4.062057636556176e-05 3.737617106508016e-20 3.1090392187237987 4.396510871531749 0.21383050641084095</stand>
+        <channel-parameters>0.2728685154617865 1.6919307899775473 0.20487938420498983 0.4570498883940811 0.046806873036758644 3.2633773800447057 2.7269361308393942</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G1" sigma-stand="15.116502969227062" sigma-channel="6.4289339772383665" sigma-noise="0.15527535281058666" total="16.427536776325624">
+        <stand>7.176370794651259e-09 6.9863058633564595e-06 1.7702551517771419 1.681315982703426e-05 2.6584190220203693e-20 15.011446294936878 0.0009039510816509741 0.17702551517771417</stand>
+        <channel-parameters>0.24099739142557514 1.3408428718516985 0.06908736010357783 0.3441182717099414 0.32245178118473494 0.0006814293446730868 6.264829340870715</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G2" sigma-stand="11.596092331236715" sigma-channel="7.6748911551583054" sigma-noise="0.15443319089880647" total="13.906730787951037">
+        <stand>2.7163793772934182e-08 1.686975710299458e-05 4.2740474938273145 4.0598554939251764e-05 2.7213986305450064e-20 6.218695532986824 8.794715823797684 0.4274047493827313</stand>
+        <channel-parameters>0.2709618393186977 3.1935180814397195 0.18751790741929394 0.04726749616516305 0.4673949594732339 6.694648412956226 1.8862140879663833</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G3" sigma-stand="10.687589241417836" sigma-channel="7.6954161156084835" sigma-noise="0.15308884479350324" total="13.170703442870364">
+        <stand>9.015543223728937e-08 4.073520922832338e-05 10.320722005046434 9.803286554282609e-05 1.927128923864156e-21 2.5772247709268643 0.0007277480558970274 1.032072200504643</stand>
+        <channel-parameters>0.24165016509564383 7.641902011793514 0.4001956176504428 0.05517221859231065 0.05915709305042512 0.000563481034763285 0.7717950809393546</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G4" sigma-stand="11.59620216206226" sigma-channel="9.172555913260583" sigma-noise="0.14934059247053816" total="14.786141794865507">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 4.276358845375582 4.0620576365561744e-05 1.9635407840641187e-20 6.218616352500116 8.793781769963047 0.42763588453755813</stand>
+        <channel-parameters>0.2728685154617865 3.3841552583002414 0.20487938420498983 0.4570498883940811 0.046806873036758644 6.527318901670017 5.454343668386213</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G1" sigma-stand="15.115595195960559" sigma-channel="6.428564988758908" sigma-noise="0.15527535281058666" total="16.426557045772956">
+        <stand>7.176370794651259e-09 6.9863058633564595e-06 1.7698507914048214 1.681315982703426e-05 2.6584190220203693e-20 15.01058032753192 0.0009035770675212537 0.1769850791404821</stand>
+        <channel-parameters>0.24099739142557514 1.3407622562167476 0.06908736010357783 0.3441182717099414 0.32245178118473494 0.0006811473999877081 6.2644679407692525</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G2" sigma-stand="11.595581491269147" sigma-channel="7.6744522495755" sigma-noise="0.15443319089880647" total="13.906062600971177">
+        <stand>2.7163793772934182e-08 1.6869757102994576e-05 4.2742150056305155 4.059855493925177e-05 2.7213986305450064e-20 6.218338755093483 8.79421231220469 0.4274215005630514</stand>
+        <channel-parameters>0.2709618393186977 3.19333053199553 0.18751790741929394 0.04726749616516305 0.4673949594732339 6.69426513359229 1.886106099164522</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G3" sigma-stand="10.687485401727367" sigma-channel="7.694978048682568" sigma-noise="0.15308884479350324" total="13.17036322871326">
+        <stand>9.015543223728937e-08 4.073520922832338e-05 10.320652582865986 9.803286554282609e-05 6.340411219563713e-21 2.577074938369278 0.0007275398322391397 1.032065258286599</stand>
+        <channel-parameters>0.24165016509564383 7.641465408822587 0.4001956176504428 0.05517221859231065 0.05915709305042512 0.0005633198112721908 0.7717502109525344</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G4" sigma-stand="11.595688014187713" sigma-channel="9.172029168148098" sigma-noise="0.14934059247053816" total="14.785411803405935">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 4.276526355021176 4.0620576365561744e-05 2.5147101269593102e-20 6.218257742465105 8.793275085363348 0.4276526355021175</stand>
+        <channel-parameters>0.2728685154617865 3.3839594727368105 0.20487938420498983 0.4570498883940811 0.046806873036758644 6.526942807282948 5.454029397247931</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G1" sigma-stand="25.19386901725785" sigma-channel="10.691077041289176" sigma-noise="0.15527535281058666" total="27.36885592780078">
+        <stand>7.176370794651257e-09 6.986305863356461e-06 2.9502904136028785 1.6813159827034243e-05 3.3281171908142023e-21 25.01878850242648 0.001506460464708384 0.2950290413602878</stand>
+        <channel-parameters>0.2409973914255751 2.234711247874516 0.06908736010357783 0.3441182717099414 0.32245178118473494 0.0011356215928933523 10.441261768084038</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G2" sigma-stand="19.326650278386033" sigma-channel="12.768436613504695" sigma-noise="0.15443319089880647" total="23.16411522477337">
+        <stand>2.716379377293418e-08 1.6869757102994576e-05 7.123468348757038 4.059855493925177e-05 5.7413473218249085e-22 10.364373629013592 14.657691869131815 0.7123468348757037</stand>
+        <channel-parameters>0.2709618393186977 5.322467619251469 0.18751790741929397 0.047267496165163056 0.4673949594732339 11.157619595139067 3.1436541503433517</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G3" sigma-stand="17.812614112895087" sigma-channel="12.809937552995013" sigma-noise="0.15308884479350324" total="21.94099263572506">
+        <stand>9.015543223728938e-08 4.073520922832338e-05 17.201180191992115 9.803286554282609e-05 2.1561590619621986e-22 4.2953246740255775 0.0012128440186090835 1.7201180191992116</stand>
+        <channel-parameters>0.2416501650956438 12.736357818665546 0.4001956176504428 0.05517221859231063 0.05915709305042514 0.0009390813167751105 1.2863101782366504</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G4" sigma-stand="19.326832227117468" sigma-channel="15.268362138269582" sigma-noise="0.14934059247053816" total="24.630705002761285">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 7.127320600618002 4.062057636556175e-05 5.7413473218249085e-22 10.364241050821859 14.656134055071846 0.7127320600618001</stand>
+        <channel-parameters>0.2728685154617865 5.64019350197926 0.20487938420498977 0.4570498883940811 0.046806873036758644 10.878739471321003 9.090468023597595</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G1" sigma-stand="25.19296125642566" sigma-channel="10.69070723515484" sigma-noise="0.15527535281058666" total="27.367875849081656">
+        <stand>7.176370794651257e-09 6.986305863356461e-06 2.9498861583670597 1.6813159827034247e-05 4.574435299017478e-22 25.017922535021523 0.0015060864505786632 0.29498861583670594</stand>
+        <channel-parameters>0.2409973914255751 2.234630632239564 0.06908736010357783 0.3441182717099414 0.32245178118473494 0.001135339648207973 10.440900367982575</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G2" sigma-stand="19.326139422204143" sigma-channel="12.767996920643661" sigma-noise="0.15443319089880647" total="23.16344663348894">
+        <stand>2.716379377293418e-08 1.6869757102994576e-05 7.123635817006011 4.059855493925177e-05 5.7413473218249085e-22 10.364016851120253 14.657188357538818 0.7123635817006009</stand>
+        <channel-parameters>0.2709618393186977 5.32228006980728 0.18751790741929397 0.047267496165163056 0.4673949594732339 11.15723631577513 3.1435461615414897</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G3" sigma-stand="17.81251029080959" sigma-channel="12.80949895223066" sigma-noise="0.15308884479350324" total="21.94065227977045">
+        <stand>9.015543223728938e-08 4.0735209228323396e-05 17.201110787861918 9.803286554282609e-05 1.5298461915827028e-21 4.29517484146799 0.0012126357949511955 1.720111078786192</stand>
+        <channel-parameters>0.2416501650956438 12.735921215694624 0.4001956176504428 0.05517221859231063 0.05915709305042514 0.0009389200932840162 1.28626530824983</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G4" sigma-stand="19.326318063020196" sigma-channel="15.26783473573743" sigma-noise="0.14934059247053816" total="24.629974624497088">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 7.127488066709927 4.062057636556175e-05 5.7413473218249085e-22 10.363882440786847 14.65562737047215 0.7127488066709925</stand>
+        <channel-parameters>0.2728685154617865 5.639997716415827 0.20487938420498977 0.4570498883940811 0.046806873036758644 10.878363376933939 9.09015375245931</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G1" sigma-stand="1.7812193238231262" sigma-channel="1.3990498319509304" sigma-noise="0.15527535281058666" total="2.270284816280392">
+        <stand>1.320828491881421e-07 4.0735703437971604e-05 1.7201700973274487 9.803405490183299e-05 1.047844945597368e-21 0.42914709619072927 0.00015081435282903312 0.17201700973274486</stand>
+        <channel-parameters>0.2409973914255751 1.3032141842716474 0.4028340968082951 0.059047136544832624 0.055273678718777725 0.0001136890343976203 0.17909889209980362</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G2" sigma-stand="1.932799098133411" sigma-channel="1.3991917588378937" sigma-noise="0.15443319089880647" total="2.391087522905925">
+        <stand>8.264000559107266e-08 1.6875321135980726e-05 0.7125052493537558 4.061194527424551e-05 1.647766681363749e-20 1.0362569154933685 1.465995767130028 0.07125052493537555</stand>
+        <channel-parameters>0.2709618393186977 0.5325063309583694 0.18757975512794825 0.4681936701912553 0.047217992365970476 1.1159344352276772 0.3143621911921908</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G3" sigma-stand="2.5198017574880973" sigma-channel="0.9457601275433642" sigma-noise="0.15308884479350324" total="2.695792890837713">
+        <stand>1.0392173866599393e-07 6.993665918315166e-06 0.2955218261186799 1.6830872446947663e-05 7.060893539759737e-21 2.5022378785330575 0.0001213781025067783 0.029552182611867976</stand>
+        <channel-parameters>0.2416501650956438 0.21870181370146904 0.06870799254112948 0.3212251826964097 0.34470521935561727 9.398068224836446e-05 0.749338928605094</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G4" sigma-stand="1.9329797101830444" sigma-channel="1.631478950965719" sigma-noise="0.14934059247053816" total="2.533858074159439">
+        <stand>4.601928581308278e-08 1.6875103776263106e-05 0.7124971951242111 4.0611422178958264e-05 2.1644879403279904e-20 1.036817598566518 1.4658414135770483 0.07124971951242111</stand>
+        <channel-parameters>0.2728685154617865 0.5639811636257778 0.2048332129223044 0.04617524397170881 0.46309305868551337 1.0880431896062814 0.9092907269217924</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G1" sigma-stand="1.781115948116604" sigma-channel="1.398624953987005" sigma-noise="0.15527535281058666" total="2.269941897437226">
+        <stand>1.320828491881421e-07 4.073570343797161e-05 1.7201007383460734 9.803405490183299e-05 7.893861973866027e-22 0.42899880089998965 0.00015044033869931266 0.17201007383460729</stand>
+        <channel-parameters>0.2409973914255751 1.3027665579423033 0.4028340968082951 0.059047136544832624 0.055273678718777725 0.00011340708971224159 0.17903700299828904</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G2" sigma-stand="1.9322875274633808" sigma-channel="1.398790730858802" sigma-noise="0.15443319089880647" total="2.39043933367451">
+        <stand>8.264000559107266e-08 1.6875321135980726e-05 0.7126727297348889 4.0611945274245504e-05 1.647766681363749e-20 1.035898688054267 1.4654922555370344 0.07126727297348888</stand>
+        <channel-parameters>0.2709618393186977 0.532319526151737 0.18757975512794825 0.4681936701912553 0.047217992365970476 1.1155511558637417 0.31425422026457706</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G3" sigma-stand="2.5188945452534046" sigma-channel="0.9455362666429102" sigma-noise="0.15308884479350324" total="2.6948663707212974">
+        <stand>1.0392173866599393e-07 6.993665918315167e-06 0.29511741316089685 1.683087244694767e-05 7.636955604112029e-21 2.5013725201710217 0.00012116987884889061 0.02951174131608968</stand>
+        <channel-parameters>0.2416501650956438 0.21862160532384428 0.06870799254112948 0.3212251826964097 0.34470521935561727 9.381945875727023e-05 0.749079781893369</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G4" sigma-stand="1.9324671507784374" sigma-channel="1.630984722613524" sigma-noise="0.14934059247053816" total="2.5331488441850185">
+        <stand>4.601928581308278e-08 1.6875103776263106e-05 0.71266476634988 4.0611422178958264e-05 1.4295954831344022e-20 1.0364619814870455 1.4653347289773508 0.07126647663498799</stand>
+        <channel-parameters>0.2728685154617865 0.5637837496707329 0.2048332129223044 0.04617524397170881 0.46309305868551337 1.0876670952192127 0.9089764204743584</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G1" sigma-stand="5.343554583202422" sigma-channel="3.9745846452289038" sigma-noise="0.15527535281058666" total="6.661456981842893">
+        <stand>1.3208284918814212e-07 4.073570343797161e-05 5.160440931874132 9.803405490183302e-05 3.1435348367921044e-21 1.2872929932814483 0.0004520690443573788 0.5160440931874132</stand>
+        <channel-parameters>0.24099739142557514 3.909194926485598 0.40283409680829513 0.05904713654483264 0.055273678718777745 0.0003407851585074821 0.5372347871978963</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G2" sigma-stand="5.797885697800375" sigma-channel="3.869876087319413" sigma-noise="0.15443319089880647" total="6.972465066704597">
+        <stand>8.264000559107269e-08 1.687532113598073e-05 2.1376832311633636 4.061194527424549e-05 3.289792015405673e-20 3.108412519041003 4.39748378979709 0.21376832311633634</stand>
+        <channel-parameters>0.2709618393186977 1.5973321880684759 0.18757975512794825 0.4681936701912553 0.047217992365970476 3.347420026319096 0.9429786026489587</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G3" sigma-stand="7.558498047236834" sigma-channel="2.4016466197803092" sigma-noise="0.15308884479350324" total="7.932353711905781">
+        <stand>1.0392173866599393e-07 6.993665918315165e-06 0.8861610588279774 1.6830872446947673e-05 8.640930965284395e-22 7.505848277237136 0.00036392608386244714 0.08861610588279777</stand>
+        <channel-parameters>0.24165016509564377 0.6560252327267823 0.06870799254112947 0.32122518269640965 0.34470521935561727 0.00028178082325399907 2.2477576391035567</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G4" sigma-stand="5.7984265451555865" sigma-channel="4.613747359187128" sigma-noise="0.14934059247053816" total="7.411526003903015">
+        <stand>4.6019285813082786e-08 1.6875103776263106e-05 2.137659159320741 4.061142217895825e-05 1.5329397349272507e-20 3.1100971786200815 4.3970175561314475 0.21376591593207409</stand>
+        <channel-parameters>0.2728685154617865 1.6917460769222883 0.20483321292230441 0.04617524397170881 0.46309305868551337 3.2637534744317747 2.727557874317943</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G1" sigma-stand="5.343451209693896" sigma-channel="3.9741360181791787" sigma-noise="0.15527535281058666" total="6.6611063913255935">
+        <stand>1.3208284918814212e-07 4.073570343797161e-05 5.160371575146433 9.8034054901833e-05 3.87688122316148e-22 1.2871446979907086 0.0004516950302276585 0.5160371575146433</stand>
+        <channel-parameters>0.24099739142557514 3.9087473001562554 0.40283409680829513 0.05904713654483264 0.055273678718777745 0.00034050321382210355 0.5371728980963819</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G2" sigma-stand="5.797374125101293" sigma-channel="3.8694411383837437" sigma-noise="0.15443319089880647" total="6.9717982673239804">
+        <stand>8.264000559107269e-08 1.6875321135980726e-05 2.13785070610257 4.0611945274245504e-05 1.6362839867200988e-20 3.1080542916019027 4.396980278204097 0.21378507061025698</stand>
+        <channel-parameters>0.2709618393186977 1.5971453832618434 0.18757975512794825 0.4681936701912553 0.047217992365970476 3.3470367469551614 0.9428706317213451</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G3" sigma-stand="7.557590836556424" sigma-channel="2.4013821695766597" sigma-noise="0.15308884479350324" total="7.931409192039114">
+        <stand>1.0392173866599393e-07 6.993665918315167e-06 0.8857566590107525 1.6830872446947673e-05 2.291086681233609e-20 7.504982918875102 0.00036371786020455944 0.08857566590107528</stand>
+        <channel-parameters>0.24165016509564377 0.6559450243491576 0.06870799254112947 0.32122518269640965 0.34470521935561727 0.0002816195997629049 2.2474984923918324</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G4" sigma-stand="5.797913983721031" sigma-channel="4.613223112778064" sigma-noise="0.14934059247053816" total="7.410798652200521">
+        <stand>4.6019285813082786e-08 1.6875103776263103e-05 2.1378267251015313 4.0611422178958244e-05 3.737617106508016e-20 3.1097415615406097 4.396510871531749 0.21378267251015312</stand>
+        <channel-parameters>0.2728685154617865 1.6915486629672438 0.20483321292230441 0.04617524397170881 0.46309305868551337 3.2633773800447057 2.727243567870509</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G1" sigma-stand="10.687057473791974" sigma-channel="7.906012639488495" sigma-noise="0.15527535281058666" total="13.294447853862724">
+        <stand>1.320828491881421e-07 4.0735703437971604e-05 10.320847181581229 9.8034054901833e-05 3.531222959108252e-21 2.574511838917527 0.0009039510816498975 1.0320847181581227</stand>
+        <channel-parameters>0.24099739142557514 7.818166039806527 0.4028340968082952 0.05904713654483264 0.055273678718777745 0.0006814293446722751 1.074438629845036</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G2" sigma-stand="11.595515607619365" sigma-channel="7.675302819329704" sigma-noise="0.15443319089880647" total="13.906477094699648">
+        <stand>8.264000559107266e-08 1.687532113598073e-05 4.275450208979844 4.061194527424549e-05 2.7213986305450064e-20 6.2166459243624566 8.794715823797684 0.42754502089798424</stand>
+        <channel-parameters>0.2709618393186977 3.194570973733635 0.18757975512794825 0.4681936701912554 0.04721799236597049 6.694648412956226 1.8859032198341104</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G3" sigma-stand="15.116542484217703" sigma-channel="4.713277738234513" sigma-noise="0.15308884479350324" total="15.835033309383848">
+        <stand>1.0392173866599393e-07 6.993665918315166e-06 1.7721198955720199 1.6830872446947673e-05 9.295200664846946e-21 15.011263875293256 0.0007277480558959504 0.17721198955720202</stand>
+        <channel-parameters>0.24165016509564383 1.312010361264752 0.06870799254112947 0.32122518269640965 0.3447052193556173 0.0005634810347624511 4.495385704851251</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G4" sigma-stand="11.596596807952382" sigma-channel="9.172939427689887" sigma-noise="0.14934059247053816" total="14.786689213033405">
+        <stand>4.601928581308278e-08 1.6875103776263103e-05 4.275402110720371 4.061142217895825e-05 3.0658794698545013e-20 6.2200165487004275 8.793781769963047 0.427540211072037</stand>
+        <channel-parameters>0.2728685154617865 3.383393446867055 0.2048332129223044 0.04617524397170882 0.46309305868551337 6.527318901670017 5.454958595412169</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G1" sigma-stand="10.686954107702624" sigma-channel="7.9055615761026825" sigma-noise="0.15527535281058666" total="13.294096523227276">
+        <stand>1.320828491881421e-07 4.073570343797161e-05 10.320777832459903 9.803405490183302e-05 1.98047046984366e-21 2.5743635436267875 0.0009035770675201769 1.0320777832459902</stand>
+        <channel-parameters>0.24099739142557514 7.817718413477179 0.4028340968082952 0.05904713654483264 0.055273678718777745 0.0006811473999868964 1.0743767407435205</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G2" sigma-stand="11.59500402807984" sigma-channel="7.674864230253863" sigma-noise="0.15443319089880647" total="13.905808461735301">
+        <stand>8.264000559107266e-08 1.687532113598073e-05 4.2756176655520255 4.061194527424549e-05 2.7213986305450064e-20 6.216287696923356 8.79421231220469 0.4275617665552024</stand>
+        <channel-parameters>0.2709618393186977 3.194384168927003 0.18757975512794825 0.4681936701912554 0.04721799236597049 6.69426513359229 1.8857952489064966</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G3" sigma-stand="15.115635278787954" sigma-channel="4.713008244619787" sigma-noise="0.15308884479350324" total="15.834087052608789">
+        <stand>1.0392173866599393e-07 6.993665918315165e-06 1.77171554010544 1.683087244694767e-05 1.728186193056879e-21 15.01039851693122 0.0007275398322380629 0.17717155401054405</stand>
+        <channel-parameters>0.24165016509564383 1.3119301528871272 0.06870799254112947 0.32122518269640965 0.3447052193556173 0.000563319811271357 4.4951265581395266</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G4" sigma-stand="11.596084239674386" sigma-channel="9.172412078171954" sigma-noise="0.14934059247053816" total="14.785960085093523">
+        <stand>4.601928581308278e-08 1.6875103776263103e-05 4.275569658124174 4.0611422178958244e-05 2.5147101269593102e-20 6.219660931620955 8.793275085363348 0.4275569658124173</stand>
+        <channel-parameters>0.2728685154617865 3.3831960329120103 0.2048332129223044 0.04617524397170882 0.46309305868551337 6.526942807282948 5.454644288964737</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G1" sigma-stand="17.811727991398975" sigma-channel="13.161222025025292" sigma-noise="0.15527535281058666" total="22.147223972019315">
+        <stand>1.320828491881421e-07 4.073570343797162e-05 17.201388843912646 9.8034054901833e-05 1.681544754547669e-21 4.290803633098963 0.0015064604647065892 1.720138884391265</stand>
+        <channel-parameters>0.2409973914255751 13.030127524234432 0.40283409680829513 0.059047136544832624 0.05527367871877774 0.0011356215928919992 1.79071042004122</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G2" sigma-stand="19.325688825830365" sigma-channel="12.769070748432878" sigma-noise="0.15443319089880647" total="23.16366262018509">
+        <stand>8.264000559107266e-08 1.6875321135980726e-05 7.1258061889270685 4.0611945274245504e-05 4.593077857459927e-21 10.360957131457727 14.657691869131815 0.7125806188927066</stand>
+        <channel-parameters>0.2709618393186977 5.324222687953848 0.18757975512794828 0.4681936701912553 0.047217992365970476 11.157619595139067 3.1431360427476465</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G3" sigma-stand="25.193935064848265" sigma-channel="7.823042940791319" sigma-noise="0.15308884479350324" total="26.381012131827998">
+        <stand>1.0392173866599393e-07 6.993665918315169e-06 2.9533983215635606 1.6830872446947663e-05 1.2296729667368034e-21 25.018484672701415 0.0012128440186072885 0.29533983215635606</stand>
+        <channel-parameters>0.2416501650956438 2.1866571993153796 0.06870799254112948 0.32122518269640965 0.34470521935561727 0.0009390813167737207 7.492223125848178</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G4" sigma-stand="19.32749049680548" sigma-channel="15.268682731247338" sigma-noise="0.14934059247053816" total="24.6314202567403">
+        <stand>4.601928581308278e-08 1.6875103776263103e-05 7.125726055450296 4.0611422178958264e-05 1.7224041965474727e-21 10.366575708807558 14.656134055071846 0.7125726055450295</stand>
+        <channel-parameters>0.2728685154617865 5.638923273460075 0.20483321292230441 0.046175243971708815 0.46309305868551337 10.878739471321003 9.091492890204472</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G1" sigma-stand="17.81162464289716" sigma-channel="13.160770436731388" sigma-noise="0.15527535281058666" total="22.146872495749705">
+        <stand>1.320828491881421e-07 4.0735703437971604e-05 17.201319512822575 9.8034054901833e-05 2.126583273756509e-21 4.290655337808223 0.0015060864505768686 1.720131951282257</stand>
+        <channel-parameters>0.2409973914255751 13.02967989790508 0.40283409680829513 0.059047136544832624 0.05527367871877774 0.0011353396482066203 1.790648530939706</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G2" sigma-stand="19.325177230075735" sigma-channel="12.768631370896816" sigma-noise="0.15443319089880647" total="23.162993581792037">
+        <stand>8.264000559107266e-08 1.6875321135980726e-05 7.12597360195938 4.0611945274245504e-05 4.0189431252774365e-21 10.360598904018628 14.657188357538818 0.7125973601959378</stand>
+        <channel-parameters>0.2709618393186977 5.324035883147215 0.18757975512794828 0.4681936701912553 0.047217992365970476 11.15723631577513 3.143028071820033</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G3" sigma-stand="25.19302787186576" sigma-channel="7.822772333407547" sigma-noise="0.15308884479350324" total="26.38006551408339">
+        <stand>1.0392173866599393e-07 6.993665918315167e-06 2.9529940712322067 1.6830872446947663e-05 4.136230048410664e-21 25.01761931433939 0.001212635794949401 0.2952994071232207</stand>
+        <channel-parameters>0.2416501650956438 2.186576990937754 0.06870799254112948 0.32122518269640965 0.34470521935561727 0.0009389200932826265 7.491963979136451</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G4" sigma-stand="19.326977912305285" sigma-channel="15.268154712572043" sigma-noise="0.14934059247053816" total="24.630690736606063">
+        <stand>4.601928581308278e-08 1.6875103776263103e-05 7.1258935592906125 4.0611422178958264e-05 1.7224041965474727e-21 10.366220091728085 14.65562737047215 0.7125893559290611</stand>
+        <channel-parameters>0.2728685154617865 5.638725859505031 0.20483321292230441 0.046175243971708815 0.46309305868551337 10.878363376933939 9.091178583757038</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G1" sigma-stand="1.9326919481659883" sigma-channel="1.46662148363223" sigma-noise="0.15527535281058666" total="2.431128786787672">
+        <stand>8.500776725459014e-08 1.687715135093915e-05 0.7125836905136176 4.06163498475945e-05 3.1003275537854506e-21 1.0364099053392455 1.4657078158828039 0.07125836905136176</stand>
+        <channel-parameters>0.2409973914255751 0.5399319374138163 0.1668976216773784 0.04533113754978877 0.42016872181078746 1.1049008477705204 0.6116493850180716</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G2" sigma-stand="1.7814262630745061" sigma-channel="1.3953793560753596" sigma-noise="0.15443319089880647" total="2.268129777720859">
+        <stand>2.186722046815346e-07 4.0738261755405676e-05 1.7202781609670859 9.804021171785977e-05 3.1518819372075017e-21 0.42956835290666306 0.00017049872999692735 0.17202781609670859</stand>
+        <channel-parameters>0.2709618393186977 1.285506738439904 0.45283127371864107 0.06164028647385349 0.06159055702871053 0.00012978577989937782 0.0921224917500213</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G3" sigma-stand="1.932736594165594" sigma-channel="1.4221506141826505" sigma-noise="0.15308884479350324" total="2.4044582147018314">
+        <stand>1.8534669344853163e-08 1.6868797032285483e-05 0.7122297430032055 4.059624444460795e-05 1.2056829375832309e-20 1.0364403713422998 1.4659188852932648 0.07122297430032053</stand>
+        <channel-parameters>0.2416501650956438 0.5275034288310583 0.16572441323467085 0.4186871913157064 0.04535196149398955 1.1350322184590862 0.4390207478417128</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G4" sigma-stand="2.5200672782427938" sigma-channel="1.671840927768226" sigma-noise="0.14934059247053816" total="3.027886026122915">
+        <stand>9.672930764833362e-08 6.986177891242365e-06 0.29520565606103255 1.6812851850880647e-05 7.181583080232742e-21 2.502542952659279 0.00011605948428841399 0.02952056560610325</stand>
+        <channel-parameters>0.2728685154617865 0.23348302918651184 0.0847995533824699 0.35075093410500374 0.3553299616470733 8.614692578583539e-05 1.552289910106257</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G1" sigma-stand="1.9321775411589888" sigma-channel="1.4661775991641262" sigma-noise="0.15527535281058666" total="2.4304520645427936">
+        <stand>8.500776725459014e-08 1.687715135093915e-05 0.7127511956063622 4.061634984759452e-05 1.7798176697657218e-20 1.0360514432962669 1.4652006845349557 0.07127511956063623</stand>
+        <channel-parameters>0.2409973914255751 0.539748237274916 0.1668976216773784 0.04533113754978877 0.42016872181078746 1.104518554758164 0.6114377558092672</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G2" sigma-stand="1.781323344732721" sigma-channel="1.3949665713888209" sigma-noise="0.15443319089880647" total="2.2677950093060084">
+        <stand>2.186722046815346e-07 4.0738261755405676e-05 1.7202087337054177 9.804021171785976e-05 5.225803487604401e-22 0.42942234397988976 0.0001712235028775286 0.17202087337054175</stand>
+        <channel-parameters>0.2709618393186977 1.2850609053594688 0.45283127371864107 0.06164028647385349 0.06159055702871053 0.0001303374861411806 0.09209117962552323</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G3" sigma-stand="1.932222020103246" sigma-channel="1.4217239641720094" sigma-noise="0.15308884479350324" total="2.4037922455306013">
+        <stand>1.8534669344853163e-08 1.6868797032285483e-05 0.7123972530604107 4.059624444460795e-05 4.7079048038964255e-21 1.0360824002164173 1.4654112898334535 0.07123972530604104</stand>
+        <channel-parameters>0.2416501650956438 0.527325337536488 0.16572441323467085 0.4186871913157064 0.04535196149398955 1.1346391972581116 0.4388687306274565</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G4" sigma-stand="2.519161651709759" sigma-channel="1.6713324083614503" sigma-noise="0.14934059247053816" total="3.0268515092821744">
+        <stand>9.672930764833362e-08 6.986177891242365e-06 0.2948011936623845 1.681285185088064e-05 7.516266063639025e-21 2.5016791545023382 0.00011755596205854953 0.02948011936623844</stand>
+        <channel-parameters>0.2728685154617865 0.23340395463597563 0.0847995533824699 0.35075093410500374 0.3553299616470733 8.725770927926929e-05 1.5517541091235545</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G1" sigma-stand="5.79756141140015" sigma-channel="4.1519455030261545" sigma-noise="0.15527535281058666" total="7.13263487178796">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 2.137918579354962 4.061634984759451e-05 3.685944980611592e-20 3.108871253974758 4.396616316300563 0.21379185793549618</stand>
+        <channel-parameters>0.24099739142557514 1.6196121121025484 0.16689762167737843 0.045331137549788784 0.4201687218107875 3.3143202502992044 1.8347365258454102</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G2" sigma-stand="5.344175858426919" sigma-channel="3.902786295827424" sigma-noise="0.15443319089880647" total="6.6193508811017585">
+        <stand>2.1867220468153458e-07 4.073826175540568e-05 5.160765054511643 9.804021171785976e-05 1.1881056681946362e-21 1.288559049793216 0.0005122209628713833 0.5160765054511641</stand>
+        <channel-parameters>0.2709618393186977 3.8560743822392767 0.45283127371864107 0.06164028647385349 0.06159055702871053 0.00038990904593993623 0.2763361631255658</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G3" sigma-stand="5.797695182353865" sigma-channel="4.011639278987247" sigma-noise="0.15308884479350324" total="7.051946917454977">
+        <stand>1.8534669344853153e-08 1.6868797032285483e-05 2.136856741788267 4.059624444460796e-05 3.0658794698545013e-20 3.108963142901017 4.397249060419982 0.2136856741788267</stand>
+        <channel-parameters>0.24165016509564377 1.5823321951986045 0.16572441323467088 0.4186871913157064 0.04535196149398955 3.4047036341762835 1.3169102263108823</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G4" sigma-stand="7.559296195176046" sigma-channel="4.743721922117625" sigma-noise="0.14934059247053816" total="8.925702171445215">
+        <stand>9.672930764833362e-08 6.986177891242362e-06 0.8852124992133672 1.681285185088066e-05 1.05213623827944e-20 7.506765059820894 0.0003496749306353774 0.0885212499213367</stand>
+        <channel-parameters>0.2728685154617865 0.7003700130089991 0.08479955338246992 0.35075093410500374 0.35532996164707337 0.0002595515608509401 4.656333929336068</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G1" sigma-stand="5.797047002363436" sigma-channel="4.1514751580873455" sigma-noise="0.15527535281058666" total="7.131942959041224">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 2.1380860790049767 4.061634984759451e-05 1.4812676090308266e-20 3.1085127919317794 4.396109184952715 0.21380860790049766</stand>
+        <channel-parameters>0.24099739142557514 1.6194284119636488 0.16689762167737843 0.045331137549788784 0.4201687218107875 3.313937957286848 1.8345248966366063</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G2" sigma-stand="5.3440729422851785" sigma-channel="3.9023435823478354" sigma-noise="0.15443319089880647" total="6.619006772742198">
+        <stand>2.1867220468153458e-07 4.073826175540569e-05 5.160695629505868 9.804021171785976e-05 1.1881056681946362e-21 1.288413040866443 0.0005129457357519844 0.5160695629505868</stand>
+        <channel-parameters>0.2709618393186977 3.8556285491588413 0.45283127371864107 0.06164028647385349 0.06159055702871053 0.00039046075218173896 0.27630485100106783</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G3" sigma-stand="5.797180606262796" sigma-channel="4.011185571293851" sigma-noise="0.15308884479350324" total="7.051265763207742">
+        <stand>1.8534669344853153e-08 1.6868797032285483e-05 2.1370242464025813 4.059624444460794e-05 2.5147101269593102e-20 3.1086051717751344 4.396741464960171 0.2137024246402581</stand>
+        <channel-parameters>0.24165016509564377 1.5821541039040348 0.16572441323467088 0.4186871913157064 0.04535196149398955 3.40431061297531 1.316758209096626</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G4" sigma-stand="7.558390570195654" sigma-channel="4.7431843173984305" sigma-noise="0.14934059247053816" total="8.924649466113303">
+        <stand>9.672930764833362e-08 6.986177891242362e-06 0.8848080499568838 1.6812851850880658e-05 5.020244751094239e-22 7.505901261663955 0.00035117140840551297 0.08848080499568836</stand>
+        <channel-parameters>0.2728685154617865 0.7002909384584632 0.08479955338246992 0.35075093410500374 0.35532996164707337 0.00026066234434437397 4.655798128353365</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G1" sigma-stand="11.594865616620927" sigma-channel="8.255731737596477" sigma-noise="0.15527535281058666" total="14.234539881072603">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 4.275920917719799 4.061634984759451e-05 2.4113658751664618e-20 6.2175632769280265 8.792979066927204 0.4275920917719799</stand>
+        <channel-parameters>0.24099739142557514 3.2391323741356475 0.16689762167737848 0.0453311375497888 0.4201687218107876 6.628449354092232 3.6693672370864183</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G2" sigma-stand="10.688300252940898" sigma-channel="7.750180623069795" sigma-noise="0.15443319089880647" total="13.203367434017512">
+        <stand>2.1867220468153455e-07 4.073826175540568e-05 10.321495392713464 9.804021171785976e-05 3.7963537808668415e-22 2.5770450951230455 0.001024804312183067 1.0321495392713465</stand>
+        <channel-parameters>0.2709618393186977 7.711925847938334 0.45283127371864107 0.06164028647385349 0.06159055702871053 0.0007800939450007739 0.5526566701888826</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G3" sigma-stand="11.595133075001518" sigma-channel="7.97368880760214" sigma-noise="0.15308884479350324" total="14.073033092474203">
+        <stand>1.853466934485316e-08 1.6868797032285483e-05 4.273797245068831 4.059624444460795e-05 3.9270815681282374e-20 6.217747300239093 8.794244323110059 0.42737972450688305</stand>
+        <channel-parameters>0.24165016509564383 3.1645753447499247 0.1657244132346709 0.4186871913157064 0.04535196149398954 6.809210757752079 2.6337444440146363</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G4" sigma-stand="15.118139572943772" sigma-channel="9.434706614449565" sigma-noise="0.14934059247053816" total="17.821170995765296">
+        <stand>9.672930764833361e-08 6.986177891242363e-06 1.7702227516204596 1.681285185088066e-05 1.0019337907684977e-20 15.013098220563315 0.0007000981001558227 0.17702227516204583</stand>
+        <channel-parameters>0.2728685154617865 1.4007004887427303 0.0847995533824699 0.3507509341050038 0.35532996164707326 0.000519658513448597 9.312399958180784</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G1" sigma-stand="11.594351200741619" sigma-channel="8.255258662173597" sigma-noise="0.15527535281058666" total="14.233846485778933">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 4.27608839900008 4.061634984759451e-05 2.4113658751664618e-20 6.217204814885048 8.792471935579353 0.4276088399000078</stand>
+        <channel-parameters>0.24099739142557514 3.2389486739967466 0.16689762167737848 0.0453311375497888 0.4201687218107876 6.628067061079875 3.6691556078776144</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G2" sigma-stand="10.688197344225241" sigma-channel="7.749734757899299" sigma-noise="0.15443319089880647" total="13.203022415240655">
+        <stand>2.1867220468153455e-07 4.0738261755405676e-05 10.321425975321553 9.804021171785976e-05 3.7963537808668415e-22 2.576899086196273 0.0010255290850636682 1.0321425975321552</stand>
+        <channel-parameters>0.2709618393186977 7.711480014857899 0.45283127371864107 0.06164028647385349 0.06159055702871053 0.0007806456512425765 0.5526253580643846</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G3" sigma-stand="11.59461849207121" sigma-channel="7.9732322909698885" sigma-noise="0.15308884479350324" total="14.072350455302228">
+        <stand>1.853466934485316e-08 1.6868797032285486e-05 4.273964731312866 4.059624444460796e-05 1.7224041965474725e-20 6.217389329113209 8.793736727650248 0.42739647313128654</stand>
+        <channel-parameters>0.24165016509564383 3.164397253455354 0.1657244132346709 0.4186871913157064 0.04535196149398954 6.808817736551105 2.6335924268003805</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G4" sigma-stand="15.117233953208514" sigma-channel="9.434166019824358" sigma-noise="0.14934059247053816" total="17.82011653997269">
+        <stand>9.672930764833361e-08 6.986177891242365e-06 1.7698183467200428 1.6812851850880658e-05 1.0040489502188477e-21 15.012234422406383 0.0007015945779259583 0.1769818346720042</stand>
+        <channel-parameters>0.2728685154617865 1.4006214141921942 0.0847995533824699 0.3507509341050038 0.35532996164707326 0.0005207692969420311 9.311864157198082</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G1" sigma-stand="19.32460456204483" sigma-channel="13.742295246798198" sigma-noise="0.15527535281058666" total="23.713184741083737">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 7.1265907117329075 4.061634984759451e-05 5.7413473218249085e-22 10.362485974199053 14.654796067762724 0.7126590711732905</stand>
+        <channel-parameters>0.2409973914255751 5.398492723513111 0.16689762167737843 0.045331137549788784 0.4201687218107875 11.047288159149602 6.115541518741097</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G2" sigma-stand="17.81379944243734" sigma-channel="12.897117794534136" sigma-noise="0.15443319089880647" total="21.992974960016692">
+        <stand>2.1867220468153455e-07 4.073826175540568e-05 17.20246917303397 9.804021171785976e-05 1.1241602910409124e-22 4.295026488896149 0.0017082487779319791 1.7202469173033967</stand>
+        <channel-parameters>0.2709618393186977 12.853061135537082 0.45283127371864107 0.06164028647385349 0.06159055702871053 0.0013003404770818908 0.9210840129399713</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G3" sigma-stand="19.32505027032555" sigma-channel="13.27171171507695" sigma-noise="0.15308884479350324" total="23.4439616104685">
+        <stand>1.853466934485316e-08 1.6868797032285483e-05 7.123051258969857 4.059624444460796e-05 1.1482694643649817e-21 10.362792843356528 14.656904673363494 0.7123051258969856</stand>
+        <channel-parameters>0.2416501650956438 5.274232877485017 0.16572441323467088 0.4186871913157064 0.04535196149398954 11.348553589186475 4.3895234009529736</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G4" sigma-stand="25.196597407961285" sigma-channel="15.705612155613542" sigma-noise="0.14934059247053816" total="29.691026872339673">
+        <stand>9.672930764833361e-08 6.986177891242366e-06 2.9502363984932543 1.681285185088064e-05 9.916299225647049e-22 25.021542434886552 0.0011673289928497497 0.29502363984932545</stand>
+        <channel-parameters>0.2728685154617865 2.334474456387706 0.08479955338246993 0.3507509341050038 0.35532996164707337 0.0008664677835788065 15.520487996640407</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G1" sigma-stand="19.324090129945326" sigma-channel="13.741821582692852" sigma-noise="0.15527535281058666" total="23.71249101625563">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 7.126758149466892 4.061634984759452e-05 2.2965389287299634e-21 10.362127512156073 14.654288936414872 0.7126758149466892</stand>
+        <channel-parameters>0.2409973914255751 5.398309023374213 0.16689762167737843 0.045331137549788784 0.4201687218107875 11.046905866137243 6.115329889532293</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G2" sigma-stand="17.81369655132559" sigma-channel="12.89667124824848" sigma-noise="0.15443319089880647" total="21.992629759047905">
+        <stand>2.1867220468153455e-07 4.0738261755405676e-05 17.202399773691063 9.804021171785976e-05 7.089778992624607e-22 4.294880479969375 0.0017089735508125804 1.7202399773691062</stand>
+        <channel-parameters>0.2709618393186977 12.852615302456647 0.45283127371864107 0.06164028647385349 0.06159055702871053 0.0013008921833236936 0.9210527008154732</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G3" sigma-stand="19.324535671183003" sigma-channel="13.27125459242342" sigma-noise="0.15308884479350324" total="23.44327864352903">
+        <stand>1.853466934485316e-08 1.686879703228548e-05 7.123218701666308 4.059624444460796e-05 8.037886250554873e-21 10.362434872230645 14.656397077903684 0.7123218701666306</stand>
+        <channel-parameters>0.2416501650956438 5.274054786190447 0.16572441323467088 0.4186871913157064 0.04535196149398954 11.348160567985504 4.389371383738719</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G4" sigma-stand="25.19569180066013" sigma-channel="15.705070916660633" sigma-noise="0.14934059247053816" total="29.68997205158252">
+        <stand>9.672930764833361e-08 6.986177891242366e-06 2.9498320987409166 1.681285185088064e-05 1.1613753231196358e-21 25.020678636729613 0.0011688254706198854 0.29498320987409177</stand>
+        <channel-parameters>0.2728685154617865 2.334395381837171 0.08479955338246993 0.3507509341050038 0.35532996164707337 0.0008675785670722403 15.519952195657709</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G1" sigma-stand="2.3071716142823737" sigma-channel="1.4995160567199024" sigma-noise="0.15527535281058666" total="2.756029698189334">
+        <stand>4.7075081933552e-08 2.3858552087032457e-05 1.0075866072550383 5.741770505423848e-05 1.09946801212947e-20 1.4659182280117486 1.4658586302356331 0.10075866072550387</stand>
+        <channel-parameters>0.2409973914255751 0.7632839375616102 0.23593647513091665 0.10437827409462144 0.3648950430920099 1.1050145368049182 0.432550492918268</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G2" sigma-stand="2.3072249234494815" sigma-channel="1.477465985835501" sigma-noise="0.15443319089880647" total="2.744092235537742">
+        <stand>1.36032199090462e-07 2.3862940619424966e-05 1.0075358404384083 5.742826644361427e-05 7.836939094291e-21 1.4657297056099607 1.4661662658600252 0.10075358404384084</stand>
+        <channel-parameters>0.2709618393186977 0.7530021707567579 0.26525151859069285 0.40655338371740213 0.10880854939468106 1.1160642210075769 0.22223969944216956</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G3" sigma-stand="2.3070381910178384" sigma-channel="1.4888334338942038" sigma-noise="0.15308884479350324" total="2.749997527834575">
+        <stand>8.538706932114076e-08 2.386246295060065e-05 1.0075148553315747 5.7427116891555616e-05 1.8027830590530213e-20 1.465576375184547 1.4660402633957714 0.10075148553315745</stand>
+        <channel-parameters>0.2416501650956438 0.7462032765720257 0.23443240577580052 0.09746200861929685 0.39005718084960705 1.1351261991413344 0.3103181807633813</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G4" sigma-stand="2.3074121612110683" sigma-channel="1.6002900820183534" sigma-noise="0.14934059247053816" total="2.8120067284539862">
+        <stand>1.4274859346141644e-07 2.3861281667505472e-05 1.0077027117114403 5.742427402983892e-05 1.3061565157151667e-20 1.4661173767031506 1.4659574730613367 0.10077027117114402</stand>
+        <channel-parameters>0.2728685154617865 0.7974630411718934 0.2896327663047743 0.3969261780767127 0.10776309703844013 1.0881293365320672 0.6429991831844645</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G1" sigma-stand="2.306422236228341" sigma-channel="1.4990548820225482" sigma-noise="0.15527535281058666" total="2.7551514488816453">
+        <stand>4.7075081933552e-08 2.3858552087032457e-05 1.0073496848468815 5.741770505423849e-05 1.8343604693230583e-20 1.4654107571931172 1.4653511248736553 0.10073496848468814</stand>
+        <channel-parameters>0.2409973914255751 0.763016629963608 0.23593647513091665 0.10437827409462144 0.3648950430920099 1.1046319618478764 0.43240075281097823</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G2" sigma-stand="2.3066887740116226" sigma-channel="1.4770315437859542" sigma-noise="0.15443319089880647" total="2.7434075329671948">
+        <stand>1.36032199090462e-07 2.3862940619424966e-05 1.0077727325246197 5.742826644361427e-05 4.880145223551172e-22 1.4652241204908074 1.465663479039912 0.10077727325246198</stand>
+        <channel-parameters>0.2709618393186977 0.7527396159325085 0.26525151859069285 0.40655338371740213 0.10880854939468106 1.1156814933498829 0.2221630406390539</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G3" sigma-stand="2.3064986246722454" sigma-channel="1.4883838526236755" sigma-noise="0.15308884479350324" total="2.749301473604898">
+        <stand>8.538706932114076e-08 2.3862462950600655e-05 1.0077517226024135 5.742711689155561e-05 3.329981446658447e-21 1.465070422036107 1.4655324597123025 0.10077517226024131</stand>
+        <channel-parameters>0.2416501650956438 0.7459489088208341 0.23443240577580052 0.09746200861929685 0.39005718084960705 1.1347330167168692 0.3102110512659124</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G4" sigma-stand="2.306665789359825" sigma-channel="1.5998094897080455" sigma-noise="0.14934059247053816" total="2.811120787110072">
+        <stand>1.4274859346141644e-07 2.3861281667505472e-05 1.0074657569143175 5.7424274029838905e-05 1.3061565157151667e-20 1.465612341867191 1.4654522849394092 0.10074657569143172</stand>
+        <channel-parameters>0.2728685154617865 0.797188855947105 0.2896327663047743 0.3969261780767127 0.10776309703844013 1.0877543529284919 0.642777688649196</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G1" sigma-stand="6.920765459384872" sigma-channel="4.262683981631272" sigma-noise="0.15527535281058666" total="8.129672792078473">
+        <stand>4.7075081933552e-08 2.3858552087032453e-05 3.0225228955078074 5.7417705054238485e-05 1.0937266648076451e-20 4.397247213216614 4.397068385344922 0.30225228955078076</stand>
+        <channel-parameters>0.24099739142557514 2.289584505086828 0.2359364751309167 0.1043782740946214 0.36489504309200993 3.314661035457713 1.2975017386475143</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G2" sigma-stand="6.921138580259276" sigma-channel="4.13219934314846" sigma-noise="0.15443319089880647" total="8.062324743467057">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 3.0228444172500946 5.742826644361426e-05 1.2487430424969176e-20 4.396683531710729 4.397996010759962 0.3022844417250094</stand>
+        <channel-parameters>0.2709618393186977 2.2587439574460246 0.2652515185906929 0.40655338371740196 0.10880854939468103 3.3478099353650363 0.6666424395233931</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G3" sigma-stand="6.920574965799625" sigma-channel="4.212556772198501" sigma-noise="0.15308884479350324" total="8.10329739122588">
+        <stand>8.538706932114076e-08 2.3862462950600648e-05 3.0227814371138177 5.742711689155563e-05 3.203671805578299e-20 4.396223172405201 4.3976129865038445 0.3022781437113817</stand>
+        <channel-parameters>0.24165016509564377 2.2383554619648853 0.23443240577580043 0.09746200861929685 0.390057180849607 3.4049854149995373 0.9308474127926748</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G4" sigma-stand="6.92149010641686" sigma-channel="4.519256534456617" sigma-noise="0.14934059247053816" total="8.267587769719459">
+        <stand>1.4274859346141642e-07 2.3861281667505472e-05 3.022871176487521 5.742427402983892e-05 6.114534897743528e-21 4.397847095273493 4.397367231062082 0.30228711764875205</stand>
+        <channel-parameters>0.2728685154617865 2.392114938290892 0.2896327663047743 0.3969261780767127 0.10776309703844016 3.264013025992626 1.9287760550181252</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G1" sigma-stand="6.920016084726206" sigma-channel="4.262197336130782" sigma-noise="0.15527535281058666" total="8.128779685794184">
+        <stand>4.7075081933552e-08 2.3858552087032453e-05 3.0222859807979514 5.7417705054238506e-05 1.0937266648076451e-20 4.3967397423979815 4.396560879982944 0.30222859807979513</stand>
+        <channel-parameters>0.24099739142557514 2.2893171974888267 0.2359364751309167 0.1043782740946214 0.36489504309200993 3.314278460500671 1.2973519985402244</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G2" sigma-stand="6.920602427422409" sigma-channel="4.131733381721299" sigma-noise="0.15443319089880647" total="8.061625661523006">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 3.02308130163899 5.742826644361424e-05 1.2487430424969176e-20 4.396177946591574 4.397493223939849 0.302308130163899</stand>
+        <channel-parameters>0.2709618393186977 2.258481402621775 0.2652515185906929 0.40655338371740196 0.10880854939468103 3.3474272077073435 0.6665657807202774</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G3" sigma-stand="6.920035396055134" sigma-channel="4.212080134043573" sigma-noise="0.15308884479350324" total="8.102588792025712">
+        <stand>8.538706932114076e-08 2.3862462950600648e-05 3.023018296688147 5.742711689155563e-05 2.1013331197879165e-20 4.395717219256761 4.397105182820377 0.30230182966881464</stand>
+        <channel-parameters>0.24165016509564377 2.2381010942136936 0.23443240577580043 0.09746200861929685 0.390057180849607 3.404592232575073 0.9307402832952062</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G4" sigma-stand="6.920743737961489" sigma-channel="4.518746042265449" sigma-noise="0.14934059247053816" total="8.266683875265963">
+        <stand>1.4274859346141642e-07 2.3861281667505472e-05 3.022634229389752 5.742427402983892e-05 3.9184695471455e-20 4.3973420604375315 4.396862042940155 0.3022634229389751</stand>
+        <channel-parameters>0.2728685154617865 2.3918407530661034 0.2896327663047743 0.3969261780767127 0.10776309703844016 3.2636380423890503 1.9285545604828567</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G1" sigma-stand="13.841156225014178" sigma-channel="8.479645228137016" sigma-noise="0.15527535281058666" total="16.23287094988148">
+        <stand>4.7075081933551995e-08 2.3858552087032457e-05 6.0449273206694345 5.741770505423849e-05 2.1874533296152902e-20 8.79424069102391 8.793883018008854 0.6044927320669434</stand>
+        <channel-parameters>0.24099739142557514 4.579035356374655 0.23593647513091667 0.1043782740946214 0.3648950430920099 6.629130783436905 2.5949286072413833</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G2" sigma-stand="13.84200908188995" sigma-channel="8.205712880918117" sigma-noise="0.15443319089880647" total="16.092196522465184">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 6.045807289684226 5.742826644361427e-05 1.395147399203453e-20 8.793114270861883 8.795740628109867 0.6045807289684225</stand>
+        <channel-parameters>0.2709618393186977 4.517356637479924 0.26525151859069285 0.40655338371740196 0.10880854939468103 6.6954285069012265 1.3332465496452282</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G3" sigma-stand="13.84088014446841" sigma-channel="8.37577054077037" sigma-noise="0.15308884479350324" total="16.17859485615413">
+        <stand>8.538706932114077e-08 2.3862462950600648e-05 6.0456813170030275 5.7427116891555616e-05 8.956501822046858e-21 8.792193368236182 8.794972071165958 0.6045681317003028</stand>
+        <channel-parameters>0.24165016509564383 4.476583740054175 0.23443240577580043 0.09746200861929685 0.390057180849607 6.809774238786845 1.861641260836615</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G4" sigma-stand="13.842607022187094" sigma-channel="8.983739841659368" sigma-noise="0.14934059247053816" total="16.50295892638289">
+        <stand>1.4274859346141644e-07 2.386128166750547e-05 6.0456238664331305 5.742427402983892e-05 1.2056829375832308e-21 8.795441673129003 8.794481868063203 0.604562386643313</stand>
+        <channel-parameters>0.2728685154617865 4.784092783969388 0.28963276630477436 0.39692617807671265 0.10776309703844013 6.527838560183466 3.8574413627686157</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G1" sigma-stand="13.840406861816524" sigma-channel="8.479155972430032" sigma-noise="0.15527535281058666" total="16.231976421268122">
+        <stand>4.7075081933551995e-08 2.3858552087032457e-05 6.044690431942084 5.741770505423849e-05 1.0851146438249078e-20 8.79373322020528 8.793375512646874 0.6044690431942082</stand>
+        <channel-parameters>0.24099739142557514 4.578768048776655 0.23593647513091667 0.1043782740946214 0.3648950430920099 6.6287482084798635 2.594778867134094</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G2" sigma-stand="13.84147291759187" sigma-channel="8.205243600057988" sigma-noise="0.15443319089880647" total="16.091496035955544">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 6.0460441480939435 5.742826644361425e-05 2.9280871341307034e-21 8.792608685742724 8.795237841289756 0.6046044148093941</stand>
+        <channel-parameters>0.2709618393186977 4.5170940826556745 0.26525151859069285 0.40655338371740196 0.10880854939468103 6.6950457792435305 1.3331698908421123</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G3" sigma-stand="13.840340563263204" sigma-channel="8.375291108066326" sigma-noise="0.15308884479350324" total="16.17788503625749">
+        <stand>8.538706932114077e-08 2.3862462950600648e-05 6.0459181506009 5.7427116891555616e-05 1.997988867995068e-20 8.79168741508774 8.794464267482489 0.6045918150600899</stand>
+        <channel-parameters>0.24165016509564383 4.476329372302983 0.23443240577580043 0.09746200861929685 0.390057180849607 6.809381056362379 1.861534131339147</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G4" sigma-stand="13.841860665194417" sigma-channel="8.983226251360895" sigma-noise="0.14934059247053816" total="16.502053301645688">
+        <stand>1.4274859346141644e-07 2.3861281667505472e-05 6.045386945321416 5.742427402983892e-05 1.2229069795487056e-20 8.794936638293045 8.793976679941272 0.6045386945321415</stand>
+        <channel-parameters>0.2728685154617865 4.783818598744601 0.28963276630477436 0.39692617807671265 0.10776309703844013 6.527463576579888 3.8572198682333476</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G1" sigma-stand="23.068343906792585" sigma-channel="14.116355641168727" sigma-noise="0.15527535281058666" total="27.045223194220476">
+        <stand>4.7075081933551995e-08 2.385855208703246e-05 10.07479987407692 5.741770505423848e-05 2.0094715626387183e-21 14.656898661433644 14.656302528227432 1.0074799874076916</stand>
+        <channel-parameters>0.2409973914255751 7.631636491425092 0.23593647513091665 0.10437827409462141 0.3648950430920099 11.048423780742494 4.324831098699876</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G2" sigma-stand="23.069836425811502" sigma-channel="13.655158289599509" sigma-noise="0.15443319089880647" total="26.808665581079723">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 10.076424466402697 5.7428266443614276e-05 1.435336830456227e-21 14.65502192306342 14.659400117909744 1.0076424466402698</stand>
+        <channel-parameters>0.2709618393186977 7.5288402108584584 0.26525151859069285 0.40655338371740196 0.10880854939468104 11.158919935616147 2.222052029807675</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G3" sigma-stand="23.0679537244555" sigma-channel="13.941935936797618" sigma-noise="0.15308884479350324" total="26.95424832737484">
+        <stand>8.538706932114076e-08 2.386246295060065e-05 10.076214503660195 5.742711689155563e-05 5.7413473218249085e-22 14.65348696267749 14.658117517382104 1.0076214503660192</stand>
+        <channel-parameters>0.2416501650956438 7.460888110839896 0.23443240577580043 0.09746200861929687 0.3900571808496071 11.349492670503249 3.1026997248952024</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G4" sigma-stand="23.070762904149994" sigma-channel="14.953272688750102" sigma-noise="0.14934059247053816" total="27.49332223824874">
+        <stand>1.4274859346141644e-07 2.386128166750547e-05 10.075960772884079 5.742427402983892e-05 1.7224041965474727e-21 14.658901110269692 14.657301384064693 1.0075960772884078</stand>
+        <channel-parameters>0.2728685154617865 7.973396578207383 0.28963276630477436 0.39692617807671277 0.10776309703844013 10.879605939104582 6.428995106435937</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G1" sigma-stand="23.06759457076386" sigma-channel="14.1158658231617" sigma-noise="0.15527535281058666" total="27.04432838237676">
+        <stand>4.7075081933551995e-08 2.385855208703246e-05 10.07456304694228 5.741770505423848e-05 2.0094715626387183e-21 14.65639119061501 14.655795022865457 1.0074563046942278</stand>
+        <channel-parameters>0.2409973914255751 7.6313691838270925 0.23593647513091665 0.10437827409462141 0.3648950430920099 11.048041205785452 4.324681358592588</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G2" sigma-stand="23.069300234344755" sigma-channel="13.65468829136706" sigma-noise="0.15443319089880647" total="26.80796477256688">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 10.076661263227582 5.742826644361426e-05 2.8706736609124542e-22 14.654516337944264 14.65889733108963 1.0076661263227584</stand>
+        <channel-parameters>0.2709618393186977 7.528577656034207 0.26525151859069285 0.40655338371740196 0.10880854939468104 11.158537207958453 2.221975371004559</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G3" sigma-stand="23.067414116082823" sigma-channel="13.941455901535743" sigma-noise="0.15308884479350324" total="26.95353822509622">
+        <stand>8.538706932114076e-08 2.386246295060065e-05 10.076451275679686 5.742711689155563e-05 8.612020982737364e-22 14.652981009529048 14.657609713698635 1.0076451275679685</stand>
+        <channel-parameters>0.2416501650956438 7.460633743088703 0.23443240577580043 0.09746200861929687 0.3900571808496071 11.349099488078787 3.1025925953977342</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G4" sigma-stand="23.070016574330243" sigma-channel="14.952758430191265" sigma-noise="0.14934059247053816" total="27.49241626383697">
+        <stand>1.4274859346141644e-07 2.386128166750547e-05 10.0757239133735 5.742427402983892e-05 9.186155714919854e-21 14.658396075433727 14.65679619594277 1.00757239133735</stand>
+        <channel-parameters>0.2728685154617865 7.9731223929826 0.28963276630477436 0.39692617807671277 0.10776309703844013 10.87923095550101 6.428773611900669</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G1" sigma-stand="2.3801712934924235" sigma-channel="1.3587763356916156" sigma-noise="0.15527535281058666" total="2.745104542998569">
+        <stand>1.2556212826366314e-08 5.702292340926189e-06 0.24095382695238457 1.3723068297270968e-05 3.645755549358817e-21 2.0430569504372946 1.1968685597107942 0.02409538269523846</stand>
+        <channel-parameters>0.2409973914255751 0.1824292069553508 0.056389790552939155 0.07936708477278136 0.45214132835238696 0.9022405911766508 0.8526219352188027</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G2" sigma-stand="1.8836469774984161" sigma-channel="1.4970414036243878" sigma-noise="0.15443319089880647" total="2.4110388861351413">
+        <stand>1.3371789408960808e-07 3.32603799292728e-05 1.404449066890615 8.004403107969296e-05 1.518586366622688e-20 0.3504686798990219 1.1971197431462817 0.14044490668906146</stand>
+        <channel-parameters>0.2709618393186977 1.0495406666816818 0.36970993750709064 0.16010705681220988 0.2603783370702937 0.9112626205484525 0.07523885447816624</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G3" sigma-stand="1.8835023756707323" sigma-channel="1.481505078320692" sigma-noise="0.15308884479350324" total="2.401223581978051">
+        <stand>6.409817909062986e-08 3.3258546785603224e-05 1.4043708408720628 8.00396194581428e-05 3.329981446658447e-21 0.3503595140725669 1.1970168625650308 0.1404370840872063</stand>
+        <channel-parameters>0.2416501650956438 1.0400288665807564 0.32674251403540544 0.23324099241916527 0.15360425590746238 0.9268266605203851 0.1050642392581131</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G4" sigma-stand="2.38043645912991" sigma-channel="1.6612737779767284" sigma-noise="0.14934059247053816" total="2.9066494308580575">
+        <stand>1.6687495309964597e-07 5.7026374658862625e-06 0.2409692485084266 1.3723898870856994e-05 1.3061565157151667e-20 2.0433167530603638 1.1969492645400306 0.024096924850842655</stand>
+        <channel-parameters>0.2728685154617865 0.19058632599798137 0.06921969605376012 0.4918277384607265 0.08195992335275734 0.888453882885588 1.26739755771964</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G1" sigma-stand="2.3793223757939477" sigma-channel="1.3583748754120708" sigma-noise="0.15527535281058666" total="2.744169766121434">
+        <stand>1.2556212826366314e-08 5.702292340926189e-06 0.2406236270792247 1.3723068297270976e-05 3.645755549358817e-21 2.0423500257659253 1.196454183317937 0.024062362707922464</stand>
+        <channel-parameters>0.2409973914255751 0.18236292311195562 0.056389790552939155 0.07936708477278136 0.45214132835238696 0.9019282200322774 0.8523268658396863</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G2" sigma-stand="1.8834061245864442" sigma-channel="1.4965940362456216" sigma-noise="0.15443319089880647" total="2.4105729505465865">
+        <stand>1.3371789408960808e-07 3.32603799292728e-05 1.4045057097777112 8.004403107969296e-05 1.1511401380258942e-20 0.3503469923794379 1.196709219426724 0.14045057097777108</stand>
+        <channel-parameters>0.2709618393186977 1.0491756943647674 0.36970993750709064 0.16010705681220988 0.2603783370702937 0.9109501247245189 0.0752132809384409</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G3" sigma-stand="1.883259197886567" sigma-channel="1.4810519632158643" sigma-noise="0.15308884479350324" total="2.4007532814869026">
+        <stand>6.409817909062986e-08 3.3258546785603224e-05 1.4044274662354157 8.00396194581428e-05 1.8027830590530213e-20 0.3502393452141321 1.1966022425936957 0.1404427466235416</stand>
+        <channel-parameters>0.2416501650956438 1.039673189819056 0.32674251403540544 0.23324099241916527 0.15360425590746238 0.926505628415128 0.10502759582905921</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G4" sigma-stand="2.3795894914182285" sigma-channel="1.6607688661207651" sigma-noise="0.14934059247053816" total="2.9056672188851165">
+        <stand>1.6687495309964597e-07 5.702637465886261e-06 0.24063900654425313 1.3723898870856994e-05 1.6334133130591866e-20 2.0426109953616804 1.1965367801657514 0.024063900654425308</stand>
+        <channel-parameters>0.2728685154617865 0.19052151976963838 0.06921969605376012 0.4918277384607265 0.08195992335275734 0.8881477100553645 1.2669600924641056</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G1" sigma-stand="7.1396649535753545" sigma-channel="3.7996396647811252" sigma-noise="0.15527535281058666" total="8.089263728342688">
+        <stand>1.2556212826366314e-08 5.702292340926188e-06 0.7225312756194147 1.3723068297270976e-05 2.1960653505980276e-20 6.128463926640515 3.590191302739526 0.07225312756194145</stand>
+        <channel-parameters>0.24099739142557514 0.5472213370226572 0.05638979055293914 0.0793670847727814 0.4521413283523868 2.706409402385579 2.5575707362772913</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G2" sigma-stand="5.650700052205239" sigma-channel="4.211636643328439" sigma-noise="0.15443319089880647" total="7.049265486975953">
+        <stand>1.3371789408960808e-07 3.326037992927281e-05 4.2134038444791875 8.004403107969295e-05 2.3510817282873e-20 1.0512843521774822 3.5909487057192875 0.4213403844479187</stand>
+        <channel-parameters>0.2709618393186977 3.1482570277281305 0.3697099375070906 0.16010705681220985 0.26037833707029373 2.7334753658214233 0.2256909898947733</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G3" sigma-stand="5.650263921514543" sigma-channel="4.219535432720542" sigma-noise="0.15308884479350324" total="7.053608852577043">
+        <stand>6.409817909062985e-08 3.325854678560322e-05 4.213169148899503 8.00396194581428e-05 2.3769177912355124e-20 1.0509583733592658 3.5906359677237565 0.4213169148899502</stand>
+        <channel-parameters>0.24165016509564377 3.1197309229805676 0.32674251403540533 0.2332409924191652 0.15360425590746238 2.7801589494558976 0.3151560743452853</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G4" sigma-stand="7.140462400458408" sigma-channel="4.712807880923194" sigma-noise="0.14934059247053816" total="8.556813894634583">
+        <stand>1.6687495309964594e-07 5.702637465886259e-06 0.7225774981958433 1.3723898870857003e-05 6.114534897743528e-21 6.129244501482408 3.590435309245812 0.07225774981958431</stand>
+        <channel-parameters>0.2728685154617865 0.5716941717656011 0.0692196960537601 0.49182773846072664 0.08195992335275734 2.6650554758265397 3.8017552079033847</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G1" sigma-stand="7.1388160369723055" sigma-channel="3.7992090094286337" sigma-noise="0.15527535281058666" total="8.088312181305017">
+        <stand>1.2556212826366314e-08 5.702292340926187e-06 0.7222010864754129 1.3723068297270976e-05 1.0937266648076451e-20 6.127757001969144 3.589776926346669 0.07222010864754129</stand>
+        <channel-parameters>0.24099739142557514 0.5471550531792619 0.05638979055293914 0.0793670847727814 0.4521413283523868 2.706097031241206 2.557275666898175</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G2" sigma-stand="5.650459197905958" sigma-channel="4.211159632560572" sigma-noise="0.15443319089880647" total="7.048787428243167">
+        <stand>1.3371789408960808e-07 3.326037992927281e-05 4.2134604855257916 8.004403107969296e-05 2.0754970568397045e-20 1.0511626646578978 3.5905381819997295 0.42134604855257907</stand>
+        <channel-parameters>0.2709618393186977 3.147892055411216 0.3697099375070906 0.16010705681220985 0.26037833707029373 2.7331628699974897 0.225665416355048</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G3" sigma-stand="5.650020742343442" sigma-channel="4.219058204143531" sigma-noise="0.15308884479350324" total="7.05312857626048">
+        <stand>6.409817909062985e-08 3.325854678560322e-05 4.213225772422933 8.00396194581428e-05 2.6525024626831077e-20 1.0508382045008315 3.590221347752422 0.4213225772422932</stand>
+        <channel-parameters>0.24165016509564377 3.119375246218868 0.32674251403540533 0.2332409924191652 0.15360425590746238 2.779837917350641 0.3151194309162316</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G4" sigma-stand="7.139615433842243" sigma-channel="4.712273984642734" sigma-noise="0.14934059247053816" total="8.555813068438237">
+        <stand>1.6687495309964594e-07 5.702637465886262e-06 0.7222472669621958 1.3723898870856998e-05 2.816130861355118e-20 6.128538743783723 3.5900228248715336 0.07222472669621957</stand>
+        <channel-parameters>0.2728685154617865 0.5716293655372584 0.0692196960537601 0.49182773846072664 0.08195992335275734 2.664749302996317 3.801317742647851</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G1" sigma-stand="14.278905445375955" sigma-channel="7.5451840470445095" sigma-noise="0.15527535281058666" total="16.15057440021724">
+        <stand>1.2556212826366314e-08 5.702292340926187e-06 1.4448974385608593 1.3723068297270983e-05 2.1874533296152902e-20 12.256574390945344 7.180175417282622 0.1444897438560859</stand>
+        <channel-parameters>0.24099739142557514 1.0944095321236167 0.056389790552939155 0.07936708477278138 0.4521413283523868 5.41266261919897 5.114993937865024</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G2" sigma-stand="11.301279674336582" sigma-channel="8.368805423153821" sigma-noise="0.15443319089880647" total="14.063416231436555">
+        <stand>1.3371789408960808e-07 3.3260379929272806e-05 8.426836012587597 8.004403107969296e-05 1.8085244063748462e-20 2.1025078605951717 7.181692149578797 0.8426836012587596</stand>
+        <channel-parameters>0.2709618393186977 6.296331569297805 0.3697099375070907 0.1601070568122099 0.2603783370702937 5.466794483730881 0.4513691930196838</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G3" sigma-stand="11.300406250455746" sigma-channel="8.39550096530761" sigma-noise="0.15308884479350324" total="14.078602703330345">
+        <stand>6.409817909062985e-08 3.325854678560321e-05 8.42636661266568 8.00396194581428e-05 1.7224041965474725e-20 2.1018566622893147 7.181064625461846 0.842636661266568</stand>
+        <channel-parameters>0.24165016509564383 6.239284007580285 0.3267425140354055 0.23324099241916527 0.15360425590746238 5.560157382859168 0.6302938269760437</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G4" sigma-stand="14.28050131413233" sigma-channel="9.373026118474517" sigma-noise="0.14934059247053816" total="17.082407295609716">
+        <stand>1.6687495309964594e-07 5.70263746588626e-06 1.4449898626665856 1.3723898870857003e-05 2.325245665339088e-20 12.258136124115476 7.180664376304484 0.14449898626665852</stand>
+        <channel-parameters>0.2728685154617865 1.1433559404170315 0.06921969605376009 0.49182773846072664 0.08195992335275734 5.329957865237969 7.603291683179003</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G1" sigma-stand="14.278056532473466" sigma-channel="7.544750316217649" sigma-noise="0.15527535281058666" total="16.149621237470708">
+        <stand>1.2556212826366314e-08 5.702292340926188e-06 1.4445672856287965 1.3723068297270971e-05 3.289792015405673e-20 12.255867466273974 7.179761040889765 0.1444567285628796</stand>
+        <channel-parameters>0.24099739142557514 1.0943432482802216 0.056389790552939155 0.07936708477278138 0.4521413283523868 5.412350248054598 5.114698868485906</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G2" sigma-stand="11.301038815358925" sigma-channel="8.368325321207971" sigma-noise="0.15443319089880647" total="14.062936983371245">
+        <stand>1.3371789408960808e-07 3.3260379929272806e-05 8.42689264742236 8.004403107969296e-05 1.6707320706510482e-20 2.1023861730755877 7.181281625859237 0.8426892647422358</stand>
+        <channel-parameters>0.2709618393186977 6.29596659698089 0.3697099375070907 0.1601070568122099 0.2603783370702937 5.4664819879069455 0.45134361947995877</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G3" sigma-stand="11.300163066607611" sigma-channel="8.395021273493855" sigma-noise="0.15308884479350324" total="14.078121455248827">
+        <stand>6.409817909062985e-08 3.325854678560322e-05 8.426423229979191 8.00396194581428e-05 1.8601965322712703e-20 2.1017364934308795 7.18065000549051 0.842642322997919</stand>
+        <channel-parameters>0.24165016509564383 6.238928330818585 0.3267425140354055 0.23324099241916527 0.15360425590746238 5.55983635075391 0.6302571835469899</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G4" sigma-stand="14.279654351217015" sigma-channel="9.372489241674451" sigma-noise="0.14934059247053816" total="17.081404672569928">
+        <stand>1.6687495309964594e-07 5.702637465886262e-06 1.444659667649493 1.3723898870857006e-05 1.2229069795487056e-20 12.257430366416788 7.180251891930206 0.14446596676494922</stand>
+        <channel-parameters>0.2728685154617865 1.1432911341886876 0.06921969605376009 0.49182773846072664 0.08195992335275734 5.329651692407745 7.602854217923468</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G1" sigma-stand="23.797892766362438" sigma-channel="12.555921509312101" sigma-noise="0.15527535281058666" total="26.90752637279173">
+        <stand>1.2556212826366314e-08 5.702292340926189e-06 2.4080523037030517 1.3723068297270963e-05 3.1577410270036996e-21 20.427388343351783 11.966820903340087 0.2408052303703051</stand>
+        <channel-parameters>0.2409973914255751 1.8239937922582294 0.056389790552939155 0.07936708477278137 0.4521413283523868 9.021000241616829 8.524891539982002</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G2" sigma-stand="18.835385841242005" sigma-channel="13.9284913286278" sigma-noise="0.15443319089880647" total="23.426448302945346">
+        <stand>1.3371789408960808e-07 3.3260379929272806e-05 14.044745573286978 8.004403107969296e-05 3.4448083930949455e-21 3.504139205152091 11.969350074724806 1.4044745573286972</stand>
+        <channel-parameters>0.2709618393186977 10.493764291390702 0.36970993750709064 0.16010705681220988 0.26037833707029373 9.111219974276823 0.7522734638528986</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G3" sigma-stand="18.83392935979317" sigma-channel="13.976886561375803" sigma-noise="0.15308884479350324" total="23.454076176086044">
+        <stand>6.409817909062986e-08 3.325854678560322e-05 14.043963234241089 8.00396194581428e-05 2.583606294821209e-21 3.5030543808627126 11.968302835779296 1.4043963234241086</stand>
+        <channel-parameters>0.2416501650956438 10.398688120379912 0.3267425140354054 0.23324099241916527 0.15360425590746235 9.26682196073019 1.0504774971503883</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G4" sigma-stand="23.800553197617365" sigma-channel="15.602864321722887" sigma-noise="0.14934059247053816" total="28.45940987032701">
+        <stand>1.6687495309964594e-07 5.702637465886264e-06 2.4082063298454472 1.3723898870856988e-05 2.8706736609124542e-22 20.429991620959566 11.96763646571605 0.2408206329845447</stand>
+        <channel-parameters>0.2728685154617865 1.905571631952269 0.0692196960537601 0.4918277384607265 0.08195992335275734 8.883161051119874 12.672006983546495</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G1" sigma-stand="23.7970438622325" sigma-channel="12.555487113814364" sigma-noise="0.15527535281058666" total="26.90657287135183">
+        <stand>1.2556212826366314e-08 5.702292340926191e-06 2.4077222366130413 1.3723068297270971e-05 2.870673660912454e-21 20.426681418680417 11.966406526947228 0.2407722236613041</stand>
+        <channel-parameters>0.2409973914255751 1.8239275084148345 0.056389790552939155 0.07936708477278137 0.4521413283523868 9.020687870472454 8.524596470602887</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G2" sigma-stand="18.83514497117429" sigma-channel="13.928010559418125" sigma-noise="0.15443319089880647" total="23.42596879189559">
+        <stand>1.3371789408960808e-07 3.32603799292728e-05 14.044802193396292 8.004403107969296e-05 2.583606294821209e-21 3.5040175176325072 11.96893955100525 1.4044802193396284</stand>
+        <channel-parameters>0.2709618393186977 10.49339931907379 0.36970993750709064 0.16010705681220988 0.26037833707029373 9.110907478452893 0.7522478903131733</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G3" sigma-stand="18.833686164858165" sigma-channel="13.976406339117478" sigma-noise="0.15308884479350324" total="23.453594711832412">
+        <stand>6.409817909062986e-08 3.325854678560322e-05 14.044019836833703 8.00396194581428e-05 2.2965389287299634e-21 3.502934212004276 11.967888215807962 1.4044019836833703</stand>
+        <channel-parameters>0.2416501650956438 10.398332443618214 0.3267425140354054 0.23324099241916527 0.15360425590746235 9.266500928624936 1.0504408537213348</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G4" sigma-stand="23.799706243475303" sigma-channel="15.60232680259335" sigma-noise="0.14934059247053816" total="28.458406869380436">
+        <stand>1.6687495309964594e-07 5.702637465886264e-06 2.4078762206813495 1.3723898870856986e-05 1.1769762009741063e-20 20.42928586326088 11.967223981341771 0.2407876220681349</stand>
+        <channel-parameters>0.2728685154617865 1.9055068257239278 0.0692196960537601 0.4918277384607265 0.08195992335275734 8.88285487828965 12.67156951829096</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G1" sigma-stand="1.8834254172798317" sigma-channel="1.4872844103186997" sigma-noise="0.15527535281058666" total="2.404873521585533">
+        <stand>1.2626088980497913e-07 3.326256508860933e-05 1.4045413279460015 8.004928985792151e-05 3.3012747100493223e-21 0.3506033463307445 1.196622280903915 0.14045413279460012</stand>
+        <channel-parameters>0.2409973914255751 1.0641337481196302 0.32893246548203636 0.15339252241071563 0.2339913211901752 0.9020549377609016 0.14619732796880078</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G2" sigma-stand="1.8835772925047973" sigma-channel="1.4970577149245703" sigma-noise="0.15443319089880647" total="2.410994572599878">
+        <stand>2.2337232084319374e-07 3.326492294318217e-05 1.4046400923802123 8.00549642424328e-05 9.128742241701605e-21 0.3502718049237016 1.196841319886092 0.14046400923802121</stand>
+        <channel-parameters>0.2709618393186977 1.0496836938438514 0.3697604359497449 0.26076522311882366 0.15980137860754132 0.9110506812573709 0.07519654460270374</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G3" sigma-stand="2.3801877762873405" sigma-channel="1.239269819327597" sigma-noise="0.15308884479350324" total="2.6878466715726437">
+        <stand>9.436516738802689e-08 5.7119165831534815e-06 0.24136105418351841 1.374622988308563e-05 4.4495441744143044e-21 2.043056840141012 1.1968186529536375 0.02413610541835184</stand>
+        <channel-parameters>0.2416501650956438 0.17862009596528158 0.056115680470680586 0.450472327955849 0.07954481291104554 0.9266731907089268 0.6118536398800705</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G4" sigma-stand="2.3804695357541235" sigma-channel="1.6631512315954156" sigma-noise="0.14934059247053816" total="2.907749962147752">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 0.24109957987006575 1.3731373232919922e-05 1.131045422399507e-20 2.0434507670093556 1.1967597401958192 0.02410995798700657</stand>
+        <channel-parameters>0.2728685154617865 0.19068944141298932 0.06925739474820986 0.08094613844715684 0.4982914742192734 0.8883132055448648 1.2674812507010922</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G1" sigma-stand="1.883182660422544" sigma-channel="1.4868291054510372" sigma-noise="0.15527535281058666" total="2.40440182925461">
+        <stand>1.2626088980497913e-07 3.326256508860932e-05 1.4045979926298204 8.004928985792152e-05 1.799912385392109e-20 0.3504820064997645 1.1962085152735737 0.14045979926298202</stand>
+        <channel-parameters>0.2409973914255751 1.0637687242052758 0.32893246548203636 0.15339252241071563 0.2339913211901752 0.9017430270302712 0.14614680829709079</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G2" sigma-stand="1.8833355783984602" sigma-channel="1.4966102412869202" sigma-noise="0.15443319089880647" total="2.4105278935613965">
+        <stand>2.2337232084319374e-07 3.3264922943182165e-05 1.4046967033751305 8.00549642424328e-05 9.128742241701605e-21 0.35014928050848193 1.196429612617376 0.14046967033751304</stand>
+        <channel-parameters>0.2709618393186977 1.049319329520957 0.3697604359497449 0.26076522311882366 0.15980137860754132 0.9107372845009168 0.07517098565724044</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G3" sigma-stand="2.3793394097264997" sigma-channel="1.2389159459385344" sigma-noise="0.15308884479350324" total="2.6869322548547125">
+        <stand>9.436516738802689e-08 5.711916583153484e-06 0.24103085427685933 1.374622988308563e-05 1.914739331828607e-20 2.042350550531854 1.1964043730101122 0.02410308542768593</stand>
+        <channel-parameters>0.2416501650956438 0.1785537980279053 0.056115680470680586 0.450472327955849 0.07954481291104554 0.9263524218805279 0.6116420402377596</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G4" sigma-stand="2.379622807202782" sigma-channel="1.662646051426904" sigma-noise="0.14934059247053816" total="2.9067678286104264">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 0.2407693161030808 1.3731373232919923e-05 1.131045422399507e-20 2.0427467372943586 1.1963448120835745 0.024076931610308078</stand>
+        <channel-parameters>0.2728685154617865 0.19062596476083096 0.06925739474820986 0.08094613844715684 0.4982914742192734 0.8880052188127923 1.2670437566157575</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G1" sigma-stand="5.650033467305066" sigma-channel="4.236462119809204" sigma-noise="0.15527535281058666" total="7.063610968154748">
+        <stand>1.2626088980497918e-07 3.326256508860932e-05 4.213680649442423 8.004928985792152e-05 1.541551755909988e-20 1.051688699161254 3.5894530770814024 0.4213680649442422</stand>
+        <channel-parameters>0.24099739142557514 3.192036220444536 0.3289324654820364 0.1533925224107156 0.2339913211901752 2.7058529025520737 0.43854146423469226</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G2" sigma-stand="5.650490135893027" sigma-channel="4.211554623434327" sigma-noise="0.15443319089880647" total="7.049048214649027">
+        <stand>2.233723208431937e-07 3.3264922943182165e-05 4.2139768890552824 8.005496424243282e-05 1.9118686581676947e-20 1.0506928903558852 3.5901122523895594 0.42139768890552826</stand>
+        <channel-parameters>0.2709618393186977 3.1486867172086592 0.3697604359497451 0.2607652231188236 0.15980137860754134 2.7328386470156576 0.2255640748626478</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G3" sigma-stand="7.1397149531023265" sigma-channel="3.413664340639144" sigma-noise="0.15308884479350324" total="7.915306060823197">
+        <stand>9.43651673880269e-08 5.7119165831534815e-06 0.7237529572793165 1.3746229883085634e-05 1.3348632523242915e-20 6.128464230813876 3.5900416789173883 0.07237529572793161</stand>
+        <channel-parameters>0.24165016509564377 0.5357939899584683 0.0561156804706806 0.45047232795584885 0.07954481291104552 2.779698803298382 1.8353493199979003</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G4" sigma-stand="7.140561869490294" sigma-channel="4.713470413486661" sigma-noise="0.14934059247053816" total="8.557261814587203">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 0.722968470477595 1.3731373232919925e-05 3.393136267198521e-20 6.129648271313069 3.589864292475213 0.07229684704775947</stand>
+        <channel-parameters>0.2728685154617865 0.5720048475868096 0.06925739474820984 0.08094613844715684 0.4982914742192735 2.664631629902521 3.8020062580179412</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G1" sigma-stand="5.649790709059661" sigma-channel="4.23598263777086" sigma-noise="0.15527535281058666" total="7.063129221447353">
+        <stand>1.2626088980497918e-07 3.3262565088609316e-05 4.2137373122850414 8.004928985792151e-05 1.541551755909988e-20 1.0515673593302737 3.589039311451063 0.4213737312285041</stand>
+        <channel-parameters>0.24099739142557514 3.191671196530182 0.3289324654820364 0.1533925224107156 0.2339913211901752 2.7055409918214446 0.4384909445629825</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G2" sigma-stand="5.650248420399912" sigma-channel="4.211077484884387" sigma-noise="0.15443319089880647" total="7.048569387214905">
+        <stand>2.233723208431937e-07 3.3264922943182165e-05 4.214033498210744 8.00549642424328e-05 1.6362839867200988e-20 1.0505703659406658 3.5897005451208437 0.4214033498210744</stand>
+        <channel-parameters>0.2709618393186977 3.1483223528857653 0.3697604359497451 0.2607652231188236 0.15980137860754134 2.732525250259205 0.22553851591718452</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G3" sigma-stand="7.138866587638764" sigma-channel="3.4132789716876113" sigma-noise="0.15308884479350324" total="7.914374624003477">
+        <stand>9.43651673880269e-08 5.711916583153481e-06 0.7234227681018167 1.3746229883085634e-05 2.4372019381146738e-20 6.1277579412047185 3.5896273989738625 0.07234227681018164</stand>
+        <channel-parameters>0.24165016509564377 0.5357276920210923 0.0561156804706806 0.45047232795584885 0.07954481291104552 2.7793780344699828 1.8351377203555896</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G4" sigma-stand="7.139715142035122" sigma-channel="4.71293570487849" sigma-noise="0.14934059247053816" total="8.556260741719106">
+        <stand>8.916655158904811e-09 5.705743258018273e-06 0.7226382174418443 1.3731373232919934e-05 8.612020982737364e-22 6.128944241598073 3.589449364362969 0.07226382174418443</stand>
+        <channel-parameters>0.2728685154617865 0.5719413709346514 0.06925739474820984 0.08094613844715684 0.4982914742192735 2.6643236431704502 3.8015687639326066</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G1" sigma-stand="11.299945552508351" sigma-channel="8.429276960029327" sigma-noise="0.15527535281058666" total="14.098425089126977">
+        <stand>1.2626088980497915e-07 3.326256508860932e-05 8.427389633413272 8.004928985792152e-05 1.5673878188582e-20 2.1033167284070173 7.178699271347637 0.842738963341327</stand>
+        <channel-parameters>0.24099739142557514 6.383889928931897 0.3289324654820364 0.1533925224107156 0.2339913211901752 5.411549849738834 0.8770576686335296</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G2" sigma-stand="11.300859411088695" sigma-channel="8.368614951521423" sigma-noise="0.15443319089880647" total="14.062965165514383">
+        <stand>2.233723208431938e-07 3.326492294318217e-05 8.42798208579247 8.005496424243282e-05 2.1702292876498155e-20 2.1013245185041605 7.180018651144759 0.8427982085792467</stand>
+        <channel-parameters>0.2709618393186977 6.297191252255873 0.369760435949745 0.2607652231188236 0.15980137860754134 5.465520595653089 0.4511153702525639</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G3" sigma-stand="14.27900571999756" sigma-channel="6.767377373397354" sigma-noise="0.15308884479350324" total="15.802241520116496">
+        <stand>9.436516738802689e-08 5.711916583153482e-06 1.4473408018639113 1.3746229883085634e-05 2.669726504648583e-20 12.256575316823174 7.179876217863014 0.14473408018639114</stand>
+        <channel-parameters>0.24165016509564383 1.0715548309482488 0.0561156804706806 0.45047232795584896 0.07954481291104554 5.559237222182564 3.670592840174645</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G4" sigma-stand="14.280700371775358" sigma-channel="9.373359659420199" sigma-noise="0.14934059247053816" total="17.082756716227923">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 1.445771796327842 1.3731373232919923e-05 2.3769177912355124e-20 12.258944527768643 7.179521120894304 0.14457717963278416</stand>
+        <channel-parameters>0.2728685154617865 1.1439779568475408 0.06925739474820986 0.08094613844715684 0.4982914742192734 5.329109266439008 7.6037937689932145</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G1" sigma-stand="11.299702789581906" sigma-channel="8.428795008701831" sigma-noise="0.15527535281058666" total="14.097942362869572">
+        <stand>1.2626088980497915e-07 3.326256508860932e-05 8.42744629004166 8.004928985792152e-05 1.4295954831344022e-20 2.1031953885760375 7.1782855057172945 0.8427446290041658</stand>
+        <channel-parameters>0.24099739142557514 6.383524905017539 0.3289324654820364 0.1533925224107156 0.2339913211901752 5.411237939008203 0.8770071489618199</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G2" sigma-stand="11.300617690919028" sigma-channel="8.368134719391543" sigma-noise="0.15443319089880647" total="14.062485146255247">
+        <stand>2.233723208431938e-07 3.326492294318217e-05 8.428038688739587 8.005496424243282e-05 1.8946446162022197e-20 2.101201994088941 7.179606943876045 0.8428038688739585</stand>
+        <channel-parameters>0.2709618393186977 6.296826887932978 0.369760435949745 0.2607652231188236 0.15980137860754134 5.4652071988966355 0.45108981130710085</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G3" sigma-stand="14.278157358240788" sigma-channel="6.766988601290649" sigma-noise="0.15308884479350324" total="15.801308441742517">
+        <stand>9.436516738802689e-08 5.711916583153481e-06 1.4470106488983545 1.3746229883085634e-05 1.5673878188582e-20 12.255869027214016 7.179461937919488 0.14470106488983542</stand>
+        <channel-parameters>0.24165016509564383 1.0714885330108728 0.0561156804706806 0.45047232795584896 0.07954481291104554 5.558916453354165 3.670381240532335</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G4" sigma-stand="14.27985364802323" sigma-channel="9.372821909321372" sigma-noise="0.14934059247053816" total="17.081753814095805">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 1.4454415795110374 1.3731373232919925e-05 4.5815951628162773e-20 12.258240498053642 7.179106192782057 0.14454415795110367</stand>
+        <channel-parameters>0.2728685154617865 1.1439144801953813 0.06925739474820986 0.08094613844715684 0.4982914742192734 5.3288012797069335 7.603356274907881</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G1" sigma-stand="18.83316167019521" sigma-channel="14.033152044424195" sigma-noise="0.15527535281058666" total="23.487048457241865">
+        <stand>1.2626088980497915e-07 3.3262565088609316e-05 14.045668281930475 8.004928985792152e-05 8.612020982737364e-22 3.5054874340680353 11.964360863702613 1.404566828193047</stand>
+        <channel-parameters>0.2409973914255751 10.639694873581707 0.3289324654820364 0.15339252241071558 0.2339913211901752 9.019145779321176 1.4617459411653126</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G2" sigma-stand="18.834685115420246" sigma-channel="13.928164381451461" sigma-noise="0.15443319089880647" total="23.42569051371202">
+        <stand>2.2337232084319374e-07 3.326492294318217e-05 14.046655684661735 8.00549642424328e-05 1.7224041965474727e-21 3.502166689368529 11.966560516151695 1.4046655684661729</stand>
+        <channel-parameters>0.2709618393186977 10.495197298985486 0.36976043594974495 0.2607652231188236 0.15980137860754134 9.109096527169662 0.7518504307724526</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G3" sigma-stand="23.798060074440002" sigma-channel="11.257470901300955" sigma-noise="0.15308884479350324" total="26.32682568398046">
+        <stand>9.43651673880269e-08 5.711916583153485e-06 2.4121245758636363 1.3746229883085627e-05 2.0094715626387183e-21 20.427390098168907 11.966322269790515 0.24121245758636364</stand>
+        <channel-parameters>0.2416501650956438 1.785902618934623 0.0561156804706806 0.45047232795584896 0.07954481291104555 9.265288447361472 6.117584200410306</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G4" sigma-stand="23.800885040074153" sigma-channel="15.603065118787043" sigma-noise="0.14934059247053816" total="28.45979747651929">
+        <stand>8.916655158904811e-09 5.705743258018275e-06 2.4095095453448034 1.3731373232919913e-05 6.602549420098645e-21 20.431339536376072 11.965730225453093 0.24095095453448026</stand>
+        <channel-parameters>0.2728685154617865 1.9066087691951796 0.06925739474820984 0.08094613844715685 0.4982914742192735 8.88174611515432 12.672843783626917</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G1" sigma-stand="18.832918896172394" sigma-channel="14.032669561360022" sigma-noise="0.15527535281058666" total="23.4865655131464">
+        <stand>1.2626088980497915e-07 3.3262565088609316e-05 14.045724923827745 8.004928985792152e-05 1.7224041965474727e-21 3.505366094237055 11.96394709807227 1.404572492382774</stand>
+        <channel-parameters>0.2409973914255751 10.639329849667357 0.3289324654820364 0.15339252241071558 0.2339913211901752 9.01883386859055 1.4616954214936035</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G2" sigma-stand="18.83444338416484" sigma-channel="13.927683481535274" sigma-noise="0.15443319089880647" total="23.425210230936933">
+        <stand>2.2337232084319374e-07 3.3264922943182165e-05 14.046712272891694 8.005496424243282e-05 8.612020982737364e-22 3.5020441649533085 11.96614880888298 1.404671227289169</stand>
+        <channel-parameters>0.2709618393186977 10.494832934662597 0.36976043594974495 0.2607652231188236 0.15980137860754134 9.108783130413213 0.7518248718269892</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G3" sigma-stand="23.797211721470557" sigma-channel="11.257081391447919" sigma-noise="0.15308884479350324" total="26.32589226150899">
+        <stand>9.43651673880269e-08 5.711916583153482e-06 2.41179450874014 1.3746229883085622e-05 1.7224041965474727e-21 20.426683808559748 11.96590798984699 0.2411794508740141</stand>
+        <channel-parameters>0.2416501650956438 1.7858363209972463 0.0561156804706806 0.45047232795584896 0.07954481291104555 9.264967678533075 6.117372600767997</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G4" sigma-stand="23.800038325100484" sigma-channel="15.602526713093308" sigma-noise="0.14934059247053816" total="28.458794189522532">
+        <stand>8.916655158904811e-09 5.705743258018275e-06 2.409179414386662 1.3731373232919918e-05 1.7224041965474727e-21 20.43063550666108 11.965315297340846 0.24091794143866613</stand>
+        <channel-parameters>0.2728685154617865 1.9065452925430222 0.06925739474820984 0.08094613844715685 0.4982914742192735 8.881438128422252 12.67240628954158</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G1" sigma-stand="2.380214335262438" sigma-channel="1.3688681545548451" sigma-noise="0.15527535281058666" total="2.7501510397673887">
+        <stand>2.4275177260971024e-08 5.7062973605655695e-06 0.2411237867799726 1.3732706729458777e-05 1.435336830456227e-20 2.0432310958517017 1.1966222809039146 0.02411237867799726</stand>
+        <channel-parameters>0.2409973914255751 0.18255747234582867 0.0564293960668487 0.4825756997990692 0.07442022535039564 0.9020549377609013 0.8526945453760681</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G2" sigma-stand="2.380370144549459" sigma-channel="1.1797157175108868" sigma-noise="0.15443319089880647" total="2.6611540371905997">
+        <stand>1.7807618357086136e-07 5.71218193792022e-06 0.2413714484156361 1.374686848268194e-05 5.425573219124539e-21 2.043254781465769 1.1968413198860923 0.024137144841563613</stand>
+        <channel-parameters>0.2709618393186977 0.1802468767722027 0.0634944769659397 0.08291955879646959 0.5028744356352037 0.911050681257371 0.43819707383550266</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G3" sigma-stand="1.8834535283779463" sigma-channel="1.483203717599504" sigma-noise="0.15308884479350324" total="2.4022336805274658">
+        <stand>8.312502525698627e-08 3.326177133099998e-05 1.40450784120656 8.004737961038717e-05 8.15271319699137e-21 0.3502193587122544 1.1968186529536373 0.14045078412065595</stand>
+        <channel-parameters>0.2416501650956438 1.040129770730488 0.3267741929922869 0.1431451367335277 0.2502073843340532 0.9266731907089266 0.10502230582218128</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G4" sigma-stand="1.8836339596244078" sigma-channel="1.5491059525222715" sigma-noise="0.14934059247053816" total="2.443380600428372">
+        <stand>1.0955908437121976e-07 3.3265778122389047e-05 1.404676168426912 8.005702230644652e-05 7.607285201418004e-21 0.35070888362434294 1.1967597401958194 0.14046761684269116</stand>
+        <channel-parameters>0.2728685154617865 1.1117703631040734 0.40378632946566434 0.25453160391360546 0.1583952269496206 0.888313205544865 0.2173005955193159</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G1" sigma-stand="2.379365333696731" sigma-channel="1.3684699206779394" sigma-noise="0.15527535281058666" total="2.749218025218897">
+        <stand>2.4275177260971024e-08 5.7062973605655695e-06 0.24079355879138054 1.3732706729458775e-05 3.4448083930949457e-22 2.0425237393060156 1.1962085152735733 0.02407935587913805</stand>
+        <channel-parameters>0.2409973914255751 0.18249087040891324 0.0564293960668487 0.4825756997990692 0.07442022535039564 0.9017430270302709 0.8523994508608045</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G2" sigma-stand="2.3795258133417057" sigma-channel="1.179408930858345" sigma-noise="0.15443319089880647" total="2.660262793973392">
+        <stand>1.7807618357086136e-07 5.7121819379202184e-06 0.24104121625367309 1.3746868482681933e-05 5.425573219124539e-21 2.042551688838675 1.1964296126173763 0.024104121625367316</stand>
+        <channel-parameters>0.2709618393186977 0.18018946568329025 0.0634944769659397 0.08291955879646959 0.5028744356352037 0.9107372845009172 0.43804630240023124</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G3" sigma-stand="1.8832106446955386" sigma-channel="1.482751175764632" sigma-noise="0.15308884479350324" total="2.4017638468272007">
+        <stand>8.312502525698627e-08 3.326177133099998e-05 1.4045644439334477 8.004737961038717e-05 2.2850562340863138e-20 0.3500994302897898 1.1964043730101122 0.14045644439334473</stand>
+        <channel-parameters>0.2416501650956438 1.0397739208681152 0.3267741929922869 0.1431451367335277 0.2502073843340532 0.9263524218805275 0.1049856768695848</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G4" sigma-stand="1.8833905924220073" sigma-channel="1.5486421558288246" sigma-noise="0.14934059247053816" total="2.4428989465373556">
+        <stand>1.0955908437121976e-07 3.3265778122389047e-05 1.4047328502232979 8.005702230644652e-05 1.1281747487385945e-20 0.3505881949057188 1.1963448120835747 0.14047328502232972</stand>
+        <channel-parameters>0.2728685154617865 1.1113849950696557 0.40378632946566434 0.25453160391360546 0.1583952269496206 0.8880052188127926 0.21722485815506373</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G1" sigma-stand="7.1397939950203355" sigma-channel="3.803087690019789" sigma-noise="0.15527535281058666" total="8.090997757044489">
+        <stand>2.4275177260971024e-08 5.706297360565568e-06 0.72304112698629 1.3732706729458787e-05 9.98994433997534e-21 6.12898593100942 3.589453077081402 0.07230411269862894</stand>
+        <channel-parameters>0.24099739142557514 0.5476058151005708 0.056429396066848714 0.48257569979906945 0.07442022535039565 2.705852902552073 2.5577885416129402</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G2" sigma-stand="7.140266093211374" sigma-channel="3.134598750905584" sigma-noise="0.15443319089880647" total="7.799548629343499">
+        <stand>1.7807618357086136e-07 5.712181937920217e-06 0.7237841077198416 1.3746868482681943e-05 1.6276719657373617e-20 6.129061251770214 3.59011225238956 0.07237841077198413</stand>
+        <channel-parameters>0.2709618393186977 0.5406832192276954 0.0634944769659397 0.08291955879646959 0.5028744356352038 2.7328386470156585 1.3144404500712363</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G3" sigma-stand="5.650117673771241" sigma-channel="4.220053171067296" sigma-noise="0.15308884479350324" total="7.053801435289874">
+        <stand>8.312502525698629e-08 3.326177133099998e-05 4.2135801272661615 8.004737961038715e-05 2.445813959097411e-20 1.050538147714299 3.5900416789173866 0.42135801272661594</stand>
+        <channel-parameters>0.24165016509564377 3.120033462329091 0.3267741929922868 0.14314513673352772 0.25020738433405315 2.7796988032983805 0.3150302885139474</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G4" sigma-stand="5.650658483905564" sigma-channel="4.3559435831780045" sigma-noise="0.14934059247053816" total="7.136279732053881">
+        <stand>1.0955908437121976e-07 3.3265778122389047e-05 4.214085187998 8.005702230644652e-05 1.4554315460826143e-20 1.0520059621544051 3.589864292475214 0.4214085187997999</stand>
+        <channel-parameters>0.2728685154617865 3.334925721277802 0.40378632946566434 0.2545316039136054 0.15839522694962058 2.664631629902522 0.6518260491936954</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G1" sigma-stand="7.138944994550905" sigma-channel="3.8026577121426217" sigma-noise="0.15527535281058666" total="8.090046461308589">
+        <stand>2.4275177260971024e-08 5.7062973605655695e-06 0.7227109097277696 1.3732706729458787e-05 2.1013331197879165e-20 6.1282785744637325 3.5890393114510615 0.07227109097277694</stand>
+        <channel-parameters>0.24099739142557514 0.5475392131636553 0.056429396066848714 0.48257569979906945 0.07442022535039565 2.7055409918214433 2.557493447097677</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G2" sigma-stand="7.139421763100969" sigma-channel="3.1342523965560667" sigma-noise="0.15443319089880647" total="7.798636471025456">
+        <stand>1.7807618357086136e-07 5.712181937920218e-06 0.7234538862880862 1.3746868482681941e-05 5.770054058434033e-21 6.128358159143118 3.589700545120845 0.07234538862880856</stand>
+        <channel-parameters>0.2709618393186977 0.5406258081387834 0.0634944769659397 0.08291955879646959 0.5028744356352038 2.7325252502592052 1.3142896786359652</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G3" sigma-stand="5.649874788702282" sigma-channel="4.219576058163472" sigma-noise="0.15308884479350324" total="7.053321446881622">
+        <stand>8.312502525698629e-08 3.326177133099998e-05 4.213636728153861 8.004737961038717e-05 1.6190599447546244e-20 1.0504182192918337 3.5896273989738616 0.421363672815386</stand>
+        <channel-parameters>0.24165016509564377 3.119677612466719 0.3267741929922868 0.14314513673352772 0.25020738433405315 2.7793780344699823 0.3149936595613507</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G4" sigma-stand="5.650415115314638" sigma-channel="4.355448808543189" sigma-noise="0.14934059247053816" total="7.135785024212534">
+        <stand>1.0955908437121976e-07 3.326577812238904e-05 4.214141867952629 8.005702230644652e-05 2.0066008889778054e-20 1.0518852734357809 3.589449364362969 0.42141418679526277</stand>
+        <channel-parameters>0.2728685154617865 3.3345403532433844 0.40378632946566434 0.2545316039136054 0.15839522694962058 2.664323643170451 0.6517503118294433</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G1" sigma-stand="14.279163486331782" sigma-channel="7.546627616483919" sigma-noise="0.15527535281058666" total="16.151476981578465">
+        <stand>2.427517726097103e-08 5.706297360565568e-06 1.4459171272358085 1.3732706729458784e-05 1.997988867995068e-20 12.257618183745995 7.178699271347633 0.1445917127235808</stand>
+        <channel-parameters>0.24099739142557514 1.095178329232683 0.05642939606684872 0.4825756997990692 0.07442022535039564 5.411549849738831 5.115429535968249</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G2" sigma-stand="14.280110017886425" sigma-channel="6.187813452667596" sigma-noise="0.15443319089880647" total="15.563882133272712">
+        <stand>1.7807618357086142e-07 5.712181937920216e-06 1.4474030866160652 1.3746868482681957e-05 4.357682617265106e-20 12.25777095722688 7.180018651144763 0.1447403086616065</stand>
+        <channel-parameters>0.2709618393186977 1.081337732910935 0.0634944769659397 0.0829195587964696 0.5028744356352037 5.46552059565309 2.6288055144248377</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G3" sigma-stand="11.300113902025846" sigma-channel="8.395627249637604" sigma-noise="0.15308884479350324" total="14.078443355286673">
+        <stand>8.312502525698629e-08 3.326177133099997e-05 8.427188558079889 8.004737961038717e-05 1.7224041965474725e-20 2.1010163312173646 7.179876217863011 0.8427188558079888</stand>
+        <channel-parameters>0.24165016509564383 6.239888999726996 0.3267741929922868 0.14314513673352772 0.25020738433405315 5.5592372221825626 0.6300422625515965</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G4" sigma-stand="11.301195280520696" sigma-channel="8.655087498159046" sigma-noise="0.14934059247053816" total="14.235513934586686">
+        <stand>1.0955908437121977e-07 3.3265778122389047e-05 8.428198719081369 8.005702230644652e-05 2.3596937492700374e-20 2.103951579949498 7.179521120894306 0.8428198719081366</stand>
+        <channel-parameters>0.2728685154617865 6.669658758538395 0.4037863294656643 0.2545316039136054 0.1583952269496206 5.32910926643901 1.3036142297052646</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G1" sigma-stand="14.278314489565775" sigma-channel="7.546194257859597" sigma-noise="0.15527535281058666" total="16.150523919535473">
+        <stand>2.427517726097103e-08 5.706297360565568e-06 1.4455869461923103 1.3732706729458784e-05 8.956501822046858e-21 12.25691082720031 7.178285505717293 0.14455869461923102</stand>
+        <channel-parameters>0.24099739142557514 1.0951117272957684 0.05642939606684872 0.4825756997990692 0.07442022535039564 5.4112379390082 5.115134441452986</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G2" sigma-stand="14.279265691483044" sigma-channel="6.187462552395068" sigma-noise="0.15443319089880647" total="15.562967941100027">
+        <stand>1.7807618357086142e-07 5.712181937920218e-06 1.4470729013997898 1.374686848268194e-05 3.2553439314747235e-20 12.257067864599783 7.179606943876048 0.1447072901399789</stand>
+        <channel-parameters>0.2709618393186977 1.0812803218220226 0.0634944769659397 0.0829195587964696 0.5028744356352037 5.465207198896638 2.6286547429895664</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G3" sigma-stand="11.299871012281148" sigma-channel="8.395147622456673" sigma-noise="0.15308884479350324" total="14.07796237711381">
+        <stand>8.312502525698629e-08 3.326177133099998e-05 8.427245152760154 8.004737961038717e-05 1.5846118608236747e-20 2.1008964027949 7.179461937919484 0.8427245152760152</stand>
+        <channel-parameters>0.24165016509564383 6.239533149864623 0.3267741929922868 0.14314513673352772 0.25020738433405315 5.558916453354162 0.6300056335989997</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G4" sigma-stand="11.300951907247386" sigma-channel="8.654589490484822" sigma-noise="0.14934059247053816" total="14.235017944185673">
+        <stand>1.0955908437121977e-07 3.3265778122389047e-05 8.42825539281989 8.005702230644652e-05 1.946316742098644e-20 2.1038308912308734 7.17910619278206 0.8428255392819886</stand>
+        <channel-parameters>0.2728685154617865 6.669273390503978 0.4037863294656643 0.2545316039136054 0.1583952269496206 5.328801279706936 1.3035384923410132</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G1" sigma-stand="23.798322806664434" sigma-channel="12.556371108117126" sigma-noise="0.15527535281058666" total="26.908116512497738">
+        <stand>2.427517726097103e-08 5.706297360565572e-06 2.4097517754538345 1.3732706729458773e-05 2.870673660912454e-21 20.429127854061434 11.96436086370261 0.24097517754538336</stand>
+        <channel-parameters>0.2409973914255751 1.8252750147421672 0.05642939606684872 0.48257569979906934 0.07442022535039565 9.019145779321176 8.525617528441993</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G2" sigma-stand="23.79990191603694" sigma-channel="10.283799593418001" sigma-noise="0.15443319089880647" total="25.927123151267946">
+        <stand>1.7807618357086136e-07 5.712181937920219e-06 2.412228373029461 1.3746868482681933e-05 4.880145223551172e-21 20.42938389783577 11.966560516151702 0.241222837302946</stand>
+        <channel-parameters>0.2709618393186977 1.8022104178219205 0.0634944769659397 0.0829195587964696 0.5028744356352038 9.109096527169665 4.381292266896305</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G3" sigma-stand="18.833442210445188" sigma-channel="13.976771715697197" sigma-noise="0.15308884479350324" total="23.453616550146204">
+        <stand>8.312502525698627e-08 3.326177133099998e-05 14.04533313571741 8.004737961038717e-05 1.1482694643649817e-21 3.501653909221453 11.966322269790515 1.4045333135717406</stand>
+        <channel-parameters>0.2416501650956438 10.399696382924201 0.3267741929922868 0.1431451367335277 0.25020738433405315 9.26528844736147 1.0500582279351292</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G4" sigma-stand="18.835244346762533" sigma-channel="14.404792300839603" sigma-noise="0.14934059247053816" total="23.712586814709553">
+        <stand>1.0955908437121977e-07 3.326577812238905e-05 14.047016763749571 8.005702230644652e-05 2.2965389287299634e-21 3.5065457370096214 11.965730225453093 1.4047016763749567</stand>
+        <channel-parameters>0.2728685154617865 11.115969474885853 0.40378632946566434 0.2545316039136054 0.15839522694962058 8.881746115154323 2.1726651370540244</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G1" sigma-stand="23.79747381867775" sigma-channel="12.555937017889885" sigma-noise="0.15527535281058666" total="26.907163079430372">
+        <stand>2.427517726097103e-08 5.706297360565572e-06 2.409421680259698 1.373270672945877e-05 5.7413473218249085e-22 20.42842049751575 11.96394709807227 0.24094216802596974</stand>
+        <channel-parameters>0.2409973914255751 1.8252084128052517 0.05642939606684872 0.48257569979906934 0.07442022535039565 9.018833868590546 8.525322433926732</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G2" sigma-stand="23.79905759842144" sigma-channel="10.283447699971362" sigma-noise="0.15443319089880647" total="25.926208530779792">
+        <stand>1.7807618357086136e-07 5.712181937920219e-06 2.411898273663631 1.3746868482681928e-05 3.73187575918619e-21 20.428680805208675 11.966148808882986 0.24118982736636313</stand>
+        <channel-parameters>0.2709618393186977 1.8021530067330085 0.0634944769659397 0.0829195587964696 0.5028744356352038 9.108783130413213 4.381141495461034</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G3" sigma-stand="18.83319930961668" sigma-channel="13.976291546974018" sigma-noise="0.15308884479350324" total="23.453135351934588">
+        <stand>8.312502525698627e-08 3.326177133099998e-05 14.045389715682665 8.004737961038717e-05 5.7413473218249085e-22 3.5015339807989885 11.965907989846986 1.4045389715682661</stand>
+        <channel-parameters>0.2416501650956438 10.39934053306183 0.3267741929922868 0.1431451367335277 0.25020738433405315 9.264967678533075 1.0500215989825323</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G4" sigma-stand="18.835000962389664" sigma-channel="14.404293595210774" sigma-noise="0.14934059247053816" total="23.71209054138435">
+        <stand>1.0955908437121977e-07 3.3265778122389047e-05 14.047073422752527 8.005702230644652e-05 3.4448083930949455e-21 3.5064250482909967 11.965315297340847 1.4047073422752523</stand>
+        <channel-parameters>0.2728685154617865 11.115584106851436 0.40378632946566434 0.2545316039136054 0.15839522694962058 8.881438128422253 2.1725893996897723</channel-parameters>
       </budget-entry>
     </entries>
     <parameters>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="5.366218661800652e-08" sigma-stand="3.2005413695170625e-10" bound="8.177254365975573e-12" sigma-canonical="8.040686432535053e-08"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="1.2839242690454814e-07" sigma-stand="1.0253142239921186e-05" bound="9.158803358363663e-06" sigma-canonical="1.0619079081993947e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.6339541163989908e-07" sigma-stand="1.4653043275051304e-05" bound="1.8827830694474725e-09" sigma-canonical="8.90778544381253e-06"/>
-      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="1.2120669853681523e-07" sigma-stand="7.961554196311547e-06" bound="8.635415444586184e-06" sigma-canonical="2.426759518452539e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="8.480259762518867e-09" sigma-stand="6.044392684900716e-11" bound="2.407122000994866e-13" sigma-canonical="1.4188792137142203e-08"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="8.857194021991684e-09" sigma-stand="2.2112415385526918e-11" bound="1.8800334786825617e-13" sigma-canonical="1.4188672016757093e-08"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="8.318786825867916e-09" sigma-stand="3.654298622447736e-11" bound="1.7427144839177666e-13" sigma-canonical="1.4188672092160565e-08"/>
-      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="5.423151980802413e-08" sigma-stand="3.985510283264284e-10" bound="9.095871254703613e-12" sigma-canonical="8.013086126393289e-08"/>
-      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="1.2018890058237393e-07" sigma-stand="1.009794846489508e-05" bound="9.635898715471422e-06" sigma-canonical="1.1158517787511947e-05"/>
-      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="1.5339499715950787e-07" sigma-stand="1.4990582205292913e-05" bound="2.2465046792618983e-09" sigma-canonical="8.906857588169623e-06"/>
-      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="1.41792451287313e-07" sigma-stand="1.810960923814012e-06" bound="9.08426041150616e-06" sigma-canonical="5.421863193035828e-06"/>
-      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="8.499661855999934e-09" sigma-stand="7.01601822642837e-11" bound="4.685988798801457e-13" sigma-canonical="1.4140102129349871e-08"/>
-      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="8.741357341835015e-09" sigma-stand="1.0820806154767274e-11" bound="3.476864851916522e-13" sigma-canonical="1.413998333817476e-08"/>
-      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="8.6977745567536e-09" sigma-stand="2.30439439569319e-11" bound="3.8285630983320397e-13" sigma-canonical="1.4139983281329773e-08"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="5.347066017535653e-08" sigma-stand="2.951933692747449e-10" bound="9.672934547987805e-12" sigma-canonical="7.973238108292565e-08"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="1.1987423276761953e-07" sigma-stand="1.0053753992921645e-05" bound="9.10735033402415e-06" sigma-canonical="1.0619004563431767e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.6266951850555454e-07" sigma-stand="1.5136887659538235e-05" bound="1.5071447376640689e-09" sigma-canonical="8.907274045854018e-06"/>
-      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="1.2859695233919824e-07" sigma-stand="5.173803203701385e-06" bound="8.585824717394549e-06" sigma-canonical="2.4261690627583706e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="8.330084545113285e-09" sigma-stand="6.251540642698184e-11" bound="2.0412575186280037e-13" sigma-canonical="1.4069772601961933e-08"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="8.408818590750524e-09" sigma-stand="2.763128247180491e-11" bound="1.5361302314095759e-13" sigma-canonical="1.4069652613793696e-08"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="8.825265947415085e-09" sigma-stand="9.284575846670592e-12" bound="1.4657314231066055e-13" sigma-canonical="1.4069652482532145e-08"/>
-      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="5.3003565356021824e-08" sigma-stand="2.1096249368651948e-10" bound="5.40906531516588e-12" sigma-canonical="7.850399606384145e-08"/>
-      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="1.401437295595705e-07" sigma-stand="1.0489729969121886e-05" bound="9.29236924009802e-06" sigma-canonical="1.1158734376717405e-05"/>
-      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="1.4921841944557302e-07" sigma-stand="1.4559147416419416e-05" bound="1.4812081350746348e-09" sigma-canonical="8.907847598352105e-06"/>
-      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="1.1421989322769244e-07" sigma-stand="1.2277802343631509e-05" bound="8.761481078269919e-06" sigma-canonical="5.421287222741904e-06"/>
-      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="8.845482426899661e-09" sigma-stand="7.18464598635812e-11" bound="1.7491782982982382e-13" sigma-canonical="1.3853029583820461e-08"/>
-      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="8.161049177621011e-09" sigma-stand="1.6155652629594393e-11" bound="3.3121532496837867e-13" sigma-canonical="1.3852907638616706e-08"/>
-      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="8.324770183574008e-09" sigma-stand="1.4751225456855846e-11" bound="2.0008123357272654e-13" sigma-canonical="1.3852907666330674e-08"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="3.7669985473577515e-08" sigma-stand="4.794384703151128e-07" bound="8.177254365975573e-12" sigma-canonical="8.040686432535053e-08" sigma-bias-instability="3.2556234612001923e-08" sigma-total="4.820167870891911e-07"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="9.916141372273342e-08" sigma-stand="7.574024144626212e-06" bound="9.158803358363663e-06" sigma-canonical="1.0619079081993947e-05" sigma-bias-instability="6.225003675477955e-08" sigma-total="7.574929029134747e-06"/>
+      <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="9.361055614267698e-08" sigma-stand="6.068956178037889e-06" bound="8.635415459785667e-06" sigma-bias-instability="5.876540423026028e-08" sigma-total="6.069962553418262e-06"/>
+      <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="1.0303409735361618e-07" sigma-stand="8.9508454077704e-06" bound="1.5372124318185324e-09" sigma-bias-instability="6.468117087790982e-08" sigma-total="8.951672089218195e-06"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.976095808754558e-09" sigma-stand="8.291120898361978e-08" bound="2.407005166983466e-13" sigma-canonical="1.4188792137142203e-08" sigma-bias-instability="5.110432621110318e-09" sigma-total="8.328324452022627e-08"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.262109452182916e-09" sigma-stand="1.0028506564841787e-07" bound="1.149515733677122e-13" sigma-canonical="1.4188672016757093e-08" sigma-bias-instability="5.306842156647086e-09" sigma-total="1.0062043023449148e-07"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.8786565559559e-09" sigma-stand="9.395541672722659e-08" bound="1.3470720957984334e-13" sigma-canonical="1.4188672092160565e-08" sigma-bias-instability="4.988543818813328e-09" sigma-total="9.427122840359042e-08"/>
+      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.2619529364541582e-07" sigma-stand="1.0963063180725983e-05" bound="1.882783069447473e-09" sigma-canonical="8.90778544381253e-06" sigma-bias-instability="7.922095269349281e-08" sigma-total="1.096407567996836e-05"/>
+      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="9.361165505543335e-08" sigma-stand="6.068911665144956e-06" bound="8.635415444586184e-06" sigma-canonical="2.426759518452539e-06" sigma-bias-instability="5.876609408891094e-08" sigma-total="6.0699180715318724e-06"/>
+      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="3.75638828260927e-08" sigma-stand="5.396155695230451e-07" bound="9.095871254703613e-12" sigma-canonical="8.013086126393289e-08" sigma-bias-instability="3.255333249134391e-08" sigma-total="5.41900108526419e-07"/>
+      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="9.139004421677273e-08" sigma-stand="7.470742399713189e-06" bound="9.635898715471422e-06" sigma-canonical="1.1158517787511947e-05" sigma-bias-instability="5.752836749940928e-08" sigma-total="7.47152284719263e-06"/>
+      <parameter-errors channel="G2" parameter="delta_1" unit="rad" sigma-noise="1.0781732787107893e-07" sigma-stand="3.116560782393588e-06" bound="9.084260432089678e-06" sigma-bias-instability="6.786904314426944e-08" sigma-total="3.1191636528980506e-06"/>
+      <parameter-errors channel="G2" parameter="delta_2" unit="rad" sigma-noise="9.524129359319897e-08" sigma-stand="9.039577904224953e-06" bound="1.8343748222592856e-09" sigma-bias-instability="5.995265879573508e-08" sigma-total="9.040278420040723e-06"/>
+      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.922306928773755e-09" sigma-stand="9.328996290866114e-08" bound="4.685498726927653e-13" sigma-canonical="1.4140102129349871e-08" sigma-bias-instability="5.04776861199304e-09" sigma-total="9.361394589919918e-08"/>
+      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.088709596573743e-09" sigma-stand="1.0472695210252137e-07" bound="2.1243957908803772e-13" sigma-canonical="1.413998333817476e-08" sigma-bias-instability="5.194440332514492e-09" sigma-total="1.050323240321915e-07"/>
+      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.060060817492769e-09" sigma-stand="1.0454252888460877e-07" bound="3.1819791386767585e-13" sigma-canonical="1.4139983281329773e-08" sigma-bias-instability="5.166079095758443e-09" sigma-total="1.0484537689342626e-07"/>
+      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="1.1663951916955598e-07" sigma-stand="1.1070530436236775e-05" bound="2.2465046792618983e-09" sigma-canonical="8.906857588169623e-06" sigma-bias-instability="7.342245186987043e-08" sigma-total="1.1071388339928985e-05"/>
+      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="1.0781709736218005e-07" sigma-stand="3.116498549944557e-06" bound="9.08426041150616e-06" sigma-canonical="5.421863193035828e-06" sigma-bias-instability="6.786889804311895e-08" sigma-total="3.119101461256386e-06"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="3.727342566322657e-08" sigma-stand="4.807731220856998e-07" bound="9.672934547987805e-12" sigma-canonical="7.973238108292565e-08" sigma-bias-instability="3.255563784791267e-08" sigma-total="4.833135346091475e-07"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="9.200519746660594e-08" sigma-stand="7.403437412421413e-06" bound="9.10735033402415e-06" sigma-canonical="1.0619004563431767e-05" sigma-bias-instability="5.837104215390828e-08" sigma-total="7.404239167839194e-06"/>
+      <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="9.870069576431725e-08" sigma-stand="4.353921308151698e-06" bound="8.58582472719772e-06" sigma-bias-instability="6.261888055404176e-08" sigma-total="4.3554900653225695e-06"/>
+      <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="1.0194783246610372e-07" sigma-stand="9.194900423069952e-06" bound="1.2306741633535273e-09" sigma-bias-instability="6.467896800103253e-08" sigma-total="9.195693041833128e-06"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.839471553673138e-09" sigma-stand="8.237944953445992e-08" bound="2.0410581405814335e-13" sigma-canonical="1.4069772601961933e-08" sigma-bias-instability="5.022882628298393e-09" sigma-total="8.273876046644916e-08"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="5.888594886325754e-09" sigma-stand="9.36037717169844e-08" bound="1.3348296933851967e-13" sigma-canonical="1.4069652613793696e-08" sigma-bias-instability="5.079504831224595e-09" sigma-total="9.392626362584123e-08"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.198251641662094e-09" sigma-stand="1.0044914706223866e-07" bound="1.1227412722757666e-13" sigma-canonical="1.4069652482532145e-08" sigma-bias-instability="5.303870592739726e-09" sigma-total="1.007798616401568e-07"/>
+      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.2485119469340716e-07" sigma-stand="1.1260480809860107e-05" bound="1.507144737664069e-09" sigma-canonical="8.907274045854018e-06" sigma-bias-instability="7.920959407499054e-08" sigma-total="1.1261451507236427e-05"/>
+      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="9.870001018281582e-08" sigma-stand="4.354009564297947e-06" bound="8.585824717394549e-06" sigma-canonical="2.4261690627583706e-06" sigma-bias-instability="6.26184455991965e-08" sigma-total="4.35557826789249e-06"/>
+      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="3.757490918305154e-08" sigma-stand="5.43434578804654e-07" bound="5.40906531516588e-12" sigma-canonical="7.850399606384145e-08" sigma-bias-instability="3.255276940816746e-08" sigma-total="5.457038556184549e-07"/>
+      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="1.0959193015824478e-07" sigma-stand="7.912187373072246e-06" bound="9.29236924009802e-06" sigma-canonical="1.1158734376717405e-05" sigma-bias-instability="6.896468604613566e-08" sigma-total="7.913246839678462e-06"/>
+      <parameter-errors channel="G4" parameter="delta_1" unit="rad" sigma-noise="8.93192393488019e-08" sigma-stand="9.021076689528468e-06" bound="8.761481087540925e-06" sigma-bias-instability="5.6207362147973736e-08" sigma-total="9.021693955817354e-06"/>
+      <parameter-errors channel="G4" parameter="delta_2" unit="rad" sigma-noise="9.526992279567505e-08" sigma-stand="8.813454707510866e-06" bound="1.2093252502300378e-09" sigma-bias-instability="5.995204493756569e-08" sigma-total="8.814173499950359e-06"/>
+      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="6.321752638610513e-09" sigma-stand="1.0188933256859712e-07" bound="9.351972992716129e-14" sigma-canonical="1.3853029583820461e-08" sigma-bias-instability="5.358681249909986e-09" sigma-total="1.0222580942421587e-07"/>
+      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="5.822077814908983e-09" sigma-stand="1.0224947938105399e-07" bound="3.3122048202863626e-13" sigma-canonical="1.3852907638616706e-08" sigma-bias-instability="4.959409159334826e-09" sigma-total="1.0253510795327194e-07"/>
+      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.922264661019147e-09" sigma-stand="1.035920026580204e-07" bound="2.0005762552292936e-13" sigma-canonical="1.3852907666330674e-08" sigma-bias-instability="5.0829725018719935e-09" sigma-total="1.038855757209308e-07"/>
+      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="1.1668830742366672e-07" sigma-stand="1.0794930520237971e-05" bound="1.4812081350746348e-09" sigma-canonical="8.907847598352105e-06" sigma-bias-instability="7.343033819137114e-08" sigma-total="1.0795810905736608e-05"/>
+      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="8.931957638792188e-08" sigma-stand="9.021062667012825e-06" bound="8.761481078269919e-06" sigma-canonical="5.421287222741904e-06" sigma-bias-instability="5.620757424203019e-08" sigma-total="9.021679938919405e-06"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="INF" current="2e-05" limiting-channel="" limiting-parameter=""/>
-      <stand-requirement parameter="earth_rate" admissible="1.956621598602198e-05" current="1e-10" limiting-channel="G1" limiting-parameter="tau"/>
-      <stand-requirement parameter="rate" admissible="0.0033333318728314943" current="1e-05" limiting-channel="G4" limiting-parameter="beta"/>
-      <stand-requirement parameter="latitude" admissible="0.39416667784096776" current="4.84813681109536e-06" limiting-channel="G1" limiting-parameter="tau"/>
+      <stand-requirement parameter="earth_rate" admissible="1.956634652041194e-05" current="1e-10" limiting-channel="G1" limiting-parameter="tau"/>
+      <stand-requirement parameter="rate" admissible="0.003333331873975976" current="1e-05" limiting-channel="G4" limiting-parameter="beta"/>
+      <stand-requirement parameter="latitude" admissible="0.3941693074917042" current="4.84813681109536e-06" limiting-channel="G1" limiting-parameter="tau"/>
       <stand-requirement parameter="psi_i" admissible="INF" current="1.454441043328608e-05" limiting-channel="" limiting-parameter=""/>
-      <stand-requirement parameter="psi_m" admissible="0.0034458915165470035" current="1.454441043328608e-05" limiting-channel="G4" limiting-parameter="alpha_z"/>
-      <stand-requirement parameter="psi_o" admissible="0.0029088790590899513" current="1.454441043328608e-05" limiting-channel="G3" limiting-parameter="alpha_x"/>
-      <stand-requirement parameter="chi" admissible="0.003333317022791909" current="1e-06" limiting-channel="G4" limiting-parameter="beta"/>
+      <stand-requirement parameter="psi_m" admissible="0.0034458915175789875" current="1.454441043328608e-05" limiting-channel="G4" limiting-parameter="alpha_z"/>
+      <stand-requirement parameter="psi_o" admissible="0.002908879060958979" current="1.454441043328608e-05" limiting-channel="G3" limiting-parameter="alpha_x"/>
+      <stand-requirement parameter="chi" admissible="0.0033333170239363955" current="1e-06" limiting-channel="G4" limiting-parameter="beta"/>
     </stand-requirements>
   </budget>
 </results>
