@@ -150,3 +150,10 @@ def unit_copies(folder: Path, count: int, prefix: str = "R") -> list[Path]:
         _write(r, path)
         paths.append(path)
     return paths
+
+
+def parameter_count(path: Path) -> int:
+    """The physical parameters of a results file: the rows the archive stores for it."""
+    from strapcal.results.read import load_results
+
+    return sum(len(f.parameters) for f in load_results(str(path)).fits)

@@ -13,7 +13,7 @@ import strapcal.archive
 from alembic.autogenerate import compare_metadata
 from alembic.runtime.migration import MigrationContext
 from archive_backends import archive_url, postgres_server  # noqa: F401
-from archive_fleet import small_copy
+from archive_fleet import parameter_count, small_copy
 from sqlalchemy import text
 from strapcal.archive.engine import head_revision
 from strapcal.archive.models import Base
@@ -73,7 +73,8 @@ def test_add_is_idempotent_and_a_new_certificate_is_an_amendment(archive_url, tm
         assert rec.serial == "0001" and rec.device_type == DTG_TYPE
         assert rec.test_date == dt.date(2026, 11, 20) and rec.passed
         assert archive.results_bytes(rec.id) == DTG.read_bytes()
-        assert len(rec.parameters) == 28 and rec.parameter("G1", "mu").unit == "rad/s"
+        assert len(rec.parameters) == parameter_count(DTG)
+        assert rec.parameter("G1", "mu").unit == "rad/s"
 
 
 def test_find_gives_the_calibration_in_force(archive_url, small):  # noqa: F811

@@ -53,7 +53,7 @@ def test_history_recovers_every_drift_within_its_sigma(fleet, fleet_url):
             for d in drifts(history):
                 z.append((d.rate - fleet.drift[(serial, d.channel, d.name)]) / d.sigma_rate)
     z = np.array(z)
-    assert len(z) == af.N_UNITS * 28
+    assert len(z) == af.N_UNITS * af.parameter_count(af.BASE)
     # (rate − truth)/σ must be standard normal: 840 draws pin its spread to ±2.4 %.
     assert abs(np.mean(z)) < 0.11  # 3 standard errors
     assert 0.92 < np.std(z) < 1.08

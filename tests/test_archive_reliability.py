@@ -124,7 +124,7 @@ def test_sigkill_mid_add_leaves_the_archive_as_before(archive_url, tmp_path):  #
         assert len(stored) - len(committed) <= KILLS
         n = archive.count()
         assert _rows(archive, "blob") == n
-        assert _rows(archive, "parameter") == 28 * n
+        assert _rows(archive, "parameter") == af.parameter_count(files[0]) * n
         assert _rows(archive, "raw_file") == n
     assert len(committed) < len(files), "no kill landed during the adds"
 
