@@ -16,7 +16,8 @@
 
 // The page set-up, as a show rule: `#show: protocol.with(...)`.
 // A4, header with device type and serial (and title) on every page, footer
-// "page i of n" on every page.
+// "page i of n" on every page. `marks` (content or none): what the results file
+// records about its data (simulated, edited), in red above the header of every page, one per line.
 #let protocol(
   title: [],
   device-type: [],
@@ -25,6 +26,7 @@
   page-word: [Page],
   of-word: [of],
   lang: "en",
+  marks: none,
   doc,
 ) = {
   set document(title: title)
@@ -49,6 +51,12 @@
       line(length: 100%, stroke: 0.5pt + rule-color)
       v(-0.4em)
       align(center)[#page-word #counter(page).display() #of-word #counter(page).final().first()]
+    },
+    foreground: if marks != none {
+      place(top + center, dy: 4mm, block(
+        inset: (x: 4pt, y: 2pt), stroke: 1pt + fail-color, fill: white,
+        text(size: 8.5pt, weight: "bold", fill: fail-color, marks),
+      ))
     },
   )
   set heading(numbering: "1.")

@@ -16,6 +16,7 @@ from lxml import etree
 from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.render.dcc.units import d_si_unit
+from strapcal.render.marks import MARK_WORDS, data_marks, deviations
 from strapcal.render.protocol.certificate import test_period
 from strapcal.render.protocol.conformity import decision_rule
 from strapcal.results import Results
@@ -121,7 +122,8 @@ def _administrative(root: etree._Element, r: Results, c: CertificateRecord, lang
     cust = _el(admin, "customer")
     _text(cust, "name", c.customer.name)
     _location(cust, c.customer)
-    st = _el(_el(admin, "statements"), "statement")
+    statements = _el(admin, "statements")
+    st = _el(statements, "statement")
     _text(st, "name", "decision rule")
     rule = "guarded acceptance, w = U" if c.decision_rule == "guarded" else "simple acceptance"
     _text(
@@ -130,6 +132,20 @@ def _administrative(root: etree._Element, r: Results, c: CertificateRecord, lang
         f"ILAC-G8:09/2019 {rule}; U = k·u, k = 2; "
         f"procedure {h.service_file.path} SHA-256 {h.service_file.sha256}",
     )
+    _mark_statements(statements, r)
+
+
+def _mark_statements(statements: etree._Element, r: Results) -> None:
+    """What the results file records about its data (simulated, edited, accepted
+    defects), stated in the DCC as the protocol prints it on every page."""
+    for key in data_marks(r):
+        st = _el(statements, "statement")
+        _text(st, "name", "data status")
+        _text(st, "declaration", MARK_WORDS[key][0])
+    for d in deviations(r):
+        st = _el(statements, "statement")
+        _text(st, "name", "deviation from the procedure")
+        _text(st, "declaration", f"{MARK_WORDS['accepted-defects'][0]}: {d}")
 
 
 def _equipment(mr: etree._Element, c: CertificateRecord) -> None:

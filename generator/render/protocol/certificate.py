@@ -125,6 +125,7 @@ def certificate_section(
         return None
     h = r.header
     deviations = [f.text(d, f"{_C}.deviations[{k}]") for k, d in enumerate(c.deviations)]
+    deviations += [f.text(d, f"warnings[{k}]") for k, d in enumerate(r.warnings or ())]
     if has_exclusions:
         deviations.append(w("exclusions-deviation"))
     unit = (

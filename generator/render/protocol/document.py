@@ -22,6 +22,7 @@ from typing import Any
 from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.render import i18n
+from strapcal.render.marks import data_marks, deviations
 from strapcal.render.protocol.analysis import hash_table
 from strapcal.render.protocol.attach import PDF_STANDARD, attachments
 from strapcal.render.protocol.certificate import certificate_dates, certificate_section
@@ -147,6 +148,10 @@ def protocol_source(
         ctx["code_files"] = hash_table(code, None, f, wm)
     ctx["certificate"] = certificate_section(r, f, wm, bool(ctx["exclusions"]))
     ctx["signatories"] = _signatories(r, f, wm, date_text)
+    # What the results file records about its data: on every page, and the defects
+    # --allow-incomplete accepted among the deviations (issue 15).
+    ctx["marks"] = TypstSafe(" #linebreak() ".join(wm(k) for k in data_marks(r)))
+    ctx["accepted_defects"] = [f.text(d, f"warnings[{k}]") for k, d in enumerate(deviations(r))]
     source = render(
         TEMPLATE,
         w=i18n.words(lang),
