@@ -97,7 +97,7 @@ def test_two_concurrent_writers_lose_nothing(archive_url, tmp_path):  # noqa: F8
 
 
 def test_sigkill_mid_add_leaves_the_archive_as_before(archive_url, tmp_path):  # noqa: F811
-    files = af.unit_copies(tmp_path, 16)
+    files = af.unit_copies(tmp_path, 40)  # more than KILLS kills can get through
     pending = [str(f) for f in files]
     committed: set[str] = set()
     rng = random.Random(17)
@@ -107,7 +107,7 @@ def test_sigkill_mid_add_leaves_the_archive_as_before(archive_url, tmp_path):  #
         _wait_ready(proc)
         first = proc.stdout.readline()  # one add through, then kill during the next ones
         assert first.startswith("done "), first + proc.stderr.read()
-        time.sleep(rng.uniform(0.0, 0.15))
+        time.sleep(rng.uniform(0.0, 0.02))  # mid-add, however fast the machine
         proc.send_signal(signal.SIGKILL)
         out, _ = proc.communicate(timeout=60)
         assert proc.returncode == -signal.SIGKILL
