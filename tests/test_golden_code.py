@@ -152,10 +152,18 @@ def test_golden_helper_updates_a_tree(tmp_path: Path, monkeypatch) -> None:
 
 
 def test_results_without_limits_are_a_user_error(tmp_path: Path, capsys) -> None:
-    text = (EXAMPLES_DIR / "bdus-d" / "results.xml").read_text()
-    start, end = text.index("<limits"), text.index("</limits>") + len("</limits>")
+    # A results file written before the limits existed: sealed, valid, without them.
+    import dataclasses
+
+    from strapcal.results.read import load_results
+    from strapcal.results.write import write_results
+
+    r = load_results(str(EXAMPLES_DIR / "bdus-d" / "results.xml"))
     path = tmp_path / "old.xml"
-    path.write_text(text[:start] + text[end:])
+    write_results(
+        dataclasses.replace(r, apply_model=dataclasses.replace(r.apply_model, limits=None)), path
+    )
+    assert "<limits" not in path.read_text()
     assert main(["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "o")]) == 1
     assert "old.xml" in (err := capsys.readouterr().err) and "recalibrate" in err
 
