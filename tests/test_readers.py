@@ -251,7 +251,8 @@ def test_unparsable_number(tmp_path: Path) -> None:
     assert got.time.size == N - 1
     _fails(
         raw,
-        r"^bib_001\.csv: position S01: 1 malformed records .* first at line 123 \(t_ms = '12x4' is not an integer\)$",
+        r"^bib_001\.csv: position S01: 1 malformed records .* first at line 123 "
+        r"\(t_ms = '12x4' is not an integer\)$",
     )
 
 
@@ -344,7 +345,8 @@ def test_malformed_line_inside_block(tmp_path: Path) -> None:
     assert _quality(raw, "S02").malformed == 1
     _fails(
         raw,
-        r"^bdus_d_run\.txt line 36: position S02: 1 malformed records .* first at line 45 \(7 columns, expected 6\)$",
+        r"^bdus_d_run\.txt line 36: position S02: 1 malformed records .* first at line 45 "
+        r"\(7 columns, expected 6\)$",
     )
 
 

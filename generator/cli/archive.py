@@ -32,7 +32,7 @@ def _interval(p: argparse.ArgumentParser) -> None:
     )
 
 
-def _open(args: argparse.Namespace, create: bool = False):  # type: ignore[no-untyped-def]
+def _open(args: argparse.Namespace, create: bool = False):
     from strapcal.archive import DEFAULT_INTERVAL_DAYS, open
 
     interval = getattr(args, "interval", None) or DEFAULT_INTERVAL_DAYS

@@ -98,7 +98,7 @@ def certificate_from_xml(
         references=refs,
         environment=_environment(child(test, "environment") if test is not None else None),
         deviations=tuple(text_of(d) for d in children(elem, "deviation")),
-        decision_rule=elem.get("decision-rule", "simple"),  # type: ignore[arg-type]
+        decision_rule=elem.get("decision-rule", "simple"),
     )
 
 

@@ -91,7 +91,8 @@ def document_date(r: Results, date: ProtocolDate) -> dt.datetime | None:
     c = r.header.certificate
     for text in (c.issued, c.test_end) if c is not None else ():
         if _ISO_DATE.match(text):
-            return dt.datetime(*(int(x) for x in text[:10].split("-")), tzinfo=dt.UTC)
+            year, month, day = (int(x) for x in text[:10].split("-"))
+            return dt.datetime(year, month, day, tzinfo=dt.UTC)
     return date.when
 
 

@@ -18,8 +18,10 @@ from asn1crypto import cms, tsp
 from pyhanko.pdf_utils.incremental_writer import IncrementalPdfFileWriter
 from pyhanko.pdf_utils.misc import PdfError
 from pyhanko.pdf_utils.reader import PdfFileReader
+from pyhanko.pdf_utils.writer import BasePdfFileWriter
 from pyhanko.sign import fields, signers
 from pyhanko.sign.general import SigningError
+from pyhanko.sign.signers.pdf_signer import PdfSigningSession
 from pyhanko.sign.timestamps import TimestampRequestError
 from pyhanko.sign.timestamps.requests_client import RequestsHTTPTimeStamper
 from pyhanko.sign.validation.pdf_embedded import EmbeddedPdfSignature
@@ -48,8 +50,10 @@ class _ClockPdfSigner(signers.PdfSigner):
         super().__init__(*args, **kwargs)  # type: ignore[arg-type]
         self._signing_time = signing_time
 
-    def init_signing_session(self, pdf_out: object, existing_fields_only: bool = False) -> object:
-        session = super().init_signing_session(pdf_out, existing_fields_only)  # type: ignore[arg-type]
+    def init_signing_session(
+        self, pdf_out: BasePdfFileWriter, existing_fields_only: bool = False
+    ) -> PdfSigningSession:
+        session = super().init_signing_session(pdf_out, existing_fields_only)
         # pyHanko reads its own clock here; one reading keeps stamp and CMS equal
         # (and lets a test pin the clock).
         session.system_time = self._signing_time
@@ -125,7 +129,9 @@ def sign_pdf(
         subfilter=fields.SigSeedSubFilter.PADES,
     )
     rect = box or default_box(len(existing))
-    spec = fields.SigFieldSpec(field_name, on_page=page, box=rect)
+    # pyHanko hints the box as ints; a PDF rectangle takes reals, and the stamp's is.
+    spec = fields.SigFieldSpec(field_name, on_page=page, box=rect)  # type: ignore[arg-type]
+    assert signer.signing_cert is not None  # the PKCS#12 loader keeps the certificate
     cn = signer.signing_cert.subject.native.get("common_name", "")
     lines = [
         signer_label,

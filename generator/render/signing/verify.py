@@ -68,10 +68,11 @@ class SignatureReport:
 
 
 def _coverage(status: PdfSignatureStatus) -> str:
-    level = getattr(status, "coverage", None)
-    return {Level.ENTIRE_FILE: "whole document", Level.ENTIRE_REVISION: "earlier revision"}.get(
-        level, "partial"
-    )
+    names: dict[Level | None, str] = {
+        Level.ENTIRE_FILE: "whole document",
+        Level.ENTIRE_REVISION: "earlier revision",
+    }
+    return names.get(getattr(status, "coverage", None), "partial")
 
 
 def _anchor_reason(
@@ -149,7 +150,8 @@ def _check(
     if _coverage(status) == "partial":
         reasons.append("the signature does not cover the whole revision")
     if status.docmdp_ok is False:
-        reasons.append(f"later changes are not allowed ({status.modification_level.name})")
+        level = getattr(status.modification_level, "name", "unknown")
+        reasons.append(f"later changes are not allowed ({level})")
     mod = status.modification_level.name.lower() if status.modification_level else ""
     ok = not reasons and status.bottom_line
     return SignatureReport(

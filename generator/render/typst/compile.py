@@ -203,7 +203,7 @@ def compile_pdf(
             font_paths=[str(p) for p in font_paths],
             ignore_system_fonts=True,
             timestamp=when,
-            pdf_standards=list(pdf_standards),
+            pdf_standards=list(pdf_standards),  # type: ignore[arg-type]
         )
     _check_warnings(warnings, strict)
     missing = missing_glyphs(pdf)
