@@ -43,12 +43,14 @@ def calibrate(
     quiet: bool = True,
     notes: list[str] | None = None,
     specs: Sequence[ChannelSpec] | None = None,
+    with_budget: bool = True,
 ) -> R.Results:
     """Fit, analyse and assemble the results of one calibration run (in memory).
 
     What could not be done and why (a plan without the canonical positions) is
     appended to `notes`; the results then leave that section out. `specs` replaces
-    the service file's model settings (e.g. a fixed degree, for the Monte Carlo).
+    the service file's model settings (e.g. a fixed degree, for the Monte Carlo);
+    `with_budget` False leaves the budget section out (no σ elsewhere depends on it).
     """
     specs = list(specs) if specs is not None else specs_from_service(service)
     data = collect(service, raw, specs, quiet)
@@ -63,7 +65,7 @@ def calibrate(
     ]
     model = apply_model(service, fits)
     curve = noise_curve(service, data)
-    canonical = run_canonical(service, data, curve)
+    canonical = run_canonical(service, data, curve, fits)
     if isinstance(canonical, StrapcalError):
         if notes is not None:
             notes.append(f"no canonical calibration: {canonical}")
@@ -81,7 +83,9 @@ def calibrate(
         verdict=verdict(chans),
         canonical=section,
         noise=noise_section(service, curve),
-        budget=budget_section(service, fits, chans, curve, canon_err, data.mean_temperature),
+        budget=budget_section(service, fits, chans, curve, canon_err, data.mean_temperature)
+        if with_budget
+        else None,
     )
     bar.step()
     return results

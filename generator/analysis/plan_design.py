@@ -23,6 +23,7 @@ from strapcal.service import Position, ServiceFile
 from strapcal.service.features import Feature, evaluate
 
 _STEP = 1e-6
+MAX_ROWS = 720  # design rows of one turning position (thinned beyond)
 
 
 @dataclass(frozen=True)
@@ -45,7 +46,7 @@ def _position_inputs(
     chi: float,
     errors: StandErrors | None,
 ) -> np.ndarray:
-    t = sample_times(p, service.interface.sample_rate)
+    t = design_times(p, service.interface.sample_rate)[0]
     temp = None
     if temperatures is not None:
         T = p.temperature if p.temperature is not None else temperatures.get(p.name)
@@ -68,6 +69,20 @@ def _plan_inputs(
     return np.vstack(
         [_position_inputs(service, p, temperatures, chi, errors) for p in service.plan.positions]
     )
+
+
+def design_times(p: Position, fs: float) -> tuple[np.ndarray, np.ndarray]:
+    """The design's sample times of position `p` (s) and their weights: every
+    THIN-th sample of a turning position, weighted by the samples it stands for
+    (the sums over a turn of the degree ≤ 3 features are trigonometric polynomials
+    of low order, which the thinned grid sums alike); a static position's one row."""
+    t = sample_times(p, fs)
+    if p.kind == "static" or t.shape[0] <= MAX_ROWS:
+        return t, np.ones(t.shape[0])
+    step = int(np.ceil(t.shape[0] / MAX_ROWS))
+    w = np.full(t[::step].shape[0], float(step))
+    w[-1] = t.shape[0] - step * (w.shape[0] - 1)
+    return t[::step], w
 
 
 def logs_table_angle(service: ServiceFile) -> bool:
@@ -106,7 +121,7 @@ def plan_design(
     weight = [
         np.full(1, float(max(1, round(p.duration * fs))))
         if p.kind == "static"
-        else np.ones(sample_times(p, fs).shape[0])
+        else design_times(p, fs)[1]
         for p in service.plan.positions
     ]
     position = np.concatenate([np.full(w.shape[0], k) for k, w in enumerate(weight)])

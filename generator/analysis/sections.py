@@ -5,16 +5,19 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from strapcal import results as R
 from strapcal.analysis.allan import NoiseCurve, noise_vs_averaging_time
 from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors, mean_sigmas
 from strapcal.analysis.canonical.method import CanonicalResult, canonical_calibration
+from strapcal.analysis.canonical.model_bias import model_bias
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
 from strapcal.analysis.plan_design import rate_immune
 from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import parameter_units
+from strapcal.fit.channels import ChannelFit
 from strapcal.fit.collect import Collected
 from strapcal.model.physical import angle_deviation
 from strapcal.service import Channel, ServiceFile
@@ -59,21 +62,33 @@ def noise_section(service: ServiceFile, curve: NoiseCurve) -> R.Noise:
 
 
 def position_mean_sigmas(
-    service: ServiceFile, curve: NoiseCurve, subset: CanonicalSubset
+    service: ServiceFile,
+    curve: NoiseCurve,
+    subset: CanonicalSubset,
+    bias: Mapping[str, float] | None = None,
 ) -> dict[str, np.ndarray]:
     """1σ of each canonical position's mean (C,), reading units: the noise curve at its
-    dwell and, in quadrature, the datasheet bias instability, which a dwell short of
-    its correlation time sees as an offset (the Allan deviation at the dwell misses it)."""
-    bias = np.array([ch.bias_instability / abs(ch.scale) for ch in service.device.channels])
-    return {name: np.hypot(sigma, bias) for name, sigma in mean_sigmas(curve, subset).items()}
+    dwell and, in quadrature, the bias instability, which a dwell short of its
+    correlation time sees as an offset (the Allan deviation at the dwell misses it):
+    `bias` channel → σ (reading units; the regression's, the larger of data and
+    datasheet, with the quantisation floor), else the datasheet's."""
+    got = dict(bias or {})
+    b = np.array(
+        [got.get(ch.id, ch.bias_instability / abs(ch.scale)) for ch in service.device.channels]
+    )
+    return {name: np.hypot(sigma, b) for name, sigma in mean_sigmas(curve, subset).items()}
 
 
 def run_canonical(
-    service: ServiceFile, data: Collected, curve: NoiseCurve
-) -> tuple[CanonicalResult, CanonicalErrors] | StrapcalError:
-    """The canonical calibration on the same position means, and its error budget;
-    the error naming the missing positions when the plan lacks the canonical subset
-    (the regression does not need it)."""
+    service: ServiceFile,
+    data: Collected,
+    curve: NoiseCurve,
+    fits: Sequence[ChannelFit] = (),
+) -> tuple[CanonicalResult, CanonicalErrors, dict[str, dict[str, float]]] | StrapcalError:
+    """The canonical calibration on the same position means, its error budget under
+    the stand-error model and its model bias from the regression `fits`
+    (strapcal.analysis.canonical.model_bias); the error naming the missing positions
+    when the plan lacks the canonical subset (the regression does not need it)."""
     needs_turning = any(c.kind == "gyro" for c in service.device.channels)
     try:
         subset = find_canonical(
@@ -91,10 +106,12 @@ def run_canonical(
         rate_immune(service).stand,
         subset,
         result,
-        position_mean_sigmas(service, curve, subset),
+        position_mean_sigmas(service, curve, subset, {f.channel: f.position_bias for f in fits}),
+        angle_errors=service.stand.error_model,  # type: ignore[arg-type]
         rates_used=rates,
     )
-    return result, errors
+    bias = model_bias(service, data, fits, subset, rates) if fits else {}
+    return result, errors, bias
 
 
 def _near_nominal(channel: Channel, name: str, value: float) -> float:
@@ -106,22 +123,28 @@ def _near_nominal(channel: Channel, name: str, value: float) -> float:
 
 
 def canonical_section(
-    service: ServiceFile, result: CanonicalResult, errors: CanonicalErrors
+    service: ServiceFile,
+    result: CanonicalResult,
+    errors: CanonicalErrors,
+    bias: Mapping[str, Mapping[str, float]] | None = None,
 ) -> R.Canonical:
-    """The results-file form of the canonical method."""
+    """The results-file form of the canonical method; `bias` channel → parameter →
+    the formulas' model bias (its unit), combined into σ_total (GUM 6.3.1)."""
     channels = []
     for ch, err in zip(result.channels, errors.channels):
         channel = service.device.channel(ch.channel)
         units = parameter_units(channel.kind)
+        mb = (bias or {}).get(ch.channel, {})
         params = tuple(
             R.CanonicalParameter(
                 p.name,
                 _near_nominal(channel, p.name, p.value),
                 float(p.sigma_noise),
                 float(p.sigma_stand),
-                float(p.sigma_total),
+                float(np.hypot(p.sigma_total, mb.get(p.name, 0.0))),
                 units.get(p.name, ""),
                 tuple(float(p.sigma_by_stand[n]) for n in R.STAND_PARAMETERS),
+                float(mb.get(p.name, 0.0)),
             )
             for p in err.physical
         )

@@ -8,7 +8,7 @@ import argparse
 import csv
 from typing import IO
 
-from strapcal.analysis.montecarlo.report import MonteCarloReport
+from strapcal.analysis.montecarlo.report import MonteCarloReport, bias_limit, spread_band
 from strapcal.cli.command import command
 from strapcal.cli.text_table import short, text_table
 from strapcal.errors import StrapcalError
@@ -23,6 +23,9 @@ MC_COLUMNS = (
     "empirical",
     "predicted",
     "ratio",
+    "bias_ratio",
+    "coverage_3sigma",
+    "passed",
 )
 
 
@@ -39,26 +42,38 @@ def montecarlo_rows(report: MonteCarloReport) -> list[list[str]]:
             short(r.empirical),
             short(r.predicted),
             f"{r.ratio:.3f}",
+            f"{r.bias_ratio:+.3f}",
+            f"{100 * r.coverage:.1f}%",
+            "yes" if r.passed else "NO",
         ]
         for r in report.rows
     ]
 
 
-def montecarlo_text(report: MonteCarloReport, low: float = 0.85, high: float = 1.15) -> str:
-    """The Monte Carlo table, then the ratios outside [low, high] and the notes.
-    Errors are estimate − truth; β relative (per unit β), angles rad."""
+def montecarlo_text(report: MonteCarloReport) -> str:
+    """The Monte Carlo table, then the parameters that fail and the notes. Errors are
+    estimate − truth; β relative (per unit β), angles rad."""
+    low, high = spread_band(report.runs)
     out = [
         f"Monte Carlo: {report.runs} runs, seed {report.seed}; degrees "
         + ", ".join(f"{c} {d}" for c, d in report.degrees.items()),
-        "spread = std over runs of (estimate − truth); predicted = the 1σ one "
-        "calibration reports; β relative",
+        "spread = std over runs of (estimate − truth); predicted = RMS of the 1σ each "
+        "run's results file prints; β relative; coverage = runs whose truth lies within "
+        "their printed 3σ",
+        f"rule: a parameter passes when spread/σ lies in [{low:.3f}, {high:.3f}] (χ² band, "
+        f"{report.runs} runs) and |bias|/σ ≤ {bias_limit(report.runs):.2f}",
         text_table(MC_COLUMNS, montecarlo_rows(report)),
     ]
-    off = [r for r in report.rows if not low <= r.ratio <= high]
+    off = [r for r in report.rows if not r.passed]
     out.append(
-        f"{len(off)} of {len(report.rows)} ratios outside [{low:g}, {high:g}]"
+        f"{len(off)} of {len(report.rows)} parameters fail"
         + (
-            ": " + ", ".join(f"{r.method} {r.channel} {r.parameter} {r.ratio:.2f}" for r in off)
+            ": "
+            + ", ".join(
+                f"{r.method} {r.channel} {r.parameter} (spread/σ {r.ratio:.2f}, "
+                f"bias/σ {r.bias_ratio:+.2f})"
+                for r in off
+            )
             if off
             else ""
         )
@@ -83,6 +98,9 @@ def write_montecarlo_csv(report: MonteCarloReport, fh: IO[str]) -> None:
                 repr(r.empirical),
                 repr(r.predicted),
                 repr(r.ratio),
+                repr(r.bias_ratio),
+                repr(r.coverage),
+                "true" if r.passed else "false",
             ]
         )
 

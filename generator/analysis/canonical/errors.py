@@ -19,9 +19,10 @@ Eq. (17) solves (δK)² = [E − H²P_K²]⁻¹·[(H²K_R² + H_R²)δR² + δN�
   negative (f(Ȳ(s), s) ≡ p for exact positions) and is not added a second time —
   `test_canonical_errors` checks that identity and the whole budget by Monte Carlo.
 
-Global stand errors (g, Ω_E, Ω_c relative, φ, χ) are common to all positions; the
-table-angle errors are independent per position ("per-position", the paper's
-element-wise squares) or one common offset ("common").
+The site's stand errors (g, Ω_E, φ) are common to all positions; the table's (Ω_c
+relative, ψI, ψM, ψO, χ) act as the stand-error model says
+(strapcal.service.stand_model): independent per position ("per-position", the
+paper's element-wise squares), one common offset ("common"), or both.
 
 The derivatives (H, J, ∂Ȳ/∂s) are built in `strapcal.analysis.canonical.derivatives`.
 """
@@ -51,9 +52,9 @@ from strapcal.analysis.canonical.positions import CanonicalSubset
 from strapcal.errors import StrapcalError
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import Device, Stand, StandAccuracy
+from strapcal.service.stand_model import variance_split
 
-_ANGLES = ("psi_i", "psi_m", "psi_o")
-AngleErrors = Literal["per-position", "common"]
+AngleErrors = Literal["per-position", "common", "both"]
 
 
 @dataclass(frozen=True)
@@ -109,10 +110,12 @@ def _budget(
 ) -> tuple[np.ndarray, np.ndarray]:
     """σ_noise (m,) and σ per stand parameter (m, 8) for parameters p = H·Ȳ (eq. 16)."""
     noise = np.sqrt((H**2) @ (sigma**2))
-    stand = np.abs(H @ G) * delta
-    if angles == "per-position":
-        k = [STAND_PARAMETERS.index(a) for a in _ANGLES]
-        stand[:, k] = np.sqrt((H**2) @ (G[:, k] ** 2)) * delta[k]
+    # The stand-error model (strapcal.service.stand_model): a common offset moves every
+    # mean together, H·G; independent per-position errors add as H²·G².
+    split = np.array([variance_split(angles, n) for n in STAND_PARAMETERS])
+    common = (H @ G) ** 2 * split[:, 0]
+    own = ((H**2) @ (G**2)) * split[:, 1]
+    stand = np.sqrt(common + own) * delta
     return noise, stand
 
 

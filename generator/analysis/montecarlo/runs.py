@@ -117,7 +117,7 @@ def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> RunEstim
     common, own = draw_stand_errors(ctx.service, stand_seq)
     truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own)
     raw = simulated_raw(ctx.service, truth, sim_seed)
-    results = calibrate(ctx.service, raw, quiet=True, notes=[], specs=ctx.specs)
+    results = calibrate(ctx.service, raw, True, [], ctx.specs, with_budget=False)
     values, sigmas = printed(results)
     if ctx.subset is None:
         values["canonical"], sigmas["canonical"] = {}, {}
