@@ -135,17 +135,18 @@ def test_stand_budget_matches_monte_carlo() -> None:
     draws = 500
     samples = {label: np.empty((5, draws)) for label in NAME}
     for d in range(draws):
+        # The "per-position" stand model: the site's errors are one for the run, the
+        # table's (rate, angles, χ) independent at every position.
         glob = dict(
             zip(
-                ("g", "earth_rate", "rate", "latitude", "chi"),
-                rng.standard_normal(5) * [ACC.g, ACC.earth_rate, ACC.rate, ACC.latitude, ACC.chi],
+                ("g", "earth_rate", "latitude"),
+                rng.standard_normal(3) * [ACC.g, ACC.earth_rate, ACC.latitude],
             )
         )
+        table = ("rate", "chi", "psi_i", "psi_m", "psi_o")
+        acc = [ACC.rate, ACC.chi, ACC.psi_i, ACC.psi_i, ACC.psi_i]
         errs = [
-            StandErrors(
-                **glob, **dict(zip(("psi_i", "psi_m", "psi_o"), rng.standard_normal(3) * ACC.psi_i))
-            )
-            for _ in CANON
+            StandErrors(**glob, **dict(zip(table, rng.standard_normal(5) * acc))) for _ in CANON
         ]
         for label, v in _true_means(errs).items():
             samples[label][:, d] = v

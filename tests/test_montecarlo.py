@@ -67,14 +67,17 @@ def test_in_memory_run_equals_the_file_pipeline(tmp_path: Path) -> None:
         assert mem.realised_rate == pytest.approx(disk.realised_rate, rel=1e-12)
 
 
+def _at_first_position(service, seq) -> list[float]:  # type: ignore[no-untyped-def]
+    common, own = draw_stand_errors(service, seq)
+    first = own[service.plan.positions[0].name]
+    return [getattr(common, n) + getattr(first, n) for n in STAND_PARAMETERS]
+
+
 def test_stand_error_draws_follow_the_accuracy() -> None:
+    """Common ⊕ per-position ("both"): one position's total error is N(0, δs²)."""
     service, _ = example("bib")
-    draws = np.array(
-        [
-            [getattr(draw_stand_errors(service, s), n) for n in STAND_PARAMETERS]
-            for _, s in run_seeds(11, 2000)
-        ]
-    )
+    assert service.stand.error_model == "both"
+    draws = np.array([_at_first_position(service, s) for _, s in run_seeds(11, 2000)])
     acc = np.array([getattr(service.stand.accuracy, n) for n in STAND_PARAMETERS])
     assert np.all(np.abs(draws.mean(axis=0)) < 4 * acc / np.sqrt(2000))
     np.testing.assert_allclose(draws.std(axis=0), acc, rtol=0.08)
@@ -105,17 +108,16 @@ def test_parallel_map_keeps_item_order() -> None:
     assert list(parallel_map(_square, 2, [3], jobs=2)) == [18]
 
 
-def test_report_does_not_depend_on_jobs_and_matches_its_prediction() -> None:
-    """16 runs, white noise, a ψM accuracy of 3e-5 rad (6″) as the only stand error:
-    jobs 1 and 2 give the same report, the drawn ψM error is felt, and every ratio
-    of spread to predicted σ lies within sampling error (σ of a ratio ≈ 1/√32 = 18 %;
-    bounds at about ±3.3σ)."""
+def test_report_does_not_depend_on_jobs() -> None:
+    """6 runs, white noise, a ψM accuracy of 3e-5 rad (6″) as the only stand error:
+    jobs 1 and 2 give the same report, and the drawn ψM error is felt. (The spread
+    against the printed σ: tests/test_uncertainty.py.)"""
     service, truth, specs = small_case()
     service = dataclasses.replace(
         service, stand=dataclasses.replace(service.stand, accuracy=StandAccuracy(psi_m=3e-5))
     )
-    one = run_montecarlo(service, truth, 16, 9, jobs=1, specs=specs)
-    two = run_montecarlo(service, truth, 16, 9, jobs=2, specs=specs)
+    one = run_montecarlo(service, truth, 6, 9, jobs=1, specs=specs)
+    two = run_montecarlo(service, truth, 6, 9, jobs=2, specs=specs)
     assert one.rows == two.rows
     for method in one.errors:
         for ch in one.errors[method]:
@@ -126,8 +128,6 @@ def test_report_does_not_depend_on_jobs_and_matches_its_prediction() -> None:
     )
     assert row.empirical > 100 * 4.5e-8  # the white-noise part alone is 4.5e-8
     assert len(one.rows) == 6 * 7 + 3 * 4 + 3 * 7
-    off = [(r.method, r.channel, r.parameter, r.ratio) for r in one.rows if not 0.4 < r.ratio < 1.7]
-    assert not off, off
 
 
 def test_too_few_runs_is_a_user_error() -> None:

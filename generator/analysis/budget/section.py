@@ -50,6 +50,14 @@ def _estimated(fit: R.ChannelFit) -> np.ndarray:
     return np.array(out)
 
 
+def _mean_noise(curve: NoiseCurve, ids: list[str], fits: Sequence[Fit], channel: str) -> float:
+    """σ of a position mean at the averaging time (reading units): the Allan deviation
+    (undefined for constant readings: 0) ⊕ the quantisation floor that stays put."""
+    adev = float(curve.adev_at[ids.index(channel)])
+    q = next((f.quantisation for f in fits if f.channel == channel), 0.0)
+    return float(np.hypot(adev if np.isfinite(adev) else 0.0, q))
+
+
 def budget_section(
     service: ServiceFile,
     fits: Sequence[Fit],
@@ -83,6 +91,6 @@ def budget_section(
         rate_immune(service),
         channel_params={c.channel: _estimated(c) for c in measured},
         channel_sigma={c.channel: sigmas_from_errors(params, c.channel) for c in measured},
-        noise_sigma_mean={c.channel: float(curve.adev_at[ids.index(c.channel)]) for c in measured},
+        noise_sigma_mean={c.channel: _mean_noise(curve, ids, fits, c.channel) for c in measured},
     )
     return R.Budget(tuple(entries), tuple(params), tuple(stand_requirements(service, analyses)))
