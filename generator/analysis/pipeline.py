@@ -55,7 +55,8 @@ def calibrate(
     specs = list(specs) if specs is not None else specs_from_service(service)
     data = collect(service, raw, specs, quiet)
     bar = Progress("fitting", 3, quiet)
-    fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path)
+    static = [p.name for p in service.plan.positions if p.kind == "static"]
+    fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path, static)
     # Every σ from here on is the combined one (strapcal.analysis.uncertainty).
     fits, found = combine(service, data, fits, specs, notes)
     bar.step()

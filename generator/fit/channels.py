@@ -8,7 +8,7 @@ differences, and a per-position residual summary with outlier flags.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -157,10 +157,15 @@ def fit_stream(
 
 
 def fit_channels(
-    acc: Accumulator, specs: Sequence[ChannelSpec], cv_folds: int = 0, source: str = ""
+    acc: Accumulator,
+    specs: Sequence[ChannelSpec],
+    cv_folds: int = 0,
+    source: str = "",
+    static: Collection[str] = (),
 ) -> list[ChannelFit]:
     """Fit each channel (specs in the column order of N) from the accumulator.
-    `source` (the service file) names the file in error messages."""
+    `source` (the service file) names the file in error messages; the white noise
+    comes from the `static` positions' first differences where there are any."""
     if len(specs) != acc.n_channels:
         raise ValueError(f"{len(specs)} channel specs for {acc.n_channels} channels")
     if acc.n_samples == 0:
@@ -168,7 +173,8 @@ def fit_channels(
     candidates = {i: {d: s.features(d) for d in s.degrees()} for i, s in enumerate(specs)}
     total = acc.stats()
     table = cross_validate(acc, candidates, cv_folds, source, total)
-    return [_fit_one(acc, total, i, spec, table[i], source) for i, spec in enumerate(specs)]
+    static = frozenset(static)
+    return [_fit_one(acc, total, i, spec, table[i], source, static) for i, spec in enumerate(specs)]
 
 
 def _pick_degree(
@@ -193,13 +199,14 @@ def _fit_one(
     spec: ChannelSpec,
     scores: list[DegreeScore],
     source: str,
+    static: frozenset[str] = frozenset(),
 ) -> ChannelFit:
     where = f"channel {spec.channel}"
     degree, how = _pick_degree(spec, scores, source, where)
     feats = spec.features(degree)
     cols = acc.columns(feats)
     res = solve_channel(total, cols, feats, index, source, where)  # Eq. 18
-    noise = noise_sigma(acc, index)
+    noise = noise_sigma(acc, index, static)
     # The noise comes from the data (first differences), never from the misfit: the
     # residual also holds stand errors and model error, which are counted apart.
     # Without any pair of samples only the residual is left to stand for it.

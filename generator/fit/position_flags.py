@@ -3,6 +3,7 @@ estimate from first differences (reading units throughout)."""
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,11 +26,16 @@ class PositionResidual:
     floor: float = 0.0  # rounding floor of a residual, reading units
 
 
-def noise_sigma(acc: Accumulator, channel: int) -> float:
+def noise_sigma(acc: Accumulator, channel: int, static: Collection[str] = ()) -> float:
     """White-noise std per sample of `channel` (reading units) from the
-    within-position first differences: √(Σ(ΔN)²/(2·Σ(n−1))); NaN without pairs."""
-    sq = sum(acc.position(p).diff_sq[channel] for p in acc.positions)
-    pairs = sum(acc.position(p).n_diff for p in acc.positions)
+    within-position first differences: √(Σ(ΔN)²/(2·Σ(n−1))); NaN without pairs.
+    Over the `static` positions where there are any: a turning position's readings
+    change from sample to sample with the signal itself."""
+    names = [p for p in acc.positions if p in static and acc.position(p).n_diff] or list(
+        acc.positions
+    )
+    sq = sum(acc.position(p).diff_sq[channel] for p in names)
+    pairs = sum(acc.position(p).n_diff for p in names)
     return float(np.sqrt(sq / (2.0 * pairs))) if pairs else float("nan")
 
 

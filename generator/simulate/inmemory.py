@@ -119,7 +119,8 @@ def fit_in_memory(
     specs = list(specs) if specs is not None else specs_from_service(service)
     raw = simulated_raw(service, truth, seed, noise=noise, quantise=quantise)
     data = collect(service, raw, specs, quiet=True)
-    fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path)
+    static = [p.name for p in service.plan.positions if p.kind == "static"]
+    fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path, static)
     return InMemoryRun(fits, data.means, data.realised_rate, data)
 
 
