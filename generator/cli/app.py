@@ -154,7 +154,7 @@ def _register_all() -> None:
     from strapcal.cli import montecarlo  # noqa: F401
 
     # isort: split
-    from strapcal.cli import budget, codegen, render  # noqa: F401
+    from strapcal.cli import budget, codegen, render, segment  # noqa: F401
 
 
 def build_parser() -> argparse.ArgumentParser:
