@@ -23,7 +23,7 @@ def combined_parts(fit: ChannelFit, nominal: tuple[float, float]) -> dict[str, n
     (PARAMETERS[kind] order, then the paper angles where defined; β relative, others
     SI); `nominal` the channel's nominal (α_X0, α_Z0), rad."""
     lin = [fit.features.index(n) for n in CANONICAL_FEATURES]
-    _, J = physical_jacobian(fit.kind, fit.coefficients[lin], nominal)
+    _, J = physical_jacobian(fit.kind, fit.coefficients[lin], nominal, paper=True)
     total = fit.covariance
     noise = fit.noise_covariance if fit.noise_covariance is not None else total
     bias = fit.correlated_covariance if fit.correlated_covariance is not None else 0.0 * total

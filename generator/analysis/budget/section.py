@@ -82,8 +82,11 @@ def budget_section(
         )
         analyses.append(analysis)
         canon = _canonical_sigma(canonical, fit.channel) if canonical else None
+        # The canonical method and eq. (13) speak the paper's angles: append them here.
+        nominal = (chan.nominal_alpha_x, chan.nominal_alpha_z)
         params += combined_parameter_errors(
-            parameter_errors(analysis, accuracy, canon), combined_parts(fit, (chan.nominal_alpha_x, chan.nominal_alpha_z))
+            parameter_errors(analysis.with_paper_angles(), accuracy, canon),
+            combined_parts(fit, nominal),
         )
     ids = [c.id for c in service.device.channels]
     measured = [c for c in chans if c.kind in ("accelerometer", "gyro")]

@@ -22,6 +22,7 @@ are not whole turns it is the only right one. A static position needs one time.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from os import PathLike
@@ -92,12 +93,17 @@ _SLOT = {
 
 def sigmas_from_errors(errors: Sequence[ParameterErrors], channel_id: str) -> np.ndarray:
     """The 1σ of a channel's parameters (CHANNEL_PARAMETERS order; β relative, others
-    SI) from its ParameterErrors: the combined σ_total, an accelerometer's
+    SI) from its ParameterErrors: the combined σ_total (noise ⊕ bias instability ⊕
+    stand where it is not set), an accelerometer's
     rate_cross_1..3 in the τ, ρ, ε slots; a parameter not listed is 0."""
     out = np.zeros(len(CHANNEL_PARAMETERS))
     for e in errors:
         if e.channel == channel_id and e.parameter in _SLOT:
-            out[_SLOT[e.parameter]] = e.sigma_total
+            # GUM 5.1.2: noise ⊕ bias instability ⊕ stand where no total is recorded
+            total = e.sigma_total or math.hypot(
+                e.sigma_noise, e.sigma_bias_instability, e.sigma_stand
+            )
+            out[_SLOT[e.parameter]] = total
     return out
 
 

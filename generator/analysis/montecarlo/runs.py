@@ -15,12 +15,19 @@ from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import linear_part
 from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
 from strapcal.model.kinematics import StandErrors
-from strapcal.model.physical import NAMES
+from strapcal.model.physical import NAMES, PAPER_ANGLES
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.stand_model import variance_split
 from strapcal.simulate.inmemory import fit_in_memory, fixed_degree, simulated_raw
 from strapcal.simulate.truth import Truth
+
+
+def printed_names(kind: str) -> tuple[str, ...]:
+    """The parameters a results file may print for a channel of `kind`: the view about
+    the nominal axis (NAMES), then the paper's alpha_x, alpha_z (printed where defined,
+    by both methods; the canonical method has no delta_1, delta_2)."""
+    return NAMES[kind] + PAPER_ANGLES
 
 
 @dataclass(frozen=True)
@@ -37,7 +44,7 @@ class Context:
 @dataclass(frozen=True)
 class RunEstimates:
     """One run's estimates and the σ its results file prints: method → channel →
-    parameter values / 1σ (NAMES order; SI, β SI per reading unit and its σ relative;
+    parameter values / 1σ (`printed_names` order; SI, β SI per reading unit and its σ relative;
     NaN where a method does not estimate the parameter)."""
 
     values: dict[str, dict[str, np.ndarray]]
@@ -83,8 +90,8 @@ def linear_row(fit: ChannelFit) -> tuple[np.ndarray, np.ndarray]:
 
 
 def printed(results: R.Results) -> tuple[dict[str, dict], dict[str, dict]]:
-    """The values and the 1σ a results file prints, method → channel → (P,) in NAMES
-    order (β's σ relative; NaN where the method has no such parameter)."""
+    """The values and the 1σ a results file prints, method → channel → (P,) in
+    `printed_names` order (β's σ relative; NaN where the method has no such parameter)."""
     values: dict[str, dict] = {"regression": {}, "canonical": {}}
     sigmas: dict[str, dict] = {"regression": {}, "canonical": {}}
     for f in results.fits:
@@ -101,8 +108,9 @@ def printed(results: R.Results) -> tuple[dict[str, dict], dict[str, dict]]:
 
 
 def _arrays(kind: str, got: dict[str, tuple[float, float]]) -> tuple[np.ndarray, np.ndarray]:
-    v = np.array([got.get(n, (np.nan, np.nan))[0] for n in NAMES[kind]], dtype=float)
-    s = np.array([got.get(n, (np.nan, np.nan))[1] for n in NAMES[kind]], dtype=float)
+    names = printed_names(kind)
+    v = np.array([got.get(n, (np.nan, np.nan))[0] for n in names], dtype=float)
+    s = np.array([got.get(n, (np.nan, np.nan))[1] for n in names], dtype=float)
     b = NAMES[kind].index("beta")
     s[b] /= abs(v[b])
     return v, s
