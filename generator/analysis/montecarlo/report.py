@@ -14,24 +14,17 @@ from strapcal.analysis.montecarlo.runs import (
     RunEstimates,
     make_context,
     one_run,
-    printed_names,
     run_seeds,
 )
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import ChannelSpec
-from strapcal.model.physical import (
-    NAMES,
-    PAPER_ANGLES,
-    angle_deviation,
-    k_row_from_physical,
-    paper_angles,
-    physical_values,
-)
+from strapcal.model.physical import NAMES, angle_deviation, k_row_from_physical, physical_values
 from strapcal.service import ServiceFile
 from strapcal.simulate.forward import TrueChannel
 from strapcal.simulate.truth import Truth
 
 METHODS: tuple[str, ...] = ("regression", "canonical")
+_ANGLES = ("alpha_x", "alpha_z")
 
 
 @dataclass(frozen=True)
@@ -92,27 +85,22 @@ class MonteCarloReport:
 
 
 def true_values(kind: str, t: TrueChannel, nominal: tuple[float, float]) -> np.ndarray:
-    """The truth's physical parameters in `printed_names` order (SI): the view about
-    the nominal axis of the truth's exact linear K row (its cross terms are in the frame
-    of its own axis, the view's in the nominal frame), then its paper angles (NaN
-    where they are undefined)."""
+    """The truth's physical parameters in NAMES[kind] order (SI): the view about the
+    nominal axis of the truth's exact linear K row (its cross terms are in the frame
+    of its own axis, the view's in the nominal frame)."""
     names = NAMES[kind]
     cross = t.rate_cross if kind == "accelerometer" else (t.tau, t.rho, t.epsilon)
     params = {"mu": t.mu, "beta": t.beta, "alpha_x": t.alpha_x, "alpha_z": t.alpha_z}
     params.update(zip(names[4:7], cross))
-    k = k_row_from_physical(kind, params)
-    paper = paper_angles(kind, k)
-    angles = paper[0] if paper is not None else (np.nan, np.nan)
-    return np.concatenate([physical_values(kind, k, nominal)[0], angles])
+    return physical_values(kind, k_row_from_physical(kind, params), nominal)[0]
 
 
 def relative_errors(kind: str, values: np.ndarray, truth: np.ndarray) -> np.ndarray:
-    """estimate − truth per parameter (runs, P): β relative, the paper's α_X, α_Z
-    wrapped to ±π."""
+    """estimate − truth per parameter (runs, P): β relative, angles wrapped to ±π."""
     err = np.asarray(values, dtype=float) - truth
-    names = printed_names(kind)
+    names = NAMES[kind]
     err[..., names.index("beta")] /= abs(truth[names.index("beta")])
-    for a in PAPER_ANGLES:
+    for a in (n for n in _ANGLES if n in names):
         k = names.index(a)
         err[..., k] = [angle_deviation(v, truth[k]) for v in np.atleast_1d(values[..., k])]
     return err
@@ -153,7 +141,7 @@ def _units(ctx: Context) -> dict[str, tuple[str, ...]]:
     from strapcal.analysis.regression_errors import _COMMON_UNITS, _UNITS
 
     return {
-        c.id: tuple({**_COMMON_UNITS, **_UNITS[c.kind]}[n] for n in printed_names(c.kind))
+        c.id: tuple({**_COMMON_UNITS, **_UNITS[c.kind]}[n] for n in NAMES[c.kind])
         for c in ctx.service.device.channels
         if c.kind in NAMES
     }
@@ -187,7 +175,7 @@ def _rows(
         for cid, err in errors[method].items():
             c, t = truths[cid]
             kind, tv = c.kind, true_values(c.kind, t, (c.alpha_x, c.alpha_z))
-            for k, name in enumerate(printed_names(kind)):
+            for k, name in enumerate(NAMES[kind]):
                 e, s = err[:, k], sigmas[method][cid][:, k]
                 if not np.all(np.isfinite(e)):
                     continue  # a parameter this method does not estimate

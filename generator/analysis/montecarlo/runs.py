@@ -14,20 +14,14 @@ from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonica
 from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import linear_part
 from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
+from strapcal.model.angle_views import deltas_from_paper
 from strapcal.model.kinematics import StandErrors
-from strapcal.model.physical import NAMES, PAPER_ANGLES
+from strapcal.model.physical import NAMES
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.stand_model import variance_split
 from strapcal.simulate.inmemory import fit_in_memory, fixed_degree, simulated_raw
 from strapcal.simulate.truth import Truth
-
-
-def printed_names(kind: str) -> tuple[str, ...]:
-    """The parameters a results file may print for a channel of `kind`: the view about
-    the nominal axis (NAMES), then the paper's alpha_x, alpha_z (printed where defined,
-    by both methods; the canonical method has no delta_1, delta_2)."""
-    return NAMES[kind] + PAPER_ANGLES
 
 
 @dataclass(frozen=True)
@@ -44,7 +38,7 @@ class Context:
 @dataclass(frozen=True)
 class RunEstimates:
     """One run's estimates and the σ its results file prints: method → channel →
-    parameter values / 1σ (`printed_names` order; SI, β SI per reading unit and its σ relative;
+    parameter values / 1σ (NAMES order; SI, β SI per reading unit and its σ relative;
     NaN where a method does not estimate the parameter)."""
 
     values: dict[str, dict[str, np.ndarray]]
@@ -90,27 +84,33 @@ def linear_row(fit: ChannelFit) -> tuple[np.ndarray, np.ndarray]:
 
 
 def printed(results: R.Results) -> tuple[dict[str, dict], dict[str, dict]]:
-    """The values and the 1σ a results file prints, method → channel → (P,) in
-    `printed_names` order (β's σ relative; NaN where the method has no such parameter)."""
+    """The values and the 1σ a results file prints, method → channel → (P,) in NAMES
+    order (β's σ relative; NaN where the method has no such parameter)."""
     values: dict[str, dict] = {"regression": {}, "canonical": {}}
     sigmas: dict[str, dict] = {"regression": {}, "canonical": {}}
     for f in results.fits:
         if f.kind in NAMES:
             got = {p.name: (p.value, p.sigma) for p in f.parameters}
             values["regression"][f.channel], sigmas["regression"][f.channel] = _arrays(f.kind, got)
-    kinds = {f.channel: f.kind for f in results.fits}
+    fits = {f.channel: f for f in results.fits}
     for ch in results.canonical.channels if results.canonical else ():
         got = {p.name: (p.value, p.sigma_total) for p in ch.parameters}
-        values["canonical"][ch.channel], sigmas["canonical"][ch.channel] = _arrays(
-            kinds[ch.channel], got
-        )
+        f = fits[ch.channel]
+        if "alpha_x" in got and "alpha_z" in got:
+            # The canonical method prints the paper's angles: compared in the view about
+            # the nominal axis the regression prints (δ1, δ2); NaN where it has no α_X.
+            (ax, sx), (az, sz) = got["alpha_x"], got["alpha_z"]
+            nominal = (f.nominal_alpha_x, f.nominal_alpha_z)
+            d, sd = deltas_from_paper(ax, az, nominal, (sx, sz))
+            if sd is not None:
+                got["delta_1"], got["delta_2"] = (d[0], sd[0]), (d[1], sd[1])
+        values["canonical"][ch.channel], sigmas["canonical"][ch.channel] = _arrays(f.kind, got)
     return values, sigmas
 
 
 def _arrays(kind: str, got: dict[str, tuple[float, float]]) -> tuple[np.ndarray, np.ndarray]:
-    names = printed_names(kind)
-    v = np.array([got.get(n, (np.nan, np.nan))[0] for n in names], dtype=float)
-    s = np.array([got.get(n, (np.nan, np.nan))[1] for n in names], dtype=float)
+    v = np.array([got.get(n, (np.nan, np.nan))[0] for n in NAMES[kind]], dtype=float)
+    s = np.array([got.get(n, (np.nan, np.nan))[1] for n in NAMES[kind]], dtype=float)
     b = NAMES[kind].index("beta")
     s[b] /= abs(v[b])
     return v, s
