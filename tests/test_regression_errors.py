@@ -14,6 +14,7 @@ from strapcal.model.kinematics import StandErrors, input_vectors
 from strapcal.model.physical import (
     angle_deviation,
     k_row_from_physical,
+    paper_angles,
     physical_values,
     view_jacobian,
 )
@@ -241,12 +242,21 @@ def test_stand_propagation_equals_a_direct_experiment(
     dp = p_hat - p_0
     dp[1] /= p_0[1]  # β relative
     dp[2] = angle_deviation(p_hat[2], p_0[2])  # α_X across ±π
-    want = analysis.sensitivity[:, s] * delta
+    want = analysis.sensitivity[:7, s] * delta  # the view about the nominal (then α_X, α_Z)
     # Differencing two physical values resolves nothing below their round-off.
     J = np.abs(view_jacobian(kind, K[:7], nominal)) @ np.abs(K[:7])
     J[1] /= p_0[1]
     floor = 16 * np.finfo(float).eps * (np.abs(np.where(np.arange(7) == 1, 1.0, p_0)) + J)
     assert np.all(np.abs(dp - want) <= 1e-3 * (np.abs(want) + abs(want).max()) + floor)
+    # The paper's (α_X, α_Z) rows, where the axis defines them.
+    assert analysis.parameters[7:] == ("alpha_x", "alpha_z")
+    (ax_hat, az_hat), _ = paper_angles(kind, K_hat[:7])
+    (ax_0, az_0), _ = paper_angles(kind, K[:7])
+    d_paper = np.array([angle_deviation(ax_hat, ax_0), az_hat - az_0])
+    want_paper = analysis.sensitivity[7:, s] * delta
+    # acos and atan2 resolve nothing below a few ulps of their angle (~1e-16 rad).
+    tol = 1e-3 * (np.abs(want_paper) + abs(want_paper).max()) + 32 * np.finfo(float).eps
+    assert np.all(np.abs(d_paper - want_paper) <= tol), (d_paper, want_paper)
 
 
 def test_noise_part_matches_sampled_rows(service: ServiceFile, design: PlanDesign) -> None:
@@ -262,7 +272,7 @@ def test_noise_part_matches_sampled_rows(service: ServiceFile, design: PlanDesig
         p[:, 2] = (p[:, 2] - a.values[2] + np.pi) % (2 * np.pi) - np.pi
         spread = p.std(axis=0)
         spread[1] /= a.values[1]
-        np.testing.assert_allclose(a.sigma_noise, spread, rtol=0.03)
+        np.testing.assert_allclose(a.sigma_noise[:7], spread, rtol=0.03)
 
 
 def test_exact_stand_has_no_stand_part(service: ServiceFile, design: PlanDesign) -> None:
@@ -304,7 +314,7 @@ def test_alpha_x_at_180_degrees_is_regular() -> None:
 @pytest.mark.parametrize(
     "mutate, needle",
     [
-        (lambda f, K, C: (f[1:], K[1:], C[1:, 1:]), "lacks the linear terms"),
+        (lambda f, K, C: (f[7:], K[7:], C[7:, 7:]), "no linear terms"),
         (lambda f, K, C: (f, K[:-1], C), "coefficients"),
         (lambda f, K, C: (f[:-1] + ("w_q^2",), K, C), "malformed"),
         (lambda f, K, C: (f, K * np.nan, C), "finite"),
