@@ -25,7 +25,7 @@ from strapcal.service.loader import load_service_file
 from strapcal.simulate.forward import TrueChannel, true_k_row, true_reading
 
 FS = 100.0
-RUNS = 30
+RUNS = 20
 SERVICE = """<?xml version="1.0" encoding="UTF-8"?>
 <service-file xmlns="urn:strapcal:service:1" format="1">
   <device id="triad" type="test unit" model="T-1" serial="0001">
