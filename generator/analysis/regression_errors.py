@@ -16,7 +16,6 @@ X, its weights and ∂X/∂s come from `strapcal.analysis.plan_design`.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -63,9 +62,9 @@ _COMMON_UNITS = {
 }
 
 
-def parameter_names(kind: str, nominal: tuple[float, float], paper: bool = True) -> tuple[str, ...]:
-    """NAMES[kind], then (with `paper`) the paper's alpha_x, alpha_z where defined."""
-    return NAMES[kind] + (PAPER_ANGLES if paper and paper_view_defined(nominal) else ())
+def parameter_names(kind: str, nominal: tuple[float, float]) -> tuple[str, ...]:
+    """NAMES[kind], then the paper's alpha_x, alpha_z where they are defined."""
+    return NAMES[kind] + (PAPER_ANGLES if paper_view_defined(nominal) else ())
 
 
 def accuracy_vector(accuracy: StandAccuracy) -> np.ndarray:
@@ -112,25 +111,15 @@ def eq19_bound(
 
 
 @dataclass(frozen=True)
-class PaperRows:
-    """The paper's (α_X, α_Z) rows of a channel's analysis, rad, where defined: `values`
-    (2,), `sigma_noise` (2,), `sensitivity` (2, 8), `bound` (2,) as in ChannelErrors."""
-
-    values: np.ndarray
-    sigma_noise: np.ndarray
-    sensitivity: np.ndarray
-    bound: np.ndarray
-
-
-@dataclass(frozen=True)
 class ChannelErrors:
     """Error analysis of one regression channel. Per physical parameter (`parameters`,
     `units`; PARAMETERS[kind], angles about the nominal axis; β relative): `values`
     (β SI per reading unit), `sigma_noise` (P,), `sensitivity` (P, 8) = ∂p/∂s per unit
     of each stand parameter (StandAccuracy units), `bound` (P,) eq. 19. Per
     coefficient: `coefficient_sensitivity` (F, 8), `coefficient_bound` (F,),
-    `feature_rms` (F,). `paper`: the paper's α_X, α_Z rows where they are defined
-    (`with_paper_angles` appends them for the callers that need them)."""
+    `feature_rms` (F,). `parameters` are PARAMETERS[kind] (angles about the nominal
+    axis), then the paper's alpha_x, alpha_z where they are defined (P = 9): the
+    canonical method, eq. (13) and the tolerances speak them."""
 
     channel: str
     kind: str
@@ -143,7 +132,6 @@ class ChannelErrors:
     coefficient_sensitivity: np.ndarray
     coefficient_bound: np.ndarray
     feature_rms: np.ndarray
-    paper: PaperRows | None = None
 
     def stand_contributions(self, accuracy: StandAccuracy) -> np.ndarray:
         """|∂p/∂s|·δs, (P, 8), for the 1σ stand accuracies `accuracy`."""
@@ -152,23 +140,6 @@ class ChannelErrors:
     def sigma_stand(self, accuracy: StandAccuracy) -> np.ndarray:
         """The root-sum-square of the stand contributions, (P,)."""
         return np.linalg.norm(self.stand_contributions(accuracy), axis=1)
-
-    def with_paper_angles(self) -> ChannelErrors:
-        """This analysis with the paper's alpha_x, alpha_z appended as parameters
-        (P = 9) where they are defined; unchanged where they are not."""
-        if self.paper is None:
-            return self
-        p = self.paper
-        return dataclasses.replace(
-            self,
-            parameters=self.parameters + PAPER_ANGLES,
-            units=self.units + ("rad", "rad"),
-            values=np.concatenate([self.values, p.values]),
-            sigma_noise=np.concatenate([self.sigma_noise, p.sigma_noise]),
-            sensitivity=np.vstack([self.sensitivity, p.sensitivity]),
-            bound=np.concatenate([self.bound, p.bound]),
-            paper=None,
-        )
 
 
 def _parsed(
@@ -191,16 +162,10 @@ def _parsed(
     return feats, K, C
 
 
-def _linear_index(
-    feats: tuple[Feature, ...], where: str, dropped: Sequence[str] = ()
-) -> np.ndarray:
+def _linear_index(feats: tuple[Feature, ...], where: str) -> np.ndarray:
     """S (7, F): the linear sub-row is S·K; a linear term the channel model drops
-    (held at 0, `dropped`) is a zero row, any other missing one an error."""
+    (held at 0) is a zero row."""
     names = [f.name for f in feats]
-    gone = {parse_feature(t).name for t in dropped}
-    missing = [n for n in CANONICAL_FEATURES if n not in names and n not in gone]
-    if missing:
-        raise StrapcalError("", where, f"the row lacks the linear terms {missing}")
     S = np.zeros((len(CANONICAL_FEATURES), len(names)))
     for i, n in enumerate(CANONICAL_FEATURES):
         if n in names:
@@ -231,34 +196,21 @@ def channel_errors(
         feats, K, C = _parsed(features, coefficients, covariance, where)
         if any(f.exponents[6] for f in feats) and design.R.shape[1] < 8:
             raise StrapcalError("", where, "temperature terms need a design with T")
-        lin = _linear_index(feats, where, service.model.for_channel(ch.id).drop)
+        lin = _linear_index(feats, where)
         nominal = (ch.alpha_x, ch.alpha_z)
         values, J = physical_jacobian(ch.kind, lin @ K, nominal, paper=True)
         dK = coefficient_sensitivity(design, feats, K, where)
         b_coef, R_rms = eq19_bound(evaluate(feats, design.R), design.weight, K, float(residual_rms))
     except StrapcalError as exc:
         raise StrapcalError(service.path, where, exc.reason) from None
-    units = tuple({**_COMMON_UNITS, **_UNITS[ch.kind]}[n] for n in NAMES[ch.kind])
+    names = parameter_names(ch.kind, nominal)
+    units = tuple({**_COMMON_UNITS, **_UNITS[ch.kind]}[n] for n in names)
     # Delta method: Cov_p = J·Cov_K·Jᵀ over the linear sub-row.
     sigma_noise = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, lin @ C @ lin.T, J), 0.0))
     # Eq. 19 for p: the worst case of the coefficient bounds, Σ_j |∂p/∂K_j|·b_j.
     bound = np.abs(J) @ (lin @ b_coef)
-    sens = J @ (lin @ dK)
-    n = len(NAMES[ch.kind])  # the rows past n are the paper's angles, where defined
-    paper = PaperRows(values[n:], sigma_noise[n:], sens[n:], bound[n:]) if len(values) > n else None
     return ChannelErrors(
-        ch.id,
-        ch.kind,
-        NAMES[ch.kind],
-        units,
-        values[:n],
-        sigma_noise[:n],
-        sens[:n],
-        bound[:n],
-        dK,
-        b_coef,
-        R_rms,
-        paper,
+        ch.id, ch.kind, names, units, values, sigma_noise, J @ (lin @ dK), bound, dK, b_coef, R_rms
     )
 
 

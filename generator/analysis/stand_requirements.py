@@ -79,7 +79,6 @@ def _toleranced(service: ServiceFile, analyses: Sequence[ChannelErrors]) -> list
     """Every tolerance of the device matched to its channel's analysis."""
     out = []
     for a in analyses:
-        a = a.with_paper_angles()  # a tolerance may name the paper's alpha_x, alpha_z
         ch = service.device.channel(a.channel)
         for tol in ch.tolerances:
             if tol.parameter not in a.parameters:

@@ -85,7 +85,7 @@ def budget_section(
         # The canonical method and eq. (13) speak the paper's angles: append them here.
         nominal = (chan.nominal_alpha_x, chan.nominal_alpha_z)
         params += combined_parameter_errors(
-            parameter_errors(analysis.with_paper_angles(), accuracy, canon),
+            parameter_errors(analysis, accuracy, canon),
             combined_parts(fit, nominal),
         )
     ids = [c.id for c in service.device.channels]
