@@ -73,7 +73,7 @@ def accuracy_vector(accuracy: StandAccuracy) -> np.ndarray:
 
 
 def physical_jacobian(
-    kind: str, k_linear: Sequence[float], nominal: tuple[float, float], *, paper: bool = False
+    kind: str, k_linear: ArrayLike, nominal: tuple[float, float], *, paper: bool = False
 ) -> tuple[np.ndarray, np.ndarray]:
     """Physical parameters (PARAMETERS[kind]; β SI per reading unit) of a linear K row
     over CANONICAL_FEATURES and J = ∂p/∂K (P, 7), the exact Jacobian of the delta

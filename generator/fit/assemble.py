@@ -92,11 +92,11 @@ def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...
         names, values, sigmas = temperature_view(fit)
     else:
         k, cov = linear_part(fit)
-        nominal = (ch.alpha_x, ch.alpha_z)
-        view = physical_view(ch.kind, k, cov, nominal=nominal, channel=ch.id)
+        axis = (ch.alpha_x, ch.alpha_z)
+        view = physical_view(ch.kind, k, cov, nominal=axis, channel=ch.id)
         names, values, sigmas = view.names, view.values, view.sigmas or ()
         # The paper's (α_X, α_Z) as a second view, where eq. (7) defines them.
-        paper = paper_angles(ch.kind, k, cov) if paper_view_defined(nominal) else None
+        paper = paper_angles(ch.kind, k, cov) if paper_view_defined(axis) else None
         if paper is not None and paper[1] is not None:
             names, values = (*names, *PAPER_ANGLES), (*values, *paper[0])
             sigmas = (*sigmas, *paper[1])
