@@ -73,19 +73,21 @@ def accuracy_vector(accuracy: StandAccuracy) -> np.ndarray:
 
 
 def physical_jacobian(
-    kind: str, k_linear: Sequence[float], nominal: tuple[float, float]
+    kind: str, k_linear: ArrayLike, nominal: tuple[float, float], *, paper: bool = False
 ) -> tuple[np.ndarray, np.ndarray]:
     """Physical parameters (PARAMETERS[kind]; β SI per reading unit) of a linear K row
     over CANONICAL_FEATURES and J = ∂p/∂K (P, 7), the exact Jacobian of the delta
     method (strapcal.model.physical), its β row relative (∂β/∂K / β, so σ_β comes out
-    relative like the tolerance); angles about the nominal axis `nominal` (rad)."""
+    relative like the tolerance); angles about the nominal axis `nominal` (rad).
+    `paper` appends the paper's alpha_x, alpha_z rows where they are defined (P = 9),
+    for the callers that compare with the canonical method or hold tolerances on them."""
     view = physical_view(kind, np.asarray(k_linear, dtype=float), nominal=nominal)
     J = view_jacobian(kind, np.asarray(k_linear, dtype=float), nominal)
     values = np.array(view.values)
-    if paper_view_defined(nominal):  # the paper's angles as two more rows
-        paper, J_paper = paper_jacobian(kind, np.asarray(k_linear, dtype=float))
-        paper[0] = nominal[0] + angle_deviation(paper[0], nominal[0])
-        values, J = np.concatenate([values, paper]), np.vstack([J, J_paper])
+    if paper and paper_view_defined(nominal):  # the paper's angles as two more rows
+        paper_values, J_paper = paper_jacobian(kind, np.asarray(k_linear, dtype=float))
+        paper_values[0] = nominal[0] + angle_deviation(paper_values[0], nominal[0])
+        values, J = np.concatenate([values, paper_values]), np.vstack([J, J_paper])
     b = PARAMETERS[kind].index("beta")
     J[b] /= values[b]
     return values, J
@@ -111,10 +113,13 @@ def eq19_bound(
 @dataclass(frozen=True)
 class ChannelErrors:
     """Error analysis of one regression channel. Per physical parameter (`parameters`,
-    `units`; β relative): `values` (β SI per reading unit), `sigma_noise` (P,),
-    `sensitivity` (P, 8) = ∂p/∂s per unit of each stand parameter (StandAccuracy
-    units), `bound` (P,) eq. 19. Per coefficient: `coefficient_sensitivity` (F, 8),
-    `coefficient_bound` (F,), `feature_rms` (F,)."""
+    `units`; PARAMETERS[kind], angles about the nominal axis; β relative): `values`
+    (β SI per reading unit), `sigma_noise` (P,), `sensitivity` (P, 8) = ∂p/∂s per unit
+    of each stand parameter (StandAccuracy units), `bound` (P,) eq. 19. Per
+    coefficient: `coefficient_sensitivity` (F, 8), `coefficient_bound` (F,),
+    `feature_rms` (F,). `parameters` are PARAMETERS[kind] (angles about the nominal
+    axis), then the paper's alpha_x, alpha_z where they are defined (P = 9): the
+    canonical method, eq. (13) and the tolerances speak them."""
 
     channel: str
     kind: str
@@ -192,12 +197,13 @@ def channel_errors(
         if any(f.exponents[6] for f in feats) and design.R.shape[1] < 8:
             raise StrapcalError("", where, "temperature terms need a design with T")
         lin = _linear_index(feats, where)
-        values, J = physical_jacobian(ch.kind, lin @ K, (ch.alpha_x, ch.alpha_z))
+        nominal = (ch.alpha_x, ch.alpha_z)
+        values, J = physical_jacobian(ch.kind, lin @ K, nominal, paper=True)
         dK = coefficient_sensitivity(design, feats, K, where)
         b_coef, R_rms = eq19_bound(evaluate(feats, design.R), design.weight, K, float(residual_rms))
     except StrapcalError as exc:
         raise StrapcalError(service.path, where, exc.reason) from None
-    names = parameter_names(ch.kind, (ch.alpha_x, ch.alpha_z))
+    names = parameter_names(ch.kind, nominal)
     units = tuple({**_COMMON_UNITS, **_UNITS[ch.kind]}[n] for n in names)
     # Delta method: Cov_p = J·Cov_K·Jᵀ over the linear sub-row.
     sigma_noise = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, lin @ C @ lin.T, J), 0.0))

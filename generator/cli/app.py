@@ -206,7 +206,7 @@ def _register_all() -> None:
     with `strapcal.cli.command.command` (one import line per module; they are imported
     at start, so their top-level imports must stay light)."""
     _table()
-    from strapcal.cli import archive  # noqa: F401
+    from strapcal.cli import archive, segment  # noqa: F401
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -50,6 +50,14 @@ def _estimated(fit: R.ChannelFit) -> np.ndarray:
     return np.array(out)
 
 
+def _mean_noise(curve: NoiseCurve, ids: list[str], fits: Sequence[Fit], channel: str) -> float:
+    """σ of a position mean at the averaging time (reading units): the Allan deviation
+    (undefined for constant readings: 0) ⊕ the quantisation floor that stays put."""
+    adev = float(curve.adev_at[ids.index(channel)])
+    q = next((f.quantisation for f in fits if f.channel == channel), 0.0)
+    return float(np.hypot(adev if np.isfinite(adev) else 0.0, q))
+
+
 def budget_section(
     service: ServiceFile,
     fits: Sequence[Fit],
@@ -74,9 +82,11 @@ def budget_section(
         )
         analyses.append(analysis)
         canon = _canonical_sigma(canonical, fit.channel) if canonical else None
+        # The canonical method and eq. (13) speak the paper's angles: append them here.
+        nominal = (chan.nominal_alpha_x, chan.nominal_alpha_z)
         params += combined_parameter_errors(
             parameter_errors(analysis, accuracy, canon),
-            combined_parts(fit, (chan.nominal_alpha_x, chan.nominal_alpha_z)),
+            combined_parts(fit, nominal),
         )
     ids = [c.id for c in service.device.channels]
     measured = [c for c in chans if c.kind in ("accelerometer", "gyro")]
@@ -84,6 +94,6 @@ def budget_section(
         rate_immune(service),
         channel_params={c.channel: _estimated(c) for c in measured},
         channel_sigma={c.channel: sigmas_from_errors(params, c.channel) for c in measured},
-        noise_sigma_mean={c.channel: float(curve.adev_at[ids.index(c.channel)]) for c in measured},
+        noise_sigma_mean={c.channel: _mean_noise(curve, ids, fits, c.channel) for c in measured},
     )
     return R.Budget(tuple(entries), tuple(params), tuple(stand_requirements(service, analyses)))

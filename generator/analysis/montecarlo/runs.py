@@ -14,6 +14,7 @@ from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonica
 from strapcal.errors import StrapcalError
 from strapcal.fit.assemble import linear_part
 from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
+from strapcal.model.angle_views import deltas_from_paper
 from strapcal.model.kinematics import StandErrors
 from strapcal.model.physical import NAMES
 from strapcal.results import STAND_PARAMETERS
@@ -91,12 +92,19 @@ def printed(results: R.Results) -> tuple[dict[str, dict], dict[str, dict]]:
         if f.kind in NAMES:
             got = {p.name: (p.value, p.sigma) for p in f.parameters}
             values["regression"][f.channel], sigmas["regression"][f.channel] = _arrays(f.kind, got)
-    kinds = {f.channel: f.kind for f in results.fits}
+    fits = {f.channel: f for f in results.fits}
     for ch in results.canonical.channels if results.canonical else ():
         got = {p.name: (p.value, p.sigma_total) for p in ch.parameters}
-        values["canonical"][ch.channel], sigmas["canonical"][ch.channel] = _arrays(
-            kinds[ch.channel], got
-        )
+        f = fits[ch.channel]
+        if "alpha_x" in got and "alpha_z" in got:
+            # The canonical method prints the paper's angles: compared in the view about
+            # the nominal axis the regression prints (δ1, δ2); NaN where it has no α_X.
+            (ax, sx), (az, sz) = got["alpha_x"], got["alpha_z"]
+            nominal = (f.nominal_alpha_x, f.nominal_alpha_z)
+            d, sd = deltas_from_paper(ax, az, nominal, (sx, sz))
+            if sd is not None:
+                got["delta_1"], got["delta_2"] = (d[0], sd[0]), (d[1], sd[1])
+        values["canonical"][ch.channel], sigmas["canonical"][ch.channel] = _arrays(f.kind, got)
     return values, sigmas
 
 
@@ -117,7 +125,7 @@ def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> RunEstim
     common, own = draw_stand_errors(ctx.service, stand_seq)
     truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own)
     raw = simulated_raw(ctx.service, truth, sim_seed)
-    results = calibrate(ctx.service, raw, quiet=True, notes=[], specs=ctx.specs)
+    results = calibrate(ctx.service, raw, True, [], ctx.specs, with_budget=False)
     values, sigmas = printed(results)
     if ctx.subset is None:
         values["canonical"], sigmas["canonical"] = {}, {}
