@@ -215,7 +215,9 @@ def test_raw_files_stored_on_request_and_checked_by_verify(archive_url, small): 
         (rec,) = archive.history("0001")
         assert [d.kind for d in rec.documents] == ["service"]
         with archive.engine.begin() as conn:
-            blob_id = conn.execute(text("SELECT blob_id FROM raw_file")).scalar_one()
+            # The data folder holds the run's file and the simulator's SIMULATED marker.
+            query = text("SELECT blob_id FROM raw_file WHERE path = :p")
+            blob_id = conn.execute(query, {"p": "bdus_d_run.txt"}).scalar_one()
             stored = conn.execute(text("SELECT data FROM blob WHERE id = :b"), {"b": blob_id})
             assert stored.scalar_one() == (raw / "bdus_d_run.txt").read_bytes()
             conn.execute(text("UPDATE blob SET data = :d WHERE id = :b"), {"d": b"x", "b": blob_id})

@@ -246,6 +246,7 @@ class Accumulator:
         Nothing is merged unless every reading is finite."""
         p = len(self.features)
         Z = np.empty((self._plan.n_rows, 1))
+        assert self._scale is not None  # set by `add` before any samples are accumulated
         self._plan.build(Z, r[None, :], 1.0 / self._scale)
         blocks = []
         for start in range(0, N.shape[0], BLOCK):
