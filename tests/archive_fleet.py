@@ -62,7 +62,9 @@ class Fleet:
 
 
 def _stripped(r: Results) -> Results:
-    h = dataclasses.replace(r.header, plan=r.header.plan[:1], raw_files=r.header.raw_files[:1])
+    # One raw file: the run's first, not the simulator's SIMULATED marker.
+    run = tuple(f for f in r.header.raw_files if f.path != "SIMULATED")[:1]
+    h = dataclasses.replace(r.header, plan=r.header.plan[:1], raw_files=run)
     fits = tuple(dataclasses.replace(f, residuals=(), degree_table=()) for f in r.fits)
     return dataclasses.replace(
         r, header=h, quality=r.quality[:1], fits=fits, budget=None, noise=None, canonical=None
