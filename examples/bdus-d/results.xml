@@ -1,12 +1,12 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1">
-  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="dc271cf94fbd94397e8baca6af45129a757091884e37ad1f8af8de05a71ae423" test-date="2026-11-20">
-    <service-file path="service.xml" sha256="776f1c2c2999bde111676e9e64e2895f033761fe098bdabb60bec0a311dee7ea"/>
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="0b7912fd27426e626ba5c333a434a2b342b5e566ab11273f45d2fc40205a753b">
+  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd28512b8801bdb793e809b3a70018c70bf5d2ed95bc844f77c539a4a682a040" test-date="2026-11-20">
+    <service-file path="service.xml" sha256="bbc6edcf697e3900398e65b86d8b6704b297d032384a6dc05f020c36038496ca"/>
     <raw-files>
       <file-hash path="bdus_d_run.txt" sha256="8862ad49d1fd30c02f8e01b64135026ccf7f62758e47c37582a2670b43d6f467"/>
     </raw-files>
     <device id="bdus_d" type="DTG rate-sensor unit" model="BDUS-D" serial="0001" description="DTG1 spin axis along (1,1,0)/sqrt(2) senses G1 = (1,-1,0)/sqrt(2) and G2 = z; DTG2 spin axis along (1,-1,0)/sqrt(2) senses G3 = (1,1,0)/sqrt(2) and G4 = z."/>
-    <stand name="three-axis rate table" latitude="0.9731222870834544" g="9.81552" earth-rate="7.292115e-05" gravity-convention="gravity" dynamic-kinematics="instantaneous">
+    <stand name="three-axis rate table" latitude="0.9731222870834544" g="9.81552" earth-rate="7.292115e-05" gravity-convention="gravity" dynamic-kinematics="instantaneous" stand-error-model="both">
       <lever-arm>0.0 0.0 0.0</lever-arm>
       <accuracy g="2e-05" earth-rate="1e-10" rate="1e-05" latitude="4.84813681109536e-06" psi-i="1.454441043328608e-05" psi-m="1.454441043328608e-05" psi-o="1.454441043328608e-05" chi="1e-06"/>
       <sequence>
@@ -150,139 +150,151 @@
         <approver role="QA engineer" name="Demo QA"/>
       </approvers>
     </protocol>
+    <certificate number="SC-2025-0001-0017" issued="2025-02-05" test-start="2025-02-03" test-end="2025-02-04" location="Room 101, rate-table hall" decision-rule="simple">
+      <laboratory name="Demo calibration laboratory" address="1 Example Street, Moscow" accreditation="RA.RU.000000 (demo)"/>
+      <customer name="Demo customer" address="2 Example Avenue, Moscow" accreditation=""/>
+      <references>
+        <reference-instrument role="stand" name="three-axis rate table (demo)" serial="RT-0001" certificate="DEMO-RT-2024-117" due="2025-12-31"/>
+        <reference-instrument role="thermometer" name="room thermometer (demo)" serial="TH-42" certificate="DEMO-TH-2023-009" due="2026-01-31"/>
+      </references>
+      <environment temperature-min="293.65" temperature-max="294.95" humidity-min="38.0" humidity-max="45.0"/>
+      <deviations>
+        <item>Demo: no deviations from the procedure other than those listed from the data.</item>
+      </deviations>
+    </certificate>
   </header>
   <quality>
-    <position-quality position="S01" source="bdus_d_run.txt line 1" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S02" source="bdus_d_run.txt line 207" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S03" source="bdus_d_run.txt line 413" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S04" source="bdus_d_run.txt line 619" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S05" source="bdus_d_run.txt line 825" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S06" source="bdus_d_run.txt line 1031" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S07" source="bdus_d_run.txt line 1237" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S08" source="bdus_d_run.txt line 1443" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S09" source="bdus_d_run.txt line 1649" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S10" source="bdus_d_run.txt line 1855" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S11" source="bdus_d_run.txt line 2061" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S12" source="bdus_d_run.txt line 2267" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S13" source="bdus_d_run.txt line 2473" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S14" source="bdus_d_run.txt line 2679" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S15" source="bdus_d_run.txt line 2885" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S16" source="bdus_d_run.txt line 3091" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S17" source="bdus_d_run.txt line 3297" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S18" source="bdus_d_run.txt line 3503" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S19" source="bdus_d_run.txt line 3709" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S20" source="bdus_d_run.txt line 3915" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S21" source="bdus_d_run.txt line 4121" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S22" source="bdus_d_run.txt line 4327" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S23" source="bdus_d_run.txt line 4533" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="S24" source="bdus_d_run.txt line 4739" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200"/>
-    <position-quality position="D001" source="bdus_d_run.txt line 4945" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D002" source="bdus_d_run.txt line 6391" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D003" source="bdus_d_run.txt line 7837" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D004" source="bdus_d_run.txt line 8203" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D005" source="bdus_d_run.txt line 8569" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D006" source="bdus_d_run.txt line 8695" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D007" source="bdus_d_run.txt line 8821" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D008" source="bdus_d_run.txt line 8887" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D009" source="bdus_d_run.txt line 8953" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D010" source="bdus_d_run.txt line 10399" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D011" source="bdus_d_run.txt line 11845" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D012" source="bdus_d_run.txt line 12211" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D013" source="bdus_d_run.txt line 12577" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D014" source="bdus_d_run.txt line 12703" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D015" source="bdus_d_run.txt line 12829" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D016" source="bdus_d_run.txt line 12895" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D017" source="bdus_d_run.txt line 12961" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D018" source="bdus_d_run.txt line 14407" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D019" source="bdus_d_run.txt line 15853" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D020" source="bdus_d_run.txt line 16219" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D021" source="bdus_d_run.txt line 16585" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D022" source="bdus_d_run.txt line 16711" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D023" source="bdus_d_run.txt line 16837" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D024" source="bdus_d_run.txt line 16903" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D025" source="bdus_d_run.txt line 16969" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D026" source="bdus_d_run.txt line 18415" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D027" source="bdus_d_run.txt line 19861" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D028" source="bdus_d_run.txt line 20227" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D029" source="bdus_d_run.txt line 20593" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D030" source="bdus_d_run.txt line 20719" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D031" source="bdus_d_run.txt line 20845" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D032" source="bdus_d_run.txt line 20911" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D033" source="bdus_d_run.txt line 20977" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D034" source="bdus_d_run.txt line 22423" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D035" source="bdus_d_run.txt line 23869" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D036" source="bdus_d_run.txt line 24235" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D037" source="bdus_d_run.txt line 24601" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D038" source="bdus_d_run.txt line 24727" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D039" source="bdus_d_run.txt line 24853" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D040" source="bdus_d_run.txt line 24919" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D041" source="bdus_d_run.txt line 24985" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D042" source="bdus_d_run.txt line 26431" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D043" source="bdus_d_run.txt line 27877" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D044" source="bdus_d_run.txt line 28243" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D045" source="bdus_d_run.txt line 28609" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D046" source="bdus_d_run.txt line 28735" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D047" source="bdus_d_run.txt line 28861" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D048" source="bdus_d_run.txt line 28927" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D049" source="bdus_d_run.txt line 28993" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D050" source="bdus_d_run.txt line 30439" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D051" source="bdus_d_run.txt line 31885" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D052" source="bdus_d_run.txt line 32251" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D053" source="bdus_d_run.txt line 32617" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D054" source="bdus_d_run.txt line 32743" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D055" source="bdus_d_run.txt line 32869" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D056" source="bdus_d_run.txt line 32935" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D057" source="bdus_d_run.txt line 33001" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D058" source="bdus_d_run.txt line 34447" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D059" source="bdus_d_run.txt line 35893" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D060" source="bdus_d_run.txt line 36259" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D061" source="bdus_d_run.txt line 36625" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D062" source="bdus_d_run.txt line 36751" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D063" source="bdus_d_run.txt line 36877" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D064" source="bdus_d_run.txt line 36943" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D065" source="bdus_d_run.txt line 37009" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D066" source="bdus_d_run.txt line 38455" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D067" source="bdus_d_run.txt line 39901" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D068" source="bdus_d_run.txt line 40267" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D069" source="bdus_d_run.txt line 40633" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D070" source="bdus_d_run.txt line 40759" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D071" source="bdus_d_run.txt line 40885" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D072" source="bdus_d_run.txt line 40951" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D073" source="bdus_d_run.txt line 41017" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D074" source="bdus_d_run.txt line 42463" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D075" source="bdus_d_run.txt line 43909" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D076" source="bdus_d_run.txt line 44275" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D077" source="bdus_d_run.txt line 44641" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D078" source="bdus_d_run.txt line 44767" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D079" source="bdus_d_run.txt line 44893" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D080" source="bdus_d_run.txt line 44959" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D081" source="bdus_d_run.txt line 45025" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D082" source="bdus_d_run.txt line 46471" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D083" source="bdus_d_run.txt line 47917" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D084" source="bdus_d_run.txt line 48283" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D085" source="bdus_d_run.txt line 48649" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D086" source="bdus_d_run.txt line 48775" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D087" source="bdus_d_run.txt line 48901" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D088" source="bdus_d_run.txt line 48967" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D089" source="bdus_d_run.txt line 49033" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D090" source="bdus_d_run.txt line 50479" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D091" source="bdus_d_run.txt line 51925" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D092" source="bdus_d_run.txt line 52291" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D093" source="bdus_d_run.txt line 52657" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D094" source="bdus_d_run.txt line 52783" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D095" source="bdus_d_run.txt line 52909" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D096" source="bdus_d_run.txt line 52975" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D097" source="bdus_d_run.txt line 53041" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D098" source="bdus_d_run.txt line 54487" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440"/>
-    <position-quality position="D099" source="bdus_d_run.txt line 55933" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D100" source="bdus_d_run.txt line 56299" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360"/>
-    <position-quality position="D101" source="bdus_d_run.txt line 56665" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D102" source="bdus_d_run.txt line 56791" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120"/>
-    <position-quality position="D103" source="bdus_d_run.txt line 56917" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
-    <position-quality position="D104" source="bdus_d_run.txt line 56983" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60"/>
+    <position-quality position="S01" source="bdus_d_run.txt line 1" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S02" source="bdus_d_run.txt line 207" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S03" source="bdus_d_run.txt line 413" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S04" source="bdus_d_run.txt line 619" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S05" source="bdus_d_run.txt line 825" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S06" source="bdus_d_run.txt line 1031" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S07" source="bdus_d_run.txt line 1237" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S08" source="bdus_d_run.txt line 1443" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S09" source="bdus_d_run.txt line 1649" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S10" source="bdus_d_run.txt line 1855" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S11" source="bdus_d_run.txt line 2061" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S12" source="bdus_d_run.txt line 2267" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S13" source="bdus_d_run.txt line 2473" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S14" source="bdus_d_run.txt line 2679" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S15" source="bdus_d_run.txt line 2885" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S16" source="bdus_d_run.txt line 3091" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S17" source="bdus_d_run.txt line 3297" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S18" source="bdus_d_run.txt line 3503" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S19" source="bdus_d_run.txt line 3709" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S20" source="bdus_d_run.txt line 3915" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S21" source="bdus_d_run.txt line 4121" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S22" source="bdus_d_run.txt line 4327" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S23" source="bdus_d_run.txt line 4533" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S24" source="bdus_d_run.txt line 4739" frames="200" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="200" expected="200" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D001" source="bdus_d_run.txt line 4945" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D002" source="bdus_d_run.txt line 6391" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D003" source="bdus_d_run.txt line 7837" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D004" source="bdus_d_run.txt line 8203" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D005" source="bdus_d_run.txt line 8569" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D006" source="bdus_d_run.txt line 8695" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D007" source="bdus_d_run.txt line 8821" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D008" source="bdus_d_run.txt line 8887" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D009" source="bdus_d_run.txt line 8953" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D010" source="bdus_d_run.txt line 10399" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D011" source="bdus_d_run.txt line 11845" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D012" source="bdus_d_run.txt line 12211" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D013" source="bdus_d_run.txt line 12577" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D014" source="bdus_d_run.txt line 12703" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D015" source="bdus_d_run.txt line 12829" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D016" source="bdus_d_run.txt line 12895" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D017" source="bdus_d_run.txt line 12961" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D018" source="bdus_d_run.txt line 14407" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D019" source="bdus_d_run.txt line 15853" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D020" source="bdus_d_run.txt line 16219" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D021" source="bdus_d_run.txt line 16585" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D022" source="bdus_d_run.txt line 16711" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D023" source="bdus_d_run.txt line 16837" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D024" source="bdus_d_run.txt line 16903" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D025" source="bdus_d_run.txt line 16969" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D026" source="bdus_d_run.txt line 18415" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D027" source="bdus_d_run.txt line 19861" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D028" source="bdus_d_run.txt line 20227" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D029" source="bdus_d_run.txt line 20593" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D030" source="bdus_d_run.txt line 20719" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D031" source="bdus_d_run.txt line 20845" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D032" source="bdus_d_run.txt line 20911" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D033" source="bdus_d_run.txt line 20977" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D034" source="bdus_d_run.txt line 22423" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D035" source="bdus_d_run.txt line 23869" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D036" source="bdus_d_run.txt line 24235" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D037" source="bdus_d_run.txt line 24601" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D038" source="bdus_d_run.txt line 24727" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D039" source="bdus_d_run.txt line 24853" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D040" source="bdus_d_run.txt line 24919" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D041" source="bdus_d_run.txt line 24985" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D042" source="bdus_d_run.txt line 26431" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D043" source="bdus_d_run.txt line 27877" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D044" source="bdus_d_run.txt line 28243" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D045" source="bdus_d_run.txt line 28609" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D046" source="bdus_d_run.txt line 28735" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D047" source="bdus_d_run.txt line 28861" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D048" source="bdus_d_run.txt line 28927" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D049" source="bdus_d_run.txt line 28993" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D050" source="bdus_d_run.txt line 30439" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D051" source="bdus_d_run.txt line 31885" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D052" source="bdus_d_run.txt line 32251" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D053" source="bdus_d_run.txt line 32617" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D054" source="bdus_d_run.txt line 32743" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D055" source="bdus_d_run.txt line 32869" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D056" source="bdus_d_run.txt line 32935" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D057" source="bdus_d_run.txt line 33001" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D058" source="bdus_d_run.txt line 34447" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D059" source="bdus_d_run.txt line 35893" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D060" source="bdus_d_run.txt line 36259" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D061" source="bdus_d_run.txt line 36625" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D062" source="bdus_d_run.txt line 36751" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D063" source="bdus_d_run.txt line 36877" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D064" source="bdus_d_run.txt line 36943" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D065" source="bdus_d_run.txt line 37009" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D066" source="bdus_d_run.txt line 38455" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D067" source="bdus_d_run.txt line 39901" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D068" source="bdus_d_run.txt line 40267" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D069" source="bdus_d_run.txt line 40633" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D070" source="bdus_d_run.txt line 40759" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D071" source="bdus_d_run.txt line 40885" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D072" source="bdus_d_run.txt line 40951" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D073" source="bdus_d_run.txt line 41017" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D074" source="bdus_d_run.txt line 42463" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D075" source="bdus_d_run.txt line 43909" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D076" source="bdus_d_run.txt line 44275" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D077" source="bdus_d_run.txt line 44641" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D078" source="bdus_d_run.txt line 44767" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D079" source="bdus_d_run.txt line 44893" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D080" source="bdus_d_run.txt line 44959" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D081" source="bdus_d_run.txt line 45025" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D082" source="bdus_d_run.txt line 46471" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D083" source="bdus_d_run.txt line 47917" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D084" source="bdus_d_run.txt line 48283" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D085" source="bdus_d_run.txt line 48649" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D086" source="bdus_d_run.txt line 48775" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D087" source="bdus_d_run.txt line 48901" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D088" source="bdus_d_run.txt line 48967" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D089" source="bdus_d_run.txt line 49033" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D090" source="bdus_d_run.txt line 50479" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D091" source="bdus_d_run.txt line 51925" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D092" source="bdus_d_run.txt line 52291" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D093" source="bdus_d_run.txt line 52657" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D094" source="bdus_d_run.txt line 52783" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D095" source="bdus_d_run.txt line 52909" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D096" source="bdus_d_run.txt line 52975" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D097" source="bdus_d_run.txt line 53041" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D098" source="bdus_d_run.txt line 54487" frames="1440" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="1440" expected="1440" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D099" source="bdus_d_run.txt line 55933" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D100" source="bdus_d_run.txt line 56299" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D101" source="bdus_d_run.txt line 56665" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D102" source="bdus_d_run.txt line 56791" frames="120" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="120" expected="120" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D103" source="bdus_d_run.txt line 56917" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D104" source="bdus_d_run.txt line 56983" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
   </quality>
   <fits>
-    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.7853981633974483" degree="3" degree-selection="cross-validation" residual-sigma="4.539230920810948" noise-sigma="4.5125485940958106" condition-number="13.997208811617483" rank="23" n-samples="56280" dof="56257">
+    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.7853981633974483" degree="3" degree-selection="cross-validation" residual-sigma="4.539230920810948" noise-sigma="4.474242306928127" condition-number="13.997208811617483" rank="23" n-samples="56280" dof="56257" bias-instability="0.48481368110953593" bias-instability-data="0.4780113337387795" quantisation-floor="7.019006644447716e-173" adequacy-chi2="49.76840382325527" adequacy-dof="105" adequacy-p="0.9999990507390265" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -310,29 +322,29 @@
       </features>
       <coefficients>-1.2349037473793227 -0.0382359558324383 0.0659964535132373 -0.1272716671408874 141421.4324390858 -141337.90685396353 60.06939762861545 7.3289074385794235 -14.376046928131226 -0.3885782148606766 7.127266279439959 0.004684624404031398 0.04644733843684653 12.684511594001574 -38.20181435612707 0.34369024966458156 38.92779886376367 -1.0791539869989504 0.00606774426943477 -13.006402548791986 0.15195802810353176 0.3490097849198549 -0.0015485709859351872</coefficients>
       <covariance>
-        <row>0.006703025518578812 0.0004144096162960476 0.00012129833961654585 0.00018922027707642933 -3.3962479889076924e-07 -7.147996940155836e-08 -7.229784532066171e-08 -0.0017524463655552193 0.0008408048208575909 0.0017160191676361815 -0.0016954674590760718 -9.70563383467044e-05 -0.0018995437980981837 1.4273675340696325e-07 -5.403230758659763e-08 6.726620777722255e-08 2.330913422153743e-07 -1.77928660377358e-07 5.0633712346079374e-08 3.4880464301226497e-08 -9.641997601164136e-09 2.053754328366517e-07 4.4700559328254e-08</row>
-        <row>0.0004144096162960476 0.00017807953561717815 -1.143359639214685e-06 -1.2612394343884363e-05 3.112978030207835e-07 -2.5700558533350807e-08 -5.7628431881155054e-08 3.765004069352675e-05 0.00017990866824523072 0.00039087360826584906 3.171415926633069e-05 -0.0003571843176608102 -6.927028126882658e-05 -5.0688821970527006e-08 -1.2914524830434384e-08 -4.0591285282340795e-09 -7.486260445205678e-08 1.4506693641521261e-08 -8.923526657970407e-08 6.116784249916045e-09 9.66830915552715e-09 3.362038288595404e-08 1.223928789398534e-08</row>
-        <row>0.00012129833961654585 -1.143359639214685e-06 0.000154899584498714 -9.533452952344519e-07 -2.7497214990283126e-08 3.5655779518112456e-07 -1.7910334623706735e-08 -2.533827975162289e-05 0.0006763218710091808 -0.00015864293548007545 -2.863006824529326e-06 0.0003395261869750125 2.0377742040232315e-05 6.5629535403714405e-09 -1.367657057105892e-07 -5.9672108777867975e-09 4.6097711018007195e-09 -1.528846017770206e-08 2.9181418675332678e-08 -6.51851314577796e-08 6.352893464114334e-09 -1.0999573864015802e-07 4.269710358650239e-09</row>
-        <row>0.00018922027707642933 -1.2612394343884363e-05 -9.533452952344519e-07 0.00017576596425697378 -6.377199555173593e-08 -1.850711205433811e-08 3.963298473354606e-07 -6.90843077278369e-05 -0.00010867069997394945 0.0007243172952450718 -2.6428238418246915e-05 0.00039234883624631784 -1.0258399042813755e-05 1.376554525508576e-08 1.5920348532583375e-08 -1.7219191527184836e-07 1.6162173400743723e-08 -2.368407616496539e-08 3.807842862139148e-08 4.417833815063277e-09 -9.267866914805794e-08 -2.0163545831892893e-08 -7.191224936519273e-08</row>
-        <row>-3.3962479889076924e-07 3.1129780302078345e-07 -2.7497214990283126e-08 -6.377199555173592e-08 0.08866263548530348 -0.005892570456544045 -0.018225857061445416 9.50417378532375e-07 6.991593225795988e-07 1.496113242622036e-06 8.832478491332094e-07 -2.1628559857332484e-06 3.647650256190373e-07 -0.02180413505652048 0.001449115491489329 0.004482148472018342 -0.0218041351859003 -2.659661416836734e-10 -0.021804135794171967 0.001449115524417986 0.004482147694133358 0.001449115960082566 0.0044821479316170965</row>
-        <row>-7.147996940155836e-08 -2.5700558533350803e-08 3.5655779518112456e-07 -1.850711205433811e-08 -0.005892570456544045 0.08537375951645194 -0.002329620998537886 4.757399705568619e-08 3.925849418046654e-06 -1.1916517014916016e-06 1.7358301908896026e-07 2.0381893873330016e-06 3.4044825085239245e-07 0.0014491155338234908 -0.020995326951705983 0.0005729055869324343 0.001449115462587234 2.60616158881961e-10 0.001449116117338686 -0.020995326512723955 0.0005729064241146637 -0.020995327100042913 0.0005729061724926551</row>
-        <row>-7.229784532066171e-08 -5.7628431881155054e-08 -1.7910334623706735e-08 3.963298473354606e-07 -0.018225857061445413 -0.002329620998537886 0.0993514842615305 -1.2579047075743439e-07 -8.633061127321259e-07 4.061540957566084e-06 1.242823856699546e-07 2.4497594267709336e-06 2.730320646283232e-07 0.0044821479408111 0.0005729062156193037 -0.024432764294240777 0.004482147908073143 2.0474423960880015e-10 0.0044821484984591715 0.0005729061730818666 -0.0244327631915078 0.0005729057682592188 -0.024432763220014225</row>
-        <row>-0.0017524463655552193 3.765004069352674e-05 -2.533827975162289e-05 -6.90843077278369e-05 9.50417378532375e-07 4.757399705568619e-08 -1.2579047075743425e-07 0.006154186494722015 -0.0013362536009936857 -0.0037722468531818315 -0.0007683585348092767 0.002155665850077871 7.076192928632684e-05 -2.286037432998837e-07 1.214462371729443e-07 -7.766500093498948e-07 -7.11943567049572e-07 4.2230526195693827e-07 3.8649867678092366e-07 -1.5308314616048116e-08 6.01010541225104e-07 -6.757008718948145e-07 2.116475211084499e-08</row>
-        <row>0.0008408048208575909 0.00017990866824523072 0.0006763218710091809 -0.00010867069997394945 6.991593225795986e-07 3.925849418046654e-06 -8.63306112732126e-07 -0.0013362536009936853 0.02171914683619052 0.005154094994814476 -0.00010392410303962633 -0.0037146059373552526 -0.0009198350618221014 -1.4661787500051374e-07 -3.1028256190250303e-06 8.932211100319233e-07 -3.331180712305269e-08 -6.824817070406365e-07 -1.1706034781804243e-06 -8.705497003432768e-07 2.1820398016408306e-09 -2.2851303066073489e-07 1.9711419707596284e-07</row>
-        <row>0.0017160191676361815 0.00039087360826584906 -0.00015864293548007545 0.0007243172952450718 1.496113242622036e-06 -1.1916517014916016e-06 4.061540957566084e-06 -0.0037722468531818315 0.005154094994814476 0.034777078391396266 0.000546590560031622 -0.006541734731696843 -0.003388734042401531 -3.129369768667193e-07 -2.537773260544174e-07 -2.2129800133181672e-06 -5.173162457762597e-08 -1.2154423780994366e-06 -1.904071578204421e-06 2.7086621394808924e-07 -1.922563626713233e-06 2.185734144972245e-06 -8.972357328243192e-07</row>
-        <row>-0.0016954674590760718 3.171415926633069e-05 -2.8630068245293263e-06 -2.6428238418246915e-05 8.832478491332095e-07 1.7358301908896023e-07 1.2428238566995462e-07 -0.0007683585348092767 -0.00010392410303962629 0.000546590560031622 0.005672825896924945 -0.0014900637373776132 -0.00022563821666986373 -2.1291773098419286e-07 -3.265132665266685e-08 -2.5512757608281243e-08 -6.492422149151752e-07 3.1917590593779104e-07 -1.106431688743096e-07 -4.3138506857093146e-08 -2.4359432178739725e-07 -1.728125542630822e-07 -3.4345803025329655e-08</row>
-        <row>-9.70563383467044e-05 -0.0003571843176608102 0.0003395261869750125 0.00039234883624631784 -2.1628559857332484e-06 2.038189387333002e-06 2.449759426770934e-06 0.002155665850077871 -0.0037146059373552526 -0.006541734731696843 -0.0014900637373776128 0.02937627804214494 -0.0003249912979347163 4.816880839152844e-07 -7.694677015537924e-08 -3.359641177791108e-06 4.1882440946687386e-07 -4.203950751514283e-07 3.7783895878477514e-06 -4.535538149698679e-07 -1.8612159592494483e-07 -3.63733516985278e-06 -5.473387107161606e-07</row>
-        <row>-0.0018995437980981837 -6.927028126882658e-05 2.0377742040232315e-05 -1.0258399042813755e-05 3.647650256190373e-07 3.404482508523924e-07 2.730320646283232e-07 7.0761929286327e-05 -0.0009198350618221012 -0.0033887340424015302 -0.00022563821666986357 -0.0003249912979347162 0.006259197669740688 -9.96117182435061e-08 1.3033516524798136e-08 -4.1146154742765375e-08 -1.0149260084234128e-08 5.049648383042849e-07 -3.5363139551159313e-07 -8.091245595203209e-08 -1.3567801889097804e-07 -5.246978456576827e-07 -6.864828658461773e-08</row>
-        <row>1.4273675340696325e-07 -5.0688821970527006e-08 6.56295354037144e-09 1.376554525508576e-08 -0.02180413505652048 0.0014491155338234908 0.0044821479408111 -2.286037432998837e-07 -1.4661787500051377e-07 -3.129369768667192e-07 -2.1291773098419286e-07 4.816880839152843e-07 -9.96117182435061e-08 0.007043000346121292 -0.0003562857130167641 -0.004466284359429236 0.0036787155751804262 0.001682142054697397 0.007042999923268514 -0.00035628574503575197 0.000580142110076563 -0.0020384278936685643 -0.0011020000685940223</row>
-        <row>-5.403230758659763e-08 -1.2914524830434388e-08 -1.367657057105892e-07 1.5920348532583372e-08 0.0014491154914893288 -0.020995326951705983 0.0005729062156193032 1.2144623717294436e-07 -3.10282561902503e-06 -2.5377732605441777e-07 -3.2651326652666855e-08 -7.694677015537927e-08 1.3033516524798103e-08 -0.0003562857130167641 0.020301282944468937 0.014998421720205192 -0.0003562860007714532 -0.015139279889148781 -0.01549556501809967 0.0034798584647510447 -0.00014085592017716936 0.006844141780673364 -0.00014085714983016483</row>
-        <row>6.726620777722255e-08 -4.059128528234031e-09 -5.967210877786826e-09 -1.7219191527184847e-07 0.0044821484720183585 0.0005729055869324261 -0.024432764294240808 -7.766500093498942e-07 8.932211100319241e-07 -2.21298001331817e-06 -2.551275760828178e-08 -3.359641177791103e-06 -4.114615474276594e-08 -0.004466284359429236 0.014998421720205185 0.3592569742107833 0.02917655641318536 -0.2203606068790559 -0.2937947147710192 -0.001822999102458598 -0.14622671011545765 0.1840536956820445 0.002642859662775482</row>
-        <row>2.330913422153743e-07 -7.486260445205678e-08 4.609771101800716e-09 1.6162173400743723e-08 -0.0218041351859003 0.0014491154625872332 0.0044821479080731415 -7.11943567049572e-07 -3.3311807123052495e-08 -5.173162457762536e-08 -6.492422149151752e-07 4.1882440946687423e-07 -1.0149260084234214e-08 0.0036787155751804262 -0.0003562860007714536 0.02917655641318536 0.020500139300580877 -0.015139277288301417 -0.023235557121393097 -0.0003562856951144475 -0.01624127869123136 0.01478299220829193 -0.0011020000018156979</row>
-        <row>-1.77928660377358e-07 1.4506693641521287e-08 -1.5288460177702045e-08 -2.3684076164965308e-08 -2.659661420410543e-10 2.606161640517125e-10 2.0474426136198132e-10 4.22305261956938e-07 -6.824817070406374e-07 -1.2154423780994337e-06 3.1917590593779136e-07 -4.2039507515142996e-07 5.049648383042852e-07 0.0016821420546973978 -0.015139279889148777 -0.2203606068790559 -0.015139277288301419 0.1766249225341207 0.19008205087877716 0.0016821421395531596 0.08747138353050751 -0.11774994238963896 0.0016821419936808866</row>
-        <row>5.0633712346079374e-08 -8.923526657970406e-08 2.9181418675332704e-08 3.807842862139157e-08 -0.02180413579417197 0.0014491161173386946 0.004482148498459202 3.8649867678092244e-07 -1.170603478180427e-06 -1.9040715782044243e-06 -1.1064316887430877e-07 3.7783895878477467e-06 -3.536313955115922e-07 0.007042999923268515 -0.015495565018099667 -0.2937947147710192 -0.0232355571213931 0.1900820508787772 0.2677750193983029 0.0013258562494608572 0.12253543807101469 -0.1542722815490376 0.0005801417206010551</row>
-        <row>3.4880464301226497e-08 6.116784249916044e-09 -6.518513145777957e-08 4.417833815063277e-09 0.0014491155244179858 -0.020995326512723955 0.0005729061730818667 -1.5308314616048126e-08 -8.705497003432767e-07 2.7086621394808924e-07 -4.313850685709314e-08 -4.535538149698679e-07 -8.091245595203209e-08 -0.000356285745035752 0.0034798584647510447 -0.001822999102458598 -0.0003562856951144475 0.0016821421395531596 0.0013258562494608576 0.006844143218207746 -0.00014085737555031582 0.003479858674082832 -0.00014085716546008323</row>
-        <row>-9.641997601164136e-09 9.66830915552716e-09 6.352893464114344e-09 -9.267866914805794e-08 0.0044821476941333555 0.0005729064241146667 -0.02443276319150779 6.010105412251039e-07 2.1820398016400762e-09 -1.9225636267132356e-06 -2.4359432178739693e-07 -1.8612159592494753e-07 -1.3567801889097783e-07 0.0005801421100765631 -0.00014085592017716575 -0.14622671011545765 -0.01624127869123137 0.08747138353050751 0.12253543807101469 -0.0001408573755503158 0.093478534055551 -0.08761224403586276 0.006007143396367206</row>
-        <row>2.053754328366517e-07 3.362038288595405e-08 -1.0999573864015803e-07 -2.0163545831892956e-08 0.001449115960082573 -0.020995327100042916 0.0005729057682592014 -6.757008718948139e-07 -2.2851303066073361e-07 2.1857341449722463e-06 -1.7281255426308266e-07 -3.6373351698527774e-06 -5.246978456576829e-07 -0.0020384278936685647 0.006844141780673359 0.1840536956820445 0.01478299220829193 -0.11774994238963896 -0.15427228154903758 0.003479858674082832 -0.08761224403586276 0.12291194785339475 -0.0018229991721930093</row>
-        <row>4.4700559328254e-08 1.223928789398534e-08 4.269710358650239e-09 -7.191224936519272e-08 0.0044821479316170965 0.0005729061724926551 -0.024432763220014225 2.1164752110844986e-08 1.971141970759628e-07 -8.972357328243192e-07 -3.434580302532964e-08 -5.473387107161606e-07 -6.864828658461775e-08 -0.0011020000685940223 -0.0001408571498301647 0.002642859662775482 -0.0011020000018156979 0.0016821419936808861 0.0005801417206010548 -0.00014085716546008323 0.006007143396367206 -0.0018229991721930093 0.0076892861080175975</row>
+        <row>0.008075049623420616 0.0004787224318601672 0.00013584809647452102 0.00026232052944486113 3.101188466926137e-05 7.907686611060241e-05 1.8304582518867425e-05 -0.00317882218210836 0.00012318843911253007 0.0038142243090036497 -0.003097865234543744 -0.00011100137260841374 -0.003739366960426182 -1.4230690209863467e-05 3.265845023922831e-05 4.5997792008489845e-05 3.0100430657805688e-05 -5.6635076344746804e-05 -2.0039137019433752e-05 -1.3120401883040074e-05 1.3728569915242797e-06 4.602902992626226e-05 -4.566676790597039e-06</row>
+        <row>0.0004787224318601672 0.00020918662591313782 1.6055709495114011e-06 -1.74982281963306e-05 1.2890123531839238e-05 -1.9932734651641684e-06 1.2931602341379926e-06 -0.0001401683357992121 8.779330410200626e-05 0.0007621026168451785 0.00011745869236376755 -0.0006648976779076893 -0.00010115444677742823 -1.4942645212904956e-06 3.064792541966969e-06 3.9628658922843025e-06 2.1527731135874696e-06 -5.078479545693408e-06 -1.9476963436602067e-06 -1.2499046916289021e-06 4.879660446638005e-07 3.9160218284332856e-06 -3.1084879192187997e-07</row>
+        <row>0.00013584809647452102 1.6055709495114011e-06 0.00019846954362858805 -2.170626420913703e-07 -1.985862137745073e-06 8.436018784507573e-06 -1.0687688115550716e-06 -3.82028620636039e-05 0.0013185098690280679 -0.00017269631413210443 2.3353672921817764e-05 0.00057710508729377 7.979399424147042e-05 -6.329004615914057e-07 1.0438860985281024e-06 2.1576139933812984e-06 1.3216219671376434e-06 -2.517252215568543e-06 -1.0109697680347808e-06 -1.0150661268955247e-06 -7.243866949725312e-08 1.7479260550468625e-06 -2.073586577509154e-07</row>
+        <row>0.00026232052944486113 -1.74982281963306e-05 -2.170626420913703e-07 0.00024017767573388985 1.8015251123612268e-06 1.951848788863843e-06 1.614327200312939e-06 -0.00014031443136968178 -0.00019618095835772885 0.0015581428293504043 -8.693461514667118e-05 0.0008073738083965875 -1.4446547170990314e-05 -4.513247047468174e-07 1.1637069466494112e-06 1.6037699921200273e-06 1.314132096626982e-06 -2.3515020127961736e-06 -9.55728060098495e-07 -5.003413760254876e-07 -7.475936542690092e-07 2.0151691316552957e-06 -7.150958837261637e-07</row>
+        <row>3.101188466926137e-05 1.2890123531839238e-05 -1.985862137745073e-06 1.8015251123612268e-06 2.0965099197210466 -0.22575709913027067 0.1897080871485018 7.526604635801687e-05 -0.00020612820105686495 0.00010248825430710916 0.00012629647854500917 -0.000159992953430947 3.0165284231797993e-05 -0.27356058862497323 0.4504071862308158 0.6729177106660201 0.3689423594408016 -0.800798605660363 -0.3491550871901845 -0.19542329328864624 0.03699295668981606 0.6459173115616037 -0.0450026987417511</row>
+        <row>7.907686611060241e-05 -1.9932734651641684e-06 8.436018784507573e-06 1.951848788863843e-06 -0.22575709913027067 2.0943943758530694 0.2504774903886543 -0.00014538957298895465 0.00023201066961106966 0.0001135282902328743 -6.171215455483102e-05 -0.00015434152872630629 3.7573719479700136e-05 -0.1959293337716835 0.3428027653424072 0.6255264537270534 0.4196426255128021 -0.7631252335487666 -0.2618619880087055 -0.2785735228203067 0.012983156522488205 0.521497073835413 -0.062139695904466524</row>
+        <row>1.8304582518867425e-05 1.2931602341379926e-06 -1.0687688115550716e-06 1.6143272003129388e-06 0.1897080871485018 0.2504774903886543 2.6769810086589696 -1.0838718487479971e-05 -5.288840425475876e-06 0.00025987299503000064 9.872479296394277e-06 -0.00025188083165458147 1.2950941841358166e-05 -0.046821365483650054 0.15800611474573664 0.10511676021914092 0.1748808880169015 -0.28192925600801094 -0.07385956482431304 -0.0622144865415609 -0.1264696935086313 0.22508150841753502 -0.15318446709656902</row>
+        <row>-0.00317882218210836 -0.0001401683357992121 -3.82028620636039e-05 -0.00014031443136968178 7.526604635801687e-05 -0.00014538957298895465 -1.0838718487479971e-05 0.058915297126224196 0.009681628179293394 -0.03478114571139065 -0.013240696675881378 0.0182985152806956 -0.0061188819637689575 1.776930256508266e-05 -4.02514543625395e-05 -2.7022470088277745e-05 -1.2826765924679756e-05 4.534915492915199e-05 8.187014761216051e-06 1.3749274438804034e-05 -1.2688010843977564e-05 -2.3373450869588522e-05 2.768335901829424e-06</row>
+        <row>0.00012318843911253007 8.779330410200626e-05 0.0013185098690280679 -0.00019618095835772885 -0.00020612820105686495 0.00023201066961106966 -5.288840425475876e-06 0.009681628179293394 0.4206054034881343 0.11443782621779601 0.018079721667429736 -0.10967293876716268 -0.029999765740792286 -4.773599910542354e-06 2.71101315503949e-05 5.436668233353656e-05 -4.5304471794624505e-05 -5.8490553675327155e-05 -4.4174426785656994e-05 -3.3442998868562937e-06 3.553798090257421e-06 3.951444652080698e-05 1.5027188725548478e-08</row>
+        <row>0.0038142243090036497 0.0007621026168451785 -0.00017269631413210443 0.0015581428293504043 0.00010248825430710916 0.0001135282902328743 0.00025987299503000064 -0.03478114571139065 0.11443782621779601 0.6554537824650002 0.0049837634062577215 -0.07058914042309279 -0.10972121623506353 -3.322295119182939e-05 8.07879318148715e-05 0.00018847022769051422 4.478460156481252e-05 -0.00026176579731179494 -8.752891115896235e-05 -2.8576720083512023e-05 7.055234855304267e-06 0.00014456148141765954 -1.135455237529238e-05</row>
+        <row>-0.003097865234543744 0.00011745869236376755 2.335367292181776e-05 -8.693461514667118e-05 0.00012629647854500917 -6.171215455483102e-05 9.872479296394277e-06 -0.013240696675881378 0.018079721667429736 0.0049837634062577215 0.11159362274378135 -0.020510039560073884 -0.02095339798304746 -9.434928228842383e-06 2.5774440905031612e-05 1.7747728587447208e-05 2.1045342409359332e-05 -2.9273175099870705e-05 -5.661782110981628e-06 -3.0992767313767874e-05 7.1739017644968374e-06 1.656696982669606e-05 -2.393358584656126e-06</row>
+        <row>-0.00011100137260841374 -0.0006648976779076893 0.00057710508729377 0.0008073738083965875 -0.000159992953430947 -0.00015434152872630629 -0.00025188083165458147 0.0182985152806956 -0.10967293876716268 -0.07058914042309279 -0.02051003956007388 0.6361959438704057 -0.005240939372666955 4.488888033715175e-05 -0.00010651657680763281 -0.00025528533931780905 -7.757633532257959e-05 0.00031468098937969337 0.0001580224705827693 4.304231458281319e-05 -8.486042572565305e-05 -0.0002331696693452814 9.819888044528588e-06</row>
+        <row>-0.003739366960426182 -0.00010115444677742823 7.979399424147042e-05 -1.4446547170990312e-05 3.0165284231797993e-05 3.7573719479700136e-05 1.2950941841358166e-05 -0.0061188819637689575 -0.029999765740792286 -0.10972121623506353 -0.02095339798304746 -0.005240939372666955 0.16454598462052208 -9.264873505651134e-06 1.792870938991154e-05 6.22855937379651e-06 2.0290407738374982e-05 -3.508578362816404e-06 1.3923886428924185e-05 -5.082679003198463e-06 8.434034268417633e-07 -1.089298458094732e-05 -3.755801499429147e-06</row>
+        <row>-1.4230690209863467e-05 -1.4942645212904956e-06 -6.329004615914057e-07 -4.513247047468174e-07 -0.27356058862497323 -0.1959293337716835 -0.046821365483650054 1.776930256508266e-05 -4.773599910542354e-06 -3.322295119182939e-05 -9.434928228842383e-06 4.488888033715175e-05 -9.264873505651134e-06 0.08322094194796442 -0.11279427485559707 -0.1966931068571261 -0.10561554716274904 0.21431246297262005 0.10204216979966364 0.048722778981852816 0.004851944852953348 -0.17565436641021684 0.011126970421310346</row>
+        <row>3.265845023922831e-05 3.064792541966969e-06 1.0438860985281024e-06 1.1637069466494112e-06 0.4504071862308158 0.3428027653424072 0.15800611474573664 -4.02514543625395e-05 2.71101315503949e-05 8.07879318148715e-05 2.5774440905031612e-05 -0.00010651657680763281 1.792870938991154e-05 -0.11279427485559707 0.6527186746022374 0.9576761701262209 0.37004040018619283 -0.9333949048839798 -0.7375884920549403 -0.1239577677761218 -0.10348071922391114 0.5485066760259097 -0.03952600221933585</row>
+        <row>4.5997792008489845e-05 3.9628658922843025e-06 2.1576139933812984e-06 1.603769992120027e-06 0.6729177106660201 0.6255264537270533 0.10511676021914089 -2.7022470088277745e-05 5.436668233353656e-05 0.00018847022769051422 1.7747728587447208e-05 -0.00025528533931780905 6.228559373796509e-06 -0.1966931068571261 0.9576761701262209 9.661837309176612 1.1483308351478596 -6.666083500245671 -8.093325094548787 -0.19675625846231878 -3.6059602485559985 5.084439374293685 -0.13124276097228774</row>
+        <row>3.0100430657805688e-05 2.1527731135874696e-06 1.3216219671376434e-06 1.314132096626982e-06 0.3689423594408016 0.4196426255128021 0.1748808880169015 -1.2826765924679756e-05 -4.5304471794624505e-05 4.478460156481252e-05 2.1045342409359332e-05 -7.757633532257959e-05 2.0290407738374982e-05 -0.10561554716274904 0.37004040018619283 1.1483308351478596 0.6141506676251642 -0.8982182635808776 -0.9022105932856372 -0.10512953867032816 -0.3386045524848581 0.7054481480993249 -0.044237315397946064</row>
+        <row>-5.6635076344746804e-05 -5.078479545693408e-06 -2.517252215568543e-06 -2.3515020127961736e-06 -0.800798605660363 -0.7631252335487665 -0.28192925600801094 4.534915492915199e-05 -5.8490553675327155e-05 -0.00026176579731179494 -2.9273175099870705e-05 0.00031468098937969337 -3.5085783628164036e-06 0.21431246297262005 -0.9333949048839798 -6.666083500245671 -0.8982182635808776 5.767411762977582 5.669786636857245 0.23106631856733928 2.3279359060449174 -3.8400777961259056 0.12421622371772559</row>
+        <row>-2.0039137019433752e-05 -1.9476963436602067e-06 -1.0109697680347808e-06 -9.55728060098495e-07 -0.3491550871901845 -0.2618619880087055 -0.07385956482431301 8.187014761216051e-06 -4.4174426785657e-05 -8.752891115896235e-05 -5.661782110981627e-06 0.0001580224705827693 1.3923886428924187e-05 0.10204216979966364 -0.7375884920549403 -8.093325094548787 -0.9022105932856372 5.669786636857245 7.36442517326339 0.10575833052131378 3.0767765894293486 -4.1592454777643795 0.07199001861528753</row>
+        <row>-1.3120401883040074e-05 -1.2499046916289021e-06 -1.0150661268955247e-06 -5.003413760254876e-07 -0.19542329328864624 -0.2785735228203067 -0.0622144865415609 1.3749274438804034e-05 -3.3442998868562937e-06 -2.8576720083512023e-05 -3.0992767313767874e-05 4.304231458281319e-05 -5.082679003198463e-06 0.048722778981852816 -0.1239577677761218 -0.19675625846231878 -0.10512953867032816 0.23106631856733928 0.10575833052131378 0.11207642873461475 -0.003295676185972746 -0.16878512001516868 0.015463680719373344</row>
+        <row>1.3728569915242797e-06 4.879660446638005e-07 -7.243866949725311e-08 -7.475936542690092e-07 0.03699295668981606 0.012983156522488208 -0.1264696935086313 -1.2688010843977566e-05 3.5537980902574203e-06 7.055234855304264e-06 7.173901764496838e-06 -8.486042572565305e-05 8.434034268417635e-07 0.004851944852953349 -0.10348071922391112 -3.6059602485559985 -0.3386045524848581 2.3279359060449174 3.0767765894293486 -0.003295676185972746 2.01827286783337 -1.9744577875616474 0.034806275287600455</row>
+        <row>4.602902992626226e-05 3.9160218284332856e-06 1.7479260550468625e-06 2.0151691316552957e-06 0.6459173115616037 0.521497073835413 0.22508150841753502 -2.3373450869588522e-05 3.951444652080698e-05 0.00014456148141765954 1.656696982669606e-05 -0.0002331696693452814 -1.0892984580947322e-05 -0.17565436641021684 0.5485066760259097 5.084439374293685 0.7054481480993249 -3.8400777961259056 -4.1592454777643795 -0.16878512001516868 -1.9744577875616474 3.3887764736037354 -0.11038492353308617</row>
+        <row>-4.566676790597039e-06 -3.1084879192187997e-07 -2.073586577509154e-07 -7.150958837261637e-07 -0.0450026987417511 -0.062139695904466524 -0.15318446709656902 2.768335901829424e-06 1.5027188725548425e-08 -1.135455237529238e-05 -2.393358584656126e-06 9.819888044528588e-06 -3.755801499429147e-06 0.011126970421310346 -0.03952600221933585 -0.13124276097228774 -0.044237315397946064 0.12421622371772559 0.07199001861528753 0.015463680719373344 0.034806275287600455 -0.11038492353308617 0.09543503195696579</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="14.542810717693815" rms-held-out="15.459991944320299" identifiable="true"/>
@@ -402,7 +414,7 @@
         <position-residual position="D036" samples="360" mean="-0.7999472657289459" rms="4.787992733577099" flagged="false"/>
         <position-residual position="D037" samples="120" mean="1.0283566425854431" rms="4.848469990336932" flagged="false"/>
         <position-residual position="D038" samples="120" mean="-1.449469462649283" rms="4.595130618236866" flagged="false"/>
-        <position-residual position="D039" samples="60" mean="2.883468424657636" rms="5.476087556457974" flagged="true"/>
+        <position-residual position="D039" samples="60" mean="2.883468424657636" rms="5.476087556457974" flagged="false"/>
         <position-residual position="D040" samples="60" mean="-1.2935239726778178" rms="4.858021974219008" flagged="false"/>
         <position-residual position="D041" samples="1440" mean="0.17736758594351443" rms="4.358304052879864" flagged="false"/>
         <position-residual position="D042" samples="1440" mean="-0.378244839390645" rms="4.429660169155403" flagged="false"/>
@@ -469,20 +481,20 @@
         <position-residual position="D103" samples="60" mean="-0.7405149978171046" rms="4.400762212142048" flagged="false"/>
         <position-residual position="D104" samples="60" mean="-0.3940295286152775" rms="4.8344786468834045" flagged="false"/>
       </residuals>
-      <flagged-positions>
-        <item>D039</item>
-      </flagged-positions>
+      <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="6.1763387802645065e-06" sigma="4.0948070044482447e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="5.0014738341929525e-06" sigma="7.624572616289587e-12" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="0.0004250055441525902" sigma="2.2300990447528323e-06" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.7851028139521605" sigma="1.4246160289151668e-06" unit="rad" nominal="0.7853981633974483" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="3.687880512902225e-07" sigma="6.47560138819928e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="-5.196406703837528e-07" sigma="6.71300908177068e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="3.80372717768842e-07" sigma="6.345341496025822e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="6.1763387802645065e-06" sigma="4.494388308660985e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="5.0014738341929525e-06" sigma="3.8111039598308045e-11" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="-0.00029539460270926334" sigma="6.8388541479930314e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="0.0003004355381025764" sigma="8.183192299213782e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="3.686258439938175e-07" sigma="7.112344163921507e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="-5.195276330339906e-07" sigma="7.672532562039317e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="3.806842302593003e-07" sigma="7.252638309398387e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="0.0004250055441525902" sigma="1.1576604907254526e-05" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.7851028139521605" sigma="6.8385117022912024e-06" unit="rad" nominal="0.7853981633974483" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.507770415930626" noise-sigma="4.477157638345158" condition-number="13.997208811617483" rank="23" n-samples="56280" dof="56257">
+    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.507770415930626" noise-sigma="4.494261649280592" condition-number="13.997208811617483" rank="23" n-samples="56280" dof="56257" bias-instability="0.48481368110953593" bias-instability-data="0.34664923250700347" quantisation-floor="2.0282212012046805e-174" adequacy-chi2="51.67330343623019" adequacy-dof="105" adequacy-p="0.9999972832325998" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -510,29 +522,29 @@
       </features>
       <coefficients>1.0000317203574758 -0.09938871683713356 0.019292497803164454 0.1362939632762996 -107.37660572154951 -74.94464556236763 200050.59590558588 0.03245997259394974 0.2032738002591305 0.4261238040343367 0.07186212967416603 0.08191212588085117 -11.673870966282005 -0.22236989826481318 -0.01573975665520007 0.05619319191209332 0.5074561845634776 -0.28450973343191666 -0.21564069124747756 -0.11692039088423686 -0.5052760187721453 0.26689066873261125 27.414296883071135</coefficients>
       <covariance>
-        <row>0.0066958324065271605 0.00041390984665384443 0.00012115580406181054 0.00018900076001492484 -3.3928051445464585e-07 -7.140937956858381e-08 -7.222813756425949e-08 -0.0017504987072060605 0.0008397255065432564 0.0017138272571527524 -0.001693590812404309 -9.689962952972525e-05 -0.0018974007251998885 1.4257441799518094e-07 -5.3956836463261826e-08 6.721657153198285e-08 2.328386853283759e-07 -1.7773007087835298e-07 5.058468279901284e-08 3.484105795019214e-08 -9.627547148172969e-09 2.051428271014393e-07 4.46496103363826e-08</row>
-        <row>0.00041390984665384443 0.0001778834172042852 -1.143492756273581e-06 -1.2598828059592742e-05 3.098837074448334e-07 -2.5601391441051562e-08 -5.734366254343803e-08 3.7621500813966345e-05 0.00017968978613074497 0.000390412702274653 3.169229545993667e-05 -0.0003567674368510025 -6.917332840181262e-05 -5.036568143529357e-08 -1.2916010910465635e-08 -4.1102552006594966e-09 -7.451209375521356e-08 1.4491233889626325e-08 -8.886625430766692e-08 6.092001319552499e-09 9.602563384657044e-09 3.3561952447873744e-08 1.2170252312760902e-08</row>
-        <row>0.00012115580406181054 -1.143492756273581e-06 0.0001547379754536882 -9.532361823445506e-07 -2.7396087754441837e-08 3.551398090786949e-07 -1.7864224156553032e-08 -2.530567692078511e-05 0.0006755682262499932 -0.00015847449457901723 -2.855637426131104e-06 0.00033914899903918607 2.03600464526786e-05 6.537681150903651e-09 -1.3635610596355095e-07 -5.966943585749689e-09 4.586520243536624e-09 -1.5270899041805085e-08 2.9131142847959737e-08 -6.485574634795199e-08 6.3392818120775676e-09 -1.0961671795223312e-07 4.2582129839941735e-09</row>
-        <row>0.00018900076001492484 -1.259882805959274e-05 -9.532361823445506e-07 0.0001755788940132999 -6.34810061844539e-08 -1.846028999185805e-08 3.946985229171996e-07 -6.899904098381329e-05 -0.00010855151037526681 0.0007234953174723696 -2.6391616053562796e-05 0.0003919002597101825 -1.0240400593057556e-05 1.3694956496942614e-08 1.5895987451361942e-08 -1.7169918564041434e-07 1.6088276881890782e-08 -2.3656231681893976e-08 3.7980038815744006e-08 4.4061587509899905e-09 -9.227608550716232e-08 -2.014744164554572e-08 -7.153348297105806e-08</row>
-        <row>-3.3928051445464585e-07 3.098837074448333e-07 -2.7396087754441834e-08 -6.34810061844539e-08 0.0883960218916759 -0.005874851161155609 -0.018171050869420703 9.478332825564512e-07 6.970548674714246e-07 1.4917431286291187e-06 8.80859151530432e-07 -2.1565390659531215e-06 3.638948223454822e-07 -0.02173756011811743 0.00144469088220539 0.004468463049966639 -0.02173756024721759 -2.6450315575948333e-10 -0.0217375608527193 0.001444690915090762 0.004468462275836076 0.0014446913489120881 0.00446846251219817</row>
-        <row>-7.140937956858381e-08 -2.560139144105156e-08 3.551398090786949e-07 -1.8460289991858046e-08 -0.005874851161155608 0.08511703576111952 -0.002322615695502721 4.7479074666862814e-08 3.914807487879086e-06 -1.1883718597885047e-06 1.7312955122115917e-07 2.0324219645571764e-06 3.3952525021933156e-07 0.0014446909244571083 -0.020931221561211577 0.0005711563251237822 0.001444690853483471 2.593878758962006e-10 0.0014446915056901195 -0.02093122112352038 0.0005711571588436271 -0.02093122170873621 0.0005711569082626086</row>
-        <row>-7.222813756425949e-08 -5.734366254343803e-08 -1.7864224156553035e-08 3.9469852291719956e-07 -0.018171050869420703 -0.002322615695502721 0.09905272869013482 -1.2536468859170134e-07 -8.60893115762817e-07 4.050068898185219e-06 1.2399376243062938e-07 2.442701631172155e-06 2.7230216838429445e-07 0.004468462521354463 0.0005711569513311449 -0.024358163316495617 0.004468462488768079 2.0367959160206562e-10 0.004468463076766803 0.0005711569088504387 -0.024358162217912847 0.0005711565055552428 -0.024358162246077876</row>
-        <row>-0.0017504987072060605 3.7621500813966345e-05 -2.530567692078511e-05 -6.89990409838133e-05 9.478332825564512e-07 4.7479074666862814e-08 -1.2536468859170118e-07 0.00611024788964354 -0.0013260526655185603 -0.003743960322513468 -0.000758564418290824 0.002137116807485044 7.382898639145125e-05 -2.2796284068847215e-07 1.2038917881176177e-07 -7.704751787487651e-07 -7.077542327746889e-07 4.1936369800649525e-07 3.821251936429571e-07 -1.5279630183343203e-08 5.963213474740147e-07 -6.70556650949257e-07 2.107146077582909e-08</row>
-        <row>0.0008397255065432564 0.00017968978613074497 0.0006755682262499933 -0.00010855151037526681 6.970548674714246e-07 3.914807487879086e-06 -8.608931157628171e-07 -0.00132605266551856 0.02157105873366167 0.005109461025795462 -0.00010285365446539671 -0.003679624585117663 -0.0009124558353846867 -1.4612582608831785e-07 -3.084421697022622e-06 8.869385399279889e-07 -3.397191125487235e-08 -6.772247284245025e-07 -1.1614861739259653e-06 -8.67907625408856e-07 3.297258621024297e-09 -2.3214558550714853e-07 1.9652987029257683e-07</row>
-        <row>0.0017138272571527524 0.000390412702274653 -0.0001584744945790172 0.0007234953174723696 1.4917431286291187e-06 -1.1883718597885047e-06 4.050068898185218e-06 -0.003743960322513468 0.005109461025795463 0.034534130040481406 0.0005422251944836578 -0.006487804322873382 -0.0033638071464520045 -3.119161616242844e-07 -2.4981993963250416e-07 -2.2027468883325315e-06 -5.3160360647336344e-08 -1.205934771948696e-06 -1.8902537844108368e-06 2.7007295676615216e-07 -1.9121865689772097e-06 2.1694707869732695e-06 -8.9449669357114e-07</row>
-        <row>-0.001693590812404309 3.169229545993667e-05 -2.8556374261311044e-06 -2.6391616053562796e-05 8.80859151530432e-07 1.7312955122115917e-07 1.239937624306294e-07 -0.000758564418290824 -0.00010285365446539666 0.0005422251944836578 0.00563245405578652 -0.0014792619192442863 -0.0002202514177206781 -2.1232460036289964e-07 -3.265090092271176e-08 -2.587493319776196e-08 -6.454771564657248e-07 3.17013801483294e-07 -1.1084398629391587e-07 -4.302414728122814e-08 -2.417537412805166e-07 -1.7196978308910972e-07 -3.426813619536669e-08</row>
-        <row>-9.689962952972525e-05 -0.0003567674368510025 0.00033914899903918607 0.0003919002597101825 -2.1565390659531215e-06 2.0324219645571764e-06 2.442701631172155e-06 0.002137116807485044 -0.003679624585117663 -0.006487804322873382 -0.001479261919244286 0.02916225074811043 -0.0003214907197084566 4.80174413042366e-07 -7.928750824240164e-08 -3.336566540339727e-06 4.1812841865323036e-07 -4.177445887678953e-07 3.7513497841322114e-06 -4.52171291448083e-07 -1.87589398281802e-07 -3.61154007512996e-06 -5.456448820035149e-07</row>
-        <row>-0.0018974007251998885 -6.917332840181262e-05 2.03600464526786e-05 -1.0240400593057554e-05 3.638948223454822e-07 3.3952525021933156e-07 2.7230216838429445e-07 7.382898639145141e-05 -0.0009124558353846865 -0.0033638071464520036 -0.00022025141772067798 -0.0003214907197084565 0.006214380069478918 -9.93796089545374e-08 1.2475878703387971e-08 -4.1534903135596085e-08 -1.0911303985289647e-08 5.012174979251079e-07 -3.511292551728491e-07 -8.068468133236438e-08 -1.348776161994117e-07 -5.213555710757134e-07 -6.846327712556866e-08</row>
-        <row>1.4257441799518094e-07 -5.036568143529357e-08 6.537681150903649e-09 1.3694956496942614e-08 -0.02173756011811743 0.0014446909244571083 0.004468462521354463 -2.2796284068847215e-07 -1.4612582608831785e-07 -3.119161616242843e-07 -2.1232460036289964e-07 4.80174413042366e-07 -9.93796089545374e-08 0.007012752686292371 -0.0003551808629233589 -0.0044356200011688544 0.0036757149492128998 0.0016685185398167138 0.007012752266237678 -0.0003551808947739154 0.0005699359219759358 -0.002023699528087607 -0.0010985827411023783</row>
-        <row>-5.3956836463261826e-08 -1.2916010910465638e-08 -1.3635610596355095e-07 1.5895987451361942e-08 0.0014446908822053897 -0.020931221561211577 0.0005711569513311444 1.2038917881176182e-07 -3.0844216970226216e-06 -2.4981993963250453e-07 -3.265090092271177e-08 -7.928750824240167e-08 1.2475878703387938e-08 -0.0003551808629233589 0.020162663806535242 0.014876246884792523 -0.00035518114893009844 -0.015016668246503233 -0.015371848529053152 0.0034774744993892226 -0.00014041912625196846 0.006814510790499058 -0.00014042034865508997</row>
-        <row>6.721657153198285e-08 -4.110255200659447e-09 -5.966943585749716e-09 -1.7169918564041444e-07 0.004468463049966656 0.0005711563251237741 -0.024358163316495644 -7.704751787487645e-07 8.869385399279898e-07 -2.2027468883325345e-06 -2.587493319776249e-08 -3.3365665403397217e-06 -4.153490313559664e-08 -0.0044356200011688544 0.014876246884792516 0.35637740777825877 0.028934750473276625 -0.21857592642814583 -0.29142080585060104 -0.0018089387865289734 -0.14501241030979495 0.1825623576036684 0.002651478403179612</row>
-        <row>2.328386853283759e-07 -7.451209375521356e-08 4.586520243536621e-09 1.6088276881890782e-08 -0.02173756024721759 0.0014446908534834703 0.004468462488768078 -7.077542327746889e-07 -3.3971911254872164e-08 -5.316036064733575e-08 -6.454771564657249e-07 4.181284186532307e-07 -1.0911303985289733e-08 0.0036757149492128998 -0.0003551811489300988 0.028934750473276625 0.02036090350636417 -0.015016665660007086 -0.02302058150790062 -0.00035518084509624664 -0.016115249727829635 0.01466148542634234 -0.0010985826746881147</row>
-        <row>-1.7773007087835298e-07 1.4491233889626352e-08 -1.527089904180507e-08 -2.3656231681893896e-08 -2.645031561119275e-10 2.5938788099453935e-10 2.0367961305475782e-10 4.19363698006495e-07 -6.772247284245034e-07 -1.2059347719486932e-06 3.170138014832943e-07 -4.177445887678969e-07 5.012174979251082e-07 0.0016685185398167147 -0.01501666824650323 -0.21857592642814583 -0.015016665660007087 0.17519445342061088 0.18854259369201562 0.0016685186239368127 0.08676296076964649 -0.1167962963482573 0.001668518478932917</row>
-        <row>5.058468279901284e-08 -8.886625430766691e-08 2.9131142847959764e-08 3.79800388157441e-08 -0.021737560852719304 0.0014446915056901281 0.004468463076766832 3.821251936429559e-07 -1.161486173925968e-06 -1.8902537844108398e-06 -1.1084398629391504e-07 3.751349784132207e-06 -3.5112925517284813e-07 0.00701275226623768 -0.015371848529053149 -0.29142080585060104 -0.023020581507900623 0.18854259369201565 0.2656331269108673 0.0013133375847515848 0.12153752706256768 -0.15302462508905149 0.000569935534323704</row>
-        <row>3.484105795019214e-08 6.092001319552498e-09 -6.485574634795198e-08 4.4061587509899905e-09 0.0014446909150907618 -0.02093122112352038 0.0005711569088504388 -1.5279630183343213e-08 -8.679076254088559e-07 2.7007295676615216e-07 -4.302414728122814e-08 -4.52171291448083e-07 -8.068468133236438e-08 -0.00035518089477391547 0.0034774744993892226 -0.0018089387865289738 -0.00035518084509624664 0.0016685186239368127 0.0013133375847515848 0.006814512218913586 -0.00014042057319054864 0.0034774747075984754 -0.00014042036416580763</row>
-        <row>-9.627547148172969e-09 9.602563384657053e-09 6.339281812077577e-09 -9.227608550716232e-08 0.004468462275836074 0.0005711571588436301 -0.024358162217912836 5.963213474740146e-07 3.2972586210235557e-09 -1.912186568977212e-06 -2.417537412805163e-07 -1.8758939828180467e-07 -1.348776161994115e-07 0.000569935921975936 -0.00014041912625196494 -0.14501241030979495 -0.016115249727829635 0.08676296076964649 0.12153752706256768 -0.00014042057319054861 0.09275148296582686 -0.08690338445445467 0.005988515108337201</row>
-        <row>2.051428271014393e-07 3.356195244787375e-08 -1.0961671795223314e-07 -2.0147441645545782e-08 0.001444691348912095 -0.020931221708736212 0.0005711565055552257 -6.705566509492566e-07 -2.3214558550714726e-07 2.169470786973271e-06 -1.7196978308911017e-07 -3.6115400751299576e-06 -5.213555710757136e-07 -0.002023699528087608 0.006814510790499052 0.18256235760366837 0.01466148542634234 -0.11679629634825728 -0.15302462508905146 0.003477474707598476 -0.08690338445445467 0.12194229430277503 -0.0018089388559581383</row>
-        <row>4.46496103363826e-08 1.2170252312760902e-08 4.2582129839941735e-09 -7.153348297105805e-08 0.00446846251219817 0.0005711569082626086 -0.024358162246077873 2.1071460775829086e-08 1.9652987029257678e-07 -8.9449669357114e-07 -3.426813619536668e-08 -5.456448820035149e-07 -6.846327712556866e-08 -0.0010985827411023783 -0.00014042034865508984 0.002651478403179612 -0.0010985826746881147 0.0016685184789329169 0.0005699355343237038 -0.00014042036416580763 0.0059885151083372 -0.0018089388559581383 0.007657034301233336</row>
+        <row>0.008443652341484616 0.0005947413651622986 0.00016501908994563842 0.00022770427738739838 -2.4364315947477845e-05 4.313085538696793e-06 -1.7527570754073588e-05 -0.002972844347103763 0.0015022140820612857 0.0031743408053230256 -0.0028308465169549738 -0.00046648668674744613 -0.0034656988567098226 -4.340025344114281e-06 -1.1361321198638014e-06 5.3581546491971214e-06 1.6767848788226296e-05 -1.2918927796525079e-05 -7.188843739820623e-06 -1.0676760112864512e-06 -9.319854806687156e-06 1.1692714999698089e-05 2.3537246906184272e-06</row>
+        <row>0.0005947413651622986 0.0002468676168866504 -6.396093866016847e-07 -1.6456276847066247e-05 1.3851175826098554e-06 -1.0620470757513676e-07 -5.622884110030545e-06 0.0002308883809134372 0.00023487924958929548 0.0006583175863993742 0.0001886433791531034 -0.0006636923995131333 -0.00022138538429041668 -5.28412986112258e-07 1.6058088653257483e-08 3.795328420307986e-07 -2.3158542334735952e-07 -1.9536776150386571e-07 -8.035179404946996e-07 3.14385046552127e-08 -7.236310464028092e-08 3.928413706901286e-07 9.783863595444784e-08</row>
+        <row>0.00016501908994563842 -6.396093866016847e-07 0.00020394597727908592 -6.289277402912015e-08 -4.430729304311703e-07 4.602286658804365e-06 4.943662088545421e-07 -5.05174035750764e-05 0.0012319511491732547 -0.00029218009821232733 1.9334699087554445e-05 0.0006358258573359405 -1.5303679586834275e-06 -2.2476450943343346e-09 -4.809766029722102e-07 3.7787601922420285e-07 2.2422099837574122e-07 -5.664949263484145e-07 -2.4766760640898413e-07 -4.781947814761802e-07 -1.3213930964652672e-07 -2.428441133704138e-07 -4.7161176943119745e-09</row>
+        <row>0.00022770427738739838 -1.6456276847066244e-05 -6.289277402912015e-08 0.00021452325980625555 -9.266187932863089e-08 -4.115376090075261e-07 1.2532658498541617e-05 -0.00016317641714022095 -0.00012320421980688355 0.001380568278819793 -2.8775114583695947e-05 0.0006538483765260279 -4.816609813677219e-05 1.1375185439366248e-07 4.539243699208524e-09 -5.188212080810139e-07 -5.408003286790462e-08 -9.084446011993608e-08 -1.2252724490211008e-07 1.7994434847308696e-09 -3.1399934112782285e-07 -1.480812717887719e-07 -4.492082169822187e-07</row>
+        <row>-2.4364315947477845e-05 1.3851175826098552e-06 -4.430729304311703e-07 -9.266187932863087e-08 1.8131168827212893 -0.28135243349006794 0.3853427538981348 8.74354325175283e-06 -5.691634440366025e-05 -0.00018051939550434658 3.3702687510125212e-06 6.874897431090336e-05 -2.226831522160717e-05 0.1509426055466161 0.06976857757038857 -0.15454558004033953 -1.0664360079725161 0.681620655317497 0.21881113535057403 0.07098727157175323 0.5879722095969171 -0.610666834264515 -0.09544194244341007</row>
+        <row>4.313085538696793e-06 -1.0620470757513676e-07 4.602286658804365e-06 -4.115376090075261e-07 -0.28135243349006794 4.644966620799168 -0.08447721175517402 -7.475106659908335e-07 3.2022232090025203e-05 2.602862529525197e-05 2.6762674637725147e-06 -0.0004975916873377192 2.2791231644831362e-06 -0.03715842141792131 -0.10248004873434191 0.0391880932471501 0.17825428356777157 -0.12631954350921915 -0.05543316984769292 -0.11349985746437721 -0.09938692576779912 0.014760580359631927 0.021430469895675645</row>
+        <row>-1.7527570754073588e-05 -5.622884110030545e-06 4.94366208854542e-07 1.2532658498541617e-05 0.3853427538981348 -0.08447721175517402 2.510759317130276 -1.0775281116478196e-06 -1.6093424117050456e-05 -2.558145729128193e-05 -7.692227547148832e-07 3.827249671342827e-05 -0.00023512126001360163 0.10144369197602038 0.02114507216150574 -0.16657840589652637 -0.29201197008669605 0.22673593016823204 0.13269277828327525 0.021587670112729974 0.092228226580242 -0.20515656022006307 -0.12719191733991986</row>
+        <row>-0.002972844347103763 0.00023088838091343716 -5.05174035750764e-05 -0.00016317641714022095 8.74354325175283e-06 -7.475106659908335e-07 -1.0775281116478196e-06 0.15451714335131395 -0.03100836580792018 -0.09734944889886231 -0.04803560777249361 0.06703653879989052 -0.007579905629763123 -1.0585533193089149e-07 2.8563675146055625e-06 -4.6141173723189084e-05 -1.3193833529293173e-05 1.648432765373642e-05 3.106105092632877e-05 1.4720364802937115e-07 2.2354896936304203e-05 -2.7939238876384986e-05 1.4191571733490878e-06</row>
+        <row>0.0015022140820612857 0.00023487924958929548 0.0012319511491732547 -0.00012320421980688352 -5.691634440366025e-05 3.2022232090025203e-05 -1.6093424117050456e-05 -0.03100836580792018 0.3234768614375216 0.10592729196360716 -0.0012036206836875817 -0.0863670031439849 -0.012223930799504856 -1.0443883655910393e-05 -2.972108609162565e-05 2.8021747430854332e-05 4.162757296643429e-05 -0.00012638255231999898 -5.904052834921575e-05 -6.116598237470547e-06 -2.4477109665009654e-05 5.835701166618546e-05 7.714542442980342e-06</row>
+        <row>0.0031743408053230256 0.0006583175863993742 -0.00029218009821232733 0.001380568278819793 -0.00018051939550434658 2.602862529525197e-05 -2.558145729128193e-05 -0.09734944889886231 0.10592729196360716 0.6500683841854447 0.020034834747149798 -0.16248109758746498 -0.048212367842400086 -3.7405901883566044e-05 -1.5787356221986695e-05 2.192422050341228e-05 0.0001339649431783415 -0.00013621610765729176 -0.0002191783754899962 -7.446905559013096e-06 -8.897457552370518e-05 0.00014883081596663998 2.2865702826572188e-05</row>
+        <row>-0.0028308465169549738 0.0001886433791531034 1.9334699087554445e-05 -2.877511458369594e-05 3.3702687510125212e-06 2.6762674637725147e-06 -7.692227547148832e-07 -0.04803560777249361 -0.0012036206836875815 0.020034834747149798 0.1395710433675349 -0.03953889712998792 -0.014377691637247482 -1.7010854063879505e-06 -2.5644617594589534e-07 1.032940622975576e-05 -7.568368939544101e-06 5.541498553132461e-06 -2.808117948955066e-06 -1.243563233209711e-07 -3.1598927654978554e-05 5.426641119961015e-06 2.4060584994861025e-06</row>
+        <row>-0.00046648668674744613 -0.0006636923995131333 0.0006358258573359405 0.0006538483765260279 6.874897431090336e-05 -0.0004975916873377192 3.827249671342827e-05 0.06703653879989052 -0.0863670031439849 -0.16248109758746498 -0.03953889712998792 0.5800896460243012 -0.0034696786470152503 1.5645842050827022e-05 7.0102032550275174e-06 -7.715632961824807e-05 -5.225416182766621e-05 6.657479224641438e-05 0.00011618458335546108 -9.36967520376976e-08 4.184235614786936e-05 -0.00022746967448863609 -5.867902944089191e-06</row>
+        <row>-0.0034656988567098226 -0.00022138538429041668 -1.5303679586834275e-06 -4.816609813677219e-05 -2.226831522160717e-05 2.2791231644831362e-06 -0.00023512126001360163 -0.007579905629763122 -0.012223930799504856 -0.048212367842400086 -0.014377691637247482 -0.0034696786470152503 0.09215849723975005 -3.5717692726046136e-06 -1.797125140259136e-07 -1.595230796824521e-05 1.6497389067564344e-05 9.898523088349512e-06 1.8412675354764845e-05 -1.0388815101332431e-06 -6.73763490713357e-06 -4.100050472317886e-06 -1.915531714929483e-05</row>
+        <row>-4.340025344114281e-06 -5.28412986112258e-07 -2.2476450943343346e-09 1.1375185439366248e-07 0.1509426055466161 -0.03715842141792131 0.10144369197602038 -1.0585533193089151e-07 -1.0443883655910393e-05 -3.7405901883566044e-05 -1.7010854063879505e-06 1.5645842050827022e-05 -3.5717692726046136e-06 0.12967541149227185 0.009200714556497342 -0.15029162066405538 -0.20227067280101543 0.17941574796778392 0.14455402292082345 0.009095921602236707 0.15378167658258723 -0.17031985088848692 -0.02559536342514124</row>
+        <row>-1.1361321198638014e-06 1.605808865325748e-08 -4.809766029722102e-07 4.5392436992085206e-09 0.06976857757038857 -0.10248004873434191 0.02114507216150574 2.8563675146055625e-06 -2.972108609162565e-05 -1.5787356221986695e-05 -2.5644617594589534e-07 7.0102032550275174e-06 -1.7971251402591362e-07 0.009200714556497342 0.3030076039002344 0.26779278803151 -0.0441930987916825 -0.24620517219844268 -0.2637740805809425 -0.025935091040493786 0.024639029184862923 0.05104800780097757 -0.005313655218133089</row>
+        <row>5.3581546491971214e-06 3.7953284203079864e-07 3.778760192242028e-07 -5.188212080810139e-07 -0.1545455800403395 0.03918809324715009 -0.1665784058965264 -4.6141173723189084e-05 2.8021747430854332e-05 2.1924220503412278e-05 1.032940622975576e-05 -7.715632961824805e-05 -1.595230796824521e-05 -0.15029162066405538 0.26779278803151 7.736359372777679 0.673526829004259 -4.885043382530566 -6.274320735544627 -0.06403062337862316 -3.3703149793519436 4.1614240737865735 -0.01062011316156505</row>
+        <row>1.6767848788226296e-05 -2.3158542334735952e-07 2.242209983757412e-07 -5.408003286790462e-08 -1.0664360079725161 0.17825428356777157 -0.29201197008669605 -1.3193833529293173e-05 4.162757296643429e-05 0.0001339649431783415 -7.568368939544101e-06 -5.225416182766621e-05 1.649738906756434e-05 -0.20227067280101543 -0.0441930987916825 0.673526829004259 0.9604147483594065 -0.7428446620022409 -0.6976978671505994 -0.0446953660181167 -0.6710440526475618 0.6981673708730478 0.07265829816531907</row>
+        <row>-1.2918927796525079e-05 -1.953677615038657e-07 -5.664949263484145e-07 -9.084446011993599e-08 0.681620655317497 -0.12631954350921915 0.22673593016823207 1.648432765373642e-05 -0.00012638255231999898 -0.00013621610765729176 5.541498553132461e-06 6.657479224641438e-05 9.898523088349512e-06 0.17941574796778392 -0.24620517219844268 -4.885043382530566 -0.7428446620022409 4.171370393577976 4.224863742695246 0.08570804239018234 2.181502543026491 -2.935680493062319 -0.02979562088444118</row>
+        <row>-7.188843739820623e-06 -8.035179404946996e-07 -2.476676064089841e-07 -1.2252724490211e-07 0.21881113535057403 -0.05543316984769291 0.13269277828327528 3.106105092632877e-05 -5.9040528349215755e-05 -0.0002191783754899962 -2.808117948955065e-06 0.00011618458335546108 1.8412675354764845e-05 0.14455402292082345 -0.2637740805809425 -6.274320735544627 -0.6976978671505994 4.224863742695246 5.6003128300654295 0.06783370198858776 2.7481682900829107 -3.497438403024837 -0.006574589635959178</row>
+        <row>-1.0676760112864512e-06 3.14385046552127e-08 -4.781947814761802e-07 1.7994434847308704e-09 0.07098727157175323 -0.11349985746437721 0.021587670112729974 1.4720364802937112e-07 -6.116598237470546e-06 -7.446905559013095e-06 -1.243563233209711e-07 -9.369675203769765e-08 -1.0388815101332431e-06 0.009095921602236707 -0.025935091040493786 -0.06403062337862316 -0.0446953660181167 0.08570804239018234 0.06783370198858776 0.08515961078921704 0.024749902682716228 -0.05477116286107253 -0.005425049671158986</row>
+        <row>-9.319854806687156e-06 -7.23631046402809e-08 -1.3213930964652672e-07 -3.1399934112782285e-07 0.5879722095969171 -0.09938692576779912 0.09222822658024202 2.2354896936304203e-05 -2.4477109665009654e-05 -8.897457552370518e-05 -3.1598927654978554e-05 4.184235614786935e-05 -6.73763490713357e-06 0.15378167658258723 0.024639029184862927 -3.3703149793519436 -0.6710440526475618 2.181502543026491 2.7481682900829107 0.024749902682716228 2.16196500427068 -2.156747471137521 -0.0216022472836462</row>
+        <row>1.1692714999698089e-05 3.928413706901287e-07 -2.428441133704138e-07 -1.4808127178877197e-07 -0.610666834264515 0.014760580359631924 -0.20515656022006307 -2.7939238876384986e-05 5.835701166618546e-05 0.00014883081596663998 5.426641119961014e-06 -0.00022746967448863609 -4.100050472317886e-06 -0.17031985088848692 0.05104800780097757 4.1614240737865735 0.6981673708730478 -2.935680493062319 -3.497438403024837 -0.05477116286107253 -2.156747471137521 2.9350311362750494 0.024373536413975144</row>
+        <row>2.3537246906184272e-06 9.783863595444784e-08 -4.7161176943119745e-09 -4.492082169822187e-07 -0.09544194244341007 0.021430469895675645 -0.12719191733991986 1.4191571733490878e-06 7.714542442980342e-06 2.2865702826572188e-05 2.4060584994861025e-06 -5.867902944089191e-06 -1.915531714929483e-05 -0.02559536342514124 -0.005313655218133089 -0.01062011316156505 0.07265829816531907 -0.029795620884441182 -0.006574589635959179 -0.005425049671158986 -0.0216022472836462 0.024373536413975144 0.06022369201828734</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="12.767716034664028" rms-held-out="13.608153134770173" identifiable="true"/>
@@ -671,16 +683,18 @@
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-4.998892913074224e-06" sigma="4.090367651715484e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="4.998734351433671e-06" sigma="7.865021132878668e-12" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="1.57042169835794" sigma="1.4583572695199753e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="1.5713330739482299" sigma="1.4860331845756063e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="-6.815277072587993e-07" sigma="6.62390076597379e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="4.194171024257381e-07" sigma="6.468530243070304e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="2.826721289060634e-07" sigma="6.424002983611629e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="-4.998892913074224e-06" sigma="4.593304486328651e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="4.998734351433671e-06" sigma="3.959062438781712e-11" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="0.0005367471909985837" sigma="6.731665842255376e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-0.00037462843695628637" sigma="1.0773292365070139e-05" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="-6.81297316122278e-07" sigma="7.321452267572418e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="4.194952447612144e-07" sigma="7.515516942366005e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="2.83111216125807e-07" sigma="7.494221269393517e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="1.57042169835794" sigma="1.077329236507014e-05" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="1.5713330739482299" sigma="6.731665579798656e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.7853981633974483" degree="3" degree-selection="cross-validation" residual-sigma="4.504468905299224" noise-sigma="4.468628278898436" condition-number="13.997208811617483" rank="23" n-samples="56280" dof="56257">
+    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.7853981633974483" degree="3" degree-selection="cross-validation" residual-sigma="4.504468905299224" noise-sigma="4.439053123112602" condition-number="13.997208811617483" rank="23" n-samples="56280" dof="56257" bias-instability="0.6555312682281283" bias-instability-data="0.6555312682281283" quantisation-floor="3.428423988478659e-170" adequacy-chi2="43.550154069511834" adequacy-dof="105" adequacy-p="0.9999999825513116" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -708,29 +722,29 @@
       </features>
       <coefficients>-0.7330021680883636 -0.06105201280528895 -0.07833323552061636 -0.09618646676284512 141341.7890409674 141451.3446510399 -39.2759654305815 4.808799508497372 9.627930389201051 -0.12322578114664409 4.930965197619948 -0.039819886018095024 0.007068087569090702 -11.309943015833257 -34.37444115971074 0.741506952639957 -33.38954920779249 -1.1030613603779726 -0.2127939853427263 -11.267907724094977 0.047387415602076176 0.5060327271197731 0.035359999907524364</coefficients>
       <covariance>
-        <row>0.006695080451444341 0.00041385760162832626 0.00012114090364956949 0.00018897781209349963 -3.392445235747847e-07 -7.140200023355894e-08 -7.22208504399436e-08 -0.0017502951024818841 0.0008396126769531157 0.001713598118746835 -0.0016933946311140197 -9.688324746997087e-05 -0.0018971766921878689 1.4255744774125818e-07 -5.394894684686339e-08 6.721138264758455e-08 2.3281227302880046e-07 -1.7770931068692276e-07 5.0579557337757645e-08 3.483693848065755e-08 -9.626036523634143e-09 2.0511851091344864e-07 4.464428421979674e-08</row>
-        <row>0.00041385760162832626 0.00017786291533578233 -1.1435066720930938e-06 -1.2597409864470129e-05 3.097358804197165e-07 -2.559102469039241e-08 -5.73138932656359e-08 3.761851730594584e-05 0.00017966690458554675 0.00039036451998577815 3.1690009856677645e-05 -0.00035672385687593553 -6.91631931223089e-05 -5.0331900901056244e-08 -1.2916166262617104e-08 -4.115599891653029e-09 -7.44754519931805e-08 1.448961775478329e-08 -8.882767842401759e-08 6.089410556288948e-09 9.59569043923027e-09 3.35558442342674e-08 1.2163035456437194e-08</row>
-        <row>0.00012114090364956949 -1.1435066720930938e-06 0.00015472108113284848 -9.532247758779791e-07 -2.7385516093878745e-08 3.5499157534489056e-07 -1.785940385069676e-08 -2.530226867909685e-05 0.0006754894415733134 -0.0001584568860681535 -2.8548670423885637e-06 0.0003391095684862507 2.0358196587570293e-05 6.535039220459798e-09 -1.363132871377777e-07 -5.966915643517668e-09 4.584089640353182e-09 -1.5269063232032764e-08 2.912588710278789e-08 -6.482131301704301e-08 6.3378588742919304e-09 -1.0957709580666771e-07 4.257011068988592e-09</row>
-        <row>0.00018897781209349963 -1.2597409864470129e-05 -9.532247758779791e-07 0.00017555933802424194 -6.345058667587363e-08 -1.845539529709768e-08 3.945279871770039e-07 -6.899012735072881e-05 -0.00010853905050756212 0.0007234093893845392 -2.6387787616987455e-05 0.0003918533663205122 -1.0238519067275687e-05 1.3687577274278697e-08 1.5893440787454043e-08 -1.7164767656504447e-07 1.6080551871831838e-08 -2.3653320869380048e-08 3.7969753321242744e-08 4.404938260650189e-09 -9.223400013259043e-08 -2.014575814267638e-08 -7.149388740891117e-08</row>
-        <row>-3.392445235747847e-07 3.097358804197164e-07 -2.7385516093878745e-08 -6.345058667587362e-08 0.08836815058292423 -0.005872998817672616 -0.01816532152802201 9.475631457798188e-07 6.968348714941906e-07 1.4912862847198514e-06 8.806094413506338e-07 -2.1558787064449807e-06 3.638038528499513e-07 -0.021730600492998135 0.0014442283414557594 0.0044670324003954365 -0.021730600622069062 -2.643502178247079e-10 -0.021730601227281203 0.0014442283743366065 0.004467031626657353 0.0014442288079652421 0.004467031862902193</row>
-        <row>-7.140200023355894e-08 -2.5591024690392403e-08 3.5499157534489056e-07 -1.8455395297097675e-08 -0.005872998817672616 0.08509019831839425 -0.0023218833736389495 4.746915164992153e-08 3.913653184226645e-06 -1.1880289909965582e-06 1.7308214650041525e-07 2.0318190484841456e-06 3.3942876138216456e-07 0.0014442283836988592 -0.020924520098218612 0.0005709734604194995 0.0014442283127526754 2.592594733872933e-10 0.001444228964693295 -0.020924519660662357 0.000570974293777393 -0.020924520245658326 0.0005709740433051977</row>
-        <row>-7.22208504399436e-08 -5.73138932656359e-08 -1.7859403850696763e-08 3.945279871770039e-07 -0.01816532152802201 -0.00232188337363895 0.09902149731645143 -1.2532017808478892e-07 -8.606408653706542e-07 4.04886962959328e-06 1.2396359027283845e-07 2.441963821829565e-06 2.7222586633496075e-07 0.004467031872054545 0.000570974086367659 -0.02435036466356265 0.004467031839484006 2.0356829520151896e-10 0.004467032427233165 0.0005709740438928833 -0.024350363565413733 0.0005709736407573645 -0.024350363593543076</row>
-        <row>-0.0017502951024818841 3.761851730594584e-05 -2.530226867909685e-05 -6.899012735072881e-05 9.475631457798188e-07 4.746915164992153e-08 -1.253201780847888e-07 0.0061056546263684106 -0.001324986277948764 -0.0037410032991335085 -0.0007575405588479442 0.002135177723711713 7.414961106168226e-05 -2.278958418744981e-07 1.2027867581920162e-07 -7.698296729895434e-07 -7.073162872541677e-07 4.1905619216645124e-07 3.816679975292856e-07 -1.5276631563995227e-08 5.958311475368892e-07 -6.700188832821637e-07 2.1061708266338833e-08</row>
-        <row>0.0008396126769531157 0.00017966690458554675 0.0006754894415733134 -0.00010853905050756211 6.968348714941906e-07 3.913653184226646e-06 -8.606408653706544e-07 -0.0013249862779487636 0.021555577867994346 0.00510479507041631 -0.00010274175168388729 -0.0036759676970516807 -0.0009116844242364876 -1.4607438817412096e-07 -3.082497783896544e-06 8.862817712736291e-07 -3.4040917361484846e-08 -6.766751732719775e-07 -1.1605330672279852e-06 -8.676314276154863e-07 3.4138416039765376e-09 -2.3252532630094775e-07 1.964687858145874e-07</row>
-        <row>0.001713598118746835 0.0003903645199857782 -0.0001584568860681535 0.0007234093893845392 1.4912862847198514e-06 -1.1880289909965582e-06 4.048869629593279e-06 -0.0037410032991335085 0.0051047950704163104 0.034508732653923097 0.0005417688469683424 -0.006482166534285893 -0.0033612013332833006 -3.1180944742260696e-07 -2.4940624152613936e-07 -2.2016771357288153e-06 -5.330971816351455e-08 -1.2049408637877836e-06 -1.8888092969342306e-06 2.699900310775688e-07 -1.9111017699009154e-06 2.1677706445838247e-06 -8.942103593011215e-07</row>
-        <row>-0.0016933946311140197 3.1690009856677645e-05 -2.8548670423885637e-06 -2.6387787616987455e-05 8.806094413506338e-07 1.7308214650041525e-07 1.2396359027283848e-07 -0.0007575405588479442 -0.00010274175168388724 0.0005417688469683424 0.005628233655641376 -0.0014781327164749257 -0.0002196882913824701 -2.1226259554742415e-07 -3.265085641766286e-08 -2.591279438683111e-08 -6.450835639819923e-07 3.1678777894639055e-07 -1.1086497938818539e-07 -4.301219233547959e-08 -2.415613302826691e-07 -1.718816812962596e-07 -3.426001704372026e-08</row>
-        <row>-9.688324746997087e-05 -0.00035672385687593553 0.0003391095684862507 0.0003918533663205122 -2.1558787064449807e-06 2.031819048484146e-06 2.4419638218295655e-06 0.002135177723711713 -0.0036759676970516816 -0.006482166534285893 -0.0014781327164749255 0.02913987671716865 -0.0003211247755147416 4.800161765936031e-07 -7.953220482010632e-08 -3.3341543589652135e-06 4.1805566101701436e-07 -4.1746751165666305e-07 3.7485230913605245e-06 -4.520267649091026e-07 -1.8774283971784352e-07 -3.608843502012602e-06 -5.454678121760531e-07</row>
-        <row>-0.0018971766921878689 -6.91631931223089e-05 2.0358196587570293e-05 -1.0238519067275687e-05 3.638038528499513e-07 3.3942876138216456e-07 2.7222586633496075e-07 7.414961106168245e-05 -0.0009116844242364874 -0.0033612013332832997 -0.00021968829138247 -0.0003211247755147415 0.006209694917617719 -9.93553446641501e-08 1.2417584241801568e-08 -4.157554219805304e-08 -1.0990966693254643e-08 5.008257576567869e-07 -3.5086768589210726e-07 -8.066087018056158e-08 -1.347939435320177e-07 -5.210061756621507e-07 -6.84439365672536e-08</row>
-        <row>1.4255744774125818e-07 -5.0331900901056244e-08 6.5350392204597975e-09 1.3687577274278697e-08 -0.021730600492998138 0.0014442283836988592 0.004467031872054545 -2.2789584187449812e-07 -1.4607438817412096e-07 -3.1180944742260686e-07 -2.1226259554742415e-07 4.800161765936031e-07 -9.93553446641501e-08 0.007009590649973679 -0.0003550653638684959 -0.0044324144039406006 0.0036754012691351087 0.001667094361910568 0.007009590230211492 -0.0003550653957014449 0.0005688689853060538 -0.002022159851063157 -0.001098225499791726</row>
-        <row>-5.394894684686339e-08 -1.2916166262617106e-08 -1.363132871377777e-07 1.589344078745404e-08 0.0014442283414557592 -0.020924520098218616 0.0005709740863676584 1.2027867581920167e-07 -3.0824977838965435e-06 -2.4940624152613973e-07 -3.2650856417662867e-08 -7.953220482010635e-08 1.2417584241801535e-08 -0.0003550653638684959 0.020148172809509646 0.01486347494577343 -0.0003550656496925079 -0.015003850644436408 -0.015358915428317466 0.0034772252839094394 -0.00014037346459539466 0.0068114132197243295 -0.00014037468624062728</row>
-        <row>6.721138264758455e-08 -4.11559989165298e-09 -5.966915643517695e-09 -1.7164767656504458e-07 0.004467032400395453 0.0005709734604194914 -0.02435036466356268 -7.698296729895427e-07 8.862817712736299e-07 -2.2016771357288187e-06 -2.5912794386831638e-08 -3.3341543589652085e-06 -4.1575542198053595e-08 -0.0044324144039406006 0.014863474945773426 0.3560763830479745 0.028909472512323887 -0.21838935912227964 -0.2911726416532354 -0.0018074689462215503 -0.14488546957755305 0.1824064557853477 0.0026523793909034024</row>
-        <row>2.3281227302880046e-07 -7.44754519931805e-08 4.5840896403531785e-09 1.6080551871831838e-08 -0.021730600622069062 0.001444228312752675 0.004467031839484005 -7.073162872541677e-07 -3.404091736148466e-08 -5.330971816351394e-08 -6.450835639819923e-07 4.180556610170147e-07 -1.0990966693254729e-08 0.0036754012691351087 -0.00035506564969250824 0.028909472512323887 0.020346348045192447 -0.01500384805944051 -0.02299810834133695 -0.00035506534604924536 -0.01610207488515627 0.014648783324438749 -0.0010982254334155207</row>
-        <row>-1.7770931068692276e-07 1.4489617754783317e-08 -1.5269063232032747e-08 -2.365332086937997e-08 -2.64350218176636e-10 2.592594784781667e-10 2.035683166227986e-10 4.1905619216645097e-07 -6.766751732719785e-07 -1.2049408637877807e-06 3.1678777894639077e-07 -4.174675116566647e-07 5.008257576567873e-07 0.0016670943619105688 -0.015003850644436404 -0.21838935912227966 -0.015003848059440512 0.17504491473513012 0.18838166158807287 0.0016670944459537614 0.08668890351987904 -0.1166966038948549 0.0016670943010406447</row>
-        <row>5.0579557337757645e-08 -8.882767842401758e-08 2.9125887102787917e-08 3.796975332124283e-08 -0.02173060122728121 0.0014442289646933036 0.004467032427233194 3.816679975292844e-07 -1.1605330672279877e-06 -1.8888092969342336e-06 -1.1086497938818457e-07 3.7485230913605203e-06 -3.508676858921063e-07 0.0070095902302114935 -0.015358915428317459 -0.2911726416532354 -0.022998108341336955 0.1883816615880729 0.26540921729689015 0.0013120289059084561 0.1214332072285911 -0.1528941973117609 0.0005688685978444241</row>
-        <row>3.483693848065755e-08 6.089410556288947e-09 -6.4821313017043e-08 4.404938260650189e-09 0.0014442283743366063 -0.020924519660662357 0.0005709740438928834 -1.5276631563995237e-08 -8.676314276154862e-07 2.699900310775688e-07 -4.3012192335479585e-08 -4.5202676490910264e-07 -8.066087018056159e-08 -0.0003550653957014449 0.0034772252839094394 -0.0018074689462215508 -0.00035506534604924536 0.0016670944459537614 0.0013120289059084563 0.006811414647185485 -0.00014037491065224032 0.0034772254920013446 -0.00014037470173888393</row>
-        <row>-9.626036523634143e-09 9.59569043923028e-09 6.3378588742919395e-09 -9.223400013259041e-08 0.004467031626657352 0.0005709742937773959 -0.024350363565413726 5.958311475368891e-07 3.4138416039758097e-09 -1.9111017699009175e-06 -2.4156133028266877e-07 -1.8774283971784617e-07 -1.347939435320175e-07 0.0005688689853060539 -0.00014037346459539114 -0.14488546957755305 -0.016102074885156272 0.08668890351987904 0.1214332072285911 -0.00014037491065224032 0.09267547834384104 -0.08682928154024766 0.005986567740387446</row>
-        <row>2.0511851091344864e-07 3.355584423426741e-08 -1.0957709580666773e-07 -2.0145758142676443e-08 0.001444228807965249 -0.02092452024565833 0.0005709736407573474 -6.700188832821631e-07 -2.3252532630094648e-07 2.1677706445838264e-06 -1.7188168129626003e-07 -3.6088435020125993e-06 -5.210061756621509e-07 -0.0020221598510631574 0.0068114132197243235 0.18240645578534767 0.014648783324438749 -0.11669660389485487 -0.1528941973117609 0.0034772254920013446 -0.08682928154024766 0.12184092845295555 -0.0018074690156188052</row>
-        <row>4.464428421979674e-08 1.2163035456437194e-08 4.257011068988592e-09 -7.149388740891116e-08 0.004467031862902193 0.0005709740433051977 -0.024350363593543072 2.106170826633883e-08 1.9646878581458735e-07 -8.942103593011215e-07 -3.426001704372025e-08 -5.454678121760531e-07 -6.844393656725362e-08 -0.001098225499791726 -0.00014037468624062717 0.002652379390903403 -0.0010982254334155207 0.0016670943010406445 0.0005688685978444237 -0.00014037470173888393 0.005986567740387445 -0.0018074690156188052 0.007653662754972498</row>
+        <row>0.013206745009203723 0.0007942841607207758 0.0002622958394711862 0.0003932975938085003 2.2410253307985146e-05 -4.1442662694189665e-05 3.2960946251292934e-05 -0.0046861850198544825 0.004015205434413787 0.0049570188111693215 -0.004481864986292363 -0.0008812872445900434 -0.0050718570629136065 -1.201140163401664e-05 -4.083091832169842e-05 4.580190530771204e-05 3.200814917455658e-05 -5.919313970293133e-05 -2.2158813962241928e-05 3.7868856163083996e-06 -2.6658985695184527e-06 6.030083268366609e-05 -8.207756050480601e-06</row>
+        <row>0.0007942841607207758 0.00034532827182024583 -5.22179364236168e-06 -2.651392548929939e-05 1.1871873598315519e-05 4.934055178489787e-06 2.4698645301884535e-06 -0.00019486724433191564 0.0008418912190937908 0.0012722904977846773 0.00010950066753617134 -0.0012197308308515798 -0.00012780056320296724 -1.3062915003677162e-06 -3.4928160927691374e-06 3.859031305683701e-06 2.239416587135442e-06 -4.908698790030628e-06 -2.2468495388286313e-06 4.1791746444838805e-07 -1.315818665905398e-07 5.102620262231788e-06 -6.071670694172857e-07</row>
+        <row>0.0002622958394711862 -5.22179364236168e-06 0.00031812328466089703 -7.421129543007872e-08 5.0954518134774845e-06 6.727590381583294e-06 1.517398581368942e-06 -0.00010666250417925167 0.001807520121694587 -0.0005093141056636492 -5.654379616654962e-05 0.0009078416910315149 9.315796012468804e-05 -9.067930098924144e-09 -6.76751979317674e-07 1.9644773140444904e-08 2.3497655369478578e-07 -5.8448296219758016e-08 1.1701993705154327e-07 -4.102606643089858e-07 7.655329389745374e-08 -4.26726860714449e-07 -1.826566014260988e-08</row>
+        <row>0.0003932975938085003 -2.651392548929939e-05 -7.421129543007872e-08 0.0003715275196810011 1.9391907211734716e-06 4.488989933803313e-08 2.0361791466630557e-06 -0.00013552821455381576 -0.00032314044995992617 0.001787239989599322 -7.817012668488249e-05 0.0010404595936335608 -1.709318851003028e-06 -3.390621187952095e-07 -1.3838942446248427e-06 9.371940576794289e-07 1.1831408531114388e-06 -1.8304754814675058e-06 -5.531631373365884e-07 1.469741441597173e-07 -6.250533397413688e-07 1.9778886261772224e-06 -8.474808975790554e-07</row>
+        <row>2.2410253307985146e-05 1.1871873598315519e-05 5.0954518134774845e-06 1.9391907211734716e-06 1.9537777216944927 0.7563479270497399 0.3493084479142248 4.6907060945296075e-05 0.0001805147626089598 1.6035684994523256e-05 0.00010392666778604865 -7.522800929376212e-07 4.60751957122105e-05 -0.2382011822602145 -0.5001147043420554 0.6080603566820677 0.31811843840363385 -0.7677845357317863 -0.3730997553106836 0.06352240309277496 -0.013323183431601469 0.79540523811063 -0.08508915019781178</row>
+        <row>-4.1442662694189665e-05 4.934055178489787e-06 6.727590381583294e-06 4.488989933803313e-08 0.7563479270497399 1.4833979879543104 -0.1407520552423197 8.493350203426599e-05 0.00015204028029486424 -7.512559366282901e-06 4.785349432079085e-05 2.8143710010374213e-06 -2.0246413510049423e-05 0.0631226508497889 0.054444210272390665 -0.19027755581115338 -0.11181441534536284 0.24746432473266505 0.10857884338341851 -0.12578834038597458 0.013368713908103359 -0.362213038612876 0.035505568444707744</row>
+        <row>3.2960946251292934e-05 2.4698645301884535e-06 1.517398581368942e-06 2.0361791466630557e-06 0.3493084479142248 -0.1407520552423197 2.9303065063258296 -1.678013064739756e-05 1.705302289899276e-05 0.00015916106741273756 2.683334348269552e-05 0.00015696843435672136 3.563456771086622e-05 -0.08681602379858802 -0.36032720449073957 0.2842729178658754 0.30947564200698 -0.531771305750739 -0.18139403244385433 0.03542544021724096 -0.1684064061702051 0.5486904098785278 -0.21527342800960325</row>
+        <row>-0.0046861850198544825 -0.00019486724433191564 -0.00010666250417925167 -0.00013552821455381576 4.6907060945296075e-05 8.493350203426599e-05 -1.678013064739756e-05 0.06581296856340255 -0.03934473993324197 -0.04841172643886492 -0.011922536375150176 0.03770187266161678 -0.006822778230182972 1.2723716910050142e-05 3.2029587073732775e-05 -2.527552157380762e-05 -1.8531512860550868e-05 2.5961099559773675e-05 1.1213102878047792e-05 -5.966242489800953e-06 3.0060615059855596e-06 -2.9522949242096706e-05 4.213909962785892e-06</row>
+        <row>0.004015205434413787 0.0008418912190937908 0.001807520121694587 -0.00032314044995992617 0.0001805147626089598 0.00015204028029486424 1.705302289899276e-05 -0.03934473993324197 0.4254775988540518 0.1263542460053534 -0.0313650354738099 -0.09525596987346659 -0.029873776243212278 -8.742025822985596e-06 -2.559691107490768e-05 1.9221634912079604e-05 4.76779734559035e-05 -2.208423206320947e-05 -5.806560057015815e-07 -8.817884626920988e-07 -3.493830007217266e-06 2.6376956881069307e-05 -3.705126593146663e-06</row>
+        <row>0.0049570188111693215 0.0012722904977846773 -0.0005093141056636492 0.001787239989599322 1.6035684994523256e-05 -7.512559366282901e-06 0.00015916106741273756 -0.04841172643886492 0.1263542460053534 0.649589829090579 0.006794981983163631 -0.21954767226038494 -0.08939960266468051 -7.261380042673824e-06 -1.045530373128439e-05 3.86504564741722e-05 1.1108442029748802e-05 3.6738808540008376e-05 -1.9149760435307648e-05 3.7747966893310434e-06 -2.29525582573098e-05 2.0472531482869938e-05 -4.017909025088565e-06</row>
+        <row>-0.004481864986292363 0.00010950066753617134 -5.654379616654962e-05 -7.817012668488249e-05 0.00010392666778604865 4.785349432079085e-05 2.683334348269552e-05 -0.011922536375150176 -0.0313650354738099 0.006794981983163631 0.11459541480268677 -0.018924895261628313 -0.019923449232188833 -1.124946381757446e-05 -3.7358040825661676e-05 2.6079742607007376e-05 2.445453853093845e-05 -3.806688246053381e-05 -8.310441530012794e-06 1.8875539847460146e-05 -3.683626443204481e-06 4.022239261386597e-05 -6.546449434649301e-06</row>
+        <row>-0.0008812872445900434 -0.0012197308308515798 0.0009078416910315149 0.0010404595936335608 -7.522800929376212e-07 2.8143710010374218e-06 0.00015696843435672136 0.03770187266161678 -0.09525596987346659 -0.21954767226038494 -0.018924895261628313 0.6518966903704376 -8.475001860573791e-05 2.2317037594462584e-06 -4.484292537497137e-06 8.385011567165139e-06 2.9823292899884335e-07 -1.943532850328603e-05 -5.315561090700759e-07 -4.907272395034508e-06 4.8887245668007335e-05 2.9695126967194677e-06 -2.6035688690919225e-06</row>
+        <row>-0.0050718570629136065 -0.00012780056320296724 9.315796012468804e-05 -1.709318851003028e-06 4.60751957122105e-05 -2.0246413510049423e-05 3.563456771086622e-05 -0.006822778230182972 -0.029873776243212278 -0.08939960266468051 -0.019923449232188833 -8.47500186057378e-05 0.1622490065345946 -1.343575481780344e-05 -4.1934218202474856e-05 5.184052631191821e-05 3.318544651151206e-05 -6.987340508381465e-05 -2.7048355959427237e-05 1.385656778618931e-06 -6.079954088545939e-06 7.341650270684409e-05 -9.269042379549265e-06</row>
+        <row>-1.201140163401664e-05 -1.3062915003677162e-06 -9.067930098924144e-09 -3.390621187952095e-07 -0.2382011822602145 0.0631226508497889 -0.08681602379858802 1.2723716910050142e-05 -8.742025822985596e-06 -7.261380042673824e-06 -1.124946381757446e-05 2.2317037594462584e-06 -1.343575481780344e-05 0.07462617298815541 0.12460139560629366 -0.18127793451109284 -0.09374994555428291 0.20632749962551084 0.10835461788891121 -0.015950839108332223 0.01792068782081919 -0.2132606336570131 0.021127955153817574</row>
+        <row>-4.083091832169842e-05 -3.4928160927691374e-06 -6.76751979317674e-07 -1.3838942446248427e-06 -0.5001147043420554 0.054444210272390665 -0.36032720449073957 3.2029587073732775e-05 -2.559691107490768e-05 -1.045530373128439e-05 -3.7358040825661676e-05 -4.484292537497137e-06 -4.1934218202474856e-05 0.12460139560629366 0.8390473709346219 -0.3557628608293041 -0.4691998222032071 0.3939694474608588 0.08816997590156894 -0.05280362030107128 0.14154442459709593 -0.7035754190589998 0.089902676317209</row>
+        <row>4.580190530771204e-05 3.859031305683701e-06 1.9644773140444877e-08 9.371940576794289e-07 0.6080603566820677 -0.1902775558111534 0.28427291786587533 -2.527552157380762e-05 1.9221634912079604e-05 3.865045647417219e-05 2.6079742607007376e-05 8.385011567165144e-06 5.184052631191821e-05 -0.18127793451109284 -0.3557628608293041 7.942204704134291 0.9727208027511215 -5.177715433764536 -6.365670908917632 0.0065830164862470475 -3.2266860393064687 4.899016207996055 -0.17747685058209384</row>
+        <row>3.200814917455658e-05 2.239416587135442e-06 2.3497655369478576e-07 1.1831408531114388e-06 0.31811843840363385 -0.11181441534536284 0.30947564200698 -1.8531512860550868e-05 4.76779734559035e-05 1.1108442029748804e-05 2.445453853093845e-05 2.9823292899884367e-07 3.318544651151206e-05 -0.09374994555428291 -0.4691998222032071 0.9727208027511215 0.6508010710976087 -0.7535736655954496 -0.7275166649955814 0.027613913519483214 -0.37391543835855434 0.8679317309591063 -0.07782418292571407</row>
+        <row>-5.919313970293133e-05 -4.908698790030628e-06 -5.8448296219757997e-08 -1.8304754814675058e-06 -0.7677845357317863 0.24746432473266508 -0.5317713057507389 2.5961099559773675e-05 -2.208423206320947e-05 3.6738808540008376e-05 -3.806688246053381e-05 -1.943532850328603e-05 -6.987340508381465e-05 0.20632749962551084 0.3939694474608588 -5.177715433764536 -0.7535736655954496 4.555044800349239 4.164596009585165 -0.02091567535262967 1.6954580869601426 -3.4931254666510374 0.18722083940332568</row>
+        <row>-2.2158813962241928e-05 -2.2468495388286313e-06 1.170199370515433e-07 -5.531631373365883e-07 -0.3730997553106836 0.10857884338341853 -0.18139403244385427 1.121310287804779e-05 -5.80656005701584e-07 -1.914976043530765e-05 -8.310441530012794e-06 -5.315561090700793e-07 -2.7048355959427233e-05 0.10835461788891121 0.08816997590156894 -6.365670908917632 -0.7275166649955814 4.164596009585165 5.617775615290593 0.013641364861027853 2.6679251523335363 -3.884629641780476 0.09942288059203638</row>
+        <row>3.7868856163083996e-06 4.1791746444838805e-07 -4.1026066430898576e-07 1.469741441597173e-07 0.06352240309277496 -0.12578834038597458 0.03542544021724096 -5.966242489800953e-06 -8.817884626920988e-07 3.7747966893310434e-06 1.8875539847460146e-05 -4.907272395034508e-06 1.385656778618931e-06 -0.015950839108332223 -0.05280362030107128 0.0065830164862470475 0.027613913519483214 -0.02091567535262967 0.013641364861027853 0.0740921116104422 -0.0033887288578549678 0.051424557399689305 -0.008916462477370986</row>
+        <row>-2.6658985695184527e-06 -1.315818665905398e-07 7.655329389745375e-08 -6.250533397413688e-07 -0.013323183431601472 0.01336871390810336 -0.16840640617020508 3.0060615059855596e-06 -3.493830007217267e-06 -2.2952558257309805e-05 -3.6836264432044806e-06 4.8887245668007335e-05 -6.079954088545939e-06 0.01792068782081919 0.14154442459709593 -3.2266860393064687 -0.37391543835855434 1.6954580869601426 2.6679251523335363 -0.0033887288578549678 2.0482362094407383 -2.0563538395242027 0.04492290874614456</row>
+        <row>6.030083268366609e-05 5.102620262231788e-06 -4.26726860714449e-07 1.9778886261772224e-06 0.79540523811063 -0.362213038612876 0.5486904098785278 -2.9522949242096706e-05 2.6376956881069307e-05 2.047253148286994e-05 4.022239261386597e-05 2.9695126967194702e-06 7.341650270684409e-05 -0.2132606336570131 -0.7035754190589998 4.899016207996055 0.8679317309591063 -3.4931254666510374 -3.884629641780476 0.051424557399689305 -2.0563538395242027 3.8988687353514493 -0.19176394152151782</row>
+        <row>-8.207756050480601e-06 -6.071670694172857e-07 -1.826566014260988e-08 -8.474808975790554e-07 -0.08508915019781178 0.035505568444707744 -0.21527342800960325 4.213909962785892e-06 -3.705126593146663e-06 -4.017909025088565e-06 -6.546449434649301e-06 -2.6035688690919225e-06 -9.269042379549265e-06 0.021127955153817574 0.089902676317209 -0.17747685058209384 -0.07782418292571407 0.18722083940332568 0.09942288059203638 -0.008916462477370986 0.04492290874614456 -0.19176394152151782 0.11144025699526236</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="13.216867896315943" rms-held-out="13.950205596780142" identifiable="true"/>
@@ -869,16 +883,18 @@
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="3.6656530377541872e-06" sigma="4.091890434603284e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="5.000876119253568e-06" sigma="7.1114910083462174e-12" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="3.141870317718883" sigma="2.2246147763910663e-06" unit="rad" nominal="3.141592653589793" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.7857855881337259" sigma="1.5217711398833885e-06" unit="rad" nominal="0.7853981633974483" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="4.928167709559087e-07" sigma="6.426530349297179e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="2.971981677180273e-07" sigma="6.389908369552592e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="-3.8321583705558246e-07" sigma="6.704411677117197e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="3.6656530377541872e-06" sigma="5.747036980592042e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="5.000876119253568e-06" sigma="3.934169563786015e-11" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="0.00038740546194106353" sigma="4.906016020835096e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="0.00019641425358462534" sigma="8.560654018853109e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="4.928876219795113e-07" sigma="9.036293929337951e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="2.9691947600268996e-07" sigma="9.160505534716137e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="-3.833407299912732e-07" sigma="9.65743174716432e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="3.141870317718883" sigma="1.2101623217795153e-05" unit="rad" nominal="3.141592653589793" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.7857855881337259" sigma="4.906362895069588e-06" unit="rad" nominal="0.7853981633974483" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.497042728513304" noise-sigma="4.497274427468846" condition-number="13.997208811617483" rank="23" n-samples="56280" dof="56257">
+    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.497042728513304" noise-sigma="4.444320995633394" condition-number="13.997208811617483" rank="23" n-samples="56280" dof="56257" bias-instability="0.6187902772414627" bias-instability-data="0.6187902772414627" quantisation-floor="1.3612115373404845e-170" adequacy-chi2="36.9684135355275" adequacy-dof="105" adequacy-p="0.9999999999217175" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -906,29 +922,29 @@
       </features>
       <coefficients>1.471867833157062 0.015354168846246656 -0.14951299936077084 0.07133935241885558 47.935229420377745 -99.02646313987796 200064.50787692983 -0.05514510791518539 0.13485921934067938 0.09508109069609763 -0.14796232427529238 -0.03819019482710005 -8.550759230714254 -0.2285617454605455 -0.3380729177144051 0.11000499272471799 0.4100771077716652 -0.24273517961966481 -0.17786559756742762 -0.09077581013069373 -0.7121785726127202 0.44978733385142317 41.13406718455923</coefficients>
       <covariance>
-        <row>0.006693391071966941 0.00041374022537019164 0.00012110742764652093 0.00018892625615832417 -3.391636646841406e-07 -7.138542145454312e-08 -7.220447882606689e-08 -0.00174983767403917 0.0008393591884158585 0.0017130833250719399 -0.0016929538805250059 -9.68464427243432e-05 -0.0018966733685433941 1.4251932152952242e-07 -5.3931221644477514e-08 6.719972504327628e-08 2.3275293385034e-07 -1.776626698141493e-07 5.0568042223019315e-08 3.482768347667059e-08 -9.622642679836476e-09 2.050638809629388e-07 4.463231830286903e-08</row>
-        <row>0.00041374022537019164 0.00017781685482407298 -1.1435379360614257e-06 -1.2594223677170075e-05 3.0940376491422474e-07 -2.5567734235668384e-08 -5.724701213387018e-08 3.7611814409275996e-05 0.00017961549777448542 0.0003902562712727113 3.168487490736021e-05 -0.00035662594794867925 -6.914042270213022e-05 -5.025600788220438e-08 -1.2916515284443615e-08 -4.127607538763634e-09 -7.439313079845919e-08 1.4485986866318123e-08 -8.874101193602019e-08 6.083590019413479e-09 9.580249340129316e-09 3.3542121219494446e-08 1.2146821710106884e-08</row>
-        <row>0.00012110742764652093 -1.1435379360614257e-06 0.00015468312551613231 -9.531991495460666e-07 -2.7361765278430614e-08 3.546585461075477e-07 -1.784857431316927e-08 -2.5294611554763602e-05 0.0006753124400223464 -0.0001584173259168088 -2.853136260172835e-06 0.00033902098185596707 2.0354040589131908e-05 6.529103728866566e-09 -1.362170882461678e-07 -5.966852867117312e-09 4.578628927034488e-09 -1.5264938811007324e-08 2.9114079285759145e-08 -6.474395339290422e-08 6.334662031890574e-09 -1.094880787349062e-07 4.254310787295708e-09</row>
-        <row>0.00018892625615832417 -1.2594223677170073e-05 -9.531991495460666e-07 0.00017551540257207247 -6.338224470348421e-08 -1.84443986337793e-08 3.941448531491447e-07 -6.897010154181274e-05 -0.00010851105755256737 0.0007232163390928002 -2.637918646203992e-05 0.00039174801331214124 -1.0234291938402286e-05 1.3670998747698561e-08 1.5887719326371932e-08 -1.7153195372890977e-07 1.6063196482188933e-08 -2.364678129403048e-08 3.7946645420621604e-08 4.402196246692793e-09 -9.213944904872262e-08 -2.0141975901871595e-08 -7.140493006077238e-08</row>
-        <row>-3.391636646841406e-07 3.0940376491422474e-07 -2.7361765278430614e-08 -6.33822447034842e-08 0.08830553352229233 -0.005868837251195093 -0.018152449706288085 9.469562431376785e-07 6.963406176517187e-07 1.4902599165998332e-06 8.800484301111493e-07 -2.1543951101155615e-06 3.635994762823469e-07 -0.021714964655013172 0.0014431891745324407 0.004463818232315239 -0.02171496478401842 -2.6400661989681453e-10 -0.021714965388580008 0.001443189207403122 0.0044638174594589216 0.0014431896405988495 0.00446381769544033</row>
-        <row>-7.138542145454312e-08 -2.556773423566838e-08 3.5465854610754766e-07 -1.8444398633779298e-08 -0.005868837251195093 0.08502990399230764 -0.0023202381031224334 4.7446858109313164e-08 3.911059868554371e-06 -1.1872586850118125e-06 1.729756447103663e-07 2.0304645074169405e-06 3.392119847886785e-07 0.0014431892167561778 -0.020909464260034205 0.0005705626275311868 0.001443189145871673 2.589709979605679e-10 0.001443189797214618 -0.020909463822781114 0.0005705634600759021 -0.02090946440728314 0.0005705632098481944</row>
-        <row>-7.220447882606689e-08 -5.724701213387018e-08 -1.784857431316927e-08 3.9414485314914464e-07 -0.018152449706288085 -0.002320238103122434 0.09895133136777015 -1.252201785786687e-07 -8.600741471644442e-07 4.046175293464163e-06 1.238958040109652e-07 2.4403062228717503e-06 2.720544423773692e-07 0.0044638177045838254 0.0005705632528970075 -0.02433284382419692 0.004463817672048885 2.0331825120382822e-10 0.0044638182592373595 0.0005705632104355557 -0.024332842727022727 0.0005705628076587753 -0.024332842755071884</row>
-        <row>-0.00174983767403917 3.7611814409275996e-05 -2.52946115547636e-05 -6.897010154181274e-05 9.469562431376785e-07 4.7446858109313164e-08 -1.2522017857866857e-07 0.006095335173932224 -0.0013225904788956955 -0.0037343599041669284 -0.0007552403055880575 0.002130821282208129 7.48699423024868e-05 -2.2774531902556205e-07 1.2003041433113177e-07 -7.683794478270453e-07 -7.063323771889363e-07 4.183653343383436e-07 3.806408381294344e-07 -1.526989471746975e-08 5.947298401150445e-07 -6.688107078456858e-07 2.103979779620248e-08</row>
-        <row>0.0008393591884158585 0.00017961549777448542 0.0006753124400223464 -0.00010851105755256737 6.963406176517187e-07 3.911059868554371e-06 -8.600741471644443e-07 -0.0013225904788956955 0.021520797789571687 0.005094312304304202 -0.00010249034536073669 -0.0036677519514693047 -0.0009099513338003951 -1.4595882521219683e-07 -3.0781754255193508e-06 8.848062423339014e-07 -3.4195949893334155e-08 -6.754405154877726e-07 -1.1583917705839045e-06 -8.670109079933931e-07 3.6757626991504274e-09 -2.3337847074857992e-07 1.96331550405371e-07</row>
-        <row>0.0017130833250719399 0.0003902562712727113 -0.0001584173259168088 0.0007232163390928002 1.4902599165998332e-06 -1.1872586850118125e-06 4.046175293464162e-06 -0.0037343599041669284 0.005094312304304203 0.034451673629239954 0.0005407435940715259 -0.00646950039962541 -0.0033553469845466147 -3.1156969801951087e-07 -2.4847680690072046e-07 -2.1992737766241235e-06 -5.3645272145915834e-08 -1.2027079005592211e-06 -1.885564039931391e-06 2.6980372612446335e-07 -1.9086646066467975e-06 2.1639510206102522e-06 -8.935670665692847e-07</row>
-        <row>-0.0016929538805250059 3.168487490736021e-05 -2.853136260172835e-06 -2.637918646203992e-05 8.800484301111493e-07 1.7297564471036628e-07 1.2389580401096523e-07 -0.0007552403055880575 -0.00010249034536073665 0.0005407435940715259 0.0056187518959531675 -0.001475595793687957 -0.0002184231439013397 -2.121232924624958e-07 -3.265075643041897e-08 -2.5997855206639083e-08 -6.441992996427132e-07 3.162799855369184e-07 -1.1091214351199596e-07 -4.2985333763122695e-08 -2.411290502191167e-07 -1.7168374745132155e-07 -3.424177615609443e-08</row>
-        <row>-9.68464427243432e-05 -0.00035662594794867925 0.00033902098185596707 0.00039174801331214124 -2.1543951101155615e-06 2.0304645074169405e-06 2.4403062228717503e-06 0.002130821282208129 -0.0036677519514693047 -0.00646950039962541 -0.0014755957936879568 0.029089610112735257 -0.000320302627191177 4.796606747621448e-07 -8.008195225317698e-08 -3.3287350329935197e-06 4.17892200113224e-07 -4.1684501651557297e-07 3.7421725035840587e-06 -4.5170206443899237e-07 -1.880875688365822e-07 -3.602785247486687e-06 -5.450699983445949e-07</row>
-        <row>-0.0018966733685433941 -6.914042270213022e-05 2.0354040589131908e-05 -1.0234291938402286e-05 3.635994762823469e-07 3.392119847886785e-07 2.7205444237736914e-07 7.486994230248697e-05 -0.0009099513338003951 -0.003355346984546614 -0.00021842314390133953 -0.0003203026271911769 0.006199169023739674 -9.930083130936263e-08 1.2286617021417972e-08 -4.1666843925595264e-08 -1.1169940872730373e-08 4.999456545962539e-07 -3.502800314099448e-07 -8.060737486932825e-08 -1.3460596037937411e-07 -5.202212066465046e-07 -6.840048511244544e-08</row>
-        <row>1.4251932152952242e-07 -5.025600788220438e-08 6.529103728866565e-09 1.3670998747698561e-08 -0.021714964655013172 0.0014431892167561778 0.0044638177045838254 -2.2774531902556205e-07 -1.4595882521219683e-07 -3.1156969801951076e-07 -2.1212329246249577e-07 4.796606747621448e-07 -9.930083130936263e-08 0.007002486662799916 -0.00035480587797977344 -0.004425212550673092 0.0036746965399591285 0.0016638947333931448 0.007002486243694891 -0.0003548059097731646 0.0005664719526175768 -0.002018700736514482 -0.001097422903795656</row>
-        <row>-5.3931221644477514e-08 -1.2916515284443618e-08 -1.362170882461678e-07 1.588771932637193e-08 0.0014431891745324405 -0.020909464260034205 0.000570563252897007 1.2003041433113182e-07 -3.0781754255193503e-06 -2.4847680690072083e-07 -3.265075643041897e-08 -8.008195225317701e-08 1.228661702141794e-08 -0.00035480587797977344 0.02011561661893197 0.014834780875930108 -0.00035480616339326077 -0.014975053985731755 -0.015329859284591296 0.003476665384087474 -0.00014027087885951444 0.006804454064029816 -0.00014027209880203645</row>
-        <row>6.719972504327628e-08 -4.127607538763585e-09 -5.966852867117339e-09 -1.7153195372890988e-07 0.004463818232315254 0.0005705626275311788 -0.02433284382419695 -7.683794478270447e-07 8.848062423339023e-07 -2.1992737766241265e-06 -2.599785520663961e-08 -3.3287350329935146e-06 -4.1666843925595814e-08 -0.004425212550673092 0.014834780875930105 0.3554000860015798 0.028852681795112477 -0.21797020778613538 -0.2906151036943417 -0.0018041667302951601 -0.144600278250577 0.18205619905010112 0.0026544035944824967</row>
-        <row>2.3275293385034e-07 -7.439313079845919e-08 4.578628927034485e-09 1.606319648218893e-08 -0.021714964784018416 0.0014431891458716725 0.004463817672048884 -7.063323771889363e-07 -3.419594989333397e-08 -5.3645272145915225e-08 -6.441992996427132e-07 4.178922001132243e-07 -1.1169940872730452e-08 0.0036746965399591285 -0.00035480616339326115 0.028852681795112477 0.020313647026275992 -0.014975051404106396 -0.02294761901391262 -0.00035480586017818544 -0.01607247563203744 0.014620246154112941 -0.001097422837504954</row>
-        <row>-1.776626698141493e-07 1.4485986866318149e-08 -1.5264938811007304e-08 -2.3646781294030398e-08 -2.640066202475832e-10 2.589710030346693e-10 2.0331827255453476e-10 4.183653343383433e-07 -6.754405154877737e-07 -1.2027079005592184e-06 3.162799855369187e-07 -4.1684501651557456e-07 4.999456545962543e-07 0.0016638947333931457 -0.014975053985731752 -0.2179702077861354 -0.014975051404106396 0.17470895372881384 0.18802010356437238 0.0016638948172635597 0.08652252284001086 -0.11647262989869778 0.0016638946725543908</row>
-        <row>5.0568042223019315e-08 -8.874101193602018e-08 2.911407928575917e-08 3.79466454206217e-08 -0.02171496538858001 0.0014431897972146267 0.004463818259237389 3.8064083812943317e-07 -1.158391770583907e-06 -1.8855640399313943e-06 -1.1091214351199514e-07 3.7421725035840544e-06 -3.5028003140994387e-07 0.007002486243694892 -0.015329859284591293 -0.2906151036943417 -0.022947619013912623 0.18802010356437238 0.26490617088456003 0.001309088763298076 0.12119883713038651 -0.15260117181692484 0.0005664715655841629</row>
-        <row>3.482768347667059e-08 6.0835900194134774e-09 -6.47439533929042e-08 4.402196246692793e-09 0.0014431892074031217 -0.020909463822781114 0.0005705632104355558 -1.5269894717469758e-08 -8.67010907993393e-07 2.698037261244634e-07 -4.298533376312269e-08 -4.517020644389924e-07 -8.060737486932827e-08 -0.0003548059097731646 0.003476665384087474 -0.0018041667302951606 -0.00035480586017818544 0.0016638948172635597 0.0013090887632980761 0.006804455489349076 -0.0001402723229354118 0.0034766655919157403 -0.00014027211427229753</row>
-        <row>-9.622642679836476e-09 9.580249340129326e-09 6.334662031890584e-09 -9.213944904872262e-08 0.004463817459458919 0.0005705634600759051 -0.024332842727022717 5.947298401150444e-07 3.6757626991496994e-09 -1.9086646066467996e-06 -2.411290502191164e-07 -1.8808756883658485e-07 -1.346059603793739e-07 0.0005664719526175769 -0.00014027087885951092 -0.144600278250577 -0.016072475632037446 0.08652252284001086 0.12119883713038651 -0.00014027232293541177 0.09250472260123871 -0.08666279826839116 0.005982192687243408</row>
-        <row>2.050638809629388e-07 3.354212121949445e-08 -1.0948807873490622e-07 -2.0141975901871658e-08 0.0014431896405988566 -0.020909464407283147 0.0005705628076587583 -6.688107078456854e-07 -2.3337847074857865e-07 2.163951020610253e-06 -1.7168374745132197e-07 -3.6027852474866844e-06 -5.202212066465048e-07 -0.0020187007365144827 0.006804454064029809 0.18205619905010112 0.014620246154112941 -0.11647262989869778 -0.15260117181692484 0.0034766655919157403 -0.08666279826839116 0.12161319492164914 -0.0018041667996207247</row>
-        <row>4.463231830286903e-08 1.2146821710106884e-08 4.254310787295708e-09 -7.140493006077237e-08 0.00446381769544033 0.0005705632098481944 -0.024332842755071884 2.1039797796202477e-08 1.9633155040537096e-07 -8.935670665692847e-07 -3.424177615609442e-08 -5.450699983445949e-07 -6.840048511244544e-08 -0.001097422903795656 -0.0001402720988020363 0.0026544035944824967 -0.0010974228375049543 0.0016638946725543906 0.0005664715655841627 -0.00014027211427229753 0.005982192687243408 -0.0018041667996207247 0.007646088072401287</row>
+        <row>0.012321767977478857 0.0008319204623252302 0.00023460668309808975 0.0003364319056944354 -1.626446954871127e-05 2.7506434477851594e-06 -1.4616752687024465e-05 -0.003983901123756489 0.0019800196772777803 0.004153063814439492 -0.0038095423535610008 -0.0005205920094514844 -0.00456185115401446 -2.751586410982595e-06 -7.829738438075722e-07 3.7612396757681823e-06 1.1268002130546193e-05 -8.77710784557586e-06 -4.845400860988702e-06 -6.690808740923063e-07 -6.158488265367559e-06 8.008506034844455e-06 1.5808807958629907e-06</row>
+        <row>0.0008319204623252302 0.0003496615289291188 -1.3642349989459885e-06 -2.3755177940025648e-05 6.931483211644965e-07 2.9190828996147206e-08 -5.880766155700312e-06 0.00025321909936431555 0.0003376808068176967 0.0008828158645709105 0.00020751888829236373 -0.0008689010315414106 -0.0002604507738153594 -6.75866058973522e-07 -2.726898041043688e-08 4.301027677396989e-07 2.771346959777852e-07 -5.549770879755599e-07 -9.56516708146866e-07 -3.0612614350387924e-09 -3.8116154336355384e-07 7.096812009077438e-07 1.6486020379222976e-07</row>
+        <row>0.00023460668309808975 -1.3642349989459885e-06 0.0002937809251305424 -6.573775824461478e-07 -1.2023212231514246e-06 3.474545886940018e-06 2.458874738232267e-07 -6.493614466916912e-05 0.0016220090527569089 -0.0003841295210679607 1.7847438661093937e-05 0.0008317147004349974 1.0544388983864426e-05 -1.3979908819924867e-07 -5.67832522355553e-07 3.902168220695408e-07 7.394644433010941e-07 -8.423761114348588e-07 -3.564211043050783e-07 -5.286211136509264e-07 -4.312390649023459e-07 2.9054357057241575e-08 6.301512241604603e-08</row>
+        <row>0.0003364319056944354 -2.3755177940025648e-05 -6.573775824461478e-07 0.00031629725645975404 -2.860267851299926e-07 3.171450635732893e-06 1.2643732924660217e-05 -0.00020267869425127002 -0.00018602462249062883 0.0017980507071299924 -4.3753091759112684e-05 0.0008796747439764967 -5.3780369461474344e-05 9.958368257512996e-08 8.265462529685856e-09 -6.205244129925183e-07 5.9847445286403e-08 -1.2380450016517397e-07 -4.996779527930112e-08 -1.4649873029941038e-09 -4.344646457049843e-07 -9.028600362087388e-08 -4.542490423396077e-07</row>
+        <row>-1.626446954871127e-05 6.931483211644965e-07 -1.2023212231514246e-06 -2.860267851299926e-07 1.854340676417249 -0.284565947617111 0.37715610102970354 6.073361257653654e-06 -3.653805937121355e-05 -0.00013230778514559258 8.29462171794393e-06 4.426058697017126e-05 -1.2659352660599084e-05 0.14046448372407644 0.07041417778740233 -0.15255584617383716 -1.0770804732184995 0.6822570222625921 0.20827036560941792 0.071775610318544 0.5896557426008912 -0.6105142330217331 -0.09304491572609848</row>
+        <row>2.7506434477851594e-06 2.9190828996147206e-08 3.474545886940018e-06 3.171450635732893e-06 -0.284565947617111 4.687400651828373 -0.08542877086325043 -1.3480308972892325e-07 2.3519226917296412e-05 1.8440427121438678e-05 -5.357212506081325e-07 -0.00035307585301253843 3.362570844844228e-06 -0.03660444741941065 -0.11269938792039028 0.03959924024318521 0.17944596494258677 -0.12675491084519522 -0.05490615678938064 -0.12375135703819068 -0.09929797151116582 0.005820942273179468 0.02172532654896379</row>
+        <row>-1.4616752687024465e-05 -5.880766155700312e-06 2.458874738232267e-07 1.2643732924660217e-05 0.37715610102970354 -0.08542877086325043 2.559244346324806 -4.133216675057212e-06 -1.1564418844038201e-05 -1.4101476514180578e-05 -3.9309571927905535e-06 2.9267006234915497e-05 -0.00017073028935365338 0.10363613505365923 0.0213885533519213 -0.17852837785462117 -0.28972591490449845 0.2268712491120001 0.13489599988636952 0.021887068757662016 0.08011327289596636 -0.20498580323896257 -0.13859585503521382</row>
+        <row>-0.003983901123756489 0.00025321909936431555 -6.493614466916912e-05 -0.00020267869425127002 6.073361257653654e-06 -1.3480308972892325e-07 -4.133216675057212e-06 0.1563426568463531 -0.031362969864481685 -0.09840892279808114 -0.04806043006001715 0.06752164966722057 -0.007395466489648916 -1.3965097298455148e-06 2.635164732843807e-06 -3.748352854438819e-05 -1.0751582005751186e-05 1.2741181530385335e-05 2.5077650080817902e-05 4.044462985825717e-08 1.8758911957881213e-05 -2.29562861008689e-05 1.3305422049533303e-06</row>
+        <row>0.0019800196772777803 0.0003376808068176967 0.0016220090527569089 -0.00018602462249062883 -3.653805937121355e-05 2.3519226917296412e-05 -1.1564418844038201e-05 -0.031362969864481685 0.3302642478667847 0.1070722611931429 -0.0012154254118426854 -0.08715829788801094 -0.012467616070971705 -6.81378417828518e-06 -3.0249202310554514e-05 2.3736116254982072e-05 2.759221875945663e-05 -9.276935611920801e-05 -4.7032283808039013e-05 -5.686887384446314e-06 -1.7405935402739163e-05 4.337637372124234e-05 5.409202052303586e-06</row>
+        <row>0.004153063814439492 0.0008828158645709105 -0.0003841295210679607 0.0017980507071299924 -0.00013230778514559258 1.8440427121438678e-05 -1.4101476514180578e-05 -0.09840892279808114 0.1070722611931429 0.6608380316664534 0.020160093135318746 -0.1640964421031673 -0.049269841201494115 -2.782522986797623e-05 -1.3679324964973698e-05 1.36899843874953e-05 0.00010050427052605159 -0.00010795021467504996 -0.00016999568238777174 -5.226026126868509e-06 -7.256966192346931e-05 0.00012027582450363439 1.5594292169189958e-05</row>
+        <row>-0.0038095423535610008 0.00020751888829236373 1.7847438661093937e-05 -4.3753091759112684e-05 8.29462171794393e-06 -5.357212506081325e-07 -3.9309571927905535e-06 -0.04806043006001715 -0.0012154254118426854 0.020160093135318746 0.14126360237014218 -0.03995874666486243 -0.014273375696736946 -8.695265267129406e-07 2.9155060731971672e-08 6.94011712501848e-06 -1.1042373612700487e-05 7.896215894144884e-06 -6.441898278786682e-07 -1.4041381971047928e-07 -2.271563827238952e-05 1.2071964287069608e-06 1.4088534562141887e-06</row>
+        <row>-0.0005205920094514844 -0.0008689010315414106 0.0008317147004349974 0.0008796747439764967 4.426058697017126e-05 -0.00035307585301253843 2.9267006234915497e-05 0.06752164966722057 -0.08715829788801094 -0.1640964421031673 -0.03995874666486243 0.5889096597252136 -0.003506198071207328 1.1369854702737097e-05 6.3649498898920916e-06 -7.026586646132438e-05 -3.579641782920811e-05 4.764001621930419e-05 0.0001004039994993806 -7.845116932626588e-07 2.9713456825324034e-05 -0.00018077041220415977 -4.591819392973075e-06</row>
+        <row>-0.00456185115401446 -0.0002604507738153594 1.0544388983864426e-05 -5.3780369461474344e-05 -1.2659352660599084e-05 3.362570844844228e-06 -0.00017073028935365338 -0.007395466489648916 -0.012467616070971705 -0.049269841201494115 -0.014273375696736946 -0.0035061980712073277 0.09412139633992217 -1.991474162126983e-06 2.192318454610787e-07 -1.1976923395249937e-05 1.0086073971458102e-05 1.043943811540319e-05 1.3452319713974004e-05 -6.463162436738785e-07 -3.816077004434092e-06 -6.181282781075134e-06 -1.4405048565837567e-05</row>
+        <row>-2.751586410982595e-06 -6.75866058973522e-07 -1.3979908819924867e-07 9.958368257512996e-08 0.14046448372407644 -0.03660444741941065 0.10363613505365923 -1.3965097298455148e-06 -6.81378417828518e-06 -2.782522986797623e-05 -8.695265267129406e-07 1.1369854702737097e-05 -1.991474162126983e-06 0.132798944751342 0.009040059287883205 -0.15177730249161642 -0.20043803663193804 0.1801860512104882 0.14770231902565695 0.008961069879356338 0.15377184384835602 -0.1712251780438283 -0.026132944001723335</row>
+        <row>-7.829738438075722e-07 -2.7268980410436883e-08 -5.67832522355553e-07 8.265462529685856e-09 0.07041417778740233 -0.11269938792039028 0.021388553351921295 2.635164732843807e-06 -3.0249202310554514e-05 -1.36793249649737e-05 2.9155060731971665e-08 6.3649498898920916e-06 2.1923184546107869e-07 0.009040059287883205 0.30928564452460605 0.2714953528513435 -0.044389282651027574 -0.24994740260216436 -0.26771902764213473 -0.02385659712861421 0.02456201700404138 0.05393566112408828 -0.005375629541732292</row>
+        <row>3.7612396757681823e-06 4.3010276773969894e-07 3.9021682206954074e-07 -6.205244129925184e-07 -0.15255584617383713 0.0395992402431852 -0.17852837785462117 -3.748352854438819e-05 2.3736116254982072e-05 1.3689984387495299e-05 6.94011712501848e-06 -7.026586646132437e-05 -1.1976923395249939e-05 -0.15177730249161642 0.2714953528513435 7.830382363488857 0.6808843187386235 -4.942031518576765 -6.350295770414543 -0.06455343160900648 -3.4063395805363275 4.209164844278276 -0.008619309348781667</row>
+        <row>1.1268002130546193e-05 2.771346959777852e-07 7.394644433010941e-07 5.9847445286403e-08 -1.0770804732184995 0.17944596494258677 -0.2897259149044985 -1.0751582005751186e-05 2.759221875945663e-05 0.00010050427052605159 -1.1042373612700487e-05 -3.579641782920811e-05 1.0086073971458102e-05 -0.20043803663193804 -0.044389282651027574 0.6808843187386235 0.9678012425730066 -0.7477521189711412 -0.7026277329313264 -0.044989236523371744 -0.6755969491250261 0.7027805699436105 0.07209665504050979</row>
+        <row>-8.77710784557586e-06 -5.549770879755599e-07 -8.423761114348588e-07 -1.2380450016517391e-07 0.6822570222625921 -0.12675491084519522 0.2268712491120001 1.2741181530385335e-05 -9.276935611920802e-05 -0.00010795021467504995 7.896215894144884e-06 4.764001621930419e-05 1.043943811540319e-05 0.1801860512104882 -0.24994740260216436 -4.942031518576765 -0.7477521189711412 4.21791817061535 4.2740984777602335 0.08624140463702026 2.204206799216253 -2.967203806588208 -0.029364378472628037</row>
+        <row>-4.845400860988702e-06 -9.56516708146866e-07 -3.5642110430507823e-07 -4.9967795279301027e-08 0.20827036560941792 -0.054906156789380635 0.13489599988636958 2.5077650080817902e-05 -4.703228380803902e-05 -0.00016999568238777174 -6.441898278786675e-07 0.0001004039994993806 1.3452319713974004e-05 0.14770231902565695 -0.26771902764213473 -6.350295770414543 -0.7026277329313264 4.274098477760234 5.670522005186382 0.06812858241251997 2.7791560953163037 -3.5376538622402647 -0.006649811534753797</row>
+        <row>-6.690808740923063e-07 -3.061261435038794e-09 -5.286211136509264e-07 -1.4649873029941038e-09 0.071775610318544 -0.12375135703819068 0.021887068757662016 4.0444629858257166e-08 -5.686887384446314e-06 -5.226026126868509e-06 -1.4041381971047925e-07 -7.845116932626588e-07 -6.463162436738785e-07 0.008961069879356338 -0.02385659712861421 -0.06455343160900648 -0.044989236523371744 0.08624140463702026 0.06812858241251997 0.08809119785571382 0.024730585382363363 -0.05279280708709619 -0.005498344830967851</row>
+        <row>-6.158488265367559e-06 -3.8116154336355384e-07 -4.312390649023459e-07 -4.344646457049843e-07 0.5896557426008912 -0.0992979715111658 0.08011327289596637 1.8758911957881213e-05 -1.7405935402739163e-05 -7.256966192346931e-05 -2.271563827238952e-05 2.971345682532403e-05 -3.816077004434092e-06 0.15377184384835602 0.024562017004041384 -3.4063395805363275 -0.6755969491250262 2.204206799216253 2.7791560953163037 0.024730585382363363 2.187084235535472 -2.179460400589918 -0.018632794661501636</row>
+        <row>8.008506034844455e-06 7.096812009077438e-07 2.9054357057241575e-08 -9.028600362087395e-08 -0.6105142330217331 0.005820942273179461 -0.2049858032389626 -2.2956286100868896e-05 4.337637372124234e-05 0.00012027582450363439 1.2071964287069604e-06 -0.00018077041220415977 -6.181282781075134e-06 -0.1712251780438283 0.05393566112408827 4.209164844278276 0.7027805699436105 -2.967203806588208 -3.5376538622402647 -0.05279280708709619 -2.179460400589918 2.9689496732701848 0.023868997343197786</row>
+        <row>1.5808807958629907e-06 1.6486020379222976e-07 6.301512241604603e-08 -4.542490423396077e-07 -0.09304491572609848 0.02172532654896379 -0.13859585503521382 1.3305422049533303e-06 5.409202052303586e-06 1.5594292169189958e-05 1.4088534562141887e-06 -4.591819392973075e-06 -1.4405048565837567e-05 -0.026132944001723335 -0.005375629541732292 -0.008619309348781667 0.07209665504050979 -0.029364378472628037 -0.006649811534753797 -0.005498344830967851 -0.018632794661501636 0.023868997343197786 0.06358616848510945</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="17.66921971276842" rms-held-out="18.89931128776357" identifiable="true"/>
@@ -1067,13 +1083,15 @@
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-7.356965142023234e-06" sigma="4.089337776208029e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="4.998387067297351e-06" sigma="7.858805395634404e-12" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="1.5703013541677993" sigma="1.457504431344022e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="1.5705567279618013" sigma="1.485406195095318e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="-3.569699356942813e-07" sigma="6.621878319275229e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="-5.825200848084528e-07" sigma="6.467110982444729e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="4.7410569302060227e-07" sigma="6.422547967384893e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="-7.356965142023234e-06" sigma="5.548382633738837e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="4.998387067297351e-06" sigma="3.997037293745243e-11" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="-0.00023959886244575958" sigma="6.806181707381006e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-0.0004949726270973064" sigma="1.0821612850570974e-05" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="-3.565816965197758e-07" sigma="8.889505247959439e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="-5.827054295852444e-07" sigma="8.984390011556192e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="4.7417008381837623e-07" sigma="8.946372679164201e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="1.5703013541677993" sigma="1.0821612850570974e-05" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="1.5705567279618013" sigma="6.806180749840066e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
   </fits>
@@ -1231,6 +1249,12 @@
         </pinv>
       </mask-table>
     </masks>
+    <limits step-tolerance="0.44970427285133047" false-alarm="1e-06">
+      <residual-sigma>4.539230920810948 4.507770415930626 4.504468905299224 4.497042728513304</residual-sigma>
+      <output-range>4.188910765648842 4.188910765648842 4.188910765648842</output-range>
+      <auxiliary-range>19.63104 19.63104 19.63104</auxiliary-range>
+      <chi2-threshold>23.928126976934827</chi2-threshold>
+    </limits>
   </apply-model>
   <verdict passed="true">
     <channels>
@@ -1253,104 +1277,104 @@
       <canonical-channel channel="G1">
         <coefficients>-1.063125 -0.028641455470020095 0.08180542741739529 -0.12023078924877953 141477.10819291818 -141394.87482325936 60.09093820113374</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="5.315074494432622e-06" sigma-noise="5.812949309422499e-07" sigma-stand="1.7638258006852383e-10" sigma-total="5.812949577021718e-07" unit="rad/s">
-            <stand-contributions>4.154255144899879e-28 2.5950467361187007e-28 5.315074494432622e-11 1.0329142250470751e-27 7.033584316001257e-11 1.197831545384978e-10 9.467010036113566e-11 5.315074494432621e-12</stand-contributions>
+          <canonical-parameter name="mu" value="5.315074494432622e-06" sigma-noise="5.812949309422499e-07" sigma-stand="3.2697247728751284e-10" sigma-total="5.813002311204834e-07" unit="rad/s" sigma-model="2.4607012357038966e-09">
+            <stand-contributions>4.154255144899879e-28 2.5950467361187007e-28 3.9863059057129785e-11 1.0329142250470751e-27 4.973495165891834e-11 3.136100563178073e-10 6.694186994097005e-11 3.986305905712978e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="4.999482181712049e-06" sigma-noise="4.356697491159987e-12" sigma-stand="5.343163570533093e-11" sigma-total="5.360895920624345e-11" unit="rad/s per reading unit">
-            <stand-contributions>2.0908944599839546e-34 4.479791190813538e-33 4.999482181712049e-11 2.5063906630003895e-33 0.0 1.8178628779357917e-11 1.091964340079977e-14 4.9994821817120485e-12</stand-contributions>
+          <canonical-parameter name="beta" value="4.999482181712049e-06" sigma-noise="4.356697491159987e-12" sigma-stand="3.98151956634035e-11" sigma-total="1.99292438872289e-09" unit="rad/s per reading unit" sigma-model="1.992521866516842e-09">
+            <stand-contributions>2.0908944599839546e-34 4.479791190813538e-33 3.74961166910098e-11 2.5063906630003895e-33 0.0 1.2854236325854487e-11 7.721353896844448e-15 3.74961166910098e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="3.905741699720086e-07" sigma-noise="1.0257554934500018e-07" sigma-stand="7.723205291479389e-11" sigma-total="1.0257557842010234e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>7.958298082465493e-13 8.421833149199675e-12 6.531871753449629e-11 2.0267882561053652e-11 1.0748667052750277e-11 3.04623607710004e-11 1.1390910373623284e-11 6.531871753449628e-12</stand-contributions>
+          <canonical-parameter name="tau" value="3.905741699720086e-07" sigma-noise="1.0257554934500018e-07" sigma-stand="5.926423059704871e-11" sigma-total="1.026083386160589e-07" unit="rad/s/(m/s^2)" sigma-model="2.593128972922362e-09">
+            <stand-contributions>7.958298082465493e-13 8.421833149199675e-12 4.8991536050578726e-11 2.0267882561053652e-11 7.600455361716144e-12 2.1979210498977105e-11 8.054589969077214e-12 4.8991536050578724e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-5.580172214488181e-07" sigma-noise="1.0257554933501671e-07" sigma-stand="4.867516233750795e-11" sigma-total="1.0257556088392535e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.1370100034411172e-12 6.112132501196179e-28 5.580172214488163e-12 1.8499322060414408e-27 1.3165694459175476e-11 3.618677711290755e-11 2.921832615432367e-11 5.580172214488163e-13</stand-contributions>
+          <canonical-parameter name="rho" value="-5.580172214488181e-07" sigma-noise="1.0257554933501671e-07" sigma-stand="3.64877862767917e-11" sigma-total="1.0257581339817191e-07" unit="rad/s/(m/s^2)" sigma-model="2.298729161702728e-10">
+            <stand-contributions>1.1370100034411172e-12 6.112132501196179e-28 1.227768919610938e-11 1.8499322060414408e-27 9.309551831113135e-12 2.5773894548365814e-11 2.066047655864253e-11 1.2277689196109378e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="2.9180891115494566e-07" sigma-noise="1.0257554936409311e-07" sigma-stand="5.162388283829958e-11" sigma-total="1.025755623546407e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>5.94586758836915e-13 1.4736998018722836e-27 2.9180891115494718e-12 3.975909704876325e-27 1.3163057868291927e-11 3.76367476474803e-11 3.265395050313222e-11 2.9180891115494715e-13</stand-contributions>
+          <canonical-parameter name="epsilon" value="2.9180891115494566e-07" sigma-noise="1.0257554936409311e-07" sigma-stand="3.843858783433402e-11" sigma-total="1.025756354724066e-07" unit="rad/s/(m/s^2)" sigma-model="1.2723088265084045e-10">
+            <stand-contributions>5.94586758836915e-13 1.4736998018722836e-27 1.1756400480254916e-11 3.975909704876325e-27 9.307687479820162e-12 2.6791848229580243e-11 2.3089829833294672e-11 1.1756400480254915e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00042498665286494486" sigma-noise="1.2327461329392608e-06" sigma-stand="1.0287440941699565e-05" sigma-total="1.036103779344681e-05" unit="rad">
-            <stand-contributions>1.4448541119493837e-28 8.926186784257319e-32 6.13054961476459e-22 1.5707674850376845e-30 0.0 7.2764339801186e-06 7.2722039067900065e-06 6.133260120195802e-23</stand-contributions>
+          <canonical-parameter name="alpha_x" value="0.00042498665286494486" sigma-noise="1.2327461329392608e-06" sigma-stand="1.2597049755832216e-05" sigma-total="1.2659127888481288e-05" unit="rad" sigma-model="2.1952976503314403e-07">
+            <stand-contributions>1.4448541119493837e-28 8.926186784257319e-32 2.124933008463254e-09 1.5707674850376845e-30 0.0 5.145215810198083e-06 1.1498365634163252e-05 2.124933008463254e-10</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.7851074997769949" sigma-noise="8.714297466838971e-07" sigma-stand="3.6382173595057165e-06" sigma-total="3.741124878751618e-06" unit="rad">
-            <stand-contributions>9.668878535102676e-29 1.463435417147908e-28 1.2767324174413686e-21 8.022750139431963e-28 0.0 3.6382167031289526e-06 2.1854249571588623e-09 1.2767324174413684e-22</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.7851074997769949" sigma-noise="8.714297466838971e-07" sigma-stand="3.59594414228713e-06" sigma-total="6.308251664858098e-06" unit="rad" sigma-model="5.109191226537746e-06">
+            <stand-contributions>9.668878535102676e-29 1.463435417147908e-28 2.4999993518063246e-06 8.022750139431963e-28 0.0 2.572608629346026e-06 1.5453288069813517e-09 2.4999993518063244e-07</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G2">
         <coefficients>1.031666666666667 -0.12336622256160977 0.03347548647620672 0.11793106786767467 -108.3049387740348 -75.40960147372867 200170.85101132642</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-5.153929441956819e-06" sigma-noise="6.063327997914532e-07" sigma-stand="1.8089569434729418e-10" sigma-total="6.063328267760164e-07" unit="rad/s">
-            <stand-contributions>2.6520448661914927e-28 2.596183138832004e-27 5.15392944195682e-11 1.0913296339986389e-26 7.033584316001257e-11 1.0682761891908878e-10 1.1696631728184884e-10 5.153929441956819e-12</stand-contributions>
+          <canonical-parameter name="mu" value="-5.153929441956819e-06" sigma-noise="6.063327997914532e-07" sigma-stand="1.356332925337105e-10" sigma-total="6.06340252434593e-07" unit="rad/s" sigma-model="3.0032021432919106e-09">
+            <stand-contributions>2.6520448661914927e-28 2.596183138832004e-27 4.074538629879313e-11 1.0913296339986389e-26 4.9734951658918344e-11 8.60550786885749e-11 8.270767612041257e-11 4.074538629879312e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="4.995731284610809e-06" sigma-noise="4.729192736605518e-12" sigma-stand="5.020648947396907e-11" sigma-total="5.0428730394882335e-11" unit="rad/s per reading unit">
-            <stand-contributions>2.701998259511078e-34 2.2549330817277125e-33 4.99573128461081e-11 3.6738731722095907e-33 0.0 2.779908534761285e-14 1.935558483405872e-14 4.99573128461081e-12</stand-contributions>
+          <canonical-parameter name="beta" value="4.995731284610809e-06" sigma-noise="4.729192736605518e-12" sigma-stand="3.969171949216084e-11" sigma-total="3.003270460873658e-09" unit="rad/s per reading unit" sigma-model="3.003004439439957e-09">
+            <stand-contributions>2.701998259511078e-34 2.2549330817277125e-33 3.949472016038105e-11 3.6738731722095907e-33 0.0 3.404662643301474e-14 1.3686465289994415e-14 3.949472016038104e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-5.894222546880216e-07" sigma-noise="1.0699374223515878e-07" sigma-stand="6.395977746040298e-11" sigma-total="1.0699376135241125e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.2010005678517729e-12 8.421833149199674e-12 5.551875328789598e-11 2.0267882561053652e-11 1.4173102360445165e-14 1.6163745490990455e-11 1.527331783980295e-11 5.551875328789598e-12</stand-contributions>
+          <canonical-parameter name="tau" value="-5.894222546880216e-07" sigma-noise="1.0699374223515878e-07" sigma-stand="5.211760024373578e-11" sigma-total="1.0704408040456942e-07" unit="rad/s/(m/s^2)" sigma-model="3.2820048647234194e-09">
+            <stand-contributions>1.2010005678517729e-12 8.421833149199674e-12 4.389099729415201e-11 2.0267882561053652e-11 1.002189678952184e-14 1.3067764018147795e-11 1.0799866615742139e-11 4.3890997294152e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="5.539772538277272e-07" sigma-noise="1.0699374223474313e-07" sigma-stand="5.3189161309991285e-11" sigma-total="1.0699375545554767e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.1287782080373264e-12 2.137801178426845e-28 5.539772538277266e-12 7.50019759597369e-28 1.5200910166310887e-11 3.503498510462627e-11 3.6582768059266457e-11 5.539772538277264e-13</stand-contributions>
+          <canonical-parameter name="rho" value="5.539772538277272e-07" sigma-noise="1.0699374223474313e-07" sigma-stand="3.7670467771845314e-11" sigma-total="1.0699402578126061e-07" unit="rad/s/(m/s^2)" sigma-model="2.4342642063952066e-10">
+            <stand-contributions>1.1287782080373264e-12 2.137801178426845e-28 4.3806043489602584e-12 7.50019759597369e-28 1.0748666658805957e-11 2.477347606047193e-11 2.5867923369281947e-11 4.380604348960258e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="3.1715803983118115e-07" sigma-noise="1.0699374223388336e-07" sigma-stand="5.298455557041507e-11" sigma-total="1.0699375535316911e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>6.462378759987865e-13 4.947121121179573e-28 3.171580398311801e-12 4.603587266267739e-28 1.5200907067874628e-11 3.5035745659403e-11 3.658162031075584e-11 3.1715803983118006e-13</stand-contributions>
+          <canonical-parameter name="epsilon" value="3.1715803983118115e-07" sigma-noise="1.0699374223388336e-07" sigma-stand="3.7485856415293746e-11" sigma-total="1.06993844684561e-07" unit="rad/s/(m/s^2)" sigma-model="1.432409992100929e-10">
+            <stand-contributions>6.462378759987865e-13 4.947121121179573e-28 2.513093790895215e-12 4.603587266267739e-28 1.0748664467880669e-11 2.4774013620456353e-11 2.5867111788526992e-11 2.5130937908952143e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.5704196006256002" sigma-noise="9.466468789876296e-07" sigma-stand="7.27220525150866e-06" sigma-total="7.333560494982444e-06" unit="rad">
-            <stand-contributions>1.1195510652277705e-29 2.8903848792515383e-31 3.1079510714994216e-26 4.729558132496767e-31 0.0 3.9347726335287814e-09 7.272204187014723e-06 2.3997103240638188e-26</stand-contributions>
+          <canonical-parameter name="alpha_x" value="1.5704196006256002" sigma-noise="9.466468789876296e-07" sigma-stand="1.1498366215229046e-05" sigma-total="1.1771602350559269e-05" unit="rad" sigma-model="2.3371041839581608e-06">
+            <stand-contributions>1.1195510652277705e-29 2.8903848792515383e-31 1.8836306682618594e-09 4.729558132496767e-31 0.0 2.782304411595451e-09 1.1498365722778073e-05 1.8836306682618588e-10</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="1.5713373891922071" sigma-noise="9.466467404228976e-07" sigma-stand="7.2722025741334405e-06" sigma-total="7.3335578221206066e-06" unit="rad">
-            <stand-contributions>1.1947226882819043e-28 6.126710836953512e-32 6.12468296118223e-22 6.492226684941143e-31 0.0 7.272202574133138e-06 2.096305737233557e-12 6.119261950319802e-23</stand-contributions>
+          <canonical-parameter name="alpha_z" value="1.5713373891922071" sigma-noise="9.466467404228976e-07" sigma-stand="1.1498362188518317e-05" sigma-total="1.2402239418649278e-05" unit="rad" sigma-model="4.550502118227939e-06">
+            <stand-contributions>1.1947226882819043e-28 6.126710836953512e-32 2.7053112665962673e-09 6.492226684941143e-31 0.0 1.149836186708565e-05 1.4823120022381128e-12 2.7053112665962664e-10</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G3">
         <coefficients>-0.5639583333333337 -0.02258178180243864 -0.12436093430439285 -0.12275026613279962 141292.201980034 141401.85177807717 -39.11232726483328</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="2.8212742282644218e-06" sigma-noise="5.990303444736217e-07" sigma-stand="1.7096743626489888e-10" sigma-total="5.990303688712703e-07" unit="rad/s">
-            <stand-contributions>8.151028954574699e-28 1.1102792097094954e-27 2.8212742282644214e-11 3.831678377525317e-27 7.033584316001257e-11 1.1796295115746166e-10 9.779344133839816e-11 2.8212742282644212e-12</stand-contributions>
+          <canonical-parameter name="mu" value="2.8212742282644218e-06" sigma-noise="7.495592886116273e-07" sigma-stand="3.2327798384357774e-10" sigma-total="7.495604582768626e-07" unit="rad/s" sigma-model="1.2841182175850605e-09">
+            <stand-contributions>8.151028954574699e-28 1.1102792097094954e-27 2.1159557329391915e-11 3.831678377525317e-27 4.973495165891833e-11 3.1112876225448944e-10 6.915040552595019e-11 2.1159557329391912e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="5.002628849526862e-06" sigma-noise="4.6226337365330596e-12" sigma-stand="5.3465263728827335e-11" sigma-total="5.366472927589585e-11" unit="rad/s per reading unit">
-            <stand-contributions>5.966165173670137e-34 3.562428459742557e-35 5.002628849526862e-11 1.816053689528954e-33 0.0 1.819006703836238e-11 7.121444991803687e-15 5.002628849526861e-12</stand-contributions>
+          <canonical-parameter name="beta" value="5.002628849526862e-06" sigma-noise="5.321453977250191e-12" sigma-stand="3.984025396695574e-11" sigma-total="1.7524403332092017e-09" unit="rad/s per reading unit" sigma-model="1.7519793257198541e-09">
+            <stand-contributions>5.966165173670137e-34 3.562428459742557e-35 3.7519717466228715e-11 1.816053689528954e-33 0.0 1.286232172125076e-11 5.035622045551365e-15 3.751971746622871e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="5.198135495213655e-07" sigma-noise="1.0570514793643625e-07" sigma-stand="7.82838615937359e-11" sigma-total="1.0570517692443856e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.0591666045637227e-12 8.421833149199672e-12 6.661111132998983e-11 2.0267882561053646e-11 1.074866507671857e-11 3.029792780051775e-11 1.1428824565546357e-11 6.6611111329989814e-12</stand-contributions>
+          <canonical-parameter name="tau" value="5.198135495213655e-07" sigma-noise="1.322675490482705e-07" sigma-stand="6.005338932898176e-11" sigma-total="1.3228798757989597e-07" unit="rad/s/(m/s^2)" sigma-model="2.324547330662671e-09">
+            <stand-contributions>1.0591666045637227e-12 8.421833149199672e-12 4.9966100748968037e-11 2.0267882561053646e-11 7.600453964450724e-12 2.188424425615561e-11 8.081399351289227e-12 4.996610074896803e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.7998340453408425e-07" sigma-noise="1.0570514796261541e-07" sigma-stand="5.3188665117111156e-11" sigma-total="1.0570516134433793e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>3.667322862855647e-13 1.753156698946546e-27 1.7998340453408674e-12 3.3711952523913185e-27 1.3165235608109313e-11 3.8657316329587815e-11 3.4028168821299675e-11 1.799834045340867e-13</stand-contributions>
+          <canonical-parameter name="rho" value="1.7998340453408425e-07" sigma-noise="1.322675490759961e-07" sigma-stand="3.955689394237436e-11" sigma-total="1.3226759605566398e-07" unit="rad/s/(m/s^2)" sigma-model="1.0422583846730778e-10">
+            <stand-contributions>3.667322862855647e-13 1.753156698946546e-27 1.1849538917629188e-11 3.3711952523913185e-27 9.309227374412696e-12 2.751686440237124e-11 2.406154892490165e-11 1.1849538917629186e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-6.886917370682177e-07" sigma-noise="1.0570514792959352e-07" sigma-stand="5.0328680599533984e-11" sigma-total="1.0570515991092082e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.4032710178741778e-12 1.774676899540496e-27 6.886917370682146e-12 2.5414724116858867e-27 1.316351840879733e-11 3.7157482409098617e-11 3.0481900831145256e-11 6.886917370682146e-13</stand-contributions>
+          <canonical-parameter name="epsilon" value="-6.886917370682177e-07" sigma-noise="1.322675490410236e-07" sigma-stand="3.769056633502791e-11" sigma-total="1.322676158128889e-07" unit="rad/s/(m/s^2)" sigma-model="1.2744774462808532e-10">
+            <stand-contributions>1.4032710178741778e-12 1.774676899540496e-27 1.2861876929978958e-11 2.5414724116858867e-27 9.308013131134543e-12 2.6463469473459627e-11 2.1553958781158668e-11 1.2861876929978958e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.141869257649609" sigma-noise="1.306284592254708e-06" sigma-stand="1.0280463904905536e-05" sigma-total="1.036312296250641e-05" unit="rad">
-            <stand-contributions>1.1257205502066266e-28 9.737831156939658e-32 6.128431729585049e-22 1.0386930313671995e-31 0.0 7.266565724073305e-06 7.272204664184623e-06 6.128431729585048e-23</stand-contributions>
+          <canonical-parameter name="alpha_x" value="3.141869257649609" sigma-noise="1.5037603528779476e-06" sigma-stand="1.2594201380311718e-05" sigma-total="1.2723007758194652e-05" unit="rad" sigma-model="9.998613945683132e-07">
+            <stand-contributions>1.1257205502066266e-28 9.737831156939658e-32 1.3830202285379496e-09 1.0386930313671995e-31 0.0 5.138237899429969e-06 1.1498365873672429e-05 1.3830202285379496e-10</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.7857860569463284" sigma-noise="9.240409144024862e-07" sigma-stand="3.6332821865951486e-06" sigma-total="3.7489453262110142e-06" unit="rad">
-            <stand-contributions>1.47727196890864e-29 5.172696461688347e-28 1.9342380887600974e-21 8.729297823268877e-28 0.0 3.6332819081518743e-06 1.4224366073513684e-09 1.9342380887600973e-22</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.7857860569463284" sigma-noise="1.0637315174307768e-06" sigma-stand="3.5934478523900685e-06" sigma-total="3.829500484637071e-06" unit="rad" sigma-model="7.878335819277993e-07">
+            <stand-contributions>1.47727196890864e-29 5.172696461688347e-28 2.4999991520557903e-06 8.729297823268877e-28 0.0 2.569118669563821e-06 1.005814570866139e-09 2.49999915205579e-07</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G4">
         <coefficients>1.7572916666666665 -0.0034044505113064965 -0.17966337490891515 0.10915298433437244 47.00641244219129 -99.36043097227027 200244.8978485999</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-8.775711245571919e-06" sigma-noise="5.812174066310042e-07" sigma-stand="1.9519841713116827e-10" sigma-total="5.812174394091183e-07" unit="rad/s">
-            <stand-contributions>1.6774158047896186e-29 3.368262588635509e-27 8.775711245571922e-11 7.000533001446955e-27 7.033584316001257e-11 1.0648302888513095e-10 1.1848346670527765e-10 8.775711245571922e-12</stand-contributions>
+          <canonical-parameter name="mu" value="-8.775711245571919e-06" sigma-noise="7.010384777126739e-07" sigma-stand="1.4151005090344478e-10" sigma-total="7.01069834967334e-07" unit="rad/s" sigma-model="6.6291962052179734e-09">
+            <stand-contributions>1.6774158047896186e-29 3.368262588635509e-27 6.937808487898438e-11 7.000533001446955e-27 4.9734951658918344e-11 7.530545332736504e-11 8.378046276579232e-11 6.937808487898436e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="4.993884289122136e-06" sigma-noise="4.355650510684085e-12" sigma-stand="5.018792389042772e-11" sigma-total="5.037657586421082e-11" unit="rad/s per reading unit">
-            <stand-contributions>8.607741217618023e-34 3.0984121747375445e-34 4.993884289122138e-11 4.635561606376459e-33 0.0 1.2056330846322557e-14 2.5484682041230454e-14 4.993884289122137e-12</stand-contributions>
+          <canonical-parameter name="beta" value="4.993884289122136e-06" sigma-noise="4.920645103742795e-12" sigma-stand="3.9677035820891035e-11" sigma-total="4.504059234172892e-09" unit="rad/s per reading unit" sigma-model="4.50388178186532e-09">
+            <stand-contributions>8.607741217618023e-34 3.0984121747375445e-34 3.948011943320984e-11 4.635561606376459e-33 0.0 1.4765928430573735e-14 1.8020391487737085e-14 3.948011943320984e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-5.455384951462344e-07" sigma-noise="1.0256186932634884e-07" sigma-stand="6.458811922265182e-11" sigma-total="1.0256188966346223e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.1115834823753295e-12 8.421833149199675e-12 5.595759088331386e-11 2.0267882561053652e-11 1.18003323199158e-14 1.5201642883200206e-11 1.71761639181863e-11 5.5957590883313854e-12</stand-contributions>
+          <canonical-parameter name="tau" value="-5.455384951462344e-07" sigma-noise="1.237055461762407e-07" sigma-stand="5.2178315403514604e-11" sigma-total="1.238153397333864e-07" unit="rad/s/(m/s^2)" sigma-model="5.212818427230061e-09">
+            <stand-contributions>1.1115834823753295e-12 8.421833149199675e-12 4.423765993179073e-11 2.0267882561053652e-11 8.344095003667246e-15 1.0750628284404792e-11 1.2145381981321236e-11 4.423765993179072e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-6.221252923327146e-07" sigma-noise="1.0256186932479493e-07" sigma-stand="5.3582850816790366e-11" sigma-total="1.0256188332181802e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.2676359323453365e-12 1.9782319052056625e-28 6.2212529233271525e-12 8.239479177094996e-30 1.5200908745374e-11 3.52417304167812e-11 3.68425946904911e-11 6.221252923327152e-13</stand-contributions>
+          <canonical-parameter name="rho" value="-6.221252923327146e-07" sigma-noise="1.2370554617459647e-07" sigma-stand="3.796440958549479e-11" sigma-total="1.2370673028848585e-07" unit="rad/s/(m/s^2)" sigma-model="5.399287143420932e-10">
+            <stand-contributions>1.2676359323453365e-12 1.9782319052056625e-28 4.9229192870548256e-12 8.239479177094996e-30 1.0748665654051851e-11 2.491966700342955e-11 2.605164854215375e-11 4.922919287054825e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="6.463500559138833e-07" sigma-noise="1.0256186932491766e-07" sigma-stand="5.361527559764665e-11" sigma-total="1.0256188333888601e-07" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.316996055051353e-12 6.342290951230475e-28 6.463500559138825e-12 8.669921163343412e-28 1.5200910515959706e-11 3.524349766930561e-11 3.6844224546721725e-11 6.463500559138824e-13</stand-contributions>
+          <canonical-parameter name="epsilon" value="6.463500559138833e-07" sigma-noise="1.237055461747263e-07" sigma-stand="3.7992860003458416e-11" sigma-total="1.2370619726682277e-07" unit="rad/s/(m/s^2)" sigma-model="3.995552193557558e-10">
+            <stand-contributions>1.316996055051353e-12 6.342290951230475e-28 5.111488173004033e-12 8.669921163343412e-28 1.0748666906045006e-11 2.4920916249115896e-11 2.6052801024546783e-11 5.111488173004032e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.570300132265671" sigma-noise="8.721969470099322e-07" sigma-stand="7.272203629029651e-06" sigma-total="7.324320660405678e-06" unit="rad">
-            <stand-contributions>3.359657403446048e-30 5.290406908381339e-32 1.0645897202925856e-24 1.7838506394769974e-31 0.0 1.7071109553408763e-09 7.272203428662059e-06 1.0645897202925854e-25</stand-contributions>
+          <canonical-parameter name="alpha_x" value="1.570300132265671" sigma-noise="9.853342517441292e-07" sigma-stand="1.1498365816660732e-05" sigma-total="1.1643135163228927e-05" unit="rad" sigma-model="1.5424968031751973e-06">
+            <stand-contributions>3.359657403446048e-30 5.290406908381339e-32 2.4809722389022552e-09 1.7838506394769974e-31 0.0 1.2071097327593792e-09 1.1498365482965943e-05 2.480972238902255e-10</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="1.5705615822081578" sigma-noise="8.721969229787171e-07" sigma-stand="7.272203923168084e-06" sigma-total="7.324320949589444e-06" unit="rad">
-            <stand-contributions>3.1866928021868006e-30 2.735947553919213e-31 6.129482886540591e-22 5.467497984459726e-32 0.0 7.272203923167986e-06 1.1979435079945353e-12 6.129482886540591e-23</stand-contributions>
+          <canonical-parameter name="alpha_z" value="1.5705615822081578" sigma-noise="9.85334224595697e-07" sigma-stand="1.1498364060552142e-05" sigma-total="1.2667267605529522e-05" unit="rad" sigma-model="5.222682164074399e-06">
+            <stand-contributions>3.1866928021868006e-30 2.735947553919213e-31 1.173722746085569e-09 5.467497984459726e-32 0.0 1.1498364000047793e-05 8.470739779813371e-13 1.1737227460855687e-10</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
@@ -1387,34 +1411,34 @@
       <canonical-check name="D± -z" channel="G4" value="-38.19124999998836" unit="reading units"/>
     </checks>
     <table>
-      <normalised-error channel="G1" parameter="mu" value="0.05418834613951076"/>
-      <normalised-error channel="G1" parameter="beta" value="0.9995895132937099"/>
-      <normalised-error channel="G1" parameter="tau" value="0.009562100746342445"/>
-      <normalised-error channel="G1" parameter="rho" value="0.009562099111619114"/>
-      <normalised-error channel="G1" parameter="epsilon" value="0.009562099248719275"/>
-      <normalised-error channel="G1" parameter="alpha_x" value="0.9658564810801402"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.34874785544724246"/>
-      <normalised-error channel="G2" parameter="mu" value="0.056522377594613094"/>
-      <normalised-error channel="G2" parameter="beta" value="0.9409971429603413"/>
-      <normalised-error channel="G2" parameter="tau" value="0.00997396398869711"/>
-      <normalised-error channel="G2" parameter="rho" value="0.009973963438991179"/>
-      <normalised-error channel="G2" parameter="epsilon" value="0.009973963429447445"/>
-      <normalised-error channel="G2" parameter="alpha_x" value="0.6836348901219205"/>
-      <normalised-error channel="G2" parameter="alpha_z" value="0.6836346409576012"/>
-      <normalised-error channel="G3" parameter="mu" value="0.05584164208956794"/>
-      <normalised-error channel="G3" parameter="beta" value="1.0"/>
-      <normalised-error channel="G3" parameter="tau" value="0.009853842081414467"/>
-      <normalised-error channel="G3" parameter="rho" value="0.009853840629036678"/>
-      <normalised-error channel="G3" parameter="epsilon" value="0.00985384049541346"/>
-      <normalised-error channel="G3" parameter="alpha_x" value="0.9660508606481442"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.3494768779654676"/>
-      <normalised-error channel="G4" parameter="mu" value="0.054181119880207344"/>
-      <normalised-error channel="G4" parameter="beta" value="0.9403716117308502"/>
-      <normalised-error channel="G4" parameter="tau" value="0.009560824679737694"/>
-      <normalised-error channel="G4" parameter="rho" value="0.009560824088569292"/>
-      <normalised-error channel="G4" parameter="epsilon" value="0.00956082409016037"/>
-      <normalised-error channel="G4" parameter="alpha_x" value="0.6827735522629154"/>
-      <normalised-error channel="G4" parameter="alpha_z" value="0.6827735792206411"/>
+      <normalised-error channel="G1" parameter="mu" value="0.04583023136729275"/>
+      <normalised-error channel="G1" parameter="beta" value="0.6316315587461796"/>
+      <normalised-error channel="G1" parameter="tau" value="0.008087222079195058"/>
+      <normalised-error channel="G1" parameter="rho" value="0.00808722124027019"/>
+      <normalised-error channel="G1" parameter="epsilon" value="0.008087221298735847"/>
+      <normalised-error channel="G1" parameter="alpha_x" value="0.9979158477982076"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.29171610504767215"/>
+      <normalised-error channel="G2" parameter="mu" value="0.04780425102655564"/>
+      <normalised-error channel="G2" parameter="beta" value="0.6308371961085316"/>
+      <normalised-error channel="G2" parameter="tau" value="0.008435559139588109"/>
+      <normalised-error channel="G2" parameter="rho" value="0.008435558661622012"/>
+      <normalised-error channel="G2" parameter="epsilon" value="0.008435558656442226"/>
+      <normalised-error channel="G2" parameter="alpha_x" value="0.9096167468035122"/>
+      <normalised-error channel="G2" parameter="alpha_z" value="0.9096164295052823"/>
+      <normalised-error channel="G3" parameter="mu" value="0.059096461284120244"/>
+      <normalised-error channel="G3" parameter="beta" value="0.6334600143875111"/>
+      <normalised-error channel="G3" parameter="tau" value="0.010428186654364685"/>
+      <normalised-error channel="G3" parameter="rho" value="0.01042818604805718"/>
+      <normalised-error channel="G3" parameter="epsilon" value="0.010428186002331984"/>
+      <normalised-error channel="G3" parameter="alpha_x" value="1.0"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.295465596614439"/>
+      <normalised-error channel="G4" parameter="mu" value="0.05527099840824537"/>
+      <normalised-error channel="G4" parameter="beta" value="0.631205191845074"/>
+      <normalised-error channel="G4" parameter="tau" value="0.009753144416586795"/>
+      <normalised-error channel="G4" parameter="rho" value="0.009753144008156234"/>
+      <normalised-error channel="G4" parameter="epsilon" value="0.009753144008855115"/>
+      <normalised-error channel="G4" parameter="alpha_x" value="0.9098720641715471"/>
+      <normalised-error channel="G4" parameter="alpha_z" value="0.909871926039958"/>
     </table>
   </canonical>
   <noise>
@@ -1443,2094 +1467,2102 @@
   </noise>
   <budget monte-carlo-runs="0">
     <entries>
-      <budget-entry position="S01" channel="G1" sigma-stand="0.00013978102521251977" sigma-channel="0.15163885069092584" sigma-noise="0.2990159518136188" total="0.3352683999672565">
-        <stand>7.647191166487661e-07 1.1693936518358548e-05 0.0 2.811679739267541e-05 8.435320757945492e-05 6.618096787849463e-05 8.435320757945492e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 7.796018910661658e-05 0.08988948016567556 0.06585280277135173 0.06224609706976078 8.712059842313943e-05 8.141422787622091e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S01" channel="G2" sigma-stand="0.00016699263742084877" sigma-channel="0.15072583979808998" sigma-noise="0.34422809656423803" total="0.3757809057597509">
-        <stand>1.987774336742672e-06 1.1248395884821644e-05 0.0 5.8485313686084405e-05 4.472841988970333e-08 0.00015599848517775034 4.472841988970333e-08 0.0</stand>
-        <channel-parameters>0.08182807441522186 0.00010708937545952087 6.981310169043093e-05 0.08981395505488028 0.0891957043151228 4.5184738582903775e-08 9.212741166858748e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S01" channel="G3" sigma-stand="0.00014204092432584483" sigma-channel="0.1513677982224805" sigma-noise="0.3302689828720116" total="0.36330404836948743">
-        <stand>1.2210402561057791e-06 1.1681762448311986e-05 0.0 2.812998641841983e-05 8.442090945970157e-05 7.065828773914501e-05 8.442090945970157e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 8.799523149203683e-05 0.08915808341649252 0.06273358505859015 0.065821244349578 9.102956306196564e-05 5.0068465969937354e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S01" channel="G4" sigma-stand="0.00017559152995386295" sigma-channel="0.1507014268245402" sigma-noise="0.3000860077708409" total="0.3358013742365847">
-        <stand>3.070833769249331e-07 1.1262017542877031e-05 0.0 5.8458481695228865e-05 5.9100916286585214e-08 0.00016519097125525315 5.9100916286585214e-08 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00010031547224856937 3.115655741883767e-05 0.0898005027568316 0.08918170805896886 5.97046278844162e-08 9.745088012575934e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G1" sigma-stand="7.189213785459712e-05" sigma-channel="0.1516388432654208" sigma-noise="0.2990159518136188" total="0.335268375177795">
-        <stand>7.647191166487661e-07 3.737171925706814e-06 0.0 6.94397661547622e-05 3.5850583046888e-08 1.8222089392220368e-05 3.5850583046888e-08 0.0</stand>
-        <channel-parameters>0.08187205790184236 1.8967978240978077e-05 0.08988948016567556 0.06585280277135173 0.06224609706976078 3.7026739569107465e-08 0.00013298229445635244</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G2" sigma-stand="0.000229846430722182" sigma-channel="0.15072585140884404" sigma-noise="0.34422809656423803" total="0.37578094360483616">
-        <stand>1.987774336742672e-06 1.3093546323842984e-08 0.0 5.40778878022554e-10 0.00011939408060042542 0.00015593440073421205 0.00011939408060042542 0.0</stand>
-        <channel-parameters>0.08182807441522186 2.0685855668587786e-05 6.981310169043093e-05 0.08981395505488028 0.0891957043151228 0.00012061213728496294 9.208955164904874e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G3" sigma-stand="2.7381613959393966e-05" sigma-channel="0.1513678114262745" sigma-noise="0.3302689828720116" total="0.3633040271357394">
-        <stand>1.2210402561057791e-06 1.9643740336243565e-05 0.0 1.3220057272865612e-05 2.3440658904515285e-08 1.3697236804905525e-05 2.3440658904515285e-08 0.0</stand>
-        <channel-parameters>0.0818235238901119 0.0001489271006530407 0.08915808341649252 0.06273358505859015 0.065821244349578 2.5275644998602737e-08 1.8824719940389688e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G4" sigma-stand="0.00023624449996463215" sigma-channel="0.15070144236086216" sigma-noise="0.3000860077708409" total="0.3358014184022295">
-        <stand>3.070833769249331e-07 1.6098795074001229e-09 0.0 3.847629606663021e-08 0.00011940238353509269 0.00016521957993106894 0.00011940238353509269 0.0</stand>
-        <channel-parameters>0.08181315400749889 1.3889356346510294e-05 3.115655741883767e-05 0.0898005027568316 0.08918170805896886 0.00012062207027225351 9.746776663142607e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G1" sigma-stand="0.0001602889664269554" sigma-channel="0.15163885068869545" sigma-noise="0.2990159518136188" total="0.3352684091436973">
-        <stand>7.647191166487661e-07 1.168717605305595e-05 0.0 2.8151907454467935e-05 8.435320757945492e-05 0.00010262514666293538 8.435320757945492e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 7.791006637267906e-05 0.08988948016567556 0.06585280277135173 0.06224609706976078 8.712059842313943e-05 8.145804268571762e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G2" sigma-stand="0.00016685914196904275" sigma-channel="0.15072581600732554" sigma-noise="0.34422809656423803" total="0.37578089615796834">
-        <stand>1.987774336742672e-06 1.1266148388544821e-05 0.0 5.8442590723725524e-05 4.4728419889688706e-08 0.0001558703162906737 4.4728419889688706e-08 0.0</stand>
-        <channel-parameters>0.08182807441522186 6.565294993196017e-05 6.981310169043093e-05 0.08981395505488028 0.0891957043151228 4.5184738582889005e-08 9.205171998576814e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G3" sigma-stand="0.00015746805026611578" sigma-channel="0.15136779823641303" sigma-noise="0.3302689828720116" total="0.36330405473437727">
-        <stand>1.2210402561057791e-06 1.168618273238343e-05 0.0 2.8107029944280522e-05 8.442090945970157e-05 9.805276134895608e-05 8.442090945970157e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 8.802905928890925e-05 0.08915808341649252 0.06273358505859015 0.065821244349578 9.102956306196564e-05 5.0051120250714015e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G4" sigma-stand="0.00017565119999441502" sigma-channel="0.15070141087435593" sigma-noise="0.3000860077708409" total="0.33580136710964514">
-        <stand>3.070833769249331e-07 1.125409244287002e-05 0.0 5.847755414577272e-05 5.910091628657059e-08 0.00016524818860688472 5.910091628657059e-08 0.0</stand>
-        <channel-parameters>0.08181315400749889 7.2451244752776e-05 3.115655741883767e-05 0.0898005027568316 0.08918170805896886 5.970462788440143e-08 9.748463642864553e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G1" sigma-stand="2.986625466534412e-05" sigma-channel="0.15163884851331533" sigma-noise="0.2990159518136188" total="0.33526837117366404">
-        <stand>7.647191166487661e-07 1.9643940645707683e-05 0.0 1.3171061307618856e-05 3.585058304689833e-08 1.8222089392220388e-05 3.585058304689833e-08 0.0</stand>
-        <channel-parameters>0.08187205790184236 0.00013690227723831761 0.08988948016567556 0.06585280277135173 0.06224609706976078 3.702673956911814e-08 2.9889976105586066e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G2" sigma-stand="0.00022984643446756056" sigma-channel="0.15072585141775674" sigma-noise="0.34422809656423803" total="0.3757809436084133">
-        <stand>1.987774336742672e-06 4.658957399335336e-09 0.0 4.326374123689449e-08 0.00011939408060042542 0.00015593440073421205 0.00011939408060042542 0.0</stand>
-        <channel-parameters>0.08182807441522186 2.0750569858972906e-05 6.981310169043093e-05 0.08981395505488028 0.0891957043151228 0.00012061213728496294 9.208958000530688e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G3" sigma-stand="7.090318126900613e-05" sigma-channel="0.15136776124869458" sigma-noise="0.3302689828720116" total="0.3633040121165964">
-        <stand>1.2210402561057791e-06 3.7242048444518523e-06 0.0 6.945707363556597e-05 2.3440658904525624e-08 1.3697236804905545e-05 2.3440658904525624e-08 0.0</stand>
-        <channel-parameters>0.0818235238901119 2.7097190127905388e-05 0.08915808341649252 0.06273358505859015 0.065821244349578 2.5275644998613887e-08 8.129486628026169e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G4" sigma-stand="0.00023624449781518101" sigma-channel="0.15070144236875707" sigma-noise="0.3000860077708409" total="0.3358014184057711">
-        <stand>3.070833769249331e-07 9.534979514411194e-09 0.0 1.9403845522765147e-08 0.00011940238353509269 0.00016521957993106894 0.00011940238353509269 0.0</stand>
-        <channel-parameters>0.08181315400749889 1.3974871149283065e-05 3.115655741883767e-05 0.0898005027568316 0.08918170805896886 0.00012062207027225351 9.746774992297878e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G1" sigma-stand="0.00013978102521251974" sigma-channel="0.15163886568023563" sigma-noise="0.2990159518136188" total="0.33526840674678543">
-        <stand>7.647191166487658e-07 1.1693936518358548e-05 0.0 2.8116797392675408e-05 8.435320757945492e-05 6.618096787849463e-05 8.435320757945491e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 0.00010307140595732353 0.08988948016567556 0.06585280277135173 0.06224609706976077 8.712059842313942e-05 8.141422787622092e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G2" sigma-stand="0.0001669926374208488" sigma-channel="0.15072582631563858" sigma-noise="0.34422809656423803" total="0.3757809003519356">
-        <stand>1.987774336742672e-06 1.1248395884821644e-05 0.0 5.848531368608441e-05 4.472841988970333e-08 0.00015599848517775037 4.472841988970299e-08 0.0</stand>
-        <channel-parameters>0.08182807441522186 8.60454931966492e-05 6.981310169044687e-05 0.08981395505488028 0.0891957043151228 4.518473858290344e-08 9.212741166858749e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G3" sigma-stand="0.0001420409243258448" sigma-channel="0.1513678079483549" sigma-noise="0.3302689828720116" total="0.3633040524216972">
-        <stand>1.221040256105779e-06 1.168176244831199e-05 0.0 2.8129986418419827e-05 8.442090945970157e-05 7.065828773914498e-05 8.442090945970154e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 0.00010338050706619231 0.08915808341649252 0.06273358505859014 0.06582124434957802 9.102956306196561e-05 5.006846596993737e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G4" sigma-stand="0.00017559152995386297" sigma-channel="0.15070140938907106" sigma-noise="0.3000860077708409" total="0.33580136641187">
-        <stand>3.070833769249329e-07 1.126201754287703e-05 0.0 5.845848169522887e-05 5.9100916286585214e-08 0.00016519097125525318 5.910091628658782e-08 0.0</stand>
-        <channel-parameters>0.08181315400749889 6.934042197121121e-05 3.1156557418821744e-05 0.0898005027568316 0.08918170805896886 5.970462788441884e-08 9.745088012575934e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G1" sigma-stand="2.9866254665344116e-05" sigma-channel="0.15163887326336525" sigma-noise="0.2990159518136188" total="0.33526838236788825">
-        <stand>7.647191166487658e-07 1.9643940645707683e-05 0.0 1.3171061307618856e-05 3.5850583046888e-08 1.822208939222038e-05 3.5850583046894004e-08 0.0</stand>
-        <channel-parameters>0.08187205790184236 0.00016201349408902455 0.08988948016567556 0.06585280277135173 0.06224609706976077 3.7026739569113666e-08 2.9889976105586066e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G2" sigma-stand="0.00022984643446756056" sigma-channel="0.15072584998966687" sigma-noise="0.34422809656423803" total="0.375780943035606">
-        <stand>1.987774336742672e-06 4.658957399334603e-09 0.0 4.326374123691368e-08 0.00011939408060042542 0.00015593440073421205 0.00011939408060042542 0.0</stand>
-        <channel-parameters>0.08182807441522186 2.9331240389875496e-07 6.981310169044687e-05 0.08981395505488028 0.0891957043151228 0.00012061213728496294 9.208958000530688e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G3" sigma-stand="7.090318126900613e-05" sigma-channel="0.15136776478479155" sigma-noise="0.3302689828720116" total="0.36330401358988346">
-        <stand>1.221040256105779e-06 3.7242048444518523e-06 0.0 6.945707363556597e-05 2.3440658904494618e-08 1.369723680490554e-05 2.3440658904521505e-08 0.0</stand>
-        <channel-parameters>0.0818235238901119 4.2482465702060856e-05 0.08915808341649252 0.06273358505859014 0.06582124434957802 2.5275644998609443e-08 8.129486628026169e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G4" sigma-stand="0.00023624449781518101" sigma-channel="0.15070144267966673" sigma-noise="0.3000860077708409" total="0.33580141854530154">
-        <stand>3.070833769249329e-07 9.534979514411927e-09 0.0 1.9403845522784347e-08 0.00011940238353509269 0.00016521957993106894 0.00011940238353509269 0.0</stand>
-        <channel-parameters>0.08181315400749889 1.700017912807506e-05 3.1156557418821744e-05 0.0898005027568316 0.08918170805896886 0.00012062207027225351 9.746774992297878e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G1" sigma-stand="0.00016028896642695544" sigma-channel="0.15163886566970497" sigma-noise="0.2990159518136188" total="0.3352684159194719">
-        <stand>7.647191166487658e-07 1.1687176053055946e-05 0.0 2.8151907454467928e-05 8.435320757945492e-05 0.0001026251466629354 8.435320757945495e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 0.00010302128322338603 0.08988948016567556 0.06585280277135173 0.06224609706976077 8.712059842313946e-05 8.14580426857176e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G2" sigma-stand="0.00016685914196904275" sigma-channel="0.15072582664263293" sigma-noise="0.34422809656423803" total="0.3757809004237931">
-        <stand>1.987774336742672e-06 1.1266148388544825e-05 0.0 5.8442590723725524e-05 4.4728419889717955e-08 0.0001558703162906737 4.4728419889718306e-08 0.0</stand>
-        <channel-parameters>0.08182807441522186 8.669683219483184e-05 6.981310169044687e-05 0.08981395505488028 0.0891957043151228 4.51847385829189e-08 9.205171998576812e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G3" sigma-stand="0.0001574680502661158" sigma-channel="0.15136780796572571" sigma-noise="0.3302689828720116" total="0.3633040587880196">
-        <stand>1.221040256105779e-06 1.168618273238343e-05 0.0 2.810702994428054e-05 8.442090945970157e-05 9.805276134895609e-05 8.442090945970158e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 0.00010341433486306467 0.08915808341649252 0.06273358505859014 0.06582124434957802 9.102956306196565e-05 5.0051120250714015e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G4" sigma-stand="0.00017565119999441502" sigma-channel="0.15070142894922092" sigma-noise="0.3000860077708409" total="0.33580137522130893">
-        <stand>3.070833769249329e-07 1.1254092442870022e-05 0.0 5.8477554145772715e-05 5.910091628659983e-08 0.00016524818860688472 5.910091628659723e-08 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00010342629503013415 3.1156557418821744e-05 0.0898005027568316 0.08918170805896886 5.970462788442835e-08 9.748463642864552e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G1" sigma-stand="7.189213785459713e-05" sigma-channel="0.15163884848569015" sigma-noise="0.2990159518136188" total="0.3352683775388755">
-        <stand>7.647191166487658e-07 3.737171925706814e-06 0.0 6.94397661547622e-05 3.585058304687768e-08 1.8222089392220405e-05 3.585058304685101e-08 0.0</stand>
-        <channel-parameters>0.08187205790184236 4.407919509168503e-05 0.08988948016567556 0.06585280277135173 0.06224609706976077 3.702673956906926e-08 0.00013298229445635244</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G2" sigma-stand="0.000229846430722182" sigma-channel="0.15072584998978938" sigma-noise="0.34422809656423803" total="0.37578094303565285">
-        <stand>1.987774336742672e-06 1.3093546323847765e-08 0.0 5.407788780320013e-10 0.00011939408060042542 0.00015593440073421205 0.00011939408060042542 0.0</stand>
-        <channel-parameters>0.08182807441522186 3.580265942839098e-07 6.981310169044687e-05 0.08981395505488028 0.0891957043151228 0.00012061213728496294 9.208955164904874e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G3" sigma-stand="2.7381613959393983e-05" sigma-channel="0.15136782734536383" sigma-noise="0.3302689828720116" total="0.36330403376830506">
-        <stand>1.221040256105779e-06 1.9643740336243565e-05 0.0 1.3220057272865612e-05 2.344065890448428e-08 1.3697236804905559e-05 2.3440658904478048e-08 0.0</stand>
-        <channel-parameters>0.0818235238901119 0.00016431237622719616 0.08915808341649252 0.06273358505859014 0.06582124434957802 2.5275644998562585e-08 1.8824719940389688e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G4" sigma-stand="0.00023624449996463215" sigma-channel="0.15070144268934846" sigma-noise="0.3000860077708409" total="0.33580141854964807">
-        <stand>3.070833769249329e-07 1.6098795074049058e-09 0.0 3.8476296066639664e-08 0.00011940238353509269 0.00016521957993106894 0.00011940238353509269 0.0</stand>
-        <channel-parameters>0.08181315400749889 1.7085693930847873e-05 3.1156557418821744e-05 0.0898005027568316 0.08918170805896886 0.00012062207027225351 9.746776663142607e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G1" sigma-stand="5.410815060093579e-05" sigma-channel="0.15163759210871838" sigma-noise="0.2990159518136188" total="0.3352678059510433">
-        <stand>1.3199290702647449e-06 1.9641736192799624e-05 0.0 1.3212087875223348e-05 3.5850583046888e-08 4.5094865061672874e-05 1.822208939222038e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 0.0001647675675169326 0.0898363901120841 0.0658521150619125 0.0623202949925126 1.8819904754360956e-05 2.754007238876041e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G2" sigma-stand="0.00019689600342582476" sigma-channel="0.150725872356457" sigma-noise="0.34422809656423803" total="0.3757809332974327">
-        <stand>3.858499560632885e-07 1.5296474410763365e-10 0.0 4.628983843075477e-08 0.00011939408060042542 1.404995826835618e-05 0.00015593440073421205 0.0</stand>
-        <channel-parameters>0.08182807441522186 8.528333882200405e-06 4.872679785921051e-05 0.08981397974979216 0.08919569296896242 0.00015752524123659273 7.050650654139628e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G3" sigma-stand="0.00022834271954892744" sigma-channel="0.15136722294690297" sigma-noise="0.3302689828720116" total="0.36330385267757365">
-        <stand>1.5666647104123255e-06 3.7394261499758883e-06 0.0 6.94468514373829e-05 2.3440658904515285e-08 0.0002170563977509856 1.3697236804905523e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 2.899383152704063e-05 0.08922719084953029 0.06266036792119706 0.06579609644651783 1.476948648725481e-05 8.037141260987488e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G4" sigma-stand="0.00020388295783181488" sigma-channel="0.15070147444538623" sigma-noise="0.3000860077708409" total="0.3358014115933926">
-        <stand>2.9902599872154176e-06 1.0883407287583089e-08 0.0 5.691434577570013e-09 0.00011940238353509269 2.209050057655092e-06 0.00016521957993106894 0.0</stand>
-        <channel-parameters>0.08181315400749889 3.084608502441796e-05 6.436442929569537e-05 0.08980048368410173 0.08918171027064939 0.0001669072860253278 7.044401425102047e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G1" sigma-stand="0.00017082726208049267" sigma-channel="0.15163757182657678" sigma-noise="0.2990159518136188" total="0.33526783593183834">
-        <stand>1.3199290702647449e-06 1.1687031903284808e-05 0.0 2.810018082892204e-05 8.440305727071502e-05 0.00012944807264112778 6.613111818723454e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 0.00010579063193507118 0.0898363901120841 0.0658521150619125 0.0623202949925126 6.830069366877847e-05 7.907770435182513e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G2" sigma-stand="0.0001674621133524708" sigma-channel="0.1507258757022445" sigma-noise="0.34422809656423803" total="0.37578092036984295">
-        <stand>3.858499560632885e-07 1.1263467411205271e-05 0.0 5.84490427316084e-05 6.408444353832595e-08 1.4094686688245877e-05 0.00015588967231432234 0.0</stand>
-        <channel-parameters>0.08182807441522186 7.788918829695236e-05 4.872679785921051e-05 0.08981397974979216 0.08919569296896242 0.00015748005649800982 3.472751383879318e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G3" sigma-stand="0.00018779153801253362" sigma-channel="0.15136726974070014" sigma-noise="0.3302689828720116" total="0.36330384894978573">
-        <stand>1.5666647104123255e-06 1.1695239110924351e-05 0.0 2.8128824916164198e-05 8.435552454405053e-05 0.00013263548829128407 9.811814626460707e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 8.987852139043659e-05 0.08922719084953029 0.06266036792119706 0.06579609644651783 0.00010579904954922043 4.912079923308982e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G4" sigma-stand="0.0001755980711763894" sigma-channel="0.1507014649840441" sigma-noise="0.3000860077708409" total="0.3358013913652843">
-        <stand>2.9902599872154176e-06 1.1266240982939848e-05 0.0 5.844831761507193e-05 2.860867581577954e-08 2.1499491413685146e-06 0.00016516047901478237 0.0</stand>
-        <channel-parameters>0.08181315400749889 5.551657612142764e-05 6.436442929569537e-05 0.08980048368410173 0.08918171027064939 0.00016684758139744337 1.6250329447320934e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G1" sigma-stand="0.00022556954326338567" sigma-channel="0.1516375635173462" sigma-noise="0.2990159518136188" total="0.3352678645353599">
-        <stand>1.3199290702647449e-06 3.7255671484673943e-06 0.0 6.944755959485998e-05 3.585058304689834e-08 0.00021380128022058275 1.822208939222037e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 4.676357361927225e-05 0.0898363901120841 0.0658521150619125 0.0623202949925126 1.8819904754360946e-05 0.00013057152150539318</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G2" sigma-stand="0.0001969024026658797" sigma-channel="0.15072587235415685" sigma-noise="0.34422809656423803" total="0.37578093329986306">
-        <stand>3.858499560632885e-07 1.2237584299966524e-08 0.0 1.6470891837631246e-08 0.00011939408060042542 1.4139415108135572e-05 0.00015593440073421205 0.0</stand>
-        <channel-parameters>0.08182807441522186 8.435614915375929e-06 4.872679785921051e-05 0.08981397974979216 0.08919569296896242 0.00015752524123659273 7.051274319653809e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G3" sigma-stand="5.544416152516581e-05" sigma-channel="0.1513672749326027" sigma-noise="0.3302689828720116" total="0.36330380680897123">
-        <stand>1.5666647104123255e-06 1.9646631787801367e-05 0.0 1.316624513091521e-05 2.3440658904504955e-08 4.8214578831582474e-05 1.3697236804905533e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 0.00015072938345696014 0.08922719084953029 0.06266036792119706 0.06579609644651783 1.4769486487254822e-05 1.7852840137081426e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G4" sigma-stand="0.00020388171387837782" sigma-channel="0.15070147445327778" sigma-noise="0.3000860077708409" total="0.33580141159617893">
-        <stand>2.9902599872154176e-06 5.488572845058291e-09 0.0 3.370917628014143e-08 0.00011940238353509269 2.0908482250819368e-06 0.00016521957993106894 0.0</stand>
-        <channel-parameters>0.08181315400749889 3.0887479734072106e-05 6.436442929569537e-05 0.08980048368410173 0.08918171027064939 0.0001669072860253278 7.044275860702896e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G1" sigma-stand="0.00018796844597722854" sigma-channel="0.15163759339403782" sigma-noise="0.2990159518136188" total="0.33526785485858407">
-        <stand>1.3199290702647449e-06 1.1680271437982209e-05 0.0 2.813529089071458e-05 8.440305727071502e-05 0.0001294480726411278 0.00010257529697167532 0.0</stand>
-        <channel-parameters>0.08187205790184236 0.00010574050920113367 0.0898363901120841 0.0658521150619125 0.0623202949925126 0.00010594050317750039 7.903388954232844e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G2" sigma-stand="0.00016755496383352166" sigma-channel="0.1507258855176238" sigma-noise="0.34422809656423803" total="0.3757809243481847">
-        <stand>3.858499560632885e-07 1.1251076862161195e-05 0.0 5.8478861678201534e-05 6.408444353834059e-08 1.4094686688245877e-05 0.00015597912915410174 0.0</stand>
-        <channel-parameters>0.08182807441522186 9.48531370945287e-05 4.872679785921051e-05 0.08981397974979216 0.08919569296896242 0.00015757042597517562 4.0964168980580644e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G3" sigma-stand="0.00017504718686044797" sigma-channel="0.15136725195077985" sigma-noise="0.3302689828720116" total="0.36330383517375864">
-        <stand>1.5666647104123255e-06 1.169081882685291e-05 0.0 2.8151781390303507e-05 8.435552454405053e-05 0.00013263548829128404 7.072367265479605e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 8.984469359356419e-05 0.08922719084953029 0.06266036792119706 0.06579609644651783 7.626007657471082e-05 4.9103453513866456e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G4" sigma-stand="0.0001757213129732874" sigma-channel="0.15070150050249326" sigma-noise="0.3000860077708409" total="0.3358014073697786">
-        <stand>2.9902599872154176e-06 1.1249869002807205e-05 0.0 5.8487718225929655e-05 2.8608675815764922e-08 2.1499491413685146e-06 0.00016527868084735553 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00011725014087991773 6.436442929569537e-05 0.08980048368410173 0.08918171027064939 0.0001669669906532122 1.7505973438853285e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G1" sigma-stand="0.00022556954326338565" sigma-channel="0.15163755785249886" sigma-noise="0.2990159518136188" total="0.3352678619732186">
-        <stand>1.3199290702647455e-06 3.7255671484673943e-06 0.0 6.944755959485995e-05 3.5850583046877666e-08 0.00021380128022058272 1.8222089392220364e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 2.1652356768565322e-05 0.0898363901120841 0.0658521150619125 0.0623202949925126 1.8819904754360943e-05 0.00013057152150539316</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G2" sigma-stand="0.0001969024026658797" sigma-channel="0.1507258726454433" sigma-noise="0.34422809656423803" total="0.37578093341669816">
-        <stand>3.858499560632883e-07 1.223758429996717e-08 0.0 1.6470891837619216e-08 0.00011939408060042542 1.4139415108135587e-05 0.00015593440073421205 0.0</stand>
-        <channel-parameters>0.08182807441522186 1.260826734749574e-05 4.872679785922643e-05 0.08981397974979216 0.08919569296896242 0.00015752524123659273 7.051274319653806e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G3" sigma-stand="5.5444161525165855e-05" sigma-channel="0.1513672910349361" sigma-noise="0.3302689828720116" total="0.3633038135178644">
-        <stand>1.5666647104123251e-06 1.9646631787801367e-05 0.0 1.3166245130915218e-05 2.344065890450495e-08 4.821457883158253e-05 1.3697236804905538e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 0.0001661146590311156 0.08922719084953029 0.06266036792119706 0.06579609644651783 1.4769486487254825e-05 1.7852840137081436e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G4" sigma-stand="0.00020388171387837782" sigma-channel="0.15070147128798445" sigma-noise="0.3000860077708409" total="0.33580141017565374">
-        <stand>2.9902599872154176e-06 5.488572845058937e-09 0.0 3.370917628015346e-08 0.00011940238353509269 2.0908482250819194e-06 0.00016521957993106894 0.0</stand>
-        <channel-parameters>0.08181315400749889 8.757054328602579e-08 6.43644292957113e-05 0.08980048368410173 0.08918171027064939 0.0001669072860253278 7.044275860702892e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G1" sigma-stand="0.00017082726208049267" sigma-channel="0.1516375563868346" sigma-noise="0.2990159518136188" total="0.3352678289486307">
-        <stand>1.3199290702647455e-06 1.1687031903284812e-05 0.0 2.8100180828922063e-05 8.440305727071501e-05 0.00012944807264112778 6.613111818723458e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 8.067941508436422e-05 0.0898363901120841 0.0658521150619125 0.0623202949925126 6.830069366877851e-05 7.907770435182513e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G2" sigma-stand="0.0001674621133524708" sigma-channel="0.15072588804593343" sigma-noise="0.34422809656423803" total="0.3757809253209016">
-        <stand>3.858499560632883e-07 1.1263467411205271e-05 0.0 5.84490427316084e-05 6.408444353831135e-08 1.4094686688245877e-05 0.00015588967231432234 0.0</stand>
-        <channel-parameters>0.08182807441522186 9.893307055982404e-05 4.872679785922643e-05 0.08981397974979216 0.08919569296896242 0.00015748005649800982 3.47275138387948e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G3" sigma-stand="0.00018779153801253367" sigma-channel="0.15136727965802987" sigma-noise="0.3302689828720116" total="0.3633038530817518">
-        <stand>1.5666647104123251e-06 1.169523911092435e-05 0.0 2.8128824916164198e-05 8.435552454405056e-05 0.0001326354882912841 9.811814626460711e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 0.00010526379696459204 0.08922719084953029 0.06266036792119706 0.06579609644651783 0.00010579904954922047 4.912079923308982e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G4" sigma-stand="0.0001755980711763894" sigma-channel="0.15070147957816565" sigma-noise="0.3000860077708409" total="0.3358013979148569">
-        <stand>2.9902599872154176e-06 1.1266240982939848e-05 0.0 5.844831761507193e-05 2.8608675815794158e-08 2.1499491413685116e-06 0.00016516047901478237 0.0</stand>
-        <channel-parameters>0.08181315400749889 8.64916263987858e-05 6.43644292957113e-05 0.08980048368410173 0.08918171027064939 0.00016684758139744337 1.625032944731747e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G1" sigma-stand="5.410815060093576e-05" sigma-channel="0.15163756690238414" sigma-noise="0.2990159518136188" total="0.3352677945505225">
-        <stand>1.3199290702647455e-06 1.9641736192799624e-05 0.0 1.3212087875223338e-05 3.585058304686733e-08 4.509486506167285e-05 1.8222089392220354e-05 0.0</stand>
-        <channel-parameters>0.08187205790184236 0.00013965635066622565 0.0898363901120841 0.0658521150619125 0.0623202949925126 1.8819904754360933e-05 2.754007238876039e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G2" sigma-stand="0.00019689600342582476" sigma-channel="0.15072587263479834" sigma-noise="0.34422809656423803" total="0.3757809334090754">
-        <stand>3.858499560632883e-07 1.5296474411103784e-10 0.0 4.6289838430752485e-08 0.00011939408060042542 1.4049958268356166e-05 0.00015593440073421205 0.0</stand>
-        <channel-parameters>0.08182807441522186 1.2515548380671286e-05 4.872679785922643e-05 0.08981397974979216 0.08919569296896242 0.00015752524123659273 7.05065065413963e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G3" sigma-stand="0.00022834271954892752" sigma-channel="0.15136722667579106" sigma-noise="0.3302689828720116" total="0.36330385423118067">
-        <stand>1.5666647104123251e-06 3.7394261499758883e-06 0.0 6.944685143738293e-05 2.3440658904515278e-08 0.0002170563977509857 1.3697236804905549e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 4.437910710119607e-05 0.08922719084953029 0.06266036792119706 0.06579609644651783 1.4769486487254839e-05 8.037141260987488e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G4" sigma-stand="0.00020388295783181488" sigma-channel="0.15070147128860112" sigma-noise="0.3000860077708409" total="0.33580141017668574">
-        <stand>2.9902599872154176e-06 1.0883407287586492e-08 0.0 5.691434577567734e-09 0.00011940238353509269 2.2090500576551043e-06 0.00016521957993106894 0.0</stand>
-        <channel-parameters>0.08181315400749889 1.289652529401907e-07 6.43644292957113e-05 0.08980048368410173 0.08918171027064939 0.0001669072860253278 7.04440142510205e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G1" sigma-stand="0.0001879684459772285" sigma-channel="0.15163757796259816" sigma-noise="0.2990159518136188" total="0.33526784787913094">
-        <stand>1.3199290702647455e-06 1.1680271437982212e-05 0.0 2.813529089071456e-05 8.440305727071501e-05 0.00012944807264112778 0.0001025752969716753 0.0</stand>
-        <channel-parameters>0.08187205790184236 8.062929235042673e-05 0.0898363901120841 0.0658521150619125 0.0623202949925126 0.00010594050317750038 7.90338895423284e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G2" sigma-stand="0.00016755496383352166" sigma-channel="0.15072587374356244" sigma-noise="0.34422809656423803" total="0.37578091962560395">
-        <stand>3.858499560632883e-07 1.1251076862161195e-05 0.0 5.8478861678201534e-05 6.408444353829673e-08 1.4094686688245877e-05 0.00015597912915410174 0.0</stand>
-        <channel-parameters>0.08182807441522186 7.380925483165701e-05 4.872679785922643e-05 0.08981397974979216 0.08919569296896242 0.00015757042597517562 4.0964168980544473e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G3" sigma-stand="0.00017504718686044802" sigma-channel="0.15136726186467242" sigma-noise="0.3302689828720116" total="0.3633038393042923">
-        <stand>1.5666647104123251e-06 1.1690818826852905e-05 0.0 2.8151781390303507e-05 8.435552454405056e-05 0.0001326354882912841 7.072367265479602e-05 0.0</stand>
-        <channel-parameters>0.0818235238901119 0.00010522996916771961 0.08922719084953029 0.06266036792119706 0.06579609644651783 7.62600765747108e-05 4.910345351386648e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G4" sigma-stand="0.0001757213129732874" sigma-channel="0.15070147958629568" sigma-noise="0.3000860077708409" total="0.33580139798297404">
-        <stand>2.9902599872154176e-06 1.1249869002807205e-05 0.0 5.8487718225929655e-05 2.8608675815808776e-08 2.1499491413685116e-06 0.00016527868084735553 0.0</stand>
-        <channel-parameters>0.08181315400749889 8.627509060255956e-05 6.43644292957113e-05 0.08980048368410173 0.08918171027064939 0.0001669669906532122 1.7505973438891253e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G1" sigma-stand="0.0002084212910595314" sigma-channel="0.15210410137854546" sigma-noise="0.2990159518136188" total="0.33547912086240744">
-        <stand>2.545433342817748e-06 7.953118905131169e-06 0.0 4.1341773929390615e-05 8.435320757945492e-05 0.0001294839232241747 0.0001333379576924913 0.0</stand>
-        <channel-parameters>0.08187205790184236 5.88194451998112e-05 3.8180966163168517e-05 0.09318544079109525 0.08802880708103612 0.00013771240003822215 5.1549323712339293e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G2" sigma-stand="0.0001403199831098865" sigma-channel="0.15366614979223872" sigma-noise="0.34422809656423803" total="0.37696987644360497">
-        <stand>2.7258792655259923e-06 1.6543159146229663e-05 0.0 3.976664650167427e-05 4.472841988970333e-08 0.00013348876728867129 2.819922123289112e-06 0.0</stand>
-        <channel-parameters>0.08182807441522186 0.0001233731853122008 0.13006699644991088 1.456052029306393e-05 8.1290792941354e-05 2.84869092803114e-06 7.883341216694848e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G3" sigma-stand="0.0002115753072411426" sigma-channel="0.15237413904148278" sigma-noise="0.3302689828720116" total="0.3637245167156826">
-        <stand>1.923729335256904e-06 7.956849553701249e-06 0.0 4.12987347311809e-05 8.442090945970157e-05 0.00013261204763237954 0.00013519862359934087 0.0</stand>
-        <channel-parameters>0.0818235238901119 5.867700249134853e-05 2.477519087506877e-05 0.08870173691318724 0.0930309882236032 0.00014578226782432322 3.124564956024901e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G4" sigma-stand="0.00012673085725151253" sigma-channel="0.15363224828743918" sigma-noise="0.3000860077708409" total="0.3371268245548027">
-        <stand>1.4267870483771118e-06 1.6535569447774494e-05 0.0 3.9814803382548836e-05 5.9100916286585214e-08 0.00011725243439372414 2.125779783739954e-05 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00013499729092842925 0.13003633032551365 6.59648836730155e-05 2.2774672815843663e-05 2.1474944709311875e-05 6.917498912756878e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G1" sigma-stand="0.00020843712115225073" sigma-channel="0.15210410138614655" sigma-noise="0.2990159518136188" total="0.33547912087568876">
-        <stand>2.545433342817748e-06 7.948418742965488e-06 0.0 4.131736392553949e-05 8.440305727071501e-05 0.00012944807264112778 0.00013337380827553821 0.0</stand>
-        <channel-parameters>0.08187205790184236 5.87845977496508e-05 3.8180966163168517e-05 0.09318544079109525 0.08802880708103612 0.00013774942677779127 5.151256002136028e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G2" sigma-stand="0.0001303891126670942" sigma-channel="0.15366617930303916" sigma-noise="0.34422809656423803" total="0.37696988490747224">
-        <stand>2.7258792655259923e-06 1.653289954198948e-05 0.0 3.981992912686594e-05 6.408444353832595e-08 1.4094686688245873e-05 0.00012221400272371453 0.0</stand>
-        <channel-parameters>0.08182807441522186 0.000123294468733596 0.13006699644991088 1.456052029306393e-05 8.1290792941354e-05 0.00012346082821299408 8.323801476110377e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G3" sigma-stand="0.00021158819427319553" sigma-channel="0.1523741408305002" sigma-noise="0.3302689828720116" total="0.3637245174726474">
-        <stand>1.923729335256904e-06 7.956521011107348e-06 0.0 4.1346379007183954e-05 8.435552454405056e-05 0.00013263548829128407 0.00013522206425824537 0.0</stand>
-        <channel-parameters>0.0818235238901119 6.310572873617885e-05 2.477519087506877e-05 0.08870173691318724 0.0930309882236032 0.00014580754346932181 3.12214364937883e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G4" sigma-stand="0.00010723225384663399" sigma-channel="0.1536322631913842" sigma-noise="0.3000860077708409" total="0.33712682458075655">
-        <stand>1.4267870483771118e-06 1.653269443548485e-05 0.0 3.982973458249227e-05 2.8608675815779536e-08 2.149949141368516e-06 9.814458569769316e-05 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00013497523088186993 0.13003633032551365 6.59648836730155e-05 2.2774672815843663e-05 9.914712556294164e-05 1.2684056556795687e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G1" sigma-stand="0.00020837239231938595" sigma-channel="0.15210410149741185" sigma-noise="0.2990159518136188" total="0.33547912088592524">
-        <stand>2.545433342817748e-06 7.96305013920106e-06 0.0 4.131787354069269e-05 8.435320757945494e-05 0.0001294122220580809 0.0001333379576924913 0.0</stand>
-        <channel-parameters>0.08187205790184236 5.918454869784912e-05 3.8180966163168517e-05 0.09318544079109525 0.08802880708103612 0.00013771240003822215 5.1482125404293496e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G2" sigma-stand="0.00011385519242840844" sigma-channel="0.1536661420790956" sigma-noise="0.34422809656423803" total="0.3769698643774009">
-        <stand>2.7258792655259923e-06 1.6531074526673808e-05 0.0 3.9829407231942674e-05 4.4728419889703324e-08 0.00010529939391217955 2.8199221232891264e-06 0.0</stand>
-        <channel-parameters>0.08182807441522186 0.00012328046634537635 0.13006699644991088 1.456052029306393e-05 8.1290792941354e-05 2.8486909280311544e-06 6.218583757098589e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G3" sigma-stand="0.00021160750127960612" sigma-channel="0.15237414079734216" sigma-noise="0.3302689828720116" total="0.36372451746998846">
-        <stand>1.923729335256904e-06 7.950356084124235e-06 0.0 4.131436183711724e-05 8.442090945970155e-05 0.00013265892895018857 0.00013519862359934087 0.0</stand>
-        <channel-parameters>0.0818235238901119 6.305854943857098e-05 2.477519087506877e-05 0.08870173691318724 0.0930309882236032 0.00014578226782432322 3.1272922912544424e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G4" sigma-stand="0.00013071149365377478" sigma-channel="0.15363224948698834" sigma-noise="0.3000860077708409" total="0.33712682662132953">
-        <stand>1.4267870483771118e-06 1.654096428221702e-05 0.0 3.978678564084628e-05 5.9100916286585214e-08 0.00012155233267646123 2.1257797837399523e-05 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00013503868563808342 0.13003633032551365 6.59648836730155e-05 2.2774672815843663e-05 2.147494470931186e-05 7.171178373048065e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G1" sigma-stand="0.00020838689028605486" sigma-channel="0.15210410148341444" sigma-noise="0.2990159518136188" total="0.33547912088858417">
-        <stand>2.545433342817748e-06 7.958349977035385e-06 0.0 4.129346353684157e-05 8.4403057270715e-05 0.00012944807264112778 0.00013330210710944443 0.0</stand>
-        <channel-parameters>0.08187205790184236 5.914970124768871e-05 3.8180966163168517e-05 0.09318544079109525 0.08802880708103612 0.00013767537329865306 5.157975832940609e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G2" sigma-stand="0.00012510549534549135" sigma-channel="0.15366617488311632" sigma-noise="0.34422809656423803" total="0.37696988131524756">
-        <stand>2.7258792655259923e-06 1.654133413091399e-05 0.0 3.9776124606751004e-05 6.408444353832597e-08 1.4094686688245844e-05 0.0001165741584771363 0.0</stand>
-        <channel-parameters>0.08182807441522186 0.0001233591829239811 0.13006699644991088 1.456052029306393e-05 8.1290792941354e-05 0.00011776344635693181 8.323773119852209e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G3" sigma-stand="0.00021155542712312324" sigma-channel="0.1523741390361056" sigma-noise="0.3302689828720116" total="0.3637245167018664">
-        <stand>1.923729335256904e-06 7.963014480684362e-06 0.0 4.1330751901247616e-05 8.435552454405056e-05 0.00013263548829128407 0.00013517518294043637 0.0</stand>
-        <channel-parameters>0.0818235238901119 5.872418178895642e-05 2.477519087506877e-05 0.08870173691318724 0.0930309882236032 0.00014575699217932463 3.1248709846083704e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G4" sigma-stand="0.0001471307053917076" sigma-channel="0.1536322969879964" sigma-noise="0.3000860077708409" total="0.3371268550339673">
-        <stand>1.4267870483771118e-06 1.6543839294506663e-05 0.0 3.977185444090285e-05 2.860867581577953e-08 2.1499491413685455e-06 0.00014066018137249222 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00013506074568464275 0.13003633032551365 6.59648836730155e-05 2.2774672815843663e-05 0.00014209701498156538 1.2683889472323007e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G1" sigma-stand="0.00020837239231938592" sigma-channel="0.15210411334115936" sigma-noise="0.2990159518136188" total="0.3354791262558053">
-        <stand>2.545433342817748e-06 7.963050139201062e-06 0.0 4.131787354069269e-05 8.435320757945492e-05 0.0001294122220580809 0.0001333379576924913 0.0</stand>
-        <channel-parameters>0.08187205790184236 8.429576554855607e-05 3.818096616316851e-05 0.09318544079109527 0.08802880708103612 0.00013771240003822215 5.1482125404293455e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G2" sigma-stand="0.00011385519242840839" sigma-channel="0.15366612663732546" sigma-noise="0.34422809656423803" total="0.3769698580827939">
-        <stand>2.7258792655259923e-06 1.6531074526673808e-05 0.0 3.9829407231942654e-05 4.4728419889688706e-08 0.00010529939391217951 2.8199221232890934e-06 0.0</stand>
-        <channel-parameters>0.08182807441522186 0.00010223658408250467 0.13006699644991088 1.456052029306393e-05 8.129079294133216e-05 2.848690928031121e-06 6.218583757098588e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G3" sigma-stand="0.00021160750127960614" sigma-channel="0.15237414794111656" sigma-noise="0.3302689828720116" total="0.36372452046271087">
-        <stand>1.9237293352569035e-06 7.950356084124231e-06 0.0 4.131436183711724e-05 8.442090945970157e-05 0.0001326589289501886 0.00013519862359934087 0.0</stand>
-        <channel-parameters>0.0818235238901119 7.84438250127264e-05 2.4775190875090618e-05 0.08870173691318724 0.09303098822360319 0.00014578226782432322 3.1272922912544424e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G4" sigma-stand="0.00013071149365377472" sigma-channel="0.15363222538330235" sigma-noise="0.3000860077708409" total="0.33712681563702634">
-        <stand>1.4267870483771123e-06 1.654096428221702e-05 0.0 3.978678564084626e-05 5.910091628657059e-08 0.00012155233267646117 2.125779783739956e-05 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00010406363536072526 0.13003633032551365 6.59648836730155e-05 2.277467281582182e-05 2.1474944709311892e-05 7.171178373048062e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G1" sigma-stand="0.00020843712115225073" sigma-channel="0.15210409375409592" sigma-noise="0.2990159518136188" total="0.3354791174153656">
-        <stand>2.545433342817748e-06 7.948418742965488e-06 0.0 4.131736392553949e-05 8.440305727071502e-05 0.00012944807264112778 0.00013337380827553821 0.0</stand>
-        <channel-parameters>0.08187205790184236 3.367338089894384e-05 3.818096616316851e-05 0.09318544079109527 0.08802880708103612 0.00013774942677779127 5.1512560021360276e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G2" sigma-stand="0.00013038911266709417" sigma-channel="0.15366616385935516" sigma-noise="0.34422809656423803" total="0.3769698786120839">
-        <stand>2.7258792655259923e-06 1.6532899541989484e-05 0.0 3.9819929126865926e-05 6.408444353831135e-08 1.4094686688245878e-05 0.0001222140027237145 0.0</stand>
-        <channel-parameters>0.08182807441522186 0.00010225058647072435 0.13006699644991088 1.456052029306393e-05 8.129079294133216e-05 0.00012346082821299405 8.32380147611038e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G3" sigma-stand="0.00021158819427319553" sigma-channel="0.15237414797903828" sigma-noise="0.3302689828720116" total="0.3637245204673654">
-        <stand>1.9237293352569035e-06 7.956521011107346e-06 0.0 4.134637900718397e-05 8.435552454405053e-05 0.0001326354882912841 0.00013522206425824537 0.0</stand>
-        <channel-parameters>0.0818235238901119 7.849100431033431e-05 2.4775190875090618e-05 0.08870173691318724 0.09303098822360319 0.00014580754346932181 3.12214364937883e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G4" sigma-stand="0.00010723225384663396" sigma-channel="0.153632239100494" sigma-noise="0.3000860077708409" total="0.3371268136022835">
-        <stand>1.4267870483771123e-06 1.653269443548485e-05 0.0 3.982973458249226e-05 2.8608675815794168e-08 2.149949141368511e-06 9.814458569769313e-05 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00010400018060451181 0.13003633032551365 6.59648836730155e-05 2.277467281582182e-05 9.914712556294161e-05 1.2684056556795653e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G1" sigma-stand="0.00020842129105953138" sigma-channel="0.15210409374074177" sigma-noise="0.2990159518136188" total="0.3354791173994759">
-        <stand>2.545433342817748e-06 7.953118905131169e-06 0.0 4.134177392939062e-05 8.435320757945491e-05 0.0001294839232241747 0.0001333379576924913 0.0</stand>
-        <channel-parameters>0.08187205790184236 3.370822834910428e-05 3.818096616316851e-05 0.09318544079109527 0.08802880708103612 0.00013771240003822215 5.154932371233931e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G2" sigma-stand="0.00014031998310988652" sigma-channel="0.1536661343377719" sigma-noise="0.34422809656423803" total="0.3769698701438222">
-        <stand>2.7258792655259923e-06 1.6543159146229663e-05 0.0 3.976664650167429e-05 4.472841988968871e-08 0.0001334887672886713 2.8199221232891082e-06 0.0</stand>
-        <channel-parameters>0.08182807441522186 0.00010232930304932914 0.13006699644991088 1.456052029306393e-05 8.129079294133216e-05 2.848690928031135e-06 7.88334121669485e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G3" sigma-stand="0.0002115753072411426" sigma-channel="0.1523741338935717" sigma-noise="0.3302689828720116" total="0.363724514559082">
-        <stand>1.9237293352569035e-06 7.956849553701249e-06 0.0 4.1298734731180895e-05 8.442090945970158e-05 0.00013261204763237954 0.00013519862359934087 0.0</stand>
-        <channel-parameters>0.0818235238901119 4.3291726917193095e-05 2.4775190875090618e-05 0.08870173691318724 0.09303098822360319 0.00014578226782432322 3.124564956024903e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G4" sigma-stand="0.00012673085725151256" sigma-channel="0.15363222419209896" sigma-noise="0.3000860077708409" total="0.3371268135743028">
-        <stand>1.4267870483771123e-06 1.6535569447774494e-05 0.0 3.981480338254885e-05 5.910091628657059e-08 0.00011725243439372417 2.1257797837399543e-05 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00010402224065107112 0.13003633032551365 6.59648836730155e-05 2.277467281582182e-05 2.147494470931188e-05 6.917498912756879e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G1" sigma-stand="0.00020838689028605483" sigma-channel="0.1521041133214089" sigma-noise="0.2990159518136188" total="0.3354791262558558">
-        <stand>2.545433342817748e-06 7.958349977035381e-06 0.0 4.129346353684155e-05 8.440305727071504e-05 0.00012944807264112778 0.0001333021071094444 0.0</stand>
-        <channel-parameters>0.08187205790184236 8.426091809839566e-05 3.818096616316851e-05 0.09318544079109527 0.08802880708103612 0.00013767537329865303 5.157975832940613e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G2" sigma-stand="0.00012510549534549138" sigma-channel="0.15366615943056958" sigma-noise="0.34422809656423803" total="0.37696987501624657">
-        <stand>2.7258792655259923e-06 1.654133413091399e-05 0.0 3.977612460675102e-05 6.408444353831134e-08 1.4094686688245909e-05 0.00011657415847713633 0.0</stand>
-        <channel-parameters>0.08182807441522186 0.00010231530066110945 0.13006699644991088 1.456052029306393e-05 8.129079294133216e-05 0.00011776344635693183 8.323773119852244e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G3" sigma-stand="0.0002115554271231232" sigma-channel="0.15237413388343082" sigma-noise="0.3302689828720116" total="0.36372451454327015">
-        <stand>1.9237293352569035e-06 7.963014480684367e-06 0.0 4.133075190124763e-05 8.435552454405052e-05 0.0001326354882912841 0.00013517518294043634 0.0</stand>
-        <channel-parameters>0.0818235238901119 4.333890621480101e-05 2.4775190875090618e-05 0.08870173691318724 0.09303098822360319 0.0001457569921793246 3.12487098460837e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G4" sigma-stand="0.00014713070539170762" sigma-channel="0.1536322728798702" sigma-noise="0.3000860077708409" total="0.33712684404763815">
-        <stand>1.4267870483771123e-06 1.6543839294506663e-05 0.0 3.9771854440902853e-05 2.8608675815794174e-08 2.149949141368481e-06 0.00014066018137249225 0.0</stand>
-        <channel-parameters>0.08181315400749889 0.00010408569540728456 0.13003633032551365 6.59648836730155e-05 2.277467281582182e-05 0.0001420970149815654 1.268388947232263e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G1" sigma-stand="0.12402920550229664" sigma-channel="0.22534238164894396" sigma-noise="0.2990159518136188" total="0.3944273979121552">
-        <stand>7.647191166487663e-07 1.1690556285707246e-05 0.12341363262625563 2.8134352423571664e-05 3.489662669046702e-21 9.446452653294947e-05 8.082740526506629e-21 0.012341363262625558</stand>
-        <channel-parameters>0.08187205790184235 0.12555583984315005 0.08988948016567556 0.06585280277135173 0.06224609706976079 3.604148659502619e-21 0.10963849372232788</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G2" sigma-stand="0.2540680028081107" sigma-channel="0.2126761637382615" sigma-noise="0.34422809656423803" total="0.4777809991382708">
-        <stand>1.9877743367426716e-06 8.876251861589336e-09 1.1614505611999094e-05 2.136148117943584e-08 6.996916624443234e-22 0.2540680025322053 6.996916624443234e-22 1.1614505611999107e-06</stand>
-        <channel-parameters>0.08182807441522184 7.787321029094456e-05 6.981310169043094e-05 0.0898139550548803 0.08919570431512282 7.068299066710849e-22 0.1500429462885337</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G3" sigma-stand="0.12395903078804638" sigma-channel="0.21004099154223857" sigma-noise="0.3302689828720116" total="0.41056139673533804">
-        <stand>1.221040256105779e-06 1.1683972590347707e-05 0.12334383672325745 2.8118508181350178e-05 3.642167207282676e-21 3.615336006620384e-05 3.642167207282676e-21 0.012334383672325745</stand>
-        <channel-parameters>0.0818235238901119 0.12953381716439497 0.08915808341649252 0.06273358505859017 0.06582124434957802 1.450967005975577e-21 0.06652831379600467</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G4" sigma-stand="0.2540949758543382" sigma-channel="0.21256328356428605" sigma-noise="0.3000860077708409" total="0.4469888346859337">
-        <stand>3.070833769249331e-07 3.9625500035055585e-09 0.00012392636914212817 9.536225271932573e-09 3.788784621799982e-21 0.25409494533146443 8.042932356599445e-22 1.2392636914212817e-05</stand>
-        <channel-parameters>0.08181315400749889 5.794860219159155e-05 3.115655741883767e-05 0.08980050275683159 0.08918170805896884 8.125090330609593e-22 0.14990745703436475</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G1" sigma-stand="0.12402913355568077" sigma-channel="0.22517634158063263" sigma-noise="0.2990159518136188" total="0.39433253760907816">
-        <stand>7.647191166487663e-07 1.169055628570725e-05 0.12341358332824341 2.8134352423571664e-05 5.786201597776666e-21 5.8020347748508676e-05 3.489662669046702e-21 0.012341358332824336</stand>
-        <channel-parameters>0.08187205790184235 0.12539996958767075 0.08988948016567556 0.06585280277135173 0.06224609706976079 1.2322667653312297e-21 0.10947562145176595</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G2" sigma-stand="0.2537561952388461" sigma-channel="0.2125462847377298" sigma-noise="0.34422809656423803" total="0.4775574439186828">
-        <stand>1.9877743367426716e-06 8.876251861588818e-09 0.0001757928911484194 2.136148117943584e-08 3.893386195015603e-21 0.25375613373073685 3.893386195015603e-21 1.7579289114841943e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00011930963581850525 6.981310169043094e-05 0.0898139550548803 0.08919570431512282 3.9331064647013015e-21 0.14985876715687935</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G3" sigma-stand="0.12395907419876626" sigma-channel="0.20990077504724414" sigma-noise="0.3302689828720116" total="0.41048969352343323">
-        <stand>1.221040256105779e-06 1.1683972590347707e-05 0.1233438689564261 2.8118508181350178e-05 3.642167207282676e-21 6.35478336760149e-05 3.642167207282676e-21 0.012334386895642608</stand>
-        <channel-parameters>0.0818235238901119 0.12935779287361404 0.08915808341649252 0.06273358505859017 0.06582124434957802 3.927284029507229e-21 0.06642819420978399</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G4" sigma-stand="0.2537645093979201" sigma-channel="0.21242584704167028" sigma-noise="0.3000860077708409" total="0.4467356923071844">
-        <stand>3.070833769249331e-07 3.9625500035053e-09 4.026343373091411e-05 9.53622527192951e-09 8.042932356599445e-22 0.25376450617160223 8.042932356599445e-22 4.026343373091413e-06</stand>
-        <channel-parameters>0.08181315400749889 3.0084374695798174e-05 3.115655741883767e-05 0.08980050275683159 0.08918170805896884 8.125090330609593e-22 0.14971252151781034</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G1" sigma-stand="0.49611669502804384" sigma-channel="0.6834494837148581" sigma-noise="0.2990159518136188" total="0.8959048561731651">
-        <stand>7.647191166487662e-07 1.1690556285707246e-05 0.4936544565574176 2.8134352423571664e-05 1.7941710380702838e-22 0.00032319183795513666 1.7941710380702838e-22 0.049365445655741746</stand>
-        <channel-parameters>0.08187205790184238 0.5019895539893814 0.08988948016567556 0.06585280277135172 0.062246097069760774 7.300948955496309e-21 0.43830966648346864</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G2" sigma-stand="1.015804249528463" sigma-channel="0.6185410488435482" sigma-noise="0.34422809656423803" total="1.2381212723028383">
-        <stand>1.9877743367426716e-06 8.87625186158891e-09 0.0002927275543442406 2.1361481179435218e-08 2.7987666497772936e-21 1.0158042069266187 2.7987666497772936e-21 2.9272755434424055e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00037364747945511917 6.981310169043093e-05 0.08981395505488027 0.08919570431512279 2.8273196266843398e-21 0.5998955164566532</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G3" sigma-stand="0.49583617138398023" sigma-channel="0.60153068305477" sigma-noise="0.3302689828720116" total="0.8466228632374483">
-        <stand>1.2210402561057791e-06 1.1683972590347712e-05 0.4933753952431664 2.8118508181350178e-05 5.382513114210852e-21 0.00018570515067953193 5.382513114210852e-21 0.04933753952431662</stand>
-        <channel-parameters>0.0818235238901119 0.5178712322214085 0.08915808341649249 0.06273358505859017 0.06582124434957802 5.803868023902308e-21 0.2659630758046876</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G4" sigma-stand="1.0158841535108207" sigma-channel="0.6179937584048174" sigma-noise="0.3000860077708409" total="1.226372093143655">
-        <stand>3.070833769249331e-07 3.962550003505522e-09 0.0002494188185314784 9.536225271932158e-09 5.968982772280076e-21 1.0158841225860644 1.375904914820149e-21 2.494188185314783e-05</stand>
-        <channel-parameters>0.08181315400749889 0.00018999806752267612 3.1156557418837675e-05 0.08980050275683159 0.08918170805896884 1.3899596843022615e-21 0.5993374248626274</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G1" sigma-stand="0.4961166230826042" sigma-channel="0.6832305468520739" sigma-noise="0.2990159518136188" total="0.8957378094563582">
-        <stand>7.647191166487662e-07 1.169055628570725e-05 0.4936544072605785 2.8134352423571664e-05 4.7724949612669555e-21 0.00028674765917069596 4.7724949612669555e-21 0.04936544072605783</stand>
-        <channel-parameters>0.08187205790184238 0.501833683733902 0.08988948016567556 0.06585280277135172 0.062246097069760774 4.929067061324919e-21 0.43814679421290664</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G2" sigma-stand="1.0154924419422815" sigma-channel="0.6183624497315712" sigma-noise="0.34422809656423803" total="1.2377762323393378">
-        <stand>1.9877743367426716e-06 8.876251861589169e-09 0.0004569020326974335 2.136148117943675e-08 1.0980466922602488e-20 1.01549233812515 6.38738906514256e-21 4.569020326974334e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00041508390498267995 6.981310169043093e-05 0.08981395505488027 0.08919570431512279 6.452553116060433e-21 0.5997113373249989</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G3" sigma-stand="0.4958362147939306" sigma-channel="0.601334874762712" sigma-noise="0.3302689828720116" total="0.8464837768996949">
-        <stand>1.2210402561057791e-06 1.1683972590347712e-05 0.4933754274755679 2.8118508181350178e-05 7.894352567509249e-22 0.00021309962428934303 1.5071036719790386e-21 0.04933754274755678</stand>
-        <channel-parameters>0.0818235238901119 0.5176952079306277 0.08915808341649249 0.06273358505859017 0.06582124434957802 8.512339768390051e-22 0.265862956218467</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G4" sigma-stand="1.0155536870387103" sigma-channel="0.6178047015961209" sigma-noise="0.3000860077708409" total="1.2260030801886397">
-        <stand>3.070833769249331e-07 3.962550003505263e-09 8.523292311337789e-05 9.536225271929097e-09 3.217172942639778e-21 1.015553683426202 3.217172942639778e-21 8.523292311337785e-06</stand>
-        <channel-parameters>0.08181315400749889 0.0001621338400268828 3.1156557418837675e-05 0.08980050275683159 0.08918170805896884 3.250036132243837e-21 0.5991424893460731</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G1" sigma-stand="1.4883500097451043" sigma-channel="2.004763440809856" sigma-noise="0.2990159518136188" total="2.514691381572504">
-        <stand>7.647191166487663e-07 1.169055628570725e-05 1.4809633203704076 2.8134352423571675e-05 9.150272294158448e-21 0.0009331313350809693 9.257922556442665e-21 0.14809633203704076</stand>
-        <channel-parameters>0.08187205790184236 1.5058127917126645 0.08988948016567562 0.0658528027713517 0.06224609706976076 9.561648885878414e-21 1.314766127179844</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G2" sigma-stand="3.0471009320532523" sigma-channel="1.8058040841811007" sigma-noise="0.34422809656423803" total="3.558685918008104">
-        <stand>1.987774336742671e-06 8.87625186158993e-09 0.0010423738127908382 2.136148117943369e-08 2.3506443990967705e-22 3.047100751978387 1.3414231901822357e-22 0.00010423738127908381</stand>
-        <channel-parameters>0.08182807441522184 0.0011623788638929187 6.981310169043093e-05 0.08981395505488027 0.08919570431512279 1.3551083701792522e-22 1.7995023702383048</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G3" sigma-stand="1.4875085545634612" sigma-channel="1.7528685787360379" sigma-noise="0.3302689828720116" total="2.3225648656747757">
-        <stand>1.2210402561057795e-06 1.1683972590347705e-05 1.4801262179651737 2.8118508181350175e-05 9.150272294158448e-21 0.0005845099256484069 9.257922556442665e-21 0.1480126217965173</stand>
-        <channel-parameters>0.08182352389011191 1.5534376723734442 0.08915808341649255 0.06273358505859015 0.065821244349578 1.1839890768760707e-20 0.7977891078278422</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G4" sigma-stand="3.0473219851283324" sigma-channel="1.8041226064371298" sigma-noise="0.3000860077708409" total="3.5540232514945402">
-        <stand>3.070833769249331e-07 3.962550003504585e-09 0.0005840538876120435 9.536225271933955e-09 9.654882898615716e-22 3.0473219285983313 1.1807888144300056e-21 5.8405388761204334e-05</stand>
-        <channel-parameters>0.08181315400749885 0.000542129975072235 3.115655741883767e-05 0.08980050275683153 0.08918170805896877 1.1928504870173442e-21 1.7978173390713286</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G1" sigma-stand="1.4883499378097265" sigma-channel="2.004539549046814" sigma-noise="0.2990159518136188" total="2.5145128515300983">
-        <stand>7.647191166487663e-07 1.169055628570725e-05 1.4809632710835805 2.8134352423571675e-05 1.0872676490705921e-20 0.0008966871562965282 1.1410927802127005e-20 0.148096327108358</stand>
-        <channel-parameters>0.08187205790184236 1.505656921457185 0.08988948016567562 0.0658528027713517 0.06224609706976076 1.0451104596192684e-20 1.314603254909282</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G2" sigma-stand="3.0467891244537264" sigma-channel="1.8056205749951462" sigma-noise="0.34422809656423803" total="3.558325815913931">
-        <stand>1.987774336742671e-06 8.876251861589796e-09 0.0012065149483341839 2.1361481179432898e-08 2.314901147947714e-21 3.046788883176918 3.906527096173345e-22 0.00012065149483341835</stand>
-        <channel-parameters>0.08182807441522184 0.0012038152894204791 6.981310169043093e-05 0.08981395505488027 0.08919570431512279 3.9463814291427127e-22 1.7993181911066503</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G3" sigma-stand="1.4875085979668328" sigma-channel="1.752667013773222" sigma-noise="0.3302689828720116" total="2.322412773656162">
-        <stand>1.2210402561057795e-06 1.1683972590347705e-05 1.4801262501910288 2.8118508181350188e-05 8.719671245021581e-21 0.000611904399258218 9.79617386786375e-21 0.14801262501910284</stand>
-        <channel-parameters>0.08182352389011191 1.553261648082664 0.08915808341649255 0.06273358505859015 0.065821244349578 1.05630398035022e-20 0.7976889882416216</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G4" sigma-stand="3.0469915186608008" sigma-channel="1.8039283441196825" sigma-noise="0.3000860077708409" total="3.5536412871263576">
-        <stand>3.070833769249331e-07 3.962550003504693e-09 0.00041990133732252514 9.536225271935387e-09 3.286697070365002e-21 3.046991489438468 3.286697070365002e-21 4.1990133732252515e-05</stand>
-        <channel-parameters>0.08181315400749885 0.0005142657475764415 3.115655741883767e-05 0.08980050275683153 0.08918170805896877 3.3202704439200726e-21 1.7976224035547732</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G1" sigma-stand="2.976699982870183" sigma-channel="4.000803064907162" sigma-noise="0.2990159518136188" total="4.995655962096358">
-        <stand>7.647191166487661e-07 1.169055628570725e-05 2.9619266160805036 2.8134352423571668e-05 1.0119124654716402e-20 0.001848040580769718 9.257922556442665e-21 0.2961926616080503</stand>
-        <channel-parameters>0.08187205790184239 3.011547648297589 0.08988948016567555 0.06585280277135173 0.06224609706976079 9.561648885878414e-21 2.6294508182244063</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G2" sigma-stand="6.0940459586491444" sigma-channel="3.6020682987653516" sigma-noise="0.34422809656423803" total="7.087367999304292">
-        <stand>1.9877743367426725e-06 8.8762518615897e-09 0.002166874469345897 2.1361481179433974e-08 1.507944689653134e-21 6.09404556955604 2.6920975747795215e-21 0.0002166874469345897</stand>
-        <channel-parameters>0.08182807441522183 0.0023454759405496174 6.981310169043093e-05 0.08981395505488025 0.08919570431512278 2.7195623153252583e-21 3.5989126509107834</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G3" sigma-stand="2.97501713027689" sigma-channel="3.4958189052017112" sigma-noise="0.3302689828720116" total="4.6022336255837715">
-        <stand>1.2210402561057791e-06 1.1683972590347705e-05 2.960252452054324 2.811850818135017e-05 9.903824130147969e-21 0.0011827170881017195 8.396720458168929e-21 0.2960252452054323</stand>
-        <channel-parameters>0.08182352389011188 3.1067873326014985 0.08915808341649248 0.06273358505859014 0.06582124434957799 1.0911271884936338e-20 1.5955281558625745</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G4" sigma-stand="6.094478735339256" sigma-channel="3.5986941905846126" sigma-noise="0.3000860077708409" total="7.084018813139167">
-        <stand>3.070833769249331e-07 3.962550003504706e-09 0.0010859752201732202 9.536225271934815e-09 5.853483011704301e-22 6.094478637616731 1.2312498748757322e-21 0.000108597522017322</stand>
-        <channel-parameters>0.08181315400749892 0.0010703278363965731 3.115655741883767e-05 0.0898005027568316 0.08918170805896886 1.243827003556547e-21 3.595537210384379</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G1" sigma-stand="2.976699910968769" sigma-channel="4.00057869118214" sigma-noise="0.2990159518136188" total="4.995476229924539">
-        <stand>7.647191166487661e-07 1.1690556285707248e-05 2.961926566827472 2.8134352423571675e-05 1.1195627277558573e-20 0.0018115964019852775 1.0334425179284836e-20 0.29619265668274714</stand>
-        <channel-parameters>0.08187205790184239 3.0113917780421096 0.08988948016567555 0.06585280277135173 0.06224609706976079 9.78401281345698e-21 2.6292879459538443</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G2" sigma-stand="6.093734151007582" sigma-channel="3.601884308215858" sigma-noise="0.34422809656423803" total="7.087006381780108">
-        <stand>1.9877743367426725e-06 8.876251861589773e-09 0.002330903052904147 2.1361481179433543e-08 3.0133663262839818e-21 6.093733700754572 1.6139129165891602e-21 0.00023309030529041465</stand>
-        <channel-parameters>0.08182807441522183 0.0023869123660771774 6.981310169043093e-05 0.08981395505488025 0.08919570431512278 1.6303780328363545e-21 3.5987284717791286</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G3" sigma-stand="2.9750171736580544" sigma-channel="3.495616774142008" sigma-noise="0.3302689828720116" total="4.602080118410657">
-        <stand>1.2210402561057791e-06 1.1683972590347707e-05 2.960252484258082 2.8118508181350185e-05 8.396720458168929e-21 0.0012101115617115304 7.750818884463627e-21 0.2960252484258081</stand>
-        <channel-parameters>0.08182352389011188 3.1066113083107174 0.08915808341649248 0.06273358505859014 0.06582124434957799 8.357569954419323e-21 1.595428036276353</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G4" sigma-stand="6.094148268890363" sigma-channel="3.5984994179059133" sigma-noise="0.3000860077708409" total="7.083635563462342">
-        <stand>3.070833769249331e-07 3.962550003504851e-09 0.0009219352296959174 9.536225271935677e-09 1.1908810265191511e-21 6.094148198456868 1.406181551087585e-21 9.21935229695917e-05</stand>
-        <channel-parameters>0.08181315400749892 0.0010424636089007803 3.115655741883767e-05 0.0898005027568316 0.08918170805896886 1.4205455942257833e-21 3.595342274867824</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G1" sigma-stand="0.12402895118060474" sigma-channel="0.2253563740337377" sigma-noise="0.2990159518136188" total="0.39443531217120903">
-        <stand>7.647191166487657e-07 1.169055628570725e-05 0.12341337956663287 2.8134352423571664e-05 3.489662669046702e-21 9.446452653297145e-05 2.1987440479578665e-17 0.012341337956663286</stand>
-        <channel-parameters>0.08187205790184235 0.12558095106000078 0.08988948016567556 0.06585280277135173 0.06224609706976079 2.27040426278818e-17 0.10963849372232788</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G2" sigma-stand="0.2540680028081169" sigma-channel="0.21267617248478526" sigma-noise="0.34422809656423803" total="0.4777810030316419">
-        <stand>1.9877743367426716e-06 8.87625186159089e-09 1.1614639797280152e-05 2.1361481179440442e-08 3.893386195015603e-21 0.2540680025322053 1.448724780555734e-20 1.1614639797280135e-06</stand>
-        <channel-parameters>0.08182807441522184 9.891709255383873e-05 6.981310169044688e-05 0.0898139550548803 0.08919570431512282 1.4635046498267807e-20 0.1500429462885337</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G3" sigma-stand="0.12395928531391984" sigma-channel="0.21005048010347405" sigma-noise="0.3302689828720116" total="0.41056632795999093">
-        <stand>1.221040256105779e-06 1.1683972590347707e-05 0.12334408998598584 2.8118508181350178e-05 3.642167207282676e-21 3.6153360066181844e-05 2.2003695669183582e-17 0.012334408998598579</stand>
-        <channel-parameters>0.0818235238901119 0.12954920243996915 0.08915808341649252 0.06273358505859017 0.06582124434957802 2.3723716818462357e-17 0.06652831379600467</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G4" sigma-stand="0.2540949758542509" sigma-channel="0.2125632773767922" sigma-noise="0.3000860077708409" total="0.4469888317434526">
-        <stand>3.07083376924933e-07 3.962550003503488e-09 0.00012392619183935796 9.53622527192338e-09 8.042932356599445e-22 0.25409494533146443 1.4592401296621584e-20 1.2392619183935792e-05</stand>
-        <channel-parameters>0.08181315400749889 2.6973551914210905e-05 3.1156557418821744e-05 0.08980050275683159 0.08918170805896884 1.4741461623542e-20 0.14990745703436478</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G1" sigma-stand="0.12402887923394292" sigma-channel="0.22516235819193264" sigma-noise="0.2990159518136188" total="0.39432447282610367">
-        <stand>7.647191166487657e-07 1.1690556285707246e-05 0.12341333026862066 2.8134352423571664e-05 1.0379279455236593e-20 5.8020347748530665e-05 2.195059717731189e-17 0.012341333026862064</stand>
-        <channel-parameters>0.08187205790184235 0.12537485837082002 0.08988948016567556 0.06585280277135173 0.06224609706976079 2.2668362482669092e-17 0.10947562145176595</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G2" sigma-stand="0.25375619523894" sigma-channel="0.2125462739668264" sigma-noise="0.34422809656423803" total="0.4775574391249315">
-        <stand>1.9877743367426716e-06 8.876251861591407e-09 0.0001757930253337005 2.1361481179438907e-08 6.996916624443234e-22 0.25375613373073685 1.7680478026287715e-20 1.7579302533370042e-05</stand>
-        <channel-parameters>0.08182807441522184 9.826575355565607e-05 6.981310169044688e-05 0.0898139550548803 0.08919570431512282 1.7860854007554426e-20 0.14985876715687935</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G3" sigma-stand="0.12395932872461708" sigma-channel="0.2098912937488319" sigma-noise="0.3302689828720116" total="0.4104849222769689">
-        <stand>1.221040256105779e-06 1.1683972590347709e-05 0.12334412221915449 2.8118508181350178e-05 8.235245064742603e-21 6.354783367599294e-05 2.1966529416129955e-17 0.012334412221915449</stand>
-        <channel-parameters>0.0818235238901119 0.12934240759803986 0.08915808341649252 0.06273358505859017 0.06582124434957802 2.368364110975731e-17 0.066428194209784</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G4" sigma-stand="0.25376450939794853" sigma-channel="0.21242585368677436" sigma-noise="0.3000860077708409" total="0.44673569546699265">
-        <stand>3.07083376924933e-07 3.962550003503229e-09 4.0263611033684354e-05 9.536225271926442e-09 3.788784621799982e-21 0.25376450617160223 1.2987441714021234e-20 4.0263611033684375e-06</stand>
-        <channel-parameters>0.08181315400749889 6.105942497313383e-05 3.1156557418821744e-05 0.08980050275683159 0.08918170805896884 1.3120107494546337e-20 0.14971252151781034</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G1" sigma-stand="0.49611567774116827" sigma-channel="0.6834679279657335" sigma-noise="0.2990159518136188" total="0.8959183632995565">
-        <stand>7.647191166487657e-07 1.1690556285707246e-05 0.49365344431892655 2.8134352423571664e-05 4.7724949612669555e-21 0.00032319183795522465 8.790322112158712e-17 0.04936534443189265</stand>
-        <channel-parameters>0.08187205790184238 0.5020146652062318 0.08988948016567556 0.06585280277135172 0.062246097069760774 9.078944977956318e-17 0.43830966648346864</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G2" sigma-stand="1.0158042495286193" sigma-channel="0.6185410619136849" sigma-noise="0.34422809656423803" total="1.2381212788325497">
-        <stand>1.9877743367426716e-06 8.876251861590984e-09 0.0002927280910853648 2.136148117944443e-08 1.0980466922602488e-20 1.0158042069266187 3.967378229134459e-20 2.9272809108536478e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00039469136171808085 6.981310169044687e-05 0.08981395505488027 0.08919570431512279 4.007853364482741e-20 0.5998955164566533</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G3" sigma-stand="0.4958371894874747" sigma-channel="0.6015439286338814" sigma-noise="0.3302689828720116" total="0.8466328706130156">
-        <stand>1.2210402561057791e-06 1.1683972590347712e-05 0.49337640829407986 2.8118508181350178e-05 3.803642600709002e-21 0.00018570515067944403 8.79706460691978e-17 0.049337640829407975</stand>
-        <channel-parameters>0.0818235238901119 0.5178866174969826 0.08915808341649249 0.06273358505859017 0.06582124434957802 9.48522281901005e-17 0.2659630758046876</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G4" sigma-stand="1.0158841535106449" sigma-channel="0.6179937496580092" sigma-noise="0.3000860077708409" total="1.2263720887358154">
-        <stand>3.0708337692493296e-07 3.96255000350319e-09 0.00024941810932039736 9.53622527192601e-09 3.217172942639778e-21 1.0158841225860644 6.309097328164892e-20 2.494181093203974e-05</stand>
-        <channel-parameters>0.08181315400749889 0.000159023017245228 3.1156557418821744e-05 0.08980050275683159 0.08918170805896884 6.373544302394329e-20 0.5993374248626274</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G1" sigma-stand="0.49611560579568287" sigma-channel="0.6832121028446777" sigma-noise="0.2990159518136188" total="0.895723177787908">
-        <stand>7.647191166487657e-07 1.1690556285707246e-05 0.49365339502208766 2.8134352423571664e-05 4.7724949612669555e-21 0.00028674765917078383 8.78614887032416e-17 0.04936533950220874</stand>
-        <channel-parameters>0.08187205790184238 0.5018085725170512 0.08988948016567556 0.06585280277135172 0.062246097069760774 9.073441470748748e-17 0.43814679421290664</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G2" sigma-stand="1.0154924419425253" sigma-channel="0.6183624359636678" sigma-noise="0.34422809656423803" total="1.2377762254614333">
-        <stand>1.9877743367426716e-06 8.876251861590984e-09 0.0004569025694385576 2.1361481179439837e-08 2.7987666497772936e-21 1.01549233812515 4.326051241694314e-20 4.569025694385577e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00039404002271989824 6.981310169044687e-05 0.08981395505488027 0.08919570431512279 4.370183783937135e-20 0.5997113373249988</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G3" sigma-stand="0.49583723289740256" sigma-channel="0.6013216294760386" sigma-noise="0.3302689828720116" total="0.8464749639832145">
-        <stand>1.2210402561057791e-06 1.1683972590347712e-05 0.49337644052648144 2.8118508181350178e-05 5.382513114210852e-21 0.0002130996242892551 8.792762184770487e-17 0.049337644052648136</stand>
-        <channel-parameters>0.0818235238901119 0.5176798226550535 0.08915808341649249 0.06273358505859017 0.06582124434957802 9.480332092888575e-17 0.265862956218467</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G4" sigma-stand="1.0155536870386501" sigma-channel="0.6178047105015739" sigma-noise="0.3000860077708409" total="1.2260030846762056">
-        <stand>3.0708337692493296e-07 3.962550003503707e-09 8.523221390229692e-05 9.53622527192601e-09 5.968982772280076e-21 1.015553683426202 6.126421280870743e-20 8.523221390229689e-06</stand>
-        <channel-parameters>0.08181315400749889 0.00019310889030415095 3.1156557418821744e-05 0.08980050275683159 0.08918170805896884 6.189002232450674e-20 0.5991424893460732</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G1" sigma-stand="1.4883469578844248" sigma-channel="2.004782302351416" sigma-noise="0.2990159518136188" total="2.514704612137233">
-        <stand>7.647191166487658e-07 1.169055628570725e-05 1.4809602836549347 2.8134352423571675e-05 1.0765026228421704e-20 0.0009331313350812331 2.6365863714043866e-16 0.14809602836549343</stand>
-        <channel-parameters>0.08187205790184236 1.5058379029295155 0.08988948016567562 0.0658528027713517 0.06224609706976076 2.7230675453075026e-16 1.3147661271798439</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G2" sigma-stand="3.0471009320538087" sigma-channel="1.8058040978494654" sigma-noise="0.34422809656423803" total="3.558685924944396">
-        <stand>1.987774336742671e-06 8.876251861592137e-09 0.0010423754230142114 2.136148117943821e-08 2.314901147947714e-21 3.047100751978387 1.3839450437845014e-19 0.00010423754230142112</stand>
-        <channel-parameters>0.08182807441522184 0.0011834227461560603 6.981310169044688e-05 0.08981395505488027 0.08919570431512279 1.3980640311173483e-19 1.7995023702383062</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G3" sigma-stand="1.4875116088739286" sigma-channel="1.7528822135814368" sigma-noise="0.3302689828720116" total="2.3225771122337737">
-        <stand>1.2210402561057795e-06 1.1683972590347709e-05 1.4801292571179145 2.8118508181350185e-05 1.0872676490705921e-20 0.0005845099256481432 2.6386898575294197e-16 0.14801292571179134</stand>
-        <channel-parameters>0.08182352389011191 1.5534530576490186 0.08915808341649255 0.06273358505859015 0.06582124434957802 2.8452476329617e-16 0.7977891078278424</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G4" sigma-stand="3.0473219851279203" sigma-channel="1.8041225973951849" sigma-noise="0.3000860077708409" total="3.55402324690424">
-        <stand>3.07083376924933e-07 3.962550003502523e-09 0.0005840517599788005 9.536225271928929e-09 3.286697070365002e-21 3.0473219285983313 1.8688789884842132e-19 5.8405175997880035e-05</stand>
-        <channel-parameters>0.08181315400749885 0.000511154924794607 3.115655741882175e-05 0.08980050275683153 0.08918170805896877 1.8879694525781967e-19 1.7978173390713281</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G1" sigma-stand="1.4883468859490012" sigma-channel="2.004520687488274" sigma-noise="0.2990159518136188" total="2.5144960089293353">
-        <stand>7.647191166487658e-07 1.169055628570725e-05 1.4809602343681076 2.8134352423571675e-05 9.257922556442665e-21 0.0008966871562967921 2.6360610381244393e-16 0.14809602343681072</stand>
-        <channel-parameters>0.08187205790184236 1.5056318102403343 0.08988948016567562 0.0658528027713517 0.06224609706976076 2.722482728177971e-16 1.314603254909282</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G2" sigma-stand="3.046789124454371" sigma-channel="1.8056205610877263" sigma-noise="0.34422809656423803" total="3.5583258088573655">
-        <stand>1.987774336742671e-06 8.876251861592089e-09 0.001206516558557556 2.1361481179438424e-08 2.3506443990967705e-22 3.046788883176918 1.3929123947345442e-19 0.0001206516558557556</stand>
-        <channel-parameters>0.08182807441522184 0.0011827714071578773 6.981310169044688e-05 0.08981395505488027 0.08919570431512279 1.4071228668521673e-19 1.7993181911066511</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G3" sigma-stand="1.487511652277278" sigma-channel="1.7526533789339125" sigma-noise="0.3302689828720116" total="2.322404440100055">
-        <stand>1.2210402561057795e-06 1.1683972590347705e-05 1.48012928934377 2.8118508181350178e-05 1.0011474392432185e-20 0.0006119043992579542 2.638181748291438e-16 0.1480129289343769</stand>
-        <channel-parameters>0.08182352389011191 1.5532462628070896 0.08915808341649255 0.06273358505859015 0.06582124434957802 2.8446393875927954e-16 0.7976889882416216</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G4" sigma-stand="3.0469915186605045" sigma-channel="1.8039283532160169" sigma-noise="0.3000860077708409" total="3.553641291743659">
-        <stand>3.07083376924933e-07 3.9625500035025715e-09 0.00041989920968928243 9.5362252719285e-09 9.654882898615716e-22 3.046991489438468 1.8429399008709244e-19 4.198992096892822e-05</stand>
-        <channel-parameters>0.08181315400749885 0.0005452407978535298 3.115655741882175e-05 0.08980050275683153 0.08918170805896877 1.8617643370447627e-19 1.7976224035547739</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G1" sigma-stand="2.9766938791487996" sigma-channel="4.000821967052923" sigma-noise="0.2990159518136188" total="4.9956674630777975">
-        <stand>7.647191166487658e-07 1.1690556285707248e-05 2.961920542649558 2.8134352423571675e-05 1.0334425179284836e-20 0.0018480405807702455 5.272806731917006e-16 0.2961920542649556</stand>
-        <channel-parameters>0.08187205790184239 3.0115727595144404 0.08988948016567555 0.06585280277135173 0.06224609706976078 5.445783755609432e-16 2.6294508182244067</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G2" sigma-stand="6.094045958650301" sigma-channel="3.602068312529483" sigma-noise="0.34422809656423803" total="7.087368006300738">
-        <stand>1.9877743367426725e-06 8.876251861592028e-09 0.0021668776897926425 2.1361481179438566e-08 3.0133663262839818e-21 6.09404556955604 2.817292517017462e-19 0.00021668776897926418</stand>
-        <channel-parameters>0.08182807441522183 0.0023665198228130287 6.981310169044688e-05 0.08981395505488025 0.08919570431512278 2.8460344945543153e-19 3.5989126509107834</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G3" sigma-stand="2.975023238897813" sigma-channel="3.4958325783368003" sigma-noise="0.3302689828720116" total="4.602247960376566">
-        <stand>1.221040256105779e-06 1.168397259034771e-05 2.960258530359804 2.8118508181350175e-05 1.0549725703853269e-20 0.0011827170881011917 5.277056764271987e-16 0.29602585303598045</stand>
-        <channel-parameters>0.08182352389011188 3.1068027178770725 0.08915808341649248 0.06273358505859013 0.065821244349578 5.690133104558709e-16 1.5955281558625745</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G4" sigma-stand="6.09447873533849" sigma-channel="3.5986941815052838" sigma-noise="0.3000860077708409" total="7.084018808526193">
-        <stand>3.070833769249329e-07 3.9625500035025715e-09 0.001085970964906734 9.536225271929074e-09 1.1908810265191511e-21 6.094478637616731 3.6709832761894335e-19 0.00010859709649067342</stand>
-        <channel-parameters>0.08181315400749892 0.0010393527861186753 3.1156557418821744e-05 0.0898005027568316 0.08918170805896886 3.7084821056243706e-19 3.59553721038438</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G1" sigma-stand="2.9766938072473406" sigma-channel="4.0005597890229385" sigma-noise="0.2990159518136188" total="4.995457455237801">
-        <stand>7.647191166487658e-07 1.1690556285707248e-05 2.961920493396527 2.8134352423571668e-05 1.0980326752990138e-20 0.0018115964019858048 5.272337376773447e-16 0.29619204933965265</stand>
-        <channel-parameters>0.08187205790184239 3.011366666825259 0.08988948016567555 0.06585280277135173 0.06224609706976078 5.445307896804414e-16 2.6292879459538447</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G2" sigma-stand="6.093734151008825" sigma-channel="3.6018842943318807" sigma-noise="0.34422809656423803" total="7.087006374724814">
-        <stand>1.9877743367426725e-06 8.876251861591832e-09 0.0023309062733508925 2.1361481179438712e-08 1.507944689653134e-21 6.093733700754572 2.812083463798533e-19 0.00023309062733508918</stand>
-        <channel-parameters>0.08182807441522183 0.002365868483814846 6.981310169044688e-05 0.08981395505488025 0.08919570431512278 2.84077229864974e-19 3.598728471779129</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G3" sigma-stand="2.975023282278955" sigma-channel="3.4956031010052504" sigma-noise="0.3302689828720116" total="4.602073681603401">
-        <stand>1.221040256105779e-06 1.1683972590347705e-05 2.9602585625635625 2.8118508181350175e-05 9.473223081011098e-21 0.0012101115617110026 5.276550808039252e-16 0.2960258562563562</stand>
-        <channel-parameters>0.08182352389011188 3.1065959230351434 0.08915808341649248 0.06273358505859013 0.065821244349578 5.689629328814234e-16 1.595428036276353</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G4" sigma-stand="6.094148268889713" sigma-channel="3.598499427012512" sigma-noise="0.3000860077708409" total="7.08363556808795">
-        <stand>3.070833769249329e-07 3.962550003502475e-09 0.0009219309744294313 9.536225271929648e-09 5.853483011704301e-22 6.094148198456868 3.697555229602479e-19 9.219309744294312e-05</stand>
-        <channel-parameters>0.08181315400749892 0.0010734386591775983 3.1156557418821744e-05 0.0898005027568316 0.08918170805896886 3.7353254896253063e-19 3.595342274867824</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G1" sigma-stand="0.2182782405599821" sigma-channel="0.22534609907617836" sigma-noise="0.2990159518136188" total="0.43340142375148766">
-        <stand>1.3199290702647449e-06 1.1683651670633507e-05 0.12339862274560619 2.8117735859818313e-05 2.7647054339764284e-21 0.17962708078986886 9.446452653296047e-05 0.012339862274560617</stand>
-        <channel-parameters>0.08187205790184235 0.12550956118362738 0.0898363901120841 0.06585211506191249 0.06232029499251259 9.75636412350785e-05 0.10970083783702683</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G2" sigma-stand="0.2540680403601025" sigma-channel="0.2976451214088045" sigma-noise="0.34422809656423803" total="0.521187269506003">
-        <stand>3.858499560632884e-07 6.195274522036615e-09 6.517838882145082e-05 1.4909473296569733e-08 1.124945240870068e-20 0.0001221919157298894 0.2540680025322053 6.517838882145081e-06</stand>
-        <channel-parameters>0.08182807441522184 6.03309593559939e-05 4.87267978592105e-05 0.08981397974979213 0.08919569296896242 0.2566600006216847 2.7033904907432562e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G3" sigma-stand="0.21818793572389" sigma-channel="0.21008704089026767" sigma-noise="0.3302689828720116" total="0.44812960300876625">
-        <stand>1.5666647104123262e-06 1.169302896888863e-05 0.12338158624713257 2.814030315323385e-05 4.849726227521194e-21 0.17952918167869447 3.615336006621484e-05 0.012338158624713257</stand>
-        <channel-parameters>0.0818235238901119 0.1296360015255834 0.08922719084953032 0.06266036792119704 0.06579609644651781 3.898352423720842e-05 0.06647587287474524</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G4" sigma-stand="0.2540949669146679" sigma-channel="0.2976590676514175" sigma-noise="0.3000860077708409" total="0.49317013780876723">
-        <stand>2.9902599872154176e-06 8.185990066320006e-09 8.625745768984251e-05 1.9700305428860354e-08 3.965117994135328e-21 5.869132545414402e-05 0.2540949453314644 8.625745768984251e-06</stand>
-        <channel-parameters>0.08181315400749889 6.006419308744959e-05 6.436442929569536e-05 0.08980048368410173 0.08918171027064939 0.2566905068740805 1.7138872911977595e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G1" sigma-stand="0.21799891181463135" sigma-channel="0.2251513710278196" sigma-noise="0.2990159518136188" total="0.4331595605167623">
-        <stand>1.3199290702647449e-06 1.168365167063351e-05 0.12328256039471443 2.8117735859818316e-05 1.8283724234834988e-21 0.17936818464458656 5.802034774851968e-05 0.012328256039471443</stand>
-        <channel-parameters>0.08187205790184235 0.12529803004249115 0.0898363901120841 0.06585211506191249 0.06232029499251259 5.992383172635659e-05 0.10954272624313269</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G2" sigma-stand="0.2537561867678649" sigma-channel="0.2973734994512661" sigma-noise="0.34422809656423803" total="0.5208802002025975">
-        <stand>3.858499560632884e-07 6.195274522036615e-09 6.526651111717276e-05 1.4909473296569733e-08 4.3598356225107904e-21 0.00015038128910638114 0.25375613373073685 6.526651111717276e-06</stand>
-        <channel-parameters>0.08182807441522184 7.729490815357022e-05 4.87267978592105e-05 0.08981397974979213 0.08919569296896242 0.2563449501392115 3.327056004921601e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G3" sigma-stand="0.21803606180026341" sigma-channel="0.2099451204249885" sigma-noise="0.3302689828720116" total="0.44798915040762355">
-        <stand>1.5666647104123262e-06 1.1693028968888631e-05 0.12349758323593699 2.814030315323385e-05 4.33642948739866e-21 0.17926391070211187 6.354783367602588e-05 0.012349758323593696</stand>
-        <channel-parameters>0.0818235238901119 0.12945627831059936 0.08922719084953032 0.06266036792119704 0.06579609644651781 6.852249721171804e-05 0.06637764862199827</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G4" sigma-stand="0.25376452880032907" sigma-channel="0.2973712648371778" sigma-noise="0.3000860077708409" total="0.49282625466583774">
-        <stand>2.9902599872154176e-06 8.185990066320522e-09 8.62181179990961e-05 1.9700305428860354e-08 1.6685790654053643e-21 6.299122373688105e-05 0.25376450617160223 8.621811799909609e-06</stand>
-        <channel-parameters>0.08181315400749889 0.00012179775784593963 6.436442929569536e-05 0.08980048368410173 0.08918171027064939 0.25635669230202984 1.8394516903511577e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G1" sigma-stand="0.8726939518939685" sigma-channel="0.6834166005404593" sigma-noise="0.2990159518136188" total="1.1480694765586246">
-        <stand>1.3199290702647447e-06 1.168365167063351e-05 0.49342039607503796 2.8117735859818313e-05 2.7204118364740682e-21 0.7181199789415521 0.00032319183795518063 0.04934203960750377</stand>
-        <channel-parameters>0.08187205790184238 0.5017209480228052 0.0898363901120841 0.0658521150619125 0.06232029499251259 0.0003337948506772312 0.43856618395726615</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G2" sigma-stand="1.0158043795666576" sigma-channel="1.037177862111937" sigma-noise="0.34422809656423803" total="1.4920085246626873">
-        <stand>3.858499560632883e-07 6.195274522036898e-09 0.00026084573977797125 1.4909473296572407e-08 5.956647846393343e-21 0.0005310517229842952 1.0158042069266182 2.608457397779712e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00026676976062034 4.87267978592105e-05 0.08981397974979216 0.08919569296896243 1.0261674267630287 1.1749060234239748e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G3" sigma-stand="0.872523792328102" sigma-channel="0.6017863229572913" sigma-noise="0.3302689828720116" total="1.1101901403473116">
-        <stand>1.566664710412326e-06 1.1693028968888631e-05 0.4937003418520084 2.814030315323386e-05 3.566484377214858e-21 0.7177188202499039 0.0001857051506795759 0.049370034185200834</stand>
-        <channel-parameters>0.0818235238901119 0.5182744212798575 0.08922719084953029 0.06266036792119704 0.06579609644651782 0.00020024255641059807 0.2657561551198605</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G4" sigma-stand="1.0158842103857428" sigma-channel="1.037267216715305" sigma-noise="0.3000860077708409" total="1.4825638670368373">
-        <stand>2.990259987215418e-06 8.185990066321113e-09 0.00034497082075513974 1.9700305428861595e-08 4.377777332891493e-21 0.00024121514924068172 1.0158841225860644 3.4497082075513966e-05</stand>
-        <channel-parameters>0.08181315400749889 0.0003328571194875335 6.436442929569537e-05 0.08980048368410173 0.08918171027064939 1.0262613056382461 7.043895763521749e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G1" sigma-stand="0.8724146247207262" sigma-channel="0.6831598289724755" sigma-noise="0.2990159518136188" total="1.1477043037243138">
-        <stand>1.3199290702647447e-06 1.168365167063351e-05 0.4933043364862447 2.8117735859818313e-05 7.313489693933995e-21 0.7178610827962699 0.0002867476591707398 0.04933043364862445</stand>
-        <channel-parameters>0.08187205790184238 0.5015094168816691 0.0898363901120841 0.0658521150619125 0.06232029499251259 0.0002961550411685092 0.438408072363372</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G2" sigma-stand="1.0154925259739638" sigma-channel="1.0368661616451806" sigma-noise="0.34422809656423803" total="1.4915795285327664">
-        <stand>3.858499560632883e-07 6.19527452203638e-09 0.00026093385997652335 1.4909473296566282e-08 5.956647846393343e-21 0.0005592410963607871 1.0154923381251502 2.6093385997652335e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00028373370941791644 4.87267978592105e-05 0.08981397974979216 0.08919569296896243 1.0258523762805558 1.2372725748419224e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G3" sigma-stand="0.8723719168020792" sigma-channel="0.6015881762962044" sigma-noise="0.3302689828720116" total="1.1099633760316778">
-        <stand>1.566664710412326e-06 1.169302896888863e-05 0.4938163360802698 2.814030315323386e-05 1.0265934802450687e-21 0.7174535492733216 0.00021309962428938694 0.04938163360802697</stand>
-        <channel-parameters>0.0818235238901119 0.5180946980648734 0.08922719084953029 0.06266036792119704 0.06579609644651782 0.00022978152938510775 0.2656579308671136</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G4" sigma-stand="1.015553772271371" sigma-channel="1.0369369668669945" sigma-noise="0.3000860077708409" total="1.4821063894639195">
-        <stand>2.990259987215418e-06 8.185990066320077e-09 0.00034493148200061513 1.9700305428861595e-08 4.377777332891493e-21 0.00024551504752341876 1.015553683426202 3.4493148200061506e-05</stand>
-        <channel-parameters>0.08181315400749889 0.00039459068424602356 6.436442929569537e-05 0.08980048368410173 0.08918171027064939 1.0259274910661953 7.16946016267419e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G1" sigma-stand="2.6178025188553935" sigma-channel="2.0046246442093807" sigma-noise="0.2990159518136188" total="3.3107129944071314">
-        <stand>1.3199290702647444e-06 1.1683651670633508e-05 1.480145116850832 2.8117735859818316e-05 1.3792689855165307e-21 2.1541010406793735 0.0009331313350811012 0.1480145116850832</stand>
-        <channel-parameters>0.08187205790184236 1.5049513129272791 0.0898363901120841 0.06585211506191252 0.06232029499251255 0.0009637447425229714 1.3155404402779043</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G2" sigma-stand="3.0471012848431847" sigma-channel="3.0818753297983505" sigma-noise="0.34422809656423803" total="4.34755963397593">
-        <stand>3.8584995606328864e-07 6.195274522036768e-09 0.0007826253484807961 1.4909473296568813e-08 1.0549725703853269e-20 0.001621344542329377 3.0471007519783875 7.826253484807963e-05</stand>
-        <channel-parameters>0.08182807441522184 0.0008172732306585966 4.872679785921049e-05 0.0898139797497921 0.08919569296896239 3.078187229806614 3.587084621689906e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G3" sigma-stand="2.6174194832170694" sigma-channel="1.75365599751275" sigma-noise="0.3302689828720116" total="3.167849698105019">
-        <stand>1.566664710412327e-06 1.1693028968888633e-05 1.4812170315631377 2.8140303153233854e-05 3.2124246970214476e-22 2.152891189773129 0.0005845099256485387 0.14812170315631376</stand>
-        <channel-parameters>0.08182352389011191 1.5546435406245882 0.08922719084953035 0.06266036792119704 0.06579609644651783 0.0006302666422063039 0.7971702411068345</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G4" sigma-stand="3.0473221930248235" sigma-channel="3.0821367681347973" sigma-noise="0.3000860077708409" total="4.344627857210543">
-        <stand>2.990259987215416e-06 8.185990066320651e-09 0.0010348731195161669 1.9700305428859867e-08 1.3348632523242915e-20 0.0007279453460047819 3.0473219285983313 0.00010348731195161666</stand>
-        <channel-parameters>0.08181315400749885 0.0010603049232210903 6.436442929569538e-05 0.0898004836841018 0.08918171027064939 3.0784501023426882 2.125725168971642e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G1" sigma-stand="2.6175232051426907" sigma-channel="2.0043620606701427" sigma-noise="0.2990159518136188" total="3.3103331462487775">
-        <stand>1.3199290702647444e-06 1.1683651670633508e-05 1.4800290808330157 2.8117735859818316e-05 8.81386522452027e-22 2.153842144534092 0.0008966871562966603 0.14800290808330158</stand>
-        <channel-parameters>0.08187205790184236 1.504739781786143 0.0898363901120841 0.06585211506191252 0.06232029499251255 0.0009261049330142496 1.3153823286840103</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G2" sigma-stand="3.0467894312504584" sigma-channel="3.081560660923106" sigma-noise="0.34422809656423803" total="4.3471180025152965">
-        <stand>3.8584995606328864e-07 6.195274522037174e-09 0.0007827134507826872 1.4909473296568506e-08 1.4640435670653516e-20 0.001649533915705869 3.0467888831769185 7.82713450782687e-05</stand>
-        <channel-parameters>0.08182807441522184 0.000834237179456173 4.872679785921049e-05 0.0898139797497921 0.08919569296896239 3.07787217932414 3.6494511731079123e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G3" sigma-stand="2.617267594223886" sigma-channel="1.7534520306228072" sigma-noise="0.3302689828720116" total="3.167611289997093">
-        <stand>1.566664710412327e-06 1.1693028968888633e-05 1.4813330022336966 2.814030315323385e-05 2.4723291438174553e-22 2.152625918796546 0.0006119043992583497 0.1481333002233697</stand>
-        <channel-parameters>0.08182352389011191 1.5544638174096044 0.08922719084953035 0.06266036792119704 0.06579609644651783 0.0006598056151808135 0.7970720168540878</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G4" sigma-stand="3.0469917549104513" sigma-channel="3.081803374752748" sigma-noise="0.3000860077708409" total="4.344159574323846">
-        <stand>2.990259987215416e-06 8.185990066320625e-09 0.0010348337887510974 1.9700305428860486e-08 1.1841528851263874e-20 0.0007322452442875189 3.0469914894384678 0.0001034833788751097</stand>
-        <channel-parameters>0.08181315400749885 0.0011220384879795805 6.436442929569538e-05 0.0898004836841018 0.08918171027064939 3.078116287770636 2.1382816088868404e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G1" sigma-stand="5.235465357587165" sigma-channel="4.000505632561829" sigma-noise="0.2990159518136188" total="6.595722353623841">
-        <stand>1.3199290702647453e-06 1.1683651670633507e-05 2.960232175909663 2.8117735859818316e-05 1.1168714711987518e-21 4.308072633286106 0.0018480405807699814 0.2960232175909662</stand>
-        <channel-parameters>0.08187205790184239 3.009796860283991 0.0898363901120841 0.0658521150619125 0.0623202949925126 0.0019086695802915817 2.6310018247588607</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G2" sigma-stand="6.094046642840495" sigma-channel="6.158062024803822" sigma-noise="0.34422809656423803" total="8.670503178530684">
-        <stand>3.8584995606328827e-07 6.1952745220369055e-09 0.0015652947783185217 1.490947329656788e-08 1.5501637768927253e-20 0.003256783771347001 6.094045569556041 0.0001565294778318522</stand>
-        <channel-parameters>0.08182807441522183 0.0016430284357159812 4.872679785921051e-05 0.08981397974979219 0.08919569296896242 6.156216934371991 7.205352519088843e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G3" sigma-stand="5.234763039982267" sigma-channel="3.497397028995119" sigma-noise="0.3302689828720116" total="6.304253140875261">
-        <stand>1.5666647104123253e-06 1.1693028968888631e-05 2.9624920882222434 2.814030315323385e-05 1.934288086814894e-21 4.305649744057967 0.001182717088101983 0.29624920882222433</stand>
-        <channel-parameters>0.08182352389011188 3.1091972196416853 0.08922719084953025 0.06266036792119706 0.06579609644651781 0.0012753027708998625 1.5942913700872956</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G4" sigma-stand="6.094479166989075" sigma-channel="6.158577792379168" sigma-noise="0.3000860077708409" total="8.669533341172958">
-        <stand>2.9902599872154185e-06 8.185990066320564e-09 0.0020697265601651972 1.9700305428859057e-08 1.2918031474106045e-20 0.0014580406411509328 6.09447863761673 0.00020697265601651968</stand>
-        <channel-parameters>0.08181315400749892 0.0021514766288214253 6.436442929569536e-05 0.08980048368410173 0.08918171027064939 6.15673329739935 4.2577285579008725e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G1" sigma-stand="5.235186089312878" sigma-channel="4.0002424836906405" sigma-noise="0.2990159518136188" total="6.595341072112762">
-        <stand>1.3199290702647453e-06 1.1683651670633508e-05 2.960116219458032 2.8117735859818316e-05 4.440573319223953e-22 4.307813737140823 0.001811596401985541 0.29601162194580327</stand>
-        <channel-parameters>0.08187205790184239 3.0095853291428543 0.0898363901120841 0.0658521150619125 0.0623202949925126 0.00187102977078286 2.6308437131649667</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G2" sigma-stand="6.093734789247751" sigma-channel="6.157747073271951" sigma-noise="0.34422809656423803" total="8.670060304435134">
-        <stand>3.8584995606328827e-07 6.195274522036936e-09 0.0015653828202084454 1.490947329656754e-08 1.2056829375832309e-20 0.0032849731447234924 6.093733700754573 0.00015653828202084451</stand>
-        <channel-parameters>0.08182807441522183 0.0016599923845135576 4.872679785921051e-05 0.08981397974979219 0.08919569296896242 6.155901883889518 7.267719070506797e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G3" sigma-stand="5.234611105534098" sigma-channel="3.497192489782268" sigma-noise="0.3302689828720116" total="6.30401351028198">
-        <stand>1.5666647104123253e-06 1.1693028968888631e-05 2.9626079793714255 2.814030315323384e-05 5.147553801510437e-22 4.305384473081385 0.001210111561711794 0.2962607979371425</stand>
-        <channel-parameters>0.08182352389011188 3.1090174964267008 0.08922719084953025 0.06266036792119706 0.06579609644651781 0.0013048417438743722 1.5941931458345493</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G4" sigma-stand="6.094148728874713" sigma-channel="6.158244099667041" sigma-noise="0.3000860077708409" total="8.669064005576903">
-        <stand>2.9902599872154185e-06 8.1859900663205e-09 0.002069687256369331 1.970030542885999e-08 1.2918031474106045e-20 0.0014623405394336697 6.094148198456868 0.00020696872563693303</stand>
-        <channel-parameters>0.08181315400749892 0.002213210193579916 6.436442929569536e-05 0.08980048368410173 0.08918171027064939 6.156399482827299 4.27028499781612e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G1" sigma-stand="0.21821199233760047" sigma-channel="0.22533211400909675" sigma-noise="0.2990159518136188" total="0.43336079038459163">
-        <stand>1.3199290702647453e-06 1.1683651670633512e-05 0.12328256039471443 2.8117735859818313e-05 6.428625212975552e-21 0.1796270807898688 9.446452653293845e-05 0.012328256039471448</stand>
-        <channel-parameters>0.08187205790184235 0.12548444996677668 0.0898363901120841 0.06585211506191249 0.06232029499251259 9.756364123505579e-05 0.10970083783702683</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G2" sigma-stand="0.25406804038295083" sigma-channel="0.29764512641819313" sigma-noise="0.34422809656423803" total="0.5211872723779556">
-        <stand>3.858499560632883e-07 6.195274522038332e-09 6.526651111719414e-05 1.4909473296572592e-08 4.3598356225107904e-21 0.00012219191572988941 0.2540680025322053 6.526651111719415e-06</stand>
-        <channel-parameters>0.08182807441522184 8.137484161888806e-05 4.8726797859226435e-05 0.08981397974979213 0.08919569296896242 0.2566600006216847 2.703390492582209e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G3" sigma-stand="0.21825420707998622" sigma-channel="0.2100965348546979" sigma-noise="0.3302689828720116" total="0.4481663239394253">
-        <stand>1.5666647104123247e-06 1.1693028968888628e-05 0.12349758323593699 2.814030315323385e-05 4.842549105338874e-21 0.17952918167869447 3.615336006619283e-05 0.012349758323593694</stand>
-        <channel-parameters>0.0818235238901119 0.12965138680115754 0.08922719084953032 0.06266036792119704 0.06579609644651781 3.89835242371847e-05 0.06647587287474524</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G4" sigma-stand="0.2540949669011828" sigma-channel="0.2976590755134936" sigma-noise="0.3000860077708409" total="0.49317014254707475">
-        <stand>2.9902599872154176e-06 8.18599006632253e-09 8.62181179991175e-05 1.970030542886307e-08 1.6685790654053643e-21 5.869132545414402e-05 0.2540949453314644 8.621811799911752e-06</stand>
-        <channel-parameters>0.08181315400749889 9.103924336483025e-05 6.436442929571128e-05 0.08980048368410173 0.08918171027064939 0.2566905068740805 1.7138872893618394e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G1" sigma-stand="0.21806522477089235" sigma-channel="0.22516534653069245" sigma-noise="0.2990159518136188" total="0.4332002019524818">
-        <stand>1.3199290702647453e-06 1.1683651670633512e-05 0.12339862274560619 2.8117735859818306e-05 2.757530501944301e-21 0.17936818464458654 5.802034774849772e-05 0.012339862274560623</stand>
-        <channel-parameters>0.08187205790184235 0.12532314125934188 0.0898363901120841 0.06585211506191249 0.06232029499251259 5.992383172633391e-05 0.10954272624313266</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G2" sigma-stand="0.25375618674498845" sigma-channel="0.2973734947260217" sigma-noise="0.34422809656423803" total="0.5208801974937837">
-        <stand>3.858499560632883e-07 6.195274522038849e-09 6.517838882147218e-05 1.4909473296569528e-08 1.124945240870068e-20 0.00015038128910638114 0.25375613373073685 6.51783888214722e-06</stand>
-        <channel-parameters>0.08182807441522184 5.6251025890721025e-05 4.8726797859226435e-05 0.08981397974979213 0.08919569296896242 0.2563449501392115 3.327056006757378e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G3" sigma-stand="0.2179697241194454" sigma-channel="0.20993563391176925" sigma-noise="0.3302689828720116" total="0.44795242165430543">
-        <stand>1.5666647104123247e-06 1.1693028968888628e-05 0.12338158624713257 2.814030315323385e-05 4.842549105338874e-21 0.1792639107021119 6.354783367600392e-05 0.012338158624713252</stand>
-        <channel-parameters>0.0818235238901119 0.12944089303502518 0.08922719084953032 0.06266036792119704 0.06579609644651781 6.852249721169435e-05 0.0663776486219983</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G4" sigma-stand="0.2537645288138317" sigma-channel="0.2973712537635965" sigma-noise="0.3000860077708409" total="0.49282624799099384">
-        <stand>2.9902599872154176e-06 8.185990066322013e-09 8.62574576898639e-05 1.9700305428860006e-08 3.965117994135328e-21 6.299122373688104e-05 0.25376450617160223 8.625745768986389e-06</stand>
-        <channel-parameters>0.08181315400749889 9.082270756860401e-05 6.436442929571128e-05 0.08980048368410173 0.08918171027064939 0.25635669230202984 1.839451688518901e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G1" sigma-stand="0.8726276809825205" sigma-channel="0.6833981656968375" sigma-noise="0.2990159518136188" total="1.1480081279911472">
-        <stand>1.3199290702647449e-06 1.1683651670633512e-05 0.4933043364862447 2.8117735859818306e-05 2.7491115646025753e-21 0.7181199789415519 0.0003231918379550927 0.04933043364862448</stand>
-        <channel-parameters>0.08187205790184238 0.5016958368059545 0.0898363901120841 0.0658521150619125 0.06232029499251259 0.0003337948506771403 0.438566183957266</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G2" sigma-stand="1.015804379589516" sigma-channel="1.0371778677380636" sigma-noise="0.34422809656423803" total="1.4920085285892826">
-        <stand>3.8584995606328827e-07 6.195274522038591e-09 0.0002609338599766088 1.4909473296574643e-08 5.956647846393343e-21 0.0005310517229842952 1.0158042069266182 2.609338599766088e-05</stand>
-        <channel-parameters>0.08182807441522184 0.0002878136428833016 4.8726797859226435e-05 0.08981397974979216 0.08919569296896243 1.0261674267630287 1.1749060241591482e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G3" sigma-stand="0.8725900869686263" sigma-channel="0.6017995732174898" sigma-noise="0.3302689828720116" total="1.1102494256913538">
-        <stand>1.5666647104123247e-06 1.1693028968888628e-05 0.4938163360802698 2.814030315323386e-05 5.590962848975717e-21 0.7177188202499042 0.00018570515067948794 0.04938163360802696</stand>
-        <channel-parameters>0.0818235238901119 0.5182898065554316 0.08922719084953029 0.06266036792119704 0.06579609644651782 0.00020024255641050325 0.26575615511986056</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G4" sigma-stand="1.0158842103722514" sigma-channel="1.0372672271176322" sigma-noise="0.3000860077708409" total="1.4825638743055207">
-        <stand>2.990259987215418e-06 8.18599006632294e-09 0.0003449314820007006 1.9700305428863282e-08 4.377777332891493e-21 0.00024121514924068158 1.0158841225860644 3.449314820007006e-05</stand>
-        <channel-parameters>0.08181315400749889 0.0003638321697649816 6.436442929571128e-05 0.08980048368410173 0.08918171027064939 1.0262613056382461 7.043895756181616e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G1" sigma-stand="0.8724809118152588" sigma-channel="0.6831782633952248" sigma-noise="0.2990159518136188" total="1.1477656644527683">
-        <stand>1.3199290702647449e-06 1.1683651670633512e-05 0.49342039607503796 2.8117735859818306e-05 2.7491115646025753e-21 0.7178610827962696 0.00028674765917065205 0.049342039607503795</stand>
-        <channel-parameters>0.08187205790184238 0.5015345280985197 0.0898363901120841 0.0658521150619125 0.06232029499251259 0.00029615504116841854 0.4384080723633718</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G2" sigma-stand="1.0154925259510985" sigma-channel="1.0368661561001675" sigma-noise="0.34422809656423803" total="1.4915795246626034">
-        <stand>3.8584995606328827e-07 6.195274522038074e-09 0.0002608457397780567 1.490947329656852e-08 5.956647846393343e-21 0.0005592410963607871 1.0154923381251502 2.6084573977805666e-05</stand>
-        <channel-parameters>0.08182807441522184 0.0002626898271551347 4.8726797859226435e-05 0.08981397974979216 0.08919569296896243 1.0258523762805558 1.237272575576707e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G3" sigma-stand="0.8723056055807692" sigma-channel="0.6015749263696862" sigma-noise="0.3302689828720116" total="1.1099040781128968">
-        <stand>1.5666647104123247e-06 1.169302896888863e-05 0.4937003418520084 2.814030315323386e-05 9.9788499151579e-22 0.7174535492733217 0.0002130996242892991 0.04937003418520083</stand>
-        <channel-parameters>0.0818235238901119 0.5180793127892993 0.08922719084953029 0.06266036792119704 0.06579609644651782 0.00022978152938501296 0.26565793086711365</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G4" sigma-stand="1.0155537722848669" sigma-channel="1.0369369555425458" sigma-noise="0.3000860077708409" total="1.4821063815501598">
-        <stand>2.990259987215418e-06 8.185990066321905e-09 0.0003449708207552252 1.9700305428860218e-08 4.377777332891493e-21 0.00024551504752341865 1.015553683426202 3.4497082075522524e-05</stand>
-        <channel-parameters>0.08181315400749889 0.00036361563396875533 6.436442929571128e-05 0.08980048368410173 0.08918171027064939 1.0259274910661953 7.169460155339093e-08</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G1" sigma-stand="2.617736256010418" sigma-channel="2.0046057922905" sigma-noise="0.2990159518136188" total="3.31064918527395">
-        <stand>1.3199290702647447e-06 1.168365167063351e-05 1.4800290808330157 2.8117735859818306e-05 1.1973989134933907e-22 2.1541010406793735 0.0009331313350808377 0.14800290808330158</stand>
-        <channel-parameters>0.08187205790184236 1.5049262017104286 0.0898363901120841 0.06585211506191252 0.06232029499251255 0.0009637447425226992 1.3155404402779045</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G2" sigma-stand="3.047101284866041" sigma-channel="3.0818753354507606" sigma-noise="0.34422809656423803" total="4.3475596379988">
-        <stand>3.8584995606328864e-07 6.195274522038458e-09 0.0007827134507829438 1.4909473296569892e-08 1.4640435670653516e-20 0.001621344542329377 3.0471007519783875 7.827134507829435e-05</stand>
-        <channel-parameters>0.08182807441522184 0.0008383171129217379 4.8726797859226455e-05 0.0898139797497921 0.08919569296896239 3.078187229806614 3.5870846238949973e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G3" sigma-stand="2.617485769918805" sigma-channel="1.7536696368152496" sigma-noise="0.3302689828720116" total="3.1679120176959588">
-        <stand>1.566664710412326e-06 1.1693028968888625e-05 1.4813330022336966 2.8140303153233865e-05 8.212011951495717e-22 2.15289118977313 0.0005845099256482747 0.1481333002233697</stand>
-        <channel-parameters>0.08182352389011191 1.5546589259001624 0.08922719084953035 0.06266036792119704 0.06579609644651783 0.0006302666422060193 0.7971702411068348</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G4" sigma-stand="3.0473221930113334" sigma-channel="3.082136778946363" sigma-noise="0.3000860077708409" total="4.34462786487095">
-        <stand>2.990259987215416e-06 8.185990066321846e-09 0.001034833788751354 1.9700305428862792e-08 1.1841528851263874e-20 0.0007279453460047818 3.0473219285983313 0.00010348337887513535</stand>
-        <channel-parameters>0.08181315400749885 0.0010912799734987184 6.436442929571127e-05 0.0898004836841018 0.08918171027064939 3.0784501023426882 2.1257251667703452e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G1" sigma-stand="2.6175894733809315" sigma-channel="2.0043809125459067" sigma-noise="0.2990159518136188" total="3.3103969600596286">
-        <stand>1.3199290702647447e-06 1.1683651670633512e-05 1.480145116850832 2.8117735859818313e-05 8.423843278158508e-22 2.1538421445340914 0.0008966871562963968 0.1480145116850832</stand>
-        <channel-parameters>0.08187205790184236 1.504764893002994 0.0898363901120841 0.06585211506191252 0.06232029499251255 0.0009261049330139774 1.31538232868401</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G2" sigma-stand="3.0467894312276003" sigma-channel="3.08156065529798" sigma-noise="0.34422809656423803" total="4.347117998511767">
-        <stand>3.8584995606328864e-07 6.19527452203876e-09 0.0007826253484810529 1.490947329657004e-08 1.0549725703853269e-20 0.001649533915705869 3.0467888831769185 7.826253484810528e-05</stand>
-        <channel-parameters>0.08182807441522184 0.0008131932971935709 4.8726797859226455e-05 0.0898139797497921 0.08919569296896239 3.07787217932414 3.649451175312393e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G3" sigma-stand="2.6172013019963467" sigma-channel="1.7534383913395848" sigma-noise="0.3302689828720116" total="3.1675489654371938">
-        <stand>1.566664710412326e-06 1.169302896888863e-05 1.4812170315631377 2.814030315323386e-05 1.6857148005150588e-22 2.1526259187965477 0.0006119043992580858 0.14812170315631376</stand>
-        <channel-parameters>0.08182352389011191 1.5544484321340302 0.08922719084953035 0.06266036792119704 0.06579609644651783 0.0006598056151805289 0.7970720168540876</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G4" sigma-stand="3.046991754923943" sigma-channel="3.08180336363086" sigma-noise="0.3000860077708409" total="4.344159566443297">
-        <stand>2.990259987215416e-06 8.18599006632249e-09 0.0010348731195164234 1.9700305428861522e-08 1.3348632523242915e-20 0.0007322452442875188 3.0469914894384678 0.00010348731195164234</stand>
-        <channel-parameters>0.08181315400749885 0.001091063437702492 6.436442929571127e-05 0.0898004836841018 0.08918171027064939 3.078116287770636 2.1382816066861456e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G1" sigma-stand="5.235399138831444" sigma-channel="4.0004867400687925" sigma-noise="0.2990159518136188" total="6.595658332553489">
-        <stand>1.3199290702647455e-06 1.1683651670633514e-05 2.960116219458032 2.811773585981831e-05 3.4713004498289517e-22 4.308072633286106 0.0018480405807694545 0.29601162194580327</stand>
-        <channel-parameters>0.08187205790184239 3.0097717490671405 0.0898363901120841 0.0658521150619125 0.0623202949925126 0.0019086695802910374 2.631001824758862</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G2" sigma-stand="6.094046642863336" sigma-channel="6.158062030454483" sigma-noise="0.34422809656423803" total="8.670503182560013">
-        <stand>3.858499560632882e-07 6.195274522038382e-09 0.0015653828202089578 1.490947329656981e-08 1.2056829375832309e-20 0.003256783771347001 6.094045569556041 0.0001565382820208958</stand>
-        <channel-parameters>0.08182807441522183 0.0016640723179793925 4.872679785922643e-05 0.08981397974979219 0.08919569296896242 6.156216934371991 7.205352523498749e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G3" sigma-stand="5.234829282611496" sigma-channel="3.497410706561737" sigma-noise="0.3302689828720116" total="6.304315733646814">
-        <stand>1.5666647104123247e-06 1.1693028968888628e-05 2.9626079793714255 2.814030315323386e-05 9.492986996352343e-23 4.305649744057967 0.0011827170881014552 0.2962607979371425</stand>
-        <channel-parameters>0.08182352389011188 3.1092126049172593 0.08922719084953025 0.06266036792119706 0.06579609644651781 0.0012753027708992933 1.5942913700872963</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G4" sigma-stand="6.094479166975593" sigma-channel="6.158577803278084" sigma-noise="0.3000860077708409" total="8.669533348905745">
-        <stand>2.9902599872154185e-06 8.185990066322196e-09 0.002069687256369845 1.9700305428860665e-08 1.2918031474106045e-20 0.0014580406411509323 6.09447863761673 0.00020696872563698447</stand>
-        <channel-parameters>0.08181315400749892 0.002182451679099324 6.436442929571128e-05 0.08980048368410173 0.08918171027064939 6.15673329739935 4.257728553498531e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G1" sigma-stand="5.235252310763382" sigma-channel="4.000261376167026" sigma-noise="0.2990159518136188" total="6.595405095552967">
-        <stand>1.3199290702647455e-06 1.1683651670633512e-05 2.960232175909663 2.8117735859818306e-05 5.086054384092208e-22 4.307813737140823 0.0018115964019850136 0.2960232175909662</stand>
-        <channel-parameters>0.08187205790184239 3.0096104403597055 0.0898363901120841 0.0658521150619125 0.0623202949925126 0.0018710297707823155 2.630843713164967</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G2" sigma-stand="6.09373478922491" sigma-channel="6.1577470676349435" sigma-noise="0.34422809656423803" total="8.670060300415502">
-        <stand>3.858499560632882e-07 6.195274522038389e-09 0.0015652947783190345 1.490947329657101e-08 1.5501637768927253e-20 0.0032849731447234924 6.093733700754573 0.00015652947783190344</stand>
-        <channel-parameters>0.08182807441522183 0.0016389485022512255 4.872679785922643e-05 0.08981397974979219 0.08919569296896242 6.155901883889518 7.267719074916165e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G3" sigma-stand="5.234544860143861" sigma-channel="3.497178812220546" sigma-noise="0.3302689828720116" total="6.303950914985786">
-        <stand>1.5666647104123247e-06 1.1693028968888625e-05 2.9624920882222434 2.814030315323385e-05 1.1430481463049726e-21 4.305384473081386 0.0012101115617112663 0.29624920882222433</stand>
-        <channel-parameters>0.08182352389011188 3.1090021111511263 0.08922719084953025 0.06266036792119706 0.06579609644651781 0.001304841743873803 1.5941931458345493</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G4" sigma-stand="6.094148728888196" sigma-channel="6.158244088612823" sigma-noise="0.3000860077708409" total="8.669063997733794">
-        <stand>2.9902599872154185e-06 8.185990066322036e-09 0.0020697265601657107 1.970030542886228e-08 1.2918031474106045e-20 0.0014623405394336695 6.094148198456868 0.00020697265601657102</stand>
-        <channel-parameters>0.08181315400749892 0.0021822351433030975 6.436442929571128e-05 0.08980048368410173 0.08918171027064939 6.156399482827299 4.2702849934143135e-07</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G1" sigma-stand="0.2539588515423177" sigma-channel="0.23982125703712776" sigma-noise="0.2990159518136188" total="0.45980416814396696">
-        <stand>2.545433342817747e-06 4.965617034947226e-09 5.484207219033387e-06 1.1950194348958175e-08 5.786201597776666e-21 0.17962708078986886 0.17952495672397803 5.48420721903336e-07</stand>
-        <channel-parameters>0.08187205790184235 5.347986335138117e-05 3.8180966163168517e-05 0.09318544079109524 0.08802880708103611 0.18541466424912253 4.662346708610844e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G2" sigma-stand="0.17544791202992607" sigma-channel="0.23957900417141864" sigma-noise="0.34422809656423803" total="0.4546130789359977">
-        <stand>2.7258792655259923e-06 1.6537116836451735e-05 0.17457712258469857 3.979802686680846e-05 3.504240308731023e-26 0.00012219191572990495 9.79426077818521e-05 0.017457712258469853</stand>
-        <channel-parameters>0.08182807441522184 0.18380647457241067 0.13006699644991085 1.456052029306393e-05 8.1290792941354e-05 9.89418168507588e-05 7.216191026912184e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G3" sigma-stand="0.2539927775144902" sigma-channel="0.24647803587968717" sigma-noise="0.3302689828720116" total="0.4840881678454316">
-        <stand>1.9237293352569035e-06 3.2467347885062686e-09 9.239987144945748e-05 7.813552968171436e-09 1.345628278552713e-21 0.17952918167869447 0.17967079709426687 9.239987144945747e-06</stand>
-        <channel-parameters>0.0818235238901119 3.377954356810225e-05 2.4775190875068774e-05 0.08870173691318722 0.09303098822360319 0.1937358204165456 1.8457965821614972e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G4" sigma-stand="0.17546002002944985" sigma-channel="0.23958612332653348" sigma-noise="0.3000860077708409" total="0.42218401341028183">
-        <stand>1.426787048377112e-06 1.6538266864995756e-05 0.17458919936053377 3.980079451169756e-05 1.4016961234924092e-24 5.869132545412844e-05 0.00010443047588040423 0.017458919936053377</stand>
-        <channel-parameters>0.08181315400749889 0.1838441022137699 0.13003633032551365 6.59648836730155e-05 2.2774672815843663e-05 0.00010549722566056491 3.462589760495542e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G1" sigma-stand="0.25358724190587234" sigma-channel="0.23960837954221237" sigma-noise="0.2990159518136188" total="0.4594879805210107">
-        <stand>2.545433342817747e-06 4.965617034946708e-09 0.0001105781436727129 1.1950194348958175e-08 3.399954117143188e-21 0.17936818464458656 0.17925828080859307 1.1057814367271295e-05</stand>
-        <channel-parameters>0.08187205790184235 5.3114759853343244e-05 3.8180966163168517e-05 0.09318544079109524 0.08802880708103611 0.1851392394490461 4.655626877806265e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G2" sigma-stand="0.17544784230769478" sigma-channel="0.23938982556974747" sigma-noise="0.34422809656423803" total="0.45451338420444587">
-        <stand>2.7258792655259923e-06 1.6537116836451735e-05 0.17457703446240286 3.979802686680846e-05 4.4503851920884e-24 0.0001503812891063967 9.230276353527385e-05 0.017457703446240282</stand>
-        <channel-parameters>0.08182807441522184 0.183559820920753 0.13006699644991085 1.456052029306393e-05 8.1290792941354e-05 9.32444349946965e-05 8.880948486508444e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G3" sigma-stand="0.2536139856387965" sigma-channel="0.24624892792894643" sigma-noise="0.3302689828720116" total="0.48377286950082704">
-        <stand>1.9237293352569035e-06 3.2467347885062686e-09 2.359711735495021e-05 7.813552968169904e-09 5.93870613601264e-21 0.17926391070211187 0.17940039984706818 2.3597117354950217e-06</stand>
-        <channel-parameters>0.0818235238901119 3.816109051532468e-05 2.4775190875068774e-05 0.08870173691318722 0.09303098822360319 0.19344425588089695 1.8430692469319568e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G4" sigma-stand="0.1754600915117699" sigma-channel="0.23937899961296777" sigma-noise="0.3000860077708409" total="0.42206653649497616">
-        <stand>1.426787048377112e-06 1.6538266864995756e-05 0.17458923870022452 3.980079451169755e-05 2.523053022286337e-24 6.299122373686552e-05 0.0001469460715552033 0.01745892387002245</stand>
-        <channel-parameters>0.08181315400749889 0.18357406623720335 0.13003633032551365 6.59648836730155e-05 2.2774672815843663e-05 0.00014844711507918865 3.716269220786727e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G1" sigma-stand="1.0152779664496359" sigma-channel="0.756690579736863" sigma-noise="0.2990159518136188" total="1.3010689920444736">
-        <stand>2.5454333428177475e-06 4.9656170349479565e-09 0.0001521580785107308 1.1950194348957456e-08 4.7724949612669555e-21 0.7181199789415519 0.7176998130228347 1.521580785107308e-05</stand>
-        <channel-parameters>0.08187205790184238 0.00021337179815846777 3.8180966163168517e-05 0.09318544079109524 0.08802880708103611 0.7412455197963755 0.00018639307088236508</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G2" sigma-stand="0.7017915213983612" sigma-channel="0.7507507791463721" sigma-noise="0.34422809656423803" total="1.0838039741391197">
-        <stand>2.725879265525993e-06 1.6537116836451735e-05 0.6983083581543021 3.979802686680847e-05 8.830685578002179e-24 0.0005310517229843573 0.000383310664757541 0.06983083581543019</stand>
-        <channel-parameters>0.08182807441522184 0.7348559178121561 0.13006699644991085 1.456052029306393e-05 8.129079294135402e-05 0.00038722119461894166 0.0003136190029704312</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G3" sigma-stand="1.0154028971222246" sigma-channel="0.7893524695823425" sigma-noise="0.3302689828720116" total="1.3278546478313291">
-        <stand>1.9237293352569035e-06 3.2467347885067165e-09 0.00019560262231973 7.81355296816952e-09 9.97559097167078e-21 0.7177188202499041 0.7182775925062694 1.9560262231973002e-05</stand>
-        <channel-parameters>0.0818235238901119 0.00014169049469324262 2.477519087506877e-05 0.08870173691318722 0.09303098822360319 0.7745059348627095 7.379095325801679e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G4" sigma-stand="0.7018401625907239" sigma-channel="0.7508568396189286" sigma-noise="0.3000860077708409" total="1.0707087463394236">
-        <stand>1.426787048377112e-06 1.6538266864995756e-05 0.6983568564521394 3.980079451169756e-05 4.48542759517571e-24 0.0002412151492406194 0.00048149529703381554 0.06983568564521395</stand>
-        <channel-parameters>0.08181315400749889 0.7349713548902298 0.13003633032551365 6.596488367301549e-05 2.2774672815843667e-05 0.0004864137367701953 0.00014230878232418946</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G1" sigma-stand="1.0149063568033618" sigma-channel="0.7564207786294721" sigma-noise="0.2990159518136188" total="1.300622099943444">
-        <stand>2.5454333428177475e-06 4.965617034946922e-09 0.0002682176673039873 1.195019434896205e-08 1.7941710380702838e-22 0.7178610827962697 0.7174331371074496 2.6821766730398728e-05</stand>
-        <channel-parameters>0.08187205790184238 0.00021300669466042983 3.8180966163168517e-05 0.09318544079109524 0.08802880708103611 0.740970094996299 0.0001863258725743193</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G2" sigma-stand="0.7017914516782353" sigma-channel="0.7505093535560146" sigma-noise="0.34422809656423803" total="1.08363670752146">
-        <stand>2.725879265525993e-06 1.6537116836451735e-05 0.6983082700341036 3.979802686680848e-05 2.102544185238614e-24 0.000559241096360849 0.00037767082051096276 0.06983082700341033</stand>
-        <channel-parameters>0.08182807441522184 0.7346092641604985 0.13006699644991085 1.456052029306393e-05 8.129079294135402e-05 0.0003815238127628794 0.00033026657756639376</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G3" sigma-stand="1.0150241052375335" sigma-channel="0.789066391741488" sigma-noise="0.3302689828720116" total="1.3273949321270215">
-        <stand>1.9237293352569035e-06 3.246734788506199e-09 7.960839405829884e-05 7.813552968172583e-09 7.894352567509249e-22 0.7174535492733214 0.7180071952590708 7.960839405829884e-06</stand>
-        <channel-parameters>0.0818235238901119 0.00014607204164046508 2.477519087506877e-05 0.08870173691318722 0.09303098822360319 0.7742143703270608 7.37636799057214e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G4" sigma-stand="0.7018402340721056" sigma-channel="0.750592548232927" sigma-noise="0.3000860077708409" total="1.0705234699365669">
-        <stand>1.426787048377112e-06 1.6538266864995756e-05 0.698356895790894 3.980079451169756e-05 3.364070696381783e-24 0.00024551504752335653 0.0005240108927086146 0.0698356895790894</stand>
-        <channel-parameters>0.08181315400749889 0.7347013189136634 0.13003633032551365 6.596488367301549e-05 2.2774672815843667e-05 0.000529363626188819 0.00014484557692710128</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G1" sigma-stand="3.0454622852129516" sigma-channel="2.22865784082912" sigma-noise="0.2990159518136188" total="3.7856527629436134">
-        <stand>2.545433342817746e-06 4.965617034948046e-09 0.0005725456098137872 1.195019434895418e-08 7.535518359895193e-21 2.1541010406793735 2.152832763153119 5.725456098137872e-05</stand>
-        <channel-parameters>0.08187205790184236 0.0006397502909773655 3.8180966163168496e-05 0.09318544079109524 0.08802880708103605 2.22346113458905 0.0005591120143390495</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G2" sigma-stand="2.105374490530507" sigma-channel="2.2096712488914756" sigma-noise="0.34422809656423803" total="3.0714396878367065">
-        <stand>2.725879265525992e-06 1.653711683645174e-05 2.094924986333759 3.979802686680847e-05 5.256360463096535e-24 0.0016213445423295641 0.0011442921500260446 0.20949249863337588</stand>
-        <channel-parameters>0.08182807441522184 2.2043210997848113 0.13006699644991088 1.456052029306393e-05 8.129079294135398e-05 0.0011559662020007627 0.0009575045835072564</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G3" sigma-stand="3.045829895013683" sigma-channel="2.3282178266796763" sigma-noise="0.3302689828720116" total="3.8479547293173044">
-        <stand>1.9237293352569027e-06 3.246734788506486e-09 0.0004708018598465783 7.813552968172368e-09 1.0119124654716402e-20 2.15289118977313 2.15456238027161 4.708018598465782e-05</stand>
-        <channel-parameters>0.08182352389011191 0.0004294530310269504 2.4775190875068757e-05 0.08870173691318729 0.0930309882236032 2.323226240052479 0.00022134558642175495</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G4" sigma-stand="2.105520554857386" sigma-channel="2.209991081094351" sigma-noise="0.3000860077708409" total="3.0671369381726947">
-        <stand>1.426787048377111e-06 1.653826686499576e-05 2.0950706086991677 3.980079451169756e-05 6.5178869742397045e-24 0.0007279453460045953 0.0014870014867762456 0.20950706086991674</stand>
-        <channel-parameters>0.08181315400749885 2.2046440286941236 0.1300363303255137 6.596488367301548e-05 2.277467281584367e-05 0.0015021910997292094 0.0004294631415754801</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G1" sigma-stand="3.045090675561201" sigma-channel="2.2283830582125765" sigma-noise="0.2990159518136188" total="3.785192044792128">
-        <stand>2.545433342817746e-06 4.965617034947742e-09 0.0006885816276303671 1.1950194348955973e-08 9.903824130147969e-21 2.1538421445340923 2.152566087237734 6.885816276303672e-05</stand>
-        <channel-parameters>0.08187205790184236 0.0006393851874793273 3.8180966163168496e-05 0.09318544079109524 0.08802880708103605 2.2231857097889733 0.0005590448160310037</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G2" sigma-stand="2.105374420828367" sigma-channel="2.2094251968184286" sigma-noise="0.34422809656423803" total="3.0712626287373688">
-        <stand>2.725879265525992e-06 1.6537116836451735e-05 2.0949248982314566 3.979802686680847e-05 5.571742090882327e-24 0.0016495339157060558 0.0011386523057794664 0.20949248982314567</stand>
-        <channel-parameters>0.08182807441522184 2.204074446133152 0.13006699644991088 1.456052029306393e-05 8.129079294135398e-05 0.0011502688201447003 0.0009741521581032187</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G3" sigma-stand="3.0454511031316613" sigma-channel="2.3279268881323585" sigma-noise="0.3302689828720116" total="3.84747886532243">
-        <stand>1.9237293352569027e-06 3.2467347885059526e-09 0.00035483118928750825 7.813552968173804e-09 9.79617386786375e-21 2.1526259187965473 2.154291983024411 3.5483118928750846e-05</stand>
-        <channel-parameters>0.08182352389011191 0.0004338345779741728 2.4775190875068757e-05 0.08870173691318729 0.0930309882236032 2.3229346755168314 0.00022131831306945954</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G4" sigma-stand="2.1055206263307373" sigma-channel="2.2097217286566635" sigma-noise="0.3000860077708409" total="3.066942914053246">
-        <stand>1.426787048377111e-06 1.653826686499576e-05 2.0950706480299317 3.980079451169756e-05 7.46403185759708e-24 0.0007322452442873324 0.001529517082451044 0.20950706480299322</stand>
-        <channel-parameters>0.08181315400749885 2.204373992717556 0.1300363303255137 6.596488367301548e-05 2.277467281584367e-05 0.0015451409891478326 0.00043199993617839194</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G1" sigma-stand="6.090738764766044" sigma-channel="4.449385509705664" sigma-noise="0.2990159518136188" total="7.548744309753876">
-        <stand>2.545433342817748e-06 4.965617034947985e-09 0.0012031490116289464 1.1950194348956405e-08 6.889616786189891e-21 4.308072633286106 4.305532188348545 0.00012031490116289462</stand>
-        <channel-parameters>0.08187205790184239 0.0012793180302057116 3.8180966163168496e-05 0.09318544079109525 0.08802880708103615 4.446784556778062 0.0011181904295240756</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G2" sigma-stand="4.210748945441691" sigma-channel="4.4111972237209764" sigma-noise="0.34422809656423803" total="6.1079915365499815">
-        <stand>2.725879265525993e-06 1.6537116836451735e-05 4.1898499285861615 3.979802686680847e-05 3.784579533429505e-24 0.003256783771347374 0.0022857643779288003 0.41898499285861596</stand>
-        <channel-parameters>0.08182807441522183 4.408518872743792 0.13006699644991088 1.4560520293063937e-05 8.129079294135398e-05 0.0023090837130734943 0.0019233329543124934</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G3" sigma-stand="6.091470393243382" sigma-channel="4.648804655004797" sigma-noise="0.3302689828720116" total="7.6698418414725">
-        <stand>1.9237293352569044e-06 3.2467347885062674e-09 0.0008835786237249277 7.813552968173588e-09 7.535518359895193e-21 4.305649744057968 4.308989561919621 8.835786237249279e-05</stand>
-        <channel-parameters>0.08182352389011188 0.0008610968355275118 2.4775190875068774e-05 0.08870173691318724 0.09303098822360321 4.646306697837136 0.00044267753616736223</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G4" sigma-stand="4.211041144639965" sigma-channel="4.411829922474291" sigma-noise="0.3000860077708409" total="6.106321511249634">
-        <stand>1.4267870483771123e-06 1.6538266864995756e-05 4.190141237077202 3.980079451169756e-05 5.8871237186681195e-24 0.0014580406411505594 0.0029952607713898895 0.4190141237077201</stand>
-        <channel-parameters>0.08181315400749892 4.409153039399962 0.1300363303255136 6.596488367301552e-05 2.277467281584367e-05 0.0030258571441677297 0.0008601946804524162</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G1" sigma-stand="6.090367155097601" sigma-channel="4.449110245797263" sigma-noise="0.2990159518136188" total="7.548282228599353">
-        <stand>2.545433342817748e-06 4.965617034947912e-09 0.0013191054632593622 1.1950194348955831e-08 9.257922556442665e-21 4.307813737140823 4.305265512433161 0.0001319105463259362</stand>
-        <channel-parameters>0.08187205790184239 0.001278952926707674 3.8180966163168496e-05 0.09318544079109525 0.08802880708103615 4.446509131977986 0.0011181232312160302</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G2" sigma-stand="4.210748875800263" sigma-channel="4.410950724150152" sigma-noise="0.34422809656423803" total="6.107813468697138">
-        <stand>2.725879265525993e-06 1.653711683645174e-05 4.189849840544271 3.979802686680847e-05 7.043523020549357e-24 0.0032849731447238653 0.0022801245336822227 0.4189849840544271</stand>
-        <channel-parameters>0.08182807441522183 4.408272219092135 0.13006699644991088 1.4560520293063937e-05 8.129079294135398e-05 0.0023033863312174325 0.0019399805289084563</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G3" sigma-stand="6.091091601372195" sigma-channel="4.648513247957393" sigma-noise="0.3302689828720116" total="7.669364374822049">
-        <stand>1.9237293352569044e-06 3.2467347885064374e-09 0.000767687474543245 7.81355296817201e-09 8.396720458168929e-21 4.305384473081386 4.308719164672421 7.676874745432452e-05</stand>
-        <channel-parameters>0.08182352389011188 0.0008654783824747343 2.4775190875068774e-05 0.08870173691318724 0.09303098822360321 4.646015133301486 0.00044265026281506685</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G4" sigma-stand="4.211041216086214" sigma-channel="4.411560080515865" sigma-noise="0.3000860077708409" total="6.1061266019988345">
-        <stand>1.4267870483771123e-06 1.6538266864995756e-05 4.190141276380998 3.980079451169756e-05 5.466614881620397e-24 0.0014623405394332965 0.0030377763670646897 0.41901412763809975</stand>
-        <channel-parameters>0.08181315400749892 4.408883003423395 0.1300363303255136 6.596488367301552e-05 2.277467281584367e-05 0.0030688070335863544 0.0008627314750553279</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G1" sigma-stand="0.2539588757970801" sigma-channel="0.23982126395157335" sigma-noise="0.2990159518136188" total="0.45980418514673327">
-        <stand>2.545433342817747e-06 4.9656170349472434e-09 0.0001105781436727129 1.1950194348965087e-08 3.399954117143188e-21 0.1796270807898688 0.17952495672397803 1.1057814367271291e-05</stand>
-        <channel-parameters>0.08187205790184235 7.859108020208811e-05 3.818096616316851e-05 0.09318544079109528 0.08802880708103611 0.18541466424912253 4.662346708613532e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G2" sigma-stand="0.1754478234681529" sigma-channel="0.23956285955672152" sigma-noise="0.34422809656423803" total="0.4546045368261782">
-        <stand>2.7258792655259923e-06 1.6537116836451735e-05 0.17457703446240286 3.979802686680847e-05 1.14763870110941e-24 0.00012219191572987383 9.7942607781821e-05 0.017457703446240282</stand>
-        <channel-parameters>0.08182807441522184 0.18378543069014774 0.13006699644991085 1.456052029306393e-05 8.129079294133216e-05 9.894181685072737e-05 7.216191026910345e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G3" sigma-stand="0.25399276164647666" sigma-channel="0.24647803425133014" sigma-noise="0.3302689828720116" total="0.4840881586906634">
-        <stand>1.9237293352569035e-06 3.2467347885102693e-09 2.3597117354920003e-05 7.813552968170837e-09 5.93870613601264e-21 0.17952918167869447 0.17967079709426687 2.3597117354919995e-06</stand>
-        <channel-parameters>0.0818235238901119 1.8394267993978534e-05 2.4775190875090618e-05 0.08870173691318722 0.09303098822360316 0.1937358204165456 1.8457965821614965e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G4" sigma-stand="0.17546005956533933" sigma-channel="0.23956235574370216" sigma-noise="0.3000860077708409" total="0.4221705423782973">
-        <stand>1.426787048377112e-06 1.6538266864995756e-05 0.17458923870022452 3.980079451169756e-05 2.5843772276891296e-24 5.869132545415959e-05 0.00010443047588037311 0.01745892387002245</stand>
-        <channel-parameters>0.08181315400749889 0.18381312716349252 0.13003633032551365 6.59648836730155e-05 2.277467281582182e-05 0.00010549722566053348 3.4625897604973775e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G1" sigma-stand="0.25358721761556435" sigma-channel="0.2396083752915695" sigma-noise="0.2990159518136188" total="0.4594879648988356">
-        <stand>2.545433342817747e-06 4.965617034946726e-09 5.484207219033387e-06 1.1950194348965087e-08 5.786201597776666e-21 0.17936818464458656 0.17925828080859307 5.48420721903336e-07</stand>
-        <channel-parameters>0.08187205790184235 2.800354300263629e-05 3.818096616316851e-05 0.09318544079109528 0.08802880708103611 0.1851392394490461 4.655626877808946e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G2" sigma-stand="0.17544793086945842" sigma-channel="0.23940596202199818" sigma-noise="0.34422809656423803" total="0.45452191758185995">
-        <stand>2.7258792655259923e-06 1.6537116836451735e-05 0.17457712258469857 3.979802686680847e-05 1.14763870110941e-24 0.00015038128910636563 9.230276353524279e-05 0.017457712258469853</stand>
-        <channel-parameters>0.08182807441522184 0.18358086480301591 0.13006699644991085 1.456052029306393e-05 8.129079294133216e-05 9.32444349946651e-05 8.880948486506608e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G3" sigma-stand="0.2536140015305091" sigma-channel="0.2462489307938208" sigma-noise="0.3302689828720116" total="0.48377287929019974">
-        <stand>1.9237293352569035e-06 3.2467347885102693e-09 9.239987144948769e-05 7.813552968170837e-09 1.345628278552713e-21 0.17926391070211187 0.17940039984706818 9.239987144948768e-06</stand>
-        <channel-parameters>0.0818235238901119 5.3546366089511826e-05 2.4775190875090618e-05 0.08870173691318722 0.09303098822360316 0.19344425588089695 1.8430692469319568e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G4" sigma-stand="0.1754600519758876" sigma-channel="0.239402754468326" sigma-noise="0.3000860077708409" total="0.42207999330250656">
-        <stand>1.426787048377112e-06 1.6538266864995756e-05 0.17458919936053377 3.980079451169756e-05 4.827091025276984e-24 6.299122373689658e-05 0.00014694607155517223 0.017458919936053377</stand>
-        <channel-parameters>0.08181315400749889 0.1836050412874807 0.13003633032551365 6.59648836730155e-05 2.277467281582182e-05 0.00014844711507915726 3.71626922078856e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G1" sigma-stand="1.015277990717139" sigma-channel="0.7566905872343953" sigma-noise="0.2990159518136188" total="1.3010690153419109">
-        <stand>2.5454333428177475e-06 4.965617034946473e-09 0.0002682176673039873 1.1950194348965208e-08 1.7941710380702838e-22 0.7181199789415521 0.7176998130228347 2.682176673039872e-05</stand>
-        <channel-parameters>0.08187205790184238 0.00023848301500917473 3.818096616316851e-05 0.09318544079109528 0.08802880708103611 0.7412455197963755 0.00018639307088247245</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G2" sigma-stand="0.7017914328386965" sigma-channel="0.7507301808165837" sigma-noise="0.34422809656423803" total="1.083789648436877">
-        <stand>2.725879265525993e-06 1.6537116836451735e-05 0.6983082700341036 3.979802686680847e-05 6.833268602025496e-24 0.0005310517229842329 0.0003833106647574166 0.06983082700341033</stand>
-        <channel-parameters>0.08182807441522184 0.7348348739298932 0.13006699644991085 1.456052029306393e-05 8.129079294133216e-05 0.00038722119461881606 0.00031361900297035775</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G3" sigma-stand="1.0154028812457097" sigma-channel="0.7893524669705891" sigma-noise="0.3302689828720116" total="1.3278546341380735">
-        <stand>1.9237293352569035e-06 3.246734788510819e-09 7.960839405841973e-05 7.813552968171722e-09 7.894352567509249e-22 0.7177188202499041 0.7182775925062694 7.960839405841974e-06</stand>
-        <channel-parameters>0.0818235238901119 0.0001263052191192141 2.4775190875090618e-05 0.08870173691318722 0.09303098822360317 0.7745059348627095 7.379095325801676e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G4" sigma-stand="0.7018402021256712" sigma-channel="0.7508265199183088" sigma-noise="0.3000860077708409" total="1.0706875101505027">
-        <stand>1.426787048377112e-06 1.6538266864995756e-05 0.698356895790894 3.980079451169756e-05 3.609367517992954e-24 0.00024121514924074384 0.0004814952970336911 0.0698356895790894</stand>
-        <channel-parameters>0.08181315400749889 0.7349403798399523 0.13003633032551365 6.596488367301549e-05 2.277467281582182e-05 0.0004864137367700696 0.00014230878232426283</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G1" sigma-stand="1.0149063325269727" sigma-channel="0.7564207719750136" sigma-noise="0.2990159518136188" total="1.3006220771298749">
-        <stand>2.5454333428177475e-06 4.96561703494699e-09 0.00015215807851073072 1.1950194348968269e-08 4.7724949612669555e-21 0.7178610827962697 0.7174331371074496 1.5215807851073073e-05</stand>
-        <channel-parameters>0.08187205790184238 0.0001878954778097229 3.818096616316851e-05 0.09318544079109528 0.08802880708103611 0.740970094996299 0.00018632587257442666</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G2" sigma-stand="0.7017915402378977" sigma-channel="0.7505299516206138" sigma-noise="0.34422809656423803" total="1.083651030864346">
-        <stand>2.725879265525993e-06 1.6537116836451735e-05 0.6983083581543021 3.979802686680846e-05 4.59055480443764e-24 0.0005592410963607249 0.0003776708205108385 0.06983083581543019</stand>
-        <channel-parameters>0.08182807441522184 0.7346303080427616 0.13006699644991085 1.456052029306393e-05 8.129079294133216e-05 0.0003815238127627539 0.00033026657756632036</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G3" sigma-stand="1.0150241211199733" sigma-channel="0.7890663947396032" sigma-noise="0.3302689828720116" total="1.3273949460541283">
-        <stand>1.9237293352569035e-06 3.246734788510819e-09 0.00019560262231985094 7.813552968171722e-09 9.97559097167078e-21 0.7174535492733214 0.7180071952590708 1.956026223198509e-05</stand>
-        <channel-parameters>0.0818235238901119 0.00016145731721474736 2.4775190875090618e-05 0.08870173691318722 0.09303098822360317 0.7742143703270608 7.376367990572137e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G4" sigma-stand="0.7018401945371601" sigma-channel="0.75062286751926" sigma-noise="0.3000860077708409" total="1.0705447024625532">
-        <stand>1.426787048377112e-06 1.6538266864995756e-05 0.6983568564521394 3.980079451169757e-05 4.7307244167868816e-24 0.0002455150475234809 0.0005240108927084901 0.06983568564521395</stand>
-        <channel-parameters>0.08181315400749889 0.7347322939639405 0.13003633032551365 6.596488367301549e-05 2.277467281582182e-05 0.0005293636261886934 0.00014484557692717465</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G1" sigma-stand="3.0454623094784865" sigma-channel="2.2286578481789223" sigma-noise="0.2990159518136188" total="3.7856527867915393">
-        <stand>2.545433342817746e-06 4.965617034946639e-09 0.0006885816276303671 1.1950194348968606e-08 9.903824130147969e-21 2.1541010406793735 2.152832763153119 6.88581627630367e-05</stand>
-        <channel-parameters>0.08187205790184236 0.0006648615078280723 3.818096616316849e-05 0.09318544079109528 0.08802880708103605 2.22346113458905 0.0005591120143393717</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G2" sigma-stand="2.1053744019888287" sigma-channel="2.209650255962032" sigma-noise="0.34422809656423803" total="3.071424524335106">
-        <stand>2.725879265525992e-06 1.653711683645174e-05 2.0949248982314566 3.979802686680846e-05 5.046106044572674e-24 0.0016213445423291907 0.0011442921500256717 0.20949248982314567</stand>
-        <channel-parameters>0.08182807441522184 2.2043000559025487 0.13006699644991088 1.456052029306393e-05 8.129079294133212e-05 0.001155966202000386 0.0009575045835070358</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G3" sigma-stand="3.0458298791384184" sigma-channel="2.328217823892609" sigma-noise="0.3302689828720116" total="3.8479547150649913">
-        <stand>1.9237293352569027e-06 3.2467347885108276e-09 0.00035483118928787097 7.81355296816957e-09 9.79617386786375e-21 2.1528911897731295 2.15456238027161 3.548311892878711e-05</stand>
-        <channel-parameters>0.08182352389011191 0.0004140677554531756 2.4775190875090614e-05 0.08870173691318729 0.09303098822360319 2.323226240052479 0.00022134558642175495</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G4" sigma-stand="2.105520594384302" sigma-channel="2.2099601809889617" sigma-noise="0.3000860077708409" total="3.0671147006581005">
-        <stand>1.4267870483771112e-06 1.6538266864995756e-05 2.0950706480299317 3.980079451169756e-05 6.307632555715842e-24 0.0007279453460049687 0.0014870014867758726 0.20950706480299322</stand>
-        <channel-parameters>0.08181315400749885 2.204613053643846 0.1300363303255137 6.596488367301548e-05 2.277467281582182e-05 0.0015021910997288326 0.0004294631415757005</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G1" sigma-stand="3.045090651292704" sigma-channel="2.2283830511489553" sigma-noise="0.2990159518136188" total="3.7851920211103103">
-        <stand>2.545433342817746e-06 4.965617034946542e-09 0.0005725456098137872 1.1950194348966953e-08 7.535518359895193e-21 2.1538421445340914 2.152566087237734 5.725456098137869e-05</stand>
-        <channel-parameters>0.08187205790184236 0.0006142739706286204 3.818096616316849e-05 0.09318544079109528 0.08802880708103605 2.2231857097889733 0.0005590448160313257</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G2" sigma-stand="2.1053745093700447" sigma-channel="2.2094461897374393" sigma-noise="0.34422809656423803" total="3.0712777914924407">
-        <stand>2.725879265525992e-06 1.6537116836451735e-05 2.094924986333759 3.979802686680846e-05 7.35890464833515e-24 0.0016495339157056824 0.0011386523057790934 0.20949249863337588</stand>
-        <channel-parameters>0.08182807441522184 2.204095490015416 0.13006699644991088 1.456052029306393e-05 8.129079294133212e-05 0.0011502688201443234 0.0009741521581029987</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G3" sigma-stand="3.0454511190089004" sigma-channel="2.327926891050413" sigma-noise="0.3302689828720116" total="3.847478879655549">
-        <stand>1.9237293352569027e-06 3.2467347885107544e-09 0.0004708018598469408 7.813552968170215e-09 1.0119124654716402e-20 2.1526259187965473 2.154291983024411 4.708018598469409e-05</stand>
-        <channel-parameters>0.08182352389011191 0.0004492198535487088 2.4775190875090614e-05 0.08870173691318729 0.09303098822360319 2.3229346755168314 0.00022131831306945943</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G4" sigma-stand="2.105520586803822" sigma-channel="2.2097526287454334" sigma-noise="0.3000860077708409" total="3.066965150398991">
-        <stand>1.4267870483771112e-06 1.6538266864995762e-05 2.0950706086991677 3.980079451169756e-05 5.99225092793005e-24 0.0007322452442877054 0.0015295170824506708 0.20950706086991674</stand>
-        <channel-parameters>0.08181315400749885 2.204404967767833 0.1300363303255137 6.596488367301548e-05 2.277467281582182e-05 0.0015451409891474558 0.0004319999361786121</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G1" sigma-stand="6.090738789015679" sigma-channel="4.449385516996675" sigma-noise="0.2990159518136188" total="7.548744333617277">
-        <stand>2.545433342817748e-06 4.965617034946457e-09 0.001319105463259362 1.1950194348968029e-08 9.257922556442665e-21 4.3080726332861055 4.305532188348545 0.00013191054632593615</stand>
-        <channel-parameters>0.08187205790184239 0.0013044292470564187 3.818096616316849e-05 0.09318544079109525 0.08802880708103615 4.446784556778062 0.00111819042952472</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G2" sigma-stand="4.210748856960725" sigma-channel="4.41117619261601" sigma-noise="0.34422809656423803" total="6.107976286886071">
-        <stand>2.725879265525993e-06 1.6537116836451735e-05 4.189849840544271 3.979802686680847e-05 6.938395811287426e-24 0.0032567837713466277 0.0022857643779280543 0.4189849840544271</stand>
-        <channel-parameters>0.08182807441522183 4.408497828861529 0.13006699644991088 1.4560520293063937e-05 8.129079294133217e-05 0.0023090837130727406 0.0019233329543120528</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G3" sigma-stand="6.09147037737851" sigma-channel="4.648804652180446" sigma-noise="0.3302689828720116" total="7.6698418271605675">
-        <stand>1.923729335256904e-06 3.2467347885108516e-09 0.0007676874745439706 7.813552968170286e-09 8.396720458168929e-21 4.305649744057968 4.308989561919621 7.676874745439705e-05</stand>
-        <channel-parameters>0.08182352389011188 0.0008457115599541178 2.4775190875090614e-05 0.08870173691318724 0.09303098822360319 4.646306697837136 0.000442677536167362</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G4" sigma-stand="4.211041184139778" sigma-channel="4.411798966218293" sigma-noise="0.3000860077708409" total="6.106299172568109">
-        <stand>1.4267870483771127e-06 1.653826686499576e-05 4.190141276380998 3.980079451169756e-05 6.5178869742397045e-24 0.001458040641151306 0.0029952607713891436 0.41901412763809975</stand>
-        <channel-parameters>0.08181315400749892 4.409122064349685 0.1300363303255136 6.596488367301552e-05 2.277467281582182e-05 0.0030258571441669773 0.0008601946804528567</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G1" sigma-stand="6.090367130846486" sigma-channel="4.449110238649591" sigma-noise="0.2990159518136188" total="7.5482822048192455">
-        <stand>2.545433342817748e-06 4.965617034946481e-09 0.0012031490116289464 1.1950194348967886e-08 6.889616786189891e-21 4.307813737140823 4.305265512433161 0.00012031490116289459</stand>
-        <channel-parameters>0.08187205790184239 0.001253841709856967 3.818096616316849e-05 0.09318544079109525 0.08802880708103615 4.446509131977986 0.0011181232312166744</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G2" sigma-stand="4.210748964281229" sigma-channel="4.410971755253792" sigma-noise="0.34422809656423803" total="6.107828717990249">
-        <stand>2.725879265525993e-06 1.653711683645174e-05 4.1898499285861615 3.979802686680847e-05 4.7307244167868816e-24 0.003284973144723119 0.002280124533681476 0.41898499285861596</stand>
-        <channel-parameters>0.08182807441522183 4.408293262974398 0.13006699644991088 1.4560520293063937e-05 8.129079294133217e-05 0.0023033863312166784 0.0019399805289080157</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G3" sigma-stand="6.091091617238053" sigma-channel="4.648513250847344" sigma-noise="0.3302689828720116" total="7.669364389174525">
-        <stand>1.923729335256904e-06 3.2467347885107304e-09 0.0008835786237256534 7.813552968168708e-09 7.535518359895193e-21 4.305384473081386 4.308719164672421 8.835786237256533e-05</stand>
-        <channel-parameters>0.08182352389011188 0.0008808636580496509 2.4775190875090614e-05 0.08870173691318724 0.09303098822360319 4.646015133301486 0.00044265026281506675</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G4" sigma-stand="4.2110411765864" sigma-channel="4.411591036769614" sigma-noise="0.3000860077708409" total="6.10614894009899">
-        <stand>1.4267870483771127e-06 1.6538266864995756e-05 4.190141237077202 3.980079451169756e-05 6.307632555715842e-24 0.0014623405394340425 0.0030377763670639425 0.4190141237077201</stand>
-        <channel-parameters>0.08181315400749892 4.408913978473673 0.1300363303255136 6.596488367301552e-05 2.277467281582182e-05 0.0030688070335856 0.0008627314750557685</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G1" sigma-stand="0.2539588518379645" sigma-channel="0.21723120945863855" sigma-noise="0.2990159518136188" total="0.4484362119953344">
-        <stand>3.9259272318412704e-07 4.8823001401258855e-09 3.050329767605219e-05 1.1749684910019508e-08 6.421450280943426e-21 0.25395884120300644 6.679650729303285e-05 3.050329767606217e-06</stand>
-        <channel-parameters>0.08187205790184235 3.7924657266353585e-05 3.754033690810937e-05 0.09312944051551822 0.08808174053517562 6.898791231457547e-05 0.1550963287265442</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G2" sigma-stand="0.17965324375493383" sigma-channel="0.25845930683698837" sigma-noise="0.34422809656423803" total="0.46644344110145286">
-        <stand>1.1327315925264524e-06 1.0657178508693195e-08 0.00011231593975381787 2.5647437870092475e-08 4.3598356225107904e-21 1.714685008914902e-05 0.17965320747304325 1.1231593975381785e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00010208343626473818 8.382036681272362e-05 1.7461939645496672e-08 0.12614176672492008 0.1814860268989367 0.1060963656739736</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G3" sigma-stand="0.17537274064913477" sigma-channel="0.23704727921439298" sigma-noise="0.3302689828720116" total="0.44274666773793814">
-        <stand>1.9712050857723695e-06 1.653003632634451e-05 0.17450236351810336 3.978098699617897e-05 2.1163421314542424e-23 0.00010013722067180866 2.556428606549944e-05 0.01745023635181033</stand>
-        <channel-parameters>0.0818235238901119 0.18326392266947356 0.12613743709732683 5.177233434973432e-05 1.778225278646154e-05 2.7565514342680207e-05 3.708133103420188e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G4" sigma-stand="0.17967229871257953" sigma-channel="0.25842074384203567" sigma-noise="0.3000860077708409" total="0.4348735768385734">
-        <stand>1.8972923762575356e-06 2.9864231083505097e-09 3.1390256336894246e-05 7.187090003489863e-09 1.6685790654053643e-21 0.00011534453188301287 0.17967225890910352 3.1390256336894243e-06</stand>
-        <channel-parameters>0.08181315400749889 7.911091628712855e-06 2.348151139290012e-05 1.3486456624748394e-08 0.12612198261648608 0.18150759807687442 0.10600059153844359</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G1" sigma-stand="0.2535872444909363" sigma-channel="0.21706921836792195" sigma-noise="0.2990159518136188" total="0.44814738152796435">
-        <stand>3.9259272318412704e-07 4.8823001401258855e-09 0.00013358518218323345 1.1749684910017978e-08 7.357783291436355e-21 0.25358720563490644 4.102658133977991e-05 1.3358518218322344e-05</stand>
-        <channel-parameters>0.08187205790184235 6.688144037393857e-05 3.754033690810937e-05 0.09312944051551822 0.08808174053517562 4.237254776838831e-05 0.15486935885933586</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G2" sigma-stand="0.1794327231474699" sigma-channel="0.2582494743976428" sigma-noise="0.34422809656423803" total="0.4662422928339017">
-        <stand>1.1327315925264524e-06 1.0657178508692677e-08 0.00011233476039137728 2.5647437870095535e-08 8.952913479970716e-21 4.106771927265724e-05 0.17943268292868442 1.123347603913773e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00013466207553561131 8.382036681272362e-05 1.7461939645496672e-08 0.12614176672492008 0.18126325256636383 0.10596612695104662</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G3" sigma-stand="0.175372678616894" sigma-channel="0.23684793470392604" sigma-noise="0.3302689828720116" total="0.4426399458093369">
-        <stand>1.9712050857723695e-06 1.653003632634451e-05 0.1745022999417293 3.978098699617897e-05 2.593356843480253e-23 9.651239995696044e-05 4.493510412203275e-05 0.01745022999417293</stand>
-        <channel-parameters>0.0818235238901119 0.18300599840595327 0.12613743709732683 5.177233434973432e-05 1.778225278646154e-05 4.845272244224212e-05 3.57411278823484e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G4" sigma-stand="0.17943866731140662" sigma-channel="0.2581984697503762" sigma-noise="0.3000860077708409" total="0.43464502432188357">
-        <stand>1.8972923762575356e-06 2.9864231083510276e-09 3.130497278519953e-05 7.18709000348374e-09 3.965117994135328e-21 0.0001484480851249845 0.17943860313839544 3.1304972785199554e-06</stand>
-        <channel-parameters>0.08181315400749889 5.8436012190989965e-05 2.348151139290012e-05 1.3486456624748394e-08 0.12612198261648608 0.18127155552931853 0.10586275220066824</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G1" sigma-stand="1.0152779448432665" sigma-channel="0.6384279468433243" sigma-noise="0.2990159518136188" total="1.2360380609167154">
-        <stand>3.9259272318412704e-07 4.882300140125529e-09 0.00012412148160652765 1.1749684910017495e-08 1.872666020985859e-21 1.0152779114598756 0.00022853114024225203 1.2412148160648773e-05</stand>
-        <channel-parameters>0.08187205790184238 0.00019513380372674892 3.7540336908109365e-05 0.09312944051551822 0.08808174053517562 0.0002360286024390212 0.6200448601053644</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G2" sigma-stand="0.718282192596912" sigma-channel="0.8538470787320679" sigma-noise="0.34422809656423803" total="1.1676802321377853">
-        <stand>1.132731592526452e-06 1.0657178508693342e-08 0.0004492919901955612 2.5647437870089745e-08 3.660108917663379e-21 0.00010446870413185839 0.7182820430756347 4.492919901955612e-05</stand>
-        <channel-parameters>0.08182807441522184 0.0004572017039652625 8.382036681272362e-05 1.7461939645496676e-08 0.12614176672492008 0.7256099460968874 0.4241901046115038</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G3" sigma-stand="0.7014908486268311" sigma-channel="0.7479367375128738" sigma-noise="0.3302689828720116" total="1.0773005036088612">
-        <stand>1.9712050857723695e-06 1.653003632634451e-05 0.6980093587070959 3.9780986996178975e-05 7.119740247264256e-23 0.00039511165161496594 0.0001313133713467977 0.06980093587070958</stand>
-        <channel-parameters>0.0818235238901119 0.7326688042826138 0.12613743709732683 5.177233434973432e-05 1.778225278646154e-05 0.00014159286952006368 0.00014631501940903435</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G4" sigma-stand="0.7183387448208681" sigma-channel="0.8537031153293736" sigma-noise="0.3000860077708409" total="1.1553662508026359">
-        <stand>1.8972923762575365e-06 2.986423108350271e-09 0.00012543309900522892 7.1870900034850036e-09 6.674316261621457e-21 0.000511033457395009 0.7183385519803521 1.2543309900522888e-05</stand>
-        <channel-parameters>0.08181315400749889 0.00010743174735826705 2.348151139290012e-05 1.3486456624748393e-08 0.12612198261648602 0.725676328486164 0.4237956071471115</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G1" sigma-stand="1.014906337476585" sigma-channel="0.6382075149279997" sigma-noise="0.2990159518136188" total="1.2356189725800235">
-        <stand>3.9259272318412704e-07 4.882300140126047e-09 0.0002882060564221973 1.1749684910019025e-08 1.1906567551393922e-20 1.0149062758917757 0.000202761214288999 2.8820605642215736e-05</stand>
-        <channel-parameters>0.08187205790184238 0.0002240905868344179 3.7540336908109365e-05 0.09312944051551822 0.08808174053517562 0.000209413237892834 0.6198178902381558</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G2" sigma-stand="0.7180616719889835" sigma-channel="0.8535930791678755" sigma-noise="0.34422809656423803" total="1.1673588531583372">
-        <stand>1.132731592526452e-06 1.0657178508692824e-08 0.0004493108103852195 2.5647437870092805e-08 1.0549725703853269e-20 0.00012838957331536666 0.7180615185312759 4.4931081038521956e-05</stand>
-        <channel-parameters>0.08182807441522184 0.0004897803432361356 8.382036681272362e-05 1.7461939645496676e-08 0.12614176672492008 0.7253871717643146 0.4240598658885769</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G3" sigma-stand="0.701490786596109" sigma-channel="0.7476840841449525" sigma-noise="0.3302689828720116" total="1.0771250690658987">
-        <stand>1.9712050857723695e-06 1.653003632634451e-05 0.6980092951322349 3.978098699617897e-05 6.785085297780444e-23 0.00039148683090010845 0.00015068418940333101 0.06980092951322348</stand>
-        <channel-parameters>0.0818235238901119 0.7324108800190933 0.12613743709732683 5.177233434973432e-05 1.778225278646154e-05 0.0001624800776196256 0.00014497481625716648</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G4" sigma-stand="0.7181051134187428" sigma-channel="0.8534340541936072" sigma-noise="0.3000860077708409" total="1.1550221862957106">
-        <stand>1.8972923762575365e-06 2.986423108350788e-09 0.00012534781748314643 7.187090003488064e-09 8.97085519035142e-21 0.0005441370106369806 0.7181048962096438 1.2534781748314644e-05</stand>
-        <channel-parameters>0.08181315400749889 0.0001579566679205442 2.348151139290012e-05 1.3486456624748393e-08 0.12612198261648602 0.7254402859386079 0.42365776780933606</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G1" sigma-stand="3.045462218011922" sigma-channel="1.8661167386378676" sigma-noise="0.2990159518136188" total="3.584221302180089">
-        <stand>3.9259272318412704e-07 4.88230014012673e-09 0.0005364656819107535 1.174968491001644e-08 3.848496876660759e-21 3.0454620988115275 0.000659823494773503 5.364656819108001e-05</stand>
-        <channel-parameters>0.08187205790184236 0.0006143581942880152 3.754033690810938e-05 0.09312944051551823 0.08808174053517566 0.0006814704427708762 1.8599076104488839</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G2" sigma-stand="2.1546260569140485" sigma-channel="2.5257338762140167" sigma-noise="0.34422809656423803" total="3.3376995132953926">
-        <stand>1.132731592526452e-06 1.0657178508693056e-08 0.0013478947926874735 2.56474378700916e-08 1.3133331998674478e-20 0.00033732698157908336 2.154625604682546 0.00013478947926874737</stand>
-        <channel-parameters>0.08182807441522184 0.0014041837511666606 8.382036681272358e-05 1.7461939645496676e-08 0.12614176672492006 2.17660706395809 1.272440075111585</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G3" sigma-stand="2.104472480124067" sigma-channel="2.2028855063953183" sigma-noise="0.3302689828720116" total="3.064406398461766">
-        <stand>1.971205085772368e-06 1.6530036326344513e-05 2.09402801253997 3.978098699617897e-05 8.042231508537699e-23 0.0011817101341301604 0.0004133109320969264 0.20940280125399705</stand>
-        <channel-parameters>0.08182352389011191 2.1977484885843213 0.12613743709732683 5.177233434973431e-05 1.778225278646153e-05 0.00044566581665975293 0.0004376048550752714</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G4" sigma-stand="2.1547826025399424" sigma-channel="2.5252924141612207" sigma-noise="0.3000860077708409" total="3.3332028821073663">
-        <stand>1.897292376257537e-06 2.9864231083506677e-09 0.0003762140068335325 7.187090003490109e-09 1.3133331998674478e-20 0.0015662039254269982 2.1547820001703473 3.762140068335323e-05</stand>
-        <channel-parameters>0.08181315400749885 0.0003728201626370782 2.348151139290012e-05 1.3486456624748388e-08 0.12612198261648602 2.176792942910935 1.2712489821035589</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G1" sigma-stand="3.045090610637287" sigma-channel="1.8658905242871047" sigma-noise="0.2990159518136188" total="3.5837877748347173">
-        <stand>3.9259272318412704e-07 4.882300140126669e-09 0.0007005169321754216 1.174968491001558e-08 1.3523564199454765e-21 3.0450904632434272 0.0006340535688202502 7.005169321754683e-05</stand>
-        <channel-parameters>0.08187205790184236 0.0006433149773955709 3.754033690810938e-05 0.09312944051551823 0.08808174053517566 0.0006548550782246894 1.8596806405816761</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G2" sigma-stand="2.1544055363060894" sigma-channel="2.525476300876155" sigma-noise="0.34422809656423803" total="3.337362243391879">
-        <stand>1.132731592526452e-06 1.0657178508693337e-08 0.0013479136090548689 2.5647437870091184e-08 1.3779233572379782e-20 0.0003612478507625916 2.154405080138187 0.00013479136090548686</stand>
-        <channel-parameters>0.08182807441522184 0.0014367623904375337 8.382036681272358e-05 1.7461939645496676e-08 0.12614176672492006 2.176384289625517 1.272309836388658</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G3" sigma-stand="2.1044724181063206" sigma-channel="2.2026281877278753" sigma-noise="0.3302689828720116" total="3.0642213844614687">
-        <stand>1.971205085772368e-06 1.653003632634451e-05 2.0940279489780207 3.978098699617897e-05 7.11448388680116e-23 0.0011780853134151703 0.0004326817501534597 0.20940279489780206</stand>
-        <channel-parameters>0.08182352389011191 2.197490564320801 0.12613743709732683 5.177233434973431e-05 1.778225278646153e-05 0.00046655302475931485 0.0004362646519233972</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G4" sigma-stand="2.1545489711377632" sigma-channel="2.5250195651168696" sigma-noise="0.3000860077708409" total="3.3328451337128793">
-        <stand>1.897292376257537e-06 2.986423108350743e-09 0.00037612874263159374 7.187090003489361e-09 1.3563933047811348e-20 0.0015993074786689707 2.1545483443996387 3.761287426315937e-05</stand>
-        <channel-parameters>0.08181315400749885 0.0004233450831993554 2.348151139290012e-05 1.3486456624748388e-08 0.12612198261648602 2.176556900363379 1.2711111427657835</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G1" sigma-stand="6.0907386306315185" sigma-channel="3.7228106173372115" sigma-noise="0.2990159518136188" total="7.144636204780813">
-        <stand>3.9259272318412704e-07 4.882300140126415e-09 0.0011550132341291086 1.1749684910015795e-08 9.823086433434804e-22 6.090738379839003 0.0013067620265703795 0.00011550132341292023</stand>
-        <channel-parameters>0.08187205790184239 0.0012431947801299702 3.754033690810938e-05 0.09312944051551823 0.08808174053517566 0.0013496332032686589 3.7197017359641653</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G2" sigma-stand="4.309141853473726" sigma-channel="5.044621153031304" sigma-noise="0.34422809656423803" total="6.6434478302635975">
-        <stand>1.1327315925264524e-06 1.0657178508693122e-08 0.0026957990000098598 2.5647437870092428e-08 1.2487430424969176e-20 0.0006866143977499208 4.309140947092911 0.00026957990000098594</stand>
-        <channel-parameters>0.08182807441522183 0.002824656821968758 8.382036681272364e-05 1.7461939645496676e-08 0.12614176672492006 4.353102740749892 2.5448150308617055</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G3" sigma-stand="4.208944928520007" sigma-channel="4.397938984424775" sigma-noise="0.3302689828720116" total="6.0964056888534595">
-        <stand>1.9712050857723695e-06 1.653003632634451e-05 4.188055993277174 3.9780986996178975e-05 3.7025803102051995e-22 0.0023616078579025623 0.0008363072732221196 0.4188055993277174</stand>
-        <channel-parameters>0.08182352389011188 4.3953680150368815 0.12613743709732683 5.177233434973432e-05 1.778225278646153e-05 0.0009017752373692869 0.0008745396085744772</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G4" sigma-stand="4.309448389281187" sigma-channel="5.043731618125093" sigma-noise="0.3000860077708409" total="6.640830194155909">
-        <stand>1.897292376257536e-06 2.986423108350235e-09 0.0007523853523331579 7.1870900034891486e-09 1.4640435670653516e-20 0.0031489596274749828 4.30944717245534 7.523853523331577e-05</stand>
-        <channel-parameters>0.08181315400749892 0.0007709027855552949 2.348151139290012e-05 1.3486456624748394e-08 0.12612198261648608 4.353467864548093 2.54242904453823</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G1" sigma-stand="6.090367023233707" sigma-channel="3.722583837250494" sigma-noise="0.2990159518136188" total="7.14420124593997">
-        <stand>3.9259272318412704e-07 4.882300140126366e-09 0.0013189519940432408 1.1749684910015653e-08 2.8258193849606973e-22 6.090366744270905 0.0012809921006171265 0.00013189519940433341</stand>
-        <channel-parameters>0.08187205790184239 0.00127215156323718 3.754033690810938e-05 0.09312944051551823 0.08808174053517566 0.001323017838722472 3.719474766096957</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G2" sigma-stand="4.308921332865759" sigma-channel="5.044363234668471" sigma-noise="0.34422809656423803" total="6.643108946763166">
-        <stand>1.1327315925264524e-06 1.0657178508693148e-08 0.002695817803474825 2.564743787009341e-08 1.420983462151665e-20 0.0007105352669334291 4.308920422548554 0.00026958178034748256</stand>
-        <channel-parameters>0.08182807441522183 0.0028572354612396308 8.382036681272364e-05 1.7461939645496676e-08 0.12614176672492006 4.352879966417321 2.544684792138779</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G3" sigma-stand="4.208944866546063" sigma-channel="4.397681215015122" sigma-noise="0.3302689828720116" total="6.096219694168563">
-        <stand>1.9712050857723695e-06 1.653003632634451e-05 4.188055929758809 3.9780986996178975e-05 3.0818041395134986e-22 0.002357983037188142 0.0008556780912786528 0.41880559297588094</stand>
-        <channel-parameters>0.08182352389011188 4.395110090773361 0.12613743709732683 5.177233434973432e-05 1.778225278646153e-05 0.0009226624454688487 0.0008731994054228603</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G4" sigma-stand="4.3092147578790145" sigma-channel="5.043458405705387" sigma-noise="0.3000860077708409" total="6.640471077541296">
-        <stand>1.897292376257536e-06 2.9864231083503865e-09 0.0007523001465970944 7.187090003491086e-09 1.2056829375832309e-20 0.0031820631807169546 4.309213516684633 7.523001465970945e-05</stand>
-        <channel-parameters>0.08181315400749892 0.0008214277061175723 2.348151139290012e-05 1.3486456624748394e-08 0.12612198261648608 4.353231822000537 2.5422912052004545</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G1" sigma-stand="0.17535172404252486" sigma-channel="0.23316560102800218" sigma-noise="0.2990159518136188" total="0.41776185089885803">
-        <stand>1.4740688693547855e-06 1.65280609507931e-05 0.17448145406496743 3.977623308108939e-05 5.707531402845654e-23 7.221261951372278e-05 6.679650729301732e-05 0.017448145406496737</stand>
-        <channel-parameters>0.08187205790184235 0.177517491978929 0.12708538162805758 4.862840079456861e-07 5.2465854327758744e-05 6.898791231455941e-05 4.408394627068989e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G2" sigma-stand="0.17965327605530612" sigma-channel="0.25888714983702593" sigma-noise="0.34422809656423803" total="0.4666806599939418">
-        <stand>1.6784058334322176e-06 1.895737257003791e-09 2.013888435040508e-05 4.562258526248211e-09 6.656374551240753e-21 0.0001556586143484329 0.17965320747304325 2.0138884350405068e-06</stand>
-        <channel-parameters>0.08182807441522184 1.8823034619279294e-06 1.4910268429204577e-05 0.12701613079091895 8.022946950542757e-09 0.1814860268989367 0.10609640390568857</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G3" sigma-stand="0.25399278661033264" sigma-channel="0.17906294803302458" sigma-noise="0.3302689828720116" total="0.453490326308812">
-        <stand>2.443933953840588e-07 6.403826679275467e-09 0.0001496571702360841 1.541137241471583e-08 4.3436066095809795e-21 0.2539927407924249 2.556428606548387e-05 1.4965717023608053e-05</stand>
-        <channel-parameters>0.0818235238901119 7.99478925145918e-05 4.8866334531393997e-05 0.08866691447179466 0.09306751419866015 2.7565514342663422e-05 0.09404816232108867</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G4" sigma-stand="0.1796722848659555" sigma-channel="0.25884897548933283" sigma-noise="0.3000860077708409" total="0.4351281812531469">
-        <stand>2.3315738526841047e-06 8.590315064892629e-09 9.052094256607836e-05 2.0673349116895997e-08 6.261656922865291e-21 3.2342463432131154e-05 0.17967225890910352 9.052094256607838e-06</stand>
-        <channel-parameters>0.08181315400749889 9.893517294728474e-05 6.754353745148769e-05 0.12699707542017716 1.5638943173781254e-09 0.18150759807687442 0.10600056730041708</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G1" sigma-stand="0.17535176718395043" sigma-channel="0.23298697394328233" sigma-noise="0.2990159518136188" total="0.41766219809887806">
-        <stand>1.4740688693547855e-06 1.65280609507931e-05 0.17448150253582018 3.977623308108938e-05 2.590509648229409e-23 7.771374770944202e-05 4.1026581339764376e-05 0.017448150253582005</stand>
-        <channel-parameters>0.08187205790184235 0.17728281117681544 0.12708538162805758 4.862840079456861e-07 5.2465854327758744e-05 4.23725477683723e-05 4.745025302552065e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G2" sigma-stand="0.17943276614800155" sigma-channel="0.25867765625996486" sigma-noise="0.34422809656423803" total="0.46647961357374484">
-        <stand>1.6784058334322176e-06 1.895737257003791e-09 2.0244687458603127e-05 4.562258526248211e-09 8.952913479970716e-21 0.00017160353930875829 0.17943268292868442 2.0244687458603105e-06</stand>
-        <channel-parameters>0.08182807441522184 4.023083997300154e-05 1.4910268429204577e-05 0.12701613079091895 8.022946950542757e-09 0.18126325256636383 0.10596617400272389</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G3" sigma-stand="0.2536139705556465" sigma-channel="0.17898932231006992" sigma-noise="0.3302689828720116" total="0.4532491859996348">
-        <stand>2.443933953840588e-07 6.403826679274691e-09 1.4450920899584535e-05 1.541137241471583e-08 2.494712478789475e-22 0.253613966158923 4.4935104122017204e-05 1.4450920899588099e-06</stand>
-        <channel-parameters>0.0818235238901119 6.194708255336855e-05 4.8866334531393997e-05 0.08866691447179466 0.09306751419866015 4.845272244222537e-05 0.09390791204754809</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G4" sigma-stand="0.1794386360192936" sigma-channel="0.2586270596498611" sigma-noise="0.3000860077708409" total="0.43489974952790966">
-        <stand>2.3315738526841047e-06 8.590315064892629e-09 9.049129373857678e-05 2.0673349116899058e-08 3.965117994135328e-21 5.9365042205831276e-05 0.17943860313839544 9.049129373857678e-06</stand>
-        <channel-parameters>0.08181315400749889 9.190936072267365e-05 6.754353745148769e-05 0.12699707542017716 1.5638943173781254e-09 0.18127155552931853 0.10586272618689298</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G1" sigma-stand="0.701406939164829" sigma-channel="0.7256399819039149" sigma-noise="0.2990159518136188" total="1.0525852065676642">
-        <stand>1.4740688693547855e-06 1.65280609507931e-05 0.6979258889667255 3.977623308108939e-05 9.913495833400065e-23 0.00029710217034848964 0.00022853114024218993 0.06979258889667253</stand>
-        <channel-parameters>0.08187205790184238 0.7097179467125455 0.1270853816280576 4.862840079456863e-07 5.2465854327758744e-05 0.00023602860243895706 0.00018138524521500634</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G2" sigma-stand="0.7182823386503041" sigma-channel="0.8539766480337141" sigma-noise="0.34422809656423803" total="1.1677750707512498">
-        <stand>1.6784058334322176e-06 1.8957372570038105e-09 8.071424332288974e-05 4.5622585262452235e-09 3.660108917663379e-21 0.0006465518448342197 0.7182820430756347 8.07142433228897e-06</stand>
-        <channel-parameters>0.08182807441522184 6.505201861432213e-05 1.491026842920458e-05 0.12701613079091895 8.022946950542757e-09 0.7256099460968874 0.42419027076830734</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G3" sigma-stand="1.0154028714954288" sigma-channel="0.40568614890455656" sigma-noise="0.3302689828720116" total="1.1422354590457633">
-        <stand>2.443933953840588e-07 6.403826679274721e-09 0.000352464591485667 1.5411372414720302e-08 3.595192865944137e-21 1.015402801219447 0.0001313133713467355 3.5246459148565266e-05</stand>
-        <channel-parameters>0.0818235238901119 0.000292790355116546 4.886633453139401e-05 0.08866691447179466 0.09306751419866015 0.0001415928695199966 0.3759822738740439</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G4" sigma-stand="0.7183386642226056" sigma-channel="0.8538328690121759" sigma-noise="0.3000860077708409" total="1.1554620793355885">
-        <stand>2.331573852684105e-06 8.590315064891304e-09 0.00036203929667026386 2.0673349116900266e-08 4.377777332891493e-21 0.00016990372188907475 0.7183385519803521 3.620392966702638e-05</stand>
-        <channel-parameters>0.08181315400749889 0.00038520197345222237 6.754353745148772e-05 0.1269970754201772 1.5638943173781258e-09 0.725676328486164 0.4237955075313822</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G1" sigma-stand="0.7014069823050965" sigma-channel="0.7254104448072877" sigma-noise="0.2990159518136188" total="1.0524270082532343">
-        <stand>1.4740688693547855e-06 1.65280609507931e-05 0.6979259374364246 3.977623308108939e-05 1.2962184901996055e-22 0.0003026032985441715 0.00020276121428893692 0.06979259374364245</stand>
-        <channel-parameters>0.08187205790184238 0.709483265910432 0.1270853816280576 4.862840079456863e-07 5.2465854327758744e-05 0.00020941323789276984 0.0001847515519698345</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G2" sigma-stand="0.7180618287427811" sigma-channel="0.8537226770893093" sigma-noise="0.34422809656423803" total="1.1674537171717783">
-        <stand>1.6784058334322176e-06 1.8957372570027757e-09 8.082004391314287e-05 4.5622585262452235e-09 8.253186775123305e-21 0.000662496769794545 0.7180615185312759 8.082004391314288e-06</stand>
-        <channel-parameters>0.08182807441522184 0.00010340055512539572 1.491026842920458e-05 0.12701613079091895 8.022946950542757e-09 0.7253871717643146 0.4240600408653426</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G3" sigma-stand="1.0150240554228107" sigma-channel="0.4055561662507078" sigma-noise="0.3302689828720116" total="1.1418525465743177">
-        <stand>2.443933953840588e-07 6.40382667927498e-09 0.00018836040586033136 1.541137241471571e-08 1.0184040706435644e-20 1.0150240265859451 0.0001506841894032689 1.88360405860317e-05</stand>
-        <channel-parameters>0.0818235238901119 0.0002747895451552935 4.886633453139401e-05 0.08866691447179466 0.09306751419866015 0.00016248007761955854 0.3758420236005033</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G4" sigma-stand="0.7181050153753025" sigma-channel="0.8535638369158955" sigma-noise="0.3000860077708409" total="1.1551180237783454">
-        <stand>2.331573852684105e-06 8.590315064891822e-09 0.00036200964854835694 2.0673349116900266e-08 8.97085519035142e-21 0.0001969263006627749 0.7181048962096438 3.6200964854835696e-05</stand>
-        <channel-parameters>0.08181315400749889 0.0003781761612276112 6.754353745148772e-05 0.1269970754201772 1.5638943173781258e-09 0.7254402859386079 0.42365766641785807</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G1" sigma-stand="2.1042208567787246" sigma-channel="2.1342800383290284" sigma-noise="0.2990159518136188" total="3.0120270974131946">
-        <stand>1.4740688693547853e-06 1.65280609507931e-05 2.093777715374797 3.977623308108938e-05 4.768570212121176e-22 0.0008968076392410178 0.0006598234947733166 0.20937777153747972</stand>
-        <channel-parameters>0.08187205790184236 2.1289191593355237 0.12708538162805758 4.86284007945686e-07 5.2465854327758744e-05 0.0006814704427706837 0.0005475220423999028</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G2" sigma-stand="2.1546265059171623" sigma-channel="2.525777569899218" sigma-noise="0.34422809656423803" total="3.337732867542134">
-        <stand>1.678405833432217e-06 1.8957372570036413e-09 0.0002422485413026414 4.562258526246886e-09 1.5071036719790386e-20 0.001955600459462984 2.154625604682546 2.422485413026415e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00023350459235403997 1.4910268429204584e-05 0.127016130790919 8.022946950542757e-09 2.17660706395809 1.2724405824019571</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G3" sigma-stand="3.045829789365691" sigma-channel="1.1380540745513112" sigma-noise="0.3302689828720116" total="3.2682294569747707">
-        <stand>2.4439339538405883e-07 6.403826679274206e-09 0.0008932729245647481 1.5411372414719323e-08 2.388122249198649e-21 3.045829629024838 0.00041331093209673986 8.932729245647055e-05</stand>
-        <channel-parameters>0.08182352389011191 0.0008603702553882962 4.886633453139398e-05 0.08866691447179469 0.0930675141986602 0.00044566581665955165 1.127806571348591</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G4" sigma-stand="2.1547823434700337" sigma-channel="2.525336353756742" sigma-noise="0.3000860077708409" total="3.3332360041550384">
-        <stand>2.3315738526841043e-06 8.590315064891622e-09 0.0010860882388782102 2.0673349116898453e-08 1.270273094953761e-20 0.0005367337444409246 2.1547820001703473 0.00010860882388782107</stand>
-        <channel-parameters>0.08181315400749885 0.0011485801081320558 6.754353745148773e-05 0.12699707542017724 1.563894317378125e-09 2.176792942910935 1.2712486814806223</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G1" sigma-stand="2.1042208999090994" sigma-channel="2.1340459395954285" sigma-noise="0.2990159518136188" total="3.011861253005689">
-        <stand>1.4740688693547853e-06 1.6528060950793103e-05 2.0937777638346526 3.977623308108939e-05 4.366458636694291e-22 0.0009023087674368398 0.0006340535688200637 0.20937777638346525</stand>
-        <channel-parameters>0.08187205790184236 2.1286844785334096 0.12708538162805758 4.86284007945686e-07 5.2465854327758744e-05 0.0006548550782244967 0.0005508883491545361</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G2" sigma-stand="2.154405996009624" sigma-channel="2.5255199889478037" sigma-noise="0.34422809656423803" total="3.3373956002669765">
-        <stand>1.678405833432217e-06 1.89573725700322e-09 0.00024235432040545633 4.562258526247141e-09 1.3779233572379782e-20 0.00197154538442331 2.154405080138187 2.423543204054564e-05</stand>
-        <channel-parameters>0.08182807441522184 0.00027185312886511364 1.4910268429204584e-05 0.127016130790919 8.022946950542757e-09 2.176384289625517 1.2723103524989925</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G3" sigma-stand="3.0454509733009147" sigma-channel="1.137915082207687" sigma-noise="0.3302689828720116" total="3.2678280196703327">
-        <stand>2.4439339538405883e-07 6.403826679274049e-09 0.0007292020674732467 1.5411372414718102e-08 1.674939261565711e-21 3.045450854391336 0.0004326817501532732 7.29202067473204e-05</stand>
-        <channel-parameters>0.08182352389011191 0.000842369445427151 4.886633453139398e-05 0.08866691447179469 0.0930675141986602 0.00046655302475911374 1.1276663210750504</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G4" sigma-stand="2.1545486946226955" sigma-channel="2.525063497431394" sigma-noise="0.3000860077708409" total="3.332878238943131">
-        <stand>2.3315738526841043e-06 8.590315064891883e-09 0.0010860585967776514 2.0673349116899266e-08 1.2272129900400742e-20 0.0005637563232146247 2.1545483443996387 0.00010860585967776521</stand>
-        <channel-parameters>0.08181315400749885 0.001141554295907445 6.754353745148773e-05 0.12699707542017724 1.563894317378125e-09 2.176556900363379 1.2711108403670988</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G1" sigma-stand="4.208441734415401" sigma-channel="4.260404286445397" sigma-noise="0.2990159518136188" total="5.995951722234813">
-        <stand>1.4740688693547853e-06 1.6528060950793103e-05 4.1875554549961365 3.9776233081089395e-05 5.544409016474225e-22 0.0017963658425799171 0.0013067620265700066 0.4187555454996137</stand>
-        <channel-parameters>0.08187205790184239 4.257720978269989 0.1270853816280576 4.862840079456861e-07 5.246585432775873e-05 0.0013496332032682738 0.0010967272381771482</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G2" sigma-stand="4.30914275685689" sigma-channel="5.0446428383931226" sigma-noise="0.34422809656423803" total="6.643464882754138">
-        <stand>1.6784058334322182e-06 1.8957372570032637e-09 0.00048455000842318727 4.562258526246732e-09 1.2918031474106045e-20 0.00391917338140613 4.309140947092911 4.8455000842318744e-05</stand>
-        <channel-parameters>0.08182807441522183 0.00048618345296361687 1.4910268429204577e-05 0.12701613079091895 8.022946950542753e-09 4.353102740749892 2.5448160498524315</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G3" sigma-stand="6.091470168988154" sigma-channel="2.26068496759037" sigma-noise="0.3302689828720116" total="6.505826845483129">
-        <stand>2.443933953840588e-07 6.403826679274281e-09 0.0017044541686862525 1.5411372414717384e-08 1.2720392320693615e-23 6.091469870732926 0.0008363072732217464 0.00017044541686861666</stand>
-        <channel-parameters>0.08182352389011188 0.0017117401057960121 4.8866334531394024e-05 0.08866691447179462 0.09306751419866016 0.0009017752373688845 2.2555430175604108</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G4" sigma-stand="4.309447862450677" sigma-channel="5.043753735772026" sigma-noise="0.3000860077708409" total="6.640846650718175">
-        <stand>2.331573852684106e-06 8.590315064891765e-09 0.002172161646543311 2.067334911689659e-08 1.2918031474106045e-20 0.001086978778268699 4.30944717245534 0.00021721616465433108</stand>
-        <channel-parameters>0.08181315400749892 0.002293647310151806 6.754353745148769e-05 0.12699707542017716 1.5638943173781258e-09 4.353467864548093 2.5424284424044834</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G1" sigma-stand="4.208441777512382" sigma-channel="4.26016974597847" sigma-noise="0.2990159518136188" total="5.995785102778521">
-        <stand>1.4740688693547853e-06 1.6528060950793103e-05 4.187555503422764 3.977623308108939e-05 4.921004665550976e-22 0.0018018669707757552 0.001280992100616754 0.41875555034227624</stand>
-        <channel-parameters>0.08187205790184239 4.257486297467875 0.1270853816280576 4.862840079456861e-07 5.246585432775873e-05 0.0013230178387220871 0.001100093544931795</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G2" sigma-stand="4.3089222469493444" sigma-channel="5.044384911055943" sigma-noise="0.34422809656423803" total="6.64312599937771">
-        <stand>1.6784058334322182e-06 1.895737257003436e-09 0.0004846557149930081 4.562258526246732e-09 1.5071036719790386e-20 0.003935118306366457 4.308920422548554 4.846557149930084e-05</stand>
-        <channel-parameters>0.08182807441522183 0.0005245319894746903 1.4910268429204577e-05 0.12701613079091895 8.022946950542753e-09 4.352879966417321 2.544685819949467</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G3" sigma-stand="6.091091352953539" sigma-channel="2.2605450312070423" sigma-noise="0.3302689828720116" total="6.505423530346624">
-        <stand>2.443933953840588e-07 6.403826679274353e-09 0.0015404958153897369 1.541137241471968e-08 1.2184243553457768e-22 6.091091096099425 0.0008556780912782798 0.00015404958153896522</stand>
-        <channel-parameters>0.08182352389011188 0.0016937392958348825 4.8866334531394024e-05 0.08866691447179462 0.09306751419866016 0.0009226624454684465 2.255402767286871</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G4" sigma-stand="4.309214213603346" sigma-channel="5.043480512505663" sigma-noise="0.3000860077708409" total="6.640487514543291">
-        <stand>2.331573852684106e-06 8.590315064891813e-09 0.0021721320247684137 2.0673349116897453e-08 1.3779233572379782e-20 0.0011140013570423992 4.309213516684633 0.00021721320247684135</stand>
-        <channel-parameters>0.08181315400749892 0.0022866214979271955 6.754353745148769e-05 0.12699707542017716 1.5638943173781258e-09 4.353231822000537 2.5422906012909583</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G1" sigma-stand="0.19980367821866707" sigma-channel="0.23129115479261103" sigma-noise="0.2990159518136188" total="0.4275834977568856">
-        <stand>2.3406312508501e-06 8.2699828469448e-06 0.08726268619041275 1.9902441446460353e-05 8.082740526506629e-21 0.12694873040396706 0.12694331429174632 0.008726268619041275</stand>
-        <channel-parameters>0.08187205790184235 0.08882440244798984 0.0635884590025691 0.019327093691477885 0.10626040376718697 0.13110796642198144 0.07749315462039774</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G2" sigma-stand="0.21839243824512805" sigma-channel="0.2265159695274186" sigma-noise="0.34422809656423803" total="0.46636651251760874">
-        <stand>5.219190003698992e-07 1.16872309984464e-05 0.12343645449620644 2.812634982716651e-05 6.996916624443234e-22 0.17973961020526208 6.925588212964193e-05 0.012343645449620645</stand>
-        <channel-parameters>0.08182807441522184 0.12991138159035562 0.09192188988067762 0.06351835250712647 0.06312836864487041 6.996242963808895e-05 0.10614741096592575</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G3" sigma-stand="0.19983511970332796" sigma-channel="0.22775142094722597" sigma-noise="0.3302689828720116" total="0.44819904714048314">
-        <stand>2.2236879033218008e-06 8.25952046164695e-06 0.08715197924132745 1.9877262795593178e-05 1.345628278552713e-21 0.12697186607194205 0.12704643900654833 0.008715197924132742</stand>
-        <channel-parameters>0.0818235238901119 0.09157354116050154 0.06302676667592476 0.10708094307741199 0.01924019440767235 0.13699191237527858 0.047055673578860806</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G4" sigma-stand="0.21836249009797098" sigma-channel="0.22648682816884289" sigma-noise="0.3000860077708409" total="0.4347758876428298">
-        <stand>1.2260315354298793e-06 1.1697122595289552e-05 0.12354083592903108 2.815015482539037e-05 8.042932356599445e-22 0.17963075787487806 7.3843497657572e-05 0.012354083592903107</stand>
-        <channel-parameters>0.08181315400749889 0.13003197206311937 0.09197160198681384 0.0634519002367515 0.06307709465188326 7.45978036609529e-05 0.1059760952124292</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G1" sigma-stand="0.19962020107743486" sigma-channel="0.23109582559123104" sigma-noise="0.2990159518136188" total="0.4273921439648752">
-        <stand>2.3406312508501e-06 8.2699828469448e-06 0.08734471980681002 1.9902441446460353e-05 8.082740526506629e-21 0.12679143310996813 0.12675474594359848 0.008734471980681</stand>
-        <channel-parameters>0.08187205790184235 0.08870352595960859 0.0635884590025691 0.019327093691477885 0.10626040376718697 0.13091321167814043 0.07737803404979546</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G2" sigma-stand="0.21816104111825052" sigma-channel="0.22634867597896063" sigma-noise="0.34422809656423803" total="0.4661769464950684">
-        <stand>5.219190003698992e-07 1.1687230998446396e-05 0.12332030053459651 2.812634982716651e-05 6.996916624443234e-22 0.17953901855797516 6.526791001805052e-05 0.01233203005345965</stand>
-        <channel-parameters>0.08182807441522184 0.12971638780462372 0.09192188988067762 0.06351835250712647 0.06312836864487041 6.593377229265811e-05 0.10602894826586705</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G3" sigma-stand="0.1996429153196007" sigma-channel="0.22755898954877188" sigma-noise="0.3302689828720116" total="0.448015611791688">
-        <stand>2.2236879033218008e-06 8.25952046164695e-06 0.08723402429100038 1.987726279559317e-05 8.235245064742603e-21 0.12680366198360504 0.12685523927943998 0.008723402429100037</stand>
-        <channel-parameters>0.0818235238901119 0.09143960217947462 0.06302676667592476 0.10708094307741199 0.01924019440767235 0.1367857451149679 0.04698485905534224</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G4" sigma-stand="0.21810146759873325" sigma-channel="0.2263079906261571" sigma-noise="0.3000860077708409" total="0.4345516872016622">
-        <stand>1.2260315354298793e-06 1.1697122595289552e-05 0.12342476402337996 2.8150154825390372e-05 3.788784621799982e-21 0.17939406161693583 0.00010390656366540788 0.012342476402337996</stand>
-        <channel-parameters>0.08181315400749889 0.12983415509463012 0.09197160198681384 0.0634519002367515 0.06307709465188326 0.00010496796172007409 0.10583646120211326</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G1" sigma-stand="0.7989394147182376" sigma-channel="0.7205674018587116" sigma-noise="0.2990159518136188" total="1.116661143073734">
-        <stand>2.3406312508501e-06 8.269982846944801e-06 0.3491737961623815 1.9902441446460353e-05 2.117121824922935e-21 0.5075589756748699 0.5074904046447635 0.03491737961623813</stand>
-        <channel-parameters>0.08187205790184238 0.35511629505938747 0.06358845900256911 0.019327093691477885 0.10626040376718691 0.5241397335721643 0.3097999376256875</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G2" sigma-stand="0.8732226478118695" sigma-channel="0.687763326604732" sigma-noise="0.34422809656423803" total="1.1636275901413726">
-        <stand>5.219190003698991e-07 1.16872309984464e-05 0.4935715856602716 2.812634982716651e-05 1.7943112076826332e-21 0.7186575533501177 0.00027104157035118053 0.04935715856602715</stand>
-        <channel-parameters>0.08182807441522184 0.5193530356828246 0.09192188988067762 0.06351835250712647 0.06312836864487038 0.0002738067325342095 0.424411949813615</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G3" sigma-stand="0.799052086833833" sigma-channel="0.7013171727899414" sigma-noise="0.3302689828720116" total="1.1132868522402">
-        <stand>2.2236879033218008e-06 8.25952046164695e-06 0.3487309855160897 1.9877262795593168e-05 7.894352567509249e-22 0.5076351581552627 0.5078989564355308 0.03487309855160897</stand>
-        <channel-parameters>0.0818235238901119 0.3660932561704657 0.06302676667592477 0.10708094307741199 0.01924019440767235 0.5476583986106484 0.1881164725301654</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G4" sigma-stand="0.8730584126960979" sigma-channel="0.6876765089329374" sigma-noise="0.3000860077708409" total="1.1511653160938542">
-        <stand>1.2260315354298793e-06 1.1697122595289552e-05 0.4939892344764848 2.815015482539037e-05 1.375904914820149e-21 0.718167987112599 0.0003404685896420419 0.049398923447648464</stand>
-        <channel-parameters>0.08181315400749889 0.5198311627997437 0.09197160198681384 0.0634519002367515 0.06307709465188326 0.0003439464517324934 0.42369492983424295</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G1" sigma-stand="0.7987559366960033" sigma-channel="0.720316673347901" sigma-noise="0.2990159518136188" total="1.1163680825557045">
-        <stand>2.3406312508501e-06 8.2699828469448e-06 0.3492558278265097 1.9902441446460353e-05 9.365572818726882e-21 0.5074016783808708 0.5073018362966156 0.03492558278265096</stand>
-        <channel-parameters>0.08187205790184238 0.35499541857100625 0.06358845900256911 0.019327093691477885 0.10626040376718691 0.5239449788283234 0.3096848170550852</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G2" sigma-stand="0.8729912522607899" sigma-channel="0.687542979084461" sigma-noise="0.34422809656423803" total="1.1633237112155999">
-        <stand>5.219190003698991e-07 1.1687230998446396e-05 0.49345543446294043 2.81263498271665e-05 1.7943112076826332e-21 0.7184569617028309 0.0002670535982395893 0.04934554344629402</stand>
-        <channel-parameters>0.08182807441522184 0.5191580418970927 0.09192188988067762 0.06351835250712647 0.06312836864487038 0.0002697780751887788 0.42429348711355624</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G3" sigma-stand="0.7988598815685787" sigma-channel="0.7010672669394762" sigma-noise="0.3302689828720116" total="1.1129914753496828">
-        <stand>2.2236879033218008e-06 8.25952046164695e-06 0.34881302861322167 1.987726279559317e-05 1.5071036719790386e-21 0.5074669540669257 0.5077077567084225 0.034881302861322155</stand>
-        <channel-parameters>0.0818235238901119 0.3659593171894389 0.06302676667592477 0.10708094307741199 0.01924019440767235 0.5474522313503376 0.1880456580066468</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G4" sigma-stand="0.8727973917715698" sigma-channel="0.6874409604375169" sigma-noise="0.3000860077708409" total="1.1508266477755682">
-        <stand>1.2260315354298793e-06 1.1697122595289552e-05 0.49387316533315945 2.8150154825390372e-05 1.375904914820149e-21 0.7179312908546569 0.0003705316556498777 0.049387316533315934</stand>
-        <channel-parameters>0.08181315400749889 0.5196333458312543 0.09197160198681384 0.0634519002367515 0.06307709465188326 0.00037431660979161453 0.42355529582392704</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G1" sigma-stand="2.3966347550758034" sigma-channel="2.119571134524399" sigma-noise="0.2990159518136188" total="3.2133861397263335">
-        <stand>2.3406312508501006e-06 8.269982846944798e-06 1.0476034284813316 1.990244144646035e-05 1.3671583310095564e-20 1.5225196297306103 1.5222826455861425 0.10476034284813314</stand>
-        <channel-parameters>0.08187205790184236 1.0652280086897807 0.0635884590025691 0.01932709369147789 0.10626040376718689 1.572224445972651 0.9292846923064602</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G2" sigma-stand="2.6194365396060966" sigma-channel="2.017655665265322" sigma-noise="0.34422809656423803" total="3.32428566026824">
-        <stand>5.219190003698989e-07 1.1687230998446396e-05 1.4805985939886923 2.812634982716651e-05 1.2451266664983072e-21 2.155772068403067 0.0008091367389419505 0.1480598593988692</stand>
-        <channel-parameters>0.08182807441522184 1.5578641132627424 0.09192188988067762 0.06351835250712644 0.06312836864487037 0.0008173915402571978 1.2731173867407861</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G3" sigma-stand="2.3969640436488224" sigma-channel="2.0604680686336696" sigma-noise="0.3302689828720116" total="3.178056464169822">
-        <stand>2.2236879033218008e-06 8.259520461646948e-06 1.046275007976621 1.987726279559317e-05 9.042622031874231e-21 1.5227372703774509 1.523505669579484 0.10462750079766207</stand>
-        <channel-parameters>0.08182352389011191 1.0981458295303708 0.06302676667592476 0.10708094307741195 0.01924019440767235 1.6427690285716336 0.5642786030669774</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G4" sigma-stand="2.6189142080885466" sigma-channel="2.0173900809598977" sigma-noise="0.3000860077708409" total="3.31943157485484">
-        <stand>1.2260315354298793e-06 1.1697122595289552e-05 1.4818516224996703 2.8150154825390365e-05 2.0756316196675596e-21 2.1542672650798544 0.001051468834933961 0.14818516224996703</stand>
-        <channel-parameters>0.08181315400749885 1.559295671430741 0.09197160198681391 0.0634519002367515 0.06307709465188326 0.0010622095132566008 1.2709451554924127</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G1" sigma-stand="2.396451269696672" sigma-channel="2.1193154513082213" sigma-noise="0.2990159518136188" total="3.213080641630951">
-        <stand>2.3406312508501006e-06 8.2699828469448e-06 1.0476854434853418 1.990244144646035e-05 9.580873343295317e-21 1.5223623324366116 1.522094077237995 0.10476854434853414</stand>
-        <channel-parameters>0.08187205790184236 1.0651071322014003 0.0635884590025691 0.01932709369147789 0.10626040376718689 1.572029691228811 0.9291695717358582</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G2" sigma-stand="2.6192051575219533" sigma-channel="2.017430357552655" sigma-noise="0.34422809656423803" total="3.323966589367118">
-        <stand>5.219190003698989e-07 1.1687230998446396e-05 1.4804824663809428 2.8126349827166507e-05 8.204127410801072e-22 2.15557147675578 0.000805148766830359 0.14804824663809424</stand>
-        <channel-parameters>0.08182807441522184 1.5576691194770105 0.09192188988067762 0.06351835250712644 0.06312836864487037 0.0008133628829117669 1.2729989240407273</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G3" sigma-stand="2.396771831035874" sigma-channel="2.0602129185185447" sigma-noise="0.3302689828720116" total="3.1777460692643564">
-        <stand>2.2236879033218008e-06 8.259520461646948e-06 1.046357034411313 1.987726279559317e-05 9.365572818726882e-21 1.5225690662891143 1.5233144698523757 0.10463570344113128</stand>
-        <channel-parameters>0.08182352389011191 1.0980118905493437 0.06302676667592476 0.10708094307741195 0.01924019440767235 1.6425628613113241 0.5642077885434589</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G4" sigma-stand="2.6186532006354977" sigma-channel="2.0171492305237546" sigma-noise="0.3000860077708409" total="3.3190792722471922">
-        <stand>1.2260315354298793e-06 1.1697122595289552e-05 1.4817355769292622 2.8150154825390362e-05 5.887123718668119e-22 2.154030568821913 0.001081531900941797 0.14817355769292623</stand>
-        <channel-parameters>0.08181315400749885 1.5590978544622525 0.09197160198681391 0.0634519002367515 0.06307709465188326 0.0010925796713157222 1.2708055214820972</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G1" sigma-stand="4.793177777114328" sigma-channel="4.231076613334692" sigma-noise="0.2990159518136188" total="6.400466627549074">
-        <stand>2.3406312508501e-06 8.269982846944803e-06 2.0952478925836147 1.9902441446460343e-05 1.0334425179284836e-20 3.044960610814222 3.0444710069982115 0.20952478925836135</stand>
-        <channel-parameters>0.08187205790184239 2.130395579135372 0.06358845900256907 0.01932709369147789 0.10626040376718696 3.1443515145733834 1.858511824327619</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G2" sigma-stand="5.238757365150722" sigma-channel="4.026578279426398" sigma-noise="0.34422809656423803" total="6.616373958123409">
-        <stand>5.219190003698992e-07 1.1687230998446398e-05 2.9611390843590155 2.81263498271665e-05 9.966059438031031e-22 4.31144384098249 0.001616279491828105 0.2961139084359015</stand>
-        <channel-parameters>0.08182807441522183 3.1156307296326182 0.09192188988067759 0.06351835250712647 0.06312836864487037 0.0016327687518416796 2.5461755421315426</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G3" sigma-stand="4.793831990529113" sigma-channel="4.112608816629816" sigma-noise="0.3302689828720116" total="6.324828379734024">
-        <stand>2.2236879033218008e-06 8.25952046164695e-06 2.092591057293453 1.9877262795593168e-05 8.827321507305798e-21 3.0453904387107333 3.0469157392954136 0.20925910572934525</stand>
-        <channel-parameters>0.08182352389011188 2.1962246895702275 0.06302676667592477 0.10708094307741198 0.01924019440767235 3.2854349735131123 1.1285217988721958</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G4" sigma-stand="5.237697889274372" sigma-channel="4.026041243708626" sigma-noise="0.3000860077708409" total="6.613058209891393">
-        <stand>1.2260315354298793e-06 1.1697122595289552e-05 2.963645182427768 2.815015482539037e-05 3.364070696381782e-23 4.308416182030738 0.0021179692028718408 0.29636451824277676</stand>
-        <channel-parameters>0.08181315400749892 3.1184924343772384 0.09197160198681384 0.0634519002367515 0.06307709465188321 0.0021396041055427627 2.541820493979668</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G1" sigma-stand="4.792994266904953" sigma-channel="4.230820450408785" sigma-noise="0.2990159518136188" total="6.400159862504994">
-        <stand>2.3406312508501e-06 8.2699828469448e-06 2.0953298513497325 1.990244144646035e-05 7.104917310758325e-21 3.0448033135202226 3.0442824386500624 0.20953298513497318</stand>
-        <channel-parameters>0.08187205790184239 2.130274702646991 0.06358845900256907 0.01932709369147789 0.10626040376718696 3.144156759829541 1.858396703757017</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G2" sigma-stand="5.2385260285260165" sigma-channel="4.026352489331258" sigma-noise="0.34422809656423803" total="6.616053378136607">
-        <stand>5.219190003698992e-07 1.1687230998446396e-05 2.9610230363802557 2.812634982716651e-05 4.835851626048813e-22 4.311243249335203 0.0016122915197165138 0.2961023036380256</stand>
-        <channel-parameters>0.08182807441522183 3.1154357358468863 0.09192188988067759 0.06351835250712647 0.06312836864487037 0.0016287400944962492 2.546057079431484</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G3" sigma-stand="4.793639753117305" sigma-channel="4.112353157763176" sigma-noise="0.3302689828720116" total="6.324516438264558">
-        <stand>2.2236879033218008e-06 8.259520461646948e-06 2.0926730274824146 1.987726279559317e-05 1.0334425179284836e-20 3.045222234622397 3.046724539568306 0.2092673027482414</stand>
-        <channel-parameters>0.08182352389011188 2.1960907505892004 0.06302676667592477 0.10708094307741198 0.01924019440767235 3.285228806252803 1.1284509843486774</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G4" sigma-stand="5.237436927296412" sigma-channel="4.025799877656275" sigma-noise="0.3000860077708409" total="6.612704577886812">
-        <stand>1.2260315354298793e-06 1.1697122595289553e-05 2.9635292164300973 2.8150154825390372e-05 2.0857238317567054e-22 4.308179485772797 0.0021480322688796766 0.2963529216430096</stand>
-        <channel-parameters>0.08181315400749892 3.118294617408749 0.09197160198681384 0.0634519002367515 0.06307709465188321 0.002169974263601884 2.5416808599693526</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G1" sigma-stand="0.23681986864818547" sigma-channel="0.23129847132096912" sigma-noise="0.2990159518136188" total="0.4460865078221548">
-        <stand>8.66562381495315e-07 8.2580781038483e-06 0.08723584355270254 1.9873791634629036e-05 1.1787703720121766e-20 0.17962708078986886 0.12701011079903937 0.008723584355270255</stand>
-        <channel-parameters>0.08187205790184235 0.08870564513936446 0.06349692262548853 0.019327579975485835 0.10631286962151472 0.131176954334296 0.07753723856666844</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G2" sigma-stand="0.21835671864112555" sigma-channel="0.2702001790051825" sigma-noise="0.34422809656423803" total="0.4890611166044493">
-        <stand>2.200324833802117e-06 1.1689126735703406e-05 0.12339856088822805 2.813091208569276e-05 3.059061619909834e-21 0.0001221919157299004 0.17972246335517295 0.012339856088822803</stand>
-        <channel-parameters>0.08182807441522184 0.129923785834949 0.09193680014910684 0.06349777828379247 0.06312836062192344 0.18155598932857483 5.10070602371854e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G3" sigma-stand="0.23676647906366963" sigma-channel="0.23023315513468795" sigma-noise="0.3302689828720116" total="0.4670581038573183">
-        <stand>2.4680812987058604e-06 8.265924288326225e-06 0.08720264349619625 1.9892674168007883e-05 2.8437610953414e-21 0.17952918167869447 0.12707200329261384 0.008720264349619623</stand>
-        <channel-parameters>0.0818235238901119 0.09164579641522907 0.06307563301045616 0.018414028605617357 0.11230770860633253 0.13701947788962124 0.04699248874222786</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G4" sigma-stand="0.21837253143431246" sigma-channel="0.27021319535067506" sigma-noise="0.3000860077708409" total="0.45907880095523146">
-        <stand>1.1055423172542265e-06 1.1688532280224665e-05 0.12339222170401978 2.8129481476273467e-05 3.812613455899353e-21 5.869132545413303e-05 0.1797461024067611 0.01233922217040198</stand>
-        <channel-parameters>0.08181315400749889 0.12994852441531077 0.0919040584493624 0.06354517518342565 0.06307709621577753 0.18158219588053534 2.4472087987880852e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G1" sigma-stand="0.2364653651091903" sigma-channel="0.23108226001995563" sigma-noise="0.2990159518136188" total="0.4457862932293426">
-        <stand>8.66562381495315e-07 8.2580781038483e-06 0.08711978120181083 1.987379163462904e-05 2.6015480052019117e-21 0.17936818464458656 0.1267957725249383 0.008711978120181079</stand>
-        <channel-parameters>0.08187205790184235 0.08856672960878148 0.06349692262548853 0.019327579975485835 0.10631286962151472 0.13095558422590886 0.077425484302821</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G2" sigma-stand="0.2181719340667467" sigma-channel="0.2699623938895591" sigma-noise="0.34422809656423803" total="0.488847286371976">
-        <stand>2.200324833802117e-06 1.1689126735703403e-05 0.12339847276593231 2.813091208569276e-05 5.355600548639798e-21 0.00015038128910639214 0.17949795083870246 0.012339847276593228</stand>
-        <channel-parameters>0.08182807441522184 0.12974609670346532 0.09193680014910684 0.06349777828379247 0.06312836062192344 0.18132918633865647 6.277426314315678e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G3" sigma-stand="0.23651637329123515" sigma-channel="0.23005441607661994" sigma-noise="0.3302689828720116" total="0.4668432608901049">
-        <stand>2.4680812987058604e-06 8.265924288326225e-06 0.08731864048500063 1.9892674168007883e-05 2.8437610953414e-21 0.1792639107021119 0.126900174383562 0.008731864048500064</stand>
-        <channel-parameters>0.0818235238901119 0.09150924189981509 0.06307563301045616 0.018414028605617357 0.11230770860633253 0.13683419783741013 0.04692305299220586</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G4" sigma-stand="0.21820500515216104" sigma-channel="0.2699683930446791" sigma-noise="0.3000860077708409" total="0.45885506380165636">
-        <stand>1.1055423172542265e-06 1.1688532280224665e-05 0.12339226104371055 2.8129481476273467e-05 3.812613455899353e-21 6.299122373687008e-05 0.17954250970206087 0.012339226104371055</stand>
-        <channel-parameters>0.08181315400749889 0.1297267582087688 0.0919040584493624 0.06354517518342565 0.06307709621577753 0.18137652349103864 2.6264984779696094e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G1" sigma-stand="0.9467477133118811" sigma-channel="0.7205695463448424" sigma-noise="0.2990159518136188" total="1.2267690260272683">
-        <stand>8.66562381495315e-07 8.2580781038483e-06 0.34876927930342333 1.987379163462904e-05 1.0406192020807647e-20 0.7181199789415519 0.5077189357850058 0.03487692793034234</stand>
-        <channel-parameters>0.08187205790184238 0.35461420726158344 0.06349692262548853 0.019327579975485835 0.1063128696215147 0.5243757621746032 0.3099813228709026</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G2" sigma-stand="0.8731496530654843" sigma-channel="0.9054715451213735" sigma-noise="0.34422809656423803" total="1.3041326689172008">
-        <stand>2.200324833802117e-06 1.1689126735703403e-05 0.49359411136841996 2.8130912085692753e-05 5.346629693449446e-21 0.0005310517229843392 0.7185530846459862 0.049359411136841995</stand>
-        <channel-parameters>0.08182807441522184 0.5194286096425704 0.09193680014910682 0.06349777828379247 0.06312836062192344 0.725883752829422 0.0002216790453076987</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G3" sigma-stand="0.946690653512617" sigma-channel="0.7023084867642847" sigma-noise="0.3302689828720116" total="1.2241478689588927">
-        <stand>2.4680812987058604e-06 8.265924288326225e-06 0.34898457084826295 1.9892674168007886e-05 6.781966523905674e-21 0.7177188202499041 0.5080302698068776 0.0348984570848263</stand>
-        <channel-parameters>0.0818235238901119 0.3663783538877952 0.06307563301045616 0.01841402860561736 0.11230770860633253 0.5477999914801683 0.1878658013438784</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G4" sigma-stand="0.8732387995548616" sigma-channel="0.9055948893099842" sigma-noise="0.3000860077708409" total="1.2933289282515177">
-        <stand>1.1055423172542267e-06 1.1688532280224665e-05 0.49356894582608346 2.8129481476273474e-05 3.7677591799475966e-21 0.00024121514924063764 0.718679020569994 0.04935689458260834</stand>
-        <channel-parameters>0.08181315400749889 0.5194614483514302 0.09190405844936239 0.06354517518342565 0.06307709621577753 0.7260202749378963 0.00010057769713924626</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G1" sigma-stand="0.9463932107985583" sigma-channel="0.7202920125627279" sigma-noise="0.2990159518136188" total="1.226332431376694">
-        <stand>8.66562381495315e-07 8.2580781038483e-06 0.3486532197146301 1.987379163462904e-05 1.220036305887793e-21 0.7178610827962697 0.5075045975109046 0.03486532197146301</stand>
-        <channel-parameters>0.08187205790184238 0.35447529173100034 0.06349692262548853 0.019327579975485835 0.1063128696215147 0.5241543920662163 0.3098695686070551</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G2" sigma-stand="0.8729648684828545" sigma-channel="0.9051877973907309" sigma-noise="0.34422809656423803" total="1.3038119467985436">
-        <stand>2.200324833802117e-06 1.1689126735703403e-05 0.49359402324822144 2.8130912085692753e-05 3.0500907647194828e-21 0.000559241096360831 0.7183285721295157 0.04935940232482214</stand>
-        <channel-parameters>0.08182807441522184 0.5192509205110869 0.09193680014910682 0.06349777828379247 0.06312836062192344 0.7256569498395036 0.00023344624821367002</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G3" sigma-stand="0.9464405466844226" sigma-channel="0.7020741592691365" sigma-noise="0.3302689828720116" total="1.2238200172284677">
-        <stand>2.4680812987058604e-06 8.265924288326225e-06 0.3491005650765245 1.9892674168007883e-05 2.1888886664457466e-21 0.7174535492733216 0.5078584408978258 0.03491005650765244</stand>
-        <channel-parameters>0.0818235238901119 0.3662417993723814 0.06307563301045616 0.01841402860561736 0.11230770860633253 0.5476147114279573 0.1877963655938564</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G4" sigma-stand="0.8730712732651221" sigma-channel="0.9053027961684307" sigma-noise="0.3000860077708409" total="1.2930112965519682">
-        <stand>1.1055423172542267e-06 1.1688532280224665e-05 0.493568985164838 2.8129481476273467e-05 3.7677591799475966e-21 0.0002455150475233748 0.7184754278652936 0.04935689851648379</stand>
-        <channel-parameters>0.08181315400749889 0.519239682144888 0.09190405844936239 0.06354517518342565 0.06307709621577753 0.7258146025483995 0.0001023705939310615</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G1" sigma-stand="2.8398886320666743" sigma-channel="2.1195512303497774" sigma-noise="0.2990159518136188" total="3.556244564151598">
-        <stand>8.665623814953153e-07 8.2580781038483e-06 1.0461917665359886 1.987379163462904e-05 3.4448083930949455e-21 2.154101040679375 1.5229424690809164 0.10461917665359884</stand>
-        <channel-parameters>0.08187205790184236 1.0637037062541674 0.06349692262548853 0.01932757997548584 0.10631286962151469 1.5729059164154222 0.9298322143488601</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G2" sigma-stand="2.619264166672714" sigma-channel="2.681798661255463" sigma-noise="0.34422809656423803" total="3.7644497362551594">
-        <stand>2.200324833802117e-06 1.1689126735703405e-05 1.4807822459761133 2.813091208569276e-05 8.719671245021581e-21 0.0016213445423295092 2.1554347414214874 0.1480782245976113</stand>
-        <channel-parameters>0.08182807441522184 1.5581081397962278 0.09193680014910681 0.06349777828379245 0.06312836062192342 2.1774244554983464 0.0006768043388290674</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G3" sigma-stand="2.8398218394997587" sigma-channel="2.0613446446448602" sigma-noise="0.3302689828720116" total="3.524600321334768">
-        <stand>2.4680812987058608e-06 8.265924288326226e-06 1.0470697185519018 1.9892674168007883e-05 8.073769671316279e-21 2.152891189773129 1.523918980511581 0.10470697185519014</stand>
-        <channel-parameters>0.08182352389011191 1.098998507147972 0.06307563301045614 0.018414028605617357 0.11230770860633257 1.6432146943882937 0.5635279682816132</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G4" sigma-stand="2.6195488658416997" sigma-channel="2.6821782634035194" sigma-noise="0.3000860077708409" total="3.7611392036544853">
-        <stand>1.1055423172542271e-06 1.1688532280224663e-05 1.4807068768209997 2.812948147627347e-05 1.0765026228421704e-20 0.0007279453460046499 2.155833469005282 0.14807068768209997</stand>
-        <channel-parameters>0.08181315400749885 1.558162578847748 0.0919040584493624 0.06354517518342566 0.06307709621577753 2.177855152424193 0.000303525988209554</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G1" sigma-stand="2.83953413832348" sigma-channel="2.1192682120966704" sigma-noise="0.2990159518136188" total="3.55579279724605">
-        <stand>8.665623814953153e-07 8.258078103848299e-06 1.0460757305181716 1.987379163462904e-05 6.889616786189891e-21 2.1538421445340923 1.5227281308068152 0.10460757305181717</stand>
-        <channel-parameters>0.08187205790184236 1.0635647907235843 0.06349692262548853 0.01932757997548584 0.10631286962151469 1.572684546307036 0.9297204600850126</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G2" sigma-stand="2.6190793820997436" sigma-channel="2.6815112806164705" sigma-noise="0.34422809656423803" total="3.764116435536711">
-        <stand>2.200324833802117e-06 1.1689126735703405e-05 1.4807821578738112 2.8130912085692753e-05 1.0119124654716402e-20 0.0016495339157060012 2.155210228905017 0.14807821578738103</stand>
-        <channel-parameters>0.08182807441522184 1.5579304506647442 0.09193680014910681 0.06349777828379245 0.06312836062192342 2.1771976525084287 0.0006885715417350389</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G3" sigma-stand="2.839571723896242" sigma-channel="2.061105161704037" sigma-noise="0.3302689828720116" total="3.5242587396219096">
-        <stand>2.4680812987058608e-06 8.265924288326226e-06 1.0471856892224602 1.9892674168007883e-05 6.351365474768805e-21 2.1526259187965464 1.5237471516025292 0.10471856892224607</stand>
-        <channel-parameters>0.08182352389011191 1.098861952632558 0.06307563301045614 0.018414028605617357 0.11230770860633257 1.6430294143360833 0.5634585325315912</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G4" sigma-stand="2.6193813395469805" sigma-channel="2.6818824329735946" sigma-noise="0.3000860077708409" total="3.7608115611286803">
-        <stand>1.1055423172542271e-06 1.1688532280224663e-05 1.4807069161517645 2.8129481476273474e-05 9.042622031874231e-21 0.0007322452442873872 2.1556298763005812 0.14807069161517647</stand>
-        <channel-parameters>0.08181315400749885 1.5579408126412064 0.0919040584493624 0.06354517518342566 0.06307709621577753 2.1776494800346953 0.00030531888500136934</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G1" sigma-stand="5.679600002277344" sigma-channel="4.231023200658814" sigma-noise="0.2990159518136188" total="7.088640493763312">
-        <stand>8.665623814953153e-07 8.2580781038483e-06 2.092325475279975 1.987379163462904e-05 6.889616786189891e-21 4.308072633286106 3.0457777690247823 0.20923254752799755</stand>
-        <channel-parameters>0.08187205790184239 2.1273379547430427 0.06349692262548853 0.01932757997548584 0.10631286962151476 3.145701147776652 1.859608551565797</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G2" sigma-stand="5.238435939553669" sigma-channel="5.356971043790203" sigma-noise="0.34422809656423803" total="7.500456175412165">
-        <stand>2.2003248338021174e-06 1.1689126735703406e-05 2.9615644478708694 2.8130912085692753e-05 8.612020982737363e-21 0.0032567837713472648 4.31075722658474 0.29615644478708686</stand>
-        <channel-parameters>0.08182807441522183 3.1161274350267134 0.09193680014910681 0.06349777828379247 0.06312836062192345 4.354735509501735 0.0013594922791111204</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G3" sigma-stand="5.679518632519017" sigma-channel="4.113964330066951" sigma-noise="0.3302689828720116" total="7.020734435031794">
-        <stand>2.4680812987058608e-06 8.265924288326226e-06 2.0941974621997717 1.9892674168007883e-05 7.535518359895193e-21 4.305649744057967 3.0477520465686356 0.20941974621997714</stand>
-        <channel-parameters>0.08182352389011188 2.197928737038236 0.06307563301045616 0.018414028605617357 0.1123077086063325 3.286336748750482 1.1270212186882156</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G4" sigma-stand="5.239013967318326" sigma-channel="5.357729430761617" sigma-noise="0.3000860077708409" total="7.4995055580395125">
-        <stand>1.1055423172542263e-06 1.1688532280224665e-05 2.9614137733208667 2.812948147627347e-05 9.688523605579533e-21 0.0014580406411506687 4.311565141658212 0.29614137733208656</stand>
-        <channel-parameters>0.08181315400749892 3.116214274592226 0.0919040584493624 0.06354517518342565 0.06307709621577755 4.355607468653635 0.0006079484248150157</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G1" sigma-stand="5.679245538138993" sigma-channel="4.230739651404406" sigma-noise="0.2990159518136188" total="7.088187244978516">
-        <stand>8.665623814953153e-07 8.2580781038483e-06 2.0922095188283447 1.9873791634629042e-05 6.889616786189891e-21 4.307813737140823 3.045563430750681 0.2092209518828345</stand>
-        <channel-parameters>0.08187205790184239 2.1271990392124596 0.06349692262548853 0.01932757997548584 0.10631286962151476 3.1454797776682644 1.8594967973019496</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G2" sigma-stand="5.238251155015142" sigma-channel="5.356683315366914" sigma-noise="0.34422809656423803" total="7.500121618121401">
-        <stand>2.2003248338021174e-06 1.1689126735703406e-05 2.9615643598289796 2.813091208569275e-05 1.0119124654716402e-20 0.003284973144723756 4.310532714068269 0.2961564359828979</stand>
-        <channel-parameters>0.08182807441522183 3.1159497458952305 0.09193680014910681 0.06349777828379247 0.06312836062192345 4.354508706511816 0.001371259482017092</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G3" sigma-stand="5.679268487298902" sigma-channel="4.113724346168223" sigma-noise="0.3302689828720116" total="7.020391452627899">
-        <stand>2.4680812987058608e-06 8.265924288326228e-06 2.0943133533489533 1.9892674168007886e-05 5.81311416334772e-21 4.305384473081386 3.0475802176595845 0.20943133533489522</stand>
-        <channel-parameters>0.08182352389011188 2.1977921825228233 0.06307563301045616 0.018414028605617357 0.1123077086063325 3.2861514686982716 1.1269517829381936</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G4" sigma-stand="5.23884644100817" sigma-channel="5.357433242559846" sigma-noise="0.3000860077708409" total="7.499176927704074">
-        <stand>1.1055423172542263e-06 1.1688532280224665e-05 2.9614138126246616 2.8129481476273467e-05 9.042622031874231e-21 0.0014623405394334058 4.311361548953513 0.2961413812624662</stand>
-        <channel-parameters>0.08181315400749892 3.115992508385684 0.0919040584493624 0.06354517518342565 0.06307709621577755 4.35540179626414 0.000609741321606831</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G1" sigma-stand="0.2431417382294329" sigma-channel="0.22307970969798283" sigma-noise="0.2990159518136188" total="0.44530102311489334">
-        <stand>1.149056009503131e-06 6.853281703293507e-09 1.388092299536548e-06 1.6493025480247338e-08 1.9915298522580155e-21 0.21991708900365275 0.10370332121066732 1.3880922995394928e-07</stand>
-        <channel-parameters>0.08187205790184235 6.678695332259779e-05 5.269534782455874e-05 0.02223923043933985 0.12274189545381185 0.10710553471046519 0.12660870404839333</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G2" sigma-stand="0.206283957100866" sigma-channel="0.2523327355906373" sigma-noise="0.34422809656423803" total="0.47404415709096637">
-        <stand>6.489156553231847e-07 9.539007307331016e-06 0.10073392662714006 2.295646047943734e-05 3.059061619909834e-21 0.10378261207456117 0.14674277684540724 0.010073392662714004</stand>
-        <channel-parameters>0.08182807441522184 0.10603322276312614 0.07502577637012747 8.392262696732237e-06 0.10304125450426739 0.14823984453373207 0.0866689825199763</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G3" sigma-stand="0.19136752125286677" sigma-channel="0.24023185698070015" sigma-noise="0.3302689828720116" total="0.45101050358741657">
-        <stand>2.720147862399038e-06 1.349484363986727e-05 0.14243701313685708 3.247652871140095e-05 4.04585569084849e-21 0.07324942680483408 0.10375385622005596 0.01424370131368571</stand>
-        <channel-parameters>0.0818235238901119 0.1496178933596177 0.10297648215383251 0.051254243618399226 0.05369694694527286 0.11187593521737793 4.093349154147443e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G4" sigma-stand="0.20626368527427383" sigma-channel="0.25232210961646717" sigma-noise="0.3000860077708409" total="0.44301553801652416">
-        <stand>7.253768517777216e-07 9.545934422177998e-06 0.1008070002578312 2.297313119087489e-05 1.0702230242089245e-20 0.1036432722172651 0.14676207805020536 0.01008070002578312</stand>
-        <channel-parameters>0.08181315400749889 0.1061298828097869 0.07505733774409908 3.807383169994489e-05 0.10299131654966782 0.14826124209380576 0.08652912929615249</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G1" sigma-stand="0.24279092999310745" sigma-channel="0.22288784445297835" sigma-noise="0.2990159518136188" total="0.4450134451124117">
-        <stand>1.149056009503131e-06 6.853281703293247e-09 0.0001434867508267694 1.6493025480244277e-08 1.9915298522580155e-21 0.21961170947333677 0.10352831474270183 1.4348675082677233e-05</stand>
-        <channel-parameters>0.08187205790184235 8.032930146246745e-05 5.269534782455874e-05 0.02223923043933985 0.12274189545381185 0.10692478677384744 0.12642342272480525</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G2" sigma-stand="0.20606916237613107" sigma-channel="0.25212323610232223" sigma-noise="0.34422809656423803" total="0.47383922202509365">
-        <stand>6.489156553231847e-07 9.539007307331018e-06 0.10066685424003696 2.295646047943734e-05 7.625226911798707e-22 0.10368061115326523 0.14655946314333362 0.010066685424003694</stand>
-        <channel-parameters>0.08182807441522184 0.10587250493011255 0.07502577637012747 8.392262696732237e-06 0.10304125450426739 0.14805466066791956 0.08657225452967636</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G3" sigma-stand="0.1912907329286633" sigma-channel="0.2400249552124825" sigma-noise="0.3302689828720116" total="0.45086774632529714">
-        <stand>2.720147862399038e-06 1.349484363986727e-05 0.14248434516253475 3.247652871140095e-05 4.04585569084849e-21 0.07315440692036942 0.10361355850331061 0.014248434516253477</stand>
-        <channel-parameters>0.0818235238901119 0.14939870995068258 0.10297648215383251 0.051254243618399226 0.05369694694527286 0.11172465468823345 3.982347397294066e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G4" sigma-stand="0.20603408958851657" sigma-channel="0.2521065991964163" sigma-noise="0.3000860077708409" total="0.4427859477115241">
-        <stand>7.253768517777216e-07 9.545934422177998e-06 0.10074003535033973 2.2973131190874897e-05 3.812613455899353e-21 0.10348750322365062 0.14659584530291575 0.01007400353503397</stand>
-        <channel-parameters>0.08181315400749889 0.10594492346711858 0.07505733774409908 3.807383169994489e-05 0.10299131654966782 0.14809331129099038 0.0864151193290947</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G1" sigma-stand="0.9720406996379997" sigma-channel="0.6795376151506575" sigma-noise="0.2990159518136188" total="1.2231291966085918">
-        <stand>1.1490560095031311e-06 6.85328170329302e-09 0.0002187020478494988 1.6493025480245892e-08 1.220036305887793e-21 0.8792102867191369 0.41455077514072103 2.187020478495107e-05</stand>
-        <channel-parameters>0.08187205790184238 0.00028746133550013893 5.269534782455874e-05 0.022239230439339848 0.12274189545381187 0.4281510169369342 0.5061568942081911</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G2" sigma-stand="0.8248136248095451" sigma-channel="0.8209638084678428" sigma-noise="0.34422809656423803" total="1.2135864505463647">
-        <stand>6.489156553231846e-07 9.539007307331018e-06 0.4028350971297977 2.295646047943734e-05 3.0500907647194828e-21 0.4149774469163008 0.5866961368285185 0.04028350971297976</stand>
-        <channel-parameters>0.08182807441522184 0.42389181430298417 0.07502577637012747 8.392262696732237e-06 0.10304125450426739 0.5926816023362096 0.3465308380944553</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G3" sigma-stand="0.765354829317527" sigma-channel="0.7619980260934482" sigma-noise="0.3302689828720116" total="1.129374431965451">
-        <stand>2.7201478623990387e-06 1.3494843639867266e-05 0.5698190511491582 3.247652871140096e-05 2.4041891910141806e-21 0.2928551773926394 0.4148049783051059 0.056981905114915805</stand>
-        <channel-parameters>0.0818235238901119 0.5981427983250681 0.10297648215383252 0.051254243618399226 0.05369694694527287 0.44727682007579506 0.00016206893981309247</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G4" sigma-stand="0.824710333102098" sigma-channel="0.8209734944549602" sigma-noise="0.3000860077708409" total="1.2017471548469765">
-        <stand>7.253768517777213e-07 9.545934422177998e-06 0.4031275528732588 2.2973131190874897e-05 8.360837037407523e-21 0.41433943537863877 0.586798963079887 0.04031275528732586</stand>
-        <channel-parameters>0.08181315400749889 0.4242420922251451 0.07505733774409909 3.8073831699944896e-05 0.10299131654966782 0.592793072171 0.3459455022340233</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G1" sigma-stand="0.9716898913858805" sigma-channel="0.6792857334792762" sigma-noise="0.2990159518136188" total="1.2227104694771314">
-        <stand>1.1490560095031311e-06 6.85328170329328e-09 0.0003607973246557249 1.649302548024436e-08 5.81311416334772e-21 0.878904907188821 0.4143757686727555 3.6079732465573666e-05</stand>
-        <channel-parameters>0.08187205790184238 0.0003010036836401262 5.269534782455874e-05 0.022239230439339848 0.12274189545381187 0.4279702690003164 0.5059716128846031</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G2" sigma-stand="0.8245988308693324" sigma-channel="0.820706306629988" sigma-noise="0.34422809656423803" total="1.2132662758345936">
-        <stand>6.489156553231846e-07 9.53900730733102e-06 0.4027680263389102 2.2956460479437345e-05 7.535518359895193e-22 0.4148754459950048 0.5865128231264448 0.040276802633891017</stand>
-        <channel-parameters>0.08182807441522184 0.42373109646997065 0.07502577637012747 8.392262696732237e-06 0.10304125450426739 0.5924964184703968 0.3464341101041553</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G3" sigma-stand="0.7652780401388283" sigma-channel="0.7617371776641508" sigma-noise="0.3302689828720116" total="1.1291464066283812">
-        <stand>2.7201478623990387e-06 1.3494843639867266e-05 0.5698663820484092 3.247652871140096e-05 2.4041891910141806e-21 0.29276015750817475 0.4146646805883604 0.056986638204840935</stand>
-        <channel-parameters>0.0818235238901119 0.597923614916133 0.10297648215383252 0.051254243618399226 0.05369694694527287 0.44712553954665046 0.00016095892224456953</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G4" sigma-stand="0.8244807381992534" sigma-channel="0.8207086206601588" sigma-noise="0.3000860077708409" total="1.201408648107432">
-        <stand>7.253768517777213e-07 9.545934422177998e-06 0.4030605895594249 2.2973131190874897e-05 3.7677591799475966e-21 0.41418366638502424 0.5866327303325973 0.040306058955942504</stand>
-        <channel-parameters>0.08181315400749889 0.4240571328824767 0.07505733774409909 3.8073831699944896e-05 0.10299131654966782 0.5926251413681846 0.34583149226696536</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G1" sigma-stand="2.915771283389664" sigma-channel="1.9941940396792996" sigma-noise="0.2990159518136188" total="3.5451294171540844">
-        <stand>1.1490560095031313e-06 6.853281703293699e-09 0.0007982158496857678 1.649302548024242e-08 1.8300544588316895e-21 2.637325480627096 1.2434773189541974 7.98215849685859e-05</stand>
-        <channel-parameters>0.08187205790184236 0.0008759263546405075 5.269534782455873e-05 0.022239230439339848 0.12274189545381185 1.2842723028741845 1.5182854013009852</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G2" sigma-stand="2.4742260751527896" sigma-channel="2.4250831380573703" sigma-noise="0.34422809656423803" total="3.4815680202920634">
-        <stand>6.489156553231844e-07 9.539007307331016e-06 1.2084382137876766 2.2956460479437345e-05 9.257922556442665e-21 1.2448303398276062 1.759905096783482 0.12084382137876762</stand>
-        <channel-parameters>0.08182807441522184 1.271514725075939 0.07502577637012747 8.392262696732233e-06 0.10304125450426739 1.7778596231428159 1.039495786293066</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G3" sigma-stand="2.295987689297941" sigma-channel="2.24546199165397" sigma-noise="0.3302689828720116" total="3.228426339010637">
-        <stand>2.7201478623990374e-06 1.349484363986727e-05 1.70950448915303 3.247652871140096e-05 7.858469146747844e-21 0.8784705122934536 1.2442746371985718 0.170950448915303</stand>
-        <channel-parameters>0.08182352389011191 1.794209211566269 0.10297648215383258 0.05125424361839922 0.05369694694527287 1.3416791796982401 0.00048509680187075184</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G4" sigma-stand="2.47390139854406" sigma-channel="2.425118341448137" sigma-noise="0.3000860077708409" total="3.477274609777931">
-        <stand>7.253768517777218e-07 9.545934422177998e-06 1.2093156885060274 2.29731311908749e-05 9.903824130147969e-21 1.2428625371423014 1.7602306564923715 0.12093156885060272</stand>
-        <channel-parameters>0.08181315400749885 1.2725413173327667 0.07505733774409909 3.807383169994486e-05 0.10299131654966784 1.7782112857101844 1.037722496735012</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G1" sigma-stand="2.915420475127979" sigma-channel="1.9939365786814662" sigma-noise="0.2990159518136188" total="3.5446960611649634">
-        <stand>1.1490560095031313e-06 6.8532817032937735e-09 0.0009402822678299025 1.6493025480243427e-08 9.688523605579533e-21 2.637020101096779 1.2433023124862321 9.402822678299938e-05</stand>
-        <channel-parameters>0.08187205790184236 0.0008894687027802683 5.269534782455873e-05 0.022239230439339848 0.12274189545381185 1.2840915549375669 1.5181001199773974</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G2" sigma-stand="2.474011287932002" sigma-channel="2.424821648549603" sigma-noise="0.34422809656423803" total="3.481233238746582">
-        <stand>6.489156553231844e-07 9.539007307331016e-06 1.2083711566184474 2.295646047943734e-05 1.1949179113548092e-20 1.2447283389063104 1.7597217830814078 0.12083711566184471</stand>
-        <channel-parameters>0.08182807441522184 1.2713540072429252 0.07502577637012747 8.392262696732233e-06 0.10304125450426739 1.777674439277003 1.039399058302766</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G3" sigma-stand="2.295910892889832" sigma-channel="2.2451964644901174" sigma-noise="0.3302689828720116" total="3.2281870443480227">
-        <stand>2.7201478623990374e-06 1.349484363986727e-05 1.7095518104396719 3.247652871140096e-05 8.073769671316279e-21 0.8783754924089889 1.244134339481827 0.17095518104396715</stand>
-        <channel-parameters>0.08182352389011191 1.7939900281573344 0.10297648215383258 0.05125424361839922 0.05369694694527287 1.3415278991690966 0.00048398678430223687</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G4" sigma-stand="2.4736718103555853" sigma-channel="2.4248493673449287" sigma-noise="0.3000860077708409" total="3.4769236821824006">
-        <stand>7.253768517777218e-07 9.545934422177998e-06 1.2092487387920237 2.2973131190874904e-05 1.1195627277558573e-20 1.2427067681486872 1.7600644237450818 0.12092487387920241</stand>
-        <channel-parameters>0.08181315400749885 1.272356357990098 0.07505733774409909 3.807383169994486e-05 0.10299131654966784 1.7780433549073693 1.037608486767954</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G1" sigma-stand="5.831367161298756" sigma-channel="3.979877266243077" sigma-noise="0.2990159518136188" total="7.066376480465146">
-        <stand>1.1490560095031307e-06 6.853281703293566e-09 0.0016675136160918252 1.6493025480243066e-08 1.0334425179284836e-20 5.2744982714890325 2.4868671346744122 0.00016675136160920076</stand>
-        <channel-parameters>0.08187205790184239 0.001758623883350795 5.2695347824558736e-05 0.022239230439339844 0.12274189545381188 2.568454231780061 3.0364781619401766</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G2" sigma-stand="4.948344744983373" sigma-channel="4.842934859296333" sigma-noise="0.34422809656423803" total="6.932432960300186">
-        <stand>6.489156553231849e-07 9.539007307331016e-06 2.416842876000105 2.2956460479437352e-05 9.257922556442665e-21 2.4896096791945648 3.5197185367159274 0.24168428760001037</stand>
-        <channel-parameters>0.08182807441522183 2.5429490912353714 0.07502577637012746 8.392262696732237e-06 0.10304125450426742 3.5556266543527246 2.0789432085909816</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G3" sigma-stand="4.591936990138414" sigma-channel="4.483165953345284" sigma-noise="0.3302689828720116" total="6.426020532777893">
-        <stand>2.720147862399038e-06 1.3494843639867266e-05 3.419032655173543 3.247652871140096e-05 7.104917310758325e-21 1.756893514644675 2.4884791255387713 0.3419032655173542</stand>
-        <channel-parameters>0.08182352389011188 3.5883088314280704 0.10297648215383251 0.05125424361839922 0.05369694694527288 2.6832827191319084 0.0009696385949572313</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G4" sigma-stand="4.947687991191825" sigma-channel="4.843004096765195" sigma-noise="0.3000860077708409" total="6.929960804472713">
-        <stand>7.253768517777213e-07 9.545934422177998e-06 2.41859787920126 2.2973131190874904e-05 7.966119409032062e-21 2.4856471897877963 3.520378196611098 0.24185978792012602</stand>
-        <channel-parameters>0.08181315400749892 2.5449901549942 0.07505733774409906 3.807383169994491e-05 0.10299131654966782 3.556338606018962 2.0753879884864954</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G1" sigma-stand="5.831016353007654" sigma-channel="3.979619262967434" sigma-noise="0.2990159518136188" total="7.065941673030082">
-        <stand>1.1490560095031307e-06 6.853281703293833e-09 0.0018094826189395162 1.6493025480241346e-08 7.750818884463627e-21 5.274192891958716 2.4866921282064465 0.0001809482618939698</stand>
-        <channel-parameters>0.08187205790184239 0.0017721662314907753 5.2695347824558736e-05 0.022239230439339844 0.12274189545381188 2.5682734838434413 3.036292880616587</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G2" sigma-stand="4.94812998044524" sigma-channel="4.842672986374041" sigma-noise="0.34422809656423803" total="6.932096720242883">
-        <stand>6.489156553231849e-07 9.539007307331021e-06 2.4167758648121427 2.2956460479437355e-05 1.1841528851263874e-20 2.489507678273269 3.5195352230138535 0.24167758648121423</stand>
-        <channel-parameters>0.08182807441522183 2.5427883734023577 0.07502577637012746 8.392262696732237e-06 0.10304125450426742 3.5554414704869135 2.0788464806006814</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G3" sigma-stand="4.5918601693281405" sigma-channel="4.482899974528424" sigma-noise="0.3302689828720116" total="6.425780076950698">
-        <stand>2.720147862399038e-06 1.3494843639867266e-05 3.4190799440118607 3.247652871140096e-05 7.535518359895193e-21 1.7567984947602098 2.4883388278220266 0.34190799440118613</stand>
-        <channel-parameters>0.08182352389011188 3.5880896480191358 0.10297648215383251 0.05125424361839922 0.05369694694527288 2.6831314386027643 0.0009685285773887118</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G4" sigma-stand="4.947458425669138" sigma-channel="4.842734728420947" sigma-noise="0.3000860077708409" total="6.929608656745248">
-        <stand>7.253768517777213e-07 9.545934422178e-06 2.4185309753948414 2.2973131190874897e-05 9.688523605579533e-21 2.485491420794182 3.520211963863807 0.2418530975394842</stand>
-        <channel-parameters>0.08181315400749892 2.5448051956515307 0.07505733774409906 3.807383169994491e-05 0.10299131654966782 3.556170675216145 2.0752739785194363</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G1" sigma-stand="0.19133898614716402" sigma-channel="0.23540188545684326" sigma-noise="0.2990159518136188" total="0.42595210380448384">
-        <stand>2.673178817560257e-06 1.3497972156019447e-05 0.14247018984010237 3.2484057760818036e-05 5.337658838259095e-21 0.07333557564732675 0.10359424297102197 0.014247018984010238</stand>
-        <channel-parameters>0.08187205790184235 0.1449782468559923 0.10378682337629652 0.05380024227606294 0.050780617274003806 0.10699287792140481 6.291246267654533e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G2" sigma-stand="0.2062809338291179" sigma-channel="0.2525933533683775" sigma-noise="0.34422809656423803" total="0.4741816195209736">
-        <stand>2.0337450332329533e-07 9.546160994157023e-06 0.1008092176584321 2.2973676456279848e-05 7.616256056608356e-21 0.10386258187894219 0.14662968246347124 0.01008092176584321</stand>
-        <channel-parameters>0.08182807441522184 0.10611503664546472 0.07508204122984904 0.1037166430337649 4.693981189609128e-05 0.14812559636454625 0.08666901373604087</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G3" sigma-stand="0.24317531509968876" sigma-channel="0.20217538235597624" sigma-noise="0.3302689828720116" total="0.45726001372515745">
-        <stand>9.111192778261515e-07 7.103205792614689e-09 0.00014613409059464116 1.7094489793524537e-08 6.988296193283756e-21 0.21995001832486216 0.10371210991572331 1.4613409059464023e-05</stand>
-        <channel-parameters>0.0818235238901119 8.175008830117233e-05 5.4203158188315775e-05 0.12360820419204743 0.022277841044774413 0.11183092092095334 0.07680065968924049</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G4" sigma-stand="0.20626995438279636" sigma-channel="0.25258085078724385" sigma-noise="0.3000860077708409" total="0.4431658745044907">
-        <stand>2.7274779653538545e-06 9.555386789314745e-06 0.10090656577629348 2.299587914415984e-05 4.306010491368681e-21 0.10372853934376614 0.14664149212348304 0.010090656577629345</stand>
-        <channel-parameters>0.08181315400749889 0.10621712241949809 0.07513165938525929 0.10365459302504951 1.314768656656619e-05 0.14813942439053798 0.0865291095058867</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G1" sigma-stand="0.1912691272475392" sigma-channel="0.23521530853923514" sigma-noise="0.2990159518136188" total="0.42581763684498475">
-        <stand>2.673178817560257e-06 1.3497972156019447e-05 0.1425175799552718 3.248405776081803e-05 3.0411199095291314e-21 0.07324793609013837 0.10346131861591965 0.014251757995527177</stand>
-        <channel-parameters>0.08187205790184235 0.14477653001719507 0.10378682337629652 0.05380024227606294 0.050780617274003806 0.10685559269309126 6.56222436709872e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G2" sigma-stand="0.2060684570155259" sigma-channel="0.2523859830279667" sigma-noise="0.34422809656423803" total="0.473978771539392">
-        <stand>2.0337450332329533e-07 9.546160994157023e-06 0.10074209505197615 2.2973676456279838e-05 7.616256056608356e-21 0.10375597604410197 0.14645288109258556 0.010074209505197617</stand>
-        <channel-parameters>0.08182807441522184 0.1059496077110822 0.07508204122984904 0.1037166430337649 4.693981189609128e-05 0.1479469912686303 0.08657229294720996</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G3" sigma-stand="0.24281630803487153" sigma-channel="0.20202939233258288" sigma-noise="0.3302689828720116" total="0.4570046343980238">
-        <stand>9.111192778261515e-07 7.103205792615465e-09 4.01750848691755e-06 1.7094489793523005e-08 2.395218335823829e-21 0.2196342200125675 0.10354017978555208 4.0175084869166965e-07</stand>
-        <channel-parameters>0.0818235238901119 7.564161814640679e-05 5.4203158188315775e-05 0.12360820419204743 0.022277841044774413 0.11164553172381196 0.07668613007414316</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G4" sigma-stand="0.20602289074050786" sigma-channel="0.2523514284623506" sigma-noise="0.3000860077708409" total="0.4429201813147661">
-        <stand>2.7274779653538545e-06 9.555386789314745e-06 0.10083953451256192 2.299587914415984e-05 2.8706736609124542e-22 0.10360748418865622 0.14642616659497823 0.010083953451256188</stand>
-        <channel-parameters>0.08181315400749889 0.10606767995006086 0.07513165938525929 0.10365459302504951 1.314768656656619e-05 0.1479218993272876 0.08641509808893612</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G1" sigma-stand="0.7652510887547895" sigma-channel="0.736124694418603" sigma-noise="0.2990159518136188" total="1.1031316032152632">
-        <stand>2.673178817560257e-06 1.3497972156019447e-05 0.5699518450970682 3.2484057760818036e-05 1.6147539342632556e-21 0.2932108432535244 0.41417758535143445 0.0569951845097068</stand>
-        <channel-parameters>0.08187205790184238 0.5796104121657734 0.10378682337629654 0.053800242276062935 0.050780617274003806 0.42776558384314894 0.000255714522197843</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G2" sigma-stand="0.8248050094642154" sigma-channel="0.8208967700345718" sigma-noise="0.34422809656423803" total="1.2135352459466087">
-        <stand>2.0337450332329527e-07 9.546160994157023e-06 0.40313618592533895 2.2973676456279838e-05 7.499634939133788e-21 0.4152904187635085 0.5862535277975564 0.04031361859253391</stand>
-        <channel-parameters>0.08182807441522184 0.4242120031802852 0.07508204122984903 0.1037166430337649 4.69398118960913e-05 0.5922344778143112 0.3465309737609171</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G3" sigma-stand="0.9721627096747103" sigma-channel="0.5626617021956469" sigma-noise="0.3302689828720116" total="1.1707972182436595">
-        <stand>9.111192778261515e-07 7.103205792615255e-09 0.00037135979814319946 1.709448979352196e-08 3.9471762837546245e-22 0.8793263758310067 0.4145905444676363 3.7135979814319594e-05</stand>
-        <channel-parameters>0.0818235238901119 0.00031783764797254087 5.4203158188315775e-05 0.12360820419204747 0.02227784104477441 0.4470455998881013 0.3070308443343159</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G4" sigma-stand="0.8247092056967373" sigma-channel="0.8208663192095701" sigma-noise="0.3000860077708409" total="1.2016731668941654">
-        <stand>2.7274779653538545e-06 9.555386789314745e-06 0.4035257154119579 2.299587914415984e-05 1.2630964108014798e-20 0.41473257464239954 0.5862429802011749 0.0403525715411958</stand>
-        <channel-parameters>0.08181315400749889 0.42464432597383656 0.0751316593852593 0.10365459302504952 1.3147686566566186e-05 0.5922314099672763 0.34594542089812097</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G1" sigma-stand="0.7651812290005094" sigma-channel="0.7358860920761888" sigma-noise="0.2990159518136188" total="1.1029239290018598">
-        <stand>2.673178817560257e-06 1.3497972156019447e-05 0.5699992340844285 3.2484057760818036e-05 5.2748628519266346e-21 0.29312320369633593 0.4140446609963322 0.05699992340844286</stand>
-        <channel-parameters>0.08187205790184238 0.5794086953269761 0.10378682337629654 0.053800242276062935 0.050780617274003806 0.42762829861483537 0.0002584243031922843</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G2" sigma-stand="0.8245925334365882" sigma-channel="0.820641600277269" sigma-noise="0.34422809656423803" total="1.2132182263588223">
-        <stand>2.0337450332329527e-07 9.546160994157023e-06 0.4030690649162938 2.2973676456279838e-05 6.100181529438965e-22 0.41518381292866824 0.5860767264266707 0.04030690649162939</stand>
-        <channel-parameters>0.08182807441522184 0.4240465742459025 0.07508204122984903 0.1037166430337649 4.69398118960913e-05 0.5920558727183952 0.3464342529720862</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G3" sigma-stand="0.9718037025961249" sigma-channel="0.5624519105307164" sigma-noise="0.3302689828720116" total="1.170398303607154">
-        <stand>9.111192778261515e-07 7.103205792615513e-09 0.00022924659818303526 1.709448979352502e-08 4.98779548583539e-21 0.879010577518712 0.4144186143374651 2.292465981830317e-05</stand>
-        <channel-parameters>0.0818235238901119 0.00031172917781777636 5.4203158188315775e-05 0.12360820419204747 0.02227784104477441 0.44686021069095994 0.3069163147192186</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G4" sigma-stand="0.8244621428380601" sigma-channel="0.8205840255957895" sigma-noise="0.3000860077708409" total="1.2013107758177974">
-        <stand>2.7274779653538545e-06 9.555386789314745e-06 0.4034586857434635 2.299587914415984e-05 1.1482694643649817e-21 0.41461151948728975 0.58602765467267 0.040345868574346334</stand>
-        <channel-parameters>0.08181315400749889 0.42449488350439923 0.0751316593852593 0.10365459302504952 1.3147686566566186e-05 0.592013884904026 0.34583140948117036</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G1" sigma-stand="2.2956833980573115" sigma-channel="2.1661669582448457" sigma-noise="0.2990159518136188" total="3.1704655958623325">
-        <stand>2.673178817560257e-06 1.3497972156019447e-05 1.7099029290907688 3.2484057760818036e-05 6.889616786189891e-21 0.8795448902033848 1.2423998316992009 0.17099029290907683</stand>
-        <channel-parameters>0.08187205790184236 1.7386295196585229 0.10378682337629656 0.05380024227606293 0.050780617274003806 1.2831594663011328 0.0007698533475880206</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G2" sigma-stand="2.4742025471799938" sigma-channel="2.4246369802522922" sigma-noise="0.34422809656423803" total="3.4812405422411077">
-        <stand>2.033745033232954e-07 9.546160994157023e-06 1.209341429951043 2.297367645627984e-05 8.181419933600494e-21 1.2457646504556854 1.7585837820217836 0.12093414299510431</stand>
-        <channel-parameters>0.08182807441522184 1.272470580606473 0.07508204122984903 0.10371664303376492 4.6939811896091284e-05 1.7765248283470172 1.0394962004939206</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G3" sigma-stand="2.9161291148066044" sigma-channel="1.633653099001853" sigma-noise="0.3302689828720116" total="3.358825548186214">
-        <stand>9.111192778261512e-07 7.1032057926148515e-09 0.0009719517633183479 1.7094489793528253e-08 5.490163376495069e-21 2.6376633291807248 1.2435997032727382 9.719517633182823e-05</stand>
-        <channel-parameters>0.08182352389011191 0.0009474044737628546 5.42031581883158e-05 0.12360820419204752 0.02227784104477441 1.3409514104671627 0.9209780033878502</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G4" sigma-stand="2.473880548026942" sigma-channel="2.4245296207837637" sigma-noise="0.3000860077708409" total="3.4768492144503167">
-        <stand>2.727477965353854e-06 9.555386789314747e-06 1.210510109760726 2.299587914415983e-05 1.0657375966137486e-20 1.2440766687720888 1.7585136150750198 0.12105101097607263</stand>
-        <channel-parameters>0.08181315400749885 1.2737835354520721 0.07513165938525927 0.10365459302504945 1.3147686566566186e-05 1.7764767048385783 1.0377222512774118</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G1" sigma-stand="2.295613531062182" sigma-channel="2.1659237325738365" sigma-noise="0.2990159518136188" total="3.1702488291554283">
-        <stand>2.673178817560257e-06 1.3497972156019447e-05 1.7099503084537213 3.2484057760818036e-05 6.243715212484588e-21 0.8794572506461966 1.2422669073440988 0.17099503084537226</stand>
-        <channel-parameters>0.08187205790184236 1.7384278028197253 0.10378682337629656 0.05380024227606293 0.050780617274003806 1.2830221810728202 0.0007725631285823682</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G2" sigma-stand="2.4739900778819255" sigma-channel="2.424377832179688" sigma-noise="0.34422809656423803" total="3.480909042346085">
-        <stand>2.033745033232954e-07 9.546160994157023e-06 1.2092743225738551 2.2973676456279848e-05 9.580873343295317e-21 1.245658044620845 1.7584069806508977 0.12092743225738552</stand>
-        <channel-parameters>0.08182807441522184 1.2723051516720898 0.07508204122984903 0.10371664303376492 4.6939811896091284e-05 1.7763462232511011 1.0393994797050892</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G3" sigma-stand="2.9157701077361455" sigma-channel="1.6334363561229464" sigma-noise="0.3302689828720116" total="3.3584084402763126">
-        <stand>9.111192778261512e-07 7.103205792614608e-09 0.000829867425660356 1.7094489793526886e-08 3.3371581308107287e-21 2.637347530868429 1.2434277731425665 8.298674256602899e-05</stand>
-        <channel-parameters>0.08182352389011191 0.0009412960036080893 5.42031581883158e-05 0.12360820419204752 0.02227784104477441 1.3407660212700214 0.920863473772753</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G4" sigma-stand="2.4736334918959555" sigma-channel="2.4242429270204826" sigma-noise="0.3000860077708409" total="3.4764735053640288">
-        <stand>2.727477965353854e-06 9.555386789314747e-06 1.2104430937055382 2.2995879144159838e-05 8.289070195884712e-21 1.2439556136169787 1.7582982895465153 0.12104430937055381</stand>
-        <channel-parameters>0.08181315400749885 1.2736340929826355 0.07513165938525927 0.10365459302504945 1.3147686566566186e-05 1.7762591797753284 1.0376082398604616</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G1" sigma-stand="4.591331872573834" sigma-channel="4.324259452952565" sigma-noise="0.2990159518136188" total="6.314187098906792">
-        <stand>2.6731788175602558e-06 1.3497972156019447e-05 3.419829564107087 3.2484057760818036e-05 8.396720458168929e-21 1.7590459606281756 2.484733201220851 0.34198295641070864</stand>
-        <channel-parameters>0.08187205790184239 3.477158180897647 0.1037868233762965 0.05380024227606293 0.0507806172740038 2.5662502899881097 0.0015410615856731292</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G2" sigma-stand="4.948298848011253" sigma-channel="4.841996531075712" sigma-noise="0.34422809656423803" total="6.931744721110476">
-        <stand>2.0337450332329527e-07 9.546160994157023e-06 2.418649283205645 2.297367645627985e-05 9.688523605579533e-21 2.4914759979939505 3.5170791633581246 0.24186492832056444</stand>
-        <channel-parameters>0.08182807441522183 2.544858446745754 0.07508204122984902 0.1037166430337649 4.693981189609127e-05 3.552960354146077 2.0789440405934254</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G3" sigma-stand="5.83207872472503" sigma-channel="3.2568651323721904" sigma-noise="0.3302689828720116" total="6.6880034646297375">
-        <stand>9.111192778261512e-07 7.103205792614729e-09 0.0018728126440157506 1.709448979352624e-08 5.382513114210852e-21 5.275168759205302 2.48711344148039 0.00018728126440156192</stand>
-        <channel-parameters>0.08182352389011188 0.0018917547124484406 5.4203158188315795e-05 0.12360820419204742 0.022277841044774403 2.6818101263357543 1.841898741968152</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G4" sigma-stand="4.947637556100289" sigma-channel="4.841770136394309" sigma-noise="0.3000860077708409" total="6.9290624944702035">
-        <stand>2.7274779653538545e-06 9.555386789314745e-06 2.42098668851732 2.299587914415984e-05 1.2056829375832309e-20 2.4880928099666235 3.5169195673857874 0.2420986688517321</stand>
-        <channel-parameters>0.08181315400749892 2.5474923496694264 0.07513165938525931 0.10365459302504948 1.3147686566566189e-05 3.552844647145533 2.0753874968463495</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G1" sigma-stand="4.591261981137703" sigma-channel="4.324015779934125" sigma-noise="0.2990159518136188" total="6.313969399989109">
-        <stand>2.6731788175602558e-06 1.3497972156019446e-05 3.4198769109818934 3.248405776081803e-05 6.674316261621457e-21 1.7589583210709872 2.4846002768657485 0.34198769109818933</stand>
-        <channel-parameters>0.08187205790184239 3.4769564640588495 0.1037868233762965 0.05380024227606293 0.0507806172740038 2.566113004759796 0.0015437713666676832</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G2" sigma-stand="4.948086401429994" sigma-channel="4.841737000422874" sigma-noise="0.34422809656423803" total="6.9314117753704805">
-        <stand>2.0337450332329527e-07 9.546160994157023e-06 2.418582221844152 2.297367645627985e-05 8.612020982737363e-21 2.4913693921591094 3.5169023619872384 0.24185822218441522</stand>
-        <channel-parameters>0.08182807441522183 2.544693017811372 0.07508204122984902 0.1037166430337649 4.693981189609127e-05 3.55278174905016 2.0788473198045945</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G3" sigma-stand="5.831719717684893" sigma-channel="3.256647701811392" sigma-noise="0.3302689828720116" total="6.687584520616954">
-        <stand>9.111192778261512e-07 7.1032057926148275e-09 0.0017308257339416567 1.7094489793525953e-08 7.104917310758325e-21 5.274852960893008 2.4869415113502185 0.00017308257339415255</stand>
-        <channel-parameters>0.08182352389011188 0.0018856462422934372 5.4203158188315795e-05 0.12360820419204742 0.022277841044774403 2.6816247371386126 1.8417842123530546</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G4" sigma-stand="4.9473905226802275" sigma-channel="4.841483019487075" sigma-noise="0.3000860077708409" total="6.928685475900004">
-        <stand>2.7274779653538545e-06 9.555386789314745e-06 2.4209197184152083 2.2995879144159845e-05 8.827321507305798e-21 2.4879717548115132 3.516704241857283 0.2420919718415208</stand>
-        <channel-parameters>0.08181315400749892 2.5473429071999885 0.07513165938525931 0.10365459302504948 1.3147686566566189e-05 3.552627122082281 2.075273485429398</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G1" sigma-stand="0.2431650203364284" sigma-channel="0.2269305294910581" sigma-noise="0.2990159518136188" total="0.4472552199464105">
-        <stand>1.7901572418570208e-06 1.1194810396532345e-09 5.934088216538194e-05 2.694129631768926e-09 3.0500907647194828e-21 0.21999421896658589 0.10359424297102195 5.934088216537382e-06</stand>
-        <channel-parameters>0.08187205790184235 9.464241490135954e-06 8.607765640101877e-06 0.12984050908992545 0.021094984524456153 0.1069928779214048 0.12666254019093875</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G2" sigma-stand="0.20623395618430584" sigma-channel="0.2523079372507295" sigma-noise="0.34422809656423803" total="0.47400920069908625">
-        <stand>2.498658600136517e-06 9.556410406960386e-06 0.10091734549531856 2.2998342570098315e-05 3.0142073439580772e-21 0.10366304331612124 0.14662968246347127 0.010091734549531854</stand>
-        <channel-parameters>0.08182807441522184 0.10619606269213935 0.07516265445595685 8.42077792477317e-06 0.10294738798189274 0.1481255963645463 0.0865856571233381</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G3" sigma-stand="0.19136349635662908" sigma-channel="0.2402303919905222" sigma-noise="0.3302689828720116" total="0.45100801547319164">
-        <stand>4.98816563281931e-07 1.3498592646275532e-05 0.14247678244707881 3.248555102521995e-05 4.7007281197441436e-21 0.07321990770995099 0.10371210991572327 0.014247678244707884</stand>
-        <channel-parameters>0.0818235238901119 0.14964801592376775 0.10300509008007444 0.05116969975043284 0.05372598524247554 0.1118309209209533 1.9620068469863946e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G4" sigma-stand="0.20629432802037903" sigma-channel="0.2522679887977091" sigma-noise="0.3000860077708409" total="0.44299898420342004">
-        <stand>2.372888624691316e-06 9.55081123069234e-06 0.10085829518110138 2.2984867659704225e-05 2.5925771500115603e-21 0.10382438187689294 0.14664149212348307 0.010085829518110136</stand>
-        <channel-parameters>0.08181315400749889 0.10613711754068754 0.07509568289163371 3.809585499138533e-05 0.102965018622706 0.14813942439053804 0.0865691118387588</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G1" sigma-stand="0.24280519778746437" sigma-channel="0.2267624005575325" sigma-noise="0.2990159518136188" total="0.44697437266383505">
-        <stand>1.7901572418570208e-06 1.1194810396540106e-09 8.279802802028016e-05 2.6941296317643327e-09 3.0500907647194828e-21 0.21965908288889763 0.10346131861591963 8.279802802028827e-06</stand>
-        <channel-parameters>0.08187205790184235 3.349562747235068e-05 8.607765640101877e-06 0.12984050908992545 0.021094984524456153 0.10685559269309122 0.12647718127342827</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G2" sigma-stand="0.20599843513583752" sigma-channel="0.2521213273703695" sigma-noise="0.34422809656423803" total="0.47380745188066564">
-        <stand>2.498658600136517e-06 9.556410406960386e-06 0.10085036679196895 2.2998342570098315e-05 7.607285201418004e-21 0.10351040442732021 0.14645288109258559 0.010085036679196894</stand>
-        <channel-parameters>0.08182807441522184 0.10609626880296924 0.07516265445595685 8.42077792477317e-06 0.10294738798189274 0.14794699126863034 0.08646970616968948</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G3" sigma-stand="0.19126106610577057" sigma-channel="0.2400218328966789" sigma-noise="0.3302689828720116" total="0.4508534980703935">
-        <stand>4.98816563281931e-07 1.3498592646275533e-05 0.1425240881544845 3.248555102521995e-05 4.7007281197441436e-21 0.0731025203314476 0.10354017978555204 0.014252408815448451</stand>
-        <channel-parameters>0.0818235238901119 0.1494516572754401 0.10300509008007444 0.05116969975043284 0.05372598524247554 0.11164553172381192 1.8541543455909263e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G4" sigma-stand="0.20605075552151123" sigma-channel="0.25206386264150316" sigma-noise="0.3000860077708409" total="0.44276937197663224">
-        <stand>2.372888624691316e-06 9.55081123069234e-06 0.10079119967592383 2.2984867659704236e-05 6.593578564908293e-21 0.10371034842627541 0.14642616659497829 0.01007911996759238</stand>
-        <channel-parameters>0.08181315400749889 0.10604603310306435 0.07509568289163371 3.809585499138533e-05 0.102965018622706 0.14792189932728766 0.08645803110979475</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G1" sigma-stand="0.9721203071508125" sigma-channel="0.6807368888715538" sigma-noise="0.2990159518136188" total="1.2238591188876753">
-        <stand>1.7901572418570208e-06 1.1194810396533245e-09 2.415347204356858e-05 2.6941296317650147e-09 3.0142073439580772e-21 0.8794741717498114 0.4141775853514343 2.4153472043536143e-06</stand>
-        <channel-parameters>0.08187205790184238 2.65828374831305e-05 8.607765640101877e-06 0.12984050908992548 0.021094984524456153 0.4277655838431489 0.5063721223874894</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G2" sigma-stand="0.8245825288449461" sigma-channel="0.8208729375740708" sigma-noise="0.34422809656423803" total="1.213367919875109">
-        <stand>2.4986586001365172e-06 9.556410406960386e-06 0.40356891312925686 2.2998342570098315e-05 7.46375151837238e-21 0.4144232149312835 0.5862535277975566 0.04035689131292568</stand>
-        <channel-parameters>0.08182807441522184 0.4246345599348023 0.07516265445595684 8.420777924773172e-06 0.10294738798189274 0.5922344778143113 0.3461687020628795</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G3" sigma-stand="0.7653002423280993" sigma-channel="0.761984029281414" sigma-noise="0.3302689828720116" total="1.1293279961263245">
-        <stand>4.988165632819309e-07 1.3498592646275533e-05 0.5699780889123239 3.248555102521995e-05 1.5788705135018498e-21 0.29270354977204877 0.4145905444676362 0.056997808891232384</stand>
-        <channel-parameters>0.0818235238901119 0.5982975257225794 0.10300509008007444 0.051169699750432826 0.05372598524247554 0.44704559988810116 7.686248635851428e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G4" sigma-stand="0.8248119368248087" sigma-channel="0.8207252999414414" sigma-noise="0.3000860077708409" total="1.201647353075145">
-        <stand>2.372888624691316e-06 9.55081123069234e-06 0.40333253666825625 2.2984867659704236e-05 1.1841528851263873e-21 0.4151264773316456 0.5862429802011752 0.04033325366682562</stand>
-        <channel-parameters>0.08181315400749889 0.42441184350631544 0.0750956828916337 3.809585499138533e-05 0.102965018622706 0.5922314099672765 0.3461098262615892</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G1" sigma-stand="0.9717604845867346" sigma-channel="0.6805127450949123" sigma-noise="0.2990159518136188" total="1.2234486401479479">
-        <stand>1.7901572418570208e-06 1.1194810396533245e-09 0.00011798205546316154 2.694129631766546e-09 1.5788705135018498e-21 0.8791390356721228 0.4140446609963321 1.1798205546319392e-05</stand>
-        <channel-parameters>0.08187205790184238 6.954270644572877e-05 8.607765640101877e-06 0.12984050908992548 0.021094984524456153 0.4276282986148352 0.5061867634699786</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G2" sigma-stand="0.8243470085804794" sigma-channel="0.8206435606903889" sigma-noise="0.34422809656423803" total="1.2130526891781839">
-        <stand>2.4986586001365172e-06 9.556410406960384e-06 0.40350193601989326 2.299834257009831e-05 2.870673660912454e-21 0.4142705760424824 0.5860767264266709 0.040350193601989326</stand>
-        <channel-parameters>0.08182807441522184 0.42453476604563206 0.07516265445595684 8.420777924773172e-06 0.10294738798189274 0.5920558727183953 0.3460527511092308</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G3" sigma-stand="0.7651978112171562" sigma-channel="0.7617210887224958" sigma-noise="0.3302689828720116" total="1.129081178810197">
-        <stand>4.988165632819309e-07 1.3498592646275533e-05 0.5700253934939293 3.248555102521995e-05 2.7271399778668317e-21 0.29258616239354546 0.4144186143374651 0.057002539349392936</stand>
-        <channel-parameters>0.0818235238901119 0.5981011670742519 0.10300509008007444 0.051169699750432826 0.05372598524247554 0.44686021069095994 7.578396134457635e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G4" sigma-stand="0.8245683651098573" sigma-channel="0.8204743924552568" sigma-noise="0.3000860077708409" total="1.2013087985504005">
-        <stand>2.372888624691316e-06 9.55081123069234e-06 0.4032654427598445 2.298486765970423e-05 1.1841528851263873e-21 0.415012443881028 0.5860276546726703 0.04032654427598445</stand>
-        <channel-parameters>0.08181315400749889 0.4243207590686922 0.0750956828916337 3.809585499138533e-05 0.102965018622706 0.5920138849040261 0.34599874553262505</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G1" sigma-stand="2.916001091711018" sigma-channel="1.994406234681287" sigma-noise="0.2990159518136188" total="3.5454377917592126">
-        <stand>1.7901572418570214e-06 1.1194810396546019e-09 6.968954479440283e-05 2.694129631761618e-09 1.0549725703853269e-20 2.6380873791717447 1.2423998316992002 6.968954479438914e-06</stand>
-        <channel-parameters>0.08187205790184236 0.0001227083814120076 8.607765640101877e-06 0.1298405090899255 0.02109498452445614 1.2831594663011323 1.5189310082449567</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G2" sigma-stand="2.4735120604322747" sigma-channel="2.424832848496093" sigma-noise="0.34422809656423803" total="3.4808862720166296">
-        <stand>2.4986586001365176e-06 9.55641040696039e-06 1.210639755477091 2.2998342570098325e-05 9.150272294158448e-21 1.2431170059050496 1.7585837820217844 0.12106397554770904</stand>
-        <channel-parameters>0.08182807441522184 1.2738038859152367 0.07516265445595684 8.420777924773172e-06 0.10294738798189271 1.7765248283470176 1.0383901552349895</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G3" sigma-stand="2.295798282038273" sigma-channel="2.2454164896479933" sigma-noise="0.3302689828720116" total="3.2282599902796423">
-        <stand>4.988165632819307e-07 1.3498592646275537e-05 1.7099815761222097 3.248555102521996e-05 7.750818884463627e-21 0.877993261937643 1.2435997032727377 0.17099815761222092</stand>
-        <channel-parameters>0.08182352389011191 1.7946962185194102 0.10300509008007444 0.05116969975043282 0.05372598524247551 1.340951410467162 0.00022950893406156793</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G4" sigma-stand="2.474192232529298" sigma-channel="2.4243758486984435" sigma-noise="0.3000860077708409" total="3.476963771930972">
-        <stand>2.3728886246913165e-06 9.550811230692339e-06 1.209930509283181 2.2984867659704236e-05 8.181419933600494e-21 1.245265398544319 1.7585136150750207 0.12099305092831801</stand>
-        <channel-parameters>0.08181315400749885 1.273144446081323 0.07509568289163368 3.809585499138533e-05 0.10296501862270598 1.7764767048385792 1.0382183980558033</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G1" sigma-stand="2.9156412691446474" sigma-channel="1.9941767429277346" sigma-noise="0.2990159518136188" total="3.5450127548165864">
-        <stand>1.7901572418570214e-06 1.1194810396545775e-09 0.00021179620546437594 2.6941296317608284e-09 7.212567573042541e-21 2.6377522430940568 1.2422669073440982 2.1179620546436232e-05</stand>
-        <channel-parameters>0.08187205790184236 0.0001656682503743896 8.607765640101877e-06 0.1298405090899255 0.02109498452445614 1.2830221810728197 1.5187456493274472</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G2" sigma-stand="2.4732765468919777" sigma-channel="2.4245999186111145" sigma-noise="0.34422809656423803" total="3.4805566545021454">
-        <stand>2.4986586001365176e-06 9.556410406960387e-06 1.2105727919703595 2.2998342570098315e-05 1.1195627277558573e-20 1.2429643670162482 1.7584069806508986 0.12105727919703595</stand>
-        <channel-parameters>0.08182807441522184 1.2737040920260658 0.07516265445595684 8.420777924773172e-06 0.10294738798189271 1.776346223251102 1.0382742042813409</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G3" sigma-stand="2.295695843698944" sigma-channel="2.245148832562567" sigma-noise="0.3302689828720116" total="3.2280009740055804">
-        <stand>4.988165632819307e-07 1.3498592646275533e-05 1.71002887109655 3.248555102521996e-05 8.504370720453146e-21 0.8778758745591398 1.2434277731425658 0.171002887109655</stand>
-        <channel-parameters>0.08182352389011191 1.7944998598710833 0.10300509008007444 0.05116969975043282 0.05372598524247551 1.340766021270021 0.00022843040904762797</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G4" sigma-stand="2.47394866754441" sigma-channel="2.424121054709286" sigma-noise="0.3000860077708409" total="3.476612792588422">
-        <stand>2.3728886246913165e-06 9.550811230692339e-06 1.209863429001122 2.2984867659704236e-05 8.504370720453146e-21 1.2451513650937016 1.7582982895465158 0.12098634290011213</stand>
-        <channel-parameters>0.08181315400749885 1.2730533616436996 0.07509568289163368 3.809585499138533e-05 0.10296501862270598 1.7762591797753293 1.0381073173268391</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G1" sigma-stand="5.831822270795303" sigma-channel="3.9796595026731403" sigma-noise="0.2990159518136188" total="7.066629415414376">
-        <stand>1.7901572418570203e-06 1.1194810396544927e-09 0.00021048114136921404 2.694129631760326e-09 4.306010491368681e-21 5.276007190304647 2.4847332012208505 2.1048114136918672e-05</stand>
-        <channel-parameters>0.08187205790184239 0.00026689669730514746 8.607765640101873e-06 0.12984050908992542 0.02109498452445616 2.5662502899881092 3.0377693370311594</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G2" sigma-stand="4.946906352280707" sigma-channel="4.842447468361109" sigma-noise="0.34422809656423803" total="6.931065785615973">
-        <stand>2.498658600136517e-06 9.556410406960386e-06 2.421246006242294 2.2998342570098315e-05 9.257922556442665e-21 2.4861576923656976 3.5170791633581255 0.24212460062422944</stand>
-        <channel-parameters>0.08182807441522183 2.547557874885887 0.07516265445595684 8.420777924773173e-06 0.10294738798189276 3.552960354146078 2.076722334993155</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G3" sigma-stand="4.591545353833934" sigma-channel="4.483073609666706" sigma-noise="0.3302689828720116" total="6.425676254453796">
-        <stand>4.988165632819311e-07 1.3498592646275537e-05 3.4199868159467304 3.248555102521995e-05 7.104917310758325e-21 1.7559278301860348 2.487113441480389 0.3419986815946729</stand>
-        <channel-parameters>0.08182352389011188 3.5892942577146583 0.10300509008007444 0.05116969975043283 0.053725985242475516 2.6818101263357534 0.0004584786056161545</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G4" sigma-stand="4.9482626706694735" sigma-channel="4.8415239288235234" sigma-noise="0.3000860077708409" total="6.929336838642757">
-        <stand>2.3728886246913165e-06 9.55081123069234e-06 2.4198274554267734 2.2984867659704225e-05 9.903824130147969e-21 2.490473780363329 3.5169195673857887 0.24198274554267732</stand>
-        <channel-parameters>0.08181315400749892 2.5462433499438344 0.07509568289163371 3.809585499138533e-05 0.10296501862270603 3.5528446471455344 2.0763812557471244</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G1" sigma-stand="5.8314624482241" sigma-channel="3.979429489689843" sigma-noise="0.2990159518136188" total="7.066202932827501">
-        <stand>1.7901572418570203e-06 1.1194810396542501e-09 0.0003524903591483437 2.6941296317613305e-09 8.827321507305798e-21 5.275672054226959 2.4846002768657476 3.5249035914831636e-05</stand>
-        <channel-parameters>0.08187205790184239 0.0003098565662676977 8.607765640101873e-06 0.12984050908992542 0.02109498452445616 2.5661130047597953 3.0375839781136476</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G2" sigma-stand="4.946670861439291" sigma-channel="4.842214196852883" sigma-noise="0.34422809656423803" total="6.9307347317640415">
-        <stand>2.498658600136517e-06 9.556410406960387e-06 2.421179088652606 2.2998342570098325e-05 8.827321507305798e-21 2.4860050534768963 3.5169023619872393 0.24211790886526055</stand>
-        <channel-parameters>0.08182807441522183 2.547458080996718 0.07516265445595684 8.420777924773173e-06 0.10294738798189276 3.5527817490501614 2.076606384039506</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G3" sigma-stand="4.591442891097022" sigma-channel="4.4828054972793465" sigma-noise="0.3302689828720116" total="6.425415982618605">
-        <stand>4.988165632819311e-07 1.3498592646275533e-05 3.420034078490789 3.248555102521995e-05 6.889616786189891e-21 1.7558104428075307 2.4869415113502176 0.3420034078490789</stand>
-        <channel-parameters>0.08182352389011188 3.5890978990663296 0.10300509008007444 0.05116969975043283 0.053725985242475516 2.6816247371386117 0.0004574000806022134</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G4" sigma-stand="4.948019128403511" sigma-channel="4.841268761144735" sigma-noise="0.3000860077708409" total="6.928984638801182">
-        <stand>2.3728886246913165e-06 9.550811230692339e-06 2.419760421141831 2.298486765970423e-05 9.042622031874231e-21 2.4903597469127114 3.5167042418572843 0.24197604211418308</stand>
-        <channel-parameters>0.08181315400749892 2.546152265506211 0.07509568289163371 3.809585499138533e-05 0.10296501862270603 3.5526271220822827 2.0762701750181605</channel-parameters>
+      <budget-entry position="S01" channel="G1" sigma-stand="0.00013977913261738014" sigma-channel="0.16896456839798993" sigma-noise="0.2990159518136188" total="0.34345244845703066">
+        <stand>7.651089236081011e-07 1.1693936518358548e-05 0.0 2.811679739267541e-05 8.435320757945492e-05 6.617696592320302e-05 8.435320757945492e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 5.842945824727662e-05 0.09872822020885953 0.07526546502955135 0.0711464162105711 6.714082783115929e-05 6.267541248491121e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S01" channel="G2" sigma-stand="0.00016699880928859712" sigma-channel="0.17366736532016938" sigma-noise="0.34422809656423803" total="0.3855559156984754">
+        <stand>1.989237158272112e-06 1.1248395884821644e-05 0.0 5.8485313686084405e-05 4.472841988970333e-08 0.0001560050733506219 4.472841988970333e-08 0.0</stand>
+        <channel-parameters>0.09188934965130245 8.061710895889562e-05 7.716497485555923e-05 0.10435110505495407 0.10405541987127213 3.3131101924667074e-08 7.22051269648644e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S01" channel="G3" sigma-stand="0.00014204246449538909" sigma-channel="0.21447755263233537" sigma-noise="0.3302689828720116" total="0.3937997483576278">
+        <stand>1.2204331998208919e-06 1.1681762448311986e-05 0.0 2.812998641841983e-05 8.442090945970157e-05 7.06613943035595e-05 8.442090945970157e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 6.596000190237207e-05 0.12536440549020283 0.08993419526490486 0.09481281892308588 7.024210728039019e-05 4.5616494353727616e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S01" channel="G4" sigma-stand="0.00017560196534746795" sigma-channel="0.20812935732344187" sigma-noise="0.3000860077708409" total="0.36519785360234575">
+        <stand>3.0742522461906894e-07 1.1262017542877031e-05 0.0 5.8458481695228865e-05 5.9100916286585214e-08 0.00016520206299117609 5.9100916286585214e-08 0.0</stand>
+        <channel-parameters>0.1110034608972144 7.623517214260516e-05 4.182594029996631e-05 0.12475472814859728 0.12422683009860205 4.397340394793368e-08 7.73027780390037e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G1" sigma-stand="7.189315645895508e-05" sigma-channel="0.1689645649448544" sigma-noise="0.2990159518136188" total="0.34345242583891333">
+        <stand>7.651089236081011e-07 3.737171925706814e-06 0.0 6.94397661547622e-05 3.5850583046888e-08 1.8226091347511984e-05 3.5850583046888e-08 0.0</stand>
+        <channel-parameters>0.08986127804837768 1.4217188308390753e-05 0.09872822020885953 0.07526546502955135 0.0711464162105711 2.853522578534457e-08 0.0001023770253393893</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G2" sigma-stand="0.00022985091303357093" sigma-channel="0.17366736981261108" sigma-noise="0.34422809656423803" total="0.38555595006861304">
+        <stand>1.989237158272112e-06 1.3093546323842984e-08 0.0 5.40778878022554e-10 0.00011939408060042542 0.00015594098890708358 0.00011939408060042542 0.0</stand>
+        <channel-parameters>0.09188934965130245 1.5576943685677542e-05 7.716497485555923e-05 0.10435110505495407 0.10405541987127213 8.843722768049804e-05 7.21754553169608e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G3" sigma-stand="2.7380033014285162e-05" sigma-channel="0.21447755587534667" sigma-noise="0.3302689828720116" total="0.3937997254585658">
+        <stand>1.2204331998208919e-06 1.9643740336243565e-05 0.0 1.3220057272865612e-05 2.3440658904515285e-08 1.3694130240491043e-05 2.3440658904515285e-08 0.0</stand>
+        <channel-parameters>0.11492060278129518 0.00011163530668098918 0.12536440549020283 0.08993419526490486 0.09481281892308588 1.9503714044681847e-08 1.7152382943991168e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G4" sigma-stand="0.00023625225764113626" sigma-channel="0.2081293625947169" sigma-noise="0.3000860077708409" total="0.36519789080586645">
+        <stand>3.0742522461906894e-07 1.6098795074001229e-09 0.0 3.847629606663021e-08 0.00011940238353509269 0.0001652306716669919 0.00011940238353509269 0.0</stand>
+        <channel-parameters>0.1110034608972144 1.0554119904805217e-05 4.182594029996631e-05 0.12475472814859728 0.12422683009860205 8.884006498434791e-05 7.731617233742875e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G1" sigma-stand="0.00016029153057186892" sigma-channel="0.16896456839751986" sigma-noise="0.2990159518136188" total="0.34345245741752867">
+        <stand>7.651089236081011e-07 1.168717605305595e-05 0.0 2.8151907454467935e-05 8.435320757945492e-05 0.000102629148618227 8.435320757945492e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 5.8391893290642476e-05 0.09872822020885953 0.07526546502955135 0.0711464162105711 6.714082783115929e-05 6.270914496160255e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G2" sigma-stand="0.0001668653137140423" sigma-channel="0.17366735361420543" sigma-noise="0.34422809656423803" total="0.38555591036791637">
+        <stand>1.989237158272112e-06 1.1266148388544821e-05 0.0 5.8442590723725524e-05 4.4728419889688706e-08 0.00015587690446354526 4.4728419889688706e-08 0.0</stand>
+        <channel-parameters>0.09188934965130245 4.941450804382894e-05 7.716497485555923e-05 0.10435110505495407 0.10405541987127213 3.313110192465624e-08 7.214580589241889e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G3" sigma-stand="0.00015746611117225382" sigma-channel="0.21447755263677493" sigma-noise="0.3302689828720116" total="0.3937997542253548">
+        <stand>1.2204331998208919e-06 1.168618273238343e-05 0.0 2.8107029944280522e-05 8.442090945970157e-05 9.804965478454158e-05 8.442090945970157e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 6.598535964953151e-05 0.12536440549020283 0.08993419526490486 0.09481281892308588 7.024210728039019e-05 4.560069181570965e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G4" sigma-stand="0.00017566163545610207" sigma-channel="0.20812935065488833" sigma-noise="0.3000860077708409" total="0.3651978498305772">
+        <stand>3.0742522461906894e-07 1.125409244287002e-05 0.0 5.847755414577272e-05 5.910091628657059e-08 0.00016525928034280768 5.910091628657059e-08 0.0</stand>
+        <channel-parameters>0.1110034608972144 5.506194384925459e-05 4.182594029996631e-05 0.12475472814859728 0.12422683009860205 4.39734039479228e-08 7.732955338279046e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G1" sigma-stand="2.98687065013299e-05" sigma-channel="0.16896456605093566" sigma-noise="0.2990159518136188" total="0.3434524201573269">
+        <stand>7.651089236081011e-07 1.9643940645707683e-05 0.0 1.3171061307618856e-05 3.585058304689833e-08 1.8226091347512004e-05 3.585058304689833e-08 0.0</stand>
+        <channel-parameters>0.08986127804837768 0.00010260416322952836 0.09872822020885953 0.07526546502955135 0.0711464162105711 2.853522578535279e-08 2.3007532107124433e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G2" sigma-stand="0.00022985091677887642" sigma-channel="0.17366736981699646" sigma-noise="0.34422809656423803" total="0.38555595007059057">
+        <stand>1.989237158272112e-06 4.658957399335336e-09 0.0 4.326374123689449e-08 0.00011939408060042542 0.00015594098890708358 0.00011939408060042542 0.0</stand>
+        <channel-parameters>0.09188934965130245 1.5625657229389127e-05 7.716497485555923e-05 0.10435110505495407 0.10405541987127213 8.843722768049804e-05 7.217547754032248e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G3" sigma-stand="7.090257074963932e-05" sigma-channel="0.21447753988637114" sigma-noise="0.3302689828720116" total="0.39379972218146314">
+        <stand>1.2204331998208919e-06 3.7242048444518523e-06 0.0 6.945707363556597e-05 2.3440658904525624e-08 1.3694130240491062e-05 2.3440658904525624e-08 0.0</stand>
+        <channel-parameters>0.11492060278129518 2.0310054870914416e-05 0.12536440549020283 0.08993419526490486 0.09481281892308588 1.950371404469045e-08 7.406480322544612e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G4" sigma-stand="0.0002362522554917557" sigma-channel="0.20812936259801768" sigma-noise="0.3000860077708409" total="0.36519789080774623">
+        <stand>3.0742522461906894e-07 9.534979514411194e-09 0.0 1.9403845522765147e-08 0.00011940238353509269 0.0001652306716669919 0.00011940238353509269 0.0</stand>
+        <channel-parameters>0.1110034608972144 1.0619108388545348e-05 4.182594029996631e-05 0.12475472814859728 0.12422683009860205 8.884006498434791e-05 7.731615908436542e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G1" sigma-stand="0.0001397791326173801" sigma-channel="0.16896457595416656" sigma-noise="0.2990159518136188" total="0.3434524521743608">
+        <stand>7.651089236081007e-07 1.1693936518358548e-05 0.0 2.8116797392675408e-05 8.435320757945492e-05 6.617696592320302e-05 8.435320757945491e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 7.724929702948496e-05 0.09872822020885953 0.07526546502955135 0.07114641621057109 6.714082783115928e-05 6.267541248491121e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G2" sigma-stand="0.00016699880928859717" sigma-channel="0.17366735868926567" sigma-noise="0.34422809656423803" total="0.38555591271169315">
+        <stand>1.9892371582721126e-06 1.1248395884821644e-05 0.0 5.848531368608441e-05 4.472841988970333e-08 0.00015600507335062196 4.472841988970299e-08 0.0</stand>
+        <channel-parameters>0.09188934965130245 6.477634710475941e-05 7.716497485557685e-05 0.10435110505495407 0.10405541987127213 3.313110192466682e-08 7.220512696486441e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G3" sigma-stand="0.00014204246449538906" sigma-channel="0.21447755648925" sigma-noise="0.3302689828720116" total="0.3937997504582427">
+        <stand>1.2204331998208914e-06 1.168176244831199e-05 0.0 2.8129986418419827e-05 8.442090945970157e-05 7.066139430355948e-05 8.442090945970154e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 7.749300032550773e-05 0.12536440549020283 0.08993419526490484 0.09481281892308589 7.024210728039016e-05 4.561649435372762e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G4" sigma-stand="0.000175601965347468" sigma-channel="0.20812935003224514" sigma-noise="0.3000860077708409" total="0.3651978494470309">
+        <stand>3.0742522461906873e-07 1.126201754287703e-05 0.0 5.845848169522887e-05 5.9100916286585214e-08 0.00016520206299117614 5.910091628658782e-08 0.0</stand>
+        <channel-parameters>0.1110034608972144 5.26951359613984e-05 4.182594029994493e-05 0.12475472814859728 0.12422683009860205 4.397340394793562e-08 7.730277803900372e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G1" sigma-stand="2.98687065013299e-05" sigma-channel="0.16896457852743857" sigma-noise="0.2990159518136188" total="0.343452426295257">
+        <stand>7.651089236081007e-07 1.9643940645707683e-05 0.0 1.3171061307618856e-05 3.5850583046888e-08 1.8226091347512e-05 3.5850583046894004e-08 0.0</stand>
+        <channel-parameters>0.08986127804837768 0.00012142400201173668 0.09872822020885953 0.07526546502955135 0.07114641621057109 2.8535225785349347e-08 2.3007532107124433e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G2" sigma-stand="0.00022985091677887642" sigma-channel="0.17366736911417333" sigma-noise="0.34422809656423803" total="0.3855559497540154">
+        <stand>1.9892371582721126e-06 4.658957399334603e-09 0.0 4.326374123691368e-08 0.00011939408060042542 0.00015594098890708358 0.00011939408060042542 0.0</stand>
+        <channel-parameters>0.09188934965130245 2.151046247470738e-07 7.716497485557685e-05 0.10435110505495407 0.10405541987127213 8.843722768049804e-05 7.217547754032248e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G3" sigma-stand="7.090257074963932e-05" sigma-channel="0.21447754128857324" sigma-noise="0.3302689828720116" total="0.39379972294515303">
+        <stand>1.2204331998208914e-06 3.7242048444518523e-06 0.0 6.945707363556597e-05 2.3440658904494618e-08 1.3694130240491057e-05 2.3440658904521505e-08 0.0</stand>
+        <channel-parameters>0.11492060278129518 3.184305329405005e-05 0.12536440549020283 0.08993419526490484 0.09481281892308589 1.9503714044687022e-08 7.406480322544612e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G4" sigma-stand="0.0002362522554917557" sigma-channel="0.20812936272818888" sigma-noise="0.3000860077708409" total="0.3651978908819319">
+        <stand>3.0742522461906873e-07 9.534979514411927e-09 0.0 1.9403845522784347e-08 0.00011940238353509269 0.0001652306716669919 0.00011940238353509269 0.0</stand>
+        <channel-parameters>0.1110034608972144 1.2920927792661403e-05 4.182594029994493e-05 0.12475472814859728 0.12422683009860205 8.884006498434791e-05 7.731615908436542e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G1" sigma-stand="0.00016029153057186892" sigma-channel="0.16896457594951236" sigma-noise="0.2990159518136188" total="0.34345246113280026">
+        <stand>7.651089236081007e-07 1.1687176053055946e-05 0.0 2.8151907454467928e-05 8.435320757945492e-05 0.00010262914861822701 8.435320757945495e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 7.721173207285082e-05 0.09872822020885953 0.07526546502955135 0.07114641621057109 6.71408278311593e-05 6.270914496160252e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G2" sigma-stand="0.0001668653137140423" sigma-channel="0.17366735884390627" sigma-noise="0.34422809656423803" total="0.3855559127235496">
+        <stand>1.9892371582721126e-06 1.1266148388544825e-05 0.0 5.8442590723725524e-05 4.4728419889717955e-08 0.00015587690446354526 4.4728419889718306e-08 0.0</stand>
+        <channel-parameters>0.09188934965130245 6.525526989796515e-05 7.716497485557685e-05 0.10435110505495407 0.10405541987127213 3.3131101924678164e-08 7.214580589241889e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G3" sigma-stand="0.00015746611117225384" sigma-channel="0.2144775564950531" sigma-noise="0.3302689828720116" total="0.39379975632671227">
+        <stand>1.2204331998208914e-06 1.168618273238343e-05 0.0 2.810702994428054e-05 8.442090945970157e-05 9.80496547845416e-05 8.442090945970158e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 7.751835807266711e-05 0.12536440549020283 0.08993419526490484 0.09481281892308589 7.02421072803902e-05 4.560069181570966e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G4" sigma-stand="0.00017566163545610202" sigma-channel="0.20812935821377787" sigma-noise="0.3000860077708409" total="0.36519785413845246">
+        <stand>3.0742522461906873e-07 1.1254092442870022e-05 0.0 5.8477554145772715e-05 5.910091628659983e-08 0.00016525928034280765 5.910091628659723e-08 0.0</stand>
+        <channel-parameters>0.1110034608972144 7.860198003046135e-05 4.182594029994493e-05 0.12475472814859728 0.12422683009860205 4.397340394794262e-08 7.732955338279044e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G1" sigma-stand="7.189315645895508e-05" sigma-channel="0.1689645675765207" sigma-noise="0.2990159518136188" total="0.34345242713358565">
+        <stand>7.651089236081007e-07 3.737171925706814e-06 0.0 6.94397661547622e-05 3.585058304687768e-08 1.822609134751202e-05 3.585058304685101e-08 0.0</stand>
+        <channel-parameters>0.08986127804837768 3.303702709059908e-05 0.09872822020885953 0.07526546502955135 0.07114641621057109 2.853522578531513e-08 0.0001023770253393893</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G2" sigma-stand="0.00022985091303357093" sigma-channel="0.17366736911423128" sigma-noise="0.34422809656423803" total="0.38555594975403923">
+        <stand>1.9892371582721126e-06 1.3093546323847765e-08 0.0 5.407788780320013e-10 0.00011939408060042542 0.00015594098890708358 0.00011939408060042542 0.0</stand>
+        <channel-parameters>0.09188934965130245 2.638181684586883e-07 7.716497485557685e-05 0.10435110505495407 0.10405541987127213 8.843722768049804e-05 7.21754553169608e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G3" sigma-stand="2.738003301428518e-05" sigma-channel="0.21447756218833738" sigma-noise="0.3302689828720116" total="0.3937997288968486">
+        <stand>1.2204331998208914e-06 1.9643740336243565e-05 0.0 1.3220057272865612e-05 2.344065890448428e-08 1.3694130240491077e-05 2.3440658904478048e-08 0.0</stand>
+        <channel-parameters>0.11492060278129518 0.00012316830510412482 0.12536440549020283 0.08993419526490484 0.09481281892308589 1.9503714044650864e-08 1.7152382943991168e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G4" sigma-stand="0.00023625225764113626" sigma-channel="0.2081293627322385" sigma-noise="0.3000860077708409" total="0.36519789088424115">
+        <stand>3.0742522461906873e-07 1.6098795074049058e-09 0.0 3.8476296066639664e-08 0.00011940238353509269 0.0001652306716669919 0.00011940238353509269 0.0</stand>
+        <channel-parameters>0.1110034608972144 1.2985916276401563e-05 4.182594029994493e-05 0.12475472814859728 0.12422683009860205 8.884006498434791e-05 7.731617233742875e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G1" sigma-stand="5.411178551577432e-05" sigma-channel="0.16896590013338586" sigma-noise="0.2990159518136188" total="0.3434530794373156">
+        <stand>1.3186212108923668e-06 1.9641736192799624e-05 0.0 1.3212087875223348e-05 3.5850583046888e-08 4.509764752229359e-05 1.8226091347511997e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 0.00012348171961640818 0.09866990986495477 0.07526467902244809 0.07123122339596209 1.4507034128437018e-05 2.1204067342029277e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G2" sigma-stand="0.0001969019644060387" sigma-channel="0.17366737943847757" sigma-noise="0.34422809656423803" total="0.3855559361696434">
+        <stand>3.848291369724828e-07 1.5296474410763365e-10 0.0 4.628983843075477e-08 0.00011939408060042542 1.4060399958026777e-05 0.00015594098890708358 0.0</stand>
+        <channel-parameters>0.09188934965130245 6.423662947688847e-06 5.3858116034877e-05 0.10435113374694678 0.10405540663487815 0.00011550814471993706 5.525734518763391e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G3" sigma-stand="0.000228338421114375" sigma-channel="0.21447436194715097" sigma-noise="0.3302689828720116" total="0.39379805118662686">
+        <stand>1.5676717442356598e-06 3.7394261499758883e-06 0.0 6.94468514373829e-05 2.3440658904515285e-08 0.0002170520645543435 1.369413024049104e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 2.1738033273211796e-05 0.12546157685061962 0.08982923196135863 0.09477659439401931 1.1394150710060444e-05 7.321961873905166e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G4" sigma-stand="0.00020389198309277054" sigma-channel="0.20812937382477265" sigma-noise="0.3000860077708409" total="0.3651978777053255">
+        <stand>2.9909658049777397e-06 1.0883407287583089e-08 0.0 5.691434577570013e-09 0.00011940238353509269 2.2114901827591716e-06 0.0001652306716669919 0.0</stand>
+        <channel-parameters>0.1110034608972144 2.344479678930814e-05 8.640565582946837e-05 0.12475470165193907 0.12422683317939148 0.00012293811206866558 5.5875867826142595e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G1" sigma-stand="0.00017082781127086626" sigma-channel="0.16896589082566038" sigma-noise="0.2990159518136188" total="0.34345311307899723">
+        <stand>1.3186212108923668e-06 1.1687031903284808e-05 0.0 2.810018082892204e-05 8.440305727071502e-05 0.0001294508551017485 6.612711623194293e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 7.928089788330806e-05 0.09866990986495477 0.07526467902244809 0.07123122339596209 5.263379370272228e-05 6.0882248963492594e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G2" sigma-stand="0.00016746912304987374" sigma-channel="0.17366738040250573" sigma-noise="0.34422809656423803" total="0.3855559226960652">
+        <stand>3.848291369724828e-07 1.1263467411205271e-05 0.0 5.84490427316084e-05 6.408444353832595e-08 1.4105128377916473e-05 0.0001558962604871939 0.0</stand>
+        <channel-parameters>0.09188934965130245 5.8627042609608285e-05 5.3858116034877e-05 0.10435113374694678 0.10405540663487815 0.0001154750136180124 2.7214830585799597e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G3" sigma-stand="0.00018778686280444338" sigma-channel="0.21447437883328013" sigma-noise="0.3302689828720116" total="0.3937980389579668">
+        <stand>1.5676717442356598e-06 1.1695239110924351e-05 0.0 2.8128824916164198e-05 8.435552454405053e-05 0.00013263115509464196 9.81150397001926e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 6.73779718497551e-05 0.12546157685061962 0.08982923196135863 0.09477659439401931 8.163625799045062e-05 4.4749250943263776e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G4" sigma-stand="0.000175608545568348" sigma-channel="0.20812936925369513" sigma-noise="0.3000860077708409" total="0.3651978604046626">
+        <stand>2.9909658049777397e-06 1.1266240982939848e-05 0.0 5.844831761507193e-05 2.860867581577954e-08 2.1523892664725937e-06 0.0001651715707507053 0.0</stand>
+        <channel-parameters>0.1110034608972144 4.218803188650371e-05 8.640565582946837e-05 0.12475470165193907 0.12422683317939148 0.00012289413866471764 1.2889121183439511e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G1" sigma-stand="0.0002255724962317377" sigma-channel="0.16896588722026823" sigma-noise="0.2990159518136188" total="0.3434531428973796">
+        <stand>1.3186212108923668e-06 3.7255671484673943e-06 0.0 6.944755959485998e-05 3.585058304689834e-08 0.00021380406268120346 1.8226091347511987e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 3.5042511193573793e-05 0.09866990986495477 0.07526467902244809 0.07123122339596209 1.450703412843701e-05 0.0001005266981082646</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G2" sigma-stand="0.00019690836819610252" sigma-channel="0.17366737943746643" sigma-noise="0.34422809656423803" total="0.38555593617245837">
+        <stand>3.848291369724828e-07 1.2237584299966524e-08 0.0 1.6470891837631246e-08 0.00011939408060042542 1.4149856797806168e-05 0.00015594098890708358 0.0</stand>
+        <channel-parameters>0.09188934965130245 6.3538688358191274e-06 5.3858116034877e-05 0.10435113374694678 0.10405540663487815 0.00011550814471993706 5.526223659890785e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G3" sigma-stand="5.5439654425688644e-05" sigma-channel="0.21447437872806072" sigma-noise="0.3302689828720116" total="0.39379799802900983">
+        <stand>1.5676717442356598e-06 1.9646631787801367e-05 0.0 1.316624513091521e-05 2.3440658904504955e-08 4.821024563494037e-05 1.369413024049105e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 0.00011299255267913896 0.12546157685061962 0.08982923196135863 0.09477659439401931 1.1394150710060454e-05 1.6263080609457934e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G4" sigma-stand="0.00020389073777978052" sigma-channel="0.20812937382805102" sigma-noise="0.3000860077708409" total="0.36519787770649864">
+        <stand>2.9909658049777397e-06 5.488572845058291e-09 0.0 3.370917628014143e-08 0.00011940238353509269 2.093288350186016e-06 0.0001652306716669919 0.0</stand>
+        <channel-parameters>0.1110034608972144 2.3476255429544195e-05 8.640565582946837e-05 0.12475470165193907 0.12422683317939148 0.00012293811206866558 5.587487072472276e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G1" sigma-stand="0.00018797253689790277" sigma-channel="0.16896590232501016" sigma-noise="0.2990159518136188" total="0.34345312769166025">
+        <stand>1.3186212108923668e-06 1.1680271437982209e-05 0.0 2.813529089071458e-05 8.440305727071502e-05 0.00012945085510174853 0.00010257929892696694 0.0</stand>
+        <channel-parameters>0.08986127804837768 7.924333292667393e-05 0.09866990986495477 0.07526467902244809 0.07123122339596209 8.164786195959632e-05 6.084851648680127e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G2" sigma-stand="0.0001675619731639162" sigma-channel="0.17366738523009922" sigma-noise="0.34422809656423803" total="0.38555592491091734">
+        <stand>3.848291369724828e-07 1.1251076862161195e-05 0.0 5.8478861678201534e-05 6.408444353834059e-08 1.4105128377916473e-05 0.0001559857173269733 0.0</stand>
+        <channel-parameters>0.09188934965130245 7.140457439311628e-05 5.3858116034877e-05 0.10435113374694678 0.10405540663487815 0.00011554127582186173 3.210624185971956e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G3" sigma-stand="0.0001750451677612131" sigma-channel="0.21447437135866423" sigma-noise="0.3302689828720116" total="0.39379802901718297">
+        <stand>1.5676717442356598e-06 1.169081882685291e-05 0.0 2.8151781390303507e-05 8.435552454405053e-05 0.00013263115509464193 7.072677921921053e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 6.735261410259568e-05 0.12546157685061962 0.08982923196135863 0.09477659439401931 5.884795657032973e-05 4.4733448405245816e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G4" sigma-stand="0.00017573178748008365" sigma-channel="0.20812938410556994" sigma-noise="0.3000860077708409" total="0.3651978689281554">
+        <stand>2.9909658049777397e-06 1.1249869002807205e-05 0.0 5.8487718225929655e-05 2.8608675815764922e-08 2.1523892664725937e-06 0.00016528977258327846 0.0</stand>
+        <channel-parameters>0.1110034608972144 8.910908410535605e-05 8.640565582946837e-05 0.12475470165193907 0.12422683317939148 0.0001229820854726135 1.3886222603286674e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G1" sigma-stand="0.00022557249623173767" sigma-channel="0.16896588436524668" sigma-noise="0.2990159518136188" total="0.3434531414928176">
+        <stand>1.318621210892367e-06 3.7255671484673943e-06 0.0 6.944755959485995e-05 3.5850583046877666e-08 0.00021380406268120344 1.822609134751198e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 1.6222672411365474e-05 0.09866990986495477 0.07526467902244809 0.07123122339596209 1.4507034128437008e-05 0.00010052669810826459</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G2" sigma-stand="0.00019690836819610252" sigma-channel="0.17366737958035305" sigma-noise="0.34422809656423803" total="0.3855559362368193">
+        <stand>3.848291369724827e-07 1.223758429996717e-08 0.0 1.6470891837619216e-08 0.00011939408060042542 1.4149856797806182e-05 0.00015594098890708358 0.0</stand>
+        <channel-parameters>0.09188934965130245 9.48689301831708e-06 5.3858116034894595e-05 0.10435113374694678 0.10405540663487815 0.00011550814471993706 5.5262236598907825e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G3" sigma-stand="5.543965442568868e-05" sigma-channel="0.21447438511412856" sigma-noise="0.3302689828720116" total="0.39379800150705685">
+        <stand>1.5676717442356596e-06 1.9646631787801367e-05 0.0 1.3166245130915218e-05 2.344065890450495e-08 4.82102456349404e-05 1.3694130240491053e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 0.0001245255511022746 0.12546157685061962 0.08982923196135863 0.09477659439401931 1.1394150710060456e-05 1.626308060945794e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G4" sigma-stand="0.00020389073777978052" sigma-channel="0.2081293725040416" sigma-noise="0.3000860077708409" total="0.3651978769519344">
+        <stand>2.9909658049777397e-06 5.488572845058937e-09 0.0 3.370917628015346e-08 0.00011940238353509269 2.0932883501859985e-06 0.0001652306716669919 0.0</stand>
+        <channel-parameters>0.1110034608972144 6.37807516625616e-08 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 0.00012293811206866558 5.587487072472275e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G1" sigma-stand="0.0001708278112708663" sigma-channel="0.16896588304325783" sigma-noise="0.2990159518136188" total="0.3434531092503508">
+        <stand>1.318621210892367e-06 1.1687031903284812e-05 0.0 2.8100180828922063e-05 8.440305727071501e-05 0.0001294508551017485 6.612711623194296e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 6.046105910109972e-05 0.09866990986495477 0.07526467902244809 0.07123122339596209 5.26337937027223e-05 6.0882248963492594e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G2" sigma-stand="0.00016746912304987374" sigma-channel="0.17366738647251076" sigma-noise="0.34422809656423803" total="0.38555592543020006">
+        <stand>3.848291369724827e-07 1.1263467411205271e-05 0.0 5.84490427316084e-05 6.408444353831135e-08 1.4105128377916473e-05 0.0001558962604871939 0.0</stand>
+        <channel-parameters>0.09188934965130245 7.446780446374451e-05 5.3858116034894595e-05 0.10435113374694678 0.10405540663487815 0.0001154750136180124 2.721483058580087e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G3" sigma-stand="0.0001877868628044434" sigma-channel="0.21447438276650083" sigma-noise="0.3302689828720116" total="0.3937980411001183">
+        <stand>1.5676717442356596e-06 1.169523911092435e-05 0.0 2.8128824916164198e-05 8.435552454405056e-05 0.00013263115509464196 9.811503970019264e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 7.891097027289072e-05 0.12546157685061962 0.08982923196135863 0.09477659439401931 8.163625799045065e-05 4.474925094326379e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G4" sigma-stand="0.000175608545568348" sigma-channel="0.20812937535650722" sigma-noise="0.3000860077708409" total="0.3651978638827072">
+        <stand>2.9909658049777397e-06 1.1266240982939848e-05 0.0 5.844831761507193e-05 2.8608675815794158e-08 2.152389266472591e-06 0.0001651715707507053 0.0</stand>
+        <channel-parameters>0.1110034608972144 6.572806806771049e-05 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 0.00012289413866471764 1.2889121183436763e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G1" sigma-stand="5.4111785515774284e-05" sigma-channel="0.16896588742778687" sigma-noise="0.2990159518136188" total="0.3434530731866426">
+        <stand>1.318621210892367e-06 1.9641736192799624e-05 0.0 1.3212087875223338e-05 3.585058304686733e-08 4.509764752229356e-05 1.822609134751197e-05 0.0</stand>
+        <channel-parameters>0.08986127804837768 0.00010466188083419987 0.09866990986495477 0.07526467902244809 0.07123122339596209 1.4507034128436998e-05 2.1204067342029264e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G2" sigma-stand="0.0001969019644060387" sigma-channel="0.17366737957499803" sigma-noise="0.34422809656423803" total="0.38555593623113676">
+        <stand>3.848291369724827e-07 1.5296474411103784e-10 0.0 4.6289838430752485e-08 0.00011939408060042542 1.4060399958026761e-05 0.00015594098890708358 0.0</stand>
+        <channel-parameters>0.09188934965130245 9.417098906447377e-06 5.3858116034894595e-05 0.10435113374694678 0.10405540663487815 0.00011550814471993706 5.525734518763394e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G3" sigma-stand="0.00022833842111437503" sigma-channel="0.214474363426161" sigma-noise="0.3302689828720116" total="0.3937980519921406">
+        <stand>1.5676717442356596e-06 3.7394261499758883e-06 0.0 6.944685143738293e-05 2.3440658904515278e-08 0.00021705206455434353 1.3694130240491063e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 3.327103169634741e-05 0.12546157685061962 0.08982923196135863 0.09477659439401931 1.1394150710060466e-05 7.321961873905167e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G4" sigma-stand="0.00020389198309277054" sigma-channel="0.20812937250432129" sigma-noise="0.3000860077708409" total="0.3651978769527891">
+        <stand>2.9909658049777397e-06 1.0883407287586492e-08 0.0 5.691434577567734e-09 0.00011940238353509269 2.2114901827591834e-06 0.0001652306716669919 0.0</stand>
+        <channel-parameters>0.1110034608972144 9.523939189863163e-08 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 0.00012293811206866558 5.587586782614261e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G1" sigma-stand="0.00018797253689790275" sigma-channel="0.1689658945467922" sigma-noise="0.2990159518136188" total="0.3434531238650723">
+        <stand>1.318621210892367e-06 1.1680271437982212e-05 0.0 2.813529089071456e-05 8.440305727071501e-05 0.0001294508551017485 0.00010257929892696691 0.0</stand>
+        <channel-parameters>0.08986127804837768 6.042349414446561e-05 0.09866990986495477 0.07526467902244809 0.07123122339596209 8.16478619595963e-05 6.0848516486801255e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G2" sigma-stand="0.0001675619731639162" sigma-channel="0.17366737943950128" sigma-noise="0.34422809656423803" total="0.38555592230263686">
+        <stand>3.848291369724827e-07 1.1251076862161195e-05 0.0 5.8478861678201534e-05 6.408444353829673e-08 1.4105128377916473e-05 0.0001559857173269733 0.0</stand>
+        <channel-parameters>0.09188934965130245 5.556381253898005e-05 5.3858116034894595e-05 0.10435113374694678 0.10405540663487815 0.00011554127582186173 3.210624185969121e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G3" sigma-stand="0.00017504516776121313" sigma-channel="0.2144743752905215" sigma-noise="0.3302689828720116" total="0.3937980311585919">
+        <stand>1.5676717442356596e-06 1.1690818826852905e-05 0.0 2.8151781390303507e-05 8.435552454405056e-05 0.000132631155094642 7.07267792192105e-05 0.0</stand>
+        <channel-parameters>0.11492060278129518 7.888561252573127e-05 0.12546157685061962 0.08982923196135863 0.09477659439401931 5.884795657032972e-05 4.473344840524583e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G4" sigma-stand="0.00017573178748008365" sigma-channel="0.2081293753582974" sigma-noise="0.3000860077708409" total="0.3651978639430102">
+        <stand>2.9909658049777397e-06 1.1249869002807205e-05 0.0 5.8487718225929655e-05 2.8608675815808776e-08 2.152389266472591e-06 0.00016528977258327846 0.0</stand>
+        <channel-parameters>0.1110034608972144 6.556904792414928e-05 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 0.0001229820854726135 1.3886222603316793e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G1" sigma-stand="0.00020841705427942378" sigma-channel="0.1718775000339887" sigma-noise="0.2990159518136188" total="0.34489485049012647">
+        <stand>2.5459939940672213e-06 7.953118905131169e-06 0.0 4.1341773929390615e-05 8.435320757945492e-05 0.00012948670568479538 0.0001333286221300701 0.0</stand>
+        <channel-parameters>0.08986127804837768 4.408069241358582e-05 4.1935261258566265e-05 0.10650489030023014 0.100615692259202 0.00010612274648795966 3.968718350978033e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G2" sigma-stand="0.0001403297523410963" sigma-channel="0.17062176215760166" sigma-noise="0.34422809656423803" total="0.38419368537033893">
+        <stand>2.7249562998547042e-06 1.6543159146229663e-05 0.0 3.976664650167427e-05 4.472841988970333e-08 0.00013349920897834188 2.812635468053671e-06 0.0</stand>
+        <channel-parameters>0.09188934965130245 9.287263252277134e-05 0.14376408249414843 1.6917263935519603e-05 9.483357585581715e-05 2.083366964422358e-06 6.178814080286497e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G3" sigma-stand="0.0002115771808268975" sigma-channel="0.2175657802698671" sigma-noise="0.3302689828720116" total="0.3954902205575413">
+        <stand>1.9232941231933906e-06 7.956849553701249e-06 0.0 4.12987347311809e-05 8.442090945970157e-05 0.00013260771443573743 0.00013520581185468128 0.0</stand>
+        <channel-parameters>0.11492060278129518 4.398670833584869e-05 3.483618036572507e-05 0.12716185947983633 0.13400734561981545 0.00011249749857009353 2.846584599658599e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G4" sigma-stand="0.00012672942735807461" sigma-channel="0.20687015556299237" sigma-noise="0.3000860077708409" total="0.36448167221802197">
+        <stand>1.425233159052797e-06 1.6535569447774494e-05 0.0 3.9814803382548836e-05 5.9100916286585214e-08 0.00011724999426862006 2.1262835998166137e-05 0.0</stand>
+        <channel-parameters>0.1110034608972144 0.0001025996723423213 0.1745665195261016 9.164125898342855e-05 3.172427924989189e-05 1.582038545548324e-05 5.486814050777173e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G1" sigma-stand="0.00020843288260961139" sigma-channel="0.17187750003838015" sigma-noise="0.2990159518136188" total="0.34489485050188023">
+        <stand>2.5459939940672213e-06 7.948418742965488e-06 0.0 4.131736392553949e-05 8.440305727071501e-05 0.0001294508551017485 0.00013336447271311701 0.0</stand>
+        <channel-parameters>0.08986127804837768 4.405457566273744e-05 4.1935261258566265e-05 0.10650489030023014 0.100615692259202 0.000106151281713745 3.965887848946976e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G2" sigma-stand="0.00013038339278982402" sigma-channel="0.1706217750618173" sigma-noise="0.34422809656423803" total="0.3841936875969111">
+        <stand>2.7249562998547042e-06 1.653289954198948e-05 0.0 3.981992912686594e-05 6.408444353832595e-08 1.410512837791647e-05 0.0001222067160684791 0.0</stand>
+        <channel-parameters>0.09188934965130245 9.281337869498067e-05 0.14376408249414843 1.6917263935519603e-05 9.483357585581715e-05 9.05205946449204e-05 6.528361021274932e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G3" sigma-stand="0.00021159006806113144" sigma-channel="0.2175657809728575" sigma-noise="0.3302689828720116" total="0.3954902209511626">
+        <stand>1.9232941231933906e-06 7.956521011107348e-06 0.0 4.1346379007183954e-05 8.435552454405056e-05 0.00013263115509464196 0.00013522925251358578 0.0</stand>
+        <channel-parameters>0.11492060278129518 4.7303177272152264e-05 3.483618036572507e-05 0.12716185947983633 0.13400734561981545 0.0001125170022841382 2.8443787072516596e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G4" sigma-stand="0.00010722767096477468" sigma-channel="0.20687016056286964" sigma-noise="0.3000860077708409" total="0.36448166879682997">
+        <stand>1.425233159052797e-06 1.653269443548485e-05 0.0 3.982973458249227e-05 2.8608675815779536e-08 2.152389266472595e-06 9.813954753692655e-05 0.0</stand>
+        <channel-parameters>0.1110034608972144 0.00010258290742056926 0.1745665195261016 9.164125898342855e-05 3.172427924989189e-05 7.301967952886468e-05 1.0072353941926076e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G1" sigma-stand="0.00020836815358754593" sigma-channel="0.17187750009352715" sigma-noise="0.2990159518136188" total="0.3448948504902505">
+        <stand>2.5459939940672213e-06 7.96305013920106e-06 0.0 4.131787354069269e-05 8.435320757945494e-05 0.00012941500451870165 0.0001333286221300701 0.0</stand>
+        <channel-parameters>0.08986127804837768 4.4358516009248566e-05 4.1935261258566265e-05 0.10650489030023014 0.100615692259202 0.00010612274648795966 3.9635447256455e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G2" sigma-stand="0.00011384533311169134" sigma-channel="0.17062175789091244" sigma-noise="0.34422809656423803" total="0.3841936747146983">
+        <stand>2.7249562998547042e-06 1.6531074526673808e-05 0.0 3.9829407231942674e-05 4.4728419889703324e-08 0.00010528895222250897 2.812635468053685e-06 0.0</stand>
+        <channel-parameters>0.09188934965130245 9.280283841090163e-05 0.14376408249414843 1.6917263935519603e-05 9.483357585581715e-05 2.083366964422368e-06 4.87314409836768e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G3" sigma-stand="0.00021160937362031096" sigma-channel="0.21756578096122262" sigma-noise="0.3302689828720116" total="0.3954902209550911">
+        <stand>1.9232941231933906e-06 7.950356084124235e-06 0.0 4.131436183711724e-05 8.442090945970155e-05 0.00013265459575354646 0.00013520581185468128 0.0</stand>
+        <channel-parameters>0.11492060278129518 4.726781107007848e-05 3.483618036572507e-05 0.12716185947983633 0.13400734561981545 0.00011249749857009353 2.8490692133007737e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G4" sigma-stand="0.00013071456529024328" sigma-channel="0.2068701561226995" sigma-noise="0.3000860077708409" total="0.36448167394310627">
+        <stand>1.425233159052797e-06 1.654096428221702e-05 0.0 3.978678564084628e-05 5.9100916286585214e-08 0.0001215547728015653 2.126283599816612e-05 0.0</stand>
+        <channel-parameters>0.1110034608972144 0.00010263113098255737 0.1745665195261016 9.164125898342855e-05 3.172427924989189e-05 1.5820385455483227e-05 5.688259804309363e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G1" sigma-stand="0.00020838265393392915" sigma-channel="0.17187750008652294" sigma-noise="0.2990159518136188" total="0.34489485049552066">
+        <stand>2.5459939940672213e-06 7.958349977035385e-06 0.0 4.129346353684157e-05 8.4403057270715e-05 0.0001294508551017485 0.00013329277154702323 0.0</stand>
+        <channel-parameters>0.08986127804837768 4.4332399258400174e-05 4.1935261258566265e-05 0.10650489030023014 0.100615692259202 0.00010609421126217432 3.97106147427951e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G2" sigma-stand="0.00012511344177555043" sigma-channel="0.17062177292860722" sigma-noise="0.34422809656423803" total="0.3841936848972311">
+        <stand>2.7249562998547042e-06 1.654133413091399e-05 0.0 3.9776124606751004e-05 6.408444353832597e-08 1.4105128377916441e-05 0.00011658144513237175 0.0</stand>
+        <channel-parameters>0.09188934965130245 9.286209223869226e-05 0.14376408249414843 1.6917263935519603e-05 9.483357585581715e-05 8.635386071607567e-05 6.528338797913229e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G3" sigma-stand="0.00021155729960835678" sigma-channel="0.2175657802673009" sigma-noise="0.3302689828720116" total="0.3954902205454941">
+        <stand>1.9232941231933906e-06 7.963014480684362e-06 0.0 4.1330751901247616e-05 8.435552454405056e-05 0.00013263115509464196 0.00013518237119577675 0.0</stand>
+        <channel-parameters>0.11492060278129518 4.402207453792247e-05 3.483618036572507e-05 0.12716185947983633 0.13400734561981545 0.00011247799485604885 2.846863320893835e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G4" sigma-stand="0.00014713554260673773" sigma-channel="0.20687017418318515" sigma-noise="0.3000860077708409" total="0.3644816904527447">
+        <stand>1.425233159052797e-06 1.6543839294506663e-05 0.0 3.977185444090285e-05 2.860867581577953e-08 2.1523892664726246e-06 0.00014066521953325878 0.0</stand>
+        <channel-parameters>0.1110034608972144 0.00010264789590430942 0.1745665195261016 9.164125898342855e-05 3.172427924989189e-05 0.00010466045043983112 1.0072221411292835e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G1" sigma-stand="0.00020836815358754593" sigma-channel="0.1718775059809369" sigma-noise="0.2990159518136188" total="0.3448948534242267">
+        <stand>2.5459939940672213e-06 7.963050139201062e-06 0.0 4.131787354069269e-05 8.435320757945492e-05 0.00012941500451870162 0.0001333286221300701 0.0</stand>
+        <channel-parameters>0.08986127804837768 6.31783547914569e-05 4.193526125856626e-05 0.10650489030023017 0.100615692259202 0.00010612274648795966 3.963544725645497e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G2" sigma-stand="0.0001138453331116913" sigma-channel="0.17062175001030655" sigma-noise="0.34422809656423803" total="0.3841936712148936">
+        <stand>2.7249562998547042e-06 1.6531074526673808e-05 0.0 3.9829407231942654e-05 4.4728419889688706e-08 0.00010528895222250893 2.812635468053652e-06 0.0</stand>
+        <channel-parameters>0.09188934965130245 7.696207655676542e-05 0.14376408249414843 1.6917263935519603e-05 9.483357585579167e-05 2.083366964422344e-06 4.8731440983676785e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G3" sigma-stand="0.00021160937362031099" sigma-channel="0.2175657837725315" sigma-noise="0.3302689828720116" total="0.3954902225016392">
+        <stand>1.9232941231933906e-06 7.950356084124231e-06 0.0 4.131436183711724e-05 8.442090945970157e-05 0.00013265459575354646 0.00013520581185468128 0.0</stand>
+        <channel-parameters>0.11492060278129518 5.880080949321409e-05 3.483618036575579e-05 0.12716185947983633 0.13400734561981545 0.00011249749857009353 2.8490692133007737e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G4" sigma-stand="0.0001307145652902432" sigma-channel="0.20687014578348972" sigma-noise="0.3000860077708409" total="0.3644816680748444">
+        <stand>1.4252331590527977e-06 1.654096428221702e-05 0.0 3.978678564084626e-05 5.910091628657059e-08 0.00012155477280156525 2.1262835998166158e-05 0.0</stand>
+        <channel-parameters>0.1110034608972144 7.909109480135061e-05 0.1745665195261016 9.164125898342855e-05 3.172427924986146e-05 1.5820385455483254e-05 5.688259804309362e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G1" sigma-stand="0.0002084328826096114" sigma-channel="0.17187749624494092" sigma-noise="0.2990159518136188" total="0.3448948486114291">
+        <stand>2.5459939940672213e-06 7.948418742965488e-06 0.0 4.131736392553949e-05 8.440305727071502e-05 0.0001294508551017485 0.00013336447271311704 0.0</stand>
+        <channel-parameters>0.08986127804837768 2.5234736880529098e-05 4.193526125856626e-05 0.10650489030023017 0.100615692259202 0.00010615128171374502 3.965887848946975e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G2" sigma-stand="0.000130383392789824" sigma-channel="0.17062176718023364" sigma-noise="0.34422809656423803" total="0.38419368409667193">
+        <stand>2.7249562998547042e-06 1.6532899541989484e-05 0.0 3.9819929126865926e-05 6.408444353831135e-08 1.4105128377916475e-05 0.00012220671606847906 0.0</stand>
+        <channel-parameters>0.09188934965130245 7.697261684084447e-05 0.14376408249414843 1.6917263935519603e-05 9.483357585579167e-05 9.052059464492037e-05 6.528361021274933e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G3" sigma-stand="0.00021159006806113144" sigma-channel="0.21756578378604113" sigma-noise="0.3302689828720116" total="0.39549022249874194">
+        <stand>1.9232941231933906e-06 7.956521011107346e-06 0.0 4.134637900718397e-05 8.435552454405053e-05 0.00013263115509464196 0.00013522925251358578 0.0</stand>
+        <channel-parameters>0.11492060278129518 5.883617569528788e-05 3.483618036575579e-05 0.12716185947983633 0.13400734561981545 0.0001125170022841382 2.8443787072516596e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G4" sigma-stand="0.00010722767096477465" sigma-channel="0.2068701502291475" sigma-noise="0.3000860077708409" total="0.36448166293168255">
+        <stand>1.4252331590527977e-06 1.653269443548485e-05 0.0 3.982973458249226e-05 2.8608675815794168e-08 2.15238926647259e-06 9.813954753692653e-05 0.0</stand>
+        <channel-parameters>0.1110034608972144 7.904287123936252e-05 0.1745665195261016 9.164125898342855e-05 3.172427924986146e-05 7.301967952886466e-05 1.007235394192605e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G1" sigma-stand="0.0002084170542794238" sigma-channel="0.17187749623768978" sigma-noise="0.2990159518136188" total="0.34489484859825026">
+        <stand>2.5459939940672213e-06 7.953118905131169e-06 0.0 4.134177392939062e-05 8.435320757945491e-05 0.0001294867056847954 0.0001333286221300701 0.0</stand>
+        <channel-parameters>0.08986127804837768 2.5260853631377507e-05 4.193526125856626e-05 0.10650489030023017 0.100615692259202 0.00010612274648795966 3.968718350978034e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G2" sigma-stand="0.00014032975234109634" sigma-channel="0.17062175427051623" sigma-noise="0.34422809656423803" total="0.3841936818676567">
+        <stand>2.7249562998547042e-06 1.6543159146229663e-05 0.0 3.976664650167429e-05 4.472841988968871e-08 0.00013349920897834193 2.812635468053666e-06 0.0</stand>
+        <channel-parameters>0.09188934965130245 7.703187066863512e-05 0.14376408249414843 1.6917263935519603e-05 9.483357585579167e-05 2.083366964422354e-06 6.178814080286499e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G3" sigma-stand="0.0002115771808268975" sigma-channel="0.21756577824384254" sigma-noise="0.3302689828720116" total="0.3954902194429913">
+        <stand>1.9232941231933906e-06 7.956849553701249e-06 0.0 4.1298734731180895e-05 8.442090945970158e-05 0.00013260771443573743 0.00013520581185468128 0.0</stand>
+        <channel-parameters>0.11492060278129518 3.245370991271308e-05 3.483618036575579e-05 0.12716185947983633 0.13400734561981545 0.00011249749857009353 2.8465845996585997e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G4" sigma-stand="0.00012672942735807467" sigma-channel="0.2068701452273623" sigma-noise="0.3000860077708409" total="0.36448166635179186">
+        <stand>1.4252331590527977e-06 1.6535569447774494e-05 0.0 3.981480338254885e-05 5.910091628657059e-08 0.00011724999426862012 2.126283599816614e-05 0.0</stand>
+        <channel-parameters>0.1110034608972144 7.905963616111455e-05 0.1745665195261016 9.164125898342855e-05 3.172427924986146e-05 1.582038545548324e-05 5.4868140507771756e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G1" sigma-stand="0.00020838265393392913" sigma-channel="0.171877505971073" sigma-noise="0.2990159518136188" total="0.34489485342807175">
+        <stand>2.5459939940672213e-06 7.958349977035381e-06 0.0 4.129346353684155e-05 8.440305727071504e-05 0.0001294508551017485 0.0001332927715470232 0.0</stand>
+        <channel-parameters>0.08986127804837768 6.31522380406085e-05 4.193526125856626e-05 0.10650489030023017 0.100615692259202 0.00010609421126217432 3.9710614742795125e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G2" sigma-stand="0.0001251134417755505" sigma-channel="0.17062176504250084" sigma-noise="0.34422809656423803" total="0.38419368139498344">
+        <stand>2.7249562998547042e-06 1.654133413091399e-05 0.0 3.977612460675102e-05 6.408444353831134e-08 1.4105128377916506e-05 0.00011658144513237177 0.0</stand>
+        <channel-parameters>0.09188934965130245 7.702133038455605e-05 0.14376408249414843 1.6917263935519603e-05 9.483357585579167e-05 8.635386071607569e-05 6.528338797913258e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G3" sigma-stand="0.00021155729960835678" sigma-channel="0.21756577823940162" sigma-noise="0.3302689828720116" total="0.39549021942991286">
+        <stand>1.9232941231933906e-06 7.963014480684367e-06 0.0 4.133075190124763e-05 8.435552454405052e-05 0.00013263115509464196 0.00013518237119577675 0.0</stand>
+        <channel-parameters>0.11492060278129518 3.2489076114786884e-05 3.483618036575579e-05 0.12716185947983633 0.13400734561981545 0.00011247799485604883 2.8468633208938343e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G4" sigma-stand="0.00014713554260673776" sigma-channel="0.2068701638420686" sigma-noise="0.3000860077708409" total="0.3644816845834004">
+        <stand>1.4252331590527977e-06 1.6543839294506663e-05 0.0 3.9771854440902853e-05 2.8608675815794174e-08 2.1523892664725603e-06 0.0001406652195332588 0.0</stand>
+        <channel-parameters>0.1110034608972144 7.910785972310265e-05 0.1745665195261016 9.164125898342855e-05 3.172427924986146e-05 0.00010466045043983115 1.0072221411292537e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G1" sigma-stand="0.12402920550534713" sigma-channel="0.21101793493774995" sigma-noise="0.2990159518136188" total="0.3864225046793788">
+        <stand>7.651089236081012e-07 1.1690556285707246e-05 0.12341363262625563 2.8134352423571664e-05 3.489662669046702e-21 9.446852848824106e-05 8.082740526506629e-21 0.012341363262625558</stand>
+        <channel-parameters>0.08986127804837767 0.09409901219312793 0.09872822020885953 0.07526546502955135 0.07114641621057112 2.7775925441909843e-21 0.08440930781525639</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G2" sigma-stand="0.25406800939629504" sigma-channel="0.20973349292890234" sigma-noise="0.34422809656423803" total="0.4764784086598176">
+        <stand>1.989237158272112e-06 8.876251861589336e-09 1.1614505611999094e-05 2.136148117943584e-08 6.996916624443234e-22 0.2540680091203782 6.996916624443234e-22 1.1614505611999107e-06</stand>
+        <channel-parameters>0.09188934965130244 5.8613297113455525e-05 7.716497485555924e-05 0.10435110505495408 0.10405541987127215 5.182735236667531e-22 0.11759163471986374</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G3" sigma-stand="0.12395903078894649" sigma-channel="0.2431102114629597" sigma-noise="0.3302689828720116" total="0.42842270864067544">
+        <stand>1.2204331998208916e-06 1.1683972590347707e-05 0.12334383672325745 2.8118508181350178e-05 3.642167207282676e-21 3.615646663061832e-05 3.642167207282676e-21 0.012334383672325745</stand>
+        <channel-parameters>0.11492060278129518 0.0971001959528963 0.12536440549020283 0.08993419526490488 0.09481281892308589 1.1196250609778797e-21 0.06060955078086267</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G4" sigma-stand="0.2540949869460732" sigma-channel="0.23970071899481882" sigma-noise="0.3000860077708409" total="0.4605130933400259">
+        <stand>3.0742522461906894e-07 3.9625500035055585e-09 0.00012392636914212817 9.536225271932573e-09 3.788784621799982e-21 0.2540949564232003 8.042932356599445e-22 1.2392636914212817e-05</stand>
+        <channel-parameters>0.1110034608972144 4.403772144936921e-05 4.182594029996631e-05 0.12475472814859727 0.12422683009860204 5.984257701313018e-22 0.11890590883116853</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G1" sigma-stand="0.12402913355381114" sigma-channel="0.21091573065784536" sigma-noise="0.2990159518136188" total="0.3863666792673072">
+        <stand>7.651089236081012e-07 1.169055628570725e-05 0.12341358332824341 2.8134352423571664e-05 5.786201597776666e-21 5.801634579321708e-05 3.489662669046702e-21 0.012341358332824336</stand>
+        <channel-parameters>0.08986127804837767 0.09398219084159003 0.09872822020885953 0.07526546502955135 0.07114641621057112 9.49665317165555e-22 0.0842839232578099</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G2" sigma-stand="0.2537561886506863" sigma-channel="0.2096526045638132" sigma-noise="0.34422809656423803" total="0.4762766006672506">
+        <stand>1.989237158272112e-06 8.876251861588818e-09 0.0001757928911484194 2.136148117943584e-08 3.893386195015603e-21 0.25375612714256396 3.893386195015603e-21 1.7579289114841943e-05</stand>
+        <channel-parameters>0.09188934965130244 8.981589802852218e-05 7.716497485555924e-05 0.10435110505495408 0.10405541987127215 2.8838974230978412e-21 0.11744728378700646</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G3" sigma-stand="0.12395907419716773" sigma-channel="0.2430348113777952" sigma-noise="0.3302689828720116" total="0.4283799396150251">
+        <stand>1.2204331998208916e-06 1.1683972590347707e-05 0.1233438689564261 2.8118508181350178e-05 3.642167207282676e-21 6.354472711160041e-05 3.642167207282676e-21 0.012334386895642608</stand>
+        <channel-parameters>0.11492060278129518 0.09696825059134441 0.12536440549020283 0.08993419526490488 0.09481281892308589 3.030451831713461e-21 0.06051833359469324</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G4" sigma-stand="0.2537644983061847" sigma-channel="0.2396240467596071" sigma-noise="0.3000860077708409" total="0.46029090415288587">
+        <stand>3.0742522461906894e-07 3.9625500035053e-09 4.026343373091411e-05 9.53622527192951e-09 8.042932356599445e-22 0.25376449507986626 8.042932356599445e-22 4.026343373091413e-06</stand>
+        <channel-parameters>0.1110034608972144 2.2864493156018643e-05 4.182594029996631e-05 0.12475472814859727 0.12422683009860204 5.984257701313018e-22 0.11875127649974673</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G1" sigma-stand="0.4961166950306515" sigma-channel="0.5328818333348384" sigma-noise="0.2990159518136188" total="0.7870866298098572">
+        <stand>7.651089236081011e-07 1.1690556285707246e-05 0.4936544565574176 2.8134352423571664e-05 1.7941710380702838e-22 0.0003231958399104283 1.7941710380702838e-22 0.049365445655741746</stand>
+        <channel-parameters>0.0898612780483777 0.37622081674520486 0.09872822020885953 0.07526546502955134 0.0711464162105711 5.62658849568765e-21 0.33744915442485585</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G2" sigma-stand="1.0158042561166383" sigma-channel="0.5012000153683189" sigma-noise="0.34422809656423803" total="1.1838719206967105">
+        <stand>1.989237158272112e-06 8.87625186158891e-09 0.0002927275543442406 2.1361481179435218e-08 2.7987666497772936e-21 1.0158042135147916 2.7987666497772936e-21 2.9272755434424055e-05</stand>
+        <channel-parameters>0.09188934965130244 0.0002812570898264221 7.716497485555923e-05 0.10435110505495405 0.1040554198712721 2.0730940946670124e-21 0.470150012480169</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G3" sigma-stand="0.4958361713851423" sigma-channel="0.5053830543973303" sigma-noise="0.3302689828720116" total="0.7812446105882358">
+        <stand>1.2204331998208916e-06 1.1683972590347712e-05 0.4933753952431664 2.8118508181350178e-05 5.382513114210852e-21 0.0001857082572439464 5.382513114210852e-21 0.04933753952431662</stand>
+        <channel-parameters>0.11492060278129518 0.38820286576925744 0.1253644054902028 0.08993419526490488 0.09481281892308589 4.478500243911519e-21 0.2423013773441965</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G4" sigma-stand="1.0158841646025563" sigma-channel="0.518955773015249" sigma-noise="0.3000860077708409" total="1.179570829707114">
+        <stand>3.074252246190689e-07 3.962550003505522e-09 0.0002494188185314784 9.536225271932158e-09 5.968982772280076e-21 1.0158841336778002 1.375904914820149e-21 2.494188185314783e-05</stand>
+        <channel-parameters>0.1110034608972144 0.00014439104335745102 4.1825940299966315e-05 0.12475472814859727 0.12422683009860204 1.0237273195553953e-21 0.4753916868275414</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G1" sigma-stand="0.49611662308029175" sigma-channel="0.532719958883145" sigma-noise="0.2990159518136188" total="0.7869769994911264">
+        <stand>7.651089236081011e-07 1.169055628570725e-05 0.4936544072605785 2.8134352423571664e-05 4.7724949612669555e-21 0.00028674365721540433 4.7724949612669555e-21 0.04936544072605783</stand>
+        <channel-parameters>0.0898612780483777 0.37610399539366707 0.09872822020885953 0.07526546502955134 0.0711464162105711 3.79866126866222e-21 0.3373237698674093</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G2" sigma-stand="1.0154924353541124" sigma-channel="0.5010646281490382" sigma-noise="0.34422809656423803" total="1.183547054538939">
+        <stand>1.989237158272112e-06 8.876251861589169e-09 0.0004569020326974335 2.136148117943675e-08 1.0980466922602488e-20 1.0154923315369773 6.38738906514256e-21 4.569020326974334e-05</stand>
+        <channel-parameters>0.09188934965130244 0.0003124596907414888 7.716497485555923e-05 0.10435110505495405 0.1040554198712721 4.731247798862176e-21 0.47000566154731177</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G3" sigma-stand="0.49583621479259393" sigma-channel="0.5052379737979688" sigma-noise="0.3302689828720116" total="0.7811507940946085">
+        <stand>1.2204331998208916e-06 1.1683972590347712e-05 0.4933754274755679 2.8118508181350178e-05 7.894352567509249e-22 0.00021309651772492854 1.5071036719790386e-21 0.04933754274755678</stand>
+        <channel-parameters>0.11492060278129518 0.38807092040770547 0.1253644054902028 0.08993419526490488 0.09481281892308589 6.568467024403561e-22 0.24221016015802713</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G4" sigma-stand="1.0155536759469745" sigma-channel="0.518814119643176" sigma-noise="0.3000860077708409" total="1.1792238852441794">
+        <stand>3.074252246190689e-07 3.962550003505263e-09 8.523292311337789e-05 9.536225271929097e-09 3.217172942639778e-21 1.0155536723344663 3.217172942639778e-21 8.523292311337785e-06</stand>
+        <channel-parameters>0.1110034608972144 0.00012321781506410042 4.1825940299966315e-05 0.12475472814859727 0.12422683009860204 2.3937030805252074e-21 0.47523705449611964</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G1" sigma-stand="1.4883500097476137" sigma-channel="1.5253713602397236" sigma-noise="0.2990159518136188" total="2.1520581027459067">
+        <stand>7.651089236081009e-07 1.169055628570725e-05 1.4809633203704076 2.8134352423571675e-05 9.150272294158448e-21 0.0009331353370362607 9.257922556442665e-21 0.14809633203704076</stand>
+        <channel-parameters>0.08986127804837768 1.1285456288840767 0.09872822020885957 0.07526546502955132 0.07114641621057108 7.368831633946261e-21 1.0122220787171208</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G2" sigma-stand="3.047100938641426" sigma-channel="1.4209585627454577" sigma-noise="0.34422809656423803" total="3.3797100984808344">
+        <stand>1.989237158272111e-06 8.87625186158993e-09 0.0010423738127908382 2.136148117943369e-08 2.3506443990967705e-22 3.0471007585665597 1.3414231901822357e-22 0.00010423738127908381</stand>
+        <channel-parameters>0.09188934965130244 0.0008749738703943328 7.716497485555923e-05 0.10435110505495405 0.1040554198712721 9.936149890300649e-23 1.4103056865076498</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G3" sigma-stand="1.4875085545646813" sigma-channel="1.3893392297538583" sigma-noise="0.3302689828720116" total="2.062043354608109">
+        <stand>1.2204331998208914e-06 1.1683972590347705e-05 1.4801262179651737 2.8118508181350175e-05 9.150272294158448e-21 0.0005845130322128212 9.257922556442665e-21 0.1480126217965173</stand>
+        <channel-parameters>0.1149206027812952 1.1644766519462202 0.1253644054902029 0.08993419526490487 0.09481281892308589 9.136140497579498e-21 0.7268129148464202</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G4" sigma-stand="3.0473219962200684" sigma-channel="1.4411288106344986" sigma-noise="0.3000860077708409" total="3.3842392364529004">
+        <stand>3.0742522461906883e-07 3.962550003504585e-09 0.0005840538876120435 9.536225271933955e-09 9.654882898615716e-22 3.0473219396900673 1.1807888144300056e-21 5.8405388761204334e-05</stand>
+        <channel-parameters>0.11100346089721434 0.00041199990177900235 4.182594029996631e-05 0.12475472814859719 0.12422683009860196 8.785532742394713e-22 1.4260204281512028</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G1" sigma-stand="1.4883499378073157" sigma-channel="1.5252017261733177" sigma-noise="0.2990159518136188" total="2.15193782027551">
+        <stand>7.651089236081009e-07 1.169055628570725e-05 1.4809632710835805 2.8134352423571675e-05 1.0872676490705921e-20 0.0008966831543412367 1.1410927802127005e-20 0.148096327108358</stand>
+        <channel-parameters>0.08986127804837768 1.1284288075325386 0.09872822020885957 0.07526546502955132 0.07114641621057108 8.054304344080798e-21 1.0120966941596743</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G2" sigma-stand="3.0467891178655564" sigma-channel="1.4208153136739585" sigma-noise="0.34422809656423803" total="3.3793687379122512">
+        <stand>1.989237158272111e-06 8.876251861589796e-09 0.0012065149483341839 2.1361481179432898e-08 2.314901147947714e-21 3.0467888765887463 3.906527096173345e-22 0.00012065149483341835</stand>
+        <channel-parameters>0.09188934965130244 0.0009061764713093996 7.716497485555923e-05 0.10435110505495405 0.1040554198712721 2.8936311122537e-22 1.4101613355747924</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G3" sigma-stand="1.4875085979655542" sigma-channel="1.3891809208377255" sigma-noise="0.3302689828720116" total="2.061936725723734">
+        <stand>1.2204331998208914e-06 1.1683972590347705e-05 1.4801262501910288 2.8118508181350188e-05 8.719671245021581e-21 0.0006119012926938036 9.79617386786375e-21 0.14801262501910284</stand>
+        <channel-parameters>0.1149206027812952 1.1643447065846686 0.1253644054902029 0.08993419526490487 0.09481281892308589 8.150870443918964e-21 0.7267216976602505</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G4" sigma-stand="3.046991507569065" sigma-channel="1.4409757936990513" sigma-noise="0.3000860077708409" total="3.3838764896615916">
+        <stand>3.0742522461906883e-07 3.962550003504693e-09 0.00041990133732252514 9.536225271935387e-09 3.286697070365002e-21 3.046991478346732 3.286697070365002e-21 4.1990133732252515e-05</stand>
+        <channel-parameters>0.11100346089721434 0.00039082667348565184 4.182594029996631e-05 0.12475472814859719 0.12422683009860196 2.4454317633389276e-21 1.4258657958197805</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G1" sigma-stand="2.9766999828726672" sigma-channel="3.036587987008277" sigma-noise="0.2990159518136188" total="4.262747931829434">
+        <stand>7.651089236081009e-07 1.169055628570725e-05 2.9619266160805036 2.8134352423571668e-05 1.0119124654716402e-20 0.0018480445827250098 9.257922556442665e-21 0.2961926616080503</stand>
+        <channel-parameters>0.08986127804837771 2.257032847092385 0.09872822020885952 0.07526546502955135 0.07114641621057112 7.368831633946261e-21 2.024381465155518</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G2" sigma-stand="6.094045965237318" sigma-channel="2.8258812473523363" sigma-noise="0.34422809656423803" total="6.72617975027631">
+        <stand>1.989237158272112e-06 8.8762518615897e-09 0.002166874469345897 2.1361481179433974e-08 1.507944689653134e-21 6.094045576144214 2.6920975747795215e-21 0.0002166874469345897</stand>
+        <channel-parameters>0.09188934965130242 0.0017655490412461993 7.716497485555923e-05 0.10435110505495403 0.10405541987127209 1.9940824952258544e-21 2.820539197548871</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G3" sigma-stand="2.9750171302781245" sigma-channel="2.753654348292142" sigma-noise="0.3302689828720116" total="4.067236997811145">
+        <stand>1.2204331998208919e-06 1.1683972590347705e-05 2.960252452054324 2.811850818135017e-05 9.903824130147969e-21 0.0011827201946661334 8.396720458168929e-21 0.2960252452054323</stand>
+        <channel-parameters>0.11492060278129515 2.3288873312116647 0.12536440549020278 0.08993419526490484 0.09481281892308585 8.419580458553655e-21 1.4535802210997555</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G4" sigma-stand="6.094478746430992" sigma-channel="2.859547956146633" sigma-noise="0.3000860077708409" total="6.738674744804152">
+        <stand>3.0742522461906894e-07 3.962550003504706e-09 0.0010859752201732202 9.536225271934815e-09 5.853483011704301e-22 6.094478648708467 1.2312498748757322e-21 0.000108597522017322</stand>
+        <channel-parameters>0.11100346089721443 0.0008134131894113294 4.182594029996631e-05 0.12475472814859728 0.12422683009860205 9.160982859591068e-22 2.8519635401366936</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G1" sigma-stand="2.976699910966334" sigma-channel="3.0364175669047797" sigma-noise="0.2990159518136188" total="4.262626483753172">
+        <stand>7.651089236081009e-07 1.1690556285707248e-05 2.961926566827472 2.8134352423571675e-05 1.1195627277558573e-20 0.0018115924000299856 1.0334425179284836e-20 0.29619265668274714</stand>
+        <channel-parameters>0.08986127804837771 2.256916025740846 0.09872822020885952 0.07526546502955135 0.07114641621057112 7.540199811479896e-21 2.024256080598072</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G2" sigma-stand="6.093734144419409" sigma-channel="2.825737188982581" sigma-noise="0.34422809656423803" total="6.725836711259527">
+        <stand>1.989237158272112e-06 8.876251861589773e-09 0.002330903052904147 2.1361481179433543e-08 3.0133663262839818e-21 6.093733694166398 1.6139129165891602e-21 0.00023309030529041465</stand>
+        <channel-parameters>0.09188934965130242 0.001796751642161266 7.716497485555923e-05 0.10435110505495403 0.10405541987127209 1.1954527673659528e-21 2.820394846616013</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G3" sigma-stand="2.9750171736567905" sigma-channel="2.7534946051955917" sigma-noise="0.3302689828720116" total="4.067128879866162">
+        <stand>1.2204331998208919e-06 1.1683972590347707e-05 2.960252484258082 2.8118508181350185e-05 8.396720458168929e-21 0.0012101084551471158 7.750818884463627e-21 0.2960252484258081</stand>
+        <channel-parameters>0.11492060278129515 2.328755385850112 0.12536440549020278 0.08993419526490484 0.09481281892308585 6.4490403512325866e-21 1.4534890039135857</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G4" sigma-stand="6.0941482577986275" sigma-channel="2.8593937280259256" sigma-noise="0.3000860077708409" total="6.738310403355124">
+        <stand>3.0742522461906894e-07 3.962550003504851e-09 0.0009219352296959174 9.536225271935677e-09 1.1908810265191511e-21 6.094148187365133 1.406181551087585e-21 9.21935229695917e-05</stand>
+        <channel-parameters>0.11100346089721443 0.0007922399611179794 4.182594029996631e-05 0.12475472814859728 0.12422683009860205 1.0462543265871767e-21 2.851808907805272</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G1" sigma-stand="0.12402895118365524" sigma-channel="0.2110263279215579" sigma-noise="0.2990159518136188" total="0.38642700636314076">
+        <stand>7.651089236081008e-07 1.169055628570725e-05 0.12341337956663287 2.8134352423571664e-05 3.489662669046702e-21 9.446852848826304e-05 2.1987440479578665e-17 0.012341337956663286</stand>
+        <channel-parameters>0.08986127804837767 0.09411783203191015 0.09872822020885953 0.07526546502955135 0.07114641621057112 1.7497219311398092e-17 0.08440930781525639</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G2" sigma-stand="0.2540680093963013" sigma-channel="0.20973349795406127" sigma-noise="0.34422809656423803" total="0.47647841087176623">
+        <stand>1.989237158272112e-06 8.87625186159089e-09 1.1614639797280152e-05 2.1361481179440442e-08 3.893386195015603e-21 0.2540680091203782 1.448724780555734e-20 1.1614639797280135e-06</stand>
+        <channel-parameters>0.09188934965130244 7.445405896760868e-05 7.716497485557686e-05 0.10435110505495408 0.10405541987127215 1.0730951033759246e-20 0.11759163471986374</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G3" sigma-stand="0.12395928531481995" sigma-channel="0.2431148180662558" sigma-noise="0.3302689828720116" total="0.4284253963369383">
+        <stand>1.2204331998208916e-06 1.1683972590347707e-05 0.12334408998598584 2.8118508181350178e-05 3.642167207282676e-21 3.615646663059633e-05 2.2003695669183582e-17 0.012334408998598579</stand>
+        <channel-parameters>0.11492060278129518 0.09711172895131943 0.12536440549020283 0.08993419526490488 0.0948128189230859 1.8306183242005408e-17 0.06060955078086267</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G4" sigma-stand="0.2540949869459858" sigma-channel="0.23970071582593844" sigma-noise="0.3000860077708409" total="0.4605130916905503">
+        <stand>3.0742522461906873e-07 3.962550003503488e-09 0.00012392619183935796 9.53622527192338e-09 8.042932356599445e-22 0.2540949564232003 1.4592401296621584e-20 1.2392619183935792e-05</stand>
+        <channel-parameters>0.1110034608972144 2.0497685268145357e-05 4.1825940299944936e-05 0.12475472814859727 0.12422683009860204 1.0857319938580052e-20 0.11890590883116853</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G1" sigma-stand="0.12402887923207329" sigma-channel="0.21090734537649233" sigma-noise="0.2990159518136188" total="0.38636202020427374">
+        <stand>7.651089236081008e-07 1.1690556285707246e-05 0.12341333026862066 2.8134352423571664e-05 1.0379279455236593e-20 5.8016345793239035e-05 2.195059717731189e-17 0.012341333026862064</stand>
+        <channel-parameters>0.08986127804837767 0.09396337100280781 0.09872822020885953 0.07526546502955135 0.07114641621057112 1.7469721859244677e-17 0.08428392325780988</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G2" sigma-stand="0.25375618865078015" sigma-channel="0.2096525983760179" sigma-noise="0.34422809656423803" total="0.47627659794348975">
+        <stand>1.989237158272112e-06 8.876251861591407e-09 0.0001757930253337005 2.1361481179438907e-08 6.996916624443234e-22 0.25375612714256396 1.7680478026287715e-20 1.7579302533370042e-05</stand>
+        <channel-parameters>0.09188934965130244 7.397513617440291e-05 7.716497485557686e-05 0.10435110505495408 0.10405541987127215 1.3096231009506828e-20 0.11744728378700646</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G3" sigma-stand="0.12395932872301857" sigma-channel="0.24303021006674913" sigma-noise="0.3302689828720116" total="0.4283774028002209">
+        <stand>1.2204331998208916e-06 1.1683972590347709e-05 0.12334412221915449 2.8118508181350178e-05 8.235245064742603e-21 6.354472711157847e-05 2.1966529416129955e-17 0.012334412221915449</stand>
+        <channel-parameters>0.11492060278129518 0.09695671759292125 0.12536440549020283 0.08993419526490488 0.0948128189230859 1.8275259197821198e-17 0.06051833359469324</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G4" sigma-stand="0.2537644983062131" sigma-channel="0.2396240501620104" sigma-noise="0.3000860077708409" total="0.4602909059241676">
+        <stand>3.0742522461906873e-07 3.962550003503229e-09 4.0263611033684354e-05 9.536225271926442e-09 3.788784621799982e-21 0.25376449507986626 1.2987441714021234e-20 4.0263611033684375e-06</stand>
+        <channel-parameters>0.1110034608972144 4.640452933720831e-05 4.1825940299944936e-05 0.12475472814859727 0.12422683009860204 9.663166946034797e-21 0.11875127649974673</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G1" sigma-stand="0.4961156777437759" sigma-channel="0.5328951205281581" sigma-noise="0.2990159518136188" total="0.7870949844998955">
+        <stand>7.651089236081008e-07 1.1690556285707246e-05 0.49365344431892655 2.8134352423571664e-05 4.7724949612669555e-21 0.00032319583991051627 8.790322112158712e-17 0.04936534443189265</stand>
+        <channel-parameters>0.0898612780483777 0.37623963658398707 0.09872822020885953 0.07526546502955134 0.0711464162105711 6.996828450292541e-17 0.33744915442485585</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G2" sigma-stand="1.0158042561167946" sigma-channel="0.5012000245079663" sigma-noise="0.34422809656423803" total="1.1838719245661748">
+        <stand>1.989237158272112e-06 8.876251861590984e-09 0.0002927280910853648 2.136148117944443e-08 1.0980466922602488e-20 1.0158042135147916 3.967378229134459e-20 2.9272809108536478e-05</stand>
+        <channel-parameters>0.09188934965130244 0.000297097851680626 7.716497485557685e-05 0.10435110505495405 0.1040554198712721 2.9387045821714305e-20 0.470150012480169</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G3" sigma-stand="0.4958371894886367" sigma-channel="0.505391913361366" sigma-noise="0.3302689828720116" total="0.7812509875951299">
+        <stand>1.2204331998208914e-06 1.1683972590347712e-05 0.49337640829407986 2.8118508181350178e-05 3.803642600709002e-21 0.00018570825724385846 8.79706460691978e-17 0.049337640829407975</stand>
+        <channel-parameters>0.11492060278129518 0.3882143987676805 0.1253644054902028 0.08993419526490488 0.09481281892308589 7.319183091956302e-17 0.24230137734419646</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G4" sigma-stand="1.0158841646023804" sigma-channel="0.5189557669995075" sigma-noise="0.3000860077708409" total="1.179570827060319">
+        <stand>3.0742522461906873e-07 3.96255000350319e-09 0.00024941810932039736 9.53622527192601e-09 3.217172942639778e-21 1.0158841336778002 6.309097328164892e-20 2.494181093203974e-05</stand>
+        <channel-parameters>0.1110034608972144 0.00012085100717617587 4.1825940299944936e-05 0.12475472814859727 0.12422683009860204 4.6942163132113033e-20 0.4753916868275414</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G1" sigma-stand="0.4961156057933704" sigma-channel="0.5327066721128324" sigma-noise="0.2990159518136188" total="0.7869673641671908">
+        <stand>7.651089236081008e-07 1.1690556285707246e-05 0.49365339502208766 2.8134352423571664e-05 4.7724949612669555e-21 0.0002867436572154922 8.78614887032416e-17 0.04936533950220874</stand>
+        <channel-parameters>0.0898612780483777 0.37608517555488474 0.09872822020885953 0.07526546502955134 0.0711464162105711 6.992587087898584e-17 0.3373237698674093</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G2" sigma-stand="1.0154924353543562" sigma-channel="0.5010646185212688" sigma-noise="0.34422809656423803" total="1.183547050463151">
+        <stand>1.989237158272112e-06 8.876251861590984e-09 0.0004569025694385576 2.1361481179439837e-08 2.7987666497772936e-21 1.0154923315369773 4.326051241694314e-20 4.569025694385577e-05</stand>
+        <channel-parameters>0.09188934965130244 0.0002966189288874203 7.716497485557685e-05 0.10435110505495405 0.1040554198712721 3.204378489641882e-20 0.47000566154731177</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G3" sigma-stand="0.4958372328960659" sigma-channel="0.5052291154098908" sigma-noise="0.3302689828720116" total="0.7811457108831882">
+        <stand>1.2204331998208914e-06 1.1683972590347712e-05 0.49337644052648144 2.8118508181350178e-05 5.382513114210852e-21 0.00021309651772484067 8.792762184770487e-17 0.049337644052648136</stand>
+        <channel-parameters>0.11492060278129518 0.38805938740928236 0.1253644054902028 0.08993419526490488 0.09481281892308589 7.3154092090841e-17 0.24221016015802713</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G4" sigma-stand="1.0155536759469146" sigma-channel="0.5188141257679486" sigma-noise="0.3000860077708409" total="1.179223887938797">
+        <stand>3.0742522461906873e-07 3.962550003503707e-09 8.523221390229692e-05 9.53622527192601e-09 5.968982772280076e-21 1.0155536723344663 6.126421280870743e-20 8.523221390229689e-06</stand>
+        <channel-parameters>0.1110034608972144 0.0001467578512452388 4.1825940299944936e-05 0.12475472814859727 0.12422683009860204 4.5582981562012613e-20 0.4752370544961197</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G1" sigma-stand="1.4883469578869342" sigma-channel="1.5253852841454056" sigma-noise="0.2990159518136188" total="2.1520658613475696">
+        <stand>7.651089236081007e-07 1.169055628570725e-05 1.4809602836549347 2.8134352423571675e-05 1.0765026228421704e-20 0.0009331353370365245 2.6365863714043866e-16 0.14809602836549343</stand>
+        <channel-parameters>0.08986127804837768 1.128564448722859 0.09872822020885957 0.07526546502955132 0.07114641621057108 2.098573845235994e-16 1.0122220787171212</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G2" sigma-stand="3.0471009386419823" sigma-channel="1.4209585725879101" sigma-noise="0.34422809656423803" total="3.379710102619477">
+        <stand>1.9892371582721117e-06 8.876251861592137e-09 0.0010423754230142114 2.136148117943821e-08 2.314901147947714e-21 3.0471007585665597 1.3839450437845014e-19 0.00010423754230142112</stand>
+        <channel-parameters>0.09188934965130244 0.0008908146322486727 7.716497485557686e-05 0.10435110505495405 0.1040554198712721 1.025111649748159e-19 1.4103056865076495</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G3" sigma-stand="1.4875116088751488" sigma-channel="1.389348896167135" sigma-noise="0.3302689828720116" total="2.0620520708426553">
+        <stand>1.2204331998208912e-06 1.1683972590347709e-05 1.4801292571179145 2.8118508181350185e-05 1.0872676490705921e-20 0.0005845130322125576 2.6386898575294197e-16 0.14801292571179134</stand>
+        <channel-parameters>0.1149206027812952 1.1644881849446436 0.1253644054902029 0.08993419526490487 0.09481281892308589 2.1955086100734755e-16 0.7268129148464201</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G4" sigma-stand="3.0473219962196563" sigma-channel="1.441128804096966" sigma-noise="0.3000860077708409" total="3.3842392336686165">
+        <stand>3.074252246190687e-07 3.962550003502523e-09 0.0005840517599788005 9.536225271928929e-09 3.286697070365002e-21 3.0473219396900673 1.8688789884842132e-19 5.8405175997880035e-05</stand>
+        <channel-parameters>0.11100346089721434 0.0003884598655975905 4.182594029994494e-05 0.12475472814859719 0.12422683009860196 1.390519400611654e-19 1.4260204281512023</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G1" sigma-stand="1.4883468859465903" sigma-channel="1.5251878022656047" sigma-noise="0.2990159518136188" total="2.1519258408517943">
+        <stand>7.651089236081007e-07 1.169055628570725e-05 1.4809602343681076 2.8134352423571675e-05 9.257922556442665e-21 0.0008966831543415004 2.6360610381244393e-16 0.14809602343681072</stand>
+        <channel-parameters>0.08986127804837768 1.1284099876937568 0.09872822020885957 0.07526546502955132 0.07114641621057108 2.098123146929081e-16 1.0120966941596743</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G2" sigma-stand="3.0467891178662003" sigma-channel="1.4208153036592432" sigma-noise="0.34422809656423803" total="3.379368733702264">
+        <stand>1.9892371582721117e-06 8.876251861592089e-09 0.001206516558557556 2.1361481179438424e-08 2.3506443990967705e-22 3.0467888765887463 1.3929123947345442e-19 0.0001206516558557556</stand>
+        <channel-parameters>0.09188934965130244 0.0008903357094554668 7.716497485557686e-05 0.10435110505495405 0.1040554198712721 1.0317539192281171e-19 1.4101613355747924</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G3" sigma-stand="1.4875116522759995" sigma-channel="1.3891712544467762" sigma-noise="0.3302689828720116" total="2.061932416662927">
+        <stand>1.2204331998208912e-06 1.1683972590347705e-05 1.48012928934377 2.8118508181350178e-05 1.0011474392432185e-20 0.00061190129269354 2.638181748291438e-16 0.1480129289343769</stand>
+        <channel-parameters>0.1149206027812952 1.164333173586245 0.1253644054902029 0.08993419526490487 0.09481281892308589 2.1950392632479138e-16 0.7267216976602506</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G4" sigma-stand="3.0469915075687686" sigma-channel="1.4409758002759423" sigma-noise="0.3000860077708409" total="3.3838764924620004">
+        <stand>3.074252246190687e-07 3.9625500035025715e-09 0.00041989920968928243 9.5362252719285e-09 9.654882898615716e-22 3.046991478346732 1.8429399008709244e-19 4.198992096892822e-05</stand>
+        <channel-parameters>0.11100346089721434 0.0004143667096666534 4.182594029994494e-05 0.12475472814859719 0.12422683009860196 1.3712189180245288e-19 1.4258657958197807</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G1" sigma-stand="2.9766938791512842" sigma-channel="3.0366019754300657" sigma-noise="0.2990159518136188" total="4.262753634307465">
+        <stand>7.651089236081005e-07 1.1690556285707248e-05 2.961920542649558 2.8134352423571675e-05 1.0334425179284836e-20 0.0018480445827255374 5.272806731917006e-16 0.2961920542649556</stand>
+        <channel-parameters>0.08986127804837771 2.257051666931167 0.09872822020885952 0.07526546502955135 0.0711464162105711 4.196876928751485e-16 2.0243814651555176</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G2" sigma-stand="6.094045965238474" sigma-channel="2.8258812572936987" sigma-noise="0.34422809656423803" total="6.726179754454038">
+        <stand>1.989237158272113e-06 8.876251861592028e-09 0.0021668776897926425 2.1361481179438566e-08 3.0133663262839818e-21 6.094045576144214 2.817292517017462e-19 0.00021668776897926418</stand>
+        <channel-parameters>0.09188934965130242 0.001781389803100742 7.716497485557686e-05 0.10435110505495403 0.10405541987127209 2.0868165198564197e-19 2.820539197548872</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G3" sigma-stand="2.9750232388990483" sigma-channel="2.753664102266118" sigma-noise="0.3302689828720116" total="4.067248069782044">
+        <stand>1.2204331998208919e-06 1.168397259034771e-05 2.960258530359804 2.8118508181350175e-05 1.0549725703853269e-20 0.001182720194665606 5.277056764271987e-16 0.29602585303598045</stand>
+        <channel-parameters>0.11492060278129515 2.3288988642100876 0.12536440549020278 0.08993419526490483 0.09481281892308588 4.3907377617317315e-16 1.4535802210997555</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G4" sigma-stand="6.094478746430227" sigma-channel="2.85954794954744" sigma-noise="0.3000860077708409" total="6.7386747420031">
+        <stand>3.074252246190688e-07 3.9625500035025715e-09 0.001085970964906734 9.536225271929074e-09 1.1908810265191511e-21 6.094478648708467 3.6709832761894335e-19 0.00010859709649067342</stand>
+        <channel-parameters>0.11100346089721443 0.0007898731532297125 4.182594029994493e-05 0.12475472814859728 0.12422683009860205 2.7313558000898117e-19 2.8519635401366936</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G1" sigma-stand="2.976693807244905" sigma-channel="3.0364035784741517" sigma-noise="0.2990159518136188" total="4.262612256926474">
+        <stand>7.651089236081005e-07 1.1690556285707248e-05 2.961920493396527 2.8134352423571668e-05 1.0980326752990138e-20 0.0018115924000305132 5.272337376773447e-16 0.29619204933965265</stand>
+        <channel-parameters>0.08986127804837771 2.2568972059020647 0.09872822020885952 0.07526546502955135 0.0711464162105711 4.1965102008515634e-16 2.0242560805980716</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G2" sigma-stand="6.093734144420654" sigma-channel="2.8257371789545958" sigma-noise="0.34422809656423803" total="6.72583670704758">
+        <stand>1.989237158272113e-06 8.876251861591832e-09 0.0023309062733508925 2.1361481179438712e-08 1.507944689653134e-21 6.093733694166398 2.812083463798533e-19 0.00023309062733508918</stand>
+        <channel-parameters>0.09188934965130242 0.0017809108803075358 7.716497485557686e-05 0.10435110505495403 0.10405541987127209 2.0829580854750373e-19 2.820394846616013</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G3" sigma-stand="2.975023282277691" sigma-channel="2.7534848512221477" sigma-noise="0.3302689828720116" total="4.067126744650515">
+        <stand>1.2204331998208919e-06 1.1683972590347705e-05 2.9602585625635625 2.8118508181350175e-05 9.473223081011098e-21 0.0012101084551465883 5.276550808039252e-16 0.2960258562563562</stand>
+        <channel-parameters>0.11492060278129515 2.328743852851689 0.12536440549020278 0.08993419526490483 0.09481281892308588 4.3903490279105596e-16 1.4534890039135857</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G4" sigma-stand="6.094148257797977" sigma-channel="2.8593937346449594" sigma-noise="0.3000860077708409" total="6.738310406163314">
+        <stand>3.074252246190688e-07 3.962550003502475e-09 0.0009219309744294313 9.536225271929648e-09 5.853483011704301e-22 6.094148187365133 3.697555229602479e-19 9.219309744294312e-05</stand>
+        <channel-parameters>0.11100346089721443 0.0008157799972987752 4.182594029994493e-05 0.12475472814859728 0.12422683009860205 2.7511263775111766e-19 2.851808907805272</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G1" sigma-stand="0.21827824285146843" sigma-channel="0.21102274584219344" sigma-noise="0.2990159518136188" total="0.42612971030439545">
+        <stand>1.318621210892367e-06 1.1683651670633507e-05 0.12339862274560619 2.8117735859818313e-05 2.7647054339764284e-21 0.1796270835723295 9.446852848825204e-05 0.012339862274560617</stand>
+        <channel-parameters>0.08986127804837767 0.09406432186563918 0.09866990986495477 0.07526467902244807 0.07123122339596209 7.519210458853404e-05 0.08445731147035207</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G2" sigma-stand="0.2540680469432512" sigma-channel="0.2560795987717514" sigma-noise="0.34422809656423803" total="0.49861840704981764">
+        <stand>3.848291369724828e-07 6.195274522036615e-09 6.517838882145082e-05 1.4909473296569733e-08 1.124945240870068e-20 0.0001221814740402188 0.25406800912037814 6.517838882145081e-06</stand>
+        <channel-parameters>0.09188934965130244 4.541010289478922e-05 5.385811603487699e-05 0.10435113374694674 0.10405540663487815 0.18819249878984096 2.1185196737205134e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G3" sigma-stand="0.21818793215897542" sigma-channel="0.2431261106167968" sigma-noise="0.3302689828720116" total="0.4645361992899732">
+        <stand>1.5676717442356596e-06 1.169302896888863e-05 0.12338158624713257 2.814030315323385e-05 4.849726227521194e-21 0.1795291773454978 3.615646663062932e-05 0.012338158624713257</stand>
+        <channel-parameters>0.11492060278129518 0.09717680088270353 0.12546157685061968 0.08982923196135861 0.09477659439401927 3.008385510417706e-05 0.060561771437597285</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G4" sigma-stand="0.2540949780058475" sigma-channel="0.28117650953319256" sigma-noise="0.3000860077708409" total="0.4834005579443437">
+        <stand>2.990965804977739e-06 8.185990066320006e-09 8.625745768984251e-05 1.9700305428860354e-08 3.965117994135328e-21 5.8688885329039956e-05 0.2540949564232003 8.625745768984251e-06</stand>
+        <channel-parameters>0.1110034608972144 4.564407366722286e-05 8.640565582946835e-05 0.12475470165193907 0.12422683317939148 0.18905663163916372 1.3593909762207572e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G1" sigma-stand="0.21799890952416665" sigma-channel="0.21090341541748742" sigma-noise="0.2990159518136188" total="0.4259275931745811">
+        <stand>1.318621210892367e-06 1.168365167063351e-05 0.12328256039471443 2.8117735859818316e-05 1.8283724234834988e-21 0.17936818186212597 5.8016345793228065e-05 0.012328256039471443</stand>
+        <channel-parameters>0.08986127804837767 0.09390579763482919 0.09866990986495477 0.07526467902244807 0.07123122339596209 4.617803633166001e-05 0.08433558070490174</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G2" sigma-stand="0.25375618018588" sigma-channel="0.2559098758035904" sigma-noise="0.34422809656423803" total="0.4983723968886883">
+        <stand>3.848291369724828e-07 6.195274522036615e-09 6.526651111717276e-05 1.4909473296569733e-08 4.3598356225107904e-21 0.00015039173079605173 0.25375612714256396 6.526651111717276e-06</stand>
+        <channel-parameters>0.09188934965130244 5.818763467829719e-05 5.385811603487699e-05 0.10435113374694674 0.10405540663487815 0.18796148250040107 2.6076608011125023e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G3" sigma-stand="0.21803606536201342" sigma-channel="0.24305001517659458" sigma-noise="0.3302689828720116" total="0.4644250603953281">
+        <stand>1.5676717442356596e-06 1.1693028968888631e-05 0.12349758323593699 2.814030315323385e-05 4.33642948739866e-21 0.1792639150353085 6.35447271116114e-05 0.012349758323593696</stand>
+        <channel-parameters>0.11492060278129518 0.09704207029675117 0.12546157685061968 0.08982923196135861 0.09477659439401927 5.287215652429794e-05 0.06047228873824876</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G4" sigma-stand="0.2537645177092081" sigma-channel="0.2810112584787967" sigma-noise="0.3000860077708409" total="0.4831307999909189">
+        <stand>2.990965804977739e-06 8.185990066320522e-09 8.62181179990961e-05 1.9700305428860354e-08 1.6685790654053643e-21 6.299366386198514e-05 0.25376449507986626 8.621811799909609e-06</stand>
+        <channel-parameters>0.1110034608972144 9.25651258860752e-05 8.640565582946835e-05 0.12475470165193907 0.12422683317939148 0.18881075541502637 1.4591011182056133e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G1" sigma-stand="0.872693954185072" sigma-channel="0.5328653216077436" sigma-noise="0.2990159518136188" total="1.0653406629253879">
+        <stand>1.318621210892367e-06 1.168365167063351e-05 0.49342039607503796 2.8117735859818313e-05 2.7204118364740682e-21 0.7181199817240126 0.0003231958399104722 0.04934203960750377</stand>
+        <channel-parameters>0.0898612780483777 0.3760195011163416 0.09866990986495477 0.07526467902244807 0.07123122339596209 0.00025724731596882516 0.3376466497332327</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G2" sigma-stand="1.0158043861493709" sigma-channel="0.7722055826434849" sigma-noise="0.34422809656423803" total="1.3216100011918428">
+        <stand>3.848291369724828e-07 6.195274522036898e-09 0.00026084573977797125 1.4909473296572407e-08 5.956647846393343e-21 0.0005310412812946245 1.0158042135147916 2.608457397779712e-05</stand>
+        <channel-parameters>0.09188934965130244 0.00020080670925441883 5.385811603487699e-05 0.10435113374694678 0.10405540663487817 0.7524234707252041 9.207790385969073e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G3" sigma-stand="0.8725237887643731" sigma-channel="0.5055236159842161" sigma-noise="0.3302689828720116" total="1.0610982467824581">
+        <stand>1.5676717442356596e-06 1.1693028968888631e-05 0.4937003418520084 2.814030315323386e-05 3.566484377214858e-21 0.7177188159167074 0.00018570825724399038 0.049370034185200834</stand>
+        <channel-parameters>0.11492060278129518 0.3885051076518856 0.12546157685061962 0.08982923196135861 0.09477659439401928 0.00015451787254688954 0.24211286170136628</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G4" sigma-stand="1.0158842214769004" sigma-channel="0.7839890066665228" sigma-noise="0.3000860077708409" total="1.3178433617389929">
+        <stand>2.9909658049777397e-06 8.185990066321113e-09 0.00034497082075513974 1.9700305428861595e-08 4.377777332891493e-21 0.00024121270911557765 1.0158841336778002 3.4497082075513966e-05</stand>
+        <channel-parameters>0.1110034608972144 0.00025295787299717 8.640565582946837e-05 0.12475470165193907 0.12422683317939148 0.755857712220449 5.5871291178606355e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G1" sigma-stand="0.8724146224298779" sigma-channel="0.5326763149043267" sigma-noise="0.2990159518136188" total="1.0650173094032436">
+        <stand>1.318621210892367e-06 1.168365167063351e-05 0.4933043364862447 2.8117735859818313e-05 7.313489693933995e-21 0.7178610800138091 0.0002867436572154483 0.04933043364862445</stand>
+        <channel-parameters>0.0898612780483777 0.3758609768855317 0.09866990986495477 0.07526467902244807 0.07123122339596209 0.0002282332477119511 0.3375249189677824</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G2" sigma-stand="1.0154925193915418" sigma-channel="0.7719804896320861" sigma-noise="0.34422809656423803" total="1.3212387807572918">
+        <stand>3.848291369724828e-07 6.19527452203638e-09 0.00026093385997652335 1.4909473296566282e-08 5.956647846393343e-21 0.0005592515380504576 1.015492331536977 2.6093385997652335e-05</stand>
+        <channel-parameters>0.09188934965130244 0.00021358424103792682 5.385811603487699e-05 0.10435113374694678 0.10405540663487817 0.752192454435764 9.696931513361888e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G3" sigma-stand="0.8723719203650169" sigma-channel="0.5053772285852668" sigma-noise="0.3302689828720116" total="1.060903629770954">
+        <stand>1.5676717442356596e-06 1.169302896888863e-05 0.4938163360802698 2.814030315323386e-05 1.0265934802450687e-21 0.7174535536065181 0.00021309651772497245 0.04938163360802697</stand>
+        <channel-parameters>0.11492060278129518 0.38837037706593325 0.12546157685061962 0.08982923196135861 0.09477659439401928 0.00017730617396701043 0.24202337900201779</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G4" sigma-stand="1.015553761180228" sigma-channel="0.7837519723026101" sigma-noise="0.3000860077708409" total="1.3174476111008666">
+        <stand>2.9909658049777397e-06 8.185990066320077e-09 0.00034493148200061513 1.9700305428861595e-08 4.377777332891493e-21 0.0002455174876485228 1.0155536723344663 3.4493148200061506e-05</stand>
+        <channel-parameters>0.1110034608972144 0.0002998789252160224 8.640565582946837e-05 0.12475470165193907 0.12422683317939148 0.7556118359963115 5.686839259845174e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G1" sigma-stand="2.617802521146412" sigma-channel="1.5252898470887362" sigma-noise="0.2990159518136188" total="3.0444719898188417">
+        <stand>1.318621210892367e-06 1.1683651670633508e-05 1.480145116850832 2.8117735859818316e-05 1.3792689855165307e-21 2.1541010434618344 0.0009331353370363927 0.1480145116850832</stand>
+        <channel-parameters>0.08986127804837768 1.127899979118215 0.09866990986495477 0.0752646790224481 0.07123122339596205 0.0007427278796496013 1.0128182184342478</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G2" sigma-stand="3.047101291425801" sigma-channel="2.2637110140860996" sigma-noise="0.34422809656423803" total="3.811522900097511">
+        <stand>3.8482913697248305e-07 6.195274522036768e-09 0.0007826253484807961 1.4909473296568813e-08 1.0549725703853269e-20 0.001621334100639707 3.0471007585665606 7.826253484807963e-05</stand>
+        <channel-parameters>0.09188934965130244 0.0006151976595467644 5.385811603487698e-05 0.10435113374694671 0.10405540663487813 2.2570393958861725 2.811251228530047e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G3" sigma-stand="2.617419479653605" sigma-channel="1.389801844261723" sigma-noise="0.3302689828720116" total="2.981863762788426">
+        <stand>1.5676717442356607e-06 1.1693028968888633e-05 1.4812170315631377 2.8140303153233854e-05 3.2124246970214476e-22 2.1528911854399335 0.0005845130322129531 0.14812170315631376</stand>
+        <channel-parameters>0.1149206027812952 1.1653805923697045 0.1254615768506197 0.08982923196135861 0.09477659439401931 0.00048634191906078944 0.7262491024047503</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G4" sigma-stand="3.0473222041159764" sigma-channel="2.276859980914489" sigma-noise="0.3000860077708409" total="3.8157981603391997">
+        <stand>2.99096580497774e-06 8.185990066320651e-09 0.0010348731195161669 1.9700305428859867e-08 1.3348632523242915e-20 0.0007279429058796779 3.0473219396900677 0.00010348731195161666</stand>
+        <channel-parameters>0.11100346089721434 0.0008057946712103621 8.640565582946839e-05 0.12475470165193915 0.12422683317939148 2.2673272604372103 1.6861097495566088e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G1" sigma-stand="2.617523202851757" sigma-channel="1.5250917789089835" sigma-noise="0.2990159518136188" total="3.044132584333687">
+        <stand>1.318621210892367e-06 1.1683651670633508e-05 1.4800290808330157 2.8117735859818316e-05 8.81386522452027e-22 2.153842141751631 0.0008966831543413686 0.14800290808330158</stand>
+        <channel-parameters>0.08986127804837768 1.1277414548874047 0.09866990986495477 0.0752646790224481 0.07123122339596205 0.0007137138113927272 1.0126964876687976</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G2" sigma-stand="3.0467894246679403" sigma-channel="2.2634806822270894" sigma-noise="0.34422809656423803" total="3.8111367831065635">
+        <stand>3.8482913697248305e-07 6.195274522037174e-09 0.0007827134507826872 1.4909473296568506e-08 1.4640435670653516e-20 0.0016495443573955398 3.046788876588746 7.82713450782687e-05</stand>
+        <channel-parameters>0.09188934965130244 0.0006279751913302725 5.385811603487698e-05 0.10435113374694671 0.10405540663487813 2.256808379596732 2.860165341269317e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G3" sigma-stand="2.6172675977870887" sigma-channel="1.3896421182727552" sigma-noise="0.3302689828720116" total="2.98165599899638">
+        <stand>1.5676717442356607e-06 1.1693028968888633e-05 1.4813330022336966 2.814030315323385e-05 2.4723291438174553e-22 2.1526259231297438 0.0006119012926939353 0.1481333002233697</stand>
+        <channel-parameters>0.1149206027812952 1.165245861783752 0.1254615768506197 0.08982923196135861 0.09477659439401931 0.0005091302204809103 0.7261596197054017</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G4" sigma-stand="3.046991743819303" sigma-channel="2.2766151513228428" sigma-noise="0.3000860077708409" total="3.815388164550963">
+        <stand>2.99096580497774e-06 8.185990066320625e-09 0.0010348337887510974 1.9700305428860486e-08 1.1841528851263874e-20 0.0007322476844126233 3.0469914783467313 0.0001034833788751097</stand>
+        <channel-parameters>0.11100346089721434 0.0008527157234292146 8.640565582946839e-05 0.12475470165193915 0.12422683317939148 2.2670813842130713 1.6960807637549982e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G1" sigma-stand="5.235465359878162" sigma-channel="3.036409701917524" sigma-noise="0.2990159518136188" total="6.059644540055303">
+        <stand>1.3186212108923666e-06 1.1683651670633507e-05 2.960232175909663 2.8117735859818316e-05 1.1168714711987518e-21 4.308072636068568 0.0018480445827252733 0.2960232175909662</stand>
+        <channel-parameters>0.08986127804837771 2.255720696121025 0.09866990986495477 0.07526467902244807 0.07123122339596209 0.0014709487251707656 2.025575571485771</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G2" sigma-stand="6.0940466494230865" sigma-channel="4.517303000443709" sigma-noise="0.34422809656423803" total="7.593544886653842">
+        <stand>3.848291369724828e-07 6.1952745220369055e-09 0.0015652947783185217 1.490947329656788e-08 1.5501637768927253e-20 0.0032567733296573306 6.094045576144214 0.0001565294778318522</stand>
+        <channel-parameters>0.09188934965130242 0.0012367840849852828 5.3858116034877e-05 0.10435113374694681 0.10405540663487815 4.513963283627625 5.646959513429738e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G3" sigma-stand="5.234763036418868" sigma-channel="2.754587983329066" sigma-noise="0.3302689828720116" total="5.924489565051616">
+        <stand>1.5676717442356596e-06 1.1693028968888631e-05 2.9624920882222434 2.814030315323385e-05 1.934288086814894e-21 4.305649739724771 0.0011827201946663975 0.29624920882222433</stand>
+        <channel-parameters>0.11492060278129515 2.3306938194464326 0.1254615768506196 0.08982923196135863 0.09477659439401927 0.0009840779888316395 1.452453463459827</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G4" sigma-stand="6.094479178080226" sigma-channel="4.539305802203741" sigma-noise="0.3000860077708409" total="7.6051315064260265">
+        <stand>2.99096580497774e-06 8.185990066320564e-09 0.0020697265601651972 1.9700305428859057e-08 1.2918031474106045e-20 0.0014580382010258286 6.094478648708466 0.00020697265601651968</stand>
+        <channel-parameters>0.11100346089721443 0.0016350498685301497 8.640565582946835e-05 0.12475470165193907 0.12422683317939148 4.53453158276235 3.3772050062124064e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G1" sigma-stand="5.235186087021924" sigma-channel="3.0362107158144407" sigma-noise="0.2990159518136188" total="6.059303542158402">
+        <stand>1.3186212108923666e-06 1.1683651670633508e-05 2.960116219458032 2.8117735859818316e-05 4.440573319223953e-22 4.307813734358363 0.0018115924000302493 0.29601162194580327</stand>
+        <channel-parameters>0.08986127804837771 2.2555621718902152 0.09866990986495477 0.07526467902244807 0.07123122339596209 0.0014419346569138915 2.02545384072032</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G2" sigma-stand="6.093734782665207" sigma-channel="4.517072158473752" sigma-noise="0.34422809656423803" total="7.593157279339519">
+        <stand>3.848291369724828e-07 6.195274522036936e-09 0.0015653828202084454 1.490947329656754e-08 1.2056829375832309e-20 0.0032849835864131633 6.093733694166398 0.00015653828202084451</stand>
+        <channel-parameters>0.09188934965130242 0.0012495616167687907 5.3858116034877e-05 0.10435113374694681 0.10405540663487815 4.513732267338185 5.695873626168985e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G3" sigma-stand="5.234611109097366" sigma-channel="2.754426811340155" sigma-noise="0.3302689828720116" total="5.924280388668514">
+        <stand>1.5676717442356596e-06 1.1693028968888631e-05 2.9626079793714255 2.814030315323384e-05 5.147553801510437e-22 4.305384477414581 0.0012101084551473793 0.2962607979371425</stand>
+        <channel-parameters>0.11492060278129515 2.33055908886048 0.1254615768506196 0.08982923196135863 0.09477659439401927 0.0010068662902517603 1.4523639807604778</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G4" sigma-stand="6.094148717783564" sigma-channel="4.53906020173848" sigma-noise="0.3000860077708409" total="7.604720094883773">
+        <stand>2.99096580497774e-06 8.1859900663205e-09 0.002069687256369331 1.970030542885999e-08 1.2918031474106045e-20 0.0014623429795587739 6.094148187365132 0.00020696872563693303</stand>
+        <channel-parameters>0.11100346089721443 0.0016819709207490034 8.640565582946835e-05 0.12475470165193907 0.12422683317939148 4.5342857065382125 3.38717602041082e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G1" sigma-stand="0.21821199462978255" sigma-channel="0.2110143574883471" sigma-noise="0.2990159518136188" total="0.4260916252468858">
+        <stand>1.3186212108923675e-06 1.1683651670633512e-05 0.12328256039471443 2.8117735859818313e-05 6.428625212975552e-21 0.1796270835723295 9.44685284882301e-05 0.012328256039471448</stand>
+        <channel-parameters>0.08986127804837767 0.09404550202685696 0.09866990986495477 0.07526467902244807 0.07123122339596209 7.519210458851654e-05 0.08445731147035206</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G2" sigma-stand="0.2540680469660995" sigma-channel="0.256079602070708" sigma-noise="0.34422809656423803" total="0.4986184087557325">
+        <stand>3.848291369724828e-07 6.195274522038332e-09 6.526651111719414e-05 1.4909473296572592e-08 4.3598356225107904e-21 0.0001221814740402188 0.25406800912037814 6.526651111719415e-06</stand>
+        <channel-parameters>0.09188934965130244 6.125086474894236e-05 5.38581160348946e-05 0.10435113374694674 0.10405540663487815 0.18819249878984096 2.1185196751621625e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G3" sigma-stand="0.21825420351615418" sigma-channel="0.24313072055263535" sigma-noise="0.3302689828720116" total="0.46456974253197725">
+        <stand>1.5676717442356596e-06 1.1693028968888628e-05 0.12349758323593699 2.814030315323385e-05 4.842549105338874e-21 0.1795291773454979 3.6156466630607314e-05 0.012349758323593694</stand>
+        <channel-parameters>0.11492060278129518 0.09718833388112667 0.12546157685061968 0.08982923196135861 0.09477659439401927 3.008385510415875e-05 0.06056177143759729</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G4" sigma-stand="0.2540949779923624" sigma-channel="0.2811765143398878" sigma-noise="0.3000860077708409" total="0.4834005607331351">
+        <stand>2.990965804977739e-06 8.18599006632253e-09 8.62181179991175e-05 1.970030542886307e-08 1.6685790654053643e-21 5.868888532903993e-05 0.2540949564232003 8.621811799911752e-06</stand>
+        <channel-parameters>0.1110034608972144 6.918410984844674e-05 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 0.18905663163916372 1.3593909747644063e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G1" sigma-stand="0.21806522248112412" sigma-channel="0.21091179571776442" sigma-noise="0.2990159518136188" total="0.4259656867256311">
+        <stand>1.3186212108923675e-06 1.1683651670633512e-05 0.12339862274560619 2.8117735859818306e-05 2.757530501944301e-21 0.1793681818621259 5.801634579320612e-05 0.012339862274560623</stand>
+        <channel-parameters>0.08986127804837767 0.0939246174736114 0.09866990986495477 0.07526467902244807 0.07123122339596209 4.617803633164254e-05 0.08433558070490173</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G2" sigma-stand="0.2537561801630036" sigma-channel="0.25590987269205906" sigma-noise="0.34422809656423803" total="0.4983723952792961">
+        <stand>3.848291369724828e-07 6.195274522038849e-09 6.517838882147218e-05 1.4909473296569528e-08 1.124945240870068e-20 0.00015039173079605173 0.25375612714256396 6.51783888214722e-06</stand>
+        <channel-parameters>0.09188934965130244 4.234687282417791e-05 5.38581160348946e-05 0.10435113374694674 0.10405540663487815 0.18796148250040107 2.6076608025505998e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G3" sigma-stand="0.21796972768227943" sigma-channel="0.24304541065049035" sigma-noise="0.3302689828720116" total="0.4643915103352619">
+        <stand>1.5676717442356596e-06 1.1693028968888628e-05 0.12338158624713257 2.814030315323385e-05 4.842549105338874e-21 0.17926391503530856 6.354472711158943e-05 0.012338158624713252</stand>
+        <channel-parameters>0.11492060278129518 0.09703053729832803 0.12546157685061968 0.08982923196135861 0.09477659439401927 5.287215652427967e-05 0.060472288738248774</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G4" sigma-stand="0.25376451772271075" sigma-channel="0.2810112517106701" sigma-noise="0.3000860077708409" total="0.48313079606135517">
+        <stand>2.990965804977739e-06 8.185990066322013e-09 8.62574576898639e-05 1.9700305428860006e-08 3.965117994135328e-21 6.299366386198513e-05 0.25376449507986626 8.625745768986389e-06</stand>
+        <channel-parameters>0.1110034608972144 6.902508970488553e-05 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 0.18881075541502637 1.4591011167523829e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G1" sigma-stand="0.8726276832737981" sigma-channel="0.5328520414463385" sigma-noise="0.2990159518136188" total="1.0652797337452407">
+        <stand>1.3186212108923675e-06 1.1683651670633512e-05 0.4933043364862447 2.8117735859818306e-05 2.7491115646025753e-21 0.7181199817240126 0.00032319583991038443 0.04933043364862448</stand>
+        <channel-parameters>0.0898612780483777 0.3760006812775594 0.09866990986495477 0.07526467902244807 0.07123122339596209 0.00025724731596875523 0.3376466497332327</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G2" sigma-stand="1.015804386172229" sigma-channel="0.7722055869252412" sigma-noise="0.34422809656423803" total="1.321610003711206">
+        <stand>3.8482913697248263e-07 6.195274522038591e-09 0.0002609338599766088 1.4909473296574643e-08 5.956647846393343e-21 0.0005310412812946246 1.0158042135147916 2.609338599766088e-05</stand>
+        <channel-parameters>0.09188934965130244 0.00021664747110862275 5.38581160348946e-05 0.10435113374694678 0.10405540663487817 0.7524234707252041 9.207790391730986e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G3" sigma-stand="0.8725900834051681" sigma-channel="0.505532479380262" sigma-noise="0.3302689828720116" total="1.061156982926045">
+        <stand>1.5676717442356596e-06 1.1693028968888628e-05 0.4938163360802698 2.814030315323386e-05 5.590962848975717e-21 0.7177188159167076 0.0001857082572439024 0.04938163360802696</stand>
+        <channel-parameters>0.11492060278129518 0.38851664065030866 0.12546157685061962 0.08982923196135861 0.09477659439401928 0.00015451787254681636 0.24211286170136628</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G4" sigma-stand="1.015884221463409" sigma-channel="0.7839890146152364" sigma-noise="0.3000860077708409" total="1.3178433664573066">
+        <stand>2.9909658049777397e-06 8.18599006632294e-09 0.0003449314820007006 1.9700305428863282e-08 4.377777332891493e-21 0.0002412127091155776 1.0158841336778002 3.449314820007006e-05</stand>
+        <channel-parameters>0.1110034608972144 0.00027649790917844515 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 0.755857712220449 5.587129112039229e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G1" sigma-stand="0.8724809095245848" sigma-channel="0.5326895945109297" sigma-noise="0.2990159518136188" total="1.0650782511271506">
+        <stand>1.3186212108923675e-06 1.1683651670633512e-05 0.49342039607503796 2.8117735859818306e-05 2.7491115646025753e-21 0.7178610800138091 0.00028674365721536037 0.049342039607503795</stand>
+        <channel-parameters>0.0898612780483777 0.37587979672431393 0.09866990986495477 0.07526467902244807 0.07123122339596209 0.00022823324771188114 0.3375249189677824</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G2" sigma-stand="1.0154925193686766" sigma-channel="0.7719804854119376" sigma-noise="0.34422809656423803" total="1.3212387782739468">
+        <stand>3.8482913697248263e-07 6.195274522038074e-09 0.0002608457397780567 1.490947329656852e-08 5.956647846393343e-21 0.0005592515380504576 1.015492331536977 2.6084573977805666e-05</stand>
+        <channel-parameters>0.09188934965130244 0.00019774347918385832 5.38581160348946e-05 0.10435113374694678 0.10405540663487817 0.752192454435764 9.696931519120013e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G3" sigma-stand="0.8723056091439777" sigma-channel="0.5053683658042343" sigma-noise="0.3302689828720116" total="1.0608448811899889">
+        <stand>1.5676717442356596e-06 1.169302896888863e-05 0.4937003418520084 2.814030315323386e-05 9.9788499151579e-22 0.7174535536065182 0.00021309651772488458 0.04937003418520083</stand>
+        <channel-parameters>0.11492060278129518 0.38835884406751 0.12546157685061962 0.08982923196135861 0.09477659439401928 0.00017730617396693733 0.2420233790020178</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G4" sigma-stand="1.015553761193724" sigma-channel="0.7837519636492422" sigma-noise="0.3000860077708409" total="1.3174476059633655">
+        <stand>2.9909658049777397e-06 8.185990066321905e-09 0.0003449708207552252 1.9700305428860218e-08 4.377777332891493e-21 0.0002455174876485228 1.0155536723344663 3.4497082075522524e-05</stand>
+        <channel-parameters>0.1110034608972144 0.00027633888903488396 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 0.7556118359963115 5.6868392540273304e-08</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G1" sigma-stand="2.6177362583014947" sigma-channel="1.525275930510486" sigma-noise="0.2990159518136188" total="3.0444080412553016">
+        <stand>1.318621210892367e-06 1.168365167063351e-05 1.4800290808330157 2.8117735859818306e-05 1.1973989134933907e-22 2.1541010434618344 0.0009331353370361289 0.14800290808330158</stand>
+        <channel-parameters>0.08986127804837768 1.127881159279433 0.09866990986495477 0.0752646790224481 0.07123122339596205 0.0007427278796493915 1.0128182184342478</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G2" sigma-stand="3.0471012914486573" sigma-channel="2.2637110184464904" sigma-noise="0.34422809656423803" total="3.8115229027054736">
+        <stand>3.848291369724829e-07 6.195274522038458e-09 0.0007827134507829438 1.4909473296569892e-08 1.4640435670653516e-20 0.001621334100639707 3.0471007585665606 7.827134507829435e-05</stand>
+        <channel-parameters>0.09188934965130244 0.0006310384214011038 5.385811603489462e-05 0.10435113374694671 0.10405540663487813 2.2570393958861725 2.811251230258218e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G3" sigma-stand="2.6174857663554287" sigma-channel="1.3898115149585446" sigma-noise="0.3302689828720116" total="2.981926455369405">
+        <stand>1.5676717442356607e-06 1.1693028968888625e-05 1.4813330022336966 2.8140303153233865e-05 8.212011951495717e-22 2.152891185439932 0.0005845130322126892 0.1481333002233697</stand>
+        <channel-parameters>0.1149206027812952 1.1653921253681272 0.1254615768506197 0.08982923196135861 0.09477659439401931 0.00048634191906056983 0.7262491024047504</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G4" sigma-stand="3.0473222041024868" sigma-channel="2.2768599893671397" sigma-noise="0.3000860077708409" total="3.8157981653720645">
+        <stand>2.99096580497774e-06 8.185990066321846e-09 0.001034833788751354 1.9700305428862792e-08 1.1841528851263874e-20 0.0007279429058796778 3.0473219396900677 0.00010348337887513535</stand>
+        <channel-parameters>0.11100346089721434 0.0008293347073917745 8.640565582948971e-05 0.12475470165193915 0.12422683317939148 2.2673272604372103 1.6861097478105423e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G1" sigma-stand="2.617589471090056" sigma-channel="1.525105695443661" sigma-noise="0.2990159518136188" total="3.0441965378199907">
+        <stand>1.318621210892367e-06 1.1683651670633512e-05 1.480145116850832 2.8117735859818313e-05 8.423843278158508e-22 2.15384214175163 0.0008966831543411051 0.1480145116850832</stand>
+        <channel-parameters>0.08986127804837768 1.1277602747261872 0.09866990986495477 0.0752646790224481 0.07123122339596205 0.0007137138113925175 1.0126964876687976</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G2" sigma-stand="3.0467894246450817" sigma-channel="2.2634806778876926" sigma-noise="0.34422809656423803" total="3.8111367805110685">
+        <stand>3.848291369724829e-07 6.19527452203876e-09 0.0007826253484810529 1.490947329657004e-08 1.0549725703853269e-20 0.00164954435739554 3.046788876588746 7.826253484810528e-05</stand>
+        <channel-parameters>0.09188934965130244 0.0006121344294763391 5.385811603489462e-05 0.10435113374694671 0.10405540663487813 2.256808379596732 2.8601653429970195e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G3" sigma-stand="2.617201305559638" sigma-channel="1.38963244761096" sigma-noise="0.3302689828720116" total="2.981593301294396">
+        <stand>1.5676717442356607e-06 1.169302896888863e-05 1.4812170315631377 2.814030315323386e-05 1.6857148005150588e-22 2.1526259231297433 0.0006119012926936714 0.14812170315631376</stand>
+        <channel-parameters>0.1149206027812952 1.1652343287853286 0.1254615768506197 0.08982923196135861 0.09477659439401931 0.0005091302204806909 0.7261596197054022</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G4" sigma-stand="3.0469917438327943" sigma-channel="2.276615142627525" sigma-noise="0.3000860077708409" total="3.815388159373303">
+        <stand>2.99096580497774e-06 8.18599006632249e-09 0.0010348731195164234 1.9700305428861522e-08 1.3348632523242915e-20 0.0007322476844126229 3.0469914783467313 0.00010348731195164234</stand>
+        <channel-parameters>0.11100346089721434 0.0008291756872482126 8.640565582948971e-05 0.12475470165193915 0.12422683317939148 2.2670813842130713 1.6960807620094242e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G1" sigma-stand="5.23539914112247" sigma-channel="3.0363957208594163" sigma-noise="0.2990159518136188" total="6.05958032209808">
+        <stand>1.3186212108923668e-06 1.1683651670633514e-05 2.960116219458032 2.811773585981831e-05 3.4713004498289517e-22 4.308072636068567 0.0018480445827247461 0.29601162194580327</stand>
+        <channel-parameters>0.08986127804837771 2.255701876282243 0.09866990986495477 0.07526467902244807 0.07123122339596209 0.001470948725170346 2.025575571485771</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G2" sigma-stand="6.094046649445928" sigma-channel="4.517303004808497" sigma-noise="0.34422809656423803" total="7.59354488926873">
+        <stand>3.8482913697248263e-07 6.195274522038382e-09 0.0015653828202089578 1.490947329656981e-08 1.2056829375832309e-20 0.00325677332965733 6.094045576144214 0.0001565382820208958</stand>
+        <channel-parameters>0.09188934965130242 0.0012526248468398252 5.3858116034894595e-05 0.10435113374694681 0.10405540663487815 4.513963283627625 5.646959516885869e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G3" sigma-stand="5.234829279048144" sigma-channel="2.754597741560497" sigma-noise="0.3302689828720116" total="5.924552632869187">
+        <stand>1.5676717442356596e-06 1.1693028968888628e-05 2.9626079793714255 2.814030315323386e-05 9.492986996352343e-23 4.305649739724772 0.0011827201946658695 0.2962607979371425</stand>
+        <channel-parameters>0.11492060278129515 2.3307053524448555 0.1254615768506196 0.08982923196135863 0.09477659439401927 0.0009840779888312004 1.4524534634598272</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G4" sigma-stand="6.094479178066745" sigma-channel="4.5393058107438575" sigma-noise="0.3000860077708409" total="7.605131511512598">
+        <stand>2.99096580497774e-06 8.185990066322196e-09 0.002069687256369845 1.9700305428860665e-08 1.2918031474106045e-20 0.0014580382010258282 6.094478648708466 0.00020696872563698447</stand>
+        <channel-parameters>0.11100346089721443 0.0016585899047117671 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 4.53453158276235 3.3772050027204893e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G1" sigma-stand="5.2352523084724565" sigma-channel="3.0362246968585027" sigma-noise="0.2990159518136188" total="6.059367762615064">
+        <stand>1.3186212108923668e-06 1.1683651670633512e-05 2.960232175909663 2.8117735859818306e-05 5.086054384092208e-22 4.307813734358363 0.001811592400029722 0.2960232175909662</stand>
+        <channel-parameters>0.08986127804837771 2.2555809917289977 0.09866990986495477 0.07526467902244807 0.07123122339596209 0.001441934656913472 2.0254538407203206</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G2" sigma-stand="6.093734782642365" sigma-channel="4.517072154119484" sigma-noise="0.34422809656423803" total="7.5931572767308895">
+        <stand>3.8482913697248263e-07 6.195274522038389e-09 0.0015652947783190345 1.490947329657101e-08 1.5501637768927253e-20 0.0032849835864131637 6.093733694166398 0.00015652947783190344</stand>
+        <channel-parameters>0.09188934965130242 0.001233720854915061 5.3858116034894595e-05 0.10435113374694681 0.10405540663487815 4.513732267338185 5.695873629624687e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G3" sigma-stand="5.234544863707173" sigma-channel="2.754417053115579" sigma-noise="0.3302689828720116" total="5.924217318237436">
+        <stand>1.5676717442356596e-06 1.1693028968888625e-05 2.9624920882222434 2.814030315323385e-05 1.1430481463049726e-21 4.305384477414582 0.0012101084551468517 0.29624920882222433</stand>
+        <channel-parameters>0.11492060278129515 2.3305475558620565 0.1254615768506196 0.08982923196135863 0.09477659439401927 0.0010068662902513212 1.4523639807604785</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G4" sigma-stand="6.0941487177970455" sigma-channel="4.539060193076645" sigma-noise="0.3000860077708409" total="7.604720089724553">
+        <stand>2.99096580497774e-06 8.185990066322036e-09 0.0020697265601657107 1.970030542886228e-08 1.2918031474106045e-20 0.0014623429795587734 6.094148187365132 0.00020697265601657102</stand>
+        <channel-parameters>0.11100346089721443 0.0016584308845682067 8.640565582948974e-05 0.12475470165193907 0.12422683317939148 4.5342857065382125 3.387176016919328e-07</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G1" sigma-stand="0.2539588469110174" sigma-channel="0.2235177247824756" sigma-noise="0.2990159518136188" total="0.4515150148724984">
+        <stand>2.5459939940672213e-06 4.965617034947226e-09 5.484207219033387e-06 1.1950194348958175e-08 5.786201597776666e-21 0.17962708357232945 0.1795249473884156 5.48420721903336e-07</stand>
+        <channel-parameters>0.08986127804837767 4.008308566423403e-05 4.1935261258566265e-05 0.10650489030023012 0.10061569225920199 0.14289265257222158 3.589482778034077e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G2" sigma-stand="0.1754479120185723" sigma-channel="0.2196709182306358" sigma-noise="0.34422809656423803" total="0.4444437699104418">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 0.17457712258469857 3.979802686680846e-05 3.504240308731023e-26 0.00012218147404023435 9.793532112661663e-05 0.017457712258469853</stand>
+        <channel-parameters>0.09188934965130244 0.13836014809793515 0.14376408249414838 1.6917263935519603e-05 9.483357585581715e-05 7.254235929353455e-05 5.6549886937112706e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G3" sigma-stand="0.25399277953653004" sigma-channel="0.2639762100456692" sigma-noise="0.3302689828720116" total="0.49322750589771525">
+        <stand>1.9232941231933906e-06 3.2467347885062686e-09 9.239987144945748e-05 7.813552968171436e-09 1.345628278552713e-21 0.17952917734549786 0.17967080428252222 9.239987144945747e-06</stand>
+        <channel-parameters>0.11492060278129518 2.5323256185259216e-05 3.483618036572508e-05 0.1271618594798363 0.13400734561981545 0.14949443201143559 1.681583195451817e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G4" sigma-stand="0.17546002002562247" sigma-channel="0.2496311210241287" sigma-noise="0.3000860077708409" total="0.42796439953691967">
+        <stand>1.425233159052797e-06 1.6538266864995756e-05 0.17458919936053377 3.980079451169756e-05 1.4016961234924092e-24 5.868888532902438e-05 0.00010442543771963761 0.017458919936053377</stand>
+        <channel-parameters>0.1110034608972144 0.1397155765029851 0.17456651952610164 9.164125898342855e-05 3.172427924989189e-05 7.769662881398845e-05 2.7463960430458702e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G1" sigma-stand="0.2535872465369942" sigma-channel="0.22338209792013736" sigma-noise="0.2990159518136188" total="0.4512389530131685">
+        <stand>2.5459939940672213e-06 4.965617034946708e-09 0.0001105781436727129 1.1950194348958175e-08 3.399954117143188e-21 0.1793681818621259 0.17925829014415548 1.1057814367271295e-05</stand>
+        <channel-parameters>0.08986127804837767 3.980526206857127e-05 4.1935261258566265e-05 0.10650489030023012 0.10061569225920199 0.14268040707924567 3.584309152701543e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G2" sigma-stand="0.17544784232046426" sigma-channel="0.2195540199595024" sigma-noise="0.34422809656423803" total="0.44438597583578454">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 0.17457703446240286 3.979802686680846e-05 4.4503851920884e-24 0.00015039173079606726 9.23100501905093e-05 0.017457703446240282</stand>
+        <channel-parameters>0.09188934965130244 0.13817447262700144 0.14376408249414838 1.6917263935519603e-05 9.483357585581715e-05 6.837562536468985e-05 6.960658675630087e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G3" sigma-stand="0.2536139836168619" sigma-channel="0.2638488568675734" sigma-noise="0.3302689828720116" total="0.4929643729557464">
+        <stand>1.9232941231933906e-06 3.2467347885062686e-09 2.359711735495021e-05 7.813552968169904e-09 5.93870613601264e-21 0.17926391503530856 0.17940039265881286 2.3597117354950217e-06</stand>
+        <channel-parameters>0.11492060278129518 2.8604358919489e-05 3.483618036572508e-05 0.1271618594798363 0.13400734561981545 0.14926943701429538 1.6790985818096413e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G4" sigma-stand="0.1754600915168528" sigma-channel="0.2495163258306944" sigma-noise="0.3000860077708409" total="0.42789747911268744">
+        <stand>1.425233159052797e-06 1.6538266864995756e-05 0.17458923870022452 3.980079451169755e-05 2.523053022286337e-24 6.29936638619696e-05 0.0001469511097159699 0.01745892387002245</stand>
+        <channel-parameters>0.1110034608972144 0.1395103456996602 0.17456651952610164 9.164125898342855e-05 3.172427924989189e-05 0.00010933739972495493 2.9478417965780592e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G1" sigma-stand="1.0152779618184022" sigma-channel="0.5965492690884381" sigma-noise="0.2990159518136188" total="1.2149365866756516">
+        <stand>2.5459939940672217e-06 4.9656170349479565e-09 0.0001521580785107308 1.1950194348957456e-08 4.7724949612669555e-21 0.7181199817240126 0.7176998036872722 1.521580785107308e-05</stand>
+        <channel-parameters>0.0898612780483777 0.00015991560726344195 4.1935261258566265e-05 0.10650489030023012 0.10061569225920199 0.5712522420494225 0.00014350170674137512</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G2" sigma-stand="0.7017915213864765" sigma-channel="0.5788783984078443" sigma-noise="0.34422809656423803" total="0.9726790437227557">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 0.6983083581543021 3.979802686680847e-05 8.830685578002179e-24 0.0005310412812946868 0.0003833033781023055 0.06983083581543019</stand>
+        <channel-parameters>0.09188934965130244 0.55316207918534 0.1437640824941484 1.6917263935519603e-05 9.483357585581716e-05 0.00028391933628087114 0.00024578459747723314</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G3" sigma-stand="1.0154028991442252" sigma-channel="0.6360100001515798" sigma-noise="0.3302689828720116" total="1.242831190842354">
+        <stand>1.9232941231933906e-06 3.2467347885067165e-09 0.00019560262231973 7.81355296816952e-09 9.97559097167078e-21 0.7177188159167074 0.7182775996945248 1.9560262231973002e-05</stand>
+        <channel-parameters>0.11492060278129518 0.00010621467884238157 3.483618036572507e-05 0.1271618594798363 0.13400734561981545 0.5976402355500319 6.722605861344005e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G4" sigma-stand="0.7018401625864257" sigma-channel="0.5956328341588754" sigma-noise="0.3000860077708409" total="0.9681992041967995">
+        <stand>1.425233159052797e-06 1.6538266864995756e-05 0.6983568564521394 3.980079451169756e-05 4.48542759517571e-24 0.0002412127091155154 0.0004814902588730488 0.06983568564521395</stand>
+        <channel-parameters>0.1110034608972144 0.5585544598069532 0.17456651952610164 9.164125898342852e-05 3.172427924989189e-05 0.00035824767162240343 0.00011287752802481762</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G1" sigma-stand="1.014906361434551" sigma-channel="0.5963460270405253" sigma-noise="0.2990159518136188" total="1.2145262639755234">
+        <stand>2.5459939940672217e-06 4.965617034946922e-09 0.0002682176673039873 1.195019434896205e-08 1.7941710380702838e-22 0.7178610800138093 0.717433146443012 2.6821766730398728e-05</stand>
+        <channel-parameters>0.0898612780483777 0.00015963778366777918 4.1935261258566265e-05 0.10650489030023012 0.10061569225920199 0.5710399965564465 0.00014344997048804973</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G2" sigma-stand="0.7017914516904739" sigma-channel="0.5787009777074672" sigma-noise="0.34422809656423803" total="0.9725734140565634">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 0.6983082700341036 3.979802686680848e-05 2.102544185238614e-24 0.0005592515380505197 0.0003776781071661983 0.06983082700341033</stand>
+        <channel-parameters>0.09188934965130244 0.5529764037144064 0.1437640824941484 1.6917263935519603e-05 9.483357585581716e-05 0.00027975260235202647 0.00025884129729642126</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G3" sigma-stand="1.0150241032155596" sigma-channel="0.6357985840608745" sigma-noise="0.3302689828720116" total="1.2424135264273635">
+        <stand>1.9232941231933906e-06 3.246734788506199e-09 7.960839405829884e-05 7.813552968172583e-09 7.894352567509249e-22 0.7174535536065181 0.7180071880708156 7.960839405829884e-06</stand>
+        <channel-parameters>0.11492060278129518 0.00010949578157661134 3.483618036572507e-05 0.1271618594798363 0.13400734561981545 0.597415240552892 6.720121247701829e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G4" sigma-stand="0.7018402340767177" sigma-channel="0.5954404035814822" sigma-noise="0.3000860077708409" total="0.9680808852807608">
+        <stand>1.425233159052797e-06 1.6538266864995756e-05 0.698356895790894 3.980079451169756e-05 3.364070696381783e-24 0.00024551748764846057 0.0005240159308693811 0.0698356895790894</stand>
+        <channel-parameters>0.1110034608972144 0.5583492290036282 0.17456651952610164 9.164125898342852e-05 3.172427924989189e-05 0.00038988844253336994 0.00011489198556013952</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G1" sigma-stand="3.045462280581733" sigma-channel="1.7221431306957515" sigma-noise="0.2990159518136188" total="3.511413960855037">
+        <stand>2.5459939940672213e-06 4.965617034948046e-09 0.0005725456098137872 1.195019434895418e-08 7.535518359895193e-21 2.1541010434618344 2.1528327538175565 5.725456098137872e-05</stand>
+        <channel-parameters>0.08986127804837768 0.00047946899819466314 4.193526125856625e-05 0.10650489030023012 0.10061569225920192 1.7135444806552913 0.0004304533839707999</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G2" sigma-stand="2.105374490518505" sigma-channel="1.668050182139939" sigma-noise="0.34422809656423803" total="2.708041014816315">
+        <stand>2.7249562998547034e-06 1.653711683645174e-05 2.094924986333759 3.979802686680847e-05 5.256360463096535e-24 0.0016213341006398934 0.001144284863370809 0.20949249863337588</stand>
+        <channel-parameters>0.09188934965130244 1.6593005620850863 0.14376408249414843 1.6917263935519603e-05 9.483357585581714e-05 0.0008475912749137686 0.0007504104922508877</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G3" sigma-stand="3.0458298970356754" sigma-channel="1.8058496372130137" sigma-noise="0.3302689828720116" total="3.556297270328514">
+        <stand>1.9232941231933906e-06 3.246734788506486e-09 0.0004708018598465783 7.813552968172368e-09 1.0119124654716402e-20 2.1528911854399335 2.154562387459866 4.708018598465782e-05</stand>
+        <channel-parameters>0.1149206027812952 0.0003219251392613745 3.483618036572505e-05 0.12716185947983638 0.13400734561981545 1.792695711652956 0.00020165332970389834</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G4" sigma-stand="2.1055205548529834" sigma-channel="1.688181446222399" sigma-noise="0.3000860077708409" total="2.7153683017848254">
+        <stand>1.425233159052797e-06 1.653826686499576e-05 2.0950706086991677 3.980079451169756e-05 6.5178869742397045e-24 0.0007279429058794913 0.0014869964486154792 0.20950706086991674</stand>
+        <channel-parameters>0.11100346089721434 1.6754581486175342 0.1745665195261017 9.164125898342849e-05 3.17242792498919e-05 0.0011063837857781772 0.00034064704160977473</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G1" sigma-stand="3.045090680192403" sigma-channel="1.721931944983242" sigma-noise="0.2990159518136188" total="3.5109880964177886">
+        <stand>2.5459939940672213e-06 4.965617034947742e-09 0.0006885816276303671 1.1950194348955973e-08 9.903824130147969e-21 2.1538421417516305 2.1525660965732953 6.885816276303672e-05</stand>
+        <channel-parameters>0.08986127804837768 0.00047919117459900026 4.193526125856625e-05 0.10650489030023012 0.10061569225920192 1.7133322351623148 0.0004304016477174746</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G2" sigma-stand="2.1053744208404876" sigma-channel="1.667865484535886" sigma-noise="0.34422809656423803" total="2.70792719785813">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 2.0949248982314566 3.979802686680847e-05 5.571742090882327e-24 0.0016495443573957263 0.0011386595924347022 0.20949248982314567</stand>
+        <channel-parameters>0.09188934965130244 1.6591148866141525 0.14376408249414843 1.6917263935519603e-05 9.483357585581714e-05 0.0008434245409849241 0.0007634671920700759</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G3" sigma-stand="3.0454511011096783" sigma-channel="1.8056262818826527" sigma-noise="0.3302689828720116" total="3.555859429184854">
+        <stand>1.9232941231933906e-06 3.2467347885059526e-09 0.00035483118928750825 7.813552968173804e-09 9.79617386786375e-21 2.1526259231297438 2.1542919758361556 3.5483118928750846e-05</stand>
+        <channel-parameters>0.1149206027812952 0.0003252062419956042 3.483618036572505e-05 0.12716185947983638 0.13400734561981545 1.7924707166558156 0.00020162848356747664</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G4" sigma-stand="2.105520626335245" sigma-channel="1.6879777838102559" sigma-noise="0.3000860077708409" total="2.7152417422063886">
+        <stand>1.425233159052797e-06 1.653826686499576e-05 2.0950706480299317 3.980079451169756e-05 7.46403185759708e-24 0.0007322476844124366 0.001529522120611811 0.20950706480299322</stand>
+        <channel-parameters>0.11100346089721434 1.6752529178142093 0.1745665195261017 9.164125898342849e-05 3.17242792498919e-05 0.0011380245566891432 0.00034266149914509664</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G1" sigma-stand="6.090738760134828" sigma-channel="3.431290558443301" sigma-noise="0.2990159518136188" total="6.997161144357752">
+        <stand>2.5459939940672213e-06 4.965617034947985e-09 0.0012031490116289464 1.1950194348956405e-08 6.889616786189891e-21 4.308072636068567 4.305532179012982 0.00012031490116289462</stand>
+        <channel-parameters>0.08986127804837771 0.0009587990845914947 4.193526125856625e-05 0.10650489030023014 0.10061569225920201 3.426982838564094 0.000860880899814937</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G2" sigma-stand="4.210748945429658" sigma-channel="3.3228924386890695" sigma-noise="0.34422809656423803" total="5.374989657943372">
+        <stand>2.7249562998547042e-06 1.6537116836451735e-05 4.1898499285861615 3.979802686680847e-05 3.784579533429505e-24 0.003256773329657703 0.0022857570912735653 0.41898499285861596</stand>
+        <channel-parameters>0.09188934965130242 3.3185082864347057 0.14376408249414843 1.691726393551961e-05 9.483357585581714e-05 0.0016930991828631153 0.0015073493344113689</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G3" sigma-stand="6.091470395265371" sigma-channel="3.5918742194690654" sigma-noise="0.3302689828720116" total="7.079311377946888">
+        <stand>1.9232941231933906e-06 3.2467347885062674e-09 0.0008835786237249277 7.813552968173588e-09 7.535518359895193e-21 4.305649739724772 4.308989569107874 8.835786237249279e-05</stand>
+        <channel-parameters>0.11492060278129515 0.0006454908298898638 3.483618036572508e-05 0.12716185947983633 0.13400734561981548 3.585278925807341 0.0004032942363395859</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G4" sigma-stand="4.211041144635536" sigma-channel="3.3571942168984616" sigma-noise="0.3000860077708409" total="5.393855035487113">
+        <stand>1.425233159052797e-06 1.6538266864995756e-05 4.190141237077202 3.980079451169756e-05 5.8871237186681195e-24 0.001458038201025455 0.0029952557332291233 0.4190141237077201</stand>
+        <channel-parameters>0.11100346089721443 3.350813681833406 0.17456651952610155 9.164125898342855e-05 3.17242792498919e-05 0.0022285879570118367 0.0006823013119872103</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G1" sigma-stand="6.0903671597288085" sigma-channel="3.4310785793339917" sigma-noise="0.2990159518136188" total="6.996733730627937">
+        <stand>2.5459939940672213e-06 4.965617034947912e-09 0.0013191054632593622 1.1950194348955831e-08 9.257922556442665e-21 4.307813734358363 4.305265521768723 0.0001319105463259362</stand>
+        <channel-parameters>0.08986127804837771 0.0009585212609958318 4.193526125856625e-05 0.10650489030023014 0.10061569225920201 3.426770593071119 0.0008608291635616117</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G2" sigma-stand="4.210748875812355" sigma-channel="3.322707012036282" sigma-noise="0.34422809656423803" total="5.374874972076497">
+        <stand>2.7249562998547042e-06 1.653711683645174e-05 4.189849840544271 3.979802686680847e-05 7.043523020549357e-24 0.0032849835864135367 0.0022801318203374576 0.4189849840544271</stand>
+        <channel-parameters>0.09188934965130242 3.3183226109637722 0.14376408249414843 1.691726393551961e-05 9.483357585581714e-05 0.0016889324489342704 0.0015204060342305572</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G3" sigma-stand="6.091091599350208" sigma-channel="3.591649638215357" sigma-noise="0.3302689828720116" total="7.078871491729067">
+        <stand>1.9232941231933906e-06 3.2467347885064374e-09 0.000767687474543245 7.81355296817201e-09 8.396720458168929e-21 4.305384477414581 4.308719157484165 7.676874745432452e-05</stand>
+        <channel-parameters>0.11492060278129515 0.0006487719326240935 3.483618036572508e-05 0.12716185947983633 0.13400734561981548 3.5850539308102003 0.0004032693902031641</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G4" sigma-stand="4.2110412160906945" sigma-channel="3.3569893977359153" sigma-noise="0.3000860077708409" total="5.393727611975393">
+        <stand>1.425233159052797e-06 1.6538266864995756e-05 4.190141276380998 3.980079451169756e-05 5.466614881620397e-24 0.0014623429795584007 0.0030377814052254567 0.41901412763809975</stand>
+        <channel-parameters>0.11100346089721443 3.3506084510300815 0.17456651952610155 9.164125898342855e-05 3.17242792498919e-05 0.0022602287279228036 0.0006843157695225324</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G1" sigma-stand="0.2539588711657803" sigma-channel="0.2235177289497083" sigma-noise="0.2990159518136188" total="0.45151503057776166">
+        <stand>2.5459939940672213e-06 4.9656170349472434e-09 0.0001105781436727129 1.1950194348965087e-08 3.399954117143188e-21 0.17962708357232945 0.1795249473884156 1.1057814367271291e-05</stand>
+        <channel-parameters>0.08986127804837767 5.890292444644234e-05 4.193526125856626e-05 0.10650489030023018 0.10061569225920199 0.14289265257222158 3.5894827780361454e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G2" sigma-stand="0.17544782345679913" sigma-channel="0.21966094124105945" sigma-noise="0.34422809656423803" total="0.44443880380416234">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 0.17457703446240286 3.979802686680847e-05 1.14763870110941e-24 0.00012218147404020324 9.793532112658554e-05 0.017457703446240282</stand>
+        <channel-parameters>0.09188934965130244 0.13834430733608097 0.14376408249414838 1.6917263935519603e-05 9.483357585579167e-05 7.254235929351153e-05 5.6549886937098313e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G3" sigma-stand="0.25399276366851664" sigma-channel="0.2639762091912435" sigma-noise="0.3302689828720116" total="0.4932274972690221">
+        <stand>1.9232941231933906e-06 3.2467347885102693e-09 2.3597117354920003e-05 7.813552968170837e-09 5.93870613601264e-21 0.17952917734549786 0.17967080428252222 2.3597117354919995e-06</stand>
+        <channel-parameters>0.11492060278129518 1.3790257762147386e-05 3.483618036575579e-05 0.1271618594798363 0.1340073456198154 0.14949443201143559 1.6815831954518156e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G4" sigma-stand="0.17546005956151195" sigma-channel="0.2496179467074525" sigma-noise="0.3000860077708409" total="0.4279567313170983">
+        <stand>1.4252331590527973e-06 1.6538266864995756e-05 0.17458923870022452 3.980079451169756e-05 2.5843772276891296e-24 5.868888532905552e-05 0.00010442543771960655 0.01745892387002245</stand>
+        <channel-parameters>0.1110034608972144 0.1396920364668039 0.17456651952610164 9.164125898342855e-05 3.172427924986146e-05 7.769662881396529e-05 2.7463960430473264e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G1" sigma-stand="0.25358722224668667" sigma-channel="0.22338209535934375" sigma-noise="0.2990159518136188" total="0.4512389380948034">
+        <stand>2.5459939940672213e-06 4.965617034946726e-09 5.484207219033387e-06 1.1950194348965087e-08 5.786201597776666e-21 0.17936818186212597 0.17925829014415548 5.48420721903336e-07</stand>
+        <channel-parameters>0.08986127804837767 2.098542328636293e-05 4.193526125856626e-05 0.10650489030023018 0.10061569225920199 0.14268040707924567 3.5843091527036074e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G2" sigma-stand="0.1754479308822279" sigma-channel="0.21956398955461193" sigma-noise="0.34422809656423803" total="0.44439093647849204">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 0.17457712258469857 3.979802686680847e-05 1.14763870110941e-24 0.00015039173079603622 9.231005019047824e-05 0.017457712258469853</stand>
+        <channel-parameters>0.09188934965130244 0.1381903133888556 0.14376408249414838 1.6917263935519603e-05 9.483357585579167e-05 6.837562536466684e-05 6.96065867562865e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G3" sigma-stand="0.25361399950857466" sigma-channel="0.2638488583699451" sigma-noise="0.3302689828720116" total="0.492964381935624">
+        <stand>1.9232941231933906e-06 3.2467347885102693e-09 9.239987144948769e-05 7.813552968170837e-09 1.345628278552713e-21 0.17926391503530856 0.17940039265881286 9.239987144948768e-06</stand>
+        <channel-parameters>0.11492060278129518 4.013735734264839e-05 3.483618036575579e-05 0.1271618594798363 0.1340073456198154 0.14926943701429538 1.6790985818096413e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G4" sigma-stand="0.1754600519809705" sigma-channel="0.24952948837232328" sigma-noise="0.3000860077708409" total="0.42790513839910765">
+        <stand>1.4252331590527973e-06 1.6538266864995756e-05 0.17458919936053377 3.980079451169756e-05 4.827091025276984e-24 6.299366386200066e-05 0.0001469511097159388 0.017458919936053377</stand>
+        <channel-parameters>0.1110034608972144 0.1395338857358414 0.17456651952610164 9.164125898342855e-05 3.172427924986146e-05 0.00010933739972493182 2.9478417965795127e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G1" sigma-stand="1.0152779860859054" sigma-channel="0.5965492744302922" sigma-noise="0.2990159518136188" total="1.2149366095780323">
+        <stand>2.5459939940672217e-06 4.965617034946473e-09 0.0002682176673039873 1.1950194348965208e-08 1.7941710380702838e-22 0.7181199817240126 0.7176998036872722 2.682176673039872e-05</stand>
+        <channel-parameters>0.0898612780483777 0.00017873544604565027 4.193526125856626e-05 0.10650489030023018 0.10061569225920199 0.5712522420494225 0.00014350170674145774</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G2" sigma-stand="0.7017914328268118" sigma-channel="0.5788632613809882" sigma-noise="0.34422809656423803" total="0.972669971280075">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 0.6983082700341036 3.979802686680847e-05 6.833268602025496e-24 0.0005310412812945625 0.00038330337810218106 0.06983082700341033</stand>
+        <channel-parameters>0.09188934965130244 0.5531462384234858 0.1437640824941484 1.6917263935519603e-05 9.483357585579167e-05 0.00028391933628077893 0.0002457845974771755</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G3" sigma-stand="1.0154028832677102" sigma-channel="0.6360099983301167" sigma-noise="0.3302689828720116" total="1.242831176938995">
+        <stand>1.9232941231933906e-06 3.246734788510819e-09 7.960839405841973e-05 7.813552968171722e-09 7.894352567509249e-22 0.7177188159167074 0.7182775996945248 7.960839405841974e-06</stand>
+        <channel-parameters>0.11492060278129518 9.468168041934105e-05 3.483618036575579e-05 0.1271618594798363 0.13400734561981542 0.5976402355500319 6.722605861344e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G4" sigma-stand="0.701840202121373" sigma-channel="0.5956107595551657" sigma-noise="0.3000860077708409" total="0.9681856527915977">
+        <stand>1.4252331590527973e-06 1.6538266864995756e-05 0.698356895790894 3.980079451169756e-05 3.609367517992954e-24 0.00024121270911563975 0.00048149025887292445 0.0698356895790894</stand>
+        <channel-parameters>0.1110034608972144 0.5585309197707718 0.17456651952610164 9.164125898342852e-05 3.172427924986146e-05 0.00035824767162231095 0.00011287752802487584</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G1" sigma-stand="1.014906337158162" sigma-channel="0.596346022299546" sigma-noise="0.2990159518136188" total="1.214526241361335">
+        <stand>2.5459939940672217e-06 4.96561703494699e-09 0.00015215807851073072 1.1950194348968269e-08 4.7724949612669555e-21 0.7178610800138091 0.717433146443012 1.5215807851073073e-05</stand>
+        <channel-parameters>0.0898612780483777 0.00014081794488557086 4.193526125856626e-05 0.10650489030023018 0.10061569225920199 0.5710399965564465 0.00014344997048813235</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G2" sigma-stand="0.7017915402501363" sigma-channel="0.5787161143302927" sigma-noise="0.34422809656423803" total="0.9725824846337967">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 0.6983083581543021 3.979802686680846e-05 4.59055480443764e-24 0.0005592515380503953 0.000377678107166074 0.06983083581543019</stand>
+        <channel-parameters>0.09188934965130244 0.5529922444762604 0.1437640824941484 1.6917263935519603e-05 9.483357585579167e-05 0.0002797526023519344 0.00025884129729636374</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G3" sigma-stand="1.0150241190979994" sigma-channel="0.635798586151662" sigma-noise="0.3302689828720116" total="1.2424135404729115">
+        <stand>1.9232941231933906e-06 3.246734788510819e-09 0.00019560262231985094 7.813552968171722e-09 9.97559097167078e-21 0.7174535536065181 0.7180071880708156 1.956026223198509e-05</stand>
+        <channel-parameters>0.11492060278129518 0.00012102877999984207 3.483618036575579e-05 0.1271618594798363 0.13400734561981542 0.597415240552892 6.720121247701826e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G4" sigma-stand="0.7018401945417722" sigma-channel="0.5954624773178548" sigma-noise="0.3000860077708409" total="0.9680944337345353">
+        <stand>1.4252331590527973e-06 1.6538266864995756e-05 0.6983568564521394 3.980079451169757e-05 4.7307244167868816e-24 0.00024551748764858487 0.0005240159308692567 0.06983568564521395</stand>
+        <channel-parameters>0.1110034608972144 0.5583727690398094 0.17456651952610164 9.164125898342852e-05 3.172427924986146e-05 0.00038988844253327746 0.0001148919855601977</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G1" sigma-stand="3.045462304847269" sigma-channel="1.7221431360382937" sigma-noise="0.2990159518136188" total="3.5114139845208303">
+        <stand>2.5459939940672213e-06 4.965617034946639e-09 0.0006885816276303671 1.1950194348968606e-08 9.903824130147969e-21 2.1541010434618353 2.1528327538175565 6.88581627630367e-05</stand>
+        <channel-parameters>0.08986127804837768 0.0004982888369768713 4.1935261258566245e-05 0.10650489030023018 0.10061569225920192 1.7135444806552913 0.00043045338397104796</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G2" sigma-stand="2.1053744019768263" sigma-channel="1.6680344244702854" sigma-noise="0.34422809656423803" total="2.708031239882848">
+        <stand>2.7249562998547034e-06 1.653711683645174e-05 2.0949248982314566 3.979802686680846e-05 5.046106044572674e-24 0.0016213341006395203 0.001144284863370436 0.20949248982314567</stand>
+        <channel-parameters>0.09188934965130244 1.659284721323232 0.14376408249414843 1.6917263935519603e-05 9.483357585579162e-05 0.0008475912749134923 0.0007504104922507149</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G3" sigma-stand="3.0458298811604108" sigma-channel="1.805849635193877" sigma-noise="0.3302689828720116" total="3.556297255706673">
+        <stand>1.9232941231933906e-06 3.2467347885108276e-09 0.00035483118928787097 7.81355296816957e-09 9.79617386786375e-21 2.1528911854399335 2.154562387459866 3.548311892878711e-05</stand>
+        <channel-parameters>0.1149206027812952 0.00031039214083852416 3.483618036575578e-05 0.12716185947983638 0.13400734561981545 1.792695711652956 0.00020165332970389834</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G4" sigma-stand="2.1055205943799" sigma-channel="1.6881580836026013" sigma-noise="0.3000860077708409" total="2.715353807637328">
+        <stand>1.4252331590527973e-06 1.6538266864995756e-05 2.0950706480299317 3.980079451169756e-05 6.307632555715842e-24 0.0007279429058798646 0.001486996448615106 0.20950706480299322</stand>
+        <channel-parameters>0.11100346089721434 1.6754346085813532 0.1745665195261017 9.164125898342849e-05 3.172427924986146e-05 0.0011063837857778994 0.0003406470416099494</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G1" sigma-stand="3.045090655923907" sigma-channel="1.721931939848772" sigma-noise="0.2990159518136188" total="3.5109880728514944">
+        <stand>2.5459939940672213e-06 4.965617034946542e-09 0.0005725456098137872 1.1950194348966953e-08 7.535518359895193e-21 2.153842141751631 2.1525660965732953 5.725456098137869e-05</stand>
+        <channel-parameters>0.08986127804837768 0.00046037133581679196 4.1935261258566245e-05 0.10650489030023018 0.10061569225920192 1.7133322351623148 0.00043040164771772257</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G2" sigma-stand="2.1053745093821656" sigma-channel="1.6678812421886244" sigma-noise="0.34422809656423803" total="2.7079369721736697">
+        <stand>2.7249562998547034e-06 1.6537116836451735e-05 2.094924986333759 3.979802686680846e-05 7.35890464833515e-24 0.001649544357395353 0.0011386595924343288 0.20949249863337588</stand>
+        <channel-parameters>0.09188934965130244 1.659130727376006 0.14376408249414843 1.6917263935519603e-05 9.483357585579162e-05 0.0008434245409846477 0.000763467192069903</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G3" sigma-stand="3.045451116986917" sigma-channel="1.8056262839966604" sigma-noise="0.3302689828720116" total="3.555859443856543">
+        <stand>1.9232941231933906e-06 3.2467347885107544e-09 0.0004708018598469408 7.813552968170215e-09 1.0119124654716402e-20 2.1526259231297433 2.1542919758361556 4.708018598469409e-05</stand>
+        <channel-parameters>0.1149206027812952 0.00033673924041902514 3.483618036575578e-05 0.12716185947983638 0.13400734561981545 1.7924707166558156 0.00020162848356747654</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G4" sigma-stand="2.105520586808329" sigma-channel="1.6880011463917057" sigma-noise="0.3000860077708409" total="2.71525623537692">
+        <stand>1.4252331590527973e-06 1.6538266864995762e-05 2.0950706086991677 3.980079451169756e-05 5.99225092793005e-24 0.0007322476844128093 0.0015295221206114377 0.20950706086991674</stand>
+        <channel-parameters>0.11100346089721434 1.6752764578503907 0.1745665195261017 9.164125898342849e-05 3.172427924986146e-05 0.0011380245566888654 0.0003426614991452713</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G1" sigma-stand="6.090738784384465" sigma-channel="3.4312905637537043" sigma-noise="0.2990159518136188" total="6.997161168070188">
+        <stand>2.5459939940672213e-06 4.965617034946457e-09 0.001319105463259362 1.1950194348968029e-08 9.257922556442665e-21 4.308072636068568 4.305532179012982 0.00013191054632593615</stand>
+        <channel-parameters>0.08986127804837771 0.0009776189233737028 4.1935261258566245e-05 0.10650489030023014 0.10061569225920201 3.426982838564094 0.000860880899815433</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G2" sigma-stand="4.210748856948693" sigma-channel="3.322876618827272" sigma-noise="0.34422809656423803" total="5.374979808586069">
+        <stand>2.7249562998547042e-06 1.6537116836451735e-05 4.189849840544271 3.979802686680847e-05 6.938395811287426e-24 0.003256773329656957 0.0022857570912728185 0.4189849840544271</stand>
+        <channel-parameters>0.09188934965130242 3.318492445672851 0.14376408249414843 1.691726393551961e-05 9.483357585579169e-05 0.0016930991828625623 0.0015073493344110232</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G3" sigma-stand="6.091470379400499" sigma-channel="3.591874217415002" sigma-noise="0.3302689828720116" total="7.079311363253604">
+        <stand>1.9232941231933906e-06 3.2467347885108516e-09 0.0007676874745439706 7.813552968170286e-09 8.396720458168929e-21 4.305649739724772 4.308989569107874 7.676874745439705e-05</stand>
+        <channel-parameters>0.11492060278129515 0.0006339578314672989 3.483618036575578e-05 0.12716185947983633 0.13400734561981545 3.585278925807341 0.00040329423633958566</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G4" sigma-stand="4.2110411841353494" sigma-channel="3.357170721601747" sigma-noise="0.3000860077708409" total="5.393840442627487">
+        <stand>1.4252331590527977e-06 1.653826686499576e-05 4.190141276380998 3.980079451169756e-05 6.5178869742397045e-24 0.0014580382010262016 0.002995255733228377 0.41901412763809975</stand>
+        <channel-parameters>0.11100346089721443 3.3507901417972246 0.17456651952610155 9.164125898342855e-05 3.172427924986146e-05 0.002228587957011281 0.0006823013119875598</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G1" sigma-stand="6.090367135477693" sigma-channel="3.431078574128013" sigma-noise="0.2990159518136188" total="6.996733706965421">
+        <stand>2.5459939940672213e-06 4.965617034946481e-09 0.0012031490116289464 1.1950194348967886e-08 6.889616786189891e-21 4.307813734358363 4.305265521768723 0.00012031490116289459</stand>
+        <channel-parameters>0.08986127804837771 0.0009397014222136234 4.1935261258566245e-05 0.10650489030023014 0.10061569225920201 3.426770593071119 0.0008608291635621076</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G2" sigma-stand="4.210748964293319" sigma-channel="3.3227228318959257" sigma-noise="0.34422809656423803" total="5.374884821125377">
+        <stand>2.7249562998547042e-06 1.653711683645174e-05 4.1898499285861615 3.979802686680847e-05 4.7307244167868816e-24 0.0032849835864127894 0.0022801318203367117 0.41898499285861596</stand>
+        <channel-parameters>0.09188934965130242 3.318338451725627 0.14376408249414843 1.691726393551961e-05 9.483357585579169e-05 0.0016889324489337177 0.0015204060342302115</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G3" sigma-stand="6.091091615216067" sigma-channel="3.5916496403171183" sigma-noise="0.3302689828720116" total="7.078871506447399">
+        <stand>1.9232941231933906e-06 3.2467347885107304e-09 0.0008835786237256534 7.813552968168708e-09 7.535518359895193e-21 4.305384477414582 4.308719157484165 8.835786237256533e-05</stand>
+        <channel-parameters>0.11492060278129515 0.0006603049310477996 3.483618036575578e-05 0.12716185947983633 0.13400734561981545 3.5850539308102003 0.00040326939020316393</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G4" sigma-stand="4.211041176590881" sigma-channel="3.3570128930276413" sigma-noise="0.3000860077708409" total="5.393742204347328">
+        <stand>1.4252331590527977e-06 1.6538266864995756e-05 4.190141237077202 3.980079451169756e-05 6.307632555715842e-24 0.0014623429795591466 0.00303778140522471 0.4190141237077201</stand>
+        <channel-parameters>0.11100346089721443 3.350631991066263 0.17456651952610155 9.164125898342855e-05 3.172427924986146e-05 0.0022602287279222485 0.0006843157695228816</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G1" sigma-stand="0.25395884720496437" sigma-channel="0.20928062606505424" sigma-noise="0.2990159518136188" total="0.4446391975060902">
+        <stand>3.913922918087805e-07 4.8823001401258855e-09 3.050329767605219e-05 1.1749684910019508e-08 6.421450280943426e-21 0.25395883656926366 6.679933710275757e-05 3.050329767606217e-06</stand>
+        <channel-parameters>0.08986127804837767 2.842748204154249e-05 4.123163958838702e-05 0.10644088563215667 0.10067619445511398 5.316884704624053e-05 0.11940673161290073</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G2" sigma-stand="0.17965324841327276" sigma-channel="0.23392483238950104" sigma-noise="0.34422809656423803" total="0.4533090549924363">
+        <stand>1.1344877916510587e-06 1.0657178508693195e-08 0.00011231593975381787 2.5647437870092475e-08 4.3598356225107904e-21 1.7144619142905043e-05 0.17965321213158497 1.1231593975381785e-05</stand>
+        <channel-parameters>0.09188934965130244 7.68363807470634e-05 9.264731606064881e-05 2.0288302606171422e-08 0.14715657666083592 0.13307219206273765 0.08314982734103084</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G3" sigma-stand="0.17537274065411024" sigma-channel="0.2520635265599532" sigma-noise="0.3302689828720116" total="0.4509647665102975">
+        <stand>1.9714879126021276e-06 1.653003632634451e-05 0.17450236351810336 3.978098699617897e-05 2.1163421314542424e-23 0.00010014536756863215 2.5566482738263113e-05 0.01745023635181033</stand>
+        <channel-parameters>0.11492060278129518 0.13737697045319092 0.1773607530109728 7.422026371329441e-05 2.5614610148252634e-05 2.127249794839713e-05 3.378509762360365e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G4" sigma-stand="0.17967230655222757" sigma-channel="0.26101129273720947" sigma-noise="0.3000860077708409" total="0.4364179702280694">
+        <stand>1.8975497419608995e-06 2.9864231083505097e-09 3.1390256336894246e-05 7.187090003489863e-09 1.6685790654053643e-21 0.00011533924393636206 0.1796722667521452 3.1390256336894243e-06</stand>
+        <channel-parameters>0.1110034608972144 6.011163668722959e-06 3.152261915427815e-05 1.873596670682713e-08 0.1756832701145084 0.13368322626033985 0.08407918407001441</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G1" sigma-stand="0.25358724912421865" sigma-channel="0.20918097760847434" sigma-noise="0.2990159518136188" total="0.4443801455405383">
+        <stand>3.913922918087805e-07 4.8823001401258855e-09 0.00013358518218323345 1.1749684910017978e-08 7.357783291436355e-21 0.25358721026864917 4.10237515300552e-05 1.3358518218322344e-05</stand>
+        <channel-parameters>0.08986127804837767 5.0120438304545966e-05 4.123163958838702e-05 0.10644088563215667 0.10067619445511398 3.265280263199556e-05 0.11923199469234533</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G2" sigma-stand="0.179432718489451" sigma-channel="0.2337956760030502" sigma-noise="0.34422809656423803" total="0.4531550518823289">
+        <stand>1.1344877916510587e-06 1.0657178508692677e-08 0.00011233476039137728 2.5647437870095535e-08 8.952913479970716e-21 4.106995021890122e-05 0.17943267827014273 1.123347603913773e-05</stand>
+        <channel-parameters>0.09188934965130244 0.00010137357241740419 9.264731606064881e-05 2.0288302606171422e-08 0.14715657666083592 0.1329088388779102 0.08304775235878678</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G3" sigma-stand="0.1753726786118511" sigma-channel="0.25195820532659197" sigma-noise="0.3302689828720116" total="0.45090588228831724">
+        <stand>1.9714879126021276e-06 1.653003632634451e-05 0.1745022999417293 3.978098699617897e-05 2.593356843480253e-23 9.650425306013694e-05 4.4932907449269085e-05 0.01745022999417293</stand>
+        <channel-parameters>0.11492060278129518 0.13718362495796965 0.1773607530109728 7.422026371329441e-05 2.5614610148252634e-05 3.7386260414287625e-05 3.255863023064724e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G4" sigma-stand="0.1794386594727452" sigma-channel="0.2608870789121446" sigma-noise="0.3000860077708409" total="0.43624753582860337">
+        <stand>1.8975497419608995e-06 2.9864231083510276e-09 3.130497278519953e-05 7.18709000348374e-09 3.965117994135328e-21 0.00014845337307163535 0.17943859529535372 3.1304972785199554e-06</stand>
+        <channel-parameters>0.1110034608972144 4.441048893391142e-05 3.152261915427815e-05 1.873596670682713e-08 0.1756832701145084 0.1335093655149198 0.08396984320493256</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G1" sigma-stand="1.0152779402101606" sigma-channel="0.5073634162309624" sigma-noise="0.2990159518136188" total="1.1737195028821594">
+        <stand>3.913922918087805e-07 4.882300140125529e-09 0.00012412148160652765 1.1749684910017495e-08 1.872666020985859e-21 1.015277906826133 0.0002285339700519767 1.2412148160648773e-05</stand>
+        <channel-parameters>0.0898612780483777 0.00014624936256063244 4.123163958838701e-05 0.10644088563215667 0.10067619445511398 0.00018190132156359465 0.47736482107076994</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G2" sigma-stand="0.718282197255131" sigma-channel="0.6509146266091543" sigma-noise="0.34422809656423803" total="1.0286457837815854">
+        <stand>1.1344877916510585e-06 1.0657178508693342e-08 0.0004492919901955612 2.5647437870089745e-08 3.660108917663379e-21 0.00010446647318561444 0.7182820477341764 4.492919901955612e-05</stand>
+        <channel-parameters>0.09188934965130244 0.0003441513104937647 9.264731606064881e-05 2.028830260617143e-08 0.14715657666083592 0.5320437384737093 0.3324461968907572</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G3" sigma-stand="0.7014908486318319" sigma-channel="0.5884758951633209" sigma-noise="0.3302689828720116" total="0.9733811642670063">
+        <stand>1.9714879126021276e-06 1.653003632634451e-05 0.6980093587070959 3.9780986996178975e-05 7.119740247264256e-23 0.0003951197985118297 0.00013131556801956136 0.06980093587070958</stand>
+        <channel-parameters>0.11492060278129518 0.5492178635699317 0.1773607530109728 7.422026371329441e-05 2.5614610148252634e-05 0.00010926063549242428 0.0001333006894049796</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G4" sigma-stand="0.7183387526601465" sigma-channel="0.6647145872202062" sigma-noise="0.3000860077708409" total="1.0236736091628549">
+        <stand>1.8975497419609e-06 2.986423108350271e-09 0.00012543309900522892 7.1870900034850036e-09 6.674316261621457e-21 0.0005110281694483581 0.7183385598233938 1.2543309900522888e-05</stand>
+        <channel-parameters>0.1110034608972144 8.16436425726745e-05 3.152261915427815e-05 1.8735966706827126e-08 0.17568327011450838 0.5344721139232295 0.3361527249824349</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G1" sigma-stand="1.0149063421097613" sigma-channel="0.5071990141135693" sigma-noise="0.2990159518136188" total="1.1733270058305982">
+        <stand>3.913922918087805e-07 4.882300140126047e-09 0.0002882060564221973 1.1749684910019025e-08 1.1906567551393922e-20 1.0149062805255182 0.0002027583844792743 2.8820605642215736e-05</stand>
+        <channel-parameters>0.0898612780483777 0.00016794231882371997 4.123163958838701e-05 0.10644088563215667 0.10067619445511398 0.0001613852771493497 0.4771900841502144</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G2" sigma-stand="0.7180616673308448" sigma-channel="0.6507289871911373" sigma-noise="0.34422809656423803" total="1.0283743264614273">
+        <stand>1.1344877916510585e-06 1.0657178508692824e-08 0.0004493108103852195 2.5647437870092805e-08 1.0549725703853269e-20 0.0001283918042616106 0.7180615138727344 4.4931081038521956e-05</stand>
+        <channel-parameters>0.09188934965130244 0.00036868850216410554 9.264731606064881e-05 2.028830260617143e-08 0.14715657666083592 0.531880385288882 0.33234412190851315</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G3" sigma-stand="0.7014907865910914" sigma-channel="0.5882954550449111" sigma-noise="0.3302689828720116" total="0.9732720416954348">
+        <stand>1.9714879126021276e-06 1.653003632634451e-05 0.6980092951322349 3.978098699617897e-05 6.785085297780444e-23 0.0003914786840032445 0.00015068199273056735 0.06980092951322348</stand>
+        <channel-parameters>0.11492060278129518 0.5490245180747103 0.1773607530109728 7.422026371329441e-05 2.5614610148252634e-05 0.0001253743979583148 0.0001320742220120237</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G4" sigma-stand="0.7181051055797112" sigma-channel="0.6645195064790634" sigma-noise="0.3000860077708409" total="1.023382982666151">
+        <stand>1.8975497419609e-06 2.986423108350788e-09 0.00012534781748314643 7.187090003488064e-09 8.97085519035142e-21 0.0005441422985836314 0.7181048883666022 1.2534781748314644e-05</stand>
+        <channel-parameters>0.1110034608972144 0.00012004296783786297 3.152261915427815e-05 1.8735966706827126e-08 0.17568327011450838 0.5342982531778093 0.33604338411735296</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G1" sigma-stand="3.045462213378792" sigma-channel="1.4421979751852436" sigma-noise="0.2990159518136188" total="3.3829256025200247">
+        <stand>3.913922918087807e-07 4.88230014012673e-09 0.0005364656819107535 1.174968491001644e-08 3.848496876660759e-21 3.0454620941777844 0.0006598263245832277 5.364656819108001e-05</stand>
+        <channel-parameters>0.08986127804837768 0.000460441043945017 4.123163958838703e-05 0.10644088563215669 0.10067619445511403 0.000525187920276539 1.4319197262917542</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G2" sigma-stand="2.1546260615722406" sigma-channel="1.889892568894944" sigma-noise="0.34422809656423803" total="2.8866243901198634">
+        <stand>1.1344877916510583e-06 1.0657178508693056e-08 0.0013478947926874735 2.56474378700916e-08 1.3133331998674478e-20 0.0003373247506328394 2.1546256093410876 0.00013478947926874737</stand>
+        <channel-parameters>0.09188934965130244 0.001056991123151635 9.264731606064876e-05 2.028830260617143e-08 0.1471565766608359 1.595967862236301 0.9972365156900275</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G3" sigma-stand="2.1044724801290733" sigma-channel="1.6609603019295553" sigma-noise="0.3302689828720116" total="2.7012351147676585">
+        <stand>1.971487912602127e-06 1.6530036326344513e-05 2.09402801253997 3.978098699617897e-05 8.042231508537699e-23 0.0011817182810267817 0.00041331312876969 0.20940280125399705</stand>
+        <channel-parameters>0.1149206027812952 1.6474602452145735 0.1773607530109728 7.422026371329441e-05 2.5614610148252624e-05 0.00034389566894316327 0.00039867560082207024</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G4" sigma-stand="2.154782610379139" sigma-channel="1.9053451879265402" sigma-noise="0.3000860077708409" total="2.8919681871014764">
+        <stand>1.8975497419609004e-06 2.9864231083506677e-09 0.0003762140068335325 7.187090003490109e-09 1.3133331998674478e-20 0.0015661986374803476 2.1547820080133895 3.762140068335323e-05</stand>
+        <channel-parameters>0.11100346089721434 0.00028333025298321195 3.152261915427815e-05 1.8735966706827123e-08 0.17568327011450838 1.6032424810242678 1.0083488340822226</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G1" sigma-stand="3.045090615270439" sigma-channel="1.4420244834929428" sigma-noise="0.2990159518136188" total="3.382517110916099">
+        <stand>3.913922918087807e-07 4.882300140126669e-09 0.0007005169321754216 1.174968491001558e-08 1.3523564199454765e-21 3.045090467877169 0.0006340507390105255 7.005169321754683e-05</stand>
+        <channel-parameters>0.08986127804837768 0.0004821340002081044 4.123163958838703e-05 0.10644088563215669 0.10067619445511403 0.0005046718758622942 1.4317449893711989</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G2" sigma-stand="2.1544055316479236" sigma-channel="1.8897007733700948" sigma-noise="0.34422809656423803" total="2.8863342131733365">
+        <stand>1.1344877916510583e-06 1.0657178508693337e-08 0.0013479136090548689 2.5647437870091184e-08 1.3779233572379782e-20 0.00036125008170883536 2.154405075479645 0.00013479136090548686</stand>
+        <channel-parameters>0.09188934965130244 0.0010815283148219762 9.264731606064876e-05 2.028830260617143e-08 0.1471565766608359 1.5958045090514732 0.9971344407077835</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G3" sigma-stand="2.104472418101308" sigma-channel="1.6607685312230005" sigma-noise="0.3302689828720116" total="2.7011171529382216">
+        <stand>1.971487912602127e-06 1.653003632634451e-05 2.0940279489780207 3.978098699617897e-05 7.11448388680116e-23 0.0011780771665185488 0.00043267955348069606 0.20940279489780206</stand>
+        <channel-parameters>0.1149206027812952 1.6472668997193525 0.1773607530109728 7.422026371329441e-05 2.5614610148252624e-05 0.00036000943140905383 0.00039744913342899986</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G4" sigma-stand="2.15454896329865" sigma-channel="1.905141034474448" sigma-noise="0.3000860077708409" total="2.891659594168978">
+        <stand>1.8975497419609004e-06 2.986423108350743e-09 0.00037612874263159374 7.187090003489361e-09 1.3563933047811348e-20 0.001599312766615621 2.1545483365565974 3.761287426315937e-05</stand>
+        <channel-parameters>0.11100346089721434 0.0003217295782484005 3.152261915427815e-05 1.8735966706827123e-08 0.17568327011450838 1.6030686202788478 1.0082394932171406</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G1" sigma-stand="6.090738625998383" sigma-channel="2.8689054286504465" sigma-noise="0.2990159518136188" total="6.739222945429812">
+        <stand>3.913922918087805e-07 4.882300140126415e-09 0.0011550132341291086 1.1749684910015795e-08 9.823086433434804e-22 6.09073837520526 0.0013067648563801042 0.00011550132341292023</stand>
+        <channel-parameters>0.08986127804837771 0.00093172856602153 4.123163958838703e-05 0.10644088563215669 0.10067619445511403 0.0010401178183459554 2.863752084123231</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G2" sigma-stand="4.3091418581319125" sigma-channel="3.7677253871317498" sigma-noise="0.34422809656423803" total="5.734365800051989">
+        <stand>1.1344877916510585e-06 1.0657178508693122e-08 0.0026957990000098598 2.5647437870092428e-08 1.2487430424969176e-20 0.0006866121668036768 4.309140951751454 0.00026957990000098594</stand>
+        <channel-parameters>0.09188934965130242 0.0021262508421384407 9.264731606064883e-05 2.028830260617143e-08 0.1471565766608359 3.191854047880188 1.994421993888933</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G3" sigma-stand="4.208944928525015" sigma-channel="3.3015948716301735" sigma-noise="0.3302689828720116" total="5.359554431926074">
+        <stand>1.9714879126021276e-06 1.653003632634451e-05 4.188055993277174 3.9780986996178975e-05 3.7025803102051995e-22 0.00236161600479983 0.0008363094698948831 0.4188055993277174</stand>
+        <channel-parameters>0.11492060278129515 3.2948238176815368 0.1773607530109728 7.422026371329441e-05 2.5614610148252624e-05 0.0006958482191192719 0.0007967379679474884</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G4" sigma-stand="4.309448397120364" sigma-channel="3.793550321505019" sigma-noise="0.3000860077708409" total="5.749123510700909">
+        <stand>1.8975497419608993e-06 2.986423108350235e-09 0.0007523853523331579 7.1870900034891486e-09 1.4640435670653516e-20 0.003148954339528332 4.309447180298383 7.523853523331577e-05</stand>
+        <channel-parameters>0.11100346089721443 0.0005858601685990181 3.152261915427815e-05 1.873596670682713e-08 0.1756832701145084 3.2063980316758256 2.0166429977319047</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G1" sigma-stand="6.090367027866854" sigma-channel="2.8687310053871107" sigma-noise="0.2990159518136188" total="6.738812852041232">
+        <stand>3.913922918087805e-07 4.882300140126366e-09 0.0013189519940432408 1.1749684910015653e-08 2.8258193849606973e-22 6.090366748904648 0.0012809892708074018 0.00013189519940433341</stand>
+        <channel-parameters>0.08986127804837771 0.0009534215222846962 4.123163958838703e-05 0.10644088563215669 0.10067619445511403 0.0010196017739317106 2.863577347202675</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G2" sigma-stand="4.308921328207585" sigma-channel="3.7675329825576185" sigma-noise="0.34422809656423803" total="5.734073662746753">
+        <stand>1.1344877916510585e-06 1.0657178508693148e-08 0.002695817803474825 2.564743787009341e-08 1.420983462151665e-20 0.0007105374978796728 4.308920417890011 0.00026958178034748256</stand>
+        <channel-parameters>0.09188934965130242 0.0021507880338087816 9.264731606064883e-05 2.028830260617143e-08 0.1471565766608359 3.1916906946953603 1.9943199189066896</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G3" sigma-stand="4.208944866541053" sigma-channel="3.3014019258193983" sigma-noise="0.3302689828720116" total="5.359435526847359">
+        <stand>1.9714879126021276e-06 1.653003632634451e-05 4.188055929758809 3.9780986996178975e-05 3.0818041395134986e-22 0.002357974890290875 0.0008556758946058891 0.41880559297588094</stand>
+        <channel-parameters>0.11492060278129515 3.2946304721863164 0.1773607530109728 7.422026371329441e-05 2.5614610148252624e-05 0.0007119619815851623 0.000795511500554652</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G4" sigma-stand="4.309214750039881" sigma-channel="3.7933452510887973" sigma-noise="0.3000860077708409" total="5.748813057317053">
+        <stand>1.8975497419608993e-06 2.9864231083503865e-09 0.0007523001465970944 7.187090003491086e-09 1.2056829375832309e-20 0.0031820684686636055 4.309213508841592 7.523001465970945e-05</stand>
+        <channel-parameters>0.11100346089721443 0.0006242594938642067 3.152261915427815e-05 1.873596670682713e-08 0.1756832701145084 3.206224170930406 2.016533656866823</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G1" sigma-stand="0.17535172404712632" sigma-channel="0.21273994445769195" sigma-noise="0.2990159518136188" total="0.40671494997499885">
+        <stand>1.4734197082680377e-06 1.65280609507931e-05 0.17448145406496743 3.977623308108939e-05 5.707531402845654e-23 7.222118825000041e-05 6.679933710274202e-05 0.017448145406496737</stand>
+        <channel-parameters>0.08986127804837767 0.13304215956423276 0.1395815563687382 5.557909527639507e-07 5.9967735883304e-05 5.3168847046228165e-05 3.394371003987092e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G2" sigma-stand="0.1796532807029879" sigma-channel="0.23418811277056836" sigma-noise="0.34422809656423803" total="0.45344498662420496">
+        <stand>1.6787183763538769e-06 1.895737257003791e-09 2.013888435040508e-05 4.562258526248211e-09 6.656374551240753e-21 0.00015564607851553062 0.17965321213158497 2.0138884350405068e-06</stand>
+        <channel-parameters>0.09188934965130244 1.4156872382618907e-06 1.6480437920249462e-05 0.1475747683056383 9.359543937163871e-09 0.13307219206273765 0.08314985730142341</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G3" sigma-stand="0.25399278862938585" sigma-channel="0.23383223917696455" sigma-noise="0.3302689828720116" total="0.477773433545188">
+        <stand>2.455347294450283e-07 6.403826679275467e-09 0.0001496571702360841 1.541137241471583e-08 4.3436066095809795e-21 0.2539927428112563 2.5566482738247554e-05 1.4965717023608053e-05</stand>
+        <channel-parameters>0.11492060278129518 5.993436455055795e-05 6.871052788782098e-05 0.12711193840102541 0.13405995979770416 2.127249794838419e-05 0.0856810636260132</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G4" sigma-stand="0.179672292708675" sigma-channel="0.26151437996736004" sigma-noise="0.3000860077708409" total="0.43671903525807726">
+        <stand>2.332314664032782e-06 8.590315064892629e-09 9.052094256607836e-05 2.0673349116895997e-08 6.261656922865291e-21 3.2340626343496415e-05 0.1796722667521452 9.052094256607838e-06</stand>
+        <channel-parameters>0.1110034608972144 7.518462356654034e-05 9.067343118551304e-05 0.17642980978194814 2.1784471040702774e-09 0.13368322626033985 0.08407916484532289</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G1" sigma-stand="0.17535176717948556" sigma-channel="0.21262999484548176" sigma-noise="0.2990159518136188" total="0.4066574681472879">
+        <stand>1.4734197082680377e-06 1.65280609507931e-05 0.17448150253582018 3.977623308108938e-05 2.590509648229409e-23 7.77051789731644e-05 4.1023751530039674e-05 0.017448150253582005</stand>
+        <channel-parameters>0.08986127804837767 0.13286628067456702 0.1395815563687382 5.557909527639507e-07 5.9967735883304e-05 3.26528026319832e-05 3.65273311374406e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G2" sigma-stand="0.17943276150145424" sigma-channel="0.23405909672037725" sigma-noise="0.34422809656423803" total="0.4532910313714965">
+        <stand>1.6787183763538769e-06 1.895737257003791e-09 2.0244687458603127e-05 4.562258526248211e-09 8.952913479970716e-21 0.00017161607514166059 0.17943267827014273 2.0244687458603105e-06</stand>
+        <channel-parameters>0.09188934965130244 3.0284940419154194e-05 1.6480437920249462e-05 0.1475747683056383 9.359543937163871e-09 0.1329088388779102 0.0830477892366795</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G3" sigma-stand="0.2536139685364271" sigma-channel="0.2337854492257645" sigma-noise="0.3302689828720116" total="0.4775492459985687">
+        <stand>2.455347294450283e-07 6.403826679274691e-09 1.4450920899584535e-05 1.541137241471583e-08 2.494712478789475e-22 0.25361396414009163 4.4932907449253526e-05 1.4450920899588099e-06</stand>
+        <channel-parameters>0.11492060278129518 4.643191506673037e-05 6.871052788782098e-05 0.12711193840102541 0.13405995979770416 3.73862604142747e-05 0.08555328951160382</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G4" sigma-stand="0.17943862817687076" sigma-channel="0.2613903995833606" sigma-noise="0.3000860077708409" total="0.43654870786223543">
+        <stand>2.332314664032782e-06 8.590315064892629e-09 9.049129373857678e-05 2.0673349116899058e-08 3.965117994135328e-21 5.936687929446601e-05 0.17943859529535372 9.049129373857678e-06</stand>
+        <channel-parameters>0.1110034608972144 6.98510482838531e-05 9.067343118551304e-05 0.17642980978194814 2.1784471040702774e-09 0.1335093655149198 0.08396982257012668</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G1" sigma-stand="0.7014069391693791" sigma-channel="0.5572080884321852" sigma-noise="0.2990159518136188" total="0.9443850314189713">
+        <stand>1.4734197082680373e-06 1.65280609507931e-05 0.6979258889667255 3.977623308108939e-05 9.913495833400065e-23 0.000297110739084747 0.00022853397005191458 0.06979258889667253</stand>
+        <channel-parameters>0.0898612780483777 0.5319048199224324 0.13958155636873823 5.557909527639508e-07 5.9967735883304e-05 0.00018190132156354518 0.0001396502718058387</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G2" sigma-stand="0.7182823432975607" sigma-channel="0.6510092684026872" sigma-noise="0.34422809656423803" total="1.0287057765481222">
+        <stand>1.6787183763538773e-06 1.8957372570038105e-09 8.071424332288974e-05 4.5622585262452235e-09 3.660108917663379e-21 0.0006465393090013174 0.7182820477341764 8.07142433228897e-06</stand>
+        <channel-parameters>0.09188934965130244 4.896662872438601e-05 1.648043792024947e-05 0.1475747683056383 9.359543937163871e-09 0.5320437384737093 0.3324463271085777</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G3" sigma-stand="1.0154028735145444" sigma-channel="0.4057892371365272" sigma-noise="0.3302689828720116" total="1.1422720786068228">
+        <stand>2.4553472944502826e-07 6.403826679274721e-09 0.000352464591485667 1.5411372414720302e-08 3.595192865944137e-21 1.0154028032382783 0.00013131556801949918 3.5246459148565266e-05</stand>
+        <channel-parameters>0.11492060278129518 0.00021948378397645702 6.871052788782099e-05 0.12711193840102541 0.13405995979770416 0.00010926063549237252 0.3425325933324387</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G4" sigma-stand="0.718338672065214" sigma-channel="0.6649123114977838" sigma-noise="0.3000860077708409" total="1.0238019543962504">
+        <stand>2.332314664032782e-06 8.590315064891304e-09 0.00036203929667026386 2.0673349116900266e-08 4.377777332891493e-21 0.00016990188480044008 0.7183385598233938 3.620392966702638e-05</stand>
+        <channel-parameters>0.1110034608972144 0.0002927381313421305 9.067343118551305e-05 0.1764298097819482 2.1784471040702782e-09 0.5344721139232295 0.33615264596849725</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G1" sigma-stand="0.7014069823005804" sigma-channel="0.5570401931411778" sigma-noise="0.2990159518136188" total="0.9442860112454127">
+        <stand>1.4734197082680373e-06 1.65280609507931e-05 0.6979259374364246 3.977623308108939e-05 1.2962184901996055e-22 0.000302594729807914 0.0002027583844792122 0.06979259374364245</stand>
+        <channel-parameters>0.0898612780483777 0.5317289410327666 0.13958155636873823 5.557909527639508e-07 5.9967735883304e-05 0.00016138527714930028 0.00014223389290340642</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G2" sigma-stand="0.7180618240958083" sigma-channel="0.6508236488667849" sigma-noise="0.34422809656423803" total="1.0284343380169267">
+        <stand>1.6787183763538773e-06 1.8957372570027757e-09 8.082004391314287e-05 4.5622585262452235e-09 8.253186775123305e-21 0.0006625093056274473 0.7180615138727344 8.082004391314288e-06</stand>
+        <channel-parameters>0.09188934965130244 7.783588190527831e-05 1.648043792024947e-05 0.1475747683056383 9.359543937163871e-09 0.531880385288882 0.33234425904383386</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G3" sigma-stand="1.0150240534036534" sigma-channel="0.40568138451321895" sigma-noise="0.3302689828720116" total="1.1418970250315297">
+        <stand>2.4553472944502826e-07 6.40382667927498e-09 0.00018836040586033136 1.541137241471571e-08 1.0184040706435644e-20 1.0150240245671134 0.00015068199273050517 1.88360405860317e-05</stand>
+        <channel-parameters>0.11492060278129518 0.00020598133449269482 6.871052788782099e-05 0.12711193840102541 0.13405995979770416 0.00012537439795826306 0.3424048192180294</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G4" sigma-stand="0.7181050075327684" sigma-channel="0.6647172799317544" sigma-noise="0.3000860077708409" total="1.0235113463676644">
+        <stand>2.332314664032782e-06 8.590315064891822e-09 0.00036200964854835694 2.0673349116900266e-08 8.97085519035142e-21 0.00019692813775140967 0.7181048883666022 3.6200964854835696e-05</stand>
+        <channel-parameters>0.1110034608972144 0.0002874045560594433 9.067343118551305e-05 0.1764298097819482 2.1784471040702782e-09 0.5342982531778093 0.336043303693301</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G1" sigma-stand="2.1042208567832636" sigma-channel="1.6041514518117934" sigma-noise="0.2990159518136188" total="2.6627913613181526">
+        <stand>1.4734197082680381e-06 1.65280609507931e-05 2.093777715374797 3.977623308108938e-05 4.768570212121176e-22 0.0008968162079773561 0.0006598263245830414 0.20937777153747972</stand>
+        <channel-parameters>0.08986127804837768 1.5955385808776317 0.1395815563687382 5.557909527639506e-07 5.9967735883304e-05 0.0005251879202763907 0.0004215344365150507</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G2" sigma-stand="2.1546265105643245" sigma-channel="1.889925097575989" sigma-noise="0.34422809656423803" total="2.886646022105663">
+        <stand>1.6787183763538773e-06 1.8957372570036413e-09 0.0002422485413026414 4.562258526246886e-09 1.5071036719790386e-20 0.001955587923630082 2.1546256093410876 2.422485413026415e-05</stand>
+        <channel-parameters>0.09188934965130244 0.00017576913935405032 1.6480437920249473e-05 0.14757476830563834 9.359543937163871e-09 1.595967862236301 0.9972369132609892</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G3" sigma-stand="3.045829791384822" sigma-channel="1.050253024076636" sigma-noise="0.3302689828720116" total="3.238701612331204">
+        <stand>2.455347294450282e-07 6.403826679274206e-09 0.0008932729245647481 1.5411372414719323e-08 2.388122249198649e-21 3.0458296310436705 0.0004133131287695036 8.932729245647055e-05</stand>
+        <channel-parameters>0.1149206027812952 0.000644948902445673 6.871052788782095e-05 0.12711193840102544 0.13405995979770421 0.00034389566894300807 1.0274700058829065</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G4" sigma-stand="2.154782351312618" sigma-channel="1.905414222557365" sigma-noise="0.3000860077708409" total="2.8920134773392854">
+        <stand>2.3323146640327822e-06 8.590315064891622e-09 0.0010860882388782102 2.0673349116898453e-08 1.270273094953761e-20 0.0005367319073522897 2.1547820080133895 0.00010860882388782107</stand>
+        <channel-parameters>0.11100346089721434 0.0008728808187437043 9.067343118551308e-05 0.17642980978194822 2.178447104070277e-09 1.6032424810242678 1.0083485956302956</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G1" sigma-stand="2.1042208999045724" sigma-channel="1.6039765114338238" sigma-noise="0.2990159518136188" total="2.662686009326979">
+        <stand>1.4734197082680381e-06 1.6528060950793103e-05 2.0937777638346526 3.977623308108939e-05 4.366458636694291e-22 0.0009023001987005015 0.0006340507390103391 0.20937777638346525</stand>
+        <channel-parameters>0.08986127804837768 1.5953627019879666 0.1395815563687382 5.557909527639506e-07 5.9967735883304e-05 0.0005046718758621458 0.0004241180576126202</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G2" sigma-stand="2.154405991362556" sigma-channel="1.8897332980031423" sigma-noise="0.34422809656423803" total="2.8863558504912294">
+        <stand>1.6787183763538773e-06 1.89573725700322e-09 0.00024235432040545633 4.562258526247141e-09 1.3779233572379782e-20 0.001971557920256212 2.154405075479645 2.423543204054564e-05</stand>
+        <channel-parameters>0.09188934965130244 0.00020463839253494272 1.6480437920249473e-05 0.14757476830563834 9.359543937163871e-09 1.5958045090514732 0.9971348451962455</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G3" sigma-stand="3.045450971281772" sigma-channel="1.0501280192796838" sigma-noise="0.3302689828720116" total="3.238304815239707">
+        <stand>2.455347294450282e-07 6.403826679274049e-09 0.0007292020674732467 1.5411372414718102e-08 1.674939261565711e-21 3.0454508523725052 0.0004326795534805095 7.29202067473204e-05</stand>
+        <channel-parameters>0.1149206027812952 0.0006314464529617291 6.871052788782095e-05 0.12711193840102544 0.13405995979770421 0.0003600094314088986 1.0273422317684975</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G4" sigma-stand="2.154548686780137" sigma-channel="1.9052100672365557" sigma-noise="0.3000860077708409" total="2.891704870152792">
+        <stand>2.3323146640327822e-06 8.590315064891883e-09 0.0010860585967776514 2.0673349116899266e-08 1.2272129900400742e-20 0.0005637581603032593 2.1545483365565974 0.00010860585967776521</stand>
+        <channel-parameters>0.11100346089721434 0.0008675472434610168 9.067343118551308e-05 0.17642980978194822 2.178447104070277e-09 1.6030686202788478 1.0082392533550992</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G1" sigma-stand="4.208441734419937" sigma-channel="3.1953046921160126" sigma-noise="0.2990159518136188" total="5.292481879695489">
+        <stand>1.473419708268037e-06 1.6528060950793103e-05 4.1875554549961365 3.9776233081089395e-05 5.544409016474225e-22 0.0017963744113159324 0.0013067648563797314 0.4187555454996137</stand>
+        <channel-parameters>0.08986127804837771 3.1909892223104297 0.13958155636873823 5.557909527639507e-07 5.9967735883303976e-05 0.0010401178183456587 0.0008443606835789063</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G2" sigma-stand="4.309142761504029" sigma-channel="3.767741583123603" sigma-noise="0.34422809656423803" total="5.734377120375461">
+        <stand>1.6787183763538777e-06 1.8957372570032637e-09 0.00048455000842318727 4.562258526246732e-09 1.2918031474106045e-20 0.003919160845573228 4.309140951751454 4.8455000842318744e-05</stand>
+        <channel-parameters>0.09188934965130242 0.000365972905298547 1.6480437920249462e-05 0.1475747683056383 9.359543937163868e-09 3.191854047880188 1.9944227924896065</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G3" sigma-stand="6.091470171007288" sigma-channel="2.0663625736876727" sigma-noise="0.3302689828720116" total="6.4408804313739605">
+        <stand>2.455347294450282e-07 6.403826679274281e-09 0.0017044541686862525 1.5411372414717384e-08 1.2720392320693615e-23 6.091469872751757 0.0008363094698945099 0.00017044541686861666</stand>
+        <channel-parameters>0.11492060278129515 0.0012831465801493682 6.871052788782102e-05 0.12711193840102533 0.1340599597977042 0.0006958482191189614 2.054876124708609</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G4" sigma-stand="4.309447870293256" sigma-channel="3.7935850701170266" sigma-noise="0.3000860077708409" total="5.749146044679133">
+        <stand>2.3323146640327822e-06 8.590315064891765e-09 0.002172161646543311 2.067334911689659e-08 1.2918031474106045e-20 0.0010869769411800644 4.309447180298383 0.00021721616465433108</stand>
+        <channel-parameters>0.11100346089721443 0.0017430948498460648 9.067343118551303e-05 0.1764298097819481 2.1784471040702782e-09 3.2063980316758256 2.0166425201229927</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G1" sigma-stand="4.2084417775078515" sigma-channel="3.1951290448464955" sigma-noise="0.2990159518136188" total="5.292375869808769">
+        <stand>1.473419708268037e-06 1.6528060950793103e-05 4.187555503422764 3.977623308108939e-05 4.921004665550976e-22 0.0018018584020397395 0.0012809892708070293 0.41875555034227624</stand>
+        <channel-parameters>0.08986127804837771 3.1908133434207646 0.13958155636873823 5.557909527639507e-07 5.9967735883303976e-05 0.001019601773931414 0.0008469443046764858</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G2" sigma-stand="4.308922242302252" sigma-channel="3.76754917200389" sigma-noise="0.34422809656423803" total="5.73408498682558">
+        <stand>1.6787183763538777e-06 1.895737257003436e-09 0.0004846557149930081 4.562258526246732e-09 1.5071036719790386e-20 0.00393513084219936 4.308920417890011 4.846557149930084e-05</stand>
+        <channel-parameters>0.09188934965130242 0.000394842158479439 1.6480437920249462e-05 0.1475747683056383 9.359543937163868e-09 3.1916906946953603 1.9943207244248629</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G3" sigma-stand="6.0910913509343985" sigma-channel="2.0662355070333693" sigma-noise="0.3302689828720116" total="6.440481396370973">
+        <stand>2.455347294450282e-07 6.403826679274353e-09 0.0015404958153897369 1.541137241471968e-08 1.2184243553457768e-22 6.091091094080593 0.0008556758946055163 0.00015404958153896522</stand>
+        <channel-parameters>0.11492060278129515 0.0012696441306654358 6.871052788782102e-05 0.12711193840102533 0.1340599597977042 0.0007119619815848521 2.054748350594199</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G4" sigma-stand="4.3092142057607825" sigma-channel="3.793379992271546" sigma-noise="0.3000860077708409" total="5.748835573310167">
+        <stand>2.3323146640327822e-06 8.590315064891813e-09 0.0021721320247684137 2.0673349116897453e-08 1.3779233572379782e-20 0.001114003194131034 4.309213508841592 0.00021721320247684135</stand>
+        <channel-parameters>0.11100346089721443 0.0017377612745633777 9.067343118551303e-05 0.1764298097819481 2.1784471040702782e-09 3.206224170930406 2.016533177847797</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G1" sigma-stand="0.1998036734767565" sigma-channel="0.21538820289189795" sigma-noise="0.2990159518136188" total="0.4191946150880425">
+        <stand>2.341303326294783e-06 8.2699828469448e-06 0.08726268619041275 1.9902441446460353e-05 8.082740526506629e-21 0.1269487295416541 0.12694330769050682 0.008726268619041275</stand>
+        <channel-parameters>0.08986127804837767 0.06657029036263308 0.06984104671177009 0.022089609449267363 0.1214541516498759 0.10104036361555123 0.05966101247529744</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G2" sigma-stand="0.21839243600090752" sigma-channel="0.21475605534219652" sigma-noise="0.34422809656423803" total="0.46076935865223223">
+        <stand>5.202319940617963e-07 1.16872309984464e-05 0.12343645449620644 2.812634982716651e-05 6.996916624443234e-22 0.17973960748041423 6.925072968631279e-05 0.012343645449620645</stand>
+        <channel-parameters>0.09188934965130244 0.09779067237696915 0.10160199374568413 0.07379933632071575 0.07364535047476178 5.129519417972925e-05 0.08318982912975569</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G3" sigma-stand="0.19983512238367684" sigma-channel="0.2512331855234645" sigma-noise="0.3302689828720116" total="0.4605754994500682">
+        <stand>2.222950908304831e-06 8.25952046164695e-06 0.08715197924132745 1.9877262795593178e-05 1.345628278552713e-21 0.12697186520458206 0.12704644408941246 0.008715197924132742</stand>
+        <channel-parameters>0.11492060278129518 0.06864468932884606 0.08862138834217521 0.15351009247885247 0.027714715612654674 0.10570852662491736 0.04286931495062474</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G4" sigma-stand="0.21836249796803853" sigma-channel="0.24471983760939553" sigma-noise="0.3000860077708409" total="0.444546500940286">
+        <stand>1.2251744925740992e-06 1.1697122595289552e-05 0.12354083592903108 2.815015482539037e-05 8.042932356599445e-22 0.17963076744334877 7.383993513992922e-05 0.012354083592903107</stand>
+        <channel-parameters>0.1110034608972144 0.09882009565299096 0.12346674513105588 0.08815011410329372 0.08786406642101649 5.493981310970532e-05 0.08405975450501003</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G1" sigma-stand="0.19962020581680445" sigma-channel="0.21526530446731085" sigma-noise="0.2990159518136188" total="0.4190440517615681">
+        <stand>2.341303326294783e-06 8.2699828469448e-06 0.08734471980681002 1.9902441446460353e-05 8.082740526506629e-21 0.1267914339722811 0.12675475254483795 0.008734471980681</stand>
+        <channel-parameters>0.08986127804837767 0.0664796933093595 0.06984104671177009 0.022089609449267363 0.1214541516498759 0.10089028338819166 0.05957238878752649</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G2" sigma-stand="0.21816104336224387" sigma-channel="0.21465329344549328" sigma-noise="0.34422809656423803" total="0.4606118319063659">
+        <stand>5.202319940617963e-07 1.1687230998446396e-05 0.12332030053459651 2.812634982716651e-05 6.996916624443234e-22 0.17953902128282298 6.527306246137968e-05 0.01233203005345965</stand>
+        <channel-parameters>0.09188934965130244 0.09764387788007253 0.10160199374568413 0.07379933632071575 0.07364535047476178 4.834886836324309e-05 0.08309699008724375</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G3" sigma-stand="0.19964291264079215" sigma-channel="0.2511278608447432" sigma-noise="0.3302689828720116" total="0.4604346816948836">
+        <stand>2.222950908304831e-06 8.25952046164695e-06 0.08723402429100038 1.987726279559317e-05 8.235245064742603e-21 0.12680366285096503 0.12685523419657588 0.008723402429100037</stand>
+        <channel-parameters>0.11492060278129518 0.06854429265459178 0.08862138834217521 0.15351009247885247 0.027714715612654674 0.1055494311367065 0.04280479709085202</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G4" sigma-stand="0.21810145973011275" sigma-channel="0.24462113840633826" sigma-noise="0.3000860077708409" total="0.44436399511150776">
+        <stand>1.2251744925740992e-06 1.1697122595289552e-05 0.12342476402337996 2.8150154825390372e-05 3.788784621799982e-21 0.17939405204846515 0.00010391012618305065 0.012342476402337996</stand>
+        <channel-parameters>0.1110034608972144 0.09866975442919074 0.12346674513105588 0.08815011410329372 0.08786406642101649 7.731321678281976e-05 0.08394898849828734</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G1" sigma-stand="0.7989394099772789" sigma-channel="0.5648692761544766" sigma-noise="0.2990159518136188" total="1.0231285449038792">
+        <stand>2.3413033262947835e-06 8.269982846944801e-06 0.3491737961623815 1.9902441446460353e-05 2.117121824922935e-21 0.5075589748125569 0.507490398043524 0.03491737961623813</stand>
+        <channel-parameters>0.0898612780483777 0.2661452658706219 0.06984104671177009 0.022089609449267363 0.12145415164987586 0.40393633412116564 0.2385111143695333</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G2" sigma-stand="0.8732226455677342" sigma-channel="0.5413952135145128" sigma-noise="0.34422809656423803" total="1.0835679712934376">
+        <stand>5.202319940617963e-07 1.16872309984464e-05 0.4935715856602716 2.812634982716651e-05 1.7943112076826332e-21 0.71865755062527 0.00027103641790785144 0.04935715856602715</stand>
+        <channel-parameters>0.09188934965130244 0.3909424977625317 0.10160199374568413 0.07379933632071575 0.07364535047476176 0.00020076128799418775 0.33262005795525484</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G3" sigma-stand="0.7990520895136048" sigma-channel="0.5732913405652332" sigma-noise="0.3302689828720116" total="1.0374125524450017">
+        <stand>2.2229509083048306e-06 8.25952046164695e-06 0.3487309855160897 1.9877262795593168e-05 7.894352567509249e-22 0.5076351572879026 0.507898961518395 0.03487309855160897</stand>
+        <channel-parameters>0.11492060278129518 0.2744281623040028 0.08862138834217523 0.15351009247885247 0.027714715612654674 0.4225954632673532 0.17138048301283987</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G4" sigma-stand="0.8730584205656231" sigma-channel="0.5586320172065037" sigma-noise="0.3000860077708409" total="1.0790515967406697">
+        <stand>1.2251744925740992e-06 1.1697122595289552e-05 0.4939892344764848 2.815015482539037e-05 1.375904914820149e-21 0.7181679966810696 0.00034046502712439905 0.049398923447648464</stand>
+        <channel-parameters>0.1110034608972144 0.3950548707762635 0.12346674513105588 0.08815011410329374 0.08786406642101649 0.00025331935794849295 0.3360728690099561</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G1" sigma-stand="0.7987559414363271" sigma-channel="0.5646818507734183" sigma-noise="0.2990159518136188" total="1.0228818045168908">
+        <stand>2.3413033262947835e-06 8.2699828469448e-06 0.3492558278265097 1.9902441446460353e-05 9.365572818726882e-21 0.507401679243184 0.5073018428978552 0.03492558278265096</stand>
+        <channel-parameters>0.0898612780483777 0.2660546688173484 0.06984104671177009 0.022089609449267363 0.12145415164987586 0.4037862538938061 0.23842249068176238</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G2" sigma-stand="0.8729912545048687" sigma-channel="0.541232177110573" sigma-noise="0.34422809656423803" total="1.0833000426687307">
+        <stand>5.202319940617963e-07 1.1687230998446396e-05 0.49345543446294043 2.81263498271665e-05 1.7943112076826332e-21 0.7184569644276789 0.0002670587506829183 0.04934554344629402</stand>
+        <channel-parameters>0.09188934965130244 0.39079570326563506 0.10160199374568413 0.07379933632071575 0.07364535047476176 0.00019781496217770157 0.3325272189127429</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G3" sigma-stand="0.7988598788891917" sigma-channel="0.5731067240085731" sigma-noise="0.3302689828720116" total="1.0371624869083946">
+        <stand>2.2229509083048306e-06 8.25952046164695e-06 0.34881302861322167 1.987726279559317e-05 1.5071036719790386e-21 0.5074669549342856 0.5077077516255583 0.034881302861322155</stand>
+        <channel-parameters>0.11492060278129518 0.27432776562974837 0.08862138834217523 0.15351009247885247 0.027714715612654674 0.42243636777914223 0.17131596515306716</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G4" sigma-stand="0.872797383902406" sigma-channel="0.558459076737753" sigma-noise="0.3000860077708409" total="1.07875086363697">
+        <stand>1.2251744925740992e-06 1.1697122595289552e-05 0.49387316533315945 2.8150154825390372e-05 1.375904914820149e-21 0.7179312812861861 0.0003705352181675204 0.049387316533315934</stand>
+        <channel-parameters>0.1110034608972144 0.39490452955246336 0.12346674513105588 0.08815011410329374 0.08786406642101649 0.0002756927616216074 0.3359621030032335</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G1" sigma-stand="2.396634750335057" sigma-channel="1.6265071264187836" sigma-noise="0.2990159518136188" total="2.911836894168984">
+        <stand>2.341303326294784e-06 8.269982846944798e-06 1.0476034284813316 1.990244144646035e-05 1.3671583310095564e-20 1.5225196288682976 1.5222826389849036 0.10476034284813314</stand>
+        <channel-parameters>0.08986127804837768 0.7983452005585921 0.06984104671177009 0.02208960944926737 0.12145415164987582 1.2116589221361371 0.7154447194208291</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G2" sigma-stand="2.6194365373619797" sigma-channel="1.5493084368073353" sigma-noise="0.34422809656423803" total="3.0627271161651906">
+        <stand>5.202319940617963e-07 1.1687230998446396e-05 1.4805985939886923 2.812634982716651e-05 1.2451266664983072e-21 2.155772065678219 0.0008091315864986211 0.1480598593988692</stand>
+        <channel-parameters>0.09188934965130244 1.1726806987906988 0.10160199374568413 0.07379933632071572 0.07364535047476174 0.000599337538166077 0.9977673348232527</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G3" sigma-stand="2.3969640463284665" sigma-channel="1.61064584693527" sigma-noise="0.3302689828720116" total="2.9066637722117914">
+        <stand>2.22295090830483e-06 8.259520461646948e-06 1.046275007976621 1.987726279559317e-05 9.042622031874231e-21 1.5227372695100911 1.5235056746623485 0.10462750079766207</stand>
+        <channel-parameters>0.1149206027812952 0.823184090237754 0.08862138834217521 0.15351009247885242 0.027714715612654674 1.267627294313849 0.514076931178747</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G4" sigma-stand="2.6189142159579517" sigma-channel="1.5695850394821735" sigma-noise="0.3000860077708409" total="3.067957052954417">
+        <stand>1.2251744925740994e-06 1.1697122595289552e-05 1.4818516224996703 2.8150154825390365e-05 2.0756316196675596e-21 2.154267274648326 0.0010514652724163184 0.14818516224996703</stand>
+        <channel-parameters>0.11100346089721434 1.18501427110499 0.12346674513105596 0.08815011410329372 0.08786406642101649 0.000782331477518593 1.0081078410231457</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G1" sigma-stand="2.3964512744372075" sigma-channel="1.6263118743463447" sigma-noise="0.2990159518136188" total="2.9115768172642538">
+        <stand>2.341303326294784e-06 8.2699828469448e-06 1.0476854434853418 1.990244144646035e-05 9.580873343295317e-21 1.522362333298925 1.5220940838392345 0.10476854434853414</stand>
+        <channel-parameters>0.08986127804837768 0.7982546035053188 0.06984104671177009 0.02208960944926737 0.12145415164987582 1.2115088419087778 0.715356095733058</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G2" sigma-stand="2.619205159766051" sigma-channel="1.549137537255058" sigma-noise="0.34422809656423803" total="3.0624427767293887">
+        <stand>5.202319940617963e-07 1.1687230998446396e-05 1.4804824663809428 2.8126349827166507e-05 8.204127410801072e-22 2.155571479480628 0.0008051539192736881 0.14804824663809424</stand>
+        <channel-parameters>0.09188934965130244 1.1725339042938019 0.10160199374568413 0.07379933632071572 0.07364535047476174 0.0005963912123495909 0.9976744957807409</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G3" sigma-stand="2.396771828356359" sigma-channel="1.6104487300315098" sigma-noise="0.3302689828720116" total="2.90639603466391">
+        <stand>2.22295090830483e-06 8.259520461646948e-06 1.046357034411313 1.987726279559317e-05 9.365572818726882e-21 1.5225690671564742 1.5233144647695116 0.10463570344113128</stand>
+        <channel-parameters>0.1149206027812952 0.8230836935635001 0.08862138834217521 0.15351009247885242 0.027714715612654674 1.2674681988256375 0.5140124133189742</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G4" sigma-stand="2.618653192766213" sigma-channel="1.5694004031457318" sigma-noise="0.3000860077708409" total="3.0676397737411265">
+        <stand>1.2251744925740994e-06 1.1697122595289552e-05 1.4817355769292622 2.8150154825390362e-05 5.887123718668119e-22 2.1540305592534414 0.00108153546345944 0.14817355769292623</stand>
+        <channel-parameters>0.11100346089721434 1.1848639298811905 0.12346674513105596 0.08815011410329372 0.08786406642101649 0.0008047048811917079 1.0079970750164229</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G1" sigma-stand="4.793177772373633" sigma-channel="3.2398905740600186" sigma-noise="0.2990159518136188" total="5.79317310538004">
+        <stand>2.341303326294783e-06 8.269982846944803e-06 2.0952478925836147 1.9902441446460343e-05 1.0334425179284836e-20 3.0449606099519086 3.0444710003969715 0.20952478925836135</stand>
+        <channel-parameters>0.08986127804837771 1.5966451025905481 0.06984104671177006 0.02208960944926737 0.12145415164987589 2.4232428041585945 1.430845126997772</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G2" sigma-stand="5.238757362906609" sigma-channel="3.0841509677034993" sigma-noise="0.34422809656423803" total="6.088929206474557">
+        <stand>5.202319940617964e-07 1.1687230998446398e-05 2.9611390843590155 2.81263498271665e-05 9.966059438031031e-22 4.311443838257642 0.001616274339384776 0.2961139084359015</stand>
+        <channel-parameters>0.09188934965130242 2.345288000332948 0.1016019937456841 0.07379933632071575 0.07364535047476174 0.0011972019134239111 1.9954882501252487</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G3" sigma-stand="4.793831993208725" sigma-channel="3.1999849010636803" sigma-noise="0.3302689828720116" total="5.773197220535115">
+        <stand>2.222950908304831e-06 8.25952046164695e-06 2.092591057293453 1.9877262795593168e-05 8.827321507305798e-21 3.0453904378433734 3.0469157443782784 0.20925910572934525</stand>
+        <channel-parameters>0.11492060278129515 1.6463179821383807 0.08862138834217524 0.15351009247885244 0.027714715612654674 2.535175040883592 1.0281216034276075</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G4" sigma-stand="5.237697897143748" sigma-channel="3.1184355309284495" sigma-noise="0.3000860077708409" total="6.103127971324285">
+        <stand>1.2251744925740994e-06 1.1697122595289552e-05 2.963645182427768 2.815015482539037e-05 3.364070696381782e-23 4.308416191599209 0.0021179656403541984 0.29636451824277676</stand>
+        <channel-parameters>0.11100346089721443 2.3699533715980805 0.12346674513105588 0.08815011410329372 0.08786406642101645 0.0015758496568737442 2.0161602990429293</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G1" sigma-stand="4.792994271645542" sigma-channel="3.239694536924835" sigma-noise="0.2990159518136188" total="5.792911644419116">
+        <stand>2.341303326294783e-06 8.2699828469448e-06 2.0953298513497325 1.990244144646035e-05 7.104917310758325e-21 3.0448033143825364 3.044282445251303 0.20953298513497318</stand>
+        <channel-parameters>0.08986127804837771 1.596554505537274 0.06984104671177006 0.02208960944926737 0.12145415164987589 2.423092723931235 1.4307565033100016</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G2" sigma-stand="5.238526030770119" sigma-channel="3.0839792712544285" sigma-noise="0.34422809656423803" total="6.088643207073918">
+        <stand>5.202319940617964e-07 1.1687230998446396e-05 2.9610230363802557 2.812634982716651e-05 4.835851626048813e-22 4.311243252060052 0.001612296672159843 0.2961023036380256</stand>
+        <channel-parameters>0.09188934965130242 2.345141205836052 0.1016019937456841 0.07379933632071575 0.07364535047476174 0.001194255587607425 1.9953954110827374</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G3" sigma-stand="4.793639750437757" sigma-channel="3.199786477666294" sigma-noise="0.3302689828720116" total="5.77292760743458">
+        <stand>2.222950908304831e-06 8.259520461646948e-06 2.0926730274824146 1.987726279559317e-05 1.0334425179284836e-20 3.045222235489757 3.046724534485441 0.2092673027482414</stand>
+        <channel-parameters>0.11492060278129515 1.6462175854641268 0.08862138834217524 0.15351009247885244 0.027714715612654674 2.53501594539538 1.0280570855678348</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G4" sigma-stand="5.237436919427097" sigma-channel="3.1182496723342186" sigma-noise="0.3000860077708409" total="6.102809034866674">
+        <stand>1.2251744925740994e-06 1.1697122595289553e-05 2.9635292164300973 2.8150154825390372e-05 2.0857238317567054e-22 4.308179476204326 0.002148035831397319 0.2963529216430096</stand>
+        <channel-parameters>0.11100346089721443 2.3698030303742805 0.12346674513105588 0.08815011410329372 0.08786406642101645 0.001598223060546858 2.0160495330362074</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G1" sigma-stand="0.23681986873600214" sigma-channel="0.2153963675725219" sigma-noise="0.2990159518136188" total="0.4380522626703104">
+        <stand>8.67883618026746e-07 8.2580781038483e-06 0.08723584355270254 1.9873791634629036e-05 1.1787703720121766e-20 0.1796270835723295 0.1270101070276096 0.008723584355270255</stand>
+        <channel-parameters>0.08986127804837767 0.06648127912099078 0.06974050965696818 0.02209016524022013 0.1215141193857592 0.10109353246259749 0.05969495618533731</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G2" sigma-stand="0.21835671822875408" sigma-channel="0.23858567353539903" sigma-noise="0.34422809656423803" total="0.47233014140134005">
+        <stand>2.1989503704156736e-06 1.1689126735703406e-05 0.12339856088822805 2.813091208569276e-05 3.059061619909834e-21 0.0001221814740402298 0.1797224628612713 0.012339856088822803</stand>
+        <channel-parameters>0.09188934965130244 0.09780000844513448 0.1016184741836044 0.07377543198492252 0.07364534111521782 0.13312348725691742 3.9971828332288334e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G3" sigma-stand="0.23676647968491935" sigma-channel="0.2562650111720963" sigma-noise="0.3302689828720116" total="0.4804245236254464">
+        <stand>2.4684856377498597e-06 8.265924288326225e-06 0.08720264349619625 1.9892674168007883e-05 2.8437610953414e-21 0.1795291773454978 0.12707201057215067 0.008720264349619623</stand>
+        <channel-parameters>0.11492060278129518 0.06869885719418505 0.08869009887006304 0.026398154077827102 0.1617746754103589 0.10572979912286574 0.04281174867538848</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G4" sigma-stand="0.21837253495703604" sigma-channel="0.26588644589784854" sigma-noise="0.3000860077708409" total="0.45654548316196564">
+        <stand>1.1071401714586826e-06 1.1688532280224665e-05 0.12339222170401978 2.8129481476273467e-05 3.812613455899353e-21 5.868888532902894e-05 0.1797461066872851 0.01233922217040198</stand>
+        <channel-parameters>0.1110034608972144 0.09875668104751503 0.12337607169987044 0.08827969567865437 0.08786406859946355 0.13373816607344954 1.9410340312843683e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G1" sigma-stand="0.2364653650208797" sigma-channel="0.21526039163308855" sigma-noise="0.2990159518136188" total="0.43779383789575305">
+        <stand>8.67883618026746e-07 8.2580781038483e-06 0.08711978120181083 1.987379163462904e-05 2.6015480052019117e-21 0.17936818186212597 0.12679577629636804 0.008711978120181079</stand>
+        <channel-parameters>0.08986127804837767 0.06637717744581641 0.06974050965696818 0.02209016524022013 0.1215141193857592 0.10092293619082367 0.05960891611866394</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G2" sigma-stand="0.21817193448028108" sigma-channel="0.2384381022690527" sigma-noise="0.34422809656423803" total="0.4721702066763358">
+        <stand>2.1989503704156736e-06 1.1689126735703403e-05 0.12339847276593231 2.813091208569276e-05 5.355600548639798e-21 0.00015039173079606273 0.17949795133260407 0.012339847276593228</stand>
+        <channel-parameters>0.09188934965130244 0.09766624243956465 0.1016184741836044 0.07377543198492252 0.07364534111521782 0.1329571877462734 4.9200850564272094e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G3" sigma-stand="0.2365163726697658" sigma-channel="0.2561680599202466" sigma-noise="0.3302689828720116" total="0.48024959189100797">
+        <stand>2.4684856377498597e-06 8.265924288326225e-06 0.08731864048500063 1.9892674168007883e-05 2.8437610953414e-21 0.17926391503530856 0.12690016710402519 0.008731864048500064</stand>
+        <channel-parameters>0.11492060278129518 0.06859649106887009 0.08869009887006304 0.026398154077827102 0.1617746754103589 0.10558681739712081 0.0427484924207518</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G4" sigma-stand="0.21820500163079104" sigma-channel="0.26574770709793183" sigma-noise="0.3000860077708409" total="0.456384573166472">
+        <stand>1.1071401714586826e-06 1.1688532280224665e-05 0.12339226104371055 2.8129481476273467e-05 3.812613455899353e-21 6.299366386197417e-05 0.17954250542153677 0.012339226104371055</stand>
+        <channel-parameters>0.1110034608972144 0.09858813336281633 0.12337607169987044 0.08827969567865437 0.08786406859946355 0.1335866787317026 2.0834071839306613e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G1" sigma-stand="0.9467477133998826" sigma-channel="0.5648816889240659" sigma-noise="0.2990159518136188" total="1.142292911099695">
+        <stand>8.67883618026746e-07 8.2580781038483e-06 0.34876927930342333 1.987379163462904e-05 1.0406192020807647e-20 0.7181199817240124 0.507718932013576 0.03487692793034234</stand>
+        <channel-parameters>0.0898612780483777 0.26576896397120153 0.06974050965696818 0.02209016524022013 0.12151411938575919 0.40411823544272923 0.2386507646413392</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G2" sigma-stand="0.8731496526526769" sigma-channel="0.6824962813880386" sigma-noise="0.34422809656423803" total="1.1604673508980032">
+        <stand>2.1989503704156736e-06 1.1689126735703403e-05 0.49359411136841996 2.8130912085692753e-05 5.346629693449446e-21 0.0005310412812946687 0.7185530841520844 0.049359411136841995</stand>
+        <channel-parameters>0.09188934965130244 0.3909993847721832 0.10161847418360438 0.07377543198492252 0.07364534111521782 0.5322444997617035 0.00017373084667712897</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G3" sigma-stand="0.9466906541339494" sigma-channel="0.5756223390598437" sigma-noise="0.3302689828720116" total="1.1561322903961309">
+        <stand>2.4684856377498597e-06 8.265924288326225e-06 0.34898457084826295 1.9892674168007886e-05 6.781966523905674e-21 0.7177188159167076 0.5080302770864145 0.0348984570848263</stand>
+        <channel-parameters>0.11492060278129518 0.27464187958876773 0.08869009887006304 0.02639815407782711 0.1617746754103589 0.4227047239028455 0.17115211031959887</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G4" sigma-stand="0.873238803077078" sigma-channel="0.6963006191330795" sigma-noise="0.3000860077708409" total="1.1564740254171033">
+        <stand>1.1071401714586826e-06 1.1688532280224665e-05 0.49356894582608346 2.8129481476273474e-05 3.7677591799475966e-21 0.00024121270911553363 0.718679024850518 0.04935689458260834</stand>
+        <channel-parameters>0.1110034608972144 0.3947739026630121 0.12337607169987042 0.08827969567865437 0.08786406859946355 0.5347254332811778 7.97769585410691e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G1" sigma-stand="0.9463932107104334" sigma-channel="0.5646743191009131" sigma-noise="0.2990159518136188" total="1.1418965519563875">
+        <stand>8.67883618026746e-07 8.2580781038483e-06 0.3486532197146301 1.987379163462904e-05 1.220036305887793e-21 0.7178610800138093 0.5075046012823345 0.03486532197146301</stand>
+        <channel-parameters>0.0898612780483777 0.26566486229602715 0.06974050965696818 0.02209016524022013 0.12151411938575919 0.40394763917095544 0.2385647245746658</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G2" sigma-stand="0.8729648688959523" sigma-channel="0.6822899633570831" sigma-noise="0.34422809656423803" total="1.1602069810549218">
+        <stand>2.1989503704156736e-06 1.1689126735703403e-05 0.49359402324822144 2.8130912085692753e-05 3.0500907647194828e-21 0.0005592515380505015 0.718328572623417 0.04935940232482214</stand>
+        <channel-parameters>0.09188934965130244 0.39086561876661335 0.10161847418360438 0.07377543198492252 0.07364534111521782 0.5320782002510597 0.00018295986890911275</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G3" sigma-stand="0.9464405460630354" sigma-channel="0.5754496964234139" sigma-noise="0.3302689828720116" total="1.1558415381847154">
+        <stand>2.4684856377498597e-06 8.265924288326225e-06 0.3491005650765245 1.9892674168007883e-05 2.1888886664457466e-21 0.7174535536065182 0.507858433618289 0.03491005650765244</stand>
+        <channel-parameters>0.11492060278129518 0.27453951346345273 0.08869009887006304 0.02639815407782711 0.1617746754103589 0.42256174217710063 0.17108885406496221</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G4" sigma-stand="0.8730712697432442" sigma-channel="0.6960887293065334" sigma-noise="0.3000860077708409" total="1.1562199501731953">
+        <stand>1.1071401714586826e-06 1.1688532280224665e-05 0.493568985164838 2.8129481476273467e-05 3.7677591799475966e-21 0.00024551748764847884 0.7184754235847697 0.04935689851648379</stand>
+        <channel-parameters>0.1110034608972144 0.39460535497831334 0.12337607169987042 0.08827969567865437 0.08786406859946355 0.5345739459394309 8.120069006753204e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G1" sigma-stand="2.839888632154716" sigma-channel="1.6265237604901701" sigma-noise="0.2990159518136188" total="3.286328882799114">
+        <stand>8.678836180267464e-07 8.2580781038483e-06 1.0461917665359886 1.987379163462904e-05 3.4448083930949455e-21 2.154101043461834 1.5229424653094863 0.10461917665359884</stand>
+        <channel-parameters>0.08986127804837768 0.7972027902384302 0.0697405096569682 0.022090165240220137 0.12151411938575918 1.2121841100564137 0.7158662538573441</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G2" sigma-stand="2.61926416625981" sigma-channel="1.9885357415993523" sigma-noise="0.34422809656423803" total="3.306555934917028">
+        <stand>2.1989503704156736e-06 1.1689126735703405e-05 1.4807822459761133 2.813091208569276e-05 8.719671245021581e-21 0.0016213341006398394 2.155434740927586 0.1480782245976113</stand>
+        <channel-parameters>0.09188934965130244 1.1728643883109795 0.10161847418360437 0.0737754319849225 0.0736453411152178 1.5965671997744668 0.0005304215622633705</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G3" sigma-stand="2.8398218401211097" sigma-channel="1.6118153613393555" sigma-noise="0.3302689828720116" total="3.282013778722703">
+        <stand>2.468485637749859e-06 8.265924288326226e-06 1.0470697185519018 1.9892674168007883e-05 8.073769671316279e-21 2.152891185439933 1.5239189877911181 0.10470697185519014</stand>
+        <channel-parameters>0.1149206027812952 0.8238232726409881 0.08869009887006303 0.026398154077827102 0.16177467541035892 1.2679711899827917 0.5133930747041598</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G4" sigma-stand="2.619548869363803" sigma-channel="2.004537649125638" sigma-noise="0.3000860077708409" total="3.312138142923263">
+        <stand>1.1071401714586826e-06 1.1688532280224663e-05 1.4807068768209997 2.812948147627347e-05 1.0765026228421704e-20 0.0007279429058795459 2.1558334732858055 0.14807068768209997</stand>
+        <channel-parameters>0.11100346089721434 1.1841531603043371 0.12337607169987044 0.0882796956786544 0.08786406859946355 1.6040248125017864 0.00024075460714967028</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G1" sigma-stand="2.8395341382353947" sigma-channel="1.6263077310122485" sigma-noise="0.2990159518136188" total="3.2859156254525823">
+        <stand>8.678836180267464e-07 8.258078103848299e-06 1.0460757305181716 1.987379163462904e-05 6.889616786189891e-21 2.1538421417516305 1.5227281345782449 0.10460757305181717</stand>
+        <channel-parameters>0.08986127804837768 0.7970986885632559 0.0697405096569682 0.022090165240220137 0.12151411938575918 1.21201351378464 0.7157802137906706</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G2" sigma-stand="2.619079382512745" sigma-channel="1.9883233277276642" sigma-noise="0.34422809656423803" total="3.3062818164750554">
+        <stand>2.1989503704156736e-06 1.1689126735703405e-05 1.4807821578738112 2.8130912085692753e-05 1.0119124654716402e-20 0.0016495443573956718 2.1552102293989193 0.14807821578738103</stand>
+        <channel-parameters>0.09188934965130244 1.1727306223054095 0.10161847418360437 0.0737754319849225 0.0736453411152178 1.5964009002638229 0.0005396505844953544</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G3" sigma-stand="2.8395717232748736" sigma-channel="1.6116304125688177" sigma-noise="0.3302689828720116" total="3.2817065315756504">
+        <stand>2.468485637749859e-06 8.265924288326226e-06 1.0471856892224602 1.9892674168007883e-05 6.351365474768805e-21 2.1526259231297438 1.5237471443229922 0.10471856892224607</stand>
+        <channel-parameters>0.1149206027812952 0.823720906515673 0.08869009887006303 0.026398154077827102 0.16177467541035892 1.2678282082570467 0.5133298184495234</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G4" sigma-stand="2.6193813360249893" sigma-channel="2.004316863010827" sigma-noise="0.3000860077708409" total="3.3118720209158843">
+        <stand>1.1071401714586826e-06 1.1688532280224663e-05 1.4807069161517645 2.8129481476273474e-05 9.042622031874231e-21 0.0007322476844124911 2.155629872020057 0.14807069161517647</stand>
+        <channel-parameters>0.11100346089721434 1.1839846126196387 0.12337607169987044 0.0882796956786544 0.08786406859946355 1.603873325160039 0.0002421783386761332</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G1" sigma-stand="5.679600002365397" sigma-channel="3.239913285412079" sigma-noise="0.2990159518136188" total="6.545556112607829">
+        <stand>8.678836180267458e-07 8.2580781038483e-06 2.092325475279975 1.987379163462904e-05 6.889616786189891e-21 4.308072636068567 3.0457777652533524 0.20923254752799755</stand>
+        <channel-parameters>0.08986127804837771 1.594353529639273 0.0697405096569682 0.022090165240220137 0.12151411938575925 2.424282921976941 1.4316894876813513</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G2" sigma-stand="5.238435939140741" sigma-channel="3.9657714956478385" sigma-noise="0.34422809656423803" total="6.579289294949605">
+        <stand>2.1989503704156736e-06 1.1689126735703406e-05 2.9615644478708694 2.8130912085692753e-05 8.612020982737363e-21 0.003256773329657594 4.310757226090839 0.29615644478708686</stand>
+        <channel-parameters>0.09188934965130242 2.3456618936191744 0.10161847418360437 0.07377543198492252 0.07364534111521784 3.193051249793612 0.0010654576356427332</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G3" sigma-stand="5.679518633140373" sigma-channel="3.2011524608334736" sigma-noise="0.3302689828720116" total="6.527892966550248">
+        <stand>2.4684856377498597e-06 8.265924288326226e-06 2.0941974621997717 1.9892674168007883e-05 7.535518359895193e-21 4.305649739724772 3.047752053848173 0.20941974621997714</stand>
+        <channel-parameters>0.11492060278129515 1.6475953622193191 0.08869009887006304 0.026398154077827102 0.16177467541035884 2.535870889102711 1.0267545212810014</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G4" sigma-stand="5.239013970840402" sigma-channel="3.9928222025603963" sigma-noise="0.3000860077708409" total="6.593932676330568">
+        <stand>1.1071401714586826e-06 1.1688532280224665e-05 2.9614137733208667 2.812948147627347e-05 9.688523605579533e-21 0.0014580382010255645 4.311565145938737 0.29614137733208656</stand>
+        <channel-parameters>0.11100346089721443 2.3682220467663253 0.12337607169987044 0.08827969567865437 0.08786406859946357 3.2079738813326992 0.000482221080062572</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G1" sigma-stand="5.679245538050919" sigma-channel="3.2396963873196425" sigma-noise="0.2990159518136188" total="6.545141182810514">
+        <stand>8.678836180267458e-07 8.2580781038483e-06 2.0922095188283447 1.9873791634629042e-05 6.889616786189891e-21 4.307813734358364 3.0455634345221108 0.2092209518828345</stand>
+        <channel-parameters>0.08986127804837771 1.5942494279640995 0.0697405096569682 0.022090165240220137 0.12151411938575925 2.424112325705167 1.4316034476146788</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G2" sigma-stand="5.238251155428119" sigma-channel="3.965558482184918" sigma-noise="0.34422809656423803" total="6.5790137730086125">
+        <stand>2.1989503704156736e-06 1.1689126735703406e-05 2.9615643598289796 2.813091208569275e-05 1.0119124654716402e-20 0.003284983586413427 4.3105327145621715 0.2961564359828979</stand>
+        <channel-parameters>0.09188934965130242 2.345528127613605 0.10161847418360437 0.07377543198492252 0.07364534111521784 3.192884950282968 0.0010746866578747172</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G3" sigma-stand="5.679268486677536" sigma-channel="3.200966218633781" sigma-noise="0.3302689828720116" total="6.527584000045538">
+        <stand>2.4684856377498597e-06 8.265924288326228e-06 2.0943133533489533 1.9892674168007886e-05 5.81311416334772e-21 4.305384477414581 3.047580210380048 0.20943133533489522</stand>
+        <channel-parameters>0.11492060278129515 1.6474929960940041 0.08869009887006304 0.026398154077827102 0.16177467541035884 2.535727907376967 1.026691265026365</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G4" sigma-stand="5.238846437486153" sigma-channel="3.9926005237732105" sigma-noise="0.3000860077708409" total="6.59366533500566">
+        <stand>1.1071401714586826e-06 1.1688532280224665e-05 2.9614138126246616 2.8129481476273467e-05 9.042622031874231e-21 0.0014623429795585102 4.31136154467299 0.2961413812624662</stand>
+        <channel-parameters>0.11100346089721443 2.3680534990816273 0.12337607169987044 0.08827969567865437 0.08786406859946357 3.2078223939909534 0.000483644811589035</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G1" sigma-stand="0.24314173404599634" sigma-channel="0.211465336699232" sigma-noise="0.2990159518136188" total="0.43959757835913743">
+        <stand>1.1503598497665445e-06 6.853281703293507e-09 1.388092299536548e-06 1.6493025480247338e-08 1.9915298522580155e-21 0.21991708583050354 0.10370331813130781 1.3880922995394928e-07</stand>
+        <channel-parameters>0.08986127804837767 5.005898930152917e-05 5.787682712611872e-05 0.025417992104725555 0.1402922655639663 0.08254252360961692 0.09747446421320659</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G2" sigma-stand="0.20628395537448885" sigma-channel="0.22927989150565034" sigma-noise="0.34422809656423803" total="0.4621853755345633">
+        <stand>6.469488502637444e-07 9.539007307331016e-06 0.10073392662714006 2.295646047943734e-05 3.059061619909834e-21 0.1037826092133321 0.14674277644213823 0.010073392662714004</stand>
+        <channel-parameters>0.09188934965130244 0.07981641269020863 0.08292658551100053 9.75062155742235e-06 0.12020759389514993 0.10869487218644877 0.0679241988211282</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G3" sigma-stand="0.19136752248330238" sigma-channel="0.2560961262511238" sigma-noise="0.3302689828720116" total="0.45965678020621203">
+        <stand>2.720127519736506e-06 1.349484363986727e-05 0.14243701313685708 3.247652871140095e-05 4.04585569084849e-21 0.0732494216004505 0.10375386216377291 0.01424370131368571</stand>
+        <channel-parameters>0.11492060278129518 0.11215547740201497 0.14479433574611444 0.07347753439289433 0.07734826282537981 0.08632801948599521 3.72940418015619e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G4" sigma-stand="0.20626369207103235" sigma-channel="0.2572857777279932" sigma-noise="0.3000860077708409" total="0.44586129474054276">
+        <stand>7.264841284142499e-07 9.545934422177998e-06 0.1008070002578312 2.297313119087489e-05 1.0702230242089245e-20 0.10364328079462168 0.14676208154523857 0.01008070002578312</stand>
+        <channel-parameters>0.1110034608972144 0.08065528202484851 0.10076028892912947 5.289380769018824e-05 0.14346310539586293 0.10919675533851596 0.06863450999541215</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G1" sigma-stand="0.2427909341763902" sigma-channel="0.21134527824462285" sigma-noise="0.2990159518136188" total="0.4393458817304945">
+        <stand>1.1503598497665445e-06 6.853281703293247e-09 0.0001434867508267694 1.6493025480244277e-08 1.9915298522580155e-21 0.21961171264648593 0.10352831782206132 1.4348675082677233e-05</stand>
+        <channel-parameters>0.08986127804837767 6.0198678168666164e-05 5.787682712611872e-05 0.025417992104725555 0.1402922655639663 0.08240323233699463 0.097331821984951</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G2" sigma-stand="0.20606916410252035" sigma-channel="0.22915099110989004" sigma-noise="0.34422809656423803" total="0.462025604901714">
+        <stand>6.469488502637444e-07 9.539007307331018e-06 0.10066685424003696 2.295646047943734e-05 7.625226911798707e-22 0.10368061401449427 0.14655946354660263 0.010066685424003694</stand>
+        <channel-parameters>0.09188934965130244 0.07969541720813848 0.08292658551100053 9.75062155742235e-06 0.12020759389514993 0.10855908920459799 0.067848393236283</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G3" sigma-stand="0.1912907316995076" sigma-channel="0.2559848726078818" sigma-noise="0.3302689828720116" total="0.4595628358402359">
+        <stand>2.720127519736506e-06 1.349484363986727e-05 0.14248434516253475 3.247652871140095e-05 4.04585569084849e-21 0.07315441212475303 0.10361355255959365 0.014248434516253477</stand>
+        <channel-parameters>0.11492060278129518 0.1119911748855808 0.14479433574611444 0.07347753439289433 0.07734826282537981 0.08621127539578927 3.6278290445047205e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G4" sigma-stand="0.20603408279349664" sigma-channel="0.25716514450751016" sigma-noise="0.3000860077708409" total="0.4456855022120051">
+        <stand>7.264841284142499e-07 9.545934422177998e-06 0.10074003535033973 2.2973131190874897e-05 3.812613455899353e-21 0.10348749464629406 0.1465958418078825 0.01007400353503397</stand>
+        <channel-parameters>0.1110034608972144 0.0805147102166155 0.10076028892912947 5.289380769018824e-05 0.14346310539586293 0.10907306644192574 0.06854407050531684</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G1" sigma-stand="0.9720406954546205" sigma-channel="0.5377090249366929" sigma-noise="0.2990159518136188" total="1.1503932582196732">
+        <stand>1.1503598497665445e-06 6.85328170329302e-09 0.0002187020478494988 1.6493025480245892e-08 1.220036305887793e-21 0.8792102835459877 0.4145507720613615 2.187020478495107e-05</stand>
+        <channel-parameters>0.0898612780483777 0.00021544549050680074 5.787682712611872e-05 0.02541799210472555 0.14029226556396632 0.32996115752953414 0.38968389351044297</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G2" sigma-stand="0.8248136230831635" sigma-channel="0.6278523297127093" sigma-noise="0.34422809656423803" total="1.0922495334004452">
+        <stand>6.469488502637444e-07 9.539007307331018e-06 0.4028350971297977 2.295646047943734e-05 3.0500907647194828e-21 0.41497744405507175 0.5866961364252496 0.04028350971297976</stand>
+        <channel-parameters>0.09188934965130244 0.3190841575377294 0.08292658551100053 9.75062155742235e-06 0.12020759389514993 0.43457581427301895 0.2715830869072451</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G3" sigma-stand="0.7653548305474828" sigma-channel="0.6047428710054777" sigma-noise="0.3302689828720116" total="1.0298347234977208">
+        <stand>2.720127519736506e-06 1.3494843639867266e-05 0.5698190511491582 3.247652871140096e-05 2.4041891910141806e-21 0.29285517218825574 0.41480498424882273 0.056981905114915805</stand>
+        <channel-parameters>0.11492060278129518 0.44837545583340865 0.14479433574611444 0.07347753439289433 0.07734826282537982 0.3451369618086718 0.0001476525401714714</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G4" sigma-stand="0.824710339898205" sigma-channel="0.6425900543161611" sigma-noise="0.3000860077708409" total="1.0877135352200509">
+        <stand>7.264841284142497e-07 9.545934422177998e-06 0.4031275528732588 2.2973131190874897e-05 8.360837037407523e-21 0.41433944395599526 0.5867989665749201 0.04031275528732586</stand>
+        <channel-parameters>0.1110034608972144 0.3224102703870445 0.1007602889291295 5.2893807690188254e-05 0.14346310539586293 0.43660148800917864 0.2744023807465057</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G1" sigma-stand="0.971689895569221" sigma-channel="0.5375201833813118" sigma-noise="0.2990159518136188" total="1.150008582634324">
+        <stand>1.1503598497665445e-06 6.85328170329328e-09 0.0003607973246557249 1.649302548024436e-08 5.81311416334772e-21 0.8789049103619702 0.41437577175211493 3.6079732465573666e-05</stand>
+        <channel-parameters>0.0898612780483777 0.0002255851793739837 5.787682712611872e-05 0.02541799210472555 0.14029226556396632 0.32982186625691196 0.38954125128218736</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G2" sigma-stand="0.8245988325957172" sigma-channel="0.627664066389725" sigma-noise="0.34422809656423803" total="1.0919791194978699">
+        <stand>6.469488502637444e-07 9.53900730733102e-06 0.4027680263389102 2.2956460479437345e-05 7.535518359895193e-22 0.41487544885623384 0.5865128235297139 0.040276802633891017</stand>
+        <channel-parameters>0.09188934965130244 0.3189631620556592 0.08292658551100053 9.75062155742235e-06 0.12020759389514993 0.43444003129116815 0.2715072813223998</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G3" sigma-stand="0.7652780389091924" sigma-channel="0.6045544280913966" sigma-noise="0.3302689828720116" total="1.0296670017092555">
+        <stand>2.720127519736506e-06 1.3494843639867266e-05 0.5698663820484092 3.247652871140096e-05 2.4041891910141806e-21 0.2927601627125584 0.41466467464464357 0.056986638204840935</stand>
+        <channel-parameters>0.11492060278129518 0.4482111533169744 0.14479433574611444 0.07347753439289433 0.07734826282537982 0.3450202177184661 0.0001466367888149665</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G4" sigma-stand="0.8244807314035809" sigma-channel="0.6423968698708983" sigma-noise="0.3000860077708409" total="1.087425320164816">
+        <stand>7.264841284142497e-07 9.545934422177998e-06 0.4030605895594249 2.2973131190874897e-05 3.7677591799475966e-21 0.41418365780766764 0.5866327268375641 0.040306058955942504</stand>
+        <channel-parameters>0.1110034608972144 0.32226969857881155 0.1007602889291295 5.2893807690188254e-05 0.14346310539586293 0.4364777991125883 0.27431194125641034</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G1" sigma-stand="2.915771279206298" sigma-channel="1.5408910934840028" sigma-noise="0.2990159518136188" total="3.3114163214645274">
+        <stand>1.150359849766544e-06 6.853281703293699e-09 0.0007982158496857678 1.649302548024242e-08 1.8300544588316895e-21 2.6373254774539463 1.2434773158748385 7.98215849685859e-05</stand>
+        <channel-parameters>0.08986127804837768 0.0006564761603876205 5.787682712611871e-05 0.02541799210472555 0.1402922655639663 0.9897441813159807 1.1689090383030727</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G2" sigma-stand="2.4742260734264065" sigma-channel="1.8190423457154543" sigma-noise="0.34422809656423803" total="3.0901784253329567">
+        <stand>6.469488502637443e-07 9.539007307331016e-06 1.2084382137876766 2.2956460479437345e-05 9.257922556442665e-21 1.2448303369663771 1.7599050963802125 0.12084382137876762</stand>
+        <channel-parameters>0.09188934965130244 0.9571314771311178 0.08292658551100053 9.750621557422347e-06 0.12020759389514993 1.3035916598372057 0.8146734551368896</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G3" sigma-stand="2.2959876905277907" sigma-channel="1.710646356519275" sigma-noise="0.3302689828720116" total="2.8821776546866644">
+        <stand>2.720127519736506e-06 1.349484363986727e-05 1.70950448915303 3.247652871140096e-05 7.858469146747844e-21 0.87847050708907 1.2442746431422893 0.170950448915303</stand>
+        <channel-parameters>0.1149206027812952 1.3449620649837917 0.14479433574611453 0.07347753439289431 0.07734826282537982 1.0352941413358099 0.000441941869157934</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G4" sigma-stand="2.4739014053400217" sigma-channel="1.8360567637489162" sigma-noise="0.3000860077708409" total="3.09537464858639">
+        <stand>7.264841284142493e-07 9.545934422177998e-06 1.2093156885060274 2.29731311908749e-05 9.903824130147969e-21 1.242862545719658 1.7602306599874042 0.12093156885060272</stand>
+        <channel-parameters>0.11100346089721434 0.9670902393529005 0.1007602889291295 5.289380769018821e-05 0.14346310539586296 1.3096807751309452 0.8231167027494216</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G1" sigma-stand="2.9154204793113316" sigma-channel="1.5406934211938652" sigma-noise="0.2990159518136188" total="3.311015452808545">
+        <stand>1.150359849766544e-06 6.8532817032937735e-09 0.0009402822678299025 1.6493025480243427e-08 9.688523605579533e-21 2.6370201042699275 1.2433023155655916 9.402822678299938e-05</stand>
+        <channel-parameters>0.08986127804837768 0.0006666158492547182 5.787682712611871e-05 0.02541799210472555 0.1402922655639663 0.9896048900433583 1.1687663960748178</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G2" sigma-stand="2.474011289658386" sigma-channel="1.8188474241781831" sigma-noise="0.34422809656423803" total="3.0898917127079066">
+        <stand>6.469488502637443e-07 9.539007307331016e-06 1.2083711566184474 2.295646047943734e-05 1.1949179113548092e-20 1.2447283417675397 1.7597217834846772 0.12083711566184471</stand>
+        <channel-parameters>0.09188934965130244 0.9570104816490481 0.08292658551100053 9.750621557422347e-06 0.12020759389514993 1.3034558768553555 0.8145976495520447</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G3" sigma-stand="2.2959108916600894" sigma-channel="1.7104465225640855" sigma-noise="0.3302689828720116" total="2.8819978712765058">
+        <stand>2.720127519736506e-06 1.349484363986727e-05 1.7095518104396719 3.247652871140096e-05 8.073769671316279e-21 0.8783754976133723 1.2441343335381099 0.17095518104396715</stand>
+        <channel-parameters>0.1149206027812952 1.3447977624673573 0.14479433574611453 0.07347753439289431 0.07734826282537982 1.035177397245604 0.0004409261178013822</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G4" sigma-stand="2.473671803559768" sigma-channel="1.8358539487796375" sigma-noise="0.3000860077708409" total="3.095070843298464">
+        <stand>7.264841284142493e-07 9.545934422177998e-06 1.2092487387920237 2.2973131190874904e-05 1.1195627277558573e-20 1.242706759571331 1.7600644202500486 0.12092487387920241</stand>
+        <channel-parameters>0.11100346089721434 0.9669496675446678 0.1007602889291295 5.289380769018821e-05 0.14346310539586296 1.309557086234355 0.8230262632593263</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G1" sigma-stand="5.831367157115392" sigma-channel="3.0678271030047486" sigma-noise="0.2990159518136188" total="6.595893919284448">
+        <stand>1.1503598497665447e-06 6.853281703293566e-09 0.0016675136160918252 1.6493025480243066e-08 1.0334425179284836e-20 5.274498268315883 2.4868671315950523 0.00016675136160920076</stand>
+        <channel-parameters>0.08986127804837771 0.0013180221652087144 5.7876827126118715e-05 0.025417992104725545 0.14029226556396635 1.9794187169956494 2.337746755492018</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G2" sigma-stand="4.94834474325699" sigma-channel="3.6256916690713012" sigma-noise="0.34422809656423803" total="6.144123107470778">
+        <stand>6.469488502637447e-07 9.539007307331016e-06 2.416842876000105 2.2956460479437352e-05 9.257922556442665e-21 2.489609676333336 3.5197185363126575 0.24168428760001037</stand>
+        <channel-parameters>0.09188934965130242 1.914202456521201 0.08292658551100052 9.75062155742235e-06 0.12020759389514996 2.6071154281834863 1.6293090074813572</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G3" sigma-stand="4.591936991368237" sigma-channel="3.401161361654196" sigma-noise="0.3302689828720116" total="5.723885178945565">
+        <stand>2.720127519736507e-06 1.3494843639867266e-05 3.419032655173543 3.247652871140096e-05 7.104917310758325e-21 1.7568935094402913 2.4884791314824883 0.3419032655173542</stand>
+        <channel-parameters>0.11492060278129515 2.6898419787093664 0.14479433574611444 0.07347753439289431 0.07734826282537985 2.070529910626517 0.0008833758626375786</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G4" sigma-stand="4.947687997987751" sigma-channel="3.6543815891685085" sigma-noise="0.3000860077708409" total="6.158260544727353">
+        <stand>7.2648412841425e-07 9.545934422177998e-06 2.41859787920126 2.2973131190874904e-05 7.966119409032062e-21 2.485647198365153 3.5203782001061317 0.24185978792012602</stand>
+        <channel-parameters>0.11100346089721443 1.9341101928016848 0.10076028892912946 5.2893807690188274e-05 0.14346310539586293 2.6192997058135963 1.6461881857537954</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G1" sigma-stand="5.831016357191012" sigma-channel="3.067628537843846" sigma-noise="0.2990159518136188" total="6.595491425471048">
+        <stand>1.1503598497665447e-06 6.853281703293833e-09 0.0018094826189395162 1.6493025480241346e-08 7.750818884463627e-21 5.274192895131866 2.486692131285806 0.0001809482618939698</stand>
+        <channel-parameters>0.08986127804837771 0.001328161854075977 5.7876827126118715e-05 0.025417992104725545 0.14029226556396635 1.979279425723027 2.337604113263763</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G2" sigma-stand="4.948129982171624" sigma-channel="3.625496086474275" sigma-noise="0.34422809656423803" total="6.14383472889451">
+        <stand>6.469488502637447e-07 9.539007307331021e-06 2.4167758648121427 2.2956460479437355e-05 1.1841528851263874e-20 2.4895076811344983 3.519535223417123 0.24167758648121423</stand>
+        <channel-parameters>0.09188934965130242 1.9140814610391301 0.08292658551100052 9.75062155742235e-06 0.12020759389514996 2.6069796452016356 1.6292332018965114</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G3" sigma-stand="4.591860168098371" sigma-channel="3.4009603506902613" sigma-noise="0.3302689828720116" total="5.723704107602256">
+        <stand>2.720127519736507e-06 1.3494843639867266e-05 3.4190799440118607 3.247652871140096e-05 7.535518359895193e-21 1.7567984999645938 2.488338821878309 0.34190799440118613</stand>
+        <channel-parameters>0.11492060278129515 2.689677676192932 0.14479433574611444 0.07347753439289431 0.07734826282537985 2.070413166536311 0.0008823601112810223</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G4" sigma-stand="4.947458418873285" sigma-channel="3.654177795665809" sigma-noise="0.3000860077708409" total="6.157955162298359">
+        <stand>7.2648412841425e-07 9.545934422178e-06 2.4185309753948414 2.2973131190874897e-05 9.688523605579533e-21 2.485491412216825 3.5202119603687745 0.2418530975394842</stand>
+        <channel-parameters>0.11100346089721443 1.9339696209934512 0.10076028892912946 5.2893807690188274e-05 0.14346310539586293 2.619176016917005 1.6460977462636996</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G1" sigma-stand="0.19133898368333133" sigma-channel="0.21638859935654886" sigma-noise="0.2990159518136188" total="0.415746523794804">
+        <stand>2.6729724719022615e-06 1.3497972156019447e-05 0.14247018984010237 3.2484057760818036e-05 5.337658838259095e-21 0.07333558009663234 0.10359423527060255 0.014247018984010238</stand>
+        <channel-parameters>0.08986127804837767 0.10865531645084725 0.11399207487002161 0.061490173283436804 0.05804153355923616 0.0824556992459667 4.843881167305609e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G2" sigma-stand="0.20628093508705675" sigma-channel="0.22943972575170812" sigma-noise="0.34422809656423803" total="0.4622633387990529">
+        <stand>2.0258643861759598e-07 9.546160994157023e-06 0.1008092176584321 2.2973676456279848e-05 7.616256056608356e-21 0.10386257306818406 0.14662969047410698 0.01008092176584321</stand>
+        <channel-parameters>0.09188934965130244 0.07987799342858978 0.08298877550658215 0.12050406093964211 5.4759832584204287e-05 0.10861110748511722 0.06792422328368629</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G3" sigma-stand="0.2431753167060466" sigma-channel="0.24078961603276475" sigma-noise="0.3302689828720116" total="0.4755959155539558">
+        <stand>9.099361126656497e-07 7.103205792614689e-09 0.00014613409059464116 1.7094489793524537e-08 6.988296193283756e-21 0.21995001898966451 0.10371211227228865 1.4613409059464023e-05</stand>
+        <channel-parameters>0.11492060278129518 6.128547496025585e-05 7.621458920585832e-05 0.17720339690086978 0.0320903217471462 0.08629328164230989 0.06996800412599631</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G4" sigma-stand="0.20626996324801136" sigma-channel="0.257608122366329" sigma-noise="0.3000860077708409" total="0.44605028248761674">
+        <stand>2.7271856968674775e-06 9.555386789314745e-06 0.10090656577629348 2.299587914415984e-05 4.306010491368681e-21 0.10372854380748164 0.14664150143608323 0.010090656577629345</stand>
+        <channel-parameters>0.1110034608972144 0.08072157810751182 0.10086006158643476 0.14400142735514673 1.831424247015454e-05 0.10910703899939421 0.06863449429851724</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G1" sigma-stand="0.19126912970895363" sigma-channel="0.2162724255160383" sigma-noise="0.2990159518136188" total="0.41565392029573744">
+        <stand>2.6729724719022615e-06 1.3497972156019447e-05 0.1425175799552718 3.248405776081803e-05 3.0411199095291314e-21 0.07324793164083278 0.10346132631633911 0.014251757995527177</stand>
+        <channel-parameters>0.08986127804837767 0.10850413940302595 0.11399207487002161 0.061490173283436804 0.05804153355923616 0.08234991053358115 5.051845952585856e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G2" sigma-stand="0.20606845575860397" sigma-channel="0.2293119797937211" sigma-noise="0.34422809656423803" total="0.4621051557815494">
+        <stand>2.0258643861759598e-07 9.546160994157023e-06 0.10074209505197615 2.2973676456279838e-05 7.616256056608356e-21 0.10375598485486011 0.14645287308194982 0.010074209505197617</stand>
+        <channel-parameters>0.09188934965130244 0.07975346083310789 0.08298877550658215 0.12050406093964211 5.4759832584204287e-05 0.1084801358331774 0.06784842334695632</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G3" sigma-stand="0.24281630642866306" sigma-channel="0.24070807843789185" sigma-noise="0.3302689828720116" total="0.47537115892766757">
+        <stand>9.099361126656497e-07 7.103205792615465e-09 4.01750848691755e-06 1.7094489793523005e-08 2.395218335823829e-21 0.21963421934776522 0.1035401774289867 4.0175084869166965e-07</stand>
+        <channel-parameters>0.11492060278129518 5.6697351770762675e-05 7.621458920585832e-05 0.17720339690086978 0.0320903217471462 0.0861502238881854 0.06986366265352643</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G4" sigma-stand="0.20602288187700993" sigma-channel="0.25748063581080627" sigma-noise="0.3000860077708409" total="0.44586244261463265">
+        <stand>2.7271856968674775e-06 9.555386789314745e-06 0.10083953451256192 2.299587914415984e-05 2.8706736609124542e-22 0.1036074797249407 0.146426157282378 0.010083953451256188</stand>
+        <channel-parameters>0.1110034608972144 0.08060800437108538 0.10086006158643476 0.14400142735514673 1.831424247015454e-05 0.10894681448759835 0.06854405365706837</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G1" sigma-stand="0.7652510862918632" sigma-channel="0.5706103329319525" sigma-noise="0.2990159518136188" total="1.000307910874744">
+        <stand>2.6729724719022615e-06 1.3497972156019447e-05 0.5699518450970682 3.2484057760818036e-05 1.6147539342632556e-21 0.29321084770283 0.414177577651015 0.0569951845097068</stand>
+        <channel-parameters>0.0898612780483777 0.4343945002316571 0.11399207487002162 0.0614901732834368 0.05804153355923616 0.32966411391528855 0.00019687471847144617</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G2" sigma-stand="0.8248050107217731" sigma-channel="0.6278131257374376" sigma-noise="0.34422809656423803" total="1.0922204946915226">
+        <stand>2.0258643861759598e-07 9.546160994157023e-06 0.40313618592533895 2.2973676456279838e-05 7.499634939133788e-21 0.4152904099527503 0.5862535358081921 0.04031361859253391</stand>
+        <channel-parameters>0.09188934965130244 0.3193251748211363 0.08298877550658212 0.12050406093964211 5.47598325842043e-05 0.4342479724625591 0.27158319322965024</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G3" sigma-stand="0.9721627112810122" sigma-channel="0.4928232926337497" sigma-noise="0.3302689828720116" total="1.1388822309681244">
+        <stand>9.099361126656497e-07 7.103205792615255e-09 0.00037135979814319946 1.709448979352196e-08 3.9471762837546245e-22 0.8793263764958089 0.4145905468242017 3.7135979814319594e-05</stand>
+        <channel-parameters>0.11492060278129518 0.00023825971505676168 7.621458920585832e-05 0.17720339690086984 0.03209032174714619 0.34495853993805287 0.27971550429528047</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G4" sigma-stand="0.8247092145613092" sigma-channel="0.6425986010960802" sigma-noise="0.3000860077708409" total="1.0877177312027289">
+        <stand>2.7271856968674783e-06 9.555386789314745e-06 0.4035257154119579 2.299587914415984e-05 1.2630964108014798e-20 0.4147325791061151 0.5862429895137752 0.0403525715411958</stand>
+        <channel-parameters>0.1110034608972144 0.32271595182540763 0.10086006158643479 0.14400142735514673 1.831424247015453e-05 0.4361878192298832 0.27440231623189565</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G1" sigma-stand="0.765181231462831" sigma-channel="0.5704341298319369" sigma-noise="0.2990159518136188" total="1.0001539645970003">
+        <stand>2.6729724719022615e-06 1.3497972156019447e-05 0.5699992340844285 3.2484057760818036e-05 5.2748628519266346e-21 0.2931231992470304 0.41404466869675155 0.05699992340844286</stand>
+        <channel-parameters>0.0898612780483777 0.43424332318383574 0.11399207487002162 0.0614901732834368 0.05804153355923616 0.32955832520290296 0.0001989543663242103</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G2" sigma-stand="0.8245925321792847" sigma-channel="0.6276264065061312" sigma-noise="0.34422809656423803" total="1.091952715429511">
+        <stand>2.0258643861759598e-07 9.546160994157023e-06 0.4030690649162938 2.2973676456279838e-05 6.100181529438965e-22 0.41518382173942636 0.586076718416035 0.04030690649162939</stand>
+        <channel-parameters>0.09188934965130244 0.3192006422256544 0.08298877550658212 0.12050406093964211 5.47598325842043e-05 0.4341170008106193 0.27150739329292023</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G3" sigma-stand="0.9718037009898601" sigma-channel="0.4926639393202982" sigma-noise="0.3302689828720116" total="1.1385068253688675">
+        <stand>9.099361126656497e-07 7.103205792615513e-09 0.00022924659818303526 1.709448979352502e-08 4.98779548583539e-21 0.8790105768539095 0.4144186119808998 2.292465981830317e-05</stand>
+        <channel-parameters>0.11492060278129518 0.00023367159186731297 7.621458920585832e-05 0.17720339690086984 0.03209032174714619 0.3448154821839283 0.2796111628228105</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G4" sigma-stand="0.8244621339739177" sigma-channel="0.6423941893918135" sigma-noise="0.3000860077708409" total="1.0874096362369758">
+        <stand>2.7271856968674783e-06 9.555386789314745e-06 0.4034586857434635 2.299587914415984e-05 1.1482694643649817e-21 0.41461151502357424 0.58602764536007 0.040345868574346334</stand>
+        <channel-parameters>0.1110034608972144 0.3226023780889811 0.10086006158643479 0.14400142735514673 1.831424247015453e-05 0.4360275947180873 0.2743118755904468</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G1" sigma-stand="2.295683395594587" sigma-channel="1.6443872129129202" sigma-noise="0.2990159518136188" total="2.8396447133821545">
+        <stand>2.672972471902261e-06 1.3497972156019447e-05 1.7099029290907688 3.2484057760818036e-05 6.889616786189891e-21 0.8795448946526906 1.2423998239987815 0.17099029290907683</stand>
+        <channel-parameters>0.08986127804837768 1.3030323236471497 0.11399207487002166 0.06149017328343678 0.05804153355923616 0.9888865530334798 0.0005927038032671032</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G2" sigma-stand="2.4742025484374666" sigma-channel="1.8187425319647312" sigma-noise="0.34422809656423803" total="3.089983111723456">
+        <stand>2.0258643861759595e-07 9.546160994157023e-06 1.209341429951043 2.297367645627984e-05 8.181419933600494e-21 1.2457646416449273 1.758583790032419 0.12093414299510431</stand>
+        <channel-parameters>0.09188934965130244 0.957850991867927 0.08298877550658212 0.12050406093964212 5.475983258420429e-05 1.3026129457357372 0.8146737797522206</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G3" sigma-stand="2.9161291164128946" sigma-channel="1.3491854313414438" sigma-noise="0.3302689828720116" total="3.230044574426545">
+        <stand>9.099361126656503e-07 7.1032057926148515e-09 0.0009719517633183479 1.7094489793528253e-08 5.490163376495069e-21 2.637663329845528 1.2435997056293033 9.719517633182823e-05</stand>
+        <channel-parameters>0.1149206027812952 0.0007101910219809213 7.621458920585836e-05 0.1772033969008699 0.03209032174714619 1.034732562060034 0.8390421714133715</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G4" sigma-stand="2.4738805568913707" sigma-channel="1.8356909077552395" sigma-noise="0.3000860077708409" total="3.09514098719917">
+        <stand>2.7271856968674775e-06 9.555386789314747e-06 1.210510109760726 2.299587914415983e-05 1.0657375966137486e-20 1.2440766732358046 1.7585136243876198 0.12105101097607263</stand>
+        <channel-parameters>0.11100346089721434 0.9680342817397963 0.10086006158643475 0.14400142735514665 1.831424247015453e-05 1.3084032331778532 0.8231165080542379</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G1" sigma-stand="2.295613533524705" sigma-channel="1.6442038010163877" sigma-noise="0.2990159518136188" total="2.839482025654948">
+        <stand>2.672972471902261e-06 1.3497972156019447e-05 1.7099503084537213 3.2484057760818036e-05 6.243715212484588e-21 0.8794572461968907 1.2422669150445178 0.17099503084537226</stand>
+        <channel-parameters>0.08986127804837768 1.3028811465993286 0.11399207487002166 0.06149017328343678 0.05804153355923616 0.9887807643210942 0.0005947834511198715</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G2" sigma-stand="2.473990076624537" sigma-channel="1.818549189179178" sigma-noise="0.34422809656423803" total="3.0896991819860338">
+        <stand>2.0258643861759595e-07 9.546160994157023e-06 1.2092743225738551 2.2973676456279848e-05 9.580873343295317e-21 1.2456580534316026 1.7584069726402625 0.12092743225738552</stand>
+        <channel-parameters>0.09188934965130244 0.9577264592724454 0.08298877550658212 0.12050406093964212 5.475983258420429e-05 1.3024819740837978 0.8145979798154906</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G3" sigma-stand="2.9157701061298704" sigma-channel="1.3490108250776456" sigma-noise="0.3302689828720116" total="3.2296475224124035">
+        <stand>9.099361126656503e-07 7.103205792614608e-09 0.000829867425660356 1.7094489793526886e-08 3.3371581308107287e-21 2.6373475302036287 1.2434277707860013 8.298674256602899e-05</stand>
+        <channel-parameters>0.1149206027812952 0.0007056028987912972 7.621458920585836e-05 0.1772033969008699 0.03209032174714619 1.0345895043059095 0.8389378299409017</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G4" sigma-stand="2.4736334830316697" sigma-channel="1.8354762613873363" sigma-noise="0.3000860077708409" total="3.094816202386123">
+        <stand>2.7271856968674775e-06 9.555386789314747e-06 1.2104430937055382 2.2995879144159838e-05 8.289070195884712e-21 1.2439556091532633 1.7582982802339147 0.12104430937055381</stand>
+        <channel-parameters>0.11100346089721434 0.9679207080033697 0.10086006158643475 0.14400142735514665 1.831424247015453e-05 1.3082430086660572 0.8230260674127895</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G1" sigma-stand="4.591331870111159" sigma-channel="3.2757864279210507" sigma-noise="0.2990159518136188" total="5.648054143002632">
+        <stand>2.6729724719022615e-06 1.3497972156019447e-05 3.419829564107087 3.2484057760818036e-05 8.396720458168929e-21 1.7590459650774812 2.4847331935204315 0.34198295641070864</stand>
+        <channel-parameters>0.08986127804837771 2.6059890587703887 0.1139920748700216 0.06149017328343678 0.05804153355923615 1.977720211710767 0.0011864474304606005</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G2" sigma-stand="4.948298849268704" sigma-channel="3.62505700009917" sigma-noise="0.34422809656423803" total="6.1437116418421045">
+        <stand>2.0258643861759595e-07 9.546160994157023e-06 2.418649283205645 2.297367645627985e-05 9.688523605579533e-21 2.4914759891831917 3.51707917136876 0.24186492832056444</stand>
+        <channel-parameters>0.09188934965130242 1.9156397174381126 0.08298877550658211 0.12050406093964211 5.475983258420428e-05 2.605160405645505 1.6293096595360763</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G3" sigma-stand="5.832078726331318" sigma-channel="2.6727928122008278" sigma-noise="0.3302689828720116" total="6.423864980533607">
+        <stand>9.099361126656495e-07 7.103205792614729e-09 0.0018728126440157506 1.709448979352624e-08 5.382513114210852e-21 5.275168759870105 2.487113443836955 0.00018728126440156192</stand>
+        <channel-parameters>0.11492060278129515 0.001418087982366941 7.621458920585836e-05 0.17720339690086978 0.03209032174714618 2.069393595243006 1.678032172090508</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G4" sigma-stand="4.9476375649646815" sigma-channel="3.6535686119449133" sigma-noise="0.3000860077708409" total="6.157737627448783">
+        <stand>2.7271856968674775e-06 9.555386789314745e-06 2.42098668851732 2.299587914415984e-05 1.2056829375832309e-20 2.4880928144303387 3.516919576698388 0.2420986688517321</stand>
+        <channel-parameters>0.11100346089721443 1.93601177661138 0.1008600615864348 0.14400142735514668 1.8314242470154538e-05 2.616726354099809 1.6461877957877522</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G1" sigma-stand="4.591261983600277" sigma-channel="3.275602293918203" sigma-noise="0.2990159518136188" total="5.647890538016327">
+        <stand>2.6729724719022615e-06 1.3497972156019446e-05 3.4198769109818934 3.248405776081803e-05 6.674316261621457e-21 1.7589583166216818 2.4846002845661683 0.34198769109818933</stand>
+        <channel-parameters>0.08986127804837771 2.6058378817225676 0.1139920748700216 0.06149017328343678 0.05804153355923615 1.9776144229983819 0.0011885270783133755</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G2" sigma-stand="4.948086400172585" sigma-channel="3.6248629995824007" sigma-noise="0.34422809656423803" total="6.143426061391041">
+        <stand>2.0258643861759595e-07 9.546160994157023e-06 2.418582221844152 2.297367645627985e-05 8.612020982737363e-21 2.491369400969868 3.5169023539766027 0.24185822218441522</stand>
+        <channel-parameters>0.09188934965130242 1.9155151848426313 0.08298877550658211 0.12050406093964211 5.475983258420428e-05 2.6050294339935642 1.6292338595993463</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G3" sigma-stand="5.831719716078614" sigma-channel="2.6726165405867253" sigma-noise="0.3302689828720116" total="6.4234657017038">
+        <stand>9.099361126656495e-07 7.1032057926148275e-09 0.0017308257339416567 1.7094489793525953e-08 7.104917310758325e-21 5.274852960228206 2.486941508993653 0.00017308257339415255</stand>
+        <channel-parameters>0.11492060278129515 0.001413499859177488 7.621458920585836e-05 0.17720339690086978 0.03209032174714618 2.0692505374888817 1.6779278306180379</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G4" sigma-stand="4.947390513815905" sigma-channel="3.653352925299091" sigma-noise="0.3000860077708409" total="6.15741115283419">
+        <stand>2.7271856968674775e-06 9.555386789314745e-06 2.4209197184152083 2.2995879144159845e-05 8.827321507305798e-21 2.4879717503477976 3.516704232544682 0.2420919718415208</stand>
+        <channel-parameters>0.11100346089721443 1.935898202874953 0.1008600615864348 0.14400142735514668 1.8314242470154538e-05 2.6165661295880125 1.6460973551463027</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G1" sigma-stand="0.24316501714129188" sigma-channel="0.21676492929390712" sigma-noise="0.2990159518136188" total="0.4421841240615969">
+        <stand>1.7895007858932167e-06 1.1194810396532345e-09 5.934088216538194e-05 2.694129631768926e-09 3.0500907647194828e-21 0.21999421906101946 0.1035942352706025 5.934088216537382e-06</stand>
+        <channel-parameters>0.08986127804837767 7.0906102818846385e-06 9.454158373770876e-06 0.14839924627442447 0.024111271542864653 0.08245569924596667 0.0975159119901696</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G2" sigma-stand="0.2062339660218194" sigma-channel="0.2292609452883438" sigma-noise="0.34422809656423803" total="0.4621536673443502">
+        <stand>2.499559656238417e-06 9.556410406960386e-06 0.10091734549531856 2.2998342570098315e-05 3.0142073439580772e-21 0.10366305155657092 0.14662969047410704 0.010091734549531854</stand>
+        <channel-parameters>0.09188934965130244 0.07993897914058935 0.08307787794459182 9.783752216852135e-06 0.12009808951405279 0.10861110748511724 0.06785890063623666</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G3" sigma-stand="0.19136349467197086" sigma-channel="0.2560949447369467" sigma-noise="0.3302689828720116" total="0.45965444505650366">
+        <stand>4.992987602234471e-07 1.3498592646275532e-05 0.14247678244707881 3.248555102521995e-05 4.7007281197441436e-21 0.07321989996906816 0.1037121122722886 0.014247678244707884</stand>
+        <channel-parameters>0.11492060278129518 0.11217805959982145 0.14483456110233786 0.07335633320977944 0.07739009130859549 0.08629328164230986 1.7876791590379423e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G4" sigma-stand="0.20629433488118173" sigma-channel="0.25725764064326917" sigma-noise="0.3000860077708409" total="0.4458592360075675">
+        <stand>2.3722016244884753e-06 9.55081123069234e-06 0.10085829518110138 2.2984867659704225e-05 2.5925771500115603e-21 0.10382438235590086 0.1466415014360833 0.010085829518110136</stand>
+        <channel-parameters>0.1110034608972144 0.08066077853688995 0.10081176515065218 5.29244033956937e-05 0.14342647335353345 0.10910703899939425 0.06866622264530724</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G1" sigma-stand="0.2428052009832411" sigma-channel="0.2166605398245196" sigma-noise="0.2990159518136188" total="0.4419351701104685">
+        <stand>1.7895007858932167e-06 1.1194810396540106e-09 8.279802802028016e-05 2.6941296317643327e-09 3.0500907647194828e-21 0.21965908279446406 0.10346132631633907 8.279802802028827e-06</stand>
+        <channel-parameters>0.08986127804837767 2.5101159614764537e-05 9.454158373770876e-06 0.14839924627442447 0.024111271542864653 0.08234991053358114 0.0973732100220344</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G2" sigma-stand="0.20599842530007983" sigma-channel="0.22914584643213268" sigma-noise="0.34422809656423803" total="0.4619915070945022">
+        <stand>2.499559656238417e-06 9.556410406960386e-06 0.10085036679196895 2.2998342570098315e-05 7.607285201418004e-21 0.10351039618687051 0.14645287308194987 0.010085036679196894</stand>
+        <channel-parameters>0.09188934965130244 0.0798638663926499 0.08307787794459182 9.783752216852135e-06 0.12009808951405279 0.10848013583317741 0.06776801847308075</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G3" sigma-stand="0.19126106778870125" sigma-channel="0.2559823206767164" sigma-noise="0.3302689828720116" total="0.45954906767180426">
+        <stand>4.992987602234471e-07 1.3498592646275533e-05 0.1425240881544845 3.248555102521995e-05 4.7007281197441436e-21 0.07310252807233039 0.1035401774289867 0.014252408815448451</stand>
+        <channel-parameters>0.11492060278129518 0.11203086293396931 0.14483456110233786 0.07335633320977944 0.07739009130859549 0.08615022388818538 1.6889730080967728e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G4" sigma-stand="0.2060507486625796" sigma-channel="0.2571445120541372" sigma-noise="0.3000860077708409" total="0.4456813022371603">
+        <stand>2.3722016244884753e-06 9.55081123069234e-06 0.10079119967592383 2.2984867659704236e-05 6.593578564908293e-21 0.10371034794726751 0.14642615728237807 0.01007911996759238</stand>
+        <channel-parameters>0.1110034608972144 0.08059155191848359 0.10081176515065218 5.29244033956937e-05 0.14342647335353345 0.10894681448759838 0.06857810925041252</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G1" sigma-stand="0.9721203039554359" sigma-channel="0.539759089058201" sigma-noise="0.2990159518136188" total="1.151420122727735">
+        <stand>1.7895007858932167e-06 1.1194810396533245e-09 2.415347204356858e-05 2.6941296317650147e-09 3.0142073439580772e-21 0.8794741718442448 0.4141775776510149 2.4153472043536143e-06</stand>
+        <channel-parameters>0.0898612780483777 1.992521371741465e-05 9.454158373770876e-06 0.1483992462744245 0.024111271542864653 0.32966411391528844 0.3898495950084757</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G2" sigma-stand="0.8245825386818019" sigma-channel="0.6277862245658925" sigma-noise="0.34422809656423803" total="1.0920370366053804">
+        <stand>2.499559656238417e-06 9.556410406960386e-06 0.40356891312925686 2.2998342570098315e-05 7.46375151837238e-21 0.4144232231717332 0.5862535358081924 0.04035689131292568</stand>
+        <channel-parameters>0.09188934965130244 0.31964324744044825 0.0830778779445918 9.783752216852139e-06 0.12009808951405279 0.4342479724625592 0.2712992793002128</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G3" sigma-stand="0.7653002406440886" sigma-channel="0.6047273326644373" sigma-noise="0.3302689828720116" total="1.0297850291437811">
+        <stand>4.992987602234472e-07 1.3498592646275533e-05 0.5699780889123239 3.248555102521995e-05 1.5788705135018498e-21 0.292703542031166 0.41459054682420166 0.056997808891232384</stand>
+        <channel-parameters>0.11492060278129518 0.44849144340050767 0.14483456110233786 0.07335633320977943 0.07739009130859549 0.34495853993805276 7.00265740973915e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G4" sigma-stand="0.8248119436849103" sigma-channel="0.6424294109561429" sigma-noise="0.3000860077708409" total="1.0876956847237087">
+        <stand>2.372201624488475e-06 9.55081123069234e-06 0.40333253666825625 2.2984867659704236e-05 1.1841528851263873e-21 0.4151264778106533 0.5862429895137754 0.04033325366682562</stand>
+        <channel-parameters>0.1110034608972144 0.32253927421995027 0.10081176515065216 5.29244033956937e-05 0.14342647335353345 0.43618781922988326 0.27453272048888683</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G1" sigma-stand="0.9717604877822712" sigma-channel="0.5395914139439004" sigma-noise="0.2990159518136188" total="1.1510377400658156">
+        <stand>1.7895007858932167e-06 1.1194810396533245e-09 0.00011798205546316154 2.694129631766546e-09 1.5788705135018498e-21 0.8791390355776892 0.41404466869675144 1.1798205546319392e-05</stand>
+        <channel-parameters>0.0898612780483777 5.2116983614105185e-05 9.454158373770876e-06 0.1483992462744245 0.024111271542864653 0.3295583252029028 0.3897068930403405</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G2" sigma-stand="0.8243469987440627" sigma-channel="0.6276181126808493" sigma-noise="0.34422809656423803" total="1.0917625438563339">
+        <stand>2.499559656238417e-06 9.556410406960384e-06 0.40350193601989326 2.299834257009831e-05 2.870673660912454e-21 0.4142705678020327 0.5860767184160351 0.040350193601989326</stand>
+        <channel-parameters>0.09188934965130244 0.3195681346925087 0.0830778779445918 9.783752216852139e-06 0.12009808951405279 0.4341170008106194 0.27120839713705686</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G3" sigma-stand="0.7651978129007351" sigma-channel="0.6045365646413083" sigma-noise="0.3302689828720116" total="1.0295968880604178">
+        <stand>4.992987602234472e-07 1.3498592646275533e-05 0.5700253934939293 3.248555102521995e-05 2.7271399778668317e-21 0.2925861701344283 0.41441861198089963 0.057002539349392936</stand>
+        <channel-parameters>0.11492060278129518 0.4483442467346554 0.14483456110233786 0.07335633320977943 0.07739009130859549 0.3448154821839282 6.90395125879951e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G4" sigma-stand="0.8245683582502235" sigma-channel="0.6422482181386977" sigma-noise="0.3000860077708409" total="1.0874039558460518">
+        <stand>2.372201624488475e-06 9.55081123069234e-06 0.4032654427598445 2.298486765970423e-05 1.1841528851263873e-21 0.41501244340202004 0.5860276453600701 0.04032654427598445</stand>
+        <channel-parameters>0.1110034608972144 0.32247004760154385 0.10081176515065216 5.29244033956937e-05 0.14342647335353345 0.43602759471808733 0.2744446070939921</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G1" sigma-stand="2.916001088515589" sigma-channel="1.5414557889903748" sigma-noise="0.2990159518136188" total="3.3118814648285713">
+        <stand>1.7895007858932161e-06 1.1194810396546019e-09 6.968954479440283e-05 2.694129631761618e-09 1.0549725703853269e-20 2.6380873792661794 1.2423998239987812 6.968954479438914e-06</stand>
+        <channel-parameters>0.08986127804837768 9.19674110489056e-05 9.454158373770876e-06 0.14839924627442455 0.02411127154286464 0.9888865530334796 1.1694060830572917</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G2" sigma-stand="2.4735120702689835" sigma-channel="1.8188605185233855" sigma-noise="0.34422809656423803" total="3.0894997216497284">
+        <stand>2.499559656238416e-06 9.55641040696039e-06 1.210639755477091 2.2998342570098325e-05 9.150272294158448e-21 1.243117014145499 1.7585837900324197 0.12106397554770904</stand>
+        <channel-parameters>0.09188934965130244 0.9588546295734048 0.0830778779445918 9.783752216852139e-06 0.12009808951405275 1.3026129457357376 0.8138069557374823</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G3" sigma-stand="2.2957982803544064" sigma-channel="1.710593694546553" sigma-noise="0.3302689828720116" total="2.881995512305317">
+        <stand>4.992987602234472e-07 1.3498592646275537e-05 1.7099815761222097 3.248555102521996e-05 7.750818884463627e-21 0.8779932541967602 1.2435997056293029 0.17099815761222092</stand>
+        <channel-parameters>0.1149206027812952 1.3453271335356705 0.14483456110233786 0.07335633320977941 0.07739009130859546 1.0347325620600338 0.00020909266078277168</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G4" sigma-stand="2.474192239389244" sigma-channel="1.8355636850708192" sigma-noise="0.3000860077708409" total="3.0953146676007868">
+        <stand>2.3722016244884745e-06 9.550811230692339e-06 1.209930509283181 2.2984867659704236e-05 8.181419933600494e-21 1.245265399023327 1.758513624387621 0.12099305092831801</stand>
+        <channel-parameters>0.11100346089721434 0.9675485960414443 0.10081176515065214 5.29244033956937e-05 0.14342647335353342 1.3084032331778535 0.8235100480717659</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G1" sigma-stand="2.9156412723401313" sigma-channel="1.541279665977286" sigma-noise="0.2990159518136188" total="3.3114826856209345">
+        <stand>1.7895007858932161e-06 1.1194810396545775e-09 0.00021179620546437594 2.6941296317608284e-09 7.212567573042541e-21 2.637752242999624 1.2422669150445174 2.1179620546436232e-05</stand>
+        <channel-parameters>0.08986127804837768 0.00012415918094551854 9.454158373770876e-06 0.14839924627442455 0.02411127154286464 0.9887807643210939 1.1692633810891564</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G2" sigma-stand="2.4732765370554146" sigma-channel="1.818686460243844" sigma-noise="0.34422809656423803" total="3.0892086772970426">
+        <stand>2.499559656238416e-06 9.556410406960387e-06 1.2105727919703595 2.2998342570098315e-05 1.1195627277558573e-20 1.2429643587757986 1.7584069726402631 0.12105727919703595</stand>
+        <channel-parameters>0.09188934965130244 0.9587795168254658 0.0830778779445918 9.783752216852139e-06 0.12009808951405275 1.3024819740837983 0.8137160735743265</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G3" sigma-stand="2.295695845382667" sigma-channel="1.7103913941472686" sigma-noise="0.3302689828720116" total="2.8817938400807903">
+        <stand>4.992987602234472e-07 1.3498592646275533e-05 1.71002887109655 3.248555102521996e-05 8.504370720453146e-21 0.8778758823000223 1.2434277707860009 0.171002887109655</stand>
+        <channel-parameters>0.1149206027812952 1.3451799368698187 0.14483456110233786 0.07335633320977941 0.07739009130859546 1.0345895043059092 0.00020810559927331892</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G4" sigma-stand="2.4739486606846195" sigma-channel="1.8353734548787048" sigma-noise="0.3000860077708409" total="3.095007157768211">
+        <stand>2.3722016244884745e-06 9.550811230692339e-06 1.209863429001122 2.2984867659704236e-05 8.504370720453146e-21 1.2451513646146934 1.7582982802339153 0.12098634290011213</stand>
+        <channel-parameters>0.11100346089721434 0.9674793694230379 0.10081176515065214 5.29244033956937e-05 0.14342647335353342 1.308243008666058 0.8234219346768711</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G1" sigma-stand="5.8318222675998586" sigma-channel="3.0678599406216405" sigma-noise="0.2990159518136188" total="6.5963115538597465">
+        <stand>1.7895007858932174e-06 1.1194810396544927e-09 0.00021048114136921404 2.694129631760326e-09 4.306010491368681e-21 5.2760071903990795 2.4847331935204306 2.1048114136918672e-05</stand>
+        <channel-parameters>0.08986127804837771 0.00020003070704607362 9.454158373770874e-06 0.14839924627442444 0.02411127154286466 1.9777202117107664 2.3387408151305165</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G2" sigma-stand="4.946906362117381" sigma-channel="3.6253377445641086" sigma-noise="0.34422809656423803" total="6.14275583921279">
+        <stand>2.499559656238417e-06 9.556410406960386e-06 2.421246006242294 2.2998342570098315e-05 9.257922556442665e-21 2.486157700606148 3.5170791713687612 0.24212460062422944</stand>
+        <channel-parameters>0.09188934965130242 1.9176717027728412 0.0830778779445918 9.78375221685214e-06 0.12009808951405282 2.605160405645506 1.6275684703933868</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G3" sigma-stand="4.591545352150103" sigma-channel="3.401054032851598" sigma-noise="0.3302689828720116" total="5.7235072164080165">
+        <stand>4.99298760223447e-07 1.3498592646275537e-05 3.4199868159467304 3.248555102521995e-05 7.104917310758325e-21 1.755927822445152 2.4871134438369547 0.3419986815946729</stand>
+        <channel-parameters>0.11492060278129515 2.6905806687384155 0.14483456110233786 0.07335633320977944 0.07739009130859548 2.0693935952430045 0.0004176917908108067</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G4" sigma-stand="4.948262677529381" sigma-channel="3.6533970502675768" sigma-noise="0.3000860077708409" total="6.158138123231234">
+        <stand>2.3722016244884757e-06 9.55081123069234e-06 2.4198274554267734 2.2984867659704225e-05 9.903824130147969e-21 2.490473780842337 3.5169195766983887 0.24198274554267732</stand>
+        <channel-parameters>0.11100346089721443 1.9350625787736857 0.10081176515065218 5.29244033956937e-05 0.1434264733535335 2.6167263540998094 1.6469760394460842</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G1" sigma-stand="5.8314624514195685" sigma-channel="3.0676829585140055" sigma-noise="0.2990159518136188" total="6.595911127032608">
+        <stand>1.7895007858932174e-06 1.1194810396542501e-09 0.0003524903591483437 2.6941296317613305e-09 8.827321507305798e-21 5.275672054132524 2.4846002845661666 3.5249035914831636e-05</stand>
+        <channel-parameters>0.08986127804837771 0.00023222247694281277 9.454158373770874e-06 0.14839924627442444 0.02411127154286466 1.9776144229983805 2.3385981131623805</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G2" sigma-stand="4.946670851602691" sigma-channel="3.625163095892847" sigma-noise="0.34422809656423803" total="6.142463102728688">
+        <stand>2.499559656238417e-06 9.556410406960387e-06 2.421179088652606 2.2998342570098325e-05 8.827321507305798e-21 2.4860050452364466 3.5169023539766036 0.24211790886526055</stand>
+        <channel-parameters>0.09188934965130242 1.9175965900249008 0.0830778779445918 9.78375221685214e-06 0.12009808951405282 2.6050294339935647 1.6274775882302306</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G3" sigma-stand="4.591442892780781" sigma-channel="3.4008505408320047" sigma-noise="0.3302689828720116" total="5.723304101634981">
+        <stand>4.99298760223447e-07 1.3498592646275533e-05 3.420034078490789 3.248555102521995e-05 6.889616786189891e-21 1.7558104505484136 2.4869415089936524 0.3420034078490789</stand>
+        <channel-parameters>0.11492060278129515 2.6904334720725624 0.14483456110233786 0.07335633320977944 0.07739009130859548 2.0692505374888808 0.0004167047293013527</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G4" sigma-stand="4.948019121543683" sigma-channel="3.6532059017730005" sigma-noise="0.3000860077708409" total="6.157829016785936">
+        <stand>2.3722016244884757e-06 9.550811230692339e-06 2.419760421141831 2.298486765970423e-05 9.042622031874231e-21 2.490359746433704 3.516704232544684 0.24197604211418308</stand>
+        <channel-parameters>0.11100346089721443 1.934993352155279 0.10081176515065218 5.29244033956937e-05 0.1434264733535335 2.6165661295880134 1.6468879260511893</channel-parameters>
       </budget-entry>
     </entries>
     <parameters>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="4.0948070044482447e-07" sigma-stand="4.5689779490867093e-10" bound="7.389177919445211e-10" sigma-canonical="5.812949577021718e-07"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="1.524465161481726e-06" sigma-stand="1.0052339372745375e-05" bound="5.981843113153165e-05" sigma-canonical="1.0722902344235442e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="2.2300990447528323e-06" sigma-stand="1.485510919527908e-05" bound="5.084632362390467e-08" sigma-canonical="1.036103779344681e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="1.4246160289151668e-06" sigma-stand="8.76749337545229e-06" bound="5.9818420695453546e-05" sigma-canonical="3.741124878751618e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="6.47560138819928e-08" sigma-stand="6.477152186503459e-11" bound="4.414351680517836e-11" sigma-canonical="1.0257557842010234e-07"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.71300908177068e-08" sigma-stand="2.0377249723464387e-11" bound="7.360854406315398e-11" sigma-canonical="1.0257556088392535e-07"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.345341496025824e-08" sigma-stand="4.6485483822286775e-11" bound="6.526913499097827e-11" sigma-canonical="1.025755623546407e-07"/>
-      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="4.0903676517154845e-07" sigma-stand="1.8385424700851266e-10" bound="8.898117245007859e-10" sigma-canonical="6.063328267760164e-07"/>
-      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="1.57340250149979e-06" sigma-stand="1.0403298826588657e-05" bound="8.900087879193722e-05" sigma-canonical="1.0094364072428482e-05"/>
-      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="1.4583572695199753e-06" sigma-stand="1.4620237330336838e-05" bound="6.66845139798386e-08" sigma-canonical="7.333560494982444e-06"/>
-      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="1.4860331845756063e-06" sigma-stand="8.459853095027967e-06" bound="9.554191832119741e-08" sigma-canonical="7.3335578221206066e-06"/>
-      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="6.623900765973788e-08" sigma-stand="5.168949927332724e-11" bound="1.213669576914492e-10" sigma-canonical="1.0699376135241125e-07"/>
-      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.468530243070303e-08" sigma-stand="1.6488811012634326e-11" bound="7.470299897828877e-11" sigma-canonical="1.0699375545554767e-07"/>
-      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.42400298361163e-08" sigma-stand="1.4360899862712543e-11" bound="6.2532583456096e-11" sigma-canonical="1.0699375535316911e-07"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="4.0918904346032847e-07" sigma-stand="4.640692595462205e-10" bound="4.352106179219377e-10" sigma-canonical="5.990303688712703e-07"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="1.4220490247632212e-06" sigma-stand="1.0397908576294772e-05" bound="5.936331309039759e-05" sigma-canonical="1.0727305760644496e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="2.2246147763910663e-06" sigma-stand="1.552439727289717e-05" bound="3.296612356395336e-08" sigma-canonical="1.036312296250641e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="1.5217711398833885e-06" sigma-stand="5.1660142621524765e-06" bound="5.9363295269778104e-05" sigma-canonical="3.7489453262110142e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="6.426530349297179e-08" sigma-stand="7.097411379907381e-11" bound="5.852168965560759e-11" sigma-canonical="1.0570517692443856e-07"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.389908369552593e-08" sigma-stand="3.4980475544582603e-11" bound="6.155209955998861e-11" sigma-canonical="1.0570516134433793e-07"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.704411677117199e-08" sigma-stand="7.969665066553118e-12" bound="6.363056570389058e-11" sigma-canonical="1.0570515991092082e-07"/>
-      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="4.089337776208029e-07" sigma-stand="1.6504287445643384e-10" bound="1.3063728895859574e-09" sigma-canonical="5.812174394091183e-07"/>
-      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="1.572268271709436e-06" sigma-stand="1.040423279180771e-05" bound="8.878476820040313e-05" sigma-canonical="1.0087653807666898e-05"/>
-      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="1.457504431344022e-06" sigma-stand="1.4620511546906464e-05" bound="8.789204556918925e-08" sigma-canonical="7.324320660405678e-06"/>
-      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="1.4854061950953176e-06" sigma-stand="8.451164259886972e-06" bound="4.254545208660291e-08" sigma-canonical="7.324320949589444e-06"/>
-      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="6.621878319275231e-08" sigma-stand="5.439012372789877e-11" bound="6.345589667720894e-11" sigma-canonical="1.0256188966346223e-07"/>
-      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.46711098244473e-08" sigma-stand="2.645011658206302e-11" bound="1.0347071009018241e-10" sigma-canonical="1.0256188332181802e-07"/>
-      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.422547967384893e-08" sigma-stand="1.484597963855919e-11" bound="9.384518142189788e-11" sigma-canonical="1.0256188333888601e-07"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="1.124969486778291e-07" sigma-stand="1.8625556150087093e-07" bound="7.389177919445193e-10" sigma-canonical="5.812950229015865e-07" sigma-bias-instability="3.9325381757645873e-07" sigma-total="4.494388308660985e-07"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="7.010882020211217e-07" sigma-stand="7.4668739420608375e-06" bound="5.98184311315315e-05" sigma-canonical="8.011399254439637e-06" sigma-bias-instability="1.3483644966349232e-06" sigma-total="7.6199618076094e-06"/>
+      <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="6.551332026210569e-07" sigma-stand="6.68978119861575e-06" bound="5.98184206922619e-05" sigma-bias-instability="1.2599817693094555e-06" sigma-total="6.838854147993032e-06"/>
+      <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="7.250285616892245e-07" sigma-stand="8.030852820599748e-06" bound="3.594316292805088e-08" sigma-bias-instability="1.394407675148002e-06" sigma-total="8.183192299213782e-06"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.773298319179184e-08" sigma-stand="2.9571123732297312e-08" bound="4.410123932449369e-11" sigma-canonical="1.0257556646530203e-07" sigma-bias-instability="6.220638149688201e-08" sigma-total="7.112344163921507e-08"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.8413109824162782e-08" sigma-stand="3.7287104258093435e-08" bound="7.359410130421018e-11" sigma-canonical="1.0257555582466514e-07" sigma-bias-instability="6.447794067900081e-08" sigma-total="7.672532562039317e-08"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.74647052961677e-08" sigma-stand="3.524964197562299e-08" bound="6.528870677726488e-11" sigma-canonical="1.025755565662236e-07" sigma-bias-instability="6.093047721956328e-08" sigma-total="7.252638309398387e-08"/>
+      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.0256030582638534e-06" sigma-stand="1.1361127498775814e-05" bound="5.0846323623904535e-08" sigma-canonical="1.265722424464342e-05" sigma-bias-instability="1.9724861221588793e-06" sigma-total="1.1576604907254526e-05"/>
+      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="6.551684574603784e-07" sigma-stand="6.6894148973053435e-06" bound="5.98184206954534e-05" sigma-canonical="3.7000275779856945e-06" sigma-bias-instability="1.2600495730057782e-06" sigma-total="6.8385117022912024e-06"/>
+      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="1.129384055785718e-07" sigma-stand="2.091654345129854e-07" bound="8.898117245007835e-10" sigma-canonical="6.063328149616615e-07" sigma-bias-instability="3.9303841872218184e-07" sigma-total="4.593304486328652e-07"/>
+      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="7.279269565793016e-07" sigma-stand="7.762477000080601e-06" bound="8.900087879193696e-05" sigma-canonical="8.001323829684674e-06" sigma-bias-instability="1.393745887117197e-06" sigma-total="7.920129697722836e-06"/>
+      <parameter-errors channel="G2" parameter="delta_1" unit="rad" sigma-noise="6.875060083384445e-07" sigma-stand="6.5658111347955425e-06" bound="9.554192502567897e-08" sigma-bias-instability="1.3163527804054622e-06" sigma-total="6.731665842255376e-06"/>
+      <parameter-errors channel="G2" parameter="delta_2" unit="rad" sigma-noise="6.74701841558328e-07" sigma-stand="1.0674257031256779e-05" bound="6.668451397983841e-08" sigma-bias-instability="1.291836924283238e-06" sigma-total="1.0773292365070139e-05"/>
+      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.821317215792921e-08" sigma-stand="3.122680056178856e-08" bound="1.2127211970694166e-10" sigma-canonical="1.0699375492863055e-07" sigma-bias-instability="6.366736697283816e-08" sigma-total="7.321452267572418e-08"/>
+      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.780257033110976e-08" sigma-stand="3.828801371561063e-08" bound="7.467089086557355e-11" sigma-canonical="1.069937488662716e-07" sigma-bias-instability="6.217230883937117e-08" sigma-total="7.515516942366006e-08"/>
+      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.781582460101968e-08" sigma-stand="3.861549281873449e-08" bound="6.25325924638376e-11" sigma-canonical="1.0699374880057296e-07" sigma-bias-instability="6.170717423132407e-08" sigma-total="7.494221269393517e-08"/>
+      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="6.747018415583282e-07" sigma-stand="1.0674257031256782e-05" bound="6.668451397983842e-08" sigma-canonical="1.153726856465679e-05" sigma-bias-instability="1.2918369242832383e-06" sigma-total="1.077329236507014e-05"/>
+      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="6.875059692963512e-07" sigma-stand="6.565810884784105e-06" bound="9.554191832119713e-08" sigma-canonical="1.1537264540154266e-05" sigma-bias-instability="1.316352705652416e-06" sigma-total="6.731665579798656e-06"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="1.1159884000260867e-07" sigma-stand="1.875110482199867e-07" bound="4.3521061792193656e-10" sigma-canonical="7.495593583250252e-07" sigma-bias-instability="5.316668564697624e-07" sigma-total="5.747036980592042e-07"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="6.499246373086644e-07" sigma-stand="7.65275849455705e-06" bound="5.936331309039743e-05" sigma-canonical="8.034590762145201e-06" sigma-bias-instability="1.7035126162755747e-06" sigma-total="7.8669606484338e-06"/>
+      <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="6.955175621419522e-07" sigma-stand="4.501317761995785e-06" bound="5.9363295271551046e-05" sigma-bias-instability="1.8230158866515672e-06" sigma-total="4.906016020835096e-06"/>
+      <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="7.191952747414348e-07" sigma-stand="8.319497505162007e-06" bound="2.3319601062153628e-08" sigma-bias-instability="1.8850773588631875e-06" sigma-total="8.560654018853109e-06"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.7604510689605062e-08" sigma-stand="2.9799088856843146e-08" bound="5.851888444390238e-11" sigma-canonical="1.3226756268127956e-07" sigma-bias-instability="8.347188930664347e-08" sigma-total="9.036293929337949e-08"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7326336376031873e-08" sigma-stand="3.4519719541641995e-08" bound="5.850692362114105e-11" sigma-canonical="1.3226755499108196e-07" sigma-bias-instability="8.306427147521052e-08" sigma-total="9.16050553471614e-08"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.8252483074895827e-08" sigma-stand="3.745499234234136e-08" bound="6.363717557933006e-11" sigma-canonical="1.3226755441111917e-07" sigma-bias-instability="8.712387276372372e-08" sigma-total="9.65743174716432e-08"/>
+      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.016724410662625e-06" sigma-stand="1.1760684959611009e-05" bound="3.296612356395326e-08" sigma-canonical="1.2683658920308967e-05" sigma-bias-instability="2.664928753085317e-06" sigma-total="1.2101623217795155e-05"/>
+      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="6.955010276748159e-07" sigma-stand="4.501715924713176e-06" bound="5.936329526977795e-05" sigma-canonical="3.74758485014314e-06" sigma-bias-instability="1.8229725482855468e-06" sigma-total="4.906362895069588e-06"/>
+      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="1.1167566443642938e-07" sigma-stand="2.0917227602615334e-07" bound="1.3063728895859537e-09" sigma-canonical="7.010384919951241e-07" sigma-bias-instability="5.016183842508843e-07" sigma-total="5.548382633738837e-07"/>
+      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="7.196877054017035e-07" sigma-stand="7.763076429590204e-06" bound="8.878476820040288e-05" sigma-canonical="8.005991362091104e-06" sigma-bias-instability="1.778530954885616e-06" sigma-total="7.99665420050484e-06"/>
+      <parameter-errors channel="G4" parameter="delta_1" unit="rad" sigma-noise="6.79927677264832e-07" sigma-stand="6.560372521072965e-06" bound="4.2545457298375976e-08" sigma-bias-instability="1.6802738384941408e-06" sigma-total="6.806181707381007e-06"/>
+      <parameter-errors channel="G4" parameter="delta_2" unit="rad" sigma-noise="6.671558761261657e-07" sigma-stand="1.0674453530642342e-05" bound="8.7892045569189e-08" sigma-bias-instability="1.6487114807480435e-06" sigma-total="1.0821612850570974e-05"/>
+      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.8009534451529022e-08" sigma-stand="3.1232239640969185e-08" bound="6.33180465400294e-11" sigma-canonical="1.2370555718050269e-07" sigma-bias-instability="8.125597966425672e-08" sigma-total="8.889505247959439e-08"/>
+      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7603523452614345e-08" sigma-stand="3.828776740034326e-08" bound="1.0347073298968421e-10" sigma-canonical="1.2370555200010876e-07" sigma-bias-instability="7.934789989360484e-08" sigma-total="8.98439001155619e-08"/>
+      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.7616629507957674e-08" sigma-stand="3.8615774260721864e-08" bound="9.383444747422223e-11" sigma-canonical="1.2370555200897312e-07" sigma-bias-instability="7.875426816670883e-08" sigma-total="8.946372679164203e-08"/>
+      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="6.671558761261657e-07" sigma-stand="1.0674453530642342e-05" bound="8.789204556918898e-08" sigma-canonical="1.1540506923069376e-05" sigma-bias-instability="1.6487114807480435e-06" sigma-total="1.0821612850570974e-05"/>
+      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="6.799275886081315e-07" sigma-stand="6.560371592957847e-06" bound="4.25454520866028e-08" sigma-canonical="1.1540505171055415e-05" sigma-bias-instability="1.6802736194009358e-06" sigma-total="6.806180749840065e-06"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="INF" current="2e-05" limiting-channel="" limiting-parameter=""/>
-      <stand-requirement parameter="earth_rate" admissible="1.9549850964544888e-05" current="1e-10" limiting-channel="G4" limiting-parameter="tau"/>
-      <stand-requirement parameter="rate" admissible="0.0033333319382653943" current="1e-05" limiting-channel="G3" limiting-parameter="beta"/>
-      <stand-requirement parameter="latitude" admissible="0.39383700828437296" current="4.84813681109536e-06" limiting-channel="G4" limiting-parameter="tau"/>
+      <stand-requirement parameter="earth_rate" admissible="1.956448828767107e-05" current="1e-10" limiting-channel="G4" limiting-parameter="tau"/>
+      <stand-requirement parameter="rate" admissible="0.003333332181604042" current="1e-05" limiting-channel="G3" limiting-parameter="beta"/>
+      <stand-requirement parameter="latitude" admissible="0.39413188154538736" current="4.84813681109536e-06" limiting-channel="G4" limiting-parameter="tau"/>
       <stand-requirement parameter="psi_i" admissible="INF" current="1.454441043328608e-05" limiting-channel="" limiting-parameter=""/>
-      <stand-requirement parameter="psi_m" admissible="0.004825549114756678" current="1.454441043328608e-05" limiting-channel="G1" limiting-parameter="alpha_z"/>
-      <stand-requirement parameter="psi_o" admissible="0.0029088761707177155" current="1.454441043328608e-05" limiting-channel="G3" limiting-parameter="alpha_x"/>
-      <stand-requirement parameter="chi" admissible="0.0033333170882261006" current="1e-06" limiting-channel="G3" limiting-parameter="beta"/>
+      <stand-requirement parameter="psi_m" admissible="0.0048255495710687385" current="1.454441043328608e-05" limiting-channel="G1" limiting-parameter="alpha_z"/>
+      <stand-requirement parameter="psi_o" admissible="0.0029088768436892846" current="1.454441043328608e-05" limiting-channel="G3" limiting-parameter="alpha_x"/>
+      <stand-requirement parameter="chi" admissible="0.0033333173315658327" current="1e-06" limiting-channel="G3" limiting-parameter="beta"/>
     </stand-requirements>
   </budget>
 </results>

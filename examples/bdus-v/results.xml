@@ -1,7 +1,7 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1">
-  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="dc271cf94fbd94397e8baca6af45129a757091884e37ad1f8af8de05a71ae423">
-    <service-file path="service.xml" sha256="d769405f524c17963ab779194f0938cb13c8e20d7955f3f8be919c6553c9ffaf"/>
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="f3461668d9eeaae2b36eed1dcfde836067ba8aa982605b00f7ac1c046936be25">
+  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd28512b8801bdb793e809b3a70018c70bf5d2ed95bc844f77c539a4a682a040">
+    <service-file path="service.xml" sha256="62800bac46f35bca8b40caca214faefceb5f9b4d14a7cc85e882adee904b9be7"/>
     <raw-files>
       <file-hash path="pos001.bin" sha256="75d58c5bf286e11e12bffa1e4e3bb5a55efc22bdeb977b0a195f7144deae87c8"/>
       <file-hash path="pos002.bin" sha256="b28552eaf4877ff17555b86368494b66d5a0417e5c848c681ad899dc344f8a12"/>
@@ -133,7 +133,7 @@
       <file-hash path="pos128.bin" sha256="1f73ae9bafc1c5842816c3804a9fbc86f7dbd40441f44f418dc165e70dfc949c"/>
     </raw-files>
     <device id="bdus_v" type="FOG rate-sensor unit" model="BDUS-V" serial="0001" description="Four FOGs at alpha_Z = 54.7356 deg, alpha_X = 0, 90, 180, 270 deg."/>
-    <stand name="three-axis rate table" latitude="0.9731222870834544" g="9.81552" earth-rate="7.292115e-05" gravity-convention="gravity" dynamic-kinematics="instantaneous">
+    <stand name="three-axis rate table" latitude="0.9731222870834544" g="9.81552" earth-rate="7.292115e-05" gravity-convention="gravity" dynamic-kinematics="instantaneous" stand-error-model="both">
       <lever-arm>0.0 0.0 0.0</lever-arm>
       <accuracy g="2e-05" earth-rate="1e-10" rate="1e-05" latitude="4.84813681109536e-06" psi-i="1.454441043328608e-05" psi-m="1.454441043328608e-05" psi-o="1.454441043328608e-05" chi="1e-06"/>
       <sequence>
@@ -277,139 +277,151 @@
         <approver role="QA engineer" name="Demo QA"/>
       </approvers>
     </protocol>
+    <certificate number="SC-2025-0001-0017" issued="2025-02-05" test-start="2025-02-03" test-end="2025-02-04" location="Room 101, rate-table hall" decision-rule="simple">
+      <laboratory name="Demo calibration laboratory" address="1 Example Street, Moscow" accreditation="RA.RU.000000 (demo)"/>
+      <customer name="Demo customer" address="2 Example Avenue, Moscow" accreditation=""/>
+      <references>
+        <reference-instrument role="stand" name="three-axis rate table (demo)" serial="RT-0001" certificate="DEMO-RT-2024-117" due="2025-12-31"/>
+        <reference-instrument role="thermometer" name="room thermometer (demo)" serial="TH-42" certificate="DEMO-TH-2023-009" due="2026-01-31"/>
+      </references>
+      <environment temperature-min="293.65" temperature-max="294.95" humidity-min="38.0" humidity-max="45.0"/>
+      <deviations>
+        <item>Demo: no deviations from the procedure other than those listed from the data.</item>
+      </deviations>
+    </certificate>
   </header>
   <quality>
-    <position-quality position="S01" source="pos001.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S02" source="pos002.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S03" source="pos003.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S04" source="pos004.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S05" source="pos005.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S06" source="pos006.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S07" source="pos007.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S08" source="pos008.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S09" source="pos009.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S10" source="pos010.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S11" source="pos011.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S12" source="pos012.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S13" source="pos013.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S14" source="pos014.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S15" source="pos015.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S16" source="pos016.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S17" source="pos017.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S18" source="pos018.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S19" source="pos019.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S20" source="pos020.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S21" source="pos021.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S22" source="pos022.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S23" source="pos023.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="S24" source="pos024.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500"/>
-    <position-quality position="D001" source="pos025.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D002" source="pos026.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D003" source="pos027.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D004" source="pos028.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D005" source="pos029.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D006" source="pos030.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D007" source="pos031.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D008" source="pos032.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D009" source="pos033.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D010" source="pos034.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D011" source="pos035.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D012" source="pos036.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D013" source="pos037.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D014" source="pos038.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D015" source="pos039.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D016" source="pos040.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D017" source="pos041.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D018" source="pos042.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D019" source="pos043.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D020" source="pos044.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D021" source="pos045.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D022" source="pos046.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D023" source="pos047.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D024" source="pos048.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D025" source="pos049.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D026" source="pos050.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D027" source="pos051.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D028" source="pos052.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D029" source="pos053.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D030" source="pos054.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D031" source="pos055.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D032" source="pos056.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D033" source="pos057.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D034" source="pos058.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D035" source="pos059.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D036" source="pos060.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D037" source="pos061.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D038" source="pos062.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D039" source="pos063.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D040" source="pos064.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D041" source="pos065.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D042" source="pos066.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D043" source="pos067.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D044" source="pos068.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D045" source="pos069.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D046" source="pos070.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D047" source="pos071.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D048" source="pos072.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D049" source="pos073.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D050" source="pos074.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D051" source="pos075.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D052" source="pos076.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D053" source="pos077.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D054" source="pos078.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D055" source="pos079.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D056" source="pos080.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D057" source="pos081.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D058" source="pos082.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D059" source="pos083.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D060" source="pos084.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D061" source="pos085.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D062" source="pos086.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D063" source="pos087.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D064" source="pos088.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D065" source="pos089.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D066" source="pos090.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D067" source="pos091.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D068" source="pos092.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D069" source="pos093.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D070" source="pos094.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D071" source="pos095.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D072" source="pos096.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D073" source="pos097.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D074" source="pos098.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D075" source="pos099.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D076" source="pos100.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D077" source="pos101.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D078" source="pos102.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D079" source="pos103.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D080" source="pos104.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D081" source="pos105.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D082" source="pos106.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D083" source="pos107.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D084" source="pos108.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D085" source="pos109.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D086" source="pos110.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D087" source="pos111.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D088" source="pos112.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D089" source="pos113.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D090" source="pos114.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D091" source="pos115.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D092" source="pos116.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D093" source="pos117.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D094" source="pos118.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D095" source="pos119.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D096" source="pos120.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D097" source="pos121.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D098" source="pos122.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900"/>
-    <position-quality position="D099" source="pos123.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D100" source="pos124.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300"/>
-    <position-quality position="D101" source="pos125.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D102" source="pos126.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150"/>
-    <position-quality position="D103" source="pos127.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
-    <position-quality position="D104" source="pos128.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90"/>
+    <position-quality position="S01" source="pos001.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S02" source="pos002.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S03" source="pos003.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S04" source="pos004.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S05" source="pos005.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S06" source="pos006.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S07" source="pos007.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S08" source="pos008.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S09" source="pos009.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S10" source="pos010.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S11" source="pos011.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S12" source="pos012.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S13" source="pos013.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S14" source="pos014.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S15" source="pos015.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S16" source="pos016.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S17" source="pos017.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S18" source="pos018.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S19" source="pos019.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S20" source="pos020.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S21" source="pos021.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S22" source="pos022.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S23" source="pos023.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="S24" source="pos024.bin" frames="500" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="500" expected="500" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D001" source="pos025.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D002" source="pos026.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D003" source="pos027.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D004" source="pos028.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D005" source="pos029.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D006" source="pos030.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D007" source="pos031.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D008" source="pos032.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D009" source="pos033.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D010" source="pos034.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D011" source="pos035.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D012" source="pos036.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D013" source="pos037.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D014" source="pos038.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D015" source="pos039.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D016" source="pos040.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D017" source="pos041.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D018" source="pos042.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D019" source="pos043.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D020" source="pos044.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D021" source="pos045.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D022" source="pos046.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D023" source="pos047.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D024" source="pos048.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D025" source="pos049.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D026" source="pos050.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D027" source="pos051.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D028" source="pos052.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D029" source="pos053.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D030" source="pos054.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D031" source="pos055.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D032" source="pos056.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D033" source="pos057.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D034" source="pos058.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D035" source="pos059.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D036" source="pos060.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D037" source="pos061.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D038" source="pos062.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D039" source="pos063.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D040" source="pos064.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D041" source="pos065.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D042" source="pos066.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D043" source="pos067.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D044" source="pos068.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D045" source="pos069.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D046" source="pos070.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D047" source="pos071.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D048" source="pos072.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D049" source="pos073.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D050" source="pos074.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D051" source="pos075.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D052" source="pos076.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D053" source="pos077.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D054" source="pos078.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D055" source="pos079.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D056" source="pos080.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D057" source="pos081.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D058" source="pos082.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D059" source="pos083.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D060" source="pos084.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D061" source="pos085.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D062" source="pos086.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D063" source="pos087.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D064" source="pos088.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D065" source="pos089.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D066" source="pos090.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D067" source="pos091.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D068" source="pos092.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D069" source="pos093.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D070" source="pos094.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D071" source="pos095.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D072" source="pos096.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D073" source="pos097.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D074" source="pos098.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D075" source="pos099.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D076" source="pos100.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D077" source="pos101.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D078" source="pos102.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D079" source="pos103.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D080" source="pos104.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D081" source="pos105.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D082" source="pos106.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D083" source="pos107.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D084" source="pos108.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D085" source="pos109.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D086" source="pos110.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D087" source="pos111.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D088" source="pos112.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D089" source="pos113.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D090" source="pos114.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D091" source="pos115.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D092" source="pos116.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D093" source="pos117.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D094" source="pos118.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D095" source="pos119.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D096" source="pos120.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D097" source="pos121.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D098" source="pos122.bin" frames="900" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="900" expected="900" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D099" source="pos123.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D100" source="pos124.bin" frames="300" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="300" expected="300" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D101" source="pos125.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D102" source="pos126.bin" frames="150" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="150" expected="150" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D103" source="pos127.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
+    <position-quality position="D104" source="pos128.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
   </quality>
   <fits>
-    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.034188230334937" noise-sigma="3.5624526819267235" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417">
+    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.034188230334937" noise-sigma="3.539110142564428" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="1.2180032544837293e-108" adequacy-chi2="21.95330464078645" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -437,29 +449,29 @@
       </features>
       <coefficients>-0.22319730950260475 -0.004415778805996514 0.0049240186720812505 -0.0015943398952755602 288689.5621981204 -408210.1300313991 41.958053888014646 2.8747518355133095 -8.130941887373657 -0.035280467834026566 5.721581215284881 0.014992112470515165 0.016744123435438553 2.5344434671555507 -10.583154293623101 -0.503614677584587 13.845351066842639 0.5621554146085452 0.1982158395479265 -6.498352703788114 0.005656218047886231 -0.48896981805593276 0.055240222120472575</coefficients>
       <covariance>
-        <row>0.0007198418415847257 3.550023570636753e-05 1.0734347084282934e-05 1.692959679395461e-05 -7.642940443042692e-09 -1.6547478567771528e-09 -1.6066996212692518e-09 -7.710397109741428e-05 2.879044445069075e-05 5.8925793826635837e-05 -7.509786599741105e-05 -2.430948100043813e-06 -8.195138076518054e-05 1.4633468335105463e-09 -7.709708365195324e-10 1.4896672395790163e-09 3.187454215288167e-09 -2.9533153789567912e-09 1.2096826602288156e-10 3.809422170104378e-10 -2.9157872464677594e-10 3.1943820540654096e-09 5.066539749648675e-10</row>
-        <row>3.550023570636753e-05 1.856532978073302e-05 -2.6791887773857735e-07 -1.2612983761096765e-06 1.5819151444795658e-08 -1.1944683987037025e-09 -3.1117437902298317e-09 2.47827377223012e-06 7.100183377630446e-06 1.612363293427129e-05 2.2330198144411734e-06 -1.4670927242242928e-05 -1.9008631000899607e-06 -1.092085056274729e-09 -1.7782546263590952e-10 -3.007496992470532e-11 -1.4954644173363704e-09 2.6009109180662044e-10 -1.6801368344749459e-09 1.0631112473499539e-10 2.2897664748259718e-10 5.014629612238949e-10 2.6510758952199424e-10</row>
-        <row>1.0734347084282934e-05 -2.6791887773857735e-07 1.730403032935546e-05 -2.181009767361744e-07 -1.2333144117455585e-09 1.679541103603498e-08 -7.380759559053919e-10 -8.125138731740266e-07 2.950211309074337e-05 -7.236097177664935e-06 1.5953789210162335e-07 1.4832825189844183e-05 1.2013204706679998e-06 1.0996074291043403e-10 -2.390997150991066e-09 -1.0484862633774675e-10 7.110353690020908e-11 -2.4112519568651893e-10 4.885359717671896e-10 -1.2101491939241387e-09 1.028586120957004e-10 -1.9615389833106707e-09 6.462781586279134e-11</row>
-        <row>1.692959679395461e-05 -1.2612983761096765e-06 -2.1810097673617443e-07 1.9017354808571166e-05 -3.2864605677963293e-09 -7.454760252300145e-10 1.9140651198385264e-08 -2.4543030736000584e-06 -4.748008580992296e-06 3.080789593370647e-05 -6.553995084055103e-07 1.6440340990339926e-05 -1.2698973178927565e-10 2.815263337064246e-10 2.5536872365790584e-10 -3.01982561965836e-09 3.034528871678962e-10 -3.595524955135969e-10 6.699904759507733e-10 6.532225560225983e-11 -1.724678874377649e-09 -3.382816631373804e-10 -1.3939987551249166e-09</row>
-        <row>-7.642940443042692e-09 1.5819151444795658e-08 -1.2333144117455585e-09 -3.2864605677963293e-09 0.003970229776883396 -0.0002638638009946531 -0.0008161368705365779 1.3456408689030905e-08 1.0525975289490854e-08 2.2122708951386022e-08 1.2458697659385578e-08 -3.210279328786221e-08 4.759545215740428e-09 -0.00037244147744903966 2.475267906982709e-05 7.656061743202669e-05 -0.00037244147796504075 -3.046841192186167e-12 -0.00037244148359662433 2.4752679120396884e-05 7.656060975945431e-05 2.4752682831807254e-05 7.656061204147849e-05</row>
-        <row>-1.6547478567771528e-09 -1.1944683987037032e-09 1.6795411036034986e-08 -7.454760252300141e-10 -0.00026386380099465323 0.003822956961685563 -0.00010431824776684461 5.680561117217025e-10 5.730588056254881e-08 -1.7321085290792748e-08 2.411584505709555e-09 2.9786077613610596e-08 4.847354536720985e-09 2.475267920182574e-05 -0.00035862603141180086 9.785938054958186e-06 2.4752678658230924e-05 2.564695949125539e-12 2.4752683879174888e-05 -0.00035862602888067044 9.785945194188079e-06 -0.00035862603313780616 9.785943038900015e-06</row>
-        <row>-1.6066996212692518e-09 -3.1117437902298338e-09 -7.380759559053918e-10 1.914065119838527e-08 -0.0008161368705365783 -0.00010431824776684464 0.00444886644027626 -2.054031977772191e-09 -1.270186213261068e-08 5.955782814390505e-08 1.6271541701319288e-09 3.618483760755321e-08 3.854428782659131e-09 7.656061212072558e-05 9.785943133076379e-06 -0.0004173416937914996 7.656061180481715e-05 2.2388776785336e-12 7.656061664179423e-05 9.785943042118132e-06 -0.00041734168543138965 9.785939974316252e-06 -0.0004173416861529854</row>
-        <row>-7.710397109741428e-05 2.47827377223012e-06 -8.125138731740268e-07 -2.454303073600057e-06 1.3456408689030898e-08 5.680561117217035e-10 -2.0540319777721916e-09 0.00022311383185317281 -4.967158191500524e-05 -0.00013899789962216018 -4.109471913617573e-05 8.824485889646845e-05 -8.547507695325753e-06 -1.2103040569344198e-09 1.9128690804028774e-09 -1.1629352201071225e-08 -8.012559436563246e-09 5.729742222328073e-09 8.008380160964427e-09 -7.032329438553105e-11 8.664422506107063e-09 -9.66910369306275e-09 1.4123517040120262e-10</row>
-        <row>2.879044445069075e-05 7.1001833776304445e-06 2.950211309074337e-05 -4.748008580992296e-06 1.0525975289490844e-08 5.73058805625488e-08 -1.2701862132610673e-08 -4.967158191500524e-05 0.0007630373827020936 0.0002107288952119386 -4.017773504123578e-06 -0.00016093114670609194 -3.489543542448391e-05 -8.38526669095434e-10 -3.5227219337371524e-08 1.154194633079105e-08 1.1311947515570173e-09 -9.834718269453123e-09 -1.649859224995839e-08 -4.756716419521419e-09 -1.958793568531882e-09 6.097752284256459e-09 1.09197611430306e-09</row>
-        <row>5.8925793826635837e-05 1.612363293427129e-05 -7.236097177664936e-06 3.080789593370647e-05 2.212270895138601e-08 -1.732108529079275e-08 5.955782814390505e-08 -0.0001389978996221602 0.00021072889521193866 0.0012386024865943404 2.298630323339903e-05 -0.0002601260067517423 -0.00012302359623755417 -1.7369934287106241e-09 -6.939626545781338e-09 -2.0676170931714067e-08 2.5392224974233214e-09 -1.7657853566565364e-08 -2.535502936233901e-08 1.4730295885561739e-09 -1.9403494669697233e-08 2.995967233352663e-08 -4.940753968402307e-09</row>
-        <row>-7.509786599741105e-05 2.2330198144411734e-06 1.595378921016237e-07 -6.553995084055103e-07 1.2458697659385575e-08 2.411584505709556e-09 1.6271541701319304e-09 -4.109471913617573e-05 -4.017773504123581e-06 2.2986303233399023e-05 0.00020541740806533332 -5.4392743362369e-05 -1.9865080954983955e-05 -1.1218481119276276e-09 -6.259738242123579e-11 3.2425195313743707e-10 -7.229627393979298e-09 4.262338652893104e-09 3.5672981118933367e-10 -2.2286378033593232e-10 -3.383525887007414e-09 -1.789146621925313e-09 -1.6635708214714896e-10</row>
-        <row>-2.430948100043813e-06 -1.4670927242242928e-05 1.4832825189844183e-05 1.6440340990339926e-05 -3.2102793287862225e-08 2.9786077613610593e-08 3.61848376075532e-08 8.824485889646846e-05 -0.00016093114670609194 -0.0002601260067517423 -5.4392743362369e-05 0.0010752258012857781 -1.5750248919329488e-05 2.7038511443938494e-09 3.941138410274364e-09 -4.3277100178506876e-08 1.367339977586425e-09 -5.328165451154469e-09 5.0436999065303494e-08 -2.482925866864073e-09 2.6427032673788597e-09 -4.829380334029736e-08 -3.049617233189094e-09</row>
-        <row>-8.195138076518054e-05 -1.9008631000899607e-06 1.2013204706679994e-06 -1.269897317887595e-10 4.759545215740431e-09 4.847354536720985e-09 3.854428782659129e-09 -8.547507695325757e-06 -3.489543542448391e-05 -0.00012302359623755414 -1.9865080954983958e-05 -1.5750248919329488e-05 0.0002270369041092554 -4.863074199025848e-10 9.636085394983243e-10 3.9329438922959076e-10 1.1427240642561448e-09 7.131358086865962e-09 -4.558159793467611e-09 -4.2949725136805036e-10 -1.4617839536801868e-09 -6.477806011938027e-09 -3.6155911482882906e-10</row>
-        <row>1.4633468335105463e-09 -1.0920850562747288e-09 1.0996074291043404e-10 2.815263337064244e-10 -0.00037244147744903966 2.4752679201825732e-05 7.656061212072555e-05 -1.2103040569344196e-09 -8.385266690954346e-10 -1.7369934287106231e-09 -1.1218481119276276e-09 2.7038511443938494e-09 -4.863074199025847e-10 6.005040818505667e-05 -2.3218809531790132e-06 -5.741002464051927e-05 9.822013365157038e-06 2.51141958938911e-05 6.0050406099280176e-05 -2.321881071561996e-06 1.7932564293522293e-05 -2.743607727470189e-05 -7.181632117349542e-06</row>
-        <row>-7.709708365195324e-10 -1.778254626359095e-10 -2.3909971509910666e-09 2.553687236579062e-10 2.4752679069827082e-05 -0.0003586260314118008 9.785943133076365e-06 1.9128690804028778e-09 -3.5227219337371524e-08 -6.939626545781346e-09 -6.259738242123593e-11 3.941138410274365e-09 9.636085394983237e-10 -2.321880953179013e-06 0.00025966805615649363 0.00022510981191621552 -2.321882252482842e-06 -0.0002260277693655936 -0.00022834964757215706 8.526079724689782e-06 -9.179474764122037e-07 5.875446779613371e-05 -9.179529046153065e-07</row>
-        <row>1.4896672395790163e-09 -3.0074969924711215e-11 -1.0484862633774678e-10 -3.0198256196583502e-09 7.656061743202667e-05 9.785938054958743e-06 -0.0004173416937914991 -1.1629352201071223e-08 1.1541946330791055e-08 -2.0676170931714286e-08 3.242519531374347e-10 -4.3277100178506823e-08 3.9329438922959366e-10 -5.741002464051927e-05 0.00022510981191621558 0.005313129139013309 0.0004448738929747387 -0.0032899596589583305 -0.00437705171459782 -2.603214864649934e-05 -0.002233686729460563 0.0027490864938531367 -1.1080397067166502e-05</row>
-        <row>3.187454215288167e-09 -1.4954644173363717e-09 7.110353690020884e-11 3.0345288716789723e-10 -0.00037244147796504064 2.4752678658230914e-05 7.656061180481722e-05 -8.012559436563248e-09 1.1311947515570165e-09 2.5392224974233103e-09 -7.229627393979301e-09 1.3673399775864266e-09 1.1427240642561456e-09 9.822013365157041e-06 -2.32188225248282e-06 0.0004448738929747387 0.00026096398656657286 -0.00022602775845390727 -0.00039200512137570036 -2.321880885380471e-06 -0.00023320939632319796 0.0002237058803426969 -7.181631840347095e-06</row>
-        <row>-2.9533153789567912e-09 2.6009109180662147e-10 -2.411251956865148e-10 -3.595524955136074e-10 -3.046841460691176e-12 2.564696113950898e-12 2.2388769168281087e-12 5.729742222328065e-09 -9.834718269453126e-09 -1.765785356656534e-08 4.262338652893113e-09 -5.328165451154464e-09 7.131358086865966e-09 2.51141958938911e-05 -0.00022602776936559365 -0.00328995965895833 -0.00022602775845390722 0.0026369906037554125 0.0028379041362338246 2.5114196388679452e-05 0.001305938174983911 -0.0017579937100382988 2.5114195733514832e-05</row>
-        <row>1.2096826602288156e-10 -1.6801368344749459e-09 4.885359717671931e-10 6.699904759507629e-10 -0.0003724414835966249 2.475268387917486e-05 7.65606166417929e-05 8.008380160964424e-09 -1.6498592249958394e-08 -2.5355029362338805e-08 3.5672981118934257e-10 5.04369990653035e-08 -4.558159793467602e-09 6.005040609928016e-05 -0.00022834964757215706 -0.00437705171459782 -0.0003920051213757002 0.0028379041362338246 0.003952750782335938 2.2792314835872967e-05 0.0018387117577392418 -0.002300270800795611 1.7932562891014348e-05</row>
-        <row>3.809422170104378e-10 1.0631112473499539e-10 -1.210149193924139e-09 6.532225560225974e-11 2.4752679120396884e-05 -0.00035862602888067044 9.785943042118119e-06 -7.032329438553116e-11 -4.756716419521419e-09 1.4730295885561743e-09 -2.2286378033593216e-10 -2.4829258668640733e-09 -4.294972513680504e-10 -2.321881071561996e-06 8.526079724689782e-06 -2.6032148646499333e-05 -2.3218808853804713e-06 2.5114196388679452e-05 2.279231483587297e-05 5.875447460579738e-05 -9.179538175956377e-07 8.526080594989603e-06 -9.179530007385758e-07</row>
-        <row>-2.9157872464677594e-10 2.289766474825987e-10 1.0285861209570068e-10 -1.7246788743776545e-09 7.656060975945414e-05 9.78594519418792e-06 -0.0004173416854313901 8.66442250610706e-09 -1.958793568531905e-09 -1.940349466969722e-08 -3.3835258870074077e-09 2.6427032673788452e-09 -1.4617839536801891e-09 1.7932564293522297e-05 -9.179474764121875e-07 -0.002233686729460563 -0.00023320939632319804 0.001305938174983911 0.001838711757739242 -9.17953817595637e-07 0.0013450861993577212 -0.0013068561424857993 3.914799364174304e-05</row>
-        <row>3.1943820540654096e-09 5.014629612238943e-10 -1.961538983310672e-09 -3.382816631373735e-10 2.475268283180761e-05 -0.0003586260331378061 9.785939974316694e-06 -9.669103693062756e-09 6.097752284256473e-09 2.99596723335266e-08 -1.7891466219253148e-09 -4.829380334029732e-08 -6.477806011938029e-09 -2.743607727470189e-05 5.875446779613379e-05 0.0027490864938531367 0.0002237058803426969 -0.0017579937100382992 -0.002300270800795611 8.526080594989601e-06 -0.0013068561424857993 0.001791634007315582 -2.603214890165503e-05</row>
-        <row>5.066539749648675e-10 2.6510758952199424e-10 6.462781586279133e-11 -1.393998755124917e-09 7.65606120414785e-05 9.785943038900017e-06 -0.0004173416861529854 1.4123517040120267e-10 1.0919761143030597e-09 -4.9407539684023065e-09 -1.6635708214714888e-10 -3.049617233189094e-09 -3.6155911482882906e-10 -7.181632117349542e-06 -9.179529046153066e-07 -1.1080397067166499e-05 -7.181631840347095e-06 2.5114195733514832e-05 1.7932562891014348e-05 -9.179530007385758e-07 3.914799364174303e-05 -2.6032148901655035e-05 6.426219243299626e-05</row>
+        <row>0.05807510817069623 0.000731529333766548 -0.00012702840461035973 0.0023840674416265406 0.0001291617364472771 0.00035301149534736526 5.4220337816261204e-05 -0.01686011784507016 -0.008553598418741405 0.018193684074417914 -0.018942157651436406 0.0013113593374965158 -0.02293556269948639 -2.0201160966091606e-05 6.469387307408792e-05 6.089289992623294e-05 3.815266304611558e-05 -7.477004703047065e-05 -2.7056777805244172e-05 -2.1607380338545162e-05 3.0109993793501173e-06 5.7698716487715466e-05 -5.171399042413333e-06</row>
+        <row>0.000731529333766548 0.0012018475120880144 0.00010335956506857574 -0.0001992360289561072 5.202500074131174e-05 -1.847264079874816e-05 3.591004209459205e-06 -0.0017957730799965969 -0.00032774397519913783 0.004209253358559294 0.0010955250576858283 -0.0035471379153101043 0.0002858544946753307 -2.1098758749177766e-06 6.663243765262384e-06 5.58477745455145e-06 2.9308015533516605e-06 -7.377782826661776e-06 -2.5411959215780935e-06 -2.335707134251816e-06 1.0981354882758114e-06 5.088243606189473e-06 -3.104005399672353e-07</row>
+        <row>-0.00012702840461035973 0.00010335956506857574 0.0021458736745719868 1.3893501406604019e-05 -9.634912528927216e-06 6.897903893306966e-05 5.392695241297313e-06 2.1593373923864336e-05 0.008798889100563291 -0.0005955882028363003 0.0004546164269022707 0.0033771236151251102 0.0010423042586051685 -1.828601730346275e-06 5.355872773424824e-06 5.935416833351575e-06 3.596102789997732e-06 -6.927000377279292e-06 -2.719614930586508e-06 -2.7220307761398136e-06 -1.7352286128896993e-07 5.044825778082762e-06 -5.104744824180835e-07</row>
+        <row>0.0023840674416265406 -0.0001992360289561072 1.3893501406604019e-05 0.0031382376390077303 5.986386611926898e-06 7.694022206773058e-06 8.829594973405453e-06 -0.0007029267848936093 -0.0013569802460731643 0.010902294111567196 -0.000505215747973882 0.005627296833878432 0.00026262788250955673 -5.372529093101642e-07 2.0701708363503453e-06 2.4836851535852065e-06 1.7437636453212558e-06 -3.4256310506609356e-06 -1.6688852250568455e-06 -8.067755471745561e-07 -1.4390444796964608e-06 2.8287464737409074e-06 -1.0523700319869699e-06</row>
+        <row>0.0001291617364472771 5.202500074131174e-05 -9.634912528927216e-06 5.986386611926898e-06 8.772494706519817 -1.6604895606838515 0.6121150582435559 1.0127342051711462e-05 -0.0002667947535814438 8.653100876574837e-05 0.00018566224403352677 -0.000151456058717403 4.8114804669209e-05 -0.43577775540727537 1.0765419847686843 1.071091761380682 0.5900398181657914 -1.2630252813588925 -0.530384260274937 -0.40460326484091524 0.08562295081263317 0.9519238145938476 -0.05201314211558693</row>
+        <row>0.00035301149534736526 -1.847264079874816e-05 6.897903893306966e-05 7.694022206773058e-06 -1.6604895606838515 14.781384582077658 1.1033354354138325 -0.00022364847164219937 0.0003813795375654451 0.0001158624319404606 -0.00017138501758563846 -0.00018956131898559028 8.46685042822382e-05 -0.4054772011294276 1.1328532705653436 1.2360673249894139 0.8239656483235104 -1.490087118380576 -0.5024819469099308 -0.6189900354193102 0.04662358278787428 0.9767724263880437 -0.10345732681249056</row>
+        <row>5.4220337816261204e-05 3.591004209459205e-06 5.392695241297313e-06 8.829594973405453e-06 0.6121150582435559 1.1033354354138325 20.031152703336645 -2.055537895981358e-05 -7.070785264450667e-06 0.0003901249435276634 8.752993180033063e-06 -0.0005110908793152186 1.751942754480282e-05 -0.05689362546388488 0.3070625887157427 0.09581508412910289 0.23859067629811914 -0.3775958013447708 -0.09144361873610268 -0.10371020990353771 -0.22460213780594326 0.28189759414911764 -0.25890470352416745</row>
+        <row>-0.01686011784507016 -0.0017957730799965969 2.1593373923864336e-05 -0.0007029267848936093 1.0127342051711462e-05 -0.00022364847164219937 -2.055537895981358e-05 0.08469878175041383 0.023030418372140274 -0.050501492534807214 -0.013288708137325937 0.023176096472095623 -0.009611068363530357 1.0104435096199346e-05 -3.5661673348836686e-05 -2.134484205926137e-05 -1.205788118228819e-05 3.358059245901758e-05 8.061165890945383e-06 1.1152006514298403e-05 -7.063709133514192e-06 -1.8935367776482768e-05 1.96335258234432e-06</row>
+        <row>-0.008553598418741405 -0.00032774397519913783 0.008798889100563291 -0.0013569802460731643 -0.0002667947535814438 0.0003813795375654451 -7.070785264450667e-06 0.023030418372140274 0.7963809924650437 0.20833220079915624 0.03487796742525526 -0.19886363181906894 -0.05607291214981332 -5.897030104936557e-07 -7.4843346090824436e-06 1.6324917574420858e-05 -3.47936679809426e-05 -2.0983546878017788e-05 -1.868156278530603e-05 -1.7479090813747414e-07 5.134963368263699e-06 1.3876216783774389e-05 6.159560632554914e-07</row>
+        <row>0.018193684074417914 0.004209253358559294 -0.0005955882028363003 0.010902294111567196 8.653100876574837e-05 0.0001158624319404606 0.0003901249435276634 -0.050501492534807214 0.20833220079915624 1.1961479649134223 0.005853619101848519 -0.11174161952289631 -0.20916331504683505 -1.004777587173836e-05 3.3907992180575355e-05 5.601308912252792e-05 8.258116264763058e-06 -0.00011843938307312432 -3.587369233098198e-05 -1.1490312101229279e-05 1.836010819929202e-06 5.872983625292111e-05 -4.040597824761292e-06</row>
+        <row>-0.018942157651436406 0.0010955250576858283 0.0004546164269022707 -0.000505215747973882 0.00018566224403352677 -0.00017138501758563846 8.752993180033063e-06 -0.013288708137325937 0.03487796742525526 0.005853619101848519 0.19269990555699512 -0.03242135011087762 -0.03677280245023601 -3.3409744682897937e-06 1.1830378974034514e-05 4.3151143177075534e-06 5.0038146335980225e-06 -8.400208789780337e-06 1.0815831714409014e-06 -1.5494954211652192e-05 3.7855642177770086e-06 3.125965797460186e-06 -7.754366573500457e-07</row>
+        <row>0.0013113593374965158 -0.0035471379153101043 0.0033771236151251102 0.005627296833878432 -0.000151456058717403 -0.00018956131898559028 -0.0005110908793152186 0.023176096472095623 -0.19886363181906894 -0.11174161952289631 -0.03242135011087762 1.1602593832768198 -0.010288496181404098 1.606397015851816e-05 -5.1806193056799264e-05 -0.00011249997360438579 -2.2668510683792045e-05 0.00011478357249331079 7.813149580999469e-05 1.9544586266669998e-05 -5.0352866009861195e-05 -0.00010037279747451006 1.5120174884956515e-06</row>
+        <row>-0.02293556269948639 0.0002858544946753307 0.0010423042586051685 0.00026262788250955673 4.8114804669209e-05 8.46685042822382e-05 1.751942754480282e-05 -0.009611068363530357 -0.05607291214981332 -0.20916331504683505 -0.03677280245023601 -0.010288496181404098 0.3154206876598904 -5.6550047389772305e-06 1.8758434408431758e-05 9.843442116462178e-06 1.383850863403085e-05 -2.7669273652691974e-06 3.1284014754943347e-07 -5.146066702847597e-06 2.843476606516074e-07 -6.494398488582443e-06 -1.7824938279226444e-06</row>
+        <row>-2.0201160966091606e-05 -2.1098758749177766e-06 -1.828601730346275e-06 -5.372529093101642e-07 -0.43577775540727537 -0.4054772011294276 -0.05689362546388488 1.0104435096199346e-05 -5.897030104936557e-07 -1.004777587173836e-05 -3.3409744682897937e-06 1.606397015851816e-05 -5.6550047389772305e-06 0.0480130365497511 -0.1018422493427499 -0.11411405239696656 -0.06168607588737725 0.12578678191381823 0.056946836140687136 0.038193581568249 -0.0017950791626858591 -0.09640507384687817 0.004830962162492865</row>
+        <row>6.469387307408792e-05 6.663243765262384e-06 5.355872773424824e-06 2.0701708363503453e-06 1.0765419847686843 1.1328532705653436 0.3070625887157427 -3.5661673348836686e-05 -7.4843346090824436e-06 3.3907992180575355e-05 1.1830378974034514e-05 -5.1806193056799264e-05 1.8758434408431758e-05 -0.1018422493427499 0.6216130462888798 0.7479447598838477 0.30597089364261004 -0.7383359264708855 -0.5508132540360812 -0.1314314912765632 -0.06782943680533671 0.4245631555932312 -0.029093965590975344</row>
+        <row>6.089289992623294e-05 5.58477745455145e-06 5.935416833351575e-06 2.4836851535852065e-06 1.071091761380682 1.2360673249894139 0.09581508412910289 -2.134484205926137e-05 1.6324917574420858e-05 5.601308912252792e-05 4.3151143177075534e-06 -0.00011249997360438579 9.843442116462178e-06 -0.11411405239696656 0.7479447598838477 6.723331478903911 0.777207860146573 -4.610413218979274 -5.684015939941559 -0.1429624571290442 -2.5206036207092724 3.4767998656885712 -0.0860045565820874</row>
+        <row>3.815266304611558e-05 2.9308015533516605e-06 3.596102789997732e-06 1.7437636453212558e-06 0.5900398181657914 0.8239656483235104 0.23859067629811914 -1.205788118228819e-05 -3.47936679809426e-05 8.258116264763058e-06 5.0038146335980225e-06 -2.2668510683792045e-05 1.383850863403085e-05 -0.06168607588737725 0.30597089364261004 0.777207860146573 0.40562698979851997 -0.582509470167368 -0.6314383099041965 -0.07807355559423376 -0.24072709066153816 0.4439126498728099 -0.0230944822570415</row>
+        <row>-7.477004703047065e-05 -7.377782826661775e-06 -6.927000377279292e-06 -3.4256310506609356e-06 -1.2630252813588925 -1.490087118380576 -0.3775958013447708 3.358059245901758e-05 -2.0983546878017788e-05 -0.00011843938307312432 -8.400208789780337e-06 0.00011478357249331079 -2.7669273652691974e-06 0.12578678191381823 -0.7383359264708855 -4.610413218979274 -0.582509470167368 3.959745141179881 3.9675589707066226 0.16692521315132466 1.6308600591644793 -2.5873570455300414 0.07556213669193355</row>
+        <row>-2.7056777805244172e-05 -2.5411959215780935e-06 -2.719614930586508e-06 -1.6688852250568455e-06 -0.530384260274937 -0.5024819469099308 -0.09144361873610268 8.061165890945383e-06 -1.868156278530603e-05 -3.587369233098198e-05 1.0815831714409014e-06 7.813149580999469e-05 3.1284014754943347e-07 0.056946836140687136 -0.5508132540360812 -5.684015939941559 -0.6314383099041965 3.9675589707066226 5.200950399104237 0.07346834958428311 2.1673301810305574 -2.88619487653101 0.04807915625227402</row>
+        <row>-2.1607380338545162e-05 -2.335707134251816e-06 -2.7220307761398136e-06 -8.067755471745561e-07 -0.40460326484091524 -0.6189900354193102 -0.10371020990353771 1.1152006514298403e-05 -1.7479090813747414e-07 -1.1490312101229279e-05 -1.5494954211652192e-05 1.9544586266669998e-05 -5.146066702847597e-06 0.038193581568249 -0.1314314912765632 -0.1429624571290442 -0.07807355559423376 0.16692521315132466 0.07346834958428311 0.08630574088712716 -0.004452247596902249 -0.11673852061792712 0.00973237197002024</row>
+        <row>3.0109993793501173e-06 1.0981354882758114e-06 -1.7352286128896993e-07 -1.4390444796964608e-06 0.08562295081263317 0.04662358278787428 -0.22460213780594326 -7.063709133514192e-06 5.134963368263699e-06 1.836010819929202e-06 3.7855642177770086e-06 -5.0352866009861195e-05 2.843476606516074e-07 -0.0017950791626858591 -0.06782943680533671 -2.5206036207092724 -0.24072709066153816 1.6308600591644793 2.1673301810305574 -0.004452247596902249 1.4117022616834431 -1.3773872245241017 0.024282091486862934</row>
+        <row>5.7698716487715466e-05 5.088243606189473e-06 5.044825778082762e-06 2.8287464737409074e-06 0.9519238145938476 0.9767724263880437 0.28189759414911764 -1.8935367776482768e-05 1.3876216783774389e-05 5.872983625292111e-05 3.125965797460186e-06 -0.00010037279747451006 -6.494398488582443e-06 -0.09640507384687817 0.4245631555932312 3.4767998656885712 0.4439126498728099 -2.5873570455300414 -2.88619487653101 -0.11673852061792712 -1.3773872245241017 2.265975280310714 -0.06669779454410527</row>
+        <row>-5.171399042413333e-06 -3.104005399672353e-07 -5.104744824180835e-07 -1.0523700319869699e-06 -0.05201314211558693 -0.10345732681249056 -0.25890470352416745 1.96335258234432e-06 6.159560632554914e-07 -4.040597824761292e-06 -7.754366573500457e-07 1.5120174884956515e-06 -1.7824938279226444e-06 0.004830962162492865 -0.029093965590975344 -0.0860045565820874 -0.0230944822570415 0.07556213669193355 0.04807915625227402 0.00973237197002024 0.024282091486862934 -0.06669779454410527 0.06743563382730693</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="29.982641943899" rms-held-out="31.88790409210753" identifiable="true"/>
@@ -513,32 +525,32 @@
         <position-residual position="D020" samples="300" mean="0.7415845908690244" rms="3.5139309346821497" flagged="false"/>
         <position-residual position="D021" samples="150" mean="-3.2377622491912916" rms="4.868231298032643" flagged="false"/>
         <position-residual position="D022" samples="150" mean="3.5029733668779954" rms="4.99159314856051" flagged="false"/>
-        <position-residual position="D023" samples="90" mean="-10.882739089196548" rms="11.477217684064358" flagged="true"/>
-        <position-residual position="D024" samples="90" mean="10.992363436846063" rms="11.5253517911701" flagged="true"/>
+        <position-residual position="D023" samples="90" mean="-10.882739089196548" rms="11.477217684064358" flagged="false"/>
+        <position-residual position="D024" samples="90" mean="10.992363436846063" rms="11.5253517911701" flagged="false"/>
         <position-residual position="D025" samples="900" mean="-1.7599449794506654" rms="4.055766190964134" flagged="false"/>
         <position-residual position="D026" samples="900" mean="1.6701266464660875" rms="3.8479817305369663" flagged="false"/>
         <position-residual position="D027" samples="300" mean="-5.139604966447223" rms="6.1020798733417045" flagged="false"/>
         <position-residual position="D028" samples="300" mean="4.857422873436008" rms="6.045907791588432" flagged="false"/>
-        <position-residual position="D029" samples="150" mean="-8.054059820249677" rms="8.797227716978144" flagged="true"/>
-        <position-residual position="D030" samples="150" mean="8.804316703346558" rms="9.520821300153335" flagged="true"/>
-        <position-residual position="D031" samples="90" mean="-9.15159100620076" rms="9.951976159651563" flagged="true"/>
-        <position-residual position="D032" samples="90" mean="8.316271144663915" rms="8.973459431838306" flagged="true"/>
+        <position-residual position="D029" samples="150" mean="-8.054059820249677" rms="8.797227716978144" flagged="false"/>
+        <position-residual position="D030" samples="150" mean="8.804316703346558" rms="9.520821300153335" flagged="false"/>
+        <position-residual position="D031" samples="90" mean="-9.15159100620076" rms="9.951976159651563" flagged="false"/>
+        <position-residual position="D032" samples="90" mean="8.316271144663915" rms="8.973459431838306" flagged="false"/>
         <position-residual position="D033" samples="900" mean="-0.8821632875332117" rms="3.5835590899826677" flagged="false"/>
         <position-residual position="D034" samples="900" mean="0.9981180004943493" rms="3.6775366482061878" flagged="false"/>
         <position-residual position="D035" samples="300" mean="-2.7318310122876213" rms="4.50645451524615" flagged="false"/>
         <position-residual position="D036" samples="300" mean="2.4751227191823872" rms="4.551679100097877" flagged="false"/>
         <position-residual position="D037" samples="150" mean="-4.992714169859326" rms="6.234291129838504" flagged="false"/>
         <position-residual position="D038" samples="150" mean="5.249101564613312" rms="6.404933585235978" flagged="false"/>
-        <position-residual position="D039" samples="90" mean="-9.743214115227602" rms="10.450832498391547" flagged="true"/>
-        <position-residual position="D040" samples="90" mean="10.156075239228471" rms="10.715843097657572" flagged="true"/>
+        <position-residual position="D039" samples="90" mean="-9.743214115227602" rms="10.450832498391547" flagged="false"/>
+        <position-residual position="D040" samples="90" mean="10.156075239228471" rms="10.715843097657572" flagged="false"/>
         <position-residual position="D041" samples="900" mean="-1.059968403138475" rms="3.613823634967867" flagged="false"/>
         <position-residual position="D042" samples="900" mean="1.28975312742228" rms="3.781509837090413" flagged="false"/>
         <position-residual position="D043" samples="300" mean="-3.6351692499305557" rms="5.064154615101058" flagged="false"/>
         <position-residual position="D044" samples="300" mean="3.401218807697717" rms="4.981819161009468" flagged="false"/>
-        <position-residual position="D045" samples="150" mean="-6.6877955698085145" rms="7.585967580835364" flagged="true"/>
-        <position-residual position="D046" samples="150" mean="6.690405607248735" rms="7.599888520088012" flagged="true"/>
-        <position-residual position="D047" samples="90" mean="-9.62956061861567" rms="10.32668673221539" flagged="true"/>
-        <position-residual position="D048" samples="90" mean="8.971178212811424" rms="9.731879087210455" flagged="true"/>
+        <position-residual position="D045" samples="150" mean="-6.6877955698085145" rms="7.585967580835364" flagged="false"/>
+        <position-residual position="D046" samples="150" mean="6.690405607248735" rms="7.599888520088012" flagged="false"/>
+        <position-residual position="D047" samples="90" mean="-9.62956061861567" rms="10.32668673221539" flagged="false"/>
+        <position-residual position="D048" samples="90" mean="8.971178212811424" rms="9.731879087210455" flagged="false"/>
         <position-residual position="D049" samples="900" mean="-0.6792758539922943" rms="3.592457065238892" flagged="false"/>
         <position-residual position="D050" samples="900" mean="0.96168571151793" rms="3.721687213369619" flagged="false"/>
         <position-residual position="D051" samples="300" mean="-1.7604374844231643" rms="3.973362433771783" flagged="false"/>
@@ -596,31 +608,20 @@
         <position-residual position="D103" samples="90" mean="0.8278562338091433" rms="3.6221034170317052" flagged="false"/>
         <position-residual position="D104" samples="90" mean="-1.1379680591635406" rms="3.9333091940376663" flagged="false"/>
       </residuals>
-      <flagged-positions>
-        <item>D023</item>
-        <item>D024</item>
-        <item>D029</item>
-        <item>D030</item>
-        <item>D031</item>
-        <item>D032</item>
-        <item>D039</item>
-        <item>D040</item>
-        <item>D045</item>
-        <item>D046</item>
-        <item>D047</item>
-        <item>D048</item>
-      </flagged-positions>
+      <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="4.464149980088962e-07" sigma="5.366218661800652e-08" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="2.0000913048805656e-06" sigma="2.567965766643004e-13" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="0.00010278542998687357" sigma="1.6339541163989908e-07" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.9552489934778394" sigma="1.2120669853681523e-07" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="1.3140761525798638e-08" sigma="8.480259762518869e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="-1.1763793944647603e-09" sigma="8.857194021991685e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="3.331869074611885e-09" sigma="8.318786825867916e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="4.464149980088962e-07" sigma="4.819975545359107e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="2.0000913048805656e-06" sigma="1.515053276659155e-11" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="-6.744706704551671e-05" sigma="6.069953125213256e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="8.391993904051049e-05" sigma="8.951664344232153e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="1.314039112317784e-08" sigma="8.328044397973082e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="-1.1763347216328894e-09" sigma="1.0061788498398226e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="3.3333453527313955e-09" sigma="9.42688338498855e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="0.00010278542998687357" sigma="1.096406619409864e-05" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.9552489934778394" sigma="6.0699086430364176e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.1022848579050315" noise-sigma="3.5527352456245485" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417">
+    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.1022848579050315" noise-sigma="3.5677372612058558" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="2.1956307129929953e-110" adequacy-chi2="22.593079180372186" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -648,29 +649,29 @@
       </features>
       <coefficients>0.23599944206037282 0.0019625426339804986 -0.0038805767154089076 0.013501363141419481 288652.61495744454 -47.594279076437395 408290.8445445646 -2.3844745168743025 0.006359533809424161 -6.7328171785851945 0.029378167662842018 0.014641274410531481 -4.822542964107757 2.2803223289705348 0.10027104035044063 7.680213023771716 -0.9844986013078799 1.1496650863700455 12.338335406626483 0.09753745485171024 0.39111754131132603 -1.047215384177582 5.585875347395441</coefficients>
       <covariance>
-        <row>0.000735328397659736 3.6313783751654264e-05 1.0977899260561828e-05 1.7311724532252564e-05 -7.797280705174291e-09 -1.6877694648715993e-09 -1.6381416517436103e-09 -7.881516989806003e-05 2.9478189132669847e-05 6.033036661519819e-05 -7.676167526843888e-05 -2.4968676415810858e-06 -8.377996682513221e-05 1.4959432452489627e-09 -7.901653093787774e-10 1.5194910746508403e-09 3.2572330329694965e-09 -3.0193078732602627e-09 1.224067915660276e-10 3.8945459569341546e-10 -2.9859893215795454e-10 3.2659124727167126e-09 5.180846053031126e-10</row>
-        <row>3.6313783751654264e-05 1.8973465433271533e-05 -2.730401805417466e-07 -1.2896289800075324e-06 1.628006634162523e-08 -1.2279915678497272e-09 -3.2037177649049826e-09 2.5306819351417175e-06 7.2649127565994975e-06 1.6492726887766548e-05 2.279777706257244e-06 -1.500788933331085e-05 -1.9490671689992164e-06 -1.1266139022184487e-09 -1.8140675760344874e-10 -2.8591857498405556e-11 -1.53917774563565e-09 2.6593502746808173e-10 -1.7283113025932784e-09 1.0936620594485283e-10 2.36195792325015e-10 5.138085705688637e-10 2.7317339075575197e-10</row>
-        <row>1.0977899260561828e-05 -2.7304018054174653e-07 1.7677362273967356e-05 -2.2203545763000604e-07 -1.2676453869355783e-09 1.7270599004431178e-08 -7.565161385762211e-10 -8.321935643590112e-07 3.0167010604572306e-05 -7.39703520970686e-06 1.618374669056925e-07 1.5167236867138626e-05 1.2269537046816219e-06 1.1309217403926681e-10 -2.4544318609407022e-09 -1.0706841883853792e-10 7.338159255062846e-11 -2.466515972685011e-10 5.002332056852477e-10 -1.2467974857105969e-09 1.0535705420793548e-10 -2.0151810997475966e-09 6.628359798062596e-11</row>
-        <row>1.7311724532252564e-05 -1.2896289800075324e-06 -2.2203545763000604e-07 1.9430766070545702e-05 -3.381922413255186e-09 -7.640997035699128e-10 1.9685447917513104e-08 -2.5123308520820997e-06 -4.854734098599502e-06 3.1506302923951656e-05 -6.725138463149417e-07 1.6815210187224814e-05 -2.0889288613261087e-09 2.899217916019924e-10 2.613414504154388e-10 -3.0992309585595266e-09 3.1243806074156204e-10 -3.678774457222087e-10 6.872939842537237e-10 6.699538084209672e-11 -1.774585150474309e-09 -3.458135939583379e-10 -1.4363389227377947e-09</row>
-        <row>-7.797280705174291e-09 1.6280066341625234e-08 -1.2676453869355783e-09 -3.381922413255186e-09 0.004073621514278927 -0.00027073527654681857 -0.0008373905041701644 1.379884081262525e-08 1.0798820052792291e-08 2.2693122341730462e-08 1.2775463774475335e-08 -3.292979494506839e-08 4.877821829256884e-09 -0.0003822135641777014 2.540213768760969e-05 7.85694081940036e-05 -0.0003822135647057199 -3.1350657237141217e-12 -0.0003822135704967154 2.5402137738724525e-05 7.856940030233865e-05 2.5402141553982703e-05 7.85694026494108e-05</row>
-        <row>-1.6877694648715993e-09 -1.2279915678497278e-09 1.727059900443118e-08 -7.640997035699126e-10 -0.00027073527654681873 0.003922513456999715 -0.00010703487765516558 5.816389971957804e-10 5.8770460635453657e-08 -1.7761240493130167e-08 2.472428361135801e-09 3.0548555547581355e-08 4.970458159761013e-09 2.5402137822417797e-05 -0.0003680356296798432 1.0042700629302787e-05 2.5402137264047254e-05 2.6373517200205456e-12 2.540214262850032e-05 -0.00036803562708302825 1.0042707966812068e-05 -0.0003680356314555439 1.0042705751687776e-05</row>
-        <row>-1.6381416517436103e-09 -3.2037177649049847e-09 -7.56516138576221e-10 1.968544791751311e-08 -0.0008373905041701648 -0.0001070348776551656 0.004564722714744322 -2.1083762908051006e-09 -1.302529790347699e-08 6.108049510498305e-08 1.667175816714839e-09 3.711416057412379e-08 3.952001916676496e-09 7.856940273086022e-05 1.0042705847403736e-05 -0.00042829186845472184 7.856940240594513e-05 2.3031892291267657e-12 7.856940737725367e-05 1.004270575498353e-05 -0.0004282918598654363 1.0042702603041432e-05 -0.0004282918606093405</row>
-        <row>-7.881516989806003e-05 2.5306819351417175e-06 -8.321935643590114e-07 -2.5123308520820984e-06 1.3798840812625243e-08 5.816389971957816e-10 -2.108376290805101e-09 0.00022996381131635464 -5.1219578358530866e-05 -0.00014331593180042285 -4.245483100512933e-05 9.102037465356022e-05 -8.890501963608025e-06 -1.2415089635175145e-09 1.973513073374071e-09 -1.1992108772792747e-08 -8.254016771846131e-09 5.905779986204988e-09 8.26651365865289e-09 -7.204271797963274e-11 8.93495388337106e-09 -9.969790996406041e-09 1.450870133270834e-10</row>
-        <row>2.9478189132669847e-05 7.264912756599497e-06 3.0167010604572306e-05 -4.854734098599503e-06 1.0798820052792283e-08 5.8770460635453643e-08 -1.302529790347698e-08 -5.1219578358530866e-05 0.0007863503371972408 0.00021737624568894388 -4.15574909395023e-06 -0.00016605789173373237 -3.599441334289725e-05 -8.606681420452569e-10 -3.629012421060059e-08 1.1898472206962258e-08 1.1725882936107931e-09 -1.0141445084653752e-08 -1.7014600780491798e-08 -4.880423092232031e-09 -2.0272062501480344e-09 6.322649788884877e-09 1.120183194007611e-09</row>
-        <row>6.033036661519819e-05 1.6492726887766548e-05 -7.3970352097068615e-06 3.1506302923951656e-05 2.269312234173045e-08 -1.776124049313017e-08 6.108049510498305e-08 -0.00014331593180042288 0.00021737624568894396 0.0012765867415699807 2.3685425176438407e-05 -0.00026826692919567014 -0.00012683884663643484 -1.7827357795747731e-09 -7.169386503535014e-09 -2.127585091191322e-08 2.6303140751397764e-09 -1.821001471819443e-08 -2.614109845523824e-08 1.5110683612769667e-09 -1.9981055308636505e-08 3.089136491954629e-08 -5.069208957808056e-09</row>
-        <row>-7.676167526843888e-05 2.279777706257244e-06 1.6183746690569286e-07 -6.725138463149417e-07 1.2775463774475331e-08 2.472428361135802e-09 1.6671758167148408e-09 -4.245483100512933e-05 -4.155749093950233e-06 2.36854251764384e-05 0.00021171940202930305 -5.6068762139178223e-05 -2.0560701559213043e-05 -1.1507522671784062e-09 -6.273858649765639e-11 3.3921733105780554e-10 -7.4470098289710715e-09 4.3927119079280845e-09 3.73964953467864e-10 -2.2856354315777317e-10 -3.4889867175360856e-09 -1.8412743933893526e-09 -1.7051858208301496e-10</row>
-        <row>-2.4968676415810858e-06 -1.500788933331085e-05 1.5167236867138626e-05 1.6815210187224814e-05 -3.2929794945068406e-08 3.0548555547581355e-08 3.7114160574123784e-08 9.102037465356023e-05 -0.00016605789173373237 -0.00026826692919567014 -5.6068762139178223e-05 0.0011083783571313416 -1.6256624181463336e-05 2.7745562556312314e-09 4.083014117186316e-09 -4.460880989613455e-08 1.3941706570972896e-09 -5.490171510021391e-09 5.199685124791844e-08 -2.5475889658770382e-09 2.7432529906616133e-09 -4.978581313792247e-08 -3.1291541392312253e-09</row>
-        <row>-8.377996682513221e-05 -1.9490671689992164e-06 1.2269537046816217e-06 -2.0889288613255727e-09 4.8778218292568854e-09 4.970458159761013e-09 3.952001916676495e-09 -8.890501963608028e-06 -3.599441334289725e-05 -0.00012683884663643484 -2.0560701559213046e-05 -1.6256624181463336e-05 0.0002340128416897373 -4.985534112551553e-10 9.968148192007311e-10 4.112408579357281e-10 1.1839843757443943e-09 7.352309793958808e-09 -4.699468806679889e-09 -4.40564986027432e-10 -1.5059811084046068e-09 -6.674890171266822e-09 -3.708246853720786e-10</row>
-        <row>1.4959432452489627e-09 -1.1266139022184485e-09 1.1309217403926683e-10 2.8992179160199224e-10 -0.0003822135641777014 2.540213782241779e-05 7.856940273086019e-05 -1.2415089635175141e-09 -8.606681420452576e-10 -1.7827357795747723e-09 -1.150752267178406e-09 2.7745562556312314e-09 -4.985534112551552e-10 6.17616280284486e-05 -2.3832646362004835e-06 -5.917510471418593e-05 9.958014235817391e-06 2.5901805335567888e-05 6.176162588083374e-05 -2.383264758015138e-06 1.853031258150516e-05 -2.8285070411653848e-05 -7.371493286203911e-06</row>
-        <row>-7.901653093787774e-10 -1.8140675760344874e-10 -2.4544318609407027e-09 2.613414504154392e-10 2.5402137687609684e-05 -0.00036803562967984316 1.0042705847403722e-05 1.973513073374071e-09 -3.629012421060059e-08 -7.169386503535022e-09 -6.273858649765655e-11 4.083014117186317e-09 9.968148192007305e-10 -2.3832646362004835e-06 0.00026764589129633134 0.0002321740289788824 -2.38326597368039e-06 -0.00023311625452779195 -0.0002354995163362552 8.627819931989225e-06 -9.422152845078305e-07 6.043142677742199e-05 -9.422208713339293e-07</row>
-        <row>1.5194910746508403e-09 -2.859185749841165e-11 -1.0706841883853795e-10 -3.0992309585595162e-09 7.856940819400357e-05 1.0042700629303363e-05 -0.0004282918684547213 -1.1992108772792745e-08 1.1898472206962263e-08 -2.1275850911913444e-08 3.3921733105780305e-10 -4.4608809896134496e-08 4.112408579357311e-10 -5.917510471418593e-05 0.00023217402897888245 0.005479562079572326 0.0004588610017386488 -0.003393136495796619 -0.0045142856186258275 -2.6844026052129345e-05 -0.0023039304263610134 0.0028353054597060993 -1.162065845340231e-05</row>
-        <row>3.2572330329694965e-09 -1.5391777456356511e-09 7.33815925506282e-11 3.1243806074156313e-10 -0.0003822135647057198 2.5402137264047244e-05 7.856940240594521e-05 -8.254016771846133e-09 1.1725882936107923e-09 2.6303140751397652e-09 -7.447009828971075e-09 1.3941706570972913e-09 1.1839843757443952e-09 9.958014235817395e-06 -2.3832659736803676e-06 0.0004588610017386488 0.000268976082274981 -0.00023311624330176633 -0.0004044708715955788 -2.3832645665528767e-06 -0.0002404877425067299 0.00023073298159039988 -7.371493001209903e-06</row>
-        <row>-3.0193078732602627e-09 2.659350274680828e-10 -2.466515972684969e-10 -3.678774457222196e-10 -3.1350660013603026e-12 2.637351890457334e-12 2.303188441489241e-12 5.905779986204981e-09 -1.0141445084653756e-08 -1.8210014718194405e-08 4.392711907928093e-09 -5.490171510021386e-09 7.352309793958812e-09 2.5901805335567888e-05 -0.000233116254527792 -0.0033931364957966188 -0.00023311624330176628 0.0027196895962043268 0.002926904003210565 2.5901805845812935e-05 0.0013468938656458424 -0.0018131263709204044 2.5901805171513106e-05</row>
-        <row>1.224067915660276e-10 -1.7283113025932784e-09 5.002332056852513e-10 6.87293984253713e-10 -0.000382213570496716 2.5402142628500294e-05 7.856940737725229e-05 8.266513658652887e-09 -1.70146007804918e-08 -2.6141098455238027e-08 3.739649534678732e-10 5.1996851247918445e-08 -4.69946880667988e-09 6.176162588083373e-05 -0.0002354995163362552 -0.0045142856186258275 -0.0004044708715955787 0.002926904003210565 0.0040765414660347285 2.3518540593062083e-05 0.0018964111903325375 -0.002372398448315934 1.8530311139563682e-05</row>
-        <row>3.8945459569341546e-10 1.0936620594485285e-10 -1.246797485710597e-09 6.699538084209661e-11 2.5402137738724525e-05 -0.00036803562708302825 1.0042705754983517e-05 -7.204271797963287e-11 -4.88042309223203e-09 1.511068361276967e-09 -2.28563543157773e-10 -2.5475889658770386e-09 -4.4056498602743205e-10 -2.3832647580151386e-06 8.627819931989223e-06 -2.684402605212934e-05 -2.3832645665528776e-06 2.5901805845812935e-05 2.3518540593062086e-05 6.0431433788046626e-05 -9.422218104184448e-07 8.627820827225736e-06 -9.422209702901648e-07</row>
-        <row>-2.9859893215795454e-10 2.3619579232501655e-10 1.0535705420793576e-10 -1.7745851504743143e-09 7.856940030233848e-05 1.0042707966811904e-05 -0.00042829185986543674 8.934953883371056e-09 -2.0272062501480584e-09 -1.9981055308636492e-08 -3.4889867175360794e-09 2.7432529906615984e-09 -1.505981108404609e-09 1.8530312581505165e-05 -9.422152845078137e-07 -0.0023039304263610134 -0.00024048774250672999 0.0013468938656458424 0.0018964111903325377 -9.422218104184441e-07 0.0013870768483817929 -0.0013478361015392736 4.018295111034177e-05</row>
-        <row>3.2659124727167126e-09 5.138085705688631e-10 -2.015181099747598e-09 -3.458135939583308e-10 2.540214155398307e-05 -0.00036803563145554384 1.0042702603041892e-05 -9.969790996406048e-09 6.322649788884892e-09 3.089136491954626e-08 -1.8412743933893545e-09 -4.9785813137922444e-08 -6.674890171266823e-09 -2.8285070411653854e-05 6.043142677742207e-05 0.0028353054597060993 0.00023073298159039982 -0.0018131263709204048 -0.002372398448315934 8.627820827225734e-06 -0.0013478361015392736 0.001847656018481008 -2.68440263142768e-05</row>
-        <row>5.180846053031126e-10 2.7317339075575197e-10 6.628359798062594e-11 -1.4363389227377947e-09 7.856940264941082e-05 1.004270575168778e-05 -0.0004282918606093405 1.4508701332708346e-10 1.1201831940076106e-09 -5.069208957808055e-09 -1.7051858208301488e-10 -3.1291541392312253e-09 -3.708246853720787e-10 -7.371493286203911e-06 -9.422208713339294e-07 -1.1620658453402307e-05 -7.371493001209903e-06 2.5901805171513106e-05 1.8530311139563682e-05 -9.422209702901648e-07 4.0182951110341766e-05 -2.6844026314276803e-05 6.608475942794346e-05</row>
+        <row>0.07342330380260917 0.004557691216590239 0.0010627641062486177 0.0019217492312739073 -0.00019267561756585268 0.00014173888367127003 -0.000134573805128189 -0.0189805612506548 0.005453764689740485 0.026196874214931273 -0.01879074120915837 -0.0023066745601701493 -0.02197297231996807 -4.2903952131923847e-05 -1.3740002195279239e-05 9.732123546147863e-05 0.00013771435266346705 -0.00015762727672576985 -6.566219369368644e-05 -1.3432657211755501e-05 -4.965806819231403e-05 0.0001440928841386856 7.131799353329083e-07</row>
+        <row>0.004557691216590239 0.002721930789549311 -5.985544818443413e-06 -0.0002658964478636088 1.24471105688384e-05 1.4545833541506324e-05 2.3185465160865615e-05 0.001384121028935663 0.0013463539786731167 0.0048610728951508685 0.0020786412684292857 -0.0037837764092037004 -0.0011633227835442404 -5.662185483177548e-06 -1.5489393383052744e-06 1.1365528785538682e-05 1.457804151268229e-05 -1.7180314487210272e-05 -8.518013480992847e-06 -1.3642208915895621e-06 -5.977655431744764e-06 1.6452848490227448e-05 -1.2730612476993515e-08</row>
+        <row>0.0010627641062486177 -5.985544818443413e-06 0.0026741422170761683 3.13748425990931e-08 -1.1915527970723247e-06 1.165547484969896e-05 4.26891569625183e-06 -0.0002638104158741281 0.00837312616017695 -0.0013463715291738025 0.00039987508011780036 0.0035420170466525483 0.00033819326581568666 -1.287704272800441e-06 -1.3199608212983343e-06 3.7159022927270657e-06 4.323785556931887e-06 -6.039060332012128e-06 -2.398919028964102e-06 -1.2225752519293974e-06 -1.6400026618373374e-06 4.005312923365985e-06 -1.2444351968047483e-07</row>
+        <row>0.0019217492312739073 -0.0002658964478636088 3.137484259909305e-08 0.0023018052012455594 2.784732362349986e-05 8.796885282429205e-06 5.726098626900149e-05 -0.0011104349621180512 -0.0016931649728072465 0.008718826689381336 -5.734731563727079e-05 0.0041115636195752795 -0.00037801339535347713 -2.4521914338525456e-06 -6.771040143729039e-07 4.7220678742402315e-06 8.186105740010888e-06 -1.0011787008653443e-05 -4.2554375925234926e-06 -8.098636854061499e-07 -3.657370489529783e-06 8.357543970256682e-06 -8.909805868436665e-07</row>
+        <row>-0.00019267561756585268 1.24471105688384e-05 -1.1915527970723247e-06 2.784732362349986e-05 6.3019959156288 -0.8465373356129541 5.442603818663935 -5.8928899675891134e-05 -7.3433725556206095e-06 -0.00015773194074337828 -7.152217004082543e-06 3.798762065929527e-05 -0.00017277904544230315 0.06618642871017004 0.08017975658082838 -0.4234668954925329 -0.9008069103049045 0.8355881094613069 0.15307636857852797 0.08181864343026135 0.31529779341744707 -0.7547343785957011 0.05212955591082862</row>
+        <row>0.00014173888367127003 1.4545833541506324e-05 1.165547484969896e-05 8.796885282429205e-06 -0.8465373356129541 20.433539962004453 0.05185988137259756 1.2959471278014065e-05 -0.0002574960523025063 -8.702970086577839e-06 -4.299836933695364e-07 -0.00045177309664210283 2.6329510408106678e-05 -0.3345243878021811 -0.2686831647489453 0.7423056051336059 1.0848230699393067 -1.2209606941620426 -0.494563123284925 -0.2918515983885481 -0.39869472807426326 0.9446493367979776 -0.004272045494099564</row>
+        <row>-0.000134573805128189 2.3185465160865615e-05 4.26891569625183e-06 5.726098626900149e-05 5.442603818663935 0.05185988137259756 10.08759582013247 -8.89152069473121e-05 -2.6381657324019953e-06 -0.00022458972988993392 -1.916690555947713e-05 2.02649563243531e-05 -0.000202420257991354 0.019042866524818246 -0.004666927794623326 -0.1403625899941936 0.13201928398781484 -0.0878376912488824 0.036396549283542745 -0.004054722085359174 -0.20908881832099147 0.08341049370929196 -0.17798831945284432</row>
+        <row>-0.0189805612506548 0.001384121028935663 -0.0002638104158741281 -0.0011104349621180512 -5.8928899675891134e-05 1.2959471278014065e-05 -8.89152069473121e-05 0.2580101721218869 -0.05073298294004106 -0.17866373659877907 -0.07503776255085853 0.10295003446115845 -0.011237872422667943 -1.501400956649085e-05 1.879891913999388e-06 -1.9674562275630697e-06 1.1143431479218167e-05 -1.3800104146499874e-05 6.033757935518616e-06 -1.2327143360278119e-06 2.6229631512437384e-06 4.207825018848438e-06 8.673033917848336e-07</row>
+        <row>0.005453764689740485 0.0013463539786731167 0.00837312616017695 -0.0016931649728072465 -7.3433725556206095e-06 -0.0002574960523025063 -2.6381657324019953e-06 -0.05073298294004106 0.6705625738004449 0.1541859154838909 0.002381563026001662 -0.24325442827928676 -0.024653544691622994 -9.849634942534158e-07 -4.5429947493239034e-05 1.5303000441204747e-05 1.0711294041103906e-05 -4.8544334731713045e-05 -2.785768705361743e-05 -3.5459863749990905e-06 -5.57635652487933e-06 3.0590442026895125e-05 1.962314020672013e-06</row>
+        <row>0.026196874214931273 0.0048610728951508685 -0.0013463715291738025 0.008718826689381336 -0.00015773194074337828 -8.702970086577839e-06 -0.00022458972988993392 -0.17866373659877907 0.1541859154838909 1.1087612306172354 0.023067681413071632 -0.21364735790549702 -0.15489611353099406 6.423016640255719e-06 -1.0277437610126069e-05 -2.334098457141919e-05 -3.6589484502658256e-06 -1.9797369067359167e-05 -8.132088634307264e-05 9.37376220584785e-07 -1.6078528991132105e-05 3.7209517903924996e-05 3.998708644909443e-06</row>
+        <row>-0.01879074120915837 0.0020786412684292857 0.00039987508011780036 -5.734731563727079e-05 -7.152217004082543e-06 -4.2998369336953633e-07 -1.916690555947713e-05 -0.07503776255085853 0.002381563026001662 0.023067681413071632 0.27015536202925955 -0.06907152693718668 -0.02926501167627083 2.015200108092589e-06 9.639093385658383e-08 -2.977366545361909e-06 -1.5377438867457114e-05 1.10019443161722e-05 5.149523975991111e-06 1.1183667104875034e-07 -1.1873956104325113e-05 -3.75537280033351e-06 1.1898991008673e-06</row>
+        <row>-0.0023066745601701493 -0.0037837764092037004 0.0035420170466525483 0.0041115636195752795 3.798762065929527e-05 -0.00045177309664210283 2.02649563243531e-05 0.10295003446115845 -0.24325442827928676 -0.21364735790549702 -0.06907152693718668 1.1510006046443682 -0.007973755438162727 1.2237671928083596e-05 1.6944967486487743e-05 -7.343644931258041e-05 -4.575660521651155e-05 3.833071475975654e-05 8.234636262084737e-05 2.86205563463757e-06 2.4635048488515202e-05 -0.00015215359690378321 3.203948168501383e-07</row>
+        <row>-0.02197297231996807 -0.0011633227835442404 0.00033819326581568666 -0.00037801339535347713 -0.00017277904544230315 2.6329510408106678e-05 -0.000202420257991354 -0.011237872422667943 -0.024653544691622994 -0.15489611353099406 -0.02926501167627083 -0.007973755438162727 0.22412552875616426 -7.430202699313009e-06 -7.475173535222161e-07 2.028298656381912e-05 2.8009441980630276e-05 -2.057795982054292e-05 -1.2397130628911025e-05 -2.5820986475096975e-06 -1.0253298732061843e-05 2.1348952435583854e-05 -1.2446630998547713e-05</row>
+        <row>-4.2903952131923847e-05 -5.662185483177548e-06 -1.287704272800441e-06 -2.4521914338525456e-06 0.06618642871017004 -0.3345243878021811 0.019042866524818246 -1.501400956649085e-05 -9.849634942534158e-07 6.423016640255719e-06 2.015200108092589e-06 1.2237671928083596e-05 -7.430202699313009e-06 0.15941642929920466 0.031559952446067234 -0.3033359354791539 -0.3532233509174196 0.41873565985020095 0.20854776523805618 0.031440965953414265 0.15558589136132522 -0.387215586630494 -0.0021431851839559795</row>
+        <row>-1.3740002195279239e-05 -1.5489393383052744e-06 -1.3199608212983343e-06 -6.771040143729039e-07 0.08017975658082838 -0.2686831647489453 -0.004666927794623326 1.879891913999388e-06 -4.5429947493239034e-05 -1.0277437610126069e-05 9.639093385658383e-08 1.6944967486487743e-05 -7.475173535222161e-07 0.031559952446067234 0.2513482431047321 0.15544109065158399 -0.10244952855460407 -0.11013363751311821 -0.17888042391899894 -0.012005488761259215 0.03761393198002265 -0.048709055478025946 0.00039611062571672477</row>
+        <row>9.732123546147863e-05 1.1365528785538682e-05 3.7159022927270657e-06 4.7220678742402315e-06 -0.4234668954925329 0.7423056051336059 -0.1403625899941936 -1.9674562275630697e-06 1.5303000441204747e-05 -2.334098457141919e-05 -2.977366545361909e-06 -7.343644931258041e-05 2.028298656381912e-05 -0.3033359354791539 0.15544109065158399 5.467801689476236 1.1453189644578874 -3.8829915585863257 -4.549351250115149 -0.11022035635550223 -2.2090349095462796 3.3296292536589864 -0.03692620755988671</row>
+        <row>0.00013771435266346705 1.457804151268229e-05 4.323785556931887e-06 8.186105740010888e-06 -0.9008069103049045 1.0848230699393067 0.13201928398781484 1.1143431479218167e-05 1.0711294041103906e-05 -3.6589484502658256e-06 -1.5377438867457114e-05 -4.575660521651155e-05 2.8009441980630276e-05 -0.3532233509174196 -0.10244952855460407 1.1453189644578874 1.288278347347814 -1.4191951828715574 -0.8707911444533268 -0.10270419259662299 -0.6173753570739695 1.3165984683722276 -0.012840265783062112</row>
+        <row>-0.00015762727672576985 -1.7180314487210272e-05 -6.039060332012128e-06 -1.0011787008653443e-05 0.8355881094613069 -1.2209606941620426 -0.08783769124888241 -1.3800104146499874e-05 -4.8544334731713045e-05 -1.9797369067359167e-05 1.10019443161722e-05 3.833071475975654e-05 -2.057795982054292e-05 0.41873565985020095 -0.11013363751311821 -3.8829915585863257 -1.4191951828715574 3.8752996028640796 3.2452796074383348 0.1554990224725417 1.5788927469335772 -2.979062153395157 0.03439965457569851</row>
+        <row>-6.566219369368644e-05 -8.518013480992847e-06 -2.398919028964102e-06 -4.2554375925234926e-06 0.15307636857852797 -0.494563123284925 0.03639654928354274 6.033757935518616e-06 -2.785768705361743e-05 -8.132088634307264e-05 5.149523975991111e-06 8.234636262084737e-05 -1.2397130628911025e-05 0.20854776523805618 -0.17888042391899894 -4.549351250115149 -0.8707911444533268 3.2452796074383348 4.079329509902609 0.08655332091031852 1.787969513744386 -2.7154528639201048 0.02236637543951354</row>
+        <row>-1.3432657211755501e-05 -1.3642208915895621e-06 -1.2225752519293974e-06 -8.098636854061499e-07 0.08181864343026135 -0.2918515983885481 -0.004054722085359174 -1.2327143360278119e-06 -3.5459863749990905e-06 9.37376220584785e-07 1.1183667104875034e-07 2.86205563463757e-06 -2.5820986475096975e-06 0.031440965953414265 -0.012005488761259215 -0.11022035635550223 -0.10270419259662299 0.1554990224725417 0.08655332091031852 0.07013646803224327 0.03760310956536319 -0.12664994478762187 0.0003382019620792818</row>
+        <row>-4.965806819231403e-05 -5.977655431744764e-06 -1.6400026618373374e-06 -3.657370489529783e-06 0.31529779341744707 -0.39869472807426326 -0.20908881832099147 2.6229631512437384e-06 -5.57635652487933e-06 -1.6078528991132105e-05 -1.1873956104325113e-05 2.4635048488515202e-05 -1.0253298732061843e-05 0.15558589136132522 0.03761393198002265 -2.2090349095462796 -0.6173753570739695 1.5788927469335772 1.787969513744386 0.03760310956536319 1.2960685823534346 -1.5412310630756496 0.021708674088062044</row>
+        <row>0.0001440928841386856 1.6452848490227448e-05 4.005312923365985e-06 8.357543970256682e-06 -0.7547343785957011 0.9446493367979776 0.08341049370929196 4.207825018848438e-06 3.0590442026895125e-05 3.7209517903924996e-05 -3.75537280033351e-06 -0.00015215359690378321 2.1348952435583854e-05 -0.387215586630494 -0.048709055478025946 3.3296292536589864 1.3165984683722276 -2.979062153395157 -2.7154528639201048 -0.12664994478762187 -1.5412310630756496 2.891107718661975 -0.03402619973096685</row>
+        <row>7.131799353329083e-07 -1.2730612476993515e-08 -1.2444351968047483e-07 -8.909805868436665e-07 0.05212955591082862 -0.004272045494099564 -0.17798831945284432 8.673033917848336e-07 1.962314020672013e-06 3.998708644909443e-06 1.1898991008673e-06 3.203948168501383e-07 -1.2446630998547713e-05 -0.0021431851839559795 0.00039611062571672477 -0.03692620755988671 -0.012840265783062112 0.03439965457569851 0.02236637543951354 0.0003382019620792818 0.021708674088062044 -0.03402619973096685 0.04489052031170503</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="26.641258000709072" rms-held-out="28.184178915309584" identifiable="true"/>
@@ -724,7 +725,7 @@
         <position-residual position="D020" samples="300" mean="1.7512782267249278" rms="4.051260642061173" flagged="false"/>
         <position-residual position="D021" samples="150" mean="-4.775028165637778" rms="5.989550699035437" flagged="false"/>
         <position-residual position="D022" samples="150" mean="5.108031968298334" rms="6.1993121998403495" flagged="false"/>
-        <position-residual position="D023" samples="90" mean="-10.142559743698229" rms="10.75329514346486" flagged="true"/>
+        <position-residual position="D023" samples="90" mean="-10.142559743698229" rms="10.75329514346486" flagged="false"/>
         <position-residual position="D024" samples="90" mean="9.717094442677023" rms="10.325994438151612" flagged="false"/>
         <position-residual position="D025" samples="900" mean="-1.3826351357259377" rms="3.757386482075924" flagged="false"/>
         <position-residual position="D026" samples="900" mean="1.2994786238700637" rms="3.8214915448327225" flagged="false"/>
@@ -740,7 +741,7 @@
         <position-residual position="D036" samples="300" mean="2.602160408801865" rms="4.306612512169015" flagged="false"/>
         <position-residual position="D037" samples="150" mean="-5.9406207877909765" rms="6.789255224594922" flagged="false"/>
         <position-residual position="D038" samples="150" mean="5.549318727222271" rms="6.712466127308114" flagged="false"/>
-        <position-residual position="D039" samples="90" mean="-9.96592545742169" rms="10.534534605174043" flagged="true"/>
+        <position-residual position="D039" samples="90" mean="-9.96592545742169" rms="10.534534605174043" flagged="false"/>
         <position-residual position="D040" samples="90" mean="9.422124008182436" rms="10.053314011172723" flagged="false"/>
         <position-residual position="D041" samples="900" mean="-1.3192459550045896" rms="3.7882675964795065" flagged="false"/>
         <position-residual position="D042" samples="900" mean="1.4223511720774695" rms="3.6737983349507624" flagged="false"/>
@@ -807,21 +808,20 @@
         <position-residual position="D103" samples="90" mean="1.8698092631238978" rms="3.9168976146339842" flagged="false"/>
         <position-residual position="D104" samples="90" mean="-2.1479010717594065" rms="3.802185138509327" flagged="false"/>
       </residuals>
-      <flagged-positions>
-        <item>D023</item>
-        <item>D039</item>
-      </flagged-positions>
+      <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-4.7197835527781446e-07" sigma="5.423151980802413e-08" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="1.9999130131717603e-06" sigma="2.403673463134966e-13" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="1.57067975724773" sigma="1.5339499715950787e-07" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.9554025292247761" sigma="1.4179245128731297e-07" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="-2.431452768247557e-08" sigma="8.49966185599993e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="3.270679295420626e-09" sigma="8.741357341835015e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="1.424167896162001e-08" sigma="8.697774556753597e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="-4.7197835527781446e-07" sigma="5.419111266361329e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="1.9999130131717603e-06" sigma="1.4942405218349585e-11" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="8.608796753196767e-05" sigma="3.11917942331121e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-9.518441857388764e-05" sigma="9.040282666004832e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="-2.4312723002186637e-08" sigma="9.361553134668918e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="3.269564471156775e-09" sigma="1.0503381746283181e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="1.4245015532076747e-08" sigma="1.0484685927285997e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="1.57067975724773" sigma="1.1071393539851908e-05" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.9554025292247761" sigma="3.119117231916675e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.011496300686349" noise-sigma="3.525014612384052" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417">
+    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.011496300686349" noise-sigma="3.5221351296824897" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="1.2977898095603672e-107" adequacy-chi2="19.170294399402355" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -849,29 +849,29 @@
       </features>
       <coefficients>-0.2655182331526742 0.00048595703224975514 -0.006861785868327098 0.0008233188470265826 288622.37746672635 408268.8599056856 -33.781519618991226 1.896529654621522 5.403911164673511 -0.008043105472156817 3.828325932459209 -0.05699262313672164 -0.010537001761955246 -2.621814257897682 -11.05768961096568 -0.61959822025274 -16.981858246596467 0.7211710707788772 0.3072559812168055 -7.906054442930033 0.07925487559168634 -0.8143331691628589 0.10950074677112616</coefficients>
       <covariance>
-        <row>0.0007147388191086554 3.523216100077432e-05 1.0654093461487322e-05 1.680368071372222e-05 -7.592083311037014e-09 -1.6438668056586374e-09 -1.596339061605322e-09 -7.654010874490515e-05 2.8563823596258156e-05 5.846296874954358e-05 -7.454961911380277e-05 -2.4092267502196416e-06 -8.134883777769092e-05 1.4526058901442679e-09 -7.64646007038877e-10 1.4798398964333243e-09 3.1644611835736448e-09 -2.9315699902434184e-09 1.2049425306974209e-10 3.7813727706551673e-10 -2.892654745902299e-10 3.1708118469559467e-09 5.028874329881242e-10</row>
-        <row>3.523216100077432e-05 1.8430843753103523e-05 -2.662313415823944e-07 -1.2519630721369173e-06 1.5667273966892594e-08 -1.1834220766684687e-09 -3.0814371644243585e-09 2.461004598117292e-06 7.0459028959483616e-06 1.600201165634836e-05 2.217612478445013e-06 -1.455989383262141e-05 -1.884979229854996e-06 -1.080707350600845e-09 -1.7664537917356504e-10 -3.056367483813403e-11 -1.4810603047799957e-09 2.581654386862817e-10 -1.664262718087167e-09 1.0530443557798653e-10 2.2659784497735134e-10 4.973949217151098e-10 2.6244980267874645e-10</row>
-        <row>1.0654093461487322e-05 -2.662313415823944e-07 1.7181012578012816e-05 -2.1680451389862397e-07 -1.2220019070691456e-09 1.6638830394649074e-08 -7.319996748926024e-10 -8.060291579182475e-07 2.92830206765928e-05 -7.183065994309089e-06 1.5878015217198815e-07 1.4722632174868594e-05 1.1928739852988635e-06 1.0892889545801785e-10 -2.370094585626108e-09 -1.0411717571897244e-10 7.03528878127346e-11 -2.3930417419225966e-10 4.846815804291424e-10 -1.1980731031658034e-09 1.0203534279088259e-10 -1.9438632053962175e-09 6.408221403099225e-11</row>
-        <row>1.680368071372222e-05 -1.2519630721369173e-06 -2.16804513898624e-07 1.8881130398734766e-05 -3.255004643017174e-09 -7.393392799978735e-10 1.8961133564565773e-08 -2.4351821627664287e-06 -4.712841129140388e-06 3.057776170945394e-05 -6.497601105567002e-07 1.631681669429732e-05 5.194948336760895e-10 2.787599206879023e-10 2.5340063218944186e-10 -2.9936605234826856e-09 3.0049215513194683e-10 -3.5680931569873397e-10 6.642887439867953e-10 6.477093898526548e-11 -1.708234104644166e-09 -3.3579979356732316e-10 -1.38004711694774e-09</row>
-        <row>-7.592083311037014e-09 1.5667273966892598e-08 -1.2220019070691456e-09 -3.255004643017174e-09 0.003936160849149313 -0.00026159956006099254 -0.0008091335206888112 1.3343572832255094e-08 1.0436069376719709e-08 2.193475028985532e-08 1.2354319087601703e-08 -3.183028544144177e-08 4.72057152693289e-09 -0.00036922144725169085 2.453867397355071e-05 7.589869464180534e-05 -0.0003692214477637321 -3.017770056864196e-12 -0.00036922145334278734 2.4538674023940907e-05 7.589868704142681e-05 2.4538677701132067e-05 7.589868930201684e-05</row>
-        <row>-1.6438668056586374e-09 -1.1834220766684693e-09 1.663883039464908e-08 -7.393392799978731e-10 -0.00026159956006099275 0.0037901517963043014 -0.00010342308274034553 5.635803735699545e-10 5.68232823015902e-08 -1.7176048403339666e-08 2.3915356607457665e-09 2.9534831176654933e-08 4.806790285236264e-09 2.453867410462361e-05 -0.0003555254458962068 9.701331433476444e-06 2.4538673565897588e-05 2.5407549237550436e-12 2.4538678739553427e-05 -0.0003555254433867202 9.70133850737069e-06 -0.00035552544760583687 9.701336371799444e-06</row>
-        <row>-1.596339061605322e-09 -3.0814371644243606e-09 -7.319996748926023e-10 1.896113356456578e-08 -0.0008091335206888116 -0.00010342308274034556 0.004410690284794003 -2.0361248169089036e-09 -1.2595285822144909e-08 5.9056089494697637e-08 1.6139665149132526e-09 3.587861355341438e-08 3.822277160727209e-09 7.589868938053822e-05 9.701336465468492e-06 -0.00041373346823427026 7.58986890675976e-05 2.217686182725347e-12 7.58986938603107e-05 9.701336374991979e-06 -0.0004137334599496766 9.701333334915398e-06 -0.00041373346066392146</row>
-        <row>-7.654010874490515e-05 2.461004598117292e-06 -8.060291579182478e-07 -2.435182162766427e-06 1.3343572832255087e-08 5.635803735699555e-10 -2.036124816908904e-09 0.00022085667416156426 -4.9161496870536576e-05 -0.00013757505162733546 -4.06465445127396e-05 8.73302902071792e-05 -8.434486604533845e-06 -1.200021632689422e-09 1.8928860927281668e-09 -1.150981917320687e-08 -7.932996091233754e-09 5.671735480135041e-09 7.923321802337074e-09 -6.975672185616507e-11 8.57527888424732e-09 -9.570023299733353e-09 1.3996593785331681e-10</row>
-        <row>2.8563823596258156e-05 7.045902895948361e-06 2.92830206765928e-05 -4.712841129140388e-06 1.04360693767197e-08 5.6823282301590186e-08 -1.2595285822144902e-08 -4.9161496870536576e-05 0.0007553554597363861 0.00020853850641754345 -3.972308745359646e-06 -0.0001592418172658721 -3.453330784807474e-05 -8.312307645980764e-10 -3.487697830045274e-08 1.1424466398481368e-08 1.117555038864185e-09 -9.733647778092684e-09 -1.6328560700245088e-08 -4.71595345529461e-09 -1.9362506964921256e-09 6.023645619393582e-09 1.0826815131651803e-09</row>
-        <row>5.846296874954358e-05 1.600201165634836e-05 -7.183065994309091e-06 3.0577761709453936e-05 2.1934750289855307e-08 -1.717604840333967e-08 5.9056089494697637e-08 -0.0001375750516273355 0.0002085385064175435 0.0012260861785179274 2.2755933422863767e-05 -0.0002574434664886851 -0.0001217664214052013 -1.7219207267207539e-09 -6.863917639111643e-09 -2.0478568546614153e-08 2.509206632939554e-09 -1.7475909256059643e-08 -2.5096009330423604e-08 1.4604953161707488e-09 -1.9213180896413806e-08 2.9652667458832874e-08 -4.898426371812988e-09</row>
-        <row>-7.454961911380277e-05 2.2176124784450124e-06 1.587801521719885e-07 -6.497601105567002e-07 1.23543190876017e-08 2.3915356607457677e-09 1.6139665149132542e-09 -4.06465445127396e-05 -3.972308745359648e-06 2.275593342286376e-05 0.00020334081875222646 -5.3840473287153615e-05 -1.9635864881313022e-05 -1.1123238152936875e-09 -6.255085383397616e-11 3.1932066566973744e-10 -7.157997042706046e-09 4.219378962727032e-09 3.5105060672324e-10 -2.2098563404909855e-10 -3.3487751660642816e-09 -1.7719698404562755e-09 -1.649858135704538e-10</row>
-        <row>-2.4092267502196416e-06 -1.455989383262141e-05 1.4722632174868594e-05 1.6316816694297318e-05 -3.1830285441441785e-08 2.953483117665493e-08 3.5878613553414375e-08 8.733029020717922e-05 -0.0001592418172658721 -0.0002574434664886851 -5.3840473287153615e-05 0.0010643016011731348 -1.5583391657361175e-05 2.6805528868555176e-09 3.894388511996573e-09 -4.283828443485545e-08 1.3584989182877011e-09 -5.274782339011706e-09 4.992300739997283e-08 -2.4616185312603886e-09 2.6095708204107114e-09 -4.7802166626820184e-08 -3.0234087839222472e-09</row>
-        <row>-8.134883777769092e-05 -1.884979229854996e-06 1.192873985298863e-06 5.194948336766057e-10 4.720571526932893e-09 4.806790285236264e-09 3.8222771607272075e-09 -8.434486604533849e-06 -3.453330784807474e-05 -0.00012176642140520129 -1.9635864881313026e-05 -1.5583391657361175e-05 0.0002247382415730247 -4.822722058232734e-10 9.526666366732352e-10 3.8738079341591023e-10 1.129128252774601e-09 7.058551613821881e-09 -4.511596628164696e-09 -4.258502882567914e-10 -1.4472204139981134e-09 -6.4128642075845644e-09 -3.585059883295091e-10</row>
-        <row>1.4526058901442679e-09 -1.0807073506008448e-09 1.0892889545801786e-10 2.7875992068790215e-10 -0.00036922144725169085 2.4538674104623597e-05 7.58986893805382e-05 -1.2000216326894218e-09 -8.31230764598077e-10 -1.721920726720753e-09 -1.1123238152936875e-09 2.6805528868555176e-09 -4.822722058232732e-10 5.948653889868786e-05 -2.3016542279726263e-06 -5.682840770487796e-05 9.777199302147587e-06 2.4854668296937032e-05 5.9486536833287926e-05 -2.301654345224828e-06 1.7735598426234912e-05 -2.7156322948503676e-05 -7.119070382687294e-06</row>
-        <row>-7.64646007038877e-10 -1.7664537917356504e-10 -2.370094585626109e-09 2.534006321894422e-10 2.4538673973550703e-05 -0.00035552544589620677 9.701336465468479e-06 1.892886092728167e-09 -3.487697830045274e-08 -6.863917639111651e-09 -6.25508538339763e-11 3.894388511996574e-09 9.526666366732346e-10 -2.301654227972626e-06 0.0002570392552900009 0.00022278206013770372 -2.3016555146969384e-06 -0.00022369202093135273 -0.0002259936724394405 8.492554997690803e-06 -9.099509167150626e-07 5.820188791126373e-05 -9.099562926498167e-07</row>
-        <row>1.4798398964333243e-09 -3.0563674838139854e-11 -1.0411717571897247e-10 -2.9936605234826757e-09 7.589869464180531e-05 9.701331433476995e-06 -0.0004137334682342697 -1.1509819173206868e-08 1.1424466398481373e-08 -2.0478568546614368e-08 3.193206656697351e-10 -4.28382844348554e-08 3.8738079341591313e-10 -5.682840770487796e-05 0.00022278206013770377 0.005258287311539375 0.0004402649579699672 -0.0032559615437643898 -0.004331831350990714 -2.5764624438491023e-05 -0.0022105405139721704 0.0027206762186131068 -1.09023738847649e-05</row>
-        <row>3.1644611835736448e-09 -1.4810603047799967e-09 7.035288781273436e-11 3.0049215513194787e-10 -0.000369221447763732 2.4538673565897578e-05 7.589868906759768e-05 -7.932996091233756e-09 1.1175550388641845e-09 2.5092066329395434e-09 -7.157997042706051e-09 1.3584989182877026e-09 1.1291282527746019e-09 9.77719930214759e-06 -2.3016555146969172e-06 0.0004402649579699672 0.00025832389639530437 -0.00022369201012324534 -0.0003878974938796319 -2.3016541607833747e-06 -0.00023081108620290488 0.00022139035870993612 -7.119070108318172e-06</row>
-        <row>-2.9315699902434184e-09 2.5816543868628266e-10 -2.3930417419225563e-10 -3.568093156987443e-10 -3.0177703223570692e-12 2.5407550867313628e-12 2.2176854295647992e-12 5.6717354801350346e-09 -9.733647778092687e-09 -1.747590925605962e-08 4.219378962727041e-09 -5.274782339011701e-09 7.058551613821885e-09 2.4854668296937032e-05 -0.0002236920209313528 -0.0032559615437643893 -0.00022369201012324529 0.002609740205721717 0.0028085775177558512 2.4854668786632204e-05 0.0012924427400428872 -0.001739826778263136 2.4854668137772887e-05</row>
-        <row>1.2049425306974209e-10 -1.664262718087167e-09 4.846815804291458e-10 6.64288743986785e-10 -0.0003692214533427879 2.4538678739553397e-05 7.589869386030939e-05 7.92332180233707e-09 -1.632856070024509e-08 -2.50960093304234e-08 3.5105060672324877e-10 4.992300739997284e-08 -4.511596628164687e-09 5.948653683328791e-05 -0.0002259936724394405 -0.004331831350990714 -0.0003878974938796318 0.0028085775177558512 0.003911960135391367 2.255301396460842e-05 0.0018196990411640435 -0.002276503798974192 1.7735597036720832e-05</row>
-        <row>3.7813727706551673e-10 1.0530443557798655e-10 -1.1980731031658036e-09 6.477093898526539e-11 2.4538674023940907e-05 -0.0003555254433867202 9.701336374991967e-06 -6.975672185616519e-11 -4.715953455294609e-09 1.4604953161707492e-09 -2.209856340490984e-10 -2.461618531260389e-09 -4.2585028825679144e-10 -2.3016543452248286e-06 8.492554997690803e-06 -2.5764624438491016e-05 -2.3016541607833755e-06 2.4854668786632204e-05 2.2553013964608423e-05 5.820189465470812e-05 -9.099571970284783e-07 8.492555859773659e-06 -9.099563878395867e-07</row>
-        <row>-2.892654745902299e-10 2.2659784497735284e-10 1.0203534279088284e-10 -1.7082341046441709e-09 7.589868704142664e-05 9.701338507370532e-06 -0.00041373345994967704 8.575278884247317e-09 -1.9362506964921483e-09 -1.9213180896413793e-08 -3.3487751660642758e-09 2.6095708204106973e-09 -1.4472204139981155e-09 1.7735598426234915e-05 -9.099509167150466e-07 -0.0022105405139721704 -0.00023081108620290496 0.0012924427400428872 0.0018196990411640437 -9.099571970284775e-07 0.0013312497321201547 -0.001293352710792825 3.8806961639633904e-05</row>
-        <row>3.1708118469559467e-09 4.973949217151091e-10 -1.9438632053962187e-09 -3.3579979356731634e-10 2.453867770113242e-05 -0.0003555254476058368 9.701333334915836e-06 -9.57002329973336e-09 6.023645619393596e-09 2.9652667458832845e-08 -1.7719698404562773e-09 -4.780216662682016e-08 -6.412864207584566e-09 -2.7156322948503682e-05 5.820188791126381e-05 0.0027206762186131068 0.00022139035870993607 -0.0017398267782631365 -0.002276503798974192 8.492555859773657e-06 -0.001293352710792825 0.0017731740230074416 -2.5764624691342836e-05</row>
-        <row>5.028874329881242e-10 2.6244980267874645e-10 6.408221403099223e-11 -1.3800471169477403e-09 7.589868930201686e-05 9.701336371799444e-06 -0.00041373346066392146 1.3996593785331687e-10 1.08268151316518e-09 -4.898426371812987e-09 -1.6498581357045373e-10 -3.0234087839222472e-09 -3.5850598832950923e-10 -7.119070382687294e-06 -9.099562926498168e-07 -1.0902373884764896e-05 -7.119070108318172e-06 2.4854668137772887e-05 1.7735597036720832e-05 -9.099563878395867e-07 3.8806961639633904e-05 -2.576462469134284e-05 6.366163280603263e-05</row>
+        <row>0.05839423668983942 0.0008960929369538866 0.0016574340746768814 0.0018201726258610538 8.051604568262348e-05 -0.00020787441594565225 0.00012005371539081123 -0.018098005391185563 0.023029698163591517 0.01597731491563357 -0.019546783232258762 -0.0034327925440137985 -0.021931068702165414 -1.5301230410836205e-05 -6.972225652911282e-05 5.630762476881801e-05 3.911471881135058e-05 -7.351973978437212e-05 -2.8624489613721557e-05 8.46983162339267e-06 -4.342955373491655e-06 7.750791249359941e-05 -1.1402339967324613e-05</row>
+        <row>0.0008960929369538866 0.0012441619579373032 -0.00016948428662751718 -0.0001785016838175838 4.5955702714169504e-05 3.0099770925696366e-05 9.700062025985729e-06 -0.002619919566315318 0.005255619872960132 0.006429908607725232 0.0007724454221822 -0.006466423581784772 0.0004972984717134031 -1.6583876235267926e-06 -6.683724486978126e-06 5.4101417358447065e-06 3.238602394018056e-06 -6.708702110118447e-06 -3.1653326511413676e-06 1.016729536700655e-06 -3.977279644713943e-07 7.335195077101873e-06 -8.881348542169918e-07</row>
+        <row>0.0016574340746768814 -0.00016948428662751718 0.002184583572754277 3.6457589768315104e-05 2.722447069327692e-05 5.251724632514453e-05 -3.341447341799239e-06 -0.0006500361814752302 0.008330434828528946 -0.0030443724024968857 -0.0005279034159081319 0.004283322969452778 0.0008871107664849582 4.094741162444341e-07 1.1844826797305824e-06 -1.9176149423382472e-06 -7.889607410772623e-07 2.46711478004776e-06 1.1719373356770842e-06 -7.537322578988407e-07 3.5669460179951997e-07 -3.1754593679747274e-06 3.186025713291304e-07</row>
+        <row>0.0018201726258610538 -0.0001785016838175838 3.6457589768315104e-05 0.0030269644595018216 8.542249115429818e-06 -2.4450139793385497e-07 1.1785334009573565e-05 -8.325182213542218e-05 -0.0019216277096481614 0.007563015006522314 -0.0001790768290825407 0.004927990405733704 0.000493339879315913 -5.411347544135194e-07 -3.0710587201647923e-06 1.7479473986643896e-06 1.878065169278376e-06 -2.7581272032733045e-06 -8.240708886268975e-07 4.3124592449007144e-07 -7.658966283578349e-07 3.2766060850062456e-06 -1.3421540955930424e-06</row>
+        <row>8.051604568262348e-05 4.5955702714169504e-05 2.722447069327692e-05 8.542249115429818e-06 7.600280983436429 4.179178425386407 1.6181718928665931 4.5416994443704695e-06 0.00021685018964164558 1.2478608531389663e-05 0.00014296956593550008 -1.6272412795190506e-07 5.748258182265752e-05 -0.3252559233665475 -1.0481286940914538 0.9221144019971806 0.5107102036873772 -1.1917478930785044 -0.5530949741954345 0.168303907339176 -0.032514930409033985 1.2826328293500768 -0.14720350610531913</row>
+        <row>-0.00020787441594565225 3.0099770925696366e-05 5.251724632514453e-05 -2.4450139793385497e-07 4.179178425386407 10.846960832949517 -1.1938276726114392 0.0001228980377726067 0.0002658017169259168 2.4993273808119994e-06 0.0001032720474872036 -5.260746189079136e-06 -6.070526051079334e-05 0.16753152782298014 0.5203057608625964 -0.5832427583014961 -0.3650053572507133 0.7627709486683037 0.3184314378893499 -0.24770498592077386 0.046721713061662506 -0.9636765807819766 0.11365213437914831</row>
+        <row>0.00012005371539081123 9.700062025985729e-06 -3.341447341799239e-06 1.1785334009573565e-05 1.6181718928665931 -1.1938276726114392 21.139038526674437 -3.838107601866466e-05 1.4442162627121329e-05 0.00024211125914302744 3.663782530752942e-05 0.00034214303371613963 5.331846679114109e-05 -0.1520230337331956 -0.8500970042268495 0.5318991459652759 0.5336209231674334 -0.9352430135252685 -0.33694723001612054 0.11338322293027674 -0.28320989515604855 1.0042131120703703 -0.36319199988270673</row>
+        <row>-0.018098005391185563 -0.002619919566315318 -0.0006500361814752302 -8.325182213542217e-05 4.5416994443704695e-06 0.0001228980377726067 -3.838107601866466e-05 0.0931749166930773 -0.06960170044964978 -0.07288519340315594 -0.01100471735623775 0.0584206561043635 -0.01140835708347493 7.003606734301018e-06 3.0029028283469398e-05 -1.92104330550116e-05 -1.4187987099375122e-05 2.1586217689578904e-05 1.0290759907566937e-05 -4.773777395269377e-06 2.782115822744884e-06 -2.6102177985829893e-05 3.661689849570036e-06</row>
+        <row>0.023029698163591517 0.005255619872960132 0.008330434828528946 -0.0019216277096481614 0.00021685018964164558 0.0002658017169259168 1.4442162627121329e-05 -0.06960170044964978 0.7908729495043041 0.22877982677270772 -0.05958803800897458 -0.1727023977996728 -0.05686838210599666 -2.6956029596889934e-06 -2.5238643407084932e-05 1.1574793783305658e-05 2.659149455710049e-05 -9.430656417779837e-06 -6.709176179912228e-06 1.6696777834487397e-07 -4.5617838600938e-06 1.3794301962026737e-05 -1.2472188116269524e-06</row>
+        <row>0.01597731491563357 0.006429908607725232 -0.0030443724024968857 0.007563015006522314 1.2478608531389663e-05 2.4993273808119994e-06 0.00024211125914302744 -0.07288519340315594 0.22877982677270772 1.157547890715648 0.009475294228465353 -0.3928733445914885 -0.16849036390594266 -1.4487904219406615e-06 -5.435880095969815e-06 5.509000095412251e-06 3.5100635668519697e-06 2.526241172543367e-05 -1.3395611652263235e-05 1.4145140223217565e-06 -1.5088490553330636e-05 1.276525344542314e-05 -1.237100473427976e-06</row>
+        <row>-0.019546783232258762 0.0007724454221822 -0.0005279034159081319 -0.0001790768290825407 0.00014296956593550008 0.0001032720474872036 3.663782530752942e-05 -0.01100471735623775 -0.05958803800897458 0.009475294228465353 0.19440510290146115 -0.028980238405633445 -0.03518200707324727 -4.540217128151978e-06 -2.050744266838764e-05 1.2215022587156176e-05 8.511167323729008e-06 -1.7192991987202648e-05 -3.6971814868087317e-06 1.0456480625499899e-05 -2.3754256089185576e-06 1.9672887310387394e-05 -3.2323744381652227e-06</row>
+        <row>-0.0034327925440137985 -0.006466423581784772 0.004283322969452778 0.004927990405733704 -1.6272412795190506e-07 -5.260746189079136e-06 0.00034214303371613963 0.0584206561043635 -0.1727023977996728 -0.3928733445914885 -0.028980238405633445 1.1721483305254625 -0.0005210302735776137 2.3115071014517505e-07 -8.698604254949796e-07 -4.315867113430569e-06 -2.456502031117651e-07 -1.8920409263182895e-05 1.4396456824153921e-05 -1.837842003125577e-06 2.9439545017142424e-05 -1.0958578718357049e-05 -1.2484247302245411e-06</row>
+        <row>-0.021931068702165414 0.0004972984717134031 0.0008871107664849582 0.000493339879315913 5.748258182265752e-05 -6.070526051079334e-05 5.331846679114109e-05 -0.01140835708347493 -0.05686838210599666 -0.16849036390594266 -0.03518200707324727 -0.0005210302735776137 0.3064670297310431 -6.795622928365807e-06 -3.039105820032151e-05 2.8517338019892765e-05 1.874322625905386e-05 -3.4958646256341084e-05 -1.732901582374763e-05 2.963203587369472e-06 -3.907061176257082e-06 3.891136155931082e-05 -5.357657375423594e-06</row>
+        <row>-1.5301230410836205e-05 -1.6583876235267926e-06 4.094741162444341e-07 -5.411347544135194e-07 -0.3252559233665475 0.16753152782298014 -0.1520230337331956 7.003606734301018e-06 -2.6956029596889934e-06 -1.4487904219406615e-06 -4.540217128151978e-06 2.3115071014517505e-07 -6.795622928365807e-06 0.03752126380381013 0.09896280970722857 -0.09996815123915198 -0.0542757350191581 0.11898499046492948 0.059061937674754206 -0.015964376709234042 0.009358993335110682 -0.12760171584853872 0.013822161259148057</row>
+        <row>-6.972225652911282e-05 -6.683724486978126e-06 1.1844826797305824e-06 -3.0710587201647923e-06 -1.0481286940914538 0.5203057608625964 -0.8500970042268495 3.0029028283469398e-05 -2.5238643407084932e-05 -5.435880095969815e-06 -2.050744266838764e-05 -8.698604254949796e-07 -3.039105820032151e-05 0.09896280970722857 0.7717814862236434 -0.30947254719508505 -0.3749763032844004 0.3585363986660802 0.09514035328704258 -0.07360271077899952 0.11155376462049359 -0.6083229990189667 0.08027975846698392</row>
+        <row>5.630762476881801e-05 5.4101417358447065e-06 -1.9176149423382472e-06 1.7479473986643896e-06 0.9221144019971806 -0.5832427583014961 0.5318991459652759 -1.92104330550116e-05 1.1574793783305658e-05 5.509000095412251e-06 1.2215022587156176e-05 -4.315867113430569e-06 2.8517338019892765e-05 -0.09996815123915198 -0.30947254719508505 5.412866149281878 0.6501669912637649 -3.505453057067966 -4.384385620512008 0.029051799023529817 -2.2230265070261 3.3327610688602474 -0.12730838661782656</row>
+        <row>3.911471881135058e-05 3.238602394018056e-06 -7.889607410772623e-07 1.878065169278376e-06 0.5107102036873772 -0.3650053572507133 0.5336209231674334 -1.4187987099375122e-05 2.659149455710049e-05 3.5100635668519697e-06 8.511167323729008e-06 -2.456502031117651e-07 1.874322625905386e-05 -0.0542757350191581 -0.3749763032844004 0.6501669912637649 0.43045968971831394 -0.4851446320659977 -0.507395114217656 0.034284535791173625 -0.2662306976094911 0.5785582897835321 -0.050984524199158984</row>
+        <row>-7.351973978437212e-05 -6.708702110118447e-06 2.46711478004776e-06 -2.7581272032733045e-06 -1.1917478930785044 0.7627709486683037 -0.9352430135252685 2.1586217689578904e-05 -9.430656417779837e-06 2.526241172543367e-05 -1.7192991987202648e-05 -1.8920409263182895e-05 -3.4958646256341084e-05 0.11898499046492948 0.3585363986660802 -3.505453057067966 -0.4851446320659977 3.071825023136091 2.8551603791264455 -0.04606475533359725 1.1638856333729655 -2.3554683349528807 0.12823791360687514</row>
+        <row>-2.8624489613721557e-05 -3.1653326511413676e-06 1.1719373356770842e-06 -8.240708886268975e-07 -0.5530949741954345 0.3184314378893499 -0.33694723001612054 1.0290759907566937e-05 -6.709176179912228e-06 -1.3395611652263235e-05 -3.6971814868087317e-06 1.4396456824153921e-05 -1.732901582374763e-05 0.059061937674754206 0.09514035328704258 -4.384385620512008 -0.507395114217656 2.8551603791264455 3.8905450265613704 -0.004185130496386806 1.849476794636328 -2.673309338100432 0.07128763685092893</row>
+        <row>8.46983162339267e-06 1.016729536700655e-06 -7.537322578988407e-07 4.3124592449007144e-07 0.168303907339176 -0.24770498592077386 0.11338322293027674 -4.773777395269377e-06 1.6696777834487397e-07 1.4145140223217565e-06 1.0456480625499899e-05 -1.837842003125577e-06 2.963203587369472e-06 -0.015964376709234042 -0.07360271077899952 0.029051799023529817 0.034284535791173625 -0.04606475533359725 -0.004185130496386806 0.05105328182125116 -0.004460824157782881 0.06671596396983469 -0.010786584168960119</row>
+        <row>-4.342955373491655e-06 -3.977279644713943e-07 3.5669460179951997e-07 -7.658966283578349e-07 -0.032514930409033985 0.046721713061662506 -0.28320989515604855 2.782115822744884e-06 -4.5617838600938e-06 -1.5088490553330636e-05 -2.3754256089185576e-06 2.9439545017142424e-05 -3.907061176257082e-06 0.009358993335110682 0.11155376462049359 -2.2230265070261 -0.2662306976094911 1.1638856333729655 1.849476794636328 -0.004460824157782881 1.4113087955338466 -1.4240264619945264 0.029655539307929035</row>
+        <row>7.750791249359941e-05 7.335195077101873e-06 -3.1754593679747274e-06 3.2766060850062456e-06 1.2826328293500768 -0.9636765807819766 1.0042131120703703 -2.6102177985829893e-05 1.3794301962026737e-05 1.276525344542314e-05 1.9672887310387394e-05 -1.0958578718357049e-05 3.891136155931082e-05 -0.12760171584853872 -0.6083229990189667 3.3327610688602474 0.5785582897835321 -2.3554683349528807 -2.673309338100432 0.06671596396983469 -1.4240264619945264 2.6652299118261653 -0.13496828319237303</row>
+        <row>-1.1402339967324613e-05 -8.881348542169918e-07 3.186025713291304e-07 -1.3421540955930424e-06 -0.14720350610531913 0.11365213437914831 -0.36319199988270673 3.661689849570036e-06 -1.2472188116269524e-06 -1.237100473427976e-06 -3.2323744381652227e-06 -1.2484247302245411e-06 -5.357657375423594e-06 0.013822161259148057 0.08027975846698392 -0.12730838661782656 -0.050984524199158984 0.12823791360687514 0.07128763685092893 -0.010786584168960119 0.029655539307929035 -0.13496828319237303 0.07728629306871923</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="35.19999599259761" rms-held-out="37.2786273546678" identifiable="true"/>
@@ -925,32 +925,32 @@
         <position-residual position="D020" samples="300" mean="3.849359382991679" rms="5.329494769074661" flagged="false"/>
         <position-residual position="D021" samples="150" mean="-6.827272838563658" rms="7.6940764029028355" flagged="false"/>
         <position-residual position="D022" samples="150" mean="6.809397342149168" rms="7.682453722495397" flagged="false"/>
-        <position-residual position="D023" samples="90" mean="-9.346043213503435" rms="9.801497792056237" flagged="true"/>
-        <position-residual position="D024" samples="90" mean="8.940096074482426" rms="9.538076158092279" flagged="true"/>
+        <position-residual position="D023" samples="90" mean="-9.346043213503435" rms="9.801497792056237" flagged="false"/>
+        <position-residual position="D024" samples="90" mean="8.940096074482426" rms="9.538076158092279" flagged="false"/>
         <position-residual position="D025" samples="900" mean="-0.7463003775628749" rms="3.526839946538641" flagged="false"/>
         <position-residual position="D026" samples="900" mean="0.4174479909706861" rms="3.7253288004330805" flagged="false"/>
         <position-residual position="D027" samples="300" mean="-2.245788058382459" rms="4.293740255287243" flagged="false"/>
         <position-residual position="D028" samples="300" mean="2.356185379147064" rms="4.091616865192749" flagged="false"/>
         <position-residual position="D029" samples="150" mean="-4.296124008717015" rms="5.482984885454537" flagged="false"/>
         <position-residual position="D030" samples="150" mean="5.031072425772436" rms="6.091083251802217" flagged="false"/>
-        <position-residual position="D031" samples="90" mean="-10.220123942475766" rms="10.859020742764534" flagged="true"/>
-        <position-residual position="D032" samples="90" mean="9.93351446185261" rms="10.762656362128006" flagged="true"/>
+        <position-residual position="D031" samples="90" mean="-10.220123942475766" rms="10.859020742764534" flagged="false"/>
+        <position-residual position="D032" samples="90" mean="9.93351446185261" rms="10.762656362128006" flagged="false"/>
         <position-residual position="D033" samples="900" mean="-0.43243133222693864" rms="3.5283043627796316" flagged="false"/>
         <position-residual position="D034" samples="900" mean="0.5162660739433971" rms="3.6199100196042937" flagged="false"/>
         <position-residual position="D035" samples="300" mean="-1.975986636392534" rms="3.994000389657963" flagged="false"/>
         <position-residual position="D036" samples="300" mean="1.6436585336304503" rms="3.916845659121628" flagged="false"/>
         <position-residual position="D037" samples="150" mean="-4.60570023281376" rms="6.07803472169733" flagged="false"/>
         <position-residual position="D038" samples="150" mean="4.615905863270029" rms="5.892865757875399" flagged="false"/>
-        <position-residual position="D039" samples="90" mean="-10.48937077402384" rms="11.180261015437305" flagged="true"/>
-        <position-residual position="D040" samples="90" mean="9.874718093096263" rms="10.517387474092455" flagged="true"/>
+        <position-residual position="D039" samples="90" mean="-10.48937077402384" rms="11.180261015437305" flagged="false"/>
+        <position-residual position="D040" samples="90" mean="9.874718093096263" rms="10.517387474092455" flagged="false"/>
         <position-residual position="D041" samples="900" mean="-1.0961857429858135" rms="3.5839908883834624" flagged="false"/>
         <position-residual position="D042" samples="900" mean="1.6273372993942363" rms="3.816671042908189" flagged="false"/>
         <position-residual position="D043" samples="300" mean="-3.9731973488098085" rms="5.057082188412102" flagged="false"/>
         <position-residual position="D044" samples="300" mean="4.273818826818385" rms="5.423972685663107" flagged="false"/>
-        <position-residual position="D045" samples="150" mean="-7.284150399238129" rms="8.021838179465792" flagged="true"/>
-        <position-residual position="D046" samples="150" mean="7.7542328626471" rms="8.442632801849252" flagged="true"/>
-        <position-residual position="D047" samples="90" mean="-9.000581335531251" rms="9.819005519821816" flagged="true"/>
-        <position-residual position="D048" samples="90" mean="8.835312060630315" rms="9.52385269854505" flagged="true"/>
+        <position-residual position="D045" samples="150" mean="-7.284150399238129" rms="8.021838179465792" flagged="false"/>
+        <position-residual position="D046" samples="150" mean="7.7542328626471" rms="8.442632801849252" flagged="false"/>
+        <position-residual position="D047" samples="90" mean="-9.000581335531251" rms="9.819005519821816" flagged="false"/>
+        <position-residual position="D048" samples="90" mean="8.835312060630315" rms="9.52385269854505" flagged="false"/>
         <position-residual position="D049" samples="900" mean="0.3471347742015496" rms="3.513516776405722" flagged="false"/>
         <position-residual position="D050" samples="900" mean="-0.5313966066751163" rms="3.5625772616739737" flagged="false"/>
         <position-residual position="D051" samples="300" mean="1.164182293403428" rms="3.4971981030377637" flagged="false"/>
@@ -1008,29 +1008,20 @@
         <position-residual position="D103" samples="90" mean="0.740245709894225" rms="3.3222289617392544" flagged="false"/>
         <position-residual position="D104" samples="90" mean="-0.29917208570986986" rms="3.4735619160388573" flagged="false"/>
       </residuals>
-      <flagged-positions>
-        <item>D023</item>
-        <item>D024</item>
-        <item>D031</item>
-        <item>D032</item>
-        <item>D039</item>
-        <item>D040</item>
-        <item>D045</item>
-        <item>D046</item>
-        <item>D047</item>
-        <item>D048</item>
-      </flagged-positions>
+      <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="5.310509749389286e-07" sigma="5.347066017535654e-08" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="2.0000546427015878e-06" sigma="2.397550157871682e-13" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="3.1416753969064146" sigma="1.6266951850555454e-07" unit="rad" nominal="3.141592653589793" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.9554265263162465" sigma="1.2859695233919824e-07" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="1.0645474603037853e-08" sigma="8.330084545113287e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="-7.3267337813232275e-09" sigma="8.408818590750524e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="-4.9995787381251165e-09" sigma="8.825265947415086e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="5.310509749389286e-07" sigma="4.833111934363176e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="2.0000546427015878e-06" sigma="1.4808881050633185e-11" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="0.00011008664803848305" sigma="4.355488238561666e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="6.756488561239573e-05" sigma="9.195692118663033e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="1.0644403796224783e-08" sigma="8.273842438149253e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="-7.3283097960907815e-09" sigma="9.39259624052209e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="-4.999548813688589e-09" sigma="1.007795501721123e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="3.1416753969064146" sigma="1.1261450376656609e-05" unit="rad" nominal="3.141592653589793" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.9554265263162465" sigma="4.355576441193939e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="4.71238898038469" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="3.9562258180812724" noise-sigma="3.5538395734504102" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417">
+    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="4.71238898038469" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="3.9562258180812724" noise-sigma="3.5186187663218207" condition-number="13.98211748111905" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="2.1156519648518632e-107" adequacy-chi2="12.870013484459687" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1058,29 +1049,29 @@
       </features>
       <coefficients>0.14553323302114318 0.004358165439586305 0.007612197706062279 0.0024808560563793205 288729.02809922583 32.537416885067046 -408247.40660669433 -3.3416984485949683 0.0017713919081094008 9.50187826677051 -0.019796903783892917 0.002181121742490523 -6.69031569640057 2.2069196464215364 -0.0005015407808351621 -9.78302493419364 0.21540444829786048 0.27285600372496494 13.28459934361739 0.013396533738004878 -0.3906273906629349 -0.20932577951176023 -6.108159413945348</coefficients>
       <covariance>
-        <row>0.0007024298838137281 3.458554142956394e-05 1.04605147236301e-05 1.649996014587459e-05 -7.469411472909912e-09 -1.6176207613218422e-09 -1.5713484880539493e-09 -7.518002357090746e-05 2.8017194329627913e-05 5.73465942962636e-05 -7.322719981276603e-05 -2.3568329599202694e-06 -7.989545153841784e-05 1.426697797925985e-09 -7.493899666835958e-10 1.4561354876307743e-09 3.108999985639395e-09 -2.879118216046634e-09 1.1935089248363628e-10 3.713715172731402e-10 -2.8368571369351927e-10 3.1139584516281956e-09 4.938022052246237e-10</row>
-        <row>3.458554142956394e-05 1.8106451724668236e-05 -2.6216085718776137e-07 -1.2294455047348512e-06 1.5300932243525318e-08 -1.1567773844657162e-09 -3.0083349396553215e-09 2.4193498439498504e-06 6.914973639819203e-06 1.5708650526261276e-05 2.180448640203408e-06 -1.4292071564345043e-05 -1.8466659494663582e-06 -1.05326333215858e-09 -1.737989149361985e-10 -3.174247371388175e-11 -1.4463163289757184e-09 2.535205954056818e-10 -1.6259729648286659e-09 1.0287621352843972e-10 2.208599658569305e-10 4.875824556078853e-10 2.5603898900221367e-10</row>
-        <row>1.04605147236301e-05 -2.6216085718776137e-07 1.68842830322378e-05 -2.1367733245771935e-07 -1.1947151591195745e-09 1.6261144230753998e-08 -7.173431551200666e-10 -7.903874591282238e-07 2.8754550664548956e-05 -7.055150154705889e-06 1.569524173720731e-07 1.4456837011776944e-05 1.1725003258909766e-06 1.064399894056567e-10 -2.3196757748562628e-09 -1.0235285302979218e-10 6.85422567425703e-11 -2.34911711519673e-10 4.753844523440069e-10 -1.1689445189871016e-09 1.0004954542259313e-10 -1.9012276873955097e-09 6.276617482561907e-11</row>
-        <row>1.649996014587459e-05 -1.2294455047348512e-06 -2.136773324577194e-07 1.855254524079575e-05 -3.1791302088824292e-09 -7.245369152546073e-10 1.8528121374369787e-08 -2.389060858121016e-06 -4.628014167988934e-06 3.0022657888383953e-05 -6.361573910803771e-07 1.601886531852546e-05 2.0788719915855157e-09 2.7208709120229565e-10 2.486534239117161e-10 -2.9305480294025213e-09 2.933506112279147e-10 -3.501925267267401e-10 6.505356691879421e-10 6.344111521956113e-11 -1.668567885743774e-09 -3.29813307697128e-10 -1.346394548810641e-09</row>
-        <row>-7.469411472909912e-09 1.530093224352532e-08 -1.1947151591195745e-09 -3.1791302088824292e-09 0.0038539836239826876 -0.000256138013443229 -0.0007922408300279064 1.3071402904234186e-08 1.0219208473574404e-08 2.148137760459837e-08 1.2102548868620807e-08 -3.117297274790015e-08 4.626563590266689e-09 -0.0003614544535665288 2.4022475015932328e-05 7.430207913927149e-05 -0.0003614544540690184 -2.947647942900124e-12 -0.00036145445952137076 2.402247506588933e-05 7.430207171303087e-05 2.402247866054077e-05 7.430207392191984e-05</row>
-        <row>-1.6176207613218422e-09 -1.1567773844657169e-09 1.6261144230754e-08 -7.245369152546071e-10 -0.00025613801344322916 0.003711022876157296 -0.00010126386662065795 5.527845027766657e-10 5.565921320421901e-08 -1.6826206780770054e-08 2.343176098044537e-09 2.8928802857150104e-08 4.70894577266475e-09 2.4022475144772236e-05 -0.00034804656320133265 9.497252883122277e-06 2.4022474617790176e-05 2.4830070824391304e-12 2.402247967738293e-05 -0.00034804656074405315 9.497259799421241e-06 -0.00034804656487146413 9.497257711408682e-06</row>
-        <row>-1.5713484880539493e-09 -3.0083349396553235e-09 -7.173431551200665e-10 1.8528121374369793e-08 -0.0007922408300279068 -0.00010126386662065798 0.004318606068068771 -1.9929311830545215e-09 -1.2338214465777793e-08 5.784585211145684e-08 1.5821567403062047e-09 3.513997442614803e-08 3.744724644381691e-09 7.430207399869077e-05 9.497257803854037e-06 -0.0004050301134829032 7.430207369290877e-05 2.16657044652593e-12 7.430207837885332e-05 9.49725771453951e-06 -0.00040503010538046154 9.497254741338772e-06 -0.0004050301060769753</row>
-        <row>-7.518002357090746e-05 2.4193498439498504e-06 -7.90387459128224e-07 -2.3890608581210146e-06 1.307140290423418e-08 5.527845027766668e-10 -1.992931183054522e-09 0.00021541221294142635 -4.7931127253957926e-05 -0.00013414301816384552 -3.956550823148226e-05 8.512427076046561e-05 -8.161869875910107e-06 -1.1752195285834385e-09 1.8446853835522281e-09 -1.122149508439703e-08 -7.741082362830419e-09 5.5318181586512085e-09 7.71815362258744e-09 -6.839009949920861e-11 8.360256693266885e-09 -9.331032749288698e-09 1.3690443824609327e-10</row>
-        <row>2.8017194329627913e-05 6.9149736398192025e-06 2.8754550664548956e-05 -4.6280141679889345e-06 1.0219208473574396e-08 5.5659213204218996e-08 -1.2338214465777786e-08 -4.7931127253957926e-05 0.0007368259915302564 0.00020325509760102858 -3.8626437818112835e-06 -0.0001551670073137328 -3.36598245492197e-05 -8.136324066059126e-10 -3.4032166371585555e-08 1.1141094555219198e-08 1.0846548622012832e-09 -9.489856937621968e-09 -1.591842977228395e-08 -4.6176296302575684e-09 -1.881875322956075e-09 5.8448938802042135e-09 1.0602621245509212e-09</row>
-        <row>5.73465942962636e-05 1.5708650526261276e-05 -7.055150154705891e-06 3.0022657888383946e-05 2.1481377604598363e-08 -1.682620678077006e-08 5.784585211145684e-08 -0.00013414301816384554 0.00020325509760102864 0.0011958957517725244 2.2200261347132128e-05 -0.00025097294540459307 -0.00011873400605951019 -1.6855640548889056e-09 -6.68130115293763e-09 -2.0001934358988314e-08 2.4368057498385044e-09 -1.703704371004314e-08 -2.4471230421867444e-08 1.4302615579451732e-09 -1.875412747619781e-08 2.8912144924285324e-08 -4.79632851705125e-09</row>
-        <row>-7.322719981276603e-05 2.180448640203408e-06 1.5695241737207345e-07 -6.361573910803771e-07 1.2102548868620804e-08 2.343176098044538e-09 1.5821567403062063e-09 -3.956550823148226e-05 -3.862643781811286e-06 2.220026134713212e-05 0.00019833190421010327 -5.250834969706007e-05 -1.90829757195264e-05 -1.0893503811090232e-09 -6.24386228233097e-11 3.0742597019362755e-10 -6.985218387877479e-09 4.115756443127332e-09 3.3735187021411905e-10 -2.1645538139443119e-10 -3.2649533962118236e-09 -1.7305379454040899e-09 -1.6167819416221917e-10</row>
-        <row>-2.3568329599202694e-06 -1.4292071564345043e-05 1.4456837011776944e-05 1.6018865318525457e-05 -3.1172972747900163e-08 2.89288028571501e-08 3.513997442614802e-08 8.512427076046562e-05 -0.0001551670073137328 -0.00025097294540459307 -5.250834969706007e-05 0.0010379514776990733 -1.5180917388300476e-05 2.6243554576126197e-09 3.781623679851663e-09 -4.177982258791484e-08 1.3371735121471406e-09 -5.146017616479438e-09 4.868321467314183e-08 -2.4102233793709115e-09 2.529652468530826e-09 -4.661629599364569e-08 -2.9601917184049457e-09</row>
-        <row>-7.989545153841784e-05 -1.8466659494663582e-06 1.1725003258909764e-06 2.0788719915860186e-09 4.626563590266691e-09 4.70894577266475e-09 3.7447246443816905e-09 -8.16186987591011e-06 -3.36598245492197e-05 -0.00011873400605951017 -1.9082975719526403e-05 -1.5180917388300476e-05 0.00021919366704762977 -4.725389175149542e-10 9.262738127127338e-10 3.7311668453293295e-10 1.0963339696623653e-09 6.882936050701419e-09 -4.399282212241931e-09 -4.1705349514643804e-10 -1.4120918860615104e-09 -6.256218911297692e-09 -3.511415809212361e-10</row>
-        <row>1.426697797925985e-09 -1.0532633321585798e-09 1.0643998940565671e-10 2.720870912022955e-10 -0.0003614544535665288 2.402247514477223e-05 7.430207399869075e-05 -1.175219528583438e-09 -8.136324066059132e-10 -1.6855640548889048e-09 -1.0893503811090232e-09 2.6243554576126197e-09 -4.725389175149542e-10 5.812643699961584e-05 -2.252865602611639e-06 -5.542549692782104e-05 9.66910387351234e-06 2.4228665097238103e-05 5.812643498336593e-05 -2.2528657171362996e-06 1.7260499575089617e-05 -2.6481531113704346e-05 -6.9681660220839234e-06</row>
-        <row>-7.493899666835958e-10 -1.7379891493619848e-10 -2.319675774856263e-09 2.4865342391171644e-10 2.402247501593232e-05 -0.0003480465632013326 9.497257803854025e-06 1.8446853835522284e-09 -3.4032166371585555e-08 -6.681301152937638e-09 -6.243862282330985e-11 3.781623679851664e-09 9.262738127127332e-10 -2.2528656026116387e-06 0.0002506983583175413 0.00021716731982278 -2.2528668589930613e-06 -0.00021805799198534685 -0.00022031085493255033 8.41169043216212e-06 -8.906625172702829e-07 5.6869017033261846e-05 -8.906677671292209e-07</row>
-        <row>1.4561354876307743e-09 -3.174247371388742e-11 -1.023528530297922e-10 -2.9305480294025114e-09 7.430207913927148e-05 9.497252883122812e-06 -0.00040503011348290267 -1.1221495084397028e-08 1.1141094555219203e-08 -2.0001934358988523e-08 3.074259701936253e-10 -4.1779822587914786e-08 3.7311668453293574e-10 -5.542549692782104e-05 0.00021716731982278007 0.005126004040400022 0.0004291478047498337 -0.0031739551246208163 -0.004222755889876622 -2.5119332715469485e-05 -0.002154709823414745 0.002652148156806509 -1.0472966441734038e-05</row>
-        <row>3.108999985639395e-09 -1.4463163289757194e-09 6.854225674257007e-11 2.9335061122791566e-10 -0.00036145445406901826 2.4022474617790166e-05 7.430207369290885e-05 -7.74108236283042e-09 1.0846548622012828e-09 2.436805749838494e-09 -6.985218387877484e-09 1.337173512147142e-09 1.0963339696623662e-09 9.669103873512343e-06 -2.25286685899304e-06 0.0004291478047498337 0.00025195576863507903 -0.00021805798142708084 -0.00037798953809423916 -2.2528655368920506e-06 -0.00022502615301354728 0.00021580511857327003 -6.968165754066609e-06</row>
-        <row>-2.879118216046634e-09 2.535205954056828e-10 -2.3491171151966906e-10 -3.5019252672675016e-10 -2.947648201127464e-12 2.483007240955406e-12 2.1665697139765315e-12 5.531818158651202e-09 -9.489856937621971e-09 -1.7037043710043115e-08 4.1157564431273405e-09 -5.146017616479434e-09 6.882936050701423e-09 2.4228665097238103e-05 -0.0002180579919853469 -0.003173955124620816 -0.0002180579814270808 0.0025440098689006123 0.002737839156136411 2.4228665574648075e-05 0.0012598905739011693 -0.001696006554312244 2.4228664940997696e-05</row>
-        <row>1.1935089248363628e-10 -1.6259729648286659e-09 4.753844523440102e-10 6.50535669187932e-10 -0.0003614544595213713 2.4022479677382905e-05 7.430207837885203e-05 7.718153622587437e-09 -1.5918429772283952e-08 -2.4471230421867246e-08 3.373518702141275e-10 4.8683214673141836e-08 -4.399282212241922e-09 5.8126434983365915e-05 -0.00022031085493255033 -0.004222755889876622 -0.00037798953809423905 0.002737839156136411 0.0038135695372246156 2.1975799391435837e-05 0.001773838710506608 -0.0022191757176368843 1.726049821691787e-05</row>
-        <row>3.713715172731402e-10 1.0287621352843972e-10 -1.1689445189871018e-09 6.344111521956104e-11 2.402247506588933e-05 -0.00034804656074405315 9.497257714539498e-06 -6.839009949920873e-11 -4.6176296302575684e-09 1.4302615579451737e-09 -2.1645538139443103e-10 -2.410223379370912e-09 -4.170534951464381e-10 -2.2528657171362996e-06 8.411690432162119e-06 -2.511933271546948e-05 -2.252865536892051e-06 2.4228665574648075e-05 2.197579939143584e-05 5.6869023616979595e-05 -8.906686507599051e-07 8.411691274424938e-06 -8.906678600673091e-07</row>
-        <row>-2.8368571369351927e-10 2.2085996585693197e-10 1.0004954542259339e-10 -1.6685678857437786e-09 7.430207171303069e-05 9.497259799421087e-06 -0.00040503010538046197 8.360256693266881e-09 -1.8818753229560974e-09 -1.8754127476197798e-08 -3.264953396211818e-09 2.5296524685308126e-09 -1.4120918860615122e-09 1.726049957508962e-05 -8.906625172702673e-07 -0.002154709823414745 -0.00022502615301354736 0.0012598905739011693 0.0017738387105066082 -8.906686507599044e-07 0.0012978749663345374 -0.0012607812557879302 3.798436270593425e-05</row>
-        <row>3.1139584516281956e-09 4.875824556078847e-10 -1.9012276873955113e-09 -3.2981330769712135e-10 2.4022478660541113e-05 -0.00034804656487146413 9.497254741339197e-06 -9.331032749288705e-09 5.844893880204227e-09 2.8912144924285294e-08 -1.7305379454040917e-09 -4.661629599364565e-08 -6.256218911297693e-09 -2.6481531113704353e-05 5.686901703326193e-05 0.002652148156806509 0.00021580511857327003 -0.0016960065543122444 -0.0022191757176368843 8.411691274424938e-06 -0.0012607812557879302 0.0017286469307871363 -2.5119332962764146e-05</row>
-        <row>4.938022052246237e-10 2.5603898900221367e-10 6.276617482561906e-11 -1.3463945488106414e-09 7.430207392191985e-05 9.497257711408682e-06 -0.0004050301060769753 1.3690443824609332e-10 1.060262124550921e-09 -4.796328517051249e-09 -1.616781941622191e-10 -2.9601917184049457e-09 -3.511415809212361e-10 -6.9681660220839234e-06 -8.90667767129221e-07 -1.0472966441734035e-05 -6.968165754066609e-06 2.4228664940997696e-05 1.726049821691787e-05 -8.906678600673091e-07 3.798436270593425e-05 -2.511933296276415e-05 6.221303060533579e-05</row>
+        <row>0.07445026420367917 0.004192960127600386 0.0015160556021339567 0.0007409143887236753 0.00020116046287690248 1.3775759207082927e-05 0.0002314328383125456 -0.01865038565663687 0.009215884673046083 0.004515771365773145 -0.01876204979639474 -0.0051522054788114315 -0.021256832452811923 1.3354929490874057e-06 -1.9552274562780237e-06 2.4353374641528756e-05 -1.2675872073270109e-05 -1.6784876847957318e-05 7.141694122273822e-07 -1.3298896709659619e-06 1.9135949221888126e-05 1.655781878930977e-05 -1.3490163644294377e-05</row>
+        <row>0.004192960127600386 0.00278594087266909 -7.694529005775999e-05 -9.97413639374423e-05 6.558664300856847e-05 7.05799080587349e-07 -5.1258529648355925e-05 0.0015522991066142322 0.0012460340415885514 0.004183241190369637 0.0023781786105415556 -0.005638504093481426 -0.0007540132130184995 -9.4869101510402e-07 -3.055926207034278e-07 2.2102909135554963e-06 -1.2263060639491306e-06 -1.2041374453131316e-06 -8.614446778044263e-07 -5.7412780449215905e-08 1.1085873719834994e-06 1.3408495352004838e-06 -4.831980033494355e-07</row>
+        <row>0.0015160556021339567 -7.694529005775999e-05 0.0027684833159176856 4.846044394245046e-05 5.688515593548244e-06 5.8889766845786035e-06 1.8572096821226946e-06 -0.0002729730341632178 0.009627011457025362 -0.002999712942732938 0.00024959981702277987 0.005591990011877222 0.00015511881081348885 2.335277264813678e-08 -9.67594655345125e-07 -3.392479302893422e-07 -3.551541340872512e-07 5.414656042215213e-07 8.464558356869758e-07 -7.415622621185719e-07 6.662966528401993e-07 -6.369914532870407e-07 -5.528965780468868e-08</row>
+        <row>0.0007409143887236753 -9.97413639374423e-05 4.846044394245046e-05 0.0023849482393156203 -4.2495540793228984e-05 -8.832674976330557e-07 4.800017953315121e-05 -0.000559179946450538 0.00030476300292351044 0.009805296943521833 0.00017166464297306292 0.0042107540972011375 0.00017353934295794558 3.0426120915348067e-07 2.130684629934282e-07 -3.0476853409776258e-06 6.435968687524762e-07 1.065389037227487e-06 1.59994656505759e-06 1.2147589724966115e-07 -1.6034727314759614e-06 -8.291558708087943e-07 -3.2743957310067676e-07</row>
+        <row>0.00020116046287690248 6.558664300856847e-05 5.688515593548244e-06 -4.2495540793228984e-05 23.146117612298493 0.6159640075618694 0.6717522886259443 -0.0005272290568627027 1.910207630474153e-05 0.0005268869430912458 0.00022079282713400212 -2.5261042965458686e-05 4.780328926100458e-05 -0.16248956532175465 -0.058138405661248976 1.918857541691062 -1.1153683352515622 -1.1777222659366136 -0.3755488269268252 -0.05630345665432657 1.5018538046387604 1.1223154571675353 -0.6225919931245679</row>
+        <row>1.3775759207082927e-05 7.05799080587349e-07 5.8889766845786035e-06 -8.832674976330557e-07 0.6159640075618694 19.424742831817145 0.3177580003758864 -2.1949580795850046e-05 -0.00038227574704975973 8.34316291709884e-06 1.0685934750046218e-05 0.0005703675884771622 1.2083213672834615e-05 0.01836145441035154 -0.173710376991042 0.09472878763082526 -0.026493849113293343 -0.07613303229745294 0.0012576321304601258 -0.19686216821428132 0.06811109975155137 -0.1340403118161335 -0.029489665393982685</row>
+        <row>0.0002314328383125456 -5.1258529648355925e-05 1.8572096821226946e-06 4.800017953315121e-05 0.6717522886259443 0.3177580003758864 12.860758081661004 -6.797619335767277e-05 3.0304009185031265e-06 -0.00021609025641493095 9.878115369932172e-05 5.121627302837534e-06 0.0003753354670579298 0.02911436875947719 -0.029949542622743082 0.5417531332597573 -0.3546633230021245 -0.4473530959085048 -0.05275015727803187 -0.029225038925559648 0.40189709853942257 0.41847957416271087 -0.4402378837919897</row>
+        <row>-0.01865038565663687 0.0015522991066142322 -0.0002729730341632178 -0.000559179946450538 -0.0005272290568627027 -2.1949580795850046e-05 -6.797619335767277e-05 0.25755740725481696 -0.05167730284734082 -0.14453155692224204 -0.07836946220740645 0.11936764535984187 -0.013892226774363534 -1.5149343943907895e-05 5.8073799545536525e-06 -3.139640269107544e-05 2.4092899274682737e-05 2.3118978765583682e-05 -1.5606196622773528e-06 2.069793457519929e-06 -3.8843520152571386e-05 -2.6144605328412296e-05 1.6615408194469063e-05</row>
+        <row>0.009215884673046083 0.0012460340415885514 0.009627011457025362 0.00030476300292351044 1.910207630474153e-05 -0.00038227574704975973 3.0304009185031265e-06 -0.05167730284734082 0.7080925799683504 0.2690509899286708 -0.011269622134556713 -0.10722983429511761 -0.041514803546492916 2.9201586856691187e-06 -5.521271599937923e-05 -1.8272654150757383e-05 6.443949424893174e-07 5.979235666926225e-05 1.902147787415539e-05 -3.0241129755695036e-06 -1.4395522638668765e-06 -1.2064808053292428e-05 -2.8997144753829813e-06</row>
+        <row>0.004515771365773145 0.004183241190369637 -0.002999712942732938 0.009805296943521833 0.0005268869430912458 8.34316291709884e-06 -0.00021609025641493095 -0.14453155692224204 0.2690509899286708 1.4859840958360455 0.046557332848944026 -0.41582676271461033 -0.09239442429893867 9.704394920483157e-06 -1.919374398107224e-05 -4.4720857403578514e-05 -1.4440481736559014e-05 1.3123814150528908e-06 6.81654349037356e-05 -6.793334871119805e-07 7.642375780304847e-06 2.1543865682487473e-05 -2.194343447967317e-05</row>
+        <row>-0.01876204979639474 0.0023781786105415556 0.00024959981702277987 0.00017166464297306292 0.00022079282713400212 1.0685934750046218e-05 9.878115369932172e-05 -0.07836946220740645 -0.011269622134556713 0.046557332848944026 0.2739661014132839 -0.0693102103693738 -0.03262841785255851 2.426777438005812e-06 -4.0814041090602033e-07 1.7793193789562634e-05 -2.8581972659718077e-05 -8.958090979610521e-06 2.6931286732401832e-06 -1.0316607487080015e-06 3.2137799692756426e-05 8.399611488338743e-06 -9.953534159499499e-06</row>
+        <row>-0.0051522054788114315 -0.005638504093481426 0.005591990011877222 0.0042107540972011375 -2.5261042965458686e-05 0.0005703675884771622 5.121627302837534e-06 0.11936764535984187 -0.10722983429511761 -0.41582676271461033 -0.0693102103693738 1.2459497169987381 0.0008100493957198151 -4.458105324343222e-06 1.1143151799143798e-05 6.21544763891713e-07 3.2765072423775706e-06 -7.171238118734286e-05 6.902126568743936e-06 3.6041527097350485e-07 1.6435964229973454e-07 4.928855876075042e-05 -1.398461958310171e-06</row>
+        <row>-0.021256832452811923 -0.0007540132130184995 0.00015511881081348885 0.00017353934295794558 4.780328926100458e-05 1.2083213672834615e-05 0.0003753354670579298 -0.013892226774363534 -0.041514803546492916 -0.09239442429893867 -0.03262841785255851 0.0008100493957198151 0.21980205045163345 8.821900546367481e-07 1.772548054561878e-06 3.610629679629586e-05 -1.1664116209529615e-05 -1.8594679652313265e-05 -2.6775925502712944e-05 -1.172611148283687e-06 1.9924207369375368e-05 1.3910967101451543e-05 7.518906705972063e-06</row>
+        <row>1.3354929490874057e-06 -9.4869101510402e-07 2.335277264813678e-08 3.0426120915348067e-07 -0.16248956532175465 0.01836145441035154 0.02911436875947719 -1.5149343943907895e-05 2.9201586856691187e-06 9.704394920483157e-06 2.426777438005812e-06 -4.458105324343222e-06 8.821900546367481e-07 0.0521759233847085 -0.0017640298165110598 -0.06749731892142985 -0.016145818230768206 0.0328626510263161 0.05315092283306705 -0.0019121106586203781 0.03282761905275448 -0.034858962649486555 -0.0031214552267826105</row>
+        <row>-1.9552274562780237e-06 -3.055926207034278e-07 -9.67594655345125e-07 2.130684629934282e-07 -0.058138405661248976 -0.173710376991042 -0.029949542622743082 5.8073799545536525e-06 -5.521271599937923e-05 -1.919374398107224e-05 -4.0814041090602033e-07 1.1143151799143798e-05 1.772548054561878e-06 -0.0017640298165110598 0.24241501178322417 0.21653908400098495 0.0024819503155905803 -0.21843278479645503 -0.22567573329040017 -0.02097523104744426 -0.006462368056884652 0.05311839332986312 0.0027851011680022266</row>
+        <row>2.4353374641528756e-05 2.2102909135554963e-06 -3.392479302893422e-07 -3.0476853409776258e-06 1.918857541691062 0.09472878763082526 0.5417531332597573 -3.139640269107544e-05 -1.8272654150757383e-05 -4.4720857403578514e-05 1.7793193789562634e-05 6.21544763891713e-07 3.610629679629586e-05 -0.06749731892142985 0.21653908400098495 7.1545941043018795 0.3303676795695322 -4.5316912641016165 -5.569310372981783 -0.049016325341539387 -2.9377334291261783 3.862520768450704 -0.1013956461834356</row>
+        <row>-1.2675872073270109e-05 -1.2263060639491306e-06 -3.551541340872512e-07 6.435968687524762e-07 -1.1153683352515622 -0.026493849113293343 -0.3546633230021245 2.4092899274682737e-05 6.443949424893174e-07 -1.4440481736559014e-05 -2.8581972659718077e-05 3.2765072423775706e-06 -1.1664116209529615e-05 -0.016145818230768206 0.0024819503155905803 0.3303676795695322 0.28732305245861184 -0.15347147552725113 -0.37502063075953534 0.0023262814030887754 -0.3018274417221018 0.1557205779710532 0.03316300211489142</row>
+        <row>-1.6784876847957318e-05 -1.2041374453131316e-06 5.414656042215213e-07 1.065389037227487e-06 -1.1777222659366136 -0.07613303229745294 -0.4473530959085048 2.3118978765583682e-05 5.979235666926225e-05 1.3123814150528908e-06 -8.958090979610521e-06 -7.171238118734286e-05 -1.8594679652313265e-05 0.0328626510263161 -0.21843278479645503 -4.5316912641016165 -0.15347147552725113 3.606620903431444 3.7266724262325073 0.04708221398133095 1.6962593754290287 -2.4648175344471417 0.06837700970094675</row>
+        <row>7.141694122273822e-07 -8.614446778044263e-07 8.464558356869758e-07 1.59994656505759e-06 -0.3755488269268252 0.0012576321304601256 -0.05275015727803187 -1.5606196622773528e-06 1.902147787415539e-05 6.81654349037356e-05 2.6931286732401832e-06 6.902126568743936e-06 -2.6775925502712944e-05 0.05315092283306705 -0.22567573329040017 -5.569310372981783 -0.37502063075953534 3.7266724262325073 4.880009643657765 0.039698742824315916 2.440882261910748 -3.066936752773643 0.030648158178057824</row>
+        <row>-1.3298896709659619e-06 -5.7412780449215905e-08 -7.415622621185719e-07 1.2147589724966115e-07 -0.05630345665432657 -0.19686216821428132 -0.029225038925559648 2.069793457519929e-06 -3.0241129755695036e-06 -6.793334871119805e-07 -1.0316607487080015e-06 3.6041527097350485e-07 -1.172611148283687e-06 -0.0019121106586203781 -0.02097523104744426 -0.049016325341539387 0.0023262814030887754 0.04708221398133095 0.039698742824315916 0.06116096679381725 -0.006505509548804707 -0.024692980430235118 0.002716514679017172</row>
+        <row>1.9135949221888126e-05 1.1085873719834994e-06 6.662966528401993e-07 -1.6034727314759614e-06 1.5018538046387604 0.06811109975155137 0.40189709853942257 -3.8843520152571386e-05 -1.4395522638668767e-06 7.642375780304847e-06 3.2137799692756426e-05 1.6435964229973454e-07 1.9924207369375368e-05 0.03282761905275448 -0.006462368056884652 -2.9377334291261783 -0.3018274417221018 1.6962593754290287 2.440882261910748 -0.006505509548804707 1.9457479052631128 -1.7028141679876474 -0.03603813140553407</row>
+        <row>1.655781878930977e-05 1.3408495352004838e-06 -6.369914532870407e-07 -8.291558708087943e-07 1.1223154571675353 -0.1340403118161335 0.41847957416271087 -2.6144605328412296e-05 -1.2064808053292428e-05 2.1543865682487473e-05 8.399611488338743e-06 4.928855876075042e-05 1.3910967101451543e-05 -0.034858962649486555 0.05311839332986312 3.862520768450704 0.1557205779710532 -2.4648175344471417 -3.066936752773643 -0.024692980430235118 -1.7028141679876474 2.4813555742514346 -0.06569401957632302</row>
+        <row>-1.3490163644294377e-05 -4.831980033494355e-07 -5.528965780468868e-08 -3.2743957310067676e-07 -0.6225919931245679 -0.029489665393982685 -0.4402378837919897 1.6615408194469063e-05 -2.8997144753829813e-06 -2.194343447967317e-05 -9.953534159499499e-06 -1.398461958310171e-06 7.518906705972063e-06 -0.0031214552267826105 0.0027851011680022266 -0.1013956461834356 0.03316300211489142 0.06837700970094675 0.030648158178057824 0.002716514679017172 -0.03603813140553407 -0.06569401957632302 0.0696868027224063</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="21.172323000376657" rms-held-out="22.626065020583884" identifiable="true"/>
@@ -1132,34 +1123,34 @@
         <position-residual position="D018" samples="900" mean="0.9945717133118528" rms="3.644074812724325" flagged="false"/>
         <position-residual position="D019" samples="300" mean="-2.3762215957863155" rms="4.142301901858113" flagged="false"/>
         <position-residual position="D020" samples="300" mean="2.5074152800655085" rms="4.3524969116100065" flagged="false"/>
-        <position-residual position="D021" samples="150" mean="-5.941891385750452" rms="7.061329925735636" flagged="true"/>
-        <position-residual position="D022" samples="150" mean="5.9499942022365175" rms="6.763447958709948" flagged="true"/>
-        <position-residual position="D023" samples="90" mean="-10.222823830060534" rms="10.858857399472445" flagged="true"/>
-        <position-residual position="D024" samples="90" mean="9.748538416716201" rms="10.338289982641669" flagged="true"/>
+        <position-residual position="D021" samples="150" mean="-5.941891385750452" rms="7.061329925735636" flagged="false"/>
+        <position-residual position="D022" samples="150" mean="5.9499942022365175" rms="6.763447958709948" flagged="false"/>
+        <position-residual position="D023" samples="90" mean="-10.222823830060534" rms="10.858857399472445" flagged="false"/>
+        <position-residual position="D024" samples="90" mean="9.748538416716201" rms="10.338289982641669" flagged="false"/>
         <position-residual position="D025" samples="900" mean="-0.9976053414995363" rms="3.614187010039199" flagged="false"/>
         <position-residual position="D026" samples="900" mean="1.1269623346127418" rms="3.5861117961931126" flagged="false"/>
         <position-residual position="D027" samples="300" mean="-3.1547537192090473" rms="4.729255514905175" flagged="false"/>
         <position-residual position="D028" samples="300" mean="3.214932740789706" rms="4.626382848772594" flagged="false"/>
-        <position-residual position="D029" samples="150" mean="-5.975487191361225" rms="6.989710860092562" flagged="true"/>
-        <position-residual position="D030" samples="150" mean="6.065940559019623" rms="7.109642626886575" flagged="true"/>
-        <position-residual position="D031" samples="90" mean="-9.730231860885837" rms="10.317357815771471" flagged="true"/>
-        <position-residual position="D032" samples="90" mean="10.05392812295048" rms="10.820313068402326" flagged="true"/>
+        <position-residual position="D029" samples="150" mean="-5.975487191361225" rms="6.989710860092562" flagged="false"/>
+        <position-residual position="D030" samples="150" mean="6.065940559019623" rms="7.109642626886575" flagged="false"/>
+        <position-residual position="D031" samples="90" mean="-9.730231860885837" rms="10.317357815771471" flagged="false"/>
+        <position-residual position="D032" samples="90" mean="10.05392812295048" rms="10.820313068402326" flagged="false"/>
         <position-residual position="D033" samples="900" mean="-0.5140051103953738" rms="3.593397851066065" flagged="false"/>
         <position-residual position="D034" samples="900" mean="0.27063025897950865" rms="3.6756458840851542" flagged="false"/>
         <position-residual position="D035" samples="300" mean="-1.9375690596643835" rms="3.9143982506932176" flagged="false"/>
         <position-residual position="D036" samples="300" mean="1.2661292616976425" rms="3.726792931362621" flagged="false"/>
         <position-residual position="D037" samples="150" mean="-3.5402431963011622" rms="4.99483653640878" flagged="false"/>
-        <position-residual position="D038" samples="150" mean="4.393250871333294" rms="5.842229898515982" flagged="true"/>
-        <position-residual position="D039" samples="90" mean="-10.554230484878644" rms="11.16600692031425" flagged="true"/>
-        <position-residual position="D040" samples="90" mean="10.518274141708389" rms="11.115541265049956" flagged="true"/>
+        <position-residual position="D038" samples="150" mean="4.393250871333294" rms="5.842229898515982" flagged="false"/>
+        <position-residual position="D039" samples="90" mean="-10.554230484878644" rms="11.16600692031425" flagged="false"/>
+        <position-residual position="D040" samples="90" mean="10.518274141708389" rms="11.115541265049956" flagged="false"/>
         <position-residual position="D041" samples="900" mean="-1.6883310570847243" rms="4.145510558421444" flagged="false"/>
         <position-residual position="D042" samples="900" mean="1.490351813059533" rms="3.7794403982953884" flagged="false"/>
-        <position-residual position="D043" samples="300" mean="-4.238303768797778" rms="5.4873757572128135" flagged="true"/>
-        <position-residual position="D044" samples="300" mean="4.131285961775575" rms="5.430496388639438" flagged="true"/>
-        <position-residual position="D045" samples="150" mean="-7.700094163650647" rms="8.615962104714784" flagged="true"/>
-        <position-residual position="D046" samples="150" mean="8.0129878729349" rms="8.634866586413441" flagged="true"/>
-        <position-residual position="D047" samples="90" mean="-9.314490724820644" rms="9.97119176862448" flagged="true"/>
-        <position-residual position="D048" samples="90" mean="8.468409266322851" rms="9.276913083771557" flagged="true"/>
+        <position-residual position="D043" samples="300" mean="-4.238303768797778" rms="5.4873757572128135" flagged="false"/>
+        <position-residual position="D044" samples="300" mean="4.131285961775575" rms="5.430496388639438" flagged="false"/>
+        <position-residual position="D045" samples="150" mean="-7.700094163650647" rms="8.615962104714784" flagged="false"/>
+        <position-residual position="D046" samples="150" mean="8.0129878729349" rms="8.634866586413441" flagged="false"/>
+        <position-residual position="D047" samples="90" mean="-9.314490724820644" rms="9.97119176862448" flagged="false"/>
+        <position-residual position="D048" samples="90" mean="8.468409266322851" rms="9.276913083771557" flagged="false"/>
         <position-residual position="D049" samples="900" mean="0.563338234773255" rms="3.5536284014575337" flagged="false"/>
         <position-residual position="D050" samples="900" mean="-0.2432717444607988" rms="3.566364356449564" flagged="false"/>
         <position-residual position="D051" samples="300" mean="0.5239671927120071" rms="3.6117585636690217" flagged="false"/>
@@ -1217,33 +1208,17 @@
         <position-residual position="D103" samples="90" mean="-0.03994064521975815" rms="2.907177627233426" flagged="false"/>
         <position-residual position="D104" samples="90" mean="0.7435207795351744" rms="3.7055025171208604" flagged="false"/>
       </residuals>
-      <flagged-positions>
-        <item>D021</item>
-        <item>D022</item>
-        <item>D023</item>
-        <item>D024</item>
-        <item>D029</item>
-        <item>D030</item>
-        <item>D031</item>
-        <item>D032</item>
-        <item>D038</item>
-        <item>D039</item>
-        <item>D040</item>
-        <item>D043</item>
-        <item>D044</item>
-        <item>D045</item>
-        <item>D046</item>
-        <item>D047</item>
-        <item>D048</item>
-      </flagged-positions>
+      <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-2.9104877213794524e-07" sigma="5.300356535602182e-08" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
-        <physical-parameter name="beta" value="1.9998784201795436e-06" sigma="2.8027042046966307e-13" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
-        <physical-parameter name="alpha_x" value="4.712309280143391" sigma="1.49218419445573e-07" unit="rad" nominal="4.71238898038469" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.9552275967190085" sigma="1.1421989322769244e-07" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="tau" value="-9.829744861848576e-10" sigma="8.845482426899663e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="rho" value="-1.7821898614356232e-08" sigma="8.161049177621014e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
-        <physical-parameter name="epsilon" value="3.7078981643003255e-09" sigma="8.324770183574008e-09" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="mu" value="-2.9104877213794524e-07" sigma="5.456783406833903e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true"/>
+        <physical-parameter name="beta" value="1.9998784201795436e-06" sigma="1.582550163278948e-11" unit="rad/s per reading unit" nominal="2e-06" tolerance="2e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="-8.884283290503886e-05" sigma="9.021685235310719e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-6.507087817940566e-05" sigma="8.814163345172248e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="-9.810971567549126e-10" sigma="1.0222195369329398e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="rho" value="-1.7822176103343392e-08" sigma="1.0253184778800518e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="epsilon" value="3.7070615274267638e-09" sigma="1.0388224645313224e-07" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true"/>
+        <physical-parameter name="alpha_x" value="4.712309280143391" sigma="1.0795798468043998e-05" unit="rad" nominal="4.71238898038469" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.9552275967190085" sigma="9.02167121833343e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
   </fits>
@@ -1415,6 +1390,12 @@
         </pinv>
       </mask-table>
     </masks>
+    <limits step-tolerance="0.39562258180812726" false-alarm="1e-06">
+      <residual-sigma>4.034188230334937 4.1022848579050315 4.011496300686349 3.9562258180812724</residual-sigma>
+      <output-range>6.9814375685182 6.9814375685182 6.9814375685182</output-range>
+      <auxiliary-range>19.63104 19.63104 19.63104</auxiliary-range>
+      <chi2-threshold>23.928126976934827</chi2-threshold>
+    </limits>
   </apply-model>
   <verdict passed="true">
     <channels>
@@ -1437,104 +1418,104 @@
       <canonical-channel channel="G1">
         <coefficients>-0.180583333333333 -0.008984720700270633 0.021322292805299355 -0.0033045421772977404 288720.16999516287 -408289.6261341599 42.53813741488632</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="3.6112350980007245e-07" sigma-noise="8.040670785762696e-08" sigma-stand="1.586257657438389e-10" sigma-total="8.040686432535053e-08" unit="rad/s">
-            <stand-contributions>1.050165904693607e-29 1.5302694084004598e-28 3.611235098000725e-12 5.188702612687973e-27 7.033584316001256e-11 9.831201102568579e-11 1.0264784354165677e-10 3.611235098000724e-13</stand-contributions>
+          <canonical-parameter name="mu" value="3.6112350980007245e-07" sigma-noise="8.040670785762696e-08" sigma-stand="2.647697230433566e-10" sigma-total="8.040717752494743e-08" unit="rad/s" sigma-model="7.366152592192878e-11">
+            <stand-contributions>1.050165904693607e-29 1.5302694084004598e-28 2.7250888656911115e-12 5.188702612687973e-27 4.973495165891832e-11 2.4970712957712164e-10 7.258298624248126e-11 2.7250888656911114e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.9997610141213092e-06" sigma-noise="2.2084241786595047e-13" sigma-stand="2.1234471984193516e-11" sigma-total="2.1235620354042596e-11" unit="rad/s per reading unit">
-            <stand-contributions>5.018476769164562e-38 6.138467852388321e-34 1.9997610141213097e-11 1.708290107424828e-33 0.0 6.85560667873441e-12 1.4284407708406611e-15 1.9997610141213097e-12</stand-contributions>
+          <canonical-parameter name="beta" value="1.9997610141213092e-06" sigma-noise="2.2084241786595047e-13" sigma-stand="1.592166552054618e-11" sigma-total="3.302760187658742e-10" unit="rad/s per reading unit" sigma-model="3.2989195256555504e-10">
+            <stand-contributions>5.018476769164562e-38 6.138467852388321e-34 1.5090478259480116e-11 1.708290107424828e-33 0.0 4.847646076920955e-12 1.0100601555847706e-15 1.5090478259480113e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="4.518872505607375e-08" sigma-noise="1.4188601667582768e-08" sigma-stand="7.351890706401021e-11" sigma-total="1.4188792137142203e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>9.207606944119874e-14 8.421833149199672e-12 6.186486308533692e-11 2.0267882561053646e-11 1.0134126300952625e-11 2.8302486278366893e-11 1.2411355201927902e-11 6.186486308533691e-12</stand-contributions>
+          <canonical-parameter name="tau" value="4.518872505607375e-08" sigma-noise="1.4188601667582768e-08" sigma-stand="5.667068234565873e-11" sigma-total="1.4224984806476892e-08" unit="rad/s/(m/s^2)" sigma-model="1.0151669305726845e-09">
+            <stand-contributions>9.207606944119874e-14 8.421833149199672e-12 4.6681514068951665e-11 2.0267882561053646e-11 7.1659094288045455e-12 2.0012918382257498e-11 8.776153426998151e-12 4.668151406895166e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-1.1704810933138742e-08" sigma-noise="1.4188601667589043e-08" sigma-stand="4.468017004466068e-11" sigma-total="1.4188672016757093e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>2.3849599273678296e-14 3.294991660521366e-28 1.1704810933138782e-13 3.297483525191367e-27 1.3406219877094375e-11 2.694761347000063e-11 3.3021244465228006e-11 1.170481093313878e-14</stand-contributions>
+          <canonical-parameter name="rho" value="-1.1704810933138742e-08" sigma-noise="1.4188601667589043e-08" sigma-stand="3.325244525177407e-11" sigma-total="1.4189838879000634e-08" unit="rad/s/(m/s^2)" sigma-model="1.844028345014622e-10">
+            <stand-contributions>2.3849599273678296e-14 3.294991660521366e-28 1.0320191378168521e-11 3.297483525191367e-27 9.479628985171317e-12 1.9054880585386163e-11 2.3349545884581475e-11 1.032019137816852e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-2.3655536810858423e-09" sigma-noise="1.418860166761385e-08" sigma-stand="4.470410094732247e-11" sigma-total="1.4188672092160565e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>4.820027224407566e-15 1.403206535357064e-28 2.365553681085105e-14 2.2804904015662176e-27 1.3405528679264565e-11 2.695424996479112e-11 3.3048695326146266e-11 2.3655536810851047e-15</stand-contributions>
+          <canonical-parameter name="epsilon" value="-2.3655536810858423e-09" sigma-noise="1.418860166761385e-08" sigma-stand="3.326665376404884e-11" sigma-total="1.4189684242211437e-08" unit="rad/s/(m/s^2)" sigma-model="1.7208992183281182e-10">
+            <stand-contributions>4.820027224407566e-15 1.403206535357064e-28 1.0313917588744149e-11 2.2804904015662176e-27 9.479140234498717e-12 1.9059573276210802e-11 2.3368956574486184e-11 1.0313917588744146e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00010418618191154749" sigma-noise="1.3525643942960135e-07" sigma-stand="8.90675851298278e-06" sigma-total="8.90778544381253e-06" unit="rad">
-            <stand-contributions>1.1247481862038528e-30 6.161352820395311e-32 6.122454276702001e-22 9.40578561608202e-33 0.0 5.142507134432362e-06 7.272205138807861e-06 6.122454276702001e-23</stand-contributions>
+          <canonical-parameter name="alpha_x" value="0.00010418618191154749" sigma-noise="1.3525643942960135e-07" sigma-stand="1.2059648058891225e-05" sigma-total="1.2169872541345469e-05" unit="rad" sigma-model="1.6286166104606536e-06">
+            <stand-contributions>1.1247481862038528e-30 6.161352820395311e-32 5.20930905787696e-10 9.40578561608202e-33 0.0 3.636301667057324e-06 1.1498366023761475e-05 5.209309057876959e-11</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552908115872578" sigma-noise="1.1043440506464126e-07" sigma-stand="2.42424545015104e-06" sigma-total="2.426759518452539e-06" unit="rad">
-            <stand-contributions>1.0035943181221828e-30 8.681027415521491e-29 9.346461638061702e-22 3.5328333514238427e-28 0.0 2.4242453975275976e-06 5.051180836739164e-10 9.346461638061701e-23</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9552908115872578" sigma-noise="1.1043440506464126e-07" sigma-stand="2.924003989652269e-06" sigma-total="4.1111167910182476e-05" unit="rad" sigma-model="4.100690346575675e-05">
+            <stand-contributions>1.0035943181221828e-30 8.681027415521491e-29 2.35706559891842e-06 3.5328333514238427e-28 0.0 1.7142005086773108e-06 3.5717242226578014e-10 2.3570655989184197e-07</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G2">
         <coefficients>0.18933333333333321 0.003553832169508877 0.0016499423157736346 0.004190894668810077 288679.8982241376 -46.53213071177744 408358.8895696188</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-3.785962024669021e-07" sigma-noise="8.013066150881845e-08" sigma-stand="1.789219349930055e-10" sigma-total="8.013086126393289e-08" unit="rad/s">
-            <stand-contributions>7.914424317568937e-30 4.657310718376992e-27 3.7859620246690204e-12 4.246930343359512e-27 7.033584316001257e-11 1.2906611986265212e-10 1.0194796637831556e-10 3.78596202466902e-13</stand-contributions>
+          <canonical-parameter name="mu" value="-3.785962024669021e-07" sigma-noise="8.013066150881845e-08" sigma-stand="2.7124900483530217e-10" sigma-total="8.013114913478649e-08" unit="rad/s" sigma-model="6.761507177868769e-11">
+            <stand-contributions>7.914424317568937e-30 4.657310718376992e-27 2.856968990706925e-12 4.246930343359512e-27 4.973495165891834e-11 2.567051214696695e-10 7.20880983542851e-11 2.8569689907069243e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.9996278299308222e-06" sigma-noise="2.1973404108893104e-13" sigma-stand="2.2311800727928927e-11" sigma-total="2.2312882708686994e-11" unit="rad/s per reading unit">
-            <stand-contributions>5.942466072022247e-37 3.98839473469602e-34 1.999627829930822e-11 1.544768809403007e-33 0.0 9.693646991702591e-12 1.5625128445441576e-15 1.9996278299308216e-12</stand-contributions>
+          <canonical-parameter name="beta" value="1.9996278299308222e-06" sigma-noise="2.1973404108893104e-13" sigma-stand="1.9259385700309748e-11" sigma-total="2.8704434432484437e-10" unit="rad/s per reading unit" sigma-model="2.8639742210480475e-10">
+            <stand-contributions>5.942466072022247e-37 3.98839473469602e-34 1.5089624950916863e-11 1.544768809403007e-33 0.0 1.1872244411300097e-11 1.1048634280682557e-15 1.5089624950916862e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-1.0944854423212579e-08" sigma-noise="1.4139890411803695e-08" sigma-stand="7.737810172593242e-11" sigma-total="1.4140102129349871e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>2.2301119906459516e-14 8.421833149199672e-12 6.130352729054406e-11 2.026788256105365e-11 1.0133081867820149e-11 3.8120872881319e-11 1.2412566698650315e-11 6.1303527290544056e-12</stand-contributions>
+          <canonical-parameter name="tau" value="-1.0944854423212579e-08" sigma-noise="1.4139890411803695e-08" sigma-stand="5.914512303381556e-11" sigma-total="1.416714641497576e-08" unit="rad/s/(m/s^2)" sigma-model="8.76378080490241e-10">
+            <stand-contributions>2.2301119906459516e-14 8.421833149199672e-12 4.626071915973349e-11 2.026788256105365e-11 7.165170903054073e-12 2.695552792289412e-11 8.777010084545955e-12 4.626071915973349e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.6508964063213563e-09" sigma-noise="1.413989041181158e-08" sigma-stand="5.126349401669918e-11" sigma-total="1.413998333817476e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>3.363849100855292e-15 7.779636459033067e-28 1.650896406320775e-14 2.4814403181354705e-27 1.3405891046398071e-11 3.710360273105652e-11 3.273454263986833e-11 1.6508964063209864e-15</stand-contributions>
+          <canonical-parameter name="rho" value="1.6508964063213563e-09" sigma-noise="1.413989041181158e-08" sigma-stand="3.767470882568266e-11" sigma-total="1.4140773053923305e-08" unit="rad/s/(m/s^2)" sigma-model="1.5343507042810774e-10">
+            <stand-contributions>3.363849100855292e-15 7.779636459033067e-28 1.0216027285261938e-11 2.4814403181354705e-27 9.479396466756097e-12 2.623620951779648e-11 2.3146817079691084e-11 1.0216027285261936e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-3.0163272131675718e-09" sigma-noise="1.4139890411799362e-08" sigma-stand="5.1247815465331445e-11" sigma-total="1.4139983281329773e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>6.146036507831625e-15 4.4649222975928945e-28 3.016327213167752e-14 5.924072757056141e-29 1.3406646991675576e-11 3.709200226849762e-11 3.272281799338267e-11 3.01632721316754e-15</stand-contributions>
+          <canonical-parameter name="epsilon" value="-3.0163272131675718e-09" sigma-noise="1.4139890411799362e-08" sigma-stand="3.766456045929926e-11" sigma-total="1.4140549257577702e-08" unit="rad/s/(m/s^2)" sigma-model="1.312014831134099e-10">
+            <stand-contributions>6.146036507831625e-15 4.4649222975928945e-28 1.0217919548910531e-11 5.924072757056141e-29 9.479931000788025e-12 2.6228012460299576e-11 2.3138526502654063e-11 1.0217919548910529e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.5706823776886107" sigma-noise="1.3457270463676245e-07" sigma-stand="8.905840908252377e-06" sigma-total="8.906857588169623e-06" unit="rad">
-            <stand-contributions>1.3925522556983646e-32 1.1147238322399203e-33 3.387148539537202e-27 2.7231229622948925e-32 0.0 5.1409177126046046e-06 7.272205123298556e-06 3.387148539537202e-28</stand-contributions>
+          <canonical-parameter name="alpha_x" value="1.5706823776886107" sigma-noise="1.3457270463676245e-07" sigma-stand="1.2059309221317254e-05" sigma-total="1.2410826306612055e-05" unit="rad" sigma-model="2.929771476534171e-06">
+            <stand-contributions>1.3925522556983646e-32 1.1147238322399203e-33 5.697455264978714e-10 2.7231229622948925e-32 0.0 3.635177776104751e-06 1.1498366018857002e-05 5.697455264978714e-11</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554365287412014" sigma-noise="1.0988746895792747e-07" sigma-stand="5.420749507970525e-06" sigma-total="5.421863193035828e-06" unit="rad">
-            <stand-contributions>4.2287388827352335e-32 5.175781189373824e-29 1.121582730051702e-21 1.3466713834353171e-28 0.0 5.420749479825051e-06 5.523939967941162e-10 1.399138486207991e-22</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9554365287412014" sigma-noise="1.0988746895792747e-07" sigma-stand="8.205316961424687e-06" sigma-total="3.419913116165735e-05" unit="rad" sigma-model="3.320001913431625e-05">
+            <stand-contributions>4.2287388827352335e-32 5.175781189373824e-29 2.356822669847129e-06 1.3466713834353171e-28 0.0 7.85602107028728e-06 3.906015410198596e-10 2.3568226698471288e-07</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G3">
         <coefficients>-0.25758333333333416 0.003181214326702678 -0.01378837458410983 -0.004963245776785933 288590.192927788 408172.66077915754 -32.628354883269466</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="5.152808433671577e-07" sigma-noise="7.973222408197594e-08" sigma-stand="1.5822798252900823e-10" sigma-total="7.973238108292565e-08" unit="rad/s">
-            <stand-contributions>2.1005797325628688e-29 4.143416095856409e-27 5.152808433671576e-12 6.474090071323733e-27 7.033584316001257e-11 9.78133685225292e-11 1.0244360210059232e-10 5.152808433671575e-13</stand-contributions>
+          <canonical-parameter name="mu" value="5.152808433671577e-07" sigma-noise="7.973222408197594e-08" sigma-stand="2.63146261789868e-10" sigma-total="7.973272502426721e-08" unit="rad/s" sigma-model="1.0313477536151319e-10">
+            <stand-contributions>2.1005797325628688e-29 4.143416095856409e-27 3.888402527532209e-12 6.474090071323733e-27 4.973495165891834e-11 2.4801163884147913e-10 7.243856573450528e-11 3.8884025275322087e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="2.000443261211864e-06" sigma-noise="2.1819075499600213e-13" sigma-stand="2.124159553650311e-11" sigma-total="2.1242716119695112e-11" unit="rad/s per reading unit">
-            <stand-contributions>3.881916183834198e-37 4.2286380725829073e-35 2.0004432612118644e-11 2.5792033893249793e-33 0.0 6.857571170611822e-12 1.0964755342314107e-15 2.0004432612118643e-12</stand-contributions>
+          <canonical-parameter name="beta" value="2.000443261211864e-06" sigma-noise="2.1819075499600213e-13" sigma-stand="1.5927093766441928e-11" sigma-total="3.8883092962177213e-10" unit="rad/s per reading unit" sigma-model="3.88504532673019e-10">
+            <stand-contributions>3.881916183834198e-37 4.2286380725829073e-35 1.5095706997860357e-11 2.5792033893249793e-33 0.0 4.849035139179896e-12 7.753252856601729e-16 1.5095706997860355e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.8847584998734435e-08" sigma-noise="1.4069581975064935e-08" sigma-stand="7.32401382204511e-11" sigma-total="1.4069772601961933e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>3.840364035473295e-14 8.421833149199675e-12 6.160145168476355e-11 2.0267882561053652e-11 1.0133573025080476e-11 2.8159630289331444e-11 1.2412160011703696e-11 6.160145168476354e-12</stand-contributions>
+          <canonical-parameter name="tau" value="1.8847584998734435e-08" sigma-noise="1.4069581975064935e-08" sigma-stand="5.646751863698435e-11" sigma-total="1.4120307190180344e-08" unit="rad/s/(m/s^2)" sigma-model="1.1944662453688519e-09">
+            <stand-contributions>3.840364035473295e-14 8.421833149199675e-12 4.648009766324474e-11 2.0267882561053652e-11 7.165518203683479e-12 1.991195284995816e-11 8.77672251344818e-12 4.648009766324473e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-7.911606707640702e-09" sigma-noise="1.4069581975122004e-08" sigma-stand="4.4583832874569025e-11" sigma-total="1.4069652613793696e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.6120606361437175e-14 4.789638642336409e-29 7.91160670764126e-14 1.8627631373603066e-27 1.3406348555428637e-11 2.6850885443583704e-11 3.296985503871474e-11 7.911606707641259e-15</stand-contributions>
+          <canonical-parameter name="rho" value="-7.911606707640702e-09" sigma-noise="1.4069581975122004e-08" sigma-stand="3.3172892978205913e-11" sigma-total="1.4072210411955441e-08" unit="rad/s/(m/s^2)" sigma-model="2.699416285803629e-10">
+            <stand-contributions>1.6120606361437175e-14 4.789638642336409e-29 1.0272587109004583e-11 1.8627631373603066e-27 9.479719974494066e-12 1.8986534725077987e-11 2.3313208072612653e-11 1.0272587109004581e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-2.1956015146260964e-08" sigma-noise="1.4069581975085517e-08" sigma-stand="4.454240195204862e-11" sigma-total="1.4069652482532145e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>4.4737344829944723e-14 7.548755849805574e-28 2.195601514626106e-13 2.0216425645786727e-28 1.3405818236980654e-11 2.6841708770798284e-11 3.29208382208263e-11 2.195601514626106e-14</stand-contributions>
+          <canonical-parameter name="epsilon" value="-2.1956015146260964e-08" sigma-noise="1.4069581975085517e-08" sigma-stand="3.314922067969172e-11" sigma-total="1.4071778075003165e-08" unit="rad/s/(m/s^2)" sigma-model="2.463785048595447e-10">
+            <stand-contributions>4.4737344829944723e-14 7.548755849805574e-28 1.0286871081685266e-11 2.0216425645786727e-28 9.47934498272331e-12 1.8980045851914152e-11 2.3278547948291555e-11 1.0286871081685266e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.1416725912190095" sigma-noise="1.3357954359777976e-07" sigma-stand="8.906272364658338e-06" sigma-total="8.907274045854018e-06" unit="rad">
-            <stand-contributions>6.185418374017992e-31 2.1488989434297097e-32 6.12176462768368e-22 1.8593305846158147e-31 0.0 5.141665039696175e-06 7.272205171269781e-06 6.121764627683679e-23</stand-contributions>
+          <canonical-parameter name="alpha_x" value="3.1416725912190095" sigma-noise="1.3357954359777976e-07" sigma-stand="1.2059468533232591e-05" sigma-total="1.249025124692861e-05" unit="rad" sigma-model="3.2492693660124417e-06">
+            <stand-contributions>6.185418374017992e-31 2.1488989434297097e-32 3.9968814438113004e-10 1.8593305846158147e-31 0.0 3.6357062161589642e-06 1.1498366034026835e-05 3.9968814438113e-11</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9553680105417663" sigma-noise="1.0907120398097306e-07" sigma-stand="2.423716112408376e-06" sigma-total="2.4261690627583706e-06" unit="rad">
-            <stand-contributions>1.968772181779648e-30 6.93408749758393e-29 1.5377544712218453e-21 1.6778133619138297e-28 0.0 2.4237160814264095e-06 3.8753449196542477e-10 1.537754471221845e-22</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9553680105417663" sigma-noise="1.0907120398097306e-07" sigma-stand="2.9236797714290756e-06" sigma-total="5.913229143299045e-05" unit="rad" sigma-model="5.905986869425561e-05">
+            <stand-contributions>1.968772181779648e-30 6.93408749758393e-29 2.3569369299454614e-06 1.6778133619138297e-28 0.0 1.7138261644968361e-06 2.7402826721243544e-10 2.356936929945461e-07</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G4">
         <coefficients>0.15749999999999886 0.0011935257904892034 0.0005318503672622466 0.006783520191587221 288755.9161953813 32.68724221221346 -408322.06827775977</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-3.149326798482968e-07" sigma-noise="7.850379129466857e-08" sigma-stand="1.7930520001788912e-10" sigma-total="7.850399606384145e-08" unit="rad/s">
-            <stand-contributions>8.30179248372821e-30 4.635473977131136e-28 3.1493267984829686e-12 1.0510731897393812e-26 7.033584316001256e-11 1.2938295432848772e-10 1.0224117374023694e-10 3.149326798482968e-13</stand-contributions>
+          <canonical-parameter name="mu" value="-3.149326798482968e-07" sigma-noise="7.850379129466857e-08" sigma-stand="2.687364386508936e-10" sigma-total="7.850426384251408e-08" unit="rad/s" sigma-model="4.4435849520616807e-11">
+            <stand-contributions>8.30179248372821e-30 4.635473977131136e-28 2.376522931418495e-12 1.0510731897393812e-26 4.973495165891832e-11 2.5399483242480327e-10 7.229542726819351e-11 2.3765229314184945e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.999572570465391e-06" sigma-noise="2.132105464790753e-13" sigma-stand="2.2311680483447365e-11" sigma-total="2.2312699180793344e-11" unit="rad/s per reading unit">
-            <stand-contributions>5.429293293685171e-37 6.526374876139442e-34 1.9995725704653912e-11 2.2436776632736875e-33 0.0 9.694521539034083e-12 1.0974222706363023e-15 1.999572570465391e-12</stand-contributions>
+          <canonical-parameter name="beta" value="1.999572570465391e-06" sigma-noise="2.132105464790753e-13" sigma-stand="1.9259578743875714e-11" sigma-total="3.0569387343481464e-10" unit="rad/s per reading unit" sigma-model="3.050864917092394e-10">
+            <stand-contributions>5.429293293685171e-37 6.526374876139442e-34 1.5089034485196903e-11 2.2436776632736875e-33 0.0 1.1873315521663081e-11 7.759947293920679e-16 1.5089034485196902e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="9.69667793232932e-09" sigma-noise="1.385281220572473e-08" sigma-stand="7.760569005441716e-11" sigma-total="1.3853029583820461e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.9757848656677026e-14 8.421833149199675e-12 6.150994261409949e-11 2.0267882561053655e-11 1.0134276036417547e-11 3.82476406717013e-11 1.2411086286883233e-11 6.150994261409949e-12</stand-contributions>
+          <canonical-parameter name="tau" value="9.69667793232932e-09" sigma-noise="1.385281220572473e-08" sigma-stand="5.930679993243466e-11" sigma-total="1.3884545439669037e-08" unit="rad/s/(m/s^2)" sigma-model="9.363112530777158e-10">
+            <stand-contributions>1.9757848656677026e-14 8.421833149199675e-12 4.641366254938251e-11 2.0267882561053655e-11 7.1660153077671725e-12 2.7045186854407407e-11 8.775963275346504e-12 4.64136625493825e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-7.668450263957983e-09" sigma-noise="1.385281220574027e-08" sigma-stand="5.142019582323192e-11" sigma-total="1.3852907638616706e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.5625153357046758e-14 7.161337152321608e-28 7.668450263957297e-14 7.4430544306627185e-28 1.3405552137606201e-11 3.72145663535734e-11 3.285418661354181e-11 7.668450263957296e-15</stand-contributions>
+          <canonical-parameter name="rho" value="-7.668450263957983e-09" sigma-noise="1.385281220574027e-08" sigma-stand="3.779319154717246e-11" sigma-total="1.3854083357830297e-08" unit="rad/s/(m/s^2)" sigma-model="1.838242445285456e-10">
+            <stand-contributions>1.5625153357046758e-14 7.161337152321608e-28 1.02592583605001e-11 7.4430544306627185e-28 9.479156822051164e-12 2.6314767226246373e-11 2.3231418144803706e-11 1.02592583605001e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-6.162936138516421e-09" sigma-noise="1.3852812205744064e-08" sigma-stand="5.1427660567173574e-11" sigma-total="1.3852907666330674e-08" unit="rad/s/(m/s^2)">
-            <stand-contributions>1.2557533657954785e-14 4.0517066344220185e-28 6.162936138514972e-14 9.022213173404635e-29 1.3406083229297806e-11 3.721802643813468e-11 3.28617668128214e-11 6.162936138515183e-15</stand-contributions>
+          <canonical-parameter name="epsilon" value="-6.162936138516421e-09" sigma-noise="1.3852812205744064e-08" sigma-stand="3.779751996935027e-11" sigma-total="1.3854076076835711e-08" unit="rad/s/(m/s^2)" sigma-model="1.832737914268407e-10">
+            <stand-contributions>1.2557533657954785e-14 4.0517066344220185e-28 1.025652164350888e-11 9.022213173404635e-29 9.479532360587728e-12 2.6317195267547458e-11 2.3236778155117044e-11 1.025652164350888e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="4.712308927787287" sigma-noise="1.3059648502639413e-07" sigma-stand="8.906890220136662e-06" sigma-total="8.907847598352105e-06" unit="rad">
-            <stand-contributions>4.8690688814480294e-33 4.32192969574819e-32 1.0790379204505395e-26 1.058708670320318e-31 0.0 5.142735200509281e-06 7.27220517112993e-06 1.0790379204505394e-27</stand-contributions>
+          <canonical-parameter name="alpha_x" value="4.712308927787287" sigma-noise="1.3059648502639413e-07" sigma-stand="1.2059696691232998e-05" sigma-total="1.2066554924198021e-05" unit="rad" sigma-model="3.852376049273687e-07">
+            <stand-contributions>4.8690688814480294e-33 4.32192969574819e-32 4.002629853023834e-10 1.058708670320318e-31 0.0 3.6364629341268714e-06 1.149836603398261e-05 4.002629853023833e-11</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552699051007358" sigma-noise="1.0662806123083171e-07" sigma-stand="5.420238519477051e-06" sigma-total="5.421287222741904e-06" unit="rad">
-            <stand-contributions>1.069347978319192e-31 2.342114686167509e-29 1.14156765004841e-21 3.432798709445865e-28 0.0 5.420238505581337e-06 3.8811876061115486e-10 8.640118938921208e-23</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9552699051007358" sigma-noise="1.0662806123083171e-07" sigma-stand="8.203878618153189e-06" sigma-total="4.282548002924103e-05" unit="rad" sigma-model="4.20322108127813e-05">
+            <stand-contributions>1.069347978319192e-31 2.342114686167509e-29 2.357100441155475e-06 3.432798709445865e-28 0.0 7.854434581271952e-06 2.7444140753386586e-10 2.3571004411554746e-07</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
@@ -1571,34 +1552,34 @@
       <canonical-check name="D± -z" channel="G4" value="-82.02249999990687" unit="reading units"/>
     </checks>
     <table>
-      <normalised-error channel="G1" parameter="mu" value="0.007205733339537026"/>
-      <normalised-error channel="G1" parameter="beta" value="0.9516383062357462"/>
-      <normalised-error channel="G1" parameter="tau" value="0.0012715413467271866"/>
-      <normalised-error channel="G1" parameter="rho" value="0.0012715305820310253"/>
-      <normalised-error channel="G1" parameter="epsilon" value="0.0012715305887883751"/>
-      <normalised-error channel="G1" parameter="alpha_x" value="0.7982791903711357"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.21747623310363492"/>
-      <normalised-error channel="G2" parameter="mu" value="0.0071809990773797055"/>
-      <normalised-error channel="G2" parameter="beta" value="0.999980590163889"/>
-      <normalised-error channel="G2" parameter="tau" value="0.0012671779479627244"/>
-      <normalised-error channel="G2" parameter="rho" value="0.0012671673023849105"/>
-      <normalised-error channel="G2" parameter="epsilon" value="0.001267167297290696"/>
-      <normalised-error channel="G2" parameter="alpha_x" value="0.7981960397546246"/>
-      <normalised-error channel="G2" parameter="alpha_z" value="0.48588513804473155"/>
-      <normalised-error channel="G3" parameter="mu" value="0.00714528891818471"/>
-      <normalised-error channel="G3" parameter="beta" value="0.9516316281878902"/>
-      <normalised-error channel="G3" parameter="tau" value="0.001260875304220735"/>
-      <normalised-error channel="G3" parameter="rho" value="0.0012608645513733077"/>
-      <normalised-error channel="G3" parameter="epsilon" value="0.001260864539610186"/>
-      <normalised-error channel="G3" parameter="alpha_x" value="0.7982333609839267"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.21742331888646346"/>
-      <normalised-error channel="G4" parameter="mu" value="0.0070352060917983055"/>
-      <normalised-error channel="G4" parameter="beta" value="1.0"/>
-      <normalised-error channel="G4" parameter="tau" value="0.0012414516840480293"/>
-      <normalised-error channel="G4" parameter="rho" value="0.0012414407558191069"/>
-      <normalised-error channel="G4" parameter="epsilon" value="0.001241440758302719"/>
-      <normalised-error channel="G4" parameter="alpha_x" value="0.798284760406005"/>
-      <normalised-error channel="G4" parameter="alpha_z" value="0.48583352194970864"/>
+      <normalised-error channel="G1" parameter="mu" value="0.006667034282854103"/>
+      <normalised-error channel="G1" parameter="beta" value="0.6602223545111156"/>
+      <normalised-error channel="G1" parameter="tau" value="0.0011764706943280605"/>
+      <normalised-error channel="G1" parameter="rho" value="0.0011764645412602978"/>
+      <normalised-error channel="G1" parameter="epsilon" value="0.0011764645440239638"/>
+      <normalised-error channel="G1" parameter="alpha_x" value="1.0"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.2426194087963715"/>
+      <normalised-error channel="G2" parameter="mu" value="0.006644147560453448"/>
+      <normalised-error channel="G2" parameter="beta" value="0.7986556627822196"/>
+      <normalised-error channel="G2" parameter="tau" value="0.001172432627107073"/>
+      <normalised-error channel="G2" parameter="rho" value="0.0011724265322427296"/>
+      <normalised-error channel="G2" parameter="epsilon" value="0.0011724265300000138"/>
+      <normalised-error channel="G2" parameter="alpha_x" value="0.9999712725166228"/>
+      <normalised-error channel="G2" parameter="alpha_z" value="0.6804126153371569"/>
+      <normalised-error channel="G3" parameter="mu" value="0.00661110868357987"/>
+      <normalised-error channel="G3" parameter="beta" value="0.6602206449185082"/>
+      <normalised-error channel="G3" parameter="tau" value="0.001166602075743468"/>
+      <normalised-error channel="G3" parameter="rho" value="0.0011665959227882463"/>
+      <normalised-error channel="G3" parameter="epsilon" value="0.0011665959181590205"/>
+      <normalised-error channel="G3" parameter="alpha_x" value="0.9999835657010017"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.2425883049725698"/>
+      <normalised-error channel="G4" parameter="mu" value="0.006509254152207068"/>
+      <normalised-error channel="G4" parameter="beta" value="0.7986826982763894"/>
+      <normalised-error channel="G4" parameter="tau" value="0.0011486295363248588"/>
+      <normalised-error channel="G4" parameter="rho" value="0.0011486232846026313"/>
+      <normalised-error channel="G4" parameter="epsilon" value="0.001148623285582135"/>
+      <normalised-error channel="G4" parameter="alpha_x" value="0.9999997735278322"/>
+      <normalised-error channel="G4" parameter="alpha_z" value="0.6802897984626026"/>
     </table>
   </canonical>
   <noise>
@@ -1627,2094 +1608,2102 @@
   </noise>
   <budget monte-carlo-runs="0">
     <entries>
-      <budget-entry position="S01" channel="G1" sigma-stand="0.00039009011545461576" sigma-channel="0.04982684966915858" sigma-noise="0.15527535281058666" total="0.16307452992022778">
-        <stand>8.831557611993026e-08 2.3866788954823823e-05 0.0 5.741958361519738e-05 0.00024362773300550872 0.00017203114136513437 0.00024362773300550872 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00017661481677675676 0.02403059815441777 0.025094561212729745 0.023569278069318886 0.00024546265872151077 0.00019630717702581334</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S01" channel="G2" sigma-stand="0.00019948362385360867" sigma-channel="0.05036458086342256" sigma-noise="0.15443319089880647" total="0.16243842294990313">
-        <stand>3.925085267961e-08 4.683676709003667e-05 0.0 6.189680085605315e-05 2.840519002927512e-08 0.00018376293511959563 2.840519002927512e-08 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00034709758761436156 0.024082704234255112 0.02477120685520334 0.02464776983671581 2.9278094888654895e-08 2.295080198952568e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S01" channel="G3" sigma-stand="0.00039029851460747" sigma-channel="0.04964829587412464" sigma-noise="0.15308884479350324" total="0.16093880829788834">
-        <stand>9.719140644995129e-09 2.3856973124312122e-05 0.0 5.742835247215843e-05 0.00024366278413501165 0.00017240259519846147 0.00024366278413501165 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0001721977663220948 0.02359961679588016 0.023827687731634305 0.025007634538852058 0.00025360320922928904 0.00012772264536774704</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S01" channel="G4" sigma-stand="0.0005592639255062236" sigma-channel="0.04921625887149755" sigma-noise="0.14934059247053816" total="0.15724237810748093">
-        <stand>8.716330879172612e-08 8.947412312123196e-07 0.0 0.0001767482987245797 1.9418962270732205e-08 0.0005305990655448727 1.9418962270732205e-08 0.0</stand>
-        <channel-parameters>0.02650360374481553 7.922668196989542e-06 0.025069150104320082 0.02312430006663611 0.023588193692272132 1.943965927977401e-08 0.00044792955484877306</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G1" sigma-stand="0.0001767320358753305" sigma-channel="0.04982639323431623" sigma-noise="0.15527535281058666" total="0.163074019657962">
-        <stand>8.831557611993026e-08 8.935764275577355e-07 0.0 0.0001767295534622026 2.5041381381899463e-08 2.6439567915939763e-07 2.5041381381899463e-08 0.0</stand>
-        <channel-parameters>0.026830345653893875 4.8373202194532e-06 0.02403059815441777 0.025094561212729745 0.023569278069318886 2.522998501127701e-08 0.00029064171339503533</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G2" sigma-stand="0.0004993858587107335" sigma-channel="0.05036433962963215" sigma-noise="0.15443319089880647" total="0.1624389932982596">
-        <stand>3.925085267961e-08 2.385869542322915e-05 0.0 5.7438404634050903e-05 0.00024367590499443435 0.0003560364213331421 0.00024367590499443435 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00017788564996760477 0.024082704234255112 0.02477120685520334 0.02464776983671581 0.00025116418024850537 4.4469161210932635e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G3" sigma-stand="7.761777221555127e-05" sigma-channel="0.04964839837230444" sigma-noise="0.15308884479350324" total="0.160938385370498">
-        <stand>9.719140644995129e-09 4.683303039544622e-05 0.0 6.189639137759942e-05 2.016146694255683e-08 1.4715530658497373e-07 2.016146694255683e-08 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0003406544074786631 0.02359961679588016 0.023827687731634305 0.025007634538852058 2.0983970685361428e-08 6.64231679682987e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S02" channel="G4" sigma-stand="0.0005009622282688254" sigma-channel="0.04921609632230624" sigma-noise="0.14934059247053816" total="0.15724213067690235">
-        <stand>8.716330879172612e-08 2.3869521271319652e-05 0.0 5.743018809580081e-05 0.0002436499803895526 0.00035827997448437517 0.0002436499803895526 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00018367776790239118 0.025069150104320082 0.02312430006663611 0.023588193692272132 0.00024390966603994178 0.0003024468677488482</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G1" sigma-stand="0.0003903269226016578" sigma-channel="0.04982684962041444" sigma-noise="0.15527535281058666" total="0.16307453047197182">
-        <stand>8.831557611993026e-08 2.3862066817118552e-05 0.0 5.744410774766515e-05 0.00024362773300550872 0.0001725599327234532 0.00024362773300550872 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00017657950795817306 0.02403059815441777 0.025094561212729745 0.023569278069318886 0.00024546265872151077 0.00019632656746459368</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G2" sigma-stand="0.0005570917531238416" sigma-channel="0.05036342355006828" sigma-noise="0.15443319089880647" total="0.16243889692463492">
-        <stand>3.925085267961e-08 8.859802188633969e-07 0.0 0.00017674579166508412 2.8405190029245275e-08 0.0005283099075466887 2.8405190029245275e-08 0.0</stand>
-        <channel-parameters>0.027117671578716578 8.713157640796946e-06 0.024082704234255112 0.02477120685520334 0.02464776983671581 2.9278094888624134e-08 6.598250424627098e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G3" sigma-stand="0.00039016592785342977" sigma-channel="0.04964829594471947" sigma-noise="0.15308884479350324" total="0.16093880799817994">
-        <stand>9.719140644995129e-09 2.3860775040100673e-05 0.0 5.7408607455759254e-05 0.00024366278413501165 0.00017210828458529164 0.00024366278413501165 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00017222564133807957 0.02359961679588016 0.023827687731634305 0.025007634538852058 0.00025360320922928904 0.00012771250196288848</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S03" channel="G4" sigma-stand="0.00020150251954454643" sigma-channel="0.04921578253502437" sigma-noise="0.14934059247053816" total="0.15724136355695836">
-        <stand>8.716330879172612e-08 4.684063941224749e-05 0.0 6.186890468424795e-05 1.9418962270702367e-08 0.00018596088342387752 1.9418962270702367e-08 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0003594048543926814 0.025069150104320082 0.02312430006663611 0.023588193692272132 1.943965927974414e-08 0.00015698736881140381</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G1" sigma-stand="7.759514961270976e-05" sigma-channel="0.049826867468389824" sigma-noise="0.15527535281058666" total="0.1630740872523035">
-        <stand>8.831557611993026e-08 4.6835279344384634e-05 0.0 6.186586209934008e-05 2.50413813819293e-08 2.643956791594399e-07 2.50413813819293e-08 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00034835700451547663 0.02403059815441777 0.025094561212729745 0.023569278069318886 2.522998501130707e-08 0.00010199203109537174</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G2" sigma-stand="0.0004993829157904885" sigma-channel="0.05036433976453874" sigma-noise="0.15443319089880647" total="0.1624389933310401">
-        <stand>3.925085267961e-08 2.3864051885670918e-05 0.0 5.741058617498008e-05 0.00024367590499443435 0.00035603642133314215 0.00024367590499443435 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0001779250952875537 0.024082704234255112 0.02477120685520334 0.02464776983671581 0.00025116418024850537 4.446414502486404e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G3" sigma-stand="0.0001767356295468616" sigma-channel="0.0496475451881175" sigma-noise="0.15308884479350324" total="0.16093820049602345">
-        <stand>9.719140644995129e-09 8.847177689665736e-07 0.0 0.00017673335130551708 2.0161466942586672e-08 1.4715530658493154e-07 2.0161466942586672e-08 0.0</stand>
-        <channel-parameters>0.026735007063671656 3.7690001815112775e-06 0.02359961679588016 0.023827687731634305 0.025007634538852058 2.0983970685392487e-08 0.00018901197936233683</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S04" channel="G4" sigma-stand="0.0005009642343609507" sigma-channel="0.04921609636027031" sigma-noise="0.14934059247053816" total="0.15724213069517623">
-        <stand>8.716330879172612e-08 2.3865859372140164e-05 0.0 5.74492059445309e-05 0.0002436499803895526 0.0003582799744843751 0.0002436499803895526 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00018364975468727974 0.025069150104320082 0.02312430006663611 0.023588193692272132 0.00024390966603994178 0.00030247005591132857</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G1" sigma-stand="0.00039009011545461576" sigma-channel="0.04982686610398962" sigma-noise="0.15527535281058666" total="0.1630745349418334">
-        <stand>8.831557611993026e-08 2.3866788954823826e-05 0.0 5.741958361519737e-05 0.00024362773300550872 0.00017203114136513434 0.00024362773300550872 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00018119212313470019 0.02403059815441777 0.02509456121272975 0.02356927806931888 0.00024546265872151077 0.00019630717702581336</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G2" sigma-stand="0.0001994836238536087" sigma-channel="0.05036454823927978" sigma-noise="0.15443319089880647" total="0.1624384128346806">
-        <stand>3.925085267960997e-08 4.683676709003667e-05 0.0 6.189680085605315e-05 2.840519002927512e-08 0.00018376293511959566 2.840519002927518e-08 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00034233102961578045 0.02408270423425511 0.024771206855203343 0.024647769836715815 2.9278094888654958e-08 2.2950801989525688e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G3" sigma-stand="0.00039029851460746994" sigma-channel="0.049648314679756056" sigma-noise="0.15308884479350324" total="0.1609388140992716">
-        <stand>9.719140644995127e-09 2.3856973124312126e-05 0.0 5.742835247215841e-05 0.00024366278413501165 0.00017240259519846145 0.0002436627841350116 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00017753705580735168 0.02359961679588016 0.023827687731634302 0.02500763453885206 0.000253603209229289 0.00012772264536774704</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S05" channel="G4" sigma-stand="0.0005592639255062237" sigma-channel="0.04921625847468063" sigma-noise="0.14934059247053816" total="0.15724237798327875">
-        <stand>8.716330879172612e-08 8.947412312123279e-07 0.0 0.0001767482987245797 1.9418962270732205e-08 0.0005305990655448728 1.9418962270732335e-08 0.0</stand>
-        <channel-parameters>0.02650360374481553 4.869187090659417e-06 0.025069150104320086 0.023124300066636107 0.02358819369227213 1.943965927977414e-08 0.00044792955484877306</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G1" sigma-stand="7.759514961270976e-05" sigma-channel="0.049826899680169554" sigma-noise="0.15527535281058666" total="0.16307409709453272">
-        <stand>8.831557611993026e-08 4.6835279344384634e-05 0.0 6.186586209934008e-05 2.504138138189073e-08 2.643956791594287e-07 2.5041381381913545e-08 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00035293431087342006 0.02403059815441777 0.02509456121272975 0.02356927806931888 2.5229985011291197e-08 0.00010199203109537174</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G2" sigma-stand="0.0004993829157904885" sigma-channel="0.050364323150990535" sigma-noise="0.15443319089880647" total="0.16243898817999694">
-        <stand>3.925085267960997e-08 2.386405188567092e-05 0.0 5.7410586174980036e-05 0.00024367590499443435 0.00035603642133314215 0.00024367590499443435 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0001731585372889726 0.02408270423425511 0.024771206855203343 0.024647769836715815 0.00025116418024850537 4.446414502486404e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G3" sigma-stand="0.0001767356295468616" sigma-channel="0.04964754588055434" sigma-noise="0.15308884479350324" total="0.1609382007096321">
-        <stand>9.719140644995127e-09 8.847177689665736e-07 0.0 0.00017673335130551708 2.0161466942505893e-08 1.4715530658494274e-07 2.016146694257095e-08 0.0</stand>
-        <channel-parameters>0.026735007063671656 9.108289666768155e-06 0.02359961679588016 0.023827687731634302 0.02500763453885206 2.098397068537612e-08 0.00018901197936233683</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S06" channel="G4" sigma-stand="0.0005009642343609507" sigma-channel="0.049216085060933557" sigma-noise="0.14934059247053816" total="0.1572421271585338">
-        <stand>8.716330879172612e-08 2.3865859372140164e-05 0.0 5.744920594453093e-05 0.0002436499803895526 0.0003582799744843751 0.0002436499803895526 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00018059627358094958 0.025069150104320086 0.023124300066636107 0.02358819369227213 0.00024390966603994178 0.0003024700559113286</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G1" sigma-stand="0.0003903269226016578" sigma-channel="0.04982686605200187" sigma-noise="0.15527535281058666" total="0.16307453549258635">
-        <stand>8.831557611993026e-08 2.3862066817118556e-05 0.0 5.744410774766512e-05 0.00024362773300550872 0.00017255993272345321 0.00024362773300550878 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00018115681431611652 0.02403059815441777 0.02509456121272975 0.02356927806931888 0.0002454626587215108 0.00019632656746459366</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G2" sigma-stand="0.0005570917531238416" sigma-channel="0.05036342295098801" sigma-noise="0.15443319089880647" total="0.1624388967388929">
-        <stand>3.925085267960997e-08 8.859802188633913e-07 0.0 0.00017674579166508412 2.8405190029304964e-08 0.0005283099075466887 2.8405190029304898e-08 0.0</stand>
-        <channel-parameters>0.027117671578716578 3.946599642215799e-06 0.02408270423425511 0.024771206855203343 0.024647769836715815 2.9278094888685593e-08 6.598250424627098e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G3" sigma-stand="0.0003901659278534298" sigma-channel="0.0496483147533486" sigma-noise="0.15308884479350324" total="0.16093881380048802">
-        <stand>9.719140644995127e-09 2.3860775040100663e-05 0.0 5.740860745575929e-05 0.00024366278413501165 0.00017210828458529167 0.0002436627841350117 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00017756493082333633 0.02359961679588016 0.023827687731634302 0.02500763453885206 0.0002536032092292891 0.00012771250196288845</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S07" channel="G4" sigma-stand="0.00020150251954454635" sigma-channel="0.04921576033128709" sigma-noise="0.14934059247053816" total="0.15724135660729793">
-        <stand>8.716330879172612e-08 4.68406394122475e-05 0.0 6.186890468424792e-05 1.9418962270762044e-08 0.00018596088342387744 1.9418962270761915e-08 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0003563513732863512 0.025069150104320086 0.023124300066636107 0.02358819369227213 1.943965927980375e-08 0.00015698736881140376</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G1" sigma-stand="0.0001767320358753305" sigma-channel="0.04982639388894445" sigma-noise="0.15527535281058666" total="0.16307401985798017">
-        <stand>8.831557611993026e-08 8.935764275577355e-07 0.0 0.0001767295534622026 2.5041381381860897e-08 2.6439567915947095e-07 2.5041381381795877e-08 0.0</stand>
-        <channel-parameters>0.026830345653893875 9.414626577396604e-06 0.02403059815441777 0.02509456121272975 0.02356927806931888 2.5229985011172643e-08 0.00029064171339503533</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G2" sigma-stand="0.0004993858587107336" sigma-channel="0.050364323019817074" sigma-noise="0.15443319089880647" total="0.1624389881483739">
-        <stand>3.925085267960997e-08 2.3858695423229135e-05 0.0 5.7438404634050924e-05 0.00024367590499443435 0.0003560364213331422 0.00024367590499443435 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00017311909196902363 0.02408270423425511 0.024771206855203343 0.024647769836715815 0.00025116418024850537 4.4469161210932635e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G3" sigma-stand="7.761777221555127e-05" sigma-channel="0.04964843529405581" sigma-noise="0.15308884479350324" total="0.16093839676061128">
-        <stand>9.719140644995127e-09 4.683303039544622e-05 0.0 6.189639137759942e-05 2.0161466942476055e-08 1.4715530658490057e-07 2.0161466942453195e-08 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0003459936969639199 0.02359961679588016 0.023827687731634302 0.02500763453885206 2.0983970685253567e-08 6.64231679682987e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S08" channel="G4" sigma-stand="0.0005009622282688253" sigma-channel="0.04921608502123146" sigma-noise="0.14934059247053816" total="0.15724212713971594">
-        <stand>8.716330879172612e-08 2.3869521271319666e-05 0.0 5.74301880958008e-05 0.0002436499803895526 0.00035827997448437506 0.0002436499803895526 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001806242867960611 0.025069150104320086 0.023124300066636107 0.02358819369227213 0.00024390966603994178 0.00030244686774884814</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G1" sigma-stand="5.109987681923712e-05" sigma-channel="0.04967291055512228" sigma-noise="0.15527535281058666" total="0.16302710156494457">
-        <stand>9.848037344162501e-08 4.9989731515502807e-05 0.0 3.159076038999217e-06 2.5041381381899463e-08 1.010762890093816e-05 2.6439567915943014e-07 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0003765722348410076 0.03397952292648231 0.017743920745458615 0.016671354355254988 2.6638702236533065e-07 5.533516793622176e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G2" sigma-stand="0.0005073539988321767" sigma-channel="0.05066538757970716" sigma-noise="0.15443319089880647" total="0.16253261013676387">
-        <stand>7.761153430817811e-08 1.6247030392396213e-05 0.0 8.434805430051871e-05 0.00024367590499443435 0.0002527639884477774 0.0003560364213331421 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00011687619848283826 3.9708593889153004e-06 0.03033452411739956 0.030187427167295493 0.0003669775881402496 3.04298743530086e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G3" sigma-stand="0.000523803997691654" sigma-channel="0.049249482724257436" sigma-noise="0.15308884479350324" total="0.16081660461359162">
-        <stand>1.3723571736654197e-07 1.7508016775510247e-05 0.0 0.00016556961396166283 2.016146694255683e-08 0.0004966394661966783 1.4715530658498517e-07 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00012637341895089594 0.033382680608594964 0.01684237703831926 0.017681479470941036 1.5315862919958254e-07 0.0001767213914844772</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S09" channel="G4" sigma-stand="0.000508812005599372" sigma-channel="0.04836879681525642" sigma-noise="0.14934059247053816" total="0.1569790175611504">
-        <stand>1.5224395412124566e-07 1.6244706261920795e-05 0.0 8.438632710657077e-05 0.0002436499803895526 0.0002525368054747794 0.00035827997448437517 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00012352770934459412 2.8250896464170263e-06 0.028321847356287188 0.028892667515250433 0.0003586618344297223 0.00020570533813368022</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G1" sigma-stand="0.0004012790973719616" sigma-channel="0.049672937417695844" sigma-noise="0.15527535281058666" total="0.16302759559985075">
-        <stand>9.848037344162501e-08 3.3746917457669215e-05 0.0 8.119698226893569e-05 0.0001722955370442938 0.0002537353619064469 0.00024336333732634933 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00025511991585911055 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0002451962716991455 0.00013891954811806297</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G2" sigma-stand="0.00048485794176172535" sigma-channel="0.05066552142104444" sigma-noise="0.15443319089880647" total="0.16253258319265465">
-        <stand>7.761153430817811e-08 2.2979327801041887e-05 0.0 0.00011931182786389222 0.00017227348621354644 0.00025279239363780665 0.0003560080161431128 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00016645325202544506 3.9708593889153004e-06 0.03033452411739956 0.030187427167295493 0.0003669483100453609 2.1519531479049598e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G3" sigma-stand="0.00040087829222275995" sigma-channel="0.049250349671581546" sigma-noise="0.15308884479350324" total="0.1608165167089113">
-        <stand>1.3723571736654197e-07 3.375131223248847e-05 0.0 8.121105553680429e-05 0.00017225543989187652 0.0002529766820616667 0.00024351562882842667 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0002454665671662787 0.033382680608594964 0.01684237703831926 0.017681479470941036 0.00025345005060008945 9.002286964196978e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S10" channel="G4" sigma-stand="0.0004863850597523065" sigma-channel="0.04836874236814846" sigma-noise="0.14934059247053816" total="0.1569789296948926">
-        <stand>1.5224395412124566e-07 2.2975638785402787e-05 0.0 0.00011930212871699024 0.00017231909106049762 0.0002525173865125087 0.0003582605555221044 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001765045713666517 2.8250896464170263e-06 0.028321847356287188 0.028892667515250433 0.0003586423947704425 0.00014548808305197558</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G1" sigma-stand="0.0005244924086109938" sigma-channel="0.049672408871590384" sigma-noise="0.15527535281058666" total="0.16302778439838192">
-        <stand>9.848037344162501e-08 1.749938126213035e-05 0.0 0.0001655775647093384 2.5041381381920566e-08 0.0004973630949119558 2.643956791594003e-07 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00013363228805862986 0.03397952292648231 0.017743920745458615 0.016671354355254988 2.663870223653006e-07 0.0002722861890037234</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G2" sigma-stand="0.00050738520070235" sigma-channel="0.05066540051688091" sigma-noise="0.15443319089880647" total="0.1625326142669989">
-        <stand>7.761153430817811e-08 1.6239161661485713e-05 0.0 8.436699109387155e-05 0.00024367590499443435 0.000252820798827836 0.0003560364213331421 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00012235412440551272 3.9708593889153004e-06 0.03033452411739956 0.030187427167295493 0.0003669775881402496 3.0437235054362513e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G3" sigma-stand="5.094755264587875e-05" sigma-channel="0.049250352713075034" sigma-noise="0.15308884479350324" total="0.16081602606153636">
-        <stand>1.3723571736654197e-07 4.999080577367814e-05 0.0 3.127757871655077e-06 2.0161466942535734e-08 9.313897926655014e-06 1.471553065849553e-07 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0003645318403656767 0.033382680608594964 0.01684237703831926 0.017681479470941036 1.5315862919955147e-07 3.3142043946037333e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S11" channel="G4" sigma-stand="0.000508790755205775" sigma-channel="0.048368800594509626" sigma-noise="0.14934059247053816" total="0.15697901865674718">
-        <stand>1.5224395412124566e-07 1.6250085651691182e-05 0.0 8.437338113172362e-05 0.0002436499803895526 0.000252497967550238 0.00035827997448437517 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00012505466588220572 2.8250896464170263e-06 0.028321847356287188 0.028892667515250433 0.0003586618344297223 0.00020567135806709834</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G1" sigma-stand="0.00040160457535618756" sigma-channel="0.0496729398148814" sigma-noise="0.15527535281058666" total="0.16302759713171244">
-        <stand>9.848037344162501e-08 3.374219531996394e-05 0.0 8.122150640140348e-05 0.0001722955370442938 0.00025373536190644697 0.00024389212868466818 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0002550846070405268 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0002457290457438761 0.00013890015767928265</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G2" sigma-stand="0.00048490394344583406" sigma-channel="0.050665540135007237" sigma-noise="0.15443319089880647" total="0.16253258916350777">
-        <stand>7.761153430817811e-08 2.2971459070131394e-05 0.0 0.00011933076465724509 0.00017227348621354642 0.00025279239363780665 0.00035606482652317137 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0001719311779481196 3.9708593889153004e-06 0.03033452411739956 0.030187427167295493 0.0003670068662351382 2.1512170777695696e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G3" sigma-stand="0.00040106081964525115" sigma-channel="0.049250351091428446" sigma-noise="0.15308884479350324" total="0.16081651759884413">
-        <stand>1.3723571736654197e-07 3.374751031669992e-05 0.0 8.123080055320347e-05 0.00017225543989187652 0.00025297668206166667 0.00024380993944159664 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00024543869215029395 0.033382680608594964 0.01684237703831926 0.017681479470941036 0.0002537563678584886 9.00127262371112e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S12" channel="G4" sigma-stand="0.0004864165889676266" sigma-channel="0.04836873700626386" sigma-noise="0.14934059247053816" total="0.1569789281404689">
-        <stand>1.5224395412124566e-07 2.2970259395632387e-05 0.0 0.00011931507469183737 0.00017231909106049764 0.0002525173865125087 0.00035829939344664583 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00017497761482904007 2.8250896464170263e-06 0.028321847356287188 0.028892667515250433 0.00035868127408900205 0.00014545410298539367</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G1" sigma-stand="0.0005244924086109937" sigma-channel="0.04967239676828914" sigma-noise="0.15527535281058666" total="0.1630277807106666">
-        <stand>9.848037344162501e-08 1.749938126213035e-05 0.0 0.00016557756470933835 2.504138138186963e-08 0.0004973630949119557 2.643956791593862e-07 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00012905498170068646 0.03397952292648231 0.017743920745458615 0.016671354355254988 2.663870223652864e-07 0.00027228618900372337</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G2" sigma-stand="0.00050738520070235" sigma-channel="0.050665389230124064" sigma-noise="0.15443319089880647" total="0.16253261074864042">
-        <stand>7.761153430817815e-08 1.623916166148571e-05 0.0 8.436699109387158e-05 0.00024367590499443435 0.000252820798827836 0.0003560364213331421 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00011758756640693162 3.970859388922422e-06 0.03033452411739956 0.030187427167295493 0.0003669775881402496 3.04372350543625e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G3" sigma-stand="5.094755264587877e-05" sigma-channel="0.04925039252180996" sigma-noise="0.15308884479350324" total="0.160816038253076">
-        <stand>1.3723571736654197e-07 4.999080577367814e-05 0.0 3.12775787165511e-06 2.016146694252699e-08 9.313897926655114e-06 1.471553065849412e-07 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0003698711298509335 0.033382680608594964 0.01684237703831926 0.017681479470941036 1.531586291995368e-07 3.314204394603768e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S13" channel="G4" sigma-stand="0.000508790755205775" sigma-channel="0.04836879279629649" sigma-noise="0.14934059247053816" total="0.15697901625394078">
-        <stand>1.5224395412124566e-07 1.6250085651691186e-05 0.0 8.437338113172362e-05 0.0002436499803895526 0.000252497967550238 0.00035827997448437517 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00012200118477587558 2.8250896464182973e-06 0.028321847356287188 0.028892667515250433 0.0003586618344297223 0.00020567135806709826</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G1" sigma-stand="0.00040127909737196167" sigma-channel="0.04967291411956858" sigma-noise="0.15527535281058666" total="0.16302758850113738">
-        <stand>9.848037344162501e-08 3.3746917457669215e-05 0.0 8.119698226893572e-05 0.00017229553704429376 0.0002537353619064469 0.00024336333732634938 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0002505426095011671 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.00024519627169914554 0.00013891954811806297</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G2" sigma-stand="0.00048485794176172535" sigma-channel="0.050665537305001986" sigma-noise="0.15443319089880647" total="0.16253258814408708">
-        <stand>7.761153430817815e-08 2.2979327801041887e-05 0.0 0.00011931182786389218 0.0001722734862135465 0.00025279239363780665 0.0003560080161431128 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00017121981002402622 3.970859388922422e-06 0.03033452411739956 0.030187427167295493 0.0003669483100453609 2.1519531479049608e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G3" sigma-stand="0.00040087829222276" sigma-channel="0.04925037657231858" sigma-noise="0.15308884479350324" total="0.16081652494731283">
-        <stand>1.3723571736654197e-07 3.375131223248847e-05 0.0 8.12110555368043e-05 0.00017225543989187657 0.0002529766820616667 0.00024351562882842675 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00025080585665153556 0.033382680608594964 0.01684237703831926 0.017681479470941036 0.00025345005060008956 9.002286964196979e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S14" channel="G4" sigma-stand="0.0004863850597523065" sigma-channel="0.04836873132193276" sigma-noise="0.14934059247053816" total="0.1569789262913052">
-        <stand>1.5224395412124566e-07 2.2975638785402787e-05 0.0 0.00011930212871699026 0.0001723190910604976 0.0002525173865125087 0.0003582605555221044 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001734510902603216 2.8250896464182973e-06 0.028321847356287188 0.028892667515250433 0.0003586423947704425 0.0001454880830519756</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G1" sigma-stand="5.109987681923711e-05" sigma-channel="0.04967287606527271" sigma-noise="0.15527535281058666" total="0.1630270910561969">
-        <stand>9.848037344162501e-08 4.9989731515502807e-05 0.0 3.1590760389992e-06 2.504138138184853e-08 1.0107628900938113e-05 2.643956791593564e-07 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00037199492848306414 0.03397952292648231 0.017743920745458615 0.016671354355254988 2.6638702236525637e-07 5.533516793622149e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G2" sigma-stand="0.0005073539988321767" sigma-channel="0.05066539879953949" sigma-noise="0.15443319089880647" total="0.16253261363426022">
-        <stand>7.761153430817815e-08 1.624703039239622e-05 0.0 8.434805430051873e-05 0.00024367590499443435 0.0002527639884477774 0.0003560364213331421 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00012164275648141937 3.970859388922422e-06 0.03033452411739956 0.030187427167295493 0.0003669775881402496 3.0429874353008608e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G3" sigma-stand="0.0005238039976916542" sigma-channel="0.04924949671421504" sigma-noise="0.15308884479350324" total="0.16081660889796426">
-        <stand>1.3723571736654197e-07 1.7508016775510247e-05 0.0 0.00016556961396166288 2.0161466942548086e-08 0.0004966394661966785 1.471553065849114e-07 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00013171270843615276 0.033382680608594964 0.01684237703831926 0.017681479470941036 1.5315862919950575e-07 0.00017672139148447726</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S15" channel="G4" sigma-stand="0.000508812005599372" sigma-channel="0.0483688047098371" sigma-noise="0.14934059247053816" total="0.15697901999365">
-        <stand>1.5224395412124566e-07 1.624470626192079e-05 0.0 8.438632710657074e-05 0.0002436499803895526 0.0002525368054747794 0.00035827997448437517 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001265811904509242 2.8250896464182973e-06 0.028321847356287188 0.028892667515250433 0.0003586618344297223 0.00020570533813368035</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G1" sigma-stand="0.00040160457535618746" sigma-channel="0.04967291652000893" sigma-noise="0.15527535281058666" total="0.16302759003399053">
-        <stand>9.848037344162501e-08 3.3742195319963955e-05 0.0 8.122150640140342e-05 0.00017229553704429376 0.00025373536190644686 0.00024389212868466815 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0002505073006825835 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.00024572904574387606 0.0001389001576792826</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G2" sigma-stand="0.0004849039434458341" sigma-channel="0.05066552418412584" sigma-noise="0.15443319089880647" total="0.16253258419121322">
-        <stand>7.761153430817815e-08 2.297145907013138e-05 0.0 0.00011933076465724505 0.00017227348621354652 0.00025279239363780665 0.00035606482652317137 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00016716461994953837 3.970859388922422e-06 0.03033452411739956 0.030187427167295493 0.0003670068662351382 2.1512170777695706e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G3" sigma-stand="0.0004010608196452512" sigma-channel="0.04925037798914274" sigma-noise="0.15308884479350324" total="0.1608165258363201">
-        <stand>1.3723571736654197e-07 3.3747510316699916e-05 0.0 8.123080055320346e-05 0.00017225543989187657 0.0002529766820616668 0.00024380993944159653 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0002507779816355508 0.033382680608594964 0.01684237703831926 0.017681479470941036 0.0002537563678584885 9.001272623711125e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S16" channel="G4" sigma-stand="0.0004864165889676266" sigma-channel="0.04836874814884656" sigma-noise="0.14934059247053816" total="0.1569789315737495">
-        <stand>1.5224395412124566e-07 2.29702593956324e-05 0.0 0.00011931507469183741 0.00017231909106049756 0.0002525173865125087 0.00035829939344664583 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00017803109593537023 2.8250896464182973e-06 0.028321847356287188 0.028892667515250433 0.00035868127408900205 0.0001454541029853935</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G1" sigma-stand="0.0005096304346269026" sigma-channel="0.049980857518151414" sigma-noise="0.15527535281058666" total="0.1631219820621421">
-        <stand>3.1886797905511226e-08 1.6241706677935874e-05 0.0 8.437666750129609e-05 0.00024362773300550872 0.00025376040328782876 0.00035859608093312504 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0001235722251307316 3.4925998870483765e-06 0.030737728919057274 0.028866019476779393 0.0003612969112632536 0.00013339061401406048</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G2" sigma-stand="0.0005236461726364926" sigma-channel="0.050061026395620795" sigma-noise="0.15443319089880647" total="0.16234528333242196">
-        <stand>2.7002726282838966e-07 1.750813260060889e-05 0.0 0.00016558282436200656 2.840519002927512e-08 0.000496468298632241 5.122671356392093e-07 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00012997594363335394 0.03406429438434363 0.017516232557676443 0.017421910293723582 5.280093458317541e-07 6.200569982852446e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G3" sigma-stand="0.0005094728477364993" sigma-channel="0.050043449790616625" sigma-noise="0.15308884479350324" total="0.16106148152099517">
-        <stand>1.646637694053163e-08 1.6244187037313205e-05 0.0 8.434196542767813e-05 0.00024366278413501165 0.0002529565205947242 0.0003589242091041999 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00012185058308062681 2.762193717569696e-06 0.029181964395337764 0.03062412928878314 0.0003735668194962166 8.669614517376324e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S17" channel="G4" sigma-stand="5.0884798456355154e-05" sigma-channel="0.050048051788138766" sigma-noise="0.14934059247053816" total="0.1575037226115697">
-        <stand>4.961712112758654e-08 4.999503380148193e-05 0.0 3.1631939892963266e-06 1.9418962270732205e-08 8.867406122956098e-06 1.0581978143989252e-06 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00038118644344325715 0.03544643773193949 0.016356694728258934 0.01668021899568017 1.0593256568359866e-06 7.485827762108504e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G1" sigma-stand="0.00048727603242316433" sigma-channel="0.04998091831730104" sigma-noise="0.15527535281058666" total="0.1631219323825728">
-        <stand>3.1886797905511226e-08 2.2967383009663097e-05 0.0 0.00011930605490789863 0.00017229553704429376 0.0002537353619064469 0.00035862112231450693 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0001738620938875545 3.4925998870483765e-06 0.030737728919057274 0.028866019476779393 0.00036132214124826484 9.43105632408219e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G2" sigma-stand="0.00040056154341790775" sigma-channel="0.05006207872290745" sigma-noise="0.15443319089880647" total="0.16234525748168885">
-        <stand>2.7002726282838966e-07 3.374855039632896e-05 0.0 8.123921089434688e-05 0.00017227348621354644 0.00025279239363780665 0.00024316363785879512 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00024957138241755495 0.03406429438434363 0.017516232557676443 0.017421910293723582 0.0002506361709026736 3.156963703180462e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G3" sigma-stand="0.00048710935682430323" sigma-channel="0.05004353826338819" sigma-noise="0.15308884479350324" total="0.16106143982236726">
-        <stand>1.646637694053163e-08 2.297136377501057e-05 0.0 0.0001193215918305391 0.00017225543989187657 0.0002529766820616667 0.00035894437057114244 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00016567133127533943 2.762193717569696e-06 0.029181964395337764 0.03062412928878314 0.00037358780346690194 6.12869573258456e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S18" channel="G4" sigma-stand="0.0004000576772067968" sigma-channel="0.05004830196993765" sigma-noise="0.14934059247053816" total="0.15750430195924972">
-        <stand>4.961712112758654e-08 3.374580689508619e-05 0.0 8.122616905421592e-05 0.00017231909106049762 0.0002525173865125087 0.0002425917825751537 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00025688124922230147 0.03544643773193949 0.016356694728258934 0.01668021899568017 0.0002428503403831058 0.00021316258178125756</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G1" sigma-stand="0.0005096029560471388" sigma-channel="0.049980847223617175" sigma-noise="0.15527535281058666" total="0.16312197882203225">
-        <stand>3.1886797905511226e-08 1.6248643575436583e-05 0.0 8.435997324704148e-05 0.00024362773300550872 0.000253710320525065 0.00035859608093312504 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00011936772165164606 3.4925998870483765e-06 0.030737728919057274 0.028866019476779393 0.0003612969112632536 0.00013336205819604075</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G2" sigma-stand="5.091846237500518e-05" sigma-channel="0.05006218073450192" sigma-noise="0.15443319089880647" total="0.16234480276180988">
-        <stand>2.7002726282838966e-07 4.9994324654490814e-05 0.0 3.1322210323836914e-06 2.8405190029296216e-08 9.116488643372302e-06 5.122671356391796e-07 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00036920626652170495 0.03406429438434363 0.017516232557676443 0.017421910293723582 5.280093458317234e-07 1.1385904211533647e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G3" sigma-stand="0.0005094949167004373" sigma-channel="0.050043436627372324" sigma-noise="0.15308884479350324" total="0.1610614775008515">
-        <stand>1.646637694053163e-08 1.62386019608547e-05 0.0 8.435540640563983e-05 0.00024366278413501165 0.00025299684352860923 0.0003589242091041999 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00011630783833415402 2.762193717569696e-06 0.029181964395337764 0.03062412928878314 0.0003735668194962166 8.671104191611025e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S19" channel="G4" sigma-stand="0.00052336568725667" sigma-channel="0.05004852803328811" sigma-noise="0.14934059247053816" total="0.15750473526022252">
-        <stand>4.961712112758654e-08 1.7500241887869952e-05 0.0 0.00016559651424899804 1.9418962270711102e-08 0.0004961673669020614 1.0581978143988956e-06 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0001326040682164573 0.03544643773193949 0.016356694728258934 0.01668021899568017 1.059325656835957e-06 0.00041886252396288696</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G1" sigma-stand="0.00048723541366521654" sigma-channel="0.04998090355761883" sigma-noise="0.15527535281058666" total="0.16312192773884351">
-        <stand>3.1886797905511226e-08 2.2974319907163813e-05 0.0 0.00011928936065364405 0.00017229553704429374 0.0002537353619064469 0.00035857103955174314 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00016965759040846897 3.4925998870483765e-06 0.030737728919057274 0.028866019476779393 0.00036127168127824235 9.433911905884162e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G2" sigma-stand="0.0004011791384727735" sigma-channel="0.05006208422083389" sigma-noise="0.15443319089880647" total="0.16234526070206734">
-        <stand>2.7002726282838966e-07 3.3753906858770756e-05 0.0 8.121139243527599e-05 0.00017227348621354644 0.0002527923936378066 0.0002441881721300735 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0002496108277375039 0.03406429438434363 0.017516232557676443 0.017421910293723582 0.0002516921895943371 3.157465321787322e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G3" sigma-stand="0.0004870766150814532" sigma-channel="0.05004355662479968" sigma-noise="0.15308884479350324" total="0.1610614454284383">
-        <stand>1.646637694053163e-08 2.297694885146907e-05 0.0 0.0001193081508525774 0.0001722554398918766 0.0002529766820616667 0.00035890404763725726 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0001712140760218123 2.762193717569696e-06 0.029181964395337764 0.03062412928878314 0.0003735458355255312 6.130185406819255e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S20" channel="G4" sigma-stand="0.00040134103033154385" sigma-channel="0.05004831253770992" sigma-noise="0.14934059247053816" total="0.15750430858216635">
-        <stand>4.961712112758654e-08 3.374946879426568e-05 0.0 8.120715120548583e-05 0.00017231909106049762 0.00025251738651250875 0.0002447081782039516 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00025690926243741294 0.03544643773193949 0.016356694728258934 0.01668021899568017 0.0002449689916967778 0.00021318576994373798</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G1" sigma-stand="0.0005096029560471388" sigma-channel="0.04998085836505368" sigma-noise="0.15527535281058666" total="0.16312198223578736">
-        <stand>3.1886797905511226e-08 1.6248643575436586e-05 0.0 8.435997324704148e-05 0.00024362773300550872 0.00025371032052506497 0.00035859608093312504 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0001239450280095895 3.4925998870495946e-06 0.030737728919057277 0.02886601947677939 0.0003612969112632536 0.0001333620581960407</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G2" sigma-stand="5.09184623750052e-05" sigma-channel="0.0500621458082636" sigma-noise="0.15443319089880647" total="0.16234479199162768">
-        <stand>2.7002726282838966e-07 4.9994324654490814e-05 0.0 3.1322210323837245e-06 2.8405190029245275e-08 9.1164886433724e-06 5.12267135639253e-07 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00036443970852312384 0.03406429438434363 0.01751623255767644 0.017421910293723586 5.28009345831799e-07 1.138590421153377e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G3" sigma-stand="0.0005094949167004373" sigma-channel="0.05004344932144745" sigma-noise="0.15308884479350324" total="0.16106148144503002">
-        <stand>1.6466376940531644e-08 1.6238601960854697e-05 0.0 8.435540640563983e-05 0.00024366278413501165 0.0002529968435286093 0.0003589242091041999 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.0001216471278194108 2.762193717576674e-06 0.029181964395337767 0.030624129288783136 0.0003735668194962166 8.671104191611022e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S21" channel="G4" sigma-stand="0.00052336568725667" sigma-channel="0.05004853621666278" sigma-noise="0.14934059247053816" total="0.15750473786056268">
-        <stand>4.9617121127586504e-08 1.7500241887869952e-05 0.0 0.00016559651424899804 1.9418962270702367e-08 0.0004961673669020613 1.0581978143989692e-06 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.00013565754932278747 0.03544643773193949 0.01635669472825893 0.016680218995680174 1.0593256568360307e-06 0.00041886252396288696</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G1" sigma-stand="0.0004872760324231644" sigma-channel="0.04998090260441799" sigma-noise="0.15527535281058666" total="0.1631219275681116">
-        <stand>3.1886797905511226e-08 2.296738300966309e-05 0.0 0.00011930605490789863 0.0001722955370442938 0.0002537353619064469 0.000358621122314507 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.0001692847875296111 3.4925998870495946e-06 0.030737728919057277 0.02886601947677939 0.0003613221412482649 9.431056324082186e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G2" sigma-stand="0.00040056154341790775" sigma-channel="0.05006205518739437" sigma-noise="0.15443319089880647" total="0.16234525022409182">
-        <stand>2.7002726282838966e-07 3.3748550396328966e-05 0.0 8.123921089434684e-05 0.0001722734862135465 0.00025279239363780665 0.0002431636378587951 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.0002448048244189739 0.03406429438434363 0.01751623255767644 0.017421910293723586 0.00025063617090267357 3.156963703180462e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G3" sigma-stand="0.00048710935682430323" sigma-channel="0.0500435562241694" sigma-noise="0.15308884479350324" total="0.1610614454029779">
-        <stand>1.6466376940531644e-08 2.2971363775010566e-05 0.0 0.00011932159183053913 0.00017225543989187652 0.0002529766820616667 0.0003589443705711425 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00017101062076059628 2.762193717576674e-06 0.029181964395337767 0.030624129288783136 0.00037358780346690194 6.128695732584559e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S22" channel="G4" sigma-stand="0.00040005767720679677" sigma-channel="0.050048317735583214" sigma-noise="0.14934059247053816" total="0.15750430696891543">
-        <stand>4.9617121127586504e-08 3.374580689508619e-05 0.0 8.122616905421592e-05 0.0001723190910604976 0.0002525173865125087 0.00024259178257515364 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0002599347303286317 0.03544643773193949 0.01635669472825893 0.016680218995680174 0.00024285034038310576 0.00021316258178125756</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G1" sigma-stand="0.0005096304346269026" sigma-channel="0.049980846410856455" sigma-noise="0.15527535281058666" total="0.16312197865884806">
-        <stand>3.1886797905511226e-08 1.6241706677935874e-05 0.0 8.43766675012961e-05 0.00024362773300550872 0.0002537604032878288 0.00035859608093312504 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00011899491877278816 3.4925998870495946e-06 0.030737728919057277 0.02886601947677939 0.0003612969112632536 0.0001333906140140605</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G2" sigma-stand="0.0005236461726364928" sigma-channel="0.05006101424689047" sigma-noise="0.15443319089880647" total="0.1623452795862223">
-        <stand>2.7002726282838966e-07 1.750813260060889e-05 0.0 0.00016558282436200664 2.8405190029224178e-08 0.0004964682986322411 5.122671356392232e-07 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00012520938563477288 0.03406429438434363 0.01751623255767644 0.017421910293723586 5.280093458317683e-07 6.200569982852448e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G3" sigma-stand="0.0005094728477364993" sigma-channel="0.05004343707483435" sigma-noise="0.15308884479350324" total="0.161061477570072">
-        <stand>1.6466376940531644e-08 1.6244187037313205e-05 0.0 8.434196542767812e-05 0.00024366278413501165 0.00025295652059472416 0.0003589242091041999 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00011651129359537 2.762193717576674e-06 0.029181964395337767 0.030624129288783136 0.0003735668194962166 8.669614517376327e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S23" channel="G4" sigma-stand="5.0884798456355134e-05" sigma-channel="0.05004807513784294" sigma-noise="0.14934059247053816" total="0.15750373003112417">
-        <stand>4.9617121127586504e-08 4.999503380148193e-05 0.0 3.163193989296294e-06 1.941896227072347e-08 8.867406122956e-06 1.0581978143989392e-06 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0003842399245495873 0.03544643773193949 0.01635669472825893 0.016680218995680174 1.0593256568360008e-06 7.485827762108421e-06</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G1" sigma-stand="0.0004872354136652165" sigma-channel="0.049980919304643275" sigma-noise="0.15527535281058666" total="0.16312193256376578">
-        <stand>3.1886797905511226e-08 2.297431990716381e-05 0.0 0.000119289360653644 0.00017229553704429382 0.0002537353619064469 0.0003585710395517431 0.0</stand>
-        <channel-parameters>0.026830345653893875 0.00017423489676641238 3.4925998870495946e-06 0.030737728919057277 0.02886601947677939 0.0003612716812782423 9.43391190588417e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G2" sigma-stand="0.00040117913847277366" sigma-channel="0.05006206068156769" sigma-noise="0.15443319089880647" total="0.16234525344331233">
-        <stand>2.7002726282838966e-07 3.3753906858770735e-05 0.0 8.121139243527604e-05 0.0001722734862135465 0.0002527923936378067 0.00024418817213007354 0.0</stand>
-        <channel-parameters>0.027117671578716578 0.00024484426973892274 0.03406429438434363 0.01751623255767644 0.017421910293723586 0.00025169218959433717 3.157465321787322e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G3" sigma-stand="0.00048707661508145313" sigma-channel="0.05004353864231139" sigma-noise="0.15308884479350324" total="0.16106143984108298">
-        <stand>1.6466376940531644e-08 2.2976948851469084e-05 0.0 0.00011930815085257744 0.00017225543989187652 0.0002529766820616667 0.00035890404763725726 0.0</stand>
-        <channel-parameters>0.026735007063671656 0.00016587478653655552 2.762193717576674e-06 0.029181964395337767 0.030624129288783136 0.0003735458355255312 6.130185406819251e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="S24" channel="G4" sigma-stand="0.0004013410303315438" sigma-channel="0.05004832830506127" sigma-noise="0.14934059247053816" total="0.15750431359237493">
-        <stand>4.9617121127586504e-08 3.3749468794265687e-05 0.0 8.120715120548582e-05 0.0001723190910604976 0.00025251738651250864 0.00024470817820395165 0.0</stand>
-        <channel-parameters>0.02650360374481553 0.0002599627435437431 0.03544643773193949 0.01635669472825893 0.016680218995680174 0.00024496899169677784 0.00021318576994373785</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G1" sigma-stand="1.0127433541032702" sigma-channel="1.5356801812481131" sigma-noise="0.15527535281058666" total="1.846096735154751">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 1.007717277223307 5.743184568143127e-05 1.7798176697657218e-20 0.00021328363092324118 1.0449252125721334e-20 0.10077172772233069</stand>
-        <channel-parameters>0.026830345653893865 1.0334838433683946 0.024030598154417764 0.025094561212729752 0.023569278069318893 1.7932226839312236e-20 1.1347872838589594</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G2" sigma-stand="2.3073823956378368" sigma-channel="1.0513372976998492" sigma-noise="0.15443319089880647" total="2.5403096747612115">
-        <stand>3.925085267961001e-08 2.3861373654450037e-05 1.0077552436985708 5.7424495404515504e-05 1.4175268795111327e-20 2.073231096216357 1.4175268795111327e-20 0.1007755243698571</stand>
-        <channel-parameters>0.02711767157871658 1.017706843806856 0.024082704234255105 0.024771206855203346 0.024647769836715818 1.4610881477213245e-20 0.2589332415921838</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G3" sigma-stand="1.0125064509986417" sigma-channel="1.2542349839295155" sigma-noise="0.15308884479350324" total="1.6191698189586992">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 1.0074815576930236 5.7418479963958854e-05 1.940575394776819e-20 0.00017165447768641365 1.940575394776819e-20 0.10074815576930238</stand>
-        <channel-parameters>0.02673500706367166 1.0131419840785911 0.023599616795880154 0.023827687731634312 0.025007634538852068 1.2548697716376822e-20 0.7376881942978994</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D001" channel="G4" sigma-stand="2.3071561182024967" sigma-channel="2.045314046482692" sigma-noise="0.14934059247053816" total="3.0868400533649405">
-        <stand>8.716330879172615e-08 2.3867690321729908e-05 1.00768691653008 5.743969702016586e-05 7.516266063639025e-21 2.073012807226926 2.1879432224104508e-20 0.10076869165300799</stand>
-        <channel-parameters>0.02650360374481553 1.0574901010227282 0.02506915010432009 0.023124300066636124 0.023588193692272143 2.1902751637379972e-20 1.7500291984834688</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G1" sigma-stand="1.0127433193860713" sigma-channel="1.5351523524290474" sigma-noise="0.15527535281058666" total="1.845657663631045">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 1.0077172427890755 5.743184568143125e-05 1.0449252125721334e-20 0.00021275483956492233 1.0449252125721334e-20 0.10077172427890754</stand>
-        <channel-parameters>0.026830345653893865 1.0331306490436598 0.024030598154417764 0.025094561212729752 0.023569278069318893 1.0527952531467184e-20 1.1343946501144693</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G2" sigma-stand="2.306594774159908" sigma-channel="1.0509709655388249" sigma-noise="0.15443319089880647" total="2.539442661892289">
-        <stand>3.925085267961001e-08 2.3861373654450037e-05 1.00742016663731 5.7424495404515504e-05 5.225803487604401e-22 2.072519023373691 5.225803487604401e-22 0.10074201666373099</stand>
-        <channel-parameters>0.02711767157871658 1.0173510330616007 0.024082704234255105 0.024771206855203346 0.024647769836715818 5.386394888464326e-22 0.25884430828594807</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G3" sigma-stand="1.0125064788109575" sigma-channel="1.2538065305990722" sigma-noise="0.15308884479350324" total="1.618837972190934">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 1.0074815854169183 5.7418479963958854e-05 1.940575394776819e-20 0.00017136016707324376 1.940575394776819e-20 0.10074815854169183</stand>
-        <channel-parameters>0.02673500706367166 1.0127975606709314 0.023599616795880154 0.023827687731634312 0.025007634538852068 2.019742775302555e-20 0.737432759150569</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D002" channel="G4" sigma-stand="2.306660159347854" sigma-channel="2.0446065427356257" sigma-noise="0.14934059247053816" total="3.0860005861761346">
-        <stand>8.716330879172615e-08 2.3867690321729908e-05 1.008021957942595 5.743969702016586e-05 7.516266063639025e-21 2.072296247277958 7.516266063639025e-21 0.1008021957942595</stand>
-        <channel-parameters>0.02650360374481553 1.0571227735001385 0.02506915010432009 0.023124300066636124 0.023588193692272143 7.524277008019621e-21 1.7494242815598084</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G1" sigma-stand="3.038230022499603" sigma-channel="4.6043564927605125" sigma-noise="0.15527535281058666" total="5.518609500339219">
-        <stand>8.831557611993029e-08 2.386442788597119e-05 3.0231517972351294 5.743184568143125e-05 2.0324369519260175e-20 0.0006393221014114047 2.0324369519260175e-20 0.3023151797235129</stand>
-        <channel-parameters>0.026830345653893868 3.1000983357804497 0.02403059815441777 0.02509456121272975 0.02356927806931889 3.158385759440155e-20 3.403969217832388</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G2" sigma-stand="6.921359560785028" sigma-channel="3.1504267271892457" sigma-noise="0.15443319089880647" total="7.606198547468363">
-        <stand>3.925085267961e-08 2.386137365445003e-05 3.022930648590635 5.74244954045155e-05 1.56774104628132e-21 6.218981215806404 1.56774104628132e-21 0.3022930648590636</stand>
-        <channel-parameters>0.02711767157871658 3.0527647206753135 0.02408270423425511 0.024771206855203343 0.024647769836715815 1.6159184665392975e-21 0.7767107914703156</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G3" sigma-stand="3.0375193757174994" sigma-channel="3.7596549982967464" sigma-noise="0.15308884479350324" total="4.83580043617157">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 3.022444700803416 5.7418479963958834e-05 2.5147101269593102e-20 0.000514669122446071 2.5147101269593102e-20 0.30224447008034155</stand>
-        <channel-parameters>0.026735007063671656 3.0390815288281146 0.023599616795880164 0.023827687731634305 0.025007634538852058 2.617299809415737e-20 2.2128091477463676</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D003" channel="G4" sigma-stand="6.920972340888796" sigma-channel="6.1336553309630295" sigma-noise="0.14934059247053816" total="9.248993916905686">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 3.0233957964459917 5.743969702016585e-05 5.020244751094239e-22 6.218321861731812 1.1525411333013249e-20 0.3023395796445991</stand>
-        <channel-parameters>0.02650360374481553 3.172102975545594 0.025069150104320086 0.023124300066636117 0.023588193692272136 1.1537695282034017e-20 5.249482678526745</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G1" sigma-stand="3.038229987783529" sigma-channel="4.603828416730633" sigma-noise="0.15527535281058666" total="5.518168897791553">
-        <stand>8.831557611993029e-08 2.386442788597119e-05 3.023151762802017 5.743184568143125e-05 2.583606294821209e-20 0.0006387933100530859 3.1347756377164e-20 0.3023151762802017</stand>
-        <channel-parameters>0.026830345653893868 3.0997451414557147 0.02403059815441777 0.02509456121272975 0.02356927806931889 3.158385759440155e-20 3.4035765840878978</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G2" sigma-stand="6.920571944109619" sigma-channel="3.1500600206981293" sigma-noise="0.15443319089880647" total="7.6053299585257355">
-        <stand>3.925085267961e-08 2.3861373654450026e-05 3.0225955824170065 5.742449540451552e-05 1.56774104628132e-21 6.218269142963738 9.455645811622505e-21 0.30225955824170075</stand>
-        <channel-parameters>0.02711767157871658 3.052408909930057 0.02408270423425511 0.024771206855203343 0.024647769836715815 9.74622225800546e-21 0.7766218581640799</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G3" sigma-stand="3.037519403528911" sigma-channel="3.7592262461839585" sigma-noise="0.15308884479350324" total="4.835467122338149">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 3.02244472852641 5.741847996395885e-05 1.9635407840641187e-20 0.0005143748118329011 1.9635407840641187e-20 0.30224447285264094</stand>
-        <channel-parameters>0.026735007063671656 3.038737105420454 0.023599616795880164 0.023827687731634305 0.025007634538852058 2.617299809415737e-20 2.2125537125990378</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D004" channel="G4" sigma-stand="6.920476377226344" sigma-channel="6.132947645025594" sigma-noise="0.14934059247053816" total="9.24815347606928">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 3.023730826972032 5.743969702016585e-05 1.05213623827944e-20 6.217605301782841 5.020244751094239e-22 0.30237308269720325</stand>
-        <channel-parameters>0.02650360374481553 3.171735648023006 0.025069150104320086 0.023124300066636117 0.023588193692272136 5.025595400091691e-22 5.248877761603086</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G1" sigma-stand="6.076460026684437" sigma-channel="9.20804454072054" sigma-noise="0.15527535281058666" total="11.033383939434792">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 6.046303577251813 5.743184568143125e-05 2.4802620430283605e-20 0.00127837980714365 2.4113658751664618e-20 0.6046303577251813</stand>
-        <channel-parameters>0.026830345653893868 6.200020074398531 0.024030598154417774 0.02509456121272975 0.02356927806931889 2.290697363989563e-20 6.8077421187925315</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G2" sigma-stand="13.842325304705708" sigma-channel="6.30006621499145" sigma-noise="0.15443319089880647" total="15.209360728348312">
-        <stand>3.9250852679609994e-08 2.3861373654450033e-05 6.045693745721053 5.74244954045155e-05 3.13548209256264e-21 12.437606395191475 3.13548209256264e-21 0.6045693745721054</stand>
-        <channel-parameters>0.02711767157871658 6.105351535977998 0.02408270423425511 0.02477120685520334 0.02464776983671581 3.231836933078595e-21 1.5533771162875136</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G3" sigma-stand="6.075038764387636" sigma-channel="7.518603887806238" sigma-noise="0.15308884479350324" total="9.667416232114336">
-        <stand>9.719140644995126e-09 2.385887408220639e-05 6.04488941546985 5.741847996395885e-05 2.6180543787521586e-20 0.001029191089585557 2.3424697073045627e-20 0.604488941546985</stand>
-        <channel-parameters>0.026735007063671663 6.077990845952397 0.02359961679588016 0.023827687731634302 0.025007634538852054 2.653153231462528e-20 4.425490577919071</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D005" channel="G4" sigma-stand="13.841696697315294" sigma-channel="12.266660649086088" sigma-noise="0.14934059247053816" total="18.49556253680503">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 6.046959126526451 5.743969702016585e-05 1.0019337907684977e-20 12.436285443489137 1.0040489502188477e-21 0.604695912652645</stand>
-        <channel-parameters>0.02650360374481553 6.344022287329895 0.025069150104320086 0.02312430006663611 0.023588193692272132 1.0051190800183383e-21 10.498662898591661</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G1" sigma-stand="6.076459991972158" sigma-channel="9.207516441496834" sigma-noise="0.15527535281058666" total="11.032943192533136">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 6.046303542822478 5.743184568143126e-05 2.4113658751664618e-20 0.001277851015785331 2.4113658751664618e-20 0.6046303542822477</stand>
-        <channel-parameters>0.026830345653893868 6.199666880073796 0.024030598154417774 0.02509456121272975 0.02356927806931889 2.1518672207174683e-20 6.80734948504804</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G2" sigma-stand="13.841537704240105" sigma-channel="6.299699473348026" sigma-noise="0.15443319089880647" total="15.20849200554917">
-        <stand>3.9250852679609994e-08 2.386137365445003e-05 6.04535871629423 5.742449540451552e-05 7.887904765341185e-21 12.436894322348811 3.13548209256264e-21 0.604535871629423</stand>
-        <channel-parameters>0.02711767157871658 6.10499572523274 0.02408270423425511 0.02477120685520334 0.02464776983671581 3.231836933078595e-21 1.5532881829812775</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G3" sigma-stand="6.075038792195991" sigma-channel="7.518175107650547" sigma-noise="0.15308884479350324" total="9.667082779741914">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 6.0448894431898035 5.7418479963958834e-05 2.962535218061653e-20 0.001028896778972387 2.7558467144759564e-20 0.6044889443189801</stand>
-        <channel-parameters>0.026735007063671663 6.077646422544737 0.02359961679588016 0.023827687731634302 0.025007634538852054 2.5097395432753644e-20 4.425235142771739</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D006" channel="G4" sigma-stand="13.8412007174395" sigma-channel="12.265952946061086" sigma-noise="0.14934059247053816" total="18.494721992719754">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 6.047294120309598 5.743969702016585e-05 1.2027435808122673e-20 12.435568883540167 1.0040489502188477e-21 0.6047294120309599</stand>
-        <channel-parameters>0.02650360374481553 6.343654959807304 0.025069150104320086 0.02312430006663611 0.023588193692272132 1.0051190800183383e-21 10.498057981668</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G1" sigma-stand="10.127433365892642" sigma-channel="15.34642107356682" sigma-noise="0.15527535281058666" total="18.387540803027516">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 10.077172617272105 5.743184568143125e-05 2.2965389287299634e-21 0.002130456748119977 1.7224041965474727e-21 1.00771726172721</stand>
-        <channel-parameters>0.026830345653893865 10.333249059222643 0.024030598154417774 0.025094561212729752 0.023569278069318893 4.049212512102763e-21 11.34610598673939</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G2" sigma-stand="23.070279621657964" sigma-channel="10.499773381046353" sigma-noise="0.15443319089880647" total="25.347719670322764">
-        <stand>3.925085267961e-08 2.3861373654450033e-05 10.07604452283783 5.742449540451548e-05 5.369337170650023e-21 20.72910663437157 5.189920066842994e-21 1.0076044522837828</stand>
-        <channel-parameters>0.02711767157871658 10.175467289714913 0.024082704234255105 0.024771206855203343 0.024647769836715815 5.349408753293281e-21 2.5889322160437773</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G3" sigma-stand="10.125064616246386" sigma-channel="12.530688705723108" sigma-noise="0.15308884479350324" total="16.110820249673864">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 10.074815701693337 5.741847996395885e-05 5.7413473218249085e-22 0.001715220379104872 1.7224041965474727e-21 1.0074815701693336</stand>
-        <channel-parameters>0.02673500706367166 10.129869935451445 0.023599616795880164 0.023827687731634305 0.025007634538852058 5.97557034113182e-22 7.375732484816008</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D007" channel="G4" sigma-stand="23.06932918429919" sigma-channel="20.44409320653472" sigma-noise="0.14934059247053816" total="30.82494442271708">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 10.078376919022155 5.743969702016586e-05 3.0728683267262343e-21 20.72690355249891 7.307742739827676e-22 1.0078376919022154</stand>
-        <channel-parameters>0.02650360374481553 10.57324803637563 0.02506915010432009 0.023124300066636117 0.023588193692272136 7.31553143705324e-22 17.497569858678215</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G1" sigma-stand="10.127433331189357" sigma-channel="15.345892969394702" sigma-noise="0.15527535281058666" total="18.38710002531648">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 10.077172582851718 5.743184568143125e-05 4.0189431252774365e-21 0.0021299279567616584 1.1482694643649817e-21 1.0077172582851717</stand>
-        <channel-parameters>0.026830345653893865 10.332895864897907 0.024030598154417774 0.025094561212729752 0.023569278069318893 1.1569178606007894e-21 11.345713352994899</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G2" sigma-stand="23.069492059618483" sigma-channel="10.499406631902463" sigma-noise="0.15443319089880647" total="25.346850950784575">
-        <stand>3.925085267961e-08 2.3861373654450033e-05 10.075709580520979 5.742449540451548e-05 3.2163319249656824e-21 20.728394561528905 3.3957490287727116e-21 1.007570958052098</stand>
-        <channel-parameters>0.02711767157871658 10.175111478969656 0.024082704234255105 0.024771206855203343 0.024647769836715815 3.500101994741075e-21 2.588843282737541</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G3" sigma-stand="10.125064644047498" sigma-channel="12.530259919584218" sigma-noise="0.15308884479350324" total="16.11048676771995">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 10.074815729406085 5.741847996395885e-05 1.7224041965474727e-21 0.001714926068491702 5.167212589642418e-21 1.0074815729406081</stand>
-        <channel-parameters>0.02673500706367166 10.129525512043783 0.023599616795880164 0.023827687731634305 0.025007634538852058 1.792671102339546e-21 7.375477049668677</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D008" channel="G4" sigma-stand="23.068833165989755" sigma-channel="20.443385499864213" sigma-noise="0.14934059247053816" total="30.824103830426065">
-        <stand>8.716330879172612e-08 2.386769032172991e-05 10.078711825704593 5.743969702016586e-05 1.914927159109155e-21 20.72618699254994 7.404459772348652e-22 1.0078711825704594</stand>
-        <channel-parameters>0.02650360374481553 10.572880708853036 0.02506915010432009 0.023124300066636117 0.023588193692272136 7.412351551977317e-22 17.496964941754555</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G1" sigma-stand="1.0127421788576594" sigma-channel="1.5356832616928284" sigma-noise="0.15527535281058666" total="1.8460986529087051">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 1.0077161078101884 5.743184568143127e-05 3.1003275537854506e-21 0.0002132836309234207 2.538597576626495e-16 0.10077161078101883</stand>
-        <channel-parameters>0.026830345653893865 1.0334884206747526 0.024030598154417764 0.025094561212729752 0.02356927806931889 2.5577915197128855e-16 1.1347872838589597</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G2" sigma-stand="2.307382395577692" sigma-channel="1.0513326836164412" sigma-noise="0.15443319089880647" total="2.540307765116893">
-        <stand>3.9250852679609954e-08 2.3861373654450033e-05 1.0077552435622257 5.742449540451548e-05 1.5220429492632207e-20 2.073231096216357 2.890592814099374e-20 0.10077552435622256</stand>
-        <channel-parameters>0.02711767157871658 1.0177020772488572 0.024082704234255105 0.02477120685520335 0.024647769836715825 2.979422091823449e-20 0.2589332415921838</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G3" sigma-stand="1.0125076264133461" sigma-channel="1.2542392968879046" sigma-noise="0.15308884479350324" total="1.6191738948622112">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 1.0074827272743876 5.7418479963958854e-05 1.2056829375832309e-20 0.0001716544776862342 2.539128651253763e-16 0.10074827272743875</stand>
-        <channel-parameters>0.02673500706367166 1.0131473233680766 0.023599616795880154 0.02382768773163429 0.025007634538852068 2.6426380203332383e-16 0.7376881942978994</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D009" channel="G4" sigma-stand="2.3071561182436153" sigma-channel="2.0453124677409655" sigma-noise="0.14934059247053816" total="3.086839007335018">
-        <stand>8.716330879172615e-08 2.3867690321729915e-05 1.0076869166232914 5.7439697020165866e-05 7.181583080232742e-21 2.073012807226926 2.190176825183236e-20 0.1007686916623291</stand>
-        <channel-parameters>0.02650360374481553 1.0574870475416218 0.02506915010432009 0.02312430006663611 0.023588193692272132 2.1925111471167148e-20 1.7500291984834684</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G1" sigma-stand="1.0127421441404605" sigma-channel="1.5351492719857613" sigma-noise="0.15527535281058666" total="1.8456544565511395">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 1.0077160733759571 5.743184568143126e-05 1.0449252125721334e-20 0.00021275483956510185 2.537506720635348e-16 0.1007716073375957</stand>
-        <channel-parameters>0.026830345653893865 1.033126071737302 0.024030598154417764 0.025094561212729752 0.02356927806931889 2.5563956983140704e-16 1.1343946501144693</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G2" sigma-stand="2.3065947740997634" sigma-channel="1.0509755796181652" sigma-noise="0.15443319089880647" total="2.5394445714189677">
-        <stand>3.9250852679609954e-08 2.386137365445003e-05 1.0074201665009648 5.742449540451548e-05 1.4175268795111327e-20 2.072519023373691 1.5253383368495513e-20 0.10074201665009645</stand>
-        <channel-parameters>0.02711767157871658 1.0173557996195994 0.024082704234255105 0.02477120685520335 0.024647769836715825 1.5722119795030927e-20 0.25884430828594807</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G3" sigma-stand="1.012507654225662" sigma-channel="1.2538022176414656" sigma-noise="0.15308884479350324" total="1.618835366931554">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 1.007482754998282 5.7418479963958854e-05 1.940575394776819e-20 0.00017136016707306433 2.5380785588286016e-16 0.1007482754998282</stand>
-        <channel-parameters>0.02673500706367166 1.012792221381446 0.023599616795880154 0.02382768773163429 0.025007634538852068 2.641315029059712e-16 0.737432759150569</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D010" channel="G4" sigma-stand="2.306660159388995" sigma-channel="2.044608121478413" sigma-noise="0.14934059247053816" total="3.086001632191305">
-        <stand>8.716330879172615e-08 2.386769032172991e-05 1.0080219580358063 5.7439697020165866e-05 7.516266063639025e-21 2.0722962472779574 2.2236738582943958e-20 0.10080219580358063</stand>
-        <channel-parameters>0.02650360374481553 1.0571258269812451 0.02506915010432009 0.02312430006663611 0.023588193692272132 2.2260435310496044e-20 1.7494242815598084</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G1" sigma-stand="3.038226496762765" sigma-channel="4.604359574647323" sigma-noise="0.15527535281058666" total="5.518610130591604">
-        <stand>8.831557611993029e-08 2.386442788597119e-05 3.0231482889957744 5.743184568143127e-05 3.1347756377164e-20 0.0006393221014119432 7.614745508127983e-16 0.30231482889957745</stand>
-        <channel-parameters>0.026830345653893868 3.100102913086807 0.02403059815441777 0.025094561212729752 0.023569278069318886 7.6720417897632445e-16 3.403969217832388</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G2" sigma-stand="6.921359560604595" sigma-channel="3.1504221083929154" sigma-noise="0.15443319089880647" total="7.606196634236764">
-        <stand>3.925085267960997e-08 2.3861373654450026e-05 3.0229306481816005 5.74244954045155e-05 1.56774104628132e-21 6.218981215806404 8.691506614388217e-20 0.30229306481816004</stand>
-        <channel-parameters>0.02711767157871658 3.052759954117314 0.024082704234255105 0.02477120685520335 0.024647769836715825 8.958600703574444e-20 0.7767107914703157</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G3" sigma-stand="3.037522901961619" sigma-channel="3.759659314262174" sigma-noise="0.15308884479350324" total="4.835806006619772">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 3.022448209547507 5.741847996395885e-05 1.9635407840641187e-20 0.0005146691224455327 7.615956358278156e-16 0.3022448209547507</stand>
-        <channel-parameters>0.026735007063671656 3.0390868681175998 0.023599616795880164 0.02382768773163429 0.025007634538852068 7.926712971361147e-16 2.212809147746368</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D011" channel="G4" sigma-stand="6.920972341012174" sigma-channel="6.133653751814453" sigma-noise="0.14934059247053816" total="9.248992869754117">
-        <stand>8.716330879172612e-08 2.3867690321729915e-05 3.0233957967256253 5.743969702016586e-05 5.020244751094239e-22 6.218321861731811 5.481679610707631e-20 0.3023395796725625</stand>
-        <channel-parameters>0.02650360374481553 3.172099922064489 0.02506915010432009 0.023124300066636107 0.02358819369227213 5.487522063609353e-20 5.249482678526745</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G1" sigma-stand="3.0382264620466906" sigma-channel="4.6038253348439655" sigma-noise="0.15527535281058666" total="5.518164385338874">
-        <stand>8.831557611993029e-08 2.386442788597119e-05 3.023148254562662 5.743184568143125e-05 2.583606294821209e-20 0.0006387933100536243 7.613512266723255e-16 0.30231482545626615</stand>
-        <channel-parameters>0.026830345653893868 3.0997405641493567 0.02403059815441777 0.025094561212729752 0.023569278069318886 7.670630928432242e-16 3.403576584087898</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G2" sigma-stand="6.9205719439291835" sigma-channel="3.1500646394941842" sigma-noise="0.15443319089880647" total="7.605331871426951">
-        <stand>3.925085267960997e-08 2.3861373654450026e-05 3.022595582007971 5.742449540451548e-05 1.2591127904185145e-20 6.218269142963738 9.005096874528185e-20 0.3022595582007972</stand>
-        <channel-parameters>0.02711767157871658 3.0524136764880554 0.024082704234255105 0.02477120685520335 0.024647769836715825 9.281825572853098e-20 0.7766218581640798</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G3" sigma-stand="3.0375229297730297" sigma-channel="3.7592219302180987" sigma-noise="0.15308884479350324" total="4.835465982087954">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 3.0224482372705013 5.7418479963958834e-05 3.0658794698545013e-20 0.0005143748118323628 7.614680056768514e-16 0.3022448237270501</stand>
-        <channel-parameters>0.026735007063671656 3.038731766130968 0.023599616795880164 0.02382768773163429 0.025007634538852068 7.925038616551562e-16 2.2125537125990373</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D012" channel="G4" sigma-stand="6.920476377349745" sigma-channel="6.132949224174618" sigma-noise="0.14934059247053816" total="9.248154523380293">
-        <stand>8.716330879172612e-08 2.3867690321729915e-05 3.0237308272516668 5.743969702016586e-05 5.020244751094239e-22 6.21760530178284 6.684507293287308e-20 0.30237308272516655</stand>
-        <channel-parameters>0.02650360374481553 3.171738701504112 0.02506915010432009 0.023124300066636107 0.02358819369227213 6.6916306848254e-20 5.248877761603085</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G1" sigma-stand="6.076452975210761" sigma-channel="9.208047622742667" sigma-noise="0.15527535281058666" total="11.033382628089857">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 6.046296560773104 5.743184568143126e-05 2.824742882337855e-20 0.001278379807144727 1.5228833057852886e-15 0.6046296560773103</stand>
-        <channel-parameters>0.026830345653893868 6.200024651704888 0.024030598154417774 0.025094561212729752 0.023569278069318886 1.534358726176429e-15 6.8077421187925315</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G2" sigma-stand="13.842325304344842" sigma-channel="6.300061595752458" sigma-noise="0.15443319089880647" total="15.209358814625674">
-        <stand>3.9250852679609954e-08 2.3861373654450026e-05 6.045693744902984 5.742449540451548e-05 3.13548209256264e-21 12.437606395191477 1.8544534328292913e-19 0.6045693744902984</stand>
-        <channel-parameters>0.02711767157871658 6.10534676942 0.0240827042342551 0.024771206855203346 0.024647769836715818 1.9114416596759293e-19 1.5533771162875136</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G3" sigma-stand="6.075045816875875" sigma-channel="7.518608204054047" sigma-noise="0.15308884479350324" total="9.667424020782894">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 6.044896432958033 5.741847996395885e-05 2.6869505466140573e-20 0.0010291910895844803 1.5231058404074825e-15 0.6044896432958031</stand>
-        <channel-parameters>0.026735007063671663 6.077996185241883 0.02359961679588016 0.02382768773163429 0.02500763453885206 1.5852379022798529e-15 4.425490577919071</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D013" channel="G4" sigma-stand="13.84169669756206" sigma-channel="12.266659069899271" sigma-noise="0.14934059247053816" total="18.495561489638586">
-        <stand>8.716330879172612e-08 2.3867690321729915e-05 6.046959127085718 5.7439697020165866e-05 2.3050822666026497e-20 12.436285443489135 9.901477690837241e-20 0.6046959127085718</stand>
-        <channel-parameters>0.02650360374481553 6.344019233848787 0.025069150104320096 0.023124300066636103 0.023588193692272122 9.912030828045986e-20 10.498662898591661</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G1" sigma-stand="6.0764529404984815" sigma-channel="9.207513359474762" sigma-noise="0.15527535281058666" total="11.032936736798108">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 6.0462965263437685 5.743184568143125e-05 2.5491582108902595e-20 0.0012778510157864082 1.522751369623833e-15 0.6046296526343767</stand>
-        <channel-parameters>0.026830345653893868 6.199662302767438 0.024030598154417774 0.025094561212729752 0.023569278069318886 1.534223713862097e-15 6.80734948504804</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G2" sigma-stand="13.841537703879235" sigma-channel="6.299704092586933" sigma-noise="0.15443319089880647" total="15.208493918613971">
-        <stand>3.9250852679609954e-08 2.3861373654450026e-05 6.045358715476159 5.742449540451548e-05 3.13548209256264e-21 12.436894322348811 1.917171484857285e-19 0.6045358715476159</stand>
-        <channel-parameters>0.02711767157871658 6.105000491790741 0.0240827042342551 0.024771206855203346 0.024647769836715818 1.976087066962932e-19 1.553288182981278</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G3" sigma-stand="6.0750458446842295" sigma-channel="7.518170791402491" sigma-noise="0.15308884479350324" total="9.667083854922998">
-        <stand>9.719140644995126e-09 2.385887408220639e-05 6.044896460677986 5.741847996395885e-05 3.238119889509249e-20 0.0010288967789713107 1.5229656367058835e-15 0.6044896460677984</stand>
-        <channel-parameters>0.026735007063671663 6.077641083255252 0.02359961679588016 0.02382768773163429 0.02500763453885206 1.58509771539965e-15 4.425235142771739</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D014" channel="G4" sigma-stand="13.841200717686293" sigma-channel="12.265954525248132" sigma-noise="0.14934059247053816" total="18.49472304024297">
-        <stand>8.716330879172612e-08 2.3867690321729908e-05 6.047294120868866 5.7439697020165866e-05 1.0019337907684977e-20 12.435568883540167 1.2307137261084965e-19 0.6047294120868866</stand>
-        <channel-parameters>0.02650360374481553 6.3436580132884135 0.025069150104320096 0.023124300066636103 0.023588193692272122 1.23202543848334e-19 10.498057981667998</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G1" sigma-stand="10.127421613436512" sigma-channel="15.346424155617813" sigma-noise="0.15527535281058666" total="18.387536902359198">
-        <stand>8.83155761199303e-08 2.3864427885971186e-05 10.07716092314092 5.743184568143125e-05 1.7224041965474727e-21 0.002130456748121772 2.538075114020209e-15 1.007716092314092</stand>
-        <channel-parameters>0.026830345653893865 10.333253636528998 0.024030598154417774 0.025094561212729752 0.023569278069318886 2.557189922425373e-15 11.34610598673939</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G2" sigma-stand="23.070279621056514" sigma-channel="10.499768761712913" sigma-noise="0.15443319089880647" total="25.347717756311493">
-        <stand>3.9250852679609954e-08 2.386137365445003e-05 10.076044521474376 5.742449540451548e-05 2.4268966682147575e-21 20.729106634371572 2.985850680955795e-19 1.0076044521474379</stand>
-        <channel-parameters>0.02711767157871658 10.175462523156915 0.0240827042342551 0.024771206855203346 0.024647769836715818 3.077607277764425e-19 2.5889322160437773</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G3" sigma-stand="10.125076370393451" sigma-channel="12.530693022031192" sigma-noise="0.15308884479350324" total="16.11083099387121">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 10.074827397506976 5.741847996395885e-05 4.0189431252774365e-21 0.0017152203791030774 2.538440837844609e-15 1.0074827397506976</stand>
-        <channel-parameters>0.02673500706367166 10.129875274740929 0.023599616795880164 0.02382768773163429 0.025007634538852068 2.6419998294208053e-15 7.375732484816008</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D015" channel="G4" sigma-stand="23.06932918471047" sigma-channel="20.444091627339727" sigma-noise="0.14934059247053816" total="30.82494337565206">
-        <stand>8.716330879172612e-08 2.386769032172991e-05 10.07837691995427 5.743969702016587e-05 1.1710470263717334e-21 20.726903552498904 2.0302716818392526e-19 1.0078376919954268</stand>
-        <channel-parameters>0.02650360374481553 10.573244982894526 0.025069150104320096 0.023124300066636107 0.02358819369227213 2.0324355745730924e-19 17.497569858678215</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G1" sigma-stand="10.12742157873323" sigma-channel="15.345889887343738" sigma-noise="0.15527535281058666" total="18.38709097989839">
-        <stand>8.83155761199303e-08 2.386442788597119e-05 10.077160888720536 5.743184568143125e-05 0.0 0.0021299279567634534 2.537993586888239e-15 1.0077160888720533</stand>
-        <channel-parameters>0.026830345653893865 10.332891287591549 0.024030598154417774 0.025094561212729752 0.023569278069318886 2.5571008397501065e-15 11.345713352994899</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G2" sigma-stand="23.069492059017033" sigma-channel="10.499411251235856" sigma-noise="0.15443319089880647" total="25.34685286370044">
-        <stand>3.9250852679609954e-08 2.386137365445003e-05 10.075709579157525 5.742449540451547e-05 2.713964034306003e-21 20.728394561528905 2.9084521748328217e-19 1.007570957915753</stand>
-        <channel-parameters>0.02711767157871658 10.17511624552765 0.0240827042342551 0.024771206855203346 0.024647769836715818 2.9978302791182953e-19 2.5888432827375416</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G3" sigma-stand="10.125076398194565" sigma-channel="12.53025560327598" sigma-noise="0.15308884479350324" total="16.110490797834373">
-        <stand>9.719140644995126e-09 2.3858874082206396e-05 10.074827425219723 5.741847996395885e-05 1.7224041965474727e-21 0.0017149260684899072 2.538355865904246e-15 1.007482742521972</stand>
-        <channel-parameters>0.02673500706367166 10.129520172754297 0.023599616795880164 0.02382768773163429 0.025007634538852068 2.641904220295347e-15 7.375477049668677</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D016" channel="G4" sigma-stand="23.068833166401067" sigma-channel="20.44338707905935" sigma-noise="0.14934059247053816" total="30.824104878099153">
-        <stand>8.716330879172612e-08 2.3867690321729918e-05 10.078711826636708 5.743969702016587e-05 4.292904632614027e-21 20.72618699254994 2.0730984043483784e-19 1.0078711826636704</stand>
-        <channel-parameters>0.02650360374481553 10.572883762334145 0.025069150104320096 0.023124300066636107 0.02358819369227213 2.0753079424184953e-19 17.496964941754555</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G1" sigma-stand="2.049381489410126" sigma-channel="1.667964004253662" sigma-noise="0.15527535281058666" total="2.646918745223062">
-        <stand>9.848037344162505e-08 3.374455638881658e-05 1.4250406229523986 8.12092443351696e-05 1.0809950589179636e-21 1.4659182279643388 0.0002132836309233681 0.14250406229523985</stand>
-        <channel-parameters>0.026830345653893865 1.4613626051599233 0.033979522926482306 0.01774392074545862 0.01667135435525499 0.00021489001462343205 0.8025309672172881</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G2" sigma-stand="2.5390255668661768" sigma-channel="2.137542970985959" sigma-noise="0.15443319089880647" total="3.322587905904489">
-        <stand>7.76115343081781e-08 3.934365455246369e-09 0.0002839965959329183 9.468396676427128e-09 3.117551595750926e-20 1.465729705444022 2.073231096216357 2.8399659593291834e-05</stand>
-        <channel-parameters>0.02711767157871658 0.00016503556515529513 3.970859388915301e-06 0.030334524117399557 0.030187427167295507 2.136942463633345 2.1339246945017383e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G3" sigma-stand="2.0491145746600634" sigma-channel="1.5258658147861146" sigma-noise="0.15308884479350324" total="2.5594087636048672">
-        <stand>1.37235717366542e-07 3.3749411274594206e-05 1.425008734059729 8.122092804500388e-05 3.211881539773594e-22 1.4655763752923885 0.00017165447768654058 0.14250087340597287</stand>
-        <channel-parameters>0.02673500706367166 1.4331350910432397 0.03338268060859497 0.01684237703831926 0.017681479470941036 0.00017865726427784422 0.5215024441812983</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D017" channel="G4" sigma-stand="2.5390711414089857" sigma-channel="2.075785822809181" sigma-noise="0.14934059247053816" total="3.2829973584928407">
-        <stand>1.522439541212456e-07 2.689694885196106e-09 5.485147566105468e-06 6.472987423571255e-09 2.899380397521579e-20 1.4661173766716828 2.0730128072269265 5.485147566105487e-07</stand>
-        <channel-parameters>0.02650360374481553 0.00011991332804702432 2.8250896464170267e-06 0.028321847356287184 0.028892667515250423 2.0752222540664014 9.864422954050737e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G1" sigma-stand="2.048852113103806" sigma-channel="1.6673833246418637" sigma-noise="0.15527535281058666" total="2.6461429605851112">
-        <stand>9.848037344162505e-08 3.374455638881657e-05 1.4248037005442413 8.12092443351696e-05 8.429919630853846e-21 1.4654107572405266 0.00021275483956504924 0.1424803700544241</stand>
-        <channel-parameters>0.026830345653893865 1.4608524006370238 0.033979522926482306 0.01774392074545862 0.01667135435525499 0.0002143572405787014 0.8022531475114907</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G2" sigma-stand="2.538152246860145" sigma-channel="2.136809222503096" sigma-noise="0.15443319089880647" total="3.321448493062428">
-        <stand>7.76115343081781e-08 3.934365455248025e-09 4.710450972136209e-05 9.468396676436926e-09 2.3826591385573373e-20 1.4652241206567467 2.0725190233736908 4.710450972136213e-06</stand>
-        <channel-parameters>0.02711767157871658 0.0001705134910779696 3.970859388915301e-06 0.030334524117399557 0.030187427167295507 2.136208508457065 2.1331886243663478e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G3" sigma-stand="2.0489191425389395" sigma-channel="1.525343211513637" sigma-noise="0.15308884479350324" total="2.558940749601961">
-        <stand>1.37235717366542e-07 3.3749411274594206e-05 1.4252456013305674 8.122092804500388e-05 7.027736417958523e-21 1.465070421928265 0.00017136016707337064 0.14252456013305673</stand>
-        <channel-parameters>0.02673500706367166 1.4326441857839232 0.03338268060859497 0.01684237703831926 0.017681479470941036 0.00017835094701944507 0.5213224085854192</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D018" channel="G4" sigma-stand="2.538194501475799" sigma-channel="2.0750686938692624" sigma-noise="0.14934059247053816" total="3.2818659363474487">
-        <stand>1.522439541212456e-07 2.689694885196106e-09 0.00023146964955688044 6.4729874235663546e-09 2.1644879403279904e-20 1.4656123418986584 2.072296247277958 2.3146964955688035e-05</stand>
-        <channel-parameters>0.02650360374481553 0.00011838637150941268 2.8250896464170267e-06 0.028321847356287184 0.028892667515250423 2.074504930397542 9.861024947392548e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G1" sigma-stand="6.147615078661209" sigma-channel="5.001338445472957" sigma-noise="0.15527535281058666" total="7.926579832231488">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 4.274884942599889 8.12092443351696e-05 1.880378853905376e-20 4.397247213169204 0.0006393221014117854 0.42748849425998875</stand>
-        <channel-parameters>0.026830345653893868 4.383577610956872 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0006441372698255653 2.407315081946067</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G2" sigma-stand="7.616203373153447" sigma-channel="6.410293670467142" sigma-noise="0.15443319089880647" total="9.956016692097108">
-        <stand>7.761153430817811e-08 3.934365455245425e-09 0.0006150938529293137 9.46839667642885e-09 1.6362839867200988e-20 4.396683531544791 6.218981215806405 6.150938529293136e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0005005846213885597 3.9708593889153004e-06 0.03033452411739956 0.0301874271672955 6.410093435723756 6.401038013369823e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G3" sigma-stand="6.147148244879716" sigma-channel="4.574954686720368" sigma-noise="0.15308884479350324" total="7.664272837293349">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 4.275263073298281 8.122092804500387e-05 9.63564461932078e-22 4.396223172513042 0.0005146691224464518 0.4275263073298279</stand>
-        <channel-parameters>0.026735007063671656 4.298914367870402 0.03338268060859497 0.016842377038319263 0.01768147947094104 0.0005356654755751334 1.5643272969480162</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D019" channel="G4" sigma-stand="7.616336776845439" sigma-channel="6.22513735450272" sigma-noise="0.14934059247053816" total="9.837846491652172">
-        <stand>1.522439541212456e-07 2.689694885199715e-09 0.0002205032041013849 6.472987423571178e-09 3.186447763612825e-20 4.397847095242024 6.21832186173181 2.2050320410138485e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0003582130276034613 2.8250896464170267e-06 0.028321847356287188 0.028892667515250423 6.224949438530343 0.00029589870855494026</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G1" sigma-stand="6.147085707760783" sigma-channel="5.000757536772741" sigma-noise="0.15527535281058666" total="7.925802740122713">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 4.274648027890032 8.12092443351696e-05 3.2429851767538905e-21 4.396739742445392 0.0006387933100534664 0.4274648027890032</stand>
-        <channel-parameters>0.026830345653893868 4.3830674064339705 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0006436044957808347 2.4070372622402694</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G2" sigma-stand="7.6153300531470665" sigma-channel="6.409559738649721" sigma-noise="0.15443319089880647" total="9.954876065131879">
-        <stand>7.761153430817811e-08 3.934365455246666e-09 0.00037820946403352765 9.468396676436198e-09 2.7386226725104817e-20 4.396177946757514 6.218269142963736 3.7820946403352754e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0005060625473112343 3.9708593889153004e-06 0.03033452411739956 0.0301874271672955 6.409359480547472 6.400301943234431e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G3" sigma-stand="6.1469528073504245" sigma-channel="4.5744318412321086" sigma-noise="0.15308884479350324" total="7.6638039954236605">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 4.275499932872609 8.122092804500387e-05 1.0059822395971746e-20 4.39571721914892 0.0005143748118332819 0.42754999328726084</stand>
-        <channel-parameters>0.026735007063671656 4.298423462611085 0.03338268060859497 0.016842377038319263 0.01768147947094104 0.0005353591583167342 1.564147261352137</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D020" channel="G4" sigma-stand="7.61546013691105" sigma-channel="6.224420052400644" sigma-noise="0.14934059247053816" total="9.836713917674334">
-        <stand>1.522439541212456e-07 2.689694885198473e-09 0.00045745030187093985 6.472987423563828e-09 4.2887864494032064e-20 4.397342060468999 6.217605301782843 4.574503018709398e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0003566860710658496 2.8250896464170267e-06 0.028321847356287188 0.028892667515250423 6.224232114861485 0.0002958647284883583</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G1" sigma-stand="12.294965460768022" sigma-channel="10.002016429618097" sigma-noise="0.15527535281058666" total="15.850256110707468">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 8.549651414853596 8.120924433516957e-05 4.537416504396044e-21 8.794240690976503 0.0012783798071444115 0.8549651414853595</stand>
-        <channel-parameters>0.026830345653893868 8.766900119652291 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0012880081526287655 4.814491254039235</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G2" sigma-stand="15.231970084908033" sigma-channel="12.819920045283144" sigma-noise="0.15443319089880647" total="19.90947292736392">
-        <stand>7.761153430817814e-08 3.934365455245871e-09 0.0011117325218210597 9.468396676435108e-09 3.2725679734401976e-20 8.793114270695941 12.437606395191477 0.00011117325218210595</stand>
-        <channel-parameters>0.02711767157871658 0.0010039082057384568 3.9708593889153004e-06 0.030334524117399557 0.030187427167295496 12.81981989385937 0.00012801707991671953</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G3" sigma-stand="12.29419877080309" sigma-channel="9.149250309649302" sigma-noise="0.15308884479350324" total="15.325780268522522">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 8.550644589371954 8.122092804500387e-05 1.927128923864156e-21 8.792193368344023 0.0010291910895863184 0.8550644589371952</stand>
-        <channel-parameters>0.026735007063671663 8.597583283111147 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.001071177792521067 3.1285645760980922</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D021" channel="G4" sigma-stand="15.232235232327634" sigma-channel="12.449634202947736" sigma-noise="0.14934059247053816" total="19.673247941626947">
-        <stand>1.5224395412124563e-07 2.689694885196436e-09 0.0005594929501158723 6.472987423563714e-09 3.0658794698545013e-20 8.795441673097537 12.436285443489137 5.5949295011587224e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0007156625769381167 2.8250896464170267e-06 0.02832184735628719 0.028892667515250423 12.449540215226259 0.0005917804270765893</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G1" sigma-stand="12.294436108115995" sigma-channel="10.00143549942694" sigma-noise="0.15527535281058666" total="15.849478909444759">
-        <stand>9.848037344162504e-08 3.374455638881657e-05 8.549414526126244 8.120924433516957e-05 1.7509357211411606e-20 8.793733220252689 0.0012778510157860925 0.8549414526126242</stand>
-        <channel-parameters>0.026830345653893868 8.766389915129391 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.001287475378584035 4.814213434333437</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G2" sigma-stand="15.231096764903285" sigma-channel="12.81918609627106" sigma-noise="0.15443319089880647" total="19.908332186376832">
-        <stand>7.761153430817814e-08 3.934365455247112e-09 0.0008748741121046232 9.468396676442457e-09 3.2725679734401976e-20 8.792608685908666 12.436894322348808 8.748741121046231e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0010093861316611314 3.9708593889153004e-06 0.030334524117399557 0.030187427167295496 12.819085938683086 0.00012800971921536557</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G3" sigma-stand="12.294003315025899" sigma-channel="9.148727441436042" sigma-noise="0.15308884479350324" total="15.325311334584784">
-        <stand>1.37235717366542e-07 3.3749411274594206e-05 8.550881422969825 8.122092804500387e-05 9.096257934039667e-21 8.7916874149799 0.0010288967789731486 0.8550881422969824</stand>
-        <channel-parameters>0.026735007063671663 8.59709237785183 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0010708714752626681 3.1283845405022133</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D022" channel="G4" sigma-stand="15.231358592391995" sigma-channel="12.448916884605277" sigma-noise="0.14934059247053816" total="19.672115259483494">
-        <stand>1.5224395412124563e-07 2.6896948851976778e-09 0.0007964140618287774 6.472987423563714e-09 3.0658794698545013e-20 8.794936638324511 12.435568883540167 7.964140618287773e-05</stand>
-        <channel-parameters>0.02650360374481553 0.000714135620400505 2.8250896464170267e-06 0.02832184735628719 0.028892667515250423 12.4488228915574 0.0005917464470100076</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G1" sigma-stand="20.49143262806261" sigma-channel="16.66970217678279" sigma-noise="0.15527535281058666" total="26.4159401166844">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 14.24934003105052 8.120924433516957e-05 1.8831787419120518e-22 14.656898661386233 0.0021304567481212457 1.424934003105052</stand>
-        <channel-parameters>0.026830345653893865 14.611330131246184 0.03397952292648231 0.01774392074545862 0.016671354355254988 0.002146502663033032 8.02405948349679</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G2" sigma-stand="25.386325701013842" sigma-channel="21.366181972486014" sigma-noise="0.15443319089880647" total="33.18136697439986">
-        <stand>7.761153430817811e-08 3.9343654552473324e-09 0.0017739039407148102 9.468396676426151e-09 8.037886250554873e-21 14.65502192289748 20.729106634371572 0.00017739039407148102</stand>
-        <channel-parameters>0.02711767157871658 0.001675006318204986 3.9708593889153004e-06 0.03033452411739956 0.030187427167295507 21.36612183804019 0.0002133593462940813</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G3" sigma-stand="20.490266151062446" sigma-channel="15.248434837850706" sigma-noise="0.15308884479350324" total="25.541910816145975">
-        <stand>1.3723571736654197e-07 3.374941127459419e-05 14.251153290941735 8.122092804500388e-05 2.8738274771903124e-22 14.653486962785339 0.0017152203791061412 1.4251153290941736</stand>
-        <channel-parameters>0.02673500706367166 14.329141836765473 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.001785194215115646 5.214214281631528</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D023" channel="G4" sigma-stand="25.38676650673898" sigma-channel="20.749051014487552" sigma-noise="0.14934059247053816" total="32.78770096060489">
-        <stand>1.522439541212456e-07 2.6896948851963195e-09 0.0010114927546637103 6.472987423572748e-09 5.7413473218249085e-22 14.658901110238222 20.726903552498907 0.00010114927546637098</stand>
-        <channel-parameters>0.02650360374481553 0.001192261976050991 2.8250896464170267e-06 0.028321847356287188 0.028892667515250416 20.74899458415415 0.0009862893851054553</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G1" sigma-stand="20.490903318669435" sigma-channel="16.66912124200659" sigma-noise="0.15527535281058666" total="26.41516292266553">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 14.249103203915881 8.120924433516957e-05 1.8211536884475128e-21 14.656391190662422 0.002129927956762927 1.4249103203915878</stand>
-        <channel-parameters>0.026830345653893865 14.610819926723286 0.03397952292648231 0.01774392074545862 0.016671354355254988 0.0021459698889883016 8.023781663790993</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G2" sigma-stand="25.38545238101313" sigma-channel="21.365448019805584" sigma-noise="0.15443319089880647" total="33.1802262090865">
-        <stand>7.761153430817811e-08 3.934365455246848e-09 0.001537107115827995 9.468396676423473e-09 5.7413473218249085e-22 14.654516338110202 20.728394561528905 0.0001537107115827995</stand>
-        <channel-parameters>0.02711767157871658 0.0016804842441276607 3.9708593889153004e-06 0.03033452411739956 0.030187427167295507 21.36538788286391 0.00021335198559272733</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G3" sigma-stand="20.490070652028088" sigma-channel="15.247911964789065" sigma-noise="0.15308884479350324" total="25.541441830982457">
-        <stand>1.3723571736654197e-07 3.37494112745942e-05 14.251390062961232 8.122092804500388e-05 7.718089279980079e-22 14.652981009421211 0.0017149260684929714 1.425139006296123</stand>
-        <channel-parameters>0.02673500706367166 14.328650931506157 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0017848878978572469 5.214034246035649</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D024" channel="G4" sigma-stand="25.385889866800554" sigma-channel="20.74833369268033" sigma-noise="0.14934059247053816" total="32.78656825538013">
-        <stand>1.522439541212456e-07 2.6896948851961255e-09 0.00124835226524404 6.472987423574852e-09 4.0189431252774365e-21 14.658396075465193 20.72618699254994 0.000124835226524404</stand>
-        <channel-parameters>0.02650360374481553 0.001190735019513379 2.8250896464170267e-06 0.028321847356287188 0.028892667515250416 20.74827726048529 0.0009862554050388732</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G1" sigma-stand="2.049215104677171" sigma-channel="1.667959993914175" sigma-noise="0.15527535281058666" total="2.646787396396941">
-        <stand>9.848037344162505e-08 3.374455638881658e-05 1.4248037005442413 8.120924433516957e-05 1.047844945597368e-21 1.4659182279643388 0.00021328363092311422 0.1424803700544241</stand>
-        <channel-parameters>0.026830345653893865 1.4613580278535654 0.033979522926482306 0.01774392074545862 0.01667135435525499 0.00021489001462317623 0.802530967217288</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G2" sigma-stand="2.5390255512657856" sigma-channel="2.13754297135929" sigma-noise="0.15443319089880647" total="3.322587894223299">
-        <stand>7.761153430817817e-08 3.9343654552539424e-09 4.710450972166002e-05 9.46839667642822e-09 2.3826591385573373e-20 1.4657297054440221 2.073231096216357 4.710450972165999e-06</stand>
-        <channel-parameters>0.02711767157871658 0.0001698021231541771 3.970859388922423e-06 0.030334524117399557 0.030187427167295507 2.136942463633345 2.133924694500808e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G3" sigma-stand="2.049280952766011" sigma-channel="1.525870829594578" sigma-noise="0.15308884479350324" total="2.5595449608040535">
-        <stand>1.37235717366542e-07 3.3749411274594186e-05 1.4252456013305674 8.12209280450039e-05 7.636955604112029e-21 1.465576375292389 0.00017165447768628666 0.14252456013305673</stand>
-        <channel-parameters>0.02673500706367166 1.4331404303327246 0.03338268060859497 0.01684237703831926 0.017681479470941036 0.00017865726427757994 0.5215024441812985</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D025" channel="G4" sigma-stand="2.539071152059257" sigma-channel="2.075785822635034" sigma-noise="0.14934059247053816" total="3.2829973666196537">
-        <stand>1.522439541212456e-07 2.6896948851958766e-09 0.00023146964955693148 6.472987423576326e-09 2.1644879403279904e-20 1.466117376671683 2.0730128072269265 2.314696495569314e-05</stand>
-        <channel-parameters>0.02650360374481553 0.00011685984694074777 2.8250896464182977e-06 0.028321847356287184 0.028892667515250423 2.0752222540664014 9.864422954087329e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G1" sigma-stand="2.049018527312461" sigma-channel="1.6673873349802886" sigma-noise="0.15527535281058666" total="2.6462743405234552">
-        <stand>9.848037344162505e-08 3.374455638881658e-05 1.4250406229523986 8.120924433516957e-05 1.047844945597368e-21 1.4654107572405264 0.00021275483956479546 0.14250406229523985</stand>
-        <channel-parameters>0.026830345653893865 1.460856977943382 0.033979522926482306 0.01774392074545862 0.01667135435525499 0.0002143572405784457 0.8022531475114907</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G2" sigma-stand="2.538152262465904" sigma-channel="2.1368092221280497" sigma-noise="0.15443319089880647" total="3.3214485047466042">
-        <stand>7.761153430817817e-08 3.9343654552539424e-09 0.00028399659593321625 9.46839667642822e-09 3.117551595750926e-20 1.4652241206567462 2.0725190233736908 2.8399659593321622e-05</stand>
-        <channel-parameters>0.02711767157871658 0.00016574693307968934 3.970859388922423e-06 0.030334524117399557 0.030187427167295507 2.136208508457065 2.133188624365419e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G3" sigma-stand="2.0487527350505794" sigma-channel="1.5253381967075923" sigma-noise="0.15308884479350324" total="2.5588045212779753">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 1.425008734059729 8.122092804500388e-05 7.060893539759737e-21 1.4650704219282655 0.00017136016707311688 0.14250087340597287</stand>
-        <channel-parameters>0.02673500706367166 1.432638846494438 0.03338268060859497 0.01684237703831926 0.017681479470941036 0.00017835094701918087 0.5213224085854195</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D026" channel="G4" sigma-stand="2.5381944908218492" sigma-channel="2.0750686940457155" sigma-noise="0.14934059247053816" total="3.2818659282192546">
-        <stand>1.522439541212456e-07 2.6896948851958766e-09 5.48514756605439e-06 6.472987423571426e-09 2.899380397521579e-20 1.4656123418986584 2.072296247277958 5.485147566054407e-07</stand>
-        <channel-parameters>0.02650360374481553 0.00012143985261579642 2.8250896464182977e-06 0.028321847356287184 0.028892667515250423 2.074504930397542 9.861024947429122e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G1" sigma-stand="6.147448689510007" sigma-channel="5.001334433551856" sigma-noise="0.15527535281058666" total="7.926448255150614">
-        <stand>9.848037344162504e-08 3.3744556388816585e-05 4.274648027890032 8.120924433516956e-05 1.4166921694695928e-20 4.397247213169204 0.0006393221014110239 0.4274648027890032</stand>
-        <channel-parameters>0.026830345653893868 4.383573033650513 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0006441372698247982 2.407315081946067</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G2" sigma-stand="7.616203357551773" sigma-channel="6.410293670841138" sigma-noise="0.15443319089880647" total="9.956016680402863">
-        <stand>7.761153430817817e-08 3.9343654552532435e-09 0.0003782094640344215 9.468396676424773e-09 2.7386226725104817e-20 4.39668353154479 6.218981215806405 3.782094640344214e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0005053511793880436 3.970859388922422e-06 0.03033452411739956 0.0301874271672955 6.410093435723756 6.401038013367037e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G3" sigma-stand="6.147314627373032" sigma-channel="4.5749597038520164" sigma-noise="0.15308884479350324" total="7.664409280184898">
-        <stand>1.37235717366542e-07 3.3749411274594186e-05 4.275499932872609 8.12209280450039e-05 1.0159293761375385e-20 4.396223172513042 0.0005146691224456901 0.42754999328726084</stand>
-        <channel-parameters>0.026735007063671656 4.298919707159887 0.03338268060859497 0.016842377038319263 0.01768147947094104 0.0005356654755743408 1.5643272969480162</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D027" channel="G4" sigma-stand="7.61633678749659" sigma-channel="6.225137354327762" sigma-noise="0.14934059247053816" total="9.83784649978745">
-        <stand>1.522439541212456e-07 2.689694885194059e-09 0.0004574503018710932 6.472987423586392e-09 4.2887864494032064e-20 4.397847095242024 6.21832186173181 4.5745030187109306e-05</stand>
-        <channel-parameters>0.02650360374481553 0.00035515954649729205 2.8250896464182977e-06 0.028321847356287188 0.028892667515250423 6.224949438530343 0.00029589870855603774</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G1" sigma-stand="6.147252106736898" sigma-channel="5.000761548693853" sigma-noise="0.15527535281058666" total="7.925934327627666">
-        <stand>9.848037344162504e-08 3.3744556388816585e-05 4.274884942599889 8.120924433516956e-05 3.1435348367921044e-21 4.396739742445392 0.0006387933100527051 0.42748849425998875</stand>
-        <channel-parameters>0.026830345653893868 4.383071983740329 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0006436044957800676 2.4070372622402685</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G2" sigma-stand="7.615330068750529" sigma-channel="6.409559738275153" sigma-noise="0.15443319089880647" total="9.954876076827123">
-        <stand>7.761153430817817e-08 3.9343654552532435e-09 0.0006150938529302075 9.468396676424773e-09 1.6362839867200988e-20 4.396177946757514 6.218269142963736 6.150938529302075e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0005012959893135558 3.970859388922422e-06 0.03033452411739956 0.0301874271672955 6.409359480547472 6.400301943231645e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G3" sigma-stand="6.146786415063288" sigma-channel="4.574426824100731" sigma-noise="0.15308884479350324" total="7.663667542101439">
-        <stand>1.37235717366542e-07 3.3749411274594186e-05 4.275263073298281 8.122092804500388e-05 1.0159293761375385e-20 4.395717219148921 0.0005143748118325204 0.4275263073298279</stand>
-        <channel-parameters>0.026735007063671656 4.2984181233216 0.03338268060859497 0.016842377038319263 0.01768147947094104 0.0005353591583159417 1.5641472613521377</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D028" channel="G4" sigma-stand="7.615460126258673" sigma-channel="6.22442005257637" sigma-noise="0.14934059247053816" total="9.836713909538593">
-        <stand>1.522439541212456e-07 2.689694885195301e-09 0.00022050320410153817 6.472987423571694e-09 3.186447763612825e-20 4.397342060469 6.217605301782843 2.205032041015381e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0003597395521723406 2.8250896464182977e-06 0.028321847356287188 0.028892667515250423 6.224232114861485 0.0002958647284894557</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G1" sigma-stand="12.294799087408842" sigma-channel="10.002012417548581" sigma-noise="0.15527535281058666" total="15.85012452429746">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 8.549414526126244 8.120924433516957e-05 6.287069673584209e-21 8.794240690976503 0.0012783798071428884 0.8549414526126242</stand>
-        <channel-parameters>0.026830345653893868 8.766895542345935 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.001288008152627231 4.814491254039235</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G2" sigma-stand="15.231970069307625" sigma-channel="12.819920045657291" sigma-noise="0.15443319089880647" total="19.90947291566957">
-        <stand>7.761153430817817e-08 3.9343654552528175e-09 0.000874874112106411 9.468396676426955e-09 3.2725679734401976e-20 8.793114270695943 12.437606395191477 8.748741121064107e-05</stand>
-        <channel-parameters>0.02711767157871658 0.0010086747637388434 3.9708593889224214e-06 0.030334524117399557 0.030187427167295496 12.81981989385937 0.00012801707991666377</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G3" sigma-stand="12.294365137497346" sigma-channel="9.149255326998933" sigma-noise="0.15308884479350324" total="15.32591672191679">
-        <stand>1.37235717366542e-07 3.374941127459419e-05 8.550881422969825 8.12209280450039e-05 1.728186193056879e-21 8.792193368344023 0.0010291910895847956 0.8550881422969824</stand>
-        <channel-parameters>0.026735007063671663 8.59758862240063 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0010711777925194819 3.128564576098093</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D029" channel="G4" sigma-stand="15.232235242977923" sigma-channel="12.449634202772582" sigma-noise="0.14934059247053816" total="19.673247949762214">
-        <stand>1.5224395412124563e-07 2.689694885193817e-09 0.0007964140618290841 6.4729874235794455e-09 3.0658794698545013e-20 8.795441673097535 12.436285443489137 7.96414061829084e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0007126090958321082 2.8250896464182973e-06 0.02832184735628719 0.028892667515250423 12.449540215226259 0.0005917804270787845</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G1" sigma-stand="12.294602486387095" sigma-channel="10.001439511496477" sigma-noise="0.15527535281058666" total="15.84961050106876">
-        <stand>9.848037344162504e-08 3.3744556388816585e-05 8.549651414853596 8.120924433516957e-05 6.287069673584209e-21 8.793733220252687 0.0012778510157845696 0.8549651414853595</stand>
-        <channel-parameters>0.026830345653893868 8.766394492435747 0.03397952292648231 0.017743920745458615 0.016671354355254988 0.0012874753785825006 4.814213434333436</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G2" sigma-stand="15.231096780504588" sigma-channel="12.819186095896628" sigma-noise="0.15443319089880647" total="19.908332198071687">
-        <stand>7.761153430817817e-08 3.934365455254058e-09 0.0011117325218228476 9.468396676426955e-09 3.2725679734401976e-20 8.792608685908665 12.436894322348808 0.0001111732521822847</stand>
-        <channel-parameters>0.02711767157871658 0.0010046195736643554 3.9708593889224214e-06 0.030334524117399557 0.030187427167295496 12.819085938683086 0.00012800971921530987</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G3" sigma-stand="12.293836943435268" sigma-channel="9.148722424086516" sigma-noise="0.15308884479350324" total="15.325174875973111">
-        <stand>1.37235717366542e-07 3.37494112745942e-05 8.550644589371954 8.122092804500388e-05 1.728186193056879e-21 8.791687414979899 0.0010288967789716258 0.8550644589371952</stand>
-        <channel-parameters>0.026735007063671663 8.597087038562343 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.001070871475261083 3.1283845405022137</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D030" channel="G4" sigma-stand="15.231358581741091" sigma-channel="12.448916884780814" sigma-noise="0.14934059247053816" total="19.672115251347993">
-        <stand>1.5224395412124563e-07 2.689694885193817e-09 0.000559492950116179 6.4729874235794455e-09 3.0658794698545013e-20 8.794936638324511 12.435568883540167 5.5949295011617886e-05</stand>
-        <channel-parameters>0.02650360374481553 0.0007171891015071568 2.8250896464182973e-06 0.02832184735628719 0.028892667515250423 12.4488228915574 0.0005917464470122024</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G1" sigma-stand="20.491266296979536" sigma-channel="16.669698164681602" sigma-noise="0.15527535281058666" total="26.41580855833319">
-        <stand>9.848037344162504e-08 3.374455638881658e-05 14.249103203915881 8.12092443351696e-05 1.6860301821428446e-21 14.656898661386233 0.0021304567481187087 1.4249103203915878</stand>
-        <channel-parameters>0.026830345653893865 14.611325553939826 0.03397952292648231 0.01774392074545862 0.016671354355254988 0.002146502663030476 8.02405948349679</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G2" sigma-stand="25.386325685417308" sigma-channel="21.366181972860222" sigma-noise="0.15443319089880647" total="33.18136696270825">
-        <stand>7.761153430817817e-08 3.934365455252798e-09 0.0015371071158309746 9.468396676429596e-09 5.7413473218249085e-22 14.655021922897483 20.729106634371572 0.00015371071158309745</stand>
-        <channel-parameters>0.02711767157871658 0.0016797728762065758 3.970859388922422e-06 0.03033452411739956 0.030187427167295507 21.36612183804019 0.00021335934629398835</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G3" sigma-stand="20.490432475479217" sigma-channel="15.24843985524684" sigma-noise="0.15308884479350324" total="25.542047240690277">
-        <stand>1.3723571736654197e-07 3.374941127459419e-05 14.251390062961232 8.122092804500388e-05 1.407758459226514e-21 14.653486962785335 0.0017152203791036024 1.425139006296123</stand>
-        <channel-parameters>0.02673500706367166 14.329147176054958 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0017851942151130037 5.21421428163153</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D031" channel="G4" sigma-stand="25.386766517386622" sigma-channel="20.74905101431232" sigma-noise="0.14934059247053816" total="32.78770096873822">
-        <stand>1.522439541212456e-07 2.6896948851966752e-09 0.0012483522652445508 6.472987423574087e-09 4.0189431252774365e-21 14.658901110238222 20.726903552498907 0.0001248352265244551</stand>
-        <channel-parameters>0.02650360374481553 0.0011892084949451966 2.8250896464182977e-06 0.028321847356287188 0.028892667515250416 20.74899458415415 0.0009862893851091134</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G1" sigma-stand="20.491069652698894" sigma-channel="16.669125254107794" sigma-noise="0.15527535281058666" total="26.41529448414464">
-        <stand>9.848037344162504e-08 3.3744556388816585e-05 14.24934003105052 8.12092443351696e-05 1.920253604378426e-21 14.656391190662417 0.00212992795676039 1.424934003105052</stand>
-        <channel-parameters>0.026830345653893865 14.610824504029644 0.03397952292648231 0.01774392074545862 0.016671354355254988 0.002145969888985745 8.023781663790997</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G2" sigma-stand="25.385452396610198" sigma-channel="21.365448019431206" sigma-noise="0.15443319089880647" total="33.180226220778394">
-        <stand>7.761153430817817e-08 3.934365455252668e-09 0.00177390394071779 9.468396676430746e-09 8.037886250554873e-21 14.654516338110202 20.728394561528905 0.000177390394071779</stand>
-        <channel-parameters>0.02711767157871658 0.0016757176861320884 3.970859388922422e-06 0.03033452411739956 0.030187427167295507 21.36538788286391 0.0002133519855926344</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G3" sigma-stand="20.48990432467425" sigma-channel="15.247906947392995" sigma-noise="0.15308884479350324" total="25.54130540330819">
-        <stand>1.3723571736654197e-07 3.374941127459419e-05 14.251153290941735 8.12209280450039e-05 3.491975467650465e-22 14.652981009421211 0.0017149260684904328 1.4251153290941736</stand>
-        <channel-parameters>0.02673500706367166 14.328645592216674 0.03338268060859497 0.01684237703831926 0.01768147947094104 0.0017848878978546047 5.21403424603565</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D032" channel="G4" sigma-stand="25.385889856152545" sigma-channel="20.748333692855795" sigma-noise="0.14934059247053816" total="32.78656824724666">
-        <stand>1.522439541212456e-07 2.6896948851962227e-09 0.001011492754664221 6.472987423574661e-09 5.7413473218249085e-22 14.658396075465198 20.72618699254994 0.0001011492754664221</stand>
-        <channel-parameters>0.02650360374481553 0.0011937885006202454 2.8250896464182977e-06 0.028321847356287188 0.028892667515250416 20.74827726048529 0.0009862554050425313</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G1" sigma-stand="2.538801893660968" sigma-channel="2.089033672392528" sigma-noise="0.15527535281058666" total="3.291456694966042">
-        <stand>3.1886797905511226e-08 3.468448750356992e-09 2.8584740095719402e-05 8.347127127290283e-09 3.1003275537854506e-21 1.4659182279643392 2.0728238717636263 2.85847400957194e-06</stand>
-        <channel-parameters>0.026830345653893865 0.0001480783117318653 3.492599887048378e-06 0.03073772891905726 0.0288660194767794 2.0884357143897523 8.248849083363369e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G2" sigma-stand="2.0492781404362934" sigma-channel="1.4519713781764547" sigma-noise="0.15443319089880647" total="2.5162693397895333">
-        <stand>2.7002726282838955e-07 3.375122862754985e-05 1.4250854626352627 8.122530166481143e-05 1.4175268795111327e-20 1.465729705444022 0.0002411218410120971 0.14250854626352624</stand>
-        <channel-parameters>0.02711767157871658 1.439515089126268 0.03406429438434363 0.017516232557676446 0.017421910293723593 0.00024853162867784185 0.18306021913131318</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G3" sigma-stand="2.5388482674447475" sigma-channel="2.158277330009256" sigma-noise="0.15308884479350324" total="3.3357679404807654">
-        <stand>1.6466376940531624e-08 2.7925382292496605e-09 0.00023693817483667187 6.720488980845542e-09 1.940575394776819e-20 1.4655763752923887 2.0731223689379563 2.3693817483667177e-05</stand>
-        <channel-parameters>0.02673500706367166 0.00012133341367850149 2.762193717569697e-06 0.02918196439533776 0.03062412928878314 2.1576971130575995 4.3150841956238987e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D033" channel="G4" sigma-stand="2.0496153312813647" sigma-channel="1.9416745643910893" sigma-noise="0.14934059247053816" total="2.827247023658597">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 1.4251707590481408 8.121666012985088e-05 1.673414917031413e-22 1.466117376671683 0.000164132868487461 0.14251707590481402</stand>
-        <channel-parameters>0.02650360374481553 1.4952316604955882 0.035446437731939485 0.016356694728258937 0.01668021899568017 0.0001643078036573111 1.2376904727476712</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G1" sigma-stand="2.5379233342016994" sigma-channel="2.0883112857756347" sigma-noise="0.15527535281058666" total="3.2903205484836593">
-        <stand>3.1886797905511226e-08 3.468448750356992e-09 0.00026550714825299837 8.347127127295181e-09 1.7798176697657218e-20 1.4654107572405262 2.07210667960176 2.6550714825299835e-05</stand>
-        <channel-parameters>0.026830345653893865 0.00015228281521095086 3.492599887048378e-06 0.03073772891905726 0.0288660194767794 2.087713120567227 8.245993501561397e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G2" sigma-stand="2.0490829761489473" sigma-channel="1.4514685176320685" sigma-noise="0.15443319089880647" total="2.5158202462162613">
-        <stand>2.7002726282838955e-07 3.3751228627549864e-05 1.4253223547214746 8.122530166481143e-05 5.225803487604401e-22 1.4652241206567462 0.00024214637528337558 0.1425322354721474</stand>
-        <channel-parameters>0.02711767157871658 1.4390159069161135 0.03406429438434363 0.017516232557676446 0.017421910293723593 0.00024958764736950534 0.18299707484106348</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G3" sigma-stand="2.53797002304593" sigma-channel="2.157530396989371" sigma-noise="0.15308884479350324" total="3.334616236722463">
-        <stand>1.6466376940531624e-08 2.792538229250488e-09 7.090399794402121e-08 6.720488980850442e-09 1.940575394776819e-20 1.4650704219282653 2.0724045205197483 7.0903997943948e-09</stand>
-        <channel-parameters>0.02673500706367166 0.00011579066893202863 2.762193717569697e-06 0.02918196439533776 0.03062412928878314 2.156949979418608 4.3135945213892006e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D034" channel="G4" sigma-stand="2.0490876706626757" sigma-channel="1.9410071391398458" sigma-noise="0.14934059247053816" total="2.8264061294890177">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 1.4249338042510178 8.121666012985088e-05 1.673414917031413e-22 1.4656123418986586 0.00016624926411625888 0.14249338042510176</stand>
-        <channel-parameters>0.02650360374481553 1.4947178699839285 0.035446437731939485 0.016356694728258937 0.01668021899568017 0.00016642645497098307 1.2372641243959461</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G1" sigma-stand="7.6155271140761265" sigma-channel="6.2647839356801756" sigma-noise="0.15527535281058666" total="9.862448044029206">
-        <stand>3.188679790551122e-08 3.468448750354825e-09 0.00032268047759494644 8.347127127287794e-09 2.0324369519260175e-20 4.397247213169205 6.217754423129012 3.226804775949464e-05</stand>
-        <channel-parameters>0.026830345653893868 0.00044843943867468145 3.4925998870483774e-06 0.030737728919057263 0.028866019476779397 6.264584549346732 0.0002474369166828813</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G2" sigma-stand="6.147639210087326" sigma-channel="4.353109082018289" sigma-noise="0.15443319089880647" total="7.5343796126691425">
-        <stand>2.7002726282838966e-07 3.375122862754986e-05 4.275493283840658 8.122530166481143e-05 1.56774104628132e-21 4.39668353154479 0.0007243900573075698 0.42754932838406573</stand>
-        <channel-parameters>0.02711767157871658 4.31804608516865 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.000746650904725189 0.5491175131036898</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G3" sigma-stand="7.615666550496687" sigma-channel="6.472537666565096" sigma-noise="0.15308884479350324" total="9.995776960689863">
-        <stand>1.646637694053163e-08 2.7925382292489036e-09 0.0004739434054165646 6.720488980855763e-09 2.5147101269593102e-20 4.396223172513042 6.218649258395661 4.7394340541656445e-05</stand>
-        <channel-parameters>0.026735007063671656 0.0003584574962890316 2.7621937175696965e-06 0.029181964395337764 0.03062412928878314 6.472344205533809 0.00012943762912637</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D035" channel="G4" sigma-stand="6.148318320065523" sigma-channel="5.822635884035607" sigma-noise="0.14934059247053816" total="8.469191780534429">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 4.275275318497622 8.12166601298509e-05 5.020244751094239e-22 4.3978470952420246 0.0004945150010911811 0.4275275318497621</stand>
-        <channel-parameters>0.02650360374481553 4.485181190975106 0.03544643773193948 0.016356694728258937 0.01668021899568017 0.0004950420622856054 3.7126450698912885</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G1" sigma-stand="7.614648554615546" sigma-channel="6.264061365159235" sigma-noise="0.15527535281058666" total="9.861310654876442">
-        <stand>3.188679790551122e-08 3.468448750357309e-09 0.0005595951874512065 8.347127127280446e-09 9.300982661356351e-21 4.396739742445392 6.2170372309671444 5.595951874512066e-05</stand>
-        <channel-parameters>0.026830345653893868 0.00045264394215376686 3.4925998870483774e-06 0.030737728919057263 0.028866019476779397 6.263861955524204 0.0002474083608648616</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G2" sigma-stand="6.147444040391389" sigma-channel="4.352605955499567" sigma-noise="0.15443319089880647" total="7.533929681384417">
-        <stand>2.7002726282838966e-07 3.375122862754986e-05 4.275730168229553 8.122530166481143e-05 1.56774104628132e-21 4.396177946757513 0.0007254145915788482 0.42757301682295534</stand>
-        <channel-parameters>0.02711767157871658 4.317546902958493 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0007477069234168524 0.5490543688134399</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G3" sigma-stand="7.614788306097376" sigma-channel="6.471790554955222" sigma-noise="0.15308884479350324" total="9.994624061378454">
-        <stand>1.646637694053163e-08 2.7925382292489036e-09 0.0002370838310872828 6.720488980855763e-09 2.5147101269593102e-20 4.395717219148921 6.217931409977452 2.3708383108728285e-05</stand>
-        <channel-parameters>0.026735007063671656 0.0003529147515425588 2.7621937175696965e-06 0.029181964395337764 0.03062412928878314 6.471597071894816 0.00012942273238402302</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D036" channel="G4" sigma-stand="6.147790664853355" sigma-channel="5.821968261561092" sigma-noise="0.14934059247053816" total="8.4683497276649">
-        <stand>4.9617121127586544e-08 3.374763784467593e-05 4.2750383713998525 8.12166601298509e-05 1.05213623827944e-20 4.397342060469001 0.0004966313967199788 0.4275038371399852</stand>
-        <channel-parameters>0.02650360374481553 4.4846674004634455 0.03544643773193948 0.016356694728258937 0.01668021899568017 0.0004971607135992771 3.712218721539563</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G1" sigma-stand="15.230614947026233" sigma-channel="12.528907530569903" sigma-noise="0.15527535281058666" total="19.72230377033425">
-        <stand>3.188679790551121e-08 3.468448750357784e-09 0.0007638313013703519 8.34712712729876e-09 2.962535218061653e-20 8.794240690976501 12.435150250177092 7.638313013703518e-05</stand>
-        <channel-parameters>0.026830345653893868 0.0008989811290889057 3.4925998870483774e-06 0.030737728919057263 0.0288660194767794 12.5288078017822 0.0004948595554567528</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G2" sigma-stand="12.295180835144132" sigma-channel="8.70553480246602" sigma-noise="0.15443319089880647" total="15.065910446312026">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 8.551105022865352 8.122530166481143e-05 1.4158868950466463e-20 8.793114270695943 0.0014492923817507788 0.8551105022865353</stand>
-        <channel-parameters>0.02711767157871658 8.635842579232223 0.03406429438434363 0.017516232557676446 0.017421910293723582 0.0014938298187962098 1.0982034540622547</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G3" sigma-stand="15.230893977398338" sigma-channel="12.944411595317378" sigma-noise="0.15308884479350324" total="19.989030969362577">
-        <stand>1.646637694053163e-08 2.7925382292483895e-09 0.0008294440354395237 6.720488980852719e-09 2.824742882337855e-20 8.792193368344023 12.436939592582219 8.294440354395233e-05</stand>
-        <channel-parameters>0.026735007063671663 0.0007141436202048266 2.7621937175696965e-06 0.02918196439533777 0.030624129288783143 12.944314844248124 0.0002588678098815665</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D037" channel="G4" sigma-stand="12.296372801439112" sigma-channel="11.644615323491836" sigma-noise="0.14934059247053816" total="16.935765489538163">
-        <stand>4.961712112758654e-08 3.374763784467593e-05 8.550432150453332 8.121666012985088e-05 1.2027435808122673e-20 8.795441673097537 0.0009900881999967608 0.8550432150453329</stand>
-        <channel-parameters>0.02650360374481553 8.97010548669438 0.035446437731939485 0.016356694728258937 0.016680218995680174 0.0009911434502280464 7.4250769656067135</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G1" sigma-stand="15.22973638756405" sigma-channel="12.528184942800756" sigma-noise="0.15527535281058666" total="19.721166264470835">
-        <stand>3.188679790551121e-08 3.4684487503590257e-09 0.0010007200287219542 8.347127127291413e-09 4.064873903852035e-20 8.793733220252687 12.434433058015221 0.00010007200287219539</stand>
-        <channel-parameters>0.026830345653893868 0.0009031856325679913 3.4925998870483774e-06 0.030737728919057263 0.0288660194767794 12.528085207959672 0.0004948309996387329</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G2" sigma-stand="12.294985647198859" sigma-channel="8.705031650990561" sigma-noise="0.15443319089880647" total="15.065460421773526">
-        <stand>2.7002726282838966e-07 3.3751228627549864e-05 8.551341881275068 8.122530166481143e-05 1.891129162324501e-20 8.792608685908665 0.0014503169160220574 0.855134188127507</stand>
-        <channel-parameters>0.02711767157871658 8.635343397022066 0.03406429438434363 0.017516232557676446 0.017421910293723582 0.0014948858374878734 1.0981403097720053</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G3" sigma-stand="15.230015733000167" sigma-channel="12.94366446695812" sigma-noise="0.15308884479350324" total="19.987877957777986">
-        <stand>1.646637694053163e-08 2.7925382292483895e-09 0.000592610437568171 6.720488980860068e-09 1.7224041965474725e-20 8.791687414979899 12.436221744164008 5.9261043756817086e-05</stand>
-        <channel-parameters>0.026735007063671663 0.0007086008754583538 2.7621937175696965e-06 0.02918196439533777 0.030624129288783143 12.943567710609127 0.00025885291313921947</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D038" channel="G4" sigma-stand="12.295845164477415" sigma-channel="11.643947682518675" sigma-noise="0.14934059247053816" total="16.93492334067663">
-        <stand>4.961712112758654e-08 3.374763784467593e-05 8.55019522934162 8.121666012985088e-05 1.0040489502188477e-21 8.794936638324511 0.0009922045956255584 0.8550195229341615</stand>
-        <channel-parameters>0.02650360374481553 8.969591696182722 0.035446437731939485 0.016356694728258937 0.016680218995680174 0.0009932621015417181 7.424650617254988</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G1" sigma-stand="25.384065391394927" sigma-channel="20.881165354738997" sigma-noise="0.15527535281058666" total="32.869407551730475">
-        <stand>3.188679790551121e-08 3.4684487503551326e-09 0.0013520458744239955 8.347127127294741e-09 3.4448083930949455e-21 14.656898661386235 20.725011352907863 0.00013520458744239954</stand>
-        <channel-parameters>0.026830345653893865 0.0014997033829745386 3.4925998870483774e-06 0.030737728919057263 0.0288660194767794 20.881105471696156 0.0008247564071552482</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G2" sigma-stand="20.491903014246184" sigma-channel="14.508903418935535" sigma-noise="0.15443319089880647" total="25.108767735110426">
-        <stand>2.7002726282838966e-07 3.375122862754986e-05 14.251920688371241 8.122530166481144e-05 6.1312991833804975e-21 14.65502192289748 0.0024158288143417243 1.4251920688371242</stand>
-        <channel-parameters>0.02711767157871658 14.392904571316985 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0024900683708909046 1.8303180420070086</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G3" sigma-stand="25.3845305470338" sigma-channel="21.57366710432352" sigma-noise="0.15308884479350324" total="33.31397513980976">
-        <stand>1.6466376940531628e-08 2.79253822925119e-09 0.0013034314039195704 6.720488980845868e-09 2.2965389287299634e-21 14.653486962785333 20.72799337149763 0.00013034314039195703</stand>
-        <channel-parameters>0.02673500706367166 0.001188391785425887 2.7621937175696965e-06 0.029181964395337764 0.030624129288783147 21.57360902920054 0.0004314413842218284</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D039" channel="G4" sigma-stand="20.493778767748967" sigma-channel="19.40735494150809" sigma-noise="0.14934059247053816" total="28.225213845419777">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 14.250641246251085 8.121666012985086e-05 1.4581143924629788e-21 14.65890111023822 0.001650852465204201 1.4250641246251081</stand>
-        <channel-parameters>0.02650360374481553 14.950004547653416 0.03544643773193949 0.016356694728258937 0.01668021899568017 0.001652611967484635 12.37498615989395</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G1" sigma-stand="25.383186831929127" sigma-channel="20.880442763290077" sigma-noise="0.15527535281058666" total="32.86827002096161">
-        <stand>3.188679790551121e-08 3.468448750356523e-09 0.001588873009063181 8.347127127297039e-09 1.1482694643649817e-21 14.656391190662422 20.724294160745995 0.0001588873009063181</stand>
-        <channel-parameters>0.026830345653893865 0.0015039078864536237 3.4925998870483774e-06 0.030737728919057263 0.0288660194767794 20.880382877873632 0.0008247278513372285</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G2" sigma-stand="20.49170778304034" sigma-channel="14.508400262135495" sigma-noise="0.15443319089880647" total="25.108317658542965">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 14.25215748519613 8.122530166481144e-05 5.441104012172835e-21 14.6545163381102 0.002416853348613003 1.425215748519613</stand>
-        <channel-parameters>0.02711767157871658 14.39240538910683 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.002491124389582568 1.830254897716758</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G3" sigma-stand="25.383652302638517" sigma-channel="21.572919972390917" sigma-noise="0.15308884479350324" total="33.31282210427133">
-        <stand>1.6466376940531628e-08 2.792538229250511e-09 0.001066659384426587 6.72048898084625e-09 1.1482694643649817e-21 14.65298100942121 20.727275523079417 0.00010666593844265867</stand>
-        <channel-parameters>0.02673500706367166 0.0011828490406794146 2.7621937175696965e-06 0.029181964395337764 0.030624129288783147 21.572861895561545 0.0004314264874794815</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D040" channel="G4" sigma-stand="20.49325117405103" sigma-channel="19.40668729658835" sigma-noise="0.14934059247053816" total="28.22437170466097">
-        <stand>4.9617121127586544e-08 3.3747637844675936e-05 14.250404386740504 8.121666012985086e-05 4.526146867563165e-21 14.658396075465195 0.0016529688608329985 1.42504043867405</stand>
-        <channel-parameters>0.02650360374481553 14.949490757141755 0.03544643773193949 0.016356694728258937 0.01668021899568017 0.0016547306187983067 12.374559811542223</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G1" sigma-stand="2.538801907520601" sigma-channel="2.089033672721999" sigma-noise="0.15527535281058666" total="3.291456705865514">
-        <stand>3.188679790551124e-08 3.4684487503567944e-09 0.00026550714825304944 8.347127127317995e-09 1.7798176697657218e-20 1.4659182279643388 2.0728238717636263 2.6550714825304937e-05</stand>
-        <channel-parameters>0.026830345653893865 0.00015265561808986116 3.4925998870495954e-06 0.030737728919057277 0.0288660194767794 2.0884357143897523 8.248849083387096e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G2" sigma-stand="2.0494445316511953" sigma-channel="1.4519666525103214" sigma-noise="0.15443319089880647" total="2.51640212580744">
-        <stand>2.7002726282838955e-07 3.375122862754985e-05 1.4253223547214746 8.122530166481144e-05 4.894197227189184e-22 1.4657297054440221 0.00024112184101184324 0.1425322354721474</stand>
-        <channel-parameters>0.02711767157871658 1.4395103225682693 0.03406429438434363 0.017516232557676446 0.017421910293723593 0.0002485316286775801 0.18306021913131318</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G3" sigma-stand="2.5388482562780523" sigma-channel="2.1582773297156974" sigma-noise="0.15308884479350324" total="3.335767931791874">
-        <stand>1.646637694053165e-08 2.792538229258838e-09 7.090399824195896e-08 6.7204889808526816e-09 1.940575394776819e-20 1.465576375292389 2.0731223689379563 7.090399824194655e-09</stand>
-        <channel-parameters>0.02673500706367166 0.0001159941241935442 2.7621937175766744e-06 0.02918196439533776 0.030624129288783126 2.1576971130575995 4.31508419562125e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D041" channel="G4" sigma-stand="2.0494489275938443" sigma-channel="1.9416769157962146" sigma-noise="0.14934059247053816" total="2.827128006424702">
-        <stand>4.9617121127586484e-08 3.3747637844675936e-05 1.4249338042510178 8.121666012985088e-05 7.214736697793646e-21 1.4661173766716828 0.00016413286848720714 0.14249338042510176</stand>
-        <channel-parameters>0.02650360374481553 1.495234713976695 0.035446437731939485 0.016356694728258934 0.01668021899568017 0.00016430780365705693 1.237690472747671</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G1" sigma-stand="2.5379233203372684" sigma-channel="2.0883112854468675" sigma-noise="0.15527535281058666" total="3.2903205375809432">
-        <stand>3.188679790551124e-08 3.4684487503576224e-09 2.858474009577051e-05 8.347127127308196e-09 3.1003275537854506e-21 1.4654107572405266 2.07210667960176 2.8584740095770487e-06</stand>
-        <channel-parameters>0.026830345653893865 0.00014770550885305985 3.4925998870495954e-06 0.030737728919057277 0.0288660194767794 2.087713120567227 8.245993501585114e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G2" sigma-stand="2.048916555572353" sigma-channel="1.4514732432963815" sigma-noise="0.15443319089880647" total="2.5156874285481052">
-        <stand>2.7002726282838955e-07 3.375122862754985e-05 1.4250854626352627 8.122530166481144e-05 4.894197227189184e-22 1.4652241206567467 0.00024214637528312177 0.14250854626352624</stand>
-        <channel-parameters>0.02711767157871658 1.439020673474112 0.03406429438434363 0.017516232557676446 0.017421910293723593 0.0002495876473692437 0.1829970748410635</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G3" sigma-stand="2.5379700342164897" sigma-channel="2.1575303972825277" sigma-noise="0.15308884479350324" total="3.33461624541403">
-        <stand>1.646637694053165e-08 2.79253822925801e-09 0.00023693817483696984 6.7204889808526816e-09 1.940575394776819e-20 1.4650704219282655 2.0724045205197483 2.3693817483696982e-05</stand>
-        <channel-parameters>0.02673500706367166 0.00012112995841758501 2.7621937175766744e-06 0.02918196439533776 0.030624129288783126 2.156949979418608 4.3135945213865544e-05</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D042" channel="G4" sigma-stand="2.0492541036850094" sigma-channel="1.9410047877363987" sigma-noise="0.14934059247053816" total="2.8265251776775178">
-        <stand>4.9617121127586484e-08 3.3747637844675936e-05 1.4251707590481408 8.121666012985086e-05 7.483112446078121e-21 1.4656123418986584 0.00016624926411600512 0.14251707590481402</stand>
-        <channel-parameters>0.02650360374481553 1.4947148165028226 0.035446437731939485 0.016356694728258934 0.01668021899568017 0.00016642645497072901 1.2372641243959461</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G1" sigma-stand="7.6155271279369074" sigma-channel="6.264783936009496" sigma-noise="0.15527535281058666" total="9.862448054941332">
-        <stand>3.188679790551123e-08 3.468448750356717e-09 0.0005595951874513599 8.347127127319485e-09 9.300982661356351e-21 4.397247213169204 6.217754423129012 5.5959518745135996e-05</stand>
-        <channel-parameters>0.026830345653893868 0.00045301674503278215 3.492599887049594e-06 0.03073772891905728 0.028866019476779397 6.264584549346732 0.000247436916683593</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G2" sigma-stand="6.147805605682266" sigma-channel="4.353104353853537" sigma-noise="0.15443319089880647" total="7.534512651210302">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 4.275730168229553 8.122530166481144e-05 1.4682591681567552e-21 4.396683531544791 0.0007243900573068082 0.42757301682295534</stand>
-        <channel-parameters>0.02711767157871658 4.318041318610651 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.000746650904724404 0.54911751310369</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G3" sigma-stand="7.615666539329068" sigma-channel="6.472537666271601" sigma-noise="0.15308884479350324" total="9.995776951991337">
-        <stand>1.6466376940531648e-08 2.792538229256568e-09 0.00023708383108817662 6.720488980855131e-09 2.5147101269593102e-20 4.396223172513042 6.218649258395661 2.3708383108817657e-05</stand>
-        <channel-parameters>0.026735007063671656 0.00035311820680467335 2.7621937175766744e-06 0.029181964395337767 0.03062412928878314 6.472344205533809 0.00012943762912629057</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D043" channel="G4" sigma-stand="6.148151912007327" sigma-channel="5.822638236134931" sigma-noise="0.14934059247053816" total="8.469072592355039">
-        <stand>4.961712112758651e-08 3.3747637844675936e-05 4.2750383713998525 8.121666012985088e-05 1.1425950480330535e-20 4.397847095242024 0.0004945150010904195 0.4275038371399852</stand>
-        <channel-parameters>0.02650360374481553 4.485184244456212 0.03544643773193948 0.01635669472825893 0.01668021899568017 0.0004950420622848429 3.7126450698912885</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G1" sigma-stand="7.614648540753165" sigma-channel="6.264061364830149" sigma-noise="0.15527535281058666" total="9.86131064396323">
-        <stand>3.188679790551123e-08 3.468448750356717e-09 0.0003226804775950997 8.347127127304788e-09 2.0324369519260175e-20 4.396739742445392 6.2170372309671444 3.226804775950997e-05</stand>
-        <channel-parameters>0.026830345653893868 0.00044806663579598075 3.492599887049594e-06 0.03073772891905728 0.028866019476779397 6.263861955524204 0.00024740836086557317</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G2" sigma-stand="6.147277635009537" sigma-channel="4.352610683664284" sigma-noise="0.15443319089880647" total="7.533796632235841">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 4.275493283840658 8.122530166481144e-05 1.4682591681567552e-21 4.396177946757515 0.0007254145915780866 0.42754932838406573</stand>
-        <channel-parameters>0.02711767157871658 4.317551669516491 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0007477069234160676 0.5490543688134402</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G3" sigma-stand="7.614788317266283" sigma-channel="6.471790555248582" sigma-noise="0.15308884479350324" total="9.994624070077876">
-        <stand>1.6466376940531648e-08 2.7925382292590514e-09 0.00047394340541745823 6.720488980847781e-09 2.5147101269593102e-20 4.39571721914892 6.217931409977452 4.739434054174582e-05</stand>
-        <channel-parameters>0.026735007063671656 0.00035825404102871413 2.7621937175766744e-06 0.029181964395337767 0.03062412928878314 6.471597071894816 0.0001294227323839436</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D044" channel="G4" sigma-stand="6.147957082689502" sigma-channel="5.821965909462168" sigma-noise="0.14934059247053816" total="8.468468926204496">
-        <stand>4.961712112758651e-08 3.374763784467594e-05 4.275275318497622 8.121666012985088e-05 4.0256362242671125e-22 4.397342060468999 0.0004966313967192174 0.4275275318497621</stand>
-        <channel-parameters>0.02650360374481553 4.484664346982339 0.03544643773193948 0.01635669472825893 0.01668021899568017 0.000497160713598515 3.7122187215395623</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G1" sigma-stand="15.230614960885895" sigma-channel="12.528907530899172" sigma-noise="0.15527535281058666" total="19.722303781246595">
-        <stand>3.188679790551124e-08 3.4684487503566004e-09 0.0010007200287222605 8.347127127318051e-09 4.064873903852035e-20 8.794240690976501 12.435150250177092 0.00010007200287222604</stand>
-        <channel-parameters>0.026830345653893868 0.0009035584354471635 3.4925998870495946e-06 0.030737728919057284 0.0288660194767794 12.5288078017822 0.000494859555458176</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G2" sigma-stand="12.295347214936848" sigma-channel="8.705530074066758" sigma-noise="0.15443319089880647" total="15.06604349578174">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 8.551341881275068 8.122530166481144e-05 2.9365183363135104e-21 8.793114270695945 0.0014492923817492557 0.855134188127507</stand>
-        <channel-parameters>0.02711767157871658 8.635837812674223 0.03406429438434363 0.017516232557676446 0.017421910293723582 0.00149382981879464 1.0982034540622547</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G3" sigma-stand="15.230893966231621" sigma-channel="12.94441159502391" sigma-noise="0.15308884479350324" total="19.989030960663914">
-        <stand>1.6466376940531648e-08 2.7925382292587504e-09 0.0005926104375699585 6.720488980858805e-09 1.7224041965474725e-20 8.792193368344023 12.436939592582219 5.926104375699583e-05</stand>
-        <channel-parameters>0.026735007063671663 0.000708804330721367 2.762193717576674e-06 0.02918196439533777 0.030624129288783136 12.944314844248124 0.0002588678098814076</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D045" channel="G4" sigma-stand="12.296206409186746" sigma-channel="11.644617675656228" sigma-noise="0.14934059247053816" total="16.935646296557156">
-        <stand>4.9617121127586504e-08 3.374763784467593e-05 8.55019522934162 8.121666012985088e-05 2.285190096066107e-20 8.795441673097535 0.000990088199995238 0.8550195229341615</stand>
-        <channel-parameters>0.02650360374481553 8.970108540175488 0.035446437731939485 0.01635669472825893 0.016680218995680174 0.0009911434502265217 7.425076965606711</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G1" sigma-stand="15.229736373703586" sigma-channel="12.528184942471604" sigma-noise="0.15527535281058666" total="19.721166253557943">
-        <stand>3.188679790551124e-08 3.4684487503566004e-09 0.0007638313013706587 8.347127127303354e-09 2.962535218061653e-20 8.793733220252685 12.434433058015221 7.638313013706584e-05</stand>
-        <channel-parameters>0.026830345653893868 0.0008986083262103624 3.4925998870495946e-06 0.030737728919057284 0.0288660194767794 12.528085207959672 0.0004948309996401563</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G2" sigma-stand="12.294819262513224" sigma-channel="8.705036379389833" sigma-noise="0.15443319089880647" total="15.065327366997964">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 8.551105022865352 8.122530166481144e-05 2.9365183363135104e-21 8.792608685908666 0.0014503169160205343 0.8551105022865353</stand>
-        <channel-parameters>0.02711767157871658 8.635348163580064 0.03406429438434363 0.017516232557676446 0.017421910293723582 0.0014948858374863037 1.0981403097720053</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G3" sigma-stand="15.23001574416753" sigma-channel="12.943664467251521" sigma-noise="0.15308884479350324" total="19.9878779664771">
-        <stand>1.6466376940531648e-08 2.792538229259992e-09 0.0008294440354413112 6.720488980844107e-09 2.824742882337855e-20 8.7916874149799 12.436221744164008 8.29444035441311e-05</stand>
-        <channel-parameters>0.026735007063671663 0.0007139401649454078 2.762193717576674e-06 0.02918196439533777 0.030624129288783136 12.943567710609127 0.0002588529131390607</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D046" channel="G4" sigma-stand="12.296011561618219" sigma-channel="11.643945330354477" sigma-noise="0.14934059247053816" total="16.935042538839166">
-        <stand>4.9617121127586504e-08 3.374763784467594e-05 8.550432150453332 8.121666012985088e-05 1.1828514102757247e-20 8.794936638324511 0.0009922045956240353 0.8550432150453329</stand>
-        <channel-parameters>0.02650360374481553 8.969588642701616 0.035446437731939485 0.01635669472825893 0.016680218995680174 0.0009932621015401933 7.424650617254988</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G1" sigma-stand="25.384065405251146" sigma-channel="20.881165355068244" sigma-noise="0.15527535281058666" total="32.86940756264038">
-        <stand>3.188679790551123e-08 3.468448750357655e-09 0.0015888730090636916 8.34712712730718e-09 1.1482694643649817e-21 14.656898661386233 20.725011352907863 0.00015888730090636916</stand>
-        <channel-parameters>0.026830345653893865 0.0015042806893330056 3.4925998870495946e-06 0.03073772891905728 0.0288660194767794 20.881105471696156 0.0008247564071576206</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G2" sigma-stand="20.492069351757323" sigma-channel="14.50889869048623" sigma-noise="0.15443319089880647" total="25.108900755279514">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 14.25215748519613 8.122530166481144e-05 2.759133691885546e-21 14.65502192289748 0.0024158288143391856 1.425215748519613</stand>
-        <channel-parameters>0.02711767157871658 14.392899804758983 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0024900683708882873 1.8303180420070086</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G3" sigma-stand="25.38453053586986" sigma-channel="21.573667104030065" sigma-noise="0.15308884479350324" total="33.31397513111305">
-        <stand>1.6466376940531648e-08 2.792538229257787e-09 0.0010666593844295665 6.720488980859647e-09 1.1482694643649817e-21 14.653486962785335 20.72799337149763 0.0001066659384429566</stand>
-        <channel-parameters>0.02673500706367166 0.0011830524959436256 2.7621937175766744e-06 0.029181964395337764 0.030624129288783136 21.57360902920054 0.0004314413842215637</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D047" channel="G4" sigma-stand="20.493612417782316" sigma-channel="19.407357293686346" sigma-noise="0.14934059247053816" total="28.225094679515987">
-        <stand>4.9617121127586504e-08 3.374763784467594e-05 14.250404386740504 8.121666012985086e-05 1.2237858430181354e-21 14.65890111023822 0.0016508524652016625 1.42504043867405</stand>
-        <channel-parameters>0.02650360374481553 14.950007601134523 0.03544643773193949 0.01635669472825893 0.01668021899568017 0.0016526119674820938 12.374986159893947</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G1" sigma-stand="25.383186818072428" sigma-channel="20.8804427629609" sigma-noise="0.15527535281058666" total="32.868270010051376">
-        <stand>3.188679790551123e-08 3.4684487503577514e-09 0.001352045874424506 8.347127127306416e-09 3.4448083930949455e-21 14.65639119066242 20.724294160745995 0.0001352045874424506</stand>
-        <channel-parameters>0.026830345653893865 0.001499330580096204 3.4925998870495946e-06 0.03073772891905728 0.0288660194767794 20.880382877873632 0.0008247278513396006</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G2" sigma-stand="20.491541442594215" sigma-channel="14.508404990584804" sigma-noise="0.15443319089880647" total="25.10818463519084">
-        <stand>2.7002726282838966e-07 3.375122862754985e-05 14.251920688371241 8.122530166481144e-05 3.610173493263962e-21 14.654516338110206 0.002416853348610464 1.4251920688371242</stand>
-        <channel-parameters>0.02711767157871658 14.392410155664829 0.03406429438434363 0.017516232557676446 0.017421910293723586 0.0024911243895799516 1.8302548977167588</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G3" sigma-stand="25.383652313802845" sigma-channel="21.572919972684332" sigma-noise="0.15308884479350324" total="33.31282211296832">
-        <stand>1.6466376940531648e-08 2.792538229257043e-09 0.00130343140392255 6.720488980859073e-09 2.2965389287299634e-21 14.65298100942121 20.727275523079417 0.00013034314039225495</stand>
-        <channel-parameters>0.02673500706367166 0.0011881883301676664 2.7621937175766744e-06 0.029181964395337764 0.030624129288783136 21.572861895561545 0.0004314264874792168</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D048" channel="G4" sigma-stand="20.49341752694998" sigma-channel="19.40668494441021" sigma-noise="0.14934059247053816" total="28.224490873673133">
-        <stand>4.9617121127586504e-08 3.3747637844675936e-05 14.250641246251085 8.121666012985088e-05 3.213388363106348e-23 14.658396075465193 0.00165296886083046 1.4250641246251081</stand>
-        <channel-parameters>0.02650360374481553 14.949487703660651 0.03544643773193949 0.01635669472825893 0.01668021899568017 0.0016547306187957654 12.374559811542223</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G1" sigma-stand="2.5197954082656557" sigma-channel="1.4037938416444307" sigma-noise="0.15527535281058666" total="2.8886184387256764">
-        <stand>7.187597115557194e-09 6.986305863356461e-06 0.2952110375306075 1.681315982703426e-05 1.0809950589179636e-21 2.5022685355879655 0.00015081430174200243 0.029521103753060742</stand>
-        <channel-parameters>0.026830345653893865 0.3025550259973069 0.007034952171841668 0.03029138108837256 0.028454424066651468 0.00015195018654950518 1.3698908726524772</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G2" sigma-stand="1.9328949105648447" sigma-channel="1.6843481571705599" sigma-noise="0.15443319089880647" total="2.568454994797948">
-        <stand>2.712509811049873e-08 1.686975710299458e-05 0.7122714404781494 4.059855493925177e-05 2.3826591385573373e-20 1.0365979129949006 1.4659957671014052 0.07122714404781492</stand>
-        <channel-parameters>0.02711767157871658 0.7195097255620437 0.017026235651750737 0.003933859361991126 0.038774339649236635 1.5110465070406254 0.18310854013066802</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G3" sigma-stand="1.781308149108881" sigma-channel="1.7372096103316839" sigma-noise="0.15308884479350324" total="2.4928682569904645">
-        <stand>9.016783611350043e-08 4.073520922832339e-05 1.7201492650181422 9.803286554282609e-05 1.5160429890066113e-21 0.4295998919895002 0.00012137804519318774 0.17201492650181416</stand>
-        <channel-parameters>0.02673500706367166 1.729780214282899 0.04029256890229296 0.004939360559937974 0.005180373928544076 0.00012632976307910078 0.15286640990334918</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D049" channel="G4" sigma-stand="1.9329145939879884" sigma-channel="2.0605884752535912" sigma-noise="0.14934059247053816" total="2.829220087684788">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 0.7126566666353508 4.062057636556175e-05 1.4295954831344022e-20 1.0365854795956557 1.4658414134767206 0.07126566666353505</stand>
-        <channel-parameters>0.02650360374481553 0.7478425806015916 0.017728563677394615 0.03637791970867189 0.003750829410854488 1.4674037283195844 1.2373877615184863</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G1" sigma-stand="2.518887628175287" sigma-channel="1.403307689297208" sigma-noise="0.15527535281058666" total="2.887590308441564">
-        <stand>7.187597115557194e-09 6.986305863356461e-06 0.2948066196663864 1.6813159827034253e-05 2.8314703228825574e-20 2.501402568156835 0.00015044038978670227 0.02948066196663862</stand>
-        <channel-parameters>0.026830345653893865 0.3024458990038419 0.007034952171841668 0.03029138108837256 0.028454424066651468 0.00015157345840963594 1.3694167904713088</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G2" sigma-stand="1.932384079465201" sigma-channel="1.6837674470918054" sigma-noise="0.15443319089880647" total="2.5676897509060193">
-        <stand>2.712509811049873e-08 1.6869757102994576e-05 0.7124389760981552 4.059855493925177e-05 2.3826591385573373e-20 1.0362411350184841 1.4654922555656573 0.07124389760981552</stand>
-        <channel-parameters>0.02711767157871658 0.7192562302656569 0.017026235651750737 0.003933859361991126 0.038774339649236635 1.5105275223583907 0.1830456495819535</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G3" sigma-stand="1.781204299822571" sigma-channel="1.7366145762238137" sigma-noise="0.15308884479350324" total="2.4923794130227526">
-        <stand>9.016783611350043e-08 4.073520922832339e-05 1.7200798329672617 9.803286554282609e-05 3.211881539773594e-22 0.42945005955985677 0.0001211699361628401 0.1720079832967261</stand>
-        <channel-parameters>0.02673500706367166 1.7291873361118422 0.04029256890229296 0.004939360559937974 0.005180373928544076 0.00012611316406849223 0.1528130943692193</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D050" channel="G4" sigma-stand="1.9324004551417489" sigma-channel="2.059876222160114" sigma-noise="0.14934059247053816" total="2.828350081268603">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 0.7128242000974424 4.062057636556176e-05 1.4295954831344022e-20 1.036226869565214 1.4653347290776784 0.07128242000974423</stand>
-        <channel-parameters>0.02650360374481553 0.7475830258914161 0.017728563677394615 0.03637791970867189 0.003750829410854488 1.4668965038890287 1.236960044687247</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G1" sigma-stand="7.558478431711288" sigma-channel="4.208523161168543" sigma-noise="0.15527535281058666" total="8.652535688220375">
-        <stand>7.187597115557191e-09 6.9863058633564595e-06 0.8852286881572424 1.681315982703426e-05 1.880378853905376e-20 7.505939639332767 0.0004520689932707071 0.08852286881572423</stand>
-        <channel-parameters>0.026830345653893868 0.9075559509984555 0.007034952171841667 0.030291381088372562 0.02845442406665146 0.0004554738315086462 4.109198535776262</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G2" sigma-stand="5.798173874712355" sigma-channel="5.050449145977482" sigma-noise="0.15443319089880647" total="7.690884634939777">
-        <stand>2.712509811049872e-08 1.6869757102994576e-05 2.136981859776315 4.0598554939251764e-05 2.7386226725104817e-20 3.109436961008285 4.397483789768468 0.21369818597763143</stand>
-        <channel-parameters>0.02711767157871658 2.158275681389745 0.01702623565175073 0.003933859361991124 0.038774339649236635 4.532620536439641 0.5492627298432896</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G3" sigma-stand="5.3438205854103" sigma-channel="5.209199300237187" sigma-noise="0.15308884479350324" total="7.464289115049516">
-        <stand>9.016783611350041e-08 4.073520922832338e-05 5.1603783618755195 9.803286554282609e-05 4.5481289670198335e-21 1.2886498435388574 0.0003639260265492156 0.516037836187552</stand>
-        <channel-parameters>0.026735007063671656 5.18874776467764 0.04029256890229296 0.004939360559937976 0.005180373928544075 0.0003787726902266937 0.4585459141759177</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D051" channel="G4" sigma-stand="5.798229617040524" sigma-channel="6.17952951322465" sigma-noise="0.14934059247053816" total="8.475161019667995">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 2.1381375360899697 4.062057636556175e-05 2.6352784207176333e-20 3.1093978287565256 4.39701755603112 0.2138137536089969</stand>
-        <channel-parameters>0.02650360374481553 2.2432681870945994 0.01772856367739462 0.03637791970867189 0.0037508294108544874 4.401703960528198 3.7117355677242196</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G1" sigma-stand="7.557570653173584" sigma-channel="4.20803673476095" sigma-noise="0.15527535281058666" total="8.65150609859339">
-        <stand>7.187597115557191e-09 6.986305863356458e-06 0.8848242834337388 1.681315982703426e-05 3.2429851767538905e-21 7.505073671901635 0.00045169508131540683 0.08848242834337387</stand>
-        <channel-parameters>0.026830345653893868 0.9074468240049903 0.007034952171841667 0.030291381088372562 0.02845442406665146 0.00045509710336877693 4.108724453595094</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G2" sigma-stand="5.797663041583765" sigma-channel="5.0498682042278356" sigma-noise="0.15443319089880647" total="7.69011802472945">
-        <stand>2.712509811049872e-08 1.686975710299458e-05 2.137149389952599 4.0598554939251764e-05 3.289792015405673e-20 3.1090801830318684 4.3969802782327205 0.2137149389952599</stand>
-        <channel-parameters>0.02711767157871658 2.1580221860933575 0.01702623565175073 0.003933859361991124 0.038774339649236635 4.532101551757407 0.5491998392945749</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G3" sigma-stand="5.343716738324165" sigma-channel="5.208604056555305" sigma-noise="0.15308884479350324" total="7.463799367065707">
-        <stand>9.016783611350041e-08 4.073520922832338e-05 5.1603089320806905 9.803286554282609e-05 1.7922822525438777e-21 1.2885000111092137 0.00036371791751886796 0.5160308932080689</stand>
-        <channel-parameters>0.026735007063671656 5.188154886506584 0.04029256890229296 0.004939360559937976 0.005180373928544075 0.00037855609121608525 0.45849259864178793</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D052" channel="G4" sigma-stand="5.797715476164253" sigma-channel="6.17881708449381" sigma-noise="0.14934059247053816" total="8.474289817957994">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 2.1383050641084096 4.062057636556176e-05 3.737617106508016e-20 3.109039218726084 4.396510871632077 0.21383050641084095</stand>
-        <channel-parameters>0.02650360374481553 2.243008632384424 0.01772856367739462 0.03637791970867189 0.0037508294108544874 4.401196736097642 3.71130785089298</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G1" sigma-stand="15.116502969240056" sigma-channel="8.416358169530646" sigma-noise="0.15527535281058666" total="17.302250064429746">
-        <stand>7.1875971155571905e-09 6.9863058633564595e-06 1.7702551517771419 1.681315982703426e-05 2.6584190220203693e-20 15.011446294949964 0.0009039510305637641 0.17702551517771417</stand>
-        <channel-parameters>0.026830345653893868 1.815057338500178 0.007034952171841667 0.03029138108837256 0.028454424066651465 0.0009107592989473576 8.218160030461942</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G2" sigma-stand="11.596092331237283" sigma-channel="10.10022998742029" sigma-noise="0.15443319089880647" total="15.378811812484583">
-        <stand>2.712509811049872e-08 1.686975710299458e-05 4.2740474938273145 4.0598554939251764e-05 2.7213986305450064e-20 6.21869553302836 8.794715823769062 0.4274047493827313</stand>
-        <channel-parameters>0.02711767157871658 4.316424615131295 0.017026235651750727 0.003933859361991124 0.03877433964923663 9.064981580538165 1.0984940144122217</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G3" sigma-stand="10.687589241402405" sigma-channel="10.417756934444872" sigma-noise="0.15308884479350324" total="14.925738157039834">
-        <stand>9.016783611350041e-08 4.073520922832338e-05 10.320722005046434 9.803286554282609e-05 1.927128923864156e-21 2.577224770862893 0.0007277479985832574 1.032072200504643</stand>
-        <channel-parameters>0.026735007063671663 10.377199090269754 0.04029256890229296 0.004939360559937975 0.005180373928544075 0.0007574370809480833 0.9170651705847704</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D053" channel="G4" sigma-stand="11.596202161984952" sigma-channel="12.35841707918738" sigma-noise="0.14934059247053816" total="16.947704266281445">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 4.276358845375582 4.0620576365561744e-05 1.9635407840641187e-20 6.218616352497831 8.793781769862719 0.42763588453755813</stand>
-        <channel-parameters>0.02650360374481553 4.486406596834111 0.01772856367739462 0.03637791970867189 0.0037508294108544874 8.803154308841115 7.423257277032818</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G1" sigma-stand="15.115595195947568" sigma-channel="8.415871717406125" sigma-noise="0.15527535281058666" total="17.30122034212558">
-        <stand>7.1875971155571905e-09 6.9863058633564595e-06 1.7698507914048214 1.681315982703426e-05 2.6584190220203693e-20 15.010580327518836 0.0009035771186084639 0.1769850791404821</stand>
-        <channel-parameters>0.026830345653893868 1.8149482115067135 0.007034952171841667 0.03029138108837256 0.028454424066651465 0.0009103825708074885 8.217685948280776</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G2" sigma-stand="11.595581491268579" sigma-channel="10.099649023937278" sigma-noise="0.15443319089880647" total="15.378045068792678">
-        <stand>2.712509811049872e-08 1.6869757102994576e-05 4.2742150056305155 4.059855493925177e-05 2.7213986305450064e-20 6.218338755051944 8.794212312233313 0.4274215005630514</stand>
-        <channel-parameters>0.02711767157871658 4.316171119834909 0.017026235651750727 0.003933859361991124 0.03877433964923663 9.064462595855929 1.0984311238635074</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G3" sigma-stand="10.687485401742796" sigma-channel="10.41716167110407" sigma-noise="0.15308884479350324" total="14.92524832921668">
-        <stand>9.016783611350041e-08 4.073520922832338e-05 10.320652582865986 9.803286554282609e-05 6.340411219563713e-21 2.57707493843325 0.0007275398895529098 1.032065258286599</stand>
-        <channel-parameters>0.026735007063671663 10.376606212098695 0.04029256890229296 0.004939360559937975 0.005180373928544075 0.0007572204819374747 0.9170118550506406</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D054" channel="G4" sigma-stand="11.595688014265018" sigma-channel="12.357704633983877" sigma-noise="0.14934059247053816" total="16.946832947707822">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 4.276526355021176 4.0620576365561744e-05 2.5147101269593102e-20 6.21825774246739 8.793275085463675 0.4276526355021175</stand>
-        <channel-parameters>0.02650360374481553 4.486147042123936 0.01772856367739462 0.03637791970867189 0.0037508294108544874 8.80264708441056 7.42282956020158</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G1" sigma-stand="25.193869017270842" sigma-channel="14.026943257526293" sigma-noise="0.15527535281058666" total="28.83592002424151">
-        <stand>7.1875971155571905e-09 6.986305863356461e-06 2.9502904136028785 1.6813159827034243e-05 3.3281171908142023e-21 25.018788502439566 0.0015064604136211736 0.2950290413602878</stand>
-        <channel-parameters>0.026830345653893865 3.0250591885024782 0.007034952171841667 0.03029138108837256 0.028454424066651465 0.0015178065888656396 13.696775356709514</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G2" sigma-stand="19.326650278386595" sigma-channel="16.833388645755313" sigma-noise="0.15443319089880647" total="25.63018208855637">
-        <stand>2.712509811049872e-08 1.6869757102994576e-05 7.123468348757038 4.059855493925177e-05 5.7413473218249085e-22 10.364373629055128 14.657691869103187 0.7123468348757037</stand>
-        <channel-parameters>0.02711767157871658 7.193956526786696 0.01702623565175073 0.003933859361991125 0.03877433964923663 15.108129639336198 1.8308023938374647</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G3" sigma-stand="17.812614112879654" sigma-channel="17.36260747229006" sigma-noise="0.15308884479350324" total="24.87514413959409">
-        <stand>9.016783611350043e-08 4.073520922832338e-05 17.201180191992115 9.803286554282609e-05 2.1561590619621986e-22 4.2953246739616056 0.0012128439612953132 1.7201180191992116</stand>
-        <channel-parameters>0.02673500706367166 17.295134191059237 0.04029256890229296 0.004939360559937974 0.005180373928544076 0.0012623229352432693 1.5284241791299065</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D055" channel="G4" sigma-stand="19.326832227040157" sigma-channel="20.59702272039624" sigma-noise="0.14934059247053816" total="28.24510739029392">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 7.127320600618002 4.062057636556175e-05 5.7413473218249085e-22 10.36424105081957 14.656134054971517 0.7127320600618001</stand>
-        <channel-parameters>0.02650360374481553 7.4772578098201254 0.017728563677394615 0.03637791970867189 0.0037508294108544874 14.671754773258343 12.371952889444284</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G1" sigma-stand="25.192961256412673" sigma-channel="14.026456799914964" sigma-noise="0.15527535281058666" total="28.83489028351211">
-        <stand>7.1875971155571905e-09 6.986305863356461e-06 2.9498861583670597 1.6813159827034247e-05 4.574435299017478e-22 25.01792253500844 0.0015060865016658734 0.29498861583670594</stand>
-        <channel-parameters>0.026830345653893865 3.024950061509012 0.007034952171841667 0.03029138108837256 0.028454424066651465 0.0015174298607257706 13.696301274528347</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G2" sigma-stand="19.326139422203575" sigma-channel="16.832807677635536" sigma-noise="0.15443319089880647" total="25.629415305253612">
-        <stand>2.712509811049872e-08 1.6869757102994576e-05 7.123635817006011 4.059855493925177e-05 5.7413473218249085e-22 10.364016851078713 14.657188357567442 0.7123635817006009</stand>
-        <channel-parameters>0.02711767157871658 7.193703031490311 0.01702623565175073 0.003933859361991125 0.03877433964923663 15.107610654653964 1.8307395032887503</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G3" sigma-stand="17.81251029082502" sigma-channel="17.362012204755104" sigma-noise="0.15308884479350324" total="24.874654306205194">
-        <stand>9.016783611350043e-08 4.0735209228323396e-05 17.201110787861918 9.803286554282609e-05 1.5298461915827028e-21 4.295174841531961 0.0012126358522649653 1.720111078786192</stand>
-        <channel-parameters>0.02673500706367166 17.294541312888178 0.04029256890229296 0.004939360559937974 0.005180373928544076 0.0012621063362326609 1.528370863595778</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D056" channel="G4" sigma-stand="19.3263180630975" sigma-channel="20.59631027167842" sigma-noise="0.14934059247053816" total="28.24423603668214">
-        <stand>1.6928649907107298e-07 1.6878907579248395e-05 7.127488066709927 4.062057636556175e-05 5.7413473218249085e-22 10.363882440789132 14.655627370572477 0.7127488066709925</stand>
-        <channel-parameters>0.02650360374481553 7.476998255109952 0.017728563677394615 0.03637791970867189 0.0037508294108544874 14.67124754882779 12.371525172613044</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G1" sigma-stand="1.7812193238424285" sigma-channel="1.7803852785731418" sigma-noise="0.15527535281058666" total="2.523217084394463">
-        <stand>1.32084682633156e-07 4.0735703437971604e-05 1.7201700973274487 9.803405490183299e-05 1.047844945597368e-21 0.42914709627086334 0.0001508143017418229 0.17201700973274486</stand>
-        <channel-parameters>0.026830345653893865 1.7641205531203696 0.04101934999375713 0.005197687720471667 0.004877568634322081 0.00015195018654932425 0.23494069458939082</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G2" sigma-stand="1.9327990979636123" sigma-channel="1.6844504628835568" sigma-noise="0.15443319089880647" total="2.568449985000442">
-        <stand>8.263418630471156e-08 1.6875321135980726e-05 0.7125052493537558 4.061194527424551e-05 1.647766681363749e-20 1.0362569152171568 1.4659957671014052 0.07125052493537555</stand>
-        <channel-parameters>0.02711767157871658 0.7197464915620443 0.017031851294952816 0.038965636052969065 0.0039171292639026585 1.5110465070406254 0.18307836187822754</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G3" sigma-stand="2.5198017575760177" sigma-channel="0.9399362003228016" sigma-noise="0.15308884479350324" total="2.6937552139273273">
-        <stand>1.0391277662826412e-07 6.993665918315166e-06 0.2955218261186799 1.6830872446947663e-05 7.060893539759737e-21 2.5022378786215973 0.00012137804519300823 0.029552182611867976</stand>
-        <channel-parameters>0.02673500706367166 0.29698264363105226 0.00691767076275136 0.028758078590130277 0.030185761999170335 0.00012632976307891392 0.8903822392752593</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D057" channel="G4" sigma-stand="1.9329797100843185" sigma-channel="2.0606243722983644" sigma-noise="0.14934059247053816" total="2.8292907195739248">
-        <stand>4.601896563649987e-08 1.6875103776263106e-05 0.7124971951242111 4.0611422178958264e-05 2.1644879403279904e-20 1.0368175985243018 1.4658414134767206 0.07124971951242111</stand>
-        <channel-parameters>0.02650360374481553 0.7476751566839547 0.017724568397301736 0.0036752209340500342 0.037109572842349225 1.4674037283195844 1.2375272655257525</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G1" sigma-stand="1.7811159480973071" sigma-channel="1.7797741629752184" sigma-noise="0.15527535281058666" total="2.522712929952824">
-        <stand>1.32084682633156e-07 4.073570343797161e-05 1.7201007383460734 9.803405490183299e-05 7.893861973866027e-22 0.42899880081985553 0.00015044038978652283 0.17201007383460729</stand>
-        <channel-parameters>0.026830345653893865 1.7635146152466963 0.04101934999375713 0.005197687720471667 0.004877568634322081 0.0001515734584094551 0.23485950880405546</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G2" sigma-stand="1.9322875276331661" sigma-channel="1.683870184562145" sigma-noise="0.15443319089880647" total="2.567684462381473">
-        <stand>8.263418630471156e-08 1.6875321135980726e-05 0.7126727297348889 4.0611945274245504e-05 1.647766681363749e-20 1.0358986883304786 1.4654922555656573 0.07126727297348888</stand>
-        <channel-parameters>0.02711767157871658 0.7194940022918234 0.017031851294952816 0.038965636052969065 0.0039171292639026585 1.5105275223583907 0.1830154817391167</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G3" sigma-stand="2.518894545165484" sigma-channel="0.9396100964475609" sigma-noise="0.15308884479350324" total="2.6927927988263103">
-        <stand>1.0391277662826412e-07 6.993665918315167e-06 0.29511741316089685 1.683087244694767e-05 7.636955604112029e-21 2.5013725200824823 0.00012116993616266068 0.02951174131608968</stand>
-        <channel-parameters>0.02673500706367166 0.29687372603094003 0.00691767076275136 0.028758078590130277 0.030185761999170335 0.00012611316406830545 0.8900743149597273</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D058" channel="G4" sigma-stand="1.9324671508771551" sigma-channel="2.0599113115800463" sigma-noise="0.14934059247053816" total="2.828421205081405">
-        <stand>4.601896563649987e-08 1.6875103776263106e-05 0.71266476634988 4.0611422178958264e-05 1.4295954831344022e-20 1.0364619815292617 1.4653347290776784 0.07126647663498799</stand>
-        <channel-parameters>0.02650360374481553 0.7474134431420311 0.017724568397301736 0.0036752209340500342 0.037109572842349225 1.4668965038890287 1.2370995006394423</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G1" sigma-stand="5.343554583221722" sigma-channel="5.338706942490505" sigma-noise="0.15527535281058666" total="7.555096150073581">
-        <stand>1.3208468263315606e-07 4.073570343797161e-05 5.160440931874132 9.803405490183302e-05 3.1435348367921044e-21 1.287292993361582 0.00045206899327016867 0.5160440931874132</stand>
-        <channel-parameters>0.026830345653893868 5.291755721487436 0.041019349993757136 0.005197687720471668 0.004877568634322082 0.00045547383150810366 0.7047408979828369</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G2" sigma-stand="5.797885697630581" sigma-channel="5.050744792464137" sigma-noise="0.15443319089880647" total="7.690861533784368">
-        <stand>8.263418630471156e-08 1.687532113598073e-05 2.1376832311633636 4.061194527424549e-05 3.289792015405673e-20 3.1084125187647915 4.397483789768468 0.21376832311633634</stand>
-        <channel-parameters>0.02711767157871658 2.158986985415911 0.017031851294952816 0.038965636052969065 0.0039171292639026585 4.532620536439641 0.5491722054955717</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G3" sigma-stand="7.558498047324755" sigma-channel="2.815932345436602" sigma-noise="0.15308884479350324" total="8.067453371410858">
-        <stand>1.0391277662826412e-07 6.993665918315165e-06 0.8861610588279774 1.6830872446947673e-05 8.640930965284395e-22 7.5058482773256765 0.00036392602654867703 0.08861610588279777</stand>
-        <channel-parameters>0.026735007063671656 0.8908390132930445 0.006917670762751359 0.028758078590130274 0.030185761999170335 0.0003787726902261332 2.6708387935102453</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D059" channel="G4" sigma-stand="5.798426545056864" sigma-channel="6.179602075184562" sigma-noise="0.14934059247053816" total="8.475348654692906">
-        <stand>4.601896563649987e-08 1.6875103776263106e-05 2.137659159320741 4.061142217895825e-05 1.5329397349272507e-20 3.110097178577866 4.39701755603112 0.21376591593207409</stand>
-        <channel-parameters>0.02650360374481553 2.24276375650994 0.017724568397301743 0.0036752209340500342 0.037109572842349225 4.401703960528198 3.712154031690947</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G1" sigma-stand="5.343451209674597" sigma-channel="5.338095616500219" sigma-noise="0.15527535281058666" total="7.554591059499">
-        <stand>1.3208468263315606e-07 4.073570343797161e-05 5.160371575146433 9.8034054901833e-05 3.87688122316148e-22 1.287144697910575 0.0004516950813148686 0.5160371575146433</stand>
-        <channel-parameters>0.026830345653893868 5.291149783613763 0.041019349993757136 0.005197687720471668 0.004877568634322082 0.0004550971033682345 0.7046597121975021</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G2" sigma-stand="5.797374125271084" sigma-channel="5.050164281313013" sigma-noise="0.15443319089880647" total="7.690094643569976">
-        <stand>8.263418630471156e-08 1.6875321135980726e-05 2.13785070610257 4.0611945274245504e-05 1.6362839867200988e-20 3.108054291878114 4.3969802782327205 0.21378507061025698</stand>
-        <channel-parameters>0.02711767157871658 2.1587344961456916 0.017031851294952816 0.038965636052969065 0.0039171292639026585 4.532101551757407 0.549109325356461</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G3" sigma-stand="7.557590836468505" sigma-channel="2.815605830382313" sigma-noise="0.15308884479350324" total="8.066489424647862">
-        <stand>1.0391277662826412e-07 6.993665918315167e-06 0.8857566590107525 1.6830872446947673e-05 2.291086681233609e-20 7.504982918786563 0.00036371791751832954 0.08857566590107528</stand>
-        <channel-parameters>0.026735007063671656 0.8907300956929322 0.006917670762751359 0.028758078590130274 0.030185761999170335 0.0003785560912155249 2.6705308691947143</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D060" channel="G4" sigma-stand="5.797913983819751" sigma-channel="6.178888834670967" sigma-noise="0.14934059247053816" total="8.474477943068447">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 2.1378267251015313 4.0611422178958244e-05 3.737617106508016e-20 3.1097415615828257 4.396510871632077 0.21378267251015312</stand>
-        <channel-parameters>0.02650360374481553 2.2425020429680167 0.017724568397301743 0.0036752209340500342 0.037109572842349225 4.401196736097642 3.711726266804637</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G1" sigma-stand="10.687057473811274" sigma-channel="10.676763563950832" sigma-noise="0.15527535281058666" total="15.10730247543366">
-        <stand>1.3208468263315604e-07 4.0735703437971604e-05 10.320847181581229 9.8034054901833e-05 3.531222959108252e-21 2.574511838997661 0.0009039510305626871 1.0320847181581227</stand>
-        <channel-parameters>0.026830345653893868 10.583208474038033 0.04101934999375714 0.005197687720471668 0.004877568634322082 0.0009107592989462726 1.4094412030730068</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G2" sigma-stand="11.595515607449572" sigma-channel="10.100819300481422" sigma-noise="0.15443319089880647" total="15.378764006058349">
-        <stand>8.263418630471159e-08 1.687532113598073e-05 4.275450208979844 4.061194527424549e-05 2.7213986305450064e-20 6.216645924086245 8.794715823769062 0.42754502089798424</stand>
-        <channel-parameters>0.02711767157871658 4.317847726196714 0.017031851294952816 0.03896563605296907 0.003917129263902659 9.064981580538165 1.0983129709215882</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G3" sigma-stand="15.116542484305624" sigma-channel="5.6310353016165084" sigma-noise="0.15308884479350324" total="16.1320132482672">
-        <stand>1.0391277662826412e-07 6.993665918315166e-06 1.7721198955720199 1.6830872446947673e-05 9.295200664846946e-21 15.011263875381797 0.0007277479985821804 0.17721198955720202</stand>
-        <channel-parameters>0.026735007063671663 1.7816235677860328 0.006917670762751359 0.028758078590130274 0.03018576199917034 0.0007574370809469623 5.341523624862724</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D061" channel="G4" sigma-stand="11.59659680785366" sigma-channel="12.358555359975822" sigma-noise="0.14934059247053816" total="16.948075133243545">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 4.275402110720371 4.061142217895825e-05 3.0658794698545013e-20 6.2200165486582115 8.793781769862719 0.427540211072037</stand>
-        <channel-parameters>0.02650360374481553 4.485396656248918 0.017724568397301736 0.003675220934050035 0.037109572842349225 8.803154308841115 7.424094180938741</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G1" sigma-stand="10.686954107683324" sigma-channel="10.676152218225122" sigma-noise="0.15527535281058666" total="15.106797301931111">
-        <stand>1.3208468263315604e-07 4.073570343797161e-05 10.320777832459903 9.803405490183302e-05 1.98047046984366e-21 2.574363543546653 0.0009035771186073871 1.0320777832459902</stand>
-        <channel-parameters>0.026830345653893868 10.582602536164362 0.04101934999375714 0.005197687720471668 0.004877568634322082 0.0009103825708064035 1.4093600172876717</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G2" sigma-stand="11.595004028249631" sigma-channel="10.10023876748814" sigma-noise="0.15443319089880647" total="15.377996982242086">
-        <stand>8.263418630471159e-08 1.687532113598073e-05 4.2756176655520255 4.061194527424549e-05 2.7213986305450064e-20 6.216287697199568 8.794212312233313 0.4275617665552024</stand>
-        <channel-parameters>0.02711767157871658 4.3175952369264925 0.017031851294952816 0.03896563605296907 0.003917129263902659 9.064462595855929 1.0982500907824775</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G3" sigma-stand="15.115635278700038" sigma-channel="5.630708747934396" sigma-noise="0.15308884479350324" total="16.13104916231881">
-        <stand>1.0391277662826412e-07 6.993665918315165e-06 1.77171554010544 1.683087244694767e-05 1.728186193056879e-21 15.010398516842685 0.0007275398895518328 0.17717155401054405</stand>
-        <channel-parameters>0.026735007063671663 1.7815146501859205 0.006917670762751359 0.028758078590130274 0.03018576199917034 0.0007572204819363539 5.341215700547195</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D062" channel="G4" sigma-stand="11.596084239773107" sigma-channel="12.357842102599447" sigma-noise="0.14934059247053816" total="16.94720430458231">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 4.275569658124174 4.0611422178958244e-05 2.5147101269593102e-20 6.219660931663172 8.793275085463675 0.4275569658124173</stand>
-        <channel-parameters>0.02650360374481553 4.485134942706996 0.017724568397301736 0.003675220934050035 0.037109572842349225 8.80264708441056 7.42366641605243</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G1" sigma-stand="17.811727991418273" sigma-channel="17.794279609127305" sigma-noise="0.15527535281058666" total="25.177731257666316">
-        <stand>1.3208468263315604e-07 4.073570343797162e-05 17.201388843912646 9.8034054901833e-05 1.681544754547669e-21 4.290803633179096 0.001506460413619379 1.720138884391265</stand>
-        <channel-parameters>0.026830345653893865 17.638478810772163 0.041019349993757136 0.005197687720471667 0.0048775686343220815 0.001517806588863832 2.3490416098598983</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G2" sigma-stand="19.325688825660567" sigma-channel="16.8343701971244" sigma-noise="0.15443319089880647" total="25.63010179711628">
-        <stand>8.263418630471159e-08 1.6875321135980726e-05 7.1258061889270685 4.0611945274245504e-05 4.593077857459927e-21 10.360957131181516 14.657691869103187 0.7125806188927066</stand>
-        <channel-parameters>0.02711767157871658 7.196328713904448 0.01703185129495282 0.038965636052969065 0.0039171292639026585 15.108129639336198 1.8305006581562768</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G3" sigma-stand="25.19393506493618" sigma-channel="9.384713118218132" sigma-noise="0.15308884479350324" total="26.885509862412437">
-        <stand>1.0391277662826412e-07 6.993665918315169e-06 2.9533983215635606 1.6830872446947663e-05 1.2296729667368034e-21 25.01848467278995 0.0012128439612935184 0.29533983215635606</stand>
-        <channel-parameters>0.02673500706367166 2.9693363071100185 0.00691767076275136 0.028758078590130274 0.030185761999170335 0.0012623229352414012 8.902436733332701</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D063" channel="G4" sigma-stand="19.32749049670676" sigma-channel="20.597250628763586" sigma-noise="0.14934059247053816" total="28.24572401226337">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 7.125726055450296 4.0611422178958264e-05 1.7224041965474727e-21 10.36657570876534 14.656134054971517 0.7125726055450295</stand>
-        <channel-parameters>0.02650360374481553 7.4755738559008895 0.01772456839730174 0.0036752209340500347 0.037109572842349225 14.671754773258343 12.373347713269125</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G1" sigma-stand="17.811624642877863" sigma-channel="17.793668259191133" sigma-noise="0.15527535281058666" total="25.177226077789236">
-        <stand>1.3208468263315604e-07 4.0735703437971604e-05 17.201319512822575 9.8034054901833e-05 2.126583273756509e-21 4.29065533772809 0.001506086501664079 1.720131951282257</stand>
-        <channel-parameters>0.026830345653893865 17.6378728728985 0.041019349993757136 0.005197687720471667 0.0048775686343220815 0.0015174298607239628 2.348960424074563</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G2" sigma-stand="19.32517723024553" sigma-channel="16.83378965947114" sigma-noise="0.15443319089880647" total="25.629334733663473">
-        <stand>8.263418630471159e-08 1.6875321135980726e-05 7.12597360195938 4.0611945274245504e-05 4.0189431252774365e-21 10.360598904294838 14.657188357567442 0.7125973601959378</stand>
-        <channel-parameters>0.02711767157871658 7.196076224634227 0.01703185129495282 0.038965636052969065 0.0039171292639026585 15.107610654653964 1.8304377780171655</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G3" sigma-stand="25.19302787177783" sigma-channel="9.384386556293641" sigma-noise="0.15308884479350324" total="26.88454575737741">
-        <stand>1.0391277662826412e-07 6.993665918315167e-06 2.9529940712322067 1.6830872446947663e-05 4.136230048410664e-21 25.017619314250844 0.001212635852263171 0.2952994071232207</stand>
-        <channel-parameters>0.02673500706367166 2.9692273895099066 0.00691767076275136 0.028758078590130274 0.030185761999170335 0.001262106336230793 8.90212880901717</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D064" channel="G4" sigma-stand="19.326977912404004" sigma-channel="20.59653736778967" sigma-noise="0.14934059247053816" total="28.244853148527216">
-        <stand>4.601896563649987e-08 1.6875103776263103e-05 7.1258935592906125 4.0611422178958264e-05 1.7224041965474727e-21 10.3662200917703 14.655627370572477 0.7125893559290611</stand>
-        <channel-parameters>0.02650360374481553 7.475312142358965 0.01772456839730174 0.0036752209340500347 0.037109572842349225 14.67124754882779 12.372919948382822</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G1" sigma-stand="1.9326919482107556" sigma-channel="1.833345999119476" sigma-noise="0.15527535281058666" total="2.6684388983742027">
-        <stand>8.499591378811137e-08 1.687715135093915e-05 0.7125836905136176 4.06163498475945e-05 3.1003275537854506e-21 1.0364099053568094 1.4657078159294146 0.07125836905136176</stand>
-        <channel-parameters>0.026830345653893865 0.7308890890620862 0.016994668552021835 0.003990322152517127 0.03707735446838041 1.4767470557171658 0.8023574554496957</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G2" sigma-stand="1.7814262630959135" sigma-channel="1.7390581073309215" sigma-noise="0.15443319089880647" total="2.4943240050106694">
-        <stand>2.1869265274830294e-07 4.0738261755405676e-05 1.7202781609670859 9.804021171785977e-05 3.1518819372075017e-21 0.4295683529953768 0.00017049888887183846 0.17202781609670859</stand>
-        <channel-parameters>0.02711767157871658 1.7375173044708432 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.000175738399977439 0.053650328691200885</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G3" sigma-stand="1.9327365941850685" sigma-channel="1.7650702928449074" sigma-noise="0.15308884479350324" total="2.6219039028129756">
-        <stand>1.851595705360556e-08 1.6868797032285483e-05 0.7122297430032055 4.059624444460795e-05 1.2056829375832309e-20 1.0364403713612416 1.4659188853055485 0.07122297430032053</stand>
-        <channel-parameters>0.02673500706367166 0.7163148773702277 0.01668549590386215 0.03748348448732184 0.003971461524174908 1.5257222603896656 0.5216548368422654</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D065" channel="G4" sigma-stand="2.5200672781210667" sigma-channel="2.13574111034834" sigma-noise="0.14934059247053816" total="3.30672523643074">
-        <stand>9.67183695295573e-08 6.986177891242365e-06 0.29520565606103255 1.6812851850880647e-05 7.181583080232742e-21 2.5025429525367002 0.00011605946432308348 0.02952056560610325</stand>
-        <channel-parameters>0.02650360374481553 0.30953065750707714 0.007337850451812942 0.02791727914746107 0.028474067679269483 0.00011618316216795247 2.112636839811981</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G1" sigma-stand="1.9321775411142252" sigma-channel="1.832713799733788" sigma-noise="0.15527535281058666" total="2.6676319756127014">
-        <stand>8.499591378811137e-08 1.687715135093915e-05 0.7127511956063622 4.061634984759452e-05 1.7798176697657218e-20 1.036051443278703 1.4652006844883452 0.07127511956063623</stand>
-        <channel-parameters>0.026830345653893865 0.7306404200105385 0.016994668552021835 0.003990322152517127 0.03707735446838041 1.476236104725214 0.8020798416584564</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G2" sigma-stand="1.7813233447113197" sigma-channel="1.7384554818766436" sigma-noise="0.15443319089880647" total="2.4938303734078753">
-        <stand>2.1869265274830294e-07 4.0738261755405676e-05 1.7202087337054177 9.804021171785976e-05 5.225803487604401e-22 0.429422343891176 0.00017122334400261743 0.17202087337054175</stand>
-        <channel-parameters>0.02711767157871658 1.736914707527175 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.00017648511795537397 0.05363209310311697</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G3" sigma-stand="1.932222020083773" sigma-channel="1.7644621008248607" sigma-noise="0.15308884479350324" total="2.621115150950852">
-        <stand>1.851595705360556e-08 1.6868797032285483e-05 0.7123972530604107 4.059624444460795e-05 4.7079048038964255e-21 1.0360824001974753 1.4654112898211695 0.07123972530604104</stand>
-        <channel-parameters>0.02673500706367166 0.7160730409493501 0.01668549590386215 0.03748348448732184 0.003971461524174908 1.5251939571270818 0.5214742063838468</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D066" channel="G4" sigma-stand="2.5191616518314874" sigma-channel="2.135004591546183" sigma-noise="0.14934059247053816" total="3.305559354563322">
-        <stand>9.67183695295573e-08 6.986177891242365e-06 0.2948011936623845 1.681285185088064e-05 7.516266063639025e-21 2.5016791546249166 0.00011755598202388003 0.02948011936623844</stand>
-        <channel-parameters>0.02650360374481553 0.3094258277410263 0.007337850451812942 0.02791727914746107 0.028474067679269483 0.00011768127487881973 2.1119076251425546</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G1" sigma-stand="5.797561411444916" sigma-channel="5.4976603585012604" sigma-noise="0.15527535281058666" total="7.991251352078836">
-        <stand>8.499591378811138e-08 1.6877151350939148e-05 2.137918579354962 4.061634984759451e-05 3.685944980611592e-20 3.1088712539923224 4.396616316347174 0.21379185793549618</stand>
-        <channel-parameters>0.026830345653893868 2.1924185981347106 0.01699466855202184 0.0039903221525171275 0.03707735446838042 4.4297302161595455 2.4067947525578477</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G2" sigma-stand="5.344175858448324" sigma-channel="5.214670999693842" sigma-noise="0.15443319089880647" total="7.468390646686945">
-        <stand>2.186926527483029e-07 4.073826175540568e-05 5.160765054511643 9.804021171785976e-05 1.1881056681946362e-21 1.2885590498819295 0.0005122211217462942 0.5160765054511641</stand>
-        <channel-parameters>0.02711767157871658 5.2119493164688615 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.0005279619179102519 0.16093275048551875</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G3" sigma-stand="5.797695182373339" sigma-channel="5.292778665641778" sigma-noise="0.15308884479350324" total="7.851764873300015">
-        <stand>1.8515957053605563e-08 1.6868797032285483e-05 2.136856741788267 4.059624444460796e-05 3.0658794698545013e-20 3.1089631429199587 4.397249060432266 0.2136856741788267</stand>
-        <channel-parameters>0.026735007063671656 2.1487027956898053 0.016685495903862153 0.03748348448732184 0.003971461524174908 4.576638477906413 1.5647838800683773</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D067" channel="G4" sigma-stand="7.5592961950543165" sigma-channel="6.405021609514144" sigma-noise="0.14934059247053816" total="9.90906470841044">
-        <stand>9.67183695295573e-08 6.986177891242362e-06 0.8852124992133672 1.681285185088066e-05 1.05213623827944e-20 7.5067650596983135 0.000349674910670047 0.0885212499213367</stand>
-        <channel-parameters>0.02650360374481553 0.9284871427551804 0.007337850451812943 0.02791727914746107 0.028474067679269487 0.00035004759921472464 6.337181304766515</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G1" sigma-stand="5.79704700231867" sigma-channel="5.4970279583769655" sigma-noise="0.15527535281058666" total="7.99044308893195">
-        <stand>8.499591378811138e-08 1.6877151350939148e-05 2.1380860790049767 4.061634984759451e-05 1.4812676090308266e-20 3.1085127919142157 4.396109184906104 0.21380860790049766</stand>
-        <channel-parameters>0.026830345653893868 2.192169929083164 0.01699466855202184 0.0039903221525171275 0.03707735446838042 4.429219265167594 2.406517138766609</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G2" sigma-stand="5.344072942263775" sigma-channel="5.214068154563058" sigma-noise="0.15443319089880647" total="7.467896085452422">
-        <stand>2.186926527483029e-07 4.073826175540569e-05 5.160695629505868 9.804021171785976e-05 1.1881056681946362e-21 1.288413040777729 0.0005129455768770733 0.5160695629505868</stand>
-        <channel-parameters>0.02711767157871658 5.211346719525193 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.000528708635888187 0.16091451489743483</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G3" sigma-stand="5.797180606243322" sigma-channel="5.292170263999807" sigma-noise="0.15308884479350324" total="7.850974798008696">
-        <stand>1.8515957053605563e-08 1.6868797032285483e-05 2.1370242464025813 4.059624444460794e-05 2.5147101269593102e-20 3.1086051717561927 4.396741464947887 0.2137024246402581</stand>
-        <channel-parameters>0.026735007063671656 2.1484609592689288 0.016685495903862153 0.03748348448732184 0.003971461524174908 4.576110174643829 1.5646032496099593</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D068" channel="G4" sigma-stand="7.558390570317383" sigma-channel="6.40428492220772" sigma-noise="0.14934059247053816" total="9.907897657466963">
-        <stand>9.67183695295573e-08 6.986177891242362e-06 0.8848080499568838 1.6812851850880658e-05 5.020244751094239e-22 7.505901261786534 0.0003511714283708435 0.08848080499568836</stand>
-        <channel-parameters>0.02650360374481553 0.9283823129891295 0.007337850451812943 0.02791727914746107 0.028474067679269487 0.0003515457119255919 6.33645209009709</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G1" sigma-stand="11.594865616665691" sigma-channel="10.994677180810136" sigma-noise="0.15527535281058666" total="15.979610302318196">
-        <stand>8.499591378811141e-08 1.6877151350939148e-05 4.275920917719799 4.061634984759451e-05 2.4113658751664618e-20 6.21756327694559 8.792979066973814 0.4275920917719799</stand>
-        <channel-parameters>0.026830345653893868 4.384712861743648 0.016994668552021842 0.003990322152517128 0.037077354468380425 8.859204956823115 4.813450698220075</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G2" sigma-stand="10.688300252962303" sigma-channel="10.428684114830837" sigma-noise="0.15443319089880647" total="14.933889790501679">
-        <stand>2.186926527483029e-07 4.073826175540568e-05 10.321495392713464 9.804021171785976e-05 3.7963537808668415e-22 2.577045095211759 0.001024804471057978 1.0321495392713465</stand>
-        <channel-parameters>0.02711767157871658 10.423597334465889 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.0010562971948094712 0.3218563831769955</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G3" sigma-stand="11.595133075020993" sigma-channel="10.584911052268838" sigma-noise="0.15308884479350324" total="15.70066524725271">
-        <stand>1.851595705360556e-08 1.6868797032285483e-05 4.273797245068831 4.059624444460795e-05 3.9270815681282374e-20 6.217747300258035 8.794244323122344 0.42737972450688305</stand>
-        <channel-parameters>0.026735007063671663 4.297284673169172 0.016685495903862157 0.03748348448732184 0.003971461524174907 9.153012804181532 3.129477444907546</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D069" channel="G4" sigma-stand="15.118139572822043" sigma-channel="12.809400107600267" sigma-noise="0.14934059247053816" total="19.81568010118444">
-        <stand>9.67183695295573e-08 6.986177891242363e-06 1.7702227516204596 1.681285185088066e-05 1.0019337907684977e-20 15.013098220440737 0.0007000980801904922 0.17702227516204583</stand>
-        <channel-parameters>0.02650360374481553 1.8569218706273363 0.007337850451812942 0.027917279147461074 0.02847406767926948 0.0007008442547848829 12.673998002198319</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G1" sigma-stand="11.594351200696854" sigma-channel="10.99404476185679" sigma-noise="0.15527535281058666" total="15.978801908340994">
-        <stand>8.499591378811141e-08 1.6877151350939148e-05 4.27608839900008 4.061634984759451e-05 2.4113658751664618e-20 6.217204814867484 8.792471935532744 0.4276088399000078</stand>
-        <channel-parameters>0.026830345653893868 4.384464192692101 0.016994668552021842 0.003990322152517128 0.037077354468380425 8.858694005831163 4.813173084428836</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G2" sigma-stand="10.688197344203838" sigma-channel="10.428081249093067" sigma-noise="0.15443319089880647" total="14.933395147011398">
-        <stand>2.186926527483029e-07 4.0738261755405676e-05 10.321425975321553 9.804021171785976e-05 3.7963537808668415e-22 2.576899086107558 0.0010255289261887571 1.0321425975321552</stand>
-        <channel-parameters>0.02711767157871658 10.422994737522224 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.0010570439127874063 0.32183814758891177</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G3" sigma-stand="11.594618492051735" sigma-channel="10.584302630963702" sigma-noise="0.15308884479350324" total="15.699875042638187">
-        <stand>1.851595705360556e-08 1.6868797032285486e-05 4.273964731312866 4.059624444460796e-05 1.7224041965474725e-20 6.217389329094269 8.793736727637963 0.42739647313128654</stand>
-        <channel-parameters>0.026735007063671663 4.297042836748295 0.016685495903862157 0.03748348448732184 0.003971461524174907 9.152484500918952 3.129296814449128</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D070" channel="G4" sigma-stand="15.117233953330237" sigma-channel="12.808663404490632" sigma-noise="0.14934059247053816" total="19.814512944350096">
-        <stand>9.67183695295573e-08 6.986177891242365e-06 1.7698183467200428 1.6812851850880658e-05 1.0040489502188477e-21 15.012234422528957 0.0007015945978912887 0.1769818346720042</stand>
-        <channel-parameters>0.02650360374481553 1.856817040861284 0.007337850451812942 0.027917279147461074 0.02847406767926948 0.0007023423674957501 12.67326878752889</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G1" sigma-stand="19.324604562089593" sigma-channel="18.324134772078637" sigma-noise="0.15527535281058666" total="26.63152956669267">
-        <stand>8.499591378811138e-08 1.6877151350939148e-05 7.1265907117329075 4.061634984759451e-05 5.7413473218249085e-22 10.362485974216614 14.654796067809336 0.7126590711732905</stand>
-        <channel-parameters>0.026830345653893865 7.307771879888897 0.016994668552021835 0.0039903221525171275 0.03707735446838042 14.765171277707879 8.02232529243638</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G2" sigma-stand="17.813799442458745" sigma-channel="17.38081249000411" sigma-noise="0.15443319089880647" total="24.888711155848902">
-        <stand>2.186926527483029e-07 4.073826175540568e-05 17.20246917303397 9.804021171785976e-05 1.1241602910409124e-22 4.295026488984863 0.00170824893680689 1.7202469173033967</stand>
-        <channel-parameters>0.02711767157871658 17.372461358461926 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.0017607442306750974 0.536421226765631</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G3" sigma-stand="19.325050270345027" sigma-channel="17.64119398176151" sigma-noise="0.15308884479350324" total="26.1666338921899">
-        <stand>1.8515957053605563e-08 1.6868797032285483e-05 7.123051258969857 4.059624444460796e-05 1.1482694643649817e-21 10.36279284337547 14.656904673375779 0.7123051258969856</stand>
-        <channel-parameters>0.02673500706367166 7.162060509808327 0.016685495903862153 0.03748348448732184 0.003971461524174907 15.254845239215035 5.21573553135977</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D071" channel="G4" sigma-stand="25.19659740783956" sigma-channel="21.348656914026865" sigma-noise="0.14934059247053816" total="33.02508100789662">
-        <stand>9.67183695295573e-08 6.986177891242366e-06 2.9502363984932543 1.681285185088064e-05 9.916299225647049e-22 25.021542434763976 0.0011673289728844193 0.29502363984932545</stand>
-        <channel-parameters>0.02650360374481553 3.0948348411235442 0.007337850451812944 0.027917279147461074 0.028474067679269487 0.0011685731288784275 21.123086932107388</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G1" sigma-stand="19.32409012990056" sigma-channel="18.323502349108207" sigma-noise="0.15527535281058666" total="26.630721134086563">
-        <stand>8.499591378811138e-08 1.6877151350939148e-05 7.126758149466892 4.061634984759452e-05 2.2965389287299634e-21 10.36212751213851 14.654288936368262 0.7126758149466892</stand>
-        <channel-parameters>0.026830345653893865 7.307523210837351 0.016994668552021835 0.0039903221525171275 0.03707735446838042 14.764660326715921 8.02204767864514</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G2" sigma-stand="17.81369655130419" sigma-channel="17.38020961986991" sigma-noise="0.15443319089880647" total="24.888216506270922">
-        <stand>2.186926527483029e-07 4.0738261755405676e-05 17.202399773691063 9.804021171785976e-05 7.089778992624607e-22 4.294880479880663 0.0017089733919376695 1.7202399773691062</stand>
-        <channel-parameters>0.02711767157871658 17.37185876151826 0.04111613702885598 0.005130041523115379 0.005109454282751333 0.001761490948653033 0.5364029911775474</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G3" sigma-stand="19.324535671163535" sigma-channel="17.640585556261314" sigma-noise="0.15308884479350324" total="26.165843649082813">
-        <stand>1.8515957053605563e-08 1.686879703228548e-05 7.123218701666308 4.059624444460796e-05 8.037886250554873e-21 10.362434872211706 14.656397077891404 0.7123218701666306</stand>
-        <channel-parameters>0.02673500706367166 7.161818673387452 0.016685495903862153 0.03748348448732184 0.003971461524174907 15.254316935952449 5.2155549009013535</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D072" channel="G4" sigma-stand="25.19569180078185" sigma-channel="21.347920207545762" sigma-noise="0.14934059247053816" total="33.023913837101226">
-        <stand>9.67183695295573e-08 6.986177891242366e-06 2.9498320987409166 1.681285185088064e-05 1.1613753231196358e-21 25.02067863685219 0.0011688254905852155 0.29498320987409177</stand>
-        <channel-parameters>0.02650360374481553 3.0947300113574934 0.007337850451812944 0.027917279147461074 0.028474067679269487 0.0011700712415892945 21.122357717437968</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G1" sigma-stand="2.3071716142494068" sigma-channel="1.8902864175532408" sigma-noise="0.15527535281058666" total="2.9866928253797598">
-        <stand>4.708876884504463e-08 2.3858552087032457e-05 1.0075866072550383 5.741770505423848e-05 1.09946801212947e-20 1.4659182279643392 1.4658586302311567 0.10075866072550387</stand>
-        <channel-parameters>0.026830345653893865 1.0332337527114626 0.024024681441735293 0.009188009872988798 0.032199785834058345 1.4768990059037155 0.5674167608603048</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G2" sigma-stand="2.307224923426835" sigma-channel="1.8272789380295513" sigma-noise="0.15443319089880647" total="2.947216445241095">
-        <stand>1.3605846644359132e-07 2.3862940619424966e-05 1.0075358404384083 5.742826644361427e-05 7.836939094291e-21 1.4657297054440221 1.466166265990277 0.10075358404384084</stand>
-        <channel-parameters>0.02711767157871658 1.0177731961877992 0.024084285733903164 0.03383559452985371 0.009026583546653996 1.5112222454406028 0.12942803318702667</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G3" sigma-stand="2.3070381910577313" sigma-channel="1.869078647855154" sigma-noise="0.15308884479350324" total="2.973098787673761">
-        <stand>8.539681957465853e-08 2.386246295060065e-05 1.0075148553315747 5.7427116891555616e-05 1.8027830590530213e-20 1.4655763752923887 1.466040263350742 0.10075148553315745</stand>
-        <channel-parameters>0.02673500706367166 1.0132948513565374 0.02360316666661353 0.008725405897191573 0.03415722352334526 1.525848590152745 0.36872740243299384</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D073" channel="G4" sigma-stand="2.307412161114649" sigma-channel="2.009854618341178" sigma-noise="0.14934059247053816" total="3.0636528982060924">
-        <stand>1.4273733516605717e-07 2.3861281667505472e-05 1.0077027117114403 5.742427402983892e-05 1.3061565157151667e-20 1.466117376671683 1.4659574729410438 0.10077027117114402</stand>
-        <channel-parameters>0.02650360374481553 1.0572042874504788 0.025062418849114684 0.03159250008151112 0.008635505163079744 1.4675199114817525 0.875109574286229</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G1" sigma-stand="2.3064222362613065" sigma-channel="1.889630163869035" sigma-noise="0.15527535281058666" total="2.985698598873432">
-        <stand>4.708876884504463e-08 2.3858552087032457e-05 1.0073496848468815 5.741770505423849e-05 1.8343604693230583e-20 1.4654107572405264 1.4653511248781317 0.10073496848468814</stand>
-        <channel-parameters>0.026830345653893865 1.032871906582979 0.024024681441735293 0.009188009872988798 0.032199785834058345 1.4763876781836236 0.5672203328544009</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G2" sigma-stand="2.3066887740342668" sigma-channel="1.8266495145241692" sigma-noise="0.15443319089880647" total="2.946406482415194">
-        <stand>1.3605846644359132e-07 2.3862940619424966e-05 1.0077727325246197 5.742826644361427e-05 4.880145223551172e-22 1.4652241206567462 1.46566347890966 0.10077727325246198</stand>
-        <channel-parameters>0.02711767157871658 1.0174183219563526 0.024084285733903164 0.03383559452985371 0.009026583546653996 1.510704007476346 0.12938338863599974</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G3" sigma-stand="2.306498624632357" sigma-channel="1.8684348093365215" sigma-noise="0.15308884479350324" total="2.9722753466951155">
-        <stand>8.539681957465853e-08 2.3862462950600655e-05 1.0077517226024135 5.742711689155561e-05 3.329981446658447e-21 1.465070421928265 1.4655324597573325 0.10077517226024131</stand>
-        <channel-parameters>0.02673500706367166 1.0129494366250327 0.02360316666661353 0.008725405897191573 0.03415722352334526 1.5253200702911505 0.3686001085758804</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D074" channel="G4" sigma-stand="2.3066657894562423" sigma-channel="2.009162902691401" sigma-noise="0.14934059247053816" total="3.0626369759340686">
-        <stand>1.4273733516605717e-07 2.3861281667505472e-05 1.0074657569143175 5.7424274029838905e-05 1.3061565157151667e-20 1.4656123418986586 1.465452285059702 0.10074657569143172</stand>
-        <channel-parameters>0.02650360374481553 1.0568407976236105 0.025062418849114684 0.03159250008151112 0.008635505163079744 1.4670141851639074 0.874808124503112</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G1" sigma-stand="6.920765459351904" sigma-channel="5.66849677260098" sigma-noise="0.15527535281058666" total="8.947232009931147">
-        <stand>4.708876884504463e-08 2.3858552087032453e-05 3.0225228955078074 5.7417705054238485e-05 1.0937266648076451e-20 4.397247213169205 4.397068385340444 0.30225228955078076</stand>
-        <channel-parameters>0.026830345653893868 3.0993394120059037 0.0240246814417353 0.009188009872988795 0.03219978583405835 4.430185689991053 1.7020538545750103</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G2" sigma-stand="6.92113858023663" sigma-channel="5.479352195026586" sigma-noise="0.15443319089880647" total="8.828890606097335">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 3.0228444172500946 5.742826644361426e-05 1.2487430424969176e-20 4.39668353154479 4.397996010890213 0.3022844417250094</stand>
-        <channel-parameters>0.02711767157871658 3.0529647143319507 0.024084285733903168 0.0338355945298537 0.009026583546653992 4.533148498357551 0.388239455010053</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G3" sigma-stand="6.920574965839517" sigma-channel="5.60479770215506" sigma-noise="0.15308884479350324" total="8.90682610890588">
-        <stand>8.539681957465856e-08 2.3862462950600648e-05 3.0227814371138177 5.742711689155563e-05 3.203671805578299e-20 4.396223172513042 4.397612986458816 0.3022781437113817</stand>
-        <channel-parameters>0.026735007063671656 3.0395391393381077 0.02360316666661352 0.008725405897191573 0.034157223523345256 4.577017250596639 1.106054913441868</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D075" channel="G4" sigma-stand="6.92149010632044" sigma-channel="6.027277451840051" sigma-noise="0.14934059247053816" total="9.179183045669735">
-        <stand>1.4273733516605717e-07 2.3861281667505472e-05 3.022871176487521 5.742427402983892e-05 6.114534897743528e-21 4.397847095242024 4.39736723094179 0.30228711764875205</stand>
-        <channel-parameters>0.02650360374481553 3.171249372524568 0.025062418849114684 0.03159250008151112 0.008635505163079746 4.402054008127412 2.62502727307557</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G1" sigma-stand="6.920016084759172" sigma-channel="5.667840321360519" sigma-noise="0.15527535281058666" total="8.94623646887093">
-        <stand>4.708876884504463e-08 2.3858552087032453e-05 3.0222859807979514 5.7417705054238506e-05 1.0937266648076451e-20 4.396739742445391 4.39656087998742 0.30222859807979513</stand>
-        <channel-parameters>0.026830345653893868 3.098977565877421 0.0240246814417353 0.009188009872988795 0.03219978583405835 4.429674362270963 1.7018574265691069</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G2" sigma-stand="6.920602427445054" sigma-channel="5.47872255838691" sigma-noise="0.15443319089880647" total="8.828079544328267">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 3.02308130163899 5.742826644361424e-05 1.2487430424969176e-20 4.396177946757514 4.3974932238095965 0.302308130163899</stand>
-        <channel-parameters>0.02711767157871658 3.052609840100504 0.024084285733903168 0.0338355945298537 0.009026583546653992 4.532630260393295 0.38819481045902615</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G3" sigma-stand="6.920035396015244" sigma-channel="5.604153657484751" sigma-noise="0.15308884479350324" total="8.906001588434833">
-        <stand>8.539681957465856e-08 2.3862462950600648e-05 3.023018296688147 5.742711689155563e-05 2.1013331197879165e-20 4.395717219148921 4.397105182865407 0.30230182966881464</stand>
-        <channel-parameters>0.026735007063671656 3.0391937246066028 0.02360316666661352 0.008725405897191573 0.034157223523345256 4.576488730735047 1.1059276195847547</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D076" channel="G4" sigma-stand="6.920743738057906" sigma-channel="6.0265855531562345" sigma-noise="0.14934059247053816" total="9.17816593497517">
-        <stand>1.4273733516605717e-07 2.3861281667505472e-05 3.022634229389752 5.742427402983892e-05 3.9184695471455e-20 4.397342060468999 4.396862043060448 0.3022634229389751</stand>
-        <channel-parameters>0.02650360374481553 3.170885882697701 0.025062418849114684 0.03159250008151112 0.008635505163079746 4.401548281809568 2.6247258232924535</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G1" sigma-stand="13.841156224981214" sigma-channel="11.336345340217694" sigma-noise="0.15527535281058666" total="17.89174227827469">
-        <stand>4.708876884504463e-08 2.3858552087032457e-05 6.0449273206694345 5.741770505423849e-05 2.1874533296152902e-20 8.794240690976503 8.793883018004378 0.6044927320669434</stand>
-        <channel-parameters>0.026830345653893868 6.198497900947565 0.024024681441735297 0.009188009872988795 0.032199785834058345 8.860115716122062 3.4040094951470694</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G2" sigma-stand="13.842009081867303" sigma-channel="10.95804164817028" sigma-noise="0.15443319089880647" total="17.655133581935385">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 6.045807289684226 5.742826644361427e-05 1.395147399203453e-20 8.793114270695943 8.79574062824012 0.6045807289684225</stand>
-        <channel-parameters>0.02711767157871658 6.105751991548177 0.024084285733903164 0.0338355945298537 0.009026583546653992 9.066037877732976 0.7764565877445927</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G3" sigma-stand="13.840880144508299" sigma-channel="11.208936862864942" sigma-noise="0.15308884479350324" total="17.811054571943146">
-        <stand>8.539681957465858e-08 2.3862462950600648e-05 6.0456813170030275 5.7427116891555616e-05 8.956501822046858e-21 8.792193368344023 8.794972071120926 0.6045681317003028</stand>
-        <channel-parameters>0.026735007063671663 6.078905571310463 0.02360316666661352 0.008725405897191573 0.034157223523345256 9.153770241262482 2.2120461799551796</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D077" channel="G4" sigma-stand="13.842607022090677" sigma-channel="12.05390989858645" sigma-noise="0.14934059247053816" total="18.355838733869778">
-        <stand>1.4273733516605714e-07 2.386128166750547e-05 6.0456238664331305 5.742427402983892e-05 1.2056829375832308e-21 8.795441673097537 8.79448186794291 0.604562386643313</stand>
-        <channel-parameters>0.02650360374481553 6.3423170001357025 0.025062418849114688 0.03159250008151111 0.008635505163079744 8.803855153095903 5.249903821259582</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G1" sigma-stand="13.840406861849493" sigma-channel="11.335688870447184" sigma-noise="0.15527535281058666" total="17.890746622326894">
-        <stand>4.708876884504463e-08 2.3858552087032457e-05 6.044690431942084 5.741770505423849e-05 1.0851146438249078e-20 8.79373322025269 8.793375512651354 0.6044690431942082</stand>
-        <channel-parameters>0.026830345653893868 6.1981360548190825 0.024024681441735297 0.009188009872988795 0.032199785834058345 8.859604388401971 3.4038130671411655</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G2" sigma-stand="13.841472917614515" sigma-channel="10.957411991538162" sigma-noise="0.15443319089880647" total="17.654322408175613">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 6.0460441480939435 5.742826644361425e-05 2.9280871341307034e-21 8.792608685908666 8.795237841159501 0.6046044148093941</stand>
-        <channel-parameters>0.02711767157871658 6.105397117316732 0.024084285733903164 0.0338355945298537 0.009026583546653992 9.065519639768718 0.7764119431935659</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G3" sigma-stand="13.840340563223313" sigma-channel="11.20829279885776" sigma-noise="0.15308884479350324" total="17.81022994139412">
-        <stand>8.539681957465858e-08 2.3862462950600648e-05 6.0459181506009 5.7427116891555616e-05 1.997988867995068e-20 8.791687414979899 8.794464267527518 0.6045918150600899</stand>
-        <channel-parameters>0.026735007063671663 6.07856015657896 0.02360316666661352 0.008725405897191573 0.034157223523345256 9.153241721400889 2.2119188860980663</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D078" channel="G4" sigma-stand="13.841860665290838" sigma-channel="12.053217982735742" sigma-noise="0.14934059247053816" total="18.354821519950267">
-        <stand>1.4273733516605714e-07 2.3861281667505472e-05 6.045386945321416 5.742427402983892e-05 1.2229069795487056e-20 8.794936638324511 8.793976680061569 0.6045386945321415</stand>
-        <channel-parameters>0.02650360374481553 6.341953510308832 0.025062418849114688 0.03159250008151111 0.008635505163079744 8.803349426778059 5.249602371476464</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G1" sigma-stand="23.068343906759615" sigma-channel="18.89357630339984" sigma-noise="0.15527535281058666" total="29.818447755845973">
-        <stand>4.708876884504463e-08 2.385855208703246e-05 10.07479987407692 5.741770505423848e-05 2.0094715626387183e-21 14.656898661386233 14.656302528222955 1.0074799874076916</stand>
-        <channel-parameters>0.026830345653893865 10.330709219536448 0.024024681441735293 0.009188009872988796 0.032199785834058345 14.766689084296742 5.673283682576482</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G2" sigma-stand="23.06983642578885" sigma-channel="18.263069151446434" sigma-noise="0.15443319089880647" total="29.42415499472533">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 10.076424466402697 5.7428266443614276e-05 1.435336830456227e-21 14.655021922897479 14.659400118039992 1.0076424466402698</stand>
-        <channel-parameters>0.02711767157871658 10.176135027836478 0.024084285733903164 0.0338355945298537 0.009026583546653994 15.10989038356687 1.2940794313906452</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G3" sigma-stand="23.067953724495396" sigma-channel="18.681227095312654" sigma-noise="0.15308884479350324" total="29.684038994323277">
-        <stand>8.539681957465856e-08 2.386246295060065e-05 10.076214503660195 5.742711689155563e-05 5.7413473218249085e-22 14.653486962785333 14.658117517337077 1.0076214503660192</stand>
-        <channel-parameters>0.02673500706367166 10.131394147273607 0.02360316666661352 0.008725405897191575 0.03415722352334526 15.256107562150277 3.686701201972929</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D079" channel="G4" sigma-stand="23.070762904053577" sigma-channel="20.08951285860564" sigma-noise="0.14934059247053816" total="30.59200762427493">
-        <stand>1.4273733516605717e-07 2.386128166750547e-05 10.075960772884079 5.742427402983892e-05 1.7224041965474727e-21 14.658901110238222 14.657301383944404 1.0075960772884078</stand>
-        <channel-parameters>0.02650360374481553 10.570407170283877 0.025062418849114688 0.03159250008151112 0.008635505163079744 14.672923346387226 8.749739218838265</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G1" sigma-stand="23.067594570796825" sigma-channel="18.892919829676053" sigma-noise="0.15527535281058666" total="29.817452094510223">
-        <stand>4.708876884504463e-08 2.385855208703246e-05 10.07456304694228 5.741770505423848e-05 2.0094715626387183e-21 14.656391190662422 14.655795022869928 1.0074563046942278</stand>
-        <channel-parameters>0.026830345653893865 10.330347373407967 0.024024681441735293 0.009188009872988796 0.032199785834058345 14.766177756576651 5.673087254570578</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G2" sigma-stand="23.0693002343674" sigma-channel="18.262439490549017" sigma-noise="0.15443319089880647" total="29.4233437776844">
-        <stand>1.3605846644359138e-07 2.3862940619424963e-05 10.076661263227582 5.742826644361426e-05 2.8706736609124542e-22 14.6545163381102 14.658897330959377 1.0076661263227584</stand>
-        <channel-parameters>0.02711767157871658 10.175780153605036 0.024084285733903164 0.0338355945298537 0.009026583546653994 15.109372145602617 1.2940347868396187</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G3" sigma-stand="23.067414116042933" sigma-channel="18.68058302718004" sigma-noise="0.15308884479350324" total="29.68321432107352">
-        <stand>8.539681957465856e-08 2.386246295060065e-05 10.076451275679686 5.742711689155563e-05 8.612020982737364e-22 14.65298100942121 14.657609713743668 1.0076451275679685</stand>
-        <channel-parameters>0.02673500706367166 10.131048732542101 0.02360316666661352 0.008725405897191575 0.03415722352334526 15.25557904228868 3.686573908115815</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D080" channel="G4" sigma-stand="23.07001657442666" sigma-channel="20.088820939092503" sigma-noise="0.14934059247053816" total="30.590990406977703">
-        <stand>1.4273733516605717e-07 2.386128166750547e-05 10.0757239133735 5.742427402983892e-05 9.186155714919854e-21 14.658396075465193 14.656796196063064 1.00757239133735</stand>
-        <channel-parameters>0.02650360374481553 10.570043680457015 0.025062418849114688 0.03159250008151112 0.008635505163079744 14.672417620069382 8.749437769055147</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G1" sigma-stand="2.3801712935057755" sigma-channel="1.663878548631003" sigma-noise="0.15527535281058666" total="2.9082327359091846">
-        <stand>1.2541202884403648e-08 5.702292340926189e-06 0.24095382695238457 1.3723068297270968e-05 3.645755549358817e-21 2.0430569504549907 1.1968685597071391 0.02409538269523846</stand>
-        <channel-parameters>0.026830345653893865 0.2469487498373154 0.005741997941813848 0.006986373024539506 0.03989874407804009 1.2058829886959415 1.1184635890124583</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G2" sigma-stand="1.8836469775609377" sigma-channel="1.8813096667915303" sigma-noise="0.15443319089880647" total="2.6667023847607934">
-        <stand>1.337527630179573e-07 3.32603799292728e-05 1.404449066890615 8.004403107969296e-05 1.518586366622688e-20 0.35046867987178515 1.197119743252632 0.14044490668906146</stand>
-        <channel-parameters>0.02711767157871658 1.4185807164283073 0.03356889272827968 0.013324984301278866 0.021600571153453253 1.2339077964241727 0.04381763016198218</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G3" sigma-stand="1.8835023756562703" sigma-channel="1.8880429962823864" sigma-noise="0.15308884479350324" total="2.67127755003369">
-        <stand>6.411486273713088e-08 3.3258546785603224e-05 1.4043708408720628 8.00396194581428e-05 3.329981446658447e-21 0.35035951412043675 1.1970168625282638 0.1404370840872063</stand>
-        <channel-parameters>0.02673500706367166 1.41229063027054 0.03289714999223063 0.02088118600828896 0.01345109168799348 1.2458501568731073 0.12483981417500002</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D081" channel="G4" sigma-stand="2.380436459018643" sigma-channel="2.1159367324475347" sigma-noise="0.14934059247053816" total="3.188411611399227">
-        <stand>1.6686830592818204e-07 5.7026374658862625e-06 0.2409692485084266 1.3723898870856994e-05 1.3061565157151667e-20 2.0433167529882743 1.1969492644418118 0.024096924850842655</stand>
-        <channel-parameters>0.02650360374481553 0.2526620928565702 0.005989698738996404 0.039145989167806754 0.006567789537692012 1.1982249901682105 1.7249038041759595</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G1" sigma-stand="2.3793223757805957" sigma-channel="1.6633024643181726" sigma-noise="0.15527535281058666" total="2.9072083672980127">
-        <stand>1.2541202884403648e-08 5.702292340926189e-06 0.2406236270792247 1.3723068297270976e-05 3.645755549358817e-21 2.042350025748229 1.196454183321592 0.024062362707922464</stand>
-        <channel-parameters>0.026830345653893865 0.24685902330673978 0.005741997941813848 0.006986373024539506 0.03989874407804009 1.2054654913607525 1.118076519019165</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G2" sigma-stand="1.8834061245239362" sigma-channel="1.88065982227965" sigma-noise="0.15443319089880647" total="2.6660738188359274">
-        <stand>1.337527630179573e-07 3.32603799292728e-05 1.4045057097777112 8.004403107969296e-05 1.1511401380258942e-20 0.3503469924066747 1.1967092193203737 0.14045057097777108</stand>
-        <channel-parameters>0.02711767157871658 1.4180874126959724 0.03356889272827968 0.013324984301278866 0.021600571153453253 1.2334846568982503 0.043802736616957515</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G3" sigma-stand="1.8832591979010254" sigma-channel="1.8873940813857941" sigma-noise="0.15308884479350324" total="2.670647453208519">
-        <stand>6.411486273713088e-08 3.3258546785603224e-05 1.4044274662354157 8.00396194581428e-05 1.8027830590530213e-20 0.35023934516626215 1.1966022426304623 0.1404427466235416</stand>
-        <channel-parameters>0.02673500706367166 1.4118076445137913 0.03289714999223063 0.02088118600828896 0.01345109168799348 1.2454186222131631 0.12479627362303441</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D082" channel="G4" sigma-stand="2.3795894915294973" sigma-channel="2.1152072877446546" sigma-noise="0.14934059247053816" total="3.1872951904216777">
-        <stand>1.6686830592818204e-07 5.702637465886261e-06 0.24063900654425313 1.3723898870856994e-05 1.6334133130591866e-20 2.0426109954337703 1.1965367802639701 0.024063900654425308</stand>
-        <channel-parameters>0.02650360374481553 0.25257617869586263 0.005989698738996404 0.039145989167806754 0.006567789537692012 1.1978120663588043 1.7243084225100105</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G1" sigma-stand="7.139664953588706" sigma-channel="4.989140916954398" sigma-noise="0.15527535281058666" total="8.711512680006948">
-        <stand>1.2541202884403648e-08 5.702292340926188e-06 0.7225312756194147 1.3723068297270976e-05 2.1960653505980276e-20 6.128463926658211 3.590191302735871 0.07225312756194145</stand>
-        <channel-parameters>0.026830345653893868 0.7407565229813704 0.005741997941813847 0.006986373024539509 0.039898744078040074 3.6172314687526357 3.355003697044081</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G2" sigma-stand="5.650700052267756" sigma-channel="5.64150233554346" sigma-noise="0.15443319089880647" total="7.986288831058661">
-        <stand>1.3375276301795732e-07 3.326037992927281e-05 4.2134038444791875 8.004403107969295e-05 2.3510817282873e-20 1.051284352150245 3.5909487058256384 0.4213403844479187</stand>
-        <channel-parameters>0.02711767157871658 4.255248845552586 0.03356889272827968 0.013324984301278863 0.021600571153453256 3.701300249746596 0.13143799694092184</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G3" sigma-stand="5.650263921500082" sigma-channel="5.661774901602297" sigma-noise="0.15308884479350324" total="8.00028834564226">
-        <stand>6.411486273713088e-08 3.325854678560322e-05 4.213169148899503 8.00396194581428e-05 2.3769177912355124e-20 1.0509583734071357 3.5906359676869903 0.4213169148899502</stand>
-        <channel-parameters>0.026735007063671656 4.236388905054872 0.032897149992230625 0.020881186008288956 0.01345109168799348 3.737118935959378 0.3744759019730344</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D083" channel="G4" sigma-stand="7.140462400347141" sigma-channel="6.345622363908619" sigma-noise="0.14934059247053816" total="9.55381751388773">
-        <stand>1.6686830592818212e-07 5.702637465886259e-06 0.7225774981958433 1.3723898870857003e-05 6.114534897743528e-21 6.1292445014103185 3.590435309147594 0.07225774981958431</stand>
-        <channel-parameters>0.02650360374481553 0.7579003644090032 0.005989698738996403 0.03914598916780676 0.006567789537692012 3.5942620466952238 5.174116030861929</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G1" sigma-stand="7.138816036958955" sigma-channel="4.988564611074618" sigma-noise="0.15527535281058666" total="8.710486882120819">
-        <stand>1.2541202884403648e-08 5.702292340926187e-06 0.7222010864754129 1.3723068297270976e-05 1.0937266648076451e-20 6.12775700195145 3.5897769263503236 0.07222010864754129</stand>
-        <channel-parameters>0.026830345653893868 0.7406667964507951 0.005741997941813847 0.006986373024539509 0.039898744078040074 3.6168139714174465 3.3546166270507887</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G2" sigma-stand="5.650459197843445" sigma-channel="5.640852286336109" sigma-noise="0.15443319089880647" total="7.9856592259630075">
-        <stand>1.3375276301795732e-07 3.326037992927281e-05 4.2134604855257916 8.004403107969296e-05 2.0754970568397045e-20 1.0511626646851346 3.5905381818933786 0.42134604855257907</stand>
-        <channel-parameters>0.02711767157871658 4.254755541820252 0.03356889272827968 0.013324984301278863 0.021600571153453256 3.700877110220673 0.1314231033958972</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G3" sigma-stand="5.6500207423579" sigma-channel="5.6611257912478115" sigma-noise="0.15308884479350324" total="7.999657230644691">
-        <stand>6.411486273713088e-08 3.325854678560322e-05 4.213225772422933 8.00396194581428e-05 2.6525024626831077e-20 1.0508382044529612 3.590221347789188 0.4213225772422932</stand>
-        <channel-parameters>0.026735007063671656 4.235905919298122 0.032897149992230625 0.020881186008288956 0.01345109168799348 3.736687401299434 0.3744323614210689</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D084" channel="G4" sigma-stand="7.139615433953511" sigma-channel="6.344892751541138" sigma-noise="0.14934059247053816" total="9.552699889867048">
-        <stand>1.6686830592818212e-07 5.702637465886262e-06 0.7222472669621958 1.3723898870856998e-05 2.816130861355118e-20 6.128538743855814 3.590022824969751 0.07222472669621957</stand>
-        <channel-parameters>0.02650360374481553 0.7578144502482956 0.005989698738996403 0.03914598916780676 0.006567789537692012 3.593849122885819 5.17352064919598</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G1" sigma-stand="14.278905445389311" sigma-channel="9.977633849059217" sigma-noise="0.15527535281058666" total="17.420230434166225">
-        <stand>1.2541202884403647e-08 5.702292340926187e-06 1.4448974385608593 1.3723068297270983e-05 2.1874533296152902e-20 12.256574390963044 7.18017541727897 0.1444897438560859</stand>
-        <channel-parameters>0.026830345653893868 1.4814681826974532 0.005741997941813848 0.006986373024539508 0.039898744078040074 7.234254188837676 6.709813859091517</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G2" sigma-stand="11.301279674399098" sigma-channel="11.282346425698526" sigma-noise="0.15443319089880647" total="15.96978749886515">
-        <stand>1.337527630179573e-07 3.3260379929272806e-05 8.426836012587597 8.004403107969296e-05 1.8085244063748462e-20 2.1025078605679353 7.181692149685146 0.8426836012587596</stand>
-        <channel-parameters>0.02711767157871658 8.510251039239007 0.03356889272827969 0.013324984301278868 0.021600571153453253 7.402388929730231 0.2628685471093313</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G3" sigma-stand="11.300406250441286" sigma-channel="11.322905466394053" sigma-noise="0.15308884479350324" total="15.997837535751794">
-        <stand>6.411486273713086e-08 3.325854678560321e-05 8.42636661266568 8.00396194581428e-05 1.7224041965474725e-20 2.101856662337184 7.181064625425079 0.842636661266568</stand>
-        <channel-parameters>0.026735007063671663 8.472536317231368 0.03289714999223064 0.02088118600828896 0.01345109168799348 7.474022104588784 0.748930033670086</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D085" channel="G4" sigma-stand="14.280501314021063" sigma-channel="12.69060643152275" sigma-noise="0.14934059247053816" total="19.105143600405714">
-        <stand>1.6686830592818212e-07 5.70263746588626e-06 1.4449898626665856 1.3723898870857003e-05 2.325245665339088e-20 12.258136124043386 7.180664376206265 0.14449898626665852</stand>
-        <channel-parameters>0.02650360374481553 1.5157577717376527 0.005989698738996402 0.03914598916780676 0.006567789537692012 7.188317631485746 10.347934370890883</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G1" sigma-stand="14.278056532460113" sigma-channel="9.977057522394427" sigma-noise="0.15527535281058666" total="17.419204504927446">
-        <stand>1.2541202884403647e-08 5.702292340926188e-06 1.4445672856287965 1.3723068297270971e-05 3.289792015405673e-20 12.255867466256277 7.179761040893419 0.1444567285628796</stand>
-        <channel-parameters>0.026830345653893868 1.4813784561668784 0.005741997941813848 0.006986373024539508 0.039898744078040074 7.2338366915024865 6.709426789098224</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G2" sigma-stand="11.301038815296412" sigma-channel="11.281696357291056" sigma-noise="0.15443319089880647" total="15.969157792864394">
-        <stand>1.337527630179573e-07 3.3260379929272806e-05 8.42689264742236 8.004403107969296e-05 1.6707320706510482e-20 2.102386173102824 7.181281625752888 0.8426892647422358</stand>
-        <channel-parameters>0.02711767157871658 8.509757735506671 0.03356889272827969 0.013324984301278868 0.021600571153453253 7.401965790204308 0.26285365356430673</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G3" sigma-stand="11.300163066622071" sigma-channel="11.322256337706332" sigma-noise="0.15308884479350324" total="15.997206321835726">
-        <stand>6.411486273713086e-08 3.325854678560322e-05 8.426423229979191 8.00396194581428e-05 1.8601965322712703e-20 2.10173649338301 7.180650005527277 0.842642322997919</stand>
-        <channel-parameters>0.026735007063671663 8.472053331474617 0.03289714999223064 0.02088118600828896 0.01345109168799348 7.473590569928839 0.7488864931181204</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D086" channel="G4" sigma-stand="14.279654351328286" sigma-channel="12.689876803430785" sigma-noise="0.14934059247053816" total="19.10402586608956">
-        <stand>1.6686830592818212e-07 5.702637465886262e-06 1.444659667649493 1.3723898870857006e-05 1.2229069795487056e-20 12.25743036648888 7.180251892028426 0.14446596676494922</stand>
-        <channel-parameters>0.02650360374481553 1.5156718575769448 0.005989698738996402 0.03914598916780676 0.006567789537692012 7.18790470767634 10.347338989224934</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G1" sigma-stand="23.797892766375796" sigma-channel="16.629069695032264" sigma-noise="0.15527535281058666" total="29.03256394942328">
-        <stand>1.2541202884403648e-08 5.702292340926189e-06 2.4080523037030517 1.3723068297270963e-05 3.1577410270036996e-21 20.427388343369486 11.966820903336432 0.2408052303703051</stand>
-        <channel-parameters>0.026830345653893865 2.469083728985564 0.005741997941813848 0.006986373024539507 0.039898744078040074 12.056951148951063 11.182894075154765</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G2" sigma-stand="18.835385841304518" sigma-channel="18.803575538039215" sigma-noise="0.15443319089880647" total="26.615222381487115">
-        <stand>1.3375276301795732e-07 3.3260379929272806e-05 14.044745573286978 8.004403107969296e-05 3.4448083930949455e-21 3.5041392051248543 11.969350074831157 1.4044745573286972</stand>
-        <channel-parameters>0.02711767157871658 14.183587297487568 0.03356889272827968 0.013324984301278866 0.021600571153453256 12.337173836375078 0.4381092806672109</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G3" sigma-stand="18.833929359778715" sigma-channel="18.871179031039716" sigma-noise="0.15308884479350324" total="26.66199034852965">
-        <stand>6.411486273713089e-08 3.325854678560322e-05 14.043963234241089 8.00396194581428e-05 2.583606294821209e-21 3.503054380910582 11.968302835742533 1.4043963234241086</stand>
-        <channel-parameters>0.02673500706367166 14.12073286680003 0.03289714999223063 0.02088118600828896 0.013451091687993478 12.456559662761324 1.2482022092661549</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D087" channel="G4" sigma-stand="23.800553197506098" sigma-channel="21.150670266523058" sigma-noise="0.14934059247053816" total="31.840846217446224">
-        <stand>1.668683059281821e-07 5.702637465886264e-06 2.4082063298454472 1.3723898870856988e-05 2.8706736609124542e-22 20.429991620887474 11.967636465617833 0.2408206329845447</stand>
-        <channel-parameters>0.02650360374481553 2.526234314842517 0.005989698738996403 0.039145989167806754 0.006567789537692012 11.980391744539775 17.246358824262824</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G1" sigma-stand="23.79704386221915" sigma-channel="16.628493363933046" sigma-noise="0.15527535281058666" total="29.031537998699587">
-        <stand>1.2541202884403648e-08 5.702292340926191e-06 2.4077222366130413 1.3723068297270971e-05 2.870673660912454e-21 20.42668141866272 11.966406526950884 0.2407722236613041</stand>
-        <channel-parameters>0.026830345653893865 2.4689940024549877 0.005741997941813848 0.006986373024539507 0.039898744078040074 12.056533651615876 11.18250700516147</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G2" sigma-stand="18.835144971111777" sigma-channel="18.802925465535502" sigma-noise="0.15443319089880647" total="26.61459264681186">
-        <stand>1.3375276301795732e-07 3.32603799292728e-05 14.044802193396292 8.004403107969296e-05 2.583606294821209e-21 3.504017517659745 11.968939550898902 1.4044802193396284</stand>
-        <channel-parameters>0.02711767157871658 14.183093993755232 0.03356889272827968 0.013324984301278866 0.021600571153453256 12.336750696849156 0.4380943871221863</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G3" sigma-stand="18.833686164872628" sigma-channel="18.870529898440708" sigma-noise="0.15308884479350324" total="26.66135910637827">
-        <stand>6.411486273713089e-08 3.325854678560322e-05 14.044019836833703 8.00396194581428e-05 2.2965389287299634e-21 3.502934211956407 11.96788821584473 1.4044019836833703</stand>
-        <channel-parameters>0.02673500706367166 14.120249881043286 0.03289714999223063 0.02088118600828896 0.013451091687993478 12.456128128101382 1.2481586687141895</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D088" channel="G4" sigma-stand="23.799706243586567" sigma-channel="21.14994063507641" sigma-noise="0.14934059247053816" total="31.839728465563727">
-        <stand>1.668683059281821e-07 5.702637465886264e-06 2.4078762206813495 1.3723898870856986e-05 1.1769762009741063e-20 20.429285863332968 11.967223981439988 0.2407876220681349</stand>
-        <channel-parameters>0.02650360374481553 2.5261484006818105 0.005989698738996403 0.039145989167806754 0.006567789537692012 11.97997882073037 17.24576344259688</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G1" sigma-stand="1.8834254173237879" sigma-channel="1.8888573432459268" sigma-noise="0.15527535281058666" total="2.6719251114029743">
-        <stand>1.2625654311723772e-07 3.326256508860933e-05 1.4045413279460015 8.004928985792151e-05 3.3012747100493223e-21 0.3506033462946196 1.1966222809836846 0.14045413279460012</stand>
-        <channel-parameters>0.026830345653893865 1.440484794399096 0.033494175475265404 0.013502541813200328 0.02064832222851586 1.2056348550803637 0.19178064910063464</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G2" sigma-stand="1.8835772923683416" sigma-channel="1.8812674422792788" sigma-noise="0.15443319089880647" total="2.666623373511314">
-        <stand>2.2337084346805035e-07 3.326492294318217e-05 1.4046400923802123 8.00549642424328e-05 9.128742241701605e-21 0.35027180471301184 1.1968413197330006 0.14046400923802121</stand>
-        <channel-parameters>0.02711767157871658 1.418774035057788 0.03357347788175388 0.0217023070285608 0.013256867248907287 1.2336208168187346 0.04379298972204617</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G3" sigma-stand="2.3801877763691786" sigma-channel="1.4633657918626126" sigma-noise="0.15308884479350324" total="2.798244000435122">
-        <stand>9.435129399087795e-08 5.7119165831534815e-06 0.24136105418351841 1.374622988308563e-05 4.4495441744143044e-21 2.0430568402030653 1.1968186530104645 0.02413610541835184</stand>
-        <channel-parameters>0.02673500706367166 0.24255431356750784 0.00564984927905657 0.04032908784202255 0.006965722176443812 1.2456438612338612 0.7270189672372408</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D089" channel="G4" sigma-stand="2.3804695356394614" sigma-channel="2.115952764794363" sigma-noise="0.14934059247053816" total="3.1884469456943947">
-        <stand>8.927869860606306e-09 5.705743258018274e-06 0.24109957987006575 1.3731373232919922e-05 1.131045422399507e-20 2.0434507669142112 1.1967597401302035 0.02410995798700657</stand>
-        <channel-parameters>0.02650360374481553 0.25279879391288634 0.005992960871532092 0.0064427367776069755 0.039930168272764396 1.1980352638588672 1.7250177087209182</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G1" sigma-stand="1.8831826603785966" sigma-channel="1.888207695688382" sigma-noise="0.15527535281058666" total="2.671294755282144">
-        <stand>1.2625654311723772e-07 3.326256508860932e-05 1.4045979926298204 8.004928985792152e-05 1.799912385392109e-20 0.35048200653588946 1.1962085151938036 0.14045979926298202</stand>
-        <channel-parameters>0.026830345653893865 1.4399906729105114 0.033494175475265404 0.013502541813200328 0.02064832222851586 1.205217972939651 0.19171437767119778</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G2" sigma-stand="1.8833355785348864" sigma-channel="1.8806174173080605" sigma-noise="0.15443319089880647" total="2.6659940701563767">
-        <stand>2.2337084346805035e-07 3.3264922943182165e-05 1.4046967033751305 8.00549642424328e-05 9.128742241701605e-21 0.3501492807191717 1.1964296127704674 0.14046967033751304</stand>
-        <channel-parameters>0.02711767157871658 1.4182815527423775 0.03357347788175388 0.0217023070285608 0.013256867248907287 1.23319645790746 0.043778104676427315</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G3" sigma-stand="2.3793394096446603" sigma-channel="1.4628589280309083" sigma-noise="0.15308884479350324" total="2.797257311011654">
-        <stand>9.435129399087795e-08 5.711916583153484e-06 0.24103085427685933 1.374622988308563e-05 1.914739331828607e-20 2.0423505504698 1.196404372953286 0.02410308542768593</stand>
-        <channel-parameters>0.02673500706367166 0.2424642854765874 0.00564984927905657 0.04032908784202255 0.006965722176443812 1.2452126802786192 0.7267675394857863</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D090" channel="G4" sigma-stand="2.379622807317445" sigma-channel="2.1152221185152666" sigma-noise="0.14934059247053816" total="3.1873299057865068">
-        <stand>8.927869860606306e-09 5.705743258018274e-06 0.2407693161030808 1.3731373232919923e-05 1.131045422399507e-20 2.042746737389503 1.1963448121491898 0.024076931610308078</stand>
-        <channel-parameters>0.02650360374481553 0.25271464243091996 0.005992960871532092 0.0064427367776069755 0.039930168272764396 1.1976198936416487 1.7244222878181676</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G1" sigma-stand="5.65003346734902" sigma-channel="5.664192197270316" sigma-noise="0.15527535281058666" total="8.001878645978854">
-        <stand>1.2625654311723775e-07 3.326256508860932e-05 4.213680649442423 8.004928985792152e-05 1.541551755909988e-20 1.0516886991251293 3.589453077161173 0.4213680649442422</stand>
-        <channel-parameters>0.026830345653893868 4.320960261708702 0.033494175475265404 0.013502541813200326 0.02064832222851586 3.6164876831003774 0.5752756758724671</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G2" sigma-stand="5.6504901357565815" sigma-channel="5.641373383488927" sigma-noise="0.15443319089880647" total="7.986049213263772">
-        <stand>2.2337084346805035e-07 3.3264922943182165e-05 4.2139768890552824 8.005496424243282e-05 1.9118686581676947e-20 1.050692890145195 3.590112252236468 0.42139768890552826</stand>
-        <channel-parameters>0.02711767157871658 4.255829622857952 0.0335734778817539 0.021702307028560797 0.01325686724890729 3.700438091544928 0.13136408412051961</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G3" sigma-stand="7.139714953184166" sigma-channel="4.3873832470113605" sigma-noise="0.15308884479350324" total="8.381413816491687">
-        <stand>9.435129399087793e-08 5.7119165831534815e-06 0.7237529572793165 1.3746229883085634e-05 1.3348632523242915e-20 6.128464230875931 3.5900416789742144 0.07237529572793161</stand>
-        <channel-parameters>0.026735007063671656 0.7275729126116025 0.0056498492790565714 0.04032908784202253 0.0069657221764438115 3.736500402746341 2.180805473960268</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D091" channel="G4" sigma-stand="7.140561869375632" sigma-channel="6.3456311829824" sigma-noise="0.14934059247053816" total="9.553897714199126">
-        <stand>8.92786986060631e-09 5.705743258018274e-06 0.722968470477595 1.3731373232919925e-05 3.393136267198521e-20 6.129648271217926 3.5898642924095965 0.07229684704775947</stand>
-        <channel-parameters>0.02650360374481553 0.7583122302566929 0.005992960871532091 0.0064427367776069755 0.0399301682727644 3.5936904213593825 5.174457705260003</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G1" sigma-stand="5.64979070901571" sigma-channel="5.6635423512485765" sigma-noise="0.15527535281058666" total="8.001247243727502">
-        <stand>1.2625654311723775e-07 3.3262565088609316e-05 4.2137373122850414 8.004928985792151e-05 1.541551755909988e-20 1.0515673593663983 3.589039311371292 0.4213737312285041</stand>
-        <channel-parameters>0.026830345653893868 4.320466140220119 0.033494175475265404 0.013502541813200326 0.02064832222851586 3.616070800959666 0.5752094044430303</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G2" sigma-stand="5.650248420536348" sigma-channel="5.640723153518933" sigma-noise="0.15443319089880647" total="7.985418869343627">
-        <stand>2.2337084346805035e-07 3.3264922943182165e-05 4.214033498210744 8.00549642424328e-05 1.6362839867200988e-20 1.0505703661513555 3.589700545273936 0.4214033498210744</stand>
-        <channel-parameters>0.02711767157871658 4.255337140542543 0.0335734778817539 0.021702307028560797 0.01325686724890729 3.700013732633655 0.1313491990749008</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G3" sigma-stand="7.138866587556925" sigma-channel="4.386876128150201" sigma-noise="0.15308884479350324" total="8.380425676125942">
-        <stand>9.435129399087793e-08 5.711916583153481e-06 0.7234227681018167 1.3746229883085634e-05 2.4372019381146738e-20 6.127757941142665 3.5896273989170364 0.07234227681018164</stand>
-        <channel-parameters>0.026735007063671656 0.7274828845206829 0.0056498492790565714 0.04032908784202253 0.0069657221764438115 3.7360692217911002 2.180554046208813</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D092" channel="G4" sigma-stand="7.139715142149784" sigma-channel="6.344900364378037" sigma-noise="0.14934059247053816" total="9.552779467646415">
-        <stand>8.92786986060631e-09 5.705743258018273e-06 0.7226382174418443 1.3731373232919934e-05 8.612020982737364e-22 6.128944241693217 3.5894493644285834 0.07226382174418443</stand>
-        <channel-parameters>0.02650360374481553 0.7582280787747265 0.005992960871532091 0.0064427367776069755 0.0399301682727644 3.593275051142165 5.173862284357254</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G1" sigma-stand="11.299945552552304" sigma-channel="11.327734998367117" sigma-noise="0.15527535281058666" total="16.000951850407784">
-        <stand>1.2625654311723775e-07 3.326256508860932e-05 8.427389633413272 8.004928985792152e-05 1.5673878188582e-20 2.1033167283708925 7.178699271427404 0.842738963341327</stand>
-        <channel-parameters>0.026830345653893868 8.641673462673115 0.03349417547526541 0.013502541813200326 0.02064832222851586 7.232766925130398 1.1505182160302159</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G2" sigma-stand="11.300859410952254" sigma-channel="11.282088037671052" sigma-noise="0.15443319089880647" total="15.969307546863751">
-        <stand>2.233708434680503e-07 3.326492294318217e-05 8.42798208579247 8.005496424243282e-05 2.1702292876498155e-20 2.1013245182934708 7.180018650991671 0.8427982085792467</stand>
-        <channel-parameters>0.02711767157871658 8.511413004558202 0.033573477881753896 0.021702307028560797 0.01325686724890729 7.400664003634221 0.2627207257182298</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G3" sigma-stand="14.279005720079397" sigma-channel="8.774098946629215" sigma-noise="0.15308884479350324" total="16.760019477127713">
-        <stand>9.435129399087792e-08 5.711916583153482e-06 1.4473408018639113 1.3746229883085634e-05 2.669726504648583e-20 12.256575316885227 7.179876217919838 0.14473408018639114</stand>
-        <channel-parameters>0.026735007063671663 1.4551008111777457 0.0056498492790565714 0.04032908784202254 0.006965722176443812 7.472785215015062 4.361485234044808</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D093" channel="G4" sigma-stand="14.280700371660696" sigma-channel="12.690616325192197" sigma-noise="0.14934059247053816" total="19.105298962092796">
-        <stand>8.927869860606308e-09 5.705743258018274e-06 1.445771796327842 1.3731373232919923e-05 2.3769177912355124e-20 12.2589445276735 7.179521120828685 0.14457717963278416</stand>
-        <channel-parameters>0.02650360374481553 1.5165823847724027 0.005992960871532092 0.0064427367776069755 0.039930168272764396 7.1871731576101565 10.348617700068635</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G1" sigma-stand="11.299702789537955" sigma-channel="11.32708513373003" sigma-noise="0.15527535281058666" total="16.00032034660088">
-        <stand>1.2625654311723775e-07 3.326256508860932e-05 8.42744629004166 8.004928985792152e-05 1.4295954831344022e-20 2.1031953886121624 7.1782855056375245 0.8427446290041658</stand>
-        <channel-parameters>0.026830345653893868 8.641179341184527 0.03349417547526541 0.013502541813200326 0.02064832222851586 7.232350042989688 1.1504519446007788</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G2" sigma-stand="11.300617691055466" sigma-channel="11.281437788472475" sigma-noise="0.15443319089880647" total="15.968677101908652">
-        <stand>2.233708434680503e-07 3.326492294318217e-05 8.428038688739587 8.005496424243282e-05 1.8946446162022197e-20 2.1012019942996303 7.179606944029136 0.8428038688739585</stand>
-        <channel-parameters>0.02711767157871658 8.51092052224279 0.033573477881753896 0.021702307028560797 0.01325686724890729 7.400239644722945 0.26270584067261094</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G3" sigma-stand="14.278157358158948" sigma-channel="8.773591803839302" sigma-noise="0.15308884479350324" total="16.75903120347787">
-        <stand>9.435129399087792e-08 5.711916583153481e-06 1.4470106488983545 1.3746229883085634e-05 1.5673878188582e-20 12.255869027151961 7.17946193786266 0.14470106488983542</stand>
-        <channel-parameters>0.026735007063671663 1.4550107830868257 0.0056498492790565714 0.04032908784202254 0.006965722176443812 7.472354034059819 4.361233806293353</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D094" channel="G4" sigma-stand="14.279853648137895" sigma-channel="12.689885490426084" sigma-noise="0.14934059247053816" total="19.104180604907476">
-        <stand>8.927869860606308e-09 5.705743258018274e-06 1.4454415795110374 1.3731373232919925e-05 4.5815951628162773e-20 12.258240498148787 7.179106192847675 0.14454415795110367</stand>
-        <channel-parameters>0.02650360374481553 1.5164982332904362 0.005992960871532092 0.0064427367776069755 0.039930168272764396 7.186757787392939 10.348022279165882</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G1" sigma-stand="18.83316167023916" sigma-channel="18.879226337502256" sigma-noise="0.15527535281058666" total="26.667157254480554">
-        <stand>1.2625654311723775e-07 3.3262565088609316e-05 14.045668281930475 8.004928985792152e-05 8.612020982737364e-22 3.50548743403191 11.96436086378238 1.404566828193047</stand>
-        <channel-parameters>0.026830345653893865 14.402624397292326 0.03349417547526541 0.013502541813200325 0.02064832222851586 12.054472581170426 1.917508269573881</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G2" sigma-stand="18.834685115283804" sigma-channel="18.80314469113167" sigma-noise="0.15443319089880647" total="26.614422091752765">
-        <stand>2.2337084346805035e-07 3.326492294318217e-05 14.046655684661735 8.00549642424328e-05 1.7224041965474727e-21 3.5021666891578374 11.966560515998605 1.4046655684661729</stand>
-        <channel-parameters>0.02711767157871658 14.185524180158534 0.03357347788175389 0.021702307028560797 0.01325686724890729 12.334298553086608 0.43786291451517695</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G3" sigma-stand="23.798060074521842" sigma-channel="14.623181995150517" sigma-noise="0.15308884479350324" total="27.932213502840142">
-        <stand>9.435129399087792e-08 5.711916583153485e-06 2.4121245758636363 1.3746229883085627e-05 2.0094715626387183e-21 20.427390098230962 11.96632226984734 0.24121245758636364</stand>
-        <channel-parameters>0.02673500706367166 2.425138009265936 0.0056498492790565714 0.04032908784202254 0.006965722176443813 12.454498298040022 7.269058247490862</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D095" channel="G4" sigma-stand="23.80088503995949" sigma-channel="21.150683814498958" sigma-noise="0.14934059247053816" total="31.84110326478709">
-        <stand>8.927869860606308e-09 5.705743258018275e-06 2.4095095453448034 1.3731373232919913e-05 6.602549420098645e-21 20.431339536280927 11.965730225387475 0.24095095453448026</stand>
-        <channel-parameters>0.02650360374481553 2.5276092574600146 0.005992960871532091 0.006442736777606976 0.0399301682727644 11.978483472611186 17.247497693146805</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G1" sigma-stand="18.832918896128444" sigma-channel="18.878576468893698" sigma-noise="0.15527535281058666" total="26.66652572187103">
-        <stand>1.2625654311723775e-07 3.3262565088609316e-05 14.045724923827745 8.004928985792152e-05 1.7224041965474727e-21 3.505366094273181 11.9639470979925 1.404572492382774</stand>
-        <channel-parameters>0.026830345653893865 14.402130275803746 0.03349417547526541 0.013502541813200325 0.02064832222851586 12.05405569902972 1.9174419981444442</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G2" sigma-stand="18.83444338430128" sigma-channel="18.802494437830777" sigma-noise="0.15443319089880647" total="26.61379161809829">
-        <stand>2.2337084346805035e-07 3.3264922943182165e-05 14.046712272891694 8.005496424243282e-05 8.612020982737364e-22 3.5020441651639986 11.966148809036076 1.404671227289169</stand>
-        <channel-parameters>0.02711767157871658 14.185031697843122 0.03357347788175389 0.021702307028560797 0.01325686724890729 12.333874194175337 0.4378480294695581</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G3" sigma-stand="23.797211721388713" sigma-channel="14.622674847255368" sigma-noise="0.15308884479350324" total="27.931225207562154">
-        <stand>9.435129399087792e-08 5.711916583153482e-06 2.41179450874014 1.3746229883085622e-05 1.7224041965474727e-21 20.426683808497692 11.96590798979016 0.2411794508740141</stand>
-        <channel-parameters>0.02673500706367166 2.425047981175016 0.0056498492790565714 0.04032908784202254 0.006965722176443813 12.454067117084783 7.2688068197394085</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D096" channel="G4" sigma-stand="23.800038325215148" sigma-channel="21.149952976284872" sigma-noise="0.14934059247053816" total="31.83998488996706">
-        <stand>8.927869860606308e-09 5.705743258018275e-06 2.409179414386662 1.3731373232919918e-05 1.7224041965474727e-21 20.43063550675622 11.965315297406464 0.24091794143866613</stand>
-        <channel-parameters>0.02650360374481553 2.5275251059780484 0.005992960871532091 0.006442736777606976 0.0399301682727644 11.978068102393973 17.246902272244053</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G1" sigma-stand="2.3802143352670937" sigma-channel="1.6638507285514814" sigma-noise="0.15527535281058666" total="2.908252046144337">
-        <stand>2.4278499824280555e-08 5.7062973605655695e-06 0.2411237867799726 1.3732706729458777e-05 1.435336830456227e-20 2.043231095810408 1.1966222809836844 0.02411237867799726</stand>
-        <channel-parameters>0.026830345653893865 0.24712237865265252 0.005746030848783765 0.04247924515593043 0.00656713584733695 1.205634855080363 1.1185588385172345</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G2" sigma-stand="2.380370144420736" sigma-channel="1.2840778529522698" sigma-noise="0.15443319089880647" total="2.7090344345067474">
-        <stand>1.7804786274706e-07 5.71218193792022e-06 0.2413714484156361 1.374686848268194e-05 5.425573219124539e-21 2.043254781405482 1.1968413197330008 0.024137144841563613</stand>
-        <channel-parameters>0.02711767157871658 0.24362538001730719 0.005765166336831226 0.006901018863446289 0.041717660349210914 1.2336208168187348 0.25519736374873325</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G3" sigma-stand="1.8834535284352634" sigma-channel="1.888013384122194" sigma-noise="0.15308884479350324" total="2.671222178479355">
-        <stand>8.312859705551843e-08 3.326177133099998e-05 1.40450784120656 8.004737961038717e-05 8.15271319699137e-21 0.35021935882630467 1.1968186530104639 0.14045078412065595</stand>
-        <channel-parameters>0.02673500706367166 1.412427651388417 0.03290033949880342 0.012815243989971725 0.021910606889160213 1.2456438612338605 0.1247899878745616</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D097" channel="G4" sigma-stand="1.8836339595908664" sigma-channel="1.922909783150263" sigma-noise="0.14934059247053816" total="2.6959157146354573">
-        <stand>1.0957538944932943e-07 3.3265778122389047e-05 1.404676168426912 8.005702230644652e-05 7.607285201418004e-21 0.35070888366810116 1.196759740130204 0.14046761684269116</stand>
-        <channel-parameters>0.02650360374481553 1.4738844734475267 0.03494032199370076 0.020258904958981114 0.01269286831690371 1.1980352638588676 0.2957419489473534</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G1" sigma-stand="2.3793653336920757" sigma-channel="1.6632750250253439" sigma-noise="0.15527535281058666" total="2.9072278265108698">
-        <stand>2.4278499824280555e-08 5.7062973605655695e-06 0.24079355879138054 1.3732706729458775e-05 3.4448083930949457e-22 2.0425237393473097 1.1962085151938033 0.02407935587913805</stand>
-        <channel-parameters>0.026830345653893865 0.2470322216463921 0.005746030848783765 0.04247924515593043 0.00656713584733695 1.2052179729396508 1.1181717355505225</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G2" sigma-stand="2.3795258134704302" sigma-channel="1.283637995927384" sigma-noise="0.15443319089880647" total="2.7080840481808854">
-        <stand>1.7804786274706e-07 5.7121819379202184e-06 0.24104121625367309 1.3746868482681933e-05 5.425573219124539e-21 2.0425516888989623 1.1964296127704679 0.024104121625367316</stand>
-        <channel-parameters>0.02711767157871658 0.24354778172991398 0.005765166336831226 0.006901018863446289 0.041717660349210914 1.23319645790746 0.25510955745776176</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G3" sigma-stand="1.8832106446382342" sigma-channel="1.8873645310438079" sigma-noise="0.15308884479350324" total="2.6705923312106576">
-        <stand>8.312859705551843e-08 3.326177133099998e-05 1.4045644439334477 8.004737961038717e-05 2.2850562340863138e-20 0.35009943017573963 1.1964043729532856 0.14045644439334473</stand>
-        <channel-parameters>0.02673500706367166 1.4119444307017681 0.03290033949880342 0.012815243989971725 0.021910606889160213 1.245212680278619 0.12474646452387242</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D098" channel="G4" sigma-stand="1.8833905924555414" sigma-channel="1.9222435537823552" sigma-noise="0.14934059247053816" total="2.6952704903900284">
-        <stand>1.0957538944932943e-07 3.3265778122389047e-05 1.4047328502232979 8.005702230644652e-05 1.1281747487385945e-20 0.3505881948619606 1.1963448121491904 0.14047328502232972</stand>
-        <channel-parameters>0.02650360374481553 1.473373587571529 0.03494032199370076 0.020258904958981114 0.01269286831690371 1.1976198936416493 0.2956388719526782</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G1" sigma-stand="7.1397939950249905" sigma-channel="4.9888918871434855" sigma-noise="0.15527535281058666" total="8.711475821477752">
-        <stand>2.4278499824280555e-08 5.706297360565568e-06 0.72304112698629 1.3732706729458787e-05 9.98994433997534e-21 6.128985930968126 3.589453077161172 0.07230411269862894</stand>
-        <channel-parameters>0.026830345653893868 0.7412769789516973 0.0057460308487837656 0.04247924515593045 0.006567135847336951 3.6164876831003756 3.3552894125849906</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G2" sigma-stand="7.140266093082651" sigma-channel="3.8491378230439817" sigma-noise="0.15443319089880647" total="8.113144364009848">
-        <stand>1.7804786274705996e-07 5.712181937920217e-06 0.7237841077198416 1.3746868482681943e-05 1.6276719657373617e-20 6.129061251709926 3.5901122522364695 0.07237841077198413</stand>
-        <channel-parameters>0.02711767157871658 0.7307985417645284 0.005765166336831226 0.006901018863446289 0.04171766034921092 3.700438091544929 0.7655042849552283</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G3" sigma-stand="5.650117673828554" sigma-channel="5.6616666294766915" sigma-noise="0.15308884479350324" total="8.000108433380134">
-        <stand>8.31285970555184e-08 3.326177133099998e-05 4.2135801272661615 8.004737961038715e-05 2.445813959097411e-20 1.050538147828349 3.590041678974213 0.42135801272661594</stand>
-        <channel-parameters>0.026735007063671656 4.236799733478602 0.032900339498803416 0.012815243989971728 0.02191060688916021 3.7365004027463398 0.3743264402729954</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D099" channel="G4" sigma-stand="5.650658483872024" sigma-channel="5.766332782858635" sigma-noise="0.14934059247053816" total="8.074827408470385">
-        <stand>1.0957538944932941e-07 3.3265778122389047e-05 4.214085187998 8.005702230644652e-05 1.4554315460826143e-20 1.0520059621981632 3.5898642924095983 0.4214085187997999</stand>
-        <channel-parameters>0.02650360374481553 4.421142534466583 0.03494032199370076 0.02025890495898111 0.012692868316903708 3.5936904213593843 0.8871227698473845</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G1" sigma-stand="7.13894499454625" sigma-channel="4.9883159430334185" sigma-noise="0.15527535281058666" total="8.710450161608687">
-        <stand>2.4278499824280555e-08 5.7062973605655695e-06 0.7227109097277696 1.3732706729458787e-05 2.1013331197879165e-20 6.128278574505027 3.5890393113712906 0.07227109097277694</stand>
-        <channel-parameters>0.026830345653893868 0.7411868219454365 0.0057460308487837656 0.04247924515593045 0.006567135847336951 3.616070800959664 3.3549023096182795</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G2" sigma-stand="7.139421763229694" sigma-channel="3.848697662486059" sigma-noise="0.15443319089880647" total="8.112192454629923">
-        <stand>1.7804786274705996e-07 5.712181937920218e-06 0.7234538862880862 1.3746868482681941e-05 5.770054058434033e-21 6.128358159203406 3.5897005452739372 0.07234538862880856</stand>
-        <channel-parameters>0.02711767157871658 0.7307209434771353 0.005765166336831226 0.006901018863446289 0.04171766034921092 3.700013732633656 0.7654164786642565</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G3" sigma-stand="5.649874788644974" sigma-channel="5.661017578720544" sigma-noise="0.15308884479350324" total="7.999477567213331">
-        <stand>8.31285970555184e-08 3.326177133099998e-05 4.213636728153861 8.004737961038717e-05 1.6190599447546244e-20 1.0504182191777836 3.5896273989170355 0.421363672815386</stand>
-        <channel-parameters>0.026735007063671656 4.236316512791954 0.032900339498803416 0.012815243989971728 0.02191060688916021 3.736069221791099 0.3742829169223063</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D100" channel="G4" sigma-stand="5.650415115348174" sigma-channel="5.765666353548278" sigma-noise="0.14934059247053816" total="8.074181202372987">
-        <stand>1.0957538944932941e-07 3.326577812238904e-05 4.214141867952629 8.005702230644652e-05 2.0066008889778054e-20 1.0518852733920228 3.5894493644285848 0.42141418679526277</stand>
-        <channel-parameters>0.02650360374481553 4.420631648590585 0.03494032199370076 0.02025890495898111 0.012692868316903708 3.593275051142166 0.88701969285271</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G1" sigma-stand="14.27916348633644" sigma-channel="9.977104840079203" sigma-noise="0.15527535281058666" total="17.42013895738625">
-        <stand>2.4278499824280558e-08 5.706297360565568e-06 1.4459171272358085 1.3732706729458784e-05 1.997988867995068e-20 12.257618183704702 7.178699271427404 0.1445917127235808</stand>
-        <channel-parameters>0.026830345653893868 1.482508879400264 0.005746030848783766 0.04247924515593043 0.00656713584733695 7.232766925130398 6.710385273686627</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G2" sigma-stand="14.280110017757703" sigma-channel="7.697557386387367" sigma-noise="0.15443319089880647" total="16.223371457451186">
-        <stand>1.7804786274705996e-07 5.712181937920216e-06 1.4474030866160652 1.3746868482681957e-05 4.357682617265106e-20 12.257770957166594 7.180018650991671 0.1447403086616065</stand>
-        <channel-parameters>0.02711767157871658 1.4615582843853603 0.005765166336831226 0.006901018863446291 0.041717660349210914 7.400664003634224 1.5309646667649706</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G3" sigma-stand="11.300113902083156" sigma-channel="11.322685294851391" sigma-noise="0.15308884479350324" total="15.997475197064603">
-        <stand>8.31285970555184e-08 3.326177133099997e-05 8.427188558079889 8.004737961038717e-05 1.7224041965474725e-20 2.101016331331415 7.179876217919836 0.8427188558079888</stand>
-        <channel-parameters>0.026735007063671663 8.47335785661388 0.032900339498803416 0.012815243989971728 0.02191060688916021 7.472785215015059 0.7486311188706465</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D101" channel="G4" sigma-stand="11.301195280487155" sigma-channel="11.532007850222003" sigma-noise="0.14934059247053816" total="16.147028285038907">
-        <stand>1.0957538944932939e-07 3.3265778122389047e-05 8.428198719081369 8.005702230644652e-05 2.3596937492700374e-20 2.1039515799932555 7.179521120828688 0.8428198719081366</stand>
-        <channel-parameters>0.02650360374481553 8.842029625995167 0.03494032199370075 0.020258904958981108 0.01269286831690371 7.187173157610159 1.7741940011974318</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G1" sigma-stand="14.278314489561119" sigma-channel="9.976528873398925" sigma-noise="0.15527535281058666" total="17.41911316513455">
-        <stand>2.4278499824280558e-08 5.706297360565568e-06 1.4455869461923103 1.3732706729458784e-05 8.956501822046858e-21 12.256910827241605 7.178285505637522 0.14455869461923102</stand>
-        <channel-parameters>0.026830345653893868 1.482418722394004 0.005746030848783766 0.04247924515593043 0.00656713584733695 7.232350042989685 6.709998170719913</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G2" sigma-stand="14.27926569161177" sigma-channel="7.697117197340992" sigma-noise="0.15443319089880647" total="16.222419408081354">
-        <stand>1.7804786274705996e-07 5.712181937920218e-06 1.4470729013997898 1.374686848268194e-05 3.2553439314747235e-20 12.25706786466007 7.179606944029139 0.1447072901399789</stand>
-        <channel-parameters>0.02711767157871658 1.4614806860979672 0.005765166336831226 0.006901018863446291 0.041717660349210914 7.400239644722948 1.5308768604739993</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G3" sigma-stand="11.29987101222384" sigma-channel="11.322036225553687" sigma-noise="0.15308884479350324" total="15.996844231911705">
-        <stand>8.31285970555184e-08 3.326177133099998e-05 8.427245152760154 8.004737961038717e-05 1.5846118608236747e-20 2.10089640268085 7.179461937862658 0.8427245152760152</stand>
-        <channel-parameters>0.026735007063671663 8.47287463592723 0.032900339498803416 0.012815243989971728 0.02191060688916021 7.4723540340598165 0.7485875955199571</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D102" channel="G4" sigma-stand="11.300951907280924" sigma-channel="11.53134140215781" sigma-noise="0.14934059247053816" total="16.146381983477124">
-        <stand>1.0957538944932939e-07 3.3265778122389047e-05 8.42825539281989 8.005702230644652e-05 1.946316742098644e-20 2.103830891187116 7.179106192847677 0.8428255392819886</stand>
-        <channel-parameters>0.02650360374481553 8.841518740119167 0.03494032199370075 0.020258904958981108 0.01269286831690371 7.186757787392942 1.774090924202757</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G1" sigma-stand="23.798322806669088" sigma-channel="16.62817706423049" sigma-noise="0.15527535281058666" total="29.03240519359389">
-        <stand>2.4278499824280555e-08 5.706297360565572e-06 2.4097517754538345 1.3732706729458773e-05 2.870673660912454e-21 20.42912785402014 11.96436086378238 0.24097517754538336</stand>
-        <channel-parameters>0.026830345653893865 2.4708180799983537 0.005746030848783766 0.04247924515593044 0.0065671358473369515 12.054472581170424 11.18384642182214</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G2" sigma-stand="23.79990191590822" sigma-channel="12.828938441522139" sigma-noise="0.15443319089880647" total="27.037766963151142">
-        <stand>1.7804786274705996e-07 5.712181937920219e-06 2.412228373029461 1.3746868482681933e-05 4.880145223551172e-21 20.429383897775484 11.96656051599861 0.241222837302946</stand>
-        <channel-parameters>0.02711767157871658 2.4359046078798023 0.005765166336831226 0.00690101886344629 0.04171766034921092 12.334298553086612 2.551578509177961</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G3" sigma-stand="18.833442210502497" sigma-channel="18.870810797906735" sigma-noise="0.15308884479350324" total="26.661385595297382">
-        <stand>8.312859705551843e-08 3.326177133099998e-05 14.04533313571741 8.004737961038717e-05 1.1482694643649817e-21 3.5016539093355035 11.966322269847337 1.4045333135717406</stand>
-        <channel-parameters>0.02673500706367166 14.12210202079425 0.03290033949880342 0.012815243989971725 0.02191060688916021 12.454498298040019 1.2477040236675145</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D103" channel="G4" sigma-stand="18.83524434672899" sigma-channel="19.219675552969164" sigma-noise="0.14934059247053816" total="26.910679303483708">
-        <stand>1.0957538944932939e-07 3.326577812238905e-05 14.047016763749571 8.005702230644652e-05 2.2965389287299634e-21 3.506545737053379 11.965730225387476 1.4047016763749567</stand>
-        <channel-parameters>0.02650360374481553 14.736545748033278 0.03494032199370076 0.02025890495898111 0.012692868316903708 11.97848347261119 2.9569556429974955</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G1" sigma-stand="23.797473818673097" sigma-channel="16.627601092734892" sigma-noise="0.15527535281058666" total="29.03137937964265">
-        <stand>2.4278499824280555e-08 5.706297360565572e-06 2.409421680259698 1.373270672945877e-05 5.7413473218249085e-22 20.428420497557042 11.9639470979925 0.24094216802596974</stand>
-        <channel-parameters>0.026830345653893865 2.470727922992092 0.005746030848783766 0.04247924515593044 0.0065671358473369515 12.054055699029716 11.18345931885543</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G2" sigma-stand="23.799057598550164" sigma-channel="12.828498246397515" sigma-noise="0.15443319089880647" total="27.03681489094793">
-        <stand>1.7804786274705996e-07 5.712181937920219e-06 2.411898273663631 1.3746868482681928e-05 3.73187575918619e-21 20.42868080526896 11.966148809036076 0.24118982736636313</stand>
-        <channel-parameters>0.02711767157871658 2.43582700959241 0.005765166336831226 0.00690101886344629 0.04171766034921092 12.333874194175339 2.5514907028869893</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G3" sigma-stand="18.833199309559372" sigma-channel="18.870161724653297" sigma-noise="0.15308884479350324" total="26.660754601896738">
-        <stand>8.312859705551843e-08 3.326177133099998e-05 14.045389715682665 8.004737961038717e-05 5.7413473218249085e-22 3.501533980684939 11.965907989790159 1.4045389715682661</stand>
-        <channel-parameters>0.02673500706367166 14.121618800107605 0.03290033949880342 0.012815243989971725 0.02191060688916021 12.45406711708478 1.2476605003168255</channel-parameters>
-      </budget-entry>
-      <budget-entry position="D104" channel="G4" sigma-stand="18.8350009624232" sigma-channel="19.219009100903957" sigma-noise="0.14934059247053816" total="26.91003297448131">
-        <stand>1.0957538944932939e-07 3.3265778122389047e-05 14.047073422752527 8.005702230644652e-05 3.4448083930949455e-21 3.506425048247238 11.965315297406464 1.4047073422752523</stand>
-        <channel-parameters>0.02650360374481553 14.736034862157288 0.03494032199370076 0.02025890495898111 0.012692868316903708 11.978068102393975 2.9568525660028198</channel-parameters>
+      <budget-entry position="S01" channel="G1" sigma-stand="0.0003900900835943981" sigma-channel="0.5161071370385708" sigma-noise="0.15527535281058666" total="0.5389593345168776">
+        <stand>8.832221788616837e-08 2.3866788954823823e-05 0.0 5.741958361519738e-05 0.00024362773300550872 0.0001720310691169089 0.00024362773300550872 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.00013047108401138924 0.23598664500433802 0.2850737828323283 0.26708544979908094 0.00018365478639666545 0.0001496477096489555</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S01" channel="G2" sigma-stand="0.0001994836611376594" sigma-channel="0.5662540612961586" sigma-noise="0.15443319089880647" total="0.5869355264245912">
+        <stand>3.9227605571146986e-08 4.683676709003667e-05 0.0 6.189680085605315e-05 2.840519002927512e-08 0.00018376297559821348 2.840519002927512e-08 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.000256801308879815 0.2652385928039322 0.2976439841044524 0.29711418349481666 2.1622398434841845e-08 3.94088214281693e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S01" channel="G3" sigma-stand="0.0003902985504109734" sigma-channel="0.5154850175764603" sigma-noise="0.15308884479350324" total="0.537737064074043">
+        <stand>9.73424862762894e-09 2.3856973124312122e-05 0.0 5.742835247215843e-05 0.00024366278413501165 0.00017240267625237245 0.00024366278413501165 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.0001268085645589319 0.23439619547268983 0.2661523013216509 0.28557289717989115 0.00018866329197466563 0.0001074903577932498</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S01" channel="G4" sigma-stand="0.000559264060117918" sigma-channel="0.5739524432714411" sigma-noise="0.14934059247053816" total="0.5930635147039456">
+        <stand>8.71589003964418e-08 8.947412312123196e-07 0.0 0.0001767482987245797 1.9418962270732205e-08 0.0005305992074294947 1.9418962270732205e-08 0.0</stand>
+        <channel-parameters>0.27285575721868177 5.976178199439931e-06 0.28969962852631553 0.2905230096415821 0.2943493513380651 1.4414004891775415e-08 0.0003291223693140235</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G1" sigma-stand="0.0001767320359867496" sigma-channel="0.5161071137444708" sigma-noise="0.15527535281058666" total="0.5389592000163953">
+        <stand>8.832221788616837e-08 8.935764275577355e-07 0.0 0.0001767295534622026 2.5041381381899463e-08 2.6446792738487084e-07 2.5041381381899463e-08 0.0</stand>
+        <channel-parameters>0.24098777558792148 3.573509095557874e-06 0.23598664500433802 0.2850737828323283 0.26708544979908094 1.8877036255417576e-08 0.00022156026076987733</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G2" sigma-stand="0.0004993858875680793" sigma-channel="0.566254052517285" sigma-noise="0.15443319089880647" total="0.586935696503203">
+        <stand>3.9227605571146986e-08 2.385869542322915e-05 0.0 5.7438404634050903e-05 0.00024367590499443435 0.00035603646181175995 0.00024367590499443435 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00013160933350421863 0.2652385928039322 0.2976439841044524 0.29711418349481666 0.00018548925394725778 7.635798728713544e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G3" sigma-stand="7.761777237115672e-05" sigma-channel="0.5154850203198449" sigma-noise="0.15308884479350324" total="0.5377369306630138">
+        <stand>9.73424862762894e-09 4.683303039544622e-05 0.0 6.189639137759942e-05 2.016146694255683e-08 1.4723636049590972e-07 2.016146694255683e-08 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00025086217198929734 0.23439619547268983 0.2661523013216509 0.28557289717989115 1.5610626538329103e-08 5.5901204922073545e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S02" channel="G4" sigma-stand="0.0005009623297416242" sigma-channel="0.5739524371136849" sigma-noise="0.14934059247053816" total="0.593063456631283">
+        <stand>8.71589003964418e-08 2.3869521271319652e-05 0.0 5.743018809580081e-05 0.0002436499803895526 0.0003582801163689971 0.0002436499803895526 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00013855030097726626 0.28969962852631553 0.2905230096415821 0.2943493513380651 0.00018085271294384023 0.000222227002955131</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G1" sigma-stand="0.0003903269545434402" sigma-channel="0.5161071370362637" sigma-noise="0.15527535281058666" total="0.5389593346861636">
+        <stand>8.832221788616837e-08 2.3862066817118552e-05 0.0 5.744410774766515e-05 0.00024362773300550872 0.00017256000497167866 0.00024362773300550872 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.00013044500024872406 0.23598664500433802 0.2850737828323283 0.26708544979908094 0.00018365478639666545 0.00014966249125465068</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G2" sigma-stand="0.0005570917915095163" sigma-channel="0.566254013065288" sigma-noise="0.15443319089880647" total="0.5869357103763535">
+        <stand>3.9227605571146986e-08 8.859802188633969e-07 0.0 0.00017674579166508412 2.8405190029245275e-08 0.0005283099480253065 2.8405190029245275e-08 0.0</stand>
+        <channel-parameters>0.2709673486131726 6.446541870575715e-06 0.2652385928039322 0.2976439841044524 0.29711418349481666 2.1622398434819127e-08 0.0001132985398550453</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G3" sigma-stand="0.00039016589209966713" sigma-channel="0.5154850175797303" sigma-noise="0.15308884479350324" total="0.5377370639809084">
+        <stand>9.73424862762894e-09 2.3860775040100673e-05 0.0 5.7408607455759254e-05 0.00024366278413501165 0.00017210820353138069 0.00024366278413501165 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00012682909207429934 0.23439619547268983 0.2661523013216509 0.28557289717989115 0.00018866329197466563 0.00010748182118435714</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S03" channel="G4" sigma-stand="0.00020150265048388634" sigma-channel="0.5739524244938079" sigma-noise="0.14934059247053816" total="0.5930632670677638">
+        <stand>8.71589003964418e-08 4.684063941224749e-05 0.0 6.186890468424795e-05 1.9418962270702367e-08 0.00018596102530849952 1.9418962270702367e-08 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.0002711032930600185 0.28969962852631553 0.2905230096415821 0.2943493513380651 1.4414004891753267e-08 0.0001153486744113418</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G1" sigma-stand="7.759514986647977e-05" sigma-channel="0.5161071361899419" sigma-noise="0.15527535281058666" total="0.5389591981195262">
+        <stand>8.832221788616837e-08 4.6835279344384634e-05 0.0 6.186586209934008e-05 2.50413813819293e-08 2.6446792738491304e-07 2.50413813819293e-08 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.00025734257516455545 0.23598664500433802 0.2850737828323283 0.26708544979908094 1.8877036255440066e-08 7.774994013372887e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G2" sigma-stand="0.0004993829446480044" sigma-channel="0.5662540525229073" sigma-noise="0.15443319089880647" total="0.5869356965061233">
+        <stand>3.9227605571146986e-08 2.3864051885670918e-05 0.0 5.741058617498008e-05 0.00024367590499443435 0.00035603646181175995 0.00024367590499443435 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00013163851724617208 0.2652385928039322 0.2976439841044524 0.29711418349481666 0.00018548925394725778 7.634937399607915e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G3" sigma-stand="0.00017673562961519954" sigma-channel="0.5154849807983304" sigma-noise="0.15308884479350324" total="0.5377369162186535">
+        <stand>9.73424862762894e-09 8.847177689665736e-07 0.0 0.00017673335130551708 2.0161466942586672e-08 1.4723636049586753e-07 2.0161466942586672e-08 0.0</stand>
+        <channel-parameters>0.24164899454120994 2.7754846439338337e-06 0.23439619547268983 0.2661523013216509 0.28557289717989115 1.561062653835221e-08 0.0001590709740555334</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S04" channel="G4" sigma-stand="0.0005009643358333432" sigma-channel="0.5739524371151815" sigma-noise="0.14934059247053816" total="0.593063456634426">
+        <stand>8.71589003964418e-08 2.3865859372140164e-05 0.0 5.74492059445309e-05 0.0002436499803895526 0.0003582801163689971 0.0002436499803895526 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.0001385291702821922 0.28969962852631553 0.2905230096415821 0.2943493513380651 0.00018085271294384023 0.00022224404077023424</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G1" sigma-stand="0.00039009008359439806" sigma-channel="0.5161071379044615" sigma-noise="0.15527535281058666" total="0.538959335346054">
+        <stand>8.832221788616837e-08 2.3866788954823826e-05 0.0 5.741958361519737e-05 0.00024362773300550872 0.00017203106911690887 0.00024362773300550872 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.0001338524877930893 0.23598664500433802 0.28507378283232837 0.2670854497990809 0.00018365478639666545 0.00014964770964895552</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G2" sigma-stand="0.00019948366113765943" sigma-channel="0.5662540597078167" sigma-noise="0.15443319089880647" total="0.5869355248922167">
+        <stand>3.9227605571146947e-08 4.683676709003667e-05 0.0 6.189680085605315e-05 2.840519002927512e-08 0.0001837629755982135 2.840519002927518e-08 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00025327475620342854 0.26523859280393214 0.2976439841044525 0.2971141834948167 2.162239843484189e-08 3.940882142816931e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G3" sigma-stand="0.00039029855041097333" sigma-channel="0.5154850185587025" sigma-noise="0.15308884479350324" total="0.5377370650156391">
+        <stand>9.734248627628939e-09 2.3856973124312126e-05 0.0 5.742835247215841e-05 0.00024366278413501165 0.0001724026762523724 0.0002436627841350116 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.0001307404850650847 0.23439619547268983 0.26615230132165085 0.2855728971798912 0.0001886632919746656 0.0001074903577932498</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S05" channel="G4" sigma-stand="0.000559264060117918" sigma-channel="0.5739524432520802" sigma-noise="0.14934059247053816" total="0.5930635146852086">
+        <stand>8.71589003964418e-08 8.947412312123279e-07 0.0 0.0001767482987245797 1.9418962270732205e-08 0.0005305992074294948 1.9418962270732335e-08 0.0</stand>
+        <channel-parameters>0.27285575721868177 3.6729017666711274e-06 0.28969962852631553 0.29052300964158206 0.29434935133806506 1.4414004891775511e-08 0.0003291223693140235</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G1" sigma-stand="7.759514986647977e-05" sigma-channel="0.5161071378870626" sigma-noise="0.15527535281058666" total="0.5389591997446884">
+        <stand>8.832221788616837e-08 4.6835279344384634e-05 0.0 6.186586209934008e-05 2.504138138189073e-08 2.644679273849019e-07 2.5041381381913545e-08 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.00026072397894625547 0.23598664500433802 0.28507378283232837 0.2670854497990809 1.887703625542819e-08 7.774994013372887e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G2" sigma-stand="0.0004993829446480044" sigma-channel="0.5662540517140621" sigma-noise="0.15443319089880647" total="0.5869356957257791">
+        <stand>3.9227605571146947e-08 2.386405188567092e-05 0.0 5.7410586174980036e-05 0.00024367590499443435 0.00035603646181175995 0.00024367590499443435 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00012811196456978557 0.26523859280393214 0.2976439841044525 0.2971141834948167 0.00018548925394725778 7.634937399607914e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G3" sigma-stand="0.00017673562961519954" sigma-channel="0.5154849808344962" sigma-noise="0.15308884479350324" total="0.5377369162533228">
+        <stand>9.734248627628939e-09 8.847177689665736e-07 0.0 0.00017673335130551708 2.0161466942505893e-08 1.4723636049587873e-07 2.016146694257095e-08 0.0</stand>
+        <channel-parameters>0.24164899454120994 6.707405150086638e-06 0.23439619547268983 0.26615230132165085 0.2855728971798912 1.5610626538340035e-08 0.0001590709740555334</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S06" channel="G4" sigma-stand="0.0005009643358333432" sigma-channel="0.5739524365638842" sigma-noise="0.14934059247053816" total="0.5930634561008937">
+        <stand>8.71589003964418e-08 2.3865859372140164e-05 0.0 5.744920594453093e-05 0.0002436499803895526 0.0003582801163689971 0.0002436499803895526 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00013622589384942337 0.28969962852631553 0.29052300964158206 0.29434935133806506 0.00018085271294384023 0.00022224404077023427</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G1" sigma-stand="0.00039032695454344025" sigma-channel="0.5161071379019835" sigma-noise="0.15527535281058666" total="0.5389593355151765">
+        <stand>8.832221788616837e-08 2.3862066817118556e-05 0.0 5.744410774766512e-05 0.00024362773300550872 0.00017256000497167868 0.00024362773300550878 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.0001338264040304242 0.23598664500433802 0.28507378283232837 0.2670854497990809 0.0001836547863966655 0.00014966249125465068</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G2" sigma-stand="0.0005570917915095161" sigma-channel="0.5662540130361213" sigma-noise="0.15443319089880647" total="0.5869357103482146">
+        <stand>3.9227605571146947e-08 8.859802188633913e-07 0.0 0.00017674579166508412 2.8405190029304964e-08 0.0005283099480253064 2.8405190029304898e-08 0.0</stand>
+        <channel-parameters>0.2709673486131726 2.919989194189172e-06 0.26523859280393214 0.2976439841044525 0.2971141834948167 2.1622398434864516e-08 0.0001132985398550453</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G3" sigma-stand="0.0003901658920996672" sigma-channel="0.5154850185621292" sigma-noise="0.15308884479350324" total="0.5377370649226547">
+        <stand>9.734248627628939e-09 2.3860775040100663e-05 0.0 5.740860745575929e-05 0.00024366278413501165 0.00017210820353138069 0.0002436627841350117 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00013076101258045208 0.23439619547268983 0.26615230132165085 0.2855728971798912 0.00018866329197466568 0.00010748182118435712</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S07" channel="G4" sigma-stand="0.00020150265048388626" sigma-channel="0.5739524234104895" sigma-noise="0.14934059247053816" total="0.5930632660193542">
+        <stand>8.71589003964418e-08 4.68406394122475e-05 0.0 6.186890468424792e-05 1.9418962270762044e-08 0.00018596102530849944 1.9418962270761915e-08 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.0002688000166272497 0.28969962852631553 0.29052300964158206 0.29434935133806506 1.4414004891797468e-08 0.00011534867441134175</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G1" sigma-stand="0.0001767320359867496" sigma-channel="0.5161071137789607" sigma-noise="0.15527535281058666" total="0.5389592000494228">
+        <stand>8.832221788616837e-08 8.935764275577355e-07 0.0 0.0001767295534622026 2.5041381381860897e-08 2.644679273849441e-07 2.5041381381795877e-08 0.0</stand>
+        <channel-parameters>0.24098777558792148 6.9549128772579284e-06 0.23598664500433802 0.28507378283232837 0.2670854497990809 1.8877036255339487e-08 0.00022156026076987733</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G2" sigma-stand="0.0004993858875680793" sigma-channel="0.5662540517086215" sigma-noise="0.15443319089880647" total="0.5869356957230342">
+        <stand>3.9227605571146947e-08 2.3858695423229135e-05 0.0 5.7438404634050924e-05 0.00024367590499443435 0.00035603646181176 0.00024367590499443435 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.0001280827808278321 0.26523859280393214 0.2976439841044525 0.2971141834948167 0.00018548925394725778 7.635798728713546e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G3" sigma-stand="7.761777237115672e-05" sigma-channel="0.5154850222483202" sigma-noise="0.15308884479350324" total="0.5377369325116874">
+        <stand>9.734248627628939e-09 4.683303039544622e-05 0.0 6.189639137759942e-05 2.0161466942476055e-08 1.4723636049583654e-07 2.0161466942453195e-08 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00025479409249545024 0.23439619547268983 0.26615230132165085 0.2855728971798912 1.5610626538248863e-08 5.5901204922073545e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S08" channel="G4" sigma-stand="0.0005009623297416242" sigma-channel="0.5739524365623028" sigma-noise="0.14934059247053816" total="0.5930634560976686">
+        <stand>8.71589003964418e-08 2.3869521271319666e-05 0.0 5.74301880958008e-05 0.0002436499803895526 0.00035828011636899706 0.0002436499803895526 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.0001362470245444975 0.28969962852631553 0.29052300964158206 0.29434935133806506 0.00018085271294384023 0.00022222700295513098</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G1" sigma-stand="5.109988655294853e-05" sigma-channel="0.4957253309239452" sigma-noise="0.15527535281058666" total="0.5194747746727512">
+        <stand>9.84711387925824e-08 4.9989731515502807e-05 0.0 3.159076038999217e-06 2.5041381381899463e-08 1.0107676310181537e-05 2.6446792738490335e-07 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.00027818601645989045 0.3336876411790187 0.2015706338239926 0.18891864925338467 1.9936482646474817e-07 4.218297890467388e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G2" sigma-stand="0.0005073541099138065" sigma-channel="0.5819744530379699" sigma-noise="0.15443319089880647" total="0.6021163773293534">
+        <stand>7.764301113033635e-08 1.6247030392396213e-05 0.0 8.434805430051871e-05 0.00024367590499443435 0.00025276415438674356 0.00035603646181175995 0.0</stand>
+        <channel-parameters>0.2709673486131726 8.647110148012428e-05 4.3733674852015764e-05 0.3644912687134108 0.3638914528185701 0.00027101956461798345 5.2251124859418335e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G3" sigma-stand="0.0005238038954649677" sigma-channel="0.4944584402415862" sigma-noise="0.15308884479350324" total="0.517615318452683">
+        <stand>1.3723328361921215e-07 1.7508016775510247e-05 0.0 0.00016556961396166283 2.016146694255683e-08 0.0004966393583551796 1.4723636049592113e-07 0.0</stand>
+        <channel-parameters>0.24164899454120994 9.306297992608708e-05 0.3315635756721519 0.18812725174857514 0.20191239243754497 1.1400221239423034e-07 0.00014872728590854914</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S09" channel="G4" sigma-stand="0.0005088121211243204" sigma-channel="0.5753700729841194" sigma-noise="0.14934059247053816" total="0.5944355241192916">
+        <stand>1.5223999852402727e-07 1.6244706261920795e-05 0.0 8.438632710657077e-05 0.0002436499803895526 0.00025253683694211466 0.0003582801163689971 0.0</stand>
+        <channel-parameters>0.27285575721868177 9.31783773705846e-05 3.264679567176534e-05 0.3558225896069246 0.3605421446207037 0.0002659385850783605 0.0001511447713837098</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G1" sigma-stand="0.0004012790835310376" sigma-channel="0.4957253339343245" sigma-noise="0.15527535281058666" total="0.5194749300203548">
+        <stand>9.84711387925824e-08 3.3746917457669215e-05 0.0 8.119698226893569e-05 0.0001722955370442938 0.0002537354093156903 0.00024336326507812386 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.00018846527273275505 0.3336876411790187 0.2015706338239926 0.18891864925338467 0.00018345542157020074 0.00010590035586860258</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G2" sigma-stand="0.000484858058004582" sigma-channel="0.581974458461204" sigma-noise="0.15443319089880647" total="0.6021163640358359">
+        <stand>7.764301113033635e-08 2.2979327801041887e-05 0.0 0.00011931182786389222 0.00017227348621354644 0.0002527925595767729 0.0003560080566217307 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00012315083786643954 4.3733674852015764e-05 0.3644912687134108 0.3638914528185701 0.00027099794221954857 3.69511787462354e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G3" sigma-stand="0.00040087817493127435" sigma-channel="0.494458483911711" sigma-noise="0.15308884479350324" total="0.517615250370184">
+        <stand>1.3723328361921215e-07 3.375131223248847e-05 0.0 8.121105553680429e-05 0.00017225543989187652 0.0002529765742201679 0.0002435155477745157 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00018076468497567382 0.3315635756721519 0.18812725174857514 0.20191239243754497 0.0001885492897622714 7.576249914711456e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S10" channel="G4" sigma-stand="0.0004863851805971241" sigma-channel="0.5753700709149885" sigma-noise="0.14934059247053816" total="0.5944355033430576">
+        <stand>1.5223999852402727e-07 2.2975638785402787e-05 0.0 0.00011930212871699024 0.00017231909106049762 0.000252517417979844 0.0003582606974067264 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00013313947336032915 3.264679567176534e-05 0.3558225896069246 0.3605421446207037 0.00026592417107346877 0.00010689933110898843</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G1" sigma-stand="0.0005244924536026906" sigma-channel="0.4957253061364273" sigma-noise="0.15527535281058666" total="0.5194750132844126">
+        <stand>9.84711387925824e-08 1.749938126213035e-05 0.0 0.0001655775647093384 2.5041381381920566e-08 0.0004973631423211991 2.6446792738487344e-07 0.0</stand>
+        <channel-parameters>0.24098777558792148 9.871844524295446e-05 0.3336876411790187 0.2015706338239926 0.18891864925338467 1.9936482646472567e-07 0.00020756763224104256</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G2" sigma-stand="0.0005073853117957283" sigma-channel="0.5819744536554361" sigma-noise="0.15443319089880647" total="0.6021163779524562">
+        <stand>7.764301113033635e-08 1.6239161661485713e-05 0.0 8.436699109387155e-05 0.00024367590499443435 0.00025282096476680215 0.00035603646181175995 0.0</stand>
+        <channel-parameters>0.2709673486131726 9.052419275648447e-05 4.3733674852015764e-05 0.3644912687134108 0.3638914528185701 0.00027101956461798345 5.226376392501318e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G3" sigma-stand="5.094753315873499e-05" sigma-channel="0.4944584819947768" sigma-noise="0.15308884479350324" total="0.5176150958119744">
+        <stand>1.3723328361921215e-07 4.999080577367814e-05 0.0 3.127757871655077e-06 2.0161466942535734e-08 9.31379008515624e-06 1.4723636049589133e-07 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00026844586250989323 0.3315635756721519 0.18812725174857514 0.20191239243754497 1.1400221239420725e-07 2.7891757767872728e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S11" channel="G4" sigma-stand="0.0005087908707331466" sigma-channel="0.5753700731652476" sigma-noise="0.14934059247053816" total="0.5944355242764213">
+        <stand>1.5223999852402727e-07 1.6250085651691182e-05 0.0 8.437338113172362e-05 0.0002436499803895526 0.0002524979990175732 0.0003582801163689971 0.0</stand>
+        <channel-parameters>0.27285575721868177 9.43302092306644e-05 3.264679567176534e-05 0.3558225896069246 0.3605421446207037 0.0002659385850783605 0.00015111980406841465</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G1" sigma-stand="0.0004016046491832017" sigma-channel="0.49572533406897124" sigma-noise="0.15527535281058666" total="0.5194749304004377">
+        <stand>9.84711387925824e-08 3.374219531996394e-05 0.0 8.122150640140348e-05 0.0001722955370442938 0.00025373540931569033 0.00024389220093289364 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.0001884391889700899 0.3336876411790187 0.2015706338239926 0.18891864925338467 0.00018385415122313021 0.0001058855742629074</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G2" sigma-stand="0.0004849040596824055" sigma-channel="0.5819744593523231" sigma-noise="0.15443319089880647" total="0.6021163649341903">
+        <stand>7.764301113033635e-08 2.2971459070131394e-05 0.0 0.00011933076465724509 0.00017227348621354642 0.0002527925595767729 0.0003560648670017893 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.0001272039291427998 4.3733674852015764e-05 0.3644912687134108 0.3638914528185701 0.0002710411870164183 3.6938539680640574e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G3" sigma-stand="0.0004010608008950763" sigma-channel="0.4944584839898953" sigma-noise="0.15308884479350324" total="0.5176152505863413">
+        <stand>1.3723328361921215e-07 3.374751031669992e-05 0.0 8.123080055320347e-05 0.00017225543989187652 0.00025297657422016786 0.0002438100204955076 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00018074415746030645 0.3315635756721519 0.18812725174857514 0.20191239243754497 0.00018877729418705988 7.57539625382219e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S12" channel="G4" sigma-stand="0.0004864167098159399" sigma-channel="0.5753700706582962" sigma-noise="0.14934059247053816" total="0.5944355031203971">
+        <stand>1.5223999852402727e-07 2.2970259395632387e-05 0.0 0.00011931507469183737 0.00017231909106049764 0.000252517417979844 0.00035829953533126783 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.0001319876415002494 3.264679567176534e-05 0.3558225896069246 0.3605421446207037 0.0002659529990832523 0.00010687436379369328</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G1" sigma-stand="0.0005244924536026906" sigma-channel="0.49572530547458904" sigma-noise="0.15527535281058666" total="0.5194750126528327">
+        <stand>9.84711387925824e-08 1.749938126213035e-05 0.0 0.00016557756470933835 2.504138138186963e-08 0.0004973631423211991 2.644679273848594e-07 0.0</stand>
+        <channel-parameters>0.24098777558792148 9.533704146125442e-05 0.3336876411790187 0.2015706338239926 0.18891864925338467 1.9936482646471506e-07 0.00020756763224104253</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G2" sigma-stand="0.0005073853117957283" sigma-channel="0.5819744531175773" sigma-noise="0.15443319089880647" total="0.6021163774325898">
+        <stand>7.764301113033638e-08 1.623916166148571e-05 0.0 8.436699109387158e-05 0.00024367590499443435 0.00025282096476680215 0.00035603646181175995 0.0</stand>
+        <channel-parameters>0.2709673486131726 8.699764008009797e-05 4.37336748520942e-05 0.3644912687134108 0.3638914528185701 0.00027101956461798345 5.2263763925013157e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G3" sigma-stand="5.094753315873501e-05" sigma-channel="0.49445848414508436" sigma-noise="0.15308884479350324" total="0.5176150978660834">
+        <stand>1.3723328361921215e-07 4.999080577367814e-05 0.0 3.12775787165511e-06 2.016146694252699e-08 9.313790085156339e-06 1.4723636049587722e-07 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.000272377783016046 0.3315635756721519 0.18812725174857514 0.20191239243754497 1.1400221239419633e-07 2.789175776787302e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S13" channel="G4" sigma-stand="0.0005087908707331466" sigma-channel="0.5753700727922425" sigma-noise="0.14934059247053816" total="0.5944355239153797">
+        <stand>1.5223999852402727e-07 1.6250085651691186e-05 0.0 8.437338113172362e-05 0.0002436499803895526 0.0002524979990175732 0.0003582801163689971 0.0</stand>
+        <channel-parameters>0.27285575721868177 9.20269327978956e-05 3.264679567178003e-05 0.3558225896069246 0.3605421446207037 0.0002659385850783605 0.0001511198040684146</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G1" sigma-stand="0.00040127908353103766" sigma-channel="0.4957253326603121" sigma-noise="0.15527535281058666" total="0.5194749288045883">
+        <stand>9.84711387925824e-08 3.3746917457669215e-05 0.0 8.119698226893572e-05 0.00017229553704429376 0.0002537354093156903 0.00024336326507812391 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.000185083868951055 0.3336876411790187 0.2015706338239926 0.18891864925338467 0.00018345542157020077 0.00010590035586860258</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G2" sigma-stand="0.000484858058004582" sigma-channel="0.5819744592181378" sigma-noise="0.15443319089880647" total="0.6021163647674489">
+        <stand>7.764301113033638e-08 2.2979327801041887e-05 0.0 0.00011931182786389218 0.0001722734862135465 0.0002527925595767729 0.0003560080566217307 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00012667739054282609 4.37336748520942e-05 0.3644912687134108 0.3638914528185701 0.00027099794221954857 3.6951178746235416e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G3" sigma-stand="0.00040087817493127446" sigma-channel="0.4944584853647801" sigma-noise="0.15308884479350324" total="0.5176152517582465">
+        <stand>1.3723328361921215e-07 3.375131223248847e-05 0.0 8.12110555368043e-05 0.00017225543989187657 0.0002529765742201679 0.0002435155477745158 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00018469660548182663 0.3315635756721519 0.18812725174857514 0.20191239243754497 0.00018854928976227146 7.576249914711458e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S14" channel="G4" sigma-stand="0.0004863851805971241" sigma-channel="0.5753700703866251" sigma-noise="0.14934059247053816" total="0.5944355028316405">
+        <stand>1.5223999852402727e-07 2.2975638785402787e-05 0.0 0.00011930212871699026 0.0001723190910604976 0.000252517417979844 0.0003582606974067264 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.0001308361969275604 3.264679567178003e-05 0.3558225896069246 0.3605421446207037 0.00026592417107346877 0.00010689933110898846</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G1" sigma-stand="5.109988655294852e-05" sigma-channel="0.4957253290379365" sigma-noise="0.15527535281058666" total="0.5194747728729673">
+        <stand>9.84711387925824e-08 4.9989731515502807e-05 0.0 3.1590760389992e-06 2.504138138184853e-08 1.0107676310181486e-05 2.644679273848296e-07 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.0002748046126781904 0.3336876411790187 0.2015706338239926 0.18891864925338467 1.9936482646469256e-07 4.218297890467368e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G2" sigma-stand="0.0005073541099138065" sigma-channel="0.581974453572638" sigma-noise="0.15443319089880647" total="0.6021163778461359">
+        <stand>7.764301113033638e-08 1.624703039239622e-05 0.0 8.434805430051873e-05 0.00024367590499443435 0.00025276415438674356 0.00035603646181175995 0.0</stand>
+        <channel-parameters>0.2709673486131726 8.999765415651079e-05 4.37336748520942e-05 0.3644912687134108 0.3638914528185701 0.00027101956461798345 5.225112485941834e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G3" sigma-stand="0.0005238038954649678" sigma-channel="0.49445844099725383" sigma-noise="0.15308884479350324" total="0.517615319174544">
+        <stand>1.3723328361921215e-07 1.7508016775510247e-05 0.0 0.00016556961396166288 2.0161466942548086e-08 0.0004966393583551796 1.4723636049584736e-07 0.0</stand>
+        <channel-parameters>0.24164899454120994 9.699490043223985e-05 0.3315635756721519 0.18812725174857514 0.20191239243754497 1.1400221239417322e-07 0.00014872728590854917</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S15" channel="G4" sigma-stand="0.0005088121211243204" sigma-channel="0.5753700733617338" sigma-noise="0.14934059247053816" total="0.5944355244847948">
+        <stand>1.5223999852402727e-07 1.624470626192079e-05 0.0 8.438632710657074e-05 0.0002436499803895526 0.00025253683694211466 0.0003582801163689971 0.0</stand>
+        <channel-parameters>0.27285575721868177 9.548165380335339e-05 3.264679567178003e-05 0.3558225896069246 0.3605421446207037 0.0002659385850783605 0.0001511447713837099</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G1" sigma-stand="0.00040160464918320157" sigma-channel="0.4957253327951367" sigma-noise="0.15527535281058666" total="0.5194749291848408">
+        <stand>9.84711387925824e-08 3.3742195319963955e-05 0.0 8.122150640140342e-05 0.00017229553704429376 0.0002537354093156902 0.0002438922009328936 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.00018505778518838987 0.3336876411790187 0.2015706338239926 0.18891864925338467 0.0001838541512231302 0.00010588557426290736</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G2" sigma-stand="0.0004849040596824055" sigma-channel="0.5819744585921985" sigma-noise="0.15443319089880647" total="0.6021163641994933">
+        <stand>7.764301113033638e-08 2.297145907013138e-05 0.0 0.00011933076465724505 0.00017227348621354652 0.0002527925595767729 0.0003560648670017893 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.0001236773764664132 4.37336748520942e-05 0.3644912687134108 0.3638914528185701 0.0002710411870164183 3.693853968064059e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G3" sigma-stand="0.00040106080089507634" sigma-channel="0.49445848544280124" sigma-noise="0.15308884479350324" total="0.517615251974248">
+        <stand>1.3723328361921215e-07 3.3747510316699916e-05 0.0 8.123080055320346e-05 0.00017225543989187657 0.00025297657422016797 0.00024381002049550748 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00018467607796645918 0.3315635756721519 0.18812725174857514 0.20191239243754497 0.0001887772941870598 7.575396253822194e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S16" channel="G4" sigma-stand="0.0004864167098159399" sigma-channel="0.5753700711912688" sigma-noise="0.14934059247053816" total="0.5944355036362756">
+        <stand>1.5223999852402727e-07 2.29702593956324e-05 0.0 0.00011931507469183741 0.00017231909106049756 0.000252517417979844 0.00035829953533126783 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00013429091793301824 3.264679567178003e-05 0.3558225896069246 0.3605421446207037 0.0002659529990832523 0.00010687436379369316</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G1" sigma-stand="0.0005096304118519795" sigma-channel="0.535725125878642" sigma-noise="0.15527535281058666" total="0.557774242334025">
+        <stand>3.189691947232848e-08 1.6241706677935874e-05 0.0 8.437666750129609e-05 0.00024362773300550872 0.0002537604506970722 0.00035859601501576086 0.0</stand>
+        <channel-parameters>0.24098777558792148 9.128674911849061e-05 3.429822780069062e-05 0.3491800707073267 0.32710776177318246 0.00027032174756116896 0.00010168555142927278</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G2" sigma-stand="0.0005236463301799514" sigma-channel="0.5500726022661357" sigma-noise="0.15443319089880647" total="0.5713403122662576">
+        <stand>2.700215920035047e-07 1.750813260060889e-05 0.0 0.00016558282436200656 2.840519002927512e-08 0.0004964684645712072 5.124918186932785e-07 0.0</stand>
+        <channel-parameters>0.2709673486131726 9.616312465693871e-05 0.37517238178387885 0.2104702154982728 0.21001075091706303 3.901154080279738e-07 0.00010646999751946608</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G3" sigma-stand="0.0005094727819541435" sigma-channel="0.5356684233354946" sigma-noise="0.15308884479350324" total="0.557114991470755">
+        <stand>1.647773213396324e-08 1.6244187037313205e-05 0.0 8.434196542767813e-05 0.00024366278413501165 0.0002529564127532254 0.0003589241917319956 0.0</stand>
+        <channel-parameters>0.24164899454120994 8.973235632533682e-05 2.7434669984553678e-05 0.32595890412791256 0.3497100579833892 0.0002779079284589622 7.296278657858533e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S17" channel="G4" sigma-stand="5.088480337221428e-05" sigma-channel="0.5725323500628793" sigma-noise="0.14934059247053816" total="0.5916890289816416">
+        <stand>4.96369983587912e-08 4.999503380148193e-05 0.0 3.1631939892963266e-06 1.9418962270732205e-08 8.867437590291366e-06 1.0581695791577935e-06 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00028753345994815376 0.4096197837099572 0.2054979465994128 0.20814699529806993 7.854416357405724e-07 5.500332422463041e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G1" sigma-stand="0.00048727600859758903" sigma-channel="0.5357251286804161" sigma-noise="0.15527535281058666" total="0.5577742250481006">
+        <stand>3.189691947232848e-08 2.2967383009663097e-05 0.0 0.00011930605490789863 0.00017229553704429376 0.0002537354093156903 0.00035862105639714275 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.0001284374965445214 3.429822780069062e-05 0.3491800707073267 0.32710776177318246 0.00027034062459742434 7.189427606408903e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G2" sigma-stand="0.00040056151174204356" sigma-channel="0.5500726483610289" sigma-noise="0.15443319089880647" total="0.5713402570934661">
+        <stand>2.700215920035047e-07 3.374855039632896e-05 0.0 8.123921089434688e-05 0.00017227348621354644 0.0002527925595767729 0.00024316341317574106 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00018464617990426638 0.37517238178387885 0.2104702154982728 0.21001075091706303 0.0001850991385392298 5.420824648172216e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G3" sigma-stand="0.0004871092880166559" sigma-channel="0.5356684272354437" sigma-noise="0.15308884479350324" total="0.557114975218367">
+        <stand>1.647773213396324e-08 2.297136377501057e-05 0.0 0.0001193215918305391 0.00017225543989187657 0.0002529765742201679 0.0003589443531989382 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00012200242863924801 2.7434669984553678e-05 0.32595890412791256 0.3497100579833892 0.0002779235390855005 5.157861607943432e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S18" channel="G4" sigma-stand="0.0004000577141931472" sigma-channel="0.5725323603638176" sigma-noise="0.14934059247053816" total="0.5916891720062066">
+        <stand>4.96369983587912e-08 3.374580689508619e-05 0.0 8.122616905421592e-05 0.00017231909106049762 0.000252517417979844 0.00024259181081039485 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00019376860129999223 0.4096197837099572 0.2054979465994128 0.20814699529806993 0.00018006727130809967 0.00015662410124097365</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G1" sigma-stand="0.0005096029332663284" sigma-channel="0.5357251253542687" sigma-noise="0.15527535281058666" total="0.5577742418052744">
+        <stand>3.189691947232848e-08 1.6248643575436583e-05 0.0 8.435997324704148e-05 0.00024362773300550872 0.0002537103679343084 0.00035859601501576086 0.0</stand>
+        <channel-parameters>0.24098777558792148 8.818082209844535e-05 3.429822780069062e-05 0.3491800707073267 0.32710776177318246 0.00027032174756116896 0.00010166378292130241</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G2" sigma-stand="5.091849431598704e-05" sigma-channel="0.5500726513834111" sigma-noise="0.15443319089880647" total="0.5713401218572489">
+        <stand>2.700215920035047e-07 4.9994324654490814e-05 0.0 3.1322210323836914e-06 2.8405190029296216e-08 9.11665458233849e-06 5.124918186932488e-07 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.0002731584188935474 0.37517238178387885 0.2104702154982728 0.21001075091706303 3.9011540802795115e-07 1.955108735034539e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G3" sigma-stand="0.000509494850912396" sigma-channel="0.5356684226689876" sigma-noise="0.15308884479350324" total="0.557114990850088">
+        <stand>1.647773213396324e-08 1.62386019608547e-05 0.0 8.435540640563983e-05 0.00024366278413501165 0.0002529967356871105 0.0003589241917319956 0.0</stand>
+        <channel-parameters>0.24164899454120994 8.56505262584693e-05 2.7434669984553678e-05 0.32595890412791256 0.3497100579833892 0.0002779079284589622 7.297532355317657e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S19" channel="G4" sigma-stand="0.0005233657170335043" sigma-channel="0.5725323692918968" sigma-noise="0.14934059247053816" total="0.5916892768659222">
+        <stand>4.96369983587912e-08 1.7500241887869952e-05 0.0 0.00016559651424899804 1.9418962270711102e-08 0.0004961673983693967 1.0581695791577637e-06 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00010002487334690478 0.4096197837099572 0.2054979465994128 0.20814699529806993 7.854416357405503e-07 0.00030776490787458744</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G1" sigma-stand="0.00048723538984443064" sigma-channel="0.53572512792866" sigma-noise="0.15527535281058666" total="0.5577742242905783">
+        <stand>3.189691947232848e-08 2.2974319907163813e-05 0.0 0.00011928936065364405 0.00017229553704429374 0.0002537354093156903 0.00035857097363437896 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.0001253315695244762 3.429822780069062e-05 0.3491800707073267 0.32710776177318246 0.00027030287052491354 7.19160445720594e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G2" sigma-stand="0.0004011793797902352" sigma-channel="0.5500726486347753" sigma-noise="0.15443319089880647" total="0.5713402577905384">
+        <stand>2.700215920035047e-07 3.3753906858770756e-05 0.0 8.121139243527599e-05 0.00017227348621354644 0.00025279255957677283 0.0002441883968131276 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00018467536364621986 0.37517238178387885 0.2104702154982728 0.21001075091706303 0.00018587936935528574 5.421685977277844e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G3" sigma-stand="0.00048707654627061877" sigma-channel="0.535668428165672" sigma-noise="0.15308884479350324" total="0.5571149760841588">
+        <stand>1.647773213396324e-08 2.297694885146907e-05 0.0 0.0001193081508525774 0.0001722554398918766 0.0002529765742201679 0.0003589040302650531 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.00012608425870611555 2.7434669984553678e-05 0.32595890412791256 0.3497100579833892 0.00027789231783242386 5.1591153054025536e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S20" channel="G4" sigma-stand="0.00040134103291698136" sigma-channel="0.5725323608718446" sigma-noise="0.14934059247053816" total="0.5916891733668651">
+        <stand>4.96369983587912e-08 3.374946879426568e-05 0.0 8.120715120548583e-05 0.00017231909106049762 0.000252517417979844 0.0002447081499687104 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00019378973199506627 0.4096197837099572 0.2054979465994128 0.20814699529806993 0.00018163815457958082 0.0001566411390560769</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G1" sigma-stand="0.0005096029332663284" sigma-channel="0.5357251259215221" sigma-noise="0.15527535281058666" total="0.5577742423501039">
+        <stand>3.189691947232849e-08 1.6248643575436586e-05 0.0 8.435997324704148e-05 0.00024362773300550872 0.0002537103679343084 0.00035859601501576086 0.0</stand>
+        <channel-parameters>0.24098777558792148 9.156222588014545e-05 3.4298227800702586e-05 0.34918007070732676 0.3271077617731824 0.00027032174756116896 0.00010166378292130237</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G2" sigma-stand="5.091849431598706e-05" sigma-channel="0.5500726496434787" sigma-noise="0.15443319089880647" total="0.5713401201820835">
+        <stand>2.700215920035047e-07 4.9994324654490814e-05 0.0 3.1322210323837245e-06 2.8405190029245275e-08 9.116654582338588e-06 5.124918186933221e-07 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00026963186621716093 0.37517238178387885 0.21047021549827277 0.2100107509170631 3.90115408028007e-07 1.9551087350345604e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G3" sigma-stand="0.0005094948509123961" sigma-channel="0.5356684233121113" sigma-noise="0.15308884479350324" total="0.5571149914684541">
+        <stand>1.6477732133963258e-08 1.6238601960854697e-05 0.0 8.435540640563983e-05 0.00024366278413501165 0.00025299673568711053 0.0003589241917319956 0.0</stand>
+        <channel-parameters>0.24164899454120994 8.958244676462204e-05 2.7434669984622982e-05 0.3259589041279126 0.34971005798338917 0.0002779079284589622 7.297532355317656e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S21" channel="G4" sigma-stand="0.0005233657170335042" sigma-channel="0.5725323696989262" sigma-noise="0.14934059247053816" total="0.5916892772597735">
+        <stand>4.963699835879117e-08 1.7500241887869952e-05 0.0 0.00016559651424899804 1.9418962270702367e-08 0.0004961673983693965 1.0581695791578376e-06 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.0001023281497796736 0.4096197837099572 0.20549794659941276 0.20814699529806996 7.854416357406051e-07 0.00030776490787458744</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G1" sigma-stand="0.00048727600859758903" sigma-channel="0.5357251278804124" sigma-noise="0.15527535281058666" total="0.5577742242797213">
+        <stand>3.189691947232849e-08 2.296738300966309e-05 0.0 0.00011930605490789863 0.0001722955370442938 0.0002537354093156903 0.00035862105639714275 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.00012505609276282137 3.4298227800702586e-05 0.34918007070732676 0.3271077617731824 0.0002703406245974244 7.1894276064089e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G2" sigma-stand="0.0004005615117420435" sigma-channel="0.5500726471885543" sigma-noise="0.15443319089880647" total="0.5713402559646359">
+        <stand>2.700215920035047e-07 3.3748550396328966e-05 0.0 8.123921089434684e-05 0.0001722734862135465 0.0002527925595767729 0.000243163413175741 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.00018111962722787986 0.37517238178387885 0.21047021549827277 0.2100107509170631 0.00018509913853922977 5.420824648172216e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G3" sigma-stand="0.00048710928801665594" sigma-channel="0.5356684281453981" sigma-noise="0.15308884479350324" total="0.557114976093292">
+        <stand>1.6477732133963258e-08 2.2971363775010566e-05 0.0 0.00011932159183053913 0.00017225543989187652 0.0002529765742201679 0.00035894435319893823 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.0001259343491454008 2.7434669984622982e-05 0.3259589041279126 0.34971005798338917 0.00027792353908550054 5.1578616079434314e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S22" channel="G4" sigma-stand="0.0004000577141931471" sigma-channel="0.5725323611479746" sigma-noise="0.14934059247053816" total="0.5916891727649753">
+        <stand>4.963699835879117e-08 3.374580689508619e-05 0.0 8.122616905421592e-05 0.0001723190910604976 0.000252517417979844 0.0002425918108103948 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00019607187773276107 0.4096197837099572 0.20549794659941276 0.20814699529806996 0.00018006727130809964 0.00015662410124097365</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G1" sigma-stand="0.0005096304118519796" sigma-channel="0.5357251253131273" sigma-noise="0.15527535281058666" total="0.5577742417908654">
+        <stand>3.189691947232849e-08 1.6241706677935874e-05 0.0 8.43766675012961e-05 0.00024362773300550872 0.00025376045069707223 0.00035859601501576086 0.0</stand>
+        <channel-parameters>0.24098777558792148 8.790534533679054e-05 3.4298227800702586e-05 0.34918007070732676 0.3271077617731824 0.00027032174756116896 0.00010168555142927281</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G2" sigma-stand="0.0005236463301799516" sigma-channel="0.550072601660932" sigma-noise="0.15443319089880647" total="0.571340311683582">
+        <stand>2.700215920035047e-07 1.750813260060889e-05 0.0 0.00016558282436200664 2.8405190029224178e-08 0.0004964684645712073 5.124918186932924e-07 0.0</stand>
+        <channel-parameters>0.2709673486131726 9.263657198055222e-05 0.37517238178387885 0.21047021549827277 0.2100107509170631 3.9011540802798435e-07 0.00010646999751946609</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G3" sigma-stand="0.0005094727819541435" sigma-channel="0.5356684226912706" sigma-noise="0.15308884479350324" total="0.557114990851331">
+        <stand>1.6477732133963258e-08 1.6244187037313205e-05 0.0 8.434196542767812e-05 0.00024366278413501165 0.00025295641275322535 0.0003589241917319956 0.0</stand>
+        <channel-parameters>0.24164899454120994 8.580043581918406e-05 2.7434669984622982e-05 0.3259589041279126 0.34971005798338917 0.0002779079284589622 7.296278657858536e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S23" channel="G4" sigma-stand="5.088480337221426e-05" sigma-channel="0.5725323512242487" sigma-noise="0.14934059247053816" total="0.5916890301054102">
+        <stand>4.963699835879117e-08 4.999503380148193e-05 0.0 3.163193989296294e-06 1.941896227072347e-08 8.867437590291268e-06 1.0581695791578077e-06 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.0002898367363809226 0.4096197837099572 0.20549794659941276 0.20814699529806996 7.854416357405829e-07 5.50033242246298e-06</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G1" sigma-stand="0.00048723538984443064" sigma-channel="0.5357251287304026" sigma-noise="0.15527535281058666" total="0.5577742250606276">
+        <stand>3.189691947232849e-08 2.297431990716381e-05 0.0 0.000119289360653644 0.00017229553704429382 0.0002537354093156903 0.0003585709736343789 0.0</stand>
+        <channel-parameters>0.24098777558792148 0.00012871297330617625 3.4298227800702586e-05 0.34918007070732676 0.3271077617731824 0.0002703028705249135 7.191604457205947e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G2" sigma-stand="0.0004011793797902354" sigma-channel="0.5500726474621137" sigma-noise="0.15443319089880647" total="0.5713402566615281">
+        <stand>2.700215920035047e-07 3.3753906858770735e-05 0.0 8.121139243527604e-05 0.0001722734862135465 0.00025279255957677294 0.00024418839681312766 0.0</stand>
+        <channel-parameters>0.2709673486131726 0.0001811488109698333 0.37517238178387885 0.21047021549827277 0.2100107509170631 0.00018587936935528576 5.4216859772778455e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G3" sigma-stand="0.00048707654627061877" sigma-channel="0.5356684272546172" sigma-noise="0.15308884479350324" total="0.5571149752081758">
+        <stand>1.6477732133963258e-08 2.2976948851469084e-05 0.0 0.00011930815085257744 0.00017225543989187652 0.0002529765742201679 0.0003589040302650531 0.0</stand>
+        <channel-parameters>0.24164899454120994 0.0001221523381999628 2.7434669984622982e-05 0.3259589041279126 0.34971005798338917 0.00027789231783242386 5.1591153054025496e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="S24" channel="G4" sigma-stand="0.00040134103291698136" sigma-channel="0.5725323616560865" sigma-noise="0.14934059247053816" total="0.591689174125716">
+        <stand>4.963699835879117e-08 3.3749468794265687e-05 0.0 8.120715120548582e-05 0.0001723190910604976 0.00025251741797984394 0.00024470814996871047 0.0</stand>
+        <channel-parameters>0.27285575721868177 0.00019609300842783514 0.4096197837099572 0.20549794659941276 0.20814699529806996 0.00018163815457958085 0.0001566411390560768</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G1" sigma-stand="1.0127433541032855" sigma-channel="1.2639565045495298" sigma-noise="0.15527535281058666" total="1.6270665572937975">
+        <stand>8.832221788616839e-08 2.386442788597119e-05 1.007717277223307 5.743184568143127e-05 1.7798176697657218e-20 0.00021328370317146665 1.0449252125721334e-20 0.10077172772233069</stand>
+        <channel-parameters>0.2409877755879214 0.7634678352564895 0.23598664500433794 0.2850737828323284 0.26708544979908105 1.3416864735938888e-20 0.8650643942308031</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G2" sigma-stand="2.307382395674207" sigma-channel="1.0417602441539093" sigma-noise="0.15443319089880647" total="2.536361081671544">
+        <stand>3.922760557114699e-08 2.3861373654450037e-05 1.0077552436985708 5.7424495404515504e-05 1.4175268795111327e-20 2.073231096256835 1.4175268795111327e-20 0.1007755243698571</stand>
+        <channel-parameters>0.2709673486131727 0.7529535558528017 0.26523859280393214 0.29764398410445253 0.2971141834948168 1.0790398145303286e-20 0.44461416373503954</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G3" sigma-stand="1.0125064509986552" sigma-channel="1.0990036189602497" sigma-noise="0.15308884479350324" total="1.5021366323346979">
+        <stand>9.734248627628942e-09 2.3858874082206396e-05 1.0074815576930236 5.7418479963958854e-05 1.940575394776819e-20 0.00017165455874032458 1.940575394776819e-20 0.10074815576930238</stand>
+        <channel-parameters>0.24164899454120997 0.7460906087878414 0.23439619547268975 0.266152301321651 0.28557289717989126 9.335365385798897e-21 0.6208325199672909</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D001" channel="G4" sigma-stand="2.3071561183299822" sigma-channel="1.6183756501085658" sigma-noise="0.14934059247053816" total="2.822128932520845">
+        <stand>8.71589003964418e-08 2.3867690321729908e-05 1.00768691653008 5.743969702016586e-05 7.516266063639025e-21 2.0730128073688108 2.1879432224104508e-20 0.10076869165300799</stand>
+        <channel-parameters>0.27285575721868177 0.7976771241763483 0.2896996285263156 0.2905230096415823 0.2943493513380652 1.6240324210466668e-20 1.2858575549609161</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G1" sigma-stand="1.0127433193860562" sigma-channel="1.2635940628958073" sigma-noise="0.15527535281058666" total="1.6267849956085387">
+        <stand>8.832221788616839e-08 2.3864427885971186e-05 1.0077172427890755 5.743184568143125e-05 1.0449252125721334e-20 0.0002127547673166969 1.0449252125721334e-20 0.10077172427890754</stand>
+        <channel-parameters>0.2409877755879214 0.7632069191722295 0.23598664500433794 0.2850737828323284 0.26708544979908105 7.876998006260895e-21 0.8647650840298992</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G2" sigma-stand="2.3065947741235373" sigma-channel="1.04150481534966" sigma-noise="0.15443319089880647" total="2.5355396551546434">
+        <stand>3.922760557114699e-08 2.3861373654450037e-05 1.00742016663731 5.7424495404515504e-05 5.225803487604401e-22 2.0725190233332125 5.225803487604401e-22 0.10074201666373099</stand>
+        <channel-parameters>0.2709673486131727 0.7526903080020514 0.26523859280393214 0.29764398410445253 0.2971141834948168 3.977949277393093e-22 0.4444614563737564</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G3" sigma-stand="1.0125064788109437" sigma-channel="1.098710001886909" sigma-noise="0.15308884479350324" total="1.50192184626254">
+        <stand>9.734248627628942e-09 2.3858874082206396e-05 1.0074815854169183 5.7418479963958854e-05 1.940575394776819e-20 0.0001713600860193328 1.940575394776819e-20 0.10074815854169183</stand>
+        <channel-parameters>0.24164899454120997 0.7458369711312085 0.23439619547268975 0.266152301321651 0.28557289717989126 1.5025492859047748e-20 0.6206175477883135</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D002" channel="G4" sigma-stand="2.3066601592203857" sigma-channel="1.617885943563757" sigma-noise="0.14934059247053816" total="2.8214426503254066">
+        <stand>8.71589003964418e-08 2.3867690321729908e-05 1.008021957942595 5.743969702016586e-05 7.516266063639025e-21 2.0722962471360735 7.516266063639025e-21 0.1008021957942595</stand>
+        <channel-parameters>0.27285575721868177 0.7974000447050889 0.2896996285263156 0.2905230096415823 0.2943493513380652 5.579056918631802e-21 1.2854130839171904</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G1" sigma-stand="3.038230022499618" sigma-channel="3.499227599676815" sigma-noise="0.15527535281058666" total="4.636760280535155">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 3.0231517972351294 5.743184568143125e-05 2.0324369519260175e-20 0.0006393221736596303 2.0324369519260175e-20 0.3023151797235129</stand>
+        <channel-parameters>0.24098777558792142 2.290142589685209 0.23598664500433802 0.28507378283232837 0.267085449799081 2.3630994018782686e-20 2.5948938724915056</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G2" sigma-stand="6.921359560821399" sigma-channel="2.683399772354823" sigma-noise="0.15443319089880647" total="7.424937852864419">
+        <stand>3.9227605571146986e-08 2.386137365445003e-05 3.022930648590635 5.74244954045155e-05 1.56774104628132e-21 6.218981215846882 1.56774104628132e-21 0.3022930648590636</stand>
+        <channel-parameters>0.2709673486131727 2.2585974197076544 0.26523859280393214 0.2976439841044525 0.2971141834948167 1.1933847832179278e-21 1.333689783843835</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G3" sigma-stand="3.037519375717513" sigma-channel="2.956779766847057" sigma-noise="0.15308884479350324" total="4.241757506257949">
+        <stand>9.734248627628942e-09 2.3858874082206396e-05 3.022444700803416 5.7418479963958834e-05 2.5147101269593102e-20 0.0005146692034999819 2.5147101269593102e-20 0.30224447008034155</stand>
+        <channel-parameters>0.24164899454120994 2.2380181887068917 0.23439619547268986 0.2661523013216509 0.28557289717989115 1.9470904947523415e-20 1.8622825877228952</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D003" channel="G4" sigma-stand="6.920972341016275" sigma-channel="4.575164730305824" sigma-noise="0.14934059247053816" total="8.297848701145744">
+        <stand>8.715890039644182e-08 2.3867690321729908e-05 3.0233957964459917 5.743969702016585e-05 5.020244751094239e-22 6.218321861873695 1.1525411333013249e-20 0.3023395796445991</stand>
+        <channel-parameters>0.27285575721868177 2.392754293057786 0.28969962852631553 0.2905230096415822 0.2943493513380651 8.55490283248348e-21 3.857128193839023</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G1" sigma-stand="3.038229987783514" sigma-channel="3.498834881145059" sigma-noise="0.15527535281058666" total="4.636463891736333">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 3.023151762802017 5.743184568143125e-05 2.583606294821209e-20 0.0006387932378048604 3.1347756377164e-20 0.3023151762802017</stand>
+        <channel-parameters>0.24098777558792142 2.2898816736009473 0.23598664500433802 0.28507378283232837 0.267085449799081 2.3630994018782686e-20 2.594594562290601</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G2" sigma-stand="6.920571944073247" sigma-channel="2.683102301546601" sigma-noise="0.15443319089880647" total="7.424096147283493">
+        <stand>3.9227605571146986e-08 2.3861373654450026e-05 3.0225955824170065 5.742449540451552e-05 1.56774104628132e-21 6.218269142923258 9.455645811622505e-21 0.30225955824170075</stand>
+        <channel-parameters>0.2709673486131727 2.2583341718569043 0.26523859280393214 0.2976439841044525 0.2971141834948167 7.197760021564018e-21 1.333537076482552</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G3" sigma-stand="3.037519403528897" sigma-channel="2.9564523894207992" sigma-noise="0.15308884479350324" total="4.241529329396027">
+        <stand>9.734248627628942e-09 2.3858874082206396e-05 3.02244472852641 5.741847996395885e-05 1.9635407840641187e-20 0.0005143747307789902 1.9635407840641187e-20 0.30224447285264094</stand>
+        <channel-parameters>0.24164899454120994 2.2377645510502586 0.23439619547268986 0.2661523013216509 0.28557289717989115 1.9470904947523415e-20 1.8620676155439175</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D004" channel="G4" sigma-stand="6.920476377098869" sigma-channel="4.574645106889161" sigma-noise="0.14934059247053816" total="8.297148531424991">
+        <stand>8.715890039644182e-08 2.3867690321729908e-05 3.023730826972032 5.743969702016585e-05 1.05213623827944e-20 6.217605301640956 5.020244751094239e-22 0.30237308269720325</stand>
+        <channel-parameters>0.27285575721868177 2.3924772135865258 0.28969962852631553 0.2905230096415822 0.2943493513380651 3.7263490907155337e-22 3.8566837227952973</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G1" sigma-stand="6.076460026684452" sigma-channel="6.940931297673361" sigma-noise="0.15527535281058666" total="9.22626707667332">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 6.046303577251813 5.743184568143125e-05 2.4802620430283605e-20 0.0012783798793918754 2.4113658751664618e-20 0.6046303577251813</stand>
+        <channel-parameters>0.24098777558792142 4.580154721328285 0.23598664500433805 0.28507378283232837 0.267085449799081 1.713896269494129e-20 5.189638089882558</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G2" sigma-stand="13.842325304742076" sigma-channel="5.276268579462092" sigma-noise="0.15443319089880647" total="14.814615404234189">
+        <stand>3.922760557114699e-08 2.3861373654450033e-05 6.045693745721053 5.74244954045155e-05 3.13548209256264e-21 12.43760639523195 3.13548209256264e-21 0.6045693745721054</stand>
+        <channel-parameters>0.2709673486131727 4.517063215489935 0.26523859280393214 0.2976439841044524 0.29711418349481666 2.3867695664358556e-21 2.6673032140070285</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G3" sigma-stand="6.075038764387649" sigma-channel="5.845603150792858" sigma-noise="0.15308884479350324" total="8.432117668757488">
+        <stand>9.734248627628937e-09 2.385887408220639e-05 6.04488941546985 5.741847996395885e-05 2.6180543787521586e-20 0.001029191170639468 2.3424697073045627e-20 0.604488941546985</stand>
+        <channel-parameters>0.24164899454121 4.475909558585466 0.23439619547268983 0.26615230132165085 0.2855728971798911 1.9737629672831955e-20 3.7244576893563015</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D005" channel="G4" sigma-stand="13.841696697442774" sigma-channel="9.095906259422549" sigma-noise="0.14934059247053816" total="16.563525613732118">
+        <stand>8.715890039644178e-08 2.3867690321729908e-05 6.046959126526451 5.743969702016585e-05 1.0019337907684977e-20 12.436285443631023 1.0040489502188477e-21 0.604695912652645</stand>
+        <channel-parameters>0.27285575721868177 4.785370046379941 0.28969962852631553 0.2905230096415821 0.2943493513380651 7.452698181431067e-22 7.714034152156182</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G1" sigma-stand="6.0764599919721425" sigma-channel="6.940535335359689" sigma-noise="0.15527535281058666" total="9.225969174596509">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 6.046303542822478 5.743184568143126e-05 2.4113658751664618e-20 0.0012778509435371055 2.4113658751664618e-20 0.6046303542822477</stand>
+        <channel-parameters>0.24098777558792142 4.579893805244027 0.23598664500433805 0.28507378283232837 0.267085449799081 1.6100237683126666e-20 5.189338779681655</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G2" sigma-stand="13.841537704203732" sigma-channel="5.275966012703305" sigma-noise="0.15443319089880647" total="14.813771734252729">
+        <stand>3.922760557114699e-08 2.386137365445003e-05 6.04535871629423 5.742449540451552e-05 7.887904765341185e-21 12.436894322308332 3.13548209256264e-21 0.604535871629423</stand>
+        <channel-parameters>0.2709673486131727 4.516799967639183 0.26523859280393214 0.2976439841044524 0.29711418349481666 2.3867695664358556e-21 2.6671505066457457</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G3" sigma-stand="6.0750387921959765" sigma-channel="5.845271976487581" sigma-noise="0.15308884479350324" total="8.431888104107951">
+        <stand>9.734248627628937e-09 2.3858874082206396e-05 6.0448894431898035 5.7418479963958834e-05 2.962535218061653e-20 0.0010288966979184763 2.7558467144759564e-20 0.6044889443189801</stand>
+        <channel-parameters>0.24164899454121 4.4756559209288325 0.23439619547268983 0.26615230132165085 0.2855728971798911 1.8670730771597794e-20 3.7242427171773245</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D006" channel="G4" sigma-stand="13.841200717312026" sigma-channel="9.095383541627228" sigma-noise="0.14934059247053816" total="16.5628240852453">
+        <stand>8.715890039644178e-08 2.3867690321729908e-05 6.047294120309598 5.743969702016585e-05 1.2027435808122673e-20 12.435568883398282 1.0040489502188477e-21 0.6047294120309599</stand>
+        <channel-parameters>0.27285575721868177 4.785092966908682 0.28969962852631553 0.2905230096415821 0.2943493513380651 7.452698181431067e-22 7.713589681112455</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G1" sigma-stand="10.127433365892658" sigma-channel="11.547601167902867" sigma-noise="0.15527535281058666" total="15.360211904421698">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 10.077172617272105 5.743184568143125e-05 2.2965389287299634e-21 0.002130456820368203 1.7224041965474727e-21 1.00771726172721</stand>
+        <channel-parameters>0.2409877755879214 7.633504230185727 0.23598664500433805 0.2850737828323284 0.26708544979908105 3.0296146177926522e-21 8.649297046403964</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G2" sigma-stand="23.070279621694336" sigma-channel="8.76120863939416" sigma-noise="0.15443319089880647" total="24.678339252401305">
+        <stand>3.922760557114699e-08 2.3861373654450033e-05 10.07604452283783 5.742449540451548e-05 5.369337170650023e-21 20.72910663441205 5.189920066842994e-21 1.0076044522837828</stand>
+        <channel-parameters>0.2709673486131727 7.528350943199641 0.26523859280393214 0.2976439841044525 0.2971141834948167 3.95063435289836e-21 4.445454454224621</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G3" sigma-stand="10.125064616246398" sigma-channel="9.718287172146043" sigma-noise="0.15308884479350324" total="14.03515141485347">
+        <stand>9.734248627628939e-09 2.3858874082206396e-05 10.074815701693337 5.741847996395885e-05 5.7413473218249085e-22 0.001715220460158783 1.7224041965474727e-21 1.0074815701693336</stand>
+        <channel-parameters>0.24164899454120997 7.459764718423567 0.23439619547268986 0.2661523013216509 0.28557289717989115 4.445412088475666e-22 6.20735782486751</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D007" channel="G4" sigma-stand="23.069329184426664" sigma-channel="15.140341551162702" sigma-noise="0.14934059247053816" total="27.594314521615917">
+        <stand>8.71589003964418e-08 2.3867690321729908e-05 10.078376919022155 5.743969702016586e-05 3.0728683267262343e-21 20.726903552640792 7.307742739827676e-22 1.0078376919022154</stand>
+        <channel-parameters>0.27285575721868177 7.97552438414282 0.2896996285263156 0.2905230096415822 0.2943493513380651 5.42427747328543e-22 12.856575429912397</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G1" sigma-stand="10.127433331189343" sigma-channel="11.547204503120064" sigma-noise="0.15527535281058666" total="15.359913676507157">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 10.077172582851718 5.743184568143125e-05 4.0189431252774365e-21 0.0021299278845134328 1.1482694643649817e-21 1.0077172582851717</stand>
+        <channel-parameters>0.2409877755879214 7.633243314101463 0.23598664500433805 0.2850737828323284 0.26708544979908105 8.656041765121863e-22 8.64899773620306</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G2" sigma-stand="23.069492059582114" sigma-channel="8.76090495120019" sigma-noise="0.15443319089880647" total="24.67749519423593">
+        <stand>3.922760557114699e-08 2.3861373654450033e-05 10.075709580520979 5.742449540451548e-05 3.2163319249656824e-21 20.728394561488425 3.3957490287727116e-21 1.007570958052098</stand>
+        <channel-parameters>0.2709673486131727 7.52808769534889 0.26523859280393214 0.2976439841044525 0.2971141834948167 2.5848881281617156e-21 4.445301746863338</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G3" sigma-stand="10.125064644047484" sigma-channel="9.717955170604789" sigma-noise="0.15308884479350324" total="14.034921550846835">
+        <stand>9.734248627628939e-09 2.3858874082206396e-05 10.074815729406085 5.741847996395885e-05 1.7224041965474727e-21 0.001714925987437791 5.167212589642418e-21 1.0074815729406081</stand>
+        <channel-parameters>0.24164899454120997 7.459511080766931 0.23439619547268986 0.2661523013216509 0.28557289717989115 1.3336236265426996e-21 6.207142852688534</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D008" channel="G4" sigma-stand="23.068833165862277" sigma-channel="15.139818166049169" sigma-noise="0.14934059247053816" total="27.593612673007847">
+        <stand>8.71589003964418e-08 2.386769032172991e-05 10.078711825704593 5.743969702016586e-05 1.914927159109155e-21 20.726186992408053 7.404459772348652e-22 1.0078711825704594</stand>
+        <channel-parameters>0.27285575721868177 7.975247304671556 0.2896996285263156 0.2905230096415822 0.2943493513380651 5.496067085955747e-22 12.85613095886867</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G1" sigma-stand="1.0127421788576745" sigma-channel="1.263958547022231" sigma-noise="0.15527535281058666" total="1.6270674124382158">
+        <stand>8.832221788616839e-08 2.386442788597119e-05 1.0077161078101884 5.743184568143127e-05 3.1003275537854506e-21 0.00021328370317164617 2.538597576626495e-16 0.10077161078101883</stand>
+        <channel-parameters>0.2409877755879214 0.7634712166602708 0.23598664500433794 0.2850737828323284 0.267085449799081 1.9137357089129678e-16 0.8650643942308031</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G2" sigma-stand="2.307382395614063" sigma-channel="1.0417576952685754" sigma-noise="0.15443319089880647" total="2.53636003471356">
+        <stand>3.922760557114694e-08 2.3861373654450033e-05 1.0077552435622257 5.742449540451548e-05 1.5220429492632207e-20 2.0732310962568357 2.890592814099374e-20 0.10077552435622256</stand>
+        <channel-parameters>0.2709673486131727 0.7529500293001251 0.26523859280393214 0.2976439841044526 0.29711418349481683 2.2003566768936132e-20 0.44461416373503954</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G3" sigma-stand="1.01250762641336" sigma-channel="1.0990062882627714" sigma-noise="0.15308884479350324" total="1.502139377550079">
+        <stand>9.734248627628934e-09 2.3858874082206396e-05 1.0074827272743876 5.7418479963958854e-05 1.2056829375832309e-20 0.0001716545587401451 2.539128651253763e-16 0.10074827272743875</stand>
+        <channel-parameters>0.24164899454120997 0.7460945407083476 0.23439619547268975 0.2661523013216508 0.28557289717989126 1.965940375631105e-16 0.6208325199672909</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D009" channel="G4" sigma-stand="2.307156118371101" sigma-channel="1.6183745148536495" sigma-noise="0.14934059247053816" total="2.822128281532298">
+        <stand>8.71589003964418e-08 2.3867690321729915e-05 1.0076869166232914 5.7439697020165866e-05 7.181583080232742e-21 2.0730128073688108 2.190176825183236e-20 0.1007686916623291</stand>
+        <channel-parameters>0.27285575721868177 0.7976748208999157 0.2896996285263156 0.2905230096415821 0.2943493513380651 1.6256903449276834e-20 1.285857554960916</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G1" sigma-stand="1.0127421441404454" sigma-channel="1.2635920205412194" sigma-noise="0.15527535281058666" total="1.6267826775829894">
+        <stand>8.832221788616839e-08 2.386442788597119e-05 1.0077160733759571 5.743184568143126e-05 1.0449252125721334e-20 0.00021275476731687635 2.537506720635348e-16 0.1007716073375957</stand>
+        <channel-parameters>0.2409877755879214 0.7632035377684477 0.23598664500433794 0.2850737828323284 0.267085449799081 1.9126913574740058e-16 0.8647650840298992</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G2" sigma-stand="2.3065947740633925" sigma-channel="1.0415073639744494" sigma-noise="0.15443319089880647" total="2.5355407019806933">
+        <stand>3.922760557114694e-08 2.386137365445003e-05 1.0074201665009648 5.742449540451548e-05 1.4175268795111327e-20 2.0725190233332125 1.5253383368495513e-20 0.10074201665009645</stand>
+        <channel-parameters>0.2709673486131727 0.7526938345547276 0.26523859280393214 0.2976439841044526 0.29711418349481683 1.1611067582822868e-20 0.4444614563737564</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G3" sigma-stand="1.0125076542256481" sigma-channel="1.09870733278632" sigma-noise="0.15308884479350324" total="1.5019206861163352">
+        <stand>9.734248627628934e-09 2.3858874082206396e-05 1.007482754998282 5.7418479963958854e-05 1.940575394776819e-20 0.0001713600860191534 2.5380785588286016e-16 0.1007482754998282</stand>
+        <channel-parameters>0.24164899454120997 0.7458330392107021 0.23439619547268975 0.2661523013216508 0.28557289717989126 1.9649561613947163e-16 0.6206175477883135</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D010" channel="G4" sigma-stand="2.3066601592615266" sigma-channel="1.6178870787703181" sigma-noise="0.14934059247053816" total="2.821443301315094">
+        <stand>8.71589003964418e-08 2.386769032172991e-05 1.0080219580358063 5.7439697020165866e-05 7.516266063639025e-21 2.0722962471360735 2.2236738582943958e-20 0.10080219580358063</stand>
+        <channel-parameters>0.27285575721868177 0.797402347981522 0.2896996285263156 0.2905230096415821 0.2943493513380651 1.6505537408897953e-20 1.2854130839171902</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G1" sigma-stand="3.03822649676278" sigma-channel="3.49922981270808" sigma-noise="0.15527535281058666" total="4.636759640413434">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 3.0231482889957744 5.743184568143127e-05 3.1347756377164e-20 0.0006393221736601686 7.614745508127983e-16 0.30231482889957745</stand>
+        <channel-parameters>0.24098777558792142 2.29014597108899 0.23598664500433802 0.2850737828323284 0.26708544979908094 5.740209950727562e-16 2.5948938724915056</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G2" sigma-stand="6.921359560640965" sigma-channel="2.683396804082617" sigma-noise="0.15443319089880647" total="7.424936779952276">
+        <stand>3.9227605571146947e-08 2.3861373654450026e-05 3.0229306481816005 5.74244954045155e-05 1.56774104628132e-21 6.218981215846882 8.691506614388217e-20 0.30229306481816004</stand>
+        <channel-parameters>0.2709673486131727 2.258593893154978 0.26523859280393214 0.2976439841044526 0.29711418349481683 6.616087370712133e-20 1.3336897838438355</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G3" sigma-stand="3.0375229019616325" sigma-channel="2.9567827429608036" sigma-noise="0.15308884479350324" total="4.241762105942817">
+        <stand>9.734248627628937e-09 2.3858874082206396e-05 3.022448209547507 5.741847996395885e-05 1.9635407840641187e-20 0.0005146692034994435 7.615956358278156e-16 0.3022448209547507</stand>
+        <channel-parameters>0.24164899454120994 2.238022120627398 0.23439619547268986 0.2661523013216508 0.28557289717989126 5.896927599063531e-16 1.8622825877228952</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D011" channel="G4" sigma-stand="6.920972341139652" sigma-channel="4.575163525721296" sigma-noise="0.14934059247053816" total="8.297848037079858">
+        <stand>8.715890039644182e-08 2.3867690321729915e-05 3.0233957967256253 5.743969702016586e-05 5.020244751094239e-22 6.218321861873695 5.481679610707631e-20 0.3023395796725625</stand>
+        <channel-parameters>0.27285575721868177 2.392751989781354 0.2896996285263156 0.29052300964158206 0.29434935133806506 4.0688557721218594e-20 3.857128193839022</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G1" sigma-stand="3.0382264620466755" sigma-channel="3.4988326681194257" sigma-noise="0.15527535281058666" total="4.636459911330067">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 3.023148254562662 5.743184568143125e-05 2.583606294821209e-20 0.0006387932378053988 7.613512266723255e-16 0.30231482545626615</stand>
+        <channel-parameters>0.24098777558792142 2.2898782921971668 0.23598664500433802 0.2850737828323284 0.26708544979908094 5.739154346434305e-16 2.594594562290601</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G2" sigma-stand="6.9205719438928135" sigma-channel="2.6831052698032436" sigma-noise="0.15443319089880647" total="7.42409721985734">
+        <stand>3.9227605571146947e-08 2.3861373654450026e-05 3.022595582007971 5.742449540451548e-05 1.2591127904185145e-20 6.218269142923259 9.005096874528185e-20 0.3022595582007972</stand>
+        <channel-parameters>0.2709673486131727 2.25833769840958 0.26523859280393214 0.2976439841044526 0.29711418349481683 6.854794736549004e-20 1.333537076482552</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G3" sigma-stand="3.037522929773016" sigma-channel="2.956449413317055" sigma-noise="0.15308884479350324" total="4.241529780256153">
+        <stand>9.734248627628937e-09 2.3858874082206396e-05 3.0224482372705013 5.7418479963958834e-05 3.0658794698545013e-20 0.0005143747307784518 7.614680056768514e-16 0.3022448237270501</stand>
+        <channel-parameters>0.24164899454120994 2.2377606191297517 0.23439619547268986 0.2661523013216508 0.28557289717989126 5.89568199459634e-16 1.8620676155439175</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D012" channel="G4" sigma-stand="6.92047637722227" sigma-channel="4.574646311471851" sigma-noise="0.14934059247053816" total="8.297149195676425">
+        <stand>8.715890039644182e-08 2.3867690321729915e-05 3.0237308272516668 5.743969702016586e-05 5.020244751094239e-22 6.217605301640956 6.684507293287308e-20 0.30237308272516655</stand>
+        <channel-parameters>0.27285575721868177 2.392479516862959 0.2896996285263156 0.29052300964158206 0.29434935133806506 4.961671191705634e-20 3.8566837227952964</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G1" sigma-stand="6.076452975210776" sigma-channel="6.94093352898139" sigma-noise="0.15527535281058666" total="9.226264111159857">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 6.046296560773104 5.743184568143126e-05 2.824742882337855e-20 0.0012783798793929524 1.5228833057852886e-15 0.6046296560773103</stand>
+        <channel-parameters>0.24098777558792142 4.580158102732068 0.23598664500433805 0.2850737828323284 0.26708544979908094 1.1480048557263398e-15 5.189638089882559</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G2" sigma-stand="13.842325304381212" sigma-channel="5.276265560347451" sigma-noise="0.15443319089880647" total="14.814614328630773">
+        <stand>3.922760557114696e-08 2.3861373654450026e-05 6.045693744902984 5.742449540451548e-05 3.13548209256264e-21 12.437606395231954 1.8544534328292913e-19 0.6045693744902984</stand>
+        <channel-parameters>0.2709673486131727 4.517059688937256 0.2652385928039321 0.29764398410445253 0.2971141834948168 1.4116339641512484e-19 2.6673032140070294</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G3" sigma-stand="6.075045816875888" sigma-channel="5.8456061614186785" sigma-noise="0.15308884479350324" total="8.43212483695287">
+        <stand>9.734248627628935e-09 2.3858874082206396e-05 6.044896432958033 5.741847996395885e-05 2.6869505466140573e-20 0.0010291911706383915 1.5231058404074825e-15 0.6044896432958031</stand>
+        <channel-parameters>0.24164899454121 4.475913490505973 0.23439619547268983 0.2661523013216508 0.2855728971798912 1.1793076361929161e-15 3.7244576893563015</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D013" channel="G4" sigma-stand="13.841696697689542" sigma-channel="9.095905047665543" sigma-noise="0.14934059247053816" total="16.563524948498628">
+        <stand>8.715890039644178e-08 2.3867690321729915e-05 6.046959127085718 5.7439697020165866e-05 2.3050822666026497e-20 12.436285443631023 9.901477690837241e-20 0.6046959127085718</stand>
+        <channel-parameters>0.27285575721868177 4.785367743103508 0.28969962852631564 0.290523009641582 0.294349351338065 7.34951465901127e-20 7.714034152156181</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G1" sigma-stand="6.076452940498466" sigma-channel="6.94053310405241" sigma-noise="0.15527535281058666" total="9.225962851742374">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 6.0462965263437685 5.743184568143125e-05 2.5491582108902595e-20 0.0012778509435381828 1.522751369623833e-15 0.6046296526343767</stand>
+        <channel-parameters>0.24098777558792142 4.579890423840244 0.23598664500433805 0.2850737828323284 0.26708544979908094 1.147903839718941e-15 5.189338779681655</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G2" sigma-stand="13.841537703842866" sigma-channel="5.2759690318157535" sigma-noise="0.15443319089880647" total="14.813772809181113">
+        <stand>3.922760557114696e-08 2.3861373654450026e-05 6.045358715476159 5.742449540451548e-05 3.13548209256264e-21 12.436894322308333 1.917171484857285e-19 0.6045358715476159</stand>
+        <channel-parameters>0.2709673486131727 4.5168034941918584 0.2652385928039321 0.29764398410445253 0.2971141834948168 1.459375757415394e-19 2.667150506645746</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G3" sigma-stand="6.075045844684215" sigma-channel="5.845268965862898" sigma-noise="0.15308884479350324" total="8.431891098246885">
+        <stand>9.734248627628935e-09 2.385887408220639e-05 6.044896460677986 5.741847996395885e-05 3.238119889509249e-20 0.0010288966979173995 1.5229656367058835e-15 0.6044896460677984</stand>
+        <channel-parameters>0.24164899454121 4.475651989008327 0.23439619547268983 0.2661523013216508 0.2855728971798912 1.1792033468253205e-15 3.7242427171773245</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D014" channel="G4" sigma-stand="13.841200717558817" sigma-channel="9.095384753384133" sigma-noise="0.14934059247053816" total="16.562824750881195">
+        <stand>8.715890039644178e-08 2.3867690321729908e-05 6.047294120868866 5.7439697020165866e-05 1.0019337907684977e-20 12.435568883398282 1.2307137261084965e-19 0.6047294120868866</stand>
+        <channel-parameters>0.27285575721868177 4.785095270185117 0.28969962852631564 0.290523009641582 0.294349351338065 9.135150180110081e-20 7.713589681112455</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G1" sigma-stand="10.127421613436528" sigma-channel="11.547603403169125" sigma-noise="0.15527535281058666" total="15.360205836133023">
+        <stand>8.83222178861684e-08 2.3864427885971186e-05 10.07716092314092 5.743184568143125e-05 1.7224041965474727e-21 0.002130456820369998 2.538075114020209e-15 1.007716092314092</stand>
+        <channel-parameters>0.2409877755879214 7.633507611589506 0.23598664500433805 0.2850737828323284 0.26708544979908094 1.9132855947411814e-15 8.649297046403964</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G2" sigma-stand="23.070279621092887" sigma-channel="8.761205609090279" sigma-noise="0.15443319089880647" total="24.678338176032433">
+        <stand>3.9227605571146947e-08 2.386137365445003e-05 10.076044521474376 5.742449540451548e-05 2.4268966682147575e-21 20.72910663441205 2.985850680955795e-19 1.0076044521474379</stand>
+        <channel-parameters>0.2709673486131727 7.528347416646964 0.2652385928039321 0.29764398410445253 0.2971141834948168 2.2728681985239864e-19 4.445454454224622</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G3" sigma-stand="10.125076370393465" sigma-channel="9.718290190291576" sigma-noise="0.15308884479350324" total="14.0351619842244">
+        <stand>9.734248627628935e-09 2.3858874082206396e-05 10.074827397506976 5.741847996395885e-05 4.0189431252774365e-21 0.0017152204601569882 2.538440837844609e-15 1.0074827397506976</stand>
+        <channel-parameters>0.24164899454120997 7.4597686503440706 0.23439619547268986 0.2661523013216508 0.28557289717989126 1.9654656056200557e-15 6.20735782486751</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D015" channel="G4" sigma-stand="23.069329184837947" sigma-channel="15.140340337858802" sigma-noise="0.14934059247053816" total="27.594313856248895">
+        <stand>8.71589003964418e-08 2.386769032172991e-05 10.07837691995427 5.743969702016587e-05 1.1710470263717334e-21 20.72690355264079 2.0302716818392526e-19 1.0078376919954268</stand>
+        <channel-parameters>0.27285575721868177 7.975522080866385 0.28969962852631564 0.29052300964158206 0.29434935133806506 1.5069984454200525e-19 12.856575429912397</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G1" sigma-stand="10.127421578733216" sigma-channel="11.547202267853981" sigma-noise="0.15527535281058666" total="15.359904247205247">
+        <stand>8.83222178861684e-08 2.386442788597119e-05 10.077160888720536 5.743184568143125e-05 0.0 0.0021299278845152273 2.537993586888239e-15 1.0077160888720533</stand>
+        <channel-parameters>0.2409877755879214 7.633239932697683 0.23598664500433805 0.2850737828323284 0.26708544979908094 1.91321894321959e-15 8.64899773620306</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G2" sigma-stand="23.069492058980664" sigma-channel="8.760907981503518" sigma-noise="0.15443319089880647" total="24.677496269479917">
+        <stand>3.9227605571146947e-08 2.386137365445003e-05 10.075709579157525 5.742449540451547e-05 2.713964034306003e-21 20.728394561488425 2.9084521748328217e-19 1.007570957915753</stand>
+        <channel-parameters>0.2709673486131727 7.528091221901564 0.2652385928039321 0.29764398410445253 0.2971141834948168 2.2139514535232425e-19 4.445301746863339</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G3" sigma-stand="10.125076398194551" sigma-channel="9.717952152459421" sigma-noise="0.15308884479350324" total="14.03492794071873">
+        <stand>9.734248627628935e-09 2.3858874082206396e-05 10.074827425219723 5.741847996395885e-05 1.7224041965474727e-21 0.0017149259874359966 2.538355865904246e-15 1.007482742521972</stand>
+        <channel-parameters>0.24164899454120997 7.459507148846428 0.23439619547268986 0.2661523013216508 0.28557289717989126 1.96539447902664e-15 6.207142852688534</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D016" channel="G4" sigma-stand="23.06883316627358" sigma-channel="15.13981937935311" sigma-noise="0.14934059247053816" total="27.593613339056546">
+        <stand>8.71589003964418e-08 2.3867690321729918e-05 10.078711826636708 5.743969702016587e-05 4.292904632614027e-21 20.72618699240805 2.0730984043483784e-19 1.0078711826636704</stand>
+        <channel-parameters>0.27285575721868177 7.97524960794799 0.28969962852631564 0.29052300964158206 0.29434935133806506 1.5387871980392197e-19 12.856130958868668</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G1" sigma-stand="2.0493814894440456" sigma-channel="1.3362109233966857" sigma-noise="0.15527535281058666" total="2.4514352033596505">
+        <stand>9.847113879258241e-08 3.374455638881658e-05 1.4250406229523986 8.12092443351696e-05 1.0809950589179636e-21 1.4659182280117482 0.00021328370317159358 0.14250406229523985</stand>
+        <channel-parameters>0.2409877755879214 1.0795556715993717 0.33368764117901867 0.2015706338239926 0.18891864925338467 0.00016078043523469932 0.611780705447257</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G2" sigma-stand="2.5390255669950226" sigma-channel="1.682057033392395" sigma-noise="0.15443319089880647" total="3.049560018083003">
+        <stand>7.764301113033636e-08 3.934365455246369e-09 0.0002839965959329183 9.468396676427128e-09 3.117551595750926e-20 1.4657297056099605 2.0732310962568357 2.8399659593291834e-05</stand>
+        <channel-parameters>0.2709673486131727 0.00012210195785119718 4.373367485201577e-05 0.36449126871341075 0.3638914528185702 1.5781703542404792 3.664161224624241e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G3" sigma-stand="2.0491145745829393" sigma-channel="1.2453674702431665" sigma-noise="0.15308884479350324" total="2.402758179698551">
+        <stand>1.3723328361921215e-07 3.3749411274594206e-05 1.425008734059729 8.122092804500388e-05 3.211881539773594e-22 1.465576375184547 0.0001716545587404515 0.14250087340597287</stand>
+        <channel-parameters>0.24164899454120997 1.0553788604405958 0.33156357567215194 0.18812725174857517 0.201912392437545 0.00013290874209369606 0.4388923112389128</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D017" channel="G4" sigma-stand="2.5390711415429967" sigma-channel="1.642778482158352" sigma-noise="0.14934059247053816" total="3.027855018956226">
+        <stand>1.5223999852402724e-07 2.689694885196106e-09 5.485147566105468e-06 6.472987423571255e-09 2.899380397521579e-20 1.4661173767031503 2.0730128073688108 5.485147566105487e-07</stand>
+        <channel-parameters>0.27285575721868177 9.045203810193966e-05 3.2646795671765344e-05 0.35582258960692453 0.36054214462070355 1.5387236624462768 7.248017799469823e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G1" sigma-stand="2.04885211306989" sigma-channel="1.3358094575188397" sigma-noise="0.15527535281058666" total="2.4507738213099515">
+        <stand>9.847113879258241e-08 3.374455638881657e-05 1.4248037005442413 8.12092443351696e-05 8.429919630853846e-21 1.4654107571931172 0.0002127547673168238 0.1424803700544241</stand>
+        <channel-parameters>0.2409877755879214 1.0791787671376694 0.33368764117901867 0.2015706338239926 0.18891864925338467 0.00016038170558176984 0.6115689195171256</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G2" sigma-stand="2.538152246731299" sigma-channel="1.6815484822708284" sigma-noise="0.15443319089880647" total="3.0485524001180715">
+        <stand>7.764301113033636e-08 3.934365455248025e-09 4.710450972136209e-05 9.468396676436926e-09 2.3826591385573373e-20 1.4652241204908074 2.072519023333212 4.710450972136213e-06</stand>
+        <channel-parameters>0.2709673486131727 0.00012615504912755738 4.373367485201577e-05 0.36449126871341075 0.3638914528185702 1.5776283151112431 3.662897318064757e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G3" sigma-stand="2.048919142616045" sigma-channel="1.245007724122518" sigma-noise="0.15308884479350324" total="2.4024050617045014">
+        <stand>1.3723328361921215e-07 3.3749411274594206e-05 1.4252456013305674 8.122092804500388e-05 7.027736417958523e-21 1.465070422036107 0.0001713600860194597 0.14252456013305673</stand>
+        <channel-parameters>0.24164899454120997 1.0550173515981598 0.33156357567215194 0.18812725174857517 0.201912392437545 0.00013268073766890763 0.43874079477722755</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D018" channel="G4" sigma-stand="2.5381945013417884" sigma-channel="1.6422803049877601" sigma-noise="0.14934059247053816" total="3.026849606331942">
+        <stand>1.5223999852402724e-07 2.689694885196106e-09 0.00023146964955688044 6.4729874235663546e-09 2.1644879403279904e-20 1.465612341867191 2.0722962471360735 2.3146964955688035e-05</stand>
+        <channel-parameters>0.27285575721868177 8.930020624185986e-05 3.2646795671765344e-05 0.35582258960692453 0.36054214462070355 1.5381917852761204 7.245521067940308e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G1" sigma-stand="6.147615078695128" sigma-channel="3.7549926666882265" sigma-noise="0.15527535281058666" total="7.2053626916257665">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 4.274884942599889 8.12092443351696e-05 1.880378853905376e-20 4.397247213216614 0.0006393221736600109 0.42748849425998875</stand>
+        <channel-parameters>0.24098777558792142 3.238290110336413 0.3336876411790187 0.2015706338239926 0.18891864925338464 0.0004819425760511685 1.8351303304116393</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G2" sigma-stand="7.616203373282292" sigma-channel="4.769607640666762" sigma-noise="0.15443319089880647" total="8.987745016385063">
+        <stand>7.764301113033635e-08 3.934365455245425e-09 0.0006150938529293137 9.46839667642885e-09 1.6362839867200988e-20 4.39668353171073 6.218981215846882 6.150938529293136e-05</stand>
+        <channel-parameters>0.2709673486131727 0.00037035896482995177 4.3733674852015764e-05 0.3644912687134108 0.36389145281857016 4.733969023592201 0.00010991219767313242</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G3" sigma-stand="6.147148244802597" sigma-channel="3.4640814454854656" sigma-noise="0.15308884479350324" total="7.057671570634081">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 4.275263073298281 8.122092804500387e-05 9.63564461932078e-22 4.3962231724052 0.0005146692035003628 0.4275263073298279</stand>
+        <channel-parameters>0.24164899454120994 3.1657750724793514 0.3315635756721519 0.18812725174857517 0.20191239243754502 0.0003984982218562997 1.3165254172550536</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D019" channel="G4" sigma-stand="7.61633677697945" sigma-channel="4.651362717982121" sigma-noise="0.14934059247053816" total="8.925584779002618">
+        <stand>1.5223999852402724e-07 2.689694885199715e-09 0.0002205032041013849 6.472987423571178e-09 3.186447763612825e-20 4.397847095273492 6.218321861873695 2.2050320410138485e-05</stand>
+        <channel-parameters>0.27285575721868177 0.0002702042824457392 3.2646795671765344e-05 0.3558225896069246 0.36054214462070355 4.615639110168674 0.00021741556666879955</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G1" sigma-stand="6.147085707726865" sigma-channel="3.7545641227523086" sigma-noise="0.15527535281058666" total="7.204687702127633">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 4.274648027890032 8.12092443351696e-05 3.2429851767538905e-21 4.396739742397982 0.000638793237805241 0.4274648027890032</stand>
+        <channel-parameters>0.24098777558792142 3.2379132058747095 0.3336876411790187 0.2015706338239926 0.18891864925338464 0.0004815438463982389 1.8349185444815082</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G2" sigma-stand="7.615330053018221" sigma-channel="4.769069652441058" sigma-noise="0.15443319089880647" total="8.986719466896025">
+        <stand>7.764301113033635e-08 3.934365455246666e-09 0.00037820946403352765 9.468396676436198e-09 2.7386226725104817e-20 4.396177946591574 6.218269142923259 3.7820946403352754e-05</stand>
+        <channel-parameters>0.2709673486131727 0.000374412056106312 4.3733674852015764e-05 0.3644912687134108 0.36389145281857016 4.733426984462966 0.00010989955860753754</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G3" sigma-stand="6.146952807427536" sigma-channel="3.4636934842031377" sigma-noise="0.15308884479350324" total="7.057310930067681">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 4.275499932872609 8.122092804500387e-05 1.0059822395971746e-20 4.3957172192567615 0.0005143747307793709 0.42754999328726084</stand>
+        <channel-parameters>0.24164899454120994 3.165413563636915 0.3315635756721519 0.18812725174857517 0.20191239243754502 0.00039827021743151127 1.316373900793368</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D020" channel="G4" sigma-stand="7.615460136777037" sigma-channel="4.650834926156656" sigma-noise="0.14934059247053816" total="8.924561682108436">
+        <stand>1.5223999852402724e-07 2.689694885198473e-09 0.00045745030187093985 6.472987423563828e-09 4.2887864494032064e-20 4.3973420604375315 6.2176053016409565 4.574503018709398e-05</stand>
+        <channel-parameters>0.27285575721868177 0.00026905245058565937 3.2646795671765344e-05 0.3558225896069246 0.36054214462070355 4.6151072329985166 0.00021739059935350436</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G1" sigma-stand="12.29496546080194" sigma-channel="7.460524834981785" sigma-noise="0.15527535281058666" total="14.382270923984262">
+        <stand>9.847113879258238e-08 3.374455638881658e-05 8.549651414853596 8.120924433516957e-05 4.537416504396044e-21 8.794240691023912 0.0012783798793926367 0.8549651414853595</stand>
+        <channel-parameters>0.24098777558792142 6.4763917684419745 0.3336876411790187 0.2015706338239926 0.18891864925338464 0.0009636857872758721 3.6701547678582136</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G2" sigma-stand="15.231970085036878" sigma-channel="9.485537081588896" sigma-noise="0.15443319089880647" total="17.94469771292087">
+        <stand>7.764301113033635e-08 3.934365455245871e-09 0.0011117325218210597 9.468396676435108e-09 3.2725679734401976e-20 8.793114270861883 12.437606395231953 0.00011117325218210595</stand>
+        <channel-parameters>0.2709673486131727 0.0007427444752980838 4.3733674852015764e-05 0.36449126871341075 0.36389145281857016 9.467667027619784 0.0002198180758134674</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G3" sigma-stand="12.294198770725975" sigma-channel="6.8748298789941" sigma-noise="0.15308884479350324" total="14.086661970588715">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 8.550644589371954 8.122092804500387e-05 1.927128923864156e-21 8.792193368236182 0.0010291911706402294 0.8550644589371952</stand>
+        <channel-parameters>0.24164899454121 6.331369390537485 0.3315635756721519 0.18812725174857517 0.20191239243754502 0.0007968824415002052 2.632975076279264</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D021" channel="G4" sigma-stand="15.232235232461646" sigma-channel="9.24892636174509" sigma-noise="0.14934059247053816" total="17.82094081788581">
+        <stand>1.5223999852402721e-07 2.689694885196436e-09 0.0005594929501158723 6.472987423563714e-09 3.0658794698545013e-20 8.795441673129003 12.436285443631022 5.5949295011587224e-05</stand>
+        <channel-parameters>0.27285575721868177 0.0005398326489614385 3.2646795671765344e-05 0.35582258960692464 0.36054214462070355 9.23101228175227 0.00043481864967995156</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G1" sigma-stand="12.294436108082078" sigma-channel="7.460093462104406" sigma-noise="0.15527535281058666" total="14.381594630437744">
+        <stand>9.847113879258238e-08 3.374455638881657e-05 8.549414526126244 8.120924433516957e-05 1.7509357211411606e-20 8.793733220205278 0.001277850943537867 0.8549414526126242</stand>
+        <channel-parameters>0.24098777558792142 6.476014863980271 0.3336876411790187 0.2015706338239926 0.18891864925338464 0.0009632870576229427 3.669942981928082</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G2" sigma-stand="15.231096764774438" sigma-channel="9.48499606399776" sigma-noise="0.15443319089880647" total="17.943670432841397">
+        <stand>7.764301113033635e-08 3.934365455247112e-09 0.0008748741121046232 9.468396676442457e-09 3.2725679734401976e-20 8.792608685742726 12.43689432230833 8.748741121046231e-05</stand>
+        <channel-parameters>0.2709673486131727 0.0007467975665744438 4.3733674852015764e-05 0.36449126871341075 0.36389145281857016 9.467124988490548 0.00021980543674787254</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G3" sigma-stand="12.29400331510301" sigma-channel="6.874438918793245" sigma-noise="0.15308884479350324" total="14.086300584411198">
+        <stand>1.3723328361921212e-07 3.3749411274594206e-05 8.550881422969825 8.122092804500387e-05 9.096257934039667e-21 8.79168741508774 0.0010288966979192377 0.8550881422969824</stand>
+        <channel-parameters>0.24164899454121 6.331007881695049 0.3315635756721519 0.18812725174857517 0.20191239243754502 0.0007966544370754167 2.6328235598175787</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D022" channel="G4" sigma-stand="15.231358592257983" sigma-channel="9.248395514749163" sigma-noise="0.14934059247053816" total="17.81991601483416">
+        <stand>1.5223999852402721e-07 2.6896948851976778e-09 0.0007964140618287774 6.472987423563714e-09 3.0658794698545013e-20 8.794936638293045 12.435568883398282 7.964140618287773e-05</stand>
+        <channel-parameters>0.27285575721868177 0.0005386808171013585 3.2646795671765344e-05 0.35582258960692464 0.36054214462070355 9.230480404582114 0.0004347936823646564</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G1" sigma-stand="20.491432628096533" sigma-channel="12.416484076579604" sigma-noise="0.15527535281058666" total="23.960216994237854">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 14.24934003105052 8.120924433516957e-05 1.8831787419120518e-22 14.656898661433644 0.0021304568203694718 1.424934003105052</stand>
+        <channel-parameters>0.2409877755879214 10.793860645916059 0.3336876411790187 0.2015706338239926 0.18891864925338467 0.0016060100689088107 6.116854017786978</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G2" sigma-stand="25.386325701142688" sigma-channel="15.789993026997466" sigma-noise="0.15443319089880647" total="29.896709885998785">
+        <stand>7.764301113033635e-08 3.9343654552473324e-09 0.0017739039407148102 9.468396676426151e-09 8.037886250554873e-21 14.655021923063423 20.72910663441205 0.00017739039407148102</stand>
+        <channel-parameters>0.2709673486131727 0.0012392584892555927 4.3733674852015764e-05 0.3644912687134108 0.3638914528185702 15.77926436632323 0.00036635924666724736</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G3" sigma-stand="20.490266150985324" sigma-channel="11.438936639756065" sigma-noise="0.15308884479350324" total="23.46750337340913">
+        <stand>1.3723328361921212e-07 3.374941127459419e-05 14.251153290941735 8.122092804500388e-05 2.8738274771903124e-22 14.653486962677489 0.001715220460160052 1.4251153290941736</stand>
+        <channel-parameters>0.24164899454120997 10.552161814615 0.33156357567215194 0.18812725174857517 0.20191239243754502 0.0013280614010254127 4.388241288311544</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D023" channel="G4" sigma-stand="25.386766506872988" sigma-channel="15.395598446944652" sigma-noise="0.14934059247053816" total="29.69064950159582">
+        <stand>1.5223999852402721e-07 2.6896948851963195e-09 0.0010114927546637103 6.472987423572748e-09 5.7413473218249085e-22 14.658901110269689 20.726903552640792 0.00010114927546637098</stand>
+        <channel-parameters>0.27285575721868177 0.0008993371376490377 3.2646795671765344e-05 0.3558225896069246 0.3605421446207035 15.384843177197064 0.0007246894270281541</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G1" sigma-stand="20.490903318635514" sigma-channel="12.416052092910864" sigma-noise="0.15527535281058666" total="23.959540455165968">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 14.249103203915881 8.120924433516957e-05 1.8211536884475128e-21 14.65639119061501 0.0021299278845147017 1.4249103203915878</stand>
+        <channel-parameters>0.2409877755879214 10.79348374145435 0.3336876411790187 0.2015706338239926 0.18891864925338467 0.001605611339255881 6.116642231856847</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G2" sigma-stand="25.385452380884285" sigma-channel="15.789451356492838" sigma-noise="0.15443319089880647" total="29.89568223559463">
+        <stand>7.764301113033635e-08 3.934365455246848e-09 0.001537107115827995 9.468396676423473e-09 5.7413473218249085e-22 14.654516337944264 20.728394561488425 0.0001537107115827995</stand>
+        <channel-parameters>0.2709673486131727 0.0012433115805319532 4.3733674852015764e-05 0.3644912687134108 0.3638914528185702 15.778722327193993 0.00036634660760165267</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G3" sigma-stand="20.4900706521052" sigma-channel="11.438545030737188" sigma-noise="0.15308884479350324" total="23.467141793215156">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 14.251390062961232 8.122092804500388e-05 7.718089279980079e-22 14.65298100952905 0.00171492598743906 1.425139006296123</stand>
+        <channel-parameters>0.24164899454120997 10.551800305772563 0.33156357567215194 0.18812725174857517 0.20191239243754502 0.001327833396600624 4.388089771849859</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D024" channel="G4" sigma-stand="25.38588986666654" sigma-channel="15.395066941285005" sigma-noise="0.14934059247053816" total="29.689624333455768">
+        <stand>1.5223999852402721e-07 2.6896948851961255e-09 0.00124835226524404 6.472987423574852e-09 4.0189431252774365e-21 14.658396075433728 20.72618699240805 0.000124835226524404</stand>
+        <channel-parameters>0.27285575721868177 0.0008981853057889578 3.2646795671765344e-05 0.3558225896069246 0.3605421446207035 15.384311300026907 0.000724664459712859</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G1" sigma-stand="2.0492151047110934" sigma-channel="1.3362081914839459" sigma-noise="0.15527535281058666" total="2.451294619493003">
+        <stand>9.847113879258241e-08 3.374455638881658e-05 1.4248037005442413 8.120924433516957e-05 1.047844945597368e-21 1.465918228011748 0.00021328370317133972 0.1424803700544241</stand>
+        <channel-parameters>0.2409877755879214 1.0795522901955903 0.33368764117901867 0.2015706338239926 0.18891864925338467 0.00016078043523450795 0.611780705447257</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G2" sigma-stand="2.5390255513946314" sigma-channel="1.6820570336520873" sigma-noise="0.15443319089880647" total="3.0495600052375518">
+        <stand>7.764301113033638e-08 3.9343654552539424e-09 4.710450972166002e-05 9.46839667642822e-09 2.3826591385573373e-20 1.4657297056099607 2.0732310962568357 4.710450972165999e-06</stand>
+        <channel-parameters>0.2709673486131727 0.00012562851052780628 4.373367485209421e-05 0.36449126871341075 0.3638914528185702 1.5781703542404792 3.664161224622645e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G3" sigma-stand="2.0492809526888927" sigma-channel="1.2453708023263155" sigma-noise="0.15308884479350324" total="2.4029017983972203">
+        <stand>1.3723328361921215e-07 3.3749411274594186e-05 1.4252456013305674 8.12209280450039e-05 7.636955604112029e-21 1.4655763751845472 0.0001716545587401976 0.14252456013305673</stand>
+        <channel-parameters>0.24164899454120997 1.0553827923611019 0.33156357567215194 0.18812725174857517 0.201912392437545 0.00013290874209349947 0.438892311238913</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D025" channel="G4" sigma-stand="2.539071152193268" sigma-channel="1.6427784820331472" sigma-noise="0.14934059247053816" total="3.027855027819303">
+        <stand>1.5223999852402724e-07 2.6896948851958766e-09 0.00023146964955693148 6.472987423576326e-09 2.1644879403279904e-20 1.4661173767031506 2.0730128073688108 2.314696495569314e-05</stand>
+        <channel-parameters>0.27285575721868177 8.814876166921127e-05 3.2646795671780035e-05 0.35582258960692453 0.36054214462070355 1.5387236624462768 7.248017799496711e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G1" sigma-stand="2.0490185272785473" sigma-channel="1.3358121893015273" sigma-noise="0.15527535281058666" total="2.4509144345341265">
+        <stand>9.847113879258241e-08 3.374455638881658e-05 1.4250406229523986 8.120924433516957e-05 1.047844945597368e-21 1.465410757193117 0.00021275476731657004 0.14250406229523985</stand>
+        <channel-parameters>0.2409877755879214 1.079182148541451 0.33368764117901867 0.2015706338239926 0.18891864925338467 0.00016038170558157854 0.6115689195171254</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G2" sigma-stand="2.538152262337058" sigma-channel="1.6815484820099533" sigma-noise="0.15443319089880647" total="3.0485524129671595">
+        <stand>7.764301113033638e-08 3.9343654552539424e-09 0.00028399659593321625 9.46839667642822e-09 3.117551595750926e-20 1.4652241204908074 2.072519023333212 2.8399659593321622e-05</stand>
+        <channel-parameters>0.2709673486131727 0.00012262849645139348 4.373367485209421e-05 0.36449126871341075 0.3638914528185702 1.5776283151112431 3.662897318063164e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G3" sigma-stand="2.0487527351276906" sigma-channel="1.2450043922217597" sigma-noise="0.15308884479350324" total="2.4022614139066705">
+        <stand>1.3723328361921215e-07 3.37494112745942e-05 1.425008734059729 8.122092804500388e-05 7.060893539759737e-21 1.465070422036107 0.0001713600860192059 0.14250087340597287</stand>
+        <channel-parameters>0.24164899454120997 1.0550134196776535 0.33156357567215194 0.18812725174857517 0.201912392437545 0.00013268073766871112 0.4387407947772277</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D026" channel="G4" sigma-stand="2.5381944906878386" sigma-channel="1.6422803051146178" sigma-noise="0.14934059247053816" total="3.026849597466797">
+        <stand>1.5223999852402724e-07 2.6896948851958766e-09 5.48514756605439e-06 6.472987423571426e-09 2.899380397521579e-20 1.465612341867191 2.0722962471360735 5.485147566054407e-07</stand>
+        <channel-parameters>0.27285575721868177 9.160348267466911e-05 3.2646795671780035e-05 0.35582258960692453 0.36054214462070355 1.5381917852761204 7.24552106796718e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G1" sigma-stand="6.147448689543926" sigma-channel="3.754989750580011" sigma-noise="0.15527535281058666" total="7.205219209207081">
+        <stand>9.84711387925824e-08 3.3744556388816585e-05 4.274648027890032 8.120924433516956e-05 1.4166921694695928e-20 4.3972472132166125 0.0006393221736592493 0.4274648027890032</stand>
+        <channel-parameters>0.24098777558792142 3.2382867289326307 0.3336876411790187 0.2015706338239926 0.18891864925338464 0.0004819425760505945 1.8351303304116389</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G2" sigma-stand="7.616203357680618" sigma-channel="4.769607640941902" sigma-noise="0.15443319089880647" total="8.987745003310234">
+        <stand>7.764301113033639e-08 3.9343654552532435e-09 0.0003782094640344215 9.468396676424773e-09 2.7386226725104817e-20 4.39668353171073 6.218981215846882 3.782094640344214e-05</stand>
+        <channel-parameters>0.2709673486131727 0.00037388551750700607 4.3733674852094206e-05 0.3644912687134108 0.36389145281857016 4.733969023592201 0.00010991219767308455</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G3" sigma-stand="6.147314627295918" sigma-channel="3.464085038812411" sigma-noise="0.15308884479350324" total="7.057818251945182">
+        <stand>1.3723328361921212e-07 3.3749411274594186e-05 4.275499932872609 8.12209280450039e-05 1.0159293761375385e-20 4.396223172405202 0.0005146692034996011 0.42754999328726084</stand>
+        <channel-parameters>0.24164899454120994 3.1657790043998575 0.3315635756721519 0.18812725174857517 0.20191239243754502 0.0003984982218557101 1.3165254172550536</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D027" channel="G4" sigma-stand="7.616336787630601" sigma-channel="4.651362717848889" sigma-noise="0.14934059247053816" total="8.925584788021975">
+        <stand>1.5223999852402724e-07 2.689694885194059e-09 0.0004574503018710932 6.472987423586392e-09 4.2887864494032064e-20 4.397847095273492 6.218321861873695 4.5745030187109306e-05</stand>
+        <channel-parameters>0.27285575721868177 0.0002679010060130917 3.2646795671780035e-05 0.3558225896069246 0.36054214462070355 4.615639110168674 0.000217415566669606</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G1" sigma-stand="6.147252106702982" sigma-channel="3.754567038854702" sigma-noise="0.15527535281058666" total="7.204831194955845">
+        <stand>9.84711387925824e-08 3.3744556388816585e-05 4.274884942599889 8.120924433516956e-05 3.1435348367921044e-21 4.396739742397982 0.0006387932378044796 0.42748849425998875</stand>
+        <channel-parameters>0.24098777558792142 3.2379165872784914 0.3336876411790187 0.2015706338239926 0.18891864925338464 0.000481543846397665 1.8349185444815075</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G2" sigma-stand="7.615330068621684" sigma-channel="4.7690696521654985" sigma-noise="0.15443319089880647" total="8.986719479972137">
+        <stand>7.764301113033639e-08 3.9343654552532435e-09 0.0006150938529302075 9.468396676424773e-09 1.6362839867200988e-20 4.396177946591575 6.218269142923259 6.150938529302075e-05</stand>
+        <channel-parameters>0.2709673486131727 0.0003708855034305932 4.3733674852094206e-05 0.3644912687134108 0.36389145281857016 4.733426984462966 0.00010989955860748969</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G3" sigma-stand="6.146786415140402" sigma-channel="3.463689890884825" sigma-noise="0.15308884479350324" total="7.057164238415635">
+        <stand>1.3723328361921212e-07 3.3749411274594186e-05 4.275263073298281 8.122092804500388e-05 1.0159293761375385e-20 4.395717219256762 0.0005143747307786095 0.4275263073298279</stand>
+        <channel-parameters>0.24164899454120994 3.165409631716409 0.3315635756721519 0.18812725174857517 0.20191239243754502 0.00039827021743092173 1.316373900793368</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D028" channel="G4" sigma-stand="7.615460126124661" sigma-channel="4.650834926290472" sigma-noise="0.14934059247053816" total="8.924561673088341">
+        <stand>1.5223999852402724e-07 2.689694885195301e-09 0.00022050320410153817 6.472987423571694e-09 3.186447763612825e-20 4.3973420604375315 6.2176053016409565 2.205032041015381e-05</stand>
+        <channel-parameters>0.27285575721868177 0.0002713557270185495 3.2646795671780035e-05 0.3558225896069246 0.36054214462070355 4.6151072329985166 0.00021739059935431065</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G1" sigma-stand="12.294799087442758" sigma-channel="7.4605218996260705" sigma-noise="0.15527535281058666" total="14.382127174050922">
+        <stand>9.847113879258238e-08 3.374455638881658e-05 8.549414526126244 8.120924433516957e-05 6.287069673584209e-21 8.79424069102391 0.0012783798793911138 0.8549414526126242</stand>
+        <channel-parameters>0.24098777558792142 6.476388387038193 0.3336876411790187 0.2015706338239926 0.18891864925338464 0.0009636857872747241 3.6701547678582127</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G2" sigma-stand="15.231970069436471" sigma-channel="9.48553708186569" sigma-noise="0.15443319089880647" total="17.944697699825113">
+        <stand>7.764301113033639e-08 3.9343654552528175e-09 0.000874874112106411 9.468396676426955e-09 3.2725679734401976e-20 8.793114270861885 12.437606395231953 8.748741121064107e-05</stand>
+        <channel-parameters>0.2709673486131727 0.0007462710279758059 4.373367485209419e-05 0.36449126871341075 0.36389145281857016 9.467667027619784 0.00021981807581337165</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G3" sigma-stand="12.294365137420233" sigma-channel="6.874833500093494" sigma-noise="0.15308884479350324" total="14.086808935334574">
+        <stand>1.3723328361921212e-07 3.374941127459419e-05 8.550881422969825 8.12209280450039e-05 1.728186193056879e-21 8.792193368236184 0.0010291911706387063 0.8550881422969824</stand>
+        <channel-parameters>0.24164899454121 6.331373322457991 0.3315635756721519 0.18812725174857517 0.20191239243754502 0.0007968824414990259 2.632975076279264</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D029" channel="G4" sigma-stand="15.232235243111935" sigma-channel="9.248926361610941" sigma-noise="0.14934059247053816" total="17.820940826919397">
+        <stand>1.5223999852402721e-07 2.689694885193817e-09 0.0007964140618290841 6.4729874235794455e-09 3.0658794698545013e-20 8.795441673129003 12.436285443631022 7.96414061829084e-05</stand>
+        <channel-parameters>0.27285575721868177 0.0005375293725289124 3.264679567178003e-05 0.35582258960692464 0.36054214462070355 9.23101228175227 0.0004348186496815643</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G1" sigma-stand="12.294602486353178" sigma-channel="7.460096397459395" sigma-noise="0.15527535281058666" total="14.381738385606202">
+        <stand>9.847113879258238e-08 3.3744556388816585e-05 8.549651414853596 8.120924433516957e-05 6.287069673584209e-21 8.793733220205278 0.0012778509435363442 0.8549651414853595</stand>
+        <channel-parameters>0.24098777558792142 6.476018245384053 0.3336876411790187 0.2015706338239926 0.18891864925338464 0.0009632870576217948 3.6699429819280818</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G2" sigma-stand="15.231096780375742" sigma-channel="9.484996063720754" sigma-noise="0.15443319089880647" total="17.943670445937798">
+        <stand>7.764301113033639e-08 3.934365455254058e-09 0.0011117325218228476 9.468396676426955e-09 3.2725679734401976e-20 8.792608685742726 12.43689432230833 0.0001111732521822847</stand>
+        <channel-parameters>0.2709673486131727 0.0007432710138993929 4.373367485209419e-05 0.36449126871341075 0.36389145281857016 9.467124988490548 0.00021980543674777683</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G3" sigma-stand="12.293836943512384" sigma-channel="6.874435297695022" sigma-noise="0.15308884479350324" total="14.08615361446358">
+        <stand>1.3723328361921212e-07 3.37494112745942e-05 8.550644589371954 8.122092804500388e-05 1.728186193056879e-21 8.791687415087743 0.0010288966979177146 0.8550644589371952</stand>
+        <channel-parameters>0.24164899454121 6.331003949774541 0.3315635756721519 0.18812725174857517 0.20191239243754502 0.0007966544370742374 2.6328235598175787</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D030" channel="G4" sigma-stand="15.231358581607083" sigma-channel="9.248395514883606" sigma-noise="0.14934059247053816" total="17.819916005800206">
+        <stand>1.5223999852402721e-07 2.689694885193817e-09 0.000559492950116179 6.4729874235794455e-09 3.0658794698545013e-20 8.794936638293047 12.435568883398282 5.5949295011617886e-05</stand>
+        <channel-parameters>0.27285575721868177 0.0005409840935343699 3.264679567178003e-05 0.35582258960692464 0.36054214462070355 9.230480404582114 0.00043479368236626906</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G1" sigma-stand="20.491266297013457" sigma-channel="12.416481137067931" sigma-noise="0.15527535281058666" total="23.960073220202684">
+        <stand>9.84711387925824e-08 3.374455638881658e-05 14.249103203915881 8.12092443351696e-05 1.6860301821428446e-21 14.656898661433644 0.002130456820366934 1.4249103203915878</stand>
+        <channel-parameters>0.2409877755879214 10.793857264512273 0.3336876411790187 0.2015706338239926 0.18891864925338467 0.0016060100689068975 6.116854017786978</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G2" sigma-stand="25.386325685546154" sigma-channel="15.789993027274637" sigma-noise="0.15443319089880647" total="29.89670987290162">
+        <stand>7.764301113033638e-08 3.934365455252798e-09 0.0015371071158309746 9.468396676429596e-09 5.7413473218249085e-22 14.655021923063419 20.72910663441205 0.00015371071158309745</stand>
+        <channel-parameters>0.2709673486131727 0.0012427850419342054 4.3733674852094206e-05 0.3644912687134108 0.3638914528185702 15.77926436632323 0.00036635924666708787</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G3" sigma-stand="20.490432475402105" sigma-channel="11.43894026686441" sigma-noise="0.15308884479350324" total="23.467650364966357">
+        <stand>1.3723328361921212e-07 3.374941127459419e-05 14.251390062961232 8.122092804500388e-05 1.407758459226514e-21 14.653486962677494 0.0017152204601575136 1.425139006296123</stand>
+        <channel-parameters>0.24164899454120997 10.552165746535502 0.33156357567215194 0.18812725174857517 0.20191239243754502 0.0013280614010234473 4.388241288311546</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D031" channel="G4" sigma-stand="25.386766517520634" sigma-channel="15.395598446810277" sigma-noise="0.14934059247053816" total="29.690649510630333">
+        <stand>1.5223999852402721e-07 2.6896948851966752e-09 0.0012483522652445508 6.472987423574087e-09 4.0189431252774365e-21 14.658901110269689 20.726903552640792 0.0001248352265244551</stand>
+        <channel-parameters>0.27285575721868177 0.000897033861216673 3.2646795671780035e-05 0.3558225896069246 0.3605421446207035 15.384843177197064 0.0007246894270308422</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G1" sigma-stand="20.491069652664972" sigma-channel="12.416055032422385" sigma-noise="0.15527535281058666" total="23.959684232345364">
+        <stand>9.84711387925824e-08 3.3744556388816585e-05 14.24934003105052 8.12092443351696e-05 1.920253604378426e-21 14.656391190615006 0.002129927884512164 1.424934003105052</stand>
+        <channel-parameters>0.2409877755879214 10.793487122858135 0.3336876411790187 0.2015706338239926 0.18891864925338467 0.0016056113392539679 6.116642231856845</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G2" sigma-stand="25.38545239648135" sigma-channel="15.78945135621554" sigma-noise="0.15443319089880647" total="29.895682248692182">
+        <stand>7.764301113033638e-08 3.934365455252668e-09 0.00177390394071779 9.468396676430746e-09 8.037886250554873e-21 14.654516337944264 20.728394561488425 0.000177390394071779</stand>
+        <channel-parameters>0.2709673486131727 0.0012397850278577924 4.3733674852094206e-05 0.3644912687134108 0.3638914528185702 15.778722327193993 0.000366346607601493</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G3" sigma-stand="20.489904324751368" sigma-channel="11.438541403629129" sigma-noise="0.15308884479350324" total="23.466994798533594">
+        <stand>1.3723328361921212e-07 3.374941127459419e-05 14.251153290941735 8.12209280450039e-05 3.491975467650465e-22 14.652981009529055 0.001714925987436522 1.4251153290941736</stand>
+        <channel-parameters>0.24164899454120997 10.551796373852053 0.33156357567215194 0.18812725174857517 0.20191239243754502 0.0013278333965986585 4.38808977184986</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D032" channel="G4" sigma-stand="25.385889856018526" sigma-channel="15.395066941419557" sigma-noise="0.14934059247053816" total="29.689624324421032">
+        <stand>1.5223999852402721e-07 2.6896948851962227e-09 0.001011492754664221 6.472987423574661e-09 5.7413473218249085e-22 14.658396075433727 20.72618699240805 0.0001011492754664221</stand>
+        <channel-parameters>0.27285575721868177 0.0009004885822221308 3.2646795671780035e-05 0.3558225896069246 0.3605421446207035 15.384311300026907 0.0007246644597155471</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G1" sigma-stand="2.538801893634523" sigma-channel="1.6518501374599845" sigma-noise="0.15527535281058666" total="3.0328591076638003">
+        <stand>3.189691947232849e-08 3.468448750356992e-09 2.8584740095719402e-05 8.347127127290283e-09 3.1003275537854506e-21 1.4659182280117482 2.0728238716977083 2.85847400957194e-06</stand>
+        <channel-parameters>0.2409877755879214 0.00010939026063725288 3.429822780069063e-05 0.3491800707073266 0.3271077617731825 1.562564412098125 6.288214308846284e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G2" sigma-stand="2.0492781405549536" sigma-channel="1.2392227901280302" sigma-noise="0.15443319089880647" total="2.3998049152754595">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 1.4250854626352627 8.122530166481143e-05 1.4175268795111327e-20 1.4657297056099605 0.00024112161632904307 0.14250854626352624</stand>
+        <channel-parameters>0.2709673486131727 1.0650296905790912 0.37517238178387885 0.21047021549827283 0.21001075091706314 0.00018354489634275772 0.3143326277822538</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G3" sigma-stand="2.538848267368309" sigma-channel="1.6921986688875361" sigma-noise="0.15308884479350324" total="3.054950581286713">
+        <stand>1.6477732133963238e-08 2.7925382292496605e-09 0.00023693817483667187 6.720488980845542e-09 1.940575394776819e-20 1.4655763751845472 2.0731223689205835 2.3693817483667177e-05</stand>
+        <channel-parameters>0.24164899454120997 8.935150621728663e-05 2.7434669984553688e-05 0.3259589041279125 0.3497100579833892 1.6051777959253595 3.631540555444618e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D033" channel="G4" sigma-stand="2.0496153313038765" sigma-channel="1.5578548209994507" sigma-noise="0.14934059247053816" total="2.5787860055046408">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 1.4251707590481408 8.121666012985088e-05 1.673414917031413e-22 1.4661173767031508 0.00016413289672270216 0.14251707590481402</stand>
+        <channel-parameters>0.27285575721868177 1.1278706910107967 0.40961978370995716 0.20549794659941287 0.2081469952980699 0.00012183001044437859 0.9094097666428181</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G1" sigma-stand="2.537923334228144" sigma-channel="1.651338726318185" sigma-noise="0.15527535281058666" total="3.031845127088176">
+        <stand>3.189691947232849e-08 3.468448750356992e-09 0.00026550714825299837 8.347127127295181e-09 1.7798176697657218e-20 1.465410757193117 2.0721066796676775 2.6550714825299835e-05</stand>
+        <channel-parameters>0.2409877755879214 0.00011249618765729814 3.429822780069063e-05 0.3491800707073266 0.3271077617731825 1.5620237686030032 6.286037458049252e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G2" sigma-stand="2.049082976030317" sigma-channel="1.238877892327768" sigma-noise="0.15443319089880647" total="2.3994601653719823">
+        <stand>2.700215920035047e-07 3.3751228627549864e-05 1.4253223547214746 8.122530166481143e-05 5.225803487604401e-22 1.4652241204908074 0.0002421465999664296 0.1425322354721474</stand>
+        <channel-parameters>0.2709673486131727 1.0646603690355405 0.37517238178387885 0.21047021549827283 0.21001075091706314 0.00018432512715881364 0.3142242026759992</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G3" sigma-stand="2.537970023122368" sigma-channel="1.6916714446540844" sigma-noise="0.15308884479350324" total="3.0539286680153483">
+        <stand>1.6477732133963238e-08 2.792538229250488e-09 7.090399794402121e-08 6.720488980850442e-09 1.940575394776819e-20 1.465070422036107 2.07240452053712 7.0903997943948e-09</stand>
+        <channel-parameters>0.24164899454120997 8.52696761504191e-05 2.7434669984553688e-05 0.3259589041279125 0.3497100579833892 1.6046219800684418 3.630286857985497e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D034" channel="G4" sigma-stand="2.049087670640166" sigma-channel="1.5573913726884836" sigma-noise="0.14934059247053816" total="2.578086651424562">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 1.4249338042510178 8.121666012985088e-05 1.673414917031413e-22 1.465612341867191 0.00016624923588101775 0.14249338042510176</stand>
+        <channel-parameters>0.27285575721868177 1.1274831326775014 0.40961978370995716 0.20549794659941287 0.2081469952980699 0.00012340089371585972 0.9090965014025212</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G1" sigma-stand="7.615527114049681" sigma-channel="4.717669010460452" sigma-noise="0.15527535281058666" total="8.959730160684261">
+        <stand>3.189691947232849e-08 3.468448750354825e-09 0.00032268047759494644 8.347127127287794e-09 2.0324369519260175e-20 4.397247213216613 6.217754423063094 3.226804775949464e-05</stand>
+        <channel-parameters>0.24098777558792142 0.0003312767089318039 3.429822780069063e-05 0.34918007070732665 0.32710776177318246 4.6871525927992534 0.0001886246607574182</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G2" sigma-stand="6.147639210205976" sigma-channel="3.376070935862843" sigma-noise="0.15443319089880647" total="7.015352623588565">
+        <stand>2.7002159200350464e-07 3.375122862754986e-05 4.275493283840658 8.122530166481143e-05 1.56774104628132e-21 4.396683531710729 0.0007243898326245156 0.42754932838406573</stand>
+        <channel-parameters>0.2709673486131727 3.194719750193723 0.37517238178387885 0.21047021549827283 0.21001075091706306 0.000551414919844329 0.942889458240507</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G3" sigma-stand="7.615666550420251" sigma-channel="4.844682617961999" sigma-noise="0.15308884479350324" total="9.027334206196933">
+        <stand>1.6477732133963238e-08 2.7925382292489036e-09 0.0004739434054165646 6.720488980855763e-09 2.5147101269593102e-20 4.396223172405202 6.2186492583782895 4.7394340541656445e-05</stand>
+        <channel-parameters>0.24164899454120994 0.00026397268858499226 2.743466998455368e-05 0.32595890412791256 0.3497100579833892 4.814977571919162 0.00010893367968874731</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D035" channel="G4" sigma-stand="6.148318320088035" sigma-channel="4.383551910616044" sigma-noise="0.14934059247053816" total="7.552459740425975">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 4.275275318497622 8.12166601298509e-05 5.020244751094239e-22 4.397847095273493 0.000494515029326422 0.4275275318497621</stand>
+        <channel-parameters>0.27285575721868177 3.3832245146990947 0.4096197837099571 0.20549794659941287 0.20814699529806993 0.0003670609146046168 2.727916034688158</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G1" sigma-stand="7.614648554641992" sigma-channel="4.717131864755711" sigma-noise="0.15527535281058666" total="8.958700579626239">
+        <stand>3.189691947232849e-08 3.468448750357309e-09 0.0005595951874512065 8.347127127280446e-09 9.300982661356351e-21 4.396739742397982 6.217037231033063 5.595951874512066e-05</stand>
+        <channel-parameters>0.24098777558792142 0.0003343826359518491 3.429822780069063e-05 0.34918007070732665 0.32710776177318246 4.686611949304131 0.00018860289224944786</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G2" sigma-stand="6.147444040272749" sigma-channel="3.375691172123894" sigma-noise="0.15443319089880647" total="7.01499884022024">
+        <stand>2.7002159200350464e-07 3.375122862754986e-05 4.275730168229553 8.122530166481143e-05 1.56774104628132e-21 4.396177946591575 0.0007254148162619023 0.42757301682295534</stand>
+        <channel-parameters>0.2709673486131727 3.194350428650172 0.37517238178387885 0.21047021549827283 0.21001075091706306 0.000552195150660385 0.942781033134252</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G3" sigma-stand="7.614788306173813" sigma-channel="4.844130210244454" sigma-noise="0.15308884479350324" total="9.026296839570733">
+        <stand>1.6477732133963238e-08 2.7925382292489036e-09 0.0002370838310872828 6.720488980855763e-09 2.5147101269593102e-20 4.395717219256761 6.217931409994825 2.3708383108728285e-05</stand>
+        <channel-parameters>0.24164899454120994 0.0002598908585181248 2.743466998455368e-05 0.32595890412791256 0.3497100579833892 4.814421756062242 0.00010892114271415605</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D036" channel="G4" sigma-stand="6.147790664830844" sigma-channel="4.383057846561625" sigma-noise="0.14934059247053816" total="7.551743425027505">
+        <stand>4.9636998358791195e-08 3.374763784467593e-05 4.2750383713998525 8.12166601298509e-05 1.05213623827944e-20 4.3973420604375315 0.0004966313684847377 0.4275038371399852</stand>
+        <channel-parameters>0.27285575721868177 3.3828369563657996 0.4096197837099571 0.20549794659941287 0.20814699529806993 0.00036863179787609805 2.72760276944786</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G1" sigma-stand="15.230614946999788" sigma-channel="9.389330728587089" sigma-noise="0.15527535281058666" total="17.89288332353826">
+        <stand>3.189691947232849e-08 3.468448750357784e-09 0.0007638313013703519 8.34712712729876e-09 2.962535218061653e-20 8.794240691023912 12.435150250111175 7.638313013703518e-05</stand>
+        <channel-parameters>0.24098777558792142 0.0006641063813736304 3.429822780069063e-05 0.34918007070732665 0.3271077617731825 9.374034863850946 0.0003772384372608513</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G2" sigma-stand="12.29518083526278" sigma-channel="6.684393475015586" sigma-noise="0.15443319089880647" total="13.995586358245061">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 8.551105022865352 8.122530166481143e-05 1.4158868950466463e-20 8.793114270861881 0.0014492921570677247 0.8551105022865353</stand>
+        <channel-parameters>0.2709673486131727 6.3892548396156705 0.37517238178387885 0.21047021549827286 0.21001075091706303 0.0011032199550966863 1.885724703927886</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G3" sigma-stand="15.2308939773219" sigma-channel="9.644564508622981" sigma-noise="0.15308884479350324" total="18.028344130945882">
+        <stand>1.6477732133963235e-08 2.7925382292483895e-09 0.0008294440354395237 6.720488980852719e-09 2.824742882337855e-20 8.792193368236182 12.436939592564846 8.294440354395233e-05</stand>
+        <channel-parameters>0.24164899454121 0.0005259044621365508 2.743466998455368e-05 0.3259589041279127 0.3497100579833893 9.629677235909863 0.000217861090890199</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D037" channel="G4" sigma-stand="12.296372801461622" sigma-channel="8.710591158570198" sigma-noise="0.14934059247053816" total="15.069753979970805">
+        <stand>4.9636998358791195e-08 3.374763784467593e-05 8.550432150453332 8.121666012985088e-05 1.2027435808122673e-20 8.795441673129003 0.0009900882282320017 0.8550432150453329</stand>
+        <channel-parameters>0.27285575721868177 6.76625525023154 0.40961978370995716 0.20549794659941287 0.20814699529806996 0.0007349072708449742 5.455675436756166</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G1" sigma-stand="15.229736387590496" sigma-channel="9.388790966107367" sigma-noise="0.15527535281058666" total="17.89185224273741">
+        <stand>3.189691947232849e-08 3.4684487503590257e-09 0.0010007200287219542 8.347127127291413e-09 4.064873903852035e-20 8.793733220205278 12.43443305808114 0.00010007200287219539</stand>
+        <channel-parameters>0.24098777558792142 0.0006672123083936755 3.429822780069063e-05 0.34918007070732665 0.3271077617731825 9.373494220355822 0.0003772166687528809</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G2" sigma-stand="12.294985647080214" sigma-channel="6.684009872822277" sigma-noise="0.15443319089880647" total="13.995231675550974">
+        <stand>2.7002159200350464e-07 3.3751228627549864e-05 8.551341881275068 8.122530166481143e-05 1.891129162324501e-20 8.792608685742726 0.0014503171407051114 0.855134188127507</stand>
+        <channel-parameters>0.2709673486131727 6.38888551807212 0.37517238178387885 0.21047021549827286 0.21001075091706303 0.001104000185912742 1.8856162788216313</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G3" sigma-stand="15.230015733076607" sigma-channel="9.644009550546377" sigma-noise="0.15308884479350324" total="18.027305279358615">
+        <stand>1.6477732133963235e-08 2.7925382292483895e-09 0.000592610437568171 6.720488980860068e-09 1.7224041965474725e-20 8.791687415087742 12.436221744181381 5.9261043756817086e-05</stand>
+        <channel-parameters>0.24164899454121 0.0005218226320696832 2.743466998455368e-05 0.3259589041279127 0.3497100579833893 9.629121420052945 0.00021784855391560778</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D038" channel="G4" sigma-stand="12.295845164454906" sigma-channel="8.71009390295197" sigma-noise="0.14934059247053816" total="15.069036024877294">
+        <stand>4.9636998358791195e-08 3.374763784467593e-05 8.55019522934162 8.121666012985088e-05 1.0040489502188477e-21 8.794936638293047 0.0009922045673903172 0.8550195229341615</stand>
+        <channel-parameters>0.27285575721868177 6.765867691898248 0.40961978370995716 0.20549794659941287 0.20814699529806996 0.0007364781541164553 5.455362171515867</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G1" sigma-stand="25.38406539136848" sigma-channel="15.632393672445623" sigma-noise="0.15527535281058666" total="29.8118536518409">
+        <stand>3.189691947232848e-08 3.4684487503551326e-09 0.0013520458744239955 8.347127127294741e-09 3.4448083930949455e-21 14.656898661433644 20.725011352841943 0.00013520458744239954</stand>
+        <channel-parameters>0.2409877755879214 0.0011078792779627327 3.429822780069063e-05 0.34918007070732665 0.3271077617731825 15.6232112252532 0.0006287234725987621</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G2" sigma-stand="20.49190301436483" sigma-channel="11.116359237773247" sigma-noise="0.15443319089880647" total="23.313416340463966">
+        <stand>2.700215920035047e-07 3.375122862754986e-05 14.251920688371241 8.122530166481144e-05 6.1312991833804975e-21 14.65502192306342 0.0024158285896586705 1.4251920688371242</stand>
+        <channel-parameters>0.2709673486131727 10.648634958844935 0.3751723817838788 0.21047021549827286 0.21001075091706306 0.0018389600020998292 3.1428383648443923</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G3" sigma-stand="25.384530546957365" sigma-channel="16.0582136889947" sigma-noise="0.15308884479350324" total="30.03771053468005">
+        <stand>1.6477732133963235e-08 2.79253822925119e-09 0.0013034314039195704 6.720488980845868e-09 2.2965389287299634e-21 14.65348696267749 20.72799337148026 0.00013034314039195703</stand>
+        <channel-parameters>0.24164899454120997 0.0008751468268719624 2.743466998455368e-05 0.32595890412791256 0.34971005798338933 16.04927678789747 0.0003630976391588013</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D039" channel="G4" sigma-stand="20.49377876777148" sigma-channel="14.497401887106385" sigma-noise="0.14934059247053816" total="25.10362388722386">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 14.250641246251085 8.121666012985086e-05 1.4581143924629788e-21 14.658901110269689 0.0016508524934394418 1.4250641246251081</stand>
+        <channel-parameters>0.27285575721868177 11.276962897608142 0.4096197837099572 0.20549794659941287 0.20814699529806993 0.001225369079165451 9.092687972846843</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G1" sigma-stand="25.38318683195557" sigma-channel="15.631853346754308" sigma-noise="0.15527535281058666" total="29.810822250243064">
+        <stand>3.189691947232848e-08 3.468448750356523e-09 0.001588873009063181 8.347127127297039e-09 1.1482694643649817e-21 14.65639119061501 20.724294160811912 0.0001588873009063181</stand>
+        <channel-parameters>0.2409877755879214 0.0011109852049827778 3.429822780069063e-05 0.34918007070732665 0.3271077617731825 15.622670581758078 0.0006287017040907918</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G2" sigma-stand="20.491707782921697" sigma-channel="11.115974801540553" sigma-noise="0.15443319089880647" total="23.31306143044258">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 14.25215748519613 8.122530166481144e-05 5.441104012172835e-21 14.654516337944264 0.0024168535732960565 1.425215748519613</stand>
+        <channel-parameters>0.2709673486131727 10.648265637301384 0.3751723817838788 0.21047021549827286 0.21001075091706306 0.0018397402329158848 3.142729939738137</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G3" sigma-stand="25.383652302714953" sigma-channel="16.05765818225527" sigma-noise="0.15308884479350324" total="30.03667136547717">
+        <stand>1.6477732133963235e-08 2.792538229250511e-09 0.001066659384426587 6.72048898084625e-09 1.1482694643649817e-21 14.65298100952905 20.72727552309679 0.00010666593844265867</stand>
+        <channel-parameters>0.24164899454120997 0.0008710649968050947 2.743466998455368e-05 0.32595890412791256 0.34971005798338933 16.04872097204055 0.00036308510218421</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D040" channel="G4" sigma-stand="20.49325117402852" sigma-channel="14.496903942580591" sigma-noise="0.14934059247053816" total="25.102905612992082">
+        <stand>4.9636998358791195e-08 3.3747637844675936e-05 14.250404386740504 8.121666012985086e-05 4.526146867563165e-21 14.658396075433728 0.0016529688325977576 1.42504043867405</stand>
+        <channel-parameters>0.27285575721868177 11.276575339274844 0.4096197837099572 0.20549794659941287 0.20814699529806993 0.0012269399624369323 9.092374707606547</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G1" sigma-stand="2.5388019074941566" sigma-channel="1.6518501376873718" sigma-noise="0.15527535281058666" total="3.032859119389526">
+        <stand>3.189691947232849e-08 3.4684487503567944e-09 0.00026550714825304944 8.347127127317995e-09 1.7798176697657218e-20 1.4659182280117482 2.0728238716977083 2.6550714825304937e-05</stand>
+        <channel-parameters>0.2409877755879214 0.00011277166441899168 3.4298227800702586e-05 0.34918007070732676 0.3271077617731825 1.562564412098125 6.288214308864374e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G2" sigma-stand="2.0494445317698458" sigma-channel="1.2392197592915166" sigma-noise="0.15443319089880647" total="2.399945439186282">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 1.4253223547214746 8.122530166481144e-05 4.894197227189184e-22 1.4657297056099612 0.00024112161632878915 0.1425322354721474</stand>
+        <channel-parameters>0.2709673486131727 1.0650261640264145 0.37517238178387885 0.21047021549827283 0.21001075091706314 0.00018354489634256444 0.3143326277822538</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G3" sigma-stand="2.5388482562016135" sigma-channel="1.6921986686844908" sigma-noise="0.15308884479350324" total="3.054950571894044">
+        <stand>1.6477732133963268e-08 2.792538229258838e-09 7.090399824195896e-08 6.7204889808526816e-09 1.940575394776819e-20 1.465576375184547 2.0731223689205835 7.090399824194655e-09</stand>
+        <channel-parameters>0.24164899454120997 8.541958571135443e-05 2.7434669984622986e-05 0.3259589041279125 0.3497100579833891 1.6051777959253595 3.631540555442388e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D041" channel="G4" sigma-stand="2.0494489276163574" sigma-channel="1.5578564885484474" sigma-noise="0.14934059247053816" total="2.578654757500466">
+        <stand>4.9636998358791175e-08 3.3747637844675936e-05 1.4249338042510178 8.121666012985088e-05 7.214736697793646e-21 1.4661173767031503 0.0001641328967224483 0.14249338042510176</stand>
+        <channel-parameters>0.27285575721868177 1.1278729942872294 0.40961978370995716 0.2054979465994128 0.2081469952980699 0.00012183001044419013 0.909409766642818</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G1" sigma-stand="2.5379233203637126" sigma-channel="1.6513387260912913" sigma-noise="0.15527535281058666" total="3.031845115358836">
+        <stand>3.189691947232849e-08 3.4684487503576224e-09 2.858474009577051e-05 8.347127127308196e-09 3.1003275537854506e-21 1.4654107571931172 2.0721066796676775 2.8584740095770487e-06</stand>
+        <channel-parameters>0.2409877755879214 0.00010911478387563676 3.4298227800702586e-05 0.34918007070732676 0.3271077617731825 1.5620237686030032 6.28603745806733e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G2" sigma-stand="2.0489165554537134" sigma-channel="1.2388809229593767" sigma-noise="0.15443319089880647" total="2.3993196125018805">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 1.4250854626352627 8.122530166481144e-05 4.894197227189184e-22 1.4652241204908079 0.00024214659996617578 0.14250854626352624</stand>
+        <channel-parameters>0.2709673486131727 1.0646638955882168 0.37517238178387885 0.21047021549827283 0.21001075091706314 0.00018432512715862043 0.3142242026759993</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G3" sigma-stand="2.5379700342929277" sigma-channel="1.6916714448568444" sigma-noise="0.15308884479350324" total="3.053928677410967">
+        <stand>1.6477732133963268e-08 2.79253822925801e-09 0.00023693817483696984 6.7204889808526816e-09 1.940575394776819e-20 1.465070422036107 2.07240452053712 2.3693817483696982e-05</stand>
+        <channel-parameters>0.24164899454120997 8.920159665679243e-05 2.7434669984622986e-05 0.3259589041279125 0.3497100579833891 1.6046219800684418 3.6302868579832684e-05</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D042" channel="G4" sigma-stand="2.0492541036625016" sigma-channel="1.5573897052180512" sigma-noise="0.14934059247053816" total="2.5782179286973053">
+        <stand>4.9636998358791175e-08 3.3747637844675936e-05 1.4251707590481408 8.121666012985086e-05 7.483112446078121e-21 1.465612341867191 0.00016624923588076394 0.14251707590481402</stand>
+        <channel-parameters>0.27285575721868177 1.1274808294010688 0.40961978370995716 0.2054979465994128 0.2081469952980699 0.00012340089371567136 0.909096501402521</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G1" sigma-stand="7.615527127910464" sigma-channel="4.717669010699108" sigma-noise="0.15527535281058666" total="8.959730172591211">
+        <stand>3.189691947232849e-08 3.468448750356717e-09 0.0005595951874513599 8.347127127319485e-09 9.300982661356351e-21 4.397247213216613 6.217754423063094 5.5959518745135996e-05</stand>
+        <channel-parameters>0.24098777558792142 0.0003346581127136201 3.429822780070258e-05 0.3491800707073268 0.32710776177318246 4.6871525927992534 0.0001886246607579608</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G2" sigma-stand="6.147805605800913" sigma-channel="3.376067598744918" sigma-noise="0.15443319089880647" total="7.015496832617316">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 4.275730168229553 8.122530166481144e-05 1.4682591681567552e-21 4.39668353171073 0.0007243898326237542 0.42757301682295534</stand>
+        <channel-parameters>0.2709673486131727 3.194716223641046 0.37517238178387885 0.21047021549827283 0.21001075091706306 0.0005514149198437494 0.942889458240507</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G3" sigma-stand="7.61566653925263" sigma-channel="4.844682617749355" sigma-noise="0.15308884479350324" total="9.027334196661553">
+        <stand>1.6477732133963264e-08 2.792538229256568e-09 0.00023708383108817662 6.720488980855131e-09 2.5147101269593102e-20 4.396223172405201 6.2186492583782895 2.3708383108817657e-05</stand>
+        <channel-parameters>0.24164899454120994 0.0002600407680795013 2.7434669984622986e-05 0.3259589041279126 0.3497100579833892 4.814977571919162 0.00010893367968868044</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D043" channel="G4" sigma-stand="6.148151912029839" sigma-channel="4.383553688284593" sigma-noise="0.14934059247053816" total="7.552325303112219">
+        <stand>4.963699835879118e-08 3.3747637844675936e-05 4.2750383713998525 8.121666012985088e-05 1.1425950480330535e-20 4.397847095273491 0.0004945150293256607 0.4275038371399852</stand>
+        <channel-parameters>0.27285575721868177 3.3832268179755283 0.4096197837099571 0.20549794659941278 0.20814699529806993 0.00036706091460405167 2.727916034688157</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G1" sigma-stand="7.614648540779611" sigma-channel="4.717131864517225" sigma-noise="0.15527535281058666" total="8.958700567718026">
+        <stand>3.189691947232849e-08 3.468448750356717e-09 0.0003226804775950997 8.347127127304788e-09 2.0324369519260175e-20 4.396739742397982 6.217037231033063 3.226804775950997e-05</stand>
+        <channel-parameters>0.24098777558792142 0.0003310012321702651 3.429822780070258e-05 0.3491800707073268 0.32710776177318246 4.686611949304131 0.00018860289224999032</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G2" sigma-stand="6.1472776348908935" sigma-channel="3.375694509231801" sigma-noise="0.15443319089880647" total="7.014854620770033">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 4.275493283840658 8.122530166481144e-05 1.4682591681567552e-21 4.396177946591575 0.0007254148162611408 0.42754932838406573</stand>
+        <channel-parameters>0.2709673486131727 3.194353955202848 0.37517238178387885 0.21047021549827283 0.21001075091706306 0.0005521951506598054 0.9427810331342523</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G3" sigma-stand="7.614788317342723" sigma-channel="4.844130210456999" sigma-noise="0.15308884479350324" total="9.026296849107146">
+        <stand>1.6477732133963264e-08 2.7925382292590514e-09 0.00047394340541745823 6.720488980847781e-09 2.5147101269593102e-20 4.395717219256762 6.217931409994825 4.739434054174582e-05</stand>
+        <channel-parameters>0.24164899454120994 0.00026382277902493927 2.7434669984622986e-05 0.3259589041279126 0.3497100579833892 4.814421756062242 0.00010892114271408927</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D044" channel="G4" sigma-stand="6.147957082666993" sigma-channel="4.3830560688968445" sigma-noise="0.14934059247053816" total="7.551877872818664">
+        <stand>4.963699835879118e-08 3.374763784467594e-05 4.275275318497622 8.121666012985088e-05 4.0256362242671125e-22 4.3973420604375315 0.0004966313684839762 0.4275275318497621</stand>
+        <channel-parameters>0.27285575721868177 3.3828346530893674 0.4096197837099571 0.20549794659941278 0.20814699529806993 0.0003686317978755328 2.7276027694478597</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G1" sigma-stand="15.230614960859452" sigma-channel="9.389330728826865" sigma-noise="0.15527535281058666" total="17.892883335461576">
+        <stand>3.189691947232849e-08 3.4684487503566004e-09 0.0010007200287222605 8.347127127318051e-09 4.064873903852035e-20 8.794240691023912 12.435150250111175 0.00010007200287222604</stand>
+        <channel-parameters>0.24098777558792142 0.0006674877851555627 3.4298227800702586e-05 0.3491800707073269 0.3271077617731825 9.374034863850946 0.00037723843726193625</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G2" sigma-stand="12.295347215055497" sigma-channel="6.684390104172247" sigma-noise="0.15443319089880647" total="13.995730913888705">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 8.551341881275068 8.122530166481144e-05 2.9365183363135104e-21 8.793114270861885 0.0014492921570662017 0.855134188127507</stand>
+        <channel-parameters>0.2709673486131727 6.389251313062994 0.37517238178387885 0.21047021549827286 0.21001075091706303 0.0011032199550955267 1.8857247039278862</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G3" sigma-stand="15.230893966155183" sigma-channel="9.644564508409381" sigma-noise="0.15308884479350324" total="18.02834412139763">
+        <stand>1.647773213396326e-08 2.7925382292587504e-09 0.0005926104375699585 6.720488980858805e-09 1.7224041965474725e-20 8.792193368236182 12.436939592564846 5.926104375699583e-05</stand>
+        <channel-parameters>0.24164899454121 0.0005219725416317216 2.7434669984622982e-05 0.3259589041279127 0.34971005798338917 9.629677235909863 0.00021786109089006532</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D045" channel="G4" sigma-stand="12.296206409209256" sigma-channel="8.710592947720562" sigma-noise="0.14934059247053816" total="15.069619244404201">
+        <stand>4.963699835879118e-08 3.374763784467593e-05 8.55019522934162 8.121666012985088e-05 2.285190096066107e-20 8.795441673129002 0.0009900882282304784 0.8550195229341615</stand>
+        <channel-parameters>0.27285575721868177 6.766257553507975 0.40961978370995716 0.20549794659941278 0.20814699529806996 0.0007349072708438435 5.455675436756166</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G1" sigma-stand="15.229736373730033" sigma-channel="9.388790965867676" sigma-noise="0.15527535281058666" total="17.89185223081346">
+        <stand>3.189691947232849e-08 3.4684487503566004e-09 0.0007638313013706587 8.347127127303354e-09 2.962535218061653e-20 8.793733220205278 12.43443305808114 7.638313013706584e-05</stand>
+        <channel-parameters>0.24098777558792142 0.0006638309046122079 3.4298227800702586e-05 0.3491800707073269 0.3271077617731825 9.373494220355822 0.00037721666875396577</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G2" sigma-stand="12.294819262394581" sigma-channel="6.684013243664374" sigma-noise="0.15443319089880647" total="13.995087114658514">
+        <stand>2.7002159200350464e-07 3.375122862754985e-05 8.551105022865352 8.122530166481144e-05 2.9365183363135104e-21 8.792608685742728 0.0014503171407035881 0.8551105022865353</stand>
+        <channel-parameters>0.2709673486131727 6.388889044624794 0.37517238178387885 0.21047021549827286 0.21001075091706303 0.0011040001859115825 1.8856162788216324</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G3" sigma-stand="15.23001574424397" sigma-channel="9.644009550759929" sigma-noise="0.15308884479350324" total="18.027305288907385">
+        <stand>1.647773213396326e-08 2.792538229259992e-09 0.0008294440354413112 6.720488980844107e-09 2.824742882337855e-20 8.791687415087742 12.436221744181381 8.29444035441311e-05</stand>
+        <channel-parameters>0.24164899454121 0.0005257545525771595 2.7434669984622982e-05 0.3259589041279127 0.34971005798338917 9.629121420052945 0.00021784855391547412</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D046" channel="G4" sigma-stand="12.296011561595709" sigma-channel="8.710092113802194" sigma-noise="0.14934059247053816" total="15.069170765718132">
+        <stand>4.963699835879118e-08 3.374763784467594e-05 8.550432150453332 8.121666012985088e-05 1.1828514102757247e-20 8.794936638293043 0.0009922045673887944 0.8550432150453329</stand>
+        <channel-parameters>0.27285575721868177 6.765865388621815 0.40961978370995716 0.20549794659941278 0.20814699529806996 0.000736478154115325 5.455362171515867</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G1" sigma-stand="25.3840654052247" sigma-channel="15.63239367268563" sigma-noise="0.15527535281058666" total="29.811853663764982">
+        <stand>3.189691947232848e-08 3.468448750357655e-09 0.0015888730090636916 8.34712712730718e-09 1.1482694643649817e-21 14.656898661433644 20.725011352841943 0.00015888730090636916</stand>
+        <channel-parameters>0.2409877755879214 0.0011112606817448197 3.4298227800702586e-05 0.3491800707073268 0.3271077617731825 15.6232112252532 0.0006287234726005705</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G2" sigma-stand="20.49206935187597" sigma-channel="11.11635585960142" sigma-noise="0.15443319089880647" total="23.313560936284283">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 14.25215748519613 8.122530166481144e-05 2.759133691885546e-21 14.65502192306342 0.0024158285896561317 1.425215748519613</stand>
+        <channel-parameters>0.2709673486131727 10.648631432292257 0.3751723817838788 0.21047021549827286 0.21001075091706306 0.0018389600020978965 3.1428383648443936</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G3" sigma-stand="25.384530535793424" sigma-channel="16.0582136887809" sigma-noise="0.15308884479350324" total="30.037710525131224">
+        <stand>1.6477732133963264e-08 2.792538229257787e-09 0.0010666593844295665 6.720488980859647e-09 1.1482694643649817e-21 14.65348696267749 20.72799337148026 0.0001066659384429566</stand>
+        <channel-parameters>0.24164899454120997 0.0008712149063680154 2.7434669984622986e-05 0.32595890412791256 0.34971005798338917 16.04927678789747 0.00036309763915857844</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D047" channel="G4" sigma-stand="20.493612417804826" sigma-channel="14.497403678735267" sigma-noise="0.14934059247053816" total="25.103489119402713">
+        <stand>4.963699835879118e-08 3.374763784467594e-05 14.250404386740504 8.121666012985086e-05 1.2237858430181354e-21 14.658901110269687 0.0016508524934369035 1.42504043867405</stand>
+        <channel-parameters>0.27285575721868177 11.276965200884575 0.4096197837099572 0.20549794659941278 0.20814699529806993 0.0012253690791635668 9.092687972846843</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G1" sigma-stand="25.383186818098874" sigma-channel="15.63185334651435" sigma-noise="0.15527535281058666" total="29.8108222383186">
+        <stand>3.189691947232848e-08 3.4684487503577514e-09 0.001352045874424506 8.347127127306416e-09 3.4448083930949455e-21 14.656391190615011 20.724294160811912 0.0001352045874424506</stand>
+        <channel-parameters>0.2409877755879214 0.0011076038012014645 3.4298227800702586e-05 0.3491800707073268 0.3271077617731825 15.622670581758078 0.0006287017040925999</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G2" sigma-stand="20.491541442475572" sigma-channel="11.115978179712135" sigma-noise="0.15443319089880647" total="23.3129168314688">
+        <stand>2.700215920035047e-07 3.375122862754985e-05 14.251920688371241 8.122530166481144e-05 3.610173493263962e-21 14.654516337944266 0.002416853573293519 1.4251920688371242</stand>
+        <channel-parameters>0.2709673486131727 10.648269163854058 0.3751723817838788 0.21047021549827286 0.21001075091706306 0.0018397402329139527 3.142729939738138</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G3" sigma-stand="25.383652313879285" sigma-channel="16.057658182469044" sigma-noise="0.15308884479350324" total="30.0366713750263">
+        <stand>1.6477732133963264e-08 2.792538229257043e-09 0.00130343140392255 6.720488980859073e-09 2.2965389287299634e-21 14.652981009529055 20.72727552309679 0.00013034314039225495</stand>
+        <channel-parameters>0.24164899454120997 0.0008749969173134532 2.7434669984622986e-05 0.32595890412791256 0.34971005798338917 16.04872097204055 0.0003630851021839873</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D048" channel="G4" sigma-stand="20.493417526927473" sigma-channel="14.49690215095189" sigma-noise="0.14934059247053816" total="25.1030403839816">
+        <stand>4.963699835879118e-08 3.3747637844675936e-05 14.250641246251085 8.121666012985088e-05 3.213388363106348e-23 14.658396075433727 0.001652968832595219 1.4250641246251081</stand>
+        <channel-parameters>0.27285575721868177 11.276573035998412 0.4096197837099572 0.20549794659941278 0.20814699529806993 0.001226939962435048 9.092374707606547</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G1" sigma-stand="2.5197954082526635" sigma-channel="1.1940353000879649" sigma-noise="0.15527535281058666" total="2.7927047163095877">
+        <stand>7.176370794651259e-09 6.986305863356461e-06 0.2952110375306075 1.681315982703426e-05 1.0809950589179636e-21 2.502268535574879 0.00015081435282921255 0.029521103753060742</stand>
+        <channel-parameters>0.2409877755879214 0.22350715221698259 0.0690850369237977 0.34410956704425616 0.32244359068886075 0.00011368893603658041 1.0442871847444788</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G2" sigma-stand="1.932894910564277" sigma-channel="1.398867681466859" sigma-noise="0.15443319089880647" total="2.390975352442793">
+        <stand>2.716379377293418e-08 1.686975710299458e-05 0.7122714404781494 4.059855493925177e-05 2.3826591385573373e-20 1.0365979129533625 1.465995767130028 0.07122714404781492</stand>
+        <channel-parameters>0.2709673486131727 0.5323314957666737 0.18752108322598385 0.047268168250901584 0.4674015678397244 1.1159349593510186 0.3144155997211253</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G3" sigma-stand="1.781308149124313" sigma-channel="1.3653908925904192" sigma-noise="0.15308884479350324" total="2.2496193469353334">
+        <stand>9.015543223728938e-08 4.073520922832339e-05 1.7201492650181422 9.803286554282609e-05 1.5160429890066113e-21 0.42959989205347154 0.00012137810250695783 0.17201492650181416</stand>
+        <channel-parameters>0.24164899454120997 1.2738320921193582 0.40019399205530404 0.055172041655538434 0.059156910220802314 9.398067281342642e-05 0.1286511553623321</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D049" channel="G4" sigma-stand="1.9329145940652985" sigma-channel="1.629775327553494" sigma-noise="0.14934059247053816" total="2.5327117993984567">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 0.7126566666353508 4.062057636556175e-05 1.4295954831344022e-20 1.036585479597941 1.4658414135770483 0.07126566666353505</stand>
+        <channel-parameters>0.27285575721868177 0.5641063859278255 0.20487165660878495 0.4570353562187017 0.04680537299583313 1.0880419360879625 0.9091873455274557</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G1" sigma-stand="2.51888762818828" sigma-channel="1.193704146253291" sigma-noise="0.15527535281058666" total="2.7917440619463543">
+        <stand>7.176370794651259e-09 6.986305863356461e-06 0.2948066196663864 1.6813159827034253e-05 2.8314703228825574e-20 2.501402568169922 0.00015044033869949212 0.02948066196663862</stand>
+        <channel-parameters>0.2409877755879214 0.22342653667206022 0.0690850369237977 0.34410956704425616 0.32244359068886075 0.00011340699159513381 1.0439257852043857</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G2" sigma-stand="1.9323840794657687" sigma-channel="1.3984662919634132" sigma-noise="0.15443319089880647" total="2.3903275530315615">
+        <stand>2.716379377293418e-08 1.6869757102994576e-05 0.7124389760981552 4.059855493925177e-05 2.3826591385573373e-20 1.0362411350600225 1.4654922555370344 0.07124389760981552</stand>
+        <channel-parameters>0.2709673486131727 0.532143946203896 0.18752108322598385 0.047268168250901584 0.4674015678397244 1.1155516798070673 0.3143076103732559</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G3" sigma-stand="1.7812042998071438" sigma-channel="1.3649793476153604" sigma-noise="0.15308884479350324" total="2.2492873474654416">
+        <stand>9.015543223728938e-08 4.073520922832339e-05 1.7200798329672617 9.803286554282609e-05 3.211881539773594e-22 0.42945005949588533 0.00012116987884907003 0.1720079832967261</stand>
+        <channel-parameters>0.24164899454120997 1.2733954892036436 0.40019399205530404 0.055172041655538434 0.059156910220802314 9.381944933851794e-05 0.1286062853943296</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D050" channel="G4" sigma-stand="1.9324004550644454" sigma-channel="1.6292811713675548" sigma-noise="0.14934059247053816" total="2.532001434965146">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 0.7128242000974424 4.062057636556176e-05 1.4295954831344022e-20 1.0362268695629289 1.4653347289773508 0.07128242000974423</stand>
+        <channel-parameters>0.27285575721868177 0.5639106007349877 0.20487165660878495 0.4570353562187017 0.04680537299583313 1.0876658421341865 0.9088730746929545</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G1" sigma-stand="7.558478431698295" sigma-channel="3.247657212565449" sigma-noise="0.15527535281058666" total="8.22812153580434">
+        <stand>7.176370794651257e-09 6.9863058633564595e-06 0.8852286881572424 1.681315982703426e-05 1.880378853905376e-20 7.50593963931968 0.0004520690443579172 0.08852286881572423</stand>
+        <channel-parameters>0.24098777558792142 0.6704408411060254 0.0690850369237977 0.3441095670442562 0.3224435906888607 0.0003407848636682946 3.132500154693343</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G2" sigma-stand="5.798173874711787" sigma-channel="3.869602115872997" sigma-noise="0.15443319089880647" total="6.972552647847864">
+        <stand>2.7163793772934185e-08 1.6869757102994576e-05 2.136981859776315 4.0598554939251764e-05 2.7386226725104817e-20 3.109436960966746 4.39748378979709 0.21369818597763143</stand>
+        <channel-parameters>0.2709673486131727 1.5968069377372434 0.1875210832259838 0.04726816825090156 0.4674015678397244 3.347421598509104 0.9431388098155065</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G3" sigma-stand="5.343820585425731" sigma-channel="3.869691914612019" sigma-noise="0.15308884479350324" total="6.599573483008856">
+        <stand>9.015543223728938e-08 4.073520922832338e-05 5.1603783618755195 9.803286554282609e-05 4.5481289670198335e-21 1.2886498436028284 0.0003639260838629856 0.516037836187552</stand>
+        <channel-parameters>0.24164899454120994 3.8210596734423596 0.40019399205530404 0.05517204165553846 0.0591569102208023 0.00028178079496537074 0.3859085961189939</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D051" channel="G4" sigma-stand="5.798229617117832" sigma-channel="4.613102947172089" sigma-noise="0.14934059247053816" total="7.41097079380223">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 2.1381375360899697 4.062057636556175e-05 2.6352784207176333e-20 3.1093978287588113 4.3970175561314475 0.2138137536089969</stand>
+        <channel-parameters>0.27285575721868177 1.6921233725906382 0.204871656608785 0.4570353562187017 0.04680537299583312 3.2637497143101104 2.7272477657478653</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G1" sigma-stand="7.557570653186578" sigma-channel="3.247291986118097" sigma-noise="0.15527535281058666" total="8.227143480954021">
+        <stand>7.176370794651257e-09 6.986305863356458e-06 0.8848242834337388 1.681315982703426e-05 3.2429851767538905e-21 7.505073671914722 0.00045169503022819685 0.08848242834337387</stand>
+        <channel-parameters>0.24098777558792142 0.6703602255611031 0.0690850369237977 0.3441095670442562 0.3224435906888607 0.00034050291922684803 3.132138755153251</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G2" sigma-stand="5.797663041584332" sigma-channel="3.8691668449015064" sigma-noise="0.15443319089880647" total="6.9718862890819695">
+        <stand>2.7163793772934185e-08 1.686975710299458e-05 2.137149389952599 4.0598554939251764e-05 3.289792015405673e-20 3.1090801830734067 4.396980278204097 0.2137149389952599</stand>
+        <channel-parameters>0.2709673486131727 1.5966193881744657 0.1875210832259838 0.04726816825090156 0.4674015678397244 3.347038318965154 0.9430308204676372</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G3" sigma-stand="5.343716738308736" sigma-channel="3.869256324354387" sigma-noise="0.15308884479350324" total="6.599233991702187">
+        <stand>9.015543223728938e-08 4.073520922832338e-05 5.1603089320806905 9.803286554282609e-05 1.7922822525438777e-21 1.2885000110452425 0.00036371786020509785 0.5160308932080689</stand>
+        <channel-parameters>0.24164899454120994 3.820623070526646 0.40019399205530404 0.05517204165553846 0.0591569102208023 0.00028161957149046236 0.3858637261509913</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D052" channel="G4" sigma-stand="5.797715476086947" sigma-channel="4.6125792516140045" sigma-noise="0.14934059247053816" total="7.410242553833009">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 2.1383050641084096 4.062057636556176e-05 3.737617106508016e-20 3.1090392187237987 4.396510871531749 0.21383050641084095</stand>
+        <channel-parameters>0.27285575721868177 1.6919275873978008 0.204871656608785 0.4570353562187017 0.04680537299583312 3.2633736203563344 2.7269334949133643</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G1" sigma-stand="15.116502969227062" sigma-channel="6.428922919930577" sigma-noise="0.15527535281058666" total="16.42753244903962">
+        <stand>7.176370794651259e-09 6.9863058633564595e-06 1.7702551517771419 1.681315982703426e-05 2.6584190220203693e-20 15.011446294936878 0.0009039510816509741 0.17702551517771417</stand>
+        <channel-parameters>0.24098777558792142 1.3408413744395893 0.0690850369237977 0.34410956704425616 0.32244359068886075 0.0006814287551158659 6.264819609616642</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G2" sigma-stand="11.596092331236715" sigma-channel="7.674897760611148" sigma-noise="0.15443319089880647" total="13.906734433390612">
+        <stand>2.7163793772934182e-08 1.686975710299458e-05 4.2740474938273145 4.0598554939251764e-05 2.7213986305450064e-20 6.218695532986824 8.794715823797684 0.4274047493827313</stand>
+        <channel-parameters>0.2709673486131727 3.1935201006930978 0.18752108322598376 0.04726816825090156 0.46740156783972436 6.6946515572462335 1.8862236249570785</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G3" sigma-stand="10.687589241417836" sigma-channel="7.695414999529199" sigma-noise="0.15308884479350324" total="13.170702790764413">
+        <stand>9.015543223728937e-08 4.073520922832338e-05 10.320722005046434 9.803286554282609e-05 1.927128923864156e-21 2.5772247709268643 0.0007277480558970274 1.032072200504643</stand>
+        <channel-parameters>0.24164899454121 7.641901045426864 0.40019399205530404 0.05517204165553845 0.0591569102208023 0.0005634809781932873 0.7717947572539862</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D053" channel="G4" sigma-stand="11.59620216206226" sigma-channel="9.172543779564219" sigma-noise="0.14934059247053816" total="14.78613426775231">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 4.276358845375582 4.0620576365561744e-05 1.9635407840641187e-20 6.218616352500116 8.793781769963047 0.42763588453755813</stand>
+        <channel-parameters>0.27285575721868177 3.384148852584858 0.204871656608785 0.4570353562187017 0.04680537299583312 6.527311381643335 5.454338396078479</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G1" sigma-stand="15.115595195960559" sigma-channel="6.4285539319481115" sigma-noise="0.15527535281058666" total="16.426552718671736">
+        <stand>7.176370794651259e-09 6.9863058633564595e-06 1.7698507914048214 1.681315982703426e-05 2.6584190220203693e-20 15.01058032753192 0.0009035770675212537 0.1769850791404821</stand>
+        <channel-parameters>0.24098777558792142 1.3407607588946675 0.0690850369237977 0.34410956704425616 0.32244359068886075 0.0006811468106744193 6.264458210076547</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G2" sigma-stand="11.595581491269147" sigma-channel="7.674458854724978" sigma-noise="0.15443319089880647" total="13.906066246210012">
+        <stand>2.7163793772934182e-08 1.6869757102994576e-05 4.2742150056305155 4.059855493925177e-05 2.7213986305450064e-20 6.218338755093483 8.79421231220469 0.4274215005630514</stand>
+        <channel-parameters>0.2709673486131727 3.1933325511303208 0.18752108322598376 0.04726816825090156 0.46740156783972436 6.694268277702283 1.8861156356092088</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G3" sigma-stand="10.687485401727367" sigma-channel="7.694976932653178" sigma-noise="0.15308884479350324" total="13.170362576656737">
+        <stand>9.015543223728937e-08 4.073520922832338e-05 10.320652582865986 9.803286554282609e-05 6.340411219563713e-21 2.577074938369278 0.0007275398322391397 1.032065258286599</stand>
+        <channel-parameters>0.24164899454121 7.641464442511147 0.40019399205530404 0.05517204165553845 0.0591569102208023 0.0005633197547183789 0.7717498872859841</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D054" channel="G4" sigma-stand="11.595688014187713" sigma-channel="9.172017035006348" sigma-noise="0.14934059247053816" total="14.785404276697431">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 4.276526355021176 4.0620576365561744e-05 2.5147101269593102e-20 6.218257742465105 8.793275085363348 0.4276526355021175</stand>
+        <channel-parameters>0.27285575721868177 3.383953067392021 0.204871656608785 0.4570353562187017 0.04680537299583312 6.526935287689558 5.45402412524398</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G1" sigma-stand="25.19386901725785" sigma-channel="10.691059921062243" sigma-noise="0.15527535281058666" total="27.36884924014305">
+        <stand>7.176370794651257e-09 6.986305863356461e-06 2.9502904136028785 1.6813159827034243e-05 3.3281171908142023e-21 25.01878850242648 0.001506460464708384 0.2950290413602878</stand>
+        <channel-parameters>0.2409877755879214 2.234708752217677 0.0690850369237977 0.34410956704425616 0.32244359068886075 0.0011356206103792948 10.44124554951437</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G2" sigma-stand="19.326650278386033" sigma-channel="12.768446916998057" sigma-noise="0.15443319089880647" total="23.164120904227886">
+        <stand>2.716379377293418e-08 1.6869757102994576e-05 7.123468348757038 4.059855493925177e-05 5.7413473218249085e-22 10.364373629013592 14.657691869131815 0.7123468348757037</stand>
+        <channel-parameters>0.2709673486131727 5.322470984634237 0.1875210832259838 0.04726816825090157 0.46740156783972436 11.157624835562409 3.143670045145841</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G3" sigma-stand="17.812614112895087" sigma-channel="12.809935823009525" sigma-noise="0.15308884479350324" total="21.9409916256976">
+        <stand>9.015543223728938e-08 4.073520922832338e-05 17.201180191992115 9.803286554282609e-05 2.1561590619621986e-22 4.2953246740255775 0.0012128440186090835 1.7201180191992116</stand>
+        <channel-parameters>0.24164899454120997 12.736356208072866 0.40019399205530404 0.055172041655538434 0.059156910220802314 0.0009390812224971763 1.2863096387673092</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D055" channel="G4" sigma-stand="19.326832227117468" sigma-channel="15.268343261588415" sigma-noise="0.14934059247053816" total="24.630693301273475">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 7.127320600618002 4.062057636556175e-05 5.7413473218249085e-22 10.364241050821859 14.656134055071846 0.7127320600618001</stand>
+        <channel-parameters>0.27285575721868177 5.640182825910485 0.20487165660878495 0.4570353562187017 0.04680537299583312 10.878726938087631 9.0904592365193</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G1" sigma-stand="25.19296125642566" sigma-channel="10.69069011546985" sigma-noise="0.15527535281058666" total="27.367869161627468">
+        <stand>7.176370794651257e-09 6.986305863356461e-06 2.9498861583670597 1.6813159827034247e-05 4.574435299017478e-22 25.017922535021523 0.0015060864505786632 0.29498861583670594</stand>
+        <channel-parameters>0.2409877755879214 2.2346281366727543 0.0690850369237977 0.34410956704425616 0.32244359068886075 0.0011353386659378477 10.440884149974275</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G2" sigma-stand="19.326139422204143" sigma-channel="12.768007223809498" sigma-noise="0.15443319089880647" total="23.163452312731273">
+        <stand>2.716379377293418e-08 1.6869757102994576e-05 7.123635817006011 4.059855493925177e-05 5.7413473218249085e-22 10.364016851120253 14.657188357538818 0.7123635817006009</stand>
+        <channel-parameters>0.2709673486131727 5.322283435071461 0.1875210832259838 0.04726816825090157 0.46740156783972436 11.157241556018457 3.143562055797971</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G3" sigma-stand="17.81251029080959" sigma-channel="12.809497222299505" sigma-noise="0.15308884479350324" total="21.940651269793623">
+        <stand>9.015543223728938e-08 4.0735209228323396e-05 17.201110787861918 9.803286554282609e-05 1.5298461915827028e-21 4.29517484146799 0.0012126357949511955 1.720111078786192</stand>
+        <channel-parameters>0.24164899454120997 12.735919605157155 0.40019399205530404 0.055172041655538434 0.059156910220802314 0.0009389199990222679 1.2862647687993072</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D056" channel="G4" sigma-stand="19.326318063020196" sigma-channel="15.267815859657196" sigma-noise="0.14934059247053816" total="24.629962923439003">
+        <stand>1.692805848352566e-07 1.6878907579248395e-05 7.127488066709927 4.062057636556175e-05 5.7413473218249085e-22 10.363882440786847 14.65562737047215 0.7127488066709925</stand>
+        <channel-parameters>0.27285575721868177 5.639987040717647 0.20487165660878495 0.4570353562187017 0.04680537299583312 10.878350844133859 9.090144965684798</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G1" sigma-stand="1.7812193238231262" sigma-channel="1.3990427654651614" sigma-noise="0.15527535281058666" total="2.270280461606401">
+        <stand>1.320828491881421e-07 4.0735703437971604e-05 1.7201700973274487 9.803405490183299e-05 1.047844945597368e-21 0.42914709619072927 0.00015081435282903312 0.17201700973274486</stand>
+        <channel-parameters>0.2409877755879214 1.3032127288821 0.40282055082785734 0.05904564291422493 0.0552722747295182 0.00011368893603644509 0.17909861390278844</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G2" sigma-stand="1.932799098133411" sigma-channel="1.399196405062587" sigma-noise="0.15443319089880647" total="2.391090241738396">
+        <stand>8.264000559107266e-08 1.6875321135980726e-05 0.7125052493537558 4.061194527424551e-05 1.647766681363749e-20 1.0362569154933685 1.465995767130028 0.07125052493537555</stand>
+        <channel-parameters>0.2709673486131727 0.532506667660771 0.18758293198209197 0.46820032733018 0.047218659967946434 1.1159349593510186 0.31436378065613946</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G3" sigma-stand="2.5198017574880973" sigma-channel="0.9457588146060217" sigma-noise="0.15308884479350324" total="2.695792430222568">
+        <stand>1.0392173866599393e-07 6.993665918315166e-06 0.2955218261186799 1.6830872446947663e-05 7.060893539759737e-21 2.5022378785330575 0.0001213781025067783 0.029552182611867976</stand>
+        <channel-parameters>0.24164899454120997 0.21870178604524695 0.06870771344917108 0.321224152530351 0.344704154017177 9.398067281328742e-05 0.7493386143376761</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D057" channel="G4" sigma-stand="1.9329797101830444" sigma-channel="1.6314698982268947" sigma-noise="0.14934059247053816" total="2.5338522453685517">
+        <stand>4.601928581308278e-08 1.6875103776263106e-05 0.7124971951242111 4.0611422178958264e-05 2.1644879403279904e-20 1.036817598566518 1.4658414135770483 0.07124971951242111</stand>
+        <channel-parameters>0.27285575721868177 0.5639800960911819 0.204825487067578 0.04617377580212684 0.46307821773384783 1.0880419360879625 0.9092898479781792</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G1" sigma-stand="1.781115948116604" sigma-channel="1.3986178863105976" sigma-noise="0.15527535281058666" total="2.269937542694443">
+        <stand>1.320828491881421e-07 4.073570343797161e-05 1.7201007383460734 9.803405490183299e-05 7.893861973866027e-22 0.42899880089998965 0.00015044033869931266 0.17201007383460729</stand>
+        <channel-parameters>0.2409877755879214 1.3027651030526515 0.40282055082785734 0.05904564291422493 0.0552722747295182 0.00011340699159499853 0.17903672489740713</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G2" sigma-stand="1.9322875274633808" sigma-channel="1.3987953777931175" sigma-noise="0.15443319089880647" total="2.390442052879995">
+        <stand>8.264000559107266e-08 1.6875321135980726e-05 0.7126727297348889 4.0611945274245504e-05 1.647766681363749e-20 1.035898688054267 1.4654922555370344 0.07126727297348888</stand>
+        <channel-parameters>0.2709673486131727 0.5323198627360225 0.18758293198209197 0.46820032733018 0.047218659967946434 1.1155516798070673 0.314255809182608</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G3" sigma-stand="2.5188945452534046" sigma-channel="0.9455349535716487" sigma-noise="0.15308884479350324" total="2.694865910009866">
+        <stand>1.0392173866599393e-07 6.993665918315167e-06 0.29511741316089685 1.683087244694767e-05 7.636955604112029e-21 2.5013725201710217 0.00012116987884889061 0.02951174131608968</stand>
+        <channel-parameters>0.24164899454120997 0.21862157767776505 0.06870771344917108 0.321224152530351 0.344704154017177 9.381944933837901e-05 0.7490794677346355</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D058" channel="G4" sigma-stand="1.9324671507784374" sigma-channel="1.6309756683065808" sigma-noise="0.14934059247053816" total="2.5331430145187777">
+        <stand>4.601928581308278e-08 1.6875103776263106e-05 0.71266476634988 4.0611422178958264e-05 1.4295954831344022e-20 1.0364619814870455 1.4653347289773508 0.07126647663498799</stand>
+        <channel-parameters>0.27285575721868177 0.563782682509813 0.204825487067578 0.04617377580212684 0.46307821773384783 1.0876658421341865 0.908975541834562</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G1" sigma-stand="5.343554583202422" sigma-channel="3.9745782409337176" sigma-noise="0.15527535281058666" total="6.661453160696833">
+        <stand>1.3208284918814212e-07 4.073570343797161e-05 5.160440931874132 9.803405490183302e-05 3.1435348367921044e-21 1.2872929932814483 0.0004520690443573788 0.5160440931874132</stand>
+        <channel-parameters>0.24098777558792142 3.9091905608168513 0.40282055082785745 0.059045642914224934 0.05527227472951822 0.0003407848636678886 0.5372339527029839</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G2" sigma-stand="5.797885697800375" sigma-channel="3.869880379231205" sigma-noise="0.15443319089880647" total="6.972467448813797">
+        <stand>8.264000559107269e-08 1.687532113598073e-05 2.1376832311633636 4.061194527424549e-05 3.289792015405673e-20 3.108412519041003 4.39748378979709 0.21376832311633634</stand>
+        <channel-parameters>0.2709673486131727 1.5973331980575645 0.18758293198209197 0.46820032733018 0.047218659967946434 3.347421598509104 0.942983370494887</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G3" sigma-stand="7.558498047236834" sigma-channel="2.4016452983737118" sigma-noise="0.15308884479350324" total="7.9323533118289555">
+        <stand>1.0392173866599393e-07 6.993665918315165e-06 0.8861610588279774 1.6830872446947673e-05 8.640930965284395e-22 7.505848277237136 0.00036392608386244714 0.08861610588279777</stand>
+        <channel-parameters>0.24164899454120994 0.6560251497682589 0.06870771344917108 0.32122415253035097 0.344704154017177 0.00028178079496495376 2.2477566964099878</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D059" channel="G4" sigma-stand="5.7984265451555865" sigma-channel="4.613739364619874" sigma-noise="0.14934059247053816" total="7.411521027209422">
+        <stand>4.6019285813082786e-08 1.6875103776263106e-05 2.137659159320741 4.061142217895825e-05 1.5329397349272507e-20 3.1100971786200815 4.3970175561314475 0.21376591593207409</stand>
+        <channel-parameters>0.27285575721868177 1.691742874692177 0.20482548706757805 0.04617377580212684 0.46307821773384783 3.2637497143101104 2.7275552377909205</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G1" sigma-stand="5.343451209693896" sigma-channel="3.9741296141704194" sigma-noise="0.15527535281058666" total="6.661102570580635">
+        <stand>1.3208284918814212e-07 4.073570343797161e-05 5.160371575146433 9.8034054901833e-05 3.87688122316148e-22 1.2871446979907086 0.0004516950302276585 0.5160371575146433</stand>
+        <channel-parameters>0.24098777558792142 3.908742934987404 0.40282055082785745 0.059045642914224934 0.05527227472951822 0.0003405029192264422 0.537172063697603</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G2" sigma-stand="5.797374125101293" sigma-channel="3.869445430102954" sigma-noise="0.15443319089880647" total="6.971800649286367">
+        <stand>8.264000559107269e-08 1.6875321135980726e-05 2.13785070610257 4.0611945274245504e-05 1.6362839867200988e-20 3.1080542916019027 4.396980278204097 0.21378507061025698</stand>
+        <channel-parameters>0.2709673486131727 1.597146393132816 0.18758293198209197 0.46820032733018 0.047218659967946434 3.347038318965154 0.9428753990213556</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G3" sigma-stand="7.557590836556424" sigma-channel="2.401380848233536" sigma-noise="0.15308884479350324" total="7.931408791977921">
+        <stand>1.0392173866599393e-07 6.993665918315167e-06 0.8857566590107525 1.6830872446947673e-05 2.291086681233609e-20 7.504982918875102 0.00036371786020455944 0.08857566590107528</stand>
+        <channel-parameters>0.24164899454120994 0.6559449414007771 0.06870771344917108 0.32122415253035097 0.344704154017177 0.00028161957149004543 2.2474975498069476</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D060" channel="G4" sigma-stand="5.797913983721031" sigma-channel="4.613215118548653" sigma-noise="0.14934059247053816" total="7.410793675794327">
+        <stand>4.6019285813082786e-08 1.6875103776263103e-05 2.1378267251015313 4.0611422178958244e-05 3.737617106508016e-20 3.1097415615406097 4.396510871531749 0.21378267251015312</stand>
+        <channel-parameters>0.27285575721868177 1.6915454611108083 0.20482548706757805 0.04617377580212684 0.46307821773384783 3.2633736203563344 2.7272409316473025</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G1" sigma-stand="10.687057473791974" sigma-channel="7.906002774324662" sigma-noise="0.15527535281058666" total="13.29444198719723">
+        <stand>1.320828491881421e-07 4.0735703437971604e-05 10.320847181581229 9.8034054901833e-05 3.531222959108252e-21 2.574511838917527 0.0009039510816498975 1.0320847181581227</stand>
+        <channel-parameters>0.24098777558792142 7.818157308718981 0.4028205508278575 0.059045642914224934 0.05527227472951822 0.0006814287551150541 1.0744369609032778</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G2" sigma-stand="11.595515607619365" sigma-channel="7.675309427891988" sigma-noise="0.15443319089880647" total="13.906480742117436">
+        <stand>8.264000559107266e-08 1.687532113598073e-05 4.275450208979844 4.061194527424549e-05 2.7213986305450064e-20 6.2166459243624566 8.794715823797684 0.42754502089798424</stand>
+        <channel-parameters>0.2709673486131727 3.1945729936527543 0.18758293198209197 0.46820032733018013 0.04721865996794645 6.6946515572462335 1.885912755253008</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G3" sigma-stand="15.116542484217703" sigma-channel="4.713275681670287" sigma-noise="0.15308884479350324" total="15.835032697250215">
+        <stand>1.0392173866599393e-07 6.993665918315166e-06 1.7721198955720199 1.6830872446947673e-05 9.295200664846946e-21 15.011263875293256 0.0007277480558959504 0.17721198955720202</stand>
+        <channel-parameters>0.24164899454121 1.3120101953527767 0.06870771344917108 0.32122415253035097 0.3447041540171771 0.0005634809781924535 4.495383819518455</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D061" channel="G4" sigma-stand="11.596596807952382" sigma-channel="9.172927270037402" sigma-noise="0.14934059247053816" total="14.78668167102297">
+        <stand>4.601928581308278e-08 1.6875103776263103e-05 4.275402110720371 4.061142217895825e-05 3.0658794698545013e-20 6.2200165487004275 8.793781769963047 0.427540211072037</stand>
+        <channel-parameters>0.27285575721868177 3.38338704259367 0.204825487067578 0.04617377580212685 0.46307821773384783 6.527311381643335 5.454953322510031</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G1" sigma-stand="10.686954107702624" sigma-channel="7.905551711390817" sigma-noise="0.15527535281058666" total="13.294090657010232">
+        <stand>1.320828491881421e-07 4.073570343797161e-05 10.320777832459903 9.803405490183302e-05 1.98047046984366e-21 2.5743635436267875 0.0009035770675201769 1.0320777832459902</stand>
+        <channel-parameters>0.24098777558792142 7.817709682889529 0.4028205508278575 0.059045642914224934 0.05527227472951822 0.0006811468106736077 1.074375071897896</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G2" sigma-stand="11.59500402807984" sigma-channel="7.674870838513153" sigma-noise="0.15443319089880647" total="13.905812108952807">
+        <stand>8.264000559107266e-08 1.687532113598073e-05 4.2756176655520255 4.061194527424549e-05 2.7213986305450064e-20 6.216287696923356 8.79421231220469 0.4275617665552024</stand>
+        <channel-parameters>0.2709673486131727 3.1943861887280063 0.18758293198209197 0.46820032733018013 0.04721865996794645 6.694268277702283 1.8858047837794765</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G3" sigma-stand="15.115635278787954" sigma-channel="4.7130061881509375" sigma-noise="0.15308884479350324" total="15.834086440501967">
+        <stand>1.0392173866599393e-07 6.993665918315165e-06 1.77171554010544 1.683087244694767e-05 1.728186193056879e-21 15.01039851693122 0.0007275398322380629 0.17717155401054405</stand>
+        <channel-parameters>0.24164899454121 1.3119299869852947 0.06870771344917108 0.32122415253035097 0.3447041540171771 0.0005633197547175451 4.4951246729154155</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D062" channel="G4" sigma-stand="11.596084239674386" sigma-channel="9.172399921074177" sigma-noise="0.14934059247053816" total="14.785952543488895">
+        <stand>4.601928581308278e-08 1.6875103776263103e-05 4.275569658124174 4.0611422178958244e-05 2.5147101269593102e-20 6.219660931620955 8.793275085363348 0.4275569658124173</stand>
+        <channel-parameters>0.27285575721868177 3.3831896290123016 0.204825487067578 0.04617377580212685 0.46307821773384783 6.526935287689558 5.454639016366416</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G1" sigma-stand="17.811727991398975" sigma-channel="13.161206636593066" sigma-noise="0.15527535281058666" total="22.14721482728421">
+        <stand>1.320828491881421e-07 4.073570343797162e-05 17.201388843912646 9.8034054901833e-05 1.681544754547669e-21 4.290803633098963 0.0015064604647065892 1.720138884391265</stand>
+        <channel-parameters>0.2409877755879214 13.030112972588487 0.40282055082785745 0.05904564291422493 0.05527227472951821 0.0011356206103779417 1.7907076385036678</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G2" sigma-stand="19.325688825830365" sigma-channel="12.769081053263324" sigma-noise="0.15443319089880647" total="23.163668300769725">
+        <stand>8.264000559107266e-08 1.6875321135980726e-05 7.1258061889270685 4.0611945274245504e-05 4.593077857459927e-21 10.360957131457727 14.657691869131815 0.7125806188927066</stand>
+        <channel-parameters>0.2709673486131727 5.324226054446341 0.187582931982092 0.46820032733018 0.047218659967946434 11.157624835562409 3.1431519349305033</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G3" sigma-stand="25.193935064848265" sigma-channel="7.823039726341263" sigma-noise="0.15308884479350324" total="26.381011178613015">
+        <stand>1.0392173866599393e-07 6.993665918315169e-06 2.9533983215635606 1.6830872446947663e-05 1.2296729667368034e-21 25.018484672701415 0.0012128440186072885 0.29533983215635606</stand>
+        <channel-parameters>0.24164899454120997 2.1866569227988015 0.06870771344917108 0.32122415253035097 0.344704154017177 0.0009390812224957864 7.492219983663079</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D063" channel="G4" sigma-stand="19.32749049680548" sigma-channel="15.268663840647672" sigma-noise="0.14934059247053816" total="24.631408546718706">
+        <stand>4.601928581308278e-08 1.6875103776263103e-05 7.125726055450296 4.0611422178958264e-05 1.7224041965474727e-21 10.366575708807558 14.656134055071846 0.7125726055450295</stand>
+        <channel-parameters>0.27285575721868177 5.638912599795659 0.20482548706757803 0.046173775802126844 0.46307821773384783 10.878726938087631 9.091484102135515</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G1" sigma-stand="17.81162464289716" sigma-channel="13.160755048787145" sigma-noise="0.15527535281058666" total="22.146863351473232">
+        <stand>1.320828491881421e-07 4.0735703437971604e-05 17.201319512822575 9.8034054901833e-05 2.126583273756509e-21 4.290655337808223 0.0015060864505768686 1.720131951282257</stand>
+        <channel-parameters>0.2409877755879214 13.029665346759032 0.40282055082785745 0.05904564291422493 0.05527227472951821 0.0011353386659364948 1.790645749498287</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G2" sigma-stand="19.325177230075735" sigma-channel="12.768641675399996" sigma-noise="0.15443319089880647" total="23.16299926216487">
+        <stand>8.264000559107266e-08 1.6875321135980726e-05 7.12597360195938 4.0611945274245504e-05 4.0189431252774365e-21 10.360598904018628 14.657188357538818 0.7125973601959378</stand>
+        <channel-parameters>0.2709673486131727 5.324039249521592 0.187582931982092 0.46820032733018 0.047218659967946434 11.157241556018457 3.1430439634569725</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G3" sigma-stand="25.19302787186576" sigma-channel="7.8227691190601485" sigma-noise="0.15308884479350324" total="26.380064560897615">
+        <stand>1.0392173866599393e-07 6.993665918315167e-06 2.9529940712322067 1.6830872446947663e-05 4.136230048410664e-21 25.01761931433939 0.001212635794949401 0.2952994071232207</stand>
+        <channel-parameters>0.24164899454120997 2.186576714431319 0.06870771344917108 0.32122415253035097 0.344704154017177 0.0009389199990208781 7.491960837060037</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D064" channel="G4" sigma-stand="19.326977912305285" sigma-channel="15.268135822574349" sigma-noise="0.14934059247053816" total="24.630679027015756">
+        <stand>4.601928581308278e-08 1.6875103776263103e-05 7.1258935592906125 4.0611422178958264e-05 1.7224041965474727e-21 10.366220091728085 14.65562737047215 0.7125893559290611</stand>
+        <channel-parameters>0.27285575721868177 5.638715186214291 0.20482548706757803 0.046173775802126844 0.46307821773384783 10.878350844133859 9.091169795991899</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G1" sigma-stand="1.9326919481659883" sigma-channel="1.4666148335727678" sigma-noise="0.15527535281058666" total="2.4311247750273477">
+        <stand>8.500776725459014e-08 1.687715135093915e-05 0.7125836905136176 4.06163498475945e-05 3.1003275537854506e-21 1.0364099053392455 1.4657078158828039 0.07125836905136176</stand>
+        <channel-parameters>0.2409877755879214 0.5399313344344231 0.16689200946149038 0.045329990873108274 0.4201580492377602 1.1048998918353552 0.6116484349338401</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G2" sigma-stand="1.7814262630745061" sigma-channel="1.3953837714597155" sigma-noise="0.15443319089880647" total="2.268132494118438">
+        <stand>2.186722046815346e-07 4.0738261755405676e-05 1.7202781609670859 9.804021171785977e-05 3.1518819372075017e-21 0.42956835290666306 0.00017049872999692735 0.17202781609670859</stand>
+        <channel-parameters>0.2709673486131727 1.2855075512625522 0.45283894287732684 0.06164116292301661 0.06159142784035483 0.00012978584085614593 0.09212295753561384</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G3" sigma-stand="1.932736594165594" sigma-channel="1.422149764538857" sigma-noise="0.15308884479350324" total="2.404457712168163">
+        <stand>1.8534669344853163e-08 1.6868797032285483e-05 0.7122297430032055 4.059624444460795e-05 1.2056829375832309e-20 1.0364403713422998 1.4659188852932648 0.07122297430032053</stand>
+        <channel-parameters>0.24164899454120997 0.5275033621249267 0.16572374006188073 0.41868584858992736 0.04535182133020551 1.135032104508898 0.43902056371953324</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D065" channel="G4" sigma-stand="2.5200672782427938" sigma-channel="1.6718324683945542" sigma-noise="0.14934059247053816" total="3.0278813553056736">
+        <stand>9.672930764833362e-08 6.986177891242365e-06 0.29520565606103255 1.6812851850880647e-05 7.181583080232742e-21 2.502542952659279 0.00011605948428841399 0.02952056560610325</stand>
+        <channel-parameters>0.27285575721868177 0.23348258723698007 0.08479635493129616 0.3507397817686433 0.35531857422787705 8.6146826537248e-05 1.5522884096232301</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G1" sigma-stand="1.9321775411589888" sigma-channel="1.4661709480150695" sigma-noise="0.15527535281058666" total="2.4304480522226872">
+        <stand>8.500776725459014e-08 1.687715135093915e-05 0.7127511956063622 4.061634984759452e-05 1.7798176697657218e-20 1.0360514432962669 1.4652006845349557 0.07127511956063623</stand>
+        <channel-parameters>0.2409877755879214 0.5397476345006735 0.16689200946149038 0.045329990873108274 0.4201580492377602 1.10451759915375 0.6114368060537626</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G2" sigma-stand="1.781323344732721" sigma-channel="1.3949709875393559" sigma-noise="0.15443319089880647" total="2.267797725772182">
+        <stand>2.186722046815346e-07 4.0738261755405676e-05 1.7202087337054177 9.804021171785976e-05 5.225803487604401e-22 0.42942234397988976 0.0001712235028775286 0.17202087337054175</stand>
+        <channel-parameters>0.2709673486131727 1.285061717900218 0.45283894287732684 0.06164116292301661 0.06159142784035483 0.0001303375473570698 0.09209164525279681</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G3" sigma-stand="1.932222020103246" sigma-channel="1.4217231143923095" sigma-noise="0.15308884479350324" total="2.403791742928128">
+        <stand>1.8534669344853163e-08 1.6868797032285483e-05 0.7123972530604107 4.059624444460795e-05 4.7079048038964255e-21 1.0360824002164173 1.4654112898334535 0.07123972530604104</stand>
+        <channel-parameters>0.24164899454120997 0.5273252708528772 0.16572374006188073 0.41868584858992736 0.04535182133020551 1.13463908334738 0.4388685465690319</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D066" channel="G4" sigma-stand="2.519161651709759" sigma-channel="1.6713239474176274" sigma-noise="0.14934059247053816" total="3.026846837422755">
+        <stand>9.672930764833362e-08 6.986177891242365e-06 0.2948011936623845 1.681285185088064e-05 7.516266063639025e-21 2.5016791545023382 0.00011755596205854953 0.02948011936623844</stand>
+        <channel-parameters>0.27285575721868177 0.2334035128361205 0.08479635493129616 0.3507397817686433 0.35531857422787705 8.725760875096482e-05 1.5517526091584466</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G1" sigma-stand="5.79756141140015" sigma-channel="4.151939372829285" sigma-noise="0.15527535281058666" total="7.132631303368806">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 2.137918579354962 4.061634984759451e-05 3.685944980611592e-20 3.108871253974758 4.396616316300563 0.21379185793549618</stand>
+        <channel-parameters>0.24098777558792142 1.6196103033695195 0.16689200946149044 0.04532999087310829 0.4201580492377603 3.31431738282446 1.8347336759214428</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G2" sigma-stand="5.344175858426919" sigma-channel="3.902790103688274" sigma-noise="0.15443319089880647" total="6.619353126227018">
+        <stand>2.1867220468153458e-07 4.073826175540568e-05 5.160765054511643 9.804021171785976e-05 1.1881056681946362e-21 1.288559049793216 0.0005122209628713833 0.5160765054511641</stand>
+        <channel-parameters>0.2709673486131727 3.856076820425322 0.45283894287732684 0.06164116292301661 0.06159142784035483 0.00038990922906936165 0.27633756032402446</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G3" sigma-stand="5.797695182353865" sigma-channel="4.011638488617149" sigma-noise="0.15308884479350324" total="7.051946467837367">
+        <stand>1.8534669344853153e-08 1.6868797032285483e-05 2.136856741788267 4.059624444460796e-05 3.0658794698545013e-20 3.108963142901017 4.397249060419982 0.2136856741788267</stand>
+        <channel-parameters>0.24164899454120994 1.5823319951027304 0.16572374006188073 0.41868584858992736 0.04535182133020551 3.4047032923651757 1.3169096740080986</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D067" channel="G4" sigma-stand="7.559296195176046" sigma-channel="4.743714839777399" sigma-noise="0.14934059247053816" total="8.925698407412543">
+        <stand>9.672930764833362e-08 6.986177891242362e-06 0.8852124992133672 1.681285185088066e-05 1.05213623827944e-20 7.506765059820894 0.0003496749306353774 0.0885212499213367</stand>
+        <channel-parameters>0.27285575721868177 0.7003686873100805 0.08479635493129617 0.3507397817686433 0.3553185742278771 0.0002595512618254608 4.656329428404906</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G1" sigma-stand="5.797047002363436" sigma-channel="4.151469028174634" sigma-noise="0.15527535281058666" total="7.131939390845564">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 2.1380860790049767 4.061634984759451e-05 1.4812676090308266e-20 3.1085127919317794 4.396109184952715 0.21380860790049766</stand>
+        <channel-parameters>0.24098777558792142 1.6194266034357707 0.16689200946149044 0.04532999087310829 0.4201580492377603 3.313935090142855 1.8345220470413657</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G2" sigma-stand="5.3440729422851785" sigma-channel="3.9023473900611774" sigma-noise="0.15443319089880647" total="6.619009017642522">
+        <stand>2.1867220468153458e-07 4.073826175540569e-05 5.160695629505868 9.804021171785976e-05 1.1881056681946362e-21 1.288413040866443 0.0005129457357519844 0.5160695629505868</stand>
+        <channel-parameters>0.2709673486131727 3.855630987062988 0.45283894287732684 0.06164116292301661 0.06159142784035483 0.00039046093557028544 0.27630624804120757</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G3" sigma-stand="5.797180606262796" sigma-channel="4.011184780960958" sigma-noise="0.15308884479350324" total="7.05126531361872">
+        <stand>1.8534669344853153e-08 1.6868797032285483e-05 2.1370242464025813 4.059624444460794e-05 2.5147101269593102e-20 3.1086051717751344 4.396741464960171 0.2137024246402581</stand>
+        <channel-parameters>0.24164899454120994 1.5821539038306813 0.16572374006188073 0.41868584858992736 0.04535182133020551 3.404310271203659 1.3167576568575972</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D068" channel="G4" sigma-stand="7.558390570195654" sigma-channel="4.743177235316487" sigma-noise="0.14934059247053816" total="8.924645702200543">
+        <stand>9.672930764833362e-08 6.986177891242362e-06 0.8848080499568838 1.6812851850880658e-05 5.020244751094239e-22 7.505901261663955 0.00035117140840551297 0.08848080499568836</stand>
+        <channel-parameters>0.27285575721868177 0.7002896129092212 0.08479635493129617 0.3507397817686433 0.3553185742278771 0.0002606620440391776 4.655793627940122</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G1" sigma-stand="11.594865616620927" sigma-channel="8.255722237011309" sigma-noise="0.15527535281058666" total="14.234534370936467">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 4.275920917719799 4.061634984759451e-05 2.4113658751664618e-20 6.2175632769280265 8.792979066927204 0.4275920917719799</stand>
+        <channel-parameters>0.24098777558792142 3.239128756772165 0.16689200946149046 0.0453299908731083 0.42015804923776034 6.628443619308118 3.6693615374028465</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G2" sigma-stand="10.688300252940898" sigma-channel="7.75018632910175" sigma-noise="0.15443319089880647" total="13.203370783374346">
+        <stand>2.1867220468153455e-07 4.073826175540568e-05 10.321495392713464 9.804021171785976e-05 3.7963537808668415e-22 2.5770450951230455 0.001024804312183067 1.0321495392713465</stand>
+        <channel-parameters>0.2709673486131727 7.711930724169475 0.45283894287732684 0.06164116292301661 0.06159142784035483 0.0007800943113891852 0.5526594645066405</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G3" sigma-stand="11.595133075001518" sigma-channel="7.973687579397427" sigma-noise="0.15308884479350324" total="14.073032396581455">
+        <stand>1.853466934485316e-08 1.6868797032285483e-05 4.273797245068831 4.059624444460795e-05 3.9270815681282374e-20 6.217747300239093 8.794244323110059 0.42737972450688305</stand>
+        <channel-parameters>0.24164899454121 3.1645749445694364 0.1657237400618808 0.41868584858992736 0.0453518213302055 6.809210074149592 2.633743339440946</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D069" channel="G4" sigma-stand="15.118139572943772" sigma-channel="9.434696094718952" sigma-noise="0.14934059247053816" total="17.821165426516668">
+        <stand>9.672930764833361e-08 6.986177891242363e-06 1.7702227516204596 1.681285185088066e-05 1.0019337907684977e-20 15.013098220563315 0.0007000981001558227 0.17702227516204583</stand>
+        <channel-parameters>0.27285575721868177 1.4006978374197314 0.08479635493129616 0.3507397817686433 0.355318574227877 0.0005196579147577799 9.31239095657742</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G1" sigma-stand="11.594351200741619" sigma-channel="8.255249162028328" sigma-noise="0.15527535281058666" total="14.233840975945267">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 4.27608839900008 4.061634984759451e-05 2.4113658751664618e-20 6.217204814885048 8.792471935579353 0.4276088399000078</stand>
+        <channel-parameters>0.24098777558792142 3.238945056838415 0.16689200946149046 0.0453299908731083 0.42015804923776034 6.628061326626513 3.6691499085227695</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G2" sigma-stand="10.688197344225241" sigma-channel="7.749740463675927" sigma-noise="0.15443319089880647" total="13.203025764342454">
+        <stand>2.1867220468153455e-07 4.0738261755405676e-05 10.321425975321553 9.804021171785976e-05 3.7963537808668415e-22 2.576899086196273 0.0010255290850636682 1.0321425975321552</stand>
+        <channel-parameters>0.2709673486131727 7.711484890807141 0.45283894287732684 0.06164116292301661 0.06159142784035483 0.0007806460178901091 0.5526281522238236</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G3" sigma-stand="11.59461849207121" sigma-channel="7.973231062822239" sigma-noise="0.15308884479350324" total="14.072349759447897">
+        <stand>1.853466934485316e-08 1.6868797032285486e-05 4.273964731312866 4.059624444460796e-05 1.7224041965474725e-20 6.217389329113209 8.793736727650248 0.42739647313128654</stand>
+        <channel-parameters>0.24164899454121 3.164396853297387 0.1657237400618808 0.41868584858992736 0.0453518213302055 6.808817052988075 2.6335913222904455</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D070" channel="G4" sigma-stand="15.117233953208514" sigma-channel="9.434155500557829" sigma-noise="0.14934059247053816" total="17.820110970959334">
+        <stand>9.672930764833361e-08 6.986177891242365e-06 1.7698183467200428 1.6812851850880658e-05 1.0040489502188477e-21 15.012234422406383 0.0007015945779259583 0.1769818346720042</stand>
+        <channel-parameters>0.27285575721868177 1.4006187630188718 0.08479635493129616 0.3507397817686433 0.355318574227877 0.0005207686969714969 9.311855156112637</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G1" sigma-stand="19.32460456204483" sigma-channel="13.742280400716774" sigma-noise="0.15527535281058666" total="23.713176137466668">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 7.1265907117329075 4.061634984759451e-05 5.7413473218249085e-22 10.362485974199053 14.654796067762724 0.7126590711732905</stand>
+        <channel-parameters>0.2409877755879214 5.398486694642357 0.1668920094614904 0.04532999087310829 0.4201580492377603 11.04727860128633 6.115532019378053</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G2" sigma-stand="17.81379944243734" sigma-channel="12.897126619704403" sigma-noise="0.15443319089880647" total="21.992980135273164">
+        <stand>2.1867220468153455e-07 4.073826175540568e-05 17.20246917303397 9.804021171785976e-05 1.1241602910409124e-22 4.295026488896149 0.0017082487779319791 1.7202469173033967</stand>
+        <channel-parameters>0.2709673486131727 12.85306926249502 0.45283894287732684 0.06164116292301661 0.06159142784035483 0.0013003410878156168 0.9210886700834614</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G3" sigma-stand="19.32505027032555" sigma-channel="13.271709794362064" sigma-noise="0.15308884479350324" total="23.443960523144884">
+        <stand>1.853466934485316e-08 1.6868797032285483e-05 7.123051258969857 4.059624444460796e-05 1.1482694643649817e-21 10.362792843356528 14.656904673363494 0.7123051258969856</stand>
+        <channel-parameters>0.24164899454120997 5.274232210525044 0.16572374006188073 0.41868584858992736 0.0453518213302055 11.348552449862149 4.389521560018076</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D071" channel="G4" sigma-stand="25.196597407961285" sigma-channel="15.705595927524504" sigma-noise="0.14934059247053816" total="29.69101828819812">
+        <stand>9.672930764833361e-08 6.986177891242366e-06 2.9502363984932543 1.681285185088064e-05 9.916299225647049e-22 25.021542434886552 0.0011673289928497497 0.29502363984932545</stand>
+        <channel-parameters>0.27285575721868177 2.334470037565933 0.08479635493129617 0.3507397817686433 0.3553185742278771 0.0008664667853342056 15.520472994140773</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G1" sigma-stand="19.324090129945326" sigma-channel="13.741806737085254" sigma-noise="0.15527535281058666" total="23.712482412958">
+        <stand>8.500776725459014e-08 1.6877151350939148e-05 7.126758149466892 4.061634984759452e-05 2.2965389287299634e-21 10.362127512156073 14.654288936414872 0.7126758149466892</stand>
+        <channel-parameters>0.2409877755879214 5.39830299470861 0.1668920094614904 0.04532999087310829 0.4201580492377603 11.046896308604722 6.115320390497976</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G2" sigma-stand="17.81369655132559" sigma-channel="12.896680073139823" sigma-noise="0.15443319089880647" total="21.992634934042858">
+        <stand>2.1867220468153455e-07 4.0738261755405676e-05 17.202399773691063 9.804021171785976e-05 7.089778992624607e-22 4.294880479969375 0.0017089735508125804 1.7202399773691062</stand>
+        <channel-parameters>0.2709673486131727 12.852623429132684 0.45283894287732684 0.06164116292301661 0.06159142784035483 0.0013008927943165406 0.9210573578006443</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G3" sigma-stand="19.324535671183003" sigma-channel="13.271252671769927" sigma-noise="0.15308884479350324" total="23.44327755624595">
+        <stand>1.853466934485316e-08 1.686879703228548e-05 7.123218701666308 4.059624444460796e-05 8.037886250554873e-21 10.362434872230645 14.656397077903684 0.7123218701666306</stand>
+        <channel-parameters>0.24164899454120997 5.274054119252995 0.16572374006188073 0.41868584858992736 0.0453518213302055 11.348159428700635 4.389369542867575</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D072" channel="G4" sigma-stand="25.19569180066013" sigma-channel="15.705054689080475" sigma-noise="0.14934059247053816" total="29.689963467701002">
+        <stand>9.672930764833361e-08 6.986177891242366e-06 2.9498320987409166 1.681285185088064e-05 1.1613753231196358e-21 25.020678636729613 0.0011688254706198854 0.29498320987409177</stand>
+        <channel-parameters>0.27285575721868177 2.3343909631650748 0.08479635493129617 0.3507397817686433 0.3553185742278771 0.0008675775675479224 15.519937193675995</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G1" sigma-stand="2.3071716142823737" sigma-channel="1.4995094916070768" sigma-noise="0.15527535281058666" total="2.756026126211524">
+        <stand>4.7075081933552e-08 2.3858552087032457e-05 1.0075866072550383 5.741770505423848e-05 1.09946801212947e-20 1.4659182280117486 1.4658586302356331 0.10075866072550387</stand>
+        <channel-parameters>0.2409877755879214 0.7632830851495679 0.23592854136636696 0.10437563378733325 0.3648857745082421 1.105013580771392 0.4325498210310517</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G2" sigma-stand="2.3072249234494815" sigma-channel="1.4774703143649806" sigma-noise="0.15443319089880647" total="2.744094566094144">
+        <stand>1.36032199090462e-07 2.3862940619424966e-05 1.0075358404384083 5.742826644361427e-05 7.836939094291e-21 1.4657297056099607 1.4661662658600252 0.10075358404384084</stand>
+        <channel-parameters>0.2709673486131727 0.7530026468781195 0.26525601089523493 0.4065591644071638 0.10881008780830131 1.1160647451918748 0.22224082312052568</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G3" sigma-stand="2.3070381910178384" sigma-channel="1.48883259636559" sigma-noise="0.15308884479350324" total="2.7499970744013114">
+        <stand>8.538706932114076e-08 2.386246295060065e-05 1.0075148553315747 5.7427116891555616e-05 1.8027830590530213e-20 1.465576375184547 1.4660402633957714 0.10075148553315745</stand>
+        <channel-parameters>0.24164899454120997 0.7462031822099207 0.234431453511052 0.09746169605957646 0.3900559753473828 1.135126085181711 0.31031805061814305</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D073" channel="G4" sigma-stand="2.3074121612110683" sigma-channel="1.6002807123102756" sigma-noise="0.14934059247053816" total="2.8120013962401345">
+        <stand>1.4274859346141644e-07 2.3861281667505472e-05 1.0077027117114403 5.742427402983892e-05 1.3061565157151667e-20 1.4661173767031506 1.4659574730613367 0.10077027117114402</stand>
+        <channel-parameters>0.27285575721868177 0.7974615316899456 0.2896218419988742 0.3969135575707703 0.10775964350597084 1.0881280829144997 0.6429985616450508</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G1" sigma-stand="2.306422236228341" sigma-channel="1.4990483158160501" sigma-noise="0.15527535281058666" total="2.755147876269063">
+        <stand>4.7075081933552e-08 2.3858552087032457e-05 1.0073496848468815 5.741770505423849e-05 1.8343604693230583e-20 1.4654107571931172 1.4653511248736553 0.10073496848468814</stand>
+        <channel-parameters>0.2409877755879214 0.7630157778500866 0.23592854136636696 0.10437563378733325 0.3648857745082421 1.1046310061453453 0.43240008115635553</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G2" sigma-stand="2.3066887740116226" sigma-channel="1.4770358730311248" sigma-noise="0.15443319089880647" total="2.7434098638051236">
+        <stand>1.36032199090462e-07 2.3862940619424966e-05 1.0077727325246197 5.742826644361427e-05 4.880145223551172e-22 1.4652241204908074 1.465663479039912 0.10077727325246198</stand>
+        <channel-parameters>0.2709673486131727 0.7527400918878573 0.26525601089523493 0.4065591644071638 0.10881008780830131 1.1156820173544244 0.22216416392981125</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G3" sigma-stand="2.3064986246722454" sigma-channel="1.4883830149532553" sigma-noise="0.15308884479350324" total="2.7493010201170245">
+        <stand>8.538706932114076e-08 2.3862462950600655e-05 1.0077517226024135 5.742711689155561e-05 3.329981446658447e-21 1.465070422036107 1.4655324597123025 0.10077517226024131</stand>
+        <channel-parameters>0.24164899454120997 0.7459488144908953 0.234431453511052 0.09746169605957646 0.3900559753473828 1.134732902796719 0.31021092116560356</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D074" channel="G4" sigma-stand="2.306665789359825" sigma-channel="1.599800118462213" sigma-noise="0.14934059247053816" total="2.811115453942464">
+        <stand>1.4274859346141644e-07 2.3861281667505472e-05 1.0074657569143175 5.7424274029838905e-05 1.3061565157151667e-20 1.465612341867191 1.4654522849394092 0.10074657569143172</stand>
+        <channel-parameters>0.27285575721868177 0.7971873469841503 0.2896218419988742 0.3969135575707703 0.10775964350597084 1.0877530997429374 0.6427770673238846</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G1" sigma-stand="6.920765459384872" sigma-channel="4.262677923986922" sigma-noise="0.15527535281058666" total="8.129669615836217">
+        <stand>4.7075081933552e-08 2.3858552087032453e-05 3.0225228955078074 5.7417705054238485e-05 1.0937266648076451e-20 4.397247213216614 4.397068385344922 0.30225228955078076</stand>
+        <channel-parameters>0.24098777558792142 2.289581948149222 0.235928541366367 0.1043756337873332 0.3648857745082422 3.314658167688129 1.297499723218459</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G2" sigma-stand="6.921138580259276" sigma-channel="4.132203200404575" sigma-noise="0.15443319089880647" total="8.06232672043489">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 3.0228444172500946 5.742826644361426e-05 1.2487430424969176e-20 4.396683531710729 4.397996010759962 0.3022844417250094</stand>
+        <channel-parameters>0.2709673486131727 2.2587453856440964 0.265256010895235 0.40655916440716355 0.10881008780830129 3.347811507738174 0.6666458101708627</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G3" sigma-stand="6.920574965799625" sigma-channel="4.212556020229931" sigma-noise="0.15308884479350324" total="8.103297000309697">
+        <stand>8.538706932114076e-08 2.3862462950600648e-05 3.0227814371138177 5.742711689155563e-05 3.203671805578299e-20 4.396223172405201 4.3976129865038445 0.3022781437113817</stand>
+        <channel-parameters>0.24164899454120994 2.2383551789107363 0.2344314535110519 0.09746169605957646 0.39005597534738273 3.4049850731601405 0.9308470224018895</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D075" channel="G4" sigma-stand="6.92149010641686" sigma-channel="4.519247964877822" sigma-noise="0.14934059247053816" total="8.267583085390692">
+        <stand>1.4274859346141642e-07 2.3861281667505472e-05 3.022871176487521 5.742427402983892e-05 6.114534897743528e-21 4.397847095273493 4.397367231062082 0.30228711764875205</stand>
+        <channel-parameters>0.27285575721868177 2.3921104103640416 0.2896218419988742 0.3969135575707703 0.10775964350597086 3.2640092655719366 1.9287741906139861</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G1" sigma-stand="6.920016084726206" sigma-channel="4.262191278771886" sigma-noise="0.15527535281058666" total="8.128776509715284">
+        <stand>4.7075081933552e-08 2.3858552087032453e-05 3.0222859807979514 5.7417705054238506e-05 1.0937266648076451e-20 4.3967397423979815 4.396560879982944 0.30222859807979513</stand>
+        <channel-parameters>0.24098777558792142 2.2893146408497413 0.235928541366367 0.1043756337873332 0.3648857745082422 3.3142755930620824 1.2973499833437627</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G2" sigma-stand="6.920602427422409" sigma-channel="4.131737238814566" sigma-noise="0.15443319089880647" total="8.061627638355864">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 3.02308130163899 5.742826644361424e-05 1.2487430424969176e-20 4.396177946591574 4.397493223939849 0.302308130163899</stand>
+        <channel-parameters>0.2709673486131727 2.258482830653834 0.265256010895235 0.40655916440716355 0.10881008780830129 3.3474287799007243 0.6665691509801482</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G3" sigma-stand="6.920035396055134" sigma-channel="4.212079382107769" sigma-noise="0.15308884479350324" total="8.10258840113661">
+        <stand>8.538706932114076e-08 2.3862462950600648e-05 3.023018296688147 5.742711689155563e-05 2.1013331197879165e-20 4.395717219256761 4.397105182820377 0.30230182966881464</stand>
+        <channel-parameters>0.24164899454120994 2.2381008111917113 0.2344314535110519 0.09746169605957646 0.39005597534738273 3.404591890775149 0.9307398929493503</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D076" channel="G4" sigma-stand="6.920743737961489" sigma-channel="4.51873747307482" sigma-noise="0.14934059247053816" total="8.26667919116638">
+        <stand>1.4274859346141642e-07 2.3861281667505472e-05 3.022634229389752 5.742427402983892e-05 3.9184695471455e-20 4.3973420604375315 4.396862042940155 0.3022634229389751</stand>
+        <channel-parameters>0.27285575721868177 2.391836225658246 0.2896218419988742 0.3969135575707703 0.10775964350597086 3.263634282400374 1.92855269629282</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G1" sigma-stand="13.841156225014178" sigma-channel="8.479635824117292" sigma-noise="0.15527535281058666" total="16.232866037459083">
+        <stand>4.7075081933551995e-08 2.3858552087032457e-05 6.0449273206694345 5.741770505423849e-05 2.1874533296152902e-20 8.79424069102391 8.793883018008854 0.6044927320669434</stand>
+        <channel-parameters>0.24098777558792142 4.579030242648703 0.23592854136636698 0.1043756337873332 0.3648857745082421 6.6291250480632335 2.5949245764995696</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G2" sigma-stand="13.84200908188995" sigma-channel="8.205718748460173" sigma-noise="0.15443319089880647" total="16.092199514435737">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 6.045807289684226 5.742826644361427e-05 1.395147399203453e-20 8.793114270861883 8.795740628109867 0.6045807289684225</stand>
+        <channel-parameters>0.2709673486131727 4.5173594937930615 0.26525601089523493 0.40655916440716355 0.10881008780830129 6.695431651557623 1.333253290746368</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G3" sigma-stand="13.84088014446841" sigma-channel="8.375769388637762" sigma-noise="0.15308884479350324" total="16.178594259687134">
+        <stand>8.538706932114077e-08 2.3862462950600648e-05 6.0456813170030275 5.7427116891555616e-05 8.956501822046858e-21 8.792193368236182 8.794972071165958 0.6045681317003028</stand>
+        <channel-parameters>0.24164899454121 4.47658317396196 0.2344314535110519 0.09746169605957646 0.39005597534738273 6.809773555127788 1.8616404800775093</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D077" channel="G4" sigma-stand="13.842607022187094" sigma-channel="8.98372661485221" sigma-noise="0.14934059247053816" total="16.502951726090302">
+        <stand>1.4274859346141644e-07 2.386128166750547e-05 6.0456238664331305 5.742427402983892e-05 1.2056829375832308e-21 8.795441673129003 8.794481868063203 0.604562386643313</stand>
+        <channel-parameters>0.27285575721868177 4.784083728375185 0.28962184199887425 0.39691355757077024 0.10775964350597084 6.527831039558094 3.8574376340673893</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G1" sigma-stand="13.840406861816524" sigma-channel="8.47914656885" sigma-noise="0.15527535281058666" total="16.23197150908814">
+        <stand>4.7075081933551995e-08 2.3858552087032457e-05 6.044690431942084 5.741770505423849e-05 1.0851146438249078e-20 8.79373322020528 8.793375512646874 0.6044690431942082</stand>
+        <channel-parameters>0.24098777558792142 4.578762935349224 0.23592854136636698 0.1043756337873332 0.3648857745082421 6.628742473437189 2.594774836624874</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G2" sigma-stand="13.84147291759187" sigma-channel="8.205249467333527" sigma-noise="0.15443319089880647" total="16.091499027749325">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 6.0460441480939435 5.742826644361425e-05 2.9280871341307034e-21 8.792608685742724 8.795237841289756 0.6046044148093941</stand>
+        <channel-parameters>0.2709673486131727 4.517096938802799 0.26525601089523493 0.40655916440716355 0.10881008780830129 6.6950489237201705 1.3331766315556535</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G3" sigma-stand="13.840340563263204" sigma-channel="8.375289955986313" sigma-noise="0.15308884479350324" total="16.177884439825693">
+        <stand>8.538706932114077e-08 2.3862462950600648e-05 6.0459181506009 5.7427116891555616e-05 1.997988867995068e-20 8.79168741508774 8.794464267482489 0.6045918150600899</stand>
+        <channel-parameters>0.24164899454121 4.476328806242935 0.2344314535110519 0.09746169605957646 0.39005597534738273 6.809380372742795 1.8615333506249703</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D078" channel="G4" sigma-stand="13.841860665194417" sigma-channel="8.983213025162016" sigma-noise="0.14934059247053816" total="16.502046101700735">
+        <stand>1.4274859346141644e-07 2.3861281667505472e-05 6.045386945321416 5.742427402983892e-05 1.2229069795487056e-20 8.794936638293045 8.793976679941272 0.6045386945321415</stand>
+        <channel-parameters>0.27285575721868177 4.78380954366939 0.28962184199887425 0.39691355757077024 0.10775964350597084 6.527456056386528 3.8572161397462232</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G1" sigma-stand="23.068343906792585" sigma-channel="14.116340938141393" sigma-noise="0.15527535281058666" total="27.045215519923143">
+        <stand>4.7075081933551995e-08 2.385855208703246e-05 10.07479987407692 5.741770505423848e-05 2.0094715626387183e-21 14.656898661433644 14.656302528227432 1.0074799874076916</stand>
+        <channel-parameters>0.2409877755879214 7.631627968648013 0.23592854136636696 0.10437563378733322 0.3648857745082421 11.048414221896708 4.324824380874385</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G2" sigma-stand="23.069836425811502" sigma-channel="13.655167406443969" sigma-noise="0.15443319089880647" total="26.808670224801528">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 10.076424466402697 5.7428266443614276e-05 1.435336830456227e-21 14.65502192306342 14.659400117909744 1.0076424466402698</stand>
+        <channel-parameters>0.2709673486131727 7.528844971325016 0.26525601089523493 0.4065591644071636 0.1088100878083013 11.158925176650222 2.222063264847042</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G3" sigma-stand="23.0679537244555" sigma-channel="13.941934142558669" sigma-noise="0.15308884479350324" total="26.95424739931471">
+        <stand>8.538706932114076e-08 2.386246295060065e-05 10.076214503660195 5.742711689155563e-05 5.7413473218249085e-22 14.65348696267749 14.658117517382104 1.0076214503660192</stand>
+        <channel-parameters>0.24164899454120997 7.460887167363594 0.2344314535110519 0.09746169605957647 0.3900559753473828 11.349491531084645 3.1026984236450024</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D079" channel="G4" sigma-stand="23.070762904149994" sigma-channel="14.953252045435496" sigma-noise="0.14934059247053816" total="27.493311010614633">
+        <stand>1.4274859346141644e-07 2.386128166750547e-05 10.075960772884079 5.742427402983892e-05 1.7224041965474727e-21 14.658901110269692 14.657301384064693 1.0075960772884078</stand>
+        <channel-parameters>0.27285575721868177 7.973381485723374 0.28962184199887425 0.3969135575707703 0.10775964350597084 10.879593404872965 6.42898889200526</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G1" sigma-stand="23.06759457076386" sigma-channel="14.115851120607601" sigma-noise="0.15527535281058666" total="27.044320708338812">
+        <stand>4.7075081933551995e-08 2.385855208703246e-05 10.07456304694228 5.741770505423848e-05 2.0094715626387183e-21 14.65639119061501 14.655795022865457 1.0074563046942278</stand>
+        <channel-parameters>0.2409877755879214 7.631360661348534 0.23592854136636696 0.10437563378733322 0.3648857745082421 11.048031647270662 4.32467464099969</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G2" sigma-stand="23.069300234344755" sigma-channel="13.654697407922312" sigma-noise="0.15443319089880647" total="26.807969416102935">
+        <stand>1.3603219909046197e-07 2.3862940619424963e-05 10.076661263227582 5.742826644361426e-05 2.8706736609124542e-22 14.654516337944264 14.65889733108963 1.0076661263227584</stand>
+        <channel-parameters>0.2709673486131727 7.528582416334752 0.26525601089523493 0.4065591644071636 0.1088100878083013 11.158542448812772 2.221986605656327</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G3" sigma-stand="23.067414116082823" sigma-channel="13.941454107353707" sigma-noise="0.15308884479350324" total="26.953537297073026">
+        <stand>8.538706932114076e-08 2.386246295060065e-05 10.076451275679686 5.742711689155563e-05 8.612020982737364e-22 14.652981009529048 14.657609713698635 1.0076451275679685</stand>
+        <channel-parameters>0.24164899454120997 7.460632799644568 0.2344314535110519 0.09746169605957647 0.3900559753473828 11.349098348699656 3.1025912941924636</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D080" channel="G4" sigma-stand="23.070016574330243" sigma-channel="14.952737787532934" sigma-noise="0.14934059247053816" total="27.492405036575953">
+        <stand>1.4274859346141644e-07 2.386128166750547e-05 10.0757239133735 5.742427402983892e-05 9.186155714919854e-21 14.658396075433727 14.65679619594277 1.00757239133735</stand>
+        <channel-parameters>0.27285575721868177 7.973107301017585 0.28962184199887425 0.3969135575707703 0.10775964350597084 10.879218421701406 6.428767397684095</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G1" sigma-stand="2.3801712934924235" sigma-channel="1.3587692359714294" sigma-noise="0.15527535281058666" total="2.745101028774393">
+        <stand>1.2556212826366314e-08 5.702292340926189e-06 0.24095382695238457 1.3723068297270968e-05 3.645755549358817e-21 2.0430569504372946 1.1968685597107942 0.02409538269523846</stand>
+        <channel-parameters>0.2409877755879214 0.18242900322401936 0.056387894350493115 0.07936507713762753 0.45212984365327685 0.9022398105785453 0.852620610828268</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G2" sigma-stand="1.8836469774984161" sigma-channel="1.497045575811206" sigma-noise="0.15443319089880647" total="2.4110414766954986">
+        <stand>1.3371789408960808e-07 3.32603799292728e-05 1.404449066890615 8.004403107969296e-05 1.518586366622688e-20 0.3504686798990219 1.1971197431462817 0.14044490668906146</stand>
+        <channel-parameters>0.2709673486131727 1.0495413303035817 0.3697161989213149 0.16010933333790403 0.2603820184867118 0.9112630485431396 0.07523923489747264</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G3" sigma-stand="1.8835023756707323" sigma-channel="1.4815042740299582" sigma-noise="0.15308884479350324" total="2.401223085747456">
+        <stand>6.409817909062986e-08 3.3258546785603224e-05 1.4043708408720628 8.00396194581428e-05 3.329981446658447e-21 0.3503595140725669 1.1970168625650308 0.1404370840872063</stand>
+        <channel-parameters>0.24164899454120997 1.0400287350625543 0.3267411868068726 0.2332402444175551 0.1536037811814959 0.9268265674727423 0.10506419519491833</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D081" channel="G4" sigma-stand="2.38043645912991" sigma-channel="1.6612652910161232" sigma-noise="0.14934059247053816" total="2.906644580207439">
+        <stand>1.6687495309964597e-07 5.7026374658862625e-06 0.2409692485084266 1.3723898870856994e-05 1.3061565157151667e-20 2.0433167530603638 1.1969492645400306 0.024096924850842655</stand>
+        <channel-parameters>0.27285575721868177 0.19058596524569102 0.06921708524026808 0.49181210050274154 0.0819572967462078 0.8884528593111304 1.2673963326208286</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G1" sigma-stand="2.3793223757939477" sigma-channel="1.3583677745476983" sigma-noise="0.15527535281058666" total="2.744166251172453">
+        <stand>1.2556212826366314e-08 5.702292340926189e-06 0.2406236270792247 1.3723068297270976e-05 3.645755549358817e-21 2.0423500257659253 1.196454183317937 0.024062362707922464</stand>
+        <channel-parameters>0.2409877755879214 0.18236271945464794 0.056387894350493115 0.07936507713762753 0.45212984365327685 0.9019274397044282 0.8523255419074873</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G2" sigma-stand="1.8834061245864442" sigma-channel="1.4965982091642835" sigma-noise="0.15443319089880647" total="2.410575541287735">
+        <stand>1.3371789408960808e-07 3.32603799292728e-05 1.4045057097777112 8.004403107969296e-05 1.1511401380258942e-20 0.3503469923794379 1.196709219426724 0.14045057097777108</stand>
+        <channel-parameters>0.2709673486131727 1.0491763577558961 0.3697161989213149 0.16010933333790403 0.2603820184867118 0.9109505525724354 0.07521366122844353</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G3" sigma-stand="1.883259197886567" sigma-channel="1.4810511587847333" sigma-noise="0.15308884479350324" total="2.400752785224286">
+        <stand>6.409817909062986e-08 3.3258546785603224e-05 1.4044274662354157 8.00396194581428e-05 1.8027830590530213e-20 0.3502393452141321 1.1966022425936957 0.1404427466235416</stand>
+        <channel-parameters>0.24164899454120997 1.0396730583458316 0.3267411868068726 0.2332402444175551 0.1536037811814959 0.9265055353997148 0.10502755178123241</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D082" channel="G4" sigma-stand="2.3795894914182285" sigma-channel="1.6607603776307083" sigma-noise="0.14934059247053816" total="2.9056623671954056">
+        <stand>1.6687495309964597e-07 5.702637465886261e-06 0.24063900654425313 1.3723898870856994e-05 1.6334133130591866e-20 2.0426109953616804 1.1965367801657514 0.024063900654425308</stand>
+        <channel-parameters>0.27285575721868177 0.19052115914001683 0.06921708524026808 0.49181210050274154 0.0819572967462078 0.8881466868336441 1.2669588677881594</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G1" sigma-stand="7.1396649535753545" sigma-channel="3.799633188299759" sigma-noise="0.15527535281058666" total="8.089260686251347">
+        <stand>1.2556212826366314e-08 5.702292340926188e-06 0.7225312756194147 1.3723068297270976e-05 2.1960653505980276e-20 6.128463926640515 3.590191302739526 0.07225312756194145</stand>
+        <channel-parameters>0.24098777558792142 0.5472207259026867 0.05638789435049311 0.07936507713762757 0.4521298436532767 2.7064070608615185 2.557566763564023</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G2" sigma-stand="5.650700052205239" sigma-channel="4.21164024399901" sigma-noise="0.15443319089880647" total="7.049267638224237">
+        <stand>1.3371789408960808e-07 3.326037992927281e-05 4.2134038444791875 8.004403107969295e-05 2.3510817282873e-20 1.0512843521774822 3.5909487057192875 0.4213403844479187</stand>
+        <channel-parameters>0.2709673486131727 3.1482590183630594 0.36971619892131485 0.160109333337904 0.26038201848671183 2.733476649658714 0.22569213102338873</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G3" sigma-stand="5.650263921514543" sigma-channel="4.219534718826572" sigma-noise="0.15308884479350324" total="7.053608425518952">
+        <stand>6.409817909062985e-08 3.325854678560322e-05 4.213169148899503 8.00396194581428e-05 2.3769177912355124e-20 1.0509583733592658 3.5906359677237565 0.4213169148899502</stand>
+        <channel-parameters>0.24164899454120994 3.1197305284709396 0.32674118680687253 0.23324024441755506 0.1536037811814959 2.780158670345199 0.31515594217106896</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D083" channel="G4" sigma-stand="7.140462400458408" sigma-channel="4.712800594262456" sigma-noise="0.14934059247053816" total="8.556809881386886">
+        <stand>1.6687495309964594e-07 5.702637465886259e-06 0.7225774981958433 1.3723898870857003e-05 6.114534897743528e-21 6.129244501482408 3.590435309245812 0.07225774981958431</stand>
+        <channel-parameters>0.27285575721868177 0.5716930896313989 0.06921708524026807 0.4918121005027416 0.0819572967462078 2.6650524054559037 3.801751533029816</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G1" sigma-stand="7.1388160369723055" sigma-channel="3.7992025332365276" sigma-noise="0.15527535281058666" total="8.088309139336495">
+        <stand>1.2556212826366314e-08 5.702292340926187e-06 0.7222010864754129 1.3723068297270976e-05 1.0937266648076451e-20 6.127757001969144 3.589776926346669 0.07222010864754129</stand>
+        <channel-parameters>0.24098777558792142 0.547154442133315 0.05638789435049311 0.07936507713762757 0.4521298436532767 2.706094689987402 2.557271694643242</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G2" sigma-stand="5.650459197905958" sigma-channel="4.211163233089588" sigma-noise="0.15443319089880647" total="7.0487895793091155">
+        <stand>1.3371789408960808e-07 3.326037992927281e-05 4.2134604855257916 8.004403107969296e-05 2.0754970568397045e-20 1.0511626646578978 3.5905381819997295 0.42134604855257907</stand>
+        <channel-parameters>0.2709673486131727 3.1478940458153737 0.36971619892131485 0.160109333337904 0.26038201848671183 2.7331641536880102 0.22566655735435964</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G3" sigma-stand="5.650020742343442" sigma-channel="4.2190574902800915" sigma-noise="0.15308884479350324" total="7.053128149239875">
+        <stand>6.409817909062985e-08 3.325854678560322e-05 4.213225772422933 8.00396194581428e-05 2.6525024626831077e-20 1.0508382045008315 3.590221347752422 0.4213225772422932</stand>
+        <channel-parameters>0.24164899454120994 3.1193748517542175 0.32674118680687253 0.23324024441755506 0.1536037811814959 2.7798376382721717 0.31511929875738326</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D084" channel="G4" sigma-stand="7.139615433842243" sigma-channel="4.712266698267426" sigma-noise="0.14934059247053816" total="8.555809055332992">
+        <stand>1.6687495309964594e-07 5.702637465886262e-06 0.7222472669621958 1.3723898870856998e-05 2.816130861355118e-20 6.128538743783723 3.5900228248715336 0.07222472669621957</stand>
+        <channel-parameters>0.27285575721868177 0.5716282835257249 0.06921708524026807 0.4918121005027416 0.0819572967462078 2.6647462329784184 3.801314068197147</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G1" sigma-stand="14.278905445375955" sigma-channel="7.545174093607944" sigma-noise="0.15527535281058666" total="16.150569750198596">
+        <stand>1.2556212826366314e-08 5.702292340926187e-06 1.4448974385608593 1.3723068297270983e-05 2.1874533296152902e-20 12.256574390945344 7.180175417282622 0.1444897438560859</stand>
+        <channel-parameters>0.24098777558792142 1.0944083099206874 0.056387894350493115 0.07936507713762755 0.4521298436532767 5.412657936285978 5.1149859926676555</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G2" sigma-stand="11.301279674336582" sigma-channel="8.368810831827302" sigma-noise="0.15443319089880647" total="14.063419450010525">
+        <stand>1.3371789408960808e-07 3.3260379929272806e-05 8.426836012587597 8.004403107969296e-05 1.8085244063748462e-20 2.1025078605951717 7.181692149578797 0.8426836012587596</stand>
+        <channel-parameters>0.2709673486131727 6.296335550452277 0.36971619892131496 0.16010933333790406 0.2603820184867118 5.466797051332078 0.4513714752122628</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G3" sigma-stand="11.300406250455746" sigma-channel="8.395499874603686" sigma-noise="0.15308884479350324" total="14.078602052910297">
+        <stand>6.409817909062985e-08 3.325854678560321e-05 8.42636661266568 8.00396194581428e-05 1.7224041965474725e-20 2.1018566622893147 7.181064625461846 0.842636661266568</stand>
+        <channel-parameters>0.24164899454121 6.239283218583518 0.32674118680687264 0.2332402444175551 0.1536037811814959 5.560156824653885 0.630293562635295</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D085" channel="G4" sigma-stand="14.28050131413233" sigma-channel="9.373015166581775" sigma-noise="0.14934059247053816" total="17.082401286366814">
+        <stand>1.6687495309964594e-07 5.70263746588626e-06 1.4449898626665856 1.3723898870857003e-05 2.325245665339088e-20 12.258136124115476 7.180664376304484 0.14449898626665852</stand>
+        <channel-parameters>0.27285575721868177 1.1433537762099613 0.06921708524026805 0.4918121005027416 0.0819572967462078 5.329951724673066 7.603284333643297</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G1" sigma-stand="14.278056532473466" sigma-channel="7.544740363239556" sigma-noise="0.15527535281058666" total="16.149616587659125">
+        <stand>1.2556212826366314e-08 5.702292340926188e-06 1.4445672856287965 1.3723068297270971e-05 3.289792015405673e-20 12.255867466273974 7.179761040889765 0.1444567285628796</stand>
+        <channel-parameters>0.24098777558792142 1.094342026151316 0.056387894350493115 0.07936507713762755 0.4521298436532767 5.4123455654118615 5.114690923746873</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G2" sigma-stand="11.301038815358925" sigma-channel="8.368330729638794" sigma-noise="0.15443319089880647" total="14.062940201725853">
+        <stand>1.3371789408960808e-07 3.3260379929272806e-05 8.42689264742236 8.004403107969296e-05 1.6707320706510482e-20 2.1023861730755877 7.181281625859237 0.8426892647422358</stand>
+        <channel-parameters>0.2709673486131727 6.2959705779045905 0.36971619892131496 0.16010933333790406 0.2603820184867118 5.4664845553613715 0.45134590154323395</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G3" sigma-stand="11.300163066607611" sigma-channel="8.395020182839463" sigma-noise="0.15308884479350324" total="14.078120804873244">
+        <stand>6.409817909062985e-08 3.325854678560322e-05 8.426423229979191 8.00396194581428e-05 1.8601965322712703e-20 2.1017364934308795 7.18065000549051 0.842642322997919</stand>
+        <channel-parameters>0.24164899454121 6.238927541866795 0.32674118680687264 0.2332402444175551 0.1536037811814959 5.559835792580857 0.6302569192216091</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D086" channel="G4" sigma-stand="14.279654351217015" sigma-channel="9.372478290271534" sigma-noise="0.14934059247053816" total="17.08139866358729">
+        <stand>1.6687495309964594e-07 5.702637465886262e-06 1.444659667649493 1.3723898870857006e-05 1.2229069795487056e-20 12.257430366416788 7.180251891930206 0.14446596676494922</stand>
+        <channel-parameters>0.27285575721868177 1.1432889701042863 0.06921708524026805 0.4918121005027416 0.0819572967462078 5.329645552195578 7.602846868810628</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G1" sigma-stand="23.797892766362438" sigma-channel="12.55590599601435" sigma-noise="0.15527535281058666" total="26.907519133789076">
+        <stand>1.2556212826366314e-08 5.702292340926189e-06 2.4080523037030517 1.3723068297270963e-05 3.1577410270036996e-21 20.427388343351783 11.966820903340087 0.2408052303703051</stand>
+        <channel-parameters>0.2409877755879214 1.8239917552780218 0.056387894350493115 0.07936507713762754 0.4521298436532767 9.020992436851927 8.524878298139166</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G2" sigma-stand="18.835385841242005" sigma-channel="13.928499700654987" sigma-noise="0.15443319089880647" total="23.426453280641034">
+        <stand>1.3371789408960808e-07 3.3260379929272806e-05 14.044745573286978 8.004403107969296e-05 3.4448083930949455e-21 3.504139205152091 11.969350074724806 1.4044745573286972</stand>
+        <channel-parameters>0.2709673486131727 10.493770926571232 0.3697161989213149 0.16010933333790403 0.26038201848671183 9.111224253563226 0.7522772674640956</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G3" sigma-stand="18.83392935979317" sigma-channel="13.97688486414596" sigma-noise="0.15308884479350324" total="23.454075164663216">
+        <stand>6.409817909062986e-08 3.325854678560322e-05 14.043963234241089 8.00396194581428e-05 2.583606294821209e-21 3.5030543808627126 11.968302835779296 1.4043963234241086</stand>
+        <channel-parameters>0.24164899454120997 10.398686805400292 0.3267411868068726 0.2332402444175551 0.15360378118149587 9.266821030398797 1.0504770565875965</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D087" channel="G4" sigma-stand="23.800553197617365" sigma-channel="15.602847364977222" sigma-noise="0.14934059247053816" total="28.45940057379899">
+        <stand>1.6687495309964594e-07 5.702637465886264e-06 2.4082063298454472 1.3723898870856988e-05 2.8706736609124542e-22 20.429991620959566 11.96763646571605 0.2408206329845447</stand>
+        <channel-parameters>0.27285575721868177 1.9055680249813751 0.06921708524026807 0.49181210050274154 0.0819572967462078 8.883150816962614 12.671994734461276</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G1" sigma-stand="23.7970438622325" sigma-channel="12.555471601012124" sigma-noise="0.15527535281058666" total="26.906565632574324">
+        <stand>1.2556212826366314e-08 5.702292340926191e-06 2.4077222366130413 1.3723068297270971e-05 2.870673660912454e-21 20.426681418680417 11.966406526947228 0.2407722236613041</stand>
+        <channel-parameters>0.2409877755879214 1.8239254715086508 0.056387894350493115 0.07936507713762754 0.4521298436532767 9.020680065977809 8.524583229218388</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G2" sigma-stand="18.83514497117429" sigma-channel="13.928018931180576" sigma-noise="0.15443319089880647" total="23.42597376936395">
+        <stand>1.3371789408960808e-07 3.32603799292728e-05 14.044802193396292 8.004403107969296e-05 2.583606294821209e-21 3.5040175176325072 11.96893955100525 1.4044802193396284</stand>
+        <channel-parameters>0.2709673486131727 10.49340595402355 0.3697161989213149 0.16010933333790403 0.26038201848671183 9.110911757592525 0.7522516937950665</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G3" sigma-stand="18.833686164858165" sigma-channel="13.976404641941295" sigma-noise="0.15308884479350324" total="23.45359370045555">
+        <stand>6.409817909062986e-08 3.325854678560322e-05 14.044019836833703 8.00396194581428e-05 2.2965389287299634e-21 3.502934212004276 11.967888215807962 1.4044019836833703</stand>
+        <channel-parameters>0.24164899454120997 10.398331128683571 0.3267411868068726 0.2332402444175551 0.15360378118149587 9.266499998325772 1.0504404131739107</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D088" channel="G4" sigma-stand="23.799706243475303" sigma-channel="15.602309846382001" sigma-noise="0.14934059247053816" total="28.458397573137976">
+        <stand>1.6687495309964594e-07 5.702637465886264e-06 2.4078762206813495 1.3723898870856986e-05 1.1769762009741063e-20 20.42928586326088 11.967223981341771 0.2407876220681349</stand>
+        <channel-parameters>0.27285575721868177 1.9055032188757028 0.06921708524026807 0.49181210050274154 0.0819572967462078 8.882844644485129 12.671557269628606</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G1" sigma-stand="1.8834254172798317" sigma-channel="1.4872777247770232" sigma-noise="0.15527535281058666" total="2.4048693869447626">
+        <stand>1.2626088980497913e-07 3.326256508860933e-05 1.4045413279460015 8.004928985792151e-05 3.3012747100493223e-21 0.3506033463307445 1.196622280903915 0.14045413279460012</stand>
+        <channel-parameters>0.2409877755879214 1.064132559727766 0.32892140456942237 0.15338864226038368 0.23398537765051242 0.9020541573234191 0.14619710087828225</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G2" sigma-stand="1.8835772925047973" sigma-channel="1.497061890718529" sigma-noise="0.15443319089880647" total="2.4109971654758593">
+        <stand>2.2337232084319374e-07 3.326492294318217e-05 1.4046400923802123 8.00549642424328e-05 9.128742241701605e-21 0.3502718049237016 1.196841319886092 0.14046400923802121</stand>
+        <channel-parameters>0.2709673486131727 1.049684357556187 0.3697666982192117 0.2607689308800079 0.159803637994499 0.911051109152516 0.07519692480808486</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G3" sigma-stand="2.3801877762873405" sigma-channel="1.239268840331522" sigma-noise="0.15308884479350324" total="2.687846220192762">
+        <stand>9.436516738802689e-08 5.7119165831534815e-06 0.24136105418351841 1.374622988308563e-05 4.4495441744143044e-21 2.043056840141012 1.1968186529536375 0.02413610541835184</stand>
+        <channel-parameters>0.24164899454120997 0.1786200733776452 0.05611545252871081 0.4504708832954437 0.07954456707157993 0.9266730976766915 0.6118533832730051</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D089" channel="G4" sigma-stand="2.3804695357541235" sigma-channel="1.6631425983291257" sigma-noise="0.14934059247053816" total="2.907745024170768">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 0.24109957987006575 1.3731373232919922e-05 1.131045422399507e-20 2.0434507670093556 1.1967597401958192 0.02410995798700657</stand>
+        <channel-parameters>0.27285575721868177 0.19068908046551644 0.06925478251280663 0.08094356471612645 0.4982755052481443 0.8883121821324794 1.267480025521381</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G1" sigma-stand="1.883182660422544" sigma-channel="1.4868224187883017" sigma-noise="0.15527535281058666" total="2.4043976943754704">
+        <stand>1.2626088980497913e-07 3.326256508860932e-05 1.4045979926298204 8.004928985792152e-05 1.799912385392109e-20 0.3504820064997645 1.1962085152735737 0.14045979926298202</stand>
+        <channel-parameters>0.2409877755879214 1.063767536221059 0.32892140456942237 0.15338864226038368 0.23398537765051242 0.9017422468626468 0.14614658128504526</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G2" sigma-stand="1.8833355783984602" sigma-channel="1.4966144178141256" sigma-noise="0.15443319089880647" total="2.410530486619442">
+        <stand>2.2337232084319374e-07 3.3264922943182165e-05 1.4046967033751305 8.00549642424328e-05 9.128742241701605e-21 0.35014928050848193 1.196429612617376 0.14046967033751304</stand>
+        <channel-parameters>0.2709673486131727 1.0493199930029062 0.3697666982192117 0.2607689308800079 0.159803637994499 0.9107377122488682 0.07517136573339157</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G3" sigma-stand="2.3793394097264997" sigma-channel="1.2389149668010486" sigma-noise="0.15308884479350324" total="2.68693180338495">
+        <stand>9.436516738802689e-08 5.711916583153484e-06 0.24103085427685933 1.374622988308563e-05 1.914739331828607e-20 2.042350550531854 1.1964043730101122 0.02410308542768593</stand>
+        <channel-parameters>0.24164899454120997 0.17855377544865275 0.05611545252871081 0.4504708832954437 0.07954456707157993 0.9263523288804957 0.6116417837194376</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D090" channel="G4" sigma-stand="2.379622807202782" sigma-channel="1.6626374165887612" sigma-noise="0.14934059247053816" total="2.9067628895663384">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 0.2407693161030808 1.3731373232919923e-05 1.131045422399507e-20 2.0427467372943586 1.1963448120835745 0.024076931610308078</stand>
+        <channel-parameters>0.27285575721868177 0.1906256039335102 0.06925478251280663 0.08094356471612645 0.4982755052481443 0.8880041957552338 1.2670425318589393</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G1" sigma-stand="5.650033467305066" sigma-channel="4.236455993565041" sigma-noise="0.15527535281058666" total="7.063607293888224">
+        <stand>1.2626088980497918e-07 3.326256508860932e-05 4.213680649442423 8.004928985792152e-05 1.541551755909988e-20 1.051688699161254 3.5894530770814024 0.4213680649442422</stand>
+        <channel-parameters>0.24098777558792142 3.1920326556765906 0.32892140456942237 0.15338864226038368 0.23398537765051242 2.705850561509484 0.4385407830416097</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G2" sigma-stand="5.650490135893027" sigma-channel="4.211558225428347" sigma-noise="0.15443319089880647" total="7.0490503667124385">
+        <stand>2.233723208431937e-07 3.3264922943182165e-05 4.2139768890552824 8.005496424243282e-05 1.9118686581676947e-20 1.0506928903558852 3.5901122523895594 0.42139768890552826</stand>
+        <channel-parameters>0.2709673486131727 3.1486887081152797 0.36976669821921193 0.26076893088000785 0.159803637994499 2.732839930553899 0.22556521534956114</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G3" sigma-stand="7.1397149531023265" sigma-channel="3.4136634059442694" sigma-noise="0.15308884479350324" total="7.915305657713807">
+        <stand>9.43651673880269e-08 5.7119165831534815e-06 0.7237529572793165 1.3746229883085634e-05 1.3348632523242915e-20 6.128464230813876 3.5900416789173883 0.07237529572793161</stand>
+        <channel-parameters>0.24164899454120994 0.535793922203943 0.05611545252871082 0.45047088329544355 0.07954456707157992 2.7796985242338788 1.8353485502654474</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D091" channel="G4" sigma-stand="7.140561869490294" sigma-channel="4.71346307286195" sigma-noise="0.14934059247053816" total="8.55725777126127">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 0.722968470477595 1.3731373232919925e-05 3.393136267198521e-20 6.129648271313069 3.589864292475213 0.07229684704775947</stand>
+        <channel-parameters>0.27285575721868177 0.5720037648645431 0.06925478251280662 0.08094356471612645 0.4982755052481444 2.6646285600201915 3.802002582901701</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G1" sigma-stand="5.649790709059661" sigma-channel="4.23597651180857" sigma-noise="0.15527535281058666" total="7.063125547515153">
+        <stand>1.2626088980497918e-07 3.3262565088609316e-05 4.2137373122850414 8.004928985792151e-05 1.541551755909988e-20 1.0515673593302737 3.589039311451063 0.4213737312285041</stand>
+        <channel-parameters>0.24098777558792142 3.191667632169884 0.32892140456942237 0.15338864226038368 0.23398537765051242 2.7055386510487134 0.43849026344837294</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G2" sigma-stand="5.650248420399912" sigma-channel="4.211081086737147" sigma-noise="0.15443319089880647" total="7.048571539096287">
+        <stand>2.233723208431937e-07 3.3264922943182165e-05 4.214033498210744 8.00549642424328e-05 1.6362839867200988e-20 1.0505703659406658 3.5897005451208437 0.4214033498210744</stand>
+        <channel-parameters>0.2709673486131727 3.148324343561999 0.36976669821921193 0.26076893088000785 0.159803637994499 2.7325265336502524 0.22553965627486788</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G3" sigma-stand="7.138866587638764" sigma-channel="3.413278037037718" sigma-noise="0.15308884479350324" total="7.914374220911555">
+        <stand>9.43651673880269e-08 5.711916583153481e-06 0.7234227681018167 1.3746229883085634e-05 2.4372019381146738e-20 6.1277579412047185 3.5896273989738625 0.07234227681018164</stand>
+        <channel-parameters>0.24164899454120994 0.5357276242749508 0.05611545252871082 0.45047088329544355 0.07954456707157992 2.7793777554376833 1.8351369507118802</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D092" channel="G4" sigma-stand="7.139715142035122" sigma-channel="4.712928364533585" sigma-noise="0.14934059247053816" total="8.556256698532968">
+        <stand>8.916655158904811e-09 5.705743258018273e-06 0.7226382174418443 1.3731373232919934e-05 8.612020982737364e-22 6.128944241598073 3.589449364362969 0.07226382174418443</stand>
+        <channel-parameters>0.27285575721868177 0.571940288332537 0.06925478251280662 0.08094356471612645 0.4982755052481444 2.6643205736429474 3.8015650892392596</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G1" sigma-stand="11.299945552508351" sigma-channel="8.429267470980802" sigma-noise="0.15527535281058666" total="14.098419415742278">
+        <stand>1.2626088980497915e-07 3.326256508860932e-05 8.427389633413272 8.004928985792152e-05 1.5673878188582e-20 2.1033167284070173 7.178699271347637 0.842738963341327</stand>
+        <channel-parameters>0.24098777558792142 6.38388279959983 0.3289214045694224 0.15338864226038368 0.23398537765051242 5.411545167788584 0.877056306286601</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G2" sigma-stand="11.300859411088695" sigma-channel="8.368620360872253" sigma-noise="0.15443319089880647" total="14.062968384521412">
+        <stand>2.233723208431938e-07 3.326492294318217e-05 8.42798208579247 8.005496424243282e-05 2.1702292876498155e-20 2.1013245185041605 7.180018651144759 0.8427982085792467</stand>
+        <channel-parameters>0.2709673486131727 6.29719523395392 0.3697666982192118 0.26076893088000785 0.159803637994499 5.465523162655976 0.4511176511617756</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G3" sigma-stand="14.27900571999756" sigma-channel="6.767375915748863" sigma-noise="0.15308884479350324" total="15.802240895872364">
+        <stand>9.436516738802689e-08 5.711916583153482e-06 1.4473408018639113 1.3746229883085634e-05 2.669726504648583e-20 12.256575316823174 7.179876217863014 0.14473408018639114</stand>
+        <channel-parameters>0.24164899454121 1.0715546954433899 0.05611545252871082 0.45047088329544366 0.07954456707157993 5.55923666406966 3.6705913007541113</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D093" channel="G4" sigma-stand="14.280700371775358" sigma-channel="9.373348680293939" sigma-noise="0.14934059247053816" total="17.082750691951002">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 1.445771796327842 1.3731373232919923e-05 2.3769177912355124e-20 12.258944527768643 7.179521120894304 0.14457717963278416</stand>
+        <channel-parameters>0.27285575721868177 1.1439757914630837 0.06925478251280663 0.08094356471612645 0.4982755052481443 5.329103126851763 7.60378641897218</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G1" sigma-stand="11.299702789581906" sigma-channel="8.428785520091049" sigma-noise="0.15527535281058666" total="14.097936689876716">
+        <stand>1.2626088980497915e-07 3.326256508860932e-05 8.42744629004166 8.004928985792152e-05 1.4295954831344022e-20 2.1031953885760375 7.1782855057172945 0.8427446290041658</stand>
+        <channel-parameters>0.24098777558792142 6.38351777609312 0.3289214045694224 0.15338864226038368 0.23398537765051242 5.411233257327812 0.8770057866933643</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G2" sigma-stand="11.300617690919028" sigma-channel="8.368140128499874" sigma-noise="0.15443319089880647" total="14.062488365043121">
+        <stand>2.233723208431938e-07 3.326492294318217e-05 8.428038688739587 8.005496424243282e-05 1.8946446162022197e-20 2.101201994088941 7.179606943876045 0.8428038688739585</stand>
+        <channel-parameters>0.2709673486131727 6.296830869400639 0.3697666982192118 0.26076893088000785 0.159803637994499 5.465209765752328 0.45109209208708256</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G3" sigma-stand="14.278157358240788" sigma-channel="6.76698714371025" sigma-noise="0.15308884479350324" total="15.801307817526547">
+        <stand>9.436516738802689e-08 5.711916583153481e-06 1.4470106488983545 1.3746229883085634e-05 1.5673878188582e-20 12.255869027214016 7.179461937919488 0.14470106488983542</stand>
+        <channel-parameters>0.24164899454121 1.0714883975143976 0.05611545252871082 0.45047088329544366 0.07954456707157993 5.558915895273464 3.6703797012005444</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D094" channel="G4" sigma-stand="14.27985364802323" sigma-channel="9.37281093068414" sigma-noise="0.14934059247053816" total="17.08174779007915">
+        <stand>8.916655158904811e-09 5.705743258018274e-06 1.4454415795110374 1.3731373232919925e-05 4.5815951628162773e-20 12.258240498053642 7.179106192782057 0.14454415795110367</stand>
+        <channel-parameters>0.27285575721868177 1.1439123149310764 0.06925478251280663 0.08094356471612645 0.4982755052481443 5.328795140474516 7.60334892530974</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G1" sigma-stand="18.83316167019521" sigma-channel="14.03313721810125" sigma-noise="0.15527535281058666" total="23.487039598743795">
+        <stand>1.2626088980497915e-07 3.3262565088609316e-05 14.045668281930475 8.004928985792152e-05 8.612020982737364e-22 3.5054874340680353 11.964360863702613 1.404566828193047</stand>
+        <channel-parameters>0.2409877755879214 10.639682991497478 0.3289214045694224 0.15338864226038365 0.23398537765051242 9.019137976160714 1.461743670613256</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G2" sigma-stand="18.834685115420246" sigma-channel="13.928172753899247" sigma-noise="0.15443319089880647" total="23.42569549170196">
+        <stand>2.2337232084319374e-07 3.326492294318217e-05 14.046655684661735 8.00549642424328e-05 1.7224041965474727e-21 3.502166689368529 11.966560516151695 1.4046655684661729</stand>
+        <channel-parameters>0.2709673486131727 10.495203935072103 0.36976669821921176 0.26076893088000785 0.159803637994499 9.109100805458741 0.7518542322447288</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G3" sigma-stand="23.798060074440002" sigma-channel="11.257468619848378" sigma-noise="0.15308884479350324" total="26.326824708421">
+        <stand>9.43651673880269e-08 5.711916583153485e-06 2.4121245758636363 1.3746229883085627e-05 2.0094715626387183e-21 20.427390098168907 11.966322269790515 0.24121245758636364</stand>
+        <channel-parameters>0.24164899454120997 1.7859023930959863 0.05611545252871082 0.45047088329544366 0.07954456707157995 9.265287517184033 6.117581634738997</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D095" channel="G4" sigma-stand="23.800885040074153" sigma-channel="15.60304814570545" sigma-noise="0.14934059247053816" total="28.45978817104209">
+        <stand>8.916655158904811e-09 5.705743258018275e-06 2.4095095453448034 1.3731373232919913e-05 6.602549420098645e-21 20.431339536376072 11.965730225453093 0.24095095453448026</stand>
+        <channel-parameters>0.27285575721868177 1.9066051602611354 0.06925478251280662 0.08094356471612646 0.4982755052481444 8.881735882627186 12.672831533732824</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G1" sigma-stand="18.832918896172394" sigma-channel="14.032654735508688" sigma-noise="0.15527535281058666" total="23.486556655052524">
+        <stand>1.2626088980497915e-07 3.3262565088609316e-05 14.045724923827745 8.004928985792152e-05 1.7224041965474727e-21 3.505366094237055 11.96394709807227 1.404572492382774</stand>
+        <channel-parameters>0.2409877755879214 10.639317967990774 0.3289214045694224 0.15338864226038365 0.23398537765051242 9.018826065699944 1.4616931510200197</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G2" sigma-stand="18.83444338416484" sigma-channel="13.92769185371845" sigma-noise="0.15443319089880647" total="23.42521520869973">
+        <stand>2.2337232084319374e-07 3.3264922943182165e-05 14.046712272891694 8.005496424243282e-05 8.612020982737364e-22 3.5020441649533085 11.96614880888298 1.404671227289169</stand>
+        <channel-parameters>0.2709673486131727 10.494839570518828 0.36976669821921176 0.26076893088000785 0.159803637994499 9.108787408555099 0.7518286731700353</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G3" sigma-stand="23.797211721470557" sigma-channel="11.257079110068522" sigma-noise="0.15308884479350324" total="26.32589128597999">
+        <stand>9.43651673880269e-08 5.711916583153482e-06 2.41179450874014 1.3746229883085622e-05 1.7224041965474727e-21 20.426683808559748 11.96590798984699 0.2411794508740141</stand>
+        <channel-parameters>0.24164899454120997 1.7858360951669934 0.05611545252871082 0.45047088329544366 0.07954456707157995 9.26496674838784 6.117370035185432</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D096" channel="G4" sigma-stand="23.800038325100484" sigma-channel="15.602509740546303" sigma-noise="0.14934059247053816" total="28.45878488433147">
+        <stand>8.916655158904811e-09 5.705743258018275e-06 2.409179414386662 1.3731373232919918e-05 1.7224041965474727e-21 20.43063550666108 11.965315297340846 0.24091794143866613</stand>
+        <channel-parameters>0.27285575721868177 1.90654168372913 0.06925478251280662 0.08094356471612646 0.4982755052481444 8.881427896249944 12.672394040070381</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G1" sigma-stand="2.380214335262438" sigma-channel="1.3688606107485362" sigma-noise="0.15527535281058666" total="2.750147284899141">
+        <stand>2.4275177260971024e-08 5.7062973605655695e-06 0.2411237867799726 1.3732706729458777e-05 1.435336830456227e-20 2.0432310958517017 1.1966222809039146 0.02411237867799726</stand>
+        <channel-parameters>0.2409877755879214 0.18255726847125436 0.05642749853260002 0.4825634927746828 0.07441833502575097 0.9020541573234188 0.852693220872747</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G2" sigma-stand="2.380370144549459" sigma-channel="1.1797213252681797" sigma-noise="0.15443319089880647" total="2.6611565231692236">
+        <stand>1.7807618357086136e-07 5.71218193792022e-06 0.2413714484156361 1.374686848268194e-05 5.425573219124539e-21 2.043254781465769 1.1968413198860923 0.024137144841563613</stand>
+        <channel-parameters>0.2709673486131727 0.18024699074184541 0.06349555230955614 0.08292073781074857 0.5028815456360756 0.9110511091525162 0.438199289427806</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G3" sigma-stand="1.8834535283779463" sigma-channel="1.4832029062144756" sigma-noise="0.15308884479350324" total="2.4022331795565997">
+        <stand>8.312502525698627e-08 3.326177133099998e-05 1.40450784120656 8.004737961038717e-05 8.15271319699137e-21 0.3502193587122544 1.1968186529536373 0.14045078412065595</stand>
+        <channel-parameters>0.24164899454120997 1.040129639199526 0.3267728656350741 0.1431446776684566 0.2502066110485629 0.9266730976766911 0.10502226177657309</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D097" channel="G4" sigma-stand="1.8836339596244078" sigma-channel="1.549095760119732" sigma-noise="0.14934059247053816" total="2.443374138446813">
+        <stand>1.0955908437121976e-07 3.3265778122389047e-05 1.404676168426912 8.005702230644652e-05 7.607285201418004e-21 0.35070888362434294 1.1967597401958194 0.14046761684269116</stand>
+        <channel-parameters>0.27285575721868177 1.1117682586839228 0.4037710995404123 0.25452351092856906 0.15839015078649718 0.8883121821324795 0.21730038547101682</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G1" sigma-stand="2.379365333696731" sigma-channel="1.3684623756229979" sigma-noise="0.15527535281058666" total="2.749214269547564">
+        <stand>2.4275177260971024e-08 5.7062973605655695e-06 0.24079355879138054 1.3732706729458775e-05 3.4448083930949457e-22 2.0425237393060156 1.1962085152735733 0.02407935587913805</stand>
+        <channel-parameters>0.2409877755879214 0.1824906666087179 0.05642749853260002 0.4825634927746828 0.07441833502575097 0.9017422468626465 0.852398126815858</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G2" sigma-stand="2.3795258133417057" sigma-channel="1.17941453926949" sigma-noise="0.15443319089880647" total="2.6602652804280544">
+        <stand>1.7807618357086136e-07 5.7121819379202184e-06 0.24104121625367309 1.3746868482681933e-05 5.425573219124539e-21 2.042551688838675 1.1964296126173763 0.024104121625367316</stand>
+        <channel-parameters>0.2709673486131727 0.1801895796166321 0.06349555230955614 0.08292073781074857 0.5028815456360756 0.9107377122488686 0.4380485172302109</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G3" sigma-stand="1.8832106446955386" sigma-channel="1.4827503642375086" sigma-noise="0.15308884479350324" total="2.401763345823493">
+        <stand>8.312502525698627e-08 3.326177133099998e-05 1.4045644439334477 8.004737961038717e-05 2.2850562340863138e-20 0.3500994302897898 1.1964043730101122 0.14045644439334473</stand>
+        <channel-parameters>0.24164899454120997 1.0397737893821528 0.3267728656350741 0.1431446776684566 0.2502066110485629 0.9263523288804952 0.10498563283933852</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D098" channel="G4" sigma-stand="1.8833905924220073" sigma-channel="1.5486319618484823" sigma-noise="0.14934059247053816" total="2.4428924842165793">
+        <stand>1.0955908437121976e-07 3.3265778122389047e-05 1.4047328502232979 8.005702230644652e-05 1.1281747487385945e-20 0.3505881949057188 1.1963448120835747 0.14047328502232972</stand>
+        <channel-parameters>0.27285575721868177 1.111382891378951 0.4037710995404123 0.25452351092856906 0.15839015078649718 0.888004195755234 0.21722464817997433</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G1" sigma-stand="7.1397939950203355" sigma-channel="3.8030810408231526" sigma-noise="0.15527535281058666" total="8.090994631662253">
+        <stand>2.4275177260971024e-08 5.706297360565568e-06 0.72304112698629 1.3732706729458787e-05 9.98994433997534e-21 6.12898593100942 3.589453077081402 0.07230411269862894</stand>
+        <channel-parameters>0.24098777558792142 0.5476052035512269 0.056427498532600026 0.482563492774683 0.07441833502575097 2.705850561509483 2.5577845685613516</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G2" sigma-stand="7.140266093211374" sigma-channel="3.134604385653855" sigma-noise="0.15443319089880647" total="7.799550893921751">
+        <stand>1.7807618357086136e-07 5.712181937920217e-06 0.7237841077198416 1.3746868482681943e-05 1.6276719657373617e-20 6.129061251770214 3.59011225238956 0.07237841077198413</stand>
+        <channel-parameters>0.2709673486131727 0.5406835611003227 0.06349555230955614 0.08292073781074857 0.5028815456360757 2.7328399305539004 1.3144470960858226</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G3" sigma-stand="5.650117673771241" sigma-channel="4.22005245445459" sigma-noise="0.15308884479350324" total="7.053801006564515">
+        <stand>8.312502525698629e-08 3.326177133099998e-05 4.2135801272661615 8.004737961038715e-05 2.445813959097411e-20 1.050538147714299 3.5900416789173866 0.42135801272661594</stand>
+        <channel-parameters>0.24164899454120994 3.1200330677812045 0.326772865635074 0.14314467766845665 0.25020661104856284 2.7796985242338774 0.3150301563924847</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D099" channel="G4" sigma-stand="5.650658483905564" sigma-channel="4.355933909654505" sigma-noise="0.14934059247053816" total="7.136273827395594">
+        <stand>1.0955908437121976e-07 3.3265778122389047e-05 4.214085187998 8.005702230644652e-05 1.4554315460826143e-20 1.0520059621544051 3.589864292475214 0.4214085187997999</stand>
+        <channel-parameters>0.27285575721868177 3.3349194087467966 0.4037710995404123 0.254523510928569 0.15839015078649715 2.664628560020193 0.6518254191220078</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G1" sigma-stand="7.138944994550905" sigma-channel="3.8026510632161843" sigma-noise="0.15527535281058666" total="8.090043336039248">
+        <stand>2.4275177260971024e-08 5.7062973605655695e-06 0.7227109097277696 1.3732706729458787e-05 2.1013331197879165e-20 6.1282785744637325 3.5890393114510615 0.07227109097277694</stand>
+        <channel-parameters>0.24098777558792142 0.5475386016886903 0.056427498532600026 0.482563492774683 0.07441833502575097 2.7055386510487125 2.557489474504463</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G2" sigma-stand="7.139421763100969" sigma-channel="3.1342580310184487" sigma-noise="0.15443319089880647" total="7.798638735503432">
+        <stand>1.7807618357086136e-07 5.712181937920218e-06 0.7234538862880862 1.3746868482681941e-05 5.770054058434033e-21 6.128358159143118 3.589700545120845 0.07234538862880856</stand>
+        <channel-parameters>0.2709673486131727 0.5406261499751097 0.06349555230955614 0.08292073781074857 0.5028815456360757 2.7325265336502533 1.314296323888228</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G3" sigma-stand="5.649874788702282" sigma-channel="4.219575341581001" sigma-noise="0.15308884479350324" total="7.053321018193649">
+        <stand>8.312502525698629e-08 3.326177133099998e-05 4.213636728153861 8.004737961038717e-05 1.6190599447546244e-20 1.0504182192918337 3.5896273989738616 0.421363672815386</stand>
+        <channel-parameters>0.24164899454120994 3.119677217963832 0.326772865635074 0.14314467766845665 0.25020661104856284 2.7793777554376824 0.31499352745525</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D100" channel="G4" sigma-stand="5.650415115314638" sigma-channel="4.355439135493829" sigma-noise="0.14934059247053816" total="7.135779120105023">
+        <stand>1.0955908437121976e-07 3.326577812238904e-05 4.214141867952629 8.005702230644652e-05 2.0066008889778054e-20 1.0518852734357809 3.589449364362969 0.42141418679526277</stand>
+        <channel-parameters>0.27285575721868177 3.3345340414418247 0.4037710995404123 0.254523510928569 0.15839015078649715 2.6643205736429487 0.6517496818309654</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G1" sigma-stand="14.279163486331782" sigma-channel="7.546617575114051" sigma-noise="0.15527535281058666" total="16.15147228984409">
+        <stand>2.427517726097103e-08 5.706297360565568e-06 1.4459171272358085 1.3732706729458784e-05 1.997988867995068e-20 12.257618183745995 7.178699271347633 0.1445917127235808</stand>
+        <channel-parameters>0.24098777558792142 1.0951771061711848 0.05642749853260003 0.4825634927746828 0.07441833502575097 5.4115451677885815 5.115421590094259</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G2" sigma-stand="14.280110017886425" sigma-channel="6.18782233219947" sigma-noise="0.15443319089880647" total="15.563885663556448">
+        <stand>1.7807618357086142e-07 5.712181937920216e-06 1.4474030866160652 1.3746868482681957e-05 4.357682617265106e-20 12.25777095722688 7.180018651144763 0.1447403086616065</stand>
+        <channel-parameters>0.2709673486131727 1.0813384166380393 0.06349555230955614 0.0829207378107486 0.5028815456360756 5.465523162655977 2.6288188060728483</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G3" sigma-stand="11.300113902025846" sigma-channel="8.395626157557842" sigma-noise="0.15308884479350324" total="14.078442704029003">
+        <stand>8.312502525698629e-08 3.326177133099997e-05 8.427188558079889 8.004737961038717e-05 1.7224041965474725e-20 2.1010163312173646 7.179876217863011 0.8427188558079888</stand>
+        <channel-parameters>0.24164899454121 6.2398882106537235 0.326772865635074 0.14314467766845665 0.25020661104856284 5.559236664069658 0.6300419983163521</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D101" channel="G4" sigma-stand="11.301195280520696" sigma-channel="8.655072355812013" sigma-noise="0.14934059247053816" total="14.235504728156428">
+        <stand>1.0955908437121977e-07 3.3265778122389047e-05 8.428198719081369 8.005702230644652e-05 2.3596937492700374e-20 2.103951579949498 7.179521120894306 0.8428198719081366</stand>
+        <channel-parameters>0.27285575721868177 6.669646133841107 0.4037710995404122 0.25452351092856895 0.15839015078649718 5.3291031268517655 1.3036129695984942</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G1" sigma-stand="14.278314489565775" sigma-channel="7.5461842169431295" sigma-noise="0.15527535281058666" total="16.150519228005518">
+        <stand>2.427517726097103e-08 5.706297360565568e-06 1.4455869461923103 1.3732706729458784e-05 8.956501822046858e-21 12.25691082720031 7.178285505717293 0.14455869461923102</stand>
+        <channel-parameters>0.24098777558792142 1.095110504308649 0.05642749853260003 0.4825634927746828 0.07441833502575097 5.411233257327809 5.11512649603737</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G2" sigma-stand="14.279265691483044" sigma-channel="6.187471431510049" sigma-noise="0.15443319089880647" total="15.562971471225183">
+        <stand>1.7807618357086142e-07 5.712181937920218e-06 1.4470729013997898 1.374686848268194e-05 3.2553439314747235e-20 12.257067864599783 7.179606943876048 0.1447072901399789</stand>
+        <channel-parameters>0.2709673486131727 1.081281005512826 0.06349555230955614 0.0829207378107486 0.5028815456360756 5.465209765752331 2.628668033875253</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G3" sigma-stand="11.299871012281148" sigma-channel="8.395146530426366" sigma-noise="0.15308884479350324" total="14.077961725900588">
+        <stand>8.312502525698629e-08 3.326177133099998e-05 8.427245152760154 8.004737961038717e-05 1.5846118608236747e-20 2.1008964027949 7.179461937919484 0.8427245152760152</stand>
+        <channel-parameters>0.24164899454121 6.23953236083635 0.326772865635074 0.14314467766845665 0.25020661104856284 5.558915895273461 0.6300053693791173</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D102" channel="G4" sigma-stand="11.300951907247386" sigma-channel="8.654574348849733" sigma-noise="0.14934059247053816" total="14.235008738397232">
+        <stand>1.0955908437121977e-07 3.3265778122389047e-05 8.42825539281989 8.005702230644652e-05 1.946316742098644e-20 2.1038308912308734 7.17910619278206 0.8428255392819886</stand>
+        <channel-parameters>0.27285575721868177 6.669260766536135 0.4037710995404122 0.25452351092856895 0.15839015078649718 5.328795140474518 1.3035372323074526</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G1" sigma-stand="23.798322806664434" sigma-channel="12.55635554160995" sigma-noise="0.15527535281058666" total="26.908109248565086">
+        <stand>2.427517726097103e-08 5.706297360565572e-06 2.4097517754538345 1.3732706729458773e-05 2.870673660912454e-21 20.429127854061434 11.96436086370261 0.24097517754538336</stand>
+        <channel-parameters>0.2409877755879214 1.8252729763311297 0.05642749853260003 0.4825634927746829 0.07441833502575099 9.019137976160714 8.525604285471468</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G2" sigma-stand="23.79990191603694" sigma-channel="10.283813529517927" sigma-noise="0.15443319089880647" total="25.927128678920965">
+        <stand>1.7807618357086136e-07 5.712181937920219e-06 2.412228373029461 1.3746868482681933e-05 4.880145223551172e-21 20.42938389783577 11.966560516151702 0.241222837302946</stand>
+        <channel-parameters>0.2709673486131727 1.802211557354994 0.06349555230955614 0.08292073781074859 0.5028815456360757 9.109100805458745 4.381314419388882</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G3" sigma-stand="18.833442210445188" sigma-channel="13.97677001764324" sigma-noise="0.15308884479350324" total="23.45361553822075">
+        <stand>8.312502525698627e-08 3.326177133099998e-05 14.04533313571741 8.004737961038717e-05 1.1482694643649817e-21 3.501653909221453 11.966322269790515 1.4045333135717406</stand>
+        <channel-parameters>0.24164899454120997 10.39969506781708 0.3267728656350741 0.1431446776684566 0.25020661104856284 9.265287517184031 1.0500577875481758</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D103" channel="G4" sigma-stand="18.835244346762533" sigma-channel="14.404768570505539" sigma-noise="0.14934059247053816" total="23.712572399143742">
+        <stand>1.0955908437121977e-07 3.326577812238905e-05 14.047016763749571 8.005702230644652e-05 2.2965389287299634e-21 3.5065457370096214 11.965730225453093 1.4047016763749567</stand>
+        <channel-parameters>0.27285575721868177 11.115948433966855 0.40377109954041224 0.254523510928569 0.15839015078649715 8.88173588262719 2.172663036900477</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G1" sigma-stand="23.79747381867775" sigma-channel="12.555921451876314" sigma-noise="0.15527535281058666" total="26.907155815721797">
+        <stand>2.427517726097103e-08 5.706297360565572e-06 2.409421680259698 1.373270672945877e-05 5.7413473218249085e-22 20.42842049751575 11.96394709807227 0.24094216802596974</stand>
+        <channel-parameters>0.2409877755879214 1.8252063744685931 0.05642749853260003 0.4825634927746829 0.07441833502575099 9.018826065699942 8.525309191414582</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G2" sigma-stand="23.79905759842144" sigma-channel="10.283461635625114" sigma-noise="0.15443319089880647" total="25.92621405826169">
+        <stand>1.7807618357086136e-07 5.712181937920219e-06 2.411898273663631 1.3746868482681928e-05 3.73187575918619e-21 20.428680805208675 11.966148808882986 0.24118982736636313</stand>
+        <channel-parameters>0.2709673486131727 1.802154146229781 0.06349555230955614 0.08292073781074859 0.5028815456360757 9.1087874085551 4.381163647191287</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G3" sigma-stand="18.83319930961668" sigma-channel="13.976289848973694" sigma-noise="0.15308884479350324" total="23.453134340055097">
+        <stand>8.312502525698627e-08 3.326177133099998e-05 14.045389715682665 8.004737961038717e-05 5.7413473218249085e-22 3.5015339807989885 11.965907989846986 1.4045389715682661</stand>
+        <channel-parameters>0.24164899454120997 10.399339217999708 0.3267728656350741 0.1431446776684566 0.25020661104856284 9.264966748387838 1.050021158610941</channel-parameters>
+      </budget-entry>
+      <budget-entry position="D104" channel="G4" sigma-stand="18.835000962389664" sigma-channel="14.404269865640595" sigma-noise="0.14934059247053816" total="23.712076126479957">
+        <stand>1.0955908437121977e-07 3.3265778122389047e-05 14.047073422752527 8.005702230644652e-05 3.4448083930949455e-21 3.5064250482909967 11.965315297340847 1.4047073422752523</stand>
+        <channel-parameters>0.27285575721868177 11.115563066661883 0.40377109954041224 0.254523510928569 0.15839015078649715 8.881427896249948 2.1725872996094346</channel-parameters>
       </budget-entry>
     </entries>
     <parameters>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="5.366218661800652e-08" sigma-stand="3.2005413695170625e-10" bound="8.177254365975573e-12" sigma-canonical="8.040686432535053e-08"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="1.2839242690454814e-07" sigma-stand="1.0253142239921186e-05" bound="9.158803358363663e-06" sigma-canonical="1.0619079081993947e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.6339541163989908e-07" sigma-stand="1.4653043275051304e-05" bound="1.8827830694474725e-09" sigma-canonical="8.90778544381253e-06"/>
-      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="1.2120669853681523e-07" sigma-stand="7.961554196311547e-06" bound="8.635415444586184e-06" sigma-canonical="2.426759518452539e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="8.480259762518867e-09" sigma-stand="6.044392684900716e-11" bound="2.407122000994866e-13" sigma-canonical="1.4188792137142203e-08"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="8.857194021991684e-09" sigma-stand="2.2112415385526918e-11" bound="1.8800334786825617e-13" sigma-canonical="1.4188672016757093e-08"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="8.318786825867916e-09" sigma-stand="3.654298622447736e-11" bound="1.7427144839177666e-13" sigma-canonical="1.4188672092160565e-08"/>
-      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="5.423151980802413e-08" sigma-stand="3.985510283264284e-10" bound="9.095871254703613e-12" sigma-canonical="8.013086126393289e-08"/>
-      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="1.2018890058237393e-07" sigma-stand="1.009794846489508e-05" bound="9.635898715471422e-06" sigma-canonical="1.1158517787511947e-05"/>
-      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="1.5339499715950787e-07" sigma-stand="1.4990582205292913e-05" bound="2.2465046792618983e-09" sigma-canonical="8.906857588169623e-06"/>
-      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="1.41792451287313e-07" sigma-stand="1.810960923814012e-06" bound="9.08426041150616e-06" sigma-canonical="5.421863193035828e-06"/>
-      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="8.499661855999934e-09" sigma-stand="7.01601822642837e-11" bound="4.685988798801457e-13" sigma-canonical="1.4140102129349871e-08"/>
-      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="8.741357341835015e-09" sigma-stand="1.0820806154767274e-11" bound="3.476864851916522e-13" sigma-canonical="1.413998333817476e-08"/>
-      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="8.6977745567536e-09" sigma-stand="2.30439439569319e-11" bound="3.8285630983320397e-13" sigma-canonical="1.4139983281329773e-08"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="5.347066017535653e-08" sigma-stand="2.951933692747449e-10" bound="9.672934547987805e-12" sigma-canonical="7.973238108292565e-08"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="1.1987423276761953e-07" sigma-stand="1.0053753992921645e-05" bound="9.10735033402415e-06" sigma-canonical="1.0619004563431767e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.6266951850555454e-07" sigma-stand="1.5136887659538235e-05" bound="1.5071447376640689e-09" sigma-canonical="8.907274045854018e-06"/>
-      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="1.2859695233919824e-07" sigma-stand="5.173803203701385e-06" bound="8.585824717394549e-06" sigma-canonical="2.4261690627583706e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="8.330084545113285e-09" sigma-stand="6.251540642698184e-11" bound="2.0412575186280037e-13" sigma-canonical="1.4069772601961933e-08"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="8.408818590750524e-09" sigma-stand="2.763128247180491e-11" bound="1.5361302314095759e-13" sigma-canonical="1.4069652613793696e-08"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="8.825265947415085e-09" sigma-stand="9.284575846670592e-12" bound="1.4657314231066055e-13" sigma-canonical="1.4069652482532145e-08"/>
-      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="5.3003565356021824e-08" sigma-stand="2.1096249368651948e-10" bound="5.40906531516588e-12" sigma-canonical="7.850399606384145e-08"/>
-      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="1.401437295595705e-07" sigma-stand="1.0489729969121886e-05" bound="9.29236924009802e-06" sigma-canonical="1.1158734376717405e-05"/>
-      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="1.4921841944557302e-07" sigma-stand="1.4559147416419416e-05" bound="1.4812081350746348e-09" sigma-canonical="8.907847598352105e-06"/>
-      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="1.1421989322769244e-07" sigma-stand="1.2277802343631509e-05" bound="8.761481078269919e-06" sigma-canonical="5.421287222741904e-06"/>
-      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="8.845482426899661e-09" sigma-stand="7.18464598635812e-11" bound="1.7491782982982382e-13" sigma-canonical="1.3853029583820461e-08"/>
-      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="8.161049177621011e-09" sigma-stand="1.6155652629594393e-11" bound="3.3121532496837867e-13" sigma-canonical="1.3852907638616706e-08"/>
-      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="8.324770183574008e-09" sigma-stand="1.4751225456855846e-11" bound="2.0008123357272654e-13" sigma-canonical="1.3852907666330674e-08"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="3.742315746007011e-08" sigma-stand="4.794384647190975e-07" bound="8.177254365975574e-12" sigma-canonical="8.040714378404452e-08" sigma-bias-instability="3.2556234612001923e-08" sigma-total="4.819975545359108e-07"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="9.851167057953693e-08" sigma-stand="7.574024162936645e-06" bound="9.158803358363664e-06" sigma-canonical="7.962549993951696e-06" sigma-bias-instability="6.225003675477955e-08" sigma-total="7.574920569686819e-06"/>
+      <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="9.299718432090586e-08" sigma-stand="6.068956178228692e-06" bound="8.635415459785669e-06" sigma-bias-instability="5.876540423026028e-08" sigma-total="6.069953125213256e-06"/>
+      <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="1.0235897892037017e-07" sigma-stand="8.950845407969322e-06" bound="1.5372124318185328e-09" sigma-bias-instability="6.468117087790982e-08" sigma-total="8.951664344232153e-06"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.936938165382504e-09" sigma-stand="8.291120909205583e-08" bound="2.407005166983466e-13" sigma-canonical="1.4188714841294473e-08" sigma-bias-instability="5.110432621110318e-09" sigma-total="8.328044397973082e-08"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.221077739082512e-09" sigma-stand="1.002850656715077e-07" bound="1.1495157336771222e-13" sigma-canonical="1.4188640632795863e-08" sigma-bias-instability="5.306842156647086e-09" sigma-total="1.0061788498398228e-07"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.840137371476348e-09" sigma-stand="9.39554163498166e-08" bound="1.3470720957984337e-13" sigma-canonical="1.41886406661268e-08" sigma-bias-instability="4.988543818813328e-09" sigma-total="9.42688338498855e-08"/>
+      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.2536841428103887e-07" sigma-stand="1.0963063180969616e-05" bound="1.8827830694474733e-09" sigma-canonical="1.2060406527506694e-05" sigma-bias-instability="7.922095269349281e-08" sigma-total="1.096406619409864e-05"/>
+      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="9.29982760331696e-08" sigma-stand="6.068911665335771e-06" bound="8.635415444586184e-06" sigma-canonical="2.926088701547574e-06" sigma-bias-instability="5.876609408891094e-08" sigma-total="6.069908643036418e-06"/>
+      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="3.7722502570174524e-08" sigma-stand="5.396155691931008e-07" bound="9.095871254703623e-12" sigma-canonical="8.013112060781044e-08" sigma-bias-instability="3.255333249134391e-08" sigma-total="5.419111266361329e-07"/>
+      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="9.177595388144726e-08" sigma-stand="7.470742393609543e-06" bound="9.635898715471432e-06" sigma-canonical="9.632111968648866e-06" sigma-bias-instability="5.752836749940928e-08" sigma-total="7.471527571417564e-06"/>
+      <parameter-errors channel="G2" parameter="delta_1" unit="rad" sigma-noise="1.0827260447370471e-07" sigma-stand="3.116560782483027e-06" bound="9.084260432089688e-06" sigma-bias-instability="6.786904314426944e-08" sigma-total="3.1191794233112106e-06"/>
+      <parameter-errors channel="G2" parameter="delta_2" unit="rad" sigma-noise="9.564346579903073e-08" sigma-stand="9.039577904273002e-06" bound="1.8343748222592876e-09" sigma-bias-instability="5.995265879573508e-08" sigma-total="9.040282666004832e-06"/>
+      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.947314854971512e-09" sigma-stand="9.328996295089069e-08" bound="4.685498726927659e-13" sigma-canonical="1.4140014109023964e-08" sigma-bias-instability="5.04776861199304e-09" sigma-total="9.361553134668917e-08"/>
+      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.114420185717799e-09" sigma-stand="1.0472695195717246e-07" bound="2.1243957908803797e-13" sigma-canonical="1.4139940602482252e-08" sigma-bias-instability="5.194440332514492e-09" sigma-total="1.0503381746283182e-07"/>
+      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.085650432401355e-09" sigma-stand="1.045425290729753e-07" bound="3.181979138676762e-13" sigma-canonical="1.4139940575434189e-08" sigma-bias-instability="5.166079095758443e-09" sigma-total="1.0484685927285997e-07"/>
+      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="1.1713204894253383e-07" sigma-stand="1.1070530436295565e-05" bound="2.2465046792619008e-09" sigma-canonical="1.2060060062378653e-05" sigma-bias-instability="7.342245186987043e-08" sigma-total="1.1071393539851907e-05"/>
+      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="1.0827237299144368e-07" sigma-stand="3.1164985500341166e-06" bound="9.084260411506171e-06" sigma-canonical="8.206052747410148e-06" sigma-bias-instability="6.786889804311895e-08" sigma-total="3.1191172319166746e-06"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="3.7242978077549014e-08" sigma-stand="4.807731281270496e-07" bound="9.672934547987805e-12" sigma-canonical="7.973265832150285e-08" sigma-bias-instability="3.255563784791267e-08" sigma-total="4.833111934363176e-07"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="9.19300410761535e-08" sigma-stand="7.403437409621587e-06" bound="9.10735033402415e-06" sigma-canonical="7.962529375569855e-06" sigma-bias-instability="5.837104215390828e-08" sigma-total="7.404238231526507e-06"/>
+      <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="9.862007001454388e-08" sigma-stand="4.353921307722211e-06" bound="8.58582472719772e-06" sigma-bias-instability="6.261888055404176e-08" sigma-total="4.355488238561666e-06"/>
+      <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="1.0186455422407415e-07" sigma-stand="9.19490042278504e-06" bound="1.2306741633535273e-09" sigma-bias-instability="6.467896800103253e-08" sigma-total="9.195692118663033e-06"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.8347014578936785e-09" sigma-stand="8.237944997468452e-08" bound="2.041058140581434e-13" sigma-canonical="1.406969528929938e-08" sigma-bias-instability="5.022882628298393e-09" sigma-total="8.273842438149252e-08"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="5.883784663113595e-09" sigma-stand="9.36037719456574e-08" bound="1.3348296933851967e-13" sigma-canonical="1.406962108215806e-08" sigma-bias-instability="5.079504831224595e-09" sigma-total="9.392596240522088e-08"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.193188468783493e-09" sigma-stand="1.0044914686655581e-07" bound="1.1227412722757666e-13" sigma-canonical="1.4069621026327716e-08" sigma-bias-instability="5.303870592739726e-09" sigma-total="1.0077955017211228e-07"/>
+      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.2474920735578704e-07" sigma-stand="1.1260480809511194e-05" bound="1.507144737664069e-09" sigma-canonical="1.2060208323179778e-05" sigma-bias-instability="7.920959407499054e-08" sigma-total="1.1261450376656609e-05"/>
+      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="9.86193849930742e-08" sigma-stand="4.3540095638684555e-06" bound="8.585824717394549e-06" sigma-canonical="2.9257135767879654e-06" sigma-bias-instability="6.26184455991965e-08" sigma-total="4.355576441193939e-06"/>
+      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="3.720251797015118e-08" sigma-stand="5.434345787226992e-07" bound="5.409065315165885e-12" sigma-canonical="7.850425126647818e-08" sigma-bias-instability="3.255276940816746e-08" sigma-total="5.456783406833904e-07"/>
+      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="1.085058045312498e-07" sigma-stand="7.912187361860538e-06" bound="9.292369240098031e-06" sigma-canonical="9.632438027699226e-06" sigma-bias-instability="6.896468604613566e-08" sigma-total="7.91323186104919e-06"/>
+      <parameter-errors channel="G4" parameter="delta_1" unit="rad" sigma-noise="8.843402896241348e-08" sigma-stand="9.021076689618888e-06" bound="8.761481087540935e-06" sigma-bias-instability="5.6207362147973736e-08" sigma-total="9.021685235310719e-06"/>
+      <parameter-errors channel="G4" parameter="delta_2" unit="rad" sigma-noise="9.43257373571961e-08" sigma-stand="8.813454707602338e-06" bound="1.2093252502300389e-09" sigma-bias-instability="5.995204493756569e-08" sigma-total="8.814163345172246e-06"/>
+      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="6.2591000551729944e-09" sigma-stand="1.0188933221213659e-07" bound="9.351972992716139e-14" sigma-canonical="1.3852939157579315e-08" sigma-bias-instability="5.358681249909986e-09" sigma-total="1.0222195369329397e-07"/>
+      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="5.7643773263054815e-09" sigma-stand="1.0224947934172059e-07" bound="3.312204820286366e-13" sigma-canonical="1.3852863759267754e-08" sigma-bias-instability="4.959409159334826e-09" sigma-total="1.0253184778800518e-07"/>
+      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.863571257144504e-09" sigma-stand="1.0359200283229833e-07" bound="2.0005762552292958e-13" sigma-canonical="1.3852863771080966e-08" sigma-bias-instability="5.0829725018719935e-09" sigma-total="1.0388224645313224e-07"/>
+      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="1.1553185219123756e-07" sigma-stand="1.0794930520349983e-05" bound="1.4812081350746363e-09" sigma-canonical="1.2060403796160283e-05" sigma-bias-instability="7.343033819137114e-08" sigma-total="1.0795798468043998e-05"/>
+      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="8.843436266126173e-08" sigma-stand="9.021062667103268e-06" bound="8.761481078269929e-06" sigma-canonical="8.204571525974585e-06" sigma-bias-instability="5.620757424203019e-08" sigma-total="9.021671218333428e-06"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="INF" current="2e-05" limiting-channel="" limiting-parameter=""/>
-      <stand-requirement parameter="earth_rate" admissible="1.956621598602198e-05" current="1e-10" limiting-channel="G1" limiting-parameter="tau"/>
-      <stand-requirement parameter="rate" admissible="0.0033333318728314943" current="1e-05" limiting-channel="G4" limiting-parameter="beta"/>
-      <stand-requirement parameter="latitude" admissible="0.39416667784096776" current="4.84813681109536e-06" limiting-channel="G1" limiting-parameter="tau"/>
+      <stand-requirement parameter="earth_rate" admissible="1.9566348202774508e-05" current="1e-10" limiting-channel="G1" limiting-parameter="tau"/>
+      <stand-requirement parameter="rate" admissible="0.0033333318795446144" current="1e-05" limiting-channel="G4" limiting-parameter="beta"/>
+      <stand-requirement parameter="latitude" admissible="0.39416934116367564" current="4.84813681109536e-06" limiting-channel="G1" limiting-parameter="tau"/>
       <stand-requirement parameter="psi_i" admissible="INF" current="1.454441043328608e-05" limiting-channel="" limiting-parameter=""/>
-      <stand-requirement parameter="psi_m" admissible="0.0034458915165470035" current="1.454441043328608e-05" limiting-channel="G4" limiting-parameter="alpha_z"/>
-      <stand-requirement parameter="psi_o" admissible="0.0029088790590899513" current="1.454441043328608e-05" limiting-channel="G3" limiting-parameter="alpha_x"/>
-      <stand-requirement parameter="chi" admissible="0.003333317022791909" current="1e-06" limiting-channel="G4" limiting-parameter="beta"/>
+      <stand-requirement parameter="psi_m" admissible="0.0034458915176110334" current="1.454441043328608e-05" limiting-channel="G4" limiting-parameter="alpha_z"/>
+      <stand-requirement parameter="psi_o" admissible="0.002908879060963357" current="1.454441043328608e-05" limiting-channel="G3" limiting-parameter="alpha_x"/>
+      <stand-requirement parameter="chi" admissible="0.0033333170295050596" current="1e-06" limiting-channel="G4" limiting-parameter="beta"/>
     </stand-requirements>
   </budget>
 </results>
