@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 import xmlschema
-from conftest import ROOT
+from conftest import EXAMPLES, ROOT
 from lxml import etree
 from strapcal.cli.demo import example_file
 from strapcal.errors import StrapcalError
@@ -33,7 +33,7 @@ def schema() -> xmlschema.XMLSchema:
 
 def _results(example: str):
     """The example's results with the certificate its service file states."""
-    r = load_results(Path(str(example_file(example, "results.xml"))))
+    r = load_results(Path(str(EXAMPLES / example / "results.xml")))
     s = load_service_file(str(example_file(example, "service.xml")))
     return dataclasses.replace(
         r, header=dataclasses.replace(r.header, certificate=certificate_record(s))
@@ -74,7 +74,7 @@ def test_dcc_is_valid_and_equals_the_results(schema, example, tmp_path) -> None:
 
 
 def test_no_certificate_no_dcc() -> None:
-    r = load_results(Path(str(example_file("bdus-d", "results.xml"))))
+    r = load_results(Path(str(EXAMPLES / "bdus-d" / "results.xml")))
     r = dataclasses.replace(r, header=dataclasses.replace(r.header, certificate=None))
     with pytest.raises(StrapcalError, match="no DCC"):
         dcc_bytes(r)

@@ -16,9 +16,8 @@ from pathlib import Path
 
 import pytest
 import xmlschema
-from conftest import ROOT
+from conftest import EXAMPLES, ROOT
 from lxml import etree
-from strapcal.cli.demo import example_file
 from strapcal.render.dcc.write import DCC
 from strapcal.render.marks import MARK_WORDS, data_marks
 from strapcal.render.protocol.document import Rendered, render_protocol
@@ -54,7 +53,7 @@ def files(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     """normal.xml, marked.xml (simulated, accepted defects, sealed) and edited.xml
     (marked.xml with its serial changed: the seal no longer matches)."""
     base = tmp_path_factory.mktemp("marks")
-    r = load_results(Path(str(example_file("bib", "results.xml"))))
+    r = load_results(Path(str(EXAMPLES / "bib" / "results.xml")))
     assert r.header.certificate is not None  # the deviations row is in the certificate
     normal = dataclasses.replace(r, simulated=False, warnings=None)
     write_results(normal, base / "normal.xml")
