@@ -121,12 +121,7 @@ class Archive:
             if cal is None:
                 raise StrapcalError(self.label, "", f"no calibration {calibration_id}")
             blob_id, expected = cal.results_blob_id, cal.results_sha256
-        data = self.read_blob(blob_id, f"calibration {calibration_id}")
-        if sha256(data) != expected:
-            raise StrapcalError(
-                self.label, f"calibration {calibration_id}", "results blob is not the one recorded"
-            )
-        return data
+        return self._recorded(blob_id, expected, f"calibration {calibration_id}", "results blob")
 
     def document_bytes(self, document_id: int) -> bytes:
         """A stored certificate, DCC or service file (hash-checked)."""
@@ -135,11 +130,13 @@ class Archive:
             if doc is None:
                 raise StrapcalError(self.label, "", f"no document {document_id}")
             blob_id, expected = doc.blob_id, doc.sha256
-        data = self.read_blob(blob_id, f"document {document_id}")
+        return self._recorded(blob_id, expected, f"document {document_id}", "blob")
+
+    def _recorded(self, blob_id: int, expected: str, where: str, what: str) -> bytes:
+        """A blob's bytes, checked against the SHA-256 the record pointing at it holds."""
+        data = self.read_blob(blob_id, where)
         if sha256(data) != expected:
-            raise StrapcalError(
-                self.label, f"document {document_id}", "blob is not the one recorded"
-            )
+            raise StrapcalError(self.label, where, f"{what} is not the one recorded")
         return data
 
     def _records(self, session: Session, cals: Sequence[Calibration]) -> list[CalibrationRecord]:
