@@ -82,13 +82,28 @@ def _dwell(parent: etree._Element, path: str) -> float:
     return value
 
 
+def _set_temperature(elem: etree._Element, path: str) -> float | None:
+    """The set temperature of a generator's positions (K), None where it sets none."""
+    return opt_quantity(elem, "temperature", "temperature", path, None)
+
+
 def _static_grid(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
     headings, dwell = _angles(elem, "headings", path), _dwell(elem, path)
+    temp = _set_temperature(elem, path)
     out = []
     for text in elem.get("directions", "").split():
         psi_m, psi_o = _angles_for(text, elem, stand, path)
         out += [
-            _Spec("static", h, psi_m, psi_o, dwell, elem.sourceline, elem.get("prefix", "S"))
+            _Spec(
+                "static",
+                h,
+                psi_m,
+                psi_o,
+                dwell,
+                elem.sourceline,
+                elem.get("prefix", "S"),
+                temperature=temp,
+            )
             for h in headings
         ]
     return out
@@ -102,6 +117,7 @@ def _tumble(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
     if stand.sequence != DEFAULT_SEQUENCE:
         raise StrapcalError(path, where(elem), "a tumble needs the default kinematics")
     headings, dwell = _angles(elem, "headings", path), _dwell(elem, path)
+    temp = _set_temperature(elem, path)
     u, v = _TUMBLE_PLANE[elem.get("axis", "x")]
     out = []
     for k in range(int(round(n))):
@@ -109,7 +125,16 @@ def _tumble(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
         d[u], d[v] = math.cos(k * step), math.sin(k * step)
         psi_m, psi_o = direction_angles(d)
         out += [
-            _Spec("static", h, psi_m, psi_o, dwell, elem.sourceline, elem.get("prefix", "S"))
+            _Spec(
+                "static",
+                h,
+                psi_m,
+                psi_o,
+                dwell,
+                elem.sourceline,
+                elem.get("prefix", "S"),
+                temperature=temp,
+            )
             for h in headings
         ]
     return out
@@ -122,6 +147,7 @@ def _dynamic_grid(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
     heading = _angle(elem, "heading", path, 0.0)
     dwell = opt_quantity(elem, "dwell", "time", path, None)
     turns = int(elem.get("revolutions", "1"))
+    temp = _set_temperature(elem, path)
     out = []
     for text in elem.get("directions", "").split():
         psi_m, psi_o = _angles_for(text, elem, stand, path)
@@ -137,6 +163,7 @@ def _dynamic_grid(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
                     elem.sourceline,
                     elem.get("prefix", "D"),
                     rate=rate,
+                    temperature=temp,
                 )
             )
     return out
@@ -159,7 +186,7 @@ def _position(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
         elem.sourceline,
         _PREFIX[kind],
         name=elem.get("name"),
-        temperature=opt_quantity(elem, "temperature", "temperature", path, None),
+        temperature=_set_temperature(elem, path),
     )
     if kind == "dynamic":
         spec.rate = opt_quantity(elem, "rate", "angular-rate", path, 0.0) or 0.0

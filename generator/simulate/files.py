@@ -102,7 +102,9 @@ def simulate_readings(
     channels = service.device.channels
     readings = np.empty((n, len(channels)))
     for c, (ch, true, spec) in enumerate(zip(channels, truth.channels, truth.noise)):
-        n_phys = true_reading(ch.kind, true, R)
+        n_phys = true_reading(
+            ch.kind, true, R, convention=service.stand.gravity_convention, temperature=temperature
+        )
         if noise:
             n_phys = n_phys + physical_noise(spec, n, rate, _rng(seed, position, c)) / true.beta
         readings[:, c] = _readings(ch, n_phys, ticks) if quantise else n_phys

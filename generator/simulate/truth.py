@@ -16,6 +16,7 @@ from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import StandErrors
 from strapcal.service import Channel, ServiceFile, xmlsafe
 from strapcal.simulate.forward import TrueChannel
+from strapcal.simulate.thermal_xml import load_thermal
 
 _BIAS_KIND = {
     "accelerometer": "acceleration",
@@ -116,8 +117,17 @@ def _nonlinearity(elem: etree._Element | None, ch: Channel, path: str) -> tuple[
     return quad / full, cubic / full**2
 
 
-def _channel(elem: etree._Element, ch: Channel, path: str) -> tuple[TrueChannel, ChannelNoise]:
+def _channel(
+    elem: etree._Element, ch: Channel, path: str, temperature: float
+) -> tuple[TrueChannel, ChannelNoise]:
     bias_kind = _BIAS_KIND[ch.kind]
+    thermal_elem = xmlsafe.child(elem, "temperature-dependence")
+    if thermal_elem is not None and ch.kind == "temperature":
+        raise StrapcalError(
+            path,
+            xmlsafe.where(thermal_elem),
+            f"channel {ch.id} is a temperature channel: it has no temperature dependence",
+        )
     k2, k3 = _nonlinearity(xmlsafe.child(elem, "nonlinearity"), ch, path)
     tau, rho, eps = _vector(elem, "g-sensitivity", "g-sensitivity", path)
     true = TrueChannel(
@@ -132,6 +142,7 @@ def _channel(elem: etree._Element, ch: Channel, path: str) -> tuple[TrueChannel,
         k3=k3,
         lever_arm=_vector(elem, "lever-arm", "length", path),
         rate_cross=_vector(elem, "rate-sensitivity", "rate-sensitivity", path),
+        thermal=load_thermal(thermal_elem, bias_kind, temperature, path),
     )
     n = xmlsafe.child(elem, "noise")
     noise = (
@@ -178,7 +189,8 @@ def load_truth(path: str, service: ServiceFile) -> Truth:
         raise StrapcalError(
             path, xmlsafe.where(root), f"no truth for channel(s) {', '.join(missing)}"
         )
-    pairs = [_channel(by_id[c.id], c, path) for c in service.device.channels]
+    temperature = _q(root, "temperature", "temperature", path, 298.15)
+    pairs = [_channel(by_id[c.id], c, path, temperature) for c in service.device.channels]
     clock = _q(root, "clock", "frequency", path, 16.0e6)
     if not math.isfinite(clock) or clock <= 0:
         raise StrapcalError(path, xmlsafe.where(root), "clock must be positive")
@@ -189,5 +201,5 @@ def load_truth(path: str, service: ServiceFile) -> Truth:
         channels=tuple(p[0] for p in pairs),
         noise=tuple(p[1] for p in pairs),
         clock=clock,
-        temperature=_q(root, "temperature", "temperature", path, 298.15),
+        temperature=temperature,
     )
