@@ -144,6 +144,41 @@ def test_simulated_data_log_the_set_temperature() -> None:
         np.testing.assert_allclose(chunk.temperature, pos.temperature, atol=0.005)
 
 
+def test_truth_temperatures_reach_the_fit_through_the_log(tmp_path) -> None:
+    """A plan that sets no temperature, the truth giving each position's: the data log
+    it and the noise-free fit still recovers the truth's T coefficients."""
+    sf, truth = unit()
+    unset = tuple(dataclasses.replace(p, temperature=None) for p in sf.plan.positions)
+    bare = dataclasses.replace(sf, plan=dataclasses.replace(sf.plan, positions=unset))
+    truth = dataclasses.replace(
+        truth, position_temperature={p.name: p.temperature for p in sf.plan.positions}
+    )
+    run = fit_in_memory(bare, truth, 1, noise=False, quantise=False, stand_errors=StandErrors())
+    assert run.collected.mean_temperature["D84"] == pytest.approx(308.15)
+    for fit, (K, cols) in zip(run.fits, _t_rows(sf, truth, run.fits)):
+        main = [j for j in cols if abs(K[j]) >= 1e-3 * abs(K[cols]).max()]
+        np.testing.assert_allclose(fit.coefficients[main], K[main], rtol=1e-9)
+    text = (
+        (DATA / "truth.xml")
+        .read_text()
+        .replace(
+            '  <channel ref="G1">',
+            '  <position-temperature position="S01" unit="degC">16.5</position-temperature>\n'
+            '  <position-temperature position="S99" unit="degC">16.5</position-temperature>\n'
+            '  <channel ref="G1">',
+            1,
+        )
+    )
+    path = tmp_path / "truth.xml"
+    path.write_text(text)
+    with pytest.raises(StrapcalError, match="'S99' is not in the service file's plan"):
+        load_truth(str(path), sf)
+    path.write_text(text.replace("S99", "S02"))
+    loaded = load_truth(str(path), sf)
+    assert loaded.temperature_at(sf.plan.positions[0]) == pytest.approx(289.65)
+    assert loaded.temperature_at(sf.plan.positions[2]) == pytest.approx(288.15)
+
+
 def _t_rows(sf: ServiceFile, truth: Truth, fits) -> list[tuple[np.ndarray, list[int]]]:
     out = []
     for f, ch, t in zip(fits, sf.device.channels, truth.channels):

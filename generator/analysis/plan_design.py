@@ -50,7 +50,8 @@ def _position_inputs(
     t = design_times(p, service.interface.sample_rate)[0]
     temp = None
     if temperatures is not None:
-        T = p.temperature if p.temperature is not None else temperatures.get(p.name)
+        # the data's mean T where logged, as the fit uses it (strapcal.fit.collect)
+        T = temperatures.get(p.name, p.temperature)
         if T is None:
             raise StrapcalError(
                 service.path,
@@ -112,9 +113,9 @@ def plan_design(
     temperatures: Mapping[str, float] | None = None,
 ) -> PlanDesign:
     """R, weights and ∂R/∂s over the plan's sample times (module doc), for a nominal
-    rotation-angle factor `chi`. With temperature terms, T of a position is the
-    plan's set temperature, else `temperatures` (position → K, e.g. the mean the
-    data logged). Raises StrapcalError on an empty plan."""
+    rotation-angle factor `chi`. With temperature terms, T of a position is
+    `temperatures` (position → K, the mean the data logged), else the plan's set
+    temperature. Raises StrapcalError on an empty plan."""
     temps = dict(temperatures or {}) if with_temperature else None
     if not service.plan.positions:
         raise StrapcalError(service.path, "plan", "the plan has no positions")

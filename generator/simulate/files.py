@@ -90,9 +90,7 @@ def simulate_readings(
     rate = service.interface.sample_rate
     n = max(int(round(position.duration * rate)), 1)
     t = np.arange(n) / rate
-    temperature = np.full(
-        n, position.temperature if position.temperature is not None else truth.temperature
-    )
+    temperature = np.full(n, truth.temperature_at(position))
     T = temperature if uses_temperature(service) else None
     errors = truth.stand_at(position.name)
     R = input_vectors(service.stand, position, t, None, T, errors=errors)

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from lxml import etree
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import StandErrors
-from strapcal.service import Channel, ServiceFile, xmlsafe
+from strapcal.service import Channel, Position, ServiceFile, xmlsafe
 from strapcal.simulate.forward import TrueChannel
 from strapcal.simulate.thermal_xml import load_thermal
 
@@ -65,6 +65,15 @@ class Truth:
     # Per-position stand errors on top of `stand` (position name → errors): the
     # independent part of the stand-error model (strapcal.service.stand_model).
     position_stand: dict[str, StandErrors] = field(default_factory=dict)
+    # The true device temperature (K) at named positions, over the plan's set one.
+    position_temperature: dict[str, float] = field(default_factory=dict)
+
+    def temperature_at(self, position: Position) -> float:
+        """The device temperature (K) at `position`: the truth's own for it, else the
+        plan's set temperature, else the truth's temperature."""
+        if position.name in self.position_temperature:
+            return self.position_temperature[position.name]
+        return self.temperature if position.temperature is None else position.temperature
 
     def stand_at(self, position: str) -> StandErrors:
         """The stand errors acting at `position`: the run's common ones plus its own."""
@@ -158,6 +167,23 @@ def _channel(
     return true, noise
 
 
+def _position_temperatures(
+    root: etree._Element, service: ServiceFile, path: str
+) -> dict[str, float]:
+    names = {p.name for p in service.plan.positions}
+    out: dict[str, float] = {}
+    for elem in xmlsafe.children(root, "position-temperature"):
+        name = elem.get("position", "")
+        if name not in names:
+            raise StrapcalError(
+                path, xmlsafe.where(elem), f"position {name!r} is not in the service file's plan"
+            )
+        if name in out:
+            raise StrapcalError(path, xmlsafe.where(elem), f"position {name!r} given twice")
+        out[name] = xmlsafe.quantity(elem, "temperature", path)
+    return out
+
+
 def load_truth(path: str, service: ServiceFile) -> Truth:
     """Load and validate the truth file at `path` against `service`'s device.
 
@@ -202,4 +228,5 @@ def load_truth(path: str, service: ServiceFile) -> Truth:
         noise=tuple(p[1] for p in pairs),
         clock=clock,
         temperature=temperature,
+        position_temperature=_position_temperatures(root, service, path),
     )
