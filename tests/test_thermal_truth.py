@@ -242,3 +242,39 @@ def test_every_truth_declaration_is_documented() -> None:
     rate = next(d for d in tree.iter(f"{xs}element") if d.get("name") == "rate-sensitivity")
     text = rate.findtext(f"{xs}annotation/{xs}documentation") or ""
     assert "frame C" in text and "not per body axis" in text
+
+
+@pytest.mark.parametrize("kind", ["accelerometer", "gyro"])
+def test_true_k_row_reproduces_the_thermal_reading(kind: str) -> None:
+    """The exact K row of a temperature-dependent channel (lever arm, nonlinearity,
+    tilts, K-row terms) gives the simulator's readings at random inputs and T."""
+    from strapcal.service.features import feature_set
+
+    rng = np.random.default_rng(5)
+    th = ThermalTruth(
+        reference=298.15,
+        bias=(1e-3, -2e-5),
+        scale=(50e-6,),
+        alpha_x=(2e-6,),
+        alpha_z=(-3e-6,),
+        k_terms=((parse_feature("T*a_y"), 1e-4),),
+    )
+    p = TrueChannel(
+        mu=0.01, beta=2e-6, alpha_x=0.3, alpha_z=1.1, tau=1e-4, rho=-2e-4, epsilon=3e-4,
+        # (a nonlinearity with a lever arm needs degree 4: the gyro carries k2)
+        k2=0.0 if kind == "accelerometer" else 1e-3,
+        lever_arm=(0.04, -0.02, 0.03) if kind == "accelerometer" else (0.0, 0.0, 0.0),
+        thermal=th,
+    )  # fmt: skip
+    n = 50
+    R = np.column_stack(
+        [np.ones(n), rng.normal(0, 9.8, (n, 3)), rng.normal(0, 2.0, (n, 3)),
+         rng.uniform(288.0, 309.0, n)]
+    )  # fmt: skip
+    feats = feature_set(3, ("a", "w", "T"), with_temperature=True)
+    K = true_k_row(kind, p, feats)
+    from strapcal.service.features import evaluate
+
+    np.testing.assert_allclose(evaluate(feats, R) @ K, true_reading(kind, p, R), rtol=1e-10)
+    with pytest.raises(ValueError, match="not in the set"):
+        true_k_row(kind, p, feature_set(2, ("a", "w"), with_temperature=True))
