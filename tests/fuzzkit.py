@@ -1,10 +1,7 @@
 """The fuzz harness: the bundled examples' raw data damaged in fixed-seed ways, and
 the pre-fit stage of `calibrate` (readers, completeness, types, spikes,
-plausibility) run on the damaged positions only.
-
-A case is right if it raises a StrapcalError, or if every damaged position's mean
-readings stay within 5σ (σ of the clean mean) of the clean run. Anything else —
-another exception, a RuntimeWarning, a silent change — fails.
+plausibility) run on the damaged positions only. What a case that passes it
+prints is recalibrated by `fuzz_refit`.
 """
 
 from __future__ import annotations
@@ -18,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 from strapcal.fit.channels import specs_from_service
-from strapcal.fit.collect import collect
+from strapcal.fit.collect import Collected, collect
 from strapcal.fit.plausibility import check_plausible
 from strapcal.readers import checksums, read_data
 from strapcal.readers.binary import frame_dtype
@@ -81,12 +78,12 @@ def write_subset(c: Clean, files: dict[str, bytes], folder: Path) -> ServiceFile
     return sf
 
 
-def prefit(sf: ServiceFile, folder: Path) -> dict[str, np.ndarray]:
-    """The checks `calibrate` makes before its fit; the means of each position."""
+def prefit(sf: ServiceFile, folder: Path) -> Collected:
+    """The checks `calibrate` makes before its fit; what its one pass collected."""
     raw = read_data(sf, folder)
     data = collect(sf, raw, specs_from_service(sf), quiet=True)
     check_plausible(sf, data.means, data.mean_inputs, {q.position: q.source for q in data.quality})
-    return data.means
+    return data
 
 
 @cache

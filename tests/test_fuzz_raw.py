@@ -4,11 +4,10 @@ Each case damages one or two positions of an example's shipped data — truncati
 bit flips, an extreme number (binary: with its CRC recomputed), shuffled,
 duplicated or dropped samples, two files swapped or one copied over another —
 and runs the checks `calibrate` makes before its fit on those positions. A case
-passes if it ends in a StrapcalError, or if the damaged positions' mean readings
-stay within 5σ of the clean ones. Any other exception or a RuntimeWarning fails.
-Swaps the data cannot tell apart before the fit (two static positions of a
-gyro-only unit see nearly the same Earth rate) are counted, not failed: the
-post-fit residual check owns them.
+passes if it ends in a StrapcalError naming a file, or if the run recalibrated on
+the damaged data (`fuzz_refit`: the real fit, physical view and canonical method)
+prints every parameter within 5 printed σ of the shipped results. Any other
+exception or a RuntimeWarning fails.
 """
 
 from __future__ import annotations
@@ -18,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from fuzz_refit import LIMIT, deviations, recalibrate, reference, splice
 from fuzzkit import PAIR, SINGLE, Clean, clean, prefit, write_subset
 from strapcal.errors import StrapcalError
 
@@ -27,6 +27,7 @@ SEEDS_PAIR = 9  # per kind and example: 2 kinds × 9 × 3 = 54 cases
 CASES = [(ex, kind, s) for ex in EXAMPLES for kind in SINGLE for s in range(SEEDS_SINGLE)]
 CASES += [(ex, kind, s) for ex in EXAMPLES for kind in PAIR for s in range(SEEDS_PAIR)]
 _OUTCOME: dict[str, int] = {}
+_WORST: list[float] = []  # the largest |Δ|/σ of each harmless case
 
 
 def _body_split(data: bytes) -> tuple[bytes, bytes]:
@@ -57,16 +58,6 @@ def _example(c: Clean) -> str:
     return next(ex for ex in EXAMPLES if clean(ex) is c)
 
 
-def _static_gyro_only(c: Clean, names: list[str]) -> bool:
-    kinds = {ch.kind for ch in c.service.device.channels}
-    static = all(c.service.plan.positions[_idx(c, n)].kind == "static" for n in names)
-    return "accelerometer" not in kinds and static
-
-
-def _idx(c: Clean, name: str) -> int:
-    return next(i for i, p in enumerate(c.service.plan.positions) if p.name == name)
-
-
 @pytest.mark.parametrize(("example", "kind", "seed"), CASES)
 def test_fuzzed_raw_data_is_refused_or_harmless(
     example: str, kind: str, seed: int, tmp_path: Path
@@ -78,23 +69,37 @@ def test_fuzzed_raw_data_is_refused_or_harmless(
     sf = write_subset(c, files, tmp_path)
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no RuntimeWarning may reach the user
+        ref = reference(example)
         try:
-            means = prefit(sf, tmp_path)
+            damaged = prefit(sf, tmp_path)
+            # The fit itself may refuse the damaged data (e.g. a plan it cannot solve).
+            off = deviations(ref, recalibrate(ref, splice(ref, damaged)))
         except StrapcalError as err:
-            assert str(err) and "Traceback" not in str(err)
+            assert err.file and err.reason and "Traceback" not in str(err), str(err)
             _OUTCOME["refused"] = _OUTCOME.get("refused", 0) + 1
             return
-    off = {
-        n: float(np.max(np.abs(means[n] - c.mean[n]) / np.maximum(c.sem[n], 1e-300))) for n in files
-    }
-    if kind == "swap" and _static_gyro_only(c, list(files)):
-        _OUTCOME["left to the post-fit check"] = _OUTCOME.get("left to the post-fit check", 0) + 1
-        return
-    assert max(off.values()) <= 5.0, f"accepted a silent change: {off}"
+    worst = max(off, key=off.__getitem__)
+    assert off[worst] <= LIMIT, f"accepted a silent change: {worst} off by {off[worst]:.3g} σ"
     _OUTCOME["harmless"] = _OUTCOME.get("harmless", 0) + 1
+    _WORST.append(off[worst])
+
+
+def test_the_fast_refit_is_the_real_estimator(tmp_path: Path) -> None:
+    """Two undamaged positions read alone and spliced into the clean run: the refit
+    prints the shipped results file's values exactly (K rows and parameters)."""
+    for example in EXAMPLES:
+        c, ref = clean(example), reference(example)
+        names = list(c.files)[-2:]
+        sf = write_subset(c, {n: c.files[n] for n in names}, tmp_path / example)
+        refit = recalibrate(ref, splice(ref, prefit(sf, tmp_path / example)))
+        for new, shipped in zip(refit.fits, ref.results.fits):
+            assert new.coefficients == shipped.coefficients
+            assert [p.value for p in new.parameters] == [p.value for p in shipped.parameters]
+        assert max(deviations(ref, refit).values()) == 0.0
 
 
 def test_fuzz_case_count() -> None:
     """At least 300 cases; runs after them and prints how they ended."""
     assert len(CASES) >= 300
-    print(f"\nfuzz outcomes over {len(CASES)} cases: {dict(sorted(_OUTCOME.items()))}")
+    worst = f", worst harmless case {max(_WORST):.3g} σ" if _WORST else ""
+    print(f"\nfuzz outcomes over {len(CASES)} cases: {dict(sorted(_OUTCOME.items()))}{worst}")

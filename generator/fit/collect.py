@@ -206,9 +206,15 @@ def collect(
     for pos, samples in zip(service.plan.positions, raw.positions):
         series = _Series() if pos.kind == "static" else None
         with np.errstate(all="ignore"):  # a wild value is named below, never warned about
-            mean, rate, logged, temperature, mean_r = _position_pass(
-                service, pos, samples, acc, series, with_temperature
-            )
+            try:
+                mean, rate, logged, temperature, mean_r = _position_pass(
+                    service, pos, samples, acc, series, with_temperature
+                )
+            except StrapcalError as err:
+                if err.file:
+                    raise
+                # The accumulator knows the position, not its file: name the file.
+                raise StrapcalError(samples.quality.source, err.where, err.reason) from None
         if with_temperature:
             out.mean_temperature[pos.name] = temperature
         raw.check(samples.quality)
