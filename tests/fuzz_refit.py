@@ -32,6 +32,7 @@ from strapcal.fit.assemble import channel_fit
 from strapcal.fit.channels import ChannelSpec, fit_channels, specs_from_service
 from strapcal.fit.collect import Collected, collect
 from strapcal.fit.moments import PositionStats
+from strapcal.fit.plausibility import check_plausible
 from strapcal.readers import read_data
 from strapcal.results.read import load_results
 from strapcal.service import ServiceFile
@@ -110,9 +111,13 @@ def splice(ref: Reference, damaged: Collected) -> Collected:
 
 
 def recalibrate(ref: Reference, data: Collected) -> Refit:
-    """The printed values of a run on `data`: `calibrate`'s fit, physical view and
-    canonical method (the combined σ, which changes no value, is left out)."""
+    """The printed values of a run on `data`: `calibrate`'s plausibility checks, fit,
+    physical view and canonical method (the combined σ, which changes no value, is
+    left out). StrapcalError where `calibrate` would refuse the data."""
     sf = ref.service
+    # What `calibrate` checks on the whole run before its fit (the subset had too
+    # few static positions for the Earth-rate check).
+    check_plausible(sf, data.means, data.mean_inputs, {q.position: q.source for q in data.quality})
     static = [p.name for p in sf.plan.positions if p.kind == "static"]
     fits = fit_channels(data.accumulator, ref.specs, sf.model.cv_folds, sf.path, static)
     chans = tuple(channel_fit(sf.device.channel(f.channel), f) for f in fits)

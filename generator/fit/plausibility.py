@@ -21,6 +21,7 @@ from collections.abc import Mapping
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.static_rates import check_static_rates
 from strapcal.service import Channel, ServiceFile
 
 _SLICE = {"accelerometer": slice(1, 4), "gyro": slice(4, 7)}
@@ -97,6 +98,8 @@ def check_plausible(
                 f"position {pos.name}",
                 _message(service, pos.name, kind, idx, E, seen, u, off, limit, mean_inputs, part),
             )
+    # The Earth rate at rest, with the bias fitted out: swapped statics of a gyro-only unit.
+    check_static_rates(service, means, mean_inputs, sources)
 
 
 def _message(service, name, kind, idx, E, seen, u, off, limit, mean_inputs, part) -> str:
