@@ -33,6 +33,7 @@ from strapcal.fit.channels import ChannelSpec, fit_channels, specs_from_service
 from strapcal.fit.collect import Collected, collect
 from strapcal.fit.moments import PositionStats
 from strapcal.fit.plausibility import check_plausible
+from strapcal.fit.tick_steps import with_tick_steps
 from strapcal.readers import read_data
 from strapcal.results.read import load_results
 from strapcal.service import ServiceFile
@@ -119,7 +120,8 @@ def recalibrate(ref: Reference, data: Collected) -> Refit:
     # few static positions for the Earth-rate check).
     check_plausible(sf, data.means, data.mean_inputs, {q.position: q.source for q in data.quality})
     static = [p.name for p in sf.plan.positions if p.kind == "static"]
-    fits = fit_channels(data.accumulator, ref.specs, sf.model.cv_folds, sf.path, static)
+    specs = with_tick_steps(ref.specs, data)
+    fits = fit_channels(data.accumulator, specs, sf.model.cv_folds, sf.path, static)
     chans = tuple(channel_fit(sf.device.channel(f.channel), f) for f in fits)
     canonical = run_canonical(sf, data, noise_curve(sf, data), fits)
     section = None if isinstance(canonical, StrapcalError) else canonical_section(sf, *canonical)

@@ -20,6 +20,7 @@ from strapcal.fit.assemble import apply_model, channel_fit, header, quality, ver
 from strapcal.fit.channels import ChannelSpec, fit_channels, specs_from_service
 from strapcal.fit.collect import collect
 from strapcal.fit.plausibility import check_plausible
+from strapcal.fit.tick_steps import with_tick_steps
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData, read_data
 from strapcal.readers.confine import refuse_own_input
@@ -56,6 +57,7 @@ def calibrate(
     """
     specs = list(specs) if specs is not None else specs_from_service(service)
     data = collect(service, raw, specs, quiet)
+    specs = with_tick_steps(specs, data)  # a tick-ratio channel's effective LSB
     check_plausible(
         service, data.means, data.mean_inputs, {q.position: q.source for q in data.quality}
     )

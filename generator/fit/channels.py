@@ -43,6 +43,10 @@ class ChannelSpec:
     position_bias: float = 0.0  # σ of a bias constant within a position, reading units
     resolution: float = 0.0  # Δ, one step of the reading (reading units; 0: unquantised)
     drop: tuple[str, ...] = ()  # features left out (ChannelModel.drop)
+    # The part of the first-difference variance the rounding itself makes (reading
+    # units²): a tick-ratio channel's time-tick jitter moves its rounding error from
+    # sample to sample, but among a few values only, so it does not dither it away.
+    rounding_variance: float = 0.0
 
     def features(self, degree: int) -> tuple[Feature, ...]:
         """The channel's features at `degree`."""
@@ -214,7 +218,9 @@ def _fit_one(
     # Without any pair of samples only the residual is left to stand for it.
     white = noise if np.isfinite(noise) else float(np.sqrt(res.sigma2))
     assert res.inverse is not None
-    q = quantisation_offset(spec.resolution, white)
+    q = quantisation_offset(
+        spec.resolution, float(np.sqrt(max(white**2 - spec.rounding_variance, 0)))
+    )
     b = float(np.hypot(spec.position_bias, q))
     rows = flag_positions(acc, cols, index, res, noise, spec.residual_flag_sigma)
     correlated = position_bias_covariance(acc, cols, res.inverse, b)

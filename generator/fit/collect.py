@@ -52,6 +52,9 @@ class Collected:
     # The mean nominal input vector R (7 or 8) of each position's samples, for the
     # plausibility check against the means (`strapcal.fit.plausibility`).
     mean_inputs: dict[str, np.ndarray] = field(default_factory=dict)
+    # (C,) the mean reading step of each tick-ratio channel over every sample
+    # (reading units; NaN for the other channels), None without tick-ratio channels.
+    tick_step: np.ndarray | None = None
 
 
 def _max_rate(service: ServiceFile) -> float:
@@ -99,6 +102,7 @@ def _position_pass(
     acc: Accumulator,
     noise: _Series | None,
     with_temperature: bool,
+    steps: list[tuple[np.ndarray, int]],
 ) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
     ids = [c.id for c in service.device.channels]
@@ -115,6 +119,8 @@ def _position_pass(
     for chunk in samples.chunks():
         if len(chunk) == 0:
             continue
+        if chunk.tick_step is not None:
+            steps.append((chunk.tick_step, len(chunk)))
         if chunk.table_angle is not None:
             logged = True
             # Unwrapped across chunks: a device that logs the angle modulo 360° must
@@ -137,7 +143,11 @@ def _position_pass(
             # A turning table's rate is the logged angle's (chi = 1): the stand's
             # rate and turn-angle errors then do not reach the fit.
             R = input_vectors(service.stand, turning, chunk.time, chunk.table_angle, T)
-            check_spikes(chunk.readings, R, chunk.time, lsb, ids, samples.quality.source, pos.name)
+            # A tick-ratio reading's σ floor is its step, as an LSB channel's is one count.
+            floor = lsb if chunk.tick_step is None else np.fmax(chunk.tick_step, lsb)
+            check_spikes(
+                chunk.readings, R, chunk.time, floor, ids, samples.quality.source, pos.name
+            )
             acc.add(pos.name, R, chunk.readings)
             r_sum = R.sum(axis=0) if r_sum is None else r_sum + R.sum(axis=0)
         total += chunk.readings.sum(axis=0)
@@ -203,12 +213,13 @@ def collect(
     acc = Accumulator(union_features(specs), len(specs), scale)
     bar = Progress("reading", len(raw.positions), quiet)
     out = Collected(acc, [], {}, {}, {}, False)
+    steps: list[tuple[np.ndarray, int]] = []  # (tick steps, samples) of each chunk
     for pos, samples in zip(service.plan.positions, raw.positions):
         series = _Series() if pos.kind == "static" else None
         with np.errstate(all="ignore"):  # a wild value is named below, never warned about
             try:
                 mean, rate, logged, temperature, mean_r = _position_pass(
-                    service, pos, samples, acc, series, with_temperature
+                    service, pos, samples, acc, series, with_temperature, steps
                 )
             except StrapcalError as err:
                 if err.file:
@@ -234,4 +245,7 @@ def collect(
             out.realised_rate[pos.name] = rate
         out.has_table_angle |= logged
         bar.step()
+    if steps:
+        weights = np.array([n for _, n in steps], dtype=float)
+        out.tick_step = np.array([s for s, _ in steps]).T @ weights / weights.sum()
     return out

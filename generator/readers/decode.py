@@ -113,11 +113,15 @@ class Decoder:
                 tally.note("saturated", place(int(np.flatnonzero(sat)[0])))
         rows = np.arange(n)  # each kept row's row in the chunk, for messages
         readings = np.empty((n, len(self.pairs)))
+        # One measurement tick over the time ticks: a tick-ratio reading's step.
+        steps = np.full((n, len(self.pairs)), np.nan)
         for c, (rf, tf) in enumerate(self.pairs):
             readings[:, c] = self._value(get, rf)
             if tf is not None:
                 with np.errstate(divide="ignore", invalid="ignore"):
-                    readings[:, c] /= self._value(get, tf)
+                    ticks = self._value(get, tf)
+                    readings[:, c] /= ticks
+                    steps[:, c] = abs(rf.scale) / np.abs(ticks)
         stamp = None if self.timestamp is None else self._value(get, self.timestamp)
         angle = None if self.angle is None else self._value(get, self.angle)
         temp = None if self.temperature is None else self._value(get, self.temperature)
@@ -130,14 +134,15 @@ class Decoder:
             if bad.size:
                 tally.quality.nonfinite += int(bad.size)
                 tally.note("nonfinite", place(int(bad[0])))
-                readings, index, rows = readings[ok], index[ok], rows[ok]
+                readings, index, rows, steps = readings[ok], index[ok], rows[ok], steps[ok]
                 stamp, angle, temp = (None if x is None else x[ok] for x in (stamp, angle, temp))
         if readings.shape[0] == 0:
             return None
         tally.quality.samples_kept += readings.shape[0]
         time = self._time(stamp, index, state)
         self._monotonic(time, lambda i: place(int(rows[i])), tally, state)
-        return SampleChunk(readings, time, angle, temp)
+        tick = any(tf is not None for _, tf in self.pairs)
+        return SampleChunk(readings, time, angle, temp, steps.mean(axis=0) if tick else None)
 
     @staticmethod
     def _monotonic(

@@ -20,12 +20,16 @@ class SampleChunk:
     (LSB counts or tick ratios). `time` (n,) s from the position's first sample:
     logged where the data has a timestamp, else index / sample rate. `table_angle`
     (n,) rad, the logged inner-axis angle, or None. `temperature` (n,) K or None.
+    `tick_step` (C,): a tick-ratio channel's mean reading step over the chunk, one
+    measurement tick over the sample's time ticks (reading units; NaN for the
+    other channels), None without tick-ratio channels.
     """
 
     readings: np.ndarray
     time: np.ndarray
     table_angle: np.ndarray | None = None
     temperature: np.ndarray | None = None
+    tick_step: np.ndarray | None = None
 
     def __len__(self) -> int:
         return int(self.readings.shape[0])

@@ -20,6 +20,7 @@ from typing import NamedTuple
 import numpy as np
 from strapcal.fit.channels import ChannelFit, ChannelSpec, fit_channels, specs_from_service
 from strapcal.fit.collect import Collected, collect
+from strapcal.fit.tick_steps import with_tick_steps
 from strapcal.model.kinematics import StandErrors
 from strapcal.readers import ServiceRawData
 from strapcal.readers.samples import PositionSamples, Quality, SampleChunk
@@ -59,11 +60,14 @@ def _chunk(service: ServiceFile, sim: SimulatedPosition, quantise: bool) -> Samp
     stamp = _field(service, "timestamp")
     time = sim.time if stamp is None else as_logged(sim.time, stamp, quantise)
     assert time is not None
+    ticks = [c.reading == "tick-ratio" for c in service.device.channels]
+    step = float(np.mean(1.0 / sim.ticks)) if quantise else 0.0  # one tick over the time ticks
     return SampleChunk(
         readings=sim.readings,
         time=time - time[0],
         table_angle=as_logged(sim.table_angle, _field(service, "table-angle"), quantise),
         temperature=as_logged(sim.temperature, _field(service, "temperature"), quantise),
+        tick_step=np.where(ticks, step, np.nan) if any(ticks) else None,
     )
 
 
@@ -119,6 +123,7 @@ def fit_in_memory(
     specs = list(specs) if specs is not None else specs_from_service(service)
     raw = simulated_raw(service, truth, seed, noise=noise, quantise=quantise)
     data = collect(service, raw, specs, quiet=True)
+    specs = with_tick_steps(specs, data)
     static = [p.name for p in service.plan.positions if p.kind == "static"]
     fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path, static)
     return InMemoryRun(fits, data.means, data.realised_rate, data)
