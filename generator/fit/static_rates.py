@@ -7,8 +7,10 @@ for an unknown bias. The bias cancels between positions, though: per gyro channe
 over the static positions p, the rate the nominal model reads (eq. 7: μ + β·n̄_p)
 minus the Earth rate along the nominal axis the table angles give (e·Ω_p, eq. 2)
 is an offset plus a g-sensitivity, d_p = b + k·a_p (a_p the gravity the table
-angles give). Both are fitted out by least squares over the static positions; what
-is left, r_p, is noise unless the position's data were taken elsewhere.
+angles give; with its squares where the model is nonlinear in a, and a temperature
+term where the statics' temperatures differ). These are fitted out by least squares
+over the static positions; what is left, r_p, is noise unless the position's data
+were taken elsewhere.
 
 The rule: r_p is refused when |r_p| > K·σ_p (K = the model's residual-flag σ,
 default 5) on any gyro channel, σ_p² = the white noise of the mean (N²/T, the
@@ -29,6 +31,7 @@ from strapcal.errors import StrapcalError
 from strapcal.service import Channel, ServiceFile
 
 MIN_STATIC = 6  # offset and three g-sensitivities need 4; 2 more to see a residual
+# (and 2 more than the columns of `_design`, when it has more).
 
 
 def _tolerance(ch: Channel, name: str) -> float:
@@ -39,6 +42,20 @@ def _axis(ch: Channel) -> np.ndarray:
     """The nominal sensing axis from α_X, α_Z (eq. 7)."""
     sz = np.sin(ch.alpha_z)
     return np.array([np.cos(ch.alpha_z), -sz * np.cos(ch.alpha_x), sz * np.sin(ch.alpha_x)])
+
+
+def _design(service: ServiceFile, R: np.ndarray, gyros: list[int]) -> np.ndarray:
+    """The columns fitted out per gyro over the statics: offset, gravity (m/s²),
+    its squares and products where a gyro's model is nonlinear in a, and the
+    temperature (K) where the positions' differ."""
+    a = R[:, 1:4]
+    cols = [np.ones(len(R)), *a.T]
+    models = [service.model.for_channel(service.device.channels[i].id) for i in gyros]
+    if any("a" in m.nonlinear for m in models):
+        cols += [a[:, u] * a[:, v] for u in range(3) for v in range(u, 3)]
+    if R.shape[1] > 7 and np.ptp(R[:, 7]) > 0:
+        cols.append(R[:, 7] - R[:, 7].mean())
+    return np.column_stack(cols)
 
 
 def check_static_rates(
@@ -58,9 +75,9 @@ def check_static_rates(
     gyros = [(i, c) for i, c in enumerate(service.device.channels) if c.kind == "gyro"]
     if len(static) < MIN_STATIC or not gyros:
         return
-    R = np.array([np.asarray(mean_inputs[p.name], dtype=float)[:7] for p in static])
-    A = np.column_stack([np.ones(len(static)), R[:, 1:4]])  # offset, gravity (m/s²)
-    if np.linalg.matrix_rank(A) < A.shape[1]:
+    R = np.array([np.asarray(mean_inputs[p.name], dtype=float) for p in static])
+    A = _design(service, R, [i for i, _ in gyros])
+    if len(static) < A.shape[1] + 2 or np.linalg.matrix_rank(A) < A.shape[1]:
         return
     Q, _ = np.linalg.qr(A)
     lever = np.clip(np.sum(Q**2, axis=1), 0.0, 1.0)
