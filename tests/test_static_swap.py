@@ -5,6 +5,7 @@ names both positions."""
 
 from __future__ import annotations
 
+import dataclasses
 import shutil
 from pathlib import Path
 
@@ -14,9 +15,13 @@ from fuzzkit import EXAMPLES
 from strapcal.analysis.pipeline import calibrate
 from strapcal.errors import StrapcalError
 from strapcal.fit import plausibility
+from strapcal.fit.channels import specs_from_service
+from strapcal.fit.collect import collect
 from strapcal.fit.plausibility import check_plausible
 from strapcal.fit.static_rates import check_static_rates
 from strapcal.readers import read_data
+from strapcal.simulate.inmemory import simulated_raw
+from test_truth_recovery import example
 
 
 def test_swap_of_two_headings_of_one_face_is_refused_and_named(tmp_path: Path) -> None:
@@ -64,3 +69,19 @@ def test_swap_of_two_faces_is_refused() -> None:
     means["S01"], means["S05"] = means["S05"], means["S01"]
     with pytest.raises(StrapcalError, match=r"position S0[15].*Earth rate"):
         check_static_rates(ref.service, means, ref.data.mean_inputs)
+
+
+def test_a_bias_instability_ten_times_the_datasheet_is_not_taken_for_a_swap() -> None:
+    """bdus-v simulated with 10× its datasheet bias instability: the statics'
+    own scatter (1.4826·MAD of the residuals) stands in for the datasheet's σ."""
+    service, truth = example("bdus-v")
+    noise = tuple(
+        dataclasses.replace(n, bias_instability=10 * n.bias_instability) for n in truth.noise
+    )
+    data = collect(
+        service,
+        simulated_raw(service, dataclasses.replace(truth, noise=noise), 11),
+        specs_from_service(service),
+        quiet=True,
+    )
+    check_static_rates(service, data.means, data.mean_inputs)

@@ -134,6 +134,6 @@ def _message(static, j, row, like, k) -> str:
     return (
         f"{like}gyro {ch.id} at rest sees {expected[j] + r[j]:.4g} rad/s of Earth rate (after "
         f"the fitted offset and g-sensitivity) where the table angles give {expected[j]:.4g} "
-        f"rad/s: off by {abs(r[j]) / sigma[j]:.0f}σ of noise and tolerances, the limit {k:g}σ; "
-        "a swapped or mislabelled static position?"
+        f"rad/s: off by {abs(r[j]) / sigma[j]:.0f}σ of noise and tolerances, the limit {k:g}σ "
+        "(the model's residual-flag-sigma); a swapped or mislabelled static position?"
     )
