@@ -78,6 +78,13 @@ def write_subset(c: Clean, files: dict[str, bytes], folder: Path) -> ServiceFile
     return sf
 
 
+def read_alone(sf: ServiceFile, folder: Path) -> Collected:
+    """The readers' and the one pass's checks (completeness, types, saturation,
+    spikes) on the positions of `sf` alone; what the pass collected. The checks
+    against the plan (`check_plausible`) need the whole run: `fuzz_refit`."""
+    return collect(sf, read_data(sf, folder), specs_from_service(sf), quiet=True)
+
+
 def prefit(sf: ServiceFile, folder: Path) -> Collected:
     """The checks `calibrate` makes before its fit; what its one pass collected."""
     raw = read_data(sf, folder)

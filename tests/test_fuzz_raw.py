@@ -3,9 +3,10 @@
 Each case damages one or two positions of an example's shipped data — truncation,
 bit flips, an extreme number (binary: with its CRC recomputed), shuffled,
 duplicated or dropped samples, two files swapped or one copied over another —
-and runs the checks `calibrate` makes before its fit on those positions. A case
-passes if it ends in a StrapcalError naming a file, or if the run recalibrated on
-the damaged data (`fuzz_refit`: the real fit, physical view and canonical method)
+and reads and collects those positions alone (the readers' and the pass's checks),
+splices them into the clean run and makes the checks against the plan on the
+whole run, as `calibrate` does. A case passes if it ends in a StrapcalError naming
+a file, or if the run recalibrated on the damaged data (`fuzz_refit`: the real fit, physical view and canonical method)
 prints every parameter within 5 printed σ of the shipped results. Any other
 exception or a RuntimeWarning fails.
 """
@@ -18,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fuzz_refit import LIMIT, deviations, recalibrate, reference, splice
-from fuzzkit import PAIR, SINGLE, Clean, clean, prefit, write_subset
+from fuzzkit import PAIR, SINGLE, Clean, clean, read_alone, write_subset
 from strapcal.errors import StrapcalError
 
 EXAMPLES = ("bib", "bdus-d", "bdus-v")
@@ -71,8 +72,9 @@ def test_fuzzed_raw_data_is_refused_or_harmless(
         warnings.simplefilter("error")  # no RuntimeWarning may reach the user
         ref = reference(example)
         try:
-            damaged = prefit(sf, tmp_path)
-            # The fit itself may refuse the damaged data (e.g. a plan it cannot solve).
+            damaged = read_alone(sf, tmp_path)
+            # Spliced into the whole run: the plan checks, then the fit (which may
+            # refuse the damaged data too, e.g. a plan it cannot solve).
             off = deviations(ref, recalibrate(ref, splice(ref, damaged)))
         except StrapcalError as err:
             assert err.file and err.reason and "Traceback" not in str(err), str(err)
@@ -91,7 +93,7 @@ def test_the_fast_refit_is_the_real_estimator(tmp_path: Path) -> None:
         c, ref = clean(example), reference(example)
         names = list(c.files)[-2:]
         sf = write_subset(c, {n: c.files[n] for n in names}, tmp_path / example)
-        refit = recalibrate(ref, splice(ref, prefit(sf, tmp_path / example)))
+        refit = recalibrate(ref, splice(ref, read_alone(sf, tmp_path / example)))
         for new, shipped in zip(refit.fits, ref.results.fits):
             assert new.coefficients == shipped.coefficients
             assert [p.value for p in new.parameters] == [p.value for p in shipped.parameters]
