@@ -6,8 +6,9 @@ duplicated or dropped samples, two files swapped or one copied over another —
 and reads and collects those positions alone (the readers' and the pass's checks),
 splices them into the clean run and makes the checks against the plan on the
 whole run, as `calibrate` does. A case passes if it ends in a StrapcalError naming
-a file, or if the run recalibrated on the damaged data (`fuzz_refit`: the real fit, physical view and canonical method)
-prints every parameter within 5 printed σ of the shipped results. Any other
+a file, or if the run recalibrated on the damaged data (`fuzz_refit`: the real
+fit, physical view and canonical method) prints every parameter within 5 printed
+σ of the shipped results. Any other
 exception or a RuntimeWarning fails.
 """
 
