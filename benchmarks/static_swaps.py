@@ -28,7 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 import strapcal.fit.plausibility as plausibility  # noqa: E402
 from fuzz_refit import deviations, recalibrate, reference, splice  # noqa: E402
-from fuzzkit import clean, prefit, write_subset  # noqa: E402
+from fuzzkit import clean, read_alone, write_subset  # noqa: E402
 from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds  # noqa: E402
 from strapcal.errors import StrapcalError  # noqa: E402
 from strapcal.fit.channels import specs_from_service  # noqa: E402
@@ -58,11 +58,16 @@ def swaps(name: str) -> None:
     for a, b in itertools.combinations(static, 2):
         with tempfile.TemporaryDirectory() as tmp:
             sf = write_subset(c, _swapped(c, a, b), Path(tmp))
-            try:
-                data = splice(ref, prefit(sf, Path(tmp)))
-            except StrapcalError:
-                nominal += 1
-                continue
+            data = splice(ref, read_alone(sf, Path(tmp)))
+        real = plausibility.check_static_rates
+        plausibility.check_static_rates = lambda *args: None  # the nominal check alone
+        try:
+            plausibility.check_plausible(ref.service, data.means, data.mean_inputs)
+        except StrapcalError:
+            nominal += 1
+            continue
+        finally:
+            plausibility.check_static_rates = real
         try:
             check_static_rates(ref.service, data.means, data.mean_inputs)
             ratio, stopped = 0.0, False
@@ -71,7 +76,6 @@ def swaps(name: str) -> None:
             ratio = float(re.search(r"off by (\d+)σ", str(err)).group(1))
             stopped = True
             earth += 1
-        real = plausibility.check_static_rates
         plausibility.check_static_rates = lambda *args: None  # what it stops
         try:
             worst = max(deviations(ref, recalibrate(ref, data)).values())
