@@ -110,9 +110,12 @@ def _parameter_problems(r: Results) -> list[str]:
 
 
 def _apply_problems(r: Results) -> list[str]:
-    """The apply model must be the one the fitted rows give."""
-    from strapcal.model.apply.build import build_apply_model
+    """The apply model must be the one the fitted rows give: its inputs from the
+    structure of the fitted channels (`build_structure`, no fitted value and no
+    limit involved), its mask tables from the fitted rows (`unit_masks`)."""
+    from strapcal.model.apply.build import build_structure, unit_masks
     from strapcal.model.apply.spec import ApplyRow
+    from strapcal.model.apply.structure import NominalChannel
 
     m = r.apply_model
     rows = [ApplyRow(f.channel, f.features, f.coefficients) for f in r.fits]
@@ -120,28 +123,31 @@ def _apply_problems(r: Results) -> list[str]:
     for row in rows:
         if mine.get(row.channel) != row:
             return [f"the apply model's row of channel {row.channel} is not its fitted K row"]
+    nominal = [
+        NominalChannel(f.channel, f.kind, f.nominal_alpha_x, f.nominal_alpha_z, f.features)
+        for f in r.fits
+    ]
     try:
-        # The limits are not compared here (only the structure and the solves), so
-        # the stored ones, or neutral ones, serve to rebuild the model.
-        sigma = m.limits.residual_sigma if m.limits else (1.0,) * len(r.fits)
-        again = build_apply_model(
-            [(f.channel, f.kind) for f in r.fits],
-            rows,
-            m.gauss_newton_steps,
-            "results",
-            residual_sigma=sigma,
-            magnitude={"a": 1.0, "w": 1.0, "T": 1.0},
+        # The limits are not compared here (a results file alone does not carry
+        # the plan's inputs), so the structure is built without them.
+        structure = build_structure(nominal, m.gauss_newton_steps, {}, "results")
+        _, unknowns, auxiliary, masks = unit_masks(
+            [(f.channel, f.kind) for f in r.fits], rows, "results"
         )
     except StrapcalError as err:
         return [f"the fitted rows give no apply model ({err.reason})"]
-    same = (again.channels, again.unknowns, again.auxiliary, again.redundant) == (
-        m.channels,
-        m.unknowns,
-        m.auxiliary,
-        m.redundant,
-    ) and [t.mask for t in again.masks] == [t.mask for t in m.masks]
+    same = (
+        structure.channels,
+        structure.unknowns,
+        structure.auxiliary,
+        structure.redundant,
+        unknowns,
+        auxiliary,
+    ) == (m.channels, m.unknowns, m.auxiliary, m.redundant, m.unknowns, m.auxiliary) and [
+        t.mask for t in masks
+    ] == [t.mask for t in m.masks]
     if same:
-        for a, b in zip(again.masks, m.masks):
+        for a, b in zip(masks, m.masks):
             pa = np.array(a.pinv, dtype=float)
             try:
                 pb = np.array(b.pinv, dtype=float)

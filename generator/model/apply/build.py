@@ -14,8 +14,17 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.model.apply.limits import derive_limits
+from strapcal.model.apply.magnitudes import plan_magnitudes
 from strapcal.model.apply.spec import ApplyModel, ApplyRow, MaskTable
-from strapcal.service.features import GROUPS, INPUTS, parse_feature
+from strapcal.model.apply.structure import (
+    ApplyStructure,
+    NominalChannel,
+    make_structure,
+    nominal_linear_block,
+    structure_inputs,
+)
+from strapcal.service import ServiceFile
+from strapcal.service.features import GROUPS, INPUTS, feature_set, parse_feature
 
 # Which inputs each channel kind senses (SPEC §3: a channel is a row of K).
 SENSED: dict[str, str] = {"accelerometer": "a", "gyro": "w", "temperature": "T"}
@@ -139,6 +148,30 @@ def mask_table(mask: int, L: np.ndarray) -> MaskTable:
     return MaskTable(mask=mask, pinv=tuple(tuple(float(v) for v in r) for r in P))
 
 
+def unit_masks(
+    channels: Sequence[tuple[str, str]], rows: Sequence[ApplyRow], source: str
+) -> tuple[tuple[ApplyRow, ...], tuple[str, ...], tuple[str, ...], tuple[MaskTable, ...]]:
+    """(rows in channel order, unknowns, auxiliary, mask tables) of fitted rows:
+    a table for every mask the fitted linear block admits, the all-healthy one
+    first. No limits are involved (`strapcal.results.trust` compares these)."""
+    if not 1 <= len(channels) <= MAX_CHANNELS:
+        raise _fail(source, "channels", f"{len(channels)} channels, need 1..{MAX_CHANNELS}")
+    ordered = _ordered_rows(channels, rows, source)
+    unknowns, auxiliary = _inputs(channels, ordered, source)
+    kinds = [kind for _, kind in channels]
+    L = linear_block(ordered, unknowns)
+    full = (1 << len(channels)) - 1
+    if not admissible(full, kinds, L, unknowns):
+        raise _fail(
+            source,
+            "K rows",
+            "the channels do not determine every sensed "
+            f"quantity ({', '.join(unknowns)}): the linear block is rank deficient",
+        )
+    masks = [full] + [m for m in range(full) if admissible(m, kinds, L, unknowns)]
+    return ordered, unknowns, auxiliary, tuple(mask_table(m, L) for m in masks)
+
+
 def build_apply_model(
     channels: Sequence[tuple[str, str]],
     rows: Sequence[ApplyRow],
@@ -161,22 +194,8 @@ def build_apply_model(
     """
     if not 0 <= gauss_newton_steps <= 20:
         raise _fail(source, "gauss-newton-steps", f"{gauss_newton_steps} is outside 0..20")
-    if not 1 <= len(channels) <= MAX_CHANNELS:
-        raise _fail(source, "channels", f"{len(channels)} channels, need 1..{MAX_CHANNELS}")
-    ordered = _ordered_rows(channels, rows, source)
-    unknowns, auxiliary = _inputs(channels, ordered, source)
-    kinds = [kind for _, kind in channels]
-    L = linear_block(ordered, unknowns)
+    ordered, unknowns, auxiliary, masks = unit_masks(channels, rows, source)
     C = len(channels)
-    full = (1 << C) - 1
-    if not admissible(full, kinds, L, unknowns):
-        raise _fail(
-            source,
-            "K rows",
-            "the channels do not determine every sensed "
-            f"quantity ({', '.join(unknowns)}): the linear block is rank deficient",
-        )
-    masks = [full] + [m for m in range(full) if admissible(m, kinds, L, unknowns)]
     try:
         limits = derive_limits(C, unknowns, auxiliary, residual_sigma, magnitude)
     except ValueError as err:
@@ -186,8 +205,72 @@ def build_apply_model(
         unknowns=unknowns,
         auxiliary=auxiliary,
         rows=ordered,
-        masks=tuple(mask_table(m, L) for m in masks),
+        masks=masks,
         gauss_newton_steps=gauss_newton_steps,
         redundant=C > len(unknowns),
         limits=limits,
+    )
+
+
+def build_structure(
+    channels: Sequence[NominalChannel],
+    gauss_newton_steps: int,
+    magnitude: Mapping[str, float],
+    source: str = "service file",
+) -> ApplyStructure:
+    """The apply structure of a device type from its nominal channels alone (no
+    fitted value): unknowns, auxiliary inputs, the masks admissible on the
+    nominal geometry, and the limits the plan sets (`magnitude` as in
+    `build_apply_model`). `source` names the file in error messages."""
+    if not 0 <= gauss_newton_steps <= 20:
+        raise _fail(source, "gauss-newton-steps", f"{gauss_newton_steps} is outside 0..20")
+    if not 1 <= len(channels) <= MAX_CHANNELS:
+        raise _fail(source, "channels", f"{len(channels)} channels, need 1..{MAX_CHANNELS}")
+    for ch in channels:
+        if ch.kind not in SENSED:
+            raise _fail(source, f"channel {ch.id}", f"unknown channel kind {ch.kind!r}")
+        for name in ch.features:
+            try:
+                parse_feature(name)
+            except ValueError as err:
+                raise _fail(source, f"channel {ch.id}", str(err)) from None
+    unknowns, _ = structure_inputs(channels)
+    kinds = [ch.kind for ch in channels]
+    L = nominal_linear_block(channels, unknowns)
+    full = (1 << len(channels)) - 1
+    if not admissible(full, kinds, L, unknowns):
+        raise _fail(
+            source,
+            "channels",
+            f"the nominal axes do not determine every sensed quantity ({', '.join(unknowns)})",
+        )
+    masks = [full] + [m for m in range(full) if admissible(m, kinds, L, unknowns)]
+    return make_structure(channels, gauss_newton_steps, masks, magnitude)
+
+
+def _uses_temperature(service: ServiceFile) -> bool:
+    """As `strapcal.fit.channels.uses_temperature` (the fit's input vector has T)."""
+    if any(ch.kind == "temperature" for ch in service.device.channels):
+        return True
+    return any(
+        "T" in cm.nonlinear or any("T" in t for t in (cm.terms or ()))
+        for cm in service.model.channels
+    )
+
+
+def apply_structure(service: ServiceFile) -> ApplyStructure:
+    """The structure-only entry point: the apply structure of the service file's
+    device type, every channel with the features of the highest degree its
+    channel model allows (a unit's fit may choose fewer), without fitted values."""
+    temperature = _uses_temperature(service)
+    channels = []
+    for ch in service.device.channels:
+        cm = service.model.for_channel(ch.id)
+        degree = cm.degree if cm.degree is not None else cm.max_degree
+        feats = feature_set(degree, cm.nonlinear, cm.terms, temperature, cm.drop)
+        channels.append(
+            NominalChannel(ch.id, ch.kind, ch.alpha_x, ch.alpha_z, tuple(f.name for f in feats))
+        )
+    return build_structure(
+        channels, service.model.gauss_newton_steps, plan_magnitudes(service), service.path
     )
