@@ -106,6 +106,12 @@ def emit_c_test_main(
     ctx = context(model, meta, CConfig(scalar))  # type: ignore[arg-type]
     template = "c/test_main.c.j2"
     path = out_dir / f"{ctx['name']}_test.c"
-    text = render(template, preamble=_preamble(meta, template), tolerance=repr(tolerance), **ctx)
+    text = render(
+        template,
+        preamble=_preamble(meta, template),
+        tolerance=repr(tolerance),
+        routine=False,
+        **ctx,
+    )
     write_bytes(path, text.encode("utf-8"))
     return path
