@@ -21,11 +21,11 @@ from strapcal.codegen.table import (
     real_fields,
 )
 from strapcal.model.apply.limits import (
+    EPSILON,
     FALSE_ALARM,
     GUARD,
     PIVOT_MIN,
     ROUNDING_ULPS,
-    EPSILON,
 )
 from strapcal.model.apply.spec import ApplyLimits, ApplyModel, ApplyRow, MaskTable
 from strapcal.model.apply.structure import ApplyStructure, type_hash

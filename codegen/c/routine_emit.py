@@ -15,8 +15,8 @@ from strapcal.codegen.names import c_comment_text
 from strapcal.codegen.routine import (
     RoutineMeta,
     field_count,
-    routine_prefix,
     routine_preamble,
+    routine_prefix,
     routine_shape,
     structural_model,
 )
