@@ -97,8 +97,13 @@ def emit_c_routine(
     return written
 
 
-def _hex_bytes(data: bytes) -> str:
-    return "{ " + ", ".join(f"0x{b:02X}u" for b in data) + " }"
+def _byte_block(data: bytes, comment: str) -> list[str]:
+    """A byte array's initializer, twelve bytes a line, under its comment."""
+    out = [f"    {{ /* {comment} */"]
+    for k in range(0, len(data), 12):
+        chunk = ", ".join(f"0x{b:02X}u" for b in data[k : k + 12])
+        out.append(f"        {chunk}{',' if k + 12 < len(data) else ''}")
+    return out + ["    },"]
 
 
 def _nested(values: np.ndarray, lit, comments: list[list[str]], indent: int) -> list[str]:
@@ -164,10 +169,12 @@ def table_initializer(
         '    0x42544353u, /* magic "SCTB" */',
         f"    {FORMAT_VERSION}u, /* format version */",
         f"    {REAL_BYTES[scalar]}u, /* bytes per real */",
-        wrapped(f"    {_hex_bytes(type_hash(s))}, /* device-type hash */", 4),
-        wrapped(f"    {_hex_bytes(digest)}, /* results file sha256 */", 4),
-        wrapped(f"    {_hex_bytes(serial)}, /* serial: {text(ident.serial)} */", 4),
-        wrapped(f"    {_hex_bytes(date)}, /* date: {text(ident.date)} */", 4),
+    ]
+    out += _byte_block(type_hash(s), "device-type hash")
+    out += _byte_block(digest, "results file sha256")
+    out += _byte_block(serial, f"serial: {text(ident.serial)}")
+    out += _byte_block(date, f"date: {text(ident.date)}")
+    out += [
         f"    0x{values.nonlinear:X}u, /* nonlinear rows */",
         wrapped(
             "    { " + ", ".join(f"{u}u" for u in values.usable) + " }, /* usable per mask */", 4

@@ -131,7 +131,7 @@ def _table() -> None:
         "codegen",
         "generate C or Ada code that applies the calibration on board",
         "strapcal.cli.codegen:codegen_command",
-        arg("results", help="the results file (results.xml of `strapcal calibrate`)"),
+        arg("results", metavar="FILE", help="the results file (with --routine: the service file)"),
         arg("--lang", required=True, choices=("c", "ada"), help="target language"),
         arg("--out", required=True, help="directory for the generated sources"),
         arg(
@@ -139,6 +139,10 @@ def _table() -> None:
             action="store_true",
             help="32-bit floating point instead of 64-bit (double)",
         ),
+        arg("--routine", action="store_true", help="the device type's apply routine only"),
+        arg("--table", action="store_true", help="the unit's calibration table only"),
+        arg("--service", help="the service file: routine and table (table only with --table)"),
+        arg("--baked", action="store_true", help="one file with the unit's numbers (default)"),
         ACCEPT_EDITED,
     )
     render = "strapcal.cli.render"
