@@ -210,9 +210,10 @@ def table_values(structure: ApplyStructure, model: ApplyModel, source: str) -> T
         "STEP_TOLERANCE": np.array(lim.step_tolerance),
         "KROW": np.array(krow),
     }
-    for f in real_fields(structure):
-        if reals[f.name].shape != f.shape or not np.all(np.isfinite(reals[f.name])):
-            raise _fail(source, f"apply-model, table {f.name}", "wrong shape or not finite")
+    for field in real_fields(structure):
+        v = reals[field.name]
+        if v.shape != field.shape or not np.all(np.isfinite(v)):
+            raise _fail(source, f"apply-model, table {field.name}", "wrong shape or not finite")
     return TableValues(parts.nonlinear, tuple(usable), reals, tuple(names))
 
 

@@ -25,6 +25,11 @@ class CPrinter(C99CodePrinter):
         """Customization: literals exact in the scalar (strapcal.codegen.literals)."""
         return c_real(float(flt), self.config.scalar)
 
+    def _print_Integer(self, expr: sympy.Integer) -> str:
+        """Customization: a real literal (`2.0*x[0]`, not `2*x[0]`): no int operand
+        in real arithmetic (MISRA C:2012 10.4); array indices print on their own."""
+        return self._print_Float(sympy.Float(int(expr)))
+
     def _print_Rational(self, expr: sympy.Rational) -> str:
         """Customization: one literal rounded once, as the reference's float(p/q)."""
         return self._print_Float(sympy.Float(float(expr)))
@@ -46,7 +51,8 @@ class CPrinter(C99CodePrinter):
 
     def _print_Indexed(self, expr: sympy.Indexed) -> str:
         """Customization: tables are real C arrays (`J[i][j]`), not flattened."""
-        return self._print(expr.base.label) + "".join(f"[{self._print(i)}]" for i in expr.indices)
+        index = [str(int(i)) if i.is_Integer else self._print(i) for i in expr.indices]
+        return self._print(expr.base.label) + "".join(f"[{i}]" for i in index)
 
     def temporary(self, name: sympy.Symbol, expr: sympy.Expr) -> str:
         """A cse temporary as a const local: `const double t0 = x[0]*x[0];`."""
