@@ -28,9 +28,9 @@ def test_float_literals_have_the_f_suffix() -> None:
 def test_integer_powers_are_products_without_pow() -> None:
     assert P.doprint(X[0] ** 2) == "(x[0]*x[0])"
     assert P.doprint(X[0] ** 3 * X[1]) == "(x[0]*x[0]*x[0])*x[1]"
-    assert P.doprint(2 / X[1] ** 2) == "2/(x[1]*x[1])"
+    assert P.doprint(2 / X[1] ** 2) == "2.0/(x[1]*x[1])"  # no int operand (MISRA 10.4)
     assert P.doprint(1 / X[1]) == "1.0/x[1]"
-    assert P.doprint((X[0] + 1) ** 2) == "((x[0] + 1)*(x[0] + 1))"
+    assert P.doprint((X[0] + 1) ** 2) == "((x[0] + 1.0)*(x[0] + 1.0))"
 
 
 def test_products_sums_and_rationals() -> None:
