@@ -36,15 +36,14 @@ META = CodeMeta("bench", "benchmark", "0", "0" * 64, "0" * 64, "bench")
 SAMPLES = 64
 CALLS = (2000, 6000)
 
-REFERENCE = r"""
+# The two baselines share everything but how they evaluate the rows: one
+# harness, filled with each one's tables and row evaluation.
+BASELINE = r"""
 #include <math.h>
 #define NC %(C)d
 #define NU %(U)d
 #define NV %(V)d
-#define NT %(T)d
-static const int NTERMS[NC] = { %(nterms)s };
-static const double COEF[NC][NT] = { %(coef)s };
-static const int EXPO[NC][NT][NV] = { %(expo)s };
+%(tables)s
 static const double PINV[NU][NC] = { %(pinv)s };
 
 static double monomial(const double v[NV], const int e[NV])
@@ -84,12 +83,50 @@ static int solve(double A[NU][NU + 1], double d[NU])
     return 1;
 }
 
-int reference_apply(const double n[NC], const double aux[], double x[NU])
+/* y = n - (the terms of the known inputs: constant and auxiliary), at v. */
+static void known_terms(const double v[NV], const double n[NC], double y[NC])
+{
+%(known)s
+}
+
+/* r = n - f(v) and J = df/dv of every row. */
+static void evaluate(const double v[NV], const double n[NC], double r[NC], double J[NC][NU])
+{
+%(evaluate)s
+}
+
+int %(name)s_apply(const double n[NC], const double aux[], double x[NU])
 {
     double v[NV], y[NC], J[NC][NU], r[NC], A[NU][NU + 1], d[NU];
-    int c, t, u, w, k, step, known;
+    int c, u, w, k, step;
     for (c = 0; c < NC; ++c) if (!isfinite(n[c])) return 2;
     for (k = NU; k < NV; ++k) { v[k] = aux[k - NU]; if (!isfinite(v[k])) return 2; }
+    for (u = 0; u < NU; ++u) v[u] = 0.0;
+    known_terms(v, n, y);
+    for (u = 0; u < NU; ++u) { x[u] = 0.0; for (c = 0; c < NC; ++c) x[u] += PINV[u][c] * y[c]; }
+    for (step = 0; step < %(steps)d; ++step) {
+        for (u = 0; u < NU; ++u) v[u] = x[u];
+        evaluate(v, n, r, J);
+        for (u = 0; u < NU; ++u) {
+            for (w = 0; w <= NU; ++w) A[u][w] = 0.0;
+            for (c = 0; c < NC; ++c) {
+                for (w = 0; w < NU; ++w) A[u][w] += J[c][u] * J[c][w];
+                A[u][NU] += J[c][u] * r[c];
+            }
+        }
+        if (!solve(A, d)) break;
+        for (u = 0; u < NU; ++u) x[u] += d[u];
+    }
+    return 0;
+}
+"""
+
+# per-term: every monomial of every row from its exponent table, every time.
+PER_TERM_TABLES = r"""#define NT %(T)d
+static const int NTERMS[NC] = { %(nterms)s };
+static const double COEF[NC][NT] = { %(coef)s };
+static const int EXPO[NC][NT][NV] = { %(expo)s };"""
+PER_TERM_KNOWN = r"""    int c, t, u, known;
     for (c = 0; c < NC; ++c) {
         y[c] = n[c];
         for (t = 0; t < NTERMS[c]; ++t) {
@@ -97,120 +134,61 @@ int reference_apply(const double n[NC], const double aux[], double x[NU])
             for (u = 0; u < NU; ++u) if (EXPO[c][t][u]) known = 0;
             if (known) y[c] -= COEF[c][t] * monomial(v, EXPO[c][t]);
         }
-    }
-    for (u = 0; u < NU; ++u) { x[u] = 0.0; for (c = 0; c < NC; ++c) x[u] += PINV[u][c] * y[c]; }
-    for (step = 0; step < %(steps)d; ++step) {
-        for (u = 0; u < NU; ++u) v[u] = x[u];
-        for (c = 0; c < NC; ++c) {
-            r[c] = n[c];
-            for (u = 0; u < NU; ++u) J[c][u] = 0.0;
-            for (t = 0; t < NTERMS[c]; ++t) {
-                r[c] -= COEF[c][t] * monomial(v, EXPO[c][t]);
-                for (u = 0; u < NU; ++u) J[c][u] += COEF[c][t] * dmonomial(v, EXPO[c][t], u);
-            }
+    }"""
+PER_TERM_EVALUATE = r"""    int c, t, u;
+    for (c = 0; c < NC; ++c) {
+        r[c] = n[c];
+        for (u = 0; u < NU; ++u) J[c][u] = 0.0;
+        for (t = 0; t < NTERMS[c]; ++t) {
+            r[c] -= COEF[c][t] * monomial(v, EXPO[c][t]);
+            for (u = 0; u < NU; ++u) J[c][u] += COEF[c][t] * dmonomial(v, EXPO[c][t], u);
         }
-        for (u = 0; u < NU; ++u) {
-            for (w = 0; w <= NU; ++w) A[u][w] = 0.0;
-            for (c = 0; c < NC; ++c) {
-                for (w = 0; w < NU; ++w) A[u][w] += J[c][u] * J[c][w];
-                A[u][NU] += J[c][u] * r[c];
-            }
-        }
-        if (!solve(A, d)) break;
-        for (u = 0; u < NU; ++u) x[u] += d[u];
-    }
-    return 0;
-}
-"""
+    }"""
 
-SHARED = r"""
-#include <math.h>
-#define NC %(C)d
-#define NU %(U)d
-#define NV %(V)d
-#define NF %(F)d
+# shared: the feature vector and its derivatives once per step, shared by the rows.
+SHARED_TABLES = r"""#define NF %(F)d
 static const double K[NC][NF] = { %(kdense)s };
-static const int FEXPO[NF][NV] = { %(fexpo)s };
-static const double PINV[NU][NC] = { %(pinv)s };
-
-static double monomial(const double v[NV], const int e[NV])
-{
-    double p = 1.0; int k, j;
-    for (k = 0; k < NV; ++k) for (j = 0; j < e[k]; ++j) p *= v[k];
-    return p;
-}
-
-static double dmonomial(const double v[NV], const int e[NV], int u)
-{
-    double p; int k, j;
-    if (e[u] == 0) return 0.0;
-    p = (double)e[u];
-    for (k = 0; k < NV; ++k) for (j = 0; j < e[k] - (k == u); ++j) p *= v[k];
-    return p;
-}
-
-static int solve(double A[NU][NU + 1], double d[NU])
-{
-    int i, j, k, piv; double t;
-    for (k = 0; k < NU; ++k) {
-        piv = k;
-        for (i = k + 1; i < NU; ++i) if (fabs(A[i][k]) > fabs(A[piv][k])) piv = i;
-        if (A[piv][k] == 0.0) return 0;
-        for (j = 0; j <= NU; ++j) { t = A[k][j]; A[k][j] = A[piv][j]; A[piv][j] = t; }
-        for (i = k + 1; i < NU; ++i) {
-            t = A[i][k] / A[k][k];
-            for (j = k; j <= NU; ++j) A[i][j] -= t * A[k][j];
-        }
-    }
-    for (i = NU - 1; i >= 0; --i) {
-        t = A[i][NU];
-        for (j = i + 1; j < NU; ++j) t -= A[i][j] * d[j];
-        d[i] = t / A[i][i];
-    }
-    return 1;
-}
-
-int shared_apply(const double n[NC], const double aux[], double x[NU])
-{
-    double v[NV], phi[NF], dphi[NF][NU], y[NC], J[NC][NU], r[NC], A[NU][NU + 1], d[NU];
-    int c, f, u, w, k, step, known;
-    for (c = 0; c < NC; ++c) if (!isfinite(n[c])) return 2;
-    for (k = NU; k < NV; ++k) { v[k] = aux[k - NU]; if (!isfinite(v[k])) return 2; }
-    for (u = 0; u < NU; ++u) v[u] = 0.0;
+static const int FEXPO[NF][NV] = { %(fexpo)s };"""
+SHARED_KNOWN = r"""    double phi[NF];
+    int c, f, u, known;
     for (f = 0; f < NF; ++f) {
         known = 1;
         for (u = 0; u < NU; ++u) if (FEXPO[f][u]) known = 0;
         phi[f] = known ? monomial(v, FEXPO[f]) : 0.0;
     }
-    for (c = 0; c < NC; ++c) { y[c] = n[c]; for (f = 0; f < NF; ++f) y[c] -= K[c][f] * phi[f]; }
-    for (u = 0; u < NU; ++u) { x[u] = 0.0; for (c = 0; c < NC; ++c) x[u] += PINV[u][c] * y[c]; }
-    for (step = 0; step < %(steps)d; ++step) {
-        for (u = 0; u < NU; ++u) v[u] = x[u];
-        for (f = 0; f < NF; ++f) {
-            phi[f] = monomial(v, FEXPO[f]);
-            for (u = 0; u < NU; ++u) dphi[f][u] = dmonomial(v, FEXPO[f], u);
-        }
-        for (c = 0; c < NC; ++c) {
-            r[c] = n[c];
-            for (u = 0; u < NU; ++u) J[c][u] = 0.0;
-            for (f = 0; f < NF; ++f) {
-                r[c] -= K[c][f] * phi[f];
-                for (u = 0; u < NU; ++u) J[c][u] += K[c][f] * dphi[f][u];
-            }
-        }
-        for (u = 0; u < NU; ++u) {
-            for (w = 0; w <= NU; ++w) A[u][w] = 0.0;
-            for (c = 0; c < NC; ++c) {
-                for (w = 0; w < NU; ++w) A[u][w] += J[c][u] * J[c][w];
-                A[u][NU] += J[c][u] * r[c];
-            }
-        }
-        if (!solve(A, d)) break;
-        for (u = 0; u < NU; ++u) x[u] += d[u];
+    for (c = 0; c < NC; ++c) { y[c] = n[c]; for (f = 0; f < NF; ++f) y[c] -= K[c][f] * phi[f]; }"""
+SHARED_EVALUATE = r"""    double phi[NF], dphi[NF][NU];
+    int c, f, u;
+    for (f = 0; f < NF; ++f) {
+        phi[f] = monomial(v, FEXPO[f]);
+        for (u = 0; u < NU; ++u) dphi[f][u] = dmonomial(v, FEXPO[f], u);
     }
-    return 0;
-}
-"""
+    for (c = 0; c < NC; ++c) {
+        r[c] = n[c];
+        for (u = 0; u < NU; ++u) J[c][u] = 0.0;
+        for (f = 0; f < NF; ++f) {
+            r[c] -= K[c][f] * phi[f];
+            for (u = 0; u < NU; ++u) J[c][u] += K[c][f] * dphi[f][u];
+        }
+    }"""
+
+
+def baseline_source(shape: Shape, name: str, tables: str, known: str, evaluate: str) -> str:
+    """One baseline: the shared harness with its `tables` (already filled),
+    `known` (the known-input terms) and `evaluate` (rows and Jacobian) blocks."""
+    model = shape.model
+    return BASELINE % dict(
+        C=len(model.channels),
+        U=len(model.unknowns),
+        V=len(model.unknowns) + len(model.auxiliary),
+        tables=tables,
+        known=known,
+        evaluate=evaluate,
+        name=name,
+        steps=model.gauss_newton_steps,
+        pinv=_c_list([list(r) for r in model.masks[0].pinv]),
+    )
+
 
 DRIVER = r"""
 #include <stdlib.h>
@@ -249,46 +227,34 @@ def _c_list(values) -> str:
 
 
 def reference_source(shape: Shape) -> str:
-    """The generic reference implementation of `shape`'s apply step."""
+    """The generic per-term reference implementation of `shape`'s apply step."""
     model = shape.model
     terms = row_parts(model).terms
-    U, V = len(model.unknowns), len(model.unknowns) + len(model.auxiliary)
+    V = len(model.unknowns) + len(model.auxiliary)
     T = max(len(t) for t in terms)
     coef = [[t.coefficient for t in row] + [0.0] * (T - len(row)) for row in terms]
     expo = [[list(t.exponents) for t in row] + [[0] * V] * (T - len(row)) for row in terms]
-    return REFERENCE % dict(
-        C=len(model.channels),
-        U=U,
-        V=V,
+    tables = PER_TERM_TABLES % dict(
         T=T,
-        steps=model.gauss_newton_steps,
         nterms=_c_list([len(r) for r in terms]),
         coef=_c_list(coef),
         expo=_c_list(expo),
-        pinv=_c_list([list(r) for r in model.masks[0].pinv]),
     )
+    return baseline_source(shape, "reference", tables, PER_TERM_KNOWN, PER_TERM_EVALUATE)
 
 
 def shared_source(shape: Shape) -> str:
     """The feature-sharing dense reference of `shape`'s apply step."""
-    model = shape.model
-    terms = row_parts(model).terms
-    U, V = len(model.unknowns), len(model.unknowns) + len(model.auxiliary)
+    terms = row_parts(shape.model).terms
     features = sorted({t.exponents for row in terms for t in row})
     K = [[0.0] * len(features) for _ in terms]
     for c, row in enumerate(terms):
         for t in row:
             K[c][features.index(t.exponents)] += t.coefficient
-    return SHARED % dict(
-        C=len(model.channels),
-        U=U,
-        V=V,
-        F=len(features),
-        steps=model.gauss_newton_steps,
-        kdense=_c_list(K),
-        fexpo=_c_list([list(e) for e in features]),
-        pinv=_c_list([list(r) for r in model.masks[0].pinv]),
+    tables = SHARED_TABLES % dict(
+        F=len(features), kdense=_c_list(K), fexpo=_c_list([list(e) for e in features])
     )
+    return baseline_source(shape, "shared", tables, SHARED_KNOWN, SHARED_EVALUATE)
 
 
 def driver_source(shape: Shape) -> str:
