@@ -128,4 +128,5 @@ def emit_ada_test_main(
         ctx,
         out_dir / f"{ctx['file']}_test.adb",
         tolerance=ada_real(tolerance),
+        routine=False,
     )
