@@ -14,9 +14,11 @@ from pathlib import Path
 
 import pytest
 from strapcal.cli.app import main as cli_main
+from strapcal.codegen.ada.routine_emit import emit_ada_routine, emit_ada_routine_test_main
 from strapcal.codegen.c.routine_emit import emit_c_routine, emit_c_routine_test_main
 from strapcal.codegen.crc32c import CHECK_VALUE, crc32c
 from strapcal.codegen.flight import generate_routine, generate_table, service_structure
+from strapcal.codegen.routine import routine_prefix
 from strapcal.codegen.table import HEADER_BYTES, blob_length
 from strapcal.errors import StrapcalError
 from test_codegen_examples import EXAMPLES, EXAMPLES_DIR, Example
@@ -24,7 +26,9 @@ from test_codegen_examples import EXAMPLES, EXAMPLES_DIR, Example
 C_FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2"]
 SANITIZE = ["-g", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
 TOLERANCE = {"double": 1e-12, "float": 1e-5}
+ADA_FLAGS = ["-gnat2012", "-gnatwa", "-gnatwe", "-gnata", "-gnatVa"]
 needs_gcc = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc not installed")
+needs_gnat = pytest.mark.skipif(shutil.which("gnatmake") is None, reason="gnatmake not installed")
 
 
 def test_crc32c_standard_vectors() -> None:
@@ -50,7 +54,7 @@ class Flight:
         self.service = EXAMPLES_DIR / name / "service.xml"
         self.results = EXAMPLES_DIR / name / "results.xml"
         self.structure, self.meta = service_structure(self.service)
-        self.built: dict[tuple[str, bool], tuple[Path, Path]] = {}
+        self.built: dict[tuple[str, object], tuple[Path, Path]] = {}
 
     def build(self, scalar: str, extra: tuple[str, ...] = ()) -> tuple[Path, Path]:
         """(folder with the compiled `routine_test`, the unit's blob), once."""
@@ -73,6 +77,25 @@ class Flight:
         assert res.returncode == 0, res.stderr  # the initializer compiles against the routine
         return d, next(p for p in tables if p.suffix == ".bin")
 
+    def build_ada(self, scalar: str) -> tuple[Path, Path]:
+        """(folder, main executable) of the Ada routine's test main, the table's
+        aggregate package compiled too; the blob is the C build's (same bytes)."""
+        key = (scalar, "ada")
+        if key not in self.built:
+            d = self.work / f"flight-ada-{scalar}"
+            d.mkdir(exist_ok=True)
+            emit_ada_routine(self.structure, self.meta, d, scalar)
+            main = emit_ada_routine_test_main(
+                self.structure, self.meta, d, scalar, TOLERANCE[scalar]
+            )
+            tables = generate_table(self.results, self.service, "ada", d, scalar)  # type: ignore[arg-type]
+            res = _run(["gnatmake", "-q", *ADA_FLAGS, main.name], d)
+            assert res.returncode == 0, res.stdout + res.stderr
+            res = _run(["gcc", "-c", *ADA_FLAGS, tables[0].name], d)
+            assert res.returncode == 0, res.stdout + res.stderr  # the aggregate compiles
+            self.built[key] = (d, d / main.stem)
+        return self.built[key]
+
 
 @pytest.fixture(scope="module", params=EXAMPLES)
 def flight(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Flight:
@@ -90,6 +113,31 @@ def test_routine_with_loaded_table_matches_reference(flight: Flight, scalar: str
         res = _run(["./routine_test", str(vectors), str(blob)], d)
         assert res.returncode == 0, res.stdout[-4000:] + res.stderr
         assert ex.expect_line(cases) in res.stdout
+
+
+@needs_gnat
+@pytest.mark.parametrize("scalar", ["double", "float"])
+def test_ada_routine_with_loaded_table_matches_reference(flight: Flight, scalar: str) -> None:
+    d, main = flight.build_ada(scalar)
+    blob = d / f"{routine_prefix(flight.meta)}_table.bin"
+    ex = flight.example
+    for vectors, cases in ((ex.vectors, None), (ex.robust_file(scalar), ex.robust)):
+        res = _run([str(main), str(vectors), str(blob)], d)
+        assert res.returncode == 0, res.stdout[-4000:] + res.stderr
+        assert ex.expect_line(cases) in " ".join(res.stdout.split())
+
+
+@needs_gnat
+def test_ada_corrupted_tables_give_bad_table(flight: Flight) -> None:
+    d, main = flight.build_ada("double")
+    blob = d / f"{routine_prefix(flight.meta)}_table.bin"
+    for name, bad in corruptions(blob.read_bytes()).items():
+        path = d / f"bad-{name.replace(' ', '-')}.bin"
+        path.write_bytes(bad)
+        res = _run([str(main), str(flight.example.vectors), str(path), "expect-bad"], d)
+        assert res.returncode == 0 and "table refused: BAD_TABLE" in res.stdout, (name, res.stdout)
+    res = _run([str(main), str(flight.example.vectors), str(blob), "expect-bad"], d)
+    assert res.returncode == 1 and "table accepted" in res.stdout
 
 
 @needs_gcc
