@@ -75,7 +75,7 @@ def routine_context(structure: ApplyStructure, meta: RoutineMeta, scalar: str) -
     ctx = routine_shape(structure, REAL_BYTES[scalar])
     unit = routine_prefix(meta) + "_routine"
     C = len(structure.channels)
-    index = ctx["table_of_mask"]
+    index: list[int] = list(ctx["table_of_mask"])  # type: ignore[call-overload]
     ctx.update(
         {
             "file": unit,
@@ -88,11 +88,7 @@ def routine_context(structure: ApplyStructure, meta: RoutineMeta, scalar: str) -
             "type_hash": ", ".join(
                 f"{k + 1} => 16#{b:02X}#" for k, b in enumerate(type_hash(structure))
             ),
-            "table_of_mask": ", ".join(
-                f"{m} => {i + 1}"
-                for m, i in enumerate(index)  # type: ignore[arg-type]
-                if i >= 0
-            )
+            "table_of_mask": ", ".join(f"{m} => {i + 1}" for m, i in enumerate(index) if i >= 0)
             + ", others => 0",
             "bits_aggregate": _aggregate([str(1 << c) for c in range(C)]),
             "output_range": [lit(v) for v in structure.output_range],
