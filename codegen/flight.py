@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Literal
 
 from strapcal.codegen.routine import RoutineMeta
-from strapcal.codegen.table import TableId, encode_table, table_values
+from strapcal.codegen.table import TableId, TableValues, encode_table, table_values
 from strapcal.errors import StrapcalError
 from strapcal.model.apply.build import apply_structure
 from strapcal.model.apply.structure import ApplyStructure
@@ -74,16 +74,10 @@ def table_id(results: Results, results_sha256: str) -> TableId:
     return TableId(h.device.serial, results_sha256, date[:32] or "undated")
 
 
-def generate_table(
-    results_path: str | os.PathLike[str],
-    service_path: str | os.PathLike[str],
-    lang: Language,
-    out_dir: str | os.PathLike[str],
-    scalar: Scalar = "double",
-) -> list[Path]:
-    """Write the calibration table of the unit of `results_path` for the routine
-    of `service_path`'s device type: the initializer in `lang` and the blob
-    `<prefix>_table.bin` (reals of the routine's `scalar`). Returns the paths."""
+def _prepare_table(
+    results_path: str | os.PathLike[str], service_path: str | os.PathLike[str], scalar: Scalar
+) -> tuple[ApplyStructure, RoutineMeta, TableValues, TableId, bytes]:
+    """Everything a table needs, checked (nothing is written yet)."""
     from strapcal.codegen.run import check_apply_model
     from strapcal.results.trust import checked_results
 
@@ -95,18 +89,42 @@ def generate_table(
     results = checked_results(data, name)
     check_apply_model(results.apply_model, name)
     structure, meta = service_structure(service_path)
-    values = table_values(structure, results.apply_model, name)
+    try:
+        values = table_values(structure, results.apply_model, name)
+    except StrapcalError as err:
+        raise StrapcalError(
+            name, err.where, f"{err.reason} (the device type of {service_path})"
+        ) from None
     ident = table_id(results, hashlib.sha256(data).hexdigest())
     blob = encode_table(structure, values, ident, REAL_BYTES[scalar], name)
+    return structure, meta, values, ident, blob
+
+
+def generate_table(
+    results_path: str | os.PathLike[str],
+    service_path: str | os.PathLike[str],
+    lang: Language,
+    out_dir: str | os.PathLike[str],
+    scalar: Scalar = "double",
+    *,
+    with_routine: bool = False,
+) -> list[Path]:
+    """Write the calibration table of the unit of `results_path` for the routine
+    of `service_path`'s device type: the initializer in `lang` and the blob
+    `<prefix>_table.bin` (reals of the routine's `scalar`); with `with_routine`
+    the routine first. Everything is checked before anything is written.
+    Returns the paths written."""
+    structure, meta, values, ident, blob = _prepare_table(results_path, service_path, scalar)
     out = Path(out_dir)
     try:
         out.mkdir(parents=True, exist_ok=True)
+        written = _emit_routine(structure, meta, lang, out, scalar) if with_routine else []
         if lang == "c":
             from strapcal.codegen.c.routine_emit import emit_c_table
 
-            return emit_c_table(structure, values, ident, meta, blob, out, scalar)
+            return written + emit_c_table(structure, values, ident, meta, blob, out, scalar)
         from strapcal.codegen.ada.routine_emit import emit_ada_table
 
-        return emit_ada_table(structure, values, ident, meta, blob, out, scalar)
+        return written + emit_ada_table(structure, values, ident, meta, blob, out, scalar)
     except OSError as exc:
         raise StrapcalError(str(out_dir), "", f"cannot write the table: {exc.strerror}") from exc

@@ -33,18 +33,20 @@ def codegen_command(args: argparse.Namespace) -> int:
     refuse_own_input(args.out, inputs)
     scalar: Scalar = "float" if args.float32 else "double"
     written = []
-    if args.routine or (service and not args.table):
+    if args.routine:
         from strapcal.codegen.flight import generate_routine
 
-        written += generate_routine(service or args.results, args.lang, args.out, scalar)
-    if service:
+        written = generate_routine(args.results, args.lang, args.out, scalar)
+    elif service:
         from strapcal.codegen.flight import generate_table
 
-        written += generate_table(args.results, service, args.lang, args.out, scalar)
-    if not (args.routine or service):
+        written = generate_table(
+            args.results, service, args.lang, args.out, scalar, with_routine=not args.table
+        )
+    else:
         from strapcal.codegen.run import generate_code
 
-        written += generate_code(args.results, args.lang, args.out, scalar)
+        written = generate_code(args.results, args.lang, args.out, scalar)
     for path in written:
         print(path)
     return 0
