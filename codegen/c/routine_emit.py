@@ -4,6 +4,7 @@ initializer, next to the blob `<prefix>_table.bin`)."""
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -75,7 +76,7 @@ def routine_context(structure: ApplyStructure, meta: RoutineMeta, scalar: str) -
             "pivot_min": lit(ctx["pivot_min_value"]),  # type: ignore[arg-type]
             "rounding": lit(ctx["rounding_value"]),  # type: ignore[arg-type]
             "fields": fields,
-            "deviations": DEVIATIONS,
+            "deviations": [(r, w, textwrap.wrap(why, 88)) for r, w, why in DEVIATIONS],
         }
     )
     if ctx["gauss_newton"]:
