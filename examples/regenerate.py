@@ -6,6 +6,8 @@ For each example X (bib, bdus-d, bdus-v):
 2. examples/X/results.xml   strapcal calibrate X/service.xml --data X/data --out X
 3. examples/X/generated/c/ and generated/ada/   strapcal codegen (double), and
    generated/c-float32/ for the examples in FLOAT32_EXAMPLES.
+4. examples/X/generated/flight-c/ and flight-ada/   strapcal codegen RESULTS --service
+   (the device type's routine and the unit's table, double).
 
 The results record the tool version and the model hash (the content of
 symbolic.py and the jacobian modules), so they change whenever those do: run this, review
@@ -23,6 +25,7 @@ import sys
 from pathlib import Path
 
 from strapcal.analysis.pipeline import RESULTS_NAME, calibrate
+from strapcal.codegen.flight import generate_table
 from strapcal.codegen.run import generate_code
 from strapcal.readers import read_data
 from strapcal.results.write import write_results
@@ -38,6 +41,8 @@ FLOAT32_EXAMPLES = ("bib",)
 # (folder under generated/, language, scalar)
 VARIANTS = (("c", "c", "double"), ("ada", "ada", "double"))
 FLOAT32_VARIANT = ("c-float32", "c", "float")
+# (folder under generated/, language, scalar) of the routine + table form
+FLIGHT_VARIANTS = (("flight-c", "c", "double"), ("flight-ada", "ada", "double"))
 
 
 def variants(example: str) -> tuple[tuple[str, str, str], ...]:
@@ -69,6 +74,16 @@ def regenerate(example: str, root: Path = HERE) -> list[str]:
     generated = _fresh(folder / "generated")
     for sub, lang, scalar in variants(example):
         paths = generate_code(results_path, lang, generated / sub, scalar)  # type: ignore[arg-type]
+        lines.append(f"{example}: generated/{sub}: {', '.join(p.name for p in paths)}")
+    for sub, lang, scalar in FLIGHT_VARIANTS:
+        paths = generate_table(
+            results_path,
+            folder / "service.xml",
+            lang,  # type: ignore[arg-type]
+            generated / sub,
+            scalar,  # type: ignore[arg-type]
+            with_routine=True,
+        )
         lines.append(f"{example}: generated/{sub}: {', '.join(p.name for p in paths)}")
     return lines
 

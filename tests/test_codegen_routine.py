@@ -306,3 +306,20 @@ def test_cli_forms(tmp_path: Path, capsys) -> None:
         "bib_table.c",
         "bib_table.bin",
     ]
+
+
+@pytest.mark.parametrize("example", EXAMPLES)
+@pytest.mark.parametrize(
+    "folder,lang,scalar", [("flight-c", "c", "double"), ("flight-ada", "ada", "double")]
+)
+def test_flight_code_matches_golden(
+    example: str, folder: str, lang: str, scalar: str, tmp_path: Path
+) -> None:
+    """examples/X/generated/flight-*/ (examples/regenerate.py) byte for byte."""
+    import golden
+
+    service = EXAMPLES_DIR / example / "service.xml"
+    generate_table(
+        EXAMPLES_DIR / example / "results.xml", service, lang, tmp_path, scalar, with_routine=True
+    )  # type: ignore[arg-type]
+    golden.compare_tree(EXAMPLES_DIR / example / "generated" / folder, tmp_path)
