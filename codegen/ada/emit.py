@@ -85,6 +85,7 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
             "zero": lit(0.0),
             "channels": [ada_comment_text(c) for c in model.channels],
             "masks": [f"16#{m:X}#" for m in t.masks],
+            "routine": False,  # the baked form: tables as constants
         }
     )
     ctx.update(_numbers(t, AdaPrinter(config), config.scalar))
@@ -128,5 +129,4 @@ def emit_ada_test_main(
         ctx,
         out_dir / f"{ctx['file']}_test.adb",
         tolerance=ada_real(tolerance),
-        routine=False,
     )

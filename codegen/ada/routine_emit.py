@@ -97,6 +97,7 @@ def routine_context(structure: ApplyStructure, meta: RoutineMeta, scalar: str) -
             "pivot_min": lit(ctx["pivot_min_value"]),  # type: ignore[arg-type]
             "rounding": lit(ctx["rounding_value"]),  # type: ignore[arg-type]
             "fields": [_field(f.name, f.shape, f.what) for f in real_fields(structure)],
+            "routine": True,  # tables read from the Table parameter
         }
     )
     if ctx["gauss_newton"]:
@@ -254,6 +255,6 @@ def emit_ada_routine_test_main(
     template = "ada/test_main.adb.j2"
     preamble = [ada_comment_text(x) for x in routine_preamble(meta, structure, template)]
     path = out_dir / f"{ctx['file']}_test.adb"
-    text = render(template, preamble=preamble, tolerance=ada_real(tolerance), routine=True, **ctx)
+    text = render(template, preamble=preamble, tolerance=ada_real(tolerance), **ctx)
     write_bytes(path, text.encode("utf-8"))
     return path

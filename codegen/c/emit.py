@@ -70,6 +70,7 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
             "sqrt": "sqrt" + config.math_suffix,
             "channels": [c_comment_text(c) for c in model.channels],
             "masks": [f"0x{m:X}" for m in t.masks],
+            "routine": False,  # the baked form: tables as static arrays
         }
     )
     ctx.update(_numbers(t, CPrinter(config), config.scalar))
@@ -110,7 +111,6 @@ def emit_c_test_main(
         template,
         preamble=_preamble(meta, template),
         tolerance=repr(tolerance),
-        routine=False,
         **ctx,
     )
     write_bytes(path, text.encode("utf-8"))

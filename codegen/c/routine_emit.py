@@ -76,6 +76,7 @@ def routine_context(structure: ApplyStructure, meta: RoutineMeta, scalar: str) -
             "pivot_min": lit(ctx["pivot_min_value"]),  # type: ignore[arg-type]
             "rounding": lit(ctx["rounding_value"]),  # type: ignore[arg-type]
             "fields": fields,
+            "routine": True,  # tables read through the table pointer
             "deviations": [(r, w, textwrap.wrap(why, 88)) for r, w, why in DEVIATIONS],
         }
     )
@@ -249,6 +250,6 @@ def emit_c_routine_test_main(
     template = "c/test_main.c.j2"
     preamble = [c_comment_text(x) for x in routine_preamble(meta, structure, template)]
     path = out_dir / f"{ctx['name']}_test.c"
-    text = render(template, preamble=preamble, tolerance=repr(tolerance), routine=True, **ctx)
+    text = render(template, preamble=preamble, tolerance=repr(tolerance), **ctx)
     write_bytes(path, text.encode("utf-8"))
     return path
