@@ -21,6 +21,7 @@ from strapcal.codegen.flight import generate_routine, generate_table, service_st
 from strapcal.codegen.routine import routine_prefix
 from strapcal.codegen.table import HEADER_BYTES, blob_length
 from strapcal.errors import StrapcalError
+from strapcal.model.apply.structure import type_hash
 from test_codegen_examples import EXAMPLES, EXAMPLES_DIR, Example
 
 C_FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2"]
@@ -323,3 +324,22 @@ def test_flight_code_matches_golden(
         EXAMPLES_DIR / example / "results.xml", service, lang, tmp_path, scalar, with_routine=True
     )  # type: ignore[arg-type]
     golden.compare_tree(EXAMPLES_DIR / example / "generated" / folder, tmp_path)
+
+
+@pytest.mark.parametrize("example", EXAMPLES)
+def test_flight_preambles_trace_type_and_unit(example: str) -> None:
+    """The shipped routine names the device-type hash and no results file; the
+    table's sources name the results file they came from."""
+    results = EXAMPLES_DIR / example / "results.xml"
+    sha = hashlib.sha256(results.read_bytes()).hexdigest()
+    structure, _ = service_structure(EXAMPLES_DIR / example / "service.xml")
+    for folder in ("flight-c", "flight-ada"):
+        for path in sorted((EXAMPLES_DIR / example / "generated" / folder).iterdir()):
+            if path.suffix == ".bin":
+                assert path.read_bytes()[40:72] == bytes.fromhex(sha)  # header field
+                continue
+            head = "\n".join(path.read_text().split("\n", 8)[:8])
+            if "_routine" in path.name:
+                assert type_hash(structure).hex() in head and sha not in path.read_text()
+            else:
+                assert f"results file sha256: {sha}" in head, path

@@ -46,7 +46,10 @@ def test_float32_variant_is_single_precision() -> None:
 def test_preamble_traces_the_results_file(example: str) -> None:
     results = EXAMPLES_DIR / example / "results.xml"
     sha = hashlib.sha256(results.read_bytes()).hexdigest()
-    for path in (EXAMPLES_DIR / example / "generated").rglob("*"):
+    # the baked folders; the flight routine names its device type instead
+    # (tests/test_codegen_routine.py), its table the results file
+    folders = [EXAMPLES_DIR / example / "generated" / v[0] for v in REGENERATE.variants(example)]
+    for path in (p for folder in folders for p in folder.rglob("*")):
         if path.is_file():
             head = path.read_text().split("\n", 8)[:8]
             assert any(f"results file sha256: {sha}" in line for line in head), path
