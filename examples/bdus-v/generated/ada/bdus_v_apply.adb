@@ -249,16 +249,16 @@ package body Bdus_V_Apply is
    --  the guard box and N bounded, so nothing overflows
    procedure Evaluate_Rows
      (X   : Physical_Vector;
-Aux : Auxiliary_Vector;
-N   : Reading_Vector;
+      Aux : Auxiliary_Vector;
+      N   : Reading_Vector;
       R   : out Reading_Vector;
       J   : out Jacobian_Matrix)
    with Global => null, Pre => Inside_Guard (X);
 
    procedure Evaluate_Rows
      (X   : Physical_Vector;
-Aux : Auxiliary_Vector;
-N   : Reading_Vector;
+      Aux : Auxiliary_Vector;
+      N   : Reading_Vector;
       R   : out Reading_Vector;
       J   : out Jacobian_Matrix)
    is
@@ -498,7 +498,7 @@ N   : Reading_Vector;
       Status    : out Status_Kind;
       Worst     : out Channel_Or_None)
    is
-      Table     : Table_Index := 0;
+      T         : Table_Index := 0;
       N         : Reading_Vector := (others => 0.0E+00);  --  healthy readings, 0 elsewhere
       Y         : Reading_Vector := (others => 0.0E+00);
       V         : Physical_Vector := (others => 0.0E+00);  --  the solution, to X when Ok
@@ -519,8 +519,8 @@ N   : Reading_Vector;
          Status := Bad_Mask;
          return;
       end if;
-      Table := Table_Of_Mask (Mask);
-      if Table = 0 then
+      T := Table_Of_Mask (Mask);
+      if T = 0 then
          Status := Too_Few_Channels;
          return;
       end if;
@@ -563,7 +563,7 @@ N   : Reading_Vector;
       for U in 1 .. Unknown_Count loop
          S := 0.0E+00;
          for C in 1 .. Channel_Count loop
-            S := S + Pinv (Integer (Table)) (U, C) * Y (C);
+            S := S + Pinv (Integer (T)) (U, C) * Y (C);
          end loop;
          V (U) := S;
       end loop;
@@ -583,21 +583,21 @@ N   : Reading_Vector;
          end if;
       end loop;
       --  The used channels must agree within their noise: chi**2 of R = N - f (V)
-      if Chi2_Max (Integer (Table)) > 0.0E+00 then
+      if Chi2_Max (Integer (T)) > 0.0E+00 then
          Evaluate_Rows (V, Auxiliary, N, R, J);
          for C in 1 .. Channel_Count loop
             if Is_Healthy (Mask, C) then
                E := Rounding * N (C);
                Z := R (C) * R (C) / (Sigma2 (C) + E * E);
                Chi2 := Chi2 + Z;
-               Score := Z * Isolation (Integer (Table), C);
+               Score := Z * Isolation (Integer (T), C);
                if Score > Score_Max then
                   Score_Max := Score;
                   W := C;
                end if;
             end if;
          end loop;
-         if not (Chi2 <= Chi2_Max (Integer (Table))) then
+         if not (Chi2 <= Chi2_Max (Integer (T))) then
             Worst := W;
             Status := Residual_Too_Large;
             return;

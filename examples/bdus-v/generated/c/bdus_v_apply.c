@@ -19,7 +19,7 @@
 #define BDUS_V_APPLY_NA BDUS_V_APPLY_AUXILIARY
 #define BDUS_V_APPLY_MASK_COUNT 5
 #define BDUS_V_APPLY_FULL_MASK 0xFu
-#define BDUS_V_APPLY_HEALTHY(mask, c) ((((mask) >> (c)) & 1u) != 0u)
+#define BDUS_V_APPLY_HEALTHY(mask, c) ((((mask) >> (uint32_t)(c)) & 1u) != 0u)
 
 /* Pseudo-inverse of the healthy rows' linear block, one table per admissible
  * mask, the all-healthy mask first (SI per reading unit). */
@@ -316,15 +316,15 @@ static void evaluate_rows(
     const double t45 = t0*KROW[89];
     const double t46 = t1*KROW[90];
     const double t47 = KROW[86]*x[2];
-    const double t48 = 2*x[0];
-    const double t49 = 3*t5;
+    const double t48 = 2.0*x[0];
+    const double t49 = 3.0*t5;
     const double t50 = t48*x[1];
     const double t51 = t48*x[2];
-    const double t52 = 2*x[1];
-    const double t53 = 3*t0;
+    const double t52 = 2.0*x[1];
+    const double t53 = 3.0*t0;
     const double t54 = t52*x[2];
-    const double t55 = 2*x[2];
-    const double t56 = 3*t1;
+    const double t55 = 2.0*x[2];
+    const double t56 = 3.0*t1;
     r[0] = -t0*KROW[10] - t1*KROW[12] - t10*x[2] - t11*x[0] - t12*x[0] - t13*x[2] - t14*x[1]
         - t16*x[0] - t2*KROW[13] - t3*KROW[19] - t4*KROW[22] - t5*KROW[7] - t6*x[1] - t7*x[0]
         - t8*x[0] - t9*x[1] - KROW[0] - KROW[1]*aux[0] - KROW[2]*aux[1] - KROW[3]*aux[2]
@@ -386,10 +386,12 @@ static int cholesky_solve(
     const double b[BDUS_V_APPLY_NU],
     double delta[BDUS_V_APPLY_NU])
 {
-    double L[BDUS_V_APPLY_NU][BDUS_V_APPLY_NU] = { { 0.0 } };
-    double y[BDUS_V_APPLY_NU] = { 0.0 };
+    double L[BDUS_V_APPLY_NU][BDUS_V_APPLY_NU] = { 0 };
+    double y[BDUS_V_APPLY_NU] = { 0 };
     double d = 0.0;
-    int i = 0, j = 0, k = 0;
+    int i = 0;
+    int j = 0;
+    int k = 0;
     for (j = 0; j < BDUS_V_APPLY_NU; ++j) {
         d = A[j][j];
         for (k = 0; k < j; ++k) {
@@ -433,17 +435,20 @@ static int gauss_newton(
     const double aux[BDUS_V_APPLY_NA],
     double x[BDUS_V_APPLY_NU])
 {
-    double r[BDUS_V_APPLY_NC] = { 0.0 };
-    double J[BDUS_V_APPLY_NC][BDUS_V_APPLY_NU] = { { 0.0 } };
-    double A[BDUS_V_APPLY_NU][BDUS_V_APPLY_NU] = { { 0.0 } };
-    double b[BDUS_V_APPLY_NU] = { 0.0 };
-    double js[BDUS_V_APPLY_NU] = { 0.0 };
-    double delta[BDUS_V_APPLY_NU] = { 0.0 };
+    double r[BDUS_V_APPLY_NC] = { 0 };
+    double J[BDUS_V_APPLY_NC][BDUS_V_APPLY_NU] = { 0 };
+    double A[BDUS_V_APPLY_NU][BDUS_V_APPLY_NU] = { 0 };
+    double b[BDUS_V_APPLY_NU] = { 0 };
+    double js[BDUS_V_APPLY_NU] = { 0 };
+    double delta[BDUS_V_APPLY_NU] = { 0 };
     double last = 0.0;
     double slack = 0.0;
-    int step = 0, c = 0, u = 0, w = 0;
+    int step = 0;
+    int c = 0;
+    int u = 0;
+    int w = 0;
     for (c = 0; c < BDUS_V_APPLY_NC; ++c) {
-        if (BDUS_V_APPLY_HEALTHY(mask, c) && BDUS_V_APPLY_ROUNDING * fabs(n[c]) > slack) {
+        if (BDUS_V_APPLY_HEALTHY(mask, c) && ((BDUS_V_APPLY_ROUNDING * fabs(n[c])) > slack)) {
             slack = BDUS_V_APPLY_ROUNDING * fabs(n[c]);
         }
     }
@@ -483,7 +488,7 @@ static int gauss_newton(
             }
         }
     }
-    if (!(last <= BDUS_V_APPLY_STEP_TOLERANCE + slack)) {
+    if (!(last <= (BDUS_V_APPLY_STEP_TOLERANCE + slack))) {
         return 0;
     }
     return inside_guard(x);
@@ -495,19 +500,22 @@ bdus_v_apply_status bdus_v_apply(const double readings[BDUS_V_APPLY_CHANNELS],
     double x[BDUS_V_APPLY_UNKNOWNS],
     int32_t *worst)
 {
-    double n[BDUS_V_APPLY_NC] = { 0.0 };  /* healthy readings, 0 elsewhere */
-    double y[BDUS_V_APPLY_NC] = { 0.0 };
-    double v[BDUS_V_APPLY_NU] = { 0.0 };  /* the solution, copied to x when OK */
+    double n[BDUS_V_APPLY_NC] = { 0 };  /* healthy readings, 0 elsewhere */
+    double y[BDUS_V_APPLY_NC] = { 0 };
+    double v[BDUS_V_APPLY_NU] = { 0 };  /* the solution, copied to x when OK */
     double s = 0.0;
-    double r[BDUS_V_APPLY_NC] = { 0.0 };
-    double J[BDUS_V_APPLY_NC][BDUS_V_APPLY_NU] = { { 0.0 } };
+    double r[BDUS_V_APPLY_NC] = { 0 };
+    double J[BDUS_V_APPLY_NC][BDUS_V_APPLY_NU] = { 0 };
     double e = 0.0;
     double z = 0.0;
     double chi2 = 0.0;
     double score = 0.0;
     double score_max = 0.0;
     int32_t w = -1;
-    int table = 0, c = 0, u = 0, a = 0;
+    int table = 0;
+    int c = 0;
+    int u = 0;
+    int a = 0;
     for (u = 0; u < BDUS_V_APPLY_NU; ++u) {
         x[u] = 0.0;
     }
@@ -516,7 +524,7 @@ bdus_v_apply_status bdus_v_apply(const double readings[BDUS_V_APPLY_CHANNELS],
         return BDUS_V_APPLY_BAD_MASK;
     }
     table = TABLE_OF_MASK[mask];
-    if (table < 0) {
+    if ((table < 0)) {
         return BDUS_V_APPLY_TOO_FEW_CHANNELS;
     }
     /* Validity before any arithmetic; unhealthy readings are never read. */
@@ -561,8 +569,8 @@ bdus_v_apply_status bdus_v_apply(const double readings[BDUS_V_APPLY_CHANNELS],
         }
         v[u] = s;
     }
-    if ((mask & BDUS_V_APPLY_NONLINEAR_ROWS) != 0u
-        && !gauss_newton(mask, n, aux, v)) {
+    if (((mask & BDUS_V_APPLY_NONLINEAR_ROWS) != 0u)
+        && (gauss_newton(mask, n, aux, v) == 0)) {
         return BDUS_V_APPLY_NOT_CONVERGED;
     }
     for (u = 0; u < BDUS_V_APPLY_NU; ++u) {
@@ -576,7 +584,7 @@ bdus_v_apply_status bdus_v_apply(const double readings[BDUS_V_APPLY_CHANNELS],
         for (c = 0; c < BDUS_V_APPLY_NC; ++c) {
             if (BDUS_V_APPLY_HEALTHY(mask, c)) {
                 e = BDUS_V_APPLY_ROUNDING * n[c];
-                z = r[c] * r[c] / (SIGMA2[c] + e * e);
+                z = (r[c] * r[c]) / (SIGMA2[c] + (e * e));
                 chi2 += z;
                 score = z * ISOLATION[table][c];
                 if (score > score_max) {

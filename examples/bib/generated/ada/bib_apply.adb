@@ -153,14 +153,14 @@ package body Bib_Apply is
    --  the guard box and N bounded, so nothing overflows
    procedure Evaluate_Rows
      (X   : Physical_Vector;
-N   : Reading_Vector;
+      N   : Reading_Vector;
       R   : out Reading_Vector;
       J   : out Jacobian_Matrix)
    with Global => null, Pre => Inside_Guard (X);
 
    procedure Evaluate_Rows
      (X   : Physical_Vector;
-N   : Reading_Vector;
+      N   : Reading_Vector;
       R   : out Reading_Vector;
       J   : out Jacobian_Matrix)
    is
@@ -361,7 +361,7 @@ N   : Reading_Vector;
       Status    : out Status_Kind)
    is
       Mask      : constant Mask_Bits := Mask_Bits'Last;  --  every channel is needed
-      Table     : constant Table_Index := 1;
+      T         : constant Table_Index := 1;
       N         : Reading_Vector := (others => 0.0E+00);  --  healthy readings, 0 elsewhere
       Y         : Reading_Vector := (others => 0.0E+00);
       V         : Physical_Vector := (others => 0.0E+00);  --  the solution, to X when Ok
@@ -393,7 +393,7 @@ N   : Reading_Vector;
       for U in 1 .. Unknown_Count loop
          S := 0.0E+00;
          for C in 1 .. Channel_Count loop
-            S := S + Pinv (Integer (Table)) (U, C) * Y (C);
+            S := S + Pinv (Integer (T)) (U, C) * Y (C);
          end loop;
          V (U) := S;
       end loop;

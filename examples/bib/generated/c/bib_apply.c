@@ -18,7 +18,7 @@
 #define BIB_APPLY_NU BIB_APPLY_UNKNOWNS
 #define BIB_APPLY_MASK_COUNT 1
 #define BIB_APPLY_FULL_MASK 0x3Fu
-#define BIB_APPLY_HEALTHY(mask, c) ((((mask) >> (c)) & 1u) != 0u)
+#define BIB_APPLY_HEALTHY(mask, c) ((((mask) >> (uint32_t)(c)) & 1u) != 0u)
 
 /* Pseudo-inverse of the healthy rows' linear block, one table per admissible
  * mask, the all-healthy mask first (SI per reading unit). */
@@ -181,9 +181,9 @@ static void evaluate_rows(
     const double t9 = KROW[34]*x[4];
     const double t10 = KROW[35]*x[5];
     const double t11 = KROW[37]*x[5];
-    const double t12 = 2*x[3];
-    const double t13 = 2*x[4];
-    const double t14 = 2*x[5];
+    const double t12 = 2.0*x[3];
+    const double t13 = 2.0*x[4];
+    const double t14 = 2.0*x[5];
     r[0] = -t0*KROW[10] - t1*KROW[12] - t2*KROW[7] - t3*x[4] - t4*x[3] - t5*x[3] - KROW[0]
         - KROW[1]*x[0] - KROW[2]*x[1] - KROW[3]*x[2] - KROW[4]*x[3] - KROW[5]*x[4] - KROW[6]*x[5]
         + n[0];
@@ -256,10 +256,12 @@ static int cholesky_solve(
     const double b[BIB_APPLY_NU],
     double delta[BIB_APPLY_NU])
 {
-    double L[BIB_APPLY_NU][BIB_APPLY_NU] = { { 0.0 } };
-    double y[BIB_APPLY_NU] = { 0.0 };
+    double L[BIB_APPLY_NU][BIB_APPLY_NU] = { 0 };
+    double y[BIB_APPLY_NU] = { 0 };
     double d = 0.0;
-    int i = 0, j = 0, k = 0;
+    int i = 0;
+    int j = 0;
+    int k = 0;
     for (j = 0; j < BIB_APPLY_NU; ++j) {
         d = A[j][j];
         for (k = 0; k < j; ++k) {
@@ -302,17 +304,20 @@ static int gauss_newton(
     const double n[BIB_APPLY_NC],
     double x[BIB_APPLY_NU])
 {
-    double r[BIB_APPLY_NC] = { 0.0 };
-    double J[BIB_APPLY_NC][BIB_APPLY_NU] = { { 0.0 } };
-    double A[BIB_APPLY_NU][BIB_APPLY_NU] = { { 0.0 } };
-    double b[BIB_APPLY_NU] = { 0.0 };
-    double js[BIB_APPLY_NU] = { 0.0 };
-    double delta[BIB_APPLY_NU] = { 0.0 };
+    double r[BIB_APPLY_NC] = { 0 };
+    double J[BIB_APPLY_NC][BIB_APPLY_NU] = { 0 };
+    double A[BIB_APPLY_NU][BIB_APPLY_NU] = { 0 };
+    double b[BIB_APPLY_NU] = { 0 };
+    double js[BIB_APPLY_NU] = { 0 };
+    double delta[BIB_APPLY_NU] = { 0 };
     double last = 0.0;
     double slack = 0.0;
-    int step = 0, c = 0, u = 0, w = 0;
+    int step = 0;
+    int c = 0;
+    int u = 0;
+    int w = 0;
     for (c = 0; c < BIB_APPLY_NC; ++c) {
-        if (BIB_APPLY_HEALTHY(mask, c) && BIB_APPLY_ROUNDING * fabs(n[c]) > slack) {
+        if (BIB_APPLY_HEALTHY(mask, c) && ((BIB_APPLY_ROUNDING * fabs(n[c])) > slack)) {
             slack = BIB_APPLY_ROUNDING * fabs(n[c]);
         }
     }
@@ -352,7 +357,7 @@ static int gauss_newton(
             }
         }
     }
-    if (!(last <= BIB_APPLY_STEP_TOLERANCE + slack)) {
+    if (!(last <= (BIB_APPLY_STEP_TOLERANCE + slack))) {
         return 0;
     }
     return inside_guard(x);
@@ -361,11 +366,13 @@ static int gauss_newton(
 bib_apply_status bib_apply(const double readings[BIB_APPLY_CHANNELS],
     double x[BIB_APPLY_UNKNOWNS])
 {
-    double n[BIB_APPLY_NC] = { 0.0 };  /* healthy readings, 0 elsewhere */
-    double y[BIB_APPLY_NC] = { 0.0 };
-    double v[BIB_APPLY_NU] = { 0.0 };  /* the solution, copied to x when OK */
+    double n[BIB_APPLY_NC] = { 0 };  /* healthy readings, 0 elsewhere */
+    double y[BIB_APPLY_NC] = { 0 };
+    double v[BIB_APPLY_NU] = { 0 };  /* the solution, copied to x when OK */
     double s = 0.0;
-    int table = 0, c = 0, u = 0;
+    int table = 0;
+    int c = 0;
+    int u = 0;
     const uint32_t mask = BIB_APPLY_FULL_MASK;
     for (u = 0; u < BIB_APPLY_NU; ++u) {
         x[u] = 0.0;
@@ -399,8 +406,8 @@ bib_apply_status bib_apply(const double readings[BIB_APPLY_CHANNELS],
         }
         v[u] = s;
     }
-    if ((mask & BIB_APPLY_NONLINEAR_ROWS) != 0u
-        && !gauss_newton(mask, n, v)) {
+    if (((mask & BIB_APPLY_NONLINEAR_ROWS) != 0u)
+        && (gauss_newton(mask, n, v) == 0)) {
         return BIB_APPLY_NOT_CONVERGED;
     }
     for (u = 0; u < BIB_APPLY_NU; ++u) {
