@@ -70,6 +70,7 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
             "sqrt": "sqrt" + config.math_suffix,
             "channels": [c_comment_text(c) for c in model.channels],
             "masks": [f"0x{m:X}" for m in t.masks],
+            "routine": False,  # the baked form: tables as static arrays
         }
     )
     ctx.update(_numbers(t, CPrinter(config), config.scalar))
@@ -106,6 +107,11 @@ def emit_c_test_main(
     ctx = context(model, meta, CConfig(scalar))  # type: ignore[arg-type]
     template = "c/test_main.c.j2"
     path = out_dir / f"{ctx['name']}_test.c"
-    text = render(template, preamble=_preamble(meta, template), tolerance=repr(tolerance), **ctx)
+    text = render(
+        template,
+        preamble=_preamble(meta, template),
+        tolerance=repr(tolerance),
+        **ctx,
+    )
     write_bytes(path, text.encode("utf-8"))
     return path
