@@ -13,6 +13,7 @@ from pathlib import Path
 
 from strapcal import results as R
 from strapcal.analysis.budget.section import budget_section
+from strapcal.analysis.handheld import handheld_results
 from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
 from strapcal.analysis.uncertainty import annotate, combine
 from strapcal.errors import StrapcalError
@@ -54,6 +55,8 @@ def calibrate(
     the service file's model settings (e.g. a fixed degree, for the Monte Carlo);
     `with_budget` False leaves the budget section out (no σ elsewhere depends on it).
     """
+    if service.plan.kind == "hand-held":  # no stand: strapcal.analysis.handheld
+        return handheld_results(service, raw, _test_date(raw), notes)[0]
     specs = list(specs) if specs is not None else specs_from_service(service)
     data = collect(service, raw, specs, quiet)
     check_plausible(

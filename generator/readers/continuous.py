@@ -220,7 +220,7 @@ def match(
             out.append(Section(s.kind, s.first, s.count, named[id(s)].name))
             continue
         rot = _planned_rotation(plan, sections, k, named)
-        if rot is not None:
+        if rot is not None and rot.kind == "rotation":  # a turn's angle is unknown
             _check_angle(service, N, rot, s, settings)
         out.append(Section(s.kind, s.first, s.count, "" if rot is None else rot.name))
     return out
@@ -233,7 +233,7 @@ def _planned_rotation(
     after = next((named[id(s)] for s in sections[k + 1 :] if s.kind == "static"), None)
     i0 = plan.index(before) if before is not None else -1
     i1 = plan.index(after) if after is not None else len(plan)
-    between = [p for p in plan[i0 + 1 : i1] if p.kind == "rotation"]
+    between = [p for p in plan[i0 + 1 : i1] if p.kind in ("rotation", "turn")]
     return between[0] if len(between) == 1 else None
 
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from lxml import etree
 from strapcal.errors import StrapcalError
-from strapcal.service import DEFAULT_SEQUENCE, Plan, Position, PositionKind, Stand
+from strapcal.service import DEFAULT_SEQUENCE, Plan, PlanKind, Position, PositionKind, Stand
 from strapcal.service.table_angles import FULL_TURN, check_angle, direction_angles, direction_vector
 from strapcal.service.xmlsafe import (
     child,
@@ -29,7 +29,8 @@ from strapcal.service.xmlsafe import (
 
 # tumble about axis j: the up direction is cos t·u + sin t·v
 _TUMBLE_PLANE = {"x": (1, 2), "y": (2, 0), "z": (0, 1)}
-_PREFIX = {"static": "S", "dynamic": "D", "rotation": "R"}
+_PREFIX = {"static": "S", "dynamic": "D", "rotation": "R", "turn": "T"}
+DEFAULT_PLACEMENT = math.radians(2.0)
 
 
 @dataclass
@@ -236,4 +237,13 @@ def expand_plan(plan: etree._Element, stand: Stand, path: str) -> Plan:
             specs += _GENERATORS[local_name(elem)](elem, stand, path)
     if not specs:
         raise StrapcalError(path, where(plan), "the plan has no positions")
-    return Plan(_name(specs, path), settle_time=settle)
+    kind: PlanKind = "hand-held" if plan.get("kind") == "hand-held" else "table"
+    placement = opt_quantity(plan, "placement-error", "angle", path, DEFAULT_PLACEMENT)
+    for s in specs:
+        if s.kind == "turn" and kind != "hand-held":
+            raise StrapcalError(
+                path, f"line {s.line}", 'a turn position needs <plan kind="hand-held">'
+            )
+    if placement is None or placement <= 0.0:
+        raise StrapcalError(path, where(plan), "placement-error must be positive")
+    return Plan(_name(specs, path), settle, kind, placement if kind == "hand-held" else 0.0)

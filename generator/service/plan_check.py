@@ -14,6 +14,7 @@ from lxml import etree
 from strapcal.errors import StrapcalError
 from strapcal.service import ChannelModel, Position, ServiceFile
 from strapcal.service.features import feature_set
+from strapcal.service.handheld_check import check_handheld
 from strapcal.service.table_angles import body_up
 from strapcal.service.xmlsafe import where
 
@@ -79,6 +80,9 @@ def check_section_dwells(service: ServiceFile, plan_elem: etree._Element, path: 
 
 def check_plan(service: ServiceFile, plan_elem: etree._Element, path: str) -> None:
     """Refuse a plan that cannot determine the model the service file asks for."""
+    if service.plan.kind == "hand-held":
+        check_handheld(service, plan_elem, path)
+        return
     check_section_dwells(service, plan_elem, path)
     plan, stand = service.plan, service.stand
     statics = [p for p in plan.positions if p.kind == "static"]

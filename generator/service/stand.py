@@ -5,7 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Literal
 
-PositionKind = Literal["static", "dynamic", "rotation"]
+PositionKind = Literal["static", "dynamic", "rotation", "turn"]
+PlanKind = Literal["table", "hand-held"]
 
 
 @dataclass(frozen=True)
@@ -68,7 +69,8 @@ class Position:
 
     static: the table holds (psi_i, psi_m, psi_o). dynamic: the inner axis turns
     about the local vertical at `rate` (rad/s, signed) from psi_i. rotation: the
-    inner axis turns by `total_angle` (rad, signed) during the dwell.
+    inner axis turns by `total_angle` (rad, signed) during the dwell. turn (hand-held
+    plans): a rotation of unknown angle from the static position before to the one after.
     `duration` is the dwell in s; `temperature` the set temperature in K or None.
     """
 
@@ -91,6 +93,9 @@ class Plan:
 
     positions: tuple[Position, ...]
     settle_time: float = 0.0  # s between positions, for the stand program
+    # "hand-held": faces of unknown heading, turns of unknown angle (strapcal.fit.handheld)
+    kind: PlanKind = "table"
+    placement_error: float = 0.0  # rad, 1σ of a hand placement about its nominal face
 
     def position(self, name: str) -> Position:
         """The position called `name`; KeyError if there is none."""

@@ -1,0 +1,149 @@
+"""The accelerometer triad from static faces of unknown orientation.
+
+Each static mean m_p (reading units) is m_p = c + A·a_p with a_p = s·g·u_p (s = +1
+in the specific-force convention, −1 in the paper's gravity one) and u_p the unit
+up direction in the body, unknown. A rotation of the body frame leaves every m_p
+unchanged, so the frame is the one the triad defines: the first channel lies along
+its nominal axis, the second in the plane of the first two nominal axes,
+A = L·C with L lower triangular and C the orthonormal frame of the nominal axes
+(Gram–Schmidt). Unknowns: c (3), L (6) and two angles per face; weighted least
+squares (Gauss–Newton, each face's angles re-centred in its tangent plane every
+step) on the white-noise σ of the means. Their covariance is (JᵀWJ)⁻¹ at the
+solution (GUM 5.1.2, first order); with the faces' angles estimated, a placement
+error of the face does not enter it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from strapcal.errors import StrapcalError
+
+_TRI = [(0, 0), (1, 0), (1, 1), (2, 0), (2, 1), (2, 2)]  # L's free entries
+
+
+@dataclass(frozen=True)
+class AccelFit:
+    """c (3) reading units, A (3, 3) reading units per m/s², `cov` the covariance of
+    [c, A row-major] (12, 12); `ups` (P, 3) each face's up direction, `tangent`
+    (P, 2, 3) its tangent basis, `ups_cov` (2P, 2P) the covariance of the faces'
+    tangent angles (rad); `chi2` Σ of squared whitened residuals at `dof`;
+    `residuals` (P, 3) m_p − c − A·a_p, reading units; `condition` of JᵀWJ."""
+
+    c: np.ndarray
+    A: np.ndarray
+    cov: np.ndarray
+    ups: np.ndarray
+    tangent: np.ndarray
+    ups_cov: np.ndarray
+    chi2: float
+    dof: int
+    residuals: np.ndarray
+    condition: float
+
+
+def frame(axes: np.ndarray) -> np.ndarray:
+    """C: rows the Gram–Schmidt frame of the nominal axes (3, 3) (first along the
+    first axis, second in the plane of the first two)."""
+    c1 = axes[0] / np.linalg.norm(axes[0])
+    c2 = axes[1] - (axes[1] @ c1) * c1
+    c2 = c2 / np.linalg.norm(c2)
+    return np.array([c1, c2, np.cross(c1, c2)])
+
+
+def tangent_basis(u: np.ndarray) -> np.ndarray:
+    """(P, 2, 3): two unit vectors perpendicular to each unit u (P, 3)."""
+    helper = np.where(np.abs(u[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
+    t1 = np.cross(u, helper)
+    t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
+    return np.stack([t1, np.cross(u, t1)], axis=1)
+
+
+def _design(C: np.ndarray) -> np.ndarray:
+    """M (12, 9): [c, vec(A)] = M·[c, l] for A = L·C."""
+    M = np.zeros((12, 9))
+    M[:3, :3] = np.eye(3)
+    for j, (r, k) in enumerate(_TRI):
+        M[3 + 3 * r : 6 + 3 * r, 3 + j] = C[k]
+    return M
+
+
+def fit_accel(
+    means: np.ndarray,
+    var: np.ndarray,
+    g: float,
+    sign: float,
+    axes: np.ndarray,
+    scale: np.ndarray,
+    where: str,
+    iterations: int = 60,
+) -> AccelFit:
+    """Fit the triad (module doc) to static means (P, 3) with variances (P, 3),
+    reading units; `axes` (3, 3) nominal unit axes, `scale` (3,) nominal β (m/s² per
+    reading unit). StrapcalError naming `where` if it does not converge."""
+    P = means.shape[0]
+    C = frame(axes)
+    L = np.tril((axes / scale[:, None]) @ C.T)
+    c = np.zeros(3)
+    a0 = np.linalg.solve(L @ C, (means - c).T).T
+    u = a0 / np.linalg.norm(a0, axis=1, keepdims=True) * sign
+    w = 1.0 / np.sqrt(var)  # (P, 3)
+    M = _design(C)
+    for _ in range(iterations):
+        A = L @ C
+        T = tangent_basis(u)
+        r, J = _residual_and_jacobian(means, c, A, C, u, T, g, sign, w, M)
+        step = np.linalg.lstsq(J, -r, rcond=None)[0]
+        c = c + step[:3]
+        L[tuple(np.array(_TRI).T)] += step[3:9]
+        t = step[9:].reshape(P, 2)
+        u = u + np.einsum("pk,pki->pi", t, T)
+        u /= np.linalg.norm(u, axis=1, keepdims=True)
+        if np.linalg.norm(J @ step) < 1e-9:  # the step moves no residual by 1e-9 σ
+            break
+    else:
+        raise StrapcalError(where, "accelerometer triad", "the static-face fit did not converge")
+    A = L @ C
+    T = tangent_basis(u)
+    r, J = _residual_and_jacobian(means, c, A, C, u, T, g, sign, w, M)
+    info = J.T @ J
+    cov = np.linalg.inv(info)
+    return AccelFit(
+        c=c,
+        A=A,
+        cov=M @ cov[:9, :9] @ M.T,
+        ups=u,
+        tangent=T,
+        ups_cov=cov[9:, 9:],
+        chi2=float(r @ r),
+        dof=int(3 * P - 9 - 2 * P),
+        residuals=(r / w.ravel()).reshape(P, 3),
+        condition=float(np.linalg.cond(info)),
+    )
+
+
+def _residual_and_jacobian(
+    means: np.ndarray,
+    c: np.ndarray,
+    A: np.ndarray,
+    C: np.ndarray,
+    u: np.ndarray,
+    T: np.ndarray,
+    g: float,
+    sign: float,
+    w: np.ndarray,
+    M: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Whitened residuals (3P,) and their Jacobian over [c, l, t] at t = 0."""
+    P = means.shape[0]
+    a = sign * g * u
+    r = ((means - c - a @ A.T) * w).ravel()
+    J = np.zeros((3 * P, 9 + 2 * P))
+    for p in range(P):
+        rows = slice(3 * p, 3 * p + 3)
+        # ∂(c + A·a_p)/∂[c, vec A] = [I, I ⊗ a_pᵀ]; then through M to [c, l].
+        D = np.hstack([np.eye(3), np.kron(np.eye(3), a[p])]) @ M
+        J[rows, :9] = -D * w[p][:, None]
+        J[rows, 9 + 2 * p : 11 + 2 * p] = -(sign * g * A @ T[p].T) * w[p][:, None]
+    return r, J

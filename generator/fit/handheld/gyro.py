@@ -1,0 +1,159 @@
+"""The gyro triad from turns of unknown angle between static faces (Tedaldi et al.,
+ICRA 2014, as imu_tk implements it), in strapcal's K-row form n = k + G·ω.
+
+The biases k are the mean readings over the first static position (the initial
+rest), less the Earth rate's vertical part where the stand has an Earth rate and a
+latitude (its horizontal part, of unknown heading, counts as noise: covariance
+(Ω_E·cos φ)²/2 across the horizontal). The gains come from ω = W·(n − k),
+W = G⁻¹: the turn R_j integrated from each turn's samples (`so3.integrate`) must
+carry the up direction of the static before it into the one after it,
+r_j = T_afterᵀ·(R_jᵀ·u_before) = 0 (2 components per turn, T_after the tangent
+basis there). Generalised least squares over W with the residuals' covariance S
+from every source, to first order (GUM 5.1.2):
+
+* each turn's integrated white noise, Σ_k dt_k²·P_k·W·Σ_n·Wᵀ·P_kᵀ (independent per turn);
+* the biases' noise (shared by every turn), through −Σ_k dt_k·P_k·W;
+* the faces' up directions, with the accelerometer fit's covariance (shared by the
+  two turns beside a face);
+* the Earth rate during a turn where the stand has one: (Ω_E·T_j)²/3 per axis.
+
+Cov(W) = (JᵀS⁻¹J)⁻¹; the biases' covariance and their correlation with W follow.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from strapcal.errors import StrapcalError
+from strapcal.fit.handheld.so3 import integrate, skew
+
+
+@dataclass(frozen=True)
+class GyroInputs:
+    """What the gyro fit takes: `turns` [(readings (n, 3), dt (n,), before, after)],
+    the faces' `ups` (P, 3), `tangent` (P, 2, 3) and `ups_cov` (2P, 2P) from the
+    accelerometer fit, the initial rest's mean `rest_mean` (3,) over `rest_n`
+    samples, the white σ per sample `sigma` (3,) (reading units), the stand's
+    Earth rate (rad/s) and latitude (rad, None: unknown)."""
+
+    turns: list[tuple[np.ndarray, np.ndarray, int, int]]
+    ups: np.ndarray
+    tangent: np.ndarray
+    ups_cov: np.ndarray
+    rest_mean: np.ndarray
+    rest_n: int
+    sigma: np.ndarray
+    earth_rate: float = 0.0
+    latitude: float | None = None
+
+
+@dataclass(frozen=True)
+class GyroFit:
+    """k (3) reading units, G (3, 3) reading units per rad/s, `cov` (12, 12) of
+    [k, G row-major]; `misfit` (J, 3) each turn's angle misfit (rad, body) and
+    `chi2` rᵀS⁻¹r at `dof` = 2J − 9; `condition` of JᵀS⁻¹J; `peak` the largest
+    calibrated rate |ω| over the turns (rad/s); `misfit_sigma` (J,) each turn's
+    predicted misfit σ per component (rad)."""
+
+    k: np.ndarray
+    G: np.ndarray
+    cov: np.ndarray
+    misfit: np.ndarray
+    chi2: float
+    dof: int
+    condition: float
+    peak: float
+    misfit_sigma: np.ndarray  # (J,) rad, each turn's predicted misfit σ per component
+
+
+def _bias(x: GyroInputs, G: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    u0 = x.ups[0]
+    cov = np.diag(x.sigma**2 / x.rest_n)
+    k = x.rest_mean.copy()
+    if x.earth_rate > 0.0:
+        if x.latitude is None:  # no latitude: the whole Earth rate of unknown direction
+            horizontal, vertical = x.earth_rate**2 / 3 * np.eye(3), 0.0
+        else:
+            ch = x.earth_rate * math.cos(x.latitude)
+            horizontal = ch**2 / 2 * (np.eye(3) - np.outer(u0, u0))
+            vertical = x.earth_rate * math.sin(x.latitude)
+        k = k - G @ (vertical * u0)
+        cov = cov + G @ horizontal @ G.T
+    return k, cov
+
+
+def _system(x: GyroInputs, W: np.ndarray, k: np.ndarray, cov_k: np.ndarray):
+    """r (2J,), J (2J, 9), S (2J, 2J), F_k (2J, 3), misfits (J, 3), peak rate."""
+    nj = len(x.turns)
+    r, J = np.zeros(2 * nj), np.zeros((2 * nj, 9))
+    S, Fk = np.zeros((2 * nj, 2 * nj)), np.zeros((2 * nj, 3))
+    Ft = np.zeros((2 * nj, x.ups_cov.shape[0]))
+    misfit, peak = np.zeros((nj, 3)), 0.0
+    noise = np.diag(x.sigma**2)
+    for j, (N, dt, b, a) in enumerate(x.turns):
+        d = N - k
+        w = d @ W.T
+        peak = max(peak, float(np.max(np.linalg.norm(w, axis=1))))
+        R, P = integrate(w, dt)
+        v = R.T @ x.ups[b]
+        Ta = x.tangent[a]
+        rows = slice(2 * j, 2 * j + 2)
+        r[rows] = Ta @ v
+        misfit[j] = Ta.T @ r[rows]
+        front = Ta @ skew(v)  # δr = Ta·[v]×·ε
+        J[rows] = front @ np.einsum("k,kia,kb->iab", dt, P, d).reshape(3, 9)
+        PW = P @ W
+        cov_eps = np.einsum("k,kia,ab,kjb->ij", dt**2, PW, noise, PW)
+        cov_eps += (x.earth_rate * float(dt.sum())) ** 2 / 3 * np.eye(3)
+        S[rows, rows] += front @ cov_eps @ front.T
+        Fk[rows] = front @ (-np.einsum("k,kia->ia", dt, PW))
+        Ft[rows, 2 * b : 2 * b + 2] = Ta @ R.T @ x.tangent[b].T
+        Ft[rows, 2 * a : 2 * a + 2] -= np.eye(2)
+    S += Fk @ cov_k @ Fk.T + Ft @ x.ups_cov @ Ft.T
+    return r, J, S, Fk, misfit, peak
+
+
+def fit_gyro(x: GyroInputs, G0: np.ndarray, where: str, iterations: int = 50) -> GyroFit:
+    """Fit the gyro triad (module doc) from the nominal gains G0 (reading units per
+    rad/s); StrapcalError naming `where` if the turns cannot determine it."""
+    if 2 * len(x.turns) < 9:
+        raise StrapcalError(where, "turns", f"{len(x.turns)} turns cannot determine 9 gains")
+    W = np.linalg.inv(G0)
+    for _ in range(iterations):
+        k, cov_k = _bias(x, np.linalg.inv(W))
+        r, J, S, _, _, _ = _system(x, W, k, cov_k)
+        Si = np.linalg.inv(S)
+        info = J.T @ Si @ J
+        step = -np.linalg.solve(info, J.T @ Si @ r)
+        W = W + step.reshape(3, 3)
+        if float(step @ info @ step) < 1e-18:  # the step is 1e-9 σ of W
+            break
+    else:
+        raise StrapcalError(where, "gyro triad", "the fit over the turns did not converge")
+    G = np.linalg.inv(W)
+    k, cov_k = _bias(x, G)
+    r, J, S, Fk, misfit, peak = _system(x, W, k, cov_k)
+    Si = np.linalg.inv(S)
+    info = J.T @ Si @ J
+    H = np.linalg.inv(info)
+    cov_w = H
+    cov_wk = -H @ J.T @ Si @ Fk @ cov_k  # (9, 3): δW = −H·JᵀS⁻¹·(F_k·δk + …)
+    Jg = -1.0 * np.kron(G, G.T)  # vec δG = −(G ⊗ Gᵀ)·vec δW (row-major)
+    cov = np.zeros((12, 12))
+    cov[:3, :3] = cov_k
+    cov[3:, 3:] = Jg @ cov_w @ Jg.T
+    cov[3:, :3] = Jg @ cov_wk
+    cov[:3, 3:] = cov[3:, :3].T
+    return GyroFit(
+        k=k,
+        G=G,
+        cov=cov,
+        misfit=misfit,
+        chi2=float(r @ Si @ r),
+        dof=2 * len(x.turns) - 9,
+        condition=float(np.linalg.cond(info)),
+        peak=peak,
+        misfit_sigma=np.sqrt(np.diag(S).reshape(-1, 2).mean(axis=1)),
+    )

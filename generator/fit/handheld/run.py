@@ -1,0 +1,109 @@
+"""One hand-held fit: gather the run, fit the accelerometer triad from the static
+faces, then the gyro triad from the turns; the K rows in device order.
+
+A turn with a saturated reading (at a limit of its raw range) cannot be
+integrated: it is left out of the gyro fit, and `notes` says so.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from strapcal.errors import StrapcalError
+from strapcal.fit.channels import ChannelFit
+from strapcal.fit.handheld.accel import AccelFit, fit_accel
+from strapcal.fit.handheld.gyro import GyroFit, GyroInputs, fit_gyro
+from strapcal.fit.handheld.rows import accel_rows, gyro_rows
+from strapcal.fit.handheld.samples import HandheldData, gather
+from strapcal.readers import ServiceRawData
+from strapcal.service import ServiceFile
+from strapcal.service.handheld_check import nominal_axis
+from strapcal.service.table_angles import body_up
+
+
+@dataclass(frozen=True)
+class HandheldRun:
+    """The data, both triad fits and the K rows (device order) of a hand-held run."""
+
+    data: HandheldData
+    accel: AccelFit
+    gyro: GyroFit
+    rows: tuple[ChannelFit, ...]
+    used_turns: tuple[str, ...]
+
+
+def fit_handheld(
+    service: ServiceFile, raw: ServiceRawData, notes: list[str] | None = None
+) -> HandheldRun:
+    """Fit a hand-held run (module doc). StrapcalError if the plan's data cannot."""
+    data = gather(service, raw)
+    chans = service.device.channels
+    acc = [k for k, c in enumerate(chans) if c.kind == "accelerometer"]
+    gyr = [k for k, c in enumerate(chans) if c.kind == "gyro"]
+    sigma = data.white_sigma()
+    for k in acc + gyr:
+        if not sigma[k] > 0.0:
+            raise StrapcalError(service.path, f"channel {chans[k].id}",
+                                "no noise in the static positions (constant readings)")  # fmt: skip
+    means = np.array([s.mean for s in data.statics])
+    counts = np.array([s.n for s in data.statics], dtype=float)
+    axes_a = np.array([nominal_axis(chans[k].alpha_x, chans[k].alpha_z) for k in acc])
+    scale_a = np.array([chans[k].scale for k in acc])
+    sign = 1.0 if service.stand.gravity_convention == "specific-force" else -1.0
+    afit = fit_accel(
+        means[:, acc],
+        sigma[acc] ** 2 / counts[:, None],
+        service.stand.g,
+        sign,
+        axes_a,
+        scale_a,
+        service.path,
+    )
+    _check_faces(service, data, afit)
+    saturated = {q.position for q in data.quality if q.saturated > 0}
+    turns = [t for t in data.turns if t.name not in saturated]
+    if notes is not None and len(turns) < len(data.turns):
+        left = ", ".join(t.name for t in data.turns if t.name in saturated)
+        notes.append(f"turns {left} left out of the gyro fit: a reading saturates in them")
+    axes_g = np.array([nominal_axis(chans[k].alpha_x, chans[k].alpha_z) for k in gyr])
+    G0 = np.diag(1.0 / np.array([chans[k].scale for k in gyr])) @ axes_g
+    inputs = GyroInputs(
+        turns=[(t.readings[:, gyr], t.dt, t.before, t.after) for t in turns],
+        ups=afit.ups,
+        tangent=afit.tangent,
+        ups_cov=afit.ups_cov,
+        rest_mean=data.statics[0].mean[gyr],
+        rest_n=data.statics[0].n,
+        sigma=sigma[gyr],
+        earth_rate=service.stand.earth_rate,
+        latitude=service.stand.latitude,
+    )
+    gfit = fit_gyro(inputs, G0, service.path)
+    kept = HandheldData(data.statics, tuple(turns), data.quality)
+    by_id = {
+        r.channel: r
+        for r in accel_rows([chans[k] for k in acc], acc, data, afit)
+        + gyro_rows([chans[k] for k in gyr], gyr, kept, gfit)
+    }
+    return HandheldRun(
+        data, afit, gfit, tuple(by_id[c.id] for c in chans), tuple(t.name for t in turns)
+    )
+
+
+def _check_faces(service: ServiceFile, data: HandheldData, fit: AccelFit) -> None:
+    """Each static face's fitted up direction within 5 placement σ (at least 15°) of
+    its nominal one: a face more off than that is a wrong face in the plan."""
+    limit = max(5.0 * service.plan.placement_error, math.radians(15.0))
+    for s, u in zip(data.statics, fit.ups):
+        p = service.plan.position(s.name)
+        up = body_up(service.stand, p)
+        tilt = math.acos(max(-1.0, min(1.0, float(u @ up))))
+        if tilt > limit:
+            raise StrapcalError(
+                service.path,
+                f"line {p.line}: position {p.name}",
+                f"the calibrated up direction is {math.degrees(tilt):.1f} deg from the "
+                f"position's face, more than {math.degrees(limit):.1f} deg (5 placement σ)",
+            )
