@@ -1,8 +1,9 @@
 """Redo the shipped example outputs: raw data, results file and generated code.
 
-For each example X (bib, bdus-d, bdus-v):
+For each example X (bib, bdus-d, bdus-v; mpu6050-handheld, a real recording):
 
 1. examples/X/data/         strapcal simulate X/service.xml --truth X/truth.xml --seed 1
+                            (not for the real recordings of REAL_EXAMPLES: their data are shipped)
 2. examples/X/results.xml   strapcal calibrate X/service.xml --data X/data --out X
 3. examples/X/generated/c/ and generated/ada/   strapcal codegen (double), and
    generated/c-float32/ for the examples in FLOAT32_EXAMPLES.
@@ -31,7 +32,10 @@ from strapcal.simulate.files import simulate
 from strapcal.simulate.truth import load_truth
 
 HERE = Path(__file__).resolve().parent
-EXAMPLES = ("bib", "bdus-d", "bdus-v")
+SIMULATED_EXAMPLES = ("bib", "bdus-d", "bdus-v")
+# Real recordings: the data are the recording itself (with its licence), never simulated.
+REAL_EXAMPLES = ("mpu6050-handheld",)
+EXAMPLES = SIMULATED_EXAMPLES + REAL_EXAMPLES
 SEED = 1
 # One float32 variant is enough to pin the single-precision printing.
 FLOAT32_EXAMPLES = ("bib",)
@@ -59,13 +63,18 @@ def regenerate(example: str, root: Path = HERE) -> list[str]:
     returns one line per step for the console."""
     folder = root / example
     service = load_service_file(str(folder / "service.xml"))
-    truth = load_truth(str(folder / "truth.xml"), service)
-    data = _fresh(folder / "data")
-    files = simulate(service, truth, data, SEED)
-    results = calibrate(service, read_data(service, str(data)), quiet=True)
+    data = folder / "data"
+    if example in REAL_EXAMPLES:
+        raw = read_data(service, str(data))
+        count = len(raw.file_sha256)
+    else:
+        truth = load_truth(str(folder / "truth.xml"), service)
+        count = len(simulate(service, truth, _fresh(data), SEED))
+        raw = read_data(service, str(data))
+    results = calibrate(service, raw, quiet=True)
     results_path = folder / RESULTS_NAME
     write_results(results, results_path)
-    lines = [f"{example}: {len(files)} raw file(s), {results_path.relative_to(root)}"]
+    lines = [f"{example}: {count} raw file(s), {results_path.relative_to(root)}"]
     generated = _fresh(folder / "generated")
     for sub, lang, scalar in variants(example):
         paths = generate_code(results_path, lang, generated / sub, scalar)  # type: ignore[arg-type]

@@ -40,6 +40,8 @@ from strapcal.service.loader import load_service_file
 from vectors import Case, reference_case, write_vectors
 
 EXAMPLES_DIR = Path(__file__).resolve().parents[1] / "examples"
+# Not mpu6050-handheld: the cases here come from the plan's commanded table inputs, which
+# a hand-held plan has not; its generated code is checked byte for byte by test_golden_code.
 EXAMPLES = ("bib", "bdus-d", "bdus-v")
 C_FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2"]
 SANITIZE = ["-g", "-fsanitize=address,undefined", "-fno-sanitize-recover=all"]

@@ -40,6 +40,7 @@ def _results(example: str):
     )
 
 
+# Not mpu6050-handheld: a DCC needs the service file's <certificate>, which it has not.
 @pytest.mark.parametrize("example", ["bib", "bdus-d", "bdus-v"])
 def test_dcc_is_valid_and_equals_the_results(schema, example, tmp_path) -> None:
     r = _results(example)

@@ -24,6 +24,8 @@ from strapcal.simulate.truth import load_truth
 
 EXAMPLES_DIR = Path(__file__).resolve().parents[1] / "examples"
 EXAMPLES = ("bib", "bdus-d", "bdus-v")
+# Real recordings ship their data: only the simulation test does not apply to them.
+REAL_EXAMPLES = ("mpu6050-handheld",)
 SEED = 1
 REGENERATE = "run `/opt/venv/bin/python examples/regenerate.py` and review git diff examples/"
 
@@ -71,7 +73,7 @@ def test_simulation_reproduces_the_shipped_data(example: str, tmp_path: Path) ->
     )
 
 
-@pytest.mark.parametrize("example", EXAMPLES)
+@pytest.mark.parametrize("example", EXAMPLES + REAL_EXAMPLES)
 def test_results_record_the_shipped_files(example: str) -> None:
     folder = EXAMPLES_DIR / example
     header = load_results(folder / RESULTS_NAME).header
@@ -85,7 +87,7 @@ def test_results_record_the_shipped_files(example: str) -> None:
     )
 
 
-@pytest.mark.parametrize("example", EXAMPLES)
+@pytest.mark.parametrize("example", EXAMPLES + REAL_EXAMPLES)
 def test_calibration_reproduces_the_shipped_results(
     example: str, tmp_path: Path, monkeypatch
 ) -> None:

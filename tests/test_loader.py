@@ -77,7 +77,7 @@ def test_every_declaration_is_documented() -> None:
     assert len(list(tree.iter(f"{XS}element"))) > 60
 
 
-@pytest.mark.parametrize("name", ["bib", "bdus-d", "bdus-v"])
+@pytest.mark.parametrize("name", ["bib", "bdus-d", "bdus-v", "mpu6050-handheld"])
 def test_examples_validate_with_the_reusable_helpers(name: str) -> None:
     path = str(EXAMPLES / name / "service.xml")
     validate(parse_xml(path), "servicefile.xsd", path)

@@ -144,7 +144,7 @@ def _mutate(data: bytes, kind: str, rng: np.random.Generator) -> bytes:
 
 RESULT_CASES = [
     (ex, kind, s)
-    for ex in ("bib", "bdus-d", "bdus-v")
+    for ex in ("bib", "bdus-d", "bdus-v", "mpu6050-handheld")
     for kind in ("truncate", "bitflip", "digit")
     for s in range(3)
 ]

@@ -77,7 +77,7 @@ def fit_accel(
     axes: np.ndarray,
     scale: np.ndarray,
     where: str,
-    iterations: int = 60,
+    iterations: int = 200,
 ) -> AccelFit:
     """Fit the triad (module doc) to static means (P, 3) with variances (P, 3),
     reading units; `axes` (3, 3) nominal unit axes, `scale` (3,) nominal β (m/s² per
@@ -90,18 +90,36 @@ def fit_accel(
     u = a0 / np.linalg.norm(a0, axis=1, keepdims=True) * sign
     w = 1.0 / np.sqrt(var)  # (P, 3)
     M = _design(C)
+    tri = tuple(np.array(_TRI).T)
+
+    def moved(c, L, u, step):
+        """The state after `step` (faces re-centred on their new directions)."""
+        L = L.copy()
+        L[tri] += step[3:9]
+        u = u + np.einsum("pk,pki->pi", step[9:].reshape(P, 2), tangent_basis(u))
+        return c + step[:3], L, u / np.linalg.norm(u, axis=1, keepdims=True)
+
+    # Levenberg–Marquardt: the faces' angles and the x-y coupling can be weakly
+    # determined (few faces off the axes), where plain Gauss–Newton oscillates.
+    lam, last = 1e-3, np.inf
+    r, J = _residual_and_jacobian(means, c, L @ C, C, u, tangent_basis(u), g, sign, w, M)
     for _ in range(iterations):
-        A = L @ C
-        T = tangent_basis(u)
-        r, J = _residual_and_jacobian(means, c, A, C, u, T, g, sign, w, M)
-        step = np.linalg.lstsq(J, -r, rcond=None)[0]
-        c = c + step[:3]
-        L[tuple(np.array(_TRI).T)] += step[3:9]
-        t = step[9:].reshape(P, 2)
-        u = u + np.einsum("pk,pki->pi", t, T)
-        u /= np.linalg.norm(u, axis=1, keepdims=True)
-        if np.linalg.norm(J @ step) < 1e-9:  # the step moves no residual by 1e-9 σ
-            break
+        info, grad = J.T @ J, J.T @ r
+        step = -np.linalg.solve(info + lam * np.diag(np.diag(info)), grad)
+        c1, L1, u1 = moved(c, L, u, step)
+        r1, J1 = _residual_and_jacobian(means, c1, L1 @ C, C, u1, tangent_basis(u1), g, sign, w, M)
+        if r1 @ r1 <= r @ r:
+            c, L, u, r, J, lam = c1, L1, u1, r1, J1, max(lam / 10, 1e-12)
+            size = float(np.linalg.norm(J @ step))
+            # done when the step moves the residuals by < 1e-6 σ, or stops shrinking
+            # below 1e-3 σ (the rounding floor of a near noise-free run)
+            if size < 1e-6 or (size < 1e-3 and size >= last):
+                break
+            last = size
+        else:
+            lam *= 10
+            if lam > 1e12:
+                break  # no step lowers the cost: at the minimum to rounding
     else:
         raise StrapcalError(where, "accelerometer triad", "the static-face fit did not converge")
     A = L @ C

@@ -91,7 +91,6 @@ def _system(x: GyroInputs, W: np.ndarray, k: np.ndarray, cov_k: np.ndarray):
     S, Fk = np.zeros((2 * nj, 2 * nj)), np.zeros((2 * nj, 3))
     Ft = np.zeros((2 * nj, x.ups_cov.shape[0]))
     misfit, peak = np.zeros((nj, 3)), 0.0
-    noise = np.diag(x.sigma**2)
     for j, (N, dt, b, a) in enumerate(x.turns):
         d = N - k
         w = d @ W.T
@@ -105,7 +104,8 @@ def _system(x: GyroInputs, W: np.ndarray, k: np.ndarray, cov_k: np.ndarray):
         front = Ta @ skew(v)  # δr = Ta·[v]×·ε
         J[rows] = front @ np.einsum("k,kia,kb->iab", dt, P, d).reshape(3, 9)
         PW = P @ W
-        cov_eps = np.einsum("k,kia,ab,kjb->ij", dt**2, PW, noise, PW)
+        X = PW * (dt[:, None, None] * x.sigma[None, None, :])  # noise is diagonal
+        cov_eps = np.einsum("kia,kja->ij", X, X)
         cov_eps += (x.earth_rate * float(dt.sum())) ** 2 / 3 * np.eye(3)
         S[rows, rows] += front @ cov_eps @ front.T
         Fk[rows] = front @ (-np.einsum("k,kia->ia", dt, PW))
@@ -121,6 +121,7 @@ def fit_gyro(x: GyroInputs, G0: np.ndarray, where: str, iterations: int = 50) ->
     if 2 * len(x.turns) < 9:
         raise StrapcalError(where, "turns", f"{len(x.turns)} turns cannot determine 9 gains")
     W = np.linalg.inv(G0)
+    last = np.inf
     for _ in range(iterations):
         k, cov_k = _bias(x, np.linalg.inv(W))
         r, J, S, _, _, _ = _system(x, W, k, cov_k)
@@ -128,8 +129,11 @@ def fit_gyro(x: GyroInputs, G0: np.ndarray, where: str, iterations: int = 50) ->
         info = J.T @ Si @ J
         step = -np.linalg.solve(info, J.T @ Si @ r)
         W = W + step.reshape(3, 3)
-        if float(step @ info @ step) < 1e-18:  # the step is 1e-9 σ of W
+        moved = float(np.sqrt(max(step @ info @ step, 0.0)))
+        # done when the step is < 1e-6 σ of W, or stops shrinking below 1e-3 σ
+        if moved < 1e-6 or (moved < 1e-3 and moved >= last):
             break
+        last = moved
     else:
         raise StrapcalError(where, "gyro triad", "the fit over the turns did not converge")
     G = np.linalg.inv(W)

@@ -53,10 +53,11 @@ def integrate(rate: np.ndarray, dt: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     ε = Σ_k P_k·δφ_k (R' = R·exp([ε]×)); P_k = R_Nᵀ·R_{k+1}·J_r(φ_k)."""
     phi = rate * dt[:, None]
     steps = exp_so3(phi)
-    cum = np.empty_like(steps)  # cum[k] = R_{k+1} = E_0·…·E_k
-    R = np.eye(3)
-    for k in range(steps.shape[0]):
-        R = R @ steps[k]
-        cum[k] = R
+    cum = steps.copy()  # cum[k] = R_{k+1} = E_0·…·E_k, by a prefix scan (log n steps)
+    shift = 1
+    while shift < cum.shape[0]:
+        cum[shift:] = cum[:-shift] @ cum[shift:]
+        shift *= 2
+    R = cum[-1] if cum.shape[0] else np.eye(3)
     P = np.einsum("ji,kjl->kil", R, cum) @ right_jacobian(phi)
     return R, P
