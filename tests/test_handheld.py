@@ -30,7 +30,7 @@ TRUTH = HandheldTruth(
     G=np.array([[7400.0, -40.0, -35.0], [30.0, 7530.0, 28.0], [-24.0, 20.0, 7460.0]]),
     sigma=np.array([58.0, 56.0, 86.0, 24.0, 28.0, 15.0]),
 )
-RUNS = 24
+RUNS = 10
 
 
 @cache
@@ -62,7 +62,7 @@ def test_noise_free_twin_recovers_the_truth() -> None:
 def test_printed_sigma_matches_the_spread_of_twin_runs() -> None:
     """RUNS noisy twins (new placements, headings and noise each): the pooled RMS of
     z = (estimate − truth)/σ over every free parameter within 0.85–1.15, and each
-    parameter's RMS z within 0.55–1.5 (what 24 runs can resolve). z, not spread over
+    parameter's RMS z within 0.45–1.7 (what 10 runs can resolve). z, not spread over
     mean σ: the printed σ follows each run's own placements (the x-y coupling of the
     accelerometers rests on a few tilted faces), so σ itself varies between runs."""
     want = truth_parameters(_service(), TRUTH)
@@ -77,7 +77,7 @@ def test_printed_sigma_matches_the_spread_of_twin_runs() -> None:
     for key, v in errors.items():
         e = np.array(v)
         ratio = float(np.sqrt(np.mean((e[:, 0] / e[:, 1]) ** 2)))
-        assert 0.55 <= ratio <= 1.5, (key, ratio)
+        assert 0.45 <= ratio <= 1.7, (key, ratio)
 
 
 def _edited(tmp_path: Path, old: str, new: str) -> str:

@@ -83,5 +83,9 @@
     <position kind="turn" name="T9"><dwell unit="s">2.16</dwell></position>
     <position kind="static" name="S10" ><psi-m unit="deg">55</psi-m><psi-o unit="deg">0</psi-o><dwell unit="s">7.24</dwell></position>
   </plan>
-  <model><averaging-time unit="s">1</averaging-time></model>
+  <model>
+    <averaging-time unit="s">1</averaging-time>
+    <!-- six usable turns cannot determine the gyros' g-sensitivity as well (18 terms) -->
+    <channel-model channels="GX GY GZ" degree="1" drop="a_x a_y a_z"/>
+  </model>
 </service-file>

@@ -7,7 +7,9 @@ triad itself), the gyro triad from the turns between them (9 gain terms; its bia
 from the first static position). So the device has exactly three accelerometer and
 three gyro channels on non-coplanar axes; the plan starts at rest, holds at least 10
 static faces (one degree of freedom beyond the 9 parameters) and has a turn between
-two static positions wherever it has one, at least 5 (10 constraints on 9 gains).
+two static positions wherever it has one, at least 5 (10 constraints on 9 gains),
+or 10 where the gyros' g-sensitivity (their a_x, a_y, a_z terms) is fitted too: it is,
+unless the gyro channels' models drop those terms.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from strapcal.service.xmlsafe import where
 
 MIN_STATICS = 10
 MIN_TURNS = 5
+MIN_TURNS_G = 10  # with the gyros' g-sensitivity: 18 parameters
 
 
 def nominal_axis(alpha_x: float, alpha_z: float) -> np.ndarray:
@@ -65,6 +68,25 @@ def check_handheld(service: ServiceFile, plan: etree._Element, path: str) -> Non
     if statics < MIN_STATICS:
         _refuse(plan, path, f"a hand-held plan needs at least {MIN_STATICS} static positions "
                 f"for the accelerometer's 9 parameters; it has {statics}")  # fmt: skip
-    if turns < MIN_TURNS:
-        _refuse(plan, path, f"a hand-held plan needs at least {MIN_TURNS} turns for the "
-                f"gyro's 9 gain terms; it has {turns}")  # fmt: skip
+    need = MIN_TURNS_G if gyro_g_sensitivity(service, plan, path) else MIN_TURNS
+    if turns < need:
+        what = "9 gain terms" if need == MIN_TURNS else "9 gain and 9 g-sensitivity terms"
+        _refuse(plan, path, f"a hand-held plan needs at least {need} turns for the gyro's "
+                f"{what}; it has {turns}")  # fmt: skip
+
+
+def gyro_g_sensitivity(service: ServiceFile, plan: etree._Element | None = None,
+                       path: str = "") -> bool:  # fmt: skip
+    """Whether the hand-held fit estimates the gyros' g-sensitivity (their a_x, a_y,
+    a_z terms): unless their channel models drop them, as a whole triad."""
+    gyros = [c.id for c in service.device.channels if c.kind == "gyro"]
+    dropped = [
+        {"a_x", "a_y", "a_z"} <= set(service.model.for_channel(g).drop) for g in gyros
+    ]
+    partial = [
+        g for g in gyros if {"a_x", "a_y", "a_z"} & set(service.model.for_channel(g).drop)
+    ]
+    if plan is not None and (any(dropped) != all(dropped) or len(partial) > sum(dropped)):
+        _refuse(plan, path, "a hand-held plan fits or drops the gyro triad's g-sensitivity "
+                "(a_x a_y a_z) as a whole")  # fmt: skip
+    return not all(dropped)

@@ -85,7 +85,9 @@ def fit_accel(
     P = means.shape[0]
     C = frame(axes)
     L = np.tril((axes / scale[:, None]) @ C.T)
-    c = np.zeros(3)
+    # Start from the midpoint of each channel's extreme faces (a face and its
+    # opposite read c ± the sensitivity): a bias of any size is then no obstacle.
+    c = (means.max(axis=0) + means.min(axis=0)) / 2
     a0 = np.linalg.solve(L @ C, (means - c).T).T
     u = a0 / np.linalg.norm(a0, axis=1, keepdims=True) * sign
     w = 1.0 / np.sqrt(var)  # (P, 3)

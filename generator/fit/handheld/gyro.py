@@ -47,18 +47,24 @@ class GyroInputs:
     sigma: np.ndarray
     earth_rate: float = 0.0
     latitude: float | None = None
+    # g-sensitivity (the rows' a_x, a_y, a_z terms): fitted when `accel` holds each
+    # turn's calibrated specific force (n, 3) m/s² and `rest_accel` the rest's mean
+    accel: list[np.ndarray] | None = None
+    rest_accel: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
 class GyroFit:
-    """k (3) reading units, G (3, 3) reading units per rad/s, `cov` (12, 12) of
-    [k, G row-major]; `misfit` (J, 3) each turn's angle misfit (rad, body) and
+    """k (3) reading units, G (3, 3) reading units per rad/s, Sg (3, 3) the
+    g-sensitivity, reading units per m/s² (0 where not fitted), `cov` (21, 21) of
+    [k, Sg row-major, G row-major]; `misfit` (J, 3) each turn's angle misfit (rad, body) and
     `chi2` rᵀS⁻¹r at `dof` = 2J − 9; `condition` of JᵀS⁻¹J; `peak` the largest
     calibrated rate |ω| over the turns (rad/s); `misfit_sigma` (J,) each turn's
     predicted misfit σ per component (rad)."""
 
     k: np.ndarray
     G: np.ndarray
+    Sg: np.ndarray
     cov: np.ndarray
     misfit: np.ndarray
     chi2: float
@@ -68,10 +74,10 @@ class GyroFit:
     misfit_sigma: np.ndarray  # (J,) rad, each turn's predicted misfit σ per component
 
 
-def _bias(x: GyroInputs, G: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _bias(x: GyroInputs, G: np.ndarray, Sg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     u0 = x.ups[0]
     cov = np.diag(x.sigma**2 / x.rest_n)
-    k = x.rest_mean.copy()
+    k = x.rest_mean - (Sg @ x.rest_accel if x.rest_accel is not None else 0.0)
     if x.earth_rate > 0.0:
         if x.latitude is None:  # no latitude: the whole Earth rate of unknown direction
             horizontal, vertical = x.earth_rate**2 / 3 * np.eye(3), 0.0
@@ -84,15 +90,25 @@ def _bias(x: GyroInputs, G: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return k, cov
 
 
-def _system(x: GyroInputs, W: np.ndarray, k: np.ndarray, cov_k: np.ndarray):
-    """r (2J,), J (2J, 9), S (2J, 2J), F_k (2J, 3), misfits (J, 3), peak rate."""
-    nj = len(x.turns)
-    r, J = np.zeros(2 * nj), np.zeros((2 * nj, 9))
+def _system(
+    x: GyroInputs,
+    W: np.ndarray,
+    Sg: np.ndarray,
+    k: np.ndarray,
+    cov_k: np.ndarray,
+    full: bool = True,
+):
+    """r (2J,), J (2J, 9|18) over [W, Sg], S (2J, 2J), F_k (2J, 3), misfits (J, 3),
+    peak rate; without `full` only r and J (S, F_k zero)."""
+    nj, fit_g = len(x.turns), x.accel is not None
+    r, J = np.zeros(2 * nj), np.zeros((2 * nj, 18 if fit_g else 9))
     S, Fk = np.zeros((2 * nj, 2 * nj)), np.zeros((2 * nj, 3))
     Ft = np.zeros((2 * nj, x.ups_cov.shape[0]))
     misfit, peak = np.zeros((nj, 3)), 0.0
     for j, (N, dt, b, a) in enumerate(x.turns):
         d = N - k
+        if x.accel is not None:
+            d = d - x.accel[j] @ Sg.T
         w = d @ W.T
         peak = max(peak, float(np.max(np.linalg.norm(w, axis=1))))
         R, P = integrate(w, dt)
@@ -102,8 +118,14 @@ def _system(x: GyroInputs, W: np.ndarray, k: np.ndarray, cov_k: np.ndarray):
         r[rows] = Ta @ v
         misfit[j] = Ta.T @ r[rows]
         front = Ta @ skew(v)  # δr = Ta·[v]×·ε
-        J[rows] = front @ np.einsum("k,kia,kb->iab", dt, P, d).reshape(3, 9)
         PW = P @ W
+        J[rows, :9] = front @ np.einsum("k,kia,kb->iab", dt, P, d).reshape(3, 9)
+        if x.accel is not None and x.rest_accel is not None:
+            # d = N − n̄_rest − Sg·(a − a_rest): ∂d/∂Sg_ab = −e_a·(a − a_rest)_b
+            da = x.accel[j] - x.rest_accel
+            J[rows, 9:] = -front @ np.einsum("k,kia,kb->iab", dt, PW, da).reshape(3, 9)
+        if not full:
+            continue
         X = PW * (dt[:, None, None] * x.sigma[None, None, :])  # noise is diagonal
         cov_eps = np.einsum("kia,kja->ij", X, X)
         cov_eps += (x.earth_rate * float(dt.sum())) ** 2 / 3 * np.eye(3)
@@ -115,48 +137,94 @@ def _system(x: GyroInputs, W: np.ndarray, k: np.ndarray, cov_k: np.ndarray):
     return r, J, S, Fk, misfit, peak
 
 
+def _split(theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(W, Sg) of the parameter vector [vec W, vec Sg] (Sg 0 when not fitted)."""
+    Sg = theta[9:].reshape(3, 3) if theta.shape[0] > 9 else np.zeros((3, 3))
+    return theta[:9].reshape(3, 3), Sg
+
+
+def _state(x: GyroInputs, theta: np.ndarray, full: bool = True):
+    W, Sg = _split(theta)
+    k, cov_k = _bias(x, np.linalg.inv(W), Sg)
+    return _system(x, W, Sg, k, cov_k, full), k, cov_k
+
+
+def _minimise(x: GyroInputs, theta: np.ndarray, Si: np.ndarray, where: str, iterations: int):
+    """θ minimising rᵀ·Si·r (Levenberg–Marquardt, Si fixed)."""
+
+    def cost(theta: np.ndarray):
+        r, J = _state(x, theta, full=False)[0][:2]
+        return r, J, float(r @ Si @ r)
+
+    r, J, c = cost(theta)
+    lam, last = 1e-6, np.inf
+    for _ in range(iterations):
+        info = J.T @ Si @ J
+        step = -np.linalg.solve(info + lam * np.diag(np.diag(info)), J.T @ Si @ r)
+        r1, J1, c1 = cost(theta + step)
+        if c1 <= c:
+            theta, r, J, c, lam = theta + step, r1, J1, c1, max(lam / 10, 1e-12)
+            moved = float(np.sqrt(max(step @ info @ step, 0.0)))
+            # done when the step is < 1e-4 σ of θ, or stops shrinking below 1e-2 σ
+            if moved < 1e-4 or (moved < 1e-2 and moved >= last):
+                return theta
+            last = moved
+        else:
+            lam *= 10
+            if lam > 1e12:
+                return theta  # no step lowers the cost: at the minimum to rounding
+    raise StrapcalError(where, "gyro triad", "the fit over the turns did not converge")
+
+
 def fit_gyro(x: GyroInputs, G0: np.ndarray, where: str, iterations: int = 50) -> GyroFit:
     """Fit the gyro triad (module doc) from the nominal gains G0 (reading units per
     rad/s); StrapcalError naming `where` if the turns cannot determine it."""
-    if 2 * len(x.turns) < 9:
-        raise StrapcalError(where, "turns", f"{len(x.turns)} turns cannot determine 9 gains")
-    W = np.linalg.inv(G0)
-    last = np.inf
-    for _ in range(iterations):
-        k, cov_k = _bias(x, np.linalg.inv(W))
-        r, J, S, _, _, _ = _system(x, W, k, cov_k)
-        Si = np.linalg.inv(S)
-        info = J.T @ Si @ J
-        step = -np.linalg.solve(info, J.T @ Si @ r)
-        W = W + step.reshape(3, 3)
-        moved = float(np.sqrt(max(step @ info @ step, 0.0)))
-        # done when the step is < 1e-6 σ of W, or stops shrinking below 1e-3 σ
-        if moved < 1e-6 or (moved < 1e-3 and moved >= last):
+    n_par = 18 if x.accel is not None else 9
+    if 2 * len(x.turns) <= n_par:
+        raise StrapcalError(
+            where, "turns", f"{len(x.turns)} turns cannot determine {n_par} gyro parameters"
+        )
+    theta = np.concatenate([np.linalg.inv(G0).ravel(), np.zeros(n_par - 9)])
+    # S grows with W (the noise is integrated through W): minimised together, the
+    # weights would favour ever larger W. So S is held at each outer estimate and
+    # the fit reweighted until θ stays put (iteratively reweighted least squares).
+    for _ in range(10):
+        Si = np.linalg.inv(_state(x, theta)[0][2])
+        outer = theta
+        theta = _minimise(x, theta, Si, where, iterations)
+        J = _state(x, theta, full=False)[0][1]
+        d = theta - outer
+        if float(d @ (J.T @ Si @ J) @ d) < 1e-6:  # moved < 1e-3 σ
             break
-        last = moved
     else:
-        raise StrapcalError(where, "gyro triad", "the fit over the turns did not converge")
+        raise StrapcalError(where, "gyro triad", "the reweighted fit did not settle")
+    W, Sg = _split(theta)
     G = np.linalg.inv(W)
-    k, cov_k = _bias(x, G)
-    r, J, S, Fk, misfit, peak = _system(x, W, k, cov_k)
+    (r, J, S, Fk, misfit, peak), k, cov_k = _state(x, theta)
     Si = np.linalg.inv(S)
     info = J.T @ Si @ J
     H = np.linalg.inv(info)
-    cov_w = H
-    cov_wk = -H @ J.T @ Si @ Fk @ cov_k  # (9, 3): δW = −H·JᵀS⁻¹·(F_k·δk + …)
-    Jg = -1.0 * np.kron(G, G.T)  # vec δG = −(G ⊗ Gᵀ)·vec δW (row-major)
-    cov = np.zeros((12, 12))
-    cov[:3, :3] = cov_k
-    cov[3:, 3:] = Jg @ cov_w @ Jg.T
-    cov[3:, :3] = Jg @ cov_wk
-    cov[:3, 3:] = cov[3:, :3].T
+    # the rest's mean n̄ (covariance cov_k) and θ; δθ = −H·JᵀS⁻¹·(F_k·δn̄ + …)
+    joint = np.zeros((3 + n_par, 3 + n_par))
+    joint[:3, :3] = cov_k
+    joint[3:, 3:] = H
+    joint[3:, :3] = -H @ J.T @ Si @ Fk @ cov_k
+    joint[:3, 3:] = joint[3:, :3].T
+    # [k, vec Sg, vec G] = L·[n̄, vec W, vec Sg]: k = n̄ − Sg·a_rest, vec δG = −(G ⊗ Gᵀ)·vec δW
+    L = np.zeros((21, 3 + n_par))
+    L[:3, :3] = np.eye(3)
+    L[12:, 3:12] = -1.0 * np.kron(G, G.T)
+    if n_par > 9 and x.rest_accel is not None:
+        L[:3, 12:] = -np.kron(np.eye(3), x.rest_accel)
+        L[3:12, 12:] = np.eye(9)
     return GyroFit(
         k=k,
         G=G,
-        cov=cov,
+        Sg=Sg,
+        cov=L @ joint @ L.T,
         misfit=misfit,
         chi2=float(r @ Si @ r),
-        dof=2 * len(x.turns) - 9,
+        dof=2 * len(x.turns) - n_par,
         condition=float(np.linalg.cond(info)),
         peak=peak,
         misfit_sigma=np.sqrt(np.diag(S).reshape(-1, 2).mean(axis=1)),

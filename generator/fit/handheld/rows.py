@@ -1,6 +1,6 @@
 """The hand-held fits as strapcal's per-channel K rows (`fit.channels.ChannelFit`):
-accelerometers n = K1 + K_a·a (rate terms held at 0), gyros n = K1 + K_ω·ω
-(g-sensitivity held at 0), each row's covariance the combined one of its triad fit.
+accelerometers n = K1 + K_a·a (rate terms held at 0), gyros n = K1 + K_a·a + K_ω·ω
+(the g-sensitivity K_a held at 0 where the channel models drop it), each row's covariance the combined one of its triad fit.
 
 Residuals per position (reading units): an accelerometer's at each static face
 (mean reading less the fitted row at the face's fitted attitude), a gyro's at each
@@ -21,6 +21,7 @@ from strapcal.service import Channel
 
 ACCEL_FEATURES = ("1", "a_x", "a_y", "a_z")
 GYRO_FEATURES = ("1", "w_x", "w_y", "w_z")
+GYRO_G_FEATURES = ("1", "a_x", "a_y", "a_z", "w_x", "w_y", "w_z")
 FLAG_SIGMA = 5.0
 
 
@@ -35,8 +36,13 @@ def _row(
     condition: float,
     residuals: list[PositionResidual],
 ) -> ChannelFit:
-    idx = [i, 3 + 3 * i, 4 + 3 * i, 5 + 3 * i]
-    feats = ACCEL_FEATURES if ch.kind == "accelerometer" else GYRO_FEATURES
+    if ch.kind == "accelerometer":  # cov over [c, A]
+        feats, idx = ACCEL_FEATURES, [i, 3 + 3 * i, 4 + 3 * i, 5 + 3 * i]
+    elif len(coefficients) == 4:  # cov over [k, Sg, G], Sg not fitted
+        feats, idx = GYRO_FEATURES, [i, 12 + 3 * i, 13 + 3 * i, 14 + 3 * i]
+    else:
+        feats = GYRO_G_FEATURES
+        idx = [i, 3 + 3 * i, 4 + 3 * i, 5 + 3 * i, 12 + 3 * i, 13 + 3 * i, 14 + 3 * i]
     means = np.array([r.mean_residual for r in residuals])
     rms = float(np.sqrt(np.mean(means**2))) if residuals else 0.0
     return ChannelFit(
@@ -89,9 +95,14 @@ def accel_rows(
 
 
 def gyro_rows(
-    channels: list[Channel], cols: list[int], data: HandheldData, fit: GyroFit
+    channels: list[Channel],
+    cols: list[int],
+    data: HandheldData,
+    fit: GyroFit,
+    g_sensitivity: bool,
 ) -> list[ChannelFit]:
-    """The gyro channels' rows (`cols` their columns in the readings)."""
+    """The gyro channels' rows (`cols` their columns in the readings), with their
+    a_x, a_y, a_z terms where `g_sensitivity`."""
     sigma = data.white_sigma()[cols]
     n = data.statics[0].n + sum(t.samples for t in data.turns)
     mean_err = np.array(
@@ -115,6 +126,7 @@ def gyro_rows(
                     float(sigma[i]),
                 )  # fmt: skip
             )
-        coef = np.concatenate([[fit.k[i]], fit.G[i]])
+        coef = np.concatenate([[fit.k[i]], fit.Sg[i], fit.G[i]] if g_sensitivity else
+                              [[fit.k[i]], fit.G[i]])  # fmt: skip
         out.append(_row(ch, i, coef, fit.cov, float(sigma[i]), n, fit.dof, fit.condition, res))
     return out

@@ -19,7 +19,7 @@ from strapcal.fit.handheld.rows import accel_rows, gyro_rows
 from strapcal.fit.handheld.samples import HandheldData, gather
 from strapcal.readers import ServiceRawData
 from strapcal.service import ServiceFile
-from strapcal.service.handheld_check import nominal_axis
+from strapcal.service.handheld_check import gyro_g_sensitivity, nominal_axis
 from strapcal.service.table_angles import body_up
 
 
@@ -69,6 +69,12 @@ def fit_handheld(
         notes.append(f"turns {left} left out of the gyro fit: a reading saturates in them")
     axes_g = np.array([nominal_axis(chans[k].alpha_x, chans[k].alpha_z) for k in gyr])
     G0 = np.diag(1.0 / np.array([chans[k].scale for k in gyr])) @ axes_g
+    g_sens = gyro_g_sensitivity(service)
+    Ainv = np.linalg.inv(afit.A)
+
+    def force(N: np.ndarray) -> np.ndarray:  # calibrated specific force, m/s²
+        return (N[:, acc] - afit.c) @ Ainv.T
+
     inputs = GyroInputs(
         turns=[(t.readings[:, gyr], t.dt, t.before, t.after) for t in turns],
         ups=afit.ups,
@@ -79,13 +85,15 @@ def fit_handheld(
         sigma=sigma[gyr],
         earth_rate=service.stand.earth_rate,
         latitude=service.stand.latitude,
+        accel=[force(t.readings) for t in turns] if g_sens else None,
+        rest_accel=force(data.statics[0].mean[None, :])[0] if g_sens else None,
     )
     gfit = fit_gyro(inputs, G0, service.path)
     kept = HandheldData(data.statics, tuple(turns), data.quality)
     by_id = {
         r.channel: r
         for r in accel_rows([chans[k] for k in acc], acc, data, afit)
-        + gyro_rows([chans[k] for k in gyr], gyr, kept, gfit)
+        + gyro_rows([chans[k] for k in gyr], gyr, kept, gfit, g_sens)
     }
     return HandheldRun(
         data, afit, gfit, tuple(by_id[c.id] for c in chans), tuple(t.name for t in turns)
