@@ -55,8 +55,7 @@ def _service_text(faces: list[str]) -> str:
                 f'<noise-density unit="{noise}">0.001</noise-density></channel>'
             )
     cols = "".join(
-        f'<column name="{c.lower()}" type="float64" role="reading" channel="{c}" '
-        'offset="-32768"/>'
+        f'<column name="{c.lower()}" type="float64" role="reading" channel="{c}" offset="-32768"/>'
         for c in ("AX", "AY", "AZ", "GX", "GY", "GZ")
     )
     plan = []

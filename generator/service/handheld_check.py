@@ -80,12 +80,8 @@ def gyro_g_sensitivity(service: ServiceFile, plan: etree._Element | None = None,
     """Whether the hand-held fit estimates the gyros' g-sensitivity (their a_x, a_y,
     a_z terms): unless their channel models drop them, as a whole triad."""
     gyros = [c.id for c in service.device.channels if c.kind == "gyro"]
-    dropped = [
-        {"a_x", "a_y", "a_z"} <= set(service.model.for_channel(g).drop) for g in gyros
-    ]
-    partial = [
-        g for g in gyros if {"a_x", "a_y", "a_z"} & set(service.model.for_channel(g).drop)
-    ]
+    dropped = [{"a_x", "a_y", "a_z"} <= set(service.model.for_channel(g).drop) for g in gyros]
+    partial = [g for g in gyros if {"a_x", "a_y", "a_z"} & set(service.model.for_channel(g).drop)]
     if plan is not None and (any(dropped) != all(dropped) or len(partial) > sum(dropped)):
         _refuse(plan, path, "a hand-held plan fits or drops the gyro triad's g-sensitivity "
                 "(a_x a_y a_z) as a whole")  # fmt: skip

@@ -1,6 +1,7 @@
 """The hand-held fits as strapcal's per-channel K rows (`fit.channels.ChannelFit`):
 accelerometers n = K1 + K_a·a (rate terms held at 0), gyros n = K1 + K_a·a + K_ω·ω
-(the g-sensitivity K_a held at 0 where the channel models drop it), each row's covariance the combined one of its triad fit.
+(the g-sensitivity K_a held at 0 where the channel models drop it), each row's
+covariance the combined one of its triad fit.
 
 Residuals per position (reading units): an accelerometer's at each static face
 (mean reading less the fitted row at the face's fitted attitude), a gyro's at each
@@ -36,6 +37,7 @@ def _row(
     condition: float,
     residuals: list[PositionResidual],
 ) -> ChannelFit:
+    feats: tuple[str, ...]
     if ch.kind == "accelerometer":  # cov over [c, A]
         feats, idx = ACCEL_FEATURES, [i, 3 + 3 * i, 4 + 3 * i, 5 + 3 * i]
     elif len(coefficients) == 4:  # cov over [k, Sg, G], Sg not fitted
