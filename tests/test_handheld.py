@@ -118,3 +118,10 @@ def test_a_wrong_face_is_refused() -> None:
     service = load_service_file(str(path))
     with pytest.raises(StrapcalError, match="position S3: the calibrated up direction is 1"):
         handheld_results(service, twin_raw(_service(), TRUTH, 1), None, [])
+
+
+def test_stand_analyses_refuse_a_hand_held_plan(capsys) -> None:
+    from strapcal.cli.app import main
+
+    assert main(["budget", str(SERVICE)]) == 1
+    assert "a hand-held plan has none" in capsys.readouterr().err

@@ -132,3 +132,35 @@ def test_xsens_session_within_the_published_bounds() -> None:
         low, high = (405, 425) if f.kind == "accelerometer" else (4600, 4950)
         assert low < inverse < high, (f.channel, inverse)
     assert np.all(np.abs(run.accel.c) < 1500)  # the columns' offset took 32768 off
+
+
+@needs_reference
+def test_mpu6050_calibration_closes_an_independent_turn() -> None:
+    """The repository's second recording, one turn of about 90° about x by hand
+    (README: rest rows 0–1646, turn 1646–2186, rest from 2186): the shipped
+    calibration's integrated turn and the angle its accelerometers see gravity turn
+    agree within 1° (the reference calibration: 94.8° against 92.3°, README)."""
+    from strapcal.fit.handheld.so3 import integrate
+
+    results, _ = _mpu()
+
+    def rows(kind: str, feats: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+        M = np.array(
+            [
+                [dict(zip(f.features, f.coefficients)).get(n, 0.0) for n in feats]
+                for f in results.fits
+                if f.kind == kind
+            ]  # fmt: skip
+        )
+        return M[:, 0], M[:, 1:]
+
+    c, A = rows("accelerometer", ("1", "a_x", "a_y", "a_z"))
+    k, G = rows("gyro", ("1", "w_x", "w_y", "w_z"))
+    N = np.loadtxt(REFERENCE.parent / "imu_90_x_rot.csv", delimiter=",", skiprows=5)
+    a = (N[:, :3] - c) @ np.linalg.inv(A).T
+    w = (N[:, 3:] - k) @ np.linalg.inv(G).T
+    u1, u2 = a[:1646].mean(axis=0), a[2186:].mean(axis=0)
+    gravity = np.degrees(np.arccos(u1 @ u2 / np.linalg.norm(u1) / np.linalg.norm(u2)))
+    R = integrate(w[1646:2186], np.full(540, 0.01))[0]
+    turned = np.degrees(np.arccos((np.trace(R) - 1) / 2))
+    assert 85 < gravity < 100 and abs(turned - gravity) < 1.0, (turned, gravity)

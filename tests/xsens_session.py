@@ -42,7 +42,7 @@ def readme_statics() -> list[tuple[int, int, str]]:
     return out
 
 
-def _service_text(faces: list[str]) -> str:
+def _service_text(faces: list[str], dwells: dict[str, float] | None = None) -> str:
     chans = []
     for kind, p, scale, unit, noise in (
         ("accelerometer", "A", f"{G / 3666:.9g}", "m/s^2", "m/s^2/sqrt(Hz)"),
@@ -62,10 +62,13 @@ def _service_text(faces: list[str]) -> str:
     for k, face in enumerate(faces, 1):
         plan.append(
             f'<position kind="static" name="S{k}" direction="{face}">'
-            '<dwell unit="s">1</dwell></position>'
+            f'<dwell unit="s">{(dwells or {}).get(f"S{k}", 1.0):g}</dwell></position>'
         )
         if k < len(faces):
-            plan.append(f'<position kind="turn" name="T{k}"><dwell unit="s">1</dwell></position>')
+            plan.append(
+                f'<position kind="turn" name="T{k}"><dwell unit="s">'
+                f"{(dwells or {}).get(f'T{k}', 1.0):g}</dwell></position>"
+            )
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <service-file xmlns="urn:strapcal:service:1" format="1">
   <device id="xsens" type="MEMS IMU" model="Xsens (imu_tk test data)" serial="imu_tk">
@@ -99,6 +102,18 @@ def service() -> ServiceFile:
 
     path = Path(tempfile.mkdtemp(prefix="strapcal-xsens-")) / "service.xml"
     path.write_text(_service_text([face for _, _, face in readme_statics()]), encoding="utf-8")
+    return load_service_file(str(path))
+
+
+def twin_service() -> ServiceFile:
+    """The same plan with each position's dwell its section's length (for the
+    simulated twin of the session, `benchmarks/handheld.py`)."""
+    import tempfile
+
+    dwells = {name: count / 100.0 for name, _, count in sections()}
+    path = Path(tempfile.mkdtemp(prefix="strapcal-xsens-twin-")) / "service.xml"
+    faces = [face for _, _, face in readme_statics()]
+    path.write_text(_service_text(faces, dwells), encoding="utf-8")
     return load_service_file(str(path))
 
 

@@ -103,9 +103,11 @@ def budget_text(service: ServiceFile) -> str:
 
 def budget_command(args: argparse.Namespace) -> int:
     """`strapcal budget`: the budget as text or CSV on standard output."""
+    from strapcal.service.handheld_check import refuse_handheld
     from strapcal.service.loader import load_service_file
 
     sf = load_service_file(args.service)
+    refuse_handheld(sf, "an error budget of stand parameters")
     if args.format == "text":
         print(budget_text(sf))
         return 0

@@ -73,11 +73,13 @@ def plan(args: argparse.Namespace) -> int:
 def simulate(args: argparse.Namespace) -> int:
     """`strapcal simulate`: raw files in the device's format from a truth file."""
     from strapcal.cli.faults import parse_faults
+    from strapcal.service.handheld_check import refuse_handheld
     from strapcal.service.loader import load_service_file
     from strapcal.simulate.files import simulate as write_raw
     from strapcal.simulate.truth import load_truth
 
     sf = load_service_file(args.service)
+    refuse_handheld(sf, "`simulate` from a truth file (a stand's table positions)")
     truth = load_truth(args.truth, sf)
     faults = parse_faults(args.fault, args.seed)
     files = write_raw(sf, truth, args.out, args.seed, faults, force=args.force)

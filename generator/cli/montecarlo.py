@@ -116,7 +116,10 @@ def montecarlo_command(args: argparse.Namespace) -> int:
 
     if args.jobs is not None and args.jobs < 1:
         raise StrapcalError("", "--jobs", f"{args.jobs}: need at least 1 process")
+    from strapcal.service.handheld_check import refuse_handheld
+
     sf = load_service_file(args.service)
+    refuse_handheld(sf, "`montecarlo` (a truth file's stand and table)")
     report = run_montecarlo(
         sf, load_truth(args.truth, sf), args.runs, args.seed, args.jobs, quiet=args.quiet
     )

@@ -86,3 +86,14 @@ def gyro_g_sensitivity(service: ServiceFile, plan: etree._Element | None = None,
         _refuse(plan, path, "a hand-held plan fits or drops the gyro triad's g-sensitivity "
                 "(a_x a_y a_z) as a whole")  # fmt: skip
     return not all(dropped)
+
+
+def refuse_handheld(service: ServiceFile, what: str) -> None:
+    """Refuse `what` (a stand-based analysis) for a hand-held plan, saying why."""
+    if service.plan.kind == "hand-held":
+        raise StrapcalError(
+            service.path,
+            "plan",
+            f"{what} needs a stand; a hand-held plan has none (its σ come from "
+            "`calibrate`; benchmarks/handheld.py runs its Monte Carlo)",
+        )
