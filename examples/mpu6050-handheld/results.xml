@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="false" seal="ea039bd967995f2dc078c4f8e7bf651c94930eb17dafcd2f712e074e4116a65f">
+<results xmlns="urn:strapcal:results:1" simulated="false" seal="d92c59a3f58b09804bda4ea4cfcd064da3a8e19978c600b456b91d2d11cb4cbb">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="df8fa7a0952726b10d21429acfa174d337f0d4da2c9715986b9709dd43ecf559">
     <service-file path="service.xml" sha256="6baac74d330208f60a00cbd85fdbf647cae569bcf5a2c2d92f28c18db07914c5"/>
     <raw-files>
@@ -186,116 +186,116 @@
         <physical-parameter name="alpha_z" value="1.570009988089137" sigma="0.0015938897075826635" unit="rad" nominal="1.5707963267948966"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="GX" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="23.779269498152935" noise-sigma="23.779269498152935" condition-number="139.1154128585484" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="3.775739790277933" adequacy-dof="3" adequacy-p="0.28672063896059513" adequate="true">
+    <channel-fit channel="GX" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="23.779269498152935" noise-sigma="23.779269498152935" condition-number="139.11541286058258" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="3.7757397958938053" adequacy-dof="3" adequacy-p="0.286720638301517" adequate="true">
       <features>
         <item>1</item>
         <item>w_x</item>
         <item>w_y</item>
         <item>w_z</item>
       </features>
-      <coefficients>-427.42408933794206 7387.311649022351 -42.035701566300204 -35.80850968161892</coefficients>
+      <coefficients>-427.42408933794206 7387.311649724055 -42.03570119874169 -35.80851004646487</coefficients>
       <covariance>
-        <row>0.1503466253299087 -0.16225657673380955 -0.09060198754313516 -0.6156189572423867</row>
-        <row>-0.16225657673380955 197.3368887673119 27.44254180770164 41.45772215907625</row>
-        <row>-0.09060198754313516 27.442541807828977 15.581505200058727 1.8042191987165463</row>
-        <row>-0.6156189572423867 41.45772215985196 1.8042191988558065 31.130826992193793</row>
+        <row>0.1503466253299087 -0.1622565770761497 -0.09060198756603982 -0.6156189572062085</row>
+        <row>-0.1622565770761497 197.33688888089023 27.442541833180112 41.45772215818094</row>
+        <row>-0.09060198756603982 27.44254183332102 15.581505206895324 1.8042192000592967</row>
+        <row>-0.6156189572062085 41.457722158920674 1.8042192001943946 31.1308269866884</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="27.897003239381387" rms-held-out="27.897003239381387" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="27.897003302906" rms-held-out="27.897003302906" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="T2" samples="368" mean="-3.2516508094455974" rms="24.000560219552266" flagged="false"/>
-        <position-residual position="T3" samples="393" mean="14.608491706666413" rms="27.908093589665487" flagged="false"/>
-        <position-residual position="T4" samples="238" mean="1.4317617136268048" rms="23.822334047494046" flagged="false"/>
-        <position-residual position="T6" samples="290" mean="8.443290436271024" rms="25.233763319350768" flagged="false"/>
-        <position-residual position="T7" samples="286" mean="6.776994799620641" rms="24.726126190324916" flagged="false"/>
-        <position-residual position="T9" samples="216" mean="65.77392129095016" rms="69.94042021502224" flagged="false"/>
+        <position-residual position="T2" samples="368" mean="-3.251650820844438" rms="24.000560221096606" flagged="false"/>
+        <position-residual position="T3" samples="393" mean="14.608491727713705" rms="27.908093600682694" flagged="false"/>
+        <position-residual position="T4" samples="238" mean="1.4317618510761216" rms="23.82233405575498" flagged="false"/>
+        <position-residual position="T6" samples="290" mean="8.443290407858933" rms="25.233763309844" flagged="false"/>
+        <position-residual position="T7" samples="286" mean="6.776994804562336" rms="24.72612619167935" flagged="false"/>
+        <position-residual position="T9" samples="216" mean="65.77392144751602" rms="69.94042036226115" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="0.05785760353877821" sigma="0.00012032426303721184" unit="rad/s" nominal="0.0"/>
-        <physical-parameter name="beta" value="0.00013536345980966273" sigma="2.5692657101891013e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
-        <physical-parameter name="delta_1" value="0.005690195551585959" sigma="0.0005397602261257967" unit="rad" nominal="0.0"/>
-        <physical-parameter name="delta_2" value="-0.004847261213674623" sigma="0.0007601795423481146" unit="rad" nominal="0.0"/>
+        <physical-parameter name="mu" value="0.057857603533285284" sigma="0.00012032426304216633" unit="rad/s" nominal="0.0"/>
+        <physical-parameter name="beta" value="0.0001353634597968115" sigma="2.569265710433173e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
+        <physical-parameter name="delta_1" value="0.0056901955012917" sigma="0.0005397602261470883" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-0.004847261262601229" sigma="0.0007601795422591421" unit="rad" nominal="0.0"/>
         <physical-parameter name="tau" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="rho" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="epsilon" value="-0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="GY" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="27.72993184109891" noise-sigma="27.72993184109891" condition-number="139.1154128585484" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="3.775739790277933" adequacy-dof="3" adequacy-p="0.28672063896059513" adequate="true">
+    <channel-fit channel="GY" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="27.72993184109891" noise-sigma="27.72993184109891" condition-number="139.11541286058258" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="3.7757397958938053" adequacy-dof="3" adequacy-p="0.286720638301517" adequate="true">
       <features>
         <item>1</item>
         <item>w_x</item>
         <item>w_y</item>
         <item>w_z</item>
       </features>
-      <coefficients>147.97075245945229 29.89859709068582 7533.556359100601 28.300709301784327</coefficients>
+      <coefficients>147.97075245945229 29.898596315077317 7533.556358697664 28.300709014340665</coefficients>
       <covariance>
-        <row>0.20445336876149725 1.4726200500143265 -0.9617715884886866 0.04326628087169888</row>
-        <row>1.4726200500143265 175.30274118894206 -57.534936881606114 39.347782472167125</row>
-        <row>-0.9617715884886866 -57.53493688195418 28.752599263726168 -11.407118914607143</row>
-        <row>0.04326628087169888 39.34778247202376 -11.407118914458778 22.926131671598345</row>
+        <row>0.20445336876149725 1.4726200508768343 -0.9617715883422939 0.0432662809512997</row>
+        <row>1.4726200508768343 175.30274124432793 -57.53493686479469 39.34778246237587</row>
+        <row>-0.9617715883422939 -57.534936865144466 28.752599241701823 -11.407118903773517</row>
+        <row>0.0432662809512997 39.347782462234804 -11.407118903624951 22.92613165989119</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="77.16560011309345" rms-held-out="77.16560011309345" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="77.16560022121269" rms-held-out="77.16560022121269" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="T2" samples="368" mean="-89.4185910870556" rms="93.61962161804571" flagged="false"/>
-        <position-residual position="T3" samples="393" mean="161.32516800904256" rms="163.69104725994578" flagged="false"/>
-        <position-residual position="T4" samples="238" mean="5.63019819074472" rms="28.29572850412331" flagged="false"/>
-        <position-residual position="T6" samples="290" mean="-4.019928230055868" rms="28.01979555397918" flagged="false"/>
-        <position-residual position="T7" samples="286" mean="-3.1966443278921677" rms="27.913574741889228" flagged="false"/>
-        <position-residual position="T9" samples="216" mean="40.5907291156775" rms="49.158482584944586" flagged="false"/>
+        <position-residual position="T2" samples="368" mean="-89.41859122617879" rms="93.61962175092596" flagged="false"/>
+        <position-residual position="T3" samples="393" mean="161.32516820756356" rms="163.6910474555975" flagged="false"/>
+        <position-residual position="T4" samples="238" mean="5.630198185737858" rms="28.29572850312706" flagged="false"/>
+        <position-residual position="T6" samples="290" mean="-4.019928303457138" rms="28.01979556450987" flagged="false"/>
+        <position-residual position="T7" samples="286" mean="-3.1966443072465025" rms="27.9135747395249" flagged="false"/>
+        <position-residual position="T9" samples="216" mean="40.590729248491016" rms="49.15848269461025" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-0.019641260519434465" sigma="6.675016306268638e-05" unit="rad/s" nominal="0.0"/>
-        <physical-parameter name="beta" value="0.00013273745110417456" sigma="9.358719474631825e-08" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
-        <physical-parameter name="delta_1" value="-0.003968701990373175" sigma="0.0017597581485570173" unit="rad" nominal="0.0"/>
-        <physical-parameter name="delta_2" value="-0.0037566024365571567" sigma="0.0006367563644682451" unit="rad" nominal="0.0"/>
+        <physical-parameter name="mu" value="-0.0196412605204958" sigma="6.67501630662611e-05" unit="rad/s" nominal="0.0"/>
+        <physical-parameter name="beta" value="0.00013273745111134716" sigma="9.35871947410392e-08" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
+        <physical-parameter name="delta_1" value="-0.00396870188763323" sigma="0.0017597581488698712" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-0.0037566023986035087" sigma="0.00063675636432729" unit="rad" nominal="0.0"/>
         <physical-parameter name="tau" value="-0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="rho" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="epsilon" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
-        <physical-parameter name="alpha_x" value="3.137836051153236" sigma="0.0006367563644682451" unit="rad" nominal="3.141592653589793"/>
-        <physical-parameter name="alpha_z" value="1.5668276528074805" sigma="0.001759739819548377" unit="rad" nominal="1.5707963267948966"/>
+        <physical-parameter name="alpha_x" value="3.1378360511911896" sigma="0.00063675636432729" unit="rad" nominal="3.141592653589793"/>
+        <physical-parameter name="alpha_z" value="1.5668276529102192" sigma="0.001759739819861695" unit="rad" nominal="1.5707963267948966"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="GZ" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="14.813193209747416" noise-sigma="14.813193209747416" condition-number="139.1154128585484" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="3.775739790277933" adequacy-dof="3" adequacy-p="0.28672063896059513" adequate="true">
+    <channel-fit channel="GZ" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="14.813193209747416" noise-sigma="14.813193209747416" condition-number="139.11541286058258" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="3.7757397958938053" adequacy-dof="3" adequacy-p="0.286720638301517" adequate="true">
       <features>
         <item>1</item>
         <item>w_x</item>
         <item>w_y</item>
         <item>w_z</item>
       </features>
-      <coefficients>-80.71151289550652 -23.987984847115023 20.468978267432185 7459.700067681811</coefficients>
+      <coefficients>-80.71151289550652 -23.987984293970094 20.468977970160086 7459.700067384051</coefficients>
       <covariance>
-        <row>0.058343709936002915 0.07780600478034447 -0.044072269423065316 -0.12258446786249684</row>
-        <row>0.07780600478034447 16.73052597106835 -0.8148261678266714 -4.889807081397787</row>
-        <row>-0.044072269423065316 -0.81482616778884 31.37501195891723 -24.152543149182716</row>
-        <row>-0.12258446786249684 -4.88980708143932 -24.152543149094704 46.19141529538316</row>
+        <row>0.058343709936002915 0.07780600475315214 -0.044072269393581893 -0.12258446785980788</row>
+        <row>0.07780600475315214 16.730525969462963 -0.8148261681419777 -4.889807081179624</row>
+        <row>-0.044072269393581893 -0.8148261681029982 31.375011951690315 -24.15254314433133</row>
+        <row>-0.12258446785980788 -4.8898070812217735 -24.152543144242664 46.19141528916292</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="38.780307224014535" rms-held-out="38.780307224014535" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="38.7803072498371" rms-held-out="38.7803072498371" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="T2" samples="368" mean="-1.4888552135564808" rms="14.887826668665957" flagged="false"/>
-        <position-residual position="T3" samples="393" mean="12.4038256642175" rms="19.32059999527985" flagged="false"/>
-        <position-residual position="T4" samples="238" mean="87.23499591984573" rms="88.48375673650395" flagged="false"/>
-        <position-residual position="T6" samples="290" mean="4.200697836452958" rms="15.39729052081851" flagged="false"/>
-        <position-residual position="T7" samples="286" mean="-1.8007063305217723" rms="14.922239656234185" flagged="false"/>
-        <position-residual position="T9" samples="216" mean="-35.16488121181451" rms="38.15756233972936" flagged="false"/>
+        <position-residual position="T2" samples="368" mean="-1.4888551895882334" rms="14.887826666269016" flagged="false"/>
+        <position-residual position="T3" samples="393" mean="12.40382579552943" rms="19.32060007958211" flagged="false"/>
+        <position-residual position="T4" samples="238" mean="87.23499593860589" rms="88.48375675499935" flagged="false"/>
+        <position-residual position="T6" samples="290" mean="4.20069790544973" rms="15.397290539642249" flagged="false"/>
+        <position-residual position="T7" samples="286" mean="-1.8007063143308701" rms="14.922239654280386" flagged="false"/>
+        <position-residual position="T9" samples="216" mean="-35.16488128342391" rms="38.15756240572246" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="0.010819575991521729" sigma="3.312981278139322e-05" unit="rad/s" nominal="0.0"/>
-        <physical-parameter name="beta" value="0.00013405244931450282" sigma="1.2199793237877783e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
-        <physical-parameter name="delta_1" value="0.0032156657703097825" sigma="0.0005478057661278115" unit="rad" nominal="0.0"/>
-        <physical-parameter name="delta_2" value="0.002743934301672031" sigma="0.0007524629744151384" unit="rad" nominal="0.0"/>
+        <physical-parameter name="mu" value="0.010819575991957354" sigma="3.312981278271831e-05" unit="rad/s" nominal="0.0"/>
+        <physical-parameter name="beta" value="0.00013405244931990014" sigma="1.219979323820075e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
+        <physical-parameter name="delta_1" value="0.003215665696287809" sigma="0.0005478057661351419" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="0.002743934261931448" sigma="0.0007524629743356806" unit="rad" nominal="0.0"/>
         <physical-parameter name="tau" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="rho" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="epsilon" value="-0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
-        <physical-parameter name="alpha_x" value="1.5735402610965687" sigma="0.0007524629744151384" unit="rad" nominal="1.5707963267948966"/>
-        <physical-parameter name="alpha_z" value="1.5740119804596415" sigma="0.0005478034493882735" unit="rad" nominal="1.5707963267948966"/>
+        <physical-parameter name="alpha_x" value="1.573540261056828" sigma="0.0007524629743356807" unit="rad" nominal="1.5707963267948966"/>
+        <physical-parameter name="alpha_z" value="1.5740119803856203" sigma="0.0005478034493956734" unit="rad" nominal="1.5707963267948966"/>
       </parameters>
     </channel-fit>
   </fits>
@@ -352,7 +352,7 @@
           <item>w_y</item>
           <item>w_z</item>
         </features>
-        <coefficients>-427.42408933794206 7387.311649022351 -42.035701566300204 -35.80850968161892</coefficients>
+        <coefficients>-427.42408933794206 7387.311649724055 -42.03570119874169 -35.80851004646487</coefficients>
       </apply-row>
       <apply-row channel="GY">
         <features>
@@ -361,7 +361,7 @@
           <item>w_y</item>
           <item>w_z</item>
         </features>
-        <coefficients>147.97075245945229 29.89859709068582 7533.556359100601 28.300709301784327</coefficients>
+        <coefficients>147.97075245945229 29.898596315077317 7533.556358697664 28.300709014340665</coefficients>
       </apply-row>
       <apply-row channel="GZ">
         <features>
@@ -370,7 +370,7 @@
           <item>w_y</item>
           <item>w_z</item>
         </features>
-        <coefficients>-80.71151289550652 -23.987984847115023 20.468978267432185 7459.700067681811</coefficients>
+        <coefficients>-80.71151289550652 -23.987984293970094 20.468977970160086 7459.700067384051</coefficients>
       </apply-row>
     </rows>
     <masks>
@@ -379,15 +379,15 @@
           <row>0.0005999955705683563 1.0824020619807889e-19 -2.6569045297779693e-20 0.0 0.0 0.0</row>
           <row>-4.824906798349629e-05 0.0005979427480809334 -9.603953924365071e-20 0.0 0.0 0.0</row>
           <row>-2.772777129610614e-07 -2.410728153968651e-06 0.0005862619711888325 0.0 0.0 0.0</row>
-          <row>0.0 0.0 0.0 0.0001353662923443007 7.535584395811283e-07 6.469347169255191e-07</row>
-          <row>0.0 0.0 0.0 -5.388720842379064e-07 0.00013273780154196262 -5.061691632082523e-07</row>
-          <row>0.0 0.0 0.0 4.3677288644110887e-07 -3.6180152045146176e-07 0.00013405711628518036</row>
+          <row>0.0 0.0 0.0 0.0001353662923315215 7.535584329531693e-07 6.46934723564849e-07</row>
+          <row>0.0 0.0 0.0 -5.388720702248472e-07 0.0001327378015491328 -5.061691580999538e-07</row>
+          <row>0.0 0.0 0.0 4.367728763199839e-07 -3.618015152731062e-07 0.0001340571162904704</row>
         </pinv>
       </mask-table>
     </masks>
     <limits step-tolerance="1.4813193209747417" false-alarm="1e-06">
       <residual-sigma>58.543299631923546 56.04922793041096 85.83776623498086 23.779269498152935 27.72993184109891 14.813193209747416</residual-sigma>
-      <output-range>19.6133 19.6133 19.6133 7.597422617216881 7.597422617216881 7.597422617216881</output-range>
+      <output-range>19.6133 19.6133 19.6133 7.597422617275349 7.597422617275349 7.597422617275349</output-range>
       <auxiliary-range></auxiliary-range>
       <chi2-threshold></chi2-threshold>
     </limits>
