@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 from strapcal.analysis.handheld import handheld_results
+from strapcal.errors import StrapcalError
 from strapcal.readers import read_data
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file
@@ -50,10 +51,14 @@ def _truth(name: str) -> tuple[ServiceFile, HandheldTruth]:
     return twin, HandheldTruth(run.accel.c, run.accel.A, run.gyro.k, run.gyro.G, sigma)
 
 
-def _one(args: tuple[str, int]) -> dict[tuple[str, str], tuple[float, float]]:
+def _one(args: tuple[str, int]) -> dict[tuple[str, str], tuple[float, float]] | str:
+    """One twin run's parameters {(channel, name): (value, σ)}, or why it failed."""
     name, seed = args
     twin, truth = _TRUTH[name]
-    results = handheld_results(twin, twin_raw(twin, truth, seed), None, [])[0]
+    try:
+        results = handheld_results(twin, twin_raw(twin, truth, seed), None, [])[0]
+    except StrapcalError as err:  # counted and shown, never silently dropped
+        return f"seed {seed}: {err}"
     return {
         (f.channel, p.name): (p.value, p.sigma)
         for f in results.fits
@@ -78,10 +83,14 @@ def main() -> int:
     start = time.perf_counter()
     tasks = [(args.session, args.seed + k) for k in range(args.runs)]
     with Pool(args.jobs) as pool:
-        runs = pool.map(_one, tasks)
+        done = pool.map(_one, tasks)
     took = time.perf_counter() - start
+    failed = [r for r in done if isinstance(r, str)]
+    runs = [r for r in done if not isinstance(r, str)]
+    for text in failed:
+        print("failed:", text)
     keys = sorted(runs[0])
-    print(f"{args.session}: {args.runs} twin runs in {took:.0f} s "
+    print(f"{args.session}: {args.runs} twin runs ({len(failed)} failed) in {took:.0f} s "
           f"({took / args.runs:.2f} s per run on {args.jobs} jobs)")  # fmt: skip
     print(f"{'parameter':22s} {'spread/σ':>9s} {'rms z':>7s} {'bias/σ':>7s}")
     worst = []

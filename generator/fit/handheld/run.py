@@ -101,10 +101,13 @@ def fit_handheld(
 
 
 def _check_faces(service: ServiceFile, data: HandheldData, fit: AccelFit) -> None:
-    """Each static face's fitted up direction within 5 placement σ (at least 15°) of
-    its nominal one: a face more off than that is a wrong face in the plan."""
-    limit = max(5.0 * service.plan.placement_error, math.radians(15.0))
-    for s, u in zip(data.statics, fit.ups):
+    """Each static face's fitted up direction within 5 σ (at least 15°) of its nominal
+    one, σ the placement error ⊕ the fitted direction's own σ (a weakly determined
+    triad moves every face with it): a face more off is a wrong face in the plan."""
+    for p_index, (s, u) in enumerate(zip(data.statics, fit.ups)):
+        block = fit.ups_cov[2 * p_index : 2 * p_index + 2, 2 * p_index : 2 * p_index + 2]
+        own = float(np.sqrt(np.max(np.linalg.eigvalsh(block))))
+        limit = max(5.0 * math.hypot(service.plan.placement_error, own), math.radians(15.0))
         p = service.plan.position(s.name)
         up = body_up(service.stand, p)
         tilt = math.acos(max(-1.0, min(1.0, float(u @ up))))
@@ -113,5 +116,6 @@ def _check_faces(service: ServiceFile, data: HandheldData, fit: AccelFit) -> Non
                 service.path,
                 f"line {p.line}: position {p.name}",
                 f"the calibrated up direction is {math.degrees(tilt):.1f} deg from the "
-                f"position's face, more than {math.degrees(limit):.1f} deg (5 placement σ)",
+                f"position's face, more than {math.degrees(limit):.1f} deg (5 σ: placement "
+                "⊕ the fitted direction)",
             )
