@@ -182,10 +182,32 @@ def test_limits_come_from_the_fit_and_the_plan() -> None:
         lim = r.apply_model.limits
         assert lim.residual_sigma == tuple(f.residual_sigma for f in r.fits)
         peak = {"a": 0.0, "w": 0.0}
-        for pos in service.plan.positions:
+        if service.plan.kind == "hand-held":
+            peak = _hand_held_peaks(r, service, EXAMPLES_DIR / example / "data")
+        for pos in service.plan.positions if service.plan.kind != "hand-held" else ():
             t = np.linspace(0.0, pos.duration, 101) if pos.kind != "static" else np.zeros(1)
             R = input_vectors(service.stand, pos, t, None, np.full(t.shape, 293.15))
             peak["a"] = max(peak["a"], np.linalg.norm(R[:, 1:4], axis=1).max())
             peak["w"] = max(peak["w"], np.linalg.norm(R[:, 4:7], axis=1).max())
         for name, value in zip(r.apply_model.unknowns, lim.output_range):
             assert value == pytest.approx(RANGE_MARGIN * max(peak[name[0]], 1.0), rel=1e-3)
+
+
+def _hand_held_peaks(r, service, data) -> dict[str, float]:
+    """A hand-held session commands no inputs: its range is g and the fastest rate of
+    the turns it calibrated from (those without a saturated reading), the results'
+    gyro rows applied to the readings."""
+    from strapcal.readers import read_data
+
+    gyros = [f for f in r.fits if f.kind == "gyro"]
+    k = np.array([f.coefficients[f.features.index("1")] for f in gyros])
+    G = np.array([[f.coefficients[f.features.index(n)] for n in ("w_x", "w_y", "w_z")]
+                  for f in gyros])  # fmt: skip
+    cols = [i for i, c in enumerate(service.device.channels) if c.kind == "gyro"]
+    w = 0.0
+    for pos in read_data(service, str(data)).positions:
+        N = pos.load().readings
+        if service.plan.position(pos.position).kind == "turn" and pos.quality.saturated == 0:
+            rate = (N[:, cols] - k) @ np.linalg.inv(G).T
+            w = max(w, float(np.linalg.norm(rate, axis=1).max()))
+    return {"a": service.stand.g, "w": w}
