@@ -11,6 +11,7 @@ from typing import Literal
 
 from strapcal.errors import StrapcalError
 from strapcal.render.i18n_certificate import CERTIFICATE_WORDS
+from strapcal.render.i18n_presentation import PRESENTATION_WORDS
 from strapcal.render.marks import MARK_WORDS
 from strapcal.render.typst.escape import markup
 
@@ -93,10 +94,6 @@ _WORDS: dict[str, tuple[str, str]] = {
     "gyro": ("gyro", "гироскоп"),
     "accuracy": ("Accuracy (1σ)", "Погрешность (1σ)"),
     "admissible": ("Admissible (1σ)", "Допустимая (1σ)"),
-    "all-channels-passed": (
-        "Every channel meets every tolerance.",
-        "Все каналы соответствуют всем допускам.",
-    ),
     "bound-19": ("Bound, eq. (19)", "Оценка по (19)"),
     "canonical-checks": (
         "Consistency checks of the canonical method",
@@ -122,7 +119,6 @@ _WORDS: dict[str, tuple[str, str]] = {
     "dof": ("degrees of freedom", "степеней свободы"),
     "dwell-s": ("Dwell, s", "Длительность, с"),
     "dynamic-kinematics": ("Dynamic positions", "Динамические положения"),
-    "failed-channels": ("Out of tolerance", "Вне допуска"),
     "feature": ("Feature", "Признак"),
     "format-version": ("Results format", "Формат результатов"),
     "frames": ("Frames", "Кадры"),
@@ -258,6 +254,7 @@ _WORDS: dict[str, tuple[str, str]] = {
 
 _WORDS.update(CERTIFICATE_WORDS)
 _WORDS.update(MARK_WORDS)
+_WORDS.update(PRESENTATION_WORDS)
 
 
 def _index(lang: str) -> int:

@@ -119,9 +119,12 @@
   _table(w, al, columns, rows.flatten())
 }
 
-// Pass/fail verdict: a coloured box with the word and an explanation.
-#let verdict(pass, body, pass-word: [PASS], fail-word: [FAIL]) = {
-  let c = if pass { pass-color } else { fail-color }
+#let conditional-color = rgb("#a35c00")
+
+// Pass/fail verdict: a coloured box with the word and an explanation; a
+// conditional outcome (the interval ± U straddles a limit) is amber and says so.
+#let verdict(pass, body, pass-word: [PASS], fail-word: [FAIL], conditional: false) = {
+  let c = if conditional { conditional-color } else if pass { pass-color } else { fail-color }
   block(width: 100%, inset: 7pt, radius: 2pt, stroke: 1pt + c, fill: c.lighten(88%),
     grid(columns: (auto, 1fr), column-gutter: 1em, align: horizon,
       text(weight: "bold", fill: c, size: 11pt, if pass { pass-word } else { fail-word }),

@@ -216,18 +216,6 @@ def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None
     )
 
 
-def failed_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:
-    """'channel: parameters' of every failed channel."""
-    return [
-        TypstSafe(
-            f"{f.text(c.channel, f'verdict.channels[{k}].channel')}: "
-            + ", ".join(parameter_name(p) for p in c.failed_parameters)
-        )
-        for k, c in enumerate(r.verdict.channels)
-        if not c.passed
-    ]
-
-
 def provenance_rows(r: Results, f: Formatter, w: Words, results_sha: str) -> TypstSafe:
     """Tool and format version, model hash, service and results file hashes."""
     h = r.header

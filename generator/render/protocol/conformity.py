@@ -15,12 +15,10 @@ from strapcal.render.typst.escape import TypstSafe
 from strapcal.results import Results
 from strapcal.results.decision import decide, expanded
 from strapcal.results.fits import PhysicalParameter
+from strapcal.results.overall import decision_rule
 from strapcal.service.certificate import DecisionRule
 
-
-def decision_rule(r: Results) -> DecisionRule:
-    """The certificate's decision rule; simple acceptance when the results have none."""
-    return r.header.certificate.decision_rule if r.header.certificate else "simple"
+__all__ = ["acceptance_table", "decision_rule", "parameter_table", "verdict_cell"]
 
 
 def verdict_cell(par: PhysicalParameter, rule: DecisionRule, w: Words) -> TypstSafe:

@@ -21,6 +21,7 @@ from strapcal.render.protocol.figures import (
     residual_figures,
 )
 from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.verdict import verdict_context
 from strapcal.render.typst.escape import TypstSafe
 from strapcal.results import Results
 
@@ -91,13 +92,6 @@ def _figures(
     return listed, {fig.name: fig.svg for fig in figs}
 
 
-def _verdict_text(r: Results, f: Formatter, w: Words) -> TypstSafe:
-    failed = A.failed_lines(r, f, w)
-    if not failed:
-        return w("all-channels-passed")
-    return TypstSafe(f"{w('failed-channels')}: " + "; ".join(failed))
-
-
 def sections(
     r: Results,
     f: Formatter,
@@ -127,8 +121,8 @@ def sections(
         "budget": _budget(r, f, w),
         "figures": figures,
         "acceptance": C.acceptance_table(r, f, w),
-        "passed": r.verdict.passed,
-        "verdict_text": _verdict_text(r, f, w),
+        # The overall verdict follows the per-parameter decisions, not the stored flag.
+        "verdict": verdict_context(r, f, w),
         "provenance": A.provenance_rows(r, f, w, results_sha),
         "raw_files": compact_hash_table(r.header.raw_files, "header.raw_files", f, w),
         "code_files": None,

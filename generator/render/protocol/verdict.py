@@ -1,0 +1,52 @@
+"""The protocol's overall verdict box: the worst per-parameter decision, stated rule.
+
+The outcome is `strapcal.results.overall.overall_outcome` (each toleranced
+parameter decided by `results.decision.decide` under the certificate's rule), never
+the results file's stored pass flag; the box names the parameters that fail or are
+conditional and states how the overall verdict follows from them.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from strapcal.render.protocol.cells import parameter_name
+from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.tables import Words
+from strapcal.render.typst.escape import TypstSafe
+from strapcal.results import Results
+from strapcal.results.overall import ParameterOutcome, combine, parameter_outcomes
+
+
+def _listed(outs: list[ParameterOutcome], f: Formatter) -> str:
+    """'A1: μ, β; G2: τ' (channels in results order)."""
+    by_channel: dict[int, list[ParameterOutcome]] = {}
+    for o in outs:
+        by_channel.setdefault(o.fit, []).append(o)
+    return "; ".join(
+        f"{f.text(os[0].channel, f'fits[{i}].channel')}: "
+        + ", ".join(parameter_name(o.name) for o in os)
+        for i, os in by_channel.items()
+    )
+
+
+def verdict_context(r: Results, f: Formatter, w: Words) -> dict[str, Any]:
+    """The verdict box: `passed`, `conditional`, its word, its text and the overall rule."""
+    outs = list(parameter_outcomes(r))
+    overall = combine(tuple(o.outcome for o in outs))
+    lines = []
+    for key, kinds in (
+        ("failed-parameters", ("fail",)),
+        ("conditional-parameters", ("conditional-pass", "conditional-fail")),
+    ):
+        picked = [o for o in outs if o.outcome in kinds]
+        if picked:
+            lines.append(f"{w(key)}: {_listed(picked, f)}")
+    text = TypstSafe(". ".join(lines) + ".") if lines else w("all-parameters-pass")
+    return {
+        "passed": overall in ("pass", "conditional-pass"),
+        "conditional": overall.startswith("conditional"),
+        "word": w(overall),
+        "verdict_text": text,
+        "overall_rule": w("overall-rule"),
+    }
