@@ -87,8 +87,11 @@ def test_overall_follows_one_parameter(bib, where, rule, want) -> None:
         assert r.fits[i].channel in ctx["verdict_text"]
 
 
-def test_protocol_source_prints_the_decided_verdict(bib) -> None:
+def test_protocol_source_prints_the_decided_verdict(bib, monkeypatch) -> None:
+    import strapcal.render.protocol.context as C
     from strapcal.render.protocol.document import protocol_source
+
+    monkeypatch.setattr(C, "_figures", lambda r, word, w: ([], {}))  # seconds, not looked at
 
     i, k = _first_toleranced(bib)
     p = bib.fits[i].parameters[k]

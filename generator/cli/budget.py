@@ -12,19 +12,22 @@ import math
 import sys
 
 from strapcal.cli.text_table import short, text_table
+from strapcal.render.protocol.format import STAND_DISPLAY_UNITS, display_unit
+from strapcal.render.symbols import symbol_text
+from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 
-# How the budget shows a stand parameter: (unit, SI per unit).
-_STAND_DISPLAY = {
-    "g": ("m/s^2", 1.0),
-    "earth_rate": ("rad/s", 1.0),
-    "rate": ("1", 1.0),
-    "latitude": ("arcsec", math.pi / 648000.0),
-    "psi_i": ("arcsec", math.pi / 648000.0),
-    "psi_m": ("arcsec", math.pi / 648000.0),
-    "psi_o": ("arcsec", math.pi / 648000.0),
-    "chi": ("1", 1.0),
-}
+
+def _display(unit: str) -> tuple[str, float]:
+    """The protocol's display unit of an SI unit key and its factor (relative: ppm), so
+    the budget prints every quantity in the unit the protocol and docs print it."""
+    key = "relative:ppm" if unit in ("1", "relative") else unit
+    text, factor = display_unit(key)
+    return text or "1", factor
+
+
+# The display unit key of each stand parameter, as in the protocol's accuracy table.
+_STAND_UNITS = dict(zip(STAND_PARAMETERS, STAND_DISPLAY_UNITS))
 
 
 def budget_tables(service: ServiceFile) -> tuple[list[list[str]], list[list[str]]]:
@@ -38,39 +41,52 @@ def budget_tables(service: ServiceFile) -> tuple[list[list[str]], list[list[str]
     analyses = nominal_analyses(service)
     req = []
     for r in stand_requirements(service, analyses):
-        unit, k = _STAND_DISPLAY[r.parameter]
+        unit, k = _display(_STAND_UNITS[r.parameter])
         margin = r.admissible / r.current if r.current > 0 else math.inf
         req.append(
             [
                 r.parameter,
+                symbol_text(r.parameter),
                 unit,
-                short(r.current / k),
-                short(r.admissible / k),
+                short(r.current * k),
+                short(r.admissible * k),
                 short(margin),
-                f"{r.limiting_channel} {r.limiting_parameter}".strip() or "-",
+                f"{r.limiting_channel} {symbol_text(r.limiting_parameter)}".strip() or "-",
             ]
         )
-    tol = [
-        [
-            t.channel,
-            t.parameter,
-            t.unit,
-            short(t.limit),
-            short(t.sigma_noise),
-            short(t.sigma_stand),
-            short(t.sigma_total),
-            f"{t.ratio:.3g}",
-            "pass" if t.passed else "FAIL",
-        ]
-        for t in tolerance_budget(service, analyses)
-    ]
+    tol = []
+    for t in tolerance_budget(service, analyses):
+        unit, k = _display(t.unit)
+        tol.append(
+            [
+                t.channel,
+                t.parameter,
+                symbol_text(t.parameter),
+                unit,
+                short(t.limit * k),
+                short(t.sigma_noise * k),
+                short(t.sigma_stand * k),
+                short(t.sigma_total * k),
+                f"{t.ratio:.3g}",
+                "pass" if t.passed else "FAIL",
+            ]
+        )
     return req, tol
 
 
-REQ_COLUMNS = ("stand parameter", "unit", "current 1σ", "admissible 1σ", "margin", "limited by")
+REQ_COLUMNS = (
+    "stand parameter",
+    "symbol",
+    "unit",
+    "current 1σ",
+    "admissible 1σ",
+    "margin",
+    "limited by",
+)
 TOL_COLUMNS = (
     "channel",
     "parameter",
+    "symbol",
     "unit",
     "tolerance",
     "σ noise",
@@ -82,8 +98,8 @@ TOL_COLUMNS = (
 
 
 def budget_text(service: ServiceFile) -> str:
-    """The `budget` report: stand requirements, then the tolerance budget (3σ rule;
-    β relative, angles rad, other values SI)."""
+    """The `budget` report: stand requirements, then the tolerance budget (3σ rule),
+    symbols and display units as the protocol prints them (β relative, in ppm)."""
     req, tol = budget_tables(service)
     if not tol:
         return "the device has no tolerances: nothing to budget"

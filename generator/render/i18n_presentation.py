@@ -27,4 +27,91 @@ PRESENTATION_WORDS: dict[str, tuple[str, str]] = {
         "прежде СООТВЕТСТВУЕТ (условно)); СООТВЕТСТВУЕТ, только если соответствуют все "
         "параметры.",
     ),
+    "legend": ("Symbols and units", "Обозначения и единицы"),
+    "symbol": ("Symbol", "Обозначение"),
+    "meaning": ("Meaning", "Смысл"),
+    "reference-paper": ("Reference", "Литература"),
+    "reference-note": (
+        "Symbols, equation numbers and the canonical method follow the reference:",
+        "Обозначения, номера формул и канонический метод — по работе:",
+    ),
+    "sym:g": ("gravity at the stand", "ускорение свободного падения на стенде"),
+    "sym:earth_rate": ("Earth rate", "угловая скорость вращения Земли"),
+    "sym:rate": (
+        "table rate set by the stand (its accuracy is relative, ppm)",
+        "угловая скорость, задаваемая стендом (её погрешность относительная, млн⁻¹)",
+    ),
+    "sym:latitude": ("latitude of the stand", "широта места калибровки"),
+    "sym:psi_i": ("table angle about the inner axis", "угол поворота стенда вокруг внутренней оси"),
+    "sym:psi_m": (
+        "table angle about the middle axis",
+        "угол поворота стенда вокруг промежуточной оси",
+    ),
+    "sym:psi_o": ("table angle about the outer axis", "угол поворота стенда вокруг внешней оси"),
+    "sym:chi": (
+        "rotation-angle factor of a turn (nominally 1)",
+        "коэффициент угла поворота (номинально 1)",
+    ),
+    "sym:mu": ("bias (zero signal) of the channel", "нулевой сигнал канала"),
+    "sym:beta": ("scale factor of the channel", "масштабный коэффициент канала"),
+    "sym:alpha_x": (
+        "sensitive-axis angle about body X (eq. 7)",
+        "угол оси чувствительности вокруг оси X (7)",
+    ),
+    "sym:alpha_z": (
+        "sensitive-axis angle about body Z (eq. 7)",
+        "угол оси чувствительности вокруг оси Z (7)",
+    ),
+    "sym:delta_1": (
+        "misalignment of the sensitive axis towards ∂e/∂αZ",
+        "отклонение оси чувствительности в сторону ∂e/∂αZ",
+    ),
+    "sym:delta_2": (
+        "misalignment of the sensitive axis towards ∂e/∂αX",
+        "отклонение оси чувствительности в сторону ∂e/∂αX",
+    ),
+    "sym:tau": (
+        "gyro bias per acceleration along the sensitive axis",
+        "нулевой сигнал гироскопа, пропорциональный перегрузке по оси чувствительности",
+    ),
+    "sym:rho": (
+        "gyro bias per acceleration along the 1st perpendicular axis",
+        "нулевой сигнал гироскопа, пропорциональный перегрузке по 1-й перпендикулярной оси",
+    ),
+    "sym:epsilon": (
+        "gyro bias per acceleration along the 2nd perpendicular axis",
+        "нулевой сигнал гироскопа, пропорциональный перегрузке по 2-й перпендикулярной оси",
+    ),
+    "sym:rate_cross_1": (
+        "accelerometer sensitivity to the body rate, axis 1 of eq. (8)",
+        "чувствительность акселерометра к угловой скорости, ось 1 базиса (8)",
+    ),
+    "sym:rate_cross_2": (
+        "accelerometer sensitivity to the body rate, axis 2 of eq. (8)",
+        "чувствительность акселерометра к угловой скорости, ось 2 базиса (8)",
+    ),
+    "sym:rate_cross_3": (
+        "accelerometer sensitivity to the body rate, axis 3 of eq. (8)",
+        "чувствительность акселерометра к угловой скорости, ось 3 базиса (8)",
+    ),
+    "sym:K": (
+        "transformation matrix: reading = K·R (eq. 5)",
+        "матрица преобразования: показание = K·R (5)",
+    ),
+    "sym:R": ("input vector of a sample [1, a, ω]", "вектор входных величин отсчёта [1, a, ω]"),
+    "sym:a": ("accelerometric input in body axes", "входное ускорение в осях прибора"),
+    "sym:omega": ("body angular rate", "угловая скорость в осях прибора"),
+    "sym:n": (
+        "reading of a channel (LSB or tick ratio)",
+        "показание канала (ЕМР или отношение отсчётов)",
+    ),
+    "sym:k_j": (
+        "coefficient j of a channel's row of K (its table in the parameters section)",
+        "j-й коэффициент строки K канала (таблица канала в разделе параметров)",
+    ),
+    "sym:D_pm": (
+        "gyro reading averaged over a ±Ωc run (canonical method)",
+        "показание гироскопа, осреднённое за вращение с ±Ωc (канонический метод)",
+    ),
+    "sym:U": ("expanded uncertainty, k = 2", "расширенная неопределённость, k = 2"),
 }

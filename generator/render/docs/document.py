@@ -28,6 +28,7 @@ from strapcal.render.protocol.analysis import stand_requirements_table
 from strapcal.render.protocol.conformity import parameter_table
 from strapcal.render.protocol.document import protocol_date
 from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.legend import legend_context, legend_table, reference_line
 from strapcal.render.protocol.tables import coefficient_table
 from strapcal.render.typst.compile import UNDATED, compile_pdf, library_source
 from strapcal.render.typst.escape import TypstSafe, markup
@@ -96,6 +97,20 @@ def _parameters_context(src: DocsInput, w: Callable[[str], TypstSafe]) -> dict[s
     return {"channels": [], "nominal": nominal_table(src.service_file, f, w)}
 
 
+def _legend(src: DocsInput, lang: str, w: Callable[[str], TypstSafe]) -> dict[str, Any]:
+    """The symbols legend and the full reference (fitted or nominal parameters)."""
+    if src.results is not None:
+        return legend_context(src.results, lang, w)
+    chans = src.service_file.device.channels
+    names = ["mu", "beta", "alpha_x", "alpha_z"]
+    names += [t.parameter for ch in chans for t in ch.tolerances]
+    return {
+        "table": legend_table(names, [ch.kind for ch in chans], w).typst,
+        "note": w("reference-note"),
+        "reference": reference_line(lang),
+    }
+
+
 def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[str, str]:
     """The Typst source of each section file and of docs.typ (name → text)."""
     w = lambda key: markup(i18n.word(key, lang))  # noqa: E731 - escaped word lookup
@@ -104,7 +119,11 @@ def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[s
     device = src.results.header.device if src.results else src.service_file.device
     out = {
         "model.typ": render(
-            "docs/model.typ.j2", templates, w=words, equations=equations(stand, src, w)
+            "docs/model.typ.j2",
+            templates,
+            w=words,
+            equations=equations(stand, src, w),
+            legend=_legend(src, lang, w),
         )
     }
     out["parameters.typ"] = render(

@@ -9,37 +9,15 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from strapcal.render.symbols import BY_KEY, CHANNEL_SYMBOLS, STAND_SYMBOLS
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.service.features import INPUTS, parse_feature
 
-# Parameter and stand-parameter names as Typst math (symbols of the paper).
-_PARAMETER_MATH = {
-    "mu": "mu",
-    "beta": "beta",
-    "tau": "tau",
-    "rho": "rho",
-    "epsilon": "epsilon",
-    "alpha_x": "alpha_X",
-    "alpha_z": "alpha_Z",
-    "delta_1": "delta_1",
-    "delta_2": "delta_2",
-    "rate_cross_1": "kappa_(omega 1)",
-    "rate_cross_2": "kappa_(omega 2)",
-    "rate_cross_3": "kappa_(omega 3)",
-    "cross_w_1": "kappa_(omega 1)",
-    "cross_w_2": "kappa_(omega 2)",
-    "cross_w_3": "kappa_(omega 3)",
+# Parameter and stand-parameter names as Typst math: the one symbol table.
+_PARAMETER_MATH = {s.key: s.typst for s in CHANNEL_SYMBOLS} | {
+    alias: BY_KEY[alias].typst for alias in ("cross_w_1", "cross_w_2", "cross_w_3")
 }
-_STAND_MATH = {
-    "g": "g",
-    "earth_rate": "Omega_E",
-    "rate": "Omega_c",
-    "latitude": "phi",
-    "psi_i": "psi_I",
-    "psi_m": "psi_M",
-    "psi_o": "psi_O",
-    "chi": "chi",
-}
+_STAND_MATH = {s.key: s.typst for s in STAND_SYMBOLS}
 _INPUT_MATH = {
     "a_x": "a_x",
     "a_y": "a_y",

@@ -28,6 +28,7 @@ from strapcal.render.protocol.attach import PDF_STANDARD, attachments
 from strapcal.render.protocol.certificate import certificate_dates, certificate_section
 from strapcal.render.protocol.context import sections
 from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.legend import legend_context
 from strapcal.render.typst.compile import UNDATED, SignatureBox, compile_pdf, signature_boxes
 from strapcal.render.typst.escape import TypstSafe, markup, string
 from strapcal.render.typst.templates import render
@@ -148,6 +149,7 @@ def protocol_source(
     if code:
         ctx["code_files"] = hash_table(code, None, f, wm)
     ctx["certificate"] = certificate_section(r, f, wm, bool(ctx["exclusions"]))
+    ctx["legend"] = legend_context(r, lang, wm)
     ctx["signatories"] = _signatories(r, f, wm, date_text)
     # What the results file records about its data: on every page, and the defects
     # --allow-incomplete accepted among the deviations (issue 15).

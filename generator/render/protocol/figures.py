@@ -12,29 +12,10 @@ from dataclasses import dataclass
 import matplotlib
 import numpy as np
 from strapcal.render import figures
+from strapcal.render.symbols import mathtext
 from strapcal.results import CHANNEL_PARAMETERS, STAND_PARAMETERS, ChannelFit, Results
 
 Word = Callable[[str], str]
-# Matplotlib mathtext: subscripts typeset, never a raw underscore in a label.
-_SYMBOLS = {
-    "g": "$g$",
-    "earth_rate": r"$\Omega_E$",
-    "rate": r"$\Omega_c$",
-    "latitude": r"$\varphi$",
-    "psi_i": r"$\psi_I$",
-    "psi_m": r"$\psi_M$",
-    "psi_o": r"$\psi_O$",
-    "chi": r"$\chi$",
-    "mu": r"$\mu$",
-    "beta": r"$\beta$",
-    "tau": r"$\tau$",
-    "rho": r"$\rho$",
-    "epsilon": r"$\varepsilon$",
-    "alpha_x": r"$\alpha_X$",
-    "alpha_z": r"$\alpha_Z$",
-    "delta_1": r"$\delta_1$",
-    "delta_2": r"$\delta_2$",
-}
 
 
 @dataclass(frozen=True)
@@ -179,9 +160,7 @@ def budget_figures(r: Results, w: Word) -> list[Figure]:
         dynamic = next((n for n in pos if kinds[n] == "dynamic"), None)
         if static and dynamic:
             ch = fits[0].channel
-            labels = [_SYMBOLS.get(n, n) for n in STAND_PARAMETERS + CHANNEL_PARAMETERS] + [
-                w("noise")
-            ]
+            labels = [mathtext(n) for n in STAND_PARAMETERS + CHANNEL_PARAMETERS] + [w("noise")]
             s, d = table[(ch, static)], table[(ch, dynamic)]
             svg = figures.contributions_polar(
                 labels,

@@ -1,0 +1,71 @@
+"""The legend of symbols and units, and the reference paper, for the protocol and the docs.
+
+One row per symbol the document uses, from `strapcal.render.symbols` (the table every
+renderer prints from): the symbol as Typst math, its meaning in the document's
+language, its display unit through the same `unit_text` the tables use, per
+channel kind where it differs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from strapcal.render.protocol.cells import Table, math, table
+from strapcal.render.protocol.tables import Words, unit_text
+from strapcal.render.symbols import (
+    CHANNEL_SYMBOLS,
+    METHOD_SYMBOLS,
+    STAND_SYMBOLS,
+    Symbol,
+    reference,
+)
+from strapcal.render.typst.escape import TypstSafe, markup
+from strapcal.results import Results
+
+
+def _units(s: Symbol, kinds: list[str], w: Words) -> TypstSafe:
+    """'m/s² (accelerometer); °/h (gyro)' for the kinds present; a dash for none."""
+    parts = []
+    for kind, unit in s.units:
+        if kind and kind not in kinds:
+            continue
+        text = unit_text(unit, w)
+        parts.append(TypstSafe(f"{text} ({w(kind)})") if kind and len(kinds) > 1 else text)
+    return TypstSafe("; ".join(parts)) if parts else TypstSafe("\u2014")
+
+
+def legend_table(
+    parameters: Iterable[str], kinds: Iterable[str], w: Words, canonical: bool = True
+) -> Table:
+    """Symbols of the stand, of the channel `parameters` used, and of the method.
+
+    `kinds`: the channel kinds of the document (accelerometer, gyro); `canonical`
+    False leaves out the canonical method's D±.
+    """
+    used, kinds = set(parameters), list(dict.fromkeys(kinds))
+    aliases = {
+        "cross_w_1": "rate_cross_1",
+        "cross_w_2": "rate_cross_2",
+        "cross_w_3": "rate_cross_3",
+    }
+    used |= {aliases[p] for p in used if p in aliases}
+    chosen = list(STAND_SYMBOLS) + [s for s in CHANNEL_SYMBOLS if s.key in used]
+    chosen += [s for s in METHOD_SYMBOLS if canonical or s.key != "D_pm"]
+    rows = [[math(s.typst), w(f"sym:{s.key}"), _units(s, kinds, w)] for s in chosen]
+    return table([w("symbol"), w("meaning"), w("unit")], rows, ["left", "left", "left"])
+
+
+def reference_line(lang: str) -> TypstSafe:
+    """The reference paper cited in full, in the document's language."""
+    return markup(reference(lang))
+
+
+def legend_context(r: Results, lang: str, w: Words) -> dict[str, TypstSafe]:
+    """The legend table and the full reference of a protocol or docs made from `r`."""
+    names = [p.name for fit in r.fits for p in fit.parameters]
+    kinds = [fit.kind for fit in r.fits]
+    return {
+        "table": legend_table(names, kinds, w, r.canonical is not None).typst,
+        "note": w("reference-note"),
+        "reference": reference_line(lang),
+    }
