@@ -144,7 +144,7 @@
     <organisation>strapcal example</organisation>
     <approver role="QA engineer">Demo QA</approver>
   </protocol>
-  <certificate number-pattern="SC-{year}-{serial}-{seq:04d}" sequence="17" issued="2025-02-05" decision-rule="simple">
+  <certificate number-pattern="SC-{year}-{serial}-{seq:04d}" sequence="17" received="2025-01-28" issued="2025-02-05" decision-rule="simple">
     <laboratory name="Demo calibration laboratory" address="1 Example Street, Moscow" accreditation="RA.RU.000000 (demo)" country="RU"/>
     <customer name="Demo customer" address="2 Example Avenue, Moscow"/>
     <test start="2025-02-03" end="2025-02-04" location="Room 101, rate-table hall">

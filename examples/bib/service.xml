@@ -180,7 +180,7 @@
     <organisation>пример strapcal</organisation>
     <approver role="Инженер ОТК">Демо-контролёр</approver>
   </protocol>
-  <certificate number-pattern="SC-{year}-{serial}-{seq:04d}" sequence="17" issued="2025-02-05" decision-rule="simple">
+  <certificate number-pattern="SC-{year}-{serial}-{seq:04d}" sequence="17" received="2025-01-28" issued="2025-02-05" decision-rule="simple">
     <laboratory name="Демонстрационная калибровочная лаборатория" address="Москва, ул. Примерная, д. 1" accreditation="RA.RU.000000 (демо)" country="RU"/>
     <customer name="Демонстрационный заказчик" address="Москва, пр. Примерный, д. 2"/>
     <test start="2025-02-03" end="2025-02-04" location="Зал поворотных стендов, помещение 101">

@@ -82,7 +82,13 @@ def calibrate(
     results = R.Results(
         # Every sample has a time (logged, or its index over the sample rate), so a
         # turning position's table angle is known at each sample: M(t), not k_c.
-        header=header(service, raw.file_sha256, "instantaneous", _test_date(raw)),
+        header=header(
+            service,
+            raw.file_sha256,
+            "instantaneous",
+            _test_date(raw),
+            data.logged_temperature.record(),
+        ),
         quality=quality(data.quality),
         fits=tuple(chans),
         apply_model=model,

@@ -197,6 +197,7 @@ def header(
     raw_sha: dict[str, str],
     kinematics: Literal["instantaneous", "full-turn-average"],
     test_date: str | None,
+    logged_temperature: R.LoggedTemperature | None = None,
 ) -> R.Header:
     """Provenance, device, stand, plan and protocol settings."""
     st, dev, pr = service.stand, service.device, service.protocol
@@ -232,6 +233,7 @@ def header(
                 p.total_angle,
                 p.duration,
                 p.temperature,
+                service.plan.settle_time,
             )
             for p in service.plan.positions
         ),
@@ -243,6 +245,7 @@ def header(
         ),
         test_date=test_date,
         certificate=certificate_record(service),
+        logged_temperature=logged_temperature,
     )
 
 

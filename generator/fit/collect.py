@@ -15,6 +15,7 @@ from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.fit.channels import ChannelSpec, union_features
 from strapcal.fit.spikes import check_spikes
+from strapcal.fit.temperature_log import TemperatureLog
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
@@ -49,6 +50,8 @@ class Collected:
     realised_rate: dict[str, float]
     has_table_angle: bool
     mean_temperature: dict[str, float] = field(default_factory=dict)
+    # The temperature the data logs, over the whole run (the certificate's environment).
+    logged_temperature: TemperatureLog = field(default_factory=TemperatureLog)
     # The mean nominal input vector R (7 or 8) of each position's samples, for the
     # plausibility check against the means (`strapcal.fit.plausibility`).
     mean_inputs: dict[str, np.ndarray] = field(default_factory=dict)
@@ -99,6 +102,7 @@ def _position_pass(
     acc: Accumulator,
     noise: _Series | None,
     with_temperature: bool,
+    temps: TemperatureLog | None = None,
 ) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
     ids = [c.id for c in service.device.channels]
@@ -129,6 +133,8 @@ def _position_pass(
             last = (float(chunk.time[-1]), float(unwrapped[-1]))
             if pos.kind != "static" and len(chunk) > 1:
                 turning = replace(pos, kind="dynamic", rate=_slope(chunk.time, unwrapped))
+        if temps is not None and chunk.temperature is not None:
+            temps.add(chunk.temperature)
         T = _temperature(service, pos, chunk) if with_temperature else None
         t_sum += 0.0 if T is None else float(T.sum())
         if pos.kind == "rotation" and chunk.table_angle is None:
@@ -207,7 +213,7 @@ def collect(
         series = _Series() if pos.kind == "static" else None
         with np.errstate(all="ignore"):  # a wild value is named below, never warned about
             mean, rate, logged, temperature, mean_r = _position_pass(
-                service, pos, samples, acc, series, with_temperature
+                service, pos, samples, acc, series, with_temperature, out.logged_temperature
             )
         if with_temperature:
             out.mean_temperature[pos.name] = temperature

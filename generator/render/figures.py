@@ -22,6 +22,7 @@ import numpy as np
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
 from matplotlib.projections.polar import PolarAxes
+from strapcal.render.figure_style import decimal_ticks, legend_below, value_scale
 
 if TYPE_CHECKING:
     from matplotlib.typing import RcKeyType
@@ -50,8 +51,10 @@ def _new_figure(size: tuple[float, float] = _SIZE) -> Figure:
     return fig
 
 
-def _svg(fig: Figure) -> bytes:
-    """Serialise `fig` as SVG with no date and no creator line."""
+def _svg(fig: Figure, decimal: str = ".") -> bytes:
+    """Serialise `fig` as SVG with no date and no creator line; `decimal` the
+    decimal sign of the tick labels."""
+    decimal_ticks(fig, decimal)
     buf = io.BytesIO()
     # dpi only affects rasterized artists (the residual scatter).
     fig.savefig(buf, format="svg", dpi=150, metadata={"Date": None, "Creator": None})
@@ -77,6 +80,7 @@ def noise_vs_averaging_time(
     ylabel: str,
     sigma_label: str,
     allan_label: str,
+    decimal: str = ".",
 ) -> bytes:
     """Paper Fig. 1: σ of the mean and Allan deviation per channel versus τ (log-log).
 
@@ -95,9 +99,9 @@ def noise_vs_averaging_time(
             ax.loglog(tau[ok], a[i][ok], "--", color=line.get_color(), label=f"{ch}: {allan_label}")
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
-        ax.legend(ncols=2 if len(channels) > 3 else 1)
+        legend_below(ax, 2 * len(channels))
         fig.tight_layout()
-        return _svg(fig)
+        return _svg(fig, decimal)
 
 
 def _position_ticks(ax: matplotlib.axes.Axes, positions: Sequence[str], most: int = 30) -> None:
@@ -108,12 +112,17 @@ def _position_ticks(ax: matplotlib.axes.Axes, positions: Sequence[str], most: in
 
 
 def error_per_position(
-    positions: Sequence[str], errors: np.ndarray, channels: Sequence[str], xlabel: str, ylabel: str
+    positions: Sequence[str],
+    errors: np.ndarray,
+    channels: Sequence[str],
+    xlabel: str,
+    ylabel: str,
+    decimal: str = ".",
 ) -> bytes:
     """Paper Fig. 2: the predicted error σN per position, one line per channel.
 
     `errors` shape (channels, positions), in the unit `ylabel` names (log axis
-    when all values are positive).
+    when the values are positive and span more than a decade and a half).
     """
     e = _check_rows("errors", errors, len(channels), len(positions))
     with matplotlib.rc_context(_RC):
@@ -122,14 +131,18 @@ def error_per_position(
         x = np.arange(len(positions))
         for i, ch in enumerate(channels):
             ax.plot(x, e[i], marker="o", linestyle=_CYCLE_STYLES[i // 10 % 4], label=ch)
-        if np.all(e > 0):
-            ax.set_yscale("log")
+        value_scale(ax, e)
         _position_ticks(ax, positions)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
-        ax.legend(ncols=min(len(channels), 6))
+        ax.legend(
+            loc="lower center",
+            bbox_to_anchor=(0.5, 1.0),
+            ncols=min(len(channels), 6),
+            frameon=False,
+        )
         fig.tight_layout()
-        return _svg(fig)
+        return _svg(fig, decimal)
 
 
 def contributions_polar(
@@ -138,19 +151,24 @@ def contributions_polar(
     dynamic: np.ndarray,
     static_label: str,
     dynamic_label: str,
+    floor_label: str = "",
+    decimal: str = ".",
+    decades: int = 6,
 ) -> bytes:
     """Paper Fig. 3: partial error contributions, one spoke per source, log radius.
 
     `static`, `dynamic`: |contribution| of each named source (stand or channel
-    parameter, noise) at one static and one dynamic position, same unit. Zeros
-    are drawn at a floor a decade below the smallest positive value, since a
-    log radius has no zero.
+    parameter, noise) at one static and one dynamic position, same unit. The
+    radius spans `decades` decades below the largest value (a contribution of
+    10⁻²⁶ of it is not worth a scale); smaller values and zeros are drawn at that
+    floor, at the centre, and `floor_label` (if given) says so in the legend.
     """
     vals = _check_rows("contributions", np.vstack([static, dynamic]), 2, len(names))
     vals = np.abs(vals)
     positive = vals[vals > 0]
-    floor = positive.min() / 10 if positive.size else 1.0
-    vals = np.where(vals > 0, vals, floor)
+    top = positive.max() if positive.size else 1.0
+    floor = 10.0 ** (np.floor(np.log10(top)) - decades)
+    vals = np.where(vals > floor, vals, floor)
     theta = np.linspace(0, 2 * np.pi, len(names), endpoint=False)
     closed = np.append(theta, theta[0])
     with matplotlib.rc_context(_RC):
@@ -160,18 +178,20 @@ def contributions_polar(
         ax.set_rlim(floor, vals.max() * 2)
         for row, label, style in ((vals[0], static_label, "-o"), (vals[1], dynamic_label, "--s")):
             ax.plot(closed, np.append(row, row[0]), style, label=label)
+        if floor_label:
+            ax.plot([], [], " ", label=floor_label)  # a legend line, no data
         ax.set_xticks(theta, list(names))
         # One label every few decades, along a spoke between two sources: a label
         # per decade over ten decades piles up on the 0° spoke.
         lo, hi = int(np.floor(np.log10(floor))), int(np.ceil(np.log10(vals.max() * 2)))
-        step = max(1, (hi - lo) // 4)
+        step = max(2, (hi - lo) // 4)
         ax.set_yticks([10.0**k for k in range(lo, hi + 1, step)])
         ax.yaxis.set_minor_locator(matplotlib.ticker.NullLocator())
         ax.set_rlabel_position(float(np.degrees(theta[1] / 2)) if len(theta) > 1 else 22.5)
         ax.tick_params(axis="y", labelsize=7)
-        ax.legend(loc="upper left", bbox_to_anchor=(1.05, 1.0))
+        ax.legend(loc="upper left", bbox_to_anchor=(0.72, -0.02), frameon=False)
         fig.tight_layout()
-        return _svg(fig)
+        return _svg(fig, decimal)
 
 
 def _decimate(x: np.ndarray, y: np.ndarray, most: int) -> tuple[np.ndarray, np.ndarray]:
@@ -187,6 +207,7 @@ def residuals_per_channel(
     xlabel: str,
     ylabel: str,
     max_points: int = 4000,
+    decimal: str = ".",
 ) -> bytes:
     """Paper Fig. 4–6: calibration residuals of each channel versus sample index.
 
@@ -219,7 +240,7 @@ def residuals_per_channel(
             ax.set_ylabel(f"{ch}\n{ylabel}")
         axes[-1].set_xlabel(xlabel)
         fig.tight_layout()
-        return _svg(fig)
+        return _svg(fig, decimal)
 
 
 def error_vs_degree(
@@ -231,11 +252,12 @@ def error_vs_degree(
     ylabel: str,
     in_label: str,
     held_label: str,
+    decimal: str = ".",
 ) -> bytes:
     """Error versus polynomial degree: in-sample (solid) and held-out (dashed) per channel.
 
     `in_sample`, `held_out` shape (channels, degrees), e.g. residual RMS in the
-    unit of `ylabel` (log axis when all positive).
+    unit of `ylabel` (log axis only over more than a decade and a half).
     """
     d = np.asarray(degrees)
     a = _check_rows("in_sample", in_sample, len(channels), d.size)
@@ -246,11 +268,10 @@ def error_vs_degree(
         for i, ch in enumerate(channels):
             (line,) = ax.plot(d, a[i], "-o", label=f"{ch}: {in_label}")
             ax.plot(d, b[i], "--s", color=line.get_color(), label=f"{ch}: {held_label}")
-        if np.all(a > 0) and np.all(b > 0):
-            ax.set_yscale("log")
+        value_scale(ax, np.concatenate([a.ravel(), b.ravel()]))
         ax.set_xticks(d)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
-        ax.legend(ncols=2 if len(channels) > 3 else 1)
+        legend_below(ax, 2 * len(channels))
         fig.tight_layout()
-        return _svg(fig)
+        return _svg(fig, decimal)

@@ -79,7 +79,10 @@ _WORDS: dict[str, tuple[str, str]] = {
     "tool-version": ("Tool version", "Версия программы"),
     # figures
     "fig-noise": ("Noise versus averaging time", "Шум в зависимости от времени осреднения"),
-    "fig-error-per-position": ("Error per position", "Погрешность по положениям"),
+    "fig-error-per-position": (
+        "Predicted error per position (error budget, 1σ)",
+        "Прогнозируемая погрешность по положениям (бюджет погрешностей, 1σ)",
+    ),
     "fig-contributions": ("Partial error contributions", "Частные составляющие погрешности"),
     "fig-residuals": ("Calibration residuals", "Остатки калибровки"),
     "fig-degree": ("Error versus model degree", "Погрешность в зависимости от степени модели"),

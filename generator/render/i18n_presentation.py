@@ -114,4 +114,47 @@ PRESENTATION_WORDS: dict[str, tuple[str, str]] = {
         "показание гироскопа, осреднённое за вращение с ±Ωc (канонический метод)",
     ),
     "sym:U": ("expanded uncertainty, k = 2", "расширенная неопределённость, k = 2"),
+    "plan-time-dwell": (
+        "Time: the dwell of every position (the plan has no settle time).",
+        "Время: длительность записи всех положений (время успокоения не задано).",
+    ),
+    "plan-time-settle": (
+        "Time: dwell plus the settle time before each position, as in the stand program "
+        "(strapcal plan); settle time",
+        "Время: длительность записи и время успокоения перед каждым положением, как в "
+        "программе стенда (strapcal plan); время успокоения",
+    ),
+    "plan-time-settles": (
+        "Time: dwell plus the settle time before each position, as in the stand program "
+        "(strapcal plan).",
+        "Время: длительность записи и время успокоения перед каждым положением, как в "
+        "программе стенда (strapcal plan).",
+    ),
+    "received-date": ("Date of receipt of the item", "Дата получения объекта калибровки"),
+    "logged-temperature": (
+        "temperature logged in the data (unit's sensor), min / mean / max",
+        "температура по данным (датчик прибора), мин. / сред. / макс.",
+    ),
+    "samples-word": ("samples", "отсчётов"),
+    "dated-by-data": (
+        "results file undated; date of test from the data",
+        "файл результатов без даты; дата калибровки — по данным",
+    ),
+    "dated-by-certificate": (
+        "results file undated; dates of test from the service file's <test> element",
+        "файл результатов без даты; даты калибровки — из элемента <test> служебного файла",
+    ),
+    "decimal-sign": (".", ","),
+    "residual-mean-rms": (
+        "mean residual of a position, bar ± its RMS",
+        "средний остаток положения, отрезок ± СКО",
+    ),
+    "flagged-position": (
+        "flagged position (outlier against the error model)",
+        "отмеченное положение (выброс относительно модели погрешностей)",
+    ),
+    "polar-floor": (
+        "centre: 10⁻⁶ of the largest or less",
+        "центр: 10⁻⁶ от наибольшей и менее",
+    ),
 }

@@ -20,7 +20,8 @@ from strapcal.service.certificate import (
 @dataclass(frozen=True)
 class CertificateRecord:
     """Certificate number, dates (ISO 8601), parties, references, environment (K, %RH),
-    deviations in words, and the decision rule ("simple" or "guarded", ILAC-G8)."""
+    deviations in words, the decision rule ("simple" or "guarded", ILAC-G8) and the
+    date the item was received ("" when not stated)."""
 
     number: str
     issued: str
@@ -33,6 +34,7 @@ class CertificateRecord:
     environment: StatedEnvironment
     deviations: tuple[str, ...]
     decision_rule: DecisionRule = "simple"
+    received: str = ""
 
 
 def certificate_record(service: ServiceFile) -> CertificateRecord | None:
@@ -52,4 +54,5 @@ def certificate_record(service: ServiceFile) -> CertificateRecord | None:
         c.environment,
         c.deviations,
         c.decision_rule,
+        c.received,
     )

@@ -54,7 +54,7 @@ class StandInfo:
 @dataclass(frozen=True)
 class PlanPosition:
     """One plan position: angles rad, rate rad/s, total_angle rad, duration s,
-    temperature K (None: not set)."""
+    temperature K (None: not set), settle time s before it (the stand program's)."""
 
     index: int
     name: str
@@ -66,6 +66,7 @@ class PlanPosition:
     total_angle: float
     duration: float
     temperature: float | None = None
+    settle_time: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -87,6 +88,17 @@ class ProtocolInfo:
 
 
 @dataclass(frozen=True)
+class LoggedTemperature:
+    """The temperature logged in the raw data over the whole run, K: lowest, mean and
+    highest of the `samples` finite values read (the unit's own sensor)."""
+
+    minimum: float
+    mean: float
+    maximum: float
+    samples: int
+
+
+@dataclass(frozen=True)
 class Header:
     """Provenance. `created_from` is given by the caller (SOURCE_DATE_EPOCH or the
     data's date), never the wall clock; `test_date` is the date found in the data."""
@@ -103,6 +115,8 @@ class Header:
     protocol: ProtocolInfo
     test_date: str | None = None
     certificate: CertificateRecord | None = None  # the service file's <certificate>
+    # Measured environment: the temperature the data logs (None: none logged).
+    logged_temperature: LoggedTemperature | None = None
 
 
 # ---------------------------------------------------------------- quality

@@ -54,7 +54,8 @@ class CertificateSettings:
     """The <certificate> element: numbering, parties, test, references, deviations, rule.
 
     `number` is the certificate number already formatted from the pattern.
-    `issued` is the date of issue ("" when the file gives none).
+    `issued` is the date of issue ("" when the file gives none); `received` the date
+    the item was received by the laboratory ("" when not stated).
     """
 
     number: str
@@ -68,3 +69,4 @@ class CertificateSettings:
     environment: StatedEnvironment
     deviations: tuple[str, ...]
     decision_rule: DecisionRule = "simple"
+    received: str = ""

@@ -77,6 +77,12 @@ def certificate_from_xml(
     end = (test.get("end") or start) if test is not None else ""
     if test is not None and end < start:
         raise StrapcalError(path, where(test), f"end {end} is before start {start}")
+    received = elem.get("received", "")
+    if received and start and received > start:
+        # ISO dates compare as text; the schema has checked the format
+        raise StrapcalError(
+            path, where(elem), f"received {received} is after the first date of test {start}"
+        )
     refs = tuple(
         ReferenceInstrument(
             r.get("role", ""),
@@ -99,6 +105,7 @@ def certificate_from_xml(
         environment=_environment(child(test, "environment") if test is not None else None),
         deviations=tuple(text_of(d) for d in children(elem, "deviation")),
         decision_rule=elem.get("decision-rule", "simple"),
+        received=received,
     )
 
 

@@ -86,6 +86,8 @@ def _core(admin: etree._Element, r: Results, c: CertificateRecord, lang: str) ->
     _el(core, "usedLangCodeISO639_1", lang)
     _el(core, "mandatoryLangCodeISO639_1", lang)
     _el(core, "uniqueIdentifier", c.number)
+    if _DATE.match(c.received):
+        _el(core, "receiptDate", c.received)
     _el(core, "beginPerformanceDate", start)
     _el(core, "endPerformanceDate", end)
     _el(core, "performanceLocation", "laboratory")
@@ -161,7 +163,7 @@ def _equipment(mr: etree._Element, c: CertificateRecord) -> None:
         _el(i, "value", ref.serial or "—")
 
 
-def _environment(mr: etree._Element, c: CertificateRecord) -> None:
+def _environment(mr: etree._Element, r: Results, c: CertificateRecord) -> None:
     e = c.environment
     pairs = [
         ("ambient temperature, lowest", e.temperature_min, r"\kelvin"),
@@ -169,6 +171,13 @@ def _environment(mr: etree._Element, c: CertificateRecord) -> None:
         ("relative humidity, lowest", e.humidity_min, r"\percent"),
         ("relative humidity, highest", e.humidity_max, r"\percent"),
     ]
+    t = r.header.logged_temperature  # measured during the run (the unit's sensor)
+    if t is not None:
+        pairs += [
+            ("temperature logged in the data, lowest", t.minimum, r"\kelvin"),
+            ("temperature logged in the data, mean", t.mean, r"\kelvin"),
+            ("temperature logged in the data, highest", t.maximum, r"\kelvin"),
+        ]
     pairs = [p for p in pairs if p[1] is not None]
     if not pairs:
         return
@@ -196,7 +205,7 @@ def dcc_tree(r: Results) -> etree._ElementTree:
         mr = _el(results, "measurementResult")
         _text(mr, "name", f"channel {fit.channel} ({fit.kind})")
         _equipment(mr, c)
-        _environment(mr, c)
+        _environment(mr, r, c)
         lst = _el(mr, "results")
         for k, p in enumerate(fit.parameters):
             res = _el(lst, "result")

@@ -223,7 +223,7 @@ def provenance_rows(r: Results, f: Formatter, w: Words, results_sha: str) -> Typ
         [
             (w("tool-version"), f.text(h.tool_version, "header.tool_version")),
             (w("format-version"), f.text(h.format_version, "header.format_version")),
-            (w("created-from"), _created_from(h.created_from, f, w)),
+            (w("created-from"), _created_from(r, f, w)),
             (w("model-hash"), _mono(f.text(h.model_hash, "header.model_hash"))),
             (w("service-file"), f.text(h.service_file.path, "header.service_file.path")),
             (w("service-sha"), _mono(f.text(h.service_file.sha256, "header.service_file.sha256"))),
@@ -232,11 +232,21 @@ def provenance_rows(r: Results, f: Formatter, w: Words, results_sha: str) -> Typ
     )
 
 
-def _created_from(text: str, f: Formatter, w: Words) -> TypstSafe:
-    """What dated the results file; the fit stage's "undated" note in the protocol's language."""
-    if text == "undated (SOURCE_DATE_EPOCH not set)":
-        return w("created-undated")
-    return f.text(text, "header.created_from")
+def _created_from(r: Results, f: Formatter, w: Words) -> TypstSafe:
+    """What dated the results file; when it is undated, where the certificate's dates
+    come from (the data, the service file's <test>), "undated" only when nothing dates it."""
+    text = r.header.created_from
+    if text != "undated (SOURCE_DATE_EPOCH not set)":
+        return f.text(text, "header.created_from")
+    if r.header.test_date:
+        return TypstSafe(f"{w('dated-by-data')} ({f.text(r.header.test_date, 'header.test_date')})")
+    c = r.header.certificate
+    if c is not None and c.test_start:
+        start = f.text(c.test_start, "header.certificate.test_start")
+        end = f.text(c.test_end, "header.certificate.test_end")
+        dates = start if c.test_end in ("", c.test_start) else TypstSafe(f"{start} … {end}")
+        return TypstSafe(f"{w('dated-by-certificate')} ({dates})")
+    return w("created-undated")
 
 
 def _mono(text: TypstSafe) -> TypstSafe:

@@ -68,6 +68,19 @@ def _environment(c: CertificateRecord, f: Formatter, w: Words) -> TypstSafe:
     return TypstSafe("; ".join(parts)) if parts else w("not-recorded")
 
 
+def logged_temperature(r: Results, f: Formatter, w: Words) -> TypstSafe | None:
+    """'temperature logged in the data … 293.1 / 293.4 / 293.9 K (n samples)'; None
+    when the data log no temperature."""
+    t, src = r.header.logged_temperature, "header.logged_temperature"
+    if t is None:
+        return None
+    values = " / ".join(
+        str(f.num(getattr(t, k), f"{src}.{k}", "K")) for k in ("minimum", "mean", "maximum")
+    )
+    count = f.count(t.samples, f"{src}.samples")
+    return TypstSafe(f"{w('logged-temperature')} {values} K ({count} {w('samples-word')})")
+
+
 def certificate_dates(r: Results, f: Formatter) -> TypstSafe:
     """The date(s) of test: the data's, else the certificate's start (… end)."""
     c = r.header.certificate
@@ -116,6 +129,16 @@ def _people(r: Results, f: Formatter, w: Words) -> TypstSafe:
     return TypstSafe("; ".join(people))
 
 
+def _environment_row(r: Results, c: CertificateRecord, f: Formatter, w: Words) -> TypstSafe:
+    """The lab's stated conditions and the temperature the data log (both when known)."""
+    stated, logged = _environment(c, f, w), logged_temperature(r, f, w)
+    if logged is None:
+        return stated
+    if stated == w("not-recorded"):
+        return logged
+    return TypstSafe(f"{stated}; {logged}")
+
+
 def certificate_section(
     r: Results, f: Formatter, w: Words, has_exclusions: bool
 ) -> dict[str, Any] | None:
@@ -142,13 +165,14 @@ def certificate_section(
     pairs = [
         (w("certificate-number"), f.text(c.number, f"{_C}.number")),
         (w("issue-date"), issued),
+        (w("received-date"), f.text(c.received, f"{_C}.received") if c.received else ""),
         (w("test-dates"), certificate_dates(r, f)),
         (w("unit-under-test"), TypstSafe(unit)),
         (w("customer"), _party(c.customer, f"{_C}.customer", f, w)),
         (w("laboratory"), _party(c.laboratory, f"{_C}.laboratory", f, w)),
         (w("test-location"), f.text(c.location, f"{_C}.location") if c.location else ""),
         (w("procedure"), TypstSafe(procedure)),
-        (w("environment"), _environment(c, f, w)),
+        (w("environment"), _environment_row(r, c, f, w)),
         (w("decision-rule"), w(f"rule-{c.decision_rule}")),
         (w("deviations"), TypstSafe("; ".join(deviations)) if deviations else w("no-deviations")),
         (w("people"), _people(r, f, w)),

@@ -114,6 +114,7 @@ def sections(
         "site": T.site_rows(r, f, w),
         "accuracy": T.accuracy_table(r, f, w),
         "plan": T.plan_table(r, f, w),
+        "plan_note": T.plan_note(r, f, w),
         "quality": T.quality_summary(r, f, w),
         "exclusions": T.quality_exclusions(r, f, w),
         "channels": _channels(r, f, w),

@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import matplotlib
 import numpy as np
+from matplotlib.lines import Line2D
+from matplotlib.ticker import ScalarFormatter
 from strapcal.render import figures
 from strapcal.render.symbols import mathtext
 from strapcal.results import CHANNEL_PARAMETERS, STAND_PARAMETERS, ChannelFit, Results
@@ -66,12 +68,13 @@ def noise_figures(r: Results, w: Word) -> list[Figure]:
             _reading_label(_fits(r, kind), w),
             w("sigma-mean"),
             w("allan-deviation"),
+            w("decimal-sign"),
         )
         out.append(Figure(f"fig-noise-{kind}.svg", svg, "fig-noise", kind))
     return out
 
 
-def _residual_panels(fits: Sequence[ChannelFit], xlabel: str, ylabel: str) -> bytes:
+def _residual_panels(fits: Sequence[ChannelFit], xlabel: str, ylabel: str, w: Word) -> bytes:
     """One panel per channel: each position's mean residual, its RMS as a bar.
 
     Vector markers, not `figures.residuals_per_channel`'s rasterized scatter: the
@@ -89,9 +92,18 @@ def _residual_panels(fits: Sequence[ChannelFit], xlabel: str, ylabel: str) -> by
             flagged = [k for k, p in enumerate(f.residuals) if p.flagged]
             ax.plot(x[flagged], mean[flagged], "x", color="tab:red", markersize=5)
             ax.set_ylabel(f"{_mpl(f.channel)}\n{ylabel}")
+            ax.yaxis.set_major_formatter(ScalarFormatter(useMathText=True))  # ×10⁻⁶, not 1e-6
+        # What the markers are: the legend above the panels, outside the data.
+        handles = [
+            Line2D([], [], marker="o", linestyle="", markersize=3, label=w("residual-mean-rms")),
+            Line2D([], [], marker="x", linestyle="", color="tab:red", label=w("flagged-position")),
+        ]
+        axes[0].legend(
+            handles=handles, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=1, frameon=False
+        )
         axes[-1].set_xlabel(xlabel)
         fig.tight_layout()
-        return figures._svg(fig)
+        return figures._svg(fig, w("decimal-sign"))
 
 
 def residual_figures(r: Results, w: Word) -> list[Figure]:
@@ -100,7 +112,7 @@ def residual_figures(r: Results, w: Word) -> list[Figure]:
     for kind in _kinds(r):
         fits = [f for f in _fits(r, kind) if f.residuals]
         if fits:
-            svg = _residual_panels(fits, w("position-index"), _reading_label(fits, w))
+            svg = _residual_panels(fits, w("position-index"), _reading_label(fits, w), w)
             out.append(Figure(f"fig-residuals-{kind}.svg", svg, "fig-residuals", kind))
     return out
 
@@ -129,6 +141,7 @@ def degree_figures(r: Results, w: Word) -> list[Figure]:
             _reading_label(fits, w),
             w("in-sample"),
             w("held-out"),
+            w("decimal-sign"),
         )
         out.append(Figure(f"fig-degree-{kind}.svg", svg, "fig-degree", kind))
     return out
@@ -154,6 +167,7 @@ def budget_figures(r: Results, w: Word) -> list[Figure]:
             [_mpl(f.channel) for f in fits],
             w("position"),
             _reading_label(fits, w),
+            w("decimal-sign"),
         )
         out.append(Figure(f"fig-budget-{kind}.svg", svg, "fig-error-per-position", kind))
         static = next((n for n in pos if kinds[n] == "static"), None)
@@ -168,6 +182,8 @@ def budget_figures(r: Results, w: Word) -> list[Figure]:
                 np.array([*d.stand, *d.channel_parameters, d.sigma_noise]),
                 _mpl(f"{ch} {static} ({w('static')})"),
                 _mpl(f"{ch} {dynamic} ({w('dynamic')})"),
+                w("polar-floor"),
+                w("decimal-sign"),
             )
             out.append(Figure(f"fig-contributions-{kind}.svg", svg, "fig-contributions", kind))
     return out

@@ -201,7 +201,10 @@ def _values(obj: Any, path: str) -> list[Any]:
 
 
 def resolve(obj: Any, source: str) -> Any:
-    """The value a trace `source` names in `obj` (a Results), aggregates evaluated."""
+    """The value a trace `source` names in `obj` (a Results), aggregates evaluated;
+    `a + b` is the sum of two traces (a total time of dwell plus settle)."""
+    if " + " in source:
+        return sum(resolve(obj, part) for part in source.split(" + "))
     m = _FUNC.match(source)
     if not m:
         (value,) = _values(obj, source)

@@ -6,7 +6,7 @@ every number goes through the one `Formatter`, with its path into the Results.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 from strapcal.render.protocol.cells import (
     Table,
@@ -17,7 +17,7 @@ from strapcal.render.protocol.cells import (
 )
 from strapcal.render.protocol.format import STAND_DISPLAY_UNITS, Formatter, display_unit
 from strapcal.render.typst.escape import TypstSafe, markup
-from strapcal.results import STAND_PARAMETERS, ChannelFit, Results
+from strapcal.results import STAND_PARAMETERS, ChannelFit, PlanPosition, Results
 
 Words = Callable[[str], TypstSafe]
 _QUALITY_FIELDS = (
@@ -104,6 +104,23 @@ def accuracy_table(r: Results, f: Formatter, w: Words) -> Table:
     return table([w("parameter"), w("accuracy"), w("unit")], rows, ["left", "right", "left"])
 
 
+def _time(plan: Sequence[PlanPosition], sel: str, f: Formatter) -> TypstSafe:
+    """Dwell plus settle time of `plan` (s): the total `strapcal plan` prints."""
+    total = sum(p.duration for p in plan) + sum(p.settle_time for p in plan)
+    return f.num(total, f"sum({sel}.duration) + sum({sel}.settle_time)", "s")
+
+
+def plan_note(r: Results, f: Formatter, w: Words) -> TypstSafe:
+    """What the time column counts: dwell and the settle time before each position."""
+    settles = {p.settle_time for p in r.header.plan}
+    if settles == {0.0} or not settles:
+        return w("plan-time-dwell")
+    if len(settles) == 1:
+        value = f.num(r.header.plan[0].settle_time, "header.plan[0].settle_time", "s")
+        return TypstSafe(f"{w('plan-time-settle')} {value} {w('unit:s')}")
+    return w("plan-time-settles")
+
+
 def plan_table(r: Results, f: Formatter, w: Words) -> Table:
     """Plan summary by kind: count, rates, dwell range and time."""
     rows = []
@@ -129,16 +146,17 @@ def plan_table(r: Results, f: Formatter, w: Words) -> Table:
                 f.count(len(plan), f"count({sel})"),
                 rates or "—",
                 dwell,
-                f.num(sum(p.duration for p in plan), f"sum({sel}.duration)", "s"),
+                _time(plan, sel, f),
             ]
         )
+    every = "header.plan[*]"
     rows.append(
         [
             w("total"),
             f.count(len(r.header.plan), "len(header.plan)"),
             "",
             "",
-            f.num(sum(p.duration for p in r.header.plan), "sum(header.plan[*].duration)", "s"),
+            _time(r.header.plan, every, f),
         ]
     )
     return table([w("kind"), w("positions"), w("rates-deg-s"), w("dwell-s"), w("time-s")], rows)
