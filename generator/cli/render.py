@@ -10,6 +10,7 @@ import argparse
 import os
 import tempfile
 from pathlib import Path
+from typing import Any
 
 
 def _request(args: argparse.Namespace, p12: str):
@@ -110,6 +111,13 @@ def verify_command(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
+def _service_requirements(service: Any) -> list[Any]:
+    """The stand requirements `strapcal budget` prints, for `docs SERVICE` (no data)."""
+    from strapcal.analysis.stand_requirements import nominal_analyses, stand_requirements
+
+    return list(stand_requirements(service, nominal_analyses(service)))
+
+
 def docs_command(args: argparse.Namespace) -> int:
     """`strapcal docs`: the documentation sections."""
     from strapcal.render.docs.document import write_docs
@@ -120,6 +128,7 @@ def docs_command(args: argparse.Namespace) -> int:
         Path(args.out),
         args.lang,
         Path(args.templates) if args.templates else None,
+        _service_requirements,
     )
     for path in paths:
         print(f"wrote {path}")

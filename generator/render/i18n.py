@@ -242,8 +242,8 @@ _WORDS: dict[str, tuple[str, str]] = {
         "Обобщённая строка по признакам, канал",
     ),
     "unified-note": (
-        "k_j: the coefficients of the channel's table in the parameters section.",
-        "k_j — коэффициенты из таблицы канала в разделе параметров.",
+        "the coefficients of the channel's table below (the unified row of the model section).",
+        "коэффициенты из таблицы канала ниже (обобщённая строка раздела модели).",
     ),
     "nominal-parameters": ("Nominal parameters and tolerances", "Номинальные параметры и допуски"),
     "relative": ("relative", "относит."),

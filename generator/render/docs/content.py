@@ -55,9 +55,22 @@ def stand_of(src: Any) -> Stand:
     )
 
 
+def _omega(expr: Any) -> Any:
+    """`expr` with the code's w_x… printed as the paper's ω_x…."""
+    return expr.subs(_OMEGA) if hasattr(expr, "subs") else expr
+
+
 def _eq(label: TypstSafe, lhs: Any, rhs: Any) -> Equation:
-    rhs = rhs.subs(_OMEGA) if hasattr(rhs, "subs") else rhs
-    return Equation(label, TypstSafe(f"{typst_math(lhs)} = {typst_math(rhs)}"))
+    return Equation(label, TypstSafe(f"{typst_math(_omega(lhs))} = {typst_math(_omega(rhs))}"))
+
+
+def _rows_equation(label: TypstSafe, lhs: Any, rhs: Any) -> Equation:
+    """A column vector equation as one aligned line per element (`K_1 &= …`), so the
+    fractions print at display size instead of inside a tall vector."""
+    lines = [
+        f"{typst_math(_omega(a))} &= {typst_math(_omega(b))}" for a, b in zip(list(lhs), list(rhs))
+    ]
+    return Equation(label, TypstSafe(" \\\n".join(lines)))
 
 
 def _lines(lhs: str, terms: list[str], per_line: int) -> TypstSafe:
@@ -74,7 +87,7 @@ def _lines(lhs: str, terms: list[str], per_line: int) -> TypstSafe:
 
 def _sum_equation(label: TypstSafe, lhs: Any, terms: list[Any], per_line: int) -> Equation:
     """An equation whose right side is the sum of `terms`, kept in the given order."""
-    printed = [typst_math(t.subs(_OMEGA) if hasattr(t, "subs") else t) for t in terms]
+    printed = [typst_math(_omega(t)) for t in terms]
     return Equation(label, _lines(typst_math(lhs), printed, per_line))
 
 
@@ -116,7 +129,7 @@ def model_equations(stand: Stand, src: Any, w: Words) -> list[Equation]:
             )
         )
         out.append(
-            _eq(
+            _rows_equation(
                 TypstSafe(f"{w('eq-k-row')} ({w(kind)})"),
                 sp.Matrix(S.K_SYMBOLS),
                 sp.Matrix(S.k_row(kind)),

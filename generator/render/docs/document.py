@@ -15,7 +15,7 @@ same bytes (the date as in the protocol, or SOURCE_DATE_EPOCH, or no date at all
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -24,7 +24,8 @@ from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.render import i18n
 from strapcal.render.docs.content import equations, nominal_table, stand_of
-from strapcal.render.protocol.analysis import stand_requirements_table
+from strapcal.render.marks import data_marks
+from strapcal.render.protocol.analysis import requirements_table, stand_requirements_table
 from strapcal.render.protocol.conformity import parameter_table
 from strapcal.render.protocol.document import protocol_date
 from strapcal.render.protocol.format import Formatter
@@ -33,7 +34,7 @@ from strapcal.render.protocol.tables import coefficient_table
 from strapcal.render.typst.compile import UNDATED, compile_pdf, library_source
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.render.typst.templates import render
-from strapcal.results import Results
+from strapcal.results import Results, StandRequirement
 from strapcal.results.trust import load_checked
 from strapcal.results.write import NS
 from strapcal.service import ServiceFile
@@ -77,9 +78,16 @@ def _date(src: DocsInput) -> Any:
     return None if epoch is not None and epoch.strip().isdigit() else UNDATED
 
 
-def _parameters_context(src: DocsInput, w: Callable[[str], TypstSafe]) -> dict[str, Any]:
+def _formatter(lang: str) -> Formatter:
+    """The docs' number formatter: a decimal comma in Russian (GOST 8.417), as the protocol."""
+    return Formatter(decimal="," if lang == "ru" else ".")
+
+
+def _parameters_context(
+    src: DocsInput, w: Callable[[str], TypstSafe], lang: str = "en"
+) -> dict[str, Any]:
     """Tables of the parameters section: fitted (results) or nominal (service)."""
-    f = Formatter()
+    f = _formatter(lang)
     if src.results is not None:
         r = src.results
         return {
@@ -111,8 +119,31 @@ def _legend(src: DocsInput, lang: str, w: Callable[[str], TypstSafe]) -> dict[st
     }
 
 
-def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[str, str]:
-    """The Typst source of each section file and of docs.typ (name → text)."""
+def _stand_table(src: DocsInput, w: Callable[[str], TypstSafe], lang: str, requirements: Any):
+    """The stand requirements table: the results' budget, or for a service file the
+    requirements `requirements(service)` computes (the `budget` command's); None without."""
+    if src.results is not None:
+        b = src.results.budget
+        if b is None or not b.stand_requirements:
+            return None
+        return stand_requirements_table(src.results, _formatter(lang), w)
+    if requirements is None:
+        return None
+    reqs = requirements(src.service_file)
+    return requirements_table(reqs, "stand requirements", _formatter(lang), w) if reqs else None
+
+
+def section_sources(
+    src: DocsInput,
+    lang: str,
+    templates: Path | None,
+    requirements: Callable[[ServiceFile], Sequence[StandRequirement]] | None = None,
+) -> dict[str, str]:
+    """The Typst source of each section file and of docs.typ (name → text).
+
+    `requirements` computes the stand requirements of a service file (the caller's
+    analysis; the renderers never run one); a results file brings its own.
+    """
     w = lambda key: markup(i18n.word(key, lang))  # noqa: E731 - escaped word lookup
     words = i18n.words(lang)
     stand = stand_of(src)
@@ -127,23 +158,21 @@ def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[s
         )
     }
     out["parameters.typ"] = render(
-        "docs/parameters.typ.j2", templates, w=words, **_parameters_context(src, w)
+        "docs/parameters.typ.j2", templates, w=words, **_parameters_context(src, w, lang)
     )
-    budget = src.results.budget if src.results else None
     sections = ["model.typ", "parameters.typ"]
-    if src.results is not None and budget is not None and budget.stand_requirements:
-        out["stand.typ"] = render(
-            "docs/stand.typ.j2",
-            templates,
-            w=words,
-            table=stand_requirements_table(src.results, Formatter(), w),
-        )
+    stand = _stand_table(src, w, lang, requirements)
+    if stand is not None:
+        out["stand.typ"] = render("docs/stand.typ.j2", templates, w=words, table=stand)
         sections.append("stand.typ")
+    # What the results file records about its data (SIMULATED, EDITED) on every page.
+    marks = data_marks(src.results) if src.results is not None else ()
     out["docs.typ"] = render(
         "docs/docs.typ.j2",
         templates,
         w=words,
         sections=sections,
+        marks=TypstSafe(" #linebreak() ".join(str(w(k)) for k in marks)),
         lib_words=TypstSafe(i18n.lib_words(lang)),
         device_type=markup(device.type),
         serial=markup(device.serial),
@@ -153,14 +182,19 @@ def section_sources(src: DocsInput, lang: str, templates: Path | None) -> dict[s
 
 
 def write_docs(
-    path: Path, out: Path, lang: str | None = None, templates: Path | None = None
+    path: Path,
+    out: Path,
+    lang: str | None = None,
+    templates: Path | None = None,
+    requirements: Callable[[ServiceFile], Sequence[StandRequirement]] | None = None,
 ) -> list[Path]:
-    """Write the section files, lib.typ and docs.pdf into `out`; returns the paths written."""
+    """Write the section files, lib.typ and docs.pdf into `out`; returns the paths written.
+    `requirements`: see `section_sources`."""
     src = load_input(Path(path))
     lang = lang or (
         src.results.header.protocol.language if src.results else src.service_file.protocol.language
     )
-    sources = section_sources(src, lang, templates)
+    sources = section_sources(src, lang, templates, requirements)
     files = {name: text.encode("utf-8") for name, text in sources.items() if name != "docs.typ"}
     pdf = compile_pdf(sources["docs.typ"], files=files, date=_date(src))
     out = Path(out)

@@ -13,7 +13,14 @@ from strapcal.render.protocol.cells import Table, kv_rows, parameter_name, stand
 from strapcal.render.protocol.format import STAND_DISPLAY_UNITS, Formatter
 from strapcal.render.protocol.tables import Words, unit_text
 from strapcal.render.typst.escape import TypstSafe, markup
-from strapcal.results import STAND_PARAMETERS, Budget, Canonical, FileHash, Results
+from strapcal.results import (
+    STAND_PARAMETERS,
+    Budget,
+    Canonical,
+    FileHash,
+    Results,
+    StandRequirement,
+)
 
 _ACCURACY_UNIT = dict(zip(STAND_PARAMETERS, STAND_DISPLAY_UNITS, strict=True))
 
@@ -187,9 +194,17 @@ def budget_table(r: Results, f: Formatter, w: Words) -> Table:
 
 def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None:
     """Largest admissible stand errors against the current ones, and what limits them."""
+    return requirements_table(_budget(r).stand_requirements, "budget.stand_requirements", f, w)
+
+
+def requirements_table(
+    reqs: Sequence[StandRequirement], source: str, f: Formatter, w: Words
+) -> Table | None:
+    """The stand requirements `reqs` (from a results file at path `source`, or computed
+    from a service file by the caller); None when there are none."""
     rows = []
-    for k, s in enumerate(_budget(r).stand_requirements):
-        p, unit = f"budget.stand_requirements[{k}]", _ACCURACY_UNIT.get(s.parameter, "")
+    for k, s in enumerate(reqs):
+        p, unit = f"{source}[{k}]", _ACCURACY_UNIT.get(s.parameter, "")
         rows.append(
             [
                 stand_name(s.parameter),
