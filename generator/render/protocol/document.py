@@ -31,6 +31,7 @@ from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.legend import legend_context
 from strapcal.render.typst.compile import UNDATED, SignatureBox, compile_pdf, signature_boxes
 from strapcal.render.typst.escape import TypstSafe, markup, string
+from strapcal.render.typst.glyphs import check_printed_glyphs
 from strapcal.render.typst.templates import render
 from strapcal.results import FileHash, Results
 from strapcal.results.trust import checked_results
@@ -184,6 +185,8 @@ def render_protocol(
     source, files, date, f, _ = protocol_source(
         r, hashlib.sha256(data).hexdigest(), lang, code, demo
     )
+    # A field with a character no font has is named here, before the long compile.
+    check_printed_glyphs(((t.source, t.text) for t in f.texts), str(results_path))
     # Keywords do not change the layout: query the boxes first, then compile with them.
     att = attachments(r, data)
     files = {**files, **att.files}
