@@ -15,7 +15,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from asn1crypto import cms, tsp
-from pyhanko.pdf_utils.incremental_writer import IncrementalPdfFileWriter
 from pyhanko.pdf_utils.misc import PdfError
 from pyhanko.pdf_utils.reader import PdfFileReader
 from pyhanko.pdf_utils.writer import BasePdfFileWriter
@@ -29,6 +28,7 @@ from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.render.signing.checks import key_usage_problem, validity_problem
 from strapcal.render.signing.clock import signing_clock
+from strapcal.render.signing.determinism import deterministic_writer, seeded_names, signing_seed
 from strapcal.render.signing.identity import load_signer
 from strapcal.render.signing.stamp import Box, default_box, stamp_style
 
@@ -151,8 +151,10 @@ def sign_pdf(
             new_field_spec=spec,
             signing_time=when,
         )
+        seed = signing_seed(data, field_name, when)
         try:
-            pdf_signer.sign_pdf(IncrementalPdfFileWriter(io.BytesIO(data)), output=out)
+            with seeded_names(seed):  # same inputs and time → same bytes
+                pdf_signer.sign_pdf(deterministic_writer(io.BytesIO(data), seed, when), output=out)
         except (PdfError, SigningError) as err:
             raise StrapcalError(str(pdf_in), f"field {field_name}", f"cannot sign: {err}") from None
         except (TimestampRequestError, OSError) as err:
