@@ -93,11 +93,11 @@ def deterministic_writer(data: Any, seed: bytes, when: dt.datetime) -> Increment
 def seeded_names(seed: bytes) -> Iterator[None]:
     """Within the block, pyHanko's resource names come from `seed` (restored after)."""
     shim = _SeededUUID(seed)
-    saved = [(m, m.uuid) for m in _UUID_USERS]  # type: ignore[attr-defined]
+    saved = [(m, getattr(m, "uuid")) for m in _UUID_USERS]  # noqa: B009 - module attribute
     try:
         for m in _UUID_USERS:
-            m.uuid = shim  # type: ignore[attr-defined]
+            setattr(m, "uuid", shim)  # noqa: B010 - replaced for the block only
         yield
     finally:
         for m, original in saved:
-            m.uuid = original  # type: ignore[attr-defined]
+            setattr(m, "uuid", original)  # noqa: B010
