@@ -5,6 +5,8 @@ Kept apart from `i18n` (which merges them) so each table stays one screen long.
 
 from __future__ import annotations
 
+from strapcal.render.symbols import REFERENCE
+
 # key: (English, Russian)
 PRESENTATION_WORDS: dict[str, tuple[str, str]] = {
     "failed-parameters": ("Out of tolerance", "Вне допуска"),
@@ -31,6 +33,8 @@ PRESENTATION_WORDS: dict[str, tuple[str, str]] = {
     "symbol": ("Symbol", "Обозначение"),
     "meaning": ("Meaning", "Смысл"),
     "reference-paper": ("Reference", "Литература"),
+    # the paper's own citation lines (a fixed text of the document, like every word here)
+    "reference-citation": REFERENCE,
     "reference-note": (
         "Symbols, equation numbers and the canonical method follow the reference:",
         "Обозначения, номера формул и канонический метод — по работе:",

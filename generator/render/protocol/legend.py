@@ -56,7 +56,8 @@ def legend_table(
 
 
 def reference_line(lang: str) -> TypstSafe:
-    """The reference paper cited in full, in the document's language."""
+    """The reference paper cited in full, in the document's language (the i18n word
+    `reference-citation`, which is `symbols.REFERENCE`)."""
     return markup(reference(lang))
 
 
