@@ -31,6 +31,7 @@ def test_the_field_and_the_character_are_named(monkeypatch) -> None:
         check_printed_glyphs(texts, "results.xml")
     msg = str(err.value)
     assert "header.protocol.operator" in msg and "U+6F22" in msg and "results.xml" in msg
-    # the shipped example prints nothing a font lacks
-    good = protocol_source(r, "0" * 64, "ru")[3]
-    check_printed_glyphs(((t.source, t.text) for t in good.texts), "results.xml")
+    # every other field of the shipped example prints with the fonts it has
+    others = [(s, t) for s, t in texts if s != "header.protocol.operator"]
+    assert len(others) > 20
+    check_printed_glyphs(others, "results.xml")
