@@ -1,7 +1,7 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="f6989f95af7a04bf5e13306cbe3a1606dca6aefe1e739975823258a239016818">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="52a39782060e4fde8e167c4a445ca8f902040b29a136067d5926b9f6d7746ae2">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="965a1b2efb0727f65489d8ed367975381d85f3183b12c7a09666c1c0448bab26">
-    <service-file path="service.xml" sha256="335fd00a7802970e597f74c5943795e79cd746c2bb7a71fbdd8487ab5a37ce6a"/>
+    <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
       <file-hash path="SIMULATED" sha256="34fe6410e5f652e14c8e1dd8e7c06975c0cd89027a9c77dac76861231c95ce3a"/>
       <file-hash path="bib_001.csv" sha256="84f74253ef2dc3a4289156512cfb9d75d0fe249bf1d567b9d2aa844e595b644e"/>
@@ -226,223 +226,223 @@
       </sequence>
     </stand>
     <plan>
-      <plan-position index="1" name="S001" kind="static" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="2" name="S002" kind="static" psi-i="1.5707963267948966" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="3" name="S003" kind="static" psi-i="3.141592653589793" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="4" name="S004" kind="static" psi-i="4.71238898038469" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="5" name="S005" kind="static" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="6" name="S006" kind="static" psi-i="1.5707963267948966" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="7" name="S007" kind="static" psi-i="3.141592653589793" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="8" name="S008" kind="static" psi-i="4.71238898038469" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="9" name="S009" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="10" name="S010" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="11" name="S011" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="12" name="S012" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="13" name="S013" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="14" name="S014" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="15" name="S015" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="16" name="S016" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="17" name="S017" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="18" name="S018" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="19" name="S019" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="20" name="S020" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="21" name="S021" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="22" name="S022" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="23" name="S023" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="24" name="S024" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="25" name="S025" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="26" name="S026" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="27" name="S027" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="28" name="S028" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="29" name="S029" kind="static" psi-i="0.0" psi-m="1.0471975511965979" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="30" name="S030" kind="static" psi-i="1.5707963267948966" psi-m="1.0471975511965979" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="31" name="S031" kind="static" psi-i="3.141592653589793" psi-m="1.0471975511965979" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="32" name="S032" kind="static" psi-i="4.71238898038469" psi-m="1.0471975511965979" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="33" name="S033" kind="static" psi-i="0.0" psi-m="0.523598775598299" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="34" name="S034" kind="static" psi-i="1.5707963267948966" psi-m="0.523598775598299" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="35" name="S035" kind="static" psi-i="3.141592653589793" psi-m="0.523598775598299" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="36" name="S036" kind="static" psi-i="4.71238898038469" psi-m="0.523598775598299" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="37" name="S037" kind="static" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="38" name="S038" kind="static" psi-i="1.5707963267948966" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="39" name="S039" kind="static" psi-i="3.141592653589793" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="40" name="S040" kind="static" psi-i="4.71238898038469" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="41" name="S041" kind="static" psi-i="0.0" psi-m="0.5235987755982987" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="42" name="S042" kind="static" psi-i="1.5707963267948966" psi-m="0.5235987755982987" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="43" name="S043" kind="static" psi-i="3.141592653589793" psi-m="0.5235987755982987" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="44" name="S044" kind="static" psi-i="4.71238898038469" psi-m="0.5235987755982987" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="45" name="S045" kind="static" psi-i="0.0" psi-m="1.0471975511965974" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="46" name="S046" kind="static" psi-i="1.5707963267948966" psi-m="1.0471975511965974" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="47" name="S047" kind="static" psi-i="3.141592653589793" psi-m="1.0471975511965974" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="48" name="S048" kind="static" psi-i="4.71238898038469" psi-m="1.0471975511965974" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="49" name="S049" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="50" name="S050" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="51" name="S051" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="52" name="S052" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="53" name="S053" kind="static" psi-i="0.0" psi-m="2.0943951023931953" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="54" name="S054" kind="static" psi-i="1.5707963267948966" psi-m="2.0943951023931953" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="55" name="S055" kind="static" psi-i="3.141592653589793" psi-m="2.0943951023931953" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="56" name="S056" kind="static" psi-i="4.71238898038469" psi-m="2.0943951023931953" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="57" name="S057" kind="static" psi-i="0.0" psi-m="2.617993877991494" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="58" name="S058" kind="static" psi-i="1.5707963267948966" psi-m="2.617993877991494" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="59" name="S059" kind="static" psi-i="3.141592653589793" psi-m="2.617993877991494" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="60" name="S060" kind="static" psi-i="4.71238898038469" psi-m="2.617993877991494" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="61" name="S061" kind="static" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="62" name="S062" kind="static" psi-i="1.5707963267948966" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="63" name="S063" kind="static" psi-i="3.141592653589793" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="64" name="S064" kind="static" psi-i="4.71238898038469" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="65" name="S065" kind="static" psi-i="0.0" psi-m="2.6179938779914953" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="66" name="S066" kind="static" psi-i="1.5707963267948966" psi-m="2.6179938779914953" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="67" name="S067" kind="static" psi-i="3.141592653589793" psi-m="2.6179938779914953" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="68" name="S068" kind="static" psi-i="4.71238898038469" psi-m="2.6179938779914953" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="69" name="S069" kind="static" psi-i="0.0" psi-m="2.094395102393196" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="70" name="S070" kind="static" psi-i="1.5707963267948966" psi-m="2.094395102393196" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="71" name="S071" kind="static" psi-i="3.141592653589793" psi-m="2.094395102393196" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="72" name="S072" kind="static" psi-i="4.71238898038469" psi-m="2.094395102393196" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="73" name="S073" kind="static" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="74" name="S074" kind="static" psi-i="1.5707963267948966" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="75" name="S075" kind="static" psi-i="3.141592653589793" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="76" name="S076" kind="static" psi-i="4.71238898038469" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="77" name="S077" kind="static" psi-i="0.0" psi-m="0.5235987755982988" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="78" name="S078" kind="static" psi-i="1.5707963267948966" psi-m="0.5235987755982988" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="79" name="S079" kind="static" psi-i="3.141592653589793" psi-m="0.5235987755982988" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="80" name="S080" kind="static" psi-i="4.71238898038469" psi-m="0.5235987755982988" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="81" name="S081" kind="static" psi-i="0.0" psi-m="1.0471975511965976" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="82" name="S082" kind="static" psi-i="1.5707963267948966" psi-m="1.0471975511965976" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="83" name="S083" kind="static" psi-i="3.141592653589793" psi-m="1.0471975511965976" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="84" name="S084" kind="static" psi-i="4.71238898038469" psi-m="1.0471975511965976" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="85" name="S085" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="86" name="S086" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="87" name="S087" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="88" name="S088" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="89" name="S089" kind="static" psi-i="0.0" psi-m="2.0943951023931953" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="90" name="S090" kind="static" psi-i="1.5707963267948966" psi-m="2.0943951023931953" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="91" name="S091" kind="static" psi-i="3.141592653589793" psi-m="2.0943951023931953" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="92" name="S092" kind="static" psi-i="4.71238898038469" psi-m="2.0943951023931953" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="93" name="S093" kind="static" psi-i="0.0" psi-m="2.617993877991494" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="94" name="S094" kind="static" psi-i="1.5707963267948966" psi-m="2.617993877991494" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="95" name="S095" kind="static" psi-i="3.141592653589793" psi-m="2.617993877991494" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="96" name="S096" kind="static" psi-i="4.71238898038469" psi-m="2.617993877991494" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="97" name="S097" kind="static" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="98" name="S098" kind="static" psi-i="1.5707963267948966" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="99" name="S099" kind="static" psi-i="3.141592653589793" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="100" name="S100" kind="static" psi-i="4.71238898038469" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="101" name="S101" kind="static" psi-i="0.0" psi-m="2.617993877991495" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="102" name="S102" kind="static" psi-i="1.5707963267948966" psi-m="2.617993877991495" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="103" name="S103" kind="static" psi-i="3.141592653589793" psi-m="2.617993877991495" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="104" name="S104" kind="static" psi-i="4.71238898038469" psi-m="2.617993877991495" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="105" name="S105" kind="static" psi-i="0.0" psi-m="2.094395102393196" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="106" name="S106" kind="static" psi-i="1.5707963267948966" psi-m="2.094395102393196" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="107" name="S107" kind="static" psi-i="3.141592653589793" psi-m="2.094395102393196" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="108" name="S108" kind="static" psi-i="4.71238898038469" psi-m="2.094395102393196" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="109" name="S109" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="110" name="S110" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="111" name="S111" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="112" name="S112" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="113" name="S113" kind="static" psi-i="0.0" psi-m="1.0471975511965985" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="114" name="S114" kind="static" psi-i="1.5707963267948966" psi-m="1.0471975511965985" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="115" name="S115" kind="static" psi-i="3.141592653589793" psi-m="1.0471975511965985" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="116" name="S116" kind="static" psi-i="4.71238898038469" psi-m="1.0471975511965985" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="117" name="S117" kind="static" psi-i="0.0" psi-m="0.5235987755982994" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="118" name="S118" kind="static" psi-i="1.5707963267948966" psi-m="0.5235987755982994" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="119" name="S119" kind="static" psi-i="3.141592653589793" psi-m="0.5235987755982994" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="120" name="S120" kind="static" psi-i="4.71238898038469" psi-m="0.5235987755982994" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="121" name="S121" kind="static" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="122" name="S122" kind="static" psi-i="3.141592653589793" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="123" name="S123" kind="static" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="124" name="S124" kind="static" psi-i="3.141592653589793" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="125" name="S125" kind="static" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="126" name="S126" kind="static" psi-i="3.141592653589793" psi-m="0.7853981633974483" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="127" name="S127" kind="static" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="128" name="S128" kind="static" psi-i="3.141592653589793" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="129" name="S129" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="130" name="S130" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="131" name="S131" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="132" name="S132" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="133" name="S133" kind="static" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="134" name="S134" kind="static" psi-i="3.141592653589793" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="135" name="S135" kind="static" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="136" name="S136" kind="static" psi-i="3.141592653589793" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="137" name="S137" kind="static" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="138" name="S138" kind="static" psi-i="3.141592653589793" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="139" name="S139" kind="static" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="140" name="S140" kind="static" psi-i="3.141592653589793" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="141" name="S141" kind="static" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="142" name="S142" kind="static" psi-i="3.141592653589793" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="143" name="S143" kind="static" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="144" name="S144" kind="static" psi-i="3.141592653589793" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="145" name="S145" kind="static" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="146" name="S146" kind="static" psi-i="3.141592653589793" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0"/>
-      <plan-position index="147" name="D01" kind="dynamic" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="148" name="D02" kind="dynamic" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="149" name="D03" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="150" name="D04" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="151" name="D05" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="152" name="D06" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="153" name="D07" kind="dynamic" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="154" name="D08" kind="dynamic" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="155" name="D09" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="156" name="D10" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="157" name="D11" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="158" name="D12" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="159" name="D13" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="160" name="D14" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="161" name="D15" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="162" name="D16" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="163" name="D17" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="164" name="D18" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="165" name="D19" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="166" name="D20" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="167" name="D21" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="168" name="D22" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="169" name="D23" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="170" name="D24" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="171" name="D25" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="172" name="D26" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="173" name="D27" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="174" name="D28" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="175" name="D29" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="176" name="D30" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="177" name="D31" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="178" name="D32" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="179" name="D33" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="180" name="D34" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="181" name="D35" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="182" name="D36" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="183" name="D37" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="184" name="D38" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="185" name="D39" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="186" name="D40" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="187" name="D41" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="188" name="D42" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="189" name="D43" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="190" name="D44" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="191" name="D45" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="192" name="D46" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="193" name="D47" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="194" name="D48" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="195" name="D49" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="196" name="D50" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="197" name="D51" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="198" name="D52" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="199" name="D53" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="200" name="D54" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="201" name="D55" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="202" name="D56" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="203" name="D57" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="204" name="D58" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="205" name="D59" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="206" name="D60" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="207" name="D61" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="208" name="D62" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="-0.5235987755982988" total-angle="0.0" duration="12.0"/>
-      <plan-position index="209" name="D63" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="0.17453292519943295" total-angle="0.0" duration="36.0"/>
-      <plan-position index="210" name="D64" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="-0.17453292519943295" total-angle="0.0" duration="36.0"/>
+      <plan-position index="1" name="S001" kind="static" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="2" name="S002" kind="static" psi-i="1.5707963267948966" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="3" name="S003" kind="static" psi-i="3.141592653589793" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="4" name="S004" kind="static" psi-i="4.71238898038469" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="5" name="S005" kind="static" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="6" name="S006" kind="static" psi-i="1.5707963267948966" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="7" name="S007" kind="static" psi-i="3.141592653589793" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="8" name="S008" kind="static" psi-i="4.71238898038469" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="9" name="S009" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="10" name="S010" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="11" name="S011" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="12" name="S012" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="13" name="S013" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="14" name="S014" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="15" name="S015" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="16" name="S016" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="17" name="S017" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="18" name="S018" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="19" name="S019" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="20" name="S020" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="21" name="S021" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="22" name="S022" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="23" name="S023" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="24" name="S024" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="25" name="S025" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="26" name="S026" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="27" name="S027" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="28" name="S028" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="29" name="S029" kind="static" psi-i="0.0" psi-m="1.0471975511965979" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="30" name="S030" kind="static" psi-i="1.5707963267948966" psi-m="1.0471975511965979" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="31" name="S031" kind="static" psi-i="3.141592653589793" psi-m="1.0471975511965979" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="32" name="S032" kind="static" psi-i="4.71238898038469" psi-m="1.0471975511965979" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="33" name="S033" kind="static" psi-i="0.0" psi-m="0.523598775598299" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="34" name="S034" kind="static" psi-i="1.5707963267948966" psi-m="0.523598775598299" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="35" name="S035" kind="static" psi-i="3.141592653589793" psi-m="0.523598775598299" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="36" name="S036" kind="static" psi-i="4.71238898038469" psi-m="0.523598775598299" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="37" name="S037" kind="static" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="38" name="S038" kind="static" psi-i="1.5707963267948966" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="39" name="S039" kind="static" psi-i="3.141592653589793" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="40" name="S040" kind="static" psi-i="4.71238898038469" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="41" name="S041" kind="static" psi-i="0.0" psi-m="0.5235987755982987" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="42" name="S042" kind="static" psi-i="1.5707963267948966" psi-m="0.5235987755982987" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="43" name="S043" kind="static" psi-i="3.141592653589793" psi-m="0.5235987755982987" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="44" name="S044" kind="static" psi-i="4.71238898038469" psi-m="0.5235987755982987" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="45" name="S045" kind="static" psi-i="0.0" psi-m="1.0471975511965974" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="46" name="S046" kind="static" psi-i="1.5707963267948966" psi-m="1.0471975511965974" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="47" name="S047" kind="static" psi-i="3.141592653589793" psi-m="1.0471975511965974" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="48" name="S048" kind="static" psi-i="4.71238898038469" psi-m="1.0471975511965974" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="49" name="S049" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="50" name="S050" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="51" name="S051" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="52" name="S052" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="53" name="S053" kind="static" psi-i="0.0" psi-m="2.0943951023931953" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="54" name="S054" kind="static" psi-i="1.5707963267948966" psi-m="2.0943951023931953" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="55" name="S055" kind="static" psi-i="3.141592653589793" psi-m="2.0943951023931953" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="56" name="S056" kind="static" psi-i="4.71238898038469" psi-m="2.0943951023931953" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="57" name="S057" kind="static" psi-i="0.0" psi-m="2.617993877991494" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="58" name="S058" kind="static" psi-i="1.5707963267948966" psi-m="2.617993877991494" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="59" name="S059" kind="static" psi-i="3.141592653589793" psi-m="2.617993877991494" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="60" name="S060" kind="static" psi-i="4.71238898038469" psi-m="2.617993877991494" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="61" name="S061" kind="static" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="62" name="S062" kind="static" psi-i="1.5707963267948966" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="63" name="S063" kind="static" psi-i="3.141592653589793" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="64" name="S064" kind="static" psi-i="4.71238898038469" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="65" name="S065" kind="static" psi-i="0.0" psi-m="2.6179938779914953" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="66" name="S066" kind="static" psi-i="1.5707963267948966" psi-m="2.6179938779914953" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="67" name="S067" kind="static" psi-i="3.141592653589793" psi-m="2.6179938779914953" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="68" name="S068" kind="static" psi-i="4.71238898038469" psi-m="2.6179938779914953" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="69" name="S069" kind="static" psi-i="0.0" psi-m="2.094395102393196" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="70" name="S070" kind="static" psi-i="1.5707963267948966" psi-m="2.094395102393196" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="71" name="S071" kind="static" psi-i="3.141592653589793" psi-m="2.094395102393196" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="72" name="S072" kind="static" psi-i="4.71238898038469" psi-m="2.094395102393196" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="73" name="S073" kind="static" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="74" name="S074" kind="static" psi-i="1.5707963267948966" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="75" name="S075" kind="static" psi-i="3.141592653589793" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="76" name="S076" kind="static" psi-i="4.71238898038469" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="77" name="S077" kind="static" psi-i="0.0" psi-m="0.5235987755982988" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="78" name="S078" kind="static" psi-i="1.5707963267948966" psi-m="0.5235987755982988" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="79" name="S079" kind="static" psi-i="3.141592653589793" psi-m="0.5235987755982988" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="80" name="S080" kind="static" psi-i="4.71238898038469" psi-m="0.5235987755982988" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="81" name="S081" kind="static" psi-i="0.0" psi-m="1.0471975511965976" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="82" name="S082" kind="static" psi-i="1.5707963267948966" psi-m="1.0471975511965976" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="83" name="S083" kind="static" psi-i="3.141592653589793" psi-m="1.0471975511965976" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="84" name="S084" kind="static" psi-i="4.71238898038469" psi-m="1.0471975511965976" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="85" name="S085" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="86" name="S086" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="87" name="S087" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="88" name="S088" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="89" name="S089" kind="static" psi-i="0.0" psi-m="2.0943951023931953" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="90" name="S090" kind="static" psi-i="1.5707963267948966" psi-m="2.0943951023931953" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="91" name="S091" kind="static" psi-i="3.141592653589793" psi-m="2.0943951023931953" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="92" name="S092" kind="static" psi-i="4.71238898038469" psi-m="2.0943951023931953" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="93" name="S093" kind="static" psi-i="0.0" psi-m="2.617993877991494" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="94" name="S094" kind="static" psi-i="1.5707963267948966" psi-m="2.617993877991494" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="95" name="S095" kind="static" psi-i="3.141592653589793" psi-m="2.617993877991494" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="96" name="S096" kind="static" psi-i="4.71238898038469" psi-m="2.617993877991494" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="97" name="S097" kind="static" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="98" name="S098" kind="static" psi-i="1.5707963267948966" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="99" name="S099" kind="static" psi-i="3.141592653589793" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="100" name="S100" kind="static" psi-i="4.71238898038469" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="101" name="S101" kind="static" psi-i="0.0" psi-m="2.617993877991495" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="102" name="S102" kind="static" psi-i="1.5707963267948966" psi-m="2.617993877991495" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="103" name="S103" kind="static" psi-i="3.141592653589793" psi-m="2.617993877991495" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="104" name="S104" kind="static" psi-i="4.71238898038469" psi-m="2.617993877991495" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="105" name="S105" kind="static" psi-i="0.0" psi-m="2.094395102393196" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="106" name="S106" kind="static" psi-i="1.5707963267948966" psi-m="2.094395102393196" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="107" name="S107" kind="static" psi-i="3.141592653589793" psi-m="2.094395102393196" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="108" name="S108" kind="static" psi-i="4.71238898038469" psi-m="2.094395102393196" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="109" name="S109" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="110" name="S110" kind="static" psi-i="1.5707963267948966" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="111" name="S111" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="112" name="S112" kind="static" psi-i="4.71238898038469" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="113" name="S113" kind="static" psi-i="0.0" psi-m="1.0471975511965985" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="114" name="S114" kind="static" psi-i="1.5707963267948966" psi-m="1.0471975511965985" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="115" name="S115" kind="static" psi-i="3.141592653589793" psi-m="1.0471975511965985" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="116" name="S116" kind="static" psi-i="4.71238898038469" psi-m="1.0471975511965985" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="117" name="S117" kind="static" psi-i="0.0" psi-m="0.5235987755982994" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="118" name="S118" kind="static" psi-i="1.5707963267948966" psi-m="0.5235987755982994" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="119" name="S119" kind="static" psi-i="3.141592653589793" psi-m="0.5235987755982994" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="120" name="S120" kind="static" psi-i="4.71238898038469" psi-m="0.5235987755982994" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="121" name="S121" kind="static" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="122" name="S122" kind="static" psi-i="3.141592653589793" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="123" name="S123" kind="static" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="124" name="S124" kind="static" psi-i="3.141592653589793" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="125" name="S125" kind="static" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="126" name="S126" kind="static" psi-i="3.141592653589793" psi-m="0.7853981633974483" psi-o="0.0" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="127" name="S127" kind="static" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="128" name="S128" kind="static" psi-i="3.141592653589793" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="129" name="S129" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="130" name="S130" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="131" name="S131" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="132" name="S132" kind="static" psi-i="3.141592653589793" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="133" name="S133" kind="static" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="134" name="S134" kind="static" psi-i="3.141592653589793" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="135" name="S135" kind="static" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="136" name="S136" kind="static" psi-i="3.141592653589793" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="137" name="S137" kind="static" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="138" name="S138" kind="static" psi-i="3.141592653589793" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="139" name="S139" kind="static" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="140" name="S140" kind="static" psi-i="3.141592653589793" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="141" name="S141" kind="static" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="142" name="S142" kind="static" psi-i="3.141592653589793" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="143" name="S143" kind="static" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="144" name="S144" kind="static" psi-i="3.141592653589793" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="145" name="S145" kind="static" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="146" name="S146" kind="static" psi-i="3.141592653589793" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="0.0" total-angle="0.0" duration="10.0" settle-time="5.0"/>
+      <plan-position index="147" name="D01" kind="dynamic" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="148" name="D02" kind="dynamic" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="149" name="D03" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="150" name="D04" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="151" name="D05" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="152" name="D06" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="153" name="D07" kind="dynamic" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="154" name="D08" kind="dynamic" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="155" name="D09" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="156" name="D10" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="157" name="D11" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="158" name="D12" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="159" name="D13" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="160" name="D14" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="161" name="D15" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="162" name="D16" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="1.5707963267948966" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="163" name="D17" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="164" name="D18" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="165" name="D19" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="166" name="D20" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="-1.5707963267948966" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="167" name="D21" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="168" name="D22" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="169" name="D23" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="170" name="D24" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="0.0" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="171" name="D25" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="172" name="D26" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="173" name="D27" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="174" name="D28" kind="dynamic" psi-i="0.0" psi-m="0.7853981633974483" psi-o="3.141592653589793" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="175" name="D29" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="176" name="D30" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="177" name="D31" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="178" name="D32" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="179" name="D33" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="180" name="D34" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="181" name="D35" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="182" name="D36" kind="dynamic" psi-i="0.0" psi-m="1.5707963267948966" psi-o="2.356194490192345" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="183" name="D37" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="184" name="D38" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="185" name="D39" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="186" name="D40" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="187" name="D41" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="188" name="D42" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="189" name="D43" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="190" name="D44" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="2.356194490192345" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="191" name="D45" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="192" name="D46" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="193" name="D47" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="194" name="D48" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="195" name="D49" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="196" name="D50" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="197" name="D51" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="198" name="D52" kind="dynamic" psi-i="0.0" psi-m="0.9553166181245093" psi-o="-2.356194490192345" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="199" name="D53" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="200" name="D54" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="201" name="D55" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="202" name="D56" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="203" name="D57" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="204" name="D58" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="205" name="D59" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="206" name="D60" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="-0.7853981633974483" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="207" name="D61" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="208" name="D62" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="-0.5235987755982988" total-angle="0.0" duration="12.0" settle-time="5.0"/>
+      <plan-position index="209" name="D63" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
+      <plan-position index="210" name="D64" kind="dynamic" psi-i="0.0" psi-m="2.186276035465284" psi-o="2.356194490192345" rate="-0.17453292519943295" total-angle="0.0" duration="36.0" settle-time="5.0"/>
     </plan>
     <protocol language="ru" operator="Демо-оператор" organisation="пример strapcal">
       <approvers>
         <approver role="Инженер ОТК" name="Демо-контролёр"/>
       </approvers>
     </protocol>
-    <certificate number="SC-2025-0001-0017" issued="2025-02-05" test-start="2025-02-03" test-end="2025-02-04" location="Зал поворотных стендов, помещение 101" decision-rule="simple">
+    <certificate number="SC-2025-0001-0017" issued="2025-02-05" test-start="2025-02-03" test-end="2025-02-04" location="Зал поворотных стендов, помещение 101" decision-rule="simple" received="2025-01-28">
       <laboratory name="Демонстрационная калибровочная лаборатория" address="Москва, ул. Примерная, д. 1" accreditation="RA.RU.000000 (демо)" country="RU"/>
       <customer name="Демонстрационный заказчик" address="Москва, пр. Примерный, д. 2" accreditation="" country=""/>
       <references>
