@@ -11,6 +11,7 @@ from typing import Literal
 
 from strapcal.errors import StrapcalError
 from strapcal.render.i18n_certificate import CERTIFICATE_WORDS
+from strapcal.render.i18n_presentation import PRESENTATION_WORDS
 from strapcal.render.marks import MARK_WORDS
 from strapcal.render.typst.escape import markup
 
@@ -78,7 +79,10 @@ _WORDS: dict[str, tuple[str, str]] = {
     "tool-version": ("Tool version", "Версия программы"),
     # figures
     "fig-noise": ("Noise versus averaging time", "Шум в зависимости от времени осреднения"),
-    "fig-error-per-position": ("Error per position", "Погрешность по положениям"),
+    "fig-error-per-position": (
+        "Predicted error per position (error budget, 1σ)",
+        "Прогнозируемая погрешность по положениям (бюджет погрешностей, 1σ)",
+    ),
     "fig-contributions": ("Partial error contributions", "Частные составляющие погрешности"),
     "fig-residuals": ("Calibration residuals", "Остатки калибровки"),
     "fig-degree": ("Error versus model degree", "Погрешность в зависимости от степени модели"),
@@ -93,10 +97,6 @@ _WORDS: dict[str, tuple[str, str]] = {
     "gyro": ("gyro", "гироскоп"),
     "accuracy": ("Accuracy (1σ)", "Погрешность (1σ)"),
     "admissible": ("Admissible (1σ)", "Допустимая (1σ)"),
-    "all-channels-passed": (
-        "Every channel meets every tolerance.",
-        "Все каналы соответствуют всем допускам.",
-    ),
     "bound-19": ("Bound, eq. (19)", "Оценка по (19)"),
     "canonical-checks": (
         "Consistency checks of the canonical method",
@@ -122,7 +122,6 @@ _WORDS: dict[str, tuple[str, str]] = {
     "dof": ("degrees of freedom", "степеней свободы"),
     "dwell-s": ("Dwell, s", "Длительность, с"),
     "dynamic-kinematics": ("Dynamic positions", "Динамические положения"),
-    "failed-channels": ("Out of tolerance", "Вне допуска"),
     "feature": ("Feature", "Признак"),
     "format-version": ("Results format", "Формат результатов"),
     "frames": ("Frames", "Кадры"),
@@ -243,8 +242,8 @@ _WORDS: dict[str, tuple[str, str]] = {
         "Обобщённая строка по признакам, канал",
     ),
     "unified-note": (
-        "k_j: the coefficients of the channel's table in the parameters section.",
-        "k_j — коэффициенты из таблицы канала в разделе параметров.",
+        "the coefficients of the channel's table below (the unified row of the model section).",
+        "коэффициенты из таблицы канала ниже (обобщённая строка раздела модели).",
     ),
     "nominal-parameters": ("Nominal parameters and tolerances", "Номинальные параметры и допуски"),
     "relative": ("relative", "относит."),
@@ -258,6 +257,7 @@ _WORDS: dict[str, tuple[str, str]] = {
 
 _WORDS.update(CERTIFICATE_WORDS)
 _WORDS.update(MARK_WORDS)
+_WORDS.update(PRESENTATION_WORDS)
 
 
 def _index(lang: str) -> int:

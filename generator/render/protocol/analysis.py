@@ -13,7 +13,14 @@ from strapcal.render.protocol.cells import Table, kv_rows, parameter_name, stand
 from strapcal.render.protocol.format import STAND_DISPLAY_UNITS, Formatter
 from strapcal.render.protocol.tables import Words, unit_text
 from strapcal.render.typst.escape import TypstSafe, markup
-from strapcal.results import STAND_PARAMETERS, Budget, Canonical, FileHash, Results
+from strapcal.results import (
+    STAND_PARAMETERS,
+    Budget,
+    Canonical,
+    FileHash,
+    Results,
+    StandRequirement,
+)
 
 _ACCURACY_UNIT = dict(zip(STAND_PARAMETERS, STAND_DISPLAY_UNITS, strict=True))
 
@@ -187,9 +194,17 @@ def budget_table(r: Results, f: Formatter, w: Words) -> Table:
 
 def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None:
     """Largest admissible stand errors against the current ones, and what limits them."""
+    return requirements_table(_budget(r).stand_requirements, "budget.stand_requirements", f, w)
+
+
+def requirements_table(
+    reqs: Sequence[StandRequirement], source: str, f: Formatter, w: Words
+) -> Table | None:
+    """The stand requirements `reqs` (from a results file at path `source`, or computed
+    from a service file by the caller); None when there are none."""
     rows = []
-    for k, s in enumerate(_budget(r).stand_requirements):
-        p, unit = f"budget.stand_requirements[{k}]", _ACCURACY_UNIT.get(s.parameter, "")
+    for k, s in enumerate(reqs):
+        p, unit = f"{source}[{k}]", _ACCURACY_UNIT.get(s.parameter, "")
         rows.append(
             [
                 stand_name(s.parameter),
@@ -216,18 +231,6 @@ def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None
     )
 
 
-def failed_lines(r: Results, f: Formatter, w: Words) -> list[TypstSafe]:
-    """'channel: parameters' of every failed channel."""
-    return [
-        TypstSafe(
-            f"{f.text(c.channel, f'verdict.channels[{k}].channel')}: "
-            + ", ".join(parameter_name(p) for p in c.failed_parameters)
-        )
-        for k, c in enumerate(r.verdict.channels)
-        if not c.passed
-    ]
-
-
 def provenance_rows(r: Results, f: Formatter, w: Words, results_sha: str) -> TypstSafe:
     """Tool and format version, model hash, service and results file hashes."""
     h = r.header
@@ -235,7 +238,7 @@ def provenance_rows(r: Results, f: Formatter, w: Words, results_sha: str) -> Typ
         [
             (w("tool-version"), f.text(h.tool_version, "header.tool_version")),
             (w("format-version"), f.text(h.format_version, "header.format_version")),
-            (w("created-from"), _created_from(h.created_from, f, w)),
+            (w("created-from"), _created_from(r, f, w)),
             (w("model-hash"), _mono(f.text(h.model_hash, "header.model_hash"))),
             (w("service-file"), f.text(h.service_file.path, "header.service_file.path")),
             (w("service-sha"), _mono(f.text(h.service_file.sha256, "header.service_file.sha256"))),
@@ -244,11 +247,21 @@ def provenance_rows(r: Results, f: Formatter, w: Words, results_sha: str) -> Typ
     )
 
 
-def _created_from(text: str, f: Formatter, w: Words) -> TypstSafe:
-    """What dated the results file; the fit stage's "undated" note in the protocol's language."""
-    if text == "undated (SOURCE_DATE_EPOCH not set)":
-        return w("created-undated")
-    return f.text(text, "header.created_from")
+def _created_from(r: Results, f: Formatter, w: Words) -> TypstSafe:
+    """What dated the results file; when it is undated, where the certificate's dates
+    come from (the data, the service file's <test>), "undated" only when nothing dates it."""
+    text = r.header.created_from
+    if text != "undated (SOURCE_DATE_EPOCH not set)":
+        return f.text(text, "header.created_from")
+    if r.header.test_date:
+        return TypstSafe(f"{w('dated-by-data')} ({f.text(r.header.test_date, 'header.test_date')})")
+    c = r.header.certificate
+    if c is not None and c.test_start:
+        start = f.text(c.test_start, "header.certificate.test_start")
+        end = f.text(c.test_end, "header.certificate.test_end")
+        dates = start if c.test_end in ("", c.test_start) else TypstSafe(f"{start} … {end}")
+        return TypstSafe(f"{w('dated-by-certificate')} ({dates})")
+    return w("created-undated")
 
 
 def _mono(text: TypstSafe) -> TypstSafe:

@@ -28,8 +28,10 @@ from strapcal.render.protocol.attach import PDF_STANDARD, attachments
 from strapcal.render.protocol.certificate import certificate_dates, certificate_section
 from strapcal.render.protocol.context import sections
 from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.legend import legend_context
 from strapcal.render.typst.compile import UNDATED, SignatureBox, compile_pdf, signature_boxes
 from strapcal.render.typst.escape import TypstSafe, markup, string
+from strapcal.render.typst.glyphs import check_printed_glyphs
 from strapcal.render.typst.templates import render
 from strapcal.results import FileHash, Results
 from strapcal.results.trust import checked_results
@@ -148,6 +150,7 @@ def protocol_source(
     if code:
         ctx["code_files"] = hash_table(code, None, f, wm)
     ctx["certificate"] = certificate_section(r, f, wm, bool(ctx["exclusions"]))
+    ctx["legend"] = legend_context(r, lang, wm)
     ctx["signatories"] = _signatories(r, f, wm, date_text)
     # What the results file records about its data: on every page, and the defects
     # --allow-incomplete accepted among the deviations (issue 15).
@@ -182,6 +185,8 @@ def render_protocol(
     source, files, date, f, _ = protocol_source(
         r, hashlib.sha256(data).hexdigest(), lang, code, demo
     )
+    # A field with a character no font has is named here, before the long compile.
+    check_printed_glyphs(((t.source, t.text) for t in f.texts), str(results_path))
     # Keywords do not change the layout: query the boxes first, then compile with them.
     att = attachments(r, data)
     files = {**files, **att.files}
