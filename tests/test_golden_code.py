@@ -197,20 +197,12 @@ def test_limits_come_from_the_fit_and_the_plan() -> None:
 
 
 def _hand_held_peaks(r, service, data) -> dict[str, float]:
-    """A hand-held session commands no inputs: its range is g and the fastest rate of
-    the turns it calibrated from (those without a saturated reading), the results'
-    gyro rows applied to the readings."""
-    from strapcal.readers import read_data
-
-    gyros = [f for f in r.fits if f.kind == "gyro"]
-    k = np.array([f.coefficients[f.features.index("1")] for f in gyros])
-    G = np.array([[f.coefficients[f.features.index(n)] for n in ("w_x", "w_y", "w_z")]
-                  for f in gyros])  # fmt: skip
-    cols = [i for i, c in enumerate(service.device.channels) if c.kind == "gyro"]
-    w = 0.0
-    for pos in read_data(service, str(data)).positions:
-        N = pos.load().readings
-        if service.plan.position(pos.position).kind == "turn" and pos.quality.saturated == 0:
-            rate = (N[:, cols] - k) @ np.linalg.inv(G).T
-            w = max(w, float(np.linalg.norm(rate, axis=1).max()))
-    return {"a": service.stand.g, "w": w}
+    """A hand-held session commands no inputs: its range is the channels' full
+    scale, 2^(bits-1) counts of each reading column times the nominal scale."""
+    bits = {c.channel: int(c.type.removeprefix("int")) for c in service.interface.text.columns
+            if c.role == "reading"}  # fmt: skip
+    peak = {"a": 0.0, "w": 0.0}
+    for c in service.device.channels:
+        key = "a" if c.kind == "accelerometer" else "w"
+        peak[key] = max(peak[key], 2.0 ** (bits[c.id] - 1) * c.scale)
+    return peak

@@ -19,6 +19,7 @@ from strapcal.analysis.uncertainty import ADEQUACY_P
 from strapcal.fit.assemble import channel_fit, header, quality, verdict
 from strapcal.fit.handheld.run import HandheldRun, fit_handheld
 from strapcal.model.apply.build import build_apply_model
+from strapcal.model.apply.magnitudes import plan_magnitudes
 from strapcal.model.apply.spec import ApplyRow
 from strapcal.readers import ServiceRawData
 from strapcal.service import ServiceFile
@@ -53,8 +54,8 @@ def handheld_results(
         service.model.gauss_newton_steps,
         service.path,
         residual_sigma=[f.sigma for f in run.rows],
-        # the largest inputs the session applied: g at rest, the fastest turn's rate
-        magnitude={"a": service.stand.g, "w": run.gyro.peak, "T": 0.0},
+        # the service file's, not the session's: the routine is per device type
+        magnitude=plan_magnitudes(service),
     )
     if notes is not None:
         notes.append(
