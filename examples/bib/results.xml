@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="52a39782060e4fde8e167c4a445ca8f902040b29a136067d5926b9f6d7746ae2">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="f65af04ca73cc96091eaa1626c3f89fe8bb8201b0dcb56d423490bf3ecd7b149">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="965a1b2efb0727f65489d8ed367975381d85f3183b12c7a09666c1c0448bab26">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -668,7 +668,7 @@
     <position-quality position="D64" source="bib_210.csv" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
   </quality>
   <fits>
-    <channel-fit channel="A1" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.53156831477981e-06" noise-sigma="2.119441076752172e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="58.69087679945183" adequacy-dof="197" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="A1" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.53156831477981e-06" noise-sigma="2.119441076752172e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="2.448395917549641e-105" adequacy-chi2="58.69087679945183" adequacy-dof="197" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -929,7 +929,7 @@
         <physical-parameter name="alpha_z" value="0.9552293796450726" sigma="1.7188777635119997e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="A2" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.674445553412272e-06" noise-sigma="2.0957073578699545e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="56.893506821718574" adequacy-dof="197" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="A2" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.674445553412272e-06" noise-sigma="2.0957073578699545e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="3.840412159051948e-103" adequacy-chi2="56.893506821718574" adequacy-dof="197" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1190,7 +1190,7 @@
         <physical-parameter name="alpha_z" value="0.9554221823277527" sigma="1.7454131726361342e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="A3" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.675886870191739e-06" noise-sigma="2.0908714304078414e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="63.32335702557151" adequacy-dof="197" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="A3" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.675886870191739e-06" noise-sigma="2.0908714304078414e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="1.0683043005515067e-102" adequacy-chi2="63.32335702557151" adequacy-dof="197" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>

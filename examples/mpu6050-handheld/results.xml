@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="false" seal="d92c59a3f58b09804bda4ea4cfcd064da3a8e19978c600b456b91d2d11cb4cbb">
+<results xmlns="urn:strapcal:results:1" simulated="false" seal="677177fde4ab42915b17b601ba1f411b39c92466894c12f6125a4fb3f1eaa9bb">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="df8fa7a0952726b10d21429acfa174d337f0d4da2c9715986b9709dd43ecf559">
     <service-file path="service.xml" sha256="6baac74d330208f60a00cbd85fdbf647cae569bcf5a2c2d92f28c18db07914c5"/>
     <raw-files>
@@ -16,25 +16,25 @@
       </sequence>
     </stand>
     <plan>
-      <plan-position index="1" name="S1" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="37.61"/>
-      <plan-position index="2" name="T1" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="4.16"/>
-      <plan-position index="3" name="S2" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="2.29"/>
-      <plan-position index="4" name="T2" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.68"/>
-      <plan-position index="5" name="S3" kind="static" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.06"/>
-      <plan-position index="6" name="T3" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.93"/>
-      <plan-position index="7" name="S4" kind="static" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.47"/>
-      <plan-position index="8" name="T4" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="2.38"/>
-      <plan-position index="9" name="S5" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="4.42"/>
-      <plan-position index="10" name="T5" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.59"/>
-      <plan-position index="11" name="S6" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="3.35"/>
-      <plan-position index="12" name="T6" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="2.9"/>
-      <plan-position index="13" name="S7" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="4.13"/>
-      <plan-position index="14" name="T7" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="2.86"/>
-      <plan-position index="15" name="S8" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="4.02"/>
-      <plan-position index="16" name="T8" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.97"/>
-      <plan-position index="17" name="S9" kind="static" psi-i="0.0" psi-m="2.705260340591211" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.23"/>
-      <plan-position index="18" name="T9" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="2.16"/>
-      <plan-position index="19" name="S10" kind="static" psi-i="0.0" psi-m="0.9599310885968813" psi-o="0.0" rate="0.0" total-angle="0.0" duration="7.24"/>
+      <plan-position index="1" name="S1" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.0" rate="0.0" total-angle="0.0" duration="37.61" settle-time="0.0"/>
+      <plan-position index="2" name="T1" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="4.16" settle-time="0.0"/>
+      <plan-position index="3" name="S2" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="3.141592653589793" rate="0.0" total-angle="0.0" duration="2.29" settle-time="0.0"/>
+      <plan-position index="4" name="T2" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.68" settle-time="0.0"/>
+      <plan-position index="5" name="S3" kind="static" psi-i="0.0" psi-m="3.141592653589793" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.06" settle-time="0.0"/>
+      <plan-position index="6" name="T3" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.93" settle-time="0.0"/>
+      <plan-position index="7" name="S4" kind="static" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.47" settle-time="0.0"/>
+      <plan-position index="8" name="T4" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="2.38" settle-time="0.0"/>
+      <plan-position index="9" name="S5" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-1.5707963267948966" rate="0.0" total-angle="0.0" duration="4.42" settle-time="0.0"/>
+      <plan-position index="10" name="T5" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.59" settle-time="0.0"/>
+      <plan-position index="11" name="S6" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="1.5707963267948966" rate="0.0" total-angle="0.0" duration="3.35" settle-time="0.0"/>
+      <plan-position index="12" name="T6" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="2.9" settle-time="0.0"/>
+      <plan-position index="13" name="S7" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="0.7853981633974483" rate="0.0" total-angle="0.0" duration="4.13" settle-time="0.0"/>
+      <plan-position index="14" name="T7" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="2.86" settle-time="0.0"/>
+      <plan-position index="15" name="S8" kind="static" psi-i="0.0" psi-m="1.5707963267948966" psi-o="-0.7853981633974483" rate="0.0" total-angle="0.0" duration="4.02" settle-time="0.0"/>
+      <plan-position index="16" name="T8" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.97" settle-time="0.0"/>
+      <plan-position index="17" name="S9" kind="static" psi-i="0.0" psi-m="2.705260340591211" psi-o="0.0" rate="0.0" total-angle="0.0" duration="3.23" settle-time="0.0"/>
+      <plan-position index="18" name="T9" kind="turn" psi-i="0.0" psi-m="0.0" psi-o="0.0" rate="0.0" total-angle="0.0" duration="2.16" settle-time="0.0"/>
+      <plan-position index="19" name="S10" kind="static" psi-i="0.0" psi-m="0.9599310885968813" psi-o="0.0" rate="0.0" total-angle="0.0" duration="7.24" settle-time="0.0"/>
     </plan>
     <protocol language="en" operator="" organisation="">
       <approvers/>
@@ -387,7 +387,7 @@
     </masks>
     <limits step-tolerance="1.4813193209747417" false-alarm="1e-06">
       <residual-sigma>58.543299631923546 56.04922793041096 85.83776623498086 23.779269498152935 27.72993184109891 14.813193209747416</residual-sigma>
-      <output-range>19.6133 19.6133 19.6133 7.597422617275349 7.597422617275349 7.597422617275349</output-range>
+      <output-range>39.22659999744 39.22659999744 39.22659999744 8.731442577473834 8.731442577473834 8.731442577473834</output-range>
       <auxiliary-range></auxiliary-range>
       <chi2-threshold></chi2-threshold>
     </limits>
