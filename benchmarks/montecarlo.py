@@ -8,11 +8,14 @@ Each example: `runs` simulated calibrations, each calibrated by the real pipelin
 prints, both methods), stand errors drawn from the service file's accuracies under
 its stand-error model. By default the truth *differs* from the shipped one
 (`varied_truth`): misalignments 3× larger plus 1 mrad, g-sensitivities 2×, the
-nonlinear terms 1.5× (and a quadratic term where there was none), every
-accelerometer's lever arm moved by (10, −20, 15) mm, and a bias instability 10× the
-datasheet's. `--shipped` keeps the shipped truth. Printed per example and method:
-the coverage of the truth by the printed 3σ (goal ≥ 99 %), spread/σ (goal inside
-the χ² band, 0.85–1.15 at 200 runs) and |bias|/σ (goal ≤ 0.3), worst parameter first.
+nonlinear terms 1.5× (and a quadratic term where there was none) wherever the
+channel's model holds them (an accelerometer of bib's `nonlinear="w"` has no a² term,
+so it gets no k₂: a truth outside the declared model biases μ by −k₂·c, see
+`benchmarks/accel_mu_bias.py`), every accelerometer's lever arm moved by
+(10, −20, 15) mm, and a bias instability 10× the datasheet's. `--shipped` keeps the
+shipped truth. Printed per example and method: the coverage of the truth by the
+printed 3σ (goal ≥ 99 %), spread/σ (goal inside the χ² band, 0.85–1.15 at 200 runs)
+and |bias|/σ (goal ≤ 0.3), worst parameter first.
 """
 
 from __future__ import annotations
@@ -26,8 +29,10 @@ import numpy as np
 from strapcal.analysis.montecarlo.report import MonteCarloReport, run_montecarlo, spread_band
 from strapcal.cli.demo import EXAMPLES, example_file
 from strapcal.cli.montecarlo import montecarlo_text, write_montecarlo_csv
+from strapcal.fit.channels import specs_from_service
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file
+from strapcal.simulate.forward import TrueChannel, true_k_row
 from strapcal.simulate.truth import Truth, load_truth
 
 LEVER_SHIFT = (0.010, -0.020, 0.015)  # m, added to every accelerometer's lever arm
@@ -36,6 +41,7 @@ LEVER_SHIFT = (0.010, -0.020, 0.015)  # m, added to every accelerometer's lever 
 def varied_truth(service: ServiceFile, truth: Truth) -> Truth:
     """A truth the examples do not ship (module doc)."""
     chans, noise = [], []
+    specs = {s.channel: s for s in specs_from_service(service)}
     for k, (ch, t, n) in enumerate(zip(service.device.channels, truth.channels, truth.noise)):
         if ch.kind == "temperature":
             chans.append(t)
@@ -43,24 +49,37 @@ def varied_truth(service: ServiceFile, truth: Truth) -> Truth:
             continue
         sign = 1.0 if k % 2 == 0 else -1.0
         full = 3.0 if ch.kind == "gyro" else 20.0  # rad/s, m/s²: the order of the plan's inputs
-        chans.append(
-            dataclasses.replace(
-                t,
-                alpha_x=ch.alpha_x + 3.0 * (t.alpha_x - ch.alpha_x) + sign * 1e-3,
-                alpha_z=ch.alpha_z + 3.0 * (t.alpha_z - ch.alpha_z) - sign * 1e-3,
-                tau=2.0 * t.tau,
-                rho=2.0 * t.rho,
-                epsilon=2.0 * t.epsilon,
-                k2=1.5 * t.k2 if t.k2 else sign * 1e-4 / full,
-                k3=1.5 * t.k3,
-                lever_arm=tuple(
-                    a + (d if ch.kind == "accelerometer" else 0.0)
-                    for a, d in zip(t.lever_arm, LEVER_SHIFT)
-                ),
-            )
+        varied = dataclasses.replace(
+            t,
+            alpha_x=ch.alpha_x + 3.0 * (t.alpha_x - ch.alpha_x) + sign * 1e-3,
+            alpha_z=ch.alpha_z + 3.0 * (t.alpha_z - ch.alpha_z) - sign * 1e-3,
+            tau=2.0 * t.tau,
+            rho=2.0 * t.rho,
+            epsilon=2.0 * t.epsilon,
+            k2=1.5 * t.k2 if t.k2 else sign * 1e-4 / full,
+            k3=1.5 * t.k3,
+            lever_arm=tuple(
+                a + (d if ch.kind == "accelerometer" else 0.0)
+                for a, d in zip(t.lever_arm, LEVER_SHIFT)
+            ),
         )
+        spec = specs[ch.id]
+        if not representable(
+            ch.kind, varied, spec.features(max(spec.max_degree, spec.degree or 0))
+        ):
+            varied = dataclasses.replace(varied, k2=t.k2, k3=t.k3)
+        chans.append(varied)
         noise.append(dataclasses.replace(n, bias_instability=10.0 * ch.bias_instability))
     return dataclasses.replace(truth, channels=tuple(chans), noise=tuple(noise))
+
+
+def representable(kind: str, t: TrueChannel, features) -> bool:  # type: ignore[no-untyped-def]
+    """Whether the channel model's `features` can represent the truth `t` exactly."""
+    try:
+        true_k_row(kind, t, features)
+    except ValueError:
+        return False
+    return True
 
 
 def summary(report: MonteCarloReport) -> str:
