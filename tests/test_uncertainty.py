@@ -6,7 +6,6 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-import pytest
 from strapcal.analysis.montecarlo.report import run_montecarlo
 from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds
 from strapcal.analysis.pipeline import calibrate
@@ -52,15 +51,11 @@ def test_a_sub_lsb_channel_calibrates_with_its_quantisation_floor() -> None:
     assert other.quantisation_floor < 1e-3  # noise far above 1 LSB dithers the rounding
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="goal not reached: 21 of 1260 (1.7 %) flagged, all bib gyro turning positions; "
-    "the scatter rule does not yet expect the within-position misfit of per-position "
-    "stand errors",
-)
 def test_no_false_flags_with_stand_errors_inside_the_accuracies() -> None:
     """Clean data, stand errors drawn from the accuracies ("both"): at most 1 % of
-    the positions × channels flagged."""
+    the positions × channels flagged (the rule: each position against what noise ⊕
+    bias instability ⊕ the stand model predict for its mean and for its scatter,
+    strapcal.fit.position_flags.reflag)."""
     service, truth = example("bib")
     common, own = draw_stand_errors(service, run_seeds(21, 1)[0][1])
     truth = dataclasses.replace(truth, stand=common, position_stand=own)

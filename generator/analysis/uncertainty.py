@@ -15,7 +15,9 @@ instability ⊕ quantisation floor) and the plan:
 * model adequacy: T = Σ_p r̄_p²/v_p over all positions, v_p the mean residual's
   predicted variance, against χ² at the plan's P − F degrees of freedom; p < 0.001
   marks the channel (its σ then holds for the model, not for the device);
-* outlier flags against the same v_p (`strapcal.fit.position_flags.reflag`).
+* outlier flags against the same v_p and, for the scatter about each position's
+  mean, the noise ⊕ what the stand model leaves inside the position
+  (`strapcal.fit.position_flags.reflag`, `strapcal.analysis.within_position`).
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from scipy.stats import chi2
 from strapcal import results as R
 from strapcal.analysis.plan_design import PlanDesign, plan_design
 from strapcal.analysis.stand_covariance import stand_covariance
+from strapcal.analysis.within_position import within_position_var
 from strapcal.fit.channels import (
     ChannelFit,
     ChannelSpec,
@@ -100,16 +103,13 @@ def _combine_one(
     base = white**2 / n + fit.quantisation**2 + st.residual_var[k]
     static = np.array([kinds[r.position] == "static" for r in rows])
     P, F = len(rows), len(feats)
-    bias_data = 0.0
-    if static.sum() > 1 and P > F:
-        excess = np.sum(rbar[static] ** 2 - base[static]) / (static.sum() * (1.0 - F / P))
-        bias_data = float(np.sqrt(max(excess, 0.0)))
     datasheet = spec.position_bias
+    bias_data, kept = _bias_from_data(rbar, base, static, F, datasheet, spec.residual_flag_sigma)
     bias = max(datasheet, bias_data)
     note = ""
-    if bias_data > datasheet and static.sum() > F:
-        t_ds = float(np.sum(rbar[static] ** 2 / (base[static] + datasheet**2)))
-        dof_s = int(static.sum())
+    if bias_data > datasheet and kept.sum() > F:
+        t_ds = float(np.sum(rbar[kept] ** 2 / (base[kept] + datasheet**2)))
+        dof_s = int(kept.sum())
         if chi2.sf(t_ds, dof_s) < WARN_P:
             note = (
                 f"channel {fit.channel}: the static residuals show a bias instability of "
@@ -126,7 +126,8 @@ def _combine_one(
     else:
         adequacy = (0.0, 0, 1.0)
     noise_cov = fit.noise_covariance if fit.noise_covariance is not None else 0.0
-    flagged = reflag(rows, np.sqrt(v), spec.residual_flag_sigma)
+    inside = within_position_var(service, design, feats, fit.coefficients, where)[k]
+    flagged = reflag(rows, np.sqrt(v), spec.residual_flag_sigma, inside)
     new = dataclasses.replace(
         fit,
         covariance=noise_cov + correlated + st.total,
@@ -136,6 +137,29 @@ def _combine_one(
         flagged=tuple(r.position for r in flagged if r.flagged),
     )
     return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note)
+
+
+def _bias_from_data(
+    rbar: np.ndarray, base: np.ndarray, static: np.ndarray, F: int, datasheet: float, k: float
+) -> tuple[float, np.ndarray]:
+    """The bias instability the static mean residuals `rbar` show beyond `base` (their
+    predicted variance without it), reading units, by the method of moments (module
+    doc), and the static positions it was taken over: a position failing the offset
+    rule (|r̄| > k·σ, strapcal.fit.position_flags.reflag) is left out and the estimate
+    taken again, so one fault does not widen the σ that would flag it (masking)."""
+    P, keep = rbar.shape[0], static.copy()
+    bias_data = 0.0
+    for _ in range(5):
+        if keep.sum() <= 1 or P <= F:
+            return 0.0, keep
+        excess = np.sum(rbar[keep] ** 2 - base[keep]) / (keep.sum() * (1.0 - F / P))
+        bias_data = float(np.sqrt(max(excess, 0.0)))
+        sd = np.sqrt(base + max(datasheet, bias_data) ** 2)
+        new = static & (np.abs(rbar) <= k * sd)
+        if np.array_equal(new, keep):
+            break
+        keep = new
+    return bias_data, keep
 
 
 def _inverse(fit: ChannelFit) -> np.ndarray:

@@ -49,7 +49,8 @@ def flag_positions(
       σ_p/√n_p is the spread of a mean under white noise; s_b is the spread actually
       seen between positions (bias instability, stand errors), so correlated noise
       does not flag every position of a long dwell;
-    * scatter: the position's residual RMS > k·σ_m, σ_m the median over positions of
+    * scatter: the position's residual RMS about its own mean, √(RMS² − r̄²), > k·σ_m
+      (the mean is the offset rule's), σ_m the median over positions of
       the first-difference noise (robust to the few bad positions being looked for):
       noise or disturbances far above the channel's, e.g. vibration.
 
@@ -66,21 +67,40 @@ def flag_positions(
 
 
 def reflag(
-    rows: tuple[PositionResidual, ...], expected: np.ndarray, k: float
+    rows: tuple[PositionResidual, ...],
+    expected: np.ndarray,
+    k: float,
+    within: np.ndarray | None = None,
 ) -> tuple[PositionResidual, ...]:
-    """`rows` flagged against what the error model predicts: the offset rule
-    |r̄_p| > k·σ_p with σ_p = `expected`[p] (reading units, the 1σ of the position's
-    mean residual from noise ⊕ bias instability ⊕ the stand model), the scatter
-    rule as in `flag_positions`."""
+    """`rows` flagged against what the error model predicts for each position:
+
+    * offset: |r̄_p| > k·σ_p, σ_p = `expected`[p] (reading units) the 1σ of the
+      position's mean residual from noise ⊕ bias instability ⊕ the stand model;
+    * scatter: the residual's spread about its own mean, √(RMS² − r̄²), exceeds
+      k·√(σ_m² + `within`[p]), σ_m the median first-difference noise (as in
+      `flag_positions`) and `within` (reading units², default 0) the mean square the
+      stand model leaves inside the position (strapcal.analysis.within_position).
+      The mean is the offset rule's: an offset the stand model explains does not
+      also count as scatter.
+
+    Both are k-σ rules on a quantity whose σ the model predicts, so on clean data a
+    position is flagged with probability ≈ 2Φ(−k) (5.7e-7 at k = 5), and a run of M
+    position × channel tests with at most M·2Φ(−k) false flags expected (Bonferroni)."""
     s_m = float(np.median([r.noise for r in rows]))
+    inside = np.zeros(len(rows)) if within is None else np.asarray(within, dtype=float)
     out = []
-    for r, sd in zip(rows, expected):
+    for r, sd, wv in zip(rows, expected, inside):
         limit = k * max(float(sd), r.floor)
         why = []
         if abs(r.mean_residual) > limit:
             why.append(f"mean residual {r.mean_residual:.4g} exceeds {limit:.3g}")
-        if r.rms_residual > k * max(s_m, r.floor):
-            why.append(f"residual RMS {r.rms_residual:.4g} exceeds {k:g}·noise {s_m:.3g}")
+        spread = float(np.sqrt(max(r.rms_residual**2 - r.mean_residual**2, 0.0)))
+        scatter = float(np.sqrt(s_m**2 + max(float(wv), 0.0)))
+        if spread > k * max(scatter, r.floor):
+            why.append(
+                f"residual RMS about the mean {spread:.4g} exceeds {k:g}·{scatter:.3g} "
+                "(noise ⊕ stand model)"
+            )
         out.append(
             PositionResidual(
                 r.position,
@@ -136,6 +156,7 @@ def _flag(
     why = []
     if abs(mean_r) > limit:
         why.append(f"mean residual {mean_r:.4g} exceeds {limit:.3g}")
-    if rms > k * max(s_m, floor):
-        why.append(f"residual RMS {rms:.4g} exceeds {k:g}·noise {s_m:.3g}")
+    spread = float(np.sqrt(max(rms**2 - mean_r**2, 0.0)))  # about the mean: the offset rule's
+    if spread > k * max(s_m, floor):
+        why.append(f"residual RMS about the mean {spread:.4g} exceeds {k:g}·noise {s_m:.3g}")
     return PositionResidual(name, n, mean_r, rms, bool(why), "; ".join(why), s_p, floor)

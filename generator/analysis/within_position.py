@@ -1,0 +1,73 @@
+"""What the stand errors leave *within* each position's residuals: the predicted
+mean square of the residual about its position mean (reading units²).
+
+A stand parameter off by δs moves each design row's prediction by b_i·δs,
+b = (∂X/∂s)·K (`strapcal.analysis.plan_design`), and the fit by g·δs. At a
+turning position the rows differ (the table turns through the Earth rate and g
+along a tilted axis), so part of the misfit varies within the position. Written
+about the position means (Δb_i = b_i − b̄_p, ΔX_i = X_i − x̄_p, weighted):
+
+* common offset (one δs, var f_c·δs²): e_i − ē_p = (Δb_i − ΔX_i·g)·δs, g = Σ_q g_q;
+* per position (δs_q at each q, var f_i·δs²): e_i − ē_p = Δb_i·δs_p − ΔX_i·Σ_q g_q·δs_q,
+  whose mean square over p is Var_p(b) − 2·Cov_p(b, X)·g_p + tr(S_p·GᵀG),
+  S_p the within-position covariance of the features, G (P, F) the g_q.
+
+The same linearisation as the row's stand covariance
+(`strapcal.analysis.stand_covariance`); a static position has none (one row).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from strapcal.analysis.plan_design import PlanDesign, feature_increment, inverse_normal
+from strapcal.results import STAND_PARAMETERS
+from strapcal.service import ServiceFile
+from strapcal.service.features import Feature, evaluate
+from strapcal.service.stand_model import variance_split
+
+
+def within_position_var(
+    service: ServiceFile,
+    design: PlanDesign,
+    features: Sequence[Feature],
+    coefficients: np.ndarray,
+    where: str = "",
+) -> np.ndarray:
+    """(P,) the stand errors' predicted mean square of each plan position's residual
+    about its own mean (module doc), at the stand's 1σ accuracies and error model;
+    reading units², plan order."""
+    feats = tuple(features)
+    K = np.asarray(coefficients, dtype=float)
+    X = evaluate(feats, design.R)
+    w = design.weight
+    inv = inverse_normal(X, w, where)
+    starts = np.flatnonzero(np.r_[True, np.diff(design.position) != 0])
+    counts = np.add.reduceat(w, starts)
+    xbar = np.add.reduceat(X * w[:, None], starts, axis=0) / counts[:, None]  # (P, F)
+    dX = X - xbar[design.position]  # rows about their position mean
+    # S_p = Σ_i w_i ΔX_i ΔX_iᵀ / W_p, (P, F, F)
+    S = np.add.reduceat(np.einsum("i,ij,ik->ijk", w, dX, dX), starts, axis=0)
+    S /= counts[:, None, None]
+    acc = service.stand.accuracy
+    out = np.zeros(starts.shape[0])
+    for s, name in enumerate(STAND_PARAMETERS):
+        delta = float(getattr(acc, name))
+        if delta == 0.0 or not np.any(design.dR[s]):
+            continue
+        fc, fi = variance_split(service.stand.error_model, name)
+        b = feature_increment(feats, design.R, design.dR[s]) @ K  # (m,)
+        bbar = np.add.reduceat(w * b, starts) / counts
+        db = b - bbar[design.position]
+        var_b = np.add.reduceat(w * db**2, starts) / counts  # (P,)
+        cov_bx = np.add.reduceat(X * (w * db)[:, None], starts, axis=0) / counts[:, None]
+        G = np.add.reduceat(X * (w * b)[:, None], starts, axis=0) @ inv  # (P, F): g_q
+        if fc:
+            g = G.sum(axis=0)
+            out += fc * delta**2 * (var_b - 2.0 * cov_bx @ g + np.einsum("j,pjk,k->p", g, S, g))
+        if fi:
+            own = np.einsum("pj,pj->p", cov_bx, G)
+            spread = np.einsum("pjk,jk->p", S, G.T @ G)
+            out += fi * delta**2 * (var_b - 2.0 * own + spread)
+    return np.maximum(out, 0.0)
