@@ -77,25 +77,31 @@ def reflag(
     * offset: |r̄_p| > k·σ_p, σ_p = `expected`[p] (reading units) the 1σ of the
       position's mean residual from noise ⊕ bias instability ⊕ the stand model;
     * scatter: the residual's spread about its own mean, √(RMS² − r̄²), exceeds
-      k·√(σ_m² + `within`[p]), σ_m the median first-difference noise (as in
-      `flag_positions`) and `within` (reading units², default 0) the mean square the
-      stand model leaves inside the position (strapcal.analysis.within_position).
-      The mean is the offset rule's: an offset the stand model explains does not
-      also count as scatter.
+      k·√(c·(σ_m² + w_p)): σ_m the median first-difference noise (as in
+      `flag_positions`), w_p = `within`[p] (reading units², default 0) the mean square
+      the stand model leaves inside the position (strapcal.analysis.within_position),
+      c ≥ 1 the median over positions of spread²/(σ_m² + w_p) — the correlated noise
+      (a bias wandering within a dwell) that first differences do not see, taken from
+      the channel's positions as a whole, robust to the few bad ones. The mean is the
+      offset rule's: an offset the stand model explains does not count as scatter.
 
-    Both are k-σ rules on a quantity whose σ the model predicts, so on clean data a
-    position is flagged with probability ≈ 2Φ(−k) (5.7e-7 at k = 5), and a run of M
-    position × channel tests with at most M·2Φ(−k) false flags expected (Bonferroni)."""
+    The offset rule flags a clean position with probability 2Φ(−k) (5.7e-7 at k = 5):
+    over M position × channel tests at most M·2Φ(−k) false flags are expected
+    (Bonferroni); the scatter rule asks for a spread k times the predicted one."""
     s_m = float(np.median([r.noise for r in rows]))
     inside = np.zeros(len(rows)) if within is None else np.asarray(within, dtype=float)
+    predicted = s_m**2 + np.maximum(inside, 0.0)
+    spreads = np.array([max(r.rms_residual**2 - r.mean_residual**2, 0.0) for r in rows])
+    several = np.array([r.samples > 1 for r in rows]) & (predicted > 0)
+    c = max(1.0, float(np.median(spreads[several] / predicted[several]))) if several.any() else 1.0
     out = []
-    for r, sd, wv in zip(rows, expected, inside):
+    for r, sd, pv, sq in zip(rows, expected, predicted, spreads):
         limit = k * max(float(sd), r.floor)
         why = []
         if abs(r.mean_residual) > limit:
             why.append(f"mean residual {r.mean_residual:.4g} exceeds {limit:.3g}")
-        spread = float(np.sqrt(max(r.rms_residual**2 - r.mean_residual**2, 0.0)))
-        scatter = float(np.sqrt(s_m**2 + max(float(wv), 0.0)))
+        spread = float(np.sqrt(sq))
+        scatter = float(np.sqrt(c * pv))
         if spread > k * max(scatter, r.floor):
             why.append(
                 f"residual RMS about the mean {spread:.4g} exceeds {k:g}·{scatter:.3g} "
