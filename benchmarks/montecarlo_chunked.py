@@ -1,0 +1,96 @@
+"""The Monte Carlo of `benchmarks/montecarlo.py` in chunks that survive an interruption.
+
+    .venv/bin/python benchmarks/montecarlo_chunked.py run EXAMPLE --out DIR
+        [--runs 200] [--chunk 10] [--seed 1] [--jobs 2] [--shipped]
+    .venv/bin/python benchmarks/montecarlo_chunked.py report EXAMPLE --out DIR [--shipped]
+
+`run` works through the runs of `strapcal.analysis.montecarlo` (the same seeds as one
+`run_montecarlo(…, runs, seed)`: run k takes `SeedSequence(seed).spawn(runs)[k]`) in
+chunks of `chunk`, each stored as DIR/EXAMPLE-kind-NNNN.pkl as soon as it is done
+(one run's estimates and the σ its results file prints, both methods). `report`
+reads every stored chunk and prints the table of `benchmarks/montecarlo.py` over
+the runs done so far, with their number. Chunks are independent runs; the report
+is the one a single call over the same runs would give.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pickle
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from strapcal.analysis.montecarlo.parallel import parallel_map
+from strapcal.analysis.montecarlo.report import MonteCarloReport, _rows, _stack, _units
+from strapcal.analysis.montecarlo.runs import make_context, one_run, run_seeds
+from strapcal.cli.demo import example_file
+from strapcal.cli.montecarlo import montecarlo_text
+from strapcal.service.loader import load_service_file
+from strapcal.simulate.truth import load_truth
+
+sys.path.insert(0, str(Path(__file__).parent))
+from montecarlo import summary, varied_truth  # noqa: E402
+
+
+def _context(name: str, shipped: bool):  # type: ignore[no-untyped-def]
+    sf = load_service_file(str(example_file(name, "service.xml")))
+    truth = load_truth(str(example_file(name, "truth.xml")), sf)
+    if not shipped:
+        truth = varied_truth(sf, truth)
+    return make_context(sf, truth)
+
+
+def main() -> None:
+    """`run` or `report` (module doc)."""
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("what", choices=("run", "report"))
+    ap.add_argument("example")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--runs", type=int, default=200)
+    ap.add_argument("--chunk", type=int, default=10)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--shipped", action="store_true")
+    args = ap.parse_args()
+    kind = "shipped" if args.shipped else "varied"
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    ctx, notes = _context(args.example, args.shipped)
+    if args.what == "run":
+        seeds = run_seeds(args.seed, args.runs)
+        for start in range(0, args.runs, args.chunk):
+            path = out / f"{args.example}-{kind}-s{args.seed}-{start:04d}.pkl"
+            if path.exists():
+                continue
+            t0 = time.perf_counter()
+            part = list(parallel_map(one_run, ctx, seeds[start : start + args.chunk], args.jobs))
+            tmp = path.with_suffix(".tmp")
+            tmp.write_bytes(pickle.dumps(part))
+            tmp.replace(path)
+            print(f"{path.name}: {len(part)} runs, {time.perf_counter() - t0:.0f} s", flush=True)
+        return
+    estimates = []
+    for path in sorted(out.glob(f"{args.example}-{kind}-s{args.seed}-*.pkl")):
+        estimates += pickle.loads(path.read_bytes())
+    runs = len(estimates)
+    if runs < 2:
+        raise SystemExit(f"{args.example}: {runs} runs stored, need at least 2")
+    errors = _stack(ctx, estimates)
+    sigmas = {
+        m: {c: np.array([e.sigmas[m][c] for e in estimates]) for c in estimates[0].sigmas[m]}
+        for m in ("regression", "canonical")
+    }
+    rows = _rows(ctx, errors, sigmas, _units(ctx), runs)
+    degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
+    report = MonteCarloReport(runs, args.seed, rows, errors, degrees, notes)
+    print(
+        f"== {args.example}: {runs} runs, {kind} truth, stand model {ctx.service.stand.error_model}"
+    )
+    print(summary(report))
+    print(montecarlo_text(report))
+
+
+if __name__ == "__main__":
+    main()
