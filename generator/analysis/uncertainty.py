@@ -114,7 +114,8 @@ def _combine_one(
             note = (
                 f"channel {fit.channel}: the static residuals show a bias instability of "
                 f"{bias_data:.3g} reading units, above the datasheet's {datasheet:.3g}; "
-                "the larger is used"
+                "the larger is used (a term the channel model lacks, such as an "
+                "accelerometer's a², shows the same way and biases μ beyond this σ)"
             )
     b = float(np.hypot(bias, fit.quantisation))
     correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b)
