@@ -15,7 +15,9 @@ so it gets no k₂: a truth outside the declared model biases μ by −k₂·c, 
 (10, −20, 15) mm, and a bias instability 10× the datasheet's. `--shipped` keeps the
 shipped truth. Printed per example and method: the coverage of the truth by the
 printed 3σ (goal ≥ 99 %), spread/σ (goal inside the χ² band, 0.85–1.15 at 200 runs)
-and |bias|/σ (goal ≤ 0.3), worst parameter first.
+and |bias|/σ (goal ≤ 0.3), worst parameter first. For long runs on a shared machine,
+`benchmarks/montecarlo_chunked.py` runs the same seeds in stored chunks and reports
+over the runs done.
 """
 
 from __future__ import annotations
