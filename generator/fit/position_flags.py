@@ -49,7 +49,8 @@ def flag_positions(
       σ_p/√n_p is the spread of a mean under white noise; s_b is the spread actually
       seen between positions (bias instability, stand errors), so correlated noise
       does not flag every position of a long dwell;
-    * scatter: the position's residual RMS > k·σ_m, σ_m the median over positions of
+    * scatter: the position's residual RMS about its own mean, √(RMS² − r̄²), > k·σ_m
+      (the mean is the offset rule's), σ_m the median over positions of
       the first-difference noise (robust to the few bad positions being looked for):
       noise or disturbances far above the channel's, e.g. vibration.
 
@@ -66,21 +67,46 @@ def flag_positions(
 
 
 def reflag(
-    rows: tuple[PositionResidual, ...], expected: np.ndarray, k: float
+    rows: tuple[PositionResidual, ...],
+    expected: np.ndarray,
+    k: float,
+    within: np.ndarray | None = None,
 ) -> tuple[PositionResidual, ...]:
-    """`rows` flagged against what the error model predicts: the offset rule
-    |r̄_p| > k·σ_p with σ_p = `expected`[p] (reading units, the 1σ of the position's
-    mean residual from noise ⊕ bias instability ⊕ the stand model), the scatter
-    rule as in `flag_positions`."""
+    """`rows` flagged against what the error model predicts for each position:
+
+    * offset: |r̄_p| > k·σ_p, σ_p = `expected`[p] (reading units) the 1σ of the
+      position's mean residual from noise ⊕ bias instability ⊕ the stand model;
+    * scatter: the residual's spread about its own mean, √(RMS² − r̄²), exceeds
+      k·√(c·(σ_m² + w_p)): σ_m the median first-difference noise (as in
+      `flag_positions`), w_p = `within`[p] (reading units², default 0) the mean square
+      the stand model leaves inside the position (strapcal.analysis.within_position),
+      c ≥ 1 the median over positions of spread²/(σ_m² + w_p) — the correlated noise
+      (a bias wandering within a dwell) that first differences do not see, taken from
+      the channel's positions as a whole, robust to the few bad ones. The mean is the
+      offset rule's: an offset the stand model explains does not count as scatter.
+
+    The offset rule flags a clean position with probability 2Φ(−k) (5.7e-7 at k = 5):
+    over M position × channel tests at most M·2Φ(−k) false flags are expected
+    (Bonferroni); the scatter rule asks for a spread k times the predicted one."""
     s_m = float(np.median([r.noise for r in rows]))
+    inside = np.zeros(len(rows)) if within is None else np.asarray(within, dtype=float)
+    predicted = s_m**2 + np.maximum(inside, 0.0)
+    spreads = np.array([max(r.rms_residual**2 - r.mean_residual**2, 0.0) for r in rows])
+    several = np.array([r.samples > 1 for r in rows]) & (predicted > 0)
+    c = max(1.0, float(np.median(spreads[several] / predicted[several]))) if several.any() else 1.0
     out = []
-    for r, sd in zip(rows, expected):
+    for r, sd, pv, sq in zip(rows, expected, predicted, spreads):
         limit = k * max(float(sd), r.floor)
         why = []
         if abs(r.mean_residual) > limit:
             why.append(f"mean residual {r.mean_residual:.4g} exceeds {limit:.3g}")
-        if r.rms_residual > k * max(s_m, r.floor):
-            why.append(f"residual RMS {r.rms_residual:.4g} exceeds {k:g}·noise {s_m:.3g}")
+        spread = float(np.sqrt(sq))
+        scatter = float(np.sqrt(c * pv))
+        if spread > k * max(scatter, r.floor):
+            why.append(
+                f"residual RMS about the mean {spread:.4g} exceeds {k:g}·{scatter:.3g} "
+                "(noise ⊕ stand model)"
+            )
         out.append(
             PositionResidual(
                 r.position,
@@ -136,6 +162,7 @@ def _flag(
     why = []
     if abs(mean_r) > limit:
         why.append(f"mean residual {mean_r:.4g} exceeds {limit:.3g}")
-    if rms > k * max(s_m, floor):
-        why.append(f"residual RMS {rms:.4g} exceeds {k:g}·noise {s_m:.3g}")
+    spread = float(np.sqrt(max(rms**2 - mean_r**2, 0.0)))  # about the mean: the offset rule's
+    if spread > k * max(s_m, floor):
+        why.append(f"residual RMS about the mean {spread:.4g} exceeds {k:g}·noise {s_m:.3g}")
     return PositionResidual(name, n, mean_r, rms, bool(why), "; ".join(why), s_p, floor)
