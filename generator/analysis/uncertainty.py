@@ -25,7 +25,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import chi2
+
+# chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
+from scipy.special import chdtrc
 from strapcal import results as R
 from strapcal.analysis.plan_design import PlanDesign, plan_design
 from strapcal.analysis.stand_covariance import stand_covariance
@@ -110,7 +112,7 @@ def _combine_one(
     if bias_data > datasheet and static.sum() > F:
         t_ds = float(np.sum(rbar[static] ** 2 / (base[static] + datasheet**2)))
         dof_s = int(static.sum())
-        if chi2.sf(t_ds, dof_s) < WARN_P:
+        if chdtrc(dof_s, t_ds) < WARN_P:
             note = (
                 f"channel {fit.channel}: the static residuals show a bias instability of "
                 f"{bias_data:.3g} reading units, above the datasheet's {datasheet:.3g}; "
@@ -122,7 +124,7 @@ def _combine_one(
     dof = P - F
     if dof > 0:
         t = float(np.sum(rbar**2 / v))
-        adequacy = (t, dof, float(chi2.sf(t, dof)))
+        adequacy = (t, dof, float(chdtrc(dof, t)))
     else:
         adequacy = (0.0, 0, 1.0)
     noise_cov = fit.noise_covariance if fit.noise_covariance is not None else 0.0

@@ -22,6 +22,8 @@ import numpy as np
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
 from matplotlib.projections.polar import PolarAxes
+from strapcal.render.figure_cache import svg_cached
+from strapcal.render.mathtext_memo import share_parses
 
 if TYPE_CHECKING:
     from matplotlib.typing import RcKeyType
@@ -41,6 +43,7 @@ _RC: dict[RcKeyType, Any] = {
 }
 _SIZE = (6.3, 3.4)  # inches: the A4 text width of lib.typ at 100 %
 _CYCLE_STYLES = ("-", "--", ":", "-.")
+share_parses()  # one mathtext parse per expression, not per renderer
 
 
 def _new_figure(size: tuple[float, float] = _SIZE) -> Figure:
@@ -68,6 +71,7 @@ def _check_rows(name: str, values: np.ndarray, rows: int, cols: int | None = Non
     return arr
 
 
+@svg_cached
 def noise_vs_averaging_time(
     tau: np.ndarray,
     sigma_mean: np.ndarray,
@@ -107,6 +111,7 @@ def _position_ticks(ax: matplotlib.axes.Axes, positions: Sequence[str], most: in
     ax.set_xticks(idx, [positions[int(i)] for i in idx], rotation=90)
 
 
+@svg_cached
 def error_per_position(
     positions: Sequence[str], errors: np.ndarray, channels: Sequence[str], xlabel: str, ylabel: str
 ) -> bytes:
@@ -132,6 +137,7 @@ def error_per_position(
         return _svg(fig)
 
 
+@svg_cached
 def contributions_polar(
     names: Sequence[str],
     static: np.ndarray,
@@ -180,6 +186,7 @@ def _decimate(x: np.ndarray, y: np.ndarray, most: int) -> tuple[np.ndarray, np.n
     return x[::step], y[::step]
 
 
+@svg_cached
 def residuals_per_channel(
     residuals: Sequence[np.ndarray],
     positions: Sequence[np.ndarray],
@@ -222,6 +229,7 @@ def residuals_per_channel(
         return _svg(fig)
 
 
+@svg_cached
 def error_vs_degree(
     degrees: np.ndarray,
     in_sample: np.ndarray,

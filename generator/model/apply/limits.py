@@ -13,7 +13,9 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 import numpy as np
-from scipy.stats import chi2
+
+# chdtri is chi2.isf without scipy.stats (≈0.9 s of imports): the same values, bit for bit.
+from scipy.special import chdtri
 from strapcal.model.apply.spec import ApplyLimits
 
 # Outputs up to this multiple of the largest input the plan applied are OK; the
@@ -74,7 +76,7 @@ def derive_limits(
         residual_sigma=sigma,
         output_range=input_ranges(unknowns, magnitude),
         auxiliary_range=input_ranges(auxiliary, magnitude),
-        chi2_threshold=tuple(float(chi2.isf(FALSE_ALARM, d)) for d in dof),
+        chi2_threshold=tuple(float(chdtri(d, FALSE_ALARM)) for d in dof),
         step_tolerance=STEP_FRACTION * min(sigma),
         false_alarm=FALSE_ALARM,
     )

@@ -28,8 +28,9 @@ from strapcal.render.protocol.attach import PDF_STANDARD, attachments
 from strapcal.render.protocol.certificate import certificate_dates, certificate_section
 from strapcal.render.protocol.context import sections
 from strapcal.render.protocol.format import Formatter
-from strapcal.render.typst.compile import UNDATED, SignatureBox, compile_pdf, signature_boxes
+from strapcal.render.typst.compile import UNDATED, SignatureBox
 from strapcal.render.typst.escape import TypstSafe, markup, string
+from strapcal.render.typst.layout_once import PLACEHOLDER, compile_with_boxes
 from strapcal.render.typst.templates import render
 from strapcal.results import FileHash, Results
 from strapcal.results.trust import checked_results
@@ -158,7 +159,7 @@ def protocol_source(
         w=i18n.words(lang),
         lib_words=TypstSafe(i18n.lib_words(lang)),
         demo=markup(demo) if demo else "",
-        keywords=TypstSafe("#strapcal-keywords#"),
+        keywords=TypstSafe(PLACEHOLDER),
         date_note="" if date.recorded else wm("draft"),
         **ctx,
     )
@@ -187,11 +188,12 @@ def render_protocol(
     files = {**files, **att.files}
     source += "\n" + att.typst
     when = document_date(r, date) or UNDATED
-    boxes = signature_boxes(source.replace("#strapcal-keywords#", "()"), files=files, date=when)
-    source = source.replace("#strapcal-keywords#", keywords(boxes, date))
     # PDF/A-3 needs a document date: an undated draft is not archived as PDF/A.
     standards = () if when is UNDATED else (PDF_STANDARD,)
-    pdf = compile_pdf(source, files=files, date=when, pdf_standards=standards)
+    pdf, boxes = compile_with_boxes(
+        source, lambda b: keywords(b, date), files, date=when, pdf_standards=standards
+    )
+    source = source.replace(PLACEHOLDER, keywords(boxes, date))
     return Rendered(source, files, date, pdf, f, boxes, att.dcc)
 
 

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import matplotlib
 import numpy as np
 from strapcal.render import figures
+from strapcal.render.figure_cache import svg_cached
 from strapcal.results import CHANNEL_PARAMETERS, STAND_PARAMETERS, ChannelFit, Results
 
 Word = Callable[[str], str]
@@ -90,24 +91,30 @@ def noise_figures(r: Results, w: Word) -> list[Figure]:
     return out
 
 
-def _residual_panels(fits: Sequence[ChannelFit], xlabel: str, ylabel: str) -> bytes:
-    """One panel per channel: each position's mean residual, its RMS as a bar.
+@svg_cached
+def _residual_panels(
+    channels: Sequence[str],
+    means: Sequence[np.ndarray],
+    rms: Sequence[np.ndarray],
+    flagged: Sequence[np.ndarray],
+    xlabel: str,
+    ylabel: str,
+) -> bytes:
+    """One panel per channel: each position's mean residual, its RMS as a bar, and
+    the flagged positions (indices) as red crosses; one SVG, drawn once per input.
 
     Vector markers, not `figures.residuals_per_channel`'s rasterized scatter: the
     results hold per-position values (a few hundred points), and a raster image
     makes `typst_compile.missing_glyphs` scan its bytes for seconds.
     """
     with matplotlib.rc_context(figures._RC):
-        fig = figures._new_figure((6.3, 1.2 + 1.15 * len(fits)))
-        axes = fig.subplots(len(fits), 1, sharex=True, squeeze=False)[:, 0]
-        for ax, f in zip(axes, fits):
-            mean = np.array([p.mean for p in f.residuals])
-            rms = np.array([p.rms for p in f.residuals])
+        fig = figures._new_figure((6.3, 1.2 + 1.15 * len(channels)))
+        axes = fig.subplots(len(channels), 1, sharex=True, squeeze=False)[:, 0]
+        for ax, ch, mean, bar, flags in zip(axes, channels, means, rms, flagged):
             x = np.arange(mean.size)
-            ax.errorbar(x, mean, yerr=rms, fmt="o", markersize=1.8, elinewidth=0.5, capsize=0)
-            flagged = [k for k, p in enumerate(f.residuals) if p.flagged]
-            ax.plot(x[flagged], mean[flagged], "x", color="tab:red", markersize=5)
-            ax.set_ylabel(f"{_mpl(f.channel)}\n{ylabel}")
+            ax.errorbar(x, mean, yerr=bar, fmt="o", markersize=1.8, elinewidth=0.5, capsize=0)
+            ax.plot(x[flags], mean[flags], "x", color="tab:red", markersize=5)
+            ax.set_ylabel(f"{ch}\n{ylabel}")
         axes[-1].set_xlabel(xlabel)
         fig.tight_layout()
         return figures._svg(fig)
@@ -119,7 +126,14 @@ def residual_figures(r: Results, w: Word) -> list[Figure]:
     for kind in _kinds(r):
         fits = [f for f in _fits(r, kind) if f.residuals]
         if fits:
-            svg = _residual_panels(fits, w("position-index"), _reading_label(fits, w))
+            svg = _residual_panels(
+                [_mpl(f.channel) for f in fits],
+                [np.array([p.mean for p in f.residuals]) for f in fits],
+                [np.array([p.rms for p in f.residuals]) for f in fits],
+                [np.array([k for k, p in enumerate(f.residuals) if p.flagged], int) for f in fits],
+                w("position-index"),
+                _reading_label(fits, w),
+            )
             out.append(Figure(f"fig-residuals-{kind}.svg", svg, "fig-residuals", kind))
     return out
 

@@ -24,6 +24,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 import typst
 from strapcal.errors import StrapcalError
@@ -241,6 +242,11 @@ def signature_boxes(
                 ignore_system_fonts=True,
             )
         )
+    return boxes_from_query(found)
+
+
+def boxes_from_query(found: Sequence[Mapping[str, Any]]) -> list[SignatureBox]:
+    """The signature boxes from the JSON of a `<strapcal-signature>` query (pt)."""
     boxes = []
     for m in found:
         top = m["page-height"] - m["y"]  # Typst measures y downwards from the top

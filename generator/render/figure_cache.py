@@ -1,0 +1,157 @@
+"""Each protocol figure rendered once: its SVG bytes kept on disk, keyed by its inputs.
+
+A figure is a pure function of its arguments (arrays and translated labels), of
+the code that draws it and of matplotlib, so rendering the same results again (the
+other language shares none of its labels, a re-print, the demo run twice) reuses
+the bytes instead of drawing them for seconds. The key is the SHA-256 of this
+format's version, the matplotlib version, the syntax trees of the drawing modules
+(`strapcal.model.derived.code_digest`) and a canonical serialisation of the
+arguments (array dtype, shape and bytes; strings as UTF-8; numbers by repr).
+
+A file `<cache>/figures/<name>-<key>.svg` starts with one header line
+
+    <!-- strapcal-figure <name> <key> sha256=<SHA-256 of the SVG> mac=<HMAC-SHA256> -->
+
+keyed with the same per-user secret as the derivation cache; a file whose key,
+digest or HMAC does not match (altered on disk, or written without the secret) is
+never used, only drawn again and replaced. At most `KEEP` figures are kept (the
+oldest are removed), since every new calibration adds its own.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import hmac
+import os
+import re
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, ParamSpec
+
+import matplotlib
+import numpy as np
+from strapcal.model.derived import _secret, _store, cache_directory, code_digest
+
+FORMAT_VERSION = "strapcal-figure-1"
+KEEP = 400  # ~40 protocols of 10 figures, ~0.1 MB each
+# The modules whose code decides what a figure looks like.
+DRAWING_CODE = (
+    "render/figures.py",
+    "render/protocol/figures.py",
+    "render/mathtext_memo.py",
+    "render/figure_cache.py",
+)
+_HEADER = re.compile(
+    rb"<!-- strapcal-figure (\S+) ([0-9a-f]{64}) sha256=([0-9a-f]{64}) mac=([0-9a-f]{64}) -->\n"
+)
+P = ParamSpec("P")
+
+
+def _feed(h: Any, value: Any) -> None:
+    """Add `value` to the hash `h` unambiguously (type tag, length, content)."""
+    if isinstance(value, np.ndarray):
+        arr = np.ascontiguousarray(value)
+        h.update(f"a{arr.dtype.str}{arr.shape}:".encode())
+        h.update(arr.tobytes() if arr.dtype != object else repr(arr.tolist()).encode())
+    elif isinstance(value, str):
+        data = value.encode("utf-8")
+        h.update(f"s{len(data)}:".encode() + data)
+    elif isinstance(value, bytes):
+        h.update(f"b{len(value)}:".encode() + value)
+    elif value is None or isinstance(value, (bool, int, float, np.generic)):
+        text = repr(value.item() if isinstance(value, np.generic) else value)
+        h.update(f"n{type(value).__name__}{len(text)}:{text}".encode())
+    elif isinstance(value, (list, tuple)):
+        h.update(f"l{len(value)}:".encode())
+        for item in value:
+            _feed(h, item)
+    elif isinstance(value, dict):
+        h.update(f"d{len(value)}:".encode())
+        for k in sorted(value):
+            _feed(h, k)
+            _feed(h, value[k])
+    else:
+        raise TypeError(f"figure argument of type {type(value).__name__} has no digest")
+
+
+def figure_key(name: str, args: tuple[Any, ...], kwargs: dict[str, Any]) -> str:
+    """SHA-256 (hex) of figure `name` drawn from `args`, `kwargs` by the current code."""
+    h = hashlib.sha256()
+    for part in (FORMAT_VERSION, matplotlib.__version__, name):
+        _feed(h, part)
+    for rel in DRAWING_CODE:
+        _feed(h, code_digest(rel))
+    _feed(h, list(args))
+    _feed(h, dict(kwargs))
+    return h.hexdigest()
+
+
+def _mac(secret: bytes, name: str, key: str, digest: str) -> str:
+    return hmac.new(secret, f"fig\0{name}\0{key}\0{digest}".encode(), hashlib.sha256).hexdigest()
+
+
+def _read(path: Path, name: str, key: str, secret: bytes) -> bytes | None:
+    """The SVG of `path` if its header carries this figure's key, the SVG's own
+    SHA-256 and our HMAC; None otherwise."""
+    try:
+        data = path.read_bytes()
+    except OSError:
+        return None
+    head = _HEADER.match(data)
+    if head is None or head.group(1).decode() != name or head.group(2).decode() != key:
+        return None
+    svg = data[head.end() :]
+    digest = hashlib.sha256(svg).hexdigest()
+    ok = hmac.compare_digest(digest, head.group(3).decode()) and hmac.compare_digest(
+        _mac(secret, name, key, digest), head.group(4).decode()
+    )
+    return svg if ok else None
+
+
+def _prune(folder: Path, keep: int) -> None:
+    """Remove the oldest figures beyond `keep` (a vanished file is not an error)."""
+    try:
+        files = sorted(folder.glob("*.svg"), key=lambda p: p.stat().st_mtime)
+    except OSError:
+        return
+    for old in files[: max(0, len(files) - keep)]:
+        try:
+            old.unlink()
+        except OSError:
+            pass
+
+
+def cached_figure(name: str, key: str, draw: Callable[[], bytes]) -> bytes:
+    """The SVG bytes of figure `name` with `key`: from a verified cache file, else
+    `draw()` and stored (nothing is stored when the cache has no trusted secret)."""
+    directory = cache_directory()
+    secret = _secret(directory)
+    path = directory / "figures" / f"{name}-{key}.svg"
+    if secret is not None:
+        svg = _read(path, name, key, secret)
+        if svg is not None:
+            return svg
+    svg = draw()
+    if secret is not None:
+        digest = hashlib.sha256(svg).hexdigest()
+        head = f"<!-- strapcal-figure {name} {key} sha256={digest} "
+        head += f"mac={_mac(secret, name, key, digest)} -->\n"
+        _store(path, head.encode() + svg)
+        _prune(path.parent, KEEP)
+    return svg
+
+
+def svg_cached(draw: Callable[P, bytes]) -> Callable[P, bytes]:
+    """Decorate a figure function (arguments: arrays, strings, numbers, sequences of
+    them) so that it draws each distinct input once (see the module docstring)."""
+    name = draw.__name__.strip("_")
+
+    @functools.wraps(draw)
+    def wrapper(*args: P.args, **kwargs: P.kwargs) -> bytes:
+        if os.environ.get("STRAPCAL_NO_FIGURE_CACHE"):
+            return draw(*args, **kwargs)
+        key = figure_key(name, tuple(args), dict(kwargs))
+        return cached_figure(name, key, lambda: draw(*args, **kwargs))
+
+    return wrapper
