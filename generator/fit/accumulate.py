@@ -22,6 +22,7 @@ from collections.abc import Sequence
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.chunk_checks import all_finite, is_constant
 from strapcal.fit.moments import NormalStats, PositionStats, combine
 from strapcal.service.features import INPUTS, Feature
 
@@ -120,6 +121,7 @@ class Accumulator:
         self._Z = np.empty((self._plan.n_rows, BLOCK))
         self._W = np.empty((self._m, BLOCK))
         self._ones = np.ones(BLOCK)
+        self._D = np.empty(self.n_channels * BLOCK)
 
     @staticmethod
     def _check_scale(scale: Sequence[float]) -> np.ndarray:
@@ -172,7 +174,7 @@ class Accumulator:
         if R.shape[0] == 0:
             return
         # A static position: one input vector (a NaN in R compares unequal).
-        constant = R.shape[0] > 1 and np.array_equal(R, np.broadcast_to(R[0], R.shape))
+        constant = is_constant(R)
         # The constant pass checks N block by block, while the block is in cache.
         self._check_finite(position, R[:1] if constant else R, None if constant else N)
         if self._scale is None:
@@ -201,7 +203,7 @@ class Accumulator:
 
     @staticmethod
     def _check_finite(position: str, R: np.ndarray, N: np.ndarray | None) -> None:
-        if not (np.all(np.isfinite(R)) and (N is None or np.all(np.isfinite(N)))):
+        if not (all_finite(R) and (N is None or all_finite(N))):
             raise StrapcalError(
                 "", f"position {position}", "non-finite input vector or reading among the samples"
             )
@@ -213,14 +215,15 @@ class Accumulator:
         sa, sw, sT = (power_of_two(float(t)) for t in top)
         return np.array([sa, sa, sa, sw, sw, sw, sT])
 
-    @staticmethod
-    def _add_differences(part: PositionStats, N: np.ndarray) -> None:
+    def _add_differences(self, part: PositionStats, N: np.ndarray) -> None:
         """N: (C, b) readings of one block, the position's next samples."""
         # First differences cancel slow drift, so Σ(ΔN)²/2 estimates the white noise.
         if part.last is not None:
             part.diff_sq += (N[:, 0] - part.last) ** 2
             part.n_diff += 1
-        d = N[:, 1:] - N[:, :-1]
+        # Into a kept buffer laid out as a new (C, b − 1) array: no fresh pages per block.
+        d = self._D[: N.shape[0] * (N.shape[1] - 1)].reshape(N.shape[0], N.shape[1] - 1)
+        np.subtract(N[:, 1:], N[:, :-1], out=d)
         part.diff_sq += np.einsum("ij,ij->i", d, d)
         part.n_diff += d.shape[1]
         part.last = N[:, -1].copy()
