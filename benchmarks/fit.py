@@ -10,6 +10,7 @@ seeds, so peak memory (ru_maxrss of the worker) is the fit's own.
     /opt/venv/bin/python benchmarks/fit.py            # the full run (minutes)
     /opt/venv/bin/python benchmarks/fit.py --quick    # small sizes, a smoke test
     /opt/venv/bin/python benchmarks/fit.py --static-only   # the static plan alone, 10 M, d 2
+    /opt/venv/bin/python benchmarks/fit.py --d2-only       # the goal's comparison alone
 
 Compared: strapcal (Accumulator over chunks of 65536 samples, then one
 factorisation for all channels) against PolynomialFeatures + LinearRegression on
@@ -109,16 +110,18 @@ def work_strapcal(n_samples: int, degree: int, chunk: int, static: bool = False)
 
     feats = features(degree)
     acc = Accumulator(feats, C, nominal_input_scale(G * 1.5, 2.0))
-    t_acc = 0.0
+    t_acc = cpu = 0.0
     for name, R, N in chunks(n_samples, degree, chunk, static):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         acc.add(name, R, N)
         t_acc += time.perf_counter() - t0
-    t0 = time.perf_counter()
+        cpu += time.process_time() - c0
+    t0, c0 = time.perf_counter(), time.process_time()
     fits = solve_channels(acc.stats(), np.arange(len(feats)), feats, range(C))
     t_solve = time.perf_counter() - t0
     return {
         "seconds": t_acc + t_solve,
+        "cpu_seconds": cpu + time.process_time() - c0,
         "solve_seconds": t_solve,
         "condition_number": fits[0].condition_number,
         "coef": {f.name: [float(r.coefficients[j]) for r in fits] for j, f in enumerate(feats)},
@@ -136,16 +139,17 @@ def work_sklearn(n_samples: int, degree: int, chunk: int, static: bool = False) 
     for _, Rc, Nc in chunks(n_samples, degree, chunk, static):  # filled in place: no copies
         R[at : at + len(Rc)], N[at : at + len(Rc)] = Rc[:, 1:], Nc
         at += len(Rc)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     poly = PolynomialFeatures(degree, include_bias=False)
     X = poly.fit_transform(R)
     model = LinearRegression().fit(X, N)
     seconds = time.perf_counter() - t0
+    cpu_seconds = time.process_time() - c0
     coef = {"1": [float(v) for v in model.intercept_]}
     names = {f.exponents[:6]: f.name for f in features(degree)}
     for j, powers in enumerate(poly.powers_):
         coef[names[tuple(int(v) for v in powers)]] = [float(v) for v in model.coef_[:, j]]
-    return {"seconds": seconds, "coef": coef}
+    return {"seconds": seconds, "cpu_seconds": cpu_seconds, "coef": coef}
 
 
 def run(
@@ -162,7 +166,7 @@ def run(
     out = json.loads(proc.stdout.strip().splitlines()[-1])
     print(
         f"  {kind:15s} n={n_samples:>11,d} d={degree}: {out['seconds']:8.2f} s, "
-        f"peak {out['maxrss_mb']:9.1f} MB",
+        f"cpu {out['cpu_seconds']:8.2f} s, peak {out['maxrss_mb']:9.1f} MB",
         flush=True,
     )
     return out
@@ -197,6 +201,8 @@ def compare(degree: int, sizes: list[int], static: bool = False) -> dict:
         "static": static,
         "n_samples": n,
         "time_ratio": sk["seconds"] / st["seconds"],
+        # CPU seconds (all threads): less at the mercy of a shared machine's load.
+        "cpu_ratio": sk["cpu_seconds"] / st["cpu_seconds"],
         "memory_ratio": sk["maxrss_mb"] / st["maxrss_mb"],
         "max_rel_coef_diff": max_relative_difference(st["coef"], sk["coef"]),
         "strapcal_vs_truth": truth_err,
@@ -213,6 +219,9 @@ def main() -> None:
     ap.add_argument("--worker", nargs=4, metavar=("WHICH", "N", "DEGREE", "CHUNK"))
     ap.add_argument("--quick", action="store_true", help="small sizes only")
     ap.add_argument("--static-only", action="store_true", help="the static comparison alone")
+    ap.add_argument(
+        "--d2-only", action="store_true", help="the goal's comparison alone (moving, degree 2)"
+    )
     args = ap.parse_args()
     if args.worker:
         which, (n, d, chunk) = args.worker[0], map(int, args.worker[1:])
@@ -227,6 +236,9 @@ def main() -> None:
         if args.quick
         else ([10_000_000, 7_000_000, 5_000_000, 3_000_000], [1_000_000, 100_000_000])
     )
+    if args.d2_only:
+        print(json.dumps(compare(2, big), indent=2))
+        return
     if args.static_only:
         print(json.dumps(compare(2, big, static=True), indent=2))
         return

@@ -1,0 +1,116 @@
+"""Before/after latency in one run: a command of benchmarks/latency.py timed on an
+earlier commit's code and on this tree's, interleaved with the `import numpy` baseline.
+
+    python benchmarks/latency_ab.py --before d7d0a0a [--runs 5] [--only protocol,demo]
+
+The earlier commit's package is laid out from `git archive` in a temporary folder
+and put first on PYTHONPATH (ahead of the editable install); both sides run with
+their own warm cache (filled by one untimed run of the same command first).
+Rounds alternate numpy → before → after, so all three see the same load; the
+ratios are the medians over the numpy median. For `protocol`, the after side is
+also timed with STRAPCAL_NO_FIGURE_CACHE=1: a results file whose figures were
+never drawn (a new calibration), the case the figure cache does not help.
+Reported with the load average (`os.getloadavg`) at the start and the end.
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import os
+import statistics
+import subprocess
+import sys
+import tarfile
+import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from latency import BIB, COMMANDS, ROOT, timed  # noqa: E402
+
+LAYOUT = {
+    "generator": "strapcal",
+    "codegen": "strapcal/codegen",
+    "schema": "strapcal/schema",
+    "templates": "strapcal/templates",
+    "examples": "strapcal/examples",
+}
+
+
+def lay_out(commit: str, into: Path) -> Path:
+    """The package of `commit` as an importable folder (returns the PYTHONPATH entry)."""
+    data = subprocess.run(
+        ["git", "-C", str(ROOT), "archive", commit, *LAYOUT], check=True, capture_output=True
+    ).stdout
+    with tarfile.open(fileobj=io.BytesIO(data)) as tar:
+        tar.extractall(into / "src", filter="data")
+    for src, dst in sorted(LAYOUT.items(), key=lambda kv: kv[1].count("/")):
+        (into / "path" / dst).parent.mkdir(parents=True, exist_ok=True)
+        os.replace(into / "src" / src, into / "path" / dst)
+    return into / "path"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--before", required=True, help="the earlier commit")
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--only", default="protocol", help="comma-separated command names")
+    opts = ap.parse_args()
+    chosen = opts.only.split(",")
+    with tempfile.TemporaryDirectory(prefix="strapcal-ab-") as tmp_name:
+        tmp = Path(tmp_name)
+        before_path = lay_out(opts.before, tmp / "before")
+        base_env = {k: v for k, v in os.environ.items() if k != "SOURCE_DATE_EPOCH"}
+        sides = {
+            "before": {
+                **base_env,
+                "PYTHONPATH": str(before_path),
+                "STRAPCAL_CACHE_DIR": str(tmp / "cache-before"),
+            },
+            "after": {**base_env, "STRAPCAL_CACHE_DIR": str(tmp / "cache-after")},
+        }
+        py = [sys.executable, "-m", "strapcal"]
+        # One results file (this tree's calibrate) for the commands that read one.
+        subprocess.run(
+            py
+            + ["calibrate", str(BIB / "service.xml"), "--data", str(BIB / "data")]
+            + ["--out", str(tmp / "results"), "--quiet"],
+            env=sides["after"],
+            check=True,
+            stdout=subprocess.DEVNULL,
+        )
+        fill = {"tmp": str(tmp), "results": str(tmp / "results" / "results.xml")}
+        print(f"load average at start: {os.getloadavg()}")
+        print(f"{'command':10s} {'side':16s} {'median s':>9s} {'numpy s':>8s} {'ratio':>7s} goal")
+        for name, template, goal in COMMANDS:
+            if name not in chosen:
+                continue
+            args = [a.format(**fill) for a in template]
+            if name == "calibrate":
+                args.append("--quiet")
+            variants = {"before": sides["before"], "after": sides["after"]}
+            if name in ("protocol", "demo"):
+                variants["after, no fig cache"] = {
+                    **sides["after"],
+                    "STRAPCAL_NO_FIGURE_CACHE": "1",
+                }
+            for env in sides.values():  # warm each side's caches, untimed
+                timed(py + args, env)
+            times: dict[str, list[float]] = {k: [] for k in variants}
+            numpy: list[float] = []
+            for _ in range(opts.runs):
+                numpy.append(timed([sys.executable, "-c", "import numpy"], base_env))
+                for label, env in variants.items():
+                    times[label].append(timed(py + args, env))
+            t_np = statistics.median(numpy)
+            for label, ts in times.items():
+                t = statistics.median(ts)
+                print(
+                    f"{name:10s} {label:16s} {t:9.2f} {t_np:8.3f} {t / t_np:6.1f}x {goal:4.0f}x",
+                    flush=True,
+                )
+        print(f"load average at end: {os.getloadavg()}")
+
+
+if __name__ == "__main__":
+    main()
