@@ -24,7 +24,10 @@ from __future__ import annotations
 
 from typing import Any
 
+from strapcal.threads import pin_environment
 from strapcal.version import __version__
+
+pin_environment()  # before NumPy loads: results must not depend on the core count
 
 __all__ = [
     "load_service_file",

@@ -28,6 +28,7 @@ from strapcal.readers.confine import refuse_own_input
 from strapcal.results.write import write_results
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file
+from strapcal.threads import one_blas_thread
 
 RESULTS_NAME = "results.xml"
 
@@ -56,6 +57,18 @@ def calibrate(
     the service file's model settings (e.g. a fixed degree, for the Monte Carlo);
     `with_budget` False leaves the budget section out (no σ elsewhere depends on it).
     """
+    with one_blas_thread():  # the same bytes on every machine (strapcal.threads)
+        return _calibrate(service, raw, quiet, notes, specs, with_budget)
+
+
+def _calibrate(
+    service: ServiceFile,
+    raw: ServiceRawData,
+    quiet: bool,
+    notes: list[str] | None,
+    specs: Sequence[ChannelSpec] | None,
+    with_budget: bool,
+) -> R.Results:
     if service.plan.kind == "hand-held":  # no stand: strapcal.analysis.handheld
         return handheld_results(service, raw, _test_date(raw), notes)[0]
     specs = list(specs) if specs is not None else specs_from_service(service)
