@@ -13,6 +13,7 @@ from pathlib import Path
 
 from strapcal import results as R
 from strapcal.analysis.budget.section import budget_section
+from strapcal.analysis.nuisance import stand_offsets
 from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
 from strapcal.analysis.uncertainty import annotate, combine
 from strapcal.errors import StrapcalError
@@ -64,6 +65,8 @@ def calibrate(
     fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path, static)
     # Every σ from here on is the combined one (strapcal.analysis.uncertainty).
     fits, found = combine(service, data, fits, specs, notes)
+    # The stand's common offsets fitted with K where the service file asks for it.
+    fits, stand_estimate = stand_offsets(service, data, fits, notes)
     bar.step()
     chans = [
         annotate(channel_fit(service.device.channel(f.channel), f), f, found.get(f.channel))
@@ -94,6 +97,7 @@ def calibrate(
         else None,
         warnings=tuple(raw.warnings) or None,
         simulated=raw.simulated,
+        stand_estimate=stand_estimate,
     )
     bar.step()
     return results

@@ -11,6 +11,7 @@ from typing import Literal
 
 from strapcal.errors import StrapcalError
 from strapcal.render.i18n_certificate import CERTIFICATE_WORDS
+from strapcal.render.i18n_stand import STAND_ESTIMATE_WORDS
 from strapcal.render.marks import MARK_WORDS
 from strapcal.render.typst.escape import markup
 
@@ -258,6 +259,7 @@ _WORDS: dict[str, tuple[str, str]] = {
 
 _WORDS.update(CERTIFICATE_WORDS)
 _WORDS.update(MARK_WORDS)
+_WORDS.update(STAND_ESTIMATE_WORDS)
 
 
 def _index(lang: str) -> int:

@@ -37,6 +37,7 @@ from strapcal.results.names import (
     FORMAT_VERSION,
     STAND_PARAMETERS,
 )
+from strapcal.results.stand_estimate import StandEstimate, StandLeftOut, StandOffset
 
 __all__ = [
     "CANONICAL_FEATURES",
@@ -67,7 +68,10 @@ __all__ = [
     "PositionResidual",
     "ProtocolInfo",
     "Results",
+    "StandEstimate",
     "StandInfo",
+    "StandLeftOut",
+    "StandOffset",
     "StandRequirement",
     "Verdict",
 ]

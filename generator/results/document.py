@@ -16,6 +16,7 @@ from strapcal.model.apply.spec import ApplyModel
 from strapcal.results.analyses import Budget, BudgetEntry, Canonical, Noise, Verdict
 from strapcal.results.fits import ChannelFit
 from strapcal.results.header import FileHash, Header, PositionQuality
+from strapcal.results.stand_estimate import StandEstimate
 
 
 @dataclass(frozen=True)
@@ -33,6 +34,7 @@ class Results:
     generated_code: tuple[FileHash, ...] | None = None
     warnings: tuple[str, ...] | None = None  # accepted defects (--allow-incomplete)
     simulated: bool = False  # the raw data carry the simulator's SIMULATED marker
+    stand_estimate: StandEstimate | None = None  # common stand offsets fitted with K
 
     def channel(self, channel_id: str) -> ChannelFit:
         """The regression fit of `channel_id`; KeyError if there is none."""

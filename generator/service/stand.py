@@ -60,6 +60,9 @@ class Stand:
     accuracy: StandAccuracy = field(default_factory=StandAccuracy)
     # How the accuracies act: "common", "per-position" or "both" (strapcal.service.stand_model)
     error_model: str = "both"
+    # Common offsets estimated with K in the regression (STAND_PARAMETERS spelling;
+    # strapcal.service.stand_model.ESTIMABLE), () for none
+    estimate: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,9 @@ StandErrorModel = Literal["common", "per-position", "both"]
 MODELS: tuple[str, ...] = ("common", "per-position", "both")
 DEFAULT_MODEL: StandErrorModel = "both"
 SITE_PARAMETERS = ("g", "earth_rate", "latitude")  # always common to the run
+# The table's common offsets the regression may estimate with K (<accuracy estimate>):
+# g, Ω_E and φ act like every channel's scale and axis, never separable from K.
+ESTIMABLE = ("psi_i", "psi_m", "psi_o", "chi", "rate")
 
 
 def variance_split(model: str, name: str) -> tuple[float, float]:
@@ -44,11 +47,46 @@ def variance_split(model: str, name: str) -> tuple[float, float]:
 
 
 def with_error_model(stand: Stand, stand_elem: etree._Element | None, path: str) -> Stand:
-    """`stand` with the error model of <accuracy model="..."> (default both)."""
+    """`stand` with the error model of <accuracy model="..."> (default both) and the
+    common offsets <accuracy estimate="..."> asks the regression to estimate."""
     acc = None if stand_elem is None else child(stand_elem, "accuracy")
     model = DEFAULT_MODEL if acc is None else acc.get("model", DEFAULT_MODEL)
     if model not in MODELS:
         raise StrapcalError(
             path, where(acc), f"stand-error model {model!r}: use common, per-position or both"
         )
-    return dataclasses.replace(stand, error_model=model)
+    estimate = _estimate(stand, acc, model, path)
+    return dataclasses.replace(stand, error_model=model, estimate=estimate)
+
+
+def _estimate(stand: Stand, acc: etree._Element | None, model: str, path: str) -> tuple[str, ...]:
+    """The names of <accuracy estimate="psi-i psi-m ..."> (STAND_PARAMETERS spelling),
+    checked: each estimable, once, with a common part to estimate."""
+    names = [] if acc is None else (acc.get("estimate") or "").split()
+    out: list[str] = []
+    for xml_name in names:
+        name = xml_name.replace("-", "_")
+        if name not in ESTIMABLE:
+            raise StrapcalError(
+                path,
+                where(acc),
+                f"estimate names {xml_name!r}: only the table's psi-i, psi-m, psi-o, chi "
+                "and rate can be estimated with K",
+            )
+        if name in out:
+            raise StrapcalError(path, where(acc), f"estimate names {xml_name} twice")
+        if getattr(stand.accuracy, name) == 0.0:
+            raise StrapcalError(
+                path,
+                where(acc),
+                f"estimate names {xml_name} but its accuracy is 0 (exact): nothing to estimate",
+            )
+        if variance_split(model, name)[0] == 0.0:
+            raise StrapcalError(
+                path,
+                where(acc),
+                f"estimate names {xml_name} but the stand-error model is per-position: "
+                "there is no common offset to estimate",
+            )
+        out.append(name)
+    return tuple(out)

@@ -21,6 +21,7 @@ from strapcal.render.protocol.figures import (
     residual_figures,
 )
 from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.stand_estimate import stand_estimate_section
 from strapcal.render.typst.escape import TypstSafe
 from strapcal.results import Results
 
@@ -119,6 +120,7 @@ def sections(
         "title_fields": T.title_fields(r, f, w, date),
         "site": T.site_rows(r, f, w),
         "accuracy": T.accuracy_table(r, f, w),
+        "stand_estimate": stand_estimate_section(r, f, w),
         "plan": T.plan_table(r, f, w),
         "quality": T.quality_summary(r, f, w),
         "exclusions": T.quality_exclusions(r, f, w),

@@ -1,0 +1,100 @@
+"""Stand offsets as nuisance parameters: does the regression then beat the canonical method?
+
+    .venv/bin/python benchmarks/nuisance.py [--runs 40] [--jobs N] [--seed 1]
+        [--examples bib bdus-d bdus-v] [--varied]
+
+Each example: `runs` simulated calibrations through the real pipeline
+(`strapcal.analysis.montecarlo`), stand errors drawn from the service file's
+accuracies under its stand-error model (common and per-position parts), and the
+regression fitted with every estimable common offset asked for
+(<accuracy estimate="psi-i psi-m psi-o chi rate">, the plan dropping what it cannot
+observe). Printed per channel and parameter: the RMS error against the truth of the
+regression (with the offsets estimated) and of the canonical method, their ratio
+(goal ≤ 1 for every parameter), and the regression's spread over its printed σ.
+The same runs without estimation are given for reference (`--without` skips them).
+`--varied` uses benchmarks/montecarlo.py's varied truth instead of the shipped one.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import time
+
+import numpy as np
+from strapcal.analysis.montecarlo.report import MonteCarloReport, run_montecarlo
+from strapcal.cli.demo import EXAMPLES, example_file
+from strapcal.model.physical import NAMES
+from strapcal.service import ServiceFile
+from strapcal.service.loader import load_service_file
+from strapcal.service.stand_model import ESTIMABLE
+from strapcal.simulate.truth import load_truth
+
+
+def with_estimate(service: ServiceFile) -> ServiceFile:
+    """`service` asking for every estimable offset with a common part and an accuracy."""
+    names = tuple(n for n in ESTIMABLE if getattr(service.stand.accuracy, n) > 0.0)
+    return dataclasses.replace(service, stand=dataclasses.replace(service.stand, estimate=names))
+
+
+def rms(report: MonteCarloReport, method: str) -> dict[str, np.ndarray]:
+    """channel → (P,) RMS error against the truth (β relative, NAMES order)."""
+    return {c: np.sqrt(np.mean(e**2, axis=0)) for c, e in report.errors[method].items()}
+
+
+def compare(on: MonteCarloReport, off: MonteCarloReport | None, kinds: dict[str, str]) -> str:
+    """The table of the module doc, worst ratio first; a last line counts the failures."""
+    reg, can = rms(on, "regression"), rms(on, "canonical")
+    reg_off = rms(off, "regression") if off is not None else {}
+    spread = {(r.channel, r.parameter): r.ratio for r in on.rows if r.method == "regression"}
+    lines, worst = [], []
+    for cid in reg:
+        for k, name in enumerate(NAMES[kinds[cid]]):
+            if cid not in can or not np.isfinite(can[cid][k]):
+                continue
+            ratio = reg[cid][k] / can[cid][k]
+            before = reg_off[cid][k] / can[cid][k] if cid in reg_off else float("nan")
+            worst.append((ratio, cid, name, reg[cid][k], can[cid][k], before, spread[cid, name]))
+    worst.sort(reverse=True)
+    lines.append(
+        f"{'channel':8} {'parameter':10} {'RMS reg':>11} {'RMS canon':>11} "
+        f"{'reg/canon':>9} {'without':>8} {'spread/σ':>8}"
+    )
+    for ratio, cid, name, r, c, before, sp in worst:
+        lines.append(f"{cid:8} {name:10} {r:11.3e} {c:11.3e} {ratio:9.3f} {before:8.3f} {sp:8.3f}")
+    fails = sum(1 for w in worst if w[0] > 1.0)
+    lines.append(f"{fails} of {len(worst)} parameters with regression RMS > canonical RMS")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    """Run each example with and without the offsets estimated and print the comparison."""
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--runs", type=int, default=40)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--examples", nargs="+", default=list(EXAMPLES))
+    ap.add_argument("--varied", action="store_true", help="the varied truth of montecarlo.py")
+    ap.add_argument("--without", action="store_true", help="skip the runs without estimation")
+    args = ap.parse_args()
+    for name in args.examples:
+        sf = load_service_file(str(example_file(name, "service.xml")))
+        truth = load_truth(str(example_file(name, "truth.xml")), sf)
+        if args.varied:
+            from montecarlo import varied_truth  # benchmarks/montecarlo.py beside this file
+
+            truth = varied_truth(sf, truth)
+        t0 = time.perf_counter()
+        on = run_montecarlo(with_estimate(sf), truth, args.runs, args.seed, args.jobs)
+        off = None if args.without else run_montecarlo(sf, truth, args.runs, args.seed, args.jobs)
+        kinds = {c.id: c.kind for c in sf.device.channels}
+        print(
+            f"== {name}: {args.runs} runs, stand model {sf.stand.error_model}, estimate "
+            f"{' '.join(with_estimate(sf).stand.estimate)}, {time.perf_counter() - t0:.0f} s"
+        )
+        print(compare(on, off, kinds), flush=True)
+        print()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,199 @@
+"""The stand's errors as nuisance parameters of the regression (issue 11.5).
+
+Where the service file asks for it (<accuracy estimate="psi-i psi-m ...">), the
+common offsets δs_E of the table (zero offsets ψI, ψM, ψO, χ, the rate scale) are
+estimated jointly with every channel's K, linearised about the nominal stand
+(one Gauss–Newton step: the offsets are arc-seconds and ppm, so the next term is
+of order δs² ≈ 1e-10 of the signal). The stand errors that are not estimated as
+fixed offsets — each position's own table errors (one stand: shared by every
+channel), the common offsets left out, each channel's position-constant bias —
+enter the same fit as random effects with their priors: the fit is the
+generalised least squares of K over all channels at once
+(`strapcal.analysis.nuisance_gls`), so the ± faces, the headings and the other
+channels (an accelerometer sees the tilt a gyro's turn suffers) take the stand's
+share out of K where the plan allows. Every source is carried through, so each
+K covariance and the offsets' covariance are the joint ones: the estimated
+offsets' prior is gone from K's σ and their estimate's uncertainty is in it.
+
+Observability: the information on the candidates, Ñ = D·(Q_Cᵀ Σ⁺ Q_C)·D with
+D = diag(σ_common) (their common-part priors). A parameter is left out, worst
+first, while Ñ's condition number exceeds COND_MAX (the one with the largest
+share of the weakest direction: absorbed by the fit's own terms, or acting like
+another), or while the data determine one worse than its prior (√(Ñ⁻¹)_ss > 1:
+its estimate would add more error than it removes). A parameter left out stays a
+random effect with its prior.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+
+import numpy as np
+from strapcal import results as R
+from strapcal.analysis.nuisance_gls import joint_fit, normal_matrix, sources
+from strapcal.analysis.nuisance_maps import channel_maps
+from strapcal.analysis.plan_design import PlanDesign, plan_design
+from strapcal.analysis.regression_errors import accuracy_vector
+from strapcal.fit.channels import ChannelFit, uses_temperature
+from strapcal.fit.collect import Collected
+from strapcal.results import STAND_PARAMETERS
+from strapcal.service import ServiceFile
+from strapcal.service.features import parse_feature
+from strapcal.service.stand_model import variance_split
+
+COND_MAX = 1e8
+_UNIT = {"psi_i": "rad", "psi_m": "rad", "psi_o": "rad", "chi": "1", "rate": "1"}
+
+
+def _xml(name: str) -> str:
+    return name.replace("_", "-")
+
+
+def _prior(service: ServiceFile) -> tuple[np.ndarray, np.ndarray]:
+    """(common, per-position) variances of every stand parameter, (8,) each."""
+    delta = accuracy_vector(service.stand.accuracy)
+    split = np.array([variance_split(service.stand.error_model, n) for n in STAND_PARAMETERS])
+    return split[:, 0] * delta**2, split[:, 1] * delta**2
+
+
+def _select(
+    normal: np.ndarray, prior_sd: np.ndarray, names: list[str]
+) -> tuple[list[int], list[R.StandLeftOut], float]:
+    """The indices (into `names`) the plan makes observable (module doc), the ones
+    left out with the reason, and the final scaled condition number."""
+    keep = list(range(len(names)))
+    left: list[R.StandLeftOut] = []
+    cond = 0.0
+    while keep:
+        D = prior_sd[keep]
+        Nt = normal[np.ix_(keep, keep)] * np.outer(D, D)
+        lam, vec = np.linalg.eigh(Nt)
+        cond = float(lam[-1] / lam[0]) if lam[0] > 0 else float("inf")
+        if cond > COND_MAX:
+            share = np.abs(vec[:, 0])
+            k = len(keep) - 1 - int(np.argmax(share[::-1]))  # ties: the later one
+            partners = [names[keep[j]] for j in range(len(keep)) if j != k and share[j] > 0.1]
+            absorbed = Nt[k, k] <= 1e-8 * max(float(np.max(np.diag(Nt))), 1e-300)
+            why = (
+                "not observable with this plan: the fit's own terms absorb it"
+                if absorbed or not partners
+                else "not observable with this plan: it acts like "
+                + ", ".join(_xml(p) for p in partners)
+            )
+            left.append(R.StandLeftOut(names[keep[k]], f"{why} (condition {cond:.3g})"))
+            del keep[k]
+            continue
+        ratio = np.sqrt(np.diag(np.linalg.inv(Nt)))
+        k = int(np.argmax(ratio))
+        if ratio[k] <= 1.0:
+            break
+        left.append(
+            R.StandLeftOut(
+                names[keep[k]],
+                f"the plan determines it only to {ratio[k]:.3g} times its prior 1-sigma: "
+                "estimating it would add more error than it removes",
+            )
+        )
+        del keep[k]
+    return keep, left, (cond if keep else 0.0)
+
+
+def stand_offsets(
+    service: ServiceFile,
+    data: Collected,
+    fits: Sequence[ChannelFit],
+    notes: list[str] | None = None,
+) -> tuple[list[ChannelFit], R.StandEstimate | None]:
+    """`fits` (combined σ, strapcal.analysis.uncertainty) with K, residuals and
+    covariance of the joint fit with the stand offsets the service file asks for,
+    and what was estimated; unchanged and None when it asks for none."""
+    if not service.stand.estimate:
+        return list(fits), None
+    design = plan_design(
+        service, with_temperature=uses_temperature(service), temperatures=data.mean_temperature
+    )
+    return estimate_stand(service, design, fits, notes)
+
+
+def estimate_stand(
+    service: ServiceFile,
+    design: PlanDesign,
+    fits: Sequence[ChannelFit],
+    notes: list[str] | None = None,
+) -> tuple[list[ChannelFit], R.StandEstimate | None]:
+    """`stand_offsets` on the plan's `design` (strapcal.analysis.plan_design)."""
+    asked = list(service.stand.estimate)
+    if not asked:
+        return list(fits), None
+    index = {p.name: k for k, p in enumerate(service.plan.positions)}
+    chans = [i for i, f in enumerate(fits) if f.kind in ("accelerometer", "gyro")]
+    rbar: dict[int, np.ndarray] = {}
+    for i in chans:
+        got = {r.position: r.mean_residual for r in fits[i].positions}
+        if set(got) != set(index):
+            if notes is not None:
+                notes.append(
+                    f"no stand offsets estimated: channel {fits[i].channel} lacks positions"
+                )
+            return list(fits), None
+        rbar[i] = np.array([got[p.name] for p in service.plan.positions])
+    maps = {
+        i: channel_maps(
+            design,
+            tuple(parse_feature(f) for f in fits[i].features),
+            fits[i].coefficients,
+            f"channel {fits[i].channel}",
+        )
+        for i in chans
+    }
+    var_c, var_i = _prior(service)
+    cand = [STAND_PARAMETERS.index(n) for n in asked]
+    acting = [s for s in cand if any(np.any(maps[i].q[:, s]) for i in chans)]
+    left = [
+        R.StandLeftOut(
+            STAND_PARAMETERS[s], "it does not act on the data (the table angle is logged)"
+        )
+        for s in cand
+        if s not in acting
+    ]
+    src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i)
+    names = [STAND_PARAMETERS[s] for s in acting]
+    normal, Sinv = normal_matrix(src, acting)
+    keep, dropped, cond = _select(normal, np.sqrt(var_c[acting]), names)
+    E = sorted(acting[k] for k in keep)
+    left += dropped
+    for lo in left:
+        if notes is not None:
+            notes.append(f"stand offset {_xml(lo.name)} not estimated: {lo.reason}")
+    rbar_all = np.concatenate([rbar[i] for i in chans])
+    joint = joint_fit(src, rbar_all, E, Sinv if E == sorted(acting) else None)
+    out = list(fits)
+    P = len(service.plan.positions)
+    pos = {p.name: k for k, p in enumerate(service.plan.positions)}
+    for n, i in enumerate(chans):
+        f, new_r = fits[i], joint.residuals[n * P : (n + 1) * P]
+        rows = tuple(
+            dataclasses.replace(r, mean_residual=float(new_r[pos[r.position]])) for r in f.positions
+        )
+        out[i] = dataclasses.replace(
+            f,
+            coefficients=f.coefficients - joint.corrections[n],
+            covariance=joint.covariances[n],
+            positions=rows,
+        )
+    sd = np.sqrt(np.diag(joint.offsets_cov))
+    corr = joint.offsets_cov / np.outer(sd, sd) if E else np.zeros((0, 0))
+    offsets = tuple(
+        R.StandOffset(
+            STAND_PARAMETERS[s],
+            float(joint.offsets[k]),
+            float(sd[k]),
+            float(np.sqrt(var_c[s])),
+            _UNIT[STAND_PARAMETERS[s]],
+        )
+        for k, s in enumerate(E)
+    )
+    return out, R.StandEstimate(
+        offsets, tuple(left), tuple(tuple(float(x) for x in row) for row in corr), float(cond)
+    )

@@ -1,0 +1,181 @@
+"""The joint fit of K and the stand's errors over all channels at once, as a
+generalised least squares on the per-channel fits' position-mean residuals
+(strapcal.analysis.nuisance).
+
+Every error source but the white noise is one vector z (prior 1σ `sd`): the
+common offsets of the 8 stand parameters, each plan position's own table errors
+(shared by every channel: one stand), each channel's position-constant bias. The
+stacked residual means are r̄ = Rz·z + w and each K₀_i = K_i + Kz_i·z + w_K,i
+(maps of strapcal.analysis.nuisance_maps; w and w_K uncorrelated). With the offsets
+E estimated (fixed, flat prior) and the rest random with their priors, Σ =
+Rz·diag(sd²)·Rzᵀ + Cov w (sd_E = 0):
+
+    ĉ_E = (Q_Eᵀ Σ⁺ Q_E)⁻¹ Q_Eᵀ Σ⁺ r̄,   ẑ = diag(sd²)·Rzᵀ·Σ⁺·(r̄ − Q_E ĉ_E),
+    K̂_i = K₀_i − g_iE ĉ_E − Kz_i ẑ =: K₀_i − B_i r̄,
+
+which is the GLS estimate of K (the OLS–GLS difference is a function of the
+residuals only, and Xᵀ·E[w | r̄] = 0). The errors are linear in z and w:
+K̂_i − K_i = (Kz_i − B_i Rz)·z + w_K,i − B_i w, so Cov K̂_i holds every source
+(and the common offsets in E not at all: B_i Q_E = g_iE). Σ is singular (each
+channel's residuals obey its F normal equations): Σ⁺ is the pseudo-inverse of Σ
+scaled to unit diagonal, eigenvalues below 1e-10 of the largest dropped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from strapcal.analysis.nuisance_maps import ChannelMaps
+from strapcal.fit.channels import ChannelFit
+
+_RCOND = 1e-10
+
+
+@dataclass(frozen=True)
+class Sources:
+    """Rz (C·P, nz), Kz per channel (F_i, nz), `sd` (nz,) prior 1σ with the common
+    offsets first (index = STAND_PARAMETERS), `white` the per-channel Cov w blocks
+    (P, P), `white_k` Cov w_K,i (F_i, F_i), `q` (C·P, 8) the common maps stacked."""
+
+    Rz: np.ndarray
+    Kz: list[np.ndarray]
+    sd: np.ndarray
+    white: list[np.ndarray]
+    white_k: list[np.ndarray]
+    q: np.ndarray
+    g: list[np.ndarray]
+
+
+def sources(
+    maps: Sequence[ChannelMaps],
+    fits: Sequence[ChannelFit],
+    var_c: np.ndarray,
+    var_i: np.ndarray,
+) -> Sources:
+    """The stacked maps of the module doc, `maps` and `fits` channel by channel;
+    var_c, var_i (8,): the common and per-position prior variances."""
+    C, P = len(maps), maps[0].q.shape[0]
+    own = [
+        s for s in range(var_i.shape[0]) if var_i[s] > 0 and any(np.any(m.own_r[s]) for m in maps)
+    ]
+    nz = var_c.shape[0] + len(own) * P + C * P
+    Rz = np.zeros((C * P, nz))
+    sd = np.zeros(nz)
+    sd[: var_c.shape[0]] = np.sqrt(var_c)
+    Kz, white, white_k = [], [], []
+    for i, (m, f) in enumerate(zip(maps, fits)):
+        rows = slice(i * P, (i + 1) * P)
+        K = np.zeros((m.g.shape[0], nz))
+        Rz[rows, : var_c.shape[0]] = m.q
+        K[:, : var_c.shape[0]] = m.g
+        for k, s in enumerate(own):
+            cols = slice(var_c.shape[0] + k * P, var_c.shape[0] + (k + 1) * P)
+            Rz[rows, cols] = m.own_r[s]
+            K[:, cols] = m.own_k[s].T
+            sd[cols] = np.sqrt(var_i[s])
+        cols = slice(nz - (C - i) * P, nz - (C - i - 1) * P)
+        Rz[rows, cols] = m.bias_r
+        K[:, cols] = m.bias_k
+        sd[cols] = f.position_bias
+        Kz.append(K)
+        sigma_w = f.noise_sigma if np.isfinite(f.noise_sigma) else f.sigma
+        white.append(sigma_w**2 * m.white_r)
+        if f.noise_covariance is None:
+            raise ValueError(f"channel {f.channel}: the fit kept no white-noise covariance")
+        white_k.append(f.noise_covariance)
+    return Sources(Rz, Kz, sd, white, white_k, np.vstack([m.q for m in maps]), [m.g for m in maps])
+
+
+def _block_add(S: np.ndarray, blocks: Sequence[np.ndarray]) -> np.ndarray:
+    out = S.copy()
+    P = blocks[0].shape[0]
+    for i, b in enumerate(blocks):
+        out[i * P : (i + 1) * P, i * P : (i + 1) * P] += b
+    return out
+
+
+def residual_covariance(src: Sources, fixed: Sequence[int]) -> np.ndarray:
+    """Σ = Cov r̄ with the common offsets `fixed` (indices) taken as estimated.
+    The biases are each channel's own (block-diagonal), so they are added by block."""
+    sd = src.sd.copy()
+    sd[list(fixed)] = 0.0
+    C = len(src.white)
+    P = src.white[0].shape[0]
+    shared = src.Rz.shape[1] - C * P
+    A = src.Rz[:, :shared] * sd[:shared]
+    blocks = []
+    for i, W in enumerate(src.white):
+        cols = slice(shared + i * P, shared + (i + 1) * P)
+        Rb = src.Rz[i * P : (i + 1) * P, cols] * sd[cols]
+        blocks.append(W + Rb @ Rb.T)
+    return _block_add(A @ A.T, blocks)
+
+
+def pseudo_inverse(S: np.ndarray) -> np.ndarray:
+    """Σ⁺ of the module doc (scaled to unit diagonal; small eigenvalues dropped)."""
+    d = np.sqrt(np.maximum(np.diag(S), 1e-300))
+    lam, U = np.linalg.eigh(S / np.outer(d, d))
+    keep = lam > _RCOND * lam[-1]
+    inv = (U[:, keep] / lam[keep]) @ U[:, keep].T
+    return inv / np.outer(d, d)
+
+
+@dataclass(frozen=True)
+class JointFit:
+    """ĉ_E (E,) and its covariance, per channel the K correction B_i r̄ (F_i,) and
+    Cov K̂_i, and the joint model's residual means r̄ − Q_E ĉ_E (C·P,)."""
+
+    offsets: np.ndarray
+    offsets_cov: np.ndarray
+    corrections: list[np.ndarray]
+    covariances: list[np.ndarray]
+    residuals: np.ndarray
+
+
+def joint_fit(
+    src: Sources, rbar: np.ndarray, E: Sequence[int], Sinv: np.ndarray | None = None
+) -> JointFit:
+    """The GLS of the module doc for the fixed common offsets `E` (indices); `Sinv`
+    the Σ⁺ for this E where the caller has it."""
+    E = list(E)
+    if Sinv is None:
+        Sinv = pseudo_inverse(residual_covariance(src, E))
+    n_r = rbar.shape[0]
+    QE = src.q[:, E]
+    if E:
+        Hc = np.linalg.solve(QE.T @ Sinv @ QE, QE.T @ Sinv)  # (E, C·P)
+    else:
+        Hc = np.zeros((0, n_r))
+    sd = src.sd.copy()
+    sd[E] = 0.0
+    P = src.white[0].shape[0]
+    corrections, covariances = [], []
+    for i, Kz in enumerate(src.Kz):
+        # Kz·ẑ = Kz·diag(sd²)·Rzᵀ·Σ⁺·(I − Q_E·Hc)·r̄, F rows first (F ≪ C·P).
+        T = ((Kz * sd**2) @ src.Rz.T) @ Sinv
+        B = src.g[i][:, E] @ Hc + T - (T @ QE) @ Hc  # (F, C·P)
+        M = (Kz - B @ src.Rz) * sd
+        cov = M @ M.T + src.white_k[i]
+        for j, W in enumerate(src.white):
+            Bj = B[:, j * P : (j + 1) * P]
+            cov += Bj @ W @ Bj.T
+        corrections.append(B @ rbar)
+        covariances.append(0.5 * (cov + cov.T))
+    Mc = (Hc @ src.Rz) * sd
+    cc = Mc @ Mc.T
+    for j, W in enumerate(src.white):
+        Hj = Hc[:, j * P : (j + 1) * P]
+        cc += Hj @ W @ Hj.T
+    est = Hc @ rbar
+    return JointFit(est, cc, corrections, covariances, rbar - QE @ est)
+
+
+def normal_matrix(src: Sources, candidates: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
+    """Q_Cᵀ Σ⁺ Q_C over the candidate offsets, Σ with all of them taken as fixed:
+    the information the plan holds on them (the observability check); and that Σ⁺."""
+    C = list(candidates)
+    Sinv = pseudo_inverse(residual_covariance(src, C))
+    QC = src.q[:, C]
+    return QC.T @ Sinv @ QC, Sinv

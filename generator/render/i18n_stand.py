@@ -1,0 +1,20 @@
+"""Words of the protocol's stand-estimate table (strapcal.render.protocol.stand_estimate),
+English and Russian; merged into `strapcal.render.i18n`."""
+
+from __future__ import annotations
+
+# key: (English, Russian)
+STAND_ESTIMATE_WORDS: dict[str, tuple[str, str]] = {
+    "stand-estimate": (
+        "Stand offsets estimated with the coefficients",
+        "Смещения стенда, оценённые вместе с коэффициентами",
+    ),
+    "stand-estimate-note": (
+        "The coefficients' σ hold the uncertainty of these estimates instead of the "
+        "stand accuracy's common part.",
+        "σ коэффициентов содержат неопределённость этих оценок вместо общей части "
+        "погрешности стенда.",
+    ),
+    "stand-not-estimated": ("Not estimated", "Не оценивались"),
+    "prior-sigma": ("σ before the fit", "σ до оценки"),
+}
