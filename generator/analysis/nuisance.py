@@ -31,6 +31,7 @@ from collections.abc import Sequence
 
 import numpy as np
 from strapcal import results as R
+from strapcal.analysis.nuisance_bias import channel_bias
 from strapcal.analysis.nuisance_gls import joint_fit, normal_matrix, sources
 from strapcal.analysis.nuisance_maps import channel_maps
 from strapcal.analysis.plan_design import PlanDesign, plan_design
@@ -158,6 +159,15 @@ def estimate_stand(
         if s not in acting
     ]
     src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i)
+    rbar_all = np.concatenate([rbar[i] for i in chans])
+    # The bias instability again, from the whitened joint residuals (nuisance_bias).
+    fits = list(fits)
+    for n, i in enumerate(chans):
+        ch = service.device.channel(fits[i].channel)
+        floor = float(np.hypot(ch.bias_instability / abs(ch.scale), fits[i].quantisation))
+        b = channel_bias(src, n, rbar[i], acting, floor)
+        fits[i] = dataclasses.replace(fits[i], position_bias=b)
+    src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i)
     names = [STAND_PARAMETERS[s] for s in acting]
     normal, Sinv = normal_matrix(src, acting)
     keep, dropped, cond = _select(normal, np.sqrt(var_c[acting]), names)
@@ -166,7 +176,6 @@ def estimate_stand(
     for lo in left:
         if notes is not None:
             notes.append(f"stand offset {_xml(lo.name)} not estimated: {lo.reason}")
-    rbar_all = np.concatenate([rbar[i] for i in chans])
     joint = joint_fit(src, rbar_all, E, Sinv if E == sorted(acting) else None)
     out = list(fits)
     P = len(service.plan.positions)
