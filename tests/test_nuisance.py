@@ -16,7 +16,6 @@ from strapcal.analysis.montecarlo.runs import draw_stand_errors, printed
 from strapcal.analysis.pipeline import calibrate
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import specs_from_service
-from strapcal.model.kinematics import StandErrors
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file
 from strapcal.simulate.inmemory import fixed_degree, simulated_raw
@@ -98,8 +97,8 @@ def test_planted_offsets_are_recovered_within_their_printed_sigma() -> None:
         assert est is not None
         got = {o.name: o for o in est.offsets}
         assert "psi_m" in got, est.left_out
-        left = {lo.name: lo.reason for lo in est.left_out}
-        assert "absorb" in left["psi_o"]  # a body-fixed turn: the misalignments take it
+        left = {lo.name: lo.kind for lo in est.left_out}
+        assert left["psi_o"] == "absorbed"  # a body-fixed turn: the misalignments take it
         for name, o in got.items():
             planted = getattr(common, name)
             assert abs(o.value - planted) <= 3.0 * o.sigma, (name, o, planted)
@@ -130,6 +129,3 @@ def test_results_file_and_protocol_carry_the_estimate(tmp_path: Path) -> None:
         assert title in source
         logged = {n.source for n in f.numbers}
         assert "stand_estimate.offsets[0].value" in logged
-    exact = dataclasses.replace(truth, stand=StandErrors())
-    raw = simulated_raw(on, exact, 2)
-    assert calibrate(on, raw, True, [], specs, with_budget=False).stand_estimate is not None

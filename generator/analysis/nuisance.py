@@ -76,13 +76,14 @@ def _select(
             k = len(keep) - 1 - int(np.argmax(share[::-1]))  # ties: the later one
             partners = [names[keep[j]] for j in range(len(keep)) if j != k and share[j] > 0.1]
             absorbed = Nt[k, k] <= 1e-8 * max(float(np.max(np.diag(Nt))), 1e-300)
+            kind: R.LeftOutKind = "absorbed" if absorbed or not partners else "collinear"
             why = (
                 "not observable with this plan: the fit's own terms absorb it"
-                if absorbed or not partners
+                if kind == "absorbed"
                 else "not observable with this plan: it acts like "
                 + ", ".join(_xml(p) for p in partners)
             )
-            left.append(R.StandLeftOut(names[keep[k]], f"{why} (condition {cond:.3g})"))
+            left.append(R.StandLeftOut(names[keep[k]], kind, f"{why} (condition {cond:.3g})"))
             del keep[k]
             continue
         ratio = np.sqrt(np.diag(np.linalg.inv(Nt)))
@@ -92,6 +93,7 @@ def _select(
         left.append(
             R.StandLeftOut(
                 names[keep[k]],
+                "weak",
                 f"the plan determines it only to {ratio[k]:.3g} times its prior 1-sigma: "
                 "estimating it would add more error than it removes",
             )
@@ -153,7 +155,9 @@ def estimate_stand(
     acting = [s for s in cand if any(np.any(maps[i].q[:, s]) for i in chans)]
     left = [
         R.StandLeftOut(
-            STAND_PARAMETERS[s], "it does not act on the data (the table angle is logged)"
+            STAND_PARAMETERS[s],
+            "not-acting",
+            "it does not act on the data (the table angle is logged)",
         )
         for s in cand
         if s not in acting

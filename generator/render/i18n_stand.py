@@ -17,4 +17,20 @@ STAND_ESTIMATE_WORDS: dict[str, tuple[str, str]] = {
     ),
     "stand-not-estimated": ("Not estimated", "Не оценивались"),
     "prior-sigma": ("σ before the fit", "σ до оценки"),
+    "left-out-not-acting": (
+        "does not act on the data (the table angle is logged)",
+        "не влияет на данные (угол стола регистрируется)",
+    ),
+    "left-out-absorbed": (
+        "not observable with this plan: the fitted coefficients absorb it",
+        "ненаблюдаем при этом плане: его поглощают оцениваемые коэффициенты",
+    ),
+    "left-out-collinear": (
+        "not observable with this plan: it acts like another offset",
+        "ненаблюдаем при этом плане: действует как другое смещение",
+    ),
+    "left-out-weak": (
+        "the plan determines it worse than its prior accuracy",
+        "план определяет его хуже его априорной точности",
+    ),
 }

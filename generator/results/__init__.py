@@ -37,7 +37,12 @@ from strapcal.results.names import (
     FORMAT_VERSION,
     STAND_PARAMETERS,
 )
-from strapcal.results.stand_estimate import StandEstimate, StandLeftOut, StandOffset
+from strapcal.results.stand_estimate import (
+    LeftOutKind,
+    StandEstimate,
+    StandLeftOut,
+    StandOffset,
+)
 
 __all__ = [
     "CANONICAL_FEATURES",
@@ -57,6 +62,7 @@ __all__ = [
     "DegreeScore",
     "DeviceInfo",
     "FileHash",
+    "LeftOutKind",
     "Header",
     "Noise",
     "NoiseChannel",

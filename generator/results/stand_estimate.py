@@ -8,6 +8,12 @@ parameters left out and why, and the correlation of the estimates.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
+
+# Why an offset was left out: it does not act on the data (the table angle is logged),
+# the fit's own terms absorb it, it acts like another offset, or the plan determines
+# it worse than its prior.
+LeftOutKind = Literal["not-acting", "absorbed", "collinear", "weak"]
 
 
 @dataclass(frozen=True)
@@ -26,9 +32,11 @@ class StandOffset:
 
 @dataclass(frozen=True)
 class StandLeftOut:
-    """A requested offset the regression did not estimate, and why."""
+    """A requested offset the regression did not estimate: why (`kind`) and the
+    reason in words, with its numbers."""
 
     name: str
+    kind: LeftOutKind
     reason: str
 
 

@@ -17,7 +17,7 @@ Words = Callable[[str], TypstSafe]
 
 def stand_estimate_section(r: Results, f: Formatter, w: Words) -> dict[str, Any] | None:
     """The estimated offsets (value, 1σ, prior 1σ, unit) and the ones left out with
-    the reason the results give; None without a stand estimate."""
+    why (the results' kind, in the protocol's language); None without a stand estimate."""
     est = r.stand_estimate
     if est is None:
         return None
@@ -35,10 +35,7 @@ def stand_estimate_section(r: Results, f: Formatter, w: Words) -> dict[str, Any]
             ]
         )
     head = [w("parameter"), w("estimate"), w("sigma"), w("prior-sigma"), w("unit")]
-    left = [
-        TypstSafe(f"{stand_name(lo.name)}: {f.text(lo.reason, f'stand_estimate.left_out[{k}]')}")
-        for k, lo in enumerate(est.left_out)
-    ]
+    left = [TypstSafe(f"{stand_name(lo.name)}: {w(f'left-out-{lo.kind}')}") for lo in est.left_out]
     return {
         "table": table(head, rows, ["left", "right", "right", "right", "left"]) if rows else None,
         "left_out": left,
