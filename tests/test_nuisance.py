@@ -113,7 +113,9 @@ def test_planted_offsets_are_recovered_within_their_printed_sigma() -> None:
 
 
 def test_results_file_and_protocol_carry_the_estimate(tmp_path: Path) -> None:
+    from strapcal.render.i18n import word
     from strapcal.render.protocol.document import protocol_source
+    from strapcal.render.protocol.format import format_again, resolve
     from strapcal.results.read import load_results
     from strapcal.results.trust import checked_results
     from strapcal.results.write import write_results
@@ -127,5 +129,9 @@ def test_results_file_and_protocol_carry_the_estimate(tmp_path: Path) -> None:
     for lang, title in (("en", "Stand offsets estimated"), ("ru", "Смещения стенда")):
         source, _, _, f, _ = protocol_source(back, "0" * 64, lang)
         assert title in source
-        logged = {n.source for n in f.numbers}
-        assert "stand_estimate.offsets[0].value" in logged
+        mine = [n for n in f.numbers if n.source.startswith("stand_estimate.")]
+        assert "stand_estimate.offsets[0].value" in {n.source for n in mine}
+        for n in mine:  # every printed number is its results field, formatted again
+            assert float(resolve(back, n.source)) == n.value and format_again(n, n.value) == n.text
+        kinds = {lo.kind for lo in back.stand_estimate.left_out}
+        assert all(word(f"left-out-{k}", lang) in source for k in kinds)
