@@ -38,6 +38,12 @@ from strapcal.results.names import (
     FORMAT_VERSION,
     STAND_PARAMETERS,
 )
+from strapcal.results.stand_estimate import (
+    LeftOutKind,
+    StandEstimate,
+    StandLeftOut,
+    StandOffset,
+)
 
 __all__ = [
     "CANONICAL_FEATURES",
@@ -57,6 +63,7 @@ __all__ = [
     "DegreeScore",
     "DeviceInfo",
     "FileHash",
+    "LeftOutKind",
     "Header",
     "LoggedTemperature",
     "Noise",
@@ -69,7 +76,10 @@ __all__ = [
     "PositionResidual",
     "ProtocolInfo",
     "Results",
+    "StandEstimate",
     "StandInfo",
+    "StandLeftOut",
+    "StandOffset",
     "StandRequirement",
     "Verdict",
 ]

@@ -1,0 +1,36 @@
+"""Words of the protocol's stand-estimate table (strapcal.render.protocol.stand_estimate),
+English and Russian; merged into `strapcal.render.i18n`."""
+
+from __future__ import annotations
+
+# key: (English, Russian)
+STAND_ESTIMATE_WORDS: dict[str, tuple[str, str]] = {
+    "stand-estimate": (
+        "Stand offsets estimated with the coefficients",
+        "Смещения стенда, оценённые вместе с коэффициентами",
+    ),
+    "stand-estimate-note": (
+        "The coefficients' σ hold the uncertainty of these estimates instead of the "
+        "stand accuracy's common part.",
+        "σ коэффициентов содержат неопределённость этих оценок вместо общей части "
+        "погрешности стенда.",
+    ),
+    "stand-not-estimated": ("Not estimated", "Не оценивались"),
+    "prior-sigma": ("σ before the fit", "σ до оценки"),
+    "left-out-not-acting": (
+        "does not act on the data (the table angle is logged)",
+        "не влияет на данные (угол стола регистрируется)",
+    ),
+    "left-out-absorbed": (
+        "not observable with this plan: the fitted coefficients absorb it",
+        "ненаблюдаем при этом плане: его поглощают оцениваемые коэффициенты",
+    ),
+    "left-out-collinear": (
+        "not observable with this plan: it acts like another offset",
+        "ненаблюдаем при этом плане: действует как другое смещение",
+    ),
+    "left-out-weak": (
+        "the plan determines it worse than its prior accuracy",
+        "план определяет его хуже его априорной точности",
+    ),
+}
