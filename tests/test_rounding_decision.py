@@ -65,3 +65,14 @@ def test_decision_rules(d, U, T, simple, guarded) -> None:
 def test_unknown_rule_is_refused() -> None:
     with pytest.raises(ValueError, match="unknown decision rule"):
         decide(0.0, 0.1, 1.0, "lenient")  # type: ignore[arg-type]
+
+
+def test_an_uncertainty_below_the_doubles_resolution_rounds_at_its_last_digit() -> None:
+    """σ ~1e-27 rad beside π (an angle the body frame fixes exactly) used to raise
+    decimal.InvalidOperation in the hand-held example's protocol."""
+    value, U = round_to_uncertainty(math.pi, 1.8e-27)
+    assert value == "3.1415926535897930" and U == "0.0000000000000000"
+    assert round_to_uncertainty(1e20, 1e-10) == (
+        "1.0000000000000000·10^20",
+        "0.0000000000000000·10^20",
+    )

@@ -10,9 +10,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from decimal import ROUND_HALF_UP, Decimal
+from decimal import ROUND_HALF_UP, Decimal, localcontext
 
 _MINUS = "\u2212"
+# A double holds 17 significant digits: a U below the value's last one (an angle the
+# frame fixes exactly, σ ~1e-28 rad beside π) is rounded at that digit, not below it.
+_DOUBLE_DIGITS = 17
 
 
 @dataclass(frozen=True)
@@ -37,13 +40,15 @@ def rounding_place(U: float, value: float = 0.0) -> Place | None:
         lead += 1
     mag = max(abs(value), U) if math.isfinite(value) else U
     exponent = 0 if 1e-3 <= mag < 1e4 else math.floor(math.log10(mag))
-    return Place(exponent - (lead - 1), exponent)  # decimals < 0: tens, hundreds
+    last = math.floor(math.log10(mag)) - (_DOUBLE_DIGITS - 1)  # the double's last digit
+    return Place(exponent - max(lead - 1, last), exponent)  # decimals < 0: tens, hundreds
 
 
 def rounded_text(x: float, place: Place) -> str:
     """`x` rounded at `place`: the mantissa (U+2212 minus), then "·10^e" as "e" after "·10"."""
     m = Decimal(repr(float(x))).scaleb(-place.exponent)
-    q = m.quantize(Decimal(1).scaleb(-place.decimals), ROUND_HALF_UP)
+    with localcontext(prec=80):  # the digits a place can ask for (Decimal's default: 28)
+        q = m.quantize(Decimal(1).scaleb(-place.decimals), ROUND_HALF_UP)
     if q == 0:
         q = abs(q)  # no "−0.0"
     text = f"{q:f}".replace("-", _MINUS)
