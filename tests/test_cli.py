@@ -164,3 +164,22 @@ def test_demo_runs_the_whole_chain(capsys, tmp_path):
         str(keys / "demo-qa-ca.pem"),
     )
     assert code == 0 and "all signatures valid" in text
+
+
+def test_an_unexpected_exception_is_one_line_not_a_traceback(monkeypatch, capsys) -> None:
+    """A bug inside a command reaches the user as one line and exit 70 (EX_SOFTWARE);
+    STRAPCAL_DEBUG=1 lets the traceback through for whoever fixes it."""
+    import strapcal.cli.chain as chain
+
+    def broken(args):
+        raise ValueError("boom")
+
+    monkeypatch.setattr(chain, "validate", broken)
+    service = str(EXAMPLES / "bib" / "service.xml")
+    monkeypatch.delenv("STRAPCAL_DEBUG", raising=False)
+    assert main(["validate", service]) == 70
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "internal error in 'validate': ValueError: boom" in err
+    monkeypatch.setenv("STRAPCAL_DEBUG", "1")
+    with pytest.raises(ValueError, match="boom"):
+        main(["validate", service])

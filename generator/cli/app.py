@@ -9,6 +9,7 @@ traceback), 2 a usage error (argparse's own).
 from __future__ import annotations
 
 import argparse
+import os
 import signal
 import sys
 
@@ -249,6 +250,15 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("strapcal: interrupted\n")
         return 1
+    except Exception as err:  # a bug: one clear line, the traceback only on request
+        if os.environ.get("STRAPCAL_DEBUG"):
+            raise
+        sys.stderr.write(
+            f"strapcal: internal error in '{args.command}': {type(err).__name__}: "
+            f"{printable(str(err))} (a bug: please report it with the command and its "
+            "inputs; STRAPCAL_DEBUG=1 shows the traceback)\n"
+        )
+        return 70  # EX_SOFTWARE
 
 
 if __name__ == "__main__":
