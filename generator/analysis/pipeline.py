@@ -22,6 +22,7 @@ from strapcal.fit.assemble import apply_model, channel_fit, header, quality, ver
 from strapcal.fit.channels import ChannelSpec, fit_channels, specs_from_service
 from strapcal.fit.collect import collect
 from strapcal.fit.plausibility import check_plausible
+from strapcal.fit.reference_temperature import reference_temperature
 from strapcal.fit.tick_steps import with_tick_steps
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData, read_data
@@ -86,8 +87,12 @@ def _calibrate(
     # The stand's common offsets fitted with K where the service file asks for it.
     fits, stand_estimate = stand_offsets(service, data, fits, notes)
     bar.step()
+    logged = data.logged_temperature.record()
+    # μ, β, the angles of a row with T features at T_ref, not at 0 K
+    t_ref = reference_temperature(fits, logged, data.mean_temperature)
+    at = None if t_ref is None else t_ref.value
     chans = [
-        annotate(channel_fit(service.device.channel(f.channel), f), f, found.get(f.channel))
+        annotate(channel_fit(service.device.channel(f.channel), f, at), f, found.get(f.channel))
         for f in fits
     ]
     model = apply_model(service, fits)
@@ -108,7 +113,8 @@ def _calibrate(
             raw.file_sha256,
             "instantaneous",
             _test_date(raw),
-            data.logged_temperature.record(),
+            logged,
+            t_ref,
         ),
         quality=quality(data.quality),
         fits=tuple(chans),

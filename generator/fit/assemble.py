@@ -24,6 +24,7 @@ from strapcal.model.physical import (
     paper_view_defined,
     physical_view,
 )
+from strapcal.model.reference_row import row_at
 from strapcal.readers.samples import Quality
 from strapcal.results.certificate import certificate_record
 from strapcal.results.rule import passes
@@ -84,14 +85,18 @@ def temperature_view(fit: Fit) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]
     return ("mu", "beta"), np.array([-k1 / kT, 1.0 / kT]), sigma
 
 
-def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...]:
-    """The physical view of a fit's linear part, with σ, nominal and pass/fail."""
+def physical_parameters(
+    ch: Channel, fit: Fit, t_ref: float | None = None
+) -> tuple[R.PhysicalParameter, ...]:
+    """The physical view of a fit's linear part at temperature `t_ref` (K; None: the
+    T features are left out, i.e. at 0 K), with σ, nominal and pass/fail."""
     values: Sequence[float] | np.ndarray
     sigmas: Sequence[float] | np.ndarray
     if ch.kind == "temperature":
         names, values, sigmas = temperature_view(fit)
     else:
-        k, cov = linear_part(fit)
+        # The T^k·g features folded in at T_ref (strapcal.model.reference_row).
+        k, cov = row_at(fit.features, fit.coefficients, fit.covariance, t_ref)
         axis = (ch.alpha_x, ch.alpha_z)
         view = physical_view(ch.kind, k, cov, nominal=axis, channel=ch.id)
         names, values, sigmas = view.names, view.values, view.sigmas or ()
@@ -117,8 +122,9 @@ def physical_parameters(ch: Channel, fit: Fit) -> tuple[R.PhysicalParameter, ...
     return tuple(out)
 
 
-def channel_fit(ch: Channel, fit: Fit) -> R.ChannelFit:
-    """The results-file form of one channel's fit."""
+def channel_fit(ch: Channel, fit: Fit, t_ref: float | None = None) -> R.ChannelFit:
+    """The results-file form of one channel's fit; its physical parameters at `t_ref`
+    (K) where its row has temperature features."""
     # "lowest identifiable" is still the cross-validation's choice among what the plan sees
     selection: Literal["fixed", "cross-validation"] = (
         "fixed" if fit.degree_source == "service file" else "cross-validation"
@@ -160,7 +166,7 @@ def channel_fit(ch: Channel, fit: Fit) -> R.ChannelFit:
             for p in fit.positions
         ),
         flagged_positions=tuple(fit.flagged),
-        parameters=physical_parameters(ch, fit),
+        parameters=physical_parameters(ch, fit, t_ref),
     )
 
 
@@ -198,8 +204,10 @@ def header(
     kinematics: Literal["instantaneous", "full-turn-average"],
     test_date: str | None,
     logged_temperature: R.LoggedTemperature | None = None,
+    parameters_temperature: R.ReferenceTemperature | None = None,
 ) -> R.Header:
-    """Provenance, device, stand, plan and protocol settings."""
+    """Provenance, device, stand, plan and protocol settings; T_ref of the physical
+    parameters (`strapcal.fit.reference_temperature`) when a row has T features."""
     st, dev, pr = service.stand, service.device, service.protocol
     return R.Header(
         format_version=R.FORMAT_VERSION,
@@ -246,6 +254,7 @@ def header(
         test_date=test_date,
         certificate=certificate_record(service),
         logged_temperature=logged_temperature,
+        parameters_temperature=parameters_temperature,
     )
 
 

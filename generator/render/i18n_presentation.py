@@ -140,6 +140,18 @@ PRESENTATION_WORDS: dict[str, tuple[str, str]] = {
         "температура по данным (датчик прибора), мин. / сред. / макс.",
     ),
     "samples-word": ("samples", "отсчётов"),
+    "parameters-at": (
+        "Physical parameters of the channels with temperature terms are stated at",
+        "Физические параметры каналов с температурными членами приведены при",
+    ),
+    "logged-mean": (
+        "the mean temperature logged over the run",
+        "средняя температура по данным за время испытаний",
+    ),
+    "plan-mean": (
+        "the mean of the positions' temperatures",
+        "среднее значение температур положений",
+    ),
     "dated-by-data": (
         "results file undated; date of test from the data",
         "файл результатов без даты; дата калибровки — по данным",

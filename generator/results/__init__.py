@@ -30,6 +30,7 @@ from strapcal.results.header import (
     PlanPosition,
     PositionQuality,
     ProtocolInfo,
+    ReferenceTemperature,
     StandInfo,
 )
 from strapcal.results.names import (
@@ -75,6 +76,7 @@ __all__ = [
     "PositionQuality",
     "PositionResidual",
     "ProtocolInfo",
+    "ReferenceTemperature",
     "Results",
     "StandEstimate",
     "StandInfo",

@@ -99,6 +99,17 @@ class LoggedTemperature:
 
 
 @dataclass(frozen=True)
+class ReferenceTemperature:
+    """The temperature, K, at which the physical parameters of every channel with
+    temperature features are stated (strapcal.model.reference_row). `source`: the
+    mean logged temperature of the run, or (nothing logged) the mean of the
+    positions' temperatures."""
+
+    value: float
+    source: Literal["logged-mean", "plan-mean"]
+
+
+@dataclass(frozen=True)
 class Header:
     """Provenance. `created_from` is given by the caller (SOURCE_DATE_EPOCH or the
     data's date), never the wall clock; `test_date` is the date found in the data."""
@@ -117,6 +128,8 @@ class Header:
     certificate: CertificateRecord | None = None  # the service file's <certificate>
     # Measured environment: the temperature the data logs (None: none logged).
     logged_temperature: LoggedTemperature | None = None
+    # T_ref of the physical parameters (None: no channel has temperature features).
+    parameters_temperature: ReferenceTemperature | None = None
 
 
 # ---------------------------------------------------------------- quality

@@ -87,14 +87,18 @@ def _view(kind: str, k: np.ndarray) -> dict[str, float]:
 
 
 def _parameter_problems(r: Results) -> list[str]:
-    """μ, β, α_X, α_Z must be the view of the fitted K row (eq. 7-8)."""
+    """μ, β, α_X, α_Z must be the view of the fitted K row (eq. 7-8), at the T_ref the
+    header records where the row has temperature features (strapcal.model.reference_row)."""
     from strapcal.model.physical import angle_deviation
+    from strapcal.model.reference_row import row_at
 
+    ref = r.header.parameters_temperature
+    t_ref = None if ref is None else ref.value
     out = []
     for f in r.fits:
         if f.kind not in ("accelerometer", "gyro") or not set(_LINEAR) <= set(f.features):
             continue
-        k = np.array([f.coefficients[f.features.index(n)] for n in _LINEAR])
+        k, _ = row_at(f.features, f.coefficients, None, t_ref)
         view = _view(f.kind, k)
         for p in f.parameters:
             if p.name not in view:

@@ -18,7 +18,13 @@ from strapcal.results.fits import PhysicalParameter
 from strapcal.results.overall import decision_rule
 from strapcal.service.certificate import DecisionRule
 
-__all__ = ["acceptance_table", "decision_rule", "parameter_table", "verdict_cell"]
+__all__ = [
+    "acceptance_table",
+    "decision_rule",
+    "parameter_table",
+    "parameters_temperature",
+    "verdict_cell",
+]
 
 
 def verdict_cell(par: PhysicalParameter, rule: DecisionRule, w: Words) -> TypstSafe:
@@ -54,6 +60,16 @@ def parameter_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
     ]
     head = [w("parameter")] + [w(h) for h in _HEAD]
     return table(head, rows, ["left"] + ["right"] * 4 + ["left", "center"])
+
+
+def parameters_temperature(r: Results, f: Formatter, w: Words) -> TypstSafe | None:
+    """'… stated at T_ref = 298.2 K (the mean temperature logged over the run)'; None
+    when no channel has temperature terms (its parameters do not depend on T)."""
+    t = r.header.parameters_temperature
+    if t is None:
+        return None
+    value = f.num(t.value, "header.parameters_temperature.value", "K", 5)
+    return TypstSafe(f"{w('parameters-at')} T#sub[ref] = {value} K ({w(t.source)})")
 
 
 def acceptance_table(r: Results, f: Formatter, w: Words) -> Table:

@@ -120,6 +120,7 @@ def sections(
         "quality": T.quality_summary(r, f, w),
         "exclusions": T.quality_exclusions(r, f, w),
         "channels": _channels(r, f, w),
+        "parameters_at": C.parameters_temperature(r, f, w),
         "canonical": _canonical(r, f, w),
         "budget": _budget(r, f, w),
         "figures": figures,
