@@ -124,3 +124,39 @@ def test_no_reference_without_temperature_features() -> None:
     assert reference_temperature(plain, None, {"a": 290.0}) is None
     ref = reference_temperature(fitted.fits, None, {"a": 290.0, "b": 300.0})
     assert ref is not None and ref.source == "plan-mean" and ref.value == pytest.approx(295.0)
+
+
+def test_results_record_t_ref_trust_uses_it_and_the_protocol_prints_it() -> None:
+    """calibrate → results bytes (schema-valid, T_ref recorded) → trust (accepts it,
+    and refuses the same values against another T_ref) → the protocol's note."""
+    import hashlib
+
+    from strapcal.analysis.pipeline import calibrate
+    from strapcal.render.protocol.document import protocol_source
+    from strapcal.results.trust import checked_results, consistency_problems
+    from strapcal.results.write import results_to_bytes
+    from strapcal.simulate.inmemory import simulated_raw
+
+    sf, truth, _ = run()
+    truth = dataclasses.replace(truth, stand=StandErrors())
+    raw = simulated_raw(sf, truth, 1, noise=False, quantise=False)
+    data = results_to_bytes(calibrate(sf, raw, with_budget=False))
+    assert b'<parameters-temperature value="298.15" source="logged-mean"/>' in data
+    r = checked_results(data, "thermal.xml")
+    assert r.header.parameters_temperature is not None
+    mu = {f.channel: next(p for p in f.parameters if p.name == "mu").value for f in r.fits}
+    assert max(abs(v) for v in mu.values()) < 0.2 * DEG_H  # the truth's 0.05–0.12 °/h
+    moved = dataclasses.replace(r.header.parameters_temperature, value=300.0)
+    edited = dataclasses.replace(
+        r, header=dataclasses.replace(r.header, parameters_temperature=moved)
+    )
+    assert any("G1 mu" in p for p in consistency_problems(edited))
+    unrecorded = dataclasses.replace(
+        r, header=dataclasses.replace(r.header, parameters_temperature=None)
+    )
+    assert any("G1 mu" in p for p in consistency_problems(unrecorded))
+    sha = hashlib.sha256(data).hexdigest()
+    en = protocol_source(r, sha, "en")[0]
+    assert "stated at T#sub[ref] = 298.15 K (the mean temperature logged over the run)" in en
+    ru = protocol_source(r, sha, "ru")[0]
+    assert "приведены при T#sub[ref] = 298,15 K (средняя температура по данным" in ru

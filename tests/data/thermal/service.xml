@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Test service file (not a shipped example): the bdus-v FOG unit calibrated over a
      plan at three set temperatures, 15, 25 and 35 degC (+-10 K), the frame's temperature
-     word logging T; the gyro rows carry T and T*w terms. No mu/beta tolerances: the
-     physical view is the K row's linear part, i.e. at T = 0 K with these features. -->
+     word logging T; the gyro rows carry T and T*w terms. The physical parameters are
+     stated at T_ref, the mean logged temperature (tests/test_reference_temperature.py). -->
 <service-file xmlns="urn:strapcal:service:1" format="1">
   <device id="bdus_v_thermal" type="FOG rate-sensor unit" model="BDUS-V" serial="0001">
     <description>Four FOGs at alpha_Z = 54.7356 deg, alpha_X = 0, 90, 180, 270 deg.</description>
