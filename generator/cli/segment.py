@@ -6,10 +6,15 @@ from __future__ import annotations
 import argparse
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING
 from xml.sax.saxutils import quoteattr
 
 from strapcal.cli.command import command
 from strapcal.readers.continuous import Section, Settings
+
+if TYPE_CHECKING:
+    import numpy as np
+    from strapcal.service import ServiceFile
 
 
 def _args(p: argparse.ArgumentParser) -> None:
@@ -19,6 +24,7 @@ def _args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--rate-threshold", type=float, default=3.0, help="static below, deg/s")
     p.add_argument("--min-static", type=float, default=1.0, help="shortest static, s")
     p.add_argument("--min-motion", type=float, default=0.2, help="shortest motion, s")
+    p.add_argument("--plot", metavar="FILE.png", help="also draw the signals and sections (PNG)")
 
 
 def fragment(file_name: str, sections: list[Section], fs: float) -> str:
@@ -49,6 +55,10 @@ def _segment(args: argparse.Namespace) -> int:
     from strapcal.readers.continuous import detect, match, read_log
     from strapcal.service.loader import load_service_file
 
+    if args.plot:
+        from strapcal.cli.segment_plot import check_plot_path
+
+        check_plot_path(args.plot, [args.service, args.data, args.out])
     sf = load_service_file(args.service)
     settings = Settings(
         rate_threshold=math.radians(args.rate_threshold),
@@ -61,4 +71,19 @@ def _segment(args: argparse.Namespace) -> int:
     print(text, end="")
     if args.out:
         write_bytes(args.out, text.encode("utf-8"))
+    if args.plot:
+        _plot(args, sf, N, sections, settings)
     return 0
+
+
+def _plot(
+    args: argparse.Namespace, sf: ServiceFile, N: np.ndarray, sections: list, st: Settings
+) -> None:
+    from strapcal.cli.segment_plot import Signals, segment_png, write_plot
+    from strapcal.readers.continuous import norms
+
+    rate, force = norms(sf, N)
+    fs = sf.interface.sample_rate
+    title = f"{Path(args.data).name}: {len(N)} samples at {fs:g} Hz, {len(sections)} sections"
+    png = segment_png(Signals(rate, force, fs, st.rate_threshold), sections, title)
+    write_plot(args.plot, png, [args.service, args.data, args.out])

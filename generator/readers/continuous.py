@@ -106,6 +106,13 @@ def _physical(service: ServiceFile, N: np.ndarray, kind: str) -> np.ndarray:
     return np.linalg.lstsq(E, u.T, rcond=None)[0].T
 
 
+def norms(service: ServiceFile, N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The body rate |ω| (rad/s, gyro bias the median of the log) and specific force |a|
+    (m/s^2) of readings N (n, C) per sample, by nominal scales: what `detect` sees."""
+    rate = np.linalg.norm(_physical(service, N, "gyro"), axis=1)
+    return rate, np.linalg.norm(_physical(service, N, "accelerometer"), axis=1)
+
+
 def _smooth(x: np.ndarray, width: int) -> np.ndarray:
     if width <= 1:
         return x
