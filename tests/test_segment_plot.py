@@ -3,6 +3,7 @@ with the found sections shaded, on the shipped MPU-6050 hand-held session."""
 
 from __future__ import annotations
 
+import dataclasses
 import struct
 import zlib
 from pathlib import Path
@@ -85,3 +86,44 @@ def test_the_plot_never_overwrites_the_log(
     rc = main(["segment", SERVICE, "--data", str(log), "--plot", str(log)])
     assert rc == 1 and "overwrite its own input" in capsys.readouterr().err
     assert log.read_bytes() == Path(LOG).read_bytes()
+
+
+def test_inspect_draws_the_kept_sections(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    plot = tmp_path / "kept.png"
+    assert main(["inspect", SERVICE, "--data", str(EXAMPLE / "data"), "--plot", str(plot)]) == 0
+    capsys.readouterr()
+    chunks = _png_chunks(plot.read_bytes())
+    assert struct.unpack(">II", chunks[0][1][:8]) == (1200, 550)
+
+
+def test_inspect_plot_needs_a_log_cut_into_ranges(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    bib = str(EXAMPLES / "bib" / "service.xml")
+    plot = tmp_path / "p.png"
+    assert main(["inspect", bib, "--data", str(tmp_path), "--plot", str(plot)]) == 1
+    assert "layout must be <sections> of sample ranges" in capsys.readouterr().err
+    assert not plot.exists()
+
+
+def test_kept_sections_cover_the_log_with_transitions_between_ranges() -> None:
+    from strapcal.cli.inspect_plot import kept_sections
+    from strapcal.service.loader import load_service_file
+
+    service = load_service_file(SERVICE)
+    sections = kept_sections(service, 10245)
+    assert sum(s.count for s in sections) == 10245
+    assert [s.position for s in sections[:3]] == ["S1", "T1", "S2"]
+    assert [s.kind for s in sections[:3]] == ["static", "motion", "static"]
+    ranges = service.interface.layout.ranges
+    gapped = dataclasses.replace(
+        service,
+        interface=dataclasses.replace(
+            service.interface,
+            layout=dataclasses.replace(service.interface.layout, ranges=ranges[:1] + ranges[2:]),
+        ),
+    )
+    cut = kept_sections(gapped, 10245)
+    assert (cut[1].kind, cut[1].position, cut[1].first, cut[1].count) == ("motion", "", 3761, 416)

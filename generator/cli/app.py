@@ -64,6 +64,7 @@ def _table() -> None:
         SERVICE,
         DATA,
         FOLLOW,
+        arg("--plot", metavar="FILE.png", help="draw a continuous log with its sections (PNG)"),
     )
     lazy(
         "plan",

@@ -32,7 +32,15 @@ def inspect(args: argparse.Namespace) -> int:
     from strapcal.service import QualityLimits
     from strapcal.service.loader import load_service_file
 
+    if args.plot:
+        from strapcal.cli.segment_plot import check_plot_path
+
+        check_plot_path(args.plot, [args.service])
     sf = load_service_file(args.service)
+    if args.plot:
+        from strapcal.cli.inspect_plot import require_ranges
+
+        require_ranges(sf, args.plot)
     # Incomplete positions are shown in the table first, then reported below.
     raw = read_data(sf, args.data, allow_incomplete=True, follow_symlinks=args.follow_symlinks)
     # Show every position first, then judge them against the service file's limits.
@@ -45,6 +53,10 @@ def inspect(args: argparse.Namespace) -> int:
             raw.check(pos.quality)
         except StrapcalError as err:
             problems.append(str(err))
+    if args.plot:  # drawn whatever the limits say: the picture helps to see why
+        from strapcal.cli.inspect_plot import draw_kept
+
+        draw_kept(sf, args.data, args.plot, args.follow_symlinks)
     for text in problems:
         sys.stderr.write(f"strapcal: {text}\n")
     return 1 if problems else 0
