@@ -50,7 +50,11 @@ def test_plot_is_a_png_of_the_stated_size_and_repeats_byte_for_byte(
     assert all(b"Software" not in body for kind, body in chunks if kind in (b"tEXt", b"iTXt"))
     pixels = zlib.decompress(b"".join(body for kind, body in chunks if kind == b"IDAT"))
     assert len(set(pixels)) > 10  # something was drawn, not a blank canvas
-    assert _run(tmp_path / "b" / "seg.png", capsys) == first
+    import matplotlib
+
+    # A user's matplotlib settings do not reach the picture.
+    with matplotlib.rc_context({"figure.facecolor": "red", "font.size": 20.0}):
+        assert _run(tmp_path / "b" / "seg.png", capsys) == first
     assert not [p for p in (tmp_path / "a").iterdir() if p.name != "seg.png"]  # no temp left
 
 

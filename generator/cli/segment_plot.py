@@ -63,7 +63,10 @@ def segment_png(signals: Signals, sections: list[Section], title: str) -> bytes:
 
     fs = signals.sample_rate
     t = np.arange(signals.rate.shape[0]) / fs
-    with matplotlib.rc_context(_RC):
+    with matplotlib.rc_context():
+        # From matplotlib's defaults, not the user's matplotlibrc: the same bytes anywhere.
+        matplotlib.rcdefaults()
+        matplotlib.rcParams.update(_RC)
         fig = Figure(figsize=SIZE_IN, dpi=DPI)
         FigureCanvasAgg(fig)
         top, bottom = fig.subplots(2, 1, sharex=True)
