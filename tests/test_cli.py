@@ -150,9 +150,16 @@ def test_demo_runs_the_whole_chain(capsys, tmp_path):
         "protocol-en-signed.pdf",
         "generated/c/bdus_v_apply.c",
         "generated/ada/bdus_v_apply.adb",
+        "generated/flight-c/bdus_v_routine.c",
+        "generated/flight-c/bdus_v_table.bin",
+        "generated/flight-ada/bdus_v_routine.adb",
+        "generated/flight-ada/bdus_v_table.ads",
         "docs/docs.pdf",
     ):
         assert (out / name).is_file(), name
+    # The flight artefacts are the example's own (routine from the service file).
+    shipped = EXAMPLES / "bdus-v" / "generated" / "flight-c" / "bdus_v_routine.c"
+    assert (out / "generated/flight-c/bdus_v_routine.c").read_bytes() == shipped.read_bytes()
     keys = out / "demo-keys"
     code, text, _ = run(
         capsys,

@@ -13,9 +13,11 @@ from pathlib import Path
 
 from strapcal.analysis.pipeline import RESULTS_NAME, calibrate
 from strapcal.cli.demo_render import demo_outputs
+from strapcal.codegen.flight import generate_table
 from strapcal.codegen.run import generate_code
 from strapcal.errors import StrapcalError
 from strapcal.readers import SIMULATED_MARKER, read_data
+from strapcal.results.overall import overall_outcome
 from strapcal.results.write import write_results
 from strapcal.service.loader import load_service_file
 from strapcal.simulate.files import simulate
@@ -54,14 +56,21 @@ def run_demo(
     yield from (f"note: {n}" for n in notes)
     results_path = out / RESULTS_NAME
     write_results(results, results_path)
-    yield (f"results: {results_path} (verdict: {'PASS' if results.verdict.passed else 'FAIL'})")
-    yield from _downstream(results_path, out, quiet)
+    # The certificate's verdict: every decision under the stated rule (results.overall).
+    verdict = overall_outcome(results).upper()
+    yield f"results: {results_path} (verdict under the decision rule: {verdict})"
+    yield from _downstream(results_path, service_path, out, quiet)
 
 
-def _downstream(results_path: Path, out: Path, quiet: bool) -> Iterator[str]:
-    """Generated C and Ada, then the protocol and the documentation sections: each
-    reads only the results file."""
+def _downstream(results_path: Path, service_path: Path, out: Path, quiet: bool) -> Iterator[str]:
+    """Generated C and Ada (the baked form, then the flight routine of the device type
+    with this unit's table), the protocol and the documentation sections: each reads
+    the results file (and the routine the service file)."""
     for lang in ("c", "ada"):
         files = generate_code(results_path, lang, out / "generated" / lang)
         yield f"{lang} code: {', '.join(str(p) for p in files)}"
+    for lang in ("c", "ada"):
+        target = out / "generated" / f"flight-{lang}"
+        files = generate_table(results_path, service_path, lang, target, with_routine=True)
+        yield f"{lang} flight routine and table: {', '.join(str(p) for p in files)}"
     yield from demo_outputs(results_path, out, quiet)
