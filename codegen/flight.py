@@ -78,16 +78,10 @@ def _prepare_table(
     results_path: str | os.PathLike[str], service_path: str | os.PathLike[str], scalar: Scalar
 ) -> tuple[ApplyStructure, RoutineMeta, TableValues, TableId, bytes]:
     """Everything a table needs, checked (nothing is written yet)."""
-    from strapcal.codegen.run import check_apply_model
-    from strapcal.results.trust import checked_results
+    from strapcal.codegen.run import read_for_code
 
     name = str(results_path)
-    try:
-        data = Path(results_path).read_bytes()
-    except OSError as exc:
-        raise StrapcalError(name, "", f"cannot read results: {exc.strerror or exc}") from exc
-    results = checked_results(data, name)
-    check_apply_model(results.apply_model, name)
+    data, results = read_for_code(results_path)
     structure, meta = service_structure(service_path)
     try:
         values = table_values(structure, results.apply_model, name)

@@ -150,6 +150,20 @@ def check_apply_model(model: ApplyModel, source: str) -> None:
     _check_limits(model, source)
 
 
+def read_for_code(results_path: str | os.PathLike[str]) -> tuple[bytes, Results]:
+    """The bytes of the results file at `results_path` and its Results, sealed,
+    trusted (strapcal.results.trust) and with a consistent apply model; every
+    emitter starts here."""
+    name = str(results_path)
+    try:
+        data = Path(results_path).read_bytes()
+    except OSError as exc:
+        raise StrapcalError(name, "", f"cannot read results: {exc.strerror or exc}") from exc
+    results = checked_results(data, name)
+    check_apply_model(results.apply_model, name)
+    return data, results
+
+
 def generate_code(
     results_path: str | os.PathLike[str],
     lang: Language,
@@ -159,13 +173,7 @@ def generate_code(
     """Emit the apply sources of `lang` ("c" or "ada") for the results file at
     `results_path` into `out_dir`; `scalar` "double" or "float" (32-bit).
     Returns the paths written. Same file bytes → same output bytes."""
-    name = str(results_path)
-    try:
-        data = Path(results_path).read_bytes()
-    except OSError as exc:
-        raise StrapcalError(name, "", f"cannot read results: {exc.strerror or exc}") from exc
-    results = checked_results(data, name)
-    check_apply_model(results.apply_model, name)
+    data, results = read_for_code(results_path)
     meta = code_meta(results, hashlib.sha256(data).hexdigest())
     try:
         return emit(results.apply_model, meta, lang, out_dir, scalar)
