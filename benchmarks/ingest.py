@@ -8,6 +8,8 @@ CRC-16) and a CSV file (the bib format) of about `--size-mb` each in a temporary
 directory (deleted afterwards), then times each reader in its own subprocess and
 reports MB/s, samples/s and the peak resident memory (getrusage maxrss) of that
 subprocess. strapcal is also run on a 100 MB file to show memory flat in size.
+"strapcal-text" uses pyarrow's CSV reader when pyarrow is installed (the `fast`
+extra); "strapcal-text-numpy" is the same reader with pyarrow switched off.
 """
 
 from __future__ import annotations
@@ -81,7 +83,7 @@ def _strapcal(path: Path, binary: bool) -> tuple[int, float, float]:
     )
     svc = service(gyro_device() if binary else bib_device(), iface, plan(1, 0))
     t0 = time.perf_counter()
-    raw = read_data(svc, path.parent)
+    raw = read_data(svc, path.parent, allow_incomplete=True)  # one plan, any file size
     t1 = time.perf_counter()
     q = scan(raw, limits=type(iface.quality)(max_counter_gaps=10**9))[0]
     return q.samples_kept, time.perf_counter() - t0, time.perf_counter() - t1
@@ -91,6 +93,11 @@ def measure(kind: str, path: Path) -> dict[str, float]:
     """Run one reader on `path` (in this process) and report its numbers."""
     t0 = time.perf_counter()
     scan_only = None
+    if kind == "strapcal-text-numpy":  # the NumPy paths alone, as without pyarrow installed
+        from strapcal.readers import text_arrow
+
+        text_arrow._MODULES[:] = [None]
+        kind = "strapcal-text"
     if kind in ("strapcal-binary", "strapcal-text"):
         n, total, scan_only = _strapcal(path, kind == "strapcal-binary")
     elif kind == "numpy.fromfile":
@@ -136,6 +143,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size-mb", type=float, default=500.0)
     ap.add_argument("--only", choices=("bin", "csv"), help="one format only")
+    ap.add_argument("--repeat", type=int, default=3, help="rounds per reader (median)")
+    ap.add_argument("--no-loadtxt", action="store_true", help="skip numpy.loadtxt (slow)")
     ap.add_argument("--measure", nargs=2, metavar=("READER", "FILE"), help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.measure:
@@ -144,16 +153,28 @@ def main() -> None:
     with tempfile.TemporaryDirectory(prefix="strapcal-ingest-") as tmp:
         for name, make, readers in (
             ("bin", make_binary, ["numpy.fromfile", "strapcal-binary"]),
-            ("csv", make_text, ["pandas.read_csv", "numpy.loadtxt", "strapcal-text"]),
+            (
+                "csv",
+                make_text,
+                ["pandas.read_csv"]
+                + ([] if args.no_loadtxt else ["numpy.loadtxt"])
+                + ["strapcal-text-numpy", "strapcal-text"],
+            ),
         ):
             if args.only and name != args.only:
                 continue
             small, big = Path(tmp) / f"small.{name}", Path(tmp) / f"big.{name}"
             make(small, 100.0)
             make(big, args.size_mb)
+            # The readers take turns, `--repeat` rounds; each reports its median round
+            # (a shared machine's load drifts: turns spread the drift over all readers).
+            rounds: dict[str, list[dict[str, float]]] = {k: [] for k in readers}
+            for _ in range(args.repeat):
+                for kind in readers:
+                    rounds[kind].append(run(kind, big))
             ref = None
             for kind in readers:
-                res = run(kind, big)
+                res = sorted(rounds[kind], key=lambda r: r["seconds"])[len(rounds[kind]) // 2]
                 report(kind, res, ref)
                 ref = ref or res
             small_res = run(readers[-1], small)

@@ -61,11 +61,20 @@ def test_parse_block_exact() -> None:
         (b'1,"2",3\n4,5,6\n', 2),  # quoting is not part of the formats
         (b"1,2.5,3\n4,5,6\n", 2),  # a decimal in an integer column
         (b"1,99999999999999999999,3\n", 1),  # beyond int64
+        (b"\xef\xbb\xbf1,2,3\n", 1),  # a BOM: the exact parser judges that line
+        (b"1,2,3\r4,5,6\n", 1),  # a lone CR: pyarrow sees two lines
     ],
 )
 def test_parse_block_refused(block: bytes, n_lines: int) -> None:
     pytest.importorskip("pyarrow")
     assert text_arrow.parse_block(block, ",", 3, True, n_lines) is None
+
+
+def test_float_empty_field_refused() -> None:
+    pytest.importorskip("pyarrow")
+    assert text_arrow.parse_block(b"1.5,,3\n", ",", 3, False, 1) is None
+    out = text_arrow.parse_block(b"1.5,nan,-inf\n", ",", 3, False, 1)
+    assert out is not None and out[0, 0] == 1.5 and np.isnan(out[0, 1]) and out[0, 2] < 0
 
 
 def test_whitespace_left_to_numpy() -> None:

@@ -45,6 +45,8 @@ def parse_block(
     mods = _arrow()
     if mods is None or delimiter is None or len(delimiter) != 1 or not block:
         return None  # whitespace-separated text: any run of blanks separates (NumPy path)
+    if block.startswith(b"\xef\xbb\xbf"):
+        return None  # pyarrow drops a UTF-8 BOM; the exact parser calls that line malformed
     pa, pacsv = mods
     kind = pa.int64() if integer else pa.float64()
     names = [f"c{j}" for j in range(ncol)]
@@ -72,7 +74,8 @@ def parse_block(
         return None  # a ragged line, an empty field, a token not of the type
     if table.num_rows != n_lines or table.num_columns != ncol:
         return None
-    out = np.empty((n_lines, ncol), dtype=np.int64 if integer else np.float64)
+    # Column-major: each column is copied whole, and the readers take columns.
+    out = np.empty((n_lines, ncol), dtype=np.int64 if integer else np.float64, order="F")
     for j, col in enumerate(table.columns):
         if col.null_count:
             return None
