@@ -8,8 +8,6 @@ CRC-16) and a CSV file (the bib format) of about `--size-mb` each in a temporary
 directory (deleted afterwards), then times each reader in its own subprocess and
 reports MB/s, samples/s and the peak resident memory (getrusage maxrss) of that
 subprocess. strapcal is also run on a 100 MB file to show memory flat in size.
-"strapcal-text" uses pyarrow's CSV reader when pyarrow is installed (the `fast`
-extra); "strapcal-text-numpy" is the same reader with pyarrow switched off.
 """
 
 from __future__ import annotations
@@ -93,11 +91,6 @@ def measure(kind: str, path: Path) -> dict[str, float]:
     """Run one reader on `path` (in this process) and report its numbers."""
     t0 = time.perf_counter()
     scan_only = None
-    if kind == "strapcal-text-numpy":  # the NumPy paths alone, as without pyarrow installed
-        from strapcal.readers import text_arrow
-
-        text_arrow._MODULES[:] = [None]
-        kind = "strapcal-text"
     if kind in ("strapcal-binary", "strapcal-text"):
         n, total, scan_only = _strapcal(path, kind == "strapcal-binary")
     elif kind == "numpy.fromfile":
@@ -158,7 +151,7 @@ def main() -> None:
                 make_text,
                 ["pandas.read_csv"]
                 + ([] if args.no_loadtxt else ["numpy.loadtxt"])
-                + ["strapcal-text-numpy", "strapcal-text"],
+                + ["strapcal-text"],
             ),
         ):
             if args.only and name != args.only:

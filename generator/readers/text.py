@@ -1,12 +1,10 @@
 """Delimited text records, parsed a block of lines at a time.
 
-Fast path: a whole block of lines goes through pyarrow's CSV reader when it is
-installed (strapcal.readers.text_arrow, the `fast` extra), else through one
-`np.fromstring` call (strapcal.readers.text_fast), as int64 when every column is an
-integer field, else float64; a block it refuses goes through `np.loadtxt` (C parser).
-A block that fails there (wrong column count, an unparsable token, NaN in an integer
-column, comment or blank lines) is re-parsed line by line to count and locate the bad
-records.
+Fast path: a whole block of lines goes through one `np.fromstring` call
+(strapcal.readers.text_fast) as int64 when every column is an integer field, else
+float64; a block it refuses goes through `np.loadtxt` (C parser). A block that fails there
+(wrong column count, an unparsable token, NaN in an integer column, comment or
+blank lines) is re-parsed line by line to count and locate the bad records.
 """
 
 from __future__ import annotations
@@ -16,7 +14,6 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
-from strapcal.readers import text_arrow
 from strapcal.readers.quality import Tally
 from strapcal.readers.text_fast import parse_block
 from strapcal.service import TextFormat
@@ -31,9 +28,7 @@ def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
     if fmt.comment and fmt.comment.encode() in block:
         return None
     integer = all(c.type in _INT_TYPES for c in fmt.columns)
-    arr = text_arrow.parse_block(block, fmt.delimiter, len(fmt.columns), integer, n_lines)
-    if arr is None:
-        arr = parse_block(block, fmt.delimiter, [c.type for c in fmt.columns], integer, n_lines)
+    arr = parse_block(block, fmt.delimiter, [c.type for c in fmt.columns], integer, n_lines)
     if arr is not None:
         top = np.iinfo(np.int64)
         if integer and arr.size and (arr.max() == top.max or arr.min() == top.min):
