@@ -30,11 +30,9 @@ def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
     integer = all(c.type in _INT_TYPES for c in fmt.columns)
     arr = parse_block(block, fmt.delimiter, [c.type for c in fmt.columns], integer, n_lines)
     if arr is not None:
-        top = np.iinfo(np.int64)
-        if integer and arr.size and (arr.max() == top.max or arr.min() == top.min):
-            return None  # the C parser clamps an overflow: the exact path judges it
-        # A declared type the block breaks is judged record by record, with its line.
-        return arr if in_types(arr, fmt) else None
+        # A declared type the block breaks is judged record by record, with its line;
+        # so is an int64 bound, which is where the C parser clamps an overflow.
+        return arr if in_types(arr, fmt, clamped=integer) else None
     try:
         arr = np.loadtxt(
             io.BytesIO(block),
@@ -50,16 +48,25 @@ def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
     return arr if in_types(arr, fmt) else None
 
 
-def in_types(arr: np.ndarray, fmt: TextFormat) -> bool:
-    """True if every integer column of `arr` holds integers within its declared type."""
-    for j, c in enumerate(fmt.columns):
-        if c.type in _INT_TYPES:
-            col = arr[:, j]
-            info = np.iinfo(np.dtype(c.type))
-            if col.size and (col.min() < info.min or col.max() > info.max):
-                return False
-            if col.dtype.kind == "f" and not np.array_equal(col, np.floor(col)):
-                return False
+def in_types(arr: np.ndarray, fmt: TextFormat, clamped: bool = False) -> bool:
+    """True if every integer column of `arr` holds integers within its declared type
+    (and, if `clamped`, no value sits on an int64 bound)."""
+    if not arr.size:
+        return True
+    ints = [j for j, c in enumerate(fmt.columns) if c.type in _INT_TYPES]
+    if not ints and not clamped:
+        return True
+    # Two passes over the whole table instead of two strided passes per column.
+    lo, hi = arr.min(axis=0), arr.max(axis=0)
+    top = np.iinfo(np.int64)
+    if clamped and (lo.min() == top.min or hi.max() == top.max):
+        return False
+    for j in ints:
+        info = np.iinfo(np.dtype(fmt.columns[j].type))
+        if lo[j] < info.min or hi[j] > info.max:
+            return False
+        if arr.dtype.kind == "f" and not np.array_equal(arr[:, j], np.floor(arr[:, j])):
+            return False
     return True
 
 
