@@ -15,6 +15,7 @@ import dataclasses
 
 from scipy.stats import chi2
 from strapcal import results as R
+from strapcal.analysis.handheld_frame import fix_frame_parameters
 from strapcal.analysis.uncertainty import ADEQUACY_P
 from strapcal.fit.assemble import channel_fit, header, quality, verdict
 from strapcal.fit.handheld.run import HandheldRun, fit_handheld
@@ -47,6 +48,11 @@ def handheld_results(
         chan = channel_fit(service.device.channel(fit.channel), fit)
         tri = run.accel if fit.kind == "accelerometer" else run.gyro
         chans.append(_adequacy(chan, tri.chi2, tri.dof))
+    acc = [k for k, c in enumerate(chans) if c.kind == "accelerometer"]
+    fixed = fix_frame_parameters([service.device.channel(chans[k].channel) for k in acc],
+                                 [chans[k] for k in acc])  # fmt: skip
+    for k, chan in zip(acc, fixed):
+        chans[k] = chan
     channels = [(c.id, c.kind) for c in service.device.channels]
     model = build_apply_model(
         channels,

@@ -178,6 +178,7 @@ _WORDS: dict[str, tuple[str, str]] = {
     "samples-kept": ("Samples kept", "Принятые отсчёты"),
     "seed": ("seed", "зерно"),
     "selection-fixed": ("fixed", "задана"),
+    "held-fixed": ("fixed", "фиксирован"),
     "selection-terms": ("named terms", "заданные члены"),
     "selection-cross-validation": ("by cross-validation", "по перекрёстной проверке"),
     "sequence": ("Axis sequence", "Последовательность поворотов"),

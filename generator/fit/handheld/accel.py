@@ -21,6 +21,7 @@ import numpy as np
 from strapcal.errors import StrapcalError
 
 _TRI = [(0, 0), (1, 0), (1, 1), (2, 0), (2, 1), (2, 2)]  # L's free entries
+SNAP = 1e-12  # a nominal-axis component this small is a rounded 0
 
 
 @dataclass(frozen=True)
@@ -46,10 +47,19 @@ class AccelFit:
 def frame(axes: np.ndarray) -> np.ndarray:
     """C: rows the Gram–Schmidt frame of the nominal axes (3, 3) (first along the
     first axis, second in the plane of the first two)."""
-    c1 = axes[0] / np.linalg.norm(axes[0])
+    c1 = _snapped(axes[0] / np.linalg.norm(axes[0]))
     c2 = axes[1] - (axes[1] @ c1) * c1
-    c2 = c2 / np.linalg.norm(c2)
-    return np.array([c1, c2, np.cross(c1, c2)])
+    c2 = _snapped(c2 / np.linalg.norm(c2))
+    return np.array([c1, c2, _snapped(np.cross(c1, c2))])
+
+
+def _snapped(v: np.ndarray) -> np.ndarray:
+    """The unit vector v with components below SNAP (rounding of the nominal angles,
+    cos 90° = 6e-17) set to exactly 0 and re-normalised: on axis-aligned nominal axes
+    the frame's fixed entries of A are then exactly 0 with exactly zero covariance
+    rows (M's rows for them vanish), not 1e-13 ± 1e-16 of rounding."""
+    v = np.where(np.abs(v) < SNAP, 0.0, v)
+    return v / np.linalg.norm(v)
 
 
 def tangent_basis(u: np.ndarray) -> np.ndarray:

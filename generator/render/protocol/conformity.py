@@ -36,6 +36,8 @@ def verdict_cell(par: PhysicalParameter, rule: DecisionRule, w: Words) -> TypstS
 
 def _row(par: PhysicalParameter, p: str, f: Formatter, w: Words, rule: DecisionRule) -> list:
     value, U = f.measured(par.value, par.sigma, p, par.unit)
+    if par.sigma == 0.0:  # held at its value (a dropped term, or fixed by the frame)
+        U = w("held-fixed")
     tol = f.num(par.tolerance, p + ".tolerance", par.unit) if par.tolerance is not None else "—"
     return [
         parameter_name(par.name),
