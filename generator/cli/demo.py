@@ -10,6 +10,7 @@ from __future__ import annotations
 import importlib.resources
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Literal
 
 from strapcal.analysis.pipeline import RESULTS_NAME, calibrate
 from strapcal.cli.demo_render import demo_outputs
@@ -69,7 +70,8 @@ def _downstream(results_path: Path, service_path: Path, out: Path, quiet: bool) 
     for lang in ("c", "ada"):
         files = generate_code(results_path, lang, out / "generated" / lang)
         yield f"{lang} code: {', '.join(str(p) for p in files)}"
-    for lang in ("c", "ada"):
+    flight: tuple[Literal["c", "ada"], ...] = ("c", "ada")
+    for lang in flight:
         target = out / "generated" / f"flight-{lang}"
         files = generate_table(results_path, service_path, lang, target, with_routine=True)
         yield f"{lang} flight routine and table: {', '.join(str(p) for p in files)}"
