@@ -21,8 +21,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from strapcal.analysis.plan_design import PlanDesign, feature_increment, inverse_normal
-from strapcal.service.features import Feature, evaluate
+from strapcal.analysis.plan_design import PlanDesign, feature_increment, position_sums
+from strapcal.service.features import Feature
 
 
 @dataclass(frozen=True)
@@ -52,13 +52,8 @@ def channel_maps(
     """The maps of the row `coefficients` over `features` on the plan `design`."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    X = evaluate(feats, design.R)
-    w = design.weight
-    inv = inverse_normal(X, w, where)
-    # Rows of one position are contiguous (plan order): position sums by reduceat.
-    starts = np.flatnonzero(np.r_[True, np.diff(design.position) != 0])
-    counts = np.add.reduceat(w, starts)
-    xbar = np.add.reduceat(X * w[:, None], starts, axis=0) / counts[:, None]  # (P, F)
+    ps = position_sums(design, feats, where)
+    w, starts, counts, xbar, inv = ps.w, ps.starts, ps.counts, ps.xbar, ps.inv
     P, F, S = xbar.shape[0], len(feats), design.dR.shape[0]
     g, q = np.zeros((F, S)), np.zeros((P, S))
     own_k, own_r = np.zeros((S, P, F)), np.zeros((S, P, P))
@@ -67,7 +62,7 @@ def channel_maps(
             continue
         b = feature_increment(feats, design.R, design.dR[s]) @ K  # (m,)
         bbar = np.add.reduceat(w * b, starts) / counts
-        G = np.add.reduceat(X * (w * b)[:, None], starts, axis=0) @ inv  # (P, F)
+        G = ps.gain(b)  # (P, F)
         g[:, s] = G.sum(axis=0)
         q[:, s] = bbar - xbar @ g[:, s]
         own_k[s] = G

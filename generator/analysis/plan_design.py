@@ -202,3 +202,38 @@ def inverse_normal(X: np.ndarray, weight: np.ndarray, where: str) -> np.ndarray:
         raise StrapcalError("", where, "the plan cannot determine every coefficient")
     Rinv = np.linalg.solve(R, np.eye(R.shape[0]))
     return (Rinv @ Rinv.T) / np.outer(scale, scale)
+
+
+@dataclass(frozen=True)
+class PositionSums:
+    """A row's features over the plan, grouped by position (rows of one position are
+    contiguous, plan order): what the stand-error maps start from.
+
+    `X` (m, F) the features at every sample, `w` (m,) the weights, `inv` (XᵀWX)⁻¹,
+    `starts` (P,) each position's first row, `counts` (P,) its weight, `xbar` (P, F)
+    its weighted mean feature vector."""
+
+    X: np.ndarray
+    w: np.ndarray
+    inv: np.ndarray
+    starts: np.ndarray
+    counts: np.ndarray
+    xbar: np.ndarray
+
+    def gain(self, b: np.ndarray) -> np.ndarray:
+        """(P, F) each position's least-squares response to the reading increment `b`
+        (m,): Σ_i∈p w_i b_i X_i, times (XᵀWX)⁻¹."""
+        return np.add.reduceat(self.X * (self.w * b)[:, None], self.starts, axis=0) @ self.inv
+
+
+def position_sums(design: PlanDesign, features: Sequence[Feature], where: str) -> PositionSums:
+    """The PositionSums of `features` on the plan `design` (StrapcalError naming
+    `where` if the plan cannot determine every coefficient)."""
+    X = evaluate(tuple(features), design.R)
+    w = design.weight
+    inv = inverse_normal(X, w, where)
+    # Rows of one position are contiguous (plan order): position sums by reduceat.
+    starts = np.flatnonzero(np.r_[True, np.diff(design.position) != 0])
+    counts = np.add.reduceat(w, starts)
+    xbar = np.add.reduceat(X * w[:, None], starts, axis=0) / counts[:, None]
+    return PositionSums(X, w, inv, starts, counts, xbar)

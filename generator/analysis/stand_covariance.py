@@ -21,10 +21,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from strapcal.analysis.plan_design import PlanDesign, feature_increment, inverse_normal
+from strapcal.analysis.plan_design import PlanDesign, feature_increment, position_sums
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
-from strapcal.service.features import Feature, evaluate
+from strapcal.service.features import Feature
 from strapcal.service.stand_model import variance_split
 
 
@@ -55,14 +55,9 @@ def stand_covariance(
     (module doc), at the stand's 1σ accuracies and error model."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    X = evaluate(feats, design.R)
-    w = design.weight
-    inv = inverse_normal(X, w, where)
-    # Rows of one position are contiguous (plan order): position sums by reduceat.
-    starts = np.flatnonzero(np.r_[True, np.diff(design.position) != 0])
+    ps = position_sums(design, feats, where)
+    w, starts, counts, xbar = ps.w, ps.starts, ps.counts, ps.xbar
     n_pos = starts.shape[0]
-    counts = np.add.reduceat(w, starts)
-    xbar = np.add.reduceat(X * w[:, None], starts, axis=0) / counts[:, None]  # (P, F)
     acc = service.stand.accuracy
     F = len(feats)
     common, indep = np.zeros((F, F)), np.zeros((F, F))
@@ -74,7 +69,7 @@ def stand_covariance(
         fc, fi = variance_split(service.stand.error_model, name)
         b = feature_increment(feats, design.R, design.dR[s]) @ K  # (m,)
         bbar = np.add.reduceat(w * b, starts) / counts  # (P,) mean change per position
-        G = np.add.reduceat(X * (w * b)[:, None], starts, axis=0) @ inv  # (P, F): g_ps
+        G = ps.gain(b)  # (P, F): g_ps
         g = G.sum(axis=0)  # common offset: all positions move together
         if fc:
             common += fc * delta**2 * np.outer(g, g)

@@ -21,10 +21,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from strapcal.analysis.plan_design import PlanDesign, feature_increment, inverse_normal
+from strapcal.analysis.plan_design import PlanDesign, feature_increment, position_sums
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
-from strapcal.service.features import Feature, evaluate
+from strapcal.service.features import Feature
 from strapcal.service.stand_model import variance_split
 
 
@@ -40,12 +40,8 @@ def within_position_var(
     reading units², plan order."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    X = evaluate(feats, design.R)
-    w = design.weight
-    inv = inverse_normal(X, w, where)
-    starts = np.flatnonzero(np.r_[True, np.diff(design.position) != 0])
-    counts = np.add.reduceat(w, starts)
-    xbar = np.add.reduceat(X * w[:, None], starts, axis=0) / counts[:, None]  # (P, F)
+    ps = position_sums(design, feats, where)
+    X, w, starts, counts, xbar = ps.X, ps.w, ps.starts, ps.counts, ps.xbar
     dX = X - xbar[design.position]  # rows about their position mean
     # S_p = Σ_i w_i ΔX_i ΔX_iᵀ / W_p, (P, F, F)
     S = np.add.reduceat(np.einsum("i,ij,ik->ijk", w, dX, dX), starts, axis=0)
@@ -62,7 +58,7 @@ def within_position_var(
         db = b - bbar[design.position]
         var_b = np.add.reduceat(w * db**2, starts) / counts  # (P,)
         cov_bx = np.add.reduceat(X * (w * db)[:, None], starts, axis=0) / counts[:, None]
-        G = np.add.reduceat(X * (w * b)[:, None], starts, axis=0) @ inv  # (P, F): g_q
+        G = ps.gain(b)  # (P, F): g_q
         if fc:
             g = G.sum(axis=0)
             out += fc * delta**2 * (var_b - 2.0 * cov_bx @ g + np.einsum("j,pjk,k->p", g, S, g))
