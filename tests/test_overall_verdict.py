@@ -42,7 +42,7 @@ def _first_toleranced(r: Results) -> tuple[int, int]:
 @pytest.mark.parametrize(
     ("outcomes", "want"),
     [
-        ((), "pass"),
+        ((), None),  # nothing toleranced: no verdict, never a default pass
         (("pass", "pass"), "pass"),
         (("pass", "conditional-pass"), "conditional-pass"),
         (("conditional-pass", "conditional-fail", "pass"), "conditional-fail"),
@@ -104,3 +104,16 @@ def test_protocol_source_prints_the_decided_verdict(bib, monkeypatch) -> None:
         assert f"pass-word: [{fail}], fail-word: [{fail}]" in source
         assert "#verdict(false," in source
         assert markup(i18n.word("overall-rule", lang)) in source
+
+
+def test_no_tolerance_no_verdict() -> None:
+    """The hand-held MPU-6050 example declares no tolerance: nothing is decided, and
+    neither the protocol nor the demo may print a PASS."""
+    r = load_results(EXAMPLES / "mpu6050-handheld" / "results.xml")
+    assert parameter_outcomes(r) == ()
+    assert overall_outcome(r) is None
+    for lang in ("en", "ru"):
+        ctx = verdict_context(r, Formatter(), lambda key, lg=lang: markup(i18n.word(key, lg)))
+        assert ctx["decided"] is False and ctx["passed"] is False
+        assert ctx["word"] == markup(i18n.word("no-verdict", lang))
+        assert ctx["word"] != markup(i18n.word("pass", lang))

@@ -58,8 +58,11 @@ def run_demo(
     results_path = out / RESULTS_NAME
     write_results(results, results_path)
     # The certificate's verdict: every decision under the stated rule (results.overall).
-    verdict = overall_outcome(results).upper()
-    yield f"results: {results_path} (verdict under the decision rule: {verdict})"
+    outcome = overall_outcome(results)
+    if outcome is None:
+        yield f"results: {results_path} (no verdict: no parameter has a tolerance)"
+    else:
+        yield f"results: {results_path} (verdict under the decision rule: {outcome.upper()})"
     yield from _downstream(results_path, service_path, out, quiet)
 
 

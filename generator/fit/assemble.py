@@ -228,6 +228,7 @@ def header(
             st.gravity_convention,
             kinematics,
             st.error_model,  # type: ignore[arg-type]
+            service.plan.placement_error if service.plan.kind == "hand-held" else None,
         ),
         plan=tuple(
             R.PlanPosition(

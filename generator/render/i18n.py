@@ -92,6 +92,8 @@ _WORDS: dict[str, tuple[str, str]] = {
     "allan-deviation": ("Allan deviation", "девиация Аллана"),
     "static": ("static", "статическое"),
     "dynamic": ("dynamic", "динамическое"),
+    "rotation": ("rotation by angle", "поворот на угол"),
+    "turn": ("turn by hand", "поворот вручную"),
     "sample-index": ("sample", "отсчёт"),
     # protocol (strapcal.render.protocol.document): sections, fields, columns, notes
     "accelerometer": ("accelerometer", "акселерометр"),

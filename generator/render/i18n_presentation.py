@@ -18,6 +18,11 @@ PRESENTATION_WORDS: dict[str, tuple[str, str]] = {
         "Every toleranced parameter passes under the decision rule.",
         "Все параметры с допуском соответствуют по правилу принятия решения.",
     ),
+    "no-verdict": ("NO VERDICT", "БЕЗ ЗАКЛЮЧЕНИЯ"),
+    "no-toleranced-parameters": (
+        "No parameter has a tolerance in the service file: conformity is not decided.",
+        "Ни для одного параметра в служебном файле не задан допуск: соответствие не оценивается.",
+    ),
     "overall-rule": (
         "Overall verdict: each toleranced parameter is decided under the decision rule of "
         "section 1; the certificate FAILS when any parameter fails, is conditional when any "

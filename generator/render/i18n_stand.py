@@ -16,6 +16,15 @@ STAND_ESTIMATE_WORDS: dict[str, tuple[str, str]] = {
         "погрешности стенда.",
     ),
     "stand-not-estimated": ("Not estimated", "Не оценивались"),
+    "placement-accuracy": ("Placement (hand-held session)", "Установка (ручной сеанс)"),
+    "placement-error": ("placement error of a face", "погрешность установки грани"),
+    "placement-note": (
+        "No rate table: each static face's attitude is fitted from gravity (heading "
+        "unknown), and its placement error enters the σ; the stand accuracies do not apply.",
+        "Поворотного стенда нет: ориентация каждой статической грани оценивается по "
+        "вектору силы тяжести (курс неизвестен), погрешность установки входит в σ; "
+        "точность стенда не применяется.",
+    ),
     "prior-sigma": ("σ before the fit", "σ до оценки"),
     "left-out-not-acting": (
         "does not act on the data (the table angle is logged)",

@@ -36,7 +36,9 @@ class StandInfo:
     """The stand and site. latitude rad, g m/s^2, earth_rate rad/s, lever_arm m
     (body axes). `dynamic_kinematics` says how dynamic positions were modelled:
     instantaneous M(t) from logged or timed table angles, or the full-turn average.
-    `stand_error_model`: how the accuracies acted in every σ of the file."""
+    `stand_error_model`: how the accuracies acted in every σ of the file.
+    `placement_error` (rad, 1σ): a hand-held session's placement error of each face;
+    None for a rate table."""
 
     name: str
     latitude: float
@@ -49,6 +51,8 @@ class StandInfo:
     dynamic_kinematics: Literal["instantaneous", "full-turn-average"] = "instantaneous"
     # How the accuracies act on the run (strapcal.service.stand_model)
     stand_error_model: Literal["common", "per-position", "both"] = "both"
+    # rad, 1σ of each hand placement; set only for a hand-held plan (no rate table)
+    placement_error: float | None = None
 
 
 @dataclass(frozen=True)

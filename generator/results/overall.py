@@ -7,7 +7,9 @@ overall outcome is the worst of them in the order
     pass < conditional-pass < conditional-fail < fail
 
 so any fail makes the certificate FAIL, any conditional outcome (and no fail)
-makes it conditional, and it passes only when every parameter passes. The stored
+makes it conditional, and it passes only when every parameter passes. With no
+toleranced parameter at all there is nothing to decide: the outcome is None
+("no verdict"), never a pass by default. The stored
 `Verdict` of the results file (|value − nominal| ≤ tolerance, no uncertainty) is
 not consulted: under guarded acceptance a parameter inside its tolerance by less
 than U fails here.
@@ -59,11 +61,12 @@ def parameter_outcomes(r: Results) -> tuple[ParameterOutcome, ...]:
     )
 
 
-def combine(outcomes: tuple[Outcome, ...]) -> Outcome:
-    """The worst of `outcomes` (SEVERITY order); "pass" when there is none to decide."""
-    return max(outcomes, key=SEVERITY.index, default="pass")
+def combine(outcomes: tuple[Outcome, ...]) -> Outcome | None:
+    """The worst of `outcomes` (SEVERITY order); None when there is none to decide."""
+    return max(outcomes, key=SEVERITY.index, default=None)
 
 
-def overall_outcome(r: Results) -> Outcome:
-    """The certificate's overall outcome: the worst per-parameter decision of `r`."""
+def overall_outcome(r: Results) -> Outcome | None:
+    """The certificate's overall outcome: the worst per-parameter decision of `r`;
+    None when no parameter of `r` has a tolerance."""
     return combine(tuple(o.outcome for o in parameter_outcomes(r)))

@@ -122,9 +122,11 @@
 #let conditional-color = rgb("#a35c00")
 
 // Pass/fail verdict: a coloured box with the word and an explanation; a
-// conditional outcome (the interval ± U straddles a limit) is amber and says so.
-#let verdict(pass, body, pass-word: [PASS], fail-word: [FAIL], conditional: false) = {
-  let c = if conditional { conditional-color } else if pass { pass-color } else { fail-color }
+// conditional outcome (the interval ± U straddles a limit) is amber and says so;
+// with nothing decided (no tolerance anywhere) the box is grey, neither pass nor fail.
+#let verdict(pass, body, pass-word: [PASS], fail-word: [FAIL], conditional: false,
+    decided: true) = {
+  let c = if not decided { luma(90) } else if conditional { conditional-color } else if pass { pass-color } else { fail-color }
   block(width: 100%, inset: 7pt, radius: 2pt, stroke: 1pt + c, fill: c.lighten(88%),
     grid(columns: (auto, 1fr), column-gutter: 1em, align: horizon,
       text(weight: "bold", fill: c, size: 11pt, if pass { pass-word } else { fail-word }),

@@ -27,7 +27,8 @@ def _mono(text: TypstSafe) -> TypstSafe:
 def compact_hash_table(
     files: Sequence[FileHash], source: str | None, f: Formatter, w: Words
 ) -> Table:
-    """Files and their SHA-256 prefixes, `PER_ROW` to a row; `source` their Results path."""
+    """Files and their SHA-256 prefixes, up to `PER_ROW` to a row; `source` their
+    Results path."""
     cells: list[TypstSafe] = []
     for k, fh in enumerate(files):
         where = f"{source}[{k}]" if source else f"sha256({fh.path})"
@@ -37,8 +38,9 @@ def compact_hash_table(
             TypstSafe(f"#text(size: 7pt)[{f.text(fh.path, path_src)}]"),
             _mono(f.text(fh.sha256[:PREFIX], sha_src)),
         ]
-    width = 2 * PER_ROW
+    per_row = max(1, min(PER_ROW, len(files)))  # no empty column pairs for one file
+    width = 2 * per_row
     cells += [TypstSafe("")] * (-len(cells) % width)
     rows = [cells[i : i + width] for i in range(0, len(cells), width)]
-    head = [w("file"), w("sha256-prefix")] * PER_ROW
+    head = [w("file"), w("sha256-prefix")] * per_row
     return table(head, rows, ["left"] * width)

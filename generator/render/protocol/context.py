@@ -114,6 +114,7 @@ def sections(
         "title_fields": T.title_fields(r, f, w, date),
         "site": T.site_rows(r, f, w),
         "accuracy": T.accuracy_table(r, f, w),
+        "handheld": r.header.stand.placement_error is not None,
         "stand_estimate": stand_estimate_section(r, f, w),
         "plan": T.plan_table(r, f, w),
         "plan_note": T.plan_note(r, f, w),

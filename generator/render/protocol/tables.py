@@ -66,31 +66,36 @@ def title_fields(r: Results, f: Formatter, w: Words, date: TypstSafe) -> TypstSa
 def site_rows(r: Results, f: Formatter, w: Words) -> TypstSafe:
     """Latitude, g, Earth rate, lever arm, conventions of the stand."""
     s = r.header.stand
+    table = s.placement_error is None
     arm = ("; " if f.decimal == "," else ", ").join(
         f.num(x, f"header.stand.lever_arm[{i}]", "m") for i, x in enumerate(s.lever_arm)
     )
     seq = " · ".join(
         f"R{rot.axis}({'−' if rot.sign < 0 else ''}ψ{rot.angle})" for rot in s.sequence
     )
-    return kv_rows(
-        [
-            (w("latitude"), f"{f.num(s.latitude, 'header.stand.latitude', 'rad', 8)} °"),
-            (w("gravity"), f"{f.num(s.g, 'header.stand.g', 'm/s^2', 7)} {unit_text('m/s^2', w)}"),
-            (
-                w("earth-rate"),
-                f"{f.num(s.earth_rate, 'header.stand.earth_rate', 'rad/s', 6)} "
-                f"{unit_text('rad/s', w)}",
-            ),
-            (w("lever-arm"), f"({arm}) {unit_text('m', w)}"),
-            (w("sequence"), markup(f"M = {seq}")),
-            (w("gravity-convention"), w(f"convention-{s.gravity_convention}")),
-            (w("dynamic-kinematics"), w(f"kinematics-{s.dynamic_kinematics}")),
-        ]
-    )
+    rows = [
+        (w("latitude"), f"{f.num(s.latitude, 'header.stand.latitude', 'rad', 8)} °"),
+        (w("gravity"), f"{f.num(s.g, 'header.stand.g', 'm/s^2', 7)} {unit_text('m/s^2', w)}"),
+        (
+            w("earth-rate"),
+            f"{f.num(s.earth_rate, 'header.stand.earth_rate', 'rad/s', 6)} {unit_text('rad/s', w)}",
+        ),
+        (w("lever-arm"), f"({arm}) {unit_text('m', w)}"),
+        # A hand-held session has no table: no axis sequence, no M(t) to model.
+        (w("sequence"), markup(f"M = {seq}") if table else ""),
+        (w("gravity-convention"), w(f"convention-{s.gravity_convention}")),
+        (w("dynamic-kinematics"), w(f"kinematics-{s.dynamic_kinematics}") if table else ""),
+    ]
+    return kv_rows([(k, v) for k, v in rows if v])
 
 
 def accuracy_table(r: Results, f: Formatter, w: Words) -> Table:
-    """The stand's 1σ accuracy of every stand parameter (eq. 12)."""
+    """The stand's 1σ accuracy of every stand parameter (eq. 12); for a hand-held
+    session (no table) the placement error of a face instead."""
+    if r.header.stand.placement_error is not None:
+        value = f.num(r.header.stand.placement_error, "header.stand.placement_error", "rad")
+        row = [w("placement-error"), value, unit_text("rad", w)]
+        return table([w("parameter"), w("accuracy"), w("unit")], [row], ["left", "right", "left"])
     acc = r.header.stand.accuracy
     rows = []
     for name, unit in zip(STAND_PARAMETERS, _ACCURACY_UNITS):
@@ -122,12 +127,11 @@ def plan_note(r: Results, f: Formatter, w: Words) -> TypstSafe:
 
 
 def plan_table(r: Results, f: Formatter, w: Words) -> Table:
-    """Plan summary by kind: count, rates, dwell range and time."""
+    """Plan summary by kind (every kind the plan holds, in plan order): count, rates,
+    dwell range and time."""
     rows = []
-    for kind in ("static", "dynamic"):
+    for kind in dict.fromkeys(p.kind for p in r.header.plan):
         plan = [p for p in r.header.plan if p.kind == kind]
-        if not plan:
-            continue
         sel = f"header.plan[kind={kind}]"
         first: dict[float, int] = {}
         for p in r.header.plan:

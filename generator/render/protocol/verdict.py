@@ -31,9 +31,19 @@ def _listed(outs: list[ParameterOutcome], f: Formatter) -> str:
 
 
 def verdict_context(r: Results, f: Formatter, w: Words) -> dict[str, Any]:
-    """The verdict box: `passed`, `conditional`, its word, its text and the overall rule."""
+    """The verdict box: `passed`, `conditional`, `decided`, its word, its text and the
+    overall rule; undecided (a neutral box) when no parameter has a tolerance."""
     outs = list(parameter_outcomes(r))
     overall = combine(tuple(o.outcome for o in outs))
+    if overall is None:
+        return {
+            "passed": False,
+            "conditional": False,
+            "decided": False,
+            "word": w("no-verdict"),
+            "verdict_text": w("no-toleranced-parameters"),
+            "overall_rule": w("overall-rule"),
+        }
     lines = []
     for key, kinds in (
         ("failed-parameters", ("fail",)),
@@ -46,6 +56,7 @@ def verdict_context(r: Results, f: Formatter, w: Words) -> dict[str, Any]:
     return {
         "passed": overall in ("pass", "conditional-pass"),
         "conditional": overall.startswith("conditional"),
+        "decided": True,
         "word": w(overall),
         "verdict_text": text,
         "overall_rule": w("overall-rule"),
