@@ -147,6 +147,7 @@ def estimate_stand(
             tuple(parse_feature(f) for f in fits[i].features),
             fits[i].coefficients,
             f"channel {fits[i].channel}",
+            fits[i].fixed,
         )
         for i in chans
     }

@@ -47,12 +47,17 @@ class ChannelMaps:
 
 
 def channel_maps(
-    design: PlanDesign, features: Sequence[Feature], coefficients: np.ndarray, where: str = ""
+    design: PlanDesign,
+    features: Sequence[Feature],
+    coefficients: np.ndarray,
+    where: str = "",
+    fixed: Sequence[str] = (),
 ) -> ChannelMaps:
-    """The maps of the row `coefficients` over `features` on the plan `design`."""
+    """The maps of the row `coefficients` over `features` on the plan `design`; the
+    `fixed` features are not estimated (`position_sums`)."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    ps = position_sums(design, feats, where)
+    ps = position_sums(design, feats, where, fixed)
     w, starts, counts, xbar, inv = ps.w, ps.starts, ps.counts, ps.xbar, ps.inv
     P, F, S = xbar.shape[0], len(feats), design.dR.shape[0]
     g, q = np.zeros((F, S)), np.zeros((P, S))

@@ -226,12 +226,18 @@ class PositionSums:
         return np.add.reduceat(self.X * (self.w * b)[:, None], self.starts, axis=0) @ self.inv
 
 
-def position_sums(design: PlanDesign, features: Sequence[Feature], where: str) -> PositionSums:
+def position_sums(
+    design: PlanDesign, features: Sequence[Feature], where: str, fixed: Sequence[str] = ()
+) -> PositionSums:
     """The PositionSums of `features` on the plan `design` (StrapcalError naming
-    `where` if the plan cannot determine every coefficient)."""
+    `where` if the plan cannot determine every coefficient). The `fixed` features
+    (held at a given value, strapcal.fit.fixed_terms) are not estimated: `inv` has
+    zero rows and columns there, so no gain or covariance reaches them."""
     X = evaluate(tuple(features), design.R)
     w = design.weight
-    inv = inverse_normal(X, w, where)
+    est = np.array([f.name not in set(fixed) for f in features], dtype=bool)
+    inv = np.zeros((len(est), len(est)))
+    inv[np.ix_(est, est)] = inverse_normal(X[:, est], w, where)
     # Rows of one position are contiguous (plan order): position sums by reduceat.
     starts = np.flatnonzero(np.r_[True, np.diff(design.position) != 0])
     counts = np.add.reduceat(w, starts)

@@ -50,12 +50,13 @@ def stand_covariance(
     features: Sequence[Feature],
     coefficients: np.ndarray,
     where: str = "",
+    fixed: Sequence[str] = (),
 ) -> StandCovariance:
     """The stand errors' covariance of the row `coefficients` over `features`
     (module doc), at the stand's 1σ accuracies and error model."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    ps = position_sums(design, feats, where)
+    ps = position_sums(design, feats, where, fixed)
     w, starts, counts, xbar = ps.w, ps.starts, ps.counts, ps.xbar
     n_pos = starts.shape[0]
     acc = service.stand.accuracy

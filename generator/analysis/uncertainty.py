@@ -94,7 +94,7 @@ def _combine_one(
     acc = data.accumulator
     feats = tuple(parse_feature(f) for f in fit.features)
     where = f"channel {fit.channel}"
-    st = stand_covariance(service, design, feats, fit.coefficients, where)
+    st = stand_covariance(service, design, feats, fit.coefficients, where, fit.fixed)
     index = {p.name: k for k, p in enumerate(service.plan.positions)}
     kinds = {p.name: p.kind for p in service.plan.positions}
     rows = fit.positions
@@ -104,7 +104,7 @@ def _combine_one(
     white = fit.noise_sigma if np.isfinite(fit.noise_sigma) else fit.sigma
     base = white**2 / n + fit.quantisation**2 + st.residual_var[k]
     static = np.array([kinds[r.position] == "static" for r in rows])
-    P, F = len(rows), len(feats)
+    P, F = len(rows), len(feats) - len(fit.fixed)  # estimated coefficients only
     datasheet = spec.position_bias
     bias_data, kept = _bias_from_data(rbar, base, static, F, datasheet, spec.residual_flag_sigma)
     bias = max(datasheet, bias_data)
@@ -129,7 +129,7 @@ def _combine_one(
     else:
         adequacy = (0.0, 0, 1.0)
     noise_cov = fit.noise_covariance if fit.noise_covariance is not None else 0.0
-    inside = within_position_var(service, design, feats, fit.coefficients, where)[k]
+    inside = within_position_var(service, design, feats, fit.coefficients, where, fit.fixed)[k]
     flagged = reflag(rows, np.sqrt(v), spec.residual_flag_sigma, inside)
     new = dataclasses.replace(
         fit,

@@ -34,13 +34,14 @@ def within_position_var(
     features: Sequence[Feature],
     coefficients: np.ndarray,
     where: str = "",
+    fixed: Sequence[str] = (),
 ) -> np.ndarray:
     """(P,) the stand errors' predicted mean square of each plan position's residual
     about its own mean (module doc), at the stand's 1σ accuracies and error model;
     reading units², plan order."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    ps = position_sums(design, feats, where)
+    ps = position_sums(design, feats, where, fixed)
     X, w, starts, counts, xbar = ps.X, ps.w, ps.starts, ps.counts, ps.xbar
     dX = X - xbar[design.position]  # rows about their position mean
     # S_p = Σ_i w_i ΔX_i ΔX_iᵀ / W_p, (P, F, F)

@@ -29,7 +29,8 @@ from strapcal.readers.samples import Quality
 from strapcal.results.certificate import certificate_record
 from strapcal.results.rule import passes
 from strapcal.service import Channel, ServiceFile
-from strapcal.service.features import linear_features
+from strapcal.service.features import linear_features, parse_feature
+from strapcal.service.fixed_terms import si_unit
 from strapcal.version import __version__
 
 _LINEAR = tuple(f.name for f in linear_features())
@@ -167,6 +168,17 @@ def channel_fit(ch: Channel, fit: Fit, t_ref: float | None = None) -> R.ChannelF
         ),
         flagged_positions=tuple(fit.flagged),
         parameters=physical_parameters(ch, fit, t_ref),
+        fixed_terms=fixed_terms(fit),
+    )
+
+
+def fixed_terms(fit: Fit) -> tuple[R.FixedTerm, ...] | None:
+    """The results-file record of the terms a fit holds at a given value (None: none)."""
+    if not fit.fixed:
+        return None
+    return tuple(
+        R.FixedTerm(n, float(fit.coefficients[fit.features.index(n)]), si_unit(parse_feature(n)))
+        for n in fit.fixed
     )
 
 
@@ -195,6 +207,8 @@ def model_hash(service: ServiceFile) -> str:
         h.update(model_key(service.stand, kind).encode())
     for cm in service.model.channels:
         h.update(repr((cm.channel, cm.degree, cm.max_degree, cm.nonlinear, cm.terms)).encode())
+        if cm.fixed:  # absent before fixed terms existed: earlier hashes stay the same
+            h.update(repr(cm.fixed).encode())
     return h.hexdigest()
 
 

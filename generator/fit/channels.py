@@ -15,11 +15,12 @@ import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator
 from strapcal.fit.crossval import DegreeScore, choose_degree, cross_validate
+from strapcal.fit.fixed_terms import subtract_fixed, with_fixed
 from strapcal.fit.moments import NormalStats
 from strapcal.fit.position_flags import PositionResidual, flag_positions, noise_sigma
 from strapcal.fit.solve import solve_channel
 from strapcal.service import ServiceFile
-from strapcal.service.features import Feature, feature_set
+from strapcal.service.features import Feature, feature_set, parse_feature
 
 Chunk = tuple[str, np.ndarray, np.ndarray]  # (position name, R (n, 7|8), N (n, C))
 
@@ -47,10 +48,20 @@ class ChannelSpec:
     # units²): a tick-ratio channel's time-tick jitter moves its rounding error from
     # sample to sample, but among a few values only, so it does not dither it away.
     rounding_variance: float = 0.0
+    # (feature, value) held at value, reading units per SI feature unit (ChannelModel.fixed)
+    fixed: tuple[tuple[str, float], ...] = ()
 
     def features(self, degree: int) -> tuple[Feature, ...]:
-        """The channel's features at `degree`."""
-        return feature_set(degree, self.nonlinear, self.terms, self.with_temperature, self.drop)
+        """The channel's K-row features at `degree`: its fixed terms at every degree
+        (their contribution is known), after the features of that degree."""
+        feats = feature_set(degree, self.nonlinear, self.terms, self.with_temperature, self.drop)
+        held = [parse_feature(n) for n, _ in self.fixed]
+        return feats + tuple(f for f in held if f not in feats)
+
+    def estimated(self, degree: int) -> tuple[Feature, ...]:
+        """The features the fit estimates at `degree`: `features` less the fixed ones."""
+        held = {parse_feature(n) for n, _ in self.fixed}
+        return tuple(f for f in self.features(degree) if f not in held)
 
     def degrees(self) -> range:
         """The degrees cross-validation scores: 1..max_degree (and a fixed degree)."""
@@ -95,6 +106,7 @@ class ChannelFit:
     position_bias: float = 0.0
     quantisation: float = 0.0  # the quantisation part of `position_bias`
     inverse: np.ndarray | None = None  # (XᵀX)⁻¹, SI feature units
+    fixed: tuple[str, ...] = ()  # features held at a given value (σ 0, not estimated)
 
 
 def uses_temperature(service: ServiceFile) -> bool:
@@ -133,6 +145,7 @@ def specs_from_service(
                 ch.bias_instability / abs(ch.scale),
                 1.0 if ch.reading == "lsb" else 0.0,
                 cm.drop,
+                fixed=cm.fixed,
             )
         )
     return out
@@ -176,11 +189,16 @@ def fit_channels(
         raise ValueError(f"{len(specs)} channel specs for {acc.n_channels} channels")
     if acc.n_samples == 0:
         raise StrapcalError(source, "", "no samples to fit")
-    candidates = {i: {d: s.features(d) for d in s.degrees()} for i, s in enumerate(specs)}
-    total = acc.stats()
-    table = cross_validate(acc, candidates, cv_folds, source, total)
+    # Fixed terms leave the readings first (strapcal.fit.fixed_terms).
+    held = subtract_fixed(acc, specs)
+    candidates = {i: {d: s.estimated(d) for d in s.degrees()} for i, s in enumerate(specs)}
+    total = held.stats()
+    table = cross_validate(held, candidates, cv_folds, source, total)
     static = frozenset(static)
-    return [_fit_one(acc, total, i, spec, table[i], source, static) for i, spec in enumerate(specs)]
+    return [
+        with_fixed(_fit_one(held, total, i, spec, table[i], source, static), spec)
+        for i, spec in enumerate(specs)
+    ]
 
 
 def _pick_degree(
@@ -209,7 +227,7 @@ def _fit_one(
 ) -> ChannelFit:
     where = f"channel {spec.channel}"
     degree, how = _pick_degree(spec, scores, source, where)
-    feats = spec.features(degree)
+    feats = spec.estimated(degree)
     cols = acc.columns(feats)
     res = solve_channel(total, cols, feats, index, source, where)  # Eq. 18
     noise = noise_sigma(acc, index, static)

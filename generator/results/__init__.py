@@ -20,7 +20,13 @@ from strapcal.results.analyses import (
     Verdict,
 )
 from strapcal.results.document import Results
-from strapcal.results.fits import ChannelFit, DegreeScore, PhysicalParameter, PositionResidual
+from strapcal.results.fits import (
+    ChannelFit,
+    DegreeScore,
+    FixedTerm,
+    PhysicalParameter,
+    PositionResidual,
+)
 from strapcal.results.header import (
     Approver,
     DeviceInfo,
@@ -72,6 +78,7 @@ __all__ = [
     "NormalisedError",
     "ParameterErrors",
     "PhysicalParameter",
+    "FixedTerm",
     "PlanPosition",
     "PositionQuality",
     "PositionResidual",

@@ -48,6 +48,17 @@ class PhysicalParameter:
 
 
 @dataclass(frozen=True)
+class FixedTerm:
+    """A K-row term the service file holds at a given value (<fix>), not fitted:
+    `value` in `unit`, reading units per SI unit of `feature`. Its σ is 0: its
+    covariance row and column are 0, and it takes no degree of freedom."""
+
+    feature: str
+    value: float
+    unit: str
+
+
+@dataclass(frozen=True)
 class ChannelFit:
     """The regression row of one channel, eq. (5), (18).
 
@@ -91,6 +102,8 @@ class ChannelFit:
     adequacy_dof: int | None = None
     adequacy_p: float | None = None
     adequate: bool | None = None
+    # The terms held at a given value (absent: none); also in features/coefficients.
+    fixed_terms: tuple[FixedTerm, ...] | None = None
 
     def parameter(self, name: str) -> PhysicalParameter:
         """The physical parameter `name` ("mu", "beta", "cross_w_1"...); KeyError if none."""

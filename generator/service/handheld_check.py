@@ -51,6 +51,13 @@ def check_handheld(service: ServiceFile, plan: etree._Element, path: str) -> Non
     for cm in service.model.channels:
         if (cm.degree or 1) > 1 or cm.nonlinear or cm.terms:
             _refuse(plan, path, f"channel {cm.channel}: a hand-held plan fits degree 1 only")
+        if cm.fixed:  # the triad fit (strapcal.fit.handheld) has no fixed coefficients
+            _refuse(
+                plan,
+                path,
+                f"channel {cm.channel}: a hand-held plan cannot fix terms "
+                f"({' '.join(n for n, _ in cm.fixed)}); fit them or drop them",
+            )
     positions = service.plan.positions
     for p in positions:
         if p.kind in ("dynamic", "rotation"):

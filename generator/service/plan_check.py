@@ -124,7 +124,7 @@ def check_plan(service: ServiceFile, plan_elem: etree._Element, path: str) -> No
             )
         n_feat = len(
             feature_set(cm.degree or cm.max_degree, cm.nonlinear, cm.terms, temperature, cm.drop)
-        )
+        ) - len(cm.fixed)  # fixed terms are not estimated
         _need(
             n_feat <= len(plan.positions),
             plan_elem,

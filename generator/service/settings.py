@@ -23,6 +23,8 @@ class ChannelModel:
     `nonlinear` ("a", "w", "T"), unless `terms` names the extra monomials
     explicitly (e.g. ("w_x^2", "w_x*w_y", "w_z^3")). `drop` names features left
     out of the fit, linear ones included (an accelerometer's w_x, w_y, w_z).
+    `fixed` holds terms at a given non-zero value instead of fitting them: (feature
+    name, K-row coefficient in reading units per SI unit of the feature).
     """
 
     channel: str
@@ -31,6 +33,7 @@ class ChannelModel:
     nonlinear: tuple[InputName, ...] = ()
     terms: tuple[str, ...] | None = None
     drop: tuple[str, ...] = ()  # feature names left out (held at 0), linear ones included
+    fixed: tuple[tuple[str, float], ...] = ()  # (feature, value): held at a given value
 
 
 @dataclass(frozen=True)

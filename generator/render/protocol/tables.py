@@ -196,15 +196,19 @@ def quality_exclusions(r: Results, f: Formatter, w: Words) -> Table | None:
 
 
 def coefficient_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
-    """One channel's K row: feature (math), coefficient, its σ (√ of the LS covariance)."""
+    """One channel's K row: feature (math), coefficient, its σ (√ of the LS covariance);
+    a term the service file fixes says "fixed" in place of its σ."""
     fit = r.fits[i]
+    held = {t.feature for t in fit.fixed_terms or ()}
     rows = []
     for j, name in enumerate(fit.features):
         rows.append(
             [
                 feature_math(name),
                 f.num(fit.coefficients[j], f"fits[{i}].coefficients[{j}]"),
-                f.num(fit.covariance[j][j] ** 0.5, f"sqrt(fits[{i}].covariance[{j}][{j}])"),
+                w("held-fixed")
+                if name in held
+                else f.num(fit.covariance[j][j] ** 0.5, f"sqrt(fits[{i}].covariance[{j}][{j}])"),
             ]
         )
     return table([w("feature"), w("coefficient"), w("uncertainty")], rows)
