@@ -176,16 +176,38 @@ def weighted_solve(X: np.ndarray, weight: np.ndarray, B: np.ndarray, where: str)
 
 
 def coefficient_sensitivity(
-    design: PlanDesign, features: Sequence[Feature], coefficients: np.ndarray, where: str = ""
+    design: PlanDesign,
+    features: Sequence[Feature],
+    coefficients: np.ndarray,
+    where: str = "",
+    fixed: Sequence[str] = (),
 ) -> np.ndarray:
     """∂K/∂s, (F, 8): the estimator's response to each stand parameter per unit
     (STAND_PARAMETERS order), δK = (XᵀX)⁻¹Xᵀ·(∂X/∂s)·K (linearised, reading units
-    per feature unit per unit of s)."""
+    per feature unit per unit of s); 0 at the `fixed` features, which are not
+    estimated (their contribution still moves with s, in ∂X/∂s·K)."""
     X = evaluate(tuple(features), design.R)
     B = np.column_stack(
         [feature_increment(features, design.R, d) @ coefficients for d in design.dR]
     )
-    return weighted_solve(X, design.weight, B, where)
+    est = estimated(features, fixed)
+    out = np.zeros((len(est), B.shape[1]))
+    out[est] = weighted_solve(X[:, est], design.weight, B, where)
+    return out
+
+
+def estimated(features: Sequence[Feature], fixed: Sequence[str]) -> np.ndarray:
+    """True at the features a fit estimates: those not held at a given value."""
+    held = set(fixed)
+    return np.array([f.name not in held for f in features], dtype=bool)
+
+
+def estimated_inverse(X: np.ndarray, weight: np.ndarray, where: str, est: np.ndarray) -> np.ndarray:
+    """(XᵀWX)⁻¹ over the estimated columns `est` (bool), zero rows and columns at the
+    others (held at a given value: no data moves them)."""
+    inv = np.zeros((len(est), len(est)))
+    inv[np.ix_(est, est)] = inverse_normal(X[:, est], weight, where)
+    return inv
 
 
 def inverse_normal(X: np.ndarray, weight: np.ndarray, where: str) -> np.ndarray:
@@ -235,9 +257,7 @@ def position_sums(
     zero rows and columns there, so no gain or covariance reaches them."""
     X = evaluate(tuple(features), design.R)
     w = design.weight
-    est = np.array([f.name not in set(fixed) for f in features], dtype=bool)
-    inv = np.zeros((len(est), len(est)))
-    inv[np.ix_(est, est)] = inverse_normal(X[:, est], w, where)
+    inv = estimated_inverse(X, w, where, estimated(features, fixed))
     # Rows of one position are contiguous (plan order): position sums by reduceat.
     starts = np.flatnonzero(np.r_[True, np.diff(design.position) != 0])
     counts = np.add.reduceat(w, starts)

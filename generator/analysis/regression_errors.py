@@ -183,8 +183,10 @@ def channel_errors(
     coefficients: ArrayLike,
     covariance: np.ndarray,
     residual_rms: float,
+    fixed: Sequence[str] = (),
 ) -> ChannelErrors:
-    """The error analysis of channel `channel_id` (module doc).
+    """The error analysis of channel `channel_id` (module doc); the `fixed` features
+    are held at their value, not estimated (no stand response, no eq. 19 share).
 
     `features`: names ("1", "a_x", "w_x^2"...), `coefficients` (F,) reading units per
     feature unit, `covariance` (F, F) their LS covariance, `residual_rms` Δ per sample
@@ -199,8 +201,9 @@ def channel_errors(
         lin = _linear_index(feats, where)
         nominal = (ch.alpha_x, ch.alpha_z)
         values, J = physical_jacobian(ch.kind, lin @ K, nominal, paper=True)
-        dK = coefficient_sensitivity(design, feats, K, where)
+        dK = coefficient_sensitivity(design, feats, K, where, fixed)
         b_coef, R_rms = eq19_bound(evaluate(feats, design.R), design.weight, K, float(residual_rms))
+        b_coef = np.where([f.name in set(fixed) for f in feats], 0.0, b_coef)
     except StrapcalError as exc:
         raise StrapcalError(service.path, where, exc.reason) from None
     names = parameter_names(ch.kind, nominal)

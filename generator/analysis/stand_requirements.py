@@ -31,7 +31,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from strapcal.analysis.plan_design import inverse_normal, plan_design
+from strapcal.analysis.plan_design import estimated, estimated_inverse, plan_design
 from strapcal.analysis.regression_errors import ChannelErrors, accuracy_vector, channel_errors
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import specs_from_service
@@ -221,11 +221,14 @@ def nominal_analyses(service: ServiceFile) -> list[ChannelErrors]:
         for n, value in zip(CANONICAL_FEATURES, nominal_row):
             if n in names:  # a dropped linear term is held at 0
                 K[names.index(n)] = value
+        held = tuple(n for n, _ in spec.fixed)
+        for n, value in spec.fixed:  # a fixed term is held at its value
+            K[names.index(n)] = value
         sigma = ch.noise_density * math.sqrt(service.interface.sample_rate) / ch.scale
         where = f"line {ch.line}: channel {ch.id}"
         X = evaluate(feats, design.R)
         try:
-            inv = inverse_normal(X, design.weight, where)
+            inv = estimated_inverse(X, design.weight, where, estimated(feats, held))
         except StrapcalError as exc:
             raise StrapcalError(service.path, where, exc.reason) from None
         # σ²(XᵀX)⁻¹ and, as the calibration reports it, the bias instability's part
@@ -233,5 +236,5 @@ def nominal_analyses(service: ServiceFile) -> list[ChannelErrors]:
         np.add.at(sums, design.position, X * design.weight[:, None])
         middle = inv @ sums.T
         cov = sigma**2 * inv + spec.position_bias**2 * (middle @ middle.T)
-        out.append(channel_errors(service, design, ch.id, names, K, cov, sigma))
+        out.append(channel_errors(service, design, ch.id, names, K, cov, sigma, held))
     return out

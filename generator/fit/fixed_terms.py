@@ -79,8 +79,3 @@ def with_fixed(fit: ChannelFit, spec: ChannelSpec) -> ChannelFit:
         fixed=tuple(n for n in full if n in values),
     )
 
-
-def estimated_mask(features: Sequence[str], fixed: Sequence[str]) -> np.ndarray:
-    """True at the features the fit estimates (not in `fixed`)."""
-    held = set(fixed)
-    return np.array([f not in held for f in features], dtype=bool)

@@ -78,7 +78,14 @@ def budget_section(
             continue
         noise = fit.noise_covariance if fit.noise_covariance is not None else fit.covariance
         analysis = channel_errors(
-            service, design, fit.channel, fit.features, fit.coefficients, noise, fit.sigma
+            service,
+            design,
+            fit.channel,
+            fit.features,
+            fit.coefficients,
+            noise,
+            fit.sigma,
+            fit.fixed,
         )
         analyses.append(analysis)
         canon = _canonical_sigma(canonical, fit.channel) if canonical else None
