@@ -78,4 +78,3 @@ def with_fixed(fit: ChannelFit, spec: ChannelSpec) -> ChannelFit:
         inverse=_pad(fit.inverse, at, size),
         fixed=tuple(n for n in full if n in values),
     )
-
