@@ -191,6 +191,8 @@ def coefficient_sensitivity(
         [feature_increment(features, design.R, d) @ coefficients for d in design.dR]
     )
     est = estimated(features, fixed)
+    if est.all():  # the same array, so the same bytes as without fixed terms
+        return weighted_solve(X, design.weight, B, where)
     out = np.zeros((len(est), B.shape[1]))
     out[est] = weighted_solve(X[:, est], design.weight, B, where)
     return out
@@ -205,6 +207,8 @@ def estimated(features: Sequence[Feature], fixed: Sequence[str]) -> np.ndarray:
 def estimated_inverse(X: np.ndarray, weight: np.ndarray, where: str, est: np.ndarray) -> np.ndarray:
     """(XᵀWX)⁻¹ over the estimated columns `est` (bool), zero rows and columns at the
     others (held at a given value: no data moves them)."""
+    if est.all():  # the same array, so the same bytes as without fixed terms
+        return inverse_normal(X, weight, where)
     inv = np.zeros((len(est), len(est)))
     inv[np.ix_(est, est)] = inverse_normal(X[:, est], weight, where)
     return inv
