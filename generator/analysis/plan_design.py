@@ -176,16 +176,42 @@ def weighted_solve(X: np.ndarray, weight: np.ndarray, B: np.ndarray, where: str)
 
 
 def coefficient_sensitivity(
-    design: PlanDesign, features: Sequence[Feature], coefficients: np.ndarray, where: str = ""
+    design: PlanDesign,
+    features: Sequence[Feature],
+    coefficients: np.ndarray,
+    where: str = "",
+    fixed: Sequence[str] = (),
 ) -> np.ndarray:
     """∂K/∂s, (F, 8): the estimator's response to each stand parameter per unit
     (STAND_PARAMETERS order), δK = (XᵀX)⁻¹Xᵀ·(∂X/∂s)·K (linearised, reading units
-    per feature unit per unit of s)."""
+    per feature unit per unit of s); 0 at the `fixed` features, which are not
+    estimated (their contribution still moves with s, in ∂X/∂s·K)."""
     X = evaluate(tuple(features), design.R)
     B = np.column_stack(
         [feature_increment(features, design.R, d) @ coefficients for d in design.dR]
     )
-    return weighted_solve(X, design.weight, B, where)
+    est = estimated(features, fixed)
+    if est.all():  # the same array, so the same bytes as without fixed terms
+        return weighted_solve(X, design.weight, B, where)
+    out = np.zeros((len(est), B.shape[1]))
+    out[est] = weighted_solve(X[:, est], design.weight, B, where)
+    return out
+
+
+def estimated(features: Sequence[Feature], fixed: Sequence[str]) -> np.ndarray:
+    """True at the features a fit estimates: those not held at a given value."""
+    held = set(fixed)
+    return np.array([f.name not in held for f in features], dtype=bool)
+
+
+def estimated_inverse(X: np.ndarray, weight: np.ndarray, where: str, est: np.ndarray) -> np.ndarray:
+    """(XᵀWX)⁻¹ over the estimated columns `est` (bool), zero rows and columns at the
+    others (held at a given value: no data moves them)."""
+    if est.all():  # the same array, so the same bytes as without fixed terms
+        return inverse_normal(X, weight, where)
+    inv = np.zeros((len(est), len(est)))
+    inv[np.ix_(est, est)] = inverse_normal(X[:, est], weight, where)
+    return inv
 
 
 def inverse_normal(X: np.ndarray, weight: np.ndarray, where: str) -> np.ndarray:
@@ -226,12 +252,16 @@ class PositionSums:
         return np.add.reduceat(self.X * (self.w * b)[:, None], self.starts, axis=0) @ self.inv
 
 
-def position_sums(design: PlanDesign, features: Sequence[Feature], where: str) -> PositionSums:
+def position_sums(
+    design: PlanDesign, features: Sequence[Feature], where: str, fixed: Sequence[str] = ()
+) -> PositionSums:
     """The PositionSums of `features` on the plan `design` (StrapcalError naming
-    `where` if the plan cannot determine every coefficient)."""
+    `where` if the plan cannot determine every coefficient). The `fixed` features
+    (held at a given value, strapcal.fit.fixed_terms) are not estimated: `inv` has
+    zero rows and columns there, so no gain or covariance reaches them."""
     X = evaluate(tuple(features), design.R)
     w = design.weight
-    inv = inverse_normal(X, w, where)
+    inv = estimated_inverse(X, w, where, estimated(features, fixed))
     # Rows of one position are contiguous (plan order): position sums by reduceat.
     starts = np.flatnonzero(np.r_[True, np.diff(design.position) != 0])
     counts = np.add.reduceat(w, starts)
