@@ -75,6 +75,13 @@ def _columns(vals: np.ndarray, col: dict[str, int]) -> Callable[[str], np.ndarra
     return lambda name: vals[:, col[name]]
 
 
+def _spans(
+    bounds: tuple[np.ndarray, np.ndarray], col: dict[str, int]
+) -> Callable[[str], tuple[float, float]]:
+    """A field's smallest and largest raw value in a chunk of text records."""
+    return lambda name: (bounds[0][col[name]], bounds[1][col[name]])
+
+
 def _binary_chunks(
     src: layout.Source, iface: Interface, dec: Decoder, chunk: int, tally: Tally
 ) -> Iterator[SampleChunk]:
@@ -94,10 +101,11 @@ def _text_chunks(
     state: dict[str, float] = {}
     assert iface.text is not None
     col = {c.name: i for i, c in enumerate(iface.text.columns)}
-    for vals, index, lines in text.iter_records(
+    for vals, index, lines, bounds in text.iter_records(
         src.path, src.begin, src.end, src.first_line, src.skip_lines, iface.text, chunk, tally
     ):
-        out = dec.decode(_columns(vals, col), index, _place("line", lines), tally, state)
+        span = None if bounds is None else _spans(bounds, col)
+        out = dec.decode(_columns(vals, col), index, _place("line", lines), tally, state, span)
         if out is not None:
             yield out
 

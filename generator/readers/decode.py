@@ -15,6 +15,7 @@ from strapcal.readers.samples import SampleChunk
 from strapcal.service import Device, Field, Interface
 
 Getter = Callable[[str], np.ndarray]
+Span = Callable[[str], tuple[float, float]]  # a field's raw minimum and maximum in a chunk
 
 
 def _int_limits(f: Field) -> tuple[int | None, int | None]:
@@ -23,6 +24,13 @@ def _int_limits(f: Field) -> tuple[int | None, int | None]:
         return None, None
     info = np.iinfo(np.dtype(f.type))
     return int(info.min), int(info.max)
+
+
+def _always_finite(f: Field, get: Getter) -> bool:
+    """True if raw * scale + offset of field `f` cannot be NaN or Inf: its raw values
+    are integers (not a text reader's NaN for a missing value, |raw| < 2^64) and the
+    product cannot overflow. Its NaN/Inf check can then be skipped."""
+    return get(f.name).dtype.kind in "iu" and abs(f.scale) < 1e280 and abs(f.offset) < 1e300
 
 
 def _one(fields: tuple[Field, ...], role: str) -> Field | None:
@@ -80,13 +88,33 @@ class Decoder:
         return (own or shared)[0]
 
     @staticmethod
-    def _value(get: Getter, f: Field) -> np.ndarray:
-        raw = get(f.name).astype(np.float64)
+    def _value(get: Getter, f: Field, out: np.ndarray | None = None) -> np.ndarray:
+        """raw * scale + offset as float64, written into `out` if given (one pass: the
+        cast is part of the product, bit for bit the value of astype then multiply)."""
+        raw = get(f.name)
+        if out is None:
+            out = np.empty(raw.shape)
         if f.scale != 1.0:
-            raw *= f.scale
+            np.multiply(raw, f.scale, out=out)
+        else:
+            out[...] = raw
         if f.offset != 0.0:
-            raw += f.offset
-        return raw
+            out += f.offset
+        return out
+
+    def _saturated(self, get: Getter, n: int, span: Span | None) -> np.ndarray | None:
+        """Rows with a reading at a limit of its field's raw range, or None if no row
+        is; a field whose chunk range (`span`, else its min and max) stays inside its
+        limits needs no row-by-row pass."""
+        sat = None
+        for name, lo, hi in self.limits:
+            raw = get(name)
+            least, most = span(name) if span is not None else (raw.min(), raw.max())
+            if least > lo and most < hi:
+                continue
+            sat = np.zeros(n, bool) if sat is None else sat
+            sat |= (raw <= lo) | (raw >= hi)
+        return sat
 
     def decode(
         self,
@@ -95,40 +123,50 @@ class Decoder:
         place: Callable[[int], str],
         tally: Tally,
         state: dict[str, float],
+        span: Span | None = None,
     ) -> SampleChunk | None:
         """One chunk from raw columns; rows with NaN/Inf are dropped and counted.
 
         `index` is each row's sample index in the position (frame slot or record
         number), `place(i)` names row i for messages, `state` carries the first
-        timestamp across the chunks of a position. None if no row is kept.
+        timestamp across the chunks of a position, `span(name)` gives a field's raw
+        minimum and maximum over the chunk if the reader knows them. None if no row
+        is kept.
         """
         n = index.shape[0]
-        if self.limits:
-            sat = np.zeros(n, bool)
-            for name, lo, hi in self.limits:
-                raw = get(name)
-                sat |= (raw <= lo) | (raw >= hi)
-            if sat.any():
-                tally.quality.saturated += int(sat.sum())
-                tally.note("saturated", place(int(np.flatnonzero(sat)[0])))
+        sat = self._saturated(get, n, span) if self.limits else None
+        if sat is not None and sat.any():
+            tally.quality.saturated += int(sat.sum())
+            tally.note("saturated", place(int(np.flatnonzero(sat)[0])))
         rows = np.arange(n)  # each kept row's row in the chunk, for messages
         readings = np.empty((n, len(self.pairs)))
-        # One measurement tick over the time ticks: a tick-ratio reading's step.
-        steps = np.full((n, len(self.pairs)), np.nan)
+        # One measurement tick over the time ticks: a tick-ratio reading's step, for
+        # the tick-ratio channels only (their column means are those of the full table).
+        ticked = [c for c, (_, tf) in enumerate(self.pairs) if tf is not None]
+        steps = np.empty((n, len(ticked)))
+        ticks: dict[str, np.ndarray] = {}  # |ticks| per time-ticks field, shared by channels
         for c, (rf, tf) in enumerate(self.pairs):
-            readings[:, c] = self._value(get, rf)
+            self._value(get, rf, readings[:, c])
             if tf is not None:
                 with np.errstate(divide="ignore", invalid="ignore"):
-                    ticks = self._value(get, tf)
-                    readings[:, c] /= ticks
-                    steps[:, c] = abs(rf.scale) / np.abs(ticks)
+                    if tf.name not in ticks:
+                        ticks[tf.name] = self._value(get, tf)
+                    readings[:, c] /= ticks[tf.name]
+                    steps[:, ticked.index(c)] = abs(rf.scale) / np.abs(ticks[tf.name])
         stamp = None if self.timestamp is None else self._value(get, self.timestamp)
         angle = None if self.angle is None else self._value(get, self.angle)
         temp = None if self.temperature is None else self._value(get, self.temperature)
         if self.check_finite:
-            ok = np.isfinite(readings).all(axis=1)
-            for extra in (stamp, angle, temp):
-                if extra is not None:
+            ok = np.ones(n, bool)
+            for c, (rf, tf) in enumerate(self.pairs):
+                if tf is not None or not _always_finite(rf, get):
+                    ok &= np.isfinite(readings[:, c])
+            for extra, f in (
+                (stamp, self.timestamp),
+                (angle, self.angle),
+                (temp, self.temperature),
+            ):
+                if extra is not None and f is not None and not _always_finite(f, get):
                     ok &= np.isfinite(extra)
             bad = np.flatnonzero(~ok)
             if bad.size:
@@ -141,8 +179,11 @@ class Decoder:
         tally.quality.samples_kept += readings.shape[0]
         time = self._time(stamp, index, state)
         self._monotonic(time, lambda i: place(int(rows[i])), tally, state)
-        tick = any(tf is not None for _, tf in self.pairs)
-        return SampleChunk(readings, time, angle, temp, steps.mean(axis=0) if tick else None)
+        step = None
+        if ticked:
+            step = np.full(len(self.pairs), np.nan)
+            step[ticked] = steps.mean(axis=0)
+        return SampleChunk(readings, time, angle, temp, step)
 
     @staticmethod
     def _monotonic(

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 from strapcal.readers.quality import Tally
-from strapcal.readers.text_fast import parse_block
+from strapcal.readers.text_fast import Parsed, parse_block
 from strapcal.service import TextFormat
 
 _INT_TYPES = {"int8", "uint8", "int16", "uint16", "int32", "uint32", "int64"}
@@ -23,16 +23,19 @@ _NONFINITE = {b"nan", b"inf", b"infinity"}
 _LINE_GUESS = 96  # bytes per line assumed when sizing a read block
 
 
-def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
-    """All lines of `block` parsed at once, or None if the block needs the slow path."""
-    if fmt.comment and fmt.comment.encode() in block:
+def _fast(data: bytes, end: int, fmt: TextFormat) -> Parsed | None:
+    """The whole lines `data[:end]` parsed at once, or None if they need the slow path."""
+    if fmt.comment and data.find(fmt.comment.encode(), 0, end) >= 0:
         return None
     integer = all(c.type in _INT_TYPES for c in fmt.columns)
-    arr = parse_block(block, fmt.delimiter, [c.type for c in fmt.columns], integer, n_lines)
-    if arr is not None:
+    got = parse_block(data, fmt.delimiter, [c.type for c in fmt.columns], integer, end)
+    if got is not None:
         # A declared type the block breaks is judged record by record, with its line;
         # so is an int64 bound, which is where the C parser clamps an overflow.
-        return arr if in_types(arr, fmt, clamped=integer) else None
+        ok = in_types(got.table, fmt, clamped=integer, bounds=(got.lo, got.hi))
+        return got if ok else None
+    block = data[:end]
+    n_lines = block.count(b"\n") + (0 if block.endswith(b"\n") else 1)
     try:
         arr = np.loadtxt(
             io.BytesIO(block),
@@ -45,19 +48,27 @@ def _fast(block: bytes, fmt: TextFormat, n_lines: int) -> np.ndarray | None:
         return None
     if arr.shape != (n_lines, len(fmt.columns)):  # blank lines skipped, or ragged
         return None
-    return arr if in_types(arr, fmt) else None
+    return Parsed(arr, n_lines) if in_types(arr, fmt) else None
 
 
-def in_types(arr: np.ndarray, fmt: TextFormat, clamped: bool = False) -> bool:
+def in_types(
+    arr: np.ndarray,
+    fmt: TextFormat,
+    clamped: bool = False,
+    bounds: tuple[np.ndarray | None, np.ndarray | None] = (None, None),
+) -> bool:
     """True if every integer column of `arr` holds integers within its declared type
-    (and, if `clamped`, no value sits on an int64 bound)."""
+    (and, if `clamped`, no value sits on an int64 bound). `bounds`: each column's
+    minimum and maximum if already known (the parse computed them)."""
     if not arr.size:
         return True
     ints = [j for j, c in enumerate(fmt.columns) if c.type in _INT_TYPES]
     if not ints and not clamped:
         return True
     # Two passes over the whole table instead of two strided passes per column.
-    lo, hi = arr.min(axis=0), arr.max(axis=0)
+    lo, hi = bounds
+    if lo is None or hi is None:
+        lo, hi = arr.min(axis=0), arr.max(axis=0)
     top = np.iinfo(np.int64)
     if clamped and (lo.min() == top.min or hi.max() == top.max):
         return False
@@ -115,25 +126,30 @@ def _slow(
     return vals, np.array(lines, dtype=np.int64), seen
 
 
-def _blocks(f: io.BufferedReader, remaining: int | None, size: int) -> Iterator[bytes]:
-    """Blocks of whole lines from the current position (the last may lack '\\n')."""
-    carry = b""
+def _blocks(f: io.BufferedReader, remaining: int | None, size: int) -> Iterator[tuple[bytes, int]]:
+    """(data, end) from the current position: `data[:end]` is whole lines (the file's
+    or range's last may lack '\\n'); the partial line after `end` is read again as the
+    start of the next block (a seek back, not a copy of the block)."""
     while True:
         want = size if remaining is None else min(size, remaining)
-        data = f.read(want) if want else b""
-        if remaining is not None:
-            remaining -= len(data)
-        buf = carry + data
-        if len(data) < want or remaining == 0 or not data:
-            if buf:
-                yield buf
+        data = f.read(want) if want > 0 else b""
+        if not data:
             return
-        cut = buf.rfind(b"\n") + 1
-        if cut == 0:  # a line longer than the block: read on
-            carry = buf
+        if len(data) < want or remaining == len(data):  # the last bytes
+            yield data, len(data)
+            return
+        end = data.rfind(b"\n") + 1
+        if end == 0:  # a line longer than the block: read it again, in a larger block
+            f.seek(-len(data), io.SEEK_CUR)
+            size *= 2
             continue
-        carry = buf[cut:]
-        yield buf[:cut]
+        f.seek(end - len(data), io.SEEK_CUR)
+        if remaining is not None:
+            remaining -= end
+        yield data, end
+
+
+Bounds = tuple[np.ndarray, np.ndarray] | None
 
 
 def iter_records(
@@ -145,11 +161,12 @@ def iter_records(
     fmt: TextFormat,
     chunk_records: int,
     tally: Tally,
-) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray, Bounds]]:
     """Records of bytes [begin, end) of `path` after `skip_lines` header lines.
 
     Yields (values (n, columns), record index in the position (n,), line numbers
-    (n,)); malformed records are counted in `tally` and occupy a record index.
+    (n,), each column's raw minimum and maximum over the chunk or None when not
+    computed); malformed records are counted in `tally` and occupy a record index.
     `first_line` is the 1-based line number at `begin`.
     """
     line = first_line
@@ -162,21 +179,26 @@ def iter_records(
                 remaining -= len(got)
             line += 1
         record = 0
-        for block in _blocks(f, remaining, max(chunk_records, 1) * _LINE_GUESS):
-            n_lines = block.count(b"\n") + (0 if block.endswith(b"\n") else 1)
-            vals = None if fmt.decimal != "." else _fast(block, fmt, n_lines)
-            if vals is not None:
+        for data, cut in _blocks(f, remaining, max(chunk_records, 1) * _LINE_GUESS):
+            got = None if fmt.decimal != "." else _fast(data, cut, fmt)
+            bounds: Bounds = None
+            if got is not None:
+                vals, n_lines = got.table, got.lines
                 lines = line + np.arange(n_lines, dtype=np.int64)
                 index = record + np.arange(n_lines, dtype=np.int64)
                 seen = n_lines
+                if got.lo is not None and got.hi is not None:
+                    bounds = (got.lo, got.hi)
             else:
+                block = data[:cut]
+                n_lines = block.count(b"\n") + (0 if block.endswith(b"\n") else 1)
                 vals, lines, seen = _slow(block, fmt, line, tally)
                 index = record + _record_numbers(lines, block, fmt, line)
             tally.quality.frames += seen
             record += seen
             line += n_lines
             if vals.shape[0]:
-                yield vals, index, lines
+                yield vals, index, lines, bounds
 
 
 def _record_numbers(lines: np.ndarray, block: bytes, fmt: TextFormat, line0: int) -> np.ndarray:
