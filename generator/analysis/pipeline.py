@@ -153,7 +153,7 @@ def calibrate_to_file(
         service, data_dir, allow_incomplete=allow_incomplete, follow_symlinks=follow_symlinks
     )
     path = Path(out_dir) / RESULTS_NAME
-    inputs = [service_path] + [Path(data_dir) / rel for rel in raw.file_sha256]
+    inputs = [service_path] + [Path(data_dir) / rel for rel in raw.files]
     refuse_own_input(path, inputs, "results file")
     notes: list[str] = []
     results = calibrate(service, raw, quiet, notes)

@@ -8,16 +8,17 @@ makes that pass for all positions and checks the service file's QualityLimits.
 
 from __future__ import annotations
 
-import hashlib
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.readers import binary, layout, text
 from strapcal.readers.checksums import CHECKSUM_NAMES
 from strapcal.readers.decode import Decoder
+from strapcal.readers.file_hashes import FileHashes, refuse_copies, sha256_file
 from strapcal.readers.quality import Tally, check_limits
 from strapcal.readers.samples import PositionSamples, Quality, RawData, SampleChunk
 from strapcal.service import Interface, QualityLimits, ServiceFile
@@ -43,6 +44,27 @@ class ServiceRawData(RawData):
     warnings: list[str] = field(default_factory=list)
     simulated: bool = False  # the folder holds the simulator's SIMULATED marker
 
+    # The raw files by relative name (the keys of `file_sha256`, known before the
+    # hashes are: the background hashing runs on while the samples are read).
+    files: tuple[str, ...] = ()
+
+    def defer_hashes(self, hashes: FileHashes, extra: dict[str, str]) -> None:
+        """`file_sha256` becomes `hashes.result()` plus `extra`, waited for on first
+        use (a StrapcalError then if a file could not be read)."""
+        self.__dict__.pop("file_sha256", None)
+        self.__dict__["_pending_hashes"] = (hashes, extra)
+
+    if not TYPE_CHECKING:  # mypy sees the dataclass field `file_sha256`
+
+        def __getattr__(self, name: str):
+            pending = self.__dict__.get("_pending_hashes")
+            if name != "file_sha256" or pending is None:
+                raise AttributeError(name)
+            done = {**pending[0].result(), **pending[1]}
+            self.__dict__["file_sha256"] = done
+            del self.__dict__["_pending_hashes"]
+            return done
+
     def check(self, q: Quality) -> None:
         """Check one read position against the limits (see `check_limits`)."""
         check_limits(
@@ -54,15 +76,6 @@ class ServiceRawData(RawData):
             self.durations.get(q.position, 0.0),
             self.warnings if self.allow_incomplete else None,
         )
-
-
-def sha256_file(path: Path, block: int = 1 << 20) -> str:
-    """SHA-256 hex digest of a file, read in blocks of `block` bytes."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        while data := f.read(block):
-            h.update(data)
-    return h.hexdigest()
 
 
 def _place(unit: str, where: np.ndarray) -> Callable[[int], str]:
@@ -138,42 +151,6 @@ def _position(
     return PositionSamples(src.position.name, quality, chunks)
 
 
-def _refuse_copies(srcs: list[layout.Source], hashes: dict[str, str]) -> None:
-    """Two positions with byte-identical samples are one recording filed twice (a
-    copied file): real samples carry noise and never repeat. `hashes`: of whole files."""
-    seen: dict[str, layout.Source] = {}
-    for s in srcs:
-        if s.begin == 0 and s.end is None:
-            first = seen.setdefault(hashes[s.rel], s)
-            if first is not s and first.rel != s.rel:
-                raise StrapcalError(
-                    s.label,
-                    f"position {s.position.name}",
-                    f"its file is byte for byte that of position {first.position.name} "
-                    f"({first.label}): a copied or duplicated file?",
-                )
-            continue
-        h = hashlib.sha256()
-        with open(s.path, "rb") as f:
-            f.seek(s.begin)
-            left = None if s.end is None else s.end - s.begin
-            while left is None or left > 0:
-                data = f.read(1 << 20 if left is None else min(1 << 20, left))
-                if not data:
-                    break
-                h.update(data)
-                left = None if left is None else left - len(data)
-        key = h.hexdigest()
-        first = seen.setdefault(key, s)
-        if first is not s and s.end != s.begin:
-            raise StrapcalError(
-                s.label,
-                f"position {s.position.name}",
-                f"its samples are byte for byte those of position {first.position.name} "
-                f"({first.label}): a copied or duplicated file?",
-            )
-
-
 def read_data(
     service: ServiceFile,
     directory: str | Path,
@@ -198,17 +175,18 @@ def read_data(
     places: dict[str, dict[str, str]] = {s.position.name: {} for s in srcs}
     spans: dict[str, float] = {}
     rels = sorted({s.rel: s.path for s in srcs}.items())
-    hashes = {rel: sha256_file(path) for rel, path in rels}
-    _refuse_copies(srcs, hashes)
+    hashes = FileHashes(rels)  # a second core hashes while this one parses
+    refuse_copies(srcs, hashes)
     marker = Path(directory) / SIMULATED_MARKER
+    extra = {}
     if marker.is_file():  # recorded with the raw files: the results say what they came from
-        hashes[SIMULATED_MARKER] = sha256_file(marker)
-    return ServiceRawData(
+        extra[SIMULATED_MARKER] = sha256_file(marker)
+    raw = ServiceRawData(
         directory=str(directory),
         positions=[
             _position(s, iface, dec, chunk_samples, places[s.position.name], spans) for s in srcs
         ],
-        file_sha256=hashes,
+        file_sha256={},
         limits=iface.quality,
         checksum_name=CHECKSUM_NAMES[iface.binary.checksum] if iface.binary else "no",
         places=places,
@@ -216,8 +194,11 @@ def read_data(
         spans=spans,
         durations={s.position.name: s.position.duration for s in srcs},
         allow_incomplete=allow_incomplete,
-        simulated=marker.is_file(),
+        simulated=bool(extra),
+        files=tuple(rel for rel, _ in rels) + tuple(extra),
     )
+    raw.defer_hashes(hashes, extra)
+    return raw
 
 
 def scan(raw: RawData, limits: QualityLimits | None = None) -> list[Quality]:
