@@ -65,10 +65,11 @@ class Decoder:
         self.angle = _one(fields, "table-angle")
         self.temperature = _one(fields, "temperature")
         # Readings at a limit of their field's integer range are saturated.
-        self.limits = [
-            (f.name, *_int_limits(f)) for pair in self.pairs for f in pair if f is not None
-        ]
-        self.limits = [x for x in self.limits if x[1] is not None]
+        self.limits: list[tuple[str, int, int]] = []
+        for f in (f for pair in self.pairs for f in pair if f is not None):
+            lo, hi = _int_limits(f)
+            if lo is not None and hi is not None:
+                self.limits.append((f.name, lo, hi))
         self.check_finite = any(f.type.startswith("float") for f in fields) or any(
             t is not None for _, t in self.pairs
         )

@@ -180,15 +180,15 @@ def iter_records(
             line += 1
         record = 0
         for data, cut in _blocks(f, remaining, max(chunk_records, 1) * _LINE_GUESS):
-            got = None if fmt.decimal != "." else _fast(data, cut, fmt)
+            parsed = None if fmt.decimal != "." else _fast(data, cut, fmt)
             bounds: Bounds = None
-            if got is not None:
-                vals, n_lines = got.table, got.lines
+            if parsed is not None:
+                vals, n_lines = parsed.table, parsed.lines
                 lines = line + np.arange(n_lines, dtype=np.int64)
                 index = record + np.arange(n_lines, dtype=np.int64)
                 seen = n_lines
-                if got.lo is not None and got.hi is not None:
-                    bounds = (got.lo, got.hi)
+                if parsed.lo is not None and parsed.hi is not None:
+                    bounds = (parsed.lo, parsed.hi)
             else:
                 block = data[:cut]
                 n_lines = block.count(b"\n") + (0 if block.endswith(b"\n") else 1)
