@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import subprocess
 import sys
@@ -90,6 +91,7 @@ def _strapcal(path: Path, binary: bool) -> tuple[int, float, float]:
 def measure(kind: str, path: Path) -> dict[str, float]:
     """Run one reader on `path` (in this process) and report its numbers."""
     t0 = time.perf_counter()
+    c0 = time.process_time()  # all threads' CPU: the load on a shared machine stretches wall time
     scan_only = None
     if kind in ("strapcal-binary", "strapcal-text"):
         n, total, scan_only = _strapcal(path, kind == "strapcal-binary")
@@ -105,17 +107,33 @@ def measure(kind: str, path: Path) -> dict[str, float]:
     else:
         raise SystemExit(f"unknown reader {kind}")
     total = time.perf_counter() - t0
+    cpu = time.process_time() - c0
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-    return {"seconds": total, "scan_seconds": scan_only or total, "samples": n, "maxrss_mb": rss}
+    return {
+        "seconds": total,
+        "cpu_seconds": cpu,
+        "scan_seconds": scan_only or total,
+        "samples": n,
+        "maxrss_mb": rss,
+    }
 
 
-def run(kind: str, path: Path) -> dict[str, float]:
-    """`measure` in a fresh subprocess, so peak memory is the reader's own."""
+BEFORE = " (before)"  # a reader run on the package tree given with --before
+
+
+def run(kind: str, path: Path, before: str | None = None) -> dict[str, float]:
+    """`measure` in a fresh subprocess, so peak memory is the reader's own; a kind
+    ending in BEFORE imports strapcal from `before` (a tree holding `strapcal/`)."""
+    env = dict(os.environ)
+    if kind.endswith(BEFORE):
+        env["PYTHONPATH"] = str(before)
+        kind = kind[: -len(BEFORE)]
     out = subprocess.run(
         [sys.executable, __file__, "--measure", kind, str(path)],
         check=True,
         capture_output=True,
         text=True,
+        env=env,
     ).stdout
     res = json.loads(out)
     res["mb"] = path.stat().st_size / 1e6
@@ -128,7 +146,7 @@ def report(label: str, res: dict[str, float], ref: dict[str, float] | None) -> N
         f"{label:34s} {res['mb']:7.0f} MB {res['mb'] / res['seconds']:8.0f} MB/s "
         f"{res['samples'] / res['seconds'] / 1e6:7.2f} Msamples/s"
         f"  scan {res['mb'] / res['scan_seconds']:6.0f} MB/s"
-        f"  maxrss {res['maxrss_mb']:7.0f} MB  time {ratio}"
+        f"  cpu {res['cpu_seconds']:6.2f} s  maxrss {res['maxrss_mb']:6.0f} MB  time {ratio}"
     )
 
 
@@ -138,6 +156,11 @@ def main() -> None:
     ap.add_argument("--only", choices=("bin", "csv"), help="one format only")
     ap.add_argument("--repeat", type=int, default=3, help="rounds per reader (median)")
     ap.add_argument("--no-loadtxt", action="store_true", help="skip numpy.loadtxt (slow)")
+    ap.add_argument(
+        "--before",
+        metavar="DIR",
+        help="also time strapcal imported from DIR/strapcal (an older tree), same run",
+    )
     ap.add_argument("--measure", nargs=2, metavar=("READER", "FILE"), help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.measure:
@@ -154,6 +177,8 @@ def main() -> None:
                 + ["strapcal-text"],
             ),
         ):
+            if args.before:
+                readers.insert(-1, readers[-1] + BEFORE)
             if args.only and name != args.only:
                 continue
             small, big = Path(tmp) / f"small.{name}", Path(tmp) / f"big.{name}"
@@ -162,9 +187,15 @@ def main() -> None:
             # The readers take turns, `--repeat` rounds; each reports its median round
             # (a shared machine's load drifts: turns spread the drift over all readers).
             rounds: dict[str, list[dict[str, float]]] = {k: [] for k in readers}
-            for _ in range(args.repeat):
+            for i in range(args.repeat):
                 for kind in readers:
-                    rounds[kind].append(run(kind, big))
+                    rounds[kind].append(run(kind, big, args.before))
+                print(
+                    f"round {i + 1}: "
+                    + ", ".join(f"{k} {rounds[k][-1]['seconds']:.2f} s" for k in readers)
+                    + f"; load average {os.getloadavg()[0]:.1f}",
+                    flush=True,
+                )
             ref = None
             for kind in readers:
                 res = sorted(rounds[kind], key=lambda r: r["seconds"])[len(rounds[kind]) // 2]
@@ -175,10 +206,11 @@ def main() -> None:
             # Goals (issue 16): text at least as fast as pandas.read_csv, binary within
             # 2x of numpy.fromfile, memory flat (the 100 MB run's peak against the big one's).
             speed = ref["seconds"] / res["seconds"]
+            cpu_speed = ref["cpu_seconds"] / res["cpu_seconds"]
             goal, what = (1.0, "speed vs pandas") if name == "csv" else (0.5, "speed vs fromfile")
             print(
                 f"{what}: {speed:.2f}x (goal >= {goal:g}x: "
-                f"{'met' if speed >= goal else 'NOT met'}); "
+                f"{'met' if speed >= goal else 'NOT met'}; on CPU seconds {cpu_speed:.2f}x); "
                 f"peak memory {small_res['maxrss_mb']:.0f} MB at 100 MB, "
                 f"{res['maxrss_mb']:.0f} MB at {res['mb']:.0f} MB",
                 flush=True,
