@@ -10,10 +10,10 @@ from typing import TYPE_CHECKING
 from xml.sax.saxutils import quoteattr
 
 from strapcal.cli.command import command
-from strapcal.readers.continuous import Section, Settings
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # the readers load only when the command runs (every start imports this)
     import numpy as np
+    from strapcal.readers.continuous import Section, Settings
     from strapcal.service import ServiceFile
 
 
@@ -52,7 +52,7 @@ def fragment(file_name: str, sections: list[Section], fs: float) -> str:
 @command("segment", "find the sections of a continuous log and write them as a fragment", _args)
 def _segment(args: argparse.Namespace) -> int:
     from strapcal.atomic import write_bytes
-    from strapcal.readers.continuous import detect, match, read_log
+    from strapcal.readers.continuous import Settings, detect, match, read_log
     from strapcal.service.loader import load_service_file
 
     if args.plot:

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
-from strapcal.readers.samples import Quality
 from strapcal.results.certificate import CertificateRecord
 from strapcal.service import AxisRotation, PositionKind, StandAccuracy
+
+if TYPE_CHECKING:  # an annotation only: the results load without the readers
+    from strapcal.readers.samples import Quality
 
 
 # ---------------------------------------------------------------- header

@@ -117,9 +117,9 @@ def _apply_problems(r: Results) -> list[str]:
     """The apply model must be the one the fitted rows give: its inputs from the
     structure of the fitted channels (`build_structure`, no fitted value and no
     limit involved), its mask tables from the fitted rows (`unit_masks`)."""
-    from strapcal.model.apply.build import build_structure, unit_masks
+    from strapcal.model.apply.build import nominal_masks, unit_masks
     from strapcal.model.apply.spec import ApplyRow
-    from strapcal.model.apply.structure import NominalChannel
+    from strapcal.model.apply.structure import NominalChannel, structure_inputs
 
     m = r.apply_model
     rows = [ApplyRow(f.channel, f.features, f.coefficients) for f in r.fits]
@@ -133,18 +133,18 @@ def _apply_problems(r: Results) -> list[str]:
     ]
     try:
         # The limits are not compared here (a results file alone does not carry
-        # the plan's inputs), so the structure is built without them.
-        structure = build_structure(nominal, m.gauss_newton_steps, {}, "results")
+        # the plan's inputs): the structure's checks and inputs without them.
+        nominal_masks(nominal, m.gauss_newton_steps, "results")
+        inputs = structure_inputs(nominal)
         _, unknowns, auxiliary, masks = unit_masks(
             [(f.channel, f.kind) for f in r.fits], rows, "results"
         )
     except StrapcalError as err:
         return [f"the fitted rows give no apply model ({err.reason})"]
     same = (
-        structure.channels,
-        structure.unknowns,
-        structure.auxiliary,
-        structure.redundant,
+        tuple(f.channel for f in r.fits),
+        *inputs,
+        len(nominal) > len(inputs[0]),
         unknowns,
         auxiliary,
     ) == (m.channels, m.unknowns, m.auxiliary, m.redundant, m.unknowns, m.auxiliary) and [

@@ -212,16 +212,12 @@ def build_apply_model(
     )
 
 
-def build_structure(
-    channels: Sequence[NominalChannel],
-    gauss_newton_steps: int,
-    magnitude: Mapping[str, float],
-    source: str = "service file",
-) -> ApplyStructure:
-    """The apply structure of a device type from its nominal channels alone (no
-    fitted value): unknowns, auxiliary inputs, the masks admissible on the
-    nominal geometry, and the limits the plan sets (`magnitude` as in
-    `build_apply_model`). `source` names the file in error messages."""
+def nominal_masks(
+    channels: Sequence[NominalChannel], gauss_newton_steps: int, source: str = "service file"
+) -> list[int]:
+    """The masks admissible on the nominal geometry of `channels`, the all-healthy one
+    first; StrapcalError (naming `source`) if the channels or the steps are not a
+    device type's (the structure's checks, without its limits)."""
     if not 0 <= gauss_newton_steps <= 20:
         raise _fail(source, "gauss-newton-steps", f"{gauss_newton_steps} is outside 0..20")
     if not 1 <= len(channels) <= MAX_CHANNELS:
@@ -244,7 +240,20 @@ def build_structure(
             "channels",
             f"the nominal axes do not determine every sensed quantity ({', '.join(unknowns)})",
         )
-    masks = [full] + [m for m in range(full) if admissible(m, kinds, L, unknowns)]
+    return [full] + [m for m in range(full) if admissible(m, kinds, L, unknowns)]
+
+
+def build_structure(
+    channels: Sequence[NominalChannel],
+    gauss_newton_steps: int,
+    magnitude: Mapping[str, float],
+    source: str = "service file",
+) -> ApplyStructure:
+    """The apply structure of a device type from its nominal channels alone (no
+    fitted value): unknowns, auxiliary inputs, the masks admissible on the
+    nominal geometry, and the limits the plan sets (`magnitude` as in
+    `build_apply_model`). `source` names the file in error messages."""
+    masks = nominal_masks(channels, gauss_newton_steps, source)
     return make_structure(channels, gauss_newton_steps, masks, magnitude)
 
 

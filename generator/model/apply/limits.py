@@ -13,9 +13,6 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 import numpy as np
-
-# chdtri is chi2.isf without scipy.stats (≈0.9 s of imports): the same values, bit for bit.
-from scipy.special import chdtri
 from strapcal.model.apply.spec import ApplyLimits
 
 # Outputs up to this multiple of the largest input the plan applied are OK; the
@@ -58,6 +55,17 @@ def input_ranges(names: Sequence[str], magnitude: Mapping[str, float]) -> tuple[
     )
 
 
+def chi2_thresholds(count: int) -> tuple[float, ...]:
+    """The χ² statistic exceeded with probability FALSE_ALARM, for 1 .. `count`
+    degrees of freedom (empty if `count` < 1)."""
+    # chdtri is chi2.isf without scipy.stats (≈0.9 s of imports): the same values, bit
+    # for bit; imported here, as scipy.special alone takes ≈0.25 s and the results
+    # checks that build the structure (protocol, codegen) never use the thresholds.
+    from scipy.special import chdtri
+
+    return tuple(float(chdtri(d, FALSE_ALARM)) for d in range(1, count + 1))
+
+
 def derive_limits(
     channels: int,
     unknowns: Sequence[str],
@@ -76,7 +84,7 @@ def derive_limits(
         residual_sigma=sigma,
         output_range=input_ranges(unknowns, magnitude),
         auxiliary_range=input_ranges(auxiliary, magnitude),
-        chi2_threshold=tuple(float(chdtri(d, FALSE_ALARM)) for d in dof),
+        chi2_threshold=chi2_thresholds(len(dof)),
         step_tolerance=STEP_FRACTION * min(sigma),
         false_alarm=FALSE_ALARM,
     )

@@ -16,8 +16,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import chi2
-from strapcal.model.apply.limits import FALSE_ALARM, input_ranges
+from strapcal.model.apply.limits import chi2_thresholds, input_ranges
 from strapcal.service.features import GROUPS, INPUTS, parse_feature
 
 # Which inputs each channel kind senses (SPEC §3), as in `build.SENSED`.
@@ -129,9 +128,7 @@ def make_structure(
         redundant=C > len(unknowns),
         output_range=input_ranges(unknowns, magnitude),
         auxiliary_range=input_ranges(auxiliary, magnitude),
-        chi2_threshold=tuple(
-            float(chi2.isf(FALSE_ALARM, d)) for d in range(1, C - len(unknowns) + 1)
-        ),
+        chi2_threshold=chi2_thresholds(C - len(unknowns)),
     )
 
 
