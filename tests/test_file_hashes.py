@@ -87,3 +87,12 @@ def test_copied_block_refused(tmp_path: Path) -> None:
     with pytest.raises(StrapcalError, match=r"all#2: position S03: its samples are byte for"):
         refuse_copies(srcs, NeverWait())
     refuse_copies(srcs[:2] + srcs[3:], NeverWait())  # an empty range is no copy
+
+
+def test_hashes_without_the_thread(tmp_path: Path) -> None:
+    # In a forked child the hashing thread is gone: the digests are made on demand.
+    p = _write(tmp_path, "f", _noise(1000, 9))
+    job = FileHashes([("f", p)])
+    job.result()
+    job._done.clear()
+    assert job.result() == {"f": hashlib.sha256(p.read_bytes()).hexdigest()}

@@ -74,7 +74,17 @@ class FileHashes:
         if self._error is not None:
             rel, err = self._error
             raise StrapcalError(rel, "", f"cannot read the raw data file: {err.strerror or err}")
-        return {rel: self._done[rel] for rel, _ in self._files}
+        out = {}
+        for rel, path in self._files:
+            if rel not in self._done:  # the thread did not run here (a forked child)
+                try:
+                    self._done[rel] = sha256_file(path, _BLOCK)
+                except OSError as err:
+                    raise StrapcalError(
+                        rel, "", f"cannot read the raw data file: {err.strerror or err}"
+                    ) from None
+            out[rel] = self._done[rel]
+        return out
 
 
 def _length(s: Source) -> int:
