@@ -14,8 +14,10 @@ def cache_command(args: argparse.Namespace) -> int:
     if not args.warm:
         return 0
     from strapcal.analysis.warm import warm_cache
+    from strapcal.model.shipped import install_shipped
     from strapcal.service.loader import load_service_file
 
+    install_shipped()
     warmed = warm_cache(load_service_file(args.warm))
     for path, derived_now in warmed.files:
         print(f"{'derived' if derived_now else 'cached '} {path.name}")

@@ -102,7 +102,9 @@ def simulate(args: argparse.Namespace) -> int:
 def calibrate(args: argparse.Namespace) -> int:
     """`strapcal calibrate`: the results file of a run."""
     from strapcal.analysis.pipeline import calibrate_to_file
+    from strapcal.model.shipped import install_shipped
 
+    install_shipped()  # the bundled examples' products, checked against the package's list
     path = calibrate_to_file(
         args.service,
         args.data,
@@ -118,7 +120,9 @@ def calibrate(args: argparse.Namespace) -> int:
 def demo(args: argparse.Namespace) -> int:
     """`strapcal demo`: the whole chain on a bundled example."""
     from strapcal.cli.demo import run_demo
+    from strapcal.model.shipped import install_shipped
 
+    install_shipped()
     for line in run_demo(args.example, Path(args.out), args.data, quiet=args.quiet):
         print(line)
     return 0
