@@ -1,13 +1,16 @@
 """Ingest benchmark: strapcal's readers against numpy.fromfile, numpy.loadtxt and
 pandas.read_csv on the same bytes.
 
-    python benchmarks/ingest.py [--size-mb 500]
+    python benchmarks/ingest.py [--size-mb 500] [--repeat 3] [--no-loadtxt] [--before DIR]
 
 Generates a binary frame file (the bdus-v format: 25-byte big-endian frames,
 CRC-16) and a CSV file (the bib format) of about `--size-mb` each in a temporary
 directory (deleted afterwards), then times each reader in its own subprocess and
 reports MB/s, samples/s and the peak resident memory (getrusage maxrss) of that
-subprocess. strapcal is also run on a 100 MB file to show memory flat in size.
+subprocess, and its CPU seconds (all threads: strapcal hashes on a second thread). strapcal
+is also run on a 100 MB file to show memory flat in size. `--before DIR` also times the
+strapcal package found at DIR/strapcal (e.g. `git archive` of an older commit, generator/
+laid out as strapcal/) in the same rounds.
 """
 
 from __future__ import annotations
