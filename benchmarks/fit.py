@@ -7,10 +7,19 @@ readings are a known K·φ(R) (all monomials of a and ω up to the degree) plus 
 of white noise. Every run is a subprocess that regenerates the same chunks from
 seeds, so peak memory (ru_maxrss of the worker) is the fit's own.
 
-    /opt/venv/bin/python benchmarks/fit.py            # the full run (minutes)
-    /opt/venv/bin/python benchmarks/fit.py --quick    # small sizes, a smoke test
-    /opt/venv/bin/python benchmarks/fit.py --static-only   # the static plan alone, 10 M, d 2
-    /opt/venv/bin/python benchmarks/fit.py --d2-only       # the goal's comparison alone
+    .venv/bin/python benchmarks/fit.py            # the full run (minutes)
+    .venv/bin/python benchmarks/fit.py --quick    # small sizes, a smoke test
+    .venv/bin/python benchmarks/fit.py --static-only   # the static plan alone, 10 M, d 2
+    .venv/bin/python benchmarks/fit.py --plan-only     # a calibration-like plan, 10 M, d 2
+    .venv/bin/python benchmarks/fit.py --d2-only       # the goal's comparison alone
+
+Three kinds of data: `moving` (every sample's R differs: vibration and jitter on
+every input, the hardest case), `static` (each position one R), and `plan`, like a
+rate-table calibration: half the positions static (R one vector), half turning at
+a constant rate, where gravity and the table rate are constant in the body frame
+and only the Earth rate's horizontal part (7.3e-5 rad/s) turns with the table, so
+two or three inputs vary per sample. strapcal runs with one BLAS thread, as the
+CLI pins it (strapcal.threads); scikit-learn with its defaults.
 
 Compared: strapcal (Accumulator over chunks of 65536 samples, then one
 factorisation for all channels) against PolynomialFeatures + LinearRegression on
@@ -79,11 +88,36 @@ def truth(degree: int) -> np.ndarray:
     return K
 
 
+EARTH_RATE = 7.292115e-5 * np.cos(np.radians(48.0))  # rad/s, its horizontal part
+RATE_HZ = 100.0  # samples per second of the plan's turning positions
+
+
+def _inputs(kind: str, p: int, n: int, start: int, u: np.ndarray, w: np.ndarray, r) -> np.ndarray:
+    """X (n, 7) = a, ω, T of samples start..start+n of position p."""
+    X = np.zeros((n, 7))
+    if kind == "moving":
+        X[:, 0:3] = u + 0.05 * G * r.normal(size=(n, 3))
+        X[:, 3:6] = w + 0.01 * r.normal(size=(n, 3))
+        return X
+    X[:, 0:3] = u
+    X[:, 3:6] = w
+    if kind == "plan" and p % 2:
+        # Turning at |w|: the Earth rate's horizontal part turns in the body frame.
+        e1 = np.cross(w, [0.0, 0.0, 1.0])
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(w / np.linalg.norm(w), e1)
+        angle = np.linalg.norm(w) * (start + np.arange(n)) / RATE_HZ
+        X[:, 3:6] += EARTH_RATE * (np.outer(np.cos(angle), e1) + np.outer(np.sin(angle), e2))
+    elif kind == "plan":
+        X[:, 3:6] = EARTH_RATE * w / np.linalg.norm(w)  # at rest: the Earth rate alone
+    return X
+
+
 def chunks(
-    n_samples: int, degree: int, chunk: int = CHUNK, static: bool = False
+    n_samples: int, degree: int, chunk: int = CHUNK, kind: str = "moving"
 ) -> Iterator[tuple[str, np.ndarray, np.ndarray]]:
     """The benchmark data, position by position, in chunks of ≤ `chunk` samples;
-    `static`: no vibration or jitter, each position's R is one vector (a static plan)."""
+    `kind`: moving, static or plan (the module's docstring)."""
     rng = np.random.default_rng(SEED + 1)
     u = rng.normal(size=(POSITIONS, 3))
     u *= (G * rng.uniform(0.6, 1.4, POSITIONS) / np.linalg.norm(u, axis=1))[:, None]
@@ -95,23 +129,26 @@ def chunks(
         for c, start in enumerate(range(0, per[p], chunk)):
             n = min(chunk, per[p] - start)
             r = np.random.default_rng([SEED, p, c])
-            X = np.empty((n, 7))
-            shake = 0.0 if static else 1.0
-            X[:, 0:3] = u[p] + shake * 0.05 * G * r.normal(size=(n, 3))
-            X[:, 3:6] = w[p] + shake * 0.01 * r.normal(size=(n, 3))
-            X[:, 6] = 0.0
+            X = _inputs(kind, p, n, start, u[p], w[p], r)
             N = _monomials(feats, X) @ K.T + r.normal(size=(n, C))
             yield f"P{p + 1}", np.column_stack([np.ones(n), X[:, :6]]), N
 
 
-def work_strapcal(n_samples: int, degree: int, chunk: int, static: bool = False) -> dict:
+def work_strapcal(n_samples: int, degree: int, chunk: int, kind: str = "moving") -> dict:
+    from strapcal.threads import one_blas_thread
+
+    with one_blas_thread():  # as the CLI runs it (strapcal.threads)
+        return _work_strapcal(n_samples, degree, chunk, kind)
+
+
+def _work_strapcal(n_samples: int, degree: int, chunk: int, kind: str) -> dict:
     from strapcal.fit.accumulate import Accumulator, nominal_input_scale
     from strapcal.fit.solve import solve_channels
 
     feats = features(degree)
     acc = Accumulator(feats, C, nominal_input_scale(G * 1.5, 2.0))
     t_acc = cpu = 0.0
-    for name, R, N in chunks(n_samples, degree, chunk, static):
+    for name, R, N in chunks(n_samples, degree, chunk, kind):
         t0, c0 = time.perf_counter(), time.process_time()
         acc.add(name, R, N)
         t_acc += time.perf_counter() - t0
@@ -128,7 +165,7 @@ def work_strapcal(n_samples: int, degree: int, chunk: int, static: bool = False)
     }
 
 
-def work_sklearn(n_samples: int, degree: int, chunk: int, static: bool = False) -> dict:
+def work_sklearn(n_samples: int, degree: int, chunk: int, kind: str = "moving") -> dict:
     from sklearn.linear_model import LinearRegression
     from sklearn.preprocessing import PolynomialFeatures
 
@@ -136,7 +173,7 @@ def work_sklearn(n_samples: int, degree: int, chunk: int, static: bool = False) 
     resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     R, N = np.empty((n_samples, 6)), np.empty((n_samples, C))
     at = 0
-    for _, Rc, Nc in chunks(n_samples, degree, chunk, static):  # filled in place: no copies
+    for _, Rc, Nc in chunks(n_samples, degree, chunk, kind):  # filled in place: no copies
         R[at : at + len(Rc)], N[at : at + len(Rc)] = Rc[:, 1:], Nc
         at += len(Rc)
     t0, c0 = time.perf_counter(), time.process_time()
@@ -153,10 +190,10 @@ def work_sklearn(n_samples: int, degree: int, chunk: int, static: bool = False) 
 
 
 def run(
-    which: str, n_samples: int, degree: int, chunk: int = CHUNK, static: bool = False
+    which: str, n_samples: int, degree: int, chunk: int = CHUNK, data: str = "moving"
 ) -> dict | None:
     """One worker in a subprocess; None if it ran out of memory."""
-    kind = f"{which}-static" if static else which
+    kind = f"{which}-{data}"
     cmd = [sys.executable, __file__, "--worker", kind, str(n_samples), str(degree), str(chunk)]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
@@ -177,18 +214,18 @@ def max_relative_difference(a: dict, b: dict) -> float:
     return max(abs(x - y) / abs(y) for k in b for x, y in zip(a[k], b[k]))
 
 
-def compare(degree: int, sizes: list[int], static: bool = False) -> dict:
+def compare(degree: int, sizes: list[int], data: str = "moving") -> dict:
     """sklearn at the largest size that fits, strapcal at the same size."""
     for n in sizes:
-        sk = run("sklearn", n, degree, static=static)
+        sk = run("sklearn", n, degree, data=data)
         if sk is not None:
             break
     else:
         return {"degree": degree, "sklearn": "did not fit at any size"}
-    # Best of three: the machine is shared, and the first run pays for cold caches.
-    st = min(
-        (run("strapcal", n, degree, static=static) for _ in range(3)), key=lambda r: r["seconds"]
-    )
+    # All three quoted, the best compared: the machine is shared, and the first run
+    # pays for cold caches.
+    runs = [run("strapcal", n, degree, data=data) for _ in range(3)]
+    st = min((r for r in runs if r is not None), key=lambda r: r["seconds"])
     K = truth(degree)
     names = [f.name for f in features(degree)]
     truth_err = max(
@@ -198,7 +235,7 @@ def compare(degree: int, sizes: list[int], static: bool = False) -> dict:
     )
     return {
         "degree": degree,
-        "static": static,
+        "data": data,
         "n_samples": n,
         "time_ratio": sk["seconds"] / st["seconds"],
         # CPU seconds (all threads): less at the mercy of a shared machine's load.
@@ -208,7 +245,10 @@ def compare(degree: int, sizes: list[int], static: bool = False) -> dict:
         "strapcal_vs_truth": truth_err,
         "condition_number": st["condition_number"],
         "strapcal_s": st["seconds"],
+        "strapcal_runs_s": [r and round(r["seconds"], 3) for r in runs],
+        "strapcal_runs_cpu_s": [r and round(r["cpu_seconds"], 3) for r in runs],
         "sklearn_s": sk["seconds"],
+        "sklearn_cpu_s": sk["cpu_seconds"],
         "strapcal_mb": st["maxrss_mb"],
         "sklearn_mb": sk["maxrss_mb"],
     }
@@ -219,15 +259,15 @@ def main() -> None:
     ap.add_argument("--worker", nargs=4, metavar=("WHICH", "N", "DEGREE", "CHUNK"))
     ap.add_argument("--quick", action="store_true", help="small sizes only")
     ap.add_argument("--static-only", action="store_true", help="the static comparison alone")
+    ap.add_argument("--plan-only", action="store_true", help="the plan-like comparison alone")
     ap.add_argument(
         "--d2-only", action="store_true", help="the goal's comparison alone (moving, degree 2)"
     )
     args = ap.parse_args()
     if args.worker:
         which, (n, d, chunk) = args.worker[0], map(int, args.worker[1:])
-        static = which.endswith("-static")
         work = work_strapcal if which.startswith("strapcal") else work_sklearn
-        out = work(n, d, chunk, static)
+        out = work(n, d, chunk, which.split("-", 1)[1])
         out["maxrss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         print(json.dumps(out))
         return
@@ -240,12 +280,17 @@ def main() -> None:
         print(json.dumps(compare(2, big), indent=2))
         return
     if args.static_only:
-        print(json.dumps(compare(2, big, static=True), indent=2))
+        print(json.dumps(compare(2, big, data="static"), indent=2))
+        return
+    if args.plan_only:
+        print(json.dumps(compare(2, big, data="plan"), indent=2))
         return
     results = [compare(d, big) for d in (2, 3)]
-    # A static plan (R one vector per position): the readings-only pass, degree 2.
-    results.append(compare(2, big, static=True))
+    # A static plan (R one vector per position): the readings-only pass, degree 2;
+    # a calibration-like plan: static and turning positions.
+    results += [compare(2, big, data="static"), compare(2, big, data="plan")]
     small, large = (run("strapcal", n, 3, STREAM_CHUNK) for n in stream)
+    assert small is not None and large is not None
     summary = {
         "comparisons": results,
         "streaming": {

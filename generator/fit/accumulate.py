@@ -23,74 +23,15 @@ from collections.abc import Sequence
 import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.chunk_checks import all_finite, is_constant
+from strapcal.fit.feature_plan import FeaturePlan, nominal_input_scale, power_of_two
 from strapcal.fit.moments import NormalStats, PositionStats, combine
+from strapcal.fit.shifted_block import ShiftedPlan
 from strapcal.service.features import INPUTS, Feature
 
+__all__ = ["BLOCK", "Accumulator", "nominal_input_scale", "power_of_two"]
+
 BLOCK = 8192  # samples per inner block: z (≈100 rows) stays in cache
-
-
-def power_of_two(x: float) -> float:
-    """The smallest power of two ≥ |x| (1 for 0 or non-finite): an exact scale."""
-    if not np.isfinite(x) or x == 0.0:
-        return 1.0
-    return float(2.0 ** np.ceil(np.log2(abs(x))))
-
-
-def nominal_input_scale(g: float, max_rate: float, temperature: float = 1.0) -> tuple[float, ...]:
-    """Input scales from nominal magnitudes: g (m/s²) for a, `max_rate` (rad/s)
-    for ω, `temperature` (K) for T, each rounded up to a power of two."""
-    sa, sw, sT = power_of_two(g), power_of_two(max_rate), power_of_two(temperature)
-    return (sa, sa, sa, sw, sw, sw, sT)
-
-
-def _parent(f: Feature) -> tuple[Feature, int]:
-    """f without one factor of its last input, and that input's index."""
-    k = max(i for i, e in enumerate(f.exponents) if e)
-    e = list(f.exponents)
-    e[k] -= 1
-    return Feature(tuple(e)), k
-
-
-def _unit(k: int) -> Feature:
-    e = [0] * len(INPUTS)
-    e[k] = 1
-    return Feature(tuple(e))
-
-
-class _FeaturePlan:
-    """How to build the union features of a block from products of columns.
-
-    Every feature of degree ≥ 2 is its parent (one factor fewer) times one scaled
-    input, so each row costs one multiply over the block; parents missing from the
-    union become auxiliary rows after the features and the readings.
-    """
-
-    def __init__(self, features: tuple[Feature, ...], n_channels: int) -> None:
-        needed = set(features)
-        for f in features:
-            while f.degree >= 2:
-                f, k = _parent(f)
-                needed.update((f, _unit(k)))
-        rows = {f: j for j, f in enumerate(features)}
-        n_main = len(features) + n_channels
-        for i, f in enumerate(sorted(needed - set(features))):
-            rows[f] = n_main + i
-        self.n_rows = n_main + len(needed) - len(features)
-        self.inputs = [(k, rows[_unit(k)]) for k in range(len(INPUTS)) if _unit(k) in needed]
-        self.ones = [rows[f] for f in features if f.degree == 0]
-        self.steps: list[tuple[int, int, int]] = []  # (row, parent row, input row)
-        for f in sorted((f for f in needed if f.degree >= 2), key=lambda f: f.degree):
-            parent, k = _parent(f)
-            self.steps.append((rows[f], rows[parent], rows[_unit(k)]))
-
-    def build(self, Z: np.ndarray, R: np.ndarray, inv_scale: np.ndarray) -> None:
-        """Fill the feature rows of Z (rows, b) with φ̃ of R (b, 7|8)."""
-        for k, row in self.inputs:
-            np.multiply(R[:, 1 + k], inv_scale[k], out=Z[row])
-        for row in self.ones:
-            Z[row] = 1.0
-        for dst, parent, inp in self.steps:
-            np.multiply(Z[parent], Z[inp], out=Z[dst])
+STATIC_BLOCK = BLOCK  # a static position's block: its C readings (in cache)
 
 
 class Accumulator:
@@ -101,6 +42,8 @@ class Accumulator:
     each input before the products; None takes it from the first chunk (the largest
     |a|, |ω|, |T| seen, rounded up to a power of two). Use `nominal_input_scale`
     when the first chunk is not representative (e.g. a static position first).
+    `reference`: every chunk through the general per-block pass (features built
+    and centred per sample), the check of the fast passes; the same moments.
     """
 
     def __init__(
@@ -108,20 +51,25 @@ class Accumulator:
         features: Sequence[Feature],
         n_channels: int,
         input_scale: Sequence[float] | None = None,
+        reference: bool = False,
     ) -> None:
         self.features: tuple[Feature, ...] = tuple(features)
         if not self.features or len(set(self.features)) != len(self.features):
             raise ValueError("the union feature set must be non-empty and unique")
         self.n_channels = int(n_channels)
-        self._plan = _FeaturePlan(self.features, self.n_channels)
+        self._plan = FeaturePlan(self.features, self.n_channels)
+        self._shifted = ShiftedPlan(self.features, self.n_channels)
         self._m = len(self.features) + self.n_channels
         self._needs_T = any(f.exponents[6] for f in self.features)
         self._scale = None if input_scale is None else self._check_scale(input_scale)
+        self._reference = bool(reference)
         self._parts: dict[str, PositionStats] = {}
-        self._Z = np.empty((self._plan.n_rows, BLOCK))
+        self._Z = np.empty((max(self._plan.n_rows, self._shifted.n_rows), BLOCK))
         self._W = np.empty((self._m, BLOCK))
         self._ones = np.ones(BLOCK)
-        self._D = np.empty(self.n_channels * BLOCK)
+        self._D = np.empty(self.n_channels * STATIC_BLOCK)
+        self._Wc = np.empty((STATIC_BLOCK, self.n_channels))
+        self._ones_c = np.ones(STATIC_BLOCK)
 
     @staticmethod
     def _check_scale(scale: Sequence[float]) -> np.ndarray:
@@ -192,7 +140,13 @@ class Accumulator:
             self._add_constant(part, R[0], N)
             return
         for start in range(0, R.shape[0], BLOCK):
-            self._add_block(part, R[start : start + BLOCK], N[start : start + BLOCK])
+            Rb, Nb = R[start : start + BLOCK], N[start : start + BLOCK]
+            if self._reference:
+                self._add_block(part, Rb, Nb)
+            elif is_constant(Rb):  # a dwell within a moving chunk: exact, like the chunk's
+                self._add_constant(part, Rb[0], Nb)
+            else:
+                self._add_shifted(part, Rb, Nb)
 
     def _check_shapes(self, R: np.ndarray, N: np.ndarray) -> None:
         width = 8 if self._needs_T else 7
@@ -242,38 +196,65 @@ class Accumulator:
         np.subtract(Zm, mean[:, None], out=W)
         self._merge(part, b, mean, W @ W.T)
 
+    def _add_shifted(self, part: PositionStats, R: np.ndarray, N: np.ndarray) -> None:
+        """One block of varying input vectors by the shifted pass (shifted_block.py)."""
+        assert self._scale is not None  # add() sets it before the first block
+        b = R.shape[0]
+        Z = self._Z[: self._shifted.n_rows, :b]
+        mean, M2, dd = self._shifted.block(Z, R, N, 1.0 / self._scale, self._ones[:b])
+        self._merge(part, b, mean, M2)
+        self._add_sample_differences(part, N, b - 1, dd)
+
+    @staticmethod
+    def _diff_sq(N: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """Σ(ΔN)² (C,) within the (b, C) readings N, d a (b − 1, C) work array."""
+        np.subtract(N[1:], N[:-1], out=d)
+        return np.einsum("ij,ij->j", d, d)
+
+    @staticmethod
+    def _add_sample_differences(
+        part: PositionStats, N: np.ndarray, n_new: int, dd: np.ndarray
+    ) -> None:
+        """Fold a block's Σ(ΔN)² `dd` over its `n_new` differences and the step from
+        the previous block (N: the block's readings, (b, C)) into the position."""
+        # First differences cancel slow drift, so Σ(ΔN)²/2 estimates the white noise.
+        if part.last is not None:
+            part.diff_sq += (N[0] - part.last) ** 2
+            part.n_diff += 1
+        part.diff_sq += dd
+        part.n_diff += n_new
+        part.last = N[-1].copy()
+
     def _add_constant(self, part: PositionStats, r: np.ndarray, N: np.ndarray) -> None:
         """Samples that share one input vector r: φ̃ is constant, so its centred
         moments and its co-moments with N vanish (Σφφᵀ = n·φφᵀ); only the readings'
-        mean, co-moment and first differences need a pass, block by block (in cache).
-        Nothing is merged unless every reading is finite."""
-        p = len(self.features)
+        mean, co-moment and first differences need a pass, block by block, each
+        centred on its mean (the corrected two-pass sums). Nothing is merged unless
+        every reading is finite."""
+        p, m, C = len(self.features), self._m, self.n_channels
         Z = np.empty((self._plan.n_rows, 1))
         assert self._scale is not None  # set by `add` before any samples are accumulated
         self._plan.build(Z, r[None, :], 1.0 / self._scale)
         blocks = []
-        for start in range(0, N.shape[0], BLOCK):
-            Nb = N[start : start + BLOCK]
+        for start in range(0, N.shape[0], STATIC_BLOCK):
+            Nb = N[start : start + STATIC_BLOCK]
             b = Nb.shape[0]
-            mean = np.empty(self._m)
+            ones, W = self._ones_c[:b], self._Wc[:b]
+            mu = (ones @ Nb) / b
+            np.subtract(Nb, mu, out=W)
+            s = ones @ W  # ≈ 0: the rounding of mu, taken back out below
+            mean = np.empty(m)
             mean[:p] = Z[:p, 0]
-            mean[p:] = (self._ones[:b] @ Nb) / b
-            W = Nb - mean[p:]
-            M2 = np.zeros((self._m, self._m))
-            M2[p:, p:] = W.T @ W
-            d = np.diff(Nb, axis=0)
-            blocks.append((b, mean, M2, np.einsum("ij,ij->j", d, d)))
+            mean[p:] = mu + s / b
+            M2 = np.zeros((m, m))
+            M2[p:, p:] = W.T @ W - np.outer(s, s / b)
             self._check_finite(part.name, mean[p:], None)
-        for n, (b, mean, M2, dd) in enumerate(blocks):
-            # First differences cancel slow drift, so Σ(ΔN)²/2 estimates the white noise.
-            last = part.last if n == 0 else N[n * BLOCK - 1]
-            if last is not None:
-                part.diff_sq += (N[n * BLOCK] - last) ** 2
-                part.n_diff += 1
-            part.diff_sq += dd
-            part.n_diff += b - 1
+            d = self._D[: (b - 1) * C].reshape(b - 1, C)
+            blocks.append((start, b, mean, M2, self._diff_sq(Nb, d)))
+        for start, b, mean, M2, dd in blocks:
             self._merge(part, b, mean, M2)
-        part.last = N[-1].copy()
+            Nb = N[start : start + b]
+            self._add_sample_differences(part, Nb, b - 1, dd)
 
     @staticmethod
     def _merge(part: PositionStats, b: int, mean: np.ndarray, M2: np.ndarray) -> None:

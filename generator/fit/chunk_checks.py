@@ -19,7 +19,12 @@ def is_constant(R: np.ndarray) -> bool:
     # A moving position's chunk differs already in its last row: one comparison.
     if not np.array_equal(R[-1], R[0]):
         return False
-    return bool((R == R[0]).all())
+    if not R.flags.c_contiguous:
+        return bool((R == R[0]).all())
+    # Every row equal to the one before, as one flat comparison: a row-wise
+    # broadcast runs an inner loop as short as a row, 5× slower.
+    flat, w = R.reshape(-1), R.shape[1]
+    return bool((flat[w:] == flat[:-w]).all())
 
 
 def all_finite(a: np.ndarray) -> bool:
