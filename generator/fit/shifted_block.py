@@ -142,7 +142,7 @@ class ShiftedPlan:
         U = np.zeros((p + C, q + C))
         U[:p, :q] = self.transform(xbar)[:, plan.index]
         U[p:, q:] = np.eye(C)
-        mean = U @ sums / b
+        mean = U @ (sums / b)  # sums[0]/b = 1: a constant input keeps its exact value
         mean[p:] += n_mean
         out = U @ M2 @ U.T
         out = (out + out.T) * 0.5  # symmetric as a Gram matrix is
