@@ -229,8 +229,8 @@ class Accumulator:
         """Samples that share one input vector r: φ̃ is constant, so its centred
         moments and its co-moments with N vanish (Σφφᵀ = n·φφᵀ); only the readings'
         mean, co-moment and first differences need a pass, block by block, each
-        centred on its mean (the corrected two-pass sums). Nothing is merged unless
-        every reading is finite."""
+        centred on its mean (two passes). Nothing is merged unless every reading is
+        finite."""
         p, m, C = len(self.features), self._m, self.n_channels
         Z = np.empty((self._plan.n_rows, 1))
         assert self._scale is not None  # set by `add` before any samples are accumulated
@@ -242,12 +242,11 @@ class Accumulator:
             ones, W = self._ones_c[:b], self._Wc[:b]
             mu = (ones @ Nb) / b
             np.subtract(Nb, mu, out=W)
-            s = ones @ W  # ≈ 0: the rounding of mu, taken back out below
             mean = np.empty(m)
             mean[:p] = Z[:p, 0]
-            mean[p:] = mu + s / b
+            mean[p:] = mu
             M2 = np.zeros((m, m))
-            M2[p:, p:] = W.T @ W - np.outer(s, s / b)
+            M2[p:, p:] = W.T @ W
             self._check_finite(part.name, mean[p:], None)
             d = self._D[: (b - 1) * C].reshape(b - 1, C)
             blocks.append((start, b, mean, M2, self._diff_sq(Nb, d)))
