@@ -13,7 +13,15 @@ no digits to the offset (strapcal.fit.moments); the raw scaled sums are recovere
 M2 + n·z̄z̄ᵀ.
 
 Column scaling: each input k is divided by a power of two s_k (exact in binary
-floating point), so a feature φ_j is stored as φ̃_j = φ_j / Π s_k^e_jk.
+floating point), so a feature φ_j is stored as φ̃_j = φ_j / Π s_k^e_jk
+(strapcal.fit.feature_plan).
+
+Three passes give the same moments at different costs per sample. A chunk or block
+whose input vectors are all one (a static position) has constant features: only
+its readings' moments need a pass (Σφφᵀ = n·φφᵀ). A block whose inputs vary takes
+the shifted pass (strapcal.fit.shifted_block): monomials of the centred inputs that
+vary, the features' moments from theirs by the binomial theorem. The general pass
+(every feature built and centred per sample) is their reference (`reference=True`).
 """
 
 from __future__ import annotations
@@ -122,7 +130,7 @@ class Accumulator:
         if R.shape[0] == 0:
             return
         # A static position: one input vector (a NaN in R compares unequal).
-        constant = is_constant(R)
+        constant = not self._reference and is_constant(R)
         # The constant pass checks N block by block, while the block is in cache.
         self._check_finite(position, R[:1] if constant else R, None if constant else N)
         if self._scale is None:
