@@ -77,12 +77,12 @@ def main() -> None:
     runs = len(estimates)
     if runs < 2:
         raise SystemExit(f"{args.example}: {runs} runs stored, need at least 2")
-    errors = _stack(ctx, estimates)
+    errors, truth = _stack(ctx, estimates)
     sigmas = {
         m: {c: np.array([e.sigmas[m][c] for e in estimates]) for c in estimates[0].sigmas[m]}
         for m in ("regression", "canonical")
     }
-    rows = _rows(ctx, errors, sigmas, _units(ctx), runs)
+    rows = _rows(ctx, errors, sigmas, _units(ctx), runs, truth)
     degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
     report = MonteCarloReport(runs, args.seed, rows, errors, degrees, notes)
     print(

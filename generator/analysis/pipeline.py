@@ -122,7 +122,7 @@ def _calibrate(
         verdict=verdict(chans),
         canonical=section,
         noise=noise_section(service, curve),
-        budget=budget_section(service, fits, chans, curve, canon_err, data.mean_temperature)
+        budget=budget_section(service, fits, chans, curve, canon_err, data.mean_temperature, at)
         if with_budget
         else None,
         warnings=tuple(raw.warnings) or None,

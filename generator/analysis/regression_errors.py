@@ -32,6 +32,7 @@ from strapcal.model.physical import (
     physical_view,
     view_jacobian,
 )
+from strapcal.model.reference_row import fold_matrix
 from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS, ParameterErrors
 from strapcal.service import Channel, ServiceFile, StandAccuracy
 from strapcal.service.features import Feature, evaluate, parse_feature
@@ -183,12 +184,16 @@ def channel_errors(
     coefficients: ArrayLike,
     covariance: np.ndarray,
     residual_rms: float,
+    t_ref: float | None = None,
 ) -> ChannelErrors:
     """The error analysis of channel `channel_id` (module doc).
 
     `features`: names ("1", "a_x", "w_x^2"...), `coefficients` (F,) reading units per
     feature unit, `covariance` (F, F) their LS covariance, `residual_rms` Δ per sample
-    (reading units); `design` from `plan_design` on the same service file.
+    (reading units); `design` from `plan_design` on the same service file. The
+    physical parameters are those of the linear row at `t_ref` (K): every T^k·g
+    feature folded into g (strapcal.model.reference_row), as the results state them;
+    None: at 0 K, the T features left out.
     """
     ch = _channel(service, channel_id)
     where = f"line {ch.line}: channel {ch.id}"
@@ -197,6 +202,8 @@ def channel_errors(
         if any(f.exponents[6] for f in feats) and design.R.shape[1] < 8:
             raise StrapcalError("", where, "temperature terms need a design with T")
         lin = _linear_index(feats, where)
+        if t_ref is not None:  # the linear row at T_ref, as the results state it
+            lin = fold_matrix([f.name for f in feats], t_ref)
         nominal = (ch.alpha_x, ch.alpha_z)
         values, J = physical_jacobian(ch.kind, lin @ K, nominal, paper=True)
         dK = coefficient_sensitivity(design, feats, K, where)
@@ -208,7 +215,8 @@ def channel_errors(
     # Delta method: Cov_p = J·Cov_K·Jᵀ over the linear sub-row.
     sigma_noise = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, lin @ C @ lin.T, J), 0.0))
     # Eq. 19 for p: the worst case of the coefficient bounds, Σ_j |∂p/∂K_j|·b_j.
-    bound = np.abs(J) @ (lin @ b_coef)
+    # At T_ref a coefficient K_j of T^k·g moves p by Σ_g J_pg·S_gj (S the fold).
+    bound = np.abs(J) @ (lin @ b_coef) if t_ref is None else np.abs(J @ lin) @ b_coef
     return ChannelErrors(
         ch.id, ch.kind, names, units, values, sigma_noise, J @ (lin @ dK), bound, dK, b_coef, R_rms
     )

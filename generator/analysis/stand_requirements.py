@@ -38,7 +38,9 @@ from strapcal.fit.channels import specs_from_service
 from strapcal.model.physical import NAMES, k_row_from_physical
 from strapcal.results import CANONICAL_FEATURES, STAND_PARAMETERS, StandRequirement
 from strapcal.service import ServiceFile, StandAccuracy
-from strapcal.service.features import evaluate
+from strapcal.service.features import INPUTS, evaluate
+
+_T = INPUTS.index("T")
 
 COVERAGE = 3.0  # the 3σ rule: σ ≤ tolerance / 3
 
@@ -206,13 +208,24 @@ def nominal_analyses(service: ServiceFile) -> list[ChannelErrors]:
     nominal parameters (μ = bias, β = scale, nominal axis, no cross terms), at its
     fixed degree (else its highest), with white noise σ = N·√f_s / β per sample
     (reading units; N the service file's noise density) and LS covariance σ²(XᵀX)⁻¹
-    plus the datasheet bias instability's part (`fit.position_bias_covariance`)."""
-    design = plan_design(service)
+    plus the datasheet bias instability's part (`fit.position_bias_covariance`).
+    A row with temperature features is taken at the plan's set temperatures and its
+    parameters at T_ref, the plan mean a run with nothing logged states them at
+    (strapcal.fit.reference_temperature)."""
+    specs = specs_from_service(service)
+    chosen = [s.features(s.degree or s.max_degree) for s in specs]
+    thermal = any(
+        f.exponents[_T]
+        for c, fs in zip(service.device.channels, chosen)
+        if c.kind in NAMES
+        for f in fs
+    )
+    design = plan_design(service, with_temperature=thermal)
+    t_ref = _plan_mean_temperature(service) if thermal else None
     out = []
-    for ch, spec in zip(service.device.channels, specs_from_service(service)):
+    for ch, spec, feats in zip(service.device.channels, specs, chosen):
         if ch.kind not in NAMES:
             continue
-        feats = spec.features(spec.degree or spec.max_degree)
         names = tuple(f.name for f in feats)
         K = np.zeros(len(feats))
         nominal_row = k_row_from_physical(
@@ -233,5 +246,13 @@ def nominal_analyses(service: ServiceFile) -> list[ChannelErrors]:
         np.add.at(sums, design.position, X * design.weight[:, None])
         middle = inv @ sums.T
         cov = sigma**2 * inv + spec.position_bias**2 * (middle @ middle.T)
-        out.append(channel_errors(service, design, ch.id, names, K, cov, sigma))
+        out.append(channel_errors(service, design, ch.id, names, K, cov, sigma, t_ref))
     return out
+
+
+def _plan_mean_temperature(service: ServiceFile) -> float:
+    """The mean of the plan positions' set temperatures (K), as
+    `strapcal.fit.reference_temperature` takes T_ref with nothing logged; every
+    position sets one (`plan_design` has refused the plan otherwise)."""
+    temps = [float(p.temperature) for p in service.plan.positions if p.temperature is not None]
+    return sum(temps) / len(temps)

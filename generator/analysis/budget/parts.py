@@ -15,22 +15,30 @@ import numpy as np
 from strapcal import results as R
 from strapcal.analysis.regression_errors import PARAMETERS, physical_jacobian
 from strapcal.fit.channels import ChannelFit
+from strapcal.model.reference_row import fold_matrix
 from strapcal.results import CANONICAL_FEATURES
 
 
-def combined_parts(fit: ChannelFit, nominal: tuple[float, float]) -> dict[str, np.ndarray]:
+def combined_parts(
+    fit: ChannelFit, nominal: tuple[float, float], t_ref: float | None = None
+) -> dict[str, np.ndarray]:
     """Per part ("noise", "bias", "stand", "total"): the 1σ of each physical parameter
     (PARAMETERS[kind] order, then the paper angles where defined; β relative, others
-    SI); `nominal` the channel's nominal (α_X0, α_Z0), rad."""
-    lin = [fit.features.index(n) for n in CANONICAL_FEATURES]
-    _, J = physical_jacobian(fit.kind, fit.coefficients[lin], nominal, paper=True)
+    SI); `nominal` the channel's nominal (α_X0, α_Z0), rad; at `t_ref` (K) where the
+    row has temperature features, as the results state the parameters (None: 0 K)."""
+    if t_ref is None:
+        lin = [fit.features.index(n) for n in CANONICAL_FEATURES]
+        _, J = physical_jacobian(fit.kind, fit.coefficients[lin], nominal, paper=True)
+    else:  # the T^k·g features folded in at T_ref (strapcal.model.reference_row)
+        S = fold_matrix(fit.features, t_ref)
+        _, J = physical_jacobian(fit.kind, S @ fit.coefficients, nominal, paper=True)
     total = fit.covariance
     noise = fit.noise_covariance if fit.noise_covariance is not None else total
     bias = fit.correlated_covariance if fit.correlated_covariance is not None else 0.0 * total
     stand = total - noise - bias
     out = {}
     for name, C in (("noise", noise), ("bias", bias), ("stand", stand), ("total", total)):
-        Cl = C[np.ix_(lin, lin)]
+        Cl = C[np.ix_(lin, lin)] if t_ref is None else S @ C @ S.T
         out[name] = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, Cl, J), 0.0))
     return out
 

@@ -65,9 +65,13 @@ def budget_section(
     curve: NoiseCurve,
     canonical: CanonicalErrors | None,
     temperatures: Mapping[str, float] | None = None,
+    t_ref: float | None = None,
 ) -> R.Budget:
     """Budget, parameter errors side by side, and stand requirements of the run.
-    `temperatures`: position → mean logged T (K), where the model uses T."""
+    `temperatures`: position → mean logged T (K), where the model uses T; `t_ref`
+    (K): the temperature the results state the physical parameters at (None: the
+    run has no temperature feature), so the budget's parts are those of the printed
+    parameters."""
     design = plan_design(
         service, with_temperature=uses_temperature(service), temperatures=temperatures
     )
@@ -78,7 +82,7 @@ def budget_section(
             continue
         noise = fit.noise_covariance if fit.noise_covariance is not None else fit.covariance
         analysis = channel_errors(
-            service, design, fit.channel, fit.features, fit.coefficients, noise, fit.sigma
+            service, design, fit.channel, fit.features, fit.coefficients, noise, fit.sigma, t_ref
         )
         analyses.append(analysis)
         canon = _canonical_sigma(canonical, fit.channel) if canonical else None
@@ -86,7 +90,7 @@ def budget_section(
         nominal = (chan.nominal_alpha_x, chan.nominal_alpha_z)
         params += combined_parameter_errors(
             parameter_errors(analysis, accuracy, canon),
-            combined_parts(fit, nominal),
+            combined_parts(fit, nominal, t_ref),
         )
     ids = [c.id for c in service.device.channels]
     measured = [c for c in chans if c.kind in ("accelerometer", "gyro")]

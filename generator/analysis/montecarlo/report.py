@@ -21,6 +21,7 @@ from strapcal.fit.channels import ChannelSpec
 from strapcal.model.physical import NAMES, angle_deviation, k_row_from_physical, physical_values
 from strapcal.service import ServiceFile
 from strapcal.simulate.forward import TrueChannel
+from strapcal.simulate.true_row_at import true_linear_row_at
 from strapcal.simulate.truth import Truth
 
 METHODS: tuple[str, ...] = ("regression", "canonical")
@@ -84,10 +85,15 @@ class MonteCarloReport:
     notes: tuple[str, ...]
 
 
-def true_values(kind: str, t: TrueChannel, nominal: tuple[float, float]) -> np.ndarray:
+def true_values(
+    kind: str, t: TrueChannel, nominal: tuple[float, float], t_ref: float | None = None
+) -> np.ndarray:
     """The truth's physical parameters in NAMES[kind] order (SI): the view about the
     nominal axis of the truth's exact linear K row (its cross terms are in the frame
-    of its own axis, the view's in the nominal frame)."""
+    of its own axis, the view's in the nominal frame). A truth with a temperature
+    dependence is taken at `t_ref` (K), where the results state the parameters."""
+    if t.thermal is not None and t_ref is not None:
+        return physical_values(kind, true_linear_row_at(kind, t, t_ref), nominal)[0]
     names = NAMES[kind]
     cross = t.rate_cross if kind == "accelerometer" else (t.tau, t.rho, t.epsilon)
     params = {"mu": t.mu, "beta": t.beta, "alpha_x": t.alpha_x, "alpha_z": t.alpha_z}
@@ -96,13 +102,18 @@ def true_values(kind: str, t: TrueChannel, nominal: tuple[float, float]) -> np.n
 
 
 def relative_errors(kind: str, values: np.ndarray, truth: np.ndarray) -> np.ndarray:
-    """estimate − truth per parameter (runs, P): β relative, angles wrapped to ±π."""
-    err = np.asarray(values, dtype=float) - truth
+    """estimate − truth per parameter (runs, P): β relative, angles wrapped to ±π;
+    `truth` (P,), or (runs, P) where each run has its own (a thermal truth at each
+    run's T_ref)."""
+    values = np.asarray(values, dtype=float)
+    truth = np.broadcast_to(np.asarray(truth, dtype=float), values.shape)
+    err = values - truth
     names = NAMES[kind]
-    err[..., names.index("beta")] /= abs(truth[names.index("beta")])
+    err[..., names.index("beta")] /= np.abs(truth[..., names.index("beta")])
     for a in (n for n in _ANGLES if n in names):
         k = names.index(a)
-        err[..., k] = [angle_deviation(v, truth[k]) for v in np.atleast_1d(values[..., k])]
+        pairs = zip(np.atleast_1d(values[..., k]), np.atleast_1d(truth[..., k]))
+        err[..., k] = [angle_deviation(v, t) for v, t in pairs]
     return err
 
 
@@ -125,13 +136,13 @@ def run_montecarlo(
     ctx, notes = make_context(service, truth, specs)
     seeds = run_seeds(seed, runs)
     estimates = list(parallel_map(one_run, ctx, seeds, jobs, quiet=quiet))
-    errors = _stack(ctx, estimates)
+    errors, truth = _stack(ctx, estimates)
     sigmas = {
         m: {c: np.array([e.sigmas[m][c] for e in estimates]) for c in estimates[0].sigmas[m]}
         for m in METHODS
     }
     units = _units(ctx)
-    rows = _rows(ctx, errors, sigmas, units, runs)
+    rows = _rows(ctx, errors, sigmas, units, runs, truth)
     degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
     return MonteCarloReport(runs, seed, rows, errors, degrees, notes)
 
@@ -147,18 +158,24 @@ def _units(ctx: Context) -> dict[str, tuple[str, ...]]:
     }
 
 
-def _stack(ctx: Context, estimates: list[RunEstimates]) -> dict[str, dict[str, np.ndarray]]:
-    """method → channel → (runs, P) errors against the truth."""
+def _stack(
+    ctx: Context, estimates: list[RunEstimates]
+) -> tuple[dict[str, dict[str, np.ndarray]], dict[str, np.ndarray]]:
+    """method → channel → (runs, P) errors against the truth; channel → the truth's
+    parameters (P,) averaged over the runs (each run's at its own T_ref)."""
     truths = {c.id: (c, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
     out: dict[str, dict[str, np.ndarray]] = {}
+    mean_truth: dict[str, np.ndarray] = {}
     for method in METHODS:
         out[method] = {}
         for cid in estimates[0].values[method]:
             c, t = truths[cid]
             values = np.array([e.values[method][cid] for e in estimates])
-            tv = true_values(c.kind, t, (c.alpha_x, c.alpha_z))
+            nominal = (c.alpha_x, c.alpha_z)
+            tv = np.array([true_values(c.kind, t, nominal, e.t_ref) for e in estimates])
             out[method][cid] = relative_errors(c.kind, values, tv)
-    return out
+            mean_truth[cid] = tv.mean(axis=0)
+    return out, mean_truth
 
 
 def _rows(
@@ -167,6 +184,7 @@ def _rows(
     sigmas: dict[str, dict[str, np.ndarray]],
     units: dict[str, tuple[str, ...]],
     runs: int,
+    truth: dict[str, np.ndarray] | None = None,
 ) -> tuple[ParameterSpread, ...]:
     truths = {c.id: (c, t) for c, t in zip(ctx.service.device.channels, ctx.truth.channels)}
     low, high = spread_band(runs)
@@ -174,7 +192,8 @@ def _rows(
     for method in METHODS:
         for cid, err in errors[method].items():
             c, t = truths[cid]
-            kind, tv = c.kind, true_values(c.kind, t, (c.alpha_x, c.alpha_z))
+            kind = c.kind
+            tv = truth[cid] if truth else true_values(kind, t, (c.alpha_x, c.alpha_z))
             for k, name in enumerate(NAMES[kind]):
                 e, s = err[:, k], sigmas[method][cid][:, k]
                 if not np.all(np.isfinite(e)):

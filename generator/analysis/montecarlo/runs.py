@@ -39,10 +39,13 @@ class Context:
 class RunEstimates:
     """One run's estimates and the σ its results file prints: method → channel →
     parameter values / 1σ (NAMES order; SI, β SI per reading unit and its σ relative;
-    NaN where a method does not estimate the parameter)."""
+    NaN where a method does not estimate the parameter); `t_ref` the header's
+    temperature of the parameters."""
 
     values: dict[str, dict[str, np.ndarray]]
     sigmas: dict[str, dict[str, np.ndarray]]
+    # the temperature (K) the results state the parameters at (None: no T feature)
+    t_ref: float | None = None
 
 
 def run_seeds(seed: int, runs: int) -> list[tuple[int, np.random.SeedSequence]]:
@@ -129,7 +132,8 @@ def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> RunEstim
     values, sigmas = printed(results)
     if ctx.subset is None:
         values["canonical"], sigmas["canonical"] = {}, {}
-    return RunEstimates(values, sigmas)
+    ref = results.header.parameters_temperature
+    return RunEstimates(values, sigmas, None if ref is None else ref.value)
 
 
 def make_context(
