@@ -136,13 +136,13 @@ def run_montecarlo(
     ctx, notes = make_context(service, truth, specs)
     seeds = run_seeds(seed, runs)
     estimates = list(parallel_map(one_run, ctx, seeds, jobs, quiet=quiet))
-    errors, truth = _stack(ctx, estimates)
+    errors, truth_at = _stack(ctx, estimates)
     sigmas = {
         m: {c: np.array([e.sigmas[m][c] for e in estimates]) for c in estimates[0].sigmas[m]}
         for m in METHODS
     }
     units = _units(ctx)
-    rows = _rows(ctx, errors, sigmas, units, runs, truth)
+    rows = _rows(ctx, errors, sigmas, units, runs, truth_at)
     degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
     return MonteCarloReport(runs, seed, rows, errors, degrees, notes)
 
