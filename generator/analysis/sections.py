@@ -11,9 +11,14 @@ from typing import cast
 import numpy as np
 from strapcal import results as R
 from strapcal.analysis.allan import NoiseCurve, noise_vs_averaging_time
+from strapcal.analysis.canonical.correction import (
+    Correction,
+    corrected_means,
+    correction_sigma,
+    higher_degree_parts,
+)
 from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors, mean_sigmas
 from strapcal.analysis.canonical.method import CanonicalResult, canonical_calibration
-from strapcal.analysis.canonical.model_bias import model_bias
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
 from strapcal.analysis.plan_design import rate_immune
 from strapcal.errors import StrapcalError
@@ -85,10 +90,11 @@ def run_canonical(
     data: Collected,
     curve: NoiseCurve,
     fits: Sequence[ChannelFit] = (),
-) -> tuple[CanonicalResult, CanonicalErrors, dict[str, dict[str, float]]] | StrapcalError:
-    """The canonical calibration on the same position means, its error budget under
-    the stand-error model and its model bias from the regression `fits`
-    (strapcal.analysis.canonical.model_bias); the error naming the missing positions
+) -> tuple[CanonicalResult, CanonicalErrors, Correction] | StrapcalError:
+    """The canonical calibration on the same position means with the regression
+    `fits`' higher-degree part removed (strapcal.analysis.canonical.correction; the
+    strict formulas on the raw means kept beside it), its error budget under the
+    stand-error model and the correction's σ; the error naming the missing positions
     when the plan lacks the canonical subset (the regression does not need it)."""
     needs_turning = any(c.kind == "gyro" for c in service.device.channels)
     try:
@@ -98,8 +104,13 @@ def run_canonical(
     except StrapcalError as missing:
         return missing
     rates = data.realised_rate or None
-    result = canonical_calibration(
+    formula = canonical_calibration(
         service.device, service.stand, subset, data.means, rates, source=service.path
+    )
+    higher = higher_degree_parts(service, data, fits, subset)
+    means = {**data.means, **corrected_means(service, data.means, higher)}
+    result = canonical_calibration(
+        service.device, service.stand, subset, means, rates, source=service.path
     )
     # With a logged angle the formulas divide by the rate it shows (`rates`).
     errors = canonical_errors(
@@ -111,8 +122,8 @@ def run_canonical(
         angle_errors=service.stand.error_model,  # type: ignore[arg-type]
         rates_used=rates,
     )
-    bias = model_bias(service, data, fits, subset, rates) if fits else {}
-    return result, errors, bias
+    sigma = correction_sigma(service, subset, result, higher)
+    return result, errors, Correction(formula, higher, sigma)
 
 
 def _near_nominal(channel: Channel, name: str, value: float) -> float:
@@ -127,36 +138,46 @@ def canonical_section(
     service: ServiceFile,
     result: CanonicalResult,
     errors: CanonicalErrors,
-    bias: Mapping[str, Mapping[str, float]] | None = None,
+    correction: Correction | None = None,
 ) -> R.Canonical:
-    """The results-file form of the canonical method; `bias` channel → parameter →
-    the formulas' model bias (its unit), combined into σ_total (GUM 6.3.1)."""
+    """The results-file form of the canonical method: the corrected values
+    (strapcal.analysis.canonical.correction) with σ_total = noise ⊕ stand ⊕
+    u(correction) (GUM 5.1.2) and, where a correction was made, the strict formulas'
+    value on the raw means beside them; the linear-model checks on the raw means."""
     channels = []
-    for ch, err in zip(result.channels, errors.channels):
+    plain = result if correction is None else correction.formula
+    for ch, err, raw in zip(result.channels, errors.channels, plain.channels):
         channel = service.device.channel(ch.channel)
         units = parameter_units(channel.kind)
-        mb = (bias or {}).get(ch.channel, {})
-        params = tuple(
-            R.CanonicalParameter(
-                p.name,
-                _near_nominal(channel, p.name, p.value),
-                float(p.sigma_noise),
-                float(p.sigma_stand),
-                float(np.hypot(p.sigma_total, mb.get(p.name, 0.0))),
-                units.get(p.name, ""),
-                tuple(float(p.sigma_by_stand[n]) for n in R.STAND_PARAMETERS),
-                float(mb.get(p.name, 0.0)),
+        corrected = correction is not None and ch.channel in correction.higher
+        u = correction.sigma.get(ch.channel, {}) if correction is not None else {}
+        params = []
+        for p in err.physical:
+            uc, cross = u.get(p.name, (0.0, 0.0))
+            uc, cross = (uc, cross) if math.isfinite(uc) and math.isfinite(cross) else (0, 0)
+            formula = _near_nominal(channel, p.name, raw.physical[p.name])
+            params.append(
+                R.CanonicalParameter(
+                    p.name,
+                    _near_nominal(channel, p.name, p.value),
+                    float(p.sigma_noise),
+                    float(p.sigma_stand),
+                    # GUM 5.2.2: the correction shares the means' noise (`cross`)
+                    math.sqrt(max(p.sigma_total**2 + uc**2 + cross, 0.0)),
+                    units.get(p.name, ""),
+                    tuple(float(p.sigma_by_stand[n]) for n in R.STAND_PARAMETERS),
+                    float(uc),
+                    formula if corrected else None,
+                )
             )
-            for p in err.physical
-        )
-        channels.append(R.CanonicalChannel(ch.channel, tuple(map(float, ch.k_row)), params))
+        channels.append(R.CanonicalChannel(ch.channel, tuple(map(float, ch.k_row)), tuple(params)))
     usage = []
     for kind, text in sorted(result.used.items()):
         used, _, total = text.partition(" of ")
         usage.append(R.CanonicalUsage(cast(ChannelKind, kind), int(used), int(total), ()))
     checks = tuple(
         R.CanonicalCheck(name, ch.channel, float(v), "reading units")
-        for ch in result.channels
+        for ch in plain.channels
         for name, v in sorted(ch.checks.items())
     )
     names = R.CHANNEL_PARAMETERS

@@ -10,8 +10,11 @@ from strapcal.service import ChannelKind
 # ---------------------------------------------------------------- canonical
 @dataclass(frozen=True)
 class CanonicalParameter:
-    """A canonical parameter with its 1σ parts in `unit`: noise, stand, model bias,
-    total (their root-sum-square), and
+    """A canonical parameter in `unit`: `value` the strict formulas on the position
+    means with the regression's higher-degree part removed (the model correction,
+    GUM 3.2.4), `formula_value` the strict formulas on the raw means (None: the
+    channel has no higher-degree terms, nothing corrected); its 1σ parts noise,
+    stand, `sigma_model` u(correction), `sigma_total` their root-sum-square, and
     `stand_contributions` per stand parameter in STAND_PARAMETERS order (eq. 16–17)."""
 
     name: str
@@ -21,7 +24,8 @@ class CanonicalParameter:
     sigma_total: float
     unit: str
     stand_contributions: tuple[float, ...]
-    sigma_model: float = 0.0  # the formulas' bias from the regression's higher terms
+    sigma_model: float = 0.0  # u(correction): the regression's higher-degree terms' σ
+    formula_value: float | None = None  # the uncorrected classical value
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,167 @@
+"""The canonical method's model correction: the regression's higher-degree part removed.
+
+The strict formulas assume the linear model. Where a channel has higher-degree terms
+(k₃·ω³, cross products …) its position means hold them too, and the formulas turn
+them into a systematic error, e.g. k₃(e·Ω)² in β at the largest rate. It is a
+recognised systematic effect, so it is corrected (GUM 3.2.4) rather than added to σ:
+the regression estimates the higher-degree coefficients K_j, and the formulas run on
+
+    Ȳ'_k = Ȳ_k − Σ_{j nonlinear} K_j·φ̄_jk,                       φ̄_jk the position's mean feature.
+
+The strict formulas on the raw means (the classical value) are kept beside it. The
+correction's uncertainty follows by linearising the formulas (the K row is linear in
+the means: H of eq. 16; the physical view by J = ∂p/∂K): δK = −H·Φ·δK_nl, so
+
+    u²(correction) = diag(J·H·Φ·C_nl·Φᵀ·Hᵀ·Jᵀ),
+
+C_nl the regression's combined covariance of those coefficients (noise ⊕ bias
+instability ⊕ stand, `strapcal.analysis.uncertainty`). The regression's K̂_nl comes
+from the same samples as the canonical means, so the correction is correlated with
+the canonical's own noise: with δp = Ay·δȲ − A·δK_nl (Ay = J·H, A = Ay·Φ),
+
+    u²(p) = u²_noise ⊕ u²_stand + u²(correction) − 2·Ay·Cov(Ȳ, K̂_nl)·Aᵀ    (GUM 5.2.2),
+
+Cov(Ȳ_k, K̂) from the regression's noise model (white noise and the position-constant
+offset, `_shared`). The stand errors' share of that correlation is left out (the
+higher-degree terms' stand covariance is small beside their noise one).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from strapcal.analysis.canonical.derivatives import canonical_formulas, physical_jacobian
+from strapcal.analysis.canonical.formulas import PHYSICAL_NAMES, STAND_NAMES, alpha_x_fallback
+from strapcal.analysis.canonical.method import CanonicalResult
+from strapcal.analysis.canonical.positions import CanonicalSubset
+from strapcal.fit.channels import ChannelFit
+from strapcal.fit.collect import Collected
+from strapcal.service import ServiceFile
+from strapcal.service.features import linear_features, parse_feature
+
+
+@dataclass(frozen=True)
+class HigherDegree:
+    """One channel's higher-degree part at the canonical positions: `features` the
+    regression's terms beyond the linear K row, `phi` position name → their mean
+    values φ̄ (SI feature units), `coefficients` K_nl (reading units per SI feature
+    unit), `covariance` C_nl, the regression's combined covariance of them, and
+    `cross` position name → Cov(Ȳ_k, K̂_nl) (reading units², per SI feature unit):
+    the noise the position's mean shares with the regression's estimate."""
+
+    channel: str
+    features: tuple[str, ...]
+    phi: dict[str, np.ndarray]
+    coefficients: np.ndarray
+    covariance: np.ndarray
+    cross: dict[str, np.ndarray]
+
+    def part(self, position: str) -> float:
+        """Σ_j K_j·φ̄_j at `position`, reading units."""
+        return float(self.coefficients @ self.phi[position])
+
+
+@dataclass(frozen=True)
+class Correction:
+    """The canonical model correction: `formula` the strict formulas on the raw means
+    (the classical values), `higher` channel → its higher-degree part (channels
+    without one are absent: nothing is corrected there), `sigma` channel → physical
+    parameter → (u(correction), 2·Cov(noise part, correction) with its sign) (its
+    unit, its unit squared; β absolute; 0 where nothing is corrected)."""
+
+    formula: CanonicalResult
+    higher: dict[str, HigherDegree]
+    sigma: dict[str, dict[str, tuple[float, float]]]
+
+
+def higher_degree_parts(
+    service: ServiceFile, data: Collected, fits: Sequence[ChannelFit], subset: CanonicalSubset
+) -> dict[str, HigherDegree]:
+    """Per accelerometer / gyro fit with terms beyond the linear row, its higher-degree
+    part at every canonical position (temperature terms count among them: the
+    formulas know no T)."""
+    acc = data.accumulator
+    linear = {f.name for f in linear_features()}
+    names = [p.position for p in (*subset.static, *subset.dynamic)]
+    out = {}
+    for fit in fits:
+        if fit.kind not in ("accelerometer", "gyro"):
+            continue
+        nl = np.array([f not in linear for f in fit.features])
+        if not nl.any():
+            continue
+        cols = acc.columns(tuple(parse_feature(f) for f in fit.features))
+        phi = {n: acc.position(n).mean[cols] * acc.feature_scale[cols] for n in names}
+        out[fit.channel] = HigherDegree(
+            fit.channel,
+            tuple(f for f, k in zip(fit.features, nl) if k),
+            {n: v[nl] for n, v in phi.items()},
+            np.asarray(fit.coefficients, dtype=float)[nl],
+            np.asarray(fit.covariance, dtype=float)[np.ix_(nl, nl)],
+            {n: _shared(fit, acc.position(n).count, v)[nl] for n, v in phi.items()},
+        )
+    return out
+
+
+def _shared(fit: ChannelFit, count: int, phi: np.ndarray) -> np.ndarray:
+    """Cov(Ȳ_k, K̂) of a position with `count` samples and mean features `phi` (SI):
+    the mean Ȳ_k = (1/n_k)·Σ_{i∈k} y_i and K̂ = (XᵀX)⁻¹·Σ_i φ_i·y_i share the white
+    noise, σ_w²·(XᵀX)⁻¹·φ̄_k, and the position's constant offset (bias instability ⊕
+    quantisation floor, `position_bias`), σ_b²·n_k·(XᵀX)⁻¹·φ̄_k."""
+    if fit.inverse is None or not np.isfinite(fit.noise_sigma):
+        return np.zeros_like(phi)
+    return (fit.noise_sigma**2 + count * fit.position_bias**2) * (fit.inverse @ phi)
+
+
+def corrected_means(
+    service: ServiceFile, means: Mapping[str, np.ndarray], higher: Mapping[str, HigherDegree]
+) -> dict[str, np.ndarray]:
+    """The position means with each channel's higher-degree part removed (reading
+    units), for the canonical positions; channels without one unchanged."""
+    ids = [c.id for c in service.device.channels]
+    positions = {n for h in higher.values() for n in h.phi}
+    out = {}
+    for name in positions:
+        y = np.array(means[name], dtype=float).reshape(-1)
+        for cid, h in higher.items():
+            y[ids.index(cid)] -= h.part(name)
+        out[name] = y
+    return out
+
+
+def correction_sigma(
+    service: ServiceFile,
+    subset: CanonicalSubset,
+    result: CanonicalResult,
+    higher: Mapping[str, HigherDegree],
+) -> dict[str, dict[str, tuple[float, float]]]:
+    """channel → physical parameter → (u(correction), its covariance term with the
+    canonical's own noise): the regression covariance of the higher-degree terms
+    through the linearised formulas and −2·Ay·Cov(Ȳ, K̂_nl)·Aᵀ (module doc); units
+    those of the parameter and its square (β absolute), NaN where α_X is undefined."""
+    s = np.array([result.stand[n] for n in STAND_NAMES])
+    by_label = {p.label: p.position for p in (*subset.static, *subset.dynamic)}
+    out: dict[str, dict[str, tuple[float, float]]] = {}
+    for ch in result.channels:
+        h = higher.get(ch.channel)
+        if h is None:
+            out[ch.channel] = {n: (0.0, 0.0) for n in PHYSICAL_NAMES}
+            continue
+        f = canonical_formulas(ch.kind, subset, result.inputs)
+        H = np.asarray(f.dk_dy(np.zeros(len(f.labels)), s), dtype=float)  # eq. 16
+        phi = np.array([h.phi[by_label[lb]] for lb in f.labels])  # (labels, nl)
+        fixed = alpha_x_fallback(ch.k_row, ch.kind, service.device.channel(ch.channel))
+        J = np.asarray(physical_jacobian(ch.kind, fixed)(np.array(ch.k_row)), dtype=float)
+        Ay = J @ H  # ∂p/∂Ȳ (eq. 16)
+        A = Ay @ phi  # ∂p/∂K_nl, up to sign: δp = Ay·δȲ − A·δK_nl
+        shared = np.array([h.cross[by_label[lb]] for lb in f.labels])  # (labels, nl)
+        var = np.einsum("ij,jk,ik->i", A, h.covariance, A)
+        cross = -2.0 * np.einsum("ij,jk,ik->i", Ay, shared, A)
+        sig = np.sqrt(np.maximum(var, 0.0))
+        if fixed is not None:
+            sig[PHYSICAL_NAMES.index("alpha_x")] = np.nan
+            cross[PHYSICAL_NAMES.index("alpha_x")] = np.nan
+        out[ch.channel] = {n: (float(a), float(b)) for n, a, b in zip(PHYSICAL_NAMES, sig, cross)}
+    return out
