@@ -51,6 +51,10 @@ def _canonical(r: Results, f: Formatter, w: Words) -> dict[str, Any] | None:
         "comparisons": [c for c in comps if c is not None],
         "normalised": A.normalised_table(r, f, w),
         "checks": A.checks_table(r, f, w),
+        # the values are the model-corrected ones where any channel was corrected
+        "corrected": any(
+            p.formula_value is not None for ch in r.canonical.channels for p in ch.parameters
+        ),
     }
 
 
