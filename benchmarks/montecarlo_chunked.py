@@ -27,11 +27,22 @@ from strapcal.analysis.montecarlo.report import MonteCarloReport, _rows, _stack,
 from strapcal.analysis.montecarlo.runs import make_context, one_run, run_seeds
 from strapcal.cli.demo import example_file
 from strapcal.cli.montecarlo import montecarlo_text
+from strapcal.errors import StrapcalError
 from strapcal.service.loader import load_service_file
 from strapcal.simulate.truth import load_truth
 
 sys.path.insert(0, str(Path(__file__).parent))
 from montecarlo import summary, varied_truth  # noqa: E402
+
+
+def guarded_run(ctx, seeds):  # type: ignore[no-untyped-def]
+    """`one_run`, or the message of the StrapcalError that stopped the run: a failing
+    run is counted and named in the report, never dropped silently, and does not
+    take its chunk's other runs down with it."""
+    try:
+        return one_run(ctx, seeds)
+    except StrapcalError as exc:
+        return f"{exc}"
 
 
 def _context(name: str, shipped: bool):  # type: ignore[no-untyped-def]
@@ -65,15 +76,21 @@ def main() -> None:
             if path.exists():
                 continue
             t0 = time.perf_counter()
-            part = list(parallel_map(one_run, ctx, seeds[start : start + args.chunk], args.jobs))
+            part = list(
+                parallel_map(guarded_run, ctx, seeds[start : start + args.chunk], args.jobs)
+            )
             tmp = path.with_suffix(".tmp")
             tmp.write_bytes(pickle.dumps(part))
             tmp.replace(path)
             print(f"{path.name}: {len(part)} runs, {time.perf_counter() - t0:.0f} s", flush=True)
         return
-    estimates = []
+    estimates, failed = [], []
     for path in sorted(out.glob(f"{args.example}-{kind}-s{args.seed}-*.pkl")):
-        estimates += pickle.loads(path.read_bytes())
+        start = int(path.stem.rsplit("-", 1)[1])
+        for k, e in enumerate(pickle.loads(path.read_bytes())):
+            (failed.append((start + k, e)) if isinstance(e, str) else estimates.append(e))
+    for k, message in failed:
+        print(f"run {k} failed (left out): {message}")
     runs = len(estimates)
     if runs < 2:
         raise SystemExit(f"{args.example}: {runs} runs stored, need at least 2")
