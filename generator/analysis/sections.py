@@ -4,6 +4,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from typing import cast
@@ -17,6 +18,7 @@ from strapcal.analysis.canonical.correction import (
     correction_sigma,
     higher_degree_parts,
 )
+from strapcal.analysis.canonical.correction_stand import joint_stand
 from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors, mean_sigmas
 from strapcal.analysis.canonical.method import CanonicalResult, canonical_calibration
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
@@ -123,7 +125,8 @@ def run_canonical(
         rates_used=rates,
     )
     sigma = correction_sigma(service, subset, result, higher)
-    return result, errors, Correction(formula, higher, sigma)
+    stand = joint_stand(service, data, fits, subset, result, higher, rates)
+    return result, errors, Correction(formula, higher, sigma, stand)
 
 
 def _near_nominal(channel: Channel, name: str, value: float) -> float:
@@ -151,8 +154,19 @@ def canonical_section(
         units = parameter_units(channel.kind)
         corrected = correction is not None and ch.channel in correction.higher
         u = correction.sigma.get(ch.channel, {}) if correction is not None else {}
+        joint = correction.stand.get(ch.channel) if correction is not None else None
         params = []
-        for p in err.physical:
+        for j, p in enumerate(err.physical):
+            if joint is not None:  # the stand part of a corrected value, taken jointly
+                by_stand = tuple(float(v) for v in joint[j])
+                p = dataclasses.replace(
+                    p,
+                    sigma_stand=float(np.sqrt(np.sum(joint[j] ** 2))),
+                    sigma_by_stand=dict(zip(R.STAND_PARAMETERS, by_stand)),
+                )
+                p = dataclasses.replace(
+                    p, sigma_total=float(np.hypot(p.sigma_noise, p.sigma_stand))
+                )
             uc, cross = u.get(p.name, (0.0, 0.0))
             uc, cross = (uc, cross) if math.isfinite(uc) and math.isfinite(cross) else (0, 0)
             formula = _near_nominal(channel, p.name, raw.physical[p.name])

@@ -14,22 +14,23 @@ the means: H of eq. 16; the physical view by J = ∂p/∂K): δK = −H·Φ·δK
 
     u²(correction) = diag(J·H·Φ·C_nl·Φᵀ·Hᵀ·Jᵀ),
 
-C_nl the regression's combined covariance of those coefficients (noise ⊕ bias
-instability ⊕ stand, `strapcal.analysis.uncertainty`). The regression's K̂_nl comes
-from the same samples as the canonical means, so the correction is correlated with
-the canonical's own noise: with δp = Ay·δȲ − A·δK_nl (Ay = J·H, A = Ay·Φ),
+C_nl the regression's covariance of those coefficients from noise (white ⊕ bias
+instability ⊕ quantisation, `strapcal.analysis.uncertainty`). The regression's K̂_nl
+comes from the same samples as the canonical means, so the correction is correlated
+with the canonical's own noise: with δp = Ay·δȲ − A·δK_nl (Ay = J·H, A = Ay·Φ),
 
-    u²(p) = u²_noise ⊕ u²_stand + u²(correction) − 2·Ay·Cov(Ȳ, K̂_nl)·Aᵀ    (GUM 5.2.2),
+    u²(p) = u²_noise + u²(correction) − 2·Ay·Cov(Ȳ, K̂_nl)·Aᵀ + u²_stand    (GUM 5.2.2),
 
 Cov(Ȳ_k, K̂) from the regression's noise model (white noise and the position-constant
-offset, `_shared`). The stand errors' share of that correlation is left out (the
-higher-degree terms' stand covariance is small beside their noise one).
+offset, `_shared`). The stand errors move the means and K̂_nl together; their part
+u_stand of a corrected value is propagated jointly
+(strapcal.analysis.canonical.correction_stand), not added as a second part.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from strapcal.analysis.canonical.derivatives import canonical_formulas, physical_jacobian
@@ -47,7 +48,7 @@ class HigherDegree:
     """One channel's higher-degree part at the canonical positions: `features` the
     regression's terms beyond the linear K row, `phi` position name → their mean
     values φ̄ (SI feature units), `coefficients` K_nl (reading units per SI feature
-    unit), `covariance` C_nl, the regression's combined covariance of them, and
+    unit), `covariance` C_nl, the regression's noise covariance of them, and
     `cross` position name → Cov(Ȳ_k, K̂_nl) (reading units², per SI feature unit):
     the noise the position's mean shares with the regression's estimate."""
 
@@ -69,11 +70,14 @@ class Correction:
     (the classical values), `higher` channel → its higher-degree part (channels
     without one are absent: nothing is corrected there), `sigma` channel → physical
     parameter → (u(correction), 2·Cov(noise part, correction) with its sign) (its
-    unit, its unit squared; β absolute; 0 where nothing is corrected)."""
+    unit, its unit squared; β absolute; 0 where nothing is corrected), `stand`
+    channel → (7, 8) the joint stand part of a corrected value per stand parameter
+    (PHYSICAL_NAMES × STAND_PARAMETERS; channels without a correction absent)."""
 
     formula: CanonicalResult
     higher: dict[str, HigherDegree]
     sigma: dict[str, dict[str, tuple[float, float]]]
+    stand: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def higher_degree_parts(
@@ -99,10 +103,18 @@ def higher_degree_parts(
             tuple(f for f, k in zip(fit.features, nl) if k),
             {n: v[nl] for n, v in phi.items()},
             np.asarray(fit.coefficients, dtype=float)[nl],
-            np.asarray(fit.covariance, dtype=float)[np.ix_(nl, nl)],
+            _noise_covariance(fit)[np.ix_(nl, nl)],
             {n: _shared(fit, acc.position(n).count, v)[nl] for n, v in phi.items()},
         )
     return out
+
+
+def _noise_covariance(fit: ChannelFit) -> np.ndarray:
+    """The noise part of the fit's covariance (white ⊕ position-constant offset): the
+    stand part is propagated jointly (strapcal.analysis.canonical.correction_stand)."""
+    if fit.noise_covariance is None or fit.correlated_covariance is None:
+        return np.asarray(fit.covariance, dtype=float)
+    return np.asarray(fit.noise_covariance + fit.correlated_covariance, dtype=float)
 
 
 def _shared(fit: ChannelFit, count: int, phi: np.ndarray) -> np.ndarray:

@@ -1,0 +1,101 @@
+"""The stand errors' part of a model-corrected canonical value, taken jointly.
+
+A stand error moves the canonical position means (∂Ȳ_k/∂s, eq. 12) and, through the
+regression, the higher-degree coefficients the correction removes (δK̂ = g·δs,
+`strapcal.analysis.stand_covariance`). The two act on the corrected value
+p' = f(Ȳ − Φ·K̂_nl) together, δp' = Ay·(∂Ȳ/∂s)·δs − A·δK̂_nl (Ay = J·H, A = Ay·Φ,
+strapcal.analysis.canonical.correction), so they are propagated as one sum, not as
+two independent parts (which double counts what the correction cancels):
+
+* common offset, var f_c·δs²:   (Ay·G_s − A·Σ_q g_q,s)²;
+* per position q, var f_i·δs²:  Σ_q (Ay_q·G_q,s·[q canonical] − A·g_q,s)²,
+
+G the canonical means' sensitivities (`mean_sensitivities`), g_q,s the regression's
+response to position q's error (`PositionSums.gain`), both linearised at the row.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+from strapcal.analysis.canonical.correction import HigherDegree
+from strapcal.analysis.canonical.derivatives import (
+    canonical_formulas,
+    mean_sensitivities,
+    physical_jacobian,
+)
+from strapcal.analysis.canonical.formulas import PHYSICAL_NAMES, STAND_NAMES, alpha_x_fallback
+from strapcal.analysis.canonical.method import CanonicalResult
+from strapcal.analysis.canonical.positions import CanonicalSubset
+from strapcal.analysis.plan_design import (
+    feature_increment,
+    plan_design,
+    position_sums,
+    rate_immune,
+)
+from strapcal.fit.channels import ChannelFit, uses_temperature
+from strapcal.fit.collect import Collected
+from strapcal.results import STAND_PARAMETERS
+from strapcal.service import ServiceFile
+from strapcal.service.features import linear_features, parse_feature
+from strapcal.service.stand_model import variance_split
+
+
+def joint_stand(
+    service: ServiceFile,
+    data: Collected,
+    fits: Sequence[ChannelFit],
+    subset: CanonicalSubset,
+    result: CanonicalResult,
+    higher: Mapping[str, HigherDegree],
+    rates: Mapping[str, float] | None,
+) -> dict[str, np.ndarray]:
+    """channel → (7, 8) 1σ of each physical parameter (PHYSICAL_NAMES) per stand
+    parameter (STAND_PARAMETERS) of the corrected canonical value (module doc), in
+    the parameter's unit (β absolute); only channels with a higher-degree part."""
+    if not higher:
+        return {}
+    immune = rate_immune(service)
+    acc, model = immune.stand.accuracy, service.stand.error_model
+    design = plan_design(
+        service, with_temperature=uses_temperature(service), temperatures=data.mean_temperature
+    )
+    index = {p.name: k for k, p in enumerate(service.plan.positions)}
+    linear = {f.name for f in linear_features()}
+    canon = {p.label: p for p in (*subset.static, *subset.dynamic)}
+    s_nom = np.array([result.stand[n] for n in STAND_NAMES])
+    by_id = {f.channel: f for f in fits}
+    out = {}
+    for ch in result.channels:
+        h, fit = higher.get(ch.channel), by_id.get(ch.channel)
+        if h is None or fit is None:
+            continue
+        feats = tuple(parse_feature(f) for f in fit.features)
+        nl = np.array([f not in linear for f in fit.features])
+        ps = position_sums(design, feats, f"channel {fit.channel}")
+        f = canonical_formulas(ch.kind, subset, result.inputs)
+        H = np.asarray(f.dk_dy(np.zeros(len(f.labels)), s_nom), dtype=float)
+        fixed = alpha_x_fallback(ch.k_row, ch.kind, service.device.channel(ch.channel))
+        J = np.asarray(physical_jacobian(ch.kind, fixed)(np.array(ch.k_row)), dtype=float)
+        Ay = J @ H
+        A = Ay @ np.array([h.phi[canon[lb].position] for lb in f.labels])
+        positions = tuple(canon[lb] for lb in f.labels)
+        G = mean_sensitivities(immune.stand, positions, np.array(ch.k_row), dict(rates or {}))
+        where = np.array([index[p.position] for p in positions])
+        sig = np.zeros((len(PHYSICAL_NAMES), len(STAND_PARAMETERS)))
+        for s, name in enumerate(STAND_PARAMETERS):
+            delta = float(getattr(acc, name))
+            if delta == 0.0:
+                continue
+            fc, fi = variance_split(model, name)
+            b = feature_increment(feats, design.R, design.dR[s]) @ fit.coefficients
+            g = ps.gain(b)[:, nl]  # (P, nl): δK̂_nl per unit error at each position
+            own = -(A @ g.T)  # (7, P): each position's error through the correction
+            np.add.at(own.T, where, (Ay * G[:, s]).T)  # …and through its own mean
+            var = fc * (own.sum(axis=1) ** 2) + fi * np.sum(own**2, axis=1)
+            sig[:, s] = np.sqrt(var) * delta
+        if fixed is not None:
+            sig[PHYSICAL_NAMES.index("alpha_x")] = np.nan
+        out[ch.channel] = sig
+    return out
