@@ -14,7 +14,8 @@ class CanonicalParameter:
     means with the regression's higher-degree part removed (the model correction,
     GUM 3.2.4), `formula_value` the strict formulas on the raw means (None: the
     channel has no higher-degree terms, nothing corrected); its 1σ parts noise,
-    stand, `sigma_model` u(correction), `sigma_total` their root-sum-square, and
+    stand (for a corrected value the means and the correction jointly),
+    `sigma_model` u(correction), `sigma_total` their combination (GUM 5.2.2), and
     `stand_contributions` per stand parameter in STAND_PARAMETERS order (eq. 16–17)."""
 
     name: str
