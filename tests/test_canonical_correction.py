@@ -61,6 +61,9 @@ def test_correction_sigma_enters_the_total(cubic) -> None:
         for p in ch.parameters:
             if not np.isfinite(p.sigma_total):
                 continue
-            parts = np.sqrt(p.sigma_noise**2 + p.sigma_stand**2 + p.sigma_model**2)
-            assert p.sigma_total == pytest.approx(parts, rel=1e-12)
+            rss = p.sigma_noise**2 + p.sigma_stand**2 + p.sigma_model**2
+            # GUM 5.2.2: the correction's covariance with the means' noise is bounded by
+            # Cauchy–Schwarz, |2·cov| ≤ 2·u_noise·u(correction)
+            bound = 2.0 * p.sigma_noise * p.sigma_model * (1 + 1e-9) + 1e-12 * rss
+            assert abs(p.sigma_total**2 - rss) <= bound
         assert _beta(results, ch.channel).sigma_model > 0.0
