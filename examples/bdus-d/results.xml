@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="db48d85aa66a90fb8cdcb0c94723e8b57ad7d746b09db169ebb564d9f7a6fb22">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="ed1bbedab80432977f81c0e13d6bb8e6839791ef094c8262c054ea4e9f20da4b">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd28512b8801bdb793e809b3a70018c70bf5d2ed95bc844f77c539a4a682a040" test-date="2026-11-20">
     <service-file path="service.xml" sha256="ed32d811068df35506ea89c5d692c2141ec58bfc86ee96c128d7fb60124d1c7a"/>
     <raw-files>
@@ -1277,106 +1277,106 @@
   <canonical>
     <channels>
       <canonical-channel channel="G1">
-        <coefficients>-1.063125 -0.028641455470020095 0.08180542741739529 -0.12023078924877953 141477.10819291818 -141394.87482325936 60.09093820113374</coefficients>
+        <coefficients>-1.063125025705867 -0.028983160301806254 0.08215580358774618 -0.12023074753221956 141421.4676987676 -141337.82235737995 60.097730993185856</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="5.315074494432622e-06" sigma-noise="5.812949309422499e-07" sigma-stand="3.2697247728751284e-10" sigma-total="5.813002311204834e-07" unit="rad/s" sigma-model="2.4607012357038966e-09">
-            <stand-contributions>4.154255144899879e-28 2.5950467361187007e-28 3.9863059057129785e-11 1.0329142250470751e-27 4.973495165891834e-11 3.136100563178073e-10 6.694186994097005e-11 3.986305905712978e-12</stand-contributions>
+          <canonical-parameter name="mu" value="5.3171929235344544e-06" sigma-noise="5.815266035866008e-07" sigma-stand="3.276126300821827e-10" sigma-total="5.815266959983731e-07" unit="rad/s" sigma-model="9.922830362102793e-12" formula-value="5.315074494432622e-06">
+            <stand-contributions>6.617444900424222e-28 2.616448002701333e-19 3.859506049193751e-11 1.1731218295670904e-18 4.9734951666088314e-11 3.1440267804916377e-10 6.71040350972334e-11 3.85950604919375e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="4.999482181712049e-06" sigma-noise="4.356697491159987e-12" sigma-stand="3.98151956634035e-11" sigma-total="1.99292438872289e-09" unit="rad/s per reading unit" sigma-model="1.992521866516842e-09">
-            <stand-contributions>2.0908944599839546e-34 4.479791190813538e-33 3.74961166910098e-11 2.5063906630003895e-33 0.0 1.2854236325854487e-11 7.721353896844448e-15 3.74961166910098e-12</stand-contributions>
+          <canonical-parameter name="beta" value="5.001474704260751e-06" sigma-noise="4.360170870012093e-12" sigma-stand="3.726213532484656e-11" sigma-total="3.809054834506321e-11" unit="rad/s per reading unit" sigma-model="9.333643821824685e-12" formula-value="4.999482181712049e-06">
+            <stand-contributions>1.1107161545511847e-32 2.461386092563293e-19 3.630340847551375e-11 1.1033946434513377e-18 9.408270669693374e-20 6.355700994627215e-12 4.117639156685255e-12 3.630340847551374e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="3.905741699720086e-07" sigma-noise="1.0257554934500018e-07" sigma-stand="5.926423059704871e-11" sigma-total="1.026083386160589e-07" unit="rad/s/(m/s^2)" sigma-model="2.593128972922362e-09">
-            <stand-contributions>7.958298082465493e-13 8.421833149199675e-12 4.8991536050578726e-11 2.0267882561053652e-11 7.600455361716144e-12 2.1979210498977105e-11 8.054589969077214e-12 4.8991536050578724e-12</stand-contributions>
+          <canonical-parameter name="tau" value="3.9317655100354966e-07" sigma-noise="1.0261643039792175e-07" sigma-stand="5.662255070274856e-11" sigma-total="1.0261644626788584e-07" unit="rad/s/(m/s^2)" sigma-model="1.2365638608516371e-11" formula-value="3.905741699720086e-07">
+            <stand-contributions>8.011323923817582e-13 8.421832823504841e-12 4.7432989182167277e-11 2.0267884031257544e-11 7.600455307605565e-12 1.735676907819908e-11 9.609648415194453e-12 4.743298918216727e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-5.580172214488181e-07" sigma-noise="1.0257554933501671e-07" sigma-stand="3.64877862767917e-11" sigma-total="1.0257581339817191e-07" unit="rad/s/(m/s^2)" sigma-model="2.298729161702728e-10">
-            <stand-contributions>1.1370100034411172e-12 6.112132501196179e-28 1.227768919610938e-11 1.8499322060414408e-27 9.309551831113135e-12 2.5773894548365814e-11 2.066047655864253e-11 1.2277689196109378e-12</stand-contributions>
+          <canonical-parameter name="rho" value="-5.58262553059549e-07" sigma-noise="1.0261643038792707e-07" sigma-stand="4.003063590075285e-11" sigma-total="1.026164384545321e-07" unit="rad/s/(m/s^2)" sigma-model="1.2325249852816103e-11" formula-value="-5.580172214488181e-07">
+            <stand-contributions>1.1375098885429378e-12 3.921262403325243e-21 6.514006294718751e-12 8.145069352091876e-20 9.309552314499093e-12 3.480204314233857e-11 1.613850395503893e-11 6.51400629471875e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="2.9180891115494566e-07" sigma-noise="1.0257554936409311e-07" sigma-stand="3.843858783433402e-11" sigma-total="1.025756354724066e-07" unit="rad/s/(m/s^2)" sigma-model="1.2723088265084045e-10">
-            <stand-contributions>5.94586758836915e-13 1.4736998018722836e-27 1.1756400480254916e-11 3.975909704876325e-27 9.307687479820162e-12 2.6791848229580243e-11 2.3089829833294672e-11 1.1756400480254915e-12</stand-contributions>
+          <canonical-parameter name="epsilon" value="2.9190079817475576e-07" sigma-noise="1.0261643041703853e-07" sigma-stand="5.165367992560337e-11" sigma-total="1.0261644360299766e-07" unit="rad/s/(m/s^2)" sigma-model="1.2034253785554834e-11" formula-value="2.9180891115494566e-07">
+            <stand-contributions>5.94773986859088e-13 1.7651194741952203e-20 5.776736832688403e-12 1.8470664333449339e-19 9.307687010505135e-12 4.774859072791752e-11 1.6354924165371692e-11 5.776736832688402e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00042498665286494486" sigma-noise="1.2327461329392608e-06" sigma-stand="1.2597049755832216e-05" sigma-total="1.2659127888481288e-05" unit="rad" sigma-model="2.1952976503314403e-07">
-            <stand-contributions>1.4448541119493837e-28 8.926186784257319e-32 2.124933008463254e-09 1.5707674850376845e-30 0.0 5.145215810198083e-06 1.1498365634163252e-05 2.124933008463254e-10</stand-contributions>
+          <canonical-parameter name="alpha_x" value="0.0004252062637508658" sigma-noise="1.2332437434814502e-06" sigma-stand="1.133395481797648e-05" sigma-total="1.1567239515589365e-05" unit="rad" sigma-model="2.709666167563752e-06" formula-value="0.00042498665286494486">
+            <stand-contributions>8.999725064576942e-27 9.434944075451106e-15 1.1213067923163092e-06 6.750766274970858e-14 2.1030103124144765e-13 3.895608518342984e-06 1.0583612987823493e-05 1.1213067923163091e-07</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.7851074997769949" sigma-noise="8.714297466838971e-07" sigma-stand="3.59594414228713e-06" sigma-total="6.308251664858098e-06" unit="rad" sigma-model="5.109191226537746e-06">
-            <stand-contributions>9.668878535102676e-29 1.463435417147908e-28 2.4999993518063246e-06 8.022750139431963e-28 0.0 2.572608629346026e-06 1.5453288069813517e-09 2.4999993518063244e-07</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.7851023904161711" sigma-noise="8.717770513360124e-07" sigma-stand="7.258701861221316e-06" sigma-total="7.407157604811156e-06" unit="rad" sigma-model="1.77263371246582e-06" formula-value="0.7851074997769949">
+            <stand-contributions>2.6469779601696887e-27 5.467005669963089e-16 7.86591162574095e-07 4.218309365683452e-16 8.643527498714446e-14 7.165707275076737e-06 8.46450851733312e-07 7.865911625740949e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G2">
-        <coefficients>1.031666666666667 -0.12336622256160977 0.03347548647620672 0.11793106786767467 -108.3049387740348 -75.40960147372867 200170.85101132642</coefficients>
+        <coefficients>1.0316666871736693 -0.12336023219547562 0.033478636164880435 0.11719256109620482 -107.3295152489301 -74.89673124846638 200050.5984487302</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-5.153929441956819e-06" sigma-noise="6.063327997914532e-07" sigma-stand="1.356332925337105e-10" sigma-total="6.06340252434593e-07" unit="rad/s" sigma-model="3.0032021432919106e-09">
-            <stand-contributions>2.6520448661914927e-28 2.596183138832004e-27 4.074538629879313e-11 1.0913296339986389e-26 4.9734951658918344e-11 8.60550786885749e-11 8.270767612041257e-11 4.074538629879312e-12</stand-contributions>
+          <canonical-parameter name="mu" value="-5.157027643960089e-06" sigma-noise="6.066972749674594e-07" sigma-stand="1.3869949281265014e-10" sigma-total="6.066972909776679e-07" unit="rad/s" sigma-model="9.886721927254887e-12" formula-value="-5.153929441956819e-06">
+            <stand-contributions>3.308722450212111e-28 2.4785364038937275e-19 3.746406975265438e-11 1.3614584076409434e-18 4.9734951668754685e-11 9.193083565390954e-11 8.303681868491125e-11 3.746406975265438e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="4.995731284610809e-06" sigma-noise="4.729192736605518e-12" sigma-stand="3.969171949216084e-11" sigma-total="3.003270460873658e-09" unit="rad/s per reading unit" sigma-model="3.003004439439957e-09">
-            <stand-contributions>2.701998259511078e-34 2.2549330817277125e-33 3.949472016038105e-11 3.6738731722095907e-33 0.0 3.404662643301474e-14 1.3686465289994415e-14 3.949472016038104e-12</stand-contributions>
+          <canonical-parameter name="beta" value="4.998734288967075e-06" sigma-noise="4.734880014013815e-12" sigma-stand="3.8967302215025234e-11" sigma-total="3.9856796335966357e-11" unit="rad/s per reading unit" sigma-model="9.583252011516775e-12" formula-value="4.995731284610809e-06">
+            <stand-contributions>1.2116903504194743e-32 2.4023905458431283e-19 3.631412292363747e-11 1.319685223204309e-18 6.168958095687863e-20 1.1841709852326744e-11 6.806017245073176e-12 3.6314122923637464e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-5.894222546880216e-07" sigma-noise="1.0699374223515878e-07" sigma-stand="5.211760024373578e-11" sigma-total="1.0704408040456942e-07" unit="rad/s/(m/s^2)" sigma-model="3.2820048647234194e-09">
-            <stand-contributions>1.2010005678517729e-12 8.421833149199674e-12 4.389099729415201e-11 2.0267882561053652e-11 1.002189678952184e-14 1.3067764018147795e-11 1.0799866615742139e-11 4.3890997294152e-12</stand-contributions>
+          <canonical-parameter name="tau" value="-5.860825312049128e-07" sigma-noise="1.0705805767898606e-07" sigma-stand="5.0348561837846547e-11" sigma-total="1.0705806970312998e-07" unit="rad/s/(m/s^2)" sigma-model="1.0877286160815442e-11" formula-value="-5.894222546880216e-07">
+            <stand-contributions>1.194195582516082e-12 8.421832874135116e-12 4.038748276607893e-11 2.026788406306652e-11 9.944830516479988e-15 1.5057821821176183e-11 1.3328121922323444e-11 4.038748276607893e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="5.539772538277272e-07" sigma-noise="1.0699374223474313e-07" sigma-stand="3.7670467771845314e-11" sigma-total="1.0699402578126061e-07" unit="rad/s/(m/s^2)" sigma-model="2.4342642063952066e-10">
-            <stand-contributions>1.1287782080373264e-12 2.137801178426845e-28 4.3806043489602584e-12 7.50019759597369e-28 1.0748666658805957e-11 2.477347606047193e-11 2.5867923369281947e-11 4.380604348960258e-13</stand-contributions>
+          <canonical-parameter name="rho" value="5.543015632431298e-07" sigma-noise="1.0705805767856965e-07" sigma-stand="3.123238602542683e-11" sigma-total="1.0705806237611579e-07" unit="rad/s/(m/s^2)" sigma-model="1.0333498962836816e-11" formula-value="5.539772538277272e-07">
+            <stand-contributions>1.1294390174807436e-12 1.9080612263799867e-20 5.872190767767748e-12 7.18288084004114e-20 1.0748666667854998e-11 2.0983633330061823e-11 1.9583466261689818e-11 5.872190767767747e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="3.1715803983118115e-07" sigma-noise="1.0699374223388336e-07" sigma-stand="3.7485856415293746e-11" sigma-total="1.06993844684561e-07" unit="rad/s/(m/s^2)" sigma-model="1.432409992100929e-10">
-            <stand-contributions>6.462378759987865e-13 4.947121121179573e-28 2.513093790895215e-12 4.603587266267739e-28 1.0748664467880669e-11 2.4774013620456353e-11 2.5867111788526992e-11 2.5130937908952143e-13</stand-contributions>
+          <canonical-parameter name="epsilon" value="3.1732163076503155e-07" sigma-noise="1.0705805767770831e-07" sigma-stand="3.5612972200188207e-11" sigma-total="1.0705806370232024e-07" unit="rad/s/(m/s^2)" sigma-model="9.798262254677735e-12" formula-value="3.1715803983118115e-07">
+            <stand-contributions>6.465712071597459e-13 4.635616057679926e-20 5.0530226708760625e-12 1.5511749025056747e-19 1.0748664509368305e-11 2.7631239171364355e-11 1.9054086155778894e-11 5.053022670876062e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.5704196006256002" sigma-noise="9.466468789876296e-07" sigma-stand="1.1498366215229046e-05" sigma-total="1.1771602350559269e-05" unit="rad" sigma-model="2.3371041839581608e-06">
-            <stand-contributions>1.1195510652277705e-29 2.8903848792515383e-31 1.8836306682618594e-09 4.729558132496767e-31 0.0 2.782304411595451e-09 1.1498365722778073e-05 1.8836306682618588e-10</stand-contributions>
+          <canonical-parameter name="alpha_x" value="1.5704219378736441" sigma-noise="9.472159194218229e-07" sigma-stand="1.0647413074816824e-05" sigma-total="1.0760791894729685e-05" unit="rad" sigma-model="1.8083712421321536e-06" formula-value="1.5704196006256002">
+            <stand-contributions>1.3565762045869655e-27 2.0219995727974173e-15 8.04115206778896e-07 2.6378747672108335e-15 1.2734350538266303e-13 1.3226641427096967e-06 1.0533987728915364e-05 8.041152067788958e-08</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="1.5713373891922071" sigma-noise="9.466467404228976e-07" sigma-stand="1.1498362188518317e-05" sigma-total="1.2402239418649278e-05" unit="rad" sigma-model="4.550502118227939e-06">
-            <stand-contributions>1.1947226882819043e-28 6.126710836953512e-32 2.7053112665962673e-09 6.492226684941143e-31 0.0 1.149836186708565e-05 1.4823120022381128e-12 2.7053112665962664e-10</stand-contributions>
+          <canonical-parameter name="alpha_z" value="1.5713328385487282" sigma-noise="9.47215783096208e-07" sigma-stand="6.125921220931077e-06" sigma-total="6.327924698512196e-06" unit="rad" sigma-model="1.8343596598954384e-06" formula-value="1.5713373891922071">
+            <stand-contributions>1.0836066024444663e-26 1.3661297052820852e-14 8.197900130626352e-07 5.817753458101241e-14 6.141108163403474e-14 5.892977195106447e-06 1.4563496698377876e-06 8.19790013062635e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G3">
-        <coefficients>-0.5639583333333337 -0.02258178180243864 -0.12436093430439285 -0.12275026613279962 141292.201980034 141401.85177807717 -39.11232726483328</coefficients>
+        <coefficients>-0.5639583506095756 -0.022277106123986916 -0.1240573910039743 -0.12275121868684402 141341.81294168122 141451.27835230174 -39.26743358175395</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="2.8212742282644218e-06" sigma-noise="7.495592886116273e-07" sigma-stand="3.2327798384357774e-10" sigma-total="7.495604582768626e-07" unit="rad/s" sigma-model="1.2841182175850605e-09">
-            <stand-contributions>8.151028954574699e-28 1.1102792097094954e-27 2.1159557329391915e-11 3.831678377525317e-27 4.973495165891833e-11 3.1112876225448944e-10 6.915040552595019e-11 2.1159557329391912e-12</stand-contributions>
+          <canonical-parameter name="mu" value="2.820286271023008e-06" sigma-noise="7.492967840741959e-07" sigma-stand="3.2847453424051413e-10" sigma-total="7.492968561951376e-07" unit="rad/s" sigma-model="6.255468348510734e-12" formula-value="2.8212742282644218e-06">
+            <stand-contributions>1.0587911840678755e-27 1.158901002940027e-19 2.046893912916303e-11 5.105603199307625e-19 4.973495166631016e-11 3.165656160832637e-10 6.917367777798189e-11 2.046893912916303e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="5.002628849526862e-06" sigma-noise="5.321453977250191e-12" sigma-stand="3.984025396695574e-11" sigma-total="1.7524403332092017e-09" unit="rad/s per reading unit" sigma-model="1.7519793257198541e-09">
-            <stand-contributions>5.966165173670137e-34 3.562428459742557e-35 3.7519717466228715e-11 1.816053689528954e-33 0.0 1.286232172125076e-11 5.035622045551365e-15 3.751971746622871e-12</stand-contributions>
+          <canonical-parameter name="beta" value="5.000876869674145e-06" sigma-noise="5.317727357543171e-12" sigma-stand="3.8502998876315226e-11" sigma-total="3.97025935015967e-11" unit="rad/s per reading unit" sigma-model="1.1092074905748845e-11" formula-value="5.002628849526862e-06">
+            <stand-contributions>2.4738677987730935e-32 2.0544191515521783e-19 3.6295127286507174e-11 9.054411655967166e-19 8.376405859775529e-20 1.1577574724535246e-11 4.234508067785255e-12 3.629512728650717e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="5.198135495213655e-07" sigma-noise="1.322675490482705e-07" sigma-stand="6.005338932898176e-11" sigma-total="1.3228798757989597e-07" unit="rad/s/(m/s^2)" sigma-model="2.324547330662671e-09">
-            <stand-contributions>1.0591666045637227e-12 8.421833149199672e-12 4.9966100748968037e-11 2.0267882561053646e-11 7.600453964450724e-12 2.188424425615561e-11 8.081399351289227e-12 4.996610074896803e-12</stand-contributions>
+          <canonical-parameter name="tau" value="5.174800319804755e-07" sigma-noise="1.322212273864517e-07" sigma-stand="5.963016380439878e-11" sigma-total="1.3222124114839306e-07" unit="rad/s/(m/s^2)" sigma-model="1.5075718007647363e-11" formula-value="5.198135495213655e-07">
+            <stand-contributions>1.0544118538406024e-12 8.421832869239735e-12 4.8374796560902016e-11 2.026788379996749e-11 7.600453966893804e-12 2.3587928799081428e-11 9.759653226952744e-12 4.837479656090201e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.7998340453408425e-07" sigma-noise="1.322675490759961e-07" sigma-stand="3.955689394237436e-11" sigma-total="1.3226759605566398e-07" unit="rad/s/(m/s^2)" sigma-model="1.0422583846730778e-10">
-            <stand-contributions>3.667322862855647e-13 1.753156698946546e-27 1.1849538917629188e-11 3.3711952523913185e-27 9.309227374412696e-12 2.751686440237124e-11 2.406154892490165e-11 1.1849538917629186e-12</stand-contributions>
+          <canonical-parameter name="rho" value="1.799204801054292e-07" sigma-noise="1.322212274141484e-07" sigma-stand="4.8336637667475794e-11" sigma-total="1.3222123664227336e-07" unit="rad/s/(m/s^2)" sigma-model="1.6178548639447314e-11" formula-value="1.7998340453408425e-07">
+            <stand-contributions>3.666040721335781e-13 3.8831632267338766e-20 6.409286894086868e-12 2.0789462105078928e-19 9.309229552716134e-12 4.384753438516481e-11 1.6897880572786057e-11 6.409286894086867e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-6.886917370682177e-07" sigma-noise="1.322675490410236e-07" sigma-stand="3.769056633502791e-11" sigma-total="1.322676158128889e-07" unit="rad/s/(m/s^2)" sigma-model="1.2744774462808532e-10">
-            <stand-contributions>1.4032710178741778e-12 1.774676899540496e-27 1.2861876929978958e-11 2.5414724116858867e-27 9.308013131134543e-12 2.6463469473459627e-11 2.1553958781158668e-11 1.2861876929978958e-12</stand-contributions>
+          <canonical-parameter name="epsilon" value="-6.884574611611971e-07" sigma-noise="1.3222122737921232e-07" sigma-stand="3.065129905407316e-11" sigma-total="1.3222123135602144e-07" unit="rad/s/(m/s^2)" sigma-model="1.613734191842243e-11" formula-value="-6.886917370682177e-07">
+            <stand-contributions>1.4027936597576022e-12 2.1630428611446596e-20 8.788459035454569e-12 1.345749513632222e-19 9.308010919560687e-12 2.215358624743225e-11 1.6795965896882735e-11 8.788459035454568e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.141869257649609" sigma-noise="1.5037603528779476e-06" sigma-stand="1.2594201380311718e-05" sigma-total="1.2723007758194652e-05" unit="rad" sigma-model="9.998613945683132e-07">
-            <stand-contributions>1.1257205502066266e-28 9.737831156939658e-32 1.3830202285379496e-09 1.0386930313671995e-31 0.0 5.138237899429969e-06 1.1498365873672429e-05 1.3830202285379496e-10</stand-contributions>
+          <canonical-parameter name="alpha_x" value="3.141870257532511" sigma-noise="1.5032349014117024e-06" sigma-stand="1.181287591003879e-05" sigma-total="1.2193396662304341e-05" unit="rad" sigma-model="3.400173852982791e-06" formula-value="3.141869257649609">
+            <stand-contributions>1.1183481881716935e-26 1.3693022882763605e-14 1.4922494929817472e-06 7.11734606903022e-14 1.2094416554172945e-13 5.028830906773191e-06 1.0583280226010277e-05 1.492249492981747e-07</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.7857860569463284" sigma-noise="1.0637315174307768e-06" sigma-stand="3.5934478523900685e-06" sigma-total="3.829500484637071e-06" unit="rad" sigma-model="7.878335819277993e-07">
-            <stand-contributions>1.47727196890864e-29 5.172696461688347e-28 2.4999991520557903e-06 8.729297823268877e-28 0.0 2.569118669563821e-06 1.005814570866139e-09 2.49999915205579e-07</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.785785269224323" sigma-noise="1.063358986059113e-06" sigma-stand="4.809794909058201e-06" sigma-total="5.235958854650309e-06" unit="rad" sigma-model="2.3407381200348263e-06" formula-value="0.7857860569463284">
+            <stand-contributions>7.543887186483614e-27 1.2843722317227635e-15 9.779963790021179e-07 6.6306491437685675e-15 8.740399254576156e-14 4.635701593708469e-06 8.236237701622478e-07 9.779963790021178e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G4">
-        <coefficients>1.7572916666666665 -0.0034044505113064965 -0.17966337490891515 0.10915298433437244 47.00641244219129 -99.36043097227027 200244.8978485999</coefficients>
+        <coefficients>1.757291682182878 -0.003398293344575523 -0.17966092952245302 0.10804488416009286 48.008996448450944 -98.9622437112955 200064.46363903227</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-8.775711245571919e-06" sigma-noise="7.010384777126739e-07" sigma-stand="1.4151005090344478e-10" sigma-total="7.01069834967334e-07" unit="rad/s" sigma-model="6.6291962052179734e-09">
-            <stand-contributions>1.6774158047896186e-29 3.368262588635509e-27 6.937808487898438e-11 7.000533001446955e-27 4.9734951658918344e-11 7.530545332736504e-11 8.378046276579232e-11 6.937808487898436e-12</stand-contributions>
+          <canonical-parameter name="mu" value="-8.78362596052934e-06" sigma-noise="7.016707302106296e-07" sigma-stand="1.4109389185849302e-10" sigma-total="7.016707447162456e-07" unit="rad/s" sigma-model="2.0162025809755617e-11" formula-value="-8.775711245571919e-06">
+            <stand-contributions>0.0 4.2566749847150477e-19 6.375733064256815e-11 2.3091556790369946e-18 4.9734951669437044e-11 7.847234881764353e-11 8.467800299065008e-11 6.375733064256814e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="4.993884289122136e-06" sigma-noise="4.920645103742795e-12" sigma-stand="3.9677035820891035e-11" sigma-total="4.504059234172892e-09" unit="rad/s per reading unit" sigma-model="4.50388178186532e-09">
-            <stand-contributions>8.607741217618023e-34 3.0984121747375445e-34 3.948011943320984e-11 4.635561606376459e-33 0.0 1.4765928430573735e-14 1.8020391487737085e-14 3.948011943320984e-12</stand-contributions>
+          <canonical-parameter name="beta" value="4.998388172883439e-06" sigma-noise="4.929524767760337e-12" sigma-stand="3.893863837382897e-11" sigma-total="4.021424482391407e-11" unit="rad/s per reading unit" sigma-model="1.1473351840698404e-11" formula-value="4.993884289122136e-06">
+            <stand-contributions>5.099196891348621e-32 2.4222333669299793e-19 3.628158727050022e-11 1.3140566385610209e-18 6.171530545707668e-20 1.184881600641556e-11 6.804851727873415e-12 3.628158727050021e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-5.455384951462344e-07" sigma-noise="1.237055461762407e-07" sigma-stand="5.2178315403514604e-11" sigma-total="1.238153397333864e-07" unit="rad/s/(m/s^2)" sigma-model="5.212818427230061e-09">
-            <stand-contributions>1.1115834823753295e-12 8.421833149199675e-12 4.423765993179073e-11 2.0267882561053652e-11 8.344095003667246e-15 1.0750628284404792e-11 1.2145381981321236e-11 4.423765993179072e-12</stand-contributions>
+          <canonical-parameter name="tau" value="-5.404903181065149e-07" sigma-noise="1.2381711371955697e-07" sigma-stand="5.154010794096565e-11" sigma-total="1.2381712471485375e-07" unit="rad/s/(m/s^2)" sigma-model="1.3045739299203592e-11" formula-value="-5.455384951462344e-07">
+            <stand-contributions>1.1012973700965717e-12 8.421832875966366e-12 4.0657352924520055e-11 2.0267884037423817e-11 8.357248877568644e-15 1.7795927594428455e-11 1.368246393150091e-11 4.065735292452005e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-6.221252923327146e-07" sigma-noise="1.2370554617459647e-07" sigma-stand="3.796440958549479e-11" sigma-total="1.2370673028848585e-07" unit="rad/s/(m/s^2)" sigma-model="5.399287143420932e-10">
-            <stand-contributions>1.2676359323453365e-12 1.9782319052056625e-28 4.9229192870548256e-12 8.239479177094996e-30 1.0748665654051851e-11 2.491966700342955e-11 2.605164854215375e-11 4.922919287054825e-13</stand-contributions>
+          <canonical-parameter name="rho" value="-6.227009499169553e-07" sigma-noise="1.2381711371790832e-07" sigma-stand="3.2731134897194635e-11" sigma-total="1.238171182859399e-07" unit="rad/s/(m/s^2)" sigma-model="1.2729094317540494e-11" formula-value="-6.221252923327146e-07">
+            <stand-contributions>1.2688088861658983e-12 7.58360162861349e-20 6.502631135552157e-12 3.8483232627705414e-19 1.0748665625791374e-11 2.2732602068086023e-11 1.986719034855754e-11 6.502631135552157e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="6.463500559138833e-07" sigma-noise="1.237055461747263e-07" sigma-stand="3.7992860003458416e-11" sigma-total="1.2370619726682277e-07" unit="rad/s/(m/s^2)" sigma-model="3.995552193557558e-10">
-            <stand-contributions>1.316996055051353e-12 6.342290951230475e-28 5.111488173004033e-12 8.669921163343412e-28 1.0748666906045006e-11 2.4920916249115896e-11 2.6052801024546783e-11 5.111488173004032e-13</stand-contributions>
+          <canonical-parameter name="epsilon" value="6.46906190729487e-07" sigma-noise="1.238171137180385e-07" sigma-stand="3.565448039981164e-11" sigma-total="1.2381711901415862e-07" unit="rad/s/(m/s^2)" sigma-model="1.1764214567202035e-11" formula-value="6.463500559138833e-07">
+            <stand-contributions>1.3181292294845035e-12 2.832958399118235e-20 6.4713529149809166e-12 7.689482701676965e-20 1.0748666902619375e-11 2.727390129480287e-11 1.917831544367444e-11 6.471352914980916e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.570300132265671" sigma-noise="9.853342517441292e-07" sigma-stand="1.1498365816660732e-05" sigma-total="1.1643135163228927e-05" unit="rad" sigma-model="1.5424968031751973e-06">
-            <stand-contributions>3.359657403446048e-30 5.290406908381339e-32 2.4809722389022552e-09 1.7838506394769974e-31 0.0 1.2071097327593792e-09 1.1498365482965943e-05 2.480972238902255e-10</stand-contributions>
+          <canonical-parameter name="alpha_x" value="1.570301675051954" sigma-noise="9.862229061030715e-07" sigma-stand="1.0647694858770276e-05" sigma-total="1.0809584295073517e-05" unit="rad" sigma-model="2.16064385050932e-06" formula-value="1.570300132265671">
+            <stand-contributions>3.970466940254533e-27 1.7699245940133637e-15 8.043161541064511e-07 3.261976190721588e-15 1.2729750848877536e-13 1.324325068218032e-06 1.0534048376510244e-05 8.04316154106451e-08</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="1.5705615822081578" sigma-noise="9.85334224595697e-07" sigma-stand="1.1498364060552142e-05" sigma-total="1.2667267605529522e-05" unit="rad" sigma-model="5.222682164074399e-06">
-            <stand-contributions>3.1866928021868006e-30 2.735947553919213e-31 1.173722746085569e-09 5.467497984459726e-32 0.0 1.1498364000047793e-05 8.470739779813371e-13 1.1737227460855687e-10</stand-contributions>
+          <canonical-parameter name="alpha_z" value="1.5705563591925538" sigma-noise="9.8622287770752e-07" sigma-stand="6.1199396867512325e-06" sigma-total="6.407918022069728e-06" unit="rad" sigma-model="2.1932165244605414e-06" formula-value="1.5705615822081578">
+            <stand-contributions>5.9557004103818e-28 1.3299021063756419e-14 8.203876074599704e-07 5.90967211594318e-14 6.143383167535511e-14 5.88660973855489e-06 1.4566129790321308e-06 8.203876074599703e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
@@ -1413,34 +1413,34 @@
       <canonical-check name="D± -z" channel="G4" value="-38.19124999998836" unit="reading units"/>
     </checks>
     <table>
-      <normalised-error channel="G1" parameter="mu" value="0.04583023136729275"/>
-      <normalised-error channel="G1" parameter="beta" value="0.6316315587461796"/>
-      <normalised-error channel="G1" parameter="tau" value="0.008087222079195058"/>
-      <normalised-error channel="G1" parameter="rho" value="0.00808722124027019"/>
-      <normalised-error channel="G1" parameter="epsilon" value="0.008087221298735847"/>
-      <normalised-error channel="G1" parameter="alpha_x" value="0.9979158477982076"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.29171610504767215"/>
-      <normalised-error channel="G2" parameter="mu" value="0.04780425102655564"/>
-      <normalised-error channel="G2" parameter="beta" value="0.6308371961085316"/>
-      <normalised-error channel="G2" parameter="tau" value="0.008435559139588109"/>
-      <normalised-error channel="G2" parameter="rho" value="0.008435558661622012"/>
-      <normalised-error channel="G2" parameter="epsilon" value="0.008435558656442226"/>
-      <normalised-error channel="G2" parameter="alpha_x" value="0.9096167468035122"/>
-      <normalised-error channel="G2" parameter="alpha_z" value="0.9096164295052823"/>
-      <normalised-error channel="G3" parameter="mu" value="0.059096461284120244"/>
-      <normalised-error channel="G3" parameter="beta" value="0.6334600143875111"/>
-      <normalised-error channel="G3" parameter="tau" value="0.010428186654364685"/>
-      <normalised-error channel="G3" parameter="rho" value="0.01042818604805718"/>
-      <normalised-error channel="G3" parameter="epsilon" value="0.010428186002331984"/>
+      <normalised-error channel="G1" parameter="mu" value="0.04584871011181739"/>
+      <normalised-error channel="G1" parameter="beta" value="0.6316374763299962"/>
+      <normalised-error channel="G1" parameter="tau" value="0.008090482846154571"/>
+      <normalised-error channel="G1" parameter="rho" value="0.008090482007050492"/>
+      <normalised-error channel="G1" parameter="epsilon" value="0.008090482065541608"/>
+      <normalised-error channel="G1" parameter="alpha_x" value="0.9979259972570981"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.29172535196096433"/>
+      <normalised-error channel="G2" parameter="mu" value="0.047833209365531835"/>
+      <normalised-error channel="G2" parameter="beta" value="0.630845437009471"/>
+      <normalised-error channel="G2" parameter="tau" value="0.008440669140580939"/>
+      <normalised-error channel="G2" parameter="rho" value="0.00844066866257175"/>
+      <normalised-error channel="G2" parameter="epsilon" value="0.008440668657388514"/>
+      <normalised-error channel="G2" parameter="alpha_x" value="0.909624660569404"/>
+      <normalised-error channel="G2" parameter="alpha_z" value="0.9096243483626306"/>
+      <normalised-error channel="G3" parameter="mu" value="0.059076039839882556"/>
+      <normalised-error channel="G3" parameter="beta" value="0.6334590736333895"/>
+      <normalised-error channel="G3" parameter="tau" value="0.010424583077733269"/>
+      <normalised-error channel="G3" parameter="rho" value="0.010424582471531075"/>
+      <normalised-error channel="G3" parameter="epsilon" value="0.010424582425822948"/>
       <normalised-error channel="G3" parameter="alpha_x" value="1.0"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.295465596614439"/>
-      <normalised-error channel="G4" parameter="mu" value="0.05527099840824537"/>
-      <normalised-error channel="G4" parameter="beta" value="0.631205191845074"/>
-      <normalised-error channel="G4" parameter="tau" value="0.009753144416586795"/>
-      <normalised-error channel="G4" parameter="rho" value="0.009753144008156234"/>
-      <normalised-error channel="G4" parameter="epsilon" value="0.009753144008855115"/>
-      <normalised-error channel="G4" parameter="alpha_x" value="0.9098720641715471"/>
-      <normalised-error channel="G4" parameter="alpha_z" value="0.909871926039958"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.2954588550478208"/>
+      <normalised-error channel="G4" parameter="mu" value="0.055321103576150193"/>
+      <normalised-error channel="G4" parameter="beta" value="0.6312167566238519"/>
+      <normalised-error channel="G4" parameter="tau" value="0.009761985996015951"/>
+      <normalised-error channel="G4" parameter="rho" value="0.00976198558753295"/>
+      <normalised-error channel="G4" parameter="epsilon" value="0.009761985588232025"/>
+      <normalised-error channel="G4" parameter="alpha_x" value="0.9098822822182444"/>
+      <normalised-error channel="G4" parameter="alpha_z" value="0.9098821423748129"/>
     </table>
   </canonical>
   <noise>
@@ -3519,42 +3519,42 @@
       </budget-entry>
     </entries>
     <parameters>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="1.124969486778291e-07" sigma-stand="1.8625556150087093e-07" bound="7.389177919445193e-10" sigma-canonical="5.812950229015865e-07" sigma-bias-instability="3.9325381757645873e-07" sigma-total="4.494388308660985e-07"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="7.010882020211217e-07" sigma-stand="7.466873942060836e-06" bound="5.98184311315315e-05" sigma-canonical="8.011399254439637e-06" sigma-bias-instability="1.3483644966349232e-06" sigma-total="7.619961807609399e-06"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="1.124969486778291e-07" sigma-stand="1.8625556150087093e-07" bound="7.389177919445193e-10" sigma-canonical="5.815266955791828e-07" sigma-bias-instability="3.9325381757645873e-07" sigma-total="4.494388308660985e-07"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="7.010882020211217e-07" sigma-stand="7.466873942060836e-06" bound="5.98184311315315e-05" sigma-canonical="8.0114370397409e-06" sigma-bias-instability="1.3483644966349232e-06" sigma-total="7.619961807609399e-06"/>
       <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="6.551332026210569e-07" sigma-stand="6.6897811986157486e-06" bound="5.98184206922619e-05" sigma-bias-instability="1.2599817693094555e-06" sigma-total="6.83885414799303e-06"/>
       <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="7.250285616892245e-07" sigma-stand="8.03085282059975e-06" bound="3.594316292805088e-08" sigma-bias-instability="1.394407675148002e-06" sigma-total="8.183192299213783e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.773298319179184e-08" sigma-stand="2.957112373229731e-08" bound="4.410123932449369e-11" sigma-canonical="1.0257556646530203e-07" sigma-bias-instability="6.220638149688201e-08" sigma-total="7.112344163921507e-08"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.8413109824162782e-08" sigma-stand="3.7287104258093435e-08" bound="7.359410130421018e-11" sigma-canonical="1.0257555582466514e-07" sigma-bias-instability="6.447794067900081e-08" sigma-total="7.672532562039317e-08"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.74647052961677e-08" sigma-stand="3.524964197562299e-08" bound="6.528870677726488e-11" sigma-canonical="1.025755565662236e-07" sigma-bias-instability="6.093047721956328e-08" sigma-total="7.252638309398387e-08"/>
-      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.0256030582638534e-06" sigma-stand="1.1361127498775814e-05" bound="5.0846323623904535e-08" sigma-canonical="1.265722424464342e-05" sigma-bias-instability="1.9724861221588793e-06" sigma-total="1.1576604907254526e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="6.551684574603784e-07" sigma-stand="6.689414897305342e-06" bound="5.98184206954534e-05" sigma-canonical="3.7000275779856945e-06" sigma-bias-instability="1.2600495730057782e-06" sigma-total="6.838511702291201e-06"/>
-      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="1.129384055785718e-07" sigma-stand="2.091654345129854e-07" bound="8.898117245007835e-10" sigma-canonical="6.063328149616615e-07" sigma-bias-instability="3.9303841872218184e-07" sigma-total="4.593304486328652e-07"/>
-      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="7.279269565793016e-07" sigma-stand="7.762477000080598e-06" bound="8.900087879193696e-05" sigma-canonical="8.001323829684674e-06" sigma-bias-instability="1.393745887117197e-06" sigma-total="7.920129697722834e-06"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.773298319179184e-08" sigma-stand="2.957112373229731e-08" bound="4.410123932449369e-11" sigma-canonical="1.0261644752251539e-07" sigma-bias-instability="6.220638149688201e-08" sigma-total="7.112344163921507e-08"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.8413109824162782e-08" sigma-stand="3.7287104258093435e-08" bound="7.359410130421018e-11" sigma-canonical="1.0261643687965497e-07" sigma-bias-instability="6.447794067900081e-08" sigma-total="7.672532562039317e-08"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.74647052961677e-08" sigma-stand="3.524964197562299e-08" bound="6.528870677726488e-11" sigma-canonical="1.0261643762153288e-07" sigma-bias-instability="6.093047721956328e-08" sigma-total="7.252638309398387e-08"/>
+      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.0256030582638534e-06" sigma-stand="1.1361127498775814e-05" bound="5.0846323623904535e-08" sigma-canonical="1.2657294091855045e-05" sigma-bias-instability="1.9724861221588793e-06" sigma-total="1.1576604907254526e-05"/>
+      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="6.551684574603784e-07" sigma-stand="6.689414897305342e-06" bound="5.98184206954534e-05" sigma-canonical="3.7001276487123643e-06" sigma-bias-instability="1.2600495730057782e-06" sigma-total="6.838511702291201e-06"/>
+      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="1.129384055785718e-07" sigma-stand="2.091654345129854e-07" bound="8.898117245007835e-10" sigma-canonical="6.066972901406745e-07" sigma-bias-instability="3.9303841872218184e-07" sigma-total="4.593304486328652e-07"/>
+      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="7.279269565793016e-07" sigma-stand="7.762477000080598e-06" bound="8.900087879193696e-05" sigma-canonical="8.001391129884103e-06" sigma-bias-instability="1.393745887117197e-06" sigma-total="7.920129697722834e-06"/>
       <parameter-errors channel="G2" parameter="delta_1" unit="rad" sigma-noise="6.875060083384445e-07" sigma-stand="6.5658111347955366e-06" bound="9.554192502567897e-08" sigma-bias-instability="1.3163527804054622e-06" sigma-total="6.73166584225537e-06"/>
       <parameter-errors channel="G2" parameter="delta_2" unit="rad" sigma-noise="6.74701841558328e-07" sigma-stand="1.0674257031256777e-05" bound="6.668451397983841e-08" sigma-bias-instability="1.291836924283238e-06" sigma-total="1.0773292365070137e-05"/>
-      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.821317215792921e-08" sigma-stand="3.122680056178856e-08" bound="1.2127211970694166e-10" sigma-canonical="1.0699375492863055e-07" sigma-bias-instability="6.366736697283816e-08" sigma-total="7.321452267572418e-08"/>
-      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.780257033110976e-08" sigma-stand="3.828801371561063e-08" bound="7.467089086557355e-11" sigma-canonical="1.069937488662716e-07" sigma-bias-instability="6.217230883937117e-08" sigma-total="7.515516942366006e-08"/>
-      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.781582460101968e-08" sigma-stand="3.861549281873449e-08" bound="6.25325924638376e-11" sigma-canonical="1.0699374880057296e-07" sigma-bias-instability="6.170717423132407e-08" sigma-total="7.494221269393517e-08"/>
-      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="6.747018415583282e-07" sigma-stand="1.0674257031256779e-05" bound="6.668451397983842e-08" sigma-canonical="1.153726856465679e-05" sigma-bias-instability="1.2918369242832383e-06" sigma-total="1.0773292365070139e-05"/>
-      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="6.875059692963512e-07" sigma-stand="6.565810884784099e-06" bound="9.554191832119713e-08" sigma-canonical="1.1537264540154266e-05" sigma-bias-instability="1.316352705652416e-06" sigma-total="6.7316655797986505e-06"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="1.1159884000260867e-07" sigma-stand="1.8751104821998659e-07" bound="4.3521061792193656e-10" sigma-canonical="7.495593583250252e-07" sigma-bias-instability="5.316668564697624e-07" sigma-total="5.747036980592042e-07"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="6.499246373086644e-07" sigma-stand="7.65275849455705e-06" bound="5.936331309039743e-05" sigma-canonical="8.034590762145201e-06" sigma-bias-instability="1.7035126162755747e-06" sigma-total="7.8669606484338e-06"/>
+      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.821317215792921e-08" sigma-stand="3.122680056178856e-08" bound="1.2127211970694166e-10" sigma-canonical="1.070580703759879e-07" sigma-bias-instability="6.366736697283816e-08" sigma-total="7.321452267572418e-08"/>
+      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.780257033110976e-08" sigma-stand="3.828801371561063e-08" bound="7.467089086557355e-11" sigma-canonical="1.0705806431311058e-07" sigma-bias-instability="6.217230883937117e-08" sigma-total="7.515516942366006e-08"/>
+      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.781582460101968e-08" sigma-stand="3.861549281873449e-08" bound="6.25325924638376e-11" sigma-canonical="1.070580642473685e-07" sigma-bias-instability="6.170717423132407e-08" sigma-total="7.494221269393517e-08"/>
+      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="6.747018415583282e-07" sigma-stand="1.0674257031256779e-05" bound="6.668451397983842e-08" sigma-canonical="1.1537315265537217e-05" sigma-bias-instability="1.2918369242832383e-06" sigma-total="1.0773292365070139e-05"/>
+      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="6.875059692963512e-07" sigma-stand="6.565810884784099e-06" bound="9.554191832119713e-08" sigma-canonical="1.1537311305631413e-05" sigma-bias-instability="1.316352705652416e-06" sigma-total="6.7316655797986505e-06"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="1.1159884000260867e-07" sigma-stand="1.8751104821998659e-07" bound="4.3521061792193656e-10" sigma-canonical="7.492968537654962e-07" sigma-bias-instability="5.316668564697624e-07" sigma-total="5.747036980592042e-07"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="6.499246373086644e-07" sigma-stand="7.65275849455705e-06" bound="5.936331309039743e-05" sigma-canonical="8.034541451139493e-06" sigma-bias-instability="1.7035126162755747e-06" sigma-total="7.8669606484338e-06"/>
       <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="6.955175621419522e-07" sigma-stand="4.501317761995782e-06" bound="5.9363295271551046e-05" sigma-bias-instability="1.8230158866515672e-06" sigma-total="4.906016020835093e-06"/>
       <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="7.191952747414348e-07" sigma-stand="8.319497505162007e-06" bound="2.3319601062153628e-08" sigma-bias-instability="1.8850773588631875e-06" sigma-total="8.560654018853109e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.7604510689605062e-08" sigma-stand="2.9799088856843146e-08" bound="5.851888444390238e-11" sigma-canonical="1.3226756268127956e-07" sigma-bias-instability="8.347188930664347e-08" sigma-total="9.036293929337949e-08"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7326336376031873e-08" sigma-stand="3.4519719541641995e-08" bound="5.850692362114105e-11" sigma-canonical="1.3226755499108196e-07" sigma-bias-instability="8.306427147521052e-08" sigma-total="9.16050553471614e-08"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.8252483074895827e-08" sigma-stand="3.745499234234136e-08" bound="6.363717557933006e-11" sigma-canonical="1.3226755441111917e-07" sigma-bias-instability="8.712387276372372e-08" sigma-total="9.65743174716432e-08"/>
-      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.016724410662625e-06" sigma-stand="1.1760684959611009e-05" bound="3.296612356395326e-08" sigma-canonical="1.2683658920308967e-05" sigma-bias-instability="2.664928753085317e-06" sigma-total="1.2101623217795155e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="6.955010276748159e-07" sigma-stand="4.501715924713173e-06" bound="5.936329526977795e-05" sigma-canonical="3.74758485014314e-06" sigma-bias-instability="1.8229725482855468e-06" sigma-total="4.906362895069585e-06"/>
-      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="1.1167566443642938e-07" sigma-stand="2.0917227602615334e-07" bound="1.3063728895859537e-09" sigma-canonical="7.010384919951241e-07" sigma-bias-instability="5.016183842508843e-07" sigma-total="5.548382633738837e-07"/>
-      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="7.196877054017035e-07" sigma-stand="7.763076429590206e-06" bound="8.878476820040288e-05" sigma-canonical="8.005991362091104e-06" sigma-bias-instability="1.778530954885616e-06" sigma-total="7.996654200504842e-06"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.7604510689605062e-08" sigma-stand="2.9799088856843146e-08" bound="5.851888444390238e-11" sigma-canonical="1.3222124101638326e-07" sigma-bias-instability="8.347188930664347e-08" sigma-total="9.036293929337949e-08"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7326336376031873e-08" sigma-stand="3.4519719541641995e-08" bound="5.850692362114105e-11" sigma-canonical="1.3222123332755717e-07" sigma-bias-instability="8.306427147521052e-08" sigma-total="9.16050553471614e-08"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.8252483074895827e-08" sigma-stand="3.745499234234136e-08" bound="6.363717557933006e-11" sigma-canonical="1.3222123274781357e-07" sigma-bias-instability="8.712387276372372e-08" sigma-total="9.65743174716432e-08"/>
+      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.016724410662625e-06" sigma-stand="1.1760684959611009e-05" bound="3.296612356395326e-08" sigma-canonical="1.2683599912864196e-05" sigma-bias-instability="2.664928753085317e-06" sigma-total="1.2101623217795155e-05"/>
+      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="6.955010276748159e-07" sigma-stand="4.501715924713173e-06" bound="5.936329526977795e-05" sigma-canonical="3.747481908139495e-06" sigma-bias-instability="1.8229725482855468e-06" sigma-total="4.906362895069585e-06"/>
+      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="1.1167566443642938e-07" sigma-stand="2.0917227602615334e-07" bound="1.3063728895859537e-09" sigma-canonical="7.016707444980098e-07" sigma-bias-instability="5.016183842508843e-07" sigma-total="5.548382633738837e-07"/>
+      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="7.196877054017035e-07" sigma-stand="7.763076429590206e-06" bound="8.878476820040288e-05" sigma-canonical="8.006100799312708e-06" sigma-bias-instability="1.778530954885616e-06" sigma-total="7.996654200504842e-06"/>
       <parameter-errors channel="G4" parameter="delta_1" unit="rad" sigma-noise="6.79927677264832e-07" sigma-stand="6.560372521072962e-06" bound="4.2545457298375976e-08" sigma-bias-instability="1.6802738384941408e-06" sigma-total="6.806181707381005e-06"/>
       <parameter-errors channel="G4" parameter="delta_2" unit="rad" sigma-noise="6.671558761261657e-07" sigma-stand="1.0674453530642342e-05" bound="8.7892045569189e-08" sigma-bias-instability="1.6487114807480435e-06" sigma-total="1.0821612850570974e-05"/>
-      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.8009534451529022e-08" sigma-stand="3.1232239640969185e-08" bound="6.33180465400294e-11" sigma-canonical="1.2370555718050269e-07" sigma-bias-instability="8.125597966425672e-08" sigma-total="8.889505247959439e-08"/>
-      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7603523452614345e-08" sigma-stand="3.828776740034326e-08" bound="1.0347073298968421e-10" sigma-canonical="1.2370555200010876e-07" sigma-bias-instability="7.934789989360484e-08" sigma-total="8.98439001155619e-08"/>
-      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.7616629507957674e-08" sigma-stand="3.8615774260721864e-08" bound="9.383444747422223e-11" sigma-canonical="1.2370555200897312e-07" sigma-bias-instability="7.875426816670883e-08" sigma-total="8.946372679164203e-08"/>
-      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="6.671558761261657e-07" sigma-stand="1.0674453530642342e-05" bound="8.789204556918898e-08" sigma-canonical="1.1540506923069376e-05" sigma-bias-instability="1.6487114807480435e-06" sigma-total="1.0821612850570974e-05"/>
-      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="6.799275886081315e-07" sigma-stand="6.5603715929578445e-06" bound="4.25454520866028e-08" sigma-canonical="1.1540505171055415e-05" sigma-bias-instability="1.6802736194009358e-06" sigma-total="6.806180749840062e-06"/>
+      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.8009534451529022e-08" sigma-stand="3.1232239640969185e-08" bound="6.33180465400294e-11" sigma-canonical="1.2381712472844942e-07" sigma-bias-instability="8.125597966425672e-08" sigma-total="8.889505247959439e-08"/>
+      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7603523452614345e-08" sigma-stand="3.828776740034326e-08" bound="1.0347073298968421e-10" sigma-canonical="1.2381711954741446e-07" sigma-bias-instability="7.934789989360484e-08" sigma-total="8.98439001155619e-08"/>
+      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.7616629507957674e-08" sigma-stand="3.8615774260721864e-08" bound="9.383444747422223e-11" sigma-canonical="1.2381711955628125e-07" sigma-bias-instability="7.875426816670883e-08" sigma-total="8.946372679164203e-08"/>
+      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="6.671558761261657e-07" sigma-stand="1.0674453530642342e-05" bound="8.789204556918898e-08" sigma-canonical="1.154058283546e-05" sigma-bias-instability="1.6487114807480435e-06" sigma-total="1.0821612850570974e-05"/>
+      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="6.799275886081315e-07" sigma-stand="6.5603715929578445e-06" bound="4.25454520866028e-08" sigma-canonical="1.1540581061741865e-05" sigma-bias-instability="1.6802736194009358e-06" sigma-total="6.806180749840062e-06"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="INF" current="2e-05" limiting-channel="" limiting-parameter=""/>

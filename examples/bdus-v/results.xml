@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="d570e37c614e799c553a85258433bd77689beaf555136c647c02c54cb5653432">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="9041e8bd96b846e72beff01a4b08fec588dcdbe4ed8e8379316ef330a90a0c3a">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd28512b8801bdb793e809b3a70018c70bf5d2ed95bc844f77c539a4a682a040">
     <service-file path="service.xml" sha256="f6511ab2134f2cbe1411ee257a603a28f69730c10e938cd7b766b365fbfa8e86"/>
     <raw-files>
@@ -1418,106 +1418,106 @@
   <canonical>
     <channels>
       <canonical-channel channel="G1">
-        <coefficients>-0.180583333333333 -0.008984720700270633 0.021322292805299355 -0.0033045421772977404 288720.16999516287 -408289.6261341599 42.53813741488632</coefficients>
+        <coefficients>-0.18058334859999606 -0.009174372722230813 0.02180856355690843 -0.0033086757947780147 288689.28856994107 -408210.44567674 41.86505205747207</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="3.6112350980007245e-07" sigma-noise="8.040670785762696e-08" sigma-stand="2.647697230433566e-10" sigma-total="8.040717752494743e-08" unit="rad/s" sigma-model="7.366152592192878e-11">
-            <stand-contributions>1.050165904693607e-29 1.5302694084004598e-28 2.7250888656911115e-12 5.188702612687973e-27 4.973495165891832e-11 2.4970712957712164e-10 7.258298624248126e-11 2.7250888656911114e-13</stand-contributions>
+          <canonical-parameter name="mu" value="3.6118311331138517e-07" sigma-noise="8.041997220291491e-08" sigma-stand="2.6426690926061085e-10" sigma-total="8.042040641994232e-08" unit="rad/s" sigma-model="6.196557116361501e-14" formula-value="3.6112350980007245e-07">
+            <stand-contributions>0.0 3.0773779358117538e-21 2.619436887853979e-12 1.3204227981726814e-20 4.97349516687971e-11 2.4917261962392106e-10 7.259138708073819e-11 2.619436887853979e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.9997610141213092e-06" sigma-noise="2.2084241786595047e-13" sigma-stand="1.592166552054618e-11" sigma-total="3.302760187658742e-10" unit="rad/s per reading unit" sigma-model="3.2989195256555504e-10">
-            <stand-contributions>5.018476769164562e-38 6.138467852388321e-34 1.5090478259480116e-11 1.708290107424828e-33 0.0 4.847646076920955e-12 1.0100601555847706e-15 1.5090478259480113e-12</stand-contributions>
+          <canonical-parameter name="beta" value="2.000090906008335e-06" sigma-noise="2.209152867044413e-13" sigma-stand="1.5227498288497128e-11" sigma-total="1.5229403386237266e-11" unit="rad/s per reading unit" sigma-model="3.4314088320577975e-13" formula-value="1.9997610141213092e-06">
+            <stand-contributions>1.1044052673094166e-34 1.706107957871728e-20 1.4505418284844626e-11 7.307218830563648e-20 7.943381306235196e-21 3.956653764760105e-12 1.9262304891950957e-12 1.4505418284844624e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="4.518872505607375e-08" sigma-noise="1.4188601667582768e-08" sigma-stand="5.667068234565873e-11" sigma-total="1.4224984806476892e-08" unit="rad/s/(m/s^2)" sigma-model="1.0151669305726845e-09">
-            <stand-contributions>9.207606944119874e-14 8.421833149199672e-12 4.6681514068951665e-11 2.0267882561053646e-11 7.1659094288045455e-12 2.0012918382257498e-11 8.776153426998151e-12 4.668151406895166e-12</stand-contributions>
+          <canonical-parameter name="tau" value="4.620886078180472e-08" sigma-noise="1.419094229956638e-08" sigma-stand="5.4802593828244346e-11" sigma-total="1.4191048102776159e-08" unit="rad/s/(m/s^2)" sigma-model="1.0616511483913293e-12" formula-value="4.518872505607375e-08">
+            <stand-contributions>9.415468723369669e-14 8.421833096411098e-12 4.487438485702162e-11 2.026788278715071e-11 7.166117142873982e-12 1.7995912184344232e-11 1.060883919709592e-11 4.487438485702161e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-1.1704810933138742e-08" sigma-noise="1.4188601667589043e-08" sigma-stand="3.325244525177407e-11" sigma-total="1.4189838879000634e-08" unit="rad/s/(m/s^2)" sigma-model="1.844028345014622e-10">
-            <stand-contributions>2.3849599273678296e-14 3.294991660521366e-28 1.0320191378168521e-11 3.297483525191367e-27 9.479628985171317e-12 1.9054880585386163e-11 2.3349545884581475e-11 1.032019137816852e-12</stand-contributions>
+          <canonical-parameter name="rho" value="-1.189197602360121e-08" sigma-noise="1.4190942299573123e-08" sigma-stand="3.577380785489239e-11" sigma-total="1.4190987375721897e-08" unit="rad/s/(m/s^2)" sigma-model="1.112057901493718e-12" formula-value="-1.1704810933138742e-08">
+            <stand-contributions>2.4230964887446012e-14 4.636277299574499e-21 4.662043697703955e-12 2.8259459687976305e-20 9.479546637899649e-12 2.9367816329337687e-11 1.7478052034811522e-11 4.662043697703955e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-2.3655536810858423e-09" sigma-noise="1.418860166761385e-08" sigma-stand="3.326665376404884e-11" sigma-total="1.4189684242211437e-08" unit="rad/s/(m/s^2)" sigma-model="1.7208992183281182e-10">
-            <stand-contributions>4.820027224407566e-15 1.403206535357064e-28 1.0313917588744149e-11 2.2804904015662176e-27 9.479140234498717e-12 1.9059573276210802e-11 2.3368956574486184e-11 1.0313917588744146e-12</stand-contributions>
+          <canonical-parameter name="epsilon" value="-2.5395287816710535e-09" sigma-noise="1.4190942299597973e-08" sigma-stand="4.219041457286315e-11" sigma-total="1.4191005000308531e-08" unit="rad/s/(m/s^2)" sigma-model="9.998407155957805e-13" formula-value="-2.3655536810858423e-09">
+            <stand-contributions>5.174517053953427e-15 2.2129403778187172e-21 4.847889447713733e-12 3.6963873525447424e-20 9.479065526978382e-12 3.7144818407783954e-11 1.6932329574639583e-11 4.847889447713732e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00010418618191154749" sigma-noise="1.3525643942960135e-07" sigma-stand="1.2059648058891225e-05" sigma-total="1.2169872541345469e-05" unit="rad" sigma-model="1.6286166104606536e-06">
-            <stand-contributions>1.1247481862038528e-30 6.161352820395311e-32 5.20930905787696e-10 9.40578561608202e-33 0.0 3.636301667057324e-06 1.1498366023761475e-05 5.209309057876959e-11</stand-contributions>
+          <canonical-parameter name="alpha_x" value="0.00010255752236165705" sigma-noise="1.3528267510326872e-07" sigma-stand="1.0923339859286544e-05" sigma-total="1.0924411971588537e-05" unit="rad" sigma-model="2.1509700032934635e-07" formula-value="0.00010418618191154749">
+            <stand-contributions>2.0679515313825694e-30 9.687227692222042e-16 9.97577789417582e-07 9.16645583522336e-15 2.5687731082207132e-14 2.6664174707088667e-06 1.0545352459400209e-05 9.975777894175818e-08</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552908115872578" sigma-noise="1.1043440506464126e-07" sigma-stand="2.924003989652269e-06" sigma-total="4.1111167910182476e-05" unit="rad" sigma-model="4.100690346575675e-05">
-            <stand-contributions>1.0035943181221828e-30 8.681027415521491e-29 2.35706559891842e-06 3.5328333514238427e-28 0.0 1.7142005086773108e-06 3.5717242226578014e-10 2.3570655989184197e-07</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9552498048259668" sigma-noise="1.1045262294868944e-07" sigma-stand="6.9258198100380296e-06" sigma-total="6.926757415825823e-06" unit="rad" sigma-model="1.6586068375605573e-07" formula-value="0.9552908115872578">
+            <stand-contributions>4.652890945610781e-30 2.916043641498561e-16 7.190036742690244e-07 9.288271410148718e-16 1.2707082684397753e-14 6.815781824403341e-06 9.949684501529673e-07 7.190036742690243e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G2">
-        <coefficients>0.18933333333333321 0.003553832169508877 0.0016499423157736346 0.004190894668810077 288679.8982241376 -46.53213071177744 408358.8895696188</coefficients>
+        <coefficients>0.18933334605568497 0.003383195993948617 0.0016426436027547069 0.00377290446000114 288652.1131879379 -47.72059502522309 408290.82737212814</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-3.785962024669021e-07" sigma-noise="8.013066150881845e-08" sigma-stand="2.7124900483530217e-10" sigma-total="8.013114913478649e-08" unit="rad/s" sigma-model="6.761507177868769e-11">
-            <stand-contributions>7.914424317568937e-30 4.657310718376992e-27 2.856968990706925e-12 4.246930343359512e-27 4.973495165891834e-11 2.567051214696695e-10 7.20880983542851e-11 2.8569689907069243e-13</stand-contributions>
+          <canonical-parameter name="mu" value="-3.7865045256477813e-07" sigma-noise="8.014213826792996e-08" sigma-stand="2.6968055174586334e-10" sigma-total="8.01425920248824e-08" unit="rad/s" sigma-model="6.244999358837291e-14" formula-value="-3.785962024669021e-07">
+            <stand-contributions>2.4815418376590834e-29 1.880268163390042e-21 2.7376640520176383e-12 1.3387202710753527e-20 4.9734951668993294e-11 2.550464363041552e-10 7.209563196533025e-11 2.737664052017638e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.9996278299308222e-06" sigma-noise="2.1973404108893104e-13" sigma-stand="1.9259385700309748e-11" sigma-total="2.8704434432484437e-10" unit="rad/s per reading unit" sigma-model="2.8639742210480475e-10">
-            <stand-contributions>5.942466072022247e-37 3.98839473469602e-34 1.5089624950916863e-11 1.544768809403007e-33 0.0 1.1872244411300097e-11 1.1048634280682557e-15 1.5089624950916862e-12</stand-contributions>
+          <canonical-parameter name="beta" value="1.9999142277526376e-06" sigma-noise="2.1979698865996762e-13" sigma-stand="1.4832413910219325e-11" sigma-total="1.4834073742074582e-11" unit="rad/s per reading unit" sigma-model="3.2984126642016483e-13" formula-value="1.9996278299308222e-06">
+            <stand-contributions>2.524354896707238e-34 9.919140595723357e-21 1.4459492842219478e-11 7.073548841983857e-20 7.007781649417248e-21 2.1726391549895557e-12 2.0279149192053546e-12 1.4459492842219476e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-1.0944854423212579e-08" sigma-noise="1.4139890411803695e-08" sigma-stand="5.914512303381556e-11" sigma-total="1.416714641497576e-08" unit="rad/s/(m/s^2)" sigma-model="8.76378080490241e-10">
-            <stand-contributions>2.2301119906459516e-14 8.421833149199672e-12 4.626071915973349e-11 2.026788256105365e-11 7.165170903054073e-12 2.695552792289412e-11 8.777010084545955e-12 4.626071915973349e-12</stand-contributions>
+          <canonical-parameter name="tau" value="-1.0066858761839266e-08" sigma-noise="1.414191560557387e-08" sigma-stand="6.183215857260209e-11" sigma-total="1.4142050762179525e-08" unit="rad/s/(m/s^2)" sigma-model="1.0111741288761954e-12" formula-value="-1.0944854423212579e-08">
+            <stand-contributions>2.0512125209544206e-14 8.421833118793502e-12 4.432907019674845e-11 2.0267882777895563e-11 7.165339221502376e-12 3.449288878425267e-11 1.0755578814059693e-11 4.432907019674845e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.6508964063213563e-09" sigma-noise="1.413989041181158e-08" sigma-stand="3.767470882568266e-11" sigma-total="1.4140773053923305e-08" unit="rad/s/(m/s^2)" sigma-model="1.5343507042810774e-10">
-            <stand-contributions>3.363849100855292e-15 7.779636459033067e-28 1.0216027285261938e-11 2.4814403181354705e-27 9.479396466756097e-12 2.623620951779648e-11 2.3146817079691084e-11 1.0216027285261936e-12</stand-contributions>
+          <canonical-parameter name="rho" value="1.4968195892064679e-09" sigma-noise="1.4141915605582107e-08" sigma-stand="3.3174998668878034e-11" sigma-total="1.4141954502513324e-08" unit="rad/s/(m/s^2)" sigma-model="1.0888994013381876e-12" formula-value="1.6508964063213563e-09">
+            <stand-contributions>3.0499038037851615e-15 3.7445725773604945e-21 7.0842147322439806e-12 1.677938569591675e-20 9.47932596530353e-12 2.5637823689825028e-11 1.7399337450456183e-11 7.08421473224398e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-3.0163272131675718e-09" sigma-noise="1.4139890411799362e-08" sigma-stand="3.766456045929926e-11" sigma-total="1.4140549257577702e-08" unit="rad/s/(m/s^2)" sigma-model="1.312014831134099e-10">
-            <stand-contributions>6.146036507831625e-15 4.4649222975928945e-28 1.0217919548910531e-11 5.924072757056141e-29 9.479931000788025e-12 2.6228012460299576e-11 2.3138526502654063e-11 1.0217919548910529e-12</stand-contributions>
+          <canonical-parameter name="epsilon" value="-3.15032605485936e-09" sigma-noise="1.4141915605569943e-08" sigma-stand="4.75315243874779e-11" sigma-total="1.4141995467762904e-08" unit="rad/s/(m/s^2)" sigma-model="1.0650247517192236e-12" formula-value="-3.0163272131675718e-09">
+            <stand-contributions>6.419071133998727e-15 8.418733592197026e-21 5.8038040791986225e-12 3.76719608463324e-20 9.47987424760551e-12 4.301131419683875e-11 1.6893301083438822e-11 5.803804079198621e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.5706823776886107" sigma-noise="1.3457270463676245e-07" sigma-stand="1.2059309221317254e-05" sigma-total="1.2410826306612055e-05" unit="rad" sigma-model="2.929771476534171e-06">
-            <stand-contributions>1.3925522556983646e-32 1.1147238322399203e-33 5.697455264978714e-10 2.7231229622948925e-32 0.0 3.635177776104751e-06 1.1498366018857002e-05 5.697455264978714e-11</stand-contributions>
+          <canonical-parameter name="alpha_x" value="1.5706794478654453" sigma-noise="1.3459513789953379e-07" sigma-stand="1.1113171339701821e-05" sigma-total="1.1114071952317689e-05" unit="rad" sigma-model="2.0680711946713974e-07" formula-value="1.5706823776886107">
+            <stand-contributions>2.4815418376590834e-29 6.568325002259787e-16 1.1697668518728498e-06 2.927248709933022e-15 1.237181598002925e-14 3.426962050885344e-06 1.0506020668870958e-05 1.1697668518728496e-07</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554365287412014" sigma-noise="1.0988746895792747e-07" sigma-stand="8.205316961424687e-06" sigma-total="3.419913116165735e-05" unit="rad" sigma-model="3.320001913431625e-05">
-            <stand-contributions>4.2287388827352335e-32 5.175781189373824e-29 2.356822669847129e-06 1.3466713834353171e-28 0.0 7.85602107028728e-06 3.906015410198596e-10 2.3568226698471288e-07</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9554033288168406" sigma-noise="1.0990320765254018e-07" sigma-stand="2.775935811895978e-06" sigma-total="2.779000875017137e-06" unit="rad" sigma-model="1.8217657297385608e-07" formula-value="0.9554365287412014">
+            <stand-contributions>8.271806125530277e-29 1.4020356679933207e-15 1.1480914002289115e-06 6.2739629348380825e-15 9.82350092457146e-15 2.161148359116549e-06 1.305359107579999e-06 1.1480914002289114e-07</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G3">
-        <coefficients>-0.25758333333333416 0.003181214326702678 -0.01378837458410983 -0.004963245776785933 288590.192927788 408172.66077915754 -32.628354883269466</coefficients>
+        <coefficients>-0.25758334346195183 0.003377404291742414 -0.013196765723916301 -0.004971439701132816 288622.1389396067 408268.9936554576 -33.96258828185375</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="5.152808433671577e-07" sigma-noise="7.973222408197594e-08" sigma-stand="2.63146261789868e-10" sigma-total="7.973272502426721e-08" unit="rad/s" sigma-model="1.0313477536151319e-10">
-            <stand-contributions>2.1005797325628688e-29 4.143416095856409e-27 3.888402527532209e-12 6.474090071323733e-27 4.973495165891834e-11 2.4801163884147913e-10 7.243856573450528e-11 3.8884025275322087e-13</stand-contributions>
+          <canonical-parameter name="mu" value="5.151807913039575e-07" sigma-noise="7.97167393442367e-08" sigma-stand="2.632008504897261e-10" sigma-total="7.971717386453882e-08" unit="rad/s" sigma-model="8.479178730180608e-14" formula-value="5.152808433671577e-07">
+            <stand-contributions>0.0 3.825992300754422e-21 3.732281757004418e-12 1.5854957178355444e-20 4.9734951668679166e-11 2.480739961338356e-10 7.243166087308919e-11 3.732281757004417e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="2.000443261211864e-06" sigma-noise="2.1819075499600213e-13" sigma-stand="1.5927093766441928e-11" sigma-total="3.8883092962177213e-10" unit="rad/s per reading unit" sigma-model="3.88504532673019e-10">
-            <stand-contributions>3.881916183834198e-37 4.2286380725829073e-35 1.5095706997860357e-11 2.5792033893249793e-33 0.0 4.849035139179896e-12 7.753252856601729e-16 1.5095706997860355e-12</stand-contributions>
+          <canonical-parameter name="beta" value="2.000054756568745e-06" sigma-noise="2.181060138872017e-13" sigma-stand="1.482028211401705e-11" sigma-total="1.4821973819050466e-11" unit="rad/s per reading unit" sigma-model="3.291818359455197e-13" formula-value="2.000443261211864e-06">
+            <stand-contributions>7.099748146989107e-35 1.4832162201766095e-20 1.4489608577365605e-11 6.160375825820411e-20 7.985091301645395e-21 1.918983023918937e-12 1.9773775058003023e-12 1.4489608577365603e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.8847584998734435e-08" sigma-noise="1.4069581975064935e-08" sigma-stand="5.646751863698435e-11" sigma-total="1.4120307190180344e-08" unit="rad/s/(m/s^2)" sigma-model="1.1944662453688519e-09">
-            <stand-contributions>3.840364035473295e-14 8.421833149199675e-12 4.648009766324474e-11 2.0267882561053652e-11 7.165518203683479e-12 1.991195284995816e-11 8.77672251344818e-12 4.648009766324473e-12</stand-contributions>
+          <canonical-parameter name="tau" value="1.7652437618835818e-08" sigma-noise="1.4066849531689755e-08" sigma-stand="5.354984816386829e-11" sigma-total="1.4066951442744057e-08" unit="rad/s/(m/s^2)" sigma-model="1.0138210194689155e-12" formula-value="1.8847584998734435e-08">
+            <stand-contributions>3.5968420662045044e-14 8.421833103509674e-12 4.4619978314033217e-11 2.0267882750815864e-11 7.16521880802841e-12 1.4475481917096478e-11 1.0683574960214318e-11 4.461997831403321e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-7.911606707640702e-09" sigma-noise="1.4069581975122004e-08" sigma-stand="3.3172892978205913e-11" sigma-total="1.4072210411955441e-08" unit="rad/s/(m/s^2)" sigma-model="2.699416285803629e-10">
-            <stand-contributions>1.6120606361437175e-14 4.789638642336409e-29 1.0272587109004583e-11 1.8627631373603066e-27 9.479719974494066e-12 1.8986534725077987e-11 2.3313208072612653e-11 1.0272587109004581e-12</stand-contributions>
+          <canonical-parameter name="rho" value="-7.641267641075934e-09" sigma-noise="1.4066849531746141e-08" sigma-stand="3.9955543353992295e-11" sigma-total="1.4066906261448506e-08" unit="rad/s/(m/s^2)" sigma-model="1.0219407605421118e-12" formula-value="-7.911606707640702e-09">
+            <stand-contributions>1.5569766331434152e-14 4.404570761937232e-21 4.9850196266960905e-12 2.835801529169735e-20 9.479840731789365e-12 3.464145560149104e-11 1.6776425451198945e-11 4.98501962669609e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-2.1956015146260964e-08" sigma-noise="1.4069581975085517e-08" sigma-stand="3.314922067969172e-11" sigma-total="1.4071778075003165e-08" unit="rad/s/(m/s^2)" sigma-model="2.463785048595447e-10">
-            <stand-contributions>4.4737344829944723e-14 7.548755849805574e-28 1.0286871081685266e-11 2.0216425645786727e-28 9.47934498272331e-12 1.8980045851914152e-11 2.3278547948291555e-11 1.0286871081685266e-12</stand-contributions>
+          <canonical-parameter name="epsilon" value="-2.170611259065415e-08" sigma-noise="1.4066849531709623e-08" sigma-stand="2.743115438460468e-11" sigma-total="1.4066876263023966e-08" unit="rad/s/(m/s^2)" sigma-model="1.112455042213469e-12" formula-value="-2.1956015146260964e-08">
+            <stand-contributions>4.422814601906805e-14 5.902783904027098e-21 7.091586010449194e-12 2.6303799208719475e-20 9.479450499137466e-12 1.7506548466949343e-11 1.747379625859354e-11 7.091586010449192e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.1416725912190095" sigma-noise="1.3357954359777976e-07" sigma-stand="1.2059468533232591e-05" sigma-total="1.249025124692861e-05" unit="rad" sigma-model="3.2492693660124417e-06">
-            <stand-contributions>6.185418374017992e-31 2.1488989434297097e-32 3.9968814438113004e-10 1.8593305846158147e-31 0.0 3.6357062161589642e-06 1.1498366034026835e-05 3.9968814438113e-11</stand-contributions>
+          <canonical-parameter name="alpha_x" value="3.1416758403826464" sigma-noise="1.3354802487777204e-07" sigma-stand="1.1317912673679496e-05" sigma-total="1.1318926963884277e-05" unit="rad" sigma-model="2.1424817737347396e-07" formula-value="3.1416725912190095">
+            <stand-contributions>2.895132143935597e-29 1.4604164105179625e-15 1.305426671863249e-06 7.728037029070803e-15 1.7725496877232657e-14 3.893894394961311e-06 1.0545688860684056e-05 1.305426671863249e-07</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9553680105417663" sigma-noise="1.0907120398097306e-07" sigma-stand="2.9236797714290756e-06" sigma-total="5.913229143299045e-05" unit="rad" sigma-model="5.905986869425561e-05">
-            <stand-contributions>1.968772181779648e-30 6.93408749758393e-29 2.3569369299454614e-06 1.6778133619138297e-28 0.0 1.7138261644968361e-06 2.7402826721243544e-10 2.356936929945461e-07</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9554270703088348" sigma-noise="1.0905002134110576e-07" sigma-stand="4.902617853448184e-06" sigma-total="4.904083371770399e-06" unit="rad" sigma-model="1.715150818580445e-07" formula-value="0.9553680105417663">
+            <stand-contributions>2.895132143935597e-29 1.9835731984245952e-16 9.17139881312229e-07 1.2486012682947703e-16 1.3381794456743563e-14 4.716596724511322e-06 9.69443210180776e-07 9.171398813122288e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="G4">
-        <coefficients>0.15749999999999886 0.0011935257904892034 0.0005318503672622466 0.006783520191587221 288755.9161953813 32.68724221221346 -408322.06827775977</coefficients>
+        <coefficients>0.15750001781681533 0.0010283823265804695 0.0005308479066654516 0.0072405928382336775 288729.0255486112 32.52400951058982 -408247.64220727177</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-3.149326798482968e-07" sigma-noise="7.850379129466857e-08" sigma-stand="2.687364386508936e-10" sigma-total="7.850426384251408e-08" unit="rad/s" sigma-model="4.4435849520616807e-11">
-            <stand-contributions>8.30179248372821e-30 4.635473977131136e-28 2.376522931418495e-12 1.0510731897393812e-26 4.973495165891832e-11 2.5399483242480327e-10 7.229542726819351e-11 2.3765229314184945e-13</stand-contributions>
+          <canonical-parameter name="mu" value="-3.1498076656916416e-07" sigma-noise="7.851576906940021e-08" sigma-stand="2.6964372495355506e-10" sigma-total="7.851623209843514e-08" unit="rad/s" sigma-model="5.734675007747915e-14" formula-value="-3.149326798482968e-07">
+            <stand-contributions>0.0 2.9610973395488572e-21 2.277629804476821e-12 1.6597962209206393e-20 4.973495166889261e-11 2.549532270457347e-10 7.230342685368326e-11 2.277629804476821e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.999572570465391e-06" sigma-noise="2.132105464790753e-13" sigma-stand="1.9259578743875714e-11" sigma-total="3.0569387343481464e-10" unit="rad/s per reading unit" sigma-model="3.050864917092394e-10">
-            <stand-contributions>5.429293293685171e-37 6.526374876139442e-34 1.5089034485196903e-11 2.2436776632736875e-33 0.0 1.1873315521663081e-11 7.759947293920679e-16 1.5089034485196902e-12</stand-contributions>
+          <canonical-parameter name="beta" value="1.999877656747386e-06" sigma-noise="2.1327561295999466e-13" sigma-stand="1.5532592204702493e-11" sigma-total="1.553475968655555e-11" unit="rad/s per reading unit" sigma-model="3.641060209087585e-13" formula-value="1.999572570465391e-06">
+            <stand-contributions>2.7610131682735416e-35 1.8791326639716595e-20 1.4461140734269135e-11 1.054063035580015e-19 7.679299984838137e-21 4.8453448218916346e-12 2.562853274155808e-12 1.4461140734269134e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="9.69667793232932e-09" sigma-noise="1.385281220572473e-08" sigma-stand="5.930679993243466e-11" sigma-total="1.3884545439669037e-08" unit="rad/s/(m/s^2)" sigma-model="9.363112530777158e-10">
-            <stand-contributions>1.9757848656677026e-14 8.421833149199675e-12 4.641366254938251e-11 2.0267882561053655e-11 7.1660153077671725e-12 2.7045186854407407e-11 8.775963275346504e-12 4.64136625493825e-12</stand-contributions>
+          <canonical-parameter name="tau" value="1.0634754238358858e-08" sigma-noise="1.3854925808923191e-08" sigma-stand="5.864256838773366e-11" sigma-total="1.3855049899220106e-08" unit="rad/s/(m/s^2)" sigma-model="1.1200566661433082e-12" formula-value="9.69667793232932e-09">
+            <stand-contributions>2.1669263041303694e-14 8.421833091401803e-12 4.448463987482373e-11 2.0267882885291182e-11 7.166228190334386e-12 2.7713199385040625e-11 1.1797785597734235e-11 4.448463987482372e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-7.668450263957983e-09" sigma-noise="1.385281220574027e-08" sigma-stand="3.779319154717246e-11" sigma-total="1.3854083357830297e-08" unit="rad/s/(m/s^2)" sigma-model="1.838242445285456e-10">
-            <stand-contributions>1.5625153357046758e-14 7.161337152321608e-28 1.02592583605001e-11 7.4430544306627185e-28 9.479156822051164e-12 2.6314767226246373e-11 2.3231418144803706e-11 1.02592583605001e-12</stand-contributions>
+          <canonical-parameter name="rho" value="-7.851093583886431e-09" sigma-noise="1.3854925808939205e-08" sigma-stand="2.968661504904303e-11" sigma-total="1.385495759690044e-08" unit="rad/s/(m/s^2)" sigma-model="9.873923090875326e-13" formula-value="-7.668450263957983e-09">
+            <stand-contributions>1.599730545887824e-14 6.8714334569564e-21 4.815856378415206e-12 8.943967845728681e-21 9.479077242706296e-12 2.2082762880664238e-11 1.6744227003816985e-11 4.815856378415205e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-6.162936138516421e-09" sigma-noise="1.3852812205744064e-08" sigma-stand="3.779751996935027e-11" sigma-total="1.3854076076835711e-08" unit="rad/s/(m/s^2)" sigma-model="1.832737914268407e-10">
-            <stand-contributions>1.2557533657954785e-14 4.0517066344220185e-28 1.025652164350888e-11 9.022213173404635e-29 9.479532360587728e-12 2.6317195267547458e-11 2.3236778155117044e-11 1.025652164350888e-12</stand-contributions>
+          <canonical-parameter name="epsilon" value="-6.3480893704473e-09" sigma-noise="1.3854925808942996e-08" sigma-stand="2.9080647842602484e-11" sigma-total="1.3854956313245448e-08" unit="rad/s/(m/s^2)" sigma-model="1.03152705439469e-12" formula-value="-6.162936138516421e-09">
+            <stand-contributions>1.2934799930003291e-14 1.4191986995315543e-21 4.3313824870817825e-12 1.9499269911520896e-21 9.47945097644645e-12 2.1170093267233384e-11 1.699125036265156e-11 4.331382487081782e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="4.712308927787287" sigma-noise="1.3059648502639413e-07" sigma-stand="1.2059696691232998e-05" sigma-total="1.2066554924198021e-05" unit="rad" sigma-model="3.852376049273687e-07">
-            <stand-contributions>4.8690688814480294e-33 4.32192969574819e-32 4.002629853023834e-10 1.058708670320318e-31 0.0 3.6364629341268714e-06 1.149836603398261e-05 4.002629853023833e-11</stand-contributions>
+          <canonical-parameter name="alpha_x" value="4.712309313030664" sigma-noise="1.3062029357746883e-07" sigma-stand="1.0747519866027988e-05" sigma-total="1.0748405546372705e-05" unit="rad" sigma-model="2.0454788508632996e-07" formula-value="4.712308927787287">
+            <stand-contributions>3.308722450212111e-29 1.1638381145586027e-15 9.767705668637266e-07 1.5207534213372968e-15 2.2698593317890108e-14 2.0418536879286866e-06 1.050601709688615e-05 9.767705668637263e-08</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552699051007358" sigma-noise="1.0662806123083171e-07" sigma-stand="8.203878618153189e-06" sigma-total="4.282548002924103e-05" unit="rad" sigma-model="4.20322108127813e-05">
-            <stand-contributions>1.069347978319192e-31 2.342114686167509e-29 2.357100441155475e-06 3.432798709445865e-28 0.0 7.854434581271952e-06 2.7444140753386586e-10 2.3571004411554746e-07</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9552278729481116" sigma-noise="1.0664433008710518e-07" sigma-stand="9.287657333365002e-06" sigma-total="9.288256973913089e-06" unit="rad" sigma-model="1.61002017770854e-07" formula-value="0.9552699051007358">
+            <stand-contributions>8.685396431806791e-29 6.1146375447296725e-16 6.861529129423884e-07 7.180311345458979e-16 6.988746681939664e-15 9.203029589347196e-06 1.0437007432544816e-06 6.861529129423883e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
@@ -1554,34 +1554,34 @@
       <canonical-check name="D± -z" channel="G4" value="-82.02249999990687" unit="reading units"/>
     </checks>
     <table>
-      <normalised-error channel="G1" parameter="mu" value="0.006667034282854103"/>
-      <normalised-error channel="G1" parameter="beta" value="0.6602223545111156"/>
-      <normalised-error channel="G1" parameter="tau" value="0.0011764706943280605"/>
-      <normalised-error channel="G1" parameter="rho" value="0.0011764645412602978"/>
-      <normalised-error channel="G1" parameter="epsilon" value="0.0011764645440239638"/>
+      <normalised-error channel="G1" parameter="mu" value="0.006668081217927652"/>
+      <normalised-error channel="G1" parameter="beta" value="0.6602172181043394"/>
+      <normalised-error channel="G1" parameter="tau" value="0.0011766554368393665"/>
+      <normalised-error channel="G1" parameter="rho" value="0.0011766492835637089"/>
+      <normalised-error channel="G1" parameter="epsilon" value="0.0011766492863346887"/>
       <normalised-error channel="G1" parameter="alpha_x" value="1.0"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.2426194087963715"/>
-      <normalised-error channel="G2" parameter="mu" value="0.006644147560453448"/>
-      <normalised-error channel="G2" parameter="beta" value="0.7986556627822196"/>
-      <normalised-error channel="G2" parameter="tau" value="0.001172432627107073"/>
-      <normalised-error channel="G2" parameter="rho" value="0.0011724265322427296"/>
-      <normalised-error channel="G2" parameter="epsilon" value="0.0011724265300000138"/>
-      <normalised-error channel="G2" parameter="alpha_x" value="0.9999712725166228"/>
-      <normalised-error channel="G2" parameter="alpha_z" value="0.6804126153371569"/>
-      <normalised-error channel="G3" parameter="mu" value="0.00661110868357987"/>
-      <normalised-error channel="G3" parameter="beta" value="0.6602206449185082"/>
-      <normalised-error channel="G3" parameter="tau" value="0.001166602075743468"/>
-      <normalised-error channel="G3" parameter="rho" value="0.0011665959227882463"/>
-      <normalised-error channel="G3" parameter="epsilon" value="0.0011665959181590205"/>
-      <normalised-error channel="G3" parameter="alpha_x" value="0.9999835657010017"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.2425883049725698"/>
-      <normalised-error channel="G4" parameter="mu" value="0.006509254152207068"/>
-      <normalised-error channel="G4" parameter="beta" value="0.7986826982763894"/>
-      <normalised-error channel="G4" parameter="tau" value="0.0011486295363248588"/>
-      <normalised-error channel="G4" parameter="rho" value="0.0011486232846026313"/>
-      <normalised-error channel="G4" parameter="epsilon" value="0.001148623285582135"/>
-      <normalised-error channel="G4" parameter="alpha_x" value="0.9999997735278322"/>
-      <normalised-error channel="G4" parameter="alpha_z" value="0.6802897984626026"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.24263180759984743"/>
+      <normalised-error channel="G2" parameter="mu" value="0.0066450464584836035"/>
+      <normalised-error channel="G2" parameter="beta" value="0.7986553361778314"/>
+      <normalised-error channel="G2" parameter="tau" value="0.0011725912471438657"/>
+      <normalised-error channel="G2" parameter="rho" value="0.0011725851518629238"/>
+      <normalised-error channel="G2" parameter="epsilon" value="0.0011725851496371933"/>
+      <normalised-error channel="G2" parameter="alpha_x" value="0.999969760258002"/>
+      <normalised-error channel="G2" parameter="alpha_z" value="0.6803834743090084"/>
+      <normalised-error channel="G3" parameter="mu" value="0.006609772312982641"/>
+      <normalised-error channel="G3" parameter="beta" value="0.66021526842451"/>
+      <normalised-error channel="G3" parameter="tau" value="0.001166366259302021"/>
+      <normalised-error channel="G3" parameter="rho" value="0.0011663601066243237"/>
+      <normalised-error channel="G3" parameter="epsilon" value="0.0011663601019815343"/>
+      <normalised-error channel="G3" parameter="alpha_x" value="0.999964219361896"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.24256576604719263"/>
+      <normalised-error channel="G4" parameter="mu" value="0.006510195662410523"/>
+      <normalised-error channel="G4" parameter="beta" value="0.7986839594576578"/>
+      <normalised-error channel="G4" parameter="tau" value="0.0011487956757785158"/>
+      <normalised-error channel="G4" parameter="rho" value="0.0011487894236031756"/>
+      <normalised-error channel="G4" parameter="epsilon" value="0.0011487894245804278"/>
+      <normalised-error channel="G4" parameter="alpha_x" value="0.99999996884544"/>
+      <normalised-error channel="G4" parameter="alpha_z" value="0.6802543369212828"/>
     </table>
   </canonical>
   <noise>
@@ -3660,42 +3660,42 @@
       </budget-entry>
     </entries>
     <parameters>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="3.742315746007011e-08" sigma-stand="4.794384647190976e-07" bound="8.177254365975574e-12" sigma-canonical="8.040714378404452e-08" sigma-bias-instability="3.2556234612001923e-08" sigma-total="4.819975545359108e-07"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="9.851167057953693e-08" sigma-stand="7.574024162936647e-06" bound="9.158803358363664e-06" sigma-canonical="7.962549993951696e-06" sigma-bias-instability="6.225003675477955e-08" sigma-total="7.5749205696868205e-06"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="3.742315746007011e-08" sigma-stand="4.794384647190976e-07" bound="8.177254365975574e-12" sigma-canonical="8.042040818966482e-08" sigma-bias-instability="3.2556234612001923e-08" sigma-total="4.819975545359108e-07"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="9.851167057953693e-08" sigma-stand="7.574024162936647e-06" bound="9.158803358363664e-06" sigma-canonical="7.962551210541062e-06" sigma-bias-instability="6.225003675477955e-08" sigma-total="7.5749205696868205e-06"/>
       <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="9.299718432090586e-08" sigma-stand="6.068956178228693e-06" bound="8.635415459785669e-06" sigma-bias-instability="5.876540423026028e-08" sigma-total="6.069953125213256e-06"/>
       <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="1.0235897892037017e-07" sigma-stand="8.950845407969322e-06" bound="1.5372124318185328e-09" sigma-bias-instability="6.468117087790982e-08" sigma-total="8.951664344232153e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.936938165382504e-09" sigma-stand="8.29112090920558e-08" bound="2.407005166983466e-13" sigma-canonical="1.4188714841294473e-08" sigma-bias-instability="5.110432621110318e-09" sigma-total="8.32804439797308e-08"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.221077739082512e-09" sigma-stand="1.002850656715077e-07" bound="1.1495157336771222e-13" sigma-canonical="1.4188640632795863e-08" sigma-bias-instability="5.306842156647086e-09" sigma-total="1.0061788498398228e-07"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.840137371476348e-09" sigma-stand="9.39554163498166e-08" bound="1.3470720957984337e-13" sigma-canonical="1.41886406661268e-08" sigma-bias-instability="4.988543818813328e-09" sigma-total="9.42688338498855e-08"/>
-      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.2536841428103887e-07" sigma-stand="1.0963063180969616e-05" bound="1.8827830694474733e-09" sigma-canonical="1.2060406527506694e-05" sigma-bias-instability="7.922095269349281e-08" sigma-total="1.096406619409864e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="9.29982760331696e-08" sigma-stand="6.068911665335771e-06" bound="8.635415444586184e-06" sigma-canonical="2.926088701547574e-06" sigma-bias-instability="5.876609408891094e-08" sigma-total="6.069908643036419e-06"/>
-      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="3.7722502570174524e-08" sigma-stand="5.396155691931008e-07" bound="9.095871254703623e-12" sigma-canonical="8.013112060781044e-08" sigma-bias-instability="3.255333249134391e-08" sigma-total="5.41911126636133e-07"/>
-      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="9.177595388144726e-08" sigma-stand="7.470742393609543e-06" bound="9.635898715471432e-06" sigma-canonical="9.632111968648866e-06" sigma-bias-instability="5.752836749940928e-08" sigma-total="7.471527571417563e-06"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.936938165382504e-09" sigma-stand="8.29112090920558e-08" bound="2.407005166983466e-13" sigma-canonical="1.4191055483067291e-08" sigma-bias-instability="5.110432621110318e-09" sigma-total="8.32804439797308e-08"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.221077739082512e-09" sigma-stand="1.002850656715077e-07" bound="1.1495157336771222e-13" sigma-canonical="1.4190981271472695e-08" sigma-bias-instability="5.306842156647086e-09" sigma-total="1.0061788498398228e-07"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.840137371476348e-09" sigma-stand="9.39554163498166e-08" bound="1.3470720957984337e-13" sigma-canonical="1.4190981304892103e-08" sigma-bias-instability="4.988543818813328e-09" sigma-total="9.42688338498855e-08"/>
+      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.2536841428103887e-07" sigma-stand="1.0963063180969616e-05" bound="1.8827830694474733e-09" sigma-canonical="1.2060502198660739e-05" sigma-bias-instability="7.922095269349281e-08" sigma-total="1.096406619409864e-05"/>
+      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="9.29982760331696e-08" sigma-stand="6.068911665335771e-06" bound="8.635415444586184e-06" sigma-canonical="2.9262614490229894e-06" sigma-bias-instability="5.876609408891094e-08" sigma-total="6.069908643036419e-06"/>
+      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="3.7722502570174524e-08" sigma-stand="5.396155691931008e-07" bound="9.095871254703623e-12" sigma-canonical="8.014259742274426e-08" sigma-bias-instability="3.255333249134391e-08" sigma-total="5.41911126636133e-07"/>
+      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="9.177595388144726e-08" sigma-stand="7.470742393609543e-06" bound="9.635898715471432e-06" sigma-canonical="9.632184437944867e-06" sigma-bias-instability="5.752836749940928e-08" sigma-total="7.471527571417563e-06"/>
       <parameter-errors channel="G2" parameter="delta_1" unit="rad" sigma-noise="1.0827260447370471e-07" sigma-stand="3.1165607824830267e-06" bound="9.084260432089688e-06" sigma-bias-instability="6.786904314426944e-08" sigma-total="3.11917942331121e-06"/>
       <parameter-errors channel="G2" parameter="delta_2" unit="rad" sigma-noise="9.564346579903073e-08" sigma-stand="9.039577904273009e-06" bound="1.8343748222592876e-09" sigma-bias-instability="5.995265879573508e-08" sigma-total="9.040282666004837e-06"/>
-      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.947314854971512e-09" sigma-stand="9.32899629508907e-08" bound="4.685498726927659e-13" sigma-canonical="1.4140014109023964e-08" sigma-bias-instability="5.04776861199304e-09" sigma-total="9.361553134668917e-08"/>
-      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.114420185717799e-09" sigma-stand="1.0472695195717245e-07" bound="2.1243957908803797e-13" sigma-canonical="1.4139940602482252e-08" sigma-bias-instability="5.194440332514492e-09" sigma-total="1.0503381746283181e-07"/>
-      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.085650432401355e-09" sigma-stand="1.0454252907297529e-07" bound="3.181979138676762e-13" sigma-canonical="1.4139940575434189e-08" sigma-bias-instability="5.166079095758443e-09" sigma-total="1.0484685927285997e-07"/>
-      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="1.1713204894253383e-07" sigma-stand="1.1070530436295574e-05" bound="2.2465046792619008e-09" sigma-canonical="1.2060060062378653e-05" sigma-bias-instability="7.342245186987043e-08" sigma-total="1.1071393539851914e-05"/>
-      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="1.0827237299144368e-07" sigma-stand="3.1164985500341166e-06" bound="9.084260411506171e-06" sigma-canonical="8.206052747410148e-06" sigma-bias-instability="6.786889804311895e-08" sigma-total="3.1191172319166746e-06"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="3.7242978077549014e-08" sigma-stand="4.807731281270495e-07" bound="9.672934547987805e-12" sigma-canonical="7.973265832150285e-08" sigma-bias-instability="3.255563784791267e-08" sigma-total="4.833111934363176e-07"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="9.19300410761535e-08" sigma-stand="7.403437409621587e-06" bound="9.10735033402415e-06" sigma-canonical="7.962529375569855e-06" sigma-bias-instability="5.837104215390828e-08" sigma-total="7.404238231526507e-06"/>
+      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.947314854971512e-09" sigma-stand="9.32899629508907e-08" bound="4.685498726927659e-13" sigma-canonical="1.4142039314308929e-08" sigma-bias-instability="5.04776861199304e-09" sigma-total="9.361553134668917e-08"/>
+      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.114420185717799e-09" sigma-stand="1.0472695195717245e-07" bound="2.1243957908803797e-13" sigma-canonical="1.4141965802159728e-08" sigma-bias-instability="5.194440332514492e-09" sigma-total="1.0503381746283181e-07"/>
+      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.085650432401355e-09" sigma-stand="1.0454252907297529e-07" bound="3.181979138676762e-13" sigma-canonical="1.4141965775316303e-08" sigma-bias-instability="5.166079095758443e-09" sigma-total="1.0484685927285997e-07"/>
+      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="1.1713204894253383e-07" sigma-stand="1.1070530436295574e-05" bound="2.2465046792619008e-09" sigma-canonical="1.2060137492185885e-05" sigma-bias-instability="7.342245186987043e-08" sigma-total="1.1071393539851914e-05"/>
+      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="1.0827237299144368e-07" sigma-stand="3.1164985500341166e-06" bound="9.084260411506171e-06" sigma-canonical="8.205766387836228e-06" sigma-bias-instability="6.786889804311895e-08" sigma-total="3.1191172319166746e-06"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="3.7242978077549014e-08" sigma-stand="4.807731281270495e-07" bound="9.672934547987805e-12" sigma-canonical="7.971717351337402e-08" sigma-bias-instability="3.255563784791267e-08" sigma-total="4.833111934363176e-07"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="9.19300410761535e-08" sigma-stand="7.403437409621587e-06" bound="9.10735033402415e-06" sigma-canonical="7.962527696423192e-06" sigma-bias-instability="5.837104215390828e-08" sigma-total="7.404238231526507e-06"/>
       <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="9.862007001454388e-08" sigma-stand="4.353921307722209e-06" bound="8.58582472719772e-06" sigma-bias-instability="6.261888055404176e-08" sigma-total="4.355488238561665e-06"/>
       <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="1.0186455422407415e-07" sigma-stand="9.19490042278504e-06" bound="1.2306741633535273e-09" sigma-bias-instability="6.467896800103253e-08" sigma-total="9.195692118663033e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.8347014578936785e-09" sigma-stand="8.23794499746845e-08" bound="2.041058140581434e-13" sigma-canonical="1.406969528929938e-08" sigma-bias-instability="5.022882628298393e-09" sigma-total="8.273842438149251e-08"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="5.883784663113595e-09" sigma-stand="9.360377194565739e-08" bound="1.3348296933851967e-13" sigma-canonical="1.406962108215806e-08" sigma-bias-instability="5.079504831224595e-09" sigma-total="9.392596240522086e-08"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.193188468783493e-09" sigma-stand="1.004491468665558e-07" bound="1.1227412722757666e-13" sigma-canonical="1.4069621026327716e-08" sigma-bias-instability="5.303870592739726e-09" sigma-total="1.0077955017211227e-07"/>
-      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.2474920735578704e-07" sigma-stand="1.1260480809511194e-05" bound="1.507144737664069e-09" sigma-canonical="1.2060208323179778e-05" sigma-bias-instability="7.920959407499054e-08" sigma-total="1.1261450376656609e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="9.86193849930742e-08" sigma-stand="4.354009563868455e-06" bound="8.585824717394549e-06" sigma-canonical="2.9257135767879654e-06" sigma-bias-instability="6.26184455991965e-08" sigma-total="4.355576441193937e-06"/>
-      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="3.720251797015118e-08" sigma-stand="5.434345787226992e-07" bound="5.409065315165885e-12" sigma-canonical="7.850425126647818e-08" sigma-bias-instability="3.255276940816746e-08" sigma-total="5.456783406833904e-07"/>
-      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="1.085058045312498e-07" sigma-stand="7.912187361860537e-06" bound="9.292369240098031e-06" sigma-canonical="9.632438027699226e-06" sigma-bias-instability="6.896468604613566e-08" sigma-total="7.913231861049188e-06"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.8347014578936785e-09" sigma-stand="8.23794499746845e-08" bound="2.041058140581434e-13" sigma-canonical="1.4066962834755728e-08" sigma-bias-instability="5.022882628298393e-09" sigma-total="8.273842438149251e-08"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="5.883784663113595e-09" sigma-stand="9.360377194565739e-08" bound="1.3348296933851967e-13" sigma-canonical="1.406688863037283e-08" sigma-bias-instability="5.079504831224595e-09" sigma-total="9.392596240522086e-08"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.193188468783493e-09" sigma-stand="1.004491468665558e-07" bound="1.1227412722757666e-13" sigma-canonical="1.4066888574378458e-08" sigma-bias-instability="5.303870592739726e-09" sigma-total="1.0077955017211227e-07"/>
+      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.2474920735578704e-07" sigma-stand="1.1260480809511194e-05" bound="1.507144737664069e-09" sigma-canonical="1.2060070666196215e-05" sigma-bias-instability="7.920959407499054e-08" sigma-total="1.1261450376656609e-05"/>
+      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="9.86193849930742e-08" sigma-stand="4.354009563868455e-06" bound="8.585824717394549e-06" sigma-canonical="2.925464954731993e-06" sigma-bias-instability="6.26184455991965e-08" sigma-total="4.355576441193937e-06"/>
+      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="3.720251797015118e-08" sigma-stand="5.434345787226992e-07" bound="5.409065315165885e-12" sigma-canonical="7.851622910021372e-08" sigma-bias-instability="3.255276940816746e-08" sigma-total="5.456783406833904e-07"/>
+      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="1.085058045312498e-07" sigma-stand="7.912187361860537e-06" bound="9.292369240098031e-06" sigma-canonical="9.632529649074147e-06" sigma-bias-instability="6.896468604613566e-08" sigma-total="7.913231861049188e-06"/>
       <parameter-errors channel="G4" parameter="delta_1" unit="rad" sigma-noise="8.843402896241348e-08" sigma-stand="9.021076689618884e-06" bound="8.761481087540935e-06" sigma-bias-instability="5.6207362147973736e-08" sigma-total="9.021685235310716e-06"/>
       <parameter-errors channel="G4" parameter="delta_2" unit="rad" sigma-noise="9.43257373571961e-08" sigma-stand="8.813454707602343e-06" bound="1.2093252502300389e-09" sigma-bias-instability="5.995204493756569e-08" sigma-total="8.814163345172252e-06"/>
-      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="6.2591000551729944e-09" sigma-stand="1.0188933221213659e-07" bound="9.351972992716139e-14" sigma-canonical="1.3852939157579315e-08" sigma-bias-instability="5.358681249909986e-09" sigma-total="1.0222195369329397e-07"/>
-      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="5.7643773263054815e-09" sigma-stand="1.0224947934172057e-07" bound="3.312204820286366e-13" sigma-canonical="1.3852863759267754e-08" sigma-bias-instability="4.959409159334826e-09" sigma-total="1.0253184778800516e-07"/>
-      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.863571257144504e-09" sigma-stand="1.035920028322983e-07" bound="2.0005762552292958e-13" sigma-canonical="1.3852863771080966e-08" sigma-bias-instability="5.0829725018719935e-09" sigma-total="1.0388224645313221e-07"/>
-      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="1.1553185219123756e-07" sigma-stand="1.0794930520349988e-05" bound="1.4812081350746363e-09" sigma-canonical="1.2060403796160283e-05" sigma-bias-instability="7.343033819137114e-08" sigma-total="1.0795798468044005e-05"/>
-      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="8.843436266126173e-08" sigma-stand="9.021062667103263e-06" bound="8.761481078269929e-06" sigma-canonical="8.204571525974585e-06" sigma-bias-instability="5.620757424203019e-08" sigma-total="9.021671218333424e-06"/>
+      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="6.2591000551729944e-09" sigma-stand="1.0188933221213659e-07" bound="9.351972992716139e-14" sigma-canonical="1.3855052773538738e-08" sigma-bias-instability="5.358681249909986e-09" sigma-total="1.0222195369329397e-07"/>
+      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="5.7643773263054815e-09" sigma-stand="1.0224947934172057e-07" bound="3.312204820286366e-13" sigma-canonical="1.3854977369164303e-08" sigma-bias-instability="4.959409159334826e-09" sigma-total="1.0253184778800516e-07"/>
+      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.863571257144504e-09" sigma-stand="1.035920028322983e-07" bound="2.0005762552292958e-13" sigma-canonical="1.3854977380950454e-08" sigma-bias-instability="5.0829725018719935e-09" sigma-total="1.0388224645313221e-07"/>
+      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="1.1553185219123756e-07" sigma-stand="1.0794930520349988e-05" bound="1.4812081350746363e-09" sigma-canonical="1.20605018229211e-05" sigma-bias-instability="7.343033819137114e-08" sigma-total="1.0795798468044005e-05"/>
+      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="8.843436266126173e-08" sigma-stand="9.021062667103263e-06" bound="8.761481078269929e-06" sigma-canonical="8.204208926087634e-06" sigma-bias-instability="5.620757424203019e-08" sigma-total="9.021671218333424e-06"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="INF" current="2e-05" limiting-channel="" limiting-parameter=""/>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="f65af04ca73cc96091eaa1626c3f89fe8bb8201b0dcb56d423490bf3ecd7b149">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="1add83109538a2bd491e72c2b29354ea174bc21fc9145ec754e162a9c2499f69">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="965a1b2efb0727f65489d8ed367975381d85f3183b12c7a09666c1c0448bab26">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -2353,80 +2353,80 @@
   <canonical>
     <channels>
       <canonical-channel channel="A1">
-        <coefficients>0.4999071066567767 0.019245121699659768 -0.027211550115000382 3.2799217880744474e-06 0.0 0.0 0.0</coefficients>
+        <coefficients>0.4999071066528879 0.019245121699659768 -0.027211550115000382 3.2799217880744474e-06 0.0 0.0 0.0</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-14.99902172812382" sigma-noise="2.8584887394589647e-05" sigma-stand="5.738631749116954e-05" sigma-total="6.411150616365438e-05" unit="m/s^2" sigma-model="1.1667289356864785e-10">
-            <stand-contributions>3.056184843619865e-05 0.0 0.0 0.0 0.0 4.7590121936156786e-05 9.713040176065455e-06 0.0</stand-contributions>
+          <canonical-parameter name="mu" value="-14.999021728007142" sigma-noise="2.8584887394395063e-05" sigma-stand="5.73863174442831e-05" sigma-total="6.411150612501405e-05" unit="m/s^2" sigma-model="1.7941264062133166e-13" formula-value="-14.99902172812382">
+            <stand-contributions>3.05618484359609e-05 1.0422110213468406e-23 0.0 2.3546716698905655e-23 1.6199367859245286e-23 4.7590121874938164e-05 9.713040199747836e-06 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="30.003617728966915" sigma-noise="5.3489846135960365e-05" sigma-stand="7.989190223439269e-05" sigma-total="9.614509702672557e-05" unit="m/s^2 per reading unit" sigma-model="0.0">
-            <stand-contributions>6.113505495168249e-05 0.0 0.0 0.0 0.0 5.143171147277339e-05 1.2396205542904707e-08 0.0</stand-contributions>
+          <canonical-parameter name="beta" value="30.003617728966915" sigma-noise="5.3489846135960365e-05" sigma-stand="7.989190223439268e-05" sigma-total="9.614509702672556e-05" unit="m/s^2 per reading unit" sigma-model="8.044200274009577e-29" formula-value="30.003617728966915">
+            <stand-contributions>6.113505495168248e-05 3.7253436406973435e-39 0.0 4.0023140484896745e-39 2.620196354875266e-39 5.143171147277339e-05 1.2396205542904707e-08 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0">
+          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0">
+          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0">
+          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00012053417605129013" sigma-noise="2.1835885893348687e-06" sigma-stand="1.1207332800740524e-05" sigma-total="1.1418071975339264e-05" unit="rad" sigma-model="0.0">
-            <stand-contributions>1.246757718952091e-22 0.0 0.0 0.0 0.0 2.5716005301253034e-06 1.0908307807355535e-05 0.0</stand-contributions>
+          <canonical-parameter name="alpha_x" value="0.00012053417605129013" sigma-noise="2.1835885893348687e-06" sigma-stand="1.1207332800740524e-05" sigma-total="1.1418071975339264e-05" unit="rad" sigma-model="4.32413354969965e-30" formula-value="0.00012053417605129013">
+            <stand-contributions>1.2468324986323402e-22 1.0918521430474048e-40 0.0 2.8140294515811606e-40 2.348328571942729e-40 2.571600530125304e-06 1.0908307807355535e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552272022662815" sigma-noise="1.782779884051073e-06" sigma-stand="1.2123410954898566e-06" sigma-total="2.1559394812449407e-06" unit="rad" sigma-model="0.0">
-            <stand-contributions>9.438895517946973e-23 0.0 0.0 0.0 0.0 1.2123410602762728e-06 2.9220155418375713e-10 0.0</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9552272022662815" sigma-noise="1.782779884051073e-06" sigma-stand="1.2123410954898566e-06" sigma-total="2.1559394812449407e-06" unit="rad" sigma-model="4.112542792803921e-30" formula-value="0.9552272022662815">
+            <stand-contributions>1.305903370156168e-22 1.1153370427634633e-40 0.0 3.113522868025446e-41 2.256606096523638e-40 1.2123410602762728e-06 2.9220155418375713e-10 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="A2">
-        <coefficients>0.500068206230408 0.019243672941545862 0.013606948880105716 0.023575909400472814 0.0 0.0 0.0</coefficients>
+        <coefficients>0.5000682062314205 0.01924367294154586 0.013606948880105713 0.023575909400472814 0.0 0.0 0.0</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-15.000828475459091" sigma-noise="2.8550024414275343e-05" sigma-stand="5.855712619391433e-05" sigma-total="6.514630397917174e-05" unit="m/s^2" sigma-model="3.037037288322608e-11">
-            <stand-contributions>3.056552984550811e-05 0.0 0.0 0.0 0.0 4.364038794305014e-05 2.4294072394998828e-05 0.0</stand-contributions>
+          <canonical-parameter name="mu" value="-15.000828475489465" sigma-noise="2.8550024414325938e-05" sigma-stand="5.8557126255511724e-05" sigma-total="6.514630404038577e-05" unit="m/s^2" sigma-model="1.7934945868731093e-13" formula-value="-15.000828475459091">
+            <stand-contributions>3.056552984557001e-05 2.816213239921587e-24 0.0 6.431959374971906e-24 1.0781393388377443e-23 4.3640388017904464e-05 2.429407240892827e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="29.99756490927042" sigma-noise="5.3408200827538716e-05" sigma-stand="0.0001618898089851207" sigma-total="0.000170472127249218" unit="m/s^2 per reading unit" sigma-model="0.0">
-            <stand-contributions>6.112272179012507e-05 0.0 0.0 0.0 0.0 0.0001431416547101995 4.45285281705095e-05 0.0</stand-contributions>
+          <canonical-parameter name="beta" value="29.997564909270427" sigma-noise="5.340820082753874e-05" sigma-stand="0.00016188980898512078" sigma-total="0.00017047212724921807" unit="m/s^2 per reading unit" sigma-model="1.7311125862336792e-28" formula-value="29.99756490927042">
+            <stand-contributions>6.11227217901251e-05 1.444572082838409e-39 0.0 3.5481222061991916e-39 7.524524669498721e-39 0.00014314165471019958 4.452852817050952e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0">
+          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0">
+          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0">
+          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="2.0942484755327775" sigma-noise="2.1803935135100896e-06" sigma-stand="1.0983739267477827e-05" sigma-total="1.1198064304588147e-05" unit="rad" sigma-model="0.0">
-            <stand-contributions>1.0821653969406434e-22 0.0 0.0 0.0 0.0 2.570532115519517e-06 1.0678712138596916e-05 0.0</stand-contributions>
+          <canonical-parameter name="alpha_x" value="2.094248475532777" sigma-noise="2.18039351351009e-06" sigma-stand="1.0983739267477822e-05" sigma-total="1.1198064304588142e-05" unit="rad" sigma-model="4.322022274290895e-30" formula-value="2.0942484755327775">
+            <stand-contributions>2.8438915922182928e-31 1.0791280245198604e-40 0.0 1.7933104112466691e-40 1.320445684619257e-40 2.5705321155195166e-06 1.067871213859691e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554230947004589" sigma-noise="1.7804178768868498e-06" sigma-stand="6.500135573682556e-06" sigma-total="6.739558612594131e-06" unit="rad" sigma-model="0.0">
-            <stand-contributions>9.874202060731852e-23 0.0 0.0 0.0 0.0 6.414867990246952e-06 1.0493956088904127e-06 0.0</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9554230947004589" sigma-noise="1.7804178768868502e-06" sigma-stand="6.500135573682556e-06" sigma-total="6.739558612594131e-06" unit="rad" sigma-model="1.568247110942723e-30" formula-value="0.9554230947004589">
+            <stand-contributions>2.08166817041103e-22 5.862324254254823e-42 0.0 1.194457601094981e-41 6.495146968266755e-41 6.414867990246952e-06 1.049395608890413e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
       <canonical-channel channel="A3">
-        <coefficients>0.4999472228094756 0.019239342268194386 0.013607663867014475 -0.023572482111355462 0.0 0.0 0.0</coefficients>
+        <coefficients>0.499947222806242 0.019239342268194383 0.013607663867014478 -0.023572482111355455 0.0 0.0 0.0</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-14.999283309798791" sigma-noise="2.8546612209361023e-05" sigma-stand="0.00011494572063709746" sigma-total="0.00011843744239649345" unit="m/s^2" sigma-model="9.701928149752348e-11">
-            <stand-contributions>3.056238143225993e-05 0.0 0.0 0.0 0.0 0.00010811183135875225 2.429591435257013e-05 0.0</stand-contributions>
+          <canonical-parameter name="mu" value="-14.99928330970178" sigma-noise="2.8546612209199454e-05" sigma-stand="0.00011494572061507943" sigma-total="0.00011843744237744832" unit="m/s^2" sigma-model="1.7936891849448505e-13" formula-value="-14.999283309798791">
+            <stand-contributions>3.056238143206224e-05 8.284700001783399e-24 0.0 1.862871257771171e-23 1.1305994610974946e-23 0.00010811183133292035 2.4295914363596476e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="30.0017334340006" sigma-noise="5.3414053236564734e-05" sigma-stand="0.0001619036665727464" sigma-total="0.00017048712072428702" unit="m/s^2 per reading unit" sigma-model="3.552713678800501e-15">
-            <stand-contributions>6.113121553213807e-05 0.0 0.0 0.0 0.0 0.0001431492108891993 4.454295858002547e-05 0.0</stand-contributions>
+          <canonical-parameter name="beta" value="30.001733434000606" sigma-noise="5.341405323656475e-05" sigma-stand="0.00016190366657274638" sigma-total="0.000170487120724287" unit="m/s^2 per reading unit" sigma-model="8.882507459447291e-29" formula-value="30.0017334340006">
+            <stand-contributions>6.113121553213808e-05 2.5952265092580686e-39 0.0 5.284932210821909e-39 2.802239251041765e-39 0.00014314921088919927 4.454295858002548e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0">
+          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0">
+          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0">
+          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="4.188851136834248" sigma-noise="2.1802356302932307e-06" sigma-stand="1.0983616905418887e-05" sigma-total="1.119791354354032e-05" unit="rad" sigma-model="4.440892098500626e-16">
-            <stand-contributions>1.6574116245504254e-22 0.0 0.0 0.0 0.0 2.570200151895125e-06 1.0678666185633945e-05 0.0</stand-contributions>
+          <canonical-parameter name="alpha_x" value="4.188851136834247" sigma-noise="2.180235630293231e-06" sigma-stand="1.0983616905418889e-05" sigma-total="1.1197913543540321e-05" unit="rad" sigma-model="6.738031208990987e-30" formula-value="4.188851136834248">
+            <stand-contributions>1.2768800059583827e-31 7.84123920447919e-41 0.0 1.3589831686656487e-40 2.6999499099576856e-40 2.5702001518951264e-06 1.0678666185633947e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554839708516132" sigma-noise="1.7803655696784254e-06" sigma-stand="6.500329612846627e-06" sigma-total="6.739731941060205e-06" unit="rad" sigma-model="0.0">
-            <stand-contributions>3.802833307528832e-22 0.0 0.0 0.0 0.0 6.415055009295774e-06 1.0494542883613212e-06 0.0</stand-contributions>
+          <canonical-parameter name="alpha_z" value="0.9554839708516132" sigma-noise="1.7803655696784262e-06" sigma-stand="6.500329612846629e-06" sigma-total="6.739731941060207e-06" unit="rad" sigma-model="3.0252730513452027e-30" formula-value="0.9554839708516132">
+            <stand-contributions>3.469446952854533e-22 1.1568688796488062e-40 0.0 1.2729501433719648e-40 9.79152898060122e-41 6.415055009295777e-06 1.0494542883613212e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
       </canonical-channel>
@@ -2544,48 +2544,48 @@
       <canonical-check name="D± -z" channel="G3" value="0.14083333332557402" unit="reading units"/>
     </checks>
     <table>
-      <normalised-error channel="A1" parameter="mu" value="0.5413111332558449"/>
-      <normalised-error channel="A1" parameter="beta" value="0.027056056555954514"/>
+      <normalised-error channel="A1" parameter="mu" value="0.5413111332559025"/>
+      <normalised-error channel="A1" parameter="beta" value="0.027056056556075663"/>
       <normalised-error channel="A1" parameter="tau" value="0.0"/>
       <normalised-error channel="A1" parameter="rho" value="0.0"/>
       <normalised-error channel="A1" parameter="epsilon" value="0.0"/>
-      <normalised-error channel="A1" parameter="alpha_x" value="0.09640593164042478"/>
-      <normalised-error channel="A1" parameter="alpha_z" value="0.018203191808450387"/>
-      <normalised-error channel="A2" parameter="mu" value="0.5500482166872196"/>
-      <normalised-error channel="A2" parameter="beta" value="0.04798200132569542"/>
+      <normalised-error channel="A1" parameter="alpha_x" value="0.09640593164085645"/>
+      <normalised-error channel="A1" parameter="alpha_z" value="0.018203191808531895"/>
+      <normalised-error channel="A2" parameter="mu" value="0.5500482166909476"/>
+      <normalised-error channel="A2" parameter="beta" value="0.04798200132591026"/>
       <normalised-error channel="A2" parameter="tau" value="0.0"/>
       <normalised-error channel="A2" parameter="rho" value="0.0"/>
       <normalised-error channel="A2" parameter="epsilon" value="0.0"/>
-      <normalised-error channel="A2" parameter="alpha_x" value="0.09454834618181052"/>
-      <normalised-error channel="A2" parameter="alpha_z" value="0.05690395263715969"/>
+      <normalised-error channel="A2" parameter="alpha_x" value="0.09454834618223383"/>
+      <normalised-error channel="A2" parameter="alpha_z" value="0.05690395263741449"/>
       <normalised-error channel="A3" parameter="mu" value="1.0"/>
-      <normalised-error channel="A3" parameter="beta" value="0.04797955413000358"/>
+      <normalised-error channel="A3" parameter="beta" value="0.0479795541302184"/>
       <normalised-error channel="A3" parameter="tau" value="0.0"/>
       <normalised-error channel="A3" parameter="rho" value="0.0"/>
       <normalised-error channel="A3" parameter="epsilon" value="0.0"/>
-      <normalised-error channel="A3" parameter="alpha_x" value="0.0945470732646926"/>
-      <normalised-error channel="A3" parameter="alpha_z" value="0.05690541609721562"/>
-      <normalised-error channel="G1" parameter="mu" value="0.00016970320122051938"/>
-      <normalised-error channel="G1" parameter="beta" value="0.02048048284008706"/>
-      <normalised-error channel="G1" parameter="tau" value="2.9944517374095775e-05"/>
-      <normalised-error channel="G1" parameter="rho" value="2.9944489780051436e-05"/>
-      <normalised-error channel="G1" parameter="epsilon" value="2.9944490532202527e-05"/>
-      <normalised-error channel="G1" parameter="alpha_x" value="0.10182691968142721"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.014491959804715356"/>
-      <normalised-error channel="G2" parameter="mu" value="0.00016402990021337793"/>
-      <normalised-error channel="G2" parameter="beta" value="0.04800446098783417"/>
-      <normalised-error channel="G2" parameter="tau" value="2.8943857840009606e-05"/>
-      <normalised-error channel="G2" parameter="rho" value="2.894355048895703e-05"/>
-      <normalised-error channel="G2" parameter="epsilon" value="2.8943264943382534e-05"/>
-      <normalised-error channel="G2" parameter="alpha_x" value="0.09829327936666332"/>
-      <normalised-error channel="G2" parameter="alpha_z" value="0.0592393756996977"/>
-      <normalised-error channel="G3" parameter="mu" value="0.00017068888624359877"/>
-      <normalised-error channel="G3" parameter="beta" value="0.04800426128973387"/>
-      <normalised-error channel="G3" parameter="tau" value="3.011892823486937e-05"/>
-      <normalised-error channel="G3" parameter="rho" value="3.0118357995148132e-05"/>
-      <normalised-error channel="G3" parameter="epsilon" value="3.011863044674552e-05"/>
-      <normalised-error channel="G3" parameter="alpha_x" value="0.09829305802370054"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.059239688538121504"/>
+      <normalised-error channel="A3" parameter="alpha_x" value="0.09454707326511594"/>
+      <normalised-error channel="A3" parameter="alpha_z" value="0.056905416097470435"/>
+      <normalised-error channel="G1" parameter="mu" value="0.00016970320122127927"/>
+      <normalised-error channel="G1" parameter="beta" value="0.020480482840178768"/>
+      <normalised-error channel="G1" parameter="tau" value="2.9944517374229857e-05"/>
+      <normalised-error channel="G1" parameter="rho" value="2.9944489780185518e-05"/>
+      <normalised-error channel="G1" parameter="epsilon" value="2.9944490532336606e-05"/>
+      <normalised-error channel="G1" parameter="alpha_x" value="0.10182691968188315"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.014491959804780246"/>
+      <normalised-error channel="G2" parameter="mu" value="0.0001640299002141124"/>
+      <normalised-error channel="G2" parameter="beta" value="0.04800446098804912"/>
+      <normalised-error channel="G2" parameter="tau" value="2.8943857840139205e-05"/>
+      <normalised-error channel="G2" parameter="rho" value="2.894355048908663e-05"/>
+      <normalised-error channel="G2" parameter="epsilon" value="2.894326494351213e-05"/>
+      <normalised-error channel="G2" parameter="alpha_x" value="0.09829327936710344"/>
+      <normalised-error channel="G2" parameter="alpha_z" value="0.05923937569996295"/>
+      <normalised-error channel="G3" parameter="mu" value="0.00017068888624436306"/>
+      <normalised-error channel="G3" parameter="beta" value="0.048004261289948814"/>
+      <normalised-error channel="G3" parameter="tau" value="3.011892823500423e-05"/>
+      <normalised-error channel="G3" parameter="rho" value="3.011835799528299e-05"/>
+      <normalised-error channel="G3" parameter="epsilon" value="3.0118630446880382e-05"/>
+      <normalised-error channel="G3" parameter="alpha_x" value="0.09829305802414066"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.05923968853838676"/>
     </table>
   </canonical>
   <noise>
@@ -7666,7 +7666,7 @@
       </budget-entry>
     </entries>
     <parameters>
-      <parameter-errors channel="A1" parameter="mu" unit="m/s^2" sigma-noise="1.1017196686136065e-06" sigma-stand="4.20198683060228e-05" bound="9.919742313030002e-05" sigma-canonical="6.411150616354822e-05" sigma-bias-instability="1.167680690179913e-05" sigma-total="4.362603509494776e-05"/>
+      <parameter-errors channel="A1" parameter="mu" unit="m/s^2" sigma-noise="1.1017196686136065e-06" sigma-stand="4.20198683060228e-05" bound="9.919742313030002e-05" sigma-canonical="6.411150616326797e-05" sigma-bias-instability="1.167680690179913e-05" sigma-total="4.362603509494776e-05"/>
       <parameter-errors channel="A1" parameter="beta" unit="1" sigma-noise="6.680288317529513e-08" sigma-stand="2.3625825828950616e-06" bound="3.30679940402267e-06" sigma-canonical="3.2044501398210566e-06" sigma-bias-instability="7.14921770168685e-07" sigma-total="2.469285771971474e-06"/>
       <parameter-errors channel="A1" parameter="delta_1" unit="rad" sigma-noise="7.004973218172471e-08" sigma-stand="1.571684791732199e-06" bound="3.117872656743126e-06" sigma-bias-instability="6.924611399305413e-07" sigma-total="1.7188957152354887e-06"/>
       <parameter-errors channel="A1" parameter="delta_2" unit="rad" sigma-noise="7.275029471308118e-08" sigma-stand="8.495603493417404e-06" bound="6.395639805942699e-10" sigma-bias-instability="7.758266635178632e-07" sigma-total="8.531264755859597e-06"/>
@@ -7675,24 +7675,24 @@
       <parameter-errors channel="A1" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="2.975960278496408e-06" sigma-stand="4.7754244522821435e-05" bound="2.2481606540615194e-10" sigma-bias-instability="2.927201343501078e-05" sigma-total="5.6090774464826756e-05"/>
       <parameter-errors channel="A1" parameter="alpha_x" unit="rad" sigma-noise="8.91067518612434e-08" sigma-stand="1.0405592783530867e-05" bound="7.833510258521922e-10" sigma-canonical="1.1418071975339264e-05" sigma-bias-instability="9.502522149768881e-07" sigma-total="1.044927176706422e-05"/>
       <parameter-errors channel="A1" parameter="alpha_z" unit="rad" sigma-noise="7.004913412627673e-08" sigma-stand="1.5716667464690098e-06" bound="3.1178726494564432e-06" sigma-canonical="2.1559394812449407e-06" sigma-bias-instability="6.924575963535176e-07" sigma-total="1.718877763512e-06"/>
-      <parameter-errors channel="A2" parameter="mu" unit="m/s^2" sigma-noise="1.124940754091744e-06" sigma-stand="3.524827114202079e-05" bound="9.788754212289424e-05" sigma-canonical="6.514630397916466e-05" sigma-bias-instability="1.1988019728110853e-05" sigma-total="3.7248070113808686e-05"/>
-      <parameter-errors channel="A2" parameter="beta" unit="1" sigma-noise="7.471579325385982e-08" sigma-stand="3.3436973209095007e-06" bound="3.2627349199805497e-06" sigma-canonical="5.682865518078617e-06" sigma-bias-instability="7.591578355356949e-07" sigma-total="3.4296085553418726e-06"/>
+      <parameter-errors channel="A2" parameter="mu" unit="m/s^2" sigma-noise="1.124940754091744e-06" sigma-stand="3.524827114202079e-05" bound="9.788754212289424e-05" sigma-canonical="6.51463039793145e-05" sigma-bias-instability="1.1988019728110853e-05" sigma-total="3.7248070113808686e-05"/>
+      <parameter-errors channel="A2" parameter="beta" unit="1" sigma-noise="7.471579325385982e-08" sigma-stand="3.3436973209095007e-06" bound="3.2627349199805497e-06" sigma-canonical="5.682865518078616e-06" sigma-bias-instability="7.591578355356949e-07" sigma-total="3.4296085553418726e-06"/>
       <parameter-errors channel="A2" parameter="delta_1" unit="rad" sigma-noise="6.340041807101181e-08" sigma-stand="1.6095621738655899e-06" bound="3.075906306469461e-06" sigma-bias-instability="6.721208774600726e-07" sigma-total="1.745410117556387e-06"/>
       <parameter-errors channel="A2" parameter="delta_2" unit="rad" sigma-noise="6.875950089836059e-08" sigma-stand="8.493801779264527e-06" bound="2.307080280904266e-06" sigma-bias-instability="7.508791651640119e-07" sigma-total="8.52720446893813e-06"/>
       <parameter-errors channel="A2" parameter="rate_cross_1" unit="m/s^2/(rad/s)" sigma-noise="2.9420475382969403e-06" sigma-stand="3.475630427030382e-05" bound="1.525525034228813e-10" sigma-bias-instability="2.9266167948932794e-05" sigma-total="4.5532020783869014e-05"/>
       <parameter-errors channel="A2" parameter="rate_cross_2" unit="m/s^2/(rad/s)" sigma-noise="2.7078015634339193e-06" sigma-stand="4.670839298679941e-05" bound="1.0523812137267127e-10" sigma-bias-instability="2.7154785767029468e-05" sigma-total="5.409610480218971e-05"/>
       <parameter-errors channel="A2" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="2.7095734264863776e-06" sigma-stand="4.749252954619524e-05" bound="2.2544951310454767e-10" sigma-bias-instability="2.717069003389967e-05" sigma-total="5.478255696631917e-05"/>
-      <parameter-errors channel="A2" parameter="alpha_x" unit="rad" sigma-noise="8.420654235652292e-08" sigma-stand="1.0401962901326647e-05" bound="2.825136486818563e-06" sigma-canonical="1.1198064304588147e-05" sigma-bias-instability="9.195671959420401e-07" sigma-total="1.0442869661649725e-05"/>
-      <parameter-errors channel="A2" parameter="alpha_z" unit="rad" sigma-noise="6.340043366262712e-08" sigma-stand="1.6095656521676765e-06" bound="3.075906295610389e-06" sigma-canonical="6.739558612594131e-06" sigma-bias-instability="6.721204799626091e-07" sigma-total="1.7454131726361344e-06"/>
-      <parameter-errors channel="A3" parameter="mu" unit="m/s^2" sigma-noise="1.0351885177865275e-06" sigma-stand="5.826305548314387e-05" bound="9.794366287656807e-05" sigma-canonical="0.00011843744239645372" sigma-bias-instability="1.1390096014760429e-05" sigma-total="5.937499083557587e-05"/>
-      <parameter-errors channel="A3" parameter="beta" unit="1" sigma-noise="6.608321741350643e-08" sigma-stand="2.277578881378904e-06" bound="3.2649439491886833e-06" sigma-canonical="5.682575678479832e-06" sigma-bias-instability="7.105092504324019e-07" sigma-total="2.3867458908473935e-06"/>
+      <parameter-errors channel="A2" parameter="alpha_x" unit="rad" sigma-noise="8.420654235652292e-08" sigma-stand="1.0401962901326647e-05" bound="2.825136486818563e-06" sigma-canonical="1.1198064304588142e-05" sigma-bias-instability="9.195671959420401e-07" sigma-total="1.0442869661649725e-05"/>
+      <parameter-errors channel="A2" parameter="alpha_z" unit="rad" sigma-noise="6.340043366262712e-08" sigma-stand="1.6095656521676765e-06" bound="3.075906295610389e-06" sigma-canonical="6.739558612594132e-06" sigma-bias-instability="6.721204799626091e-07" sigma-total="1.7454131726361344e-06"/>
+      <parameter-errors channel="A3" parameter="mu" unit="m/s^2" sigma-noise="1.0351885177865275e-06" sigma-stand="5.826305548314387e-05" bound="9.794366287656807e-05" sigma-canonical="0.00011843744239592339" sigma-bias-instability="1.1390096014760429e-05" sigma-total="5.937499083557587e-05"/>
+      <parameter-errors channel="A3" parameter="beta" unit="1" sigma-noise="6.608321741350643e-08" sigma-stand="2.277578881378904e-06" bound="3.2649439491886833e-06" sigma-canonical="5.68257567847983e-06" sigma-bias-instability="7.105092504324019e-07" sigma-total="2.3867458908473935e-06"/>
       <parameter-errors channel="A3" parameter="delta_1" unit="rad" sigma-noise="6.585489694619105e-08" sigma-stand="2.5615513076642227e-06" bound="3.077848173955817e-06" sigma-bias-instability="6.808011616744835e-07" sigma-total="2.6512963227420296e-06"/>
       <parameter-errors channel="A3" parameter="delta_2" unit="rad" sigma-noise="7.459205934573953e-08" sigma-stand="8.528725312985762e-06" bound="2.308867101310264e-06" sigma-bias-instability="7.899461729759157e-07" sigma-total="8.565555113119104e-06"/>
       <parameter-errors channel="A3" parameter="rate_cross_1" unit="m/s^2/(rad/s)" sigma-noise="2.7036962307886505e-06" sigma-stand="2.941135554274727e-05" bound="1.3285807508538008e-10" sigma-bias-instability="2.717446161697588e-05" sigma-total="4.013463806168889e-05"/>
       <parameter-errors channel="A3" parameter="rate_cross_2" unit="m/s^2/(rad/s)" sigma-noise="2.935666062877305e-06" sigma-stand="5.059335045618467e-05" bound="2.403659054546333e-10" sigma-bias-instability="2.9270230117888638e-05" sigma-total="5.852394054375702e-05"/>
       <parameter-errors channel="A3" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="2.701928184130853e-06" sigma-stand="4.6526656572245175e-05" bound="1.0261954646116073e-10" sigma-bias-instability="2.71585549005828e-05" sigma-total="5.394086847643275e-05"/>
-      <parameter-errors channel="A3" parameter="alpha_x" unit="rad" sigma-noise="9.134493038182713e-08" sigma-stand="1.0444248062006585e-05" bound="2.827341624307108e-06" sigma-canonical="1.119791354354032e-05" sigma-bias-instability="9.67364507058197e-07" sigma-total="1.0489349625527349e-05"/>
-      <parameter-errors channel="A3" parameter="alpha_z" unit="rad" sigma-noise="6.585519505659144e-08" sigma-stand="2.5615731275816416e-06" bound="3.0778481723469348e-06" sigma-canonical="6.739731941060205e-06" sigma-bias-instability="6.808027125921254e-07" sigma-total="2.65131780971975e-06"/>
+      <parameter-errors channel="A3" parameter="alpha_x" unit="rad" sigma-noise="9.134493038182713e-08" sigma-stand="1.0444248062006585e-05" bound="2.827341624307108e-06" sigma-canonical="1.1197913543540318e-05" sigma-bias-instability="9.67364507058197e-07" sigma-total="1.0489349625527349e-05"/>
+      <parameter-errors channel="A3" parameter="alpha_z" unit="rad" sigma-noise="6.585519505659144e-08" sigma-stand="2.5615731275816416e-06" bound="3.0778481723469348e-06" sigma-canonical="6.739731941060206e-06" sigma-bias-instability="6.808027125921254e-07" sigma-total="2.65131780971975e-06"/>
       <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.2017828148567454e-09" sigma-stand="1.2264489894127208e-07" bound="4.992812992678492e-13" sigma-canonical="2.009921311904906e-08" sigma-bias-instability="1.9754064832488176e-09" sigma-total="1.228174888896999e-07"/>
       <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.334353548625982e-08" sigma-stand="1.8772508886023761e-06" bound="5.363527563036892e-06" sigma-canonical="2.4256560066243702e-06" sigma-bias-instability="1.3426111770007134e-08" sigma-total="1.8777991962145794e-06"/>
       <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="4.589524397835717e-08" sigma-stand="5.22315113413271e-06" bound="5.056888569757965e-06" sigma-bias-instability="1.4135638670775372e-08" sigma-total="5.223371895595055e-06"/>
