@@ -1,6 +1,8 @@
 """Monte Carlo of the hand-held calibration: is the printed σ the σ that holds?
 
     .venv/bin/python benchmarks/handheld.py [--session mpu|xsens] [--runs 200] [--jobs 2]
+        [--log FILE]   (each run appended as it completes; --summary FILE prints the table
+                        of the runs a log holds, e.g. of a run stopped early)
 
 The simulated twin of a real session (`strapcal.simulate.handheld`): the same plan
 (mpu: examples/mpu6050-handheld, six usable turns, g-sensitivity dropped; xsens:
@@ -16,6 +18,7 @@ bias/σ; goal 0.85–1.15 for both ratios (the χ² band of 200 runs is about ±
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from multiprocessing import Pool
@@ -76,22 +79,52 @@ def main() -> int:
     ap.add_argument("--runs", type=int, default=200)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1000)
+    ap.add_argument("--log", help="append each run (JSON line) to this file as it completes")
+    ap.add_argument("--summary", help="only print the table of the runs this log holds")
     args = ap.parse_args()
     _TRUTH[args.session] = _truth(args.session)
     twin, truth = _TRUTH[args.session]
     want = truth_parameters(twin, truth)
+    if args.summary:
+        done = [_decode(line) for line in Path(args.summary).read_text().splitlines()]
+        print(f"{args.session}: {len(done)} twin runs from {args.summary}")
+        return _table(done, want)
     start = time.perf_counter()
     tasks = [(args.session, args.seed + k) for k in range(args.runs)]
+    done = []
     with Pool(args.jobs) as pool:
-        done = pool.map(_one, tasks)
+        for r in pool.imap_unordered(_one, tasks):
+            done.append(r)
+            if args.log:  # a long run stopped early keeps what it did
+                with open(args.log, "a") as f:
+                    f.write(_encode(r) + "\n")
     took = time.perf_counter() - start
+    print(f"{args.session}: {args.runs} twin runs in {took:.0f} s "
+          f"({took / args.runs:.2f} s per run on {args.jobs} jobs)")  # fmt: skip
+    return _table(done, want)
+
+
+def _encode(r: dict[tuple[str, str], tuple[float, float]] | str) -> str:
+    if isinstance(r, str):
+        return json.dumps({"failed": r})
+    return json.dumps({f"{c} {n}": v for (c, n), v in r.items()})
+
+
+def _decode(line: str) -> dict[tuple[str, str], tuple[float, float]] | str:
+    d = json.loads(line)
+    if "failed" in d:
+        return str(d["failed"])
+    return {tuple(k.split(" ")): tuple(v) for k, v in d.items()}  # type: ignore[misc]
+
+
+def _table(done: list, want: dict[tuple[str, str], float]) -> int:
+    """Print spread/σ, RMS z and bias/σ per parameter of the runs `done`."""
     failed = [r for r in done if isinstance(r, str)]
     runs = [r for r in done if not isinstance(r, str)]
     for text in failed:
         print("failed:", text)
     keys = sorted(runs[0])
-    print(f"{args.session}: {args.runs} twin runs ({len(failed)} failed) in {took:.0f} s "
-          f"({took / args.runs:.2f} s per run on {args.jobs} jobs)")  # fmt: skip
+    print(f"{len(runs)} runs used, {len(failed)} failed")
     print(f"{'parameter':22s} {'spread/σ':>9s} {'rms z':>7s} {'bias/σ':>7s}")
     worst = []
     for key in keys:

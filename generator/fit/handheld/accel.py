@@ -87,11 +87,17 @@ def fit_accel(
     axes: np.ndarray,
     scale: np.ndarray,
     where: str,
-    iterations: int = 200,
+    iterations: int = 2000,
 ) -> AccelFit:
     """Fit the triad (module doc) to static means (P, 3) with variances (P, 3),
     reading units; `axes` (3, 3) nominal unit axes, `scale` (3,) nominal β (m/s² per
-    reading unit). StrapcalError naming `where` if it does not converge."""
+    reading unit). StrapcalError naming `where` if it does not converge.
+
+    `iterations` counts trial steps. Where few faces lie off the axes, the x–y coupling
+    sits in a long curved valley, and the fit creeps along it by ~0.005 σ per accepted
+    step, with a rejected step between accepted ones. One twin run in 100 of the
+    MPU-6050 session needed 203 trial steps; 2000 leaves room, and each step costs
+    microseconds."""
     P = means.shape[0]
     C = frame(axes)
     L = np.tril((axes / scale[:, None]) @ C.T)

@@ -1,0 +1,44 @@
+"""The hand-held accelerometer fit converges where the faces fix the x–y coupling
+only weakly. Seed 1088 of the MPU-6050 twin, with the truth from the real session's
+fit as in `benchmarks/handheld.py`, was one run in 100 that stopped with "did not
+converge" after 200 trial steps. It creeps along a curved valley instead."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import EXAMPLES
+from strapcal.analysis.handheld import handheld_results
+from strapcal.errors import StrapcalError
+from strapcal.fit.handheld.accel import fit_accel
+from strapcal.fit.handheld.samples import gather
+from strapcal.readers import read_data
+from strapcal.service.handheld_check import nominal_axis
+from strapcal.service.loader import load_service_file
+from strapcal.simulate.handheld import HandheldTruth, twin_raw
+
+MPU = EXAMPLES / "mpu6050-handheld"
+
+
+def test_weakly_determined_coupling_converges() -> None:
+    """Seed 1088 fails at the old limit of 200 trial steps. It converges at the default
+    limit, to χ² below 20 at P − 9 = 1 dof, with the faces 1–2° off their nominal up
+    direction (< 3°)."""
+    sf = load_service_file(str(MPU / "service.xml"))
+    run = handheld_results(sf, read_data(sf, str(MPU / "data")), None, [])[1]
+    truth = HandheldTruth(run.accel.c, run.accel.A, run.gyro.k, run.gyro.G,
+                          run.data.white_sigma())  # fmt: skip
+    data = gather(sf, twin_raw(sf, truth, 1088))
+    acc = [k for k, c in enumerate(sf.device.channels) if c.kind == "accelerometer"]
+    chans = [sf.device.channels[k] for k in acc]
+    means = np.array([s.mean[acc] for s in data.statics])
+    var = np.array([data.white_sigma()[acc] ** 2 / s.n for s in data.statics])
+    axes = np.array([nominal_axis(c.alpha_x, c.alpha_z) for c in chans])
+    scale = np.array([c.scale for c in chans])
+    args = (means, var, sf.stand.g, 1.0, axes, scale, "twin")
+    with pytest.raises(StrapcalError, match="did not converge"):
+        fit_accel(*args, iterations=200)  # the hard case this test is about
+    fit = fit_accel(*args)
+    assert fit.chi2 < 20.0 and fit.dof == 1
+    A_err = np.linalg.norm(fit.A - truth.A) / np.linalg.norm(truth.A)
+    assert A_err < 0.05, A_err
