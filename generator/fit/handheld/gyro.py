@@ -99,7 +99,8 @@ def _system(
     full: bool = True,
 ):
     """r (2J,), J (2J, 9|18) over [W, Sg], S (2J, 2J), F_k (2J, 3), misfits (J, 3),
-    peak rate; without `full` only r and J (S, F_k zero)."""
+    peak rate, F_t (2J, 2P) ∂r/∂(faces' tangent angles); without `full` only r and J
+    (S, F_k, F_t zero)."""
     nj, fit_g = len(x.turns), x.accel is not None
     r, J = np.zeros(2 * nj), np.zeros((2 * nj, 18 if fit_g else 9))
     S, Fk = np.zeros((2 * nj, 2 * nj)), np.zeros((2 * nj, 3))
@@ -134,7 +135,7 @@ def _system(
         Ft[rows, 2 * b : 2 * b + 2] = Ta @ R.T @ x.tangent[b].T
         Ft[rows, 2 * a : 2 * a + 2] -= np.eye(2)
     S += Fk @ cov_k @ Fk.T + Ft @ x.ups_cov @ Ft.T
-    return r, J, S, Fk, misfit, peak
+    return r, J, S, Fk, misfit, peak, Ft
 
 
 def _split(theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -198,18 +199,30 @@ def fit_gyro(x: GyroInputs, G0: np.ndarray, where: str, iterations: int = 50) ->
             break
     else:
         raise StrapcalError(where, "gyro triad", "the reweighted fit did not settle")
-    W, Sg = _split(theta)
-    G = np.linalg.inv(W)
-    (r, J, S, Fk, misfit, peak), k, cov_k = _state(x, theta)
+    (r, J, S, Fk, *_), _, cov_k = _state(x, theta)
     Si = np.linalg.inv(S)
     info = J.T @ Si @ J
     H = np.linalg.inv(info)
-    # the rest's mean n̄ (covariance cov_k) and θ; δθ = −H·JᵀS⁻¹·(F_k·δn̄ + …)
+    # δθ = −H·JᵀS⁻¹·(F_k·δn̄ + …): θ's covariance with the rest's mean n̄
+    return gyro_result(x, theta, H, -H @ J.T @ Si @ Fk @ cov_k, float(np.linalg.cond(info)))
+
+
+def gyro_result(
+    x: GyroInputs, theta: np.ndarray, H: np.ndarray, cross: np.ndarray, condition: float
+) -> GyroFit:
+    """The fit at θ = [vec W, vec Sg] with covariance H and covariance `cross` (n_θ, 3)
+    with the rest's mean n̄ (reading units): [k, Sg, G] and their joint covariance,
+    first order (GUM 5.1.2); χ² with S at θ."""
+    n_par = theta.shape[0]
+    W, Sg = _split(theta)
+    G = np.linalg.inv(W)
+    (r, J, S, Fk, misfit, peak, _), k, cov_k = _state(x, theta)
+    Si = np.linalg.inv(S)
     joint = np.zeros((3 + n_par, 3 + n_par))
     joint[:3, :3] = cov_k
     joint[3:, 3:] = H
-    joint[3:, :3] = -H @ J.T @ Si @ Fk @ cov_k
-    joint[:3, 3:] = joint[3:, :3].T
+    joint[3:, :3] = cross
+    joint[:3, 3:] = cross.T
     # [k, vec Sg, vec G] = L·[n̄, vec W, vec Sg]: k = n̄ − Sg·a_rest, vec δG = −(G ⊗ Gᵀ)·vec δW
     L = np.zeros((21, 3 + n_par))
     L[:3, :3] = np.eye(3)
@@ -225,7 +238,7 @@ def fit_gyro(x: GyroInputs, G0: np.ndarray, where: str, iterations: int = 50) ->
         misfit=misfit,
         chi2=float(r @ Si @ r),
         dof=2 * len(x.turns) - n_par,
-        condition=float(np.linalg.cond(info)),
+        condition=condition,
         peak=peak,
         misfit_sigma=np.sqrt(np.diag(S).reshape(-1, 2).mean(axis=1)),
     )

@@ -1,5 +1,6 @@
 """One hand-held fit: gather the run, fit the accelerometer triad from the static
-faces, then the gyro triad from the turns; the K rows in device order.
+faces, then the gyro triad from the turns, then both together (the turns fix the
+angles between the faces: `strapcal.fit.handheld.joint`); the K rows in device order.
 
 A turn with a saturated reading (at a limit of its raw range) cannot be
 integrated: it is left out of the gyro fit, and `notes` says so.
@@ -15,6 +16,7 @@ from strapcal.errors import StrapcalError
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.handheld.accel import AccelFit, fit_accel
 from strapcal.fit.handheld.gyro import GyroFit, GyroInputs, fit_gyro
+from strapcal.fit.handheld.joint import Statics, fit_jointly
 from strapcal.fit.handheld.rows import accel_rows, gyro_rows
 from strapcal.fit.handheld.samples import HandheldData, gather
 from strapcal.readers import ServiceRawData
@@ -89,6 +91,10 @@ def fit_handheld(
         rest_accel=force(data.statics[0].mean[None, :])[0] if g_sens else None,
     )
     gfit = fit_gyro(inputs, G0, service.path)
+    # the turns also fix the angles between the faces (strapcal.fit.handheld.joint)
+    statics = Statics(means[:, acc], sigma[acc] ** 2 / counts[:, None], service.stand.g, sign,
+                      axes_a)  # fmt: skip
+    afit, gfit = fit_jointly(statics, afit, inputs, gfit, service.path)
     kept = HandheldData(data.statics, tuple(turns), data.quality)
     by_id = {
         r.channel: r
