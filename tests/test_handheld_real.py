@@ -64,16 +64,33 @@ def _mpu() -> tuple[Results, dict[tuple[str, str], float]]:
 
 
 @needs_reference
-def test_mpu6050_accelerometers_agree_with_the_reference() -> None:
-    """Every free accelerometer parameter within 3 printed σ of the reference."""
+def test_mpu6050_accelerometers_against_the_reference() -> None:
+    """The reference's accelerometer fit did not reach its own minimum, so it is checked
+    only to the level of its scales. On the reference's own static intervals
+    (reference/static_intervals.csv; some are 2 to 64 samples long), imu_tk's cost
+    Σ(|a_p| − g)² at the published coefficients is more than 5 times the cost at the
+    least-squares minimum. The published misalignments (1e-5, 2e-6, 2e-6) stay near
+    their start value of 0. strapcal's scales are within 0.1 % of the reference's.
+    tests/test_mpu6050_independent.py then checks every accelerometer parameter
+    against an independent fit of the same sections."""
+    from scipy.optimize import least_squares
+
+    pa = np.loadtxt(REFERENCE / "params_acc.csv")
+    bounds = np.loadtxt(REFERENCE / "static_intervals.csv", delimiter=",").astype(int)
+    N = np.loadtxt(REFERENCE.parent / "example_data_calibration.csv", delimiter=",", skiprows=5)
+    means = np.array([N[a:b, :3].mean(axis=0) for a, b in zip(bounds[0], bounds[1])])
+
+    def cost(p: np.ndarray) -> np.ndarray:  # imu_tk: a = T·K·(raw + b), |a| = g
+        T = np.array([[1, -p[0], p[1]], [0, 1, -p[2]], [0, 0, 1]])
+        return np.linalg.norm((means + p[6:9]) @ (T @ np.diag(p[3:6])).T, axis=1) - 9.80665
+
+    best = least_squares(cost, pa, x_scale="jac").fun
+    assert np.sum(cost(pa) ** 2) > 5 * np.sum(best**2)
     results, ref = _mpu()
     for f in results.fits:
-        if f.kind != "accelerometer":
-            continue
-        for p in f.parameters:
-            if p.name in ("mu", "beta", "delta_1", "delta_2") and p.sigma > 1e-12:
-                z = (p.value - ref[(f.channel, p.name)]) / p.sigma
-                assert abs(z) < 3.0, (f.channel, p.name, p.value, ref[(f.channel, p.name)], z)
+        if f.kind == "accelerometer":
+            beta = f.parameter("beta").value
+            assert abs(beta / ref[(f.channel, "beta")] - 1) < 1e-3, (f.channel, beta)
 
 
 @needs_reference

@@ -122,7 +122,7 @@ def _strapcal() -> tuple[np.ndarray, np.ndarray, dict[str, float]]:
 
 
 def _axes_angles(G_: np.ndarray) -> np.ndarray:
-    """The angles between gyro axes x–y, x–z, y–z (deg) of rows G (3, 3)."""
+    """The angles between the axes x–y, x–z, y–z (deg) of a triad's rows G (3, 3)."""
     e = G_ / np.linalg.norm(G_, axis=1, keepdims=True)
     return np.degrees(np.arccos([e[0] @ e[1], e[0] @ e[2], e[1] @ e[2]]))
 
@@ -199,3 +199,26 @@ def test_the_separate_x_turn_closes_with_strapcal_not_with_the_reference() -> No
         independent,
         reference,
     )
+
+
+def test_independent_fit_agrees_with_strapcal_accelerometers() -> None:
+    """The same joint fit's accelerometers, against strapcal's shipped ones (same
+    sections, other code). The biases (reading units) and the sensitivities (row
+    norms) are within 1 printed σ; measured: ≤ 0.25 σ. The angles between the
+    accelerometer axes are within 0.1°; measured: ≤ 0.05°, with AY δ₁'s σ 0.08°."""
+    from strapcal.results.read import load_results
+
+    s = _session()
+    p, _ = _fit(tuple(j for j, sat in enumerate(s["saturated"]) if not sat))
+    T = np.array([[1, -p[0], p[1]], [0, 1, -p[2]], [0, 0, 1]])
+    A_i, c_i = np.linalg.inv(T @ np.diag(p[3:6])), -p[6:9]  # raw = A·a + c
+    acc = [f for f in load_results(MPU / "results.xml").fits if f.kind == "accelerometer"]
+    coef = [dict(zip(f.features, f.coefficients)) for f in acc]
+    c = np.array([k["1"] for k in coef])
+    A = np.array([[k.get(n, 0.0) for n in ("a_x", "a_y", "a_z")] for k in coef])
+    sigma_c = np.array([np.sqrt(f.covariance[0][0]) for f in acc])
+    assert np.all(np.abs(c - c_i) < sigma_c), (c, c_i, sigma_c)
+    rel = np.array([f.parameter("beta").sigma / f.parameter("beta").value for f in acc])
+    gap = np.linalg.norm(A, axis=1) / np.linalg.norm(A_i, axis=1) - 1
+    assert np.all(np.abs(gap) < rel), (gap, rel)
+    assert np.all(np.abs(_axes_angles(A) - _axes_angles(A_i)) < 0.1)
