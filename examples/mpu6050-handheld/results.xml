@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="false" seal="bfdf9d53e8138555b2c63a73e007a33025c4c035385001dfa528bab564f38a1f">
+<results xmlns="urn:strapcal:results:1" simulated="false" seal="50b9790bde2e8d19c9c436ca6eb920a724bdae52da386a9b431bfb156f8a3150">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="df8fa7a0952726b10d21429acfa174d337f0d4da2c9715986b9709dd43ecf559">
     <service-file path="service.xml" sha256="6baac74d330208f60a00cbd85fdbf647cae569bcf5a2c2d92f28c18db07914c5"/>
     <raw-files>
@@ -62,39 +62,39 @@
     <position-quality position="S10" source="example_data_calibration.csv records 9521..10244" frames="724" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="724" expected="724" duplicates="0" backwards="0" saturated="0"/>
   </quality>
   <fits>
-    <channel-fit channel="AX" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="58.543299631923546" noise-sigma="58.543299631923546" condition-number="3587632410099.926" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.03338535673939581" adequacy-dof="1" adequacy-p="0.8550203883452312" adequate="true">
+    <channel-fit channel="AX" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="58.543299631923546" noise-sigma="58.543299631923546" condition-number="1.4488530720421496e+16" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="1.8670938706568057" adequacy-dof="1" adequacy-p="0.17180829355489474" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
         <item>a_y</item>
         <item>a_z</item>
       </features>
-      <coefficients>728.495828758315 1666.678970743428 0.0 0.0</coefficients>
+      <coefficients>691.799166402114 1661.9495927105652 0.0 0.0</coefficients>
       <covariance>
-        <row>770.6856867262658 204.94421251950467 0.0 0.0</row>
-        <row>204.94421251950135 54.87841685517017 0.0 0.0</row>
+        <row>5.650635456861744 0.04098890357255835 0.0 0.0</row>
+        <row>0.040988903572559375 0.04324804430143414 0.0 0.0</row>
         <row>0.0 0.0 0.0 0.0</row>
         <row>0.0 0.0 0.0 0.0</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="0.10200581210857787" rms-held-out="0.10200581210857787" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.555136333647774" rms-held-out="0.555136333647774" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="S1" samples="3761" mean="0.002524518679592802" rms="58.543299686355006" flagged="false"/>
-        <position-residual position="S2" samples="229" mean="0.005549835070382869" rms="58.543299894982425" flagged="false"/>
-        <position-residual position="S3" samples="306" mean="0.19341808229910384" rms="58.54361914288986" flagged="false"/>
-        <position-residual position="S4" samples="347" mean="-0.08341075327552971" rms="58.54335905247444" flagged="false"/>
-        <position-residual position="S5" samples="442" mean="-0.002766422717627393" rms="58.54329969728623" flagged="false"/>
-        <position-residual position="S6" samples="335" mean="0.005226363798044531" rms="58.543299865211374" flagged="false"/>
-        <position-residual position="S7" samples="413" mean="-0.0111106967442538" rms="58.5433006862507" flagged="false"/>
-        <position-residual position="S8" samples="402" mean="-0.002768109305179678" rms="58.54329969736595" flagged="false"/>
-        <position-residual position="S9" samples="323" mean="-0.23728401440166635" rms="58.543780502258905" flagged="false"/>
-        <position-residual position="S10" samples="724" mean="0.05636482394311315" rms="58.543326765623405" flagged="false"/>
+        <position-residual position="S1" samples="3761" mean="0.007056072864429552" rms="58.54330005714867" flagged="false"/>
+        <position-residual position="S2" samples="229" mean="-0.06706867605964817" rms="58.54333804969177" flagged="false"/>
+        <position-residual position="S3" samples="306" mean="-0.8501030364514008" rms="58.54947144907256" flagged="false"/>
+        <position-residual position="S4" samples="347" mean="0.6571242176833039" rms="58.54698748894469" flagged="false"/>
+        <position-residual position="S5" samples="442" mean="-0.12876982371295753" rms="58.54344125058484" flagged="false"/>
+        <position-residual position="S6" samples="335" mean="-0.12865353354959552" rms="58.54344099491312" flagged="false"/>
+        <position-residual position="S7" samples="413" mean="-0.12026515163501018" rms="58.543423161785455" flagged="false"/>
+        <position-residual position="S8" samples="402" mean="-0.10416677780642658" rms="58.54339230443328" flagged="false"/>
+        <position-residual position="S9" samples="323" mean="1.331864679372302" rms="58.55844768534544" flagged="false"/>
+        <position-residual position="S10" samples="724" mean="-0.300693758144007" rms="58.54407184787684" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-0.43709427043011584" sigma="0.0147214314941127" unit="m/s^2" nominal="0.0"/>
-        <physical-parameter name="beta" value="0.000599995570565066" sigma="2.6668394787294994e-06" unit="m/s^2 per reading unit" nominal="0.000598550415"/>
+        <physical-parameter name="mu" value="-0.41625761060166727" sigma="0.0014269376875610709" unit="m/s^2" nominal="0.0"/>
+        <physical-parameter name="beta" value="0.0006017029664353688" sigma="7.529177605328869e-08" unit="m/s^2 per reading unit" nominal="0.000598550415"/>
         <physical-parameter name="delta_1" value="0.0" sigma="0.0" unit="rad" nominal="0.0"/>
         <physical-parameter name="delta_2" value="0.0" sigma="0.0" unit="rad" nominal="0.0"/>
         <physical-parameter name="rate_cross_1" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0"/>
@@ -102,200 +102,200 @@
         <physical-parameter name="rate_cross_3" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="AY" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="56.04922793041096" noise-sigma="56.04922793041096" condition-number="3587632410099.926" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.03338535673939581" adequacy-dof="1" adequacy-p="0.8550203883452312" adequate="true">
+    <channel-fit channel="AY" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="56.04922793041096" noise-sigma="56.04922793041096" condition-number="1.4488530720421496e+16" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="1.8670938706568057" adequacy-dof="1" adequacy-p="0.17180829355489474" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
         <item>a_y</item>
         <item>a_z</item>
       </features>
-      <coefficients>-356.38359151637894 134.48730216498828 1672.4009166565481 0.0</coefficients>
+      <coefficients>-357.4213997189661 3.6812200547147436 1674.7838922120488 0.0</coefficients>
       <covariance>
-        <row>11.86999030812865 266.83241864781803 -4.771328357085777 0.0</row>
-        <row>266.8324186478546 9757.121980192473 -175.55679004426298 0.0</row>
-        <row>-4.771328357086403 -175.55679004426105 3.1980104778312546 0.0</row>
+        <row>3.993378966410583 -0.3117765996478809 0.029971818444724557 0.0</row>
+        <row>-0.3117765996479401 5.530342506727206 -0.07213535791674688 0.0</row>
+        <row>0.029971818444725008 -0.0721353579167401 0.03980561244109753 0.0</row>
         <row>0.0 0.0 0.0 0.0</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="0.04734789986717683" rms-held-out="0.04734789986717683" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.5367600251887166" rms-held-out="0.5367600251887166" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="S1" samples="3761" mean="0.0011737090786709814" rms="56.04922794270009" flagged="false"/>
-        <position-residual position="S2" samples="229" mean="0.005097922300819846" rms="56.04922816225012" flagged="false"/>
-        <position-residual position="S3" samples="306" mean="-0.007738712705872785" rms="56.0492284646527" flagged="false"/>
-        <position-residual position="S4" samples="347" mean="0.007743405245605572" rms="56.04922846530079" flagged="false"/>
-        <position-residual position="S5" samples="442" mean="0.04352296442812075" rms="56.049244828486245" flagged="false"/>
-        <position-residual position="S6" samples="335" mean="-0.07503284985068603" rms="56.04927815345811" flagged="false"/>
-        <position-residual position="S7" samples="413" mean="0.08269060472048295" rms="56.04928892797186" flagged="false"/>
-        <position-residual position="S8" samples="402" mean="-0.08785451845142235" rms="56.0492967842735" flagged="false"/>
-        <position-residual position="S9" samples="323" mean="0.013137943542233188" rms="56.049229470178446" flagged="false"/>
-        <position-residual position="S10" samples="724" mean="-0.004252851182130257" rms="56.0492280917579" flagged="false"/>
+        <position-residual position="S1" samples="3761" mean="0.003066433681453873" rms="56.049228014292716" flagged="false"/>
+        <position-residual position="S2" samples="229" mean="-0.24726600927613163" rms="56.04977334543381" flagged="false"/>
+        <position-residual position="S3" samples="306" mean="-0.1489743468528104" rms="56.049425910986635" flagged="false"/>
+        <position-residual position="S4" samples="347" mean="-0.15839398936799398" rms="56.04945173907616" flagged="false"/>
+        <position-residual position="S5" samples="442" mean="0.8141182246472455" rms="56.05514017535646" flagged="false"/>
+        <position-residual position="S6" samples="335" mean="-0.4237236459557608" rms="56.050829550714965" flagged="false"/>
+        <position-residual position="S7" samples="413" mean="0.8342461012798595" rms="56.05543611597951" flagged="false"/>
+        <position-residual position="S8" samples="402" mean="-1.110377770903142" rms="56.060225564916124" flagged="false"/>
+        <position-residual position="S9" samples="323" mean="0.02191483211566947" rms="56.049232214679144" flagged="false"/>
+        <position-residual position="S10" samples="724" mean="0.031072959803680078" rms="56.0492365436318" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="0.21241129227608296" sigma="0.0027079193596017347" unit="m/s^2" nominal="0.0"/>
-        <physical-parameter name="beta" value="0.0005960187206495471" sigma="2.1844895341683825e-06" unit="m/s^2 per reading unit" nominal="0.000598550415"/>
-        <physical-parameter name="delta_1" value="-0.08024303547214658" sigma="0.05876909400930939" unit="rad" nominal="0.0"/>
+        <physical-parameter name="mu" value="0.21341292925920727" sigma="0.0011953267387530124" unit="m/s^2" nominal="0.0"/>
+        <physical-parameter name="beta" value="0.0005970905195576145" sigma="7.086984883399203e-08" unit="m/s^2 per reading unit" nominal="0.000598550415"/>
+        <physical-parameter name="delta_1" value="-0.002198023364962554" sigma="0.0014041955728987263" unit="rad" nominal="0.0"/>
         <physical-parameter name="delta_2" value="0.0" sigma="0.0" unit="rad" nominal="0.0"/>
         <physical-parameter name="rate_cross_1" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0"/>
         <physical-parameter name="rate_cross_2" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0"/>
         <physical-parameter name="rate_cross_3" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0"/>
         <physical-parameter name="alpha_x" value="3.141592653589793" sigma="0.0" unit="rad" nominal="3.141592653589793"/>
-        <physical-parameter name="alpha_z" value="1.4905532913227502" sigma="0.05876909400930939" unit="rad" nominal="1.5707963267948966"/>
+        <physical-parameter name="alpha_z" value="1.5685983034299342" sigma="0.001404195572898726" unit="rad" nominal="1.5707963267948966"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="AZ" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="85.83776623498086" noise-sigma="85.83776623498086" condition-number="3587632410099.926" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.03338535673939581" adequacy-dof="1" adequacy-p="0.8550203883452312" adequate="true">
+    <channel-fit channel="AZ" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="85.83776623498086" noise-sigma="85.83776623498086" condition-number="1.4488530720421496e+16" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="1.8670938706568057" adequacy-dof="1" adequacy-p="0.17180829355489474" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
         <item>a_y</item>
         <item>a_z</item>
       </features>
-      <coefficients>-1833.460420184849 1.341286481753899 6.876966572991185 1705.7220988973083</coefficients>
+      <coefficients>-1835.2163963690855 5.498531645144242 -1.05784144262573 1705.933367297883</coefficients>
       <covariance>
-        <row>9.315030738940262 -3.356763922827284 7.448752245296651 -0.9391475750733267</row>
-        <row>-3.3567639228390855 7.392182038563236 -15.927008368201076 0.41028319778579586</row>
-        <row>7.448752245316597 -15.927008368201479 36.86330786947459 -0.9037125077944953</row>
-        <row>-0.9391475750730988 0.41028319778439226 -0.9037125077918906 0.11185288125598197</row>
+        <row>7.176636653310338 0.042652494084014066 -0.23106368239086045 -0.6942155232091376</row>
+        <row>0.042652494084004976 0.43695272004243163 -0.06262073218762414 -0.00432939856864162</row>
+        <row>-0.23106368239085573 -0.0626207321876245 0.3924603979115711 0.029965609504294322</row>
+        <row>-0.6942155232091363 -0.00432939856864239 0.029965609504294267 0.08341597669696435</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="0.17130666446319373" rms-held-out="0.17130666446319373" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="1.4319555079158186" rms-held-out="1.4319555079158186" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="S1" samples="3761" mean="-0.09980778911267407" rms="85.83782426067187" flagged="false"/>
-        <position-residual position="S2" samples="229" mean="-0.24117459423359833" rms="85.8381050431341" flagged="false"/>
-        <position-residual position="S3" samples="306" mean="0.02443681599493175" rms="85.8377697133913" flagged="false"/>
-        <position-residual position="S4" samples="347" mean="-0.008761873154185196" rms="85.8377666821641" flagged="false"/>
-        <position-residual position="S5" samples="442" mean="-0.006059306209067472" rms="85.83776644884472" flagged="false"/>
-        <position-residual position="S6" samples="335" mean="0.0007317578945533755" rms="85.83776623809995" flagged="false"/>
-        <position-residual position="S7" samples="413" mean="0.19741024359791481" rms="85.8379932373509" flagged="false"/>
-        <position-residual position="S8" samples="402" mean="0.27747661405737745" rms="85.83821471514054" flagged="false"/>
-        <position-residual position="S9" samples="323" mean="0.25146726825369115" rms="85.838134578975" flagged="false"/>
-        <position-residual position="S10" samples="724" mean="0.21312416929140454" rms="85.83803081456819" flagged="false"/>
+        <position-residual position="S1" samples="3761" mean="-0.26586605428383336" rms="85.83817796860579" flagged="false"/>
+        <position-residual position="S2" samples="229" mean="-0.38909978026276804" rms="85.83864811872459" flagged="false"/>
+        <position-residual position="S3" samples="306" mean="0.041448666128758305" rms="85.8377762421834" flagged="false"/>
+        <position-residual position="S4" samples="347" mean="0.3315130559517457" rms="85.83840639898604" flagged="false"/>
+        <position-residual position="S5" samples="442" mean="-0.3450343314326574" rms="85.83845968387998" flagged="false"/>
+        <position-residual position="S6" samples="335" mean="-0.039790614641127986" rms="85.83777545757016" flagged="false"/>
+        <position-residual position="S7" samples="413" mean="2.2992000407830346" rms="85.86855322548969" flagged="false"/>
+        <position-residual position="S8" samples="402" mean="3.4603922378009884" rms="85.90748760527603" flagged="false"/>
+        <position-residual position="S9" samples="323" mean="-1.2342061822237158" rms="85.84663870595901" flagged="false"/>
+        <position-residual position="S10" samples="724" mean="-1.1254915905519738" rms="85.84514455420076" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="1.0748790518685114" sigma="0.001603081061446779" unit="m/s^2" nominal="0.0"/>
-        <physical-parameter name="beta" value="0.0005862570252594503" sigma="1.1174768253327238e-07" unit="m/s^2 per reading unit" nominal="0.000598550415"/>
-        <physical-parameter name="delta_1" value="-0.0007863450946461174" sigma="0.0015938917723935136" unit="rad" nominal="0.0"/>
-        <physical-parameter name="delta_2" value="0.004031682134466889" sigma="0.0035597930240897006" unit="rad" nominal="0.0"/>
+        <physical-parameter name="mu" value="1.0757785420330086" sigma="0.0014092958920915708" unit="m/s^2" nominal="0.0"/>
+        <physical-parameter name="beta" value="0.0005861862089731765" sigma="9.920575904859663e-08" unit="m/s^2 per reading unit" nominal="0.000598550415"/>
+        <physical-parameter name="delta_1" value="-0.00322316962048216" sigma="0.0003874939691214898" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-0.0006200953257129607" sigma="0.0003672453182917063" unit="rad" nominal="0.0"/>
         <physical-parameter name="rate_cross_1" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0"/>
         <physical-parameter name="rate_cross_2" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0"/>
         <physical-parameter name="rate_cross_3" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0"/>
-        <physical-parameter name="alpha_x" value="1.5748280089293631" sigma="0.0035597930240896993" unit="rad" nominal="1.5707963267948966"/>
-        <physical-parameter name="alpha_z" value="1.570009988091047" sigma="0.0015938897071864576" unit="rad" nominal="1.5707963267948966"/>
+        <physical-parameter name="alpha_x" value="1.5701762314691834" sigma="0.0003672453182917063" unit="rad" nominal="1.5707963267948966"/>
+        <physical-parameter name="alpha_z" value="1.5675731577940937" sigma="0.0003874937834635781" unit="rad" nominal="1.5707963267948966"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="GX" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="23.779269498152935" noise-sigma="23.779269498152935" condition-number="139.11541286603565" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="3.7757398064166012" adequacy-dof="3" adequacy-p="0.28672063706656226" adequate="true">
+    <channel-fit channel="GX" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="23.779269498152935" noise-sigma="23.779269498152935" condition-number="1.4488530720421496e+16" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.17652355564840905" adequacy-dof="3" adequacy-p="0.9812871412541346" adequate="true">
       <features>
         <item>1</item>
         <item>w_x</item>
         <item>w_y</item>
         <item>w_z</item>
       </features>
-      <coefficients>-427.42408933794206 7387.311649725137 -42.035701199490106 -35.80851004591412</coefficients>
+      <coefficients>-427.42408933794206 7385.749583361123 -41.94884313691895 -36.191300281513534</coefficients>
       <covariance>
-        <row>0.1503466253299087 -0.16225657731338905 -0.09060198760303446 -0.6156189572452025</row>
-        <row>-0.16225657731338905 197.3368888860315 27.44254183684689 41.45772215619843</row>
-        <row>-0.09060198760303446 27.44254183747402 15.58150520774562 1.8042192005910267</row>
-        <row>-0.6156189572452025 41.45772215641185 1.8042192004075872 31.130826985879562</row>
+        <row>0.1503466253299087 0.11309819540522081 -0.05210447916443587 -0.5590359852788171</row>
+        <row>0.11309819540522081 183.42975904650606 22.000990197876362 42.44315827938018</row>
+        <row>-0.05210447916443587 22.000990197875772 14.480084292948138 1.1840639086825075</row>
+        <row>-0.5590359852788171 42.44315827938126 1.1840639086828657 32.00556183446258</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="27.897003330924495" rms-held-out="27.897003330924495" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.07610908399561588" rms-held-out="0.07610908399561588" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="T2" samples="368" mean="-3.2516508302509375" rms="24.00056022237102" flagged="false"/>
-        <position-residual position="T3" samples="393" mean="14.608491752584635" rms="27.908093613701382" flagged="false"/>
-        <position-residual position="T4" samples="238" mean="1.4317618519504713" rms="23.822334055807527" flagged="false"/>
-        <position-residual position="T6" samples="290" mean="8.443290415820389" rms="25.233763312507925" flagged="false"/>
-        <position-residual position="T7" samples="286" mean="6.776994810434447" rms="24.72612619328879" flagged="false"/>
-        <position-residual position="T9" samples="216" mean="65.77392151118275" rms="69.94042042213512" flagged="false"/>
+        <position-residual position="T2" samples="368" mean="0.004007308223597489" rms="23.77926983581089" flagged="false"/>
+        <position-residual position="T3" samples="393" mean="-0.00706764436164743" rms="23.779270548471064" flagged="false"/>
+        <position-residual position="T4" samples="238" mean="0.17245595538198877" rms="23.779894846746764" flagged="false"/>
+        <position-residual position="T6" samples="290" mean="0.055436964223111715" rms="23.779334118574237" flagged="false"/>
+        <position-residual position="T7" samples="286" mean="-0.03940514906481898" rms="23.77930214769894" flagged="false"/>
+        <position-residual position="T9" samples="216" mean="-0.017957353983228324" rms="23.779276278565515" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="0.057857603533276805" sigma="0.00012032426304135196" unit="rad/s" nominal="0.0"/>
-        <physical-parameter name="beta" value="0.00013536345979679165" sigma="2.569265710465866e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
-        <physical-parameter name="delta_1" value="0.005690195501392175" sigma="0.0005397602261622966" unit="rad" nominal="0.0"/>
-        <physical-parameter name="delta_2" value="-0.004847261262525967" sigma="0.0007601795422489454" unit="rad" nominal="0.0"/>
+        <physical-parameter name="mu" value="0.05786982882914018" sigma="0.0001192540872628261" unit="rad/s" nominal="0.0"/>
+        <physical-parameter name="beta" value="0.00013539206205896717" sigma="2.4781119610104583e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
+        <physical-parameter name="delta_1" value="0.0056796390936847164" sigma="0.0005197326895702865" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-0.004900113415452594" sigma="0.0007709765368648406" unit="rad" nominal="0.0"/>
         <physical-parameter name="tau" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="rho" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="epsilon" value="-0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="GY" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="27.72993184109891" noise-sigma="27.72993184109891" condition-number="139.11541286603565" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="3.7757398064166012" adequacy-dof="3" adequacy-p="0.28672063706656226" adequate="true">
+    <channel-fit channel="GY" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="27.72993184109891" noise-sigma="27.72993184109891" condition-number="1.4488530720421496e+16" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.17652355564840905" adequacy-dof="3" adequacy-p="0.9812871412541346" adequate="true">
       <features>
         <item>1</item>
         <item>w_x</item>
         <item>w_y</item>
         <item>w_z</item>
       </features>
-      <coefficients>147.97075245945229 29.898596308713532 7533.55635869911 28.300709013831433</coefficients>
+      <coefficients>147.97075245945229 33.95217232035062 7532.485579115075 28.675966412274352</coefficients>
       <covariance>
-        <row>0.20445336876149725 1.47262005118965 -0.961771588366546 0.04326628101992364</row>
-        <row>1.47262005118965 175.3027412622561 -57.534936861334984 39.347782465031806</row>
-        <row>-0.961771588366546 -57.534936861898046 28.752599236757842 -11.407118901711375</row>
-        <row>0.04326628101992364 39.34778246509003 -11.407118901579686 22.92613166041486</row>
+        <row>0.20445336876149725 1.0352278830055082 -0.8743733406947378 -0.06355512791246005</row>
+        <row>1.0352278830055082 149.89013516223974 -57.99129919777332 34.275476542283634</row>
+        <row>-0.8743733406947378 -57.991299197773486 33.38853492574041 -12.730784919756237</row>
+        <row>-0.06355512791246005 34.27547654228357 -12.730784919756129 21.68794059939349</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="77.16560029207477" rms-held-out="77.16560029207477" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.07305633943913714" rms-held-out="0.07305633943913714" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="T2" samples="368" mean="-89.41859130961353" rms="93.61962183061671" flagged="false"/>
-        <position-residual position="T3" samples="393" mean="161.32516835537243" rms="163.69104760127001" flagged="false"/>
-        <position-residual position="T4" samples="238" mean="5.630198191352747" rms="28.29572850424429" flagged="false"/>
-        <position-residual position="T6" samples="290" mean="-4.019928307296789" rms="28.019795565060736" flagged="false"/>
-        <position-residual position="T7" samples="286" mean="-3.196644310900231" rms="27.913574739943325" flagged="false"/>
-        <position-residual position="T9" samples="216" mean="40.59072928406696" rms="49.15848272398572" flagged="false"/>
+        <position-residual position="T2" samples="368" mean="0.15777461258046374" rms="27.73038068149022" flagged="false"/>
+        <position-residual position="T3" samples="393" mean="0.005925034601091851" rms="27.729932474097843" flagged="false"/>
+        <position-residual position="T4" samples="238" mean="0.006612670034198621" rms="27.72993262955026" flagged="false"/>
+        <position-residual position="T6" samples="290" mean="0.06465884278761923" rms="27.730007224628373" flagged="false"/>
+        <position-residual position="T7" samples="286" mean="0.04298045043801022" rms="27.729965150196474" flagged="false"/>
+        <position-residual position="T9" samples="216" mean="-0.03199414802849874" rms="27.72995029814333" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-0.0196412605204921" sigma="6.675016306612694e-05" unit="rad/s" nominal="0.0"/>
-        <physical-parameter name="beta" value="0.00013273745111132217" sigma="9.358719473303661e-08" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
-        <physical-parameter name="delta_1" value="-0.003968701886787757" sigma="0.0017597581489586754" unit="rad" nominal="0.0"/>
-        <physical-parameter name="delta_2" value="-0.0037566023985351935" sigma="0.0006367563643341769" unit="rad" nominal="0.0"/>
+        <physical-parameter name="mu" value="-0.019644004033235823" sigma="6.654740326789898e-05" unit="rad/s" nominal="0.0"/>
+        <physical-parameter name="beta" value="0.00013275599202361814" sigma="1.0089302912150332e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
+        <physical-parameter name="delta_1" value="-0.004507402242153055" sigma="0.0016281575094260008" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="-0.0038069542355320786" sigma="0.0006196375491791591" unit="rad" nominal="0.0"/>
         <physical-parameter name="tau" value="-0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="rho" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="epsilon" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
-        <physical-parameter name="alpha_x" value="3.137836051191258" sigma="0.0006367563643341769" unit="rad" nominal="3.141592653589793"/>
-        <physical-parameter name="alpha_z" value="1.5668276529110647" sigma="0.0017597398199504998" unit="rad" nominal="1.5707963267948966"/>
+        <physical-parameter name="alpha_x" value="3.137785699354261" sigma="0.000619637549179159" unit="rad" nominal="3.141592653589793"/>
+        <physical-parameter name="alpha_z" value="1.566288957214928" sigma="0.00162813929343049" unit="rad" nominal="1.5707963267948966"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="GZ" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="14.813193209747416" noise-sigma="14.813193209747416" condition-number="139.11541286603565" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="3.7757398064166012" adequacy-dof="3" adequacy-p="0.28672063706656226" adequate="true">
+    <channel-fit channel="GZ" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="14.813193209747416" noise-sigma="14.813193209747416" condition-number="1.4488530720421496e+16" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.17652355564840905" adequacy-dof="3" adequacy-p="0.9812871412541346" adequate="true">
       <features>
         <item>1</item>
         <item>w_x</item>
         <item>w_y</item>
         <item>w_z</item>
       </features>
-      <coefficients>-80.71151289550652 -23.987984290178826 20.468977973590842 7459.700067375342</coefficients>
+      <coefficients>-80.71151289550652 -26.04200206129149 18.434679220610036 7464.6829099491615</coefficients>
       <covariance>
-        <row>0.058343709936002915 0.07780600474124104 -0.04407226938725409 -0.12258446786125059</row>
-        <row>0.07780600474124104 16.730525969280873 -0.8148261651075626 -4.889807085283918</row>
-        <row>-0.04407226938725409 -0.8148261651038662 31.375011946823957 -24.152543140803516</row>
-        <row>-0.12258446786125059 -4.889807085313095 -24.152543140718194 46.19141528801496</row>
+        <row>0.058343709936002915 0.08897586322003043 -0.04469134495349069 -0.12774724353526232</row>
+        <row>0.08897586322003043 17.40139628343062 -4.357720066257965 -0.6083121117797831</row>
+        <row>-0.04469134495349069 -4.357720066257804 35.78355738091728 -26.464991673053387</row>
+        <row>-0.12774724353526232 -0.6083121117800692 -26.46499167305318 45.3936646593534</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="38.78030728586598" rms-held-out="38.78030728586598" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.11158645326811355" rms-held-out="0.11158645326811355" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="T2" samples="368" mean="-1.48885519071971" rms="14.887826666382168" flagged="false"/>
-        <position-residual position="T3" samples="393" mean="12.403825808094664" rms="19.32060008764899" flagged="false"/>
-        <position-residual position="T4" samples="238" mean="87.23499601972718" rms="88.48375683497578" flagged="false"/>
-        <position-residual position="T6" samples="290" mean="4.200697909505017" rms="15.397290540748616" flagged="false"/>
-        <position-residual position="T7" samples="286" mean="-1.8007063164825505" rms="14.922239654540036" flagged="false"/>
-        <position-residual position="T9" samples="216" mean="-35.164881315507024" rms="38.157562435289314" flagged="false"/>
+        <position-residual position="T2" samples="368" mean="-0.16494612384771545" rms="14.814111525605554" flagged="false"/>
+        <position-residual position="T3" samples="393" mean="0.13854567785804484" rms="14.813841094535883" flagged="false"/>
+        <position-residual position="T4" samples="238" mean="0.15449660576584678" rms="14.813998861566722" flagged="false"/>
+        <position-residual position="T6" samples="290" mean="-0.05936833288333144" rms="14.813312177506296" flagged="false"/>
+        <position-residual position="T7" samples="286" mean="0.028438883472772732" rms="14.813220508701008" flagged="false"/>
+        <position-residual position="T9" samples="216" mean="0.010223524662211119" rms="14.813196737698567" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="0.01081957599196999" sigma="3.312981278271568e-05" unit="rad/s" nominal="0.0"/>
-        <physical-parameter name="beta" value="0.0001340524493200567" sigma="1.2199793238079748e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
-        <physical-parameter name="delta_1" value="0.0032156656957833354" sigma="0.0005478057661324427" unit="rad" nominal="0.0"/>
-        <physical-parameter name="delta_2" value="0.002743934262394553" sigma="0.000752462974278486" unit="rad" nominal="0.0"/>
+        <physical-parameter name="mu" value="0.010812351520575239" sigma="3.304954271549259e-05" unit="rad/s" nominal="0.0"/>
+        <physical-parameter name="beta" value="0.00013396293951983644" sigma="1.20742337681584e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454"/>
+        <physical-parameter name="delta_1" value="0.003488680862118496" sigma="0.000558765164915606" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="0.0024695813561422713" sigma="0.0008028255732460339" unit="rad" nominal="0.0"/>
         <physical-parameter name="tau" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="rho" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
         <physical-parameter name="epsilon" value="-0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0"/>
-        <physical-parameter name="alpha_x" value="1.5735402610572908" sigma="0.0007524629742784863" unit="rad" nominal="1.5707963267948966"/>
-        <physical-parameter name="alpha_z" value="1.5740119803851158" sigma="0.0005478034493929742" unit="rad" nominal="1.5707963267948966"/>
+        <physical-parameter name="alpha_x" value="1.573265908151039" sigma="0.0008028255732460339" unit="rad" nominal="1.5707963267948966"/>
+        <physical-parameter name="alpha_z" value="1.5742849970186672" sigma="0.0005587622300385193" unit="rad" nominal="1.5707963267948966"/>
       </parameters>
     </channel-fit>
   </fits>
@@ -325,7 +325,7 @@
           <item>a_y</item>
           <item>a_z</item>
         </features>
-        <coefficients>728.495828758315 1666.678970743428 0.0 0.0</coefficients>
+        <coefficients>691.799166402114 1661.9495927105652 0.0 0.0</coefficients>
       </apply-row>
       <apply-row channel="AY">
         <features>
@@ -334,7 +334,7 @@
           <item>a_y</item>
           <item>a_z</item>
         </features>
-        <coefficients>-356.38359151637894 134.48730216498828 1672.4009166565481 0.0</coefficients>
+        <coefficients>-357.4213997189661 3.6812200547147436 1674.7838922120488 0.0</coefficients>
       </apply-row>
       <apply-row channel="AZ">
         <features>
@@ -343,7 +343,7 @@
           <item>a_y</item>
           <item>a_z</item>
         </features>
-        <coefficients>-1833.460420184849 1.341286481753899 6.876966572991185 1705.7220988973083</coefficients>
+        <coefficients>-1835.2163963690855 5.498531645144242 -1.05784144262573 1705.933367297883</coefficients>
       </apply-row>
       <apply-row channel="GX">
         <features>
@@ -352,7 +352,7 @@
           <item>w_y</item>
           <item>w_z</item>
         </features>
-        <coefficients>-427.42408933794206 7387.311649725137 -42.035701199490106 -35.80851004591412</coefficients>
+        <coefficients>-427.42408933794206 7385.749583361123 -41.94884313691895 -36.191300281513534</coefficients>
       </apply-row>
       <apply-row channel="GY">
         <features>
@@ -361,7 +361,7 @@
           <item>w_y</item>
           <item>w_z</item>
         </features>
-        <coefficients>147.97075245945229 29.898596308713532 7533.55635869911 28.300709013831433</coefficients>
+        <coefficients>147.97075245945229 33.95217232035062 7532.485579115075 28.675966412274352</coefficients>
       </apply-row>
       <apply-row channel="GZ">
         <features>
@@ -370,18 +370,18 @@
           <item>w_y</item>
           <item>w_z</item>
         </features>
-        <coefficients>-80.71151289550652 -23.987984290178826 20.468977973590842 7459.700067375342</coefficients>
+        <coefficients>-80.71151289550652 -26.04200206129149 18.434679220610036 7464.6829099491615</coefficients>
       </apply-row>
     </rows>
     <masks>
       <mask-table mask="63">
         <pinv>
-          <row>0.0005999955705650662 5.945066590820636e-20 -1.692716387044818e-20 0.0 0.0 0.0</row>
-          <row>-4.8249068027035677e-05 0.0005979427480817174 -3.5398386371304036e-20 0.0 0.0 0.0</row>
-          <row>-2.7727771142615335e-07 -2.410728156584699e-06 0.0005862619711888977 0.0 0.0 0.0</row>
-          <row>0.0 0.0 0.0 0.00013536629233150204 7.535584329660999e-07 6.469347235554969e-07</row>
-          <row>0.0 0.0 0.0 -5.388720701100361e-07 0.00013273780154910813 -5.061691580907377e-07</row>
-          <row>0.0 0.0 0.0 4.367728762515325e-07 -3.6180151533486147e-07 0.00013405711629062693</row>
+          <row>0.0006017029664353689 -3.967389577845162e-21 -1.3380045602225838e-20 0.0 0.0 0.0</row>
+          <row>-1.3225593088895608e-06 0.0005970919619242357 9.779012003314324e-20 0.0 0.0 0.0</row>
+          <row>-1.940217550942235e-06 3.7025398206664404e-07 0.0005861893665776362 0.0 0.0 0.0</row>
+          <row>0.0 0.0 0.0 0.0001353947168244956 7.524214571561465e-07 6.535487842612137e-07</row>
+          <row>0.0 0.0 0.0 -6.120865646358356e-07 0.00013275614926517066 -5.129572323703484e-07</row>
+          <row>0.0 0.0 0.0 4.738624743713179e-07 -3.252278086578865e-07 0.0001339677100802169</row>
         </pinv>
       </mask-table>
     </masks>
