@@ -193,6 +193,9 @@ def estimate_stand(
             f,
             coefficients=f.coefficients - joint.corrections[n],
             covariance=joint.covariances[n],
+            # the budget's parts (strapcal.analysis.budget.parts) are the joint fit's
+            noise_covariance=joint.noise_parts[n],
+            correlated_covariance=joint.bias_parts[n],
             positions=rows,
         )
     sd = np.sqrt(np.diag(joint.offsets_cov))

@@ -125,13 +125,20 @@ def pseudo_inverse(S: np.ndarray) -> np.ndarray:
 @dataclass(frozen=True)
 class JointFit:
     """ĉ_E (E,) and its covariance, per channel the K correction B_i r̄ (F_i,) and
-    Cov K̂_i, and the joint model's residual means r̄ − Q_E ĉ_E (C·P,)."""
+    Cov K̂_i, and the joint model's residual means r̄ − Q_E ĉ_E (C·P,). Cov K̂_i is
+    the sum of its parts by source, kept for the budget: `noise_parts` (white noise:
+    Cov w_K,i + Σ_j B_ij·Cov w_j·B_ijᵀ), `bias_parts` (the channels' position-constant
+    biases) and `stand_parts` (the stand's common and per-position errors that hold
+    after the estimation: the estimated offsets' prior is not in it)."""
 
     offsets: np.ndarray
     offsets_cov: np.ndarray
     corrections: list[np.ndarray]
     covariances: list[np.ndarray]
     residuals: np.ndarray
+    noise_parts: list[np.ndarray]
+    bias_parts: list[np.ndarray]
+    stand_parts: list[np.ndarray]
 
 
 def joint_fit(
@@ -151,25 +158,38 @@ def joint_fit(
     sd = src.sd.copy()
     sd[E] = 0.0
     P = src.white[0].shape[0]
-    corrections, covariances = [], []
+    shared = src.Rz.shape[1] - len(src.white) * P  # stand columns first, then the biases
+    corrections, covariances, parts = [], [], []
     for i, Kz in enumerate(src.Kz):
         # Kz·ẑ = Kz·diag(sd²)·Rzᵀ·Σ⁺·(I − Q_E·Hc)·r̄, F rows first (F ≪ C·P).
         T = ((Kz * sd**2) @ src.Rz.T) @ Sinv
         B = src.g[i][:, E] @ Hc + T - (T @ QE) @ Hc  # (F, C·P)
         M = (Kz - B @ src.Rz) * sd
-        cov = M @ M.T + src.white_k[i]
+        stand, bias = M[:, :shared] @ M[:, :shared].T, M[:, shared:] @ M[:, shared:].T
+        noise = src.white_k[i].copy()
         for j, W in enumerate(src.white):
             Bj = B[:, j * P : (j + 1) * P]
-            cov += Bj @ W @ Bj.T
+            noise += Bj @ W @ Bj.T
+        sym = [0.5 * (c + c.T) for c in (noise, bias, stand)]
         corrections.append(B @ rbar)
-        covariances.append(0.5 * (cov + cov.T))
+        covariances.append(sym[0] + sym[1] + sym[2])
+        parts.append(sym)
     Mc = (Hc @ src.Rz) * sd
     cc = Mc @ Mc.T
     for j, W in enumerate(src.white):
         Hj = Hc[:, j * P : (j + 1) * P]
         cc += Hj @ W @ Hj.T
     est = Hc @ rbar
-    return JointFit(est, cc, corrections, covariances, rbar - QE @ est)
+    return JointFit(
+        est,
+        cc,
+        corrections,
+        covariances,
+        rbar - QE @ est,
+        [p[0] for p in parts],
+        [p[1] for p in parts],
+        [p[2] for p in parts],
+    )
 
 
 def normal_matrix(src: Sources, candidates: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:

@@ -32,11 +32,8 @@ _STAND_UNITS = dict(zip(STAND_PARAMETERS, STAND_DISPLAY_UNITS))
 
 def budget_tables(service: ServiceFile) -> tuple[list[list[str]], list[list[str]]]:
     """(stand requirements, tolerance budget) as text cells; see `budget_text`."""
-    from strapcal.analysis.stand_requirements import (
-        nominal_analyses,
-        stand_requirements,
-        tolerance_budget,
-    )
+    from strapcal.analysis.nuisance_plan import posterior_tolerance_budget
+    from strapcal.analysis.stand_requirements import nominal_analyses, stand_requirements
 
     analyses = nominal_analyses(service)
     req = []
@@ -55,7 +52,8 @@ def budget_tables(service: ServiceFile) -> tuple[list[list[str]], list[list[str]
             ]
         )
     tol = []
-    for t in tolerance_budget(service, analyses):
+    # With <accuracy estimate>: the σ that holds after the joint fit (nuisance_plan).
+    for t in posterior_tolerance_budget(service, analyses)[0]:
         unit, k = _display(t.unit)
         tol.append(
             [
@@ -111,7 +109,13 @@ def budget_text(service: ServiceFile) -> str:
             "Largest admissible stand error (one at a time, the others as given):",
             text_table(REQ_COLUMNS, req),
             "",
-            "Tolerances with the stand as given:",
+            "Tolerances with the stand as given"
+            + (
+                " (σ stand: what holds after estimating the stand offsets with K)"
+                if service.stand.estimate
+                else ""
+            )
+            + ":",
             text_table(TOL_COLUMNS, tol),
         ]
     )
