@@ -10,7 +10,9 @@ regression fitted with every estimable common offset asked for
 (<accuracy estimate="psi-i psi-m psi-o chi rate">, the plan dropping what it cannot
 observe). Printed per channel and parameter: the RMS error against the truth of the
 regression (with the offsets estimated) and of the canonical method, their ratio
-(goal ≤ 1 for every parameter), and the regression's spread over its printed σ.
+(goal ≤ 1 for every parameter) with its 95 % band by a paired bootstrap over the runs
+(a ratio whose band holds 1 is within the runs' noise of 1), and the regression's
+spread over its printed σ.
 The same runs without estimation are given for reference (`--without` skips them).
 `--varied` uses benchmarks/montecarlo.py's varied truth instead of the shipped one.
 """
@@ -42,8 +44,18 @@ def rms(report: MonteCarloReport, method: str) -> dict[str, np.ndarray]:
     return {c: np.sqrt(np.mean(e**2, axis=0)) for c, e in report.errors[method].items()}
 
 
+def ratio_band(reg: np.ndarray, can: np.ndarray, draws: int = 2000) -> tuple[float, float]:
+    """The 95 % band of RMS(reg)/RMS(can) over the runs by a paired bootstrap (the
+    same runs resampled for both methods: their errors are correlated)."""
+    idx = np.random.default_rng(0).integers(0, reg.shape[0], (draws, reg.shape[0]))
+    r = np.sqrt(np.mean(reg[idx] ** 2, axis=1) / np.mean(can[idx] ** 2, axis=1))
+    lo, hi = np.percentile(r, [2.5, 97.5])
+    return float(lo), float(hi)
+
+
 def compare(on: MonteCarloReport, off: MonteCarloReport | None, kinds: dict[str, str]) -> str:
-    """The table of the module doc, worst ratio first; a last line counts the failures."""
+    """The table of the module doc, worst ratio first, with the ratio's 95 % band
+    (`ratio_band`); a last line counts the failures and the bands above 1."""
     reg, can = rms(on, "regression"), rms(on, "canonical")
     reg_off = rms(off, "regression") if off is not None else {}
     spread = {(r.channel, r.parameter): r.ratio for r in on.rows if r.method == "regression"}
@@ -54,16 +66,26 @@ def compare(on: MonteCarloReport, off: MonteCarloReport | None, kinds: dict[str,
                 continue
             ratio = reg[cid][k] / can[cid][k]
             before = reg_off[cid][k] / can[cid][k] if cid in reg_off else float("nan")
-            worst.append((ratio, cid, name, reg[cid][k], can[cid][k], before, spread[cid, name]))
+            band = ratio_band(on.errors["regression"][cid][:, k], on.errors["canonical"][cid][:, k])
+            worst.append(
+                (ratio, cid, name, reg[cid][k], can[cid][k], before, spread[cid, name], band)
+            )
     worst.sort(reverse=True)
     lines.append(
         f"{'channel':8} {'parameter':10} {'RMS reg':>11} {'RMS canon':>11} "
-        f"{'reg/canon':>9} {'without':>8} {'spread/σ':>8}"
+        f"{'reg/canon':>9} {'95% band':>13} {'without':>8} {'spread/σ':>8}"
     )
-    for ratio, cid, name, r, c, before, sp in worst:
-        lines.append(f"{cid:8} {name:10} {r:11.3e} {c:11.3e} {ratio:9.3f} {before:8.3f} {sp:8.3f}")
+    for ratio, cid, name, r, c, before, sp, (lo, hi) in worst:
+        lines.append(
+            f"{cid:8} {name:10} {r:11.3e} {c:11.3e} {ratio:9.3f} {lo:6.3f}–{hi:<6.3f} "
+            f"{before:8.3f} {sp:8.3f}"
+        )
     fails = sum(1 for w in worst if w[0] > 1.0)
-    lines.append(f"{fails} of {len(worst)} parameters with regression RMS > canonical RMS")
+    above = sum(1 for w in worst if w[7][0] > 1.0)
+    lines.append(
+        f"{fails} of {len(worst)} parameters with regression RMS > canonical RMS; "
+        f"{above} with the whole 95 % band above 1"
+    )
     return "\n".join(lines)
 
 

@@ -10,8 +10,13 @@ instead (REML-like): with Σ_i(σ_b) the covariance of channel i's residual mean
 (strapcal.analysis.nuisance_gls) and Π the projector that removes the estimated
 offsets' directions Q_iE, the statistic t(σ_b) = r̄ᵀ·Π(σ_b)·r̄ has expectation
 rank Σ_i − |E| when σ_b is right, and decreases with σ_b. The bias used is the
-larger of the floor (datasheet ⊕ quantisation) and the root of t(σ_b) = its
-expectation (bisection in log σ_b).
+floor (datasheet ⊕ quantisation) unless the data exceed it: t(floor), χ² with that
+rank when the floor is right, above its 1 − ALPHA quantile (a test at level ALPHA);
+then the root of t(σ_b) = its expectation (bisection in log σ_b). Taking the larger
+of the floor and the root instead would read half of all runs of a unit at its
+datasheet figure as above it (the root scatters about the truth): their σ_b, up to
+2× the truth on bdus-v, inflated the printed σ by up to 30 % and moved the joint
+fit's weights off the optimum (issue 11 item 5).
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ import numpy as np
 from strapcal.analysis.nuisance_gls import Sources, pseudo_inverse
 
 _STEPS = 40
+ALPHA = 0.01  # the level of the test that the data exceed the floor
 
 
 def _statistic(S: np.ndarray, Q: np.ndarray, r: np.ndarray) -> tuple[float, int]:
@@ -54,7 +60,10 @@ def channel_bias(src: Sources, i: int, rbar: np.ndarray, E: Sequence[int], floor
         return t - expected
 
     lo = max(floor, 1e-12 * float(np.sqrt(np.mean(np.diag(base)))))
-    if excess(lo) <= 0.0:
+    from scipy.stats import chi2  # only when a bias is estimated
+
+    t0, dof = _statistic(base + lo**2 * unit, Q, rbar)
+    if dof <= 0 or t0 <= chi2.ppf(1.0 - ALPHA, dof):
         return floor
     hi = lo
     for _ in range(_STEPS):  # bracket: the statistic falls as σ_b grows

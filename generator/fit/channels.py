@@ -89,6 +89,7 @@ class ChannelFit:
     # the part of `covariance` from position-constant bias (`position_bias_covariance`)
     correlated_covariance: np.ndarray | None = None
     # the white-noise part σ_w²(XᵀX)⁻¹ of `covariance`, σ_w from first differences
+    # (after the joint stand fit, strapcal.analysis.nuisance: that fit's white-noise part)
     noise_covariance: np.ndarray | None = None
     # σ of the position-constant offset in `correlated_covariance`, reading units:
     # bias instability ⊕ the quantisation floor Δ/√12 where noise does not dither it
