@@ -7,15 +7,19 @@ from __future__ import annotations
 
 import builtins
 import hashlib
+import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
-import pytest
 from conftest import EXAMPLES
 from strapcal.model import derived
 from strapcal.model.shipped import SHIPPED_DIR, SUFFIX, install_shipped
 from strapcal.model.shipped_index import SHIPPED
 
 KEY = "ab" * 32
+EXAMPLES_SHIPPED = ("bib", "bdus-d", "bdus-v", "mpu6050-handheld")
 
 
 def _never() -> str:
@@ -59,16 +63,33 @@ def test_every_shipped_file_matches_its_listing() -> None:
         assert hashlib.sha256(path.read_bytes()).hexdigest() == SHIPPED[stem], stem
 
 
-def test_shipped_caches_are_current(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    from strapcal.analysis.warm import warm_cache
-    from strapcal.service.loader import load_service_file
+_CURRENT = """
+import json, sys
+from strapcal.analysis.warm import warm_cache
+from strapcal.model.shipped import install_shipped
+from strapcal.service.loader import load_service_file
+installed = len(install_shipped())
+derived_now, used = [], set()
+for path in sys.argv[1:]:
+    warmed = warm_cache(load_service_file(path))
+    derived_now += [p.name for p, now in warmed.files if now]
+    used |= {p.stem for p, _ in warmed.files}
+print(json.dumps([installed, derived_now, sorted(used)]))
+"""
 
-    monkeypatch.setenv("STRAPCAL_CACHE_DIR", str(tmp_path))
-    assert len(install_shipped()) == len(SHIPPED)
-    used = set()
-    for example in ("bib", "bdus-d", "bdus-v", "mpu6050-handheld"):
-        warmed = warm_cache(load_service_file(str(EXAMPLES / example / "service.xml")))
-        derived_now = [p.name for p, now in warmed.files if now]
-        assert not derived_now, f"{example}: not shipped (run examples/ship_caches.py)"
-        used |= {p.stem for p, _ in warmed.files}
-    assert used == set(SHIPPED), "stale shipped products: run examples/ship_caches.py"
+
+def test_shipped_caches_are_current(tmp_path: Path) -> None:
+    # A fresh interpreter: products memoised by earlier tests would not reach the cache.
+    services = [str(EXAMPLES / x / "service.xml") for x in EXAMPLES_SHIPPED]
+    out = subprocess.run(
+        [sys.executable, "-c", _CURRENT, *services],
+        env={**os.environ, "STRAPCAL_CACHE_DIR": str(tmp_path)},
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=True,
+    ).stdout
+    installed, derived_now, used = json.loads(out.splitlines()[-1])
+    assert installed == len(SHIPPED)
+    assert not derived_now, f"not shipped (run examples/ship_caches.py): {derived_now}"
+    assert set(used) == set(SHIPPED), "stale shipped products: run examples/ship_caches.py"
