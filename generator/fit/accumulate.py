@@ -26,7 +26,6 @@ vary, the features' moments from theirs by the binomial theorem. The general pas
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Sequence
 
 import numpy as np
@@ -291,16 +290,6 @@ class Accumulator:
         part.M2[:] = 0.0
         part.M2[p:, p:] = np.diag(white * max(part.count - 1, 0))
         part.diff_sq = 2.0 * white * part.n_diff
-
-    def transformed(self, T: np.ndarray) -> Accumulator:
-        """A copy whose z = [φ̃, N] is T·z (square, features then channels) in every
-        position's moments; the first-difference sums are kept (no more samples)."""
-        new = copy.copy(self)
-        new._parts = {
-            n: PositionStats(n, p.count, T @ p.mean, T @ p.M2 @ T.T, p.diff_sq.copy(), p.n_diff)
-            for n, p in self._parts.items()
-        }
-        return new
 
     def stats(self, position_subset: Sequence[str] | None = None) -> NormalStats:
         """The moments summed over `position_subset` (names; None: every position)."""

@@ -17,12 +17,14 @@ one whose estimate does not move with the data.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
 from strapcal.fit.accumulate import Accumulator
+from strapcal.fit.moments import PositionStats
 from strapcal.service.features import parse_feature
 
 if TYPE_CHECKING:  # channels imports this module
@@ -41,7 +43,19 @@ def subtract_fixed(acc: Accumulator, specs: Sequence[ChannelSpec]) -> Accumulato
         for name, value in spec.fixed:
             j = int(acc.columns([parse_feature(name)])[0])
             T[p + c, j] -= value * scale[j]  # φ_f = φ̃_f·scale_f
-    return acc.transformed(T)
+    return _transformed(acc, T)
+
+
+def _transformed(acc: Accumulator, T: np.ndarray) -> Accumulator:
+    """A copy of `acc` whose z = [φ̃, N] is T·z (square, features then channels) in
+    every position's moments; the first-difference sums are kept (no more samples)."""
+    new = copy.copy(acc)
+    # Same scales, features and positions: only each position's moments are mapped.
+    new._parts = {
+        n: PositionStats(n, p.count, T @ p.mean, T @ p.M2 @ T.T, p.diff_sq.copy(), p.n_diff)
+        for n, p in acc._parts.items()
+    }
+    return new
 
 
 def _pad(m: np.ndarray | None, at: np.ndarray, size: int) -> np.ndarray | None:

@@ -55,16 +55,6 @@ _WORDS: dict[str, tuple[str, str]] = {
         "Каноническая и регрессионная калибровка",
     ),
     "canonical": ("Canonical", "Канонический метод"),
-    "canonical-corrected": (
-        "Canonical values are corrected for the channel model's higher-degree terms: the "
-        "regression's estimate of them is removed from each position mean before the strict "
-        "formulas (GUM 3.2.4), and σ includes the correction's uncertainty. The uncorrected "
-        "values of the formulas are kept in the results file (formula-value).",
-        "Значения канонического метода исправлены на члены модели канала высших степеней: "
-        "их оценка регрессией вычтена из среднего каждого положения до применения формул "
-        "(GUM 3.2.4), σ включает неопределённость поправки. Неисправленные значения формул "
-        "сохранены в файле результатов (formula-value).",
-    ),
     "regression": ("Regression", "Регрессия"),
     "error-budget": ("Error budget", "Бюджет погрешностей"),
     "figures": ("Figures", "Графики"),

@@ -9,6 +9,16 @@ from strapcal.render.symbols import REFERENCE
 
 # key: (English, Russian)
 PRESENTATION_WORDS: dict[str, tuple[str, str]] = {
+    "canonical-corrected": (
+        "Canonical values are corrected for the channel model's higher-degree terms: the "
+        "regression's estimate of them is removed from each position mean before the strict "
+        "formulas (GUM 3.2.4), and σ includes the correction's uncertainty. The uncorrected "
+        "values of the formulas are kept in the results file (formula-value).",
+        "Значения канонического метода исправлены на члены модели канала высших степеней: "
+        "их оценка регрессией вычтена из среднего каждого положения до применения формул "
+        "(GUM 3.2.4), σ включает неопределённость поправки. Неисправленные значения формул "
+        "сохранены в файле результатов (formula-value).",
+    ),
     "failed-parameters": ("Out of tolerance", "Вне допуска"),
     "conditional-parameters": (
         "Conditional (the interval ± U straddles the tolerance)",
