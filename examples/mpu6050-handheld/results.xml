@@ -1,12 +1,12 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="false" seal="50b9790bde2e8d19c9c436ca6eb920a724bdae52da386a9b431bfb156f8a3150">
+<results xmlns="urn:strapcal:results:1" simulated="false" seal="b10aea4f333ffc66d4d9323e16231b3faff61a26672bbb6677483f2aabf954d8">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="df8fa7a0952726b10d21429acfa174d337f0d4da2c9715986b9709dd43ecf559">
     <service-file path="service.xml" sha256="6baac74d330208f60a00cbd85fdbf647cae569bcf5a2c2d92f28c18db07914c5"/>
     <raw-files>
       <file-hash path="example_data_calibration.csv" sha256="e6185b2814aa51fcb981048de5c00481af53aee568ed8ce209f46004a228cf54"/>
     </raw-files>
     <device id="mpu6050" type="consumer MEMS IMU" model="MPU-6050" serial="tomisuarez2-example" description=""/>
-    <stand name="hand" latitude="0.0" g="9.80665" earth-rate="0.0" gravity-convention="specific-force" dynamic-kinematics="instantaneous" stand-error-model="both">
+    <stand name="hand" latitude="0.0" g="9.80665" earth-rate="0.0" gravity-convention="specific-force" dynamic-kinematics="instantaneous" stand-error-model="both" placement-error="0.03490658503988659">
       <lever-arm>0.0 0.0 0.0</lever-arm>
       <accuracy g="0.0" earth-rate="0.0" rate="0.0" latitude="0.0" psi-i="0.0" psi-m="0.0" psi-o="0.0" chi="0.0"/>
       <sequence>
