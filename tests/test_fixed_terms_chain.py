@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from strapcal.analysis.canonical.model_bias import model_bias
+from strapcal.analysis.canonical.correction import higher_degree_parts
 from strapcal.analysis.canonical.positions import find_canonical
 from strapcal.analysis.pipeline import calibrate
 from strapcal.cli.demo import example_file
@@ -110,10 +110,11 @@ def test_noise_free_recovery_with_fixed_terms_at_the_truth() -> None:
     assert g1.dof == g2.dof + 2 and g1.rank == g2.rank - 2
 
 
-def test_the_canonical_model_bias_sees_a_fixed_term_like_a_fitted_one() -> None:
+def test_the_canonical_correction_sees_a_fixed_term_like_a_fitted_one() -> None:
     """Fit G1 freely (with noise), then hold w_x^3 at the fitted value: every other
-    coefficient and the model bias of the canonical formulas stay the same; without
-    the w_x^3 term the bias changes, so the comparison can fail."""
+    coefficient and the higher-degree part the canonical correction removes from each
+    position mean stay the same; without the w_x^3 term that part changes, so the
+    comparison can fail."""
     service, truth, _ = _setup()
     free_model = dataclasses.replace(
         service.model.for_channel("G1"), fixed=()
@@ -131,17 +132,19 @@ def test_the_canonical_model_bias_sees_a_fixed_term_like_a_fitted_one() -> None:
     err = np.abs(run_h.fits[0].coefficients - run.fits[0].coefficients) * scale
     assert np.all(err <= 1e-9 * contrib.max()), err / contrib.max()
     subset = find_canonical(held.plan, held.stand, require_turning=True)
-    rates = run.collected.realised_rate or None
-    a = model_bias(free, run.collected, run.fits, subset, rates)["G1"]
-    b = model_bias(held, run_h.collected, run_h.fits, subset, rates)["G1"]
-    assert a.keys() == b.keys() and a["beta"] > 0
-    for k in a:
-        assert b[k] == pytest.approx(a[k], rel=1e-7, abs=1e-30), k
+    a = higher_degree_parts(free, run.collected, run.fits, subset)["G1"]
+    b = higher_degree_parts(held, run_h.collected, run_h.fits, subset)["G1"]
+    assert a.phi.keys() == b.phi.keys()
+    parts_a = np.array([a.part(n) for n in a.phi])
+    parts_b = np.array([b.part(n) for n in a.phi])
+    assert np.abs(parts_a).max() > 0
+    np.testing.assert_allclose(parts_b, parts_a, rtol=1e-7, atol=1e-12 * np.abs(parts_a).max())
     coef = run_h.fits[0].coefficients.copy()
     coef[j] = 0.0
     without = [dataclasses.replace(run_h.fits[0], coefficients=coef), *run_h.fits[1:]]
-    c = model_bias(held, run_h.collected, without, subset, rates)["G1"]
-    assert abs(c["beta"] - b["beta"]) > 0.1 * b["beta"]
+    c = higher_degree_parts(held, run_h.collected, without, subset)["G1"]
+    parts_c = np.array([c.part(n) for n in a.phi])
+    assert np.abs(parts_c - parts_b).max() > 0.1 * np.abs(parts_b).max()
 
 
 def _with_g1(service: ServiceFile, cm) -> ServiceFile:

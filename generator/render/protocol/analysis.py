@@ -69,15 +69,20 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
             continue
         rp, q = r.fits[i].parameters[names[cp.name]], f"fits[{i}].parameters[{names[cp.name]}]"
         cq = f"canonical.channels[{c}].parameters[{k}]"
+        # Each value rounded where its own 1σ is (GUM 7.2.6, as in section 5, k = 1).
+        reg, reg_sigma = f.measured(rp.value, rp.sigma, q, rp.unit, k=1.0)
+        can, can_sigma = f.measured(
+            cp.value, cp.sigma_total, cq, cp.unit, k=1.0, sigma_field="sigma_total"
+        )
         rows.append(
             [
                 parameter_name(cp.name),
-                f.num(rp.value, q + ".value", rp.unit, 7),
-                f.num(rp.sigma, q + ".sigma", rp.unit),
-                f.num(cp.value, cq + ".value", cp.unit, 7),
+                reg,
+                reg_sigma,
+                can,
                 f.num(cp.sigma_noise, cq + ".sigma_noise", cp.unit),
                 f.num(cp.sigma_stand, cq + ".sigma_stand", cp.unit),
-                f.num(cp.sigma_total, cq + ".sigma_total", cp.unit),
+                can_sigma,
                 unit_text(cp.unit, w),
             ]
         )

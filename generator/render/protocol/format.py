@@ -112,19 +112,25 @@ class Formatter:
         return text
 
     def measured(
-        self, value: float, u: float, source: str, unit: str = "", k: float = COVERAGE_FACTOR
+        self,
+        value: float,
+        u: float,
+        source: str,
+        unit: str = "",
+        k: float = COVERAGE_FACTOR,
+        sigma_field: str = "sigma",
     ) -> tuple[TypstSafe, TypstSafe]:
         """(value, U = k·u) in the display unit, rounded per GUM 7.2.6, both logged.
 
-        `source` is the parameter's path: its `.value` and `.sigma` (u) are logged;
-        U's scale includes k. Without a positive u the value prints with DIGITS.
+        `source` is the parameter's path: its `.value` and `.<sigma_field>` (u) are
+        logged; U's scale includes k. Without a positive u the value prints with DIGITS.
         """
         scale = display_unit(unit)[1]
         place = rounding_place(k * float(u) * scale, float(value) * scale)
         if place is None:
             return self.num(value, f"{source}.value", unit), TypstSafe("\u2014")
         texts = []
-        for x, src, sc in ((value, "value", scale), (u, "sigma", k * scale)):
+        for x, src, sc in ((value, "value", scale), (u, sigma_field, k * scale)):
             text = _markup(rounded_text(float(x) * sc, place).replace(".", self.decimal))
             self.numbers.append(
                 Formatted(
