@@ -86,7 +86,7 @@ def test_budget_at_zero_kelvin_differs_so_the_check_can_fail() -> None:
     cov = inverse_normal(
         evaluate(spec.features(spec.degree or spec.max_degree), design.R), design.weight, "G1"
     )
-    hot = channel_errors(sf, design, "G1", spec_feats, K, cov, 1.0, t_ref)
+    hot = channel_errors(sf, design, "G1", spec_feats, K, cov, 1.0, t_ref=t_ref)
     cold = channel_errors(sf, design, "G1", spec_feats, K, cov, 1.0)
     mu = hot.parameters.index("mu")
     assert cold.sigma_noise[mu] > 10 * hot.sigma_noise[mu]

@@ -74,6 +74,7 @@ def test_docs_print_the_legend_and_the_reference(bib, lang) -> None:
 def test_budget_cli_prints_symbols_and_display_units(monkeypatch) -> None:
     import math as m
 
+    import strapcal.analysis.nuisance_plan as NP
     import strapcal.analysis.stand_requirements as SR
     from strapcal.cli.budget import budget_tables
     from strapcal.results import StandRequirement
@@ -86,6 +87,8 @@ def test_budget_cli_prints_symbols_and_display_units(monkeypatch) -> None:
     monkeypatch.setattr(SR, "nominal_analyses", lambda service: [])
     monkeypatch.setattr(SR, "stand_requirements", lambda service, a: reqs)
     monkeypatch.setattr(SR, "tolerance_budget", lambda service, a: tols)
+    # the CLI's budget goes through the joint-fit view, which imports it by name
+    monkeypatch.setattr(NP, "tolerance_budget", lambda service, a: tols)
     req, tol = budget_tables(load_service_file(str(EXAMPLES / "bdus-v" / "service.xml")))
     by_name = {r[0]: r for r in req}
     arcsec = 180 / m.pi * 3600

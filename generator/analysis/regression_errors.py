@@ -185,6 +185,7 @@ def channel_errors(
     covariance: np.ndarray,
     residual_rms: float,
     fixed: Sequence[str] = (),
+    *,
     t_ref: float | None = None,
 ) -> ChannelErrors:
     """The error analysis of channel `channel_id` (module doc); the `fixed` features

@@ -249,7 +249,7 @@ def nominal_analyses(service: ServiceFile) -> list[ChannelErrors]:
         np.add.at(sums, design.position, X * design.weight[:, None])
         middle = inv @ sums.T
         cov = sigma**2 * inv + spec.position_bias**2 * (middle @ middle.T)
-        out.append(channel_errors(service, design, ch.id, names, K, cov, sigma, held, t_ref))
+        out.append(channel_errors(service, design, ch.id, names, K, cov, sigma, held, t_ref=t_ref))
     return out
 
 

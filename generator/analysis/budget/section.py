@@ -90,7 +90,7 @@ def budget_section(
             noise,
             fit.sigma,
             fit.fixed,
-            t_ref,
+            t_ref=t_ref,
         )
         analyses.append(analysis)
         canon = _canonical_sigma(canonical, fit.channel) if canonical else None
