@@ -127,7 +127,8 @@
 #let verdict(pass, body, pass-word: [PASS], fail-word: [FAIL], conditional: false,
     decided: true) = {
   let c = if not decided { luma(90) } else if conditional { conditional-color } else if pass { pass-color } else { fail-color }
-  block(width: 100%, inset: 7pt, radius: 2pt, stroke: 1pt + c, fill: c.lighten(88%),
+  // Sticky: the box stays on the page of the rule that follows it.
+  block(width: 100%, inset: 7pt, radius: 2pt, stroke: 1pt + c, fill: c.lighten(88%), sticky: true,
     grid(columns: (auto, 1fr), column-gutter: 1em, align: horizon,
       text(weight: "bold", fill: c, size: 11pt, if pass { pass-word } else { fail-word }),
       body))
