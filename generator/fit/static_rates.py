@@ -16,10 +16,10 @@ The rule: r_p is refused when |r_p| > K·σ_p (K = the model's residual-flag σ,
 default 5) on any gyro channel, σ_p² = the white noise of the mean (N²/T, the
 datasheet density N over the dwell T) ⊕ the datasheet bias instability ⊕ what
 the nominal scale and axis within their tolerances leave of the Earth rate
-(tol_β·|e·Ω_p| ⊕ tol_α·|Ω_p|), or the positions' own scatter 1.4826·MAD(r) where
-that is larger (a bias instability above the datasheet's), scaled by √(1 − h_p),
-h_p the position's leverage. Where the noise does not allow (σ_p above the Earth
-rate contrast of two positions) nothing is refused.
+(tol_β·|e·Ω_p| ⊕ tol_α·|Ω_p|), or the positions' own scatter 1.4826·MAD of
+r_p/√(1 − h_p) where that is larger (a bias instability above the datasheet's),
+scaled by √(1 − h_p), h_p the position's leverage. Where the noise does not allow
+(σ_p above the Earth rate contrast of two positions) nothing is refused.
 """
 
 from __future__ import annotations
@@ -102,9 +102,13 @@ def check_static_rates(
         )
         # The scatter the positions show (robust: a swap moves two of them) stands
         # in where it exceeds the datasheet's: a bias instability above the
-        # datasheet is not a swap.
-        spread = 1.4826 * float(np.median(np.abs(r - np.median(r))))
-        sigma = np.maximum(sigma, spread) * np.sqrt(np.maximum(1.0 - lever, 1e-12))
+        # datasheet is not a swap. It is taken of the standardised residuals
+        # r_p/√(1 − h_p): the raw residuals' scatter already holds the leverage
+        # shrink, which the line after applies once.
+        shrink = np.sqrt(np.maximum(1.0 - lever, 1e-12))
+        z = r / shrink
+        spread = 1.4826 * float(np.median(np.abs(z - np.median(z))))
+        sigma = np.maximum(sigma, spread) * shrink
         rows.append((ch, seen, expected, np.linalg.lstsq(A, d)[0], r, sigma))
     ratio = np.array([np.abs(r) / sigma for *_, r, sigma in rows])
     c, j = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
