@@ -118,18 +118,15 @@ def refuse_copies(srcs: list[Source], hashes: FileHashes) -> None:
         first = seen.setdefault(key(s), s)
         if first is s:
             continue
-        if s.begin == 0 and s.end is None:
-            if first.rel != s.rel:
-                raise StrapcalError(
-                    s.label,
-                    f"position {s.position.name}",
-                    f"its file is byte for byte that of position {first.position.name} "
-                    f"({first.label}): a copied or duplicated file?",
-                )
-        elif s.end != s.begin:
+        whole = s.begin == 0 and s.end is None
+        # A whole file shared by name is one file read twice; an empty range copies nothing.
+        if first.rel != s.rel if whole else s.end != s.begin:
+            what = (
+                "its file is byte for byte that" if whole else "its samples are byte for byte those"
+            )
             raise StrapcalError(
                 s.label,
                 f"position {s.position.name}",
-                f"its samples are byte for byte those of position {first.position.name} "
+                f"{what} of position {first.position.name} "
                 f"({first.label}): a copied or duplicated file?",
             )
