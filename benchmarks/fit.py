@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import subprocess
 import sys
@@ -113,9 +114,11 @@ def run(
         print(f"  {which} n={n_samples:.0e} d={degree}: failed ({tail[0]})", flush=True)
         return None
     out = json.loads(proc.stdout.strip().splitlines()[-1])
+    out["load_average"] = round(os.getloadavg()[0], 1)  # 1-minute, at the run's end
     print(
         f"  {kind:15s} n={n_samples:>11,d} d={degree}: {out['seconds']:8.2f} s, "
-        f"cpu {out['cpu_seconds']:8.2f} s, peak {out['maxrss_mb']:9.1f} MB",
+        f"cpu {out['cpu_seconds']:8.2f} s, peak {out['maxrss_mb']:9.1f} MB, "
+        f"load {out['load_average']}",
         flush=True,
     )
     return out
@@ -152,6 +155,7 @@ def compare(degree: int, sizes: list[int], data: str = "moving") -> dict:
         "time_ratio": sk["seconds"] / st["seconds"],
         # CPU seconds (all threads): less at the mercy of a shared machine's load.
         "cpu_ratio": sk["cpu_seconds"] / st["cpu_seconds"],
+        "cpu_ratio_each_run": [r and round(sk["cpu_seconds"] / r["cpu_seconds"], 1) for r in runs],
         "memory_ratio": sk["maxrss_mb"] / st["maxrss_mb"],
         "max_rel_coef_diff": max_relative_difference(st["coef"], sk["coef"]),
         "strapcal_vs_truth": truth_err,
@@ -161,6 +165,7 @@ def compare(degree: int, sizes: list[int], data: str = "moving") -> dict:
         "strapcal_runs_cpu_s": [r and round(r["cpu_seconds"], 3) for r in runs],
         "sklearn_s": sk["seconds"],
         "sklearn_cpu_s": sk["cpu_seconds"],
+        "load_average": [sk["load_average"]] + [r and r["load_average"] for r in runs],
         "strapcal_mb": st["maxrss_mb"],
         "sklearn_mb": sk["maxrss_mb"],
     }

@@ -33,8 +33,12 @@ from strapcal.errors import StrapcalError
 from strapcal.fit.chunk_checks import all_finite, is_constant
 from strapcal.fit.feature_plan import FeaturePlan, nominal_input_scale, power_of_two
 from strapcal.fit.moments import NormalStats, PositionStats, combine
+from strapcal.fit.readings_block import ReadingsBlock, boundary_differences, row_dots
 from strapcal.fit.shifted_block import ShiftedPlan
 from strapcal.service.features import INPUTS, Feature
+
+# A set of samples' count, mean and centred co-moment, to be merged.
+_Moments = tuple[int, np.ndarray, np.ndarray]
 
 __all__ = ["BLOCK", "Accumulator", "nominal_input_scale", "power_of_two"]
 
@@ -75,9 +79,8 @@ class Accumulator:
         self._Z = np.empty((max(self._plan.n_rows, self._shifted.n_rows), BLOCK))
         self._W = np.empty((self._m, BLOCK))
         self._ones = np.ones(BLOCK)
-        self._D = np.empty(self.n_channels * STATIC_BLOCK)
-        self._Wc = np.empty((STATIC_BLOCK, self.n_channels))
-        self._ones_c = np.ones(STATIC_BLOCK)
+        self._D = np.empty(self.n_channels * BLOCK)
+        self._readings = ReadingsBlock(self.n_channels, STATIC_BLOCK)
 
     @staticmethod
     def _check_scale(scale: Sequence[float]) -> np.ndarray:
@@ -131,30 +134,57 @@ class Accumulator:
             return
         # A static position: one input vector (a NaN in R compares unequal).
         constant = not self._reference and is_constant(R)
-        # The constant pass checks N block by block, while the block is in cache.
-        self._check_finite(position, R[:1] if constant else R, None if constant else N)
-        if self._scale is None:
-            self._scale = self._scale_from(R)
+        if constant or self._reference:  # the shifted pass checks its own blocks
+            self._check_finite(position, R[:1] if constant else R, None if constant else N)
+        scale = self._scale_from(R) if self._scale is None else self._scale
+        if constant:
+            moments, dd = self._constant_blocks(position, scale, R[0], N)
+        elif not self._reference:
+            moments, dd = self._moving_blocks(position, scale, R, N)
+        # Nothing is kept from a chunk until every one of its blocks is checked.
+        self._scale = scale
         part = self._parts.get(position)
         if part is None:
+            m = self._m
             part = self._parts[position] = PositionStats(
-                position,
-                0,
-                np.zeros(self._m),
-                np.zeros((self._m, self._m)),
-                np.zeros(self.n_channels),
+                position, 0, np.zeros(m), np.zeros((m, m)), np.zeros(self.n_channels)
             )
-        if constant:
-            self._add_constant(part, R[0], N)
+        if self._reference:
+            for start in range(0, R.shape[0], BLOCK):
+                self._add_block(part, R[start : start + BLOCK], N[start : start + BLOCK])
             return
-        for start in range(0, R.shape[0], BLOCK):
-            Rb, Nb = R[start : start + BLOCK], N[start : start + BLOCK]
-            if self._reference:
-                self._add_block(part, Rb, Nb)
-            elif is_constant(Rb):  # a dwell within a moving chunk: exact, like the chunk's
-                self._add_constant(part, Rb[0], Nb)
+        for b, mean, M2 in moments:
+            self._merge(part, b, mean, M2)
+        self._add_sample_differences(part, N, N.shape[0] - 1, dd)
+
+    def _moving_blocks(
+        self, position: str, scale: np.ndarray, R: np.ndarray, N: np.ndarray
+    ) -> tuple[list[_Moments], np.ndarray]:
+        """The moments of a chunk whose input vectors vary, unmerged, and its Σ(ΔN)²:
+        the shifted pass over its blocks, but the readings-only pass for a block of
+        one input vector (a dwell)."""
+        moments: list[_Moments] = []
+        starts = range(0, R.shape[0], BLOCK)
+        dd = boundary_differences(N, BLOCK)
+        moving = []
+        for start in starts:
+            Rb = R[start : start + BLOCK]
+            if is_constant(Rb):  # a dwell within a moving chunk: exact, like the chunk's
+                self._check_finite(position, Rb[:1], None)
+                m, d = self._constant_blocks(position, scale, Rb[0], N[start : start + BLOCK])
+                moments += m
+                dd += d
             else:
-                self._add_shifted(part, Rb, Nb)
+                moving.append(start)
+        if moving:
+            count, mean, M2, d, finite = self._shifted.chunk(
+                self._Z, R, N, moving, BLOCK, 1.0 / scale, self._ones
+            )
+            if not finite:  # a NaN or ±inf, or finite values whose moments overflow
+                self._check_finite(position, R, N)
+            moments.append((count, mean, M2))
+            dd += d
+        return moments, dd
 
     def _check_shapes(self, R: np.ndarray, N: np.ndarray) -> None:
         width = 8 if self._needs_T else 7
@@ -177,55 +207,30 @@ class Accumulator:
         sa, sw, sT = (power_of_two(float(t)) for t in top)
         return np.array([sa, sa, sa, sw, sw, sw, sT])
 
-    def _add_differences(self, part: PositionStats, N: np.ndarray) -> None:
-        """N: (C, b) readings of one block, the position's next samples."""
-        # First differences cancel slow drift, so Σ(ΔN)²/2 estimates the white noise.
-        if part.last is not None:
-            part.diff_sq += (N[:, 0] - part.last) ** 2
-            part.n_diff += 1
-        # Into a kept buffer laid out as a new (C, b − 1) array: no fresh pages per block.
-        d = self._D[: N.shape[0] * (N.shape[1] - 1)].reshape(N.shape[0], N.shape[1] - 1)
-        np.subtract(N[:, 1:], N[:, :-1], out=d)
-        part.diff_sq += np.einsum("ij,ij->i", d, d)
-        part.n_diff += d.shape[1]
-        part.last = N[:, -1].copy()
-
     def _add_block(self, part: PositionStats, R: np.ndarray, N: np.ndarray) -> None:
         assert self._scale is not None  # add() sets it before the first block
         b = R.shape[0]
         Z = self._Z[:, :b]
         self._plan.build(Z, R, 1.0 / self._scale)
         p = len(self.features)
-        Z[p : self._m] = N.T
-        self._add_differences(part, Z[p : self._m])
+        Nt = Z[p : self._m]
+        Nt[:] = N.T
+        # First differences cancel slow drift, so Σ(ΔN)²/2 estimates the white noise.
+        d = self._D[: Nt.size - Nt.shape[0]].reshape(Nt.shape[0], b - 1)
+        np.subtract(Nt[:, 1:], Nt[:, :-1], out=d)
+        self._add_sample_differences(part, N, b - 1, row_dots(d))
         Zm = Z[: self._m]
         mean = (Zm @ self._ones[:b]) / b
         W = self._W[:, :b]
         np.subtract(Zm, mean[:, None], out=W)
         self._merge(part, b, mean, W @ W.T)
 
-    def _add_shifted(self, part: PositionStats, R: np.ndarray, N: np.ndarray) -> None:
-        """One block of varying input vectors by the shifted pass (shifted_block.py)."""
-        assert self._scale is not None  # add() sets it before the first block
-        b = R.shape[0]
-        Z = self._Z[: self._shifted.n_rows, :b]
-        mean, M2, dd = self._shifted.block(Z, R, N, 1.0 / self._scale, self._ones[:b])
-        self._merge(part, b, mean, M2)
-        self._add_sample_differences(part, N, b - 1, dd)
-
-    @staticmethod
-    def _diff_sq(N: np.ndarray, d: np.ndarray) -> np.ndarray:
-        """Σ(ΔN)² (C,) within the (b, C) readings N, d a (b − 1, C) work array."""
-        np.subtract(N[1:], N[:-1], out=d)
-        return np.einsum("ij,ij->j", d, d)
-
     @staticmethod
     def _add_sample_differences(
         part: PositionStats, N: np.ndarray, n_new: int, dd: np.ndarray
     ) -> None:
-        """Fold a block's Σ(ΔN)² `dd` over its `n_new` differences and the step from
-        the previous block (N: the block's readings, (b, C)) into the position."""
-        # First differences cancel slow drift, so Σ(ΔN)²/2 estimates the white noise.
+        """Fold Σ(ΔN)² `dd` over the `n_new` differences within the readings N (b, C)
+        and the step from the position's previous sample into the position."""
         if part.last is not None:
             part.diff_sq += (N[0] - part.last) ** 2
             part.n_diff += 1
@@ -233,35 +238,30 @@ class Accumulator:
         part.n_diff += n_new
         part.last = N[-1].copy()
 
-    def _add_constant(self, part: PositionStats, r: np.ndarray, N: np.ndarray) -> None:
-        """Samples that share one input vector r: φ̃ is constant, so its centred
+    def _constant_blocks(
+        self, position: str, scale: np.ndarray, r: np.ndarray, N: np.ndarray
+    ) -> tuple[list[_Moments], np.ndarray]:
+        """Samples N that share one input vector r: φ̃ is constant, so its centred
         moments and its co-moments with N vanish (Σφφᵀ = n·φφᵀ); only the readings'
         mean, co-moment and first differences need a pass, block by block, each
-        centred on its mean (two passes). Nothing is merged unless every reading is
-        finite."""
-        p, m, C = len(self.features), self._m, self.n_channels
+        centred on its mean (two passes). Raises unless every reading is finite."""
+        p, m = len(self.features), self._m
         Z = np.empty((self._plan.n_rows, 1))
-        assert self._scale is not None  # set by `add` before any samples are accumulated
-        self._plan.build(Z, r[None, :], 1.0 / self._scale)
-        blocks = []
+        self._plan.build(Z, r[None, :], 1.0 / scale)
+        moments = []
+        dd = boundary_differences(N, STATIC_BLOCK)
         for start in range(0, N.shape[0], STATIC_BLOCK):
             Nb = N[start : start + STATIC_BLOCK]
-            b = Nb.shape[0]
-            ones, W = self._ones_c[:b], self._Wc[:b]
-            mu = (ones @ Nb) / b
-            np.subtract(Nb, mu, out=W)
+            mu, M2_N, d = self._readings.moments(Nb)
+            self._check_finite(position, mu, None)
             mean = np.empty(m)
             mean[:p] = Z[:p, 0]
             mean[p:] = mu
             M2 = np.zeros((m, m))
-            M2[p:, p:] = W.T @ W
-            self._check_finite(part.name, mean[p:], None)
-            d = self._D[: (b - 1) * C].reshape(b - 1, C)
-            blocks.append((start, b, mean, M2, self._diff_sq(Nb, d)))
-        for start, b, mean, M2, dd in blocks:
-            self._merge(part, b, mean, M2)
-            Nb = N[start : start + b]
-            self._add_sample_differences(part, Nb, b - 1, dd)
+            M2[p:, p:] = M2_N
+            moments.append((Nb.shape[0], mean, M2))
+            dd += d
+        return moments, dd
 
     @staticmethod
     def _merge(part: PositionStats, b: int, mean: np.ndarray, M2: np.ndarray) -> None:

@@ -15,43 +15,20 @@ sums) carries every moment; ψ of degree 1 have mean zero and ψ of degree 2 hav
 mean² ≤ their second moment, so M2_ψ = Σψψᵀ − Σψ·Σψᵀ/b loses no digits. The
 readings are centred on their block mean as in the general pass (Ñ = N − N̄), so
 a 10⁶ LSB offset never enters a product (accumulate.py's docstring says why).
+
+ψ is built from the unscaled x̃; the inputs' power-of-two scales s_k enter T only
+(φ̃_j = Σ_α C·(x̄/s)^(e_j − α)·s^(−α)·ψ_α), which is exact: a power of two scales
+every product and sum without rounding. The work per block is a fixed number of
+NumPy calls (shifted_rows.py lays out the rows so that products go by runs), so
+the cost per sample is the Gram matrix and a few passes over the rows.
 """
 
 from __future__ import annotations
 
-from math import comb
-
 import numpy as np
-from strapcal.fit.feature_plan import parent, unit
+from strapcal.fit.readings_block import row_dots
+from strapcal.fit.shifted_rows import MonomialSteps, RowPlan, closure, support
 from strapcal.service.features import INPUTS, Feature
-
-
-def _closure(features: tuple[Feature, ...]) -> list[Feature]:
-    """Every monomial that divides a feature, by degree, the constant first."""
-    seen: set[tuple[int, ...]] = set()
-    for f in features:
-        grid = np.indices([e + 1 for e in f.exponents]).reshape(len(INPUTS), -1).T
-        seen.update(tuple(int(v) for v in a) for a in grid)
-    return sorted((Feature(a) for a in seen), key=lambda f: (f.degree, f.exponents))
-
-
-class _Rows:
-    """The work rows for one set of varying inputs: ψ whose factors all vary."""
-
-    def __init__(self, psi: list[Feature], varying: frozenset[int]) -> None:
-        keep = [i for i, f in enumerate(psi) if all(k in varying for k in _support(f))]
-        rows = {psi[i]: r for r, i in enumerate(keep)}
-        self.index = np.array(keep)  # ψ rows → columns of T
-        self.inputs = [(k, rows[unit(k)]) for k in sorted(varying) if unit(k) in rows]
-        self.steps: list[tuple[int, int, int]] = []  # (row, parent row, input row)
-        for f, r in rows.items():
-            if f.degree >= 2:
-                up, k = parent(f)
-                self.steps.append((r, rows[up], rows[unit(k)]))
-
-
-def _support(f: Feature) -> list[int]:
-    return [k for k, e in enumerate(f.exponents) if e]
 
 
 class ShiftedPlan:
@@ -66,90 +43,133 @@ class ShiftedPlan:
     """
 
     def __init__(self, features: tuple[Feature, ...], n_channels: int) -> None:
-        self._psi = _closure(features)
-        rows = {f: i for i, f in enumerate(self._psi)}
+        self._features = features
+        self._psi = closure(features)
+        self._steps = MonomialSteps(self._psi)
         self.n_features = len(features)
         self.n_channels = n_channels
         self.n_psi = len(self._psi)
         self.n_rows = self.n_psi + n_channels
-        self._inputs = sorted({k for f in self._psi for k in _support(f)})
-        self._rows: dict[frozenset[int], _Rows] = {}
-        # T(x̄)'s non-zero entries: (feature j, ψ row i), C(e_j, α_i) and e_j − α_i.
-        tj, ti, coef, powers = [], [], [], []
-        for j, f in enumerate(features):
-            for a in self._psi:
-                if all(x <= e for x, e in zip(a.exponents, f.exponents)):
-                    tj.append(j)
-                    ti.append(rows[a])
-                    coef.append(np.prod([comb(e, x) for x, e in zip(a.exponents, f.exponents)]))
-                    powers.append([e - x for x, e in zip(a.exponents, f.exponents)])
-        self._tj, self._ti = np.array(tj), np.array(ti)
-        self._coef = np.array(coef, dtype=float)
-        self._powers = np.array(powers, dtype=float)
+        self._inputs = sorted({k for f in self._psi for k in support(f)})
+        self._rows: dict[tuple[int, ...], RowPlan] = {}
+        self._inv_scale = np.zeros(len(INPUTS))
+        self._psi_scale = np.ones(self.n_psi)  # s^(−α) per closure row
+        self._D = np.empty((n_channels, 0))
 
-    def transform(self, xbar: np.ndarray) -> np.ndarray:
-        """T (features × ψ) at the shift x̄ (7 scaled inputs): φ̃ = T·ψ(x̃)."""
-        T = np.zeros((self.n_features, self.n_psi))
-        T[self._tj, self._ti] = self._coef * np.prod(xbar**self._powers, axis=1)
-        return T
-
-    def _plan_for(self, varying: frozenset[int]) -> _Rows:
+    def _plan_for(self, varying: tuple[int, ...], inv_scale: np.ndarray) -> RowPlan:
+        if not np.array_equal(inv_scale, self._inv_scale):  # the scale is fixed once
+            self._inv_scale = np.array(inv_scale, dtype=float)
+            self._psi_scale = self._steps.at(self._inv_scale)
+            self._rows.clear()
         plan = self._rows.get(varying)
         if plan is None:
-            plan = self._rows[varying] = _Rows(self._psi, varying)
+            plan = RowPlan(self._psi, self._features, varying, self.n_channels)
+            plan.scaled_coef = plan.coef * self._psi_scale[plan.alpha]
+            self._rows[varying] = plan
         return plan
 
-    def block(
+    def chunk(
         self,
         Z: np.ndarray,
         R: np.ndarray,
         N: np.ndarray,
+        starts: list[int],
+        size: int,
         inv_scale: np.ndarray,
         ones: np.ndarray,
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Mean (m,) and centred co-moment (m, m) of z = [φ̃(R), N] over one block
-        and Σ(ΔN)² (C,) within it: R (b, 7|8) input vectors (SI, leading 1), N (b, C)
-        readings, Z (n_rows, b) and `ones` (b,) work space, `inv_scale` (7,) 1/s_k."""
-        b = R.shape[0]
-        r_mean = (ones @ R) / b
+    ) -> tuple[int, np.ndarray, np.ndarray, np.ndarray, bool]:
+        """Count, mean (m,) and centred co-moment (m, m) of z = [φ̃(R), N] over the
+        blocks R[s : s + size] of a chunk (s in `starts`), Σ(ΔN)² (C,) within those
+        blocks, and whether every value that entered was finite (False: a NaN or
+        ±inf in R or N, or a moment that overflowed). R (n, 7|8) input vectors (SI,
+        leading 1), N (n, C) readings, Z (≥ n_rows, ≥ size) and `ones` (≥ size) work
+        space, `inv_scale` (7,) 1/s_k.
+
+        Every block is centred on one shift, the chunk's mean x̄ (and N̄), so the
+        blocks' Gram matrices add up and T(x̄) is applied once per chunk: the moments
+        are those of the two-pass algorithm over the chunk, computed in blocks that
+        stay in cache. A column equal over the chunk keeps its exact value."""
+        # A NaN or ±inf makes the products below invalid; the caller refuses such a
+        # chunk with a StrapcalError, so NumPy's warnings would only be noise.
+        with np.errstate(invalid="ignore", over="ignore"):
+            return self._chunk(Z, R, N, starts, size, inv_scale, ones)
+
+    def _chunk(
+        self,
+        Z: np.ndarray,
+        R: np.ndarray,
+        N: np.ndarray,
+        starts: list[int],
+        size: int,
+        inv_scale: np.ndarray,
+        ones: np.ndarray,
+    ) -> tuple[int, np.ndarray, np.ndarray, np.ndarray, bool]:
+        """The work of `chunk`."""
+        n, C = R.shape[0], self.n_channels
+        r_sum, n_sum = np.zeros(R.shape[1]), np.zeros(C)
+        for s in range(0, n, size):  # the first pass: the shift, and R's finite check
+            b = min(size, n - s)
+            r_sum += ones[:b] @ R[s : s + b]
+            n_sum += ones[:b] @ N[s : s + b]
         xbar = np.zeros(len(INPUTS))
+        xbar[: R.shape[1] - 1] = r_sum[1:] / n
+        n_mean = n_sum / n
+        ends = (R[-1] == R[0]).tolist()
         varying = []
         for k in self._inputs:
-            col = R[:, 1 + k]
-            if col[-1] == col[0] and (col == col[0]).all():
-                xbar[k] = col[0] * inv_scale[k]  # the exact value: x̃ ≡ 0
+            if ends[1 + k] and (R[:, 1 + k] == R[0, 1 + k]).all():
+                xbar[k] = R[0, 1 + k]  # the exact value: x̃ ≡ 0
             else:
                 varying.append(k)
-                # The power-of-two scale is exact: x̄/s_k is the scaled input's mean.
-                xbar[k] = r_mean[1 + k] * inv_scale[k]
-        plan = self._plan_for(frozenset(varying))
-        for k, row in plan.inputs:
-            np.subtract(R[:, 1 + k], r_mean[1 + k], out=Z[row])
-            Z[row] *= inv_scale[k]
-        Z[0] = 1.0
-        for dst, up, inp in plan.steps:
-            np.multiply(Z[up], Z[inp], out=Z[dst])
-        q, p, C = len(plan.index), self.n_features, self.n_channels
-        Z = Z[: q + C]
-        n_mean = (ones @ N) / b
-        Nt = Z[q:]
-        np.subtract(N.T, n_mean[:, None], out=Nt)
-        Gram = Z @ Z.T
-        sums = Gram[0].copy()
-        M2 = Gram - np.outer(sums, sums / b)  # centred: Σψψᵀ − Σψ·Σψᵀ/b
-        M2[0] = M2[:, 0] = 0.0  # the constant does not vary
+        plan = self._plan_for(tuple(varying), inv_scale)
+        q, v = plan.q, len(plan.inputs)
+        x_shift = xbar[list(plan.inputs)][:, None]
+        gram = np.zeros((q + C, q + C))
+        dd = np.zeros(C)
+        count = 0
+        for s in starts:
+            Rb, Nb = R[s : s + size], N[s : s + size]
+            b = Rb.shape[0]
+            Zb = Z[: q + C, :b]
+            Zb[0] = 1.0
+            np.subtract(Rb[:, plan.columns].T, x_shift, out=Zb[1 : 1 + v])
+            for d0, d1, p0, row in plan.runs:
+                np.multiply(Zb[p0 : p0 + d1 - d0], Zb[row], out=Zb[d0:d1])
+            Nt = Zb[q:]
+            np.subtract(Nb.T, n_mean[:, None], out=Nt)
+            gram += Zb @ Zb.T
+            # First differences of the centred rows: contiguous, and N − N̄ is exact
+            # where the offset dominates (Sterbenz), so they are N's own differences.
+            if self._D.shape[1] < b - 1:
+                self._D = np.empty((C, b - 1))
+            D = self._D[:, : b - 1]
+            np.subtract(Nt[:, 1:], Nt[:, :-1], out=D)
+            dd += row_dots(D)
+            count += b
+        finite = bool(np.isfinite(r_sum.sum() + gram.sum()))
+        # A NaN or ±inf is refused by the caller: no warning from the products here.
+        with np.errstate(invalid="ignore", over="ignore"):
+            return (
+                count,
+                *self._transform(plan, gram, count, xbar * inv_scale, n_mean),
+                dd,
+                finite,
+            )
+
+    def _transform(
+        self, plan: RowPlan, gram: np.ndarray, count: int, x: np.ndarray, n_mean: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Mean and centred co-moment of z from the Gram matrix of [ψ, Ñ] over `count`
+        samples, ψ centred on the scaled shift `x` and Ñ on `n_mean`."""
         # z = U·[ψ, Ñ] + [0, N̄] with U = diag(T, I): one product for every moment.
-        U = np.zeros((p + C, q + C))
-        U[:p, :q] = self.transform(xbar)[:, plan.index]
-        U[p:, q:] = np.eye(C)
-        mean = U @ (sums / b)  # sums[0]/b = 1: a constant input keeps its exact value
-        mean[p:] += n_mean
-        out = U @ M2 @ U.T
-        out = (out + out.T) * 0.5  # symmetric as a Gram matrix is
-        # First differences of the centred rows: contiguous, and N − N̄ is exact
-        # where the offset dominates (Sterbenz), so they are N's own differences.
-        dd = np.empty(C)
-        for c in range(C):
-            d = Nt[c, 1:] - Nt[c, :-1]
-            dd[c] = d @ d
-        return mean, out, dd
+        U = plan.U
+        U.flat[plan.flat] = plan.scaled_coef * self._steps.at(x)[plan.shift]
+        sums = gram[0]
+        mean = U @ (sums / count)  # sums[0] = count: a constant input keeps its value
+        mean[self.n_features :] += n_mean
+        s = sums[1:]
+        M2 = gram[1:, 1:]
+        M2 -= np.multiply.outer(s, s / count)  # centred: Σψψᵀ − Σψ·Σψᵀ/n; ψ_0 drops
+        Uv = U[:, 1:]
+        out = (Uv @ M2) @ Uv.T
+        return mean, (out + out.T) * 0.5  # symmetric as a Gram matrix is
