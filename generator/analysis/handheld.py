@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import dataclasses
 
-from scipy.stats import chi2
+# chdtrc(ν, t) is chi2.sf(t, ν) (scipy.stats' own sf) without importing scipy.stats (≈0.6 s)
+from scipy.special import chdtrc
 from strapcal import results as R
 from strapcal.analysis.handheld_frame import fix_frame_parameters
 from strapcal.analysis.uncertainty import ADEQUACY_P
@@ -29,7 +30,7 @@ from strapcal.service import ServiceFile
 def _adequacy(chan: R.ChannelFit, t: float, dof: int) -> R.ChannelFit:
     if dof <= 0:
         return chan
-    p = float(chi2.sf(t, dof))
+    p = float(chdtrc(dof, t))
     return dataclasses.replace(
         chan, adequacy_chi2=float(t), adequacy_dof=int(dof), adequacy_p=p, adequate=p >= ADEQUACY_P
     )

@@ -17,6 +17,7 @@ from typing import cast
 
 import numpy as np
 from strapcal.analysis.budget.variations import sample_times
+from strapcal.analysis.design_memo import remembered
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import StandErrors, input_vectors
 from strapcal.results import STAND_PARAMETERS
@@ -115,8 +116,14 @@ def plan_design(
     """R, weights and ∂R/∂s over the plan's sample times (module doc), for a nominal
     rotation-angle factor `chi`. With temperature terms, T of a position is
     `temperatures` (position → K, the mean the data logged), else the plan's set
-    temperature. Raises StrapcalError on an empty plan."""
+    temperature. Raises StrapcalError on an empty plan. Built once per service file,
+    χ and temperatures in a process (strapcal.analysis.design_memo)."""
     temps = dict(temperatures or {}) if with_temperature else None
+    key = (chi, None if temps is None else tuple(sorted(temps.items())))
+    return remembered(service, key, lambda: _build(service, chi, temps))
+
+
+def _build(service: ServiceFile, chi: float, temps: dict[str, float] | None) -> PlanDesign:
     if not service.plan.positions:
         raise StrapcalError(service.path, "plan", "the plan has no positions")
     fs = service.interface.sample_rate

@@ -7,7 +7,6 @@ import argparse
 import math
 from pathlib import Path
 from typing import TYPE_CHECKING
-from xml.sax.saxutils import quoteattr
 
 from strapcal.cli.command import command
 
@@ -30,6 +29,10 @@ def _args(p: argparse.ArgumentParser) -> None:
 def fragment(file_name: str, sections: list[Section], fs: float) -> str:
     """The <sections> layout of the matched sections (XML text); a comment gives the
     dwell each rotation position needs (its section's length)."""
+    # Here, not at the top: saxutils imports urllib.request (and http, ssl, email),
+    # ≈30 ms of CPU at every command start, since every start imports this module.
+    from xml.sax.saxutils import quoteattr
+
     lines = [f"<sections file={quoteattr(file_name)}>"]
     for s in sections:
         t0, t1 = s.first / fs, (s.first + s.count) / fs

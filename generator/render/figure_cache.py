@@ -40,6 +40,7 @@ DRAWING_CODE = (
     "render/figures.py",
     "render/protocol/figures.py",
     "render/figure_style.py",
+    "render/figure_paths.py",
     "render/symbols.py",
     "render/mathtext_memo.py",
     "render/figure_cache.py",

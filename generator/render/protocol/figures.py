@@ -15,6 +15,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import ScalarFormatter
 from strapcal.render import figures
 from strapcal.render.figure_cache import svg_cached
+from strapcal.render.figure_paths import vertical_bars
 from strapcal.render.symbols import mathtext
 from strapcal.results import CHANNEL_PARAMETERS, STAND_PARAMETERS, ChannelFit, Results
 
@@ -98,17 +99,20 @@ def _residual_panels(
         axes = fig.subplots(len(channels), 1, sharex=True, squeeze=False)[:, 0]
         for ax, ch, mean, bar, flags in zip(axes, channels, means, rms, flagged):
             x = np.arange(mean.size)
-            ax.errorbar(x, mean, yerr=bar, fmt="o", markersize=1.8, elinewidth=0.5, capsize=0)
+            # errorbar's look (bars under the markers), one SVG element per kind of mark
+            vertical_bars(ax, x, mean - bar, mean + bar, "C0", 0.5)
+            ax.plot(x, mean, "o", color="C0", markersize=1.8, zorder=2.1)
             ax.plot(x[flags], mean[flags], "x", color="tab:red", markersize=5)
             ax.set_ylabel(f"{ch}\n{ylabel}")
             ax.yaxis.set_major_formatter(ScalarFormatter(useMathText=True))  # ×10⁻⁶, not 1e-6
-        # What the markers are: the legend above the panels, outside the data.
+        # What the markers are: the legend above the panels, outside the data, at the
+        # right: the first panel's ×10⁻ⁿ offset sits above its left end.
         handles = [
             Line2D([], [], marker="o", linestyle="", markersize=3, label=labels[0]),
             Line2D([], [], marker="x", linestyle="", color="tab:red", label=labels[1]),
         ]
         axes[0].legend(
-            handles=handles, loc="lower left", bbox_to_anchor=(0.0, 1.0), ncols=1, frameon=False
+            handles=handles, loc="lower right", bbox_to_anchor=(1.0, 1.0), ncols=1, frameon=False
         )
         axes[-1].set_xlabel(xlabel)
         fig.tight_layout()
