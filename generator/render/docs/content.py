@@ -12,6 +12,7 @@ from typing import Any
 
 import sympy as sp
 from strapcal.model import symbolic as S
+from strapcal.render.docs.reading_terms import printed_reading_terms
 from strapcal.render.protocol.cells import Table, parameter_name, table
 from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.tables import unit_text
@@ -85,10 +86,13 @@ def _lines(lhs: str, terms: list[str], per_line: int) -> TypstSafe:
     return TypstSafe(f"{lhs} " + " \\\n".join(lines))
 
 
+def _printed(terms: list[Any]) -> list[str]:
+    return [typst_math(_omega(t)) for t in terms]
+
+
 def _sum_equation(label: TypstSafe, lhs: Any, terms: list[Any], per_line: int) -> Equation:
     """An equation whose right side is the sum of `terms`, kept in the given order."""
-    printed = [typst_math(_omega(t)) for t in terms]
-    return Equation(label, _lines(typst_math(lhs), printed, per_line))
+    return Equation(label, _lines(typst_math(lhs), _printed(terms), per_line))
 
 
 def _reading_terms(kind: str) -> list[Any]:
@@ -98,6 +102,10 @@ def _reading_terms(kind: str) -> list[Any]:
     terms = [num.subs({s: 0 for s in x})]
     terms += [sp.factor_terms(sp.simplify(num.diff(s))) * s for s in x]
     return [t for t in terms if t != 0]
+
+
+def _printed_reading(kind: str) -> list[str]:
+    return _printed(_reading_terms(kind))
 
 
 def _kinds(src: Any) -> list[str]:
@@ -121,11 +129,13 @@ def model_equations(stand: Stand, src: Any, w: Words) -> list[Equation]:
     ]
     for kind in _kinds(src):
         out.append(
-            _sum_equation(
+            Equation(
                 TypstSafe(f"{w('eq-reading')} ({w(kind)})"),
-                S.beta * sp.Symbol("n"),
-                _reading_terms(kind),
-                1,
+                _lines(
+                    typst_math(S.beta * sp.Symbol("n")),
+                    printed_reading_terms(kind, _printed_reading),
+                    1,
+                ),
             )
         )
         out.append(
