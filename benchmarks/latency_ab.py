@@ -7,9 +7,10 @@ The earlier commit's package is laid out from `git archive` in a temporary folde
 and put first on PYTHONPATH (ahead of the editable install); both sides run with
 their own warm cache (filled by one untimed run of the same command first).
 Rounds alternate numpy → before → after, so all three see the same load; the
-ratios are the medians over the numpy median. For `protocol`, the after side is
-also timed with STRAPCAL_NO_FIGURE_CACHE=1: a results file whose figures were
-never drawn (a new calibration), the case the figure cache does not help.
+ratios are the medians over the numpy median, for the wall time and for the CPU
+time (user + system, which load does not inflate). For `protocol` and `demo`, both
+sides are also timed with STRAPCAL_NO_FIGURE_CACHE=1: a results file whose figures
+were never drawn (a new calibration), the case the figure cache does not help.
 Reported with the load average (`os.getloadavg`) at the start and the end.
 """
 
@@ -18,6 +19,7 @@ from __future__ import annotations
 import argparse
 import io
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -48,6 +50,15 @@ def lay_out(commit: str, into: Path) -> Path:
         (into / "path" / dst).parent.mkdir(parents=True, exist_ok=True)
         os.replace(into / "src" / src, into / "path" / dst)
     return into / "path"
+
+
+def timed_cpu(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
+    """(wall, CPU = user + system) seconds of one whole process: under load the wall
+    time is mostly waiting for a core, the CPU time is the work."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    wall = timed(cmd, env)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def main() -> None:
@@ -81,7 +92,10 @@ def main() -> None:
         )
         fill = {"tmp": str(tmp), "results": str(tmp / "results" / "results.xml")}
         print(f"load average at start: {os.getloadavg()}")
-        print(f"{'command':10s} {'side':16s} {'median s':>9s} {'numpy s':>8s} {'ratio':>7s} goal")
+        print(
+            f"{'command':10s} {'side':21s} {'median s':>9s} {'numpy s':>8s} {'ratio':>7s} goal "
+            f"{'CPU s':>8s} {'np CPU s':>8s} {'CPU ratio':>7s}"
+        )
         for name, template, goal in COMMANDS:
             if name not in chosen:
                 continue
@@ -89,24 +103,28 @@ def main() -> None:
             if name == "calibrate":
                 args.append("--quiet")
             variants = {"before": sides["before"], "after": sides["after"]}
-            if name in ("protocol", "demo"):
-                variants["after, no fig cache"] = {
-                    **sides["after"],
-                    "STRAPCAL_NO_FIGURE_CACHE": "1",
-                }
+            if name in ("protocol", "demo"):  # a new results file: figures drawn
+                for side in ("before", "after"):
+                    variants[f"{side}, no fig cache"] = {
+                        **sides[side],
+                        "STRAPCAL_NO_FIGURE_CACHE": "1",
+                    }
             for env in sides.values():  # warm each side's caches, untimed
                 timed(py + args, env)
-            times: dict[str, list[float]] = {k: [] for k in variants}
-            numpy: list[float] = []
+            times: dict[str, list[tuple[float, float]]] = {k: [] for k in variants}
+            numpy: list[tuple[float, float]] = []
             for _ in range(opts.runs):
-                numpy.append(timed([sys.executable, "-c", "import numpy"], base_env))
+                numpy.append(timed_cpu([sys.executable, "-c", "import numpy"], base_env))
                 for label, env in variants.items():
-                    times[label].append(timed(py + args, env))
-            t_np = statistics.median(numpy)
+                    times[label].append(timed_cpu(py + args, env))
+            t_np = statistics.median(w for w, _ in numpy)
+            c_np = statistics.median(c for _, c in numpy)
             for label, ts in times.items():
-                t = statistics.median(ts)
+                t = statistics.median(w for w, _ in ts)
+                c = statistics.median(c for _, c in ts)
                 print(
-                    f"{name:10s} {label:16s} {t:9.2f} {t_np:8.3f} {t / t_np:6.1f}x {goal:4.0f}x",
+                    f"{name:10s} {label:21s} {t:9.2f} {t_np:8.3f} {t / t_np:6.1f}x {goal:4.0f}x "
+                    f"{c:8.2f} {c_np:8.3f} {c / c_np:6.1f}x",
                     flush=True,
                 )
         print(f"load average at end: {os.getloadavg()}")
