@@ -8,13 +8,17 @@ cache directory per run). The baseline `python -c "import numpy"` runs once befo
 each timed run, in the same loop, so both see the same load; the ratio is the
 command's median over the baseline's median. The commands run on the bundled bib
 example (210 positions), the results file that `calibrate` writes, in a temporary
-folder. Goals from the issue's table.
+folder. Goals from the issue's table (wall-time ratios on a quiet machine). Each line
+also gives the command's median CPU time (user + system) and its ratio to the
+baseline's: on a loaded machine the wall time is mostly waiting for a core. The load
+average is printed at the start and the end.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -57,20 +61,32 @@ def timed(cmd: list[str], env: dict[str, str]) -> float:
     return dt
 
 
+def cpu_of_children() -> float:
+    """User + system CPU seconds of the finished child processes so far."""
+    use = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return use.ru_utime + use.ru_stime
+
+
 def measure(
     args: list[str], runs: int, env: dict[str, str], cold_root: Path | None
-) -> tuple[float, float]:
-    """(median of the command, median of the baseline run before each), seconds."""
-    base, cmd = [], []
+) -> tuple[float, float, float, float]:
+    """Medians (s) of the command's wall time, the baseline's wall time (run before
+    each), the command's CPU time and the baseline's CPU time."""
+    base, cmd, base_cpu, cmd_cpu = [], [], [], []
     for n in range(runs):
+        c0 = cpu_of_children()
         base.append(timed([sys.executable, "-c", "import numpy"], env))
+        c1 = cpu_of_children()
         run_env = dict(env)
         if cold_root is not None:  # a fresh, empty derivation cache
             fresh = cold_root / f"cold-{n}"
             shutil.rmtree(fresh, ignore_errors=True)
             run_env["STRAPCAL_CACHE_DIR"] = str(fresh)
         cmd.append(timed(strapcal() + args, run_env))
-    return statistics.median(cmd), statistics.median(base)
+        base_cpu.append(c1 - c0)
+        cmd_cpu.append(cpu_of_children() - c1)
+    med = statistics.median
+    return med(cmd), med(base), med(cmd_cpu), med(base_cpu)
 
 
 def main() -> None:
@@ -94,9 +110,10 @@ def main() -> None:
             stdout=subprocess.DEVNULL,
         )
         fill = {"tmp": str(tmp), "results": str(tmp / "results" / "results.xml")}
+        print(f"load average at start: {os.getloadavg()}")
         print(
             f"{'command':10s} {'cache':5s} {'median s':>9s} {'numpy s':>8s} {'ratio':>7s} "
-            f"{'goal':>6s}  verdict"
+            f"{'goal':>6s}  verdict  {'CPU s':>6s} {'CPU ratio':>9s}"
         )
         for name, template, goal in COMMANDS:
             if chosen and name not in chosen:
@@ -107,15 +124,16 @@ def main() -> None:
             for label, cold in (("warm", None), ("cold", tmp / "cold")):
                 if label == "cold" and not opts.cold:
                     continue
-                t_cmd, t_np = measure(args, opts.runs, env, cold)
+                t_cmd, t_np, c_cmd, c_np = measure(args, opts.runs, env, cold)
                 ratio = t_cmd / t_np
                 # The goals are for the warm cache; a cold run pays the derivation once.
                 verdict = ("met" if ratio <= goal else "NOT met") if label == "warm" else "-"
                 print(
                     f"{name:10s} {label:5s} {t_cmd:9.3f} {t_np:8.3f} {ratio:6.1f}x "
-                    f"{goal:5.0f}x  {verdict}",
+                    f"{goal:5.0f}x  {verdict:7s}  {c_cmd:6.2f} {c_cmd / c_np:8.1f}x",
                     flush=True,
                 )
+        print(f"load average at end: {os.getloadavg()}")
 
 
 if __name__ == "__main__":
