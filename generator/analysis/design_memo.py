@@ -27,7 +27,7 @@ def remembered(source: Any, key: Hashable, build: Callable[[], D]) -> D:
     `build()` now (its NumPy array fields set read-only) and kept."""
     for kept_source, kept_key, value in _KEPT:
         if kept_source is source and kept_key == key:
-            return value  # type: ignore[no-any-return]
+            return value
     value = build()
     for field in vars(value).values():
         if isinstance(field, np.ndarray):
