@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 from strapcal.atomic import write_bytes
@@ -16,7 +17,6 @@ from strapcal.codegen import (
     tables,
 )
 from strapcal.codegen.ada.config import AdaConfig
-from strapcal.codegen.ada.printer import AdaPrinter
 from strapcal.codegen.literals import ada_real
 from strapcal.codegen.names import ada_comment_text, ada_name
 from strapcal.codegen.rows_cache import printed_rows_cached
@@ -37,8 +37,7 @@ def _aggregate(values: list, depth: int = 1) -> str:
     )
 
 
-def _numbers(t: Tables, p: AdaPrinter, scalar: str) -> dict[str, object]:
-    lit = p.literal
+def _numbers(t: Tables, lit: Callable[[float], str], scalar: str) -> dict[str, object]:
     C = len(t.K1)
     return {
         "pinv": [[_aggregate([lit(v) for v in row]) for row in table] for table in t.pinv],
@@ -88,7 +87,8 @@ def context(model: ApplyModel, meta: CodeMeta, config: AdaConfig) -> dict[str, o
             "routine": False,  # the baked form: tables as constants
         }
     )
-    ctx.update(_numbers(t, AdaPrinter(config), config.scalar))
+    # AdaPrinter.literal's text, without the printer: SymPy loads only for nonlinear rows
+    ctx.update(_numbers(t, lambda v: ada_real(v, config.scalar), config.scalar))
     if ctx["gauss_newton"]:  # SymPy only for nonlinear rows not printed before
         ctx.update(printed_rows_cached(model, "ada", config.scalar))
     return ctx

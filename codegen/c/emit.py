@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 from strapcal.atomic import write_bytes
@@ -15,7 +16,6 @@ from strapcal.codegen import (
     tables,
 )
 from strapcal.codegen.c.config import CConfig
-from strapcal.codegen.c.printer import CPrinter
 from strapcal.codegen.literals import c_real
 from strapcal.codegen.names import c_comment_text
 from strapcal.codegen.rows_cache import printed_rows_cached
@@ -24,8 +24,7 @@ from strapcal.model.apply.limits import GUARD, ROUNDING_ULPS
 from strapcal.model.apply.spec import ApplyModel
 
 
-def _numbers(t: Tables, p: CPrinter, scalar: str) -> dict[str, object]:
-    lit = p.literal
+def _numbers(t: Tables, lit: Callable[[float], str], scalar: str) -> dict[str, object]:
     return {
         "K_lin": [[lit(v) for v in row] for row in t.K_lin],
         "reading_limit": [lit(v) for v in t.reading_limit],
@@ -73,7 +72,8 @@ def context(model: ApplyModel, meta: CodeMeta, config: CConfig) -> dict[str, obj
             "routine": False,  # the baked form: tables as static arrays
         }
     )
-    ctx.update(_numbers(t, CPrinter(config), config.scalar))
+    # CPrinter.literal's text, without the printer: SymPy loads only for nonlinear rows
+    ctx.update(_numbers(t, lambda v: c_real(v, config.scalar), config.scalar))
     if ctx["gauss_newton"]:  # SymPy only for nonlinear rows not printed before
         ctx.update(printed_rows_cached(model, "c", config.scalar))
     return ctx
