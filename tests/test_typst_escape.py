@@ -86,7 +86,9 @@ def test_string_literal() -> None:
         (0.001, 2, "0.0010"),
         (float("nan"), 3, "\u2014"),
         (float("-inf"), 3, "\u2212∞"),
-        (0.0, 3, "0.00"),
+        (0.0, 3, "0"),
+        (-0.0, 4, "0"),  # a fixed or vanishing term: no sign, no digits it does not have
+        (-1e-30, 2, "\u22121.0·10#super[\u221230]"),  # tiny but not zero keeps its sign
     ],
 )
 def test_number(x: float, digits: int, expected: str) -> None:

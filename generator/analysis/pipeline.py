@@ -101,9 +101,9 @@ def _calibrate(
     if isinstance(canonical, StrapcalError):
         if notes is not None:
             notes.append(f"no canonical calibration: {canonical}")
-        section, canon_err = None, None
+        section = None
     else:
-        section, canon_err = canonical_section(service, *canonical), canonical[1]
+        section = canonical_section(service, *canonical)
     bar.step()
     results = R.Results(
         # Every sample has a time (logged, or its index over the sample rate), so a
@@ -122,7 +122,7 @@ def _calibrate(
         verdict=verdict(chans),
         canonical=section,
         noise=noise_section(service, curve),
-        budget=budget_section(service, fits, chans, curve, canon_err, data.mean_temperature, at)
+        budget=budget_section(service, fits, chans, curve, section, data.mean_temperature, at)
         if with_budget
         else None,
         warnings=tuple(raw.warnings) or None,

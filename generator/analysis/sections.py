@@ -170,18 +170,21 @@ def canonical_section(
             uc, cross = u.get(p.name, (0.0, 0.0))
             uc, cross = (uc, cross) if math.isfinite(uc) and math.isfinite(cross) else (0, 0)
             formula = _near_nominal(channel, p.name, raw.physical[p.name])
+            # GUM 5.2.2: the correction shares the means' noise (`cross`); the noise of
+            # the corrected value is one part, so noise ⊕ stand is the printed σ.
+            noise = math.sqrt(max(p.sigma_noise**2 + uc**2 + cross, 0.0))
             params.append(
                 R.CanonicalParameter(
                     p.name,
                     _near_nominal(channel, p.name, p.value),
                     float(p.sigma_noise),
                     float(p.sigma_stand),
-                    # GUM 5.2.2: the correction shares the means' noise (`cross`)
-                    math.sqrt(max(p.sigma_total**2 + uc**2 + cross, 0.0)),
+                    float(math.hypot(noise, p.sigma_stand) if corrected else p.sigma_total),
                     units.get(p.name, ""),
                     tuple(float(p.sigma_by_stand[n]) for n in R.STAND_PARAMETERS),
                     float(uc),
                     formula if corrected else None,
+                    noise if corrected else None,
                 )
             )
         channels.append(R.CanonicalChannel(ch.channel, tuple(map(float, ch.k_row)), tuple(params)))

@@ -12,6 +12,7 @@ locks.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -102,13 +103,40 @@ def _alembic_config(conn: Connection) -> Config:
 def upgrade(engine: Engine, label: str) -> None:
     """Bring the schema to the newest migration, in one transaction (a first open
     creates it). `label` names the archive in errors."""
+    migrate(engine, label, lambda cfg: command.upgrade(cfg, "head"))
+
+
+def migrate(engine: Engine, label: str, run: Callable[[Config], None]) -> None:
+    """`run` the Alembic command given the archive's config, in one transaction.
+
+    On SQLite the foreign keys are off while migrations run (a migration that
+    rebuilds a referenced table would otherwise fail on its drop; the switch works
+    only outside a transaction) and every reference is checked before the commit."""
     try:
-        with engine.begin() as conn:
-            if conn.dialect.name == "postgresql":
-                conn.execute(text("SELECT pg_advisory_xact_lock(:k)"), {"k": _PG_LOCK})
-            command.upgrade(_alembic_config(conn), "head")
+        with engine.connect() as conn:
+            sqlite = conn.dialect.name == "sqlite"
+            raw = conn.connection.dbapi_connection
+            if sqlite and raw is not None:
+                raw.execute("PRAGMA foreign_keys=OFF")  # before BEGIN: no transaction yet
+            try:
+                with conn.begin():
+                    if conn.dialect.name == "postgresql":
+                        conn.execute(text("SELECT pg_advisory_xact_lock(:k)"), {"k": _PG_LOCK})
+                    run(_alembic_config(conn))
+                    if sqlite:
+                        _foreign_keys_hold(conn, label)
+            finally:
+                if sqlite and raw is not None:
+                    raw.execute("PRAGMA foreign_keys=ON")
     except DBAPIError as exc:
         raise StrapcalError(label, "", f"cannot open the archive: {one_line(exc.orig)}") from None
+
+
+def _foreign_keys_hold(conn: Connection, label: str) -> None:
+    """Refuse (and so roll back) a migration that left a dangling reference."""
+    broken = conn.exec_driver_sql("PRAGMA foreign_key_check").fetchall()
+    if broken:
+        raise StrapcalError(label, "", f"a schema upgrade broke references: {broken[:3]}")
 
 
 def head_revision() -> str:

@@ -64,7 +64,7 @@ class Calibration(Base):
     issue_date: Mapped[dt.date | None] = mapped_column(Date, nullable=True)
     stand: Mapped[str] = mapped_column(String(200))
     operator: Mapped[str] = mapped_column(String(200))
-    passed: Mapped[bool] = mapped_column(Boolean)
+    passed: Mapped[bool | None] = mapped_column(Boolean, nullable=True)  # None: no verdict
     service_sha256: Mapped[str] = mapped_column(String(64))
     model_hash: Mapped[str] = mapped_column(String(64))
     tool_version: Mapped[str] = mapped_column(String(50))

@@ -58,7 +58,7 @@ class CalibrationRecord:
     issue_date: dt.date | None
     stand: str
     operator: str
-    passed: bool
+    passed: bool | None  # None: no verdict (no parameter has a tolerance)
     results_sha256: str
     interval_days: int
     parameters: tuple[ParameterRecord, ...]

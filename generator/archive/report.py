@@ -16,8 +16,8 @@ def g(x: float) -> str:
     return f"{x:.6g}"
 
 
-def _verdict(passed: bool) -> str:
-    return "pass" if passed else "FAIL"
+def _verdict(passed: bool | None) -> str:
+    return "none" if passed is None else "pass" if passed else "FAIL"
 
 
 def history_text(history: list[CalibrationRecord], drifts: list[Drift]) -> list[str]:

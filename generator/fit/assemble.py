@@ -27,7 +27,7 @@ from strapcal.model.physical import (
 from strapcal.model.reference_row import row_at
 from strapcal.readers.samples import Quality
 from strapcal.results.certificate import certificate_record
-from strapcal.results.rule import passes
+from strapcal.results.rule import passes, verdict_from
 from strapcal.service import Channel, ServiceFile
 from strapcal.service.features import linear_features, parse_feature
 from strapcal.service.fixed_terms import si_unit
@@ -183,12 +183,9 @@ def fixed_terms(fit: Fit) -> tuple[R.FixedTerm, ...] | None:
 
 
 def verdict(fits: Sequence[R.ChannelFit]) -> R.Verdict:
-    """Pass/fail of every channel against its tolerances (regression values)."""
-    chans = []
-    for f in fits:
-        failed = tuple(p.name for p in f.parameters if p.passed is False)
-        chans.append(R.ChannelVerdict(f.channel, not failed, failed))
-    return R.Verdict(all(c.passed for c in chans), tuple(chans))
+    """Pass/fail of every channel against its tolerances (regression values); no
+    verdict (None) where no parameter has a tolerance."""
+    return verdict_from([(f.channel, [(p.name, p.passed) for p in f.parameters]) for f in fits])
 
 
 def created_from() -> str:

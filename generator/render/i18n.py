@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Literal
 
 from strapcal.errors import StrapcalError
+from strapcal.render.i18n_budget import BUDGET_WORDS
 from strapcal.render.i18n_certificate import CERTIFICATE_WORDS
 from strapcal.render.i18n_presentation import PRESENTATION_WORDS
 from strapcal.render.i18n_stand import STAND_ESTIMATE_WORDS
@@ -110,9 +111,9 @@ _WORDS: dict[str, tuple[str, str]] = {
     "coefficient": ("Coefficient", "Коэффициент"),
     "coefficients-note": (
         "Each row of K maps the features of R to the reading (reading units per SI "
-        "unit of the feature); σ from the least-squares covariance.",
+        "unit of the feature); u from the combined covariance (GUM 5.1.2).",
         "Строка матрицы K связывает признаки вектора R с показанием (единицы "
-        "показания на единицу СИ признака); σ — из ковариации МНК.",
+        "показания на единицу СИ признака); u — из суммарной ковариации (GUM 5.1.2).",
     ),
     "condition-number": ("Condition number", "Число обусловленности"),
     "convention-gravity": ("gravity vector (down)", "вектор тяготения (вниз)"),
@@ -259,10 +260,9 @@ _WORDS: dict[str, tuple[str, str]] = {
     ),
 }
 
-_WORDS.update(CERTIFICATE_WORDS)
-_WORDS.update(MARK_WORDS)
-_WORDS.update(PRESENTATION_WORDS)
-_WORDS.update(STAND_ESTIMATE_WORDS)
+for _more in (CERTIFICATE_WORDS, MARK_WORDS, PRESENTATION_WORDS, STAND_ESTIMATE_WORDS):
+    _WORDS.update(_more)
+_WORDS.update(BUDGET_WORDS)
 
 
 def _index(lang: str) -> int:

@@ -15,7 +15,8 @@ class CanonicalParameter:
     GUM 3.2.4), `formula_value` the strict formulas on the raw means (None: the
     channel has no higher-degree terms, nothing corrected); its 1σ parts noise,
     stand (for a corrected value the means and the correction jointly),
-    `sigma_model` u(correction), `sigma_total` their combination (GUM 5.2.2), and
+    `sigma_model` u(correction), `sigma_total` their combination (GUM 5.2.2; the
+    noise part of a corrected value is `sigma_noise_corrected`), and
     `stand_contributions` per stand parameter in STAND_PARAMETERS order (eq. 16–17)."""
 
     name: str
@@ -27,6 +28,10 @@ class CanonicalParameter:
     stand_contributions: tuple[float, ...]
     sigma_model: float = 0.0  # u(correction): the regression's higher-degree terms' σ
     formula_value: float | None = None  # the uncorrected classical value
+    # The noise part of a corrected `value`: the means' noise and the correction's
+    # with their covariance (GUM 5.2.2); with sigma_stand it adds to sigma_total.
+    # None: nothing corrected (the noise part is sigma_noise).
+    sigma_noise_corrected: float | None = None
 
 
 @dataclass(frozen=True)
@@ -164,16 +169,18 @@ class Budget:
 # ---------------------------------------------------------------- verdict
 @dataclass(frozen=True)
 class ChannelVerdict:
-    """Pass/fail of one channel against its tolerances."""
+    """Pass/fail of one channel against its tolerances; `passed` None: no verdict
+    (none of its parameters has a tolerance)."""
 
     channel: str
-    passed: bool
+    passed: bool | None
     failed_parameters: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
 class Verdict:
-    """Overall pass/fail: passed iff every channel passed."""
+    """Overall pass/fail: passed iff every channel with a verdict passed; None: no
+    verdict (no parameter of the unit has a tolerance)."""
 
-    passed: bool
+    passed: bool | None
     channels: tuple[ChannelVerdict, ...]

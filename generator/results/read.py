@@ -15,6 +15,7 @@ from typing import Any, Literal
 from lxml import etree
 from strapcal.errors import StrapcalError
 from strapcal.results import Results
+from strapcal.results.rule import undecided_as_no_verdict
 from strapcal.results.write import (
     ATTR,
     FLOATS,
@@ -170,7 +171,8 @@ def results_from_bytes(data: bytes, name: str = "") -> Results:
 def results_from_root(root: etree._Element, name: str = "") -> Results:
     """Results from the root `parse_checked` returned."""
     try:
-        return _record(Results, root)
+        # files written before "no verdict" was stored said passed="true" for it
+        return undecided_as_no_verdict(_record(Results, root))
     except _Bad as bad:
         raise StrapcalError(name, f"line {bad.line}", bad.reason) from bad
 

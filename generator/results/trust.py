@@ -20,8 +20,8 @@ from pathlib import Path
 
 import numpy as np
 from strapcal.errors import StrapcalError
-from strapcal.results import ChannelVerdict, Results, Verdict
-from strapcal.results.rule import passes
+from strapcal.results import Results, Verdict
+from strapcal.results.rule import passes, verdict_from
 from strapcal.results.seal import seal_problem
 
 _ACCEPT = {"edited": False}
@@ -37,13 +37,16 @@ def accept_edited(flag: bool) -> None:
 
 def recomputed_verdict(r: Results) -> Verdict:
     """The verdict that follows from the parameter values and tolerances of `r`."""
-    chans = []
-    for f in r.fits:
-        failed = tuple(
-            p.name for p in f.parameters if passes(p.value, p.nominal, p.tolerance) is False
-        )
-        chans.append(ChannelVerdict(f.channel, not failed, failed))
-    return Verdict(all(c.passed for c in chans), tuple(chans))
+    return verdict_from(
+        [
+            (f.channel, [(p.name, passes(p.value, p.nominal, p.tolerance)) for p in f.parameters])
+            for f in r.fits
+        ]
+    )
+
+
+def _word(passed: bool | None) -> str:
+    return "no verdict" if passed is None else "PASS" if passed else "FAIL"
 
 
 def _verdict_problems(r: Results) -> list[str]:
@@ -59,8 +62,8 @@ def _verdict_problems(r: Results) -> list[str]:
                 )
     if r.verdict != recomputed_verdict(r):
         out.append(
-            f"the verdict says {'PASS' if r.verdict.passed else 'FAIL'} but the parameters "
-            f"give {'PASS' if recomputed_verdict(r).passed else 'FAIL'} (or differ per channel)"
+            f"the verdict says {_word(r.verdict.passed)} but the parameters "
+            f"give {_word(recomputed_verdict(r).passed)} (or differ per channel)"
         )
     return out
 

@@ -11,7 +11,6 @@ from strapcal import results as R
 from strapcal.analysis.allan import NoiseCurve
 from strapcal.analysis.budget.parts import combined_parameter_errors, combined_parts
 from strapcal.analysis.budget.variations import position_budget, sigmas_from_errors
-from strapcal.analysis.canonical.errors import CanonicalErrors
 from strapcal.analysis.plan_design import plan_design, rate_immune
 from strapcal.analysis.regression_errors import channel_errors, parameter_errors
 from strapcal.analysis.stand_requirements import stand_requirements
@@ -27,12 +26,13 @@ _SLOT_NAME = {
 }
 
 
-def _canonical_sigma(errors: CanonicalErrors, channel: str) -> dict[str, float]:
-    """Canonical 1σ per parameter, β relative as the regression reports it."""
-    for ch in errors.channels:
+def _canonical_sigma(canonical: R.Canonical, channel: str) -> dict[str, float]:
+    """Canonical 1σ per parameter as the canonical section states it (of the
+    model-corrected value where there is one), β relative as the regression reports it."""
+    for ch in canonical.channels:
         if ch.channel == channel:
             out = {}
-            for p in ch.physical:
+            for p in ch.parameters:
                 if not np.isfinite(p.sigma_total):
                     continue
                 out[p.name] = p.sigma_total / abs(p.value) if p.name == "beta" else p.sigma_total
@@ -63,7 +63,7 @@ def budget_section(
     fits: Sequence[Fit],
     chans: Sequence[R.ChannelFit],
     curve: NoiseCurve,
-    canonical: CanonicalErrors | None,
+    canonical: R.Canonical | None,
     temperatures: Mapping[str, float] | None = None,
     t_ref: float | None = None,
 ) -> R.Budget:

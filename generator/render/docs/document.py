@@ -101,8 +101,9 @@ def _parameters_context(
                 for i, fit in enumerate(r.fits)
             ],
             "nominal": None,
+            "parts_note": r.budget is not None,  # the tables' dominant-part column
         }
-    return {"channels": [], "nominal": nominal_table(src.service_file, f, w)}
+    return {"channels": [], "nominal": nominal_table(src.service_file, f, w), "parts_note": False}
 
 
 def _legend(src: DocsInput, lang: str, w: Callable[[str], TypstSafe]) -> dict[str, Any]:
@@ -113,7 +114,9 @@ def _legend(src: DocsInput, lang: str, w: Callable[[str], TypstSafe]) -> dict[st
     names = ["mu", "beta", "alpha_x", "alpha_z"]
     names += [t.parameter for ch in chans for t in ch.tolerances]
     return {
-        "table": legend_table(names, [ch.kind for ch in chans], w).typst,
+        "table": legend_table(
+            names, [ch.kind for ch in chans], w, rate_table=src.service_file.plan.kind == "table"
+        ).typst,
         "note": w("reference-note"),
         "reference": reference_line(lang),
     }

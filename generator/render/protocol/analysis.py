@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from strapcal.render.protocol.cells import Table, kv_rows, parameter_name, stand_name, table
 from strapcal.render.protocol.format import STAND_DISPLAY_UNITS, Formatter
+from strapcal.render.protocol.parts import dominant_cell
 from strapcal.render.protocol.tables import Words, unit_text
 from strapcal.render.typst.escape import TypstSafe, markup
 from strapcal.results import (
@@ -21,6 +22,7 @@ from strapcal.results import (
     Results,
     StandRequirement,
 )
+from strapcal.results.parts import canonical_parts
 
 _ACCURACY_UNIT = dict(zip(STAND_PARAMETERS, STAND_DISPLAY_UNITS, strict=True))
 
@@ -74,15 +76,18 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
         can, can_sigma = f.measured(
             cp.value, cp.sigma_total, cq, cp.unit, k=1.0, sigma_field="sigma_total"
         )
+        U = f.measured(cp.value, cp.sigma_total, cq, cp.unit, sigma_field="sigma_total")[1]
+        parts = canonical_parts(cp)  # noise of the stated value, stand: ⊕ = σ total
         rows.append(
             [
                 parameter_name(cp.name),
                 reg,
                 reg_sigma,
                 can,
-                f.num(cp.sigma_noise, cq + ".sigma_noise", cp.unit),
-                f.num(cp.sigma_stand, cq + ".sigma_stand", cp.unit),
+                *(f.num(getattr(cp, n), f"{cq}.{n}", cp.unit) for n in parts),
                 can_sigma,
+                U,
+                dominant_cell(cp, parts, cq, f, w),
                 unit_text(cp.unit, w),
             ]
         )
@@ -94,11 +99,13 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
         w("sigma-noise"),
         w("sigma-stand"),
         w("sigma-total"),
+        w("expanded-u"),
+        w("dominant-part"),
         w("unit"),
     ]
     return ChannelComparison(
         f.text(ch.channel, f"canonical.channels[{c}].channel"),
-        table(head, rows, ["left"] + ["right"] * 6 + ["left"]),
+        table(head, rows, ["left"] + ["right"] * 7 + ["left", "left"]),
     )
 
 
@@ -159,42 +166,6 @@ def normalised_table(r: Results, f: Formatter, w: Words) -> Table | None:
             )
         rows.append(row)
     return table([w("channel")] + [parameter_name(p) for p in params], rows)
-
-
-def budget_table(r: Results, f: Formatter, w: Words) -> Table:
-    """Every regression parameter's σ by each route: noise, stand, eq. (19), canonical, MC."""
-    rows = []
-    for k, e in enumerate(_budget(r).parameters):
-        p = f"budget.parameters[{k}]"
-        opt = [
-            ("—" if v is None else f.num(v, f"{p}.{n}", e.unit))
-            for n, v in (
-                ("sigma_canonical", e.sigma_canonical),
-                ("sigma_monte_carlo", e.sigma_monte_carlo),
-            )
-        ]
-        rows.append(
-            [
-                f.text(e.channel, p + ".channel"),
-                parameter_name(e.parameter),
-                f.num(e.sigma_noise, p + ".sigma_noise", e.unit),
-                f.num(e.sigma_stand, p + ".sigma_stand", e.unit),
-                f.num(e.bound, p + ".bound", e.unit),
-                *opt,
-                unit_text(e.unit, w),
-            ]
-        )
-    head = [
-        w("channel"),
-        w("parameter"),
-        w("sigma-noise"),
-        w("sigma-stand"),
-        w("bound-19"),
-        w("sigma-canonical"),
-        w("sigma-mc"),
-        w("unit"),
-    ]
-    return table(head, rows, ["left", "left"] + ["right"] * 5 + ["left"])
 
 
 def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None:

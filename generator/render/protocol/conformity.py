@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from strapcal.render.protocol.cells import Table, parameter_name, table
 from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.parts import parameter_dominant
 from strapcal.render.protocol.tables import Words, unit_text
 from strapcal.render.typst.escape import TypstSafe
 from strapcal.results import Results
@@ -53,15 +54,32 @@ def _row(par: PhysicalParameter, p: str, f: Formatter, w: Words, rule: DecisionR
 _HEAD = ("estimate", "expanded-u", "nominal", "tolerance", "unit", "verdict")
 
 
+def _u(par: PhysicalParameter, p: str, f: Formatter, w: Words) -> TypstSafe:
+    """The combined standard uncertainty u (k = 1, two significant digits)."""
+    if par.sigma == 0.0:
+        return w("held-fixed")
+    return f.measured(par.value, par.sigma, p, par.unit, k=1.0)[1]
+
+
 def parameter_table(r: Results, i: int, f: Formatter, w: Words) -> Table:
-    """Physical parameters of one channel: value ± U (k = 2), nominal, tolerance, verdict."""
-    rule = decision_rule(r)
-    rows = [
-        _row(par, f"fits[{i}].parameters[{k}]", f, w, rule)
-        for k, par in enumerate(r.fits[i].parameters)
-    ]
-    head = [w("parameter")] + [w(h) for h in _HEAD]
-    return table(head, rows, ["left"] + ["right"] * 4 + ["left", "center"])
+    """Physical parameters of one channel: value, u (the combined σ), U (k = 2), the
+    dominant part of u (where the results have a budget), nominal, tolerance, verdict."""
+    rule, fit = decision_rule(r), r.fits[i]
+    parts = r.budget is not None
+    rows = []
+    for k, par in enumerate(fit.parameters):
+        p = f"fits[{i}].parameters[{k}]"
+        row = _row(par, p, f, w, rule)
+        if par.sigma == 0.0:
+            row[2] = TypstSafe("\u2014")  # u says "fixed"
+        extra = [_u(par, p, f, w)]
+        extra += [parameter_dominant(r, fit.channel, par.name, f, w)] if parts else []
+        rows.append(row[:2] + extra[:1] + row[2:3] + extra[1:] + row[3:])
+    head = [w("parameter"), w("estimate"), w("standard-u"), w("expanded-u")]
+    head += [w("dominant-part")] if parts else []
+    head += [w(h) for h in _HEAD[2:]]
+    align = ["left"] + ["right"] * 3 + (["left"] if parts else []) + ["right"] * 2
+    return table(head, rows, align + ["left", "center"])
 
 
 def parameters_temperature(r: Results, f: Formatter, w: Words) -> TypstSafe | None:

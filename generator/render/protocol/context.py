@@ -13,6 +13,7 @@ from strapcal.render.protocol import analysis as A
 from strapcal.render.protocol import conformity as C
 from strapcal.render.protocol import tables as T
 from strapcal.render.protocol.annex import compact_hash_table
+from strapcal.render.protocol.budget_table import budget_table
 from strapcal.render.protocol.figures import (
     Figure,
     budget_figures,
@@ -76,7 +77,7 @@ def _budget(r: Results, f: Formatter, w: Words) -> dict[str, Any] | None:
         note = w("no-monte-carlo")
     return {
         "note": note,
-        "parameters": A.budget_table(r, f, w),
+        "parameters": budget_table(r, f, w),
         "stand": A.stand_requirements_table(r, f, w),
     }
 

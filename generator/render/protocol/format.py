@@ -41,6 +41,7 @@ DISPLAY_UNITS: dict[str, tuple[str, float]] = {
     "K/sqrtHz": ("K/√Hz", 1.0),
     "relative": ("", 1.0),
     "relative:ppm": ("ppm", 1e6),
+    "share:%": ("%", 100.0),  # a part's share of a variance, (σ_part/σ_total)²
     "s": ("s", 1.0),
     "m": ("m", 1.0),
     "reading units": ("reading units", 1.0),
@@ -181,7 +182,7 @@ def format_again(f: Formatted, value: float) -> str:
 
 
 # ---------------------------------------------------------------- trace paths
-_FUNC = re.compile(r"^(sum|min|max|count|len|sqrt|abs)\((.*)\)$")
+_FUNC = re.compile(r"^(sum|min|max|count|len|sqrt|abs|share)\((.*)\)$")
 _STEP = re.compile(r"\.?([A-Za-z_][A-Za-z0-9_]*)|\[(\*|-?\d+|[A-Za-z_]+=[^\]]*)\]")
 
 
@@ -208,7 +209,8 @@ def _values(obj: Any, path: str) -> list[Any]:
 
 def resolve(obj: Any, source: str) -> Any:
     """The value a trace `source` names in `obj` (a Results), aggregates evaluated;
-    `a + b` is the sum of two traces (a total time of dwell plus settle)."""
+    `a + b` is the sum of two traces (a total time of dwell plus settle);
+    `share(a, b)` is (a/b)², a σ part's share of the variance b²."""
     if " + " in source:
         return sum(resolve(obj, part) for part in source.split(" + "))
     m = _FUNC.match(source)
@@ -216,6 +218,9 @@ def resolve(obj: Any, source: str) -> Any:
         (value,) = _values(obj, source)
         return value
     fn, inner = m.groups()
+    if fn == "share":
+        part, total = inner.split(", ")
+        return (float(resolve(obj, part)) / float(resolve(obj, total))) ** 2
     if fn in ("sqrt", "abs"):
         x = float(resolve(obj, inner))
         return math.sqrt(x) if fn == "sqrt" else abs(x)

@@ -34,13 +34,23 @@ def _units(s: Symbol, kinds: list[str], w: Words) -> TypstSafe:
     return TypstSafe("; ".join(parts)) if parts else TypstSafe("\u2014")
 
 
+# The stand quantities a hand-held session has: no table, so no table angles ψ,
+# no table rate Ω_c and no rotation-angle factor χ of a table turn.
+_SITE_SYMBOLS = ("g", "earth_rate", "latitude")
+
+
 def legend_table(
-    parameters: Iterable[str], kinds: Iterable[str], w: Words, canonical: bool = True
+    parameters: Iterable[str],
+    kinds: Iterable[str],
+    w: Words,
+    canonical: bool = True,
+    rate_table: bool = True,
 ) -> Table:
     """Symbols of the stand, of the channel `parameters` used, and of the method.
 
     `kinds`: the channel kinds of the document (accelerometer, gyro); `canonical`
-    False leaves out the canonical method's D±.
+    False leaves out the canonical method's D±; `rate_table` False (a hand-held
+    session) leaves out the table's quantities ψ, Ω_c, χ, which nothing then uses.
     """
     used, kinds = set(parameters), list(dict.fromkeys(kinds))
     aliases = {
@@ -49,7 +59,8 @@ def legend_table(
         "cross_w_3": "rate_cross_3",
     }
     used |= {aliases[p] for p in used if p in aliases}
-    chosen = list(STAND_SYMBOLS) + [s for s in CHANNEL_SYMBOLS if s.key in used]
+    stand = [s for s in STAND_SYMBOLS if rate_table or s.key in _SITE_SYMBOLS]
+    chosen = stand + [s for s in CHANNEL_SYMBOLS if s.key in used]
     chosen += [s for s in METHOD_SYMBOLS if canonical or s.key != "D_pm"]
     rows = [[math(s.typst), w(f"sym:{s.key}"), _units(s, kinds, w)] for s in chosen]
     return table([w("symbol"), w("meaning"), w("unit")], rows, ["left", "left", "left"])
@@ -65,8 +76,9 @@ def legend_context(r: Results, lang: str, w: Words) -> dict[str, TypstSafe]:
     """The legend table and the full reference of a protocol or docs made from `r`."""
     names = [p.name for fit in r.fits for p in fit.parameters]
     kinds = [fit.kind for fit in r.fits]
+    table = r.header.stand.placement_error is None  # a hand-held session has no table
     return {
-        "table": legend_table(names, kinds, w, r.canonical is not None).typst,
+        "table": legend_table(names, kinds, w, r.canonical is not None, table).typst,
         "note": w("reference-note"),
         "reference": reference_line(lang),
     }

@@ -81,13 +81,17 @@ def number(x: float, digits: int = 4) -> TypstSafe:
 
     Unit-free: the caller prints the unit. Magnitudes below 1e-3 or from 10**digits
     up are written as `m·10^e` (exponent as superscript); trailing zeros are kept
-    so a table column has one precision. NaN prints as an em dash.
+    so a table column has one precision. An exact zero (a term held at 0, −0.0
+    included) prints as "0", unsigned: it has no digits to show. NaN prints as an
+    em dash.
     """
     if digits < 1:
         raise ValueError(f"digits must be at least 1, got {digits}")
     x = float(x)
     if math.isnan(x):
         return TypstSafe("\u2014")
+    if x == 0.0:  # no "−0.000" for a fixed or vanishing term
+        return TypstSafe("0")
     if math.isinf(x):
         return TypstSafe(("" if x > 0 else _MINUS) + "∞")
     text = format(x, f"#.{digits}g")

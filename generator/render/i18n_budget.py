@@ -1,0 +1,40 @@
+"""Words of the uncertainty parts (budget, parameter and canonical tables), English and
+Russian. Kept apart from `i18n` (which merges them) so each table stays one screen long.
+"""
+
+from __future__ import annotations
+
+# key: (English, Russian)
+BUDGET_WORDS: dict[str, tuple[str, str]] = {
+    "standard-u": ("u (k = 1)", "u (k = 1)"),
+    "dominant-part": ("Dominant part", "Основной вклад"),
+    "sigma-bias": ("σ bias instab.", "σ нестаб. смещ."),
+    # part:FIELD names the results-file field (strapcal.results.parts)
+    "part:sigma_noise": ("noise", "шум"),
+    "part:sigma_noise_corrected": ("noise", "шум"),
+    "part:sigma_bias_instability": ("bias instab.", "нестаб. смещ."),
+    "part:sigma_stand": ("stand", "стенд"),
+    "parts-note": (
+        "u is the combined standard uncertainty (GUM 5.1.2): noise ⊕ bias instability ⊕ "
+        "stand, side by side in the error budget; U = 2u. The dominant part is the largest "
+        "of them with its share of u².",
+        "u — суммарная стандартная неопределённость (GUM 5.1.2): шум ⊕ нестабильность "
+        "смещения ⊕ стенд, составляющие приведены в бюджете погрешностей; U = 2u. Основной "
+        "вклад — наибольшая из составляющих и её доля в u².",
+    ),
+    "budget-parts-note": (
+        "σ noise ⊕ σ bias instab. ⊕ σ stand = σ total (quadrature sum, GUM 5.1.2), the u of "
+        "the parameter tables (β relative here); the eq. (19) bound, the canonical σ and the "
+        "Monte Carlo spread stand beside it for comparison.",
+        "σ шум ⊕ σ нестаб. смещ. ⊕ σ стенд = σ полная (сумма в квадратурах, GUM 5.1.2) — u "
+        "таблиц параметров (β здесь относительная); оценка по (19), σ канонического метода и "
+        "разброс Монте-Карло приведены рядом для сравнения.",
+    ),
+    "canonical-parts-note": (
+        "σ noise ⊕ σ stand = σ total (GUM 5.1.2); for a corrected value σ noise is that of "
+        "the position means and of the correction together, with their covariance "
+        "(GUM 5.2.2).",
+        "σ шум ⊕ σ стенд = σ полная (GUM 5.1.2); для исправленного значения σ шум — шум "
+        "средних положений и поправки вместе, с их ковариацией (GUM 5.2.2).",
+    ),
+}
