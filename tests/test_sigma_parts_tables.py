@@ -184,3 +184,7 @@ def test_handheld_legend_lists_only_the_symbols_its_plan_uses(results) -> None:
         cell = f"[${s.typst}$]"
         assert cell in full, s.key  # a rate table uses every stand symbol
         assert (cell in hand) == (s.key not in table_keys), s.key
+    # the docs' model section prints M(ψ) and ω(Ω_c, χ) even for a hand-held session
+    docs = section_sources(DocsInput(results["mpu6050-handheld"], None), "en", None)
+    for s in STAND_SYMBOLS:
+        assert f"[${s.typst}$]" in docs["model.typ"], s.key

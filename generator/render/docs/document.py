@@ -109,14 +109,13 @@ def _parameters_context(
 def _legend(src: DocsInput, lang: str, w: Callable[[str], TypstSafe]) -> dict[str, Any]:
     """The symbols legend and the full reference (fitted or nominal parameters)."""
     if src.results is not None:
-        return legend_context(src.results, lang, w)
+        # the model section prints M(ψ) and ω(Ω_c, χ) for every session: keep their symbols
+        return legend_context(src.results, lang, w, rate_table=True)
     chans = src.service_file.device.channels
     names = ["mu", "beta", "alpha_x", "alpha_z"]
     names += [t.parameter for ch in chans for t in ch.tolerances]
     return {
-        "table": legend_table(
-            names, [ch.kind for ch in chans], w, rate_table=src.service_file.plan.kind == "table"
-        ).typst,
+        "table": legend_table(names, [ch.kind for ch in chans], w).typst,
         "note": w("reference-note"),
         "reference": reference_line(lang),
     }

@@ -72,11 +72,15 @@ def reference_line(lang: str) -> TypstSafe:
     return markup(reference(lang))
 
 
-def legend_context(r: Results, lang: str, w: Words) -> dict[str, TypstSafe]:
-    """The legend table and the full reference of a protocol or docs made from `r`."""
+def legend_context(
+    r: Results, lang: str, w: Words, rate_table: bool | None = None
+) -> dict[str, TypstSafe]:
+    """The legend table and the full reference of a protocol or docs made from `r`;
+    `rate_table` whether the document uses the table's quantities ψ, Ω_c, χ (None:
+    unless `r` is a hand-held session, whose protocol has no table)."""
     names = [p.name for fit in r.fits for p in fit.parameters]
     kinds = [fit.kind for fit in r.fits]
-    table = r.header.stand.placement_error is None  # a hand-held session has no table
+    table = r.header.stand.placement_error is None if rate_table is None else rate_table
     return {
         "table": legend_table(names, kinds, w, r.canonical is not None, table).typst,
         "note": w("reference-note"),
