@@ -94,7 +94,7 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
     head = [
         w("parameter"),
         w("regression"),
-        w("sigma"),
+        w("standard-u"),
         w("canonical"),
         w("sigma-noise"),
         w("sigma-stand"),

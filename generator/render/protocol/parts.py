@@ -31,7 +31,9 @@ def dominant_cell(
         return TypstSafe("\u2014")
     share = (float(getattr(record, best)) / total) ** 2
     text = f.num(share, f"share({source}.{best}, {source}.sigma_total)", "share:%", 3)
-    return TypstSafe(f"{w('part:' + best)} {text} %")
+    # One line: Typst's non-breaking space "~" between the words, the share and "%".
+    word = str(w("part:" + best)).replace(" ", "~")
+    return TypstSafe(f"{word}~{text}~%")
 
 
 def parameter_dominant(r: Results, channel: str, name: str, f: Formatter, w: Words) -> TypstSafe:
