@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="1b39702165b23eaecba9abdd6c9207856acc56f0e59789ba3b0e0ebed5e214c2">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="ebcb7afebdcf23d26c4a19b3e766e319393190679d03eaac77869c2cf74f52b3">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="965a1b2efb0727f65489d8ed367975381d85f3183b12c7a09666c1c0448bab26">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -2355,25 +2355,25 @@
       <canonical-channel channel="A1">
         <coefficients>0.4999071066528879 0.019245121699659768 -0.027211550115000382 3.2799217880744474e-06 0.0 0.0 0.0</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-14.999021728007142" sigma-noise="2.8584887394395063e-05" sigma-stand="5.73863174442831e-05" sigma-total="6.411150612501405e-05" unit="m/s^2" sigma-model="1.7941264062133168e-13" formula-value="-14.99902172812382">
+          <canonical-parameter name="mu" value="-14.999021728007142" sigma-noise="2.8584887394395063e-05" sigma-stand="5.73863174442831e-05" sigma-total="6.411150612501405e-05" unit="m/s^2" sigma-model="1.7941264062133168e-13" formula-value="-14.99902172812382" sigma-noise-corrected="2.8584887402291477e-05">
             <stand-contributions>3.05618484359609e-05 1.0422110213462561e-23 0.0 2.3546716698904935e-23 1.6199367860000932e-23 4.7590121874938164e-05 9.713040199747836e-06 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="30.003617728966915" sigma-noise="5.3489846135960365e-05" sigma-stand="7.989190223439268e-05" sigma-total="9.614509702672556e-05" unit="m/s^2 per reading unit" sigma-model="8.044200274009577e-29" formula-value="30.003617728966915">
+          <canonical-parameter name="beta" value="30.003617728966915" sigma-noise="5.3489846135960365e-05" sigma-stand="7.989190223439268e-05" sigma-total="9.614509702672556e-05" unit="m/s^2 per reading unit" sigma-model="8.044200274009577e-29" formula-value="30.003617728966915" sigma-noise-corrected="5.3489846135960365e-05">
             <stand-contributions>6.113505495168248e-05 3.725343640696789e-39 0.0 4.002314048487571e-39 2.6201963549897885e-39 5.143171147277339e-05 1.2396205542904707e-08 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
+          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0" sigma-noise-corrected="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
+          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0" sigma-noise-corrected="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
+          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0" sigma-noise-corrected="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00012053417605129013" sigma-noise="2.1835885893348687e-06" sigma-stand="1.1207332800740524e-05" sigma-total="1.1418071975339264e-05" unit="rad" sigma-model="4.32413354969965e-30" formula-value="0.00012053417605129013">
+          <canonical-parameter name="alpha_x" value="0.00012053417605129013" sigma-noise="2.1835885893348687e-06" sigma-stand="1.1207332800740524e-05" sigma-total="1.1418071975339264e-05" unit="rad" sigma-model="4.32413354969965e-30" formula-value="0.00012053417605129013" sigma-noise-corrected="2.1835885893348687e-06">
             <stand-contributions>1.2468324986323402e-22 1.0918521430483797e-40 0.0 2.8140294515818934e-40 2.348328572044909e-40 2.571600530125304e-06 1.0908307807355535e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552272022662815" sigma-noise="1.782779884051073e-06" sigma-stand="1.2123410954898566e-06" sigma-total="2.1559394812449407e-06" unit="rad" sigma-model="4.1125427928039205e-30" formula-value="0.9552272022662815">
+          <canonical-parameter name="alpha_z" value="0.9552272022662815" sigma-noise="1.782779884051073e-06" sigma-stand="1.2123410954898566e-06" sigma-total="2.1559394812449407e-06" unit="rad" sigma-model="4.1125427928039205e-30" formula-value="0.9552272022662815" sigma-noise-corrected="1.782779884051073e-06">
             <stand-contributions>1.305903370156168e-22 1.1153370427633675e-40 0.0 3.113522868023186e-41 2.256606096624467e-40 1.2123410602762728e-06 2.9220155418375713e-10 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2381,25 +2381,25 @@
       <canonical-channel channel="A2">
         <coefficients>0.5000682062314205 0.01924367294154586 0.013606948880105713 0.023575909400472814 0.0 0.0 0.0</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-15.000828475489465" sigma-noise="2.8550024414325938e-05" sigma-stand="5.8557126255511724e-05" sigma-total="6.514630404038577e-05" unit="m/s^2" sigma-model="1.7934945868731095e-13" formula-value="-15.000828475459091">
+          <canonical-parameter name="mu" value="-15.000828475489465" sigma-noise="2.8550024414325938e-05" sigma-stand="5.8557126255511724e-05" sigma-total="6.514630404038577e-05" unit="m/s^2" sigma-model="1.7934945868731095e-13" formula-value="-15.000828475459091" sigma-noise-corrected="2.8550024427633015e-05">
             <stand-contributions>3.056552984557001e-05 2.8162132399220565e-24 0.0 6.431959374977023e-24 1.0781393388437853e-23 4.3640388017904464e-05 2.429407240892827e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="29.997564909270427" sigma-noise="5.340820082753874e-05" sigma-stand="0.00016188980898512078" sigma-total="0.00017047212724921807" unit="m/s^2 per reading unit" sigma-model="1.7311125862336794e-28" formula-value="29.99756490927042">
+          <canonical-parameter name="beta" value="29.997564909270427" sigma-noise="5.340820082753874e-05" sigma-stand="0.00016188980898512078" sigma-total="0.00017047212724921807" unit="m/s^2 per reading unit" sigma-model="1.7311125862336794e-28" formula-value="29.99756490927042" sigma-noise-corrected="5.340820082753874e-05">
             <stand-contributions>6.11227217901251e-05 1.4445720828340297e-39 0.0 3.5481222061967127e-39 7.524524669565479e-39 0.00014314165471019958 4.452852817050952e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
+          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0" sigma-noise-corrected="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
+          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0" sigma-noise-corrected="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
+          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0" sigma-noise-corrected="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="2.094248475532777" sigma-noise="2.18039351351009e-06" sigma-stand="1.0983739267477822e-05" sigma-total="1.1198064304588142e-05" unit="rad" sigma-model="4.3220222742908956e-30" formula-value="2.0942484755327775">
+          <canonical-parameter name="alpha_x" value="2.094248475532777" sigma-noise="2.18039351351009e-06" sigma-stand="1.0983739267477822e-05" sigma-total="1.1198064304588142e-05" unit="rad" sigma-model="4.3220222742908956e-30" formula-value="2.0942484755327775" sigma-noise-corrected="2.18039351351009e-06">
             <stand-contributions>2.84389159221829e-31 1.0791280245204168e-40 0.0 1.7933104112477378e-40 1.320445684625686e-40 2.5705321155195166e-06 1.067871213859691e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554230947004589" sigma-noise="1.7804178768868502e-06" sigma-stand="6.500135573682556e-06" sigma-total="6.739558612594131e-06" unit="rad" sigma-model="1.568247110942723e-30" formula-value="0.9554230947004589">
+          <canonical-parameter name="alpha_z" value="0.9554230947004589" sigma-noise="1.7804178768868502e-06" sigma-stand="6.500135573682556e-06" sigma-total="6.739558612594131e-06" unit="rad" sigma-model="1.568247110942723e-30" formula-value="0.9554230947004589" sigma-noise-corrected="1.7804178768868502e-06">
             <stand-contributions>2.08166817041103e-22 5.862324254317403e-42 0.0 1.1944576010911277e-41 6.49514696832786e-41 6.414867990246952e-06 1.049395608890413e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2407,25 +2407,25 @@
       <canonical-channel channel="A3">
         <coefficients>0.499947222806242 0.019239342268194383 0.013607663867014478 -0.023572482111355455 0.0 0.0 0.0</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-14.99928330970178" sigma-noise="2.8546612209199454e-05" sigma-stand="0.00011494572061507943" sigma-total="0.00011843744237744832" unit="m/s^2" sigma-model="1.7936891849448508e-13" formula-value="-14.999283309798791">
+          <canonical-parameter name="mu" value="-14.99928330970178" sigma-noise="2.8546612209199454e-05" sigma-stand="0.00011494572061507943" sigma-total="0.00011843744237744832" unit="m/s^2" sigma-model="1.7936891849448508e-13" formula-value="-14.999283309798791" sigma-noise-corrected="2.854661221916699e-05">
             <stand-contributions>3.056238143206224e-05 8.284700001786514e-24 0.0 1.8628712577711955e-23 1.1305994611952058e-23 0.00010811183133292035 2.4295914363596476e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="30.001733434000606" sigma-noise="5.341405323656475e-05" sigma-stand="0.00016190366657274638" sigma-total="0.000170487120724287" unit="m/s^2 per reading unit" sigma-model="8.882507459447294e-29" formula-value="30.0017334340006">
+          <canonical-parameter name="beta" value="30.001733434000606" sigma-noise="5.341405323656475e-05" sigma-stand="0.00016190366657274638" sigma-total="0.000170487120724287" unit="m/s^2 per reading unit" sigma-model="8.882507459447294e-29" formula-value="30.0017334340006" sigma-noise-corrected="5.341405323656475e-05">
             <stand-contributions>6.113121553213808e-05 2.5952265092588797e-39 0.0 5.2849322108232165e-39 2.8022392512907788e-39 0.00014314921088919927 4.454295858002548e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
+          <canonical-parameter name="tau" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0" sigma-noise-corrected="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
+          <canonical-parameter name="rho" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0" sigma-noise-corrected="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0">
+          <canonical-parameter name="epsilon" value="0.0" sigma-noise="0.0" sigma-stand="0.0" sigma-total="0.0" unit="(m/s^2)/(rad/s)" sigma-model="0.0" formula-value="0.0" sigma-noise-corrected="0.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="4.188851136834247" sigma-noise="2.180235630293231e-06" sigma-stand="1.0983616905418889e-05" sigma-total="1.1197913543540321e-05" unit="rad" sigma-model="6.738031208990987e-30" formula-value="4.188851136834248">
+          <canonical-parameter name="alpha_x" value="4.188851136834247" sigma-noise="2.180235630293231e-06" sigma-stand="1.0983616905418889e-05" sigma-total="1.1197913543540321e-05" unit="rad" sigma-model="6.738031208990987e-30" formula-value="4.188851136834248" sigma-noise-corrected="2.180235630293231e-06">
             <stand-contributions>1.2768800059583906e-31 7.841239204495894e-41 0.0 1.3589831686620164e-40 2.6999499101615177e-40 2.5702001518951264e-06 1.0678666185633947e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554839708516132" sigma-noise="1.7803655696784262e-06" sigma-stand="6.500329612846629e-06" sigma-total="6.739731941060207e-06" unit="rad" sigma-model="3.0252730513452027e-30" formula-value="0.9554839708516132">
+          <canonical-parameter name="alpha_z" value="0.9554839708516132" sigma-noise="1.7803655696784262e-06" sigma-stand="6.500329612846629e-06" sigma-total="6.739731941060207e-06" unit="rad" sigma-model="3.0252730513452027e-30" formula-value="0.9554839708516132" sigma-noise-corrected="1.7803655696784262e-06">
             <stand-contributions>3.469446952854533e-22 1.156868879649227e-40 0.0 1.2729501433715937e-40 9.79152898121064e-41 6.415055009295777e-06 1.0494542883613212e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -7666,8 +7666,8 @@
       </budget-entry>
     </entries>
     <parameters>
-      <parameter-errors channel="A1" parameter="mu" unit="m/s^2" sigma-noise="1.101719668613607e-06" sigma-stand="4.2019868306022765e-05" bound="9.919742313052113e-05" sigma-canonical="6.411150616326797e-05" sigma-bias-instability="1.1676806901799132e-05" sigma-total="4.362603509494772e-05"/>
-      <parameter-errors channel="A1" parameter="beta" unit="1" sigma-noise="6.680288317529514e-08" sigma-stand="2.362582582895063e-06" bound="3.3067994040300402e-06" sigma-canonical="3.2044501398210566e-06" sigma-bias-instability="7.14921770168685e-07" sigma-total="2.469285771971475e-06"/>
+      <parameter-errors channel="A1" parameter="mu" unit="m/s^2" sigma-noise="1.101719668613607e-06" sigma-stand="4.2019868306022765e-05" bound="9.919742313052113e-05" sigma-canonical="6.411150612501405e-05" sigma-bias-instability="1.1676806901799132e-05" sigma-total="4.362603509494772e-05"/>
+      <parameter-errors channel="A1" parameter="beta" unit="1" sigma-noise="6.680288317529514e-08" sigma-stand="2.362582582895063e-06" bound="3.3067994040300402e-06" sigma-canonical="3.204450139821056e-06" sigma-bias-instability="7.14921770168685e-07" sigma-total="2.469285771971475e-06"/>
       <parameter-errors channel="A1" parameter="delta_1" unit="rad" sigma-noise="7.00497321817247e-08" sigma-stand="1.5716847917321978e-06" bound="3.1178726567500733e-06" sigma-bias-instability="6.92461139930541e-07" sigma-total="1.7188957152354876e-06"/>
       <parameter-errors channel="A1" parameter="delta_2" unit="rad" sigma-noise="7.275029471308122e-08" sigma-stand="8.49560349341741e-06" bound="6.395639805959145e-10" sigma-bias-instability="7.758266635178638e-07" sigma-total="8.531264755859604e-06"/>
       <parameter-errors channel="A1" parameter="rate_cross_1" unit="m/s^2/(rad/s)" sigma-noise="2.739014143093309e-06" sigma-stand="2.9657383416578574e-05" bound="2.5033348400471304e-10" sigma-bias-instability="2.716020929977606e-05" sigma-total="4.030805823655683e-05"/>
@@ -7675,24 +7675,24 @@
       <parameter-errors channel="A1" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="2.975960278496408e-06" sigma-stand="4.775424452282142e-05" bound="2.2481606541650356e-10" sigma-bias-instability="2.927201343501078e-05" sigma-total="5.609077446482675e-05"/>
       <parameter-errors channel="A1" parameter="alpha_x" unit="rad" sigma-noise="8.910675186124336e-08" sigma-stand="1.0405592783530867e-05" bound="7.83351025854206e-10" sigma-canonical="1.1418071975339264e-05" sigma-bias-instability="9.502522149768878e-07" sigma-total="1.044927176706422e-05"/>
       <parameter-errors channel="A1" parameter="alpha_z" unit="rad" sigma-noise="7.004913412627671e-08" sigma-stand="1.5716667464690083e-06" bound="3.11787264946339e-06" sigma-canonical="2.1559394812449407e-06" sigma-bias-instability="6.924575963535171e-07" sigma-total="1.7188777635119983e-06"/>
-      <parameter-errors channel="A2" parameter="mu" unit="m/s^2" sigma-noise="1.1249407540917445e-06" sigma-stand="3.524827114202081e-05" bound="9.78875421228473e-05" sigma-canonical="6.51463039793145e-05" sigma-bias-instability="1.198801972811086e-05" sigma-total="3.724807011380871e-05"/>
-      <parameter-errors channel="A2" parameter="beta" unit="1" sigma-noise="7.471579325385983e-08" sigma-stand="3.343697320909501e-06" bound="3.262734919978985e-06" sigma-canonical="5.682865518078616e-06" sigma-bias-instability="7.591578355356949e-07" sigma-total="3.429608555341873e-06"/>
+      <parameter-errors channel="A2" parameter="mu" unit="m/s^2" sigma-noise="1.1249407540917445e-06" sigma-stand="3.524827114202081e-05" bound="9.78875421228473e-05" sigma-canonical="6.514630404038577e-05" sigma-bias-instability="1.198801972811086e-05" sigma-total="3.724807011380871e-05"/>
+      <parameter-errors channel="A2" parameter="beta" unit="1" sigma-noise="7.471579325385983e-08" sigma-stand="3.343697320909501e-06" bound="3.262734919978985e-06" sigma-canonical="5.682865518078618e-06" sigma-bias-instability="7.591578355356949e-07" sigma-total="3.429608555341873e-06"/>
       <parameter-errors channel="A2" parameter="delta_1" unit="rad" sigma-noise="6.340041807101183e-08" sigma-stand="1.6095621738655899e-06" bound="3.0759063064679856e-06" sigma-bias-instability="6.72120877460073e-07" sigma-total="1.7454101175563874e-06"/>
       <parameter-errors channel="A2" parameter="delta_2" unit="rad" sigma-noise="6.875950089836062e-08" sigma-stand="8.493801779264526e-06" bound="2.3070802809031586e-06" sigma-bias-instability="7.508791651640119e-07" sigma-total="8.52720446893813e-06"/>
       <parameter-errors channel="A2" parameter="rate_cross_1" unit="m/s^2/(rad/s)" sigma-noise="2.9420475382969408e-06" sigma-stand="3.4756304270303835e-05" bound="1.5255250342596339e-10" sigma-bias-instability="2.92661679489328e-05" sigma-total="4.553202078386903e-05"/>
       <parameter-errors channel="A2" parameter="rate_cross_2" unit="m/s^2/(rad/s)" sigma-noise="2.7078015634339206e-06" sigma-stand="4.670839298679942e-05" bound="1.0523812137543443e-10" sigma-bias-instability="2.7154785767029478e-05" sigma-total="5.409610480218974e-05"/>
       <parameter-errors channel="A2" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="2.7095734264863784e-06" sigma-stand="4.749252954619526e-05" bound="2.2544951310539672e-10" sigma-bias-instability="2.7170690033899685e-05" sigma-total="5.478255696631918e-05"/>
       <parameter-errors channel="A2" parameter="alpha_x" unit="rad" sigma-noise="8.420654235652294e-08" sigma-stand="1.0401962901326649e-05" bound="2.825136486817208e-06" sigma-canonical="1.1198064304588142e-05" sigma-bias-instability="9.195671959420401e-07" sigma-total="1.0442869661649725e-05"/>
-      <parameter-errors channel="A2" parameter="alpha_z" unit="rad" sigma-noise="6.340043366262713e-08" sigma-stand="1.6095656521676765e-06" bound="3.075906295608914e-06" sigma-canonical="6.739558612594132e-06" sigma-bias-instability="6.721204799626093e-07" sigma-total="1.7454131726361342e-06"/>
-      <parameter-errors channel="A3" parameter="mu" unit="m/s^2" sigma-noise="1.0351885177865281e-06" sigma-stand="5.8263055483143864e-05" bound="9.79436628766497e-05" sigma-canonical="0.00011843744239592339" sigma-bias-instability="1.1390096014760435e-05" sigma-total="5.9374990835575864e-05"/>
+      <parameter-errors channel="A2" parameter="alpha_z" unit="rad" sigma-noise="6.340043366262713e-08" sigma-stand="1.6095656521676765e-06" bound="3.075906295608914e-06" sigma-canonical="6.739558612594131e-06" sigma-bias-instability="6.721204799626093e-07" sigma-total="1.7454131726361342e-06"/>
+      <parameter-errors channel="A3" parameter="mu" unit="m/s^2" sigma-noise="1.0351885177865281e-06" sigma-stand="5.8263055483143864e-05" bound="9.79436628766497e-05" sigma-canonical="0.00011843744237744832" sigma-bias-instability="1.1390096014760435e-05" sigma-total="5.9374990835575864e-05"/>
       <parameter-errors channel="A3" parameter="beta" unit="1" sigma-noise="6.608321741350644e-08" sigma-stand="2.277578881378904e-06" bound="3.264943949191403e-06" sigma-canonical="5.68257567847983e-06" sigma-bias-instability="7.10509250432402e-07" sigma-total="2.386745890847393e-06"/>
       <parameter-errors channel="A3" parameter="delta_1" unit="rad" sigma-noise="6.585489694619104e-08" sigma-stand="2.5615513076642227e-06" bound="3.07784817395838e-06" sigma-bias-instability="6.808011616744835e-07" sigma-total="2.65129632274203e-06"/>
       <parameter-errors channel="A3" parameter="delta_2" unit="rad" sigma-noise="7.459205934573954e-08" sigma-stand="8.528725312985766e-06" bound="2.3088671013121876e-06" sigma-bias-instability="7.899461729759154e-07" sigma-total="8.565555113119107e-06"/>
       <parameter-errors channel="A3" parameter="rate_cross_1" unit="m/s^2/(rad/s)" sigma-noise="2.703696230788651e-06" sigma-stand="2.9411355542747265e-05" bound="1.3285807509892007e-10" sigma-bias-instability="2.7174461616975887e-05" sigma-total="4.013463806168889e-05"/>
       <parameter-errors channel="A3" parameter="rate_cross_2" unit="m/s^2/(rad/s)" sigma-noise="2.9356660628773055e-06" sigma-stand="5.059335045618467e-05" bound="2.403659054806259e-10" sigma-bias-instability="2.9270230117888645e-05" sigma-total="5.852394054375702e-05"/>
       <parameter-errors channel="A3" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="2.7019281841308535e-06" sigma-stand="4.652665657224517e-05" bound="1.0261954645896769e-10" sigma-bias-instability="2.715855490058281e-05" sigma-total="5.3940868476432746e-05"/>
-      <parameter-errors channel="A3" parameter="alpha_x" unit="rad" sigma-noise="9.13449303818271e-08" sigma-stand="1.0444248062006583e-05" bound="2.827341624309463e-06" sigma-canonical="1.1197913543540318e-05" sigma-bias-instability="9.673645070581964e-07" sigma-total="1.0489349625527345e-05"/>
-      <parameter-errors channel="A3" parameter="alpha_z" unit="rad" sigma-noise="6.585519505659147e-08" sigma-stand="2.5615731275816433e-06" bound="3.0778481723494983e-06" sigma-canonical="6.739731941060206e-06" sigma-bias-instability="6.808027125921256e-07" sigma-total="2.651317809719752e-06"/>
+      <parameter-errors channel="A3" parameter="alpha_x" unit="rad" sigma-noise="9.13449303818271e-08" sigma-stand="1.0444248062006583e-05" bound="2.827341624309463e-06" sigma-canonical="1.1197913543540321e-05" sigma-bias-instability="9.673645070581964e-07" sigma-total="1.0489349625527345e-05"/>
+      <parameter-errors channel="A3" parameter="alpha_z" unit="rad" sigma-noise="6.585519505659147e-08" sigma-stand="2.5615731275816433e-06" bound="3.0778481723494983e-06" sigma-canonical="6.739731941060207e-06" sigma-bias-instability="6.808027125921256e-07" sigma-total="2.651317809719752e-06"/>
       <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.2017828148567454e-09" sigma-stand="1.2264489894127208e-07" bound="4.992812992636459e-13" sigma-canonical="2.009921311904906e-08" sigma-bias-instability="1.975406483248817e-09" sigma-total="1.228174888896999e-07"/>
       <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.3343535486259825e-08" sigma-stand="1.8772508886023761e-06" bound="5.3635275630340724e-06" sigma-canonical="2.4256560066243702e-06" sigma-bias-instability="1.3426111770007136e-08" sigma-total="1.8777991962145798e-06"/>
       <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="4.5895243978357163e-08" sigma-stand="5.22315113413271e-06" bound="5.056888569755307e-06" sigma-bias-instability="1.4135638670775372e-08" sigma-total="5.223371895595055e-06"/>

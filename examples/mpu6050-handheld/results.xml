@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="false" seal="b10aea4f333ffc66d4d9323e16231b3faff61a26672bbb6677483f2aabf954d8">
+<results xmlns="urn:strapcal:results:1" simulated="false" seal="a3ab9ffa333b0ae8b262b1ca58aca3fb6c340671e29fadf0eb208e69d49a17a4">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="df8fa7a0952726b10d21429acfa174d337f0d4da2c9715986b9709dd43ecf559">
     <service-file path="service.xml" sha256="6baac74d330208f60a00cbd85fdbf647cae569bcf5a2c2d92f28c18db07914c5"/>
     <raw-files>
@@ -392,24 +392,24 @@
       <chi2-threshold></chi2-threshold>
     </limits>
   </apply-model>
-  <verdict passed="true">
+  <verdict>
     <channels>
-      <channel-verdict channel="AX" passed="true">
+      <channel-verdict channel="AX">
         <failed-parameters/>
       </channel-verdict>
-      <channel-verdict channel="AY" passed="true">
+      <channel-verdict channel="AY">
         <failed-parameters/>
       </channel-verdict>
-      <channel-verdict channel="AZ" passed="true">
+      <channel-verdict channel="AZ">
         <failed-parameters/>
       </channel-verdict>
-      <channel-verdict channel="GX" passed="true">
+      <channel-verdict channel="GX">
         <failed-parameters/>
       </channel-verdict>
-      <channel-verdict channel="GY" passed="true">
+      <channel-verdict channel="GY">
         <failed-parameters/>
       </channel-verdict>
-      <channel-verdict channel="GZ" passed="true">
+      <channel-verdict channel="GZ">
         <failed-parameters/>
       </channel-verdict>
     </channels>
