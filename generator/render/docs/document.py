@@ -101,14 +101,16 @@ def _parameters_context(
                 for i, fit in enumerate(r.fits)
             ],
             "nominal": None,
+            "parts_note": r.budget is not None,  # the tables' dominant-part column
         }
-    return {"channels": [], "nominal": nominal_table(src.service_file, f, w)}
+    return {"channels": [], "nominal": nominal_table(src.service_file, f, w), "parts_note": False}
 
 
 def _legend(src: DocsInput, lang: str, w: Callable[[str], TypstSafe]) -> dict[str, Any]:
     """The symbols legend and the full reference (fitted or nominal parameters)."""
     if src.results is not None:
-        return legend_context(src.results, lang, w)
+        # the model section prints M(ψ) and ω(Ω_c, χ) for every session: keep their symbols
+        return legend_context(src.results, lang, w, rate_table=True)
     chans = src.service_file.device.channels
     names = ["mu", "beta", "alpha_x", "alpha_z"]
     names += [t.parameter for ch in chans for t in ch.tolerances]
