@@ -193,7 +193,7 @@ def estimate_stand(
         out[i] = dataclasses.replace(
             f,
             coefficients=f.coefficients - joint.corrections[n],
-            covariance=joint.covariances[n],
+            covariance=_with_temperature(joint.covariances[n], f),
             # the budget's parts (strapcal.analysis.budget.parts) are the joint fit's
             noise_covariance=joint.noise_parts[n],
             correlated_covariance=joint.bias_parts[n],
@@ -214,3 +214,10 @@ def estimate_stand(
     return out, R.StandEstimate(
         offsets, tuple(left), tuple(tuple(float(x) for x in row) for row in corr), float(cond)
     )
+
+
+def _with_temperature(covariance: np.ndarray, fit: ChannelFit) -> np.ndarray:
+    """`covariance` plus `fit`'s temperature-reading part where it has one: a source
+    the joint stand fit does not estimate, independent of its offsets (GUM 5.1.2)."""
+    t = fit.temperature_covariance
+    return covariance if t is None else covariance + t

@@ -32,12 +32,15 @@ class PlanDesign:
     """Inputs of the regression over the plan: R (m, 7|8), row weights (m,) (sample
     counts), dR (8, m, 7|8) = ∂R/∂s per unit of each stand parameter (STAND_PARAMETERS
     order, units as StandAccuracy: rate relative, angles rad, g m/s^2, Ω_E rad/s),
-    `position` (m,) the plan index (0-based) of each row's position."""
+    `position` (m,) the plan index (0-based) of each row's position; `dT` (m, 8)
+    = ∂R/∂T per K of a temperature-reading error (the T column 1, the rest 0) where
+    R carries T, else None (strapcal.service.temperature_accuracy)."""
 
     R: np.ndarray
     weight: np.ndarray
     dR: np.ndarray
     position: np.ndarray
+    dT: np.ndarray | None = None
 
 
 def _position_inputs(
@@ -144,7 +147,11 @@ def plan_design(
         plus = _plan_inputs(service, temps, chi, StandErrors(**{name: h}))
         minus = _plan_inputs(service, temps, chi, StandErrors(**{name: -h}))
         dR.append((plus - minus) / (2.0 * h))
-    return PlanDesign(R, weight, np.stack(dR), position)
+    dT = None
+    if temps is not None:  # the fit reads T into R's last column as it is logged or set
+        dT = np.zeros_like(R)
+        dT[:, -1] = 1.0
+    return PlanDesign(R, weight, np.stack(dR), position, dT)
 
 
 def feature_increment(features: Sequence[Feature], R: np.ndarray, dR: np.ndarray) -> np.ndarray:

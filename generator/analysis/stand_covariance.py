@@ -10,6 +10,11 @@ row's prediction per unit of s (linearised; `strapcal.analysis.plan_design`).
 * independent per position: δs_p at each position p, var = f_i·δs²:
   C_i = Σ_s f_i,s·δs²·Σ_p g_ps g_psᵀ, g_ps = (XᵀWX)⁻¹X_pᵀW_p b_s,p.
 
+A temperature-reading error δT (strapcal.service.temperature_accuracy: the T the fit
+reads is off the device's) acts the same way with b_T = (∂X/∂T)·K, ∂R/∂T the
+design's `dT`, under its own common / per-position split; it is kept apart
+(`temperature`) so the budget shows it as its own part (GUM 5.1.2).
+
 The same propagation gives the part of each position's mean residual that the
 stand errors leave (what the fit cannot absorb): the outlier flags and the
 model-adequacy check expect it. All in reading units (K per feature unit).
@@ -21,7 +26,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from strapcal.analysis.plan_design import PlanDesign, feature_increment, position_sums
+from strapcal.analysis.plan_design import (
+    PlanDesign,
+    PositionSums,
+    feature_increment,
+    position_sums,
+)
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.features import Feature
@@ -32,16 +42,20 @@ from strapcal.service.stand_model import variance_split
 class StandCovariance:
     """`common` and `per_position` (F, F): the row's covariance from the two parts of
     the stand model; `residual_var` (P,): the variance of each plan position's mean
-    residual that the stand errors leave, reading units²."""
+    residual that the stand errors and the temperature-reading error leave, reading
+    units²; `temperature` (F, F): the temperature-reading error's covariance (both of
+    its parts), None where it is 0 or the row has no T."""
 
     common: np.ndarray
     per_position: np.ndarray
     residual_var: np.ndarray
+    temperature: np.ndarray | None = None
 
     @property
     def total(self) -> np.ndarray:
-        """common + per_position."""
-        return self.common + self.per_position
+        """common + per_position (+ temperature where there is one)."""
+        out = self.common + self.per_position
+        return out if self.temperature is None else out + self.temperature
 
 
 def stand_covariance(
@@ -57,28 +71,50 @@ def stand_covariance(
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
     ps = position_sums(design, feats, where, fixed)
-    w, starts, counts, xbar = ps.w, ps.starts, ps.counts, ps.xbar
-    n_pos = starts.shape[0]
     acc = service.stand.accuracy
     F = len(feats)
     common, indep = np.zeros((F, F)), np.zeros((F, F))
-    resid = np.zeros(n_pos)
+    resid = np.zeros(ps.starts.shape[0])
     for s, name in enumerate(STAND_PARAMETERS):
         delta = float(getattr(acc, name))
         if delta == 0.0 or not np.any(design.dR[s]):
             continue
-        fc, fi = variance_split(service.stand.error_model, name)
         b = feature_increment(feats, design.R, design.dR[s]) @ K  # (m,)
-        bbar = np.add.reduceat(w * b, starts) / counts  # (P,) mean change per position
-        G = ps.gain(b)  # (P, F): g_ps
-        g = G.sum(axis=0)  # common offset: all positions move together
-        if fc:
-            common += fc * delta**2 * np.outer(g, g)
-            r = bbar - xbar @ g  # residual the common offset leaves at each position
-            resid += fc * delta**2 * r**2
-        if fi:
-            indep += fi * delta**2 * (G.T @ G)
-            # δs_q at position q: residual at p is δ_pq·b̄_p − x̄_p·g_q.
-            Rm = np.diag(bbar) - xbar @ G.T  # (P, P): [p, q]
-            resid += fi * delta**2 * np.sum(Rm**2, axis=1)
-    return StandCovariance(common, indep, resid)
+        fc, fi = variance_split(service.stand.error_model, name)
+        _one_source(ps, b, fc * delta**2, fi * delta**2, (common, indep, resid))
+    temperature = None
+    t_acc = service.stand.temperature_accuracy
+    if t_acc.sigma > 0.0 and design.dT is not None:
+        b = feature_increment(feats, design.R, design.dT) @ K  # (m,): ∂X/∂T·K per K
+        fc, fi = t_acc.variance_split()
+        t_common, t_indep = np.zeros((F, F)), np.zeros((F, F))
+        _one_source(ps, b, fc * t_acc.sigma**2, fi * t_acc.sigma**2, (t_common, t_indep, resid))
+        temperature = t_common + t_indep
+    return StandCovariance(common, indep, resid, temperature)
+
+
+def _one_source(
+    ps: PositionSums,
+    b: np.ndarray,
+    var_common: float,
+    var_position: float,
+    into: tuple[np.ndarray, np.ndarray, np.ndarray],
+) -> None:
+    """Add one error source's (common, per-position) (F, F) covariance and (P,) residual
+    variance to the arrays `into`, in place; a unit of the source moves the rows'
+    prediction by `b` (m,); `var_*` the variances of its common offset and of its
+    independent per-position error (module doc)."""
+    common, indep, resid = into
+    w, starts, counts, xbar = ps.w, ps.starts, ps.counts, ps.xbar
+    bbar = np.add.reduceat(w * b, starts) / counts  # (P,) mean change per position
+    G = ps.gain(b)  # (P, F): g_ps
+    g = G.sum(axis=0)  # common offset: all positions move together
+    if var_common:
+        common += var_common * np.outer(g, g)
+        r = bbar - xbar @ g  # residual the common offset leaves at each position
+        resid += var_common * r**2
+    if var_position:
+        indep += var_position * (G.T @ G)
+        # δs_q at position q: residual at p is δ_pq·b̄_p − x̄_p·g_q.
+        Rm = np.diag(bbar) - xbar @ G.T  # (P, P): [p, q]
+        resid += var_position * np.sum(Rm**2, axis=1)

@@ -142,6 +142,7 @@ def _combine_one(
         fit,
         covariance=noise_cov + correlated + st.total,
         correlated_covariance=correlated,
+        temperature_covariance=st.temperature,
         position_bias=b,
         positions=flagged,
         flagged=tuple(r.position for r in flagged if r.flagged),

@@ -31,6 +31,7 @@ from strapcal.results.rule import passes
 from strapcal.service import Channel, ServiceFile
 from strapcal.service.features import linear_features, parse_feature
 from strapcal.service.fixed_terms import si_unit
+from strapcal.service.temperature_accuracy import TemperatureAccuracy
 from strapcal.version import __version__
 
 _LINEAR = tuple(f.name for f in linear_features())
@@ -243,6 +244,7 @@ def header(
             kinematics,
             st.error_model,  # type: ignore[arg-type]
             service.plan.placement_error if service.plan.kind == "hand-held" else None,
+            *_temperature_accuracy(st.temperature_accuracy),
         ),
         plan=tuple(
             R.PlanPosition(
@@ -292,3 +294,12 @@ def apply_model(service: ServiceFile, fits: Sequence[Fit]):
 def quality(rows: Sequence[Quality]) -> tuple[R.PositionQuality, ...]:
     """Frozen copies of the readers' quality records."""
     return tuple(R.PositionQuality.from_quality(q) for q in rows)
+
+
+def _temperature_accuracy(
+    acc: TemperatureAccuracy,
+) -> tuple[float | None, Literal["common", "per-position", "both"] | None]:
+    """(σ K, model) of the temperature accuracy for the header; (None, None) when exact."""
+    if acc.sigma <= 0.0:
+        return None, None
+    return acc.sigma, acc.model  # type: ignore[return-value]

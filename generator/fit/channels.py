@@ -108,6 +108,9 @@ class ChannelFit:
     quantisation: float = 0.0  # the quantisation part of `position_bias`
     inverse: np.ndarray | None = None  # (XᵀX)⁻¹, SI feature units
     fixed: tuple[str, ...] = ()  # features held at a given value (σ 0, not estimated)
+    # the temperature-reading error's part of `covariance` (strapcal.analysis.stand_covariance);
+    # None: no such part (accuracy 0 or no temperature feature)
+    temperature_covariance: np.ndarray | None = None
 
 
 def uses_temperature(service: ServiceFile) -> bool:

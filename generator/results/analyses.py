@@ -135,6 +135,9 @@ class ParameterErrors:
     sigma_monte_carlo: float | None = None
     sigma_bias_instability: float = 0.0
     sigma_total: float = 0.0  # combined: noise ⊕ bias instability ⊕ stand (GUM 5.1.2)
+    # the temperature-reading error's part (None: the service file gives no accuracy, or
+    # the row has no temperature feature); then inside sigma_total, not sigma_stand
+    sigma_temperature: float | None = None
 
 
 @dataclass(frozen=True)

@@ -40,7 +40,8 @@ class StandInfo:
     instantaneous M(t) from logged or timed table angles, or the full-turn average.
     `stand_error_model`: how the accuracies acted in every σ of the file.
     `placement_error` (rad, 1σ): a hand-held session's placement error of each face;
-    None for a rate table."""
+    None for a rate table. `temperature_accuracy` (K, 1σ) and its model: the
+    temperature-reading error every σ of the file holds (None: none given)."""
 
     name: str
     latitude: float
@@ -55,6 +56,10 @@ class StandInfo:
     stand_error_model: Literal["common", "per-position", "both"] = "both"
     # rad, 1σ of each hand placement; set only for a hand-held plan (no rate table)
     placement_error: float | None = None
+    # K, 1σ of the temperature the fit read (strapcal.service.temperature_accuracy) and
+    # how it acted; None: the service file gives none (exact)
+    temperature_accuracy: float | None = None
+    temperature_accuracy_model: Literal["common", "per-position", "both"] | None = None
 
 
 @dataclass(frozen=True)

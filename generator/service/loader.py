@@ -8,6 +8,7 @@ conversion of each part lives in `device_xml`, `interface_xml`, `stand_xml`,
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 
 from strapcal.service import ServiceFile
@@ -19,6 +20,7 @@ from strapcal.service.plan_check import check_plan
 from strapcal.service.settings_xml import model_from_xml, protocol_from_xml
 from strapcal.service.stand_model import with_error_model
 from strapcal.service.stand_xml import stand_from_xml
+from strapcal.service.temperature_accuracy_xml import temperature_accuracy_from_xml
 from strapcal.service.xmlsafe import child, parse_bytes, read_bytes, validate
 
 XSD = "servicefile.xsd"
@@ -34,6 +36,9 @@ def load_service_file(path: str) -> ServiceFile:
     device = device_from_xml(child(root, "device"), path)
     interface = interface_from_xml(child(root, "interface"), device, path)
     stand = with_error_model(stand_from_xml(child(root, "stand"), path), child(root, "stand"), path)
+    stand = dataclasses.replace(
+        stand, temperature_accuracy=temperature_accuracy_from_xml(child(root, "stand"), path)
+    )
     plan = expand_plan(child(root, "plan"), stand, path)
     model = model_from_xml(child(root, "model"), device, path)
     service = ServiceFile(

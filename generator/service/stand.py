@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Literal
 
+from strapcal.service.temperature_accuracy import TemperatureAccuracy
+
 PositionKind = Literal["static", "dynamic", "rotation", "turn"]
 PlanKind = Literal["table", "hand-held"]
 
@@ -64,6 +66,8 @@ class Stand:
     # Common offsets estimated with K in the regression (STAND_PARAMETERS spelling;
     # strapcal.service.stand_model.ESTIMABLE), () for none
     estimate: tuple[str, ...] = ()
+    # 1σ of the temperature the fit reads (strapcal.service.temperature_accuracy)
+    temperature_accuracy: TemperatureAccuracy = field(default_factory=TemperatureAccuracy)
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ from strapcal.readers import SIMULATED_MARKER
 from strapcal.readers.writers import Faults, write_raw
 from strapcal.service import Channel, Field, Position, ServiceFile
 from strapcal.simulate.forward import true_reading
+from strapcal.simulate.temperature_error import true_temperature
 from strapcal.simulate.truth import ChannelNoise, Truth
 
 
@@ -65,7 +66,8 @@ def _readings(ch: Channel, n_phys: np.ndarray, ticks: np.ndarray) -> np.ndarray:
 class SimulatedPosition:
     """One position's simulated samples: `time` s, `table_angle` rad as the encoder
     logs it, `ticks` time ticks per sample, `readings` (n, C) as the device gives
-    them (whole LSB or tick ratios) or unquantised, `temperature` K."""
+    them (whole LSB or tick ratios) or unquantised, `temperature` K as the
+    temperature field logs it (the true one plus the truth's reading error)."""
 
     time: np.ndarray
     table_angle: np.ndarray
@@ -90,7 +92,9 @@ def simulate_readings(
     rate = service.interface.sample_rate
     n = max(int(round(position.duration * rate)), 1)
     t = np.arange(n) / rate
-    temperature = np.full(n, truth.temperature_at(position))
+    # The device sits at its true temperature; what is read (the log, else the set
+    # point) is off it by the truth's reading error (strapcal.simulate.temperature_error).
+    temperature = np.full(n, true_temperature(service, truth, position))
     T = temperature if uses_temperature(service) else None
     errors = truth.stand_at(position.name)
     R = input_vectors(service.stand, position, t, None, T, errors=errors)
@@ -108,7 +112,8 @@ def simulate_readings(
         readings[:, c] = _readings(ch, n_phys, ticks) if quantise else n_phys
     # The encoder logs the angle it sees: the true rotation less its own zero offset.
     logged = inner_angle(position, t, None, 1.0 + errors.chi, rate_error=errors.rate)
-    return SimulatedPosition(t, logged, ticks, readings, temperature)
+    read = temperature + truth.temperature_error_at(position.name)  # + 0.0: the same bytes
+    return SimulatedPosition(t, logged, ticks, readings, read)
 
 
 def simulate_position(

@@ -67,6 +67,10 @@ class Truth:
     position_stand: dict[str, StandErrors] = field(default_factory=dict)
     # The true device temperature (K) at named positions, over the plan's set one.
     position_temperature: dict[str, float] = field(default_factory=dict)
+    # The error of the temperature the fit reads (K: read − true), the run's common
+    # offset and each position's own (strapcal.simulate.temperature_error)
+    temperature_error: float = 0.0
+    position_temperature_error: dict[str, float] = field(default_factory=dict)
 
     def temperature_at(self, position: Position) -> float:
         """The device temperature (K) at `position`: the truth's own for it, else the
@@ -74,6 +78,10 @@ class Truth:
         if position.name in self.position_temperature:
             return self.position_temperature[position.name]
         return self.temperature if position.temperature is None else position.temperature
+
+    def temperature_error_at(self, position: str) -> float:
+        """The error of the temperature read at `position` (K): common + its own."""
+        return self.temperature_error + self.position_temperature_error.get(position, 0.0)
 
     def stand_at(self, position: str) -> StandErrors:
         """The stand errors acting at `position`: the run's common ones plus its own."""

@@ -1,7 +1,8 @@
 """The parts of a regression parameter's combined uncertainty, side by side.
 
 The fit's covariance (strapcal.analysis.uncertainty) is the sum of the white-noise,
-the position-constant offset (bias instability ⊕ quantisation) and the stand parts;
+the position-constant offset (bias instability ⊕ quantisation), the stand and, where
+the service file gives a temperature accuracy, the temperature-reading parts;
 each goes through the same Jacobian of the physical view (delta method, β relative
 as the budget reports it), so the parts add in quadrature to the printed σ.
 """
@@ -22,7 +23,8 @@ from strapcal.results import CANONICAL_FEATURES
 def combined_parts(
     fit: ChannelFit, nominal: tuple[float, float], t_ref: float | None = None
 ) -> dict[str, np.ndarray]:
-    """Per part ("noise", "bias", "stand", "total"): the 1σ of each physical parameter
+    """Per part ("noise", "bias", "stand", "total", and "temperature" where the fit
+    has a temperature-reading part): the 1σ of each physical parameter
     (PARAMETERS[kind] order, then the paper angles where defined; β relative, others
     SI); `nominal` the channel's nominal (α_X0, α_Z0), rad; at `t_ref` (K) where the
     row has temperature features, as the results state the parameters (None: 0 K)."""
@@ -35,9 +37,13 @@ def combined_parts(
     total = fit.covariance
     noise = fit.noise_covariance if fit.noise_covariance is not None else total
     bias = fit.correlated_covariance if fit.correlated_covariance is not None else 0.0 * total
-    stand = total - noise - bias
+    temperature = fit.temperature_covariance
+    stand = total - noise - bias if temperature is None else total - noise - bias - temperature
+    parts = [("noise", noise), ("bias", bias), ("stand", stand), ("total", total)]
+    if temperature is not None:  # the temperature-reading error, its own part
+        parts.append(("temperature", temperature))
     out = {}
-    for name, C in (("noise", noise), ("bias", bias), ("stand", stand), ("total", total)):
+    for name, C in parts:
         Cl = C[np.ix_(lin, lin)] if t_ref is None else S @ C @ S.T
         out[name] = np.sqrt(np.maximum(np.einsum("pi,ij,pj->p", J, Cl, J), 0.0))
     return out
@@ -47,7 +53,8 @@ def combined_parameter_errors(
     errors: Sequence[R.ParameterErrors], parts: dict[str, np.ndarray]
 ) -> list[R.ParameterErrors]:
     """`errors` (one channel, PARAMETERS order) with σ_stand under the stand-error
-    model, σ_bias_instability and σ_total from `parts`."""
+    model, σ_bias_instability, σ_total and, where there is one, σ_temperature from
+    `parts`."""
     out = []
     for k, e in enumerate(errors):
         out.append(
@@ -56,6 +63,9 @@ def combined_parameter_errors(
                 sigma_stand=float(parts["stand"][k]),
                 sigma_bias_instability=float(parts["bias"][k]),
                 sigma_total=float(parts["total"][k]),
+                sigma_temperature=(
+                    float(parts["temperature"][k]) if "temperature" in parts else None
+                ),
             )
         )
     return out

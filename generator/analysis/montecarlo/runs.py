@@ -21,6 +21,11 @@ from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.stand_model import variance_split
 from strapcal.simulate.inmemory import fit_in_memory, fixed_degree, simulated_raw
+from strapcal.simulate.temperature_error import (
+    draw_temperature_errors,
+    temperature_seed,
+    with_temperature_errors,
+)
 from strapcal.simulate.truth import Truth
 
 
@@ -127,7 +132,9 @@ def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> RunEstim
     sim_seed, stand_seq = seeds
     common, own = draw_stand_errors(ctx.service, stand_seq)
     truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own)
-    raw = simulated_raw(ctx.service, truth, sim_seed)
+    # the temperature-reading error under the service file's accuracy (none drawn at 0)
+    temps = draw_temperature_errors(ctx.service, temperature_seed(stand_seq))
+    raw = simulated_raw(ctx.service, with_temperature_errors(truth, temps), sim_seed)
     results = calibrate(ctx.service, raw, True, [], ctx.specs, with_budget=False)
     values, sigmas = printed(results)
     if ctx.subset is None:
