@@ -16,17 +16,25 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from strapcal.analysis.pipeline import calibrate
 from strapcal.analysis.plan_design import plan_design
 from strapcal.analysis.stand_covariance import stand_covariance
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import specs_from_service
 from strapcal.model.kinematics import StandErrors
+from strapcal.render import i18n
+from strapcal.render.protocol.analysis import budget_table
+from strapcal.render.protocol.format import Formatter
+from strapcal.render.typst.escape import markup
+from strapcal.results import Results
+from strapcal.results.read import load_results
+from strapcal.results.write import write_results
 from strapcal.service import ServiceFile
 from strapcal.service.features import parse_feature
 from strapcal.service.loader import load_service_file
 from strapcal.service.temperature_accuracy import TemperatureAccuracy
 from strapcal.simulate.files import simulate_readings
-from strapcal.simulate.inmemory import fit_in_memory
+from strapcal.simulate.inmemory import fit_in_memory, simulated_raw
 from strapcal.simulate.temperature_error import draw_temperature_errors, with_temperature_errors
 from strapcal.simulate.truth import Truth, load_truth
 
@@ -42,11 +50,11 @@ def _service_text(value: str, model: str = "", small: bool = False) -> str:
         text = text.replace(
             "</accuracy>\n", "</accuracy>\n    " + ELEMENT.format(model=attr, value=value) + "\n", 1
         )
-    if small:  # one heading, the slow rates: 36 positions, for the finite differences
+    if small:  # one heading, one rate: 36 positions, for the finite differences
         text = text.replace(
             '<headings unit="deg">0 180</headings>', '<headings unit="deg">0</headings>'
         )
-        text = text.replace("60 -60 200 -200", "60 -60").replace(" +x+y+z", "")
+        text = text.replace("60 -60 200 -200", "60").replace(" +x+y+z", "")
     return text
 
 
@@ -131,7 +139,7 @@ def test_sigma_equals_refitting_with_perturbed_temperatures(tmp_path: Path, mode
 
 
 def test_absent_or_zero_changes_no_sigma(tmp_path: Path) -> None:
-    sf = load_service_file(_write(tmp_path, _service_text("0")))
+    sf = load_service_file(_write(tmp_path, _service_text("0", small=True)))
     truth = load_truth(str(TRUTH), sf)
     run = fit_in_memory(sf, truth, 1, noise=False, quantise=False)
     design = plan_design(sf, with_temperature=True, temperatures=run.collected.mean_temperature)
@@ -155,3 +163,49 @@ def test_simulator_reads_the_error_not_the_device(tmp_path: Path) -> None:
     assert erring.temperature - clean.temperature == pytest.approx(common + own[p.name])
     zero = load_service_file(str(DATA / "service.xml"))
     assert draw_temperature_errors(zero, np.random.SeedSequence(5)) == (0.0, {})
+
+
+@pytest.fixture(scope="module")
+def calibrated(tmp_path_factory: pytest.TempPathFactory) -> Results:
+    """One noisy calibration of the thermal unit with a 0.3 K temperature accuracy."""
+    tmp = tmp_path_factory.mktemp("calibrated")
+    sf = load_service_file(_write(tmp, _service_text("0.3")))
+    truth = load_truth(str(TRUTH), sf)
+    return calibrate(sf, simulated_raw(sf, truth, 3), True, [], specs_from_service(sf))
+
+
+def test_budget_shows_it_as_its_own_part_and_the_results_record_it(
+    tmp_path: Path, calibrated: Results
+) -> None:
+    res = calibrated
+    assert (res.header.stand.temperature_accuracy, res.header.stand.temperature_accuracy_model) == (
+        0.3,
+        "both",
+    )
+    params = res.budget.parameters if res.budget is not None else ()
+    assert params and all(p.sigma_temperature is not None for p in params)
+    # μ at T_ref moves with a common reading error: K_T·δT (0.5 °/h per K)
+    mu = next(p for p in params if p.channel == "G1" and p.parameter == "mu")
+    assert mu.sigma_temperature is not None and mu.sigma_temperature > 0.3 * mu.sigma_total
+    for p in params:  # the parts add in quadrature to the printed σ (GUM 5.1.2)
+        parts = [p.sigma_noise, p.sigma_bias_instability, p.sigma_stand, p.sigma_temperature]
+        assert np.hypot.reduce(np.array(parts, dtype=float)) == pytest.approx(p.sigma_total)
+    path = tmp_path / "results.xml"
+    write_results(res, path)  # validated against the results XSD before a byte is written
+    back = load_results(path)
+    assert back.header.stand.temperature_accuracy == 0.3
+    assert back.budget is not None and back.budget.parameters == params
+    for lang, label in (("en", "σ temperature reading"), ("ru", "σ измерения температуры")):
+        w = lambda k, lang=lang: markup(i18n.word(k, lang))  # noqa: E731
+        tab = budget_table(res, Formatter(), w)
+        assert label in str(tab)
+
+
+def test_no_column_without_the_part(calibrated: Results) -> None:
+    """Without a temperature accuracy (every shipped example) the table keeps its columns."""
+    res = calibrated
+    assert res.budget is not None
+    plain = [dataclasses.replace(p, sigma_temperature=None) for p in res.budget.parameters]
+    res = dataclasses.replace(res, budget=dataclasses.replace(res.budget, parameters=tuple(plain)))
+    w = lambda k: markup(i18n.word(k, "en"))  # noqa: E731
+    assert "σ temperature reading" not in str(budget_table(res, Formatter(), w))

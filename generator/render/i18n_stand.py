@@ -26,6 +26,7 @@ STAND_ESTIMATE_WORDS: dict[str, tuple[str, str]] = {
         "точность стенда не применяется.",
     ),
     "prior-sigma": ("σ before the fit", "σ до оценки"),
+    "sigma-temperature": ("σ temperature reading", "σ измерения температуры"),
     "left-out-not-acting": (
         "does not act on the data (the table angle is logged)",
         "не влияет на данные (угол стола регистрируется)",

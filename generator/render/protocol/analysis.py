@@ -18,6 +18,7 @@ from strapcal.results import (
     Budget,
     Canonical,
     FileHash,
+    ParameterErrors,
     Results,
     StandRequirement,
 )
@@ -162,9 +163,12 @@ def normalised_table(r: Results, f: Formatter, w: Words) -> Table | None:
 
 
 def budget_table(r: Results, f: Formatter, w: Words) -> Table:
-    """Every regression parameter's σ by each route: noise, stand, eq. (19), canonical, MC."""
+    """Every regression parameter's σ by each route: noise, stand, eq. (19), canonical, MC;
+    the temperature-reading part beside the stand's where the results have one."""
     rows = []
-    for k, e in enumerate(_budget(r).parameters):
+    params = _budget(r).parameters
+    temp = any(e.sigma_temperature is not None for e in params)
+    for k, e in enumerate(params):
         p = f"budget.parameters[{k}]"
         opt = [
             ("—" if v is None else f.num(v, f"{p}.{n}", e.unit))
@@ -179,6 +183,7 @@ def budget_table(r: Results, f: Formatter, w: Words) -> Table:
                 parameter_name(e.parameter),
                 f.num(e.sigma_noise, p + ".sigma_noise", e.unit),
                 f.num(e.sigma_stand, p + ".sigma_stand", e.unit),
+                *_temperature_cell(e, p, f, temp),
                 f.num(e.bound, p + ".bound", e.unit),
                 *opt,
                 unit_text(e.unit, w),
@@ -189,12 +194,22 @@ def budget_table(r: Results, f: Formatter, w: Words) -> Table:
         w("parameter"),
         w("sigma-noise"),
         w("sigma-stand"),
+        *([w("sigma-temperature")] if temp else []),
         w("bound-19"),
         w("sigma-canonical"),
         w("sigma-mc"),
         w("unit"),
     ]
-    return table(head, rows, ["left", "left"] + ["right"] * 5 + ["left"])
+    return table(head, rows, ["left", "left"] + ["right"] * (5 + temp) + ["left"])
+
+
+def _temperature_cell(e: ParameterErrors, p: str, f: Formatter, shown: bool) -> list[str]:
+    """The temperature-reading σ cell of budget row `e` (path `p`): none where the
+    column is not shown, "—" where the parameter has no such part."""
+    if not shown:
+        return []
+    v = e.sigma_temperature
+    return ["—" if v is None else f.num(v, p + ".sigma_temperature", e.unit)]
 
 
 def stand_requirements_table(r: Results, f: Formatter, w: Words) -> Table | None:
