@@ -25,6 +25,7 @@ from strapcal.model.kinematics import StandErrors
 from strapcal.render import i18n
 from strapcal.render.protocol.analysis import budget_table
 from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.tables import accuracy_table
 from strapcal.render.typst.escape import markup
 from strapcal.results import Results
 from strapcal.results.read import load_results
@@ -199,6 +200,9 @@ def test_budget_shows_it_as_its_own_part_and_the_results_record_it(
         w = lambda k, lang=lang: markup(i18n.word(k, lang))  # noqa: E731
         tab = budget_table(res, Formatter(), w)
         assert label in str(tab)
+    w = lambda k: markup(i18n.word(k, "en"))  # noqa: E731
+    stand = str(accuracy_table(res, Formatter(), w))
+    assert "temperature reading (common and per position)" in stand and "0.3" in stand
 
 
 def test_no_column_without_the_part(calibrated: Results) -> None:

@@ -27,6 +27,10 @@ STAND_ESTIMATE_WORDS: dict[str, tuple[str, str]] = {
     ),
     "prior-sigma": ("σ before the fit", "σ до оценки"),
     "sigma-temperature": ("σ temperature reading", "σ измерения температуры"),
+    "temperature-accuracy": ("temperature reading", "измерение температуры"),
+    "split-common": ("common to the run", "общая для прогона"),
+    "split-per-position": ("per position", "для каждого положения"),
+    "split-both": ("common and per position", "общая и для каждого положения"),
     "left-out-not-acting": (
         "does not act on the data (the table angle is logged)",
         "не влияет на данные (угол стола регистрируется)",

@@ -106,6 +106,12 @@ def accuracy_table(r: Results, f: Formatter, w: Words) -> Table:
                 unit_text(unit, w),
             ]
         )
+    t_acc = r.header.stand.temperature_accuracy
+    if t_acc is not None:  # the temperature the fit read, with how it acted
+        split = w(f"split-{r.header.stand.temperature_accuracy_model}")
+        label = f"{w('temperature-accuracy')} ({split})"
+        value = f.num(t_acc, "header.stand.temperature_accuracy", "K")
+        rows.append([TypstSafe(label), value, unit_text("K", w)])
     return table([w("parameter"), w("accuracy"), w("unit")], rows, ["left", "right", "left"])
 
 
