@@ -136,7 +136,7 @@ def test_sigma_equals_refitting_with_perturbed_temperatures(tmp_path: Path, mode
             assert np.all(mine[cols] <= 1e-6 * np.abs(fit.coefficients[cols]))
             cols = [fit.features.index(n) for n in ("1", "w_x", "w_y", "w_z")]
         assert np.all(theirs[cols] > 0)
-        np.testing.assert_allclose(mine[cols], theirs[cols], rtol=0.03, err_msg=fit.channel)
+        np.testing.assert_allclose(mine[cols], theirs[cols], rtol=1e-3, err_msg=fit.channel)
 
 
 def test_absent_or_zero_changes_no_sigma(tmp_path: Path) -> None:
