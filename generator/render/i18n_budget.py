@@ -14,6 +14,7 @@ BUDGET_WORDS: dict[str, tuple[str, str]] = {
     "part:sigma_noise_corrected": ("noise", "шум"),
     "part:sigma_bias_instability": ("bias instab.", "нестаб. смещ."),
     "part:sigma_stand": ("stand", "стенд"),
+    "part:sigma_temperature": ("temperature reading", "изм. температуры"),
     "parts-note": (
         "u is the combined standard uncertainty (GUM 5.1.2): noise ⊕ bias instability ⊕ "
         "stand, side by side in the error budget of the results file and the protocol; "

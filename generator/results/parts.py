@@ -7,7 +7,8 @@ sigma_total, the σ the fits section prints). A canonical value's is the noise o
 the stated value ⊕ the stand errors (`CanonicalParameter`): for a model-corrected
 value that noise is the position means' and the correction's together, with their
 covariance (GUM 5.2.2), recorded as sigma_noise_corrected. Every renderer and
-test takes the parts from here, so a part added to the budget is one more name.
+test takes the parts from here, so a part added to the budget is one more name
+(the temperature-reading part is one only where the results have it).
 """
 
 from __future__ import annotations
@@ -19,6 +20,13 @@ from strapcal.results.document import Results
 
 # The parts of ParameterErrors.sigma_total, in the order the budget prints them.
 PARAMETER_PARTS: tuple[str, ...] = ("sigma_noise", "sigma_bias_instability", "sigma_stand")
+
+
+def parameter_parts(e: ParameterErrors) -> tuple[str, ...]:
+    """The fields of `e` whose quadrature sum is its sigma_total: PARAMETER_PARTS and,
+    where the service file gives a temperature accuracy and the row reads T,
+    sigma_temperature (kept apart from sigma_stand)."""
+    return PARAMETER_PARTS + (() if e.sigma_temperature is None else ("sigma_temperature",))
 
 
 def canonical_parts(p: CanonicalParameter) -> tuple[str, ...]:
@@ -49,4 +57,4 @@ def dominant(record: ParameterErrors | CanonicalParameter, parts: Sequence[str])
     return best if float(getattr(record, best)) > 0.0 else None
 
 
-__all__ = ["PARAMETER_PARTS", "budget_index", "canonical_parts", "dominant"]
+__all__ = ["PARAMETER_PARTS", "budget_index", "canonical_parts", "dominant", "parameter_parts"]

@@ -19,6 +19,7 @@ from strapcal.results import (
     Budget,
     Canonical,
     FileHash,
+    ParameterErrors,
     Results,
     StandRequirement,
 )

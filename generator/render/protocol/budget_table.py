@@ -1,7 +1,8 @@
 """The protocol's error-budget table: every regression parameter's σ parts side by side.
 
-One column per part of the printed σ (`strapcal.results.parts.PARAMETER_PARTS`), their
-quadrature sum σ total (the u of the parameter tables), then the other routes for
+One column per part of the printed σ (`strapcal.results.parts.parameter_parts`: the
+temperature-reading part only where some parameter has one, "—" where another has
+none), their quadrature sum σ total (the u of the parameter tables), then the other routes for
 comparison: the eq. (19) bound, the canonical σ, the Monte Carlo spread.
 """
 
@@ -11,13 +12,14 @@ from strapcal.render.protocol.cells import Table, parameter_name, table
 from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.tables import Words, unit_text
 from strapcal.results import Results
-from strapcal.results.parts import PARAMETER_PARTS
+from strapcal.results.parts import parameter_parts
 
 # The column heading of each part of the printed σ.
 PART_HEADS = {
     "sigma_noise": "sigma-noise",
     "sigma_bias_instability": "sigma-bias",
     "sigma_stand": "sigma-stand",
+    "sigma_temperature": "sigma-temperature",
 }
 
 
@@ -27,20 +29,18 @@ def budget_table(r: Results, f: Formatter, w: Words) -> Table:
     if r.budget is None:
         raise ValueError("the results file has no budget section")
     rows = []
+    parts = max((parameter_parts(e) for e in r.budget.parameters), key=len, default=())
     for k, e in enumerate(r.budget.parameters):
         p = f"budget.parameters[{k}]"
         opt = [
-            ("—" if v is None else f.num(v, f"{p}.{n}", e.unit))
-            for n, v in (
-                ("sigma_canonical", e.sigma_canonical),
-                ("sigma_monte_carlo", e.sigma_monte_carlo),
-            )
+            _cell(getattr(e, n), f"{p}.{n}", e.unit, f)
+            for n in ("sigma_canonical", "sigma_monte_carlo")
         ]
         rows.append(
             [
                 f.text(e.channel, p + ".channel"),
                 parameter_name(e.parameter),
-                *(f.num(getattr(e, n), f"{p}.{n}", e.unit) for n in PARAMETER_PARTS),
+                *(_cell(getattr(e, n), f"{p}.{n}", e.unit, f) for n in parts),
                 f.num(e.sigma_total, p + ".sigma_total", e.unit),
                 f.num(e.bound, p + ".bound", e.unit),
                 *opt,
@@ -48,7 +48,12 @@ def budget_table(r: Results, f: Formatter, w: Words) -> Table:
             ]
         )
     head = [w("channel"), w("parameter")]
-    head += [w(PART_HEADS[n]) for n in PARAMETER_PARTS]
+    head += [w(PART_HEADS[n]) for n in parts]
     head += [w("sigma-total"), w("bound-19"), w("sigma-canonical"), w("sigma-mc"), w("unit")]
-    n = len(PARAMETER_PARTS) + 4
+    n = len(parts) + 4
     return table(head, rows, ["left", "left"] + ["right"] * n + ["left"])
+
+
+def _cell(v: float | None, source: str, unit: str, f: Formatter) -> str:
+    """A σ cell: the number at Results path `source`, or "—" where there is none."""
+    return "\u2014" if v is None else f.num(v, source, unit)

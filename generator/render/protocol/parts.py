@@ -13,7 +13,7 @@ from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.tables import Words
 from strapcal.render.typst.escape import TypstSafe
 from strapcal.results import CanonicalParameter, ParameterErrors, Results
-from strapcal.results.parts import PARAMETER_PARTS, budget_index, dominant
+from strapcal.results.parts import budget_index, dominant, parameter_parts
 
 
 def dominant_cell(
@@ -42,7 +42,8 @@ def parameter_dominant(r: Results, channel: str, name: str, f: Formatter, w: Wor
     k = budget_index(r, channel, name)
     if k is None or r.budget is None:
         return TypstSafe("\u2014")
-    return dominant_cell(r.budget.parameters[k], PARAMETER_PARTS, f"budget.parameters[{k}]", f, w)
+    e = r.budget.parameters[k]
+    return dominant_cell(e, parameter_parts(e), f"budget.parameters[{k}]", f, w)
 
 
 __all__ = ["dominant_cell", "parameter_dominant"]
