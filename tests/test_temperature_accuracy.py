@@ -23,11 +23,12 @@ from strapcal.errors import StrapcalError
 from strapcal.fit.channels import specs_from_service
 from strapcal.model.kinematics import StandErrors
 from strapcal.render import i18n
-from strapcal.render.protocol.analysis import budget_table
+from strapcal.render.protocol.budget_table import budget_table
 from strapcal.render.protocol.format import Formatter
 from strapcal.render.protocol.tables import accuracy_table
 from strapcal.render.typst.escape import markup
 from strapcal.results import Results
+from strapcal.results.parts import parameter_parts
 from strapcal.results.read import load_results
 from strapcal.results.write import write_results
 from strapcal.service import ServiceFile
@@ -189,7 +190,8 @@ def test_budget_shows_it_as_its_own_part_and_the_results_record_it(
     mu = next(p for p in params if p.channel == "G1" and p.parameter == "mu")
     assert mu.sigma_temperature is not None and mu.sigma_temperature > 0.3 * mu.sigma_total
     for p in params:  # the parts add in quadrature to the printed σ (GUM 5.1.2)
-        parts = [p.sigma_noise, p.sigma_bias_instability, p.sigma_stand, p.sigma_temperature]
+        assert parameter_parts(p)[-1] == "sigma_temperature"  # the tables' list of parts
+        parts = [getattr(p, n) for n in parameter_parts(p)]
         assert np.hypot.reduce(np.array(parts, dtype=float)) == pytest.approx(p.sigma_total)
     path = tmp_path / "results.xml"
     write_results(res, path)  # validated against the results XSD before a byte is written
