@@ -10,6 +10,10 @@ design X (strapcal.analysis.plan_design) with A = (XᵀWX)⁻¹XᵀW this prints
 
 * the expectation of the data's estimate of σ_b² (σ = 1), E[Σ_s r̄_s²]/D, with the
   old count D = P_s·(1 − F/P) and with D = Σ_s c_s (strapcal.analysis.bias_moments);
+  and of the estimate the results use now, E[r̄ᵀMr̄]/tr(M·U) with M the projection
+  off the stand's patterns the estimator chooses (strapcal.analysis.bias_projection,
+  built from the plan, the truth's white noise and the stand model), under the
+  Gauss–Markov process's full covariance of the static mean residuals;
 * per physical parameter (μ, β, δ1, δ2, τ, ρ, ε) the true σ of the Gauss–Markov
   process, √(J·A·Σ·Aᵀ·Jᵀ), over the σ of the model the results use (offsets
   constant within each position, σ_b = σ: A·B·Aᵀ), and over that model with the
@@ -25,10 +29,12 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from strapcal.analysis.bias_projection import model_from_means
 from strapcal.analysis.plan_design import design_times, plan_design, position_sums
 from strapcal.analysis.regression_errors import physical_jacobian
+from strapcal.analysis.stand_covariance import stand_covariance
 from strapcal.cli.demo import example_file
-from strapcal.fit.channels import specs_from_service
+from strapcal.fit.channels import quantisation_offset, specs_from_service
 from strapcal.results import CANONICAL_FEATURES
 from strapcal.service.loader import load_service_file
 from strapcal.simulate.forward import true_k_row
@@ -42,6 +48,25 @@ def _mean_variance(length: float, tau: float) -> float:
     """Var of a Gauss–Markov process's mean over `length` s, per unit σ²."""
     x = length / tau
     return 2.0 * (x - 1.0 + np.exp(-x)) / x**2
+
+
+def _projected(sf, design, ps, feats, K, spec, noise, ch):  # type: ignore[no-untyped-def]
+    """(M, U) over the statics: the estimator's projection (at the datasheet's σ_b)
+    and a position-constant offset's share (strapcal.analysis.bias_projection)."""
+    static = np.array([p.kind == "static" for p in sf.plan.positions])
+    st = stand_covariance(sf, design, feats, K)
+    sw = noise.white * np.sqrt(sf.interface.sample_rate) / abs(ch.scale)
+    S = np.ix_(static, static)
+    model = model_from_means(
+        ps.xbar,
+        ps.counts,
+        np.flatnonzero(static),
+        ps.inv,
+        (sw, ps.counts[static]),
+        quantisation_offset(spec.resolution, sw),
+        (st.common_patterns[:, static], st.own_residual[S]),
+    )
+    return model.projection(np.ones(static.sum(), dtype=bool), spec.position_bias), model.unit
 
 
 def main() -> None:
@@ -87,6 +112,14 @@ def main() -> None:
             c_sum += 1.0 - 2.0 * h + x @ model @ x
         old = num / (len(statics) * (1.0 - F / P))
         new = num / c_sum
+        proj = _projected(sf, design, ps, feats, true_k_row(ch.kind, t, feats), spec, noise, ch)
+        xs = np.array([X[starts[k]] for k, _ in statics])  # (S, F)
+        gs = np.array([g for _, g in statics])
+        ws = np.array([w[starts[k]] for k, _ in statics])
+        cross = (gs * ws)[:, None] * (xs @ inv @ xs.T)  # Cov(b_s, x_s'ᵀK̂), [s, s']
+        C = np.diag(gs) - cross - cross.T + xs @ true @ xs.T  # Cov(r̄_s, r̄_s')
+        M, U = proj
+        projected = float(np.sum(M * C)) / float(np.sum(M * U))
         K = true_k_row("gyro", t, feats)
         lin = [[f.name for f in feats].index(n) for n in CANONICAL_FEATURES]
         _, J = physical_jacobian("gyro", K[lin], (ch.alpha_x, ch.alpha_z))
@@ -97,10 +130,11 @@ def main() -> None:
         ratio = sig(true) / sig(model)
         print(
             f"{ch.id}: F {F}, P {P}, statics {len(statics)}; E[σ_b² estimate]/σ² old "
-            f"{old:.3f}, new {new:.3f} (Σc / old count {c_sum / (len(statics) * (1 - F / P)):.3f})"
+            f"{old:.3f}, Σc {new:.3f} (Σc / old count {c_sum / (len(statics) * (1 - F / P)):.3f}), "
+            f"projected {projected:.3f} (M of rank {round(float(np.trace(M)))})"
         )
         print(f"   true σ / model σ (σ_b = σ):      {np.array2string(ratio, precision=3)}")
-        for label, est in (("old", old), ("new", new)):
+        for label, est in (("old", old), ("Σc", new), ("projected", projected)):
             shown = np.array2string(ratio / np.sqrt(est), precision=3)
             print(f"   true σ / printed, {label} estimate:  {shown}")
 

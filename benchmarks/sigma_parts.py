@@ -23,8 +23,9 @@ RMS of the σ part that source should account for — `white` C_white, `bias` C_
 as computed from the data (and, column `true`, with the truth's σ_b put in),
 `common` C_common, `own` C_own, `all` the printed total. The part that is too big
 is the one whose ratio is low while the others hold. Column `old`: the same runs
-against the σ before the bias-instability estimate took the fit's share of each
-static residual exactly (strapcal.analysis.bias_moments; before, P_s·(1 − F/P)).
+against the σ before the bias-instability estimate projected the stand's patterns
+out of the static residuals (strapcal.analysis.bias_projection; before, the plain
+sum of squares with the fit's exact share of each, strapcal.analysis.bias_moments).
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from strapcal.analysis import uncertainty as U
+from strapcal.analysis import bias_projection as BP
 from strapcal.analysis.montecarlo.parallel import parallel_map
 from strapcal.analysis.montecarlo.report import relative_errors, spread_band, true_values
 from strapcal.analysis.montecarlo.runs import draw_stand_errors, make_context, run_seeds
@@ -86,19 +87,15 @@ def _truth_for(ctx, source: str, stand_seq):  # type: ignore[no-untyped-def]
 
 @contextlib.contextmanager
 def _old_count():  # type: ignore[no-untyped-def]
-    """The bias-instability estimate as it was: the fit's share of the static mean
-    residuals counted as P_s·(1 − F/P), the white noise's share not taken off."""
-    saved = U.residual_shares
-
-    def old(acc, cols, inverse, positions):  # type: ignore[no-untyped-def]
-        F, P = len(cols), len(positions)
-        return np.zeros(P), np.full(P, 1.0 - F / P)
-
-    U.residual_shares = old
+    """The bias-instability estimate before the stand's patterns were projected out
+    (strapcal.analysis.bias_projection): M = I, the plain sum of squares over the
+    statics, with the fit's exact share of each static residual."""
+    saved = BP.StaticModel.projection
+    BP.StaticModel.projection = lambda self, keep, datasheet: np.eye(int(keep.sum()))
     try:
         yield
     finally:
-        U.residual_shares = saved
+        BP.StaticModel.projection = saved
 
 
 def one(ctx, item):  # type: ignore[no-untyped-def]

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 from strapcal.analysis.bias_moments import residual_shares
+from strapcal.analysis.bias_projection import static_model
 from strapcal.analysis.uncertainty import _bias_from_data
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.service.features import evaluate, feature_set
@@ -86,8 +87,16 @@ def test_bias_instability_estimate_is_unbiased() -> None:
     static = np.array([s for _, s, _ in plan])
     n = np.array([R.shape[0] for _, _, R in plan], dtype=float)
     sigma_b, sigma_w = 1.0, 3.0
-    expected = sigma_w**2 / n * (1.0 - own)
     base = sigma_w**2 / n
+    S = int(static.sum())
+    stand = (np.zeros((0, S)), np.zeros((S, S)))  # no stand errors in this model
+    cols = acc.columns(FEATS)
+    statics = [p for p, s in zip(names, static) if s]
+    model = static_model(acc, cols, inv, statics, (sigma_w, n[static]), 0.0, stand)
+    # with nothing to project out, the estimate is Σ_s (r̄_s² − e_s)/Σ_s c_s
+    np.testing.assert_allclose(np.diag(model.unit), share[static], rtol=1e-9)
+    e = sigma_w**2 / n[static] * (1.0 - own[static])
+    np.testing.assert_allclose(np.diag(model.other), e, rtol=1e-9)
     K = rng.normal(size=len(FEATS))
     got = []
     for _ in range(600):
@@ -95,7 +104,7 @@ def test_bias_instability_estimate_is_unbiased() -> None:
         N = X @ K + b[pos] + sigma_w * rng.standard_normal(X.shape[0])
         r = N - X @ (inv @ (X.T @ N))
         rbar = np.array([r[pos == k].mean() for k in range(len(plan))])
-        s, kept = _bias_from_data(rbar, base, static, (expected, share), 0.0, 50.0)
+        s, kept = _bias_from_data(rbar, base, static, model, 0.0, 50.0)
         assert kept.sum() == static.sum()
         got.append(s**2)
     # E[s²] = σ_b² up to the clipping at 0 (rare at this σ_b/σ_w): within 3 standard

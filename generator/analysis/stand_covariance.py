@@ -32,11 +32,17 @@ from strapcal.service.stand_model import variance_split
 class StandCovariance:
     """`common` and `per_position` (F, F): the row's covariance from the two parts of
     the stand model; `residual_var` (P,): the variance of each plan position's mean
-    residual that the stand errors leave, reading units²."""
+    residual that the stand errors leave, reading units²; `common_patterns` (k, P):
+    the mean residuals one 1σ common offset of each stand parameter leaves (the
+    same in every position's share of one draw: a pattern, not scatter), and
+    `own_residual` (P, P): the per-position errors' covariance of the mean residuals
+    (strapcal.analysis.bias_projection)."""
 
     common: np.ndarray
     per_position: np.ndarray
     residual_var: np.ndarray
+    common_patterns: np.ndarray
+    own_residual: np.ndarray
 
     @property
     def total(self) -> np.ndarray:
@@ -63,6 +69,7 @@ def stand_covariance(
     F = len(feats)
     common, indep = np.zeros((F, F)), np.zeros((F, F))
     resid = np.zeros(n_pos)
+    patterns, own = [], np.zeros((n_pos, n_pos))
     for s, name in enumerate(STAND_PARAMETERS):
         delta = float(getattr(acc, name))
         if delta == 0.0 or not np.any(design.dR[s]):
@@ -76,9 +83,12 @@ def stand_covariance(
             common += fc * delta**2 * np.outer(g, g)
             r = bbar - xbar @ g  # residual the common offset leaves at each position
             resid += fc * delta**2 * r**2
+            patterns.append(np.sqrt(fc) * delta * r)
         if fi:
             indep += fi * delta**2 * (G.T @ G)
             # δs_q at position q: residual at p is δ_pq·b̄_p − x̄_p·g_q.
             Rm = np.diag(bbar) - xbar @ G.T  # (P, P): [p, q]
             resid += fi * delta**2 * np.sum(Rm**2, axis=1)
-    return StandCovariance(common, indep, resid)
+            own += fi * delta**2 * (Rm @ Rm.T)
+    shaped = np.array(patterns).reshape(len(patterns), n_pos)
+    return StandCovariance(common, indep, resid, shaped, own)

@@ -9,10 +9,12 @@ instability ⊕ quantisation floor) and the plan:
   (`strapcal.analysis.stand_covariance`), added to the K covariance;
 * bias instability from the data: the scatter of the static positions' mean
   residuals beyond what white noise, quantisation and the stand model predict,
-  s² = Σ_s (r̄_s² − e_s)/Σ_s c_s (method of moments: e_s what the fit leaves of
-  those parts in r̄_s, c_s its share of a position-constant offset,
-  `strapcal.analysis.bias_moments`); the larger of it and the datasheet figure is
-  used, and a note says when the data exceed the datasheet significantly;
+  s² = (r̄ᵀMr̄ − tr(M·O))/tr(M·U) over the statics (method of moments: O what
+  white noise, quantisation and the stand leave in r̄, U a position-constant
+  offset's share, M the projection off the pattern a stand error at the turning
+  positions leaves in every static, `strapcal.analysis.bias_projection`); the
+  larger of it and the datasheet figure is used, and a note says when the data
+  exceed the datasheet significantly (rᵀMr against its scaled χ² at the datasheet);
 * model adequacy: T = Σ_p r̄_p²/v_p over all positions, v_p the mean residual's
   predicted variance, against χ² at the plan's P − F degrees of freedom; p < 0.001
   marks the channel (its σ then holds for the model, not for the device);
@@ -32,7 +34,7 @@ import numpy as np
 # chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
 from scipy.special import chdtrc
 from strapcal import results as R
-from strapcal.analysis.bias_moments import residual_shares
+from strapcal.analysis.bias_projection import StaticModel, static_model
 from strapcal.analysis.plan_design import PlanDesign, plan_design
 from strapcal.analysis.stand_covariance import stand_covariance
 from strapcal.analysis.within_position import within_position_var
@@ -108,18 +110,24 @@ def _combine_one(
     static = np.array([kinds[r.position] == "static" for r in rows])
     P, F = len(rows), len(feats) - len(fit.fixed)  # estimated coefficients only
     datasheet = spec.position_bias
-    # E[r̄_s²] under the model: what the fit leaves of each part (analysis.bias_moments)
-    own, share = residual_shares(acc, acc.columns(feats), _inverse(fit), [r.position for r in rows])
-    expected = white**2 / n * (1.0 - own) + fit.quantisation**2 * share + st.residual_var[k]
+    # the statics' residual covariances under the model (analysis.bias_projection)
+    ks = k[static]
+    model = static_model(
+        acc,
+        acc.columns(feats),
+        _inverse(fit),
+        [r.position for r, s in zip(rows, static) if s],
+        (white, n[static]),
+        fit.quantisation,
+        (st.common_patterns[:, ks], st.own_residual[np.ix_(ks, ks)]),
+    )
     bias_data, kept = _bias_from_data(
-        rbar, base, static, (expected, share), datasheet, spec.residual_flag_sigma
+        rbar, base, static, model, datasheet, spec.residual_flag_sigma
     )
     bias = max(datasheet, bias_data)
     note = ""
     if bias_data > datasheet and kept.sum() > F:
-        t_ds = float(np.sum(rbar[kept] ** 2 / (base[kept] + datasheet**2)))
-        dof_s = int(kept.sum())
-        if chdtrc(dof_s, t_ds) < WARN_P:
+        if model.datasheet_test(rbar[static], kept[static], datasheet) < WARN_P:
             note = (
                 f"channel {fit.channel}: the static residuals show a bias instability of "
                 f"{bias_data:.3g} reading units, above the datasheet's {datasheet:.3g}; "
@@ -153,26 +161,23 @@ def _bias_from_data(
     rbar: np.ndarray,
     base: np.ndarray,
     static: np.ndarray,
-    moments: tuple[np.ndarray, np.ndarray],
+    model: StaticModel,
     datasheet: float,
     k: float,
 ) -> tuple[float, np.ndarray]:
     """The bias instability the static mean residuals `rbar` show beyond the model,
-    reading units, by the method of moments (module doc), and the static positions it
-    was taken over. `moments` = (e, c): E[r̄_p²] without the bias instability and the
-    share c_p of a position-constant offset's variance the fit leaves in r̄_p
-    (strapcal.analysis.bias_moments), so s² = Σ_s (r̄_s² − e_s) / Σ_s c_s. `base` is
-    r̄_p's predicted variance without it, for the offset rule: a position failing it
-    (|r̄| > k·σ, strapcal.fit.position_flags.reflag) is left out and the estimate
-    taken again, so one fault does not widen the σ that would flag it (masking)."""
-    expected, share = moments
+    reading units, by the method of moments with the stand's patterns projected out
+    (module doc, strapcal.analysis.bias_projection: `model` over the statics), and
+    the static positions it was taken over. `base` is r̄_p's predicted variance
+    without it, for the offset rule: a position failing it (|r̄| > k·σ,
+    strapcal.fit.position_flags.reflag) is left out and the estimate taken again, so
+    one fault does not widen the σ that would flag it (masking)."""
     keep = static.copy()
     bias_data = 0.0
     for _ in range(5):
-        left = float(np.sum(share[keep]))
-        if keep.sum() <= 1 or left <= 0.0:
+        if keep.sum() <= 1:
             return 0.0, keep
-        excess = np.sum(rbar[keep] ** 2 - expected[keep]) / left
+        excess = model.estimate(rbar[static], keep[static], datasheet)
         bias_data = float(np.sqrt(max(excess, 0.0)))
         sd = np.sqrt(base + max(datasheet, bias_data) ** 2)
         new = static & (np.abs(rbar) <= k * sd)

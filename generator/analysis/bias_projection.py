@@ -1,0 +1,169 @@
+"""The bias instability from the data, with the stand's patterns projected out.
+
+The data's σ_b² is a quadratic form of the static positions' mean residuals r
+(strapcal.analysis.uncertainty): under the model r ~ N(0, C) over the statics with
+
+    C = σ_b²·U + O,   U = (I − H)(I − H)ᵀ,   O = white ⊕ quantisation ⊕ stand
+
+(H the fit's position-level hat matrix, strapcal.analysis.bias_moments; the white
+part σ_w²·(N⁻¹ − X̄(XᵀX)⁻¹X̄ᵀ), the quantisation part q²·U, the stand part from
+strapcal.analysis.stand_covariance). For any fixed symmetric M the method of moments
+
+    s² = (rᵀ·M·r − tr(M·O)) / tr(M·U)                              (E[s²] = σ_b²)
+
+is unbiased, with Var(rᵀMr) = 2·tr((M·C)²). M = I is the sum of squares used
+before. It is unbiased but not steady: a stand error at a *turning* position moves
+the fitted row K̂ by δK, and that leaves x̄_s·δK in every static's mean residual, one
+pattern of a few dimensions drawn once per run. On bib's gyros the stand part of C
+over the 146 statics has four eigenvalues of 20–58 σ_b² (σ_b = 10× the datasheet)
+and the rest below 3e-4 σ_b², so rᵀr carries a four-degree-of-freedom χ² term: the
+exact sd(s²)/σ_b² is 0.75–0.92 against 0.12 for the bias alone
+(benchmarks/bias_variance.py). The common offsets leave almost nothing there.
+
+So M projects out the stand part's leading eigen-directions over the statics:
+M_k = I − V_k·V_kᵀ, k chosen before the residuals are looked at, by the model alone,
+to minimise the predicted relative variance 2·tr((M_k·C₀)²)/tr(M_k·U)² at the
+datasheet's σ_b (C₀ = σ_ds²·U + O). k = 0 (the plain sum of squares) is one of the
+candidates, so a plan with few statics, where each direction projected out costs a
+degree of freedom the estimate needs, keeps the plain form; at most n − 2 of n
+statics are given up.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+# chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
+from scipy.special import chdtrc
+from strapcal.fit.accumulate import Accumulator
+
+RANK_TOL = 1e-9  # singular values below this (columns scaled to unit norm) span nothing
+
+
+@dataclass(frozen=True)
+class StaticModel:
+    """The statics' mean-residual covariances under the model (module doc), over
+    the fit's static rows: `unit` U per unit σ_b² (dimensionless), `other` O and
+    its stand part `stand` (reading units²); `limit` the most directions projected
+    out (the row's estimated coefficients and the common patterns)."""
+
+    unit: np.ndarray
+    other: np.ndarray
+    stand: np.ndarray
+    limit: int
+
+    def projection(self, keep: np.ndarray, datasheet: float) -> np.ndarray:
+        """M over the statics `keep` (bool, this model's order): the k that
+        minimises the predicted relative variance at σ_b = `datasheet` (module doc),
+        k at most `limit` (the patterns a shift of the row leaves span no more than
+        its coefficients) and n − 2."""
+        S = np.ix_(keep, keep)
+        U, T = self.unit[S], self.stand[S]
+        n = int(keep.sum())
+        lam, vec = np.linalg.eigh(T)
+        V = vec[:, np.argsort(lam)[::-1]]
+        C = V.T @ (datasheet**2 * U + self.other[S]) @ V  # C₀ in the eigenbasis
+        u = np.cumsum(np.diag(V.T @ U @ V))  # tr(P_k·U), P_k = V_k·V_kᵀ
+        c2 = np.cumsum(np.sum(C * C, axis=1))  # tr(P_k·C₀²)
+        # tr((M_k·C₀)²) = tr(C₀²) − 2·tr(P_k·C₀²) + ‖C₀[:k, :k]‖², all k at once
+        inner = np.cumsum(np.cumsum(C * C, axis=0), axis=1).diagonal()
+        top = min(self.limit, n - 2)
+        best, best_var = 0, np.inf
+        for k in range(0, max(0, top) + 1):
+            den = float(np.trace(U)) - (u[k - 1] if k else 0.0)
+            if den <= 0.0:
+                break
+            square = c2[-1] - 2.0 * (c2[k - 1] if k else 0.0) + (inner[k - 1] if k else 0.0)
+            var = 2.0 * float(square) / den**2  # Var(rᵀMr)/tr(MU)²
+            if var < best_var:
+                best, best_var = k, var
+        return np.eye(n) - V[:, :best] @ V[:, :best].T
+
+    def estimate(self, r: np.ndarray, keep: np.ndarray, datasheet: float) -> float:
+        """s² (reading units², may be < 0) of the module doc over the statics `keep`,
+        `r` the statics' mean residuals (this model's order)."""
+        M = self.projection(keep, datasheet)
+        S = np.ix_(keep, keep)
+        x = r[keep]
+        den = float(np.sum(M * self.unit[S]))
+        if den <= 0.0:
+            return 0.0
+        return (float(x @ M @ x) - float(np.sum(M * self.other[S]))) / den
+
+    def datasheet_test(self, r: np.ndarray, keep: np.ndarray, datasheet: float) -> float:
+        """p-value of rᵀMr under σ_b = `datasheet` (the data exceed it when small):
+        T/g ~ χ²_ν with g = tr((MC₀)²)/tr(MC₀), ν = tr(MC₀)²/tr((MC₀)²), Satterthwaite's
+        scaled χ² (mean and variance exact); for M = I and a diagonal C₀ the plain χ²
+        test of Σ r_s²/v_s is its special case with equal v_s."""
+        M = self.projection(keep, datasheet)
+        S = np.ix_(keep, keep)
+        x = r[keep]
+        MC = M @ (datasheet**2 * self.unit[S] + self.other[S])
+        mean, square = float(np.trace(MC)), float(np.sum(MC * MC.T))
+        if mean <= 0.0 or square <= 0.0:
+            return 1.0
+        g, dof = square / mean, mean**2 / square
+        return float(chdtrc(dof, float(x @ M @ x) / g))
+
+
+def complement(span: np.ndarray) -> np.ndarray:
+    """(n, n) the orthogonal projection onto the complement of the column span of
+    `span` (n, k), dimensionless; the identity for k = 0 or an all-zero span. Each
+    column is scaled to unit norm first, so a column of small values (the Earth
+    rate's share of a static's features) counts like any other."""
+    n = span.shape[0]
+    norms = np.linalg.norm(span, axis=0)
+    cols = span[:, norms > 0] / norms[norms > 0]
+    if cols.shape[1] == 0:
+        return np.eye(n)
+    u, sv, _ = np.linalg.svd(cols, full_matrices=False)
+    basis = u[:, sv > RANK_TOL * sv[0]]
+    return np.eye(n) - basis @ basis.T
+
+
+def static_model(
+    acc: Accumulator,
+    cols: np.ndarray,
+    inverse: np.ndarray,
+    positions: Sequence[str],
+    white: tuple[float, np.ndarray],
+    quantisation: float,
+    stand: tuple[np.ndarray, np.ndarray],
+) -> StaticModel:
+    """The StaticModel of the static rows `positions` (module doc): the fit over the
+    accumulator's feature columns `cols` with (XᵀX)⁻¹ `inverse` (SI feature units);
+    `white` (σ_w per sample, (S,) sample counts), `quantisation` q, `stand` the
+    stand model's common patterns (k, S) and per-placement covariance (S, S) over
+    those positions, reading units."""
+    scale = acc.feature_scale[cols]
+    names = list(acc.positions)
+    means = np.array([acc.position(p).mean[cols] * scale for p in names])  # (Q, F)
+    counts = np.array([acc.position(p).count for p in names], dtype=float)
+    index = np.array([names.index(p) for p in positions], dtype=int)
+    return model_from_means(means, counts, index, inverse, white, quantisation, stand)
+
+
+def model_from_means(
+    means: np.ndarray,
+    counts: np.ndarray,
+    index: np.ndarray,
+    inverse: np.ndarray,
+    white: tuple[float, np.ndarray],
+    quantisation: float,
+    stand: tuple[np.ndarray, np.ndarray],
+) -> StaticModel:
+    """static_model from every position's mean features `means` (Q, F) and sample
+    counts (Q,), the statics at rows `index` of them (the rest as static_model)."""
+    rows = means[index]  # (S, F) φ̄_s
+    H = (rows @ inverse) @ (means * counts[:, None]).T  # (S, Q)
+    Hs = H[:, index]
+    unit = np.eye(len(index)) - Hs - Hs.T + H @ H.T  # [(I − H)(I − H)ᵀ]_SS
+    sw, n = white
+    white_cov = sw**2 * (np.diag(1.0 / n) - rows @ inverse @ rows.T)
+    patterns, own = stand
+    stand_cov = patterns.T @ patterns + own
+    other = white_cov + quantisation**2 * unit + stand_cov
+    return StaticModel(unit, other, stand_cov, inverse.shape[0] + patterns.shape[0])
