@@ -1,0 +1,137 @@
+"""Monte Carlo of the printed σ before and after the bias estimate's projection, same runs.
+
+    .venv/bin/python benchmarks/bias_before_after.py run EXAMPLE --out DIR
+        [--runs 60] [--chunk 5] [--seed 1] [--jobs 1]
+    .venv/bin/python benchmarks/bias_before_after.py report EXAMPLE --out DIR
+
+The projection of the stand's patterns out of the static residuals
+(strapcal.analysis.bias_projection) changes no estimate, only the data's bias
+instability and so the printed σ. Each run of `benchmarks/montecarlo_chunked.py`
+(same seeds: run k takes `SeedSequence(seed).spawn(runs)[k]`, varied truth) is
+simulated once and calibrated twice: as now, and with M = I (the plain sum of
+squares of the static residuals, the estimate before). Chunks are stored as they
+finish (DIR/EXAMPLE-pair-sSEED-NNNN.pkl); `report` prints the table of
+`benchmarks/montecarlo.py` for both over the runs done, with their number.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import pickle
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from strapcal.analysis import bias_projection as BP
+from strapcal.analysis.montecarlo.parallel import parallel_map
+from strapcal.analysis.montecarlo.report import MonteCarloReport, _rows, _stack, _units
+from strapcal.analysis.montecarlo.runs import (
+    RunEstimates,
+    draw_stand_errors,
+    printed,
+    run_seeds,
+)
+from strapcal.cli.montecarlo import montecarlo_text
+from strapcal.errors import StrapcalError
+from strapcal.simulate.inmemory import simulated_raw
+
+sys.path.insert(0, str(Path(__file__).parent))
+from montecarlo import summary  # noqa: E402
+from montecarlo_chunked import _context  # noqa: E402
+
+
+def _calibrated(ctx, raw) -> RunEstimates:  # type: ignore[no-untyped-def]
+    from strapcal.analysis.pipeline import calibrate
+
+    results = calibrate(ctx.service, raw, True, [], ctx.specs, with_budget=False)
+    values, sigmas = printed(results)
+    if ctx.subset is None:
+        values["canonical"], sigmas["canonical"] = {}, {}
+    ref = results.header.parameters_temperature
+    return RunEstimates(values, sigmas, None if ref is None else ref.value)
+
+
+def pair_run(ctx, seeds):  # type: ignore[no-untyped-def]
+    """(after, before) RunEstimates of one run, or the StrapcalError's message."""
+    sim_seed, stand_seq = seeds
+    common, own = draw_stand_errors(ctx.service, stand_seq)
+    truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own)
+    try:
+        raw = simulated_raw(ctx.service, truth, sim_seed)
+        after = _calibrated(ctx, raw)
+        saved = BP.StaticModel.projection
+        BP.StaticModel.projection = lambda self, keep, datasheet: np.eye(int(keep.sum()))
+        try:
+            before = _calibrated(ctx, raw)
+        finally:
+            BP.StaticModel.projection = saved
+    except StrapcalError as exc:
+        return f"{exc}"
+    return after, before
+
+
+def _report(ctx, notes, estimates, label: str, seed: int) -> None:  # type: ignore[no-untyped-def]
+    runs = len(estimates)
+    errors, truth = _stack(ctx, estimates)
+    sigmas = {
+        m: {c: np.array([e.sigmas[m][c] for e in estimates]) for c in estimates[0].sigmas[m]}
+        for m in ("regression", "canonical")
+    }
+    rows = _rows(ctx, errors, sigmas, _units(ctx), runs, truth)
+    degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
+    report = MonteCarloReport(runs, seed, rows, errors, degrees, notes)
+    print(f"== {label}: {runs} runs, varied truth, stand model {ctx.service.stand.error_model}")
+    print(summary(report))
+    print(montecarlo_text(report))
+    print()
+
+
+def main() -> None:
+    """`run` or `report` (module doc)."""
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("what", choices=("run", "report"))
+    ap.add_argument("example")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--runs", type=int, default=60)
+    ap.add_argument("--chunk", type=int, default=5)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=1)
+    args = ap.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    ctx, notes = _context(args.example, False)
+    if args.what == "run":
+        seeds = run_seeds(args.seed, args.runs)
+        for start in range(0, args.runs, args.chunk):
+            path = out / f"{args.example}-pair-s{args.seed}-{start:04d}.pkl"
+            if path.exists():
+                continue
+            t0 = time.perf_counter()
+            part = list(parallel_map(pair_run, ctx, seeds[start : start + args.chunk], args.jobs))
+            tmp = path.with_suffix(".tmp")
+            tmp.write_bytes(pickle.dumps(part))
+            tmp.replace(path)
+            print(f"{path.name}: {len(part)} runs, {time.perf_counter() - t0:.0f} s", flush=True)
+        return
+    pairs, failed = [], []
+    for path in sorted(out.glob(f"{args.example}-pair-s{args.seed}-*.pkl")):
+        start = int(path.stem.rsplit("-", 1)[1])
+        for k, e in enumerate(pickle.loads(path.read_bytes())):
+            (failed.append((start + k, e)) if isinstance(e, str) else pairs.append(e))
+    for k, message in failed:
+        print(f"run {k} failed (left out): {message}")
+    if len(pairs) < 2:
+        raise SystemExit(f"{args.example}: {len(pairs)} runs stored, need at least 2")
+    same = sum(
+        all(np.array_equal(a.sigmas[m][c], b.sigmas[m][c]) for m in a.sigmas for c in a.sigmas[m])
+        for a, b in pairs
+    )
+    print(f"{args.example}: {same} of {len(pairs)} runs print the same σ before and after")
+    _report(ctx, notes, [a for a, _ in pairs], f"{args.example} after", args.seed)
+    _report(ctx, notes, [b for _, b in pairs], f"{args.example} before", args.seed)
+
+
+if __name__ == "__main__":
+    main()
