@@ -1,7 +1,7 @@
 """Monte Carlo of the printed σ before and after the bias estimate's projection, same runs.
 
     .venv/bin/python benchmarks/bias_before_after.py run EXAMPLE --out DIR
-        [--runs 60] [--chunk 5] [--seed 1] [--jobs 1]
+        [--runs 60] [--chunk 5] [--seed 1] [--jobs 1] [--first 0]
     .venv/bin/python benchmarks/bias_before_after.py report EXAMPLE --out DIR
 
 The projection of the stand's patterns out of the static residuals
@@ -98,13 +98,14 @@ def main() -> None:
     ap.add_argument("--chunk", type=int, default=5)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--first", type=int, default=0, help="run chunks from this run on")
     args = ap.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     ctx, notes = _context(args.example, False)
     if args.what == "run":
         seeds = run_seeds(args.seed, args.runs)
-        for start in range(0, args.runs, args.chunk):
+        for start in range(args.first - args.first % args.chunk, args.runs, args.chunk):
             path = out / f"{args.example}-pair-s{args.seed}-{start:04d}.pkl"
             if path.exists():
                 continue
