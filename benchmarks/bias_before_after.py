@@ -129,7 +129,7 @@ def main() -> None:
         all(np.array_equal(a.sigmas[m][c], b.sigmas[m][c]) for m in a.sigmas for c in a.sigmas[m])
         for a, b in pairs
     )
-    print(f"{args.example}: {same} of {len(pairs)} runs print the same σ before and after")
+    print(f"{args.example}: {same} of {len(pairs)} runs print the same σ (1e-12) before and after")
     _report(ctx, notes, [a for a, _ in pairs], f"{args.example} after", args.seed)
     _report(ctx, notes, [b for _, b in pairs], f"{args.example} before", args.seed)
 
