@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="1b39702165b23eaecba9abdd6c9207856acc56f0e59789ba3b0e0ebed5e214c2">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="70b916ae979a155a55dc928ae4cde13de2241cbbf8562447004f6a21c3f283ed">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="965a1b2efb0727f65489d8ed367975381d85f3183b12c7a09666c1c0448bab26">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -1451,7 +1451,7 @@
         <physical-parameter name="alpha_z" value="0.9554867550450636" sigma="2.6513178097197515e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0014275625418676" noise-sigma="1.006258951575374" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.02424068405547681" bias-instability-data="0.0" quantisation-floor="6.027437884510982e-10" adequacy-chi2="25.730073682420826" adequacy-dof="203" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0014275625418676" noise-sigma="1.006258951575374" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.049390107784602795" bias-instability-data="0.04939010778460279" quantisation-floor="6.027437884510982e-10" adequacy-chi2="25.02652750173752" adequacy-dof="203" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1463,13 +1463,13 @@
       </features>
       <coefficients>-0.046542481051484175 0.002420764154013797 0.00023420498296564666 -0.0005620492597697833 577354.2586947415 -816450.7345724239 30.76259116357269</coefficients>
       <covariance>
-        <row>0.015083075842198765 3.775208210119634e-05 -0.00033551652922797536 -0.00014462163116682998 0.0007665447241309175 0.0009592077464188791 0.0002993032890975216</row>
-        <row>3.775208210119634e-05 0.0003037633539049042 0.00018954192399184353 -1.3698846718477033e-05 5.920270378770224e-05 7.045958165184615e-05 2.1592803507534836e-05</row>
-        <row>-0.00033551652922797536 0.00018954192399184353 0.0006019982299660859 -8.24634436309855e-06 4.2997269293702675e-05 5.679805152228137e-05 1.66500717374406e-05</row>
-        <row>-0.00014462163116682998 -1.3698846718477033e-05 -8.24634436309855e-06 0.0007618232600435527 1.626077700147013e-05 2.0280483154661383e-05 1.548466000421043e-05</row>
-        <row>0.0007665447241309175 5.920270378770224e-05 4.2997269293702675e-05 1.626077700147013e-05 12.196522950381151 13.731845080945359 4.007667585233611</row>
-        <row>0.0009592077464188791 7.045958165184615e-05 5.679805152228137e-05 2.0280483154661383e-05 13.731845080945359 18.611166466379238 5.0303002687859575</row>
-        <row>0.0002993032890975216 2.1592803507534836e-05 1.66500717374406e-05 1.548466000421043e-05 4.007667585233611 5.0303002687859575 76.0595689575244</row>
+        <row>0.01509537230507755 3.796943320523088e-05 -0.00033531302064921943 -0.0001445589002110455 0.0007665447241404983 0.0009592077464192935 0.00029930328909829685</row>
+        <row>3.796943320523088e-05 0.00030406655607020504 0.0001895507474696905 -1.3690810887791283e-05 5.920638142451593e-05 7.045978234693821e-05 2.1593004202982446e-05</row>
+        <row>-0.00033531302064921943 0.0001895507474696905 0.0006024341469340921 -8.233547397695594e-06 4.299746998834203e-05 5.6801729159770697e-05 1.665027243259539e-05</row>
+        <row>-0.0001445589002110455 -1.3690810887791283e-05 -8.233547397695594e-06 0.0007622576916349987 1.6260977696464417e-05 2.0280683849829193e-05 1.5488337641748458e-05</row>
+        <row>0.0007665447241404983 5.920638142451593e-05 4.299746998834203e-05 1.6260977696464417e-05 12.197121787544756 13.73187776054001 4.007700264828264</row>
+        <row>0.0009592077464192935 7.045978234693821e-05 5.6801729159770697e-05 2.0280683849829193e-05 13.73187776054001 18.611765303543148 5.0303329483808845</row>
+        <row>0.00029930328909829685 2.1593004202982446e-05 1.665027243259539e-05 1.5488337641748458e-05 4.007700264828264 5.0303329483808845 76.06016779468831</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="1.0013046589107384" rms-held-out="1.0026592903567275" identifiable="true"/>
@@ -1689,18 +1689,18 @@
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="4.6544116106043595e-08" sigma="1.228174888896999e-07" unit="rad/s" nominal="0.0" tolerance="2.42406840554768e-05" passed="true"/>
-        <physical-parameter name="beta" value="1.0000351303695566e-06" sigma="1.8778651639942957e-12" unit="rad/s per reading unit" nominal="1e-06" tolerance="1e-08" passed="true"/>
-        <physical-parameter name="delta_1" value="-2.9547797293284294e-05" sigma="5.223371895595055e-06" unit="rad" nominal="0.0"/>
-        <physical-parameter name="delta_2" value="3.076367188305071e-05" sigma="8.72152643756814e-06" unit="rad" nominal="0.0"/>
-        <physical-parameter name="tau" value="-1.2064440297376264e-09" sigma="1.7997428935710517e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
-        <physical-parameter name="rho" value="-1.8907377291947348e-09" sigma="2.6226789597822582e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
-        <physical-parameter name="epsilon" value="-1.0958521196622984e-09" sigma="2.5611522229788333e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
-        <physical-parameter name="alpha_x" value="3.767844138824472e-05" sigma="1.0681888182864263e-05" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.95528689059194" sigma="5.223346168088805e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="mu" value="4.6544116106043595e-08" sigma="1.2286754210947696e-07" unit="rad/s" nominal="0.0" tolerance="2.42406840554768e-05" passed="true"/>
+        <physical-parameter name="beta" value="1.0000351303695566e-06" sigma="1.878016421489826e-12" unit="rad/s per reading unit" nominal="1e-06" tolerance="1e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="-2.9547797293284294e-05" sigma="5.223432171701079e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="3.076367188305071e-05" sigma="8.721560770924018e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="-1.2064440297376264e-09" sigma="1.8008076939354588e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
+        <physical-parameter name="rho" value="-1.8907377291947348e-09" sigma="2.6234055448578097e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
+        <physical-parameter name="epsilon" value="-1.0958521196622984e-09" sigma="2.5619507112341115e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
+        <physical-parameter name="alpha_x" value="3.767844138824472e-05" sigma="1.0681930233414601e-05" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.95528689059194" sigma="5.22340644430193e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0035521590799372" noise-sigma="0.9983208539675235" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.024240684055476816" bias-instability-data="0.0" quantisation-floor="8.251732479683225e-10" adequacy-chi2="17.149627878054208" adequacy-dof="203" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0035521590799372" noise-sigma="0.9983208539675235" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.024240684055476816" bias-instability-data="0.011307768644265487" quantisation-floor="8.251732479683225e-10" adequacy-chi2="17.149627878054208" adequacy-dof="203" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1949,7 +1949,7 @@
         <physical-parameter name="alpha_z" value="0.9553600096378989" sigma="2.0588739568970645e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="0.9999586394005431" noise-sigma="0.9941366781700982" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.024240684055476823" bias-instability-data="0.0" quantisation-floor="9.72777178532713e-10" adequacy-chi2="20.56799640418789" adequacy-dof="203" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="0.9999586394005431" noise-sigma="0.9941366781700982" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.033339726187390326" bias-instability-data="0.03333972618739031" quantisation-floor="9.72777178532713e-10" adequacy-chi2="20.424703027581913" adequacy-dof="203" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1961,13 +1961,13 @@
       </features>
       <coefficients>-0.07570166018091395 0.0017363490637257147 -0.001624789794725472 0.001393926099572501 577292.9461352628 408241.57008764567 -707132.2424099375</coefficients>
       <covariance>
-        <row>0.017220396761034065 2.269800420254011e-05 0.0001273199633631313 -0.00038852710111467333 0.0011386904806247608 0.0004160504440586302 0.0005382022350489512</row>
-        <row>2.269800420254011e-05 0.0003655385398927715 -0.0001217999367125479 0.00017562686675729781 8.506056171037353e-05 2.717042511697702e-05 3.9139948565950226e-05</row>
-        <row>0.0001273199633631313 -0.0001217999367125479 0.0007310057658983411 0.00011697167134888981 4.674397389121435e-05 2.5357232193788188e-05 2.3567119173437272e-05</row>
-        <row>-0.00038852710111467333 0.00017562686675729781 0.00011697167134888981 0.0006798261755124518 3.0980969321804766e-05 1.1822713183768468e-05 2.0304451275153877e-05</row>
-        <row>0.0011386904806247608 8.506056171037353e-05 4.674397389121435e-05 3.0980969321804766e-05 25.523859017614207 7.7538613510559635 11.735861668772126</row>
-        <row>0.0004160504440586302 2.717042511697702e-05 2.5357232193788188e-05 1.1822713183768468e-05 7.7538613510559635 59.64211866242788 35.07843959204008</row>
-        <row>0.0005382022350489512 3.9139948565950226e-05 2.3567119173437272e-05 2.0304451275153877e-05 11.735861668772126 35.07843959204008 25.957558991396112</row>
+        <row>0.01722387583069518 2.2759499905760667e-05 0.0001273775425653056 -0.00038850935248506874 0.0011386904806274716 0.00041605044405874746 0.0005382022350491706</row>
+        <row>2.2759499905760667e-05 0.000365624325656115 -0.0001217974402634157 0.00017562914035540618 8.506160223355399e-05 2.717048190015221e-05 3.914000534922602e-05</row>
+        <row>0.0001273775425653056 -0.0001217974402634157 0.0007311291009999151 0.00011697529202700894 4.674403067426147e-05 2.5358272717159812e-05 2.3567175956630214e-05</row>
+        <row>-0.00038850935248506874 0.00017562914035540618 0.00011697529202700894 0.0006799490903526403 3.09810261049523e-05 1.1822769966965096e-05 2.030549179853928e-05</row>
+        <row>0.0011386904806274716 8.506160223355399e-05 4.674403067426147e-05 3.09810261049523e-05 25.524028448143003 7.753870597177178 11.73587091489334</row>
+        <row>0.00041605044405874746 2.717048190015221e-05 2.5358272717159812e-05 1.1822769966965096e-05 7.753870597177178 59.64228809295676 35.078448838161364</row>
+        <row>0.0005382022350491706 3.914000534922602e-05 2.3567175956630214e-05 2.030549179853928e-05 11.73587091489334 35.078448838161364 25.957728421924994</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="0.9998359160479152" rms-held-out="1.0012461853092842" identifiable="true"/>
@@ -2187,15 +2187,15 @@
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="7.570301022514036e-08" sigma="1.3122884988656898e-07" unit="rad/s" nominal="0.0" tolerance="2.42406840554768e-05" passed="true"/>
-        <physical-parameter name="beta" value="1.0000178337466203e-06" sigma="2.2905720553989557e-12" unit="rad/s per reading unit" nominal="1e-06" tolerance="1e-08" passed="true"/>
-        <physical-parameter name="delta_1" value="5.777578115346811e-05" sigma="4.927278958848433e-06" unit="rad" nominal="0.0"/>
-        <physical-parameter name="delta_2" value="1.855095908187085e-05" sigma="9.033431760093916e-06" unit="rad" nominal="0.0"/>
-        <physical-parameter name="tau" value="6.465017182827893e-10" sigma="1.7755431261019212e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
-        <physical-parameter name="rho" value="-1.3248422495664155e-09" sigma="2.7150234133574776e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
-        <physical-parameter name="epsilon" value="-2.3291585306678728e-09" sigma="2.6908052469640804e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
-        <physical-parameter name="alpha_x" value="4.188812924053112" sigma="1.106317735001267e-05" unit="rad" nominal="4.1887902047863905" tolerance="0.008726646259971648" passed="true"/>
-        <physical-parameter name="alpha_z" value="0.9553742139574177" sigma="4.927310848265421e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="mu" value="7.570301022514036e-08" sigma="1.3124210542468285e-07" unit="rad/s" nominal="0.0" tolerance="2.42406840554768e-05" passed="true"/>
+        <physical-parameter name="beta" value="1.0000178337466203e-06" sigma="2.2906071801015315e-12" unit="rad/s per reading unit" nominal="1e-06" tolerance="1e-08" passed="true"/>
+        <physical-parameter name="delta_1" value="5.777578115346811e-05" sigma="4.927296205511066e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="delta_2" value="1.855095908187085e-05" sigma="9.033441581625366e-06" unit="rad" nominal="0.0"/>
+        <physical-parameter name="tau" value="6.465017182827893e-10" sigma="1.7758467886698798e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
+        <physical-parameter name="rho" value="-1.3248422495664155e-09" sigma="2.7152365454697594e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
+        <physical-parameter name="epsilon" value="-2.3291585306678728e-09" sigma="2.691006794048235e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true"/>
+        <physical-parameter name="alpha_x" value="4.188812924053112" sigma="1.1063189378393146e-05" unit="rad" nominal="4.1887902047863905" tolerance="0.008726646259971648" passed="true"/>
+        <physical-parameter name="alpha_z" value="0.9553742139574177" sigma="4.927328094850988e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true"/>
       </parameters>
     </channel-fit>
   </fits>
@@ -2433,25 +2433,25 @@
       <canonical-channel channel="G1">
         <coefficients>0.007916666666665684 -0.006324833769328672 -0.0026181713003800397 -0.0037591639477893624 577354.0407471461 -816451.1417750041 30.72080604527165</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-7.91694314612477e-09" sigma-noise="2.009748083129934e-08" sigma-stand="2.638792157588188e-10" sigma-total="2.009921311904906e-08" unit="rad/s" sigma-model="0.0">
+          <canonical-parameter name="mu" value="-7.91694314612477e-09" sigma-noise="2.1933337435700484e-08" sigma-stand="2.638792157588188e-10" sigma-total="2.1934924739073297e-08" unit="rad/s" sigma-model="0.0">
             <stand-contributions>1.6508578114916105e-29 4.5870020889652035e-28 0.0 3.865684521242274e-27 4.973495165891833e-11 2.4890743146879054e-10 7.213713088682997e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.0000349237211477e-06" sigma-noise="8.63493361284992e-14" sigma-stand="2.424203339382571e-12" sigma-total="2.4257407195583456e-12" unit="rad/s per reading unit" sigma-model="0.0">
+          <canonical-parameter name="beta" value="1.0000349237211477e-06" sigma-noise="9.562974885857177e-14" sigma-stand="2.424203339382571e-12" sigma-total="2.4260888028966216e-12" unit="rad/s per reading unit" sigma-model="0.0">
             <stand-contributions>9.767802401336072e-37 1.3463136154914725e-33 0.0 3.601321441696649e-33 0.0 2.424203332518985e-12 1.8242109794022517e-16 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.546410001027087e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.546552051584076e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
+          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.870366038246577e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.870496199355165e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>3.085482244146643e-15 8.421833149199672e-12 0.0 2.026788256105365e-11 7.165927132948232e-12 1.9936765229574972e-11 8.776089343105036e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.546410000979406e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.546548783416039e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
+          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.870366038192992e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.870493204709285e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>4.20210309360697e-15 1.5143834709489085e-28 0.0 1.8055271658185227e-27 9.47946617803393e-12 1.892539847912302e-11 2.3159168783951096e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="7.378876971362003e-09" sigma-noise="3.5464100010137636e-09" sigma-stand="3.1384864707518625e-11" sigma-total="3.5465488724988904e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
+          <canonical-parameter name="epsilon" value="7.378876971362003e-09" sigma-noise="3.870366038231606e-09" sigma-stand="3.1384864707518625e-11" sigma-total="3.870493286343399e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>1.5035121871000213e-14 4.545939009239246e-28 0.0 8.496844502448292e-28 9.479289663704213e-12 1.892802427347443e-11 2.3170724443329598e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.762724363864933e-05" sigma-noise="1.0575440548141898e-07" sigma-stand="1.2059656248519825e-05" sigma-total="1.2060119934177354e-05" unit="rad" sigma-model="0.0">
+          <canonical-parameter name="alpha_x" value="3.762724363864933e-05" sigma-noise="1.1712038204701177e-07" sigma-stand="1.2059656248519825e-05" sigma-total="1.206022495712058e-05" unit="rad" sigma-model="0.0">
             <stand-contributions>4.250105421703821e-30 2.8385726727881997e-32 0.0 2.26061103154493e-32 0.0 3.636328749550791e-06 1.1498366060343254e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552873036635858" sigma-noise="8.634632059367668e-08" sigma-stand="1.7142173701309747e-06" sigma-total="1.7163906545826977e-06" unit="rad" sigma-model="0.0">
+          <canonical-parameter name="alpha_z" value="0.9552873036635858" sigma-noise="9.562640922852154e-08" sigma-stand="1.7142173701309747e-06" sigma-total="1.7168825242865908e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>7.552116740071653e-31 1.5037362089948734e-27 0.0 2.3340266050552035e-27 0.0 1.714217365277554e-06 1.2899471194017622e-10 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2485,25 +2485,25 @@
       <canonical-channel channel="G3">
         <coefficients>-0.08083333333333324 -0.0018595424011929082 5.520173117485254e-06 0.0007936276647378821 577293.1442393721 408241.4107435914 -707132.3729846058</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="8.083476344412224e-08" sigma-noise="2.0214166796169524e-08" sigma-stand="2.6889150860532447e-10" sigma-total="2.021595513219107e-08" unit="rad/s" sigma-model="0.0">
+          <canonical-parameter name="mu" value="8.083476344412224e-08" sigma-noise="2.0747134400494317e-08" sigma-stand="2.6889150860532447e-10" sigma-total="2.0748876800337284e-08" unit="rad/s" sigma-model="0.0">
             <stand-contributions>2.411689465730712e-31 2.1108409230266162e-27 0.0 1.2287864954976197e-26 4.973495165891832e-11 2.542045625893411e-10 7.217422214540379e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.000017692092235e-06" sigma-noise="8.68431777001429e-14" sigma-stand="5.684939249863575e-12" sigma-total="5.68560251971174e-12" unit="rad/s per reading unit" sigma-model="0.0">
+          <canonical-parameter name="beta" value="1.000017692092235e-06" sigma-noise="8.955184355515177e-14" sigma-stand="5.684939249863575e-12" sigma-total="5.685644537545726e-12" unit="rad/s per reading unit" sigma-model="0.0">
             <stand-contributions>4.198832284987752e-37 1.1824665097099622e-33 0.0 2.5540554701214427e-33 0.0 5.28306872586619e-12 2.0994568612891326e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.56700045592953e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.567208827860264e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
+          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.6610481460762697e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.6612511654967373e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>3.3263751559384068e-15 8.421833149199674e-12 0.0 2.026788256105365e-11 8.402497331893645e-12 2.5039356590981927e-11 1.7529497273366888e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="5.102569024130735e-10" sigma-noise="3.567000455922526e-09" sigma-stand="3.1697494714701464e-11" sigma-total="3.567141290126128e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
+          <canonical-parameter name="rho" value="5.102569024130735e-10" sigma-noise="3.6610481460690137e-09" sigma-stand="3.1697494714701464e-11" sigma-total="3.6611853625576717e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>1.039694081236804e-15 3.377139280357932e-28 0.0 2.2601502745145753e-27 8.402651281197164e-12 2.5039300931179328e-11 1.7525981582553404e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.5670004559262134e-09" sigma-stand="3.514177815937386e-11" sigma-total="3.5671735585965e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
+          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.661048146072833e-09" sigma-stand="3.514177815937386e-11" sigma-total="3.661216802162299e-09" unit="rad/s/(m/s^2)" sigma-model="0.0">
             <stand-contributions>2.1968984258417053e-15 7.481192035127686e-28 0.0 3.75980054887877e-27 9.479515454797163e-12 2.465260545619588e-11 2.3180431366557554e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="4.188813173016692" sigma-noise="1.0635453424509837e-07" sigma-stand="1.1641092573369298e-05" sigma-total="1.1641578397653316e-05" unit="rad" sigma-model="0.0">
+          <canonical-parameter name="alpha_x" value="4.188813173016692" sigma-noise="1.096717654089529e-07" sigma-stand="1.1641092573369298e-05" sigma-total="1.1641609175620084e-05" unit="rad" sigma-model="0.0">
             <stand-contributions>3.813439919831609e-33 2.2445788432765318e-27 0.0 6.977016058865438e-27 0.0 3.6356594932154552e-06 1.105879814225516e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9553740714867598" sigma-noise="8.684164128981534e-08" sigma-stand="7.015659745315075e-06" sigma-total="7.016197198817625e-06" unit="rad" sigma-model="0.0">
+          <canonical-parameter name="alpha_z" value="0.9553740714867598" sigma-noise="8.955025922370589e-08" sigma-stand="7.015659745315075e-06" sigma-total="7.016231246970229e-06" unit="rad" sigma-model="0.0">
             <stand-contributions>1.0685001803720925e-30 4.289095494348962e-29 0.0 1.6912707058566973e-27 0.0 6.856838718497775e-06 1.4843329985364367e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2565,13 +2565,13 @@
       <normalised-error channel="A3" parameter="epsilon" value="0.0"/>
       <normalised-error channel="A3" parameter="alpha_x" value="0.09454707326511594"/>
       <normalised-error channel="A3" parameter="alpha_z" value="0.056905416097470435"/>
-      <normalised-error channel="G1" parameter="mu" value="0.00016970320122127927"/>
-      <normalised-error channel="G1" parameter="beta" value="0.020480482840178768"/>
-      <normalised-error channel="G1" parameter="tau" value="2.9944517374229857e-05"/>
-      <normalised-error channel="G1" parameter="rho" value="2.9944489780185518e-05"/>
-      <normalised-error channel="G1" parameter="epsilon" value="2.9944490532336606e-05"/>
-      <normalised-error channel="G1" parameter="alpha_x" value="0.10182691968188315"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.014491959804780246"/>
+      <normalised-error channel="G1" parameter="mu" value="0.000185202620854875"/>
+      <normalised-error channel="G1" parameter="beta" value="0.020483421701195128"/>
+      <normalised-error channel="G1" parameter="tau" value="3.267966718173903e-05"/>
+      <normalised-error channel="G1" parameter="rho" value="3.2679641897117724e-05"/>
+      <normalised-error channel="G1" parameter="epsilon" value="3.267964258637706e-05"/>
+      <normalised-error channel="G1" parameter="alpha_x" value="0.10182780641956594"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.014496112796384446"/>
       <normalised-error channel="G2" parameter="mu" value="0.0001640299002141124"/>
       <normalised-error channel="G2" parameter="beta" value="0.04800446098804912"/>
       <normalised-error channel="G2" parameter="tau" value="2.8943857840139205e-05"/>
@@ -2579,13 +2579,13 @@
       <normalised-error channel="G2" parameter="epsilon" value="2.894326494351213e-05"/>
       <normalised-error channel="G2" parameter="alpha_x" value="0.09829327936710344"/>
       <normalised-error channel="G2" parameter="alpha_z" value="0.05923937569996295"/>
-      <normalised-error channel="G3" parameter="mu" value="0.00017068888624436306"/>
-      <normalised-error channel="G3" parameter="beta" value="0.048004261289948814"/>
-      <normalised-error channel="G3" parameter="tau" value="3.011892823500423e-05"/>
-      <normalised-error channel="G3" parameter="rho" value="3.011835799528299e-05"/>
-      <normalised-error channel="G3" parameter="epsilon" value="3.0118630446880382e-05"/>
-      <normalised-error channel="G3" parameter="alpha_x" value="0.09829305802414066"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.05923968853838676"/>
+      <normalised-error channel="G3" parameter="mu" value="0.00017518849090793486"/>
+      <normalised-error channel="G3" parameter="beta" value="0.048004616051836334"/>
+      <normalised-error channel="G3" parameter="tau" value="3.0912953635536774e-05"/>
+      <normalised-error channel="G3" parameter="rho" value="3.09123980431689e-05"/>
+      <normalised-error channel="G3" parameter="epsilon" value="3.091266349642415e-05"/>
+      <normalised-error channel="G3" parameter="alpha_x" value="0.09829331789100494"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.059239976016332206"/>
     </table>
   </canonical>
   <noise>
@@ -2636,17 +2636,17 @@
         <stand>3.8478504497869873e-07 1.0326779499692026e-16 0.0 8.331914012777071e-17 3.8294570845700313e-16 3.3652244803603505e-06 3.8294570845700313e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425255052385763e-07 7.72448986663051e-12 1.2448887309901142e-10 6.2577206491078e-11 2.7617836020412864e-16 7.083290294094756e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S001" channel="G1" sigma-stand="0.0007803836340838401" sigma-channel="0.2619856992851613" sigma-noise="0.09542285807146242" total="0.2788236673438569">
+      <budget-entry position="S001" channel="G1" sigma-stand="0.0007803836340838401" sigma-channel="0.2620810779587422" sigma-noise="0.09542285807146242" total="0.2789132880756295">
         <stand>4.841514465588161e-08 4.772853133326595e-05 0.0 0.0001148497543460634 0.00048727365379017427 0.000344469023090959 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.52232715763823e-05 0.10199201061515614 0.1486186907436429 0.14513217058251238 0.0003578696233936219 0.00025707785194416694</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522852515310234e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.00035787103219086407 0.0002570808185634365</channel-parameters>
       </budget-entry>
       <budget-entry position="S001" channel="G2" sigma-stand="0.00045899583394766295" sigma-channel="0.2876729740542901" sigma-noise="0.09202779856449517" total="0.30203487611043056">
         <stand>9.928099722901832e-09 8.75183281391513e-05 0.0 9.181293457854636e-05 0.00024364040353517047 0.00027543930419783125 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010465247087439271 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00017868725754339296 5.90939689475672e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S001" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.2725261903839784" sigma-noise="0.09601428636372535" total="0.28894708935532215">
+      <budget-entry position="S001" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.27255213593358496" sigma-noise="0.09601428636372535" total="0.2889715605447488">
         <stand>3.472931486651234e-08 7.929897946493777e-06 0.0 0.00032150299533957144 0.00024364649704163968 0.000964707977101339 0.00024364649704163968 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.3032725850381e-05 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.00018532923144908738 0.0003437033803721095</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3032925700291066e-05 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.00018532943294730426 0.00034370458340352803</channel-parameters>
       </budget-entry>
       <budget-entry position="S002" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.707261989832894e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904336171604e-06">
         <stand>3.849016899258435e-07 1.1596926744336134e-16 0.0 3.817321790047661e-16 2.526180000291452e-16 4.6013239364078117e-10 2.526180000291452e-16 0.0</stand>
@@ -2660,17 +2660,17 @@
         <stand>3.8478504497869873e-07 9.571118548269349e-17 0.0 4.407435221585219e-17 4.630907413258056e-16 3.36522447993002e-06 4.630907413258056e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425255052517281e-07 6.89564801786495e-11 1.0058251104202389e-10 2.3454688753061645e-12 3.3397852160402344e-16 7.083290293023189e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S002" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26198559741586586" sigma-noise="0.09542285807146242" total="0.2788227035863628">
+      <budget-entry position="S002" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26208097612676623" sigma-noise="0.09542285807146242" total="0.27891232462804366">
         <stand>4.841514465588161e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.835971181308698e-08 1.0721066408421743e-07 1.835971181308698e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.309992590409814e-06 0.10199201061515614 0.1486186907436429 0.14513217058251238 1.3483969636072614e-08 0.00038083046277559586</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.310178654724025e-06 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.3484022717356955e-08 0.0003808348574715246</channel-parameters>
       </budget-entry>
       <budget-entry position="S002" channel="G2" sigma-stand="0.0008635221437782968" sigma-channel="0.2876730826986146" sigma-noise="0.09202779856449517" total="0.3020358652353128">
         <stand>9.928099722901832e-09 7.069663318412719e-05 0.0 4.450493845565829e-06 0.00042205048183036097 0.0006199995592186967 0.00042205048183036097 0.0</stand>
         <channel-parameters>0.1460228396157273 8.454960338099566e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.000309534223588857 7.695053926626118e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S002" channel="G3" sigma-stand="0.0008636234271967324" sigma-channel="0.2725261871674468" sigma-noise="0.09601428636372535" total="0.28894638209084">
+      <budget-entry position="S002" channel="G3" sigma-stand="0.0008636234271967324" sigma-channel="0.27255213271732465" sigma-noise="0.09601428636372535" total="0.28897085334012773">
         <stand>3.472931486651234e-08 7.069435253147807e-05 0.0 4.460348929779595e-06 0.000422030254712649 0.0006201683358724769 0.000422030254712649 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011786704556555331 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.0003210164878372571 0.00018425901766606573</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011786885299392452 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.0003210168368607187 0.00018425966260993316</channel-parameters>
       </budget-entry>
       <budget-entry position="S003" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="1.70726198917069e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904329764158e-06">
         <stand>3.849016899258435e-07 5.200739150417745e-18 0.0 1.9353737700281853e-16 9.221876220098337e-16 4.601326031529396e-10 9.221876220098337e-16 0.0</stand>
@@ -2684,17 +2684,17 @@
         <stand>3.8478504497869873e-07 1.594121275990443e-17 0.0 3.7020610720864425e-16 3.829457084570032e-16 3.3652244794996897e-06 3.829457084570032e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.42525505390563e-07 8.536721622386426e-11 1.130555552877753e-11 6.2583015913414e-11 2.761783602041287e-16 7.083290292735998e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S003" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.2619856992931318" sigma-noise="0.09542285807146242" total="0.2788236676231468">
+      <budget-entry position="S003" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.2620810779667098" sigma-noise="0.09542285807146242" total="0.2789132883548297">
         <stand>4.841514465588161e-08 4.7725069180516135e-05 0.0 0.00011486773482396545 0.00048727365379017427 0.0003446834444191275 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.521853080641523e-05 0.10199201061515614 0.1486186907436429 0.14513217058251238 0.0003578696233936219 0.00025708717720379783</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522378400127773e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.00035787103219086407 0.00025709014393067876</channel-parameters>
       </budget-entry>
       <budget-entry position="S003" channel="G2" sigma-stand="0.0010735617306157053" sigma-channel="0.28767298493704296" sigma-noise="0.09202779856449517" total="0.30203644565847493">
         <stand>9.928099722901832e-09 7.930845987783665e-06 0.0 0.0003215197712591234 0.00024364040353517052 0.0009645598142395622 0.00024364040353517052 0.0</stand>
         <channel-parameters>0.1460228396157273 9.5409727703213e-06 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.000178687257543393 0.0001435776951905781</channel-parameters>
       </budget-entry>
-      <budget-entry position="S003" channel="G3" sigma-stand="0.000459114464718499" sigma-channel="0.27252604917506684" sigma-noise="0.09601428636372535" total="0.2889453260584052">
+      <budget-entry position="S003" channel="G3" sigma-stand="0.000459114464718499" sigma-channel="0.272551994738045" sigma-noise="0.09601428636372535" total="0.28896979739708867">
         <stand>3.472931486651234e-08 8.7513565802086e-05 0.0 9.180990118699665e-05 0.00024364649704163962 0.00027562869464361464 0.00024364649704163962 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00014595986964930494 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.00018532923144908733 0.0001415321468777917</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014596210786617205 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.00018532943294730423 0.0001415326422689608</channel-parameters>
       </budget-entry>
       <budget-entry position="S004" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.7072619878931804e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904317401453e-06">
         <stand>3.849016899258435e-07 5.793076126557418e-17 0.0 5.21406951277138e-16 2.5261800002914507e-16 4.6013239364078117e-10 2.5261800002914507e-16 0.0</stand>
@@ -2708,17 +2708,17 @@
         <stand>3.8478504497869873e-07 2.349782227413119e-17 0.0 3.309613192967258e-16 4.630907413258055e-16 3.36522447993002e-06 4.630907413258055e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425255053774112e-07 2.413522591184529e-11 3.521191758576502e-11 1.2281475352918583e-10 3.339785216040234e-16 7.083290293807566e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S004" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26198538587493375" sigma-noise="0.09542285807146242" total="0.27882232396574075">
+      <budget-entry position="S004" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.2620807646622612" sigma-noise="0.09542285807146242" total="0.27891194512887774">
         <stand>4.841514465588161e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813146654e-08 1.0721066408430182e-07 1.8359711813146654e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00012813180979238774 0.10199201061515614 0.1486186907436429 0.14513217058251238 1.348396963611644e-08 0.000133334566372369</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00012814213049965606 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.348402271740078e-08 0.00013333610502259076</channel-parameters>
       </budget-entry>
       <budget-entry position="S004" channel="G2" sigma-stand="0.0008922415680064899" sigma-channel="0.28767308898098465" sigma-noise="0.09202779856449517" total="0.30203595469331873">
         <stand>9.928099722901832e-09 2.4752540942807793e-05 0.0 0.0002341573305261428 0.0004220504818303609 0.0006199995592186968 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.9643840263718323e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00030953422358885694 0.00012572112487188418</channel-parameters>
       </budget-entry>
-      <budget-entry position="S004" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.27252626869014007" sigma-noise="0.09601428636372535" total="0.2889465462335501">
+      <budget-entry position="S004" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.2725522142322982" sigma-noise="0.09601428636372535" total="0.288971017468976">
         <stand>3.472931486651234e-08 2.4749111217101707e-05 0.0 0.00023415344308235438 0.0004220302547126491 0.0006201683358724768 0.0004220302547126491 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.112554993413262e-05 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.00032101648783725717 0.00030097650958383547</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.112618057253859e-05 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.0003210168368607187 0.0003009775630625556</channel-parameters>
       </budget-entry>
       <budget-entry position="S005" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="2.2842744058846515e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057909871957e-06">
         <stand>3.849016899258435e-07 5.2837767027369415e-17 0.0 5.386260473044675e-17 9.221876220098337e-16 4.601321841289593e-10 9.221880977553831e-16 0.0</stand>
@@ -2732,17 +2732,17 @@
         <stand>3.847850449786988e-07 1.0326779499692026e-16 0.0 8.331914012777079e-17 3.8294570845700313e-16 3.36522448036035e-06 3.8294547054951037e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439672802231711e-06 7.724489866630525e-12 1.2448887309901142e-10 6.2577206491078e-11 2.7617818862654003e-16 7.083290294094756e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S005" channel="G1" sigma-stand="0.00078038363408384" sigma-channel="0.2619856993287361" sigma-noise="0.09542285807146242" total="0.27882366738480024">
+      <budget-entry position="S005" channel="G1" sigma-stand="0.00078038363408384" sigma-channel="0.2620810780023081" sigma-noise="0.09542285807146242" total="0.2789132881165663">
         <stand>4.841514465588161e-08 4.772853133326595e-05 0.0 0.00011484975434606338 0.00048727365379017427 0.00034446902309095897 0.00048727365379017416 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.539806644339892e-05 0.10199201061515614 0.14861869074364292 0.14513217058251235 0.00035786962339362185 0.00025707785194416694</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.540333409942259e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.000357871032190864 0.00025708081856343657</channel-parameters>
       </budget-entry>
       <budget-entry position="S005" channel="G2" sigma-stand="0.00045899583394766306" sigma-channel="0.2876729740025559" sigma-noise="0.09202779856449517" total="0.30203487606115637">
         <stand>9.928099722901832e-09 8.75183281391513e-05 0.0 9.181293457854641e-05 0.00024364040353517047 0.0002754393041978314 0.0002436404035351704 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010451016516506023 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00017868725754339294 5.909396894756722e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S005" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.2725261904007834" sigma-noise="0.09601428636372535" total="0.2889470893711721">
+      <budget-entry position="S005" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.27255213595038885" sigma-noise="0.09601428636372535" total="0.2889715605605979">
         <stand>3.4729314866512336e-08 7.929897946493796e-06 0.0 0.00032150299533957144 0.00024364649704163968 0.0009647079771013393 0.00024364649704163962 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.3379519880459576e-05 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.00018532923144908733 0.00034370338037210957</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3379725048271401e-05 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.00018532943294730423 0.0003437045834035281</channel-parameters>
       </budget-entry>
       <budget-entry position="S006" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.284274404430636e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057895600447e-06">
         <stand>3.849016899258435e-07 5.793076126557418e-17 0.0 5.21406951277138e-16 2.5261800002914537e-16 4.6013239364111763e-10 2.5261847577469457e-16 0.0</stand>
@@ -2756,17 +2756,17 @@
         <stand>3.847850449786988e-07 2.3497822274131192e-17 0.0 3.3096131929672574e-16 4.6309074132580565e-16 3.3652244799300197e-06 4.63090503418313e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439672800843358e-06 2.4135225911845285e-11 3.5211917585765025e-11 1.2281475352918583e-10 3.3397835002643493e-16 7.083290293807566e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S006" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26198538596048077" sigma-noise="0.09542285807146242" total="0.27882232404612195">
+      <budget-entry position="S006" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26208076474779085" sigma-noise="0.09542285807146242" total="0.278911945209246">
         <stand>4.841514465588161e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813069508e-08 1.0721066408427939e-07 1.835971181311497e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00012830660465940435 0.10199201061515614 0.14861869074364292 0.14513217058251235 1.348396963609317e-08 0.000133334566372369</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001283169394459763 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.3484022717377512e-08 0.00013333610502259076</channel-parameters>
       </budget-entry>
       <budget-entry position="S006" channel="G2" sigma-stand="0.0008922415680064899" sigma-channel="0.2876730889663557" sigma-noise="0.09202779856449517" total="0.30203595467938543">
         <stand>9.928099722901832e-09 2.4752540942807793e-05 0.0 0.00023415733052614275 0.000422050481830361 0.0006199995592186968 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.950153455438585e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00030953422358885694 0.00012572112487188415</channel-parameters>
       </budget-entry>
-      <budget-entry position="S006" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.27252626874269364" sigma-noise="0.09601428636372535" total="0.28894654628311717">
+      <budget-entry position="S006" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.2725522142848484" sigma-noise="0.09601428636372535" total="0.28897101751854043">
         <stand>3.4729314866512336e-08 2.4749111217101707e-05 0.0 0.00023415344308235444 0.00042203025471264897 0.0006201683358724768 0.0004220302547126491 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.147234396421119e-05 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.00032101648783725717 0.0003009765095838355</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.147297992051893e-05 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.0003210168368607187 0.00030097756306255563</channel-parameters>
       </budget-entry>
       <budget-entry position="S007" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="2.284274405508305e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057906178745e-06">
         <stand>3.849016899258435e-07 5.200739150417719e-18 0.0 1.9353737700281863e-16 9.221876220098337e-16 4.601326031532761e-10 9.221871462642845e-16 0.0</stand>
@@ -2780,17 +2780,17 @@
         <stand>3.847850449786988e-07 1.5941212759904416e-17 0.0 3.702061072086443e-16 3.829457084570031e-16 3.3652244794996892e-06 3.829459463644959e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.643967280071184e-06 8.536721622386426e-11 1.130555552877749e-11 6.2583015913414e-11 2.7617853178171725e-16 7.083290292735998e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S007" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.26198569933670346" sigma-noise="0.09542285807146242" total="0.27882366766408717">
+      <budget-entry position="S007" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.2620810780102726" sigma-noise="0.09542285807146242" total="0.27891328839576346">
         <stand>4.841514465588161e-08 4.772506918051614e-05 0.0 0.00011486773482396541 0.00048727365379017427 0.00034468344441912756 0.0004872736537901744 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.539332567343187e-05 0.10199201061515614 0.14861869074364292 0.14513217058251235 0.000357869623393622 0.0002570871772037978</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.539859294759799e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.0003578710321908641 0.00025709014393067876</channel-parameters>
       </budget-entry>
       <budget-entry position="S007" channel="G2" sigma-stand="0.0010735617306157053" sigma-channel="0.28767298493235843" sigma-noise="0.09202779856449517" total="0.30203644565401316">
         <stand>9.928099722901832e-09 7.930845987783638e-06 0.0 0.00032151977125912333 0.0002436404035351704 0.0009645598142395622 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 9.39866706098881e-06 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00017868725754339296 0.0001435776951905781</channel-parameters>
       </budget-entry>
-      <budget-entry position="S007" channel="G3" sigma-stand="0.00045911446471849903" sigma-channel="0.2725260493610239" sigma-noise="0.09601428636372535" total="0.2889453262337953">
+      <budget-entry position="S007" channel="G3" sigma-stand="0.00045911446471849903" sigma-channel="0.27255199492399007" sigma-noise="0.09601428636372535" total="0.2889697975724693">
         <stand>3.4729314866512336e-08 8.7513565802086e-05 0.0 9.18099011869966e-05 0.00024364649704163973 0.0002756286946436146 0.00024364649704163978 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001463066636793835 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.00018532923144908746 0.00014153214687779168</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014630890721415235 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.00018532943294730434 0.00014153264226896077</channel-parameters>
       </budget-entry>
       <budget-entry position="S008" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.2842744062188026e-06" sigma-noise="2.2322121224306745e-07" total="2.327205791315224e-06">
         <stand>3.849016899258435e-07 1.1596926744336134e-16 0.0 3.817321790047661e-16 2.5261800002914547e-16 4.6013239364111763e-10 2.5261752428359617e-16 0.0</stand>
@@ -2804,17 +2804,17 @@
         <stand>3.847850449786988e-07 9.571118548269349e-17 0.0 4.4074352215852154e-17 4.6309074132580565e-16 3.3652244799300197e-06 4.630909792332984e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439672802100192e-06 6.895648017864952e-11 1.0058251104202386e-10 2.3454688753061645e-12 3.3397869318161215e-16 7.083290293023189e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S008" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26198559741746535" sigma-noise="0.09542285807146242" total="0.2788227035878657">
+      <budget-entry position="S008" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26208097612836545" sigma-noise="0.09542285807146242" total="0.27891232462954635">
         <stand>4.841514465588161e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.8359711813009835e-08 1.0721066408436377e-07 1.8359711812879968e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.484787457426441e-06 0.10199201061515614 0.14861869074364292 0.14513217058251235 1.3483969635920577e-08 0.00038083046277559586</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.48498760104428e-06 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.3484022717204917e-08 0.0003808348574715246</channel-parameters>
       </budget-entry>
       <budget-entry position="S008" channel="G2" sigma-stand="0.000863522143778297" sigma-channel="0.2876730826568249" sigma-noise="0.09202779856449517" total="0.30203586519551034">
         <stand>9.928099722901832e-09 7.069663318412716e-05 0.0 4.450493845565796e-06 0.0004220504818303611 0.0006199995592186968 0.0004220504818303611 0.0</stand>
         <channel-parameters>0.1460228396157273 8.440729767166318e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00030953422358885705 7.695053926626118e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S008" channel="G3" sigma-stand="0.0008636234271967322" sigma-channel="0.2725261873176552" sigma-noise="0.09601428636372535" total="0.2889463822325124">
+      <budget-entry position="S008" channel="G3" sigma-stand="0.0008636234271967322" sigma-channel="0.27255213286752333" sigma-noise="0.09601428636372535" total="0.2889708534817924">
         <stand>3.4729314866512336e-08 7.069435253147809e-05 0.0 4.460348929779628e-06 0.00042203025471264897 0.0006201683358724767 0.00042203025471264897 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011821383959563192 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.0003210164878372571 0.00018425901766606567</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011821565234190489 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.00032101683686071867 0.00018425966260993313</channel-parameters>
       </budget-entry>
       <budget-entry position="S009" channel="A1" sigma-stand="2.8008305682469663e-06" sigma-channel="2.4097040332277215e-06" sigma-noise="2.2322121224306745e-07" total="3.701506870097074e-06">
         <stand>5.44232463967597e-07 1.079767858031586e-16 0.0 4.0998813614848136e-16 2.526180000291452e-16 2.7474465755440203e-06 4.601323936410191e-10 0.0</stand>
@@ -2828,17 +2828,17 @@
         <stand>2.7215594785388e-07 1.2466873767444757e-17 0.0 3.383693922510625e-16 4.630907413258056e-16 2.746613958147083e-06 3.36522447993002e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744544544443093e-07 1.2365300688614145e-12 1.7957264278165238e-12 1.310856844473503e-10 2.426981574831298e-06 2.503174841686312e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S009" channel="G1" sigma-stand="0.00010188563610301266" sigma-channel="0.2397150326861874" sigma-noise="0.09542285807146242" total="0.2580093585879187">
+      <budget-entry position="S009" channel="G1" sigma-stand="0.00010188563610301266" sigma-channel="0.23981848328260807" sigma-noise="0.09542285807146242" total="0.25810547678648715">
         <stand>4.685106659909704e-09 9.998058295047675e-05 0.0 6.304822587402582e-06 1.835971181308698e-08 1.856887815631297e-05 1.0721066408428236e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00013699640397158292 0.14422938903320692 0.10508905282777112 0.10263711116168202 7.873899949481714e-08 6.668656342324718e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001370074387004648 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930946045292e-08 6.668733297084756e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S009" channel="G2" sigma-stand="0.001089539585440367" sigma-channel="0.29564717164691295" sigma-noise="0.09202779856449517" total="0.3096410065026187">
         <stand>8.15145009994985e-09 1.258866941565697e-06 0.0 0.0002499350173552589 0.00042205048183036097 0.0007497341848176274 0.0006199995592186967 0.0</stand>
         <channel-parameters>0.1460228396157273 1.5690131356759668e-06 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00045471120268814107 0.0001048022393143162</channel-parameters>
       </budget-entry>
-      <budget-entry position="S009" channel="G3" sigma-stand="0.001089487512718646" sigma-channel="0.28394035458945716" sigma-noise="0.09601428636372535" total="0.29973664296072056">
+      <budget-entry position="S009" channel="G3" sigma-stand="0.001089487512718646" sigma-channel="0.2839650694790744" sigma-noise="0.09601428636372535" total="0.2997600554664203">
         <stand>3.249415932096995e-08 1.26165455124533e-06 0.0 0.0002499269545249124 0.000422030254712649 0.0007495329640729797 0.0006201683358724769 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.9704494007713453e-06 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0004717298317515435 0.00025077808786693454</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.9704796165635024e-06 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.00047173034463728313 0.00025077896564101534</channel-parameters>
       </budget-entry>
       <budget-entry position="S010" channel="A1" sigma-stand="2.8008305673425075e-06" sigma-channel="2.409704034022536e-06" sigma-noise="2.2322121224306745e-07" total="3.7015068699301234e-06">
         <stand>5.44232463967597e-07 1.0391247886797885e-16 0.0 4.3109586486991052e-16 2.095121584085577e-16 2.7474465746218326e-06 4.601333158286411e-10 0.0</stand>
@@ -2852,17 +2852,17 @@
         <stand>2.7215594785388e-07 9.37801453855562e-18 0.0 3.544111931538752e-16 4.3033045062131035e-16 2.7466139577641374e-06 3.3652244795470744e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744544544496854e-07 7.174294087376349e-11 8.576423454186627e-12 8.848276976378269e-11 2.42698157455512e-06 2.503174842747786e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S010" channel="G1" sigma-stand="0.00080179471178068" sigma-channel="0.2397153471500504" sigma-noise="0.09542285807146242" total="0.25801087646949206">
+      <budget-entry position="S010" channel="G1" sigma-stand="0.00080179471178068" sigma-channel="0.2398187976110789" sigma-noise="0.09542285807146242" total="0.25810699410304616">
         <stand>4.685106659909704e-09 6.749336301934187e-05 0.0 0.00016241556102444037 0.0003445762337550433 0.0005058425319464872 0.00048716644312609 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.251123890452422e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 0.0003577908843941271 0.00018166831005939004</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.251869046099026e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.0003577922928814036 0.00018167040646989457</channel-parameters>
       </budget-entry>
       <budget-entry position="S010" channel="G2" sigma-stand="0.0010971043855230438" sigma-channel="0.29564748204703833" sigma-noise="0.09202779856449517" total="0.3096413295853993">
         <stand>8.15145009994985e-09 6.0474297084936005e-06 0.0 0.0002878798207638917 0.0003445602550208654 0.0005060937812824569 0.0008636399627538671 0.0</stand>
         <channel-parameters>0.1460228396157273 7.162420516895688e-06 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.000633398460231534 6.424484702432109e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S010" channel="G3" sigma-stand="0.0007331717348422755" sigma-channel="0.28394008435812956" sigma-noise="0.09601428636372535" total="0.2997353036130878">
+      <budget-entry position="S010" channel="G3" sigma-stand="0.0007331717348422755" sigma-channel="0.28396479927119594" sigma-noise="0.09601428636372535" total="0.2997587162233299">
         <stand>3.249415932096995e-08 7.353898929854093e-05 0.0 0.00012544094924940414 0.00034453964122886226 0.0005058864670313399 0.0003765218388308373 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00012269395873675893 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.00028640060030245615 0.00018677357911985157</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012269584018327292 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0002864009116899789 0.0001867742328651932</channel-parameters>
       </budget-entry>
       <budget-entry position="S011" channel="A1" sigma-stand="2.8008305664377446e-06" sigma-channel="2.4097040346070728e-06" sigma-noise="2.2322121224306745e-07" total="3.701506869626051e-06">
         <stand>5.44232463967597e-07 1.474851998097508e-16 0.0 2.0480361185807446e-16 2.526180000291452e-16 2.7474465736996446e-06 4.601323936410191e-10 0.0</stand>
@@ -2876,17 +2876,17 @@
         <stand>2.7215594785388e-07 9.361573754668232e-17 0.0 8.3072253279727e-17 4.630907413258056e-16 2.7466139573811917e-06 3.36522447993002e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744544543030744e-07 6.46066253214318e-11 9.42347442340441e-11 4.588566450255103e-11 2.426981574831298e-06 2.503174842450502e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S011" channel="G1" sigma-stand="0.0010474578177742967" sigma-channel="0.23971526358304154" sigma-noise="0.09542285807146242" total="0.2580116792028872">
+      <budget-entry position="S011" channel="G1" sigma-stand="0.0010474578177742967" sigma-channel="0.2398187140804498" sigma-noise="0.09542285807146242" total="0.25810779653781674">
         <stand>4.685106659909704e-09 3.500268093545717e-05 0.0 0.0003311539251141854 1.8359711813129177e-08 0.0009931161857366616 1.0721066408422269e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.802133306749845e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 7.873899949477332e-08 0.00035665863851682447</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.802520106969109e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930946040908e-08 0.0003566627542754621</channel-parameters>
       </budget-entry>
       <budget-entry position="S011" channel="G2" sigma-stand="0.0008021548559755529" sigma-channel="0.29564716554089443" sigma-noise="0.09202779856449517" total="0.30964012280937575">
         <stand>8.15145009994985e-09 6.623375579281477e-05 0.0 8.750808166514528e-05 0.000422050481830361 0.0002624533777472864 0.0006199995592186967 0.0</stand>
         <channel-parameters>0.1460228396157273 7.921764393460405e-05 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00045471120268814107 3.316748247616954e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S011" channel="G3" sigma-stand="0.0008022034721796564" sigma-channel="0.28394027643796843" sigma-noise="0.09601428636372535" total="0.2997356623760612">
+      <budget-entry position="S011" channel="G3" sigma-stand="0.0008022034721796564" sigma-channel="0.28396499133434916" sigma-noise="0.09601428636372535" total="0.2997590749583125">
         <stand>3.249415932096995e-08 6.623265619024431e-05 0.0 8.749595649715266e-05 0.00042203025471264897 0.00026223996998970026 0.0006201683358724769 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001104903242738226 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0004717298317515435 7.940216312154929e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011049201858410142 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.00047173034463728313 7.940244104519621e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S012" channel="A1" sigma-stand="2.8008305673422047e-06" sigma-channel="2.409704034164797e-06" sigma-noise="2.2322121224306745e-07" total="3.701506870022507e-06">
         <stand>5.44232463967597e-07 1.5154950674493053e-16 0.0 1.8369588313664527e-16 2.0951215840855769e-16 2.7474465746218326e-06 4.601314714533971e-10 0.0</stand>
@@ -2900,17 +2900,17 @@
         <stand>2.7215594785388e-07 9.670459677557146e-17 0.0 9.911405418253979e-17 4.3033045062131025e-16 2.7466139577641374e-06 3.3652244803129662e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744544542976985e-07 5.899785483470272e-12 1.0460689411604728e-10 8.848857918611867e-11 2.4269815751074766e-06 2.503174841389027e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S012" channel="G1" sigma-stand="0.0008019283616239978" sigma-channel="0.2397153473762519" sigma-noise="0.09542285807146242" total="0.2580108770950185">
+      <budget-entry position="S012" channel="G1" sigma-stand="0.0008019283616239978" sigma-channel="0.23981879783718418" sigma-noise="0.09542285807146242" total="0.25810699472834103">
         <stand>4.685106659909704e-09 6.748990086659205e-05 0.0 0.00016243354150234247 0.0003445762337550433 0.0005058425319464873 0.0004873808644542586 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.250649813455716e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 0.00035794836239311673 0.00018165898479975922</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.251394930916565e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.00035794977150032455 0.0001816610811026524</channel-parameters>
       </budget-entry>
       <budget-entry position="S012" channel="G2" sigma-stand="0.0007332431142620551" sigma-channel="0.29564695562794807" sigma-noise="0.09202779856449517" total="0.3096397515277484">
         <stand>8.15145009994985e-09 7.354005244287406e-05 0.0 0.00012545288507377804 0.00034456025502086537 0.0005060937812824568 0.0003763591556835263 0.0</stand>
         <channel-parameters>0.1460228396157273 8.794907758717573e-05 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.0002760239451447481 7.805924154057878e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S012" channel="G3" sigma-stand="0.0010971378877287403" sigma-channel="0.28394061282289096" sigma-noise="0.09601428636372535" total="0.2997369154904331">
+      <budget-entry position="S012" channel="G3" sigma-stand="0.0010971378877287403" sigma-channel="0.28396532769006705" sigma-noise="0.09601428636372535" total="0.29976032797487945">
         <stand>3.249415932096995e-08 6.044678557051274e-06 0.0 0.0002878719472771639 0.0003445396412288623 0.0005058864670313398 0.0008638148329141166 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.0233185062164979e-05 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0006570590632006309 1.5397654374466328e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.0233341982608012e-05 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0006570597775845874 1.539770826937409e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S013" channel="A1" sigma-stand="2.800830566437744e-06" sigma-channel="1.596905626498057e-06" sigma-noise="2.2322121224306745e-07" total="3.2318086501877537e-06">
         <stand>5.44232463967597e-07 1.474851998097508e-16 0.0 2.0480361185807436e-16 2.526180000291453e-16 2.747446573699644e-06 4.6013239364054336e-10 0.0</stand>
@@ -2924,17 +2924,17 @@
         <stand>2.7215594785388e-07 9.361573754668232e-17 0.0 8.30722532797271e-17 4.630907413258056e-16 2.7466139573811917e-06 3.36522447993002e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120383311586731e-06 6.46066253214318e-11 9.423474423404409e-11 4.588566450255104e-11 2.426981574831298e-06 2.503174842450504e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S013" channel="G1" sigma-stand="0.0010474578177742965" sigma-channel="0.23971526354808922" sigma-noise="0.09542285807146242" total="0.2580116791704134">
+      <budget-entry position="S013" channel="G1" sigma-stand="0.0010474578177742965" sigma-channel="0.23981871404550692" sigma-noise="0.09542285807146242" total="0.2581077965053499">
         <stand>4.6851066599097e-09 3.500268093545717e-05 0.0 0.00033115392511418534 1.8359711813027308e-08 0.0009931161857366613 1.0721066408419471e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.7846538200481844e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 7.873899949475276e-08 0.00035665863851682447</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.785039212337086e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930946038854e-08 0.0003566627542754621</channel-parameters>
       </budget-entry>
       <budget-entry position="S013" channel="G2" sigma-stand="0.0008021548559755529" sigma-channel="0.29564716550279835" sigma-noise="0.09202779856449517" total="0.30964012277300124">
         <stand>8.151450099949847e-09 6.623375579281475e-05 0.0 8.750808166514535e-05 0.00042205048183036097 0.0002624533777472865 0.0006199995592186967 0.0</stand>
         <channel-parameters>0.1460228396157273 7.907533822527159e-05 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.00045471120268814107 3.316748247616951e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S013" channel="G3" sigma-stand="0.0008022034721796564" sigma-channel="0.283940276573129" sigma-noise="0.09601428636372535" total="0.2997356625040991">
+      <budget-entry position="S013" channel="G3" sigma-stand="0.0008022034721796564" sigma-channel="0.28396499146950205" sigma-noise="0.09601428636372535" total="0.2997590750863443">
         <stand>3.2494159320969954e-08 6.623265619024432e-05 0.0 8.749595649715266e-05 0.000422030254712649 0.00026223996998970037 0.0006201683358724769 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011083711830390116 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0004717298317515435 7.940216312154925e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011083881793208174 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.00047173034463728313 7.940244104519617e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S014" channel="A1" sigma-stand="2.8008305673425058e-06" sigma-channel="1.5969056254947031e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650476082e-06">
         <stand>5.44232463967597e-07 1.0391247886797885e-16 0.0 4.310958648699106e-16 2.0951215840855786e-16 2.7474465746218314e-06 4.6013331582816534e-10 0.0</stand>
@@ -2948,17 +2948,17 @@
         <stand>2.7215594785388e-07 9.37801453855562e-18 0.0 3.544111931538752e-16 4.3033045062131045e-16 2.7466139577641374e-06 3.365224479547074e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120383310120619e-06 7.174294087376349e-11 8.57642345418665e-12 8.848276976378269e-11 2.42698157455512e-06 2.503174842747788e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S014" channel="G1" sigma-stand="0.0008017947117806801" sigma-channel="0.2397153470826571" sigma-noise="0.09542285807146242" total="0.2580108764068776">
+      <budget-entry position="S014" channel="G1" sigma-stand="0.0008017947117806801" sigma-channel="0.2398187975437038" sigma-noise="0.09542285807146242" total="0.25810699404044496">
         <stand>4.6851066599097e-09 6.749336301934187e-05 0.0 0.00016241556102444046 0.00034457623375504324 0.0005058425319464872 0.00048716644312609016 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.23364440375076e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 0.00035779088439412724 0.00018166831005939</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.234388151467001e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.00035779229288140376 0.0001816704064698945</channel-parameters>
       </budget-entry>
       <budget-entry position="S014" channel="G2" sigma-stand="0.001097104385523044" sigma-channel="0.2956474820505201" sigma-noise="0.09202779856449517" total="0.3096413295887237">
         <stand>8.151450099949847e-09 6.0474297084936005e-06 0.0 0.00028787982076389164 0.00034456025502086553 0.0005060937812824569 0.0008636399627538673 0.0</stand>
         <channel-parameters>0.1460228396157273 7.304726226228179e-06 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0006333984602315342 6.424484702432122e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S014" channel="G3" sigma-stand="0.0007331717348422755" sigma-channel="0.28394008450819525" sigma-noise="0.09601428636372535" total="0.2997353037552455">
+      <budget-entry position="S014" channel="G3" sigma-stand="0.0007331717348422755" sigma-channel="0.2839647994212532" sigma-noise="0.09601428636372535" total="0.2997587163654808">
         <stand>3.2494159320969954e-08 7.353898929854093e-05 0.0 0.00012544094924940417 0.0003445396412288622 0.0005058864670313399 0.0003765218388308372 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00012304075276683749 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.00028640060030245604 0.00018677357911985157</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012304263953125325 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0002864009116899788 0.0001867742328651932</channel-parameters>
       </budget-entry>
       <budget-entry position="S015" channel="A1" sigma-stand="2.8008305682469654e-06" sigma-channel="1.5969056243066553e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650672888e-06">
         <stand>5.44232463967597e-07 1.079767858031586e-16 0.0 4.099881361484814e-16 2.526180000291453e-16 2.7474465755440194e-06 4.6013239364054336e-10 0.0</stand>
@@ -2972,17 +2972,17 @@
         <stand>2.7215594785388e-07 1.2466873767444743e-17 0.0 3.383693922510625e-16 4.630907413258056e-16 2.746613958147083e-06 3.36522447993002e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120383310174378e-06 1.2365300688614172e-12 1.7957264278164908e-12 1.3108568444735034e-10 2.426981574831298e-06 2.503174841686313e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S015" channel="G1" sigma-stand="0.00010188563610301262" sigma-channel="0.2397150325863564" sigma-noise="0.09542285807146242" total="0.25800935849516626">
+      <budget-entry position="S015" channel="G1" sigma-stand="0.00010188563610301262" sigma-channel="0.23981848318280405" sigma-noise="0.09542285807146242" total="0.25810547669375433">
         <stand>4.6851066599097e-09 9.998058295047675e-05 0.0 6.304822587402517e-06 1.835971181298511e-08 1.8568878156312772e-05 1.0721066408413502e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00013682160910456631 0.14422938903320692 0.10508905282777112 0.10263711116168202 7.873899949470893e-08 6.668656342324647e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00013683262975414456 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930946034471e-08 6.668733297084685e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S015" channel="G2" sigma-stand="0.001089539585440367" sigma-channel="0.295647171646192" sigma-noise="0.09202779856449517" total="0.3096410065019303">
         <stand>8.151450099949847e-09 1.2588669415656803e-06 0.0 0.000249935017355259 0.0004220504818303609 0.0007497341848176274 0.0006199995592186968 0.0</stand>
         <channel-parameters>0.1460228396157273 1.4267074263434755e-06 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0004547112026881411 0.0001048022393143162</channel-parameters>
       </budget-entry>
-      <budget-entry position="S015" channel="G3" sigma-stand="0.001089487512718646" sigma-channel="0.28394035459207556" sigma-noise="0.09601428636372535" total="0.299736642963201">
+      <budget-entry position="S015" channel="G3" sigma-stand="0.001089487512718646" sigma-channel="0.2839650694816927" sigma-noise="0.09601428636372535" total="0.2997600554689006">
         <stand>3.2494159320969954e-08 1.2616545512453466e-06 0.0 0.0002499269545249124 0.0004220302547126491 0.0007495329640729798 0.0006201683358724768 0.0</stand>
-        <channel-parameters>0.13122650962624638 2.317243430849905e-06 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.00047172983175154345 0.0002507780878669346</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.317278964543821e-06 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0004717303446372831 0.0002507789656410154</channel-parameters>
       </budget-entry>
       <budget-entry position="S016" channel="A1" sigma-stand="2.800830567342203e-06" sigma-channel="1.5969056258419845e-06" sigma-noise="2.2322121224306745e-07" total="3.2318086506474194e-06">
         <stand>5.44232463967597e-07 1.5154950674493053e-16 0.0 1.836958831366452e-16 2.0951215840855788e-16 2.7474465746218314e-06 4.6013147145292137e-10 0.0</stand>
@@ -2996,17 +2996,17 @@
         <stand>2.7215594785388e-07 9.670459677557144e-17 0.0 9.911405418253978e-17 4.3033045062131045e-16 2.7466139577641374e-06 3.3652244803129654e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120383311640488e-06 5.89978548347028e-12 1.0460689411604724e-10 8.848857918611871e-11 2.4269815751074766e-06 2.503174841389029e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S016" channel="G1" sigma-stand="0.0008019283616239976" sigma-channel="0.23971534730886204" sigma-noise="0.09542285807146242" total="0.25801087703240727">
+      <budget-entry position="S016" channel="G1" sigma-stand="0.0008019283616239976" sigma-channel="0.23981879776981255" sigma-noise="0.09542285807146242" total="0.258106994665743">
         <stand>4.6851066599097e-09 6.748990086659208e-05 0.0 0.00016243354150234242 0.00034457623375504324 0.0005058425319464871 0.0004873808644542584 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.233170326754056e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 0.0003579483623931166 0.00018165898479975912</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.233914036284542e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.0003579497715003244 0.0001816610811026523</channel-parameters>
       </budget-entry>
       <budget-entry position="S016" channel="G2" sigma-stand="0.0007332431142620554" sigma-channel="0.29564695558564924" sigma-noise="0.09202779856449517" total="0.3096397514873611">
         <stand>8.151450099949847e-09 7.354005244287404e-05 0.0 0.000125452885073778 0.0003445602550208656 0.000506093781282457 0.0003763591556835264 0.0</stand>
         <channel-parameters>0.1460228396157273 8.780677187784324e-05 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0002760239451447482 7.805924154057882e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S016" channel="G3" sigma-stand="0.0010971378877287403" sigma-channel="0.28394061281060434" sigma-noise="0.09601428636372535" total="0.29973691547879394">
+      <budget-entry position="S016" channel="G3" sigma-stand="0.0010971378877287403" sigma-channel="0.2839653276777811" sigma-noise="0.09601428636372535" total="0.29976032796324087">
         <stand>3.2494159320969954e-08 6.044678557051295e-06 0.0 0.0002878719472771639 0.00034453964122886215 0.00050588646703134 0.0008638148329141166 0.0</stand>
-        <channel-parameters>0.13122650962624638 9.886391032086443e-06 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0006570590632006308 1.5397654374466192e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.886542634627717e-06 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0006570597775845873 1.539770826937396e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S017" channel="A1" sigma-stand="4.758130024526711e-06" sigma-channel="3.3804207578077066e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120569978e-06">
         <stand>6.446188789284667e-11 1.5235579428861903e-17 0.0 1.8679826215491856e-16 9.221876220098337e-16 2.74744657487445e-06 3.884757218200113e-06 0.0</stand>
@@ -3020,17 +3020,17 @@
         <stand>4.714488724462693e-07 2.3567656701970965e-17 0.0 3.6508440320732997e-16 3.8294570845700313e-16 2.7466139582272286e-06 1.9426621041100806e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.74548161306661e-06 8.871426490380811e-11 3.6914563182472795e-11 4.260427704060037e-11 1.4010373337401285e-06 4.336186536575758e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S017" channel="G1" sigma-stand="0.0010174939645914386" sigma-channel="0.28251100192419815" sigma-noise="0.09542285807146242" total="0.29819292973628453">
+      <budget-entry position="S017" channel="G1" sigma-stand="0.0010174939645914386" sigma-channel="0.2826001200689861" sigma-noise="0.09542285807146242" total="0.29827736253276044">
         <stand>1.1241161730891645e-08 3.2486408028010224e-05 0.0 0.00016873549375473164 0.00048727365379017427 0.0005058608916583002 0.0007158464073438293 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.4561091135156695e-05 5.4343385837279245e-06 0.18202776532122655 0.1777497510702167 0.0005257408895620845 0.00017500183589034515</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.456468042323362e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257429592049569 0.00017500385537127142</channel-parameters>
       </budget-entry>
       <budget-entry position="S017" channel="G2" sigma-stand="0.0010701763949238546" sigma-channel="0.2794654838724519" sigma-noise="0.09202779856449517" total="0.29422987214456525">
         <stand>7.011191603082698e-11 2.5970211882041362e-05 0.0 0.00030940504345365583 0.00024364040353517047 0.0009281442631128178 0.0003578535511189458 0.0</stand>
         <channel-parameters>0.1460228396157273 3.110706678773998e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.00026245182951512496 0.00013103016044461796</channel-parameters>
       </budget-entry>
-      <budget-entry position="S017" channel="G3" sigma-stand="0.0004513589280817002" sigma-channel="0.26060023668363425" sigma-noise="0.09601428636372535" total="0.2777254584484174">
+      <budget-entry position="S017" channel="G3" sigma-stand="0.0004513589280817002" sigma-channel="0.26062757391790115" sigma-noise="0.09601428636372535" total="0.27775111016366516">
         <stand>2.787752260535201e-08 9.094035549573454e-05 0.0 2.8034703940149528e-05 0.00024364649704163968 8.385621231869097e-05 0.00035815263287333743 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00015210074649313728 0.12323815203764625 0.18842597160800703 2.7067967052567843e-06 0.00027242809971751394 1.6666433690558566e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015210307887708033 0.12325922886375548 0.1884407632393204 2.706999450135463e-06 0.00027242839591351005 1.6666492026450818e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S018" channel="A1" sigma-stand="4.758130024587094e-06" sigma-channel="3.380420757942211e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120697009e-06">
         <stand>6.446188789284667e-11 1.2193980078662574e-16 0.0 3.67363565131237e-16 2.095121584085578e-16 2.7474465746218318e-06 3.8847572184527316e-06 0.0</stand>
@@ -3044,17 +3044,17 @@
         <stand>4.714488724462693e-07 1.0024877019587091e-16 0.0 3.3154255314353735e-17 4.3033045062131035e-16 2.7466139577641374e-06 1.94266210364699e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7454816129331508e-06 3.46185901441208e-11 1.15819368813716e-10 6.023890939514056e-11 1.40103733340615e-06 4.336186535801474e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S018" channel="G1" sigma-stand="0.0009726856221872971" sigma-channel="0.2825109783529883" sigma-noise="0.09542285807146242" total="0.29819275787619104">
+      <budget-entry position="S018" channel="G1" sigma-stand="0.0009726856221872971" sigma-channel="0.28260009650514906" sigma-noise="0.09542285807146242" total="0.29827719072125786">
         <stand>1.1241161730891645e-08 4.5940874802741935e-05 0.0 0.0002386104415138036 0.00034457623375504324 0.0005058425319464872 0.0007158647670556422 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.298446428410342e-05 5.4343385837279245e-06 0.18202776532122655 0.1777497510702167 0.0005257543735317206 0.00012374110339851812</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.29895375303128e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257564432276742 0.0001237425313423842</channel-parameters>
       </budget-entry>
       <budget-entry position="S018" channel="G2" sigma-stand="0.0006213387269913939" sigma-channel="0.2794653624856617" sigma-noise="0.09202779856449517" total="0.29422846667119623">
         <stand>7.011191603082698e-11 8.142970242832558e-05 0.0 2.1379581757599352e-05 0.0003445602550208654 0.0005060937812824569 6.419693071141512e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.73842637458427e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 4.7082394073732014e-05 8.643059235218659e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S018" channel="G3" sigma-stand="0.0010257507039730105" sigma-channel="0.26060074741825034" sigma-noise="0.09601428636372535" total="0.27772746516214936">
+      <budget-entry position="S018" channel="G3" sigma-stand="0.0010257507039730105" sigma-channel="0.26062808459905806" sigma-noise="0.09601428636372535" total="0.27775311669217306">
         <stand>2.787752260535201e-08 3.548223401904687e-05 0.0 0.00025998364757695 0.00034453964122886226 0.0005058864670313399 0.0007801828875859865 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.947006124090131e-05 0.12323815203764625 0.18842597160800703 2.7067967052567843e-06 0.000593444587554771 9.006494584479841e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.9470973182618426e-05 0.12325922886375548 0.1884407632393204 2.706999450135463e-06 0.0005934452327742288 9.006526109034368e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S019" channel="A1" sigma-stand="4.758130024234978e-06" sigma-channel="3.3804207579928866e-06" sigma-noise="2.2322121224306745e-07" total="5.8409651204395e-06">
         <stand>6.446188789284667e-11 5.4743993435454076e-17 0.0 1.8386262135488443e-17 9.221876220098337e-16 2.7474465743692144e-06 3.884757218200113e-06 0.0</stand>
@@ -3068,17 +3068,17 @@
         <stand>4.714488724462693e-07 1.0471652048120853e-16 0.0 5.635724232345958e-17 3.829457084570031e-16 2.7466139573010467e-06 1.9426621041100806e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.745481612925375e-06 2.5344169651237712e-11 1.2935358098870037e-10 4.259574290419893e-11 1.4010373337401285e-06 4.336186535811568e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S019" channel="G1" sigma-stand="0.0010174738421857704" sigma-channel="0.2825110018925525" sigma-noise="0.09542285807146242" total="0.29819292963764216">
+      <budget-entry position="S019" channel="G1" sigma-stand="0.0010174738421857704" sigma-channel="0.2826001200373465" sigma-noise="0.09542285807146242" total="0.29827736243414227">
         <stand>1.1241161730891645e-08 3.249149398700935e-05 0.0 0.00016872325394685626 0.00048727365379017427 0.0005058241722346741 0.0007158464073438293 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.4413979768927756e-05 5.4343385837279245e-06 0.18202776532122655 0.1777497510702167 0.0005257408895620845 0.00017498814628415466</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.441755720754007e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257429592049569 0.000174990165607106</channel-parameters>
       </budget-entry>
       <budget-entry position="S019" channel="G2" sigma-stand="0.0004511543309925913" sigma-channel="0.27946547267143823" sigma-noise="0.09202779856449517" total="0.2942282611584551">
         <stand>7.011191603082698e-11 9.094510073329043e-05 0.0 2.8038055566748493e-05 0.0002436404035351704 8.404329945209589e-05 0.00035785355111894577 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010875569758666809 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.00026245182951512496 6.9395613458678e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S019" channel="G3" sigma-stand="0.0010700756222086045" sigma-channel="0.2606003839931267" sigma-noise="0.09601428636372535" total="0.277727291394162">
+      <budget-entry position="S019" channel="G3" sigma-stand="0.0010700756222086045" sigma-channel="0.2606277212120092" sigma-noise="0.09601428636372535" total="0.2777529429401919">
         <stand>2.787752260535201e-08 2.5969353856735558e-05 0.0 0.0003093882070819156 0.00024364649704163962 0.0009279167217439891 0.00035815263287333754 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.358087162008602e-05 0.12323815203764625 0.18842597160800703 2.7067967052567843e-06 0.000272428099717514 0.00031351381729792527</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.3581539909542416e-05 0.12325922886375548 0.1884407632393204 2.706999450135463e-06 0.0002724283959135101 0.0003135149146597607</channel-parameters>
       </budget-entry>
       <budget-entry position="S020" channel="A1" sigma-stand="4.758130024174595e-06" sigma-channel="3.3804207576072643e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120167135e-06">
         <stand>6.446188789284667e-11 5.1960227922309765e-17 0.0 5.357755651506671e-16 2.0951215840855793e-16 2.7474465746218318e-06 3.884757217947495e-06 0.0</stand>
@@ -3092,17 +3092,17 @@
         <stand>4.714488724462693e-07 2.803540698730861e-17 0.0 3.4188141619822414e-16 4.3033045062131035e-16 2.7466139577641374e-06 1.9426621045731713e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.745481613058834e-06 7.943984441092501e-11 5.0448775357457166e-11 6.023037525873912e-11 1.4010373340741073e-06 4.336186536585853e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S020" channel="G1" sigma-stand="0.0009726558358769524" sigma-channel="0.28251097827603905" sigma-noise="0.09542285807146242" total="0.29819275770612896">
+      <budget-entry position="S020" channel="G1" sigma-stand="0.0009726558358769524" sigma-channel="0.2826000964282186" sigma-noise="0.09542285807146242" total="0.2982771905512387">
         <stand>1.1241161730891645e-08 4.5945960761741074e-05 0.0 0.0002385982017059282 0.0003445762337550432 0.0005058425319464872 0.0007158280476320161 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.28373529178745e-05 5.4343385837279245e-06 0.18202776532122655 0.1777497510702167 0.0005257274055924485 0.00012375479300470865</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.284241431461924e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257294751822396 0.00012375622110654959</channel-parameters>
       </budget-entry>
       <budget-entry position="S020" channel="G2" sigma-stand="0.0010256488996140966" sigma-channel="0.27946591929838666" sigma-noise="0.09202779856449517" total="0.29423012713450153">
         <stand>7.011191603082698e-11 3.548561018700622e-05 0.0 0.0002599874061293079 0.0003445602550208655 0.0005060937812824568 0.0007799040329493068 0.0</stand>
         <channel-parameters>0.1460228396157273 4.2478500628565386e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.0005719860531039818 3.766000674656357e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S020" channel="G3" sigma-stand="0.0006211248970365002" sigma-channel="0.26060017153387643" sigma-noise="0.09601428636372535" total="0.2777257251058299">
+      <budget-entry position="S020" channel="G3" sigma-stand="0.0006211248970365002" sigma-channel="0.26062750877497814" sigma-noise="0.09601428636372535" total="0.2777513767964517">
         <stand>2.787752260535201e-08 8.142747533342323e-05 0.0 2.1369855564816017e-05 0.0003445396412288623 0.00050588646703134 6.387762183931161e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.000136211556872322 0.12323815203764625 0.18842597160800703 2.7067967052567843e-06 4.858838811974321e-05 0.00020678243776256827</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013621364560400433 0.12325922886375548 0.1884407632393204 2.706999450135463e-06 4.8588440947208634e-05 0.00020678316154296622</channel-parameters>
       </budget-entry>
       <budget-entry position="S021" channel="A1" sigma-stand="4.758130024234978e-06" sigma-channel="3.380477810480096e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139382508e-06">
         <stand>6.446188789286618e-11 5.474399343545406e-17 0.0 1.8386262135488462e-17 9.221876220098337e-16 2.7474465743692144e-06 3.884757218200113e-06 0.0</stand>
@@ -3116,17 +3116,17 @@
         <stand>4.714488724462693e-07 1.0471652048120852e-16 0.0 5.635724232345962e-17 3.829457084570032e-16 2.7466139573010467e-06 1.94266210411008e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.41011172536372e-07 2.534416965123773e-11 1.2935358098870037e-10 4.259574290419894e-11 1.4010373337401283e-06 4.3361865358115674e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S021" channel="G1" sigma-stand="0.0010174738421857704" sigma-channel="0.2825110019200863" sigma-noise="0.09542285807146242" total="0.29819292966372796">
+      <budget-entry position="S021" channel="G1" sigma-stand="0.0010174738421857704" sigma-channel="0.2826001200648761" sigma-noise="0.09542285807146242" total="0.2982773624602249">
         <stand>1.1241161730891652e-08 3.2491493987009356e-05 0.0 0.00016872325394685626 0.00048727365379017427 0.000505824172234674 0.0007158464073438293 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.458877463594438e-05 5.434338583733097e-06 0.18202776532122655 0.17774975107021668 0.0005257408895620845 0.00017498814628415457</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.459236615386032e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257429592049569 0.0001749901656071059</channel-parameters>
       </budget-entry>
       <budget-entry position="S021" channel="G2" sigma-stand="0.00045115433099259146" sigma-channel="0.2794654726160953" sigma-noise="0.09202779856449517" total="0.29422826110588896">
         <stand>7.011191603082919e-11 9.094510073329043e-05 0.0 2.803805556674853e-05 0.00024364040353517052 8.404329945209606e-05 0.0003578535511189459 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010861339187733562 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.00026245182951512507 6.93956134586778e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S021" channel="G3" sigma-stand="0.0010700756222086043" sigma-channel="0.26060038393536217" sigma-noise="0.09601428636372535" total="0.2777272913399597">
+      <budget-entry position="S021" channel="G3" sigma-stand="0.0010700756222086043" sigma-channel="0.260627721154249" sigma-noise="0.09601428636372535" total="0.27775294288599295">
         <stand>2.7877522605352004e-08 2.596935385673557e-05 0.0 0.0003093882070819155 0.00024364649704163962 0.000927916721743989 0.00035815263287333743 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.32340775900075e-05 0.12323815203764626 0.188425971608007 2.70679670524905e-06 0.00027242809971751383 0.0003135138172979252</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.323474056156213e-05 0.12325922886375551 0.18844076323932038 2.7069994501277283e-06 0.00027242839591351 0.00031351491465976067</channel-parameters>
       </budget-entry>
       <budget-entry position="S022" channel="A1" sigma-stand="4.758130024587094e-06" sigma-channel="3.3804778105177864e-06" sigma-noise="2.2322121224306745e-07" total="5.8409981396911575e-06">
         <stand>6.446188789286618e-11 1.2193980078662572e-16 0.0 3.67363565131237e-16 2.0951215840855776e-16 2.7474465746218318e-06 3.8847572184527316e-06 0.0</stand>
@@ -3140,17 +3140,17 @@
         <stand>4.714488724462693e-07 1.0024877019587091e-16 0.0 3.315425531435387e-17 4.3033045062131045e-16 2.7466139577641374e-06 1.9426621036469895e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.410111725285963e-07 3.4618590144120815e-11 1.1581936881371603e-10 6.023890939514056e-11 1.4010373334061498e-06 4.336186535801473e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S022" channel="G1" sigma-stand="0.0009726856221872972" sigma-channel="0.2825109783140727" sigma-noise="0.09542285807146242" total="0.298192757839322">
+      <budget-entry position="S022" channel="G1" sigma-stand="0.0009726856221872972" sigma-channel="0.2826000964662395" sigma-noise="0.09542285807146242" total="0.29827719068439335">
         <stand>1.1241161730891652e-08 4.5940874802741935e-05 0.0 0.0002386104415138036 0.0003445762337550433 0.0005058425319464872 0.0007158647670556423 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.28096694170868e-05 5.434338583733097e-06 0.18202776532122655 0.17774975107021668 0.0005257543735317206 0.0001237411033985181</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.281472858399253e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257564432276742 0.00012374253134238414</channel-parameters>
       </budget-entry>
       <budget-entry position="S022" channel="G2" sigma-stand="0.0006213387269913939" sigma-channel="0.27946536243610914" sigma-noise="0.09202779856449517" total="0.29422846662413">
         <stand>7.011191603082919e-11 8.142970242832558e-05 0.0 2.1379581757599288e-05 0.00034456025502086553 0.0005060937812824569 6.419693071141501e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.724195803651024e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 4.708239407373194e-05 8.643059235218659e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S022" channel="G3" sigma-stand="0.0010257507039730105" sigma-channel="0.2606007473393414" sigma-noise="0.09601428636372535" total="0.2777274650881065">
+      <budget-entry position="S022" channel="G3" sigma-stand="0.0010257507039730105" sigma-channel="0.260628084520155" sigma-noise="0.09601428636372535" total="0.27775311661813484">
         <stand>2.7877522605352004e-08 3.548223401904689e-05 0.0 0.00025998364757695 0.0003445396412288622 0.0005058864670313399 0.0007801828875859865 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.9123267210822774e-05 0.12323815203764626 0.188425971608007 2.70679670524905e-06 0.000593444587554771 9.006494584479844e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.912417383463812e-05 0.12325922886375551 0.18844076323932038 2.7069994501277283e-06 0.0005934452327742288 9.006526109034371e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S023" channel="A1" sigma-stand="4.758130024526711e-06" sigma-channel="3.3804778102429645e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139482917e-06">
         <stand>6.446188789286618e-11 1.5235579428861897e-17 0.0 1.8679826215491848e-16 9.221876220098337e-16 2.74744657487445e-06 3.884757218200113e-06 0.0</stand>
@@ -3164,17 +3164,17 @@
         <stand>4.714488724462693e-07 2.3567656701970965e-17 0.0 3.6508440320732997e-16 3.8294570845700323e-16 2.7466139582272286e-06 1.94266210411008e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.410111723951371e-07 8.871426490380811e-11 3.691456318247278e-11 4.2604277040600384e-11 1.4010373337401283e-06 4.3361865365757574e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S023" channel="G1" sigma-stand="0.0010174939645914386" sigma-channel="0.28251100189668144" sigma-noise="0.09542285807146242" total="0.29819292971021494">
+      <budget-entry position="S023" channel="G1" sigma-stand="0.0010174939645914386" sigma-channel="0.28260012004147367" sigma-noise="0.09542285807146242" total="0.29827736250669407">
         <stand>1.1241161730891652e-08 3.2486408028010224e-05 0.0 0.0001687354937547317 0.00048727365379017427 0.0005058608916583003 0.0007158464073438293 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.4386296268140085e-05 5.434338583733097e-06 0.18202776532122655 0.17774975107021668 0.0005257408895620845 0.00017500183589034524</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.4389871476913384e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257429592049569 0.00017500385537127147</channel-parameters>
       </budget-entry>
       <budget-entry position="S023" channel="G2" sigma-stand="0.0010701763949238546" sigma-channel="0.2794654838566482" sigma-noise="0.09202779856449517" total="0.2942298721295546">
         <stand>7.011191603082919e-11 2.5970211882041362e-05 0.0 0.00030940504345365583 0.00024364040353517058 0.000928144263112818 0.0003578535511189458 0.0</stand>
         <channel-parameters>0.1460228396157273 3.0964761078407514e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.00026245182951512496 0.00013103016044461796</channel-parameters>
       </budget-entry>
-      <budget-entry position="S023" channel="G3" sigma-stand="0.00045135892808170015" sigma-channel="0.26060023648145675" sigma-noise="0.09601428636372535" total="0.2777254582587066">
+      <budget-entry position="S023" channel="G3" sigma-stand="0.00045135892808170015" sigma-channel="0.2606275737157387" sigma-noise="0.09601428636372535" total="0.2777511099739661">
         <stand>2.7877522605352004e-08 9.094035549573454e-05 0.0 2.803470394014947e-05 0.00024364649704163968 8.385621231869085e-05 0.00035815263287333743 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00015175395246305872 0.12323815203764626 0.188425971608007 2.70679670524905e-06 0.00027242809971751394 1.6666433690558596e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015175627952910002 0.12325922886375551 0.18844076323932038 2.7069994501277283e-06 0.00027242839591351005 1.6666492026450845e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S024" channel="A1" sigma-stand="4.758130024174595e-06" sigma-channel="3.3804778099541605e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139028934e-06">
         <stand>6.446188789286618e-11 5.1960227922309777e-17 0.0 5.357755651506671e-16 2.0951215840855764e-16 2.7474465746218318e-06 3.884757217947495e-06 0.0</stand>
@@ -3188,17 +3188,17 @@
         <stand>4.714488724462693e-07 2.8035406987308577e-17 0.0 3.4188141619822424e-16 4.3033045062131035e-16 2.7466139577641374e-06 1.942662104573171e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.410111724029132e-07 7.943984441092503e-11 5.044877535745712e-11 6.023037525873911e-11 1.4010373340741068e-06 4.3361865365858524e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S024" channel="G1" sigma-stand="0.0009726558358769524" sigma-channel="0.28251097831497174" sigma-noise="0.09542285807146242" total="0.2981927577430142">
+      <budget-entry position="S024" channel="G1" sigma-stand="0.0009726558358769524" sigma-channel="0.28260009646714535" sigma-noise="0.09542285807146242" total="0.2982771905881195">
         <stand>1.1241161730891652e-08 4.594596076174107e-05 0.0 0.00023859820170592813 0.00034457623375504335 0.0005058425319464872 0.000715828047632016 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.30121477848911e-05 5.434338583733097e-06 0.18202776532122655 0.17774975107021668 0.0005257274055924484 0.00012375479300470875</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.301722326093946e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257294751822395 0.00012375622110654972</channel-parameters>
       </budget-entry>
       <budget-entry position="S024" channel="G2" sigma-stand="0.0010256488996140969" sigma-channel="0.2794659192767926" sigma-noise="0.09202779856449517" total="0.29423012711399105">
         <stand>7.011191603082919e-11 3.548561018700618e-05 0.0 0.00025998740612930796 0.0003445602550208655 0.000506093781282457 0.0007799040329493068 0.0</stand>
         <channel-parameters>0.1460228396157273 4.233619491923287e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.000571986053103982 3.7660006746563596e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S024" channel="G3" sigma-stand="0.0006211248970364999" sigma-channel="0.26060017135284347" sigma-noise="0.09601428636372535" total="0.27772572493596004">
+      <budget-entry position="S024" channel="G3" sigma-stand="0.0006211248970364999" sigma-channel="0.2606275085939586" sigma-noise="0.09601428636372535" total="0.27775137662659233">
         <stand>2.7877522605352004e-08 8.142747533342325e-05 0.0 2.1369855564816e-05 0.00034453964122886215 0.0005058864670313398 6.387762183931165e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013586476284224347 0.12323815203764626 0.188425971608007 2.70679670524905e-06 4.858838811974324e-05 0.00020678243776256817</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013586684625602405 0.12325922886375551 0.18844076323932038 2.7069994501277283e-06 4.8588440947208674e-05 0.0002067831615429661</channel-parameters>
       </budget-entry>
       <budget-entry position="S025" channel="A1" sigma-stand="4.758130024526711e-06" sigma-channel="3.3804207578077066e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120569978e-06">
         <stand>6.446188789284667e-11 1.5235579428861903e-17 0.0 1.8679826215491856e-16 9.221876220098337e-16 2.74744657487445e-06 3.884757218200113e-06 0.0</stand>
@@ -3212,17 +3212,17 @@
         <stand>4.714488724462693e-07 2.3567656701970965e-17 0.0 3.6508440320732997e-16 3.8294570845700313e-16 2.7466139582272286e-06 1.9426621041100806e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.74548161306661e-06 8.871426490380811e-11 3.6914563182472795e-11 4.260427704060037e-11 1.4010373337401285e-06 4.336186536575758e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S025" channel="G1" sigma-stand="0.0010174939645914386" sigma-channel="0.28251100192419815" sigma-noise="0.09542285807146242" total="0.29819292973628453">
+      <budget-entry position="S025" channel="G1" sigma-stand="0.0010174939645914386" sigma-channel="0.2826001200689861" sigma-noise="0.09542285807146242" total="0.29827736253276044">
         <stand>1.1241161730891645e-08 3.2486408028010224e-05 0.0 0.00016873549375473164 0.00048727365379017427 0.0005058608916583002 0.0007158464073438293 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.4561091135156695e-05 5.4343385837279245e-06 0.18202776532122655 0.1777497510702167 0.0005257408895620845 0.00017500183589034515</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.456468042323362e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257429592049569 0.00017500385537127142</channel-parameters>
       </budget-entry>
       <budget-entry position="S025" channel="G2" sigma-stand="0.0010701763949238546" sigma-channel="0.2794654838724519" sigma-noise="0.09202779856449517" total="0.29422987214456525">
         <stand>7.011191603082698e-11 2.5970211882041362e-05 0.0 0.00030940504345365583 0.00024364040353517047 0.0009281442631128178 0.0003578535511189458 0.0</stand>
         <channel-parameters>0.1460228396157273 3.110706678773998e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.00026245182951512496 0.00013103016044461796</channel-parameters>
       </budget-entry>
-      <budget-entry position="S025" channel="G3" sigma-stand="0.0004513589280817002" sigma-channel="0.26060023668363425" sigma-noise="0.09601428636372535" total="0.2777254584484174">
+      <budget-entry position="S025" channel="G3" sigma-stand="0.0004513589280817002" sigma-channel="0.26062757391790115" sigma-noise="0.09601428636372535" total="0.27775111016366516">
         <stand>2.787752260535201e-08 9.094035549573454e-05 0.0 2.8034703940149528e-05 0.00024364649704163968 8.385621231869097e-05 0.00035815263287333743 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00015210074649313728 0.12323815203764625 0.18842597160800703 2.7067967052567843e-06 0.00027242809971751394 1.6666433690558566e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015210307887708033 0.12325922886375548 0.1884407632393204 2.706999450135463e-06 0.00027242839591351005 1.6666492026450818e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S026" channel="A1" sigma-stand="4.758130024587094e-06" sigma-channel="3.380420757942211e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120697009e-06">
         <stand>6.446188789284667e-11 1.2193980078662574e-16 0.0 3.67363565131237e-16 2.095121584085578e-16 2.7474465746218318e-06 3.8847572184527316e-06 0.0</stand>
@@ -3236,17 +3236,17 @@
         <stand>4.714488724462693e-07 1.0024877019587091e-16 0.0 3.3154255314353735e-17 4.3033045062131035e-16 2.7466139577641374e-06 1.94266210364699e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7454816129331508e-06 3.46185901441208e-11 1.15819368813716e-10 6.023890939514056e-11 1.40103733340615e-06 4.336186535801474e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S026" channel="G1" sigma-stand="0.0009726856221872971" sigma-channel="0.2825109783529883" sigma-noise="0.09542285807146242" total="0.29819275787619104">
+      <budget-entry position="S026" channel="G1" sigma-stand="0.0009726856221872971" sigma-channel="0.28260009650514906" sigma-noise="0.09542285807146242" total="0.29827719072125786">
         <stand>1.1241161730891645e-08 4.5940874802741935e-05 0.0 0.0002386104415138036 0.00034457623375504324 0.0005058425319464872 0.0007158647670556422 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.298446428410342e-05 5.4343385837279245e-06 0.18202776532122655 0.1777497510702167 0.0005257543735317206 0.00012374110339851812</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.29895375303128e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257564432276742 0.0001237425313423842</channel-parameters>
       </budget-entry>
       <budget-entry position="S026" channel="G2" sigma-stand="0.0006213387269913939" sigma-channel="0.2794653624856617" sigma-noise="0.09202779856449517" total="0.29422846667119623">
         <stand>7.011191603082698e-11 8.142970242832558e-05 0.0 2.1379581757599352e-05 0.0003445602550208654 0.0005060937812824569 6.419693071141512e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.73842637458427e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 4.7082394073732014e-05 8.643059235218659e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S026" channel="G3" sigma-stand="0.0010257507039730105" sigma-channel="0.26060074741825034" sigma-noise="0.09601428636372535" total="0.27772746516214936">
+      <budget-entry position="S026" channel="G3" sigma-stand="0.0010257507039730105" sigma-channel="0.26062808459905806" sigma-noise="0.09601428636372535" total="0.27775311669217306">
         <stand>2.787752260535201e-08 3.548223401904687e-05 0.0 0.00025998364757695 0.00034453964122886226 0.0005058864670313399 0.0007801828875859865 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.947006124090131e-05 0.12323815203764625 0.18842597160800703 2.7067967052567843e-06 0.000593444587554771 9.006494584479841e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.9470973182618426e-05 0.12325922886375548 0.1884407632393204 2.706999450135463e-06 0.0005934452327742288 9.006526109034368e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S027" channel="A1" sigma-stand="4.758130024234978e-06" sigma-channel="3.3804207579928866e-06" sigma-noise="2.2322121224306745e-07" total="5.8409651204395e-06">
         <stand>6.446188789284667e-11 5.4743993435454076e-17 0.0 1.8386262135488443e-17 9.221876220098337e-16 2.7474465743692144e-06 3.884757218200113e-06 0.0</stand>
@@ -3260,17 +3260,17 @@
         <stand>4.714488724462693e-07 1.0471652048120853e-16 0.0 5.635724232345958e-17 3.829457084570031e-16 2.7466139573010467e-06 1.9426621041100806e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.745481612925375e-06 2.5344169651237712e-11 1.2935358098870037e-10 4.259574290419893e-11 1.4010373337401285e-06 4.336186535811568e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S027" channel="G1" sigma-stand="0.0010174738421857704" sigma-channel="0.2825110018925525" sigma-noise="0.09542285807146242" total="0.29819292963764216">
+      <budget-entry position="S027" channel="G1" sigma-stand="0.0010174738421857704" sigma-channel="0.2826001200373465" sigma-noise="0.09542285807146242" total="0.29827736243414227">
         <stand>1.1241161730891645e-08 3.249149398700935e-05 0.0 0.00016872325394685626 0.00048727365379017427 0.0005058241722346741 0.0007158464073438293 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.4413979768927756e-05 5.4343385837279245e-06 0.18202776532122655 0.1777497510702167 0.0005257408895620845 0.00017498814628415466</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.441755720754007e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257429592049569 0.000174990165607106</channel-parameters>
       </budget-entry>
       <budget-entry position="S027" channel="G2" sigma-stand="0.0004511543309925913" sigma-channel="0.27946547267143823" sigma-noise="0.09202779856449517" total="0.2942282611584551">
         <stand>7.011191603082698e-11 9.094510073329043e-05 0.0 2.8038055566748493e-05 0.0002436404035351704 8.404329945209589e-05 0.00035785355111894577 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010875569758666809 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.00026245182951512496 6.9395613458678e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S027" channel="G3" sigma-stand="0.0010700756222086045" sigma-channel="0.2606003839931267" sigma-noise="0.09601428636372535" total="0.277727291394162">
+      <budget-entry position="S027" channel="G3" sigma-stand="0.0010700756222086045" sigma-channel="0.2606277212120092" sigma-noise="0.09601428636372535" total="0.2777529429401919">
         <stand>2.787752260535201e-08 2.5969353856735558e-05 0.0 0.0003093882070819156 0.00024364649704163962 0.0009279167217439891 0.00035815263287333754 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.358087162008602e-05 0.12323815203764625 0.18842597160800703 2.7067967052567843e-06 0.000272428099717514 0.00031351381729792527</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.3581539909542416e-05 0.12325922886375548 0.1884407632393204 2.706999450135463e-06 0.0002724283959135101 0.0003135149146597607</channel-parameters>
       </budget-entry>
       <budget-entry position="S028" channel="A1" sigma-stand="4.758130024174595e-06" sigma-channel="3.3804207576072643e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120167135e-06">
         <stand>6.446188789284667e-11 5.1960227922309765e-17 0.0 5.357755651506671e-16 2.0951215840855793e-16 2.7474465746218318e-06 3.884757217947495e-06 0.0</stand>
@@ -3284,17 +3284,17 @@
         <stand>4.714488724462693e-07 2.803540698730861e-17 0.0 3.4188141619822414e-16 4.3033045062131035e-16 2.7466139577641374e-06 1.9426621045731713e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.745481613058834e-06 7.943984441092501e-11 5.0448775357457166e-11 6.023037525873912e-11 1.4010373340741073e-06 4.336186536585853e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S028" channel="G1" sigma-stand="0.0009726558358769524" sigma-channel="0.28251097827603905" sigma-noise="0.09542285807146242" total="0.29819275770612896">
+      <budget-entry position="S028" channel="G1" sigma-stand="0.0009726558358769524" sigma-channel="0.2826000964282186" sigma-noise="0.09542285807146242" total="0.2982771905512387">
         <stand>1.1241161730891645e-08 4.5945960761741074e-05 0.0 0.0002385982017059282 0.0003445762337550432 0.0005058425319464872 0.0007158280476320161 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.28373529178745e-05 5.4343385837279245e-06 0.18202776532122655 0.1777497510702167 0.0005257274055924485 0.00012375479300470865</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.284241431461924e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257294751822396 0.00012375622110654959</channel-parameters>
       </budget-entry>
       <budget-entry position="S028" channel="G2" sigma-stand="0.0010256488996140966" sigma-channel="0.27946591929838666" sigma-noise="0.09202779856449517" total="0.29423012713450153">
         <stand>7.011191603082698e-11 3.548561018700622e-05 0.0 0.0002599874061293079 0.0003445602550208655 0.0005060937812824568 0.0007799040329493068 0.0</stand>
         <channel-parameters>0.1460228396157273 4.2478500628565386e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.0005719860531039818 3.766000674656357e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S028" channel="G3" sigma-stand="0.0006211248970365002" sigma-channel="0.26060017153387643" sigma-noise="0.09601428636372535" total="0.2777257251058299">
+      <budget-entry position="S028" channel="G3" sigma-stand="0.0006211248970365002" sigma-channel="0.26062750877497814" sigma-noise="0.09601428636372535" total="0.2777513767964517">
         <stand>2.787752260535201e-08 8.142747533342323e-05 0.0 2.1369855564816017e-05 0.0003445396412288623 0.00050588646703134 6.387762183931161e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.000136211556872322 0.12323815203764625 0.18842597160800703 2.7067967052567843e-06 4.858838811974321e-05 0.00020678243776256827</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013621364560400433 0.12325922886375548 0.1884407632393204 2.706999450135463e-06 4.8588440947208634e-05 0.00020678316154296622</channel-parameters>
       </budget-entry>
       <budget-entry position="S029" channel="A1" sigma-stand="4.125023035478117e-06" sigma-channel="3.0018689813146054e-06" sigma-noise="2.2322121224306745e-07" total="5.1065507080415e-06">
         <stand>1.9250667059541282e-07 3.961328234045472e-17 0.0 1.3484073804372145e-16 9.221876220098337e-16 2.3791284632897545e-06 3.3642984380351724e-06 0.0</stand>
@@ -3308,17 +3308,17 @@
         <stand>2.158941776346494e-07 7.204408691003756e-17 0.0 2.7451279763914346e-16 3.8294570845700313e-16 4.061249702393887e-06 1.6823947333201327e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4461356786599696e-06 7.29665621514448e-11 9.421338603513285e-11 5.607782981491043e-12 1.2133339228074578e-06 7.296892843270045e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S029" channel="G1" sigma-stand="0.001182010624429035" sigma-channel="0.2755571895701544" sigma-noise="0.09542285807146242" total="0.2916139292205445">
+      <budget-entry position="S029" channel="G1" sigma-stand="0.001182010624429035" sigma-channel="0.2756501087448265" sigma-noise="0.09542285807146242" total="0.29170173369844304">
         <stand>1.4472440700939183e-08 4.269788963330621e-06 0.0 0.00020355410128473981 0.00048727365379017427 0.000610322894502615 0.0008635780008626665 0.0</stand>
-        <channel-parameters>0.1228131744174962 5.947411474318518e-06 0.05100071158284432 0.08333132359047282 0.2265018852344241 0.0006342397778658052 2.301710961787083e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.94789052392322e-06 0.051030885657414864 0.08335440963988082 0.22657250153498423 0.0006342422746277305 2.301737523002064e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S029" channel="G2" sigma-stand="0.0008620346788581869" sigma-channel="0.2629963083839942" sigma-noise="0.09202779856449517" total="0.27863401988275555">
         <stand>4.903331161060217e-09 6.625002730108794e-05 0.0 0.0002220461604006209 0.00024364040353517047 0.0006660768581335729 0.0004317304678710656 0.0</stand>
         <channel-parameters>0.1460228396157273 7.923970176023874e-05 0.18575938999205116 0.07677368007360676 0.08627587166852367 0.0003166335804014972 8.392846313320647e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S029" channel="G3" sigma-stand="0.0007705900816467118" sigma-channel="0.2896059047731581" sigma-noise="0.09601428636372535" total="0.30510804164179106">
+      <budget-entry position="S029" channel="G3" sigma-stand="0.0007705900816467118" sigma-channel="0.2896309224479862" sigma-noise="0.09601428636372535" total="0.30513178830315396">
         <stand>4.150730020406596e-08 7.479170911524704e-05 0.0 0.00018503026346953084 0.00024364649704163968 0.0005549755986837973 0.00043199252702141183 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001251432797599985 0.056422412128101423 0.24011353406303446 0.0762432751440695 0.000328594270784631 0.00015741813521954215</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012514519876554597 0.056432061780821996 0.24013238322081723 0.07624898592890204 0.0003285946280469966 0.00015741868621488677</channel-parameters>
       </budget-entry>
       <budget-entry position="S030" channel="A1" sigma-stand="4.1250230358736104e-06" sigma-channel="3.001868981771393e-06" sigma-noise="2.2322121224306745e-07" total="5.106550708629498e-06">
         <stand>1.9250667059541282e-07 1.3176168482215541e-16 0.0 3.4372633691337314e-16 5.513385156894802e-17 2.3791284629662244e-06 3.3642984387488836e-06 0.0</stand>
@@ -3332,17 +3332,17 @@
         <stand>2.158941776346494e-07 1.2145761171559608e-16 0.0 1.7886688095768042e-17 1.41131731597157e-16 4.061249701777673e-06 1.682394732665569e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.446135678573968e-06 3.705197264251473e-12 1.3863012223124139e-10 2.894828211527836e-11 1.2133339223353898e-06 7.296892842207263e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S030" channel="G1" sigma-stand="0.0008679752206169401" sigma-channel="0.2755569519724206" sigma-noise="0.09542285807146242" total="0.2916126009003057">
+      <budget-entry position="S030" channel="G1" sigma-stand="0.0008679752206169401" sigma-channel="0.27564987122730156" sigma-noise="0.09542285807146242" total="0.2917004057781511">
         <stand>1.4472440700939183e-08 2.2077815368948065e-05 0.0 0.0002960389938946518 0.00029840259211632593 0.00043801887764825716 0.0006199595336793926 0.0</stand>
-        <channel-parameters>0.1228131744174962 3.0332169414569833e-05 0.05100071158284432 0.08333132359047282 0.2265018852344241 0.0004553184501386302 0.00025228327771524014</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.0334612597428545e-05 0.051030885657414864 0.08335440963988082 0.22657250153498423 0.0004553202425550158 0.0002522861890062261</channel-parameters>
       </budget-entry>
       <budget-entry position="S030" channel="G2" sigma-stand="0.00022307239004701635" sigma-channel="0.2629961325618712" sigma-noise="0.09202779856449517" total="0.27863260974340354">
         <stand>4.903331161060217e-09 9.746015506053174e-05 0.0 5.995827663247503e-05 8.73726930673338e-05 0.00012829029167858496 0.00011214021572688061 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011653755221333482 0.18575938999205116 0.07677368007360676 0.08627587166852367 8.224427195905621e-05 2.7450182363449194e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S030" channel="G3" sigma-stand="0.0011786262650237272" sigma-channel="0.2896062474530833" sigma-noise="0.09601428636372535" total="0.3051096702985085">
+      <budget-entry position="S030" channel="G3" sigma-stand="0.0011786262650237272" sigma-channel="0.2896312650983874" sigma-noise="0.09601428636372535" total="0.3051334168331951">
         <stand>4.150730020406596e-08 3.789902529814031e-06 0.0 0.00018371326305018044 0.0005093952092712955 0.0007481946998161376 0.0007321995332132409 0.0</stand>
-        <channel-parameters>0.13122650962624638 6.550261766771693e-06 0.056422412128101423 0.24011353406303446 0.0762432751440695 0.0005569461428973445 0.0001914888234790523</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.550362211547409e-06 0.056432061780821996 0.24013238322081723 0.07624898592890204 0.0005569467484340632 0.00019148949372870387</channel-parameters>
       </budget-entry>
       <budget-entry position="S031" channel="A1" sigma-stand="4.1250230358570425e-06" sigma-channel="3.0018689815862523e-06" sigma-noise="2.2322121224306745e-07" total="5.10655070850728e-06">
         <stand>1.9250667059541282e-07 5.0010058594920663e-17 0.0 8.08457184114363e-17 9.221876220098337e-16 2.3791284626426946e-06 3.3642984389573596e-06 0.0</stand>
@@ -3356,17 +3356,17 @@
         <stand>2.158941776346494e-07 9.86577733125923e-17 0.0 1.3629625006497054e-16 3.8294570845700313e-16 4.06124970116146e-06 1.682394732937187e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.44613567861365e-06 2.0734913356137658e-11 1.1767626497109108e-10 6.818050340481399e-11 1.2133339225312793e-06 7.296892841928858e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S031" channel="G1" sigma-stand="0.0006783907813263841" sigma-channel="0.275556748754359" sigma-noise="0.09542285807146242" total="0.29161190620523636">
+      <budget-entry position="S031" channel="G1" sigma-stand="0.0006783907813263841" sigma-channel="0.27564966807770147" sigma-noise="0.09542285807146242" total="0.2916997112921534">
         <stand>1.4472440700939183e-08 5.200099378991749e-05 0.0 8.868475671516787e-05 0.00048727365379017427 0.00026571486079389933 0.0003763043470724925 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.110488984715675e-05 0.05100071158284432 0.08333132359047282 0.2265018852344241 0.0002763701544721833 0.0002800877686451243</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.111061717399813e-05 0.051030885657414864 0.08335440963988082 0.22657250153498423 0.0002763712424368665 0.00028009100079353906</channel-parameters>
       </budget-entry>
       <budget-entry position="S031" channel="G2" sigma-stand="0.0005365590778321052" sigma-channel="0.262996158741462" sigma-noise="0.09202779856449517" total="0.2786330617802481">
         <stand>4.903331161060217e-09 8.272619057865615e-05 0.0 0.0001364782172360377 0.00024364040353517047 0.000409496274776403 0.00018809006433589511 0.0</stand>
         <channel-parameters>0.1460228396157273 9.892963954915356e-05 0.18575938999205116 0.07677368007360676 0.08627587166852367 0.00013794632285810428 7.779868401193108e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S031" channel="G3" sigma-stand="0.0010392533314496077" sigma-channel="0.2896058883872576" sigma-noise="0.09601428636372535" total="0.30510882291732416">
+      <budget-entry position="S031" channel="G3" sigma-stand="0.0010392533314496077" sigma-channel="0.289630906063526" sigma-noise="0.09601428636372535" total="0.30513256951790874">
         <stand>4.150730020406596e-08 2.12666627412426e-05 0.0 0.00031384299755775775 0.00024364649704163962 0.0009414138009484781 0.00018834602997977223 0.0</stand>
-        <channel-parameters>0.13122650962624638 3.530126059503442e-05 0.056422412128101423 0.24011353406303446 0.0762432751440695 0.00014326503933554372 0.00034227700365633233</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.5301801921065223e-05 0.056432061780821996 0.24013238322081723 0.07624898592890204 0.00014326519509969243 0.0003422782016951435</channel-parameters>
       </budget-entry>
       <budget-entry position="S032" channel="A1" sigma-stand="4.125023035461548e-06" sigma-channel="3.0018689808460196e-06" sigma-noise="2.2322121224306745e-07" total="5.10655070775266e-06">
         <stand>1.9250667059541282e-07 4.2138343886780064e-17 0.0 5.59412793368531e-16 5.513385156894814e-17 2.3791284629662244e-06 3.364298438243648e-06 0.0</stand>
@@ -3380,17 +3380,17 @@
         <stand>2.158941776346494e-07 4.9244248507033774e-17 0.0 3.92922359608346e-16 1.4113173159715707e-16 4.061249701777673e-06 1.6823947335917506e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4461356786996514e-06 4.852645153105568e-11 7.325952877498254e-11 9.152100253860133e-11 1.213333923003347e-06 7.296892842991641e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S032" channel="G1" sigma-stand="0.0008383941084832689" sigma-channel="0.27555685135752434" sigma-noise="0.09542285807146242" total="0.29161241927819254">
+      <budget-entry position="S032" channel="G1" sigma-stand="0.0008383941084832689" sigma-channel="0.27564977064605356" sigma-noise="0.09542285807146242" total="0.29170022421045466">
         <stand>1.4472440700939183e-08 6.980902019553495e-05 0.0 0.00018116964932507996 0.0002984025921163259 0.0004380188776482571 0.0006199228142557664 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.54896477874081e-05 0.05100071158284432 0.08333132359047282 0.2265018852344241 0.00045529148219935805 4.787381312013376e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.549733924750349e-05 0.051030885657414864 0.08335440963988082 0.22657250153498423 0.00045529327450958103 4.78743655729236e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S032" channel="G2" sigma-stand="0.0008072512275431728" sigma-channel="0.2629966484141948" sigma-noise="0.09202779856449517" total="0.27863417672688906">
         <stand>4.903331161060217e-09 5.151606281921236e-05 0.0 0.0002985661010041836 8.737269306733383e-05 0.00012829029167858483 0.0007319607479338413 0.0</stand>
         <channel-parameters>0.1460228396157273 6.163178909605748e-05 0.18575938999205116 0.07677368007360676 0.08627587166852367 0.0005368241752186577 2.132040324217383e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S032" channel="G3" sigma-stand="0.0009150296827955815" sigma-channel="0.2896058370136793" sigma-noise="0.09601428636372535" total="0.3051083763151212">
+      <budget-entry position="S032" channel="G3" sigma-stand="0.0009150296827955815" sigma-channel="0.28963085469436883" sigma-noise="0.09601428636372535" total="0.30513212295044656">
         <stand>4.150730020406596e-08 4.973514384419039e-05 0.0 5.490052896195352e-05 0.0005093952092712955 0.0007481946998161378 0.00011186097621205716 0.0</stand>
-        <channel-parameters>0.13122650962624638 8.329175739819237e-05 0.056422412128101423 0.24011353406303446 0.0762432751440695 8.508683277716983e-05 0.00030820631539682215</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.329303463293331e-05 0.056432061780821996 0.24013238322081723 0.07624898592890204 8.508692528737423e-05 0.00030820739418132637</channel-parameters>
       </budget-entry>
       <budget-entry position="S033" channel="A1" sigma-stand="2.402080169225938e-06" sigma-channel="2.215676852410603e-06" sigma-noise="2.2322121224306745e-07" total="3.275521449066077e-06">
         <stand>3.333668723792878e-07 5.3376638239376646e-17 0.0 4.6752747066892566e-17 9.221876220098337e-16 1.373324801276671e-06 1.942378608301419e-06 0.0</stand>
@@ -3404,17 +3404,17 @@
         <stand>9.75091877247562e-08 1.0121636221112197e-16 0.0 1.1038570963154016e-16 3.8294570845700313e-16 4.287676868542966e-06 9.713310523866812e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0790282643141446e-06 3.7667527996126564e-11 1.2626780818347747e-10 3.289131199883783e-11 7.00518667109242e-07 8.302402605353688e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S033" channel="G1" sigma-stand="0.0010881183025967655" sigma-channel="0.2652240278278597" sigma-noise="0.09542285807146242" total="0.2818696343723463">
+      <budget-entry position="S033" channel="G1" sigma-stand="0.0010881183025967655" sigma-channel="0.2653202107531793" sigma-noise="0.09542285807146242" total="0.28196013916523444">
         <stand>3.630816433444605e-08 2.509091660592476e-05 0.0 0.00018383055175945896 0.00048727365379017427 0.000551249370642729 0.000779914566449069 0.0</stand>
-        <channel-parameters>0.1228131744174962 3.423645421638982e-05 0.0883303893450692 0.03769367900056465 0.2145630221659407 0.0005727946298826887 0.0001351350325888107</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.4239211879943036e-05 0.08838264916012323 0.037704121630037966 0.21462991629729275 0.0005727968847583254 0.0001351365920159984</channel-parameters>
       </budget-entry>
       <budget-entry position="S033" channel="G2" sigma-stand="0.0005251700840857975" sigma-channel="0.26738446081400297" sigma-noise="0.09202779856449517" total="0.2827787852669284">
         <stand>8.562930613322819e-09 8.877820140626818e-05 0.0 7.519018798580809e-05 0.00024364040353517047 0.00022553469692037742 0.00038992555440922253 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010615918798754553 0.17596225737023904 0.13298193577972872 0.03904837610621567 0.0002859736191227134 1.433820190326704e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S033" channel="G3" sigma-stand="0.0010336123641215007" sigma-channel="0.29504338770758964" sigma-noise="0.09601428636372535" total="0.3102747365971419">
+      <budget-entry position="S033" channel="G3" sigma-stand="0.0010336123641215007" sigma-channel="0.2950678540667523" sigma-noise="0.09601428636372535" total="0.3102980019981001">
         <stand>4.401523023310427e-08 3.8602684676785605e-05 0.0 0.00029244711332693365 0.00024364649704163968 0.0008773897215626017 0.00039008037241781876 0.0</stand>
-        <channel-parameters>0.13122650962624638 6.470023386713581e-05 0.025511667546184173 0.22746286897408907 0.13205993308168698 0.00029671387235751255 0.00028932264192355344</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.470122601076471e-05 0.02551603068350599 0.22748072504173533 0.13206982465391293 0.00029671419495808527 0.0002893236546113773</channel-parameters>
       </budget-entry>
       <budget-entry position="S034" channel="A1" sigma-stand="2.4020801699000595e-06" sigma-channel="2.2156768529640384e-06" sigma-noise="2.2322121224306745e-07" total="3.275521449934802e-06">
         <stand>3.333668723792878e-07 1.2957631794437863e-16 0.0 3.4898561460825436e-16 1.1401752627417886e-16 1.373324800968919e-06 1.9423786093526745e-06 0.0</stand>
@@ -3428,17 +3428,17 @@
         <stand>9.75091877247562e-08 1.1979674043874924e-16 0.0 1.3889655218031863e-17 1.8588312093486058e-16 4.2876768679387426e-06 9.7133105159195e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0790282642818066e-06 3.420590967264216e-11 1.3305304521295177e-10 6.040809788240044e-12 7.005186665360859e-07 8.30240260418209e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S034" channel="G1" sigma-stand="0.000579689617994885" sigma-channel="0.2652237292202666" sigma-noise="0.09542285807146242" total="0.28186784922031277">
+      <budget-entry position="S034" channel="G1" sigma-stand="0.000579689617994885" sigma-channel="0.2653199122540748" sigma-noise="0.09542285807146242" total="0.2819583545864347">
         <stand>3.630816433444605e-08 4.609524828678406e-06 0.0 0.00033807797221924553 0.00017227221690068535 0.0002528284188145901 0.00035794156338372777 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.4327394721905065e-06 0.0883303893450692 0.03769367900056465 0.2145630221659407 0.0002628839287506784 0.0003463845142899177</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.433257613791203e-06 0.08838264916012323 0.037704121630037966 0.21462991629729275 0.00026288496362519587 0.0003463885114875254</channel-parameters>
       </budget-entry>
       <budget-entry position="S034" channel="G2" sigma-stand="0.0004339781139286514" sigma-channel="0.26738437122824643" sigma-noise="0.09202779856449517" total="0.28277854590254076">
         <stand>8.562930613322819e-09 9.35315790565777e-05 0.0 5.0503812780043905e-05 0.00019322631143412242 0.0002838884779773172 0.00024312370627088797 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011183974047085557 0.17596225737023904 0.13298193577972872 0.03904837610621567 0.00017830830883129446 3.235146230795165e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S034" channel="G3" sigma-stand="0.0011331444006730165" sigma-channel="0.2950435361493158" sigma-noise="0.09601428636372535" total="0.31027522528500534">
+      <budget-entry position="S034" channel="G3" sigma-stand="0.0011331444006730165" sigma-channel="0.2950680024961881" sigma-noise="0.09601428636372535" total="0.31029849064934023">
         <stand>4.401523023310427e-08 3.5073425434795256e-05 0.0 9.018524448651818e-05 0.0005377587423612026 0.0007900247670039552 0.0006011065711493179 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.835962435802497e-05 0.025511667546184173 0.22746286897408907 0.13205993308168698 0.00045723053769601416 0.00022596624665153212</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.836051927178387e-05 0.02551603068350599 0.22748072504173533 0.13206982465391293 0.00045723103481747383 0.00022596703757914519</channel-parameters>
       </budget-entry>
       <budget-entry position="S035" channel="A1" sigma-stand="2.4020801701656357e-06" sigma-channel="2.215676852479453e-06" sigma-noise="2.2322121224306745e-07" total="3.27552144980177e-06">
         <stand>3.333668723792878e-07 3.1875968940445116e-17 0.0 1.5841515399850277e-16 9.221876220098337e-16 1.3733248006611672e-06 1.942378609898695e-06 0.0</stand>
@@ -3452,17 +3452,17 @@
         <stand>9.75091877247562e-08 6.616375545781417e-17 0.0 2.924292723171015e-16 3.8294570845700313e-16 4.28767686733452e-06 9.713310517233998e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0790282643751515e-06 6.125809307460667e-11 7.446768878616715e-11 7.549635307856177e-11 7.00518666630887e-07 8.302402603794873e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S035" channel="G1" sigma-stand="0.0004971545384151473" sigma-channel="0.2652235698546584" sigma-noise="0.09542285807146242" total="0.2818675416070648">
+      <budget-entry position="S035" channel="G1" sigma-stand="0.0004971545384151473" sigma-channel="0.2653197529460806" sigma-noise="0.09542285807146242" total="0.2819580470717777">
         <stand>3.630816433444605e-08 5.757686930120143e-05 0.0 1.5116749459300337e-05 0.00048727365379017427 4.559253301354888e-05 6.406815910523972e-05 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.871988404120705e-05 0.0883303893450692 0.03769367900056465 0.2145630221659407 4.705374032060406e-05 0.0003101380995877978</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.872622473740656e-05 0.08838264916012323 0.037704121630037966 0.21462991629729275 4.705392555336835e-05 0.0003101416785101185</channel-parameters>
       </budget-entry>
       <budget-entry position="S035" channel="G2" sigma-stand="0.0008731511458726071" sigma-channel="0.2673843253412861" sigma-noise="0.09202779856449517" total="0.28277951753931113">
         <stand>8.562930613322819e-09 5.234086446556778e-05 0.0 0.00026442526194598833 0.00024364040353517047 0.0007933116528750119 3.207200329027667e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 6.261452983688827e-05 0.17596225737023904 0.13298193577972872 0.03904837610621567 2.3521789607588384e-05 0.0001278117121247933</channel-parameters>
       </budget-entry>
-      <budget-entry position="S035" channel="G3" sigma-stand="0.0007828854412769592" sigma-channel="0.29504324135316506" sigma-noise="0.09601428636372535" total="0.31027386348793806">
+      <budget-entry position="S035" channel="G3" sigma-stand="0.0007828854412769592" sigma-channel="0.2950677077244254" sigma-noise="0.09601428636372535" total="0.31029712895432426">
         <stand>4.401523023310427e-08 6.280429423199977e-05 0.0 0.00023420381028783598 0.00024364649704163962 0.0007026598124453087 3.192773954448116e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010467798695176505 0.025511667546184173 0.22746286897408907 0.13205993308168698 2.42857726399985e-05 0.0002793273432972807</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010467959213294652 0.02551603068350599 0.22748072504173533 0.13206982465391293 2.428579904457507e-05 0.0002793283209995356</channel-parameters>
       </budget-entry>
       <budget-entry position="S036" channel="A1" sigma-stand="2.402080169491514e-06" sigma-channel="2.215676851350292e-06" sigma-noise="2.2322121224306745e-07" total="3.275521448543604e-06">
         <stand>3.333668723792878e-07 4.432371076455688e-17 0.0 5.541535156736497e-16 1.1401752627417874e-16 1.373324800968919e-06 1.9423786088474384e-06 0.0</stand>
@@ -3476,17 +3476,17 @@
         <stand>9.75091877247562e-08 4.758337723018691e-17 0.0 3.889253267306098e-16 1.8588312093486053e-16 4.2876768679387426e-06 9.713310525181312e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0790282644074898e-06 1.0615344594162044e-11 6.768245175669289e-11 1.1442847486563965e-10 7.00518667204043e-07 8.302402604966468e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S036" channel="G1" sigma-stand="0.0004986687049603871" sigma-channel="0.2652235482313475" sigma-noise="0.09542285807146242" total="0.2818675239353226">
+      <budget-entry position="S036" channel="G1" sigma-stand="0.0004986687049603871" sigma-channel="0.2653197313302888" sigma-noise="0.09542285807146242" total="0.2819580294054071">
         <stand>3.630816433444605e-08 8.72773107358046e-05 0.0 0.0001391306710004863 0.00017227221690068527 0.00025282841881459 0.00035790484396010155 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011938907772978743 0.0883303893450692 0.03769367900056465 0.2145630221659407 0.0002628569608114062 9.88886178866909e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011939869423114085 0.08838264916012323 0.037704121630037966 0.21462991629729275 0.0002628579955797611 9.888975903859158e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S036" channel="G2" sigma-stand="0.0007516334525350795" sigma-channel="0.26738466807259353" sigma-noise="0.09202779856449517" total="0.2827794925056718">
         <stand>8.562930613322819e-09 4.758748681525828e-05 0.0 0.0002891116371517525 0.00019322631143412242 0.0002838884779773174 0.0006009772573898339 0.0</stand>
         <channel-parameters>0.1460228396157273 5.693397735357822e-05 0.17596225737023904 0.13298193577972872 0.03904837610621567 0.00044076013834641945 8.112204791357468e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S036" channel="G3" sigma-stand="0.0009972459303641146" sigma-channel="0.2950433470172079" sigma-noise="0.09601428636372535" total="0.31027457888859933">
+      <budget-entry position="S036" channel="G3" sigma-stand="0.0009972459303641146" sigma-channel="0.295067813379746" sigma-noise="0.09601428636372535" total="0.31029784430138363">
         <stand>4.401523023310427e-08 1.0871815879581095e-05 0.0 0.00014842854752561576 0.0005377587423612026 0.0007900247670039552 0.0002429539382759803 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.8381871273395705e-05 0.025511667546184173 0.22746286897408907 0.13205993308168698 0.00018480243797850017 0.0003426837385693019</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.8382153149602034e-05 0.02551603068350599 0.22748072504173533 0.13206982465391293 0.00018480263890396367 0.0003426849380317676</channel-parameters>
       </budget-entry>
       <budget-entry position="S037" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="1.7072619895501932e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904333435427e-06">
         <stand>3.849016899258435e-07 5.2837767027369415e-17 0.0 5.3862604730446735e-17 9.221876220098337e-16 4.6013218412862277e-10 9.221876220098337e-16 0.0</stand>
@@ -3500,17 +3500,17 @@
         <stand>3.8478504497869873e-07 1.0326779499692026e-16 0.0 8.331914012777071e-17 3.8294570845700313e-16 3.3652244803603505e-06 3.8294570845700313e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425255052385763e-07 7.72448986663051e-12 1.2448887309901142e-10 6.2577206491078e-11 2.7617836020412864e-16 7.083290294094756e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S037" channel="G1" sigma-stand="0.0007803836340838401" sigma-channel="0.2619856992851613" sigma-noise="0.09542285807146242" total="0.2788236673438569">
+      <budget-entry position="S037" channel="G1" sigma-stand="0.0007803836340838401" sigma-channel="0.2620810779587422" sigma-noise="0.09542285807146242" total="0.2789132880756295">
         <stand>4.841514465588161e-08 4.772853133326595e-05 0.0 0.0001148497543460634 0.00048727365379017427 0.000344469023090959 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.52232715763823e-05 0.10199201061515614 0.1486186907436429 0.14513217058251238 0.0003578696233936219 0.00025707785194416694</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522852515310234e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.00035787103219086407 0.0002570808185634365</channel-parameters>
       </budget-entry>
       <budget-entry position="S037" channel="G2" sigma-stand="0.00045899583394766295" sigma-channel="0.2876729740542901" sigma-noise="0.09202779856449517" total="0.30203487611043056">
         <stand>9.928099722901832e-09 8.75183281391513e-05 0.0 9.181293457854636e-05 0.00024364040353517047 0.00027543930419783125 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010465247087439271 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00017868725754339296 5.90939689475672e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S037" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.2725261903839784" sigma-noise="0.09601428636372535" total="0.28894708935532215">
+      <budget-entry position="S037" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.27255213593358496" sigma-noise="0.09601428636372535" total="0.2889715605447488">
         <stand>3.472931486651234e-08 7.929897946493777e-06 0.0 0.00032150299533957144 0.00024364649704163968 0.000964707977101339 0.00024364649704163968 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.3032725850381e-05 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.00018532923144908738 0.0003437033803721095</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3032925700291066e-05 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.00018532943294730426 0.00034370458340352803</channel-parameters>
       </budget-entry>
       <budget-entry position="S038" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.707261989832894e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904336171604e-06">
         <stand>3.849016899258435e-07 1.1596926744336134e-16 0.0 3.817321790047661e-16 2.526180000291452e-16 4.6013239364078117e-10 2.526180000291452e-16 0.0</stand>
@@ -3524,17 +3524,17 @@
         <stand>3.8478504497869873e-07 9.571118548269349e-17 0.0 4.407435221585219e-17 4.630907413258056e-16 3.36522447993002e-06 4.630907413258056e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425255052517281e-07 6.89564801786495e-11 1.0058251104202389e-10 2.3454688753061645e-12 3.3397852160402344e-16 7.083290293023189e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S038" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26198559741586586" sigma-noise="0.09542285807146242" total="0.2788227035863628">
+      <budget-entry position="S038" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26208097612676623" sigma-noise="0.09542285807146242" total="0.27891232462804366">
         <stand>4.841514465588161e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.835971181308698e-08 1.0721066408421743e-07 1.835971181308698e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.309992590409814e-06 0.10199201061515614 0.1486186907436429 0.14513217058251238 1.3483969636072614e-08 0.00038083046277559586</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.310178654724025e-06 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.3484022717356955e-08 0.0003808348574715246</channel-parameters>
       </budget-entry>
       <budget-entry position="S038" channel="G2" sigma-stand="0.0008635221437782968" sigma-channel="0.2876730826986146" sigma-noise="0.09202779856449517" total="0.3020358652353128">
         <stand>9.928099722901832e-09 7.069663318412719e-05 0.0 4.450493845565829e-06 0.00042205048183036097 0.0006199995592186967 0.00042205048183036097 0.0</stand>
         <channel-parameters>0.1460228396157273 8.454960338099566e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.000309534223588857 7.695053926626118e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S038" channel="G3" sigma-stand="0.0008636234271967324" sigma-channel="0.2725261871674468" sigma-noise="0.09601428636372535" total="0.28894638209084">
+      <budget-entry position="S038" channel="G3" sigma-stand="0.0008636234271967324" sigma-channel="0.27255213271732465" sigma-noise="0.09601428636372535" total="0.28897085334012773">
         <stand>3.472931486651234e-08 7.069435253147807e-05 0.0 4.460348929779595e-06 0.000422030254712649 0.0006201683358724769 0.000422030254712649 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011786704556555331 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.0003210164878372571 0.00018425901766606573</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011786885299392452 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.0003210168368607187 0.00018425966260993316</channel-parameters>
       </budget-entry>
       <budget-entry position="S039" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="1.70726198917069e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904329764158e-06">
         <stand>3.849016899258435e-07 5.200739150417745e-18 0.0 1.9353737700281853e-16 9.221876220098337e-16 4.601326031529396e-10 9.221876220098337e-16 0.0</stand>
@@ -3548,17 +3548,17 @@
         <stand>3.8478504497869873e-07 1.594121275990443e-17 0.0 3.7020610720864425e-16 3.829457084570032e-16 3.3652244794996897e-06 3.829457084570032e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.42525505390563e-07 8.536721622386426e-11 1.130555552877753e-11 6.2583015913414e-11 2.761783602041287e-16 7.083290292735998e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S039" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.2619856992931318" sigma-noise="0.09542285807146242" total="0.2788236676231468">
+      <budget-entry position="S039" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.2620810779667098" sigma-noise="0.09542285807146242" total="0.2789132883548297">
         <stand>4.841514465588161e-08 4.7725069180516135e-05 0.0 0.00011486773482396545 0.00048727365379017427 0.0003446834444191275 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.521853080641523e-05 0.10199201061515614 0.1486186907436429 0.14513217058251238 0.0003578696233936219 0.00025708717720379783</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522378400127773e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.00035787103219086407 0.00025709014393067876</channel-parameters>
       </budget-entry>
       <budget-entry position="S039" channel="G2" sigma-stand="0.0010735617306157053" sigma-channel="0.28767298493704296" sigma-noise="0.09202779856449517" total="0.30203644565847493">
         <stand>9.928099722901832e-09 7.930845987783665e-06 0.0 0.0003215197712591234 0.00024364040353517052 0.0009645598142395622 0.00024364040353517052 0.0</stand>
         <channel-parameters>0.1460228396157273 9.5409727703213e-06 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.000178687257543393 0.0001435776951905781</channel-parameters>
       </budget-entry>
-      <budget-entry position="S039" channel="G3" sigma-stand="0.000459114464718499" sigma-channel="0.27252604917506684" sigma-noise="0.09601428636372535" total="0.2889453260584052">
+      <budget-entry position="S039" channel="G3" sigma-stand="0.000459114464718499" sigma-channel="0.272551994738045" sigma-noise="0.09601428636372535" total="0.28896979739708867">
         <stand>3.472931486651234e-08 8.7513565802086e-05 0.0 9.180990118699665e-05 0.00024364649704163962 0.00027562869464361464 0.00024364649704163962 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00014595986964930494 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.00018532923144908733 0.0001415321468777917</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014596210786617205 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.00018532943294730423 0.0001415326422689608</channel-parameters>
       </budget-entry>
       <budget-entry position="S040" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.7072619878931804e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904317401453e-06">
         <stand>3.849016899258435e-07 5.793076126557418e-17 0.0 5.21406951277138e-16 2.5261800002914507e-16 4.6013239364078117e-10 2.5261800002914507e-16 0.0</stand>
@@ -3572,17 +3572,17 @@
         <stand>3.8478504497869873e-07 2.349782227413119e-17 0.0 3.309613192967258e-16 4.630907413258055e-16 3.36522447993002e-06 4.630907413258055e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425255053774112e-07 2.413522591184529e-11 3.521191758576502e-11 1.2281475352918583e-10 3.339785216040234e-16 7.083290293807566e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S040" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26198538587493375" sigma-noise="0.09542285807146242" total="0.27882232396574075">
+      <budget-entry position="S040" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.2620807646622612" sigma-noise="0.09542285807146242" total="0.27891194512887774">
         <stand>4.841514465588161e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813146654e-08 1.0721066408430182e-07 1.8359711813146654e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00012813180979238774 0.10199201061515614 0.1486186907436429 0.14513217058251238 1.348396963611644e-08 0.000133334566372369</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00012814213049965606 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.348402271740078e-08 0.00013333610502259076</channel-parameters>
       </budget-entry>
       <budget-entry position="S040" channel="G2" sigma-stand="0.0008922415680064899" sigma-channel="0.28767308898098465" sigma-noise="0.09202779856449517" total="0.30203595469331873">
         <stand>9.928099722901832e-09 2.4752540942807793e-05 0.0 0.0002341573305261428 0.0004220504818303609 0.0006199995592186968 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.9643840263718323e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00030953422358885694 0.00012572112487188418</channel-parameters>
       </budget-entry>
-      <budget-entry position="S040" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.27252626869014007" sigma-noise="0.09601428636372535" total="0.2889465462335501">
+      <budget-entry position="S040" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.2725522142322982" sigma-noise="0.09601428636372535" total="0.288971017468976">
         <stand>3.472931486651234e-08 2.4749111217101707e-05 0.0 0.00023415344308235438 0.0004220302547126491 0.0006201683358724768 0.0004220302547126491 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.112554993413262e-05 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.00032101648783725717 0.00030097650958383547</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.112618057253859e-05 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.0003210168368607187 0.0003009775630625556</channel-parameters>
       </budget-entry>
       <budget-entry position="S041" channel="A1" sigma-stand="2.4025269621390054e-06" sigma-channel="2.2157130330546823e-06" sigma-noise="2.2322121224306745e-07" total="3.2758735870372837e-06">
         <stand>3.3330241049139505e-07 2.2868024495008954e-17 0.0 1.7680141613399127e-16 9.221876220098337e-16 1.374121773708047e-06 1.942378608301418e-06 0.0</stand>
@@ -3596,17 +3596,17 @@
         <stand>5.689580601710255e-07 3.855276502339436e-17 0.0 3.487865146405612e-16 3.829457084570032e-16 1.5410629100334736e-06 9.713310523866806e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.267930441806502e-07 8.660226272584441e-11 5.4885892202533225e-11 3.290061017436284e-11 7.005186671092414e-07 3.966216067983304e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S041" channel="G1" sigma-stand="0.0010882045545908357" sigma-channel="0.26929064417674337" sigma-noise="0.09542285807146242" total="0.2856994173476811">
+      <budget-entry position="S041" channel="G1" sigma-stand="0.0010882045545908357" sigma-channel="0.2693818475003868" sigma-noise="0.09542285807146242" total="0.2857853841511156">
         <stand>4.754932606533771e-08 2.5085375314192083e-05 0.0 0.0001838400034061566 0.00048727365379017427 0.000551416705248223 0.0007799145664490689 0.0</stand>
-        <channel-parameters>0.1228131744174962 3.4218506838771016e-05 0.08832495500648546 0.21972144432179125 0.03681327109572398 0.0005727946298826885 0.00013514995330364326</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.422126305670639e-05 0.08837721160636597 0.21978231579125856 0.03682474833801539 0.0005727968847583252 0.0001351515129030126</channel-parameters>
       </budget-entry>
       <budget-entry position="S041" channel="G2" sigma-stand="0.0010335276366947922" sigma-channel="0.3028030996472496" sigma-noise="0.09202779856449517" total="0.3164804907794243">
         <stand>8.633042529353648e-09 3.8604236267722656e-05 0.0 0.00029246331751273694 0.00024364040353517052 0.0008773549523271082 0.0003899255544092226 0.0</stand>
         <channel-parameters>0.1460228396157273 4.607001489511357e-05 0.030179813291243862 0.1329879569879322 0.22753094540960664 0.0002859736191227134 0.00012087215077892558</channel-parameters>
       </budget-entry>
-      <budget-entry position="S041" channel="G3" sigma-stand="0.0005251670610670261" sigma-channel="0.24147761179800986" sigma-noise="0.09601428636372535" total="0.25986622709780477">
+      <budget-entry position="S041" channel="G3" sigma-stand="0.0005251670610670261" sigma-channel="0.24150639147769823" sigma-noise="0.09601428636372535" total="0.2598929704916174">
         <stand>1.6137707627752265e-08 8.877364808873536e-05 0.0 7.518439679407954e-05 0.00024364649704163962 0.00022525690929868023 0.00039008037241781865 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00014808546155681187 0.1487498195838304 0.039036897366082055 0.13206263987839223 0.00029671387235751244 3.418647400064451e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014808773236849886 0.14877525954726145 0.03903996180241495 0.13207253165336305 0.0002967141949580851 3.4186593660225004e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S042" channel="A1" sigma-stand="2.402526962957384e-06" sigma-channel="2.215713032375393e-06" sigma-noise="2.2322121224306745e-07" total="3.27587358717803e-06">
         <stand>3.3330241049139505e-07 7.931349719671487e-17 0.0 4.699475156639347e-16 3.235296846827365e-16 1.3741217736529133e-06 1.942378609352674e-06 0.0</stand>
@@ -3620,17 +3620,17 @@
         <stand>5.689580601710255e-07 1.6558711361402825e-17 0.0 2.345617462886747e-16 6.16213571556171e-16 1.5410629101746051e-06 9.713310515919492e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.267930441423707e-07 4.641387268336086e-11 1.545162032889369e-11 1.1443274193384037e-10 7.005186665360853e-07 3.966216068772805e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S042" channel="G1" sigma-stand="0.0004988014759367609" sigma-channel="0.2692901718402304" sigma-noise="0.09542285807146242" total="0.28569733512089274">
+      <budget-entry position="S042" channel="G1" sigma-stand="0.0004988014759367609" sigma-channel="0.26938137532355366" sigma-noise="0.09542285807146242" total="0.2857833025504607">
         <stand>4.754932606533771e-08 8.727476775630503e-05 0.0 0.00013913679090442392 0.0001723040168543579 0.00025301411313189705 0.0003579415633837276 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011937523597939357 0.08832495500648546 0.21972144432179125 0.03681327109572398 0.0002628839287506783 9.889546268978618e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011938485136582748 0.08837721160636597 0.21978231579125856 0.03682474833801539 0.00026288496362519576 9.88966039206743e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S042" channel="G2" sigma-stand="0.0009972685555611899" sigma-channel="0.30280302359847505" sigma-noise="0.09202779856449517" total="0.3164803016833399">
         <stand>8.633042529353648e-09 1.0870169492407605e-05 0.0 0.00014842814320829896 0.0005377865664549879 0.0007899822592597744 0.00024312370627088803 0.0</stand>
         <channel-parameters>0.1460228396157273 1.2926251978959565e-05 0.030179813291243862 0.1329879569879322 0.22753094540960664 0.00017830830883129446 0.00014316734746294978</channel-parameters>
       </budget-entry>
-      <budget-entry position="S042" channel="G3" sigma-stand="0.0007518266583726816" sigma-channel="0.2414779057086936" sigma-noise="0.09601428636372535" total="0.2598670571171275">
+      <budget-entry position="S042" channel="G3" sigma-stand="0.0007518266583726816" sigma-channel="0.241506685353439" sigma-noise="0.09601428636372535" total="0.2598938004256059">
         <stand>1.6137707627752265e-08 4.758303879665396e-05 0.0 0.0002891052990964988 0.00019321910113234044 0.0002841382999726153 0.0006011065711493177 0.0</stand>
-        <channel-parameters>0.13122650962624638 7.928554076817668e-05 0.1487498195838304 0.039036897366082055 0.13206263987839223 0.0004572305376960141 0.00019426004676561859</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.92867565697192e-05 0.14877525954726145 0.03903996180241495 0.13207253165336305 0.0004572310348174737 0.00019426072671511273</channel-parameters>
       </budget-entry>
       <budget-entry position="S043" channel="A1" sigma-stand="2.4025269633672925e-06" sigma-channel="2.2157130333899896e-06" sigma-noise="2.2322121224306745e-07" total="3.275873588164903e-06">
         <stand>3.3330241049139505e-07 3.8141058810514737e-17 0.0 1.4004551508802588e-16 9.221876220098337e-16 1.3741217735977795e-06 1.9423786098986935e-06 0.0</stand>
@@ -3644,17 +3644,17 @@
         <stand>5.689580601710255e-07 7.764870550915103e-17 0.0 2.5469869357578975e-16 3.829457084570033e-16 1.5410629103157371e-06 9.713310517233992e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.267930439784081e-07 5.104673690768153e-11 8.93532450010047e-11 7.54955890394382e-11 7.005186666308863e-07 3.966216068777928e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S043" channel="G1" sigma-stand="0.0004971352613351692" sigma-channel="0.26929019311003577" sigma-noise="0.09542285807146242" total="0.2856973522650059">
+      <budget-entry position="S043" channel="G1" sigma-stand="0.0004971352613351692" sigma-channel="0.26938139658647303" sigma-noise="0.09542285807146242" total="0.2857833196897138">
         <stand>4.754932606533771e-08 5.7577324633935e-05 0.0 1.5095058004727286e-05 0.00048727365379017427 4.5388478984428814e-05 6.406815910524001e-05 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.871014791803822e-05 0.08832495500648546 0.21972144432179125 0.03681327109572398 4.705374032060427e-05 0.0003101368684791559</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.871648783001656e-05 0.08837721160636597 0.21978231579125856 0.03682474833801539 4.705392555336856e-05 0.00031014044738726984</channel-parameters>
       </budget-entry>
       <budget-entry position="S043" channel="G2" sigma-stand="0.000782847944545677" sigma-channel="0.30280296969538184" sigma-noise="0.09202779856449517" total="0.3164796470799882">
         <stand>8.633042529353648e-09 6.280798952422686e-05 0.0 0.0002342148554678477 0.00024364040353517058 0.0007026095661924406 3.207200329027682e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 7.512327405447179e-05 0.030179813291243862 0.1329879569879322 0.22753094540960664 2.3521789607588496e-05 0.0001166919585413509</channel-parameters>
       </budget-entry>
-      <budget-entry position="S043" channel="G3" sigma-stand="0.0008733450524568973" sigma-channel="0.24147759252198164" sigma-noise="0.09601428636372535" total="0.259867146072235">
+      <budget-entry position="S043" channel="G3" sigma-stand="0.0008733450524568973" sigma-channel="0.24150637220400417" sigma-noise="0.09601428636372535" total="0.2598938893715185">
         <stand>1.6137707627752265e-08 5.233767081894892e-05 0.0 0.00026441240938678413 0.00024364649704163957 0.0007935335092439111 3.192773954448129e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 8.722711561096219e-05 0.1487498195838304 0.039036897366082055 0.13206263987839223 2.4285772639998604e-05 0.000305989075614112</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.722845319232546e-05 0.14877525954726145 0.03903996180241495 0.13207253165336305 2.4285799044575174e-05 0.00030599014663782804</channel-parameters>
       </budget-entry>
       <budget-entry position="S044" channel="A1" sigma-stand="2.402526962548914e-06" sigma-channel="2.2157130333036477e-06" sigma-noise="2.2322121224306745e-07" total="3.2758735875063045e-06">
         <stand>3.3330241049139505e-07 9.458653151222064e-17 0.0 4.331916146179694e-16 3.2352968468273647e-16 1.3741217736529133e-06 1.9423786088474376e-06 0.0</stand>
@@ -3668,17 +3668,17 @@
         <stand>5.689580601710255e-07 5.56546518471595e-17 0.0 1.4047392522390335e-16 6.16213571556171e-16 1.5410629101746051e-06 9.713310525181308e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.267930440166876e-07 9.123512695016507e-11 4.9918973127365195e-11 6.036542720039319e-12 7.005186672040425e-07 3.9662160679884267e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S044" channel="G1" sigma-stand="0.0005797538648051264" sigma-channel="0.2692903500560969" sigma-noise="0.09542285807146242" total="0.28569765590638896">
+      <budget-entry position="S044" channel="G1" sigma-stand="0.0005797538648051264" sigma-channel="0.26938155347955445" sigma-noise="0.09542285807146242" total="0.2857836232399055">
         <stand>4.754932606533771e-08 4.612067808177961e-06 0.0 0.0003380718523153079 0.00017230401685435797 0.000253014113131897 0.00035790484396010133 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.446581222584336e-06 0.08832495500648546 0.21972144432179125 0.03681327109572398 0.00026285696081140603 0.000346391359093013</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.447100479104537e-06 0.08837721160636597 0.21978231579125856 0.03682474833801539 0.00026285799557976096 0.00034639535636960813</channel-parameters>
       </budget-entry>
       <budget-entry position="S044" channel="G2" sigma-stand="0.0011330589481270113" sigma-channel="0.3028032753869677" sigma-noise="0.09202779856449517" total="0.3164809996133781">
         <stand>8.633042529353648e-09 3.50739227489118e-05 0.0 9.017968116340977e-05 0.0005377865664549878 0.0007899822592597744 0.0006009772573898339 0.0</stand>
         <channel-parameters>0.1460228396157273 4.1979511138317794e-05 0.030179813291243862 0.1329879569879322 0.22753094540960664 0.0004407601383464194 9.439676185732675e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S044" channel="G3" sigma-stand="0.00043404117593395444" sigma-channel="0.24147751525091182" sigma-noise="0.09601428636372535" total="0.2598659692022644">
+      <budget-entry position="S044" channel="G3" sigma-stand="0.00043404117593395444" sigma-channel="0.24150629494208642" sigma-noise="0.09601428636372535" total="0.2598927126225972">
         <stand>1.6137707627752265e-08 9.352828011103032e-05 0.0 5.0491507084364836e-05 0.00019321910113234047 0.0002841382999726155 0.00024295393827598047 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00015602703639959738 0.1487498195838304 0.039036897366082055 0.13206263987839223 0.00018480243797850028 7.754255484784888e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015602942899110514 0.14877525954726145 0.03903996180241495 0.13207253165336305 0.00018480263890396378 7.754282626249034e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S045" channel="A1" sigma-stand="4.12528322739823e-06" sigma-channel="3.0019192025083985e-06" sigma-noise="2.2322121224306745e-07" total="5.106790412209716e-06">
         <stand>1.9239501933043066e-07 4.4809319444502874e-17 0.0 1.1269165859138224e-16 9.221876220098337e-16 2.3795885952458482e-06 3.364298438035171e-06 0.0</stand>
@@ -3692,17 +3692,17 @@
         <stand>6.00679222613348e-07 8.271656055268781e-17 0.0 2.339098571436738e-16 3.829457084570032e-16 6.960252216617672e-07 1.682394733320132e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.896362195077869e-07 6.463230286772663e-11 1.0637070944231353e-10 5.597487491400003e-12 1.213333922807457e-06 2.136025491928567e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S045" channel="G1" sigma-stand="0.0011820493093581514" sigma-channel="0.2794734885896045" sigma-noise="0.09542285807146242" total="0.2953173714963954">
+      <budget-entry position="S045" channel="G1" sigma-stand="0.0011820493093581514" sigma-channel="0.27956170692066296" sigma-noise="0.09542285807146242" total="0.29540085825787793">
         <stand>3.394270395494243e-08 4.275924609401351e-06 0.0 0.0002035524915391333 0.00048727365379017427 0.0006103983052130267 0.0008635780008626665 0.0</stand>
-        <channel-parameters>0.1228131744174962 5.973756474249827e-06 0.050991299032311824 0.23195001433411574 0.0813697146519116 0.0006342397778658052 2.3000591441326385e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.974237645880532e-06 0.05102146753803846 0.23201427359774415 0.08139508321880193 0.0006342422746277305 2.3000856862860234e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S045" channel="G2" sigma-stand="0.0007705076873577021" sigma-channel="0.298935309421971" sigma-noise="0.09202779856449517" total="0.3127811193309678">
         <stand>5.0247685618416176e-09 7.479534459087244e-05 0.0 0.00018504155402308567 0.00024364040353517052 0.0005550635394631594 0.0004317304678710656 0.0</stand>
         <channel-parameters>0.1460228396157273 8.931751392416599e-05 0.0667432100043371 0.07678410911213822 0.2401855147060715 0.0003166335804014973 6.577901117864707e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S045" channel="G3" sigma-stand="0.0008619386954972298" sigma-channel="0.23480309476035693" sigma-noise="0.09601428636372535" total="0.25367691939412107">
+      <budget-entry position="S045" channel="G3" sigma-stand="0.0008619386954972298" sigma-channel="0.23483280588323066" sigma-noise="0.09601428636372535" total="0.25370442022803097">
         <stand>6.7779853375536034e-09 6.624690306084342e-05 0.0 0.00022203309637076101 0.00024364649704163962 0.0006657851063048631 0.0004319925270214116 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011048521203923126 0.15703232863199987 0.08624982222756428 0.07624796345348883 0.000328594270784631 0.00020074485677854046</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011048690627111669 0.1570591851129628 0.08625659292674309 0.0762536745894858 0.0003285946280469966 0.00020074555942618257</channel-parameters>
       </budget-entry>
       <budget-entry position="S046" channel="A1" sigma-stand="4.125283228046053e-06" sigma-channel="3.0019192022746945e-06" sigma-noise="2.2322121224306745e-07" total="5.106790412595652e-06">
         <stand>1.9239501933043066e-07 1.0274243173326184e-16 0.0 4.1356372304955914e-16 3.07751851598093e-16 2.379588595359866e-06 3.3642984387488828e-06 0.0</stand>
@@ -3716,17 +3716,17 @@
         <stand>6.00679222613348e-07 6.18531078371837e-17 0.0 1.2555679544466889e-16 6.042224729229626e-16 6.960252218476504e-07 1.6823947326655681e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.896362194714751e-07 5.025105030949887e-11 7.073290791734692e-11 9.152839331752434e-11 1.2133339223353892e-06 2.1360254879188183e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S046" channel="G1" sigma-stand="0.000838485733572454" sigma-channel="0.2794731551531443" sigma-noise="0.09542285807146242" total="0.29531588062971714">
+      <budget-entry position="S046" channel="G1" sigma-stand="0.000838485733572454" sigma-channel="0.2795613735892716" sigma-noise="0.09542285807146242" total="0.2953993678124111">
         <stand>3.394270395494243e-08 6.98046156258391e-05 0.0 0.0001811802493096374 0.00029842095182813896 0.0004381260883123413 0.0006199595336793923 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.546567317246029e-05 0.050991299032311824 0.23195001433411574 0.0813697146519116 0.00045531845013863017 4.799236858742309e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.547336270145845e-05 0.05102146753803846 0.23201427359774415 0.08139508321880193 0.0004553202425550157 4.799292240831574e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S046" channel="G2" sigma-stand="0.0009151569282884517" sigma-channel="0.2989351661022923" sigma-noise="0.09202779856449517" total="0.3127813721330536">
         <stand>5.0247685618416176e-09 4.973556799706422e-05 0.0 5.489514170781357e-05 0.0005094231748976948 0.0007482898508972816 0.00011214021572688061 0.0</stand>
         <channel-parameters>0.1460228396157273 5.936967753631156e-05 0.0667432100043371 0.07678410911213822 0.2401855147060715 8.224427195905621e-05 0.00012878601443252187</channel-parameters>
       </budget-entry>
-      <budget-entry position="S046" channel="G3" sigma-stand="0.0008074224113405774" sigma-channel="0.23480343482739216" sigma-noise="0.09601428636372535" total="0.2536770547834928">
+      <budget-entry position="S046" channel="G3" sigma-stand="0.0008074224113405774" sigma-channel="0.23483314590729956" sigma-noise="0.09601428636372535" total="0.2537045556027815">
         <stand>6.7779853375536034e-09 5.151163440410393e-05 0.0 0.00029855981012646786 8.73649545586463e-05 0.00012802636394366055 0.0007321995332132409 0.0</stand>
-        <channel-parameters>0.13122650962624638 8.58731625015754e-05 0.15703232863199987 0.08624982222756428 0.07624796345348883 0.0005569461428973445 5.112894014589836e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.587447932078881e-05 0.1570591851129628 0.08625659292674309 0.0762536745894858 0.0005569467484340631 5.1129119107540594e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S047" channel="A1" sigma-stand="4.125283228281841e-06" sigma-channel="3.001919202513649e-06" sigma-noise="2.2322121224306745e-07" total="5.106790412926586e-06">
         <stand>1.9239501933043066e-07 1.322448468691471e-17 0.0 1.8870334277416802e-16 9.221876220098337e-16 2.379588595473883e-06 3.3642984389573587e-06 0.0</stand>
@@ -3740,17 +3740,17 @@
         <stand>6.00679222613348e-07 3.122370808688273e-17 0.0 3.578319377669141e-16 3.829457084570033e-16 6.960252220335334e-07 1.6823947329371862e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.896362193094801e-07 8.06910520180753e-11 3.027548706387859e-11 6.818498947256907e-11 1.2133339225312787e-06 2.136025491752854e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S047" channel="G1" sigma-stand="0.000678447598477464" sigma-channel="0.27947305395354" sigma-noise="0.09542285807146242" total="0.29531537382904505">
+      <budget-entry position="S047" channel="G1" sigma-stand="0.000678447598477464" sigma-channel="0.2795612724218255" sigma-noise="0.09542285807146242" total="0.2953988611551853">
         <stand>3.394270395494243e-08 5.199832029659657e-05 0.0 8.87043469386764e-05 0.00048727365379017427 0.0002658538714116559 0.00037630434707249205 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.10832856171925e-05 0.050991299032311824 0.23195001433411574 0.0813697146519116 0.000276370154472183 0.0002800949615620379</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.108901120386544e-05 0.05102146753803846 0.23201427359774415 0.08139508321880193 0.0002763712424368662 0.00028009819379345725</channel-parameters>
       </budget-entry>
       <budget-entry position="S047" channel="G2" sigma-stand="0.0010393031678075679" sigma-channel="0.29893518827987287" sigma-noise="0.09202779856449517" total="0.312781781201567">
         <stand>5.0247685618416176e-09 2.12683008380634e-05 0.0 0.0003138590949791672 0.00024364040353517058 0.0009415161623314042 0.00018809006433589493 0.0</stand>
         <channel-parameters>0.1460228396157273 2.5483921968820245e-05 0.0667432100043371 0.07678410911213822 0.2401855147060715 0.00013794632285810414 0.00014302243208077367</channel-parameters>
       </budget-entry>
-      <budget-entry position="S047" channel="G3" sigma-stand="0.0005368297079320303" sigma-channel="0.23480291118542546" sigma-noise="0.09601428636372535" total="0.25367585315362906">
+      <budget-entry position="S047" channel="G3" sigma-stand="0.0005368297079320303" sigma-channel="0.23483262233148341" sigma-noise="0.09601428636372535" total="0.2537033541030782">
         <stand>6.7779853375536034e-09 8.272160706174077e-05 0.0 0.00013647273187004073 0.00024364649704163962 0.00040973237841754215 0.000188346029979772 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013800260859534022 0.15703232863199987 0.08624982222756428 0.07624796345348883 0.00014326503933554353 0.0001862852451525675</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013800472479184685 0.1570591851129628 0.08625659292674309 0.0762536745894858 0.00014326519509969224 0.0001862858971886414</channel-parameters>
       </budget-entry>
       <budget-entry position="S048" channel="A1" sigma-stand="4.125283227634018e-06" sigma-channel="3.0019192023237364e-06" sigma-noise="2.2322121224306745e-07" total="5.106790412291636e-06">
         <stand>1.9239501933043066e-07 7.115759697567368e-17 0.0 4.89575407232345e-16 3.0775185159809294e-16 2.379588595359866e-06 3.364298438243647e-06 0.0</stand>
@@ -3764,17 +3764,17 @@
         <stand>6.00679222613348e-07 1.0360255371378626e-17 0.0 2.494788760679092e-16 6.042224729229625e-16 6.960252218476504e-07 1.6823947335917497e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.896362193457919e-07 9.507230457630308e-11 5.362314461088031e-12 2.8940891336355318e-11 1.2133339230033464e-06 2.1360254957626028e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S048" channel="G1" sigma-stand="0.0008680059129840019" sigma-channel="0.2794732542915306" sigma-noise="0.09542285807146242" total="0.29531605974123715">
+      <budget-entry position="S048" channel="G1" sigma-stand="0.0008680059129840019" sigma-channel="0.2795614726966395" sigma-noise="0.09542285807146242" total="0.29539954687356135">
         <stand>3.394270395494243e-08 2.2082219938643896e-05 0.0 0.00029602839391009426 0.000298420951828139 0.0004381260883123412 0.0006199228142557662 0.0</stand>
-        <channel-parameters>0.1228131744174962 3.035614402951761e-05 0.050991299032311824 0.23195001433411574 0.0813697146519116 0.000455291482199358 0.00025229513326196915</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.0358589143473555e-05 0.05102146753803846 0.23201427359774415 0.08139508321880193 0.000455293274509581 0.0002522980446897654</channel-parameters>
       </budget-entry>
       <budget-entry position="S048" channel="G2" sigma-stand="0.0011785503526280969" sigma-channel="0.2989356139045316" sigma-noise="0.09202779856449517" total="0.3127826816657856">
         <stand>5.0247685618416176e-09 3.7914757557448163e-06 0.0 0.00018371268266389513 0.0005094231748976947 0.0007482898508972816 0.0007319607479338413 0.0</stand>
         <channel-parameters>0.1460228396157273 4.463914419034201e-06 0.0667432100043371 0.07678410911213822 0.2401855147060715 0.0005368241752186577 8.001542882689886e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S048" channel="G3" sigma-stand="0.00022277259909444833" sigma-channel="0.23480283391501267" sigma-noise="0.09601428636372535" total="0.2536753114279893">
+      <budget-entry position="S048" channel="G3" sigma-stand="0.00022277259909444833" sigma-channel="0.23483254507081544" sigma-noise="0.09601428636372535" total="0.2537028124361315">
         <stand>6.7779853375536034e-09 9.745687571848029e-05 0.0 5.994601811433386e-05 8.736495455864628e-05 0.0001280263639436604 0.0001118609762120573 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00016261465813299607 0.15703232863199987 0.08624982222756428 0.07624796345348883 8.508683277716994e-05 6.558855177187135e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00016261715174217473 0.1570591851129628 0.08625659292674309 0.0762536745894858 8.508692528737434e-05 6.55887813450818e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S049" channel="A1" sigma-stand="4.758130024234978e-06" sigma-channel="3.380477810480096e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139382508e-06">
         <stand>6.446188789286618e-11 5.474399343545406e-17 0.0 1.8386262135488462e-17 9.221876220098337e-16 2.7474465743692144e-06 3.884757218200113e-06 0.0</stand>
@@ -3788,17 +3788,17 @@
         <stand>4.714488724462693e-07 1.0471652048120852e-16 0.0 5.635724232345962e-17 3.829457084570032e-16 2.7466139573010467e-06 1.94266210411008e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.41011172536372e-07 2.534416965123773e-11 1.2935358098870037e-10 4.259574290419894e-11 1.4010373337401283e-06 4.3361865358115674e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S049" channel="G1" sigma-stand="0.0010174738421857704" sigma-channel="0.2825110019200863" sigma-noise="0.09542285807146242" total="0.29819292966372796">
+      <budget-entry position="S049" channel="G1" sigma-stand="0.0010174738421857704" sigma-channel="0.2826001200648761" sigma-noise="0.09542285807146242" total="0.2982773624602249">
         <stand>1.1241161730891652e-08 3.2491493987009356e-05 0.0 0.00016872325394685626 0.00048727365379017427 0.000505824172234674 0.0007158464073438293 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.458877463594438e-05 5.434338583733097e-06 0.18202776532122655 0.17774975107021668 0.0005257408895620845 0.00017498814628415457</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.459236615386032e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257429592049569 0.0001749901656071059</channel-parameters>
       </budget-entry>
       <budget-entry position="S049" channel="G2" sigma-stand="0.00045115433099259146" sigma-channel="0.2794654726160953" sigma-noise="0.09202779856449517" total="0.29422826110588896">
         <stand>7.011191603082919e-11 9.094510073329043e-05 0.0 2.803805556674853e-05 0.00024364040353517052 8.404329945209606e-05 0.0003578535511189459 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010861339187733562 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.00026245182951512507 6.93956134586778e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S049" channel="G3" sigma-stand="0.0010700756222086043" sigma-channel="0.26060038393536217" sigma-noise="0.09601428636372535" total="0.2777272913399597">
+      <budget-entry position="S049" channel="G3" sigma-stand="0.0010700756222086043" sigma-channel="0.260627721154249" sigma-noise="0.09601428636372535" total="0.27775294288599295">
         <stand>2.7877522605352004e-08 2.596935385673557e-05 0.0 0.0003093882070819155 0.00024364649704163962 0.000927916721743989 0.00035815263287333743 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.32340775900075e-05 0.12323815203764626 0.188425971608007 2.70679670524905e-06 0.00027242809971751383 0.0003135138172979252</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.323474056156213e-05 0.12325922886375551 0.18844076323932038 2.7069994501277283e-06 0.00027242839591351 0.00031351491465976067</channel-parameters>
       </budget-entry>
       <budget-entry position="S050" channel="A1" sigma-stand="4.758130024587094e-06" sigma-channel="3.3804778105177864e-06" sigma-noise="2.2322121224306745e-07" total="5.8409981396911575e-06">
         <stand>6.446188789286618e-11 1.2193980078662572e-16 0.0 3.67363565131237e-16 2.0951215840855776e-16 2.7474465746218318e-06 3.8847572184527316e-06 0.0</stand>
@@ -3812,17 +3812,17 @@
         <stand>4.714488724462693e-07 1.0024877019587091e-16 0.0 3.315425531435387e-17 4.3033045062131045e-16 2.7466139577641374e-06 1.9426621036469895e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.410111725285963e-07 3.4618590144120815e-11 1.1581936881371603e-10 6.023890939514056e-11 1.4010373334061498e-06 4.336186535801473e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S050" channel="G1" sigma-stand="0.0009726856221872972" sigma-channel="0.2825109783140727" sigma-noise="0.09542285807146242" total="0.298192757839322">
+      <budget-entry position="S050" channel="G1" sigma-stand="0.0009726856221872972" sigma-channel="0.2826000964662395" sigma-noise="0.09542285807146242" total="0.29827719068439335">
         <stand>1.1241161730891652e-08 4.5940874802741935e-05 0.0 0.0002386104415138036 0.0003445762337550433 0.0005058425319464872 0.0007158647670556423 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.28096694170868e-05 5.434338583733097e-06 0.18202776532122655 0.17774975107021668 0.0005257543735317206 0.0001237411033985181</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.281472858399253e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257564432276742 0.00012374253134238414</channel-parameters>
       </budget-entry>
       <budget-entry position="S050" channel="G2" sigma-stand="0.0006213387269913939" sigma-channel="0.27946536243610914" sigma-noise="0.09202779856449517" total="0.29422846662413">
         <stand>7.011191603082919e-11 8.142970242832558e-05 0.0 2.1379581757599288e-05 0.00034456025502086553 0.0005060937812824569 6.419693071141501e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.724195803651024e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 4.708239407373194e-05 8.643059235218659e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S050" channel="G3" sigma-stand="0.0010257507039730105" sigma-channel="0.2606007473393414" sigma-noise="0.09601428636372535" total="0.2777274650881065">
+      <budget-entry position="S050" channel="G3" sigma-stand="0.0010257507039730105" sigma-channel="0.260628084520155" sigma-noise="0.09601428636372535" total="0.27775311661813484">
         <stand>2.7877522605352004e-08 3.548223401904689e-05 0.0 0.00025998364757695 0.0003445396412288622 0.0005058864670313399 0.0007801828875859865 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.9123267210822774e-05 0.12323815203764626 0.188425971608007 2.70679670524905e-06 0.000593444587554771 9.006494584479844e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.912417383463812e-05 0.12325922886375551 0.18844076323932038 2.7069994501277283e-06 0.0005934452327742288 9.006526109034371e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S051" channel="A1" sigma-stand="4.758130024526711e-06" sigma-channel="3.3804778102429645e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139482917e-06">
         <stand>6.446188789286618e-11 1.5235579428861897e-17 0.0 1.8679826215491848e-16 9.221876220098337e-16 2.74744657487445e-06 3.884757218200113e-06 0.0</stand>
@@ -3836,17 +3836,17 @@
         <stand>4.714488724462693e-07 2.3567656701970965e-17 0.0 3.6508440320732997e-16 3.8294570845700323e-16 2.7466139582272286e-06 1.94266210411008e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.410111723951371e-07 8.871426490380811e-11 3.691456318247278e-11 4.2604277040600384e-11 1.4010373337401283e-06 4.3361865365757574e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S051" channel="G1" sigma-stand="0.0010174939645914386" sigma-channel="0.28251100189668144" sigma-noise="0.09542285807146242" total="0.29819292971021494">
+      <budget-entry position="S051" channel="G1" sigma-stand="0.0010174939645914386" sigma-channel="0.28260012004147367" sigma-noise="0.09542285807146242" total="0.29827736250669407">
         <stand>1.1241161730891652e-08 3.2486408028010224e-05 0.0 0.0001687354937547317 0.00048727365379017427 0.0005058608916583003 0.0007158464073438293 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.4386296268140085e-05 5.434338583733097e-06 0.18202776532122655 0.17774975107021668 0.0005257408895620845 0.00017500183589034524</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.4389871476913384e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257429592049569 0.00017500385537127147</channel-parameters>
       </budget-entry>
       <budget-entry position="S051" channel="G2" sigma-stand="0.0010701763949238546" sigma-channel="0.2794654838566482" sigma-noise="0.09202779856449517" total="0.2942298721295546">
         <stand>7.011191603082919e-11 2.5970211882041362e-05 0.0 0.00030940504345365583 0.00024364040353517058 0.000928144263112818 0.0003578535511189458 0.0</stand>
         <channel-parameters>0.1460228396157273 3.0964761078407514e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.00026245182951512496 0.00013103016044461796</channel-parameters>
       </budget-entry>
-      <budget-entry position="S051" channel="G3" sigma-stand="0.00045135892808170015" sigma-channel="0.26060023648145675" sigma-noise="0.09601428636372535" total="0.2777254582587066">
+      <budget-entry position="S051" channel="G3" sigma-stand="0.00045135892808170015" sigma-channel="0.2606275737157387" sigma-noise="0.09601428636372535" total="0.2777511099739661">
         <stand>2.7877522605352004e-08 9.094035549573454e-05 0.0 2.803470394014947e-05 0.00024364649704163968 8.385621231869085e-05 0.00035815263287333743 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00015175395246305872 0.12323815203764626 0.188425971608007 2.70679670524905e-06 0.00027242809971751394 1.6666433690558596e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015175627952910002 0.12325922886375551 0.18844076323932038 2.7069994501277283e-06 0.00027242839591351005 1.6666492026450845e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S052" channel="A1" sigma-stand="4.758130024174595e-06" sigma-channel="3.3804778099541605e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139028934e-06">
         <stand>6.446188789286618e-11 5.1960227922309777e-17 0.0 5.357755651506671e-16 2.0951215840855764e-16 2.7474465746218318e-06 3.884757217947495e-06 0.0</stand>
@@ -3860,17 +3860,17 @@
         <stand>4.714488724462693e-07 2.8035406987308577e-17 0.0 3.4188141619822424e-16 4.3033045062131035e-16 2.7466139577641374e-06 1.942662104573171e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.410111724029132e-07 7.943984441092503e-11 5.044877535745712e-11 6.023037525873911e-11 1.4010373340741068e-06 4.3361865365858524e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S052" channel="G1" sigma-stand="0.0009726558358769524" sigma-channel="0.28251097831497174" sigma-noise="0.09542285807146242" total="0.2981927577430142">
+      <budget-entry position="S052" channel="G1" sigma-stand="0.0009726558358769524" sigma-channel="0.28260009646714535" sigma-noise="0.09542285807146242" total="0.2982771905881195">
         <stand>1.1241161730891652e-08 4.594596076174107e-05 0.0 0.00023859820170592813 0.00034457623375504335 0.0005058425319464872 0.000715828047632016 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.30121477848911e-05 5.434338583733097e-06 0.18202776532122655 0.17774975107021668 0.0005257274055924484 0.00012375479300470875</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.301722326093946e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257294751822395 0.00012375622110654972</channel-parameters>
       </budget-entry>
       <budget-entry position="S052" channel="G2" sigma-stand="0.0010256488996140969" sigma-channel="0.2794659192767926" sigma-noise="0.09202779856449517" total="0.29423012711399105">
         <stand>7.011191603082919e-11 3.548561018700618e-05 0.0 0.00025998740612930796 0.0003445602550208655 0.000506093781282457 0.0007799040329493068 0.0</stand>
         <channel-parameters>0.1460228396157273 4.233619491923287e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.000571986053103982 3.7660006746563596e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S052" channel="G3" sigma-stand="0.0006211248970364999" sigma-channel="0.26060017135284347" sigma-noise="0.09601428636372535" total="0.27772572493596004">
+      <budget-entry position="S052" channel="G3" sigma-stand="0.0006211248970364999" sigma-channel="0.2606275085939586" sigma-noise="0.09601428636372535" total="0.27775137662659233">
         <stand>2.7877522605352004e-08 8.142747533342325e-05 0.0 2.1369855564816e-05 0.00034453964122886215 0.0005058864670313398 6.387762183931165e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013586476284224347 0.12323815203764626 0.188425971608007 2.70679670524905e-06 4.858838811974324e-05 0.00020678243776256817</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013586684625602405 0.12325922886375551 0.18844076323932038 2.7069994501277283e-06 4.8588440947208674e-05 0.0002067831615429661</channel-parameters>
       </budget-entry>
       <budget-entry position="S053" channel="A1" sigma-stand="4.1250230358570425e-06" sigma-channel="3.187967136152711e-06" sigma-noise="2.2322121224306745e-07" total="5.218120084583742e-06">
         <stand>1.9250667059541285e-07 5.001005859492063e-17 0.0 8.084571841143627e-17 9.221876220098337e-16 2.3791284626426946e-06 3.3642984389573596e-06 0.0</stand>
@@ -3884,17 +3884,17 @@
         <stand>2.158941776346495e-07 9.86577733125923e-17 0.0 1.3629625006497049e-16 3.829457084570032e-16 4.061249701161459e-06 1.6823947329371864e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.403571068480971e-07 2.0734913356137658e-11 1.1767626497109108e-10 6.8180503404814e-11 1.2133339225312789e-06 7.296892841928856e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S053" channel="G1" sigma-stand="0.0006783907813263841" sigma-channel="0.27555674879951864" sigma-noise="0.09542285807146242" total="0.29161190624790967">
+      <budget-entry position="S053" channel="G1" sigma-stand="0.0006783907813263841" sigma-channel="0.2756496681228532" sigma-noise="0.09542285807146242" total="0.29169971133482075">
         <stand>1.4472440700939176e-08 5.20009937899175e-05 0.0 8.868475671516787e-05 0.00048727365379017427 0.0002657148607938992 0.0003763043470724926 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.127968471417339e-05 0.051000711582844326 0.08333132359047284 0.2265018852344241 0.0002763701544721833 0.0002800877686451243</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.12854261203184e-05 0.05103088565741487 0.08335440963988083 0.22657250153498423 0.0002763712424368665 0.00028009100079353906</channel-parameters>
       </budget-entry>
       <budget-entry position="S053" channel="G2" sigma-stand="0.0005365590778321052" sigma-channel="0.2629961586879702" sigma-noise="0.09202779856449517" total="0.2786330617297583">
         <stand>4.903331161060215e-09 8.272619057865613e-05 0.0 0.0001364782172360377 0.00024364040353517052 0.00040949627477640294 0.00018809006433589522 0.0</stand>
         <channel-parameters>0.1460228396157273 9.878733383982109e-05 0.18575938999205116 0.07677368007360674 0.0862758716685237 0.00013794632285810436 7.779868401193108e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S053" channel="G3" sigma-stand="0.0010392533314496077" sigma-channel="0.2896058884297374" sigma-noise="0.09601428636372535" total="0.3051088229576455">
+      <budget-entry position="S053" channel="G3" sigma-stand="0.0010392533314496077" sigma-channel="0.2896309061060034" sigma-noise="0.09601428636372535" total="0.30513256955822815">
         <stand>4.150730020406596e-08 2.126666274124258e-05 0.0 0.00031384299755775775 0.00024364649704163962 0.0009414138009484781 0.00018834602997977218 0.0</stand>
-        <channel-parameters>0.13122650962624638 3.564805462511298e-05 0.056422412128101444 0.24011353406303446 0.07624327514406952 0.00014326503933554367 0.00034227700365633233</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.564860126904555e-05 0.05643206178082201 0.24013238322081723 0.07624898592890206 0.00014326519509969237 0.0003422782016951435</channel-parameters>
       </budget-entry>
       <budget-entry position="S054" channel="A1" sigma-stand="4.12502303587361e-06" sigma-channel="3.187967136441042e-06" sigma-noise="2.2322121224306745e-07" total="5.218120084772992e-06">
         <stand>1.9250667059541285e-07 1.3176168482215541e-16 0.0 3.4372633691337314e-16 5.5133851568947993e-17 2.379128462966224e-06 3.3642984387488836e-06 0.0</stand>
@@ -3908,17 +3908,17 @@
         <stand>2.158941776346495e-07 1.2145761171559608e-16 0.0 1.788668809576794e-17 1.4113173159715707e-16 4.061249701777672e-06 1.6823947326655686e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.403571068877788e-07 3.705197264251473e-12 1.386301222312414e-10 2.894828211527835e-11 1.2133339223353896e-06 7.296892842207261e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S054" channel="G1" sigma-stand="0.0008679752206169401" sigma-channel="0.2755569519532353" sigma-noise="0.09542285807146242" total="0.2916126008821767">
+      <budget-entry position="S054" channel="G1" sigma-stand="0.0008679752206169401" sigma-channel="0.2756498712081197" sigma-noise="0.09542285807146242" total="0.2917004057600247">
         <stand>1.4472440700939176e-08 2.2077815368948058e-05 0.0 0.0002960389938946518 0.000298402592116326 0.0004380188776482571 0.0006199595336793927 0.0</stand>
-        <channel-parameters>0.1228131744174962 3.0157374547553206e-05 0.051000711582844326 0.08333132359047284 0.2265018852344241 0.0004553184501386303 0.0002522832777152401</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.015980365110829e-05 0.05103088565741487 0.08335440963988083 0.22657250153498423 0.00045532024255501584 0.0002522861890062261</channel-parameters>
       </budget-entry>
       <budget-entry position="S054" channel="G2" sigma-stand="0.00022307239004701627" sigma-channel="0.2629961324988519" sigma-noise="0.09202779856449517" total="0.27863260968392084">
         <stand>4.903331161060215e-09 9.746015506053172e-05 0.0 5.995827663247495e-05 8.737269306733383e-05 0.00012829029167858496 0.0001121402157268805 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011639524650400235 0.18575938999205116 0.07677368007360674 0.0862758716685237 8.224427195905617e-05 2.7450182363449198e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S054" channel="G3" sigma-stand="0.0011786262650237272" sigma-channel="0.2896062474454472" sigma-noise="0.09601428636372535" total="0.30510967029126046">
+      <budget-entry position="S054" channel="G3" sigma-stand="0.0011786262650237272" sigma-channel="0.2896312650907517" sigma-noise="0.09601428636372535" total="0.30513341682594736">
         <stand>4.150730020406596e-08 3.789902529814037e-06 0.0 0.0001837132630501805 0.0005093952092712955 0.0007481946998161376 0.0007321995332132409 0.0</stand>
-        <channel-parameters>0.13122650962624638 6.203467736693149e-06 0.056422412128101444 0.24011353406303446 0.07624327514406952 0.0005569461428973445 0.00019148882347905236</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.203562863567105e-06 0.05643206178082201 0.24013238322081723 0.07624898592890206 0.0005569467484340632 0.00019148949372870393</channel-parameters>
       </budget-entry>
       <budget-entry position="S055" channel="A1" sigma-stand="4.125023035478117e-06" sigma-channel="3.187967135882424e-06" sigma-noise="2.2322121224306745e-07" total="5.2181200841190645e-06">
         <stand>1.9250667059541285e-07 3.961328234045471e-17 0.0 1.3484073804372137e-16 9.221876220098337e-16 2.379128463289754e-06 3.3642984380351724e-06 0.0</stand>
@@ -3932,17 +3932,17 @@
         <stand>2.158941776346495e-07 7.204408691003755e-17 0.0 2.7451279763914337e-16 3.8294570845700323e-16 4.061249702393886e-06 1.6823947333201323e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.403571068017773e-07 7.296656215144483e-11 9.421338603513284e-11 5.607782981491044e-12 1.2133339228074574e-06 7.296892843270044e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S055" channel="G1" sigma-stand="0.001182010624429035" sigma-channel="0.2755571895664372" sigma-noise="0.09542285807146242" total="0.29161392921703194">
+      <budget-entry position="S055" channel="G1" sigma-stand="0.001182010624429035" sigma-channel="0.27565010874110996" sigma-noise="0.09542285807146242" total="0.291701733694931">
         <stand>1.4472440700939176e-08 4.269788963330619e-06 0.0 0.00020355410128473984 0.00048727365379017427 0.000610322894502615 0.0008635780008626665 0.0</stand>
-        <channel-parameters>0.1228131744174962 5.7726166073019005e-06 0.051000711582844326 0.08333132359047284 0.2265018852344241 0.0006342397778658052 2.301710961787088e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.773081577602974e-06 0.05103088565741487 0.08335440963988083 0.22657250153498423 0.0006342422746277305 2.3017375230020683e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S055" channel="G2" sigma-stand="0.0008620346788581869" sigma-channel="0.26299630834115656" sigma-noise="0.09202779856449517" total="0.2786340198423221">
         <stand>4.903331161060215e-09 6.625002730108793e-05 0.0 0.00022204616040062092 0.00024364040353517052 0.0006660768581335729 0.0004317304678710656 0.0</stand>
         <channel-parameters>0.1460228396157273 7.909739605090625e-05 0.18575938999205116 0.07677368007360674 0.0862758716685237 0.00031663358040149724 8.392846313320647e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S055" channel="G3" sigma-stand="0.0007705900816467116" sigma-channel="0.2896059046235106" sigma-noise="0.09601428636372535" total="0.30510804149974696">
+      <budget-entry position="S055" channel="G3" sigma-stand="0.0007705900816467116" sigma-channel="0.289630922298347" sigma-noise="0.09601428636372535" total="0.3051317881611165">
         <stand>4.150730020406596e-08 7.479170911524704e-05 0.0 0.00018503026346953081 0.00024364649704163968 0.0005549755986837973 0.00043199252702141167 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00012479648572991995 0.056422412128101444 0.24011353406303446 0.07624327514406952 0.00032859427078463097 0.00015741813521954212</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012479839941756567 0.05643206178082201 0.24013238322081723 0.07624898592890206 0.00032859462804699655 0.00015741868621488672</channel-parameters>
       </budget-entry>
       <budget-entry position="S056" channel="A1" sigma-stand="4.125023035461548e-06" sigma-channel="3.1879671353271937e-06" sigma-noise="2.2322121224306745e-07" total="5.218120083766753e-06">
         <stand>1.9250667059541285e-07 4.213834388678008e-17 0.0 5.594127933685309e-16 5.5133851568947864e-17 2.379128462966224e-06 3.364298438243648e-06 0.0</stand>
@@ -3956,17 +3956,17 @@
         <stand>2.158941776346495e-07 4.9244248507033743e-17 0.0 3.92922359608346e-16 1.41131731597157e-16 4.061249701777672e-06 1.6823947335917502e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.403571067620956e-07 4.8526451531055704e-11 7.325952877498252e-11 9.152100253860133e-11 1.2133339230033466e-06 7.296892842991638e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S056" channel="G1" sigma-stand="0.000838394108483269" sigma-channel="0.275556851418152" sigma-noise="0.09542285807146242" total="0.2916124193354822">
+      <budget-entry position="S056" channel="G1" sigma-stand="0.000838394108483269" sigma-channel="0.2756497707066706" sigma-noise="0.09542285807146242" total="0.2917002242677364">
         <stand>1.4472440700939176e-08 6.980902019553495e-05 0.0 0.00018116964932507988 0.00029840259211632604 0.00043801887764825716 0.0006199228142557665 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.566444265442471e-05 0.051000711582844326 0.08333132359047284 0.2265018852344241 0.00045529148219935816 4.7873813120132705e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.567214819382372e-05 0.05103088565741487 0.08335440963988083 0.22657250153498423 0.00045529327450958114 4.787436557292254e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S056" channel="G2" sigma-stand="0.0008072512275431729" sigma-channel="0.26299664838088477" sigma-noise="0.09202779856449517" total="0.2786341766954485">
         <stand>4.903331161060215e-09 5.151606281921234e-05 0.0 0.0002985661010041836 8.73726930673338e-05 0.0001282902916785851 0.0007319607479338414 0.0</stand>
         <channel-parameters>0.1460228396157273 6.148948338672501e-05 0.18575938999205116 0.07677368007360674 0.0862758716685237 0.0005368241752186578 2.1320403242173792e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S056" channel="G3" sigma-stand="0.0009150296827955814" sigma-channel="0.28960583691414765" sigma-noise="0.09601428636372535" total="0.3051083762206468">
+      <budget-entry position="S056" channel="G3" sigma-stand="0.0009150296827955814" sigma-channel="0.2896308545948427" sigma-noise="0.09601428636372535" total="0.3051321228559766">
         <stand>4.150730020406596e-08 4.97351438441904e-05 0.0 5.490052896195357e-05 0.0005093952092712955 0.0007481946998161376 0.00011186097621205716 0.0</stand>
-        <channel-parameters>0.13122650962624638 8.294496336811386e-05 0.056422412128101444 0.24011353406303446 0.07624327514406952 8.508683277716986e-05 0.00030820631539682215</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.294623528495305e-05 0.05643206178082201 0.24013238322081723 0.07624898592890206 8.508692528737427e-05 0.00030820739418132637</channel-parameters>
       </budget-entry>
       <budget-entry position="S057" channel="A1" sigma-stand="2.402080170165637e-06" sigma-channel="2.6275496369699826e-06" sigma-noise="2.2322121224306745e-07" total="3.5670483523831477e-06">
         <stand>3.333668723792878e-07 3.1875968940445116e-17 0.0 1.5841515399850277e-16 9.221876220098337e-16 1.3733248006611675e-06 1.942378609898696e-06 0.0</stand>
@@ -3980,17 +3980,17 @@
         <stand>9.750918772475605e-08 6.61637554578142e-17 0.0 2.924292723171015e-16 3.829457084570032e-16 4.287676867334519e-06 9.713310517234002e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3074645210865957e-06 6.125809307460667e-11 7.446768878616717e-11 7.549635307856178e-11 7.005186666308872e-07 8.302402603794871e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S057" channel="G1" sigma-stand="0.0004971545384151473" sigma-channel="0.2652235699065961" sigma-noise="0.09542285807146242" total="0.28186754165593564">
+      <budget-entry position="S057" channel="G1" sigma-stand="0.0004971545384151473" sigma-channel="0.26531975299800786" sigma-noise="0.09542285807146242" total="0.28195804712064065">
         <stand>3.6308164334446045e-08 5.757686930120144e-05 0.0 1.5116749459300308e-05 0.00048727365379017427 4.559253301354887e-05 6.406815910523949e-05 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.88946789082237e-05 0.0883303893450692 0.03769367900056457 0.2145630221659407 4.7053740320603945e-05 0.00031013809958779787</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.890103368372684e-05 0.08838264916012323 0.03770412163003788 0.21462991629729275 4.705392555336824e-05 0.00031014167851011853</channel-parameters>
       </budget-entry>
       <budget-entry position="S057" channel="G2" sigma-stand="0.0008731511458726071" sigma-channel="0.26738432530799966" sigma-noise="0.09202779856449517" total="0.28277951750783686">
         <stand>8.562930613322817e-09 5.234086446556779e-05 0.0 0.00026442526194598833 0.00024364040353517052 0.0007933116528750119 3.2072003290276506e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 6.247222412755581e-05 0.1759622573702391 0.1329819357797287 0.03904837610621559 2.3521789607588296e-05 0.00012781171212479335</channel-parameters>
       </budget-entry>
-      <budget-entry position="S057" channel="G3" sigma-stand="0.0007828854412769595" sigma-channel="0.2950432414764074" sigma-noise="0.09601428636372535" total="0.3102738636051307">
+      <budget-entry position="S057" channel="G3" sigma-stand="0.0007828854412769595" sigma-channel="0.29506770784766134" sigma-noise="0.09601428636372535" total="0.3102971290715118">
         <stand>4.401523023310427e-08 6.280429423199974e-05 0.0 0.0002342038102878361 0.00024364649704163962 0.0007026598124453091 3.192773954448109e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010502478098184361 0.02551166754618412 0.22746286897408904 0.13205993308168695 2.4285772639998475e-05 0.00027932734329728074</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010502639148092684 0.02551603068350594 0.2274807250417353 0.1320698246539129 2.4285799044575046e-05 0.00027932832099953573</channel-parameters>
       </budget-entry>
       <budget-entry position="S058" channel="A1" sigma-stand="2.402080169900061e-06" sigma-channel="2.6275496375439038e-06" sigma-noise="2.2322121224306745e-07" total="3.5670483526270665e-06">
         <stand>3.333668723792878e-07 1.2957631794437863e-16 0.0 3.4898561460825436e-16 1.1401752627417884e-16 1.3733248009689193e-06 1.9423786093526758e-06 0.0</stand>
@@ -4004,17 +4004,17 @@
         <stand>9.750918772475605e-08 1.1979674043874924e-16 0.0 1.3889655218031897e-17 1.8588312093486043e-16 4.287676867938742e-06 9.713310515919505e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3074645211799406e-06 3.420590967264214e-11 1.3305304521295177e-10 6.040809788240038e-12 7.005186665360862e-07 8.302402604182088e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S058" channel="G1" sigma-stand="0.0005796896179948851" sigma-channel="0.26522372921608467" sigma-noise="0.09542285807146242" total="0.2818678492163778">
+      <budget-entry position="S058" channel="G1" sigma-stand="0.0005796896179948851" sigma-channel="0.26531991224989376" sigma-noise="0.09542285807146242" total="0.28195835458250035">
         <stand>3.6308164334446045e-08 4.609524828678412e-06 0.0 0.00033807797221924553 0.00017227221690068543 0.00025282841881459 0.00035794156338372793 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.257944605173886e-06 0.0883303893450692 0.03769367900056457 0.2145630221659407 0.0002628839287506785 0.0003463845142899176</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.258448667470954e-06 0.08838264916012323 0.03770412163003788 0.21462991629729275 0.000262884963625196 0.0003463885114875253</channel-parameters>
       </budget-entry>
       <budget-entry position="S058" channel="G2" sigma-stand="0.0004339781139286512" sigma-channel="0.2673843711687616" sigma-noise="0.09202779856449517" total="0.28277854584629425">
         <stand>8.562930613322817e-09 9.35315790565777e-05 0.0 5.050381278004394e-05 0.00019322631143412234 0.00028388847797731706 0.0002431237062708878 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011169743476152311 0.1759622573702391 0.1329819357797287 0.03904837610621559 0.00017830830883129435 3.235146230795163e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S058" channel="G3" sigma-stand="0.0011331444006730165" sigma-channel="0.2950435362181154" sigma-noise="0.09601428636372535" total="0.31027522535042756">
+      <budget-entry position="S058" channel="G3" sigma-stand="0.0011331444006730165" sigma-channel="0.29506800256498417" sigma-noise="0.09601428636372535" total="0.31029849071475957">
         <stand>4.401523023310427e-08 3.507342543479524e-05 0.0 9.018524448651822e-05 0.0005377587423612026 0.0007900247670039552 0.000601106571149318 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.87064183881035e-05 0.02551166754618412 0.22746286897408904 0.13205993308168695 0.00045723053769601427 0.00022596624665153215</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.870731861976415e-05 0.02551603068350594 0.2274807250417353 0.1320698246539129 0.0004572310348174739 0.0002259670375791452</channel-parameters>
       </budget-entry>
       <budget-entry position="S059" channel="A1" sigma-stand="2.4020801692259395e-06" sigma-channel="2.627549636948301e-06" sigma-noise="2.2322121224306745e-07" total="3.5670483517343764e-06">
         <stand>3.333668723792878e-07 5.3376638239376646e-17 0.0 4.675274706689259e-17 9.221876220098337e-16 1.3733248012766712e-06 1.94237860830142e-06 0.0</stand>
@@ -4028,17 +4028,17 @@
         <stand>9.750918772475605e-08 1.0121636221112199e-16 0.0 1.1038570963154027e-16 3.829457084570032e-16 4.287676868542965e-06 9.713310523866817e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3074645211476022e-06 3.7667527996126596e-11 1.2626780818347747e-10 3.2891311998837815e-11 7.005186671092421e-07 8.302402605353686e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S059" channel="G1" sigma-stand="0.0010881183025967655" sigma-channel="0.26522402785048066" sigma-noise="0.09542285807146242" total="0.28186963439363144">
+      <budget-entry position="S059" channel="G1" sigma-stand="0.0010881183025967655" sigma-channel="0.2653202107757957" sigma-noise="0.09542285807146242" total="0.28196013918651613">
         <stand>3.6308164334446045e-08 2.5090916605924752e-05 0.0 0.00018383055175945898 0.00048727365379017427 0.0005512493706427291 0.000779914566449069 0.0</stand>
-        <channel-parameters>0.1228131744174962 3.4411249083406414e-05 0.0883303893450692 0.03769367900056457 0.2145630221659407 0.0005727946298826888 0.0001351350325888106</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.4414020826263267e-05 0.08838264916012323 0.03770412163003788 0.21462991629729275 0.0005727968847583255 0.0001351365920159983</channel-parameters>
       </budget-entry>
       <budget-entry position="S059" channel="G2" sigma-stand="0.0005251700840857977" sigma-channel="0.26738446075754146" sigma-noise="0.09202779856449517" total="0.2827787852135406">
         <stand>8.562930613322817e-09 8.87782014062682e-05 0.0 7.519018798580818e-05 0.00024364040353517052 0.00022553469692037774 0.0003899255544092226 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010601688227821306 0.1759622573702391 0.1329819357797287 0.03904837610621559 0.0002859736191227135 1.4338201903267087e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S059" channel="G3" sigma-stand="0.0010336123641215005" sigma-channel="0.29504338763174476" sigma-noise="0.09601428636372535" total="0.3102747365250202">
+      <budget-entry position="S059" channel="G3" sigma-stand="0.0010336123641215005" sigma-channel="0.2950678539909114" sigma-noise="0.09601428636372535" total="0.31029800192598167">
         <stand>4.401523023310427e-08 3.860268467678563e-05 0.0 0.0002924471133269336 0.00024364649704163968 0.0008773897215626015 0.00039008037241781876 0.0</stand>
-        <channel-parameters>0.13122650962624638 6.435343983705729e-05 0.02551166754618412 0.22746286897408904 0.13205993308168695 0.0002967138723575126 0.0002893226419235533</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.435442666278444e-05 0.02551603068350594 0.2274807250417353 0.1320698246539129 0.00029671419495808527 0.00028932365461137717</channel-parameters>
       </budget-entry>
       <budget-entry position="S060" channel="A1" sigma-stand="2.4020801694915152e-06" sigma-channel="2.6275496358888997e-06" sigma-noise="2.2322121224306745e-07" total="3.5670483511328436e-06">
         <stand>3.333668723792878e-07 4.432371076455687e-17 0.0 5.541535156736497e-16 1.1401752627417894e-16 1.3733248009689193e-06 1.9423786088474397e-06 0.0</stand>
@@ -4052,17 +4052,17 @@
         <stand>9.750918772475605e-08 4.7583377230186925e-17 0.0 3.8892532673060985e-16 1.8588312093486048e-16 4.287676867938742e-06 9.713310525181316e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3074645210542577e-06 1.0615344594162076e-11 6.768245175669287e-11 1.1442847486563965e-10 7.005186672040432e-07 8.302402604966466e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S060" channel="G1" sigma-stand="0.0004986687049603874" sigma-channel="0.2652235483100881" sigma-noise="0.09542285807146242" total="0.2818675240094137">
+      <budget-entry position="S060" channel="G1" sigma-stand="0.0004986687049603874" sigma-channel="0.26531973140901355" sigma-noise="0.09542285807146242" total="0.2819580294794863">
         <stand>3.6308164334446045e-08 8.727731073580458e-05 0.0 0.00013913067100048624 0.00017227221690068552 0.00025282841881459013 0.00035790484396010176 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.000119563872596804 0.0883303893450692 0.03769367900056457 0.2145630221659407 0.00026285696081140635 9.888861788669078e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011957350317746103 0.08838264916012323 0.03770412163003788 0.21462991629729275 0.0002628579955797613 9.888975903859144e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S060" channel="G2" sigma-stand="0.0007516334525350795" sigma-channel="0.2673846680423304" sigma-noise="0.09202779856449517" total="0.28277949247705625">
         <stand>8.562930613322817e-09 4.75874868152583e-05 0.0 0.0002891116371517525 0.00019322631143412237 0.00028388847797731695 0.0006009772573898341 0.0</stand>
         <channel-parameters>0.1460228396157273 5.679167164424576e-05 0.1759622573702391 0.1329819357797287 0.03904837610621559 0.0004407601383464196 8.112204791357462e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S060" channel="G3" sigma-stand="0.0009972459303641146" sigma-channel="0.29504334699580564" sigma-noise="0.09601428636372535" total="0.31027457886824766">
+      <budget-entry position="S060" channel="G3" sigma-stand="0.0009972459303641146" sigma-channel="0.29506781335834487" sigma-noise="0.09601428636372535" total="0.31029784428103285">
         <stand>4.401523023310427e-08 1.0871815879581123e-05 0.0 0.0001484285475256158 0.0005377587423612026 0.0007900247670039552 0.0002429539382759803 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.8035077243317224e-05 0.02551166754618412 0.22746286897408904 0.13205993308168695 0.00018480243797850017 0.0003426837385693019</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.8035353801621795e-05 0.02551603068350594 0.2274807250417353 0.1320698246539129 0.00018480263890396367 0.0003426849380317676</channel-parameters>
       </budget-entry>
       <budget-entry position="S061" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="2.2842744058846515e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057909871957e-06">
         <stand>3.849016899258435e-07 5.2837767027369415e-17 0.0 5.386260473044675e-17 9.221876220098337e-16 4.601321841289593e-10 9.221880977553831e-16 0.0</stand>
@@ -4076,17 +4076,17 @@
         <stand>3.847850449786988e-07 1.0326779499692026e-16 0.0 8.331914012777079e-17 3.8294570845700313e-16 3.36522448036035e-06 3.8294547054951037e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439672802231711e-06 7.724489866630525e-12 1.2448887309901142e-10 6.2577206491078e-11 2.7617818862654003e-16 7.083290294094756e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S061" channel="G1" sigma-stand="0.00078038363408384" sigma-channel="0.2619856993287361" sigma-noise="0.09542285807146242" total="0.27882366738480024">
+      <budget-entry position="S061" channel="G1" sigma-stand="0.00078038363408384" sigma-channel="0.2620810780023081" sigma-noise="0.09542285807146242" total="0.2789132881165663">
         <stand>4.841514465588161e-08 4.772853133326595e-05 0.0 0.00011484975434606338 0.00048727365379017427 0.00034446902309095897 0.00048727365379017416 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.539806644339892e-05 0.10199201061515614 0.14861869074364292 0.14513217058251235 0.00035786962339362185 0.00025707785194416694</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.540333409942259e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.000357871032190864 0.00025708081856343657</channel-parameters>
       </budget-entry>
       <budget-entry position="S061" channel="G2" sigma-stand="0.00045899583394766306" sigma-channel="0.2876729740025559" sigma-noise="0.09202779856449517" total="0.30203487606115637">
         <stand>9.928099722901832e-09 8.75183281391513e-05 0.0 9.181293457854641e-05 0.00024364040353517047 0.0002754393041978314 0.0002436404035351704 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010451016516506023 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00017868725754339294 5.909396894756722e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S061" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.2725261904007834" sigma-noise="0.09601428636372535" total="0.2889470893711721">
+      <budget-entry position="S061" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.27255213595038885" sigma-noise="0.09601428636372535" total="0.2889715605605979">
         <stand>3.4729314866512336e-08 7.929897946493796e-06 0.0 0.00032150299533957144 0.00024364649704163968 0.0009647079771013393 0.00024364649704163962 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.3379519880459576e-05 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.00018532923144908733 0.00034370338037210957</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3379725048271401e-05 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.00018532943294730423 0.0003437045834035281</channel-parameters>
       </budget-entry>
       <budget-entry position="S062" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.284274404430636e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057895600447e-06">
         <stand>3.849016899258435e-07 5.793076126557418e-17 0.0 5.21406951277138e-16 2.5261800002914537e-16 4.6013239364111763e-10 2.5261847577469457e-16 0.0</stand>
@@ -4100,17 +4100,17 @@
         <stand>3.847850449786988e-07 2.3497822274131192e-17 0.0 3.3096131929672574e-16 4.6309074132580565e-16 3.3652244799300197e-06 4.63090503418313e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439672800843358e-06 2.4135225911845285e-11 3.5211917585765025e-11 1.2281475352918583e-10 3.3397835002643493e-16 7.083290293807566e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S062" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26198538596048077" sigma-noise="0.09542285807146242" total="0.27882232404612195">
+      <budget-entry position="S062" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26208076474779085" sigma-noise="0.09542285807146242" total="0.278911945209246">
         <stand>4.841514465588161e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813069508e-08 1.0721066408427939e-07 1.835971181311497e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00012830660465940435 0.10199201061515614 0.14861869074364292 0.14513217058251235 1.348396963609317e-08 0.000133334566372369</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001283169394459763 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.3484022717377512e-08 0.00013333610502259076</channel-parameters>
       </budget-entry>
       <budget-entry position="S062" channel="G2" sigma-stand="0.0008922415680064899" sigma-channel="0.2876730889663557" sigma-noise="0.09202779856449517" total="0.30203595467938543">
         <stand>9.928099722901832e-09 2.4752540942807793e-05 0.0 0.00023415733052614275 0.000422050481830361 0.0006199995592186968 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.950153455438585e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00030953422358885694 0.00012572112487188415</channel-parameters>
       </budget-entry>
-      <budget-entry position="S062" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.27252626874269364" sigma-noise="0.09601428636372535" total="0.28894654628311717">
+      <budget-entry position="S062" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.2725522142848484" sigma-noise="0.09601428636372535" total="0.28897101751854043">
         <stand>3.4729314866512336e-08 2.4749111217101707e-05 0.0 0.00023415344308235444 0.00042203025471264897 0.0006201683358724768 0.0004220302547126491 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.147234396421119e-05 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.00032101648783725717 0.0003009765095838355</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.147297992051893e-05 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.0003210168368607187 0.00030097756306255563</channel-parameters>
       </budget-entry>
       <budget-entry position="S063" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="2.284274405508305e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057906178745e-06">
         <stand>3.849016899258435e-07 5.200739150417719e-18 0.0 1.9353737700281863e-16 9.221876220098337e-16 4.601326031532761e-10 9.221871462642845e-16 0.0</stand>
@@ -4124,17 +4124,17 @@
         <stand>3.847850449786988e-07 1.5941212759904416e-17 0.0 3.702061072086443e-16 3.829457084570031e-16 3.3652244794996892e-06 3.829459463644959e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.643967280071184e-06 8.536721622386426e-11 1.130555552877749e-11 6.2583015913414e-11 2.7617853178171725e-16 7.083290292735998e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S063" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.26198569933670346" sigma-noise="0.09542285807146242" total="0.27882366766408717">
+      <budget-entry position="S063" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.2620810780102726" sigma-noise="0.09542285807146242" total="0.27891328839576346">
         <stand>4.841514465588161e-08 4.772506918051614e-05 0.0 0.00011486773482396541 0.00048727365379017427 0.00034468344441912756 0.0004872736537901744 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.539332567343187e-05 0.10199201061515614 0.14861869074364292 0.14513217058251235 0.000357869623393622 0.0002570871772037978</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.539859294759799e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.0003578710321908641 0.00025709014393067876</channel-parameters>
       </budget-entry>
       <budget-entry position="S063" channel="G2" sigma-stand="0.0010735617306157053" sigma-channel="0.28767298493235843" sigma-noise="0.09202779856449517" total="0.30203644565401316">
         <stand>9.928099722901832e-09 7.930845987783638e-06 0.0 0.00032151977125912333 0.0002436404035351704 0.0009645598142395622 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 9.39866706098881e-06 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00017868725754339296 0.0001435776951905781</channel-parameters>
       </budget-entry>
-      <budget-entry position="S063" channel="G3" sigma-stand="0.00045911446471849903" sigma-channel="0.2725260493610239" sigma-noise="0.09601428636372535" total="0.2889453262337953">
+      <budget-entry position="S063" channel="G3" sigma-stand="0.00045911446471849903" sigma-channel="0.27255199492399007" sigma-noise="0.09601428636372535" total="0.2889697975724693">
         <stand>3.4729314866512336e-08 8.7513565802086e-05 0.0 9.18099011869966e-05 0.00024364649704163973 0.0002756286946436146 0.00024364649704163978 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001463066636793835 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.00018532923144908746 0.00014153214687779168</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014630890721415235 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.00018532943294730434 0.00014153264226896077</channel-parameters>
       </budget-entry>
       <budget-entry position="S064" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.2842744062188026e-06" sigma-noise="2.2322121224306745e-07" total="2.327205791315224e-06">
         <stand>3.849016899258435e-07 1.1596926744336134e-16 0.0 3.817321790047661e-16 2.5261800002914547e-16 4.6013239364111763e-10 2.5261752428359617e-16 0.0</stand>
@@ -4148,17 +4148,17 @@
         <stand>3.847850449786988e-07 9.571118548269349e-17 0.0 4.4074352215852154e-17 4.6309074132580565e-16 3.3652244799300197e-06 4.630909792332984e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439672802100192e-06 6.895648017864952e-11 1.0058251104202386e-10 2.3454688753061645e-12 3.3397869318161215e-16 7.083290293023189e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S064" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26198559741746535" sigma-noise="0.09542285807146242" total="0.2788227035878657">
+      <budget-entry position="S064" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26208097612836545" sigma-noise="0.09542285807146242" total="0.27891232462954635">
         <stand>4.841514465588161e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.8359711813009835e-08 1.0721066408436377e-07 1.8359711812879968e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.484787457426441e-06 0.10199201061515614 0.14861869074364292 0.14513217058251235 1.3483969635920577e-08 0.00038083046277559586</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.48498760104428e-06 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.3484022717204917e-08 0.0003808348574715246</channel-parameters>
       </budget-entry>
       <budget-entry position="S064" channel="G2" sigma-stand="0.000863522143778297" sigma-channel="0.2876730826568249" sigma-noise="0.09202779856449517" total="0.30203586519551034">
         <stand>9.928099722901832e-09 7.069663318412716e-05 0.0 4.450493845565796e-06 0.0004220504818303611 0.0006199995592186968 0.0004220504818303611 0.0</stand>
         <channel-parameters>0.1460228396157273 8.440729767166318e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00030953422358885705 7.695053926626118e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S064" channel="G3" sigma-stand="0.0008636234271967322" sigma-channel="0.2725261873176552" sigma-noise="0.09601428636372535" total="0.2889463822325124">
+      <budget-entry position="S064" channel="G3" sigma-stand="0.0008636234271967322" sigma-channel="0.27255213286752333" sigma-noise="0.09601428636372535" total="0.2889708534817924">
         <stand>3.4729314866512336e-08 7.069435253147809e-05 0.0 4.460348929779628e-06 0.00042203025471264897 0.0006201683358724767 0.00042203025471264897 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011821383959563192 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.0003210164878372571 0.00018425901766606567</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011821565234190489 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.00032101683686071867 0.00018425966260993313</channel-parameters>
       </budget-entry>
       <budget-entry position="S065" channel="A1" sigma-stand="2.402526963367289e-06" sigma-channel="2.6275067461236735e-06" sigma-noise="2.2322121224306745e-07" total="3.5673176505923225e-06">
         <stand>3.3330241049139516e-07 3.814105881051478e-17 0.0 1.400455150880259e-16 9.221876220098337e-16 1.374121773597777e-06 1.9423786098986914e-06 0.0</stand>
@@ -4172,17 +4172,17 @@
         <stand>5.689580601710254e-07 7.764870550915109e-17 0.0 2.546986935757896e-16 3.8294570845700313e-16 1.5410629103157405e-06 9.713310517233981e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.8596997414833386e-06 5.104673690768148e-11 8.93532450010048e-11 7.54955890394382e-11 7.005186666308856e-07 3.966216068777935e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S065" channel="G1" sigma-stand="0.0004971352613351693" sigma-channel="0.26929019316118286" sigma-noise="0.09542285807146242" total="0.2856973523132157">
+      <budget-entry position="S065" channel="G1" sigma-stand="0.0004971352613351693" sigma-channel="0.269381396637611" sigma-noise="0.09542285807146242" total="0.2857833197379169">
         <stand>4.7549326065337715e-08 5.757732463393499e-05 0.0 1.5095058004727522e-05 0.00048727365379017427 4.538847898442944e-05 6.406815910524066e-05 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.888494278505483e-05 0.08832495500648554 0.2197214443217912 0.03681327109572417 4.705374032060481e-05 0.0003101368684791559</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.88912967763368e-05 0.08837721160636605 0.2197823157912585 0.036824748338015585 4.70539255533691e-05 0.00031014044738726984</channel-parameters>
       </budget-entry>
       <budget-entry position="S065" channel="G2" sigma-stand="0.0007828479445456764" sigma-channel="0.3028029696601103" sigma-noise="0.09202779856449517" total="0.31647964704624093">
         <stand>8.633042529353651e-09 6.280798952422692e-05 0.0 0.00023421485546784755 0.00024364040353517047 0.0007026095661924399 3.207200329027708e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 7.498096834513939e-05 0.030179813291243997 0.1329879569879323 0.2275309454096066 2.3521789607588716e-05 0.00011669195854135085</channel-parameters>
       </budget-entry>
-      <budget-entry position="S065" channel="G3" sigma-stand="0.0008733450524568977" sigma-channel="0.24147759264750052" sigma-noise="0.09601428636372535" total="0.25986714618887147">
+      <budget-entry position="S065" channel="G3" sigma-stand="0.0008733450524568977" sigma-channel="0.24150637232951194" sigma-noise="0.09601428636372535" total="0.2598938894881466">
         <stand>1.6137707627752298e-08 5.233767081894887e-05 0.0 0.00026441240938678435 0.00024364649704163968 0.0007935335092439114 3.192773954448168e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 8.757390964104066e-05 0.1487498195838304 0.03903689736608224 0.13206263987839234 2.4285772639998922e-05 0.0003059890756141121</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.75752525403057e-05 0.14877525954726145 0.03903996180241514 0.13207253165336316 2.4285799044575493e-05 0.00030599014663782814</channel-parameters>
       </budget-entry>
       <budget-entry position="S066" channel="A1" sigma-stand="2.4025269629573802e-06" sigma-channel="2.6275067450693682e-06" sigma-noise="2.2322121224306745e-07" total="3.5673176495397075e-06">
         <stand>3.3330241049139516e-07 7.931349719671483e-17 0.0 4.699475156639348e-16 3.235296846827367e-16 1.3741217736529108e-06 1.942378609352671e-06 0.0</stand>
@@ -4196,17 +4196,17 @@
         <stand>5.689580601710254e-07 1.6558711361402745e-17 0.0 2.3456174628867483e-16 6.16213571556171e-16 1.5410629101746087e-06 9.713310515919481e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.8596997413193759e-06 4.641387268336084e-11 1.5451620328893607e-11 1.144327419338404e-10 7.005186665360846e-07 3.9662160687728115e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S066" channel="G1" sigma-stand="0.0004988014759367602" sigma-channel="0.269290171917773" sigma-noise="0.09542285807146242" total="0.28569733519398216">
+      <budget-entry position="S066" channel="G1" sigma-stand="0.0004988014759367602" sigma-channel="0.2693813754010825" sigma-noise="0.09542285807146242" total="0.2857833026235399">
         <stand>4.7549326065337715e-08 8.727476775630506e-05 0.0 0.00013913679090442387 0.00017230401685435756 0.0002530141131318967 0.00035794156338372695 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011955003084641022 0.08832495500648554 0.2197214443217912 0.03681327109572417 0.0002628839287506778 9.889546268978627e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011955966031214776 0.08837721160636605 0.2197823157912585 0.036824748338015585 0.00026288496362519533 9.889660392067438e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S066" channel="G2" sigma-stand="0.0009972685555611899" sigma-channel="0.30280302360458333" sigma-noise="0.09202779856449517" total="0.3164803016891842">
         <stand>8.633042529353651e-09 1.0870169492407533e-05 0.0 0.00014842814320829902 0.0005377865664549879 0.0007899822592597742 0.00024312370627088833 0.0</stand>
         <channel-parameters>0.1460228396157273 1.3068557688291957e-05 0.030179813291243997 0.1329879569879323 0.2275309454096066 0.00017830830883129475 0.00014316734746294975</channel-parameters>
       </budget-entry>
-      <budget-entry position="S066" channel="G3" sigma-stand="0.0007518266583726816" sigma-channel="0.24147790582280718" sigma-noise="0.09601428636372535" total="0.259867057223166">
+      <budget-entry position="S066" channel="G3" sigma-stand="0.0007518266583726816" sigma-channel="0.24150668546754248" sigma-noise="0.09601428636372535" total="0.25989380053163674">
         <stand>1.6137707627752298e-08 4.758303879665394e-05 0.0 0.0002891052990964988 0.00019321910113234074 0.00028413829997261594 0.0006011065711493174 0.0</stand>
-        <channel-parameters>0.13122650962624638 7.963233479825519e-05 0.1487498195838304 0.03903689736608224 0.13206263987839234 0.0004572305376960139 0.0001942600467656188</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.963355591769946e-05 0.14877525954726145 0.03903996180241514 0.13207253165336316 0.0004572310348174735 0.00019426072671511295</channel-parameters>
       </budget-entry>
       <budget-entry position="S067" channel="A1" sigma-stand="2.402526962139002e-06" sigma-channel="2.6275067457376963e-06" sigma-noise="2.2322121224306745e-07" total="3.5673176494808006e-06">
         <stand>3.3330241049139516e-07 2.2868024495008945e-17 0.0 1.7680141613399142e-16 9.221876220098337e-16 1.3741217737080446e-06 1.9423786083014155e-06 0.0</stand>
@@ -4220,17 +4220,17 @@
         <stand>5.689580601710254e-07 3.855276502339429e-17 0.0 3.4878651464056133e-16 3.8294570845700303e-16 1.541062910033477e-06 9.713310523866795e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.8596997412810967e-06 8.660226272584443e-11 5.4885892202533154e-11 3.2900610174362914e-11 7.005186671092405e-07 3.96621606798331e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S067" channel="G1" sigma-stand="0.0010882045545908354" sigma-channel="0.2692906441990111" sigma-noise="0.09542285807146242" total="0.28569941736866994">
+      <budget-entry position="S067" channel="G1" sigma-stand="0.0010882045545908354" sigma-channel="0.2693818475226506" sigma-noise="0.09542285807146242" total="0.28578538417210153">
         <stand>4.7549326065337715e-08 2.5085375314192137e-05 0.0 0.00018384000340615654 0.00048727365379017427 0.0005514167052482229 0.0007799145664490687 0.0</stand>
-        <channel-parameters>0.1228131744174962 3.4393301705787714e-05 0.08832495500648554 0.2197214443217912 0.03681327109572417 0.0005727946298826884 0.00013514995330364348</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.439607200302672e-05 0.08837721160636605 0.2197823157912585 0.036824748338015585 0.0005727968847583252 0.00013515151290301278</channel-parameters>
       </budget-entry>
       <budget-entry position="S067" channel="G2" sigma-stand="0.0010335276366947922" sigma-channel="0.3028030996689342" sigma-noise="0.09202779856449517" total="0.31648049080017177">
         <stand>8.633042529353651e-09 3.8604236267722595e-05 0.0 0.00029246331751273704 0.0002436404035351704 0.0008773549523271085 0.00038992555440922226 0.0</stand>
         <channel-parameters>0.1460228396157273 4.6212320604445983e-05 0.030179813291243997 0.1329879569879323 0.2275309454096066 0.00028597361912271324 0.00012087215077892566</channel-parameters>
       </budget-entry>
-      <budget-entry position="S067" channel="G3" sigma-stand="0.0005251670610670257" sigma-channel="0.2414776120109294" sigma-noise="0.09601428636372535" total="0.2598662272956577">
+      <budget-entry position="S067" channel="G3" sigma-stand="0.0005251670610670257" sigma-channel="0.24150639169059895" sigma-noise="0.09601428636372535" total="0.2598929706894561">
         <stand>1.6137707627752298e-08 8.877364808873537e-05 0.0 7.518439679407931e-05 0.00024364649704163968 0.00022525690929867952 0.0003900803724178186 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00014843225558689046 0.1487498195838304 0.03903689736608224 0.13206263987839234 0.00029671387235751244 3.418647400064424e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001484345317164792 0.14877525954726145 0.03903996180241514 0.13207253165336316 0.00029671419495808516 3.418659366022473e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S068" channel="A1" sigma-stand="2.4025269625489104e-06" sigma-channel="2.627506746146363e-06" sigma-noise="2.2322121224306745e-07" total="3.56731765005787e-06">
         <stand>3.3330241049139516e-07 9.458653151222068e-17 0.0 4.331916146179693e-16 3.2352968468273687e-16 1.3741217736529108e-06 1.942378608847435e-06 0.0</stand>
@@ -4244,17 +4244,17 @@
         <stand>5.689580601710254e-07 5.565465184715954e-17 0.0 1.4047392522390306e-16 6.16213571556171e-16 1.5410629101746087e-06 9.713310525181297e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.8596997414450592e-06 9.123512695016507e-11 4.9918973127365234e-11 6.036542720039295e-12 7.005186672040416e-07 3.9662160679884325e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S068" channel="G1" sigma-stand="0.000579753864805126" sigma-channel="0.2692903500519692" sigma-noise="0.09542285807146242" total="0.2856976559024983">
+      <budget-entry position="S068" channel="G1" sigma-stand="0.000579753864805126" sigma-channel="0.26938155347542747" sigma-noise="0.09542285807146242" total="0.2857836232360154">
         <stand>4.7549326065337715e-08 4.612067808177939e-06 0.0 0.00033807185231530797 0.00017230401685435748 0.0002530141131318968 0.000357904843960101 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.271786355567696e-06 0.08832495500648554 0.2197214443217912 0.03681327109572417 0.0002628569608114058 0.000346391359093013</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.272291532784269e-06 0.08837721160636605 0.2197823157912585 0.036824748338015585 0.00026285799557976074 0.00034639535636960813</channel-parameters>
       </budget-entry>
       <budget-entry position="S068" channel="G2" sigma-stand="0.001133058948127011" sigma-channel="0.3028032753672725" sigma-noise="0.09202779856449517" total="0.3164809995945341">
         <stand>8.633042529353651e-09 3.5073922748911834e-05 0.0 9.017968116340948e-05 0.0005377865664549879 0.0007899822592597742 0.0006009772573898336 0.0</stand>
         <channel-parameters>0.1460228396157273 4.183720542898536e-05 0.030179813291243997 0.1329879569879323 0.2275309454096066 0.00044076013834641923 9.439676185732675e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S068" channel="G3" sigma-stand="0.0004340411759339548" sigma-channel="0.24147751547523663" sigma-noise="0.09601428636372535" total="0.25986596941071566">
+      <budget-entry position="S068" channel="G3" sigma-stand="0.0004340411759339548" sigma-channel="0.24150629516639138" sigma-noise="0.09601428636372535" total="0.25989271283103343">
         <stand>1.6137707627752298e-08 9.352828011103031e-05 0.0 5.0491507084364775e-05 0.0001932191011323407 0.00028413829997261583 0.00024295393827598055 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001563738304296759 0.1487498195838304 0.03903689736608224 0.13206263987839234 0.00018480243797850036 7.754255484784899e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015637622833908541 0.14877525954726145 0.03903996180241514 0.13207253165336316 0.00018480263890396386 7.754282626249045e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S069" channel="A1" sigma-stand="4.12528322828184e-06" sigma-channel="3.1879096411832904e-06" sigma-noise="2.2322121224306745e-07" total="5.218290649579427e-06">
         <stand>1.9239501933043087e-07 1.3224484686914724e-17 0.0 1.8870334277416812e-16 9.221876220098337e-16 2.3795885954738818e-06 3.3642984389573587e-06 0.0</stand>
@@ -4268,17 +4268,17 @@
         <stand>6.006792226133481e-07 3.122370808688277e-17 0.0 3.578319377669141e-16 3.8294570845700313e-16 6.960252220335322e-07 1.6823947329371862e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.8968565661522667e-06 8.069105201807529e-11 3.027548706387862e-11 6.818498947256907e-11 1.2133339225312787e-06 2.1360254917528385e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S069" channel="G1" sigma-stand="0.0006784475984774635" sigma-channel="0.2794730539980533" sigma-noise="0.09542285807146242" total="0.29531537387117035">
+      <budget-entry position="S069" channel="G1" sigma-stand="0.0006784475984774635" sigma-channel="0.27956127246633194" sigma-noise="0.09542285807146242" total="0.29539886119730563">
         <stand>3.3942703954942446e-08 5.199832029659657e-05 0.0 8.870434693867628e-05 0.00048727365379017427 0.00026585387141165565 0.00037630434707249167 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.125808048420913e-05 0.05099129903231186 0.23195001433411574 0.08136971465191156 0.00027637015447218283 0.0002800949615620379</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.126382015018569e-05 0.0510214675380385 0.23201427359774415 0.08139508321880187 0.00027637124243686597 0.00028009819379345725</channel-parameters>
       </budget-entry>
       <budget-entry position="S069" channel="G2" sigma-stand="0.0010393031678075672" sigma-channel="0.2989351882677753" sigma-noise="0.09202779856449517" total="0.31278178119000505">
         <stand>5.024768561841618e-09 2.126830083806343e-05 0.0 0.00031385909497916715 0.00024364040353517047 0.0009415161623314037 0.00018809006433589476 0.0</stand>
         <channel-parameters>0.1460228396157273 2.5341616259487793e-05 0.06674321000433707 0.07678410911213826 0.2401855147060715 0.00013794632285810406 0.00014302243208077364</channel-parameters>
       </budget-entry>
-      <budget-entry position="S069" channel="G3" sigma-stand="0.0005368297079320303" sigma-channel="0.23480291138950557" sigma-noise="0.09601428636372535" total="0.253675853342526">
+      <budget-entry position="S069" channel="G3" sigma-stand="0.0005368297079320303" sigma-channel="0.234832622535544" sigma-noise="0.09601428636372535" total="0.25370335429196056">
         <stand>6.7779853375535885e-09 8.272160706174074e-05 0.0 0.00013647273187004073 0.00024364649704163968 0.0004097323784175422 0.00018834602997977183 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013834940262541875 0.15703232863199987 0.08624982222756424 0.07624796345348887 0.00014326503933554345 0.00018628524515256753</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013835152413982715 0.1570591851129628 0.08625659292674305 0.07625367458948586 0.00014326519509969216 0.00018628589718864142</channel-parameters>
       </budget-entry>
       <budget-entry position="S070" channel="A1" sigma-stand="4.125283228046052e-06" sigma-channel="3.187909640796565e-06" sigma-noise="2.2322121224306745e-07" total="5.218290649156772e-06">
         <stand>1.9239501933043087e-07 1.0274243173326184e-16 0.0 4.135637230495592e-16 3.0775185159809324e-16 2.3795885953598644e-06 3.3642984387488823e-06 0.0</stand>
@@ -4292,17 +4292,17 @@
         <stand>6.006792226133481e-07 6.185310783718366e-17 0.0 1.2555679544466889e-16 6.042224729229626e-16 6.960252218476493e-07 1.6823947326655683e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.896856565990272e-06 5.025105030949886e-11 7.073290791734687e-11 9.15283933175244e-11 1.2133339223353892e-06 2.1360254879188027e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S070" channel="G1" sigma-stand="0.0008384857335724537" sigma-channel="0.2794731552129074" sigma-noise="0.09542285807146242" total="0.2953158806862741">
+      <budget-entry position="S070" channel="G1" sigma-stand="0.0008384857335724537" sigma-channel="0.27956137364902545" sigma-noise="0.09542285807146242" total="0.2953993678689612">
         <stand>3.3942703954942446e-08 6.980461562583912e-05 0.0 0.00018118024930963738 0.00029842095182813875 0.00043812608831234116 0.0006199595336793921 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.564046803947694e-05 0.05099129903231186 0.23195001433411574 0.08136971465191156 0.00045531845013863006 4.79923685874238e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.564817164777874e-05 0.0510214675380385 0.23201427359774415 0.08139508321880187 0.0004553202425550156 4.7992922408316455e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S070" channel="G2" sigma-stand="0.0009151569282884517" sigma-channel="0.2989351661305886" sigma-noise="0.09202779856449517" total="0.3127813721600973">
         <stand>5.024768561841618e-09 4.973556799706419e-05 0.0 5.489514170781362e-05 0.0005094231748976948 0.0007482898508972816 0.0001121402157268808 0.0</stand>
         <channel-parameters>0.1460228396157273 5.9511983245644e-05 0.06674321000433707 0.07678410911213826 0.2401855147060715 8.224427195905633e-05 0.00012878601443252187</channel-parameters>
       </budget-entry>
-      <budget-entry position="S070" channel="G3" sigma-stand="0.0008074224113405773" sigma-channel="0.234803434954479" sigma-noise="0.09601428636372535" total="0.2536770549011243">
+      <budget-entry position="S070" channel="G3" sigma-stand="0.0008074224113405773" sigma-channel="0.23483314603437425" sigma-noise="0.09601428636372535" total="0.2537045557204039">
         <stand>6.7779853375535885e-09 5.151163440410391e-05 0.0 0.00029855981012646786 8.736495455864614e-05 0.0001280263639436603 0.0007321995332132408 0.0</stand>
-        <channel-parameters>0.13122650962624638 8.621995653165394e-05 0.15703232863199987 0.08624982222756424 0.07624796345348887 0.0005569461428973444 5.112894014589849e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.622127866876913e-05 0.1570591851129628 0.08625659292674305 0.07625367458948586 0.0005569467484340631 5.1129119107540716e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S071" channel="A1" sigma-stand="4.125283227398229e-06" sigma-channel="3.18790964109742e-06" sigma-noise="2.2322121224306745e-07" total="5.218290648828435e-06">
         <stand>1.9239501933043087e-07 4.48093194445029e-17 0.0 1.1269165859138234e-16 9.221876220098337e-16 2.379588595245847e-06 3.3642984380351707e-06 0.0</stand>
@@ -4316,17 +4316,17 @@
         <stand>6.006792226133481e-07 8.27165605526878e-17 0.0 2.339098571436739e-16 3.8294570845700303e-16 6.96025221661766e-07 1.6823947333201321e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.8968565659539601e-06 6.463230286772665e-11 1.0637070944231353e-10 5.597487491399954e-12 1.213333922807457e-06 2.1360254919285512e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S071" channel="G1" sigma-stand="0.0011820493093581514" sigma-channel="0.2794734885859229" sigma-noise="0.09542285807146242" total="0.2953173714929113">
+      <budget-entry position="S071" channel="G1" sigma-stand="0.0011820493093581514" sigma-channel="0.27956170691698196" sigma-noise="0.09542285807146242" total="0.29540085825439427">
         <stand>3.3942703954942446e-08 4.27592460940132e-06 0.0 0.00020355249153913325 0.00048727365379017427 0.0006103983052130267 0.0008635780008626665 0.0</stand>
-        <channel-parameters>0.1228131744174962 5.798961607233157e-06 0.05099129903231186 0.23195001433411574 0.08136971465191156 0.0006342397778658052 2.3000591441326307e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.7994286995602335e-06 0.0510214675380385 0.23201427359774415 0.08139508321880187 0.0006342422746277305 2.3000856862860156e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S071" channel="G2" sigma-stand="0.0007705076873577023" sigma-channel="0.29893530946452374" sigma-noise="0.09202779856449517" total="0.31278111937163683">
         <stand>5.024768561841618e-09 7.479534459087243e-05 0.0 0.00018504155402308578 0.0002436404035351704 0.0005550635394631598 0.0004317304678710655 0.0</stand>
         <channel-parameters>0.1460228396157273 8.945981963349844e-05 0.06674321000433707 0.07678410911213826 0.2401855147060715 0.0003166335804014972 6.577901117864711e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S071" channel="G3" sigma-stand="0.0008619386954972296" sigma-channel="0.2348030949237949" sigma-noise="0.09601428636372535" total="0.2536769195453991">
+      <budget-entry position="S071" channel="G3" sigma-stand="0.0008619386954972296" sigma-channel="0.234832806046653" sigma-noise="0.09601428636372535" total="0.2537044203792973">
         <stand>6.7779853375535885e-09 6.624690306084342e-05 0.0 0.00022203309637076088 0.00024364649704163968 0.0006657851063048629 0.0004319925270214118 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011083200606930986 0.15703232863199987 0.08624982222756424 0.07624796345348887 0.0003285942707846311 0.00020074485677854035</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011083370561909705 0.1570591851129628 0.08625659292674305 0.07625367458948586 0.00032859462804699666 0.00020074555942618246</channel-parameters>
       </budget-entry>
       <budget-entry position="S072" channel="A1" sigma-stand="4.125283227634016e-06" sigma-channel="3.1879096410852443e-06" sigma-noise="2.2322121224306745e-07" total="5.218290649007397e-06">
         <stand>1.9239501933043087e-07 7.115759697567367e-17 0.0 4.895754072323449e-16 3.077518515980934e-16 2.3795885953598644e-06 3.3642984382436467e-06 0.0</stand>
@@ -4340,17 +4340,17 @@
         <stand>6.006792226133481e-07 1.0360255371378626e-17 0.0 2.4947887606790893e-16 6.042224729229626e-16 6.960252218476493e-07 1.68239473359175e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.896856566115955e-06 9.507230457630308e-11 5.3623144610880505e-12 2.8940891336355305e-11 1.2133339230033464e-06 2.136025495762587e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S072" channel="G1" sigma-stand="0.0008680059129840019" sigma-channel="0.27947325427259917" sigma-noise="0.09542285807146242" total="0.29531605972332137">
+      <budget-entry position="S072" channel="G1" sigma-stand="0.0008680059129840019" sigma-channel="0.27956147267771103" sigma-noise="0.09542285807146242" total="0.29539954685564773">
         <stand>3.3942703954942446e-08 2.2082219938643886e-05 0.0 0.0002960283939100944 0.0002984209518281387 0.00043812608831234127 0.0006199228142557662 0.0</stand>
-        <channel-parameters>0.1228131744174962 3.0181349162500983e-05 0.05099129903231186 0.23195001433411574 0.08136971465191156 0.00045529148219935805 0.00025229513326196915</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.01837801971533e-05 0.0510214675380385 0.23201427359774415 0.08139508321880187 0.00045529327450958103 0.0002522980446897654</channel-parameters>
       </budget-entry>
       <budget-entry position="S072" channel="G2" sigma-stand="0.0011785503526280966" sigma-channel="0.2989356139066905" sigma-noise="0.09202779856449517" total="0.3127826816678489">
         <stand>5.024768561841618e-09 3.7914757557448163e-06 0.0 0.00018371268266389494 0.0005094231748976948 0.0007482898508972816 0.0007319607479338411 0.0</stand>
         <channel-parameters>0.1460228396157273 4.60622012836667e-06 0.06674321000433707 0.07678410911213826 0.2401855147060715 0.0005368241752186577 8.001542882689886e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S072" channel="G3" sigma-stand="0.00022277259909444833" sigma-channel="0.23480283415544387" sigma-noise="0.09601428636372535" total="0.25367531165053336">
+      <budget-entry position="S072" channel="G3" sigma-stand="0.00022277259909444833" sigma-channel="0.2348325453112236" sigma-noise="0.09601428636372535" total="0.25370281265865824">
         <stand>6.7779853375535885e-09 9.745687571848026e-05 0.0 5.9946018114333796e-05 8.736495455864618e-05 0.00012802636394366052 0.00011186097621205727 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001629614521630746 0.15703232863199987 0.08624982222756424 0.07624796345348887 8.508683277716986e-05 6.558855177187135e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00016296395109015503 0.1570591851129628 0.08625659292674305 0.07625367458948586 8.508692528737427e-05 6.558878134508181e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S073" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="1.7072619895501932e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904333435427e-06">
         <stand>3.849016899258435e-07 5.2837767027369415e-17 0.0 5.3862604730446735e-17 9.221876220098337e-16 4.6013218412862277e-10 9.221876220098337e-16 0.0</stand>
@@ -4364,17 +4364,17 @@
         <stand>3.8478504497869873e-07 1.0326779499692026e-16 0.0 8.331914012777071e-17 3.8294570845700313e-16 3.3652244803603505e-06 3.8294570845700313e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425255052385763e-07 7.72448986663051e-12 1.2448887309901142e-10 6.2577206491078e-11 2.7617836020412864e-16 7.083290294094756e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S073" channel="G1" sigma-stand="0.0007803836340838401" sigma-channel="0.2619856992851613" sigma-noise="0.09542285807146242" total="0.2788236673438569">
+      <budget-entry position="S073" channel="G1" sigma-stand="0.0007803836340838401" sigma-channel="0.2620810779587422" sigma-noise="0.09542285807146242" total="0.2789132880756295">
         <stand>4.841514465588161e-08 4.772853133326595e-05 0.0 0.0001148497543460634 0.00048727365379017427 0.000344469023090959 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.52232715763823e-05 0.10199201061515614 0.1486186907436429 0.14513217058251238 0.0003578696233936219 0.00025707785194416694</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522852515310234e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.00035787103219086407 0.0002570808185634365</channel-parameters>
       </budget-entry>
       <budget-entry position="S073" channel="G2" sigma-stand="0.00045899583394766295" sigma-channel="0.2876729740542901" sigma-noise="0.09202779856449517" total="0.30203487611043056">
         <stand>9.928099722901832e-09 8.75183281391513e-05 0.0 9.181293457854636e-05 0.00024364040353517047 0.00027543930419783125 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010465247087439271 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00017868725754339296 5.90939689475672e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S073" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.2725261903839784" sigma-noise="0.09601428636372535" total="0.28894708935532215">
+      <budget-entry position="S073" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.27255213593358496" sigma-noise="0.09601428636372535" total="0.2889715605447488">
         <stand>3.472931486651234e-08 7.929897946493777e-06 0.0 0.00032150299533957144 0.00024364649704163968 0.000964707977101339 0.00024364649704163968 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.3032725850381e-05 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.00018532923144908738 0.0003437033803721095</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3032925700291066e-05 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.00018532943294730426 0.00034370458340352803</channel-parameters>
       </budget-entry>
       <budget-entry position="S074" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.707261989832894e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904336171604e-06">
         <stand>3.849016899258435e-07 1.1596926744336134e-16 0.0 3.817321790047661e-16 2.526180000291452e-16 4.6013239364078117e-10 2.526180000291452e-16 0.0</stand>
@@ -4388,17 +4388,17 @@
         <stand>3.8478504497869873e-07 9.571118548269349e-17 0.0 4.407435221585219e-17 4.630907413258056e-16 3.36522447993002e-06 4.630907413258056e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425255052517281e-07 6.89564801786495e-11 1.0058251104202389e-10 2.3454688753061645e-12 3.3397852160402344e-16 7.083290293023189e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S074" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26198559741586586" sigma-noise="0.09542285807146242" total="0.2788227035863628">
+      <budget-entry position="S074" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26208097612676623" sigma-noise="0.09542285807146242" total="0.27891232462804366">
         <stand>4.841514465588161e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.835971181308698e-08 1.0721066408421743e-07 1.835971181308698e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.309992590409814e-06 0.10199201061515614 0.1486186907436429 0.14513217058251238 1.3483969636072614e-08 0.00038083046277559586</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.310178654724025e-06 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.3484022717356955e-08 0.0003808348574715246</channel-parameters>
       </budget-entry>
       <budget-entry position="S074" channel="G2" sigma-stand="0.0008635221437782968" sigma-channel="0.2876730826986146" sigma-noise="0.09202779856449517" total="0.3020358652353128">
         <stand>9.928099722901832e-09 7.069663318412719e-05 0.0 4.450493845565829e-06 0.00042205048183036097 0.0006199995592186967 0.00042205048183036097 0.0</stand>
         <channel-parameters>0.1460228396157273 8.454960338099566e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.000309534223588857 7.695053926626118e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S074" channel="G3" sigma-stand="0.0008636234271967324" sigma-channel="0.2725261871674468" sigma-noise="0.09601428636372535" total="0.28894638209084">
+      <budget-entry position="S074" channel="G3" sigma-stand="0.0008636234271967324" sigma-channel="0.27255213271732465" sigma-noise="0.09601428636372535" total="0.28897085334012773">
         <stand>3.472931486651234e-08 7.069435253147807e-05 0.0 4.460348929779595e-06 0.000422030254712649 0.0006201683358724769 0.000422030254712649 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011786704556555331 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.0003210164878372571 0.00018425901766606573</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011786885299392452 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.0003210168368607187 0.00018425966260993316</channel-parameters>
       </budget-entry>
       <budget-entry position="S075" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="1.70726198917069e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904329764158e-06">
         <stand>3.849016899258435e-07 5.200739150417745e-18 0.0 1.9353737700281853e-16 9.221876220098337e-16 4.601326031529396e-10 9.221876220098337e-16 0.0</stand>
@@ -4412,17 +4412,17 @@
         <stand>3.8478504497869873e-07 1.594121275990443e-17 0.0 3.7020610720864425e-16 3.829457084570032e-16 3.3652244794996897e-06 3.829457084570032e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.42525505390563e-07 8.536721622386426e-11 1.130555552877753e-11 6.2583015913414e-11 2.761783602041287e-16 7.083290292735998e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S075" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.2619856992931318" sigma-noise="0.09542285807146242" total="0.2788236676231468">
+      <budget-entry position="S075" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.2620810779667098" sigma-noise="0.09542285807146242" total="0.2789132883548297">
         <stand>4.841514465588161e-08 4.7725069180516135e-05 0.0 0.00011486773482396545 0.00048727365379017427 0.0003446834444191275 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.521853080641523e-05 0.10199201061515614 0.1486186907436429 0.14513217058251238 0.0003578696233936219 0.00025708717720379783</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522378400127773e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.00035787103219086407 0.00025709014393067876</channel-parameters>
       </budget-entry>
       <budget-entry position="S075" channel="G2" sigma-stand="0.0010735617306157053" sigma-channel="0.28767298493704296" sigma-noise="0.09202779856449517" total="0.30203644565847493">
         <stand>9.928099722901832e-09 7.930845987783665e-06 0.0 0.0003215197712591234 0.00024364040353517052 0.0009645598142395622 0.00024364040353517052 0.0</stand>
         <channel-parameters>0.1460228396157273 9.5409727703213e-06 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.000178687257543393 0.0001435776951905781</channel-parameters>
       </budget-entry>
-      <budget-entry position="S075" channel="G3" sigma-stand="0.000459114464718499" sigma-channel="0.27252604917506684" sigma-noise="0.09601428636372535" total="0.2889453260584052">
+      <budget-entry position="S075" channel="G3" sigma-stand="0.000459114464718499" sigma-channel="0.272551994738045" sigma-noise="0.09601428636372535" total="0.28896979739708867">
         <stand>3.472931486651234e-08 8.7513565802086e-05 0.0 9.180990118699665e-05 0.00024364649704163962 0.00027562869464361464 0.00024364649704163962 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00014595986964930494 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.00018532923144908733 0.0001415321468777917</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014596210786617205 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.00018532943294730423 0.0001415326422689608</channel-parameters>
       </budget-entry>
       <budget-entry position="S076" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.7072619878931804e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904317401453e-06">
         <stand>3.849016899258435e-07 5.793076126557418e-17 0.0 5.21406951277138e-16 2.5261800002914507e-16 4.6013239364078117e-10 2.5261800002914507e-16 0.0</stand>
@@ -4436,17 +4436,17 @@
         <stand>3.8478504497869873e-07 2.349782227413119e-17 0.0 3.309613192967258e-16 4.630907413258055e-16 3.36522447993002e-06 4.630907413258055e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425255053774112e-07 2.413522591184529e-11 3.521191758576502e-11 1.2281475352918583e-10 3.339785216040234e-16 7.083290293807566e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S076" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26198538587493375" sigma-noise="0.09542285807146242" total="0.27882232396574075">
+      <budget-entry position="S076" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.2620807646622612" sigma-noise="0.09542285807146242" total="0.27891194512887774">
         <stand>4.841514465588161e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813146654e-08 1.0721066408430182e-07 1.8359711813146654e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00012813180979238774 0.10199201061515614 0.1486186907436429 0.14513217058251238 1.348396963611644e-08 0.000133334566372369</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00012814213049965606 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.348402271740078e-08 0.00013333610502259076</channel-parameters>
       </budget-entry>
       <budget-entry position="S076" channel="G2" sigma-stand="0.0008922415680064899" sigma-channel="0.28767308898098465" sigma-noise="0.09202779856449517" total="0.30203595469331873">
         <stand>9.928099722901832e-09 2.4752540942807793e-05 0.0 0.0002341573305261428 0.0004220504818303609 0.0006199995592186968 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.9643840263718323e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00030953422358885694 0.00012572112487188418</channel-parameters>
       </budget-entry>
-      <budget-entry position="S076" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.27252626869014007" sigma-noise="0.09601428636372535" total="0.2889465462335501">
+      <budget-entry position="S076" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.2725522142322982" sigma-noise="0.09601428636372535" total="0.288971017468976">
         <stand>3.472931486651234e-08 2.4749111217101707e-05 0.0 0.00023415344308235438 0.0004220302547126491 0.0006201683358724768 0.0004220302547126491 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.112554993413262e-05 0.10060991650389846 0.1538637118354701 0.1524912385975583 0.00032101648783725717 0.00030097650958383547</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.112618057253859e-05 0.10062712333214081 0.15387579029407406 0.15250266051838782 0.0003210168368607187 0.0003009775630625556</channel-parameters>
       </budget-entry>
       <budget-entry position="S077" channel="A1" sigma-stand="4.73841720692637e-06" sigma-channel="1.942641993435449e-06" sigma-noise="2.2322121224306745e-07" total="5.126039723914557e-06">
         <stand>6.1218409451543e-08 1.5442072456580183e-16 0.0 1.2559569638587554e-16 2.526180000291452e-16 4.738021726449717e-06 2.3006641559411492e-10 0.0</stand>
@@ -4460,17 +4460,17 @@
         <stand>4.693115978748309e-07 8.912175493805933e-17 0.0 1.3101518745126024e-16 4.630907413258056e-16 3.09087753682441e-07 1.682612239563962e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.43514685014384e-07 6.033632862469929e-11 8.800487295272976e-11 6.351160659387431e-11 1.2134907871264153e-06 4.882721915294645e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S077" channel="G1" sigma-stand="0.0009790301951406338" sigma-channel="0.28201018406535316" sigma-noise="0.09542285807146242" total="0.29771836399393276">
+      <budget-entry position="S077" channel="G1" sigma-stand="0.0009790301951406338" sigma-channel="0.28209944373545054" sigma-noise="0.09542285807146242" total="0.29780291553055704">
         <stand>4.427129852984673e-08 4.8445836947527906e-05 0.0 0.00030926040591800825 1.835971181308698e-08 0.0009276373850179685 6.950530887843576e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.646570003905314e-05 0.0162129776591739 0.1812520880750635 0.1770067022116733 5.104695999610546e-08 0.0003331431834698123</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.647105369037984e-05 0.01622256990958993 0.18130230202199618 0.17706188744102183 5.1047160948664055e-08 0.00033314702786550857</channel-parameters>
       </budget-entry>
       <budget-entry position="S077" channel="G2" sigma-stand="0.0008859776222058276" sigma-channel="0.27968219390860627" sigma-noise="0.09202779856449517" total="0.2944351036383155">
         <stand>1.2673711621313156e-08 6.185451377026694e-05 0.0 0.0001211132679479832 0.00042205048183036097 0.0003633547602878476 0.0006755062185539035 0.0</stand>
         <channel-parameters>0.1460228396157273 7.398056722331929e-05 0.145149524792135 0.02440818944864569 0.18771005440190855 0.0004954201023127132 1.4240002182336015e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S077" channel="G3" sigma-stand="0.000885862480453341" sigma-channel="0.26091688336737434" sigma-noise="0.09601428636372535" total="0.27802364641233984">
+      <budget-entry position="S077" channel="G3" sigma-stand="0.000885862480453341" sigma-channel="0.2609441824231525" sigma-noise="0.09601428636372535" total="0.27804926592019125">
         <stand>1.382938926994329e-08 6.185393247197541e-05 0.0 0.00012110070177952432 0.000422030254712649 0.00036297728545086895 0.0006755730896830098 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001031245481416176 0.12270466712920997 0.1876510607781124 0.02424028428013671 0.0005138733493764948 3.4183946241711364e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010312612950164223 0.12272565271597115 0.1876657915781338 0.024242099929419114 0.0005138739080825488 3.4184065892444194e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S078" channel="A1" sigma-stand="4.738417206283921e-06" sigma-channel="1.942641993759438e-06" sigma-noise="2.2322121224306745e-07" total="5.1260397234434725e-06">
         <stand>6.1218409451543e-08 6.517839283858339e-17 0.0 3.3787887839611176e-16 6.938818285117987e-16 4.738021725807182e-06 2.3006711900813148e-10 0.0</stand>
@@ -4484,17 +4484,17 @@
         <stand>4.693115978748309e-07 3.447637624869705e-17 0.0 4.148126091643945e-16 1.1647548648333904e-16 3.0908775424659107e-07 1.6826122395820646e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.435146851094909e-07 9.55920432041917e-11 2.6216671322377228e-11 9.956033546492822e-12 1.2134907871394706e-06 4.882721914763863e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S078" channel="G1" sigma-stand="0.001163112868286264" sigma-channel="0.2820103808899987" sigma-noise="0.09542285807146242" total="0.2977192126883869">
+      <budget-entry position="S078" channel="G1" sigma-stand="0.001163112868286264" sigma-channel="0.28209964049785363" sigma-noise="0.09542285807146242" total="0.2978037639840858">
         <stand>4.427129852984673e-08 7.58507441595494e-06 0.0 1.8267305264666175e-05 0.0005942794796546761 0.0008728624399408231 0.0004872200484581322 0.0</stand>
-        <channel-parameters>0.1228131744174962 1.025814232560182e-05 0.0162129776591739 0.1812520880750635 0.1770067022116733 0.0003578302538938746 0.00031347647483445467</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.025896859414693e-05 0.01622256990958993 0.18130230202199618 0.17706188744102183 0.0003578316625361339 0.0003134800922808577</channel-parameters>
       </budget-entry>
       <budget-entry position="S078" channel="G2" sigma-stand="0.0006571277969789369" sigma-channel="0.2796820630552422" sigma-noise="0.09202779856449517" total="0.29443437965089153">
         <stand>1.2673711621313156e-08 1.841011938999632e-05 0.0 0.00034673906483553466 3.871865133931691e-05 5.686337546225187e-05 0.0005536401831445187 0.0</stand>
         <channel-parameters>0.1460228396157273 2.2062083034149174e-05 0.145149524792135 0.02440818944864569 0.18771005440190855 0.00040604285888746355 0.00011209257879741951</channel-parameters>
       </budget-entry>
-      <budget-entry position="S078" channel="G3" sigma-stand="0.00015240056068182062" sigma-channel="0.26091641922188236" sigma-noise="0.09601428636372535" total="0.2780218412848807">
+      <budget-entry position="S078" channel="G3" sigma-stand="0.00015240056068182062" sigma-channel="0.26094371832611707" sigma-noise="0.09601428636372535" total="0.2780474609589634">
         <stand>1.382938926994329e-08 9.799364372889314e-05 0.0 6.658867145135377e-05 3.873423536671892e-05 5.722604498492191e-05 6.643767089459879e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001634880463887309 0.12270466712920997 0.1876510607781124 0.02424028428013671 5.053568442668437e-05 6.618354877507014e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00016349055339085332 0.12272565271597115 0.1876657915781338 0.024242099929419114 5.053573937133731e-05 6.618378043089057e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S079" channel="A1" sigma-stand="4.738417205641383e-06" sigma-channel="1.942641993179899e-06" sigma-noise="2.2322121224306745e-07" total="5.126039722629891e-06">
         <stand>6.1218409451543e-08 2.3573088988316573e-17 0.0 5.539534714448337e-16 2.5261800002914507e-16 4.7380217251646456e-06 2.3006597804690401e-10 0.0</stand>
@@ -4508,17 +4508,17 @@
         <stand>4.693115978748309e-07 6.71575797963506e-17 0.0 2.4508478354111393e-16 4.630907413258056e-16 3.0908775481074095e-07 1.6826122403660583e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.435146850526113e-07 5.320503142645036e-11 7.761178726225855e-11 8.341786426452397e-11 1.2134907877048827e-06 4.882721915591842e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S079" channel="G1" sigma-stand="0.0008646986494728686" sigma-channel="0.2820101459165823" sigma-noise="0.09542285807146242" total="0.2977179738379477">
+      <budget-entry position="S079" channel="G1" sigma-stand="0.0008646986494728686" sigma-channel="0.2820994055986406" sigma-noise="0.09542285807146242" total="0.2978025254852403">
         <stand>4.427129852984673e-08 6.36194479321876e-05 0.0 0.000272743775866578 1.8359711813159756e-08 0.0008180874948636776 3.770535520578691e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 8.698672546022383e-05 0.0162129776591739 0.1812520880750635 0.1770067022116733 2.769203949866784e-08 0.00029380044093946613</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.69937320304983e-05 0.01622256990958993 0.18130230202199618 0.17706188744102183 2.7692148511745022e-08 0.0002938038313289645</channel-parameters>
       </budget-entry>
       <budget-entry position="S079" channel="G2" sigma-stand="0.0006611215062015476" sigma-channel="0.2796817836909724" sigma-noise="0.09202779856449517" total="0.2944341232242573">
         <stand>1.2673711621313156e-08 5.4553207161093365e-05 0.0 0.00015903215588541645 0.0004220504818303609 0.0004770815112123513 5.550665933520693e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 6.525509694905046e-05 0.145149524792135 0.02440818944864569 0.18771005440190855 4.070889962457208e-05 0.00012546142916949204</channel-parameters>
       </budget-entry>
-      <budget-entry position="S079" channel="G3" sigma-stand="0.0006613514828067205" sigma-channel="0.26091654683670307" sigma-noise="0.09601428636372535" total="0.278022705880129">
+      <budget-entry position="S079" channel="G3" sigma-stand="0.0006613514828067205" sigma-channel="0.26094384592765024" sigma-noise="0.09601428636372535" total="0.2780483254746062">
         <stand>1.382938926994329e-08 5.454968713021864e-05 0.0 0.00015903485184433618 0.0004220302547126491 0.0004774293754207128 5.5404753810533064e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 9.092440083692034e-05 0.12270466712920997 0.1876510607781124 0.02424028428013671 4.214351762495129e-05 0.00030035438480274676</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.092579511418349e-05 0.12272565271597115 0.1876657915781338 0.024242099929419114 4.21435634452657e-05 0.0003003554361039042</channel-parameters>
       </budget-entry>
       <budget-entry position="S080" channel="A1" sigma-stand="4.738417206283832e-06" sigma-channel="1.942641994156458e-06" sigma-noise="2.2322121224306745e-07" total="5.1260397235938505e-06">
         <stand>6.1218409451543e-08 1.1281542071553504e-16 0.0 9.047889666284654e-17 6.938818285117988e-16 4.738021725807182e-06 2.3006527463288745e-10 0.0</stand>
@@ -4532,17 +4532,17 @@
         <stand>4.693115978748309e-07 1.2180295848571287e-16 0.0 3.8712638172020385e-17 1.1647548648333909e-16 3.0908775424659107e-07 1.6826122403479558e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.435146849575043e-07 1.7949316846957935e-11 1.393999888926111e-10 9.950224124156844e-12 1.2134907876918273e-06 4.882721916122623e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S080" channel="G1" sigma-stand="0.0011631575225153413" sigma-channel="0.282010380979725" sigma-noise="0.09542285807146242" total="0.2977192129478349">
+      <budget-entry position="S080" channel="G1" sigma-stand="0.0011631575225153413" sigma-channel="0.2820996405875521" sigma-noise="0.09542285807146242" total="0.29780376424346067">
         <stand>4.427129852984673e-08 7.588536568704754e-06 0.0 1.824932478676404e-05 0.0005942794796546761 0.0008728624399408231 0.00048732725912221643 0.0</stand>
-        <channel-parameters>0.1228131744174962 1.0262883095568908e-05 0.0162129776591739 0.1812520880750635 0.1770067022116733 0.00035790899289336935 0.00031346714957482377</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.0263709745971569e-05 0.01622256990958993 0.18130230202199618 0.17706188744102183 0.0003579104018455943 0.0003134707669136154</channel-parameters>
       </budget-entry>
       <budget-entry position="S080" channel="G2" sigma-stand="0.00015223136113775944" sigma-channel="0.2796817751178221" sigma-noise="0.09202779856449517" total="0.29443341219377706">
         <stand>1.2673711621313156e-08 9.799760154136398e-05 0.0 6.659364100213504e-05 3.8718651339316965e-05 5.686337546225202e-05 6.635937607417772e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011717358113822059 0.145149524792135 0.02440818944864569 0.18771005440190855 4.866834380067747e-05 2.7608852554408605e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S080" channel="G3" sigma-stand="0.0006572285950929242" sigma-channel="0.2609168344700623" sigma-noise="0.09601428636372535" total="0.27802296603920973">
+      <budget-entry position="S080" channel="G3" sigma-stand="0.0006572285950929242" sigma-channel="0.260944133530975" sigma-noise="0.09601428636372535" total="0.2780485856097689">
         <stand>1.382938926994329e-08 1.8409975873300923e-05 0.0 0.0003467242250752143 3.873423536671887e-05 5.722604498492206e-05 0.0005537306649778779 0.0</stand>
-        <channel-parameters>0.13122650962624638 3.056090258980701e-05 0.12270466712920997 0.1876510607781124 0.02424028428013671 0.0004211941473248591 0.00026835478226938805</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.056137122497238e-05 0.12272565271597115 0.1876657915781338 0.024242099929419114 0.00042119460526594577 0.00026835572156545784</channel-parameters>
       </budget-entry>
       <budget-entry position="S081" channel="A1" sigma-stand="4.330725064520083e-06" sigma-channel="2.2016792458554584e-06" sigma-noise="2.2322121224306745e-07" total="4.863373191077197e-06">
         <stand>2.788682943972164e-07 1.5149527324620696e-16 0.0 1.6419405165243487e-16 2.526180000291452e-16 4.321737139166494e-06 3.9848646830626377e-10 0.0</stand>
@@ -4556,17 +4556,17 @@
         <stand>4.280864871218424e-07 5.865222212972774e-17 0.0 2.7099931344459535e-16 4.630907413258056e-16 1.4073064103044275e-06 2.914369888825128e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.918040319134554e-07 3.5549106541502056e-11 5.184640022574813e-11 1.1235079836622302e-10 2.1018276981536783e-06 1.3738321434971578e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S081" channel="G1" sigma-stand="0.0005822136328050468" sigma-channel="0.2719249266516551" sigma-noise="0.09542285807146242" total="0.2881822800759073">
+      <budget-entry position="S081" channel="G1" sigma-stand="0.0005822136328050468" sigma-channel="0.2720171494424457" sigma-noise="0.09542285807146242" total="0.2882693018793963">
         <stand>2.826499371486227e-08 8.569403348296542e-05 0.0 0.0001821916696244847 1.835971181308698e-08 0.0005462924407525811 1.0202701456013194e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011745538009041162 0.07391030956748783 0.16531913478031618 0.16145243092832018 7.493195864911804e-08 0.0001961904571893593</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001174648408370987 0.07395403788270552 0.16536493467343177 0.16150276681570935 7.493225362787509e-08 0.0001961927211821008</channel-parameters>
       </budget-entry>
       <budget-entry position="S081" channel="G2" sigma-stand="0.0010944316907087698" sigma-channel="0.28380953716861057" sigma-noise="0.09202779856449517" total="0.2983591240053065">
         <stand>1.2023412725688687e-08 3.6438527343443916e-05 0.0 0.0002142248274021759 0.00042205048183036097 0.0006426422020886425 0.0007479606095337262 0.0</stand>
         <channel-parameters>0.1460228396157273 4.360756317250509e-05 0.1323901716467422 0.11128156493992407 0.1712137082780758 0.0005485585647077336 5.228613198656348e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S081" channel="G3" sigma-stand="0.0010943184491257671" sigma-channel="0.2669333646379551" sigma-noise="0.09601428636372535" total="0.2836782717723425">
+      <budget-entry position="S081" channel="G3" sigma-stand="0.0010943184491257671" sigma-channel="0.26695994859313493" sigma-noise="0.09601428636372535" total="0.2837032866775653">
         <stand>1.0776110013322704e-08 3.643980115791776e-05 0.0 0.00021421291724416243 0.000422030254712649 0.0006423080920388115 0.0007480966608446097 0.0</stand>
-        <channel-parameters>0.13122650962624638 6.070344973316124e-05 0.11192080128971996 0.17115745952641595 0.11050583463444841 0.0005690382619384243 0.00012505068597221849</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.070438058823401e-05 0.1119399425639746 0.17117089556188517 0.11051411175847208 0.0005690388806222349 0.00012505112367493753</channel-parameters>
       </budget-entry>
       <budget-entry position="S082" channel="A1" sigma-stand="4.330725063618638e-06" sigma-channel="2.2016792468381822e-06" sigma-noise="2.2322121224306745e-07" total="4.863373190719366e-06">
         <stand>2.788682943972164e-07 1.0130939722696808e-16 0.0 4.248313198400847e-16 2.7965095942139645e-16 4.3217371382631014e-06 3.9848726418488573e-10 0.0</stand>
@@ -4580,17 +4580,17 @@
         <stand>4.280864871218424e-07 3.2074078969610533e-17 0.0 4.090312693697572e-16 1.8120424803155804e-16 1.4073064097576215e-06 2.914369888673728e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.91804031959713e-07 9.060521231790068e-11 1.893936193710405e-11 4.533788165401656e-11 2.1018276980444894e-06 1.3738321426829688e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S082" channel="G1" sigma-stand="0.001083002189772108" sigma-channel="0.271925220320131" sigma-noise="0.09542285807146242" total="0.28818400403634703">
+      <budget-entry position="S082" channel="G1" sigma-stand="0.001083002189772108" sigma-channel="0.27201744301162734" sigma-noise="0.09542285807146242" total="0.2882710253196693">
         <stand>2.826499371486227e-08 3.458779875340806e-05 0.0 8.322542506092654e-05 0.0005420485988673196 0.0007959956866522139 0.0004871808066315208 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.7474960321671305e-05 0.07391030956748783 0.16531913478031618 0.16145243092832018 0.0003578014334197909 0.0002858712535349579</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.74787843148612e-05 0.07395403788270552 0.16536493467343177 0.16150276681570935 0.00035780284194859494 0.00028587455242345776</channel-parameters>
       </budget-entry>
       <budget-entry position="S082" channel="G2" sigma-stand="0.000905408756016134" sigma-channel="0.2838095834404129" sigma-noise="0.09202779856449517" total="0.29835853452895134">
         <stand>1.2023412725688687e-08 1.3293715384056228e-05 0.0 0.00033442598837222896 0.00017657773221492885 0.0002593632957284602 0.0007805757721537163 0.0</stand>
         <channel-parameters>0.1460228396157273 1.5948216761625292e-05 0.1323901716467422 0.11128156493992407 0.1712137082780758 0.0005724787104566981 6.189101954816377e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S082" channel="G3" sigma-stand="0.0004463480320557116" sigma-channel="0.26693286567808083" sigma-noise="0.09601428636372535" total="0.2836760426818125">
+      <budget-entry position="S082" channel="G3" sigma-stand="0.0004463480320557116" sigma-channel="0.26695944968283253" sigma-noise="0.09601428636372535" total="0.2837010577834738">
         <stand>1.0776110013322704e-08 9.287859372146654e-05 0.0 7.889848939809035e-05 0.00017655683339415118 0.0002590342154432304 0.00029343503644664555 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001549721319525535 0.11192080128971996 0.17115745952641595 0.11050583463444841 0.00022320078657070842 5.3984687147960504e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015497450836766337 0.1119399425639746 0.17117089556188517 0.11051411175847208 0.0002232010292445713 5.398487610529542e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S083" channel="A1" sigma-stand="4.330725062717022e-06" sigma-channel="2.201679247165741e-06" sigma-noise="2.2322121224306745e-07" total="4.863373190064785e-06">
         <stand>2.788682943972164e-07 9.876054908468092e-17 0.0 4.3806860629446936e-16 2.526180000291451e-16 4.321737137359708e-06 3.984862156882638e-10 0.0</stand>
@@ -4604,17 +4604,17 @@
         <stand>4.280864871218424e-07 9.282251804650917e-17 0.0 9.353797795850418e-17 4.630907413258056e-16 1.4073064092108156e-06 2.914369889288219e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.918040318539838e-07 6.801859173706555e-11 9.921564121869387e-11 2.1669225635853892e-11 2.101827698487657e-06 1.3738321432275387e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S083" channel="G1" sigma-stand="0.0011024170640962872" sigma-channel="0.2719250907641505" sigma-noise="0.09542285807146242" total="0.2881839554052258">
+      <budget-entry position="S083" channel="G1" sigma-stand="0.0011024170640962872" sigma-channel="0.2720173134997165" sigma-noise="0.09542285807146242" total="0.2882709767033662">
         <stand>2.826499371486227e-08 1.6521898128899105e-05 0.0 0.00034866050022423984 1.835971181315336e-08 0.0010456989325518468 8.366730274698528e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.2510200217036106e-05 0.07391030956748783 0.16531913478031618 0.16145243092832018 6.14479890130016e-08 0.00037554272462092563</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.2512013359200943e-05 0.07395403788270552 0.16536493467343177 0.16150276681570935 6.144823091047431e-08 0.00037554705829757255</channel-parameters>
       </budget-entry>
       <budget-entry position="S083" channel="G2" sigma-stand="0.0005534143960841858" sigma-channel="0.2838091265478799" sigma-noise="0.09202779856449517" total="0.29835723937587233">
         <stand>1.2023412725688687e-08 6.97363855760362e-05 0.0 4.129444350461232e-05 0.00042205048183036097 0.00012391561063172216 0.0003259101277033653 0.0</stand>
         <channel-parameters>0.1460228396157273 8.340036845481692e-05 0.1323901716467422 0.11128156493992407 0.1712137082780758 0.00023902434111887656 9.158444483988011e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S083" channel="G3" sigma-stand="0.0005535639619368034" sigma-channel="0.2669329525277125" sigma-noise="0.09601428636372535" total="0.283676313364647">
+      <budget-entry position="S083" channel="G3" sigma-stand="0.0005535639619368034" sigma-channel="0.2669595365238529" sigma-noise="0.09601428636372535" total="0.2837013284424762">
         <stand>1.0776110013322704e-08 6.973371842942308e-05 0.0 4.130300048622491e-05 0.000422030254712649 0.00012423966115235061 0.0003260664061319606 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011631367037302185 0.11192080128971996 0.17115745952641595 0.11050583463444841 0.00024802177410116713 0.0002192525451706154</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011631545398121175 0.1119399425639746 0.17117089556188517 0.11051411175847208 0.00024802204376151614 0.00021925331259891402</channel-parameters>
       </budget-entry>
       <budget-entry position="S084" channel="A1" sigma-stand="4.330725063618468e-06" sigma-channel="2.2016792471377685e-06" sigma-noise="2.2322121224306745e-07" total="4.8633731908548395e-06">
         <stand>2.788682943972164e-07 1.4894642510391974e-16 0.0 1.7743133810681948e-16 2.7965095942139645e-16 4.3217371382631014e-06 3.984854198096417e-10 0.0</stand>
@@ -4628,17 +4628,17 @@
         <stand>4.280864871218424e-07 1.194006612066264e-16 0.0 4.4493977966657795e-17 1.8120424803155799e-16 1.4073064097576215e-06 2.9143698894396193e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.918040318077262e-07 1.2962485960666922e-11 1.3212267950733795e-10 4.5343691076352545e-11 2.101827698596846e-06 1.3738321440417274e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S084" channel="G1" sigma-stand="0.0010830870069633266" sigma-channel="0.27192522048898404" sigma-noise="0.09542285807146242" total="0.2881840045144312">
+      <budget-entry position="S084" channel="G1" sigma-stand="0.0010830870069633266" sigma-channel="0.27201744318042415" sigma-noise="0.09542285807146242" total="0.2882710257976101">
         <stand>2.826499371486227e-08 3.458433660065824e-05 0.0 8.324340553882864e-05 0.0005420485988673196 0.000795995686652214 0.0004873665009488278 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.747021955170423e-05 0.07391030956748783 0.16531913478031618 0.16145243092832018 0.00035793781336745294 0.00028586192827532704</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.7474043163036574e-05 0.07395403788270552 0.16536493467343177 0.16150276681570935 0.0003579392224331332 0.0002858652270562156</channel-parameters>
       </budget-entry>
       <budget-entry position="S084" channel="G2" sigma-stand="0.0004464573196733388" sigma-channel="0.2838091030083573" sigma-noise="0.09202779856449517" total="0.2983570377637738">
         <stand>1.2023412725688687e-08 9.288119753542388e-05 0.0 7.890671746544077e-05 0.0001765777322149288 0.0002593632957284601 0.00029329496508337524 0.0</stand>
         <channel-parameters>0.1460228396157273 0.0001110597148656967 0.1323901716467422 0.11128156493992407 0.1712137082780758 0.00021510419536991204 2.2592706694847135e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S084" channel="G3" sigma-stand="0.0009054374902270117" sigma-channel="0.2669334245534929" sigma-noise="0.09601428636372535" total="0.2836776624037209">
+      <budget-entry position="S084" channel="G3" sigma-stand="0.0009054374902270117" sigma-channel="0.266960008502723" sigma-noise="0.09601428636372535" total="0.2837026773626891">
         <stand>1.0776110013322704e-08 1.3294925865874321e-05 0.0 0.00033441440712847774 0.00017655683339415124 0.0002590342154432303 0.0007807280305299247 0.0</stand>
-        <channel-parameters>0.13122650962624638 2.204498815362959e-05 0.11192080128971996 0.17115745952641595 0.11050583463444841 0.000593859249468883 0.0001481865463463574</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.2045326201782413e-05 0.1119399425639746 0.17117089556188517 0.11051411175847208 0.0005938598951391797 0.00014818706502927188</channel-parameters>
       </budget-entry>
       <budget-entry position="S085" channel="A1" sigma-stand="2.8008305682469663e-06" sigma-channel="2.4097040332277215e-06" sigma-noise="2.2322121224306745e-07" total="3.701506870097074e-06">
         <stand>5.44232463967597e-07 1.079767858031586e-16 0.0 4.0998813614848136e-16 2.526180000291452e-16 2.7474465755440203e-06 4.601323936410191e-10 0.0</stand>
@@ -4652,17 +4652,17 @@
         <stand>2.7215594785388e-07 1.2466873767444757e-17 0.0 3.383693922510625e-16 4.630907413258056e-16 2.746613958147083e-06 3.36522447993002e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744544544443093e-07 1.2365300688614145e-12 1.7957264278165238e-12 1.310856844473503e-10 2.426981574831298e-06 2.503174841686312e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S085" channel="G1" sigma-stand="0.00010188563610301266" sigma-channel="0.2397150326861874" sigma-noise="0.09542285807146242" total="0.2580093585879187">
+      <budget-entry position="S085" channel="G1" sigma-stand="0.00010188563610301266" sigma-channel="0.23981848328260807" sigma-noise="0.09542285807146242" total="0.25810547678648715">
         <stand>4.685106659909704e-09 9.998058295047675e-05 0.0 6.304822587402582e-06 1.835971181308698e-08 1.856887815631297e-05 1.0721066408428236e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00013699640397158292 0.14422938903320692 0.10508905282777112 0.10263711116168202 7.873899949481714e-08 6.668656342324718e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001370074387004648 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930946045292e-08 6.668733297084756e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S085" channel="G2" sigma-stand="0.001089539585440367" sigma-channel="0.29564717164691295" sigma-noise="0.09202779856449517" total="0.3096410065026187">
         <stand>8.15145009994985e-09 1.258866941565697e-06 0.0 0.0002499350173552589 0.00042205048183036097 0.0007497341848176274 0.0006199995592186967 0.0</stand>
         <channel-parameters>0.1460228396157273 1.5690131356759668e-06 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00045471120268814107 0.0001048022393143162</channel-parameters>
       </budget-entry>
-      <budget-entry position="S085" channel="G3" sigma-stand="0.001089487512718646" sigma-channel="0.28394035458945716" sigma-noise="0.09601428636372535" total="0.29973664296072056">
+      <budget-entry position="S085" channel="G3" sigma-stand="0.001089487512718646" sigma-channel="0.2839650694790744" sigma-noise="0.09601428636372535" total="0.2997600554664203">
         <stand>3.249415932096995e-08 1.26165455124533e-06 0.0 0.0002499269545249124 0.000422030254712649 0.0007495329640729797 0.0006201683358724769 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.9704494007713453e-06 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0004717298317515435 0.00025077808786693454</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.9704796165635024e-06 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.00047173034463728313 0.00025077896564101534</channel-parameters>
       </budget-entry>
       <budget-entry position="S086" channel="A1" sigma-stand="2.8008305673425075e-06" sigma-channel="2.409704034022536e-06" sigma-noise="2.2322121224306745e-07" total="3.7015068699301234e-06">
         <stand>5.44232463967597e-07 1.0391247886797885e-16 0.0 4.3109586486991052e-16 2.095121584085577e-16 2.7474465746218326e-06 4.601333158286411e-10 0.0</stand>
@@ -4676,17 +4676,17 @@
         <stand>2.7215594785388e-07 9.37801453855562e-18 0.0 3.544111931538752e-16 4.3033045062131035e-16 2.7466139577641374e-06 3.3652244795470744e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744544544496854e-07 7.174294087376349e-11 8.576423454186627e-12 8.848276976378269e-11 2.42698157455512e-06 2.503174842747786e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S086" channel="G1" sigma-stand="0.00080179471178068" sigma-channel="0.2397153471500504" sigma-noise="0.09542285807146242" total="0.25801087646949206">
+      <budget-entry position="S086" channel="G1" sigma-stand="0.00080179471178068" sigma-channel="0.2398187976110789" sigma-noise="0.09542285807146242" total="0.25810699410304616">
         <stand>4.685106659909704e-09 6.749336301934187e-05 0.0 0.00016241556102444037 0.0003445762337550433 0.0005058425319464872 0.00048716644312609 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.251123890452422e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 0.0003577908843941271 0.00018166831005939004</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.251869046099026e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.0003577922928814036 0.00018167040646989457</channel-parameters>
       </budget-entry>
       <budget-entry position="S086" channel="G2" sigma-stand="0.0010971043855230438" sigma-channel="0.29564748204703833" sigma-noise="0.09202779856449517" total="0.3096413295853993">
         <stand>8.15145009994985e-09 6.0474297084936005e-06 0.0 0.0002878798207638917 0.0003445602550208654 0.0005060937812824569 0.0008636399627538671 0.0</stand>
         <channel-parameters>0.1460228396157273 7.162420516895688e-06 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.000633398460231534 6.424484702432109e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S086" channel="G3" sigma-stand="0.0007331717348422755" sigma-channel="0.28394008435812956" sigma-noise="0.09601428636372535" total="0.2997353036130878">
+      <budget-entry position="S086" channel="G3" sigma-stand="0.0007331717348422755" sigma-channel="0.28396479927119594" sigma-noise="0.09601428636372535" total="0.2997587162233299">
         <stand>3.249415932096995e-08 7.353898929854093e-05 0.0 0.00012544094924940414 0.00034453964122886226 0.0005058864670313399 0.0003765218388308373 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00012269395873675893 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.00028640060030245615 0.00018677357911985157</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012269584018327292 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0002864009116899789 0.0001867742328651932</channel-parameters>
       </budget-entry>
       <budget-entry position="S087" channel="A1" sigma-stand="2.8008305664377446e-06" sigma-channel="2.4097040346070728e-06" sigma-noise="2.2322121224306745e-07" total="3.701506869626051e-06">
         <stand>5.44232463967597e-07 1.474851998097508e-16 0.0 2.0480361185807446e-16 2.526180000291452e-16 2.7474465736996446e-06 4.601323936410191e-10 0.0</stand>
@@ -4700,17 +4700,17 @@
         <stand>2.7215594785388e-07 9.361573754668232e-17 0.0 8.3072253279727e-17 4.630907413258056e-16 2.7466139573811917e-06 3.36522447993002e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744544543030744e-07 6.46066253214318e-11 9.42347442340441e-11 4.588566450255103e-11 2.426981574831298e-06 2.503174842450502e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S087" channel="G1" sigma-stand="0.0010474578177742967" sigma-channel="0.23971526358304154" sigma-noise="0.09542285807146242" total="0.2580116792028872">
+      <budget-entry position="S087" channel="G1" sigma-stand="0.0010474578177742967" sigma-channel="0.2398187140804498" sigma-noise="0.09542285807146242" total="0.25810779653781674">
         <stand>4.685106659909704e-09 3.500268093545717e-05 0.0 0.0003311539251141854 1.8359711813129177e-08 0.0009931161857366616 1.0721066408422269e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.802133306749845e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 7.873899949477332e-08 0.00035665863851682447</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.802520106969109e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930946040908e-08 0.0003566627542754621</channel-parameters>
       </budget-entry>
       <budget-entry position="S087" channel="G2" sigma-stand="0.0008021548559755529" sigma-channel="0.29564716554089443" sigma-noise="0.09202779856449517" total="0.30964012280937575">
         <stand>8.15145009994985e-09 6.623375579281477e-05 0.0 8.750808166514528e-05 0.000422050481830361 0.0002624533777472864 0.0006199995592186967 0.0</stand>
         <channel-parameters>0.1460228396157273 7.921764393460405e-05 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00045471120268814107 3.316748247616954e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S087" channel="G3" sigma-stand="0.0008022034721796564" sigma-channel="0.28394027643796843" sigma-noise="0.09601428636372535" total="0.2997356623760612">
+      <budget-entry position="S087" channel="G3" sigma-stand="0.0008022034721796564" sigma-channel="0.28396499133434916" sigma-noise="0.09601428636372535" total="0.2997590749583125">
         <stand>3.249415932096995e-08 6.623265619024431e-05 0.0 8.749595649715266e-05 0.00042203025471264897 0.00026223996998970026 0.0006201683358724769 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001104903242738226 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0004717298317515435 7.940216312154929e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011049201858410142 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.00047173034463728313 7.940244104519621e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S088" channel="A1" sigma-stand="2.8008305673422047e-06" sigma-channel="2.409704034164797e-06" sigma-noise="2.2322121224306745e-07" total="3.701506870022507e-06">
         <stand>5.44232463967597e-07 1.5154950674493053e-16 0.0 1.8369588313664527e-16 2.0951215840855769e-16 2.7474465746218326e-06 4.601314714533971e-10 0.0</stand>
@@ -4724,17 +4724,17 @@
         <stand>2.7215594785388e-07 9.670459677557146e-17 0.0 9.911405418253979e-17 4.3033045062131025e-16 2.7466139577641374e-06 3.3652244803129662e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744544542976985e-07 5.899785483470272e-12 1.0460689411604728e-10 8.848857918611867e-11 2.4269815751074766e-06 2.503174841389027e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S088" channel="G1" sigma-stand="0.0008019283616239978" sigma-channel="0.2397153473762519" sigma-noise="0.09542285807146242" total="0.2580108770950185">
+      <budget-entry position="S088" channel="G1" sigma-stand="0.0008019283616239978" sigma-channel="0.23981879783718418" sigma-noise="0.09542285807146242" total="0.25810699472834103">
         <stand>4.685106659909704e-09 6.748990086659205e-05 0.0 0.00016243354150234247 0.0003445762337550433 0.0005058425319464873 0.0004873808644542586 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.250649813455716e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 0.00035794836239311673 0.00018165898479975922</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.251394930916565e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.00035794977150032455 0.0001816610811026524</channel-parameters>
       </budget-entry>
       <budget-entry position="S088" channel="G2" sigma-stand="0.0007332431142620551" sigma-channel="0.29564695562794807" sigma-noise="0.09202779856449517" total="0.3096397515277484">
         <stand>8.15145009994985e-09 7.354005244287406e-05 0.0 0.00012545288507377804 0.00034456025502086537 0.0005060937812824568 0.0003763591556835263 0.0</stand>
         <channel-parameters>0.1460228396157273 8.794907758717573e-05 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.0002760239451447481 7.805924154057878e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S088" channel="G3" sigma-stand="0.0010971378877287403" sigma-channel="0.28394061282289096" sigma-noise="0.09601428636372535" total="0.2997369154904331">
+      <budget-entry position="S088" channel="G3" sigma-stand="0.0010971378877287403" sigma-channel="0.28396532769006705" sigma-noise="0.09601428636372535" total="0.29976032797487945">
         <stand>3.249415932096995e-08 6.044678557051274e-06 0.0 0.0002878719472771639 0.0003445396412288623 0.0005058864670313398 0.0008638148329141166 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.0233185062164979e-05 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0006570590632006309 1.5397654374466328e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.0233341982608012e-05 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0006570597775845874 1.539770826937409e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S089" channel="A1" sigma-stand="7.946962954639846e-07" sigma-channel="2.5047208299661973e-06" sigma-noise="2.2322121224306745e-07" total="2.6372327063962333e-06">
         <stand>6.637699843230599e-07 3.552600580284564e-17 0.0 5.459262306572011e-16 2.526180000291452e-16 4.369799207568713e-07 3.984862156882638e-10 0.0</stand>
@@ -4748,17 +4748,17 @@
         <stand>4.330144214314373e-08 3.705896335296576e-17 0.0 3.150736656604476e-16 4.630907413258056e-16 3.3499685139841783e-06 2.914369889288219e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.1425249193926008e-06 3.340737363714744e-11 4.873611081627574e-11 1.1469626724152918e-10 2.1018276984876574e-06 5.709458149526029e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S089" channel="G1" sigma-stand="0.0005489226359308186" sigma-channel="0.2158008485653814" sigma-noise="0.09542285807146242" total="0.235957261808416">
+      <budget-entry position="S089" channel="G1" sigma-stand="0.0005489226359308186" sigma-channel="0.21591490644396236" sigma-noise="0.09542285807146242" total="0.2360615809133111">
         <stand>2.0150150941019333e-08 8.747741595761498e-05 0.0 0.00017127139657039555 1.835971181308698e-08 0.0005141302003462912 8.366730274704497e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011985277011432979 0.17590232018264396 0.016700444036673274 0.01632026034580783 6.144798901304543e-08 0.00018464000558623646</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011986242396498288 0.17600639107815882 0.016705070715568485 0.016325348499527197 6.144823091051814e-08 0.0001846421362894237</channel-parameters>
       </budget-entry>
       <budget-entry position="S089" channel="G2" sigma-stand="0.0008738351745479884" sigma-channel="0.3032176165974998" sigma-noise="0.09202779856449517" total="0.3168766357931868">
         <stand>2.0953130027868575e-09 3.4258105840683267e-05 0.0 0.00021867532124774178 0.00042205048183036097 0.0006559354981867231 0.00032591012770336557 0.0</stand>
         <channel-parameters>0.1460228396157273 4.087088735382435e-05 0.013373991659028204 0.26483935412566895 0.017304065240527994 0.00023902434111887667 0.00012923667125282464</channel-parameters>
       </budget-entry>
-      <budget-entry position="S089" channel="G3" sigma-stand="0.0008738722325492563" sigma-channel="0.29464389974331556" sigma-noise="0.09601428636372535" total="0.309894392486478">
+      <budget-entry position="S089" channel="G3" sigma-stand="0.0008738722325492563" sigma-channel="0.2946675404896358" sigma-noise="0.09601428636372535" total="0.3099168699132485">
         <stand>4.550542487983505e-08 3.42545513735603e-05 0.0 0.00021867326617394208 0.000422030254712649 0.0006559210836832871 0.00032606640613196087 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.733699284743136e-05 0.011310884785821524 0.01729374769094584 0.2629970732320067 0.00024802177410116724 0.0003093097036382843</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.733787207968066e-05 0.011312819231833825 0.017295105267811108 0.26301677227685993 0.0002480220437615162 0.0003093107862848708</channel-parameters>
       </budget-entry>
       <budget-entry position="S090" channel="A1" sigma-stand="7.946962950829654e-07" sigma-channel="2.504720830035486e-06" sigma-noise="2.2322121224306745e-07" total="2.6372327063472253e-06">
         <stand>6.637699843230599e-07 7.229014413807455e-17 0.0 3.5499393370389893e-16 6.425366625884371e-16 4.3697992006298946e-07 3.9848726418488573e-10 0.0</stand>
@@ -4772,17 +4772,17 @@
         <stand>4.330144214314373e-08 2.75304249088018e-17 0.0 2.6558778582932054e-16 5.641499564885611e-16 3.349968513867703e-06 2.914369888673728e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.142524919376017e-06 4.4059359272653295e-11 4.89578523767904e-11 1.0791799285626256e-10 2.10182769804449e-06 5.709458150732408e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S090" channel="G1" sigma-stand="0.000541093681179677" sigma-channel="0.2158010643060814" sigma-noise="0.09542285807146242" total="0.2359574410365898">
+      <budget-entry position="S090" channel="G1" sigma-stand="0.000541093681179677" sigma-channel="0.2159151220706394" sigma-noise="0.09542285807146242" total="0.236061760062229">
         <stand>2.0150150941019333e-08 8.23145990102991e-05 0.0 0.00019808416964594097 5.477494507714542e-05 8.014927930838482e-05 0.0004871808066315208 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011278325894657838 0.17590232018264396 0.016700444036673274 0.01632026034580783 0.0003578014334197909 2.878873896097552e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011279234336521135 0.17600639107815882 0.016705070715568485 0.016325348499527197 0.00035780284194859494 2.8789071176400157e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S090" channel="G2" sigma-stand="0.001102830926370103" sigma-channel="0.3032180378621993" sigma-noise="0.09202779856449517" total="0.31687775313152167">
         <stand>2.0953130027868575e-09 3.4430871679411256e-05 0.0 0.0002195725700319405 0.0004202181357500994 0.0006172168468474061 0.0007805757721537163 0.0</stand>
         <channel-parameters>0.1460228396157273 4.107735220606547e-05 0.013373991659028204 0.26483935412566895 0.017304065240527994 0.0005724787104566981 3.9444812520908876e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S090" channel="G3" sigma-stand="0.000826541498449896" sigma-channel="0.2946438708732748" sigma-noise="0.09601428636372535" total="0.30989423518350767">
+      <budget-entry position="S090" channel="G3" sigma-stand="0.000826541498449896" sigma-channel="0.29466751162190064" sigma-noise="0.09601428636372535" total="0.30991671262167686">
         <stand>4.550542487983505e-08 4.5156861847176646e-05 0.0 0.00019374503647437766 0.00042020333043579083 0.000617186848316568 0.00029343503644664555 0.0</stand>
-        <channel-parameters>0.13122650962624638 7.530243718767127e-05 0.011310884785821524 0.01729374769094584 0.2629970732320067 0.00022320078657070842 0.0002966024507729111</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.530359191044166e-05 0.011312819231833825 0.017295105267811108 0.26301677227685993 0.0002232010292445713 0.0002966034889415398</channel-parameters>
       </budget-entry>
       <budget-entry position="S091" channel="A1" sigma-stand="7.946962947010213e-07" sigma-channel="2.5047208300586137e-06" sigma-noise="2.2322121224306745e-07" total="2.637232706254097e-06">
         <stand>6.637699843230599e-07 1.566913103502551e-16 0.0 8.33383449826685e-17 2.5261800002914527e-16 4.369799193691077e-07 3.9848646830626377e-10 0.0</stand>
@@ -4796,17 +4796,17 @@
         <stand>4.330144214314373e-08 6.932469577237802e-17 0.0 2.374233413382216e-16 4.630907413258056e-16 3.3499685137512273e-06 2.914369888825128e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.1425249192074461e-06 4.388336582522027e-11 6.400372363292884e-11 1.0114552789333194e-10 2.101827698153679e-06 5.709458150580027e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S091" channel="G1" sigma-stand="0.000715117296680644" sigma-channel="0.2158008981077429" sigma-noise="0.09542285807146242" total="0.23595775227651009">
+      <budget-entry position="S091" channel="G1" sigma-stand="0.000715117296680644" sigma-channel="0.21591495596027604" sigma-noise="0.09542285807146242" total="0.23606207116477315">
         <stand>2.0150150941019333e-08 7.714831991023344e-05 0.0 0.00022491492319938843 1.8359711813093688e-08 0.0006744287589630608 1.0202701456007227e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.0001057090070088599 0.17590232018264396 0.016700444036673274 0.01632026034580783 7.49319586490742e-08 0.00024220815824855667</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001057175216136152 0.17600639107815882 0.016705070715568485 0.016325348499527197 7.493225362783125e-08 0.00024221095327498182</channel-parameters>
       </budget-entry>
       <budget-entry position="S091" channel="G2" sigma-stand="0.0010542539942092108" sigma-channel="0.3032179949955431" sigma-noise="0.09202779856449517" total="0.31687754677355856">
         <stand>2.0953130027868575e-09 4.498384463322842e-05 0.0 0.00019286288702153047 0.000422050481830361 0.0005784981955080892 0.0007479606095337262 0.0</stand>
         <channel-parameters>0.1460228396157273 5.382768104576481e-05 0.013373991659028204 0.26483935412566895 0.017304065240527994 0.0005485585647077336 3.413668003200403e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S091" channel="G3" sigma-stand="0.0010543151736812383" sigma-channel="0.29464419779062967" sigma-noise="0.09601428636372535" total="0.30989523723043017">
+      <budget-entry position="S091" channel="G3" sigma-stand="0.0010543151736812383" sigma-channel="0.29466783851307043" sigma-noise="0.09601428636372535" total="0.30991771459596473">
         <stand>4.550542487983505e-08 4.4984607212321394e-05 0.0 0.00019285044259612948 0.00042203025471264897 0.000578452612949849 0.0007480966608446097 0.0</stand>
-        <channel-parameters>0.13122650962624638 7.501472342385e-05 0.011310884785821524 0.01729374769094584 0.2629970732320067 0.0005690382619384243 8.172396441322013e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.501587373468305e-05 0.011312819231833825 0.017295105267811108 0.26301677227685993 0.0005690388806222349 8.172425046364164e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S092" channel="A1" sigma-stand="7.946962950820405e-07" sigma-channel="2.504720829997876e-06" sigma-noise="2.2322121224306745e-07" total="2.6372327063112264e-06">
         <stand>6.637699843230599e-07 1.199271720150262e-16 0.0 1.0759395197063359e-16 6.425366625884371e-16 4.3697992006298946e-07 3.984854198096417e-10 0.0</stand>
@@ -4820,17 +4820,17 @@
         <stand>4.330144214314373e-08 5.979615732821406e-17 0.0 1.8793746150709454e-16 5.64149956488561e-16 3.349968513867703e-06 2.9143698894396193e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.14252491922403e-06 3.358336708458045e-11 6.422546519344348e-11 1.0792380227859855e-10 2.1018276985968463e-06 5.70945814937365e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S092" channel="G1" sigma-stand="0.0005412669335637104" sigma-channel="0.21580106452852307" sigma-noise="0.09542285807146242" total="0.23595744163739277">
+      <budget-entry position="S092" channel="G1" sigma-stand="0.0005412669335637104" sigma-channel="0.21591512229296494" sigma-noise="0.09542285807146242" total="0.23606176066276777">
         <stand>2.0150150941019333e-08 8.23111368575493e-05 0.0 0.00019810215012384304 5.477494507714542e-05 8.014927930838498e-05 0.0004873665009488278 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011277851817661132 0.17590232018264396 0.016700444036673274 0.01632026034580783 0.00035793781336745294 2.8779413701344683e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011278760221338673 0.17600639107815882 0.016705070715568485 0.016325348499527197 0.0003579392224331332 2.877974580915797e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S092" channel="G2" sigma-stand="0.0008265252348778969" sigma-channel="0.303217598528965" sigma-noise="0.09202779856449517" total="0.3168764915708702">
         <stand>2.0953130027868575e-09 4.515661047195641e-05 0.0 0.00019376013580572925 0.00042021813575009935 0.0006172168468474061 0.0002932949650833754 0.0</stand>
         <channel-parameters>0.1460228396157273 5.403414589800594e-05 0.013373991659028204 0.26483935412566895 0.017304065240527994 0.00021510419536991215 0.00012392853876391977</channel-parameters>
       </budget-entry>
-      <budget-entry position="S092" channel="G3" sigma-stand="0.001102915207307428" sigma-channel="0.2946442466565313" sigma-noise="0.09601428636372535" total="0.30989545284770603">
+      <budget-entry position="S092" channel="G3" sigma-stand="0.001102915207307428" sigma-channel="0.29466788737506466" sigma-noise="0.09601428636372535" total="0.309917930197615">
         <stand>4.550542487983505e-08 3.442680600841556e-05 0.0 0.00021956786005219035 0.00042020333043579094 0.000617186848316568 0.0007807280305299249 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.762470661125263e-05 0.011310884785821524 0.01729374769094584 0.2629970732320067 0.0005938592494688831 9.443121727859325e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.762559025543928e-05 0.011312819231833825 0.017295105267811108 0.26301677227685993 0.0005938598951391798 9.443154780697255e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S093" channel="A1" sigma-stand="2.080615352355546e-06" sigma-channel="2.4582738123624222e-06" sigma-noise="2.2322121224306745e-07" total="3.228296468820628e-06">
         <stand>6.054508734191401e-07 4.644393876264319e-17 0.0 5.35583832534357e-16 2.526180000291452e-16 1.990575150905697e-06 2.300659780469042e-10 0.0</stand>
@@ -4844,17 +4844,17 @@
         <stand>1.9715565002095077e-07 7.665488117061455e-17 0.0 2.0735420479980233e-16 4.630907413258056e-16 3.055701711829525e-06 1.68261224036606e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4241861621607989e-06 5.909979855583786e-11 8.620914652491323e-11 6.757407785347608e-11 1.2134907877048837e-06 7.385896756980957e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S093" channel="G1" sigma-stand="0.000959605892546672" sigma-channel="0.2283781610047507" sigma-noise="0.09542285807146242" total="0.24751369075246585">
+      <budget-entry position="S093" channel="G1" sigma-stand="0.000959605892546672" sigma-channel="0.22848635274359091" sigma-noise="0.09542285807146242" total="0.24761352159376138">
         <stand>3.958619186993702e-08 5.153474600294887e-05 0.0 0.00030295558333060565 1.835971181308698e-08 0.0009090685068616554 3.7705355205846645e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.061810136603813e-05 0.16044236669238082 0.07616303524729232 0.07436959104999123 2.76920394987117e-08 0.0003264745271274876</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.062378948324513e-05 0.1605372908568993 0.07618413539930026 0.07439277719428616 2.7692148511788882e-08 0.0003264782945684238</channel-parameters>
       </budget-entry>
       <budget-entry position="S093" channel="G2" sigma-stand="0.0005922529305112379" sigma-channel="0.29935797836025374" sigma-noise="0.09202779856449517" total="0.313184714952852">
         <stand>4.522261521363304e-09 6.0595646828701235e-05 0.0 0.00012882174940727586 0.00042205048183036097 0.0003863794245297801 5.5506659335206624e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 7.234040123297708e-05 0.060992545869347846 0.24156170331901528 0.0788692671139137 4.070889962457188e-05 0.00011904224149665226</channel-parameters>
       </budget-entry>
-      <budget-entry position="S093" channel="G3" sigma-stand="0.0005923446167549281" sigma-channel="0.28920447187953474" sigma-noise="0.09601428636372535" total="0.30472663259584165">
+      <budget-entry position="S093" channel="G3" sigma-stand="0.0005923446167549281" sigma-channel="0.28922864940357706" sigma-noise="0.09601428636372535" total="0.30474957866073865">
         <stand>4.6323548590913246e-08 6.059227792073007e-05 0.0 0.00012882625274538817 0.000422030254712649 0.00038655567862211094 5.5404753810532685e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010132749575588551 0.0515568200008046 0.07884870556205857 0.2398822886799426 4.214351762495102e-05 0.0002849620341086459</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010132904955906886 0.05156563751479629 0.07885489526601636 0.23990025637785697 4.2143563445265427e-05 0.0002849630315334595</channel-parameters>
       </budget-entry>
       <budget-entry position="S094" channel="A1" sigma-stand="2.080615352623221e-06" sigma-channel="2.458273811863587e-06" sigma-noise="2.2322121224306745e-07" total="3.2282964686132908e-06">
         <stand>6.054508734191401e-07 1.4915572090919667e-17 0.0 2.1691697734043154e-16 9.033939869203562e-16 1.990575151185348e-06 2.300671190081317e-10 0.0</stand>
@@ -4868,17 +4868,17 @@
         <stand>1.9715565002095077e-07 6.876165282864931e-17 0.0 1.6636120765768818e-16 5.468059371046493e-16 3.0557017120107295e-06 1.6826122395820658e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4241861621470613e-06 1.4972260848188687e-11 9.138475356168077e-11 9.843589859910753e-11 1.2134907871394714e-06 7.38589675819103e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S094" channel="G1" sigma-stand="0.000687545476499062" sigma-channel="0.22837825826036132" sigma-noise="0.09542285807146242" total="0.24751287523550164">
+      <budget-entry position="S094" channel="G1" sigma-stand="0.000687545476499062" sigma-channel="0.22848644995282164" sigma-noise="0.09542285807146242" total="0.24761270640528926">
         <stand>3.958619186993702e-08 7.508016851167172e-05 0.0 0.00018067387605015555 0.0002497032458996326 0.00036701990799433565 0.0004872200484581322 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010285914904861789 0.16044236669238082 0.07616303524729232 0.07436959104999123 0.0003578302538938746 0.00013180350214524907</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010286743410420963 0.1605372908568993 0.07618413539930026 0.07439277719428616 0.0003578316625361339 0.00013180502312734187</channel-parameters>
       </budget-entry>
       <budget-entry position="S094" channel="G2" sigma-stand="0.0008923654534540784" sigma-channel="0.29935823510388143" sigma-noise="0.09202779856449517" total="0.3131856716857279">
         <stand>4.522261521363304e-09 6.425129017417373e-05 0.0 0.0001478071088471919 0.0003832789063601824 0.0005629571567447089 0.000553640183144519 0.0</stand>
         <channel-parameters>0.1460228396157273 7.670909974841432e-05 0.060992545869347846 0.24156170331901528 0.0788692671139137 0.00040604285888746366 6.34262309734819e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S094" channel="G3" sigma-stand="0.000734260610831937" sigma-channel="0.28920453291501697" sigma-noise="0.09601428636372535" total="0.30472699943256293">
+      <budget-entry position="S094" channel="G3" sigma-stand="0.000734260610831937" sigma-channel="0.2892287104339844" sigma-noise="0.09601428636372535" total="0.30474994546986495">
         <stand>4.6323548590913246e-08 1.5337179497443922e-05 0.0 0.0002655087260613344 0.0003832738765955812 0.0005631125120162619 6.643767089459903e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 2.5496087232450722e-05 0.0515568200008046 0.07884870556205857 0.2398822886799426 5.053568442668456e-05 0.0003540427446420805</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.549647820136996e-05 0.05156563751479629 0.07885489526601636 0.23990025637785697 5.0535739371337494e-05 0.00035404398386336725</channel-parameters>
       </budget-entry>
       <budget-entry position="S095" channel="A1" sigma-stand="2.080615352890692e-06" sigma-channel="2.458273810966016e-06" sigma-noise="2.2322121224306745e-07" total="3.2282964681021945e-06">
         <stand>6.054508734191401e-07 1.2391211082143422e-16 0.0 3.491498595867591e-16 2.526180000291453e-16 1.990575151464999e-06 2.3006641559411515e-10 0.0</stand>
@@ -4892,17 +4892,17 @@
         <stand>1.9715565002095077e-07 2.6458157750331753e-17 0.0 3.2815703682084093e-16 4.630907413258056e-16 3.055701712191933e-06 1.6826122395639632e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4241861619813365e-06 1.1401593894981468e-11 1.662295697178556e-11 1.29303528767075e-10 1.2134907871264161e-06 7.385896758042343e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S095" channel="G1" sigma-stand="0.00020922026479611947" sigma-channel="0.22837796534104554" sigma-noise="0.09542285807146242" total="0.24751173844680874">
+      <budget-entry position="S095" channel="G1" sigma-stand="0.00020922026479611947" sigma-channel="0.228486157172028" sigma-noise="0.09542285807146242" total="0.24761157007475706">
         <stand>3.958619186993702e-08 9.862212886764476e-05 0.0 5.8410149247607496e-05 1.8359711813056402e-08 0.0001750286908729842 6.950530887837612e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.0001350954559612306 0.16044236669238082 0.07616303524729232 0.07436959104999123 5.104695999606168e-08 6.285819757735851e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00013510633757334953 0.1605372908568993 0.07618413539930026 0.07439277719428616 5.104716094862027e-08 6.285892294649775e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S095" channel="G2" sigma-stand="0.0011145697091142636" sigma-channel="0.2993583676845026" sigma-noise="0.09202779856449517" total="0.3131865103688114">
         <stand>4.522261521363304e-09 1.1680548631721437e-05 0.0 0.0002465402375505617 0.00042205048183036097 0.0007395348889596377 0.0006755062185539038 0.0</stand>
         <channel-parameters>0.1460228396157273 1.403369984021985e-05 0.060992545869347846 0.24156170331901528 0.0788692671139137 0.0004954201023127132 9.229394669332252e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S095" channel="G3" sigma-stand="0.0011146897367922508" sigma-channel="0.2892048522590791" sigma-noise="0.09601428636372535" total="0.30472845664515896">
+      <budget-entry position="S095" channel="G3" sigma-stand="0.0011146897367922508" sigma-channel="0.2892290297513941" sigma-noise="0.09601428636372535" total="0.30475140257278155">
         <stand>4.6323548590913246e-08 1.1682969060025698e-05 0.0 0.0002465308083414889 0.000422030254712649 0.0007396693454104131 0.0006755730896830101 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.939252642186302e-05 0.0515568200008046 0.07884870556205857 0.2398822886799426 0.0005138733493764948 0.00022095222168119744</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.9392823795927805e-05 0.05156563751479629 0.07885489526601636 0.23990025637785697 0.0005138739080825489 0.00022095299505870794</channel-parameters>
       </budget-entry>
       <budget-entry position="S096" channel="A1" sigma-stand="2.0806153526230167e-06" sigma-channel="2.4582738116462216e-06" sigma-noise="2.2322121224306745e-07" total="3.2282964684476404e-06">
         <stand>6.054508734191401e-07 6.255259996787136e-17 0.0 3.0483004392833846e-17 9.033939869203562e-16 1.990575151185348e-06 2.3006527463288769e-10 0.0</stand>
@@ -4916,17 +4916,17 @@
         <stand>1.9715565002095077e-07 1.8564929408366523e-17 0.0 2.8716403967872686e-16 5.468059371046492e-16 3.0557017120107295e-06 1.6826122403479572e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4241861619950741e-06 6.267046550904507e-11 2.1798564008553122e-11 9.844170802144353e-11 1.2134907876918282e-06 7.385896756832271e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S096" channel="G1" sigma-stand="0.0006876258006945938" sigma-channel="0.22837825838699255" sigma-noise="0.09542285807146242" total="0.2475128755754823">
+      <budget-entry position="S096" channel="G1" sigma-stand="0.0006876258006945938" sigma-channel="0.22848645007939367" sigma-noise="0.09542285807146242" total="0.24761270674513353">
         <stand>3.958619186993702e-08 7.507670635892191e-05 0.0 0.00018069185652805757 0.0002497032458996326 0.00036701990799433543 0.00048732725912221643 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010285440827865081 0.16044236669238082 0.07616303524729232 0.07436959104999123 0.00035790899289336935 0.0001318128274048799</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.000102862692952385 0.1605372908568993 0.07618413539930026 0.07439277719428616 0.0003579104018455943 0.00013181434849458406</channel-parameters>
       </budget-entry>
       <budget-entry position="S096" channel="G2" sigma-stand="0.0007341430982074681" sigma-channel="0.2993579842448605" sigma-noise="0.09202779856449517" total="0.3131850210432518">
         <stand>4.522261521363304e-09 1.533619197719393e-05 0.0 0.00026552559699047785 0.0003832789063601823 0.000562957156744709 6.635937607417815e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 1.8402398355657103e-05 0.060992545869347846 0.24156170331901528 0.0788692671139137 4.8668343800677755e-05 0.00014790995721649286</channel-parameters>
       </budget-entry>
-      <budget-entry position="S096" channel="G3" sigma-stand="0.0008925166111764272" sigma-channel="0.28920467720858145" sigma-noise="0.09601428636372535" total="0.3047275587982755">
+      <budget-entry position="S096" channel="G3" sigma-stand="0.0008925166111764272" sigma-channel="0.2892288547154839" sigma-noise="0.09601428636372535" total="0.3047505047934575">
         <stand>4.6323548590913246e-08 6.42464883581483e-05 0.0 0.00014780417046523364 0.0003832738765955813 0.0005631125120162619 0.0005537306649778783 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010743105656647318 0.0515568200008046 0.07884870556205857 0.2398822886799426 0.0004211941473248593 0.00015187151114776272</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010743270396451098 0.05156563751479629 0.07885489526601636 0.23990025637785697 0.000421194605265946 0.00015187204272880007</channel-parameters>
       </budget-entry>
       <budget-entry position="S097" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="2.2842744058846515e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057909871957e-06">
         <stand>3.849016899258435e-07 5.2837767027369415e-17 0.0 5.386260473044675e-17 9.221876220098337e-16 4.601321841289593e-10 9.221880977553831e-16 0.0</stand>
@@ -4940,17 +4940,17 @@
         <stand>3.847850449786988e-07 1.0326779499692026e-16 0.0 8.331914012777079e-17 3.8294570845700313e-16 3.36522448036035e-06 3.8294547054951037e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439672802231711e-06 7.724489866630525e-12 1.2448887309901142e-10 6.2577206491078e-11 2.7617818862654003e-16 7.083290294094756e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S097" channel="G1" sigma-stand="0.00078038363408384" sigma-channel="0.2619856993287361" sigma-noise="0.09542285807146242" total="0.27882366738480024">
+      <budget-entry position="S097" channel="G1" sigma-stand="0.00078038363408384" sigma-channel="0.2620810780023081" sigma-noise="0.09542285807146242" total="0.2789132881165663">
         <stand>4.841514465588161e-08 4.772853133326595e-05 0.0 0.00011484975434606338 0.00048727365379017427 0.00034446902309095897 0.00048727365379017416 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.539806644339892e-05 0.10199201061515614 0.14861869074364292 0.14513217058251235 0.00035786962339362185 0.00025707785194416694</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.540333409942259e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.000357871032190864 0.00025708081856343657</channel-parameters>
       </budget-entry>
       <budget-entry position="S097" channel="G2" sigma-stand="0.00045899583394766306" sigma-channel="0.2876729740025559" sigma-noise="0.09202779856449517" total="0.30203487606115637">
         <stand>9.928099722901832e-09 8.75183281391513e-05 0.0 9.181293457854641e-05 0.00024364040353517047 0.0002754393041978314 0.0002436404035351704 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010451016516506023 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00017868725754339294 5.909396894756722e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S097" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.2725261904007834" sigma-noise="0.09601428636372535" total="0.2889470893711721">
+      <budget-entry position="S097" channel="G3" sigma-stand="0.001073692587579967" sigma-channel="0.27255213595038885" sigma-noise="0.09601428636372535" total="0.2889715605605979">
         <stand>3.4729314866512336e-08 7.929897946493796e-06 0.0 0.00032150299533957144 0.00024364649704163968 0.0009647079771013393 0.00024364649704163962 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.3379519880459576e-05 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.00018532923144908733 0.00034370338037210957</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3379725048271401e-05 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.00018532943294730423 0.0003437045834035281</channel-parameters>
       </budget-entry>
       <budget-entry position="S098" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.284274404430636e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057895600447e-06">
         <stand>3.849016899258435e-07 5.793076126557418e-17 0.0 5.21406951277138e-16 2.5261800002914537e-16 4.6013239364111763e-10 2.5261847577469457e-16 0.0</stand>
@@ -4964,17 +4964,17 @@
         <stand>3.847850449786988e-07 2.3497822274131192e-17 0.0 3.3096131929672574e-16 4.6309074132580565e-16 3.3652244799300197e-06 4.63090503418313e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439672800843358e-06 2.4135225911845285e-11 3.5211917585765025e-11 1.2281475352918583e-10 3.3397835002643493e-16 7.083290293807566e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S098" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26198538596048077" sigma-noise="0.09542285807146242" total="0.27882232404612195">
+      <budget-entry position="S098" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26208076474779085" sigma-noise="0.09542285807146242" total="0.278911945209246">
         <stand>4.841514465588161e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813069508e-08 1.0721066408427939e-07 1.835971181311497e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00012830660465940435 0.10199201061515614 0.14861869074364292 0.14513217058251235 1.348396963609317e-08 0.000133334566372369</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001283169394459763 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.3484022717377512e-08 0.00013333610502259076</channel-parameters>
       </budget-entry>
       <budget-entry position="S098" channel="G2" sigma-stand="0.0008922415680064899" sigma-channel="0.2876730889663557" sigma-noise="0.09202779856449517" total="0.30203595467938543">
         <stand>9.928099722901832e-09 2.4752540942807793e-05 0.0 0.00023415733052614275 0.000422050481830361 0.0006199995592186968 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.950153455438585e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00030953422358885694 0.00012572112487188415</channel-parameters>
       </budget-entry>
-      <budget-entry position="S098" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.27252626874269364" sigma-noise="0.09601428636372535" total="0.28894654628311717">
+      <budget-entry position="S098" channel="G3" sigma-stand="0.0008923386079420565" sigma-channel="0.2725522142848484" sigma-noise="0.09601428636372535" total="0.28897101751854043">
         <stand>3.4729314866512336e-08 2.4749111217101707e-05 0.0 0.00023415344308235444 0.00042203025471264897 0.0006201683358724768 0.0004220302547126491 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.147234396421119e-05 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.00032101648783725717 0.0003009765095838355</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.147297992051893e-05 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.0003210168368607187 0.00030097756306255563</channel-parameters>
       </budget-entry>
       <budget-entry position="S099" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="2.284274405508305e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057906178745e-06">
         <stand>3.849016899258435e-07 5.200739150417719e-18 0.0 1.9353737700281863e-16 9.221876220098337e-16 4.601326031532761e-10 9.221871462642845e-16 0.0</stand>
@@ -4988,17 +4988,17 @@
         <stand>3.847850449786988e-07 1.5941212759904416e-17 0.0 3.702061072086443e-16 3.829457084570031e-16 3.3652244794996892e-06 3.829459463644959e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.643967280071184e-06 8.536721622386426e-11 1.130555552877749e-11 6.2583015913414e-11 2.7617853178171725e-16 7.083290292735998e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S099" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.26198569933670346" sigma-noise="0.09542285807146242" total="0.27882366766408717">
+      <budget-entry position="S099" channel="G1" sigma-stand="0.0007804807398575491" sigma-channel="0.2620810780102726" sigma-noise="0.09542285807146242" total="0.27891328839576346">
         <stand>4.841514465588161e-08 4.772506918051614e-05 0.0 0.00011486773482396541 0.00048727365379017427 0.00034468344441912756 0.0004872736537901744 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.539332567343187e-05 0.10199201061515614 0.14861869074364292 0.14513217058251235 0.000357869623393622 0.0002570871772037978</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.539859294759799e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.0003578710321908641 0.00025709014393067876</channel-parameters>
       </budget-entry>
       <budget-entry position="S099" channel="G2" sigma-stand="0.0010735617306157053" sigma-channel="0.28767298493235843" sigma-noise="0.09202779856449517" total="0.30203644565401316">
         <stand>9.928099722901832e-09 7.930845987783638e-06 0.0 0.00032151977125912333 0.0002436404035351704 0.0009645598142395622 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 9.39866706098881e-06 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00017868725754339296 0.0001435776951905781</channel-parameters>
       </budget-entry>
-      <budget-entry position="S099" channel="G3" sigma-stand="0.00045911446471849903" sigma-channel="0.2725260493610239" sigma-noise="0.09601428636372535" total="0.2889453262337953">
+      <budget-entry position="S099" channel="G3" sigma-stand="0.00045911446471849903" sigma-channel="0.27255199492399007" sigma-noise="0.09601428636372535" total="0.2889697975724693">
         <stand>3.4729314866512336e-08 8.7513565802086e-05 0.0 9.18099011869966e-05 0.00024364649704163973 0.0002756286946436146 0.00024364649704163978 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001463066636793835 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.00018532923144908746 0.00014153214687779168</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014630890721415235 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.00018532943294730434 0.00014153264226896077</channel-parameters>
       </budget-entry>
       <budget-entry position="S100" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.2842744062188026e-06" sigma-noise="2.2322121224306745e-07" total="2.327205791315224e-06">
         <stand>3.849016899258435e-07 1.1596926744336134e-16 0.0 3.817321790047661e-16 2.5261800002914547e-16 4.6013239364111763e-10 2.5261752428359617e-16 0.0</stand>
@@ -5012,17 +5012,17 @@
         <stand>3.847850449786988e-07 9.571118548269349e-17 0.0 4.4074352215852154e-17 4.6309074132580565e-16 3.3652244799300197e-06 4.630909792332984e-16 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439672802100192e-06 6.895648017864952e-11 1.0058251104202386e-10 2.3454688753061645e-12 3.3397869318161215e-16 7.083290293023189e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S100" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26198559741746535" sigma-noise="0.09542285807146242" total="0.2788227035878657">
+      <budget-entry position="S100" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.26208097612836545" sigma-noise="0.09542285807146242" total="0.27891232462954635">
         <stand>4.841514465588161e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.8359711813009835e-08 1.0721066408436377e-07 1.8359711812879968e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.484787457426441e-06 0.10199201061515614 0.14861869074364292 0.14513217058251235 1.3483969635920577e-08 0.00038083046277559586</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.48498760104428e-06 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.3484022717204917e-08 0.0003808348574715246</channel-parameters>
       </budget-entry>
       <budget-entry position="S100" channel="G2" sigma-stand="0.000863522143778297" sigma-channel="0.2876730826568249" sigma-noise="0.09202779856449517" total="0.30203586519551034">
         <stand>9.928099722901832e-09 7.069663318412716e-05 0.0 4.450493845565796e-06 0.0004220504818303611 0.0006199995592186968 0.0004220504818303611 0.0</stand>
         <channel-parameters>0.1460228396157273 8.440729767166318e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00030953422358885705 7.695053926626118e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S100" channel="G3" sigma-stand="0.0008636234271967322" sigma-channel="0.2725261873176552" sigma-noise="0.09601428636372535" total="0.2889463822325124">
+      <budget-entry position="S100" channel="G3" sigma-stand="0.0008636234271967322" sigma-channel="0.27255213286752333" sigma-noise="0.09601428636372535" total="0.2889708534817924">
         <stand>3.4729314866512336e-08 7.069435253147809e-05 0.0 4.460348929779628e-06 0.00042203025471264897 0.0006201683358724767 0.00042203025471264897 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011821383959563192 0.10060991650389846 0.15386371183547007 0.1524912385975583 0.0003210164878372571 0.00018425901766606567</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011821565234190489 0.10062712333214081 0.15387579029407403 0.15250266051838782 0.00032101683686071867 0.00018425966260993313</channel-parameters>
       </budget-entry>
       <budget-entry position="S101" channel="A1" sigma-stand="4.738417205641383e-06" sigma-channel="2.0347420605663816e-06" sigma-noise="2.2322121224306745e-07" total="5.1616470798914065e-06">
         <stand>6.121840945154329e-08 2.35730889883165e-17 0.0 5.539534714448338e-16 2.526180000291453e-16 4.7380217251646456e-06 2.30065978046666e-10 0.0</stand>
@@ -5036,17 +5036,17 @@
         <stand>4.693115978748309e-07 6.715757979635056e-17 0.0 2.4508478354111403e-16 4.630907413258056e-16 3.090877548107431e-07 1.6826122403660569e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7429781004091358e-06 5.320503142645034e-11 7.761178726225854e-11 8.341786426452401e-11 1.2134907877048818e-06 4.882721915591844e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S101" channel="G1" sigma-stand="0.0008646986494728682" sigma-channel="0.28201014597055246" sigma-noise="0.09542285807146242" total="0.29771797388907034">
+      <budget-entry position="S101" channel="G1" sigma-stand="0.0008646986494728682" sigma-channel="0.28209940565260233" sigma-noise="0.09542285807146242" total="0.2978025255363566">
         <stand>4.427129852984674e-08 6.361944793218763e-05 0.0 0.0002727437758665779 1.8359711813027308e-08 0.0008180874948636773 3.770535520585439e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 8.716152032724051e-05 0.016212977659173993 0.18125208807506352 0.17700670221167336 2.76920394987174e-08 0.000293800440939466</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.716854097681862e-05 0.016222569909590027 0.1813023020219962 0.1770618874410219 2.769214851179458e-08 0.0002938038313289644</channel-parameters>
       </budget-entry>
       <budget-entry position="S101" channel="G2" sigma-stand="0.0006611215062015478" sigma-channel="0.279681783657806" sigma-noise="0.09202779856449517" total="0.2944341231927527">
         <stand>1.2673711621313156e-08 5.455320716109332e-05 0.0 0.00015903215588541648 0.00042205048183036097 0.0004770815112123515 5.5506659335207274e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 6.511279123971797e-05 0.145149524792135 0.024408189448645833 0.18771005440190858 4.070889962457233e-05 0.00012546142916949207</channel-parameters>
       </budget-entry>
-      <budget-entry position="S101" channel="G3" sigma-stand="0.0006613514828067206" sigma-channel="0.2609165469577846" sigma-noise="0.09601428636372535" total="0.27802270599376067">
+      <budget-entry position="S101" channel="G3" sigma-stand="0.0006613514828067206" sigma-channel="0.2609438460487228" sigma-noise="0.09601428636372535" total="0.2780483255882308">
         <stand>1.3829389269943306e-08 5.4549687130218605e-05 0.0 0.00015903485184433634 0.000422030254712649 0.00047742937542071304 5.540475381053335e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 9.127119486699888e-05 0.12270466712920998 0.1876510607781124 0.024240284280136828 4.2143517624951493e-05 0.0003003543848027468</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.12725944621638e-05 0.12272565271597116 0.1876657915781338 0.024242099929419236 4.214356344526591e-05 0.0003003554361039042</channel-parameters>
       </budget-entry>
       <budget-entry position="S102" channel="A1" sigma-stand="4.738417206283921e-06" sigma-channel="2.034742061210587e-06" sigma-noise="2.2322121224306745e-07" total="5.161647080735208e-06">
         <stand>6.121840945154329e-08 6.517839283858333e-17 0.0 3.3787887839611176e-16 6.93881828511799e-16 4.738021725807182e-06 2.3006711900789346e-10 0.0</stand>
@@ -5060,17 +5060,17 @@
         <stand>4.693115978748309e-07 3.447637624869703e-17 0.0 4.148126091643946e-16 1.1647548648333916e-16 3.0908775424659324e-07 1.6826122395820626e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7429781003522556e-06 9.559204320419169e-11 2.621667132237722e-11 9.956033546492877e-12 1.2134907871394697e-06 4.882721914763867e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S102" channel="G1" sigma-stand="0.0011631128682862639" sigma-channel="0.28201038089641106" sigma-noise="0.09542285807146242" total="0.29771921269446094">
+      <budget-entry position="S102" channel="G1" sigma-stand="0.0011631128682862639" sigma-channel="0.28209964050426506" sigma-noise="0.09542285807146242" total="0.2978037639901592">
         <stand>4.427129852984674e-08 7.5850744159549785e-06 0.0 1.826730526466621e-05 0.0005942794796546761 0.0008728624399408229 0.0004872200484581322 0.0</stand>
-        <channel-parameters>0.1228131744174962 1.04329371926185e-05 0.016212977659173993 0.18125208807506352 0.17700670221167336 0.0003578302538938746 0.00031347647483445467</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.0433777540467236e-05 0.016222569909590027 0.1813023020219962 0.1770618874410219 0.0003578316625361339 0.00031348009228085764</channel-parameters>
       </budget-entry>
       <budget-entry position="S102" channel="G2" sigma-stand="0.0006571277969789367" sigma-channel="0.27968206304405296" sigma-noise="0.09202779856449517" total="0.2944343796402629">
         <stand>1.2673711621313156e-08 1.8410119389996307e-05 0.0 0.00034673906483553466 3.8718651339317006e-05 5.686337546225207e-05 0.0005536401831445185 0.0</stand>
         <channel-parameters>0.1460228396157273 2.1919777324816698e-05 0.145149524792135 0.024408189448645833 0.18771005440190858 0.0004060428588874632 0.00011209257879741955</channel-parameters>
       </budget-entry>
-      <budget-entry position="S102" channel="G3" sigma-stand="0.00015240056068182068" sigma-channel="0.2609164194394111" sigma-noise="0.09601428636372535" total="0.27802184148902587">
+      <budget-entry position="S102" channel="G3" sigma-stand="0.00015240056068182068" sigma-channel="0.2609437185436297" sigma-noise="0.09601428636372535" total="0.278047461163096">
         <stand>1.3829389269943306e-08 9.799364372889313e-05 0.0 6.658867145135375e-05 3.873423536671919e-05 5.7226044984922306e-05 6.643767089459845e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00016383484041880949 0.12270466712920998 0.1876510607781124 0.024240284280136828 5.053568442668415e-05 6.618354877507023e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00016383735273883368 0.12272565271597116 0.1876657915781338 0.024242099929419236 5.053573937133709e-05 6.618378043089065e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S103" channel="A1" sigma-stand="4.73841720692637e-06" sigma-channel="2.0347420610962367e-06" sigma-noise="2.2322121224306745e-07" total="5.161647081279902e-06">
         <stand>6.121840945154329e-08 1.5442072456580183e-16 0.0 1.2559569638587576e-16 2.526180000291454e-16 4.738021726449717e-06 2.3006641559387695e-10 0.0</stand>
@@ -5084,17 +5084,17 @@
         <stand>4.693115978748309e-07 8.912175493805932e-17 0.0 1.3101518745126012e-16 4.630907413258056e-16 3.090877536824432e-07 1.68261223956396e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7429781004473628e-06 6.03363286246993e-11 8.800487295272976e-11 6.351160659387427e-11 1.2134907871264142e-06 4.882721915294649e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S103" channel="G1" sigma-stand="0.0009790301951406338" sigma-channel="0.28201018402421074" sigma-noise="0.09542285807146242" total="0.2977183639549611">
+      <budget-entry position="S103" channel="G1" sigma-stand="0.0009790301951406338" sigma-channel="0.28209944369431456" sigma-noise="0.09542285807146242" total="0.29780291549159016">
         <stand>4.427129852984674e-08 4.844583694752787e-05 0.0 0.00030926040591800836 1.835971181295453e-08 0.0009276373850179686 6.950530887828053e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 6.629090517203646e-05 0.016212977659173993 0.18125208807506352 0.17700670221167336 5.104695999599146e-08 0.0003331431834698124</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.629624474405954e-05 0.016222569909590027 0.1813023020219962 0.1770618874410219 5.104716094855005e-08 0.0003331470278655086</channel-parameters>
       </budget-entry>
       <budget-entry position="S103" channel="G2" sigma-stand="0.0008859776222058275" sigma-channel="0.2796821938710003" sigma-noise="0.09202779856449517" total="0.2944351036025938">
         <stand>1.2673711621313156e-08 6.185451377026694e-05 0.0 0.00012111326794798313 0.000422050481830361 0.0003633547602878473 0.0006755062185539035 0.0</stand>
         <channel-parameters>0.1460228396157273 7.383826151398681e-05 0.145149524792135 0.024408189448645833 0.18771005440190858 0.000495420102312713 1.4240002182336085e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S103" channel="G3" sigma-stand="0.0008858624804533406" sigma-channel="0.2609168835046714" sigma-noise="0.09601428636372535" total="0.278023646541189">
+      <budget-entry position="S103" channel="G3" sigma-stand="0.0008858624804533406" sigma-channel="0.26094418256043933" sigma-noise="0.09601428636372535" total="0.27804926604903246">
         <stand>1.3829389269943306e-08 6.185393247197544e-05 0.0 0.00012110070177952414 0.00042203025471264897 0.0003629772854508685 0.0006755730896830096 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010347134217169617 0.12270466712920998 0.1876510607781124 0.024240284280136828 0.0005138733493764945 3.4183946241711465e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010347292884962256 0.12272565271597116 0.1876657915781338 0.024242099929419236 0.0005138739080825486 3.4184065892444296e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S104" channel="A1" sigma-stand="4.738417206283832e-06" sigma-channel="2.034742061693712e-06" sigma-noise="2.2322121224306745e-07" total="5.161647080925576e-06">
         <stand>6.121840945154329e-08 1.1281542071553502e-16 0.0 9.047889666284627e-17 6.938818285117989e-16 4.738021725807182e-06 2.3006527463264943e-10 0.0</stand>
@@ -5108,17 +5108,17 @@
         <stand>4.693115978748309e-07 1.2180295848571287e-16 0.0 3.8712638172020446e-17 1.164754864833391e-16 3.0908775424659324e-07 1.682612240347954e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7429781005042426e-06 1.7949316846957935e-11 1.393999888926111e-10 9.950224124156844e-12 1.2134907876918265e-06 4.882721916122626e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S104" channel="G1" sigma-stand="0.001163157522515341" sigma-channel="0.2820103809861403" sigma-noise="0.09542285807146242" total="0.2977192129539117">
+      <budget-entry position="S104" channel="G1" sigma-stand="0.001163157522515341" sigma-channel="0.2820996405939664" sigma-noise="0.09542285807146242" total="0.29780376424953675">
         <stand>4.427129852984674e-08 7.588536568704772e-06 0.0 1.8249324786764253e-05 0.0005942794796546761 0.0008728624399408229 0.00048732725912221643 0.0</stand>
-        <channel-parameters>0.1228131744174962 1.0437677962585521e-05 0.016212977659173993 0.18125208807506352 0.17700670221167336 0.00035790899289336935 0.0003134671495748237</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.043851869229181e-05 0.016222569909590027 0.1813023020219962 0.1770618874410219 0.0003579104018455943 0.0003134707669136154</channel-parameters>
       </budget-entry>
       <budget-entry position="S104" channel="G2" sigma-stand="0.0001522313611377594" sigma-channel="0.2796817750582389" sigma-noise="0.09202779856449517" total="0.29443341213717905">
         <stand>1.2673711621313156e-08 9.799760154136398e-05 0.0 6.659364100213507e-05 3.8718651339316965e-05 5.686337546225193e-05 6.635937607417772e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011703127542888811 0.145149524792135 0.024408189448645833 0.18771005440190858 4.866834380067744e-05 2.760885255440861e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S104" channel="G3" sigma-stand="0.0006572285950929243" sigma-channel="0.2609168345109124" sigma-noise="0.09601428636372535" total="0.2780229660775464">
+      <budget-entry position="S104" channel="G3" sigma-stand="0.0006572285950929243" sigma-channel="0.26094413357182206" sigma-noise="0.09601428636372535" total="0.2780485856481032">
         <stand>1.3829389269943306e-08 1.8409975873300923e-05 0.0 0.0003467242250752143 3.8734235366719243e-05 5.722604498492221e-05 0.0005537306649778779 0.0</stand>
-        <channel-parameters>0.13122650962624638 3.0907696619885556e-05 0.12270466712920998 0.1876510607781124 0.024240284280136828 0.00042119414732485897 0.00026835478226938805</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.090817057295269e-05 0.12272565271597116 0.1876657915781338 0.024242099929419236 0.00042119460526594566 0.00026835572156545784</channel-parameters>
       </budget-entry>
       <budget-entry position="S105" channel="A1" sigma-stand="4.330725062717024e-06" sigma-channel="1.782892506982408e-06" sigma-noise="2.2322121224306745e-07" total="4.688679235125245e-06">
         <stand>2.7886829439721606e-07 9.876054908468083e-17 0.0 4.380686062944695e-16 2.526180000291453e-16 4.3217371373597095e-06 3.9848621568785153e-10 0.0</stand>
@@ -5132,17 +5132,17 @@
         <stand>4.280864871218426e-07 9.282251804650915e-17 0.0 9.353797795850429e-17 4.630907413258056e-16 1.4073064092108137e-06 2.9143698892882177e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6946887536077633e-06 6.801859173706554e-11 9.921564121869383e-11 2.1669225635853966e-11 2.101827698487656e-06 1.3738321432275422e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S105" channel="G1" sigma-stand="0.001102417064096287" sigma-channel="0.2719250907786763" sigma-noise="0.09542285807146242" total="0.2881839554189321">
+      <budget-entry position="S105" channel="G1" sigma-stand="0.001102417064096287" sigma-channel="0.27201731351423974" sigma-noise="0.09542285807146242" total="0.2882709767170706">
         <stand>2.8264993714862293e-08 1.6521898128899166e-05 0.0 0.0003486605002242398 1.8359711813027308e-08 0.0010456989325518466 8.366730274699882e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.268499508405281e-05 0.07391030956748773 0.16531913478031618 0.1614524309283202 6.144798901301153e-08 0.0003755427246209255</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.2686822305521275e-05 0.07395403788270542 0.1653649346734318 0.16150276681570938 6.144823091048425e-08 0.00037554705829757245</channel-parameters>
       </budget-entry>
       <budget-entry position="S105" channel="G2" sigma-stand="0.0005534143960841855" sigma-channel="0.28380912650609746" sigma-noise="0.09202779856449517" total="0.29835723933612723">
         <stand>1.2023412725688687e-08 6.973638557603618e-05 0.0 4.12944435046124e-05 0.00042205048183036097 0.0001239156106317224 0.00032591012770336487 0.0</stand>
         <channel-parameters>0.1460228396157273 8.325806274548442e-05 0.1323901716467422 0.11128156493992387 0.17121370827807586 0.00023902434111887626 9.158444483988016e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S105" channel="G3" sigma-stand="0.0005535639619368032" sigma-channel="0.26693295267905015" sigma-noise="0.09601428636372535" total="0.2836763135070523">
+      <budget-entry position="S105" channel="G3" sigma-stand="0.0005535639619368032" sigma-channel="0.26695953667518013" sigma-noise="0.09601428636372535" total="0.2837013285848733">
         <stand>1.0776110013322684e-08 6.973371842942307e-05 0.0 4.1303000486225075e-05 0.000422030254712649 0.00012423966115235105 0.00032606640613196017 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001166604644031004 0.11192080128971998 0.17115745952641595 0.1105058346344483 0.00024802177410116686 0.00021925254517061546</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011666225332919207 0.11193994256397465 0.17117089556188517 0.11051411175847196 0.0002480220437615158 0.00021925331259891408</channel-parameters>
       </budget-entry>
       <budget-entry position="S106" channel="A1" sigma-stand="4.33072506361864e-06" sigma-channel="1.7828925065842637e-06" sigma-noise="2.2322121224306745e-07" total="4.688679235806631e-06">
         <stand>2.7886829439721606e-07 1.0130939722696805e-16 0.0 4.248313198400847e-16 2.7965095942139695e-16 4.321737138263103e-06 3.9848726418447364e-10 0.0</stand>
@@ -5156,17 +5156,17 @@
         <stand>4.280864871218426e-07 3.2074078969610545e-17 0.0 4.090312693697573e-16 1.8120424803155784e-16 1.4073064097576196e-06 2.9143698886737267e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6946887535020343e-06 9.06052123179007e-11 1.8939361937104076e-11 4.5337881654016504e-11 2.1018276980444885e-06 1.3738321426829722e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S106" channel="G1" sigma-stand="0.0010830021897721082" sigma-channel="0.27192522028967003" sigma-noise="0.09542285807146242" total="0.28818400400760463">
+      <budget-entry position="S106" channel="G1" sigma-stand="0.0010830021897721082" sigma-channel="0.27201744298117175" sigma-noise="0.09542285807146242" total="0.2882710252909309">
         <stand>2.8264993714862293e-08 3.4587798753408006e-05 0.0 8.322542506092647e-05 0.0005420485988673197 0.0007959956866522141 0.0004871808066315208 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.7300165454654613e-05 0.07391030956748773 0.16531913478031618 0.1614524309283202 0.0003578014334197909 0.00028587125353495794</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.730397536854088e-05 0.07395403788270542 0.1653649346734318 0.16150276681570938 0.00035780284194859494 0.0002858745524234578</channel-parameters>
       </budget-entry>
       <budget-entry position="S106" channel="G2" sigma-stand="0.0009054087560161336" sigma-channel="0.28380958343245194" sigma-noise="0.09202779856449517" total="0.29835853452137856">
         <stand>1.2023412725688687e-08 1.3293715384056236e-05 0.0 0.00033442598837222896 0.0001765777322149287 0.0002593632957284599 0.000780575772153716 0.0</stand>
         <channel-parameters>0.1460228396157273 1.580591105229284e-05 0.1323901716467422 0.11128156493992387 0.17121370827807586 0.0005724787104566979 6.189101954816385e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S106" channel="G3" sigma-stand="0.000446348032055711" sigma-channel="0.2669328658796429" sigma-noise="0.09601428636372535" total="0.2836760428714779">
+      <budget-entry position="S106" channel="G3" sigma-stand="0.000446348032055711" sigma-channel="0.2669594498843807" sigma-noise="0.09601428636372535" total="0.28370105797312833">
         <stand>1.0776110013322684e-08 9.287859372146654e-05 0.0 7.889848939809028e-05 0.0001765568333941509 0.00025903421544323015 0.0002934350364466451 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001553189259826321 0.11192080128971998 0.17115745952641595 0.1105058346344483 0.0002232007865707082 5.398468714796033e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001553213077156437 0.11193994256397465 0.17117089556188517 0.11051411175847196 0.00022320102924457106 5.398487610529525e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S107" channel="A1" sigma-stand="4.330725064520084e-06" sigma-channel="1.782892505495839e-06" sigma-noise="2.2322121224306745e-07" total="4.688679236225377e-06">
         <stand>2.7886829439721606e-07 1.5149527324620693e-16 0.0 1.6419405165243458e-16 2.5261800002914537e-16 4.321737139166496e-06 3.984864683058516e-10 0.0</stand>
@@ -5180,17 +5180,17 @@
         <stand>4.280864871218426e-07 5.865222212972776e-17 0.0 2.7099931344459525e-16 4.630907413258056e-16 1.4073064103044256e-06 2.9143698888251266e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6946887535482919e-06 3.554910654150211e-11 5.184640022574817e-11 1.1235079836622297e-10 2.1018276981536774e-06 1.3738321434971612e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S107" channel="G1" sigma-stand="0.0005822136328050473" sigma-channel="0.27192492657621026" sigma-noise="0.09542285807146242" total="0.28818228000471857">
+      <budget-entry position="S107" channel="G1" sigma-stand="0.0005822136328050473" sigma-channel="0.2720171493670143" sigma-noise="0.09542285807146242" total="0.28826930180821764">
         <stand>2.8264993714862293e-08 8.569403348296539e-05 0.0 0.00018219166962448493 1.8359711812960925e-08 0.0005462924407525815 1.0202701455996647e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011728058522339497 0.07391030956748773 0.16531913478031618 0.1614524309283202 7.493195864899652e-08 0.00019619045718935954</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011729003189077843 0.07395403788270542 0.1653649346734318 0.16150276681570938 7.493225362775356e-08 0.00019619272118210105</channel-parameters>
       </budget-entry>
       <budget-entry position="S107" channel="G2" sigma-stand="0.0010944316907087698" sigma-channel="0.2838095371467808" sigma-noise="0.09202779856449517" total="0.2983591239845413">
         <stand>1.2023412725688687e-08 3.643852734344392e-05 0.0 0.00021422482740217588 0.00042205048183036097 0.0006426422020886423 0.0007479606095337263 0.0</stand>
         <channel-parameters>0.1460228396157273 4.3465257463172646e-05 0.1323901716467422 0.11128156493992387 0.17121370827807586 0.0005485585647077338 5.22861319865634e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S107" channel="G3" sigma-stand="0.0010943184491257671" sigma-channel="0.26693336471704493" sigma-noise="0.09601428636372535" total="0.28367827184676386">
+      <budget-entry position="S107" channel="G3" sigma-stand="0.0010943184491257671" sigma-channel="0.26695994867221934" sigma-noise="0.09601428636372535" total="0.28370328675198236">
         <stand>1.0776110013322684e-08 3.64398011579178e-05 0.0 0.00021421291724416235 0.000422030254712649 0.0006423080920388114 0.0007480966608446096 0.0</stand>
-        <channel-parameters>0.13122650962624638 6.105024376323989e-05 0.11192080128971998 0.17115745952641595 0.1105058346344483 0.0005690382619384243 0.00012505068597221838</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.105117993621442e-05 0.11193994256397465 0.17117089556188517 0.11051411175847196 0.0005690388806222349 0.00012505112367493742</channel-parameters>
       </budget-entry>
       <budget-entry position="S108" channel="A1" sigma-stand="4.33072506361847e-06" sigma-channel="1.7828925070729977e-06" sigma-noise="2.2322121224306745e-07" total="4.688679235992318e-06">
         <stand>2.7886829439721606e-07 1.4894642510391974e-16 0.0 1.7743133810681933e-16 2.7965095942139685e-16 4.321737138263103e-06 3.984854198092295e-10 0.0</stand>
@@ -5204,17 +5204,17 @@
         <stand>4.280864871218426e-07 1.194006612066264e-16 0.0 4.449397796665772e-17 1.812042480315579e-16 1.4073064097576196e-06 2.914369889439618e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6946887536540213e-06 1.2962485960666942e-11 1.3212267950733795e-10 4.534369107635253e-11 2.101827698596845e-06 1.3738321440417312e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S108" channel="G1" sigma-stand="0.0010830870069633268" sigma-channel="0.27192522045852613" sigma-noise="0.09542285807146242" total="0.28818400448569165">
+      <budget-entry position="S108" channel="G1" sigma-stand="0.0010830870069633268" sigma-channel="0.27201744314997167" sigma-noise="0.09542285807146242" total="0.28827102576887464">
         <stand>2.8264993714862293e-08 3.4584336600658214e-05 0.0 8.324340553882842e-05 0.0005420485988673197 0.000795995686652214 0.0004873665009488278 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.72954246846876e-05 0.07391030956748773 0.16531913478031618 0.1614524309283202 0.00035793781336745294 0.00028586192827532704</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.7299234216716316e-05 0.07395403788270542 0.1653649346734318 0.16150276681570938 0.0003579392224331332 0.00028586522705621563</channel-parameters>
       </budget-entry>
       <budget-entry position="S108" channel="G2" sigma-stand="0.0004464573196733387" sigma-channel="0.2838091029527061" sigma-noise="0.09202779856449517" total="0.29835703771083616">
         <stand>1.2023412725688687e-08 9.288119753542388e-05 0.0 7.890671746544072e-05 0.00017657773221492874 0.00025936329572846 0.00029329496508337524 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011091740915636423 0.1323901716467422 0.11128156493992387 0.17121370827807586 0.00021510419536991204 2.259270669484711e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S108" channel="G3" sigma-stand="0.0009054374902270116" sigma-channel="0.2669334245823585" sigma-noise="0.09601428636372535" total="0.2836776624308827">
+      <budget-entry position="S108" channel="G3" sigma-stand="0.0009054374902270116" sigma-channel="0.26696000853158663" sigma-noise="0.09601428636372535" total="0.2837026773898494">
         <stand>1.0776110013322684e-08 1.3294925865874321e-05 0.0 0.0003344144071284778 0.00017655683339415086 0.0002590342154432303 0.0007807280305299247 0.0</stand>
-        <channel-parameters>0.13122650962624638 2.2391782183708164e-05 0.11192080128971998 0.17115745952641595 0.1105058346344483 0.000593859249468883 0.00014818654634635742</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.239212554976274e-05 0.11193994256397465 0.17117089556188517 0.11051411175847196 0.0005938598951391797 0.0001481870650292719</channel-parameters>
       </budget-entry>
       <budget-entry position="S109" channel="A1" sigma-stand="2.800830566437744e-06" sigma-channel="1.596905626498057e-06" sigma-noise="2.2322121224306745e-07" total="3.2318086501877537e-06">
         <stand>5.44232463967597e-07 1.474851998097508e-16 0.0 2.0480361185807436e-16 2.526180000291453e-16 2.747446573699644e-06 4.6013239364054336e-10 0.0</stand>
@@ -5228,17 +5228,17 @@
         <stand>2.7215594785388e-07 9.361573754668232e-17 0.0 8.30722532797271e-17 4.630907413258056e-16 2.7466139573811917e-06 3.36522447993002e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120383311586731e-06 6.46066253214318e-11 9.423474423404409e-11 4.588566450255104e-11 2.426981574831298e-06 2.503174842450504e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S109" channel="G1" sigma-stand="0.0010474578177742965" sigma-channel="0.23971526354808922" sigma-noise="0.09542285807146242" total="0.2580116791704134">
+      <budget-entry position="S109" channel="G1" sigma-stand="0.0010474578177742965" sigma-channel="0.23981871404550692" sigma-noise="0.09542285807146242" total="0.2581077965053499">
         <stand>4.6851066599097e-09 3.500268093545717e-05 0.0 0.00033115392511418534 1.8359711813027308e-08 0.0009931161857366613 1.0721066408419471e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.7846538200481844e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 7.873899949475276e-08 0.00035665863851682447</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.785039212337086e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930946038854e-08 0.0003566627542754621</channel-parameters>
       </budget-entry>
       <budget-entry position="S109" channel="G2" sigma-stand="0.0008021548559755529" sigma-channel="0.29564716550279835" sigma-noise="0.09202779856449517" total="0.30964012277300124">
         <stand>8.151450099949847e-09 6.623375579281475e-05 0.0 8.750808166514535e-05 0.00042205048183036097 0.0002624533777472865 0.0006199995592186967 0.0</stand>
         <channel-parameters>0.1460228396157273 7.907533822527159e-05 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.00045471120268814107 3.316748247616951e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S109" channel="G3" sigma-stand="0.0008022034721796564" sigma-channel="0.283940276573129" sigma-noise="0.09601428636372535" total="0.2997356625040991">
+      <budget-entry position="S109" channel="G3" sigma-stand="0.0008022034721796564" sigma-channel="0.28396499146950205" sigma-noise="0.09601428636372535" total="0.2997590750863443">
         <stand>3.2494159320969954e-08 6.623265619024432e-05 0.0 8.749595649715266e-05 0.000422030254712649 0.00026223996998970037 0.0006201683358724769 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00011083711830390116 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0004717298317515435 7.940216312154925e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011083881793208174 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.00047173034463728313 7.940244104519617e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S110" channel="A1" sigma-stand="2.8008305673425058e-06" sigma-channel="1.5969056254947031e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650476082e-06">
         <stand>5.44232463967597e-07 1.0391247886797885e-16 0.0 4.310958648699106e-16 2.0951215840855786e-16 2.7474465746218314e-06 4.6013331582816534e-10 0.0</stand>
@@ -5252,17 +5252,17 @@
         <stand>2.7215594785388e-07 9.37801453855562e-18 0.0 3.544111931538752e-16 4.3033045062131045e-16 2.7466139577641374e-06 3.365224479547074e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120383310120619e-06 7.174294087376349e-11 8.57642345418665e-12 8.848276976378269e-11 2.42698157455512e-06 2.503174842747788e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S110" channel="G1" sigma-stand="0.0008017947117806801" sigma-channel="0.2397153470826571" sigma-noise="0.09542285807146242" total="0.2580108764068776">
+      <budget-entry position="S110" channel="G1" sigma-stand="0.0008017947117806801" sigma-channel="0.2398187975437038" sigma-noise="0.09542285807146242" total="0.25810699404044496">
         <stand>4.6851066599097e-09 6.749336301934187e-05 0.0 0.00016241556102444046 0.00034457623375504324 0.0005058425319464872 0.00048716644312609016 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.23364440375076e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 0.00035779088439412724 0.00018166831005939</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.234388151467001e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.00035779229288140376 0.0001816704064698945</channel-parameters>
       </budget-entry>
       <budget-entry position="S110" channel="G2" sigma-stand="0.001097104385523044" sigma-channel="0.2956474820505201" sigma-noise="0.09202779856449517" total="0.3096413295887237">
         <stand>8.151450099949847e-09 6.0474297084936005e-06 0.0 0.00028787982076389164 0.00034456025502086553 0.0005060937812824569 0.0008636399627538673 0.0</stand>
         <channel-parameters>0.1460228396157273 7.304726226228179e-06 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0006333984602315342 6.424484702432122e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S110" channel="G3" sigma-stand="0.0007331717348422755" sigma-channel="0.28394008450819525" sigma-noise="0.09601428636372535" total="0.2997353037552455">
+      <budget-entry position="S110" channel="G3" sigma-stand="0.0007331717348422755" sigma-channel="0.2839647994212532" sigma-noise="0.09601428636372535" total="0.2997587163654808">
         <stand>3.2494159320969954e-08 7.353898929854093e-05 0.0 0.00012544094924940417 0.0003445396412288622 0.0005058864670313399 0.0003765218388308372 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00012304075276683749 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.00028640060030245604 0.00018677357911985157</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012304263953125325 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0002864009116899788 0.0001867742328651932</channel-parameters>
       </budget-entry>
       <budget-entry position="S111" channel="A1" sigma-stand="2.8008305682469654e-06" sigma-channel="1.5969056243066553e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650672888e-06">
         <stand>5.44232463967597e-07 1.079767858031586e-16 0.0 4.099881361484814e-16 2.526180000291453e-16 2.7474465755440194e-06 4.6013239364054336e-10 0.0</stand>
@@ -5276,17 +5276,17 @@
         <stand>2.7215594785388e-07 1.2466873767444743e-17 0.0 3.383693922510625e-16 4.630907413258056e-16 2.746613958147083e-06 3.36522447993002e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120383310174378e-06 1.2365300688614172e-12 1.7957264278164908e-12 1.3108568444735034e-10 2.426981574831298e-06 2.503174841686313e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S111" channel="G1" sigma-stand="0.00010188563610301262" sigma-channel="0.2397150325863564" sigma-noise="0.09542285807146242" total="0.25800935849516626">
+      <budget-entry position="S111" channel="G1" sigma-stand="0.00010188563610301262" sigma-channel="0.23981848318280405" sigma-noise="0.09542285807146242" total="0.25810547669375433">
         <stand>4.6851066599097e-09 9.998058295047675e-05 0.0 6.304822587402517e-06 1.835971181298511e-08 1.8568878156312772e-05 1.0721066408413502e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00013682160910456631 0.14422938903320692 0.10508905282777112 0.10263711116168202 7.873899949470893e-08 6.668656342324647e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00013683262975414456 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930946034471e-08 6.668733297084685e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S111" channel="G2" sigma-stand="0.001089539585440367" sigma-channel="0.295647171646192" sigma-noise="0.09202779856449517" total="0.3096410065019303">
         <stand>8.151450099949847e-09 1.2588669415656803e-06 0.0 0.000249935017355259 0.0004220504818303609 0.0007497341848176274 0.0006199995592186968 0.0</stand>
         <channel-parameters>0.1460228396157273 1.4267074263434755e-06 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0004547112026881411 0.0001048022393143162</channel-parameters>
       </budget-entry>
-      <budget-entry position="S111" channel="G3" sigma-stand="0.001089487512718646" sigma-channel="0.28394035459207556" sigma-noise="0.09601428636372535" total="0.299736642963201">
+      <budget-entry position="S111" channel="G3" sigma-stand="0.001089487512718646" sigma-channel="0.2839650694816927" sigma-noise="0.09601428636372535" total="0.2997600554689006">
         <stand>3.2494159320969954e-08 1.2616545512453466e-06 0.0 0.0002499269545249124 0.0004220302547126491 0.0007495329640729798 0.0006201683358724768 0.0</stand>
-        <channel-parameters>0.13122650962624638 2.317243430849905e-06 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.00047172983175154345 0.0002507780878669346</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.317278964543821e-06 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0004717303446372831 0.0002507789656410154</channel-parameters>
       </budget-entry>
       <budget-entry position="S112" channel="A1" sigma-stand="2.800830567342203e-06" sigma-channel="1.5969056258419845e-06" sigma-noise="2.2322121224306745e-07" total="3.2318086506474194e-06">
         <stand>5.44232463967597e-07 1.5154950674493053e-16 0.0 1.836958831366452e-16 2.0951215840855788e-16 2.7474465746218314e-06 4.6013147145292137e-10 0.0</stand>
@@ -5300,17 +5300,17 @@
         <stand>2.7215594785388e-07 9.670459677557144e-17 0.0 9.911405418253978e-17 4.3033045062131045e-16 2.7466139577641374e-06 3.3652244803129654e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120383311640488e-06 5.89978548347028e-12 1.0460689411604724e-10 8.848857918611871e-11 2.4269815751074766e-06 2.503174841389029e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S112" channel="G1" sigma-stand="0.0008019283616239976" sigma-channel="0.23971534730886204" sigma-noise="0.09542285807146242" total="0.25801087703240727">
+      <budget-entry position="S112" channel="G1" sigma-stand="0.0008019283616239976" sigma-channel="0.23981879776981255" sigma-noise="0.09542285807146242" total="0.258106994665743">
         <stand>4.6851066599097e-09 6.748990086659208e-05 0.0 0.00016243354150234242 0.00034457623375504324 0.0005058425319464871 0.0004873808644542584 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.233170326754056e-05 0.14422938903320692 0.10508905282777112 0.10263711116168202 0.0003579483623931166 0.00018165898479975912</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.233914036284542e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.0003579497715003244 0.0001816610811026523</channel-parameters>
       </budget-entry>
       <budget-entry position="S112" channel="G2" sigma-stand="0.0007332431142620554" sigma-channel="0.29564695558564924" sigma-noise="0.09202779856449517" total="0.3096397514873611">
         <stand>8.151450099949847e-09 7.354005244287404e-05 0.0 0.000125452885073778 0.0003445602550208656 0.000506093781282457 0.0003763591556835264 0.0</stand>
         <channel-parameters>0.1460228396157273 8.780677187784324e-05 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0002760239451447482 7.805924154057882e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S112" channel="G3" sigma-stand="0.0010971378877287403" sigma-channel="0.28394061281060434" sigma-noise="0.09601428636372535" total="0.29973691547879394">
+      <budget-entry position="S112" channel="G3" sigma-stand="0.0010971378877287403" sigma-channel="0.2839653276777811" sigma-noise="0.09601428636372535" total="0.29976032796324087">
         <stand>3.2494159320969954e-08 6.044678557051295e-06 0.0 0.0002878719472771639 0.00034453964122886215 0.00050588646703134 0.0008638148329141166 0.0</stand>
-        <channel-parameters>0.13122650962624638 9.886391032086443e-06 0.07114784712840533 0.10880235521605372 0.21564200439980588 0.0006570590632006308 1.5397654374466192e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.886542634627717e-06 0.07116001520117482 0.10881089631211732 0.21565815644843783 0.0006570597775845873 1.539770826937396e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S113" channel="A1" sigma-stand="7.946962947010228e-07" sigma-channel="1.5171600314901727e-06" sigma-noise="2.2322121224306745e-07" total="1.7271781817629765e-06">
         <stand>6.637699843230599e-07 1.5669131035025513e-16 0.0 8.33383449826682e-17 2.526180000291453e-16 4.3697991936911023e-07 3.9848646830585193e-10 0.0</stand>
@@ -5324,17 +5324,17 @@
         <stand>4.330144214314407e-08 6.932469577237804e-17 0.0 2.374233413382215e-16 4.630907413258056e-16 3.3499685137512273e-06 2.914369888825129e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2439678662543013e-06 4.388336582522031e-11 6.400372363292887e-11 1.011455278933319e-10 2.10182769815368e-06 5.709458150580025e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S113" channel="G1" sigma-stand="0.0007151172966806445" sigma-channel="0.2158008980221913" sigma-noise="0.09542285807146242" total="0.23595775219826678">
+      <budget-entry position="S113" channel="G1" sigma-stand="0.0007151172966806445" sigma-channel="0.21591495587475587" sigma-noise="0.09542285807146242" total="0.23606207108655183">
         <stand>2.0150150941019306e-08 7.71483199102334e-05 0.0 0.00022491492319938862 1.8359711813027308e-08 0.0006744287589630614 1.0202701456002621e-07 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010553421214184323 0.17590232018264396 0.016700444036673402 0.01632026034580792 7.493195864904038e-08 0.0002422081582485568</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001055427126672949 0.17600639107815882 0.016705070715568614 0.016325348499527288 7.493225362779742e-08 0.00024221095327498198</channel-parameters>
       </budget-entry>
       <budget-entry position="S113" channel="G2" sigma-stand="0.0010542539942092108" sigma-channel="0.3032179949703142" sigma-noise="0.09202779856449517" total="0.3168775467494172">
         <stand>2.0953130027868645e-09 4.498384463322844e-05 0.0 0.0001928628870215304 0.00042205048183036097 0.0005784981955080889 0.0007479606095337262 0.0</stand>
         <channel-parameters>0.1460228396157273 5.3685375336432384e-05 0.01337399165902828 0.26483935412566895 0.017304065240528126 0.0005485585647077336 3.4136680032003954e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S113" channel="G3" sigma-stand="0.0010543151736812381" sigma-channel="0.29464419787912555" sigma-noise="0.09601428636372535" total="0.30989523731457086">
+      <budget-entry position="S113" channel="G3" sigma-stand="0.0010543151736812381" sigma-channel="0.29466783860156187" sigma-noise="0.09601428636372535" total="0.3099177146801019">
         <stand>4.550542487983505e-08 4.4984607212321414e-05 0.0 0.00019285044259612937 0.000422030254712649 0.0005784526129498487 0.0007480966608446097 0.0</stand>
-        <channel-parameters>0.13122650962624638 7.53615174539286e-05 0.011310884785821611 0.017293747690945924 0.2629970732320067 0.0005690382619384243 8.172396441321997e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.536267308266342e-05 0.011312819231833911 0.017295105267811195 0.26301677227685993 0.0005690388806222349 8.172425046364149e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S114" channel="A1" sigma-stand="7.946962950829668e-07" sigma-channel="1.517160031204685e-06" sigma-noise="2.2322121224306745e-07" total="1.7271781816879402e-06">
         <stand>6.637699843230599e-07 7.229014413807457e-17 0.0 3.5499393370389903e-16 6.425366625884369e-16 4.3697992006299205e-07 3.984872641844739e-10 0.0</stand>
@@ -5348,17 +5348,17 @@
         <stand>4.330144214314407e-08 2.7530424908801752e-17 0.0 2.655877858293206e-16 5.641499564885611e-16 3.349968513867703e-06 2.9143698886737288e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2439678660857305e-06 4.405935927265333e-11 4.8957852376790345e-11 1.0791799285626256e-10 2.1018276980444907e-06 5.709458150732407e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S114" channel="G1" sigma-stand="0.000541093681179677" sigma-channel="0.21580106421479986" sigma-noise="0.09542285807146242" total="0.23595744095310586">
+      <budget-entry position="S114" channel="G1" sigma-stand="0.000541093681179677" sigma-channel="0.2159151219793914" sigma-noise="0.09542285807146242" total="0.23606175997876855">
         <stand>2.0150150941019306e-08 8.23145990102991e-05 0.0 0.000198084169645941 5.477494507714577e-05 8.014927930838536e-05 0.0004871808066315208 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011260846407956177 0.17590232018264396 0.016700444036673402 0.01632026034580792 0.0003578014334197909 2.878873896097573e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011261753441889111 0.17600639107815882 0.016705070715568614 0.016325348499527288 0.00035780284194859494 2.878907117640037e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S114" channel="G2" sigma-stand="0.0011028309263701032" sigma-channel="0.3032180378815111" sigma-noise="0.09202779856449517" total="0.31687775315000094">
         <stand>2.0953130027868645e-09 3.4430871679411215e-05 0.0 0.00021957257003194053 0.00042021813575009935 0.0006172168468474061 0.0007805757721537165 0.0</stand>
         <channel-parameters>0.1460228396157273 4.1219657915397895e-05 0.01337399165902828 0.26483935412566895 0.017304065240528126 0.0005724787104566982 3.9444812520908835e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S114" channel="G3" sigma-stand="0.0008265414984498961" sigma-channel="0.2946438709621094" sigma-noise="0.09601428636372535" total="0.30989423526797055">
+      <budget-entry position="S114" channel="G3" sigma-stand="0.0008265414984498961" sigma-channel="0.2946675117107308" sigma-noise="0.09601428636372535" total="0.30991671270613624">
         <stand>4.550542487983505e-08 4.515686184717669e-05 0.0 0.00019374503647437763 0.00042020333043579083 0.000617186848316568 0.00029343503644664576 0.0</stand>
-        <channel-parameters>0.13122650962624638 7.564923121774991e-05 0.011310884785821611 0.017293747690945924 0.2629970732320067 0.00022320078657070858 0.000296602450772911</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.565039125842206e-05 0.011312819231833911 0.017295105267811195 0.26301677227685993 0.00022320102924457147 0.0002966034889415397</channel-parameters>
       </budget-entry>
       <budget-entry position="S115" channel="A1" sigma-stand="7.946962954639861e-07" sigma-channel="1.5171600309825715e-06" sigma-noise="2.2322121224306745e-07" total="1.7271781816681467e-06">
         <stand>6.637699843230599e-07 3.552600580284572e-17 0.0 5.45926230657201e-16 2.5261800002914527e-16 4.369799207568739e-07 3.9848621568785184e-10 0.0</stand>
@@ -5372,17 +5372,17 @@
         <stand>4.330144214314407e-08 3.705896335296573e-17 0.0 3.150736656604477e-16 4.630907413258056e-16 3.3499685139841783e-06 2.91436988928822e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2439678660691469e-06 3.3407373637147395e-11 4.873611081627571e-11 1.1469626724152922e-10 2.1018276984876587e-06 5.709458149526028e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S115" channel="G1" sigma-stand="0.0005489226359308182" sigma-channel="0.2158008484683736" sigma-noise="0.09542285807146242" total="0.235957261719695">
+      <budget-entry position="S115" channel="G1" sigma-stand="0.0005489226359308182" sigma-channel="0.21591490634699018" sigma-noise="0.09542285807146242" total="0.236061580824615">
         <stand>2.0150150941019306e-08 8.747741595761501e-05 0.0 0.0001712713965703954 1.8359711813020598e-08 0.0005141302003462908 8.366730274693926e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011967797524731322 0.17590232018264396 0.016700444036673402 0.01632026034580792 6.144798901296779e-08 0.00018464000558623627</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011968761501866269 0.17600639107815882 0.016705070715568614 0.016325348499527288 6.144823091044049e-08 0.00018464213628942354</channel-parameters>
       </budget-entry>
       <budget-entry position="S115" channel="G2" sigma-stand="0.0008738351745479886" sigma-channel="0.3032176166167147" sigma-noise="0.09202779856449517" total="0.31687663581157344">
         <stand>2.0953130027868645e-09 3.425810584068325e-05 0.0 0.00021867532124774186 0.0004220504818303609 0.0006559354981867232 0.0003259101277033659 0.0</stand>
         <channel-parameters>0.1460228396157273 4.10131930631568e-05 0.01337399165902828 0.26483935412566895 0.017304065240528126 0.00023902434111887702 0.00012923667125282464</channel-parameters>
       </budget-entry>
-      <budget-entry position="S115" channel="G3" sigma-stand="0.0008738722325492564" sigma-channel="0.2946438996760344" sigma-noise="0.09601428636372535" total="0.3098943924225078">
+      <budget-entry position="S115" channel="G3" sigma-stand="0.0008738722325492564" sigma-channel="0.29466754042235793" sigma-noise="0.09601428636372535" total="0.309916869849281">
         <stand>4.550542487983505e-08 3.4254551373560254e-05 0.0 0.00021867326617394217 0.0004220302547126491 0.0006559210836832873 0.00032606640613196103 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.6990198817352706e-05 0.011310884785821611 0.017293747690945924 0.2629970732320067 0.0002480217741011675 0.0003093097036382844</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.699107273170026e-05 0.011312819231833911 0.017295105267811195 0.26301677227685993 0.00024802204376151647 0.00030931078628487085</channel-parameters>
       </budget-entry>
       <budget-entry position="S116" channel="A1" sigma-stand="7.94696295082042e-07" sigma-channel="1.5171600312821746e-06" sigma-noise="2.2322121224306745e-07" total="1.7271781817555819e-06">
         <stand>6.637699843230599e-07 1.1992717201502626e-16 0.0 1.0759395197063376e-16 6.425366625884369e-16 4.3697992006299205e-07 3.9848541980922987e-10 0.0</stand>
@@ -5396,17 +5396,17 @@
         <stand>4.330144214314407e-08 5.979615732821407e-17 0.0 1.8793746150709432e-16 5.641499564885612e-16 3.349968513867703e-06 2.91436988943962e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2439678662377174e-06 3.358336708458044e-11 6.422546519344352e-11 1.0792380227859855e-10 2.101827698596847e-06 5.709458149373647e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S116" channel="G1" sigma-stand="0.0005412669335637104" sigma-channel="0.2158010644372454" sigma-noise="0.09542285807146242" total="0.23595744155391238">
+      <budget-entry position="S116" channel="G1" sigma-stand="0.0005412669335637104" sigma-channel="0.21591512220172077" sigma-noise="0.09542285807146242" total="0.2360617605793108">
         <stand>2.0150150941019306e-08 8.231113685754932e-05 0.0 0.00019810215012384296 5.477494507714577e-05 8.014927930838517e-05 0.0004873665009488278 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00011260372330959472 0.17590232018264396 0.016700444036673402 0.01632026034580792 0.00035793781336745294 2.8779413701344808e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011261279326706651 0.17600639107815882 0.016705070715568614 0.016325348499527288 0.0003579392224331332 2.8779745809158094e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S116" channel="G2" sigma-stand="0.000826525234877897" sigma-channel="0.3032175985036392" sigma-noise="0.09202779856449517" total="0.3168764915466361">
         <stand>2.0953130027868645e-09 4.5156610471956426e-05 0.0 0.00019376013580572912 0.0004202181357500994 0.0006172168468474061 0.0002932949650833756 0.0</stand>
         <channel-parameters>0.1460228396157273 5.3891840188673506e-05 0.01337399165902828 0.26483935412566895 0.017304065240528126 0.0002151041953699123 0.00012392853876391977</channel-parameters>
       </budget-entry>
-      <budget-entry position="S116" channel="G3" sigma-stand="0.0011029152073074283" sigma-channel="0.29464424658891153" sigma-noise="0.09601428636372535" total="0.3098954527834141">
+      <budget-entry position="S116" channel="G3" sigma-stand="0.0011029152073074283" sigma-channel="0.2946678873074483" sigma-noise="0.09601428636372535" total="0.3099179301333258">
         <stand>4.550542487983505e-08 3.4426806008415533e-05 0.0 0.00021956786005219048 0.0004202033304357908 0.000617186848316568 0.000780728030529925 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.727791258117405e-05 0.011310884785821611 0.017293747690945924 0.2629970732320067 0.0005938592494688833 9.443121727859323e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.727879090745894e-05 0.011312819231833911 0.017295105267811195 0.26301677227685993 0.00059385989513918 9.443154780697253e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S117" channel="A1" sigma-stand="2.0806153528906914e-06" sigma-channel="1.5557078247051954e-06" sigma-noise="2.2322121224306745e-07" total="2.6074920502522517e-06">
         <stand>6.054508734191401e-07 1.2391211082143424e-16 0.0 3.491498595867591e-16 2.526180000291453e-16 1.9905751514649984e-06 2.3006641559387734e-10 0.0</stand>
@@ -5420,17 +5420,17 @@
         <stand>1.971556500209507e-07 2.6458157750331762e-17 0.0 3.2815703682084093e-16 4.630907413258056e-16 3.055701712191934e-06 1.682612239563963e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.623066234804107e-07 1.1401593894981476e-11 1.662295697178556e-11 1.29303528767075e-10 1.2134907871264163e-06 7.385896758042343e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S117" channel="G1" sigma-stand="0.0002092202647961195" sigma-channel="0.22837796523771373" sigma-noise="0.09542285807146242" total="0.24751173835146492">
+      <budget-entry position="S117" channel="G1" sigma-stand="0.0002092202647961195" sigma-channel="0.2284861570687285" sigma-noise="0.09542285807146242" total="0.2476115699794364">
         <stand>3.9586191869937015e-08 9.862212886764475e-05 0.0 5.841014924760751e-05 1.8359711813027308e-08 0.00017502869087298426 6.950530887834028e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.000134920661094214 0.16044236669238085 0.07616303524729232 0.07436959104999123 5.104695999603536e-08 6.285819757735853e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001349315286270293 0.16053729085689936 0.07618413539930026 0.07439277719428616 5.104716094859395e-08 6.285892294649778e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S117" channel="G2" sigma-stand="0.0011145697091142636" sigma-channel="0.2993583676778653" sigma-noise="0.09202779856449517" total="0.31318651036246714">
         <stand>4.522261521363301e-09 1.1680548631721447e-05 0.0 0.00024654023755056175 0.00042205048183036097 0.0007395348889596377 0.0006755062185539038 0.0</stand>
         <channel-parameters>0.1460228396157273 1.3891394130887386e-05 0.06099254586934783 0.24156170331901533 0.0788692671139137 0.0004954201023127132 9.22939466933225e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S117" channel="G3" sigma-stand="0.0011146897367922508" sigma-channel="0.28920485228254117" sigma-noise="0.09601428636372535" total="0.3047284566674258">
+      <budget-entry position="S117" channel="G3" sigma-stand="0.0011146897367922508" sigma-channel="0.2892290297748549" sigma-noise="0.09601428636372535" total="0.30475140259504735">
         <stand>4.6323548590913246e-08 1.1682969060025713e-05 0.0 0.00024653080834148886 0.000422030254712649 0.0007396693454104131 0.0006755730896830101 0.0</stand>
-        <channel-parameters>0.13122650962624638 1.9739320451941585e-05 0.051556820000804596 0.07884870556205857 0.2398822886799426 0.0005138733493764948 0.0002209522216811974</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.973962314390813e-05 0.051565637514796286 0.07885489526601636 0.23990025637785697 0.0005138739080825489 0.0002209529950587079</channel-parameters>
       </budget-entry>
       <budget-entry position="S118" channel="A1" sigma-stand="2.080615352623221e-06" sigma-channel="1.5557078258120464e-06" sigma-noise="2.2322121224306745e-07" total="2.6074920506992077e-06">
         <stand>6.054508734191401e-07 1.4915572090919698e-17 0.0 2.1691697734043157e-16 9.033939869203562e-16 1.990575151185348e-06 2.3006711900789387e-10 0.0</stand>
@@ -5444,17 +5444,17 @@
         <stand>1.971556500209507e-07 6.876165282864931e-17 0.0 1.663612076576882e-16 5.468059371046494e-16 3.0557017120107303e-06 1.6826122395820656e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.623066233146862e-07 1.497226084818869e-11 9.138475356168077e-11 9.843589859910754e-11 1.2134907871394716e-06 7.38589675819103e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S118" channel="G1" sigma-stand="0.0006875454764990619" sigma-channel="0.22837825818170246" sigma-noise="0.09542285807146242" total="0.24751287516292372">
+      <budget-entry position="S118" channel="G1" sigma-stand="0.0006875454764990619" sigma-channel="0.2284864498741874" sigma-noise="0.09542285807146242" total="0.24761270633272894">
         <stand>3.9586191869937015e-08 7.508016851167172e-05 0.0 0.00018067387605015552 0.0002497032458996326 0.0003670199079943354 0.0004872200484581322 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010268435418160126 0.16044236669238085 0.07616303524729232 0.07436959104999123 0.0003578302538938746 0.00013180350214524902</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010269262515788938 0.16053729085689936 0.07618413539930026 0.07439277719428616 0.0003578316625361339 0.00013180502312734181</channel-parameters>
       </budget-entry>
       <budget-entry position="S118" channel="G2" sigma-stand="0.0008923654534540785" sigma-channel="0.29935823514038046" sigma-noise="0.09202779856449517" total="0.31318567172061546">
         <stand>4.522261521363301e-09 6.425129017417372e-05 0.0 0.00014780710884719194 0.0003832789063601824 0.0005629571567447088 0.0005536401831445192 0.0</stand>
         <channel-parameters>0.1460228396157273 7.685140545774676e-05 0.06099254586934783 0.24156170331901533 0.0788692671139137 0.00040604285888746366 6.342623097348192e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S118" channel="G3" sigma-stand="0.0007342606108319373" sigma-channel="0.289204532945798" sigma-noise="0.09601428636372535" total="0.304726999461776">
+      <budget-entry position="S118" channel="G3" sigma-stand="0.0007342606108319373" sigma-channel="0.2892287104647639" sigma-noise="0.09601428636372535" total="0.3047499454990768">
         <stand>4.6323548590913246e-08 1.5337179497443932e-05 0.0 0.0002655087260613344 0.0003832738765955812 0.0005631125120162621 6.643767089459909e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 2.584288126252928e-05 0.051556820000804596 0.07884870556205857 0.2398822886799426 5.05356844266846e-05 0.0003540427446420805</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.5843277549350276e-05 0.051565637514796286 0.07885489526601636 0.23990025637785697 5.0535739371337534e-05 0.00035404398386336725</channel-parameters>
       </budget-entry>
       <budget-entry position="S119" channel="A1" sigma-stand="2.0806153523555453e-06" sigma-channel="1.5557078264249522e-06" sigma-noise="2.2322121224306745e-07" total="2.607492050851297e-06">
         <stand>6.054508734191401e-07 4.644393876264317e-17 0.0 5.35583832534357e-16 2.526180000291452e-16 1.9905751509056962e-06 2.3006597804666638e-10 0.0</stand>
@@ -5468,17 +5468,17 @@
         <stand>1.971556500209507e-07 7.665488117061454e-17 0.0 2.0735420479980238e-16 4.630907413258056e-16 3.055701711829526e-06 1.6826122403660598e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.623066233009483e-07 5.909979855583785e-11 8.620914652491323e-11 6.757407785347608e-11 1.2134907877048841e-06 7.385896756980957e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S119" channel="G1" sigma-stand="0.0009596058925466718" sigma-channel="0.2283781609507683" sigma-noise="0.09542285807146242" total="0.24751369070265689">
+      <budget-entry position="S119" channel="G1" sigma-stand="0.0009596058925466718" sigma-channel="0.22848635268962542" sigma-noise="0.09542285807146242" total="0.2476135215439645">
         <stand>3.9586191869937015e-08 5.1534746002948887e-05 0.0 0.00030295558333060565 1.8359711813057887e-08 0.0009090685068616552 3.7705355205794824e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.044330649902153e-05 0.16044236669238085 0.07616303524729232 0.07436959104999123 2.769203949867365e-08 0.00032647452712748754</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.044898053692489e-05 0.16053729085689936 0.07618413539930026 0.07439277719428616 2.7692148511750832e-08 0.0003264782945684237</channel-parameters>
       </budget-entry>
       <budget-entry position="S119" channel="G2" sigma-stand="0.0005922529305112379" sigma-channel="0.29935797839467604" sigma-noise="0.09202779856449517" total="0.31318471498575456">
         <stand>4.522261521363301e-09 6.0595646828701235e-05 0.0 0.00012882174940727592 0.00042205048183036097 0.0003863794245297801 5.550665933520645e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 7.248270694230954e-05 0.06099254586934783 0.24156170331901533 0.0788692671139137 4.0708899624571754e-05 0.00011904224149665227</channel-parameters>
       </budget-entry>
-      <budget-entry position="S119" channel="G3" sigma-stand="0.0005923446167549282" sigma-channel="0.2892044717582377" sigma-noise="0.09601428636372535" total="0.30472663248072324">
+      <budget-entry position="S119" channel="G3" sigma-stand="0.0005923446167549282" sigma-channel="0.2892286492822865" sigma-noise="0.09601428636372535" total="0.30474957854562545">
         <stand>4.6323548590913246e-08 6.059227792073007e-05 0.0 0.0001288262527453882 0.000422030254712649 0.00038655567862211105 5.540475381053258e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010098070172580694 0.051556820000804596 0.07884870556205857 0.2398822886799426 4.214351762495094e-05 0.0002849620341086459</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010098225021108853 0.051565637514796286 0.07885489526601636 0.23990025637785697 4.2143563445265345e-05 0.00028496303153345955</channel-parameters>
       </budget-entry>
       <budget-entry position="S120" channel="A1" sigma-stand="2.0806153526230167e-06" sigma-channel="1.5557078256046963e-06" sigma-noise="2.2322121224306745e-07" total="2.6074920505753333e-06">
         <stand>6.054508734191401e-07 6.255259996787137e-17 0.0 3.048300439283366e-17 9.033939869203562e-16 1.990575151185348e-06 2.3006527463264987e-10 0.0</stand>
@@ -5492,17 +5492,17 @@
         <stand>1.971556500209507e-07 1.8564929408366523e-17 0.0 2.8716403967872676e-16 5.468059371046495e-16 3.0557017120107303e-06 1.682612240347957e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.62306623466673e-07 6.267046550904508e-11 2.1798564008553106e-11 9.844170802144355e-11 1.2134907876918286e-06 7.385896756832271e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S120" channel="G1" sigma-stand="0.0006876258006945938" sigma-channel="0.22837825830833733" sigma-noise="0.09542285807146242" total="0.24751287550290768">
+      <budget-entry position="S120" channel="G1" sigma-stand="0.0006876258006945938" sigma-channel="0.22848645000076304" sigma-noise="0.09542285807146242" total="0.24761270667257654">
         <stand>3.9586191869937015e-08 7.507670635892191e-05 0.0 0.00018069185652805757 0.0002497032458996326 0.0003670199079943356 0.00048732725912221643 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010267961341163423 0.16044236669238085 0.07616303524729232 0.07436959104999123 0.00035790899289336935 0.00013181282740487997</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010268788400606479 0.16053729085689936 0.07618413539930026 0.07439277719428616 0.0003579104018455943 0.00013181434849458414</channel-parameters>
       </budget-entry>
       <budget-entry position="S120" channel="G2" sigma-stand="0.000734143098207468" sigma-channel="0.2993579842361464" sigma-noise="0.09202779856449517" total="0.31318502103492246">
         <stand>4.522261521363301e-09 1.5336191977193945e-05 0.0 0.0002655255969904777 0.0003832789063601824 0.0005629571567447088 6.635937607417815e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 1.8260092646324624e-05 0.06099254586934783 0.24156170331901533 0.0788692671139137 4.8668343800677755e-05 0.00014790995721649286</channel-parameters>
       </budget-entry>
-      <budget-entry position="S120" channel="G3" sigma-stand="0.0008925166111764272" sigma-channel="0.28920467707996556" sigma-noise="0.09601428636372535" total="0.3047275586762113">
+      <budget-entry position="S120" channel="G3" sigma-stand="0.0008925166111764272" sigma-channel="0.2892288545868748" sigma-noise="0.09601428636372535" total="0.3047505046713988">
         <stand>4.6323548590913246e-08 6.424648835814828e-05 0.0 0.00014780417046523372 0.00038327387659558117 0.000563112512016262 0.0005537306649778783 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010708426253639464 0.051556820000804596 0.07884870556205857 0.2398822886799426 0.0004211941473248593 0.00015187151114776277</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010708590461653069 0.051565637514796286 0.07885489526601636 0.23990025637785697 0.000421194605265946 0.00015187204272880015</channel-parameters>
       </budget-entry>
       <budget-entry position="S121" channel="A1" sigma-stand="4.6910294004520975e-06" sigma-channel="2.0738529252966906e-06" sigma-noise="2.2322121224306745e-07" total="5.133853377460528e-06">
         <stand>1.126638707766254e-07 1.5835377287057787e-16 0.0 1.997997890523752e-17 2.526180000291452e-16 4.689676276915771e-06 3.2536291441506317e-10 0.0</stand>
@@ -5516,17 +5516,17 @@
         <stand>4.645274308713394e-07 7.649343927137287e-17 0.0 2.0809801847846368e-16 4.630907413258056e-16 5.684798080413516e-07 2.3795730496460354e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.49118655421918e-07 4.963395353791179e-11 7.239234596085084e-11 9.103307944241039e-11 1.7161351291418586e-06 3.23863069425759e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S121" channel="G1" sigma-stand="0.0008072478993055597" sigma-channel="0.2808091452953265" sigma-noise="0.09542285807146242" total="0.29658042682076846">
+      <budget-entry position="S121" channel="G1" sigma-stand="0.0008072478993055597" sigma-channel="0.2808987460717781" sigma-noise="0.09542285807146242" total="0.2966652642902345">
         <stand>3.754754778810594e-08 6.943590634999229e-05 0.0 0.00025439431381111985 1.835971181308698e-08 0.0007629622201081168 8.879166431317367e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.520147361903273e-05 0.029866336698946016 0.17939846591888456 0.17519933929104012 6.521148685360979e-08 0.0002740032548320953</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.52091418673961e-05 0.029884006826337062 0.17944816633968041 0.17525396104038451 6.521174356654889e-08 0.00027400641676662043</channel-parameters>
       </budget-entry>
       <budget-entry position="S121" channel="G2" sigma-stand="0.0010123998554580223" sigma-channel="0.28018517891833666" sigma-noise="0.09202779856449517" total="0.2949133349775743">
         <stand>1.2784172280538468e-08 5.088022208254691e-05 0.0 0.00017358377125005245 0.00042205048183036097 0.0005207423463566394 0.0007368406503615089 0.0</stand>
         <channel-parameters>0.1460228396157273 6.0865585247938003e-05 0.1436651184207073 0.044968968178970795 0.18579261104287464 0.000540403123411269 1.9694125971553418e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S121" channel="G3" sigma-stand="0.0010122763212792052" sigma-channel="0.2616521089958621" sigma-noise="0.09601428636372535" total="0.27871417981736873">
+      <budget-entry position="S121" channel="G3" sigma-stand="0.0010122763212792052" sigma-channel="0.26167931902158825" sigma-noise="0.09601428636372535" total="0.2787397242821486">
         <stand>1.5804936432597445e-09 5.088058055530095e-05 0.0 0.00017357110137116208 0.000422030254712649 0.0005203740029148125 0.0007369456907458049 0.0</stand>
-        <channel-parameters>0.13122650962624638 8.480972872640118e-05 0.12145107938583817 0.1857329571997329 0.04465433473589275 0.0005605562983419189 4.703608561725829e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.481102923842402e-05 0.12147185057754033 0.1857475374266634 0.04465767944133773 0.0005605569078037598 4.7036250253081016e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S122" channel="A1" sigma-stand="4.691029398852068e-06" sigma-channel="2.0738529259605396e-06" sigma-noise="2.2322121224306745e-07" total="5.133853376266677e-06">
         <stand>1.126638707766254e-07 6.332455077994119e-17 0.0 5.135084137622101e-16 2.526180000291451e-16 4.689676275315305e-06 3.253625571592614e-10 0.0</stand>
@@ -5540,17 +5540,17 @@
         <stand>4.645274308713394e-07 8.281179231819361e-17 0.0 1.752840395626196e-16 4.630907413258056e-16 5.684798068912055e-07 2.3795730503009444e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.491186554109213e-07 6.274996478209801e-11 9.153261237474878e-11 5.439708052123711e-11 1.7161351296141758e-06 3.2386306942718646e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S122" channel="G1" sigma-stand="0.0010178225743855828" sigma-channel="0.2808092149485176" sigma-noise="0.09542285807146242" total="0.29658114067708713">
+      <budget-entry position="S122" channel="G1" sigma-stand="0.0010178225743855828" sigma-channel="0.280898815702921" sigma-noise="0.09542285807146242" total="0.2966659779425726">
         <stand>3.754754778810594e-08 4.148421332152225e-05 0.0 0.0003216625227208973 1.8359711813159012e-08 0.0009647668468374494 6.282711086578484e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 5.668286253853203e-05 0.029866336698946016 0.17939846591888456 0.17519933929104012 4.6142274119605054e-08 0.0003464775179124781</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.6687428205967295e-05 0.029884006826337062 0.17944816633968041 0.17525396104038451 4.614245576427193e-08 0.00034648151618332616</channel-parameters>
       </budget-entry>
       <budget-entry position="S122" channel="G2" sigma-stand="0.0005562314010053436" sigma-channel="0.2801847023649466" sigma-noise="0.09202779856449517" total="0.29491166904911115">
         <stand>1.2784172280538468e-08 6.433702741681015e-05 0.0 0.00010369667832552492 0.00042205048183036097 0.0003110990023700929 0.00013997113495091288 0.0</stand>
         <channel-parameters>0.1460228396157273 7.694722120926165e-05 0.1436651184207073 0.044968968178970795 0.18579261104287464 0.00010265562639328143 0.00011235121170909548</channel-parameters>
       </budget-entry>
-      <budget-entry position="S122" channel="G3" sigma-stand="0.0005564450123625892" sigma-channel="0.26165167250344645" sigma-noise="0.09601428636372535" total="0.2787124872352117">
+      <budget-entry position="S122" channel="G3" sigma-stand="0.0005564450123625892" sigma-channel="0.26167888257449273" sigma-noise="0.09601428636372535" total="0.278738031855042">
         <stand>1.5804936432597445e-09 6.433382469807157e-05 0.0 0.00010370250327617128 0.000422030254712649 0.00031144681102718784 0.00014010478079940473 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010728043618327598 0.12145107938583817 0.1857329571997329 0.04465433473589275 0.00010657042749709212 0.0002689683388887159</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010728208127163042 0.12147185057754033 0.1857475374266634 0.04465767944133773 0.00010657054336522012 0.0002689692803323581</channel-parameters>
       </budget-entry>
       <budget-entry position="S123" channel="A1" sigma-stand="1.0384522110503793e-06" sigma-channel="1.5216000738874202e-06" sigma-noise="2.2322121224306745e-07" total="1.8556609305271501e-06">
         <stand>6.56997060850077e-07 1.452510190403141e-16 0.0 2.2387236824952603e-16 2.526180000291453e-16 8.042000688937769e-07 3.253629144147267e-10 0.0</stand>
@@ -5564,17 +5564,17 @@
         <stand>7.964079833587761e-08 4.9580853371884673e-17 0.0 2.927659468077024e-16 4.630907413258056e-16 3.315818902240514e-06 2.379573049646035e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0999585383107235e-06 2.8617600966627852e-11 4.173544096779618e-11 1.1928920957924647e-10 1.7161351291418586e-06 6.778654505456502e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S123" channel="G1" sigma-stand="0.0004723703096968946" sigma-channel="0.21736130011816795" sigma-noise="0.09542285807146242" total="0.23738508749560536">
+      <budget-entry position="S123" channel="G1" sigma-stand="0.0004723703096968946" sigma-channel="0.21747459196004398" sigma-noise="0.09542285807146242" total="0.2374888273675702">
         <stand>3.0921806408497125e-08 9.098547941986395e-05 0.0 0.00014665984940866785 1.8359711813027308e-08 0.0004397115320435748 8.879166431306947e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00012447168441003987 0.17410482136460054 0.030780102152907968 0.030048544683394445 6.521148685353327e-08 0.0001579139658155382</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00012448171030306419 0.17420782878743643 0.030788629450069084 0.03005791289267253 6.521174356647236e-08 0.00015791578810637493</channel-parameters>
       </budget-entry>
       <budget-entry position="S123" channel="G2" sigma-stand="0.001113166545851927" sigma-channel="0.30275334047269065" sigma-noise="0.09202779856449517" total="0.3164331525231815">
         <stand>1.2562809961818708e-09 2.9331648312296033e-05 0.0 0.0002274517942336258 0.00042205048183036097 0.0006822641286709344 0.0007368406503615089 0.0</stand>
         <channel-parameters>0.1460228396157273 3.49828198902276e-05 0.024649177459755138 0.26213247625347985 0.03186849352082726 0.000540403123411269 6.544530816152453e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S123" channel="G3" sigma-stand="0.001113254336385871" sigma-channel="0.29399158154347654" sigma-noise="0.09601428636372535" total="0.3092750111787041">
+      <budget-entry position="S123" channel="G3" sigma-stand="0.001113254336385871" sigma-channel="0.2940152857139514" sigma-noise="0.09601428636372535" total="0.3092975440487839">
         <stand>4.753417445288757e-08 2.933329595816625e-05 0.0 0.0002274404716072509 0.000422030254712649 0.0006823101331829354 0.0007369456907458049 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.922169932610869e-05 0.020832829043199698 0.031863190835054685 0.2603095125036313 0.0005605562983419189 0.00015667672292046014</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.9222454114653817e-05 0.020836391981363302 0.03186569212809448 0.2603290102444218 0.0005605569078037598 0.0001566772713207116</channel-parameters>
       </budget-entry>
       <budget-entry position="S124" channel="A1" sigma-stand="1.0384522102697467e-06" sigma-channel="1.5216000746212352e-06" sigma-noise="2.2322121224306745e-07" total="1.8556609306920096e-06">
         <stand>6.56997060850077e-07 5.651537966296344e-18 0.0 5.598308036480118e-16 2.526180000291452e-16 8.042000678859016e-07 3.25362557158925e-10 0.0</stand>
@@ -5588,17 +5588,17 @@
         <stand>7.964079833587761e-08 5.886261730905917e-17 0.0 2.7042856513493057e-16 4.630907413258056e-16 3.3158189021735022e-06 2.3795730503009444e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0999585381219838e-06 4.788523594424584e-11 6.985280529232096e-11 9.435007333599235e-11 1.7161351296141758e-06 6.778654504361498e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S124" channel="G1" sigma-stand="0.0007798506346096709" sigma-channel="0.21736139041580418" sigma-noise="0.09542285807146242" total="0.23738598116365342">
+      <budget-entry position="S124" channel="G1" sigma-stand="0.0007798506346096709" sigma-channel="0.21747468221088045" sigma-noise="0.09542285807146242" total="0.23748972064546753">
         <stand>3.0921806408497125e-08 7.195799003254016e-05 0.0 0.00024547794819965895 1.8359711813039663e-08 0.0007367018607814058 6.282711086576505e-08 0.0</stand>
-        <channel-parameters>0.1228131744174962 9.84171002381391e-05 0.17410482136460054 0.030780102152907968 0.030048544683394445 4.614227411959052e-08 0.00026457235058997445</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.842502749744652e-05 0.17420782878743643 0.030788629450069084 0.03005791289267253 4.6142455764257394e-08 0.0002645754036940342</channel-parameters>
       </budget-entry>
       <budget-entry position="S124" channel="G2" sigma-stand="0.0007235957379610391" sigma-channel="0.3027528994599543" sigma-noise="0.09202779856449517" total="0.3164315999245785">
         <stand>1.2562809961818708e-09 4.9099915380561585e-05 0.0 0.00017987772000570962 0.0004220504818303609 0.0005395419059871859 0.00013997113495091288 0.0</stand>
         <channel-parameters>0.1460228396157273 5.874729092399411e-05 0.024649177459755138 0.26213247625347985 0.03186849352082726 0.00010265562639328143 0.00012851862223382335</channel-parameters>
       </budget-entry>
-      <budget-entry position="S124" channel="G3" sigma-stand="0.0007236723446926836" sigma-channel="0.2939911928922664" sigma-noise="0.09601428636372535" total="0.3092734847765254">
+      <budget-entry position="S124" channel="G3" sigma-stand="0.0007236723446926836" sigma-channel="0.29401489709401196" sigma-noise="0.09601428636372535" total="0.3092960177577467">
         <stand>4.753417445288757e-08 4.909633157790006e-05 0.0 0.00017987898732057275 0.0004220302547126491 0.0005396256803229012 0.00014010478079940473 0.0</stand>
-        <channel-parameters>0.13122650962624638 8.177787204951688e-05 0.020832829043199698 0.031863190835054685 0.2603095125036313 0.00010657042749709212 0.0003076176873901522</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.177912606963225e-05 0.020836391981363302 0.03186569212809448 0.2603290102444218 0.00010657054336522012 0.00030761876411433925</channel-parameters>
       </budget-entry>
       <budget-entry position="S125" channel="A1" sigma-stand="3.3753127330337577e-06" sigma-channel="2.6329588269123294e-06" sigma-noise="2.2322121224306745e-07" total="4.286611241947493e-06">
         <stand>2.722121764747829e-07 4.813512489726239e-17 0.0 9.399970482633584e-17 9.221876220098337e-16 1.942412741453838e-06 2.7469381716006027e-06 0.0</stand>
@@ -5612,17 +5612,17 @@
         <stand>6.128058008590012e-08 8.96862079911448e-17 0.0 1.9923812822636784e-16 3.8294570845700313e-16 4.321722405441879e-06 1.373669547641148e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2650278658720976e-06 5.726841913556124e-11 1.1412946430144828e-10 1.4122993854593237e-11 9.906829995784527e-07 8.074789504569785e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S125" channel="G1" sigma-stand="0.0011674936808012647" sigma-channel="0.27012896912904444" sigma-noise="0.09542285807146242" total="0.28649004318953464">
+      <budget-entry position="S125" channel="G1" sigma-stand="0.0011674936808012647" sigma-channel="0.2702238525459623" sigma-noise="0.09542285807146242" total="0.28657950968065243">
         <stand>2.628597540997334e-08 1.0777808748827838e-05 0.0 0.00020052505197654165 0.00048727365379017427 0.0006012740489649799 0.0008507343538094274 0.0</stand>
-        <channel-parameters>0.1228131744174962 1.4646569106366408e-05 0.07212308499049107 0.023623783186976496 0.22831199632318827 0.0006248069856387037 5.803650752443332e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.464774885207106e-05 0.0721657559116845 0.023630327902725144 0.22838317696054655 0.0006248094452672966 5.803717725237861e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S125" channel="G2" sigma-stand="0.0006952575091307043" sigma-channel="0.2622377752765245" sigma-noise="0.09202779856449517" total="0.27791770341885785">
         <stand>6.970650027092789e-09 8.024851623594624e-05 0.0 0.0001538608557182714 0.00024364040353517047 0.00046153210256287384 0.0004253204541786393 0.0</stand>
         <channel-parameters>0.1460228396157273 9.59670172142402e-05 0.18724090272643734 0.1085774964001029 0.02444675060804016 0.0003119324399055207 5.086656882029864e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S125" channel="G3" sigma-stand="0.0009245116619983068" sigma-channel="0.2961149660435733" sigma-noise="0.09601428636372535" total="0.31129354478166615">
+      <budget-entry position="S125" channel="G3" sigma-stand="0.0009245116619983068" sigma-channel="0.29613945908318207" sigma-noise="0.09601428636372535" total="0.31131684363976886">
         <stand>4.426971932499933e-08 5.869725744246617e-05 0.0 0.0002471604774410349 0.00024364649704163968 0.0007414468488482788 0.00042553624567504445 0.0</stand>
-        <channel-parameters>0.13122650962624638 9.826411704737944e-05 0.016000578792199464 0.24203535629307943 0.1078256748895637 0.00032368331300575994 0.0002312500426970681</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.826562387528178e-05 0.016003315293934308 0.24205435631587108 0.10783375126387415 0.0003236836649287129 0.0002312508521190371</channel-parameters>
       </budget-entry>
       <budget-entry position="S126" channel="A1" sigma-stand="3.37531273371903e-06" sigma-channel="2.6329588271252053e-06" sigma-noise="2.2322121224306745e-07" total="4.2866112426178365e-06">
         <stand>2.722121764747829e-07 4.238732690788417e-17 0.0 1.2385054105507304e-16 9.221876220098337e-16 1.9424127408002868e-06 2.746938172904773e-06 0.0</stand>
@@ -5636,17 +5636,17 @@
         <stand>6.128058008590012e-08 8.531790137738848e-17 0.0 2.2192466062801465e-16 3.8294570845700313e-16 4.321722404178389e-06 1.373669547099581e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2650278658797004e-06 4.24427032589802e-11 9.946102926735296e-11 7.437261359671849e-11 9.906829991878776e-07 8.074789503068634e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S126" channel="G1" sigma-stand="0.0005302915144108888" sigma-channel="0.270128449901846" sigma-noise="0.09542285807146242" total="0.28648766552504634">
+      <budget-entry position="S126" channel="G1" sigma-stand="0.0005302915144108888" sigma-channel="0.27022333350116956" sigma-noise="0.09542285807146242" total="0.2865771327585316">
         <stand>2.628597540997334e-08 5.6721675779236296e-05 0.0 3.808160277611786e-05 0.00048727365379017427 0.00011394370136370865 0.0001616253440322708 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.755809286860665e-05 0.07212308499049107 0.023623783186976496 0.22831199632318827 0.00011870291067409168 0.00030552339122170237</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.75643399853381e-05 0.0721657559116845 0.023630327902725144 0.22838317696054655 0.00011870337796251814 0.0003055269168913501</channel-parameters>
       </budget-entry>
       <budget-entry position="S126" channel="G2" sigma-stand="0.0007081607299006807" sigma-channel="0.26223760888010134" sigma-noise="0.09202779856449517" total="0.27791757898952646">
         <stand>6.970650027092789e-09 6.991585242271126e-05 0.0 0.00020752291132034064 0.00024364040353517047 0.0006226191985529624 8.07608911571474e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 8.361890532381252e-05 0.18724090272643734 0.1085774964001029 0.02444675060804016 5.9230496864400244e-05 0.00010643177278251612</channel-parameters>
       </budget-entry>
-      <budget-entry position="S126" channel="G3" sigma-stand="0.0009341060088432643" sigma-channel="0.29611487262435077" sigma-noise="0.09601428636372535" total="0.3112934845596783">
+      <budget-entry position="S126" channel="G3" sigma-stand="0.0009341060088432643" sigma-channel="0.29613936567167887" sigma-noise="0.09601428636372535" total="0.3113167834222812">
         <stand>4.426971932499933e-08 4.351832960933942e-05 0.0 0.0002836899029561624 0.00024364649704163962 0.0008510351253936615 8.096806513406148e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 7.246470715284915e-05 0.016000578792199464 0.24203535629307943 0.1078256748895637 6.158820038627827e-05 0.00032176608702022026</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.246581836054076e-05 0.016003315293934308 0.24205435631587108 0.10783375126387415 6.158826734772014e-05 0.00032176721326667053</channel-parameters>
       </budget-entry>
       <budget-entry position="S127" channel="A1" sigma-stand="3.3756799018494465e-06" sigma-channel="2.6330034882650586e-06" sigma-noise="2.2322121224306745e-07" total="4.286927790220116e-06">
         <stand>2.7212101359866865e-07 3.5032371066998646e-17 0.0 1.4985264232842769e-16 9.221876220098337e-16 1.943063466568156e-06 2.7469381716006027e-06 0.0</stand>
@@ -5660,17 +5660,17 @@
         <stand>6.054488092931172e-07 6.277362209165659e-17 0.0 3.0162583705979815e-16 3.829457084570032e-16 4.37423695160012e-07 1.3736695476411479e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.84049327860544e-07 7.828477170684519e-11 8.347255930839362e-11 1.413313628224282e-11 9.906829995784525e-07 1.942495695144306e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S127" channel="G1" sigma-stand="0.001167559041147242" sigma-channel="0.2747354971260927" sigma-noise="0.09542285807146242" total="0.290837546437461">
+      <budget-entry position="S127" channel="G1" sigma-stand="0.001167559041147242" sigma-channel="0.2748247974762863" sigma-noise="0.09542285807146242" total="0.2909219042020088">
         <stand>4.2183378786629714e-08 1.0771764321043819e-05 0.0 0.00020052911124324602 0.00048727365379017427 0.0006013997031867116 0.0008507343538094274 0.0</stand>
-        <channel-parameters>0.1228131744174962 1.4623641684640704e-05 0.07211539967516341 0.23380235125876903 0.02306411234875375 0.0006248069856387037 5.80527814921238e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.462481958359701e-05 0.07215806604941484 0.23386712369247464 0.023071303027489543 0.0006248094452672966 5.805345140786693e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S127" channel="G2" sigma-stand="0.0009244368017568839" sigma-channel="0.3034602661832307" sigma-noise="0.09202779856449517" total="0.31710897723657233">
         <stand>7.069803249627551e-09 5.8699942465695365e-05 0.0 0.00024717470976540684 0.00024364040353517052 0.0007414743724646998 0.0004253204541786394 0.0</stand>
         <channel-parameters>0.1460228396157273 7.008425185652979e-05 0.01892660684597492 0.10858601167440615 0.24210785517174205 0.0003119324399055208 9.661775101026979e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S127" channel="G3" sigma-stand="0.0006951934214316134" sigma-channel="0.2334501869584935" sigma-noise="0.09601428636372535" total="0.25242467444919925">
+      <budget-entry position="S127" channel="G3" sigma-stand="0.0006951934214316134" sigma-channel="0.23347992411207796" sigma-noise="0.09601428636372535" total="0.2524521765467875">
         <stand>4.844948771147983e-09 8.024454203960089e-05 0.0 0.00015385109553737807 0.00024364649704163962 0.00046123728724946903 0.00042553624567504434 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013385214644767197 0.15828448722123734 0.02443920825829185 0.10782950287817486 0.00032368331300575983 0.00012160940539386626</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.000133854198999052 0.15831155785283796 0.024441126761113208 0.10783757953920987 0.0003236836649287128 0.00012160983105140652</channel-parameters>
       </budget-entry>
       <budget-entry position="S128" channel="A1" sigma-stand="3.375679902945796e-06" sigma-channel="2.633003488436249e-06" sigma-noise="2.2322121224306745e-07" total="4.286927791188564e-06">
         <stand>2.7212101359866865e-07 2.6588761838353355e-17 0.0 1.7017293094087475e-16 9.221876220098337e-16 1.9430634666291167e-06 2.746938172904773e-06 0.0</stand>
@@ -5684,17 +5684,17 @@
         <stand>6.054488092931172e-07 5.63565082498643e-17 0.0 3.1706918620032557e-16 3.829457084570033e-16 4.3742369511368195e-07 1.3736695470995808e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.840493276532047e-07 6.819249746736365e-11 6.192438839971679e-11 7.437454026051098e-11 9.906829991878774e-07 1.942495695564729e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S128" channel="G1" sigma-stand="0.0005303311131878074" sigma-channel="0.2747349866015003" sigma-noise="0.09542285807146242" total="0.2908352041217545">
+      <budget-entry position="S128" channel="G1" sigma-stand="0.0005303311131878074" sigma-channel="0.2748242871176695" sigma-noise="0.09542285807146242" total="0.290919562565585">
         <stand>4.2183378786629714e-08 5.672052757482609e-05 0.0 3.810297174512056e-05 0.00048727365379017427 0.000114121284692335 0.0001616253440322708 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.754186990806447e-05 0.07211539967516341 0.23380235125876903 0.02306411234875375 0.00011870291067409168 0.00030552647728075016</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.75481157180757e-05 0.07215806604941484 0.23386712369247464 0.023071303027489543 0.00011870337796251814 0.0003055300029860103</channel-parameters>
       </budget-entry>
       <budget-entry position="S128" channel="G2" sigma-stand="0.0009341154574413684" sigma-channel="0.30346012241655557" sigma-noise="0.09202779856449517" total="0.3171088680207257">
         <stand>7.069803249627551e-09 4.352109037466045e-05 0.0 0.00028370395300052534 0.00024364040353517058 0.0008510621021700555 8.076089115714743e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 5.207560680944322e-05 0.01892660684597492 0.10858601167440615 0.24210785517174205 5.923049686440026e-05 0.00013443806116040274</channel-parameters>
       </budget-entry>
-      <budget-entry position="S128" channel="G3" sigma-stand="0.0007083917287859558" sigma-channel="0.23345006882671834" sigma-noise="0.09601428636372535" total="0.2524246018912903">
+      <budget-entry position="S128" channel="G3" sigma-stand="0.0007083917287859558" sigma-channel="0.23347980599534632" sigma-noise="0.09601428636372535" total="0.25245210399678075">
         <stand>4.844948771147983e-09 6.991182666663223e-05 0.0 0.00020751341891176106 0.00024364649704163962 0.0006228562560979484 8.096806513406145e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.0001165936010799437 0.15828448722123734 0.02443920825829185 0.10782950287817486 6.158820038627827e-05 0.0002548199392586479</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011659538898072192 0.15831155785283796 0.024441126761113208 0.10783757953920987 6.158826734772014e-05 0.00025482083118002694</channel-parameters>
       </budget-entry>
       <budget-entry position="S129" channel="A1" sigma-stand="3.9043538547225716e-06" sigma-channel="2.9924916264009994e-06" sigma-noise="2.2322121224306745e-07" total="4.924308364284508e-06">
         <stand>3.84784884375294e-07 9.53067594362861e-17 0.0 3.794966027851508e-16 4.73457220179058e-16 2.747446575452545e-06 2.747263534988476e-06 0.0</stand>
@@ -5708,17 +5708,17 @@
         <stand>1.4092137842177782e-07 4.228674082606062e-17 0.0 4.101335263562001e-16 5.667109621994893e-17 2.7466139583623756e-06 3.7532425973438545e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3583157204610363e-06 4.87317230533847e-11 4.651705571902447e-11 1.051718477043632e-10 2.706818128761182e-06 1.2961349992923055e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S129" channel="G1" sigma-stand="0.0006406064683607726" sigma-channel="0.26029153242438197" sigma-noise="0.09542285807146242" total="0.2772320581588768">
+      <budget-entry position="S129" channel="G1" sigma-stand="0.0006406064683607726" sigma-channel="0.2603890218335936" sigma-noise="0.09542285807146242" total="0.2773235924162051">
         <stand>4.635830998523782e-09 8.021094346967976e-05 0.0 5.3882199646842464e-05 0.0003445674871653019 0.0001613010093346326 0.0005062556583084386 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.0001099169942221535 0.10198173637410946 0.05440388533988446 0.19826345163979384 0.0003718106250368843 4.6544234101400144e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010992584777009774 0.10204207287575193 0.05441895735279423 0.19832526406787407 0.0003718120887145728 4.654477121115397e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S129" channel="G2" sigma-stand="0.0010542923557124641" sigma-channel="0.27296394722330913" sigma-noise="0.09202779856449517" total="0.28806170124597974">
         <stand>5.714369030910919e-09 3.2710606369571454e-05 0.0 0.00032562639591555005 0.00012615497619455202 0.0009768083204985008 0.00018536521998831744 0.0</stand>
         <channel-parameters>0.1460228396157273 3.9157563207345315e-05 0.16259172526668228 0.153554979853377 0.056315244128867424 0.00013594790651731464 0.0001381842241118081</channel-parameters>
       </budget-entry>
-      <budget-entry position="S129" channel="G3" sigma-stand="0.00092890731181595" sigma-channel="0.2932593648635527" sigma-noise="0.09601428636372535" total="0.3085784521558557">
+      <budget-entry position="S129" channel="G3" sigma-stand="0.00092890731181595" sigma-channel="0.2932838504723236" sigma-noise="0.09601428636372535" total="0.30860172229364125">
         <stand>3.2644551278882353e-09 4.9956482545929776e-05 0.0 0.00012666600061012967 0.0004707045452436915 0.0003797501023286314 0.0006917773911771577 0.0</stand>
-        <channel-parameters>0.13122650962624638 8.361112576053416e-05 0.03683340783539918 0.21017216545802475 0.15248383761406764 0.0005261991196155246 0.00012072926579090391</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.361240789261885e-05 0.036839707275297624 0.2101886641877766 0.15249525898054764 0.0005261996917227065 0.00012072968836777737</channel-parameters>
       </budget-entry>
       <budget-entry position="S130" channel="A1" sigma-stand="3.904353853553447e-06" sigma-channel="2.992491627346471e-06" sigma-noise="2.2322121224306745e-07" total="4.924308363932101e-06">
         <stand>3.84784884375294e-07 1.3481517344287825e-16 0.0 1.7431207849474388e-16 4.73457220179058e-16 2.7474465737911195e-06 2.747263534988476e-06 0.0</stand>
@@ -5732,17 +5732,17 @@
         <stand>1.4092137842177782e-07 1.2343560460529817e-16 0.0 1.1308119174589439e-17 5.667109621994898e-17 2.7466139571658992e-06 3.7532425973438545e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3583157203198016e-06 1.4638372199185687e-11 1.3895607352525204e-10 1.9971827759563885e-11 2.706818128761182e-06 1.2961349985281153e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S130" channel="G1" sigma-stand="0.0010857358284628454" sigma-channel="0.2602916827745519" sigma-noise="0.09542285807146242" total="0.2772335852425237">
+      <budget-entry position="S130" channel="G1" sigma-stand="0.0010857358284628454" sigma-channel="0.26038917212785545" sigma-noise="0.09542285807146242" total="0.2773251189961804">
         <stand>4.635830998523782e-09 1.5233041454660191e-05 0.0 0.0002835765480547455 0.00034456748716530196 0.0008503840545583417 0.0005062556583084386 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.0941923318069027e-05 0.10198173637410946 0.05440388533988446 0.19826345163979384 0.0003718106250368843 0.0003034457480730997</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.0943610139324043e-05 0.10204207287575193 0.05441895735279423 0.19832526406787407 0.0003718120887145728 0.00030344924976722347</channel-parameters>
       </budget-entry>
       <budget-entry position="S130" channel="G2" sigma-stand="0.00024740477774412204" sigma-channel="0.2729639344295651" sigma-noise="0.09202779856449517" total="0.2880598660296489">
         <stand>5.714369030910919e-09 9.768549522082051e-05 0.0 1.1816703104854183e-05 0.00012615497619455207 3.537924206641296e-05 0.0001853652199883175 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011680619400627341 0.16259172526668228 0.153554979853377 0.056315244128867424 0.00013594790651731467 2.1450232132233725e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S130" channel="G3" sigma-stand="0.00106968009178946" sigma-channel="0.29325940394803934" sigma-noise="0.09601428636372535" total="0.3085789451751262">
+      <budget-entry position="S130" channel="G3" sigma-stand="0.00106968009178946" sigma-channel="0.2932838895535637" sigma-noise="0.09601428636372535" total="0.3086022152757513">
         <stand>3.2644551278882353e-09 1.5014519093069195e-05 0.0 0.00021075691041193541 0.0004707045452436915 0.0006320228317340486 0.0006917773911771577 0.0</stand>
-        <channel-parameters>0.13122650962624638 2.490874911251711e-05 0.03683340783539918 0.21017216545802475 0.15248383761406764 0.0005261991196155246 0.00020945098519757987</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.4909131074919078e-05 0.036839707275297624 0.2101886641877766 0.15249525898054764 0.0005261996917227065 0.00020945171831843412</channel-parameters>
       </budget-entry>
       <budget-entry position="S131" channel="A1" sigma-stand="3.903904991179092e-06" sigma-channel="2.9922502649895184e-06" sigma-noise="2.2322121224306745e-07" total="4.92380579816854e-06">
         <stand>3.848760472514083e-07 4.582372891939019e-17 0.0 2.604113355382228e-16 8.30713021919842e-16 2.7474465750952893e-06 2.7466128095169017e-06 0.0</stand>
@@ -5756,17 +5756,17 @@
         <stand>5.258080109572396e-07 4.842387077910216e-17 0.0 1.9183045735874516e-16 5.982381107724159e-16 2.7466139577074663e-06 1.0059035026031255e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.773371823420115e-07 3.1919769472010235e-11 7.10522765197146e-11 1.0516581315864217e-10 7.254521299948524e-07 4.836158809172386e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S131" channel="G1" sigma-stand="0.0006404658703268055" sigma-channel="0.2636741518009062" sigma-noise="0.09542285807146242" total="0.2804103963247169">
+      <budget-entry position="S131" channel="G1" sigma-stand="0.0006404658703268055" sigma-channel="0.2637674490365873" sigma-noise="0.09542285807146242" total="0.2804981269283739">
         <stand>1.1261572378132602e-08 8.02145397857769e-05 0.0 5.3873544795693364e-05 0.00034454152261185464 0.00016127504478118525 0.0005061040395332598 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010993656941328744 0.10198942168943707 0.20302224910586103 0.053112657032148174 0.00037169927127591115 4.653455408803099e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010994542453796597 0.10204976273802156 0.20307849424240554 0.05312921592016205 0.00037170073451524207 4.653509108607969e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S131" channel="G2" sigma-stand="0.0009287439845966134" sigma-channel="0.3016602192895263" sigma-noise="0.09202779856449517" total="0.31538685162165736">
         <stand>5.8135222534456795e-09 4.9961004005274755e-05 0.0 0.0001266698907786848 0.00047071453921604395 0.00037993880508790495 0.0006914465653241043 0.0</stand>
         <channel-parameters>0.1460228396157273 5.963972058522434e-05 0.04357578430573006 0.1535464645790737 0.2102393616509148 0.0005071108432872358 5.043892000758056e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S131" channel="G3" sigma-stand="0.0010540684659305327" sigma-channel="0.2500671925568715" sigma-noise="0.09601428636372535" total="0.2678683539344313">
+      <budget-entry position="S131" channel="G3" sigma-stand="0.0010540684659305327" sigma-channel="0.2500950290834111" sigma-noise="0.09601428636372535" total="0.2678943407735567">
         <stand>4.268922568173959e-08 3.271116572375017e-05 0.0 0.000325612970592263 0.0001261363647027086 0.0009765910122750314 0.00018527308036805196 0.0</stand>
-        <channel-parameters>0.13122650962624638 5.4511452950538866e-05 0.13745165817803764 0.05630239909334651 0.15248000962545644 0.0001409276062234865 0.0003306320637171573</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.4512288854638656e-05 0.13747516587147465 0.05630681888920766 0.15249143070521187 0.00014092775944627356 0.000330633220996321</channel-parameters>
       </budget-entry>
       <budget-entry position="S132" channel="A1" sigma-stand="3.903904990512683e-06" sigma-channel="2.9922502655977054e-06" sigma-noise="2.2322121224306745e-07" total="4.923805798009771e-06">
         <stand>3.848760472514083e-07 8.533214292598233e-17 0.0 5.522681124781592e-17 8.30713021919842e-16 2.7474465741483747e-06 2.7466128095169017e-06 0.0</stand>
@@ -5780,17 +5780,17 @@
         <stand>5.258080109572396e-07 3.272499300013539e-17 0.0 2.296111881720444e-16 5.98238110772416e-16 2.7466139578208086e-06 1.0059035026031255e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.773371822007766e-07 9.528986472458062e-11 2.1386741286512987e-11 1.9965793213842843e-11 7.254521299948524e-07 4.836158809936575e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S132" channel="G1" sigma-stand="0.0010856795488567747" sigma-channel="0.2636743002285103" sigma-noise="0.09542285807146242" total="0.28041190620871265">
+      <budget-entry position="S132" channel="G1" sigma-stand="0.0010856795488567747" sigma-channel="0.2637675974120683" sigma-noise="0.09542285807146242" total="0.28049963634048475">
         <stand>1.1261572378132602e-08 1.5236637770757316e-05 0.0 0.0002835852029058946 0.0003445415226118546 0.0008504100191117891 0.0005061040395332598 0.0</stand>
-        <channel-parameters>0.1228131744174962 2.0961498509202964e-05 0.10198942168943707 0.20302224910586103 0.053112657032148174 0.00037169927127591115 0.00030345542808646883</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.0963186907192264e-05 0.10204976273802156 0.20307849424240554 0.05312921592016205 0.00037170073451524207 0.00030345892989229776</channel-parameters>
       </budget-entry>
       <budget-entry position="S132" channel="G2" sigma-stand="0.001069607303426621" sigma-channel="0.3016602224138713" sigma-noise="0.09202779856449517" total="0.315387300878138">
         <stand>5.8135222534456795e-09 1.5013884845974314e-05 0.0 0.00021077320824171948 0.00047071453921604395 0.000632248757477009 0.0006914465653241043 0.0</stand>
         <channel-parameters>0.1460228396157273 1.800891021370375e-05 0.04357578430573006 0.1535464645790737 0.2102393616509148 0.0005071108432872358 8.753080178290519e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S132" channel="G3" sigma-stand="0.00024729647544225754" sigma-channel="0.25006702118358864" sigma-noise="0.09601428636372535" total="0.2678662342011691">
+      <budget-entry position="S132" channel="G3" sigma-stand="0.00024729647544225754" sigma-channel="0.2500948577291203" sigma-noise="0.09601428636372535" total="0.267892221245842">
         <stand>4.268922568173959e-08 9.768216736274914e-05 0.0 1.1809940429802034e-05 0.00012613636470270854 3.518192178764839e-05 0.00018527308036805185 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00016303132782359014 0.13745165817803764 0.05630239909334651 0.15248000962545644 0.00014092760622348645 4.5181272867341927e-07</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001630338278221766 0.13747516587147465 0.05630681888920766 0.15249143070521187 0.00014092775944627347 4.5181431010944495e-07</channel-parameters>
       </budget-entry>
       <budget-entry position="S133" channel="A1" sigma-stand="4.438651610825621e-06" sigma-channel="2.5937169612100462e-06" sigma-noise="2.2322121224306745e-07" total="5.145757816565877e-06">
         <stand>9.195244819487044e-08 1.3979297911437575e-16 0.0 1.1532549953698787e-16 4.73457220179058e-16 3.829038380193812e-06 2.2431312829521577e-06 0.0</stand>
@@ -5804,17 +5804,17 @@
         <stand>1.0709392563759014e-07 1.0150561065659845e-16 0.0 2.485604664966032e-16 5.667109621994893e-17 2.8233595643864e-06 3.0645097480908365e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0678011087027207e-06 1.9615679406183753e-11 1.1362865637686186e-10 7.433368561197467e-11 2.210107747303094e-06 5.147829353111804e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S133" channel="G1" sigma-stand="0.000963286141847944" sigma-channel="0.2788296574338982" sigma-noise="0.09542285807146242" total="0.29470735930312725">
+      <budget-entry position="S133" channel="G1" sigma-stand="0.000963286141847944" sigma-channel="0.27892215208238147" sigma-noise="0.09542285807146242" total="0.2947948722162322">
         <stand>2.416735663987448e-08 5.669249517880152e-05 0.0 0.0002077144950342874 0.0003445674871653019 0.0006228422073992247 0.0006122921455530353 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.773942708696609e-05 0.024382624282681523 0.04138445473825221 0.2456735281407095 0.000449687270862162 0.0001609414357786098</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.774568880973011e-05 0.024397050024999572 0.04139591985755724 0.24575012156811032 0.00044968904111072634 0.00016094329300575343</channel-parameters>
       </budget-entry>
       <budget-entry position="S133" channel="G2" sigma-stand="0.0006847990923141001" sigma-channel="0.2551463943202885" sigma-noise="0.09202779856449517" total="0.2712365520962621">
         <stand>1.0397753823456868e-08 7.988592677141032e-05 0.0 0.00019910668744993742 0.00012615497619455202 0.0005972857492770094 0.0002241856778089123 0.0</stand>
         <channel-parameters>0.1460228396157273 9.553094607939782e-05 0.20146961132121385 0.036720485112154484 0.042878569553276936 0.00016441905105611326 8.15210991063798e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S133" channel="G3" sigma-stand="0.001159068780434151" sigma-channel="0.2952337832546868" sigma-noise="0.09601428636372535" total="0.3104562342766668">
+      <budget-entry position="S133" channel="G3" sigma-stand="0.001159068780434151" sigma-channel="0.2952585019956298" sigma-noise="0.09601428636372535" total="0.3104797410896185">
         <stand>1.7385562836439444e-08 2.01035575147837e-05 0.0 0.00020538934666974643 0.0004707045452436915 0.0006159521775923483 0.0008365952705644771 0.0</stand>
-        <channel-parameters>0.13122650962624638 3.377154494384446e-05 0.02801281081515158 0.26043810994937727 0.036461674405265064 0.0006363545563356005 5.894357035904574e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.3772062812500435e-05 0.028017601710930363 0.2604585546071357 0.036464405462879906 0.0006363552482086925 5.894377667347589e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S134" channel="A1" sigma-stand="4.4386516097229685e-06" sigma-channel="2.593716961767386e-06" sigma-noise="2.2322121224306745e-07" total="5.145757815895673e-06">
         <stand>9.195244819487044e-08 8.160933944305082e-17 0.0 4.1749866258659245e-16 4.73457220179058e-16 3.82903837859534e-06 2.2431312834988595e-06 0.0</stand>
@@ -5828,17 +5828,17 @@
         <stand>1.0709392563759014e-07 1.0263147048966047e-16 0.0 2.427133825254278e-16 5.667109621994898e-17 2.823359562912579e-06 3.064509748156275e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0678011087007613e-06 4.5525096572029544e-11 1.162104694277615e-10 4.441559056801611e-11 2.2101077473502876e-06 5.147829352253355e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S134" channel="G1" sigma-stand="0.0009247320742912124" sigma-channel="0.27882950010567364" sigma-noise="0.09542285807146242" total="0.29470708695434444">
+      <budget-entry position="S134" channel="G1" sigma-stand="0.0009247320742912124" sigma-channel="0.2789219948065702" sigma-noise="0.09542285807146242" total="0.29479459994852697">
         <stand>2.416735663987448e-08 3.387296976971159e-05 0.0 0.000262631690957881 0.00034456748716530196 0.0007875937951700056 0.00021441988261527534 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.627302045855045e-05 0.024382624282681523 0.04138445473825221 0.2456735281407095 0.0001574769373282716 0.00034567109000090845</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.627674763839243e-05 0.024397050024999572 0.04139591985755724 0.24575012156811032 0.00015747755725536378 0.000345675078965764</channel-parameters>
       </budget-entry>
       <budget-entry position="S134" channel="G2" sigma-stand="0.0006235393666477781" sigma-channel="0.2551463499704883" sigma-noise="0.09202779856449517" total="0.2712363626308832">
         <stand>1.0397753823456868e-08 8.168965071956251e-05 0.0 0.00018973915778420432 0.00012615497619455207 0.0005692517864254159 7.851445887784158e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.768649720675553e-05 0.20146961132121385 0.036720485112154484 0.042878569553276936 5.758295065522579e-05 8.553155201624465e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S134" channel="G3" sigma-stand="0.0007137864668221411" sigma-channel="0.29523333007349156" sigma-noise="0.09601428636372535" total="0.31045446020848033">
+      <budget-entry position="S134" channel="G3" sigma-stand="0.0007137864668221411" sigma-channel="0.2952580488523022" sigma-noise="0.09601428636372535" total="0.31047796715568104">
         <stand>1.7385562836439444e-08 4.6677873312254287e-05 0.0 0.00014143591727003554 0.0004707045452436915 0.0004240918893932154 0.00029307247875402575 0.0</stand>
-        <channel-parameters>0.13122650962624638 7.777225666569381e-05 0.02801281081515158 0.26043810994937727 0.036461674405265064 0.00022292500777091023 0.0002936482724686347</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.777344926183055e-05 0.028017601710930363 0.2604585546071357 0.036464405462879906 0.00022292525014493407 0.00029364930029704124</channel-parameters>
       </budget-entry>
       <budget-entry position="S135" channel="A1" sigma-stand="4.4387087909221905e-06" sigma-channel="2.593534365700469e-06" sigma-noise="2.2322121224306745e-07" total="5.145715105432338e-06">
         <stand>9.202688237152528e-08 7.994251868984298e-17 0.0 1.1909340559440312e-16 8.30713021919842e-16 3.829414076428296e-06 2.242599967623233e-06 0.0</stand>
@@ -5852,17 +5852,17 @@
         <stand>6.514761924695884e-07 8.210221483193526e-18 0.0 2.554676639614438e-16 5.982381107724159e-16 7.566528193452331e-08 8.213167702732828e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.3013480261265173e-07 7.793349878981348e-11 2.8573197325100943e-11 7.432638673928875e-11 5.923291835184378e-07 1.4083242470140799e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S135" channel="G1" sigma-stand="0.0009632318563513772" sigma-channel="0.2839028902542378" sigma-noise="0.09542285807146242" total="0.29951177064156487">
+      <budget-entry position="S135" channel="G1" sigma-stand="0.0009632318563513772" sigma-channel="0.2839893350542413" sigma-noise="0.09542285807146242" total="0.299593711687488">
         <stand>3.714753214254331e-08 5.669684497654019e-05 0.0 0.00020771476887728097 0.00034454152261185464 0.0006229085445707735 0.000612153358699575 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.775734557483251e-05 0.0243888993163699 0.2515720133546446 0.040425794883152295 0.00044958534128194873 0.0001609531464977315</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.776360874088738e-05 0.024403328771250548 0.2516417086826405 0.04043839839891949 0.0004495871111292549 0.00016095500386001412</channel-parameters>
       </budget-entry>
       <budget-entry position="S135" channel="G2" sigma-stand="0.0011590008104543571" sigma-channel="0.30271973053621093" sigma-noise="0.09202779856449517" total="0.3164011603130148">
         <stand>1.0478712090644468e-08 2.0106613970059777e-05 0.0 0.00020540175180338877 0.00047071453921604395 0.0006161713509630323 0.0008363309224092043 0.0</stand>
         <channel-parameters>0.1460228396157273 2.3965804846625654e-05 0.033134544656954965 0.03671353241980028 0.2605194938030071 0.0006133698547353801 2.4612978497911746e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S135" channel="G3" sigma-stand="0.000684432077946366" sigma-channel="0.22224858783175228" sigma-noise="0.09601428636372535" total="0.24210255353137622">
+      <budget-entry position="S135" channel="G3" sigma-stand="0.000684432077946366" sigma-channel="0.22227983339488033" sigma-noise="0.09601428636372535" total="0.24213123707456777">
         <stand>1.4804627524640276e-08 7.988419100163524e-05 0.0 0.00019909458401245033 0.0001261363647027086 0.0005969054140818618 0.00022409970077417186 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013327234753482216 0.17031597132188578 0.042862539088977976 0.03645854886565224 0.00017046099909800793 0.00019497740692992922</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013327439119529465 0.1703450996401202 0.042865903842095335 0.03646127968915746 0.0001704611844308186 0.00019497808939032918</channel-parameters>
       </budget-entry>
       <budget-entry position="S136" channel="A1" sigma-stand="4.438708790531088e-06" sigma-channel="2.593534366459654e-06" sigma-noise="2.2322121224306745e-07" total="5.145715105477615e-06">
         <stand>9.202688237152528e-08 6.065434940560784e-17 0.0 2.1926532943721484e-16 8.30713021919842e-16 3.82941407541322e-06 2.2425999685824586e-06 0.0</stand>
@@ -5876,17 +5876,17 @@
         <stand>6.514761924695884e-07 6.42174941704958e-17 0.0 1.206812338243157e-16 5.98238110772416e-16 7.566528153016402e-08 8.213167709640688e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.3013480248659534e-07 7.967925416343835e-11 6.642240753995165e-11 4.441814606722755e-11 5.923291840166289e-07 1.4083242495238147e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S136" channel="G1" sigma-stand="0.0009247938294837696" sigma-channel="0.2839027358456799" sigma-noise="0.09542285807146242" total="0.2995115031293713">
+      <budget-entry position="S136" channel="G1" sigma-stand="0.0009247938294837696" sigma-channel="0.28398918069292095" sigma-noise="0.09542285807146242" total="0.29959344424868517">
         <stand>3.714753214254331e-08 3.3871446807855805e-05 0.0 0.000262646098113618 0.0003445415226118546 0.0007877025322797845 0.0002143110770456595 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.625897279315313e-05 0.0243888993163699 0.2515720133546446 0.040425794883152295 0.00015739702697826875 0.0003456751866774253</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.626269884148964e-05 0.024403328771250548 0.2516417086826405 0.04043839839891949 0.00015739764659078413 0.0003456791756895555</channel-parameters>
       </budget-entry>
       <budget-entry position="S136" channel="G2" sigma-stand="0.0007138170385066324" sigma-channel="0.3027192133586413" sigma-noise="0.09202779856449517" total="0.3163993479447554">
         <stand>1.0478712090644468e-08 4.6680017039330505e-05 0.0 0.00014145051896440712 0.00047071453921604395 0.00042431765244608746 0.0002927965905534971 0.0</stand>
         <channel-parameters>0.1460228396157273 5.584795928962025e-05 0.033134544656954965 0.03671353241980028 0.2605194938030071 0.00021473868465542764 0.0001226849559990838</channel-parameters>
       </budget-entry>
-      <budget-entry position="S136" channel="G3" sigma-stand="0.0006238372114590533" sigma-channel="0.2222485411310187" sigma-noise="0.09601428636372535" total="0.24210234693961138">
+      <budget-entry position="S136" channel="G3" sigma-stand="0.0006238372114590533" sigma-channel="0.22227978670070445" sigma-noise="0.09601428636372535" total="0.24213103050727">
         <stand>1.4804627524640276e-08 8.168582912689441e-05 0.0 0.00018973788693994628 0.00012613636470270854 0.000569591998775328 7.844997254275254e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013628159072005084 0.17031597132188578 0.042862539088977976 0.03645854886565224 5.9672818181603395e-05 0.0002047994160897112</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013628368052566494 0.1703450996401202 0.042865903842095335 0.03646127968915746 5.96728830605562e-05 0.0002048001329291318</channel-parameters>
       </budget-entry>
       <budget-entry position="S137" channel="A1" sigma-stand="2.3976865238011867e-06" sigma-channel="2.248882111951565e-06" sigma-noise="2.2322121224306745e-07" total="3.29487467583652e-06">
         <stand>5.364730709519804e-07 7.869245647899341e-17 0.0 1.290803243184497e-16 8.307130219198421e-16 6.571473927342655e-07 2.242599967623233e-06 0.0</stand>
@@ -5900,17 +5900,17 @@
         <stand>2.0716469387240057e-07 1.0777804379507185e-17 0.0 2.542722663461382e-16 5.982381107724159e-16 4.409536529847956e-06 8.213167702732826e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4359103316060332e-06 7.592844332593283e-11 3.149800526470432e-11 7.702214985645293e-11 5.923291835184373e-07 8.038246691225813e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S137" channel="G1" sigma-stand="0.0009477794057761853" sigma-channel="0.24053210608719283" sigma-noise="0.09542285807146242" total="0.2587703889301654">
+      <budget-entry position="S137" channel="G1" sigma-stand="0.0009477794057761853" sigma-channel="0.24063569501661689" sigma-noise="0.09542285807146242" total="0.25886667967210214">
         <stand>1.875746145731253e-08 5.8752772097170984e-05 0.0 0.00020044659903509885 0.0003445415226118547 0.0006010112137031313 0.0006121533586995751 0.0</stand>
-        <channel-parameters>0.1228131744174962 8.034623710964205e-05 0.14215912888407298 0.0799619311397407 0.12715840062462416 0.00044958534128194884 0.0001498654523156971</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.035270880464632e-05 0.14224323594890997 0.07998408373510957 0.12719804469128596 0.000449587111129255 0.00014986718172853964</channel-parameters>
       </budget-entry>
       <budget-entry position="S137" channel="G2" sigma-stand="0.0011543184603135376" sigma-channel="0.29131337322986117" sigma-noise="0.09202779856449517" total="0.3055060221702602">
         <stand>9.852700044731748e-10 2.216244575296926e-05 0.0 0.000202740688796656 0.00047071453921604395 0.0006081402451054744 0.0008363309224092042 0.0</stand>
         <channel-parameters>0.1460228396157273 2.6555724183289696e-05 0.10429350245070028 0.2140267942649075 0.08279994612579222 0.00061336985473538 2.025224476412535e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S137" channel="G3" sigma-stand="0.0007134865835589642" sigma-channel="0.2889589550318105" sigma-noise="0.09601428636372535" total="0.3044938914692974">
+      <budget-entry position="S137" channel="G3" sigma-stand="0.0007134865835589642" sigma-channel="0.288983356086972" sigma-noise="0.09601428636372535" total="0.3045170477072343">
         <stand>5.4906586098544624e-08 7.782848221169478e-05 0.0 0.00020902343890373323 0.00012613636470270852 0.0006270438364754915 0.0002240997007741716 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013023060892393155 0.05414164656854273 0.13480397180446943 0.21254026417237168 0.00017046099909800774 0.00020553722318607422</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013023260594096237 0.05415090615294192 0.13481455405400486 0.21255618389400807 0.00017046118443081842 0.00020553794260796902</channel-parameters>
       </budget-entry>
       <budget-entry position="S138" channel="A1" sigma-stand="2.3976865248439643e-06" sigma-channel="2.2488821122113594e-06" sigma-noise="2.2322121224306745e-07" total="3.2948746767726715e-06">
         <stand>5.364730709519804e-07 5.112682713760912e-18 0.0 3.061565246091604e-16 8.307130219198421e-16 6.571473932654942e-07 2.2425999685824586e-06 0.0</stand>
@@ -5924,17 +5924,17 @@
         <stand>2.0716469387240057e-07 7.086562836965238e-17 0.0 5.779016114099092e-17 5.982381107724159e-16 4.40953652925851e-06 8.213167709640686e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4359103315014543e-06 2.580873351401834e-11 8.74546843658557e-11 9.740866700974199e-11 5.923291840166284e-07 8.038246689726921e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S138" channel="G1" sigma-stand="0.00056015134258602" sigma-channel="0.2405318154850203" sigma-noise="0.09542285807146242" total="0.25876898939512233">
+      <budget-entry position="S138" channel="G1" sigma-stand="0.00056015134258602" sigma-channel="0.24063540453955315" sigma-noise="0.09542285807146242" total="0.25886528065765685">
         <stand>1.875746145731253e-08 7.429294997501556e-05 0.0 0.00011973963862100037 0.00034454152261185475 0.0003595474992651662 0.00021431107704565953 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010162560110363031 0.14215912888407298 0.0799619311397407 0.12715840062462416 0.00015739702697826875 0.0002369437551134788</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001016337867999196 0.14224323594890997 0.07998408373510957 0.12719804469128596 0.00015739764659078415 0.0002369464893899029</channel-parameters>
       </budget-entry>
       <budget-entry position="S138" channel="G2" sigma-stand="0.0005577652134603065" sigma-channel="0.2913128336518795" sigma-noise="0.09202779856449517" total="0.30550383608221393">
         <stand>9.852700044731748e-10 6.147936392998679e-05 0.0 1.4493136511805153e-06 0.00047071453921604384 4.266119669047942e-06 0.0002927965905534971 0.0</stand>
         <channel-parameters>0.1460228396157273 7.3541643169132e-05 0.10429350245070028 0.2140267942649075 0.08279994612579222 0.00021473868465542764 0.00010697938996166496</channel-parameters>
       </budget-entry>
-      <budget-entry position="S138" channel="G3" sigma-stand="0.0010626072143771416" sigma-channel="0.28895901770025934" sigma-noise="0.09601428636372535" total="0.3044949691379585">
+      <budget-entry position="S138" channel="G3" sigma-stand="0.0010626072143771416" sigma-channel="0.2889834187501655" sigma-noise="0.09601428636372535" total="0.3045181252939814">
         <stand>5.4906586098544624e-08 2.6467081058430776e-05 0.0 0.0003326291703761556 0.00012613636470270857 0.0009978610308927587 7.844997254275249e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.397236148394171e-05 0.05414164656854273 0.13480397180446943 0.21254026417237168 5.967281818160335e-05 0.0003449424922103447</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.3973035776686674e-05 0.05415090615294192 0.13481455405400486 0.21255618389400807 5.967288306055615e-05 0.0003449436995789055</channel-parameters>
       </budget-entry>
       <budget-entry position="S139" channel="A1" sigma-stand="2.39826980605186e-06" sigma-channel="2.2491805696645424e-06" sigma-noise="2.2322121224306745e-07" total="3.2955028458752397e-06">
         <stand>5.363986367753258e-07 1.3854291690352614e-16 0.0 1.3284823037586493e-16 4.734572201790579e-16 6.575230889687488e-07 2.2431312829521577e-06 0.0</stand>
@@ -5948,17 +5948,17 @@
         <stand>3.372175729595976e-07 9.893802776028481e-17 0.0 2.6117946381097883e-16 5.667109621994903e-17 1.6618422473960785e-06 3.0645097480908365e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.982440255159644e-07 2.1620734870064382e-11 1.1070384843725852e-10 7.702944872913888e-11 2.2101077473030947e-06 3.031249762815417e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S139" channel="G1" sigma-stand="0.0009479203415157887" sigma-channel="0.24155206212839475" sigma-noise="0.09542285807146242" total="0.25971873077231106">
+      <budget-entry position="S139" channel="G1" sigma-stand="0.0009479203415157887" sigma-channel="0.24165432745250626" sigma-noise="0.09542285807146242" total="0.2598138456126298">
         <stand>3.1737636959981355e-08 5.874842229943233e-05 0.0 0.00020044687287809235 0.00034456748716530186 0.0006010775508746802 0.0006122921455530352 0.0</stand>
-        <channel-parameters>0.1228131744174962 8.032831862177566e-05 0.14215285385038465 0.13022562747665162 0.07808933263293305 0.00044968727086216196 0.0001498537415965755</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.033478887348907e-05 0.14223695720265905 0.1302617050899737 0.07811367847790489 0.0004496890411107263 0.00014985547087427903</channel-parameters>
       </budget-entry>
       <budget-entry position="S139" channel="G2" sigma-stand="0.0007135048552602654" sigma-channel="0.2990260338192868" sigma-noise="0.09202779856449517" total="0.3128676936014631">
         <stand>1.0662282716607711e-09 7.783009498850085e-05 0.0 0.00020903575315010732 0.0001261549761945521 0.0006270258467914973 0.0002241856778089126 0.0</stand>
         <channel-parameters>0.1460228396157273 9.294102674273379e-05 0.06404156421355862 0.21403374695726182 0.13484097812393786 0.00016441905105611348 8.58818328401662e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S139" channel="G3" sigma-stand="0.0011544283460439481" sigma-channel="0.2775231308061083" sigma-noise="0.09601428636372535" total="0.2936650541401988">
+      <budget-entry position="S139" channel="G3" sigma-stand="0.0011544283460439481" sigma-channel="0.27754831885891984" sigma-noise="0.09601428636372535" total="0.2936888577936763">
         <stand>2.2716395737464908e-08 2.2159266304724145e-05 0.0 0.00020272867624643713 0.0004707045452436915 0.000607997072965005 0.0008365952705644772 0.0</stand>
-        <channel-parameters>0.13122650962624638 3.681328355473503e-05 0.08816151393819144 0.08277159905592985 0.21254338971198458 0.0006363545563356006 4.8383754102900696e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.681384806683266e-05 0.08817659177624791 0.08277809671103548 0.2125593096677306 0.0006363552482086927 4.838392345583597e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S140" channel="A1" sigma-stand="2.3982698068687885e-06" sigma-channel="2.249180569332277e-06" sigma-noise="2.2322121224306745e-07" total="3.2955028462429807e-06">
         <stand>5.363986367753258e-07 1.584230732368206e-17 0.0 5.043898577585381e-16 4.734572201790579e-16 6.575230900833735e-07 2.2431312834988595e-06 0.0</stand>
@@ -5972,17 +5972,17 @@
         <stand>3.372175729595976e-07 3.2451652050487705e-17 0.0 4.211847774907344e-16 5.667109621994898e-17 1.6618422478760944e-06 3.064509748156275e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.982440252872882e-07 5.996289110542716e-11 3.7666622478045854e-11 9.741122250895345e-11 2.210107747350288e-06 3.031249762425948e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S140" channel="G1" sigma-stand="0.0005601358863671353" sigma-channel="0.24155177262697475" sigma-noise="0.09542285807146242" total="0.25971733568241334">
+      <budget-entry position="S140" channel="G1" sigma-stand="0.0005601358863671353" sigma-channel="0.24165403807360933" sigma-noise="0.09542285807146242" total="0.25981245103346967">
         <stand>3.1737636959981355e-08 7.429142701315977e-05 0.0 0.00011972523146526346 0.00034456748716530186 0.00035943876215538753 0.00021441988261527525 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010161155343823299 0.14215285385038465 0.13022562747665162 0.07808933263293305 0.0001574769373282716 0.00023694785178999557</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010161973800301682 0.14223695720265905 0.1302617050899737 0.07811367847790489 0.00015747755725536376 0.00023695058611369438</channel-parameters>
       </budget-entry>
       <budget-entry position="S140" channel="G2" sigma-stand="0.0010625934051716522" sigma-channel="0.2990260038014932" sigma-noise="0.09202779856449517" total="0.31286865576925826">
         <stand>1.0662282716607711e-09 2.646973024975477e-05 0.0 0.00033263899039979197 0.00012615497619455205 0.0009978355585405514 7.851445887784168e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 3.170310525199672e-05 0.06404156421355862 0.21403374695726182 0.13484097812393786 5.7582950655225844e-05 0.00014413279394450413</channel-parameters>
       </budget-entry>
-      <budget-entry position="S140" channel="G3" sigma-stand="0.0005579005233934591" sigma-channel="0.2775226211880839" sigma-noise="0.09601428636372535" total="0.29366283338215304">
+      <budget-entry position="S140" channel="G3" sigma-stand="0.0005579005233934591" sigma-channel="0.27754780928705575" sigma-noise="0.09601428636372535" total="0.2936866372155419">
         <stand>2.2716395737464908e-08 6.147503687307088e-05 0.0 1.4553661661738346e-06 0.0004707045452436916 4.177142724215109e-06 0.00029307247875402575 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010248169553829875 0.08816151393819144 0.08277159905592985 0.21254338971198458 0.00022292500777091023 0.0002560936358314212</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010248326704052107 0.08817659177624791 0.08277809671103548 0.2125593096677306 0.00022292525014493407 0.0002560945322109961</channel-parameters>
       </budget-entry>
       <budget-entry position="S141" channel="A1" sigma-stand="2.3982698068687885e-06" sigma-channel="2.875500532158501e-06" sigma-noise="2.2322121224306745e-07" total="3.75100374387677e-06">
         <stand>5.363986367753257e-07 1.5842307323682047e-17 0.0 5.043898577585381e-16 4.73457220179058e-16 6.575230900833737e-07 2.2431312834988595e-06 0.0</stand>
@@ -5996,17 +5996,17 @@
         <stand>3.3721757295959773e-07 3.245165205048769e-17 0.0 4.211847774907344e-16 5.667109621994893e-17 1.6618422478760942e-06 3.064509748156275e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5882487601744589e-06 5.996289110542717e-11 3.7666622478045834e-11 9.741122250895344e-11 2.2101077473502876e-06 3.031249762425947e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S141" channel="G1" sigma-stand="0.0005601358863671353" sigma-channel="0.24155177270056752" sigma-noise="0.09542285807146242" total="0.25971733575085876">
+      <budget-entry position="S141" channel="G1" sigma-stand="0.0005601358863671353" sigma-channel="0.24165403814718278" sigma-noise="0.09542285807146242" total="0.25981245110190104">
         <stand>3.1737636959981355e-08 7.429142701315977e-05 0.0 0.00011972523146526346 0.0003445674871653019 0.0003594387621553874 0.0002144198826152754 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010178634830524961 0.14215285385038465 0.1302256274766517 0.07808933263293306 0.00015747693732827165 0.00023694785178999557</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010179454694933707 0.14223695720265905 0.13026170508997376 0.07811367847790492 0.00015747755725536384 0.00023695058611369438</channel-parameters>
       </budget-entry>
       <budget-entry position="S141" channel="G2" sigma-stand="0.0010625934051716522" sigma-channel="0.2990260037864396" sigma-noise="0.09202779856449517" total="0.3128686557548707">
         <stand>1.0662282716607724e-09 2.6469730249754766e-05 0.0 0.00033263899039979197 0.00012615497619455202 0.0009978355585405514 7.851445887784149e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 3.1560799542664236e-05 0.06404156421355862 0.21403374695726177 0.13484097812393794 5.758295065522571e-05 0.00014413279394450413</channel-parameters>
       </budget-entry>
-      <budget-entry position="S141" channel="G3" sigma-stand="0.000557900523393459" sigma-channel="0.27752262131636235" sigma-noise="0.09601428636372535" total="0.29366283350338107">
+      <budget-entry position="S141" channel="G3" sigma-stand="0.000557900523393459" sigma-channel="0.2775478094153265" sigma-noise="0.09601428636372535" total="0.2936866373367638">
         <stand>2.27163957374649e-08 6.14750368730709e-05 0.0 1.4553661661738346e-06 0.0004707045452436915 4.1771427242149615e-06 0.0002930724787540257 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00010282848956837735 0.08816151393819147 0.08277159905592989 0.21254338971198453 0.00022292500777091017 0.0002560936358314212</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010283006638850143 0.08817659177624793 0.08277809671103553 0.21255930966773057 0.00022292525014493402 0.00025609453221099604</channel-parameters>
       </budget-entry>
       <budget-entry position="S142" channel="A1" sigma-stand="2.39826980605186e-06" sigma-channel="2.8755005322287023e-06" sigma-noise="2.2322121224306745e-07" total="3.751003743408268e-06">
         <stand>5.363986367753257e-07 1.3854291690352614e-16 0.0 1.3284823037586496e-16 4.73457220179058e-16 6.57523088968749e-07 2.2431312829521577e-06 0.0</stand>
@@ -6020,17 +6020,17 @@
         <stand>3.3721757295959773e-07 9.893802776028481e-17 0.0 2.611794638109788e-16 5.667109621994898e-17 1.661842247396078e-06 3.0645097480908365e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5882487599457828e-06 2.162073487006439e-11 1.1070384843725852e-10 7.702944872913887e-11 2.210107747303094e-06 3.031249762815416e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S142" channel="G1" sigma-stand="0.0009479203415157888" sigma-channel="0.2415520621865862" sigma-noise="0.09542285807146242" total="0.25971873082643215">
+      <budget-entry position="S142" channel="G1" sigma-stand="0.0009479203415157888" sigma-channel="0.24165432751068244" sigma-noise="0.09542285807146242" total="0.2598138456667398">
         <stand>3.1737636959981355e-08 5.874842229943233e-05 0.0 0.00020044687287809235 0.00034456748716530196 0.0006010775508746802 0.0006122921455530352 0.0</stand>
-        <channel-parameters>0.1228131744174962 8.050311348879226e-05 0.14215285385038465 0.1302256274766517 0.07808933263293306 0.00044968727086216196 0.00014985374159657547</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.050959781980929e-05 0.14223695720265905 0.13026170508997376 0.07811367847790492 0.0004496890411107263 0.000149855470874279</channel-parameters>
       </budget-entry>
       <budget-entry position="S142" channel="G2" sigma-stand="0.0007135048552602654" sigma-channel="0.2990260338635511" sigma-noise="0.09202779856449517" total="0.31286769364376915">
         <stand>1.0662282716607724e-09 7.783009498850086e-05 0.0 0.00020903575315010727 0.00012615497619455207 0.0006270258467914973 0.00022418567780891247 0.0</stand>
         <channel-parameters>0.1460228396157273 9.308333245206626e-05 0.06404156421355862 0.21403374695726177 0.13484097812393794 0.00016441905105611337 8.58818328401662e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S142" channel="G3" sigma-stand="0.0011544283460439481" sigma-channel="0.277523130852327" sigma-noise="0.09601428636372535" total="0.293665054183877">
+      <budget-entry position="S142" channel="G3" sigma-stand="0.0011544283460439481" sigma-channel="0.27754831890513576" sigma-noise="0.09601428636372535" total="0.2936888578373523">
         <stand>2.27163957374649e-08 2.215926630472416e-05 0.0 0.00020272867624643719 0.0004707045452436915 0.000607997072965005 0.0008365952705644772 0.0</stand>
-        <channel-parameters>0.13122650962624638 3.7160077584813604e-05 0.08816151393819147 0.08277159905592989 0.21254338971198453 0.0006363545563356006 4.8383754102900724e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.716064741481299e-05 0.08817659177624793 0.08277809671103553 0.21255930966773057 0.0006363552482086927 4.8383923455836e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S143" channel="A1" sigma-stand="4.438708790531088e-06" sigma-channel="2.485106059159689e-06" sigma-noise="2.2322121224306745e-07" total="5.0919265079148015e-06">
         <stand>9.20268823715252e-08 6.065434940560784e-17 0.0 2.1926532943721474e-16 8.307130219198421e-16 3.8294140754132196e-06 2.2425999685824586e-06 0.0</stand>
@@ -6044,17 +6044,17 @@
         <stand>6.514761924695886e-07 6.421749417049582e-17 0.0 1.2068123382431582e-16 5.982381107724159e-16 7.566528153016391e-08 8.213167709640686e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.9563579829751516e-06 7.967925416343835e-11 6.642240753995165e-11 4.441814606722755e-11 5.923291840166284e-07 1.4083242495238069e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S143" channel="G1" sigma-stand="0.0009247938294837696" sigma-channel="0.2839027358742147" sigma-noise="0.09542285807146242" total="0.29951150315641906">
+      <budget-entry position="S143" channel="G1" sigma-stand="0.0009247938294837696" sigma-channel="0.2839891807214517" sigma-noise="0.09542285807146242" total="0.29959344427572987">
         <stand>3.714753214254331e-08 3.387144680785581e-05 0.0 0.00026264609811361793 0.0003445415226118547 0.0007877025322797845 0.0002143110770456595 0.0</stand>
-        <channel-parameters>0.1228131744174962 4.643376766016976e-05 0.024388899316369884 0.25157201335464463 0.040425794883152226 0.00015739702697826875 0.0003456751866774253</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.64375077878099e-05 0.02440332877125053 0.2516417086826406 0.04043839839891942 0.00015739764659078413 0.0003456791756895555</channel-parameters>
       </budget-entry>
       <budget-entry position="S143" channel="G2" sigma-stand="0.0007138170385066325" sigma-channel="0.30271921333242113" sigma-noise="0.09202779856449517" total="0.31639934791966884">
         <stand>1.0478712090644465e-08 4.6680017039330505e-05 0.0 0.00014145051896440717 0.00047071453921604395 0.0004243176524460875 0.0002927965905534971 0.0</stand>
         <channel-parameters>0.1460228396157273 5.570565358028777e-05 0.03313454465695492 0.03671353241980023 0.2605194938030071 0.00021473868465542764 0.0001226849559990838</channel-parameters>
       </budget-entry>
-      <budget-entry position="S143" channel="G3" sigma-stand="0.0006238372114590534" sigma-channel="0.22224854134394142" sigma-noise="0.09601428636372535" total="0.24210234713507323">
+      <budget-entry position="S143" channel="G3" sigma-stand="0.0006238372114590534" sigma-channel="0.22227978691360384" sigma-noise="0.09601428636372535" total="0.24213103070271474">
         <stand>1.4804627524640279e-08 8.168582912689441e-05 0.0 0.00018973788693994628 0.00012613636470270852 0.0005695919987753281 7.844997254275254e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013662838475012943 0.1703159713218858 0.042862539088977906 0.036458548865652196 5.9672818181603395e-05 0.0002047994160897112</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013663047987364527 0.17034509964012026 0.042865903842095265 0.03646127968915742 5.96728830605562e-05 0.0002048001329291318</channel-parameters>
       </budget-entry>
       <budget-entry position="S144" channel="A1" sigma-stand="4.4387087909221905e-06" sigma-channel="2.4851060584018827e-06" sigma-noise="2.2322121224306745e-07" total="5.091926507885885e-06">
         <stand>9.20268823715252e-08 7.994251868984296e-17 0.0 1.190934055944032e-16 8.307130219198421e-16 3.829414076428296e-06 2.242599967623233e-06 0.0</stand>
@@ -6068,17 +6068,17 @@
         <stand>6.514761924695886e-07 8.210221483193536e-18 0.0 2.554676639614439e-16 5.982381107724159e-16 7.56652819345232e-08 8.213167702732826e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.9563579828490958e-06 7.793349878981349e-11 2.857319732510099e-11 7.432638673928874e-11 5.923291835184373e-07 1.4083242470140721e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S144" channel="G1" sigma-stand="0.0009632318563513773" sigma-channel="0.2839028902064176" sigma-noise="0.09542285807146242" total="0.2995117705962368">
+      <budget-entry position="S144" channel="G1" sigma-stand="0.0009632318563513773" sigma-channel="0.2839893350064279" sigma-noise="0.09542285807146242" total="0.299593711642165">
         <stand>3.714753214254331e-08 5.669684497654017e-05 0.0 0.00020771476887728095 0.00034454152261185475 0.0006229085445707735 0.0006121533586995751 0.0</stand>
-        <channel-parameters>0.1228131744174962 7.758255070781589e-05 0.024388899316369884 0.25157201335464463 0.040425794883152226 0.00044958534128194884 0.00016095314649773146</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.758879979456713e-05 0.02440332877125053 0.2516417086826406 0.04043839839891942 0.000449587111129255 0.0001609550038600141</channel-parameters>
       </budget-entry>
       <budget-entry position="S144" channel="G2" sigma-stand="0.001159000810454357" sigma-channel="0.30271973054751045" sigma-noise="0.09202779856449517" total="0.3164011603238257">
         <stand>1.0478712090644465e-08 2.0106613970059798e-05 0.0 0.00020540175180338877 0.00047071453921604384 0.0006161713509630323 0.0008363309224092042 0.0</stand>
         <channel-parameters>0.1460228396157273 2.410811055595815e-05 0.03313454465695492 0.03671353241980023 0.2605194938030071 0.00061336985473538 2.4612978497911766e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S144" channel="G3" sigma-stand="0.0006844320779463658" sigma-channel="0.22224858803997943" sigma-noise="0.09601428636372535" total="0.2421025537225274">
+      <budget-entry position="S144" channel="G3" sigma-stand="0.0006844320779463658" sigma-channel="0.22227983360308462" sigma-noise="0.09601428636372535" total="0.24213123726570218">
         <stand>1.4804627524640279e-08 7.988419100163524e-05 0.0 0.00019909458401245033 0.00012613636470270857 0.0005969054140818618 0.0002240997007741716 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.00013361914156490072 0.1703159713218858 0.042862539088977906 0.036458548865652196 0.00017046099909800774 0.00019497740692992922</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013362119054327498 0.17034509964012026 0.042865903842095265 0.03646127968915742 0.00017046118443081842 0.00019497808939032918</channel-parameters>
       </budget-entry>
       <budget-entry position="S145" channel="A1" sigma-stand="2.3976865248439643e-06" sigma-channel="2.875344540979685e-06" sigma-noise="2.2322121224306745e-07" total="3.750511246530967e-06">
         <stand>5.364730709519804e-07 5.112682713760898e-18 0.0 3.061565246091604e-16 8.30713021919842e-16 6.571473932654939e-07 2.2425999685824586e-06 0.0</stand>
@@ -6092,17 +6092,17 @@
         <stand>2.071646938724005e-07 7.086562836965237e-17 0.0 5.779016114099092e-17 5.982381107724159e-16 4.409536529258509e-06 8.213167709640688e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.505824539602933e-07 2.5808733514018358e-11 8.745468436585567e-11 9.740866700974202e-11 5.923291840166289e-07 8.038246689726921e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S145" channel="G1" sigma-stand="0.00056015134258602" sigma-channel="0.2405318155589353" sigma-noise="0.09542285807146242" total="0.25876898946382804">
+      <budget-entry position="S145" channel="G1" sigma-stand="0.00056015134258602" sigma-channel="0.24063540461344823" sigma-noise="0.09542285807146242" total="0.2588652807263481">
         <stand>1.875746145731253e-08 7.429294997501558e-05 0.0 0.00011973963862100035 0.00034454152261185464 0.0003595474992651663 0.00021431107704565945 0.0</stand>
-        <channel-parameters>0.1228131744174962 0.00010180039597064694 0.14215912888407303 0.07996193113974066 0.12715840062462408 0.00015739702697826867 0.0002369437551134788</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010180859574623987 0.14224323594891003 0.07998408373510951 0.12719804469128587 0.00015739764659078405 0.0002369464893899029</channel-parameters>
       </budget-entry>
       <budget-entry position="S145" channel="G2" sigma-stand="0.0005577652134603067" sigma-channel="0.29131283361598936" sigma-noise="0.09202779856449517" total="0.305503836047991">
         <stand>9.852700044731738e-10 6.147936392998676e-05 0.0 1.4493136511804988e-06 0.00047071453921604395 4.266119669047992e-06 0.00029279659055349717 0.0</stand>
         <channel-parameters>0.1460228396157273 7.33993374597995e-05 0.10429350245070028 0.21402679426490756 0.0827999461257922 0.0002147386846554277 0.00010697938996166498</channel-parameters>
       </budget-entry>
-      <budget-entry position="S145" channel="G3" sigma-stand="0.0010626072143771414" sigma-channel="0.28895901775324084" sigma-noise="0.09601428636372535" total="0.30449496918823676">
+      <budget-entry position="S145" channel="G3" sigma-stand="0.0010626072143771414" sigma-channel="0.2889834188031441" sigma-noise="0.09601428636372535" total="0.30451812534425743">
         <stand>5.4906586098544624e-08 2.6467081058430776e-05 0.0 0.0003326291703761556 0.0001261363647027086 0.0009978610308927585 7.844997254275261e-05 0.0</stand>
-        <channel-parameters>0.13122650962624638 4.431915551402029e-05 0.05414164656854271 0.13480397180446937 0.2125402641723717 5.967281818160346e-05 0.0003449424922103447</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.4319835124667005e-05 0.054150906152941894 0.13481455405400478 0.21255618389400813 5.9672883060556265e-05 0.0003449436995789055</channel-parameters>
       </budget-entry>
       <budget-entry position="S146" channel="A1" sigma-stand="2.3976865238011863e-06" sigma-channel="2.8753445406469252e-06" sigma-noise="2.2322121224306745e-07" total="3.750511245609211e-06">
         <stand>5.364730709519804e-07 7.869245647899341e-17 0.0 1.2908032431844963e-16 8.30713021919842e-16 6.571473927342653e-07 2.242599967623233e-06 0.0</stand>
@@ -6116,17 +6116,17 @@
         <stand>2.071646938724005e-07 1.0777804379507179e-17 0.0 2.5427226634613816e-16 5.98238110772416e-16 4.409536529847955e-06 8.213167702732828e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.505824538557139e-07 7.592844332593283e-11 3.14980052647043e-11 7.702214985645295e-11 5.923291835184378e-07 8.038246691225813e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S146" channel="G1" sigma-stand="0.0009477794057761852" sigma-channel="0.240532106145644" sigma-noise="0.09542285807146242" total="0.25877038898449684">
+      <budget-entry position="S146" channel="G1" sigma-stand="0.0009477794057761852" sigma-channel="0.2406356950750523" sigma-noise="0.09542285807146242" total="0.2588666797264222">
         <stand>1.875746145731253e-08 5.8752772097171e-05 0.0 0.00020044659903509885 0.0003445415226118546 0.0006010112137031313 0.000612153358699575 0.0</stand>
-        <channel-parameters>0.1228131744174962 8.052103197665866e-05 0.14215912888407303 0.07996193113974066 0.12715840062462408 0.00044958534128194873 0.00014986545231569716</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.052751775096655e-05 0.14224323594891003 0.07998408373510951 0.12719804469128587 0.0004495871111292549 0.0001498671817285397</channel-parameters>
       </budget-entry>
       <budget-entry position="S146" channel="G2" sigma-stand="0.0011543184603135376" sigma-channel="0.2913133732169235" sigma-noise="0.09202779856449517" total="0.3055060221579236">
         <stand>9.852700044731738e-10 2.2162445752969254e-05 0.0 0.000202740688796656 0.00047071453921604395 0.0006081402451054744 0.0008363309224092043 0.0</stand>
         <channel-parameters>0.1460228396157273 2.6413418473957217e-05 0.10429350245070028 0.21402679426490756 0.0827999461257922 0.00061336985473538 2.025224476412534e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S146" channel="G3" sigma-stand="0.0007134865835589643" sigma-channel="0.2889589548757224" sigma-noise="0.09601428636372535" total="0.3044938913211727">
+      <budget-entry position="S146" channel="G3" sigma-stand="0.0007134865835589643" sigma-channel="0.28898335593089225" sigma-noise="0.09601428636372535" total="0.30451704755911635">
         <stand>5.4906586098544624e-08 7.782848221169478e-05 0.0 0.00020902343890373326 0.00012613636470270854 0.0006270438364754915 0.00022409970077417172 0.0</stand>
-        <channel-parameters>0.13122650962624638 0.000129883814893853 0.05414164656854271 0.13480397180446937 0.2125402641723717 0.00017046099909800782 0.00020553722318607422</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012988580659298207 0.054150906152941894 0.13481455405400478 0.21255618389400813 0.0001704611844308185 0.00020553794260796902</channel-parameters>
       </budget-entry>
       <budget-entry position="D01" channel="A1" sigma-stand="3.8490196882631664e-07" sigma-channel="1.9199658682872205e-06" sigma-noise="2.2322121224306745e-07" total="1.9708490988884815e-06">
         <stand>3.8490168992584375e-07 2.901925308889357e-17 0.0 6.983738613618594e-17 1.0652318939285408e-31 4.6335580765822986e-10 1.3158746924999623e-31 0.0</stand>
@@ -6140,17 +6140,17 @@
         <stand>3.847850449786986e-07 5.960450387841234e-17 0.0 1.4344348354043684e-16 6.070255277901612e-32 3.365218570876878e-06 4.8170412850445045e-32 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425246042333506e-07 4.0434879925666483e-07 5.898303561867771e-07 5.436401132745046e-07 4.377835060291732e-32 7.083285417869107e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D01" channel="G1" sigma-stand="0.0002653362125730862" sigma-channel="2.319079236900791" sigma-noise="0.09542285807146242" total="2.321041597918957">
+      <budget-entry position="D01" channel="G1" sigma-stand="0.0002653362125730862" sigma-channel="2.3191260249644836" sigma-noise="0.09542285807146242" total="2.3210883464257446">
         <stand>4.8415144655881586e-08 4.772680025689105e-05 0.0 0.00011485874458501439 5.511693428951913e-20 0.00023437773931881209 6.37289552722565e-20 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.567727641478176 0.10199201061515611 0.14861869074364287 0.14513217058251235 4.174465928894723e-20 2.2331989440956246</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5677733705660998 0.10205235319545329 0.14865986395786326 0.14517741831618217 4.1744823621869157e-20 2.2332247146976822</channel-parameters>
       </budget-entry>
       <budget-entry position="D01" channel="G2" sigma-stand="5.385998077957417" sigma-channel="1.0503570207944424" sigma-noise="0.09202779856449517" total="5.488232345901711">
         <stand>9.928099722901829e-09 4.772458706346749e-05 0.0 0.00011485341834028852 4.004589756972874e-20 5.385998076521384 2.928087134130703e-20 0.0</stand>
         <channel-parameters>0.14602283961572726 0.49545664252633903 0.11901617998771398 0.1535577891857449 0.15390964303754778 2.1474757562958176e-20 0.8803504375422532</channel-parameters>
       </budget-entry>
-      <budget-entry position="D01" channel="G3" sigma-stand="5.385740148044417" sigma-channel="2.234354263691876" sigma-noise="0.09601428636372535" total="5.8316168136393784">
+      <budget-entry position="D01" channel="G3" sigma-stand="5.385740148044417" sigma-channel="2.2343676723034545" sigma-noise="0.09601428636372535" total="5.831621951093726">
         <stand>3.4729314866512336e-08 4.772173187428989e-05 0.0 0.00011484654707628735 2.540546189907522e-20 5.385740146608486 2.7127866095622697e-20 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.692438088712424 0.10060991650389849 0.15386371183547018 0.15249123859755837 1.6704328138514004e-20 2.1067980674905544</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6924487068817421 0.10062712333214084 0.15387579029407414 0.1525026605183879 1.670434630020554e-20 2.1068054417103395</channel-parameters>
       </budget-entry>
       <budget-entry position="D02" channel="A1" sigma-stand="3.8490196111943364e-07" sigma-channel="1.9198743897837683e-06" sigma-noise="2.2322121224306745e-07" total="1.9707599807730128e-06">
         <stand>3.8490168992584375e-07 2.901925308889357e-17 0.0 6.983738613618592e-17 1.1122274186606824e-31 4.569089796233323e-10 1.1122274186606824e-31 0.0</stand>
@@ -6164,17 +6164,17 @@
         <stand>3.847850449786986e-07 5.960450387841236e-17 0.0 1.4344348354043682e-16 4.072945476785598e-32 3.3652303889831627e-06 5.326159469642704e-32 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425264063957888e-07 4.0425570755057426e-07 5.896945617581494e-07 5.435149530520999e-07 3.3892916595806957e-32 7.083295168961644e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D02" channel="G1" sigma-stand="0.000265146828204337" sigma-channel="2.318552180126875" sigma-noise="0.09542285807146242" total="2.3205149868329773">
+      <budget-entry position="D02" channel="G1" sigma-stand="0.000265146828204337" sigma-channel="2.3185989622529735" sigma-noise="0.09542285807146242" total="2.3205617293892296">
         <stand>4.8415144655881586e-08 4.772680025689106e-05 0.0 0.00011485874458501442 5.597813638779286e-20 0.00023416331799064346 5.770054058434033e-20 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.5675971996757931 0.10199201061515611 0.14861869074364287 0.14513217058251235 4.2377154126658546e-20 2.232684779066475</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5676429182569454 0.10205235319545329 0.14865986395786326 0.14517741831618217 4.237732094947323e-20 2.2327105437351866</channel-parameters>
       </budget-entry>
       <budget-entry position="D02" channel="G2" sigma-stand="5.384758078839307" sigma-channel="1.0501332892882436" sigma-noise="0.09202779856449517" total="5.4869726269232615">
         <stand>9.928099722901829e-09 4.7724587063467506e-05 0.0 0.00011485341834028854 2.6266663997348956e-20 5.384758077402943 2.8850270292170165e-20 0.0</stand>
         <channel-parameters>0.14602283961572726 0.4953424490826944 0.11901617998771398 0.1535577891857449 0.15390964303754778 2.2422173337794566e-20 0.8801477658781148</channel-parameters>
       </budget-entry>
-      <budget-entry position="D02" channel="G3" sigma-stand="5.384499811372998" sigma-channel="2.2338474578202856" sigma-noise="0.09601428636372535" total="5.830277131206709">
+      <budget-entry position="D02" channel="G3" sigma-stand="5.384499811372998" sigma-channel="2.233860864759356" sigma-noise="0.09601428636372535" total="5.830282268035159">
         <stand>3.4729314866512336e-08 4.77217318742899e-05 0.0 0.00011484654707628737 1.7654643014611595e-20 5.384499809936737 2.540546189907522e-20 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.6922790961169243 0.10060991650389849 0.15386371183547018 0.15249123859755837 2.4565188438991183e-20 2.1063128319633035</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6922897118481757 0.10062712333214084 0.15387579029407414 0.1525026605183879 2.4565215147361088e-20 2.106320204484666</channel-parameters>
       </budget-entry>
       <budget-entry position="D03" channel="A1" sigma-stand="2.800833190301054e-06" sigma-channel="2.5377051744049654e-06" sigma-noise="2.2322121224306745e-07" total="3.786085289806475e-06">
         <stand>5.44232463967597e-07 1.277309928064547e-16 0.0 3.0739587400327787e-16 2.780568546651706e-32 2.747449248003889e-06 4.633558076584679e-10 0.0</stand>
@@ -6188,17 +6188,17 @@
         <stand>2.7215594785388e-07 5.304130565706354e-17 0.0 1.2764856948566767e-16 4.77787834776772e-32 2.74661944879489e-06 3.365218570876878e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744536525127377e-07 2.8599326341118035e-07 4.1711348018940735e-07 7.686845096722463e-07 2.4269773132543403e-06 2.5031798464156676e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D03" channel="G1" sigma-stand="4.397309966957347" sigma-channel="1.7877121307603645" sigma-noise="0.09542285807146242" total="4.74777370246442">
+      <budget-entry position="D03" channel="G1" sigma-stand="4.397309966957347" sigma-channel="1.7877711449684517" sigma-noise="0.09542285807146242" total="4.747795923807884">
         <stand>4.685106659909705e-09 6.749163194296694e-05 0.0 0.00016242455126339145 7.138531735919827e-21 4.397309957193448 0.00023437773931919275 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.8028377788471787 0.14422938903320692 0.1050890528277711 0.102637111161682 0.00017213463656322835 1.579209566716815</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.8029024454878267 0.14431472094730938 0.10511816662269587 0.1026691102467356 0.000172135314192134 1.5792277904319107</channel-parameters>
       </budget-entry>
       <budget-entry position="D03" channel="G2" sigma-stand="6.95295040043917" sigma-channel="3.9887901753616557" sigma-noise="0.09202779856449517" total="8.016385435452658">
         <stand>8.151450099949847e-09 3.3746311367190235e-05 0.0 8.12134678450568e-05 4.8227317503329235e-20 4.397106319267334 5.385998076521385 0.0</stand>
         <channel-parameters>0.14602283961572726 0.3503400680360648 0.08415697892278706 0.21715351387036957 0.10884078728799473 3.950121619662595 0.311192958322873</channel-parameters>
       </budget-entry>
-      <budget-entry position="D03" channel="G3" sigma-stand="6.952584123791495" sigma-channel="4.202095390827058" sigma-noise="0.09601428636372535" total="8.124361538926829">
+      <budget-entry position="D03" channel="G3" sigma-stand="6.952584123791495" sigma-channel="4.202102740212666" sigma-noise="0.09601428636372535" total="8.124365340190352">
         <stand>3.249415932096995e-08 3.374715537074482e-05 0.0 8.121549901387986e-05 5.382513114210852e-20 4.396843079286811 5.3857401466084855 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.48966823885370064 0.07114784712840534 0.10880235521605379 0.21564200439980585 4.096652709047003 0.7447452123941118</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.4896757476553604 0.07116001520117483 0.10881089631211739 0.2156581564484378 4.096657163110777 0.7447478191531386</channel-parameters>
       </budget-entry>
       <budget-entry position="D04" channel="A1" sigma-stand="2.800827944387462e-06" sigma-channel="2.5376506282596528e-06" sigma-noise="2.2322121224306745e-07" total="3.7860448484881386e-06">
         <stand>5.44232463967597e-07 1.277309928064547e-16 0.0 3.073958740032779e-16 3.32884966852669e-32 2.747443901239776e-06 4.569089796235703e-10 0.0</stand>
@@ -6212,17 +6212,17 @@
         <stand>2.7215594785388e-07 5.304130565706354e-17 0.0 1.276485694856677e-16 5.326159469642704e-32 2.746608466733386e-06 3.3652303889831627e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744552562346462e-07 2.8592742025579e-07 4.170174497187454e-07 7.685075383232964e-07 2.426985836408256e-06 2.503169837721146e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D04" channel="G1" sigma-stand="4.396298281884275" sigma-channel="1.7873080904852334" sigma-noise="0.09542285807146242" total="4.746684560348952">
+      <budget-entry position="D04" channel="G1" sigma-stand="4.396298281884275" sigma-channel="1.787367097238814" sigma-noise="0.09542285807146242" total="4.746706778960868">
         <stand>4.685106659909705e-09 6.749163194296696e-05 0.0 0.00016242455126339142 1.9444065807063546e-21 4.396298272129555 0.0002341633179910241 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.80265276111014 0.14422938903320692 0.1050890528277711 0.102637111161682 0.00017197715856423864 1.578846239421955</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.802717412848057 0.14431472094730938 0.10511816662269587 0.1026691102467356 0.00017197783557321302 1.5788644589443377</channel-parameters>
       </budget-entry>
       <budget-entry position="D04" channel="G2" sigma-stand="6.951349737619292" sigma-channel="3.987876885447864" sigma-noise="0.09202779856449517" total="8.01454267840017">
         <stand>8.151450099949847e-09 3.374631136719025e-05 0.0 8.12134678450568e-05 5.68393384860666e-20 4.396094131704769 5.384758077402945 0.0</stand>
         <channel-parameters>0.14602283961572726 0.35025928137899454 0.08415697892278706 0.21715351387036957 0.10884078728799473 3.949212197257217 0.31112132356603467</channel-parameters>
       </budget-entry>
-      <budget-entry position="D04" channel="G3" sigma-stand="6.950983461701984" sigma-channel="4.201132127514393" sigma-noise="0.09601428636372535" total="8.12249351990348">
+      <budget-entry position="D04" channel="G3" sigma-stand="6.950983461701984" sigma-channel="4.201139475970209" sigma-noise="0.09601428636372535" total="8.122497320688735">
         <stand>3.249415932096995e-08 3.374715537074483e-05 0.0 8.121549901387986e-05 5.167212589642418e-20 4.395831306352748 5.384499809936738 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.489555778080026 0.07114784712840534 0.10880235521605379 0.21564200439980585 4.095709249383498 0.7445738364693664</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.48956328515715974 0.07116001520117483 0.10881089631211739 0.2156581564484378 4.0957137024215005 0.7445764426285426</channel-parameters>
       </budget-entry>
       <budget-entry position="D05" channel="A1" sigma-stand="4.758121960817083e-06" sigma-channel="3.512416802202548e-06" sigma-noise="2.2322121224306745e-07" total="5.918329502148376e-06">
         <stand>6.44618878928467e-11 3.4989786432157996e-17 0.0 8.420600000971508e-17 1.049566719017827e-31 2.7474492480038875e-06 3.884745451055621e-06 0.0</stand>
@@ -6236,17 +6236,17 @@
         <stand>4.7144887244626914e-07 6.414208859158977e-17 0.0 1.543635804419352e-16 3.8771307904016743e-32 2.74661944879489e-06 1.942666990509959e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7454806433170652e-06 4.954189045863533e-07 7.221945678478925e-07 3.706847743516271e-11 1.4010408577851196e-06 4.336195205097988e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D05" channel="G1" sigma-stand="7.616044501856633" sigma-channel="4.575683610899141" sigma-noise="0.09542285807146242" total="8.885387998458716">
+      <budget-entry position="D05" channel="G1" sigma-stand="7.616044501856633" sigma-channel="4.575707058126868" sigma-noise="0.09542285807146242" total="8.885400073035271">
         <stand>1.1241161730891645e-08 2.542979499571035e-09 0.0 6.1199039376689816e-09 7.061857205844638e-20 4.397309957193449 6.218343750117711 0.0</stand>
-        <channel-parameters>0.12281317441749616 3.0172634935815057e-05 5.434338583727927e-06 0.1820277653212265 0.17774975107021676 4.5669539460571205 5.950215512731578e-05</channel-parameters>
+        <channel-parameters>0.12286322587894685 3.0175065268557498e-05 5.437553757253509e-06 0.1820781941612205 0.1778051679592774 4.566971924426067 5.9502841768497226e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="D05" channel="G2" sigma-stand="5.385329805760723" sigma-channel="2.4365657771275884" sigma-noise="0.09202779856449517" total="5.911607143475691">
         <stand>7.011191603082699e-11 5.84576563076659e-05 0.0 0.0001406834939434536 1.7654643014611595e-20 4.3971063192673325 3.1092174434518034 0.0</stand>
         <channel-parameters>0.14602283961572726 0.606882858754431 0.1457824440789953 6.0212082034878e-06 0.18848256930339086 2.280317755245724 0.5390696128256274</channel-parameters>
       </budget-entry>
-      <budget-entry position="D05" channel="G3" sigma-stand="5.385159938921176" sigma-channel="2.8363754524939564" sigma-noise="0.09601428636372535" total="6.087215456878273">
+      <budget-entry position="D05" channel="G3" sigma-stand="5.385159938921176" sigma-channel="2.8363860514000727" sigma-noise="0.09601428636372535" total="6.08722039551094">
         <stand>2.7877522605352004e-08 5.845485467623504e-05 0.0 0.000140676751570883 3.014207343958077e-20 4.3968430792868105 3.1092954958772068 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.8481752117237242 0.12323815203764618 0.18842597160800692 2.706796705256783e-06 2.3650795377556797 1.2900042294841523</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8481882180388827 0.12325922886375543 0.1884407632393203 2.706999450135462e-06 2.365082109175773 1.2900087447601334</channel-parameters>
       </budget-entry>
       <budget-entry position="D06" channel="A1" sigma-stand="4.7581380879615425e-06" sigma-channel="3.5123709893580105e-06" sigma-noise="2.2322121224306745e-07" total="5.918315278910828e-06">
         <stand>6.44618878928467e-11 3.4989786432157996e-17 0.0 8.420600000971504e-17 1.2218836430356793e-31 2.7474439012397765e-06 3.8847689853446044e-06 0.0</stand>
@@ -6260,17 +6260,17 @@
         <stand>4.7144887244626914e-07 6.414208859158977e-17 0.0 1.543635804419352e-16 5.169507720535566e-32 2.7466084667333854e-06 1.9426572177102026e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7454825826749194e-06 4.953048461517981e-07 7.220282997037212e-07 3.705994329876126e-11 1.4010338096951379e-06 4.336177867289339e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D06" channel="G1" sigma-stand="7.614291432941674" sigma-channel="4.574634135638765" sigma-noise="0.09542285807146242" total="8.88334492308854">
+      <budget-entry position="D06" channel="G1" sigma-stand="7.614291432941674" sigma-channel="4.574657579981842" sigma-noise="0.09542285807146242" total="8.883356996186567">
         <stand>1.1241161730891645e-08 2.5429794995704047e-09 0.0 6.1199039376663975e-09 5.253332799469791e-20 4.396298272129553 6.216912057303021 0.0</stand>
-        <channel-parameters>0.12281317441749616 3.0319746302043973e-05 5.434338583727927e-06 0.1820277653212265 0.17774975107021676 4.565902464277995 5.9488465521125293e-05</channel-parameters>
+        <channel-parameters>0.12286322587894685 3.0322188484251033e-05 5.437553757253509e-06 0.1820781941612205 0.1778051679592774 4.565920438507656 5.948915200433183e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="D06" channel="G2" sigma-stand="5.384090144388977" sigma-channel="2.43601224440998" sigma-noise="0.09202779856449517" total="5.910249694685538">
         <stand>7.011191603082699e-11 5.84576563076659e-05 0.0 0.0001406834939434536 3.1433876586991374e-20 4.3960941317047695 3.1085017363495653 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6067429959900567 0.1457824440789953 6.0212082034878e-06 0.18848256930339086 2.279792851586693 0.5389455222265285</channel-parameters>
       </budget-entry>
-      <budget-entry position="D06" channel="G3" sigma-stand="5.3839202707154215" sigma-channel="2.83572760697059" sigma-noise="0.09601428636372535" total="6.085816895499034">
+      <budget-entry position="D06" channel="G3" sigma-stand="5.3839202707154215" sigma-channel="2.835738204570038" sigma-noise="0.09601428636372535" total="6.085821833529508">
         <stand>2.7877522605352004e-08 5.845485467623505e-05 0.0 0.000140676751570883 3.1433876586991374e-20 4.395831306352747 3.1085791906114597 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.8479795301056104 0.12323815203764618 0.18842597160800692 2.706796705256783e-06 2.3645346815562442 1.2897073821005443</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8479925334200955 0.12325922886375543 0.1884407632393203 2.706999450135462e-06 2.3645372523839456 1.2897118963374996</channel-parameters>
       </budget-entry>
       <budget-entry position="D07" channel="A1" sigma-stand="3.8490196882631664e-07" sigma-channel="2.4473326779723258e-06" sigma-noise="2.2322121224306745e-07" total="2.487451400906726e-06">
         <stand>3.8490168992584375e-07 2.9019253088893565e-17 0.0 6.983738613618592e-17 1.1122274186606824e-31 4.633558076585665e-10 4.75744108119352e-22 0.0</stand>
@@ -6284,17 +6284,17 @@
         <stand>3.847850449786986e-07 5.960450387841234e-17 0.0 1.4344348354043682e-16 4.072945476785598e-32 3.365218570876877e-06 2.379080912047643e-22 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439681812283967e-06 4.0434879925666483e-07 5.898303561867771e-07 5.436401132745045e-07 1.715780202292395e-22 7.083285417869107e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D07" channel="G1" sigma-stand="0.00026533621257356197" sigma-channel="2.319079279691864" sigma-noise="0.09542285807146242" total="2.321041640673852">
+      <budget-entry position="D07" channel="G1" sigma-stand="0.00026533621257356197" sigma-channel="2.3191260677615873" sigma-noise="0.09542285807146242" total="2.3210883891866665">
         <stand>4.8415144655881586e-08 4.772680025689106e-05 0.0 0.00011485874458501442 5.597813638779286e-20 0.0002343777393193506 7.615911575769046e-16 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.5677278162730428 0.10199201061515611 0.14861869074364292 0.14513217058251227 5.593423822661433e-16 2.2331989440956233</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5677735453750459 0.10205235319545329 0.1486598639578633 0.14517741831618208 5.593445841853731e-16 2.2332247146976814</channel-parameters>
       </budget-entry>
       <budget-entry position="D07" channel="G2" sigma-stand="5.385998077957417" sigma-channel="1.0503569536684083" sigma-noise="0.09202779856449517" total="5.488232333054897">
         <stand>9.928099722901829e-09 4.772458706346749e-05 0.0 0.00011485341834028852 2.669726504648583e-20 5.385998076521385 3.807981623947471e-16 0.0</stand>
         <channel-parameters>0.14602283961572726 0.49545650022062976 0.11901617998771392 0.1535577891857449 0.15390964303754778 2.792833275746287e-16 0.8803504375422532</channel-parameters>
       </budget-entry>
-      <budget-entry position="D07" channel="G3" sigma-stand="5.385740148044415" sigma-channel="2.2343543711651854" sigma-noise="0.09601428636372535" total="5.831616854817228">
+      <budget-entry position="D07" channel="G3" sigma-stand="5.385740148044415" sigma-channel="2.2343677797794155" sigma-noise="0.09601428636372535" total="5.831621992272802">
         <stand>3.472931486651232e-08 4.7721731874289904e-05 0.0 0.0001148465470762874 2.7127866095622697e-20 5.385740146608485 3.8080548261258243e-16 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.6924384355064545 0.10060991650389849 0.15386371183547018 0.15249123859755837 2.8965894556705817e-16 2.1067980674905535</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6924490536810904 0.10062712333214084 0.15387579029407414 0.1525026605183879 2.896592604971994e-16 2.106805441710338</channel-parameters>
       </budget-entry>
       <budget-entry position="D08" channel="A1" sigma-stand="3.8490196111943364e-07" sigma-channel="2.4472599967462292e-06" sigma-noise="2.2322121224306745e-07" total="2.4873798907571808e-06">
         <stand>3.8490168992584375e-07 2.9019253088893565e-17 0.0 6.983738613618593e-17 1.0652318939285408e-31 4.5690897962366894e-10 4.757469902718584e-22 0.0</stand>
@@ -6308,17 +6308,17 @@
         <stand>3.847850449786986e-07 5.960450387841233e-17 0.0 1.4344348354043677e-16 4.1904342886159514e-32 3.3652303889831627e-06 2.379068943744355e-22 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439663790659584e-06 4.042557075505743e-07 5.896945617581493e-07 5.435149530520998e-07 1.7157715708878287e-22 7.083295168961645e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D08" channel="G1" sigma-stand="0.00026514682820481247" sigma-channel="2.318552137335921" sigma-noise="0.09542285807146242" total="2.3205149440782176">
+      <budget-entry position="D08" channel="G1" sigma-stand="0.00026514682820481247" sigma-channel="2.3185989194559893" sigma-noise="0.09542285807146242" total="2.320561686628444">
         <stand>4.8415144655881586e-08 4.772680025689105e-05 0.0 0.00011485874458501436 5.167212589642418e-20 0.00023416331799118185 7.613155729054571e-16 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.5675970248809261 0.10199201061515611 0.14861869074364292 0.14513217058251227 5.591298640006723e-16 2.2326847790664757</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.567642743447999 0.10205235319545329 0.1486598639578633 0.14517741831618208 5.591320650832983e-16 2.2327105437351875</channel-parameters>
       </budget-entry>
       <budget-entry position="D08" channel="G2" sigma-stand="5.384758078839308" sigma-channel="1.050133356413119" sigma-noise="0.09202779856449517" total="5.486972639770068">
         <stand>9.928099722901829e-09 4.772458706346748e-05 0.0 0.00011485341834028851 2.540546189907522e-20 5.384758077402944 3.8065132743699145e-16 0.0</stand>
         <channel-parameters>0.14602283961572726 0.4953425913884036 0.11901617998771392 0.1535577891857449 0.15390964303754778 2.7917184831845632e-16 0.8801477658781146</channel-parameters>
       </budget-entry>
-      <budget-entry position="D08" channel="G3" sigma-stand="5.384499811372998" sigma-channel="2.2338473503473226" sigma-noise="0.09601428636372535" total="5.830277090028872">
+      <budget-entry position="D08" channel="G3" sigma-stand="5.384499811372998" sigma-channel="2.233860757283742" sigma-noise="0.09601428636372535" total="5.830282226856096">
         <stand>3.472931486651232e-08 4.7721731874289904e-05 0.0 0.00011484654707628739 1.8085244063748462e-20 5.384499809936737 3.806698432821043e-16 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.6922787493228945 0.10060991650389849 0.15386371183547018 0.15249123859755837 2.8954922105869737e-16 2.1063128319633027</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6922893650488279 0.10062712333214084 0.15387579029407414 0.1525026605183879 2.8954953586954124e-16 2.106320204484665</channel-parameters>
       </budget-entry>
       <budget-entry position="D09" channel="A1" sigma-stand="2.8008331903010527e-06" sigma-channel="1.7842061153028408e-06" sigma-noise="2.2322121224306745e-07" total="3.328345795041629e-06">
         <stand>5.44232463967597e-07 1.2773099280645471e-16 0.0 3.0739587400327787e-16 2.858894421205275e-32 2.7474492480038875e-06 4.6335580765799204e-10 0.0</stand>
@@ -6332,17 +6332,17 @@
         <stand>2.7215594785388e-07 5.304130565706353e-17 0.0 1.2764856948566772e-16 4.6212265986605815e-32 2.7466194487948895e-06 3.3652185708768775e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120391329490097e-06 2.859932634111804e-07 4.171134801894072e-07 7.686845096722465e-07 2.4269773132543403e-06 2.503179846415669e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D09" channel="G1" sigma-stand="4.397309966957346" sigma-channel="1.7877120522623173" sigma-noise="0.09542285807146242" total="4.747773672907007">
+      <budget-entry position="D09" channel="G1" sigma-stand="4.397309966957346" sigma-channel="1.7877710664603501" sigma-noise="0.09542285807146242" total="4.747795894245847">
         <stand>4.6851066599097e-09 6.749163194296698e-05 0.0 0.00016242455126339142 5.442488187094783e-21 4.397309957193447 0.00023437773931843126 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.8028376040523122 0.14422938903320692 0.1050890528277711 0.102637111161682 0.0001721346365626691 1.5792095667168142</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.802902270678881 0.14431472094730938 0.10511816662269587 0.1026691102467356 0.00017213531419157474 1.5792277904319103</channel-parameters>
       </budget-entry>
       <budget-entry position="D09" channel="G2" sigma-stand="6.952950400439171" sigma-channel="3.988790162862783" sigma-noise="0.09202779856449517" total="8.016385429233475">
         <stand>8.151450099949847e-09 3.3746311367190215e-05 0.0 8.121346784505684e-05 5.68393384860666e-20 4.397106319267334 5.3859980765213855 0.0</stand>
         <channel-parameters>0.14602283961572726 0.3503399257303554 0.084156978922787 0.21715351387036957 0.10884078728799473 3.9501216196625952 0.311192958322873</channel-parameters>
       </budget-entry>
-      <budget-entry position="D09" channel="G3" sigma-stand="6.952584123791495" sigma-channel="4.202095431238821" sigma-noise="0.09601428636372535" total="8.124361559828666">
+      <budget-entry position="D09" channel="G3" sigma-stand="6.952584123791495" sigma-channel="4.202102780625597" sigma-noise="0.09601428636372535" total="8.12436536109282">
         <stand>3.2494159320969954e-08 3.374715537074482e-05 0.0 8.121549901387989e-05 4.478250911023429e-20 4.396843079286811 5.3857401466084855 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.48966858564773064 0.07114784712840534 0.10880235521605379 0.21564200439980585 4.096652709047003 0.7447452123941125</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.4896760944547084 0.07116001520117483 0.10881089631211739 0.2156581564484378 4.096657163110777 0.7447478191531391</channel-parameters>
       </budget-entry>
       <budget-entry position="D10" channel="A1" sigma-stand="2.8008279443874617e-06" sigma-channel="1.784123003649725e-06" sigma-noise="2.2322121224306745e-07" total="3.3282968280802533e-06">
         <stand>5.44232463967597e-07 1.2773099280645466e-16 0.0 3.0739587400327787e-16 2.3106132993302907e-32 2.7474439012397756e-06 4.5690897962309446e-10 0.0</stand>
@@ -6356,17 +6356,17 @@
         <stand>2.7215594785388e-07 5.3041305657063517e-17 0.0 1.2764856948566774e-16 7.205980458928366e-32 2.746608466733386e-06 3.3652303889831623e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120375292271007e-06 2.8592742025579e-07 4.1701744971874517e-07 7.685075383232963e-07 2.426985836408256e-06 2.5031698377211484e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D10" channel="G1" sigma-stand="4.396298281884274" sigma-channel="1.7873081689829446" sigma-noise="0.09542285807146242" total="4.746684589906339">
+      <budget-entry position="D10" channel="G1" sigma-stand="4.396298281884274" sigma-channel="1.7873671757465797" sigma-noise="0.09542285807146242" total="4.7467068085228785">
         <stand>4.6851066599097e-09 6.749163194296696e-05 0.0 0.00016242455126339142 3.573221279208393e-21 4.396298272129554 0.0002341633179902628 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.8026529359050066 0.14422938903320692 0.1050890528277711 0.102637111161682 0.00017197715856367952 1.578846239421955</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.802717587657003 0.14431472094730938 0.10511816662269587 0.1026691102467356 0.0001719778355726539 1.5788644589443377</channel-parameters>
       </budget-entry>
       <budget-entry position="D10" channel="G2" sigma-stand="6.951349737619294" sigma-channel="3.9878768979467227" sigma-noise="0.09202779856449517" total="8.014542684619355">
         <stand>8.151450099949847e-09 3.374631136719023e-05 0.0 8.121346784505684e-05 4.8227317503329235e-20 4.396094131704769 5.384758077402947 0.0</stand>
         <channel-parameters>0.14602283961572726 0.35025942368470375 0.084156978922787 0.21715351387036957 0.10884078728799473 3.9492121972572183 0.3111213235660348</channel-parameters>
       </budget-entry>
-      <budget-entry position="D10" channel="G3" sigma-stand="6.950983461701984" sigma-channel="4.2011320871026765" sigma-noise="0.09601428636372535" total="8.122493499001653">
+      <budget-entry position="D10" channel="G3" sigma-stand="6.950983461701984" sigma-channel="4.201139435557324" sigma-noise="0.09601428636372535" total="8.122497299786275">
         <stand>3.2494159320969954e-08 3.374715537074481e-05 0.0 8.12154990138799e-05 4.3490705962823684e-20 4.395831306352747 5.384499809936738 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.48955543128599593 0.07114784712840534 0.10880235521605379 0.21564200439980585 4.095709249383498 0.7445738364693668</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.4895629383578117 0.07116001520117483 0.10881089631211739 0.2156581564484378 4.0957137024215005 0.7445764426285431</channel-parameters>
       </budget-entry>
       <budget-entry position="D11" channel="A1" sigma-stand="4.758121960817083e-06" sigma-channel="3.5124720953289613e-06" sigma-noise="2.2322121224306745e-07" total="5.9183623177421046e-06">
         <stand>6.446188789286621e-11 3.498978643215797e-17 0.0 8.420600000971505e-17 1.2218836430356793e-31 2.7474492480038875e-06 3.884745451055621e-06 0.0</stand>
@@ -6380,17 +6380,17 @@
         <stand>4.7144887244626914e-07 6.414208859158973e-17 0.0 1.5436358044193522e-16 5.208670657812351e-32 2.74661944879489e-06 1.9426669905099587e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.410121421446819e-07 4.954189045863533e-07 7.221945678478925e-07 3.7068477435135157e-11 1.4010408577851194e-06 4.336195205097987e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D11" channel="G1" sigma-stand="7.616044501856631" sigma-channel="4.575683610900296" sigma-noise="0.09542285807146242" total="8.88538799845931">
+      <budget-entry position="D11" channel="G1" sigma-stand="7.616044501856631" sigma-channel="4.575707058128025" sigma-noise="0.09542285807146242" total="8.885400073035866">
         <stand>1.1241161730891654e-08 2.542979499568901e-09 0.0 6.119903937733572e-09 5.253332799469791e-20 4.397309957193446 6.218343750117711 0.0</stand>
-        <channel-parameters>0.12281317441749616 3.0347429802860456e-05 5.4343385837330965e-06 0.1820277653212265 0.17774975107021676 4.5669539460571205 5.9502155127782704e-05</channel-parameters>
+        <channel-parameters>0.12286322587894685 3.0349874214906527e-05 5.4375537572586814e-06 0.1820781941612205 0.1778051679592774 4.566971924426067 5.950284176896416e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="D11" channel="G2" sigma-stand="5.385329805760724" sigma-channel="2.436565741683076" sigma-noise="0.09202779856449517" total="5.911607128866656">
         <stand>7.011191603082919e-11 5.845765630766588e-05 0.0 0.00014068349394345364 2.798906819389643e-20 4.397106319267334 3.1092174434518043 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6068827164487218 0.14578244407899524 6.021208203480012e-06 0.1884825693033909 2.2803177552457243 0.5390696128256275</channel-parameters>
       </budget-entry>
-      <budget-entry position="D11" channel="G3" sigma-stand="5.385159938921175" sigma-channel="2.8363753487904613" sigma-noise="0.09601428636372535" total="6.087215408556991">
+      <budget-entry position="D11" channel="G3" sigma-stand="5.385159938921175" sigma-channel="2.8363859476937843" sigma-noise="0.09601428636372535" total="6.087220347188215">
         <stand>2.7877522605352e-08 5.845485467623505e-05 0.0 0.000140676751570883 2.669726504648583e-20 4.3968430792868105 3.1092954958772054 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.8481748649296939 0.12323815203764625 0.18842597160800692 2.7067967052490487e-06 2.365079537755679 1.2900042294841518</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8481878712395344 0.12325922886375548 0.1884407632393203 2.706999450127727e-06 2.365082109175772 1.2900087447601332</channel-parameters>
       </budget-entry>
       <budget-entry position="D12" channel="A1" sigma-stand="4.758138087961542e-06" sigma-channel="3.512425513889349e-06" sigma-noise="2.2322121224306745e-07" total="5.918347638008977e-06">
         <stand>6.446188789286621e-11 3.498978643215798e-17 0.0 8.420600000971502e-17 1.049566719017827e-31 2.7474439012397756e-06 3.8847689853446044e-06 0.0</stand>
@@ -6404,17 +6404,17 @@
         <stand>4.7144887244626914e-07 6.414208859158975e-17 0.0 1.5436358044193522e-16 5.365322406919489e-32 2.7466084667333854e-06 1.9426572177102026e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.410102027868275e-07 4.953048461517981e-07 7.22028299703721e-07 3.70599432987337e-11 1.4010338096951379e-06 4.3361778672893385e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D12" channel="G1" sigma-stand="7.614291432941674" sigma-channel="4.574634135637609" sigma-noise="0.09542285807146242" total="8.883344923087945">
+      <budget-entry position="D12" channel="G1" sigma-stand="7.614291432941674" sigma-channel="4.574657579980687" sigma-noise="0.09542285807146242" total="8.883356996185972">
         <stand>1.1241161730891654e-08 2.54297949956633e-09 0.0 6.119903937718931e-09 7.061857205844638e-20 4.396298272129553 6.216912057303021 0.0</stand>
-        <channel-parameters>0.12281317441749616 3.0144951435056152e-05 5.4343385837330965e-06 0.1820277653212265 0.17774975107021676 4.565902464277995 5.948846552159202e-05</channel-parameters>
+        <channel-parameters>0.12286322587894685 3.0147379537959584e-05 5.4375537572586814e-06 0.1820781941612205 0.1778051679592774 4.565920438507656 5.9489152004798565e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="D12" channel="G2" sigma-stand="5.384090144388976" sigma-channel="2.4360122798543844" sigma-noise="0.09202779856449517" total="5.910249709294565">
         <stand>7.011191603082919e-11 5.845765630766589e-05 0.0 0.0001406834939434536 3.703169022577066e-20 4.396094131704768 3.108501736349566 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6067431382957658 0.14578244407899524 6.021208203480012e-06 0.1884825693033909 2.2797928515866936 0.5389455222265285</channel-parameters>
       </budget-entry>
-      <budget-entry position="D12" channel="G3" sigma-stand="5.3839202707154215" sigma-channel="2.8357277106738836" sigma-noise="0.09601428636372535" total="6.085816943820286">
+      <budget-entry position="D12" channel="G3" sigma-stand="5.3839202707154215" sigma-channel="2.8357383082761243" sigma-noise="0.09601428636372535" total="6.085821881852202">
         <stand>2.7877522605352e-08 5.8454854676235065e-05 0.0 0.000140676751570883 2.1099451407706538e-20 4.395831306352747 3.1085791906114593 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.8479798768996408 0.12323815203764625 0.18842597160800692 2.7067967052490487e-06 2.364534681556244 1.2897073821005443</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8479928802194437 0.12325922886375548 0.1884407632393203 2.706999450127727e-06 2.364537252383945 1.2897118963374994</channel-parameters>
       </budget-entry>
       <budget-entry position="D13" channel="A1" sigma-stand="4.6910229714044464e-06" sigma-channel="2.2801089541944704e-06" sigma-noise="2.2322121224306745e-07" total="5.220576699066615e-06">
         <stand>1.126638707766254e-07 1.1083916182525953e-16 0.0 2.6674419633372383e-16 2.780568546651706e-32 4.689669845854453e-06 3.2764203369747207e-10 0.0</stand>
@@ -6428,17 +6428,17 @@
         <stand>4.645274308713392e-07 7.965261579478326e-17 0.0 1.9169102902054165e-16 4.934530096874859e-32 5.684802350048695e-07 2.3795688716419424e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.49117451254461e-07 4.881455538507419e-07 7.120168149755974e-07 1.591304187608767e-07 1.716132115988052e-06 3.238623708125014e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D13" channel="G1" sigma-stand="7.506400725085732" sigma-channel="2.715459705045021" sigma-noise="0.09542285807146242" total="7.983036939481949">
+      <budget-entry position="D13" channel="G1" sigma-stand="7.506400725085732" sigma-channel="2.715500675206732" sigma-noise="0.09542285807146242" total="7.9830508757277965">
         <stand>3.7547547788105935e-08 1.3975846514235012e-05 0.0 3.3634104454888766e-05 2.9536803532255205e-21 7.5064007231678325 0.00016573008883177413 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.16624793625812048 0.02986633669894602 0.17939846591888448 0.17519933929104006 0.0001217175687909406 2.6957799106487825</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.16626132712715497 0.02988400682633707 0.17944816633968033 0.1752539610403845 0.00012171804794693493 2.695811019328776</channel-parameters>
       </budget-entry>
       <budget-entry position="D13" channel="G2" sigma-stand="3.915841741045031" sigma-channel="2.898256366169502" sigma-noise="0.09202779856449517" total="4.872594341894393">
         <stand>1.2784172280538476e-08 5.760862474967851e-05 0.0 0.00013864022478778868 4.3490705962823684e-20 0.9106749575038801 3.808475763365972 0.0</stand>
         <channel-parameters>0.14602283961572726 0.5980685600714741 0.14366511842070737 0.044968968178970795 0.18579261104287453 2.7931577837750083 0.402455113119065</channel-parameters>
       </budget-entry>
-      <budget-entry position="D13" channel="G3" sigma-stand="3.9156082382825157" sigma-channel="3.1758502809058164" sigma-noise="0.09601428636372535" total="5.042542178863891">
+      <budget-entry position="D13" channel="G3" sigma-stand="3.9156082382825157" sigma-channel="3.1758597914694797" sigma-noise="0.09601428636372535" total="5.042548168730211">
         <stand>1.580493643259746e-09 5.7607202626686276e-05 0.0 0.00013863680232366668 4.693551435591863e-20 0.9104336273292827 3.808293379375491 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.8358754721289283 0.12145107938583809 0.18573295719973298 0.044654334735892726 2.8967709107333763 0.9631168101731917</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8358882898341305 0.12147185057754024 0.18574753742666344 0.0446576794413377 2.8967740602320746 0.9631201812770228</channel-parameters>
       </budget-entry>
       <budget-entry position="D14" channel="A1" sigma-stand="4.691035827900834e-06" sigma-channel="2.2800207405094052e-06" sigma-noise="2.2322121224306745e-07" total="5.220549724444504e-06">
         <stand>1.126638707766254e-07 1.1083916182525952e-16 0.0 2.6674419633372383e-16 1.840658052008876e-32 4.689682706376625e-06 3.2308343787685247e-10 0.0</stand>
@@ -6452,17 +6452,17 @@
         <stand>4.645274308713392e-07 7.965261579478325e-17 0.0 1.916910290205416e-16 5.091181845981997e-32 5.684793799276873e-07 2.3795772283050373e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.491198595783784e-07 4.880331699324219e-07 7.118528900172616e-07 1.5909378276195557e-07 1.716138142767983e-06 3.23863768040444e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D14" channel="G1" sigma-stand="7.504672996015881" sigma-channel="2.7148413636330115" sigma-noise="0.09542285807146242" total="7.981202035324332">
+      <budget-entry position="D14" channel="G1" sigma-stand="7.504672996015881" sigma-channel="2.714882328528039" sigma-noise="0.09542285807146242" total="7.981215969808506">
         <stand>3.7547547788105935e-08 1.3975846514235012e-05 0.0 3.363410445488876e-05 5.483461516904621e-21 7.504672994100886 0.00016557847005659507 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.16620941764703995 0.02986633669894602 0.17939846591888448 0.17519933929104006 0.00012160621502996728 2.6951594298760373</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.16622280541349352 0.02988400682633707 0.17944816633968033 0.1752539610403845 0.000121606693747604 2.6951905313958253</channel-parameters>
       </budget-entry>
       <budget-entry position="D14" channel="G2" sigma-stand="3.9149402149849326" sigma-channel="2.897595322399273" sigma-noise="0.09202779856449517" total="4.8714766400964145">
         <stand>1.2784172280538476e-08 5.7608624749678526e-05 0.0 0.00013864022478778868 5.468633324038225e-20 0.9104653141598937 3.8075989515806588 0.0</stand>
         <channel-parameters>0.14602283961572726 0.5979307472650167 0.14366511842070737 0.044968968178970795 0.18579261104287453 2.7925147250252036 0.40236245603332776</channel-parameters>
       </budget-entry>
-      <budget-entry position="D14" channel="G3" sigma-stand="3.9147066465935034" sigma-channel="3.1751239174355925" sigma-noise="0.09601428636372535" total="5.041384607738318">
+      <budget-entry position="D14" channel="G3" sigma-stand="3.9147066465935034" sigma-channel="3.1751334268296842" sigma-noise="0.09601428636372535" total="5.041390596873099">
         <stand>1.580493643259746e-09 5.7607202626686276e-05 0.0 0.00013863680232366668 5.2102726945561045e-20 0.910224700137395 3.8074163289039444 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.8356833819640186 0.12145107938583809 0.18573295719973298 0.044654334735892726 2.8961037840075363 0.9628948779199206</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8356961967236205 0.12147185057754024 0.18574753742666344 0.0446576794413377 2.896106932780905 0.9628982482469438</channel-parameters>
       </budget-entry>
       <budget-entry position="D15" channel="A1" sigma-stand="4.691027256902747e-06" sigma-channel="2.097782605542635e-06" sigma-noise="2.2322121224306745e-07" total="5.143564551429001e-06">
         <stand>1.126638707766254e-07 1.1083916182525953e-16 0.0 2.667441963337238e-16 6.396613088541482e-33 4.689674132695176e-06 3.2612250175726557e-10 0.0</stand>
@@ -6476,17 +6476,17 @@
         <stand>4.645274308713393e-07 7.965261579478327e-17 0.0 1.9169102902054165e-16 1.7231692401785219e-32 5.684799499791422e-07 2.379571657196307e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.491182540291001e-07 1.6275264592302068e-07 2.3739357997797767e-07 5.3055684919932633e-08 1.7161341249146953e-06 3.2386283655514895e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D15" channel="G1" sigma-stand="2.5027094849541087" sigma-channel="0.9432749980924536" sigma-noise="0.09542285807146242" total="2.676271288555797">
+      <budget-entry position="D15" channel="G1" sigma-stand="2.5027094849541087" sigma-channel="0.9433118207514171" sigma-noise="0.09542285807146242" total="2.6762842672427642">
         <stand>3.754754778810594e-08 1.3975846514235012e-05 0.0 3.363410445488876e-05 1.9809882213492752e-20 2.502709484078259 5.529390253565102e-05 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.05542881828973365 0.02986633669894602 0.1793984659188845 0.17519933929104012 4.060964085063796e-05 0.8988001304738422</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.05543328294693879 0.02988400682633707 0.17944816633968033 0.17525396104038451 4.0609800715421936e-05 0.898810502420575</channel-parameters>
       </budget-entry>
       <budget-entry position="D15" channel="G2" sigma-stand="1.3055810967080388" sigma-channel="1.001762317383074" sigma-noise="0.09202779856449517" total="1.6481926029195433">
         <stand>1.278417228053847e-08 5.760862474967851e-05 0.0 0.00013864022478778868 5.0667390115104816e-20 0.30362820028262244 1.2697841917170947 0.0</stand>
         <channel-parameters>0.1460228396157273 0.19940212429264376 0.1436651184207073 0.04496896817897081 0.18579261104287464 0.931266947508271 0.13418259006826758</channel-parameters>
       </budget-entry>
-      <budget-entry position="D15" channel="G3" sigma-stand="1.3055032843302938" sigma-channel="1.0872151583501504" sigma-noise="0.09601428636372535" total="1.7016446071755">
+      <budget-entry position="D15" channel="G3" sigma-stand="1.3055032843302938" sigma-channel="1.0872240673381575" sigma-noise="0.09601428636372535" total="1.7016502993219393">
         <stand>1.580493643259745e-09 5.760720262668627e-05 0.0 0.0001386368023236667 2.124298509075216e-20 0.3035475181737233 1.2697234766156782 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.27868918743127935 0.12145107938583816 0.18573295719973296 0.04465433473589274 0.9658126791530715 0.32111291414215454</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.2786934609815469 0.12147185057754031 0.18574753742666342 0.044657679441337715 0.9658137292277476 0.3211140381023675</channel-parameters>
       </budget-entry>
       <budget-entry position="D16" channel="A1" sigma-stand="4.691031542401543e-06" sigma-channel="2.0977506456922687e-06" sigma-noise="2.2322121224306745e-07" total="5.143555425277712e-06">
         <stand>1.126638707766254e-07 1.1083916182525952e-16 0.0 2.667441963337238e-16 2.7022426720981366e-32 4.6896784195359e-06 3.2460296981705897e-10 0.0</stand>
@@ -6500,17 +6500,17 @@
         <stand>4.645274308713393e-07 7.965261579478327e-17 0.0 1.9169102902054165e-16 5.221724970237945e-34 5.684796649534147e-07 2.3795744427506722e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.491190568037393e-07 1.626402620047006e-07 2.372296550196421e-07 5.301904892101147e-08 1.7161361338413393e-06 3.238633022977964e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D16" channel="G1" sigma-stand="2.500981755884421" sigma-channel="0.9426815273549027" sigma-noise="0.09542285807146242" total="2.6744464337738045">
+      <budget-entry position="D16" channel="G1" sigma-stand="2.500981755884421" sigma-channel="0.9427183591815174" sigma-noise="0.09542285807146242" total="2.6744594163769135">
         <stand>3.754754778810594e-08 1.3975846514235022e-05 0.0 3.363410445488873e-05 1.9809882213492752e-20 2.500981755011314 5.5142283760472024e-05 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.055390299678653165 0.02986633669894602 0.1793984659188845 0.17519933929104012 4.049828708966469e-05 0.8981796497010978</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.05539476123327738 0.02988400682633707 0.17944816633968033 0.17525396104038451 4.049844651609106e-05 0.8981900144876253</channel-parameters>
       </budget-entry>
       <budget-entry position="D16" channel="G2" sigma-stand="1.304679570653243" sigma-channel="1.0011246858632246" sigma-noise="0.09202779856449517" total="1.6470909308332975">
         <stand>1.278417228053847e-08 5.7608624749678526e-05 0.0 0.00013864022478778868 3.2295078685265114e-20 0.3034185569386359 1.2689073799317823 0.0</stand>
         <channel-parameters>0.1460228396157273 0.1992643114861866 0.1436651184207073 0.04496896817897081 0.18579261104287464 0.9306238887584664 0.13408993298253002</channel-parameters>
       </budget-entry>
-      <budget-entry position="D16" channel="G3" sigma-stand="1.304601692646586" sigma-channel="1.0865077520786535" sigma-noise="0.09601428636372535" total="1.7005009305993577">
+      <budget-entry position="D16" channel="G3" sigma-stand="1.304601692646586" sigma-channel="1.0865166636084678" sigma-noise="0.09601428636372535" total="1.7005066244919922">
         <stand>1.580493643259745e-09 5.7607202626686276e-05 0.0 0.00013863680232366668 1.2056829375832309e-20 0.3033385909818357 1.2688464261441332 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.2784970972663696 0.12145107938583816 0.18573295719973296 0.04465433473589274 0.9651455524272325 0.32089098188888293</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.27850136787103674 0.12147185057754031 0.18574753742666342 0.044657679441337715 0.9651466017765787 0.3208921050722881</channel-parameters>
       </budget-entry>
       <budget-entry position="D17" channel="A1" sigma-stand="1.0384443037798837e-06" sigma-channel="1.679892801944017e-06" sigma-noise="2.2322121224306745e-07" total="1.987519586739077e-06">
         <stand>6.569970608500772e-07 6.979974053700891e-17 0.0 1.6797921769924296e-16 3.0155461703124137e-32 8.041898573955936e-07 3.276420336971357e-10 0.0</stand>
@@ -6524,17 +6524,17 @@
         <stand>7.964079833587761e-08 4.640881968587251e-18 0.0 1.11686908363859e-17 6.814351086160518e-32 3.3158262401585777e-06 2.379568871641942e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.099958468057032e-06 8.369000198730962e-08 1.221292742430965e-07 9.27953640003727e-07 1.716132115988052e-06 6.778654595985052e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D17" channel="G1" sigma-stand="1.2876653719166253" sigma-channel="1.0955918849335105" sigma-noise="0.09542285807146242" total="1.6933721416770355">
+      <budget-entry position="D17" channel="G1" sigma-stand="1.2876653719166253" sigma-channel="1.0956856702244344" sigma-noise="0.09542285807146242" total="1.6934328211685503">
         <stand>3.092180640849713e-08 8.147173472620207e-05 0.0 0.0001960688988041634 1.7083697141110047e-21 1.2876653437466044 0.00016573008883123564 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.9691360153744155 0.17410482136460056 0.030780102152907957 0.030048544683394456 0.0001217175687905451 0.4624403235685244</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.969214076935663 0.1742078287874365 0.030788629450069074 0.030057912892672543 0.00012171804794653941 0.462445660023472</channel-parameters>
       </budget-entry>
       <budget-entry position="D17" channel="G2" sigma-stand="6.532758671203961" sigma-channel="2.934928780993002" sigma-noise="0.09202779856449517" total="7.162346816609779">
         <stand>1.256280996181871e-09 9.884133534132777e-06 0.0 2.3787037113958067e-05 4.392130701196055e-20 5.307772434400424 3.808475763365972 0.0</stand>
         <channel-parameters>0.14602283961572726 0.10261298503749047 0.024649177459755135 0.26213247625347974 0.03186849352082726 2.7931577837750083 0.8425484152942774</channel-parameters>
       </budget-entry>
-      <budget-entry position="D17" channel="G3" sigma-stand="6.532545952294634" sigma-channel="3.5445619916861464" sigma-noise="0.09601428636372535" total="7.432852418481953">
+      <budget-entry position="D17" channel="G3" sigma-stand="6.532545952294634" sigma-channel="3.544570635438753" sigma-noise="0.09601428636372535" total="7.432856540499193">
         <stand>4.75341744528876e-08 9.881517809866915e-06 0.0 2.3780742143339045e-05 3.444808393094945e-20 5.307641487024406 3.8082933793754905 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.14337976245826647 0.020832829043199688 0.031863190835054685 0.2603095125036313 2.896770910733376 2.0163455900533767</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.1433819611105639 0.020836391981363292 0.03186569212809448 0.2603290102444218 2.896774060232074 2.016352647671177</channel-parameters>
       </budget-entry>
       <budget-entry position="D18" channel="A1" sigma-stand="1.0384601175854448e-06" sigma-channel="1.6798229227806265e-06" sigma-noise="2.2322121224306745e-07" total="1.9874687864995733e-06">
         <stand>6.569970608500772e-07 6.979974053700888e-17 0.0 1.6797921769924293e-16 3.133034982142767e-32 8.042102793840848e-07 3.2308343787651607e-10 0.0</stand>
@@ -6548,17 +6548,17 @@
         <stand>7.964079833587761e-08 4.640881968587253e-18 0.0 1.1168690836385897e-17 5.639462967856981e-32 3.315811564255438e-06 2.3795772283050373e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0999586083756757e-06 8.367073435233195e-08 1.2210115687877193e-07 9.277400007208112e-07 1.716138142767983e-06 6.778654413832946e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D18" channel="G1" sigma-stand="1.2873683815748764" sigma-channel="1.0953497039700633" sigma-noise="0.09542285807146242" total="1.692989617720247">
+      <budget-entry position="D18" channel="G1" sigma-stand="1.2873683815748764" sigma-channel="1.0954434771921662" sigma-noise="0.09542285807146242" total="1.6930502896972988">
         <stand>3.092180640849713e-08 8.147173472620203e-05 0.0 0.00019606889880416343 1.6557009822707776e-21 1.2873683534178666 0.0001655784700560567 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.9689131265897676 0.17410482136460056 0.030780102152907957 0.030048544683394456 0.00012160621502957194 0.46233366518374985</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.9689911701978627 0.1742078287874365 0.030788629450069074 0.030057912892672543 0.00012160669374720866 0.4623390004078843</channel-parameters>
       </budget-entry>
       <budget-entry position="D18" channel="G2" sigma-stand="6.531254806555226" sigma-channel="2.9342602725417053" sigma-noise="0.09202779856449517" total="7.160701209440028">
         <stand>1.256280996181871e-09 9.884133534132776e-06 0.0 2.3787037113958063e-05 3.186447763612825e-20 5.306550628365764 3.807598951580659 0.0</stand>
         <channel-parameters>0.14602283961572726 0.10258922056645672 0.024649177459755135 0.26213247625347974 0.03186849352082726 2.792514725025204 0.8423544513638819</channel-parameters>
       </budget-entry>
-      <budget-entry position="D18" channel="G3" sigma-stand="6.531041843055428" sigma-channel="3.5437513536139784" sigma-noise="0.09601428636372535" total="7.431143919691482">
+      <budget-entry position="D18" channel="G3" sigma-stand="6.531041843055428" sigma-channel="3.54375999626865" sigma-noise="0.09601428636372535" total="7.4311480411899185">
         <stand>4.75341744528876e-08 9.881517809866917e-06 0.0 2.378074214333904e-05 4.564371120850802e-20 5.3064195512109 3.8074163289039435 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.1433472062855431 0.020832829043199688 0.031863190835054685 0.2603095125036313 2.896103784007536 2.0158812956430663</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.14334940443860897 0.020836391981363292 0.03186569212809448 0.2603290102444218 2.896106932780904 2.015888351635742</channel-parameters>
       </budget-entry>
       <budget-entry position="D19" channel="A1" sigma-stand="1.0384495750283142e-06" sigma-channel="1.5400003190403423e-06" sigma-noise="2.2322121224306745e-07" total="1.8707769006795299e-06">
         <stand>6.569970608500771e-07 6.979974053700888e-17 0.0 1.679792176992429e-16 2.728351296949327e-32 8.041966647250908e-07 3.261225017569291e-10 0.0</stand>
@@ -6572,17 +6572,17 @@
         <stand>7.964079833587761e-08 4.6408819685872514e-18 0.0 1.1168690836385914e-17 1.7231692401785219e-32 3.3158213481908653e-06 2.379571657196307e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.099958514829913e-06 2.790308987409574e-08 4.0719130535806993e-08 3.0938909309554726e-07 1.7161341249146953e-06 6.778654535267684e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D19" channel="G1" sigma-stand="0.4293208340881705" sigma-channel="0.41883694250470016" sigma-noise="0.09542285807146242" total="0.6073271645755477">
+      <budget-entry position="D19" channel="G1" sigma-stand="0.4293208340881705" sigma-channel="0.41891647907901125" sigma-noise="0.09542285807146242" total="0.6073820188881497">
         <stand>3.092180640849713e-08 8.147173472620206e-05 0.0 0.00019606889880416343 3.321266401010633e-21 0.429320778025114 5.5293902535471544e-05 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.32311963471968796 0.17410482136460048 0.030780102152907968 0.030048544683394445 4.060964085050609e-05 0.15418232731776624</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.3231456612244879 0.1742078287874364 0.030788629450069084 0.03005791289267253 4.060980071529006e-05 0.15418410654635317</channel-parameters>
       </budget-entry>
       <budget-entry position="D19" channel="G2" sigma-stand="2.1780875120862913" sigma-channel="1.0193138082067135" sigma-noise="0.09202779856449517" total="2.406560816936848">
         <stand>1.2562809961818708e-09 9.884133534132772e-06 0.0 2.3787037113958077e-05 2.3108922970345258e-20 1.7696647468116937 1.2697841917170947 0.0</stand>
         <channel-parameters>0.1460228396157273 0.03421224983617474 0.024649177459755135 0.26213247625347985 0.03186849352082727 0.931266947508271 0.2809141264082243</channel-parameters>
       </budget-entry>
-      <budget-entry position="D19" channel="G3" sigma-stand="2.1780166873132756" sigma-channel="1.2138603600608426" sigma-noise="0.09601428636372535" total="2.4952820295766305">
+      <budget-entry position="D19" channel="G3" sigma-stand="2.1780166873132756" sigma-channel="1.2138682688809945" sigma-noise="0.09601428636372535" total="2.4952858769281674">
         <stand>4.753417445288757e-08 9.881517809866914e-06 0.0 2.3780742143339048e-05 2.124298509075216e-20 1.7696211409459708 1.269723476615678 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.04780410621032998 0.020832829043199694 0.0318631908350547 0.2603095125036313 0.9658126791530713 0.6722699614878958</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.04780483926083964 0.0208363919813633 0.031865692128094494 0.2603290102444218 0.9658137292277474 0.6722723145688707</channel-parameters>
       </budget-entry>
       <budget-entry position="D20" channel="A1" sigma-stand="1.0384548462968344e-06" sigma-channel="1.5399749103810095e-06" sigma-noise="2.2322121224306745e-07" total="1.8707589107086046e-06">
         <stand>6.569970608500771e-07 6.979974053700891e-17 0.0 1.6797921769924293e-16 7.297360645907529e-32 8.042034720545877e-07 3.2460296981672267e-10 0.0</stand>
@@ -6596,17 +6596,17 @@
         <stand>7.964079833587761e-08 4.64088196858725e-18 0.0 1.1168690836385914e-17 1.7231692401785219e-32 3.3158164562231517e-06 2.3795744427506722e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0999585616027944e-06 2.7883822239118125e-08 4.069101317148247e-08 3.0917545381263207e-07 1.7161361338413393e-06 6.778654474550315e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D20" channel="G1" sigma-stand="0.42902384377872804" sigma-channel="0.4186257472871598" sigma-noise="0.09542285807146242" total="0.6069715781360226">
+      <budget-entry position="D20" channel="G1" sigma-stand="0.42902384377872804" sigma-channel="0.4187052953727568" sigma-noise="0.09542285807146242" total="0.6070264448493067">
         <stand>3.092180640849713e-08 8.147173472620204e-05 0.0 0.00019606889880416343 1.271811456449294e-21 0.42902378769637634 5.514228376029259e-05 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.3228967459350398 0.17410482136460048 0.030780102152907968 0.030048544683394445 4.049828708953289e-05 0.15407566893299177</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.32292275448668745 0.1742078287874364 0.030788629450069084 0.03005791289267253 4.049844651595926e-05 0.1540774469307655</channel-parameters>
       </budget-entry>
       <budget-entry position="D20" channel="G2" sigma-stand="2.1765836474376514" sigma-channel="1.0186720630831212" sigma-noise="0.09202779856449517" total="2.404927912039702">
         <stand>1.2562809961818708e-09 9.884133534132772e-06 0.0 2.378703711395809e-05 2.3108922970345258e-20 1.7684429407770357 1.2689073799317823 0.0</stand>
         <channel-parameters>0.1460228396157273 0.034188485365140985 0.024649177459755135 0.26213247625347985 0.03186849352082727 0.9306238887584664 0.28072016247782894</channel-parameters>
       </budget-entry>
-      <budget-entry position="D20" channel="G3" sigma-stand="2.176512578074164" sigma-channel="1.2130711526968738" sigma-noise="0.09601428636372535" total="2.493585243621381">
+      <budget-entry position="D20" channel="G3" sigma-stand="2.176512578074164" sigma-channel="1.21307906366784" sigma-noise="0.09601428636372535" total="2.4935890921341115">
         <stand>4.753417445288757e-08 9.881517809866914e-06 0.0 2.3780742143339048e-05 2.124298509075216e-20 1.7683992051324648 1.2688464261441332 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.04777155003760654 0.020832829043199694 0.0318631908350547 0.2603095125036313 0.9651455524272325 0.6718056670775849</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.047772282588884635 0.0208363919813633 0.031865692128094494 0.2603290102444218 0.9651466017765787 0.6718080185334354</channel-parameters>
       </budget-entry>
       <budget-entry position="D21" channel="A1" sigma-stand="3.3753057379639502e-06" sigma-channel="2.795123205292514e-06" sigma-noise="2.2322121224306745e-07" total="4.388078197467808e-06">
         <stand>2.7221217647478296e-07 4.526122590257328e-17 0.0 1.089251229407045e-16 1.0025711942856856e-31 1.942412352195733e-06 2.7469298516250225e-06 0.0</stand>
@@ -6620,17 +6620,17 @@
         <stand>6.128058008590014e-08 8.750205468426665e-17 0.0 2.1058139442719122e-16 4.307923100446305e-32 4.321722109223667e-06 1.3736730025768538e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2650265430487133e-06 6.439628904199569e-08 9.277417208706798e-07 3.8438539924966233e-07 9.90685491259275e-07 8.074792186128415e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D21" channel="G1" sigma-stand="5.3852610271709125" sigma-channel="3.6271385166664096" sigma-noise="0.09542285807146242" total="6.493556473281298">
+      <budget-entry position="D21" channel="G1" sigma-stand="5.3852610271709125" sigma-channel="3.627168414861968" sigma-noise="0.09542285807146242" total="6.493573173714201">
         <stand>2.6285975409973327e-08 3.374974226403208e-05 0.0 8.122172460021188e-05 4.8227317503329235e-20 3.1092019596217813 4.397033033457217 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.40146543663223483 0.07212308499049107 0.023623783186976503 0.2283119963231883 3.2293241046236503 1.5790680427312678</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.4014977737018239 0.0721657559116845 0.02363032790272515 0.2283831769605466 3.2293368172502475 1.5790862648132096</channel-parameters>
       </budget-entry>
       <budget-entry position="D21" channel="G2" sigma-stand="2.307069580095467" sigma-channel="1.82606284581971" sigma-noise="0.09202779856449517" total="2.9437297226467103">
         <stand>6.970650027092788e-09 7.508218432932873e-05 0.0 0.00018069188351930605 2.7127866095622697e-20 0.6992520674138204 2.1985487384482703 0.0</stand>
         <channel-parameters>0.14602283961572726 0.779471707052952 0.1872409027264374 0.10857749640010295 0.024446750608040153 1.6124281479943368 0.24132198544606354</channel-parameters>
       </budget-entry>
-      <budget-entry position="D21" channel="G3" sigma-stand="7.2583280806612995" sigma-channel="2.9437636534641243" sigma-noise="0.09601428636372535" total="7.833153242287471">
+      <budget-entry position="D21" channel="G3" sigma-stand="7.2583280806612995" sigma-channel="2.943774073098262" sigma-noise="0.09601428636372535" total="7.833157158077949">
         <stand>4.4269719324999354e-08 7.5894639165633725e-06 0.0 1.8264712757563802e-05 3.186447763612825e-20 6.917330936552335 2.198603929847562 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.11012270394037815 0.016000578792199467 0.24203535629307937 0.1078256748895637 1.6723637791925865 2.4019019385408553</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.11012439261339493 0.016003315293934315 0.24205435631587102 0.10783375126387415 1.672365597461172 2.401910345683936</channel-parameters>
       </budget-entry>
       <budget-entry position="D22" channel="A1" sigma-stand="3.3753197287948956e-06" sigma-channel="2.7950598358140328e-06" sigma-noise="2.2322121224306745e-07" total="4.38804859441735e-06">
         <stand>2.7221217647478296e-07 4.526122590257328e-17 0.0 1.089251229407045e-16 1.2532139928571069e-31 1.9424131300583917e-06 2.7469464928803527e-06 0.0</stand>
@@ -6644,17 +6644,17 @@
         <stand>6.128058008590014e-08 8.750205468426662e-17 0.0 2.1058139442719124e-16 4.34708603772309e-32 4.321722700396601e-06 1.3736660921638754e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2650291887030843e-06 6.43814633261191e-08 9.275281303771111e-07 3.84296903642211e-07 9.90680507507055e-07 8.074786821510005e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D22" channel="G1" sigma-stand="5.38402150778082" sigma-channel="3.626308072696509" sigma-noise="0.09542285807146242" total="6.492064645102731">
+      <budget-entry position="D22" channel="G1" sigma-stand="5.38402150778082" sigma-channel="3.6263379672288645" sigma-noise="0.09542285807146242" total="6.492081343502602">
         <stand>2.6285975409973327e-08 3.374974226403208e-05 0.0 8.122172460021188e-05 6.37289552722565e-20 3.108486741871453 4.396020673759376 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.4013732319702601 0.07212308499049107 0.023623783186976503 0.2283119963231883 3.2285805947273376 1.5787044828325207</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.40140556161298674 0.0721657559116845 0.02363032790272515 0.2283831769605466 3.228593304427018 1.578722700719065</channel-parameters>
       </budget-entry>
       <budget-entry position="D22" channel="G2" sigma-stand="2.3065384799505875" sigma-channel="1.825651105865611" sigma-noise="0.09202779856449517" total="2.9430580754632962">
         <stand>6.970650027092788e-09 7.508218432932878e-05 0.0 0.00018069188351930608 2.84196692430333e-20 0.6990909803178301 2.198042657102935 0.0</stand>
         <channel-parameters>0.14602283961572726 0.779292121130414 0.1872409027264374 0.10857749640010295 0.024446750608040153 1.612056985057567 0.24126642024210138</channel-parameters>
       </budget-entry>
-      <budget-entry position="D22" channel="G3" sigma-stand="7.256656989597393" sigma-channel="2.9430925929887346" sigma-noise="0.09601428636372535" total="7.8313525919066995">
+      <budget-entry position="D22" channel="G3" sigma-stand="7.256656989597393" sigma-channel="2.9431030113339847" sigma-noise="0.09601428636372535" total="7.8313565072203035">
         <stand>4.4269719324999354e-08 7.589463916563369e-06 0.0 1.8264712757563812e-05 4.133770071713934e-20 6.9157384545780936 2.1980974255367522 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.11009690453048364 0.016000578792199467 0.24203535629307937 0.1078256748895637 1.6719785076791942 2.4013489224111377</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.11009859280788022 0.016003315293934315 0.24205435631587102 0.10783375126387415 1.6719803255288952 2.4013573276185505</channel-parameters>
       </budget-entry>
       <budget-entry position="D23" channel="A1" sigma-stand="3.3753104015715732e-06" sigma-channel="2.6514743365951173e-06" sigma-noise="2.2322121224306745e-07" total="4.298007000247329e-06">
         <stand>2.7221217647478296e-07 4.5261225902573284e-17 0.0 1.0892512294070451e-16 3.341903980952285e-32 1.9424126114832856e-06 2.746935398710133e-06 0.0</stand>
@@ -6668,17 +6668,17 @@
         <stand>6.128058008590013e-08 8.750205468426664e-17 0.0 2.105813944271913e-16 1.6187347407737632e-32 4.3217223062813105e-06 1.373670699105861e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2650274249335037e-06 2.147037158595743e-08 3.0931843712141615e-07 1.2815796495237119e-07 9.90683830008535e-07 8.074790397922278e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D23" channel="G1" sigma-stand="1.7955001841019331" sigma-channel="1.235849366720206" sigma-noise="0.09542285807146242" total="2.181799736496303">
+      <budget-entry position="D23" channel="G1" sigma-stand="1.7955001841019331" sigma-channel="1.2358775580347763" sigma-noise="0.09542285807146242" total="2.1818157051883653">
         <stand>2.628597540997334e-08 3.374974226403208e-05 0.0 8.122172460021189e-05 1.9233513528113444e-20 1.036639059124037 1.4660151310516862 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.13385254709806996 0.07212308499049107 0.023623783186976496 0.22831199632318827 1.0766892048399879 0.5264772008766713</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.13386332859688713 0.0721657559116845 0.023630327902725144 0.22838317696054655 1.076693443357826 0.5264832763024511</channel-parameters>
       </budget-entry>
       <budget-entry position="D23" channel="G2" sigma-stand="0.7692002488689779" sigma-channel="0.6571113344770202" sigma-noise="0.09202779856449517" total="1.0158412496383946">
         <stand>6.97065002709279e-09 7.508218432932873e-05 0.0 0.00018069188351930605 1.2200363058877931e-20 0.23313771816993686 0.7330182732645356 0.0</stand>
         <channel-parameters>0.1460228396157273 0.2598837643251634 0.18724090272643734 0.1085774964001029 0.024446750608040153 0.5375997703103691 0.0804591835500086</channel-parameters>
       </budget-entry>
-      <budget-entry position="D23" channel="G3" sigma-stand="2.4199997239802538" sigma-channel="1.0204120646720436" sigma-noise="0.09601428636372535" total="2.628090217054716">
+      <budget-entry position="D23" channel="G3" sigma-stand="2.4199997239802538" sigma-channel="1.0204217239292697" sigma-noise="0.09601428636372535" total="2.6280939674823696">
         <stand>4.426971932499933e-08 7.589463916563374e-06 0.0 1.8264712757563782e-05 8.612020982737364e-22 2.3063078061755258 0.7330368113861238 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.036716167783424215 0.016000578792199464 0.24203535629307937 0.10782567488956367 0.5575830169019929 0.8008183182235241</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.03671673080630322 0.016003315293934308 0.24205435631587102 0.10783375126387412 0.5575836231311494 0.8008211212497739</channel-parameters>
       </budget-entry>
       <budget-entry position="D24" channel="A1" sigma-stand="3.3753150651818876e-06" sigma-channel="2.651452069205578e-06" sigma-noise="2.2322121224306745e-07" total="4.297996925793877e-06">
         <stand>2.7221217647478296e-07 4.5261225902573284e-17 0.0 1.0892512294070446e-16 8.354759952380712e-32 1.9424128707708382e-06 2.746940945795243e-06 0.0</stand>
@@ -6692,17 +6692,17 @@
         <stand>6.128058008590013e-08 8.750205468426664e-17 0.0 2.105813944271913e-16 3.2896867312499057e-32 4.321722503338956e-06 1.3736683956348682e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2650283068182941e-06 2.145554587008085e-08 3.0910484662784743e-07 1.280694693449199e-07 9.90682168757795e-07 8.074788609716142e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D24" channel="G1" sigma-stand="1.7942606647131625" sigma-channel="1.2350367593297338" sigma-noise="0.09542285807146242" total="2.1803193921247264">
+      <budget-entry position="D24" channel="G1" sigma-stand="1.7942606647131625" sigma-channel="1.2350649589063858" sigma-noise="0.09542285807146242" total="2.180335365832027">
         <stand>2.628597540997334e-08 3.374974226403208e-05 0.0 8.122172460021185e-05 2.84196692430333e-20 1.0359238413737086 1.4650027713538445 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.13376034243609497 0.07212308499049107 0.023623783186976496 0.22831199632318827 1.075945694943675 0.526113640977925</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.13377111650804968 0.0721657559116845 0.023630327902725144 0.22838317696054655 1.0759499305345959 0.5261197122083072</channel-parameters>
       </budget-entry>
       <budget-entry position="D24" channel="G2" sigma-stand="0.7686691487393831" sigma-channel="0.6567298686572386" sigma-noise="0.09202779856449517" total="1.0151923444938447">
         <stand>6.97065002709279e-09 7.508218432932876e-05 0.0 0.00018069188351930605 1.6793440916337858e-20 0.23297663107394664 0.7325121919191999 0.0</stand>
         <channel-parameters>0.1460228396157273 0.25970417840262533 0.18724090272643734 0.1085774964001029 0.024446750608040153 0.5372286073735992 0.08040361834604634</channel-parameters>
       </budget-entry>
-      <budget-entry position="D24" channel="G3" sigma-stand="2.4183286329163955" sigma-channel="1.0197666250395223" sigma-noise="0.09601428636372535" total="2.6263008375876735">
+      <budget-entry position="D24" channel="G3" sigma-stand="2.4183286329163955" sigma-channel="1.0197762868848546" sigma-noise="0.09601428636372535" total="2.6263045892016943">
         <stand>4.426971932499933e-08 7.5894639165633725e-06 0.0 1.8264712757563785e-05 8.612020982737364e-22 2.3047153242012834 0.7325303070753144 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.036690368373529736 0.016000578792199464 0.24203535629307937 0.10782567488956367 0.5571977453886008 0.8002653020938069</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.036690931000788525 0.016003315293934308 0.24205435631587102 0.10783375126387412 0.557198351198873 0.8002681031843882</channel-parameters>
       </budget-entry>
       <budget-entry position="D25" channel="A1" sigma-stand="3.375675531635677e-06" sigma-channel="2.7809745478237004e-06" sigma-noise="2.2322121224306745e-07" total="4.379364387684851e-06">
         <stand>2.7212101359866843e-07 4.221804614322637e-18 0.0 1.0160144306223536e-17 1.0339015441071132e-31 1.943067636263127e-06 2.7469298516250225e-06 0.0</stand>
@@ -6716,17 +6716,17 @@
         <stand>6.054488092931174e-07 3.208556920896138e-18 0.0 7.721674570263735e-18 3.681316104017752e-32 4.37415634060219e-07 1.3736730025768536e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.840493762627792e-07 6.362318448800473e-07 9.359563165198595e-08 3.8443782199318764e-07 9.90685491259275e-07 1.942486117981654e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D25" channel="G1" sigma-stand="5.38545240382811" sigma-channel="3.6275163891967135" sigma-noise="0.09542285807146242" total="6.493926259947156">
+      <budget-entry position="D25" channel="G1" sigma-stand="5.38545240382811" sigma-channel="3.627545981869992" sigma-noise="0.09542285807146242" total="6.493942790502671">
         <stand>4.2183378786629733e-08 3.374614594793496e-05 0.0 8.121306974906274e-05 4.908851960160297e-20 3.1095334197994458 4.397033033457217 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.4014226424840603 0.07211539967516341 0.233802351258769 0.023064112348753742 3.2293241046236503 1.579152191486039</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.4014549761066843 0.07215806604941484 0.23386712369247462 0.023071303027489536 3.2293368172502475 1.579170414539038</channel-parameters>
       </budget-entry>
       <budget-entry position="D25" channel="G2" sigma-stand="7.2586625741367765" sigma-channel="1.9249927489110559" sigma-noise="0.09202779856449517" total="7.510143045524679">
         <stand>7.069803249627556e-09 7.589426045517447e-06 0.0 1.826462161755929e-05 4.564371120850802e-20 6.917699459318123 2.1985487384482703 0.0</stand>
         <channel-parameters>0.14602283961572726 0.0787901619439876 0.018926606845974924 0.10858601167440615 0.2421078551717421 1.612428147994337 1.0036815429672792</channel-parameters>
       </budget-entry>
-      <budget-entry position="D25" channel="G3" sigma-stand="2.3071233134582676" sigma-channel="2.0908418979261274" sigma-noise="0.09601428636372535" total="3.115069271912251">
+      <budget-entry position="D25" channel="G3" sigma-stand="2.3071233134582676" sigma-channel="2.090855934909306" sigma-noise="0.09601428636372535" total="3.1150786935860957">
         <stand>4.844948771147985e-09 7.507818435311657e-05 0.0 0.00018068225722456954 2.1960653505980276e-20 0.6992558221986462 2.198603929847561 0.0</stand>
-        <channel-parameters>0.1312265096262464 1.0893779385275733 0.15828448722123736 0.024439208258291836 0.10782950287817489 1.6723637791925856 0.5775604616857131</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.0893946435580897 0.158311557852838 0.024441126761113197 0.1078375795392099 1.6723655974611709 0.5775624832642636</channel-parameters>
       </budget-entry>
       <budget-entry position="D26" channel="A1" sigma-stand="3.375684273179566e-06" sigma-channel="2.7809169028208097e-06" sigma-noise="2.2322121224306745e-07" total="4.37933452047016e-06">
         <stand>2.7212101359866843e-07 4.221804614322638e-18 0.0 1.0160144306223543e-17 1.1122274186606824e-31 1.943059296934146e-06 2.7469464928803527e-06 0.0</stand>
@@ -6740,17 +6740,17 @@
         <stand>6.054488092931174e-07 3.2085569208961367e-18 0.0 7.721674570263744e-18 4.34708603772309e-32 4.3743175621347484e-07 1.3736660921638751e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.840492792509698e-07 6.36085367610873e-07 9.357408348107731e-08 3.843493143166448e-07 9.90680507507055e-07 1.9425052727273798e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D26" channel="G1" sigma-stand="5.3842127093777945" sigma-channel="3.6266860203095534" sigma-noise="0.09542285807146242" total="6.492434328630259">
+      <budget-entry position="D26" channel="G1" sigma-stand="5.3842127093777945" sigma-channel="3.6267156092499238" sigma-noise="0.09542285807146242" total="6.492450857114356">
         <stand>4.2183378786629733e-08 3.3746145947934956e-05 0.0 8.121306974906275e-05 5.167212589642418e-20 3.1088178988115662 4.396020673759376 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.40133047697246776 0.07211539967516341 0.233802351258769 0.023064112348753742 3.2285805947273376 1.5787886122272656</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.40136280317138273 0.07215806604941484 0.23386712369247462 0.023071303027489536 3.228593304427018 1.5788068310846437</channel-parameters>
       </budget-entry>
       <budget-entry position="D26" channel="G2" sigma-stand="7.25699155925091" sigma-channel="1.9245606451820187" sigma-noise="0.09202779856449517" total="7.50841722893254">
         <stand>7.069803249627556e-09 7.5894260455174466e-06 0.0 1.826462161755929e-05 1.5071036719790386e-20 6.916106922843488 2.1980426571029357 0.0</stand>
         <channel-parameters>0.14602283961572726 0.07877215329894054 0.018926606845974924 0.10858601167440615 0.2421078551717421 1.6120569850575674 1.0034504871551084</channel-parameters>
       </budget-entry>
-      <budget-entry position="D26" channel="G3" sigma-stand="2.3065916490405525" sigma-channel="2.0903664531268427" sigma-noise="0.09601428636372535" total="3.1143563840651964">
+      <budget-entry position="D26" channel="G3" sigma-stand="2.3065916490405525" sigma-channel="2.0903804883724795" sigma-noise="0.09601428636372535" total="3.114365804586532">
         <stand>4.844948771147985e-09 7.507818435311658e-05 0.0 0.00018068225722456954 2.97114723904439e-20 0.6990942032297975 2.1980974255367522 0.0</stand>
-        <channel-parameters>0.1312265096262464 1.0891274927800456 0.15828448722123736 0.024439208258291836 0.10782950287817489 1.6719785076791938 0.5774272511518485</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.0891441939701099 0.158311557852838 0.024441126761113197 0.1078375795392099 1.6719803255288948 0.5774292722641351</channel-parameters>
       </budget-entry>
       <budget-entry position="D27" channel="A1" sigma-stand="3.375678445474751e-06" sigma-channel="2.6498595133617553e-06" sigma-noise="2.2322121224306745e-07" total="4.2973000962688074e-06">
         <stand>2.7212101359866854e-07 4.221804614322635e-18 0.0 1.0160144306223563e-17 1.0025711942856856e-31 1.9430648564868e-06 2.746935398710133e-06 0.0</stand>
@@ -6764,17 +6764,17 @@
         <stand>6.054488092931173e-07 3.2085569208961394e-18 0.0 7.721674570263721e-18 9.960440380728882e-32 4.374210081113044e-07 1.3736706991058607e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.840493439255093e-07 2.1212610738307385e-07 3.120572660763156e-08 1.2817544322324343e-07 9.90683830008535e-07 1.9424925028968965e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D27" channel="G1" sigma-stand="1.7955640346739212" sigma-channel="1.2368748162725116" sigma-noise="0.09542285807146242" total="2.18243328319245">
+      <budget-entry position="D27" channel="G1" sigma-stand="1.7955640346739212" sigma-channel="1.2369020971084261" sigma-noise="0.09542285807146242" total="2.1824487444813543">
         <stand>4.218337878662973e-08 3.3746145947934956e-05 0.0 8.121306974906274e-05 1.0047357813193591e-20 1.0367496469291084 1.4660151310516862 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.13383826933188436 0.0721153996751634 0.23380235125876903 0.023064112348753742 1.0766892048399879 0.5265052569149374</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.133849049680662 0.07215806604941483 0.23386712369247464 0.023071303027489536 1.076693443357826 0.5265113326644775</channel-parameters>
       </budget-entry>
       <budget-entry position="D27" channel="G2" sigma-stand="2.4201111964127233" sigma-channel="0.7026904680907025" sigma-noise="0.09202779856449517" total="2.5217417022082937">
         <stand>7.069803249627552e-09 7.589426045517452e-06 0.0 1.8264621617559273e-05 1.2056829375832309e-20 2.306430665264253 0.7330182732645357 0.0</stand>
         <channel-parameters>0.1460228396157273 0.026269390196344916 0.018926606845974917 0.10858601167440615 0.24210785517174205 0.5375997703103691 0.33463753292648324</channel-parameters>
       </budget-entry>
-      <budget-entry position="D27" channel="G3" sigma-stand="0.7692183480780133" sigma-channel="0.7310266032711709" sigma-noise="0.09601428636372535" total="1.0655118511288313">
+      <budget-entry position="D27" channel="G3" sigma-stand="0.7692183480780133" sigma-channel="0.7310395074156603" sigma-noise="0.09601428636372535" total="1.065520704448456">
         <stand>4.844948771147983e-09 7.507818435311658e-05 0.0 0.00018068225722456954 2.2247720872071524e-20 0.23313914705583147 0.7330368113861234 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.3632094614250336 0.15828448722123736 0.02443920825829185 0.10782950287817489 0.5575830169019926 0.192564557406526</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.36321503104868974 0.158311557852838 0.024441126761113208 0.1078375795392099 0.5575836231311492 0.1925652314214641</channel-parameters>
       </budget-entry>
       <budget-entry position="D28" channel="A1" sigma-stand="3.375681359322714e-06" sigma-channel="2.649839347734918e-06" sigma-noise="2.2322121224306745e-07" total="4.297289950431356e-06">
         <stand>2.7212101359866854e-07 4.221804614322642e-18 0.0 1.0160144306223516e-17 8.354759952380712e-32 1.9430620767104728e-06 2.746940945795243e-06 0.0</stand>
@@ -6788,17 +6788,17 @@
         <stand>6.054488092931173e-07 3.2085569208961394e-18 0.0 7.721674570263721e-18 3.276632418824311e-32 4.3742638216238963e-07 1.373668395634868e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.840493115882396e-07 2.1197963011389962e-07 3.118417843672288e-08 1.280869355467007e-07 9.906821687577949e-07 1.942498887812138e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D28" channel="G1" sigma-stand="1.7943243402249267" sigma-channel="1.2360628718374949" sigma-noise="0.09542285807146242" total="2.1809531821892234">
+      <budget-entry position="D28" channel="G1" sigma-stand="1.7943243402249267" sigma-channel="1.2360901603159302" sigma-noise="0.09542285807146242" total="2.1809686481460497">
         <stand>4.218337878662973e-08 3.3746145947934956e-05 0.0 8.121306974906276e-05 2.84196692430333e-20 1.0360341259412293 1.4650027713538445 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.13374610382029162 0.0721153996751634 0.23380235125876903 0.023064112348753742 1.075945694943675 0.5261416776561645</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.1337568767453603 0.07215806604941483 0.23386712369247464 0.023071303027489536 1.0759499305345959 0.5261477492100834</channel-parameters>
       </budget-entry>
       <budget-entry position="D28" channel="G2" sigma-stand="2.418440181526906" sigma-channel="0.7022958245307257" sigma-noise="0.09202779856449517" total="2.5200280658131198">
         <stand>7.069803249627552e-09 7.589426045517451e-06 0.0 1.8264621617559273e-05 1.2056829375832309e-20 2.304838128789618 0.7325121919192 0.0</stand>
         <channel-parameters>0.1460228396157273 0.026251381551297807 0.018926606845974917 0.10858601167440615 0.24210785517174205 0.5372286073735992 0.33440647711431254</channel-parameters>
       </budget-entry>
-      <budget-entry position="D28" channel="G3" sigma-stand="0.768686683675597" sigma-channel="0.7305732339073026" sigma-noise="0.09601428636372535" total="1.0648169847198612">
+      <budget-entry position="D28" channel="G3" sigma-stand="0.768686683675597" sigma-channel="0.7305861413574016" sigma-noise="0.09601428636372535" total="1.0648258405906668">
         <stand>4.844948771147983e-09 7.507818435311658e-05 0.0 0.00018068225722456951 1.7654643014611595e-20 0.23297752808698305 0.7325303070753144 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.362959015677506 0.15828448722123736 0.02443920825829185 0.10782950287817489 0.5571977453886007 0.19243134687266117</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.36296458146071003 0.158311557852838 0.024441126761113208 0.1078375795392099 0.5571983511988728 0.19243202042133542</channel-parameters>
       </budget-entry>
       <budget-entry position="D29" channel="A1" sigma-stand="3.90435148444205e-06" sigma-channel="3.1232343669721397e-06" sigma-noise="2.2322121224306745e-07" total="5.004835774997614e-06">
         <stand>3.8478488437529374e-07 1.1506096643958217e-16 0.0 2.7690434063994737e-16 6.814351086160518e-32 2.7474492480038884e-06 2.7472574936587204e-06 0.0</stand>
@@ -6812,17 +6812,17 @@
         <stand>1.4092137842177788e-07 8.28611727156794e-17 0.0 1.9941270359080538e-16 1.9581468638392297e-34 2.7466194487948895e-06 3.7532418742187962e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3583144677225554e-06 1.4808629102930532e-07 8.056124466275835e-07 5.435682407540643e-07 2.706817607247327e-06 1.2961375901433602e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D29" channel="G1" sigma-stand="6.218656755379801" sigma-channel="3.4736406400540036" sigma-noise="0.09542285807146242" total="7.123691224309778">
+      <budget-entry position="D29" channel="G1" sigma-stand="6.218656755379801" sigma-channel="3.47367138081196" sigma-noise="0.09542285807146242" total="7.123706214109719">
         <stand>4.635830998523784e-09 4.7721992462169954e-05 0.0 0.00011484717420395155 3.6170488127496925e-20 4.397309957193449 4.397198763546051 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.5676706661396144 0.10198173637410947 0.05440388533988445 0.19826345163979375 3.2294458221924427 1.1166277191627434</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5677163906383126 0.10204207287575195 0.054418957352794214 0.19832526406787396 3.2294585352981957 1.1166406047897375</channel-parameters>
       </budget-entry>
       <budget-entry position="D29" channel="G2" sigma-stand="4.682564365534231" sigma-channel="1.5126938870841506" sigma-noise="0.09202779856449517" total="4.921698990094923">
         <stand>5.714369030910923e-09 6.519805079519599e-05 0.0 0.00015690484640534796 1.6578140391769424e-20 4.397106319267333 1.609927024917701 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6768587931683163 0.16259172526668222 0.153554979853377 0.0563152441288674 1.1807296357806711 0.6012264298482141</channel-parameters>
       </budget-entry>
-      <budget-entry position="D29" channel="G3" sigma-stand="7.44412817927637" sigma-channel="4.601729007400965" sigma-noise="0.09601428636372535" total="8.752152475262182">
+      <budget-entry position="D29" channel="G3" sigma-stand="7.44412817927637" sigma-channel="4.6017358276840925" sigma-noise="0.09601428636372535" total="8.752156061249929">
         <stand>3.264455127888237e-09 1.747098172643029e-05 0.0 4.204545490090286e-05 5.167212589642418e-20 4.3968430792868105 6.006897309223052 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.25350263979565973 0.03683340783539918 0.2101721654580248 0.1524838376140677 4.569134689925963 0.3855563484874788</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.2535065271236329 0.036839707275297624 0.21018866418777662 0.1524952589805477 4.569139657693246 0.38555769801275935</channel-parameters>
       </budget-entry>
       <budget-entry position="D30" channel="A1" sigma-stand="3.904356223843708e-06" sigma-channel="3.1231828436976745e-06" sigma-noise="2.2322121224306745e-07" total="5.0048073197107054e-06">
         <stand>3.8478488437529374e-07 1.1506096643958215e-16 0.0 2.769043406399473e-16 5.639462967856981e-32 2.7474439012397756e-06 2.747269576318231e-06 0.0</stand>
@@ -6836,17 +6836,17 @@
         <stand>1.4092137842177788e-07 8.28611727156794e-17 0.0 1.9941270359080533e-16 1.9581468638392297e-34 2.746608466733386e-06 3.7532433204689123e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3583169730582823e-06 1.4805219767845114e-07 8.054269734983392e-07 5.434430970786004e-07 2.7068186502750377e-06 1.2961324076770604e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D30" channel="G1" sigma-stand="6.217225432400504" sigma-channel="3.472845327251147" sigma-noise="0.09542285807146242" total="7.122053935919068">
+      <budget-entry position="D30" channel="G1" sigma-stand="6.217225432400504" sigma-channel="3.4728760642534895" sigma-noise="0.09542285807146242" total="7.122068923900903">
         <stand>4.635830998523784e-09 4.772199246216997e-05 0.0 0.00011484717420395155 3.3586881832675716e-20 4.396298272129555 4.396186252229432 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.567539807222074 0.10198173637410947 0.05440388533988445 0.19826345163979375 3.228702200942368 1.1163708176487717</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.567585521180403 0.10204207287575195 0.054418957352794214 0.19832526406787396 3.2287149111207656 1.1163837003111814</channel-parameters>
       </budget-entry>
       <budget-entry position="D30" channel="G2" sigma-stand="4.681486420868043" sigma-channel="1.5123568671824954" sigma-noise="0.09202779856449517" total="4.920569836735839">
         <stand>5.714369030910923e-09 6.519805079519599e-05 0.0 0.0001569048464053479 1.7654643014611595e-20 4.396094131704769 1.6095562944777235 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6767028294111028 0.16259172526668222 0.153554979853377 0.0563152441288674 1.1804577399676364 0.6010880311217808</channel-parameters>
       </budget-entry>
-      <budget-entry position="D30" channel="G3" sigma-stand="7.442414146683881" sigma-channel="4.600673396466092" sigma-noise="0.09601428636372535" total="8.750139586023593">
+      <budget-entry position="D30" channel="G3" sigma-stand="7.442414146683881" sigma-channel="4.6006802158904" sigma-noise="0.09601428636372535" total="8.750143171561916">
         <stand>3.264455127888237e-09 1.7470981726430293e-05 0.0 4.2045454900902884e-05 4.478250911023429e-20 4.395831306352747 6.005513754440698 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.2534439374190118 0.03683340783539918 0.2101721654580248 0.1524838376140677 4.568082291686732 0.38546762676807234</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.25344782384681525 0.036839707275297624 0.21018866418777662 0.1524952589805477 4.568087258309801 0.3854689759828089</channel-parameters>
       </budget-entry>
       <budget-entry position="D31" channel="A1" sigma-stand="3.904353064238274e-06" sigma-channel="3.007305250077249e-06" sigma-noise="2.2322121224306745e-07" total="4.9333239734447045e-06">
         <stand>3.84784884375294e-07 1.150609664395822e-16 0.0 2.7690434063994737e-16 4.516792099255823e-32 2.7474474657491844e-06 2.747261521211891e-06 0.0</stand>
@@ -6860,17 +6860,17 @@
         <stand>1.4092137842177782e-07 8.286117271567942e-17 0.0 1.994127035908053e-16 7.832587455356919e-34 2.7466157881077208e-06 3.7532423563021682e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3583153028344643e-06 4.937346146005318e-08 2.685993065856093e-07 1.812311281431761e-07 2.7068179549232305e-06 1.2961358626545935e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D31" channel="G1" sigma-stand="2.0733626961019347" sigma-channel="1.1838598562205134" sigma-noise="0.09542285807146242" total="2.389448168636446">
+      <budget-entry position="D31" channel="G1" sigma-stand="2.0733626961019347" sigma-channel="1.1838889381029865" sigma-noise="0.09542285807146242" total="2.3894625774831098">
         <stand>4.635830998523783e-09 4.772199246216997e-05 0.0 0.00011484717420395154 1.2630964108014798e-20 1.4661072140857803 1.466070424954222 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.1892671750190515 0.10198173637410948 0.05440388533988446 0.1982634516397938 1.0767298144808384 0.37229487355890495</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.18928242003207393 0.10204207287575197 0.05441895735279423 0.198325264067874 1.0767340531585412 0.37229916975609784</channel-parameters>
       </budget-entry>
       <budget-entry position="D31" channel="G2" sigma-stand="1.561214111618792" sigma-channel="0.5662093009294887" sigma-noise="0.09202779856449517" total="1.6632653397715416">
         <stand>5.714369030910919e-09 6.519805079519599e-05 0.0 0.00015690484640534794 1.8372311429839707e-20 1.466039502276633 0.5367659184525593 0.0</stand>
         <channel-parameters>0.1460228396157273 0.22567158564184336 0.16259172526668228 0.15355497985337702 0.05631524412886741 0.39366717719790195 0.2004549428582157</channel-parameters>
       </budget-entry>
-      <budget-entry position="D31" channel="G3" sigma-stand="2.4819474043275354" sigma-channel="1.5589751728087093" sigma-noise="0.09601428636372535" total="2.932521994882233">
+      <budget-entry position="D31" channel="G3" sigma-stand="2.4819474043275354" sigma-channel="1.5589815048572309" sigma-noise="0.09601428636372535" total="2.9325253611044935">
         <stand>3.2644551278882345e-09 1.74709817264303e-05 0.0 4.204545490090286e-05 2.2391254555117146e-20 1.4659516174069578 2.002760288001802 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.08452044739076928 0.03683340783539918 0.21017216545802483 0.15248383761406764 1.5233956960550643 0.1285483567356285</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.08452174346681689 0.03683970727529763 0.21018866418777665 0.15249525898054764 1.523397352358897 0.12854880668090338</channel-parameters>
       </budget-entry>
       <budget-entry position="D32" channel="A1" sigma-stand="3.904354644038826e-06" sigma-channel="3.0072874136868594e-06" sigma-noise="2.2322121224306745e-07" total="4.933314350874289e-06">
         <stand>3.84784884375294e-07 1.150609664395822e-16 0.0 2.7690434063994737e-16 2.8458401087796803e-32 2.7474456834944804e-06 2.7472655487650604e-06 0.0</stand>
@@ -6884,17 +6884,17 @@
         <stand>1.4092137842177782e-07 8.286117271567942e-17 0.0 1.994127035908053e-16 1.5926261159225735e-32 2.7466121274205533e-06 3.7532428383855407e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3583161379463736e-06 4.933936810919897e-08 2.68413833456365e-07 1.8110598446771217e-07 2.7068183025991337e-06 1.2961341351658268e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D32" channel="G1" sigma-stand="2.0719313731249303" sigma-channel="1.183081829839158" sigma-noise="0.09542285807146242" total="2.387820712046333">
+      <budget-entry position="D32" channel="G1" sigma-stand="2.0719313731249303" sigma-channel="1.1831109202832724" sigma-noise="0.09542285807146242" total="2.3878351254798598">
         <stand>4.635830998523783e-09 4.7721992462169975e-05 0.0 0.00011484717420395154 4.248597018150432e-20 1.4650955290218874 1.4650579136376052 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.1891363161015113 0.10198173637410948 0.05440388533988446 0.1982634516397938 1.0759861932307646 0.37203797204493333</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.18915155057416455 0.10204207287575197 0.05441895735279423 0.198325264067874 1.075990428981112 0.3720422652775418</channel-parameters>
       </budget-entry>
       <budget-entry position="D32" channel="G2" sigma-stand="1.560136166958283" sigma-channel="0.5659091255285537" sigma-noise="0.09202779856449517" total="1.66215135096549">
         <stand>5.714369030910919e-09 6.519805079519599e-05 0.0 0.00015690484640534794 0.0 1.465027314714068 0.5363951880125823 0.0</stand>
         <channel-parameters>0.1460228396157273 0.2255156218846297 0.16259172526668228 0.15355497985337702 0.05631524412886741 0.39339528138486735 0.20031654413178254</channel-parameters>
       </budget-entry>
-      <budget-entry position="D32" channel="G3" sigma-stand="2.480233371735304" sigma-channel="1.557936307180882" sigma-noise="0.09601428636372535" total="2.9305190425397023">
+      <budget-entry position="D32" channel="G3" sigma-stand="2.480233371735304" sigma-channel="1.5579426410659547" sigma-noise="0.09601428636372535" total="2.930522409794365">
         <stand>3.2644551278882345e-09 1.7470981726430296e-05 0.0 4.204545490090286e-05 2.2391254555117146e-20 1.4649398444728952 2.001376733219448 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.08446174501412122 0.03683340783539918 0.21017216545802483 0.15248383761406764 1.5223432978158336 0.12845963501622187</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.08446304018999916 0.03683970727529763 0.21018866418777665 0.15249525898054764 1.5223449529754518 0.12846008465095274</channel-parameters>
       </budget-entry>
       <budget-entry position="D33" channel="A1" sigma-stand="3.903899414666949e-06" sigma-channel="3.1140127644591815e-06" sigma-noise="2.2322121224306745e-07" total="4.998733224192599e-06">
         <stand>3.8487604725140853e-07 6.557793592268628e-17 0.0 1.5781907339301935e-16 9.55575669553544e-32 2.747449248003888e-06 2.746602209591326e-06 0.0</stand>
@@ -6908,17 +6908,17 @@
         <stand>5.258080109572394e-07 7.849438889483375e-18 0.0 1.8890365406649655e-17 5.79611471696412e-32 2.74661944879489e-06 1.0058958690650885e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.773373009366208e-07 5.525418428927376e-07 2.1572490589508235e-07 5.435158180105391e-07 7.254466247287766e-07 4.836168478003398e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D33" channel="G1" sigma-stand="6.218422385021157" sigma-channel="3.4737034892772054" sigma-noise="0.09542285807146242" total="7.123517278128226">
+      <budget-entry position="D33" channel="G1" sigma-stand="6.218422385021157" sigma-channel="3.473734006058007" sigma-noise="0.09542285807146242" total="7.123532159344727">
         <stand>1.1261572378132598e-08 4.772558877826711e-05 0.0 0.00011485582905510065 3.9184695471455e-20 4.397309957193448 4.396867303368386 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.5677134602877888 0.1019894216894371 0.20302224910586106 0.05311265703214816 3.22920238705486 1.116711867917515</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5677591882334521 0.10204976273802159 0.20307849424240557 0.05312921592016204 3.229215099202301 1.1167247545155665</channel-parameters>
       </budget-entry>
       <budget-entry position="D33" channel="G2" sigma-stand="7.4443862977690145" sigma-channel="4.42256226497685" sigma-noise="0.09202779856449517" total="8.659469582700597">
         <stand>5.813522253445681e-09 1.747355957965022e-05 0.0 4.2051658731517366e-05 5.597813638779286e-20 4.397106319267334 6.007024501814244 0.0</stand>
         <channel-parameters>0.14602283961572726 0.18140307582862336 0.043575784305730045 0.15354646457907373 0.21023936165091492 4.405585931769346 0.16113312767300167</channel-parameters>
       </budget-entry>
-      <budget-entry position="D33" channel="G3" sigma-stand="4.682235493507617" sigma-channel="2.1276092590237257" sigma-noise="0.09601428636372535" total="5.143857416271561">
+      <budget-entry position="D33" channel="G3" sigma-stand="4.682235493507617" sigma-channel="2.1276231526273093" sigma-noise="0.09601428636372535" total="5.143863162978214">
         <stand>4.268922568173959e-08 6.519666654324965e-05 0.0 0.00015690151508123047 1.5071036719790386e-20 4.396843079286809 1.6096894495279286 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.9459980026722916 0.13745165817803767 0.05630239909334653 0.15248000962545644 1.2244071315407896 1.438785128367663</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.9460125090478516 0.13747516587147468 0.05630681888920768 0.15249143070521187 1.2244084627709029 1.438790164406913</channel-parameters>
       </budget-entry>
       <budget-entry position="D34" channel="A1" sigma-stand="3.9039105670474736e-06" sigma-channel="3.113968537131524e-06" sigma-noise="2.2322121224306745e-07" total="4.998714382253225e-06">
         <stand>3.8487604725140853e-07 6.557793592268625e-17 0.0 1.578190733930193e-16 1.057399306473184e-31 2.747443901239776e-06 2.746623409442477e-06 0.0</stand>
@@ -6932,17 +6932,17 @@
         <stand>5.258080109572394e-07 7.849438889483376e-18 0.0 1.889036540664967e-17 7.597609831696211e-32 2.746608466733386e-06 1.0059111361411626e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.773370636061676e-07 5.524146332585411e-07 2.156752403598491e-07 5.433906864041667e-07 7.254576352609281e-07 4.836149141105564e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D34" channel="G1" sigma-stand="6.216991276476103" sigma-channel="3.4729084295638986" sigma-noise="0.09542285807146242" total="7.121880300437411">
+      <budget-entry position="D34" channel="G1" sigma-stand="6.216991276476103" sigma-channel="3.4729389425361012" sigma-noise="0.09542285807146242" total="7.121895179810375">
         <stand>1.1261572378132598e-08 4.7725588778267096e-05 0.0 0.00011485582905510068 4.435190806109742e-20 4.396298272129555 4.395855095289318 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.5675825622198665 0.1019894216894371 0.20302224910586106 0.05311265703214816 3.228458988512307 1.1164549470435163</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.567628279622007 0.10204976273802159 0.20307849424240557 0.05312921592016204 3.2284716977332697 1.11646783067676</channel-parameters>
       </budget-entry>
       <budget-entry position="D34" channel="G2" sigma-stand="7.4426725541860606" sigma-channel="4.421548877982425" sigma-noise="0.09202779856449517" total="8.657478752207869">
         <stand>5.813522253445681e-09 1.7473559579650215e-05 0.0 4.205165873151738e-05 5.425573219124539e-20 4.3960941317047695 6.005641608683595 0.0</stand>
         <channel-parameters>0.14602283961572726 0.18136144501825188 0.043575784305730045 0.15354646457907373 0.21023936165091492 4.404571710082771 0.16109603579122636</channel-parameters>
       </budget-entry>
-      <budget-entry position="D34" channel="G3" sigma-stand="4.681158001554163" sigma-channel="2.1271264365841813" sigma-noise="0.09601428636372535" total="5.142676915373531">
+      <budget-entry position="D34" channel="G3" sigma-stand="4.681158001554163" sigma-channel="2.1271403284542822" sigma-noise="0.09601428636372535" total="5.142682661377921">
         <stand>4.268922568173959e-08 6.519666654324966e-05 0.0 0.00015690151508123047 1.5071036719790386e-20 4.395831306352746 1.6093189033671924 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.9457804598915176 0.13745165817803767 0.05630239909334653 0.15248000962545644 1.2241252763283426 1.4384540444912173</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.9457949629311749 0.13747516587147468 0.05630681888920768 0.15249143070521187 1.2241266072520103 1.4384590793716066</channel-parameters>
       </budget-entry>
       <budget-entry position="D35" channel="A1" sigma-stand="3.903903132117059e-06" sigma-channel="3.0060280938193738e-06" sigma-noise="2.2322121224306745e-07" total="4.932189399787886e-06">
         <stand>3.848760472514085e-07 6.557793592268629e-17 0.0 1.578190733930193e-16 6.109418215178396e-32 2.7474474657491844e-06 2.7466092762083763e-06 0.0</stand>
@@ -6956,17 +6956,17 @@
         <stand>5.258080109572396e-07 7.84943888948338e-18 0.0 1.8890365406649667e-17 7.310414958333125e-33 2.7466157881077216e-06 1.0059009580904467e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.773372218264698e-07 1.8422301750897808e-07 7.192485714343853e-08 1.8121364987230383e-07 7.254502949061606e-07 4.836162032370785e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D35" channel="G1" sigma-stand="2.0732845011715897" sigma-channel="1.1845454553256498" sigma-noise="0.09542285807146242" total="2.3897200841047272">
+      <budget-entry position="D35" channel="G1" sigma-stand="2.0732845011715897" sigma-channel="1.1845738652800073" sigma-noise="0.09542285807146242" total="2.3897341665853276">
         <stand>1.1261572378132598e-08 4.7725588778267096e-05 0.0 0.00011485582905510064 8.612020982737363e-21 1.4661072140857803 1.465959837149151 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.18928145278523711 0.10198942168943709 0.20302224910586103 0.05311265703214816 1.0766485951991374 0.37232292959717117</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.18929669894829906 0.10204976273802158 0.20307849424240554 0.05312921592016204 1.0766528335571106 0.37232722611812424</channel-parameters>
       </budget-entry>
       <budget-entry position="D35" channel="G2" sigma-stand="2.482033347488643" sigma-channel="1.5017031277642043" sigma-noise="0.09202779856449517" total="2.9024250098307625">
         <stand>5.8135222534456795e-09 1.747355957965022e-05 0.0 4.205165873151733e-05 2.641019768039458e-20 1.466039502276633 2.0028024649816305 0.0</stand>
         <channel-parameters>0.1460228396157273 0.06048156887966497 0.04357578430573005 0.15354646457907367 0.21023936165091484 1.4688667178186405 0.053723406518259006</channel-parameters>
       </budget-entry>
-      <budget-entry position="D35" channel="G3" sigma-stand="1.5611043367059063" sigma-channel="0.747517644746647" sigma-noise="0.09601428636372535" total="1.7335074624804756">
+      <budget-entry position="D35" channel="G3" sigma-stand="1.5611043367059063" sigma-channel="0.7475303179582382" sigma-noise="0.09601428636372535" total="1.733512927420695">
         <stand>4.268922568173961e-08 6.519666654324965e-05 0.0 0.0001569015150812305 1.7080508282429103e-20 1.4659516174069576 0.5366866652295548 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.31540518181768856 0.13745165817803764 0.05630239909334653 0.1524800096254564 0.4082296622510788 0.4797054040813696</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.31541001838817617 0.13747516587147465 0.05630681888920768 0.15249143070521184 0.4082301060965984 0.4797070831474064</channel-parameters>
       </budget-entry>
       <budget-entry position="D36" channel="A1" sigma-stand="3.903906849577233e-06" sigma-channel="3.006012821858014e-06" sigma-noise="2.2322121224306745e-07" total="4.9321830344124585e-06">
         <stand>3.848760472514085e-07 6.557793592268626e-17 0.0 1.578190733930193e-16 4.438466224702254e-32 2.7474456834944804e-06 2.746616342825426e-06 0.0</stand>
@@ -6980,17 +6980,17 @@
         <stand>5.258080109572396e-07 7.849438889483384e-18 0.0 1.889036540664963e-17 2.610862485118973e-32 2.746612127420554e-06 1.0059060471158046e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.773371427163186e-07 1.8409580787478148e-07 7.187519160820533e-08 1.8108851826593138e-07 7.254539650835444e-07 4.836155586738175e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D36" channel="G1" sigma-stand="2.0718533926288267" sigma-channel="1.1837681129789612" sigma-noise="0.09542285807146242" total="2.388093161435683">
+      <budget-entry position="D36" channel="G1" sigma-stand="2.0718533926288267" sigma-channel="1.183796531032426" sigma-noise="0.09542285807146242" total="2.388107248277286">
         <stand>1.1261572378132598e-08 4.7725588778267096e-05 0.0 0.00011485582905510068 9.760290447102345e-21 1.4650955290218877 1.464947629070084 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.18915055471731465 0.10198942168943709 0.20302224910586103 0.05311265703214816 1.0759051966565853 0.3720660087231727</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.18916579033685393 0.10204976273802158 0.20307849424240554 0.05312921592016204 1.0759094320880798 0.372070302279318</channel-parameters>
       </budget-entry>
       <budget-entry position="D36" channel="G2" sigma-stand="2.4803196039059463" sigma-channel="1.5007080933791288" sigma-noise="0.09202779856449517" total="2.9004446615583612">
         <stand>5.8135222534456795e-09 1.747355957965022e-05 0.0 4.205165873151734e-05 2.641019768039458e-20 1.4650273147140682 2.0014195718509824 0.0</stand>
         <channel-parameters>0.1460228396157273 0.060439938069293445 0.04357578430573005 0.15354646457907367 0.21023936165091484 1.4678524961320656 0.05368631463648368</channel-parameters>
       </budget-entry>
-      <budget-entry position="D36" channel="G3" sigma-stand="1.5600268447581285" sigma-channel="0.7470594812897103" sigma-noise="0.09601428636372535" total="1.7323395649054456">
+      <budget-entry position="D36" channel="G3" sigma-stand="1.5600268447581285" sigma-channel="0.7470721576351812" sigma-noise="0.09601428636372535" total="1.7323450315296958">
         <stand>4.268922568173961e-08 6.519666654324966e-05 0.0 0.0001569015150812305 1.7080508282429103e-20 1.4649398444728952 0.5363161190688187 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.3151876390369145 0.13745165817803764 0.05630239909334653 0.1524800096254564 0.4079478070386317 0.4793743202049238</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3151924722714994 0.13747516587147465 0.05630681888920768 0.15249143070521184 0.4079482505777057 0.4793759981121001</channel-parameters>
       </budget-entry>
       <budget-entry position="D37" channel="A1" sigma-stand="4.438645721118445e-06" sigma-channel="2.7702704687010426e-06" sigma-noise="2.2322121224306745e-07" total="5.236964962357056e-06">
         <stand>9.195244819487036e-08 1.1070115927871328e-16 0.0 2.664120810617902e-16 5.71778884241055e-32 3.829034442331998e-06 2.2431263505004197e-06 0.0</stand>
@@ -7004,17 +7004,17 @@
         <stand>1.0709392563759007e-07 1.0206854057312945e-16 0.0 2.456369245110154e-16 6.853514023437304e-33 2.8233596398320843e-06 3.064509157694419e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0677995656632289e-06 1.1253893778964129e-07 9.983185231448907e-07 1.2995084433527887e-07 2.2101073215124117e-06 5.147828653517636e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D37" channel="G1" sigma-stand="7.1030916802418815" sigma-channel="3.448726594439494" sigma-noise="0.09542285807146242" total="7.8966278918889286">
+      <budget-entry position="D37" channel="G1" sigma-stand="7.1030916802418815" sigma-channel="3.448758651320932" sigma-noise="0.09542285807146242" total="7.896641892274522">
         <stand>2.4167356639874468e-08 1.1409762704544953e-05 0.0 2.7458597961796865e-05 3.315628078353885e-20 6.1289210665186955 3.590297756094975 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.1357234169409397 0.02438262428268153 0.04138445473825221 0.24567352814070964 2.6368314721114587 2.201060726393101</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13573434913379623 0.024397050024999575 0.04139591985755724 0.24575012156811046 2.636841852318839 2.20108612612752</channel-parameters>
       </budget-entry>
       <budget-entry position="D37" channel="G2" sigma-stand="1.3201552714934164" sigma-channel="1.3031662484768156" sigma-noise="0.09202779856449517" total="1.857288703387177">
         <stand>1.0397753823456868e-08 8.078778874548642e-05 0.0 0.0001944229226170709 1.5716938293495687e-20 0.12206506250634563 1.3144999113884481 0.0</stand>
         <channel-parameters>0.14602283961572726 0.8387048883038396 0.2014696113212139 0.0367204851121545 0.042878569553276936 0.9640617106149569 0.017371237761774478</channel-parameters>
       </budget-entry>
-      <budget-entry position="D37" channel="G3" sigma-stand="6.669321020870122" sigma-channel="4.048060781734281" sigma-noise="0.09601428636372535" total="7.802298232906839">
+      <budget-entry position="D37" channel="G3" sigma-stand="6.669321020870122" sigma-channel="4.048068490727638" sigma-noise="0.09601428636372535" total="7.802302232561102">
         <stand>1.7385562836439444e-08 1.3287157898735287e-05 0.0 3.197671469985546e-05 5.167212589642418e-20 4.519361978110066 4.904611114964579 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.1927953465578269 0.028012810815151574 0.26043810994937727 0.03646167440526508 3.7306828521228135 1.5311658716888599</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.1927983029717892 0.028017601710930352 0.2604585546071357 0.03646440546287993 3.7306869082878156 1.531171231079415</channel-parameters>
       </budget-entry>
       <budget-entry position="D38" channel="A1" sigma-stand="4.438657499431304e-06" sigma-channel="2.770197779595362e-06" sigma-noise="2.2322121224306745e-07" total="5.236936494261516e-06">
         <stand>9.195244819487036e-08 1.1070115927871326e-16 0.0 2.664120810617902e-16 5.247833595089135e-32 3.829042316457153e-06 2.2431362159505975e-06 0.0</stand>
@@ -7028,17 +7028,17 @@
         <stand>1.0709392563759007e-07 1.0206854057312948e-16 0.0 2.456369245110154e-16 6.755606680245341e-33 2.8233594874668956e-06 3.0645103385526937e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.067802651740253e-06 1.1251302837247545e-07 9.98088684019086e-07 1.2992092624023483e-07 2.2101081731409706e-06 5.147830051847524e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D38" channel="G1" sigma-stand="7.101456815623561" sigma-channel="3.447937797985741" sigma-noise="0.09542285807146242" total="7.894812821390233">
+      <budget-entry position="D38" channel="G1" sigma-stand="7.101456815623561" sigma-channel="3.4479698508828123" sigma-noise="0.09542285807146242" total="7.894826820051577">
         <stand>2.4167356639874468e-08 1.1409762704544953e-05 0.0 2.745859796179685e-05 5.770054058434033e-20 6.127510630516126 3.589471044066806 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.13569195053431127 0.02438262428268153 0.04138445473825221 0.24567352814070964 2.6362243079032677 2.2005541138673217</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13570288019262486 0.024397050024999575 0.04139591985755724 0.24575012156811046 2.6362346857204724 2.200579507755549</channel-parameters>
       </budget-entry>
       <budget-entry position="D38" channel="G2" sigma-stand="1.3198512759870227" sigma-channel="1.3028776099014785" sigma-noise="0.09202779856449517" total="1.8568701012229663">
         <stand>1.0397753823456868e-08 8.078778874548642e-05 0.0 0.0001944229226170708 1.9161746686590633e-20 0.12203702854349435 1.3141972112517613 0.0</stand>
         <channel-parameters>0.14602283961572726 0.8385116708605534 0.2014696113212139 0.0367204851121545 0.042878569553276936 0.9638397086132453 0.01736722730886456</channel-parameters>
       </budget-entry>
-      <budget-entry position="D38" channel="G3" sigma-stand="6.667785494752971" sigma-channel="4.047133410045428" sigma-noise="0.09601428636372535" total="7.800504534062524">
+      <budget-entry position="D38" channel="G3" sigma-stand="6.667785494752971" sigma-channel="4.047141118085044" sigma-noise="0.09601428636372535" total="7.800508533225172">
         <stand>1.7385562836439444e-08 1.3287157898735287e-05 0.0 3.197671469985544e-05 6.286775317398275e-20 4.51832193404308 4.9034814472152615 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.19275134584610507 0.028012810815151574 0.26043810994937727 0.03646167440526508 3.7298235725587072 1.5308132798460319</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.19275430158533988 0.028017601710930352 0.2604585546071357 0.03646440546287993 3.729827627789462 1.5308186380024442</channel-parameters>
       </budget-entry>
       <budget-entry position="D39" channel="A1" sigma-stand="4.438649647222217e-06" sigma-channel="2.6139315340284704e-06" sigma-noise="2.2322121224306745e-07" total="5.155974831685043e-06">
         <stand>9.195244819487041e-08 1.1070115927871326e-16 0.0 2.664120810617902e-16 2.010364113541609e-32 3.829037067040385e-06 2.2431296389838117e-06 0.0</stand>
@@ -7052,17 +7052,17 @@
         <stand>1.0709392563759013e-07 1.0206854057312948e-16 0.0 2.4563692451101544e-16 2.87194873363087e-33 2.8233595890436885e-06 3.0645095513138436e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0678005943555705e-06 3.7521615735602385e-08 3.328494540902317e-07 4.3326920810107594e-08 2.2101076053885977e-06 5.1478291196276e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D39" channel="G1" sigma-stand="2.3682421817860035" sigma-channel="1.1795066006976163" sigma-noise="0.09542285807146242" total="2.6474350557704533">
+      <budget-entry position="D39" channel="G1" sigma-stand="2.3682421817860035" sigma-channel="1.179536457548368" sigma-noise="0.09542285807146242" total="2.6474483579701436">
         <stand>2.4167356639874488e-08 1.1409762704544958e-05 0.0 2.7458597961796845e-05 5.741347321824908e-21 2.043443834173755 1.197041489374381 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.045251627782522695 0.024382624282681523 0.04138445473825221 0.24567352814070945 0.8791462121065496 0.7338557796396269</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04525527269165584 0.024397050024999572 0.04139591985755723 0.24575012156811027 0.8791496729724017 0.7338642481664972</channel-parameters>
       </budget-entry>
       <budget-entry position="D39" channel="G2" sigma-stand="0.44015313375905013" sigma-channel="0.4966321875120393" sigma-noise="0.09202779856449517" total="0.669960764925479">
         <stand>1.0397753823456866e-08 8.078778874548643e-05 0.0 0.00019442292261707088 1.3779233572379782e-20 0.040697698823065835 0.4382675371750451 0.0</stand>
         <channel-parameters>0.1460228396157273 0.2796327019157086 0.2014696113212139 0.03672048511215447 0.042878569553276936 0.3214279042055561 0.005791749404894779</channel-parameters>
       </budget-entry>
-      <budget-entry position="D39" channel="G3" sigma-stand="2.2236188492354394" sigma-channel="1.3780665075655176" sigma-noise="0.09601428636372535" total="2.617778987832032">
+      <budget-entry position="D39" channel="G3" sigma-stand="2.2236188492354394" sigma-channel="1.3780737320337726" sigma-noise="0.09601428636372535" total="2.6177827909860216">
         <stand>1.7385562836439444e-08 1.3287157898735287e-05 0.0 3.197671469985546e-05 2.2391254555117146e-20 1.5068006740590165 1.6352469275712995 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.06427978242318294 0.02801281081515158 0.26043810994937727 0.03646167440526506 1.2438473772289735 0.5105061545105625</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.06428076811941287 0.028017601710930363 0.2604585546071357 0.0364644054628799 1.24384872959539 0.5105079413854618</channel-parameters>
       </budget-entry>
       <budget-entry position="D40" channel="A1" sigma-stand="4.438653573326501e-06" sigma-channel="2.6139058553617473e-06" sigma-noise="2.2322121224306745e-07" total="5.155965193277958e-06">
         <stand>9.195244819487041e-08 1.1070115927871326e-16 0.0 2.664120810617902e-16 3.681316104017752e-32 3.829039691748767e-06 2.243132927467205e-06 0.0</stand>
@@ -7076,17 +7076,17 @@
         <stand>1.0709392563759013e-07 1.0206854057312948e-16 0.0 2.4563692451101544e-16 4.9606387217260484e-33 2.8233595382552914e-06 3.0645099449332682e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0678016230479116e-06 3.7495706318436543e-08 3.3261961496442716e-07 4.3297002715063634e-08 2.210107889264784e-06 5.147829585737561e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D40" channel="G1" sigma-stand="2.3666073171677993" sigma-channel="1.1787376579562097" sigma-noise="0.09542285807146242" total="2.645630016045098">
+      <budget-entry position="D40" channel="G1" sigma-stand="2.3666073171677993" sigma-channel="1.1787675232480648" sigma-noise="0.09542285807146242" total="2.645643322403659">
         <stand>2.4167356639874488e-08 1.1409762704544958e-05 0.0 2.7458597961796818e-05 2.4113658751664618e-20 2.042033398171186 1.1962147773462126 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.045220161375894304 0.024382624282681523 0.04138445473825221 0.24567352814070945 0.8785390478983593 0.7333491671138471</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04522380375048452 0.024397050024999572 0.04139591985755723 0.24575012156811027 0.8785425063740357 0.7333576297945256</channel-parameters>
       </budget-entry>
       <budget-entry position="D40" channel="G2" sigma-stand="0.43984913828359107" sigma-channel="0.49637968808578786" sigma-noise="0.09202779856449517" total="0.6695738756116377">
         <stand>1.0397753823456866e-08 8.078778874548643e-05 0.0 0.00019442292261707088 6.889616786189891e-21 0.04066966486021411 0.43796483703835826 0.0</stand>
         <channel-parameters>0.1460228396157273 0.2794394844724224 0.2014696113212139 0.03672048511215447 0.042878569553276936 0.3212059022038449 0.005787738951984921</channel-parameters>
       </budget-entry>
-      <budget-entry position="D40" channel="G3" sigma-stand="2.2220833231184556" sigma-channel="1.3771582629836276" sigma-noise="0.09601428636372535" total="2.615996544220037">
+      <budget-entry position="D40" channel="G3" sigma-stand="2.2220833231184556" sigma-channel="1.3771654895517813" sigma-noise="0.09601428636372535" total="2.616000348562571">
         <stand>1.7385562836439444e-08 1.328715789873529e-05 0.0 3.197671469985546e-05 2.2391254555117146e-20 1.5057606299920316 1.6341172598219806 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.0642357817114611 0.02801281081515158 0.26043810994937727 0.03646167440526506 1.242988097664867 0.5101535626677348</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.06423676673296355 0.028017601710930363 0.2604585546071357 0.0364644054628799 1.2429894490970363 0.5101553483084913</channel-parameters>
       </budget-entry>
       <budget-entry position="D41" channel="A1" sigma-stand="4.438703292005765e-06" sigma-channel="2.7537820129202515e-06" sigma-noise="2.2322121224306745e-07" total="5.2283104344272815e-06">
         <stand>9.202688237152532e-08 7.029843404772543e-17 0.0 1.6917936751580898e-16 8.380868577231903e-32 3.829412770764705e-06 2.2425913132998557e-06 0.0</stand>
@@ -7100,17 +7100,17 @@
         <stand>6.514761924695888e-07 2.800363634365115e-17 0.0 6.739321506856398e-17 5.71778884241055e-32 7.567018263662538e-08 8.213105378609682e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.3013437919989094e-07 6.845994136387624e-07 1.6440006683635852e-07 1.2990804134442765e-07 5.923246887366054e-07 1.4082171567346028e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D41" channel="G1" sigma-stand="7.103120016287024" sigma-channel="3.449033744376643" sigma-noise="0.09542285807146242" total="7.89678752768926">
+      <budget-entry position="D41" channel="G1" sigma-stand="7.103120016287024" sigma-channel="3.4490654363528908" sigma-noise="0.09542285807146242" total="7.89680136966">
         <stand>3.7147532142543316e-08 1.1412699084342197e-05 0.0 2.7465664618168536e-05 4.435190806109742e-20 6.1291124351414945 3.5900271199931972 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.13575835821660806 0.024388899316369908 0.2515720133546445 0.04042579488315231 2.636632708153944 2.2011294335636618</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13576929322389977 0.02440332877125056 0.25164170868264046 0.0404383983989195 2.636643087578866 2.2011548340909455</channel-parameters>
       </budget-entry>
       <budget-entry position="D41" channel="G2" sigma-stand="6.66963599067554" sigma-channel="3.668720872410646" sigma-noise="0.09202779856449517" total="7.6126228202561474">
         <stand>1.0478712090644471e-08 1.328670153463537e-05 0.0 3.197561641949077e-05 5.94229447808878e-20 4.519714076869364 4.904714967280405 0.0</stand>
         <channel-parameters>0.14602283961572726 0.13793700672719839 0.033134544656954985 0.0367135324198003 0.2605194938030069 3.5971458502729607 0.6398352099154211</channel-parameters>
       </budget-entry>
-      <budget-entry position="D41" channel="G3" sigma-stand="1.3199490452532017" sigma-channel="1.5571086790604383" sigma-noise="0.09601428636372535" total="2.043543898147558">
+      <budget-entry position="D41" channel="G3" sigma-stand="1.3199490452532017" sigma-channel="1.5571273721905283" sigma-noise="0.09601428636372535" total="2.043558141692023">
         <stand>1.480462752464027e-08 8.07850100642648e-05 0.0 0.00019441623547619832 1.3348632523242915e-20 0.12192356263904845 1.314305931894987 0.0</stand>
-        <channel-parameters>0.1312265096262464 1.1721835199535202 0.17031597132188586 0.042862539088978004 0.03645854886565223 0.9997242365665795 0.04159729339199781</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.172201494763528 0.17034509964012032 0.04286590384209536 0.03646127968915745 0.9997253235114152 0.04159743899094659</channel-parameters>
       </budget-entry>
       <budget-entry position="D42" channel="A1" sigma-stand="4.43871428945796e-06" sigma-channel="2.7537189335789453e-06" sigma-noise="2.2322121224306745e-07" total="5.228286547061544e-06">
         <stand>9.202688237152532e-08 7.029843404772543e-17 0.0 1.6917936751580896e-16 1.049566719017827e-31 3.82941538107681e-06 2.242608622905836e-06 0.0</stand>
@@ -7124,17 +7124,17 @@
         <stand>6.514761924695888e-07 2.800363634365115e-17 0.0 6.739321506856399e-17 7.362632208035504e-32 7.566038082806197e-08 8.213230033763832e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.301352258993562e-07 6.844418008858091e-07 1.643622176261436e-07 1.2987813310375558e-07 5.923336787984613e-07 1.4084313398032924e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D42" channel="G1" sigma-stand="7.101485125759529" sigma-channel="3.4482451704313477" sigma-noise="0.09542285807146242" total="7.894972531214373">
+      <budget-entry position="D42" channel="G1" sigma-stand="7.101485125759529" sigma-channel="3.4482768583387164" sigma-noise="0.09542285807146242" total="7.8949863714246336">
         <stand>3.7147532142543316e-08 1.1412699084342197e-05 0.0 2.7465664618168533e-05 3.7892892324044393e-20 6.127701824064645 3.5892006555574523 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.1357268598438264 0.024388899316369908 0.2515720133546445 0.04042579488315231 2.636025725785684 2.2006228052304864</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13573779231400043 0.02440332877125056 0.25164170868264046 0.0404383983989195 2.636036102821146 2.200648199911396</channel-parameters>
       </budget-entry>
       <budget-entry position="D42" channel="G2" sigma-stand="6.668100560342813" sigma-channel="3.6678820326557338" sigma-noise="0.09202779856449517" total="7.6108733272885">
         <stand>1.0478712090644471e-08 1.3286701534635367e-05 0.0 3.197561641949076e-05 6.114534897743528e-20 4.518673587865955 4.903585839767444 0.0</stand>
         <channel-parameters>0.14602283961572726 0.13790512457275536 0.033134544656954985 0.0367135324198003 0.2605194938030069 3.5963177417335688 0.639687911980924</channel-parameters>
       </budget-entry>
-      <budget-entry position="D42" channel="G3" sigma-stand="1.3196452661183982" sigma-channel="1.5567577438082083" sigma-noise="0.09601428636372535" total="2.0430802834155726">
+      <budget-entry position="D42" channel="G3" sigma-stand="1.3196452661183982" sigma-channel="1.5567764346050594" sigma-noise="0.09601428636372535" total="2.043094525203441">
         <stand>1.480462752464027e-08 8.078501006426482e-05 0.0 0.00019441623547619832 1.528633724435882e-20 0.12189624922374172 1.314003382221671 0.0</stand>
-        <channel-parameters>0.1312265096262464 1.171913966015265 0.17031597132188586 0.042862539088978004 0.03645854886565223 0.9994941027493002 0.04158747138283809</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.1719319366918068 0.17034509964012032 0.04286590384209536 0.03646127968915745 0.9994951894439242 0.04158761694740785</channel-parameters>
       </budget-entry>
       <budget-entry position="D43" channel="A1" sigma-stand="4.43870695781852e-06" sigma-channel="2.611832622172298e-06" sigma-noise="2.2322121224306745e-07" total="5.154960408502206e-06">
         <stand>9.202688237152528e-08 7.029843404772543e-17 0.0 1.6917936751580893e-16 6.109418215178396e-32 3.82941364086874e-06 2.2425970831685155e-06 0.0</stand>
@@ -7148,17 +7148,17 @@
         <stand>6.514761924695887e-07 2.800363634365114e-17 0.0 6.739321506856399e-17 7.6237184565474e-32 7.566691536710423e-08 8.213146930327733e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.3013466143304593e-07 2.282523421305719e-07 5.48126386821911e-08 4.3312649861699895e-08 5.923276854238907e-07 1.4082885510908326e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D43" channel="G1" sigma-stand="2.3682516357708554" sigma-channel="1.1806814874188987" sigma-noise="0.09542285807146242" total="2.647967164998003">
+      <budget-entry position="D43" channel="G1" sigma-stand="2.3682516357708554" sigma-channel="1.1807102568498657" sigma-noise="0.09542285807146242" total="2.647979992901067">
         <stand>3.714753214254331e-08 1.1412699084342202e-05 0.0 2.7465664618168523e-05 9.760290447102345e-21 2.043507682072782 1.1969511948096476 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.04526328552979657 0.024388899316369898 0.2515720133546445 0.0404257948831523 0.8790798968407348 0.7338786872989457</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04526693137793305 0.024403328771250545 0.25164170868264046 0.040438398398919495 0.8790833574455288 0.7338871560901652</channel-parameters>
       </budget-entry>
       <budget-entry position="D43" channel="G2" sigma-stand="2.22372380724239" sigma-channel="1.2560422566150455" sigma-noise="0.09202779856449517" total="2.555593636908621">
         <stand>1.047871209064447e-08 1.3286701534635365e-05 0.0 3.197561641949077e-05 8.037886250554873e-21 1.5069181886242577 1.6352813649311235 0.0</stand>
         <channel-parameters>0.1460228396157273 0.04598962962721379 0.033134544656954965 0.03671353241980028 0.26051949380300704 1.1993246529374506 0.21332750261663935</channel-parameters>
       </budget-entry>
-      <budget-entry position="D43" channel="G3" sigma-stand="0.44008431955917554" sigma-channel="0.5598447458405064" sigma-noise="0.09601428636372535" total="0.7185534711857003">
+      <budget-entry position="D43" channel="G3" sigma-stand="0.44008431955917554" sigma-channel="0.5598615509943234" sigma-noise="0.09601428636372535" total="0.718566564619846">
         <stand>1.4804627524640272e-08 8.078501006426482e-05 0.0 0.00019441623547619832 5.5978136387792865e-21 0.04065029201811836 0.43820282718943465 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.39081769129725835 0.17031597132188583 0.042862539088978 0.03645854886565224 0.33331812346128636 0.013869038467052584</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3908236842784163 0.1703450996401203 0.042865903842095356 0.03646127968915746 0.3333184858596355 0.013869087011495185</channel-parameters>
       </budget-entry>
       <budget-entry position="D44" channel="A1" sigma-stand="4.438710623635919e-06" sigma-channel="2.611810453127505e-06" sigma-noise="2.2322121224306745e-07" total="5.154952332761161e-06">
         <stand>9.202688237152528e-08 7.029843404772543e-17 0.0 1.6917936751580896e-16 4.438466224702254e-32 3.8294145109727754e-06 2.2426028530371763e-06 0.0</stand>
@@ -7172,17 +7172,17 @@
         <stand>6.514761924695887e-07 2.800363634365115e-17 0.0 6.739321506856397e-17 5.952766466071257e-32 7.56636480975831e-08 8.213188482045782e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.30134943666201e-07 2.2809472937761867e-07 5.4774789471976256e-08 4.328274162102783e-08 5.923306821111759e-07 1.4083599454470624e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D44" channel="G1" sigma-stand="2.3666167452434745" sigma-channel="1.1799134586563904" sigma-noise="0.09542285807146242" total="2.6461625253615524">
+      <budget-entry position="D44" channel="G1" sigma-stand="2.3666167452434745" sigma-channel="1.179942235789758" sigma-noise="0.09542285807146242" total="2.6461753570974613">
         <stand>3.714753214254331e-08 1.1412699084342198e-05 0.0 2.746566461816851e-05 2.813260187694205e-20 2.0420970709959314 1.1961247303739029 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.0452317871570149 0.024388899316369898 0.2515720133546445 0.0404257948831523 0.8784729144724748 0.7333720589657705</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04523543046803366 0.024403328771250545 0.25164170868264046 0.040438398398919495 0.8784763726878089 0.7333805219106156</channel-parameters>
       </budget-entry>
       <budget-entry position="D44" channel="G2" sigma-stand="2.222188376909828" sigma-channel="1.255225373790843" sigma-noise="0.09202779856449517" total="2.5538561112932974">
         <stand>1.047871209064447e-08 1.3286701534635365e-05 0.0 3.197561641949079e-05 2.641019768039458e-20 1.5058776996208485 1.6341522374181605 0.0</stand>
         <channel-parameters>0.1460228396157273 0.045957747472770795 0.033134544656954965 0.03671353241980028 0.26051949380300704 1.1984965443980602 0.21318020468214238</channel-parameters>
       </budget-entry>
-      <budget-entry position="D44" channel="G3" sigma-stand="0.4397805404552916" sigma-channel="0.5595193332486803" sigma-noise="0.09601428636372535" total="0.7181138845810819">
+      <budget-entry position="D44" channel="G3" sigma-stand="0.4397805404552916" sigma-channel="0.5595361421040255" sigma-noise="0.09601428636372535" total="0.7181269812990875">
         <stand>1.4804627524640272e-08 8.078501006426482e-05 0.0 0.00019441623547619826 7.89435256750925e-21 0.04062297860281163 0.437900277516118 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.3905481373590035 0.17031597132188583 0.042862539088978 0.03645854886565224 0.3330879896440067 0.013859216457892747</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.39055412620669533 0.1703450996401203 0.042865903842095356 0.03646127968915746 0.33308835179214413 0.013859264967956326</channel-parameters>
       </budget-entry>
       <budget-entry position="D45" channel="A1" sigma-stand="2.3976799835607e-06" sigma-channel="2.388782284684221e-06" sigma-noise="2.2322121224306745e-07" total="3.391898851201797e-06">
         <stand>5.364730709519804e-07 3.6789886882616234e-17 0.0 8.853810014535538e-17 1.0417341315624702e-31 6.571530637705481e-07 2.2425913132998557e-06 0.0</stand>
@@ -7196,17 +7196,17 @@
         <stand>2.0716469387240049e-07 4.0821716374579776e-17 0.0 9.824105260257361e-17 6.892676960714087e-32 4.409540595464621e-06 8.213105378609679e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.435909714424507e-06 2.176976374440877e-07 5.166773630049391e-07 7.576495728270551e-07 5.92324688736605e-07 8.038251769833898e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D45" channel="G1" sigma-stand="3.7408947191814637" sigma-channel="2.788979436277959" sigma-noise="0.09542285807146242" total="4.667098147438471">
+      <budget-entry position="D45" channel="G1" sigma-stand="3.7408947191814637" sigma-channel="2.789016859257372" sigma-noise="0.09542285807146242" total="4.667120510878646">
         <stand>1.875746145731253e-08 6.65228610360933e-05 0.0 0.00016009311882804955 4.0907099668002475e-20 1.0516646555142952 3.590027119993199 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.7913136976072366 0.14215912888407298 0.07996193113974069 0.1271584006246242 2.6366327081539453 0.37754658949153097</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.791377436011023 0.14224323594890997 0.07998408373510954 0.12719804469128598 2.636643087578867 0.3775509462923175</channel-parameters>
       </budget-entry>
       <budget-entry position="D45" channel="G2" sigma-stand="5.5799386716868495" sigma-channel="3.65441237319835" sigma-noise="0.09202779856449517" total="6.6707506690686795">
         <stand>9.852700044731744e-10 4.182090484147802e-05 0.0 0.00010064568757273773 6.37289552722565e-20 2.6607304744455877 4.9047149672804045 0.0</stand>
         <channel-parameters>0.14602283961572726 0.4341671052870117 0.10429350245070027 0.21402679426490737 0.08279994612579225 3.5971458502729607 0.3767059142770278</channel-parameters>
       </budget-entry>
-      <budget-entry position="D45" channel="G3" sigma-stand="7.179418523773171" sigma-channel="2.634248864044571" sigma-noise="0.09601428636372535" total="7.648041328366589">
+      <budget-entry position="D45" channel="G3" sigma-stand="7.179418523773171" sigma-channel="2.6342603585252924" sigma-noise="0.09601428636372535" total="7.64804528746928">
         <stand>5.4906586098544604e-08 2.5680700576632003e-05 0.0 6.180286573621124e-05 1.6793440916337858e-20 7.058091119587781 1.3143059318949855 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.37262503269538766 0.05414164656854276 0.1348039718044695 0.2125402641723717 0.9997242365665782 2.3911235693957105</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.37263074670181484 0.054150906152941956 0.13481455405400494 0.21255618389400813 0.999725323511414 2.3911319388123173</channel-parameters>
       </budget-entry>
       <budget-entry position="D46" channel="A1" sigma-stand="2.3976930651112612e-06" sigma-channel="2.3887279285176944e-06" sigma-noise="2.2322121224306745e-07" total="3.391869817749251e-06">
         <stand>5.364730709519804e-07 3.6789886882616234e-17 0.0 8.853810014535539e-17 1.0417341315624702e-31 6.571417222292115e-07 2.242608622905836e-06 0.0</stand>
@@ -7220,17 +7220,17 @@
         <stand>2.0716469387240049e-07 4.082171637457978e-17 0.0 9.824105260257364e-17 6.501047587946242e-32 4.4095324636418456e-06 8.213230033763831e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4359109486829798e-06 2.1764751773427572e-07 5.165584103153085e-07 7.574751420101888e-07 5.923336787984607e-07 8.038241611118836e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D46" channel="G1" sigma-stand="3.740033703613345" sigma-channel="2.7883421920785922" sigma-noise="0.09542285807146242" total="4.666027197320214">
+      <budget-entry position="D46" channel="G1" sigma-stand="3.740033703613345" sigma-channel="2.788379610501455" sigma-noise="0.09542285807146242" total="4.666049558059422">
         <stand>1.875746145731253e-08 6.652286103609331e-05 0.0 0.0001600931188280496 4.478250911023429e-20 1.0514231917998569 3.5892006555574536 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.7911317257690236 0.14215912888407298 0.07996193113974069 0.1271584006246242 2.636025725785685 0.37745951118873317</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7911954495154186 0.14224323594890997 0.07998408373510954 0.12719804469128598 2.636036102821147 0.3774638669846561</channel-parameters>
       </budget-entry>
       <budget-entry position="D46" channel="G2" sigma-stand="5.578654159918531" sigma-channel="3.653576409912953" sigma-noise="0.09202779856449517" total="6.6692182401505935">
         <stand>9.852700044731744e-10 4.1820904841478006e-05 0.0 0.00010064568757273771 4.7366115405055495e-20 2.6601180680808136 4.903585839767444 0.0</stand>
         <channel-parameters>0.14602283961572726 0.4340670079196591 0.10429350245070027 0.21402679426490737 0.08279994612579225 3.5963177417335688 0.3766191871318302</channel-parameters>
       </budget-entry>
-      <budget-entry position="D46" channel="G3" sigma-stand="7.177765692223431" sigma-channel="2.6336496514213983" sigma-noise="0.09601428636372535" total="7.646283382276497">
+      <budget-entry position="D46" channel="G3" sigma-stand="7.177765692223431" sigma-channel="2.6336611444548614" sigma-noise="0.09601428636372535" total="7.646287340890149">
         <stand>5.4906586098544604e-08 2.5680700576632e-05 0.0 6.180286573621121e-05 7.535518359895193e-21 7.056466214720413 1.3140033822216688 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.3725387744479477 0.05414164656854276 0.1348039718044695 0.2125402641723717 0.9994941027492986 2.3905730896803146</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.37254448713165056 0.054150906152941956 0.13481455405400494 0.21255618389400813 0.9994951894439226 2.3905814571701307</channel-parameters>
       </budget-entry>
       <budget-entry position="D47" channel="A1" sigma-stand="2.3976843440656377e-06" sigma-channel="2.2648597327312945e-06" sigma-noise="2.2322121224306745e-07" total="3.3057990762174886e-06">
         <stand>5.364730709519804e-07 3.6789886882616234e-17 0.0 8.853810014535534e-17 7.754261580803349e-32 6.571492832567691e-07 2.2425970831685155e-06 0.0</stand>
@@ -7244,17 +7244,17 @@
         <stand>2.0716469387240062e-07 4.0821716374579776e-17 0.0 9.824105260257366e-17 4.281814475595115e-32 4.409537884857029e-06 8.21314693032773e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4359101258439981e-06 7.258258571796654e-08 1.7226543856485654e-07 2.526080012146404e-07 5.923276854238902e-07 8.038248383595545e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D47" channel="G1" sigma-stand="1.24725192229303" sigma-channel="0.9571256119942129" sigma-noise="0.09542285807146242" total="1.5750658134317694">
+      <budget-entry position="D47" channel="G1" sigma-stand="1.24725192229303" sigma-channel="0.9571608770975222" sigma-noise="0.09542285807146242" total="1.5750872433463117">
         <stand>1.8757461457312534e-08 6.652286103609327e-05 0.0 0.00016009311882804955 4.306010491368682e-22 0.35063537307624415 1.1969511948096478 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.26383188981515 0.142159128884073 0.07996193113974068 0.1271584006246242 0.8790798968407353 0.12587788926477622</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2638531408355425 0.14224323594891 0.07998408373510953 0.12719804469128596 0.8790833574455292 0.1258793418666596</channel-parameters>
       </budget-entry>
       <budget-entry position="D47" channel="G2" sigma-stand="1.8604077306561309" sigma-channel="1.2489882680253472" sigma-noise="0.09202779856449517" total="2.2426675486256715">
         <stand>9.852700044731746e-10 4.182090484147801e-05 0.0 0.00010064568757273773 2.641019768039458e-20 0.8871142936034541 1.635281364931123 0.0</stand>
         <channel-parameters>0.1460228396157273 0.14475573421812138 0.1042935024507003 0.21402679426490745 0.08279994612579224 1.1993246529374506 0.12559754714074178</channel-parameters>
       </budget-entry>
-      <budget-entry position="D47" channel="G3" sigma-stand="2.393690452605953" sigma-channel="0.9195652300778174" sigma-noise="0.09601428636372535" total="2.566042271368673">
+      <budget-entry position="D47" channel="G3" sigma-stand="2.393690452605953" sigma-channel="0.9195757059465809" sigma-noise="0.09601428636372535" total="2.566046025512789">
         <stand>5.4906586098544624e-08 2.5680700576632e-05 0.0 6.180286573621122e-05 5.4040431666676957e-20 2.3532386748183836 0.43820282718943426 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.12423709698094251 0.05414164656854276 0.1348039718044694 0.21254026417237176 0.333318123461286 0.7972246830370358</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.12423900209065966 0.054150906152941956 0.13481455405400483 0.21255618389400818 0.33331848585963514 0.7972274734848348</channel-parameters>
       </budget-entry>
       <budget-entry position="D48" channel="A1" sigma-stand="2.397688704582492e-06" sigma-channel="2.264840622774024e-06" sigma-noise="2.2322121224306745e-07" total="3.3057891463681044e-06">
         <stand>5.364730709519804e-07 3.6789886882616247e-17 0.0 8.853810014535538e-17 1.0704536188987788e-32 6.571455027429902e-07 2.2426028530371763e-06 0.0</stand>
@@ -7268,17 +7268,17 @@
         <stand>2.0716469387240062e-07 4.0821716374579776e-17 0.0 9.824105260257365e-17 4.281814475595115e-32 4.409535174249437e-06 8.213188482045781e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.435910537263489e-06 7.253246600815462e-08 1.7214648587522596e-07 2.524335703977742e-07 5.923306821111755e-07 8.038244997357188e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D48" channel="G1" sigma-stand="1.2463909067323098" sigma-channel="0.9565065247294824" sigma-noise="0.09542285807146242" total="1.5740077973369724">
+      <budget-entry position="D48" channel="G1" sigma-stand="1.2463909067323098" sigma-channel="0.9565417999189724" sigma-noise="0.09542285807146242" total="1.5740292339152229">
         <stand>1.8757461457312534e-08 6.652286103609327e-05 0.0 0.00016009311882804955 1.8802912478976574e-20 0.35039390936180626 1.1961247303739029 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.26364991797693677 0.142159128884073 0.07996193113974068 0.1271584006246242 0.878472914472475 0.1257908109619785</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.263671154339938 0.14224323594891 0.07998408373510953 0.12719804469128596 0.878476372687809 0.1257922625589983</channel-parameters>
       </budget-entry>
       <budget-entry position="D48" channel="G2" sigma-stand="1.859123218889771" sigma-channel="1.248172780598651" sigma-noise="0.09202779856449517" total="2.241147819522635">
         <stand>9.852700044731746e-10 4.182090484147801e-05 0.0 0.0001006456875727377 8.037886250554873e-21 0.8865018872386795 1.6341522374181605 0.0</stand>
         <channel-parameters>0.1460228396157273 0.14465563685076893 0.1042935024507003 0.21402679426490745 0.08279994612579224 1.1984965443980602 0.12551081999554425</channel-parameters>
       </budget-entry>
-      <budget-entry position="D48" channel="G3" sigma-stand="2.3920376210567875" sigma-channel="0.9189929353765723" sigma-noise="0.09601428636372535" total="2.5642953689091668">
+      <budget-entry position="D48" channel="G3" sigma-stand="2.3920376210567875" sigma-channel="0.9190034138882808" sigma-noise="0.09601428636372535" total="2.5642991242199624">
         <stand>5.4906586098544624e-08 2.5680700576632e-05 0.0 6.180286573621122e-05 5.4040431666676957e-20 2.3516137699510153 0.4379002775161175 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.12415083873350252 0.05414164656854276 0.1348039718044694 0.21254026417237176 0.3330879896440064 0.7966742033216394</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.1241527425204954 0.054150906152941956 0.13481455405400483 0.21255618389400818 0.33308835179214374 0.796676991842648</channel-parameters>
       </budget-entry>
       <budget-entry position="D49" channel="A1" sigma-stand="2.398267469148616e-06" sigma-channel="2.385844464154844e-06" sigma-noise="2.2322121224306745e-07" total="3.390246063386858e-06">
         <stand>5.363986367753259e-07 7.71926121136041e-17 0.0 1.8577081369133664e-16 5.012855971428428e-32 6.575313922032538e-07 2.2431263505004197e-06 0.0</stand>
@@ -7292,17 +7292,17 @@
         <stand>3.372175729595976e-07 3.324318785489855e-17 0.0 8.000265683987784e-17 9.007475573660457e-33 1.6618511382691618e-06 3.0645091576944185e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.982445279611691e-07 3.543628384050332e-07 3.1724109330359344e-07 7.576923758179065e-07 2.2101073215124117e-06 3.031244831989724e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D49" channel="G1" sigma-stand="3.7412082410615075" sigma-channel="2.7892548758411024" sigma-noise="0.09542285807146242" total="4.667514047888065">
+      <budget-entry position="D49" channel="G1" sigma-stand="3.7412082410615075" sigma-channel="2.7892922184285434" sigma-noise="0.09542285807146242" total="4.667536363502173">
         <stand>3.1737636959981375e-08 6.651992465629607e-05 0.0 0.0001600860521716779 4.8227317503329235e-20 1.0518560241370938 3.5902977560949734 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.7912787563315689 0.14215285385038462 0.13022562747665156 0.07808933263293309 2.6368314721114574 0.37761529666209104</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7913424919209199 0.142236957202659 0.13026170508997362 0.07811367847790493 2.6368418523188377 0.3776196542557425</channel-parameters>
       </budget-entry>
       <budget-entry position="D49" channel="G2" sigma-stand="7.17973753207965" sigma-channel="1.445077141053828" sigma-noise="0.09202779856449517" total="7.324298470765519">
         <stand>1.0662282716607716e-09 2.568018236937304e-05 0.0 6.180161862484239e-05 1.0549725703853269e-20 7.0583794888086056 1.3144999113884495 0.0</stand>
         <channel-parameters>0.14602283961572726 0.26660077628962975 0.06404156421355862 0.21403374695726188 0.1348409781239379 0.964061710614958 0.9991698864306746</channel-parameters>
       </budget-entry>
-      <budget-entry position="D49" channel="G3" sigma-stand="5.579810302585059" sigma-channel="3.895635523698292" sigma-noise="0.09601428636372535" total="6.805841453451613">
+      <budget-entry position="D49" channel="G3" sigma-stand="5.579810302585059" sigma-channel="3.895643382083607" sigma-noise="0.09601428636372535" total="6.8058459515619445">
         <stand>2.2716395737464908e-08 4.181715158889752e-05 0.0 0.00010063665504013164 6.286775317398275e-20 2.660652704116766 4.90461111496458 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.6067631407003055 0.08816151393819152 0.08277159905592987 0.2125433897119845 3.730682852122815 0.9015549910988494</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6067724450899238 0.088176591776248 0.0827780967110355 0.2125593096677305 3.730686908287817 0.9015581467238497</channel-parameters>
       </budget-entry>
       <budget-entry position="D50" channel="A1" sigma-stand="2.3982721438086435e-06" sigma-channel="2.385787604760517e-06" sigma-noise="2.2322121224306745e-07" total="3.39020935642516e-06">
         <stand>5.363986367753259e-07 7.719261211360408e-17 0.0 1.8577081369133667e-16 4.307923100446305e-32 6.575147868488687e-07 2.2431362159505975e-06 0.0</stand>
@@ -7316,17 +7316,17 @@
         <stand>3.372175729595976e-07 3.324318785489855e-17 0.0 8.000265683987784e-17 2.7414056093749215e-33 1.6618333570030115e-06 3.0645103385526933e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.98243522842083e-07 3.5428125477905783e-07 3.171680560776342e-07 7.575179351466684e-07 2.210108173140971e-06 3.031254693251641e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D50" channel="G1" sigma-stand="3.7403469386833788" sigma-channel="2.788617486480631" sigma-noise="0.09542285807146242" total="4.666442781119919">
+      <budget-entry position="D50" channel="G1" sigma-stand="3.7403469386833788" sigma-channel="2.7886548244955796" sigma-noise="0.09542285807146242" total="4.666465094023861">
         <stand>3.1737636959981375e-08 6.651992465629607e-05 0.0 0.0001600860521716779 4.133770071713934e-20 1.0516143853483741 3.589471044066805 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.7910968164595087 0.14215285385038462 0.13022562747665156 0.07808933263293309 2.636224307903267 0.37752820255189756</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7911605373940432 0.142236957202659 0.13026170508997362 0.07811367847790493 2.6362346857204715 0.37753255914050304</channel-parameters>
       </budget-entry>
       <budget-entry position="D50" channel="G2" sigma-stand="7.178084715710615" sigma-channel="1.4447587005265223" sigma-noise="0.09202779856449517" total="7.322615448347268">
         <stand>1.0662282716607716e-09 2.5680182369373043e-05 0.0 6.180161862484239e-05 3.660108917663379e-21 7.056754627403275 1.3141972112517624 0.0</stand>
         <channel-parameters>0.14602283961572726 0.266539538368139 0.06404156421355862 0.21403374695726188 0.1348409781239379 0.9638397086132464 0.9989398718038897</channel-parameters>
       </budget-entry>
-      <budget-entry position="D50" channel="G3" sigma-stand="5.578525426649689" sigma-channel="3.8947428635866057" sigma-noise="0.09601428636372535" total="6.80427708521793">
+      <budget-entry position="D50" channel="G3" sigma-stand="5.578525426649689" sigma-channel="3.8947507209814374" sigma-noise="0.09601428636372535" total="6.804281582764521">
         <stand>2.2716395737464908e-08 4.181715158889751e-05 0.0 0.0001006366550401316 5.597813638779286e-20 2.6600405299010768 4.903481447215262 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.6066238457212122 0.08816151393819152 0.08277159905592987 0.2125433897119845 3.7298235725587086 0.9013472812171209</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6066331479748163 0.088176591776248 0.0827780967110355 0.2125593096677305 3.7298276277894633 0.9013504361150946</channel-parameters>
       </budget-entry>
       <budget-entry position="D51" channel="A1" sigma-stand="2.3982690273523534e-06" sigma-channel="2.264779384567539e-06" sigma-noise="2.2322121224306745e-07" total="3.306168129105806e-06">
         <stand>5.363986367753258e-07 7.719261211360412e-17 0.0 1.8577081369133662e-16 3.655207479166562e-33 6.575258570851255e-07 2.2431296389838117e-06 0.0</stand>
@@ -7340,17 +7340,17 @@
         <stand>3.3721757295959773e-07 3.3243187854898554e-17 0.0 8.000265683987783e-17 5.221724970237945e-34 1.6618452111804448e-06 3.0645095513138436e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.982441929214738e-07 1.1814814067700295e-07 1.0577137684318422e-07 2.5262227216304816e-07 2.2101076053885977e-06 3.031248119077029e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D51" channel="G1" sigma-stand="1.247356525187864" sigma-channel="0.9574431342731639" sigma-noise="0.09542285807146242" total="1.5753416068072628">
+      <budget-entry position="D51" channel="G1" sigma-stand="1.247356525187864" sigma-channel="0.9574781640008383" sigma-noise="0.09542285807146242" total="1.5753628970207738">
         <stand>3.173763695998137e-08 6.651992465629606e-05 0.0 0.0001600860521716779 1.5071036719790386e-20 0.3506992209752708 1.1970414893743806 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.26382023206787625 0.14215285385038462 0.13022562747665165 0.07808933263293308 0.8791462121065493 0.1259007969240949</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.26384148214926545 0.142236957202659 0.1302617050899737 0.07811367847790493 0.8791496729724013 0.12590224979032738</channel-parameters>
       </budget-entry>
       <budget-entry position="D51" channel="G2" sigma-stand="2.3937967836478067" sigma-channel="0.5582214418394356" sigma-noise="0.09202779856449517" total="2.459744567072059">
         <stand>1.0662282716607711e-09 2.5680182369373046e-05 0.0 6.180161862484239e-05 1.8157010905271274e-20 2.3533347834046463 0.43826753717504546 0.0</stand>
         <channel-parameters>0.1460228396157273 0.08888733807037348 0.06404156421355862 0.21403374695726185 0.13484097812393786 0.32142790420555645 0.33313330035248645</channel-parameters>
       </budget-entry>
-      <budget-entry position="D51" channel="G3" sigma-stand="1.8603650623441248" sigma-channel="1.3249352743633185" sigma-noise="0.09601428636372535" total="2.2859637769721544">
+      <budget-entry position="D51" channel="G3" sigma-stand="1.8603650623441248" sigma-channel="1.3249425324743573" sigma-noise="0.09601428636372535" total="2.285967983751338">
         <stand>2.2716395737464908e-08 4.1817151588897525e-05 0.0 0.00010063665504013161 4.0189431252774365e-21 0.887088292777485 1.6352469275712995 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.20230081189313273 0.08816151393819147 0.08277159905592983 0.21254338971198455 1.2438473772289735 0.300587566993526</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.2023039140683436 0.08817659177624793 0.08277809671103546 0.2125593096677306 1.24384872959539 0.3005886191108683</channel-parameters>
       </budget-entry>
       <budget-entry position="D52" channel="A1" sigma-stand="2.398270585572363e-06" sigma-channel="2.264759418435505e-06" sigma-noise="2.2322121224306745e-07" total="3.3061555823356523e-06">
         <stand>5.363986367753258e-07 7.719261211360411e-17 0.0 1.8577081369133667e-16 3.655207479166562e-33 6.575203219669971e-07 2.243132927467205e-06 0.0</stand>
@@ -7364,17 +7364,17 @@
         <stand>3.3721757295959773e-07 3.324318785489856e-17 0.0 8.000265683987784e-17 5.221724970237945e-34 1.6618392840917283e-06 3.0645099449332682e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.982438578817784e-07 1.1806655705102748e-07 1.0569833961722502e-07 2.5244783149181013e-07 2.210107889264784e-06 3.0312514061643356e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D52" channel="G1" sigma-stand="1.2464952228171342" sigma-channel="0.9568240502834792" sigma-noise="0.09542285807146242" total="1.5742833688854574">
+      <budget-entry position="D52" channel="G1" sigma-stand="1.2464952228171342" sigma-channel="0.9568590899416164" sigma-noise="0.09542285807146242" total="1.5743046656706452">
         <stand>3.173763695998137e-08 6.651992465629606e-05 0.0 0.00016008605217167785 1.5071036719790386e-20 0.35045758218655176 1.1962147773462122 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.26363829219581625 0.14215285385038462 0.13022562747665165 0.07808933263293308 0.8785390478983589 0.12581370281390145</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2636595276223889 0.142236957202659 0.1302617050899737 0.07811367847790493 0.8785425063740352 0.12581515467508794</channel-parameters>
       </budget-entry>
       <budget-entry position="D52" channel="G2" sigma-stand="2.392143967279346" sigma-channel="0.5579466203675393" sigma-noise="0.09202779856449517" total="2.458073698463729">
         <stand>1.0662282716607711e-09 2.5680182369373043e-05 0.0 6.180161862484237e-05 1.8157010905271274e-20 2.3517099219993143 0.4379648370383587 0.0</stand>
         <channel-parameters>0.1460228396157273 0.08882610014888274 0.06404156421355862 0.21403374695726185 0.13484097812393786 0.32120590220384515 0.3329032857257018</channel-parameters>
       </budget-entry>
-      <budget-entry position="D52" channel="G3" sigma-stand="1.8590801864107145" sigma-channel="1.3240602055439594" sigma-noise="0.09601428636372535" total="2.284410932953164">
+      <budget-entry position="D52" channel="G3" sigma-stand="1.8590801864107145" sigma-channel="1.3240674657146838" sigma-noise="0.09601428636372535" total="2.2844151410054474">
         <stand>2.2716395737464908e-08 4.1817151588897525e-05 0.0 0.00010063665504013161 4.9949721699876704e-20 0.8864761185617958 1.6341172598219806 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.20216151691403977 0.08816151393819147 0.08277159905592983 0.21254338971198455 1.2429880976648673 0.3003798571117975</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.20216461695323631 0.08817659177624793 0.08277809671103546 0.2125593096677306 1.2429894490970366 0.30038090850211313</channel-parameters>
       </budget-entry>
       <budget-entry position="D53" channel="A1" sigma-stand="2.3982674691486158e-06" sigma-channel="2.9836115568549765e-06" sigma-noise="2.2322121224306745e-07" total="3.834508115178575e-06">
         <stand>5.363986367753258e-07 7.719261211360412e-17 0.0 1.8577081369133662e-16 4.85620422232129e-32 6.575313922032538e-07 2.2431263505004193e-06 0.0</stand>
@@ -7388,17 +7388,17 @@
         <stand>3.372175729595976e-07 3.324318785489856e-17 0.0 8.000265683987778e-17 5.874440591517689e-33 1.6618511382691614e-06 3.0645091576944185e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.588248257500578e-06 3.543628384050334e-07 3.1724109330359354e-07 7.576923758179062e-07 2.2101073215124113e-06 3.0312448319897226e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D53" channel="G1" sigma-stand="3.741208241061509" sigma-channel="2.789254925428353" sigma-noise="0.09542285807146242" total="4.66751407752086">
+      <budget-entry position="D53" channel="G1" sigma-stand="3.741208241061509" sigma-channel="2.789292268023119" sigma-noise="0.09542285807146242" total="4.667536393139601">
         <stand>3.1737636959981375e-08 6.651992465629605e-05 0.0 0.0001600860521716779 4.7366115405055495e-20 1.0518560241370942 3.5902977560949743 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.7912789311264353 0.14215285385038462 0.1302256274766516 0.0780893326329331 2.6368314721114583 0.3776152966620913</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7913426667298658 0.142236957202659 0.13026170508997367 0.07811367847790494 2.6368418523188386 0.3776196542557428</channel-parameters>
       </budget-entry>
       <budget-entry position="D53" channel="G2" sigma-stand="7.179737532079652" sigma-channel="1.445077167307666" sigma-noise="0.09202779856449517" total="7.324298475945378">
         <stand>1.0662282716607724e-09 2.5680182369373056e-05 0.0 6.180161862484232e-05 2.1314751932274972e-20 7.058379488808607 1.314499911388448 0.0</stand>
         <channel-parameters>0.14602283961572726 0.266600918595339 0.06404156421355862 0.21403374695726188 0.13484097812393792 0.9640617106149568 0.9991698864306748</channel-parameters>
       </budget-entry>
-      <budget-entry position="D53" channel="G3" sigma-stand="5.5798103025850585" sigma-channel="3.8956355777130693" sigma-noise="0.09601428636372535" total="6.805841484369448">
+      <budget-entry position="D53" channel="G3" sigma-stand="5.5798103025850585" sigma-channel="3.8956434360999324" sigma-noise="0.09601428636372535" total="6.805845982480707">
         <stand>2.2716395737464894e-08 4.1817151588897525e-05 0.0 0.00010063665504013165 5.68393384860666e-20 2.660652704116766 4.904611114964579 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.6067634874943358 0.08816151393819152 0.08277159905592989 0.21254338971198447 3.7306828521228135 0.9015549910988487</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.606772791889272 0.088176591776248 0.08277809671103553 0.21255930966773048 3.7306869082878156 0.901558146723849</channel-parameters>
       </budget-entry>
       <budget-entry position="D54" channel="A1" sigma-stand="2.3982721438086427e-06" sigma-channel="2.9835680875156263e-06" sigma-noise="2.2322121224306745e-07" total="3.8344772157629805e-06">
         <stand>5.363986367753258e-07 7.719261211360411e-17 0.0 1.8577081369133662e-16 4.5429007241070125e-32 6.575147868488689e-07 2.2431362159505966e-06 0.0</stand>
@@ -7412,17 +7412,17 @@
         <stand>3.372175729595976e-07 3.3243187854898554e-17 0.0 8.000265683987778e-17 1.7623321774553066e-33 1.6618333570030109e-06 3.064510338552693e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.588249262619664e-06 3.54281254779058e-07 3.1716805607763434e-07 7.57517935146668e-07 2.21010817314097e-06 3.03125469325164e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D54" channel="G1" sigma-stand="3.74034693868338" sigma-channel="2.7886174368934618" sigma-noise="0.09542285807146242" total="4.666442751487145">
+      <budget-entry position="D54" channel="G1" sigma-stand="3.74034693868338" sigma-channel="2.788654774901086" sigma-noise="0.09542285807146242" total="4.666465064386456">
         <stand>3.1737636959981375e-08 6.651992465629602e-05 0.0 0.00016008605217167785 3.4878684980086323e-20 1.0516143853483748 3.5894710440668063 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.7910966416646414 0.14215285385038462 0.1302256274766516 0.0780893326329331 2.6362243079032677 0.37752820255189795</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7911603625850967 0.142236957202659 0.13026170508997367 0.07811367847790494 2.6362346857204724 0.37753255914050343</channel-parameters>
       </budget-entry>
       <budget-entry position="D54" channel="G2" sigma-stand="7.178084715710616" sigma-channel="1.4447586742729417" sigma-noise="0.09202779856449517" total="7.322615443167414">
         <stand>1.0662282716607724e-09 2.5680182369373056e-05 0.0 6.180161862484235e-05 1.3348632523242915e-20 7.056754627403276 1.314197211251761 0.0</stand>
         <channel-parameters>0.14602283961572726 0.2665393960624298 0.06404156421355862 0.21403374695726188 0.13484097812393792 0.9638397086132453 0.9989398718038899</channel-parameters>
       </budget-entry>
-      <budget-entry position="D54" channel="G3" sigma-stand="5.578525426649688" sigma-channel="3.894742809571879" sigma-noise="0.09601428636372535" total="6.804277054300102">
+      <budget-entry position="D54" channel="G3" sigma-stand="5.578525426649688" sigma-channel="3.8947506669651633" sigma-noise="0.09601428636372535" total="6.804281551845764">
         <stand>2.2716395737464894e-08 4.1817151588897525e-05 0.0 0.00010063665504013165 4.908851960160297e-20 2.6600405299010763 4.9034814472152615 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.6066234989271824 0.08816151393819152 0.08277159905592989 0.21254338971198447 3.7298235725587077 0.9013472812171205</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6066328011754685 0.088176591776248 0.08277809671103553 0.21255930966773048 3.729827627789463 0.9013504361150941</channel-parameters>
       </budget-entry>
       <budget-entry position="D55" channel="A1" sigma-stand="2.3982690273523534e-06" sigma-channel="2.887717740720725e-06" sigma-noise="2.2322121224306745e-07" total="3.7603770804569687e-06">
         <stand>5.363986367753256e-07 7.719261211360411e-17 0.0 1.8577081369133667e-16 3.681316104017752e-32 6.575258570851256e-07 2.2431296389838117e-06 0.0</stand>
@@ -7436,17 +7436,17 @@
         <stand>3.3721757295959773e-07 3.324318785489856e-17 0.0 8.000265683987781e-17 7.832587455356919e-34 1.6618452111804448e-06 3.0645095513138436e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5882485925402732e-06 1.18148140677003e-07 1.0577137684318422e-07 2.526222721630481e-07 2.2101076053885977e-06 3.0312481190770286e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D55" channel="G1" sigma-stand="1.2473565251878647" sigma-channel="0.9574431824373157" sigma-noise="0.09542285807146242" total="1.575341636079922">
+      <budget-entry position="D55" channel="G1" sigma-stand="1.2473565251878647" sigma-channel="0.9574782121709873" sigma-noise="0.09542285807146242" total="1.5753629262977533">
         <stand>3.173763695998137e-08 6.651992465629605e-05 0.0 0.0001600860521716779 5.741347321824908e-21 0.35069922097527106 1.197041489374381 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.2638204068627432 0.14215285385038462 0.1302256274766517 0.07808933263293308 0.8791462121065494 0.12590079692409495</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2638416569582117 0.142236957202659 0.13026170508997376 0.07811367847790493 0.8791496729724014 0.12590224979032744</channel-parameters>
       </budget-entry>
       <budget-entry position="D55" channel="G2" sigma-stand="2.3937967836478062" sigma-channel="0.5582214644992343" sigma-noise="0.09202779856449517" total="2.4597445722145377">
         <stand>1.0662282716607722e-09 2.5680182369373056e-05 0.0 6.180161862484235e-05 1.8372311429839707e-20 2.353334783404646 0.43826753717504496 0.0</stand>
         <channel-parameters>0.1460228396157273 0.08888748037608282 0.06404156421355862 0.21403374695726185 0.1348409781239379 0.3214279042055561 0.33313330035248645</channel-parameters>
       </budget-entry>
-      <budget-entry position="D55" channel="G3" sigma-stand="1.8603650623441246" sigma-channel="1.3249353273144127" sigma-noise="0.09601428636372535" total="2.2859638076623927">
+      <budget-entry position="D55" channel="G3" sigma-stand="1.8603650623441246" sigma-channel="1.3249425854267853" sigma-noise="0.09601428636372535" total="2.2859680144424614">
         <stand>2.27163957374649e-08 4.1817151588897525e-05 0.0 0.00010063665504013165 4.9949721699876704e-20 0.8870882927774847 1.6352469275712995 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.20230115868716292 0.08816151393819148 0.08277159905592987 0.21254338971198455 1.2438473772289735 0.3005875669935259</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.20230426086769168 0.08817659177624795 0.0827780967110355 0.2125593096677306 1.24384872959539 0.3005886191108682</channel-parameters>
       </budget-entry>
       <budget-entry position="D56" channel="A1" sigma-stand="2.3982705855723625e-06" sigma-channel="2.8877027698421855e-06" sigma-noise="2.2322121224306745e-07" total="3.7603665776319063e-06">
         <stand>5.363986367753256e-07 7.719261211360408e-17 0.0 1.8577081369133657e-16 7.023220084970037e-32 6.575203219669972e-07 2.2431329274672046e-06 0.0</stand>
@@ -7460,17 +7460,17 @@
         <stand>3.3721757295959773e-07 3.324318785489856e-17 0.0 8.00026568398778e-17 7.832587455356919e-34 1.661839284091728e-06 3.0645099449332682e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5882489275799688e-06 1.1806655705102749e-07 1.0569833961722502e-07 2.5244783149181013e-07 2.210107889264784e-06 3.0312514061643346e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D56" channel="G1" sigma-stand="1.2464952228171344" sigma-channel="0.9568240021214313" sigma-noise="0.09542285807146242" total="1.574283339613342">
+      <budget-entry position="D56" channel="G1" sigma-stand="1.2464952228171344" sigma-channel="0.9568590417735733" sigma-noise="0.09542285807146242" total="1.57430463639421">
         <stand>3.173763695998137e-08 6.651992465629603e-05 0.0 0.0001600860521716779 1.1482694643649817e-21 0.35045758218655193 1.1962147773462124 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.26363811740094917 0.14215285385038462 0.1302256274766517 0.07808933263293308 0.8785390478983592 0.12581370281390153</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.26365935281344255 0.142236957202659 0.13026170508997376 0.07811367847790493 0.8785425063740355 0.12581515467508803</channel-parameters>
       </budget-entry>
       <budget-entry position="D56" channel="G2" sigma-stand="2.392143967279346" sigma-channel="0.5579465977122333" sigma-noise="0.09202779856449517" total="2.458073693321307">
         <stand>1.0662282716607722e-09 2.5680182369373053e-05 0.0 6.180161862484235e-05 1.8372311429839707e-20 2.3517099219993143 0.4379648370383582 0.0</stand>
         <channel-parameters>0.1460228396157273 0.08882595784317343 0.06404156421355862 0.21403374695726185 0.1348409781239379 0.3212059022038449 0.3329032857257018</channel-parameters>
       </budget-entry>
-      <budget-entry position="D56" channel="G3" sigma-stand="1.8590801864107147" sigma-channel="1.3240601525944424" sigma-noise="0.09601428636372535" total="2.284410902263262">
+      <budget-entry position="D56" channel="G3" sigma-stand="1.8590801864107147" sigma-channel="1.3240674127638332" sigma-noise="0.09601428636372535" total="2.284415110314661">
         <stand>2.27163957374649e-08 4.1817151588897525e-05 0.0 0.00010063665504013165 2.2391254555117146e-20 0.8864761185617954 1.634117259821981 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.20216117012000978 0.08816151393819148 0.08277159905592987 0.21254338971198455 1.2429880976648673 0.3003798571117974</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.20216427015388844 0.08817659177624795 0.0827780967110355 0.2125593096677306 1.2429894490970366 0.300380908502113</channel-parameters>
       </budget-entry>
       <budget-entry position="D57" channel="A1" sigma-stand="4.438703292005765e-06" sigma-channel="2.6519148589257764e-06" sigma-noise="2.2322121224306745e-07" total="5.175380859709689e-06">
         <stand>9.20268823715252e-08 7.02984340477254e-17 0.0 1.6917936751580893e-16 1.0965622437499686e-31 3.829412770764705e-06 2.242591313299856e-06 0.0</stand>
@@ -7484,17 +7484,17 @@
         <stand>6.514761924695888e-07 2.8003636343651136e-17 0.0 6.739321506856397e-17 6.736025211606949e-32 7.567018263662528e-08 8.213105378609683e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.956358406261856e-06 6.845994136387624e-07 1.6440006683635826e-07 1.299080413444275e-07 5.923246887366051e-07 1.4082171567345947e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D57" channel="G1" sigma-stand="7.103120016287024" sigma-channel="3.4490337374965" sigma-noise="0.09542285807146242" total="7.89678752468426">
+      <budget-entry position="D57" channel="G1" sigma-stand="7.103120016287024" sigma-channel="3.449065429471703" sigma-noise="0.09542285807146242" total="7.896801366654522">
         <stand>3.7147532142543316e-08 1.1412699084342197e-05 0.0 2.7465664618168475e-05 3.703169022577066e-20 6.129112435141494 3.590027119993199 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.13575818342174084 0.024388899316369898 0.2515720133546446 0.040425794883152254 2.636632708153946 2.2011294335636613</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13576911841495326 0.024403328771250545 0.2516417086826405 0.040438398398919446 2.6366430875788676 2.2011548340909455</channel-parameters>
       </budget-entry>
       <budget-entry position="D57" channel="G2" sigma-stand="6.66963599067554" sigma-channel="3.6687208670602223" sigma-noise="0.09202779856449517" total="7.6126228176776385">
         <stand>1.0478712090644471e-08 1.328670153463535e-05 0.0 3.197561641949079e-05 5.081092379815044e-20 4.519714076869364 4.904714967280405 0.0</stand>
         <channel-parameters>0.14602283961572726 0.13793686442148886 0.033134544656954944 0.03671353241980025 0.2605194938030069 3.597145850272961 0.6398352099154214</channel-parameters>
       </budget-entry>
-      <budget-entry position="D57" channel="G3" sigma-stand="1.3199490452532008" sigma-channel="1.557108940125242" sigma-noise="0.09601428636372535" total="2.043544097069776">
+      <budget-entry position="D57" channel="G3" sigma-stand="1.3199490452532008" sigma-channel="1.5571276332602046" sigma-noise="0.09601428636372535" total="2.0435583406189552">
         <stand>1.4804627524640272e-08 8.078501006426482e-05 0.0 0.00019441623547619832 1.6578140391769424e-20 0.12192356263904824 1.314305931894986 0.0</stand>
-        <channel-parameters>0.1312265096262464 1.1721838667475504 0.17031597132188586 0.042862539088977886 0.03645854886565219 0.9997242365665783 0.041597293391997685</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.172201841562876 0.17034509964012032 0.04286590384209524 0.03646127968915741 0.9997253235114141 0.041597438990946464</channel-parameters>
       </budget-entry>
       <budget-entry position="D58" channel="A1" sigma-stand="4.43871428945796e-06" sigma-channel="2.6518473092439325e-06" sigma-noise="2.2322121224306745e-07" total="5.1753556790406045e-06">
         <stand>9.20268823715252e-08 7.029843404772543e-17 0.0 1.6917936751580893e-16 9.869060193749718e-32 3.82941538107681e-06 2.2426086229058366e-06 0.0</stand>
@@ -7508,17 +7508,17 @@
         <stand>6.514761924695888e-07 2.800363634365113e-17 0.0 6.739321506856402e-17 7.597609831696211e-32 7.566038082806186e-08 8.213230033763831e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.9563575595623912e-06 6.844418008858091e-07 1.643622176261434e-07 1.2987813310375545e-07 5.923336787984608e-07 1.4084313398032848e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D58" channel="G1" sigma-stand="7.101485125759528" sigma-channel="3.4482451773114775" sigma-noise="0.09542285807146242" total="7.89497253421937">
+      <budget-entry position="D58" channel="G1" sigma-stand="7.101485125759528" sigma-channel="3.448276865219892" sigma-noise="0.09542285807146242" total="7.894986374430109">
         <stand>3.7147532142543316e-08 1.1412699084342197e-05 0.0 2.746566461816848e-05 3.4878684980086323e-20 6.127701824064643 3.589200655557454 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.13572703463869326 0.024388899316369898 0.2515720133546446 0.040425794883152254 2.636025725785685 2.200622805230486</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13573796712294656 0.024403328771250545 0.2516417086826405 0.040438398398919446 2.636036102821147 2.200648199911396</channel-parameters>
       </budget-entry>
       <budget-entry position="D58" channel="G2" sigma-stand="6.668100560342813" sigma-channel="3.66788203800615" sigma-noise="0.09202779856449517" total="7.610873329867007">
         <stand>1.0478712090644471e-08 1.328670153463535e-05 0.0 3.197561641949078e-05 6.37289552722565e-20 4.5186735878659565 4.903585839767442 0.0</stand>
         <channel-parameters>0.14602283961572726 0.13790526687846444 0.033134544656954944 0.03671353241980025 0.2605194938030069 3.5963177417335683 0.6396879119809242</channel-parameters>
       </budget-entry>
-      <budget-entry position="D58" channel="G3" sigma-stand="1.319645266118396" sigma-channel="1.5567574827446329" sigma-noise="0.09601428636372535" total="2.043080084494006">
+      <budget-entry position="D58" channel="G3" sigma-stand="1.319645266118396" sigma-channel="1.556776173536612" sigma-noise="0.09601428636372535" total="2.0430943262771604">
         <stand>1.4804627524640272e-08 8.078501006426483e-05 0.0 0.0001944162354761984 1.5932238818064124e-20 0.12189624922374152 1.3140033822216688 0.0</stand>
-        <channel-parameters>0.1312265096262464 1.1719136192212352 0.17031597132188586 0.042862539088977886 0.03645854886565219 0.9994941027492984 0.04158747138283797</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.171931589892459 0.17034509964012032 0.04286590384209524 0.03646127968915741 0.9994951894439225 0.041587616947407736</channel-parameters>
       </budget-entry>
       <budget-entry position="D59" channel="A1" sigma-stand="4.43870695781852e-06" sigma-channel="2.504197091134522e-06" sigma-noise="2.2322121224306745e-07" total="5.101269473202568e-06">
         <stand>9.20268823715252e-08 7.029843404772543e-17 0.0 1.691793675158089e-16 2.7414056093749216e-32 3.82941364086874e-06 2.2425970831685155e-06 0.0</stand>
@@ -7532,17 +7532,17 @@
         <stand>6.514761924695887e-07 2.800363634365114e-17 0.0 6.739321506856399e-17 7.6237184565474e-32 7.566691536710413e-08 8.213146930327732e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.956358124028701e-06 2.2825234213057184e-07 5.4812638682191044e-08 4.331264986169986e-08 5.923276854238903e-07 1.4082885510908245e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D59" channel="G1" sigma-stand="2.368251635770855" sigma-channel="1.1806814807178752" sigma-noise="0.09542285807146242" total="2.6479671620101355">
+      <budget-entry position="D59" channel="G1" sigma-stand="2.368251635770855" sigma-channel="1.1807102501479259" sigma-noise="0.09542285807146242" total="2.6479799899127325">
         <stand>3.714753214254331e-08 1.1412699084342193e-05 0.0 2.746566461816848e-05 8.755554665782986e-21 2.0435076820727818 1.1969511948096478 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.045263110734929515 0.024388899316369884 0.2515720133546446 0.04042579488315224 0.8790798968407352 0.7338786872989456</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.045266756568986696 0.02440332877125053 0.2516417086826405 0.04043839839891943 0.879083357445529 0.7338871560901651</channel-parameters>
       </budget-entry>
       <budget-entry position="D59" channel="G2" sigma-stand="2.2237238072423895" sigma-channel="1.2560422514045706" sigma-noise="0.09202779856449517" total="2.5555936343477375">
         <stand>1.047871209064447e-08 1.3286701534635354e-05 0.0 3.197561641949076e-05 4.478250911023429e-20 1.506918188624258 1.635281364931123 0.0</stand>
         <channel-parameters>0.1460228396157273 0.0459894873215044 0.033134544656954944 0.03671353241980023 0.26051949380300704 1.1993246529374506 0.21332750261663944</channel-parameters>
       </budget-entry>
-      <budget-entry position="D59" channel="G3" sigma-stand="0.44008431955917504" sigma-channel="0.5598449879313251" sigma-noise="0.09601428636372535" total="0.7185536598053224">
+      <budget-entry position="D59" channel="G3" sigma-stand="0.44008431955917504" sigma-channel="0.5598617930852999" sigma-noise="0.09601428636372535" total="0.7185667532418158">
         <stand>1.4804627524640279e-08 8.078501006426482e-05 0.0 0.00019441623547619832 1.220036305887793e-21 0.0406502920181183 0.43820282718943415 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.39081803809128846 0.17031597132188583 0.0428625390889779 0.036458548865652196 0.333318123461286 0.013869038467052553</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3908240310777643 0.1703450996401203 0.04286590384209526 0.03646127968915742 0.3333184858596352 0.013869087011495154</channel-parameters>
       </budget-entry>
       <budget-entry position="D60" channel="A1" sigma-stand="4.438710623635917e-06" sigma-channel="2.5041732465554887e-06" sigma-noise="2.2322121224306745e-07" total="5.101260957717991e-06">
         <stand>9.20268823715252e-08 7.02984340477254e-17 0.0 1.6917936751580893e-16 6.083309590327207e-32 3.829414510972775e-06 2.242602853037176e-06 0.0</stand>
@@ -7556,17 +7556,17 @@
         <stand>6.514761924695887e-07 2.8003636343651136e-17 0.0 6.739321506856399e-17 7.6237184565474e-32 7.566364809758299e-08 8.213188482045781e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.956357841795546e-06 2.2809472937761867e-07 5.477478947197619e-08 4.32827416210278e-08 5.923306821111755e-07 1.4083599454470547e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D60" channel="G1" sigma-stand="2.3666167452434745" sigma-channel="1.1799134653571357" sigma-noise="0.09542285807146242" total="2.6461625283493886">
+      <budget-entry position="D60" channel="G1" sigma-stand="2.3666167452434745" sigma-channel="1.1799422424914192" sigma-noise="0.09542285807146242" total="2.646175360085764">
         <stand>3.714753214254331e-08 1.1412699084342197e-05 0.0 2.7465664618168475e-05 9.616756764056722e-21 2.0420970709959314 1.1961247303739029 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.04523196195188186 0.024388899316369884 0.2515720133546446 0.04042579488315224 0.878472914472475 0.7333720589657704</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04523560527697992 0.02440332877125053 0.2516417086826405 0.04043839839891943 0.878476372687809 0.7333805219106154</channel-parameters>
       </budget-entry>
       <budget-entry position="D60" channel="G2" sigma-stand="2.222188376909828" sigma-channel="1.2552253790011103" sigma-noise="0.09202779856449517" total="2.5538561138541542">
         <stand>1.047871209064447e-08 1.3286701534635354e-05 0.0 3.197561641949076e-05 4.478250911023429e-20 1.505877699620849 1.63415223741816 0.0</stand>
         <channel-parameters>0.1460228396157273 0.04595788977848008 0.033134544656954944 0.03671353241980023 0.26051949380300704 1.19849654439806 0.21318020468214247</channel-parameters>
       </budget-entry>
-      <budget-entry position="D60" channel="G3" sigma-stand="0.439780540455291" sigma-channel="0.5595190911842445" sigma-noise="0.09601428636372535" total="0.718113695976289">
+      <budget-entry position="D60" channel="G3" sigma-stand="0.439780540455291" sigma-channel="0.5595359000394378" sigma-noise="0.09601428636372535" total="0.71812679269195">
         <stand>1.4804627524640279e-08 8.078501006426482e-05 0.0 0.0001944162354761983 5.81311416334772e-21 0.040622978602811576 0.4379002775161175 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.39054779056497346 0.17031597132188583 0.0428625390889779 0.036458548865652196 0.33308798964400643 0.013859216457892719</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3905537794073474 0.1703450996401203 0.04286590384209526 0.03646127968915742 0.33308835179214386 0.0138592649679563</channel-parameters>
       </budget-entry>
       <budget-entry position="D61" channel="A1" sigma-stand="2.3976799835607e-06" sigma-channel="2.9860364091522403e-06" sigma-noise="2.2322121224306745e-07" total="3.836027952185139e-06">
         <stand>5.364730709519804e-07 3.6789886882616265e-17 0.0 8.853810014535534e-17 1.049566719017827e-31 6.571530637705478e-07 2.242591313299856e-06 0.0</stand>
@@ -7580,17 +7580,17 @@
         <stand>2.0716469387240046e-07 4.082171637457977e-17 0.0 9.824105260257364e-17 7.127654584374796e-32 4.409540595464619e-06 8.213105378609684e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.505830710372396e-07 2.1769763744408762e-07 5.166773630049388e-07 7.57649572827055e-07 5.923246887366055e-07 8.038251769833897e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D61" channel="G1" sigma-stand="3.7408947191814628" sigma-channel="2.7889794858722956" sigma-noise="0.09542285807146242" total="4.667098177075213">
+      <budget-entry position="D61" channel="G1" sigma-stand="3.7408947191814628" sigma-channel="2.789016908859033" sigma-noise="0.09542285807146242" total="4.66712054052002">
         <stand>1.875746145731253e-08 6.65228610360933e-05 0.0 0.00016009311882804955 4.7366115405055495e-20 1.0516646555142946 3.590027119993198 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.7913138724021042 0.142159128884073 0.07996193113974062 0.12715840062462408 2.6366327081539445 0.37754658949153064</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7913776108199697 0.14224323594891 0.07998408373510948 0.12719804469128587 2.6366430875788667 0.37755094629231717</channel-parameters>
       </budget-entry>
       <budget-entry position="D61" channel="G2" sigma-stand="5.579938671686851" sigma-channel="3.6544123562915427" sigma-noise="0.09202779856449517" total="6.6707506598066875">
         <stand>9.852700044731738e-10 4.1820904841478e-05 0.0 0.00010064568757273771 6.459015737053023e-20 2.6607304744455895 4.904714967280405 0.0</stand>
         <channel-parameters>0.14602283961572726 0.43416696298130203 0.10429350245070027 0.21402679426490753 0.08279994612579224 3.597145850272961 0.3767059142770281</channel-parameters>
       </budget-entry>
-      <budget-entry position="D61" channel="G3" sigma-stand="7.179418523773173" sigma-channel="2.634248814989192" sigma-noise="0.09601428636372535" total="7.64804131147023">
+      <budget-entry position="D61" channel="G3" sigma-stand="7.179418523773173" sigma-channel="2.634260309468623" sigma-noise="0.09601428636372535" total="7.648045270572411">
         <stand>5.4906586098544604e-08 2.5680700576632007e-05 0.0 6.180286573621114e-05 1.3133331998674478e-20 7.0580911195877825 1.3143059318949875 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.37262468590135756 0.05414164656854272 0.13480397180446946 0.2125402641723717 0.9997242365665795 2.391123569395711</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.3726303999024668 0.054150906152941915 0.1348145540540049 0.21255618389400813 0.9997253235114152 2.391131938812318</channel-parameters>
       </budget-entry>
       <budget-entry position="D62" channel="A1" sigma-stand="2.3976930651112612e-06" sigma-channel="2.985993876753365e-06" sigma-noise="2.2322121224306745e-07" total="3.836003020865141e-06">
         <stand>5.364730709519804e-07 3.6789886882616265e-17 0.0 8.853810014535536e-17 9.55575669553544e-32 6.571417222292112e-07 2.2426086229058366e-06 0.0</stand>
@@ -7604,17 +7604,17 @@
         <stand>2.0716469387240046e-07 4.0821716374579764e-17 0.0 9.824105260257366e-17 7.205980458928366e-32 4.409532463641844e-06 8.213230033763833e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.505818367787673e-07 2.1764751773427578e-07 5.165584103153082e-07 7.574751420101889e-07 5.923336787984611e-07 8.038241611118833e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D62" channel="G1" sigma-stand="3.7400337036133435" sigma-channel="2.7883421424843373" sigma-noise="0.09542285807146242" total="4.66602716768349">
+      <budget-entry position="D62" channel="G1" sigma-stand="3.7400337036133435" sigma-channel="2.7883795608998763" sigma-noise="0.09542285807146242" total="4.666049528418066">
         <stand>1.875746145731253e-08 6.652286103609331e-05 0.0 0.0001600931188280496 4.176830176627621e-20 1.051423191799856 3.5892006555574527 0.0</stand>
-        <channel-parameters>0.12281317441749616 0.7911315509741562 0.142159128884073 0.07996193113974062 0.12715840062462408 2.6360257257856845 0.37745951118873283</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7911952747064719 0.14224323594891 0.07998408373510948 0.12719804469128587 2.6360361028211465 0.3774638669846558</channel-parameters>
       </budget-entry>
       <budget-entry position="D62" channel="G2" sigma-stand="5.578654159918531" sigma-channel="3.6535764268197357" sigma-noise="0.09202779856449517" total="6.669218249412582">
         <stand>9.852700044731738e-10 4.1820904841478006e-05 0.0 0.00010064568757273773 5.339453009297166e-20 2.6601180680808136 4.903585839767444 0.0</stand>
         <channel-parameters>0.14602283961572726 0.4340671502253683 0.10429350245070027 0.21402679426490753 0.08279994612579224 3.5963177417335683 0.3766191871318304</channel-parameters>
       </budget-entry>
-      <budget-entry position="D62" channel="G3" sigma-stand="7.177765692223432" sigma-channel="2.6336497004766253" sigma-noise="0.09601428636372535" total="7.646283399172847">
+      <budget-entry position="D62" channel="G3" sigma-stand="7.177765692223432" sigma-channel="2.6336611935113794" sigma-noise="0.09601428636372535" total="7.646287357787009">
         <stand>5.4906586098544604e-08 2.5680700576632014e-05 0.0 6.180286573621114e-05 6.459015737053022e-22 7.056466214720414 1.3140033822216706 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.3725391212419776 0.05414164656854272 0.13480397180446946 0.2125402641723717 0.9994941027492998 2.390573089680314</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.37254483393099835 0.054150906152941915 0.1348145540540049 0.21255618389400813 0.9994951894439239 2.3905814571701307</channel-parameters>
       </budget-entry>
       <budget-entry position="D63" channel="A1" sigma-stand="2.3976843440656377e-06" sigma-channel="2.887858053338405e-06" sigma-noise="2.2322121224306745e-07" total="3.760111974343878e-06">
         <stand>5.364730709519804e-07 3.678988688261625e-17 0.0 8.853810014535538e-17 2.7675142342261113e-32 6.571492832567691e-07 2.2425970831685155e-06 0.0</stand>
@@ -7628,17 +7628,17 @@
         <stand>2.0716469387240057e-07 4.082171637457977e-17 0.0 9.824105260257364e-17 9.399104946428302e-33 4.4095378848570284e-06 8.213146930327735e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.505826596177488e-07 7.258258571796653e-08 1.7226543856485646e-07 2.526080012146405e-07 5.923276854238907e-07 8.038248383595545e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D63" channel="G1" sigma-stand="1.2472519222930298" sigma-channel="0.9571256601764716" sigma-noise="0.09542285807146242" total="1.5750658427108473">
+      <budget-entry position="D63" channel="G1" sigma-stand="1.2472519222930298" sigma-channel="0.9571609252857677" sigma-noise="0.09542285807146242" total="1.5750872726297078">
         <stand>1.8757461457312534e-08 6.65228610360933e-05 0.0 0.00016009311882804955 1.8946446162022197e-20 0.350635373076244 1.1969511948096478 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.26383206461001707 0.14215912888407303 0.07996193113974066 0.12715840062462408 0.879079896840735 0.12587788926477617</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2638533156444889 0.14224323594891003 0.07998408373510951 0.12719804469128587 0.8790833574455289 0.12587934186665956</channel-parameters>
       </budget-entry>
       <budget-entry position="D63" channel="G2" sigma-stand="1.8604077306561315" sigma-channel="1.248988251532352" sigma-noise="0.09202779856449517" total="2.2426675394403794">
         <stand>9.852700044731738e-10 4.1820904841478e-05 0.0 0.00010064568757273771 1.1482694643649817e-21 0.8871142936034544 1.6352813649311235 0.0</stand>
         <channel-parameters>0.1460228396157273 0.14475559191241194 0.1042935024507003 0.21402679426490753 0.08279994612579222 1.1993246529374506 0.12559754714074184</channel-parameters>
       </budget-entry>
-      <budget-entry position="D63" channel="G3" sigma-stand="2.393690452605953" sigma-channel="0.9195651832245624" sigma-noise="0.09601428636372535" total="2.566042254578371">
+      <budget-entry position="D63" channel="G3" sigma-stand="2.393690452605953" sigma-channel="0.9195756590924226" sigma-noise="0.09601428636372535" total="2.566046008721997">
         <stand>5.4906586098544624e-08 2.5680700576632007e-05 0.0 6.180286573621117e-05 1.9664114577250312e-20 2.353238674818384 0.4382028271894346 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.12423675018691241 0.054141646568542715 0.13480397180446937 0.21254026417237176 0.3333181234612864 0.7972246830370359</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.12423865529131166 0.05415090615294191 0.1348145540540048 0.21255618389400818 0.3333184858596356 0.7972274734848349</channel-parameters>
       </budget-entry>
       <budget-entry position="D64" channel="A1" sigma-stand="2.3976887045824915e-06" sigma-channel="2.8878433939487462e-06" sigma-noise="2.2322121224306745e-07" total="3.7601034961355975e-06">
         <stand>5.364730709519804e-07 3.678988688261625e-17 0.0 8.853810014535536e-17 6.109418215178396e-32 6.5714550274299e-07 2.242602853037176e-06 0.0</stand>
@@ -7652,17 +7652,17 @@
         <stand>2.0716469387240057e-07 4.082171637457977e-17 0.0 9.824105260257365e-17 9.399104946428302e-33 4.409535174249436e-06 8.213188482045783e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.505822481982579e-07 7.253246600815461e-08 1.7214648587522596e-07 2.524335703977742e-07 5.923306821111759e-07 8.03824499735719e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D64" channel="G1" sigma-stand="1.2463909067323093" sigma-channel="0.9565064765493212" sigma-noise="0.09542285807146242" total="1.57400776805844">
+      <budget-entry position="D64" channel="G1" sigma-stand="1.2463909067323093" sigma-channel="0.9565417517328264" sigma-noise="0.09542285807146242" total="1.5740292046323725">
         <stand>1.8757461457312534e-08 6.65228610360933e-05 0.0 0.00016009311882804955 1.8946446162022197e-20 0.3503939093618061 1.1961247303739024 0.0</stand>
-        <channel-parameters>0.12281317441749619 0.2636497431820698 0.14215912888407303 0.07996193113974066 0.12715840062462408 0.8784729144724747 0.12579081096197842</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2636709795309917 0.14224323594891003 0.07998408373510951 0.12719804469128587 0.8784763726878088 0.1257922625589982</channel-parameters>
       </budget-entry>
       <budget-entry position="D64" channel="G2" sigma-stand="1.8591232188897706" sigma-channel="1.2481727970910255" sigma-noise="0.09202779856449517" total="2.2411478287078084">
         <stand>9.852700044731738e-10 4.1820904841478006e-05 0.0 0.00010064568757273771 2.641019768039458e-20 0.8865018872386797 1.63415223741816 0.0</stand>
         <channel-parameters>0.1460228396157273 0.14465577915647823 0.1042935024507003 0.21402679426490753 0.08279994612579222 1.19849654439806 0.1255108199955443</channel-parameters>
       </budget-entry>
-      <budget-entry position="D64" channel="G3" sigma-stand="2.3920376210567875" sigma-channel="0.918992982226583" sigma-noise="0.09601428636372535" total="2.564295385699288">
+      <budget-entry position="D64" channel="G3" sigma-stand="2.3920376210567875" sigma-channel="0.9190034607391941" sigma-noise="0.09601428636372535" total="2.564299141010574">
         <stand>5.4906586098544624e-08 2.5680700576632007e-05 0.0 6.180286573621117e-05 9.056975400178793e-20 2.3516137699510153 0.4379002775161179 0.0</stand>
-        <channel-parameters>0.1312265096262464 0.1241511855275326 0.054141646568542715 0.13480397180446937 0.21254026417237176 0.33308798964400677 0.7966742033216394</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.12415308931984337 0.05415090615294191 0.1348145540540048 0.21255618389400818 0.3330883517921442 0.796676991842648</channel-parameters>
       </budget-entry>
     </entries>
     <parameters>
@@ -7693,15 +7693,15 @@
       <parameter-errors channel="A3" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="2.7019281841308535e-06" sigma-stand="4.652665657224517e-05" bound="1.0261954645896769e-10" sigma-bias-instability="2.715855490058281e-05" sigma-total="5.3940868476432746e-05"/>
       <parameter-errors channel="A3" parameter="alpha_x" unit="rad" sigma-noise="9.13449303818271e-08" sigma-stand="1.0444248062006583e-05" bound="2.827341624309463e-06" sigma-canonical="1.1197913543540318e-05" sigma-bias-instability="9.673645070581964e-07" sigma-total="1.0489349625527345e-05"/>
       <parameter-errors channel="A3" parameter="alpha_z" unit="rad" sigma-noise="6.585519505659147e-08" sigma-stand="2.5615731275816433e-06" bound="3.0778481723494983e-06" sigma-canonical="6.739731941060206e-06" sigma-bias-instability="6.808027125921256e-07" sigma-total="2.651317809719752e-06"/>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.2017828148567454e-09" sigma-stand="1.2264489894127208e-07" bound="4.992812992636459e-13" sigma-canonical="2.009921311904906e-08" sigma-bias-instability="1.975406483248817e-09" sigma-total="1.228174888896999e-07"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.3343535486259825e-08" sigma-stand="1.8772508886023761e-06" bound="5.3635275630340724e-06" sigma-canonical="2.4256560066243702e-06" sigma-bias-instability="1.3426111770007136e-08" sigma-total="1.8777991962145798e-06"/>
-      <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="4.5895243978357163e-08" sigma-stand="5.22315113413271e-06" bound="5.056888569755307e-06" sigma-bias-instability="1.4135638670775372e-08" sigma-total="5.223371895595055e-06"/>
-      <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="4.4637656862867304e-08" sigma-stand="8.721401311840997e-06" bound="3.300036039615466e-10" sigma-bias-instability="1.3785449137817971e-08" sigma-total="8.72152643756814e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0405667431357044e-09" sigma-stand="1.7963936414993606e-08" bound="1.499297207725464e-14" sigma-canonical="3.546552051584076e-09" sigma-bias-instability="3.487945342131507e-10" sigma-total="1.7997428935710517e-08"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.050136605491172e-09" sigma-stand="2.6203449213281907e-08" bound="2.0282047850008828e-14" sigma-canonical="3.546548783416039e-09" sigma-bias-instability="3.47785918659492e-10" sigma-total="2.6226789597822576e-08"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.1308283141499468e-09" sigma-stand="2.558400847280939e-08" bound="1.6018656973822465e-14" sigma-canonical="3.5465488724988904e-09" sigma-bias-instability="3.6028976404566776e-10" sigma-total="2.561152222978833e-08"/>
-      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="5.467099099359416e-08" sigma-stand="1.0681734932262601e-05" bound="4.0417871745400547e-10" sigma-canonical="1.2060119934177354e-05" sigma-bias-instability="1.6884040980766347e-08" sigma-total="1.0681888182864263e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="4.589516417088713e-08" sigma-stand="5.223125406300544e-06" bound="5.056888568558994e-06" sigma-canonical="1.7163906545826977e-06" sigma-bias-instability="1.4135616417235787e-08" sigma-total="5.223346168088804e-06"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.2017828148567454e-09" sigma-stand="1.2264489894127208e-07" bound="4.992812992636459e-13" sigma-canonical="2.1934924739073297e-08" sigma-bias-instability="4.024867404846144e-09" sigma-total="1.2286754210947694e-07"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.3343535486259825e-08" sigma-stand="1.8772508886023765e-06" bound="5.3635275630340724e-06" sigma-canonical="2.4260040778067053e-06" sigma-bias-instability="2.735554433741137e-08" sigma-total="1.8779504483965648e-06"/>
+      <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="4.5895243978357163e-08" sigma-stand="5.22315113413271e-06" bound="5.056888569755307e-06" sigma-bias-instability="2.8801197027113446e-08" sigma-total="5.223432171701079e-06"/>
+      <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="4.4637656862867304e-08" sigma-stand="8.721401311840996e-06" bound="3.300036039615466e-10" sigma-bias-instability="2.808768998505875e-08" sigma-total="8.721560770924018e-06"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0405667431357044e-09" sigma-stand="1.7963936414993606e-08" bound="1.499297207725464e-14" sigma-canonical="3.870496199355165e-09" sigma-bias-instability="7.106647485707261e-10" sigma-total="1.8008076939354585e-08"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.050136605491172e-09" sigma-stand="2.6203449213281907e-08" bound="2.0282047850008828e-14" sigma-canonical="3.870493204709285e-09" sigma-bias-instability="7.086097062792455e-10" sigma-total="2.6234055448578097e-08"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.1308283141499468e-09" sigma-stand="2.558400847280939e-08" bound="1.6018656973822465e-14" sigma-canonical="3.870493286343399e-09" sigma-bias-instability="7.340861437399987e-10" sigma-total="2.5619507112341115e-08"/>
+      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="5.467099099359416e-08" sigma-stand="1.0681734932262601e-05" bound="4.0417871745400547e-10" sigma-canonical="1.206022495712058e-05" sigma-bias-instability="3.44010343095616e-08" sigma-total="1.0681930233414601e-05"/>
+      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="4.589516417088713e-08" sigma-stand="5.223125406300544e-06" bound="5.056888568558994e-06" sigma-canonical="1.7168825242865908e-06" sigma-bias-instability="2.880115168578908e-08" sigma-total="5.223406444301931e-06"/>
       <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="6.152507757768235e-09" sigma-stand="1.4587659321578208e-07" bound="3.84303418371044e-13" sigma-canonical="1.9427281857818e-08" sigma-bias-instability="1.9752938206556723e-09" sigma-total="1.460196410954022e-07"/>
       <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="4.671889686720585e-08" sigma-stand="1.638103224473728e-06" bound="4.425844833880938e-06" sigma-canonical="5.685525583019419e-06" sigma-bias-instability="1.446920807537467e-08" sigma-total="1.6388331786176536e-06"/>
       <parameter-errors channel="G2" parameter="delta_1" unit="rad" sigma-noise="4.2921173870055756e-08" sigma-stand="2.058373569083452e-06" bound="4.172598482956797e-06" sigma-bias-instability="1.3403555466244365e-08" sigma-total="2.058864646441545e-06"/>
@@ -7711,15 +7711,15 @@
       <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0417929424204713e-09" sigma-stand="2.7135314614065967e-08" bound="4.031843534303432e-15" sigma-canonical="3.427966274497167e-09" sigma-bias-instability="3.4776608318587444e-10" sigma-total="2.7157532527603344e-08"/>
       <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="5.27913296694474e-08" sigma-stand="1.0666809963712756e-05" bound="3.832653711294048e-06" sigma-canonical="1.164160461294772e-05" sigma-bias-instability="1.6478437763166006e-08" sigma-total="1.0666953326295241e-05"/>
       <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="4.292117471450982e-08" sigma-stand="2.0583828817410714e-06" bound="4.1725984809057815e-06" sigma-canonical="7.016160147034826e-06" sigma-bias-instability="1.3403555700794923e-08" sigma-total="2.0588739568970645e-06"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="6.126964753404306e-09" sigma-stand="1.3107085583634924e-07" bound="6.677228679941513e-13" sigma-canonical="2.021595513219107e-08" sigma-bias-instability="1.9753723165881827e-09" sigma-total="1.3122884988656892e-07"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="4.2848643763753526e-08" sigma-stand="2.290090988808941e-06" bound="4.410147403705262e-06" sigma-canonical="5.685501931287168e-06" sigma-bias-instability="1.3433738196039245e-08" sigma-total="2.2905312066457896e-06"/>
-      <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="4.417450194801774e-08" sigma-stand="4.9270615923083685e-06" bound="4.157757482286497e-06" sigma-bias-instability="1.3806421979250749e-08" sigma-total="4.927278958848432e-06"/>
-      <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="4.5241650967865344e-08" sigma-stand="9.033307453212032e-06" bound="3.1185312263130908e-06" sigma-bias-instability="1.4107197990250572e-08" sigma-total="9.033431760093916e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0374677756455996e-09" sigma-stand="1.7721683019061738e-08" bound="1.454467893503804e-14" sigma-canonical="3.567208827860264e-09" sigma-bias-instability="3.477798889726341e-10" sigma-total="1.7755431261019206e-08"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.1171860362884601e-09" sigma-stand="2.712484662897432e-08" bound="1.7536260086066676e-14" sigma-canonical="3.567141290126128e-09" sigma-bias-instability="3.602835312245078e-10" sigma-total="2.715023413357478e-08"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0280134219741554e-09" sigma-stand="2.6886145552747695e-08" bound="2.054386489368577e-14" sigma-canonical="3.5671735585965e-09" sigma-bias-instability="3.4878851708282144e-10" sigma-total="2.690805246964081e-08"/>
-      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="5.5407164698049414e-08" sigma-stand="1.1063025112023723e-05" bound="3.819199486784858e-06" sigma-canonical="1.1641578397653316e-05" sigma-bias-instability="1.7276998176731524e-08" sigma-total="1.106317735001267e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="4.4174551075194836e-08" sigma-stand="4.9270934826529985e-06" bound="4.157757481928699e-06" sigma-canonical="7.016197198817625e-06" sigma-bias-instability="1.3806435809284765e-08" sigma-total="4.927310848265421e-06"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="6.126964753404306e-09" sigma-stand="1.3107085583634924e-07" bound="6.677228679941513e-13" sigma-canonical="2.0748876800337284e-08" sigma-bias-instability="2.7168528743858278e-09" sigma-total="1.3124210542468283e-07"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="4.2848643763753526e-08" sigma-stand="2.2900909888089425e-06" bound="4.410147403705262e-06" sigma-canonical="5.685543948377785e-06" sigma-bias-instability="1.8476258842532293e-08" sigma-total="2.2905663307219734e-06"/>
+      <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="4.417450194801774e-08" sigma-stand="4.9270615923083685e-06" bound="4.157757482286497e-06" sigma-bias-instability="1.898883411715393e-08" sigma-total="4.9272962055110666e-06"/>
+      <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="4.5241650967865344e-08" sigma-stand="9.03330745321203e-06" bound="3.1185312263130908e-06" sigma-bias-instability="1.9402510143272673e-08" sigma-total="9.033441581625366e-06"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0374677756455996e-09" sigma-stand="1.7721683019061738e-08" bound="1.454467893503804e-14" sigma-canonical="3.6612511654967373e-09" sigma-bias-instability="4.783233940631694e-10" sigma-total="1.7758467886698798e-08"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.1171860362884601e-09" sigma-stand="2.712484662897432e-08" bound="1.7536260086066676e-14" sigma-canonical="3.6611853625576717e-09" sigma-bias-instability="4.955204338854995e-10" sigma-total="2.7152365454697597e-08"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0280134219741554e-09" sigma-stand="2.6886145552747695e-08" bound="2.054386489368577e-14" sigma-canonical="3.661216802162299e-09" sigma-bias-instability="4.79710623274259e-10" sigma-total="2.691006794048236e-08"/>
+      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="5.5407164698049414e-08" sigma-stand="1.1063025112023721e-05" bound="3.819199486784858e-06" sigma-canonical="1.1641609175620084e-05" sigma-bias-instability="2.3762134238209743e-08" sigma-total="1.1063189378393146e-05"/>
+      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="4.4174551075194836e-08" sigma-stand="4.9270934826529985e-06" bound="4.157757481928699e-06" sigma-canonical="7.016231246970229e-06" sigma-bias-instability="1.8988853138463154e-08" sigma-total="4.927328094850988e-06"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="0.02181104043104336" current="2e-05" limiting-channel="A2" limiting-parameter="mu"/>
