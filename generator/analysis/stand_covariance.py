@@ -44,11 +44,17 @@ class StandCovariance:
     the stand model; `residual_var` (P,): the variance of each plan position's mean
     residual that the stand errors and the temperature-reading error leave, reading
     units²; `temperature` (F, F): the temperature-reading error's covariance (both of
-    its parts), None where it is 0 or the row has no T."""
+    its parts), None where it is 0 or the row has no T; `common_patterns` (k, P): the
+    mean residuals one 1σ common offset of each source leaves (the same in every
+    position's share of one draw: a pattern, not scatter), and `own_residual` (P, P):
+    the per-position errors' covariance of the mean residuals
+    (strapcal.analysis.bias_projection)."""
 
     common: np.ndarray
     per_position: np.ndarray
     residual_var: np.ndarray
+    common_patterns: np.ndarray
+    own_residual: np.ndarray
     temperature: np.ndarray | None = None
 
     @property
@@ -74,23 +80,33 @@ def stand_covariance(
     acc = service.stand.accuracy
     F = len(feats)
     common, indep = np.zeros((F, F)), np.zeros((F, F))
-    resid = np.zeros(ps.starts.shape[0])
+    n_pos = ps.starts.shape[0]
+    resid = np.zeros(n_pos)
+    patterns: list[np.ndarray] = []
+    own = np.zeros((n_pos, n_pos))
     for s, name in enumerate(STAND_PARAMETERS):
         delta = float(getattr(acc, name))
         if delta == 0.0 or not np.any(design.dR[s]):
             continue
         b = feature_increment(feats, design.R, design.dR[s]) @ K  # (m,)
         fc, fi = variance_split(service.stand.error_model, name)
-        _one_source(ps, b, fc * delta**2, fi * delta**2, (common, indep, resid))
+        _one_source(ps, b, fc * delta**2, fi * delta**2, (common, indep, resid, patterns, own))
     temperature = None
     t_acc = service.stand.temperature_accuracy
     if t_acc.sigma > 0.0 and design.dT is not None:
         b = feature_increment(feats, design.R, design.dT) @ K  # (m,): ∂X/∂T·K per K
         fc, fi = t_acc.variance_split()
         t_common, t_indep = np.zeros((F, F)), np.zeros((F, F))
-        _one_source(ps, b, fc * t_acc.sigma**2, fi * t_acc.sigma**2, (t_common, t_indep, resid))
+        _one_source(
+            ps,
+            b,
+            fc * t_acc.sigma**2,
+            fi * t_acc.sigma**2,
+            (t_common, t_indep, resid, patterns, own),
+        )
         temperature = t_common + t_indep
-    return StandCovariance(common, indep, resid, temperature)
+    shaped = np.array(patterns).reshape(len(patterns), n_pos)
+    return StandCovariance(common, indep, resid, shaped, own, temperature)
 
 
 def _one_source(
@@ -98,13 +114,14 @@ def _one_source(
     b: np.ndarray,
     var_common: float,
     var_position: float,
-    into: tuple[np.ndarray, np.ndarray, np.ndarray],
+    into: tuple[np.ndarray, np.ndarray, np.ndarray, list[np.ndarray], np.ndarray],
 ) -> None:
-    """Add one error source's (common, per-position) (F, F) covariance and (P,) residual
-    variance to the arrays `into`, in place; a unit of the source moves the rows'
+    """Add one error source's (common, per-position) (F, F) covariance, (P,) residual
+    variance, common residual pattern and (P, P) per-position residual covariance to
+    `into`, in place; a unit of the source moves the rows'
     prediction by `b` (m,); `var_*` the variances of its common offset and of its
     independent per-position error (module doc)."""
-    common, indep, resid = into
+    common, indep, resid, patterns, own = into
     w, starts, counts, xbar = ps.w, ps.starts, ps.counts, ps.xbar
     bbar = np.add.reduceat(w * b, starts) / counts  # (P,) mean change per position
     G = ps.gain(b)  # (P, F): g_ps
@@ -113,8 +130,10 @@ def _one_source(
         common += var_common * np.outer(g, g)
         r = bbar - xbar @ g  # residual the common offset leaves at each position
         resid += var_common * r**2
+        patterns.append(np.sqrt(var_common) * r)
     if var_position:
         indep += var_position * (G.T @ G)
         # δs_q at position q: residual at p is δ_pq·b̄_p − x̄_p·g_q.
         Rm = np.diag(bbar) - xbar @ G.T  # (P, P): [p, q]
         resid += var_position * np.sum(Rm**2, axis=1)
+        own += var_position * (Rm @ Rm.T)
