@@ -123,7 +123,9 @@ def factor(stats: NormalStats, cols: np.ndarray, const: int | None) -> Factor:
     else:
         rest = np.array([j for j in range(len(cols)) if j != const], dtype=int)
         S = stats.M2[np.ix_(cols[rest], cols[rest])]
-    e = np.sqrt(np.diag(S))
+    # A constant feature's centred moment can round to a tiny negative number: it does
+    # not vary, which is what the test below refuses (no sqrt of a negative).
+    e = np.sqrt(np.maximum(np.diag(S), 0.0))
     if np.any(e == 0.0):
         raise np.linalg.LinAlgError("a feature does not vary over these samples")
     cho = cho_factor(S / np.outer(e, e), check_finite=False)
