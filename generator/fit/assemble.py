@@ -8,7 +8,7 @@ import hashlib
 import os
 from collections.abc import Sequence
 from datetime import UTC, datetime
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from strapcal import results as R
@@ -293,10 +293,6 @@ def quality(rows: Sequence[Quality]) -> tuple[R.PositionQuality, ...]:
     return tuple(R.PositionQuality.from_quality(q) for q in rows)
 
 
-def _temperature_accuracy(
-    acc: TemperatureAccuracy,
-) -> tuple[float | None, Literal["common", "per-position", "both"] | None]:
+def _temperature_accuracy(acc: TemperatureAccuracy) -> tuple[float | None, Any]:
     """(σ K, model) of the temperature accuracy for the header; (None, None) when exact."""
-    if acc.sigma <= 0.0:
-        return None, None
-    return acc.sigma, acc.model  # type: ignore[return-value]
+    return (None, None) if acc.sigma <= 0.0 else (acc.sigma, acc.model)

@@ -102,14 +102,12 @@ class ChannelFit:
     # the white-noise part σ_w²(XᵀX)⁻¹ of `covariance`, σ_w from first differences
     # (after the joint stand fit, strapcal.analysis.nuisance: that fit's white-noise part)
     noise_covariance: np.ndarray | None = None
-    # σ of the position-constant offset in `correlated_covariance`, reading units:
-    # bias instability ⊕ the quantisation floor Δ/√12 where noise does not dither it
+    # σ of the offset in `correlated_covariance` (reading units): bias instability ⊕ Δ/√12
     position_bias: float = 0.0
     quantisation: float = 0.0  # the quantisation part of `position_bias`
     inverse: np.ndarray | None = None  # (XᵀX)⁻¹, SI feature units
     fixed: tuple[str, ...] = ()  # features held at a given value (σ 0, not estimated)
-    # the temperature-reading error's part of `covariance` (strapcal.analysis.stand_covariance);
-    # None: no such part (accuracy 0 or no temperature feature)
+    # the temperature-reading error's part of `covariance` (None: none; stand_covariance)
     temperature_covariance: np.ndarray | None = None
 
 
