@@ -33,11 +33,41 @@ class BlockHit:
     header: tuple[tuple[str, str], ...] = ()
 
 
+_BOM = b"\xef\xbb\xbf"
+
+
+def crlf_tolerant(pattern: str) -> str:
+    """`pattern` with every end-of-line anchor `$` (outside a character class) also
+    matching before a "\\r\\n": a log written on Windows matches the same patterns."""
+    out, i, in_class = [], 0, False
+    while i < len(pattern):
+        c = pattern[i]
+        if c == "\\":
+            out.append(pattern[i : i + 2])
+            i += 2
+            continue
+        if in_class:
+            in_class = c != "]"
+        elif c == "[":
+            in_class = True
+            # a "]" right after "[" or "[^" is a literal member of the class
+            j = i + 1 + (pattern[i + 1 : i + 2] == "^")
+            if pattern[j : j + 1] == "]":
+                out.append(pattern[i : j + 1])
+                i = j + 1
+                continue
+        elif c == "$":
+            c = "(?=\\r?$)"
+        out.append(c)
+        i += 1
+    return "".join(out)
+
+
 def compile_pattern(pattern: str, what: str, service_path: str) -> re.Pattern[bytes]:
     """A bytes regex (multi-line) from the service file; it must have group `position`
-    when `what` is a start or marker pattern."""
+    when `what` is a start or marker pattern. `$` also matches before "\\r\\n"."""
     try:
-        rx = re.compile(pattern.encode("utf-8"), re.MULTILINE)
+        rx = re.compile(crlf_tolerant(pattern).encode("utf-8"), re.MULTILINE)
     except re.error as err:
         raise StrapcalError(
             service_path, "interface/layout", f"bad {what} regex {pattern!r}: {err}"
@@ -56,6 +86,10 @@ def find_starts(path: Path, rx: re.Pattern[bytes]) -> list[tuple[str, int, int, 
     hits: list[tuple[str, int, int, int]] = []
     base, line, carry = 0, 1, b""
     with open(path, "rb") as f:
+        if f.read(len(_BOM)) == _BOM:  # a UTF-8 byte-order mark is not part of line 1
+            base = len(_BOM)
+        else:
+            f.seek(0)
         while True:
             data = f.read(_READ)
             buf = carry + data
@@ -102,7 +136,7 @@ def _header(
         le = len(text) if le < 0 else le + 1
         data = start + le
         data_line = line + text.count(b"\n", 0, le)
-    head = text[: data - start].decode("utf-8", "replace")
+    head = text[: data - start].decode("utf-8", "replace").replace("\r\n", "\n")
     values = []
     for key, pattern in fields:
         fm = re.search(pattern, head, re.MULTILINE)

@@ -1,0 +1,128 @@
+"""Fuzz every CLI command on mutated copies of the bundled examples (long runs).
+
+Each case copies one example (service file, raw data, truth, results), mutates one
+file (`tests/clifuzz_cases.py`: XML elements deleted, duplicated, reordered;
+numbers to NaN, inf, 1e308, -0, huge counts; units; unicode; raw files truncated,
+lines cut or duplicated, columns swapped, timestamps rescaled, tokens replaced,
+CRLF, BOM, another example's file, garbage of the right size; binary frames with
+fields swapped and checksums recomputed; results edited, with or without a new
+seal) and runs in-process every command that reads that file, warnings as
+errors. A case fails on a traceback, an internal error, a warning, a refusal that
+names no file or no place, a stray or half-written output, or a calibration of
+mutated raw data more than 5 shipped σ off without a note (`tests/clifuzz_run.py`).
+
+Run: .venv/bin/python benchmarks/fuzz.py --seconds 1800 --seed 1 [--example bib]
+     [--target data] [--no-slow] [--log /tmp/fuzz.jsonl]
+Prints one line per failing command and a summary; exit 1 if anything failed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import time
+from collections import Counter
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+os.environ.setdefault("SOURCE_DATE_EPOCH", "1767225600")
+
+from clifuzz_cases import COMMANDS, EXAMPLE_NAMES, MUTATORS, apply_case, silent_change  # noqa: E402
+from clifuzz_run import run_judged  # noqa: E402
+
+SLOW = {"protocol", "docs", "calibrate", "simulate"}
+
+
+def one_case(example, target, kind, seed, folder, slow, log) -> list[str]:
+    """Run one case; the failure lines (empty when every command passed)."""
+    case, what = apply_case(example, target, kind, seed, folder)
+    if not what:
+        return []
+    fails = []
+    service_ok = True
+    for name in COMMANDS[target]:
+        if name in SLOW and not slow:
+            continue
+        if name in ("calibrate", "simulate", "inspect") and not service_ok:
+            continue  # a refused service file is refused the same way by every command
+        if name == "simulate" and case.truth is None:
+            continue
+        o = run_judged(case, name)
+        if name == "validate" and o.code != 0:
+            service_ok = False
+        if name == "calibrate" and o.code == 0 and target == "data":
+            wrong = silent_change(case, case.folder / "out-calibrate")
+            if wrong:
+                o.problems.append(f"silently wrong: {wrong}")
+        record = {
+            "example": example,
+            "target": target,
+            "kind": kind,
+            "seed": seed,
+            "mutated": what,
+            "command": name,
+            "code": o.code,
+            "stderr": o.stderr[-600:],
+            "problems": o.problems,
+        }
+        if log:
+            log.write(json.dumps(record, ensure_ascii=False) + "\n")
+            log.flush()
+        if o.problems:
+            fails.append(
+                f"{example} {target} {kind} seed {seed} ({what}) {name}: "
+                f"{'; '.join(o.problems[:2])} | {o.stderr.strip()[-300:]}"
+            )
+    return fails
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seconds", type=float, default=600.0, help="time budget")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--example", action="append", choices=EXAMPLE_NAMES)
+    ap.add_argument("--target", action="append", choices=sorted(COMMANDS))
+    ap.add_argument("--kind", action="append", help="only these mutations")
+    ap.add_argument("--no-slow", action="store_true", help="skip protocol, docs, calibrate")
+    ap.add_argument("--log", help="JSON lines of every command run")
+    args = ap.parse_args()
+    examples = args.example or list(EXAMPLE_NAMES)
+    targets = args.target or list(COMMANDS)
+    plan = [
+        (e, t, k)
+        for e in examples
+        for t in targets
+        for k in MUTATORS[t]
+        if not args.kind or k in args.kind
+    ]
+    start = time.monotonic()
+    counts: Counter = Counter()
+    failures: list[str] = []
+    log = open(args.log, "w", encoding="utf-8") if args.log else None
+    with tempfile.TemporaryDirectory(prefix="strapcal-fuzz-") as tmp:
+        seed = args.seed
+        while time.monotonic() - start < args.seconds:
+            for example, target, kind in plan:
+                if time.monotonic() - start >= args.seconds:
+                    break
+                fails = one_case(
+                    example, target, kind, seed, Path(tmp) / "case", not args.no_slow, log
+                )
+                counts["cases"] += 1
+                counts["failed"] += bool(fails)
+                for line in fails:
+                    print(line, flush=True)
+                failures += fails
+            seed += 1
+    print(
+        f"{counts['cases']} cases (seeds {args.seed}..{seed - 1}), {counts['failed']} failed, "
+        f"{len(failures)} failing commands, {time.monotonic() - start:.0f} s"
+    )
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

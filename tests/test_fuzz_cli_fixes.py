@@ -1,0 +1,62 @@
+"""Regression tests for the failures `benchmarks/fuzz.py` found (issue h34): one test
+per fix, each named for the input that broke it."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from clifuzz_run import EXAMPLES, run
+from strapcal.readers import read_data
+from strapcal.readers.blocks import crlf_tolerant
+from strapcal.service.loader import load_service_file
+
+
+def _copy(example: str, folder: Path) -> Path:
+    shutil.copy(EXAMPLES / example / "service.xml", folder / "service.xml")
+    shutil.copytree(EXAMPLES / example / "data", folder / "data")
+    return folder / "service.xml"
+
+
+def _readings(service: Path, data: Path) -> tuple[dict, dict]:
+    sf = load_service_file(str(service))
+    raw = read_data(sf, data)
+    return {p.position: p.load().readings for p in raw.positions}, raw.headers
+
+
+@pytest.mark.parametrize("damage", ["crlf", "bom", "crlf+bom"])
+def test_blocks_file_with_windows_line_endings_or_bom_reads_as_the_original(
+    tmp_path: Path, damage: str
+) -> None:
+    """bdus-d's block file saved with CRLF line endings and/or a UTF-8 BOM was
+    refused ("position S01: no block for this position (128 positions missing)"):
+    the start pattern's `$` did not match before "\\r\\n" and `^` not after a BOM."""
+    service = _copy("bdus-d", tmp_path)
+    ref, ref_headers = _readings(service, tmp_path / "data")
+    blob = (tmp_path / "data" / "bdus_d_run.txt").read_bytes()
+    if "crlf" in damage:
+        blob = blob.replace(b"\n", b"\r\n")
+    if "bom" in damage:
+        blob = b"\xef\xbb\xbf" + blob
+    (tmp_path / "data" / "bdus_d_run.txt").write_bytes(blob)
+    got, headers = _readings(service, tmp_path / "data")
+    assert list(got) == list(ref)
+    for name in ref:
+        np.testing.assert_array_equal(got[name], ref[name])
+    assert headers == ref_headers
+    assert "\r" not in repr(headers)
+
+
+def test_crlf_tolerant_leaves_escaped_and_class_dollars() -> None:
+    assert crlf_tolerant(r"^x$") == r"^x(?=\r?$)"
+    assert crlf_tolerant(r"a\$b[$]c[]$]$") == r"a\$b[$]c[]$](?=\r?$)"
+    assert crlf_tolerant(r"[^]$]x") == r"[^]$]x"
+
+
+def test_cli_runner_reports_a_clean_validate(tmp_path: Path) -> None:
+    """The fuzzer's in-process runner sees exit 0 and the one line of a valid file."""
+    service = _copy("bib", tmp_path)
+    o = run(["validate", str(service)], tmp_path)
+    assert o.code == 0 and "valid" in o.stdout and o.stderr == ""
