@@ -3,6 +3,7 @@ per fix, each named for the input that broke it."""
 
 from __future__ import annotations
 
+import re
 import shutil
 from pathlib import Path
 
@@ -60,3 +61,41 @@ def test_cli_runner_reports_a_clean_validate(tmp_path: Path) -> None:
     service = _copy("bib", tmp_path)
     o = run(["validate", str(service)], tmp_path)
     assert o.code == 0 and "valid" in o.stdout and o.stderr == ""
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        (  # was: budget, inspect, simulate "internal error … OverflowError"
+            '<dwell unit="s">10</dwell>',
+            '<dwell unit="s">1e308</dwell>',
+            r"line \d+: position S001: dwell 1e\+308 s at 10 Hz gives inf samples",
+        ),
+        (
+            '<sample-rate unit="Hz">10</sample-rate>',
+            '<sample-rate unit="Hz">1e308</sample-rate>',
+            r"line 95, /service-file/interface/sample-rate: sample rate 1e\+308 Hz is outside",
+        ),
+        (  # was: inspect "its samples span inf s", simulate OverflowError
+            '<sample-rate unit="Hz">10</sample-rate>',
+            '<sample-rate unit="Hz">4.9e-324</sample-rate>',
+            r"position S001: dwell 10 s at 4.94066e-324 Hz gives 4.94e-323 samples",
+        ),
+        (  # was: valid, a plan of 2.1e302 s
+            '<settle-time unit="s">5</settle-time>',
+            '<settle-time unit="s">1e300</settle-time>',
+            r"/service-file/plan: the plan takes 2.1e\+302 s",
+        ),
+    ],
+)
+def test_service_file_with_an_absurd_plan_is_refused_where_it_is_read(
+    tmp_path: Path, old: str, new: str, message: str
+) -> None:
+    text = (EXAMPLES / "bib" / "service.xml").read_text("utf-8")
+    assert old in text
+    (tmp_path / "service.xml").write_text(text.replace(old, new), "utf-8")
+    for argv in (["validate"], ["budget"], ["plan"]):
+        o = run([*argv, str(tmp_path / "service.xml")], tmp_path)
+        assert o.code == 1, (argv, o.stderr)
+        assert re.search(message, o.stderr), o.stderr
+        assert "internal error" not in o.stderr

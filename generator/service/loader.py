@@ -15,6 +15,7 @@ from strapcal.service.certificate_xml import with_certificate
 from strapcal.service.device_xml import device_from_xml
 from strapcal.service.expand import expand_plan
 from strapcal.service.interface_xml import check_ranges, interface_from_xml
+from strapcal.service.plan_bounds import check_bounds
 from strapcal.service.plan_check import check_plan
 from strapcal.service.settings_xml import model_from_xml, protocol_from_xml
 from strapcal.service.stand_model import with_error_model
@@ -48,5 +49,6 @@ def load_service_file(path: str) -> ServiceFile:
     )
     service = with_certificate(service, root, path)
     check_ranges(child(root, "interface"), service, path)
+    check_bounds(service, root, path)
     check_plan(service, child(root, "plan"), path)
     return service
