@@ -99,3 +99,29 @@ def test_service_file_with_an_absurd_plan_is_refused_where_it_is_read(
         assert o.code == 1, (argv, o.stderr)
         assert re.search(message, o.stderr), o.stderr
         assert "internal error" not in o.stderr
+
+
+def test_results_with_a_parameter_unit_edited_and_resealed_are_refused(tmp_path: Path) -> None:
+    """bib's results with one parameter's unit set to '°' and the seal recomputed:
+    `protocol` failed in the DCC writer with "fits[1].parameters[1].unit: no D-SI unit
+    for '°'", naming no file; now every renderer refuses it, even with --accept-edited."""
+    from lxml import etree
+    from strapcal.results.seal import apply_seal
+
+    root = etree.fromstring((EXAMPLES / "bib" / "results.xml").read_bytes())
+    ns = {"r": "urn:strapcal:results:1"}
+    p = root.findall(".//r:channel-fit", ns)[1].findall(".//r:physical-parameter", ns)[1]
+    p.set("unit", "°")
+    apply_seal(root)
+    path = tmp_path / "results.xml"
+    path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
+    for argv in (
+        ["protocol", str(path), "--out", str(tmp_path / "p.pdf")],
+        ["protocol", str(path), "--out", str(tmp_path / "p.pdf"), "--accept-edited"],
+        ["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "c")],
+        ["docs", str(path), "--out", str(tmp_path / "d"), "--accept-edited"],
+    ):
+        o = run(argv, tmp_path)
+        assert o.code == 1, (argv, o.stderr)
+        assert f"{path}: refused: channel A2 " in o.stderr and "'°'" in o.stderr, o.stderr
+    assert not (tmp_path / "p.pdf").exists() and not (tmp_path / "c").exists()

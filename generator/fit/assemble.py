@@ -28,28 +28,13 @@ from strapcal.model.reference_row import row_at
 from strapcal.readers.samples import Quality
 from strapcal.results.certificate import certificate_record
 from strapcal.results.rule import passes
+from strapcal.results.units import parameter_units
 from strapcal.service import Channel, ServiceFile
 from strapcal.service.features import linear_features, parse_feature
 from strapcal.service.fixed_terms import si_unit
 from strapcal.version import __version__
 
 _LINEAR = tuple(f.name for f in linear_features())
-_UNIT = {"accelerometer": "m/s^2", "gyro": "rad/s", "temperature": "K"}
-
-
-def parameter_units(kind: str) -> dict[str, str]:
-    """The unit of each physical parameter of a channel kind, as the results print it."""
-    q = _UNIT[kind]
-    u = {"mu": q, "beta": f"{q} per reading unit", "alpha_x": "rad", "alpha_z": "rad"}
-    u.update({"delta_1": "rad", "delta_2": "rad"})
-    cross = "rad/s/(m/s^2)" if kind == "gyro" else "(m/s^2)/(rad/s)"
-    u.update(
-        {
-            n: cross
-            for n in ("tau", "rho", "epsilon", "rate_cross_1", "rate_cross_2", "rate_cross_3")
-        }
-    )
-    return u
 
 
 def linear_part(fit: Fit) -> tuple[np.ndarray, np.ndarray]:

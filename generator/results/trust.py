@@ -169,6 +169,25 @@ def _apply_problems(r: Results) -> list[str]:
     return [] if same else ["the apply model's tables are not those of the fitted rows"]
 
 
+def unit_problems(r: Results) -> list[str]:
+    """Every physical parameter whose unit is not the one strapcal writes for its name
+    and channel kind (`strapcal.results.units`): its value cannot be shown in any unit."""
+    from strapcal.results.units import parameter_units
+
+    out = []
+    for f in r.fits:
+        try:
+            units = parameter_units(f.kind)
+        except KeyError:
+            out.append(f"channel {f.channel} has the unknown kind {f.kind!r}")
+            continue
+        for p in f.parameters:
+            want = units.get(p.name)
+            if want is not None and p.unit != want:
+                out.append(f"channel {f.channel} {p.name} is in {p.unit!r}, not in {want!r}")
+    return out
+
+
 def consistency_problems(r: Results) -> list[str]:
     """Everything in `r` that its own values contradict (empty if nothing)."""
     out: list[str] = []
@@ -202,6 +221,9 @@ def checked_results(data: bytes, name: str) -> Results:
         raise StrapcalError(name, "", f"refused: {problems[0]}. {_ACCEPT_HINT}")
     root = parse_checked(data, name)
     r = results_from_root(root, name)
+    units = unit_problems(r)
+    if units:  # no rendering can show a value in a unit it does not know: not even EDITED
+        raise StrapcalError(name, "", "refused: " + "; ".join(units[:3]))
     problems += consistency_problems(r)
     if not problems:
         return r
