@@ -125,3 +125,32 @@ def test_results_with_a_parameter_unit_edited_and_resealed_are_refused(tmp_path:
         assert o.code == 1, (argv, o.stderr)
         assert f"{path}: refused: channel A2 " in o.stderr and "'°'" in o.stderr, o.stderr
     assert not (tmp_path / "p.pdf").exists() and not (tmp_path / "c").exists()
+
+
+def test_blocks_file_with_time_and_reading_columns_swapped_says_why(tmp_path: Path) -> None:
+    """bdus-d with columns t_s and n1 exchanged: every record of S01 is malformed. The
+    refusal said only "no samples kept (200 frames or records found)" (inspect and
+    calibrate); now calibrate's check names the malformed records first, and inspect
+    (whose table lets every fraction pass) says why none was kept."""
+    from strapcal.errors import StrapcalError
+    from strapcal.readers import scan
+
+    service = _copy("bdus-d", tmp_path)
+    path = tmp_path / "data" / "bdus_d_run.txt"
+    lines = path.read_bytes().split(b"\n")
+    out = []
+    for ln in lines:
+        toks = ln.split(b" ")
+        if len(toks) == 6:
+            toks[0], toks[1] = toks[1], toks[0]
+        out.append(b" ".join(toks))
+    path.write_bytes(b"\n".join(out))
+    o = run(["inspect", str(service), "--data", str(tmp_path / "data")], tmp_path)
+    assert o.code == 1
+    assert (
+        "bdus_d_run.txt line 1: position S01: no samples kept (200 frames or records found: "
+        "200 malformed, first at line 7 (n1 = '0.0' is not an integer))"
+    ) in o.stderr, o.stderr
+    sf = load_service_file(str(service))
+    with pytest.raises(StrapcalError, match=r"position S01: 200 malformed records \(100 %\)"):
+        scan(read_data(sf, tmp_path / "data"))

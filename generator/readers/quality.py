@@ -43,6 +43,23 @@ def _pct(x: float) -> str:
     return f"{100.0 * x:.3g} %"
 
 
+def _none_kept(q: Quality, first: dict[str, str]) -> str:
+    """Why a position kept no sample: the counts of dropped records, each with its
+    first place (a swapped column makes every record malformed)."""
+    why = [
+        f"{n} {what}{_at(first, kind)}"
+        for n, what, kind in (
+            (q.malformed, "malformed", "malformed"),
+            (q.bad_checksums, "with a bad checksum", "bad_checksum"),
+            (q.nonfinite, "non-finite", "nonfinite"),
+        )
+        if n
+    ]
+    return f"no samples kept ({q.frames} frames or records found" + (
+        f": {'; '.join(why)})" if why else ")"
+    )
+
+
 def completeness(
     q: Quality, first: dict[str, str], limits: QualityLimits, span: float | None, duration: float
 ) -> list[str]:
@@ -96,7 +113,6 @@ def check_limits(
     found = max(q.frames, 1)
     expected = max(q.frames + q.missing_frames, 1)
     checks = [
-        (q.samples_kept == 0, f"no samples kept ({q.frames} frames or records found)", ""),
         (
             q.malformed / found > limits.max_malformed_fraction,
             f"{q.malformed} malformed records ({_pct(q.malformed / found)}), "
@@ -127,6 +143,9 @@ def check_limits(
             f"{_pct(q.saturated / found)}), limit {_pct(limits.max_saturated_fraction)}",
             "saturated",
         ),
+        # after the checks that say why (malformed, checksums...); with limits that let
+        # those pass (inspect's table) it names the reasons itself
+        (q.samples_kept == 0, _none_kept(q, first), ""),
         (
             q.samples_kept / expected < limits.min_samples_kept_fraction,
             f"{_pct(q.samples_kept / expected)} of the samples kept ({q.samples_kept} of "
