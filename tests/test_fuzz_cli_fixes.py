@@ -154,3 +154,51 @@ def test_blocks_file_with_time_and_reading_columns_swapped_says_why(tmp_path: Pa
     sf = load_service_file(str(service))
     with pytest.raises(StrapcalError, match=r"position S01: 200 malformed records \(100 %\)"):
         scan(read_data(sf, tmp_path / "data"))
+
+
+def _resealed(tmp_path: Path, example: str, edit) -> Path:
+    from lxml import etree
+    from strapcal.results.seal import apply_seal
+
+    root = etree.fromstring((EXAMPLES / example / "results.xml").read_bytes())
+    edit(root, {"r": "urn:strapcal:results:1"})
+    apply_seal(root)
+    path = tmp_path / "results.xml"
+    path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
+    return path
+
+
+def test_results_with_a_covariance_row_duplicated_and_resealed_are_refused(
+    tmp_path: Path,
+) -> None:
+    """bdus-d's results with one row of G2's covariance repeated, seal recomputed:
+    `docs` and `protocol` stopped with "internal error … TypeError: float() argument
+    must be … not 'complex'" (the σ of a shifted diagonal entry < 0)."""
+    import copy
+
+    def edit(root, ns):
+        row = root.findall(".//r:channel-fit", ns)[1].find(".//r:covariance", ns)[3]
+        row.addnext(copy.deepcopy(row))
+
+    path = _resealed(tmp_path, "bdus-d", edit)
+    for argv in (
+        ["docs", str(path), "--out", str(tmp_path / "d")],
+        ["protocol", str(path), "--out", str(tmp_path / "p.pdf"), "--accept-edited"],
+    ):
+        o = run(argv, tmp_path)
+        assert o.code == 1, (argv, o.stderr)
+        assert f"{path}: refused: channel G2 has 23 features, 23 coefficients and a 24-row" in (
+            o.stderr
+        ), o.stderr
+
+
+def test_results_with_a_negative_variance_are_refused(tmp_path: Path) -> None:
+    def edit(root, ns):
+        row = root.findall(".//r:channel-fit", ns)[0].find(".//r:covariance", ns)[0]
+        vals = row.text.split()
+        vals[0] = "-" + vals[0]
+        row.text = " ".join(vals)
+
+    path = _resealed(tmp_path, "bib", edit)
+    o = run(["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "c")], tmp_path)
+    assert o.code == 1 and "channel A1's covariance is not symmetric with a diagonal" in o.stderr

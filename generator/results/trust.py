@@ -188,6 +188,26 @@ def unit_problems(r: Results) -> list[str]:
     return out
 
 
+def covariance_problems(r: Results) -> list[str]:
+    """Every fit whose covariance is not a symmetric n × n matrix with a non-negative
+    diagonal, n its number of features (a σ is the root of a diagonal entry)."""
+    out = []
+    for f in r.fits:
+        n = len(f.features)
+        cov = f.covariance
+        if len(f.coefficients) != n or len(cov) != n or any(len(row) != n for row in cov):
+            out.append(
+                f"channel {f.channel} has {n} features, {len(f.coefficients)} coefficients "
+                f"and a {len(cov)}-row covariance: they must agree"
+            )
+            continue
+        c = np.array(cov, float)
+        scale = float(np.max(np.abs(c))) if c.size else 0.0
+        if np.any(np.diag(c) < 0.0) or not np.allclose(c, c.T, rtol=1e-9, atol=1e-12 * scale):
+            out.append(f"channel {f.channel}'s covariance is not symmetric with a diagonal ≥ 0")
+    return out
+
+
 def consistency_problems(r: Results) -> list[str]:
     """Everything in `r` that its own values contradict (empty if nothing)."""
     out: list[str] = []
@@ -221,9 +241,9 @@ def checked_results(data: bytes, name: str) -> Results:
         raise StrapcalError(name, "", f"refused: {problems[0]}. {_ACCEPT_HINT}")
     root = parse_checked(data, name)
     r = results_from_root(root, name)
-    units = unit_problems(r)
-    if units:  # no rendering can show a value in a unit it does not know: not even EDITED
-        raise StrapcalError(name, "", "refused: " + "; ".join(units[:3]))
+    broken = unit_problems(r) + covariance_problems(r)
+    if broken:  # no rendering can show a value in an unknown unit or a σ of √(−1): not EDITED
+        raise StrapcalError(name, "", "refused: " + "; ".join(broken[:3]))
     problems += consistency_problems(r)
     if not problems:
         return r
