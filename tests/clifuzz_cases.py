@@ -162,8 +162,12 @@ def silent_change(case: Case, out: Path) -> str | None:
     worst, what = 0.0, ""
     for f_ref, f_new in zip(ref.fits, new.fits):
         for p, q in zip(f_ref.parameters, f_new.parameters):
-            if not (math.isfinite(q.value) and math.isfinite(p.sigma)) or p.sigma <= 0:
-                return f"{f_new.channel} {q.name} = {q.value!r} (σ {p.sigma!r})"
+            if not math.isfinite(q.value):
+                return f"{f_new.channel} {q.name} = {q.value!r}"
+            if p.sigma <= 0.0:  # fixed by the frame (hand-held angles): must stay put
+                if q.value != p.value:
+                    return f"{f_new.channel} {q.name} = {q.value!r}, fixed at {p.value!r}"
+                continue
             z = abs(q.value - p.value) / p.sigma
             if z > worst:
                 worst, what = z, f"{f_new.channel} {q.name} off by {z:.1f} σ"

@@ -202,3 +202,40 @@ def test_results_with_a_negative_variance_are_refused(tmp_path: Path) -> None:
     path = _resealed(tmp_path, "bib", edit)
     o = run(["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "c")], tmp_path)
     assert o.code == 1 and "channel A1's covariance is not symmetric with a diagonal" in o.stderr
+
+
+@pytest.mark.parametrize(
+    ("example", "name", "a", "b", "message"),
+    [  # the hand-held triad fit failed with "did not converge", blaming the service file
+        (
+            "mpu6050-handheld",
+            "example_data_calibration.csv",
+            0,
+            4,
+            "example_data_calibration.csv: line 5: the header names the declared columns "
+            "in another order (ax is headed 'gy', gy is headed 'ax')",
+        ),
+        (  # was refused only by the plausibility check after a whole read
+            "bib",
+            "bib_053.csv",
+            2,
+            5,
+            "bib_053.csv: line 1: the header names the declared columns in another order "
+            "(a1_ticks is headed 't_ticks', t_ticks is headed 'a1_ticks')",
+        ),
+    ],
+)
+def test_csv_with_two_columns_exchanged_header_and_all_is_refused_at_its_header(
+    tmp_path: Path, example: str, name: str, a: int, b: int, message: str
+) -> None:
+    service = _copy(example, tmp_path)
+    path = tmp_path / "data" / name
+    out = []
+    for ln in path.read_bytes().split(b"\n"):
+        toks = ln.split(b",")
+        if len(toks) > max(a, b):
+            toks[a], toks[b] = toks[b], toks[a]
+        out.append(b",".join(toks))
+    path.write_bytes(b"\n".join(out))
+    o = run(["inspect", str(service), "--data", str(tmp_path / "data")], tmp_path)
+    assert o.code == 1 and message in o.stderr, o.stderr

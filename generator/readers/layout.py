@@ -15,7 +15,8 @@ from strapcal.errors import StrapcalError
 from strapcal.readers import binary
 from strapcal.readers.blocks import BlockHit, compile_pattern, index_blocks
 from strapcal.readers.confine import check_pattern, confine
-from strapcal.service import Plan, Position, ServiceFile
+from strapcal.readers.text_header import check_header
+from strapcal.service import Plan, Position, ServiceFile, TextFormat
 
 
 @dataclass(frozen=True)
@@ -115,15 +116,18 @@ def _blocks(service: ServiceFile, root: Path, follow: bool) -> list[Source]:
 
 
 def _record_offsets(
-    path: Path, skip: int, comment: str | None, wanted: set[int]
+    path: Path, skip: int, comment: str | None, wanted: set[int], fmt: TextFormat, rel: str
 ) -> tuple[dict[int, tuple[int, int]], int]:
-    """Byte offset and line number of each wanted record index; total records."""
+    """Byte offset and line number of each wanted record index; total records (the
+    header lines checked against the declared columns on the way)."""
     found: dict[int, tuple[int, int]] = {}
     mark = comment.encode() if comment else None
     offset, record = 0, 0
     with open(path, "rb") as f:
         for line_no, raw in enumerate(f, start=1):
             s = raw.strip()
+            if line_no <= skip:
+                check_header(raw, line_no, fmt, rel)
             if line_no > skip and s and not (mark and s.startswith(mark)):
                 if record in wanted:
                     found[record] = (offset, line_no)
@@ -156,7 +160,9 @@ def _ranges(service: ServiceFile, root: Path, follow: bool) -> list[Source]:
     else:
         assert iface.text is not None  # an interface has a binary or a text format
         wanted = {v for f, c in by_name.values() for v in (f, f + c)}
-        table, total = _record_offsets(path, iface.text.header_lines, iface.text.comment, wanted)
+        table, total = _record_offsets(
+            path, iface.text.header_lines, iface.text.comment, wanted, iface.text, rel
+        )
         offsets = table.__getitem__
     out = []
     for p in service.plan.positions:

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 from strapcal.readers.quality import Tally
 from strapcal.readers.text_fast import Parsed, parse_block
+from strapcal.readers.text_header import check_header
 from strapcal.service import TextFormat
 
 _INT_TYPES = {"int8", "uint8", "int16", "uint16", "int32", "uint32", "int64"}
@@ -177,6 +178,7 @@ def iter_records(
             got = f.readline() if remaining is None else f.readline(remaining)
             if remaining is not None:
                 remaining -= len(got)
+            check_header(got, line, fmt, tally.quality.source)
             line += 1
         record = 0
         for data, cut in _blocks(f, remaining, max(chunk_records, 1) * _LINE_GUESS):

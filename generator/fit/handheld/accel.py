@@ -139,7 +139,12 @@ def fit_accel(
             if lam > 1e12:
                 break  # no step lowers the cost: at the minimum to rounding
     else:
-        raise StrapcalError(where, "accelerometer triad", "the static-face fit did not converge")
+        raise StrapcalError(
+            where,
+            "accelerometer triad",
+            "the static-face fit did not converge: the faces' mean readings fit no "
+            "accelerometer triad (a swapped or mislabelled column in the raw data?)",
+        )
     A = L @ C
     T = tangent_basis(u)
     r, J = _residual_and_jacobian(means, c, A, C, u, T, g, sign, w, M)
