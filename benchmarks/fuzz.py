@@ -13,6 +13,8 @@ mutated raw data more than 5 shipped σ off without a note (`tests/clifuzz_run.p
 
 Run: .venv/bin/python benchmarks/fuzz.py --seconds 1800 --seed 1 [--example bib]
      [--target data] [--no-slow] [--log /tmp/fuzz.jsonl]
+     .venv/bin/python benchmarks/fuzz.py --sweep [--example bib]  (every number of the
+     service file set to each extreme value in turn: clifuzz_sweep)
 Prints one line per failing command and a summary; exit 1 if anything failed.
 """
 
@@ -32,8 +34,10 @@ os.environ.setdefault("SOURCE_DATE_EPOCH", "1767225600")
 
 from clifuzz_cases import COMMANDS, EXAMPLE_NAMES, MUTATORS, apply_case, silent_change  # noqa: E402
 from clifuzz_run import run_judged  # noqa: E402
+from clifuzz_sweep import sweep  # noqa: E402
 
 SLOW = {"protocol", "docs", "calibrate", "simulate"}
+LIMIT_S = 600  # a command running longer hangs (2 shared cores: calibrate takes ≤ 90 s)
 
 
 def one_case(example, target, kind, seed, folder, slow, log) -> list[str]:
@@ -50,7 +54,7 @@ def one_case(example, target, kind, seed, folder, slow, log) -> list[str]:
             continue  # a refused service file is refused the same way by every command
         if name == "simulate" and case.truth is None:
             continue
-        o = run_judged(case, name)
+        o = run_judged(case, name, LIMIT_S)
         if name == "validate" and o.code != 0:
             service_ok = False
         if name == "calibrate" and o.code == 0 and target == "data":
@@ -79,6 +83,39 @@ def one_case(example, target, kind, seed, folder, slow, log) -> list[str]:
     return fails
 
 
+def run_sweep(args: argparse.Namespace) -> int:
+    """The systematic sweep of every example's service-file numbers (clifuzz_sweep)."""
+    start, runs, failures = time.monotonic(), 0, 0
+    log = open(args.log, "w", encoding="utf-8") if args.log else None
+    with tempfile.TemporaryDirectory(prefix="strapcal-sweep-") as tmp:
+        for example in args.example or list(EXAMPLE_NAMES):
+            for path, value, o in sweep(example, Path(tmp) / "case", LIMIT_S):
+                runs += 1
+                if log:
+                    record = {
+                        "example": example,
+                        "element": path,
+                        "value": value,
+                        "argv0": o.argv[0],
+                        "code": o.code,
+                        "stderr": o.stderr[-600:],
+                        "problems": o.problems,
+                    }
+                    log.write(json.dumps(record, ensure_ascii=False) + "\n")
+                    log.flush()
+                if o.problems:
+                    failures += 1
+                    print(
+                        f"{example} {path} = {value} {o.argv[0]}: {'; '.join(o.problems[:2])}"
+                        f" | {o.stderr.strip()[-300:]}",
+                        flush=True,
+                    )
+                if time.monotonic() - start > args.seconds:
+                    break
+    print(f"sweep: {runs} commands, {failures} failing, {time.monotonic() - start:.0f} s")
+    return 1 if failures else 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=600.0, help="time budget")
@@ -88,7 +125,10 @@ def main() -> int:
     ap.add_argument("--kind", action="append", help="only these mutations")
     ap.add_argument("--no-slow", action="store_true", help="skip protocol, docs, calibrate")
     ap.add_argument("--log", help="JSON lines of every command run")
+    ap.add_argument("--sweep", action="store_true", help="every service number × extremes")
     args = ap.parse_args()
+    if args.sweep:
+        return run_sweep(args)
     examples = args.example or list(EXAMPLE_NAMES)
     targets = args.target or list(COMMANDS)
     plan = [

@@ -81,6 +81,13 @@ def _binary_fields(case: Case, data: bytes, rng: np.random.Generator, swap: bool
     return frames.tobytes() + data[n * dt.itemsize :]
 
 
+def _timestamp_first(case: Case) -> bool:
+    from strapcal.service.loader import load_service_file
+
+    text = load_service_file(str(EXAMPLES / case.example / "service.xml")).interface.text
+    return text is not None and text.columns[0].role == "timestamp"
+
+
 def _mutate_data(case: Case, kind: str, rng: np.random.Generator) -> str | None:
     files = _data_files(case)
     target = files[int(rng.integers(0, len(files)))]
@@ -102,6 +109,8 @@ def _mutate_data(case: Case, kind: str, rng: np.random.Generator) -> str | None:
         shutil.copy(pool[int(rng.integers(0, len(pool)))], target)
         return f"{target.name} from {ex}"
     data = target.read_bytes()
+    if kind == "time-scale" and not _timestamp_first(case):
+        return None  # the first column is a reading: scaling it is another unit, not damage
     if kind.startswith("binary-"):
         new = _binary_fields(case, data, rng, kind == "binary-swap-fields")
     else:

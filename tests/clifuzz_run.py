@@ -17,6 +17,7 @@ import io
 import os
 import re
 import shutil
+import signal
 import traceback
 import warnings
 from dataclasses import dataclass, field
@@ -52,14 +53,27 @@ def _snapshot(folder: Path) -> dict[str, tuple[int, int]]:
     return out
 
 
-def run(argv: list[str], cwd: Path) -> Outcome:
-    """`strapcal argv` in-process in `cwd`, warnings as errors, streams captured."""
+class Timeout(BaseException):
+    """A command ran past the fuzzer's time limit (not an Exception: main must not
+    catch it)."""
+
+
+def _alarm(signum: int, frame: object) -> None:
+    raise Timeout
+
+
+def run(argv: list[str], cwd: Path, limit_s: int = 0) -> Outcome:
+    """`strapcal argv` in-process in `cwd`, warnings as errors, streams captured;
+    a hang past `limit_s` seconds (0: no limit) is a failure."""
     from strapcal.cli.app import main
 
     out, err = io.StringIO(), io.StringIO()
     old = os.getcwd()
     os.chdir(cwd)
     code = -1
+    if limit_s:
+        signal.signal(signal.SIGALRM, _alarm)
+        signal.alarm(limit_s)
     try:
         with warnings.catch_warnings(), contextlib.redirect_stdout(out):
             warnings.simplefilter("error")
@@ -72,6 +86,7 @@ def run(argv: list[str], cwd: Path) -> Outcome:
                     err.write("Traceback (escaped main):\n" + traceback.format_exc())
                     code = -2
     finally:
+        signal.alarm(0)
         os.chdir(old)
     return Outcome(list(argv), code, out.getvalue(), err.getvalue())
 
@@ -175,10 +190,10 @@ def command(case: Case, name: str) -> tuple[list[str], list[Path]]:
     return table[name]
 
 
-def run_judged(case: Case, name: str) -> Outcome:
+def run_judged(case: Case, name: str, limit_s: int = 0) -> Outcome:
     """Run command `name` on the case and judge it."""
     argv, inputs = command(case, name)
     before = _snapshot(case.folder)
-    o = run(argv, case.folder)
+    o = run(argv, case.folder, limit_s)
     judge(o, inputs, case.folder, before)
     return o

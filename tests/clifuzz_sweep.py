@@ -1,0 +1,53 @@
+"""Systematic sweep of a service file's numbers: every numeric element (one per
+element path, list items by their first) set to each extreme value in turn, then
+`validate` and, when it accepts the file, the commands that use the plan and the
+channels (`plan`, `budget`, `inspect`, `simulate`). Random mutation hits one such
+value in a hundred; the sweep hits each."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+from pathlib import Path
+
+from clifuzz_run import Outcome, run_judged, working_copy
+from lxml import etree
+
+EXTREMES = ("1e308", "-1e308", "4.9e-324", "0", "-0", "-1", "1e30", "1e-30", "1e9")
+FOLLOW = ("plan", "budget", "inspect", "simulate")
+
+
+def _numeric_paths(data: bytes) -> list[str]:
+    root = etree.fromstring(data)
+    tree = root.getroottree()
+    seen: dict[str, str] = {}
+    for e in root.iter(etree.Element):
+        toks = (e.text or "").split()
+        if len(e) or not toks or not all(re.fullmatch(r"[-+0-9.eE]+", t) for t in toks):
+            continue
+        path = tree.getpath(e)
+        seen.setdefault(re.sub(r"\[\d+\]", "", path), path)
+    return list(seen.values())
+
+
+def sweep(example: str, folder: Path, limit_s: int = 300) -> Iterator[tuple[str, str, Outcome]]:
+    """(element path, value, outcome) of every command run by the sweep of `example`."""
+    case = working_copy(example, folder)
+    clean = case.service.read_bytes()
+    for path in _numeric_paths(clean):
+        for value in EXTREMES:
+            case = working_copy(example, folder)
+            root = etree.fromstring(clean)
+            el = root.getroottree().xpath(path)[0]
+            toks = el.text.split()
+            toks[0] = value
+            el.text = " ".join(toks)
+            case.service.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
+            o = run_judged(case, "validate", limit_s)
+            yield path, value, o
+            if o.code != 0:
+                continue
+            for name in FOLLOW:
+                if name == "simulate" and case.truth is None:
+                    continue
+                yield path, value, run_judged(case, name, limit_s)
