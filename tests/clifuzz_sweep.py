@@ -25,8 +25,10 @@ def _numeric_paths(data: bytes) -> list[str]:
         toks = (e.text or "").split()
         if len(e) or not toks or not all(re.fullmatch(r"[-+0-9.eE]+", t) for t in toks):
             continue
-        path = tree.getpath(e)
-        seen.setdefault(re.sub(r"\[\d+\]", "", path), path)
+        path = tree.getpath(e)  # "/*/*[1]/*[2]": the key spells the element names
+        names = [etree.QName(a).localname for a in reversed(list(e.iterancestors()))]
+        key = "/".join([*names, etree.QName(e).localname, *sorted(e.attrib.values())[:1]])
+        seen.setdefault(key, path)
     return list(seen.values())
 
 
