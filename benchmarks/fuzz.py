@@ -33,6 +33,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 os.environ.setdefault("SOURCE_DATE_EPOCH", "1767225600")
 
 from clifuzz_cases import COMMANDS, EXAMPLE_NAMES, MUTATORS, apply_case, silent_change  # noqa: E402
+from clifuzz_mutate import BYTES  # noqa: E402
+from clifuzz_pdf import verify_case  # noqa: E402
 from clifuzz_run import run_judged  # noqa: E402
 from clifuzz_sweep import sweep  # noqa: E402
 
@@ -116,6 +118,28 @@ def run_sweep(args: argparse.Namespace) -> int:
     return 1 if failures else 0
 
 
+def run_verify(args: argparse.Namespace) -> int:
+    """`verify` on a signed PDF and its CA certificate, each damaged byte-wise."""
+    runs, failures = 0, 0
+    with tempfile.TemporaryDirectory(prefix="strapcal-verify-") as tmp:
+        for seed in range(args.seed, args.seed + args.verify):
+            for target in ("pdf", "ca"):
+                for kind in BYTES:
+                    o = verify_case(Path(tmp) / "base", Path(tmp) / "case", target, kind, seed)
+                    if o is None:
+                        continue
+                    runs += 1
+                    if o.problems:
+                        failures += 1
+                        print(
+                            f"verify {target} {kind} seed {seed}: {o.problems[:2]} | "
+                            f"{o.stderr.strip()[-300:]}",
+                            flush=True,
+                        )
+    print(f"verify: {runs} cases, {failures} failing")
+    return 1 if failures else 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=600.0, help="time budget")
@@ -126,9 +150,12 @@ def main() -> int:
     ap.add_argument("--no-slow", action="store_true", help="skip protocol, docs, calibrate")
     ap.add_argument("--log", help="JSON lines of every command run")
     ap.add_argument("--sweep", action="store_true", help="every service number × extremes")
+    ap.add_argument("--verify", type=int, metavar="SEEDS", help="verify: damaged PDFs and CAs")
     args = ap.parse_args()
     if args.sweep:
         return run_sweep(args)
+    if args.verify:
+        return run_verify(args)
     examples = args.example or list(EXAMPLE_NAMES)
     targets = args.target or list(COMMANDS)
     plan = [

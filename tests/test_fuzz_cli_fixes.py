@@ -239,3 +239,18 @@ def test_csv_with_two_columns_exchanged_header_and_all_is_refused_at_its_header(
     path.write_bytes(b"\n".join(out))
     o = run(["inspect", str(service), "--data", str(tmp_path / "data")], tmp_path)
     assert o.code == 1 and message in o.stderr, o.stderr
+
+
+def test_damaged_trust_certificate_is_named_without_library_noise(tmp_path: Path) -> None:
+    """A truncated CA certificate given to `verify --trust` printed the library's
+    "Unable to load PEM file. See https://cryptography.io/… MalformedFraming"."""
+    pem = tmp_path / "ca.pem"
+    pem.write_bytes(b"-----BEGIN CERTIFICATE-----\nMIIB")
+    pdf = tmp_path / "x.pdf"
+    pdf.write_bytes(b"%PDF-1.7\n%%EOF\n")
+    o = run(["verify", str(pdf), "--trust", str(pem)], tmp_path)
+    assert o.code == 1
+    assert f"{pem}: not a PEM certificate: no readable '-----BEGIN CERTIFICATE-----' block" in (
+        o.stderr
+    ), o.stderr
+    assert "cryptography.io" not in o.stderr

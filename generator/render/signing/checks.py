@@ -74,9 +74,19 @@ def anchor_problem(cert: asn1_x509.Certificate) -> str:
 def load_pem(path: Path) -> asn1_x509.Certificate:
     """A PEM certificate as asn1crypto, or StrapcalError naming the file."""
     try:
-        cert = x509.load_pem_x509_certificate(Path(path).read_bytes())
-    except (OSError, ValueError) as err:
-        raise StrapcalError(str(path), "", f"not a PEM certificate: {err}") from None
+        data = Path(path).read_bytes()
+    except OSError as err:
+        raise StrapcalError(str(path), "", f"cannot read the file: {err.strerror}") from None
+    try:
+        cert = x509.load_pem_x509_certificate(data)
+    except ValueError:
+        # the library's text is a link to its FAQ and a parser state: say what is wrong
+        raise StrapcalError(
+            str(path),
+            "",
+            "not a PEM certificate: no readable '-----BEGIN CERTIFICATE-----' block "
+            "(damaged, truncated or another kind of file)",
+        ) from None
     return asn1_x509.Certificate.load(cert.public_bytes(serialization.Encoding.DER))
 
 
