@@ -7,6 +7,7 @@ value in a hundred; the sweep hits each."""
 from __future__ import annotations
 
 import re
+import shutil
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -38,7 +39,9 @@ def sweep(example: str, folder: Path, limit_s: int = 300) -> Iterator[tuple[str,
     clean = case.service.read_bytes()
     for path in _numeric_paths(clean):
         for value in EXTREMES:
-            case = working_copy(example, folder)
+            # one working copy: the commands only read the data; their outputs go
+            for out in folder.glob("out-*"):
+                shutil.rmtree(out) if out.is_dir() else out.unlink()
             root = etree.fromstring(clean)
             el = root.getroottree().xpath(path)[0]
             toks = el.text.split()
