@@ -71,6 +71,7 @@ def run(argv: list[str], cwd: Path, limit_s: int = 0) -> Outcome:
     old = os.getcwd()
     os.chdir(cwd)
     code = -1
+    term = signal.getsignal(signal.SIGTERM)  # main() installs its own: give it back after
     if limit_s:
         signal.signal(signal.SIGALRM, _alarm)
         signal.alarm(limit_s)
@@ -87,7 +88,10 @@ def run(argv: list[str], cwd: Path, limit_s: int = 0) -> Outcome:
                     code = -2
     finally:
         signal.alarm(0)
+        signal.signal(signal.SIGTERM, term)
         os.chdir(old)
+    if "strapcal: interrupted" in err.getvalue():
+        raise KeyboardInterrupt  # the fuzzer itself was stopped
     return Outcome(list(argv), code, out.getvalue(), err.getvalue())
 
 
