@@ -254,3 +254,29 @@ def test_damaged_trust_certificate_is_named_without_library_noise(tmp_path: Path
         o.stderr
     ), o.stderr
     assert "cryptography.io" not in o.stderr
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [  # budget and simulate stopped with "internal error … RuntimeWarning: overflow"
+        (
+            '<scale unit="m/s^2">30</scale>',
+            '<scale unit="m/s^2">4.9e-324</scale>',
+            r"line 12, /service-file/device/channel\[1\]/scale: <scale> 5e-324 m/s\^2 is "
+            r"4.94e-324 in SI: outside the magnitudes 1e-30 … 1e\+12",
+        ),
+        (
+            '<bias unit="m/s^2">-15</bias>',
+            '<bias unit="m/s^2">1e308</bias>',
+            r"/service-file/device/channel\[1\]/bias: <bias> 1e\+308 m/s\^2 is 1e\+308 in SI",
+        ),
+    ],
+)
+def test_service_file_with_a_denormal_or_huge_channel_number_is_refused(
+    tmp_path: Path, old: str, new: str, message: str
+) -> None:
+    text = (EXAMPLES / "bib" / "service.xml").read_text("utf-8")
+    (tmp_path / "service.xml").write_text(text.replace(old, new, 1), "utf-8")
+    for argv in (["validate"], ["budget"]):
+        o = run([*argv, str(tmp_path / "service.xml")], tmp_path)
+        assert o.code == 1 and re.search(message, o.stderr), o.stderr

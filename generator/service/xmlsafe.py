@@ -216,12 +216,27 @@ def _number(text: str, elem: etree._Element, path: str) -> float:
     return value
 
 
+# Every quantity of a service or truth file, in SI, lies within these magnitudes (or is
+# 0): the smallest are noise densities and accuracies (~1e-10), the largest sample
+# counts' factors (dwell, rates, ~1e7). A value outside (a denormal 5e-324, 1e308)
+# would overflow or divide to inf in the budget and the simulator: it is refused here.
+SI_MIN, SI_MAX = 1e-30, 1e12
+
+
 def _to_si(value: float, elem: etree._Element, kind: str, path: str) -> float:
     unit = (elem.get("unit") or "").strip()
     try:
-        return units.to_si(value, unit, kind)
+        si = units.to_si(value, unit, kind)
     except units.UnitError as exc:
         raise StrapcalError(path, where(elem), f"<{local_name(elem)}>: {exc}") from None
+    if si != 0.0 and not SI_MIN <= abs(si) <= SI_MAX:
+        raise StrapcalError(
+            path,
+            where(elem),
+            f"<{local_name(elem)}> {value!r} {unit} is {si:.3g} in SI: outside the "
+            f"magnitudes {SI_MIN:g} … {SI_MAX:g} any quantity here can have (check the unit)",
+        )
+    return si
 
 
 def quantity(elem: etree._Element, kind: str, path: str) -> float:
