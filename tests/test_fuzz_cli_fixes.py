@@ -280,3 +280,15 @@ def test_service_file_with_a_denormal_or_huge_channel_number_is_refused(
     for argv in (["validate"], ["budget"]):
         o = run([*argv, str(tmp_path / "service.xml")], tmp_path)
         assert o.code == 1 and re.search(message, o.stderr), o.stderr
+
+
+def test_service_file_with_a_negative_noise_density_is_refused(tmp_path: Path) -> None:
+    """A noise density of −2e-5 validated and calibrated (its sign vanished in σ²)."""
+    text = (EXAMPLES / "bib" / "service.xml").read_text("utf-8")
+    old = '<noise-density unit="m/s^2/sqrt(Hz)">2e-5</noise-density>'
+    (tmp_path / "service.xml").write_text(text.replace(old, old.replace(">2e", ">-2e"), 1))
+    o = run(["validate", str(tmp_path / "service.xml")], tmp_path)
+    assert o.code == 1
+    assert "line 14, /service-file/device/channel[1]/noise-density: <noise-density> must not" in (
+        o.stderr
+    )

@@ -96,6 +96,11 @@ def _channel(elem: etree._Element, path: str) -> Channel:
     if scale == 0.0:
         raise StrapcalError(path, where(child(elem, "scale")), "scale must be nonzero")
     bias_kind = "temperature" if kind == "temperature" else _PHYSICAL[kind]
+    noise = req_quantity(elem, "noise-density", _NOISE[kind], path)
+    instability = opt_quantity(elem, "bias-instability", _PHYSICAL[kind], path, 0.0) or 0.0
+    for name, value in (("noise-density", noise), ("bias-instability", instability)):
+        if value < 0.0:  # σ figures: a sign is a typo the budget's squares would hide
+            raise StrapcalError(path, where(child(elem, name)), f"<{name}> must not be negative")
     return Channel(
         id=elem.get("id", ""),
         kind=kind,
@@ -103,8 +108,8 @@ def _channel(elem: etree._Element, path: str) -> Channel:
         alpha_z=alpha_z,
         scale=scale,
         reading=elem.get("reading", "lsb"),
-        noise_density=req_quantity(elem, "noise-density", _NOISE[kind], path),
-        bias_instability=opt_quantity(elem, "bias-instability", _PHYSICAL[kind], path, 0.0) or 0.0,
+        noise_density=noise,
+        bias_instability=instability,
         tolerances=tuple(_tolerance(t, kind, path) for t in children(elem, "tolerance")),
         description=text_of(child(elem, "description")),
         line=elem.sourceline,
