@@ -182,7 +182,15 @@ def command(case: Case, name: str) -> tuple[list[str], list[Path]]:
         "docs": (["docs", r, "--out", out], [case.results]),
         "docs-service": (["docs", s, "--out", out], [case.service]),
         "archive": (
-            ["archive", "add", r, "--archive", str(case.folder / "a.sqlite")],
+            [
+                "archive",
+                "add",
+                r,
+                "--archive",
+                str(case.folder / "a.sqlite"),
+                "--test-date",
+                "2026-11-20",
+            ],
             [case.results],
         ),
     }

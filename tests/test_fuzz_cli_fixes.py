@@ -292,3 +292,19 @@ def test_service_file_with_a_negative_noise_density_is_refused(tmp_path: Path) -
     assert "line 14, /service-file/device/channel[1]/noise-density: <noise-density> must not" in (
         o.stderr
     )
+
+
+def test_archive_add_refuses_a_results_file_edited_after_it_was_written(tmp_path: Path) -> None:
+    """bdus-d's results with one unit edited (seal left as written): `archive add`
+    stored it without a word, while protocol, docs and codegen refuse it."""
+    text = (EXAMPLES / "bdus-d" / "results.xml").read_text("utf-8")
+    path = tmp_path / "results.xml"
+    path.write_text(text.replace('unit="rad"', 'unit="deg"', 1), "utf-8")
+    db = tmp_path / "a.sqlite"
+    o = run(["archive", "add", str(path), "--archive", str(db)], tmp_path)
+    assert o.code == 1
+    assert f"{path}: seal: refused: its seal does not match its content" in o.stderr, o.stderr
+    o = run(
+        ["archive", "add", str(EXAMPLES / "bdus-d" / "results.xml"), "--archive", str(db)], tmp_path
+    )
+    assert o.code == 0, o.stderr

@@ -18,7 +18,8 @@ from pathlib import Path
 from lxml import etree
 from strapcal.errors import StrapcalError
 from strapcal.results import Results
-from strapcal.results.read import load_results
+from strapcal.results.read import load_results, parse_safe
+from strapcal.results.seal import seal_problem
 
 _DECLARATION = re.compile(rb"<!\s*(DOCTYPE|ENTITY)", re.IGNORECASE)
 
@@ -119,6 +120,10 @@ def prepare(
     when the results file records none; `issue_date` is the certificate's date."""
     name = str(results_path)
     data = _read(results_path, "results file")
+    # A file edited after strapcal wrote it is not archived: the archive is the record.
+    sealed = seal_problem(parse_safe(data, name))
+    if sealed is not None:
+        raise StrapcalError(name, "seal", f"refused: {sealed}")
     results = load_results(results_path)
     if _read(results_path, "results file") != data:
         raise StrapcalError(name, "", "the file changed while it was being archived")
