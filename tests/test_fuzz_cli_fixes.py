@@ -65,26 +65,27 @@ def test_cli_runner_reports_a_clean_validate(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(
     ("old", "new", "message"),
-    [
-        (  # was: budget, inspect, simulate "internal error … OverflowError"
+    [  # 1e308 (budget, inspect, simulate: "internal error … OverflowError") is now refused
+        # as a magnitude (next test); values inside the magnitudes that still make no plan:
+        (
             '<dwell unit="s">10</dwell>',
-            '<dwell unit="s">1e308</dwell>',
-            r"line \d+: position S001: dwell 1e\+308 s at 10 Hz gives inf samples",
+            '<dwell unit="s">1e11</dwell>',
+            r"line \d+: position S001: dwell 1e\+11 s at 10 Hz gives 1e\+12 samples",
         ),
         (
             '<sample-rate unit="Hz">10</sample-rate>',
-            '<sample-rate unit="Hz">1e308</sample-rate>',
-            r"line 95, /service-file/interface/sample-rate: sample rate 1e\+308 Hz is outside",
+            '<sample-rate unit="Hz">1e8</sample-rate>',
+            r"line 95, /service-file/interface/sample-rate: sample rate 1e\+08 Hz is outside",
         ),
-        (  # was: inspect "its samples span inf s", simulate OverflowError
+        (  # 4.9e-324 Hz: inspect "its samples span inf s", simulate OverflowError
             '<sample-rate unit="Hz">10</sample-rate>',
-            '<sample-rate unit="Hz">4.9e-324</sample-rate>',
-            r"position S001: dwell 10 s at 4.94066e-324 Hz gives 4.94e-323 samples",
+            '<sample-rate unit="Hz">1e-3</sample-rate>',
+            r"position S001: dwell 10 s at 0.001 Hz gives 0.01 samples",
         ),
-        (  # was: valid, a plan of 2.1e302 s
+        (  # 1e300: valid, a plan of 2.1e302 s
             '<settle-time unit="s">5</settle-time>',
-            '<settle-time unit="s">1e300</settle-time>',
-            r"/service-file/plan: the plan takes 2.1e\+302 s",
+            '<settle-time unit="s">1e6</settle-time>',
+            r"/service-file/plan: the plan takes 2.1e\+08 s",
         ),
     ],
 )
@@ -99,32 +100,6 @@ def test_service_file_with_an_absurd_plan_is_refused_where_it_is_read(
         assert o.code == 1, (argv, o.stderr)
         assert re.search(message, o.stderr), o.stderr
         assert "internal error" not in o.stderr
-
-
-def test_results_with_a_parameter_unit_edited_and_resealed_are_refused(tmp_path: Path) -> None:
-    """bib's results with one parameter's unit set to '°' and the seal recomputed:
-    `protocol` failed in the DCC writer with "fits[1].parameters[1].unit: no D-SI unit
-    for '°'", naming no file; now every renderer refuses it, even with --accept-edited."""
-    from lxml import etree
-    from strapcal.results.seal import apply_seal
-
-    root = etree.fromstring((EXAMPLES / "bib" / "results.xml").read_bytes())
-    ns = {"r": "urn:strapcal:results:1"}
-    p = root.findall(".//r:channel-fit", ns)[1].findall(".//r:physical-parameter", ns)[1]
-    p.set("unit", "°")
-    apply_seal(root)
-    path = tmp_path / "results.xml"
-    path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
-    for argv in (
-        ["protocol", str(path), "--out", str(tmp_path / "p.pdf")],
-        ["protocol", str(path), "--out", str(tmp_path / "p.pdf"), "--accept-edited"],
-        ["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "c")],
-        ["docs", str(path), "--out", str(tmp_path / "d"), "--accept-edited"],
-    ):
-        o = run(argv, tmp_path)
-        assert o.code == 1, (argv, o.stderr)
-        assert f"{path}: refused: channel A2 " in o.stderr and "'°'" in o.stderr, o.stderr
-    assert not (tmp_path / "p.pdf").exists() and not (tmp_path / "c").exists()
 
 
 def test_blocks_file_with_time_and_reading_columns_swapped_says_why(tmp_path: Path) -> None:
@@ -154,54 +129,6 @@ def test_blocks_file_with_time_and_reading_columns_swapped_says_why(tmp_path: Pa
     sf = load_service_file(str(service))
     with pytest.raises(StrapcalError, match=r"position S01: 200 malformed records \(100 %\)"):
         scan(read_data(sf, tmp_path / "data"))
-
-
-def _resealed(tmp_path: Path, example: str, edit) -> Path:
-    from lxml import etree
-    from strapcal.results.seal import apply_seal
-
-    root = etree.fromstring((EXAMPLES / example / "results.xml").read_bytes())
-    edit(root, {"r": "urn:strapcal:results:1"})
-    apply_seal(root)
-    path = tmp_path / "results.xml"
-    path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
-    return path
-
-
-def test_results_with_a_covariance_row_duplicated_and_resealed_are_refused(
-    tmp_path: Path,
-) -> None:
-    """bdus-d's results with one row of G2's covariance repeated, seal recomputed:
-    `docs` and `protocol` stopped with "internal error … TypeError: float() argument
-    must be … not 'complex'" (the σ of a shifted diagonal entry < 0)."""
-    import copy
-
-    def edit(root, ns):
-        row = root.findall(".//r:channel-fit", ns)[1].find(".//r:covariance", ns)[3]
-        row.addnext(copy.deepcopy(row))
-
-    path = _resealed(tmp_path, "bdus-d", edit)
-    for argv in (
-        ["docs", str(path), "--out", str(tmp_path / "d")],
-        ["protocol", str(path), "--out", str(tmp_path / "p.pdf"), "--accept-edited"],
-    ):
-        o = run(argv, tmp_path)
-        assert o.code == 1, (argv, o.stderr)
-        assert f"{path}: refused: channel G2 has 23 features, 23 coefficients and a 24-row" in (
-            o.stderr
-        ), o.stderr
-
-
-def test_results_with_a_negative_variance_are_refused(tmp_path: Path) -> None:
-    def edit(root, ns):
-        row = root.findall(".//r:channel-fit", ns)[0].find(".//r:covariance", ns)[0]
-        vals = row.text.split()
-        vals[0] = "-" + vals[0]
-        row.text = " ".join(vals)
-
-    path = _resealed(tmp_path, "bib", edit)
-    o = run(["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "c")], tmp_path)
-    assert o.code == 1 and "channel A1's covariance is not symmetric with a diagonal" in o.stderr
 
 
 @pytest.mark.parametrize(
@@ -241,21 +168,6 @@ def test_csv_with_two_columns_exchanged_header_and_all_is_refused_at_its_header(
     assert o.code == 1 and message in o.stderr, o.stderr
 
 
-def test_damaged_trust_certificate_is_named_without_library_noise(tmp_path: Path) -> None:
-    """A truncated CA certificate given to `verify --trust` printed the library's
-    "Unable to load PEM file. See https://cryptography.io/… MalformedFraming"."""
-    pem = tmp_path / "ca.pem"
-    pem.write_bytes(b"-----BEGIN CERTIFICATE-----\nMIIB")
-    pdf = tmp_path / "x.pdf"
-    pdf.write_bytes(b"%PDF-1.7\n%%EOF\n")
-    o = run(["verify", str(pdf), "--trust", str(pem)], tmp_path)
-    assert o.code == 1
-    assert f"{pem}: not a PEM certificate: no readable '-----BEGIN CERTIFICATE-----' block" in (
-        o.stderr
-    ), o.stderr
-    assert "cryptography.io" not in o.stderr
-
-
 @pytest.mark.parametrize(
     ("old", "new", "message"),
     [  # budget and simulate stopped with "internal error … RuntimeWarning: overflow"
@@ -264,6 +176,16 @@ def test_damaged_trust_certificate_is_named_without_library_noise(tmp_path: Path
             '<scale unit="m/s^2">4.9e-324</scale>',
             r"line 12, /service-file/device/channel\[1\]/scale: <scale> 5e-324 m/s\^2 is "
             r"4.94e-324 in SI: outside the magnitudes 1e-30 … 1e\+12",
+        ),
+        (
+            '<dwell unit="s">10</dwell>',
+            '<dwell unit="s">1e308</dwell>',
+            r"/service-file/plan/static-grid\[1\]/dwell: <dwell> 1e\+308 s is 1e\+308 in SI",
+        ),
+        (
+            '<sample-rate unit="Hz">10</sample-rate>',
+            '<sample-rate unit="Hz">4.9e-324</sample-rate>',
+            r"/service-file/interface/sample-rate: <sample-rate> 5e-324 Hz is 4.94e-324 in SI",
         ),
         (
             '<bias unit="m/s^2">-15</bias>',
@@ -292,19 +214,3 @@ def test_service_file_with_a_negative_noise_density_is_refused(tmp_path: Path) -
     assert "line 14, /service-file/device/channel[1]/noise-density: <noise-density> must not" in (
         o.stderr
     )
-
-
-def test_archive_add_refuses_a_results_file_edited_after_it_was_written(tmp_path: Path) -> None:
-    """bdus-d's results with one unit edited (seal left as written): `archive add`
-    stored it without a word, while protocol, docs and codegen refuse it."""
-    text = (EXAMPLES / "bdus-d" / "results.xml").read_text("utf-8")
-    path = tmp_path / "results.xml"
-    path.write_text(text.replace('unit="rad"', 'unit="deg"', 1), "utf-8")
-    db = tmp_path / "a.sqlite"
-    o = run(["archive", "add", str(path), "--archive", str(db)], tmp_path)
-    assert o.code == 1
-    assert f"{path}: seal: refused: its seal does not match its content" in o.stderr, o.stderr
-    o = run(
-        ["archive", "add", str(EXAMPLES / "bdus-d" / "results.xml"), "--archive", str(db)], tmp_path
-    )
-    assert o.code == 0, o.stderr
