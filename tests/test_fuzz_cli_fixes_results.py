@@ -111,3 +111,31 @@ def test_archive_add_refuses_a_results_file_edited_after_it_was_written(tmp_path
         ["archive", "add", str(EXAMPLES / "bdus-d" / "results.xml"), "--archive", str(db)], tmp_path
     )
     assert o.code == 0, o.stderr
+
+
+def test_results_with_one_budget_part_edited_and_resealed_are_refused(tmp_path: Path) -> None:
+    """bib's results with G1's stand part at S111 set to 1e30 and the seal recomputed:
+    protocol, docs and codegen rendered it (exit 0); the entry's σ no longer are the
+    sums of its parts (eq. 11–15), so it is refused, and rendered EDITED on request."""
+    from lxml import etree
+    from strapcal.results.seal import apply_seal
+
+    root = etree.fromstring((EXAMPLES / "bib" / "results.xml").read_bytes())
+    ns = {"r": "urn:strapcal:results:1"}
+    entry = root.find(".//r:budget-entry[@position='S111'][@channel='G1']", ns)
+    stand = entry.find("r:stand", ns)
+    vals = stand.text.split()
+    vals[1] = "1e30"
+    stand.text = " ".join(vals)
+    apply_seal(root)
+    path = tmp_path / "results.xml"
+    path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
+    o = run(["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "c")], tmp_path)
+    assert o.code == 1
+    assert "refused: budget of G1 at S111: its σ are not the sums of its parts" in o.stderr
+    o = run(
+        ["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "c"), "--accept-edited"],
+        tmp_path,
+    )
+    assert o.code == 0, o.stderr
+    assert "EDITED" in (tmp_path / "c" / "bib_apply.c").read_text("utf-8")

@@ -211,7 +211,9 @@ def covariance_problems(r: Results) -> list[str]:
 def consistency_problems(r: Results) -> list[str]:
     """Everything in `r` that its own values contradict (empty if nothing)."""
     out: list[str] = []
-    for check in (_verdict_problems, _parameter_problems, _apply_problems):
+    from strapcal.results.trust_budget import budget_problems
+
+    for check in (_verdict_problems, _parameter_problems, _apply_problems, budget_problems):
         try:
             with np.errstate(all="ignore"):
                 out += check(r)
