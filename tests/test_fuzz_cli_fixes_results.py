@@ -139,3 +139,26 @@ def test_results_with_one_budget_part_edited_and_resealed_are_refused(tmp_path: 
     )
     assert o.code == 0, o.stderr
     assert "EDITED" in (tmp_path / "c" / "bib_apply.c").read_text("utf-8")
+
+
+def test_results_with_a_residual_duplicated_and_resealed_are_refused(tmp_path: Path) -> None:
+    """bib's results with G2's residual of D54 repeated, seal recomputed: rendered
+    with the position twice (exit 0); the schema now holds residual positions, degree
+    scores and budget entries unique."""
+    import copy
+
+    from lxml import etree
+    from strapcal.results.seal import apply_seal
+
+    root = etree.fromstring((EXAMPLES / "bib" / "results.xml").read_bytes())
+    ns = {"r": "urn:strapcal:results:1"}
+    res = root.findall(".//r:channel-fit", ns)[4].find(
+        ".//r:position-residual[@position='D54']", ns
+    )
+    res.addnext(copy.deepcopy(res))
+    apply_seal(root)
+    path = tmp_path / "results.xml"
+    path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
+    o = run(["codegen", str(path), "--lang", "c", "--out", str(tmp_path / "c")], tmp_path)
+    assert o.code == 1
+    assert "position-residual[201]: duplicated value ('D54',)" in o.stderr, o.stderr
