@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 _PLACE = re.compile(
     r"line \d|frame|record|sample|row|column|byte|offset|position|block|section|element|"
-    r"channel|triad|attribute|/[a-z-]+|<[a-z-]+>|seal|entry|file|header|parameter|plan",
+    r"\b[a-z]+(?:-[a-z]+)+\b|channel|triad|attribute|/[a-z-]+|<[a-z-]+>|seal|entry|file|header|parameter|plan",
     re.IGNORECASE,
 )
 _BAD_TEXT = ("Traceback", "internal error", "Warning:", "RuntimeWarning", "Error:")
