@@ -1,13 +1,19 @@
-"""False refusals of the Earth-rate swap check (`strapcal.fit.static_rates`) on clean
-gyro-only runs with a bias instability 10× the datasheet's and stand errors drawn
-from the accuracies: how often does a run with nothing swapped get refused?
+"""The Earth-rate swap check (`strapcal.fit.static_rates`) on simulated runs: how often
+is a clean run refused, and how often is a planted swap or copy let through?
 
-    .venv/bin/python benchmarks/static_false_refusals.py [EXAMPLES] [RUNS]
-    (default: bdus-d,bdus-v 200; ≈ 2 min per example)
+Clean runs: stand errors drawn from the accuracies and a bias instability FACTOR×
+the datasheet's. On each run's position means, planted: a heading swap (two statics
+of one face, the first such pair of the plan), a face swap (the first pair whose
+gravity differs), and each of the two copied (one position's data over the other's).
 
-Measured 2026-12-16, 200 runs each: before the leverage fix (the scatter of the raw
-residuals, which already holds √(1 − h), shrunk by it again) bdus-d 11, bdus-v 9
-refused; after it 6 and 5.
+    .venv/bin/python benchmarks/static_false_refusals.py [EXAMPLES] [RUNS] [FACTOR]
+    (default: bdus-d,bdus-v,bib 400 10; ≈ 1 s a run)
+
+Measured 2026-12-16 (the refused count of clean runs; every planted kind's refused count):
+* before (fixed 5σ limit on the datasheet σ or the statics' MAD scatter), 10× bias
+  instability: see REPORT / NOTE (200 runs: bdus-d 6, bdus-v 5 refused).
+* after (the pair-deletion F test, module doc of `strapcal.fit.static_rates`): in the
+  module doc of the check and README.
 """
 
 from __future__ import annotations
@@ -15,6 +21,8 @@ from __future__ import annotations
 import dataclasses
 import sys
 from pathlib import Path
+
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
@@ -27,28 +35,62 @@ from strapcal.simulate.inmemory import simulated_raw  # noqa: E402
 from test_truth_recovery import example  # noqa: E402
 
 
-def false_refusals(name: str, runs: int) -> int:
-    """Clean runs of example `name` the check refuses (of `runs`)."""
+def planted_pairs(service, mean_inputs) -> dict[str, tuple[str, str]]:
+    """The first pair of statics (plan order) of one face and different headings,
+    and the first pair of different faces."""
+    static = [p.name for p in service.plan.positions if p.kind == "static"]
+    out: dict[str, tuple[str, str]] = {}
+    for k, a in enumerate(static):
+        for b in static[k + 1 :]:
+            ra, rb = np.asarray(mean_inputs[a]), np.asarray(mean_inputs[b])
+            same_g = np.allclose(ra[1:4], rb[1:4], atol=1e-3)
+            if same_g and not np.allclose(ra[4:7], rb[4:7], atol=1e-7):
+                out.setdefault("heading", (a, b))
+            elif not same_g:
+                out.setdefault("face", (a, b))
+    return out
+
+
+def _refused(service, means, mean_inputs) -> bool:
+    try:
+        check_static_rates(service, means, mean_inputs)
+    except StrapcalError:
+        return True
+    return False
+
+
+def run(name: str, runs: int, factor: float) -> dict[str, int]:
+    """Refused counts of `runs` clean runs of example `name` and of each planted kind."""
     service, truth = example(name)
     specs = specs_from_service(service)
-    ten = tuple(
-        dataclasses.replace(x, bias_instability=10 * x.bias_instability) for x in truth.noise
+    noise = tuple(
+        dataclasses.replace(x, bias_instability=factor * x.bias_instability) for x in truth.noise
     )
     seeds = run_seeds(21, runs)
-    refused = 0
-    for run in range(runs):
-        common, own = draw_stand_errors(service, seeds[run][1])
-        tr = dataclasses.replace(truth, noise=ten, stand=common, position_stand=own)
-        data = collect(service, simulated_raw(service, tr, run + 101), specs, quiet=True)
-        try:
-            check_static_rates(service, data.means, data.mean_inputs)
-        except StrapcalError:
-            refused += 1
-    return refused
+    counts: dict[str, int] = {}
+    pairs: dict[str, tuple[str, str]] = {}
+    for k in range(runs):
+        common, own = draw_stand_errors(service, seeds[k][1])
+        tr = dataclasses.replace(truth, noise=noise, stand=common, position_stand=own)
+        data = collect(service, simulated_raw(service, tr, k + 101), specs, quiet=True)
+        pairs = pairs or planted_pairs(service, data.mean_inputs)
+        cases = {"clean": dict(data.means)}
+        for kind, (a, b) in pairs.items():
+            swap = dict(data.means)
+            swap[a], swap[b] = swap[b], swap[a]
+            cases[f"{kind} swap {a}<->{b}"] = swap
+            cases[f"{kind} copy {a}->{b}"] = {**data.means, b: data.means[a]}
+            cases[f"{kind} copy {b}->{a}"] = {**data.means, a: data.means[b]}
+        for label, means in cases.items():
+            counts[label] = counts.get(label, 0) + _refused(service, means, data.mean_inputs)
+    return counts
 
 
 if __name__ == "__main__":
-    names = (sys.argv[1] if len(sys.argv) > 1 else "bdus-d,bdus-v").split(",")
-    n = int(sys.argv[2]) if len(sys.argv) > 2 else 200
+    names = (sys.argv[1] if len(sys.argv) > 1 else "bdus-d,bdus-v,bib").split(",")
+    n = int(sys.argv[2]) if len(sys.argv) > 2 else 400
+    f = float(sys.argv[3]) if len(sys.argv) > 3 else 10.0
     for ex in names:
-        print(f"{ex}: 10x bias instability + stand errors: {false_refusals(ex, n)} of {n} refused")
+        for label, c in run(ex, n, f).items():
+            print(f"{ex}: {f:g}x bias instability + stand errors, {label}: {c} of {n} refused")
+        sys.stdout.flush()

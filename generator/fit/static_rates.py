@@ -6,20 +6,26 @@ only the Earth rate (≈ 15 °/h), far below what `strapcal.fit.plausibility` al
 for an unknown bias. The bias cancels between positions, though: per gyro channel,
 over the static positions p, the rate the nominal model reads (eq. 7: μ + β·n̄_p)
 minus the Earth rate along the nominal axis the table angles give (e·Ω_p, eq. 2)
-is an offset plus a g-sensitivity, d_p = b + k·a_p (a_p the gravity the table
-angles give; with its squares where the model is nonlinear in a, and a temperature
-term where the statics' temperatures differ). These are fitted out by least squares
-over the static positions; what is left, r_p, is noise unless the position's data
-were taken elsewhere.
+is d_p = b + k·a_p + w·Ω_p: an offset, a g-sensitivity (a_p the gravity the table
+angles give; with its squares where the model is nonlinear in a), what the scale
+and axis errors within their tolerances leave of the Earth rate (linear in the
+body-axes Earth rate Ω_p), and a temperature term where the statics' temperatures
+differ. These are fitted by least squares over the statics, each weighted by its
+datasheet σ_p² = N²/T_p (the white noise of the mean, density N over the dwell T)
++ the bias instability²; what is left is noise unless a position's data were taken
+elsewhere. Two swapped positions, or one position's data under another's name,
+leave a pair that the other statics' fit does not explain.
 
-The rule: r_p is refused when |r_p| > K·σ_p (K = the model's residual-flag σ,
-default 5) on any gyro channel, σ_p² = the white noise of the mean (N²/T, the
-datasheet density N over the dwell T) ⊕ the datasheet bias instability ⊕ what
-the nominal scale and axis within their tolerances leave of the Earth rate
-(tol_β·|e·Ω_p| ⊕ tol_α·|Ω_p|), or the positions' own scatter 1.4826·MAD of
-r_p/√(1 − h_p) where that is larger (a bias instability above the datasheet's),
-scaled by √(1 − h_p), h_p the position's leverage. Where the noise does not allow
-(σ_p above the Earth rate contrast of two positions) nothing is refused.
+The rule (`strapcal.fit.static_pairs`): every pair of statics is deleted in turn;
+the drop of the weighted residual sum over the residual variance of the fit
+without it (floored at the datasheet's) is an F ratio that does not depend on how
+far the data's scatter exceeds the datasheet. The run is refused when a pair's
+ratio exceeds the 2·F(2, ν) limit at a false-refusal rate of α = 0.1 % for the run
+(Bonferroni over the pairs and gyro channels). Measured (benchmarks/
+static_false_refusals.py, stand errors drawn, 10× datasheet bias instability):
+see that script; the swaps the tests plant are refused at the datasheet's and at
+10× its bias instability. Where the noise does not allow (a swap's Earth-rate
+contrast within the limit) nothing is refused.
 """
 
 from __future__ import annotations
@@ -28,14 +34,10 @@ from collections.abc import Mapping
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.static_pairs import ALPHA, PairVerdict, worst_pair
 from strapcal.service import Channel, ServiceFile
 
-MIN_STATIC = 6  # offset and three g-sensitivities need 4; 2 more to see a residual
-# (and 2 more than the columns of `_design`, when it has more).
-
-
-def _tolerance(ch: Channel, name: str) -> float:
-    return next((t.limit for t in ch.tolerances if t.parameter == name), 0.0)
+MIN_STATIC = 6  # offset and gravity take 4; the F test (static_pairs) also needs ν ≥ MIN_NU.
 
 
 def _axis(ch: Channel) -> np.ndarray:
@@ -46,13 +48,16 @@ def _axis(ch: Channel) -> np.ndarray:
 
 def _design(service: ServiceFile, R: np.ndarray, gyros: list[int]) -> np.ndarray:
     """The columns fitted out per gyro over the statics: offset, gravity (m/s²),
-    its squares and products where a gyro's model is nonlinear in a, and the
+    its squares and products where a gyro's model is nonlinear in a, the body-axes
+    Earth rate (rad/s, scaled to gravity's size: scale and axis errors), and the
     temperature (K) where the positions' differ."""
     a = R[:, 1:4]
     cols = [np.ones(len(R)), *a.T]
     models = [service.model.for_channel(service.device.channels[i].id) for i in gyros]
     if any("a" in m.nonlinear for m in models):
         cols += [a[:, u] * a[:, v] for u in range(3) for v in range(u, 3)]
+    earth = max(service.stand.earth_rate, 1e-30)
+    cols += [*(R[:, 4:7] * (service.stand.g / earth)).T]
     if R.shape[1] > 7 and np.ptp(R[:, 7]) > 0:
         cols.append(R[:, 7] - R[:, 7].mean())
     return np.column_stack(cols)
@@ -64,9 +69,9 @@ def check_static_rates(
     mean_inputs: Mapping[str, np.ndarray],
     sources: Mapping[str, str] | None = None,
 ) -> None:
-    """Raise StrapcalError naming the first static position whose gyro means
-    (reading units, device order) contradict the Earth rate its table angles give
-    (module doc); `mean_inputs` the mean nominal R (SI) of each position."""
+    """Raise StrapcalError naming a static position of the pair whose gyro means
+    (reading units, device order) the other statics' Earth rate and gravity do not
+    explain (module doc); `mean_inputs` the mean nominal R (SI) of each position."""
     static = [
         p
         for p in service.plan.positions
@@ -76,68 +81,66 @@ def check_static_rates(
     if len(static) < MIN_STATIC or not gyros:
         return
     R = np.array([np.asarray(mean_inputs[p.name], dtype=float) for p in static])
+    n = np.array([[float(np.asarray(means[p.name])[i]) for p in static] for i, _ in gyros])
+    if not np.all(np.isfinite(n)) or not np.all(np.isfinite(R)):
+        return  # the quality checks own non-finite data
     A = _design(service, R, [i for i, _ in gyros])
-    if len(static) < A.shape[1] + 2 or np.linalg.matrix_rank(A) < A.shape[1]:
-        return
-    Q, _ = np.linalg.qr(A)
-    lever = np.clip(np.sum(Q**2, axis=1), 0.0, 1.0)
-    omega = R[:, 4:7]
-    k = service.model.residual_flag_sigma
+    seen = np.array([ch.bias + ch.scale * n[k] for k, (_, ch) in enumerate(gyros)])
+    expected = np.array([R[:, 4:7] @ _axis(ch) for _, ch in gyros])
     dwell = np.array([max(p.duration, 1e-9) for p in static])
-    rows = []  # per gyro: (channel, seen rate μ + β·n̄, expected e·Ω, coefficients, r, σ)
-    for i, ch in gyros:
-        n = np.array([float(np.asarray(means[p.name])[i]) for p in static])
-        if not np.all(np.isfinite(n)):
-            return  # the quality checks own non-finite data
-        expected = omega @ _axis(ch)
-        seen = ch.bias + ch.scale * n
-        d = seen - expected
-        r = d - Q @ (Q.T @ d)
-        tol_axis = max(_tolerance(ch, "alpha_x"), _tolerance(ch, "alpha_z"))
-        sigma = np.sqrt(
-            ch.noise_density**2 / dwell
-            + ch.bias_instability**2
-            + (_tolerance(ch, "beta") * expected) ** 2
-            + (tol_axis * np.linalg.norm(omega, axis=1)) ** 2
-        )
-        # The scatter the positions show (robust: a swap moves two of them) stands
-        # in where it exceeds the datasheet's: a bias instability above the
-        # datasheet is not a swap. It is taken of the standardised residuals
-        # r_p/√(1 − h_p): the raw residuals' scatter already holds the leverage
-        # shrink, which the line after applies once.
-        shrink = np.sqrt(np.maximum(1.0 - lever, 1e-12))
-        z = r / shrink
-        spread = 1.4826 * float(np.median(np.abs(z - np.median(z))))
-        sigma = np.maximum(sigma, spread) * shrink
-        rows.append((ch, seen, expected, np.linalg.lstsq(A, d)[0], r, sigma))
-    ratio = np.array([np.abs(r) / sigma for *_, r, sigma in rows])
-    c, j = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
-    if ratio[c, j] <= k:
+    sigma = np.array(
+        [np.sqrt(c.noise_density**2 / dwell + c.bias_instability**2) for _, c in gyros]
+    )
+    # A channel without a datasheet noise: white-noise weights, no floor (static_pairs).
+    floor = np.all(sigma > 0, axis=1)
+    sigma[~floor] = 1.0 / np.sqrt(dwell)
+    verdict = worst_pair(A, seen - expected, sigma, floor)
+    if verdict is None or not verdict.refused:
         return
+    j, like = _look_alike(static, verdict, A, seen, expected, sigma)
     raise StrapcalError(
         (sources or {}).get(static[j].name, service.path),
         f"position {static[j].name}",
-        _message(static, int(j), rows[int(c)], _look_alike(rows, A, int(j), k, static), k),
+        _message(static, j, like, gyros[verdict.channel][1], verdict, A, seen, expected),
     )
 
 
-def _look_alike(rows, A, j, k, static) -> str:
-    """The static position whose Earth rate (and gravity, through the fitted offset
-    and g-sensitivity) every gyro's reading at position j fits, if one does."""
-    scores = np.zeros(len(static))
-    for _, seen, expected, coef, _, sigma in rows:
-        scores = np.maximum(scores, np.abs(seen[j] - A @ coef - expected) / sigma[j])
-    scores[j] = np.inf
-    best = int(np.argmin(scores))
-    return f"{static[j].name}'s data look like {static[best].name}'s: " if scores[best] <= k else ""
+def _predicted(v: PairVerdict, A: np.ndarray, expected: np.ndarray) -> np.ndarray:
+    """(C, P) what each gyro reads at each static by the fit without the pair (rad/s)."""
+    return expected + v.coef @ A.T
 
 
-def _message(static, j, row, like, k) -> str:
-    """What one gyro's reading shows against the table angles' Earth rate."""
-    ch, _, expected, _, r, sigma = row
+def _look_alike(static, v: PairVerdict, A, seen, expected, sigma) -> tuple[int, str]:
+    """The position of the pair to name, and "X's data look like Y's: " when every
+    gyro's reading at X fits what the fit without the pair gives at static Y."""
+    pred = _predicted(v, A, expected)
+    tol = np.sqrt(v.limit / 2.0)  # per position, of the pair's limit
+    best: tuple[float, int, int] | None = None
+    for x in (v.i, v.j):
+        score = np.max(np.abs(seen[:, [x]] - pred) / (v.scale[:, None] * sigma[:, [x]]), axis=0)
+        score[x] = np.inf
+        m = int(np.argmin(score))
+        if best is None or score[m] < best[0]:
+            best = (float(score[m]), x, m)
+    assert best is not None
+    if best[0] <= tol:
+        return best[1], f"{static[best[1]].name}'s data look like {static[best[2]].name}'s: "
+    c = v.channel
+    off = np.abs(seen[c] - pred[c]) / sigma[c]
+    return (v.i if off[v.i] >= off[v.j] else v.j), ""
+
+
+def _message(static, j, like, ch, v: PairVerdict, A, seen, expected) -> str:
+    """What one gyro's reading shows against the other statics' fit."""
+    c = v.channel
+    other = static[v.i if j == v.j else v.j].name
+    pred = _predicted(v, A, expected)[c, j]
+    scatter = "datasheet noise" if v.floored else "statics' own scatter"
     return (
-        f"{like}gyro {ch.id} at rest sees {expected[j] + r[j]:.4g} rad/s of Earth rate (after "
-        f"the fitted offset and g-sensitivity) where the table angles give {expected[j]:.4g} "
-        f"rad/s: off by {abs(r[j]) / sigma[j]:.0f}σ of noise and tolerances, the limit {k:g}σ "
-        "(the model's residual-flag-sigma); a swapped or mislabelled static position?"
+        f"{like}gyro {ch.id} at rest reads {seen[c, j]:.4g} rad/s where the table angles' "
+        f"Earth rate and the fit of the other statics (offset, g-sensitivity, scale and "
+        f"axis) give {pred:.4g} rad/s: {static[j].name} and {other} together off by "
+        f"{np.sqrt(v.ratio):.0f}σ of the {scatter}, the limit {np.sqrt(v.limit):.1f}σ (an F "
+        f"test over {v.pairs} pairs, false-refusal rate {ALPHA:.1%} a run); a swapped or "
+        "mislabelled static position?"
     )
