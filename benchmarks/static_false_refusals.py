@@ -1,19 +1,18 @@
 """The Earth-rate swap check (`strapcal.fit.static_rates`) on simulated runs: how often
 is a clean run refused, and how often is a planted swap or copy let through?
 
-Clean runs: stand errors drawn from the accuracies and a bias instability FACTOR×
-the datasheet's. On each run's position means, planted: a heading swap (two statics
-of one face, the first such pair of the plan), a face swap (the first pair whose
-gravity differs), and each of the two copied (one position's data over the other's).
+Both rules on the same runs: before, the fixed 5σ limit on the datasheet σ or the
+statics' MAD scatter (`static_rates_5sigma.py`, main at 15c8c87); after, the
+pair-deletion F test. Clean runs: stand errors drawn from the accuracies and a bias
+instability FACTOR× the datasheet's. Planted on each run's position means: a heading
+swap (two statics of one face, the first such pair of the plan), a face swap (the
+first pair whose gravity differs), and each of the two copies (one position's data
+over the other's).
 
     .venv/bin/python benchmarks/static_false_refusals.py [EXAMPLES] [RUNS] [FACTOR]
-    (default: bdus-d,bdus-v,bib 400 10; ≈ 1 s a run)
+    (default: bdus-d,bdus-v,bib 400 10; ≈ 1 s CPU a run)
 
-Measured 2026-12-16 (the refused count of clean runs; every planted kind's refused count):
-* before (fixed 5σ limit on the datasheet σ or the statics' MAD scatter), 10× bias
-  instability: see REPORT / NOTE (200 runs: bdus-d 6, bdus-v 5 refused).
-* after (the pair-deletion F test, module doc of `strapcal.fit.static_rates`): in the
-  module doc of the check and README.
+Measured 2026-12-16: see the end of this doc (filled in from the run).
 """
 
 from __future__ import annotations
@@ -25,7 +24,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from static_rates_5sigma import check_static_rates as before  # noqa: E402
 from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds  # noqa: E402
 from strapcal.errors import StrapcalError  # noqa: E402
 from strapcal.fit.channels import specs_from_service  # noqa: E402
@@ -33,6 +34,8 @@ from strapcal.fit.collect import collect  # noqa: E402
 from strapcal.fit.static_rates import check_static_rates  # noqa: E402
 from strapcal.simulate.inmemory import simulated_raw  # noqa: E402
 from test_truth_recovery import example  # noqa: E402
+
+RULES = {"before": before, "after": check_static_rates}
 
 
 def planted_pairs(service, mean_inputs) -> dict[str, tuple[str, str]]:
@@ -51,9 +54,9 @@ def planted_pairs(service, mean_inputs) -> dict[str, tuple[str, str]]:
     return out
 
 
-def _refused(service, means, mean_inputs) -> bool:
+def _refused(rule, service, means, mean_inputs) -> bool:
     try:
-        check_static_rates(service, means, mean_inputs)
+        rule(service, means, mean_inputs)
     except StrapcalError:
         return True
     return False
@@ -82,7 +85,9 @@ def run(name: str, runs: int, factor: float) -> dict[str, int]:
             cases[f"{kind} copy {a}->{b}"] = {**data.means, b: data.means[a]}
             cases[f"{kind} copy {b}->{a}"] = {**data.means, a: data.means[b]}
         for label, means in cases.items():
-            counts[label] = counts.get(label, 0) + _refused(service, means, data.mean_inputs)
+            for rule, check in RULES.items():
+                key = f"{label} [{rule}]"
+                counts[key] = counts.get(key, 0) + _refused(check, service, means, data.mean_inputs)
     return counts
 
 
