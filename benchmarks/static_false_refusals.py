@@ -10,7 +10,7 @@ first pair whose gravity differs), and each of the two copies (one position's da
 over the other's).
 
     .venv/bin/python benchmarks/static_false_refusals.py [EXAMPLES] [RUNS] [FACTOR]
-    (default: bdus-d,bdus-v,bib 400 10; ≈ 1 s CPU a run)
+    (default: bdus-d,bdus-v,bib 400 10; ≈ 0.05 s CPU a bdus run, 0.3 s a bib run)
 
 Measured 2026-12-16: see the end of this doc (filled in from the run).
 """
@@ -26,6 +26,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from fuzzkit import subset_service  # noqa: E402
 from static_rates_5sigma import check_static_rates as before  # noqa: E402
 from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds  # noqa: E402
 from strapcal.errors import StrapcalError  # noqa: E402
@@ -65,7 +66,13 @@ def _refused(rule, service, means, mean_inputs) -> bool:
 def run(name: str, runs: int, factor: float) -> dict[str, int]:
     """Refused counts of `runs` clean runs of example `name` and of each planted kind."""
     service, truth = example(name)
-    specs = specs_from_service(service)
+    # The statics alone are simulated: each position's noise has its own seed, so
+    # their means are the whole run's bit for bit (checked on one run of each
+    # example), at a tenth of the time.
+    statics = subset_service(
+        service, [p.name for p in service.plan.positions if p.kind == "static"]
+    )
+    specs = specs_from_service(statics)
     noise = tuple(
         dataclasses.replace(x, bias_instability=factor * x.bias_instability) for x in truth.noise
     )
@@ -75,7 +82,7 @@ def run(name: str, runs: int, factor: float) -> dict[str, int]:
     for k in range(runs):
         common, own = draw_stand_errors(service, seeds[k][1])
         tr = dataclasses.replace(truth, noise=noise, stand=common, position_stand=own)
-        data = collect(service, simulated_raw(service, tr, k + 101), specs, quiet=True)
+        data = collect(statics, simulated_raw(statics, tr, k + 101), specs, quiet=True)
         pairs = pairs or planted_pairs(service, data.mean_inputs)
         cases = {"clean": dict(data.means)}
         for kind, (a, b) in pairs.items():

@@ -1,26 +1,29 @@
-"""Which pair of static positions the other statics' fit does not explain: the
-pair-deletion F test of the Earth-rate swap check (`strapcal.fit.static_rates`).
+"""Which one or two static positions the other statics' fit does not explain: the
+deletion F tests of the Earth-rate swap check (`strapcal.fit.static_rates`).
 
 Per gyro channel the values y_p of the P static positions and the fitted columns
 A are whitened by the datasheet σ_p of each position (y_p/σ_p, A_p/σ_p) and fitted
 by least squares (rank q): residuals r, hat matrix H = A A⁺, residual sum S = rᵀr.
-Deleting the two positions s = {i, j} lowers S by
+Deleting a set s of m positions (one, or a pair) lowers S by
 
-    D_ij = r_sᵀ (I − H_ss)⁻¹ r_s        (deleting cases s: Cook & Weisberg 1982, §2.2)
+    D_s = r_sᵀ (I − H_ss)⁻¹ r_s        (deleting cases s: Cook & Weisberg 1982, §2.2)
 
-and leaves S − D_ij on ν = P − q − 2 degrees of freedom. If the statics hold only
+and leaves S − D_s on ν = P − q − m degrees of freedom. If the statics hold only
 independent Gaussian noise of variance s²σ_p² (any factor s: a bias instability
-above the datasheet's included), D_ij/s² ~ χ²₂ independent of (S − D_ij)/s² ~ χ²_ν,
+above the datasheet's included), D_s/s² ~ χ²_m independent of (S − D_s)/s² ~ χ²_ν,
 so the scale-free ratio
 
-    F_ij = D_ij / ŝ²,   ŝ² = max(1, (S − D_ij)/ν)
+    F_s = D_s / ŝ²,   ŝ² = max(1, (S − D_s)/ν)
 
-is at most 2·F(2, ν), whose tail is P(2F > c) = (1 + c/ν)^(−ν/2). The limit c is
-that tail at α/(M·C) — M pairs tested, C channels (Bonferroni) — so a run of clean
-statics is refused with probability ≤ α whatever the true scale s. The datasheet
-floor (ŝ ≥ 1) keeps a channel that scatters less than its datasheet (quantised, or
-a quiet run) from refusing a difference the datasheet calls noise. A pair whose
-deletion leaves the columns unidentified (det(I − H_ss) ≈ 0) is not tested.
+is at most m·F(m, ν) (for a pair P(2F > c) = (1 + c/ν)^(−ν/2); for one position
+F(1, ν) = t²_ν). Each family (every single position, every pair) gets half of α;
+its limit c is the tail at α/(2·M·C) — M sets tested, C channels (Bonferroni) — so a
+run of clean statics is refused with probability ≤ α whatever the true scale s. One
+position catches data taken at another position (a mislabel, a copy), a pair two
+swapped positions (each off by the other's Earth rate, opposite in sign). The
+datasheet floor (ŝ ≥ 1) keeps a channel that scatters less than its datasheet
+(quantised, or a quiet run) from refusing a difference the datasheet calls noise. A
+set whose deletion leaves the columns unidentified (det(I − H_ss) ≈ 0) is not tested.
 """
 
 from __future__ import annotations
@@ -36,21 +39,20 @@ _DET = 1e-8  # det(I − H_ss) under which the pair carries a column alone
 
 @dataclass(frozen=True)
 class PairVerdict:
-    """The worst pair of statics of the F test (module doc).
+    """The most significant set of the F tests (module doc).
 
-    channel: row of `y` (the gyro); i, j: the pair's positions (rows of A);
-    ratio: F_ij (dimensionless); limit: c; nu: ν; pairs: M tested;
-    scale: ŝ of every channel for this pair (datasheet σ = 1);
+    channel: row of `y` (the gyro); positions: the one or two positions (rows of A);
+    ratio: F_s (dimensionless); limit: its c; nu: ν; tested: M sets of that size;
+    scale: ŝ of every channel for this set (datasheet σ = 1);
     floored: whether the datasheet floor set ŝ on `channel`;
-    coef: (C, q-columns) each channel's coefficients fitted without the pair (SI)."""
+    coef: (C, columns) each channel's coefficients fitted without the set (SI)."""
 
     channel: int
-    i: int
-    j: int
+    positions: tuple[int, ...]
     ratio: float
     limit: float
     nu: int
-    pairs: int
+    tested: int
     scale: np.ndarray
     floored: bool
     coef: np.ndarray
@@ -65,64 +67,85 @@ def f2_limit(alpha: float, nu: int) -> float:
     return float(nu * (alpha ** (-2.0 / nu) - 1.0))
 
 
+def f1_limit(alpha: float, nu: int) -> float:
+    """c with P(F(1, ν) > c) = α: the two-sided t_ν quantile squared."""
+    from scipy.special import stdtrit  # scipy only where a limit is made
+
+    return float(stdtrit(nu, alpha / 2.0) ** 2)
+
+
+def _drops(H: np.ndarray, r: np.ndarray, sets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """D_s of every set (rows of `sets`, one or two positions) and whether it is
+    testable (det(I − H_ss) > _DET)."""
+    i = sets[:, 0]
+    if sets.shape[1] == 1:
+        det = 1.0 - H[i, i]
+        ok = det > _DET
+        return np.where(ok, r[i] ** 2 / np.where(ok, det, 1.0), 0.0), ok
+    j = sets[:, 1]
+    hi, hj, hij = H[i, i], H[j, j], H[i, j]
+    det = (1.0 - hi) * (1.0 - hj) - hij**2
+    ok = det > _DET
+    num = (1.0 - hj) * r[i] ** 2 + 2.0 * hij * r[i] * r[j] + (1.0 - hi) * r[j] ** 2
+    return np.where(ok, num / np.where(ok, det, 1.0), 0.0), ok
+
+
 def worst_pair(
     A: np.ndarray, y: np.ndarray, sigma: np.ndarray, floor: np.ndarray
 ) -> PairVerdict | None:
-    """The F test over every pair of the P statics (module doc). A: (P, k) columns,
-    y: (C, P) values (SI), sigma: (C, P) datasheet σ of each value (SI, > 0; only
-    relative where `floor` (C,) is False: a channel without a datasheet noise).
-    None when no pair can be tested (ν < MIN_NU)."""
-    P = A.shape[0]
-    iu, ju = np.triu_indices(P, k=1)
-    best: tuple[float, int, int] | None = None
-    fits = []
-    for c in range(y.shape[0]):
+    """The F tests over every single static and every pair of the P statics (module
+    doc); the set with the largest F_s/c. A: (P, k) columns, y: (C, P) values (SI),
+    sigma: (C, P) datasheet σ of each value (SI, > 0; only relative where `floor`
+    (C,) is False: a channel without a datasheet noise). None when nothing can be
+    tested (ν < MIN_NU)."""
+    P, C = A.shape[0], y.shape[0]
+    families = [np.arange(P)[:, None], np.column_stack(np.triu_indices(P, k=1))]
+    best: tuple[float, int, np.ndarray, float, int, int, np.ndarray] | None = None
+    scales = []
+    for c in range(C):
         Aw, yw = A / sigma[c][:, None], y[c] / sigma[c]
         U, sv, _ = np.linalg.svd(Aw, full_matrices=False)
         U = U[:, sv > sv[0] * 1e-10]
-        nu = P - U.shape[1] - 2
-        if nu < MIN_NU:
+        if P - U.shape[1] - 2 < MIN_NU:
             return None
         r = yw - U @ (U.T @ yw)
         H = U @ U.T
-        hi, hj, hij = H[iu, iu], H[ju, ju], H[iu, ju]
-        det = (1.0 - hi) * (1.0 - hj) - hij**2
-        ok = det > _DET
-        drop = np.zeros(len(iu))
-        ri, rj = r[iu[ok]], r[ju[ok]]
-        drop[ok] = (
-            (1.0 - hj[ok]) * ri**2 + 2.0 * hij[ok] * ri * rj + (1.0 - hi[ok]) * rj**2
-        ) / det[ok]
         # Without a datasheet the floor is the values' rounding (relative 1e-9).
         least = 1.0 if floor[c] else float(1e-9 * np.sqrt(np.mean(yw**2))) ** 2 + 1e-300
-        scale2 = np.maximum(least, (r @ r - drop) / nu)
-        ratio = np.where(ok, drop / scale2, 0.0)
-        fits.append((scale2, nu, ok))
-        k = int(np.argmax(ratio))
-        if best is None or ratio[k] > best[0]:
-            best = (float(ratio[k]), c, k)
+        per_set = []
+        for sets in families:
+            m = sets.shape[1]
+            nu = P - U.shape[1] - m
+            drop, ok = _drops(H, r, sets)
+            scale2 = np.maximum(least, (r @ r - drop) / nu)
+            ratio = np.where(ok, drop / scale2, 0.0)
+            tested = int(np.count_nonzero(ok))
+            a = ALPHA / 2.0 / max(tested * C, 1)
+            limit = f1_limit(a, nu) if m == 1 else f2_limit(a, nu)
+            per_set.append(np.sqrt(scale2))
+            k = int(np.argmax(ratio))
+            if best is None or ratio[k] / limit > best[0] / best[3]:
+                best = (float(ratio[k]), c, sets[k], limit, nu, tested, scale2[k])
+        scales.append(per_set)
     assert best is not None
-    ratio, c, k = best
-    scale2, nu, ok = fits[c]
-    pairs = int(np.count_nonzero(ok))
-    i, j = int(iu[k]), int(ju[k])
-    keep = np.ones(P, dtype=bool)
-    keep[[i, j]] = False
+    ratio, c, chosen, limit, nu, tested, scale2 = best
+    m, keep = len(chosen), np.ones(P, dtype=bool)
+    keep[chosen] = False
+    k = int(np.flatnonzero(np.all(families[m - 1] == chosen, axis=1))[0])
     coef = np.array(
         [
             np.linalg.lstsq(A[keep] / sigma[ch, keep, None], y[ch, keep] / sigma[ch, keep])[0]
-            for ch in range(y.shape[0])
+            for ch in range(C)
         ]
     )
     return PairVerdict(
         channel=c,
-        i=i,
-        j=j,
+        positions=tuple(int(x) for x in chosen),
         ratio=ratio,
-        limit=f2_limit(ALPHA / max(pairs * y.shape[0], 1), nu),
+        limit=limit,
         nu=nu,
-        pairs=pairs,
-        scale=np.sqrt(np.array([f[0][k] for f in fits])),
-        floored=bool(floor[c] and scale2[k] <= 1.0),
+        tested=tested,
+        scale=np.array([scales[ch][m - 1][k] for ch in range(C)]),
+        floored=bool(floor[c] and scale2 <= 1.0),
         coef=coef,
     )

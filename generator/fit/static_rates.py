@@ -6,26 +6,29 @@ only the Earth rate (≈ 15 °/h), far below what `strapcal.fit.plausibility` al
 for an unknown bias. The bias cancels between positions, though: per gyro channel,
 over the static positions p, the rate the nominal model reads (eq. 7: μ + β·n̄_p)
 minus the Earth rate along the nominal axis the table angles give (e·Ω_p, eq. 2)
-is d_p = b + k·a_p + w·Ω_p: an offset, a g-sensitivity (a_p the gravity the table
-angles give; with its squares where the model is nonlinear in a), what the scale
-and axis errors within their tolerances leave of the Earth rate (linear in the
-body-axes Earth rate Ω_p), and a temperature term where the statics' temperatures
-differ. These are fitted by least squares over the statics, each weighted by its
-datasheet σ_p² = N²/T_p (the white noise of the mean, density N over the dwell T)
-+ the bias instability²; what is left is noise unless a position's data were taken
-elsewhere. Two swapped positions, or one position's data under another's name,
-leave a pair that the other statics' fit does not explain.
+is an offset plus a g-sensitivity, d_p = b + k·a_p (a_p the gravity the table
+angles give; with its squares where the model is nonlinear in a, and a temperature
+term where the statics' temperatures differ). These are fitted by least squares
+over the statics, each weighted by its datasheet σ_p: σ_p² = N²/T_p (the white
+noise of the mean, density N over the dwell T) + the bias instability² + what the
+nominal scale and axis within their tolerances leave of the Earth rate
+((tol_β·e·Ω_p)² + (tol_α·|Ω_p|)²). What is left is noise unless a position's data
+were taken elsewhere. One position's data under another's name leaves a static, two swapped
+positions a pair, that the fit of the other statics does not explain.
 
-The rule (`strapcal.fit.static_pairs`): every pair of statics is deleted in turn;
-the drop of the weighted residual sum over the residual variance of the fit
-without it (floored at the datasheet's) is an F ratio that does not depend on how
-far the data's scatter exceeds the datasheet. The run is refused when a pair's
-ratio exceeds the 2·F(2, ν) limit at a false-refusal rate of α = 0.1 % for the run
-(Bonferroni over the pairs and gyro channels). Measured (benchmarks/
-static_false_refusals.py, stand errors drawn, 10× datasheet bias instability):
-see that script; the swaps the tests plant are refused at the datasheet's and at
-10× its bias instability. Where the noise does not allow (a swap's Earth-rate
-contrast within the limit) nothing is refused.
+The rule (`strapcal.fit.static_pairs`): every static, and every pair of statics,
+is deleted in turn; the drop of the weighted residual sum over the residual
+variance of the fit without it (floored at the datasheet's) is an F ratio that does
+not depend on how far the data's scatter exceeds the datasheet. The run is refused
+when a ratio exceeds its F(1, ν) or 2·F(2, ν) limit at a false-refusal rate of
+α = 0.1 % for the run (half to the singles, half to the pairs; Bonferroni over the
+sets and gyro channels). The message names the position (its file), the other of
+the pair, and the static whose Earth rate and gravity its data fit, if one does.
+Measured on simulated runs (benchmarks/static_false_refusals.py: stand errors drawn
+from the accuracies, 400 runs an example): see README, *Checks before the fit*.
+Where the noise does not allow (a swap's Earth-rate contrast inside the limit)
+nothing is refused: the benchmark shows which swaps those are, and that they
+leave the printed parameters inside their σ.
 """
 
 from __future__ import annotations
@@ -46,18 +49,31 @@ def _axis(ch: Channel) -> np.ndarray:
     return np.array([np.cos(ch.alpha_z), -sz * np.cos(ch.alpha_x), sz * np.sin(ch.alpha_x)])
 
 
+def _tolerance(ch: Channel, name: str) -> float:
+    return next((t.limit for t in ch.tolerances if t.parameter == name), 0.0)
+
+
+def _datasheet_sigma(ch: Channel, dwell: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """(P,) σ_p of each static (rad/s): white noise of the mean ⊕ bias instability ⊕
+    what the scale and axis within their tolerances leave of the Earth rate."""
+    tol_axis = max(_tolerance(ch, "alpha_x"), _tolerance(ch, "alpha_z"))
+    return np.sqrt(
+        ch.noise_density**2 / dwell
+        + ch.bias_instability**2
+        + (_tolerance(ch, "beta") * (omega @ _axis(ch))) ** 2
+        + (tol_axis * np.linalg.norm(omega, axis=1)) ** 2
+    )
+
+
 def _design(service: ServiceFile, R: np.ndarray, gyros: list[int]) -> np.ndarray:
     """The columns fitted out per gyro over the statics: offset, gravity (m/s²),
-    its squares and products where a gyro's model is nonlinear in a, the body-axes
-    Earth rate (rad/s, scaled to gravity's size: scale and axis errors), and the
+    its squares and products where a gyro's model is nonlinear in a, and the
     temperature (K) where the positions' differ."""
     a = R[:, 1:4]
     cols = [np.ones(len(R)), *a.T]
     models = [service.model.for_channel(service.device.channels[i].id) for i in gyros]
     if any("a" in m.nonlinear for m in models):
         cols += [a[:, u] * a[:, v] for u in range(3) for v in range(u, 3)]
-    earth = max(service.stand.earth_rate, 1e-30)
-    cols += [*(R[:, 4:7] * (service.stand.g / earth)).T]
     if R.shape[1] > 7 and np.ptp(R[:, 7]) > 0:
         cols.append(R[:, 7] - R[:, 7].mean())
     return np.column_stack(cols)
@@ -69,7 +85,7 @@ def check_static_rates(
     mean_inputs: Mapping[str, np.ndarray],
     sources: Mapping[str, str] | None = None,
 ) -> None:
-    """Raise StrapcalError naming a static position of the pair whose gyro means
+    """Raise StrapcalError naming a static position (of the one or two) whose gyro means
     (reading units, device order) the other statics' Earth rate and gravity do not
     explain (module doc); `mean_inputs` the mean nominal R (SI) of each position."""
     static = [
@@ -86,12 +102,11 @@ def check_static_rates(
         return  # the quality checks own non-finite data
     A = _design(service, R, [i for i, _ in gyros])
     seen = np.array([ch.bias + ch.scale * n[k] for k, (_, ch) in enumerate(gyros)])
-    expected = np.array([R[:, 4:7] @ _axis(ch) for _, ch in gyros])
+    omega = R[:, 4:7]
+    expected = np.array([omega @ _axis(ch) for _, ch in gyros])
     dwell = np.array([max(p.duration, 1e-9) for p in static])
-    sigma = np.array(
-        [np.sqrt(c.noise_density**2 / dwell + c.bias_instability**2) for _, c in gyros]
-    )
-    # A channel without a datasheet noise: white-noise weights, no floor (static_pairs).
+    sigma = np.array([_datasheet_sigma(c, dwell, omega) for _, c in gyros])
+    # A channel without a datasheet noise or tolerance: white-noise weights, no floor.
     floor = np.all(sigma > 0, axis=1)
     sigma[~floor] = 1.0 / np.sqrt(dwell)
     verdict = worst_pair(A, seen - expected, sigma, floor)
@@ -106,17 +121,17 @@ def check_static_rates(
 
 
 def _predicted(v: PairVerdict, A: np.ndarray, expected: np.ndarray) -> np.ndarray:
-    """(C, P) what each gyro reads at each static by the fit without the pair (rad/s)."""
+    """(C, P) what each gyro reads at each static by the fit without the set (rad/s)."""
     return expected + v.coef @ A.T
 
 
 def _look_alike(static, v: PairVerdict, A, seen, expected, sigma) -> tuple[int, str]:
-    """The position of the pair to name, and "X's data look like Y's: " when every
-    gyro's reading at X fits what the fit without the pair gives at static Y."""
+    """The position of the set to name, and "X's data look like Y's: " when every
+    gyro's reading at X fits what the fit without the set gives at static Y."""
     pred = _predicted(v, A, expected)
-    tol = np.sqrt(v.limit / 2.0)  # per position, of the pair's limit
+    tol = np.sqrt(v.limit / len(v.positions))  # per position, of the set's limit
     best: tuple[float, int, int] | None = None
-    for x in (v.i, v.j):
+    for x in v.positions:
         score = np.max(np.abs(seen[:, [x]] - pred) / (v.scale[:, None] * sigma[:, [x]]), axis=0)
         score[x] = np.inf
         m = int(np.argmin(score))
@@ -127,20 +142,20 @@ def _look_alike(static, v: PairVerdict, A, seen, expected, sigma) -> tuple[int, 
         return best[1], f"{static[best[1]].name}'s data look like {static[best[2]].name}'s: "
     c = v.channel
     off = np.abs(seen[c] - pred[c]) / sigma[c]
-    return (v.i if off[v.i] >= off[v.j] else v.j), ""
+    return max(v.positions, key=lambda x: off[x]), ""
 
 
 def _message(static, j, like, ch, v: PairVerdict, A, seen, expected) -> str:
     """What one gyro's reading shows against the other statics' fit."""
     c = v.channel
-    other = static[v.i if j == v.j else v.j].name
     pred = _predicted(v, A, expected)[c, j]
-    scatter = "datasheet noise" if v.floored else "statics' own scatter"
+    scatter = "datasheet noise" if v.floored else "statics' own scatter"  # ŝ = 1, or above
+    names = " and ".join([static[j].name] + [static[x].name for x in v.positions if x != j])
+    sets = "pairs" if len(v.positions) == 2 else "single statics"
     return (
         f"{like}gyro {ch.id} at rest reads {seen[c, j]:.4g} rad/s where the table angles' "
-        f"Earth rate and the fit of the other statics (offset, g-sensitivity, scale and "
-        f"axis) give {pred:.4g} rad/s: {static[j].name} and {other} together off by "
-        f"{np.sqrt(v.ratio):.0f}σ of the {scatter}, the limit {np.sqrt(v.limit):.1f}σ (an F "
-        f"test over {v.pairs} pairs, false-refusal rate {ALPHA:.1%} a run); a swapped or "
-        "mislabelled static position?"
+        f"Earth rate and the fit of the other statics (offset and g-sensitivity) give "
+        f"{pred:.4g} rad/s: {names} off by {np.sqrt(v.ratio):.0f}σ of the {scatter} and "
+        f"tolerances, the limit {np.sqrt(v.limit):.1f}σ (an F test over {v.tested} {sets}, "
+        f"false-refusal rate {ALPHA:.1%} a run); a swapped or mislabelled static position?"
     )
