@@ -1,5 +1,5 @@
-"""The pair-deletion F test of the Earth-rate swap check (`strapcal.fit.static_pairs`):
-the drop is the refit's, the limit the F distribution's, the rate of refusing pure
+"""The deletion F tests of the Earth-rate swap check (`strapcal.fit.static_pairs`):
+the drop is the refit's, the limits the F distribution's, the rate of refusing pure
 noise at most α whatever its scale, and a swap planted in a run with 10× the
 datasheet bias instability is still refused."""
 
@@ -14,7 +14,7 @@ from scipy.stats import f as f_dist
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import specs_from_service
 from strapcal.fit.collect import collect
-from strapcal.fit.static_pairs import ALPHA, f2_limit, worst_pair
+from strapcal.fit.static_pairs import ALPHA, f1_limit, f2_limit, worst_pair
 from strapcal.fit.static_rates import check_static_rates
 from strapcal.simulate.inmemory import simulated_raw
 from test_truth_recovery import example
@@ -26,30 +26,39 @@ def _columns(rng: np.random.Generator) -> np.ndarray:
     return np.column_stack([np.ones(P), rng.normal(size=(P, 6))])
 
 
-def test_the_limit_is_the_f_distributions() -> None:
+def test_the_limits_are_the_f_distributions() -> None:
     for nu in (3, 15, 137):
         for alpha in (1e-3, 1e-7):
             assert f2_limit(alpha, nu) == pytest.approx(2 * f_dist.isf(alpha, 2, nu), rel=1e-9)
+            assert f1_limit(alpha, nu) == pytest.approx(f_dist.isf(alpha, 1, nu), rel=1e-7)
 
 
 def test_the_drop_is_the_refits() -> None:
-    """F_ij from the hat matrix equals deleting the pair and fitting again."""
+    """F_s from the hat matrix, for every single static and pair, equals deleting the
+    set and fitting again; the verdict is the set most above its limit."""
     rng = np.random.default_rng(3)
     A = _columns(rng)
     y = rng.normal(size=(2, P)) * 4.0
     sigma = rng.uniform(0.5, 1.5, size=(2, P))
     got = worst_pair(A, y, sigma, np.array([True, True]))
-    nu = P - A.shape[1] - 2
-    best = 0.0
-    for c, (i, j) in itertools.product(range(2), itertools.combinations(range(P), 2)):
+    sets = [(i,) for i in range(P)] + list(itertools.combinations(range(P), 2))
+    best = (0.0, 0.0, (), 0)
+    for c, s in itertools.product(range(2), sets):
         Aw, yw = A / sigma[c][:, None], y[c] / sigma[c]
         keep = np.ones(P, dtype=bool)
-        keep[[i, j]] = False
+        keep[list(s)] = False
+        nu = P - A.shape[1] - len(s)
         full = np.sum((yw - Aw @ np.linalg.lstsq(Aw, yw)[0]) ** 2)
         rest = np.sum((yw[keep] - Aw[keep] @ np.linalg.lstsq(Aw[keep], yw[keep])[0]) ** 2)
-        best = max(best, (full - rest) / max(1.0, rest / nu))
-    assert got is not None and got.nu == nu and got.pairs == P * (P - 1) // 2
-    assert got.ratio == pytest.approx(best, rel=1e-9)
+        ratio = (full - rest) / max(1.0, rest / nu)
+        tested = P if len(s) == 1 else P * (P - 1) // 2
+        a = ALPHA / 2 / (tested * 2)
+        limit = f1_limit(a, nu) if len(s) == 1 else f2_limit(a, nu)
+        if ratio / limit > best[0]:
+            best = (ratio / limit, ratio, s, c)
+    assert got is not None and got.positions == best[2] and got.channel == best[3]
+    assert got.ratio == pytest.approx(best[1], rel=1e-9)
+    assert got.tested == (P if len(best[2]) == 1 else P * (P - 1) // 2)
 
 
 @pytest.mark.parametrize("scale", [0.3, 1.0, 30.0])
@@ -95,5 +104,4 @@ def test_a_heading_swap_with_ten_times_the_bias_instability_is_refused() -> None
         check_static_rates(service, means, data.mean_inputs)
     text = str(err.value)
     assert "S01's data look like S02's" in text or "S02's data look like S01's" in text, text
-    assert "S01 and S02" in text or "S02 and S01" in text, text
     assert "statics' own scatter" in text and "false-refusal rate 0.1%" in text, text
