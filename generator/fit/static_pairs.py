@@ -100,7 +100,7 @@ def worst_pair(
     tested (ν < MIN_NU)."""
     P, C = A.shape[0], y.shape[0]
     families = [np.arange(P)[:, None], np.column_stack(np.triu_indices(P, k=1))]
-    best: tuple[float, int, np.ndarray, float, int, int, np.ndarray] | None = None
+    best: tuple[float, int, np.ndarray, float, int, int, float] | None = None
     scales = []
     for c in range(C):
         Aw, yw = A / sigma[c][:, None], y[c] / sigma[c]
@@ -118,14 +118,14 @@ def worst_pair(
             nu = P - U.shape[1] - m
             drop, ok = _drops(H, r, sets)
             scale2 = np.maximum(least, (r @ r - drop) / nu)
-            ratio = np.where(ok, drop / scale2, 0.0)
+            ratios = np.where(ok, drop / scale2, 0.0)
             tested = int(np.count_nonzero(ok))
             a = ALPHA / 2.0 / max(tested * C, 1)
             limit = f1_limit(a, nu) if m == 1 else f2_limit(a, nu)
             per_set.append(np.sqrt(scale2))
-            k = int(np.argmax(ratio))
-            if best is None or ratio[k] / limit > best[0] / best[3]:
-                best = (float(ratio[k]), c, sets[k], limit, nu, tested, scale2[k])
+            k = int(np.argmax(ratios))
+            if best is None or ratios[k] / limit > best[0] / best[3]:
+                best = (float(ratios[k]), c, sets[k], limit, nu, tested, float(scale2[k]))
         scales.append(per_set)
     assert best is not None
     ratio, c, chosen, limit, nu, tested, scale2 = best
