@@ -73,7 +73,7 @@ def swaps(name: str) -> None:
             ratio, stopped = 0.0, False
             accepted += 1
         except StrapcalError as err:
-            ratio = float(re.search(r"off by (\d+)σ", str(err)).group(1))
+            ratio = float(re.search(r"off by ([\d.]+)σ", str(err)).group(1))
             stopped = True
             earth += 1
         plausibility.check_static_rates = lambda *args: None  # what it stops

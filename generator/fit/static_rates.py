@@ -155,7 +155,7 @@ def _message(static, j, like, ch, v: PairVerdict, A, seen, expected) -> str:
     return (
         f"{like}gyro {ch.id} at rest reads {seen[c, j]:.4g} rad/s where the table angles' "
         f"Earth rate and the fit of the other statics (offset and g-sensitivity) give "
-        f"{pred:.4g} rad/s: {names} off by {np.sqrt(v.ratio):.0f}σ of the {scatter} and "
+        f"{pred:.4g} rad/s: {names} off by {np.sqrt(v.ratio):.1f}σ of the {scatter} and "
         f"tolerances, the limit {np.sqrt(v.limit):.1f}σ (an F test over {v.tested} {sets}, "
         f"false-refusal rate {ALPHA:.1%} a run); a swapped or mislabelled static position?"
     )
