@@ -64,7 +64,7 @@ def test_the_drop_is_the_refits() -> None:
 @pytest.mark.parametrize("scale", [0.3, 1.0, 30.0])
 def test_pure_noise_is_refused_at_most_alpha(scale: float) -> None:
     """3000 runs of four channels of independent noise, `scale`× the datasheet σ:
-    refused at most α (0.1 %) of the time — with the binomial's 3σ margin, ≤ 8."""
+    refused at most α (0.05 %) of the time — with the binomial's 3σ margin, ≤ 7."""
     rng = np.random.default_rng([11, int(scale * 10)])
     A = _columns(rng)
     sigma = np.tile(rng.uniform(0.5, 1.5, size=P), (4, 1))
@@ -104,4 +104,4 @@ def test_a_heading_swap_with_ten_times_the_bias_instability_is_refused() -> None
         check_static_rates(service, means, data.mean_inputs)
     text = str(err.value)
     assert "S01's data look like S02's" in text or "S02's data look like S01's" in text, text
-    assert "statics' own scatter" in text and "false-refusal rate 0.1%" in text, text
+    assert "statics' own scatter" in text and "false-refusal rate 0.05%" in text, text

@@ -32,7 +32,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-ALPHA = 1e-3  # the false-refusal rate of a clean run (all pairs and channels together)
+ALPHA = 5e-4  # the false-refusal rate of a clean run (all sets and channels together): half
+# the 0.1 % asked (issue 11), a margin for the Gaussian tail the bound assumes
 MIN_NU = 3  # degrees of freedom left after deleting a pair, below which nothing is tested
 _DET = 1e-8  # det(I − H_ss) under which the pair carries a column alone
 

@@ -21,8 +21,8 @@ is deleted in turn; the drop of the weighted residual sum over the residual
 variance of the fit without it (floored at the datasheet's) is an F ratio that does
 not depend on how far the data's scatter exceeds the datasheet. The run is refused
 when a ratio exceeds its F(1, ν) or 2·F(2, ν) limit at a false-refusal rate of
-α = 0.1 % for the run (half to the singles, half to the pairs; Bonferroni over the
-sets and gyro channels). The message names the position (its file), the other of
+α = 0.05 % for the run (half the 0.1 % issue 11 asks; half of α to the singles,
+half to the pairs; Bonferroni over the sets and gyro channels). The message names the position (its file), the other of
 the pair, and the static whose Earth rate and gravity its data fit, if one does.
 Measured on simulated runs (benchmarks/static_false_refusals.py: stand errors drawn
 from the accuracies, 400 runs an example): see README, *Checks before the fit*.
@@ -157,5 +157,5 @@ def _message(static, j, like, ch, v: PairVerdict, A, seen, expected) -> str:
         f"Earth rate and the fit of the other statics (offset and g-sensitivity) give "
         f"{pred:.4g} rad/s: {names} off by {np.sqrt(v.ratio):.1f}σ of the {scatter} and "
         f"tolerances, the limit {np.sqrt(v.limit):.1f}σ (an F test over {v.tested} {sets}, "
-        f"false-refusal rate {ALPHA:.1%} a run); a swapped or mislabelled static position?"
+        f"false-refusal rate {ALPHA * 100:g}% a run); a swapped or mislabelled static position?"
     )
