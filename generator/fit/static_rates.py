@@ -22,13 +22,14 @@ variance of the fit without it (floored at the datasheet's) is an F ratio that d
 not depend on how far the data's scatter exceeds the datasheet. The run is refused
 when a ratio exceeds its F(1, ν) or 2·F(2, ν) limit at a false-refusal rate of
 α = 0.05 % for the run (half the 0.1 % issue 11 asks; half of α to the singles,
-half to the pairs; Bonferroni over the sets and gyro channels). The message names the position (its file), the other of
-the pair, and the static whose Earth rate and gravity its data fit, if one does.
+half to the pairs; Bonferroni over the sets and gyro channels). The message names
+the position (its file), the other of the pair, and the static whose Earth rate and
+gravity its data fit, if one does.
 Measured on simulated runs (benchmarks/static_false_refusals.py: stand errors drawn
 from the accuracies, 400 runs an example): see README, *Checks before the fit*.
 Where the noise does not allow (a swap's Earth-rate contrast inside the limit)
-nothing is refused: the benchmark shows which swaps those are, and that they
-leave the printed parameters inside their σ.
+nothing is refused: benchmarks/static_swaps.py shows which swaps those are, and that
+they leave the printed parameters inside 5 of their σ.
 """
 
 from __future__ import annotations
