@@ -12,7 +12,15 @@ over the other's).
     .venv/bin/python benchmarks/static_false_refusals.py [EXAMPLES] [RUNS] [FACTOR]
     (default: bdus-d,bdus-v,bib 400 10; ≈ 0.05 s CPU a bdus run, 0.3 s a bib run)
 
-Measured 2026-12-16: see the end of this doc (filled in from the run).
+Measured 2026-12-16, 400 runs each, refused (before → after, α = 0.05 % a run):
+* 10× bias instability, clean: bdus-d 9 → 1, bdus-v 10 → 0, bib 0 → 0.
+  bdus-v, bib: every planted kind 400 → 400. bdus-d (its noise a third of the Earth
+  rate): heading swap 19 → 0, heading copies 5, 9 → 0, 0; face swap 69 → 15, face
+  copies 122, 143 → 28, 26 (partly the old rule's 2 % false refusals; the F limit on
+  an estimated scale needs 6.6–9σ where the old rule took 5σ).
+* 1× (the datasheet's): clean 0 → 0, every planted kind 400 → 400 in all three.
+Runs 400 on (the same seeds, RUNS larger) at α = 0.1 % refused 3 more of 1737+ bdus-d
+and 2 of 1573+ bdus-v runs; re-checked at 0.05 %, 0 and 1 of them stay.
 """
 
 from __future__ import annotations
