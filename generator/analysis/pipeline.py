@@ -97,7 +97,7 @@ def _calibrate(
     ]
     model = apply_model(service, fits)
     curve = noise_curve(service, data)
-    canonical = run_canonical(service, data, curve, fits)
+    canonical = run_canonical(service, data, curve, fits, at)  # at T_ref, as the fits
     if isinstance(canonical, StrapcalError):
         if notes is not None:
             notes.append(f"no canonical calibration: {canonical}")

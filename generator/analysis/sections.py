@@ -92,12 +92,14 @@ def run_canonical(
     data: Collected,
     curve: NoiseCurve,
     fits: Sequence[ChannelFit] = (),
+    t_ref: float | None = None,
 ) -> tuple[CanonicalResult, CanonicalErrors, Correction] | StrapcalError:
     """The canonical calibration on the same position means with the regression
     `fits`' higher-degree part removed (strapcal.analysis.canonical.correction; the
     strict formulas on the raw means kept beside it), its error budget under the
     stand-error model and the correction's σ; the error naming the missing positions
-    when the plan lacks the canonical subset (the regression does not need it)."""
+    when the plan lacks the canonical subset (the regression does not need it). With
+    `t_ref` (K) the values of a row with T features are the sensor's at T_ref."""
     needs_turning = any(c.kind == "gyro" for c in service.device.channels)
     try:
         subset = find_canonical(
@@ -109,7 +111,7 @@ def run_canonical(
     formula = canonical_calibration(
         service.device, service.stand, subset, data.means, rates, source=service.path
     )
-    higher = higher_degree_parts(service, data, fits, subset)
+    higher = higher_degree_parts(service, data, fits, subset, t_ref)
     means = {**data.means, **corrected_means(service, data.means, higher)}
     result = canonical_calibration(
         service.device, service.stand, subset, means, rates, source=service.path

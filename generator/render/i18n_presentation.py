@@ -9,6 +9,14 @@ from strapcal.render.symbols import REFERENCE
 
 # key: (English, Russian)
 PRESENTATION_WORDS: dict[str, tuple[str, str]] = {
+    "canonical-at-t-ref": (
+        "Temperature terms are removed from the position means only beyond the reference "
+        "temperature stated with the channel parameters: the canonical values of a channel "
+        "with temperature terms are, like the regression's, the sensor's at that temperature.",
+        "Температурные члены вычтены из средних положений только сверх опорной температуры, "
+        "указанной для параметров каналов: значения канонического метода для канала с "
+        "температурными членами, как и регрессии, приведены при этой температуре.",
+    ),
     "canonical-corrected": (
         "Canonical values are corrected for the channel model's higher-degree terms: the "
         "regression's estimate of them is removed from each position mean before the strict "

@@ -8,6 +8,12 @@ the regression estimates the higher-degree coefficients K_j, and the formulas ru
 
     Ȳ'_k = Ȳ_k − Σ_{j nonlinear} K_j·φ̄_jk,                       φ̄_jk the position's mean feature.
 
+A temperature feature T^k·g (g one of 1, a_x … ω_z) is removed only beyond the
+reference temperature, φ̄_jk = mean(T^k·g) − T_ref^k·mean(g) (issue 11): the part
+T_ref^k·K_j·g stays in the means, so the formulas give the linear row at T_ref
+(`strapcal.model.reference_row`), the temperature the regression states its
+parameters at; without a T_ref (no T features) nothing changes.
+
 The strict formulas on the raw means (the classical value) are kept beside it. The
 correction's uncertainty follows by linearising the formulas (the K row is linear in
 the means: H of eq. 16; the physical view by J = ∂p/∂K): δK = −H·Φ·δK_nl, so
@@ -39,16 +45,18 @@ from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.collect import Collected
+from strapcal.model.reference_row import LINEAR, fold_matrix
 from strapcal.service import ServiceFile
-from strapcal.service.features import linear_features, parse_feature
+from strapcal.service.features import INPUTS, linear_features, parse_feature
 
 
 @dataclass(frozen=True)
 class HigherDegree:
     """One channel's higher-degree part at the canonical positions: `features` the
     regression's terms beyond the linear K row, `phi` position name → their mean
-    values φ̄ (SI feature units), `coefficients` K_nl (reading units per SI feature
-    unit), `covariance` C_nl, the regression's noise covariance of them, and
+    values φ̄ as removed (SI feature units; a T feature's beyond T_ref),
+    `coefficients` K_nl (reading units per SI feature unit), `covariance` C_nl, the
+    regression's noise covariance of them, and
     `cross` position name → Cov(Ȳ_k, K̂_nl) (reading units², per SI feature unit):
     the noise the position's mean shares with the regression's estimate."""
 
@@ -81,11 +89,15 @@ class Correction:
 
 
 def higher_degree_parts(
-    service: ServiceFile, data: Collected, fits: Sequence[ChannelFit], subset: CanonicalSubset
+    service: ServiceFile,
+    data: Collected,
+    fits: Sequence[ChannelFit],
+    subset: CanonicalSubset,
+    t_ref: float | None = None,
 ) -> dict[str, HigherDegree]:
     """Per accelerometer / gyro fit with terms beyond the linear row, its higher-degree
     part at every canonical position (temperature terms count among them: the
-    formulas know no T)."""
+    formulas know no T; with `t_ref` (K) a T^k·g term only beyond T_ref, module doc)."""
     acc = data.accumulator
     linear = {f.name for f in linear_features()}
     names = [p.position for p in (*subset.static, *subset.dynamic)]
@@ -98,14 +110,33 @@ def higher_degree_parts(
             continue
         cols = acc.columns(tuple(parse_feature(f) for f in fit.features))
         phi = {n: acc.position(n).mean[cols] * acc.feature_scale[cols] for n in names}
+        # T_ref^k·mean(g) of each T^k·g stays in the means: the row at T_ref remains
+        beyond = fold_matrix(fit.features, t_ref) - fold_matrix(fit.features, None)
+        removed = {n: v - beyond.T @ _linear_means(data, n) for n, v in phi.items()}
         out[fit.channel] = HigherDegree(
             fit.channel,
             tuple(f for f, k in zip(fit.features, nl) if k),
-            {n: v[nl] for n, v in phi.items()},
+            {n: v[nl] for n, v in removed.items()},
             np.asarray(fit.coefficients, dtype=float)[nl],
             _noise_covariance(fit)[np.ix_(nl, nl)],
             {n: _shared(fit, acc.position(n).count, v)[nl] for n, v in phi.items()},
         )
+    return out
+
+
+def _linear_means(data: Collected, position: str) -> np.ndarray:
+    """The position's mean of each linear feature (LINEAR order, SI): the
+    accumulator's where it holds the feature, else the mean input."""
+    acc = data.accumulator
+    index = {f.name: j for j, f in enumerate(acc.features)}
+    stats = acc.position(position)
+    out = np.ones(len(LINEAR))
+    for i, g in enumerate(LINEAR[1:], start=1):
+        j = index.get(g)
+        if j is not None:
+            out[i] = stats.mean[j] * acc.feature_scale[j]
+        else:
+            out[i] = data.mean_inputs[position][INPUTS.index(g)]
     return out
 
 
