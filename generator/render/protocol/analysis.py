@@ -19,7 +19,6 @@ from strapcal.results import (
     Budget,
     Canonical,
     FileHash,
-    ParameterErrors,
     Results,
     StandRequirement,
 )
