@@ -91,7 +91,9 @@
   columns: columns,
   align: align,
   fill: (_, y) => if y == 0 { head-fill } else if calc.even(y) { luma(246) } else { none },
-  table.header(repeat: true, ..head.map(h => text(weight: "bold", h))),
+  // Headings may hyphenate: a long word (ru "Канонический") must not overflow its
+  // column when a wide table squeezes the auto columns.
+  table.header(repeat: true, ..head.map(h => text(weight: "bold", hyphenate: true, h))),
   ..cells,
 )
 
