@@ -46,3 +46,11 @@ def test_results_check_and_protocol_modules_skip_scipy_and_readers() -> None:
     assert "strapcal.model.apply.build" in loaded  # the apply model was checked
     assert not _top(loaded) & {"scipy", "sympy"}
     assert not {m for m in loaded if m.startswith(("strapcal.readers", "strapcal.fit"))}
+
+
+def test_signing_loads_no_http_client() -> None:
+    """Signing without a timestamp authority needs no HTTP client: a fresh install
+    without `requests` once failed every `demo` at this import."""
+    loaded = _modules("import strapcal.render.signing.pades, strapcal.cli.demo_render")
+    assert "strapcal.render.signing.pades" in loaded
+    assert "requests" not in _top(loaded)

@@ -22,7 +22,6 @@ from pyhanko.sign import fields, signers
 from pyhanko.sign.general import SigningError
 from pyhanko.sign.signers.pdf_signer import PdfSigningSession
 from pyhanko.sign.timestamps import TimestampRequestError
-from pyhanko.sign.timestamps.requests_client import RequestsHTTPTimeStamper
 from pyhanko.sign.validation.pdf_embedded import EmbeddedPdfSignature
 from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
@@ -139,7 +138,11 @@ def sign_pdf(
         when.strftime("%Y-%m-%d %H:%M:%S UTC"),
         f"{reason} \u2014 {location}" if location else reason,
     ]
-    stamper = RequestsHTTPTimeStamper(tsa_url, timeout=20) if tsa_url else None
+    stamper = None
+    if tsa_url:  # only here: pyHanko's HTTP client loads `requests` (a dependency of ours)
+        from pyhanko.sign.timestamps.requests_client import RequestsHTTPTimeStamper
+
+        stamper = RequestsHTTPTimeStamper(tsa_url, timeout=20)
     out = io.BytesIO()
     with tempfile.TemporaryDirectory(prefix="strapcal-sign-") as tmp:
         style = stamp_style(lines, rect, when, Path(tmp))
