@@ -18,14 +18,11 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import pickle
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 from strapcal.analysis import bias_projection as BP
-from strapcal.analysis.montecarlo.parallel import parallel_map
 from strapcal.analysis.montecarlo.report import MonteCarloReport, _rows, _stack, _units
 from strapcal.analysis.montecarlo.runs import (
     RunEstimates,
@@ -39,7 +36,7 @@ from strapcal.simulate.inmemory import simulated_raw
 
 sys.path.insert(0, str(Path(__file__).parent))
 from montecarlo import summary  # noqa: E402
-from montecarlo_chunked import _context  # noqa: E402
+from montecarlo_chunked import _context, load_chunks, run_chunks  # noqa: E402
 
 
 def _calibrated(ctx, raw) -> RunEstimates:  # type: ignore[no-untyped-def]
@@ -105,24 +102,10 @@ def main() -> None:
     ctx, notes = _context(args.example, False)
     if args.what == "run":
         seeds = run_seeds(args.seed, args.runs)
-        for start in range(args.first - args.first % args.chunk, args.runs, args.chunk):
-            path = out / f"{args.example}-pair-s{args.seed}-{start:04d}.pkl"
-            if path.exists():
-                continue
-            t0 = time.perf_counter()
-            part = list(parallel_map(pair_run, ctx, seeds[start : start + args.chunk], args.jobs))
-            tmp = path.with_suffix(".tmp")
-            tmp.write_bytes(pickle.dumps(part))
-            tmp.replace(path)
-            print(f"{path.name}: {len(part)} runs, {time.perf_counter() - t0:.0f} s", flush=True)
+        prefix = out / f"{args.example}-pair-s{args.seed}"
+        run_chunks(prefix, pair_run, ctx, seeds, args.chunk, args.jobs, args.first)
         return
-    pairs, failed = [], []
-    for path in sorted(out.glob(f"{args.example}-pair-s{args.seed}-*.pkl")):
-        start = int(path.stem.rsplit("-", 1)[1])
-        for k, e in enumerate(pickle.loads(path.read_bytes())):
-            (failed.append((start + k, e)) if isinstance(e, str) else pairs.append(e))
-    for k, message in failed:
-        print(f"run {k} failed (left out): {message}")
+    pairs = load_chunks(out / f"{args.example}-pair-s{args.seed}")
     if len(pairs) < 2:
         raise SystemExit(f"{args.example}: {len(pairs)} runs stored, need at least 2")
     same = sum(

@@ -53,6 +53,35 @@ def _context(name: str, shipped: bool):  # type: ignore[no-untyped-def]
     return make_context(sf, truth)
 
 
+def run_chunks(prefix, fn, ctx, seeds, chunk, jobs, first=0):  # type: ignore[no-untyped-def]
+    """`fn(ctx, seed)` over `seeds` in chunks of `chunk`, each stored as
+    PREFIX-NNNN.pkl (NNNN its first run) as soon as it is done; chunks already stored
+    are skipped, and so are those before run `first`."""
+    for start in range(first - first % chunk, len(seeds), chunk):
+        path = Path(f"{prefix}-{start:04d}.pkl")
+        if path.exists():
+            continue
+        t0 = time.perf_counter()
+        part = list(parallel_map(fn, ctx, seeds[start : start + chunk], jobs))
+        tmp = path.with_suffix(".tmp")
+        tmp.write_bytes(pickle.dumps(part))
+        tmp.replace(path)
+        print(f"{path.name}: {len(part)} runs, {time.perf_counter() - t0:.0f} s", flush=True)
+
+
+def load_chunks(prefix):  # type: ignore[no-untyped-def]
+    """Every run stored under PREFIX-*.pkl in run order; a run that failed (stored as
+    its message) is printed with its number and left out."""
+    done, failed = [], []
+    for path in sorted(prefix.parent.glob(f"{prefix.name}-*.pkl")):
+        start = int(path.stem.rsplit("-", 1)[1])
+        for k, e in enumerate(pickle.loads(path.read_bytes())):
+            (failed.append((start + k, e)) if isinstance(e, str) else done.append(e))
+    for k, message in failed:
+        print(f"run {k} failed (left out): {message}")
+    return done
+
+
 def main() -> None:
     """`run` or `report` (module doc)."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -70,27 +99,10 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     ctx, notes = _context(args.example, args.shipped)
     if args.what == "run":
-        seeds = run_seeds(args.seed, args.runs)
-        for start in range(0, args.runs, args.chunk):
-            path = out / f"{args.example}-{kind}-s{args.seed}-{start:04d}.pkl"
-            if path.exists():
-                continue
-            t0 = time.perf_counter()
-            part = list(
-                parallel_map(guarded_run, ctx, seeds[start : start + args.chunk], args.jobs)
-            )
-            tmp = path.with_suffix(".tmp")
-            tmp.write_bytes(pickle.dumps(part))
-            tmp.replace(path)
-            print(f"{path.name}: {len(part)} runs, {time.perf_counter() - t0:.0f} s", flush=True)
+        prefix = out / f"{args.example}-{kind}-s{args.seed}"
+        run_chunks(prefix, guarded_run, ctx, run_seeds(args.seed, args.runs), args.chunk, args.jobs)
         return
-    estimates, failed = [], []
-    for path in sorted(out.glob(f"{args.example}-{kind}-s{args.seed}-*.pkl")):
-        start = int(path.stem.rsplit("-", 1)[1])
-        for k, e in enumerate(pickle.loads(path.read_bytes())):
-            (failed.append((start + k, e)) if isinstance(e, str) else estimates.append(e))
-    for k, message in failed:
-        print(f"run {k} failed (left out): {message}")
+    estimates = load_chunks(out / f"{args.example}-{kind}-s{args.seed}")
     runs = len(estimates)
     if runs < 2:
         raise SystemExit(f"{args.example}: {runs} runs stored, need at least 2")
