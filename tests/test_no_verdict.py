@@ -1,6 +1,7 @@
 """A unit without tolerances has no verdict, stored as such: the results file (writer,
 reader, XSD), old files that said passed="true" for it, and the archive, whose
-migration 0002 is tested on a database made by revision 0001."""
+migration 0002 is tested on a database made by revision 0001, on SQLite and on a real
+PostgreSQL cluster (tests/archive_backends.py)."""
 
 from __future__ import annotations
 
@@ -9,8 +10,10 @@ import datetime as dt
 
 import pytest
 from alembic import command
+from archive_backends import archive_url, postgres_server  # noqa: F401
 from conftest import EXAMPLES
 from sqlalchemy import text
+from sqlalchemy.exc import IntegrityError
 from strapcal.archive import open as open_archive
 from strapcal.archive.engine import _alembic_config, make_engine, migrate, resolve_url
 from strapcal.archive.verify import verify
@@ -60,8 +63,8 @@ def test_a_decided_verdict_is_kept_as_stored(tmp_path) -> None:
 def _insert_0001(conn, cal_id: int, passed: bool, tolerances: list[float | None]) -> None:
     """One calibration row and its parameter rows as revision 0001 stored them."""
     conn.execute(
-        text("INSERT INTO blob (id, sha256, size, data) VALUES (:i, :s, 1, x'00')"),
-        {"i": cal_id, "s": f"{cal_id:064d}"},
+        text("INSERT INTO blob (id, sha256, size, data) VALUES (:i, :s, 1, :d)"),
+        {"i": cal_id, "s": f"{cal_id:064d}", "d": b"\x00"},
     )
     conn.execute(
         text(
@@ -89,21 +92,33 @@ def _insert_0001(conn, cal_id: int, passed: bool, tolerances: list[float | None]
         )
 
 
-def test_migration_0002_on_a_revision_0001_database(tmp_path) -> None:
-    path = tmp_path / "old.sqlite"
-    engine = make_engine(resolve_url(path), create=True)
+def _dangling_references(conn) -> list:  # type: ignore[no-untyped-def]
+    """Parameter rows whose calibration is gone, asked the same way on both backends."""
+    return conn.execute(
+        text("SELECT p.id FROM parameter p LEFT JOIN calibration c ON c.id = p.calibration_id "
+             "WHERE c.id IS NULL")
+    ).fetchall()  # fmt: skip
+
+
+def test_migration_0002_on_a_revision_0001_database(archive_url) -> None:  # noqa: F811
+    engine = make_engine(resolve_url(archive_url), create=True)
     with engine.begin() as conn:
         command.upgrade(_alembic_config(conn), "0001")
         _insert_0001(conn, 1, True, [None, None])  # no tolerance: stored "true" before
         _insert_0001(conn, 2, True, [None, 0.1])  # toleranced, passed
         _insert_0001(conn, 3, False, [0.1])  # toleranced, failed
     engine.dispose()
-    with open_archive(path) as archive:  # opening runs the upgrade to head
+    with open_archive(archive_url) as archive:  # opening runs the upgrade to head
         got = {c.id: c.passed for s in ("S1", "S2", "S3") for c in archive.history(s)}
         assert got == {1: None, 2: True, 3: False}
         assert len(archive.history("S1")[0].parameters) == 2  # rows survived the copy
-        with archive.engine.connect() as conn:  # the foreign keys are on again
-            assert conn.exec_driver_sql("PRAGMA foreign_keys").scalar() == 1
+        sqlite = archive.engine.dialect.name == "sqlite"
+        if sqlite:
+            with archive.engine.connect() as conn:  # the foreign keys are on again
+                assert conn.exec_driver_sql("PRAGMA foreign_keys").scalar() == 1
+        with archive.engine.begin() as conn:  # NULL is stored, not only read back so
+            stored = conn.execute(text("SELECT id FROM calibration WHERE passed IS NULL"))
+            assert [i for (i,) in stored] == [1]
         with archive.engine.begin() as conn:
             rev = conn.execute(text("SELECT version_num FROM alembic_version")).scalar()
             assert rev == "0002"
@@ -112,7 +127,13 @@ def test_migration_0002_on_a_revision_0001_database(tmp_path) -> None:
             back = conn.execute(text("SELECT id, passed FROM calibration ORDER BY id")).all()
             assert [(i, bool(p)) for i, p in back] == [(1, True), (2, True), (3, False)]
             n = conn.execute(text("SELECT count(*) FROM parameter")).scalar()
-            assert n == 5 and not conn.exec_driver_sql("PRAGMA foreign_key_check").fetchall()
+            assert n == 5 and not _dangling_references(conn)
+            if sqlite:
+                assert not conn.exec_driver_sql("PRAGMA foreign_key_check").fetchall()
+        with archive.engine.begin() as conn:  # NOT NULL is back after the downgrade
+            with pytest.raises(IntegrityError, match="(?i)null"):
+                with conn.begin_nested():
+                    conn.execute(text("UPDATE calibration SET passed = NULL WHERE id = 1"))
 
 
 @pytest.mark.parametrize("example", [HANDHELD, TOLERANCED])
