@@ -1,7 +1,7 @@
 """Monte Carlo of the canonical method on a thermal unit: values at T_ref, σ that holds?
 
     .venv/bin/python benchmarks/thermal_canonical_montecarlo.py [--runs 40] [--jobs N]
-        [--seed S]
+        [--seed S] [--temperature-accuracy K]
 
 The test unit tests/data/thermal (bdus-v's four FOGs over a plan at 15, 25 and 35 °C,
 gyro rows with T and T·ω terms; the truth: bias 0.5 °/h per K, scale 50 ppm per K,
@@ -14,7 +14,11 @@ error of the printed canonical value against the truth's linear row at the resul
 T_ref (`true_linear_row_at`, its physical view) over the printed canonical σ total —
 coverage of 3σ (goal ≥ 99 %), spread/σ and mean/σ; and truth(0 K) − truth(T_ref)
 over the printed σ: the bias the canonical value had when the correction removed the
-temperature terms whole (the value at 0 K).
+temperature terms whole (the value at 0 K). With --temperature-accuracy K (> 0) a
+temperature-reading error is drawn at that 1σ (model both,
+`strapcal.simulate.temperature_error`, its own seed stream) and the service file
+states it, so the printed σ carries the canonical temperature part
+(strapcal.analysis.canonical.correction_temperature).
 """
 
 from __future__ import annotations
@@ -34,7 +38,13 @@ from strapcal.fit.channels import specs_from_service
 from strapcal.model.physical import angle_deviation, paper_angles, physical_view
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file
+from strapcal.service.temperature_accuracy import TemperatureAccuracy
 from strapcal.simulate.inmemory import simulated_raw
+from strapcal.simulate.temperature_error import (
+    draw_temperature_errors,
+    temperature_seed,
+    with_temperature_errors,
+)
 from strapcal.simulate.true_row_at import true_linear_row_at
 from strapcal.simulate.truth import Truth, load_truth
 
@@ -59,6 +69,7 @@ def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> np.ndarr
     service, truth = ctx
     common, own = draw_stand_errors(service, seeds[1])
     run = dataclasses.replace(truth, stand=common, position_stand=own)
+    run = with_temperature_errors(run, draw_temperature_errors(service, temperature_seed(seeds[1])))
     res = calibrate(
         service, simulated_raw(service, run, seeds[0]), True, [], specs_from_service(service)
     )
@@ -91,19 +102,25 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=40)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--temperature-accuracy", type=float, default=0.0)
     args = ap.parse_args()
     text = (DATA / "service.xml").read_text()
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "service.xml"
         path.write_text(text.replace(HEADINGS, '<headings unit="deg">0 90 180 270</headings>'))
         service = load_service_file(str(path))
+    acc = TemperatureAccuracy(args.temperature_accuracy)
+    service = dataclasses.replace(
+        service, stand=dataclasses.replace(service.stand, temperature_accuracy=acc)
+    )
     ctx = (service, load_truth(str(DATA / "truth.xml"), service))
     t0 = time.perf_counter()
     seeds = run_seeds(args.seed, args.runs)
     z = np.array(list(parallel_map(one_run, ctx, seeds, args.jobs, "thermal canonical")))
     band = spread_band(args.runs)
     print(
-        f"== {args.runs} runs, stand model {service.stand.error_model}, "
+        f"== {args.runs} runs, stand model {service.stand.error_model}, temperature "
+        f"accuracy {acc.sigma} K ({acc.model}), "
         f"{time.perf_counter() - t0:.0f} s; χ² band of spread/σ {band[0]:.3f}…{band[1]:.3f}"
     )
     print(f"{'parameter':<12} {'cover 3σ':>9} {'spread/σ':>9} {'mean/σ':>8} {'0 K shift/σ':>12}")

@@ -19,6 +19,10 @@ from strapcal.analysis.canonical.correction import (
     higher_degree_parts,
 )
 from strapcal.analysis.canonical.correction_stand import joint_stand
+from strapcal.analysis.canonical.correction_temperature import (
+    temperature_sensitivities,
+    temperature_sigma,
+)
 from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors, mean_sigmas
 from strapcal.analysis.canonical.method import CanonicalResult, canonical_calibration
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
@@ -128,7 +132,11 @@ def run_canonical(
     )
     sigma = correction_sigma(service, subset, result, higher)
     stand = joint_stand(service, data, fits, subset, result, higher, rates)
-    return result, errors, Correction(formula, higher, sigma, stand)
+    temperature: dict[str, np.ndarray] = {}
+    if service.stand.temperature_accuracy.sigma > 0.0:  # else exact: no part
+        sens = temperature_sensitivities(service, data, fits, subset, result, higher)
+        temperature = temperature_sigma(service, sens)
+    return result, errors, Correction(formula, higher, sigma, stand, temperature)
 
 
 def _near_nominal(channel: Channel, name: str, value: float) -> float:
@@ -157,6 +165,7 @@ def canonical_section(
         corrected = correction is not None and ch.channel in correction.higher
         u = correction.sigma.get(ch.channel, {}) if correction is not None else {}
         joint = correction.stand.get(ch.channel) if correction is not None else None
+        u_t = correction.temperature.get(ch.channel) if correction is not None else None
         params = []
         for j, p in enumerate(err.physical):
             if joint is not None:  # the stand part of a corrected value, taken jointly
@@ -173,20 +182,24 @@ def canonical_section(
             uc, cross = (uc, cross) if math.isfinite(uc) and math.isfinite(cross) else (0, 0)
             formula = _near_nominal(channel, p.name, raw.physical[p.name])
             # GUM 5.2.2: the correction shares the means' noise (`cross`); the noise of
-            # the corrected value is one part, so noise ⊕ stand is the printed σ.
+            # the corrected value is one part, so noise ⊕ stand (⊕ T) is the printed σ.
             noise = math.sqrt(max(p.sigma_noise**2 + uc**2 + cross, 0.0))
+            # the temperature-reading error's part, its own (GUM 5.1.2): None where none
+            temp = None if u_t is None or not math.isfinite(u_t[j]) else float(u_t[j])
+            combined = math.hypot(noise, p.sigma_stand, *(() if temp is None else (temp,)))
             params.append(
                 R.CanonicalParameter(
                     p.name,
                     _near_nominal(channel, p.name, p.value),
                     float(p.sigma_noise),
                     float(p.sigma_stand),
-                    float(math.hypot(noise, p.sigma_stand) if corrected else p.sigma_total),
+                    float(combined if corrected else p.sigma_total),
                     units.get(p.name, ""),
                     tuple(float(p.sigma_by_stand[n]) for n in R.STAND_PARAMETERS),
                     float(uc),
                     formula if corrected else None,
                     noise if corrected else None,
+                    temp if corrected else None,
                 )
             )
         channels.append(R.CanonicalChannel(ch.channel, tuple(map(float, ch.k_row)), tuple(params)))

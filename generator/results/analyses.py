@@ -32,6 +32,10 @@ class CanonicalParameter:
     # with their covariance (GUM 5.2.2); with sigma_stand it adds to sigma_total.
     # None: nothing corrected (the noise part is sigma_noise).
     sigma_noise_corrected: float | None = None
+    # The temperature-reading error's part of a corrected value of a row with T
+    # features (strapcal.analysis.canonical.correction_temperature); with the noise
+    # and stand parts it adds to sigma_total. None: no temperature accuracy stated.
+    sigma_temperature: float | None = None
 
 
 @dataclass(frozen=True)

@@ -32,11 +32,13 @@ def parameter_parts(e: ParameterErrors) -> tuple[str, ...]:
 def canonical_parts(p: CanonicalParameter) -> tuple[str, ...]:
     """The fields of `p` whose quadrature sum is its sigma_total: the noise of the
     stated value (sigma_noise_corrected where the value was corrected, else
-    sigma_noise) and sigma_stand. A results file written before
+    sigma_noise), sigma_stand and, where the service file gives a temperature accuracy
+    and the value was corrected for T terms, sigma_temperature. A results file written before
     sigma_noise_corrected existed gives sigma_noise, which misses the correction's
     noise (its σ then need not add up)."""
     noise = "sigma_noise" if p.sigma_noise_corrected is None else "sigma_noise_corrected"
-    return (noise, "sigma_stand")
+    temperature = () if p.sigma_temperature is None else ("sigma_temperature",)
+    return (noise, "sigma_stand", *temperature)
 
 
 def budget_index(r: Results, channel: str, parameter: str) -> int | None:

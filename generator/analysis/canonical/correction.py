@@ -80,12 +80,15 @@ class Correction:
     parameter → (u(correction), 2·Cov(noise part, correction) with its sign) (its
     unit, its unit squared; β absolute; 0 where nothing is corrected), `stand`
     channel → (7, 8) the joint stand part of a corrected value per stand parameter
-    (PHYSICAL_NAMES × STAND_PARAMETERS; channels without a correction absent)."""
+    (PHYSICAL_NAMES × STAND_PARAMETERS; channels without a correction absent),
+    `temperature` channel → (7,) the temperature-reading error's part (PHYSICAL_NAMES;
+    strapcal.analysis.canonical.correction_temperature; absent: no such part)."""
 
     formula: CanonicalResult
     higher: dict[str, HigherDegree]
     sigma: dict[str, dict[str, tuple[float, float]]]
     stand: dict[str, np.ndarray] = field(default_factory=dict)
+    temperature: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def higher_degree_parts(

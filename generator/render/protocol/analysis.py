@@ -64,6 +64,8 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
     if i is None:
         return None
     names = {p.name: k for k, p in enumerate(r.fits[i].parameters)}
+    # a column for the temperature-reading part where the channel has one
+    with_t = any(cp.sigma_temperature is not None for cp in ch.parameters)
     rows = []
     for k, cp in enumerate(ch.parameters):
         if cp.name not in names:
@@ -77,14 +79,17 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
             cp.value, cp.sigma_total, cq, cp.unit, k=1.0, sigma_field="sigma_total"
         )
         U = f.measured(cp.value, cp.sigma_total, cq, cp.unit, sigma_field="sigma_total")[1]
-        parts = canonical_parts(cp)  # noise of the stated value, stand: ⊕ = σ total
+        parts = canonical_parts(cp)  # noise of the stated value, stand (, T): ⊕ = σ total
+        cells = [f.num(getattr(cp, n), f"{cq}.{n}", cp.unit) for n in parts]
+        if with_t and cp.sigma_temperature is None:  # e.g. an undefined α_X
+            cells.append(TypstSafe("\u2014"))
         rows.append(
             [
                 parameter_name(cp.name),
                 reg,
                 reg_sigma,
                 can,
-                *(f.num(getattr(cp, n), f"{cq}.{n}", cp.unit) for n in parts),
+                *cells,
                 can_sigma,
                 U,
                 dominant_cell(cp, parts, cq, f, w),
@@ -98,6 +103,7 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
         w("canonical"),
         w("sigma-noise"),
         w("sigma-stand"),
+        *([w("sigma-temperature")] if with_t else []),
         w("sigma-total"),
         w("expanded-u"),
         w("dominant-part"),
@@ -105,7 +111,7 @@ def comparison(r: Results, c: int, f: Formatter, w: Words) -> ChannelComparison 
     ]
     return ChannelComparison(
         f.text(ch.channel, f"canonical.channels[{c}].channel"),
-        table(head, rows, ["left"] + ["right"] * 7 + ["left", "left"]),
+        table(head, rows, ["left"] + ["right"] * (8 if with_t else 7) + ["left", "left"]),
     )
 
 
