@@ -147,6 +147,7 @@ def test_the_protocol_shows_the_temperature_column(calibrated: Results, lang: st
     source = protocol_source(calibrated, "0" * 64, lang)[0]
     canonical = source[source.index(markup(i18n.word("canonical-vs-regression", lang))) :]
     assert markup(i18n.word("sigma-temperature", lang)) in canonical
+    assert markup(i18n.word("canonical-temperature-note", lang)) in canonical
 
 
 def test_stand_errors_leave_the_canonical_sigma_unchanged(

@@ -38,4 +38,14 @@ BUDGET_WORDS: dict[str, tuple[str, str]] = {
         "σ шум ⊕ σ стенд = σ полная (GUM 5.1.2); для исправленного значения σ шум — шум "
         "средних положений и поправки вместе, с их ковариацией (GUM 5.2.2).",
     ),
+    "canonical-temperature-note": (
+        "σ temperature reading: the error of the temperature the fit reads moves the "
+        "temperature terms the correction removes (each position's mean features and the "
+        "regression's coefficients, taken jointly); it is a third part, σ noise ⊕ σ stand ⊕ "
+        "σ temperature reading = σ total.",
+        "σ измерения температуры: погрешность температуры, по которой ведётся расчёт, "
+        "смещает удаляемые поправкой температурные члены (средние признаки положений и "
+        "коэффициенты регрессии, совместно); это третья составляющая: σ шум ⊕ σ стенд ⊕ "
+        "σ измерения температуры = σ полная.",
+    ),
 }

@@ -56,6 +56,10 @@ def _canonical(r: Results, f: Formatter, w: Words) -> dict[str, Any] | None:
         "corrected": any(
             p.formula_value is not None for ch in r.canonical.channels for p in ch.parameters
         ),
+        # a temperature-reading part (its own column) where the service file states one
+        "temperature": any(
+            p.sigma_temperature is not None for ch in r.canonical.channels for p in ch.parameters
+        ),
     }
 
 
