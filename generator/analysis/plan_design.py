@@ -18,8 +18,10 @@ from typing import cast
 import numpy as np
 from strapcal.analysis.budget.variations import sample_times
 from strapcal.analysis.design_memo import remembered
+from strapcal.analysis.feature_partials import partials
 from strapcal.errors import StrapcalError
-from strapcal.model.kinematics import StandErrors, input_vectors
+from strapcal.model.kinematics import StandErrors
+from strapcal.model.stacked_inputs import stacked_input_vectors
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import Position, ServiceFile
 from strapcal.service.features import Feature, evaluate
@@ -44,16 +46,16 @@ class PlanDesign:
     dT: np.ndarray | None = None
 
 
-def _position_inputs(
-    service: ServiceFile,
-    p: Position,
-    temperatures: Mapping[str, float] | None,
-    chi: float,
-    errors: StandErrors | None,
-) -> np.ndarray:
-    t = design_times(p, service.interface.sample_rate)[0]
-    temp = None
-    if temperatures is not None:
+def _plan_samples(
+    service: ServiceFile, temperatures: Mapping[str, float] | None
+) -> tuple[list[np.ndarray], list[np.ndarray] | None]:
+    """Each position's design times (s) and, with temperature terms, its T (K)."""
+    fs = service.interface.sample_rate
+    times = [design_times(p, fs)[0] for p in service.plan.positions]
+    if temperatures is None:
+        return times, None
+    temps = []
+    for p, t in zip(service.plan.positions, times, strict=True):
         # the data's mean T where logged, as the fit uses it (strapcal.fit.collect)
         T = temperatures.get(p.name, p.temperature)
         if T is None:
@@ -62,18 +64,20 @@ def _position_inputs(
                 f"line {p.line}: position {p.name}",
                 "the model has temperature terms but the position sets none",
             )
-        temp = np.full(t.shape, T)
-    return input_vectors(service.stand, p, t, None, temp, chi=chi, errors=errors)
+        temps.append(np.full(t.shape, T))
+    return times, temps
 
 
 def _plan_inputs(
     service: ServiceFile,
-    temperatures: Mapping[str, float] | None,
+    samples: tuple[list[np.ndarray], list[np.ndarray] | None],
     chi: float,
     errors: StandErrors | None,
 ) -> np.ndarray:
-    return np.vstack(
-        [_position_inputs(service, p, temperatures, chi, errors) for p in service.plan.positions]
+    # all positions in one stack: the same values as input_vectors per position
+    times, temps = samples
+    return stacked_input_vectors(
+        service.stand, service.plan.positions, times, temps, chi=chi, errors=errors
     )
 
 
@@ -138,7 +142,8 @@ def _build(service: ServiceFile, chi: float, temps: dict[str, float] | None) -> 
     ]
     position = np.concatenate([np.full(w.shape[0], k) for k, w in enumerate(weights)])
     weight = np.concatenate(weights)
-    R = _plan_inputs(service, temps, chi, None)
+    samples = _plan_samples(service, temps)
+    R = _plan_inputs(service, samples, chi, None)
     scale = {"g": service.stand.g, "earth_rate": service.stand.earth_rate}
     # Where the data logs the table angle, the fit takes the turning rate from it
     # (strapcal.fit.collect): a rate or turn-angle error of the stand does not enter.
@@ -151,8 +156,8 @@ def _build(service: ServiceFile, chi: float, temps: dict[str, float] | None) -> 
         # R is linear in g and Ω_E: any step is exact, one of 0 (a bench without
         # Earth rate) is not a step.
         h = _STEP * (scale.get(name, 1.0) or 1.0)
-        plus = _plan_inputs(service, temps, chi, StandErrors(**{name: h}))
-        minus = _plan_inputs(service, temps, chi, StandErrors(**{name: -h}))
+        plus = _plan_inputs(service, samples, chi, StandErrors(**{name: h}))
+        minus = _plan_inputs(service, samples, chi, StandErrors(**{name: -h}))
         dR.append((plus - minus) / (2.0 * h))
     dT = None
     if temps is not None:  # the fit reads T into R's last column as it is logged or set
@@ -164,13 +169,8 @@ def _build(service: ServiceFile, chi: float, temps: dict[str, float] | None) -> 
 def feature_increment(features: Sequence[Feature], R: np.ndarray, dR: np.ndarray) -> np.ndarray:
     """dX = Σ_k ∂φ/∂x_k · dx_k, (m, F), for input increments dR shaped like R."""
     out = np.zeros((R.shape[0], len(features)))
-    for j, f in enumerate(features):
-        for k, e in enumerate(f.exponents):
-            if e == 0:
-                continue
-            lowered = list(f.exponents)
-            lowered[k] -= 1
-            out[:, j] += e * evaluate((Feature(tuple(lowered)),), R)[:, 0] * dR[:, k + 1]
+    for j, k, slope in partials(features, R):  # ∂φ_j/∂x_k, once per design
+        out[:, j] += slope * dR[:, k + 1]
     return out
 
 
