@@ -21,7 +21,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from strapcal.analysis.plan_design import PlanDesign, feature_increment, position_sums
+from strapcal.analysis.design_products import shared_position_sums, stand_response
+from strapcal.analysis.plan_design import PlanDesign
 from strapcal.service.features import Feature
 
 
@@ -57,7 +58,7 @@ def channel_maps(
     `fixed` features are not estimated (`position_sums`)."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    ps = position_sums(design, feats, where, fixed)
+    ps = shared_position_sums(design, feats, where, fixed)
     w, starts, counts, xbar, inv = ps.w, ps.starts, ps.counts, ps.xbar, ps.inv
     P, F, S = xbar.shape[0], len(feats), design.dR.shape[0]
     g, q = np.zeros((F, S)), np.zeros((P, S))
@@ -65,7 +66,7 @@ def channel_maps(
     for s in range(S):
         if not np.any(design.dR[s]):
             continue
-        b = feature_increment(feats, design.R, design.dR[s]) @ K  # (m,)
+        b = stand_response(design, feats, K, s)  # (m,)
         bbar = np.add.reduceat(w * b, starts) / counts
         G = ps.gain(b)  # (P, F)
         g[:, s] = G.sum(axis=0)

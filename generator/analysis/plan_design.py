@@ -200,9 +200,12 @@ def coefficient_sensitivity(
     (STAND_PARAMETERS order), δK = (XᵀX)⁻¹Xᵀ·(∂X/∂s)·K (linearised, reading units
     per feature unit per unit of s); 0 at the `fixed` features, which are not
     estimated (their contribution still moves with s, in ∂X/∂s·K)."""
+    # the responses b_s the other sections share (that module imports this one)
+    from strapcal.analysis.design_products import stand_response
+
     X = evaluate(tuple(features), design.R)
     B = np.column_stack(
-        [feature_increment(features, design.R, d) @ coefficients for d in design.dR]
+        [stand_response(design, features, coefficients, s) for s in range(len(design.dR))]
     )
     est = estimated(features, fixed)
     if est.all():  # the same array, so the same bytes as without fixed terms

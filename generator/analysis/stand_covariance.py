@@ -26,12 +26,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from strapcal.analysis.plan_design import (
-    PlanDesign,
-    PositionSums,
-    feature_increment,
-    position_sums,
-)
+from strapcal.analysis.design_products import shared_position_sums, stand_response
+from strapcal.analysis.plan_design import PlanDesign, PositionSums
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.features import Feature
@@ -76,7 +72,7 @@ def stand_covariance(
     (module doc), at the stand's 1σ accuracies and error model."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    ps = position_sums(design, feats, where, fixed)
+    ps = shared_position_sums(design, feats, where, fixed)
     acc = service.stand.accuracy
     F = len(feats)
     common, indep = np.zeros((F, F)), np.zeros((F, F))
@@ -88,13 +84,13 @@ def stand_covariance(
         delta = float(getattr(acc, name))
         if delta == 0.0 or not np.any(design.dR[s]):
             continue
-        b = feature_increment(feats, design.R, design.dR[s]) @ K  # (m,)
+        b = stand_response(design, feats, K, s)  # (m,)
         fc, fi = variance_split(service.stand.error_model, name)
         _one_source(ps, b, fc * delta**2, fi * delta**2, (common, indep, resid, patterns, own))
     temperature = None
     t_acc = service.stand.temperature_accuracy
     if t_acc.sigma > 0.0 and design.dT is not None:
-        b = feature_increment(feats, design.R, design.dT) @ K  # (m,): ∂X/∂T·K per K
+        b = stand_response(design, feats, K, None)  # (m,): ∂X/∂T·K per K
         fc, fi = t_acc.variance_split()
         t_common, t_indep = np.zeros((F, F)), np.zeros((F, F))
         _one_source(

@@ -21,7 +21,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from strapcal.analysis.plan_design import PlanDesign, feature_increment, position_sums
+from strapcal.analysis.design_products import shared_position_sums, stand_response
+from strapcal.analysis.plan_design import PlanDesign
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.features import Feature
@@ -41,7 +42,7 @@ def within_position_var(
     reading units², plan order."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    ps = position_sums(design, feats, where, fixed)
+    ps = shared_position_sums(design, feats, where, fixed)
     X, w, starts, counts, xbar = ps.X, ps.w, ps.starts, ps.counts, ps.xbar
     dX = X - xbar[design.position]  # rows about their position mean
     # S_p = Σ_i w_i ΔX_i ΔX_iᵀ / W_p, (P, F, F)
@@ -54,7 +55,7 @@ def within_position_var(
         if delta == 0.0 or not np.any(design.dR[s]):
             continue
         fc, fi = variance_split(service.stand.error_model, name)
-        b = feature_increment(feats, design.R, design.dR[s]) @ K  # (m,)
+        b = stand_response(design, feats, K, s)  # (m,)
         bbar = np.add.reduceat(w * b, starts) / counts
         db = b - bbar[design.position]
         var_b = np.add.reduceat(w * db**2, starts) / counts  # (P,)

@@ -28,6 +28,31 @@ from strapcal.model.kinematics import (
 from strapcal.service import Position, Stand
 
 _NO_ERRORS = StandErrors()
+KEEP = 2  # orientations kept: the nominal one and the last (a design's variants)
+# (sequence, angle bytes, M, (inner axis, sign) or None) most recent first
+_KEPT: list[tuple[object, bytes, np.ndarray, tuple[np.ndarray, int] | None]] = []
+
+
+def _orientation(
+    stand: Stand, pi: np.ndarray, pm: np.ndarray, po: np.ndarray, turning: np.ndarray
+) -> tuple[np.ndarray, tuple[np.ndarray, int] | None]:
+    """M over the stack and, at the `turning` rows, the body inner axis A·e_k and its
+    sign (kinematics.spin_axis). A design's g, Ω_E and φ variants turn the table
+    through the very same angles, so the last results are kept and matched on the
+    angles' bytes (the same bytes give the same M: no tolerance)."""
+    angles = b"".join(np.ascontiguousarray(x).tobytes() for x in (pi, pm, po, turning))
+    for seq, kept_angles, M, spin in _KEPT:
+        if seq == stand.sequence and kept_angles == angles:
+            return M, spin
+    M = orientation(stand, pi, pm, po)
+    spin = None
+    if turning.size:
+        axis, _, _, sign = spin_axis(stand, pi[turning], pm[turning], po[turning])
+        spin = (axis, sign)
+    M.setflags(write=False)  # shared by later calls
+    _KEPT.insert(0, (stand.sequence, angles, M, spin))
+    del _KEPT[KEEP:]
+    return M, spin
 
 
 def stacked_input_vectors(
@@ -62,11 +87,11 @@ def stacked_input_vectors(
     if not psi_i:
         raise StrapcalError("", "plan", "no positions")
     pi, pm, po, rate = (np.concatenate(x) for x in (psi_i, psi_m, psi_o, spin))
-    M = orientation(stand, pi, pm, po)
-    w = M @ earth_rate_level(stand, err)
     turning = np.flatnonzero(np.concatenate(turns))
-    if turning.size:
-        axis, _, _, sign = spin_axis(stand, pi[turning], pm[turning], po[turning])
+    M, spin = _orientation(stand, pi, pm, po, turning)
+    w = M @ earth_rate_level(stand, err)
+    if spin is not None:
+        axis, sign = spin
         # input_vectors forms the scalar s·χ·Ω_c, then times the axis; s = ±1, so
         # s·(χ·Ω_c) is the same number as (s·χ)·Ω_c
         w[turning] = w[turning] + (sign * rate[turning])[:, None] * axis

@@ -28,12 +28,8 @@ from strapcal.analysis.canonical.derivatives import (
 from strapcal.analysis.canonical.formulas import PHYSICAL_NAMES, STAND_NAMES, alpha_x_fallback
 from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset
-from strapcal.analysis.plan_design import (
-    feature_increment,
-    plan_design,
-    position_sums,
-    rate_immune,
-)
+from strapcal.analysis.design_products import shared_position_sums, stand_response
+from strapcal.analysis.plan_design import plan_design, rate_immune
 from strapcal.fit.channels import ChannelFit, uses_temperature
 from strapcal.fit.collect import Collected
 from strapcal.results import STAND_PARAMETERS
@@ -73,7 +69,7 @@ def joint_stand(
             continue
         feats = tuple(parse_feature(f) for f in fit.features)
         nl = np.array([f not in linear for f in fit.features])
-        ps = position_sums(design, feats, f"channel {fit.channel}")
+        ps = shared_position_sums(design, feats, f"channel {fit.channel}")
         f = canonical_formulas(ch.kind, subset, result.inputs)
         H = np.asarray(f.dk_dy(np.zeros(len(f.labels)), s_nom), dtype=float)
         fixed = alpha_x_fallback(ch.k_row, ch.kind, service.device.channel(ch.channel))
@@ -89,7 +85,7 @@ def joint_stand(
             if delta == 0.0:
                 continue
             fc, fi = variance_split(model, name)
-            b = feature_increment(feats, design.R, design.dR[s]) @ fit.coefficients
+            b = stand_response(design, feats, fit.coefficients, s)
             g = ps.gain(b)[:, nl]  # (P, nl): δK̂_nl per unit error at each position
             own = -(A @ g.T)  # (7, P): each position's error through the correction
             np.add.at(own.T, where, (Ay * G[:, s]).T)  # …and through its own mean
