@@ -74,20 +74,20 @@ def stacked_input_vectors(
     """
     err = errors or _NO_ERRORS
     chi_true = chi + err.chi
-    psi_i, psi_m, psi_o, spin, turns = [], [], [], [], []
+    psi_i, counts, per_position = [], [], []
     for p, t in zip(positions, times, strict=True):
         t = np.asarray(t, dtype=float).reshape(-1)
         omega_c = rate_of(p) * (1.0 + err.rate)
         # the angles exactly as input_vectors forms them, one position at a time
         psi_i.append(inner_angle(p, t, None, chi_true, rate_error=err.rate) + err.psi_i)
-        psi_m.append(np.full(t.shape, p.psi_m + err.psi_m))
-        psi_o.append(np.full(t.shape, p.psi_o + err.psi_o))
-        spin.append(np.full(t.shape, chi_true * omega_c))
-        turns.append(np.full(t.shape, omega_c != 0.0))
+        counts.append(t.shape[0])
+        # ψM, ψO, χ·Ω_c and whether it turns: constant over the position
+        per_position.append((p.psi_m + err.psi_m, p.psi_o + err.psi_o, chi_true * omega_c, omega_c))
     if not psi_i:
         raise StrapcalError("", "plan", "no positions")
-    pi, pm, po, rate = (np.concatenate(x) for x in (psi_i, psi_m, psi_o, spin))
-    turning = np.flatnonzero(np.concatenate(turns))
+    pi = np.concatenate(psi_i)
+    pm, po, rate, omega = np.repeat(np.array(per_position, dtype=float), counts, axis=0).T
+    turning = np.flatnonzero(omega != 0.0)
     M, spin = _orientation(stand, pi, pm, po, turning)
     w = M @ earth_rate_level(stand, err)
     if spin is not None:
