@@ -46,3 +46,15 @@ def test_writable_design_is_not_kept() -> None:
     design.R[:, 4] *= 2.0
     assert not np.array_equal(stand_response(design, FEATS, K, 1), b)
     assert shared_position_sums(design, FEATS, "") is not shared_position_sums(design, FEATS, "")
+
+
+def test_within_covariance_in_blocks_is_the_whole_plan_sum() -> None:
+    from strapcal.analysis.within_position import CHUNK_ROWS, _within_covariance
+
+    rng = np.random.default_rng(7)
+    sizes = [1, 1, 720, 3, CHUNK_ROWS + 5, 1, 700, 700, 700, 2, 1]
+    starts = np.r_[0, np.cumsum(sizes)[:-1]]
+    m = int(np.sum(sizes))
+    w, dX = rng.uniform(1.0, 9.0, m), rng.normal(size=(m, 5))
+    whole = np.add.reduceat(np.einsum("i,ij,ik->ijk", w, dX, dX), starts, axis=0)
+    assert np.array_equal(_within_covariance(w, dX, starts), whole)

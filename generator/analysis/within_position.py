@@ -45,8 +45,7 @@ def within_position_var(
     ps = shared_position_sums(design, feats, where, fixed)
     X, w, starts, counts, xbar = ps.X, ps.w, ps.starts, ps.counts, ps.xbar
     dX = X - xbar[design.position]  # rows about their position mean
-    # S_p = Σ_i w_i ΔX_i ΔX_iᵀ / W_p, (P, F, F)
-    S = np.add.reduceat(np.einsum("i,ij,ik->ijk", w, dX, dX), starts, axis=0)
+    S = _within_covariance(w, dX, starts)
     S /= counts[:, None, None]
     acc = service.stand.accuracy
     out = np.zeros(starts.shape[0])
@@ -69,3 +68,25 @@ def within_position_var(
             spread = np.einsum("pjk,jk->p", S, G.T @ G)
             out += fi * delta**2 * (var_b - 2.0 * own + spread)
     return np.maximum(out, 0.0)
+
+
+CHUNK_ROWS = 2048  # rows per block of w_i ΔX_i ΔX_iᵀ: (rows, F, F) stays in the cache
+
+
+def _within_covariance(w: np.ndarray, dX: np.ndarray, starts: np.ndarray) -> np.ndarray:
+    """S_p·W_p = Σ_i∈p w_i ΔX_i ΔX_iᵀ, (P, F, F), for rows grouped by position from
+    `starts`. Whole positions at a time, so the (rows, F, F) products never span the
+    whole plan (≈ 20 MB for bib); each position's sum is the same reduceat as over
+    the whole plan, so the same numbers."""
+    ends = np.r_[starts[1:], w.shape[0]]
+    out = np.empty((starts.shape[0], dX.shape[1], dX.shape[1]))
+    p = 0
+    while p < starts.shape[0]:
+        q = p + 1
+        while q < starts.shape[0] and ends[q] - starts[p] <= CHUNK_ROWS:
+            q += 1
+        rows = slice(starts[p], ends[q - 1])
+        block = np.einsum("i,ij,ik->ijk", w[rows], dX[rows], dX[rows])
+        out[p:q] = np.add.reduceat(block, starts[p:q] - starts[p], axis=0)
+        p = q
+    return out
