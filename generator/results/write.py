@@ -13,7 +13,6 @@ import dataclasses
 import functools
 import hashlib
 import importlib.resources
-import math
 import os
 import re
 import types
@@ -132,14 +131,13 @@ def first_schema_error(root: etree._Element) -> Any:
 
 
 # ---------------------------------------------------------------- dataclass -> tree
+_SPECIAL = {"nan": "NaN", "inf": "INF", "-inf": "-INF"}  # repr → xs:double
+
+
 def format_float(x: Any) -> str:
     """xs:double text of `x` that reads back bit-exact (repr; INF, -INF, NaN)."""
-    v = float(x)
-    if math.isnan(v):
-        return "NaN"
-    if math.isinf(v):
-        return "INF" if v > 0 else "-INF"
-    return repr(v)
+    text = repr(float(x))  # one call per value: a results file holds ~30 000
+    return _SPECIAL.get(text, text)
 
 
 def _is_number(x: Any) -> bool:
@@ -173,7 +171,7 @@ def _float_list(values: Any, spec: FieldSpec, where: str) -> str:
         raise TypeError(f"{where}: {spec.name} holds a value that is not a float")
     if spec.length is not None and len(items) != spec.length:
         raise TypeError(f"{where}: {spec.name} has {len(items)} values, not {spec.length}")
-    return " ".join(format_float(v) for v in items)
+    return " ".join(map(format_float, items))
 
 
 def _add_child(parent: etree._Element, spec: FieldSpec, value: Any, where: str) -> None:
