@@ -12,7 +12,9 @@ A cache file `<name>-<key>.py` holds one header line and the generated source:
     # strapcal-derived <name> <key> sha256=<SHA-256 of the source> mac=<HMAC-SHA256>
 
 The HMAC is keyed with a secret of this user (`.secret`, 32 random bytes, mode 0600,
-created in the cache directory). A cached file is executed only after its bytes are
+created in the cache directory). `signed` writes and `verified` checks such a line
+for any kind of cached file (`SignedFormat`: the protocol figures use it too,
+strapcal.render.figure_cache). A cached file is executed only after its bytes are
 read once and both the SHA-256 and the HMAC match: a file altered on disk (or written
 by anyone without the secret) is never executed, only derived again and replaced.
 The cache directory is `cache_dir`, else env STRAPCAL_CACHE_DIR, else
@@ -30,7 +32,8 @@ import re
 import stat
 import tempfile
 from collections.abc import Callable, Iterable
-from functools import lru_cache
+from dataclasses import dataclass
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -38,9 +41,6 @@ FORMAT_VERSION = "strapcal-derived-1"
 PACKAGE_ROOT = Path(__file__).resolve().parent.parent  # the strapcal package
 # The modules whose code decides how every cached product is stored and printed.
 CACHE_FILES = ("model/derived.py", "model/numpy_source.py")
-_HEADER = re.compile(
-    rb"# strapcal-derived (\S+) ([0-9a-f]{64}) sha256=([0-9a-f]{64}) mac=([0-9a-f]{64})\n"
-)
 _SECRET_NAME = ".secret"
 _MEMORY: dict[str, dict[str, Any]] = {}
 # (file, derived now?) of every product this process took from disk or derived.
@@ -171,17 +171,56 @@ def _execute(source: str, filename: str) -> dict[str, Any]:
     return namespace
 
 
-def _mac(secret: bytes, name: str, key: str, digest: str) -> str:
-    return hmac.new(secret, f"{name}\0{key}\0{digest}".encode(), hashlib.sha256).hexdigest()
+@dataclass(frozen=True)
+class SignedFormat:
+    """The first line of a kind of signed cache file, `opening name key sha256=<hex>
+    mac=<hex>closing`, and the `domain` that starts its HMAC message (a file of one
+    kind never passes for another)."""
+
+    opening: str
+    closing: str = ""
+    domain: str = ""
+
+    @cached_property
+    def header(self) -> re.Pattern[bytes]:
+        """The first line, its groups: name, key, SHA-256, HMAC."""
+        hex64 = "([0-9a-f]{64})"
+        line = f"{re.escape(self.opening)} (\\S+) {hex64} sha256={hex64} mac={hex64}"
+        return re.compile((line + re.escape(self.closing) + "\n").encode())
+
+    def mac(self, secret: bytes, name: str, key: str, digest: str) -> str:
+        """HMAC-SHA256 (hex) of the domain, name, key and the body's SHA-256."""
+        message = f"{self.domain}{name}\0{key}\0{digest}".encode()
+        return hmac.new(secret, message, hashlib.sha256).hexdigest()
+
+
+DERIVED = SignedFormat("# strapcal-derived")
+
+
+def signed(form: SignedFormat, name: str, key: str, body: bytes, secret: bytes) -> bytes:
+    """`body` behind its header line: its SHA-256 and our HMAC of it."""
+    digest = hashlib.sha256(body).hexdigest()
+    head = f"{form.opening} {name} {key} sha256={digest} "
+    head += f"mac={form.mac(secret, name, key, digest)}{form.closing}\n"
+    return head.encode() + body
+
+
+def verified(form: SignedFormat, data: bytes, name: str, key: str, secret: bytes) -> bytes | None:
+    """The body of the file bytes `data` if its header names `name` and `key` and
+    carries the body's own SHA-256 and our HMAC; None otherwise."""
+    head = form.header.match(data)
+    if head is None or head.group(1).decode() != name or head.group(2).decode() != key:
+        return None
+    body = data[head.end() :]
+    digest = hashlib.sha256(body).hexdigest()
+    ok = hmac.compare_digest(digest, head.group(3).decode()) and hmac.compare_digest(
+        form.mac(secret, name, key, digest), head.group(4).decode()
+    )
+    return body if ok else None
 
 
 def _signed(name: str, key: str, source: str, secret: bytes) -> bytes:
-    body = source.encode("utf-8")
-    digest = hashlib.sha256(body).hexdigest()
-    head = (
-        f"# strapcal-derived {name} {key} sha256={digest} mac={_mac(secret, name, key, digest)}\n"
-    )
-    return head.encode() + body
+    return signed(DERIVED, name, key, source.encode("utf-8"), secret)
 
 
 def _load_verified(
@@ -195,16 +234,8 @@ def _load_verified(
         data = path.read_bytes()
     except OSError:
         return None
-    head = _HEADER.match(data)
-    if head is None or head.group(1).decode() != name or head.group(2).decode() != key:
-        return None
-    body = data[head.end() :]
-    digest = hashlib.sha256(body).hexdigest()
-    mac = _mac(secret, name, key, digest)
-    if not (
-        hmac.compare_digest(digest, head.group(3).decode())
-        and hmac.compare_digest(mac, head.group(4).decode())
-    ):
+    body = verified(DERIVED, data, name, key, secret)
+    if body is None:
         return None
     try:
         namespace = _execute(body.decode("utf-8"), str(path))

@@ -12,7 +12,8 @@ A file `<cache>/figures/<name>-<key>.svg` starts with one header line
 
     <!-- strapcal-figure <name> <key> sha256=<SHA-256 of the SVG> mac=<HMAC-SHA256> -->
 
-keyed with the same per-user secret as the derivation cache; a file whose key,
+keyed with the same per-user secret as the derivation cache and written and checked
+by the same code (`strapcal.model.derived.signed` / `verified`); a file whose key,
 digest or HMAC does not match (altered on disk, or written without the secret) is
 never used, only drawn again and replaced. At most `KEEP` figures are kept (the
 oldest are removed), since every new calibration adds its own.
@@ -22,16 +23,22 @@ from __future__ import annotations
 
 import functools
 import hashlib
-import hmac
 import os
-import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, ParamSpec
 
 import matplotlib
 import numpy as np
-from strapcal.model.derived import _secret, _store, cache_directory, code_digest
+from strapcal.model.derived import (
+    SignedFormat,
+    _secret,
+    _store,
+    cache_directory,
+    code_digest,
+    signed,
+    verified,
+)
 
 FORMAT_VERSION = "strapcal-figure-1"
 KEEP = 400  # ~40 protocols of 10 figures, ~0.1 MB each
@@ -45,9 +52,7 @@ DRAWING_CODE = (
     "render/mathtext_memo.py",
     "render/figure_cache.py",
 )
-_HEADER = re.compile(
-    rb"<!-- strapcal-figure (\S+) ([0-9a-f]{64}) sha256=([0-9a-f]{64}) mac=([0-9a-f]{64}) -->\n"
-)
+FIGURE = SignedFormat("<!-- strapcal-figure", " -->", "fig\0")
 P = ParamSpec("P")
 
 
@@ -90,10 +95,6 @@ def figure_key(name: str, args: tuple[Any, ...], kwargs: dict[str, Any]) -> str:
     return h.hexdigest()
 
 
-def _mac(secret: bytes, name: str, key: str, digest: str) -> str:
-    return hmac.new(secret, f"fig\0{name}\0{key}\0{digest}".encode(), hashlib.sha256).hexdigest()
-
-
 def _read(path: Path, name: str, key: str, secret: bytes) -> bytes | None:
     """The SVG of `path` if its header carries this figure's key, the SVG's own
     SHA-256 and our HMAC; None otherwise."""
@@ -101,15 +102,7 @@ def _read(path: Path, name: str, key: str, secret: bytes) -> bytes | None:
         data = path.read_bytes()
     except OSError:
         return None
-    head = _HEADER.match(data)
-    if head is None or head.group(1).decode() != name or head.group(2).decode() != key:
-        return None
-    svg = data[head.end() :]
-    digest = hashlib.sha256(svg).hexdigest()
-    ok = hmac.compare_digest(digest, head.group(3).decode()) and hmac.compare_digest(
-        _mac(secret, name, key, digest), head.group(4).decode()
-    )
-    return svg if ok else None
+    return verified(FIGURE, data, name, key, secret)
 
 
 def _prune(folder: Path, keep: int) -> None:
@@ -137,10 +130,7 @@ def cached_figure(name: str, key: str, draw: Callable[[], bytes]) -> bytes:
             return svg
     svg = draw()
     if secret is not None:
-        digest = hashlib.sha256(svg).hexdigest()
-        head = f"<!-- strapcal-figure {name} {key} sha256={digest} "
-        head += f"mac={_mac(secret, name, key, digest)} -->\n"
-        _store(path, head.encode() + svg)
+        _store(path, signed(FIGURE, name, key, svg, secret))
         _prune(path.parent, KEEP)
     return svg
 
