@@ -1,6 +1,6 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="e953a583a67d04f7d190b57a2f7eb8bc4b532494c13023b19754cd3510ea7794">
-  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="965a1b2efb0727f65489d8ed367975381d85f3183b12c7a09666c1c0448bab26">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="9e9ee6c7985b026ffa7704baec6dd260b6173668c270f07ff6eb911fbc1e5305">
+  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="bcee0bfe7b2a437f594b88e146a4423e55505f41378f07a60aac03d0c298d7a9">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
       <file-hash path="SIMULATED" sha256="34fe6410e5f652e14c8e1dd8e7c06975c0cd89027a9c77dac76861231c95ce3a"/>

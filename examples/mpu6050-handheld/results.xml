@@ -1,6 +1,6 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="false" seal="a3ab9ffa333b0ae8b262b1ca58aca3fb6c340671e29fadf0eb208e69d49a17a4">
-  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="df8fa7a0952726b10d21429acfa174d337f0d4da2c9715986b9709dd43ecf559">
+<results xmlns="urn:strapcal:results:1" simulated="false" seal="62cfd4b33c3acfd4c71f3eecbb43e1109a67bbc61ac852f1703579c4e02e2694">
+  <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="51fdd16b9474ce31ea798e895054996993fb89e521e5ca9267c42edef801df8b">
     <service-file path="service.xml" sha256="6baac74d330208f60a00cbd85fdbf647cae569bcf5a2c2d92f28c18db07914c5"/>
     <raw-files>
       <file-hash path="example_data_calibration.csv" sha256="e6185b2814aa51fcb981048de5c00481af53aee568ed8ce209f46004a228cf54"/>
