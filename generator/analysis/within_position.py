@@ -21,7 +21,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from strapcal.analysis.plan_design import PlanDesign, feature_increment, position_sums
+from strapcal.analysis.design_products import shared_position_sums, stand_response
+from strapcal.analysis.plan_design import PlanDesign
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.features import Feature
@@ -41,11 +42,10 @@ def within_position_var(
     reading units², plan order."""
     feats = tuple(features)
     K = np.asarray(coefficients, dtype=float)
-    ps = position_sums(design, feats, where, fixed)
+    ps = shared_position_sums(design, feats, where, fixed)
     X, w, starts, counts, xbar = ps.X, ps.w, ps.starts, ps.counts, ps.xbar
     dX = X - xbar[design.position]  # rows about their position mean
-    # S_p = Σ_i w_i ΔX_i ΔX_iᵀ / W_p, (P, F, F)
-    S = np.add.reduceat(np.einsum("i,ij,ik->ijk", w, dX, dX), starts, axis=0)
+    S = _within_covariance(w, dX, starts)
     S /= counts[:, None, None]
     acc = service.stand.accuracy
     out = np.zeros(starts.shape[0])
@@ -54,7 +54,7 @@ def within_position_var(
         if delta == 0.0 or not np.any(design.dR[s]):
             continue
         fc, fi = variance_split(service.stand.error_model, name)
-        b = feature_increment(feats, design.R, design.dR[s]) @ K  # (m,)
+        b = stand_response(design, feats, K, s)  # (m,)
         bbar = np.add.reduceat(w * b, starts) / counts
         db = b - bbar[design.position]
         var_b = np.add.reduceat(w * db**2, starts) / counts  # (P,)
@@ -68,3 +68,25 @@ def within_position_var(
             spread = np.einsum("pjk,jk->p", S, G.T @ G)
             out += fi * delta**2 * (var_b - 2.0 * own + spread)
     return np.maximum(out, 0.0)
+
+
+CHUNK_ROWS = 2048  # rows per block of w_i ΔX_i ΔX_iᵀ: (rows, F, F) stays in the cache
+
+
+def _within_covariance(w: np.ndarray, dX: np.ndarray, starts: np.ndarray) -> np.ndarray:
+    """S_p·W_p = Σ_i∈p w_i ΔX_i ΔX_iᵀ, (P, F, F), for rows grouped by position from
+    `starts`. Whole positions at a time, so the (rows, F, F) products never span the
+    whole plan (≈ 20 MB for bib); each position's sum is the same reduceat as over
+    the whole plan, so the same numbers."""
+    ends = np.r_[starts[1:], w.shape[0]]
+    out = np.empty((starts.shape[0], dX.shape[1], dX.shape[1]))
+    p = 0
+    while p < starts.shape[0]:
+        q = p + 1
+        while q < starts.shape[0] and ends[q] - starts[p] <= CHUNK_ROWS:
+            q += 1
+        rows = slice(starts[p], ends[q - 1])
+        block = np.einsum("i,ij,ik->ijk", w[rows], dX[rows], dX[rows])
+        out[p:q] = np.add.reduceat(block, starts[p:q] - starts[p], axis=0)
+        p = q
+    return out
