@@ -15,6 +15,7 @@ from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.fit.channels import ChannelSpec, union_features
 from strapcal.fit.spikes import check_spikes
+from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.fit.temperature_log import TemperatureLog
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
@@ -107,6 +108,7 @@ def _position_pass(
     with_temperature: bool,
     steps: list[tuple[np.ndarray, int]],
     temps: TemperatureLog | None = None,
+    runs: Runs | None = None,
 ) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
     ids = [c.id for c in service.device.channels]
@@ -158,6 +160,8 @@ def _position_pass(
             r_sum = R.sum(axis=0) if r_sum is None else r_sum + R.sum(axis=0)
         total += chunk.readings.sum(axis=0)
         count += len(chunk)
+        if runs is not None:
+            runs.add(chunk.readings, chunk.time)
         if noise is not None:
             noise.add(chunk.readings)
     if held:
@@ -220,8 +224,11 @@ def collect(
     bar = Progress("reading", len(raw.positions), quiet)
     out = Collected(acc, [], {}, {}, {}, False)
     steps: list[tuple[np.ndarray, int]] = []  # (tick steps, samples) of each chunk
+    skip = field_limits(service)
+    runs: dict[str, Runs] = {}  # repeated readings, checked once every position is read
     for pos, samples in zip(service.plan.positions, raw.positions):
         series = _Series() if pos.kind == "static" else None
+        runs[pos.name] = Runs(skip)
         with np.errstate(all="ignore"):  # a wild value is named below, never warned about
             try:
                 mean, rate, logged, temperature, mean_r = _position_pass(
@@ -233,6 +240,7 @@ def collect(
                     with_temperature,
                     steps,
                     out.logged_temperature,
+                    runs[pos.name],
                 )
             except StrapcalError as err:
                 if err.file:
@@ -258,6 +266,8 @@ def collect(
             out.realised_rate[pos.name] = rate
         out.has_table_angle |= logged
         bar.step()
+    statics = {p.name for p in service.plan.positions if p.kind == "static"}
+    check_stuck(service, runs, {q.position: q.source for q in out.quality}, statics)
     if steps:
         weights = np.array([n for _, n in steps], dtype=float)
         out.tick_step = np.array([s for s, _ in steps]).T @ weights / weights.sum()

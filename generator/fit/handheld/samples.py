@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.readers import ServiceRawData
 from strapcal.readers.samples import Quality
 from strapcal.service import ServiceFile
@@ -82,6 +83,7 @@ def gather(service: ServiceFile, raw: ServiceRawData) -> HandheldData:
     quality = []
     index = {p.name: p for p in service.plan.positions}
     pending: list[tuple[str, np.ndarray, np.ndarray]] = []
+    skip, runs = field_limits(service), {}
     for samples in raw.positions:
         chunk = samples.load()
         raw.check(samples.quality)
@@ -95,6 +97,8 @@ def gather(service: ServiceFile, raw: ServiceRawData) -> HandheldData:
                 f"{N.shape[0]} samples: a position needs at least 2",
             )
         dt = _dt(np.asarray(chunk.time, dtype=float), fs)
+        runs[pos.name] = Runs(skip)
+        runs[pos.name].add(N, np.asarray(chunk.time, dtype=float))
         if pos.kind == "static":
             d = np.diff(N, axis=0)
             statics.append(
@@ -105,6 +109,8 @@ def gather(service: ServiceFile, raw: ServiceRawData) -> HandheldData:
             pending = []
         else:
             pending.append((pos.name, N, dt))
+    sources = {q.position: q.source or service.path for q in quality}
+    check_stuck(service, runs, sources, {s.name for s in statics})
     return HandheldData(tuple(statics), tuple(turns), tuple(quality))
 
 
