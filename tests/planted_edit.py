@@ -1,4 +1,5 @@
-"""A run's raw files as editable records, for `planted_faults.py`.
+"""A run's raw files as editable records (`benchmarks/planted_faults.py`, the tests of
+the checks it led to).
 
 Each position's samples are a list of records: data lines of a text file (header
 lines, block headers and comment lines kept as they are) or frames of a binary
