@@ -118,10 +118,13 @@ def _check_faces(service: ServiceFile, data: HandheldData, fit: AccelFit) -> Non
         up = body_up(service.stand, p)
         tilt = math.acos(max(-1.0, min(1.0, float(u @ up))))
         if tilt > limit:
+            # the data or the plan is wrong: name the position's data, and the plan's line
+            source = next((q.source for q in data.quality if q.position == p.name), "")
             raise StrapcalError(
-                service.path,
-                f"line {p.line}: position {p.name}",
+                source or service.path,
+                f"position {p.name}",
                 f"the calibrated up direction is {math.degrees(tilt):.1f} deg from the "
-                f"position's face, more than {math.degrees(limit):.1f} deg (5 σ: placement "
-                "⊕ the fitted direction)",
+                f"position's face ({service.path} line {p.line}), more than "
+                f"{math.degrees(limit):.1f} deg (5 σ: placement ⊕ the fitted direction): a "
+                "wrong face in the plan, or swapped, sign-flipped or mislabelled data?",
             )
