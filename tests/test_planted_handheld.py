@@ -1,0 +1,35 @@
+"""Hand-held data with two accelerometer columns swapped and no header to say so
+(benchmarks/planted_faults.py): the face check refuses it, naming the position's data
+(file and records) rather than only the service file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from conftest import EXAMPLES
+from planted_edit import RunFiles
+from strapcal.errors import StrapcalError
+from strapcal.fit.handheld.run import fit_handheld
+from strapcal.readers import read_data
+from strapcal.service.loader import load_service_file
+
+
+@pytest.mark.parametrize(("a", "b"), [("AX", "AY"), ("AY", "AZ")])
+def test_swapped_accelerometer_columns_are_refused_naming_the_data(
+    tmp_path: Path, a: str, b: str
+) -> None:
+    ex = EXAMPLES / "mpu6050-handheld"
+    sf = load_service_file(str(ex / "service.xml"))
+    run = RunFiles.read(sf, ex / "data")
+    i, j = run.column(a), run.column(b)
+    for p in run.where:
+        recs = run.records(p)
+        run.set_records(p, [run.put(r, {i: run.get(r, j), j: run.get(r, i)}) for r in recs])
+    run.write(tmp_path / "data")
+    with pytest.raises(StrapcalError) as err:
+        fit_handheld(sf, read_data(sf, tmp_path / "data"))
+    assert err.value.file.startswith("example_data_calibration.csv records ")
+    text = str(err.value)
+    assert "the calibrated up direction is" in text and "service.xml line " in text
+    assert "swapped, sign-flipped or mislabelled data?" in text
