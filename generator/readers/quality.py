@@ -70,8 +70,16 @@ def completeness(
     out = []
     count = q.frames + q.missing_frames
     if q.expected and abs(count - q.expected) > tol * q.expected:
+        why = ""
+        if q.missing_frames > q.frames:  # the counter, not the file, makes the count
+            why = (
+                f", {q.missing_frames} of them missing by the frame counter ({q.counter_gaps} "
+                f"jumps{_at(first, 'counter_gap')}: frames out of order, or a counter that "
+                "runs backwards?)"
+            )
         out.append(
             f"{count} samples where the plan's dwell gives {q.expected} (tolerance {_pct(tol)})"
+            + why
         )
     elif span is not None and duration > 0 and abs(span - duration) > tol * duration:
         out.append(
