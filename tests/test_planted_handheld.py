@@ -33,3 +33,21 @@ def test_swapped_accelerometer_columns_are_refused_naming_the_data(
     text = str(err.value)
     assert "the calibrated up direction is" in text and "service.xml line " in text
     assert "swapped, sign-flipped or mislabelled data?" in text
+
+
+def test_a_reversed_turn_is_refused_naming_the_turn_and_its_records(tmp_path: Path) -> None:
+    """T2's rows in reverse order: the gyro fit cannot converge, and the message
+    names T2 (the turn that misses its faces most at the nominal gains), not only
+    the service file."""
+    ex = EXAMPLES / "mpu6050-handheld"
+    sf = load_service_file(str(ex / "service.xml"))
+    run = RunFiles.read(sf, ex / "data")
+    run.set_records("T2", run.records("T2")[::-1])
+    run.write(tmp_path / "data")
+    with pytest.raises(StrapcalError) as err:
+        fit_handheld(sf, read_data(sf, tmp_path / "data"))
+    assert err.value.file == "example_data_calibration.csv records 4406..4773"
+    assert str(err.value).startswith(
+        "example_data_calibration.csv records 4406..4773: position T2: gyro triad: "
+    )
+    assert "turn T2 misses the face after it by" in str(err.value)

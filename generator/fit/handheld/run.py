@@ -15,6 +15,7 @@ import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.handheld.accel import AccelFit, fit_accel
+from strapcal.fit.handheld.blame import blamed
 from strapcal.fit.handheld.gyro import GyroFit, GyroInputs, fit_gyro
 from strapcal.fit.handheld.joint import Statics, fit_jointly
 from strapcal.fit.handheld.rows import accel_rows, gyro_rows
@@ -90,7 +91,11 @@ def fit_handheld(
         accel=[force(t.readings) for t in turns] if g_sens else None,
         rest_accel=force(data.statics[0].mean[None, :])[0] if g_sens else None,
     )
-    gfit = fit_gyro(inputs, G0, service.path)
+    try:
+        gfit = fit_gyro(inputs, G0, service.path)
+    except StrapcalError as err:  # name the turn that fits worst, and its data
+        sources = {q.position: q.source for q in data.quality if q.source}
+        raise blamed(err, inputs, G0, [t.name for t in turns], sources) from None
     # the turns also fix the angles between the faces (strapcal.fit.handheld.joint)
     statics = Statics(means[:, acc], sigma[acc] ** 2 / counts[:, None], service.stand.g, sign,
                       axes_a)  # fmt: skip
