@@ -51,3 +51,22 @@ def test_a_reversed_turn_is_refused_naming_the_turn_and_its_records(tmp_path: Pa
         "example_data_calibration.csv records 4406..4773: position T2: gyro triad: "
     )
     assert "turn T2 misses the face after it by" in str(err.value)
+
+
+def test_accelerometer_and_gyro_columns_exchanged_name_the_worst_face(tmp_path: Path) -> None:
+    """AX ↔ GX: no triad fits the faces; the message names the face whose nominal
+    specific force is furthest from g (S4, the +x face, where AX carries gravity)."""
+    ex = EXAMPLES / "mpu6050-handheld"
+    sf = load_service_file(str(ex / "service.xml"))
+    run = RunFiles.read(sf, ex / "data")
+    i, j = run.column("AX"), run.column("GX")
+    for p in run.where:
+        recs = run.records(p)
+        run.set_records(p, [run.put(r, {i: run.get(r, j), j: run.get(r, i)}) for r in recs])
+    run.write(tmp_path / "data")
+    with pytest.raises(StrapcalError) as err:
+        fit_handheld(sf, read_data(sf, tmp_path / "data"))
+    assert err.value.file == "example_data_calibration.csv records 5473..5819"
+    text = str(err.value)
+    assert "position S4: accelerometer triad: the static-face fit did not converge" in text
+    assert "face S4 reads a specific force of 0.7697 m/s^2 where every face needs 9.80665" in text

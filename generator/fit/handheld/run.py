@@ -15,7 +15,7 @@ import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.handheld.accel import AccelFit, fit_accel
-from strapcal.fit.handheld.blame import blamed
+from strapcal.fit.handheld.blame import blamed, blamed_face, worst_face
 from strapcal.fit.handheld.gyro import GyroFit, GyroInputs, fit_gyro
 from strapcal.fit.handheld.joint import Statics, fit_jointly
 from strapcal.fit.handheld.rows import accel_rows, gyro_rows
@@ -55,15 +55,15 @@ def fit_handheld(
     axes_a = np.array([nominal_axis(chans[k].alpha_x, chans[k].alpha_z) for k in acc])
     scale_a = np.array([chans[k].scale for k in acc])
     sign = 1.0 if service.stand.gravity_convention == "specific-force" else -1.0
-    afit = fit_accel(
-        means[:, acc],
-        sigma[acc] ** 2 / counts[:, None],
-        service.stand.g,
-        sign,
-        axes_a,
-        scale_a,
-        service.path,
-    )
+    try:
+        afit = fit_accel(means[:, acc], sigma[acc] ** 2 / counts[:, None], service.stand.g,
+                         sign, axes_a, scale_a, service.path)  # fmt: skip
+    except StrapcalError as err:  # name the face that fits worst, and its data
+        bias = np.array([chans[k].bias for k in acc])
+        p, size = worst_face(means[:, acc], axes_a, bias, scale_a, service.stand.g)
+        sources = {q.position: q.source for q in data.quality if q.source}
+        names = [s.name for s in data.statics]
+        raise blamed_face(err, names, p, size, service.stand.g, sources) from None
     _check_faces(service, data, afit)
     saturated = {q.position for q in data.quality if q.saturated > 0}
     turns = [t for t in data.turns if t.name not in saturated]
