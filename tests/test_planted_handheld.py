@@ -70,3 +70,20 @@ def test_accelerometer_and_gyro_columns_exchanged_name_the_worst_face(tmp_path: 
     text = str(err.value)
     assert "position S4: accelerometer triad: the static-face fit did not converge" in text
     assert "face S4 reads a specific force of 0.7697 m/s^2 where every face needs 9.80665" in text
+
+
+def test_a_channel_constant_in_every_static_names_the_data(tmp_path: Path) -> None:
+    ex = EXAMPLES / "mpu6050-handheld"
+    sf = load_service_file(str(ex / "service.xml"))
+    run = RunFiles.read(sf, ex / "data")
+    i = run.column("GX")
+    for p in run.where:
+        run.set_records(p, [run.put(r, {i: -447}) for r in run.records(p)])
+    run.write(tmp_path / "data")
+    with pytest.raises(StrapcalError) as err:
+        fit_handheld(sf, read_data(sf, tmp_path / "data"))
+    assert err.value.file == "example_data_calibration.csv records 0..3760"
+    assert str(err.value).endswith(
+        "position S1: channel GX: no noise in the static positions (constant readings): "
+        "a stuck or disconnected channel?"
+    )

@@ -48,8 +48,11 @@ def fit_handheld(
     sigma = data.white_sigma()
     for k in acc + gyr:
         if not sigma[k] > 0.0:
-            raise StrapcalError(service.path, f"channel {chans[k].id}",
-                                "no noise in the static positions (constant readings)")  # fmt: skip
+            first = data.statics[0].name  # the data are at fault: name the first static's
+            source = next((q.source for q in data.quality if q.position == first), "")
+            raise StrapcalError(source or service.path, f"position {first}: channel {chans[k].id}",
+                                "no noise in the static positions (constant readings): a "
+                                "stuck or disconnected channel?")  # fmt: skip
     means = np.array([s.mean for s in data.statics])
     counts = np.array([s.n for s in data.statics], dtype=float)
     axes_a = np.array([nominal_axis(chans[k].alpha_x, chans[k].alpha_z) for k in acc])
