@@ -15,6 +15,7 @@ import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.handheld.accel import AccelFit, fit_accel
+from strapcal.fit.handheld.blame import blamed, blamed_face, worst_face
 from strapcal.fit.handheld.gyro import GyroFit, GyroInputs, fit_gyro
 from strapcal.fit.handheld.joint import Statics, fit_jointly
 from strapcal.fit.handheld.rows import accel_rows, gyro_rows
@@ -47,22 +48,25 @@ def fit_handheld(
     sigma = data.white_sigma()
     for k in acc + gyr:
         if not sigma[k] > 0.0:
-            raise StrapcalError(service.path, f"channel {chans[k].id}",
-                                "no noise in the static positions (constant readings)")  # fmt: skip
+            first = data.statics[0].name  # the data are at fault: name the first static's
+            source = next((q.source for q in data.quality if q.position == first), "")
+            raise StrapcalError(source or service.path, f"position {first}: channel {chans[k].id}",
+                                "no noise in the static positions (constant readings): a "
+                                "stuck or disconnected channel?")  # fmt: skip
     means = np.array([s.mean for s in data.statics])
     counts = np.array([s.n for s in data.statics], dtype=float)
     axes_a = np.array([nominal_axis(chans[k].alpha_x, chans[k].alpha_z) for k in acc])
     scale_a = np.array([chans[k].scale for k in acc])
     sign = 1.0 if service.stand.gravity_convention == "specific-force" else -1.0
-    afit = fit_accel(
-        means[:, acc],
-        sigma[acc] ** 2 / counts[:, None],
-        service.stand.g,
-        sign,
-        axes_a,
-        scale_a,
-        service.path,
-    )
+    try:
+        afit = fit_accel(means[:, acc], sigma[acc] ** 2 / counts[:, None], service.stand.g,
+                         sign, axes_a, scale_a, service.path)  # fmt: skip
+    except StrapcalError as err:  # name the face that fits worst, and its data
+        bias = np.array([chans[k].bias for k in acc])
+        p, size = worst_face(means[:, acc], axes_a, bias, scale_a, service.stand.g)
+        sources = {q.position: q.source for q in data.quality if q.source}
+        names = [s.name for s in data.statics]
+        raise blamed_face(err, names, p, size, service.stand.g, sources) from None
     _check_faces(service, data, afit)
     saturated = {q.position for q in data.quality if q.saturated > 0}
     turns = [t for t in data.turns if t.name not in saturated]
@@ -90,7 +94,11 @@ def fit_handheld(
         accel=[force(t.readings) for t in turns] if g_sens else None,
         rest_accel=force(data.statics[0].mean[None, :])[0] if g_sens else None,
     )
-    gfit = fit_gyro(inputs, G0, service.path)
+    try:
+        gfit = fit_gyro(inputs, G0, service.path)
+    except StrapcalError as err:  # name the turn that fits worst, and its data
+        sources = {q.position: q.source for q in data.quality if q.source}
+        raise blamed(err, inputs, G0, [t.name for t in turns], sources) from None
     # the turns also fix the angles between the faces (strapcal.fit.handheld.joint)
     statics = Statics(means[:, acc], sigma[acc] ** 2 / counts[:, None], service.stand.g, sign,
                       axes_a)  # fmt: skip
@@ -118,10 +126,13 @@ def _check_faces(service: ServiceFile, data: HandheldData, fit: AccelFit) -> Non
         up = body_up(service.stand, p)
         tilt = math.acos(max(-1.0, min(1.0, float(u @ up))))
         if tilt > limit:
+            # the data or the plan is wrong: name the position's data, and the plan's line
+            source = next((q.source for q in data.quality if q.position == p.name), "")
             raise StrapcalError(
-                service.path,
-                f"line {p.line}: position {p.name}",
+                source or service.path,
+                f"position {p.name}",
                 f"the calibrated up direction is {math.degrees(tilt):.1f} deg from the "
-                f"position's face, more than {math.degrees(limit):.1f} deg (5 σ: placement "
-                "⊕ the fitted direction)",
+                f"position's face ({service.path} line {p.line}), more than "
+                f"{math.degrees(limit):.1f} deg (5 σ: placement ⊕ the fitted direction): a "
+                "wrong face in the plan, or swapped, sign-flipped or mislabelled data?",
             )
