@@ -125,24 +125,47 @@ def _prune(folder: Path, keep: int) -> None:
             pass
 
 
+def read_cached(name: str, key: str) -> bytes | None:
+    """The SVG of figure `name` with `key` from a verified cache file, else None."""
+    directory = cache_directory()
+    secret = _secret(directory)
+    if secret is None:
+        return None
+    return _read(directory / "figures" / f"{name}-{key}.svg", name, key, secret)
+
+
+def store_figure(name: str, key: str, svg: bytes) -> None:
+    """Keep `svg` as figure `name` with `key` (nothing without a trusted secret)."""
+    directory = cache_directory()
+    secret = _secret(directory)
+    if secret is None:
+        return
+    path = directory / "figures" / f"{name}-{key}.svg"
+    digest = hashlib.sha256(svg).hexdigest()
+    head = f"<!-- strapcal-figure {name} {key} sha256={digest} "
+    head += f"mac={_mac(secret, name, key, digest)} -->\n"
+    _store(path, head.encode() + svg)
+    _prune(path.parent, KEEP)
+
+
 def cached_figure(name: str, key: str, draw: Callable[[], bytes]) -> bytes:
     """The SVG bytes of figure `name` with `key`: from a verified cache file, else
     `draw()` and stored (nothing is stored when the cache has no trusted secret)."""
-    directory = cache_directory()
-    secret = _secret(directory)
-    path = directory / "figures" / f"{name}-{key}.svg"
-    if secret is not None:
-        svg = _read(path, name, key, secret)
-        if svg is not None:
-            return svg
-    svg = draw()
-    if secret is not None:
-        digest = hashlib.sha256(svg).hexdigest()
-        head = f"<!-- strapcal-figure {name} {key} sha256={digest} "
-        head += f"mac={_mac(secret, name, key, digest)} -->\n"
-        _store(path, head.encode() + svg)
-        _prune(path.parent, KEEP)
+    svg = read_cached(name, key)
+    if svg is None:
+        svg = draw()
+        store_figure(name, key, svg)
     return svg
+
+
+def disk_cache_used() -> bool:
+    """False when STRAPCAL_NO_FIGURE_CACHE is set (every figure drawn, none kept)."""
+    return not os.environ.get("STRAPCAL_NO_FIGURE_CACHE")
+
+
+# While set (by `strapcal.render.figure_parallel`), every decorated figure call goes
+# to this function as (name, key, draw) instead of the cache.
+ROUTE: Callable[[str, str, Callable[[], bytes]], bytes] | None = None
 
 
 def svg_cached(draw: Callable[P, bytes]) -> Callable[P, bytes]:
@@ -152,9 +175,12 @@ def svg_cached(draw: Callable[P, bytes]) -> Callable[P, bytes]:
 
     @functools.wraps(draw)
     def wrapper(*args: P.args, **kwargs: P.kwargs) -> bytes:
-        if os.environ.get("STRAPCAL_NO_FIGURE_CACHE"):
+        route = ROUTE
+        if route is None and not disk_cache_used():
             return draw(*args, **kwargs)
         key = figure_key(name, tuple(args), dict(kwargs))
+        if route is not None:
+            return route(name, key, lambda: draw(*args, **kwargs))
         return cached_figure(name, key, lambda: draw(*args, **kwargs))
 
     return wrapper

@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+from strapcal.render.figure_parallel import drawn_ahead
 from strapcal.render.protocol import analysis as A
 from strapcal.render.protocol import conformity as C
 from strapcal.render.protocol import tables as T
@@ -85,11 +86,14 @@ def _budget(r: Results, f: Formatter, w: Words) -> dict[str, Any] | None:
 def _figures(
     r: Results, word: Callable[[str], str], w: Words
 ) -> tuple[list[dict[str, Any]], dict[str, bytes]]:
-    figs: list[Figure] = (
-        noise_figures(r, word)
-        + budget_figures(r, word)
-        + residual_figures(r, word)
-        + degree_figures(r, word)
+    # The missing figures drawn on two cores at once (a new results file).
+    figs: list[Figure] = drawn_ahead(
+        lambda: (
+            noise_figures(r, word)
+            + budget_figures(r, word)
+            + residual_figures(r, word)
+            + degree_figures(r, word)
+        )
     )
     listed = [
         {"name": fig.name, "caption": TypstSafe(f"{w(fig.caption)} ({w(fig.kind)})")}
