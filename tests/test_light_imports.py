@@ -54,3 +54,20 @@ def test_signing_loads_no_http_client() -> None:
     loaded = _modules("import strapcal.render.signing.pades, strapcal.cli.demo_render")
     assert "strapcal.render.signing.pades" in loaded
     assert "requests" not in _top(loaded)
+
+
+def test_cached_figures_load_no_matplotlib(tmp_path, monkeypatch) -> None:
+    """A protocol whose figures are all in the figure cache (a re-print, the other
+    run of the demo) reads their bytes without loading matplotlib."""
+    monkeypatch.setenv("STRAPCAL_CACHE_DIR", str(tmp_path))
+    monkeypatch.delenv("STRAPCAL_NO_FIGURE_CACHE", raising=False)
+    code = (
+        "from pathlib import Path\n"
+        "from strapcal.results.trust import checked_results\n"
+        "from strapcal.render.protocol.context import _figures\n"
+        f"r = checked_results(Path({str(EXAMPLES / 'bib' / 'results.xml')!r}).read_bytes(), 'r')\n"
+        "listed, files = _figures(r, str, str)\n"
+        "assert len(files) >= 8 and all(svg.startswith(b'<?xml') for svg in files.values())\n"
+    )
+    assert "matplotlib" in _top(_modules(code))  # the first run draws them
+    assert "matplotlib" not in _top(_modules(code))

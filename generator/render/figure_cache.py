@@ -23,13 +23,14 @@ from __future__ import annotations
 import functools
 import hashlib
 import hmac
+import importlib
 import os
 import re
 from collections.abc import Callable
+from importlib import metadata
 from pathlib import Path
 from typing import Any, ParamSpec
 
-import matplotlib
 import numpy as np
 from strapcal.model.derived import _secret, _store, cache_directory, code_digest
 
@@ -41,6 +42,7 @@ DRAWING_CODE = (
     "render/protocol/figures.py",
     "render/figure_style.py",
     "render/figure_paths.py",
+    "render/figure_residuals.py",
     "render/symbols.py",
     "render/mathtext_memo.py",
     "render/figure_cache.py",
@@ -78,10 +80,22 @@ def _feed(h: Any, value: Any) -> None:
         raise TypeError(f"figure argument of type {type(value).__name__} has no digest")
 
 
+@functools.lru_cache(maxsize=1)
+def matplotlib_version() -> str:
+    """The installed matplotlib's version, read without importing it (a protocol
+    whose figures are all cached loads no matplotlib)."""
+    try:
+        return metadata.version("matplotlib")
+    except metadata.PackageNotFoundError:  # not installed as a distribution
+        import matplotlib
+
+        return matplotlib.__version__
+
+
 def figure_key(name: str, args: tuple[Any, ...], kwargs: dict[str, Any]) -> str:
     """SHA-256 (hex) of figure `name` drawn from `args`, `kwargs` by the current code."""
     h = hashlib.sha256()
-    for part in (FORMAT_VERSION, matplotlib.__version__, name):
+    for part in (FORMAT_VERSION, matplotlib_version(), name):
         _feed(h, part)
     for rel in DRAWING_CODE:
         _feed(h, code_digest(rel))
@@ -168,6 +182,18 @@ def disk_cache_used() -> bool:
 ROUTE: Callable[[str, str, Callable[[], bytes]], bytes] | None = None
 
 
+def _through_cache(
+    name: str, args: tuple[Any, ...], kwargs: dict[str, Any], draw: Callable[[], bytes]
+) -> bytes:
+    route = ROUTE
+    if route is None and not disk_cache_used():
+        return draw()
+    key = figure_key(name, args, kwargs)
+    if route is not None:
+        return route(name, key, draw)
+    return cached_figure(name, key, draw)
+
+
 def svg_cached(draw: Callable[P, bytes]) -> Callable[P, bytes]:
     """Decorate a figure function (arguments: arrays, strings, numbers, sequences of
     them) so that it draws each distinct input once (see the module docstring)."""
@@ -175,12 +201,29 @@ def svg_cached(draw: Callable[P, bytes]) -> Callable[P, bytes]:
 
     @functools.wraps(draw)
     def wrapper(*args: P.args, **kwargs: P.kwargs) -> bytes:
-        route = ROUTE
-        if route is None and not disk_cache_used():
-            return draw(*args, **kwargs)
-        key = figure_key(name, tuple(args), dict(kwargs))
-        if route is not None:
-            return route(name, key, lambda: draw(*args, **kwargs))
-        return cached_figure(name, key, lambda: draw(*args, **kwargs))
+        return _through_cache(name, tuple(args), dict(kwargs), lambda: draw(*args, **kwargs))
 
     return wrapper
+
+
+# The modules `lazy_figure` draws with (imported before a fork: figure_parallel).
+LAZY_MODULES: set[str] = set()
+
+
+def lazy_figure(module: str, function: str) -> Callable[..., bytes]:
+    """The figure function `function` of `module` (decorated with `svg_cached`), the
+    module imported only when a figure is drawn: a cached one needs no matplotlib.
+    Same cache keys as calling the function itself."""
+    name = function.strip("_")
+    LAZY_MODULES.add(module)
+
+    def call(*args: Any, **kwargs: Any) -> bytes:
+        def draw() -> bytes:
+            decorated = getattr(importlib.import_module(module), function)
+            return decorated.__wrapped__(*args, **kwargs)
+
+        return _through_cache(name, args, kwargs, draw)
+
+    call.__name__ = call.__qualname__ = function
+    call.__doc__ = f"`{module}.{function}`, imported when drawn."
+    return call

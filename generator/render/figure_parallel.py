@@ -23,6 +23,7 @@ again here, so its error reaches the user as in a serial run.
 from __future__ import annotations
 
 import contextlib
+import importlib
 import os
 import signal
 import struct
@@ -152,6 +153,8 @@ def _child(jobs: list[_Job], orders: BinaryIO, replies: BinaryIO) -> None:
 def _draw_split(jobs: list[_Job], order: list[int], done: dict[int, bytes]) -> None:
     """Draw the jobs of `order` here and in a forked child, each taking the next one
     left; fill `done` with the SVGs (a job the child failed stays out of it)."""
+    for module in sorted(figure_cache.LAZY_MODULES):  # loaded once, for both processes
+        importlib.import_module(module)
     to_child_r, to_child_w = os.pipe()
     from_child_r, from_child_w = os.pipe()
     sys.stdout.flush()  # nothing buffered is written twice
@@ -205,9 +208,9 @@ def _draw_split(jobs: list[_Job], order: list[int], done: dict[int, bytes]) -> N
                     queue.insert(0, i)
                 return
 
-    orders = os.fdopen(to_child_w, "wb")
-    replies = os.fdopen(from_child_r, "rb")
-    feeder = threading.Thread(target=feed, args=(orders, replies), daemon=True)
+    to_child = os.fdopen(to_child_w, "wb")
+    from_child = os.fdopen(from_child_r, "rb")
+    feeder = threading.Thread(target=feed, args=(to_child, from_child), daemon=True)
     try:
         feeder.start()
         while (i := take()) is not None:
@@ -218,9 +221,9 @@ def _draw_split(jobs: list[_Job], order: list[int], done: dict[int, bytes]) -> N
         if feeder.ident is not None:
             feeder.join()
         with contextlib.suppress(OSError):
-            orders.write(_INDEX.pack(-1))
-            orders.flush()
-        for stream in (orders, replies):
+            to_child.write(_INDEX.pack(-1))
+            to_child.flush()
+        for stream in (to_child, from_child):
             with contextlib.suppress(OSError):
                 stream.close()
         os.waitpid(pid, 0)

@@ -9,17 +9,18 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-import matplotlib
 import numpy as np
-from matplotlib.lines import Line2D
-from matplotlib.ticker import ScalarFormatter
-from strapcal.render import figures
-from strapcal.render.figure_cache import svg_cached
-from strapcal.render.figure_paths import vertical_bars
+from strapcal.render.figure_cache import lazy_figure
 from strapcal.render.symbols import mathtext
 from strapcal.results import CHANNEL_PARAMETERS, STAND_PARAMETERS, ChannelFit, Results
 
 Word = Callable[[str], str]
+# The drawing functions, imported (with matplotlib) only when a figure is not cached.
+_noise_vs_averaging_time = lazy_figure("strapcal.render.figures", "noise_vs_averaging_time")
+_error_per_position = lazy_figure("strapcal.render.figures", "error_per_position")
+_contributions_polar = lazy_figure("strapcal.render.figures", "contributions_polar")
+_error_vs_degree = lazy_figure("strapcal.render.figures", "error_vs_degree")
+_residual_panels = lazy_figure("strapcal.render.figure_residuals", "residual_panels")
 
 
 @dataclass(frozen=True)
@@ -61,7 +62,7 @@ def noise_figures(r: Results, w: Word) -> list[Figure]:
         chans = [c for c in chans if chans and c.taus == chans[0].taus]
         if not chans or not chans[0].taus:
             continue
-        svg = figures.noise_vs_averaging_time(
+        svg = _noise_vs_averaging_time(
             np.array(chans[0].taus),
             np.array([c.sigma_of_mean for c in chans]),
             np.array([c.allan_deviation for c in chans]),
@@ -74,49 +75,6 @@ def noise_figures(r: Results, w: Word) -> list[Figure]:
         )
         out.append(Figure(f"fig-noise-{kind}.svg", svg, "fig-noise", kind))
     return out
-
-
-@svg_cached
-def _residual_panels(
-    channels: Sequence[str],
-    means: Sequence[np.ndarray],
-    rms: Sequence[np.ndarray],
-    flagged: Sequence[np.ndarray],
-    xlabel: str,
-    ylabel: str,
-    labels: tuple[str, str, str],
-) -> bytes:
-    """One panel per channel: each position's mean residual, its RMS as a bar, and
-    the flagged positions (indices) as red crosses; one SVG, drawn once per input.
-    `labels`: the legend's words for the markers and the decimal sign.
-
-    Vector markers, not `figures.residuals_per_channel`'s rasterized scatter: the
-    results hold per-position values (a few hundred points), and a raster image
-    makes `typst_compile.missing_glyphs` scan its bytes for seconds.
-    """
-    with matplotlib.rc_context(figures._RC):
-        fig = figures._new_figure((6.3, 1.2 + 1.15 * len(channels)))
-        axes = fig.subplots(len(channels), 1, sharex=True, squeeze=False)[:, 0]
-        for ax, ch, mean, bar, flags in zip(axes, channels, means, rms, flagged):
-            x = np.arange(mean.size)
-            # errorbar's look (bars under the markers), one SVG element per kind of mark
-            vertical_bars(ax, x, mean - bar, mean + bar, "C0", 0.5)
-            ax.plot(x, mean, "o", color="C0", markersize=1.8, zorder=2.1)
-            ax.plot(x[flags], mean[flags], "x", color="tab:red", markersize=5)
-            ax.set_ylabel(f"{ch}\n{ylabel}")
-            ax.yaxis.set_major_formatter(ScalarFormatter(useMathText=True))  # ×10⁻⁶, not 1e-6
-        # What the markers are: the legend above the panels, outside the data, at the
-        # right: the first panel's ×10⁻ⁿ offset sits above its left end.
-        handles = [
-            Line2D([], [], marker="o", linestyle="", markersize=3, label=labels[0]),
-            Line2D([], [], marker="x", linestyle="", color="tab:red", label=labels[1]),
-        ]
-        axes[0].legend(
-            handles=handles, loc="lower right", bbox_to_anchor=(1.0, 1.0), ncols=1, frameon=False
-        )
-        axes[-1].set_xlabel(xlabel)
-        fig.tight_layout()
-        return figures._svg(fig, labels[2])
 
 
 def residual_figures(r: Results, w: Word) -> list[Figure]:
@@ -153,7 +111,7 @@ def degree_figures(r: Results, w: Word) -> list[Figure]:
                 ins[i, degrees.index(d.degree)] = d.rms_in_sample
                 if d.rms_held_out is not None:
                     held[i, degrees.index(d.degree)] = d.rms_held_out
-        svg = figures.error_vs_degree(
+        svg = _error_vs_degree(
             np.array(degrees),
             ins,
             held,
@@ -182,7 +140,7 @@ def budget_figures(r: Results, w: Word) -> list[Figure]:
         if not pos:
             continue
         err = np.array([[table[(f.channel, n)].total for n in pos] for f in fits])
-        svg = figures.error_per_position(
+        svg = _error_per_position(
             [_mpl(n) for n in pos],
             err,
             [_mpl(f.channel) for f in fits],
@@ -197,7 +155,7 @@ def budget_figures(r: Results, w: Word) -> list[Figure]:
             ch = fits[0].channel
             labels = [mathtext(n) for n in STAND_PARAMETERS + CHANNEL_PARAMETERS] + [w("noise")]
             s, d = table[(ch, static)], table[(ch, dynamic)]
-            svg = figures.contributions_polar(
+            svg = _contributions_polar(
                 labels,
                 np.array([*s.stand, *s.channel_parameters, s.sigma_noise]),
                 np.array([*d.stand, *d.channel_parameters, d.sigma_noise]),
