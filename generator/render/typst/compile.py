@@ -33,9 +33,13 @@ from strapcal.render.typst.escape import string
 LIBRARY_NAME = "lib.typ"
 _FONT_WARNINGS = ("unknown font", "font family", "glyph")
 _STREAM = re.compile(rb"stream\r?\n(.*?)\r?\nendstream", re.S)
-# A literal or hex string followed by Tj, or a TJ array: the shown glyph codes.
+# A literal or hex string followed by Tj, or a TJ array: the shown glyph codes. The
+# lookahead lets the engine skip to a `(`, `<` or `[` (pages with figures inlined are
+# mostly path data): twice as fast, the same matches.
 _SHOW = re.compile(
-    rb"(\((?:\\.|[^\\)])*\))\s*Tj|(<[0-9A-Fa-f\s]*>)\s*Tj|\[((?:[^\]\\]|\\.)*)\]\s*TJ", re.S
+    rb"(?=[(<\[])(?:"
+    rb"(\((?:\\.|[^\\)])*\))\s*Tj|(<[0-9A-Fa-f\s]*>)\s*Tj|\[((?:[^\]\\]|\\.)*)\]\s*TJ)",
+    re.S,
 )
 _LITERAL = re.compile(rb"\((?:\\.|[^\\)])*\)", re.S)
 _OCTAL = re.compile(rb"\\([0-7]{1,3}|.)", re.S)
