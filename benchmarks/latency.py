@@ -12,6 +12,11 @@ folder. Goals from the issue's table (wall-time ratios on a quiet machine). Each
 also gives the command's median CPU time (user + system) and its ratio to the
 baseline's: on a loaded machine the wall time is mostly waiting for a core. The load
 average is printed at the start and the end.
+
+The package's modules are byte-compiled first (`compileall`), as installing the
+wheel does: from an editable checkout with PYTHONDONTWRITEBYTECODE set, every run
+would otherwise compile ~100 strapcal modules from source (≈ 0.2 s CPU a command)
+that no installed copy ever compiles. `--no-compile` measures without it.
 """
 
 from __future__ import annotations
@@ -43,6 +48,17 @@ COMMANDS = (
     ("codegen", ["codegen", "{results}", "--lang", "c", "--out", "{tmp}/code"], 6.0),
     ("demo", ["demo", "--example", "bib", "--out", "{tmp}/demo", "--quiet"], 80.0),
 )
+
+
+def compile_bytecode(*folders: Path) -> None:
+    """Write the .pyc files of `folders`, as `pip install` of the wheel does (they are
+    used also under PYTHONDONTWRITEBYTECODE, which only stops Python writing them)."""
+    for folder in folders:
+        subprocess.run(
+            [sys.executable, "-m", "compileall", "-q", str(folder)],
+            check=True,
+            stdout=subprocess.DEVNULL,
+        )
 
 
 def strapcal() -> list[str]:
@@ -94,7 +110,12 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--only", help="comma-separated command names (default: all)")
     ap.add_argument("--no-cold", dest="cold", action="store_false", help="warm cache only")
+    ap.add_argument(
+        "--no-compile", dest="compile", action="store_false", help="do not byte-compile first"
+    )
     opts = ap.parse_args()
+    if opts.compile:
+        compile_bytecode(ROOT / "generator", ROOT / "codegen")
     chosen = set(opts.only.split(",")) if opts.only else None
     with tempfile.TemporaryDirectory(prefix="strapcal-latency-") as tmp_name:
         tmp = Path(tmp_name)
@@ -110,7 +131,7 @@ def main() -> None:
             stdout=subprocess.DEVNULL,
         )
         fill = {"tmp": str(tmp), "results": str(tmp / "results" / "results.xml")}
-        print(f"load average at start: {os.getloadavg()}")
+        print(f"load average at start: {os.getloadavg()}; byte-compiled first: {opts.compile}")
         print(
             f"{'command':10s} {'cache':5s} {'median s':>9s} {'numpy s':>8s} {'ratio':>7s} "
             f"{'goal':>6s}  verdict  {'CPU s':>6s} {'CPU ratio':>9s}"

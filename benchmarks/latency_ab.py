@@ -11,7 +11,9 @@ ratios are the medians over the numpy median, for the wall time and for the CPU
 time (user + system, which load does not inflate). For `protocol` and `demo`, both
 sides are also timed with STRAPCAL_NO_FIGURE_CACHE=1: a results file whose figures
 were never drawn (a new calibration), the case the figure cache does not help.
-Reported with the load average (`os.getloadavg`) at the start and the end.
+Reported with the load average (`os.getloadavg`) at the start and the end. Both
+sides are byte-compiled first, as installing the wheel does (see latency.py;
+`--no-compile` to measure without).
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from latency import BIB, COMMANDS, ROOT, timed  # noqa: E402
+from latency import BIB, COMMANDS, ROOT, compile_bytecode, timed  # noqa: E402
 
 LAYOUT = {
     "generator": "strapcal",
@@ -66,11 +68,16 @@ def main() -> None:
     ap.add_argument("--before", required=True, help="the earlier commit")
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--only", default="protocol", help="comma-separated command names")
+    ap.add_argument(
+        "--no-compile", dest="compile", action="store_false", help="do not byte-compile first"
+    )
     opts = ap.parse_args()
     chosen = opts.only.split(",")
     with tempfile.TemporaryDirectory(prefix="strapcal-ab-") as tmp_name:
         tmp = Path(tmp_name)
         before_path = lay_out(opts.before, tmp / "before")
+        if opts.compile:
+            compile_bytecode(before_path, ROOT / "generator", ROOT / "codegen")
         base_env = {k: v for k, v in os.environ.items() if k != "SOURCE_DATE_EPOCH"}
         sides = {
             "before": {
@@ -91,7 +98,7 @@ def main() -> None:
             stdout=subprocess.DEVNULL,
         )
         fill = {"tmp": str(tmp), "results": str(tmp / "results" / "results.xml")}
-        print(f"load average at start: {os.getloadavg()}")
+        print(f"load average at start: {os.getloadavg()}; byte-compiled first: {opts.compile}")
         print(
             f"{'command':10s} {'side':21s} {'median s':>9s} {'numpy s':>8s} {'ratio':>7s} goal "
             f"{'CPU s':>8s} {'np CPU s':>8s} {'CPU ratio':>7s}"
