@@ -45,6 +45,7 @@ DRAWING_CODE = (
     "render/figure_residuals.py",
     "render/symbols.py",
     "render/mathtext_memo.py",
+    "render/mathtext_store.py",
     "render/figure_cache.py",
 )
 _HEADER = re.compile(

@@ -7,7 +7,9 @@ its log-axis tick labels (`$\\mathdefault{10^{-3}}$`) and symbols again, twice
 parses of 39 expressions, a third of their drawing time. The parse of an
 expression depends only on the output kind, the string, the dpi, the font
 properties and the glyph flags, which are the key here; the figures' bytes are
-unchanged (a test compares them with the parser's own).
+unchanged (a test compares them with the parser's own). A parse missing here is
+looked up on disk first (`strapcal.render.mathtext_store`): most are the same in
+every protocol.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from collections.abc import Callable
 from typing import Any
 
 import matplotlib.mathtext
+from strapcal.render.mathtext_store import stored
 
 LIMIT = 4096  # expressions kept; a protocol needs ~40
 _MEMO: dict[tuple[Any, ...], Any] = {}
@@ -32,7 +35,7 @@ def share_parses() -> bool:
     )
     if inner is None:
         return False
-    parse = inner
+    parse = stored(inner)
 
     def shared(self: Any, s: str, dpi: float, prop: Any, antialiased: Any, flags: Any) -> Any:
         # `prop` is already the parser's private copy (hashable by its state).
