@@ -72,6 +72,29 @@ except ChildProcessError:
     out["reaped"] = True
 out["parent"] = PARENT
 
+# A file opened before the fork (as matplotlib's fonts are, FreeType reading them by
+# seek + read): each process reads it at its own offset, never the other's.
+import random, tempfile
+data = bytes(i % 251 for i in range(1 << 20))
+with tempfile.NamedTemporaryFile(delete=False) as tmp:
+    tmp.write(data)
+fh = open(tmp.name, "rb", buffering=0)
+
+def reader(k):
+    def draw():
+        rnd = random.Random(k)
+        bad = 0
+        for _ in range(30000):
+            at = rnd.randrange(0, len(data) - 64)
+            fh.seek(at)
+            bad += fh.read(64) != data[at : at + 64]
+        return str(bad).encode()
+    return job(k, draw)
+
+out["misread"] = [int(svg) for _, svg in fp.draw_all([reader(k) for k in range(4)])]
+fh.close()
+os.unlink(tmp.name)
+
 # Real figures: the same bytes drawn split as drawn in one process.
 import numpy as np
 from strapcal.render import figures
@@ -122,6 +145,11 @@ def test_what_the_child_cannot_draw_the_parent_draws(forked, trouble: str) -> No
 def test_an_error_here_reaches_the_caller_and_the_child_is_reaped(forked) -> None:
     assert forked["raised"] == "parent's figure is wrong"
     assert forked["reaped"]
+
+
+def test_each_process_reads_a_shared_file_at_its_own_offset(forked) -> None:
+    # Without `own_file_offsets` a few of the 120000 reads get the other's bytes.
+    assert forked["misread"] == [0, 0, 0, 0]
 
 
 def test_figures_drawn_split_have_the_bytes_of_a_serial_run(forked) -> None:

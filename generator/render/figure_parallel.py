@@ -17,7 +17,9 @@ single thread (no BLAS pool or other threads whose locks the copy would inherit;
 strapcal pins BLAS to one thread). Anywhere else, with one core, with fewer than
 two figures to draw or with STRAPCAL_FIGURE_PROCESSES=1, everything is drawn here.
 A figure the child could not draw (an error, a warning, the child gone) is drawn
-again here, so its error reaches the user as in a serial run.
+again here, so its error reaches the user as in a serial run. The child reopens the
+files it inherited for reading (`own_file_offsets`): fonts already open in this
+process would otherwise share one file offset between the two.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import contextlib
 import importlib
 import os
 import signal
+import stat
 import struct
 import sys
 import threading
@@ -128,6 +131,32 @@ def draw_all(jobs: list[_Job]) -> list[tuple[_Job, bytes]]:
     return [(job, done[i]) for i, job in enumerate(jobs)]
 
 
+def own_file_offsets() -> None:
+    """Give this (forked) process its own offset in every regular file it inherited
+    open for reading, at the same position. A forked child shares the parent's open
+    file descriptions, so their offsets: FreeType reads a font by seek then read,
+    and with both processes drawing, one's seek moved the other's read (a glyph came
+    out empty, a text's extent wrong). Each such descriptor is replaced (`dup2`) by
+    a fresh `open` of the same file."""
+    for name in os.listdir("/proc/self/fd"):
+        fd = int(name)
+        try:
+            with open(f"/proc/self/fdinfo/{fd}", encoding="ascii") as info:
+                flags = next(int(line.split()[1], 8) for line in info if line.startswith("flags:"))
+            target = os.readlink(f"/proc/self/fd/{fd}")
+            if flags & os.O_ACCMODE != os.O_RDONLY or not stat.S_ISREG(os.fstat(fd).st_mode):
+                continue
+            own = os.open(target, os.O_RDONLY)
+        except (OSError, StopIteration, ValueError):
+            continue  # gone, not a file, or not reopenable (deleted): left as it is
+        try:
+            if os.path.samestat(os.fstat(own), os.fstat(fd)):
+                os.lseek(own, os.lseek(fd, 0, os.SEEK_CUR), os.SEEK_SET)
+                os.dup2(own, fd, inheritable=os.get_inheritable(fd))
+        finally:
+            os.close(own)
+
+
 def _read_exactly(stream: BinaryIO, size: int) -> bytes | None:
     data = stream.read(size)
     return data if data is not None and len(data) == size else None
@@ -165,6 +194,7 @@ def _draw_split(jobs: list[_Job], order: list[int], done: dict[int, bytes]) -> N
         try:
             os.close(to_child_w)
             os.close(from_child_r)
+            own_file_offsets()
             devnull = os.open(os.devnull, os.O_WRONLY)
             os.dup2(devnull, 1)
             os.dup2(devnull, 2)
