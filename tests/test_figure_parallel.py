@@ -4,6 +4,7 @@ serial run, and whatever the child could not draw is drawn by the parent."""
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
@@ -119,8 +120,14 @@ print(json.dumps(out))
 
 @pytest.fixture(scope="module")
 def forked() -> dict:
+    env = {**os.environ, "STRAPCAL_FIGURE_PROCESSES": "2"}  # fork also on a busy machine
     done = subprocess.run(
-        [sys.executable, "-c", SCRIPT], capture_output=True, text=True, check=True, timeout=120
+        [sys.executable, "-c", SCRIPT],
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=120,
+        env=env,
     )
     assert done.stderr == ""  # no warning or traceback from either process
     out = json.loads(done.stdout)

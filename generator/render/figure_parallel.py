@@ -14,8 +14,9 @@ code are loaded, so it starts in milliseconds and draws exactly what this proces
 would (the same code, fonts and settings: the bytes are those of a serial run, a
 test compares them). Fork only where it is safe: Linux, and a process with a
 single thread (no BLAS pool or other threads whose locks the copy would inherit;
-strapcal pins BLAS to one thread). Anywhere else, with one core, with fewer than
-two figures to draw or with STRAPCAL_FIGURE_PROCESSES=1, everything is drawn here.
+strapcal pins BLAS to one thread), and only while a core is idle (load average;
+STRAPCAL_FIGURE_PROCESSES=2 forks anyway, =1 never). Anywhere else, with one core
+or with fewer than two figures to draw, everything is drawn here.
 A figure the child could not draw (an error, a warning, the child gone) is drawn
 again here, so its error reaches the user as in a serial run. The child reopens the
 files it inherited for reading (`own_file_offsets`): fonts already open in this
@@ -25,6 +26,7 @@ process would otherwise share one file offset between the two.
 from __future__ import annotations
 
 import contextlib
+import gc
 import importlib
 import os
 import signal
@@ -105,17 +107,22 @@ def drawn_ahead(build: Callable[[], T]) -> T:
 
 
 def _processes() -> int:
-    """2 when a forked helper can draw (see the module docstring), else 1."""
-    if os.environ.get("STRAPCAL_FIGURE_PROCESSES", "").strip() == "1":
-        return 1
-    if sys.platform != "linux" or not hasattr(os, "fork"):
+    """2 when a forked helper can draw (see the module docstring), else 1.
+
+    STRAPCAL_FIGURE_PROCESSES=1 never forks, =2 forks whenever it is safe; unset,
+    only when a core is idle (1-minute load average below the cores less one half):
+    on a busy machine the child only waits for a core and costs ≈ 0.3 s more CPU
+    (measured at load 4 on 2 cores: the serial run was faster)."""
+    wanted = os.environ.get("STRAPCAL_FIGURE_PROCESSES", "").strip()
+    if wanted == "1" or sys.platform != "linux" or not hasattr(os, "fork"):
         return 1
     try:
         cores = len(os.sched_getaffinity(0))
         threads = len(os.listdir("/proc/self/task"))
+        idle = os.getloadavg()[0] < cores - 0.5
     except OSError:
         return 1
-    return 2 if cores >= 2 and threads == 1 else 1
+    return 2 if cores >= 2 and threads == 1 and (idle or wanted == "2") else 1
 
 
 def draw_all(jobs: list[_Job]) -> list[tuple[_Job, bytes]]:
@@ -188,6 +195,9 @@ def _draw_split(jobs: list[_Job], order: list[int], done: dict[int, bytes]) -> N
     from_child_r, from_child_w = os.pipe()
     sys.stdout.flush()  # nothing buffered is written twice
     sys.stderr.flush()
+    # The collector would write to every object's header in both processes, copying
+    # nearly every page of the shared heap: frozen objects are left alone.
+    gc.freeze()
     pid = os.fork()
     if pid == 0:  # the child: never returns into the caller's code
         code = 0
@@ -257,3 +267,4 @@ def _draw_split(jobs: list[_Job], order: list[int], done: dict[int, bytes]) -> N
             with contextlib.suppress(OSError):
                 stream.close()
         os.waitpid(pid, 0)
+        gc.unfreeze()
