@@ -23,12 +23,13 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import importlib
 import os
 from collections.abc import Callable
+from importlib import metadata
 from pathlib import Path
 from typing import Any, ParamSpec
 
-import matplotlib
 import numpy as np
 from strapcal.model.derived import (
     SignedFormat,
@@ -48,8 +49,10 @@ DRAWING_CODE = (
     "render/protocol/figures.py",
     "render/figure_style.py",
     "render/figure_paths.py",
+    "render/figure_residuals.py",
     "render/symbols.py",
     "render/mathtext_memo.py",
+    "render/mathtext_store.py",
     "render/figure_cache.py",
 )
 FIGURE = SignedFormat("<!-- strapcal-figure", " -->", "fig\0")
@@ -83,10 +86,22 @@ def _feed(h: Any, value: Any) -> None:
         raise TypeError(f"figure argument of type {type(value).__name__} has no digest")
 
 
+@functools.lru_cache(maxsize=1)
+def matplotlib_version() -> str:
+    """The installed matplotlib's version, read without importing it (a protocol
+    whose figures are all cached loads no matplotlib)."""
+    try:
+        return metadata.version("matplotlib")
+    except metadata.PackageNotFoundError:  # not installed as a distribution
+        import matplotlib
+
+        return matplotlib.__version__
+
+
 def figure_key(name: str, args: tuple[Any, ...], kwargs: dict[str, Any]) -> str:
     """SHA-256 (hex) of figure `name` drawn from `args`, `kwargs` by the current code."""
     h = hashlib.sha256()
-    for part in (FORMAT_VERSION, matplotlib.__version__, name):
+    for part in (FORMAT_VERSION, matplotlib_version(), name):
         _feed(h, part)
     for rel in DRAWING_CODE:
         _feed(h, code_digest(rel))
@@ -118,21 +133,56 @@ def _prune(folder: Path, keep: int) -> None:
             pass
 
 
+def read_cached(name: str, key: str) -> bytes | None:
+    """The SVG of figure `name` with `key` from a verified cache file, else None."""
+    directory = cache_directory()
+    secret = _secret(directory)
+    if secret is None:
+        return None
+    return _read(directory / "figures" / f"{name}-{key}.svg", name, key, secret)
+
+
+def store_figure(name: str, key: str, svg: bytes) -> None:
+    """Keep `svg` as figure `name` with `key` (nothing without a trusted secret)."""
+    directory = cache_directory()
+    secret = _secret(directory)
+    if secret is None:
+        return
+    path = directory / "figures" / f"{name}-{key}.svg"
+    _store(path, signed(FIGURE, name, key, svg, secret))
+    _prune(path.parent, KEEP)
+
+
 def cached_figure(name: str, key: str, draw: Callable[[], bytes]) -> bytes:
     """The SVG bytes of figure `name` with `key`: from a verified cache file, else
     `draw()` and stored (nothing is stored when the cache has no trusted secret)."""
-    directory = cache_directory()
-    secret = _secret(directory)
-    path = directory / "figures" / f"{name}-{key}.svg"
-    if secret is not None:
-        svg = _read(path, name, key, secret)
-        if svg is not None:
-            return svg
-    svg = draw()
-    if secret is not None:
-        _store(path, signed(FIGURE, name, key, svg, secret))
-        _prune(path.parent, KEEP)
+    svg = read_cached(name, key)
+    if svg is None:
+        svg = draw()
+        store_figure(name, key, svg)
     return svg
+
+
+def disk_cache_used() -> bool:
+    """False when STRAPCAL_NO_FIGURE_CACHE is set (every figure drawn, none kept)."""
+    return not os.environ.get("STRAPCAL_NO_FIGURE_CACHE")
+
+
+# While set (by `strapcal.render.figure_parallel`), every decorated figure call goes
+# to this function as (name, key, draw) instead of the cache.
+ROUTE: Callable[[str, str, Callable[[], bytes]], bytes] | None = None
+
+
+def _through_cache(
+    name: str, args: tuple[Any, ...], kwargs: dict[str, Any], draw: Callable[[], bytes]
+) -> bytes:
+    route = ROUTE
+    if route is None and not disk_cache_used():
+        return draw()
+    key = figure_key(name, args, kwargs)
+    if route is not None:
+        return route(name, key, draw)
+    return cached_figure(name, key, draw)
 
 
 def svg_cached(draw: Callable[P, bytes]) -> Callable[P, bytes]:
@@ -142,9 +192,29 @@ def svg_cached(draw: Callable[P, bytes]) -> Callable[P, bytes]:
 
     @functools.wraps(draw)
     def wrapper(*args: P.args, **kwargs: P.kwargs) -> bytes:
-        if os.environ.get("STRAPCAL_NO_FIGURE_CACHE"):
-            return draw(*args, **kwargs)
-        key = figure_key(name, tuple(args), dict(kwargs))
-        return cached_figure(name, key, lambda: draw(*args, **kwargs))
+        return _through_cache(name, tuple(args), dict(kwargs), lambda: draw(*args, **kwargs))
 
     return wrapper
+
+
+# The modules `lazy_figure` draws with (imported before a fork: figure_parallel).
+LAZY_MODULES: set[str] = set()
+
+
+def lazy_figure(module: str, function: str) -> Callable[..., bytes]:
+    """The figure function `function` of `module` (decorated with `svg_cached`), the
+    module imported only when a figure is drawn: a cached one needs no matplotlib.
+    Same cache keys as calling the function itself."""
+    name = function.strip("_")
+    LAZY_MODULES.add(module)
+
+    def call(*args: Any, **kwargs: Any) -> bytes:
+        def draw() -> bytes:
+            decorated = getattr(importlib.import_module(module), function)
+            return decorated.__wrapped__(*args, **kwargs)
+
+        return _through_cache(name, args, kwargs, draw)
+
+    call.__name__ = call.__qualname__ = function
+    call.__doc__ = f"`{module}.{function}`, imported when drawn."
+    return call
