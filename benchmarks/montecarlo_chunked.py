@@ -82,6 +82,19 @@ def load_chunks(prefix):  # type: ignore[no-untyped-def]
     return done
 
 
+def report_from(ctx, notes, estimates, seed):  # type: ignore[no-untyped-def]
+    """The MonteCarloReport of `run_montecarlo` over stored `estimates` (runs in order)."""
+    runs = len(estimates)
+    errors, truth = _stack(ctx, estimates)
+    sigmas = {
+        m: {c: np.array([e.sigmas[m][c] for e in estimates]) for c in estimates[0].sigmas[m]}
+        for m in ("regression", "canonical")
+    }
+    rows = _rows(ctx, errors, sigmas, _units(ctx), runs, truth)
+    degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
+    return MonteCarloReport(runs, seed, rows, errors, degrees, notes)
+
+
 def main() -> None:
     """`run` or `report` (module doc)."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -106,14 +119,7 @@ def main() -> None:
     runs = len(estimates)
     if runs < 2:
         raise SystemExit(f"{args.example}: {runs} runs stored, need at least 2")
-    errors, truth = _stack(ctx, estimates)
-    sigmas = {
-        m: {c: np.array([e.sigmas[m][c] for e in estimates]) for c in estimates[0].sigmas[m]}
-        for m in ("regression", "canonical")
-    }
-    rows = _rows(ctx, errors, sigmas, _units(ctx), runs, truth)
-    degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
-    report = MonteCarloReport(runs, args.seed, rows, errors, degrees, notes)
+    report = report_from(ctx, notes, estimates, args.seed)
     print(
         f"== {args.example}: {runs} runs, {kind} truth, stand model {ctx.service.stand.error_model}"
     )

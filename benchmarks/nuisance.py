@@ -1,7 +1,8 @@
 """Stand offsets as nuisance parameters: does the regression then beat the canonical method?
 
     .venv/bin/python benchmarks/nuisance.py [--runs 40] [--jobs N] [--seed 1]
-        [--examples bib bdus-d bdus-v] [--varied]
+        [--examples bib bdus-d bdus-v] [--varied] [--reference]
+        [--out DIR [--chunk 10] [--report]]
 
 Each example: `runs` simulated calibrations through the real pipeline
 (`strapcal.analysis.montecarlo`), stand errors drawn from the service file's
@@ -13,24 +14,36 @@ regression (with the offsets estimated) and of the canonical method, their ratio
 (goal ≤ 1 for every parameter) with its 95 % band by a paired bootstrap over the runs
 (a ratio whose band holds 1 is within the runs' noise of 1), and the regression's
 spread over its printed σ.
-The same runs without estimation are given for reference (`--without` skips them).
+The same runs without estimation are given for reference with `--reference` (the
+"without" column, else nan).
 `--varied` uses benchmarks/montecarlo.py's varied truth instead of the shipped one.
+`--out DIR` stores the runs in chunks of `--chunk` as they finish
+(DIR/EXAMPLE-TRUTH-on-sSEED-NNNN.pkl, and -off- for the reference, by
+montecarlo_chunked.run_chunks: run k takes `SeedSequence(seed).spawn(runs)[k]`, as in
+one `run_montecarlo`); a stopped run goes on where it stopped, a larger `--runs` adds
+runs, and the table is over every run stored. `--report` only prints that table.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 from strapcal.analysis.montecarlo.report import MonteCarloReport, run_montecarlo
+from strapcal.analysis.montecarlo.runs import make_context, run_seeds
 from strapcal.cli.demo import EXAMPLES, example_file
 from strapcal.model.physical import NAMES
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file
 from strapcal.service.stand_model import ESTIMABLE
-from strapcal.simulate.truth import load_truth
+from strapcal.simulate.truth import Truth, load_truth
+
+sys.path.insert(0, str(Path(__file__).parent))
+from montecarlo_chunked import guarded_run, load_chunks, report_from, run_chunks  # noqa: E402
 
 
 def with_estimate(service: ServiceFile) -> ServiceFile:
@@ -89,16 +102,35 @@ def compare(on: MonteCarloReport, off: MonteCarloReport | None, kinds: dict[str,
     return "\n".join(lines)
 
 
+def chunked(
+    service: ServiceFile, truth: Truth, prefix: Path, args: argparse.Namespace
+) -> MonteCarloReport | None:
+    """The runs of `service` stored under PREFIX-NNNN.pkl (made first unless
+    `args.report`), as one report over every run stored; None below 2 runs."""
+    ctx, notes = make_context(service, truth)
+    if not args.report:
+        seeds = run_seeds(args.seed, args.runs)
+        run_chunks(prefix, guarded_run, ctx, seeds, args.chunk, args.jobs)
+    estimates = load_chunks(prefix)
+    return report_from(ctx, notes, estimates, args.seed) if len(estimates) >= 2 else None
+
+
 def main() -> None:
-    """Run each example with and without the offsets estimated and print the comparison."""
+    """Run each example with the offsets estimated (and without, `--reference`) and
+    print the comparison."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--runs", type=int, default=40)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--examples", nargs="+", default=list(EXAMPLES))
     ap.add_argument("--varied", action="store_true", help="the varied truth of montecarlo.py")
-    ap.add_argument("--without", action="store_true", help="skip the runs without estimation")
+    ap.add_argument("--reference", action="store_true", help="also the runs without estimation")
+    ap.add_argument("--out", help="store the runs in chunks in this folder (resumable)")
+    ap.add_argument("--chunk", type=int, default=10)
+    ap.add_argument("--report", action="store_true", help="only the table of the stored runs")
     args = ap.parse_args()
+    if args.report and not args.out:
+        ap.error("--report reads the chunks of --out")
     for name in args.examples:
         sf = load_service_file(str(example_file(name, "service.xml")))
         truth = load_truth(str(example_file(name, "truth.xml")), sf)
@@ -107,11 +139,24 @@ def main() -> None:
 
             truth = varied_truth(sf, truth)
         t0 = time.perf_counter()
-        on = run_montecarlo(with_estimate(sf), truth, args.runs, args.seed, args.jobs)
-        off = None if args.without else run_montecarlo(sf, truth, args.runs, args.seed, args.jobs)
+        off: MonteCarloReport | None = None
+        if args.out:
+            out = Path(args.out)
+            out.mkdir(parents=True, exist_ok=True)
+            stem = f"{name}-{'varied' if args.varied else 'shipped'}"
+            on = chunked(with_estimate(sf), truth, out / f"{stem}-on-s{args.seed}", args)
+            if args.reference:
+                off = chunked(sf, truth, out / f"{stem}-off-s{args.seed}", args)
+            if on is None:
+                print(f"== {name}: fewer than 2 runs stored")
+                continue
+        else:
+            on = run_montecarlo(with_estimate(sf), truth, args.runs, args.seed, args.jobs)
+            if args.reference:
+                off = run_montecarlo(sf, truth, args.runs, args.seed, args.jobs)
         kinds = {c.id: c.kind for c in sf.device.channels}
         print(
-            f"== {name}: {args.runs} runs, stand model {sf.stand.error_model}, estimate "
+            f"== {name}: {on.runs} runs, stand model {sf.stand.error_model}, estimate "
             f"{' '.join(with_estimate(sf).stand.estimate)}, {time.perf_counter() - t0:.0f} s"
         )
         print(compare(on, off, kinds), flush=True)
