@@ -13,7 +13,12 @@ observe). Printed per channel and parameter: the RMS error against the truth of 
 regression (with the offsets estimated) and of the canonical method, their ratio
 (goal ≤ 1 for every parameter) with its 95 % band by a paired bootstrap over the runs
 (a ratio whose band holds 1 is within the runs' noise of 1), and the regression's
-spread over its printed σ.
+spread over its printed σ. Two columns test whether the regression is efficient
+(`efficiency`): when it is the best linear unbiased estimate from these data, the
+canonical error is the regression's plus a part uncorrelated with it, so the
+correlation of the two errors equals the RMS ratio, and mixing in the canonical
+estimate cannot help: "corr" and "mix z" (the z-score of that part's covariance with
+the regression's error, |z| > 3 a measured inefficiency).
 The same runs without estimation are given for reference with `--reference` (the
 "without" column, else nan).
 `--varied` uses benchmarks/montecarlo.py's varied truth instead of the shipped one.
@@ -66,6 +71,18 @@ def ratio_band(reg: np.ndarray, can: np.ndarray, draws: int = 2000) -> tuple[flo
     return float(lo), float(hi)
 
 
+def efficiency(reg: np.ndarray, can: np.ndarray) -> tuple[float, float]:
+    """(corr, z) of the module doc over the runs: the correlation about the truth of
+    the two methods' errors `reg`, `can` (runs,), and the z-score of mean(e_r·(e_c −
+    e_r)) (0 in expectation for an efficient regression; negative: the canonical
+    estimate holds information the regression leaves unused)."""
+    d = can - reg
+    prod = reg * d
+    corr = float(np.mean(reg * can) / np.sqrt(np.mean(reg**2) * np.mean(can**2)))
+    se = float(np.std(prod, ddof=1) / np.sqrt(prod.shape[0]))
+    return corr, float(np.mean(prod) / se) if se > 0 else float("nan")
+
+
 def compare(on: MonteCarloReport, off: MonteCarloReport | None, kinds: dict[str, str]) -> str:
     """The table of the module doc, worst ratio first, with the ratio's 95 % band
     (`ratio_band`); a last line counts the failures and the bands above 1."""
@@ -79,25 +96,28 @@ def compare(on: MonteCarloReport, off: MonteCarloReport | None, kinds: dict[str,
                 continue
             ratio = reg[cid][k] / can[cid][k]
             before = reg_off[cid][k] / can[cid][k] if cid in reg_off else float("nan")
-            band = ratio_band(on.errors["regression"][cid][:, k], on.errors["canonical"][cid][:, k])
+            e_r, e_c = on.errors["regression"][cid][:, k], on.errors["canonical"][cid][:, k]
+            band, eff = ratio_band(e_r, e_c), efficiency(e_r, e_c)
             worst.append(
-                (ratio, cid, name, reg[cid][k], can[cid][k], before, spread[cid, name], band)
+                (ratio, cid, name, reg[cid][k], can[cid][k], before, spread[cid, name], band, eff)
             )
     worst.sort(reverse=True)
     lines.append(
         f"{'channel':8} {'parameter':10} {'RMS reg':>11} {'RMS canon':>11} "
-        f"{'reg/canon':>9} {'95% band':>13} {'without':>8} {'spread/σ':>8}"
+        f"{'reg/canon':>9} {'95% band':>13} {'without':>8} {'spread/σ':>8} {'corr':>6} "
+        f"{'mix z':>6}"
     )
-    for ratio, cid, name, r, c, before, sp, (lo, hi) in worst:
+    for ratio, cid, name, r, c, before, sp, (lo, hi), (corr, z) in worst:
         lines.append(
             f"{cid:8} {name:10} {r:11.3e} {c:11.3e} {ratio:9.3f} {lo:6.3f}–{hi:<6.3f} "
-            f"{before:8.3f} {sp:8.3f}"
+            f"{before:8.3f} {sp:8.3f} {corr:6.3f} {z:6.2f}"
         )
     fails = sum(1 for w in worst if w[0] > 1.0)
     above = sum(1 for w in worst if w[7][0] > 1.0)
+    inefficient = sum(1 for w in worst if abs(w[8][1]) > 3.0)
     lines.append(
         f"{fails} of {len(worst)} parameters with regression RMS > canonical RMS; "
-        f"{above} with the whole 95 % band above 1"
+        f"{above} with the whole 95 % band above 1; {inefficient} with |mix z| > 3"
     )
     return "\n".join(lines)
 
