@@ -1,7 +1,7 @@
 """Stand offsets as nuisance parameters: does the regression then beat the canonical method?
 
     .venv/bin/python benchmarks/nuisance.py [--runs 40] [--jobs N] [--seed 1]
-        [--examples bib bdus-d bdus-v] [--varied] [--reference]
+        [--examples bib bdus-d bdus-v] [--varied] [--reference] [--bias-factor 1]
         [--out DIR [--chunk 10] [--report]]
 
 Each example: `runs` simulated calibrations through the real pipeline
@@ -22,6 +22,8 @@ the regression's error, |z| > 3 a measured inefficiency).
 The same runs without estimation are given for reference with `--reference` (the
 "without" column, else nan).
 `--varied` uses benchmarks/montecarlo.py's varied truth instead of the shipped one.
+`--bias-factor F` multiplies the truth's bias instability by F (the service file
+keeps the datasheet figure): a unit above its datasheet.
 `--out DIR` stores the runs in chunks of `--chunk` as they finish
 (DIR/EXAMPLE-TRUTH-on-sSEED-NNNN.pkl, and -off- for the reference, by
 montecarlo_chunked.run_chunks: run k takes `SeedSequence(seed).spawn(runs)[k]`, as in
@@ -55,6 +57,14 @@ def with_estimate(service: ServiceFile) -> ServiceFile:
     """`service` asking for every estimable offset with a common part and an accuracy."""
     names = tuple(n for n in ESTIMABLE if getattr(service.stand.accuracy, n) > 0.0)
     return dataclasses.replace(service, stand=dataclasses.replace(service.stand, estimate=names))
+
+
+def scaled_bias(truth: Truth, factor: float) -> Truth:
+    """`truth` with every channel's bias instability × `factor`."""
+    noise = tuple(
+        dataclasses.replace(n, bias_instability=n.bias_instability * factor) for n in truth.noise
+    )
+    return dataclasses.replace(truth, noise=noise)
 
 
 def rms(report: MonteCarloReport, method: str) -> dict[str, np.ndarray]:
@@ -145,6 +155,7 @@ def main() -> None:
     ap.add_argument("--examples", nargs="+", default=list(EXAMPLES))
     ap.add_argument("--varied", action="store_true", help="the varied truth of montecarlo.py")
     ap.add_argument("--reference", action="store_true", help="also the runs without estimation")
+    ap.add_argument("--bias-factor", type=float, default=1.0, help="truth's σ_b × this")
     ap.add_argument("--out", help="store the runs in chunks in this folder (resumable)")
     ap.add_argument("--chunk", type=int, default=10)
     ap.add_argument("--report", action="store_true", help="only the table of the stored runs")
@@ -158,12 +169,15 @@ def main() -> None:
             from montecarlo import varied_truth  # benchmarks/montecarlo.py beside this file
 
             truth = varied_truth(sf, truth)
+        if args.bias_factor != 1.0:
+            truth = scaled_bias(truth, args.bias_factor)
         t0 = time.perf_counter()
         off: MonteCarloReport | None = None
         if args.out:
             out = Path(args.out)
             out.mkdir(parents=True, exist_ok=True)
             stem = f"{name}-{'varied' if args.varied else 'shipped'}"
+            stem += f"-bias{args.bias_factor:g}" if args.bias_factor != 1.0 else ""
             on = chunked(with_estimate(sf), truth, out / f"{stem}-on-s{args.seed}", args)
             if args.reference:
                 off = chunked(sf, truth, out / f"{stem}-off-s{args.seed}", args)
