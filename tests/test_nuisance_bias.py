@@ -1,12 +1,11 @@
-"""The position-constant bias of the joint fit (strapcal.analysis.nuisance): a unit at its
-datasheet figure keeps the datasheet's σ_b (the per-channel test at level WARN_P,
-strapcal.analysis.uncertainty), a unit 10× above it is read as such."""
+"""The position-constant bias re-estimated in the joint fit (strapcal.analysis.nuisance_bias):
+a unit at its datasheet figure keeps the datasheet's σ_b (the test at level ALPHA),
+a unit 10× above it is read as such."""
 
 from __future__ import annotations
 
 import dataclasses
 
-import numpy as np
 from strapcal.analysis.montecarlo.runs import draw_stand_errors
 from strapcal.analysis.nuisance import stand_offsets
 from strapcal.analysis.uncertainty import combine
@@ -17,25 +16,20 @@ from strapcal.simulate.inmemory import simulated_raw
 from test_nuisance import _setup
 
 
-def _joint_bias(service, truth, specs, seed: int) -> list[tuple[float, float, float | None]]:
-    """Per channel (σ_b used by the joint fit, the datasheet's floor, the per-channel
-    combination's σ_b ⊕ quantisation where its data exceed the datasheet, else
-    None), reading units."""
+def _joint_bias(service, truth, specs, seed: int) -> list[tuple[float, float]]:
+    """Per channel (σ_b used by the joint fit, the datasheet's floor), reading units."""
     common, own = draw_stand_errors(service, seed)
     raw = simulated_raw(service, dataclasses.replace(truth, stand=common, position_stand=own), seed)
     data = collect(service, raw, specs, True)
     specs = with_tick_steps(specs, data)
     static = [p.name for p in service.plan.positions if p.kind == "static"]
     fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path, static)
-    fits, found = combine(service, data, fits, specs, [])
-    above = {c: u.bias_data for c, u in found.items() if u.exceeds}
-    fits, _ = stand_offsets(service, data, fits, [], above)
+    fits, _ = combine(service, data, fits, specs, [])
+    fits, _ = stand_offsets(service, data, fits, [])
     out = []
     for f in fits:
         ch = service.device.channel(f.channel)
-        u = found[f.channel]
-        data = float(np.hypot(u.bias_data, f.quantisation)) if u.exceeds else None
-        out.append((f.position_bias, abs(ch.bias_instability / ch.scale), data))
+        out.append((f.position_bias, abs(ch.bias_instability / ch.scale)))
     return out
 
 
@@ -49,7 +43,7 @@ def test_bias_at_the_datasheet_stays_and_ten_times_is_found() -> None:
     at_floor = [
         b <= floor * (1 + 1e-12)
         for seed in (0, 1)
-        for b, floor, _ in _joint_bias(on, truth, specs, seed)
+        for b, floor in _joint_bias(on, truth, specs, seed)
     ]
     assert sum(at_floor) >= 10, at_floor
     noisy = dataclasses.replace(
@@ -60,7 +54,6 @@ def test_bias_at_the_datasheet_stays_and_ten_times_is_found() -> None:
     )
     kinds = [ch.kind for ch in on.device.channels]
     got = _joint_bias(on, noisy, specs, 0)
-    for kind, (b, floor, data) in zip(kinds, got):
+    for kind, (b, floor) in zip(kinds, got):
         if kind == "gyro":
             assert b >= 4 * floor, got
-            assert data is not None and abs(b - data) <= 1e-12 * data, got

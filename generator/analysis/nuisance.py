@@ -22,28 +22,16 @@ share of the weakest direction: absorbed by the fit's own terms, or acting like
 another), or while the data determine one worse than its prior (√(Ñ⁻¹)_ss > 1:
 its estimate would add more error than it removes). A parameter left out stays a
 random effect with its prior.
-
-The position-constant bias σ_b of each channel in the joint fit is the datasheet's
-floor (⊕ quantisation) unless the data exceed it at the level WARN_P, then the
-data's estimate: both the estimate and the test are the per-channel combination's
-(strapcal.analysis.uncertainty: the statics' mean residuals with the stand's
-patterns projected out, strapcal.analysis.bias_projection), so a channel's σ_b
-is read from the data the same way with the offsets estimated or not. Taking the
-larger of floor and estimate (the per-channel σ) would read about half the runs of
-a unit at its datasheet figure as above it, inflating the σ and moving the GLS
-weights off the optimum; the whitened joint residuals over every position (the
-test used before) carry the bias's share only in the statics' few directions and
-kept the datasheet in 19 of 24 channel-runs of bdus-v at 2× it
-(benchmarks/nuisance_bias_rule.py).
 """
 
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from strapcal import results as R
+from strapcal.analysis.nuisance_bias import channel_bias
 from strapcal.analysis.nuisance_gls import joint_fit, normal_matrix, sources
 from strapcal.analysis.nuisance_maps import channel_maps
 from strapcal.analysis.plan_design import PlanDesign, plan_design
@@ -119,19 +107,16 @@ def stand_offsets(
     data: Collected,
     fits: Sequence[ChannelFit],
     notes: list[str] | None = None,
-    data_bias: Mapping[str, float] | None = None,
 ) -> tuple[list[ChannelFit], R.StandEstimate | None]:
     """`fits` (combined σ, strapcal.analysis.uncertainty) with K, residuals and
     covariance of the joint fit with the stand offsets the service file asks for,
-    and what was estimated; unchanged and None when it asks for none. `data_bias`:
-    channel → the bias instability (reading units) of the channels whose data
-    exceed the datasheet significantly (module doc); the others keep the floor."""
+    and what was estimated; unchanged and None when it asks for none."""
     if not service.stand.estimate:
         return list(fits), None
     design = plan_design(
         service, with_temperature=uses_temperature(service), temperatures=data.mean_temperature
     )
-    return estimate_stand(service, design, fits, notes, data_bias)
+    return estimate_stand(service, design, fits, notes)
 
 
 def estimate_stand(
@@ -139,7 +124,6 @@ def estimate_stand(
     design: PlanDesign,
     fits: Sequence[ChannelFit],
     notes: list[str] | None = None,
-    data_bias: Mapping[str, float] | None = None,
 ) -> tuple[list[ChannelFit], R.StandEstimate | None]:
     """`stand_offsets` on the plan's `design` (strapcal.analysis.plan_design)."""
     asked = list(service.stand.estimate)
@@ -179,14 +163,14 @@ def estimate_stand(
         for s in cand
         if s not in acting
     ]
+    src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i)
     rbar_all = np.concatenate([rbar[i] for i in chans])
-    # σ_b: the floor unless the data exceed it significantly (module doc)
+    # The bias instability again, from the whitened joint residuals (nuisance_bias).
     fits = list(fits)
-    for i in chans:
+    for n, i in enumerate(chans):
         ch = service.device.channel(fits[i].channel)
-        sheet = ch.bias_instability / abs(ch.scale)
-        found = (data_bias or {}).get(fits[i].channel, 0.0)
-        b = float(np.hypot(max(sheet, found), fits[i].quantisation))
+        floor = float(np.hypot(ch.bias_instability / abs(ch.scale), fits[i].quantisation))
+        b = channel_bias(src, n, rbar[i], acting, floor)
         fits[i] = dataclasses.replace(fits[i], position_bias=b)
     src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i)
     names = [STAND_PARAMETERS[s] for s in acting]

@@ -85,8 +85,7 @@ def _calibrate(
     # Every σ from here on is the combined one (strapcal.analysis.uncertainty).
     fits, found = combine(service, data, fits, specs, notes)
     # The stand's common offsets fitted with K where the service file asks for it.
-    above = {c: u.bias_data for c, u in found.items() if u.exceeds}  # the data's σ_b
-    fits, stand_estimate = stand_offsets(service, data, fits, notes, above)
+    fits, stand_estimate = stand_offsets(service, data, fits, notes)
     bar.step()
     logged = data.logged_temperature.record()
     # μ, β, the angles of a row with T features at T_ref, not at 0 K

@@ -57,8 +57,7 @@ WARN_P = 1e-2  # the data's bias instability exceeds the datasheet's at this lev
 class Uncertainty:
     """What the combination found for one channel (reading units): `bias_data` the
     bias instability the residuals show (0: none beyond the model), `bias_used` the
-    σ used, `adequacy` (T, dof, p) (dof 0: not testable), `note` a warning or '';
-    `exceeds` the data exceed the datasheet at the level WARN_P (the note's test)."""
+    σ used, `adequacy` (T, dof, p) (dof 0: not testable), `note` a warning or ''."""
 
     channel: str
     bias_data: float
@@ -66,7 +65,6 @@ class Uncertainty:
     adequacy: tuple[float, int, float]
     stand_covariance: np.ndarray
     note: str = ""
-    exceeds: bool = False
 
 
 def combine(
@@ -128,10 +126,8 @@ def _combine_one(
     )
     bias = max(datasheet, bias_data)
     note = ""
-    exceeds = False
     if bias_data > datasheet and kept.sum() > F:
         if model.datasheet_test(rbar[static], kept[static], datasheet) < WARN_P:
-            exceeds = True
             note = (
                 f"channel {fit.channel}: the static residuals show a bias instability of "
                 f"{bias_data:.3g} reading units, above the datasheet's {datasheet:.3g}; "
@@ -159,7 +155,7 @@ def _combine_one(
         positions=flagged,
         flagged=tuple(r.position for r in flagged if r.flagged),
     )
-    return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note, exceeds)
+    return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note)
 
 
 def _bias_from_data(
