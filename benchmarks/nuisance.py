@@ -28,7 +28,8 @@ keeps the datasheet figure): a unit above its datasheet.
 (DIR/EXAMPLE-TRUTH-on-sSEED-NNNN.pkl, and -off- for the reference, by
 montecarlo_chunked.run_chunks: run k takes `SeedSequence(seed).spawn(runs)[k]`, as in
 one `run_montecarlo`); a stopped run goes on where it stopped, a larger `--runs` adds
-runs, and the table is over every run stored. `--report` only prints that table.
+runs, and the table is over every run stored; `--first K` starts at run K (a second
+process can take the later chunks). `--report` only prints that table.
 """
 
 from __future__ import annotations
@@ -140,7 +141,7 @@ def chunked(
     ctx, notes = make_context(service, truth)
     if not args.report:
         seeds = run_seeds(args.seed, args.runs)
-        run_chunks(prefix, guarded_run, ctx, seeds, args.chunk, args.jobs)
+        run_chunks(prefix, guarded_run, ctx, seeds, args.chunk, args.jobs, args.first)
     estimates = load_chunks(prefix)
     return report_from(ctx, notes, estimates, args.seed) if len(estimates) >= 2 else None
 
@@ -158,6 +159,7 @@ def main() -> None:
     ap.add_argument("--bias-factor", type=float, default=1.0, help="truth's σ_b × this")
     ap.add_argument("--out", help="store the runs in chunks in this folder (resumable)")
     ap.add_argument("--chunk", type=int, default=10)
+    ap.add_argument("--first", type=int, default=0, help="with --out: run chunks from this run on")
     ap.add_argument("--report", action="store_true", help="only the table of the stored runs")
     args = ap.parse_args()
     if args.report and not args.out:
