@@ -53,6 +53,10 @@ def parts_table(name: str, run: int, seed: int) -> str:
         f"{'total':>9} | {'can noise':>9} {'stand':>9} {'model':>9} {'total':>9} | "
         f"{'reg/can':>7}",
     ]
+    est = results.stand_estimate
+    if est is not None:
+        lines[1:1] = [f"estimated {o.name}: {o.value:.3g} ± {o.sigma:.3g}" for o in est.offsets]
+        lines[1:1] = [f"not estimated {lo.name}: {lo.reason}" for lo in est.left_out]
     for pe in results.budget.parameters:
         c = can.get((pe.channel, pe.parameter))
         if c is None:
