@@ -110,8 +110,7 @@ def test_parameter_tables_show_u_U_and_the_dominant_part(results, lang) -> None:
             e = r.budget.parameters[k]
             best = dominant(e, PARAMETER_PARTS)
             assert best is not None
-            word = str(w("part:" + best)).replace(" ", "~")
-            assert f"[{word}~" in t.rows  # the word of the largest part, on one line
+            assert f"[{w('part:' + best)} " in t.rows  # the name of the largest part
             # the largest part really is the largest, and its share is (part/total)²
             assert all(getattr(e, best) >= getattr(e, n) for n in PARAMETER_PARTS)
     shares = [x for x in f.numbers if x.source.startswith("share(")]

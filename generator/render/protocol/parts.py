@@ -31,9 +31,9 @@ def dominant_cell(
         return TypstSafe("\u2014")
     share = (float(getattr(record, best)) / total) ** 2
     text = f.num(share, f"share({source}.{best}, {source}.sigma_total)", "share:%", 3)
-    # One line: Typst's non-breaking space "~" between the words, the share and "%".
-    word = str(w("part:" + best)).replace(" ", "~")
-    return TypstSafe(f"{word}~{text}~%")
+    # The share keeps its "%" (Typst's non-breaking "~"); the part's name may wrap and
+    # hyphenate (ru "температуры" is wider than the column beside a temperature one).
+    return TypstSafe(f"#text(hyphenate: true)[{w('part:' + best)} {text}~%]")
 
 
 def parameter_dominant(r: Results, channel: str, name: str, f: Formatter, w: Words) -> TypstSafe:
