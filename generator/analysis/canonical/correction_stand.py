@@ -20,12 +20,9 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 from strapcal.analysis.canonical.correction import HigherDegree
-from strapcal.analysis.canonical.derivatives import (
-    canonical_formulas,
-    mean_sensitivities,
-    physical_jacobian,
-)
-from strapcal.analysis.canonical.formulas import PHYSICAL_NAMES, STAND_NAMES, alpha_x_fallback
+from strapcal.analysis.canonical.correction_rows import corrected_rows
+from strapcal.analysis.canonical.derivatives import mean_sensitivities
+from strapcal.analysis.canonical.formulas import PHYSICAL_NAMES
 from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset
 from strapcal.analysis.design_products import shared_position_sums, stand_response
@@ -34,7 +31,6 @@ from strapcal.fit.channels import ChannelFit, uses_temperature
 from strapcal.fit.collect import Collected
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
-from strapcal.service.features import linear_features, parse_feature
 from strapcal.service.stand_model import variance_split
 
 
@@ -58,25 +54,10 @@ def joint_stand(
         service, with_temperature=uses_temperature(service), temperatures=data.mean_temperature
     )
     index = {p.name: k for k, p in enumerate(service.plan.positions)}
-    linear = {f.name for f in linear_features()}
-    canon = {p.label: p for p in (*subset.static, *subset.dynamic)}
-    s_nom = np.array([result.stand[n] for n in STAND_NAMES])
-    by_id = {f.channel: f for f in fits}
     out = {}
-    for ch in result.channels:
-        h, fit = higher.get(ch.channel), by_id.get(ch.channel)
-        if h is None or fit is None:
-            continue
-        feats = tuple(parse_feature(f) for f in fit.features)
-        nl = np.array([f not in linear for f in fit.features])
+    for ch, fit, row in corrected_rows(service, fits, subset, result, higher):
+        feats, nl, Ay, A, positions = row.features, row.nonlinear, row.Ay, row.A, row.positions
         ps = shared_position_sums(design, feats, f"channel {fit.channel}")
-        f = canonical_formulas(ch.kind, subset, result.inputs)
-        H = np.asarray(f.dk_dy(np.zeros(len(f.labels)), s_nom), dtype=float)
-        fixed = alpha_x_fallback(ch.k_row, ch.kind, service.device.channel(ch.channel))
-        J = np.asarray(physical_jacobian(ch.kind, fixed)(np.array(ch.k_row)), dtype=float)
-        Ay = J @ H
-        A = Ay @ np.array([h.phi[canon[lb].position] for lb in f.labels])
-        positions = tuple(canon[lb] for lb in f.labels)
         G = mean_sensitivities(immune.stand, positions, np.array(ch.k_row), dict(rates or {}))
         where = np.array([index[p.position] for p in positions])
         sig = np.zeros((len(PHYSICAL_NAMES), len(STAND_PARAMETERS)))
@@ -91,7 +72,7 @@ def joint_stand(
             np.add.at(own.T, where, (Ay * G[:, s]).T)  # …and through its own mean
             var = fc * (own.sum(axis=1) ** 2) + fi * np.sum(own**2, axis=1)
             sig[:, s] = np.sqrt(var) * delta
-        if fixed is not None:
+        if row.fixed is not None:
             sig[PHYSICAL_NAMES.index("alpha_x")] = np.nan
         out[ch.channel] = sig
     return out

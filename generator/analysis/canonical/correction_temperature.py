@@ -33,15 +33,14 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 from strapcal.analysis.canonical.correction import HigherDegree
-from strapcal.analysis.canonical.derivatives import canonical_formulas, physical_jacobian
-from strapcal.analysis.canonical.formulas import PHYSICAL_NAMES, STAND_NAMES, alpha_x_fallback
+from strapcal.analysis.canonical.correction_rows import corrected_rows
+from strapcal.analysis.canonical.formulas import PHYSICAL_NAMES
 from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset
 from strapcal.analysis.plan_design import feature_increment, plan_design, position_sums
 from strapcal.fit.channels import ChannelFit, uses_temperature
 from strapcal.fit.collect import Collected
 from strapcal.service import ServiceFile
-from strapcal.service.features import linear_features, parse_feature
 
 
 def temperature_sensitivities(
@@ -62,30 +61,16 @@ def temperature_sensitivities(
     if design.dT is None:
         return {}
     index = {p.name: k for k, p in enumerate(service.plan.positions)}
-    linear = {f.name for f in linear_features()}
-    canon = {p.label: p for p in (*subset.static, *subset.dynamic)}
-    s_nom = np.array([result.stand[n] for n in STAND_NAMES])
-    by_id = {f.channel: f for f in fits}
     out = {}
-    for ch in result.channels:
-        h, fit = higher.get(ch.channel), by_id.get(ch.channel)
-        if h is None or fit is None:
-            continue
-        feats = tuple(parse_feature(f) for f in fit.features)
-        nl = np.array([f not in linear for f in fit.features])
+    for ch, fit, row in corrected_rows(service, fits, subset, result, higher):
+        feats, nl, Ay, A = row.features, row.nonlinear, row.Ay, row.A
         ps = position_sums(design, feats, f"channel {fit.channel}", fit.fixed)
-        f = canonical_formulas(ch.kind, subset, result.inputs)
-        H = np.asarray(f.dk_dy(np.zeros(len(f.labels)), s_nom), dtype=float)  # eq. 16
-        fixed = alpha_x_fallback(ch.k_row, ch.kind, service.device.channel(ch.channel))
-        J = np.asarray(physical_jacobian(ch.kind, fixed)(np.array(ch.k_row)), dtype=float)
-        Ay = J @ H
-        A = Ay @ np.array([h.phi[canon[lb].position] for lb in f.labels])
         b = feature_increment(feats, design.R, design.dT) @ fit.coefficients  # (m,) per K
         bbar = np.add.reduceat(ps.w * b, ps.starts) / ps.counts  # (P,): b̄_q
         own = A @ ps.gain(b)[:, nl].T  # (7, P): through K̂_nl (δK̂_nl = −g·δT)
-        where = np.array([index[canon[lb].position] for lb in f.labels])
+        where = np.array([index[p.position] for p in row.positions])
         np.add.at(own.T, where, -(Ay * bbar[where]).T)  # …and through φ̄ of the mean
-        if fixed is not None:
+        if row.fixed is not None:
             own[PHYSICAL_NAMES.index("alpha_x")] = np.nan
         out[ch.channel] = own
     return out
