@@ -23,31 +23,14 @@ from pathlib import Path
 
 import numpy as np
 from strapcal.analysis import bias_projection as BP
-from strapcal.analysis.montecarlo.report import MonteCarloReport, _rows, _stack, _units
-from strapcal.analysis.montecarlo.runs import (
-    RunEstimates,
-    draw_stand_errors,
-    printed,
-    run_seeds,
-)
+from strapcal.analysis.montecarlo.runs import calibrated, draw_stand_errors, run_seeds
 from strapcal.cli.montecarlo import montecarlo_text
 from strapcal.errors import StrapcalError
 from strapcal.simulate.inmemory import simulated_raw
 
 sys.path.insert(0, str(Path(__file__).parent))
 from montecarlo import summary  # noqa: E402
-from montecarlo_chunked import _context, load_chunks, run_chunks  # noqa: E402
-
-
-def _calibrated(ctx, raw) -> RunEstimates:  # type: ignore[no-untyped-def]
-    from strapcal.analysis.pipeline import calibrate
-
-    results = calibrate(ctx.service, raw, True, [], ctx.specs, with_budget=False)
-    values, sigmas = printed(results)
-    if ctx.subset is None:
-        values["canonical"], sigmas["canonical"] = {}, {}
-    ref = results.header.parameters_temperature
-    return RunEstimates(values, sigmas, None if ref is None else ref.value)
+from montecarlo_chunked import _context, load_chunks, report_from, run_chunks  # noqa: E402
 
 
 def pair_run(ctx, seeds):  # type: ignore[no-untyped-def]
@@ -57,11 +40,11 @@ def pair_run(ctx, seeds):  # type: ignore[no-untyped-def]
     truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own)
     try:
         raw = simulated_raw(ctx.service, truth, sim_seed)
-        after = _calibrated(ctx, raw)
+        after = calibrated(ctx, raw)
         saved = BP.StaticModel.projection
         BP.StaticModel.projection = lambda self, keep, datasheet: np.eye(int(keep.sum()))
         try:
-            before = _calibrated(ctx, raw)
+            before = calibrated(ctx, raw)
         finally:
             BP.StaticModel.projection = saved
     except StrapcalError as exc:
@@ -70,16 +53,10 @@ def pair_run(ctx, seeds):  # type: ignore[no-untyped-def]
 
 
 def _report(ctx, notes, estimates, label: str, seed: int) -> None:  # type: ignore[no-untyped-def]
-    runs = len(estimates)
-    errors, truth = _stack(ctx, estimates)
-    sigmas = {
-        m: {c: np.array([e.sigmas[m][c] for e in estimates]) for c in estimates[0].sigmas[m]}
-        for m in ("regression", "canonical")
-    }
-    rows = _rows(ctx, errors, sigmas, _units(ctx), runs, truth)
-    degrees = {s.channel: int(s.degree or 0) for s in ctx.specs}
-    report = MonteCarloReport(runs, seed, rows, errors, degrees, notes)
-    print(f"== {label}: {runs} runs, varied truth, stand model {ctx.service.stand.error_model}")
+    report = report_from(ctx, notes, estimates, seed)
+    print(
+        f"== {label}: {report.runs} runs, varied truth, stand model {ctx.service.stand.error_model}"
+    )
     print(summary(report))
     print(montecarlo_text(report))
     print()

@@ -63,6 +63,11 @@ def truth_values(kind: str, row: np.ndarray, nominal: tuple[float, float]) -> np
     return np.array([by[n] for n in NAMES[:5]] + list(angles[0]))
 
 
+def deviation(name: str, value: float, ref: float) -> float:
+    """value − ref in the parameter's unit; angles wrapped (`angle_deviation`)."""
+    return angle_deviation(value, ref) if name.startswith("alpha") else value - ref
+
+
 def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> np.ndarray:
     """(C, 7, 2): per gyro and canonical parameter, the error over the printed σ total
     and truth(0 K) − truth(T_ref) over it (the old value's bias in printed σ)."""
@@ -85,14 +90,8 @@ def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> np.ndarr
         got = {p.name: p for p in ch.parameters}
         for k, name in enumerate(NAMES):
             p = got[name]
-            err = p.value - at_ref[k]
-            if name.startswith("alpha"):
-                err = angle_deviation(p.value, at_ref[k])
-            out[c, k, 0] = err / p.sigma_total
-            shift = at_zero[k] - at_ref[k]
-            if name.startswith("alpha"):
-                shift = angle_deviation(at_zero[k], at_ref[k])
-            out[c, k, 1] = shift / p.sigma_total
+            out[c, k, 0] = deviation(name, p.value, at_ref[k]) / p.sigma_total
+            out[c, k, 1] = deviation(name, at_zero[k], at_ref[k]) / p.sigma_total
     return out
 
 

@@ -31,7 +31,6 @@ from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds
 from strapcal.analysis.pipeline import calibrate
 from strapcal.fit.channels import specs_from_service
 from strapcal.model.kinematics import StandErrors
-from strapcal.model.physical import angle_deviation
 from strapcal.results import CanonicalParameter
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file
@@ -39,7 +38,7 @@ from strapcal.simulate.inmemory import simulated_raw
 from strapcal.simulate.temperature_error import draw_temperature_errors, with_temperature_errors
 from strapcal.simulate.true_row_at import true_linear_row_at
 from strapcal.simulate.truth import Truth, load_truth
-from thermal_canonical_montecarlo import DATA, HEADINGS, NAMES, truth_values
+from thermal_canonical_montecarlo import DATA, HEADINGS, NAMES, deviation, truth_values
 
 Context = tuple[ServiceFile, Truth, str]
 
@@ -76,9 +75,7 @@ def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> np.ndarr
         got = {p.name: p for p in ch.parameters}
         for k, name in enumerate(NAMES):
             p = got[name]
-            err = p.value - at_ref[k]
-            if name.startswith("alpha"):
-                err = angle_deviation(p.value, at_ref[k])
+            err = deviation(name, p.value, at_ref[k])
             out[c, k] = (err, _printed_part(p, part), p.sigma_noise, p.sigma_model, p.sigma_total)
     return out
 

@@ -17,6 +17,7 @@ from strapcal.fit.channels import ChannelFit, ChannelSpec, specs_from_service
 from strapcal.model.angle_views import deltas_from_paper
 from strapcal.model.kinematics import StandErrors
 from strapcal.model.physical import NAMES
+from strapcal.readers import ServiceRawData
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.stand_model import variance_split
@@ -127,14 +128,20 @@ def _arrays(kind: str, got: dict[str, tuple[float, float]]) -> tuple[np.ndarray,
 def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> RunEstimates:
     """Simulate one run and calibrate it as `strapcal calibrate` does (both methods):
     the estimates and the σ its results file would print."""
-    from strapcal.analysis.pipeline import calibrate
-
     sim_seed, stand_seq = seeds
     common, own = draw_stand_errors(ctx.service, stand_seq)
     truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own)
     # the temperature-reading error under the service file's accuracy (none drawn at 0)
     temps = draw_temperature_errors(ctx.service, temperature_seed(stand_seq))
     raw = simulated_raw(ctx.service, with_temperature_errors(truth, temps), sim_seed)
+    return calibrated(ctx, raw)
+
+
+def calibrated(ctx: Context, raw: ServiceRawData) -> RunEstimates:
+    """Calibrate the simulated `raw` data as `strapcal calibrate` does (both methods,
+    no budget): the estimates and the σ its results file would print."""
+    from strapcal.analysis.pipeline import calibrate
+
     results = calibrate(ctx.service, raw, True, [], ctx.specs, with_budget=False)
     values, sigmas = printed(results)
     if ctx.subset is None:
