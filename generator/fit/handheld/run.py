@@ -46,11 +46,13 @@ def fit_handheld(
     acc = [k for k, c in enumerate(chans) if c.kind == "accelerometer"]
     gyr = [k for k, c in enumerate(chans) if c.kind == "gyro"]
     sigma = data.white_sigma()
+    # a failure the data cause names the position's own file (else the service file)
+    sources = {q.position: q.source for q in data.quality if q.source}
     for k in acc + gyr:
         if not sigma[k] > 0.0:
             first = data.statics[0].name  # the data are at fault: name the first static's
-            source = next((q.source for q in data.quality if q.position == first), "")
-            raise StrapcalError(source or service.path, f"position {first}: channel {chans[k].id}",
+            raise StrapcalError(sources.get(first, service.path),
+                                f"position {first}: channel {chans[k].id}",
                                 "no noise in the static positions (constant readings): a "
                                 "stuck or disconnected channel?")  # fmt: skip
     means = np.array([s.mean for s in data.statics])
@@ -64,10 +66,9 @@ def fit_handheld(
     except StrapcalError as err:  # name the face that fits worst, and its data
         bias = np.array([chans[k].bias for k in acc])
         p, size = worst_face(means[:, acc], axes_a, bias, scale_a, service.stand.g)
-        sources = {q.position: q.source for q in data.quality if q.source}
         names = [s.name for s in data.statics]
         raise blamed_face(err, names, p, size, service.stand.g, sources) from None
-    _check_faces(service, data, afit)
+    _check_faces(service, data, afit, sources)
     saturated = {q.position for q in data.quality if q.saturated > 0}
     turns = [t for t in data.turns if t.name not in saturated]
     if notes is not None and len(turns) < len(data.turns):
@@ -97,7 +98,6 @@ def fit_handheld(
     try:
         gfit = fit_gyro(inputs, G0, service.path)
     except StrapcalError as err:  # name the turn that fits worst, and its data
-        sources = {q.position: q.source for q in data.quality if q.source}
         raise blamed(err, inputs, G0, [t.name for t in turns], sources) from None
     # the turns also fix the angles between the faces (strapcal.fit.handheld.joint)
     statics = Statics(means[:, acc], sigma[acc] ** 2 / counts[:, None], service.stand.g, sign,
@@ -114,7 +114,9 @@ def fit_handheld(
     )
 
 
-def _check_faces(service: ServiceFile, data: HandheldData, fit: AccelFit) -> None:
+def _check_faces(
+    service: ServiceFile, data: HandheldData, fit: AccelFit, sources: dict[str, str]
+) -> None:
     """Each static face's fitted up direction within 5 σ (at least 15°) of its nominal
     one, σ the placement error ⊕ the fitted direction's own σ (a weakly determined
     triad moves every face with it): a face more off is a wrong face in the plan."""
@@ -127,9 +129,8 @@ def _check_faces(service: ServiceFile, data: HandheldData, fit: AccelFit) -> Non
         tilt = math.acos(max(-1.0, min(1.0, float(u @ up))))
         if tilt > limit:
             # the data or the plan is wrong: name the position's data, and the plan's line
-            source = next((q.source for q in data.quality if q.position == p.name), "")
             raise StrapcalError(
-                source or service.path,
+                sources.get(p.name, service.path),
                 f"position {p.name}",
                 f"the calibrated up direction is {math.degrees(tilt):.1f} deg from the "
                 f"position's face ({service.path} line {p.line}), more than "
