@@ -37,7 +37,8 @@ from strapcal.analysis.canonical.correction_rows import corrected_rows
 from strapcal.analysis.canonical.formulas import PHYSICAL_NAMES
 from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset
-from strapcal.analysis.plan_design import feature_increment, plan_design, position_sums
+from strapcal.analysis.design_products import shared_position_sums, stand_response
+from strapcal.analysis.plan_design import plan_design
 from strapcal.fit.channels import ChannelFit, uses_temperature
 from strapcal.fit.collect import Collected
 from strapcal.service import ServiceFile
@@ -64,8 +65,8 @@ def temperature_sensitivities(
     out = {}
     for ch, fit, row in corrected_rows(service, fits, subset, result, higher):
         feats, nl, Ay, A = row.features, row.nonlinear, row.Ay, row.A
-        ps = position_sums(design, feats, f"channel {fit.channel}", fit.fixed)
-        b = feature_increment(feats, design.R, design.dT) @ fit.coefficients  # (m,) per K
+        ps = shared_position_sums(design, feats, f"channel {fit.channel}", fit.fixed)
+        b = stand_response(design, feats, fit.coefficients, None)  # (m,) per K
         bbar = np.add.reduceat(ps.w * b, ps.starts) / ps.counts  # (P,): b̄_q
         own = A @ ps.gain(b)[:, nl].T  # (7, P): through K̂_nl (δK̂_nl = −g·δT)
         where = np.array([index[p.position] for p in row.positions])
