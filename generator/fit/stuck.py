@@ -73,27 +73,53 @@ class Runs:
         n = readings.shape[0]
         if n == 0:
             return
-        for c in range(self.channels):
-            x = readings[:, c]
-            d = np.diff(x) if self._last is None else np.diff(np.r_[self._last[c], x])
-            with np.errstate(invalid="ignore", over="ignore"):
-                self.diff_sq[c] += float((d**2).sum())
-                moved = np.abs(d[d != 0])
-            if moved.size:
-                self.step[c] = min(self.step[c], float(moved.min()))
-            cut = np.flatnonzero(x[1:] != x[:-1]) + 1
-            starts = np.r_[0, cut]
-            lens = np.diff(np.r_[starts, n])
-            first, first_t = self.n + starts, time[starts].astype(float)
-            if self._last is not None and x[0] == self._last[c]:
-                lens[0] += self._cur[c]
-                first[0], first_t[0] = self._cur_start[c], self._cur_time[c]
-            counted = np.where(np.isin(x[starts], self.skip[c]), 0, lens)
-            k = int(np.argmax(counted))
+        C = self.channels
+        if C == 0:  # nothing to test
+            self._last = readings[-1].copy()
+            self.n += n
+            return
+        # Channel-major rows, contiguous: each channel's sums are then the same
+        # pairwise sums as over that channel alone.
+        X = np.ascontiguousarray(readings.T)
+        with np.errstate(invalid="ignore", over="ignore"):
+            d = (
+                np.diff(X, axis=1)
+                if self._last is None
+                else np.diff(np.hstack([self._last[:, None], X]), axis=1)
+            )
+            self.diff_sq += (d**2).sum(axis=1)
+            moved = np.where(d != 0, np.abs(d), np.inf).min(axis=1, initial=np.inf)
+        # min(step, moved) as Python's min: a NaN among the steps leaves the step as it was.
+        self.step = np.where(moved < self.step, moved, self.step)
+        # Runs of the flattened channel-major readings, a new run at each channel's start.
+        flat = X.ravel()
+        new = np.empty(C * n, dtype=bool)
+        new[0] = True
+        np.not_equal(flat[1:], flat[:-1], out=new[1:])
+        new[::n] = True
+        starts = np.flatnonzero(new)
+        lens = np.diff(np.r_[starts, C * n])
+        chan, at = np.divmod(starts, n)
+        first, first_t = self.n + at, time[at].astype(float)
+        values = flat[starts]
+        lead = np.flatnonzero(at == 0)  # each channel's first run (one a channel)
+        last_run = np.r_[lead[1:], len(starts)] - 1
+        if self._last is not None:
+            carry = lead[X[:, 0] == self._last]
+            c = chan[carry]
+            lens[carry] += self._cur[c]
+            first[carry], first_t[carry] = self._cur_start[c], self._cur_time[c]
+        skip = np.asarray(self.skip, dtype=float).reshape(C, 2)
+        at_limit = (values == skip[chan, 0]) | (values == skip[chan, 1])
+        counted = np.where(at_limit, 0, lens)
+        for c in range(C):
+            lo, hi = lead[c], last_run[c] + 1
+            k = lo + int(np.argmax(counted[lo:hi]))
             if counted[k] > self.length[c]:
                 self.length[c], self.start[c] = counted[k], first[k]
-                self.start_time[c], self.value[c] = first_t[k], x[starts[k]]
-            self._cur[c], self._cur_start[c], self._cur_time[c] = lens[-1], first[-1], first_t[-1]
+                self.start_time[c], self.value[c] = first_t[k], values[k]
+        end = last_run
+        self._cur, self._cur_start, self._cur_time = lens[end], first[end], first_t[end]
         self._last = readings[-1].copy()
         self.n += n
 

@@ -64,6 +64,7 @@ def kebab(name: str) -> str:
     return name.replace("_", "-")
 
 
+@functools.cache
 def record_tag(cls: type) -> str:
     """XML element name of a record in a tuple ("ChannelFit" -> "channel-fit")."""
     return re.sub(r"(?<!^)(?=[A-Z])", "-", cls.__name__).lower()
@@ -148,6 +149,9 @@ def _is_number(x: Any) -> bool:
 
 def _format_scalar(value: Any, spec: FieldSpec, where: str) -> str:
     typ = spec.type
+    if typ is float and isinstance(value, float):  # the common case (np.float64 is a float)
+        text = float.__repr__(value)
+        return _SPECIAL.get(text, text)
     if typ is bool and isinstance(value, (bool, np.bool_)):
         return "true" if value else "false"
     if (
@@ -167,6 +171,15 @@ def _format_scalar(value: Any, spec: FieldSpec, where: str) -> str:
 
 def _float_list(values: Any, spec: FieldSpec, where: str) -> str:
     items = tuple(values)
+    try:  # every item a float (np.float64 is one): repr each, in C (~30 000 a file)
+        text = " ".join(map(float.__repr__, items))
+    except TypeError:  # an int, another NumPy type, or not a number: checked below
+        pass
+    else:
+        if spec.length is not None and len(items) != spec.length:
+            raise TypeError(f"{where}: {spec.name} has {len(items)} values, not {spec.length}")
+        # repr writes no "n" but in nan and inf: the rare list that holds one is mapped.
+        return " ".join(_SPECIAL.get(t, t) for t in text.split(" ")) if "n" in text else text
     if not all(_is_number(v) for v in items):
         raise TypeError(f"{where}: {spec.name} holds a value that is not a float")
     if spec.length is not None and len(items) != spec.length:
