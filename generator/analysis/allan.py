@@ -152,14 +152,30 @@ def _position_curves(
     rate: float,
     m: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Both curves of one position's (n, C) readings on the factors m, (T, C) each."""
-    T, C = m.shape[0], samples.shape[1]
+    """Both curves of one position's (n, C) readings on the factors m, (T, C) each.
+
+    All channels at once, one integrated series each (channel-major rows): every
+    value is the one `_adev_from_phase` and `_std_mean_at` give for that channel
+    alone (the same pairwise sums, the same dot product per row)."""
+    T, (n, C) = m.shape[0], samples.shape
     adev, smean = np.full((T, C), np.nan), np.full((T, C), np.nan)
-    for c in range(C):
-        y = samples[:, c]
-        if y.shape[0] >= 3:
-            adev[:, c] = _adev_from_phase(_phase(y), m)[0]
-            smean[:, c] = _std_mean_at(y, m)[0]
+    if n < 3:
+        return adev, smean
+    Y = np.ascontiguousarray(samples.T)
+    S = np.empty((C, n + 1))  # _phase of each channel
+    S[:, 0] = 0.0
+    np.cumsum(Y - Y.mean(axis=1, keepdims=True), axis=1, out=S[:, 1:])
+    n_phase = n + 1
+    n_terms = np.maximum(n_phase - 2 * m, 0)
+    blocks = n // m
+    for k, mk in enumerate(m):
+        if n_terms[k] >= 2:  # Allan: second differences of the phase
+            d = S[:, 2 * mk :] - 2.0 * S[:, mk : n_phase - mk] + S[:, : n_phase - 2 * mk]
+            dots = np.array([np.dot(row, row) for row in d])
+            adev[k] = np.sqrt(dots / (2.0 * n_terms[k])) / mk
+        if blocks[k] >= 2:  # σ of the m-sample block means
+            means = np.diff(S[:, : blocks[k] * mk + 1 : mk], axis=1) / mk
+            smean[k] = np.std(means, axis=1, ddof=1)
     return adev, smean
 
 
