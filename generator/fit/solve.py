@@ -163,10 +163,12 @@ def position_residuals(
     ch = n_features + np.asarray(channels, dtype=int)
     K = K.reshape(len(cols), len(ch))
     mean_res = part.mean[ch] - part.mean[cols] @ K
-    Mcc = part.M2[np.ix_(cols, cols)]
+    # The blocks np.ix_ selects, indexed directly: this runs once per position and fold.
+    rows = np.asarray(cols)[:, None]
+    Mcc = part.M2[rows, rows.T]
     within = (
         part.M2[ch, ch]
-        - 2.0 * np.sum(K * part.M2[np.ix_(cols, ch)], axis=0)
+        - 2.0 * np.sum(K * part.M2[rows, ch], axis=0)
         + np.sum(K * (Mcc @ K), axis=0)
     )
     # Rounding can leave a tiny negative within-position sum for exact data.
