@@ -31,7 +31,7 @@ from collections.abc import Sequence
 import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.chunk_checks import all_finite, is_constant
-from strapcal.fit.feature_plan import FeaturePlan, nominal_input_scale, power_of_two
+from strapcal.fit.feature_plan import FeaturePlan, feature_scale, nominal_input_scale, power_of_two
 from strapcal.fit.moments import NormalStats, PositionStats, combine
 from strapcal.fit.readings_block import ReadingsBlock, boundary_differences, row_dots
 from strapcal.fit.shifted_block import ShiftedPlan
@@ -99,8 +99,7 @@ class Accumulator:
     @property
     def feature_scale(self) -> np.ndarray:
         """Per union feature: φ_j = φ̃_j · feature_scale[j] (SI units of φ_j)."""
-        s = np.asarray(self.input_scale)
-        return np.array([np.prod(s ** np.asarray(f.exponents)) for f in self.features])
+        return feature_scale(self.input_scale, self.features)
 
     @property
     def positions(self) -> tuple[str, ...]:

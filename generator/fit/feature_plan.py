@@ -7,6 +7,8 @@ built as its parent (one factor fewer) times one scaled input, one multiply per 
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from strapcal.service.features import INPUTS, Feature
 
@@ -23,6 +25,18 @@ def nominal_input_scale(g: float, max_rate: float, temperature: float = 1.0) -> 
     for ω, `temperature` (K) for T, each rounded up to a power of two."""
     sa, sw, sT = power_of_two(g), power_of_two(max_rate), power_of_two(temperature)
     return (sa, sa, sa, sw, sw, sw, sT)
+
+
+def feature_scale(input_scale: tuple[float, ...], features: tuple[Feature, ...]) -> np.ndarray:
+    """Per feature, Π s_k^e_k: φ_j = φ̃_j · scale[j] (SI units of φ_j) for inputs scaled by
+    `input_scale` (a_x..w_z, T; SI). A fresh array each call."""
+    return _feature_scale(input_scale, features).copy()
+
+
+@lru_cache(maxsize=16)  # asked for ~1000 times a calibration (each canonical term)
+def _feature_scale(input_scale: tuple[float, ...], features: tuple[Feature, ...]) -> np.ndarray:
+    s = np.asarray(input_scale)
+    return np.array([np.prod(s ** np.asarray(f.exponents)) for f in features])
 
 
 def parent(f: Feature) -> tuple[Feature, int]:
