@@ -178,22 +178,19 @@ def _entries(
     jac = model_jacobians(service.stand, ch.kind, "instant", cache_dir)
     sv = StandValues.from_stand(service.stand, chi)
     d_stand, d_chan = mean_sensitivities(jac, sv, values, grid)
+    positions = service.plan.positions
+    deltas = np.array([stand_deltas(service.stand.accuracy, rate_of(p)) for p in positions])
+    # Element by element as per position; each row's norm is its own dot product, as
+    # np.linalg.norm takes it (the same bits, without its overhead on 8 values).
+    DS = np.abs(d_stand[: len(positions)] * deltas)  # Eq. 12
+    DK = np.abs(d_chan[: len(positions)] * dp)  # Eq. 13
     out = []
-    for k, p in enumerate(service.plan.positions):
-        ds = np.abs(d_stand[k] * stand_deltas(service.stand.accuracy, rate_of(p)))  # Eq. 12
-        dk = np.abs(d_chan[k] * dp)  # Eq. 13
-        s_r, s_k = float(np.linalg.norm(ds)), float(np.linalg.norm(dk))
+    for p, ds, dk in zip(positions, DS, DK):
+        s_r, s_k = float(np.sqrt(ds.dot(ds))), float(np.sqrt(dk.dot(dk)))
         total = float(np.sqrt(s_r**2 + s_k**2 + noise**2))  # Eq. 11, 15
         out.append(
             BudgetEntry(
-                p.name,
-                ch.id,
-                s_r,
-                tuple(float(x) for x in ds),
-                s_k,
-                tuple(float(x) for x in dk),
-                noise,
-                total,
+                p.name, ch.id, s_r, tuple(ds.tolist()), s_k, tuple(dk.tolist()), noise, total
             )
         )
     return out
