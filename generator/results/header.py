@@ -167,4 +167,6 @@ class PositionQuality:
     @classmethod
     def from_quality(cls, q: Quality) -> PositionQuality:
         """A frozen copy of a reader's `Quality` record."""
-        return cls(**dataclasses.asdict(q))
+        # Every field is a str or an int: a field-by-field copy is asdict's, without
+        # its deep copy (210 positions a calibration).
+        return cls(**{f.name: getattr(q, f.name) for f in dataclasses.fields(q)})
