@@ -148,22 +148,21 @@ def _build(service: ServiceFile, chi: float, temps: dict[str, float] | None) -> 
     # Where the data logs the table angle, the fit takes the turning rate from it
     # (strapcal.fit.collect): a rate or turn-angle error of the stand does not enter.
     immune = {"rate", "chi"} if logs_table_angle(service) else set()
-    dR = []
-    for name in STAND_PARAMETERS:
+    dR = np.zeros((len(STAND_PARAMETERS), *R.shape))  # filled in place: no 6 MB stack copy
+    for k, name in enumerate(STAND_PARAMETERS):
         if name in immune:
-            dR.append(np.zeros_like(R))
             continue
         # R is linear in g and Ω_E: any step is exact, one of 0 (a bench without
         # Earth rate) is not a step.
         h = _STEP * (scale.get(name, 1.0) or 1.0)
         plus = _plan_inputs(service, samples, chi, StandErrors(**{name: h}))
         minus = _plan_inputs(service, samples, chi, StandErrors(**{name: -h}))
-        dR.append((plus - minus) / (2.0 * h))
+        np.divide(np.subtract(plus, minus, out=dR[k]), 2.0 * h, out=dR[k])
     dT = None
     if temps is not None:  # the fit reads T into R's last column as it is logged or set
         dT = np.zeros_like(R)
         dT[:, -1] = 1.0
-    return PlanDesign(R, weight, np.stack(dR), position, dT)
+    return PlanDesign(R, weight, dR, position, dT)
 
 
 def feature_increment(features: Sequence[Feature], R: np.ndarray, dR: np.ndarray) -> np.ndarray:
