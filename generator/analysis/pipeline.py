@@ -13,7 +13,6 @@ from pathlib import Path
 
 from strapcal import results as R
 from strapcal.analysis.budget.section import budget_section
-from strapcal.analysis.handheld import handheld_results
 from strapcal.analysis.nuisance import stand_offsets
 from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
 from strapcal.analysis.uncertainty import annotate, combine
@@ -72,6 +71,8 @@ def _calibrate(
     with_budget: bool,
 ) -> R.Results:
     if service.plan.kind == "hand-held":  # no stand: strapcal.analysis.handheld
+        from strapcal.analysis.handheld import handheld_results  # its modules only here
+
         return handheld_results(service, raw, _test_date(raw), notes)[0]
     specs = list(specs) if specs is not None else specs_from_service(service)
     data = collect(service, raw, specs, quiet)
