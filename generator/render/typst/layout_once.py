@@ -3,7 +3,10 @@
 The protocol needs the signature boxes' positions in its own PDF keywords, so it
 is laid out twice: once to query the boxes, once with the keywords filled in.
 Keywords do not change the layout, and one `typst.Compiler` keeps its memoised
-layout between the two calls, so the second pass mostly exports the PDF. The
+layout between the two calls, so the second pass mostly exports the PDF, provided
+the keywords' `set document` rule comes after the content: a set rule styles
+everything after it, so one at the top changes every element's styles and Typst lays
+the whole document out again (bib protocol: 0.37 s CPU again instead of 0.09 s). The
 bytes are those of `compile.signature_boxes` followed by `compile.compile_pdf`
 on the same source (a test compares them); the checks are the same as
 `compile_pdf`'s (warnings, font warnings, missing glyphs).
