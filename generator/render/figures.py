@@ -58,6 +58,10 @@ def _svg(fig: Figure, decimal: str = ".") -> bytes:
     """Serialise `fig` as SVG with no date and no creator line; `decimal` the
     decimal sign of the tick labels."""
     decimal_ticks(fig, decimal)
+    # `tight_layout()` leaves a placeholder layout engine, and with any engine set
+    # savefig draws the whole figure once more (no output) before the real draw:
+    # a third of the figure's time. The layout is already done, so drop it.
+    fig.set_layout_engine(None)
     buf = io.BytesIO()
     # dpi only affects rasterized artists (the residual scatter).
     fig.savefig(buf, format="svg", dpi=150, metadata={"Date": None, "Creator": None})
