@@ -53,6 +53,7 @@ DRAWING_CODE = (
     "render/symbols.py",
     "render/mathtext_memo.py",
     "render/mathtext_store.py",
+    "render/text_metrics.py",
     "render/figure_cache.py",
 )
 FIGURE = SignedFormat("<!-- strapcal-figure", " -->", "fig\0")

@@ -25,6 +25,7 @@ from matplotlib.projections.polar import PolarAxes
 from strapcal.render.figure_cache import svg_cached
 from strapcal.render.figure_style import decimal_ticks, legend_below, value_scale
 from strapcal.render.mathtext_memo import share_parses
+from strapcal.render.text_metrics import share_svg_metrics
 
 if TYPE_CHECKING:
     from matplotlib.typing import RcKeyType
@@ -45,6 +46,7 @@ _RC: dict[RcKeyType, Any] = {
 _SIZE = (6.3, 3.4)  # inches: the A4 text width of lib.typ at 100 %
 _CYCLE_STYLES = ("-", "--", ":", "-.")
 share_parses()  # one mathtext parse per expression, not per renderer
+share_svg_metrics()  # one measurement per text, not per renderer
 
 
 def _new_figure(size: tuple[float, float] = _SIZE) -> Figure:
