@@ -25,6 +25,7 @@ from matplotlib.projections.polar import PolarAxes
 from strapcal.render.figure_cache import svg_cached
 from strapcal.render.figure_style import decimal_ticks, legend_below, value_scale
 from strapcal.render.mathtext_memo import share_parses
+from strapcal.render.text_metrics import share_svg_metrics
 
 if TYPE_CHECKING:
     from matplotlib.typing import RcKeyType
@@ -45,6 +46,7 @@ _RC: dict[RcKeyType, Any] = {
 _SIZE = (6.3, 3.4)  # inches: the A4 text width of lib.typ at 100 %
 _CYCLE_STYLES = ("-", "--", ":", "-.")
 share_parses()  # one mathtext parse per expression, not per renderer
+share_svg_metrics()  # one measurement per text, not per renderer
 
 
 def _new_figure(size: tuple[float, float] = _SIZE) -> Figure:
@@ -58,6 +60,10 @@ def _svg(fig: Figure, decimal: str = ".") -> bytes:
     """Serialise `fig` as SVG with no date and no creator line; `decimal` the
     decimal sign of the tick labels."""
     decimal_ticks(fig, decimal)
+    # `tight_layout()` leaves a placeholder layout engine, and with any engine set
+    # savefig draws the whole figure once more (no output) before the real draw:
+    # a third of the figure's time. The layout is already done, so drop it.
+    fig.set_layout_engine(None)
     buf = io.BytesIO()
     # dpi only affects rasterized artists (the residual scatter).
     fig.savefig(buf, format="svg", dpi=150, metadata={"Date": None, "Creator": None})
