@@ -1,6 +1,6 @@
 """The Monte Carlo of `benchmarks/montecarlo.py` in chunks that survive an interruption.
 
-    .venv/bin/python benchmarks/montecarlo_chunked.py run EXAMPLE --out DIR
+    .venv/bin/python benchmarks/montecarlo_chunked.py run EXAMPLE|FOLDER --out DIR
         [--runs 200] [--chunk 10] [--seed 1] [--jobs 2] [--shipped]
     .venv/bin/python benchmarks/montecarlo_chunked.py report EXAMPLE --out DIR [--shipped]
 
@@ -9,7 +9,9 @@
 chunks of `chunk`, each stored as DIR/EXAMPLE-kind-NNNN.pkl as soon as it is done
 (one run's estimates and the σ its results file prints, both methods). `report`
 reads every stored chunk and prints the table of `benchmarks/montecarlo.py` over
-the runs done so far, with their number. Chunks are independent runs; the report
+the runs done so far, with their number. FOLDER (instead of a bundled example's
+name) holds a device's service.xml and truth.xml, e.g. benchmarks/devices/skew5;
+its runs are stored under the folder's name. Chunks are independent runs; the report
 is the one a single call over the same runs would give.
 """
 
@@ -45,9 +47,19 @@ def guarded_run(ctx, seeds):  # type: ignore[no-untyped-def]
         return f"{exc}"
 
 
+def _files(name: str) -> tuple[Path, Path]:
+    """(service, truth) of a bundled example, or of a folder holding service.xml and
+    truth.xml (a device outside examples/, e.g. benchmarks/devices/skew5)."""
+    folder = Path(name)
+    if folder.is_dir():
+        return folder / "service.xml", folder / "truth.xml"
+    return example_file(name, "service.xml"), example_file(name, "truth.xml")
+
+
 def _context(name: str, shipped: bool):  # type: ignore[no-untyped-def]
-    sf = load_service_file(str(example_file(name, "service.xml")))
-    truth = load_truth(str(example_file(name, "truth.xml")), sf)
+    service, truth_file = _files(name)
+    sf = load_service_file(str(service))
+    truth = load_truth(str(truth_file), sf)
     if not shipped:
         truth = varied_truth(sf, truth)
     return make_context(sf, truth)
@@ -111,18 +123,17 @@ def main() -> None:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     ctx, notes = _context(args.example, args.shipped)
+    label = Path(args.example).name  # a folder's name, or the example's
     if args.what == "run":
-        prefix = out / f"{args.example}-{kind}-s{args.seed}"
+        prefix = out / f"{label}-{kind}-s{args.seed}"
         run_chunks(prefix, guarded_run, ctx, run_seeds(args.seed, args.runs), args.chunk, args.jobs)
         return
-    estimates = load_chunks(out / f"{args.example}-{kind}-s{args.seed}")
+    estimates = load_chunks(out / f"{label}-{kind}-s{args.seed}")
     runs = len(estimates)
     if runs < 2:
-        raise SystemExit(f"{args.example}: {runs} runs stored, need at least 2")
+        raise SystemExit(f"{label}: {runs} runs stored, need at least 2")
     report = report_from(ctx, notes, estimates, args.seed)
-    print(
-        f"== {args.example}: {runs} runs, {kind} truth, stand model {ctx.service.stand.error_model}"
-    )
+    print(f"== {label}: {runs} runs, {kind} truth, stand model {ctx.service.stand.error_model}")
     print(summary(report))
     print(montecarlo_text(report))
 
