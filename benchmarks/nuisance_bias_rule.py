@@ -8,9 +8,8 @@ truth's bias instability × `bias-factor`, the service file's datasheet figure
 unchanged) are calibrated once each. Per run and channel it prints the σ_b
 (reading units) of the main path (strapcal.analysis.uncertainty: the larger of the
 datasheet and the projected estimate, strapcal.analysis.bias_projection) and of the
-joint fit (strapcal.analysis.nuisance_bias: the datasheet unless the whitened joint
-residuals over every position exceed it at the 1 % level, then their root), against
-the truth's. The last lines
+joint fit (strapcal.analysis.nuisance_bias: the same rule with the estimated offsets'
+patterns projected out), against the truth's. The last lines
 count, per path, the channel-runs that kept the datasheet figure.
 """
 

@@ -1,6 +1,6 @@
 """The fit's share of a position-constant offset in each position's mean residual
 (strapcal.analysis.bias_moments) and the method-of-moments bias instability built
-on it (strapcal.analysis.uncertainty._bias_from_data).
+on it (strapcal.analysis.bias_projection.bias_from_data).
 
 Plan: a few short statics beside many long turns, as bdus-d has: there the count
 P_s·(1 − F/P) the estimate used to divide by is far from Σ_s c_s.
@@ -10,8 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 from strapcal.analysis.bias_moments import residual_shares
-from strapcal.analysis.bias_projection import static_model
-from strapcal.analysis.uncertainty import _bias_from_data
+from strapcal.analysis.bias_projection import bias_from_data, static_model
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.service.features import evaluate, feature_set
 
@@ -104,7 +103,7 @@ def test_bias_instability_estimate_is_unbiased() -> None:
         N = X @ K + b[pos] + sigma_w * rng.standard_normal(X.shape[0])
         r = N - X @ (inv @ (X.T @ N))
         rbar = np.array([r[pos == k].mean() for k in range(len(plan))])
-        s, kept = _bias_from_data(rbar, base, static, model, 0.0, 50.0)
+        s, kept = bias_from_data(rbar, base, static, model, 0.0, 50.0)
         assert kept.sum() == static.sum()
         got.append(s**2)
     # E[s²] = σ_b² up to the clipping at 0 (rare at this σ_b/σ_w): within 3 standard

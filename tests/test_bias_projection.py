@@ -1,5 +1,5 @@
 """The data's bias instability with the stand's patterns projected out
-(strapcal.analysis.bias_projection, strapcal.analysis.uncertainty._bias_from_data).
+(strapcal.analysis.bias_projection, strapcal.analysis.bias_projection.bias_from_data).
 
 A stand error at a turning position moves the fitted row and leaves the same few
 patterns in every static's mean residual; the plain sum of squares took them for
@@ -13,8 +13,9 @@ import dataclasses
 import numpy as np
 import pytest
 from strapcal.analysis import bias_projection as BP
+from strapcal.analysis.bias_projection import bias_from_data
 from strapcal.analysis.montecarlo.runs import draw_stand_errors
-from strapcal.analysis.uncertainty import _bias_from_data, combine
+from strapcal.analysis.uncertainty import combine
 from strapcal.cli.demo import example_file
 from strapcal.fit.channels import fit_channels, specs_from_service
 from strapcal.fit.collect import collect
@@ -112,6 +113,6 @@ def test_masking_still_drops_a_fault() -> None:
     r[4] += 100.0
     base = np.diag(model.other).copy()
     static = np.ones(S, dtype=bool)
-    s, kept = _bias_from_data(r, base, static, model, 1.0, 3.0)
+    s, kept = bias_from_data(r, base, static, model, 1.0, 3.0)
     assert not kept[4] and kept.sum() == S - 1
     assert s < 3.0  # the fault did not widen σ_b (it alone would give ≈ 100/√17 ≈ 24)

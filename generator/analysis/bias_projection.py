@@ -27,6 +27,13 @@ datasheet's σ_b (C₀ = σ_ds²·U + O). k = 0 (the plain sum of squares) is on
 candidates, so a plan with few statics, where each direction projected out costs a
 degree of freedom the estimate needs, keeps the plain form; at most n − 2 of n
 statics are given up.
+
+Where the fit estimates some of the stand's common offsets (strapcal.analysis.nuisance:
+the joint design), their patterns over the statics (`fixed`, columns) are unknown
+constants, not draws from a prior: M is then built in the complement of their span
+(M·fixed = 0, whatever the offsets are), the choice of k as above inside it. s² stays
+unbiased for any value of the estimated offsets, at the cost of one degree of freedom
+per offset.
 """
 
 from __future__ import annotations
@@ -48,24 +55,32 @@ class StaticModel:
     """The statics' mean-residual covariances under the model (module doc), over
     the fit's static rows: `unit` U per unit σ_b² (dimensionless), `other` O and
     its stand part `stand` (reading units²); `limit` the most directions projected
-    out (the row's estimated coefficients and the common patterns)."""
+    out (the row's estimated coefficients and the common patterns); `fixed` (S, e)
+    the patterns of the common offsets the fit estimates (module doc), None: none."""
 
     unit: np.ndarray
     other: np.ndarray
     stand: np.ndarray
     limit: int
+    fixed: np.ndarray | None = None
 
     def projection(self, keep: np.ndarray, datasheet: float) -> np.ndarray:
         """M over the statics `keep` (bool, this model's order): the k that
         minimises the predicted relative variance at σ_b = `datasheet` (module doc),
         k at most `limit` (the patterns a shift of the row leaves span no more than
-        its coefficients) and n − 2."""
+        its coefficients) and n − 2; with `fixed` patterns, inside their complement
+        (M·fixed = 0, n then the complement's dimension)."""
         S = np.ix_(keep, keep)
-        U, T = self.unit[S], self.stand[S]
-        n = int(keep.sum())
+        U, T, Ot = self.unit[S], self.stand[S], self.other[S]
+        B = None if self.fixed is None else complement_basis(self.fixed[keep])
+        if B is not None:
+            if B.shape[1] == 0:
+                return np.zeros((int(keep.sum()),) * 2)  # nothing left to estimate from
+            U, T, Ot = B.T @ U @ B, B.T @ T @ B, B.T @ Ot @ B
+        n = U.shape[0]
         lam, vec = np.linalg.eigh(T)
         V = vec[:, np.argsort(lam)[::-1]]
-        C = V.T @ (datasheet**2 * U + self.other[S]) @ V  # C₀ in the eigenbasis
+        C = V.T @ (datasheet**2 * U + Ot) @ V  # C₀ in the eigenbasis
         u = np.cumsum(np.diag(V.T @ U @ V))  # tr(P_k·U), P_k = V_k·V_kᵀ
         c2 = np.cumsum(np.sum(C * C, axis=1))  # tr(P_k·C₀²)
         # tr((M_k·C₀)²) = tr(C₀²) − 2·tr(P_k·C₀²) + ‖C₀[:k, :k]‖², all k at once
@@ -80,7 +95,8 @@ class StaticModel:
             var = 2.0 * float(square) / den**2  # Var(rᵀMr)/tr(MU)²
             if var < best_var:
                 best, best_var = k, var
-        return np.eye(n) - V[:, :best] @ V[:, :best].T
+        M = np.eye(n) - V[:, :best] @ V[:, :best].T
+        return M if B is None else B @ M @ B.T
 
     def estimate(self, r: np.ndarray, keep: np.ndarray, datasheet: float) -> float:
         """s² (reading units², may be < 0) of the module doc over the statics `keep`,
@@ -109,19 +125,66 @@ class StaticModel:
         return float(chdtrc(dof, float(x @ M @ x) / g))
 
 
+def _unit_columns(span: np.ndarray) -> np.ndarray:
+    """`span`'s non-zero columns scaled to unit norm, so a column of small values (the
+    Earth rate's share of a static's features) counts like any other."""
+    norms = np.linalg.norm(span, axis=0)
+    return span[:, norms > 0] / norms[norms > 0]
+
+
 def complement(span: np.ndarray) -> np.ndarray:
     """(n, n) the orthogonal projection onto the complement of the column span of
-    `span` (n, k), dimensionless; the identity for k = 0 or an all-zero span. Each
-    column is scaled to unit norm first, so a column of small values (the Earth
-    rate's share of a static's features) counts like any other."""
+    `span` (n, k), dimensionless; the identity for k = 0 or an all-zero span (each
+    column scaled to unit norm first, `_unit_columns`)."""
     n = span.shape[0]
-    norms = np.linalg.norm(span, axis=0)
-    cols = span[:, norms > 0] / norms[norms > 0]
+    cols = _unit_columns(span)
     if cols.shape[1] == 0:
         return np.eye(n)
     u, sv, _ = np.linalg.svd(cols, full_matrices=False)
     basis = u[:, sv > RANK_TOL * sv[0]]
     return np.eye(n) - basis @ basis.T
+
+
+def complement_basis(span: np.ndarray) -> np.ndarray:
+    """(n, n − r) an orthonormal basis of the complement of the column span of `span`
+    (n, k) of rank r (columns scaled as in `complement`); the identity for r = 0."""
+    n = span.shape[0]
+    cols = _unit_columns(span)
+    if cols.shape[1] == 0:
+        return np.eye(n)
+    u, sv, _ = np.linalg.svd(cols, full_matrices=True)
+    rank = int(np.sum(sv > RANK_TOL * sv[0]))
+    return u[:, rank:]
+
+
+def bias_from_data(
+    rbar: np.ndarray,
+    base: np.ndarray,
+    static: np.ndarray,
+    model: StaticModel,
+    datasheet: float,
+    k: float,
+) -> tuple[float, np.ndarray]:
+    """The bias instability the static mean residuals `rbar` show beyond the model,
+    reading units, by the method of moments with the stand's patterns projected out
+    (module doc: `model` over the statics), and
+    the static positions it was taken over. `base` is r̄_p's predicted variance
+    without it, for the offset rule: a position failing it (|r̄| > k·σ,
+    strapcal.fit.position_flags.reflag) is left out and the estimate taken again, so
+    one fault does not widen the σ that would flag it (masking)."""
+    keep = static.copy()
+    bias_data = 0.0
+    for _ in range(5):
+        if keep.sum() <= 1:
+            return 0.0, keep
+        excess = model.estimate(rbar[static], keep[static], datasheet)
+        bias_data = float(np.sqrt(max(excess, 0.0)))
+        sd = np.sqrt(base + max(datasheet, bias_data) ** 2)
+        new = static & (np.abs(rbar) <= k * sd)
+        if np.array_equal(new, keep):
+            break
+        keep = new
+    return bias_data, keep
 
 
 def static_model(

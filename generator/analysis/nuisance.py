@@ -31,7 +31,7 @@ from collections.abc import Sequence
 
 import numpy as np
 from strapcal import results as R
-from strapcal.analysis.nuisance_bias import channel_bias
+from strapcal.analysis.nuisance_bias import joint_bias
 from strapcal.analysis.nuisance_gls import joint_fit, normal_matrix, sources
 from strapcal.analysis.nuisance_maps import channel_maps
 from strapcal.analysis.plan_design import PlanDesign, plan_design
@@ -165,12 +165,15 @@ def estimate_stand(
     ]
     src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i)
     rbar_all = np.concatenate([rbar[i] for i in chans])
-    # The bias instability again, from the whitened joint residuals (nuisance_bias).
+    # The bias instability again, by the main path's rule on the joint design: the
+    # acting offsets' patterns projected out (nuisance_bias).
     fits = list(fits)
+    static = np.array([p.kind == "static" for p in service.plan.positions])
     for n, i in enumerate(chans):
         ch = service.device.channel(fits[i].channel)
-        floor = float(np.hypot(ch.bias_instability / abs(ch.scale), fits[i].quantisation))
-        b = channel_bias(src, n, rbar[i], acting, floor)
+        sheet = ch.bias_instability / abs(ch.scale)
+        flag = service.model.residual_flag_sigma
+        b, _ = joint_bias(src, n, rbar[i], static, acting, sheet, fits[i].quantisation, flag)
         fits[i] = dataclasses.replace(fits[i], position_bias=b)
     src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i)
     names = [STAND_PARAMETERS[s] for s in acting]

@@ -1,22 +1,23 @@
-"""The position-constant bias of each channel, re-estimated inside the joint fit of K
-and the stand errors (strapcal.analysis.nuisance).
+"""The position-constant bias of each channel in the joint fit of K and the stand
+offsets (strapcal.analysis.nuisance): the main path's rule on the joint design.
 
-The per-channel estimate (strapcal.analysis.uncertainty) compares the raw sum of the
-static positions' squared mean residuals with its expectation; one draw of the
-per-position stand errors leaves a residual whose sum scatters far more than the
-bias it looks for, so a run with stand errors often reads as a large bias
-instability. Here the residual means are whitened by their full covariance
-instead (REML-like): with Σ_i(σ_b) the covariance of channel i's residual means
-(strapcal.analysis.nuisance_gls) and Π the projector that removes the estimated
-offsets' directions Q_iE, the statistic t(σ_b) = r̄ᵀ·Π(σ_b)·r̄ has expectation
-rank Σ_i − |E| when σ_b is right, and decreases with σ_b. The bias used is the
-floor (datasheet ⊕ quantisation) unless the data exceed it: t(floor), χ² with that
-rank when the floor is right, above its 1 − ALPHA quantile (a test at level ALPHA);
-then the root of t(σ_b) = its expectation (bisection in log σ_b). Taking the larger
-of the floor and the root instead would read half of all runs of a unit at its
-datasheet figure as above it (the root scatters about the truth): their σ_b, up to
-2× the truth on bdus-v, inflated the printed σ by up to 30 % and moved the joint
-fit's weights off the optimum (issue 11 item 5).
+The rule is the one of strapcal.analysis.uncertainty: σ_b is the larger of the
+datasheet figure and the data's unbiased estimate s² = (r̄ᵀMr̄ − tr(M·O))/tr(M·U)
+over the statics (strapcal.analysis.bias_projection), each ⊕ the quantisation floor.
+Only the model differs: the joint design estimates the common offsets E, so their
+patterns over the statics, Q_E, are unknown constants and M is built in their
+complement (M·Q_E = 0: `StaticModel.fixed`). Everything else comes from the joint
+fit's own maps (strapcal.analysis.nuisance_maps, stacked in
+strapcal.analysis.nuisance_gls.Sources), channel i's block over the statics S:
+
+    U = R_b·R_bᵀ,  R_b = I − H (a unit bias at each position → r̄),
+    O = σ_w²·W_r + q²·U + A·Aᵀ,  A the stand's common and per-position columns × prior 1σ.
+
+The former rule of this module (the datasheet unless the whitened joint residuals
+over every position exceeded it at 1 %) had little power: the bias shows only in the
+statics' few directions, so a unit at 2× its datasheet kept the datasheet in 19 of
+24 channel-runs on bdus-v and its printed σ was too small (issue 11,
+benchmarks/nuisance_bias_rule.py).
 """
 
 from __future__ import annotations
@@ -24,60 +25,55 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from strapcal.analysis.nuisance_gls import Sources, pseudo_inverse
-
-_STEPS = 40
-ALPHA = 0.01  # the level of the test that the data exceed the floor
+from strapcal.analysis.bias_projection import StaticModel, bias_from_data
+from strapcal.analysis.nuisance_gls import Sources
 
 
-def _statistic(S: np.ndarray, Q: np.ndarray, r: np.ndarray) -> tuple[float, int]:
-    Sinv = pseudo_inverse(S)
-    rank = int(np.linalg.matrix_rank(S / np.sqrt(np.outer(np.diag(S), np.diag(S))), 1e-10))
-    t = float(r @ Sinv @ r)
-    if Q.shape[1]:
-        u = Q.T @ Sinv @ r
-        t -= float(u @ np.linalg.lstsq(Q.T @ Sinv @ Q, u, rcond=None)[0])
-    return t, rank - Q.shape[1]
-
-
-def channel_bias(src: Sources, i: int, rbar: np.ndarray, E: Sequence[int], floor: float) -> float:
-    """σ_b of channel `i` (reading units) from its residual means `rbar` (P,), the
-    offsets `E` taken as fixed, at least `floor` (module doc)."""
-    C = len(src.white)
+def _blocks(src: Sources, i: int) -> tuple[slice, int, int]:
+    """Channel `i`'s rows of Rz, the number of positions P and of shared (stand) columns."""
     P = src.white[0].shape[0]
-    shared = src.Rz.shape[1] - C * P
-    sd = src.sd.copy()
-    sd[list(E)] = 0.0
-    rows = slice(i * P, (i + 1) * P)
-    A = src.Rz[rows, :shared] * sd[:shared]
-    base = A @ A.T + src.white[i]
-    Rb = src.Rz[rows, shared + i * P : shared + (i + 1) * P]
+    shared = src.Rz.shape[1] - len(src.white) * P
+    return slice(i * P, (i + 1) * P), P, shared
+
+
+def joint_static_model(
+    src: Sources, i: int, static: np.ndarray, E: Sequence[int], quantisation: float
+) -> StaticModel:
+    """The StaticModel (module doc) of channel `i` over the statics `static` (bool,
+    (P,), plan order) with the common offsets `E` (indices) estimated; `quantisation`
+    q in reading units. Reading units² throughout."""
+    rows, P, shared = _blocks(src, i)
+    S = np.ix_(static, static)
+    Rb = src.Rz[rows, shared + i * P : shared + (i + 1) * P][static]  # (S, P)
     unit = Rb @ Rb.T
-    Q = src.q[rows][:, list(E)]
+    A = (src.Rz[rows, :shared] * src.sd[:shared])[static]
+    stand = A @ A.T  # every stand part at its prior (the estimated ones act only via Q_E)
+    other = src.white[i][S] + quantisation**2 * unit + stand
+    q = src.q[rows][static]
+    n_common = q.shape[1]
+    patterns = sum(1 for s in range(n_common) if src.sd[s] > 0 and np.any(q[:, s]))
+    F = src.Kz[i].shape[0]
+    return StaticModel(unit, other, stand, F + patterns, q[:, list(E)])
 
-    def excess(sigma: float) -> float:
-        t, expected = _statistic(base + sigma**2 * unit, Q, rbar)
-        return t - expected
 
-    lo = max(floor, 1e-12 * float(np.sqrt(np.mean(np.diag(base)))))
-    from scipy.stats import chi2  # only when a bias is estimated
-
-    t0, dof = _statistic(base + lo**2 * unit, Q, rbar)
-    if dof <= 0 or t0 <= chi2.ppf(1.0 - ALPHA, dof):
-        return floor
-    hi = lo
-    for _ in range(_STEPS):  # bracket: the statistic falls as σ_b grows
-        hi *= 4.0
-        if excess(hi) <= 0.0:
-            break
-    else:
-        return hi
-    for _ in range(_STEPS):
-        mid = float(np.sqrt(lo * hi))
-        if excess(mid) > 0.0:
-            lo = mid
-        else:
-            hi = mid
-        if hi / lo < 1.01:
-            break
-    return max(floor, hi)
+def joint_bias(
+    src: Sources,
+    i: int,
+    rbar: np.ndarray,
+    static: np.ndarray,
+    E: Sequence[int],
+    datasheet: float,
+    quantisation: float,
+    k: float,
+) -> tuple[float, float]:
+    """(σ_b used, the data's estimate) of channel `i`, reading units: the larger of
+    `datasheet` and the estimate from its per-channel residual means `rbar` (P,) on
+    the joint design (module doc), the used one ⊕ `quantisation`. A static whose
+    |r̄| exceeds `k` σ of its predicted spread is left out of the estimate
+    (bias_projection.bias_from_data, as on the main path)."""
+    rows, _, shared = _blocks(src, i)
+    model = joint_static_model(src, i, static, E, quantisation)
+    A = src.Rz[rows, :shared] * src.sd[:shared]
+    base = np.diag(src.white[i]) + quantisation**2 + np.sum(A * A, axis=1)
+    data, _ = bias_from_data(rbar, base, static, model, datasheet, k)
+    return float(np.hypot(max(datasheet, data), quantisation)), data

@@ -34,7 +34,7 @@ import numpy as np
 # chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
 from scipy.special import chdtrc
 from strapcal import results as R
-from strapcal.analysis.bias_projection import StaticModel, static_model
+from strapcal.analysis.bias_projection import bias_from_data, static_model
 from strapcal.analysis.plan_design import PlanDesign, plan_design
 from strapcal.analysis.stand_covariance import stand_covariance
 from strapcal.analysis.within_position import within_position_var
@@ -121,9 +121,7 @@ def _combine_one(
         fit.quantisation,
         (st.common_patterns[:, ks], st.own_residual[np.ix_(ks, ks)]),
     )
-    bias_data, kept = _bias_from_data(
-        rbar, base, static, model, datasheet, spec.residual_flag_sigma
-    )
+    bias_data, kept = bias_from_data(rbar, base, static, model, datasheet, spec.residual_flag_sigma)
     bias = max(datasheet, bias_data)
     note = ""
     if bias_data > datasheet and kept.sum() > F:
@@ -156,36 +154,6 @@ def _combine_one(
         flagged=tuple(r.position for r in flagged if r.flagged),
     )
     return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note)
-
-
-def _bias_from_data(
-    rbar: np.ndarray,
-    base: np.ndarray,
-    static: np.ndarray,
-    model: StaticModel,
-    datasheet: float,
-    k: float,
-) -> tuple[float, np.ndarray]:
-    """The bias instability the static mean residuals `rbar` show beyond the model,
-    reading units, by the method of moments with the stand's patterns projected out
-    (module doc, strapcal.analysis.bias_projection: `model` over the statics), and
-    the static positions it was taken over. `base` is r̄_p's predicted variance
-    without it, for the offset rule: a position failing it (|r̄| > k·σ,
-    strapcal.fit.position_flags.reflag) is left out and the estimate taken again, so
-    one fault does not widen the σ that would flag it (masking)."""
-    keep = static.copy()
-    bias_data = 0.0
-    for _ in range(5):
-        if keep.sum() <= 1:
-            return 0.0, keep
-        excess = model.estimate(rbar[static], keep[static], datasheet)
-        bias_data = float(np.sqrt(max(excess, 0.0)))
-        sd = np.sqrt(base + max(datasheet, bias_data) ** 2)
-        new = static & (np.abs(rbar) <= k * sd)
-        if np.array_equal(new, keep):
-            break
-        keep = new
-    return bias_data, keep
 
 
 def _inverse(fit: ChannelFit) -> np.ndarray:
