@@ -12,17 +12,7 @@ import pytest
 from matplotlib.figure import Figure
 from strapcal.render import figures
 from strapcal.render.figure_residuals import residual_panels
-
-DEGREE = (
-    np.array([1, 2, 3]),
-    np.array([[1e-3, 2e-4, 3e-5], [2e-3, 1e-3, 4e-4]]),
-    np.array([[2e-3, 5e-4, 9e-5], [4e-3, 2e-3, 1e-3]]),
-    ["ax", "ay"],
-    "degree",
-    "LSB",
-    "in-sample",
-    "held-out",
-)
+from test_figure_cache import ARGS as DEGREE  # the error-vs-degree figure's arguments
 
 
 def _residual_args() -> tuple[object, ...]:
