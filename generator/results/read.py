@@ -56,6 +56,8 @@ def _parse(data: bytes, name: str) -> etree._Element:
         load_dtd=False,
         dtd_validation=False,
         huge_tree=False,
+        remove_comments=True,  # a comment inside a number must not cut it (as xmlsafe)
+        remove_pis=True,
     )
     try:
         root = etree.fromstring(data, parser)

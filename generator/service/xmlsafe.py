@@ -35,7 +35,10 @@ def _parser() -> etree.XMLParser:
         load_dtd=False,
         huge_tree=False,
         dtd_validation=False,
-        remove_comments=False,
+        # XML's value of <scale>3<!-- x -->0</scale> is "30" (the schema and the
+        # seal's C14N see that); lxml's .text would stop at the comment: drop them
+        remove_comments=True,
+        remove_pis=True,
     )
 
 

@@ -1,0 +1,39 @@
+"""Hostile XML (h55): a comment or processing instruction inside a number must not
+change the number read. XML's value of `<scale>3<!-- x -->0</scale>` is "30" (the
+schema checks that, the seal's C14N hashes that); the readers took only the text
+before the comment, "3", so a file passed its schema and seal and was read wrong."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from strapcal.results.read import load_results
+from strapcal.service.loader import load_service_file
+
+ROOT = Path(__file__).resolve().parent.parent
+BIB = ROOT / "examples" / "bib"
+COEFFS = b"<coefficients>0.49990723035031454 "
+
+
+@pytest.mark.parametrize("insert", [b"<!-- a comment -->", b"<?pi data?>"])
+def test_a_comment_inside_a_service_number_does_not_change_it(
+    tmp_path: Path, insert: bytes
+) -> None:
+    clean = (BIB / "service.xml").read_bytes()
+    old = b'<scale unit="m/s^2">30</scale>'
+    assert old in clean
+    path = tmp_path / "service.xml"
+    path.write_bytes(clean.replace(old, b'<scale unit="m/s^2">3' + insert + b"0</scale>", 1))
+    got = load_service_file(str(path)).device.channels[0].scale
+    assert got == load_service_file(str(BIB / "service.xml")).device.channels[0].scale
+
+
+def test_a_comment_inside_a_results_list_does_not_change_it(tmp_path: Path) -> None:
+    clean = (BIB / "results.xml").read_bytes()
+    assert COEFFS in clean
+    path = tmp_path / "results.xml"
+    # the seal is over C14N without comments: it still matches, so the value must too
+    path.write_bytes(clean.replace(COEFFS, b"<coefficients>0.4999<!-- x -->0723035031454 ", 1))
+    got = load_results(path).fits[0].coefficients
+    assert got == load_results(BIB / "results.xml").fits[0].coefficients
