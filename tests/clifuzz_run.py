@@ -107,14 +107,11 @@ def judge(o: Outcome, inputs: list[Path], folder: Path, before: dict) -> None:
     if stray:
         o.problems.append(f"temporary files left: {stray[:3]}")
     if o.code == 1:
-        names = [str(p) for p in inputs] + [p.name for p in inputs if not p.is_dir()]
-        # a raw file is named by its name inside --data (the folder is the user's argument)
-        dirs = [p for p in inputs if p.is_dir()]
+        # every input as the user typed it: a raw file by its path through --data (h55)
+        names = [str(p) for p in inputs]
         for line in [ln for ln in o.stderr.splitlines() if ln.startswith("strapcal: ")]:
             text = line[len("strapcal: ") :]
-            first = text.split(": ", 1)[0].split(" line ")[0]
-            inside = "/" not in first and "." in first and bool(dirs)
-            if not inside and not any(n in text for n in names):
+            if not any(n in text for n in names):
                 o.problems.append(f"refusal names no input file: {text[:200]}")
                 continue
             if not _PLACE.search(text.split(": ", 1)[-1]):

@@ -246,7 +246,9 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
     except StrapcalError as err:
-        sys.stderr.write(f"strapcal: {printable(str(err))}\n")
+        from strapcal.cli.data_paths import in_data_folder
+
+        sys.stderr.write(f"strapcal: {printable(str(in_data_folder(err, args)))}\n")
         return 1
     except KeyboardInterrupt:
         sys.stderr.write("strapcal: interrupted\n")

@@ -27,6 +27,7 @@ def validate(args: argparse.Namespace) -> int:
 
 def inspect(args: argparse.Namespace) -> int:
     """`strapcal inspect SERVICE --data DIR`: the quality table, then every limit broken."""
+    from strapcal.cli.data_paths import in_data_folder
     from strapcal.cli.inspect_table import quality_table
     from strapcal.readers import read_data, scan
     from strapcal.service import QualityLimits
@@ -52,7 +53,7 @@ def inspect(args: argparse.Namespace) -> int:
         try:
             raw.check(pos.quality)
         except StrapcalError as err:
-            problems.append(str(err))
+            problems.append(str(in_data_folder(err, args)))
     if args.plot:  # drawn whatever the limits say: the picture helps to see why
         from strapcal.cli.inspect_plot import draw_kept
 

@@ -1,0 +1,41 @@
+"""Hostile raw data (h55): every refusal names the raw file by the path the user typed
+through --data, not by its bare name inside the folder."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+from strapcal.cli.app import main
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _copy(tmp_path: Path, example: str) -> tuple[Path, Path]:
+    src = ROOT / "examples" / example
+    shutil.copy(src / "service.xml", tmp_path / "service.xml")
+    shutil.copytree(src / "data", tmp_path / "run" / "data")
+    return tmp_path / "service.xml", tmp_path / "run" / "data"
+
+
+@pytest.mark.parametrize("command", ["inspect", "calibrate"])
+def test_a_bad_raw_file_is_named_by_the_path_typed(tmp_path: Path, command: str, capsys) -> None:
+    service, data = _copy(tmp_path, "bib")
+    bad = data / "bib_106.csv"
+    bad.write_bytes(bad.read_bytes().replace(b",", b"\t"))  # tabs where commas belong
+    argv = [command, str(service), "--data", str(data)]
+    if command == "calibrate":
+        argv += ["--out", str(tmp_path / "out"), "--quiet"]
+    assert main(argv) == 1
+    err = capsys.readouterr().err
+    assert f"strapcal: {bad}: position S106: " in err and "line 2" in err, err
+
+
+def test_a_relative_data_folder_is_named_as_typed(tmp_path: Path, capsys, monkeypatch) -> None:
+    service, data = _copy(tmp_path, "bdus-v")
+    (data / "pos009.bin").unlink()
+    monkeypatch.chdir(tmp_path)
+    assert main(["inspect", "service.xml", "--data", "run/data"]) == 1
+    err = capsys.readouterr().err
+    assert "strapcal: run/data/pos009.bin: " in err and "missing" in err, err
