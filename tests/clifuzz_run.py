@@ -26,7 +26,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 _PLACE = re.compile(
-    r"line \d|frame|record|sample|row|column|byte|offset|position|block|section|element|"
+    r"--[a-z]|line \d|frame|record|sample|row|column|byte|offset|position|block|section|element|"
     r"\b[a-z]+(?:-[a-z]+)+\b|channel|triad|attribute|/[a-z-]+|<[a-z-]+>|seal|entry|file|header|parameter|plan",
     re.IGNORECASE,
 )

@@ -254,6 +254,12 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.write("strapcal: interrupted\n")
         return 1
     except Exception as err:  # a bug: one clear line, the traceback only on request
+        from strapcal.cli.out_paths import os_error
+
+        user = os_error(err, args) if isinstance(err, OSError) else None
+        if user is not None:  # a file the system refused (disk full, read-only): no bug
+            sys.stderr.write(f"strapcal: {printable(str(user))}\n")
+            return 1
         if os.environ.get("STRAPCAL_DEBUG"):
             raise
         sys.stderr.write(

@@ -72,9 +72,11 @@ def plan(args: argparse.Namespace) -> int:
     write = write_program_csv if args.format == "csv" else write_program_xml
     if args.out:
         from strapcal.atomic import atomic_text
+        from strapcal.cli.out_paths import file_out
         from strapcal.readers.confine import refuse_own_input
 
         refuse_own_input(args.out, [args.service], "program")
+        file_out(args.out, (b"step,name,", b"<stand-program"), "stand program")
 
         with atomic_text(args.out) as fh:
             write(sf, fh)
@@ -103,8 +105,11 @@ def simulate(args: argparse.Namespace) -> int:
 def calibrate(args: argparse.Namespace) -> int:
     """`strapcal calibrate`: the results file of a run."""
     from strapcal.analysis.pipeline import calibrate_to_file
+    from strapcal.cli.out_paths import RESULTS, file_out, folder_out
     from strapcal.model.shipped import install_shipped
 
+    folder_out(args.out)  # before the fit, not after it
+    file_out(Path(args.out) / "results.xml", RESULTS, "results file")
     install_shipped()  # the bundled examples' products, checked against the package's list
     path = calibrate_to_file(
         args.service,

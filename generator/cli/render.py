@@ -48,11 +48,14 @@ def _trust(args: argparse.Namespace, out: Path, inputs: list) -> None:
 def protocol_command(args: argparse.Namespace) -> int:
     """`strapcal protocol`: render (and optionally sign) the PDF, and write the DCC."""
     from strapcal.atomic import write_bytes
+    from strapcal.cli.out_paths import DCC, PDF, file_out
     from strapcal.render.protocol.document import dcc_path, render_protocol, write_protocol
 
     out = Path(args.out)
     code = Path(args.code) if args.code else None
     _trust(args, out, [args.results])
+    file_out(out, PDF, "PDF")
+    file_out(dcc_path(out), DCC, "Digital Calibration Certificate")
     if not args.sign:
         rendered = write_protocol(Path(args.results), out, args.lang, code)
         print(f"protocol: {out}")
@@ -80,8 +83,10 @@ def protocol_command(args: argparse.Namespace) -> int:
 
 def sign_command(args: argparse.Namespace) -> int:
     """`strapcal sign`: add a signature to a PDF."""
+    from strapcal.cli.out_paths import PDF, file_out
     from strapcal.render.protocol.sign import sign_protocol
 
+    file_out(args.out, PDF, "PDF")
     outcome = sign_protocol(Path(args.pdf), Path(args.out), _request(args, args.key))
     print(f"signed: {args.out} ({_signed_line(outcome)})")
     return 0
@@ -120,9 +125,11 @@ def _service_requirements(service: Any) -> list[Any]:
 
 def docs_command(args: argparse.Namespace) -> int:
     """`strapcal docs`: the documentation sections."""
+    from strapcal.cli.out_paths import folder_out
     from strapcal.render.docs.document import write_docs
 
     _trust(args, Path(args.out), [args.input])
+    folder_out(args.out)
     paths = write_docs(
         Path(args.input),
         Path(args.out),

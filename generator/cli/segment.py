@@ -62,6 +62,12 @@ def _segment(args: argparse.Namespace) -> int:
         from strapcal.cli.segment_plot import check_plot_path
 
         check_plot_path(args.plot, [args.service, args.data, args.out])
+    if args.out:
+        from strapcal.cli.out_paths import file_out
+        from strapcal.readers.confine import refuse_own_input
+
+        refuse_own_input(args.out, [args.service, args.data], "fragment")
+        file_out(args.out, (b"<sections",), "<sections> fragment")
     sf = load_service_file(args.service)
     settings = Settings(
         rate_threshold=math.radians(args.rate_threshold),
