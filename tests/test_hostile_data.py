@@ -39,3 +39,20 @@ def test_a_relative_data_folder_is_named_as_typed(tmp_path: Path, capsys, monkey
     assert main(["inspect", "service.xml", "--data", "run/data"]) == 1
     err = capsys.readouterr().err
     assert "strapcal: run/data/pos009.bin: " in err and "missing" in err, err
+
+
+def test_a_temperature_logged_in_kelvin_where_the_file_says_celsius_is_refused(
+    tmp_path: Path, capsys
+) -> None:
+    service, data = _copy(tmp_path, "bdus-d")
+    log = data / "bdus_d_run.txt"
+    lines = log.read_bytes().split(b"\n")
+    i = 6 + 206 * 3 + 10  # a data line of the fourth block (each: 6 header + 200 data lines)
+    toks = lines[i].split(b" ")
+    assert toks[-1] == b"25.0", lines[i]
+    toks[-1] = b"298.15"  # kelvin in the degC column: 571 K
+    lines[i] = b" ".join(toks)
+    log.write_bytes(b"\n".join(lines))
+    assert main(["inspect", str(service), "--data", str(data)]) == 1
+    err = capsys.readouterr().err
+    assert f"{log} line 619: position S04, line {i + 1}: logged temperature 298.15 °C" in err, err

@@ -185,6 +185,9 @@ def _one_field(f: Field, n: int, rng: np.random.Generator, rate: float) -> np.nd
     if f.role == "time-ticks":
         hi = min(2_100_000, np.iinfo(np.dtype(f.type)).max)
         return rng.integers(hi // 2, hi, n)
+    if f.role == "temperature":  # a unit's temperature (the readers refuse -100 … 200 °C out)
+        raw = (rng.uniform(250.0, 350.0, n) - f.offset) / f.scale
+        return raw.astype(f.type) if f.type.startswith("float") else np.round(raw).astype(np.int64)
     if f.role == "reading" and f.type == "uint32":
         return rng.integers(900_000, 1_100_000, n)
     if f.type.startswith("float"):

@@ -38,6 +38,27 @@ def _one(fields: tuple[Field, ...], role: str) -> Field | None:
     return found[0] if found else None
 
 
+# No sensor of a working IMU is outside -100 … +200 °C (military parts: -55 … +125 °C).
+# A logged temperature beyond is no temperature of the unit: a corrupted value, or one
+# logged in another unit than the service file says (298 "°C" that are kelvin).
+T_MIN, T_MAX = 173.15, 473.15  # K
+
+
+def _plausible_temperature(temp: np.ndarray, place: Callable[[int], str], tally: Tally) -> None:
+    """StrapcalError naming the first logged temperature (K) outside T_MIN … T_MAX."""
+    bad = np.flatnonzero((temp < T_MIN) | (temp > T_MAX))
+    if bad.size:
+        t = float(temp[bad[0]])
+        q = tally.quality
+        raise StrapcalError(
+            q.source,
+            f"position {q.position}, {place(int(bad[0]))}",
+            f"logged temperature {t - 273.15:.6g} °C ({t:.6g} K) is outside "
+            f"{T_MIN - 273.15:g} … {T_MAX - 273.15:g} °C, where no IMU works: a temperature "
+            "logged in another unit than the service file's, or a corrupted column?",
+        )
+
+
 class Decoder:
     """Turns raw columns into a SampleChunk in device channel order.
 
@@ -177,6 +198,8 @@ class Decoder:
                 stamp, angle, temp = (None if x is None else x[ok] for x in (stamp, angle, temp))
         if readings.shape[0] == 0:
             return None
+        if temp is not None:
+            _plausible_temperature(temp, lambda i: place(int(rows[i])), tally)
         tally.quality.samples_kept += readings.shape[0]
         time = self._time(stamp, index, state)
         self._monotonic(time, lambda i: place(int(rows[i])), tally, state)
