@@ -14,6 +14,7 @@ import shutil
 from pathlib import Path
 
 import numpy as np
+from clifuzz_hostile import BINARY_HOSTILE, TEXT_HOSTILE, XML_HOSTILE
 from clifuzz_mutate import BYTES, LINES, XML
 from clifuzz_run import EXAMPLES, Case, working_copy
 
@@ -41,11 +42,17 @@ DATA_FILES = {
     "binary-scale-field",
 }
 MUTATORS = {
-    "service": {**XML, **BYTES},
-    "truth": {**XML, **BYTES},
-    "results": {**XML, **BYTES},
-    "results-resealed": dict(XML),
-    "data": {**BYTES, **LINES, **{k: None for k in DATA_FILES}},
+    "service": {**XML, **XML_HOSTILE, **BYTES},
+    "truth": {**XML, **XML_HOSTILE, **BYTES},
+    "results": {**XML, **XML_HOSTILE, **BYTES},
+    "results-resealed": {**XML, **XML_HOSTILE},
+    "data": {
+        **BYTES,
+        **LINES,
+        **TEXT_HOSTILE,
+        **BINARY_HOSTILE,
+        **{k: None for k in DATA_FILES},
+    },
 }
 
 
@@ -114,7 +121,7 @@ def _mutate_data(case: Case, kind: str, rng: np.random.Generator) -> str | None:
     if kind.startswith("binary-"):
         new = _binary_fields(case, data, rng, kind == "binary-swap-fields")
     else:
-        new = {**BYTES, **LINES}[kind](data, rng)
+        new = {**BYTES, **LINES, **TEXT_HOSTILE, **BINARY_HOSTILE}[kind](data, rng)
     if new is None or new == data:
         return None
     target.write_bytes(new)

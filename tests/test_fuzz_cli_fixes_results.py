@@ -91,7 +91,7 @@ def test_damaged_trust_certificate_is_named_without_library_noise(tmp_path: Path
     pdf.write_bytes(b"%PDF-1.7\n%%EOF\n")
     o = run(["verify", str(pdf), "--trust", str(pem)], tmp_path)
     assert o.code == 1
-    assert f"{pem}: not a PEM certificate: no readable '-----BEGIN CERTIFICATE-----' block" in (
+    assert f"{pem}: line 1 (a BEGIN line with no END line after it): not a PEM certificate" in (
         o.stderr
     ), o.stderr
     assert "cryptography.io" not in o.stderr

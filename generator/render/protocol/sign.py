@@ -18,9 +18,9 @@ from pathlib import Path
 
 with warnings.catch_warnings():  # pyHanko imports cryptography's deprecated DSA
     warnings.simplefilter("ignore")
-    from pyhanko.pdf_utils.misc import PdfError
     from pyhanko.pdf_utils.reader import PdfFileReader
     from strapcal.render.signing import SignatureReport, SignOutcome, sign_pdf, verify_pdf
+    from strapcal.render.signing.pades import UNREADABLE
 
 
 from strapcal.errors import StrapcalError
@@ -37,16 +37,21 @@ class ProtocolMarks:
 
 def _keywords(pdf: Path) -> tuple[str, int]:
     """The /Keywords of the PDF's info dictionary and its number of signatures."""
+    data = b""
     try:
-        reader = PdfFileReader(io.BytesIO(Path(pdf).read_bytes()), strict=False)
+        data = Path(pdf).read_bytes()
+        reader = PdfFileReader(io.BytesIO(data), strict=False)
         info = reader.trailer_view.get("/Info")
         info = info.get_object() if info is not None else None
         words = str(info.get("/Keywords", "")) if info is not None else ""
         return words, len(reader.embedded_signatures)
     except OSError as err:
         raise StrapcalError(str(pdf), "", f"cannot read: {err.strerror}") from None
-    except PdfError as err:
-        raise StrapcalError(str(pdf), "", f"not a readable PDF: {err}") from None
+    except UNREADABLE as err:
+        from strapcal.render.signing.places import pdf_place, pdf_reason
+
+        where = pdf_place(data, str(err))
+        raise StrapcalError(str(pdf), where, f"not a readable PDF: {pdf_reason(err)}") from None
 
 
 def protocol_marks(pdf: Path) -> ProtocolMarks:

@@ -81,9 +81,11 @@ def load_pem(path: Path) -> asn1_x509.Certificate:
         cert = x509.load_pem_x509_certificate(data)
     except ValueError:
         # the library's text is a link to its FAQ and a parser state: say what is wrong
+        from strapcal.render.signing.places import pem_place
+
         raise StrapcalError(
             str(path),
-            "",
+            pem_place(data),
             "not a PEM certificate: no readable '-----BEGIN CERTIFICATE-----' block "
             "(damaged, truncated or another kind of file)",
         ) from None

@@ -59,6 +59,11 @@ class _ClockPdfSigner(signers.PdfSigner):
         return session
 
 
+# What pyHanko's reader raises on a damaged file besides PdfError (a missing /Type key, a
+# number where a dictionary belongs, an object stream pointing past its end).
+UNREADABLE = (PdfError, KeyError, ValueError, TypeError, IndexError, AttributeError)
+
+
 def read_pdf(path: Path) -> bytes:
     """The bytes of a PDF file, or StrapcalError."""
     try:
@@ -71,8 +76,11 @@ def embedded_signatures(data: bytes, path: Path) -> list[EmbeddedPdfSignature]:
     """The PDF's signatures in revision order, or StrapcalError when it is not a PDF."""
     try:
         return list(PdfFileReader(io.BytesIO(data), strict=False).embedded_signatures)
-    except PdfError as err:
-        raise StrapcalError(str(path), "", f"not a readable PDF: {err}") from None
+    except UNREADABLE as err:  # pyHanko on a damaged file: a KeyError '/Type' too
+        from strapcal.render.signing.places import pdf_place, pdf_reason
+
+        where = pdf_place(data, str(err))
+        raise StrapcalError(str(path), where, f"not a readable PDF: {pdf_reason(err)}") from None
 
 
 def token_time(sig: EmbeddedPdfSignature) -> dt.datetime | None:

@@ -129,7 +129,13 @@ def _check(
         )
     reasons = []
     if not status.intact:
-        reasons.append("the signed bytes were changed (digest mismatch)")
+        from strapcal.render.signing.places import byte_ranges
+
+        signed = byte_ranges(sig.sig_object.get("/ByteRange"))
+        reasons.append(
+            "the signed bytes were changed (digest mismatch"
+            + (f" over {signed}, its /ByteRange)" if signed else ")")
+        )
     elif not status.valid:
         reasons.append("the cryptographic signature does not verify")
     own = [
