@@ -37,3 +37,27 @@ def test_a_comment_inside_a_results_list_does_not_change_it(tmp_path: Path) -> N
     path.write_bytes(clean.replace(COEFFS, b"<coefficients>0.4999<!-- x -->0723035031454 ", 1))
     got = load_results(path).fits[0].coefficients
     assert got == load_results(BIB / "results.xml").fits[0].coefficients
+
+
+def test_archive_refuses_a_resealed_results_file_its_values_contradict(tmp_path: Path) -> None:
+    """A feature name edited and the seal computed again: codegen and protocol refused it,
+    `archive add` stored it as the record (h55)."""
+    import sys
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from clifuzz_run import run
+    from lxml import etree
+    from strapcal.results.seal import apply_seal
+
+    root = etree.fromstring((BIB / "results.xml").read_bytes())
+    ns = {"r": "urn:strapcal:results:1"}
+    item = root.xpath("//r:features/r:item", namespaces=ns)[1]
+    assert item.text == "a_x"
+    item.text = "a_y"
+    apply_seal(root)
+    path = tmp_path / "results.xml"
+    path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
+    db = tmp_path / "a.sqlite"
+    o = run(["archive", "add", str(path), "--archive", str(db), "--test-date", "2026-11-20"],
+            tmp_path)  # fmt: skip
+    assert o.code == 1 and f"{path}: refused: " in o.stderr, o.stderr

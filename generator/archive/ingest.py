@@ -125,6 +125,13 @@ def prepare(
     if sealed is not None:
         raise StrapcalError(name, "seal", f"refused: {sealed}")
     results = load_results(results_path)
+    # a file sealed again after an edit: what protocol and codegen refuse, the record must too
+    from strapcal.results.trust import consistency_problems, covariance_problems, unit_problems
+
+    broken = unit_problems(results) + covariance_problems(results) + consistency_problems(results)
+    if broken:
+        more = f" (and {len(broken) - 3} more)" if len(broken) > 3 else ""
+        raise StrapcalError(name, "", "refused: " + "; ".join(broken[:3]) + more)
     if _read(results_path, "results file") != data:
         raise StrapcalError(name, "", "the file changed while it was being archived")
     if results.header.test_date:
