@@ -56,3 +56,14 @@ def test_a_temperature_logged_in_kelvin_where_the_file_says_celsius_is_refused(
     assert main(["inspect", str(service), "--data", str(data)]) == 1
     err = capsys.readouterr().err
     assert f"{log} line 619: position S04, line {i + 1}: logged temperature 298.15 °C" in err, err
+
+
+def test_a_block_whose_header_names_another_position_is_refused(tmp_path: Path, capsys) -> None:
+    service, data = _copy(tmp_path, "bdus-d")
+    log = data / "bdus_d_run.txt"
+    text = log.read_bytes()
+    assert text.count(b"Name: S05\n") == 1
+    log.write_bytes(text.replace(b"Name: S05\n", b"Name: S06\n"))
+    assert main(["inspect", str(service), "--data", str(data)]) == 1
+    err = capsys.readouterr().err
+    assert f"{log}: line 825: the block of position S05 (marker '5') names itself 'S06'" in err

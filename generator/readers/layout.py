@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from strapcal.errors import StrapcalError
+from strapcal.errors import StrapcalError, printable
 from strapcal.readers import binary
 from strapcal.readers.blocks import BlockHit, compile_pattern, index_blocks
 from strapcal.readers.confine import check_pattern, confine
@@ -80,6 +80,15 @@ def _from_hits(
                 rel,
                 f"line {h.line}",
                 f"second {what} for position {p.name} (first at {found[p.name].label})",
+            )
+        named = dict(h.header).get("name")
+        if named is not None and named.strip() != p.name:  # the header's own word on it
+            raise StrapcalError(
+                rel,
+                f"line {h.line}",
+                f"the {what} of position {p.name} (marker '{h.token}') names itself "
+                f"'{printable(named.strip()[:60])}' in its header: a mislabelled or swapped "
+                f"{what}?",
             )
         found[p.name] = Source(
             p, path, rel, f"{rel} line {h.line}", h.data, end, h.data_line, skip, h.header
