@@ -61,3 +61,19 @@ def test_archive_refuses_a_resealed_results_file_its_values_contradict(tmp_path:
     o = run(["archive", "add", str(path), "--archive", str(db), "--test-date", "2026-11-20"],
             tmp_path)  # fmt: skip
     assert o.code == 1 and f"{path}: refused: " in o.stderr, o.stderr
+
+
+@pytest.mark.parametrize("delimiter", [",,", "", "1", "e", "tab x"])
+def test_a_delimiter_no_reader_can_split_on_is_refused_by_validate(
+    tmp_path: Path, delimiter: str
+) -> None:
+    """A two-character delimiter passed validate and made `inspect` an internal error
+    (NumPy: "control character must be a single unicode character") (h55)."""
+    from strapcal.errors import StrapcalError
+
+    text = (BIB / "service.xml").read_text(encoding="utf-8")
+    assert text.count('delimiter=","') == 1
+    path = tmp_path / "service.xml"
+    path.write_text(text.replace('delimiter=","', f'delimiter="{delimiter}"'), encoding="utf-8")
+    with pytest.raises(StrapcalError, match="interface/text attribute delimiter: .* no delimiter"):
+        load_service_file(str(path))

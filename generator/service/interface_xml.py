@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 
 from lxml import etree
-from strapcal.errors import StrapcalError
+from strapcal.errors import StrapcalError, printable
 from strapcal.service import (
     BinaryFormat,
     BlockPattern,
@@ -49,7 +49,7 @@ def interface_from_xml(elem: etree._Element, device: Device, path: str) -> Inter
         rate,
         _layout(child(elem, "layout"), path),
         binary=None if binary is None else _binary(binary, fields),
-        text=None if text is None else _text_format(text, fields),
+        text=None if text is None else _text_format(text, fields, path),
         quality=quality,
     )
 
@@ -65,9 +65,27 @@ def _binary(elem: etree._Element, fields: tuple[Field, ...]) -> BinaryFormat:
     )
 
 
-def _text_format(elem: etree._Element, fields: tuple[Field, ...]) -> TextFormat:
+# Characters a number is written with cannot separate numbers; a quote or a line end
+# would be read as something else than a delimiter by the line splitter.
+_NOT_DELIMITERS = set("0123456789+-.eE\"'\r\n")
+
+
+def _text_format(elem: etree._Element, fields: tuple[Field, ...], path: str) -> TextFormat:
     delim = elem.get("delimiter", "whitespace")
     delimiter = {"whitespace": None, "tab": "\t"}.get(delim, delim)
+    if delimiter is not None and (len(delimiter) != 1 or delimiter in _NOT_DELIMITERS):
+        raise StrapcalError(
+            path,
+            where(elem) + " attribute delimiter",
+            f"{printable(delim[:40])!r} is no delimiter: give one character that no number "
+            'is written with (",", ";", "|"), "tab" or "whitespace"',
+        )
+    if delimiter is not None and delimiter == elem.get("decimal", "."):
+        raise StrapcalError(
+            path,
+            where(elem) + " attribute delimiter",
+            f"{delimiter!r} is also the decimal separator: the columns cannot be told apart",
+        )
     return TextFormat(
         delimiter,
         fields,
