@@ -15,6 +15,8 @@ Run: .venv/bin/python benchmarks/fuzz.py --seconds 1800 --seed 1 [--example bib]
      [--target data] [--no-slow] [--log /tmp/fuzz.jsonl]
      .venv/bin/python benchmarks/fuzz.py --sweep [--example bib]  (every number of the
      service file set to each extreme value in turn: clifuzz_sweep)
+     .venv/bin/python benchmarks/fuzz.py --sweep --attributes  (every attribute of the
+     service file set to each hostile string in turn)
 Prints one line per failing command and a summary; exit 1 if anything failed.
 """
 
@@ -36,7 +38,7 @@ from clifuzz_cases import COMMANDS, EXAMPLE_NAMES, MUTATORS, apply_case, silent_
 from clifuzz_mutate import BYTES  # noqa: E402
 from clifuzz_pdf import verify_case  # noqa: E402
 from clifuzz_run import run_judged  # noqa: E402
-from clifuzz_sweep import sweep  # noqa: E402
+from clifuzz_sweep import attribute_sweep, sweep  # noqa: E402
 
 SLOW = {"protocol", "docs", "calibrate", "simulate"}
 LIMIT_S = 600  # a command running longer hangs (2 shared cores: calibrate takes ≤ 90 s)
@@ -91,7 +93,8 @@ def run_sweep(args: argparse.Namespace) -> int:
     log = open(args.log, "w", encoding="utf-8") if args.log else None
     with tempfile.TemporaryDirectory(prefix="strapcal-sweep-") as tmp:
         for example in args.example or list(EXAMPLE_NAMES):
-            for path, value, o in sweep(example, Path(tmp) / "case", LIMIT_S):
+            swept = attribute_sweep if args.attributes else sweep
+            for path, value, o in swept(example, Path(tmp) / "case", LIMIT_S):
                 runs += 1
                 if log:
                     record = {
@@ -150,6 +153,9 @@ def main() -> int:
     ap.add_argument("--no-slow", action="store_true", help="skip protocol, docs, calibrate")
     ap.add_argument("--log", help="JSON lines of every command run")
     ap.add_argument("--sweep", action="store_true", help="every service number × extremes")
+    ap.add_argument(
+        "--attributes", action="store_true", help="with --sweep: every service attribute"
+    )
     ap.add_argument("--verify", type=int, metavar="SEEDS", help="verify: damaged PDFs and CAs")
     args = ap.parse_args()
     if args.sweep:
