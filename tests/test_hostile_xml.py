@@ -77,3 +77,25 @@ def test_a_delimiter_no_reader_can_split_on_is_refused_by_validate(
     path.write_text(text.replace('delimiter=","', f'delimiter="{delimiter}"'), encoding="utf-8")
     with pytest.raises(StrapcalError, match="interface/text attribute delimiter: .* no delimiter"):
         load_service_file(str(path))
+
+
+def test_a_serial_longer_than_any_field_needs_is_refused_where_it_is_read(
+    tmp_path: Path,
+) -> None:
+    """A 20 000-character serial passed validate and made the protocol fail inside Typst
+    ("<typst source>: … a PDF string is longer than 32767 characters") (h55)."""
+    from strapcal.errors import StrapcalError
+    from strapcal.results.read import results_from_bytes
+
+    text = (BIB / "service.xml").read_text(encoding="utf-8")
+    path = tmp_path / "service.xml"
+    path.write_text(text.replace('serial="0001"', 'serial="' + "9" * 20_000 + '"'), "utf-8")
+    with pytest.raises(StrapcalError, match=r"line 5: attribute serial holds 20000 characters"):
+        load_service_file(str(path))
+    data = (
+        (BIB / "results.xml")
+        .read_bytes()
+        .replace(b'serial="0001"', b'serial="' + b"9" * 20_000 + b'"', 1)
+    )
+    with pytest.raises(StrapcalError, match=r"attribute serial holds 20000 characters"):
+        results_from_bytes(data, "r.xml")

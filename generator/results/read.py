@@ -33,6 +33,8 @@ from strapcal.results.write import (
 
 _Q = f"{{{NS}}}"
 _DECLARATION = re.compile(rb"<!\s*(DOCTYPE|ENTITY)", re.IGNORECASE)
+# A service file's texts (≤ 4000 characters, xmlsafe.MAX_TEXT) become attributes here.
+MAX_ATTRIBUTE = 4096
 
 
 class _Bad(Exception):
@@ -65,6 +67,15 @@ def _parse(data: bytes, name: str) -> etree._Element:
         raise StrapcalError(name, f"line {exc.lineno}", f"not well-formed XML: {exc.msg}") from exc
     if root.getroottree().docinfo.doctype:  # e.g. a DOCTYPE hidden by a UTF-16 encoding
         raise StrapcalError(name, "line 1", "DOCTYPE is not allowed in a results file")
+    for el in root.iter(etree.Element):  # names and descriptions come from a service file
+        for key, value in el.attrib.items():
+            if len(value) > MAX_ATTRIBUTE:
+                raise StrapcalError(
+                    name,
+                    f"line {el.sourceline}",
+                    f"attribute {key} holds {len(value)} characters, more than the "
+                    f"{MAX_ATTRIBUTE} any field of a results file needs",
+                )
     return root
 
 

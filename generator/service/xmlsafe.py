@@ -87,13 +87,28 @@ def parse_bytes(data: bytes, path: str) -> etree._ElementTree:
     return tree
 
 
+# The longest attribute and element text a service or truth file needs (names, ids,
+# patterns; descriptions): a 20 000-character serial made the protocol's PDF/A fail
+# ("a PDF string is longer than 32767 characters") and names no file at all.
+MAX_ATTRIBUTE, MAX_TEXT = 1000, 4000
+
+
 def _refuse_hidden(root: etree._Element, path: str) -> None:
     """Refuse control and bidi characters in any text or attribute: a serial
-    "abc\u202edcba" must not print as something else than it is."""
+    "abc\u202edcba" must not print as something else than it is; and texts longer
+    than any field needs (MAX_ATTRIBUTE, MAX_TEXT characters)."""
     for el in root.iter(etree.Element):
         values = [(f"<{local_name(el)}>", el.text or "")]
         values += [(f"attribute {k}", v) for k, v in el.attrib.items()]
         for what, value in values:
+            limit = MAX_TEXT if what.startswith("<") else MAX_ATTRIBUTE
+            if len(value) > limit:
+                raise StrapcalError(
+                    path,
+                    f"line {el.sourceline}",
+                    f"{what} holds {len(value)} characters ('{printable(value[:40])}…'), "
+                    f"more than the {limit} any field here needs",
+                )
             i = hidden_character(value)
             if i is not None:
                 code = ord(value[i])
