@@ -99,3 +99,15 @@ def test_a_serial_longer_than_any_field_needs_is_refused_where_it_is_read(
     )
     with pytest.raises(StrapcalError, match=r"attribute serial holds 20000 characters"):
         results_from_bytes(data, "r.xml")
+
+
+def test_an_id_too_long_to_name_a_file_is_refused_by_validate(tmp_path: Path) -> None:
+    """A 300-character device id passed validate; codegen then failed with "File name too
+    long" naming only its output folder (h55)."""
+    from strapcal.errors import StrapcalError
+
+    text = (BIB / "service.xml").read_text(encoding="utf-8")
+    path = tmp_path / "service.xml"
+    path.write_text(text.replace('<device id="bib"', '<device id="' + "x" * 300 + '"'), "utf-8")
+    with pytest.raises(StrapcalError, match=r"line 5, /service-file/device: id of 300 char"):
+        load_service_file(str(path))

@@ -55,6 +55,7 @@ def device_from_xml(elem: etree._Element, path: str) -> Device:
             )
         seen[ch.id] = ch.line
         channels.append(ch)
+    _short_id(elem, path)
     return Device(
         elem.get("id", ""),
         elem.get("type", ""),
@@ -89,7 +90,25 @@ def _axis_angles(elem: etree._Element, kind: str, path: str) -> tuple[float, flo
     return alpha_x, alpha_z
 
 
+# Ids name the generated files and the C and Ada identifiers (prefix_apply.c, Ada
+# packages): 300 characters made `codegen` fail with "File name too long".
+MAX_ID = 48
+
+
+def _short_id(elem: etree._Element, path: str) -> None:
+    """StrapcalError if the element's id is longer than MAX_ID characters."""
+    ident = elem.get("id", "")
+    if len(ident) > MAX_ID:
+        raise StrapcalError(
+            path,
+            where(elem),
+            f"id of {len(ident)} characters ('{ident[:20]}…'): at most {MAX_ID}, as it names "
+            "the generated files and the identifiers of the C and Ada code",
+        )
+
+
 def _channel(elem: etree._Element, path: str) -> Channel:
+    _short_id(elem, path)
     kind = elem.get("kind", "")
     alpha_x, alpha_z = _axis_angles(elem, kind, path)
     scale = req_quantity(elem, "scale", _PHYSICAL[kind], path)
