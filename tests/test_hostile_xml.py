@@ -111,3 +111,20 @@ def test_an_id_too_long_to_name_a_file_is_refused_by_validate(tmp_path: Path) ->
     path.write_text(text.replace('<device id="bib"', '<device id="' + "x" * 300 + '"'), "utf-8")
     with pytest.raises(StrapcalError, match=r"line 5, /service-file/device: id of 300 char"):
         load_service_file(str(path))
+
+
+@pytest.mark.parametrize("scale", ["1e308", "0", "1e-40"])
+def test_a_field_scale_that_overflows_or_erases_the_raw_values_is_refused(
+    tmp_path: Path, scale: str
+) -> None:
+    """scale="1e308" on the timestamp column passed validate; `inspect` then raised
+    NumPy's "overflow encountered in multiply" (the attribute sweep, h55)."""
+    from strapcal.errors import StrapcalError
+
+    text = (BIB / "service.xml").read_text(encoding="utf-8")
+    old = 'scale="1e-3" unit="s"'
+    assert text.count(old) == 1
+    path = tmp_path / "service.xml"
+    path.write_text(text.replace(old, f'scale="{scale}" unit="s"'), encoding="utf-8")
+    with pytest.raises(StrapcalError, match=r"column\[1\]: field 't_ms' \(timestamp\): scale"):
+        load_service_file(str(path))

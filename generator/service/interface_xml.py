@@ -18,7 +18,7 @@ from strapcal.service import (
     TextFormat,
     units,
 )
-from strapcal.service.xmlsafe import child, children, req_quantity, where
+from strapcal.service.xmlsafe import SI_MAX, SI_MIN, child, children, req_quantity, where
 
 _FIELD_KIND = {"timestamp": "time", "table-angle": "angle", "temperature": "temperature-interval"}
 
@@ -103,6 +103,16 @@ def _field(elem: etree._Element, path: str) -> Field:
         raise StrapcalError(path, where(elem), f"field {name!r} ({role}): {exc}") from None
     scale = float(elem.get("scale", "1")) * factor
     offset = float(elem.get("offset", "0")) * factor
+    # raw · scale + offset must not overflow for any raw value (|raw| < 2^64): the same
+    # magnitudes as every other quantity (xmlsafe.SI_MIN … SI_MAX); 1e308 made NumPy warn
+    if not SI_MIN <= abs(scale) <= SI_MAX or not abs(offset) <= SI_MAX:
+        raise StrapcalError(
+            path,
+            where(elem),
+            f"field {name!r} ({role}): scale {elem.get('scale', '1')} and offset "
+            f"{elem.get('offset', '0')} {unit} must be nonzero and within {SI_MIN:g} … "
+            f"{SI_MAX:g} (offset at most {SI_MAX:g}) in SI",
+        )
     if role == "temperature" and unit == "degC":
         offset += units.ZERO_CELSIUS
     return Field(
