@@ -39,9 +39,9 @@ def test_a_comment_inside_a_results_list_does_not_change_it(tmp_path: Path) -> N
     assert got == load_results(BIB / "results.xml").fits[0].coefficients
 
 
-def test_archive_refuses_a_resealed_results_file_its_values_contradict(tmp_path: Path) -> None:
-    """A feature name edited and the seal computed again: codegen and protocol refused it,
-    `archive add` stored it as the record (h55)."""
+def test_archive_refuses_a_resealed_results_file_no_output_can_show(tmp_path: Path) -> None:
+    """A coefficient removed and the seal computed again: codegen and protocol refused it
+    (13 features, 12 coefficients), `archive add` stored it as the record (h55)."""
     import sys
 
     sys.path.insert(0, str(Path(__file__).parent))
@@ -51,16 +51,17 @@ def test_archive_refuses_a_resealed_results_file_its_values_contradict(tmp_path:
 
     root = etree.fromstring((BIB / "results.xml").read_bytes())
     ns = {"r": "urn:strapcal:results:1"}
-    item = root.xpath("//r:features/r:item", namespaces=ns)[1]
-    assert item.text == "a_x"
-    item.text = "a_y"
+    coefficients = root.xpath("//r:coefficients", namespaces=ns)[0]
+    coefficients.text = " ".join(coefficients.text.split()[:-1])
     apply_seal(root)
     path = tmp_path / "results.xml"
     path.write_bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8"))
     db = tmp_path / "a.sqlite"
     o = run(["archive", "add", str(path), "--archive", str(db), "--test-date", "2026-11-20"],
             tmp_path)  # fmt: skip
-    assert o.code == 1 and f"{path}: refused: " in o.stderr, o.stderr
+    assert o.code == 1 and f"{path}: refused: channel A1 has 13 features, 12 coef" in o.stderr, (
+        o.stderr
+    )
 
 
 @pytest.mark.parametrize("delimiter", [",,", "", "1", "e", "tab x"])

@@ -125,10 +125,12 @@ def prepare(
     if sealed is not None:
         raise StrapcalError(name, "seal", f"refused: {sealed}")
     results = load_results(results_path)
-    # a file sealed again after an edit: what protocol and codegen refuse, the record must too
-    from strapcal.results.trust import consistency_problems, covariance_problems, unit_problems
+    # a file sealed again after an edit that no output can show (a unit unknown for its
+    # parameter, coefficients and covariance of other sizes than the features): protocol
+    # and codegen refuse it even with --accept-edited, so the record must too
+    from strapcal.results.trust import covariance_problems, unit_problems
 
-    broken = unit_problems(results) + covariance_problems(results) + consistency_problems(results)
+    broken = unit_problems(results) + covariance_problems(results)
     if broken:
         more = f" (and {len(broken) - 3} more)" if len(broken) > 3 else ""
         raise StrapcalError(name, "", "refused: " + "; ".join(broken[:3]) + more)
