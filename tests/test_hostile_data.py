@@ -67,3 +67,16 @@ def test_a_block_whose_header_names_another_position_is_refused(tmp_path: Path, 
     assert main(["inspect", str(service), "--data", str(data)]) == 1
     err = capsys.readouterr().err
     assert f"{log}: line 825: the block of position S05 (marker '5') names itself 'S06'" in err
+
+
+@pytest.mark.parametrize("bad", ["missing", "file"])
+def test_a_data_folder_that_is_no_folder_is_named_itself(tmp_path: Path, capsys, bad: str) -> None:
+    """--data naming a file or nothing said "bib_001.csv: raw data file is missing" (h55)."""
+    service, _ = _copy(tmp_path, "bib")
+    data = tmp_path / "nothing-here"
+    if bad == "file":
+        data.write_text("x", encoding="utf-8")
+    assert main(["inspect", str(service), "--data", str(data)]) == 1
+    err = capsys.readouterr().err
+    what = "is a file" if bad == "file" else "does not exist"
+    assert err == f"strapcal: {data}: {what}: give the folder of the raw data\n", err

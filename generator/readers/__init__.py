@@ -171,6 +171,9 @@ def read_data(
     if (iface.binary is None) == (iface.text is None):
         raise StrapcalError(service.path, "interface", "needs exactly one of binary, text")
     dec = Decoder(service.device, iface, service.path)
+    if not Path(directory).is_dir():  # else every raw file would be "missing", one by one
+        what = "is a file" if Path(directory).exists() else "does not exist"
+        raise StrapcalError(str(directory), "", f"{what}: give the folder of the raw data")
     srcs = layout.sources(service, directory, follow_symlinks)
     places: dict[str, dict[str, str]] = {s.position.name: {} for s in srcs}
     spans: dict[str, float] = {}
