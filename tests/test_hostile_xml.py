@@ -129,3 +129,16 @@ def test_a_field_scale_that_overflows_or_erases_the_raw_values_is_refused(
     path.write_text(text.replace(old, f'scale="{scale}" unit="s"'), encoding="utf-8")
     with pytest.raises(StrapcalError, match=r"column\[1\]: field 't_ms' \(timestamp\): scale"):
         load_service_file(str(path))
+
+
+@pytest.mark.parametrize("name", ["", "_checksum"])
+def test_a_binary_field_name_the_reader_cannot_use_is_refused(tmp_path: Path, name: str) -> None:
+    """An empty field name passed validate and made `inspect` a NumPy ValueError ("no
+    field of name"); "_checksum" would collide with the reader's own column (h55)."""
+    from strapcal.errors import StrapcalError
+
+    text = (ROOT / "examples" / "bdus-v" / "service.xml").read_text(encoding="utf-8")
+    path = tmp_path / "service.xml"
+    path.write_text(text.replace('<field name="G1"', f'<field name="{name}"', 1), "utf-8")
+    with pytest.raises(StrapcalError, match=r"binary/field\[2\]: field name"):
+        load_service_file(str(path))

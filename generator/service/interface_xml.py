@@ -132,6 +132,12 @@ def _fields(fmt: etree._Element, device: Device, path: str) -> tuple[Field, ...]
     names: set[str] = set()
     readers: dict[str, etree._Element] = {}
     for f, e in zip(fields, elems):
+        # a name is a column of the reader's structured array: empty or "_…" (its own
+        # "_sync", "_checksum") made NumPy fail inside inspect
+        if not f.name.strip() or f.name.startswith("_"):
+            raise StrapcalError(
+                path, where(e), f"field name {f.name!r}: give a name not empty, not starting '_'"
+            )
         if f.name in names:
             raise StrapcalError(path, where(e), f"duplicate field name {f.name!r}")
         names.add(f.name)
