@@ -80,3 +80,19 @@ def test_a_data_folder_that_is_no_folder_is_named_itself(tmp_path: Path, capsys,
     err = capsys.readouterr().err
     what = "is a file" if bad == "file" else "does not exist"
     assert err == f"strapcal: {data}: {what}: give the folder of the raw data\n", err
+
+
+def test_a_raw_file_whose_name_starts_with_a_dash_is_named_through_the_folder(
+    tmp_path: Path,
+) -> None:
+    """A layout naming the raw file "-1" said "-1: raw data file is missing" (h55)."""
+    import argparse
+
+    from strapcal.cli.data_paths import in_data_folder
+    from strapcal.errors import StrapcalError
+
+    args = argparse.Namespace(data=str(tmp_path), service="s.xml")
+    err = in_data_folder(StrapcalError("-1", "", "raw data file is missing"), args)
+    assert str(err) == f"{tmp_path}/-1: raw data file is missing"
+    option = in_data_folder(StrapcalError("--interval", "", "bad"), args)
+    assert str(option) == "--interval: bad"

@@ -21,7 +21,7 @@ def in_data_folder(err: StrapcalError, args: argparse.Namespace) -> StrapcalErro
     name = err.file
     if not isinstance(folder, str) or not name or not os.path.isdir(folder):
         return err
-    if os.path.isabs(name) or name.startswith("-"):
+    if os.path.isabs(name) or name.startswith("--"):  # "--interval": an option, no file
         return err
     typed = {str(v) for v in vars(args).values() if isinstance(v, str | os.PathLike)}
     if name in typed or os.path.normpath(name).startswith(os.path.normpath(folder) + os.sep):
