@@ -246,12 +246,20 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
     except StrapcalError as err:
-        sys.stderr.write(f"strapcal: {printable(str(err))}\n")
+        from strapcal.cli.data_paths import in_data_folder
+
+        sys.stderr.write(f"strapcal: {printable(str(in_data_folder(err, args)))}\n")
         return 1
     except KeyboardInterrupt:
         sys.stderr.write("strapcal: interrupted\n")
         return 1
     except Exception as err:  # a bug: one clear line, the traceback only on request
+        from strapcal.cli.out_paths import os_error
+
+        user = os_error(err, args) if isinstance(err, OSError) else None
+        if user is not None:  # a file the system refused (disk full, read-only): no bug
+            sys.stderr.write(f"strapcal: {printable(str(user))}\n")
+            return 1
         if os.environ.get("STRAPCAL_DEBUG"):
             raise
         sys.stderr.write(

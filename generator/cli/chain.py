@@ -27,6 +27,7 @@ def validate(args: argparse.Namespace) -> int:
 
 def inspect(args: argparse.Namespace) -> int:
     """`strapcal inspect SERVICE --data DIR`: the quality table, then every limit broken."""
+    from strapcal.cli.data_paths import in_data_folder
     from strapcal.cli.inspect_table import quality_table
     from strapcal.readers import read_data, scan
     from strapcal.service import QualityLimits
@@ -52,7 +53,7 @@ def inspect(args: argparse.Namespace) -> int:
         try:
             raw.check(pos.quality)
         except StrapcalError as err:
-            problems.append(str(err))
+            problems.append(str(in_data_folder(err, args)))
     if args.plot:  # drawn whatever the limits say: the picture helps to see why
         from strapcal.cli.inspect_plot import draw_kept
 
@@ -71,9 +72,11 @@ def plan(args: argparse.Namespace) -> int:
     write = write_program_csv if args.format == "csv" else write_program_xml
     if args.out:
         from strapcal.atomic import atomic_text
+        from strapcal.cli.out_paths import file_out
         from strapcal.readers.confine import refuse_own_input
 
         refuse_own_input(args.out, [args.service], "program")
+        file_out(args.out, (b"step,name,", b"<stand-program"), "stand program")
 
         with atomic_text(args.out) as fh:
             write(sf, fh)
@@ -102,8 +105,11 @@ def simulate(args: argparse.Namespace) -> int:
 def calibrate(args: argparse.Namespace) -> int:
     """`strapcal calibrate`: the results file of a run."""
     from strapcal.analysis.pipeline import calibrate_to_file
+    from strapcal.cli.out_paths import RESULTS, file_out, folder_out
     from strapcal.model.shipped import install_shipped
 
+    folder_out(args.out)  # before the fit, not after it
+    file_out(Path(args.out) / "results.xml", RESULTS, "results file")
     install_shipped()  # the bundled examples' products, checked against the package's list
     path = calibrate_to_file(
         args.service,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 
 from lxml import etree
-from strapcal.errors import StrapcalError
+from strapcal.errors import StrapcalError, printable
 from strapcal.service import (
     BinaryFormat,
     BlockPattern,
@@ -18,7 +18,7 @@ from strapcal.service import (
     TextFormat,
     units,
 )
-from strapcal.service.xmlsafe import child, children, req_quantity, where
+from strapcal.service.xmlsafe import SI_MAX, SI_MIN, child, children, req_quantity, where
 
 _FIELD_KIND = {"timestamp": "time", "table-angle": "angle", "temperature": "temperature-interval"}
 
@@ -49,7 +49,7 @@ def interface_from_xml(elem: etree._Element, device: Device, path: str) -> Inter
         rate,
         _layout(child(elem, "layout"), path),
         binary=None if binary is None else _binary(binary, fields),
-        text=None if text is None else _text_format(text, fields),
+        text=None if text is None else _text_format(text, fields, path),
         quality=quality,
     )
 
@@ -65,9 +65,27 @@ def _binary(elem: etree._Element, fields: tuple[Field, ...]) -> BinaryFormat:
     )
 
 
-def _text_format(elem: etree._Element, fields: tuple[Field, ...]) -> TextFormat:
+# Characters a number is written with cannot separate numbers; a quote or a line end
+# would be read as something else than a delimiter by the line splitter.
+_NOT_DELIMITERS = set("0123456789+-.eE\"'\r\n")
+
+
+def _text_format(elem: etree._Element, fields: tuple[Field, ...], path: str) -> TextFormat:
     delim = elem.get("delimiter", "whitespace")
     delimiter = {"whitespace": None, "tab": "\t"}.get(delim, delim)
+    if delimiter is not None and (len(delimiter) != 1 or delimiter in _NOT_DELIMITERS):
+        raise StrapcalError(
+            path,
+            where(elem) + " attribute delimiter",
+            f"{printable(delim[:40])!r} is no delimiter: give one character that no number "
+            'is written with (",", ";", "|"), "tab" or "whitespace"',
+        )
+    if delimiter is not None and delimiter == elem.get("decimal", "."):
+        raise StrapcalError(
+            path,
+            where(elem) + " attribute delimiter",
+            f"{delimiter!r} is also the decimal separator: the columns cannot be told apart",
+        )
     return TextFormat(
         delimiter,
         fields,
@@ -85,6 +103,16 @@ def _field(elem: etree._Element, path: str) -> Field:
         raise StrapcalError(path, where(elem), f"field {name!r} ({role}): {exc}") from None
     scale = float(elem.get("scale", "1")) * factor
     offset = float(elem.get("offset", "0")) * factor
+    # raw · scale + offset must not overflow for any raw value (|raw| < 2^64): the same
+    # magnitudes as every other quantity (xmlsafe.SI_MIN … SI_MAX); 1e308 made NumPy warn
+    if not SI_MIN <= abs(scale) <= SI_MAX or not abs(offset) <= SI_MAX:
+        raise StrapcalError(
+            path,
+            where(elem),
+            f"field {name!r} ({role}): scale {elem.get('scale', '1')} and offset "
+            f"{elem.get('offset', '0')} {unit} must be nonzero and within {SI_MIN:g} … "
+            f"{SI_MAX:g} (offset at most {SI_MAX:g}) in SI",
+        )
     if role == "temperature" and unit == "degC":
         offset += units.ZERO_CELSIUS
     return Field(
@@ -104,6 +132,12 @@ def _fields(fmt: etree._Element, device: Device, path: str) -> tuple[Field, ...]
     names: set[str] = set()
     readers: dict[str, etree._Element] = {}
     for f, e in zip(fields, elems):
+        # a name is a column of the reader's structured array: empty or "_…" (its own
+        # "_sync", "_checksum") made NumPy fail inside inspect
+        if not f.name.strip() or f.name.startswith("_"):
+            raise StrapcalError(
+                path, where(e), f"field name {f.name!r}: give a name not empty, not starting '_'"
+            )
         if f.name in names:
             raise StrapcalError(path, where(e), f"duplicate field name {f.name!r}")
         names.add(f.name)
