@@ -33,6 +33,7 @@ smaller size is then tried.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import resource
@@ -188,6 +189,8 @@ def main() -> None:
         out["maxrss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         print(json.dumps(out))
         return
+    if importlib.util.find_spec("sklearn") is None:
+        sys.exit("benchmarks/fit.py compares with scikit-learn: pip install '.[bench]' first")
     big, stream = (
         ([200_000, 100_000], [100_000, 1_000_000])
         if args.quick
