@@ -126,9 +126,12 @@ def _combine_one(
     note = ""
     if bias_data > datasheet and kept.sum() > F:
         if model.datasheet_test(rbar[static], kept[static], datasheet) < WARN_P:
+            ch = service.device.channel(fit.channel)
+            seen, sheet = ch.in_datasheet_unit(bias_data), ch.in_datasheet_unit(datasheet)
             note = (
                 f"channel {fit.channel}: the static residuals show a bias instability of "
-                f"{bias_data:.3g} reading units, above the datasheet's {datasheet:.3g}; "
+                f"{bias_data:.3g} reading units{f' ({seen})' if seen else ''}, above the "
+                f"datasheet's {datasheet:.3g}{f' ({sheet})' if sheet else ''}; "
                 "the larger is used (a term the channel model lacks, such as an "
                 "accelerometer's a², shows the same way and biases μ beyond this σ)"
             )

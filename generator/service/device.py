@@ -51,6 +51,16 @@ class Channel:
     description: str = ""
     line: int = 0  # source line in the service file, for messages
     bias: float = 0.0  # nominal μ (SI, as scale); tolerances on mu bound |μ - bias|
+    # the unit <bias-instability> is written in and its SI value per unit (for messages)
+    bias_instability_unit: tuple[str, float] = ("", 0.0)
+
+    def in_datasheet_unit(self, readings: float) -> str:
+        """`readings` (reading units) as text in the unit the service file gives the
+        bias instability in ("" when it gives none)."""
+        unit, per_unit = self.bias_instability_unit
+        if not unit or per_unit == 0.0:
+            return ""
+        return f"{readings * abs(self.scale) / per_unit:.3g} {unit}"
 
 
 @dataclass(frozen=True)

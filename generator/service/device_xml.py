@@ -8,6 +8,7 @@ from lxml import etree
 from strapcal.errors import StrapcalError
 from strapcal.service import Channel, Device, Tolerance
 from strapcal.service.table_angles import check_angle
+from strapcal.service.units import factor
 from strapcal.service.xmlsafe import (
     child,
     children,
@@ -133,6 +134,7 @@ def _channel(elem: etree._Element, path: str) -> Channel:
         description=text_of(child(elem, "description")),
         line=elem.sourceline,
         bias=opt_quantity(elem, "bias", bias_kind, path, 0.0) or 0.0,
+        bias_instability_unit=_written_unit(elem, "bias-instability", _PHYSICAL[kind]),
     )
 
 
@@ -148,3 +150,13 @@ def _tolerance(elem: etree._Element, kind: str, path: str) -> Tolerance:
     if limit <= 0.0:
         raise StrapcalError(path, where(elem), f"tolerance on {parameter} must be positive")
     return Tolerance(parameter, limit)
+
+
+def _written_unit(elem: etree._Element, name: str, kind: str) -> tuple[str, float]:
+    """(unit as written, SI per unit) of child quantity `name`; ("", 0.0) if absent
+    (its value was already read and checked by `opt_quantity`)."""
+    found = child(elem, name)
+    if found is None:
+        return ("", 0.0)
+    unit = found.get("unit", "")
+    return (unit, factor(unit, kind))
