@@ -45,12 +45,17 @@ def test_fixed_terms_are_read_in_the_k_rows_unit(tmp_path: Path) -> None:
         '<fix term="1" value="-3.25" unit="reading"/>'
         '<fix term="w_x^3" value="12.5" unit="reading/(rad/s)^3"/>'
         '<fix term="a_y" value="7" unit="reading/(m/s^2)"/>'
+        # a product's SI unit per factor or with one quantity's factors collected
+        '<fix term="w_x^2*w_y" value="4.5" unit="reading/(rad/s)^3"/>'
+        '<fix term="w_x*w_z" value="1.5" unit="reading/(rad/s)*(rad/s)"/>'
+        '<fix term="w_y^2*w_z" value="2.5" unit="reading/(rad/s)^2*(rad/s)"/>'
     )
     sf = load_service_file(str(_service(tmp_path, _model(fixes))))
     got = dict(sf.model.for_channel("G1").fixed)
     assert got["a_x"] == pytest.approx(0.5 / STANDARD_GRAVITY, rel=1e-15)
     assert got["w_z"] == pytest.approx(2.0 / DEG, rel=1e-15)
     assert got["1"] == -3.25 and got["w_x^3"] == 12.5 and got["a_y"] == 7.0
+    assert got["w_x^2*w_y"] == 4.5 and got["w_x*w_z"] == 1.5 and got["w_y^2*w_z"] == 2.5
     assert sf.model.for_channel("G2").fixed == ()
 
 
@@ -78,6 +83,7 @@ def _fix_line(path: Path, needle: str) -> int:
         ('<fix term="a_x" value="1" unit="reading/(deg/s)"/>', None, "unit of angular-rate"),
         ('<fix term="a_x" value="1" unit="g"/>', None, "reading/U"),
         ('<fix term="w_x^3" value="1" unit="reading/(deg/s)^3"/>', None, "its SI unit"),
+        ('<fix term="w_x^2*w_y" value="1" unit="reading/(rad/s)^2"/>', None, "(rad/s)^3"),
         ('<fix term="1" value="1" unit="reading/g"/>', None, "takes unit 'reading'"),
     ],
 )

@@ -9,8 +9,10 @@ in reading units per SI unit of each feature). `unit` is written "reading/U":
 * for a term of degree 1, U is any unit of the input's quantity the service file
   already converts (acceleration: m/s^2, g, mg, ug; angular rate: rad/s, deg/s, deg/h;
   temperature: K, degC as an interval), e.g. "reading/g";
-* for a higher-degree term, U is the feature's SI unit, e.g. "reading/(rad/s)^3" or
-  "reading/(m/s^2)*(rad/s)" (no conversion is guessed for products).
+* for a higher-degree term, U is the feature's SI unit, per factor or with the
+  factors of one quantity collected: "reading/(rad/s)^2*(rad/s)" and
+  "reading/(rad/s)^3" for w_x^2*w_y alike, "reading/(m/s^2)*(rad/s)" for a_x*w_y (no
+  conversion is guessed for products).
 
 Every other unit is refused.
 """
@@ -39,6 +41,19 @@ def si_unit(feature: Feature) -> str:
     return READING if not parts else f"{READING}/" + "*".join(parts)
 
 
+def collected_unit(feature: Feature) -> str:
+    """`si_unit` with the factors of one quantity collected: "reading/(rad/s)^3" for
+    w_x^2*w_y, "reading/(m/s^2)*(rad/s)" for a_x*w_y (the same unit, spelt as a
+    datasheet spells it)."""
+    powers: dict[str, int] = {}
+    for k, e in enumerate(feature.exponents):
+        if e:
+            unit = _factor_unit(k)
+            powers[unit] = powers.get(unit, 0) + e
+    parts = [f"({u})" + (f"^{e}" if e > 1 else "") for u, e in powers.items()]
+    return READING if not parts else f"{READING}/" + "*".join(parts)
+
+
 def _bare(text: str) -> str:
     """'(m/s^2)' → 'm/s^2' (one pair of enclosing parentheses removed)."""
     return text[1:-1] if text.startswith("(") and text.endswith(")") else text
@@ -50,7 +65,7 @@ def coefficient_si(term: str, value: float, unit: str) -> float:
     feature = parse_feature(term)
     si = si_unit(feature)
     unit = unit.strip()
-    if unit == si:
+    if unit in (si, collected_unit(feature)):
         return float(value)
     if feature.degree == 0:
         raise ValueError(f"term 1 takes unit {READING!r} (reading units), not {unit!r}")
@@ -60,7 +75,8 @@ def coefficient_si(term: str, value: float, unit: str) -> float:
             f"unit as reading/U (e.g. {si!r})"
         )
     if feature.degree > 1:
-        raise ValueError(f"unit {unit!r} of term {term}: a product term takes its SI unit {si!r}")
+        spelt = " or ".join(dict.fromkeys(repr(u) for u in (collected_unit(feature), si)))
+        raise ValueError(f"unit {unit!r} of term {term}: a product term takes its SI unit {spelt}")
     per = _bare(unit[len(READING) + 1 :])
     k = feature.exponents.index(1)
     kind = _INPUT_KIND[INPUTS[k][0]]
