@@ -42,24 +42,25 @@ def _first_text(data: bytes) -> tuple[int, int] | None:
     return (m.start(1), m.end(1)) if m else None
 
 
-def entity_bomb(data: bytes, rng: np.random.Generator) -> bytes | None:
-    """A billion-laughs DOCTYPE and a reference to its largest entity in some text."""
+def _with_doctype(data: bytes, reference: bytes, doctype: bytes) -> bytes | None:
+    """`data` with `doctype` after its XML declaration and `reference` in place of
+    its first text (None when it has no text to replace)."""
     span = _first_text(data)
     if span is None:
         return None
     i = _after_declaration(data)
-    body = data[: span[0]] + b"&d;" + data[span[1] :]
-    return body[:i] + b"\n" + _BOMB + body[i:]
+    body = data[: span[0]] + reference + data[span[1] :]
+    return body[:i] + b"\n" + doctype + body[i:]
+
+
+def entity_bomb(data: bytes, rng: np.random.Generator) -> bytes | None:
+    """A billion-laughs DOCTYPE and a reference to its largest entity in some text."""
+    return _with_doctype(data, b"&d;", _BOMB)
 
 
 def external_entity(data: bytes, rng: np.random.Generator) -> bytes | None:
     """An external entity to /etc/passwd (XXE), referenced in some text."""
-    span = _first_text(data)
-    if span is None:
-        return None
-    i = _after_declaration(data)
-    body = data[: span[0]] + b"&e;" + data[span[1] :]
-    return body[:i] + b"\n" + _XXE + body[i:]
+    return _with_doctype(data, b"&e;", _XXE)
 
 
 def utf16_doctype(data: bytes, rng: np.random.Generator) -> bytes | None:

@@ -31,14 +31,16 @@ def _factor_unit(k: int) -> str:
     return _INPUT_SI[INPUTS[k][0]]
 
 
+def _per(factors: list[tuple[str, int]]) -> str:
+    """ "reading/(u1)^e1*(u2)…" for (unit, power) factors; "reading" for none."""
+    parts = [f"({u})" + (f"^{e}" if e > 1 else "") for u, e in factors]
+    return READING if not parts else f"{READING}/" + "*".join(parts)
+
+
 def si_unit(feature: Feature) -> str:
     """The K-row coefficient's SI unit for `feature`: "reading", "reading/(m/s^2)",
     "reading/(rad/s)^3", "reading/(m/s^2)*(rad/s)" (reading units per SI feature unit)."""
-    parts = []
-    for k, e in enumerate(feature.exponents):
-        if e:
-            parts.append(f"({_factor_unit(k)})" + (f"^{e}" if e > 1 else ""))
-    return READING if not parts else f"{READING}/" + "*".join(parts)
+    return _per([(_factor_unit(k), e) for k, e in enumerate(feature.exponents) if e])
 
 
 def collected_unit(feature: Feature) -> str:
@@ -48,10 +50,8 @@ def collected_unit(feature: Feature) -> str:
     powers: dict[str, int] = {}
     for k, e in enumerate(feature.exponents):
         if e:
-            unit = _factor_unit(k)
-            powers[unit] = powers.get(unit, 0) + e
-    parts = [f"({u})" + (f"^{e}" if e > 1 else "") for u, e in powers.items()]
-    return READING if not parts else f"{READING}/" + "*".join(parts)
+            powers[_factor_unit(k)] = powers.get(_factor_unit(k), 0) + e
+    return _per(list(powers.items()))
 
 
 def _bare(text: str) -> str:
