@@ -9,7 +9,6 @@ from pathlib import Path
 import pytest
 from strapcal.cli.demo import example_file
 from strapcal.errors import StrapcalError
-from strapcal.results.certificate import certificate_record
 from strapcal.service.loader import load_service_file
 
 
@@ -28,8 +27,6 @@ def test_certificate_is_loaded_and_recorded() -> None:
     assert (c.test_start, c.test_end, c.issued) == ("2025-02-03", "2025-02-04", "2025-02-05")
     assert [r.role for r in c.references] == ["stand", "thermometer"]
     assert c.environment.temperature_min == pytest.approx(293.65)  # 20.5 °C in K
-    rec = certificate_record(s)
-    assert rec is not None and rec.number == c.number and rec.references == c.references
 
 
 def test_unknown_pattern_field_names_the_line(tmp_path) -> None:

@@ -22,7 +22,6 @@ from strapcal.analysis.bias_projection import StaticModel
 from strapcal.analysis.dof import moments_dof, offset_dof, white_dof
 from strapcal.cli.demo import example_file
 from strapcal.render.dcc.write import DCC, SI, dcc_bytes
-from strapcal.results.certificate import certificate_record
 from strapcal.results.coverage import coverage_factor, effective_dof, stated_dof
 from strapcal.results.overall import parameter_outcomes
 from strapcal.results.read import load_results
@@ -128,9 +127,7 @@ def _with_factor(r, fi: int, pi: int, k: float, deviation: float):  # type: igno
 def _bib():  # type: ignore[no-untyped-def]
     r = load_results(Path(str(EXAMPLES / "bib" / "results.xml")))
     s = load_service_file(str(example_file("bib", "service.xml")))
-    r = dataclasses.replace(
-        r, header=dataclasses.replace(r.header, certificate=certificate_record(s))
-    )
+    r = dataclasses.replace(r, header=dataclasses.replace(r.header, certificate=s.certificate))
     fi, pi = next(
         (i, k)
         for i, f in enumerate(r.fits)

@@ -13,7 +13,6 @@ from lxml import etree
 from strapcal.cli.demo import example_file
 from strapcal.errors import StrapcalError
 from strapcal.render.dcc.write import DCC, SI, dcc_bytes
-from strapcal.results.certificate import certificate_record
 from strapcal.results.decision import decide
 from strapcal.results.read import load_results
 from strapcal.service.loader import load_service_file
@@ -35,9 +34,7 @@ def _results(example: str):
     """The example's results with the certificate its service file states."""
     r = load_results(Path(str(EXAMPLES / example / "results.xml")))
     s = load_service_file(str(example_file(example, "service.xml")))
-    return dataclasses.replace(
-        r, header=dataclasses.replace(r.header, certificate=certificate_record(s))
-    )
+    return dataclasses.replace(r, header=dataclasses.replace(r.header, certificate=s.certificate))
 
 
 # Not mpu6050-handheld: a DCC needs the service file's <certificate>, which it has not.

@@ -23,7 +23,6 @@ from strapcal.model.physical import (
     angle_deviation,
 )
 from strapcal.readers.samples import Quality
-from strapcal.results.certificate import certificate_record
 from strapcal.results.coverage import NORMAL_FACTOR, coverage_factor, stated_dof
 from strapcal.results.rule import passes, verdict_from
 from strapcal.results.units import parameter_units
@@ -241,7 +240,7 @@ def header(
             tuple(R.Approver(r, n) for r, n in pr.approvers),
         ),
         test_date=test_date,
-        certificate=certificate_record(service),
+        certificate=service.certificate,
         logged_temperature=logged_temperature,
         parameters_temperature=parameters_temperature,
     )

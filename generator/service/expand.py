@@ -88,25 +88,29 @@ def _set_temperature(elem: etree._Element, path: str) -> float | None:
     return opt_quantity(elem, "temperature", "temperature", path, None)
 
 
+def _statics(
+    elem: etree._Element,
+    headings: tuple[float, ...],
+    psi_m: float,
+    psi_o: float,
+    dwell: float,
+    temp: float | None,
+) -> list[_Spec]:
+    """One static position per heading ψ_i (rad) at ψ_m, ψ_o (rad), dwell s, temperature K."""
+    prefix = elem.get("prefix", "S")
+    return [
+        _Spec("static", h, psi_m, psi_o, dwell, elem.sourceline, prefix, temperature=temp)
+        for h in headings
+    ]
+
+
 def _static_grid(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
     headings, dwell = _angles(elem, "headings", path), _dwell(elem, path)
     temp = _set_temperature(elem, path)
     out = []
     for text in elem.get("directions", "").split():
         psi_m, psi_o = _angles_for(text, elem, stand, path)
-        out += [
-            _Spec(
-                "static",
-                h,
-                psi_m,
-                psi_o,
-                dwell,
-                elem.sourceline,
-                elem.get("prefix", "S"),
-                temperature=temp,
-            )
-            for h in headings
-        ]
+        out += _statics(elem, headings, psi_m, psi_o, dwell, temp)
     return out
 
 
@@ -125,19 +129,7 @@ def _tumble(elem: etree._Element, stand: Stand, path: str) -> list[_Spec]:
         d = np.zeros(3)
         d[u], d[v] = math.cos(k * step), math.sin(k * step)
         psi_m, psi_o = direction_angles(d)
-        out += [
-            _Spec(
-                "static",
-                h,
-                psi_m,
-                psi_o,
-                dwell,
-                elem.sourceline,
-                elem.get("prefix", "S"),
-                temperature=temp,
-            )
-            for h in headings
-        ]
+        out += _statics(elem, headings, psi_m, psi_o, dwell, temp)
     return out
 
 
