@@ -273,9 +273,9 @@ def collect(
         out.has_table_angle |= logged
         bar.step()
     statics = {p.name for p in service.plan.positions if p.kind == "static"}
-    check_stuck(service, runs, {q.position: q.source for q in out.quality}, statics)
+    sources = {q.position: q.source for q in out.quality}
+    check_stuck(service, runs, sources, statics, out.means, out.mean_inputs)
     if with_temperature:
-        sources = {q.position: q.source for q in out.quality}
         check_temperature_span(service, out.mean_temperature, sources)
     if steps:
         weights = np.array([n for _, n in steps], dtype=float)

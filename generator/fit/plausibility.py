@@ -1,18 +1,22 @@
 """Plausibility of each position's data before the fit: do the readings look like
 what the plan says the table did?
 
-With the nominal channel model (eq. 7: e·u = μ + β·n, e the nominal sensing axis of
-α_X, α_Z; μ, β the nominal bias and scale) each channel's mean reading over a
-position gives the mean physical input along its axis; the table angles (and the
-commanded rate) give what that input should be: the mean of the nominal input
-vectors R over the position's samples (gravity in body axes, body rate). A
-position whose means disagree with it by more than the nominal model can explain
-is refused, and the plan position whose inputs the data do fit is named: a
-swapped, mislabelled or corrupted file cannot reach the fit.
+With the nominal channel model (eq. 7, `strapcal.fit.nominal_levels`) each channel's
+mean reading over a position gives the mean physical input along its axis; the table
+angles (and the commanded rate) give what that input should be: the mean of the
+nominal input vectors R over the position's samples (gravity in body axes, body
+rate). A position whose means disagree with it by more than the nominal model can
+explain (the allowance ℓ of `nominal_levels`) is refused: a swapped, mislabelled or
+corrupted file cannot reach the fit.
 
-What the nominal model can explain: 10 % of the input's size (scale and
-misalignment far beyond any tolerance) plus the channel's bias tolerance, plus
-2 % of g or of the plan's largest rate as a floor.
+The message says what was measured against what was expected, channel by channel:
+* every channel that is off fits the plan × 1/f for one f of `strapcal.fit.unit_mixup`
+  (57.3, 1/57.3, 9.81, 1/9.81, −1): the unit mix-up or flipped sign is named;
+* else each channel that is off, its sensed input, the plan's, and their ratio; a
+  direction ("gravity along −z, expected +y") only where two or more channels are off
+  and the data show an input of the planned size (|û| within ℓ of |ū|): a rotated
+  input, i.e. another position's data. One channel off says nothing of a direction.
+* the plan position whose inputs the data do fit, if one does.
 """
 
 from __future__ import annotations
@@ -21,24 +25,13 @@ from collections.abc import Mapping
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.nominal_levels import SLICE, UNIT, Nominal, nominal, sensing_axis
 from strapcal.fit.static_rates import check_static_rates
-from strapcal.service import Channel, ServiceFile
+from strapcal.fit.unit_mixup import mixups_at
+from strapcal.service import ServiceFile
 
-_SLICE = {"accelerometer": slice(1, 4), "gyro": slice(4, 7)}
-_RELATIVE = 0.10  # of |input|: nominal scale and axes are far better than this
-_FLOOR = 0.02  # of the kind's full input (g, or the plan's largest rate)
+__all__ = ["check_plausible", "sensing_axis"]
 _AXES = ("x", "y", "z")
-
-
-def sensing_axis(ch: Channel) -> np.ndarray:
-    """The nominal unit sensing axis e of a channel from α_X, α_Z (eq. 7):
-    e = [cos α_Z, −sin α_Z cos α_X, sin α_Z sin α_X]."""
-    sz = np.sin(ch.alpha_z)
-    return np.array([np.cos(ch.alpha_z), -sz * np.cos(ch.alpha_x), sz * np.sin(ch.alpha_x)])
-
-
-def _bias_tolerance(ch: Channel) -> float:
-    return next((t.limit for t in ch.tolerances if t.parameter == "mu"), 0.0)
 
 
 def _direction(u: np.ndarray) -> str:
@@ -66,64 +59,74 @@ def check_plausible(
     names each position's file for the message.
 
     The message names the position, the channels, what the data show and what the
-    plan expects, and the plan position the data look like if one fits.
+    plan expects (module doc), and the plan position the data look like if one fits.
     """
-    chans = service.device.channels
-    full = {
-        "accelerometer": service.stand.g,
-        "gyro": max([abs(p.rate) for p in service.plan.positions] + [service.stand.earth_rate]),
-    }
-    for kind, part in _SLICE.items():
-        idx = [i for i, c in enumerate(chans) if c.kind == kind]
-        if not idx:
+    for kind in SLICE:
+        nom = nominal(service, kind)
+        if nom is None:
             continue
-        E = np.array([sensing_axis(chans[i]) for i in idx])
-        mu = np.array([chans[i].bias for i in idx])
-        beta = np.array([chans[i].scale for i in idx])
-        slack = np.array([_bias_tolerance(chans[i]) for i in idx]) + _FLOOR * full[kind]
         for pos in service.plan.positions:
             if pos.name not in means or pos.name not in mean_inputs:
                 continue
-            n = np.asarray(means[pos.name])[idx]
-            if not np.all(np.isfinite(n)):
+            if not np.all(np.isfinite(np.asarray(means[pos.name])[nom.idx])):
                 continue  # the quality checks own non-finite data
-            seen = mu + beta * n  # e·u per channel (eq. 7), SI
-            u = np.asarray(mean_inputs[pos.name])[part]
-            off = np.abs(seen - E @ u)
-            limit = slack + _RELATIVE * np.linalg.norm(u)
+            seen = nom.sensed(means[pos.name])
+            u = nom.input(mean_inputs[pos.name])
+            off = np.abs(seen - nom.E @ u)
+            limit = nom.limit(u)
             if np.all(off <= limit):
                 continue
+            bad = [nom.idx[j] for j in np.flatnonzero(off > limit)]
+            text = mixups_at(service, means, mean_inputs, pos.name, bad)
             raise StrapcalError(
                 (sources or {}).get(pos.name, service.path),
                 f"position {pos.name}",
-                _message(service, pos.name, kind, idx, E, seen, u, off, limit, mean_inputs, part),
+                text or _message(service, pos.name, nom, seen, u, off, limit, mean_inputs),
             )
     # The Earth rate at rest, with the bias fitted out: swapped statics of a gyro-only unit.
     check_static_rates(service, means, mean_inputs, sources)
 
 
-def _message(service, name, kind, idx, E, seen, u, off, limit, mean_inputs, part) -> str:
-    chans = service.device.channels
-    worst = int(np.argmax(off / limit))
-    what = "gravity" if kind == "accelerometer" else "rate"
-    unit = "m/s^2" if kind == "accelerometer" else "rad/s"
-    est = _estimate(E, seen)
-    if est is not None and np.linalg.norm(u) > 0:
-        shown = f"{what} along {_direction(est)}, expected {_direction(u)}"
-    else:
-        shown = (
-            f"channel {chans[idx[worst]].id} sees {seen[worst]:.6g} where the plan gives "
-            f"{float(E[worst] @ u):.6g} {unit}"
+def _channels_text(service, nom: Nominal, seen, u, off, limit) -> str:
+    """ "G1 senses 1.52 rad/s where the plan gives −0.0831 rad/s (−18.3×)" per channel off."""
+    chans, unit = service.device.channels, UNIT[nom.kind]
+    parts = []
+    for j in np.argsort(-off / limit):
+        if off[j] <= limit[j]:
+            continue
+        x = float(nom.E[j] @ u)
+        ratio = f" ({seen[j] / x:.3g}×)" if abs(x) > limit[j] else ""
+        parts.append(
+            f"{chans[nom.idx[j]].id} senses {seen[j]:.4g} {unit} where the plan gives "
+            f"{x:.4g} {unit}{ratio}"
         )
+    return ", ".join(parts)
+
+
+def _message(service, name, nom: Nominal, seen, u, off, limit, mean_inputs) -> str:
+    chans, unit = service.device.channels, UNIT[nom.kind]
+    worst = int(np.argmax(off / limit))
+    what = "gravity" if nom.kind == "accelerometer" else "rate"
+    shown = _channels_text(service, nom, seen, u, off, limit)
+    est = _estimate(nom.E, seen)
+    size = float(np.linalg.norm(u))
+    if (
+        est is not None
+        and size > 0
+        and int(np.sum(off > limit)) >= 2
+        and abs(float(np.linalg.norm(est)) - size) <= float(np.min(limit))
+    ):
+        shown = f"{what} along {_direction(est)}, expected {_direction(u)}: {shown}"
     # The plan position whose nominal inputs the data fit best, if any fits.
     best, best_score = None, np.inf
     for other, r in mean_inputs.items():
-        score = float(np.max(np.abs(seen - E @ np.asarray(r)[part]) / limit))
+        score = float(np.max(np.abs(seen - nom.E @ nom.input(r)) / limit))
         if other != name and score < best_score:
             best, best_score = other, score
     like = f"{name}'s data look like {best}'s: " if best is not None and best_score <= 1 else ""
     return (
-        f"{like}{shown} — the {kind} readings do not fit the table position the plan gives "
-        f"(channel {chans[idx[worst]].id} off by {off[worst]:.3g} {unit}, the nominal model "
-        f"explains {limit[worst]:.3g} {unit}); a swapped, mislabelled or corrupted file?"
+        f"{like}{shown} — the {nom.kind} readings do not fit the table position the plan "
+        f"gives (channel {chans[nom.idx[worst]].id} off by {off[worst]:.3g} {unit}, the "
+        f"nominal model explains {limit[worst]:.3g} {unit}); a swapped, mislabelled or "
+        "corrupted file?"
     )

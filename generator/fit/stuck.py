@@ -21,6 +21,10 @@ grid: an LSB channel whose low bits never move has a coarser one). Runs at a lim
 the field's raw range are the saturation check's and are skipped; tick-ratio
 channels (a count over a varying tick count) are not tested. `MIN_RUN` keeps
 unquantised readings (floats: q ≪ σ) from refusing a short run.
+
+A run has a second cause: a channel logged in a unit 57.3× too large (rad/s for deg/s)
+barely moves on integer counts. Where the position's mean reading fits the plan once
+× 57.3 (or another factor of `strapcal.fit.unit_mixup`) the refusal names that instead.
 """
 
 from __future__ import annotations
@@ -31,6 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.unit_mixup import mixups_at
 from strapcal.service import ServiceFile
 
 ALPHA = 1e-6  # false-refusal bound a run
@@ -180,9 +185,13 @@ def check_stuck(
     runs: Mapping[str, Runs],
     sources: Mapping[str, str],
     statics: set[str],
+    means: Mapping[str, np.ndarray] | None = None,
+    mean_inputs: Mapping[str, np.ndarray] | None = None,
 ) -> None:
     """Raise StrapcalError for the position and channel whose longest run of one
-    repeated reading reaches its limit L_c (module doc), the one most over it."""
+    repeated reading reaches its limit L_c (module doc), the one most over it; with
+    each position's mean readings and mean nominal inputs (`means`, `mean_inputs`:
+    reading units, SI) a run the position's level puts down to a unit mix-up names it."""
     limits = channel_limits(service, runs, statics)
     worst: tuple[float, str, int] | None = None
     for k, (L, _, _) in limits.items():
@@ -193,6 +202,13 @@ def check_stuck(
         return
     _, name, k = worst
     r, (L, sigma, step) = runs[name], limits[k]
+    mixup = mixups_at(service, means or {}, mean_inputs or {}, name, [k])
+    if mixup is not None:
+        raise StrapcalError(
+            sources.get(name, service.path),
+            f"position {name}",
+            f"{mixup} (its readings repeat one value in {r.length[k]} consecutive samples)",
+        )
     raise StrapcalError(
         sources.get(name, service.path),
         f"position {name}",
