@@ -16,7 +16,9 @@ floating one; a rounded value is off by up to q/2 at each end of a step), σ_r t
 robust σ (1.4826 × the median absolute deviation) of the position's r_k, which holds the
 angle's noise and any jitter between the two clocks. The examples' turns have
 max |r_k| ≤ 8.8e-9 rad against a limit of 5.2e-3 rad (bib: q_t = 1 ms at 0.52 rad/s);
-the planted jump's step is 0.062 rad. A jump of less than 10 q_t is not seen.
+the planted jump's step is 0.062 rad. A jump of less than 10 q_t is not seen. One
+stamp late or early with the next on time again (two opposite steps whose sum fits) is
+no jump: `strapcal.fit.late_stamps` repairs it before this check, with a warning.
 
 **Rule (the realised rate).** ω̂ must have the sign of the plan's rate Ω_c and lie within
 10 % of it (RATE_TOLERANCE; a table's rate is good to 1e-5 or better, the plans' rates
@@ -29,6 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.late_stamps import step_limit
 from strapcal.model.kinematics import rate_of
 from strapcal.service import ServiceFile
 from strapcal.service.stand import Position
@@ -40,6 +43,11 @@ def _resolution(service: ServiceFile, role: str) -> float:
     fields = iface.binary.fields if iface.binary else iface.text.columns if iface.text else ()
     f = next((f for f in fields if f.role == role), None)
     return abs(f.scale) if f is not None and "int" in f.type else 0.0
+
+
+def resolutions(service: ServiceFile) -> tuple[float, float]:
+    """(q_ψ rad, q_t s): the raw resolutions of the table-angle and time fields."""
+    return _resolution(service, "table-angle"), _resolution(service, "timestamp")
 
 
 RATE_TOLERANCE = 0.10  # of the plan's rate: see the module doc
@@ -91,9 +99,8 @@ class AngleSteps:
         rate = float(dpsi.sum()) / span
         _check_rate(pos, rate, source)
         r = dpsi - rate * dt
-        sigma = 1.4826 * float(np.median(np.abs(r - np.median(r))))
-        q_psi, q_t = _resolution(service, "table-angle"), _resolution(service, "timestamp")
-        limit = 10.0 * (q_psi + abs(rate) * q_t) + 10.0 * sigma
+        q_psi, q_t = resolutions(service)
+        limit = step_limit(r, rate, q_psi, q_t)
         bad = np.flatnonzero(np.abs(r) > limit)
         if not bad.size:
             return

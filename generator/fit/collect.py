@@ -13,8 +13,9 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
-from strapcal.fit.angle_steps import AngleSteps
+from strapcal.fit.angle_steps import AngleSteps, resolutions
 from strapcal.fit.channels import ChannelSpec, union_features
+from strapcal.fit.late_stamps import LateStamp, repair_chunk, warning_text
 from strapcal.fit.spikes import check_spikes
 from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.fit.temperature_log import TemperatureLog
@@ -111,6 +112,7 @@ def _position_pass(
     steps: list[tuple[np.ndarray, int]],
     temps: TemperatureLog | None = None,
     runs: Runs | None = None,
+    late: list[tuple[int, LateStamp]] | None = None,
 ) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
     ids = [c.id for c in service.device.channels]
@@ -130,6 +132,7 @@ def _position_pass(
             continue
         if chunk.tick_step is not None:
             steps.append((chunk.tick_step, len(chunk)))
+        time, keep = chunk.time, None
         if chunk.table_angle is not None:
             logged = True
             # Unwrapped across chunks: a device that logs the angle modulo 360° must
@@ -139,34 +142,38 @@ def _position_pass(
             if last is not None:
                 unwrapped = unwrapped[1:] - unwrapped[0] + last[1]
             raw_last = float(chunk.table_angle[-1])
+            if pos.kind != "static" and late is not None:
+                time, keep = repair_chunk(time, unwrapped, last, count, late, *resolutions(service))
             if first is None:
-                first = (float(chunk.time[0]), float(unwrapped[0]))
-            last = (float(chunk.time[-1]), float(unwrapped[-1]))
+                first = (float(time[0]), float(unwrapped[0]))
+            last = (float(time[-1]), float(unwrapped[-1]))
             if pos.kind != "static":
-                angle_steps.add(chunk.time, unwrapped)
+                angle_steps.add(time, unwrapped)
             if pos.kind != "static" and len(chunk) > 1:
-                turning = replace(pos, kind="dynamic", rate=_slope(chunk.time, unwrapped))
+                at = slice(None) if keep is None else keep
+                turning = replace(pos, kind="dynamic", rate=_slope(time[at], unwrapped[at]))
         if temps is not None and chunk.temperature is not None:
             temps.add(chunk.temperature)
         T = _temperature(service, pos, chunk) if with_temperature else None
         t_sum += 0.0 if T is None else float(T.sum())
         if pos.kind == "rotation" and chunk.table_angle is None:
-            held.append((chunk.time, chunk.readings, T))  # the integral form, below
+            held.append((time, chunk.readings, T))  # the integral form, below
         else:
             # A turning table's rate is the logged angle's (chi = 1): the stand's
             # rate and turn-angle errors then do not reach the fit.
-            R = input_vectors(service.stand, turning, chunk.time, chunk.table_angle, T)
+            R = input_vectors(service.stand, turning, time, chunk.table_angle, T)
             # A tick-ratio reading's σ floor is its step, as an LSB channel's is one count.
             floor = lsb if chunk.tick_step is None else np.fmax(chunk.tick_step, lsb)
-            check_spikes(
-                chunk.readings, R, chunk.time, floor, ids, samples.quality.source, pos.name
-            )
-            acc.add(pos.name, R, chunk.readings)
+            N, t_fit = chunk.readings, time
+            if keep is not None:  # a sample with an isolated stamp error: not fitted
+                R, N, t_fit = R[keep], N[keep], t_fit[keep]
+            check_spikes(N, R, t_fit, floor, ids, samples.quality.source, pos.name)
+            acc.add(pos.name, R, N)
             r_sum = R.sum(axis=0) if r_sum is None else r_sum + R.sum(axis=0)
         total += chunk.readings.sum(axis=0)
         count += len(chunk)
         if runs is not None:
-            runs.add(chunk.readings, chunk.time)
+            runs.add(chunk.readings, time)
         if noise is not None:
             noise.add(chunk.readings)
     angle_steps.check(service, pos, samples.quality.source)
@@ -235,6 +242,7 @@ def collect(
     for pos, samples in zip(service.plan.positions, raw.positions):
         series = _Series() if pos.kind == "static" else None
         runs[pos.name] = Runs(skip)
+        late: list[tuple[int, LateStamp]] = []  # isolated stamp errors, repaired
         with np.errstate(all="ignore"):  # a wild value is named below, never warned about
             try:
                 mean, rate, logged, temperature, mean_r = _position_pass(
@@ -247,6 +255,7 @@ def collect(
                     steps,
                     out.logged_temperature,
                     runs[pos.name],
+                    late,
                 )
             except StrapcalError as err:
                 if err.file:
@@ -256,6 +265,8 @@ def collect(
         if with_temperature:
             out.mean_temperature[pos.name] = temperature
         raw.check(samples.quality)
+        for k, s in late:  # accepted, and named in the results (`late_stamps`)
+            raw.warnings.append(warning_text(samples.quality.source, pos.name, k, s))
         if not (np.isfinite(mean).all() and np.isfinite(mean_r).all() and np.isfinite(temperature)):
             raise StrapcalError(
                 samples.quality.source,
