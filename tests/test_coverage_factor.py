@@ -208,9 +208,15 @@ def test_calibrate_states_k_from_the_data_bias_dof(tmp_path: Path) -> None:
             nus = [p.effective_dof for p in fit.parameters if p.effective_dof is not None]
             assert nus and min(nus) < 15
             assert fit.coverage_factors is not None and max(fit.coverage_factors) > 2.2
+            # each recorded k with the ν_eff it stands on (∞ where k = 2)
+            nu_k = fit.effective_dofs
+            assert nu_k is not None and len(nu_k) == len(fit.coverage_factors) == len(fit.features)
+            assert [coverage_factor(nu) for nu in nu_k] == list(fit.coverage_factors)
+            assert min(nu_k) < 15
         elif not data_used:  # the datasheet's: Type B, only the white noise is Type A
             assert all(k == 2.0 for k in ks), (fit.channel, ks)
             assert fit.coverage_factors is None
+            assert fit.effective_dofs is None
     assert any(p.coverage_factor > 2.2 for f in r.fits for p in f.parameters)
     write_results(r, tmp_path / "m.xml")
     assert load_results(tmp_path / "m.xml") == r

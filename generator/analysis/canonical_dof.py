@@ -7,9 +7,13 @@ datasheet's (then Type A with the fit's ν_b, strapcal.analysis.dof). The offset
 share of each parameter's noise part is the same budget taken with b alone as the
 means' σ (`canonical_errors` is linear in the means' variances); the rest of the
 noise part rests on the samples (ν_w of the fit); stand, temperature reading and the
-model correction's u are Type B (∞). Left out: the correction's own share of the
-offset (the correction is small beside the means on the examples; a corrected value's
-noise is taken as the means' for the split), which makes ν_eff slightly large.
+model correction's u are Type B (∞). A model-corrected value (`strapcal.analysis.
+canonical.correction`) carries the offset twice more: through the regression's
+higher-degree coefficients it removes (A·C_b·Aᵀ, C_b the fit's position-constant
+covariance of them) and their covariance with the means (−2·Ay·Cov_b(Ȳ, K̂)·Aᵀ, the
+offset's n_k·σ_b²·(XᵀX)⁻¹·φ̄_k); both come from the same correction budget run with the
+white noise set to zero, and join the offset share (GUM 5.2.2); the corrected value's
+white part is the rest of its noise.
 """
 
 from __future__ import annotations
@@ -20,9 +24,10 @@ from collections.abc import Sequence
 
 import numpy as np
 from strapcal import results as R
+from strapcal.analysis.canonical.correction import correction_sigma, higher_degree_parts
 from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors
 from strapcal.analysis.canonical.method import CanonicalResult
-from strapcal.analysis.canonical.positions import find_canonical
+from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
 from strapcal.analysis.plan_design import rate_immune
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.collect import Collected
@@ -31,7 +36,11 @@ from strapcal.service import ServiceFile
 
 
 def _offset_errors(
-    service: ServiceFile, data: Collected, result: CanonicalResult, fits: Sequence[ChannelFit]
+    service: ServiceFile,
+    data: Collected,
+    result: CanonicalResult,
+    fits: Sequence[ChannelFit],
+    subset: CanonicalSubset,
 ) -> CanonicalErrors | None:
     """The canonical budget with only the Type A offsets as the means' σ; None where
     no channel's offset is Type A."""
@@ -46,10 +55,6 @@ def _offset_errors(
     )
     if not np.any(b > 0):
         return None
-    needs_turning = any(c.kind == "gyro" for c in service.device.channels)
-    subset = find_canonical(
-        service.plan, service.stand, require_turning=needs_turning, source=service.path
-    )
     names = [p.position for p in (*subset.static, *subset.dynamic)]
     return canonical_errors(
         service.device,
@@ -62,17 +67,47 @@ def _offset_errors(
     )
 
 
+def _correction_offsets(
+    service: ServiceFile,
+    data: Collected,
+    result: CanonicalResult,
+    fits: Sequence[ChannelFit],
+    subset: CanonicalSubset,
+    t_ref: float | None,
+) -> dict[str, dict[str, tuple[float, float]]]:
+    """channel → parameter → (u_b(correction), 2·Cov_b(means, correction)): the
+    correction's own share of the offset (module doc), the correction budget of fits
+    whose white noise is set to zero (their units, and squared); channels whose fit
+    keeps no covariance parts are absent."""
+    offset_only = [
+        dataclasses.replace(f, noise_covariance=np.zeros_like(f.covariance), noise_sigma=0.0)
+        for f in fits
+        if f.noise_covariance is not None and f.correlated_covariance is not None
+    ]
+    higher = higher_degree_parts(service, data, offset_only, subset, t_ref)
+    return {
+        c: v for c, v in correction_sigma(service, subset, result, higher).items() if c in higher
+    }
+
+
 def with_coverage(
     service: ServiceFile,
     data: Collected,
     result: CanonicalResult,
     fits: Sequence[ChannelFit],
     section: R.Canonical,
+    t_ref: float | None = None,
 ) -> R.Canonical:
-    """`section` with each parameter's ν_eff and k (module doc)."""
-    offsets = _offset_errors(service, data, result, fits)
+    """`section` with each parameter's ν_eff and k (module doc); `t_ref` (K) the
+    reference temperature the correction removed T terms beyond, as `run_canonical`."""
+    needs_turning = any(c.kind == "gyro" for c in service.device.channels)
+    subset = find_canonical(
+        service.plan, service.stand, require_turning=needs_turning, source=service.path
+    )
+    offsets = _offset_errors(service, data, result, fits, subset)
     if offsets is None:
         return section
+    corrections = _correction_offsets(service, data, result, fits, subset, t_ref)
     by_id = {f.channel: f for f in fits}
     channels = []
     for ch, err in zip(section.channels, offsets.channels):
@@ -85,6 +120,10 @@ def with_coverage(
         for p in ch.parameters:
             ub = part.get(p.name, 0.0)
             noise = p.sigma_noise if p.sigma_noise_corrected is None else p.sigma_noise_corrected
+            if p.sigma_noise_corrected is not None:  # the correction's offset share too
+                u_c, cov = corrections.get(ch.channel, {}).get(p.name, (0.0, 0.0))
+                if math.isfinite(u_c) and math.isfinite(cov):
+                    ub = math.sqrt(max(ub**2 + u_c**2 + cov, 0.0))  # GUM 5.2.2
             uw = math.sqrt(max(noise**2 - ub**2, 0.0))
             rest = math.sqrt(max(p.sigma_total**2 - ub**2 - uw**2, 0.0))
             if not all(math.isfinite(x) for x in (ub, uw, rest)):

@@ -106,7 +106,7 @@ def _calibrate(
         section = None
     else:
         section = with_coverage(
-            service, data, canonical[0], fits, canonical_section(service, *canonical)
+            service, data, canonical[0], fits, canonical_section(service, *canonical), at
         )
     bar.step()
     results = R.Results(

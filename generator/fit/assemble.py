@@ -5,6 +5,7 @@ apply model, verdict). The analyses add their optional sections elsewhere
 from __future__ import annotations
 
 import hashlib
+import math
 import os
 from collections.abc import Sequence
 from datetime import UTC, datetime
@@ -92,10 +93,15 @@ def physical_parameters(
     return tuple(out)
 
 
-def _factors(fit: Fit) -> tuple[float, ...] | None:
-    """k per K coefficient (strapcal.fit.parameter_dof); None where every k is 2."""
-    ks = tuple(coverage_factor(nu) for nu in coefficient_dofs(fit))
-    return None if all(k == NORMAL_FACTOR for k in ks) else ks
+def _factors(fit: Fit) -> tuple[tuple[float, ...], tuple[float, ...]] | None:
+    """(k, ν_eff) per K coefficient (strapcal.fit.parameter_dof; ν_eff ∞ where k = 2
+    exactly, as `stated_dof` leaves it out); None where every k is 2."""
+    nus = coefficient_dofs(fit)
+    ks = tuple(coverage_factor(nu) for nu in nus)
+    if all(k == NORMAL_FACTOR for k in ks):
+        return None
+    stated = (stated_dof(nu) for nu in nus)
+    return ks, tuple(math.inf if nu is None else nu for nu in stated)
 
 
 def channel_fit(ch: Channel, fit: Fit, t_ref: float | None = None) -> R.ChannelFit:
@@ -105,6 +111,7 @@ def channel_fit(ch: Channel, fit: Fit, t_ref: float | None = None) -> R.ChannelF
     selection: Literal["fixed", "cross-validation"] = (
         "fixed" if fit.degree_source == "service file" else "cross-validation"
     )
+    factors = _factors(fit)
     return R.ChannelFit(
         channel=ch.id,
         kind=ch.kind,
@@ -144,7 +151,8 @@ def channel_fit(ch: Channel, fit: Fit, t_ref: float | None = None) -> R.ChannelF
         flagged_positions=tuple(fit.flagged),
         parameters=physical_parameters(ch, fit, t_ref),
         fixed_terms=fixed_terms(fit),
-        coverage_factors=_factors(fit),
+        coverage_factors=None if factors is None else factors[0],
+        effective_dofs=None if factors is None else factors[1],
     )
 
 

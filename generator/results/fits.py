@@ -117,6 +117,9 @@ class ChannelFit:
     # k per coefficient (features order) for U = k·√covariance[j][j] (95.45 %,
     # strapcal.results.coverage); None: 2 for every coefficient
     coverage_factors: tuple[float, ...] | None = None
+    # ν_eff per coefficient (features order) behind each of coverage_factors (GUM G.2b,
+    # strapcal.fit.parameter_dof); ∞ where that k is 2 exactly; None with coverage_factors
+    effective_dofs: tuple[float, ...] | None = None
 
     def parameter(self, name: str) -> PhysicalParameter:
         """The physical parameter `name` ("mu", "beta", "cross_w_1"...); KeyError if none."""
