@@ -105,3 +105,17 @@ def test_the_rule_needs_a_clear_level_and_one_factor() -> None:
     assert unit_factor("accelerometer", "A1", 1000.0 * f, **args) is None
     m = unit_factor("accelerometer", "A1", 1000.0 / STANDARD_GRAVITY, **args)
     assert m is not None and m.cause == "g logged for m/s^2?"
+
+
+def test_a_twin_positions_file_names_both_causes(tmp_path: Path) -> None:
+    """bdus-v's D001 and D002 (±20 deg/s, same angles) exchanged: every gyro reads −1×,
+    which a flipped sign and the twin's file explain alike: the message says both."""
+    sf = load_service_file(str(EXAMPLES / "bdus-v" / "service.xml"))
+    run = RunFiles.read(sf, EXAMPLES / "bdus-v" / "data")
+    a, b = run.records("D001"), run.records("D002")
+    run.set_records("D001", b)
+    run.set_records("D002", a)
+    run.write(tmp_path / "data")
+    text = str(_refusal(sf, tmp_path / "data"))
+    assert "D001's data look like D002's (a swapped or mislabelled file?), or G1 in D001" in text
+    assert "reads −1× what the plan expects" in text, text

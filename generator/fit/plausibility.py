@@ -16,7 +16,8 @@ The message says what was measured against what was expected, channel by channel
   direction ("gravity along −z, expected +y") only where two or more channels are off
   and the data show an input of the planned size (|û| within ℓ of |ū|): a rotated
   input, i.e. another position's data. One channel off says nothing of a direction.
-* the plan position whose inputs the data do fit, if one does.
+* the plan position whose inputs the data do fit, if one does; where a flipped sign
+  fits too (a ±face or ±rate twin of the position), both are named.
 """
 
 from __future__ import annotations
@@ -77,11 +78,11 @@ def check_plausible(
             if np.all(off <= limit):
                 continue
             bad = [nom.idx[j] for j in np.flatnonzero(off > limit)]
-            text = mixups_at(service, means, mean_inputs, pos.name, bad)
+            mixup = mixups_at(service, means, mean_inputs, pos.name, bad)
             raise StrapcalError(
                 (sources or {}).get(pos.name, service.path),
                 f"position {pos.name}",
-                text or _message(service, pos.name, nom, seen, u, off, limit, mean_inputs),
+                _message(service, pos.name, nom, seen, u, off, limit, mean_inputs, mixup),
             )
     # The Earth rate at rest, with the bias fitted out: swapped statics of a gyro-only unit.
     check_static_rates(service, means, mean_inputs, sources)
@@ -103,8 +104,17 @@ def _channels_text(service, nom: Nominal, seen, u, off, limit) -> str:
     return ", ".join(parts)
 
 
-def _message(service, name, nom: Nominal, seen, u, off, limit, mean_inputs) -> str:
+def _message(service, name, nom: Nominal, seen, u, off, limit, mean_inputs, mixup) -> str:
     chans, unit = service.device.channels, UNIT[nom.kind]
+    # The plan position whose nominal inputs the data fit best, if any fits.
+    best, best_score = None, np.inf
+    for other, r in mean_inputs.items():
+        score = float(np.max(np.abs(seen - nom.E @ nom.input(r)) / limit))
+        if other != name and score < best_score:
+            best, best_score = other, score
+    like = f"{name}'s data look like {best}'s" if best is not None and best_score <= 1 else ""
+    if mixup is not None:  # a ±face or ±rate twin fits a flipped sign as well: say both
+        return f"{like} (a swapped or mislabelled file?), or {mixup}" if like else mixup
     worst = int(np.argmax(off / limit))
     what = "gravity" if nom.kind == "accelerometer" else "rate"
     shown = _channels_text(service, nom, seen, u, off, limit)
@@ -117,16 +127,9 @@ def _message(service, name, nom: Nominal, seen, u, off, limit, mean_inputs) -> s
         and abs(float(np.linalg.norm(est)) - size) <= float(np.min(limit))
     ):
         shown = f"{what} along {_direction(est)}, expected {_direction(u)}: {shown}"
-    # The plan position whose nominal inputs the data fit best, if any fits.
-    best, best_score = None, np.inf
-    for other, r in mean_inputs.items():
-        score = float(np.max(np.abs(seen - nom.E @ nom.input(r)) / limit))
-        if other != name and score < best_score:
-            best, best_score = other, score
-    like = f"{name}'s data look like {best}'s: " if best is not None and best_score <= 1 else ""
     return (
-        f"{like}{shown} — the {nom.kind} readings do not fit the table position the plan "
-        f"gives (channel {chans[nom.idx[worst]].id} off by {off[worst]:.3g} {unit}, the "
-        f"nominal model explains {limit[worst]:.3g} {unit}); a swapped, mislabelled or "
-        "corrupted file?"
+        f"{like + ': ' if like else ''}{shown} — the {nom.kind} readings do not fit the table "
+        f"position the plan gives (channel {chans[nom.idx[worst]].id} off by {off[worst]:.3g} "
+        f"{unit}, the nominal model explains {limit[worst]:.3g} {unit}); a swapped, "
+        "mislabelled or corrupted file?"
     )
