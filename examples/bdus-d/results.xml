@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="e1ac96a9e39ab18f437d45facc1764c62df00d50f76805c5e3e5ca8d0fb121b9">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="870c7c9ac86126d3425da828b40d2b48522673f9e7a40c3acf741e7f45481277">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8" test-date="2026-11-20">
     <service-file path="service.xml" sha256="ed32d811068df35506ea89c5d692c2141ec58bfc86ee96c128d7fb60124d1c7a"/>
     <raw-files>
@@ -896,6 +896,7 @@
         <physical-parameter name="alpha_z" value="0.7857855881337263" sigma="4.831549969607272e-06" unit="rad" nominal="0.7853981633974483" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
       <coverage-factors>2.13 2.13 2.11 2.11 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0</coverage-factors>
+      <effective-dofs>21.025502789670465 20.32762522652463 23.143401259245064 24.922665269058264 INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF</effective-dofs>
     </channel-fit>
     <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.497042728513011" noise-sigma="4.444320995633394" condition-number="13.997208811617595" rank="23" n-samples="56280" dof="56257" bias-instability="0.54693839280773" bias-instability-data="0.54693839280773" quantisation-floor="1.3612115373404845e-170" adequacy-chi2="43.810128831290996" adequacy-dof="105" adequacy-p="0.9999999789753731" adequate="true">
       <features>
@@ -1097,6 +1098,7 @@
         <physical-parameter name="alpha_z" value="1.5705567279618018" sigma="6.760657837554231e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
       <coverage-factors>2.12 2.1 2.11 2.13 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0</coverage-factors>
+      <effective-dofs>22.1346957168416 26.099299099651333 23.74433590910986 20.978765838979072 INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF</effective-dofs>
     </channel-fit>
   </fits>
   <apply-model gauss-newton-steps="3" redundant="true">
@@ -1333,19 +1335,19 @@
       <canonical-channel channel="G3">
         <coefficients>-0.5639583506095756 -0.022277106123988727 -0.12405739100397466 -0.1227512186868442 141341.81294168092 141451.27835230168 -39.26743358178402</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="2.8202862710230124e-06" sigma-noise="6.806483233856292e-07" sigma-stand="3.284745342405143e-10" sigma-total="6.806484027556684e-07" unit="rad/s" sigma-model="5.67693850422779e-12" formula-value="2.8212742282644218e-06" sigma-noise-corrected="6.806483234962993e-07" coverage-factor="2.11" effective-dof="24.96688478521907">
+          <canonical-parameter name="mu" value="2.8202862710230124e-06" sigma-noise="6.806483233856292e-07" sigma-stand="3.284745342405143e-10" sigma-total="6.806484027556684e-07" unit="rad/s" sigma-model="5.67693850422779e-12" formula-value="2.8212742282644218e-06" sigma-noise-corrected="6.806483234962993e-07" coverage-factor="2.11" effective-dof="24.966884768053703">
             <stand-contributions>1.0587911840678755e-27 1.1589009751844516e-19 2.0468939129162995e-11 5.105603117176992e-19 4.973495166631018e-11 3.1656561608326387e-10 6.917367777798199e-11 2.046893912916299e-12</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="beta" value="5.000876869674152e-06" sigma-noise="4.992019284573808e-12" sigma-stand="3.850299887631503e-11" sigma-total="3.947628886062458e-11" unit="rad/s per reading unit" sigma-model="1.006623702191429e-11" formula-value="5.002628849526862e-06" sigma-noise-corrected="8.711857421810555e-12" coverage-factor="2.0">
             <stand-contributions>2.3728936029048037e-32 2.0544191515511195e-19 3.629512728650713e-11 9.054411655967088e-19 8.376405859779385e-20 1.1577574724534742e-11 4.2345080677852604e-12 3.6295127286507123e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="5.174800319804842e-07" sigma-noise="1.2010749099450338e-07" sigma-stand="5.96301638043985e-11" sigma-total="1.2010750606059892e-07" unit="rad/s/(m/s^2)" sigma-model="1.3678058775581664e-11" formula-value="5.198135495213655e-07" sigma-noise-corrected="1.2010749125820742e-07" coverage-factor="2.11" effective-dof="24.966885722448826">
+          <canonical-parameter name="tau" value="5.174800319804842e-07" sigma-noise="1.2010749099450338e-07" sigma-stand="5.96301638043985e-11" sigma-total="1.2010750606059892e-07" unit="rad/s/(m/s^2)" sigma-model="1.3678058775581664e-11" formula-value="5.198135495213655e-07" sigma-noise-corrected="1.2010749125820742e-07" coverage-factor="2.11" effective-dof="24.96688539407755">
             <stand-contributions>1.0544118538406202e-12 8.421832869239736e-12 4.837479656090194e-11 2.02678837999675e-11 7.600453966893807e-12 2.3587928799080827e-11 9.75965322695275e-12 4.8374796560901935e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.799204801054339e-07" sigma-noise="1.201074910213729e-07" sigma-stand="4.833663766747544e-11" sigma-total="1.2010750107798447e-07" unit="rad/s/(m/s^2)" sigma-model="1.467788844382363e-11" formula-value="1.7998340453408425e-07" sigma-noise-corrected="1.2010749135157014e-07" coverage-factor="2.11" effective-dof="24.966881565151855">
+          <canonical-parameter name="rho" value="1.799204801054339e-07" sigma-noise="1.201074910213729e-07" sigma-stand="4.833663766747544e-11" sigma-total="1.2010750107798447e-07" unit="rad/s/(m/s^2)" sigma-model="1.467788844382363e-11" formula-value="1.7998340453408425e-07" sigma-noise-corrected="1.2010749135157014e-07" coverage-factor="2.11" effective-dof="24.96688116472038">
             <stand-contributions>3.6660407213358835e-13 3.8831632874491984e-20 6.409286894086872e-12 2.078946223340804e-19 9.309229552716137e-12 4.384753438516441e-11 1.6897880572786057e-11 6.409286894086871e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-6.88457461161195e-07" sigma-noise="1.2010749098748018e-07" sigma-stand="3.0651299054073125e-11" sigma-total="1.2010749525850572e-07" unit="rad/s/(m/s^2)" sigma-model="1.462191829567816e-11" formula-value="-6.886917370682177e-07" sigma-noise-corrected="1.2010749134741695e-07" coverage-factor="2.11" effective-dof="24.966876744239663">
+          <canonical-parameter name="epsilon" value="-6.88457461161195e-07" sigma-noise="1.2010749098748018e-07" sigma-stand="3.0651299054073125e-11" sigma-total="1.2010749525850572e-07" unit="rad/s/(m/s^2)" sigma-model="1.462191829567816e-11" formula-value="-6.886917370682177e-07" sigma-noise-corrected="1.2010749134741695e-07" coverage-factor="2.11" effective-dof="24.966876325651473">
             <stand-contributions>1.4027936597575974e-12 2.163042852471042e-20 8.788459035454598e-12 1.345749503365893e-19 9.308010919560689e-12 2.2153586247432195e-11 1.679596589688273e-11 8.788459035454597e-13</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_x" value="3.141870257532511" sigma-noise="1.4111625347709806e-06" sigma-stand="1.1812875910038924e-05" sigma-total="1.2121432302027966e-05" unit="rad" sigma-model="3.0817931768332933e-06" formula-value="3.141869257649609" sigma-noise-corrected="2.717551064224749e-06" coverage-factor="2.0">
@@ -1359,19 +1361,19 @@
       <canonical-channel channel="G4">
         <coefficients>1.757291682182878 -0.003398293344576093 -0.1796609295224532 0.10804488416009178 48.00899644835817 -98.96224371132381 200064.4636390321</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-8.783625960529347e-06" sigma-noise="6.365125794304086e-07" sigma-stand="1.4109389185849305e-10" sigma-total="6.36512595352051e-07" unit="rad/s" sigma-model="1.8323256612339383e-11" formula-value="-8.775711245571919e-06" sigma-noise-corrected="6.36512579714115e-07" coverage-factor="2.12" effective-dof="22.646463288165716">
+          <canonical-parameter name="mu" value="-8.783625960529347e-06" sigma-noise="6.365125794304086e-07" sigma-stand="1.4109389185849305e-10" sigma-total="6.36512595352051e-07" unit="rad/s" sigma-model="1.8323256612339383e-11" formula-value="-8.775711245571919e-06" sigma-noise-corrected="6.36512579714115e-07" coverage-factor="2.12" effective-dof="22.646463242694615">
             <stand-contributions>2.646977960169689e-28 4.256674956959472e-19 6.375733064256806e-11 2.309155674930463e-18 4.9734951669437044e-11 7.847234881764358e-11 8.467800299065012e-11 6.375733064256805e-12</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="beta" value="4.998388172883443e-06" sigma-noise="4.617409948175385e-12" sigma-stand="3.8938638373828935e-11" sigma-total="3.9971937185200484e-11" unit="rad/s per reading unit" sigma-model="1.0426986452513292e-11" formula-value="4.993884289122136e-06" sigma-noise-corrected="9.029850714701208e-12" coverage-factor="2.0">
             <stand-contributions>1.8680226235633562e-32 2.42223336693035e-19 3.628158727050018e-11 1.3140566385608722e-18 6.171530545708451e-20 1.1848816006415574e-11 6.804851727873426e-12 3.628158727050017e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-5.4049031810651e-07" sigma-noise="1.1231927889101674e-07" sigma-stand="5.154010794096562e-11" sigma-total="1.1231929094252846e-07" unit="rad/s/(m/s^2)" sigma-model="1.1855614212941568e-11" formula-value="-5.455384951462344e-07" sigma-noise-corrected="1.1231927911738763e-07" coverage-factor="2.12" effective-dof="22.646470773540546">
+          <canonical-parameter name="tau" value="-5.4049031810651e-07" sigma-noise="1.1231927889101674e-07" sigma-stand="5.154010794096562e-11" sigma-total="1.1231929094252846e-07" unit="rad/s/(m/s^2)" sigma-model="1.1855614212941568e-11" formula-value="-5.455384951462344e-07" sigma-noise-corrected="1.1231927911738763e-07" coverage-factor="2.12" effective-dof="22.64647051410082">
             <stand-contributions>1.1012973700965618e-12 8.421832875966367e-12 4.065735292452001e-11 2.0267884037423814e-11 8.357248877567508e-15 1.7795927594428477e-11 1.368246393150092e-11 4.065735292452001e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-6.227009499169545e-07" sigma-noise="1.123192788894222e-07" sigma-stand="3.2731134897194655e-11" sigma-total="1.123192838614605e-07" unit="rad/s/(m/s^2)" sigma-model="1.1571137249082591e-11" formula-value="-6.221252923327146e-07" sigma-noise-corrected="1.1231927909234526e-07" coverage-factor="2.12" effective-dof="22.646465063503165">
+          <canonical-parameter name="rho" value="-6.227009499169545e-07" sigma-noise="1.123192788894222e-07" sigma-stand="3.2731134897194655e-11" sigma-total="1.123192838614605e-07" unit="rad/s/(m/s^2)" sigma-model="1.1571137249082591e-11" formula-value="-6.221252923327146e-07" sigma-noise-corrected="1.1231927909234526e-07" coverage-factor="2.12" effective-dof="22.64646482551687">
             <stand-contributions>1.2688088861658967e-12 7.583601680655195e-20 6.502631135552167e-12 3.8483232627705414e-19 1.0748665625791374e-11 2.2732602068086026e-11 1.986719034855756e-11 6.502631135552167e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="6.469061907294899e-07" sigma-noise="1.1231927888954812e-07" sigma-stand="3.565448039981165e-11" sigma-total="1.1231928468107966e-07" unit="rad/s/(m/s^2)" sigma-model="1.0708765415719694e-11" formula-value="6.463500559138833e-07" sigma-noise-corrected="1.1231927902202472e-07" coverage-factor="2.12" effective-dof="22.64646572455613">
+          <canonical-parameter name="epsilon" value="6.469061907294899e-07" sigma-noise="1.1231927888954812e-07" sigma-stand="3.565448039981165e-11" sigma-total="1.1231928468107966e-07" unit="rad/s/(m/s^2)" sigma-model="1.0708765415719694e-11" formula-value="6.463500559138833e-07" sigma-noise-corrected="1.1231927902202472e-07" coverage-factor="2.12" effective-dof="22.646465549693424">
             <stand-contributions>1.3181292294845093e-12 2.83295841646547e-20 6.4713529149808956e-12 7.689482599013676e-20 1.0748666902619375e-11 2.7273901294802876e-11 1.917831544367446e-11 6.471352914980895e-13</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_x" value="1.5703016750519536" sigma-noise="9.237798108939643e-07" sigma-stand="1.0647694858770262e-05" sigma-total="1.0778580450496818e-05" unit="rad" sigma-model="1.9655548007040244e-06" formula-value="1.570300132265671" sigma-noise-corrected="1.6746315183793424e-06" coverage-factor="2.0">
