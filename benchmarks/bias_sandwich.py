@@ -92,11 +92,51 @@ def design(R: np.ndarray, features) -> np.ndarray:  # type: ignore[no-untyped-de
 
 
 def ar1_middle(X: np.ndarray, phi: float) -> np.ndarray:
-    """Xᵀ Φ X with Φ[i, j] = φ^|i−j| (n ≤ a few thousand: dense)."""
-    n = X.shape[0]
-    idx = np.arange(n)
-    Phi = phi ** np.abs(idx[:, None] - idx[None, :])
-    return X.T @ Phi @ X
+    """Xᵀ Φ X with Φ[i, j] = φ^|i−j|, in O(n·F): with y_i = φ·y_{i−1} + x_i (so
+    y_i = Σ_{j≤i} φ^{i−j} x_j), Σ_ij φ^|i−j| x_i x_jᵀ = Σ_i (x_i y_iᵀ + y_i x_iᵀ) − XᵀX
+    (tests/test_bdus_d_sigma_mechanisms.py checks the dense form on bdus-d)."""
+    from scipy.signal import lfilter
+
+    Y = lfilter([1.0], [1.0, -phi], X, axis=0)
+    XY = X.T @ Y
+    return XY + XY.T - X.T @ X
+
+
+def exact_over_model(sf, truth, specs) -> dict[str, np.ndarray]:  # type: ignore[no-untyped-def]
+    """channel → (P,) σ_exact / σ_model of the bias part, NAMES order, the σ's model
+    as the service file states it (position-constant, or φ-weighted with its τ_c);
+    the truth's B and τ_c."""
+    fits, inputs, data = recorded_inputs(sf, truth, specs)
+    fs = sf.interface.sample_rate
+    ids = [c.id for c in sf.device.channels]
+    out = {}
+    for fit in fits:
+        if fit.kind not in NAMES:
+            continue
+        ch = sf.device.channel(fit.channel)
+        n_t = truth.noise[ids.index(fit.channel)]
+        phi = float(np.exp(-1.0 / (n_t.correlation_time * fs)))
+        feats = [parse_feature(f) for f in fit.features]
+        XtX = np.zeros((len(feats),) * 2)
+        exact, model = np.zeros_like(XtX), np.zeros_like(XtX)
+        for p in data.accumulator.positions:
+            X = design(inputs[p], feats)
+            XtX += X.T @ X
+            s = X.sum(axis=0)
+            exact += ar1_middle(X, phi)
+            w = float(mean_share(len(X) / (ch.bias_correlation_time * fs)))
+            model += w * np.outer(s, s)
+        inv = np.linalg.inv(XtX)
+        sig = []
+        for M in (exact, model):
+            C = inv @ M @ inv
+            got = {
+                q.name: q.sigma
+                for q in physical_parameters(ch, dataclasses.replace(fit, covariance=C))
+            }
+            sig.append(np.array([got[n] for n in NAMES[fit.kind]]))
+        out[fit.channel] = sig[0] / sig[1]
+    return out
 
 
 def main() -> None:

@@ -49,6 +49,7 @@ from strapcal.simulate.inmemory import simulated_raw
 from strapcal.simulate.truth import load_truth
 
 sys.path.insert(0, str(Path(__file__).parent))
+from bias_sandwich import exact_over_model  # noqa: E402
 from montecarlo import varied_truth  # noqa: E402
 
 
@@ -141,13 +142,18 @@ def main() -> None:
         "sample sd of each common offset's normals: "
         + " ".join(f"{n} {v:.3f}" for n, v in zip(names, sd))
     )
-    print(f"{'ch':4} {'param':9} {'share':>6} {'realised/expected':>18} {'expected spread/σ':>18}")
+    ratio_b = exact_over_model(sf, truth, ctx.specs)
+    print(
+        f"{'ch':4} {'param':9} {'share':>6} {'realised/expected':>18} "
+        f"{'expected spread/σ':>18} {'bias share':>10} {'r_bias':>7} {'with bias':>9}"
+    )
     for fit in fits:
         if fit.kind not in NAMES:
             continue
         feats = tuple(parse_feature(f) for f in fit.features)
         st = stand_covariance(sf, design, feats, fit.coefficients)
         total, common = sigmas(sf, fit, fit.covariance), sigmas(sf, fit, st.common)
+        bias = sigmas(sf, fit, fit.correlated_covariance)
         D = np.array([dp[n][fit.channel] for n in names])  # (S, P)
         e = Z @ D
         for j, name in enumerate(NAMES[fit.kind]):
@@ -155,7 +161,13 @@ def main() -> None:
             rho = float(np.std(e[:, j], ddof=1) / expected) if expected else float("nan")
             share = (common[j] / total[j]) ** 2
             cond = np.sqrt(1 - share + share * rho**2)
-            print(f"{fit.channel:4} {name:9} {share:6.3f} {rho:18.3f} {cond:18.3f}")
+            sb = (bias[j] / total[j]) ** 2
+            r = ratio_b[fit.channel][j]
+            both = np.sqrt(max(1 - share - sb, 0.0) + share * rho**2 + sb * r**2)
+            print(
+                f"{fit.channel:4} {name:9} {share:6.3f} {rho:18.3f} {cond:18.3f} "
+                f"{sb:10.3f} {r:7.3f} {both:9.3f}"
+            )
 
 
 if __name__ == "__main__":
