@@ -57,7 +57,8 @@ def sig(C):
 s, e, c = sig(S), sig(exact), sig(const)
 print(f"bdus-d G1 varied truth, B = 1, τ_c 100 s, {runs} draws of the simulator's bias paths")
 print(
-    f"{'param':9} {'sample/exact':>12} {'sample/pos-const':>16} {'exact/pos-const':>15}   (±{1 / np.sqrt(2 * (runs - 1)):.3f} sampling on a σ)"
+    f"{'param':9} {'sample/exact':>12} {'sample/pos-const':>16} {'exact/pos-const':>15}"
+    f"   (±{1 / np.sqrt(2 * (runs - 1)):.3f} sampling on a σ)"
 )
 for j, n in enumerate(NAMES["gyro"]):
     print(f"{n:9} {s[j] / e[j]:12.3f} {s[j] / c[j]:16.3f} {e[j] / c[j]:15.3f}")
