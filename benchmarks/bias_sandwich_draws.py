@@ -3,7 +3,7 @@
 push them through the LS on the recorded per-sample design, and compare the sample
 covariance of δK (as physical σ) with the exact sandwich and the position-constant model.
 
-    .venv/bin/python benchmarks/bias_sandwich_draws.py [DRAWS]   (bdus-d G1, varied truth)
+    .venv/bin/python benchmarks/bias_sandwich_draws.py [DRAWS] [CHANNEL]   (bdus-d varied; 1000 G1)
 """
 
 import dataclasses
@@ -25,13 +25,14 @@ from strapcal.simulate.files import physical_noise
 from strapcal.simulate.truth import ChannelNoise, load_truth
 
 runs = int(sys.argv[1]) if len(sys.argv) > 1 else 1000
+CID = sys.argv[2] if len(sys.argv) > 2 else "G1"
 sf = load_service_file(str(example_file("bdus-d", "service.xml")))
 truth = varied_truth(sf, load_truth(str(example_file("bdus-d", "truth.xml")), sf))
 ctx, _ = make_context(sf, truth)
 fits, inputs, data = recorded_inputs(sf, truth, ctx.specs)
 fs = sf.interface.sample_rate
-fit = next(f for f in fits if f.channel == "G1")
-ch = sf.device.channel("G1")
+fit = next(f for f in fits if f.channel == CID)
+ch = sf.device.channel(CID)
 feats = [parse_feature(f) for f in fit.features]
 Xs = [design(inputs[p], feats) for p in data.accumulator.positions]
 inv = np.linalg.inv(sum(X.T @ X for X in Xs))
@@ -55,7 +56,7 @@ def sig(C):
 
 
 s, e, c = sig(S), sig(exact), sig(const)
-print(f"bdus-d G1 varied truth, B = 1, τ_c 100 s, {runs} draws of the simulator's bias paths")
+print(f"bdus-d {CID} varied truth, B = 1, τ_c 100 s, {runs} draws of the simulator's bias paths")
 print(
     f"{'param':9} {'sample/exact':>12} {'sample/pos-const':>16} {'exact/pos-const':>15}"
     f"   (±{1 / np.sqrt(2 * (runs - 1)):.3f} sampling on a σ)"
