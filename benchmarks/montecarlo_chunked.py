@@ -26,11 +26,13 @@ from pathlib import Path
 import numpy as np
 from strapcal.analysis.montecarlo.parallel import parallel_map
 from strapcal.analysis.montecarlo.report import MonteCarloReport, _factors, _rows, _stack, _units
-from strapcal.analysis.montecarlo.runs import make_context, one_run, run_seeds
+from strapcal.analysis.montecarlo.runs import draw_stand_errors, make_context, one_run, run_seeds
 from strapcal.cli.demo import example_file
 from strapcal.cli.montecarlo import montecarlo_text
 from strapcal.errors import StrapcalError
+from strapcal.results import STAND_PARAMETERS
 from strapcal.service.loader import load_service_file
+from strapcal.service.stand_model import variance_split
 from strapcal.simulate.truth import load_truth
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -45,6 +47,42 @@ def guarded_run(ctx, seeds):  # type: ignore[no-untyped-def]
         return one_run(ctx, seeds)
     except StrapcalError as exc:
         return f"{exc}"
+
+
+def stored_indices(prefix):  # type: ignore[no-untyped-def]
+    """The run numbers k of the runs `load_chunks(prefix)` returns, in the same order."""
+    done = []
+    for path in sorted(prefix.parent.glob(f"{prefix.name}-*.pkl")):
+        start = int(path.stem.rsplit("-", 1)[1])
+        runs = pickle.loads(path.read_bytes())
+        done += [start + k for k, e in enumerate(runs) if not isinstance(e, str)]
+    return done
+
+
+def common_draws_line(service, seed, indices) -> str:  # type: ignore[no-untyped-def]
+    """The sample sd of the common stand offsets' normals over runs `indices` of
+    `seed`: every channel's parameter carried by one offset shares that one χ² draw
+    (benchmarks/draw_conditioned.py); empty without a common part."""
+    acc, model = service.stand.accuracy, service.stand.error_model
+    names = [n for n in STAND_PARAMETERS if getattr(acc, n) and variance_split(model, n)[0]]
+    if not names or len(indices) < 2:
+        return ""
+    seeds = run_seeds(seed, max(indices) + 1)  # run k's seed does not depend on the count
+    z = []
+    for k in indices:
+        common, _ = draw_stand_errors(service, seeds[k][1])
+        z.append(
+            [
+                getattr(common, n) / (getattr(acc, n) * np.sqrt(variance_split(model, n)[0]))
+                for n in names
+            ]
+        )
+    sd = np.std(np.array(z), axis=0, ddof=1)
+    return (
+        "common stand draws of these runs, sample sd of each offset's normals (a parameter"
+        " carried by one offset reads spread/σ ≈ its sd): "
+        + ", ".join(f"{n} {v:.3f}" for n, v in zip(names, sd))
+    )
 
 
 def _files(name: str) -> tuple[Path, Path]:
@@ -135,6 +173,11 @@ def main() -> None:
     report = report_from(ctx, notes, estimates, args.seed)
     print(f"== {label}: {runs} runs, {kind} truth, stand model {ctx.service.stand.error_model}")
     print(summary(report))
+    line = common_draws_line(
+        ctx.service, args.seed, stored_indices(out / f"{label}-{kind}-s{args.seed}")
+    )
+    if line:
+        print(line)
     print(montecarlo_text(report))
 
 
