@@ -40,6 +40,7 @@ import numpy as np
 # chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
 from scipy.special import chdtrc
 from strapcal import results as R
+from strapcal.analysis.bias_length import data_shares
 from strapcal.analysis.bias_projection import bias_from_data, static_model
 from strapcal.analysis.dof import moments_dof, offset_dof, white_dof
 from strapcal.analysis.plan_design import PlanDesign, plan_design
@@ -152,8 +153,29 @@ def _combine_one(
     nu_s = moments_dof(model, kept[static], datasheet, bias_data**2)
     counts = n[static] if static.any() else n  # σ_w from the statics' differences
     shares = position_variances(bias, fit.quantisation, w_all)
-    correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b, shares)
     v = base + (bias**2 if w is None else bias**2 * w)
+    tau = fit.correlation_samples / service.interface.sample_rate
+    source = "" if math.isinf(tau) else "datasheet"
+    if w_all is None:  # no τ_c stated: the length dependence from the data (bias_length)
+        stand_rows = (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)])
+        by_length = data_shares(
+            acc,
+            acc.columns(feats),
+            _inverse(fit),
+            [r.position for r in rows],
+            (white, n),
+            fit.quantisation,
+            stand_rows,
+            rbar,
+            service.interface.sample_rate,
+            (bias, datasheet),
+        )
+        if by_length is not None:
+            shares, tau, nu_s = by_length
+            source = "" if math.isinf(tau) else "data"
+            v = base + shares[[where_acc[r.position] for r in rows]] - fit.quantisation**2
+            bias_data = max(bias_data, float(np.sqrt(np.max(shares) - fit.quantisation**2)))
+    correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b, shares)
     dof = P - F
     if dof > 0:
         t = float(np.sum(rbar**2 / v))
@@ -174,8 +196,6 @@ def _combine_one(
         noise_dof=white_dof(counts),
         bias_dof=offset_dof(bias_data, datasheet, fit.quantisation, nu_s),
     )
-    tau = fit.correlation_samples / service.interface.sample_rate
-    source = "" if math.isinf(tau) else "datasheet"
     return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note, tau, source)
 
 
