@@ -62,7 +62,8 @@ LENGTHS = [30.0] * 24 + [8.0] * 28 + [24.0] * 28  # mems6: statics, ±90 and ±3
 def test_the_length_dependence_is_found(name, variance) -> None:  # type: ignore[no-untyped-def]
     """The best shape's ŝ²·g(T) per length averages the true variance within 15 %
     (40 draws); the envelope is at least 0.95 of it at every length (conservative)
-    and not more than 2× it; a constant offset is excluded in more than a quarter of the draws (τ_c 3 s against 8–30 s positions: the power of 80 positions)."""
+    and not more than 2× it; a constant offset is excluded in more than a quarter of
+    the draws (τ_c 3 s against 8–30 s positions: the power of 80 positions)."""
     T = np.array(sorted(set(LENGTHS)))
     truth = variance(T)
     best, env, excluded = [], [], 0

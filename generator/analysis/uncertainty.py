@@ -156,6 +156,7 @@ def _combine_one(
     v = base + (bias**2 if w is None else bias**2 * w)
     tau = fit.correlation_samples / service.interface.sample_rate
     source = "" if math.isinf(tau) else "datasheet"
+    bias_dof = offset_dof(bias_data, datasheet, fit.quantisation, nu_s)
     if w_all is None:  # no τ_c stated: the length dependence from the data (bias_length)
         stand_rows = (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)])
         by_length = data_shares(
@@ -171,10 +172,12 @@ def _combine_one(
             (bias, datasheet),
         )
         if by_length is not None:
-            shares, tau, nu_s = by_length
+            shares, tau, nu_length = by_length
             source = "" if math.isinf(tau) else "data"
             v = base + shares[[where_acc[r.position] for r in rows]] - fit.quantisation**2
-            bias_data = max(bias_data, float(np.sqrt(np.max(shares) - fit.quantisation**2)))
+            # the data's part decides the offset wherever it tops the datasheet (dof.py)
+            if np.max(shares) - fit.quantisation**2 > datasheet**2:
+                bias_dof = nu_length
     correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b, shares)
     dof = P - F
     if dof > 0:
@@ -194,7 +197,7 @@ def _combine_one(
         positions=flagged,
         flagged=tuple(r.position for r in flagged if r.flagged),
         noise_dof=white_dof(counts),
-        bias_dof=offset_dof(bias_data, datasheet, fit.quantisation, nu_s),
+        bias_dof=bias_dof,
     )
     return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note, tau, source)
 
