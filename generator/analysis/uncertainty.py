@@ -169,11 +169,10 @@ def _combine_one(
             stand_rows,
             rbar,
             service.interface.sample_rate,
-            (bias, datasheet),
+            datasheet,
         )
         if by_length is not None:
-            shares, tau, nu_length = by_length
-            source = "" if math.isinf(tau) else "data"
+            shares, nu_length = by_length
             v = base + shares[[where_acc[r.position] for r in rows]] - fit.quantisation**2
             # the data's part decides the offset wherever it tops the datasheet (dof.py)
             if np.max(shares) - fit.quantisation**2 > datasheet**2:
