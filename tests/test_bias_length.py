@@ -1,17 +1,15 @@
 """The position-length dependence of the bias from the data (strapcal.analysis.
-bias_length) on simulated mean residuals: a Gauss–Markov bias of τ_c 3 s and a random
-walk each found (the best shape's variance per length unbiased within 15 % over 40
-draws, the envelope never below the truth by more than the draws' spread), a constant
-offset kept as today's model, the shapes refused where every position has one
-length, and a stated τ_c still taking precedence in the regression."""
+bias_length) on simulated mean residuals: one variance per length group by REML,
+unbiased within 12 % over 40 draws for a Gauss–Markov bias of τ_c 3 s, a random walk
+and a constant offset, with dof that match the draws' spread; small groups merged;
+no model where every position has one length; a stated τ_c still taking precedence
+in the regression."""
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
-from strapcal.analysis.bias_length import length_model
+from strapcal.analysis.bias_length import MIN_GROUP, grouped_variances, length_groups
 from strapcal.fit.bias_process import mean_share
 from strapcal.threads import one_blas_thread
 
@@ -26,9 +24,8 @@ def _plan(lengths: list[float]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
     each position, so the position-level hat matrix is exact."""
     counts = np.array(lengths) * RATE
     sign = np.array([(-1.0) ** k for k in range(len(lengths))])
-    means = np.column_stack(
-        [np.ones(len(lengths)), sign * (1.0 + 0.3 * (np.arange(len(lengths)) % 3))]
-    )
+    slope = sign * (1.0 + 0.3 * (np.arange(len(lengths)) % 3))
+    means = np.column_stack([np.ones(len(lengths)), slope])
     inverse = np.linalg.inv((means * counts[:, None]).T @ means)
     other = SIGMA_W**2 * (np.diag(1.0 / counts) - means @ inverse @ means.T)
     return means, counts, inverse, other
@@ -45,11 +42,11 @@ def _draws(lengths, variance, draws, seed):  # type: ignore[no-untyped-def]
         b = rng.standard_normal(len(T)) * np.sqrt(variance(T))
         e = rng.standard_normal(len(T)) * SIGMA_W / np.sqrt(counts)
         x = b + e
-        with one_blas_thread():  # as strapcal runs (strapcal.threads): small eigh
-            yield length_model(means, counts, index, inverse, other, x - H @ x, RATE)
+        with one_blas_thread():  # as strapcal runs (strapcal.threads): small products
+            yield grouped_variances(means, counts, index, inverse, other, x - H @ x, RATE)
 
 
-LENGTHS = [30.0] * 24 + [8.0] * 28 + [24.0] * 28  # mems6: statics, ±90 and ±30 °/s turns
+LENGTHS = [30.0] * 24 + [8.0] * 20 + [24.0] * 20  # mems6: statics, ±90 and ±30 °/s turns
 
 
 @pytest.mark.parametrize(
@@ -57,46 +54,44 @@ LENGTHS = [30.0] * 24 + [8.0] * 28 + [24.0] * 28  # mems6: statics, ±90 and ±3
     [
         ("gauss-markov 3 s", lambda T: B**2 * mean_share(T / 3.0)),
         ("random walk", lambda T: B**2 * T / 30.0),
+        ("constant", lambda T: np.full_like(T, B**2)),
     ],
 )
-def test_the_length_dependence_is_found(name, variance) -> None:  # type: ignore[no-untyped-def]
-    """The best shape's ŝ²·g(T) per length averages the true variance within 15 %
-    (40 draws); the envelope is at least 0.95 of it at every length (conservative)
-    and not more than 2× it; a constant offset is excluded in more than a quarter of
-    the draws (τ_c 3 s against 8–30 s positions: the power of 80 positions)."""
-    T = np.array(sorted(set(LENGTHS)))
-    truth = variance(T)
-    best, env, excluded = [], [], 0
-    for model in _draws(LENGTHS, variance, 40, 7):
-        assert model is not None
-        pick = [LENGTHS.index(t) for t in T]
-        best.append((model.best.scale2 * model.best.share)[pick])
-        env.append(model.envelope()[pick])
-        excluded += model.constant_excluded
-    ratio_best = np.mean(best, axis=0) / truth
-    ratio_env = np.mean(env, axis=0) / truth
-    assert np.all(np.abs(ratio_best - 1.0) < 0.15), (name, ratio_best)
-    assert np.all(ratio_env > 0.95) and np.all(ratio_env < 2.0), (name, ratio_env)
-    assert excluded > 10, (name, excluded)
+def test_each_length_keeps_its_own_variance(name, variance) -> None:  # type: ignore[no-untyped-def]
+    """Three groups (8, 24, 30 s); each ŝ_j² averages the true variance within 12 %
+    over 40 draws (REML: no first-order bias from the fitted coefficients), and the
+    draws' spread of ŝ_j² is the one its ν_j predicts (2s⁴/ν) within 40 %."""
+    est, dof = [], []
+    for found in _draws(LENGTHS, variance, 40, 7):
+        assert found is not None
+        assert [round(a) for a, _ in found.lengths] == [8, 24, 30]
+        est.append(found.variance)
+        dof.append(found.dof)
+    truth = variance(np.array([8.0, 24.0, 30.0]))
+    ratio = np.mean(est, axis=0) / truth
+    assert np.all(np.abs(ratio - 1.0) < 0.12), (name, ratio)
+    predicted = np.sqrt(2.0 / np.median(dof, axis=0))
+    seen = np.std(np.array(est) / truth, axis=0)
+    assert np.all(np.abs(seen / predicted - 1.0) < 0.4), (name, seen, predicted)
 
 
-def test_a_constant_offset_keeps_todays_model() -> None:
-    """A position-constant offset (τ_c = ∞): the constant shape stands in ≥ 95
-    draws of 40 (excluded at the 1 % level), and no τ_c is then reported."""
-    kept = 0
-    for model in _draws(LENGTHS, lambda T: np.full_like(T, B**2), 40, 11):
-        assert model is not None
-        kept += not model.constant_excluded
-        if not model.constant_excluded:
-            assert math.isinf(model.tau)
-    assert kept >= 38
+def test_groups_by_length() -> None:
+    """Lengths within 20 % share a group, a group under MIN_GROUP joins its nearer
+    neighbour, one group is no model."""
+    g = length_groups(np.array([10.0] * 10 + [11.0] * 3 + [30.0] * 10))
+    assert g is not None and list(g) == [0] * 13 + [1] * 10
+    few = length_groups(np.array([10.0] * 10 + [20.0] * (MIN_GROUP - 1) + [60.0] * 10))
+    assert few is not None and len(set(few[10:17])) == 1 and few[10] == few[0]
+    assert length_groups(np.array([30.0] * 40)) is None
+    assert length_groups(np.array([30.0] * 20 + [26.0] * 20)) is None
+    assert length_groups(np.array([30.0] * 40 + [8.0] * (MIN_GROUP - 1))) is None
 
 
 def test_one_length_cannot_show_a_correlation_time() -> None:
-    """Every position of one length (or within MIN_RATIO): no model, today's σ."""
-    for lengths in ([30.0] * 40, [30.0] * 20 + [25.0] * 20):
-        for model in _draws(lengths, lambda T: B**2 * mean_share(T / 3.0), 3, 1):
-            assert model is None
+    """Every position of one length (or within GROUP_RATIO): no model, today's σ."""
+    for lengths in ([30.0] * 40, [30.0] * 20 + [26.0] * 20):
+        for found in _draws(lengths, lambda T: B**2 * mean_share(T / 3.0), 3, 1):
+            assert found is None
 
 
 def test_a_stated_correlation_time_takes_precedence() -> None:

@@ -48,7 +48,7 @@ import numpy as np
 from strapcal.analysis.bias_projection import static_model
 from strapcal.fit.accumulate import Accumulator
 
-GROUP_RATIO = 1.25  # lengths within this of a group's shortest share its variance
+GROUP_RATIO = 1.2  # lengths within this of a group's shortest share its variance
 MIN_GROUP = 8  # positions a group needs to carry its own variance
 MIN_DOF = 5  # residual dimensions needed at all
 RANK_TOL = 1e-8  # eigenvalues of (I − H)(I − H)ᵀ below this × the largest: fitted away
