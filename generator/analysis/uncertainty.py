@@ -19,7 +19,10 @@ instability ⊕ quantisation floor) and the plan:
   <bias-correlation-time>) each position's mean keeps w_p·B² of the process σ B,
   w_p = φ(T_p/τ_c) of its length (strapcal.fit.bias_process): U becomes
   (I − H)·W·(I − H)ᵀ, so what is estimated is B; the K covariance sums w_p·s_p·s_pᵀ and
-  v_p holds w_p·B². Without one, w_p = 1 (the offset stays put within a position);
+  v_p holds w_p·B². Without one, w_p = 1 (the offset stays put within a position),
+  except where the plan's positions differ in length: then each length group gets
+  its own variance, estimated from every position's mean residual, never below the
+  datasheet's (strapcal.analysis.bias_length), and the offset's dof is that estimate's;
 * model adequacy: T = Σ_p r̄_p²/v_p over all positions, v_p the mean residual's
   predicted variance, against χ² at the plan's P − F degrees of freedom; p < 0.001
   marks the channel (its σ then holds for the model, not for the device);
