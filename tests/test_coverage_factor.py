@@ -181,7 +181,8 @@ def test_verdict_turns_conditional_when_k_grows(tmp_path: Path) -> None:
 def test_calibrate_states_k_from_the_data_bias_dof(tmp_path: Path) -> None:
     """mems6 (benchmarks/devices/mems6): an accelerometer whose bias instability comes
     from the data rests on ≈ 7 dof of statics, so its U carries k ≈ 2.2–2.4; a channel
-    on the datasheet figure keeps k = 2 (its white noise has ≈ 5·10⁴ dof); a gyro on
+    on the datasheet figure keeps k = 2 (its white noise has ≈ 5·10⁴ dof) unless a
+    length group of its turns shows more (analysis.bias_length); a gyro on
     the data's figure may keep k = 2 where the stand dominates its σ. The results file
     keeps them all."""
     import dataclasses as dc
@@ -208,9 +209,12 @@ def test_calibrate_states_k_from_the_data_bias_dof(tmp_path: Path) -> None:
             nus = [p.effective_dof for p in fit.parameters if p.effective_dof is not None]
             assert nus and min(nus) < 15
             assert fit.coverage_factors is not None and max(fit.coverage_factors) > 2.2
-        elif not data_used:  # the datasheet's: Type B, only the white noise is Type A
-            assert all(k == 2.0 for k in ks), (fit.channel, ks)
-            assert fit.coverage_factors is None
+        elif not data_used:  # the statics' figure is the datasheet's
+            # Type B, only the white noise Type A — unless a group of turns of another
+            # length shows more than the datasheet (strapcal.analysis.bias_length): then
+            # that group's estimate and its dof carry the σ, and k follows them
+            assert all(k >= 2.0 for k in ks), (fit.channel, ks)
+            assert (fit.coverage_factors is None) == all(k == 2.0 for k in ks)
     assert any(p.coverage_factor > 2.2 for f in r.fits for p in f.parameters)
     write_results(r, tmp_path / "m.xml")
     assert load_results(tmp_path / "m.xml") == r
