@@ -174,7 +174,8 @@ def _combine_one(
             service.interface.sample_rate,
             datasheet,
         )
-        if by_length is not None:
+        # where every group keeps today's variance, today's numbers to the last bit
+        if by_length is not None and not np.all(by_length[0] == shares):
             shares, nu_length = by_length
             v = base + shares[[where_acc[r.position] for r in rows]] - fit.quantisation**2
             # the data's part decides the offset wherever it tops the datasheet (dof.py)
