@@ -186,24 +186,31 @@ def test_correlation_time_needs_a_unit_of_time(tmp_path: Path) -> None:
         load_service_file(str(path))
 
 
-def test_a_correlation_time_far_beyond_the_dwells_gives_todays_sigma() -> None:
+def test_a_correlation_time_far_beyond_the_dwells_gives_todays_sigma(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     """bdus-d's shipped data calibrated with τ_c = 10¹² s on every channel: every
     weighted branch (the K covariance, the data estimate, v_p, the canonical means and
-    their shared part) runs and must give the shipped σ (τ_c = ∞) to 1e-6, and the
-    results record the τ_c used; the shipped results themselves record none."""
+    their shared part) runs and must give the position-constant model's σ (τ_c = ∞,
+    the length groups of strapcal.analysis.bias_length off: a stated τ_c takes
+    precedence over them) to 1e-6, and the results record the τ_c used; the shipped
+    results themselves record none."""
     import dataclasses
 
+    import strapcal.analysis.uncertainty as uncertainty
     from strapcal.analysis.pipeline import calibrate
     from strapcal.readers import read_data
     from strapcal.results.read import load_results
 
     folder = EXAMPLES / "bdus-d"
     service = load_service_file(str(folder / "service.xml"))
-    shipped = load_results(folder / "results.xml")
+    assert all(c.bias_correlation_time is None for c in load_results(folder / "results.xml").fits)
+    data = read_data(service, str(folder / "data"))
     far = 1e12 * service.interface.sample_rate
     specs = [dataclasses.replace(s, correlation_samples=far) for s in specs_from_service(service)]
-    got = calibrate(service, read_data(service, str(folder / "data")), specs=specs)
-    assert all(c.bias_correlation_time is None for c in shipped.fits)
+    got = calibrate(service, data, specs=specs)
+    monkeypatch.setattr(uncertainty, "data_shares", lambda *a, **k: None)
+    shipped = calibrate(service, data)
     assert shipped.canonical is not None and got.canonical is not None
     for new, old in zip(got.fits, shipped.fits):
         assert new.bias_correlation_time == pytest.approx(1e12)
