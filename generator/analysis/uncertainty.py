@@ -19,7 +19,10 @@ instability ⊕ quantisation floor) and the plan:
   <bias-correlation-time>) each position's mean keeps w_p·B² of the process σ B,
   w_p = φ(T_p/τ_c) of its length (strapcal.fit.bias_process): U becomes
   (I − H)·W·(I − H)ᵀ, so what is estimated is B; the K covariance sums w_p·s_p·s_pᵀ and
-  v_p holds w_p·B². Without one, w_p = 1 (the offset stays put within a position);
+  v_p holds w_p·B². Without one, w_p = 1 (the offset stays put within a position),
+  except where the plan's positions differ in length: then each length group gets
+  its own variance, estimated from every position's mean residual, never below the
+  datasheet's (strapcal.analysis.bias_length), and the offset's dof is that estimate's;
 * model adequacy: T = Σ_p r̄_p²/v_p over all positions, v_p the mean residual's
   predicted variance, against χ² at the plan's P − F degrees of freedom; p < 0.001
   marks the channel (its σ then holds for the model, not for the device);
@@ -40,6 +43,7 @@ import numpy as np
 # chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
 from scipy.special import chdtrc
 from strapcal import results as R
+from strapcal.analysis.bias_length import data_shares
 from strapcal.analysis.bias_projection import bias_from_data, static_model
 from strapcal.analysis.dof import moments_dof, offset_dof, white_dof
 from strapcal.analysis.plan_design import PlanDesign, plan_design
@@ -152,8 +156,32 @@ def _combine_one(
     nu_s = moments_dof(model, kept[static], datasheet, bias_data**2)
     counts = n[static] if static.any() else n  # σ_w from the statics' differences
     shares = position_variances(bias, fit.quantisation, w_all)
-    correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b, shares)
     v = base + (bias**2 if w is None else bias**2 * w)
+    tau = fit.correlation_samples / service.interface.sample_rate
+    source = "" if math.isinf(tau) else "datasheet"
+    bias_dof = offset_dof(bias_data, datasheet, fit.quantisation, nu_s)
+    if w_all is None:  # no τ_c stated: the length dependence from the data (bias_length)
+        stand_rows = (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)])
+        by_length = data_shares(
+            acc,
+            acc.columns(feats),
+            _inverse(fit),
+            [r.position for r in rows],
+            (white, n),
+            fit.quantisation,
+            stand_rows,
+            rbar,
+            service.interface.sample_rate,
+            datasheet,
+        )
+        # where every group keeps today's variance, today's numbers to the last bit
+        if by_length is not None and not np.all(by_length[0] == shares):
+            shares, nu_length = by_length
+            v = base + shares[[where_acc[r.position] for r in rows]] - fit.quantisation**2
+            # the data's part decides the offset wherever it tops the datasheet (dof.py)
+            if np.max(shares) - fit.quantisation**2 > datasheet**2:
+                bias_dof = nu_length
+    correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b, shares)
     dof = P - F
     if dof > 0:
         t = float(np.sum(rbar**2 / v))
@@ -172,10 +200,8 @@ def _combine_one(
         positions=flagged,
         flagged=tuple(r.position for r in flagged if r.flagged),
         noise_dof=white_dof(counts),
-        bias_dof=offset_dof(bias_data, datasheet, fit.quantisation, nu_s),
+        bias_dof=bias_dof,
     )
-    tau = fit.correlation_samples / service.interface.sample_rate
-    source = "" if math.isinf(tau) else "datasheet"
     return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note, tau, source)
 
 

@@ -1,0 +1,198 @@
+"""How a position's mean offset depends on its length, from the data (no τ_c stated).
+
+Without a `<bias-correlation-time>` the regression took the bias as constant within a
+position, σ_b from the statics' scatter (strapcal.analysis.bias_projection). A bias
+that decorrelates within a dwell (Gauss–Markov of correlation time τ_c: a mean over T
+keeps B²·φ(T/τ_c), strapcal.fit.bias_process) or wanders (a rate random walk K
+started with the position: K²·T/3) leaves a position's mean a variance that depends
+on T; on a plan whose turns are shorter or longer than its statics, the statics' σ_b
+is then wrong for the turns (mems6 with τ_c 3 s: 8 s turns keep 2.7× the variance
+of 30 s statics).
+
+The model: one variance per length group. The positions are grouped by length
+(lengths within GROUP_RATIO of a group's shortest share it; a group of fewer than
+MIN_GROUP positions joins its nearer neighbour in log length), and group j's means
+carry offsets of variance s_j², whatever process made them: a Gauss–Markov bias of
+any τ_c, a random walk, a constant offset (all s_j equal) or a mix are all of this
+form, so no correlation time has to be chosen and none is picked for making σ
+small. The mean residuals r̄ of ALL positions (statics and turns) are Gaussian,
+
+    r̄ ~ N(0, Σ_j s_j²·U_j + O),   U_j = (I − H)·D_j·(I − H)ᵀ
+
+(H the fit's position-level hat matrix as in strapcal.analysis.bias_moments, D_j the
+indicator of group j, O white ⊕ quantisation ⊕ stand as strapcal.analysis.
+bias_projection.static_model has it: the turns' stand misfit through the stand
+covariance). The s_j² are estimated by restricted maximum likelihood in the residual
+space (the range of (I − H)(I − H)ᵀ, where r̄ lives: REML, Patterson & Thompson 1971,
+so the fitted coefficients leave no first-order bias), Fisher scoring with s_j² ≥ 0.
+Each s_j² carries ν_j = 2·s_j⁴/Var(ŝ_j²) from the inverse Fisher information
+(Satterthwaite, GUM G.4), statics and turns both contributing.
+
+The rule. The datasheet's σ_b stays a floor for every group (the larger-of rule of
+strapcal.analysis.uncertainty, now per group). Where the plan has one length group
+(every position within GROUP_RATIO, or too few positions to split) the data cannot
+show a length dependence: no model, today's behaviour. The offset's dof is the
+smallest ν_j of the groups above the datasheet (each parameter's σ rests on all of
+them; the smallest is the conservative choice, GUM 4.3). No correlation time is
+reported: the grouped variances need none (`bias-correlation-source` "data" stays
+unused).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from strapcal.analysis.bias_projection import static_model
+from strapcal.fit.accumulate import Accumulator
+
+GROUP_RATIO = 1.2  # lengths within this of a group's shortest share its variance
+MIN_GROUP = 8  # positions a group needs to carry its own variance
+MIN_DOF = 5  # residual dimensions needed at all
+RANK_TOL = 1e-8  # eigenvalues of (I − H)(I − H)ᵀ below this × the largest: fitted away
+ITERATIONS = 100  # Fisher scoring steps at most
+CONVERGED = 1e-8  # relative change of every s_j² that ends the scoring
+
+
+@dataclass(frozen=True)
+class LengthGroups:
+    """The module doc's estimate: `group` the group of each accumulator position
+    (index into the rest), `lengths` (shortest, longest) per group (s), `variance`
+    ŝ_j² (reading units²), `dof` ν_j (inf where ŝ_j² = 0)."""
+
+    group: np.ndarray
+    lengths: tuple[tuple[float, float], ...]
+    variance: np.ndarray
+    dof: np.ndarray
+
+
+def length_groups(lengths: np.ndarray) -> np.ndarray | None:
+    """The group index of each position of `lengths` (s) by the module doc's rule;
+    None where there is one group only."""
+    order = np.argsort(lengths, kind="stable")
+    groups: list[list[int]] = []
+    for i in order:
+        if groups and lengths[i] <= GROUP_RATIO * lengths[groups[-1][0]]:
+            groups[-1].append(int(i))
+        else:
+            groups.append([int(i)])
+    while len(groups) > 1 and min(len(g) for g in groups) < MIN_GROUP:
+        j = min(range(len(groups)), key=lambda k: len(groups[k]))
+        centre = [float(np.mean(np.log(lengths[g]))) for g in groups]
+        if j == 0:
+            other = 1
+        elif j == len(groups) - 1:
+            other = j - 1
+        else:
+            other = min((j - 1, j + 1), key=lambda k: abs(centre[k] - centre[j]))
+        groups[min(j, other)] = sorted(groups[j] + groups[other], key=lambda i: lengths[i])
+        del groups[max(j, other)]
+    if len(groups) < 2:
+        return None
+    out = np.empty(len(lengths), dtype=int)
+    for k, g in enumerate(groups):
+        out[g] = k
+    return out
+
+
+def grouped_variances(
+    means: np.ndarray,
+    counts: np.ndarray,
+    index: np.ndarray,
+    inverse: np.ndarray,
+    other: np.ndarray,
+    rbar: np.ndarray,
+    sample_rate: float,
+) -> LengthGroups | None:
+    """The LengthGroups of the mean residuals `rbar` (reading units) of the fit's
+    rows `index` into every position's mean features `means` (Q, F, SI) and sample
+    counts `counts` (Q,), (XᵀX)⁻¹ `inverse`; `other` (R, R) what white noise,
+    quantisation and the stand leave in those means (reading units²), `sample_rate`
+    Hz. None where the plan has one length group (module doc)."""
+    lengths = np.asarray(counts, dtype=float) / sample_rate
+    group = length_groups(lengths)
+    if group is None:
+        return None
+    rows = means[index]
+    H = (rows @ inverse) @ (means * counts[:, None]).T  # (R, Q), bias_moments' hat
+    M = -H
+    M[np.arange(len(index)), index] += 1.0  # (I − H) from every position's offset
+    lam0, vec0 = np.linalg.eigh(M @ M.T)
+    basis = vec0[:, lam0 > RANK_TOL * lam0.max()]
+    if basis.shape[1] < MIN_DOF:
+        return None
+    cov = basis.T @ other @ basis
+    cov = 0.5 * (cov + cov.T)
+    L = np.linalg.cholesky(cov + 1e-12 * np.trace(cov) / len(cov) * np.eye(len(cov)))
+    K = np.linalg.solve(L, basis.T @ M)  # whitened: C = I + Σ_j s_j²·K_j·K_jᵀ
+    y = np.linalg.solve(L, basis.T @ rbar)
+    J = int(group.max()) + 1
+    s2, info = _scoring(K, y, group, J)
+    var = np.linalg.pinv(info).diagonal()
+    dof = np.where((s2 > 0) & (var > 0), 2.0 * s2**2 / np.where(var > 0, var, 1.0), math.inf)
+    spans = tuple(
+        (float(lengths[group == j].min()), float(lengths[group == j].max())) for j in range(J)
+    )
+    return LengthGroups(group, spans, s2, dof)
+
+
+def _scoring(
+    K: np.ndarray, y: np.ndarray, group: np.ndarray, J: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """(ŝ², Fisher information) of the REML in the whitened space (module doc):
+    C = I + Σ_j s_j²·K_j·K_jᵀ, K_j the columns of group j; Fisher scoring
+    s ← s + F⁻¹·g with the score g_j = ½(‖K_jᵀC⁻¹y‖² − tr(K_jᵀC⁻¹K_j)) and
+    F_jk = ½‖K_jᵀC⁻¹K_k‖², s_j² kept ≥ 0."""
+    d = K.shape[0]
+    blocks = [np.flatnonzero(group == j) for j in range(J)]
+    total = float(np.sum(K * K))
+    s2 = np.full(J, max((float(y @ y) - d) / total, 1e-6 * d / total))
+    info = np.eye(J)
+    for _ in range(ITERATIONS):
+        C = np.eye(d) + (K * s2[group][None, :]) @ K.T
+        Ci = np.linalg.inv(C)
+        G = K.T @ Ci @ K  # (Q, Q)
+        u = K.T @ (Ci @ y)
+        info = 0.5 * np.array([[np.sum(G[np.ix_(a, b)] ** 2) for b in blocks] for a in blocks])
+        score = 0.5 * np.array([np.sum(u[a] ** 2) - np.trace(G[np.ix_(a, a)]) for a in blocks])
+        new = np.maximum(s2 + np.linalg.lstsq(info, score, rcond=None)[0], 0.0)
+        done = np.all(np.abs(new - s2) <= CONVERGED * max(float(np.max(new)), 1e-300))
+        s2 = new
+        if done:
+            break
+    return s2, info
+
+
+def data_shares(
+    acc: Accumulator,
+    cols: np.ndarray,
+    inverse: np.ndarray,
+    positions: Sequence[str],
+    white: tuple[float, np.ndarray],
+    quantisation: float,
+    stand: tuple[np.ndarray, np.ndarray],
+    rbar: np.ndarray,
+    sample_rate: float,
+    datasheet: float,
+) -> tuple[np.ndarray, float] | None:
+    """Per accumulator position the variance max(ŝ_j², σ_ds²) + q² of its mean offset
+    (reading units², j its length group) and the ν of the data's part (module doc);
+    None where the plan has one length group (today's model stands). `positions`,
+    `white`, `quantisation` and `stand` as strapcal.analysis.bias_projection.
+    static_model has them, here over every row of the fit; `rbar` those rows' mean
+    residuals; `datasheet` σ_ds (reading units)."""
+    names = list(acc.positions)
+    scale = acc.feature_scale[cols]
+    means = np.array([acc.position(p).mean[cols] * scale for p in names])
+    counts = np.array([acc.position(p).count for p in names], dtype=float)
+    index = np.array([names.index(p) for p in positions], dtype=int)
+    other = static_model(acc, cols, inverse, positions, white, quantisation, stand).other
+    found = grouped_variances(means, counts, index, inverse, other, rbar, sample_rate)
+    if found is None:
+        return None
+    floor = datasheet**2
+    above = found.variance > floor
+    dof = float(np.min(found.dof[above])) if np.any(above) else math.inf
+    return np.maximum(found.variance, floor)[found.group] + quantisation**2, dof
