@@ -176,12 +176,12 @@ def test_verdict_turns_conditional_when_k_grows(tmp_path: Path) -> None:
 
 
 def test_calibrate_states_k_from_the_data_bias_dof(tmp_path: Path) -> None:
-    """mems6 (benchmarks/devices/mems6): an accelerometer whose bias instability comes
-    from the data rests on ≈ 7 dof of statics, so its U carries k ≈ 2.2–2.4; a channel
-    on the datasheet figure keeps k = 2 (its white noise has ≈ 5·10⁴ dof) unless a
-    length group of its turns shows more (analysis.bias_length); a gyro on
-    the data's figure may keep k = 2 where the stand dominates its σ. The results file
-    keeps them all."""
+    """mems6 (benchmarks/devices/mems6) at 5× its datasheet bias instability: the
+    offsets its σ uses come from the data (one variance per length group of
+    positions, analysis.bias_length), Type A on a few dof, so its accelerometers' U
+    carry k > 2 by Welch–Satterthwaite over the parts (fit.parameter_dof); every k is
+    t₉₅.₄₅ at the ν_eff the results file keeps beside it, and k = 2 exactly where no ν
+    is kept. The results file round-trips them all."""
     import dataclasses as dc
 
     from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds
@@ -192,33 +192,26 @@ def test_calibrate_states_k_from_the_data_bias_dof(tmp_path: Path) -> None:
     folder = ROOT / "benchmarks" / "devices" / "mems6"
     service = load_service_file(str(folder / "service.xml"))
     truth = load_truth(str(folder / "truth.xml"), service)
+    noise = tuple(dc.replace(n, bias_instability=5.0 * n.bias_instability) for n in truth.noise)
     sim, seq = run_seeds(3, 1)[0]
     common, own = draw_stand_errors(service, seq)
-    raw = simulated_raw(service, dc.replace(truth, stand=common, position_stand=own), sim)
-    r = calibrate(service, raw, True, [], None, with_budget=False)
+    truth = dc.replace(truth, stand=common, position_stand=own, noise=noise)
+    r = calibrate(service, simulated_raw(service, truth, sim), True, [], None, with_budget=False)
     for fit in r.fits:
-        data_used = fit.bias_instability_data > 0 and math.isclose(
-            fit.bias_instability, math.hypot(fit.bias_instability_data, fit.quantisation_floor)
-        )
-        ks = [p.coverage_factor for p in fit.parameters]
-        if data_used and fit.kind == "accelerometer":  # the data's figure dominates
-            assert max(ks) > 2.2, (fit.channel, ks)
-            nus = [p.effective_dof for p in fit.parameters if p.effective_dof is not None]
-            assert nus and min(nus) < 15
-            assert fit.coverage_factors is not None and max(fit.coverage_factors) > 2.2
-            # each recorded k with the ν_eff it stands on (∞ where k = 2)
+        for p in fit.parameters:
+            if p.effective_dof is None:
+                assert p.coverage_factor == 2.0, (fit.channel, p.name)
+            else:
+                assert p.coverage_factor == coverage_factor(p.effective_dof) > 2.0
+        if fit.coverage_factors is not None:  # each recorded k with the ν_eff behind it
             nu_k = fit.effective_dofs
             assert nu_k is not None and len(nu_k) == len(fit.coverage_factors) == len(fit.features)
             assert [coverage_factor(nu) for nu in nu_k] == list(fit.coverage_factors)
-            assert min(nu_k) < 15
-        elif not data_used:  # the statics' figure is the datasheet's
-            # Type B, only the white noise Type A — unless a group of turns of another
-            # length shows more than the datasheet (strapcal.analysis.bias_length): then
-            # that group's estimate and its dof carry the σ, and k follows them
-            assert all(k >= 2.0 for k in ks), (fit.channel, ks)
-            assert (fit.coverage_factors is None) == all(k == 2.0 for k in ks)
-            assert (fit.effective_dofs is None) == (fit.coverage_factors is None)
-    assert any(p.coverage_factor > 2.2 for f in r.fits for p in f.parameters)
+        else:
+            assert fit.effective_dofs is None
+    accels = [p for f in r.fits if f.kind == "accelerometer" for p in f.parameters]
+    assert max(p.coverage_factor for p in accels) > 2.05
+    assert min(p.effective_dof or math.inf for p in accels) < 60
     write_results(r, tmp_path / "m.xml")
     assert load_results(tmp_path / "m.xml") == r
 

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="dacb79fcad80892d543088bd50cdc91f9df19959cedded775e8f5fb498b14805">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="830e47371e6c5466fc8a9aee6f6308c0f2912970372a5a65a122cab1b33271cd">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8" test-date="2026-11-20">
     <service-file path="service.xml" sha256="ed32d811068df35506ea89c5d692c2141ec58bfc86ee96c128d7fb60124d1c7a"/>
     <raw-files>
@@ -885,18 +885,16 @@
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="3.665653037798153e-06" sigma="4.5181384295491936e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true" coverage-factor="2.12" effective-dof="22.88952680403484"/>
+        <physical-parameter name="mu" value="3.665653037798153e-06" sigma="4.5181384295491936e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="beta" value="5.0008761192535705e-06" sigma="3.8921595837011495e-11" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="delta_1" value="0.0003874054619416459" sigma="4.750094390698684e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="delta_2" value="0.0001964142535846616" sigma="8.466105652054886e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="tau" value="4.928876219973314e-07" sigma="7.104502881600286e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.11" effective-dof="23.135130669489342"/>
-        <physical-parameter name="rho" value="2.9691947600279764e-07" sigma="7.279391222426507e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.1" effective-dof="26.069146449863094"/>
-        <physical-parameter name="epsilon" value="-3.8334072998948196e-07" sigma="7.697318710618078e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.1" effective-dof="26.922423528565744"/>
+        <physical-parameter name="tau" value="4.928876219973314e-07" sigma="7.104502881600286e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="rho" value="2.9691947600279764e-07" sigma="7.279391222426507e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="epsilon" value="-3.8334072998948196e-07" sigma="7.697318710618078e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_x" value="3.141870317718883" sigma="1.196795430343403e-05" unit="rad" nominal="3.141592653589793" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_z" value="0.7857855881337263" sigma="4.750460184644882e-06" unit="rad" nominal="0.7853981633974483" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
-      <coverage-factors>2.12 2.13 2.1 2.09 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0</coverage-factors>
-      <effective-dofs>22.88952715838341 21.904211824507016 26.014457347313222 28.600947566635753 INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF</effective-dofs>
     </channel-fit>
     <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.497042728513011" noise-sigma="4.444320995633394" condition-number="13.997208811617595" rank="23" n-samples="56280" dof="56257" bias-instability="0.54693839280773" bias-instability-data="0.54693839280773" quantisation-floor="1.3612115373404845e-170" adequacy-chi2="47.075347462701686" adequacy-dof="105" adequacy-p="0.9999998117364195" adequate="true">
       <features>
@@ -1087,18 +1085,16 @@
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-7.356965141999365e-06" sigma="4.6014380653136715e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true" coverage-factor="2.11" effective-dof="23.148590222483843"/>
+        <physical-parameter name="mu" value="-7.356965141999365e-06" sigma="4.6014380653136715e-07" unit="rad/s" nominal="0.0" tolerance="9.69627362219072e-05" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="beta" value="4.9983870672973535e-06" sigma="3.9586790635930455e-11" unit="rad/s per reading unit" nominal="5e-06" tolerance="5.0000000000000004e-08" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="delta_1" value="-0.00023959886244538005" sigma="6.725614201648226e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="delta_2" value="-0.0004949726270974392" sigma="1.077300582888758e-05" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="tau" value="-3.56581696500911e-07" sigma="7.329890783514621e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.13" effective-dof="21.72852297127436"/>
-        <physical-parameter name="rho" value="-5.827054295859934e-07" sigma="7.522881741092807e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.1" effective-dof="26.51775225498707"/>
-        <physical-parameter name="epsilon" value="4.741700838173398e-07" sigma="7.503277121021213e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.1" effective-dof="27.003831672230863"/>
+        <physical-parameter name="tau" value="-3.56581696500911e-07" sigma="7.329890783514621e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="rho" value="-5.827054295859934e-07" sigma="7.522881741092807e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="epsilon" value="4.741700838173398e-07" sigma="7.503277121021213e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="4.94372370900905e-06" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_x" value="1.5703013541677988" sigma="1.0773005828887579e-05" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_z" value="1.5705567279618018" sigma="6.725613253773166e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
-      <coverage-factors>2.11 2.09 2.11 2.13 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0</coverage-factors>
-      <effective-dofs>23.148588346880913 28.150298632448916 25.205792858377876 21.728524653250464 INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF</effective-dofs>
     </channel-fit>
   </fits>
   <apply-model gauss-newton-steps="3" redundant="true">
@@ -1335,19 +1331,19 @@
       <canonical-channel channel="G3">
         <coefficients>-0.5639583506095756 -0.022277106123988727 -0.12405739100397466 -0.1227512186868442 141341.81294168092 141451.27835230168 -39.26743358178402</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="2.8202862710230124e-06" sigma-noise="6.806483233856292e-07" sigma-stand="3.284745342405143e-10" sigma-total="6.806484027502599e-07" unit="rad/s" sigma-model="4.986479937283049e-12" formula-value="2.8212742282644218e-06" sigma-noise-corrected="6.806483234908908e-07" coverage-factor="2.11" effective-dof="23.618983103935193">
+          <canonical-parameter name="mu" value="2.8202862710230124e-06" sigma-noise="6.806483233856292e-07" sigma-stand="3.284745342405143e-10" sigma-total="6.806484027502599e-07" unit="rad/s" sigma-model="4.986479937283049e-12" formula-value="2.8212742282644218e-06" sigma-noise-corrected="6.806483234908908e-07" coverage-factor="2.11" effective-dof="24.966884768311193">
             <stand-contributions>1.0587911840678755e-27 1.1589009751844516e-19 2.0468939129162995e-11 5.105603117176992e-19 4.973495166631018e-11 3.1656561608326387e-10 6.917367777798199e-11 2.046893912916299e-12</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="beta" value="5.000876869674152e-06" sigma-noise="4.992019284573808e-12" sigma-stand="3.850299887631503e-11" sigma-total="3.91819852503793e-11" unit="rad/s per reading unit" sigma-model="8.841929299356939e-12" formula-value="5.002628849526862e-06" sigma-noise-corrected="7.2627161373293695e-12" coverage-factor="2.0">
             <stand-contributions>2.3728936029048037e-32 2.0544191515511195e-19 3.629512728650713e-11 9.054411655967088e-19 8.376405859779385e-20 1.1577574724534742e-11 4.2345080677852604e-12 3.6295127286507123e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="5.174800319804842e-07" sigma-noise="1.2010749099450338e-07" sigma-stand="5.96301638043985e-11" sigma-total="1.2010750588216545e-07" unit="rad/s/(m/s^2)" sigma-model="1.2009450256923626e-11" formula-value="5.198135495213655e-07" sigma-noise-corrected="1.2010749107977392e-07" coverage-factor="2.11" effective-dof="23.618983741459466">
+          <canonical-parameter name="tau" value="5.174800319804842e-07" sigma-noise="1.2010749099450338e-07" sigma-stand="5.96301638043985e-11" sigma-total="1.2010750588216545e-07" unit="rad/s/(m/s^2)" sigma-model="1.2009450256923626e-11" formula-value="5.198135495213655e-07" sigma-noise-corrected="1.2010749107977392e-07" coverage-factor="2.11" effective-dof="24.966885442218565">
             <stand-contributions>1.0544118538406202e-12 8.421832869239736e-12 4.837479656090194e-11 2.02678837999675e-11 7.600453966893807e-12 2.3587928799080827e-11 9.75965322695275e-12 4.8374796560901935e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.799204801054339e-07" sigma-noise="1.201074910213729e-07" sigma-stand="4.833663766747544e-11" sigma-total="1.2010750087239146e-07" unit="rad/s/(m/s^2)" sigma-model="1.288618999501701e-11" formula-value="1.7998340453408425e-07" sigma-noise-corrected="1.2010749114597714e-07" coverage-factor="2.11" effective-dof="23.618979747366858">
+          <canonical-parameter name="rho" value="1.799204801054339e-07" sigma-noise="1.201074910213729e-07" sigma-stand="4.833663766747544e-11" sigma-total="1.2010750087239146e-07" unit="rad/s/(m/s^2)" sigma-model="1.288618999501701e-11" formula-value="1.7998340453408425e-07" sigma-noise-corrected="1.2010749114597714e-07" coverage-factor="2.11" effective-dof="24.96688122018894">
             <stand-contributions>3.6660407213358835e-13 3.8831632874491984e-20 6.409286894086872e-12 2.078946223340804e-19 9.309229552716137e-12 4.384753438516441e-11 1.6897880572786057e-11 6.409286894086871e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-6.88457461161195e-07" sigma-noise="1.2010749098748018e-07" sigma-stand="3.0651299054073125e-11" sigma-total="1.2010749505154397e-07" unit="rad/s/(m/s^2)" sigma-model="1.28095737622058e-11" formula-value="-6.886917370682177e-07" sigma-noise-corrected="1.201074911404552e-07" coverage-factor="2.11" effective-dof="23.61897516989658">
+          <canonical-parameter name="epsilon" value="-6.88457461161195e-07" sigma-noise="1.2010749098748018e-07" sigma-stand="3.0651299054073125e-11" sigma-total="1.2010749505154397e-07" unit="rad/s/(m/s^2)" sigma-model="1.28095737622058e-11" formula-value="-6.886917370682177e-07" sigma-noise-corrected="1.201074911404552e-07" coverage-factor="2.11" effective-dof="24.966876381489318">
             <stand-contributions>1.4027936597575974e-12 2.163042852471042e-20 8.788459035454598e-12 1.345749503365893e-19 9.308010919560689e-12 2.2153586247432195e-11 1.679596589688273e-11 8.788459035454597e-13</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_x" value="3.141870257532511" sigma-noise="1.4111625347709806e-06" sigma-stand="1.1812875910038924e-05" sigma-total="1.2030297231161784e-05" unit="rad" sigma-model="2.701181149465566e-06" formula-value="3.141869257649609" sigma-noise-corrected="2.2768430345812027e-06" coverage-factor="2.0">
@@ -1361,19 +1357,19 @@
       <canonical-channel channel="G4">
         <coefficients>1.757291682182878 -0.003398293344576093 -0.1796609295224532 0.10804488416009178 48.00899644835817 -98.96224371132381 200064.4636390321</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-8.783625960529347e-06" sigma-noise="6.365125794304086e-07" sigma-stand="1.4109389185849305e-10" sigma-total="6.365125953095119e-07" unit="rad/s" sigma-model="1.6780592953237947e-11" formula-value="-8.775711245571919e-06" sigma-noise-corrected="6.365125796715759e-07" coverage-factor="2.13" effective-dof="21.12945491687645">
+          <canonical-parameter name="mu" value="-8.783625960529347e-06" sigma-noise="6.365125794304086e-07" sigma-stand="1.4109389185849305e-10" sigma-total="6.365125953095119e-07" unit="rad/s" sigma-model="1.6780592953237947e-11" formula-value="-8.775711245571919e-06" sigma-noise-corrected="6.365125796715759e-07" coverage-factor="2.12" effective-dof="22.646463244514077">
             <stand-contributions>2.646977960169689e-28 4.256674956959472e-19 6.375733064256806e-11 2.309155674930463e-18 4.9734951669437044e-11 7.847234881764358e-11 8.467800299065012e-11 6.375733064256805e-12</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="beta" value="4.998388172883443e-06" sigma-noise="4.617409948175385e-12" sigma-stand="3.8938638373828935e-11" sigma-total="3.975197415837184e-11" unit="rad/s per reading unit" sigma-model="9.549122139293492e-12" formula-value="4.993884289122136e-06" sigma-noise-corrected="8.000118191629377e-12" coverage-factor="2.0">
             <stand-contributions>1.8680226235633562e-32 2.42223336693035e-19 3.628158727050018e-11 1.3140566385608722e-18 6.171530545708451e-20 1.1848816006415574e-11 6.804851727873426e-12 3.628158727050017e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-5.4049031810651e-07" sigma-noise="1.1231927889101674e-07" sigma-stand="5.154010794096562e-11" sigma-total="1.1231929084157172e-07" unit="rad/s/(m/s^2)" sigma-model="1.0857108725346001e-11" formula-value="-5.455384951462344e-07" sigma-noise-corrected="1.1231927901643089e-07" coverage-factor="2.13" effective-dof="21.129461722328116">
+          <canonical-parameter name="tau" value="-5.4049031810651e-07" sigma-noise="1.1231927889101674e-07" sigma-stand="5.154010794096562e-11" sigma-total="1.1231929084157172e-07" unit="rad/s/(m/s^2)" sigma-model="1.0857108725346001e-11" formula-value="-5.455384951462344e-07" sigma-noise-corrected="1.1231927901643089e-07" coverage-factor="2.12" effective-dof="22.64647053857123">
             <stand-contributions>1.1012973700965618e-12 8.421832875966367e-12 4.065735292452001e-11 2.0267884037423814e-11 8.357248877567508e-15 1.7795927594428477e-11 1.368246393150092e-11 4.065735292452001e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-6.227009499169545e-07" sigma-noise="1.123192788894222e-07" sigma-stand="3.2731134897194655e-11" sigma-total="1.1231928376560376e-07" unit="rad/s/(m/s^2)" sigma-model="1.059991023391751e-11" formula-value="-6.221252923327146e-07" sigma-noise-corrected="1.1231927899648853e-07" coverage-factor="2.13" effective-dof="21.129456413649454">
+          <canonical-parameter name="rho" value="-6.227009499169545e-07" sigma-noise="1.123192788894222e-07" sigma-stand="3.2731134897194655e-11" sigma-total="1.1231928376560376e-07" unit="rad/s/(m/s^2)" sigma-model="1.059991023391751e-11" formula-value="-6.221252923327146e-07" sigma-noise-corrected="1.1231927899648853e-07" coverage-factor="2.12" effective-dof="22.64646484875108">
             <stand-contributions>1.2688088861658967e-12 7.583601680655195e-20 6.502631135552167e-12 3.8483232627705414e-19 1.0748665625791374e-11 2.2732602068086026e-11 1.986719034855756e-11 6.502631135552167e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="6.469061907294899e-07" sigma-noise="1.1231927888954812e-07" sigma-stand="3.565448039981165e-11" sigma-total="1.1231928460027847e-07" unit="rad/s/(m/s^2)" sigma-model="9.824794819040675e-12" formula-value="6.463500559138833e-07" sigma-noise-corrected="1.1231927894122353e-07" coverage-factor="2.13" effective-dof="21.129457085911437">
+          <canonical-parameter name="epsilon" value="6.469061907294899e-07" sigma-noise="1.1231927888954812e-07" sigma-stand="3.565448039981165e-11" sigma-total="1.1231928460027847e-07" unit="rad/s/(m/s^2)" sigma-model="9.824794819040675e-12" formula-value="6.463500559138833e-07" sigma-noise-corrected="1.1231927894122353e-07" coverage-factor="2.12" effective-dof="22.646465569278412">
             <stand-contributions>1.3181292294845093e-12 2.83295841646547e-20 6.4713529149808956e-12 7.689482599013676e-20 1.0748666902619375e-11 2.7273901294802876e-11 1.917831544367446e-11 6.471352914980895e-13</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_x" value="1.5703016750519536" sigma-noise="9.237798108939643e-07" sigma-stand="1.0647694858770262e-05" sigma-total="1.0749966857434206e-05" unit="rad" sigma-model="1.8020534350213667e-06" formula-value="1.570300132265671" sigma-noise-corrected="1.479317961241319e-06" coverage-factor="2.0">

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="4962c80bea956d8a3d11f95427686d1599a5349f6974d935a41fba27ea3f99a0">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="515d402d62df798117dc3281e8aad65407b06a2958f40a594687ee011ef875db">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="bcee0bfe7b2a437f594b88e146a4423e55505f41378f07a60aac03d0c298d7a9">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -2433,19 +2433,19 @@
       <canonical-channel channel="G1">
         <coefficients>0.007916666666665684 -0.006324833769328672 -0.0026181713003800397 -0.0037591639477893624 577354.0407471461 -816451.1417750041 30.72080604527165</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-7.91694314612477e-09" sigma-noise="2.1933337435700484e-08" sigma-stand="2.638792157588188e-10" sigma-total="2.1934924739073297e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="119.21444800250863">
+          <canonical-parameter name="mu" value="-7.91694314612477e-09" sigma-noise="2.1933337435700484e-08" sigma-stand="2.638792157588188e-10" sigma-total="2.1934924739073297e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.98437373456616">
             <stand-contributions>1.6508578114916105e-29 4.5870020889652035e-28 0.0 3.865684521242274e-27 4.973495165891833e-11 2.4890743146879054e-10 7.213713088682997e-11 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="beta" value="1.0000349237211477e-06" sigma-noise="9.562974885857177e-14" sigma-stand="2.424203339382571e-12" sigma-total="2.4260888028966216e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>9.767802401336072e-37 1.3463136154914725e-33 0.0 3.601321441696649e-33 0.0 2.424203332518985e-12 1.8242109794022517e-16 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.870366038246577e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.870496199355165e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="119.1959764713059">
+          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.870366038246577e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.870496199355165e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.965937851913">
             <stand-contributions>3.085482244146643e-15 8.421833149199672e-12 0.0 2.026788256105365e-11 7.165927132948232e-12 1.9936765229574972e-11 8.776089343105036e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.870366038192992e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.870493204709285e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="119.19560758632309">
+          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.870366038192992e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.870493204709285e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.96556967884847">
             <stand-contributions>4.20210309360697e-15 1.5143834709489085e-28 0.0 1.8055271658185227e-27 9.47946617803393e-12 1.892539847912302e-11 2.3159168783951096e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="7.378876971362003e-09" sigma-noise="3.870366038231606e-09" sigma-stand="3.1384864707518625e-11" sigma-total="3.870493286343399e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="119.19561763686208">
+          <canonical-parameter name="epsilon" value="7.378876971362003e-09" sigma-noise="3.870366038231606e-09" sigma-stand="3.1384864707518625e-11" sigma-total="3.870493286343399e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.96557970999072">
             <stand-contributions>1.5035121871000213e-14 4.545939009239246e-28 0.0 8.496844502448292e-28 9.479289663704213e-12 1.892802427347443e-11 2.3170724443329598e-11 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_x" value="3.762724363864933e-05" sigma-noise="1.1712038204701177e-07" sigma-stand="1.2059656248519825e-05" sigma-total="1.206022495712058e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
@@ -2485,19 +2485,19 @@
       <canonical-channel channel="G3">
         <coefficients>-0.08083333333333324 -0.0018595424011929082 5.520173117485254e-06 0.0007936276647378821 577293.1442393721 408241.4107435914 -707132.3729846058</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="8.083476344412224e-08" sigma-noise="2.0747134400494317e-08" sigma-stand="2.6889150860532447e-10" sigma-total="2.0748876800337284e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="123.1398061731852">
+          <canonical-parameter name="mu" value="8.083476344412224e-08" sigma-noise="2.0747134400494317e-08" sigma-stand="2.6889150860532447e-10" sigma-total="2.0748876800337284e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.10172747909927">
             <stand-contributions>2.411689465730712e-31 2.1108409230266162e-27 0.0 1.2287864954976197e-26 4.973495165891832e-11 2.542045625893411e-10 7.217422214540379e-11 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="beta" value="1.000017692092235e-06" sigma-noise="8.955184355515177e-14" sigma-stand="5.684939249863575e-12" sigma-total="5.685644537545726e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>4.198832284987752e-37 1.1824665097099622e-33 0.0 2.5540554701214427e-33 0.0 5.28306872586619e-12 2.0994568612891326e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.6610481460762697e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.6612511654967373e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="123.12575488594321">
+          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.6610481460762697e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.6612511654967373e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.08756642863564">
             <stand-contributions>3.3263751559384068e-15 8.421833149199674e-12 0.0 2.026788256105365e-11 8.402497331893645e-12 2.5039356590981927e-11 1.7529497273366888e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="5.102569024130735e-10" sigma-noise="3.6610481460690137e-09" sigma-stand="3.1697494714701464e-11" sigma-total="3.6611853625576717e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="123.116903466895">
+          <canonical-parameter name="rho" value="5.102569024130735e-10" sigma-noise="3.6610481460690137e-09" sigma-stand="3.1697494714701464e-11" sigma-total="3.6611853625576717e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07864586567017">
             <stand-contributions>1.039694081236804e-15 3.377139280357932e-28 0.0 2.2601502745145753e-27 8.402651281197164e-12 2.5039300931179328e-11 1.7525981582553404e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.661048146072833e-09" sigma-stand="3.514177815937386e-11" sigma-total="3.661216802162299e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="123.12113247547224">
+          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.661048146072833e-09" sigma-stand="3.514177815937386e-11" sigma-total="3.661216802162299e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.08290790965304">
             <stand-contributions>2.1968984258417053e-15 7.481192035127686e-28 0.0 3.75980054887877e-27 9.479515454797163e-12 2.465260545619588e-11 2.3180431366557554e-11 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_x" value="4.188813173016692" sigma-noise="1.096717654089529e-07" sigma-stand="1.1641092573369298e-05" sigma-total="1.1641609175620084e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">

@@ -31,9 +31,12 @@ Each s_j² carries ν_j = 2·s_j⁴/Var(ŝ_j²) from the inverse Fisher informat
 The rule. The datasheet's σ_b stays a floor for every group (the larger-of rule of
 strapcal.analysis.uncertainty, now per group). Where the plan has one length group
 (every position within GROUP_RATIO, or too few positions to split) the data cannot
-show a length dependence: no model, today's behaviour. The offset's dof is the
-smallest ν_j of the groups above the datasheet (each parameter's σ rests on all of
-them; the smallest is the conservative choice, GUM 4.3). No correlation time is
+show a length dependence: no model, today's behaviour. Each group's part of the K
+covariance keeps its own ν_j (∞ where the datasheet floor is used), and a parameter's
+ν_eff combines its parts by Welch–Satterthwaite (GUM G.2b, strapcal.fit.parameter_dof):
+one channel-wide ν (the smallest group's) would give a parameter the statics alone fix
+the few dof of a group of turns it barely depends on (k up to 14 on bib's canonical
+gyro μ, whose statics' σ_b is Type B). No correlation time is
 reported: the grouped variances need none (`bias-correlation-source` "data" stays
 unused).
 """
@@ -165,6 +168,18 @@ def _scoring(
     return s2, info
 
 
+@dataclass(frozen=True)
+class LengthShares:
+    """What the length groups give the covariance: `shares` per accumulator position
+    the variance max(ŝ_j², σ_ds²) + q² of its mean offset (reading units², j its
+    group), `group` each accumulator position's group, `dof` per group the ν of that
+    variance (inf where the datasheet floor is used: Type B)."""
+
+    shares: np.ndarray
+    group: np.ndarray
+    dof: np.ndarray
+
+
 def data_shares(
     acc: Accumulator,
     cols: np.ndarray,
@@ -176,13 +191,11 @@ def data_shares(
     rbar: np.ndarray,
     sample_rate: float,
     datasheet: float,
-) -> tuple[np.ndarray, float] | None:
-    """Per accumulator position the variance max(ŝ_j², σ_ds²) + q² of its mean offset
-    (reading units², j its length group) and the ν of the data's part (module doc);
-    None where the plan has one length group (today's model stands). `positions`,
-    `white`, `quantisation` and `stand` as strapcal.analysis.bias_projection.
-    static_model has them, here over every row of the fit; `rbar` those rows' mean
-    residuals; `datasheet` σ_ds (reading units)."""
+) -> LengthShares | None:
+    """The LengthShares of a fit (module doc); None where the plan has one length group
+    (today's model stands). `positions`, `white`, `quantisation` and `stand` as
+    strapcal.analysis.bias_projection.static_model has them, here over every row of the
+    fit; `rbar` those rows' mean residuals; `datasheet` σ_ds (reading units)."""
     names = list(acc.positions)
     scale = acc.feature_scale[cols]
     means = np.array([acc.position(p).mean[cols] * scale for p in names])
@@ -192,7 +205,10 @@ def data_shares(
     found = grouped_variances(means, counts, index, inverse, other, rbar, sample_rate)
     if found is None:
         return None
-    floor = datasheet**2
+    floor, q2 = datasheet**2, quantisation**2
+    used = np.maximum(found.variance, floor) + q2
+    # ν of b² = ŝ² + q² where only ŝ² is estimated: ν·(b²/ŝ²)² (strapcal.analysis.dof)
     above = found.variance > floor
-    dof = float(np.min(found.dof[above])) if np.any(above) else math.inf
-    return np.maximum(found.variance, floor)[found.group] + quantisation**2, dof
+    dof = np.full(len(used), math.inf)
+    dof[above] = found.dof[above] * (used[above] / found.variance[above]) ** 2
+    return LengthShares(used[found.group], found.group, dof)

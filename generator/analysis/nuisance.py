@@ -206,6 +206,7 @@ def estimate_stand(
             # the budget's parts (strapcal.analysis.budget.parts) are the joint fit's
             noise_covariance=joint.noise_parts[n],
             correlated_covariance=joint.bias_parts[n],
+            bias_parts=None,  # the joint fit's one offset σ (nuisance_bias)
             positions=rows,
         )
     sd = np.sqrt(np.diag(joint.offsets_cov))

@@ -160,6 +160,7 @@ def _combine_one(
     tau = fit.correlation_samples / service.interface.sample_rate
     source = "" if math.isinf(tau) else "datasheet"
     bias_dof = offset_dof(bias_data, datasheet, fit.quantisation, nu_s)
+    by_length = None
     if w_all is None:  # no τ_c stated: the length dependence from the data (bias_length)
         stand_rows = (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)])
         by_length = data_shares(
@@ -175,13 +176,25 @@ def _combine_one(
             datasheet,
         )
         # where every group keeps today's variance, today's numbers to the last bit
-        if by_length is not None and not np.all(by_length[0] == shares):
-            shares, nu_length = by_length
+        if by_length is not None and not np.all(by_length.shares == shares):
+            shares = by_length.shares
             v = base + shares[[where_acc[r.position] for r in rows]] - fit.quantisation**2
-            # the data's part decides the offset wherever it tops the datasheet (dof.py)
-            if np.max(shares) - fit.quantisation**2 > datasheet**2:
-                bias_dof = nu_length
     correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b, shares)
+    parts = None
+    if by_length is not None and shares is by_length.shares:  # each group's part, its ν
+        parts = tuple(
+            (
+                position_bias_covariance(
+                    acc,
+                    acc.columns(feats),
+                    _inverse(fit),
+                    b,
+                    np.where(by_length.group == j, shares, 0.0),
+                ),
+                float(nu),
+            )
+            for j, nu in enumerate(by_length.dof)
+        )
     dof = P - F
     if dof > 0:
         t = float(np.sum(rbar**2 / v))
@@ -201,6 +214,7 @@ def _combine_one(
         flagged=tuple(r.position for r in flagged if r.flagged),
         noise_dof=white_dof(counts),
         bias_dof=bias_dof,
+        bias_parts=parts,
     )
     return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note, tau, source)
 

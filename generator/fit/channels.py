@@ -113,9 +113,14 @@ class ChannelFit:
     fixed: tuple[str, ...] = ()  # features held at a given value (σ 0, not estimated)
     # the temperature-reading error's part of `covariance` (None: none; stand_covariance)
     temperature_covariance: np.ndarray | None = None
-    # ν of the white-noise and offset parts (strapcal.analysis.dof; inf: Type B)
+    # ν of the white-noise and offset parts (strapcal.analysis.dof; inf: Type B);
+    # `bias_dof` that of `position_bias`, the statics' figure
     noise_dof: float = float("inf")
     bias_dof: float = float("inf")
+    # where each length group of positions carries its own offset variance
+    # (strapcal.analysis.bias_length): `correlated_covariance` split by group, each
+    # part with its ν (inf where the datasheet floor is used); None: one offset σ
+    bias_parts: tuple[tuple[np.ndarray, float], ...] | None = None
     # τ_c·f_s the bias weights used (samples, strapcal.fit.bias_process; inf: w = 1)
     correlation_samples: float = math.inf
 

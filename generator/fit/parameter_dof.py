@@ -4,8 +4,10 @@ A parameter's combined variance u_c² is the sum of its parts' variances, each p
 the row's covariance part taken through the same map as the total (linear for the
 K coefficients, the delta method's Jacobian for the physical view): white noise
 (ν_w), the position-constant offset (ν_b, Type A only when the data's bias
-instability is used) and the rest (stand, temperature reading, datasheet figures:
-Type B, ν = ∞). The parts' ν come from strapcal.analysis.dof (on the fit).
+instability is used; by length group where each group has its own variance,
+strapcal.analysis.bias_length, each part with its ν) and the rest (stand,
+temperature reading, datasheet figures: Type B, ν = ∞). The parts' ν come from
+strapcal.analysis.dof (on the fit).
 """
 
 from __future__ import annotations
@@ -18,11 +20,19 @@ from strapcal.fit.channels import ChannelFit
 from strapcal.results.coverage import effective_dof
 
 
-def _dof_list(total: np.ndarray, noise: np.ndarray, bias: np.ndarray, fit: ChannelFit) -> list:
+def _dof_list(
+    total: np.ndarray,
+    noise: np.ndarray,
+    offsets: list[np.ndarray],
+    dofs: list[float],
+    fit: ChannelFit,
+) -> list:
     out = []
-    for uc, un, ub in zip(total, noise, bias):
-        rest = math.sqrt(max(float(uc) ** 2 - float(un) ** 2 - float(ub) ** 2, 0.0))
-        out.append(effective_dof([un, ub, rest], [fit.noise_dof, fit.bias_dof, math.inf]))
+    for j, (uc, un) in enumerate(zip(total, noise)):
+        ub = [float(part[j]) for part in offsets]
+        known = float(un) ** 2 + sum(u**2 for u in ub)
+        rest = math.sqrt(max(float(uc) ** 2 - known, 0.0))
+        out.append(effective_dof([un, *ub, rest], [fit.noise_dof, *dofs, math.inf]))
     return out
 
 
@@ -33,13 +43,16 @@ def parameter_dofs(
 ) -> list[float]:
     """ν_eff of each of `sigmas` (the total σ of some view of the row), `view(C)`
     that view's σ from a covariance part C; ∞ where the fit keeps no parts."""
-    if fit.noise_covariance is None or (math.isinf(fit.noise_dof) and math.isinf(fit.bias_dof)):
-        return [math.inf] * len(sigmas)
     zero = np.zeros_like(fit.covariance)
     bias = fit.correlated_covariance if fit.correlated_covariance is not None else zero
+    # the offset part as one (its ν bias_dof) or by length group, each with its ν
+    groups = fit.bias_parts if fit.bias_parts is not None else ((bias, fit.bias_dof),)
+    dofs = [nu for _, nu in groups]
+    if fit.noise_covariance is None or (math.isinf(fit.noise_dof) and all(map(math.isinf, dofs))):
+        return [math.inf] * len(sigmas)
     noise = np.asarray(view(fit.noise_covariance), dtype=float)
-    part = np.asarray(view(bias), dtype=float)
-    return _dof_list(np.asarray(sigmas, dtype=float), noise, part, fit)
+    parts = [np.asarray(view(C), dtype=float) for C, _ in groups]
+    return _dof_list(np.asarray(sigmas, dtype=float), noise, parts, dofs, fit)
 
 
 def coefficient_dofs(fit: ChannelFit) -> list[float]:
