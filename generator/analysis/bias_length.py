@@ -45,6 +45,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from strapcal import results as R
 from strapcal.analysis.bias_projection import static_model
 from strapcal.fit.accumulate import Accumulator
 
@@ -176,9 +177,10 @@ def data_shares(
     rbar: np.ndarray,
     sample_rate: float,
     datasheet: float,
-) -> tuple[np.ndarray, float] | None:
+) -> tuple[np.ndarray, float, tuple[R.BiasLengthGroup, ...]] | None:
     """Per accumulator position the variance max(ŝ_j², σ_ds²) + q² of its mean offset
-    (reading units², j its length group) and the ν of the data's part (module doc);
+    (reading units², j its length group), the ν of the data's part (module doc) and
+    the groups as the results file records them (`group_records`);
     None where the plan has one length group (today's model stands). `positions`,
     `white`, `quantisation` and `stand` as strapcal.analysis.bias_projection.
     static_model has them, here over every row of the fit; `rbar` those rows' mean
@@ -195,4 +197,22 @@ def data_shares(
     floor = datasheet**2
     above = found.variance > floor
     dof = float(np.min(found.dof[above])) if np.any(above) else math.inf
-    return np.maximum(found.variance, floor)[found.group] + quantisation**2, dof
+    shares = np.maximum(found.variance, floor)[found.group] + quantisation**2
+    return shares, dof, group_records(found, datasheet)
+
+
+def group_records(found: LengthGroups, datasheet: float) -> tuple[R.BiasLengthGroup, ...]:
+    """The results file's record of each length group of `found`, shortest first:
+    lengths (s), count, the σ used max(ŝ_j, σ_ds) and the data's ŝ_j (reading units,
+    `datasheet` σ_ds; quantisation excluded) and ν_j."""
+    return tuple(
+        R.BiasLengthGroup(
+            shortest=lo,
+            longest=hi,
+            positions=int(np.sum(found.group == j)),
+            sigma=float(np.sqrt(max(float(found.variance[j]), datasheet**2))),
+            sigma_data=float(np.sqrt(found.variance[j])),
+            dof=float(found.dof[j]),
+        )
+        for j, (lo, hi) in enumerate(found.lengths)
+    )

@@ -75,6 +75,8 @@ class Uncertainty:
     # τ_c of the bias weights (s, strapcal.fit.bias_process) and its source; inf: none
     correlation_time: float = math.inf
     correlation_source: str = ""
+    # the length groups the σ rest on (strapcal.analysis.bias_length); (): none used
+    length_groups: tuple[R.BiasLengthGroup, ...] = ()
 
 
 def combine(
@@ -160,6 +162,7 @@ def _combine_one(
     tau = fit.correlation_samples / service.interface.sample_rate
     source = "" if math.isinf(tau) else "datasheet"
     bias_dof = offset_dof(bias_data, datasheet, fit.quantisation, nu_s)
+    groups: tuple[R.BiasLengthGroup, ...] = ()
     if w_all is None:  # no τ_c stated: the length dependence from the data (bias_length)
         stand_rows = (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)])
         by_length = data_shares(
@@ -176,7 +179,7 @@ def _combine_one(
         )
         # where every group keeps today's variance, today's numbers to the last bit
         if by_length is not None and not np.all(by_length[0] == shares):
-            shares, nu_length = by_length
+            shares, nu_length, groups = by_length
             v = base + shares[[where_acc[r.position] for r in rows]] - fit.quantisation**2
             # the data's part decides the offset wherever it tops the datasheet (dof.py)
             if np.max(shares) - fit.quantisation**2 > datasheet**2:
@@ -202,7 +205,8 @@ def _combine_one(
         noise_dof=white_dof(counts),
         bias_dof=bias_dof,
     )
-    return new, Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note, tau, source)
+    found = Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note, tau, source, groups)
+    return new, found
 
 
 def _inverse(fit: ChannelFit) -> np.ndarray:
@@ -230,4 +234,5 @@ def annotate(chan: R.ChannelFit, fit: ChannelFit, found: Uncertainty | None) -> 
         if math.isinf(found.correlation_time)
         else found.correlation_time,
         bias_correlation_source=found.correlation_source or None,  # type: ignore[arg-type]
+        bias_length_groups=found.length_groups or None,
     )

@@ -16,6 +16,26 @@ BUDGET_WORDS: dict[str, tuple[str, str]] = {
         "Время корреляции нестабильности смещения (среднее по позиции длительностью T "
         "сохраняет долю φ(T/τ) = 2(T/τ − 1 + e^−T/τ)/(T/τ)² её дисперсии)",
     ),
+    "bias-length-groups": (
+        "Bias instability by position length",
+        "Нестабильность смещения по длительности позиций",
+    ),
+    "bias-length-groups-note": (
+        "No correlation time is stated and the positions differ in length: each group of "
+        "positions of similar length (within 20 % of its shortest) carries its own "
+        "mean-offset variance, estimated by restricted maximum likelihood from every "
+        "position's mean residual; the σ used is the larger of the data's and the "
+        "datasheet's, and the offset's ν is the smallest ν of the groups above the datasheet.",
+        "Время корреляции не задано, а позиции различаются по длительности: каждая группа "
+        "позиций близкой длительности (в пределах 20 % от самой короткой) имеет свою "
+        "дисперсию смещения среднего, оцененную методом ограниченного максимального "
+        "правдоподобия по средним остаткам всех позиций; используется бо́льшая из σ по "
+        "данным и по паспорту, а ν смещения — наименьшая ν групп выше паспортной.",
+    ),
+    "group-lengths": ("Lengths, s", "Длительность, с"),
+    "sigma-group-used": ("σ used", "σ исп."),
+    "sigma-group-data": ("σ data", "σ по данным"),
+    "group-dof": ("ν", "ν"),
     "tau-source:datasheet": ("datasheet", "паспорт"),
     "tau-source:data": ("from the data", "по данным"),
     "part:sigma_noise": ("noise", "шум"),

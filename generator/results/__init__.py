@@ -21,6 +21,7 @@ from strapcal.results.analyses import (
 )
 from strapcal.results.document import Results
 from strapcal.results.fits import (
+    BiasLengthGroup,
     ChannelFit,
     DegreeScore,
     FixedTerm,
@@ -65,6 +66,7 @@ __all__ = [
     "CanonicalCheck",
     "CanonicalParameter",
     "CanonicalUsage",
+    "BiasLengthGroup",
     "ChannelFit",
     "ChannelVerdict",
     "DegreeScore",

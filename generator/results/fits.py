@@ -64,6 +64,22 @@ class FixedTerm:
 
 
 @dataclass(frozen=True)
+class BiasLengthGroup:
+    """One group of positions of similar length that carried its own mean-offset
+    variance (no τ_c stated, strapcal.analysis.bias_length): `shortest`/`longest`
+    position length (s), `positions` how many, `sigma` the 1σ offset used (the larger
+    of the data's and the datasheet's, quantisation floor excluded) and `sigma_data`
+    the data's REML estimate (reading units), `dof` ν of that estimate (inf: 0)."""
+
+    shortest: float
+    longest: float
+    positions: int
+    sigma: float
+    sigma_data: float
+    dof: float
+
+
+@dataclass(frozen=True)
 class ChannelFit:
     """The regression row of one channel, eq. (5), (18).
 
@@ -120,6 +136,9 @@ class ChannelFit:
     # ν_eff per coefficient (features order) behind each of coverage_factors (GUM G.2b,
     # strapcal.fit.parameter_dof); ∞ where that k is 2 exactly; None with coverage_factors
     effective_dofs: tuple[float, ...] | None = None
+    # the length groups whose own offset variances the σ rest on (no τ_c stated and
+    # the plan's positions differ in length); None: not used, bias_instability stands
+    bias_length_groups: tuple[BiasLengthGroup, ...] | None = None
 
     def parameter(self, name: str) -> PhysicalParameter:
         """The physical parameter `name` ("mu", "beta", "cross_w_1"...); KeyError if none."""

@@ -14,6 +14,7 @@ from strapcal.render.protocol import analysis as A
 from strapcal.render.protocol import conformity as C
 from strapcal.render.protocol import tables as T
 from strapcal.render.protocol.annex import compact_hash_table
+from strapcal.render.protocol.budget_groups import length_groups_table
 from strapcal.render.protocol.budget_table import budget_table
 from strapcal.render.protocol.figures import (
     Figure,
@@ -94,6 +95,7 @@ def _budget(r: Results, f: Formatter, w: Words) -> dict[str, Any] | None:
     return {
         "note": note,
         "parameters": budget_table(r, f, w),
+        "groups": length_groups_table(r, f, w),
         "stand": A.stand_requirements_table(r, f, w),
     }
 
