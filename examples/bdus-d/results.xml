@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="dacb79fcad80892d543088bd50cdc91f9df19959cedded775e8f5fb498b14805">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="73dd6195d1fc3b28341ce5827925f052fec4e8f0fce6b52e3939f999f8ba9e0d">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8" test-date="2026-11-20">
     <service-file path="service.xml" sha256="ed32d811068df35506ea89c5d692c2141ec58bfc86ee96c128d7fb60124d1c7a"/>
     <raw-files>
@@ -897,6 +897,13 @@
       </parameters>
       <coverage-factors>2.12 2.13 2.1 2.09 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0</coverage-factors>
       <effective-dofs>22.88952715838341 21.904211824507016 26.014457347313222 28.600947566635753 INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF</effective-dofs>
+      <bias-length-groups>
+        <bias-length-group shortest="3.0" longest="3.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="6.0" longest="6.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="10.0" longest="10.0" positions="24" sigma="0.5822598475561922" sigma-data="0.5822598475561922" dof="13.457234913069057"/>
+        <bias-length-group shortest="18.0" longest="18.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="72.0" longest="72.0" positions="26" sigma="0.48481368110953593" sigma-data="0.3833895976666628" dof="14.5726501462723"/>
+      </bias-length-groups>
     </channel-fit>
     <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.497042728513011" noise-sigma="4.444320995633394" condition-number="13.997208811617595" rank="23" n-samples="56280" dof="56257" bias-instability="0.54693839280773" bias-instability-data="0.54693839280773" quantisation-floor="1.3612115373404845e-170" adequacy-chi2="47.075347462701686" adequacy-dof="105" adequacy-p="0.9999998117364195" adequate="true">
       <features>
@@ -1099,6 +1106,13 @@
       </parameters>
       <coverage-factors>2.11 2.09 2.11 2.13 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0 2.0</coverage-factors>
       <effective-dofs>23.148588346880913 28.150298632448916 25.205792858377876 21.728524653250464 INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF INF</effective-dofs>
+      <bias-length-groups>
+        <bias-length-group shortest="3.0" longest="3.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="6.0" longest="6.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="10.0" longest="10.0" positions="24" sigma="0.5406346103275987" sigma-data="0.5406346103275987" dof="12.487217817093288"/>
+        <bias-length-group shortest="18.0" longest="18.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="72.0" longest="72.0" positions="26" sigma="0.48481368110953593" sigma-data="0.3428578177325928" dof="12.84264481238517"/>
+      </bias-length-groups>
     </channel-fit>
   </fits>
   <apply-model gauss-newton-steps="3" redundant="true">

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="7fe1b278c2f4c7017061df080278a445111ca94fef798bf71a17b7b0d2a4717c">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="178a1b3a5e0eccb9a51028ab3a5fd378a56ea724e2b0d589f6600b157ca8120f">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8">
     <service-file path="service.xml" sha256="f6511ab2134f2cbe1411ee257a603a28f69730c10e938cd7b766b365fbfa8e86"/>
     <raw-files>
@@ -622,6 +622,13 @@
         <physical-parameter name="alpha_x" value="0.00010278542998642948" sigma="1.0964066194099263e-05" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_z" value="0.9552489934778385" sigma="6.069908643036949e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
+      <bias-length-groups>
+        <bias-length-group shortest="1.8" longest="1.8" positions="26" sigma="0.12120342027738401" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="3.0" longest="3.0" positions="26" sigma="0.12120342027738401" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="6.0" longest="6.0" positions="26" sigma="0.12120342027738401" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="10.0" longest="10.0" positions="24" sigma="0.16701476665113837" sigma-data="0.16701476665113837" dof="5.5532618370168265"/>
+        <bias-length-group shortest="18.0" longest="18.0" positions="26" sigma="0.12120342027738401" sigma-data="0.0" dof="INF"/>
+      </bias-length-groups>
     </channel-fit>
     <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.102284857917158" noise-sigma="3.5677372612058558" condition-number="13.982117481119005" rank="23" n-samples="49440" dof="49417" bias-instability="0.13149723436271996" bias-instability-data="0.13149723436271996" quantisation-floor="2.1956307129929953e-110" adequacy-chi2="22.570158133819604" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
@@ -822,6 +829,13 @@
         <physical-parameter name="alpha_x" value="1.5706797572477296" sigma="1.1071393539852007e-05" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_z" value="0.9554025292247765" sigma="3.1191172319170197e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
+      <bias-length-groups>
+        <bias-length-group shortest="1.8" longest="1.8" positions="26" sigma="0.12120342027738401" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="3.0" longest="3.0" positions="26" sigma="0.12120342027738401" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="6.0" longest="6.0" positions="26" sigma="0.12120342027738401" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="10.0" longest="10.0" positions="24" sigma="0.1314586478205102" sigma-data="0.1314586478205102" dof="3.2702766917722714"/>
+        <bias-length-group shortest="18.0" longest="18.0" positions="26" sigma="0.12120342027738401" sigma-data="0.0" dof="INF"/>
+      </bias-length-groups>
     </channel-fit>
     <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.01149630068877" noise-sigma="3.5221351296824897" condition-number="13.982117481119005" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="1.2977898095603672e-107" adequacy-chi2="19.17029440008236" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>

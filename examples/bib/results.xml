@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="4962c80bea956d8a3d11f95427686d1599a5349f6974d935a41fba27ea3f99a0">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="9ddb1b5cd661ac719f80ddee26064ed2673443208a420c6a94227709e3428291">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="bcee0bfe7b2a437f594b88e146a4423e55505f41378f07a60aac03d0c298d7a9">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -1699,6 +1699,10 @@
         <physical-parameter name="alpha_x" value="3.767844138824472e-05" sigma="1.0681912692462722e-05" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_z" value="0.95528689059194" sigma="5.223381650493839e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
+      <bias-length-groups>
+        <bias-length-group shortest="10.0" longest="12.0" positions="184" sigma="0.04899908799239934" sigma-data="0.04899908799239934" dof="5.3621212472978454"/>
+        <bias-length-group shortest="36.0" longest="36.0" positions="26" sigma="0.024240684055476802" sigma-data="0.0" dof="INF"/>
+      </bias-length-groups>
     </channel-fit>
     <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0035521590799372" noise-sigma="0.9983208539675235" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.024240684055476816" bias-instability-data="0.011307768644265487" quantisation-floor="8.251732479683225e-10" adequacy-chi2="17.149627878054208" adequacy-dof="203" adequacy-p="1.0" adequate="true">
       <features>
@@ -2197,6 +2201,10 @@
         <physical-parameter name="alpha_x" value="4.188812924053112" sigma="1.106318450824433e-05" unit="rad" nominal="4.1887902047863905" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_z" value="0.9553742139574177" sigma="4.927321024898422e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
+      <bias-length-groups>
+        <bias-length-group shortest="10.0" longest="12.0" positions="184" sigma="0.033266668771290996" sigma-data="0.033266668771290996" dof="1.43985060675514"/>
+        <bias-length-group shortest="36.0" longest="36.0" positions="26" sigma="0.024240684055476802" sigma-data="0.0" dof="INF"/>
+      </bias-length-groups>
     </channel-fit>
   </fits>
   <apply-model gauss-newton-steps="3" redundant="false">
