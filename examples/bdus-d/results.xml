@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="830e47371e6c5466fc8a9aee6f6308c0f2912970372a5a65a122cab1b33271cd">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="53353896b5ba2e3867c381fc5588e13b8b2d0905f3ccd08a3aba61307a3070af">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8" test-date="2026-11-20">
     <service-file path="service.xml" sha256="ed32d811068df35506ea89c5d692c2141ec58bfc86ee96c128d7fb60124d1c7a"/>
     <raw-files>
@@ -895,6 +895,13 @@
         <physical-parameter name="alpha_x" value="3.141870317718883" sigma="1.196795430343403e-05" unit="rad" nominal="3.141592653589793" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_z" value="0.7857855881337263" sigma="4.750460184644882e-06" unit="rad" nominal="0.7853981633974483" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
+      <bias-length-groups>
+        <bias-length-group shortest="3.0" longest="3.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="6.0" longest="6.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="10.0" longest="10.0" positions="24" sigma="0.5822598475561922" sigma-data="0.5822598475561922" dof="13.457234913069057"/>
+        <bias-length-group shortest="18.0" longest="18.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="72.0" longest="72.0" positions="26" sigma="0.48481368110953593" sigma-data="0.3833895976666628" dof="INF"/>
+      </bias-length-groups>
     </channel-fit>
     <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.497042728513011" noise-sigma="4.444320995633394" condition-number="13.997208811617595" rank="23" n-samples="56280" dof="56257" bias-instability="0.54693839280773" bias-instability-data="0.54693839280773" quantisation-floor="1.3612115373404845e-170" adequacy-chi2="47.075347462701686" adequacy-dof="105" adequacy-p="0.9999998117364195" adequate="true">
       <features>
@@ -1095,6 +1102,13 @@
         <physical-parameter name="alpha_x" value="1.5703013541677988" sigma="1.0773005828887579e-05" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
         <physical-parameter name="alpha_z" value="1.5705567279618018" sigma="6.725613253773166e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
+      <bias-length-groups>
+        <bias-length-group shortest="3.0" longest="3.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="6.0" longest="6.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="10.0" longest="10.0" positions="24" sigma="0.5406346103275987" sigma-data="0.5406346103275987" dof="12.487217817093288"/>
+        <bias-length-group shortest="18.0" longest="18.0" positions="26" sigma="0.48481368110953593" sigma-data="0.0" dof="INF"/>
+        <bias-length-group shortest="72.0" longest="72.0" positions="26" sigma="0.48481368110953593" sigma-data="0.3428578177325928" dof="INF"/>
+      </bias-length-groups>
     </channel-fit>
   </fits>
   <apply-model gauss-newton-steps="3" redundant="true">

@@ -48,6 +48,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from strapcal import results as R
 from strapcal.analysis.bias_projection import static_model
 from strapcal.fit.accumulate import Accumulator
 
@@ -173,11 +174,13 @@ class LengthShares:
     """What the length groups give the covariance: `shares` per accumulator position
     the variance max(ŝ_j², σ_ds²) + q² of its mean offset (reading units², j its
     group), `group` each accumulator position's group, `dof` per group the ν of that
-    variance (inf where the datasheet floor is used: Type B)."""
+    variance (inf where the datasheet floor is used: Type B), `records` the groups as
+    the results file keeps them."""
 
     shares: np.ndarray
     group: np.ndarray
     dof: np.ndarray
+    records: tuple[R.BiasLengthGroup, ...] = ()  # as the results file keeps them
 
 
 def data_shares(
@@ -211,4 +214,25 @@ def data_shares(
     above = found.variance > floor
     dof = np.full(len(used), math.inf)
     dof[above] = found.dof[above] * (used[above] / found.variance[above]) ** 2
-    return LengthShares(used[found.group], found.group, dof)
+    records = group_records(found, datasheet, dof)
+    return LengthShares(used[found.group], found.group, dof, records)
+
+
+def group_records(
+    found: LengthGroups, datasheet: float, dof: np.ndarray
+) -> tuple[R.BiasLengthGroup, ...]:
+    """The results file's record of each length group of `found`, shortest first:
+    lengths (s), count, the σ used max(ŝ_j, σ_ds) and the data's ŝ_j (reading units,
+    `datasheet` σ_ds; quantisation excluded) and the ν `dof` of the variance used
+    (∞ where the datasheet floor is used)."""
+    return tuple(
+        R.BiasLengthGroup(
+            shortest=lo,
+            longest=hi,
+            positions=int(np.sum(found.group == j)),
+            sigma=float(np.sqrt(max(float(found.variance[j]), datasheet**2))),
+            sigma_data=float(np.sqrt(found.variance[j])),
+            dof=float(dof[j]),
+        )
+        for j, (lo, hi) in enumerate(found.lengths)
+    )
