@@ -62,30 +62,47 @@ def check_plausible(
     The message names the position, the channels, what the data show and what the
     plan expects (module doc), and the plan position the data look like if one fits.
     """
-    for kind in SLICE:
-        nom = nominal(service, kind)
-        if nom is None:
-            continue
-        for pos in service.plan.positions:
-            if pos.name not in means or pos.name not in mean_inputs:
-                continue
-            if not np.all(np.isfinite(np.asarray(means[pos.name])[nom.idx])):
-                continue  # the quality checks own non-finite data
-            seen = nom.sensed(means[pos.name])
-            u = nom.input(mean_inputs[pos.name])
-            off = np.abs(seen - nom.E @ u)
-            limit = nom.limit(u)
-            if np.all(off <= limit):
-                continue
-            bad = [nom.idx[j] for j in np.flatnonzero(off > limit)]
-            mixup = mixups_at(service, means, mean_inputs, pos.name, bad)
-            raise StrapcalError(
-                (sources or {}).get(pos.name, service.path),
-                f"position {pos.name}",
-                _message(service, pos.name, nom, seen, u, off, limit, mean_inputs, mixup),
-            )
+    # A mean so large that μ + β·n̄ or e·ū overflows is named below, never warned about.
+    with np.errstate(all="ignore"):
+        for kind in SLICE:
+            nom = nominal(service, kind)
+            if nom is not None:
+                _check_kind(service, nom, means, mean_inputs, sources or {})
     # The Earth rate at rest, with the bias fitted out: swapped statics of a gyro-only unit.
     check_static_rates(service, means, mean_inputs, sources)
+
+
+def _check_kind(
+    service: ServiceFile,
+    nom: Nominal,
+    means: Mapping[str, np.ndarray],
+    mean_inputs: Mapping[str, np.ndarray],
+    sources: Mapping[str, str],
+) -> None:
+    """`check_plausible` for the channels of one kind (`nom`)."""
+    for pos in service.plan.positions:
+        if pos.name not in means or pos.name not in mean_inputs:
+            continue
+        if not np.all(np.isfinite(np.asarray(means[pos.name])[nom.idx])):
+            continue  # the quality checks own non-finite data
+        seen = nom.sensed(means[pos.name])
+        u = nom.input(mean_inputs[pos.name])
+        off = np.abs(seen - nom.E @ u)
+        limit = nom.limit(u)
+        where = (sources.get(pos.name, service.path), f"position {pos.name}")
+        if not (np.all(np.isfinite(off)) and np.all(np.isfinite(limit))):
+            raise StrapcalError(
+                *where,
+                f"the {nom.kind} readings' mean or the plan's mean input is so large that the "
+                "nominal model overflows (a corrupted value?)",
+            )
+        if np.all(off <= limit):
+            continue
+        bad = [nom.idx[j] for j in np.flatnonzero(off > limit)]
+        mixup = mixups_at(service, means, mean_inputs, pos.name, bad)
+        raise StrapcalError(
+            *where, _message(service, pos.name, nom, seen, u, off, limit, mean_inputs, mixup)
+        )
 
 
 def _channels_text(service, nom: Nominal, seen, u, off, limit) -> str:
