@@ -4,7 +4,7 @@ isolated-stamp repair (`strapcal.fit.late_stamps`, where the data log a table an
 and plausibility (`strapcal.fit.plausibility`).
 
     .venv/bin/python benchmarks/prefit_clean.py [--runs 20] [--variants shipped,varied]
-        [CASE ...]
+        [--first 1] [CASE ...]
 
 Each run: a clean simulated run (in memory, stand errors drawn from the accuracies,
 `clean_cases` truth variations), `collect` then `check_plausible`, as `calibrate` runs
@@ -63,6 +63,7 @@ def one(service, truth, seed: int) -> tuple[str | None, int, float]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--runs", type=int, default=20)
+    ap.add_argument("--first", type=int, default=1, help="the first run's seed index")
     ap.add_argument("--variants", default="shipped,varied")
     ap.add_argument(
         "cases", nargs="*", default=["benchmarks/devices/mems6", "benchmarks/devices/skew5"]
@@ -73,7 +74,7 @@ def main() -> int:
         for v in args.variants.split(","):
             tr0 = vary(service, truth, v)
             refused, repaired, worst, first = 0, 0, 0.0, None
-            for seed in range(1, args.runs + 1):
+            for seed in range(args.first, args.first + args.runs):
                 common, own = draw_stand_errors(service, 9000 + seed)
                 tr = dataclasses.replace(tr0, stand=common, position_stand=own)
                 why, fixed, m = one(service, tr, 5000 + seed)

@@ -55,3 +55,18 @@ def test_late_stamps_at_the_edges(tmp_path: Path, case: str) -> None:
     from prefit_hostile import run_case
 
     assert run_case(case, tmp_path, 50) == ""
+
+
+@pytest.mark.parametrize("into,source", [("D01", "D03"), ("D01", "D05")])
+def test_a_swapped_turn_names_the_position_whose_data_it_holds(bib_means, into, source):
+    """D01 holding D03's (or D05's) data: gravity alone fits several statics of that
+    face better, so the refusal named a static; every kind's channels held together
+    name the position the data came from (4032 of 4032 bib pairs, 832 before)."""
+    means, inputs, sources = bib_means
+    means = dict(means)
+    means[into] = means[source]
+    with pytest.raises(StrapcalError) as err:
+        check_plausible(BIB, means, inputs, sources)
+    assert f"{into}'s data look like {source}'s" in str(err.value) or (
+        f" or {source}'s" in str(err.value)
+    ), str(err.value)

@@ -117,5 +117,6 @@ def test_a_twin_positions_file_names_both_causes(tmp_path: Path) -> None:
     run.set_records("D002", a)
     run.write(tmp_path / "data")
     text = str(_refusal(sf, tmp_path / "data"))
-    assert "D001's data look like D002's (a swapped or mislabelled file?), or G1 in D001" in text
+    # D009 (the opposite face at the opposite rate) has D002's body rate: both are named
+    assert "D001's data look like D002's or D009's (a swapped or mislabelled file?), or G1" in text
     assert "reads −1× what the plan expects" in text, text

@@ -16,8 +16,9 @@ The message says what was measured against what was expected, channel by channel
   direction ("gravity along −z, expected +y") only where two or more channels are off
   and the data show an input of the planned size (|û| within ℓ of |ū|): a rotated
   input, i.e. another position's data. One channel off says nothing of a direction.
-* the plan position whose inputs the data do fit, if one does; where a flipped sign
-  fits too (a ±face or ±rate twin of the position), both are named.
+* the plan positions whose inputs the data do fit (every kind's channels held against
+  them, best first, up to three), if any does; where a flipped sign fits too (a ±face or
+  ±rate twin of the position), both are named.
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ from strapcal.service import ServiceFile
 
 __all__ = ["check_plausible", "sensing_axis"]
 _AXES = ("x", "y", "z")
+MAX_NAMED = 3  # plan positions the data fit, named in a refusal
 
 
 def _direction(u: np.ndarray) -> str:
@@ -101,7 +103,8 @@ def _check_kind(
         bad = [nom.idx[j] for j in np.flatnonzero(off > limit)]
         mixup = mixups_at(service, means, mean_inputs, pos.name, bad)
         raise StrapcalError(
-            *where, _message(service, pos.name, nom, seen, u, off, limit, mean_inputs, mixup)
+            *where,
+            _message(service, pos.name, nom, seen, u, off, limit, means, mean_inputs, mixup),
         )
 
 
@@ -121,15 +124,33 @@ def _channels_text(service, nom: Nominal, seen, u, off, limit) -> str:
     return ", ".join(parts)
 
 
-def _message(service, name, nom: Nominal, seen, u, off, limit, mean_inputs, mixup) -> str:
+def _fit_scores(
+    service: ServiceFile, n: np.ndarray, mean_inputs: Mapping[str, np.ndarray], name: str
+) -> dict[str, float]:
+    """max over channels of |μ + β·n̄ − e·ū_other| / ℓ (ℓ at `name`'s own input) of the
+    mean readings n̄ (C,) against each other position's mean input (1 or less: fits)."""
+    out: dict[str, float] = {}
+    for kind in SLICE:
+        nom = nominal(service, kind)
+        if nom is None:
+            continue
+        seen, limit = nom.sensed(n), nom.limit(nom.input(mean_inputs[name]))
+        for other, r in mean_inputs.items():
+            if other != name:
+                score = float(np.max(np.abs(seen - nom.E @ nom.input(r)) / limit))
+                out[other] = max(out.get(other, 0.0), score if np.isfinite(score) else np.inf)
+    return out
+
+
+def _message(service, name, nom: Nominal, seen, u, off, limit, means, mean_inputs, mixup) -> str:
     chans, unit = service.device.channels, UNIT[nom.kind]
-    # The plan position whose nominal inputs the data fit best, if any fits.
-    best, best_score = None, np.inf
-    for other, r in mean_inputs.items():
-        score = float(np.max(np.abs(seen - nom.E @ nom.input(r)) / limit))
-        if other != name and score < best_score:
-            best, best_score = other, score
-    like = f"{name}'s data look like {best}'s" if best is not None and best_score <= 1 else ""
+    # The plan positions whose nominal inputs the data fit, best first, every kind's
+    # channels held against them (gravity alone cannot tell the statics of one face
+    # apart); a ±face or ±rate twin shares its inputs with another, so each one is named.
+    scores = _fit_scores(service, means[name], mean_inputs, name)
+    fit = sorted((s, k, p) for k, (p, s) in enumerate(scores.items()) if s <= 1)
+    names = [f"{p}'s" for _, _, p in fit[:MAX_NAMED]] + ["…"] * (len(fit) > MAX_NAMED)
+    like = f"{name}'s data look like {' or '.join(names)}" if fit else ""
     if mixup is not None:  # a ±face or ±rate twin fits a flipped sign as well: say both
         return f"{like} (a swapped or mislabelled file?), or {mixup}" if like else mixup
     worst = int(np.argmax(off / limit))
