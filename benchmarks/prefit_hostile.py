@@ -59,6 +59,16 @@ def _late(row: int, ms: int = 50) -> Callable[[Rows], None]:
     return _cell(row, T, lambda v: str(int(v) + ms))
 
 
+def _jump(ms: int) -> Callable[[Rows], None]:
+    """The clock `ms` ahead from the middle on, no record lost (planted time-jump-9q)."""
+
+    def edit(rows: Rows) -> None:
+        for r in rows[60:]:
+            r[T] = str(int(r[T]) + ms)
+
+    return edit
+
+
 def _wrap(rows: Rows) -> None:
     """The angle logged modulo 360° from a 180° start (wraps mid-turn)."""
     for r in rows:
@@ -102,6 +112,10 @@ CASES: dict[str, tuple[str, Callable[[Rows], None], str]] = {
     "late-two-far": (TURN, _many(_late(30), _late(90)), "accept"),
     "late-two-in-a-row": (TURN, _many(_late(60), _late(61)), "refuse"),
     "late-huge": (TURN, _late(60, 5000), "refuse"),
+    "late-4q": (TURN, _late(60, 4), "accept"),
+    "jump-9q": (TURN, _jump(9), "refuse"),
+    "jump-4q": (TURN, _jump(4), "refuse"),
+    "jump-2q": (TURN, _jump(2), "either"),  # below the limit: 3 q_t
     "early-to-equal": (TURN, _late(60, -100), "refuse"),
     "late-static": (STATIC, _late(60), "either"),  # a static's time reaches no input
     "wrap-turn": (TURN, _wrap, "accept"),

@@ -10,13 +10,15 @@ position's rate times the time step.
 
 **Rule.** With Δψ_k, Δt_k the steps of the unwrapped logged angle (rad) and the logged
 time (s), ω̂ = ΣΔψ / ΣΔt the position's realised rate and r_k = Δψ_k − ω̂·Δt_k, a step
-is refused where |r_k| > 10·(q_ψ + |ω̂|·q_t) + 10·σ_r: q_ψ and q_t are the raw
+is refused where |r_k| > 3·(q_ψ + |ω̂|·q_t) + 10·σ_r: q_ψ and q_t are the raw
 resolutions of the angle and time fields (their scale for an integer field, 0 for a
-floating one; a rounded value is off by up to q/2 at each end of a step), σ_r the
-robust σ (1.4826 × the median absolute deviation) of the position's r_k, which holds the
-angle's noise and any jitter between the two clocks. The examples' turns have
-max |r_k| ≤ 8.8e-9 rad against a limit of 5.2e-3 rad (bib: q_t = 1 ms at 0.52 rad/s);
-the planted jump's step is 0.062 rad. A jump of less than 10 q_t is not seen. One
+floating one; a rounded value is off by up to q/2 at each end of a step, so rounding
+alone keeps |r_k| ≤ q_ψ + |ω̂|·q_t), σ_r the robust σ (1.4826 × the median absolute
+deviation) of the position's r_k, which holds the angle's noise and any jitter between
+the two clocks. The examples' turns have max |r_k| ≤ 8.8e-9 rad against a limit of
+1.6e-3 rad (bib: q_t = 1 ms at 0.52 rad/s); the planted jump's step is 0.062 rad, the
+planted 9 q_t jump's 4.7e-3 rad (10·(q_ψ + |ω̂|·q_t) hid it: 18.6σ, h74). A jump of
+less than 3 q_t is not seen. One
 stamp late or early with the next on time again (two opposite steps whose sum fits) is
 no jump: `strapcal.fit.late_stamps` repairs it before this check, with a warning.
 

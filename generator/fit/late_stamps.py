@@ -3,7 +3,7 @@ isolated stamp error, told from a clock that jumps.
 
 Where the data log the table angle, each step between consecutive samples advances the
 angle by the position's rate times the time step (`strapcal.fit.angle_steps`, whose
-rule and limit ℓ this module shares: r_k = Δψ_k − ω̂·Δt_k, ℓ = 10·(q_ψ + |ω̂|·q_t) +
+rule and limit ℓ this module shares: r_k = Δψ_k − ω̂·Δt_k, ℓ = 3·(q_ψ + |ω̂|·q_t) +
 10·σ_r). A stamp t_k late by δ lengthens step k by δ and shortens step k+1 by δ:
 r_k = −ω̂·δ, r_{k+1} = +ω̂·δ, so the two steps' sum is consistent again. A jump leaves
 one step off and every later time shifted; a restamped repeat leaves one step of the
@@ -27,13 +27,16 @@ from dataclasses import dataclass
 import numpy as np
 
 MIN_STEPS = 8
+QUANTA = 3.0  # the step limit's multiple of the worst rounding error (`step_limit`)
 
 
 def step_limit(r: np.ndarray, rate: float, q_psi: float, q_t: float) -> float:
     """ℓ (rad): the limit on a step's residual r (rad) at the realised rate (rad/s) with
     the angle and time fields' resolutions q_psi (rad), q_t (s) (module doc)."""
     sigma = 1.4826 * float(np.median(np.abs(r - np.median(r))))  # robust σ_r
-    return 10.0 * (q_psi + abs(rate) * q_t) + 10.0 * sigma
+    # Rounding alone keeps |r| ≤ q_ψ + |ω̂|·q_t (q/2 at each end of a step): 3× that is
+    # clear of it, where 10× hid a clock jump of 9 q_t (bib's planted time-jump-9q, 18.6σ).
+    return QUANTA * (q_psi + abs(rate) * q_t) + 10.0 * sigma
 
 
 @dataclass(frozen=True)
