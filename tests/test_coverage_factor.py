@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 from conftest import EXAMPLES, ROOT
 from lxml import etree
+from mems6_biased import mems6_biased
 from scipy.special import stdtrit
 from strapcal.analysis.bias_projection import StaticModel
 from strapcal.analysis.dof import moments_dof, offset_dof, white_dof
@@ -182,21 +183,7 @@ def test_calibrate_states_k_from_the_data_bias_dof(tmp_path: Path) -> None:
     carry k > 2 by Welch–Satterthwaite over the parts (fit.parameter_dof); every k is
     t₉₅.₄₅ at the ν_eff the results file keeps beside it, and k = 2 exactly where no ν
     is kept. The results file round-trips them all."""
-    import dataclasses as dc
-
-    from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds
-    from strapcal.analysis.pipeline import calibrate
-    from strapcal.simulate.inmemory import simulated_raw
-    from strapcal.simulate.truth import load_truth
-
-    folder = ROOT / "benchmarks" / "devices" / "mems6"
-    service = load_service_file(str(folder / "service.xml"))
-    truth = load_truth(str(folder / "truth.xml"), service)
-    noise = tuple(dc.replace(n, bias_instability=5.0 * n.bias_instability) for n in truth.noise)
-    sim, seq = run_seeds(3, 1)[0]
-    common, own = draw_stand_errors(service, seq)
-    truth = dc.replace(truth, stand=common, position_stand=own, noise=noise)
-    r = calibrate(service, simulated_raw(service, truth, sim), True, [], None, with_budget=False)
+    r = mems6_biased()
     for fit in r.fits:
         for p in fit.parameters:
             if p.effective_dof is None:
