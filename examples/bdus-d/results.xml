@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="53353896b5ba2e3867c381fc5588e13b8b2d0905f3ccd08a3aba61307a3070af">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="a227f17d986043b5c3ff0f592e2c781fb3c5ae849bb267cba2deeb25b255f420">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8" test-date="2026-11-20">
     <service-file path="service.xml" sha256="ed32d811068df35506ea89c5d692c2141ec58bfc86ee96c128d7fb60124d1c7a"/>
     <raw-files>
@@ -1345,25 +1345,25 @@
       <canonical-channel channel="G3">
         <coefficients>-0.5639583506095756 -0.022277106123988727 -0.12405739100397466 -0.1227512186868442 141341.81294168092 141451.27835230168 -39.26743358178402</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="2.8202862710230124e-06" sigma-noise="6.806483233856292e-07" sigma-stand="3.284745342405143e-10" sigma-total="6.806484027502599e-07" unit="rad/s" sigma-model="4.986479937283049e-12" formula-value="2.8212742282644218e-06" sigma-noise-corrected="6.806483234908908e-07" coverage-factor="2.11" effective-dof="24.966884768311193">
+          <canonical-parameter name="mu" value="2.8202862710230124e-06" sigma-noise="6.833292554359507e-07" sigma-stand="3.284745342405143e-10" sigma-total="6.833293344917758e-07" unit="rad/s" sigma-model="4.986479937283049e-12" formula-value="2.8212742282644218e-06" sigma-noise-corrected="6.83329255543368e-07" coverage-factor="2.11" effective-dof="23.49939029844913">
             <stand-contributions>1.0587911840678755e-27 1.1589009751844516e-19 2.0468939129162995e-11 5.105603117176992e-19 4.973495166631018e-11 3.1656561608326387e-10 6.917367777798199e-11 2.046893912916299e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="5.000876869674152e-06" sigma-noise="4.992019284573808e-12" sigma-stand="3.850299887631503e-11" sigma-total="3.91819852503793e-11" unit="rad/s per reading unit" sigma-model="8.841929299356939e-12" formula-value="5.002628849526862e-06" sigma-noise-corrected="7.2627161373293695e-12" coverage-factor="2.0">
+          <canonical-parameter name="beta" value="5.000876869674152e-06" sigma-noise="4.619396501361155e-12" sigma-stand="3.850299887631503e-11" sigma-total="3.9233485656738844e-11" unit="rad/s per reading unit" sigma-model="8.841929299356939e-12" formula-value="5.002628849526862e-06" sigma-noise-corrected="7.535613731343728e-12" coverage-factor="2.0">
             <stand-contributions>2.3728936029048037e-32 2.0544191515511195e-19 3.629512728650713e-11 9.054411655967088e-19 8.376405859779385e-20 1.1577574724534742e-11 4.2345080677852604e-12 3.6295127286507123e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="5.174800319804842e-07" sigma-noise="1.2010749099450338e-07" sigma-stand="5.96301638043985e-11" sigma-total="1.2010750588216545e-07" unit="rad/s/(m/s^2)" sigma-model="1.2009450256923626e-11" formula-value="5.198135495213655e-07" sigma-noise-corrected="1.2010749107977392e-07" coverage-factor="2.11" effective-dof="24.966885442218565">
+          <canonical-parameter name="tau" value="5.174800319804842e-07" sigma-noise="1.2058056936994602e-07" sigma-stand="5.96301638043985e-11" sigma-total="1.205805842549397e-07" unit="rad/s/(m/s^2)" sigma-model="1.2009450256923626e-11" formula-value="5.198135495213655e-07" sigma-noise-corrected="1.2058056951062297e-07" coverage-factor="2.11" effective-dof="23.4993909847934">
             <stand-contributions>1.0544118538406202e-12 8.421832869239736e-12 4.837479656090194e-11 2.02678837999675e-11 7.600453966893807e-12 2.3587928799080827e-11 9.75965322695275e-12 4.8374796560901935e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.799204801054339e-07" sigma-noise="1.201074910213729e-07" sigma-stand="4.833663766747544e-11" sigma-total="1.2010750087239146e-07" unit="rad/s/(m/s^2)" sigma-model="1.288618999501701e-11" formula-value="1.7998340453408425e-07" sigma-noise-corrected="1.2010749114597714e-07" coverage-factor="2.11" effective-dof="24.96688122018894">
+          <canonical-parameter name="rho" value="1.799204801054339e-07" sigma-noise="1.2058056939286369e-07" sigma-stand="4.833663766747544e-11" sigma-total="1.2058057926925983e-07" unit="rad/s/(m/s^2)" sigma-model="1.288618999501701e-11" formula-value="1.7998340453408425e-07" sigma-noise-corrected="1.205805695810055e-07" coverage-factor="2.11" effective-dof="23.499387050322078">
             <stand-contributions>3.6660407213358835e-13 3.8831632874491984e-20 6.409286894086872e-12 2.078946223340804e-19 9.309229552716137e-12 4.384753438516441e-11 1.6897880572786057e-11 6.409286894086871e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-6.88457461161195e-07" sigma-noise="1.2010749098748018e-07" sigma-stand="3.0651299054073125e-11" sigma-total="1.2010749505154397e-07" unit="rad/s/(m/s^2)" sigma-model="1.28095737622058e-11" formula-value="-6.886917370682177e-07" sigma-noise-corrected="1.201074911404552e-07" coverage-factor="2.11" effective-dof="24.966876381489318">
+          <canonical-parameter name="epsilon" value="-6.88457461161195e-07" sigma-noise="1.205805693639558e-07" sigma-stand="3.0651299054073125e-11" sigma-total="1.205805734667105e-07" unit="rad/s/(m/s^2)" sigma-model="1.28095737622058e-11" formula-value="-6.886917370682177e-07" sigma-noise-corrected="1.2058056957096626e-07" coverage-factor="2.11" effective-dof="23.49938252115514">
             <stand-contributions>1.4027936597575974e-12 2.163042852471042e-20 8.788459035454598e-12 1.345749503365893e-19 9.308010919560689e-12 2.2153586247432195e-11 1.679596589688273e-11 8.788459035454597e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.141870257532511" sigma-noise="1.4111625347709806e-06" sigma-stand="1.1812875910038924e-05" sigma-total="1.2030297231161784e-05" unit="rad" sigma-model="2.701181149465566e-06" formula-value="3.141869257649609" sigma-noise-corrected="2.2768430345812027e-06" coverage-factor="2.0">
+          <canonical-parameter name="alpha_x" value="3.141870257532511" sigma-noise="1.3058281437567684e-06" sigma-stand="1.1812875910038924e-05" sigma-total="1.2044205031052558e-05" unit="rad" sigma-model="2.701181149465566e-06" formula-value="3.141869257649609" sigma-noise-corrected="2.349220629071229e-06" coverage-factor="2.0">
             <stand-contributions>7.44462551297725e-27 1.3693022882767595e-14 1.4922494929817477e-06 7.117346069028655e-14 1.209441655417307e-13 5.028830906773201e-06 1.0583280226010421e-05 1.4922494929817475e-07</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.7857852692243235" sigma-noise="9.982287936033665e-07" sigma-stand="4.809794909058116e-06" sigma-total="5.055362715423541e-06" unit="rad" sigma-model="1.86155952490368e-06" formula-value="0.7857860569463284" sigma-noise-corrected="1.5564591601751422e-06" coverage-factor="2.0">
+          <canonical-parameter name="alpha_z" value="0.7857852692243235" sigma-noise="9.23717304333899e-07" sigma-stand="4.809794909058116e-06" sigma-total="5.071695022933802e-06" unit="rad" sigma-model="1.86155952490368e-06" formula-value="0.7857860569463284" sigma-noise-corrected="1.6087148095452254e-06" coverage-factor="2.0">
             <stand-contributions>8.867376166568457e-27 1.284372231721094e-15 9.779963790021213e-07 6.630649143770236e-15 8.740399254575527e-14 4.635701593708379e-06 8.236237701622503e-07 9.779963790021212e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1371,25 +1371,25 @@
       <canonical-channel channel="G4">
         <coefficients>1.757291682182878 -0.003398293344576093 -0.1796609295224532 0.10804488416009178 48.00899644835817 -98.96224371132381 200064.4636390321</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-8.783625960529347e-06" sigma-noise="6.365125794304086e-07" sigma-stand="1.4109389185849305e-10" sigma-total="6.365125953095119e-07" unit="rad/s" sigma-model="1.6780592953237947e-11" formula-value="-8.775711245571919e-06" sigma-noise-corrected="6.365125796715759e-07" coverage-factor="2.12" effective-dof="22.646463244514077">
+          <canonical-parameter name="mu" value="-8.783625960529347e-06" sigma-noise="6.308814345000492e-07" sigma-stand="1.4109389185849305e-10" sigma-total="6.308814505306041e-07" unit="rad/s" sigma-model="1.6780592953237947e-11" formula-value="-8.775711245571919e-06" sigma-noise-corrected="6.308814347530864e-07" coverage-factor="2.13" effective-dof="21.35906595827873">
             <stand-contributions>2.646977960169689e-28 4.256674956959472e-19 6.375733064256806e-11 2.309155674930463e-18 4.9734951669437044e-11 7.847234881764358e-11 8.467800299065012e-11 6.375733064256805e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="4.998388172883443e-06" sigma-noise="4.617409948175385e-12" sigma-stand="3.8938638373828935e-11" sigma-total="3.975197415837184e-11" unit="rad/s per reading unit" sigma-model="9.549122139293492e-12" formula-value="4.993884289122136e-06" sigma-noise-corrected="8.000118191629377e-12" coverage-factor="2.0">
+          <canonical-parameter name="beta" value="4.998388172883443e-06" sigma-noise="4.363510600631099e-12" sigma-stand="3.8938638373828935e-11" sigma-total="3.978551419544476e-11" unit="rad/s per reading unit" sigma-model="9.549122139293492e-12" formula-value="4.993884289122136e-06" sigma-noise-corrected="8.165144296833545e-12" coverage-factor="2.0">
             <stand-contributions>1.8680226235633562e-32 2.42223336693035e-19 3.628158727050018e-11 1.3140566385608722e-18 6.171530545708451e-20 1.1848816006415574e-11 6.804851727873426e-12 3.628158727050017e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-5.4049031810651e-07" sigma-noise="1.1231927889101674e-07" sigma-stand="5.154010794096562e-11" sigma-total="1.1231929084157172e-07" unit="rad/s/(m/s^2)" sigma-model="1.0857108725346001e-11" formula-value="-5.455384951462344e-07" sigma-noise-corrected="1.1231927901643089e-07" coverage-factor="2.12" effective-dof="22.64647053857123">
+          <canonical-parameter name="tau" value="-5.4049031810651e-07" sigma-noise="1.1132560466549934e-07" sigma-stand="5.154010794096562e-11" sigma-total="1.1132561675346254e-07" unit="rad/s/(m/s^2)" sigma-model="1.0857108725346001e-11" formula-value="-5.455384951462344e-07" sigma-noise-corrected="1.1132560482277243e-07" coverage-factor="2.13" effective-dof="21.35907300101504">
             <stand-contributions>1.1012973700965618e-12 8.421832875966367e-12 4.065735292452001e-11 2.0267884037423814e-11 8.357248877567508e-15 1.7795927594428477e-11 1.368246393150092e-11 4.065735292452001e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-6.227009499169545e-07" sigma-noise="1.123192788894222e-07" sigma-stand="3.2731134897194655e-11" sigma-total="1.1231928376560376e-07" unit="rad/s/(m/s^2)" sigma-model="1.059991023391751e-11" formula-value="-6.221252923327146e-07" sigma-noise-corrected="1.1231927899648853e-07" coverage-factor="2.12" effective-dof="22.64646484875108">
+          <canonical-parameter name="rho" value="-6.227009499169545e-07" sigma-noise="1.1132560466406263e-07" sigma-stand="3.2731134897194655e-11" sigma-total="1.1132560961397976e-07" unit="rad/s/(m/s^2)" sigma-model="1.059991023391751e-11" formula-value="-6.221252923327146e-07" sigma-noise-corrected="1.1132560480229618e-07" coverage-factor="2.13" effective-dof="21.359067537961376">
             <stand-contributions>1.2688088861658967e-12 7.583601680655195e-20 6.502631135552167e-12 3.8483232627705414e-19 1.0748665625791374e-11 2.2732602068086026e-11 1.986719034855756e-11 6.502631135552167e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="6.469061907294899e-07" sigma-noise="1.1231927888954812e-07" sigma-stand="3.565448039981165e-11" sigma-total="1.1231928460027847e-07" unit="rad/s/(m/s^2)" sigma-model="9.824794819040675e-12" formula-value="6.463500559138833e-07" sigma-noise-corrected="1.1231927894122353e-07" coverage-factor="2.12" effective-dof="22.646465569278412">
+          <canonical-parameter name="epsilon" value="6.469061907294899e-07" sigma-noise="1.1132560466417609e-07" sigma-stand="3.565448039981165e-11" sigma-total="1.1132561045541496e-07" unit="rad/s/(m/s^2)" sigma-model="9.824794819040675e-12" formula-value="6.463500559138833e-07" sigma-noise-corrected="1.1132560474584821e-07" coverage-factor="2.13" effective-dof="21.359068230173325">
             <stand-contributions>1.3181292294845093e-12 2.83295841646547e-20 6.4713529149808956e-12 7.689482599013676e-20 1.0748666902619375e-11 2.7273901294802876e-11 1.917831544367446e-11 6.471352914980895e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.5703016750519536" sigma-noise="9.237798108939643e-07" sigma-stand="1.0647694858770262e-05" sigma-total="1.0749966857434206e-05" unit="rad" sigma-model="1.8020534350213667e-06" formula-value="1.570300132265671" sigma-noise-corrected="1.479317961241319e-06" coverage-factor="2.0">
+          <canonical-parameter name="alpha_x" value="1.5703016750519536" sigma-noise="8.729835649697216e-07" sigma-stand="1.0647694858770262e-05" sigma-total="1.0754794348824708e-05" unit="rad" sigma-model="1.8020534350213667e-06" formula-value="1.570300132265671" sigma-noise-corrected="1.5139998943293218e-06" coverage-factor="2.0">
             <stand-contributions>3.689225531986504e-27 1.769924594009027e-15 8.043161541064517e-07 3.2619761907260795e-15 1.2729750848878752e-13 1.3243250682180325e-06 1.053404837651023e-05 8.043161541064517e-08</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="1.5705563591925538" sigma-noise="9.237797842962882e-07" sigma-stand="6.119939686751238e-06" sigma-total="6.3031905006445894e-06" unit="rad" sigma-model="1.8282290837406662e-06" formula-value="1.5705615822081578" sigma-noise-corrected="1.5088236205545522e-06" coverage-factor="2.0">
+          <canonical-parameter name="alpha_z" value="1.5705563591925538" sigma-noise="8.729835398345824e-07" sigma-stand="6.119939686751238e-06" sigma-total="6.311475589351343e-06" unit="rad" sigma-model="1.8282290837406662e-06" formula-value="1.5705615822081578" sigma-noise-corrected="1.5430691317970964e-06" coverage-factor="2.0">
             <stand-contributions>2.0514079191315086e-27 1.329902106375412e-14 8.20387607459971e-07 5.909672115943936e-14 6.143383167535492e-14 5.886609738554896e-06 1.4566129790321317e-06 8.20387607459971e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1427,34 +1427,34 @@
       <canonical-check name="D± -z" channel="G4" value="-38.19124999998836" unit="reading units"/>
     </checks>
     <table>
-      <normalised-error channel="G1" parameter="mu" value="0.045886995570504976"/>
-      <normalised-error channel="G1" parameter="beta" value="0.6321649182241417"/>
-      <normalised-error channel="G1" parameter="tau" value="0.008097238714444293"/>
-      <normalised-error channel="G1" parameter="rho" value="0.00809723787463953"/>
-      <normalised-error channel="G1" parameter="epsilon" value="0.008097237933179487"/>
-      <normalised-error channel="G1" parameter="alpha_x" value="0.9987593043326518"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.2919689539921529"/>
-      <normalised-error channel="G2" parameter="mu" value="0.04787315195838977"/>
-      <normalised-error channel="G2" parameter="beta" value="0.6313722175199351"/>
-      <normalised-error channel="G2" parameter="tau" value="0.008447717428065778"/>
-      <normalised-error channel="G2" parameter="rho" value="0.008447716949657432"/>
-      <normalised-error channel="G2" parameter="epsilon" value="0.008447716944469868"/>
-      <normalised-error channel="G2" parameter="alpha_x" value="0.9103842325896072"/>
-      <normalised-error channel="G2" parameter="alpha_z" value="0.9103839201221294"/>
-      <normalised-error channel="G3" parameter="mu" value="0.05370847178325976"/>
-      <normalised-error channel="G3" parameter="beta" value="0.6333283478831506"/>
-      <normalised-error channel="G3" parameter="tau" value="0.0094774197601997"/>
-      <normalised-error channel="G3" parameter="rho" value="0.009477419092014553"/>
-      <normalised-error channel="G3" parameter="epsilon" value="0.009477419042014767"/>
+      <normalised-error channel="G1" parameter="mu" value="0.045927934718091444"/>
+      <normalised-error channel="G1" parameter="beta" value="0.6327289188209207"/>
+      <normalised-error channel="G1" parameter="tau" value="0.00810446285380343"/>
+      <normalised-error channel="G1" parameter="rho" value="0.008104462013249415"/>
+      <normalised-error channel="G1" parameter="epsilon" value="0.008104462071841602"/>
+      <normalised-error channel="G1" parameter="alpha_x" value="0.9996503706152678"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.2922294408675637"/>
+      <normalised-error channel="G2" parameter="mu" value="0.04791586310147262"/>
+      <normalised-error channel="G2" parameter="beta" value="0.6319355108903918"/>
+      <normalised-error channel="G2" parameter="tau" value="0.008455254255139691"/>
+      <normalised-error channel="G2" parameter="rho" value="0.008455253776304524"/>
+      <normalised-error channel="G2" parameter="epsilon" value="0.00845525377111233"/>
+      <normalised-error channel="G2" parameter="alpha_x" value="0.9111964530018395"/>
+      <normalised-error channel="G2" parameter="alpha_z" value="0.9111961402555866"/>
+      <normalised-error channel="G3" parameter="mu" value="0.05396812422023442"/>
+      <normalised-error channel="G3" parameter="beta" value="0.6331884104870461"/>
+      <normalised-error channel="G3" parameter="tau" value="0.00952323813647902"/>
+      <normalised-error channel="G3" parameter="rho" value="0.009523237470017805"/>
+      <normalised-error channel="G3" parameter="epsilon" value="0.009523237420552947"/>
       <normalised-error channel="G3" parameter="alpha_x" value="1.0"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.2942885532058128"/>
-      <normalised-error channel="G4" parameter="mu" value="0.05022581225875007"/>
-      <normalised-error channel="G4" parameter="beta" value="0.6311558307665857"/>
-      <normalised-error channel="G4" parameter="tau" value="0.008862868805530243"/>
-      <normalised-error channel="G4" parameter="rho" value="0.008862868354873465"/>
-      <normalised-error channel="G4" parameter="epsilon" value="0.00886286835564336"/>
-      <normalised-error channel="G4" parameter="alpha_x" value="0.9102342405584036"/>
-      <normalised-error channel="G4" parameter="alpha_z" value="0.9102341005589784"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.29303087537452777"/>
+      <normalised-error channel="G4" parameter="mu" value="0.04982588467333341"/>
+      <normalised-error channel="G4" parameter="beta" value="0.6312681786478612"/>
+      <normalised-error channel="G4" parameter="tau" value="0.008792297421163182"/>
+      <normalised-error channel="G4" parameter="rho" value="0.008792296966091852"/>
+      <normalised-error channel="G4" parameter="epsilon" value="0.008792296966868238"/>
+      <normalised-error channel="G4" parameter="alpha_x" value="0.9107338336029959"/>
+      <normalised-error channel="G4" parameter="alpha_z" value="0.9107336934485849"/>
     </table>
   </canonical>
   <noise>
@@ -3551,24 +3551,24 @@
       <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.7815824601019777e-08" sigma-stand="3.8615492818734526e-08" bound="6.253259246371515e-11" sigma-canonical="1.0705806370232038e-07" sigma-bias-instability="6.170717423132428e-08" sigma-total="7.494221269393538e-08"/>
       <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="6.747018415583277e-07" sigma-stand="1.0674257031256774e-05" bound="6.668451397985613e-08" sigma-canonical="1.0760791894729707e-05" sigma-bias-instability="1.2918369242832366e-06" sigma-total="1.0773292365070132e-05"/>
       <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="6.875059692963509e-07" sigma-stand="6.565810884784098e-06" bound="9.554191832121554e-08" sigma-canonical="6.327924698512122e-06" sigma-bias-instability="1.316352705652414e-06" sigma-total="6.731665579798649e-06"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="1.115988400026087e-07" sigma-stand="1.8751104821998667e-07" bound="4.3521061792714743e-10" sigma-canonical="6.806484027502599e-07" sigma-bias-instability="3.956274186544792e-07" sigma-total="4.518138429549195e-07"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="6.499246373086642e-07" sigma-stand="7.652758494557051e-06" bound="5.93633130903962e-05" sigma-canonical="7.835022991264395e-06" sigma-bias-instability="1.2598731176190445e-06" sigma-total="7.782955407985776e-06"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="1.115988400026087e-07" sigma-stand="1.8751104821998667e-07" bound="4.3521061792714743e-10" sigma-canonical="6.833293344917758e-07" sigma-bias-instability="3.956274186544792e-07" sigma-total="4.518138429549195e-07"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="6.499246373086642e-07" sigma-stand="7.652758494557051e-06" bound="5.93633130903962e-05" sigma-canonical="7.845321266487256e-06" sigma-bias-instability="1.2598731176190445e-06" sigma-total="7.782955407985776e-06"/>
       <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="6.955175621419517e-07" sigma-stand="4.501317761995784e-06" bound="5.9363295271549806e-05" sigma-bias-instability="1.348254592738514e-06" sigma-total="4.750094390698684e-06"/>
       <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="7.191952747414343e-07" sigma-stand="8.319497505162009e-06" bound="2.3319601062157446e-08" sigma-bias-instability="1.3941536250171134e-06" sigma-total="8.466105652054886e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.7604510689605154e-08" sigma-stand="2.979908885684316e-08" bound="5.851888444601687e-11" sigma-canonical="1.2010750588216545e-07" sigma-bias-instability="6.204427150147077e-08" sigma-total="7.104502881600286e-08"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7326336376031962e-08" sigma-stand="3.451971954164201e-08" bound="5.850692362184428e-11" sigma-canonical="1.2010750087239146e-07" sigma-bias-instability="6.170203146951468e-08" sigma-total="7.279391222426508e-08"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.8252483074895926e-08" sigma-stand="3.745499234234138e-08" bound="6.363717557992046e-11" sigma-canonical="1.2010749505154397e-07" sigma-bias-instability="6.472126345737465e-08" sigma-total="7.697318710618078e-08"/>
-      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.0167244106626237e-06" sigma-stand="1.1760684959611002e-05" bound="3.296612356395865e-08" sigma-canonical="1.2030297231161784e-05" sigma-bias-instability="1.970911201101502e-06" sigma-total="1.196795430343403e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="6.955010276748153e-07" sigma-stand="4.501715924713174e-06" bound="5.936329526977671e-05" sigma-canonical="5.055362715423541e-06" sigma-bias-instability="1.3482225408230559e-06" sigma-total="4.750460184644882e-06"/>
-      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="1.1167566443642942e-07" sigma-stand="2.091722760261534e-07" bound="1.3063728895816329e-09" sigma-canonical="6.365125953095119e-07" sigma-bias-instability="3.943448080093066e-07" sigma-total="4.601438065313671e-07"/>
-      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="7.196877054017034e-07" sigma-stand="7.763076429590206e-06" bound="8.878476820039728e-05" sigma-canonical="7.952958590536985e-06" sigma-bias-instability="1.3934545695344813e-06" sigma-total="7.91991298451706e-06"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.7604510689605154e-08" sigma-stand="2.979908885684316e-08" bound="5.851888444601687e-11" sigma-canonical="1.205805842549397e-07" sigma-bias-instability="6.204427150147077e-08" sigma-total="7.104502881600286e-08"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7326336376031962e-08" sigma-stand="3.451971954164201e-08" bound="5.850692362184428e-11" sigma-canonical="1.2058057926925983e-07" sigma-bias-instability="6.170203146951468e-08" sigma-total="7.279391222426508e-08"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.8252483074895926e-08" sigma-stand="3.745499234234138e-08" bound="6.363717557992046e-11" sigma-canonical="1.205805734667105e-07" sigma-bias-instability="6.472126345737465e-08" sigma-total="7.697318710618078e-08"/>
+      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="1.0167244106626237e-06" sigma-stand="1.1760684959611002e-05" bound="3.296612356395865e-08" sigma-canonical="1.2044205031052558e-05" sigma-bias-instability="1.970911201101502e-06" sigma-total="1.196795430343403e-05"/>
+      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="6.955010276748153e-07" sigma-stand="4.501715924713174e-06" bound="5.936329526977671e-05" sigma-canonical="5.071695022933802e-06" sigma-bias-instability="1.3482225408230559e-06" sigma-total="4.750460184644882e-06"/>
+      <parameter-errors channel="G4" parameter="mu" unit="rad/s" sigma-noise="1.1167566443642942e-07" sigma-stand="2.091722760261534e-07" bound="1.3063728895816329e-09" sigma-canonical="6.308814505306041e-07" sigma-bias-instability="3.943448080093066e-07" sigma-total="4.601438065313671e-07"/>
+      <parameter-errors channel="G4" parameter="beta" unit="1" sigma-noise="7.196877054017034e-07" sigma-stand="7.763076429590206e-06" bound="8.878476820039728e-05" sigma-canonical="7.959668761078536e-06" sigma-bias-instability="1.3934545695344813e-06" sigma-total="7.91991298451706e-06"/>
       <parameter-errors channel="G4" parameter="delta_1" unit="rad" sigma-noise="6.799276772648313e-07" sigma-stand="6.560372521072966e-06" bound="4.2545457298305884e-08" sigma-bias-instability="1.3164714686814514e-06" sigma-total="6.725614201648226e-06"/>
       <parameter-errors channel="G4" parameter="delta_2" unit="rad" sigma-noise="6.671558761261654e-07" sigma-stand="1.067445353064234e-05" bound="8.789204556920704e-08" sigma-bias-instability="1.291742794968635e-06" sigma-total="1.077300582888758e-05"/>
-      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.800953445152911e-08" sigma-stand="3.12322396409692e-08" bound="6.331804653667559e-11" sigma-canonical="1.1231929084157172e-07" sigma-bias-instability="6.381954062568546e-08" sigma-total="7.329890783514622e-08"/>
-      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7603523452614444e-08" sigma-stand="3.8287767400343254e-08" bound="1.0347073298981066e-10" sigma-canonical="1.1231928376560376e-07" sigma-bias-instability="6.231803750598392e-08" sigma-total="7.522881741092807e-08"/>
-      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.7616629507957766e-08" sigma-stand="3.861577426072186e-08" bound="9.383444747419079e-11" sigma-canonical="1.1231928460027847e-07" sigma-bias-instability="6.187400987901434e-08" sigma-total="7.503277121021213e-08"/>
-      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="6.671558761261653e-07" sigma-stand="1.0674453530642339e-05" bound="8.789204556920701e-08" sigma-canonical="1.0749966857434206e-05" sigma-bias-instability="1.2917427949686348e-06" sigma-total="1.0773005828887579e-05"/>
-      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="6.799275886081309e-07" sigma-stand="6.560371592957849e-06" bound="4.254545208653271e-08" sigma-canonical="6.3031905006445894e-06" sigma-bias-instability="1.3164712970249354e-06" sigma-total="6.725613253773167e-06"/>
+      <parameter-errors channel="G4" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.800953445152911e-08" sigma-stand="3.12322396409692e-08" bound="6.331804653667559e-11" sigma-canonical="1.1132561675346254e-07" sigma-bias-instability="6.381954062568546e-08" sigma-total="7.329890783514622e-08"/>
+      <parameter-errors channel="G4" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.7603523452614444e-08" sigma-stand="3.8287767400343254e-08" bound="1.0347073298981066e-10" sigma-canonical="1.1132560961397976e-07" sigma-bias-instability="6.231803750598392e-08" sigma-total="7.522881741092807e-08"/>
+      <parameter-errors channel="G4" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.7616629507957766e-08" sigma-stand="3.861577426072186e-08" bound="9.383444747419079e-11" sigma-canonical="1.1132561045541496e-07" sigma-bias-instability="6.187400987901434e-08" sigma-total="7.503277121021213e-08"/>
+      <parameter-errors channel="G4" parameter="alpha_x" unit="rad" sigma-noise="6.671558761261653e-07" sigma-stand="1.0674453530642339e-05" bound="8.789204556920701e-08" sigma-canonical="1.0754794348824708e-05" sigma-bias-instability="1.2917427949686348e-06" sigma-total="1.0773005828887579e-05"/>
+      <parameter-errors channel="G4" parameter="alpha_z" unit="rad" sigma-noise="6.799275886081309e-07" sigma-stand="6.560371592957849e-06" bound="4.254545208653271e-08" sigma-canonical="6.311475589351343e-06" sigma-bias-instability="1.3164712970249354e-06" sigma-total="6.725613253773167e-06"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="INF" current="2e-05" limiting-channel="" limiting-parameter=""/>

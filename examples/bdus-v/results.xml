@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="0262322fe9eb5f89fe1daafff671a1e5bc7cb3e5a148a2c49069ef5301ffe975">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="61bee64d672fa22642d5c27b16f4f5c07a5e855d99511c2679c854004078e10b">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8">
     <service-file path="service.xml" sha256="f6511ab2134f2cbe1411ee257a603a28f69730c10e938cd7b766b365fbfa8e86"/>
     <raw-files>
@@ -1434,25 +1434,25 @@
       <canonical-channel channel="G1">
         <coefficients>-0.18058334859999606 -0.009174372722227918 0.021808563556909875 -0.0033086757947790985 288689.28856994153 -408210.4456767398 41.86505205729563</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="3.6118311331138506e-07" sigma-noise="9.307061845711714e-08" sigma-stand="2.6426690926061085e-10" sigma-total="9.30709936580294e-08" unit="rad/s" sigma-model="6.196557188722633e-14" formula-value="3.6112350980007245e-07" sigma-noise-corrected="9.307061847593804e-08" coverage-factor="2.14" effective-dof="19.285705744908576">
+          <canonical-parameter name="mu" value="3.6118311331138506e-07" sigma-noise="9.31030746779238e-08" sigma-stand="2.6426690926061085e-10" sigma-total="9.31034497480541e-08" unit="rad/s" sigma-model="6.196557188722633e-14" formula-value="3.6112350980007245e-07" sigma-noise-corrected="9.310307469675265e-08" coverage-factor="2.14" effective-dof="19.2925518035634">
             <stand-contributions>1.6543612251060555e-29 3.0773772419223636e-21 2.6194368878539794e-12 1.3204215662131979e-20 4.97349516687971e-11 2.4917261962392106e-10 7.259138708073816e-11 2.6194368878539793e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="2.0000909060083348e-06" sigma-noise="2.304928547060569e-13" sigma-stand="1.5227498288497112e-11" sigma-total="1.5229240401793757e-11" unit="rad/s per reading unit" sigma-model="3.4314088327409303e-13" formula-value="1.9997610141213092e-06" sigma-noise-corrected="2.3034558698795763e-13" coverage-factor="2.0">
+          <canonical-parameter name="beta" value="2.0000909060083348e-06" sigma-noise="2.2091528670444124e-13" sigma-stand="1.5227498288497112e-11" sigma-total="1.5229403386238788e-11" unit="rad/s per reading unit" sigma-model="3.4314088327409303e-13" formula-value="1.9997610141213092e-06" sigma-noise-corrected="2.4088041555718156e-13" coverage-factor="2.0">
             <stand-contributions>7.888609052210119e-36 1.706107957870206e-20 1.4505418284844634e-11 7.30721883056502e-20 7.943381306244249e-21 3.956653764760017e-12 1.9262304891950953e-12 1.4505418284844632e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="4.620886078180371e-08" sigma-noise="1.6423280683194406e-08" sigma-stand="5.480259382824427e-11" sigma-total="1.6423372097343114e-08" unit="rad/s/(m/s^2)" sigma-model="1.0616511486028201e-12" formula-value="4.518872505607375e-08" sigma-noise-corrected="1.642328066262944e-08" coverage-factor="2.14" effective-dof="19.285824290006282">
+          <canonical-parameter name="tau" value="4.620886078180371e-08" sigma-noise="1.6429007920370516e-08" sigma-stand="5.480259382824427e-11" sigma-total="1.6429099305343188e-08" unit="rad/s/(m/s^2)" sigma-model="1.0616511486028201e-12" formula-value="4.518872505607375e-08" sigma-noise-corrected="1.6429007902503964e-08" coverage-factor="2.14" effective-dof="19.29267031452187">
             <stand-contributions>9.415468723369463e-14 8.421833096411096e-12 4.487438485702161e-11 2.0267882787150706e-11 7.1661171428739866e-12 1.7995912184344015e-11 1.0608839197095911e-11 4.4874384857021605e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="-1.1891976023607308e-08" sigma-noise="1.6423280683200752e-08" sigma-stand="3.577380785489253e-11" sigma-total="1.6423319623642807e-08" unit="rad/s/(m/s^2)" sigma-model="1.1120579017668966e-12" formula-value="-1.1704810933138742e-08" sigma-noise-corrected="1.64232806617619e-08" coverage-factor="2.14" effective-dof="19.285577822539217">
+          <canonical-parameter name="rho" value="-1.1891976023607308e-08" sigma-noise="1.6429007920376342e-08" sigma-stand="3.577380785489253e-11" sigma-total="1.6429046849993806e-08" unit="rad/s/(m/s^2)" sigma-model="1.1120579017668966e-12" formula-value="-1.1704810933138742e-08" sigma-noise-corrected="1.642900790169519e-08" coverage-factor="2.14" effective-dof="19.292423931195366">
             <stand-contributions>2.423096488745843e-14 4.636276735789369e-21 4.6620436977039465e-12 2.825946289620413e-20 9.479546637899646e-12 2.9367816329337874e-11 1.7478052034811496e-11 4.662043697703945e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-2.5395287816740566e-09" sigma-noise="1.642328068322412e-08" sigma-stand="4.219041457286337e-11" sigma-total="1.6423334854183968e-08" unit="rad/s/(m/s^2)" sigma-model="9.998407157522055e-13" formula-value="-2.3655536810858423e-09" sigma-noise-corrected="1.6423280661961914e-08" coverage-factor="2.14" effective-dof="19.285649350542744">
+          <canonical-parameter name="epsilon" value="-2.5395287816740566e-09" sigma-noise="1.6429007920397803e-08" sigma-stand="4.219041457286337e-11" sigma-total="1.642906207509995e-08" unit="rad/s/(m/s^2)" sigma-model="9.998407157522055e-13" formula-value="-2.3655536810858423e-09" sigma-noise-corrected="1.642900790176953e-08" coverage-factor="2.14" effective-dof="19.29249543524648">
             <stand-contributions>5.1745170539595596e-15 2.212940117610196e-21 4.847889447713731e-12 3.696387095886517e-20 9.479065526978382e-12 3.7144818407784206e-11 1.693232957463958e-11 4.847889447713731e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="0.00010255752236121296" sigma-noise="1.4114772427922507e-07" sigma-stand="1.0923339859286572e-05" sigma-total="1.0924325013980504e-05" unit="rad" sigma-model="2.1509700037757802e-07" formula-value="0.00010418618191154749" sigma-noise-corrected="1.4670831469734253e-07" coverage-factor="2.0">
+          <canonical-parameter name="alpha_x" value="0.00010255752236121296" sigma-noise="1.352826751032688e-07" sigma-stand="1.0923339859286572e-05" sigma-total="1.0924411971589517e-05" unit="rad" sigma-model="2.1509700037757802e-07" formula-value="0.00010418618191154749" sigma-noise-corrected="1.5304654040369387e-07" coverage-factor="2.0">
             <stand-contributions>6.410649747285964e-29 9.687227692189299e-16 9.975777894175824e-07 9.166455835246363e-15 2.568773108218364e-14 2.666417470708864e-06 1.0545352459400241e-05 9.975777894175823e-08</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552498048259654" sigma-noise="1.1524118929477116e-07" sigma-stand="6.9258198100380855e-06" sigma-total="6.926670356731575e-06" unit="rad" sigma-model="1.6586068378678047e-07" formula-value="0.9552908115872578" sigma-noise-corrected="1.085457954411038e-07" coverage-factor="2.0">
+          <canonical-parameter name="alpha_z" value="0.9552498048259654" sigma-noise="1.1045262294868944e-07" sigma-stand="6.9258198100380855e-06" sigma-total="6.926757415826614e-06" unit="rad" sigma-model="1.6586068378678047e-07" formula-value="0.9552908115872578" sigma-noise-corrected="1.139660326281901e-07" coverage-factor="2.0">
             <stand-contributions>1.757758801675184e-29 2.9160436415031146e-16 7.190036742690232e-07 9.288271410134923e-16 1.2707082684401869e-14 6.815781824403398e-06 9.949684501529656e-07 7.190036742690231e-08</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1460,25 +1460,25 @@
       <canonical-channel channel="G2">
         <coefficients>0.18933334605568497 0.003383195993951151 0.0016426436027545655 0.0037729044600051213 288652.11318793835 -47.72059502524611 408290.8273721288</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-3.7865045256477745e-07" sigma-noise="8.280258088214462e-08" sigma-stand="2.696805517458629e-10" sigma-total="8.280302006104856e-08" unit="rad/s" sigma-model="6.244999373434768e-14" formula-value="-3.785962024669021e-07" sigma-noise-corrected="8.280258089957354e-08" coverage-factor="2.15" effective-dof="18.509631884561834">
+          <canonical-parameter name="mu" value="-3.7865045256477745e-07" sigma-noise="8.279236953215325e-08" sigma-stand="2.696805517458629e-10" sigma-total="8.27928087652201e-08" unit="rad/s" sigma-model="6.244999373434768e-14" formula-value="-3.785962024669021e-07" sigma-noise-corrected="8.279236954958057e-08" coverage-factor="2.15" effective-dof="18.511288430111335">
             <stand-contributions>2.4815418376590834e-29 1.880268163390042e-21 2.7376640520176464e-12 1.3387194497690304e-20 4.973495166899329e-11 2.550464363041548e-10 7.209563196533016e-11 2.737664052017646e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.9999142277526342e-06" sigma-noise="2.217307171195752e-13" sigma-stand="1.4832413910219354e-11" sigma-total="1.483404194283699e-11" unit="rad/s per reading unit" sigma-model="3.298412664308281e-13" formula-value="1.9996278299308222e-06" sigma-noise-corrected="2.1976796349450919e-13" coverage-factor="2.0">
+          <canonical-parameter name="beta" value="1.9999142277526342e-06" sigma-noise="2.197969886599669e-13" sigma-stand="1.4832413910219354e-11" sigma-total="1.483407374207485e-11" unit="rad/s per reading unit" sigma-model="3.298412664308281e-13" formula-value="1.9996278299308222e-06" sigma-noise-corrected="2.2190399105463498e-13" coverage-factor="2.0">
             <stand-contributions>3.1554436208840475e-35 9.919140595745195e-21 1.4459492842219516e-11 7.073548841978767e-20 7.007781649424479e-21 2.1726391549895177e-12 2.0279149192053522e-12 1.4459492842219514e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-1.0066858761848675e-08" sigma-noise="1.461137843342954e-08" sigma-stand="6.183215857260241e-11" sigma-total="1.4611509245902918e-08" unit="rad/s/(m/s^2)" sigma-model="1.0111741289088807e-12" formula-value="-1.0944854423212579e-08" sigma-noise-corrected="1.4611378416401128e-08" coverage-factor="2.15" effective-dof="18.509902159463586">
+          <canonical-parameter name="tau" value="-1.0066858761848675e-08" sigma-noise="1.4609576534021752e-08" sigma-stand="6.183215857260241e-11" sigma-total="1.4609707363211052e-08" unit="rad/s/(m/s^2)" sigma-model="1.0111741289088807e-12" formula-value="-1.0944854423212579e-08" sigma-noise-corrected="1.460957651757331e-08" coverage-factor="2.15" effective-dof="18.511558812424045">
             <stand-contributions>2.051212520956338e-14 8.421833118793502e-12 4.4329070196748576e-11 2.0267882777895557e-11 7.165339221502376e-12 3.4492888784253094e-11 1.0755578814059688e-11 4.432907019674857e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.4968195892065897e-09" sigma-noise="1.4611378433437654e-08" sigma-stand="3.317499866887829e-11" sigma-total="1.4611416078772553e-08" unit="rad/s/(m/s^2)" sigma-model="1.0888994013862965e-12" formula-value="1.6508964063213563e-09" sigma-noise-corrected="1.4611378417058277e-08" coverage-factor="2.15" effective-dof="18.50943006802714">
+          <canonical-parameter name="rho" value="1.4968195892065897e-09" sigma-noise="1.4609576534029723e-08" sigma-stand="3.317499866887829e-11" sigma-total="1.4609614184610633e-08" unit="rad/s/(m/s^2)" sigma-model="1.0888994013862965e-12" formula-value="1.6508964063213563e-09" sigma-noise-corrected="1.4609576518251292e-08" coverage-factor="2.15" effective-dof="18.511086562132874">
             <stand-contributions>3.0499038037854124e-15 3.744572143679626e-21 7.084214732243948e-12 1.67793862092332e-20 9.479325965303527e-12 2.5637823689825393e-11 1.7399337450456148e-11 7.084214732243947e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="-3.1503260548588322e-09" sigma-noise="1.4611378433425673e-08" sigma-stand="4.753152438747828e-11" sigma-total="1.4611455727903155e-08" unit="rad/s/(m/s^2)" sigma-model="1.0650247517627743e-12" formula-value="-3.0163272131675718e-09" sigma-noise-corrected="1.4611378416927792e-08" coverage-factor="2.15" effective-dof="18.50963097466203">
+          <canonical-parameter name="epsilon" value="-3.1503260548588322e-09" sigma-noise="1.4609576534017947e-08" sigma-stand="4.753152438747828e-11" sigma-total="1.4609653838624732e-08" unit="rad/s/(m/s^2)" sigma-model="1.0650247517627743e-12" formula-value="-3.0163272131675718e-09" sigma-noise-corrected="1.460957651811413e-08" coverage-factor="2.15" effective-dof="18.511287536345616">
             <stand-contributions>6.419071133997651e-15 8.418733635565112e-21 5.803804079198595e-12 3.767195956304127e-20 9.479874247605507e-12 4.30113141968392e-11 1.6893301083438783e-11 5.803804079198594e-13</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="1.5706794478654453" sigma-noise="1.3577927809302763e-07" sigma-stand="1.111317133970195e-05" sigma-total="1.1114055722663153e-05" unit="rad" sigma-model="2.0680711947416406e-07" formula-value="1.5706823776886107" sigma-noise-corrected="1.4020478197539833e-07" coverage-factor="2.0">
+          <canonical-parameter name="alpha_x" value="1.5706794478654453" sigma-noise="1.3459513789953355e-07" sigma-stand="1.111317133970195e-05" sigma-total="1.1114071952317946e-05" unit="rad" sigma-model="2.0680711947416406e-07" formula-value="1.5706823776886107" sigma-noise-corrected="1.414854611881341e-07" coverage-factor="2.0">
             <stand-contributions>0.0 6.568325002216745e-16 1.169766851872847e-06 2.927248709921023e-15 1.2371815980019575e-14 3.42696205088534e-06 1.0506020668871095e-05 1.1697668518728469e-07</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9554033288168406" sigma-noise="1.1087011334918143e-07" sigma-stand="2.7759358118959546e-06" sigma-total="2.77895462144069e-06" unit="rad" sigma-model="1.8217657298295933e-07" formula-value="0.9554365287412014" sigma-noise-corrected="1.2949577699722882e-07" coverage-factor="2.0">
+          <canonical-parameter name="alpha_z" value="0.9554033288168406" sigma-noise="1.0990320765253999e-07" sigma-stand="2.7759358118959546e-06" sigma-total="2.7790008750177105e-06" unit="rad" sigma-model="1.8217657298295933e-07" formula-value="0.9554365287412014" sigma-noise-corrected="1.3048460285699583e-07" coverage-factor="2.0">
             <stand-contributions>5.37667398159468e-29 1.4020356679862517e-15 1.1480914002289073e-06 6.273962934826789e-15 9.823500924566113e-15 2.1611483591165184e-06 1.3053591075800035e-06 1.148091400228907e-07</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -1568,34 +1568,34 @@
       <canonical-check name="D± -z" channel="G4" value="-82.02249999990687" unit="reading units"/>
     </checks>
     <table>
-      <normalised-error channel="G1" parameter="mu" value="0.007716965260651979"/>
-      <normalised-error channel="G1" parameter="beta" value="0.6602191656325412"/>
-      <normalised-error channel="G1" parameter="tau" value="0.0013617415496836273"/>
-      <normalised-error channel="G1" parameter="rho" value="0.0013617362328158986"/>
-      <normalised-error channel="G1" parameter="epsilon" value="0.001361736235210378"/>
+      <normalised-error channel="G1" parameter="mu" value="0.007719699373906595"/>
+      <normalised-error channel="G1" parameter="beta" value="0.6602172181043395"/>
+      <normalised-error channel="G1" parameter="tau" value="0.0013622240114683545"/>
+      <normalised-error channel="G1" parameter="rho" value="0.0013622186964244345"/>
+      <normalised-error channel="G1" parameter="epsilon" value="0.0013622186988179348"/>
       <normalised-error channel="G1" parameter="alpha_x" value="1.0"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.24264576629342716"/>
-      <normalised-error channel="G2" parameter="mu" value="0.006865598335374295"/>
-      <normalised-error channel="G2" parameter="beta" value="0.7986518040028255"/>
-      <normalised-error channel="G2" parameter="tau" value="0.001211509810796661"/>
-      <normalised-error channel="G2" parameter="rho" value="0.0012115039113873745"/>
-      <normalised-error channel="G2" parameter="epsilon" value="0.001211503909233151"/>
-      <normalised-error channel="G2" parameter="alpha_x" value="0.9999652879470066"/>
-      <normalised-error channel="G2" parameter="alpha_z" value="0.6803807609801943"/>
-      <normalised-error channel="G3" parameter="mu" value="0.0066097354763818"/>
-      <normalised-error channel="G3" parameter="beta" value="0.6602115890108846"/>
-      <normalised-error channel="G3" parameter="tau" value="0.0011663597590829075"/>
-      <normalised-error channel="G3" parameter="rho" value="0.001166353606439499"/>
-      <normalised-error channel="G3" parameter="epsilon" value="0.0011663536017967355"/>
-      <normalised-error channel="G3" parameter="alpha_x" value="0.9999586465099038"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.24256441421571096"/>
-      <normalised-error channel="G4" parameter="mu" value="0.006510159380755465"/>
-      <normalised-error channel="G4" parameter="beta" value="0.7986795083508994"/>
-      <normalised-error channel="G4" parameter="tau" value="0.0011487892734811651"/>
-      <normalised-error channel="G4" parameter="rho" value="0.0011487830213406688"/>
-      <normalised-error channel="G4" parameter="epsilon" value="0.0011487830223179155"/>
-      <normalised-error channel="G4" parameter="alpha_x" value="0.9999943957942147"/>
-      <normalised-error channel="G4" parameter="alpha_z" value="0.6802505458288987"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.24263180759984776"/>
+      <normalised-error channel="G2" parameter="mu" value="0.006864789925450399"/>
+      <normalised-error channel="G2" parameter="beta" value="0.7986553361778312"/>
+      <normalised-error channel="G2" parameter="tau" value="0.0012113671588588194"/>
+      <normalised-error channel="G2" parameter="rho" value="0.0012113612586890329"/>
+      <normalised-error channel="G2" parameter="epsilon" value="0.0012113612565345488"/>
+      <normalised-error channel="G2" parameter="alpha_x" value="0.9999697602580017"/>
+      <normalised-error channel="G2" parameter="alpha_z" value="0.6803834743090081"/>
+      <normalised-error channel="G3" parameter="mu" value="0.006609772312982638"/>
+      <normalised-error channel="G3" parameter="beta" value="0.6602152684245102"/>
+      <normalised-error channel="G3" parameter="tau" value="0.001166366259302021"/>
+      <normalised-error channel="G3" parameter="rho" value="0.0011663601066243235"/>
+      <normalised-error channel="G3" parameter="epsilon" value="0.001166360101981534"/>
+      <normalised-error channel="G3" parameter="alpha_x" value="0.9999642193618958"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.24256576604719285"/>
+      <normalised-error channel="G4" parameter="mu" value="0.006510195662410512"/>
+      <normalised-error channel="G4" parameter="beta" value="0.7986839594576574"/>
+      <normalised-error channel="G4" parameter="tau" value="0.0011487956757785136"/>
+      <normalised-error channel="G4" parameter="rho" value="0.0011487894236031737"/>
+      <normalised-error channel="G4" parameter="epsilon" value="0.0011487894245804256"/>
+      <normalised-error channel="G4" parameter="alpha_x" value="0.9999999688454404"/>
+      <normalised-error channel="G4" parameter="alpha_z" value="0.6802543369212829"/>
     </table>
   </canonical>
   <noise>
@@ -3674,24 +3674,24 @@
       </budget-entry>
     </entries>
     <parameters>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="3.742315746007011e-08" sigma-stand="4.794384647190975e-07" bound="8.177254365608303e-12" sigma-canonical="9.30709936580294e-08" sigma-bias-instability="3.6554726346503044e-08" sigma-total="4.822841301398525e-07"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="9.8511670579537e-08" sigma-stand="7.574024162936646e-06" bound="9.158803358359773e-06" sigma-canonical="7.614274109264058e-06" sigma-bias-instability="6.225003681573171e-08" sigma-total="7.57492056968732e-06"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="3.742315746007011e-08" sigma-stand="4.794384647190975e-07" bound="8.177254365608303e-12" sigma-canonical="9.31034497480541e-08" sigma-bias-instability="3.6554726346503044e-08" sigma-total="4.822841301398525e-07"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="9.8511670579537e-08" sigma-stand="7.574024162936646e-06" bound="9.158803358359773e-06" sigma-canonical="7.6143555977826755e-06" sigma-bias-instability="6.225003681573171e-08" sigma-total="7.57492056968732e-06"/>
       <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="9.299718432090591e-08" sigma-stand="6.068956178228697e-06" bound="8.635415459782006e-06" sigma-bias-instability="5.876540428436826e-08" sigma-total="6.069953125213784e-06"/>
       <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="1.0235897892037026e-07" sigma-stand="8.950845407969317e-06" bound="1.5372124318100304e-09" sigma-bias-instability="6.468117094760149e-08" sigma-total="8.951664344232652e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.93693816538252e-09" sigma-stand="8.291120909205584e-08" bound="2.407005160955359e-13" sigma-canonical="1.6423372097343114e-08" sigma-bias-instability="5.5897507133909365e-09" sigma-total="8.33112305810209e-08"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.2210777390825236e-09" sigma-stand="1.002850656715076e-07" bound="1.1495157318868722e-13" sigma-canonical="1.6423319623642807e-08" sigma-bias-instability="5.860631649245608e-09" sigma-total="1.0064861255031009e-07"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.840137371476361e-09" sigma-stand="9.395541634981652e-08" bound="1.3470720938206715e-13" sigma-canonical="1.6423334854183968e-08" sigma-bias-instability="5.507547690925137e-09" sigma-total="9.429772291817494e-08"/>
-      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.253684142810391e-07" sigma-stand="1.0963063180969621e-05" bound="1.8827830694370612e-09" sigma-canonical="1.0924325013980504e-05" sigma-bias-instability="7.922095277884935e-08" sigma-total="1.0964066194099263e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="9.29982760331697e-08" sigma-stand="6.068911665335778e-06" bound="8.635415444582525e-06" sigma-canonical="6.926670356731575e-06" sigma-bias-instability="5.8766094143020986e-08" sigma-total="6.0699086430369495e-06"/>
-      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="3.7722502570174484e-08" sigma-stand="5.396155691931007e-07" bound="9.09587125590063e-12" sigma-canonical="8.280302006104856e-08" sigma-bias-instability="3.3375726123137136e-08" sigma-total="5.419611506464255e-07"/>
-      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="9.177595388144722e-08" sigma-stand="7.470742393609541e-06" bound="9.635898715499943e-06" sigma-canonical="7.41733907233935e-06" sigma-bias-instability="5.752836750896795e-08" sigma-total="7.471527571417636e-06"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.93693816538252e-09" sigma-stand="8.291120909205584e-08" bound="2.407005160955359e-13" sigma-canonical="1.6429099305343188e-08" sigma-bias-instability="5.5897507133909365e-09" sigma-total="8.33112305810209e-08"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.2210777390825236e-09" sigma-stand="1.002850656715076e-07" bound="1.1495157318868722e-13" sigma-canonical="1.6429046849993806e-08" sigma-bias-instability="5.860631649245608e-09" sigma-total="1.0064861255031009e-07"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="5.840137371476361e-09" sigma-stand="9.395541634981652e-08" bound="1.3470720938206715e-13" sigma-canonical="1.642906207509995e-08" sigma-bias-instability="5.507547690925137e-09" sigma-total="9.429772291817494e-08"/>
+      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="1.253684142810391e-07" sigma-stand="1.0963063180969621e-05" bound="1.8827830694370612e-09" sigma-canonical="1.0924411971589517e-05" sigma-bias-instability="7.922095277884935e-08" sigma-total="1.0964066194099263e-05"/>
+      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="9.29982760331697e-08" sigma-stand="6.068911665335778e-06" bound="8.635415444582525e-06" sigma-canonical="6.926757415826614e-06" sigma-bias-instability="5.8766094143020986e-08" sigma-total="6.0699086430369495e-06"/>
+      <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="3.7722502570174484e-08" sigma-stand="5.396155691931007e-07" bound="9.09587125590063e-12" sigma-canonical="8.27928087652201e-08" sigma-bias-instability="3.3375726123137136e-08" sigma-total="5.419611506464255e-07"/>
+      <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="9.177595388144722e-08" sigma-stand="7.470742393609541e-06" bound="9.635898715499943e-06" sigma-canonical="7.417354972640182e-06" sigma-bias-instability="5.752836750896795e-08" sigma-total="7.471527571417636e-06"/>
       <parameter-errors channel="G2" parameter="delta_1" unit="rad" sigma-noise="1.0827260447370467e-07" sigma-stand="3.116560782483026e-06" bound="9.084260432116564e-06" sigma-bias-instability="6.786904316011875e-08" sigma-total="3.119179423311554e-06"/>
       <parameter-errors channel="G2" parameter="delta_2" unit="rad" sigma-noise="9.564346579903062e-08" sigma-stand="9.039577904273012e-06" bound="1.8343748222656116e-09" sigma-bias-instability="5.995265880619669e-08" sigma-total="9.040282666004911e-06"/>
-      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.9473148549715165e-09" sigma-stand="9.328996295089056e-08" bound="4.685498732756521e-13" sigma-canonical="1.4611509245902918e-08" sigma-bias-instability="5.154494555983232e-09" sigma-total="9.362134668701555e-08"/>
-      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.114420185717806e-09" sigma-stand="1.0472695195717245e-07" bound="2.1243957928307604e-13" sigma-canonical="1.4611416078772553e-08" sigma-bias-instability="5.298091022370524e-09" sigma-total="1.0503899451598317e-07"/>
-      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.0856504324013595e-09" sigma-stand="1.0454252907297527e-07" bound="3.1819791407775776e-13" sigma-canonical="1.4611455727903155e-08" sigma-bias-instability="5.272621209593768e-09" sigma-total="1.0485216287983343e-07"/>
-      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="1.171320489425337e-07" sigma-stand="1.1070530436295579e-05" bound="2.2465046792696456e-09" sigma-canonical="1.1114055722663153e-05" sigma-bias-instability="7.342245188268258e-08" sigma-total="1.1071393539852005e-05"/>
-      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="1.0827237299144365e-07" sigma-stand="3.1164985500341174e-06" bound="9.084260411533047e-06" sigma-canonical="2.77895462144069e-06" sigma-bias-instability="6.78688980589682e-08" sigma-total="3.119117231917019e-06"/>
+      <parameter-errors channel="G2" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="5.9473148549715165e-09" sigma-stand="9.328996295089056e-08" bound="4.685498732756521e-13" sigma-canonical="1.4609707363211052e-08" sigma-bias-instability="5.154494555983232e-09" sigma-total="9.362134668701555e-08"/>
+      <parameter-errors channel="G2" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="6.114420185717806e-09" sigma-stand="1.0472695195717245e-07" bound="2.1243957928307604e-13" sigma-canonical="1.4609614184610633e-08" sigma-bias-instability="5.298091022370524e-09" sigma-total="1.0503899451598317e-07"/>
+      <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="6.0856504324013595e-09" sigma-stand="1.0454252907297527e-07" bound="3.1819791407775776e-13" sigma-canonical="1.4609653838624732e-08" sigma-bias-instability="5.272621209593768e-09" sigma-total="1.0485216287983343e-07"/>
+      <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="1.171320489425337e-07" sigma-stand="1.1070530436295579e-05" bound="2.2465046792696456e-09" sigma-canonical="1.1114071952317946e-05" sigma-bias-instability="7.342245188268258e-08" sigma-total="1.1071393539852005e-05"/>
+      <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="1.0827237299144365e-07" sigma-stand="3.1164985500341174e-06" bound="9.084260411533047e-06" sigma-canonical="2.7790008750177105e-06" sigma-bias-instability="6.78688980589682e-08" sigma-total="3.119117231917019e-06"/>
       <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="3.7242978077549014e-08" sigma-stand="4.807731281270497e-07" bound="9.67293454704072e-12" sigma-canonical="7.971717386453878e-08" sigma-bias-instability="3.2555637847912674e-08" sigma-total="4.833111934363178e-07"/>
       <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="9.193004107615355e-08" sigma-stand="7.403437409621591e-06" bound="9.107350334029627e-06" sigma-canonical="7.410784014973052e-06" sigma-bias-instability="5.837104215390828e-08" sigma-total="7.404238231526509e-06"/>
       <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="9.862007001454401e-08" sigma-stand="4.353921307722211e-06" bound="8.585824727202889e-06" sigma-bias-instability="6.261888055404184e-08" sigma-total="4.355488238561667e-06"/>

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="e8e15dc1aaa274b8cb155161404aad01bd27b22b5ace793f158ce737e418188a">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="a6983d93577ed085c0e64034679d9f3651094cdc844b71bc15e1e2ef2b58a86f">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="bcee0bfe7b2a437f594b88e146a4423e55505f41378f07a60aac03d0c298d7a9">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -2441,25 +2441,25 @@
       <canonical-channel channel="G1">
         <coefficients>0.007916666666665684 -0.006324833769328672 -0.0026181713003800397 -0.0037591639477893624 577354.0407471461 -816451.1417750041 30.72080604527165</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-7.91694314612477e-09" sigma-noise="2.1933337435700484e-08" sigma-stand="2.638792157588188e-10" sigma-total="2.1934924739073297e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.98437373456616">
+          <canonical-parameter name="mu" value="-7.91694314612477e-09" sigma-noise="2.1896761723602258e-08" sigma-stand="2.638792157588188e-10" sigma-total="2.189835167816798e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.21653973045858">
             <stand-contributions>1.6508578114916105e-29 4.5870020889652035e-28 0.0 3.865684521242274e-27 4.973495165891833e-11 2.4890743146879054e-10 7.213713088682997e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.0000349237211477e-06" sigma-noise="9.562974885857177e-14" sigma-stand="2.424203339382571e-12" sigma-total="2.4260888028966216e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="beta" value="1.0000349237211477e-06" sigma-noise="9.54461197322825e-14" sigma-stand="2.424203339382571e-12" sigma-total="2.4260815716800535e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>9.767802401336072e-37 1.3463136154914725e-33 0.0 3.601321441696649e-33 0.0 2.424203332518985e-12 1.8242109794022517e-16 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.870366038246577e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.870496199355165e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.965937851913">
+          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.863911872534743e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.864042251053321e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.1975397404461">
             <stand-contributions>3.085482244146643e-15 8.421833149199672e-12 0.0 2.026788256105365e-11 7.165927132948232e-12 1.9936765229574972e-11 8.776089343105036e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.870366038192992e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.870493204709285e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.96556967884847">
+          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.863911872481274e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.864039251405812e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.19716030194259">
             <stand-contributions>4.20210309360697e-15 1.5143834709489085e-28 0.0 1.8055271658185227e-27 9.47946617803393e-12 1.892539847912302e-11 2.3159168783951096e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="7.378876971362003e-09" sigma-noise="3.870366038231606e-09" sigma-stand="3.1384864707518625e-11" sigma-total="3.870493286343399e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.96557970999072">
+          <canonical-parameter name="epsilon" value="7.378876971362003e-09" sigma-noise="3.863911872519804e-09" sigma-stand="3.1384864707518625e-11" sigma-total="3.864039333176127e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.19717064002012">
             <stand-contributions>1.5035121871000213e-14 4.545939009239246e-28 0.0 8.496844502448292e-28 9.479289663704213e-12 1.892802427347443e-11 2.3170724443329598e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.762724363864933e-05" sigma-noise="1.1712038204701177e-07" sigma-stand="1.2059656248519825e-05" sigma-total="1.206022495712058e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="alpha_x" value="3.762724363864933e-05" sigma-noise="1.1689548640854508e-07" sigma-stand="1.2059656248519825e-05" sigma-total="1.2060222775189766e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>4.250105421703821e-30 2.8385726727881997e-32 0.0 2.26061103154493e-32 0.0 3.636328749550791e-06 1.1498366060343254e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552873036635858" sigma-noise="9.562640922852154e-08" sigma-stand="1.7142173701309747e-06" sigma-total="1.7168825242865908e-06" unit="rad" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="alpha_z" value="0.9552873036635858" sigma-noise="9.54427865150207e-08" sigma-stand="1.7142173701309747e-06" sigma-total="1.71687230671256e-06" unit="rad" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>7.552116740071653e-31 1.5037362089948734e-27 0.0 2.3340266050552035e-27 0.0 1.714217365277554e-06 1.2899471194017622e-10 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2493,25 +2493,25 @@
       <canonical-channel channel="G3">
         <coefficients>-0.08083333333333324 -0.0018595424011929082 5.520173117485254e-06 0.0007936276647378821 577293.1442393721 408241.4107435914 -707132.3729846058</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="8.083476344412224e-08" sigma-noise="2.0747134400494317e-08" sigma-stand="2.6889150860532447e-10" sigma-total="2.0748876800337284e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.10172747909927">
+          <canonical-parameter name="mu" value="8.083476344412224e-08" sigma-noise="2.0742247343562516e-08" sigma-stand="2.6889150860532447e-10" sigma-total="2.074399015389581e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.09697860734195">
             <stand-contributions>2.411689465730712e-31 2.1108409230266162e-27 0.0 1.2287864954976197e-26 4.973495165891832e-11 2.542045625893411e-10 7.217422214540379e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.000017692092235e-06" sigma-noise="8.955184355515177e-14" sigma-stand="5.684939249863575e-12" sigma-total="5.685644537545726e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="beta" value="1.000017692092235e-06" sigma-noise="8.9527063222777e-14" sigma-stand="5.684939249863575e-12" sigma-total="5.685644147296656e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>4.198832284987752e-37 1.1824665097099622e-33 0.0 2.5540554701214427e-33 0.0 5.28306872586619e-12 2.0994568612891326e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.6610481460762697e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.6612511654967373e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.08756642863564">
+          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.660185773931513e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.6603888411824983e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.08281142661299">
             <stand-contributions>3.3263751559384068e-15 8.421833149199674e-12 0.0 2.026788256105365e-11 8.402497331893645e-12 2.5039356590981927e-11 1.7529497273366888e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="5.102569024130735e-10" sigma-noise="3.6610481460690137e-09" sigma-stand="3.1697494714701464e-11" sigma-total="3.6611853625576717e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07864586567017">
+          <canonical-parameter name="rho" value="5.102569024130735e-10" sigma-noise="3.6601857739242585e-09" sigma-stand="3.1697494714701464e-11" sigma-total="3.660323022741123e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07388700216178">
             <stand-contributions>1.039694081236804e-15 3.377139280357932e-28 0.0 2.2601502745145753e-27 8.402651281197164e-12 2.5039300931179328e-11 1.7525981582553404e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.661048146072833e-09" sigma-stand="3.514177815937386e-11" sigma-total="3.661216802162299e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.08290790965304">
+          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.660185773928078e-09" sigma-stand="3.514177815937386e-11" sigma-total="3.6603544697525795e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07815089105696">
             <stand-contributions>2.1968984258417053e-15 7.481192035127686e-28 0.0 3.75980054887877e-27 9.479515454797163e-12 2.465260545619588e-11 2.3180431366557554e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="4.188813173016692" sigma-noise="1.096717654089529e-07" sigma-stand="1.1641092573369298e-05" sigma-total="1.1641609175620084e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="alpha_x" value="4.188813173016692" sigma-noise="1.0964141759375367e-07" sigma-stand="1.1641092573369298e-05" sigma-total="1.1641608889762867e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>3.813439919831609e-33 2.2445788432765318e-27 0.0 6.977016058865438e-27 0.0 3.6356594932154552e-06 1.105879814225516e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9553740714867598" sigma-noise="8.955025922370589e-08" sigma-stand="7.015659745315075e-06" sigma-total="7.016231246970229e-06" unit="rad" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="alpha_z" value="0.9553740714867598" sigma-noise="8.952547932973929e-08" sigma-stand="7.015659745315075e-06" sigma-total="7.016230930740778e-06" unit="rad" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>1.0685001803720925e-30 4.289095494348962e-29 0.0 1.6912707058566973e-27 0.0 6.856838718497775e-06 1.4843329985364367e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2573,13 +2573,13 @@
       <normalised-error channel="A3" parameter="epsilon" value="0.0"/>
       <normalised-error channel="A3" parameter="alpha_x" value="0.09454707326511594"/>
       <normalised-error channel="A3" parameter="alpha_z" value="0.056905416097470435"/>
-      <normalised-error channel="G1" parameter="mu" value="0.000185202620854875"/>
-      <normalised-error channel="G1" parameter="beta" value="0.020483421701195128"/>
-      <normalised-error channel="G1" parameter="tau" value="3.267966718173903e-05"/>
-      <normalised-error channel="G1" parameter="rho" value="3.2679641897117724e-05"/>
-      <normalised-error channel="G1" parameter="epsilon" value="3.267964258637706e-05"/>
-      <normalised-error channel="G1" parameter="alpha_x" value="0.10182780641956594"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.014496112796384446"/>
+      <normalised-error channel="G1" parameter="mu" value="0.00018489382441208238"/>
+      <normalised-error channel="G1" parameter="beta" value="0.020483360648170936"/>
+      <normalised-error channel="G1" parameter="tau" value="3.262517471574784e-05"/>
+      <normalised-error channel="G1" parameter="rho" value="3.262514938889639e-05"/>
+      <normalised-error channel="G1" parameter="epsilon" value="3.262515007930573e-05"/>
+      <normalised-error channel="G1" parameter="alpha_x" value="0.10182778799692214"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.014496026526588138"/>
       <normalised-error channel="G2" parameter="mu" value="0.0001640299002141124"/>
       <normalised-error channel="G2" parameter="beta" value="0.04800446098804912"/>
       <normalised-error channel="G2" parameter="tau" value="2.8943857840139205e-05"/>
@@ -2587,13 +2587,13 @@
       <normalised-error channel="G2" parameter="epsilon" value="2.894326494351213e-05"/>
       <normalised-error channel="G2" parameter="alpha_x" value="0.09829327936710344"/>
       <normalised-error channel="G2" parameter="alpha_z" value="0.05923937569996295"/>
-      <normalised-error channel="G3" parameter="mu" value="0.00017518849090793486"/>
-      <normalised-error channel="G3" parameter="beta" value="0.048004616051836334"/>
-      <normalised-error channel="G3" parameter="tau" value="3.0912953635536774e-05"/>
-      <normalised-error channel="G3" parameter="rho" value="3.09123980431689e-05"/>
-      <normalised-error channel="G3" parameter="epsilon" value="3.091266349642415e-05"/>
-      <normalised-error channel="G3" parameter="alpha_x" value="0.09829331789100494"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.059239976016332206"/>
+      <normalised-error channel="G3" parameter="mu" value="0.00017514723160392913"/>
+      <normalised-error channel="G3" parameter="beta" value="0.04800461275691407"/>
+      <normalised-error channel="G3" parameter="tau" value="3.09056727934585e-05"/>
+      <normalised-error channel="G3" parameter="rho" value="3.090511707020035e-05"/>
+      <normalised-error channel="G3" parameter="epsilon" value="3.09053825859935e-05"/>
+      <normalised-error channel="G3" parameter="alpha_x" value="0.0982933154774336"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.05923997334631971"/>
     </table>
   </canonical>
   <noise>
@@ -7701,15 +7701,15 @@
       <parameter-errors channel="A3" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="2.7019281841308535e-06" sigma-stand="4.6526656572245175e-05" bound="1.0261954645883911e-10" sigma-bias-instability="2.7158554900582816e-05" sigma-total="5.394086847643275e-05"/>
       <parameter-errors channel="A3" parameter="alpha_x" unit="rad" sigma-noise="9.13449303818271e-08" sigma-stand="1.0444248062006583e-05" bound="2.8273416243058325e-06" sigma-canonical="1.1197913543540321e-05" sigma-bias-instability="9.673645070581964e-07" sigma-total="1.0489349625527347e-05"/>
       <parameter-errors channel="A3" parameter="alpha_z" unit="rad" sigma-noise="6.585519505659148e-08" sigma-stand="2.561573127581644e-06" bound="3.077848172345547e-06" sigma-canonical="6.739731941060207e-06" sigma-bias-instability="6.808027125921258e-07" sigma-total="2.651317809719752e-06"/>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.2017828148567454e-09" sigma-stand="1.2264489894127208e-07" bound="4.992812992636459e-13" sigma-canonical="2.1934924739073297e-08" sigma-bias-instability="3.0159046163716093e-09" sigma-total="1.2283863002757946e-07"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.3343535486259825e-08" sigma-stand="1.8772508886023765e-06" bound="5.363527563034074e-06" sigma-canonical="2.4260040778067053e-06" sigma-bias-instability="2.253238757574121e-08" sigma-total="1.877886383495212e-06"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.2017828148567454e-09" sigma-stand="1.2264489894127208e-07" bound="4.992812992636459e-13" sigma-canonical="2.189835167816798e-08" sigma-bias-instability="3.0159046163716093e-09" sigma-total="1.2283863002757946e-07"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.3343535486259825e-08" sigma-stand="1.8772508886023765e-06" bound="5.363527563034074e-06" sigma-canonical="2.4259968468426694e-06" sigma-bias-instability="2.253238757574121e-08" sigma-total="1.877886383495212e-06"/>
       <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="4.5895243978357163e-08" sigma-stand="5.22315113413271e-06" bound="5.056888569755308e-06" sigma-bias-instability="2.3884988989267667e-08" sigma-total="5.22340737795844e-06"/>
       <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="4.4637656862867304e-08" sigma-stand="8.721401311840996e-06" bound="3.3000360396154663e-10" sigma-bias-instability="2.321855571585792e-08" sigma-total="8.721546449106464e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0405667431357044e-09" sigma-stand="1.7963936414993606e-08" bound="1.4992972077254643e-14" sigma-canonical="3.870496199355165e-09" sigma-bias-instability="5.046457648471997e-10" sigma-total="1.8001123798719663e-08"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.050136605491172e-09" sigma-stand="2.6203449213281907e-08" bound="2.0282047850008834e-14" sigma-canonical="3.870493204709285e-09" sigma-bias-instability="5.096053222525142e-10" sigma-total="2.62294345182603e-08"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.1308283141499468e-09" sigma-stand="2.558400847280939e-08" bound="1.6018656973822468e-14" sigma-canonical="3.870493286343399e-09" sigma-bias-instability="5.500711068231242e-10" sigma-total="2.5614894894092917e-08"/>
-      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="5.467099099359416e-08" sigma-stand="1.0681734932262601e-05" bound="4.041787174540055e-10" sigma-canonical="1.206022495712058e-05" sigma-bias-instability="2.8437458058748814e-08" sigma-total="1.0681912692462722e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="4.589516417088713e-08" sigma-stand="5.223125406300544e-06" bound="5.056888568558995e-06" sigma-canonical="1.7168825242865908e-06" sigma-bias-instability="2.3884946707820364e-08" sigma-total="5.223381650493839e-06"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0405667431357044e-09" sigma-stand="1.7963936414993606e-08" bound="1.4992972077254643e-14" sigma-canonical="3.864042251053321e-09" sigma-bias-instability="5.046457648471997e-10" sigma-total="1.8001123798719663e-08"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.050136605491172e-09" sigma-stand="2.6203449213281907e-08" bound="2.0282047850008834e-14" sigma-canonical="3.864039251405812e-09" sigma-bias-instability="5.096053222525142e-10" sigma-total="2.62294345182603e-08"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.1308283141499468e-09" sigma-stand="2.558400847280939e-08" bound="1.6018656973822468e-14" sigma-canonical="3.864039333176127e-09" sigma-bias-instability="5.500711068231242e-10" sigma-total="2.5614894894092917e-08"/>
+      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="5.467099099359416e-08" sigma-stand="1.0681734932262601e-05" bound="4.041787174540055e-10" sigma-canonical="1.2060222775189766e-05" sigma-bias-instability="2.8437458058748814e-08" sigma-total="1.0681912692462722e-05"/>
+      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="4.589516417088713e-08" sigma-stand="5.223125406300544e-06" bound="5.056888568558995e-06" sigma-canonical="1.71687230671256e-06" sigma-bias-instability="2.3884946707820364e-08" sigma-total="5.223381650493839e-06"/>
       <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="6.152507757768235e-09" sigma-stand="1.4587659321578208e-07" bound="3.84303418371044e-13" sigma-canonical="1.9427281857818e-08" sigma-bias-instability="1.9752938206556723e-09" sigma-total="1.460196410954022e-07"/>
       <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="4.671889686720585e-08" sigma-stand="1.638103224473728e-06" bound="4.425844833880938e-06" sigma-canonical="5.685525583019419e-06" sigma-bias-instability="1.446920807537467e-08" sigma-total="1.6388331786176536e-06"/>
       <parameter-errors channel="G2" parameter="delta_1" unit="rad" sigma-noise="4.2921173870055756e-08" sigma-stand="2.058373569083452e-06" bound="4.172598482956797e-06" sigma-bias-instability="1.3403555466244365e-08" sigma-total="2.058864646441545e-06"/>
@@ -7719,15 +7719,15 @@
       <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0417929424204713e-09" sigma-stand="2.7135314614065967e-08" bound="4.031843534303432e-15" sigma-canonical="3.427966274497167e-09" sigma-bias-instability="3.4776608318587444e-10" sigma-total="2.7157532527603344e-08"/>
       <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="5.27913296694474e-08" sigma-stand="1.0666809963712756e-05" bound="3.832653711294048e-06" sigma-canonical="1.164160461294772e-05" sigma-bias-instability="1.6478437763166006e-08" sigma-total="1.0666953326295241e-05"/>
       <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="4.292117471450982e-08" sigma-stand="2.0583828817410714e-06" bound="4.1725984809057815e-06" sigma-canonical="7.016160147034826e-06" sigma-bias-instability="1.3403555700794923e-08" sigma-total="2.0588739568970645e-06"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="6.126964753404306e-09" sigma-stand="1.3107085583634924e-07" bound="6.677228679941513e-13" sigma-canonical="2.0748876800337284e-08" sigma-bias-instability="2.3213528679504018e-09" sigma-total="1.312345138517305e-07"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="4.2848643763753526e-08" sigma-stand="2.2900909888089413e-06" bound="4.410147403705262e-06" sigma-canonical="5.685543948377785e-06" sigma-bias-instability="1.6562857591257735e-08" sigma-total="2.2905516958907283e-06"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="6.126964753404306e-09" sigma-stand="1.3107085583634924e-07" bound="6.677228679941513e-13" sigma-canonical="2.074399015389581e-08" sigma-bias-instability="2.3213528679504018e-09" sigma-total="1.312345138517305e-07"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="4.2848643763753526e-08" sigma-stand="2.2900909888089413e-06" bound="4.410147403705262e-06" sigma-canonical="5.685543558135619e-06" sigma-bias-instability="1.6562857591257735e-08" sigma-total="2.2905516958907283e-06"/>
       <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="4.417450194801774e-08" sigma-stand="4.9270615923083685e-06" bound="4.157757482286497e-06" sigma-bias-instability="1.7055908599331656e-08" sigma-total="4.9272891355227755e-06"/>
       <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="4.5241650967865344e-08" sigma-stand="9.03330745321203e-06" bound="3.1185312263130903e-06" sigma-bias-instability="1.7453145665402098e-08" sigma-total="9.033437605005748e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0374677756455996e-09" sigma-stand="1.7721683019061738e-08" bound="1.4544678935038037e-14" sigma-canonical="3.6612511654967373e-09" sigma-bias-instability="4.0083012501633226e-10" sigma-total="1.7756549586074563e-08"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.1171860362884601e-09" sigma-stand="2.712484662897432e-08" bound="1.7536260086066673e-14" sigma-canonical="3.6611853625576717e-09" sigma-bias-instability="4.233888363675758e-10" sigma-total="2.7151144863372116e-08"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0280134219741554e-09" sigma-stand="2.6886145552747695e-08" bound="2.0543864893685763e-14" sigma-canonical="3.661216802162299e-09" sigma-bias-instability="3.9965784938107987e-10" sigma-total="2.6908759924527656e-08"/>
-      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="5.5407164698049414e-08" sigma-stand="1.1063025112023721e-05" bound="3.819199486784857e-06" sigma-canonical="1.1641609175620084e-05" sigma-bias-instability="2.1374758242915384e-08" sigma-total="1.1063184508244328e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="4.4174551075194836e-08" sigma-stand="4.9270934826529985e-06" bound="4.157757481928698e-06" sigma-canonical="7.016231246970229e-06" sigma-bias-instability="1.705592687856001e-08" sigma-total="4.927321024898423e-06"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0374677756455996e-09" sigma-stand="1.7721683019061738e-08" bound="1.4544678935038037e-14" sigma-canonical="3.6603888411824983e-09" sigma-bias-instability="4.0083012501633226e-10" sigma-total="1.7756549586074563e-08"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.1171860362884601e-09" sigma-stand="2.712484662897432e-08" bound="1.7536260086066673e-14" sigma-canonical="3.660323022741123e-09" sigma-bias-instability="4.233888363675758e-10" sigma-total="2.7151144863372116e-08"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0280134219741554e-09" sigma-stand="2.6886145552747695e-08" bound="2.0543864893685763e-14" sigma-canonical="3.6603544697525795e-09" sigma-bias-instability="3.9965784938107987e-10" sigma-total="2.6908759924527656e-08"/>
+      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="5.5407164698049414e-08" sigma-stand="1.1063025112023721e-05" bound="3.819199486784857e-06" sigma-canonical="1.1641608889762867e-05" sigma-bias-instability="2.1374758242915384e-08" sigma-total="1.1063184508244328e-05"/>
+      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="4.4174551075194836e-08" sigma-stand="4.9270934826529985e-06" bound="4.157757481928698e-06" sigma-canonical="7.016230930740778e-06" sigma-bias-instability="1.705592687856001e-08" sigma-total="4.927321024898423e-06"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="0.021811040431043354" current="2e-05" limiting-channel="A2" limiting-parameter="mu"/>

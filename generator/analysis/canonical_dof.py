@@ -31,6 +31,7 @@ from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonica
 from strapcal.analysis.plan_design import rate_immune
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.collect import Collected
+from strapcal.fit.offset_variance import offset_dof, offset_variance
 from strapcal.results.coverage import coverage_factor, effective_dof, stated_dof
 from strapcal.service import ServiceFile
 
@@ -45,26 +46,40 @@ def _offset_errors(
     """The canonical budget with only the Type A offsets as the means' σ; None where
     no channel's offset is Type A."""
     by_id = {f.channel: f for f in fits}
-    b = np.array(
-        [
-            by_id[c.id].position_bias
-            if c.id in by_id and math.isfinite(by_id[c.id].bias_dof)
-            else 0.0
-            for c in service.device.channels
-        ]
-    )
-    if not np.any(b > 0):
-        return None
+    acc = data.accumulator
     names = [p.position for p in (*subset.static, *subset.dynamic)]
+    # each mean's Type A offset (strapcal.fit.offset_variance): 0 where Type B
+    b = {
+        n: np.array(
+            [
+                math.sqrt(offset_variance(f, n, acc.position(n).count))
+                if (f := by_id.get(c.id)) is not None and math.isfinite(offset_dof(f, n))
+                else 0.0
+                for c in service.device.channels
+            ]
+        )
+        for n in names
+    }
+    if not any(np.any(v > 0) for v in b.values()):
+        return None
     return canonical_errors(
         service.device,
         rate_immune(service).stand,
         subset,
         result,
-        {n: b for n in names},
+        b,
         angle_errors=service.stand.error_model,  # type: ignore[arg-type]
         rates_used=data.realised_rate or None,
     )
+
+
+def _canonical_offset_dof(fit: ChannelFit, subset: CanonicalSubset) -> float:
+    """ν of the canonical means' Type A offset: the fit's `bias_dof`, or with length
+    groups the smallest ν of the groups the canonical positions fall in (their means'
+    offsets are not split by group here: the smallest is the conservative choice,
+    GUM 4.3)."""
+    nus = [offset_dof(fit, p.position) for p in (*subset.static, *subset.dynamic)]
+    return min(nus, default=math.inf)
 
 
 def _correction_offsets(
@@ -112,7 +127,8 @@ def with_coverage(
     channels = []
     for ch, err in zip(section.channels, offsets.channels):
         fit = by_id.get(ch.channel)
-        if fit is None or not math.isfinite(fit.bias_dof):
+        nu_b = _canonical_offset_dof(fit, subset) if fit is not None else math.inf
+        if fit is None or not math.isfinite(nu_b):
             channels.append(ch)
             continue
         part = {p.name: p.sigma_noise for p in err.physical}
@@ -129,7 +145,7 @@ def with_coverage(
             if not all(math.isfinite(x) for x in (ub, uw, rest)):
                 params.append(p)
                 continue
-            nu = effective_dof([ub, uw, rest], [fit.bias_dof, fit.noise_dof, math.inf])
+            nu = effective_dof([ub, uw, rest], [nu_b, fit.noise_dof, math.inf])
             params.append(
                 dataclasses.replace(
                     p, coverage_factor=coverage_factor(nu), effective_dof=stated_dof(nu)

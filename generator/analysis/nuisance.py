@@ -207,6 +207,7 @@ def estimate_stand(
             noise_covariance=joint.noise_parts[n],
             correlated_covariance=joint.bias_parts[n],
             bias_parts=None,  # the joint fit's one offset σ (nuisance_bias)
+            offset_shares=None,
             positions=rows,
         )
     sd = np.sqrt(np.diag(joint.offsets_cov))

@@ -80,6 +80,7 @@ def position_mean_sigmas(
     subset: CanonicalSubset,
     bias: Mapping[str, float] | None = None,
     process: Mapping[str, tuple[float, float]] | None = None,
+    shares: Mapping[str, Mapping[str, tuple[float, float]]] | None = None,
 ) -> dict[str, np.ndarray]:
     """1σ of each canonical position's mean (C,), reading units: the noise curve at its
     dwell and, in quadrature, the bias instability, which a dwell short of its
@@ -87,7 +88,9 @@ def position_mean_sigmas(
     `bias` channel → σ (reading units; the regression's, the larger of data and
     datasheet, with the quantisation floor), else the datasheet's. `process` channel →
     (that σ's quantisation part q, τ_c·f_s samples): with a finite τ_c the mean keeps
-    w·B² ⊕ q², w = φ(T·f_s/(τ_c·f_s)) of its dwell T (strapcal.fit.bias_process)."""
+    w·B² ⊕ q², w = φ(T·f_s/(τ_c·f_s)) of its dwell T (strapcal.fit.bias_process).
+    `shares` channel → position → (variance of its mean offset, ν): the regression's
+    length groups (strapcal.analysis.bias_length), in place of both for that channel."""
     got = dict(bias or {})
     b = np.array(
         [got.get(ch.id, ch.bias_instability / abs(ch.scale)) for ch in service.device.channels]
@@ -104,6 +107,12 @@ def position_mean_sigmas(
             w = mean_share(p.source.duration * fs / samples)
             kept = float(kept_variance(float(b[j]), q, w))
             out[p.position][j] = math.sqrt(sigmas[p.position][j] ** 2 + kept)
+    for cid, by_position in (shares or {}).items():
+        j = ids.index(cid)
+        for p in (*subset.static, *subset.dynamic):
+            if p.position in by_position:
+                kept = by_position[p.position][0]
+                out[p.position][j] = math.sqrt(sigmas[p.position][j] ** 2 + kept)
     return out
 
 
@@ -148,6 +157,7 @@ def run_canonical(
             subset,
             {f.channel: f.position_bias for f in fits},
             {f.channel: (f.quantisation, f.correlation_samples) for f in fits},
+            {f.channel: f.offset_shares for f in fits if f.offset_shares is not None},
         ),
         angle_errors=service.stand.error_model,  # type: ignore[arg-type]
         rates_used=rates,

@@ -183,8 +183,12 @@ def _combine_one(
             shares, groups = by_length.shares, by_length.records
             v = base + shares[[where_acc[r.position] for r in rows]] - fit.quantisation**2
     correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b, shares)
-    parts = None
+    parts, offsets = None, None
     if by_length is not None and shares is by_length.shares:  # each group's part, its ν
+        offsets = {
+            p: (float(shares[j]), float(by_length.dof[by_length.group[j]]))
+            for j, p in enumerate(acc.positions)
+        }
         parts = tuple(
             (
                 position_bias_covariance(
@@ -218,6 +222,7 @@ def _combine_one(
         noise_dof=white_dof(counts),
         bias_dof=bias_dof,
         bias_parts=parts,
+        offset_shares=offsets,
     )
     found = Uncertainty(fit.channel, bias_data, bias, adequacy, st.total, note, tau, source, groups)
     return new, found

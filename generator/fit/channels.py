@@ -9,7 +9,7 @@ differences, and a per-position residual summary with outlier flags.
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Iterable, Sequence
+from collections.abc import Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -121,6 +121,9 @@ class ChannelFit:
     # (strapcal.analysis.bias_length): `correlated_covariance` split by group, each
     # part with its ν (inf where the datasheet floor is used); None: one offset σ
     bias_parts: tuple[tuple[np.ndarray, float], ...] | None = None
+    # …and per accumulator position (name) the variance of its mean offset those
+    # groups give it (reading units², bias ⊕ quantisation) with that group's ν
+    offset_shares: Mapping[str, tuple[float, float]] | None = None
     # τ_c·f_s the bias weights used (samples, strapcal.fit.bias_process; inf: w = 1)
     correlation_samples: float = math.inf
 

@@ -35,7 +35,6 @@ u_stand of a corrected value is propagated jointly
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -44,9 +43,9 @@ from strapcal.analysis.canonical.derivatives import canonical_formulas, physical
 from strapcal.analysis.canonical.formulas import PHYSICAL_NAMES, STAND_NAMES, alpha_x_fallback
 from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset
-from strapcal.fit.bias_process import kept_variance, mean_share
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.collect import Collected
+from strapcal.fit.offset_variance import offset_variance
 from strapcal.model.reference_row import LINEAR, fold_matrix
 from strapcal.service import ServiceFile
 from strapcal.service.features import INPUTS, linear_features, parse_feature
@@ -124,7 +123,7 @@ def higher_degree_parts(
             {n: v[nl] for n, v in removed.items()},
             np.asarray(fit.coefficients, dtype=float)[nl],
             _noise_covariance(fit)[np.ix_(nl, nl)],
-            {n: _shared(fit, acc.position(n).count, v)[nl] for n, v in phi.items()},
+            {n: _shared(fit, n, acc.position(n).count, v)[nl] for n, v in phi.items()},
         )
     return out
 
@@ -153,17 +152,15 @@ def _noise_covariance(fit: ChannelFit) -> np.ndarray:
     return np.asarray(fit.noise_covariance + fit.correlated_covariance, dtype=float)
 
 
-def _shared(fit: ChannelFit, count: int, phi: np.ndarray) -> np.ndarray:
-    """Cov(Ȳ_k, K̂) of a position with `count` samples and mean features `phi` (SI):
-    the mean Ȳ_k = (1/n_k)·Σ_{i∈k} y_i and K̂ = (XᵀX)⁻¹·Σ_i φ_i·y_i share the white
-    noise, σ_w²·(XᵀX)⁻¹·φ̄_k, and the position's constant offset (bias instability ⊕
-    quantisation floor, `position_bias`), σ_b²·n_k·(XᵀX)⁻¹·φ̄_k."""
+def _shared(fit: ChannelFit, name: str, count: int, phi: np.ndarray) -> np.ndarray:
+    """Cov(Ȳ_k, K̂) of position `name` with `count` samples and mean features `phi`
+    (SI): the mean Ȳ_k = (1/n_k)·Σ_{i∈k} y_i and K̂ = (XᵀX)⁻¹·Σ_i φ_i·y_i share the
+    white noise, σ_w²·(XᵀX)⁻¹·φ̄_k, and the position's offset (bias instability ⊕
+    quantisation floor as the fit's covariance has it, strapcal.fit.offset_variance),
+    σ_b²·n_k·(XᵀX)⁻¹·φ̄_k."""
     if fit.inverse is None or not np.isfinite(fit.noise_sigma):
         return np.zeros_like(phi)
-    offset = fit.position_bias**2
-    if not math.isinf(fit.correlation_samples):  # a Gauss–Markov bias keeps w·B² ⊕ q²
-        w = mean_share(count / fit.correlation_samples)
-        offset = float(kept_variance(fit.position_bias, fit.quantisation, w))
+    offset = offset_variance(fit, name, count)
     return (fit.noise_sigma**2 + count * offset) * (fit.inverse @ phi)
 
 
