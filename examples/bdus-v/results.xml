@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="61bee64d672fa22642d5c27b16f4f5c07a5e855d99511c2679c854004078e10b">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="72561be20be7d65c1fc8b2cb3d3072980f9b68796b1cb9211e91ffb5e4621f9d">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8">
     <service-file path="service.xml" sha256="f6511ab2134f2cbe1411ee257a603a28f69730c10e938cd7b766b365fbfa8e86"/>
     <raw-files>
@@ -1466,10 +1466,10 @@
           <canonical-parameter name="beta" value="1.9999142277526342e-06" sigma-noise="2.197969886599669e-13" sigma-stand="1.4832413910219354e-11" sigma-total="1.483407374207485e-11" unit="rad/s per reading unit" sigma-model="3.298412664308281e-13" formula-value="1.9996278299308222e-06" sigma-noise-corrected="2.2190399105463498e-13" coverage-factor="2.0">
             <stand-contributions>3.1554436208840475e-35 9.919140595745195e-21 1.4459492842219516e-11 7.073548841978767e-20 7.007781649424479e-21 2.1726391549895177e-12 2.0279149192053522e-12 1.4459492842219514e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="-1.0066858761848675e-08" sigma-noise="1.4609576534021752e-08" sigma-stand="6.183215857260241e-11" sigma-total="1.4609707363211052e-08" unit="rad/s/(m/s^2)" sigma-model="1.0111741289088807e-12" formula-value="-1.0944854423212579e-08" sigma-noise-corrected="1.460957651757331e-08" coverage-factor="2.15" effective-dof="18.511558812424045">
+          <canonical-parameter name="tau" value="-1.0066858761848675e-08" sigma-noise="1.4609576534021752e-08" sigma-stand="6.183215857260241e-11" sigma-total="1.4609707363211052e-08" unit="rad/s/(m/s^2)" sigma-model="1.0111741289088807e-12" formula-value="-1.0944854423212579e-08" sigma-noise-corrected="1.460957651757331e-08" coverage-factor="2.15" effective-dof="18.51155881242404">
             <stand-contributions>2.051212520956338e-14 8.421833118793502e-12 4.4329070196748576e-11 2.0267882777895557e-11 7.165339221502376e-12 3.4492888784253094e-11 1.0755578814059688e-11 4.432907019674857e-12</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="1.4968195892065897e-09" sigma-noise="1.4609576534029723e-08" sigma-stand="3.317499866887829e-11" sigma-total="1.4609614184610633e-08" unit="rad/s/(m/s^2)" sigma-model="1.0888994013862965e-12" formula-value="1.6508964063213563e-09" sigma-noise-corrected="1.4609576518251292e-08" coverage-factor="2.15" effective-dof="18.511086562132874">
+          <canonical-parameter name="rho" value="1.4968195892065897e-09" sigma-noise="1.4609576534029723e-08" sigma-stand="3.317499866887829e-11" sigma-total="1.4609614184610633e-08" unit="rad/s/(m/s^2)" sigma-model="1.0888994013862965e-12" formula-value="1.6508964063213563e-09" sigma-noise-corrected="1.4609576518251292e-08" coverage-factor="2.15" effective-dof="18.51108656213287">
             <stand-contributions>3.0499038037854124e-15 3.744572143679626e-21 7.084214732243948e-12 1.67793862092332e-20 9.479325965303527e-12 2.5637823689825393e-11 1.7399337450456148e-11 7.084214732243947e-13</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="epsilon" value="-3.1503260548588322e-09" sigma-noise="1.4609576534017947e-08" sigma-stand="4.753152438747828e-11" sigma-total="1.4609653838624732e-08" unit="rad/s/(m/s^2)" sigma-model="1.0650247517627743e-12" formula-value="-3.0163272131675718e-09" sigma-noise-corrected="1.460957651811413e-08" coverage-factor="2.15" effective-dof="18.511287536345616">

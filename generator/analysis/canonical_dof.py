@@ -13,7 +13,11 @@ higher-degree coefficients it removes (A·C_b·Aᵀ, C_b the fit's position-cons
 covariance of them) and their covariance with the means (−2·Ay·Cov_b(Ȳ, K̂)·Aᵀ, the
 offset's n_k·σ_b²·(XᵀX)⁻¹·φ̄_k); both come from the same correction budget run with the
 white noise set to zero, and join the offset share (GUM 5.2.2); the corrected value's
-white part is the rest of its noise.
+white part is the rest of its noise. Where the regression gives each length group of
+positions its own offset variance (strapcal.analysis.bias_length), the means' offset
+share is taken per group, each with its ν, and combined by Welch–Satterthwaite; a
+corrected value's whole offset share (means and correction together) then takes the
+means' combined ν.
 """
 
 from __future__ import annotations
@@ -36,50 +40,50 @@ from strapcal.results.coverage import coverage_factor, effective_dof, stated_dof
 from strapcal.service import ServiceFile
 
 
+def _classes(fit: ChannelFit | None, names: Sequence[str]) -> list[float]:
+    """The distinct finite ν of the canonical positions' offsets in `fit` (one per
+    length group, strapcal.fit.offset_variance; one at most without groups)."""
+    if fit is None:
+        return []
+    return sorted({nu for n in names if math.isfinite(nu := offset_dof(fit, n))})
+
+
 def _offset_errors(
     service: ServiceFile,
     data: Collected,
     result: CanonicalResult,
     fits: Sequence[ChannelFit],
     subset: CanonicalSubset,
-) -> CanonicalErrors | None:
-    """The canonical budget with only the Type A offsets as the means' σ; None where
-    no channel's offset is Type A."""
+) -> list[CanonicalErrors]:
+    """The canonical budget with only the Type A offsets as the means' σ, one budget
+    per class of ν (`_classes`: the j-th class of each channel in budget j); empty
+    where no channel's offset is Type A. `canonical_errors` is linear in the means'
+    variances, so the budgets' parts add to the offsets' whole share."""
     by_id = {f.channel: f for f in fits}
     acc = data.accumulator
     names = [p.position for p in (*subset.static, *subset.dynamic)]
-    # each mean's Type A offset (strapcal.fit.offset_variance): 0 where Type B
-    b = {
-        n: np.array(
-            [
-                math.sqrt(offset_variance(f, n, acc.position(n).count))
-                if (f := by_id.get(c.id)) is not None and math.isfinite(offset_dof(f, n))
-                else 0.0
-                for c in service.device.channels
-            ]
+    classes = [_classes(by_id.get(c.id), names) for c in service.device.channels]
+    out = []
+    for j in range(max((len(k) for k in classes), default=0)):
+        b = {n: np.zeros(len(classes)) for n in names}
+        for i, c in enumerate(service.device.channels):
+            if j < len(classes[i]):
+                f = by_id[c.id]
+                for n in names:
+                    if offset_dof(f, n) == classes[i][j]:
+                        b[n][i] = math.sqrt(offset_variance(f, n, acc.position(n).count))
+        out.append(
+            canonical_errors(
+                service.device,
+                rate_immune(service).stand,
+                subset,
+                result,
+                b,
+                angle_errors=service.stand.error_model,  # type: ignore[arg-type]
+                rates_used=data.realised_rate or None,
+            )
         )
-        for n in names
-    }
-    if not any(np.any(v > 0) for v in b.values()):
-        return None
-    return canonical_errors(
-        service.device,
-        rate_immune(service).stand,
-        subset,
-        result,
-        b,
-        angle_errors=service.stand.error_model,  # type: ignore[arg-type]
-        rates_used=data.realised_rate or None,
-    )
-
-
-def _canonical_offset_dof(fit: ChannelFit, subset: CanonicalSubset) -> float:
-    """ν of the canonical means' Type A offset: the fit's `bias_dof`, or with length
-    groups the smallest ν of the groups the canonical positions fall in (their means'
-    offsets are not split by group here: the smallest is the conservative choice,
-    GUM 4.3)."""
-    nus = [offset_dof(fit, p.position) for p in (*subset.static, *subset.dynamic)]
-    return min(nus, default=math.inf)
+    return out
 
 
 def _correction_offsets(
@@ -120,32 +124,37 @@ def with_coverage(
         service.plan, service.stand, require_turning=needs_turning, source=service.path
     )
     offsets = _offset_errors(service, data, result, fits, subset)
-    if offsets is None:
+    if not offsets:
         return section
     corrections = _correction_offsets(service, data, result, fits, subset, t_ref)
     by_id = {f.channel: f for f in fits}
+    names = [p.position for p in (*subset.static, *subset.dynamic)]
     channels = []
-    for ch, err in zip(section.channels, offsets.channels):
+    for i, ch in enumerate(section.channels):
         fit = by_id.get(ch.channel)
-        nu_b = _canonical_offset_dof(fit, subset) if fit is not None else math.inf
-        if fit is None or not math.isfinite(nu_b):
+        nus = _classes(fit, names)
+        if fit is None or not nus:
             channels.append(ch)
             continue
-        part = {p.name: p.sigma_noise for p in err.physical}
+        parts = [{p.name: p.sigma_noise for p in o.channels[i].physical} for o in offsets]
         params = []
         for p in ch.parameters:
-            ub = part.get(p.name, 0.0)
+            ub = [parts[j].get(p.name, 0.0) for j in range(len(nus))]
+            nu_b = effective_dof(ub, nus)  # the means' offsets, by class (GUM G.2b)
+            nus_p = nus
             noise = p.sigma_noise if p.sigma_noise_corrected is None else p.sigma_noise_corrected
             if p.sigma_noise_corrected is not None:  # the correction's offset share too
                 u_c, cov = corrections.get(ch.channel, {}).get(p.name, (0.0, 0.0))
-                if math.isfinite(u_c) and math.isfinite(cov):
-                    ub = math.sqrt(max(ub**2 + u_c**2 + cov, 0.0))  # GUM 5.2.2
-            uw = math.sqrt(max(noise**2 - ub**2, 0.0))
-            rest = math.sqrt(max(p.sigma_total**2 - ub**2 - uw**2, 0.0))
-            if not all(math.isfinite(x) for x in (ub, uw, rest)):
+                if math.isfinite(u_c) and math.isfinite(cov):  # GUM 5.2.2, the means' ν_b
+                    ub = [math.sqrt(max(sum(u**2 for u in ub) + u_c**2 + cov, 0.0))]
+                    nus_p = [nu_b]
+            known = sum(u**2 for u in ub)
+            uw = math.sqrt(max(noise**2 - known, 0.0))
+            rest = math.sqrt(max(p.sigma_total**2 - known - uw**2, 0.0))
+            if not all(math.isfinite(x) for x in (*ub, uw, rest)):
                 params.append(p)
                 continue
-            nu = effective_dof([ub, uw, rest], [nu_b, fit.noise_dof, math.inf])
+            nu = effective_dof([*ub, uw, rest], [*nus_p, fit.noise_dof, math.inf])
             params.append(
                 dataclasses.replace(
                     p, coverage_factor=coverage_factor(nu), effective_dof=stated_dof(nu)
