@@ -12,21 +12,19 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
+from draw_conditioned import calibrated
 from montecarlo import varied_truth
 from strapcal.analysis.montecarlo.runs import make_context
 from strapcal.analysis.plan_design import plan_design
 from strapcal.analysis.stand_covariance import stand_covariance
 from strapcal.cli.demo import example_file
 from strapcal.fit.assemble import physical_parameters
-from strapcal.fit.channels import fit_channels, uses_temperature
-from strapcal.fit.collect import collect
-from strapcal.fit.tick_steps import with_tick_steps
+from strapcal.fit.channels import uses_temperature
 from strapcal.model.kinematics import StandErrors
 from strapcal.model.physical import NAMES
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service.features import parse_feature
 from strapcal.service.loader import load_service_file
-from strapcal.simulate.inmemory import simulated_raw
 from strapcal.simulate.truth import load_truth
 
 ex = sys.argv[1] if len(sys.argv) > 1 else "bdus-d"
@@ -38,12 +36,8 @@ acc = sf.stand.accuracy
 
 
 def run(stand):
-    t = dataclasses.replace(truth, stand=stand, position_stand={})
-    raw = simulated_raw(sf, t, 1, noise=False, quantise=False)
-    data = collect(sf, raw, list(ctx.specs), quiet=True)
-    specs = with_tick_steps(list(ctx.specs), data)
-    static = [p.name for p in sf.plan.positions if p.kind == "static"]
-    fits = fit_channels(data.accumulator, specs, 0, sf.path, static)
+    """(data, fits) of a noise-free calibration with the common stand errors `stand`."""
+    _, fits, data = calibrated(ctx, truth, stand, noise=False)
     return data, fits
 
 

@@ -35,7 +35,7 @@ from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonica
 from strapcal.analysis.plan_design import rate_immune
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.collect import Collected
-from strapcal.fit.offset_variance import offset_dof, offset_variance
+from strapcal.fit.offset_variance import offset_variance, position_dof
 from strapcal.results.coverage import coverage_factor, effective_dof, stated_dof
 from strapcal.service import ServiceFile
 
@@ -45,7 +45,7 @@ def _classes(fit: ChannelFit | None, names: Sequence[str]) -> list[float]:
     length group, strapcal.fit.offset_variance; one at most without groups)."""
     if fit is None:
         return []
-    return sorted({nu for n in names if math.isfinite(nu := offset_dof(fit, n))})
+    return sorted({nu for n in names if math.isfinite(nu := position_dof(fit, n))})
 
 
 def _offset_errors(
@@ -70,7 +70,7 @@ def _offset_errors(
             if j < len(classes[i]):
                 f = by_id[c.id]
                 for n in names:
-                    if offset_dof(f, n) == classes[i][j]:
+                    if position_dof(f, n) == classes[i][j]:
                         b[n][i] = math.sqrt(offset_variance(f, n, acc.position(n).count))
         out.append(
             canonical_errors(

@@ -49,7 +49,12 @@ from strapcal.analysis.dof import moments_dof, offset_dof, white_dof
 from strapcal.analysis.plan_design import PlanDesign, plan_design
 from strapcal.analysis.stand_covariance import stand_covariance
 from strapcal.analysis.within_position import within_position_var
-from strapcal.fit.bias_process import bias_weights, position_bias_covariance, position_variances
+from strapcal.fit.bias_process import (
+    bias_weights,
+    position_bias_covariance,
+    position_bias_parts,
+    position_variances,
+)
 from strapcal.fit.channels import ChannelFit, ChannelSpec, uses_temperature
 from strapcal.fit.collect import Collected
 from strapcal.fit.position_flags import reflag
@@ -109,6 +114,7 @@ def _combine_one(
 ) -> tuple[ChannelFit, Uncertainty]:
     acc = data.accumulator
     feats = tuple(parse_feature(f) for f in fit.features)
+    cols, inverse = acc.columns(feats), _inverse(fit)
     where = f"channel {fit.channel}"
     st = stand_covariance(service, design, feats, fit.coefficients, where, fit.fixed)
     index = {p.name: k for k, p in enumerate(service.plan.positions)}
@@ -130,8 +136,8 @@ def _combine_one(
     ks = k[static]
     model = static_model(
         acc,
-        acc.columns(feats),
-        _inverse(fit),
+        cols,
+        inverse,
         [r.position for r, s in zip(rows, static) if s],
         (white, n[static]),
         fit.quantisation,
@@ -168,8 +174,8 @@ def _combine_one(
         stand_rows = (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)])
         by_length = data_shares(
             acc,
-            acc.columns(feats),
-            _inverse(fit),
+            cols,
+            inverse,
             [r.position for r in rows],
             (white, n),
             fit.quantisation,
@@ -182,26 +188,15 @@ def _combine_one(
         if by_length is not None and not np.all(by_length.shares == shares):
             shares, groups = by_length.shares, by_length.records
             v = base + shares[[where_acc[r.position] for r in rows]] - fit.quantisation**2
-    correlated = position_bias_covariance(acc, acc.columns(feats), _inverse(fit), b, shares)
+    correlated = position_bias_covariance(acc, cols, inverse, b, shares)
     parts, offsets = None, None
     if by_length is not None and shares is by_length.shares:  # each group's part, its ν
         offsets = {
             p: (float(shares[j]), float(by_length.dof[by_length.group[j]]))
             for j, p in enumerate(acc.positions)
         }
-        parts = tuple(
-            (
-                position_bias_covariance(
-                    acc,
-                    acc.columns(feats),
-                    _inverse(fit),
-                    b,
-                    np.where(by_length.group == j, shares, 0.0),
-                ),
-                float(nu),
-            )
-            for j, nu in enumerate(by_length.dof)
-        )
+        split = position_bias_parts(acc, cols, inverse, shares, by_length.group)
+        parts = tuple((C, float(nu)) for C, nu in zip(split, by_length.dof))
     dof = P - F
     if dof > 0:
         t = float(np.sum(rbar**2 / v))

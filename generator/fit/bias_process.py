@@ -78,6 +78,31 @@ def bias_weights(acc: Accumulator, correlation_samples: float) -> np.ndarray | N
     return position_weights(counts, correlation_samples)
 
 
+def _middle(acc: Accumulator, cols: np.ndarray, inverse: np.ndarray) -> np.ndarray:
+    """(F, Q) (XᵀX)⁻¹·s_p for every accumulator position p, s_p = Σ_{i∈p} φ_i (SI)."""
+    scale = acc.feature_scale[cols]
+    sums = np.array(
+        [acc.position(p).count * acc.position(p).mean[cols] * scale for p in acc.positions]
+    )
+    return inverse @ sums.T
+
+
+def position_bias_parts(
+    acc: Accumulator,
+    cols: np.ndarray,
+    inverse: np.ndarray,
+    variances: np.ndarray,
+    group: np.ndarray,
+) -> list[np.ndarray]:
+    """`position_bias_covariance` with per-position `variances` split by `group` (each
+    accumulator position's index 0…J−1): the J parts, which add to the whole."""
+    middle = _middle(acc, cols, inverse)
+    return [
+        (middle * np.where(group == j, variances, 0.0)) @ middle.T
+        for j in range(int(group.max()) + 1)
+    ]
+
+
 def position_bias_covariance(
     acc: Accumulator,
     cols: np.ndarray,
@@ -94,11 +119,7 @@ def position_bias_covariance(
     accumulator position, fit.bias_process) puts each position's own v_p for σ_b²."""
     if sigma_b == 0.0:
         return np.zeros_like(inverse)
-    scale = acc.feature_scale[cols]
-    sums = np.array(
-        [acc.position(p).count * acc.position(p).mean[cols] * scale for p in acc.positions]
-    )
-    middle = inverse @ sums.T
+    middle = _middle(acc, cols, inverse)
     if isinstance(variances, np.ndarray):
         return (middle * variances) @ middle.T
     return sigma_b**2 * (middle @ middle.T)

@@ -28,7 +28,7 @@ def offset_variance(fit: ChannelFit, position: str, count: int) -> float:
     return fit.position_bias**2
 
 
-def offset_dof(fit: ChannelFit, position: str) -> float:
+def position_dof(fit: ChannelFit, position: str) -> float:
     """ν of that variance: its length group's where the groups are used, else the
     fit's `bias_dof` (inf: Type B)."""
     if fit.offset_shares is not None and position in fit.offset_shares:
