@@ -32,6 +32,7 @@ from strapcal.analysis.canonical.correction import correction_sigma, higher_degr
 from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors
 from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
+from strapcal.analysis.canonical_group_offsets import GroupOffsets, group_offsets
 from strapcal.analysis.plan_design import rate_immune
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.collect import Collected
@@ -124,7 +125,8 @@ def with_coverage(
         service.plan, service.stand, require_turning=needs_turning, source=service.path
     )
     offsets = _offset_errors(service, data, result, fits, subset)
-    if not offsets:
+    grouped = group_offsets(service, data, result, fits, subset, t_ref)
+    if not offsets and not grouped:
         return section
     corrections = _correction_offsets(service, data, result, fits, subset, t_ref)
     by_id = {f.channel: f for f in fits}
@@ -132,6 +134,9 @@ def with_coverage(
     channels = []
     for i, ch in enumerate(section.channels):
         fit = by_id.get(ch.channel)
+        if fit is not None and ch.channel in grouped:  # by length group, correction too
+            channels.append(_by_group(ch, grouped[ch.channel], fit.noise_dof))
+            continue
         nus = _classes(fit, names)
         if fit is None or not nus:
             channels.append(ch)
@@ -162,3 +167,29 @@ def with_coverage(
             )
         channels.append(dataclasses.replace(ch, parameters=tuple(params)))
     return dataclasses.replace(section, channels=tuple(channels))
+
+
+def _by_group(ch: R.CanonicalChannel, groups: GroupOffsets, nu_w: float) -> R.CanonicalChannel:
+    """`ch` with each parameter's ν_eff and k from its offset shares by length group
+    (strapcal.analysis.canonical_group_offsets): u_c⁴/ν_eff = Σ_j (c_j·ŝ_j²)²/ν_j +
+    u_w⁴/ν_w (GUM G.2b), u_w² the noise part less the offset share; a parameter whose
+    shares are not all finite keeps its k."""
+    params = []
+    for p in ch.parameters:
+        shares = groups.shares.get(p.name)
+        noise = p.sigma_noise if p.sigma_noise_corrected is None else p.sigma_noise_corrected
+        if shares is None or not all(math.isfinite(x) for x in shares):
+            params.append(p)
+            continue
+        uw2 = max(noise**2 - groups.total(p.name), 0.0)
+        den = groups.denominator(p.name) + (uw2**2 / nu_w if math.isfinite(nu_w) else 0.0)
+        nu = math.inf if den <= 0.0 else p.sigma_total**4 / den
+        if not nu > 0.0:  # a zero or undefined σ_total: nothing to state
+            params.append(p)
+            continue
+        params.append(
+            dataclasses.replace(
+                p, coverage_factor=coverage_factor(nu), effective_dof=stated_dof(nu)
+            )
+        )
+    return dataclasses.replace(ch, parameters=tuple(params))
