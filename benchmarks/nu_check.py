@@ -57,7 +57,9 @@ def nu_band(s2: np.ndarray, boot: int, rng: np.random.Generator) -> tuple[float,
     """The 2.5–97.5 % bootstrap band of `nu_mc(s2)` over `boot` resamples of the runs."""
     n = len(s2)
     vals = np.array([nu_mc(s2[rng.integers(0, n, n)]) for _ in range(boot)])
-    return float(np.quantile(vals, 0.025)), float(np.quantile(vals, 0.975))
+    vals = np.where(np.isinf(vals), 2.0 * CUT, vals)  # ∞ sorts last; read back as ∞
+    lo, hi = (float(np.quantile(vals, q)) for q in (0.025, 0.975))
+    return (math.inf if lo > CUT else lo), (math.inf if hi > CUT else hi)
 
 
 def printed_nu(k: np.ndarray) -> np.ndarray:
@@ -100,7 +102,8 @@ def rows_of(ctx, notes, runs, seed, boot):  # type: ignore[no-untyped-def]
                 lo, hi = nu_band(s2, boot, rng)
                 pn = printed_nu(kk)
                 z = np.abs(e) / sg
-                harm = 1.0 / float(np.mean(1.0 / pn))
+                inv = float(np.mean(1.0 / pn))
+                harm = math.inf if inv == 0.0 else 1.0 / inv
                 rows.append(
                     dict(
                         meth=method[:3],

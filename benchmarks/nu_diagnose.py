@@ -22,7 +22,8 @@ from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
-from strapcal.analysis import bias_length, canonical_dof
+from strapcal.analysis import bias_length, canonical_dof, uncertainty
+from strapcal.analysis.floor_dof import floored_dof
 from strapcal.analysis.montecarlo.runs import one_run, run_seeds
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -30,6 +31,17 @@ from montecarlo_chunked import _context  # noqa: E402
 
 GROUPS: dict = defaultdict(list)  # (run, call) → LengthGroups
 WS: list = []  # (parts, dofs) of every canonical_dof effective_dof call
+USED: list = []  # per data_shares call: (datasheet, quantisation, LengthShares)
+
+
+def _record_used(orig):  # type: ignore[no-untyped-def]
+    def wrapped(*a, **k):  # type: ignore[no-untyped-def]
+        out = orig(*a, **k)
+        if out is not None:
+            USED.append((a[-1], a[5], out))
+        return out
+
+    return wrapped
 
 
 def _record_groups(orig):  # type: ignore[no-untyped-def]
@@ -59,13 +71,17 @@ def main() -> None:
     args = ap.parse_args()
     ctx, _ = _context(args.example, args.shipped)
     bias_length.grouped_variances = _record_groups(bias_length.grouped_variances)  # type: ignore[assignment]
+    uncertainty.data_shares = _record_used(uncertainty.data_shares)  # type: ignore[assignment]
     canonical_dof.effective_dof = _record_ws(canonical_dof.effective_dof)  # type: ignore[assignment]
     per_run = []
     ws_runs = []
+    used_runs = []
     for k, s in enumerate(run_seeds(args.seed, args.runs)):
         GROUPS["current"] = []
         WS.clear()
+        USED.clear()
         one_run(ctx, s)
+        used_runs.append(list(USED))
         per_run.append([g for g in GROUPS["current"] if g is not None])
         ws_runs.append(list(WS))
         print(f"run {k} done", file=sys.stderr, flush=True)
@@ -87,6 +103,32 @@ def main() -> None:
                 f"ν of the spread {nu_spread:.1f}, Fisher ν median {np.median(dof[:, j]):.1f} "
                 f"(min {np.min(dof[:, j]):.1f}, max {np.max(dof[:, j]):.1f}), ŝ²=0 in "
                 f"{100 * zero:.0f} %"
+            )
+    print(
+        "-- the variance used v = max(ŝ², σ_ds²) + q² per group: ν of its spread over the"
+        " runs; the code's ν (median, share of runs at ∞); the floored law's ν (median)"
+    )
+    for c in range(min(len(r) for r in used_runs)):
+        ds, q, first = used_runs[0][c]
+        for j in range(len(first.records)):
+            v, code, flo = [], [], []
+            for ir, r in enumerate(used_runs):
+                dsr, qr, sh = r[c]
+                rec = sh.records[j]
+                v.append(rec.sigma**2 + qr**2)
+                code.append(rec.dof)
+                s2 = rec.sigma_data**2
+                g = per_run[ir][c]
+                flo.append(floored_dof(s2, float(g.dof[j]), dsr**2, qr**2))
+            v = np.array(v)
+            nu_sp = 2 * np.mean(v) ** 2 / np.var(v, ddof=1) if np.var(v) > 0 else math.inf
+            code, flo = np.array(code), np.array(flo)
+            print(
+                f"   call {c} group {j} ({first.records[j].shortest:.0f}–"
+                f"{first.records[j].longest:.0f} s): floor σ {ds:.3g}, mean ŝ "
+                f"{np.mean([r[c][2].records[j].sigma_data for r in used_runs]):.3g}; ν spread "
+                f"{nu_sp:.1f}; code ν median {np.median(code):.1f} (∞ in "
+                f"{100 * np.mean(np.isinf(code)):.0f} %), floored ν median {np.median(flo):.1f}"
             )
     # the canonical ν_eff calls: the last len(parts)-long call per parameter
     print("-- canonical WS calls of run 0 (parts as shares of u_c², their ν):")

@@ -14,10 +14,12 @@ covariance of them) and their covariance with the means (−2·Ay·Cov_b(Ȳ, K̂
 offset's n_k·σ_b²·(XᵀX)⁻¹·φ̄_k); both come from the same correction budget run with the
 white noise set to zero, and join the offset share (GUM 5.2.2); the corrected value's
 white part is the rest of its noise. Where the regression gives each length group of
-positions its own offset variance (strapcal.analysis.bias_length), the means' offset
-share is taken per group, each with its ν, and combined by Welch–Satterthwaite; a
-corrected value's whole offset share (means and correction together) then takes the
-means' combined ν.
+positions its own offset variance (strapcal.analysis.bias_length), each group's net
+share of a value — its means' offsets, and for a corrected value the correction's part
+of that group and their covariance — keeps the group's ν, combined by Welch–
+Satterthwaite (strapcal.analysis.canonical_group_offsets: the correction can take a
+group's offset back out of the means, so a corrected value's share may rest on other
+groups than its means do).
 """
 
 from __future__ import annotations
