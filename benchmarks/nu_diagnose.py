@@ -23,10 +23,10 @@ from pathlib import Path
 
 import numpy as np
 from strapcal.analysis import bias_length, canonical_dof, uncertainty
-from strapcal.analysis.floor_dof import floored_dof
 from strapcal.analysis.montecarlo.runs import one_run, run_seeds
 
 sys.path.insert(0, str(Path(__file__).parent))
+from floor_dof import floored_dof  # noqa: E402
 from montecarlo_chunked import _context  # noqa: E402
 
 GROUPS: dict = defaultdict(list)  # (run, call) → LengthGroups

@@ -1,15 +1,20 @@
-"""ν of a floored offset variance (strapcal.analysis.floor_dof) against references
+"""ν of a floored offset variance (benchmarks/floor_dof.py, a diagnostic of
+benchmarks/nu_diagnose.py, not used by the code) against references
 that do not use its closed form: the scaled-χ² law's truncated moments by numerical
 integration, and a seeded simulation of max(ŝ², f)."""
 
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
 import pytest
+from conftest import ROOT
 from scipy import integrate, stats
-from strapcal.analysis.floor_dof import floored_dof
+
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from floor_dof import floored_dof  # noqa: E402
 
 
 def _by_quadrature(s2: float, nu: float, f: float, q2: float) -> float:

@@ -1,5 +1,9 @@
 """ν of an offset variance the datasheet floors: the law of max(ŝ², σ_ds²), not of ŝ².
 
+A diagnostic (benchmarks/nu_diagnose.py), not the code's rule: on the shipped bib the
+variance used spreads MORE than the code's ν says (the floor is Type B, ∞, in half
+the runs), not less, so this truncated law, which raises ν, is not applied.
+
 A length group's offset variance is estimated by REML (strapcal.analysis.bias_length)
 with Satterthwaite's ν from the Fisher information, and the covariance uses
 v = max(ŝ², f) + q² (f = σ_ds² the datasheet floor, q² the quantisation floor, both
