@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="a6983d93577ed085c0e64034679d9f3651094cdc844b71bc15e1e2ef2b58a86f">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="1b5ccdd7f9a5ec3097d4b5a829c4ef9727e64e4eac0cab9a8eca8ef3e84eb074">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="bcee0bfe7b2a437f594b88e146a4423e55505f41378f07a60aac03d0c298d7a9">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -2447,10 +2447,10 @@
           <canonical-parameter name="beta" value="1.0000349237211477e-06" sigma-noise="9.54461197322825e-14" sigma-stand="2.424203339382571e-12" sigma-total="2.4260815716800535e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>9.767802401336072e-37 1.3463136154914725e-33 0.0 3.601321441696649e-33 0.0 2.424203332518985e-12 1.8242109794022517e-16 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.863911872534743e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.864042251053321e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.1975397404461">
+          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.863911872534743e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.864042251053321e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.19753974044613">
             <stand-contributions>3.085482244146643e-15 8.421833149199672e-12 0.0 2.026788256105365e-11 7.165927132948232e-12 1.9936765229574972e-11 8.776089343105036e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.863911872481274e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.864039251405812e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.19716030194259">
+          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.863911872481274e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.864039251405812e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.19716030194257">
             <stand-contributions>4.20210309360697e-15 1.5143834709489085e-28 0.0 1.8055271658185227e-27 9.47946617803393e-12 1.892539847912302e-11 2.3159168783951096e-11 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="epsilon" value="7.378876971362003e-09" sigma-noise="3.863911872519804e-09" sigma-stand="3.1384864707518625e-11" sigma-total="3.864039333176127e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.19717064002012">
@@ -2499,13 +2499,13 @@
           <canonical-parameter name="beta" value="1.000017692092235e-06" sigma-noise="8.9527063222777e-14" sigma-stand="5.684939249863575e-12" sigma-total="5.685644147296656e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>4.198832284987752e-37 1.1824665097099622e-33 0.0 2.5540554701214427e-33 0.0 5.28306872586619e-12 2.0994568612891326e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.660185773931513e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.6603888411824983e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.08281142661299">
+          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.660185773931513e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.6603888411824983e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.08281142661296">
             <stand-contributions>3.3263751559384068e-15 8.421833149199674e-12 0.0 2.026788256105365e-11 8.402497331893645e-12 2.5039356590981927e-11 1.7529497273366888e-11 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="rho" value="5.102569024130735e-10" sigma-noise="3.6601857739242585e-09" sigma-stand="3.1697494714701464e-11" sigma-total="3.660323022741123e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07388700216178">
             <stand-contributions>1.039694081236804e-15 3.377139280357932e-28 0.0 2.2601502745145753e-27 8.402651281197164e-12 2.5039300931179328e-11 1.7525981582553404e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.660185773928078e-09" sigma-stand="3.514177815937386e-11" sigma-total="3.6603544697525795e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07815089105696">
+          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.660185773928078e-09" sigma-stand="3.514177815937386e-11" sigma-total="3.6603544697525795e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07815089105695">
             <stand-contributions>2.1968984258417053e-15 7.481192035127686e-28 0.0 3.75980054887877e-27 9.479515454797163e-12 2.465260545619588e-11 2.3180431366557554e-11 0.0</stand-contributions>
           </canonical-parameter>
           <canonical-parameter name="alpha_x" value="4.188813173016692" sigma-noise="1.0964141759375367e-07" sigma-stand="1.1641092573369298e-05" sigma-total="1.1641608889762867e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
