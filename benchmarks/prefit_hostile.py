@@ -59,11 +59,12 @@ def _late(row: int, ms: int = 50) -> Callable[[Rows], None]:
     return _cell(row, T, lambda v: str(int(v) + ms))
 
 
-def _jump(ms: int) -> Callable[[Rows], None]:
-    """The clock `ms` ahead from the middle on, no record lost (planted time-jump-9q)."""
+def _jump(ms: int, at: int = 60) -> Callable[[Rows], None]:
+    """The clock `ms` ahead from row `at` on (the middle), no record lost (planted
+    time-jump-9q)."""
 
     def edit(rows: Rows) -> None:
-        for r in rows[60:]:
+        for r in rows[at:]:
             r[T] = str(int(r[T]) + ms)
 
     return edit
@@ -102,15 +103,23 @@ CASES: dict[str, tuple[str, Callable[[Rows], None], str]] = {
     "late-first": (TURN, _late(0), "refuse"),
     "late-second": (TURN, _late(1), "accept"),
     "late-third": (TURN, _late(2), "accept"),
-    "late-last": (TURN, _late(-1), "refuse"),
+    "late-last": (TURN, _late(-1), "accept"),  # a tail: left out (h83)
+    "late-last-two": (TURN, _many(_late(-1), _late(-2, 30)), "accept"),
+    "jump-9q-last-three": (TURN, _jump(9, -3), "accept"),  # a tail: as a late stamp
+    "jump-9q-last-five": (TURN, _jump(9, -5), "refuse"),  # longer than MAX_BURST
+    "jump-9q-chunk-edge": (TURN, _jump(9, 70), "refuse"),  # the chunk's last sample on
     "late-second-last": (TURN, _late(-2), "accept"),
     # at --chunk 50 D33 is read as chunks of 71 and 49 samples (the reader's blocks)
     "late-chunk-first": (TURN, _late(71), "accept"),
-    "late-chunk-last": (TURN, _late(70), "either"),
+    "late-chunk-last": (TURN, _late(70), "accept"),  # decided with the next chunk (h83)
+    "late-burst-chunk-edge": (TURN, _many(_late(69, 7), _late(70, 5), _late(71, 9)), "accept"),
     "late-chunk-second-last": (TURN, _late(69), "accept"),
-    "late-two-apart": (TURN, _many(_late(60), _late(62)), "refuse"),
+    "late-two-apart": (TURN, _many(_late(60), _late(62)), "accept"),  # two bursts (h83)
     "late-two-far": (TURN, _many(_late(30), _late(90)), "accept"),
-    "late-two-in-a-row": (TURN, _many(_late(60), _late(61)), "refuse"),
+    "late-two-in-a-row": (TURN, _many(_late(60), _late(61)), "accept"),  # a burst (h83)
+    "late-burst-4": (TURN, _many(*(_late(k, 3 + k % 5) for k in range(40, 44))), "accept"),
+    "late-burst-5": (TURN, _many(*(_late(k, 6) for k in range(40, 45))), "refuse"),
+    "jump-and-back-8": (TURN, _many(*(_late(k, 9) for k in range(40, 48))), "refuse"),
     "late-huge": (TURN, _late(60, 5000), "refuse"),
     "late-4q": (TURN, _late(60, 4), "accept"),
     "jump-9q": (TURN, _jump(9), "refuse"),

@@ -1,6 +1,6 @@
 """One time stamp late or early, the next on time again (`strapcal.fit.late_stamps`):
-repaired with a warning, the sample left out of the fit, while a clock jump, two late
-stamps in a row and a restamped repeat are still refused."""
+repaired with a warning, the sample left out of the fit, while a clock jump and a
+restamped repeat are still refused (bursts, tails, chunk edges: test_stamp_bursts)."""
 
 from __future__ import annotations
 
@@ -21,12 +21,13 @@ from test_angle_steps import BIB, TURN, _turn
 
 def _repaired_check(t: np.ndarray, a: np.ndarray, chunk: int = 50) -> list:
     """The step check after the chunk-wise repair, as `collect` runs them."""
-    steps, late, prev = AngleSteps(), [], None
-    for i in range(0, len(t), chunk):
-        ti, ai = t[i : i + chunk], a[i : i + chunk]
-        ti, _ = repair_chunk(ti, ai, prev, i, late, *resolutions(BIB))
-        steps.add(ti, ai)
-        prev = (float(ti[-1]), float(ai[-1]))
+    steps, late, prev, start = AngleSteps(), [], None, 0
+    for end in [*range(chunk, len(t), chunk), len(t)]:
+        ti, ai = t[start:end], a[start:end]  # the carried samples ahead of the chunk read
+        ti, _, cut = repair_chunk(ti, ai, prev, start, late, *resolutions(BIB), end == len(t))
+        if cut:
+            steps.add(ti[:cut], ai[:cut])
+            prev, start = (float(ti[cut - 1]), float(ai[cut - 1])), start + cut
     steps.check(BIB, TURN, "bib_147.csv")
     return late
 
@@ -44,13 +45,9 @@ def test_one_late_or_early_stamp_is_repaired(chunk: int, shift: float) -> None:
     assert abs(s.repaired - clean) < 2e-3  # the neighbours' mean: within the jitter
 
 
-def test_a_clock_jump_and_two_late_stamps_in_a_row_are_still_refused() -> None:
-    for shift in ((0.12, 0.12), None):
-        t, a = _turn(jump_s=0.12) if shift is None else _turn()
-        if shift is not None:
-            t[60:62] += shift  # two consecutive stamps late: not an isolated error
-        with pytest.raises(StrapcalError, match="a time column that jumps"):
-            _repaired_check(t, a)
+def test_a_clock_jump_is_still_refused() -> None:
+    with pytest.raises(StrapcalError, match="a time column that jumps"):
+        _repaired_check(*_turn(jump_s=0.12))
 
 
 def _plant(tmp: Path, position: str, edit) -> Path:

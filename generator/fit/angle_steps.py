@@ -18,9 +18,10 @@ deviation) of the position's r_k, which holds the angle's noise and any jitter b
 the two clocks. The examples' turns have max |r_k| ≤ 8.8e-9 rad against a limit of
 1.6e-3 rad (bib: q_t = 1 ms at 0.52 rad/s); the planted jump's step is 0.062 rad, the
 planted 9 q_t jump's 4.7e-3 rad (10·(q_ψ + |ω̂|·q_t) hid it: 18.6σ, h74). A jump of
-less than 3 q_t is not seen. One
-stamp late or early with the next on time again (two opposite steps whose sum fits) is
-no jump: `strapcal.fit.late_stamps` repairs it before this check, with a warning.
+less than 3 q_t is not seen. Up
+to MAX_BURST stamps late or early with the next on time again (steps whose sum fits)
+are no jump: `strapcal.fit.late_stamps` repairs them before this check, with a warning;
+a longer burst is refused here, naming it (`stamp_bursts.long_burst_text`).
 
 **Rule (the realised rate).** ω̂ must have the sign of the plan's rate Ω_c and lie within
 10 % of it (RATE_TOLERANCE; a table's rate is good to 1e-5 or better, the plans' rates
@@ -34,6 +35,7 @@ from __future__ import annotations
 import numpy as np
 from strapcal.errors import StrapcalError
 from strapcal.fit.late_stamps import step_limit
+from strapcal.fit.stamp_bursts import Steps, long_burst_text
 from strapcal.model.kinematics import rate_of
 from strapcal.service import ServiceFile
 from strapcal.service.stand import Position
@@ -107,7 +109,10 @@ class AngleSteps:
         if not bad.size:
             return
         k = int(bad[0])
-        t = np.concatenate(self._t)[k]
+        t_after = np.concatenate(self._t)
+        if (burst := long_burst_text(Steps(dpsi, dt, rate, limit), k, t_after)) is not None:
+            raise StrapcalError(source, f"position {pos.name}", burst)
+        t = t_after[k]
         raise StrapcalError(
             source,
             f"position {pos.name}",

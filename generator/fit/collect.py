@@ -15,8 +15,9 @@ from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.fit.angle_steps import AngleSteps, resolutions
 from strapcal.fit.channels import ChannelSpec, union_features
-from strapcal.fit.late_stamps import LateStamp, repair_chunk, warning_text
+from strapcal.fit.late_stamps import LateStamp, repair_chunk, warnings_text
 from strapcal.fit.spikes import check_spikes
+from strapcal.fit.stamp_chunks import Carry
 from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.fit.temperature_log import TemperatureLog
 from strapcal.fit.temperature_span import check_temperature_span
@@ -127,11 +128,10 @@ def _position_pass(
     turning = pos
     held: list[tuple[np.ndarray, np.ndarray, np.ndarray | None]] = []
     angle_steps = AngleSteps()  # the logged angle against the logged time
-    for chunk in samples.chunks():
+    carry = Carry(samples.chunks(), steps)  # a stamp error across a chunk edge waits
+    for chunk, final in carry:
         if len(chunk) == 0:
             continue
-        if chunk.tick_step is not None:
-            steps.append((chunk.tick_step, len(chunk)))
         time, keep = chunk.time, None
         if chunk.table_angle is not None:
             logged = True
@@ -141,9 +141,13 @@ def _position_pass(
             unwrapped = np.unwrap(seq)
             if last is not None:
                 unwrapped = unwrapped[1:] - unwrapped[0] + last[1]
-            raw_last = float(chunk.table_angle[-1])
             if pos.kind != "static" and late is not None:
-                time, keep = repair_chunk(time, unwrapped, last, count, late, *resolutions(service))
+                q = resolutions(service)
+                time, keep, cut = repair_chunk(time, unwrapped, last, count, late, *q, final)
+                chunk, time, unwrapped, keep = carry.hold(chunk, cut, time, unwrapped, keep)
+                if len(chunk) == 0:
+                    continue
+            raw_last = float(chunk.table_angle[-1])
             if first is None:
                 first = (float(time[0]), float(unwrapped[0]))
             last = (float(time[-1]), float(unwrapped[-1]))
@@ -265,8 +269,8 @@ def collect(
         if with_temperature:
             out.mean_temperature[pos.name] = temperature
         raw.check(samples.quality)
-        for k, s in late:  # accepted, and named in the results (`late_stamps`)
-            raw.warnings.append(warning_text(samples.quality.source, pos.name, k, s))
+        # accepted, and named in the results (`late_stamps`)
+        raw.warnings += warnings_text(samples.quality.source, pos.name, late)
         if not (np.isfinite(mean).all() and np.isfinite(mean_r).all() and np.isfinite(temperature)):
             raise StrapcalError(
                 samples.quality.source,

@@ -1,23 +1,29 @@
-"""One time stamp late (or early) and the next on time again: a PC-stamped table log's
-isolated stamp error, told from a clock that jumps.
+"""Time stamps late (or early) and the next on time again: a PC-stamped table log's
+stamp errors, told from a clock that jumps, repaired chunk by chunk.
 
 Where the data log the table angle, each step between consecutive samples advances the
 angle by the position's rate times the time step (`strapcal.fit.angle_steps`, whose
 rule and limit ℓ this module shares: r_k = Δψ_k − ω̂·Δt_k, ℓ = 3·(q_ψ + |ω̂|·q_t) +
 10·σ_r). A stamp t_k late by δ lengthens step k by δ and shortens step k+1 by δ:
-r_k = −ω̂·δ, r_{k+1} = +ω̂·δ, so the two steps' sum is consistent again. A jump leaves
-one step off and every later time shifted; a restamped repeat leaves one step of the
-angle off; a wrong rate tilts every step. None of these is a pair of opposite steps.
+r_k = −ω̂·δ, r_{k+1} = +ω̂·δ, so the two steps' sum is consistent again; a burst of up
+to `stamp_bursts.MAX_BURST` late stamps in a row likewise (its steps' sum fits, that
+module's rule). A jump leaves every later time shifted (the sum never fits again); a
+restamped repeat leaves one step of the angle off; a wrong rate tilts every step.
 
-**Rule.** Within a chunk (with the previous chunk's last sample ahead of it), a sample
-whose two steps are both off (|r| > ℓ) with opposite signs, whose two steps' sum is
-within ℓ (|r_k + r_{k+1}| ≤ ℓ), and whose neighbours' outer steps are within ℓ, has an
-isolated stamp error. ω̂ = ΣΔψ/ΣΔt is unaffected by it (the sum telescopes). Its time is
-replaced by its neighbours' mean and it is left out of the fit (the angle may be the
-one that is off: the two cannot be told apart, and one sample fewer costs nothing); its
-readings still count for the means and the noise. The run is accepted with a warning
-naming the file, the position and the sample. A chunk of fewer than `MIN_STEPS` steps
-is not repaired (its σ_r would be unreliable): the step check then decides.
+**Rule.** Within a chunk (with the previous chunk's last decided sample ahead of it),
+each burst of `stamp_bursts.find_bursts` has its samples' times replaced by linear
+interpolation between the on-time samples either side, and they are left out of the
+fit (the angle may be the one that is off: the two cannot be told apart, and a few
+samples fewer cost nothing); their readings still count for the means and the noise.
+ω̂ = ΣΔψ/ΣΔt is unaffected (the sum telescopes). A burst that ends the position (a tail:
+a late last stamp, or a clock jump at the last samples, which no later step can tell
+apart) is left out likewise, its times put on the line of the angle at the rate of the
+chunk's samples before it, so that it reaches neither the fit nor the realised rate:
+the sums are those of the run with those records cut out, for either cause. A window
+still open at a chunk's end is decided with the next chunk: the samples from its
+anchor on are carried ahead (`cut`). Each repair is accepted with a warning naming the
+file, the position and the samples. A chunk of fewer than `MIN_STEPS` steps is not
+repaired (its σ_r would be unreliable): the step check then decides.
 """
 
 from __future__ import annotations
@@ -25,6 +31,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from strapcal.fit.stamp_bursts import Steps, find_bursts
 
 MIN_STEPS = 8
 QUANTA = 3.0  # the step limit's multiple of the worst rounding error (`step_limit`)
@@ -41,12 +48,15 @@ def step_limit(r: np.ndarray, rate: float, q_psi: float, q_t: float) -> float:
 
 @dataclass(frozen=True)
 class LateStamp:
-    """One isolated stamp error: the sample (0-based in its chunk), its logged time and
-    the time its neighbours give (s from the position's start)."""
+    """One sample whose stamp is off: its index (0-based in its chunk), its logged time
+    and the time put in its place (s from the position's start); `burst` the samples
+    of its burst (1: isolated), `tail` when the burst ends the position."""
 
     index: int
     logged: float
     repaired: float
+    burst: int = 1
+    tail: bool = False
 
 
 def find_late_stamps(
@@ -55,9 +65,12 @@ def find_late_stamps(
     prev: tuple[float, float] | None,
     q_psi: float,
     q_t: float,
-) -> list[LateStamp]:
-    """The isolated stamp errors (module doc) of one chunk's logged `time` (s) and
-    unwrapped table `angle` (rad); `prev` the previous chunk's last (time, angle)."""
+    final: bool = True,
+) -> tuple[list[LateStamp], int]:
+    """The stamp errors (module doc) of one chunk's logged `time` (s) and unwrapped
+    table `angle` (rad), `prev` the previous chunk's last decided (time, angle), `final`
+    when the chunk ends the position; and how many of its samples are decided (the
+    rest wait for the next chunk)."""
     t, a = np.asarray(time, float), np.asarray(angle, float)
     lead = 0
     if prev is not None:
@@ -65,18 +78,24 @@ def find_late_stamps(
     dt, dpsi = np.diff(t), np.diff(a)
     span = float(dt.sum())
     if len(dt) < MIN_STEPS or not span > 0.0:
-        return []
+        return [], len(time)
     rate = float(dpsi.sum()) / span
     r = dpsi - rate * dt
-    limit = step_limit(r, rate, q_psi, q_t)
-    over = np.abs(r) > limit
+    bursts = find_bursts(Steps(dpsi, dt, rate, step_limit(r, rate, q_psi, q_t)), final)
     out = []
-    for j in np.flatnonzero(over[:-1] & over[1:]):
-        isolated = (j == 0 or not over[j - 1]) and (j + 2 >= len(r) or not over[j + 2])
-        if isolated and r[j] * r[j + 1] < 0.0 and abs(r[j] + r[j + 1]) <= limit:
-            k = int(j) + 1  # the sample between the two steps, in t
-            out.append(LateStamp(k - lead, float(t[k]), 0.5 * float(t[k - 1] + t[k + 1])))
-    return out
+    for b in bursts.found:
+        lo, hi = b.first - 1, b.first + b.size  # the on-time samples either side
+        if b.tail:  # on the line of the angle at the rate before the burst
+            head = (a[lo] - a[0]) / (t[lo] - t[0]) if t[lo] > t[0] else 0.0
+            if not (np.isfinite(head) and head * rate > 0.0):
+                continue  # no rate before it: the step check decides
+            at = t[lo] + (a[b.first :] - a[lo]) / head
+        else:
+            at = t[lo] + (t[hi] - t[lo]) * np.arange(1, b.size + 1) / (b.size + 1)
+        for i, ti in zip(range(b.first, b.first + b.size), at):
+            out.append(LateStamp(i - lead, float(t[i]), float(ti), b.size, b.tail))
+    cut = len(time) if bursts.open_at is None else bursts.open_at + 1 - lead
+    return out, cut
 
 
 def repair_chunk(
@@ -87,22 +106,24 @@ def repair_chunk(
     late: list[tuple[int, LateStamp]],
     q_psi: float,
     q_t: float,
-) -> tuple[np.ndarray, np.ndarray | None]:
-    """A chunk's time (s) with each isolated stamp error repaired, and the mask of its
-    samples the fit keeps (None: all); each one found is appended to `late` with its
-    1-based sample number in the position (`before` samples precede the chunk)."""
-    found = find_late_stamps(time, angle, prev, q_psi, q_t)
+    final: bool = True,
+) -> tuple[np.ndarray, np.ndarray | None, int]:
+    """A chunk's time (s) with each stamp error repaired, the mask of its samples the
+    fit keeps (None: all) and how many of its samples are decided (`find_late_stamps`;
+    the caller carries the rest into the next chunk); each one found is appended to
+    `late` with its 1-based sample number in the position (`before` samples precede
+    the chunk)."""
+    found, cut = find_late_stamps(time, angle, prev, q_psi, q_t, final)
     if not found:
-        return time, None
+        return time, None, cut
     time, keep = np.array(time, dtype=float), np.ones(len(time), dtype=bool)
     for s in found:
         time[s.index], keep[s.index] = s.repaired, False
         late.append((before + s.index + 1, s))
-    return time, keep
+    return time, keep, cut
 
 
-def warning_text(source: str, position: str, sample: int, s: LateStamp) -> str:
-    """The accepted defect, for the results and stderr."""
+def _one(source: str, position: str, sample: int, s: LateStamp) -> str:
     late = s.logged - s.repaired
     how = "late" if late > 0 else "early"
     return (
@@ -111,3 +132,37 @@ def warning_text(source: str, position: str, sample: int, s: LateStamp) -> str:
         f"advances on time across it) and the next is on time again: an isolated stamp "
         f"error, not a clock jump; the sample is left out of the fit"
     )
+
+
+def _burst(source: str, position: str, run: list[tuple[int, LateStamp]]) -> str:
+    offs = ", ".join(f"{1e3 * (s.logged - s.repaired):+.3g}" for _, s in run)
+    logged = ", ".join(f"{s.logged:.6g}" for _, s in run)
+    where = f"samples {run[0][0]}–{run[-1][0]}" if len(run) > 1 else f"sample {run[0][0]}"
+    if run[0][1].tail:
+        return (
+            f"{source}: position {position}: {where} (t = {logged} s logged), the "
+            f"position's last: the time stamps are off by {offs} ms against the table "
+            f"angle at the position's rate, with no later sample to tell a late stamp "
+            f"from a clock jump; for either the samples' times are the ones that are "
+            f"wrong, so they are left out of the fit"
+        )
+    return (
+        f"{source}: position {position}: {where} (t = {logged} s logged): a burst of "
+        f"{len(run)} time stamps off by {offs} ms against the on-time samples either side "
+        f"(the steps' sum fits again after them): late stamps, not a clock jump; the "
+        f"samples are left out of the fit"
+    )
+
+
+def warnings_text(source: str, position: str, late: list[tuple[int, LateStamp]]) -> list[str]:
+    """One warning per accepted burst (consecutive samples), for the results and stderr."""
+    out: list[str] = []
+    run: list[tuple[int, LateStamp]] = []
+    for k, s in [*late, (-1, None)]:
+        if run and (s is None or k != run[-1][0] + 1):
+            single = len(run) == 1 and not run[0][1].tail
+            out.append(_one(source, position, *run[0]) if single else _burst(source, position, run))
+            run = []
+        if s is not None:
+            run.append((k, s))
+    return out

@@ -1,0 +1,141 @@
+"""Bursts of late (or early) time stamps in a PC-stamped table log, told from a clock
+that jumps: the windows of steps whose sum fits again.
+
+With r_k = Δψ_k − ω̂·Δt_k the step residuals of `strapcal.fit.angle_steps` and ℓ its
+limit (`late_stamps.step_limit`), a stamp t_i late by L_i (s) makes the partial sums of
+the steps that follow an on-time sample a telescope: Σ_{j=a..b} r_j = −ω̂·(L_{b+1} − L_a).
+A burst of m consecutive late stamps between the on-time samples a and a+m+1 therefore
+leaves some of its m+1 steps off (|r| > ℓ) while their sum is within ℓ again. A clock
+that jumps by δ at step k shifts every LATER stamp: every window of steps holding k
+sums to −ω̂·δ, so the run never closes. The sum of a window is one long step's residual
+(the rounding and the jitter enter at its two ends only), as precise as one step, so
+a window that fits hides no more than the step check would.
+
+**Rule.** Take the first step j0 over ℓ not yet explained. Among the windows of steps
+a..a+m (1 ≤ m ≤ MAX_BURST samples a+1..a+m inside, a ≤ j0 ≤ a+m, after the last window
+found), take the one with the fewest samples, then the smallest |sum|, whose sum is
+within ℓ and whose steps, with its m samples' times put evenly between its ends, are
+each within ℓ (the angle advanced on time across it; a stale or skipped angle did
+not, whatever the times): its m samples have their stamps off. The departure step of
+a late sample may itself fall just inside ℓ (the ± quantum of the rounding) while its
+return is over: that is why a window may start before j0. No window fitting:
+
+* more steps may close it (j0 + MAX_BURST beyond the chunk's last step) and the
+  position goes on: the decision waits for the next chunk (`Bursts.open_at`);
+* the position's last sample lies within MAX_BURST samples after j0: a tail
+  (`Burst.tail`). A late last stamp and a clock jump at the last samples cannot be
+  told apart (there is no later step), and for both the samples after j0 are the ones
+  whose time is wrong: left out of the fit, they harm neither;
+* else it is no stamp burst: the step check refuses it (a jump, a skip, a burst
+  longer than MAX_BURST: `long_burst_text` names the last).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+MAX_BURST = 4  # the longest burst of consecutive off stamps repaired (samples)
+LONG_BURST = 16  # the longest burst `long_burst_text` names in a refusal (samples)
+
+
+@dataclass(frozen=True)
+class Burst:
+    """m consecutive samples whose stamps are off: indices first..first+size−1 of the
+    steps' samples (the sample after step j is j+1); `tail` when they end the position."""
+
+    first: int
+    size: int
+    tail: bool = False
+
+
+@dataclass
+class Bursts:
+    """The bursts of one chunk, and the first step of a window still open at its end
+    (None: every step decided)."""
+
+    found: list[Burst] = field(default_factory=list)
+    open_at: int | None = None
+
+
+@dataclass(frozen=True)
+class Steps:
+    """A chunk's steps: the angle's Δψ (rad), the time's Δt (s), the rate ω̂ (rad/s)
+    and the limit ℓ (rad); r = Δψ − ω̂·Δt."""
+
+    dpsi: np.ndarray
+    dt: np.ndarray
+    rate: float
+    limit: float
+
+    @property
+    def r(self) -> np.ndarray:
+        return self.dpsi - self.rate * self.dt
+
+    def restamped(self, a: int, m: int) -> bool:
+        """True when the window a..a+m fits with its m samples' times evenly between
+        its ends: each step within ℓ (the angle advanced on time across it; a stale or
+        skipped angle does not, whatever the times)."""
+        dt = float(self.dt[a : a + m + 1].sum()) / (m + 1)
+        return bool(np.all(np.abs(self.dpsi[a : a + m + 1] - self.rate * dt) <= self.limit))
+
+
+def window(steps: Steps, j0: int, floor: int, sizes: range) -> tuple[int, int] | None:
+    """(a, m) of the window of steps a..a+m that holds step j0, starts at `floor` or
+    later, has m in `sizes`, sums to within ℓ and fits restamped (module doc), or None."""
+    r = steps.r
+    for m in sizes:
+        best: tuple[float, int] | None = None
+        for a in range(max(floor, j0 - m), min(j0, len(r) - 1 - m) + 1):
+            s = abs(float(r[a : a + m + 1].sum()))
+            if s <= steps.limit and (best is None or s < best[0]) and steps.restamped(a, m):
+                best = (s, a)
+        if best is not None:
+            return best[1], m
+    return None
+
+
+def find_bursts(steps: Steps, final: bool) -> Bursts:
+    """The bursts (module doc) among a chunk's `steps`; `final` when they end with the
+    position's last sample."""
+    r = steps.r
+    over = np.abs(r) > steps.limit
+    out, floor = Bursts(), 0
+    n = len(r)  # steps 0..n−1 between samples 0..n
+    for j0 in (int(j) for j in np.flatnonzero(over)):
+        if j0 < floor:
+            continue
+        hit = window(steps, j0, floor, range(1, MAX_BURST + 1))
+        if hit is not None:
+            a, m = hit
+            out.found.append(Burst(a + 1, m))
+            floor = a + m + 1
+        elif j0 + MAX_BURST > n - 1:  # a window could still close after the last step
+            if final:
+                out.found.append(Burst(j0 + 1, n - j0, tail=True))
+            else:
+                out.open_at = max(floor, j0 - MAX_BURST)
+            break
+    return out
+
+
+def long_burst_text(steps: Steps, k: int, t_after: np.ndarray) -> str | None:
+    """The refusal of a burst of MAX_BURST+1..LONG_BURST samples holding step k (too
+    long to repair), naming its samples (1-based), their logged times `t_after` (s, the
+    sample after each step) and its steps' residuals, or None when no such window fits
+    (a jump: the steps after k never fit again; or a skip of the angle)."""
+    hit = window(steps, k, 0, range(MAX_BURST + 1, LONG_BURST + 1))
+    if hit is None:
+        return None
+    a, m = hit
+    r = steps.r[a : a + m + 1]
+    res = ", ".join(f"{np.degrees(x):+.3g}" for x in r)
+    return (
+        f"samples {a + 2}–{a + m + 1} (t = {t_after[a]:.6g}–{t_after[a + m - 1]:.6g} s): "
+        f"{m} consecutive time stamps are off against the logged table angle (the "
+        f"steps' residuals {res} deg, limit ±{np.degrees(steps.limit):.3g} deg, sum "
+        f"{np.degrees(r.sum()):+.3g} deg: on time again after them): a burst of late or "
+        f"early stamps longer than the {MAX_BURST} samples repaired (a clock that jumps "
+        f"and jumps back?)"
+    )

@@ -1,0 +1,152 @@
+"""Bursts of late stamps, a late last stamp and a stamp error across a read chunk's edge
+(`strapcal.fit.stamp_bursts`, `strapcal.fit.late_stamps`, `strapcal.fit.stamp_chunks`):
+repaired with a warning naming the samples, the samples left out of the fit exactly as
+if their records were cut out, while a clock jump, a burst longer than MAX_BURST and a
+stale angle are still refused, each with its own cause."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import EXAMPLES
+from planted_edit import RunFiles
+from strapcal.errors import StrapcalError
+from strapcal.fit.angle_steps import AngleSteps, resolutions
+from strapcal.fit.channels import specs_from_service
+from strapcal.fit.collect import collect
+from strapcal.fit.late_stamps import repair_chunk
+from strapcal.fit.stamp_bursts import MAX_BURST
+from strapcal.readers import read_data
+from test_angle_steps import BIB, TURN, _turn
+
+
+def _check(t: np.ndarray, a: np.ndarray, chunk: int = 50) -> list:
+    """The chunk-wise repair with the undecided samples carried, then the step check,
+    as `collect` runs them; the (sample, LateStamp) repaired."""
+    steps, late, prev, start = AngleSteps(), [], None, 0
+    for end in [*range(chunk, len(t), chunk), len(t)]:
+        ti, ai = t[start:end], a[start:end]
+        ti, _, cut = repair_chunk(ti, ai, prev, start, late, *resolutions(BIB), end == len(t))
+        if cut:
+            steps.add(ti[:cut], ai[:cut])
+            prev, start = (float(ti[cut - 1]), float(ai[cut - 1])), start + cut
+    steps.check(BIB, TURN, "bib_147.csv")
+    return late
+
+
+@pytest.mark.parametrize("chunk", [50, 49, 48, 1000])  # 48–49: the burst across the edge
+@pytest.mark.parametrize("ms", [(20, 15), (12, 30, 18), (25, 14, 30, 40)])  # ℓ ≈ 8 ms
+def test_a_burst_of_late_stamps_is_repaired(chunk: int, ms: tuple) -> None:
+    t, a = _turn()
+    clean = t.copy()
+    t[48 : 48 + len(ms)] += np.array(ms) * 1e-3
+    late = _check(t, a, chunk)
+    assert [k for k, _ in late] == list(range(49, 49 + len(ms))), late
+    for k, s in late:
+        assert abs(s.repaired - clean[k - 1]) < 2e-3 and s.burst == len(ms)
+
+
+@pytest.mark.parametrize("chunk", [50, 1000])
+def test_a_burst_longer_than_the_maximum_is_refused_naming_it(chunk: int) -> None:
+    t, a = _turn()
+    t[40 : 41 + MAX_BURST] += 0.02  # MAX_BURST + 1 stamps, 20 ms late
+    with pytest.raises(StrapcalError) as err:
+        _check(t, a, chunk)
+    why = err.value.reason
+    assert err.value.file == "bib_147.csv" and err.value.where == f"position {TURN.name}"
+    assert why.startswith(f"samples 41–{41 + MAX_BURST} (t = 4.02"), why
+    assert f"{MAX_BURST + 1} consecutive time stamps" in why and "residuals -0.5" in why, why
+    assert f"longer than the {MAX_BURST} samples repaired" in why, why
+
+
+@pytest.mark.parametrize("chunk", [50, 60, 1000])  # 60: the jump at a chunk edge
+def test_a_clock_jump_is_refused_as_a_jump(chunk: int) -> None:
+    with pytest.raises(StrapcalError, match="a time column that jumps") as err:
+        _check(*_turn(jump_s=0.02), chunk=chunk)
+    assert err.value.reason.startswith("sample 61 ")
+
+
+@pytest.mark.parametrize("last", [1, 2, MAX_BURST])
+def test_the_last_samples_off_are_left_out(last: int) -> None:
+    """A late last stamp, or a clock 20 ms ahead from the last `last` samples on: the
+    same to the data (no later step), left out either way."""
+    t, a = _turn()
+    t[-last:] += 0.02
+    late = _check(t, a)
+    assert [k for k, _ in late] == list(range(121 - last, 121)), late
+    assert all(s.tail for _, s in late)
+
+
+def test_a_jump_before_the_last_samples_is_refused() -> None:
+    t, a = _turn()
+    t[-MAX_BURST - 1 :] += 0.02
+    with pytest.raises(StrapcalError, match="a time column that jumps"):
+        _check(t, a)
+
+
+def test_clean_jittered_turns_are_never_repaired() -> None:
+    """Gaussian jitter of 0.5 ms between the two clocks, ms stamps: 40 turns."""
+    for seed in range(40):
+        rng = np.random.default_rng(seed)
+        k = np.arange(120) / 10.0
+        t = np.round((k + rng.normal(0, 5e-4, k.size)) * 1e3) / 1e3
+        a = np.round(np.degrees(0.5236 * k) * 1e6) / 1e6 * np.pi / 180
+        assert _check(t, a) == []
+
+
+def _plant(tmp: Path, edit) -> Path:
+    run = RunFiles.read(BIB, EXAMPLES / "bib" / "data")
+    run.set_records("D33", edit(run, run.records("D33")))
+    run.write(tmp / "data")
+    return tmp / "data"
+
+
+def _late(rows: dict[int, int]):
+    """D33's records with row k's stamp rows[k] ms late."""
+    return lambda run, recs: [
+        run.put(r, {0: run.get(r, 0) + rows[k]}) if k in rows else r for k, r in enumerate(recs)
+    ]
+
+
+def _cut(rows: dict[int, int]):
+    return lambda run, recs: [r for k, r in enumerate(recs) if k not in rows]
+
+
+@pytest.mark.parametrize(
+    "rows, head",
+    [
+        ({60: 50, 61: 30, 62: 9}, "samples 61–63 (t = 6.05, 6.13, 6.209 s logged): a burst of 3"),
+        ({119: 7}, "sample 120 (t = 11.907 s logged), the position's last"),
+        ({118: 40, 119: 9}, "samples 119–120 (t = 11.84, 11.909 s logged), the position's last"),
+    ],
+)
+def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, head) -> None:
+    """bib's D33 with a burst of late stamps or late last stamps: accepted with one
+    warning naming the file, the position and the samples; the fit's sums (count,
+    mean, M2) and the realised rate are those of the run with those records cut out."""
+    raw = read_data(BIB, _plant(tmp_path / "late", _late(rows)))
+    got = collect(BIB, raw, specs_from_service(BIB), quiet=True)
+    assert len(raw.warnings) == 1, raw.warnings
+    assert raw.warnings[0].startswith(f"bib_179.csv: position D33: {head}"), raw.warnings[0]
+    assert "left out of the fit" in raw.warnings[0]
+    cut = read_data(BIB, _plant(tmp_path / "cut", _cut(rows)), allow_incomplete=True)
+    ref = collect(BIB, cut, specs_from_service(BIB), quiet=True)
+    a, b = got.accumulator.stats(), ref.accumulator.stats()
+    assert a.count == b.count
+    assert np.allclose(a.mean, b.mean, rtol=1e-12, atol=0) and np.allclose(a.M2, b.M2, rtol=1e-9)
+    assert got.realised_rate["D33"] == pytest.approx(ref.realised_rate["D33"], rel=1e-12)
+
+
+def test_bib_burst_across_a_read_chunk_edge(tmp_path: Path) -> None:
+    """Read in chunks of 50 (D33 comes as 71 + 49 samples), a burst on the first
+    chunk's last two samples and the next's first: decided with the next chunk."""
+    raw = read_data(BIB, _plant(tmp_path, _late({69: 7, 70: 12, 71: 5})), chunk_samples=50)
+    got = collect(BIB, raw, specs_from_service(BIB), quiet=True)
+    assert len(raw.warnings) == 1, raw.warnings
+    assert raw.warnings[0].startswith("bib_179.csv: position D33: samples 70–72 "), raw.warnings
+    clean = read_data(BIB, EXAMPLES / "bib" / "data", chunk_samples=50)
+    ref = collect(BIB, clean, specs_from_service(BIB), quiet=True)
+    assert got.accumulator.stats().count == ref.accumulator.stats().count - 3
+    assert got.realised_rate["D33"] == pytest.approx(ref.realised_rate["D33"], rel=1e-12)
