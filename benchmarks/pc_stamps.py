@@ -15,7 +15,10 @@ samples), so chunk edges fall inside turns. Each run: a clean simulated run
 (`simulated_raw`, stand errors drawn from the accuracies), the latency added to every
 position's stamps, `collect` then `check_plausible`. Counted: runs refused (and the
 first cause), stamps late by more than 3 quanta, stamps repaired (warnings), and the
-number of late events. A device without a timestamp field (bdus-v: the frame counter
+number of late events; with `--fit`, each accepted run is also fitted (`fit_channels`,
+as `fit_in_memory`) and compared with the same run without the latency: the largest
+|Δ coefficient| / σ over every channel's coefficients (σ the printed covariance's). A
+device without a timestamp field (bdus-v: the frame counter
 gives the time) is given the stamps the field would hold, as if a PC stamped it.
 """
 
@@ -35,9 +38,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from clean_cases import case, label  # noqa: E402
 from strapcal.analysis.montecarlo.runs import draw_stand_errors  # noqa: E402
 from strapcal.errors import StrapcalError  # noqa: E402
-from strapcal.fit.channels import specs_from_service  # noqa: E402
+from strapcal.fit.channels import fit_channels, specs_from_service  # noqa: E402
 from strapcal.fit.collect import collect  # noqa: E402
 from strapcal.fit.plausibility import check_plausible  # noqa: E402
+from strapcal.fit.tick_steps import with_tick_steps  # noqa: E402
 from strapcal.readers.samples import PositionSamples, SampleChunk  # noqa: E402
 from strapcal.simulate.inmemory import simulated_raw  # noqa: E402
 
@@ -89,8 +93,27 @@ def stamped(samples: PositionSamples, late: dict[str, np.ndarray], chunk: int) -
     return dataclasses.replace(samples, _chunks=chunks)
 
 
-def one(service, truth, seed: int, args, mean: float) -> tuple[str | None, int, int, int]:
-    """(refusal or None, late events, stamps > 3 q_t late, stamps repaired) of one run."""
+def fitted(service, data) -> list[tuple]:
+    """(coefficients, σ) of each channel's fit of the collected `data`."""
+    specs = with_tick_steps(specs_from_service(service), data)
+    static = [p.name for p in service.plan.positions if p.kind == "static"]
+    fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path, static)
+    return [(f.coefficients, np.sqrt(np.diag(f.covariance))) for f in fits]
+
+
+def shift(service, truth, seed: int, data) -> float:
+    """max |Δ coefficient| / σ of `data`'s fits against the run without latency."""
+    clean = collect(service, simulated_raw(service, truth, seed), specs_from_service(service))
+    worst = 0.0
+    for (c, _s), (c0, s0) in zip(fitted(service, data), fitted(service, clean)):
+        if c.shape == c0.shape:
+            worst = max(worst, float(np.max(np.abs(c - c0) / s0)))
+    return worst
+
+
+def one(service, truth, seed: int, args, mean: float) -> tuple[str | None, int, int, int, float]:
+    """(refusal or None, late events, stamps > 3 q_t late, bursts repaired, the fit's
+    largest shift in σ or NaN) of one run."""
     raw = simulated_raw(service, truth, seed)
     rng = np.random.default_rng(77_000 + seed)
     late: dict[str, np.ndarray] = {}
@@ -108,9 +131,9 @@ def one(service, truth, seed: int, args, mean: float) -> tuple[str | None, int, 
         data = collect(service, raw, specs_from_service(service), quiet=True)
         check_plausible(service, data.means, data.mean_inputs)
     except StrapcalError as err:
-        return str(err), events, over, 0
+        return str(err), events, over, 0, float("nan")
     repaired = sum("stamp" in w and "left out of the fit" in w for w in raw.warnings)
-    return None, events, over, repaired
+    return None, events, over, repaired, shift(service, truth, seed, data) if args.fit else 0.0
 
 
 def main() -> int:
@@ -121,22 +144,26 @@ def main() -> int:
     ap.add_argument("--rate", type=float, default=0.02, help="late events per sample")
     ap.add_argument("--burst", type=int, default=4, help="the longest burst (samples)")
     ap.add_argument("--chunk", type=int, default=0, help="read chunk (samples; 0: whole)")
+    ap.add_argument("--fit", action="store_true", help="fit accepted runs against clean")
     ap.add_argument("cases", nargs="*", default=["bib", "bdus-v"])
     args = ap.parse_args()
     for name in args.cases:
         service, truth = case(name)
         for mean_ms in (float(m) for m in args.means.split(",")):
-            refused, events, over, repaired, first = 0, 0, 0, 0, None
+            refused, events, over, repaired, first, worst = 0, 0, 0, 0, None, 0.0
             for seed in range(args.first, args.first + args.runs):
                 common, own = draw_stand_errors(service, 9000 + seed)
                 tr = dataclasses.replace(truth, stand=common, position_stand=own)
-                why, e, o, r = one(service, tr, 5000 + seed, args, mean_ms * 1e-3)
+                why, e, o, r, z = one(service, tr, 5000 + seed, args, mean_ms * 1e-3)
                 refused += why is not None
                 first = first or why
                 events, over, repaired = events + e, over + o, repaired + r
+                worst = worst if why is not None else max(worst, z)
+            fit = f"; accepted runs' largest fit shift {worst:.3g}σ" if args.fit else ""
             print(f"{label(name)}: mean latency {mean_ms:g} ms, rate {args.rate:g}, burst ≤ "
                   f"{args.burst}, chunk {args.chunk}: {args.runs} runs, refused {refused}; "
-                  f"late events {events}, turn stamps > 3 q_t late {over}, repaired {repaired}"
+                  f"late events {events}, turn stamps > 3 q_t late {over}, bursts repaired "
+                  f"{repaired}{fit}"
                   + (f"; first refusal: {first[:300]}" if first else ""), flush=True)  # fmt: skip
     return 0
 

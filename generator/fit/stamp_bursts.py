@@ -11,14 +11,16 @@ sums to −ω̂·δ, so the run never closes. The sum of a window is one long st
 (the rounding and the jitter enter at its two ends only), as precise as one step, so
 a window that fits hides no more than the step check would.
 
-**Rule.** Take the first step j0 over ℓ not yet explained. Among the windows of steps
-a..a+m (1 ≤ m ≤ MAX_BURST samples a+1..a+m inside, a ≤ j0 ≤ a+m, after the last window
-found), take the one with the fewest samples, then the smallest |sum|, whose sum is
-within ℓ and whose steps, with its m samples' times put evenly between its ends, are
-each within ℓ (the angle advanced on time across it; a stale or skipped angle did
-not, whatever the times): its m samples have their stamps off. The departure step of
-a late sample may itself fall just inside ℓ (the ± quantum of the rounding) while its
-return is over: that is why a window may start before j0. No window fitting:
+**Rule.** Only a chunk with a step over ℓ is looked at. A window of steps a..a+m (1 ≤
+m ≤ MAX_BURST samples a+1..a+m inside) explains the steps off in it (|r| > OFF_MARGIN·ℓ)
+when its sum is within ℓ and its steps, with its m samples' times put evenly between
+its ends, are each within OFF_MARGIN·ℓ (the angle advanced on time across it; a stale
+or skipped angle did not, whatever the times): its m samples have their stamps off.
+The windows taken, none overlapping, are those that leave the fewest off steps
+unexplained, then the fewest samples out, then the smallest Σ|sum| (`find_bursts`).
+The departure step of a late sample may itself fall just inside ℓ (the ± quantum of
+the rounding) while its return is over: that is why a window may start before the
+first step off. An off step j0 that no window explains:
 
 * more steps may close it (j0 + MAX_BURST beyond the chunk's last step) and the
   position goes on: the decision waits for the next chunk (`Bursts.open_at`);
@@ -38,6 +40,11 @@ import numpy as np
 
 MAX_BURST = 4  # the longest burst of consecutive off stamps repaired (samples)
 LONG_BURST = 16  # the longest burst `long_burst_text` names in a refusal (samples)
+MAX_OFF_FRACTION = 0.25  # more steps off than this: no stamp errors, not repaired
+# A step counts as off here from OFF_MARGIN·ℓ, and a restamped window's steps must be
+# within it: the step check after the repair takes its own ℓ over the whole position
+# (another σ_r), so a step left at the limit here must not be over it there.
+OFF_MARGIN = 0.8
 
 
 @dataclass(frozen=True)
@@ -75,49 +82,90 @@ class Steps:
 
     def restamped(self, a: int, m: int) -> bool:
         """True when the window a..a+m fits with its m samples' times evenly between
-        its ends: each step within ℓ (the angle advanced on time across it; a stale or
-        skipped angle does not, whatever the times)."""
+        its ends: each step within OFF_MARGIN·ℓ (the angle advanced on time across it;
+        a stale or skipped angle does not, whatever the times)."""
         dt = float(self.dt[a : a + m + 1].sum()) / (m + 1)
-        return bool(np.all(np.abs(self.dpsi[a : a + m + 1] - self.rate * dt) <= self.limit))
+        restamped = np.abs(self.dpsi[a : a + m + 1] - self.rate * dt)
+        return bool(np.all(restamped <= OFF_MARGIN * self.limit))
+
+
+def _sum(r: np.ndarray, a: int, m: int) -> float:
+    return abs(float(r[a : a + m + 1].sum()))
 
 
 def window(steps: Steps, j0: int, floor: int, sizes: range) -> tuple[int, int] | None:
     """(a, m) of the window of steps a..a+m that holds step j0, starts at `floor` or
-    later, has m in `sizes`, sums to within ℓ and fits restamped (module doc), or None."""
+    later, has m in `sizes`, sums to within ℓ and fits restamped (module doc), or None:
+    the fewest samples, then the smallest |sum|."""
     r = steps.r
     for m in sizes:
-        best: tuple[float, int] | None = None
-        for a in range(max(floor, j0 - m), min(j0, len(r) - 1 - m) + 1):
-            s = abs(float(r[a : a + m + 1].sum()))
-            if s <= steps.limit and (best is None or s < best[0]) and steps.restamped(a, m):
-                best = (s, a)
-        if best is not None:
-            return best[1], m
+        fits = [
+            (_sum(r, a, m), a)
+            for a in range(max(floor, j0 - m), min(j0, len(r) - 1 - m) + 1)
+            if _sum(r, a, m) <= steps.limit and steps.restamped(a, m)
+        ]
+        if fits:
+            return min(fits)[1], m
     return None
+
+
+Cost = tuple[int, int, float]  # (off steps left unexplained, samples left out, Σ|sum|)
+# A state's best choice: its cost, the burst it takes (or None), the state after it
+# (None: the end) and the step a window still open starts at.
+Choice = tuple[Cost, Burst | None, int | None, int | None]
+_END: Choice = ((0, 0, 0.0), None, None, None)
 
 
 def find_bursts(steps: Steps, final: bool) -> Bursts:
     """The bursts (module doc) among a chunk's `steps`; `final` when they end with the
-    position's last sample."""
+    position's last sample. Where windows compete (a late sample's departure step just
+    inside ℓ, two bursts close together), the choice that leaves the fewest off steps
+    unexplained, then the fewest samples out, wins: a backward dynamic programme over
+    the first step a window may start at (a window's choice changes the next one's)."""
     r = steps.r
-    over = np.abs(r) > steps.limit
-    out, floor = Bursts(), 0
+    off = np.flatnonzero(np.abs(r) > OFF_MARGIN * steps.limit)
     n = len(r)  # steps 0..n−1 between samples 0..n
-    for j0 in (int(j) for j in np.flatnonzero(over)):
-        if j0 < floor:
-            continue
-        hit = window(steps, j0, floor, range(1, MAX_BURST + 1))
-        if hit is not None:
-            a, m = hit
-            out.found.append(Burst(a + 1, m))
-            floor = a + m + 1
-        elif j0 + MAX_BURST > n - 1:  # a window could still close after the last step
+    if (
+        not np.any(np.abs(r) > steps.limit) or off.size > MAX_OFF_FRACTION * n
+    ):  # none, or no PC stamp pattern
+        return Bursts()
+    best: dict[int, Choice] = {}
+
+    def state(f: int) -> int | None:
+        """The state standing for `f` (windows from f on): None past the last off step."""
+        k = int(np.searchsorted(off, f))
+        return None if k == off.size else max(f, int(off[k]) - MAX_BURST)
+
+    def cost(f: int) -> Cost:
+        at = state(f)
+        return (0, 0, 0.0) if at is None else best[at][0]
+
+    states = {f for j in off for f in range(max(0, int(j) - MAX_BURST), int(j) + 1)}
+    for f in sorted(states, reverse=True):  # every later state is decided before
+        j0 = int(off[np.searchsorted(off, f)])
+        u, out, total = cost(j0 + 1)
+        options: list[Choice] = [((u + 1, out, total), None, state(j0 + 1), None)]
+        for m in range(1, MAX_BURST + 1):
+            for a in range(max(f, j0 - m), min(j0, n - 1 - m) + 1):
+                s = _sum(r, a, m)
+                if s <= steps.limit and steps.restamped(a, m):
+                    u, out, total = cost(a + m + 1)
+                    options.append(
+                        ((u, out + m, total + s), Burst(a + 1, m), state(a + m + 1), None)
+                    )
+        if j0 + MAX_BURST > n - 1:  # a window could still close after the last step
             if final:
-                out.found.append(Burst(j0 + 1, n - j0, tail=True))
+                options.append(((0, n - j0, 0.0), Burst(j0 + 1, n - j0, tail=True), None, None))
             else:
-                out.open_at = max(floor, j0 - MAX_BURST)
-            break
-    return out
+                options.append(((0, 0, 0.0), None, None, max(f, j0 - MAX_BURST)))
+        best[f] = min(options, key=lambda o: o[0])
+    out_bursts, at = Bursts(), state(0)
+    while at is not None:
+        _, burst, at, open_at = best[at]
+        if burst is not None:
+            out_bursts.found.append(burst)
+        out_bursts.open_at = open_at if open_at is not None else out_bursts.open_at
+    return out_bursts
 
 
 def long_burst_text(steps: Steps, k: int, t_after: np.ndarray) -> str | None:
