@@ -46,13 +46,24 @@ def test_a_mean_that_overflows_the_nominal_model_is_refused_by_name(bib_means, v
 
 @pytest.mark.parametrize(
     "case",
-    ["late-second", "late-chunk-first", "late-chunk-last", "late-two-apart", "t-equal", "jump-9q"],
+    [
+        "late-second",
+        "late-chunk-first",
+        "late-chunk-last",
+        "late-two-apart",
+        "late-burst-chunk-edge",
+        "late-burst-5",
+        "jump-9q-last-five",
+        "t-equal",
+        "jump-9q",
+    ],
 )
 def test_late_stamps_at_the_edges(tmp_path: Path, case: str) -> None:
-    """A late stamp on the second sample and on the first of a read chunk: repaired with
-    a warning; on the last of a chunk, two one sample apart, a repeated time: refused
-    naming the file and the position (no traceback, no warning); a clock 9 ms (9 q_t)
-    ahead from mid-turn on: refused (10 q_t hid it before, 18.6σ off in G3's β)."""
+    """A late stamp on the second sample, on the first or the last of a read chunk, two
+    one sample apart, a burst of three across a chunk's edge: repaired with a warning; a
+    burst of five, a clock 9 ms (9 q_t) ahead from the fifth-to-last sample or from
+    mid-turn on (10 q_t hid it before, 18.6σ off in G3's β), a repeated time: refused
+    naming the file and the position (no traceback, no warning)."""
     from prefit_hostile import run_case
 
     assert run_case(case, tmp_path, 50) == ""

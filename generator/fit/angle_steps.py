@@ -1,7 +1,7 @@
 """A turning position's logged table angle against its logged time, step by step.
 
 Where the data log the table angle, a turning position's rate is the angle's slope in
-time (`collect._slope`), so the time column reaches the fit: a clock that jumps forward
+time (`turn_rate.turn_rate`), so the time column reaches the fit: a clock that jumps forward
 or back by a fraction of a period (no frame lost) tilts that slope and moves the gyro
 scale factors and g-sensitivities by hundreds of σ (h63's planted `time-jump`, bib: a
 0.12 s jump in one of 96 turns, 330σ). Lost frames do not: the angle and the time jump

@@ -21,6 +21,7 @@ from strapcal.fit.stamp_chunks import Carry
 from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.fit.temperature_log import TemperatureLog
 from strapcal.fit.temperature_span import check_temperature_span
+from strapcal.fit.turn_rate import turn_rate
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
@@ -84,12 +85,6 @@ def _realised_rate(
     return (last[1] - first[1]) / (last[0] - first[0])
 
 
-def _slope(t: np.ndarray, angle: np.ndarray) -> float:
-    """The least-squares rate (rad/s) of a logged angle over one chunk."""
-    dt = t - t.mean()
-    return float(dt @ (angle - angle.mean()) / (dt @ dt))
-
-
 def _temperature(service: ServiceFile, pos: Position, chunk: SampleChunk) -> np.ndarray:
     """T (K) of each sample: logged in the data, else the plan's set temperature."""
     if chunk.temperature is not None:
@@ -137,7 +132,8 @@ def _position_pass(
             logged = True
             # Unwrapped across chunks: a device that logs the angle modulo 360° must
             # not lose a turn at a chunk boundary.
-            seq = chunk.table_angle if last is None else np.r_[raw_last, chunk.table_angle]
+            raw_angle = chunk.table_angle
+            seq = raw_angle if last is None else np.r_[raw_last, raw_angle]
             unwrapped = np.unwrap(seq)
             if last is not None:
                 unwrapped = unwrapped[1:] - unwrapped[0] + last[1]
@@ -147,7 +143,7 @@ def _position_pass(
                 chunk, time, unwrapped, keep = carry.hold(chunk, cut, time, unwrapped, keep)
                 if len(chunk) == 0:
                     continue
-            raw_last = float(chunk.table_angle[-1])
+            raw_last = float(raw_angle[len(unwrapped) - 1])  # the last sample decided
             if first is None:
                 first = (float(time[0]), float(unwrapped[0]))
             last = (float(time[-1]), float(unwrapped[-1]))
@@ -155,7 +151,8 @@ def _position_pass(
                 angle_steps.add(time, unwrapped)
             if pos.kind != "static" and len(chunk) > 1:
                 at = slice(None) if keep is None else keep
-                turning = replace(pos, kind="dynamic", rate=_slope(time[at], unwrapped[at]))
+                rate = turn_rate(time[at], unwrapped[at], *resolutions(service))
+                turning = replace(pos, kind="dynamic", rate=rate)
         if temps is not None and chunk.temperature is not None:
             temps.add(chunk.temperature)
         T = _temperature(service, pos, chunk) if with_temperature else None

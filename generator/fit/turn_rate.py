@@ -1,0 +1,48 @@
+"""A turning position's rate from its logged angle and time, robust to late stamps.
+
+The rate that reaches the fit's gyro inputs is the least-squares slope of the logged
+table angle against the logged time over a chunk (`collect`). A PC's stamp latency that
+the step check lets pass (below its limit, 3 quanta: `angle_steps`) still tilts that
+slope: on simulated bib runs with 2 % of the stamps late by 0.5 ms on average (bursts of
+up to four), the gyro coefficients moved by up to 52σ against the same runs stamped on
+time, and by 84σ at 3 ms with the bursts repaired (`benchmarks/pc_stamps.py --fit`, 6
+runs each; the slope taken on the true times, 0.06σ: the slope is the path).
+
+**Rule.** Fit the line; a sample whose time lies off it by more than the rounding allows
+(e = t − t̂(ψ), |e − median e| > q_t/2 + q_ψ/(2|ω̂|) + 5·σ_e, σ_e the robust σ of e) has
+a stamp that is off: refit without those samples (twice at most, never below half the
+samples). Clean data (every stamp within its rounding) lose no sample, so their slope
+is the plain least-squares slope, bit for bit; a symmetric jitter loses samples on both
+sides alike (no bias).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+PASSES = 2
+
+
+def _ls(t: np.ndarray, angle: np.ndarray) -> float:
+    dt = t - t.mean()
+    return float(dt @ (angle - angle.mean()) / (dt @ dt))
+
+
+def turn_rate(t: np.ndarray, angle: np.ndarray, q_psi: float, q_t: float) -> float:
+    """The rate (rad/s) of a logged angle (rad) over logged times (s), the raw field
+    resolutions q_psi (rad) and q_t (s) (0 for a floating field): module doc."""
+    rate = _ls(t, angle)
+    keep = np.ones(len(t), dtype=bool)
+    for _ in range(PASSES):
+        if not (np.isfinite(rate) and rate != 0.0):
+            return rate
+        e = t - (angle - angle[keep].mean()) / rate
+        e = e - np.median(e[keep])
+        sigma = 1.4826 * float(np.median(np.abs(e[keep])))
+        limit = 0.5 * q_t + 0.5 * q_psi / abs(rate) + 5.0 * sigma
+        now = np.abs(e) <= limit
+        if (now == keep).all() or now.sum() < max(3, len(t) // 2):
+            return rate
+        keep = now
+        rate = _ls(t[keep], angle[keep])
+    return rate

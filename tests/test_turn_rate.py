@@ -1,0 +1,43 @@
+"""A turn's rate from its logged angle and time (`strapcal.fit.turn_rate`): the plain
+least-squares slope on clean data, bit for bit; late stamps below the step check's
+limit no longer tilt it (on bib they moved the gyro coefficients by up to 52σ)."""
+
+from __future__ import annotations
+
+import numpy as np
+from strapcal.fit.turn_rate import _ls, turn_rate
+
+RATE = np.radians(30.0)  # rad/s
+Q_T, Q_PSI = 1e-3, np.radians(1e-6)  # bib's ms stamps and µdeg angles
+
+
+def _logged(late: np.ndarray, jitter: float = 0.0, seed: int = 3):
+    rng = np.random.default_rng(seed)
+    t = np.arange(120) / 10.0
+    a = np.round(np.degrees(RATE * t) * 1e6) / 1e6 * np.pi / 180
+    stamp = t + late + rng.uniform(-jitter, jitter, t.size)
+    return np.round(stamp / Q_T) * Q_T, a
+
+
+def test_clean_data_give_the_least_squares_slope_bit_for_bit() -> None:
+    for jitter in (0.0, 0.4e-3):
+        t, a = _logged(np.zeros(120), jitter)
+        assert turn_rate(t, a, Q_PSI, Q_T) == _ls(t, a)
+
+
+def test_late_stamps_below_the_step_limit_do_not_tilt_the_rate() -> None:
+    rng = np.random.default_rng(7)
+    late = np.where(rng.random(120) < 0.05, rng.uniform(0.5e-3, 2.9e-3, 120), 0.0)
+    late[[3, 4, 115, 116]] = 2.5e-3  # near the ends, where the slope is most sensitive
+    t, a = _logged(late)
+    plain = abs(_ls(t, a) / RATE - 1.0)
+    robust = abs(turn_rate(t, a, Q_PSI, Q_T) / RATE - 1.0)
+    assert plain > 1e-6 and robust < 1e-9, (plain, robust)  # bib: σ(scale) ≈ 1e-7 relative
+
+
+def test_a_symmetric_jitter_of_one_quantum_stays_unbiased() -> None:
+    errs = []
+    for seed in range(20):
+        t, a = _logged(np.zeros(120), 1.0e-3, seed)
+        errs.append(turn_rate(t, a, Q_PSI, Q_T) / RATE - 1.0)
+    assert abs(np.mean(errs)) < 3 * np.std(errs) / np.sqrt(20) + 1e-9, errs
