@@ -56,7 +56,7 @@ def one(service, truth, seed: int) -> tuple[str | None, int, float]:
         check_plausible(service, data.means, data.mean_inputs)
     except StrapcalError as err:
         return str(err), 0, float("nan")
-    repaired = sum("isolated stamp error" in w for w in raw.warnings)
+    repaired = sum("stamp" in w and "left out of the fit" in w for w in raw.warnings)
     return None, repaired, margin(service, data)
 
 

@@ -32,7 +32,7 @@ def test_late_stamps_below_the_step_limit_do_not_tilt_the_rate() -> None:
     t, a = _logged(late)
     plain = abs(_ls(t, a) / RATE - 1.0)
     robust = abs(turn_rate(t, a, Q_PSI, Q_T) / RATE - 1.0)
-    assert plain > 1e-6 and robust < 1e-9, (plain, robust)  # bib: σ(scale) ≈ 1e-7 relative
+    assert plain > 1e-6 and robust < 1e-9, (plain, robust)
 
 
 def test_a_symmetric_jitter_of_one_quantum_stays_unbiased() -> None:
