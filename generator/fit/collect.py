@@ -15,11 +15,13 @@ from strapcal.errors import StrapcalError
 from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.fit.angle_steps import AngleSteps, resolutions
 from strapcal.fit.channels import ChannelSpec, union_features
-from strapcal.fit.late_stamps import LateStamp, repair_chunk, warning_text
+from strapcal.fit.late_stamps import LateStamp, repair_chunk, warnings_text
 from strapcal.fit.spikes import check_spikes
+from strapcal.fit.stamp_chunks import Carry
 from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.fit.temperature_log import TemperatureLog
 from strapcal.fit.temperature_span import check_temperature_span
+from strapcal.fit.turn_rate import turn_rate
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
@@ -83,12 +85,6 @@ def _realised_rate(
     return (last[1] - first[1]) / (last[0] - first[0])
 
 
-def _slope(t: np.ndarray, angle: np.ndarray) -> float:
-    """The least-squares rate (rad/s) of a logged angle over one chunk."""
-    dt = t - t.mean()
-    return float(dt @ (angle - angle.mean()) / (dt @ dt))
-
-
 def _temperature(service: ServiceFile, pos: Position, chunk: SampleChunk) -> np.ndarray:
     """T (K) of each sample: logged in the data, else the plan's set temperature."""
     if chunk.temperature is not None:
@@ -127,23 +123,27 @@ def _position_pass(
     turning = pos
     held: list[tuple[np.ndarray, np.ndarray, np.ndarray | None]] = []
     angle_steps = AngleSteps()  # the logged angle against the logged time
-    for chunk in samples.chunks():
+    carry = Carry(samples.chunks(), steps)  # a stamp error across a chunk edge waits
+    for chunk, final in carry:
         if len(chunk) == 0:
             continue
-        if chunk.tick_step is not None:
-            steps.append((chunk.tick_step, len(chunk)))
         time, keep = chunk.time, None
         if chunk.table_angle is not None:
             logged = True
             # Unwrapped across chunks: a device that logs the angle modulo 360° must
             # not lose a turn at a chunk boundary.
-            seq = chunk.table_angle if last is None else np.r_[raw_last, chunk.table_angle]
+            raw_angle = chunk.table_angle
+            seq = raw_angle if last is None else np.r_[raw_last, raw_angle]
             unwrapped = np.unwrap(seq)
             if last is not None:
                 unwrapped = unwrapped[1:] - unwrapped[0] + last[1]
-            raw_last = float(chunk.table_angle[-1])
             if pos.kind != "static" and late is not None:
-                time, keep = repair_chunk(time, unwrapped, last, count, late, *resolutions(service))
+                q = resolutions(service)
+                time, keep, cut = repair_chunk(time, unwrapped, last, count, late, *q, final)
+                chunk, time, unwrapped, keep = carry.hold(chunk, cut, time, unwrapped, keep)
+                if len(chunk) == 0:
+                    continue
+            raw_last = float(raw_angle[len(unwrapped) - 1])  # the last sample decided
             if first is None:
                 first = (float(time[0]), float(unwrapped[0]))
             last = (float(time[-1]), float(unwrapped[-1]))
@@ -151,7 +151,8 @@ def _position_pass(
                 angle_steps.add(time, unwrapped)
             if pos.kind != "static" and len(chunk) > 1:
                 at = slice(None) if keep is None else keep
-                turning = replace(pos, kind="dynamic", rate=_slope(time[at], unwrapped[at]))
+                rate = turn_rate(time[at], unwrapped[at], *resolutions(service))
+                turning = replace(pos, kind="dynamic", rate=rate)
         if temps is not None and chunk.temperature is not None:
             temps.add(chunk.temperature)
         T = _temperature(service, pos, chunk) if with_temperature else None
@@ -265,8 +266,8 @@ def collect(
         if with_temperature:
             out.mean_temperature[pos.name] = temperature
         raw.check(samples.quality)
-        for k, s in late:  # accepted, and named in the results (`late_stamps`)
-            raw.warnings.append(warning_text(samples.quality.source, pos.name, k, s))
+        # accepted, and named in the results (`late_stamps`)
+        raw.warnings += warnings_text(samples.quality.source, pos.name, late)
         if not (np.isfinite(mean).all() and np.isfinite(mean_r).all() and np.isfinite(temperature)):
             raise StrapcalError(
                 samples.quality.source,
