@@ -23,6 +23,7 @@ D_SI: dict[str, str] = {
     "rad/s per reading unit": r"\radian\second\tothe{-1}",
     "m/s^2 per reading unit": r"\metre\second\tothe{-2}",
     "K": r"\kelvin",
+    "s": r"\second",
 }
 
 

@@ -4,8 +4,10 @@ Values are the results file's floats written the same way (repr: bit-exact), in
 SI with D-SI 2.2.1 units; each parameter carries its expanded uncertainty
 U = k·u (k the results file's coverage factor: 2, or t_95.45(ν_eff) where σ rests on
 few degrees of freedom; coverage probability 0.9545) and, where toleranced, the conformity
-under the certificate's decision rule. Only a results file with a certificate
-(number, laboratory with a country, dates of test) can have a DCC.
+under the certificate's decision rule. A channel whose fit has bias length groups states
+them as measurement metadata (render.dcc.length_groups, text in English and Russian).
+Only a results file with a certificate (number, laboratory with a country, dates of
+test) can have a DCC.
 """
 
 from __future__ import annotations
@@ -16,6 +18,9 @@ from pathlib import Path
 from lxml import etree
 from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
+from strapcal.render.dcc.element import DCC, SI
+from strapcal.render.dcc.element import el as _el
+from strapcal.render.dcc.length_groups import has_groups, languages, length_groups_metadata
 from strapcal.render.dcc.units import d_si_unit
 from strapcal.render.marks import MARK_WORDS, data_marks, deviations
 from strapcal.render.protocol.certificate import test_period
@@ -27,9 +32,7 @@ from strapcal.results.decision import decide, expanded
 from strapcal.results.write import format_float
 from strapcal.service.certificate import Party
 
-DCC = "https://ptb.de/dcc"
-SI = "https://ptb.de/si"
-_D, _S = f"{{{DCC}}}", f"{{{SI}}}"
+_D = f"{{{DCC}}}"
 _CONFORMITY = {
     "pass": "pass",
     "fail": "fail",
@@ -37,14 +40,6 @@ _CONFORMITY = {
     "conditional-fail": "conditionalFail",
 }
 _DATE = re.compile(r"^\d{4}-\d{2}-\d{2}$")
-
-
-def _el(parent: etree._Element, tag: str, text: str | None = None) -> etree._Element:
-    ns = _S if tag.startswith("si:") else _D
-    e = etree.SubElement(parent, ns + tag.split(":", 1)[-1])
-    if text is not None:
-        e.text = text
-    return e
 
 
 def _text(parent: etree._Element, tag: str, text: str) -> etree._Element:
@@ -84,7 +79,8 @@ def _core(admin: etree._Element, r: Results, c: CertificateRecord, lang: str) ->
         raise StrapcalError("results", "date of test", f"not YYYY-MM-DD: {start!r} … {end!r}")
     core = _el(admin, "coreData")
     _el(core, "countryCodeISO3166_1", c.laboratory.country)
-    _el(core, "usedLangCodeISO639_1", lang)
+    for used in languages(lang) if has_groups(r) else (lang,):  # the groups' text: en and ru
+        _el(core, "usedLangCodeISO639_1", used)
     _el(core, "mandatoryLangCodeISO639_1", lang)
     _el(core, "uniqueIdentifier", c.number)
     if _DATE.match(c.received):
@@ -227,6 +223,7 @@ def dcc_tree(r: Results) -> etree._ElementTree:
                 f"{format_float(p.tolerance)} ({p.unit or '1'})",
             )
             _el(md, "conformity", _CONFORMITY[decide(p.value - p.nominal, U, p.tolerance, rule)])
+        length_groups_metadata(mr, fit, i, lang)
     return etree.ElementTree(root)
 
 

@@ -1,0 +1,125 @@
+"""The DCC's record of a channel's bias length groups (results: channel-fit/bias-length-groups).
+
+Where no correlation time is stated and the plan's positions differ in length, each
+group of positions of similar length carries its own mean-offset variance
+(strapcal.analysis.bias_length). The DCC states them beside the channel's results as
+measurement metadata: one dcc:list per group of dcc:quantity elements (the lengths in
+s, the number of positions, the σ used and the data's σ in the channel's reading unit,
+ν). Every value is the results file's float written the same way (bit-exact). The text
+is given in English and Russian (dcc:content lang), the DCC's own language first.
+A channel without groups gets nothing, so its bytes stay as before.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from lxml import etree
+from strapcal.render import i18n
+from strapcal.render.dcc.element import el
+from strapcal.render.dcc.units import d_si_unit
+from strapcal.results import BiasLengthGroup, ChannelFit, Results
+from strapcal.results.write import format_float
+
+# key: (English, Russian); the section's title and note are the protocol's (i18n_budget)
+_WORDS: dict[str, tuple[str, str]] = {
+    "group": ("group {j} of {n}", "группа {j} из {n}"),
+    "shortest": ("shortest position length", "наименьшая длительность позиции"),
+    "longest": ("longest position length", "наибольшая длительность позиции"),
+    "positions": ("number of positions", "число позиций"),
+    "sigma": (
+        "σ used: 1σ offset of a position mean (the larger of the data's and the datasheet's)",
+        "σ исп.: СКО смещения среднего по позиции (бо́льшая из σ по данным и по паспорту)",
+    ),
+    "sigma-data": (
+        "σ of the data (restricted maximum likelihood)",
+        "σ по данным (метод ограниченного максимального правдоподобия)",
+    ),
+    "dof": ("ν, degrees of freedom of the σ used", "ν, число степеней свободы используемой σ"),
+    "dof-inf": ("∞: the datasheet's σ (Type B)", "∞: паспортная σ (тип B)"),
+}
+# The non-SI unit a reading is counted in, beside D-SI's \one (si:hybrid)
+_READING_UNIT = {"lsb": "LSB", "tick-ratio": "tick ratio"}
+
+
+def has_groups(r: Results) -> bool:
+    """Whether some channel fit of `r` records bias length groups."""
+    return any(fit.bias_length_groups for fit in r.fits)
+
+
+def languages(lang: str) -> tuple[str, ...]:
+    """The languages of the groups' text: the DCC's `lang` first, then the other."""
+    return (lang,) + tuple(x for x in i18n.LANGUAGES if x != lang)
+
+
+def _texts(parent: etree._Element, tag: str, pairs: Sequence[tuple[str, str]]) -> etree._Element:
+    """A dcc:textType / richContentType `tag` with one dcc:content per (lang, text)."""
+    e = el(parent, tag)
+    for lang, text in pairs:
+        el(e, "content", text).set("lang", lang)
+    return e
+
+
+def _named(key: str, langs: Sequence[str], **fields: object) -> list[tuple[str, str]]:
+    en, ru = _WORDS[key]
+    return [(x, (en if x == "en" else ru).format(**fields)) for x in langs]
+
+
+def _protocol(key: str, langs: Sequence[str]) -> list[tuple[str, str]]:
+    return [(x, i18n.word(key, x)) for x in langs]
+
+
+def _real(parent: etree._Element, value: str, unit: str) -> None:
+    real = el(parent, "si:real")
+    el(real, "si:value", value)
+    el(real, "si:unit", unit)
+
+
+def _quantity(lst: etree._Element, key: str, langs: Sequence[str]) -> etree._Element:
+    q = el(lst, "quantity")
+    _texts(q, "name", _named(key, langs))
+    return q
+
+
+def _group(
+    data: etree._Element,
+    fit: ChannelFit,
+    g: BiasLengthGroup,
+    j: int,
+    n: int,
+    where: str,
+    langs: Sequence[str],
+) -> None:
+    """One group as a dcc:list: lengths (s), positions, σ used, σ data, ν."""
+    lst = el(data, "list")
+    _texts(lst, "name", _named("group", langs, j=j + 1, n=n))
+    second, one = d_si_unit("s", where), d_si_unit("1", where)
+    for key, length in (("shortest", g.shortest), ("longest", g.longest)):
+        _real(_quantity(lst, key, langs), format_float(length), second)
+    _real(_quantity(lst, "positions", langs), str(g.positions), one)
+    for key, sigma in (("sigma", g.sigma), ("sigma-data", g.sigma_data)):
+        # a reading unit is a dimensionless count: D-SI \one, and the count's own unit
+        hybrid = el(_quantity(lst, key, langs), "si:hybrid")
+        for unit in (one, _READING_UNIT[fit.reading]):
+            _real(hybrid, format_float(sigma), unit)
+    q = _quantity(lst, "dof", langs)
+    if math.isinf(g.dof):  # D-SI has no infinity: say it in words
+        _texts(q, "noQuantity", _named("dof-inf", langs))
+    else:
+        _real(q, format_float(g.dof), one)
+
+
+def length_groups_metadata(mr: etree._Element, fit: ChannelFit, i: int, lang: str) -> None:
+    """Append to the measurementResult `mr` of fit `i` its bias length groups as
+    dcc:measurementMetaData (nothing where the fit has none). `lang`: the DCC's."""
+    groups = fit.bias_length_groups or ()
+    if not groups:
+        return
+    langs = languages(lang)
+    md = el(el(mr, "measurementMetaData"), "metaData")
+    _texts(md, "name", _protocol("bias-length-groups", langs))
+    _texts(md, "description", _protocol("bias-length-groups-note", langs))
+    data = el(md, "data")
+    for j, g in enumerate(groups):
+        _group(data, fit, g, j, len(groups), f"fits[{i}].bias_length_groups[{j}]", langs)
