@@ -25,16 +25,17 @@ BUDGET_WORDS: dict[str, tuple[str, str]] = {
         "positions of similar length (within 20 % of its shortest) carries its own "
         "mean-offset variance, estimated by restricted maximum likelihood from every "
         "position's mean residual; the σ used is the larger of the data's and the "
-        "datasheet's; each group's ν (∞ on the datasheet's) enters every parameter's effective "
-        "degrees of freedom.",
+        "datasheet's; each group's ν (∞ where the datasheet's σ is used) enters every "
+        "parameter's effective degrees of freedom.",
         "Время корреляции не задано, а позиции различаются по длительности: каждая группа "
         "позиций близкой длительности (в пределах 20 % от самой короткой) имеет свою "
         "дисперсию смещения среднего, оцененную методом ограниченного максимального "
         "правдоподобия по средним остаткам всех позиций; используется бо́льшая из σ по "
-        "данным и по паспорту; ν каждой группы (∞ для паспортной) входит в эффективное число "
-        "степеней свободы параметров.",
+        "данным и по паспорту; ν каждой группы (∞, где используется паспортная σ) входит в "
+        "эффективное число степеней свободы параметров.",
     ),
     "group-lengths": ("Lengths, s", "Длительность, с"),
+    "group-positions": ("Positions", "Число позиций"),
     "sigma-group-used": ("σ used", "σ исп."),
     "sigma-group-data": ("σ data", "σ по данным"),
     "group-dof": ("ν", "ν"),

@@ -4,8 +4,9 @@
   (`strapcal.model.symbolic` → `strapcal.render.typst.math`): M, R_A0, R_G0, the inputs a, ω,
   e (eq. 7), C (eq. 8), each channel kind's reading and its K row (eq. 9), and
   for a results file the unified row of every channel over its fitted features;
-* parameters.typ — from a results file the coefficient and parameter tables,
-  from a service file the nominal parameters and tolerances;
+* parameters.typ — from a results file the coefficient and parameter tables (and the
+  bias length groups where a channel has them), from a service file the nominal
+  parameters and tolerances;
 * stand.typ — the stand requirements (results with a budget only);
 * docs.typ — includes them; docs.pdf is its compilation.
 A user template folder overrides any template of the same name. Same input →
@@ -26,6 +27,7 @@ from strapcal.render import i18n
 from strapcal.render.docs.content import equations, nominal_table, stand_of
 from strapcal.render.marks import data_marks
 from strapcal.render.protocol.analysis import requirements_table, stand_requirements_table
+from strapcal.render.protocol.budget_groups import length_groups_table
 from strapcal.render.protocol.conformity import parameter_table
 from strapcal.render.protocol.document import protocol_date
 from strapcal.render.protocol.format import Formatter
@@ -97,13 +99,21 @@ def _parameters_context(
                     "kind": w(fit.kind),
                     "coefficients": coefficient_table(r, i, f, w),
                     "parameters": parameter_table(r, i, f, w),
+                    # the protocol's budget table of this channel's bias length groups
+                    "groups": length_groups_table(r, f, w, channel=i),
                 }
                 for i, fit in enumerate(r.fits)
             ],
             "nominal": None,
             "parts_note": r.budget is not None,  # the tables' dominant-part column
+            "groups_note": any(fit.bias_length_groups for fit in r.fits),
         }
-    return {"channels": [], "nominal": nominal_table(src.service_file, f, w), "parts_note": False}
+    return {
+        "channels": [],
+        "nominal": nominal_table(src.service_file, f, w),
+        "parts_note": False,
+        "groups_note": False,
+    }
 
 
 def _legend(src: DocsInput, lang: str, w: Callable[[str], TypstSafe]) -> dict[str, Any]:
