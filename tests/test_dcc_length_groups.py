@@ -24,7 +24,9 @@ NS = {"dcc": DCC, "si": SI}
 TITLE = {lang: i18n.word("bias-length-groups", lang) for lang in i18n.LANGUAGES}
 # the order of a group's quantities, and the results-file field each one holds
 FIELDS = ("shortest", "longest", "positions", "sigma", "sigma_data", "dof")
-GROUPED = ["bib", "bdus-d", "bdus-v"]
+# bdus-d:tick-ratio — bdus-d's fits read as tick ratios (no example has a tick-ratio channel
+# with groups): σ in \one alone
+GROUPED = ["bib", "bdus-d", "bdus-v", "bdus-d:tick-ratio"]
 
 
 @pytest.fixture(scope="module")
@@ -35,10 +37,17 @@ def schema() -> xmlschema.XMLSchema:
 
 
 def _results(example: str):
-    """The example's results with the certificate its service file states."""
+    """The example's results with the certificate its service file states (`:tick-ratio`:
+    every channel read as a tick ratio)."""
+    example, _, reading = example.partition(":")
     r = load_results(Path(str(EXAMPLES / example / "results.xml")))
     s = load_service_file(str(example_file(example, "service.xml")))
-    return dataclasses.replace(r, header=dataclasses.replace(r.header, certificate=s.certificate))
+    r = dataclasses.replace(r, header=dataclasses.replace(r.header, certificate=s.certificate))
+    if reading:
+        r = dataclasses.replace(
+            r, fits=tuple(dataclasses.replace(f, reading=reading) for f in r.fits)
+        )
+    return r
 
 
 def _without_groups(r):
@@ -109,10 +118,10 @@ def test_groups_in_the_dcc_are_valid_and_the_results_values(schema, example) -> 
             for field, q in zip(FIELDS, qs, strict=True):
                 assert _languages(q.find("dcc:name", NS)) == used
                 assert _value(q, used) == getattr(g, field), (fit.channel, field)
-            reading = "LSB" if fit.reading == "lsb" else "tick ratio"
+            reading = ["\\one", "LSB"] if fit.reading == "lsb" else ["\\one"]
             assert _units(qs[0]) == _units(qs[1]) == ["\\second"]
             assert _units(qs[2]) == ["\\one"]
-            assert _units(qs[3]) == _units(qs[4]) == ["\\one", reading]
+            assert _units(qs[3]) == _units(qs[4]) == reading
             assert _units(qs[5]) == ([] if math.isinf(g.dof) else ["\\one"])
     assert seen == sum(1 for f in r.fits if f.bias_length_groups) > 0
 

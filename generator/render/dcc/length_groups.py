@@ -1,10 +1,11 @@
-"""The DCC's record of a channel's bias length groups (results: channel-fit/bias-length-groups).
+r"""The DCC's record of a channel's bias length groups (results: channel-fit/bias-length-groups).
 
 Where no correlation time is stated and the plan's positions differ in length, each
 group of positions of similar length carries its own mean-offset variance
 (strapcal.analysis.bias_length). The DCC states them beside the channel's results as
 measurement metadata: one dcc:list per group of dcc:quantity elements (the lengths in
-s, the number of positions, the σ used and the data's σ in the channel's reading unit,
+s, the number of positions, the σ used and the data's σ in the channel's reading unit —
+an si:hybrid of D-SI \one and "LSB" for an LSB count, \one alone for a tick ratio — and
 ν). Every value is the results file's float written the same way (bit-exact). The text
 is given in English and Russian (dcc:content lang), the DCC's own language first.
 A channel without groups gets nothing, so its bytes stay as before.
@@ -39,8 +40,9 @@ _WORDS: dict[str, tuple[str, str]] = {
     "dof": ("ν, degrees of freedom of the σ used", "ν, число степеней свободы используемой σ"),
     "dof-inf": ("∞: the datasheet's σ (Type B)", "∞: паспортная σ (тип B)"),
 }
-# The non-SI unit a reading is counted in, beside D-SI's \one (si:hybrid)
-_READING_UNIT = {"lsb": "LSB", "tick-ratio": "tick ratio"}
+# The non-SI unit an LSB reading is counted in, beside D-SI's \one (si:hybrid); a tick
+# ratio is a plain ratio, \one alone
+_READING_UNIT = {"lsb": "LSB"}
 
 
 def has_groups(r: Results) -> bool:
@@ -98,10 +100,15 @@ def _group(
     for key, length in (("shortest", g.shortest), ("longest", g.longest)):
         _real(_quantity(lst, key, langs), format_float(length), second)
     _real(_quantity(lst, "positions", langs), str(g.positions), one)
+    counted = _READING_UNIT.get(fit.reading)
     for key, sigma in (("sigma", g.sigma), ("sigma-data", g.sigma_data)):
-        # a reading unit is a dimensionless count: D-SI \one, and the count's own unit
-        hybrid = el(_quantity(lst, key, langs), "si:hybrid")
-        for unit in (one, _READING_UNIT[fit.reading]):
+        q = _quantity(lst, key, langs)
+        if counted is None:
+            _real(q, format_float(sigma), one)
+            continue
+        # an LSB count is dimensionless: D-SI \one, and the count's own unit
+        hybrid = el(q, "si:hybrid")
+        for unit in (one, counted):
             _real(hybrid, format_float(sigma), unit)
     q = _quantity(lst, "dof", langs)
     if math.isinf(g.dof):  # D-SI has no infinity: say it in words
