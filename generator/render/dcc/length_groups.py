@@ -31,7 +31,7 @@ _WORDS: dict[str, tuple[str, str]] = {
     "positions": ("number of positions", "число позиций"),
     "sigma": (
         "σ used: 1σ offset of a position mean (the larger of the data's and the datasheet's)",
-        "σ исп.: СКО смещения среднего по позиции (бо́льшая из σ по данным и по паспорту)",
+        "используемая σ: СКО смещения среднего по позиции (бо́льшая из σ по данным и паспортной)",
     ),
     "sigma-data": (
         "σ of the data (restricted maximum likelihood)",
