@@ -1,7 +1,8 @@
 """Stand offsets as nuisance parameters: does the regression then beat the canonical method?
 
     .venv/bin/python benchmarks/nuisance.py [--runs 40] [--jobs N] [--seed 1]
-        [--examples bib bdus-d bdus-v] [--varied] [--reference] [--bias-factor 1]
+        [--examples bib bdus-d bdus-v | benchmarks/devices/NAME ...] [--varied]
+        [--reference] [--bias-factor 1]
         [--out DIR [--chunk 10] [--report]]
 
 Each example: `runs` simulated calibrations through the real pipeline
@@ -43,7 +44,7 @@ from pathlib import Path
 import numpy as np
 from strapcal.analysis.montecarlo.report import MonteCarloReport, run_montecarlo
 from strapcal.analysis.montecarlo.runs import make_context, run_seeds
-from strapcal.cli.demo import EXAMPLES, example_file
+from strapcal.cli.demo import EXAMPLES
 from strapcal.model.physical import NAMES
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file
@@ -51,7 +52,13 @@ from strapcal.service.stand_model import ESTIMABLE
 from strapcal.simulate.truth import Truth, load_truth
 
 sys.path.insert(0, str(Path(__file__).parent))
-from montecarlo_chunked import guarded_run, load_chunks, report_from, run_chunks  # noqa: E402
+from montecarlo_chunked import (  # noqa: E402
+    _files,
+    guarded_run,
+    load_chunks,
+    report_from,
+    run_chunks,
+)
 
 
 def with_estimate(service: ServiceFile) -> ServiceFile:
@@ -165,8 +172,9 @@ def main() -> None:
     if args.report and not args.out:
         ap.error("--report reads the chunks of --out")
     for name in args.examples:
-        sf = load_service_file(str(example_file(name, "service.xml")))
-        truth = load_truth(str(example_file(name, "truth.xml")), sf)
+        service_path, truth_path = _files(name)  # a bundled example or a device folder
+        sf = load_service_file(str(service_path))
+        truth = load_truth(str(truth_path), sf)
         if args.varied:
             from montecarlo import varied_truth  # benchmarks/montecarlo.py beside this file
 
@@ -178,7 +186,7 @@ def main() -> None:
         if args.out:
             out = Path(args.out)
             out.mkdir(parents=True, exist_ok=True)
-            stem = f"{name}-{'varied' if args.varied else 'shipped'}"
+            stem = f"{Path(name).name}-{'varied' if args.varied else 'shipped'}"
             stem += f"-bias{args.bias_factor:g}" if args.bias_factor != 1.0 else ""
             on = chunked(with_estimate(sf), truth, out / f"{stem}-on-s{args.seed}", args)
             if args.reference:

@@ -109,12 +109,15 @@ def grouped_variances(
     other: np.ndarray,
     rbar: np.ndarray,
     sample_rate: float,
+    fixed: np.ndarray | None = None,
 ) -> LengthGroups | None:
     """The LengthGroups of the mean residuals `rbar` (reading units) of the fit's
     rows `index` into every position's mean features `means` (Q, F, SI) and sample
     counts `counts` (Q,), (XᵀX)⁻¹ `inverse`; `other` (R, R) what white noise,
     quantisation and the stand leave in those means (reading units²), `sample_rate`
-    Hz. None where the plan has one length group (module doc)."""
+    Hz; `fixed` (R, E) patterns in `rbar` of unknown constants (the stand offsets a
+    joint fit estimates, strapcal.analysis.nuisance_length), fitted away with the
+    coefficients. None where the plan has one length group (module doc)."""
     lengths = np.asarray(counts, dtype=float) / sample_rate
     group = length_groups(lengths)
     if group is None:
@@ -123,7 +126,11 @@ def grouped_variances(
     H = (rows @ inverse) @ (means * counts[:, None]).T  # (R, Q), bias_moments' hat
     M = -H
     M[np.arange(len(index)), index] += 1.0  # (I − H) from every position's offset
-    lam0, vec0 = np.linalg.eigh(M @ M.T)
+    MM = M @ M.T
+    if fixed is not None and fixed.shape[1]:  # the residual space also ⟂ the fixed patterns
+        Pf = np.eye(len(index)) - fixed @ np.linalg.pinv(fixed)
+        MM = Pf @ MM @ Pf
+    lam0, vec0 = np.linalg.eigh(MM)
     basis = vec0[:, lam0 > RANK_TOL * lam0.max()]
     if basis.shape[1] < MIN_DOF:
         return None
@@ -206,8 +213,12 @@ def data_shares(
     index = np.array([names.index(p) for p in positions], dtype=int)
     other = static_model(acc, cols, inverse, positions, white, quantisation, stand).other
     found = grouped_variances(means, counts, index, inverse, other, rbar, sample_rate)
-    if found is None:
-        return None
+    return None if found is None else group_shares(found, datasheet, quantisation)
+
+
+def group_shares(found: LengthGroups, datasheet: float, quantisation: float) -> LengthShares:
+    """The LengthShares of the groups `found`: the datasheet σ_ds `datasheet` a floor
+    per group, ⊕ the quantisation floor q `quantisation` (reading units)."""
     floor, q2 = datasheet**2, quantisation**2
     used = np.maximum(found.variance, floor) + q2
     # ν of b² = ŝ² + q² where only ŝ² is estimated: ν·(b²/ŝ²)² (strapcal.analysis.dof)

@@ -32,8 +32,10 @@ from collections.abc import Sequence
 
 import numpy as np
 from strapcal import results as R
+from strapcal.analysis.bias_length import LengthShares
 from strapcal.analysis.nuisance_bias import joint_bias
 from strapcal.analysis.nuisance_gls import joint_fit, normal_matrix, sources
+from strapcal.analysis.nuisance_length import bias_parts, joint_length_shares, offset_shares
 from strapcal.analysis.nuisance_maps import channel_maps
 from strapcal.analysis.plan_design import PlanDesign, plan_design
 from strapcal.analysis.regression_errors import accuracy_vector
@@ -109,16 +111,19 @@ def stand_offsets(
     data: Collected,
     fits: Sequence[ChannelFit],
     notes: list[str] | None = None,
+    groups: dict[str, tuple[R.BiasLengthGroup, ...]] | None = None,
 ) -> tuple[list[ChannelFit], R.StandEstimate | None]:
     """`fits` (combined σ, strapcal.analysis.uncertainty) with K, residuals and
     covariance of the joint fit with the stand offsets the service file asks for,
-    and what was estimated; unchanged and None when it asks for none."""
+    and what was estimated; unchanged and None when it asks for none. `groups` gets,
+    per channel the joint fit's length groups (strapcal.analysis.nuisance_length; ():
+    one σ) where it is made."""
     if not service.stand.estimate:
         return list(fits), None
     design = plan_design(
         service, with_temperature=uses_temperature(service), temperatures=data.mean_temperature
     )
-    return estimate_stand(service, design, fits, notes)
+    return estimate_stand(service, design, fits, notes, groups)
 
 
 def estimate_stand(
@@ -126,6 +131,7 @@ def estimate_stand(
     design: PlanDesign,
     fits: Sequence[ChannelFit],
     notes: list[str] | None = None,
+    groups: dict[str, tuple[R.BiasLengthGroup, ...]] | None = None,
 ) -> tuple[list[ChannelFit], R.StandEstimate | None]:
     """`stand_offsets` on the plan's `design` (strapcal.analysis.plan_design)."""
     asked = list(service.stand.estimate)
@@ -171,6 +177,7 @@ def estimate_stand(
     # acting offsets' patterns projected out (nuisance_bias).
     fits = list(fits)
     static = np.array([p.kind == "static" for p in service.plan.positions])
+    lengths: dict[int, LengthShares] = {}  # no τ_c stated: by length group (nuisance_length)
     for n, i in enumerate(chans):
         ch = service.device.channel(fits[i].channel)
         sheet = ch.bias_instability / abs(ch.scale)
@@ -181,7 +188,13 @@ def estimate_stand(
         q = fits[i].quantisation
         b, _, nu = joint_bias(src, n, rbar[i], static, acting, sheet, q, flag, w)
         fits[i] = dataclasses.replace(fits[i], position_bias=b, bias_dof=nu)
-    src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i)
+        if w is None:
+            rate = service.interface.sample_rate
+            found = joint_length_shares(src, n, design, fits[i], rbar[i], acting, sheet, rate)
+            if found is not None:
+                lengths[n] = found
+    variances = [lengths[n].shares if n in lengths else None for n in range(len(chans))]
+    src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i, variances)
     names = [STAND_PARAMETERS[s] for s in acting]
     normal, Sinv = normal_matrix(src, acting)
     keep, dropped, cond = _select(normal, np.sqrt(var_c[acting]), names)
@@ -194,6 +207,8 @@ def estimate_stand(
     out = list(fits)
     P = len(service.plan.positions)
     pos = {p.name: k for k, p in enumerate(service.plan.positions)}
+    names_p = [p.name for p in service.plan.positions]
+    parts = bias_parts(joint, lengths, [fits[i].bias_dof for i in chans]) if lengths else None
     for n, i in enumerate(chans):
         f, new_r = fits[i], joint.residuals[n * P : (n + 1) * P]
         rows = tuple(
@@ -206,10 +221,13 @@ def estimate_stand(
             # the budget's parts (strapcal.analysis.budget.parts) are the joint fit's
             noise_covariance=joint.noise_parts[n],
             correlated_covariance=joint.bias_parts[n],
-            bias_parts=None,  # the joint fit's one offset σ (nuisance_bias)
-            offset_shares=None,
+            # one offset σ (nuisance_bias) or by length group (nuisance_length)
+            bias_parts=None if parts is None else parts[n],
+            offset_shares=offset_shares(lengths.get(n), names_p),
             positions=rows,
         )
+        if groups is not None:
+            groups[f.channel] = lengths[n].records if n in lengths else ()
     sd = np.sqrt(np.diag(joint.offsets_cov))
     corr = joint.offsets_cov / np.outer(sd, sd) if E else np.zeros((0, 0))
     offsets = tuple(

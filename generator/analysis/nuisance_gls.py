@@ -55,9 +55,12 @@ def sources(
     fits: Sequence[ChannelFit],
     var_c: np.ndarray,
     var_i: np.ndarray,
+    variances: Sequence[np.ndarray | None] = (),
 ) -> Sources:
     """The stacked maps of the module doc, `maps` and `fits` channel by channel;
-    var_c, var_i (8,): the common and per-position prior variances."""
+    var_c, var_i (8,): the common and per-position prior variances; `variances` per
+    channel (P,) its positions' mean-offset variances where its length groups set them
+    (strapcal.analysis.nuisance_length; None or absent: the fit's one σ)."""
     C, P = len(maps), maps[0].q.shape[0]
     own = [
         s for s in range(var_i.shape[0]) if var_i[s] > 0 and any(np.any(m.own_r[s]) for m in maps)
@@ -84,6 +87,8 @@ def sources(
         if not math.isinf(f.correlation_samples):  # Gauss–Markov: w_p·B² ⊕ q² (fit.bias_process)
             w = position_weights(m.counts, f.correlation_samples)
             sd[cols] = np.sqrt(kept_variance(f.position_bias, f.quantisation, w))
+        if i < len(variances) and variances[i] is not None:
+            sd[cols] = np.sqrt(variances[i])
         Kz.append(K)
         sigma_w = f.noise_sigma if np.isfinite(f.noise_sigma) else f.sigma
         white.append(sigma_w**2 * m.white_r)
@@ -134,7 +139,8 @@ class JointFit:
     the sum of its parts by source, kept for the budget: `noise_parts` (white noise:
     Cov w_K,i + Σ_j B_ij·Cov w_j·B_ijᵀ), `bias_parts` (the channels' position-constant
     biases) and `stand_parts` (the stand's common and per-position errors that hold
-    after the estimation: the estimated offsets' prior is not in it)."""
+    after the estimation: the estimated offsets' prior is not in it); `bias_maps`
+    (F_i, C·P) each bias column's map into K̂_i × its prior σ (bias_parts = M·Mᵀ)."""
 
     offsets: np.ndarray
     offsets_cov: np.ndarray
@@ -144,6 +150,7 @@ class JointFit:
     noise_parts: list[np.ndarray]
     bias_parts: list[np.ndarray]
     stand_parts: list[np.ndarray]
+    bias_maps: list[np.ndarray]
 
 
 def joint_fit(
@@ -164,7 +171,7 @@ def joint_fit(
     sd[E] = 0.0
     P = src.white[0].shape[0]
     shared = src.Rz.shape[1] - len(src.white) * P  # stand columns first, then the biases
-    corrections, covariances, parts = [], [], []
+    corrections, covariances, parts, maps = [], [], [], []
     for i, Kz in enumerate(src.Kz):
         # Kz·ẑ = Kz·diag(sd²)·Rzᵀ·Σ⁺·(I − Q_E·Hc)·r̄, F rows first (F ≪ C·P).
         T = ((Kz * sd**2) @ src.Rz.T) @ Sinv
@@ -179,6 +186,7 @@ def joint_fit(
         corrections.append(B @ rbar)
         covariances.append(sym[0] + sym[1] + sym[2])
         parts.append(sym)
+        maps.append(M[:, shared:])
     Mc = (Hc @ src.Rz) * sd
     cc = Mc @ Mc.T
     for j, W in enumerate(src.white):
@@ -194,6 +202,7 @@ def joint_fit(
         [p[0] for p in parts],
         [p[1] for p in parts],
         [p[2] for p in parts],
+        maps,
     )
 
 

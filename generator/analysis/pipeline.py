@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 from strapcal import results as R
@@ -87,7 +88,10 @@ def _calibrate(
     # Every σ from here on is the combined one (strapcal.analysis.uncertainty).
     fits, found = combine(service, data, fits, specs, notes)
     # The stand's common offsets fitted with K where the service file asks for it.
-    fits, stand_estimate = stand_offsets(service, data, fits, notes)
+    joint_groups: dict[str, tuple[R.BiasLengthGroup, ...]] = {}
+    fits, stand_estimate = stand_offsets(service, data, fits, notes, joint_groups)
+    if stand_estimate is not None:  # the σ rest on the joint fit's length groups, if any
+        found = {c: replace(u, length_groups=joint_groups.get(c, ())) for c, u in found.items()}
     bar.step()
     logged = data.logged_temperature.record()
     # μ, β, the angles of a row with T features at T_ref, not at 0 K
