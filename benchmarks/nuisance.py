@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/nuisance.py [--runs 40] [--jobs N] [--seed 1]
         [--examples bib bdus-d bdus-v | benchmarks/devices/NAME ...] [--varied]
         [--reference] [--bias-factor 1]
-        [--out DIR [--chunk 10] [--report]]
+        [--out DIR [--chunk 10] [--report]] [--full]
 
 Each example: `runs` simulated calibrations through the real pipeline
 (`strapcal.analysis.montecarlo`), stand errors drawn from the service file's
@@ -30,7 +30,10 @@ keeps the datasheet figure): a unit above its datasheet.
 montecarlo_chunked.run_chunks: run k takes `SeedSequence(seed).spawn(runs)[k]`, as in
 one `run_montecarlo`); a stopped run goes on where it stopped, a larger `--runs` adds
 runs, and the table is over every run stored; `--first K` starts at run K (a second
-process can take the later chunks). `--report` only prints that table.
+process can take the later chunks). `--report` only prints that table. `--full` adds
+benchmarks/montecarlo.py's summary and table (spread/σ and coverage of every printed
+parameter and K row, both methods). EXAMPLE may also be a device folder holding
+service.xml and truth.xml (benchmarks/devices/NAME).
 """
 
 from __future__ import annotations
@@ -168,6 +171,9 @@ def main() -> None:
     ap.add_argument("--chunk", type=int, default=10)
     ap.add_argument("--first", type=int, default=0, help="with --out: run chunks from this run on")
     ap.add_argument("--report", action="store_true", help="only the table of the stored runs")
+    ap.add_argument(
+        "--full", action="store_true", help="also montecarlo.py's summary and table (every row)"
+    )
     args = ap.parse_args()
     if args.report and not args.out:
         ap.error("--report reads the chunks of --out")
@@ -204,6 +210,12 @@ def main() -> None:
             f"{' '.join(with_estimate(sf).stand.estimate)}, {time.perf_counter() - t0:.0f} s"
         )
         print(compare(on, off, kinds), flush=True)
+        if args.full:  # every parameter and K row of both methods, as montecarlo.py has it
+            from montecarlo import summary  # benchmarks/montecarlo.py beside this file
+            from strapcal.cli.montecarlo import montecarlo_text
+
+            print(summary(on))
+            print(montecarlo_text(on), flush=True)
         print()
 
 

@@ -87,8 +87,9 @@ def sources(
         if not math.isinf(f.correlation_samples):  # Gauss–Markov: w_p·B² ⊕ q² (fit.bias_process)
             w = position_weights(m.counts, f.correlation_samples)
             sd[cols] = np.sqrt(kept_variance(f.position_bias, f.quantisation, w))
-        if i < len(variances) and variances[i] is not None:
-            sd[cols] = np.sqrt(variances[i])
+        own_v = variances[i] if i < len(variances) else None
+        if own_v is not None:  # by length group (strapcal.analysis.nuisance_length)
+            sd[cols] = np.sqrt(own_v)
         Kz.append(K)
         sigma_w = f.noise_sigma if np.isfinite(f.noise_sigma) else f.sigma
         white.append(sigma_w**2 * m.white_r)
