@@ -104,9 +104,11 @@ def _joint(service, raw, monkeypatch, grouped: bool):  # type: ignore[no-untyped
     seen = []
     real = NU.joint_fit
 
-    def record(src, rbar, E, Sinv=None):  # type: ignore[no-untyped-def]
-        out = real(src, rbar, E, Sinv)
-        seen.append((src, out))
+    def record(src, rbar, E, Sinv=None, bias_sd=None):  # type: ignore[no-untyped-def]
+        out = real(src, rbar, E, Sinv, bias_sd)
+        P = src.white[0].shape[0]
+        law = src.sd[src.Rz.shape[1] - len(src.white) * P :] if bias_sd is None else bias_sd
+        seen.append((src, law, out))
         return out
 
     monkeypatch.setattr(NU, "joint_fit", record)
@@ -128,15 +130,14 @@ def test_the_joint_sigma_follows_the_length_groups(mems6_run, monkeypatch) -> No
     service, truth, raw = mems6_run
     chans = [c for c in service.device.channels if c.kind in ("accelerometer", "gyro")]
     accel = [c.kind == "accelerometer" for c in chans]
-    P = len(service.plan.positions)
     d = plan_design(service)  # the samples of each position the simulator draws
     counts = np.add.reduceat(d.weight, np.flatnonzero(np.r_[True, np.diff(d.position) != 0]))
     rate = service.interface.sample_rate
-    ratios = {}
+    ratios, estimates = {}, {}
     for grouped in (True, False):
-        fits, groups, (src, joint) = _joint(service, raw, monkeypatch, grouped)
+        fits, groups, (src, sd, joint) = _joint(service, raw, monkeypatch, grouped)
         by_id = {f.channel: f for f in fits}
-        sd = src.sd[src.Rz.shape[1] - len(chans) * P :]
+        estimates[grouped] = [f.coefficients for f in fits]
         v = []
         noise = dict(zip((c.id for c in service.device.channels), truth.noise))
         for c in chans:
@@ -165,6 +166,8 @@ def test_the_joint_sigma_follows_the_length_groups(mems6_run, monkeypatch) -> No
                 assert f.bias_parts is None and f.offset_shares is None and groups[c.id] == ()
             r.append(printed / exact)
         ratios[grouped] = r
+    for a, b in zip(estimates[True], estimates[False]):  # the GLS weights are the one σ's
+        np.testing.assert_array_equal(a, b)
     g = np.log(np.concatenate([x for x, a in zip(ratios[True], accel) if a]))
     one = np.log(np.concatenate([x for x, a in zip(ratios[False], accel) if a]))
     assert np.mean(np.abs(g)) < 0.6 * np.mean(np.abs(one)), (

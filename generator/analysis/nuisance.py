@@ -35,7 +35,12 @@ from strapcal import results as R
 from strapcal.analysis.bias_length import LengthShares
 from strapcal.analysis.nuisance_bias import joint_bias
 from strapcal.analysis.nuisance_gls import joint_fit, normal_matrix, sources
-from strapcal.analysis.nuisance_length import bias_parts, joint_length_shares, offset_shares
+from strapcal.analysis.nuisance_length import (
+    bias_law,
+    bias_parts,
+    joint_length_shares,
+    offset_shares,
+)
 from strapcal.analysis.nuisance_maps import channel_maps
 from strapcal.analysis.plan_design import PlanDesign, plan_design
 from strapcal.analysis.regression_errors import accuracy_vector
@@ -193,8 +198,7 @@ def estimate_stand(
             found = joint_length_shares(src, n, design, fits[i], rbar[i], acting, sheet, rate)
             if found is not None:
                 lengths[n] = found
-    variances = [lengths[n].shares if n in lengths else None for n in range(len(chans))]
-    src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i, variances)
+    src = sources([maps[i] for i in chans], [fits[i] for i in chans], var_c, var_i)
     names = [STAND_PARAMETERS[s] for s in acting]
     normal, Sinv = normal_matrix(src, acting)
     keep, dropped, cond = _select(normal, np.sqrt(var_c[acting]), names)
@@ -203,7 +207,8 @@ def estimate_stand(
     for lo in left:
         if notes is not None:
             notes.append(f"stand offset {_xml(lo.name)} not estimated: {lo.reason}")
-    joint = joint_fit(src, rbar_all, E, Sinv if E == sorted(acting) else None)
+    law = bias_law(src, lengths) if lengths else None  # the σ under the length groups
+    joint = joint_fit(src, rbar_all, E, Sinv if E == sorted(acting) else None, law)
     out = list(fits)
     P = len(service.plan.positions)
     pos = {p.name: k for k, p in enumerate(service.plan.positions)}

@@ -55,12 +55,9 @@ def sources(
     fits: Sequence[ChannelFit],
     var_c: np.ndarray,
     var_i: np.ndarray,
-    variances: Sequence[np.ndarray | None] = (),
 ) -> Sources:
     """The stacked maps of the module doc, `maps` and `fits` channel by channel;
-    var_c, var_i (8,): the common and per-position prior variances; `variances` per
-    channel (P,) its positions' mean-offset variances where its length groups set them
-    (strapcal.analysis.nuisance_length; None or absent: the fit's one σ)."""
+    var_c, var_i (8,): the common and per-position prior variances."""
     C, P = len(maps), maps[0].q.shape[0]
     own = [
         s for s in range(var_i.shape[0]) if var_i[s] > 0 and any(np.any(m.own_r[s]) for m in maps)
@@ -87,9 +84,6 @@ def sources(
         if not math.isinf(f.correlation_samples):  # Gauss–Markov: w_p·B² ⊕ q² (fit.bias_process)
             w = position_weights(m.counts, f.correlation_samples)
             sd[cols] = np.sqrt(kept_variance(f.position_bias, f.quantisation, w))
-        own_v = variances[i] if i < len(variances) else None
-        if own_v is not None:  # by length group (strapcal.analysis.nuisance_length)
-            sd[cols] = np.sqrt(own_v)
         Kz.append(K)
         sigma_w = f.noise_sigma if np.isfinite(f.noise_sigma) else f.sigma
         white.append(sigma_w**2 * m.white_r)
@@ -141,7 +135,7 @@ class JointFit:
     Cov w_K,i + Σ_j B_ij·Cov w_j·B_ijᵀ), `bias_parts` (the channels' position-constant
     biases) and `stand_parts` (the stand's common and per-position errors that hold
     after the estimation: the estimated offsets' prior is not in it); `bias_maps`
-    (F_i, C·P) each bias column's map into K̂_i × its prior σ (bias_parts = M·Mᵀ)."""
+    (F_i, C·P) each bias column's map into K̂_i × its σ (bias_parts = M·Mᵀ)."""
 
     offsets: np.ndarray
     offsets_cov: np.ndarray
@@ -155,10 +149,17 @@ class JointFit:
 
 
 def joint_fit(
-    src: Sources, rbar: np.ndarray, E: Sequence[int], Sinv: np.ndarray | None = None
+    src: Sources,
+    rbar: np.ndarray,
+    E: Sequence[int],
+    Sinv: np.ndarray | None = None,
+    bias_sd: np.ndarray | None = None,
 ) -> JointFit:
     """The GLS of the module doc for the fixed common offsets `E` (indices); `Sinv`
-    the Σ⁺ for this E where the caller has it."""
+    the Σ⁺ for this E where the caller has it. `bias_sd` (C·P,): the σ of each
+    channel's position offsets the covariances are taken under where it differs from
+    the prior the GLS weighs with (the length groups, strapcal.analysis.nuisance_length:
+    the sandwich, GUM 5.1.2 on the linear K̂); None: that prior."""
     E = list(E)
     if Sinv is None:
         Sinv = pseudo_inverse(residual_covariance(src, E))
@@ -172,12 +173,15 @@ def joint_fit(
     sd[E] = 0.0
     P = src.white[0].shape[0]
     shared = src.Rz.shape[1] - len(src.white) * P  # stand columns first, then the biases
+    law = sd.copy()  # the σ the errors have (the covariances'); sd weighs the GLS
+    if bias_sd is not None:
+        law[shared:] = bias_sd
     corrections, covariances, parts, maps = [], [], [], []
     for i, Kz in enumerate(src.Kz):
         # Kz·ẑ = Kz·diag(sd²)·Rzᵀ·Σ⁺·(I − Q_E·Hc)·r̄, F rows first (F ≪ C·P).
         T = ((Kz * sd**2) @ src.Rz.T) @ Sinv
         B = src.g[i][:, E] @ Hc + T - (T @ QE) @ Hc  # (F, C·P)
-        M = (Kz - B @ src.Rz) * sd
+        M = (Kz - B @ src.Rz) * law
         stand, bias = M[:, :shared] @ M[:, :shared].T, M[:, shared:] @ M[:, shared:].T
         noise = src.white_k[i].copy()
         for j, W in enumerate(src.white):
@@ -188,7 +192,7 @@ def joint_fit(
         covariances.append(sym[0] + sym[1] + sym[2])
         parts.append(sym)
         maps.append(M[:, shared:])
-    Mc = (Hc @ src.Rz) * sd
+    Mc = (Hc @ src.Rz) * law
     cc = Mc @ Mc.T
     for j, W in enumerate(src.white):
         Hj = Hc[:, j * P : (j + 1) * P]

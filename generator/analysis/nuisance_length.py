@@ -13,8 +13,13 @@ the joint design:
   estimated common offsets' patterns Q_E (unknown constants of the joint model, as
   `StaticModel.fixed` has them for the one σ); O = white ⊕ quantisation ⊕ the stand at
   its prior over every position (`nuisance_bias.joint_static_model`);
-* the datasheet a floor per group, ⊕ q² (`bias_length.group_shares`); each position's
-  variance enters the joint GLS as its bias column's prior (nuisance_gls.sources);
+* the datasheet a floor per group, ⊕ q² (`bias_length.group_shares`); the GLS keeps
+  its weights (the one-σ prior: its estimates as before) and its covariances are
+  taken under the groups' variances (the sandwich on the linear K̂, GUM 5.1.2:
+  `nuisance_gls.joint_fit`'s `bias_sd`). Weighing by the groups was tried first: a
+  poorly determined group (the gyros' 8 s turns on mems6, ν ≈ 0.1–3, often at the
+  floor) then steers the estimate too, and the gyros' spread rose (mems6 with a 3 s
+  bias, 80 runs: G2 τ spread/σ 1.17 → 1.29, RMS +9 %);
 * Cov K̂_i's bias part split by source (every channel's biases reach every K̂ through
   the GLS): one part per length group of each channel with groups, with that group's
   ν, and one per channel without, with its `bias_dof`; so strapcal.fit.parameter_dof
@@ -73,6 +78,18 @@ def joint_length_shares(
     if np.all(np.abs(shares.shares - today) <= ROUNDING * today):
         return None
     return shares
+
+
+def bias_law(src: Sources, lengths: Mapping[int, LengthShares]) -> np.ndarray:
+    """(C·P,) the σ of every channel's position offsets the joint covariance is taken
+    under (module doc): the length groups' √share for the channels (index) in
+    `lengths`, the GLS prior of `src` (the one σ) for the rest (reading units)."""
+    C = len(src.white)
+    P = src.white[0].shape[0]
+    law = src.sd[src.Rz.shape[1] - C * P :].copy()
+    for n, found in lengths.items():
+        law[n * P : (n + 1) * P] = np.sqrt(found.shares)
+    return law
 
 
 def bias_parts(
