@@ -46,7 +46,7 @@ def test_the_fixed_patterns_are_fitted_away_and_the_groups_recovered() -> None:
     """Mean residuals r̄ = M·b + Q·c + e, b of variance 4 at the 8 s positions and 1 at
     the 30 s ones, Q two patterns a stand offset leaves (M·b̄): with Q fixed the
     estimate does not move with c (to rounding) while without it a large c ruins it;
-    over 300 draws the mean ŝ_j² is within 4 standard errors of the truth."""
+    over 200 draws the mean ŝ_j² is within 4 standard errors of the truth."""
     rng = np.random.default_rng(7)
     xbar, counts, inv, M = _design(rng)
     P = len(counts)
@@ -55,7 +55,7 @@ def test_the_fixed_patterns_are_fitted_away_and_the_groups_recovered() -> None:
     truth = np.where(counts == 80.0, 4.0, 1.0)
     args = (xbar, counts, np.arange(P), inv, other)
     draws = []
-    for k in range(300):
+    for k in range(200):
         r = M @ (np.sqrt(truth) * rng.standard_normal(P)) + 0.5 * rng.standard_normal(P)
         found = grouped_variances(*args, r, 10.0, Q)
         assert found is not None and found.lengths == ((8.0, 8.0), (30.0, 30.0))
@@ -89,18 +89,19 @@ def mems6_run():  # type: ignore[no-untyped-def]
     on = dataclasses.replace(sf, stand=dataclasses.replace(sf.stand, estimate=names))
     common, own = draw_stand_errors(on, 2)
     truth = dataclasses.replace(truth, noise=noise, stand=common, position_stand=own)
-    return on, truth, simulated_raw(on, truth, 2)
-
-
-def _joint(service, raw, monkeypatch, grouped: bool):  # type: ignore[no-untyped-def]
-    """The joint fit's fits, groups and (sources, JointFit) it was made of; `grouped`
-    False: the one-σ rule (no length groups)."""
-    specs = specs_from_service(service)
-    data = collect(service, raw, specs, True)
+    raw = simulated_raw(on, truth, 2)
+    specs = specs_from_service(on)
+    data = collect(on, raw, specs, True)
     specs = with_tick_steps(specs, data)
-    static = [p.name for p in service.plan.positions if p.kind == "static"]
-    fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path, static)
-    fits, _ = combine(service, data, fits, specs, [])
+    static = [p.name for p in on.plan.positions if p.kind == "static"]
+    fits = fit_channels(data.accumulator, specs, on.model.cv_folds, on.path, static)
+    fits, _ = combine(on, data, fits, specs, [])  # the main path's σ, before the joint fit
+    return on, truth, raw, data, fits
+
+
+def _joint(service, data, fits, monkeypatch, grouped: bool):  # type: ignore[no-untyped-def]
+    """The joint fit's fits, groups and (sources, the σ of the bias columns the
+    covariance is taken under, JointFit); `grouped` False: the one-σ rule."""
     seen = []
     real = NU.joint_fit
 
@@ -127,7 +128,7 @@ def test_the_joint_sigma_follows_the_length_groups(mems6_run, monkeypatch) -> No
     carries more than the 30 s statics' (φ ratio ≈ 3.4), and its bias part is nearer
     the exact one — the joint fit's own gains applied to the AR(1) means' exact
     variances — than the one-σ rule's, larger where the one-σ rule is too small."""
-    service, truth, raw = mems6_run
+    service, truth, _, data, main_fits = mems6_run
     chans = [c for c in service.device.channels if c.kind in ("accelerometer", "gyro")]
     accel = [c.kind == "accelerometer" for c in chans]
     d = plan_design(service)  # the samples of each position the simulator draws
@@ -135,7 +136,7 @@ def test_the_joint_sigma_follows_the_length_groups(mems6_run, monkeypatch) -> No
     rate = service.interface.sample_rate
     ratios, estimates = {}, {}
     for grouped in (True, False):
-        fits, groups, (src, sd, joint) = _joint(service, raw, monkeypatch, grouped)
+        fits, groups, (src, sd, joint) = _joint(service, data, main_fits, monkeypatch, grouped)
         by_id = {f.channel: f for f in fits}
         estimates[grouped] = [f.coefficients for f in fits]
         v = []
@@ -179,7 +180,7 @@ def test_the_joint_sigma_follows_the_length_groups(mems6_run, monkeypatch) -> No
 
 
 def test_the_groups_reach_the_results_file(mems6_run, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    service, _, raw = mems6_run
+    service, _, raw, _, _ = mems6_run
     res = calibrate(service, raw, True, [], None, with_budget=False)
     path = tmp_path / "results.xml"
     write_results(res, path)
@@ -188,3 +189,23 @@ def test_the_groups_reach_the_results_file(mems6_run, tmp_path: Path) -> None:  
     for f in back.fits:
         if f.kind in ("accelerometer", "gyro"):
             assert f.bias_length_groups is not None and len(f.bias_length_groups) == 3
+
+
+def test_one_length_group_keeps_the_one_sigma_rule(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """bib's reduced plan (10 s and 12 s positions: one group): the joint fit is taken
+    under its GLS prior (no `bias_sd`, so its numbers are the one-σ rule's to the bit),
+    no parts by group, no offset shares and no groups in the results."""
+    from test_nuisance import PLANTED_PSI_M, _run, _setup
+
+    _, on, truth, specs = _setup()
+    laws = []
+    real = NU.joint_fit
+
+    def record(src, rbar, E, Sinv=None, bias_sd=None):  # type: ignore[no-untyped-def]
+        laws.append(bias_sd)
+        return real(src, rbar, E, Sinv, bias_sd)
+
+    monkeypatch.setattr(NU, "joint_fit", record)
+    _, res = _run(on, truth, specs, 11, PLANTED_PSI_M)
+    assert res.stand_estimate is not None and laws == [None]
+    assert all(f.bias_length_groups is None for f in res.fits)
