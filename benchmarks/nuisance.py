@@ -1,8 +1,9 @@
 """Stand offsets as nuisance parameters: does the regression then beat the canonical method?
 
     .venv/bin/python benchmarks/nuisance.py [--runs 40] [--jobs N] [--seed 1]
-        [--examples bib bdus-d bdus-v] [--varied] [--reference] [--bias-factor 1]
-        [--out DIR [--chunk 10] [--report]]
+        [--examples bib bdus-d bdus-v | benchmarks/devices/NAME ...] [--varied]
+        [--reference] [--bias-factor 1]
+        [--out DIR [--chunk 10] [--report]] [--full]
 
 Each example: `runs` simulated calibrations through the real pipeline
 (`strapcal.analysis.montecarlo`), stand errors drawn from the service file's
@@ -29,7 +30,10 @@ keeps the datasheet figure): a unit above its datasheet.
 montecarlo_chunked.run_chunks: run k takes `SeedSequence(seed).spawn(runs)[k]`, as in
 one `run_montecarlo`); a stopped run goes on where it stopped, a larger `--runs` adds
 runs, and the table is over every run stored; `--first K` starts at run K (a second
-process can take the later chunks). `--report` only prints that table.
+process can take the later chunks). `--report` only prints that table. `--full` adds
+benchmarks/montecarlo.py's summary and table (spread/σ and coverage of every printed
+parameter and K row, both methods). EXAMPLE may also be a device folder holding
+service.xml and truth.xml (benchmarks/devices/NAME).
 """
 
 from __future__ import annotations
@@ -43,7 +47,7 @@ from pathlib import Path
 import numpy as np
 from strapcal.analysis.montecarlo.report import MonteCarloReport, run_montecarlo
 from strapcal.analysis.montecarlo.runs import make_context, run_seeds
-from strapcal.cli.demo import EXAMPLES, example_file
+from strapcal.cli.demo import EXAMPLES
 from strapcal.model.physical import NAMES
 from strapcal.service import ServiceFile
 from strapcal.service.loader import load_service_file
@@ -51,7 +55,13 @@ from strapcal.service.stand_model import ESTIMABLE
 from strapcal.simulate.truth import Truth, load_truth
 
 sys.path.insert(0, str(Path(__file__).parent))
-from montecarlo_chunked import guarded_run, load_chunks, report_from, run_chunks  # noqa: E402
+from montecarlo_chunked import (  # noqa: E402
+    _files,
+    guarded_run,
+    load_chunks,
+    report_from,
+    run_chunks,
+)
 
 
 def with_estimate(service: ServiceFile) -> ServiceFile:
@@ -161,12 +171,16 @@ def main() -> None:
     ap.add_argument("--chunk", type=int, default=10)
     ap.add_argument("--first", type=int, default=0, help="with --out: run chunks from this run on")
     ap.add_argument("--report", action="store_true", help="only the table of the stored runs")
+    ap.add_argument(
+        "--full", action="store_true", help="also montecarlo.py's summary and table (every row)"
+    )
     args = ap.parse_args()
     if args.report and not args.out:
         ap.error("--report reads the chunks of --out")
     for name in args.examples:
-        sf = load_service_file(str(example_file(name, "service.xml")))
-        truth = load_truth(str(example_file(name, "truth.xml")), sf)
+        service_path, truth_path = _files(name)  # a bundled example or a device folder
+        sf = load_service_file(str(service_path))
+        truth = load_truth(str(truth_path), sf)
         if args.varied:
             from montecarlo import varied_truth  # benchmarks/montecarlo.py beside this file
 
@@ -178,7 +192,7 @@ def main() -> None:
         if args.out:
             out = Path(args.out)
             out.mkdir(parents=True, exist_ok=True)
-            stem = f"{name}-{'varied' if args.varied else 'shipped'}"
+            stem = f"{Path(name).name}-{'varied' if args.varied else 'shipped'}"
             stem += f"-bias{args.bias_factor:g}" if args.bias_factor != 1.0 else ""
             on = chunked(with_estimate(sf), truth, out / f"{stem}-on-s{args.seed}", args)
             if args.reference:
@@ -196,6 +210,12 @@ def main() -> None:
             f"{' '.join(with_estimate(sf).stand.estimate)}, {time.perf_counter() - t0:.0f} s"
         )
         print(compare(on, off, kinds), flush=True)
+        if args.full:  # every parameter and K row of both methods, as montecarlo.py has it
+            from montecarlo import summary  # benchmarks/montecarlo.py beside this file
+            from strapcal.cli.montecarlo import montecarlo_text
+
+            print(summary(on))
+            print(montecarlo_text(on), flush=True)
         print()
 
 

@@ -134,7 +134,8 @@ class JointFit:
     the sum of its parts by source, kept for the budget: `noise_parts` (white noise:
     Cov w_K,i + Σ_j B_ij·Cov w_j·B_ijᵀ), `bias_parts` (the channels' position-constant
     biases) and `stand_parts` (the stand's common and per-position errors that hold
-    after the estimation: the estimated offsets' prior is not in it)."""
+    after the estimation: the estimated offsets' prior is not in it); `bias_maps`
+    (F_i, C·P) each bias column's map into K̂_i × its σ (bias_parts = M·Mᵀ)."""
 
     offsets: np.ndarray
     offsets_cov: np.ndarray
@@ -144,13 +145,21 @@ class JointFit:
     noise_parts: list[np.ndarray]
     bias_parts: list[np.ndarray]
     stand_parts: list[np.ndarray]
+    bias_maps: list[np.ndarray]
 
 
 def joint_fit(
-    src: Sources, rbar: np.ndarray, E: Sequence[int], Sinv: np.ndarray | None = None
+    src: Sources,
+    rbar: np.ndarray,
+    E: Sequence[int],
+    Sinv: np.ndarray | None = None,
+    bias_sd: np.ndarray | None = None,
 ) -> JointFit:
     """The GLS of the module doc for the fixed common offsets `E` (indices); `Sinv`
-    the Σ⁺ for this E where the caller has it."""
+    the Σ⁺ for this E where the caller has it. `bias_sd` (C·P,): the σ of each
+    channel's position offsets the covariances are taken under where it differs from
+    the prior the GLS weighs with (the length groups, strapcal.analysis.nuisance_length:
+    the sandwich, GUM 5.1.2 on the linear K̂); None: that prior."""
     E = list(E)
     if Sinv is None:
         Sinv = pseudo_inverse(residual_covariance(src, E))
@@ -164,12 +173,15 @@ def joint_fit(
     sd[E] = 0.0
     P = src.white[0].shape[0]
     shared = src.Rz.shape[1] - len(src.white) * P  # stand columns first, then the biases
-    corrections, covariances, parts = [], [], []
+    law = sd.copy()  # the σ the errors have (the covariances'); sd weighs the GLS
+    if bias_sd is not None:
+        law[shared:] = bias_sd
+    corrections, covariances, parts, maps = [], [], [], []
     for i, Kz in enumerate(src.Kz):
         # Kz·ẑ = Kz·diag(sd²)·Rzᵀ·Σ⁺·(I − Q_E·Hc)·r̄, F rows first (F ≪ C·P).
         T = ((Kz * sd**2) @ src.Rz.T) @ Sinv
         B = src.g[i][:, E] @ Hc + T - (T @ QE) @ Hc  # (F, C·P)
-        M = (Kz - B @ src.Rz) * sd
+        M = (Kz - B @ src.Rz) * law
         stand, bias = M[:, :shared] @ M[:, :shared].T, M[:, shared:] @ M[:, shared:].T
         noise = src.white_k[i].copy()
         for j, W in enumerate(src.white):
@@ -179,7 +191,8 @@ def joint_fit(
         corrections.append(B @ rbar)
         covariances.append(sym[0] + sym[1] + sym[2])
         parts.append(sym)
-    Mc = (Hc @ src.Rz) * sd
+        maps.append(M[:, shared:])
+    Mc = (Hc @ src.Rz) * law
     cc = Mc @ Mc.T
     for j, W in enumerate(src.white):
         Hj = Hc[:, j * P : (j + 1) * P]
@@ -194,6 +207,7 @@ def joint_fit(
         [p[0] for p in parts],
         [p[1] for p in parts],
         [p[2] for p in parts],
+        maps,
     )
 
 
