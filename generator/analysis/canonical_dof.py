@@ -31,11 +31,10 @@ from collections.abc import Sequence
 import numpy as np
 from strapcal import results as R
 from strapcal.analysis.canonical.correction import correction_sigma, higher_degree_parts
-from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors
+from strapcal.analysis.canonical.errors import CanonicalErrors
 from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
-from strapcal.analysis.canonical_group_offsets import GroupOffsets, group_offsets
-from strapcal.analysis.plan_design import rate_immune
+from strapcal.analysis.canonical_group_offsets import GroupOffsets, group_offsets, offset_budget
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.collect import Collected
 from strapcal.fit.offset_variance import offset_variance, position_dof
@@ -75,17 +74,7 @@ def _offset_errors(
                 for n in names:
                     if position_dof(f, n) == classes[i][j]:
                         b[n][i] = math.sqrt(offset_variance(f, n, acc.position(n).count))
-        out.append(
-            canonical_errors(
-                service.device,
-                rate_immune(service).stand,
-                subset,
-                result,
-                b,
-                angle_errors=service.stand.error_model,  # type: ignore[arg-type]
-                rates_used=data.realised_rate or None,
-            )
-        )
+        out.append(offset_budget(service, data, subset, result, b))
     return out
 
 

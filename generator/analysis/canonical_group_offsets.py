@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 from strapcal.analysis.bias_length import length_groups
 from strapcal.analysis.canonical.correction import correction_sigma, higher_degree_parts
-from strapcal.analysis.canonical.errors import canonical_errors
+from strapcal.analysis.canonical.errors import CanonicalErrors, canonical_errors
 from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset
 from strapcal.analysis.plan_design import rate_immune
@@ -65,6 +65,27 @@ class GroupOffsets:
         return float(
             sum(s**2 / nu for s, nu in zip(self.shares[name], self.dofs) if math.isfinite(nu))
         )
+
+
+def offset_budget(
+    service: ServiceFile,
+    data: Collected,
+    subset: CanonicalSubset,
+    result: CanonicalResult,
+    sigmas: dict[str, np.ndarray],
+) -> CanonicalErrors:
+    """The canonical budget with `sigmas` (position → each channel's σ, reading units)
+    as the means' σ and nothing else: an offset's share of every canonical value
+    (`canonical_errors` is linear in the means' variances)."""
+    return canonical_errors(
+        service.device,
+        rate_immune(service).stand,
+        subset,
+        result,
+        sigmas,
+        angle_errors=service.stand.error_model,  # type: ignore[arg-type]
+        rates_used=data.realised_rate or None,
+    )
 
 
 def fit_groups(data: Collected, fit: ChannelFit, sample_rate: float) -> np.ndarray | None:
@@ -126,15 +147,7 @@ def group_offsets(
                 for n in canon:
                     if g[where[n]] == j:
                         b[n][i] = math.sqrt(offset_variance(f, n, acc.position(n).count))
-        means = canonical_errors(
-            service.device,
-            rate_immune(service).stand,
-            subset,
-            result,
-            b,
-            angle_errors=service.stand.error_model,  # type: ignore[arg-type]
-            rates_used=data.realised_rate or None,
-        )
+        means = offset_budget(service, data, subset, result, b)
         only = [
             _only(f, names, g, j)
             for f, g in grouped.values()
