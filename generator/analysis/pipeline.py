@@ -87,6 +87,12 @@ def _calibrate(
     fits = fit_channels(data.accumulator, specs, service.model.cv_folds, service.path, static)
     # Every σ from here on is the combined one (strapcal.analysis.uncertainty).
     fits, found = combine(service, data, fits, specs, notes)
+    # The canonical method's model correction and its σ rest on the ordinary regression
+    # (strapcal.analysis.canonical.correction_stand propagates the stand errors through
+    # its response to them): the joint fit's K̂ does not move with the offsets it
+    # estimates, so with it the corrected values' stand part was wrong (bdus-d δ₁
+    # spread/σ 0.29–1.68, benchmarks/nuisance.py --full).
+    ordinary = fits
     # The stand's common offsets fitted with K where the service file asks for it.
     joint_groups: dict[str, tuple[R.BiasLengthGroup, ...]] = {}
     fits, stand_estimate = stand_offsets(service, data, fits, notes, joint_groups)
@@ -103,14 +109,14 @@ def _calibrate(
     ]
     model = apply_model(service, fits)
     curve = noise_curve(service, data)
-    canonical = run_canonical(service, data, curve, fits, at)  # at T_ref, as the fits
+    canonical = run_canonical(service, data, curve, ordinary, at)  # at T_ref, as the fits
     if isinstance(canonical, StrapcalError):
         if notes is not None:
             notes.append(f"no canonical calibration: {canonical}")
         section = None
     else:
         section = with_coverage(
-            service, data, canonical[0], fits, canonical_section(service, *canonical), at
+            service, data, canonical[0], ordinary, canonical_section(service, *canonical), at
         )
     bar.step()
     results = R.Results(
