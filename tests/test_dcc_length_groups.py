@@ -141,6 +141,10 @@ def test_without_groups_the_dcc_is_the_one_with_them_less_the_groups(example) ->
             mr.remove(md.getparent())
     core = root.find("dcc:administrativeData/dcc:coreData", NS)
     core.remove(core.findall("dcc:usedLangCodeISO639_1", NS)[1])
+    lang = r.header.protocol.language
+    for content in root.findall(".//dcc:content[@lang]", NS):  # every text's second language
+        if content.get("lang") != lang:
+            content.getparent().remove(content)
     etree.indent(root, space="  ")
     stripped = etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
     assert stripped == bare

@@ -22,18 +22,19 @@ from strapcal.results.read import load_results
 SCHEMA = ROOT.parent / "shared" / "dcc" / "dcc.xsd"
 NS = {"dcc": DCC, "si": SI}
 NUMERIC = ("si:value", "si:valueExpandedMU", "si:coverageFactor", "si:coverageProbability")
-# influence condition name → (results element, attribute)
+# influence condition name (its English text) → (results element, attribute)
 ENVIRONMENT = {
-    "ambient temperature, lowest": ("environment", "temperature-min"),
-    "ambient temperature, highest": ("environment", "temperature-max"),
-    "relative humidity, lowest": ("environment", "humidity-min"),
-    "relative humidity, highest": ("environment", "humidity-max"),
-    "temperature logged in the data, lowest": ("logged-temperature", "minimum"),
-    "temperature logged in the data, mean": ("logged-temperature", "mean"),
-    "temperature logged in the data, highest": ("logged-temperature", "maximum"),
+    "Ambient temperature, lowest": ("environment", "temperature-min"),
+    "Ambient temperature, highest": ("environment", "temperature-max"),
+    "Relative humidity, lowest": ("environment", "humidity-min"),
+    "Relative humidity, highest": ("environment", "humidity-max"),
+    "Temperature logged in the data, lowest": ("logged-temperature", "minimum"),
+    "Temperature logged in the data, mean": ("logged-temperature", "mean"),
+    "Temperature logged in the data, highest": ("logged-temperature", "maximum"),
 }
+EN = "dcc:content[@lang='en']"  # every DCC here carries English (bib: ru, then en)
 GROUP = ("shortest", "longest", "positions", "sigma", "sigma-data", "dof")
-_DECLARATION = re.compile(r"^nominal (\S+), tolerance on \|value − nominal\| (\S+) \(")
+_DECLARATION = re.compile(r"^nominal (\S+), tolerance on \|value − nominal\| (\S+)(?: |$)")
 EXAMPLE_NAMES = sorted(p.name for p in EXAMPLES.iterdir() if (p / "results.xml").is_file())
 
 
@@ -69,7 +70,7 @@ def _reals(q: etree._Element) -> list[etree._Element]:
 
 def _environment(mr, raw, numbers: Numbers) -> None:
     for cond in mr.findall("dcc:influenceConditions/dcc:influenceCondition", NS):
-        tag, attr = ENVIRONMENT[cond.findtext("dcc:name/dcc:content", namespaces=NS)]
+        tag, attr = ENVIRONMENT[cond.findtext(f"dcc:name/{EN}", namespaces=NS)]
         source = _one(raw, f"{{*}}header//{{*}}{tag}")
         real = _one(cond, "dcc:data/dcc:quantity/si:real")
         numbers.take(real.find("si:value", NS), float(source.get(attr)))
@@ -89,7 +90,7 @@ def _parameter(res, p, numbers: Numbers, rule: str) -> None:
     if p.get("tolerance") is None:
         assert verdict is None
         return
-    text = q.findtext(".//dcc:declaration/dcc:content", namespaces=NS)
+    text = q.findtext(f".//dcc:declaration/{EN}", namespaces=NS)
     nominal, tolerance = _DECLARATION.match(text).groups()
     assert float(nominal) == float(p.get("nominal"))
     assert float(tolerance) == float(p.get("tolerance"))
@@ -145,8 +146,8 @@ def test_every_number_in_the_dcc_is_the_results_files(schema, example) -> None:
     results = root.findall("dcc:measurementResults/dcc:measurementResult", NS)
     assert len(results) == len(fits) > 0
     for fit, mr in zip(fits, results, strict=True):
-        assert mr.findtext("dcc:name/dcc:content", namespaces=NS).startswith(
-            f"channel {fit.get('channel')} ("
+        assert mr.findtext(f"dcc:name/{EN}", namespaces=NS).startswith(
+            f"Channel {fit.get('channel')} ("
         )
         _environment(mr, raw, numbers)
         params = fit.findall("{*}parameters/{*}physical-parameter")

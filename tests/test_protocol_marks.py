@@ -18,6 +18,7 @@ import pytest
 import xmlschema
 from conftest import EXAMPLES, ROOT
 from lxml import etree
+from strapcal.render import i18n
 from strapcal.render.dcc.write import DCC
 from strapcal.render.marks import MARK_WORDS, data_marks
 from strapcal.render.protocol.document import Rendered, render_protocol
@@ -88,13 +89,15 @@ def pages(pdf: bytes, tmp: Path) -> list[str]:
     return out
 
 
-def _statements(dcc: bytes) -> list[tuple[str, str]]:
+def _statements(dcc: bytes, lang: str) -> list[tuple[str, str]]:
+    """The DCC's statements (name, declaration) in `lang`."""
     ns = {"dcc": DCC}
     root = etree.fromstring(dcc)
+    text = f"dcc:content[@lang='{lang}']"
     return [
         (
-            s.findtext("dcc:name/dcc:content", namespaces=ns),
-            s.findtext("dcc:declaration/dcc:content", namespaces=ns),
+            s.findtext(f"dcc:name/{text}", namespaces=ns),
+            s.findtext(f"dcc:declaration/{text}", namespaces=ns),
         )
         for s in root.findall("dcc:administrativeData/dcc:statements/dcc:statement", ns)
     ]
@@ -155,7 +158,8 @@ def test_normal_results_have_no_marks(rendered, lang, tmp_path) -> None:
     for key in MARK_WORDS:
         assert MARK_WORDS[key][i] not in text
     assert "EDITED" not in text
-    assert [n for n, _ in _statements(rendered["normal"][lang].dcc)] == ["decision rule"]
+    rule = i18n.word("decision-rule", lang)
+    assert [n for n, _ in _statements(rendered["normal"][lang].dcc, lang)] == [rule]
 
 
 @pytest.mark.parametrize("lang", LANGS)
@@ -166,8 +170,9 @@ def test_dcc_states_the_marks_and_stays_valid(rendered, lang) -> None:
     for dcc in (marked, normal):
         errors = _schema_errors(dcc)
         assert not errors, errors[:5]
-    st = _statements(marked)
-    assert ("data status", MARK_WORDS["mark-simulated"][0]) in st
-    assert ("data status", MARK_WORDS["mark-edited"][0]) in st
-    devs = [d for n, d in st if n == "deviation from the procedure"]
+    st = _statements(marked, lang)
+    i, status = LANGS.index(lang), i18n.word("dcc-data-status", lang)
+    assert (status, MARK_WORDS["mark-simulated"][i]) in st
+    assert (status, MARK_WORDS["mark-edited"][i]) in st
+    devs = [d for n, d in st if n == i18n.word("deviations", lang)]
     assert [d.split(": ", 1)[1] for d in devs] == list(WARNINGS)

@@ -12,6 +12,7 @@ from typing import Literal
 from strapcal.errors import StrapcalError
 from strapcal.render.i18n_budget import BUDGET_WORDS
 from strapcal.render.i18n_certificate import CERTIFICATE_WORDS
+from strapcal.render.i18n_dcc import DCC_WORDS
 from strapcal.render.i18n_presentation import PRESENTATION_WORDS
 from strapcal.render.i18n_stand import STAND_ESTIMATE_WORDS
 from strapcal.render.marks import MARK_WORDS
@@ -260,7 +261,7 @@ _WORDS: dict[str, tuple[str, str]] = {
     ),
 }
 
-for _more in (CERTIFICATE_WORDS, MARK_WORDS, PRESENTATION_WORDS, STAND_ESTIMATE_WORDS):
+for _more in (CERTIFICATE_WORDS, DCC_WORDS, MARK_WORDS, PRESENTATION_WORDS, STAND_ESTIMATE_WORDS):
     _WORDS.update(_more)
 _WORDS.update(BUDGET_WORDS)
 

@@ -23,23 +23,7 @@ from strapcal.render.dcc.units import d_si_unit
 from strapcal.results import BiasLengthGroup, ChannelFit, Results
 from strapcal.results.write import format_float
 
-# key: (English, Russian); the section's title and note are the protocol's (i18n_budget)
-_WORDS: dict[str, tuple[str, str]] = {
-    "group": ("group {j} of {n}", "группа {j} из {n}"),
-    "shortest": ("shortest position length", "наименьшая длительность позиции"),
-    "longest": ("longest position length", "наибольшая длительность позиции"),
-    "positions": ("number of positions", "число позиций"),
-    "sigma": (
-        "σ used: 1σ offset of a position mean (the larger of the data's and the datasheet's)",
-        "используемая σ: СКО смещения среднего по позиции (бо́льшая из σ по данным и паспортной)",
-    ),
-    "sigma-data": (
-        "σ of the data (restricted maximum likelihood)",
-        "σ по данным (метод ограниченного максимального правдоподобия)",
-    ),
-    "dof": ("ν, degrees of freedom of the σ used", "ν, число степеней свободы используемой σ"),
-    "dof-inf": ("∞: the datasheet's σ (Type B)", "∞: паспортная σ (тип B)"),
-}
+# the words are i18n's: "dcc-group…" (render.i18n_dcc) and the protocol's title and note
 # The non-SI unit an LSB reading is counted in, beside D-SI's \one (si:hybrid); a tick
 # ratio is a plain ratio, \one alone
 _READING_UNIT = {"lsb": "LSB"}
@@ -64,8 +48,8 @@ def _texts(parent: etree._Element, tag: str, pairs: Sequence[tuple[str, str]]) -
 
 
 def _named(key: str, langs: Sequence[str], **fields: object) -> list[tuple[str, str]]:
-    en, ru = _WORDS[key]
-    return [(x, (en if x == "en" else ru).format(**fields)) for x in langs]
+    name = "dcc-group" if key == "group" else f"dcc-group-{key}"
+    return [(x, i18n.word(name, x).format(**fields)) for x in langs]
 
 
 def _protocol(key: str, langs: Sequence[str]) -> list[tuple[str, str]]:

@@ -5,7 +5,8 @@ SI with D-SI 2.2.1 units; each parameter carries its expanded uncertainty
 U = k·u (k the results file's coverage factor: 2, or t_95.45(ν_eff) where σ rests on
 few degrees of freedom; coverage probability 0.9545) and, where toleranced, the conformity
 under the certificate's decision rule. A channel whose fit has bias length groups states
-them as measurement metadata (render.dcc.length_groups, text in English and Russian).
+them as measurement metadata (render.dcc.length_groups). Every text is given in each
+language the DCC declares, in the protocol's words (render.dcc.text states the rule).
 Only a results file with a certificate (number, laboratory with a country, dates of
 test) can have a DCC.
 """
@@ -20,11 +21,14 @@ from strapcal.atomic import write_bytes
 from strapcal.errors import StrapcalError
 from strapcal.render.dcc.element import DCC, SI
 from strapcal.render.dcc.element import el as _el
-from strapcal.render.dcc.length_groups import has_groups, languages, length_groups_metadata
+from strapcal.render.dcc.length_groups import length_groups_metadata
+from strapcal.render.dcc.text import Phrase, given, known, say, used_languages, word
 from strapcal.render.dcc.units import d_si_unit
-from strapcal.render.marks import MARK_WORDS, data_marks, deviations
+from strapcal.render.i18n import word as i18n_word
+from strapcal.render.marks import data_marks, deviations
 from strapcal.render.protocol.certificate import test_period
 from strapcal.render.protocol.conformity import decision_rule
+from strapcal.render.symbols import BY_KEY
 from strapcal.results import Results
 from strapcal.results.certificate import CertificateRecord
 from strapcal.results.coverage import COVERAGE_PROBABILITY
@@ -42,24 +46,27 @@ _CONFORMITY = {
 _DATE = re.compile(r"^\d{4}-\d{2}-\d{2}$")
 
 
-def _text(parent: etree._Element, tag: str, text: str) -> etree._Element:
-    """A dcc:textType / richContentType element holding one content."""
-    e = _el(parent, tag)
-    _el(e, "content", text)
-    return e
-
-
 def _location(parent: etree._Element, p: Party) -> None:
     loc = _el(parent, "location")
     if p.country:
         _el(loc, "countryCode", p.country)
-    _text(loc, "further", p.address or "—")
+    given(loc, "further", p.address or "—")
 
 
 def _contact(parent: etree._Element, tag: str, p: Party) -> None:
     c = _el(parent, tag)
-    _text(c, "name", p.name)
+    given(c, "name", p.name)
     _location(c, p)
+
+
+def _capital(text: str) -> str:
+    """`text` with its first letter upper case (a name composed of lower-case words)."""
+    return text[:1].upper() + text[1:]
+
+
+def _lower(text: str) -> str:
+    """`text` with its first letter lower case (a heading's word inside a sentence)."""
+    return text[:1].lower() + text[1:]
 
 
 def _real(parent: etree._Element, value: float, unit: str, U: float | None, k: float = 2.0) -> None:
@@ -73,15 +80,15 @@ def _real(parent: etree._Element, value: float, unit: str, U: float | None, k: f
         _el(mu, "si:coverageProbability", format_float(COVERAGE_PROBABILITY))
 
 
-def _core(admin: etree._Element, r: Results, c: CertificateRecord, lang: str) -> None:
+def _core(admin: etree._Element, r: Results, c: CertificateRecord, langs: tuple[str, ...]) -> None:
     start, end = test_period(r)
     if not (_DATE.match(start) and _DATE.match(end)):
         raise StrapcalError("results", "date of test", f"not YYYY-MM-DD: {start!r} … {end!r}")
     core = _el(admin, "coreData")
     _el(core, "countryCodeISO3166_1", c.laboratory.country)
-    for used in languages(lang) if has_groups(r) else (lang,):  # the groups' text: en and ru
+    for used in langs:  # render.dcc.text.used_languages: the certificate's first
         _el(core, "usedLangCodeISO639_1", used)
-    _el(core, "mandatoryLangCodeISO639_1", lang)
+    _el(core, "mandatoryLangCodeISO639_1", langs[0])
     _el(core, "uniqueIdentifier", c.number)
     if _DATE.match(c.received):
         _el(core, "receiptDate", c.received)
@@ -91,99 +98,125 @@ def _core(admin: etree._Element, r: Results, c: CertificateRecord, lang: str) ->
     _el(core, "issueDate", c.issued or end)
 
 
-def _administrative(root: etree._Element, r: Results, c: CertificateRecord, lang: str) -> None:
+def _administrative(
+    root: etree._Element, r: Results, c: CertificateRecord, langs: tuple[str, ...]
+) -> None:
     h = r.header
     admin = _el(root, "administrativeData")
     sw = _el(_el(admin, "dccSoftware"), "software")
-    _text(sw, "name", "strapcal")
+    given(sw, "name", "strapcal")
     _el(sw, "release", h.tool_version)
-    _core(admin, r, c, lang)
+    _core(admin, r, c, langs)
     item = _el(_el(admin, "items"), "item")
-    _text(item, "name", f"{h.device.type} {h.device.model}".strip())
+    given(item, "name", f"{h.device.type} {h.device.model}".strip())  # the service file's
     ids = _el(item, "identifications")
-    for issuer, value, name in (
-        ("manufacturer", h.device.serial, "serial number"),
-        ("customer", h.device.id, "device identifier"),
+    for issuer, value, key in (
+        ("manufacturer", h.device.serial, "serial"),
+        ("customer", h.device.id, "device-id"),
     ):
         i = _el(ids, "identification")
         _el(i, "issuer", issuer)
         _el(i, "value", value)
-        _text(i, "name", name)
+        say(i, "name", langs, word(key))
     _contact(_el(admin, "calibrationLaboratory"), "contact", c.laboratory)
     persons = _el(admin, "respPersons")
-    people = [("calibration engineer", h.protocol.operator)]
+    # dcc:role is one plain string: the engineer's in the certificate's language, the
+    # approvers' roles as the service file gives them
+    people = [(i18n_word("engineer", langs[0]), h.protocol.operator)]
     people += [(a.role, a.name) for a in h.protocol.approvers]
     for k, (role, name) in enumerate(people):
         rp = _el(persons, "respPerson")
-        _text(_el(rp, "person"), "name", name)
+        given(_el(rp, "person"), "name", name)
         _el(rp, "role", role)
         _el(rp, "mainSigner", "true" if k == len(people) - 1 else "false")
     cust = _el(admin, "customer")
-    _text(cust, "name", c.customer.name)
+    given(cust, "name", c.customer.name)
     _location(cust, c.customer)
     statements = _el(admin, "statements")
     st = _el(statements, "statement")
-    _text(st, "name", "decision rule")
-    rule = "guarded acceptance, w = U" if c.decision_rule == "guarded" else "simple acceptance"
-    _text(
-        st,
-        "declaration",
-        f"ILAC-G8:09/2019 {rule}; U = k·u, k = 2 or t_95.45(ν_eff) (GUM G.4, EA-4/02 M:2022 "
-        "Annex E), per result; "
-        f"procedure {h.service_file.path} SHA-256 {h.service_file.sha256}",
-    )
-    _mark_statements(statements, r)
+    say(st, "name", langs, word("decision-rule"))
+    rule = "rule-guarded" if c.decision_rule == "guarded" else "rule-simple"
+    procedure = f"{h.service_file.path}, {h.service_file.sha256}"
+
+    def declaration(x: str) -> str:  # the protocol's rule; U; the procedure, as printed
+        parts = (i18n_word(rule, x), i18n_word("dcc-coverage", x), i18n_word("procedure", x))
+        return f"{parts[0]}; {parts[1]}; {_lower(parts[2])}: {procedure}"
+
+    say(st, "declaration", langs, declaration)
+    _mark_statements(statements, r, langs)
 
 
-def _mark_statements(statements: etree._Element, r: Results) -> None:
+def _mark_statements(statements: etree._Element, r: Results, langs: tuple[str, ...]) -> None:
     """What the results file records about its data (simulated, edited, accepted
     defects), stated in the DCC as the protocol prints it on every page."""
     for key in data_marks(r):
         st = _el(statements, "statement")
-        _text(st, "name", "data status")
-        _text(st, "declaration", MARK_WORDS[key][0])
-    for d in deviations(r):
+        say(st, "name", langs, word("dcc-data-status"))
+        say(st, "declaration", langs, word(key))
+    for d in deviations(r):  # the defect as the results file records it
         st = _el(statements, "statement")
-        _text(st, "name", "deviation from the procedure")
-        _text(st, "declaration", f"{MARK_WORDS['accepted-defects'][0]}: {d}")
+        say(st, "name", langs, word("deviations"))
+        say(st, "declaration", langs, lambda x, d=d: f"{i18n_word('accepted-defects', x)}: {d}")
 
 
-def _equipment(mr: etree._Element, c: CertificateRecord) -> None:
+def _equipment(mr: etree._Element, c: CertificateRecord, langs: tuple[str, ...]) -> None:
     if not c.references:
         return
     eqs = _el(mr, "measuringEquipments")
     for ref in c.references:
         eq = _el(eqs, "measuringEquipment")
-        _text(eq, "name", f"{ref.role}: {ref.name}")
-        _text(eq, "description", f"calibration certificate {ref.certificate}, due {ref.due}")
+        given(eq, "name", f"{ref.role}: {ref.name}")  # the service file's words
+        say(
+            eq,
+            "description",
+            langs,
+            word("dcc-reference", certificate=ref.certificate, due=ref.due),
+        )
         i = _el(_el(eq, "identifications"), "identification")
         _el(i, "issuer", "calibrationLaboratory")
         _el(i, "value", ref.serial or "—")
 
 
-def _environment(mr: etree._Element, r: Results, c: CertificateRecord) -> None:
+def _condition(what: str, which: str) -> Phrase:
+    """An influence condition's name: "Ambient temperature, lowest" (i18n words)."""
+    return lambda x: _capital(f"{i18n_word(what, x)}, {i18n_word(which, x)}")
+
+
+def _environment(
+    mr: etree._Element, r: Results, c: CertificateRecord, langs: tuple[str, ...]
+) -> None:
     e = c.environment
+    # (quantity word, which word, value, unit): "ambient temperature, lowest"
     pairs = [
-        ("ambient temperature, lowest", e.temperature_min, r"\kelvin"),
-        ("ambient temperature, highest", e.temperature_max, r"\kelvin"),
-        ("relative humidity, lowest", e.humidity_min, r"\percent"),
-        ("relative humidity, highest", e.humidity_max, r"\percent"),
+        ("ambient-temperature", "dcc-lowest", e.temperature_min, r"\kelvin"),
+        ("ambient-temperature", "dcc-highest", e.temperature_max, r"\kelvin"),
+        ("humidity", "dcc-lowest", e.humidity_min, r"\percent"),
+        ("humidity", "dcc-highest", e.humidity_max, r"\percent"),
     ]
     t = r.header.logged_temperature  # measured during the run (the unit's sensor)
     if t is not None:
         pairs += [
-            ("temperature logged in the data, lowest", t.minimum, r"\kelvin"),
-            ("temperature logged in the data, mean", t.mean, r"\kelvin"),
-            ("temperature logged in the data, highest", t.maximum, r"\kelvin"),
+            ("dcc-logged-temperature", "dcc-lowest", t.minimum, r"\kelvin"),
+            ("dcc-logged-temperature", "dcc-mean", t.mean, r"\kelvin"),
+            ("dcc-logged-temperature", "dcc-highest", t.maximum, r"\kelvin"),
         ]
-    pairs = [p for p in pairs if p[1] is not None]
+    pairs = [p for p in pairs if p[2] is not None]
     if not pairs:
         return
     conds = _el(mr, "influenceConditions")
-    for name, value, unit in pairs:
+    for what, which, value, unit in pairs:
         cond = _el(conds, "influenceCondition")
-        _text(cond, "name", name)
+        say(cond, "name", langs, _condition(what, which))
         _real(_el(_el(cond, "data"), "quantity"), float(value), unit, None)  # type: ignore[arg-type]
+
+
+def _meaning(res: etree._Element, name: str, langs: tuple[str, ...]) -> None:
+    """The result's dcc:description: its symbol and meaning (the protocol's `sym:` words),
+    where the parameter has one."""
+    s = BY_KEY.get(name)
+    if s is None:
+        return
+    say(res, "description", langs, lambda x: f"{s.text}: {i18n_word('sym:' + s.key, x)}")
 
 
 def dcc_tree(r: Results) -> etree._ElementTree:
@@ -193,21 +226,27 @@ def dcc_tree(r: Results) -> etree._ElementTree:
         raise StrapcalError("results", "header", "no <certificate> in the service file: no DCC")
     if not c.laboratory.country:
         raise StrapcalError("results", "header.certificate.laboratory", "no country: no DCC")
-    lang = r.header.protocol.language
+    langs = used_languages(r)
     root = etree.Element(_D + "digitalCalibrationCertificate", nsmap={"dcc": DCC, "si": SI})
     root.set("schemaVersion", "3.3.0")
-    _administrative(root, r, c, lang)
+    _administrative(root, r, c, langs)
     rule = decision_rule(r)
     results = _el(root, "measurementResults")
     for i, fit in enumerate(r.fits):
         mr = _el(results, "measurementResult")
-        _text(mr, "name", f"channel {fit.channel} ({fit.kind})")
-        _equipment(mr, c)
-        _environment(mr, r, c)
+        say(
+            mr,
+            "name",
+            langs,
+            lambda x, f=fit: f"{i18n_word('channel', x)} {f.channel} ({known(f.kind, x)})",
+        )
+        _equipment(mr, c, langs)
+        _environment(mr, r, c, langs)
         lst = _el(mr, "results")
         for k, p in enumerate(fit.parameters):
             res = _el(lst, "result")
-            _text(res, "name", p.name)
+            given(res, "name", p.name)  # the results file's name of the parameter
+            _meaning(res, p.name, langs)
             q = _el(_el(res, "data"), "quantity")
             U = expanded(p.sigma, p.coverage_factor)
             unit = d_si_unit(p.unit, f"fits[{i}].parameters[{k}].unit")
@@ -215,15 +254,16 @@ def dcc_tree(r: Results) -> etree._ElementTree:
             if p.tolerance is None:
                 continue
             md = _el(_el(q, "measurementMetaData"), "metaData")
-            _text(md, "name", "conformity")
-            _text(
-                md,
-                "declaration",
-                f"nominal {format_float(p.nominal)}, tolerance on |value − nominal| "
-                f"{format_float(p.tolerance)} ({p.unit or '1'})",
+            say(md, "name", langs, word("verdict"))
+            tolerance = word(
+                "dcc-tolerance",
+                nominal=format_float(p.nominal),
+                tolerance=format_float(p.tolerance),
+                unit=p.unit,
             )
+            say(md, "declaration", langs, tolerance)
             _el(md, "conformity", _CONFORMITY[decide(p.value - p.nominal, U, p.tolerance, rule)])
-        length_groups_metadata(mr, fit, i, lang)
+        length_groups_metadata(mr, fit, i, langs[0])
     return etree.ElementTree(root)
 
 
