@@ -158,8 +158,8 @@ def test_normal_results_have_no_marks(rendered, lang, tmp_path) -> None:
     for key in MARK_WORDS:
         assert MARK_WORDS[key][i] not in text
     assert "EDITED" not in text
-    rule = i18n.word("decision-rule", lang)
-    assert [n for n, _ in _statements(rendered["normal"][lang].dcc, lang)] == [rule]
+    names = [i18n.word("decision-rule", lang), i18n.word("dcc-scope", lang)]
+    assert [n for n, _ in _statements(rendered["normal"][lang].dcc, lang)] == names
 
 
 @pytest.mark.parametrize("lang", LANGS)

@@ -15,6 +15,7 @@ DCC_WORDS: dict[str, tuple[str, str]] = {
     "dcc-mean": ("mean", "средняя"),
     "dcc-logged-temperature": ("temperature logged in the data", "температура по данным"),
     "dcc-data-status": ("Data status", "Статус данных"),
+    "dcc-scope": ("Scope of the results", "Область действия результатов"),
     "dcc-coverage": (
         "U = k·u, k = 2 or t_95.45(ν_eff) (GUM G.4, EA-4/02 M:2022 Annex E), per result; "
         "coverage probability 95.45 %",

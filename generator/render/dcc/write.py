@@ -28,7 +28,7 @@ from strapcal.render.i18n import word as i18n_word
 from strapcal.render.marks import data_marks, deviations
 from strapcal.render.protocol.certificate import test_period
 from strapcal.render.protocol.conformity import decision_rule
-from strapcal.render.symbols import BY_KEY
+from strapcal.render.symbols import BY_KEY, reference
 from strapcal.results import Results
 from strapcal.results.certificate import CertificateRecord
 from strapcal.results.coverage import COVERAGE_PROBABILITY
@@ -144,6 +144,9 @@ def _administrative(
 
     say(st, "declaration", langs, declaration)
     _mark_statements(statements, r, langs)
+    scope = _el(statements, "statement")  # the printed certificate's remark (ISO/IEC 17025)
+    say(scope, "name", langs, word("dcc-scope"))
+    say(scope, "declaration", langs, word("scope-statement"))
 
 
 def _mark_statements(statements: etree._Element, r: Results, langs: tuple[str, ...]) -> None:
@@ -175,6 +178,11 @@ def _equipment(mr: etree._Element, c: CertificateRecord, langs: tuple[str, ...])
         i = _el(_el(eq, "identifications"), "identification")
         _el(i, "issuer", "calibrationLaboratory")
         _el(i, "value", ref.serial or "—")
+
+
+def _model(lang: str) -> str:
+    """The method's description: its measurement model, the reference paper's citation."""
+    return f"{i18n_word('measurement-model', lang)}: {reference(lang)}"
 
 
 def _condition(what: str, which: str) -> Phrase:
@@ -240,6 +248,9 @@ def dcc_tree(r: Results) -> etree._ElementTree:
             langs,
             lambda x, f=fit: f"{i18n_word('channel', x)} {f.channel} ({known(f.kind, x)})",
         )
+        method = _el(_el(mr, "usedMethods"), "usedMethod")  # the fit of eq. (13), the paper's
+        say(method, "name", langs, word("regression"))
+        say(method, "description", langs, _model)
         _equipment(mr, c, langs)
         _environment(mr, r, c, langs)
         lst = _el(mr, "results")
