@@ -22,13 +22,13 @@ from strapcal.errors import StrapcalError
 from strapcal.render.dcc.element import DCC, SI
 from strapcal.render.dcc.element import el as _el
 from strapcal.render.dcc.length_groups import length_groups_metadata
-from strapcal.render.dcc.text import Phrase, given, known, say, used_languages, word
+from strapcal.render.dcc.phrases import channel, condition, deviation, lower, meaning, model
+from strapcal.render.dcc.text import given, say, used_languages, word
 from strapcal.render.dcc.units import d_si_unit
 from strapcal.render.i18n import word as i18n_word
 from strapcal.render.marks import data_marks, deviations
 from strapcal.render.protocol.certificate import test_period
 from strapcal.render.protocol.conformity import decision_rule
-from strapcal.render.symbols import BY_KEY, reference
 from strapcal.results import Results
 from strapcal.results.certificate import CertificateRecord
 from strapcal.results.coverage import COVERAGE_PROBABILITY
@@ -57,16 +57,6 @@ def _contact(parent: etree._Element, tag: str, p: Party) -> None:
     c = _el(parent, tag)
     given(c, "name", p.name)
     _location(c, p)
-
-
-def _capital(text: str) -> str:
-    """`text` with its first letter upper case (a name composed of lower-case words)."""
-    return text[:1].upper() + text[1:]
-
-
-def _lower(text: str) -> str:
-    """`text` with its first letter lower case (a heading's word inside a sentence)."""
-    return text[:1].lower() + text[1:]
 
 
 def _real(parent: etree._Element, value: float, unit: str, U: float | None, k: float = 2.0) -> None:
@@ -140,7 +130,7 @@ def _administrative(
 
     def declaration(x: str) -> str:  # the protocol's rule; U; the procedure, as printed
         parts = (i18n_word(rule, x), i18n_word("dcc-coverage", x), i18n_word("procedure", x))
-        return f"{parts[0]}; {parts[1]}; {_lower(parts[2])}: {procedure}"
+        return f"{parts[0]}; {parts[1]}; {lower(parts[2])}: {procedure}"
 
     say(st, "declaration", langs, declaration)
     _mark_statements(statements, r, langs)
@@ -159,7 +149,7 @@ def _mark_statements(statements: etree._Element, r: Results, langs: tuple[str, .
     for d in deviations(r):  # the defect as the results file records it
         st = _el(statements, "statement")
         say(st, "name", langs, word("deviations"))
-        say(st, "declaration", langs, lambda x, d=d: f"{i18n_word('accepted-defects', x)}: {d}")
+        say(st, "declaration", langs, deviation(d))
 
 
 def _equipment(mr: etree._Element, c: CertificateRecord, langs: tuple[str, ...]) -> None:
@@ -178,16 +168,6 @@ def _equipment(mr: etree._Element, c: CertificateRecord, langs: tuple[str, ...])
         i = _el(_el(eq, "identifications"), "identification")
         _el(i, "issuer", "calibrationLaboratory")
         _el(i, "value", ref.serial or "—")
-
-
-def _model(lang: str) -> str:
-    """The method's description: its measurement model, the reference paper's citation."""
-    return f"{i18n_word('measurement-model', lang)}: {reference(lang)}"
-
-
-def _condition(what: str, which: str) -> Phrase:
-    """An influence condition's name: "Ambient temperature, lowest" (i18n words)."""
-    return lambda x: _capital(f"{i18n_word(what, x)}, {i18n_word(which, x)}")
 
 
 def _environment(
@@ -214,17 +194,8 @@ def _environment(
     conds = _el(mr, "influenceConditions")
     for what, which, value, unit in pairs:
         cond = _el(conds, "influenceCondition")
-        say(cond, "name", langs, _condition(what, which))
+        say(cond, "name", langs, condition(what, which))
         _real(_el(_el(cond, "data"), "quantity"), float(value), unit, None)  # type: ignore[arg-type]
-
-
-def _meaning(res: etree._Element, name: str, langs: tuple[str, ...]) -> None:
-    """The result's dcc:description: its symbol and meaning (the protocol's `sym:` words),
-    where the parameter has one."""
-    s = BY_KEY.get(name)
-    if s is None:
-        return
-    say(res, "description", langs, lambda x: f"{s.text}: {i18n_word('sym:' + s.key, x)}")
 
 
 def dcc_tree(r: Results) -> etree._ElementTree:
@@ -242,22 +213,19 @@ def dcc_tree(r: Results) -> etree._ElementTree:
     results = _el(root, "measurementResults")
     for i, fit in enumerate(r.fits):
         mr = _el(results, "measurementResult")
-        say(
-            mr,
-            "name",
-            langs,
-            lambda x, f=fit: f"{i18n_word('channel', x)} {f.channel} ({known(f.kind, x)})",
-        )
+        say(mr, "name", langs, channel(fit.channel, fit.kind))
         method = _el(_el(mr, "usedMethods"), "usedMethod")  # the fit of eq. (13), the paper's
         say(method, "name", langs, word("regression"))
-        say(method, "description", langs, _model)
+        say(method, "description", langs, model)
         _equipment(mr, c, langs)
         _environment(mr, r, c, langs)
         lst = _el(mr, "results")
         for k, p in enumerate(fit.parameters):
             res = _el(lst, "result")
             given(res, "name", p.name)  # the results file's name of the parameter
-            _meaning(res, p.name, langs)
+            described = meaning(p.name)
+            if described is not None:
+                say(res, "description", langs, described)
             q = _el(_el(res, "data"), "quantity")
             U = expanded(p.sigma, p.coverage_factor)
             unit = d_si_unit(p.unit, f"fits[{i}].parameters[{k}].unit")
