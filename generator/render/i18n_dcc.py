@@ -40,13 +40,13 @@ DCC_WORDS: dict[str, tuple[str, str]] = {
     "dcc-unit:(m/s^2)/(rad/s)": ("(m/s²)/(rad/s)", "(м/с²)/(рад/с)"),
     "dcc-unit:m/s^2/(rad/s)": ("(m/s²)/(rad/s)", "(м/с²)/(рад/с)"),
     # a channel's bias length groups (strapcal.render.dcc.length_groups)
-    "dcc-group": ("group {j} of {n}", "группа {j} из {n}"),
-    "dcc-group-shortest": ("shortest position length", "наименьшая длительность позиции"),
-    "dcc-group-longest": ("longest position length", "наибольшая длительность позиции"),
-    "dcc-group-positions": ("number of positions", "число позиций"),
+    "dcc-group": ("Group {j} of {n}", "Группа {j} из {n}"),
+    "dcc-group-shortest": ("Shortest position length", "Наименьшая длительность позиции"),
+    "dcc-group-longest": ("Longest position length", "Наибольшая длительность позиции"),
+    "dcc-group-positions": ("Number of positions", "Число позиций"),
     "dcc-group-sigma": (
         "σ used: 1σ offset of a position mean (the larger of the data's and the datasheet's)",
-        "используемая σ: СКО смещения среднего по позиции (бо́льшая из σ по данным и паспортной)",
+        "Используемая σ: СКО смещения среднего по позиции (бо́льшая из σ по данным и паспортной)",
     ),
     "dcc-group-sigma-data": (
         "σ of the data (restricted maximum likelihood)",
