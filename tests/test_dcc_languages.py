@@ -97,8 +97,8 @@ def test_every_text_in_every_declared_language(schema, example, lang, groups) ->
     core = root.find("dcc:administrativeData/dcc:coreData", NS)
     used = [x.text for x in core.findall("dcc:usedLangCodeISO639_1", NS)]
     mandatory = core.findtext("dcc:mandatoryLangCodeISO639_1", namespaces=NS)
-    # the rule: the certificate's language; the other one too where there are groups
-    assert used == ([lang, {"en": "ru", "ru": "en"}[lang]] if groups else [lang])
+    # the rule: both languages, the certificate's first, with or without groups
+    assert used == [lang, {"en": "ru", "ru": "en"}[lang]]
     assert mandatory == lang == used[0]
     given, codes, translated = _given(r), _codes(r), 0
     for text in _texts(root):

@@ -128,10 +128,8 @@ def test_groups_in_the_dcc_are_valid_and_the_results_values(schema, example) -> 
 
 @pytest.mark.parametrize("example", GROUPED)
 def test_without_groups_the_dcc_is_the_one_with_them_less_the_groups(example) -> None:
-    """The groups only add: removing their metadata and the second language from the
-    DCC with groups gives, byte for byte, the DCC of the same results without them
-    (which is the DCC as written before groups were carried: checked against the old
-    code when this was built)."""
+    """The groups only add: removing their metadata from the DCC with groups gives,
+    byte for byte, the DCC of the same results without them."""
     r = _results(example)
     bare = dcc_bytes(_without_groups(r))
     assert b"measurementMetaData>\n      <dcc:metaData" not in bare
@@ -140,11 +138,6 @@ def test_without_groups_the_dcc_is_the_one_with_them_less_the_groups(example) ->
         for md in _group_metadata(mr):
             mr.remove(md.getparent())
     core = root.find("dcc:administrativeData/dcc:coreData", NS)
-    core.remove(core.findall("dcc:usedLangCodeISO639_1", NS)[1])
-    lang = r.header.protocol.language
-    for content in root.findall(".//dcc:content[@lang]", NS):  # every text's second language
-        if content.get("lang") != lang:
-            content.getparent().remove(content)
     etree.indent(root, space="  ")
     stripped = etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
     assert stripped == bare

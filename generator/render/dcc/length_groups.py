@@ -20,18 +20,13 @@ from lxml import etree
 from strapcal.render import i18n
 from strapcal.render.dcc.element import el
 from strapcal.render.dcc.units import d_si_unit
-from strapcal.results import BiasLengthGroup, ChannelFit, Results
+from strapcal.results import BiasLengthGroup, ChannelFit
 from strapcal.results.write import format_float
 
 # the words are i18n's: "dcc-group…" (render.i18n_dcc) and the protocol's title and note
 # The non-SI unit an LSB reading is counted in, beside D-SI's \one (si:hybrid); a tick
 # ratio is a plain ratio, \one alone
 _READING_UNIT = {"lsb": "LSB"}
-
-
-def has_groups(r: Results) -> bool:
-    """Whether some channel fit of `r` records bias length groups."""
-    return any(fit.bias_length_groups for fit in r.fits)
 
 
 def languages(lang: str) -> tuple[str, ...]:

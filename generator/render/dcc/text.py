@@ -1,9 +1,9 @@
 """The DCC's human-readable text, in every language the DCC declares.
 
-The rule for the languages (`used_languages`): a DCC states its certificate's language
-(the protocol's, `mandatoryLangCodeISO639_1`); where some channel has bias length groups
-it also declares the other language (those groups' text was written bilingual first),
-the certificate's language first. Every translatable text then carries one
+The rule for the languages (`used_languages`): a DCC declares every language strapcal
+writes (`strapcal.render.i18n.LANGUAGES`), its certificate's (the protocol's,
+`mandatoryLangCodeISO639_1`) first, so a reader of either language finds every text in
+it whatever the device. Every translatable text then carries one
 `dcc:content lang="…"` per declared language, in that order, in the protocol's own words
 (`strapcal.render.i18n`). A string from the service file or the data (a name, an
 address, a serial, a role) has no translation: it is written once, as given, without
@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 from lxml import etree
 from strapcal.render import i18n
 from strapcal.render.dcc.element import el
-from strapcal.render.dcc.length_groups import has_groups, languages
+from strapcal.render.dcc.length_groups import languages
 from strapcal.results import Results
 
 # a text in one language: (lang) -> str
@@ -25,10 +25,8 @@ Phrase = Callable[[str], str]
 
 
 def used_languages(r: Results) -> tuple[str, ...]:
-    """The languages `r`'s DCC declares: the protocol's language, then (only where some
-    channel has bias length groups) the other one."""
-    lang = r.header.protocol.language
-    return languages(lang) if has_groups(r) else (lang,)
+    """The languages `r`'s DCC declares: the protocol's language, then the other."""
+    return languages(r.header.protocol.language)
 
 
 def say(parent: etree._Element, tag: str, langs: Sequence[str], phrase: Phrase) -> etree._Element:
