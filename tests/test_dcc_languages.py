@@ -173,3 +173,16 @@ def test_the_numbers_do_not_depend_on_the_language(example) -> None:
 
     en = data("en")
     assert len(en) > 100 and en == data("ru")
+
+
+@pytest.mark.parametrize("lang", ["en", "ru"])
+def test_the_attached_dcc_is_in_the_protocols_language_first(lang) -> None:
+    """`strapcal protocol --lang` sets the attached DCC's mandatory language, whatever the
+    language the results file was written for (bib's is ru)."""
+    from strapcal.render.protocol.attach import attachments
+
+    r = _results("bib", {"en": "ru", "ru": "en"}[lang], 1)  # the other language's results
+    root = etree.fromstring(attachments(r, b"<results/>", lang).dcc)
+    core = root.find("dcc:administrativeData/dcc:coreData", NS)
+    assert core.findtext("dcc:mandatoryLangCodeISO639_1", namespaces=NS) == lang
+    assert [x.text for x in core.findall("dcc:usedLangCodeISO639_1", NS)][0] == lang

@@ -6,7 +6,7 @@ the document; a reader extracts them (pdfdetach) byte for byte.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from strapcal.render.dcc.write import dcc_bytes
 from strapcal.render.typst.escape import string
@@ -33,10 +33,14 @@ def _line(name: str, relationship: str, description: str) -> str:
     )
 
 
-def attachments(r: Results, results_file: bytes) -> Attachments:
-    """The results file (the protocol's source) and, with a certificate, its DCC."""
+def attachments(r: Results, results_file: bytes, lang: str) -> Attachments:
+    """The results file (the protocol's source) and, with a certificate, its DCC, whose
+    mandatory language is the protocol's `lang` (a Russian protocol of an English
+    results file attaches a DCC that is Russian first)."""
     c = r.header.certificate
-    dcc = dcc_bytes(r) if c is not None and c.laboratory.country else None
+    protocol = replace(r.header.protocol, language=lang)
+    certified = replace(r, header=replace(r.header, protocol=protocol))
+    dcc = dcc_bytes(certified) if c is not None and c.laboratory.country else None
     files = {RESULTS_NAME: results_file}
     lines = _line(RESULTS_NAME, "source", "strapcal results file")
     if dcc is not None:

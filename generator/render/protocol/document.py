@@ -189,7 +189,7 @@ def render_protocol(
     # A field with a character no font has is named here, before the long compile.
     check_printed_glyphs(((t.source, t.text) for t in f.texts), str(results_path))
     # Keywords do not change the layout: query the boxes first, then compile with them.
-    att = attachments(r, data)
+    att = attachments(r, data, lang)
     files = {**files, **att.files}
     source += "\n" + att.typst
     when = document_date(r, date) or UNDATED
