@@ -135,3 +135,20 @@ def test_results_file_and_protocol_carry_the_estimate(tmp_path: Path) -> None:
             assert float(resolve(back, n.source)) == n.value and format_again(n, n.value) == n.text
         kinds = {lo.kind for lo in back.stand_estimate.left_out}
         assert all(word(f"left-out-{k}", lang) in source for k in kinds)
+
+
+def test_the_canonical_method_does_not_depend_on_the_joint_fit() -> None:
+    """The canonical values and σ of the same data are the same with the stand offsets
+    estimated or not: the model correction and its stand part rest on the ordinary
+    regression (strapcal.analysis.pipeline; with the joint K̂ the corrected values' σ
+    missed the truth, bdus-d δ₁ spread/σ 0.29–1.68 over 40 runs). The regression's own
+    values do change (the planted ψM is fitted away), so the comparison has power."""
+    service, on, truth, specs = _setup()
+    common, own = draw_stand_errors(service, 3)
+    common = dataclasses.replace(common, psi_m=PLANTED_PSI_M)
+    raw = simulated_raw(service, dataclasses.replace(truth, stand=common, position_stand=own), 3)
+    plain = calibrate(service, raw, True, [], specs, with_budget=False)
+    joint = calibrate(on, raw, True, [], specs, with_budget=False)
+    assert joint.stand_estimate is not None and plain.canonical is not None
+    assert joint.canonical == plain.canonical
+    assert joint.fits != plain.fits
