@@ -9,16 +9,19 @@ is off by a uniform ±q_t/2 (the stamp is exact to ± one quantum after rounding
 probability `--rate` a sample starts a late event of b consecutive late stamps, b
 uniform in 1..`--burst` (a busy OS: a burst of 2–4 in 3 of 4 events at --burst 4), each
 late by an exponential of mean `--means` ms. Bursts never overlap a position's start
-(the first stamp is the time origin). `--chunk` splits each position into read chunks
-of that many samples (0: one chunk, as the reader gives positions below 65 536
-samples), so chunk edges fall inside turns. Each run: a clean simulated run
-(`simulated_raw`, stand errors drawn from the accuracies), the latency added to every
-position's stamps, `collect` then `check_plausible`. Counted: runs refused (and the
-first cause), stamps late by more than 3 quanta, stamps repaired (warnings), and the
-number of late events; with `--fit`, each accepted run is also fitted (`fit_channels`,
-as `fit_in_memory`) and compared with the same run without the latency: the largest
-|Δ coefficient| / σ over every channel's coefficients (σ the printed covariance's). A
-device without a timestamp field (bdus-v: the frame counter
+(the first stamp is the time origin) unless `--head` (h86: a late first stamp is
+repaired as the tail's mirror). `--ref` sets the steps the shared step limit is
+estimated from (`stamp_limit.REF_STEPS`; 0: as shipped, 4096, which holds bib's whole
+positions, so that a smaller value exercises the chunk-wise repair). `--chunk` splits
+each position into read chunks of that many samples (0: one chunk, as the reader gives
+positions below 65 536 samples), so chunk edges fall inside turns. Each run: a clean
+simulated run (`simulated_raw`, stand errors drawn from the accuracies), the latency
+added to every position's stamps, `collect` then `check_plausible`. Counted: runs
+refused (and the first cause), stamps late by more than 3 quanta, stamps repaired
+(warnings), and the number of late events; with `--fit`, each accepted run is also
+fitted (`fit_channels`, as `fit_in_memory`) and compared with the same run without the
+latency: the largest |Δ coefficient| / σ over every channel's coefficients (σ the
+printed covariance's). A device without a timestamp field (bdus-v: the frame counter
 gives the time) is given the stamps the field would hold, as if a PC stamped it.
 """
 
@@ -38,6 +41,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from clean_cases import case, label  # noqa: E402
 from strapcal.analysis.montecarlo.runs import draw_stand_errors  # noqa: E402
 from strapcal.errors import StrapcalError  # noqa: E402
+from strapcal.fit import stamp_limit  # noqa: E402
 from strapcal.fit.channels import fit_channels, specs_from_service  # noqa: E402
 from strapcal.fit.collect import collect  # noqa: E402
 from strapcal.fit.plausibility import check_plausible  # noqa: E402
@@ -48,11 +52,11 @@ from strapcal.simulate.inmemory import simulated_raw  # noqa: E402
 Q_T = 1e-3  # s: the stamp's quantum (bib's t_ms field)
 
 
-def latency(n: int, rng: np.random.Generator, mean: float, rate: float, burst: int):
-    """(n,) s of stamp latency (module doc) and the number of late events."""
+def latency(n: int, rng: np.random.Generator, mean: float, rate: float, burst: int, k: int = 1):
+    """(n,) s of stamp latency (module doc) from sample k on, and the number of late
+    events."""
     late = np.zeros(n)
     events = 0
-    k = 1
     while k < n:
         if rng.random() < rate:
             b = int(rng.integers(1, burst + 1))
@@ -122,7 +126,7 @@ def one(service, truth, seed: int, args, mean: float) -> tuple[str | None, int, 
         n = max(int(round(pos.duration * service.interface.sample_rate)), 1)
         jitter = rng.uniform(-0.5 * Q_T, 0.5 * Q_T, n)
         jitter[0] = 0.0
-        lat, e = latency(n, rng, mean, args.rate, args.burst)
+        lat, e = latency(n, rng, mean, args.rate, args.burst, 0 if args.head else 1)
         late[pos.name] = jitter + lat
         events += e
         over += int(np.sum(lat > 3 * Q_T)) if pos.kind != "static" else 0
@@ -145,8 +149,12 @@ def main() -> int:
     ap.add_argument("--burst", type=int, default=4, help="the longest burst (samples)")
     ap.add_argument("--chunk", type=int, default=0, help="read chunk (samples; 0: whole)")
     ap.add_argument("--fit", action="store_true", help="fit accepted runs against clean")
+    ap.add_argument("--head", action="store_true", help="late events from the first stamp")
+    ap.add_argument("--ref", type=int, default=0, help="stamp_limit.REF_STEPS (0: shipped)")
     ap.add_argument("cases", nargs="*", default=["bib", "bdus-v"])
     args = ap.parse_args()
+    if args.ref > 0:
+        stamp_limit.REF_STEPS = args.ref
     for name in args.cases:
         service, truth = case(name)
         for mean_ms in (float(m) for m in args.means.split(",")):
@@ -161,7 +169,8 @@ def main() -> int:
                 worst = worst if why is not None else max(worst, z)
             fit = f"; accepted runs' largest fit shift {worst:.3g}σ" if args.fit else ""
             print(f"{label(name)}: mean latency {mean_ms:g} ms, rate {args.rate:g}, burst ≤ "
-                  f"{args.burst}, chunk {args.chunk}: {args.runs} runs, refused {refused}; "
+                  f"{args.burst}, chunk {args.chunk}, ref {stamp_limit.REF_STEPS}"
+                  f"{', head' if args.head else ''}: {args.runs} runs, refused {refused}; "
                   f"late events {events}, turn stamps > 3 q_t late {over}, bursts repaired "
                   f"{repaired}{fit}"
                   + (f"; first refusal: {first[:300]}" if first else ""), flush=True)  # fmt: skip

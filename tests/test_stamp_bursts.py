@@ -18,6 +18,7 @@ from strapcal.fit.channels import specs_from_service
 from strapcal.fit.collect import collect
 from strapcal.fit.late_stamps import repair_chunk
 from strapcal.fit.stamp_bursts import MAX_BURST
+from strapcal.fit.stamp_limit import StepRef
 from strapcal.readers import read_data
 from test_angle_steps import BIB, TURN, _turn
 
@@ -26,13 +27,14 @@ def _check(t: np.ndarray, a: np.ndarray, chunk: int = 50) -> list:
     """The chunk-wise repair with the undecided samples carried, then the step check,
     as `collect` runs them; the (sample, LateStamp) repaired."""
     steps, late, prev, start = AngleSteps(), [], None, 0
+    ref = StepRef(*resolutions(BIB))
     for end in [*range(chunk, len(t), chunk), len(t)]:
         ti, ai = t[start:end], a[start:end]
-        ti, _, cut = repair_chunk(ti, ai, prev, start, late, *resolutions(BIB), end == len(t))
+        ti, _, cut = repair_chunk(ti, ai, prev, start, late, ref, end == len(t))
         if cut:
             steps.add(ti[:cut], ai[:cut])
             prev, start = (float(ti[cut - 1]), float(ai[cut - 1])), start + cut
-    steps.check(BIB, TURN, "bib_147.csv")
+    steps.check(BIB, TURN, "bib_147.csv", ref)
     return late
 
 

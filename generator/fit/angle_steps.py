@@ -15,13 +15,14 @@ resolutions of the angle and time fields (their scale for an integer field, 0 fo
 floating one; a rounded value is off by up to q/2 at each end of a step, so rounding
 alone keeps |r_k| ≤ q_ψ + |ω̂|·q_t), σ_r the robust σ (1.4826 × the median absolute
 deviation) of the position's r_k, which holds the angle's noise and any jitter between
-the two clocks. The examples' turns have max |r_k| ≤ 8.8e-9 rad against a limit of
-1.6e-3 rad (bib: q_t = 1 ms at 0.52 rad/s); the planted jump's step is 0.062 rad, the
-planted 9 q_t jump's 4.7e-3 rad (10·(q_ψ + |ω̂|·q_t) hid it: 18.6σ, h74). A jump of
-less than 3 q_t is not seen. Up
-to MAX_BURST stamps late or early with the next on time again (steps whose sum fits)
-are no jump: `strapcal.fit.late_stamps` repairs them before this check, with a warning;
-a longer burst is refused here, naming it (`stamp_bursts.long_burst_text`).
+the two clocks (ℓ estimated once from the position's first steps and shared with the
+stamp repair: `strapcal.fit.stamp_limit`). The examples' turns have max |r_k| ≤ 8.8e-9
+rad against a limit of 1.6e-3 rad (bib: q_t = 1 ms at 0.52 rad/s); the planted jump's
+step is 0.062 rad, the planted 9 q_t jump's 4.7e-3 rad (10·(q_ψ + |ω̂|·q_t) hid it:
+18.6σ, h74). A jump of less than 3 q_t is not seen. Up to MAX_BURST stamps late or
+early with the next on time again (steps whose sum fits) are no jump:
+`strapcal.fit.late_stamps` repairs them before this check, with a warning; a longer
+burst is refused here, naming it (`stamp_bursts.long_burst_text`).
 
 **Rule (the realised rate).** ω̂ must have the sign of the plan's rate Ω_c and lie within
 10 % of it (RATE_TOLERANCE; a table's rate is good to 1e-5 or better, the plans' rates
@@ -34,8 +35,8 @@ from __future__ import annotations
 
 import numpy as np
 from strapcal.errors import StrapcalError
-from strapcal.fit.late_stamps import step_limit
 from strapcal.fit.stamp_bursts import Steps, long_burst_text
+from strapcal.fit.stamp_limit import StepRef, step_limit
 from strapcal.model.kinematics import rate_of
 from strapcal.service import ServiceFile
 from strapcal.service.stand import Position
@@ -92,8 +93,13 @@ class AngleSteps:
             self._t.append(t[1:])
         self._last = (float(t[-1]), float(a[-1]))
 
-    def check(self, service: ServiceFile, pos: Position, source: str) -> None:
-        """Raise StrapcalError (file, position, sample) on a step beyond the rule."""
+    def check(
+        self, service: ServiceFile, pos: Position, source: str, ref: StepRef | None = None
+    ) -> None:
+        """Raise StrapcalError (file, position, sample) on a step beyond the rule; the
+        residuals' rate and the limit are `ref`'s where the repair estimated them
+        (`stamp_limit`: the check then sees the repair's very residuals), else the
+        steps' own."""
         if not self._dt:
             return
         dpsi, dt = np.concatenate(self._dpsi), np.concatenate(self._dt)
@@ -102,9 +108,12 @@ class AngleSteps:
             return
         rate = float(dpsi.sum()) / span
         _check_rate(pos, rate, source)
-        r = dpsi - rate * dt
-        q_psi, q_t = resolutions(service)
-        limit = step_limit(r, rate, q_psi, q_t)
+        if ref is not None and ref.rate is not None and ref.limit is not None:
+            rate, limit = ref.rate, ref.limit
+            r = dpsi - rate * dt
+        else:
+            r = dpsi - rate * dt
+            limit = step_limit(r, rate, *resolutions(service))
         bad = np.flatnonzero(np.abs(r) > limit)
         if not bad.size:
             return

@@ -18,6 +18,7 @@ from strapcal.fit.channels import ChannelSpec, union_features
 from strapcal.fit.late_stamps import LateStamp, repair_chunk, warnings_text
 from strapcal.fit.spikes import check_spikes
 from strapcal.fit.stamp_chunks import Carry
+from strapcal.fit.stamp_limit import StepRef
 from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.fit.temperature_log import TemperatureLog
 from strapcal.fit.temperature_span import check_temperature_span
@@ -124,6 +125,7 @@ def _position_pass(
     held: list[tuple[np.ndarray, np.ndarray, np.ndarray | None]] = []
     angle_steps = AngleSteps()  # the logged angle against the logged time
     carry = Carry(samples.chunks(), steps)  # a stamp error across a chunk edge waits
+    ref = StepRef(*resolutions(service))  # ℓ shared by the repair and the step check
     for chunk, final in carry:
         if len(chunk) == 0:
             continue
@@ -138,14 +140,14 @@ def _position_pass(
             if last is not None:
                 unwrapped = unwrapped[1:] - unwrapped[0] + last[1]
             if pos.kind != "static" and late is not None:
-                q = resolutions(service)
-                time, keep, cut = repair_chunk(time, unwrapped, last, count, late, *q, final)
+                time, keep, cut = repair_chunk(time, unwrapped, last, count, late, ref, final)
                 chunk, time, unwrapped, keep = carry.hold(chunk, cut, time, unwrapped, keep)
                 if len(chunk) == 0:
                     continue
             raw_last = float(raw_angle[len(unwrapped) - 1])  # the last sample decided
-            if first is None:
-                first = (float(time[0]), float(unwrapped[0]))
+            if first is None and (keep is None or keep.any()):  # the first sample kept
+                i = 0 if keep is None else int(np.argmax(keep))
+                first = (float(time[i]), float(unwrapped[i]))
             last = (float(time[-1]), float(unwrapped[-1]))
             if pos.kind != "static":
                 angle_steps.add(time, unwrapped)
@@ -177,7 +179,7 @@ def _position_pass(
             runs.add(chunk.readings, time)
         if noise is not None:
             noise.add(chunk.readings)
-    angle_steps.check(service, pos, samples.quality.source)
+    angle_steps.check(service, pos, samples.quality.source, ref)
     if held:
         _add_rotation(service, pos, held, acc)
     mean_r = np.zeros(7) if r_sum is None else r_sum / max(count, 1)

@@ -17,13 +17,18 @@ fit (the angle may be the one that is off: the two cannot be told apart, and a f
 samples fewer cost nothing); their readings still count for the means and the noise.
 ω̂ = ΣΔψ/ΣΔt is unaffected (the sum telescopes). A burst that ends the position (a tail:
 a late last stamp, or a clock jump at the last samples, which no later step can tell
-apart) is left out likewise, its times put on the line of the angle at the rate of the
-chunk's samples before it, so that it reaches neither the fit nor the realised rate:
-the sums are those of the run with those records cut out, for either cause. A window
-still open at a chunk's end is decided with the next chunk: the samples from its
-anchor on are carried ahead (`cut`). Each repair is accepted with a warning naming the
-file, the position and the samples. A chunk of fewer than `MIN_STEPS` steps is not
-repaired (its σ_r would be unreliable): the step check then decides.
+apart) is left out likewise, its times put on the line of the angle at the rate from
+the position's first on-time sample to the burst, so that it reaches neither the fit
+nor the realised rate: the sums are those of the run with those records cut out, for
+either cause. A burst that starts the position (a head: a late first stamp, the time
+origin, or a clock step at the first samples) is the mirror: its times are put on the
+line of the angle at the reference rate after it, it is left out, and the realised
+rate runs from the first sample kept (`collect`). A window still open at a chunk's end
+is decided with the next chunk: the samples from its anchor on are carried ahead
+(`cut`). Each repair is accepted with a warning naming the file, the position and the
+samples. ℓ, the rate of the residuals and whether a position is repaired at all are
+the position's, estimated once from its first steps (`strapcal.fit.stamp_limit`), so a
+position read in several chunks is repaired as if read at once.
 """
 
 from __future__ import annotations
@@ -32,68 +37,67 @@ from dataclasses import dataclass
 
 import numpy as np
 from strapcal.fit.stamp_bursts import Steps, find_bursts
+from strapcal.fit.stamp_limit import StepRef, step_limit
 
-MIN_STEPS = 8
-QUANTA = 3.0  # the step limit's multiple of the worst rounding error (`step_limit`)
-
-
-def step_limit(r: np.ndarray, rate: float, q_psi: float, q_t: float) -> float:
-    """ℓ (rad): the limit on a step's residual r (rad) at the realised rate (rad/s) with
-    the angle and time fields' resolutions q_psi (rad), q_t (s) (module doc)."""
-    sigma = 1.4826 * float(np.median(np.abs(r - np.median(r))))  # robust σ_r
-    # Rounding alone keeps |r| ≤ q_ψ + |ω̂|·q_t (q/2 at each end of a step): 3× that is
-    # clear of it, where 10× hid a clock jump of 9 q_t (bib's planted time-jump-9q, 18.6σ).
-    return QUANTA * (q_psi + abs(rate) * q_t) + 10.0 * sigma
+__all__ = ["LateStamp", "StepRef", "find_late_stamps", "repair_chunk", "step_limit"]
 
 
 @dataclass(frozen=True)
 class LateStamp:
     """One sample whose stamp is off: its index (0-based in its chunk), its logged time
     and the time put in its place (s from the position's start); `burst` the samples
-    of its burst (1: isolated), `tail` when the burst ends the position."""
+    of its burst (1: isolated), `tail` when the burst ends the position, `head` when it
+    starts it."""
 
     index: int
     logged: float
     repaired: float
     burst: int = 1
     tail: bool = False
+    head: bool = False
 
 
 def find_late_stamps(
     time: np.ndarray,
     angle: np.ndarray,
     prev: tuple[float, float] | None,
-    q_psi: float,
-    q_t: float,
+    ref: StepRef,
     final: bool = True,
 ) -> tuple[list[LateStamp], int]:
     """The stamp errors (module doc) of one chunk's logged `time` (s) and unwrapped
-    table `angle` (rad), `prev` the previous chunk's last decided (time, angle), `final`
-    when the chunk ends the position; and how many of its samples are decided (the
-    rest wait for the next chunk)."""
+    table `angle` (rad), `prev` the previous chunk's last decided (time, angle) (None:
+    the chunk starts the position), `ref` the position's shared limit, `final` when the
+    chunk ends the position; and how many of its samples are decided (the rest wait for
+    the next chunk; all of them while `ref` is not yet estimated)."""
     t, a = np.asarray(time, float), np.asarray(angle, float)
     lead = 0
     if prev is not None:
         t, a, lead = np.r_[prev[0], t], np.r_[prev[1], a], 1
     dt, dpsi = np.diff(t), np.diff(a)
-    span = float(dt.sum())
-    if len(dt) < MIN_STEPS or not span > 0.0:
+    if not ref.settle(dpsi, dt, final):
+        return [], 0
+    if not ref.repairs or ref.rate is None or ref.limit is None or not len(dt):
         return [], len(time)
-    rate = float(dpsi.sum()) / span
-    r = dpsi - rate * dt
-    bursts = find_bursts(Steps(dpsi, dt, rate, step_limit(r, rate, q_psi, q_t)), final)
+    rate = ref.rate
+    bursts = find_bursts(Steps(dpsi, dt, rate, ref.limit), final, start=prev is None)
+    if prev is None:  # the first on-time sample: the tail's rate runs from it
+        h = next((b.size for b in bursts.found if b.head), 0)
+        ref.origin = (float(t[h]), float(a[h]))
     out = []
     for b in bursts.found:
         lo, hi = b.first - 1, b.first + b.size  # the on-time samples either side
-        if b.tail:  # on the line of the angle at the rate before the burst
-            head = (a[lo] - a[0]) / (t[lo] - t[0]) if t[lo] > t[0] else 0.0
+        if b.head:  # on the line of the angle at the reference rate after the head
+            at = t[hi] - (a[hi] - a[: b.size]) / rate
+        elif b.tail:  # on the line of the angle at the rate before the burst
+            o = ref.origin if ref.origin is not None else (t[0], a[0])
+            head = (a[lo] - o[1]) / (t[lo] - o[0]) if t[lo] > o[0] else 0.0
             if not (np.isfinite(head) and head * rate > 0.0):
                 continue  # no rate before it: the step check decides
             at = t[lo] + (a[b.first :] - a[lo]) / head
         else:
             at = t[lo] + (t[hi] - t[lo]) * np.arange(1, b.size + 1) / (b.size + 1)
         for i, ti in zip(range(b.first, b.first + b.size), at):
-            out.append(LateStamp(i - lead, float(t[i]), float(ti), b.size, b.tail))
+            out.append(LateStamp(i - lead, float(t[i]), float(ti), b.size, b.tail, b.head))
     cut = len(time) if bursts.open_at is None else bursts.open_at + 1 - lead
     return out, cut
 
@@ -104,8 +108,7 @@ def repair_chunk(
     prev: tuple[float, float] | None,
     before: int,
     late: list[tuple[int, LateStamp]],
-    q_psi: float,
-    q_t: float,
+    ref: StepRef,
     final: bool = True,
 ) -> tuple[np.ndarray, np.ndarray | None, int]:
     """A chunk's time (s) with each stamp error repaired, the mask of its samples the
@@ -113,7 +116,7 @@ def repair_chunk(
     the caller carries the rest into the next chunk); each one found is appended to
     `late` with its 1-based sample number in the position (`before` samples precede
     the chunk)."""
-    found, cut = find_late_stamps(time, angle, prev, q_psi, q_t, final)
+    found, cut = find_late_stamps(time, angle, prev, ref, final)
     if not found:
         return time, None, cut
     time, keep = np.array(time, dtype=float), np.ones(len(time), dtype=bool)
@@ -138,6 +141,14 @@ def _burst(source: str, position: str, run: list[tuple[int, LateStamp]]) -> str:
     offs = ", ".join(f"{1e3 * (s.logged - s.repaired):+.3g}" for _, s in run)
     logged = ", ".join(f"{s.logged:.6g}" for _, s in run)
     where = f"samples {run[0][0]}–{run[-1][0]}" if len(run) > 1 else f"sample {run[0][0]}"
+    if run[0][1].head:
+        return (
+            f"{source}: position {position}: {where} (t = {logged} s logged), the "
+            f"position's first: the time stamps are off by {offs} ms against the table "
+            f"angle at the position's rate, with no earlier sample to tell a late stamp "
+            f"from a clock step at the start; for either the samples' times are the ones "
+            f"that are wrong, so they are left out of the fit"
+        )
     if run[0][1].tail:
         return (
             f"{source}: position {position}: {where} (t = {logged} s logged), the "
@@ -160,7 +171,7 @@ def warnings_text(source: str, position: str, late: list[tuple[int, LateStamp]])
     run: list[tuple[int, LateStamp]] = []
     for k, s in [*late, (-1, None)]:
         if run and (s is None or k != run[-1][0] + 1):
-            single = len(run) == 1 and not run[0][1].tail
+            single = len(run) == 1 and not (run[0][1].tail or run[0][1].head)
             out.append(_one(source, position, *run[0]) if single else _burst(source, position, run))
             run = []
         if s is not None:

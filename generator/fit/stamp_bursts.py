@@ -11,16 +11,16 @@ sums to −ω̂·δ, so the run never closes. The sum of a window is one long st
 (the rounding and the jitter enter at its two ends only), as precise as one step, so
 a window that fits hides no more than the step check would.
 
-**Rule.** Only a chunk with a step over ℓ is looked at. A window of steps a..a+m (1 ≤
-m ≤ MAX_BURST samples a+1..a+m inside) explains the steps off in it (|r| > OFF_MARGIN·ℓ)
-when its sum is within ℓ and its steps, with its m samples' times put evenly between
-its ends, are each within OFF_MARGIN·ℓ (the angle advanced on time across it; a stale
-or skipped angle did not, whatever the times): its m samples have their stamps off.
-The windows taken, none overlapping, are those that leave the fewest off steps
-unexplained, then the fewest samples out, then the smallest Σ|sum| (`find_bursts`).
-The departure step of a late sample may itself fall just inside ℓ (the ± quantum of
-the rounding) while its return is over: that is why a window may start before the
-first step off. An off step j0 that no window explains:
+**Rule.** Only a chunk with a step off (over OFF_MARGIN·ℓ) is looked at. A window of
+steps a..a+m (1 ≤ m ≤ MAX_BURST samples a+1..a+m inside) explains the steps off in it
+(|r| > OFF_MARGIN·ℓ) when its sum is within ℓ and its steps, with its m samples' times
+put evenly between its ends, are each within OFF_MARGIN·ℓ (the angle advanced on time
+across it; a stale or skipped angle did not, whatever the times): its m samples have
+their stamps off. The windows taken, none overlapping, are those that leave the fewest
+off steps unexplained, then the fewest samples out, then the smallest Σ|sum|
+(`find_bursts`). The departure step of a late sample may itself fall just inside ℓ (the
+± quantum of the rounding) while its return is over: that is why a window may start
+before the first step off. An off step j0 that no window explains:
 
 * more steps may close it (j0 + MAX_BURST beyond the chunk's last step) and the
   position goes on: the decision waits for the next chunk (`Bursts.open_at`);
@@ -28,8 +28,16 @@ first step off. An off step j0 that no window explains:
   (`Burst.tail`). A late last stamp and a clock jump at the last samples cannot be
   told apart (there is no later step), and for both the samples after j0 are the ones
   whose time is wrong: left out of the fit, they harm neither;
+* the position's first sample lies within MAX_BURST samples before j0 (`start`): a
+  head (`Burst.head`), the tail's mirror. A late first stamp (the time origin) and a
+  clock step at the first samples cannot be told apart (there is no earlier step), and
+  for both the samples up to j0 are the ones whose time is wrong: left out likewise;
 * else it is no stamp burst: the step check refuses it (a jump, a skip, a burst
   longer than MAX_BURST: `long_burst_text` names the last).
+
+The limit ℓ and the rate are the position's, estimated once (`strapcal.fit.stamp_limit`),
+as are the MAX_OFF_FRACTION screen and the minimum of steps: a chunk's decisions are
+those of the whole position read at once.
 """
 
 from __future__ import annotations
@@ -45,16 +53,19 @@ MAX_OFF_FRACTION = 0.25  # more steps off than this: no stamp errors, not repair
 # within it: the step check after the repair takes its own ℓ over the whole position
 # (another σ_r), so a step left at the limit here must not be over it there.
 OFF_MARGIN = 0.8
+HOLD_MAX = 1024  # the longest cluster of off steps carried into the next chunk (steps)
 
 
 @dataclass(frozen=True)
 class Burst:
     """m consecutive samples whose stamps are off: indices first..first+size−1 of the
-    steps' samples (the sample after step j is j+1); `tail` when they end the position."""
+    steps' samples (the sample after step j is j+1); `tail` when they end the position,
+    `head` when they start it."""
 
     first: int
     size: int
     tail: bool = False
+    head: bool = False
 
 
 @dataclass
@@ -116,18 +127,17 @@ Choice = tuple[Cost, Burst | None, int | None, int | None]
 _END: Choice = ((0, 0, 0.0), None, None, None)
 
 
-def find_bursts(steps: Steps, final: bool) -> Bursts:
+def find_bursts(steps: Steps, final: bool, start: bool = False) -> Bursts:
     """The bursts (module doc) among a chunk's `steps`; `final` when they end with the
-    position's last sample. Where windows compete (a late sample's departure step just
-    inside ℓ, two bursts close together), the choice that leaves the fewest off steps
-    unexplained, then the fewest samples out, wins: a backward dynamic programme over
-    the first step a window may start at (a window's choice changes the next one's)."""
+    position's last sample, `start` when they begin with its first. Where windows
+    compete (a late sample's departure step just inside ℓ, two bursts close together),
+    the choice that leaves the fewest off steps unexplained, then the fewest samples out,
+    wins: a backward dynamic programme over the first step a window may start at (a
+    window's choice changes the next one's)."""
     r = steps.r
     off = np.flatnonzero(np.abs(r) > OFF_MARGIN * steps.limit)
     n = len(r)  # steps 0..n−1 between samples 0..n
-    if (
-        not np.any(np.abs(r) > steps.limit) or off.size > MAX_OFF_FRACTION * n
-    ):  # none, or no PC stamp pattern
+    if not off.size:  # (not "a step over ℓ": the screen would then depend on the chunk)
         return Bursts()
     best: dict[int, Choice] = {}
 
@@ -153,6 +163,12 @@ def find_bursts(steps: Steps, final: bool) -> Bursts:
                     options.append(
                         ((u, out + m, total + s), Burst(a + 1, m), state(a + m + 1), None)
                     )
+        if start and f == 0:  # a head: samples 0..k, the steps 0..k they touch
+            for k in range(j0, min(MAX_BURST, n)):
+                u, out, total = cost(k + 1)
+                options.append(
+                    ((u, out + k + 1, total), Burst(0, k + 1, head=True), state(k + 1), None)
+                )
         if j0 + MAX_BURST > n - 1:  # a window could still close after the last step
             if final:
                 options.append(((0, n - j0, 0.0), Burst(j0 + 1, n - j0, tail=True), None, None))
@@ -165,7 +181,26 @@ def find_bursts(steps: Steps, final: bool) -> Bursts:
         if burst is not None:
             out_bursts.found.append(burst)
         out_bursts.open_at = open_at if open_at is not None else out_bursts.open_at
-    return out_bursts
+    return out_bursts if final else _wait_for_cluster(out_bursts, off, n)
+
+
+def _wait_for_cluster(found: Bursts, off: np.ndarray, n: int) -> Bursts:
+    """`found` with the last cluster of off steps left undecided when the next chunk's
+    steps may join it. Windows hold at most MAX_BURST + 1 steps, so off steps more
+    than 2·MAX_BURST apart never compete: the choice within a cluster (off steps
+    chained at most that far apart) is that of the whole position read at once only
+    when the whole cluster is seen. A cluster longer than HOLD_MAX steps is decided
+    as the chunk's programme chose (memory stays bounded; a chunked read may then
+    repair otherwise than a whole read)."""
+    k = off.size - 1
+    if k < 0 or int(off[k]) < n - 1 - 2 * MAX_BURST:
+        return found
+    while k > 0 and int(off[k] - off[k - 1]) <= 2 * MAX_BURST:
+        k -= 1
+    at = max(0, int(off[k]) - MAX_BURST)  # the cluster's first window's first step
+    if n - at > HOLD_MAX:
+        return found
+    return Bursts([b for b in found.found if b.first - 1 < at], at)
 
 
 def long_burst_text(steps: Steps, k: int, t_after: np.ndarray) -> str | None:
