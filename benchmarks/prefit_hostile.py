@@ -1,6 +1,6 @@
 """Hostile inputs aimed at the checks ahead of the fit (issue 11, h74): time stamps NaN,
-equal, decreasing or huge around a turn with a logged angle, late stamps on the first,
-second and last samples, on a chunk edge, two one sample apart, in a static, angles that
+equal, decreasing or huge around a turn with a logged angle, late stamps on the first
+(h86: a head, left out), second and last samples, on a chunk edge, two one sample apart, in a static, angles that
 wrap, and NaN / inf / huge means reaching plausibility and the unit mix-up rule.
 
     .venv/bin/python benchmarks/prefit_hostile.py [--chunk 50]
@@ -100,7 +100,10 @@ CASES: dict[str, tuple[str, Callable[[Rows], None], str]] = {
     "t-huge-last": (TURN, _cell(-1, T, "1e300"), "refuse"),
     "psi-nan": (TURN, _cell(60, PSI, "nan"), "refuse"),
     "psi-huge": (TURN, _cell(60, PSI, "1e300"), "refuse"),
-    "late-first": (TURN, _late(0), "refuse"),
+    "late-first": (TURN, _late(0), "accept"),  # a head: left out (h86)
+    "late-first-two": (TURN, _many(_late(0, 40), _late(1, 20)), "accept"),
+    "jump-9q-first-three": (TURN, _jump(9, 3), "accept"),  # a head: as a late stamp
+    "jump-9q-first-five": (TURN, _jump(9, 5), "refuse"),  # longer than MAX_BURST
     "late-second": (TURN, _late(1), "accept"),
     "late-third": (TURN, _late(2), "accept"),
     "late-last": (TURN, _late(-1), "accept"),  # a tail: left out (h83)

@@ -48,6 +48,8 @@ def test_a_mean_that_overflows_the_nominal_model_is_refused_by_name(bib_means, v
     "case",
     [
         "late-second",
+        "late-first",
+        "jump-9q-first-five",
         "late-chunk-first",
         "late-chunk-last",
         "late-two-apart",
@@ -59,9 +61,10 @@ def test_a_mean_that_overflows_the_nominal_model_is_refused_by_name(bib_means, v
     ],
 )
 def test_late_stamps_at_the_edges(tmp_path: Path, case: str) -> None:
-    """A late stamp on the second sample, on the first or the last of a read chunk, two
+    """A late stamp on the first sample (a head, h86) or the second, on the first or the
+    last of a read chunk, two
     one sample apart, a burst of three across a chunk's edge: repaired with a warning; a
-    burst of five, a clock 9 ms (9 q_t) ahead from the fifth-to-last sample or from
+    burst of five, a clock 9 ms (9 q_t) ahead from the sixth sample or the fifth-to-last or from
     mid-turn on (10 q_t hid it before, 18.6σ off in G3's β), a repeated time: refused
     naming the file and the position (no traceback, no warning)."""
     from prefit_hostile import run_case

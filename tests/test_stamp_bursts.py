@@ -122,10 +122,12 @@ def _cut(rows: dict[int, int]):
         ({60: 50, 61: 30, 62: 9}, "samples 61–63 (t = 6.05, 6.13, 6.209 s logged): a burst of 3"),
         ({119: 7}, "sample 120 (t = 11.907 s logged), the position's last"),
         ({118: 40, 119: 9}, "samples 119–120 (t = 11.84, 11.909 s logged), the position's last"),
+        ({0: 50}, "sample 1 (t = 0 s logged), the position's first"),  # h86: a head
+        ({0: 40, 1: 20}, "samples 1–2 (t = 0, 0.08 s logged), the position's first"),
     ],
 )
 def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, head) -> None:
-    """bib's D33 with a burst of late stamps or late last stamps: accepted with one
+    """bib's D33 with a burst of late stamps, late last or first stamps: accepted with one
     warning naming the file, the position and the samples; the fit's sums (count,
     mean, M2) and the realised rate are those of the run with those records cut out."""
     raw = read_data(BIB, _plant(tmp_path / "late", _late(rows)))
