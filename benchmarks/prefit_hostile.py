@@ -1,7 +1,8 @@
 """Hostile inputs aimed at the checks ahead of the fit (issue 11, h74): time stamps NaN,
 equal, decreasing or huge around a turn with a logged angle, late stamps on the first
-(h86: a head, left out), second and last samples, on a chunk edge, two one sample apart, in a static, angles that
-wrap, and NaN / inf / huge means reaching plausibility and the unit mix-up rule.
+(h86: a head, left out), second and last samples, on a chunk edge, two one sample
+apart, in a static, angles that wrap, and NaN / inf / huge means reaching plausibility
+and the unit mix-up rule.
 
     .venv/bin/python benchmarks/prefit_hostile.py [--chunk 50]
 

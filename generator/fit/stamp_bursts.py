@@ -11,16 +11,17 @@ sums to −ω̂·δ, so the run never closes. The sum of a window is one long st
 (the rounding and the jitter enter at its two ends only), as precise as one step, so
 a window that fits hides no more than the step check would.
 
-**Rule.** Only a chunk with a step off (over OFF_MARGIN·ℓ) is looked at. A window of
-steps a..a+m (1 ≤ m ≤ MAX_BURST samples a+1..a+m inside) explains the steps off in it
-(|r| > OFF_MARGIN·ℓ) when its sum is within ℓ and its steps, with its m samples' times
-put evenly between its ends, are each within OFF_MARGIN·ℓ (the angle advanced on time
-across it; a stale or skipped angle did not, whatever the times): its m samples have
-their stamps off. The windows taken, none overlapping, are those that leave the fewest
-off steps unexplained, then the fewest samples out, then the smallest Σ|sum|
-(`find_bursts`). The departure step of a late sample may itself fall just inside ℓ (the
-± quantum of the rounding) while its return is over: that is why a window may start
-before the first step off. An off step j0 that no window explains:
+**Rule.** Only a cluster of off steps (over OFF_MARGIN·ℓ, chained at most 2·MAX_BURST
+apart) that holds a step over ℓ is repaired. A window of steps a..a+m (1 ≤ m ≤ MAX_BURST
+samples a+1..a+m inside) explains the steps off in it (|r| > OFF_MARGIN·ℓ) when its sum
+is within ℓ and its steps, with its m samples' times put evenly between its ends, are
+each within OFF_MARGIN·ℓ (the angle advanced on time across it; a stale or skipped angle
+did not, whatever the times): its m samples have their stamps off. The windows taken,
+none overlapping, are those that leave the fewest off steps unexplained, then the fewest
+samples out, then the smallest Σ|sum| (`find_bursts`). The departure step of a late
+sample may itself fall just inside ℓ (the ± quantum of the rounding) while its return is
+over: that is why a window may start before the first step off. An off step j0 that no
+window explains:
 
 * more steps may close it (j0 + MAX_BURST beyond the chunk's last step) and the
   position goes on: the decision waits for the next chunk (`Bursts.open_at`);
@@ -137,7 +138,7 @@ def find_bursts(steps: Steps, final: bool, start: bool = False) -> Bursts:
     r = steps.r
     off = np.flatnonzero(np.abs(r) > OFF_MARGIN * steps.limit)
     n = len(r)  # steps 0..n−1 between samples 0..n
-    if not off.size:  # (not "a step over ℓ": the screen would then depend on the chunk)
+    if not off.size:
         return Bursts()
     best: dict[int, Choice] = {}
 
@@ -181,7 +182,30 @@ def find_bursts(steps: Steps, final: bool, start: bool = False) -> Bursts:
         if burst is not None:
             out_bursts.found.append(burst)
         out_bursts.open_at = open_at if open_at is not None else out_bursts.open_at
+    out_bursts.found = _with_a_step_over(out_bursts.found, off, np.abs(r) > steps.limit)
     return out_bursts if final else _wait_for_cluster(out_bursts, off, n)
+
+
+def _clusters(off: np.ndarray) -> np.ndarray:
+    """The cluster number of each off step: off steps at most 2·MAX_BURST apart chain
+    (windows of at most MAX_BURST + 1 steps never join two clusters)."""
+    return np.r_[0, np.cumsum(np.diff(off) > 2 * MAX_BURST)].astype(int)
+
+
+def _with_a_step_over(found: list[Burst], off: np.ndarray, over: np.ndarray) -> list[Burst]:
+    """The bursts whose cluster of off steps holds a step over ℓ (`over`, per step):
+    latency that leaves every step within ℓ is no stamp error the step check refuses,
+    and `turn_rate` keeps it out of the rate; a cluster's choice is the same whatever
+    the read chunks, which a chunk's "any step over ℓ" would not be."""
+    ids = _clusters(off)
+    hard = {int(c) for c, j in zip(ids, off) if over[j]}
+    kept = []
+    for b in found:
+        lo, hi = max(b.first - 1, 0), b.first - 1 + b.size  # the steps it touches
+        k = int(np.searchsorted(off, lo))
+        if k < off.size and off[k] <= hi and int(ids[k]) in hard:
+            kept.append(b)
+    return kept
 
 
 def _wait_for_cluster(found: Bursts, off: np.ndarray, n: int) -> Bursts:
