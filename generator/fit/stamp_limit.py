@@ -8,21 +8,22 @@ which differ by a whole quantum between a chunk and a position: a step under the
 chunk's ℓ (not repaired) was over the position's (refused). With 50-sample chunks, 19 /
 33 / 38 of 40 bib runs with PC stamp latency (1 / 3 / 5 ms mean) were refused (h83).
 
-**Rule.** ℓ = `step_limit` (3·(q_ψ + |ω̂|·q_t) + 10·σ_r) is estimated ONCE per position
-from its first REF_STEPS steps as logged (all its steps when it has fewer), and both
-the repair and the step check use it; the chunks that hold those steps wait (they are
-carried, `stamp_chunks.Carry`) until REF_STEPS steps or the position's end are read. So
-the limit is the same whatever the read chunks, and so are the repair's decisions and
-the check's verdict. The repair's residuals r = Δψ − ω̂_ref·Δt take the reference rate
-ω̂_ref = ΣΔψ/ΣΔt over those steps less the first and last MAX_BURST (a late first or
-last stamp would tilt it; a burst inside telescopes away); σ_r is the robust σ of
-those r. The check keeps the position's realised rate for its residuals (its rate
-rule needs it; it differs from ω̂_ref by the table's rate noise, far inside the
-repair's OFF_MARGIN). A position whose reference steps have more than MAX_OFF_FRACTION
-off (|r| > OFF_MARGIN·ℓ: no PC stamp pattern), or fewer than MIN_STEPS, is not
-repaired: the step check decides, with the same ℓ. For a position of at most
-REF_STEPS + 1 samples (every example) ℓ is the whole position's, as before; the check's
-σ_r is now the logged steps' rather than the repaired ones' (the same on clean data).
+**Rule.** ℓ = `step_limit` (3·(q_ψ + |ω̂|·q_t) + 10·σ_r) and the residuals' rate ω̂_ref
+are estimated ONCE per position from its first REF_STEPS steps as logged (all its steps
+when it has fewer), and both the repair and the step check use them, so the check sees
+the repair's very residuals r = Δψ − ω̂_ref·Δt: a step the check refuses is one the
+repair saw over ℓ and could not explain. The chunks that hold those first steps wait
+(carried, `stamp_chunks.Carry`) until REF_STEPS steps or the position's end are read,
+so ℓ is the same whatever the read chunks, and so are the repair's decisions (it
+decides a cluster of off steps only once it has seen all of it: `stamp_bursts`) and
+the check's verdict. ω̂_ref = ΣΔψ/ΣΔt over the reference steps less the first and last
+MAX_BURST (a late first or last stamp would tilt it; a burst inside telescopes away);
+σ_r is the robust σ of those steps' r. The realised rate rule (`angle_steps`) keeps the
+whole position's ΣΔψ/ΣΔt. A position whose reference steps have more than
+MAX_OFF_FRACTION off (|r| > OFF_MARGIN·ℓ: no PC stamp pattern), or fewer than
+MIN_STEPS, is not repaired: the step check decides, with the same ℓ. For a position of
+at most REF_STEPS + 1 samples (every example) ℓ is the whole position's as before,
+with σ_r now of the logged steps rather than the repaired ones (the same on clean data).
 """
 
 from __future__ import annotations
