@@ -54,19 +54,19 @@ def _verdict(t: np.ndarray, a: np.ndarray, chunk: int):
 @pytest.mark.parametrize("mean", [5e-3, 10e-3, 20e-3])  # ℓ ≈ 8 ms here
 def test_chunked_and_unchunked_reads_agree(monkeypatch, mean: float) -> None:
     """600-sample turns with PC latency, the limit estimated from the first 100 steps
-    (as from 4096 of a 72 s dwell at 1 kHz): read in chunks of 50, 37 or at once, the
+    (as from 4096 of a 72 s dwell at 1 kHz): read in chunks of 50, 37, 23 or at once, the
     same verdict and the same repaired samples and times, bit for bit; before (each
     chunk its own ℓ) chunks of 50 were refused where the whole read was accepted."""
     monkeypatch.setattr(stamp_limit, "REF_STEPS", 100)
     accepted = repaired = 0
-    for seed in range(8):
+    for seed in range(12):
         t, a = _stamped(600, seed, mean, head=seed % 2 == 0)
         whole = _verdict(t, a, 10_000)
-        for chunk in (50, 37):
+        for chunk in (50, 37, 23):
             assert _verdict(t, a, chunk) == whole, (seed, chunk)
         accepted += whole[0] == "ok"
         repaired += len(whole[1]) if whole[0] == "ok" else 0
-    assert accepted == 8 and repaired > 8  # the repairs are exercised, none refused
+    assert accepted == 12 and repaired > 12  # the repairs are exercised, none refused
 
 
 def test_chunked_and_unchunked_refuse_a_jump_alike(monkeypatch) -> None:

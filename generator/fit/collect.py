@@ -168,11 +168,13 @@ def _position_pass(
             # A tick-ratio reading's σ floor is its step, as an LSB channel's is one count.
             floor = lsb if chunk.tick_step is None else np.fmax(chunk.tick_step, lsb)
             N, t_fit = chunk.readings, time
+            # Every sample's inputs, as `total` sums every reading (plausibility's means)
+            r_all = R.sum(axis=0)
             if keep is not None:  # a sample with an isolated stamp error: not fitted
                 R, N, t_fit = R[keep], N[keep], t_fit[keep]
             check_spikes(N, R, t_fit, floor, ids, samples.quality.source, pos.name)
             acc.add(pos.name, R, N)
-            r_sum = R.sum(axis=0) if r_sum is None else r_sum + R.sum(axis=0)
+            r_sum = r_all if r_sum is None else r_sum + r_all
         total += chunk.readings.sum(axis=0)
         count += len(chunk)
         if runs is not None:

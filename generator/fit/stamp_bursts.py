@@ -138,8 +138,8 @@ def find_bursts(steps: Steps, final: bool, start: bool = False) -> Bursts:
     r = steps.r
     off = np.flatnonzero(np.abs(r) > OFF_MARGIN * steps.limit)
     n = len(r)  # steps 0..n−1 between samples 0..n
-    if not off.size:
-        return Bursts()
+    if not off.size:  # the last steps still wait: an off step next may need them
+        return Bursts() if final else Bursts([], max(0, n - MAX_BURST))
     best: dict[int, Choice] = {}
 
     def state(f: int) -> int | None:
@@ -209,21 +209,22 @@ def _with_a_step_over(found: list[Burst], off: np.ndarray, over: np.ndarray) -> 
 
 
 def _wait_for_cluster(found: Bursts, off: np.ndarray, n: int) -> Bursts:
-    """`found` with the last cluster of off steps left undecided when the next chunk's
-    steps may join it. Windows hold at most MAX_BURST + 1 steps, so off steps more
-    than 2·MAX_BURST apart never compete: the choice within a cluster (off steps
-    chained at most that far apart) is that of the whole position read at once only
-    when the whole cluster is seen. A cluster longer than HOLD_MAX steps is decided
+    """`found` with what the next chunk's steps may change left undecided: the last
+    MAX_BURST steps (a window holding an off step to come may start there) and the last
+    cluster of off steps when it may go on. Windows hold at most MAX_BURST + 1 steps, so
+    off steps more than 2·MAX_BURST apart never compete: the choice within a cluster (off
+    steps chained at most that far apart) is that of the whole position read at once
+    only when the whole cluster is seen. A cluster longer than HOLD_MAX steps is decided
     as the chunk's programme chose (memory stays bounded; a chunked read may then
     repair otherwise than a whole read)."""
+    at = max(0, n - MAX_BURST)
     k = off.size - 1
-    if k < 0 or int(off[k]) < n - 1 - 2 * MAX_BURST:
-        return found
-    while k > 0 and int(off[k] - off[k - 1]) <= 2 * MAX_BURST:
-        k -= 1
-    at = max(0, int(off[k]) - MAX_BURST)  # the cluster's first window's first step
-    if n - at > HOLD_MAX:
-        return found
+    if k >= 0 and int(off[k]) >= n - 1 - 2 * MAX_BURST:
+        while k > 0 and int(off[k] - off[k - 1]) <= 2 * MAX_BURST:
+            k -= 1
+        at = min(at, max(0, int(off[k]) - MAX_BURST))  # the cluster's first window's start
+        if n - at > HOLD_MAX:
+            return found
     return Bursts([b for b in found.found if b.first - 1 < at], at)
 
 
