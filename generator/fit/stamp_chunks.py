@@ -4,12 +4,13 @@ The chunk's samples reach the accumulator as soon as the chunk is read (`collect
 a stamp error whose steps run past a chunk's end (a late stamp on its last sample, a
 burst across the edge) cannot be repaired once the next chunk shows the steps after it.
 `late_stamps.repair_chunk` says how many of a chunk's samples are decided; the rest
-(at most `stamp_bursts.MAX_BURST` + 1 samples, from the open window's anchor on) are
-held here and put ahead of the next chunk, so that every decision sees the steps it
-needs; until the position's shared step limit is estimated (`stamp_limit`: its first
-REF_STEPS steps), every sample read is held, so that the limit is the same whatever
-the read chunks. The raw chunks' tick steps are counted as read, so their sample-weighted mean
-is that of the reader's chunks whatever is carried.
+(its last `stamp_bursts.MAX_BURST` samples, or from the first window of a cluster of
+off steps that may go on, at most `stamp_bursts.HOLD_MAX` steps) are held here and put
+ahead of the next chunk, so that every decision sees the steps it needs; until the
+position's shared step limit is estimated (`stamp_limit`: its first REF_STEPS steps),
+every sample read is held, so that the limit is the same whatever the read chunks. The
+raw chunks' tick steps are counted as read, so their sample-weighted mean is that of
+the reader's chunks whatever is carried.
 """
 
 from __future__ import annotations
