@@ -7,6 +7,7 @@ the document; a reader extracts them (pdfdetach) byte for byte.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Literal
 
 from strapcal.render.dcc.write import dcc_bytes
 from strapcal.render.typst.escape import string
@@ -38,7 +39,8 @@ def attachments(r: Results, results_file: bytes, lang: str) -> Attachments:
     mandatory language is the protocol's `lang` (a Russian protocol of an English
     results file attaches a DCC that is Russian first)."""
     c = r.header.certificate
-    protocol = replace(r.header.protocol, language=lang)
+    language: Literal["ru", "en"] = "ru" if lang == "ru" else "en"  # i18n has checked it
+    protocol = replace(r.header.protocol, language=language)
     certified = replace(r, header=replace(r.header, protocol=protocol))
     dcc = dcc_bytes(certified) if c is not None and c.laboratory.country else None
     files = {RESULTS_NAME: results_file}
