@@ -133,7 +133,14 @@ def test_attachments_extract_to_the_same_bytes(rendered, files, tmp_path) -> Non
     )
     assert (tmp_path / "results.xml").read_bytes() == files["hostile"].read_bytes()
     dcc = (tmp_path / "dcc.xml").read_bytes()
-    assert dcc == rendered["en"].dcc == dcc_bytes(load_results(files["hostile"]))
+    r = load_results(files["hostile"])  # the English protocol attaches an English-first DCC
+    r = dataclasses.replace(
+        r,
+        header=dataclasses.replace(
+            r.header, protocol=dataclasses.replace(r.header.protocol, language="en")
+        ),
+    )
+    assert dcc == rendered["en"].dcc == dcc_bytes(r)
 
 
 @pytest.mark.parametrize("lang", LANGS)
