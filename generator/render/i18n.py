@@ -269,9 +269,7 @@ _WORDS.update(BUDGET_WORDS)
 def _index(lang: str) -> int:
     """Column of `lang` in the table (0 English, 1 Russian)."""
     if lang not in LANGUAGES:
-        raise StrapcalError(
-            "", "protocol language", f"unknown language {lang!r}; use one of en, ru"
-        )
+        raise StrapcalError("", "protocol language", f"unknown language {lang!r}; use en or ru")
     return 0 if lang == "en" else 1
 
 
