@@ -110,10 +110,9 @@ class AngleSteps:
         _check_rate(pos, rate, source)
         if ref is not None and ref.rate is not None and ref.limit is not None:
             rate, limit = ref.rate, ref.limit
-            r = dpsi - rate * dt
         else:
-            r = dpsi - rate * dt
-            limit = step_limit(r, rate, *resolutions(service))
+            limit = step_limit(dpsi - rate * dt, rate, *resolutions(service))
+        r = dpsi - rate * dt
         bad = np.flatnonzero(np.abs(r) > limit)
         if not bad.size:
             return

@@ -153,7 +153,7 @@ def _position_pass(
                 angle_steps.add(time, unwrapped)
             if pos.kind != "static" and len(chunk) > 1:
                 at = slice(None) if keep is None else keep
-                rate = turn_rate(time[at], unwrapped[at], *resolutions(service))
+                rate = turn_rate(time[at], unwrapped[at], ref.q_psi, ref.q_t)
                 turning = replace(pos, kind="dynamic", rate=rate)
         if temps is not None and chunk.temperature is not None:
             temps.add(chunk.temperature)
