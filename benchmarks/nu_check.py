@@ -15,7 +15,10 @@ same seeds) and prints, per parameter and method:
   k = 2 means ν ≥ 502, printed as ∞), as the median and the harmonic mean over runs;
 * the coverage of the truth by U = k·σ with the printed k, with k = 2, and with
   k = t_95.45(ν_mc) (one k for every run of the parameter), against p = 95.45 % and
-  the binomial 99.73 % band of the run count.
+  the binomial 99.73 % band of the run count;
+* that coverage apart for the runs that print ν = ∞ (k = 2: every part Type B or at
+  its datasheet floor) and for the others, per parameter and pooled: ∞ is the right ν
+  for a floored variance when those runs cover as the rest do.
 
 This is the reference a ν rule is judged by: it uses neither the code's formula for ν
 nor its parts, only what the results files printed and the truth. Rows are sorted by
@@ -77,6 +80,32 @@ def t_factor(nu: float) -> float:
     return 2.0 if math.isinf(nu) else float(stdtrit(nu, T_P))
 
 
+def _split(z: np.ndarray, k: np.ndarray, nu: np.ndarray) -> dict[str, float]:
+    """U coverage of the runs whose printed ν is ∞ (k = 2) and of the others, apart,
+    with their counts: a ν of ∞ (a variance at its datasheet floor, a Type B part) is
+    right when the runs that print it cover as the rest do (NaN: no such run)."""
+    inf = np.isinf(nu)
+    out = {"n_inf": float(inf.sum()), "n_fin": float((~inf).sum())}
+    for key, sel in (("cov_inf", inf), ("cov_fin", ~inf)):
+        out[key] = float(np.mean(z[sel] <= k[sel])) if sel.any() else math.nan
+    return out
+
+
+def _part(cov: float, n: float) -> str:
+    return "–" if math.isnan(cov) else f"{100 * cov:5.1f}% ({n:.0f})"
+
+
+def _pooled(rows: list[dict]) -> str:  # type: ignore[type-arg]
+    """The U coverage over every (parameter, run) whose printed ν is ∞, and over the
+    rest, pooled across `rows` (`_split`)."""
+    out = []
+    for key, n, what in (("cov_inf", "n_inf", "ν = ∞"), ("cov_fin", "n_fin", "ν < ∞")):
+        total = sum(r[n] for r in rows)
+        hit = sum(r[n] * r[key] for r in rows if r[n])
+        out.append(f"{what}: {100 * hit / total:.2f} % of {total:.0f}" if total else f"{what}: –")
+    return "printed-k U coverage pooled over parameters, runs printing " + "; ".join(out)
+
+
 def _fmt(nu: float) -> str:
     return "∞" if math.isinf(nu) else f"{nu:.1f}"
 
@@ -119,6 +148,7 @@ def rows_of(ctx, notes, runs, seed, boot):  # type: ignore[no-untyped-def]
                         cov_mc=float(np.mean(z <= t_factor(nu))),
                         cov_3=float(np.mean(z <= 3.0)),
                         spread=float(np.std(e, ddof=1) / np.sqrt(np.mean(s2))),
+                        **_split(z, kk, pn),
                     )
                 )
     return rows
@@ -161,10 +191,11 @@ def table(name: str, out: Path, seeds: list[int], shipped: bool, every: bool, bo
                 f"{100 * np.mean([r['cov_mc'] for r in low]):.2f} %; printed ν median of "
                 f"medians {np.median([r['nu_med'] for r in low]):.1f})"
             )
-        head += "\n"
+        head += f"\n  {m}: {_pooled(mine)}\n"
     lines = [
         f"{'meth':5}{'chan':6}{'param':11}{'ν_mc':>7}{'band':>14}{'ν med':>7}{'ν harm':>7}"
         f"{'k mean':>7}{'U k':>7}{'U 2':>7}{'U ν_mc':>7}{'3σ':>7}{'spr/σ':>7}"
+        f"{'U ν=∞ (runs)':>15}{'U ν<∞ (runs)':>15}"
     ]
     for r in rows if every else rows[:25]:
         b = f"{_fmt(r['band'][0])}–{_fmt(r['band'][1])}"
@@ -173,6 +204,7 @@ def table(name: str, out: Path, seeds: list[int], shipped: bool, every: bool, bo
             f"{_fmt(r['nu_med']):>7}{_fmt(r['nu_harm']):>7}{r['k_mean']:7.2f}"
             f"{100 * r['cov_k']:6.1f}%{100 * r['cov_2']:6.1f}%{100 * r['cov_mc']:6.1f}%"
             f"{100 * r['cov_3']:6.1f}%{r['spread']:7.3f}"
+            f"{_part(r['cov_inf'], r['n_inf']):>15}{_part(r['cov_fin'], r['n_fin']):>15}"
         )
     return head + "\n".join(lines)
 

@@ -10,6 +10,9 @@ For each example X (bib, bdus-d, bdus-v; mpu6050-handheld, a real recording):
 4. examples/X/generated/flight-c/ and flight-ada/   strapcal codegen RESULTS --service
    (the device type's routine and the unit's table, double).
 
+and examples/numeric-platform.json: the NumPy/SciPy/BLAS/SIMD platform the bytes were
+made on (strapcal.threads.numeric_platform).
+
 The results record the tool version and the model hash (the content of
 symbolic.py and the jacobian modules), so they change whenever those do: run this, review
 `git diff examples/`, commit. SOURCE_DATE_EPOCH is removed from the environment
@@ -20,6 +23,7 @@ Run: /opt/venv/bin/python examples/regenerate.py [EXAMPLE ...]
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import sys
@@ -33,6 +37,7 @@ from strapcal.results.write import write_results
 from strapcal.service.loader import load_service_file
 from strapcal.simulate.files import simulate
 from strapcal.simulate.truth import load_truth
+from strapcal.threads import numeric_platform
 
 HERE = Path(__file__).resolve().parent
 SIMULATED_EXAMPLES = ("bib", "bdus-d", "bdus-v")
@@ -40,6 +45,7 @@ SIMULATED_EXAMPLES = ("bib", "bdus-d", "bdus-v")
 REAL_EXAMPLES = ("mpu6050-handheld",)
 EXAMPLES = SIMULATED_EXAMPLES + REAL_EXAMPLES
 SEED = 1
+PLATFORM_NAME = "numeric-platform.json"
 # One float32 variant is enough to pin the single-precision printing.
 FLOAT32_EXAMPLES = ("bib",)
 # (folder under generated/, language, scalar)
@@ -111,6 +117,10 @@ def main(argv: list[str]) -> int:
     for example in chosen:
         for line in regenerate(example):
             print(line)
+    # the numeric platform these bytes were made on: elsewhere the tests compare the
+    # examples' numbers to their last digits instead of their bytes
+    platform = json.dumps(numeric_platform(), indent=1, sort_keys=True) + "\n"
+    (HERE / PLATFORM_NAME).write_text(platform, encoding="utf-8")
     return 0
 
 

@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="false" seal="6484889a626744aac27efed958200e0769d213dec9ad346133195e622b335d18">
+<results xmlns="urn:strapcal:results:1" simulated="false" seal="ab637706c9021b471237e7891b9a4c1a470955191337375df3de69620d3504fb">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="51fdd16b9474ce31ea798e895054996993fb89e521e5ca9267c42edef801df8b">
     <service-file path="service.xml" sha256="6baac74d330208f60a00cbd85fdbf647cae569bcf5a2c2d92f28c18db07914c5"/>
     <raw-files>
@@ -62,39 +62,39 @@
     <position-quality position="S10" source="example_data_calibration.csv records 9521..10244" frames="724" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="724" expected="724" duplicates="0" backwards="0" saturated="0"/>
   </quality>
   <fits>
-    <channel-fit channel="AX" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="58.543299631923546" noise-sigma="58.543299631923546" condition-number="1.4488530720421496e+16" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="1.8670938706568057" adequacy-dof="1" adequacy-p="0.17180829355489474" adequate="true">
+    <channel-fit channel="AX" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="58.543299631923546" noise-sigma="58.543299631923546" condition-number="35.29209521817172" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="1.8670938706651943" adequacy-dof="1" adequacy-p="0.1718082935539319" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
         <item>a_y</item>
         <item>a_z</item>
       </features>
-      <coefficients>691.799166402114 1661.9495927105652 0.0 0.0</coefficients>
+      <coefficients>691.7991664021151 1661.9495927105643 0.0 0.0</coefficients>
       <covariance>
-        <row>5.650635456861744 0.04098890357255835 0.0 0.0</row>
-        <row>0.040988903572559375 0.04324804430143414 0.0 0.0</row>
+        <row>5.650635456861843 0.04098890357257882 0.0 0.0</row>
+        <row>0.040988903572576015 0.04324804430143409 0.0 0.0</row>
         <row>0.0 0.0 0.0 0.0</row>
         <row>0.0 0.0 0.0 0.0</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="0.555136333647774" rms-held-out="0.555136333647774" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.5551363336526118" rms-held-out="0.5551363336526118" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="S1" samples="3761" mean="0.007056072864429552" rms="58.54330005714867" flagged="false"/>
-        <position-residual position="S2" samples="229" mean="-0.06706867605964817" rms="58.54333804969177" flagged="false"/>
-        <position-residual position="S3" samples="306" mean="-0.8501030364514008" rms="58.54947144907256" flagged="false"/>
-        <position-residual position="S4" samples="347" mean="0.6571242176833039" rms="58.54698748894469" flagged="false"/>
-        <position-residual position="S5" samples="442" mean="-0.12876982371295753" rms="58.54344125058484" flagged="false"/>
-        <position-residual position="S6" samples="335" mean="-0.12865353354959552" rms="58.54344099491312" flagged="false"/>
-        <position-residual position="S7" samples="413" mean="-0.12026515163501018" rms="58.543423161785455" flagged="false"/>
-        <position-residual position="S8" samples="402" mean="-0.10416677780642658" rms="58.54339230443328" flagged="false"/>
-        <position-residual position="S9" samples="323" mean="1.331864679372302" rms="58.55844768534544" flagged="false"/>
-        <position-residual position="S10" samples="724" mean="-0.300693758144007" rms="58.54407184787684" flagged="false"/>
+        <position-residual position="S1" samples="3761" mean="0.007056072865793794" rms="58.54330005714867" flagged="false"/>
+        <position-residual position="S2" samples="229" mean="-0.06706867604634681" rms="58.543338049691755" flagged="false"/>
+        <position-residual position="S3" samples="306" mean="-0.8501030364568578" rms="58.54947144907264" flagged="false"/>
+        <position-residual position="S4" samples="347" mean="0.6571242176978558" rms="58.54698748894485" flagged="false"/>
+        <position-residual position="S5" samples="442" mean="-0.12876982385358815" rms="58.54344125058515" flagged="false"/>
+        <position-residual position="S6" samples="335" mean="-0.12865353349042152" rms="58.54344099491299" flagged="false"/>
+        <position-residual position="S7" samples="413" mean="-0.12026515175409713" rms="58.5434231617857" flagged="false"/>
+        <position-residual position="S8" samples="402" mean="-0.10416677764374072" rms="58.54339230443299" flagged="false"/>
+        <position-residual position="S9" samples="323" mean="1.3318646793759399" rms="58.55844768534553" flagged="false"/>
+        <position-residual position="S10" samples="724" mean="-0.3006937581467355" rms="58.54407184787686" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-0.41625761060166727" sigma="0.0014269376875610709" unit="m/s^2" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="beta" value="0.0006017029664353688" sigma="7.529177605328869e-08" unit="m/s^2 per reading unit" nominal="0.000598550415" coverage-factor="2.0"/>
+        <physical-parameter name="mu" value="-0.4162576106016682" sigma="0.0014269376875610822" unit="m/s^2" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="beta" value="0.0006017029664353691" sigma="7.529177605328873e-08" unit="m/s^2 per reading unit" nominal="0.000598550415" coverage-factor="2.0"/>
         <physical-parameter name="delta_1" value="0.0" sigma="0.0" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="delta_2" value="0.0" sigma="0.0" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rate_cross_1" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0" coverage-factor="2.0"/>
@@ -102,200 +102,200 @@
         <physical-parameter name="rate_cross_3" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="AY" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="56.04922793041096" noise-sigma="56.04922793041096" condition-number="1.4488530720421496e+16" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="1.8670938706568057" adequacy-dof="1" adequacy-p="0.17180829355489474" adequate="true">
+    <channel-fit channel="AY" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="56.04922793041096" noise-sigma="56.04922793041096" condition-number="35.29209521817172" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="1.8670938706651943" adequacy-dof="1" adequacy-p="0.1718082935539319" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
         <item>a_y</item>
         <item>a_z</item>
       </features>
-      <coefficients>-357.4213997189661 3.6812200547147436 1674.7838922120488 0.0</coefficients>
+      <coefficients>-357.42139971896694 3.6812200547301925 1674.783892212049 0.0</coefficients>
       <covariance>
-        <row>3.993378966410583 -0.3117765996478809 0.029971818444724557 0.0</row>
-        <row>-0.3117765996479401 5.530342506727206 -0.07213535791674688 0.0</row>
-        <row>0.029971818444725008 -0.0721353579167401 0.03980561244109753 0.0</row>
+        <row>3.9933789664105555 -0.31177659964799165 0.02997181844472018 0.0</row>
+        <row>-0.3117765996479059 5.530342506727584 -0.07213535791672522 0.0</row>
+        <row>0.029971818444719196 -0.07213535791672301 0.039805612441097094 0.0</row>
         <row>0.0 0.0 0.0 0.0</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="0.5367600251887166" rms-held-out="0.5367600251887166" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.5367600251935652" rms-held-out="0.5367600251935652" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="S1" samples="3761" mean="0.003066433681453873" rms="56.049228014292716" flagged="false"/>
-        <position-residual position="S2" samples="229" mean="-0.24726600927613163" rms="56.04977334543381" flagged="false"/>
-        <position-residual position="S3" samples="306" mean="-0.1489743468528104" rms="56.049425910986635" flagged="false"/>
-        <position-residual position="S4" samples="347" mean="-0.15839398936799398" rms="56.04945173907616" flagged="false"/>
+        <position-residual position="S1" samples="3761" mean="0.003066433684978165" rms="56.049228014292716" flagged="false"/>
+        <position-residual position="S2" samples="229" mean="-0.24726600926169337" rms="56.04977334543375" flagged="false"/>
+        <position-residual position="S3" samples="306" mean="-0.1489743467665221" rms="56.04942591098641" flagged="false"/>
+        <position-residual position="S4" samples="347" mean="-0.1583939894671289" rms="56.04945173907644" flagged="false"/>
         <position-residual position="S5" samples="442" mean="0.8141182246472455" rms="56.05514017535646" flagged="false"/>
-        <position-residual position="S6" samples="335" mean="-0.4237236459557608" rms="56.050829550714965" flagged="false"/>
-        <position-residual position="S7" samples="413" mean="0.8342461012798595" rms="56.05543611597951" flagged="false"/>
-        <position-residual position="S8" samples="402" mean="-1.110377770903142" rms="56.060225564916124" flagged="false"/>
-        <position-residual position="S9" samples="323" mean="0.02191483211566947" rms="56.049232214679144" flagged="false"/>
-        <position-residual position="S10" samples="724" mean="0.031072959803680078" rms="56.0492365436318" flagged="false"/>
+        <position-residual position="S6" samples="335" mean="-0.42372364595939865" rms="56.050829550714994" flagged="false"/>
+        <position-residual position="S7" samples="413" mean="0.8342461012998683" rms="56.05543611597981" flagged="false"/>
+        <position-residual position="S8" samples="402" mean="-1.1103777709122369" rms="56.06022556491631" flagged="false"/>
+        <position-residual position="S9" samples="323" mean="0.02191483196338595" rms="56.04923221467909" flagged="false"/>
+        <position-residual position="S10" samples="724" mean="0.0310729598597419" rms="56.049236543631835" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="0.21341292925920727" sigma="0.0011953267387530124" unit="m/s^2" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="beta" value="0.0005970905195576145" sigma="7.086984883399203e-08" unit="m/s^2 per reading unit" nominal="0.000598550415" coverage-factor="2.0"/>
-        <physical-parameter name="delta_1" value="-0.002198023364962554" sigma="0.0014041955728987263" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="mu" value="0.21341292925920777" sigma="0.0011953267387530076" unit="m/s^2" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="beta" value="0.0005970905195576145" sigma="7.086984883399071e-08" unit="m/s^2 per reading unit" nominal="0.000598550415" coverage-factor="2.0"/>
+        <physical-parameter name="delta_1" value="-0.002198023364971778" sigma="0.001404195572898774" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="delta_2" value="0.0" sigma="0.0" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rate_cross_1" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rate_cross_2" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rate_cross_3" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="alpha_x" value="3.141592653589793" sigma="0.0" unit="rad" nominal="3.141592653589793" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_z" value="1.5685983034299342" sigma="0.001404195572898726" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_z" value="1.5685983034299245" sigma="0.0014041955728987742" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="AZ" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="85.83776623498086" noise-sigma="85.83776623498086" condition-number="1.4488530720421496e+16" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="1.8670938706568057" adequacy-dof="1" adequacy-p="0.17180829355489474" adequate="true">
+    <channel-fit channel="AZ" kind="accelerometer" reading="lsb" nominal-scale="0.000598550415" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="85.83776623498086" noise-sigma="85.83776623498086" condition-number="35.29209521817172" rank="4" n-samples="7282" dof="1" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="1.8670938706651943" adequacy-dof="1" adequacy-p="0.1718082935539319" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
         <item>a_y</item>
         <item>a_z</item>
       </features>
-      <coefficients>-1835.2163963690855 5.498531645144242 -1.05784144262573 1705.933367297883</coefficients>
+      <coefficients>-1835.2163963690941 5.498531645141737 -1.0578414426181886 1705.9333672978833</coefficients>
       <covariance>
-        <row>7.176636653310338 0.042652494084014066 -0.23106368239086045 -0.6942155232091376</row>
-        <row>0.042652494084004976 0.43695272004243163 -0.06262073218762414 -0.00432939856864162</row>
-        <row>-0.23106368239085573 -0.0626207321876245 0.3924603979115711 0.029965609504294322</row>
-        <row>-0.6942155232091363 -0.00432939856864239 0.029965609504294267 0.08341597669696435</row>
+        <row>7.176636653310328 0.04265249408401939 -0.2310636823908486 -0.6942155232091336</row>
+        <row>0.04265249408401513 0.43695272004243685 -0.06262073218762286 -0.004329398568641771</row>
+        <row>-0.23106368239085584 -0.06262073218762307 0.3924603979115672 0.029965609504293545</row>
+        <row>-0.6942155232091338 -0.004329398568642204 0.029965609504292886 0.08341597669696382</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="1.4319555079158186" rms-held-out="1.4319555079158186" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="1.431955507913448" rms-held-out="1.431955507913448" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="S1" samples="3761" mean="-0.26586605428383336" rms="85.83817796860579" flagged="false"/>
-        <position-residual position="S2" samples="229" mean="-0.38909978026276804" rms="85.83864811872459" flagged="false"/>
-        <position-residual position="S3" samples="306" mean="0.041448666128758305" rms="85.8377762421834" flagged="false"/>
-        <position-residual position="S4" samples="347" mean="0.3315130559517457" rms="85.83840639898604" flagged="false"/>
-        <position-residual position="S5" samples="442" mean="-0.3450343314326574" rms="85.83845968387998" flagged="false"/>
-        <position-residual position="S6" samples="335" mean="-0.039790614641127986" rms="85.83777545757016" flagged="false"/>
-        <position-residual position="S7" samples="413" mean="2.2992000407830346" rms="85.86855322548969" flagged="false"/>
-        <position-residual position="S8" samples="402" mean="3.4603922378009884" rms="85.90748760527603" flagged="false"/>
-        <position-residual position="S9" samples="323" mean="-1.2342061822237158" rms="85.84663870595901" flagged="false"/>
-        <position-residual position="S10" samples="724" mean="-1.1254915905519738" rms="85.84514455420076" flagged="false"/>
+        <position-residual position="S1" samples="3761" mean="-0.2658660542801954" rms="85.83817796860578" flagged="false"/>
+        <position-residual position="S2" samples="229" mean="-0.3890997802518541" rms="85.83864811872455" flagged="false"/>
+        <position-residual position="S3" samples="306" mean="0.041448666088172104" rms="85.83777624218338" flagged="false"/>
+        <position-residual position="S4" samples="347" mean="0.3315130558688679" rms="85.83840639898571" flagged="false"/>
+        <position-residual position="S5" samples="442" mean="-0.34503433149598095" rms="85.83845968388023" flagged="false"/>
+        <position-residual position="S6" samples="335" mean="-0.039790614588484326" rms="85.83777545757013" flagged="false"/>
+        <position-residual position="S7" samples="413" mean="2.299200040717551" rms="85.86855322548794" flagged="false"/>
+        <position-residual position="S8" samples="402" mean="3.460392237848282" rms="85.90748760527794" flagged="false"/>
+        <position-residual position="S9" samples="323" mean="-1.2342061822173491" rms="85.84663870595892" flagged="false"/>
+        <position-residual position="S10" samples="724" mean="-1.125491590530146" rms="85.84514455420047" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="1.0757785420330086" sigma="0.0014092958920915708" unit="m/s^2" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="beta" value="0.0005861862089731765" sigma="9.920575904859663e-08" unit="m/s^2 per reading unit" nominal="0.000598550415" coverage-factor="2.0"/>
-        <physical-parameter name="delta_1" value="-0.00322316962048216" sigma="0.0003874939691214898" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="delta_2" value="-0.0006200953257129607" sigma="0.0003672453182917063" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="mu" value="1.0757785420330135" sigma="0.0014092958920915695" unit="m/s^2" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="beta" value="0.0005861862089731764" sigma="9.920575904859643e-08" unit="m/s^2 per reading unit" nominal="0.000598550415" coverage-factor="2.0"/>
+        <physical-parameter name="delta_1" value="-0.0032231696204806913" sigma="0.000387493969121492" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="delta_2" value="-0.0006200953257085399" sigma="0.0003672453182917043" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rate_cross_1" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rate_cross_2" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rate_cross_3" value="0.0" sigma="0.0" unit="(m/s^2)/(rad/s)" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_x" value="1.5701762314691834" sigma="0.0003672453182917063" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_z" value="1.5675731577940937" sigma="0.0003874937834635781" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_x" value="1.5701762314691878" sigma="0.00036724531829170423" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_z" value="1.5675731577940955" sigma="0.00038749378346358035" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="GX" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="23.779269498152935" noise-sigma="23.779269498152935" condition-number="1.4488530720421496e+16" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.17652355564840905" adequacy-dof="3" adequacy-p="0.9812871412541346" adequate="true">
+    <channel-fit channel="GX" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="0.0" nominal-alpha-z="0.0" degree="1" degree-selection="fixed" residual-sigma="23.779269498152935" noise-sigma="23.779269498152935" condition-number="35.29209521817172" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.17652355564052508" adequacy-dof="3" adequacy-p="0.9812871412553444" adequate="true">
       <features>
         <item>1</item>
         <item>w_x</item>
         <item>w_y</item>
         <item>w_z</item>
       </features>
-      <coefficients>-427.42408933794206 7385.749583361123 -41.94884313691895 -36.191300281513534</coefficients>
+      <coefficients>-427.42408933794206 7385.74958336092 -41.94884313692396 -36.191300281574634</coefficients>
       <covariance>
-        <row>0.1503466253299087 0.11309819540522081 -0.05210447916443587 -0.5590359852788171</row>
-        <row>0.11309819540522081 183.42975904650606 22.000990197876362 42.44315827938018</row>
-        <row>-0.05210447916443587 22.000990197875772 14.480084292948138 1.1840639086825075</row>
-        <row>-0.5590359852788171 42.44315827938126 1.1840639086828657 32.00556183446258</row>
+        <row>0.1503466253299087 0.11309819540534546 -0.052104479164412694 -0.5590359852787808</row>
+        <row>0.11309819540534546 183.42975904650655 22.00099019787598 42.443158279381684</row>
+        <row>-0.052104479164412694 22.000990197874607 14.480084292947431 1.184063908682454</row>
+        <row>-0.5590359852787808 42.443158279384086 1.1840639086831115 32.00556183446294</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="0.07610908399561588" rms-held-out="0.07610908399561588" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.07610908399685985" rms-held-out="0.07610908399685985" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="T2" samples="368" mean="0.004007308223597489" rms="23.77926983581089" flagged="false"/>
-        <position-residual position="T3" samples="393" mean="-0.00706764436164743" rms="23.779270548471064" flagged="false"/>
-        <position-residual position="T4" samples="238" mean="0.17245595538198877" rms="23.779894846746764" flagged="false"/>
-        <position-residual position="T6" samples="290" mean="0.055436964223111715" rms="23.779334118574237" flagged="false"/>
-        <position-residual position="T7" samples="286" mean="-0.03940514906481898" rms="23.77930214769894" flagged="false"/>
-        <position-residual position="T9" samples="216" mean="-0.017957353983228324" rms="23.779276278565515" flagged="false"/>
+        <position-residual position="T2" samples="368" mean="0.004007308220719735" rms="23.77926983581089" flagged="false"/>
+        <position-residual position="T3" samples="393" mean="-0.007067644361414762" rms="23.779270548471064" flagged="false"/>
+        <position-residual position="T4" samples="238" mean="0.17245595538893552" rms="23.779894846746814" flagged="false"/>
+        <position-residual position="T6" samples="290" mean="0.05543696422635732" rms="23.779334118574244" flagged="false"/>
+        <position-residual position="T7" samples="286" mean="-0.039405149049093924" rms="23.779302147698914" flagged="false"/>
+        <position-residual position="T9" samples="216" mean="-0.017957353973369134" rms="23.779276278565508" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="0.05786982882914018" sigma="0.0001192540872628261" unit="rad/s" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="beta" value="0.00013539206205896717" sigma="2.4781119610104583e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454" coverage-factor="2.0"/>
-        <physical-parameter name="delta_1" value="0.0056796390936847164" sigma="0.0005197326895702865" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="delta_2" value="-0.004900113415452594" sigma="0.0007709765368648406" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="mu" value="0.05786982882914177" sigma="0.00011925408726283306" unit="rad/s" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="beta" value="0.00013539206205897088" sigma="2.4781119610105923e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454" coverage-factor="2.0"/>
+        <physical-parameter name="delta_1" value="0.005679639093685551" sigma="0.0005197326895702887" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="delta_2" value="-0.004900113415461002" sigma="0.0007709765368648751" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="tau" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rho" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="epsilon" value="-0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="GY" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="27.72993184109891" noise-sigma="27.72993184109891" condition-number="1.4488530720421496e+16" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.17652355564840905" adequacy-dof="3" adequacy-p="0.9812871412541346" adequate="true">
+    <channel-fit channel="GY" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="3.141592653589793" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="27.72993184109891" noise-sigma="27.72993184109891" condition-number="35.29209521817172" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.17652355564052508" adequacy-dof="3" adequacy-p="0.9812871412553444" adequate="true">
       <features>
         <item>1</item>
         <item>w_x</item>
         <item>w_y</item>
         <item>w_z</item>
       </features>
-      <coefficients>147.97075245945229 33.95217232035062 7532.485579115075 28.675966412274352</coefficients>
+      <coefficients>147.97075245945229 33.95217232045193 7532.4855791150785 28.675966412322285</coefficients>
       <covariance>
-        <row>0.20445336876149725 1.0352278830055082 -0.8743733406947378 -0.06355512791246005</row>
-        <row>1.0352278830055082 149.89013516223974 -57.99129919777332 34.275476542283634</row>
-        <row>-0.8743733406947378 -57.991299197773486 33.38853492574041 -12.730784919756237</row>
-        <row>-0.06355512791246005 34.27547654228357 -12.730784919756129 21.68794059939349</row>
+        <row>0.20445336876149725 1.0352278830053345 -0.8743733406946946 -0.06355512791249832</row>
+        <row>1.0352278830053345 149.8901351622507 -57.99129919777877 34.275476542289304</row>
+        <row>-0.8743733406946946 -57.99129919777961 33.38853492574366 -12.73078491975879</row>
+        <row>-0.06355512791249832 34.275476542288466 -12.730784919758246 21.68794059939598</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="0.07305633943913714" rms-held-out="0.07305633943913714" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.07305633944529644" rms-held-out="0.07305633944529644" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="T2" samples="368" mean="0.15777461258046374" rms="27.73038068149022" flagged="false"/>
-        <position-residual position="T3" samples="393" mean="0.005925034601091851" rms="27.729932474097843" flagged="false"/>
-        <position-residual position="T4" samples="238" mean="0.006612670034198621" rms="27.72993262955026" flagged="false"/>
-        <position-residual position="T6" samples="290" mean="0.06465884278761923" rms="27.730007224628373" flagged="false"/>
-        <position-residual position="T7" samples="286" mean="0.04298045043801022" rms="27.729965150196474" flagged="false"/>
-        <position-residual position="T9" samples="216" mean="-0.03199414802849874" rms="27.72995029814333" flagged="false"/>
+        <position-residual position="T2" samples="368" mean="0.15777461260100437" rms="27.730380681490338" flagged="false"/>
+        <position-residual position="T3" samples="393" mean="0.005925034576722165" rms="27.72993247409784" flagged="false"/>
+        <position-residual position="T4" samples="238" mean="0.006612670033517337" rms="27.72993262955026" flagged="false"/>
+        <position-residual position="T6" samples="290" mean="0.06465884278589079" rms="27.73000722462837" flagged="false"/>
+        <position-residual position="T7" samples="286" mean="0.04298045042735911" rms="27.72996515019646" flagged="false"/>
+        <position-residual position="T9" samples="216" mean="-0.03199414803404682" rms="27.729950298143336" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="-0.019644004033235823" sigma="6.654740326789898e-05" unit="rad/s" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="beta" value="0.00013275599202361814" sigma="1.0089302912150332e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454" coverage-factor="2.0"/>
-        <physical-parameter name="delta_1" value="-0.004507402242153055" sigma="0.0016281575094260008" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="delta_2" value="-0.0038069542355320786" sigma="0.0006196375491791591" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="mu" value="-0.019644004033235813" sigma="6.654740326789874e-05" unit="rad/s" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="beta" value="0.0001327559920236181" sigma="1.0089302912150547e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454" coverage-factor="2.0"/>
+        <physical-parameter name="delta_1" value="-0.004507402242166503" sigma="0.0016281575094260678" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="delta_2" value="-0.0038069542355384403" sigma="0.0006196375491791968" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="tau" value="-0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rho" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="epsilon" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_x" value="3.137785699354261" sigma="0.000619637549179159" unit="rad" nominal="3.141592653589793" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_z" value="1.566288957214928" sigma="0.00162813929343049" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_x" value="3.1377856993542546" sigma="0.000619637549179197" unit="rad" nominal="3.141592653589793" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_z" value="1.5662889572149146" sigma="0.0016281392934305572" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="GZ" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="14.813193209747416" noise-sigma="14.813193209747416" condition-number="1.4488530720421496e+16" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.17652355564840905" adequacy-dof="3" adequacy-p="0.9812871412541346" adequate="true">
+    <channel-fit channel="GZ" kind="gyro" reading="lsb" nominal-scale="0.00013323124050100454" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="1" degree-selection="fixed" residual-sigma="14.813193209747416" noise-sigma="14.813193209747416" condition-number="35.29209521817172" rank="4" n-samples="5552" dof="3" bias-instability="0.0" bias-instability-data="0.0" quantisation-floor="0.0" adequacy-chi2="0.17652355564052508" adequacy-dof="3" adequacy-p="0.9812871412553444" adequate="true">
       <features>
         <item>1</item>
         <item>w_x</item>
         <item>w_y</item>
         <item>w_z</item>
       </features>
-      <coefficients>-80.71151289550652 -26.04200206129149 18.434679220610036 7464.6829099491615</coefficients>
+      <coefficients>-80.71151289550652 -26.042002061204183 18.434679220603975 7464.682909949204</coefficients>
       <covariance>
-        <row>0.058343709936002915 0.08897586322003043 -0.04469134495349069 -0.12774724353526232</row>
-        <row>0.08897586322003043 17.40139628343062 -4.357720066257965 -0.6083121117797831</row>
-        <row>-0.04469134495349069 -4.357720066257804 35.78355738091728 -26.464991673053387</row>
-        <row>-0.12774724353526232 -0.6083121117800692 -26.46499167305318 45.3936646593534</row>
+        <row>0.058343709936002915 0.08897586322002882 -0.04469134495349363 -0.12774724353526412</row>
+        <row>0.08897586322002882 17.401396283430444 -4.3577200662582385 -0.6083121117795934</row>
+        <row>-0.04469134495349363 -4.357720066257889 35.78355738092072 -26.464991673056485</row>
+        <row>-0.12774724353526412 -0.6083121117800544 -26.464991673056318 45.393664659357</row>
       </covariance>
       <degree-table>
-        <degree-score degree="1" n-features="4" rms-in-sample="0.11158645326811355" rms-held-out="0.11158645326811355" identifiable="true"/>
+        <degree-score degree="1" n-features="4" rms-in-sample="0.11158645325440822" rms-held-out="0.11158645325440822" identifiable="true"/>
       </degree-table>
       <residuals>
-        <position-residual position="T2" samples="368" mean="-0.16494612384771545" rms="14.814111525605554" flagged="false"/>
-        <position-residual position="T3" samples="393" mean="0.13854567785804484" rms="14.813841094535883" flagged="false"/>
-        <position-residual position="T4" samples="238" mean="0.15449660576584678" rms="14.813998861566722" flagged="false"/>
-        <position-residual position="T6" samples="290" mean="-0.05936833288333144" rms="14.813312177506296" flagged="false"/>
-        <position-residual position="T7" samples="286" mean="0.028438883472772732" rms="14.813220508701008" flagged="false"/>
-        <position-residual position="T9" samples="216" mean="0.010223524662211119" rms="14.813196737698567" flagged="false"/>
+        <position-residual position="T2" samples="368" mean="-0.1649461238140761" rms="14.81411152560518" flagged="false"/>
+        <position-residual position="T3" samples="393" mean="0.138545677845084" rms="14.813841094535762" flagged="false"/>
+        <position-residual position="T4" samples="238" mean="0.1544966057562592" rms="14.813998861566622" flagged="false"/>
+        <position-residual position="T6" samples="290" mean="-0.059368332881563686" rms="14.813312177506289" flagged="false"/>
+        <position-residual position="T7" samples="286" mean="0.02843888346614273" rms="14.813220508700995" flagged="false"/>
+        <position-residual position="T9" samples="216" mean="0.010223524656646787" rms="14.813196737698563" flagged="false"/>
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="0.010812351520575239" sigma="3.304954271549259e-05" unit="rad/s" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="beta" value="0.00013396293951983644" sigma="1.20742337681584e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454" coverage-factor="2.0"/>
-        <physical-parameter name="delta_1" value="0.003488680862118496" sigma="0.000558765164915606" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="delta_2" value="0.0024695813561422713" sigma="0.0008028255732460339" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="mu" value="0.01081235152057518" sigma="3.30495427154925e-05" unit="rad/s" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="beta" value="0.0001339629395198357" sigma="1.207423376815875e-07" unit="rad/s per reading unit" nominal="0.00013323124050100454" coverage-factor="2.0"/>
+        <physical-parameter name="delta_1" value="0.00348868086210678" sigma="0.0005587651649156004" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="delta_2" value="0.002469581356141445" sigma="0.0008028255732460677" unit="rad" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="tau" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="rho" value="0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0" coverage-factor="2.0"/>
         <physical-parameter name="epsilon" value="-0.0" sigma="0.0" unit="rad/s/(m/s^2)" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_x" value="1.573265908151039" sigma="0.0008028255732460339" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_z" value="1.5742849970186672" sigma="0.0005587622300385193" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_x" value="1.573265908151038" sigma="0.0008028255732460679" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_z" value="1.5742849970186557" sigma="0.0005587622300385137" unit="rad" nominal="1.5707963267948966" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
   </fits>
@@ -325,7 +325,7 @@
           <item>a_y</item>
           <item>a_z</item>
         </features>
-        <coefficients>691.799166402114 1661.9495927105652 0.0 0.0</coefficients>
+        <coefficients>691.7991664021151 1661.9495927105643 0.0 0.0</coefficients>
       </apply-row>
       <apply-row channel="AY">
         <features>
@@ -334,7 +334,7 @@
           <item>a_y</item>
           <item>a_z</item>
         </features>
-        <coefficients>-357.4213997189661 3.6812200547147436 1674.7838922120488 0.0</coefficients>
+        <coefficients>-357.42139971896694 3.6812200547301925 1674.783892212049 0.0</coefficients>
       </apply-row>
       <apply-row channel="AZ">
         <features>
@@ -343,7 +343,7 @@
           <item>a_y</item>
           <item>a_z</item>
         </features>
-        <coefficients>-1835.2163963690855 5.498531645144242 -1.05784144262573 1705.933367297883</coefficients>
+        <coefficients>-1835.2163963690941 5.498531645141737 -1.0578414426181886 1705.9333672978833</coefficients>
       </apply-row>
       <apply-row channel="GX">
         <features>
@@ -352,7 +352,7 @@
           <item>w_y</item>
           <item>w_z</item>
         </features>
-        <coefficients>-427.42408933794206 7385.749583361123 -41.94884313691895 -36.191300281513534</coefficients>
+        <coefficients>-427.42408933794206 7385.74958336092 -41.94884313692396 -36.191300281574634</coefficients>
       </apply-row>
       <apply-row channel="GY">
         <features>
@@ -361,7 +361,7 @@
           <item>w_y</item>
           <item>w_z</item>
         </features>
-        <coefficients>147.97075245945229 33.95217232035062 7532.485579115075 28.675966412274352</coefficients>
+        <coefficients>147.97075245945229 33.95217232045193 7532.4855791150785 28.675966412322285</coefficients>
       </apply-row>
       <apply-row channel="GZ">
         <features>
@@ -370,18 +370,18 @@
           <item>w_y</item>
           <item>w_z</item>
         </features>
-        <coefficients>-80.71151289550652 -26.04200206129149 18.434679220610036 7464.6829099491615</coefficients>
+        <coefficients>-80.71151289550652 -26.042002061204183 18.434679220603975 7464.682909949204</coefficients>
       </apply-row>
     </rows>
     <masks>
       <mask-table mask="63">
         <pinv>
-          <row>0.0006017029664353689 -3.967389577845162e-21 -1.3380045602225838e-20 0.0 0.0 0.0</row>
-          <row>-1.3225593088895608e-06 0.0005970919619242357 9.779012003314324e-20 0.0 0.0 0.0</row>
-          <row>-1.940217550942235e-06 3.7025398206664404e-07 0.0005861893665776362 0.0 0.0 0.0</row>
-          <row>0.0 0.0 0.0 0.0001353947168244956 7.524214571561465e-07 6.535487842612137e-07</row>
-          <row>0.0 0.0 0.0 -6.120865646358356e-07 0.00013275614926517066 -5.129572323703484e-07</row>
-          <row>0.0 0.0 0.0 4.738624743713179e-07 -3.252278086578865e-07 0.0001339677100802169</row>
+          <row>0.0006017029664353721 1.69876566629112e-18 1.9431589176168504e-18 0.0 0.0 0.0</row>
+          <row>-1.3225593088969082e-06 0.0005970919619242347 -1.1019441692988706e-18 0.0 0.0 0.0</row>
+          <row>-1.9402175509438463e-06 3.7025398206247007e-07 0.0005861893665776343 0.0 0.0 0.0</row>
+          <row>0.0 0.0 0.0 0.00013539471682449922 7.524214571562113e-07 6.535487842623524e-07</row>
+          <row>0.0 0.0 0.0 -6.120865646376757e-07 0.00013275614926517052 -5.129572323712459e-07</row>
+          <row>0.0 0.0 0.0 4.7386247436981004e-07 -3.2522780865776846e-07 0.0001339677100802161</row>
         </pinv>
       </mask-table>
     </masks>

@@ -17,6 +17,7 @@ import dataclasses
 import math
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from strapcal.errors import StrapcalError
@@ -24,7 +25,16 @@ from strapcal.results import Results, Verdict
 from strapcal.results.rule import passes, verdict_from
 from strapcal.results.seal import seal_problem
 
+if TYPE_CHECKING:
+    from strapcal.model.apply.spec import MaskTable
+
 _ACCEPT = {"edited": False}
+# The apply tables as recomputed from the fitted rows and as stored agree to this, in
+# the equilibrated form of `_same_table`: tables written by another machine's LAPACK
+# kernel without the equilibration (before 2026-12) differ by ≤ 8e-9 there (bib), and a
+# change below 1e-7 of a table's scale moves no apply output by more than 1e-7 of its
+# full scale. Anything larger was not computed from these rows.
+TABLE_TOL = 1e-7
 _LINEAR = ("1", "a_x", "a_y", "a_z", "w_x", "w_y", "w_z")
 EDITED = "EDITED"
 _ACCEPT_HINT = "--accept-edited renders it marked EDITED"
@@ -120,7 +130,7 @@ def _apply_problems(r: Results) -> list[str]:
     """The apply model must be the one the fitted rows give: its inputs from the
     structure of the fitted channels (`build_structure`, no fitted value and no
     limit involved), its mask tables from the fitted rows (`unit_masks`)."""
-    from strapcal.model.apply.build import nominal_masks, unit_masks
+    from strapcal.model.apply.build import column_scales, linear_block, nominal_masks, unit_masks
     from strapcal.model.apply.spec import ApplyRow
     from strapcal.model.apply.structure import NominalChannel, structure_inputs
 
@@ -154,22 +164,25 @@ def _apply_problems(r: Results) -> list[str]:
         t.mask for t in masks
     ] == [t.mask for t in m.masks]
     if same:
-        for a, b in zip(masks, m.masks):
-            pa = np.array(a.pinv, dtype=float)
-            try:
-                pb = np.array(b.pinv, dtype=float)
-            except ValueError:  # ragged rows
-                same = False
-                break
-            if pa.shape != pb.shape or not np.allclose(
-                pa,
-                pb,
-                rtol=1e-7,
-                atol=1e-12 * (1.0 + float(np.nanmax(np.abs(pa))) if pa.size else 1.0),
-            ):
-                same = False
-                break
+        L = linear_block(rows, m.unknowns)
+        same = all(_same_table(a, b, column_scales(a.mask, L)) for a, b in zip(masks, m.masks))
     return [] if same else ["the apply model's tables are not those of the fitted rows"]
+
+
+def _same_table(mine: MaskTable, stored: MaskTable, scale: np.ndarray) -> bool:
+    """True if the `stored` pseudo-inverse is the recomputed one (`mine`) to TABLE_TOL,
+    compared as D⁻¹·P, `scale` = D⁻¹ (strapcal.model.apply.build.column_scales): the
+    pseudo-inverse of the column-equilibrated L, dimensionless and O(1/σ_min), where
+    a kernel's rounding is ε·κ of the geometry on every entry alike."""
+    a = np.array(mine.pinv, dtype=float)
+    try:
+        b = np.array(stored.pinv, dtype=float)
+    except ValueError:  # ragged rows
+        return False
+    if a.shape != b.shape or not np.all(np.isfinite(b)):
+        return False
+    sa, sb = a * scale[:, None], b * scale[:, None]
+    return bool(np.max(np.abs(sa - sb), initial=0.0) <= TABLE_TOL * max(np.max(np.abs(sa)), 1.0))
 
 
 def unit_problems(r: Results) -> list[str]:

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.handheld.conditioning import design_condition
 
 _TRI = [(0, 0), (1, 0), (1, 1), (2, 0), (2, 1), (2, 2)]  # L's free entries
 SNAP = 1e-12  # a nominal-axis component this small is a rounded 0
@@ -160,7 +161,7 @@ def fit_accel(
         chi2=float(r @ r),
         dof=int(3 * P - 9 - 2 * P),
         residuals=(r / w.ravel()).reshape(P, 3),
-        condition=float(np.linalg.cond(info)),
+        condition=design_condition(info),
     )
 
 

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.handheld.conditioning import design_condition
 from strapcal.fit.handheld.so3 import integrate, skew
 
 
@@ -204,7 +205,7 @@ def fit_gyro(x: GyroInputs, G0: np.ndarray, where: str, iterations: int = 50) ->
     info = J.T @ Si @ J
     H = np.linalg.inv(info)
     # δθ = −H·JᵀS⁻¹·(F_k·δn̄ + …): θ's covariance with the rest's mean n̄
-    return gyro_result(x, theta, H, -H @ J.T @ Si @ Fk @ cov_k, float(np.linalg.cond(info)))
+    return gyro_result(x, theta, H, -H @ J.T @ Si @ Fk @ cov_k, design_condition(info))
 
 
 def gyro_result(

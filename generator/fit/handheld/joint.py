@@ -40,6 +40,7 @@ from strapcal.fit.handheld.accel import (
     frame,
     tangent_basis,
 )
+from strapcal.fit.handheld.conditioning import design_condition
 from strapcal.fit.handheld.gyro import GyroFit, GyroInputs, _state, gyro_result
 
 
@@ -133,7 +134,7 @@ def fit_jointly(
         chi2=float(ra @ ra),
         dof=afit.dof,
         residuals=(ra / w.ravel()).reshape(P, 3),
-        condition=float(np.linalg.cond(info)),
+        condition=design_condition(info),
     )
-    gyro = gyro_result(xs, theta, cov[n_a:, n_a:], cross[n_a:], float(np.linalg.cond(info)))
+    gyro = gyro_result(xs, theta, cov[n_a:, n_a:], cross[n_a:], design_condition(info))
     return accel, gyro

@@ -138,13 +138,27 @@ def admissible(mask: int, kinds: Sequence[str], L: np.ndarray, unknowns: Sequenc
     return _determines(L[healthy], len(unknowns))
 
 
+def column_scales(mask: int, L: np.ndarray) -> np.ndarray:
+    """(U,) the norm of each unknown's column over the healthy rows of L (reading
+    units per SI unit; 1 where a column is zero): D⁻¹ of `mask_table`."""
+    healthy = [c for c in range(L.shape[0]) if mask >> c & 1]
+    scale = np.linalg.norm(L[healthy], axis=0)
+    return np.where(scale > 0.0, scale, 1.0)
+
+
 def mask_table(mask: int, L: np.ndarray) -> MaskTable:
     """The pseudo-inverse of the healthy rows of L, embedded in U × C with zero
     columns for the unhealthy channels (SI unit per reading unit)."""
     C, U = L.shape
     healthy = [c for c in range(C) if mask >> c & 1]
     P = np.zeros((U, C))
-    P[:, healthy] = np.linalg.pinv(L[healthy])
+    # The unknowns' columns differ in scale by ~1e7 (counts per m/s² against counts
+    # per rad/s): the plain SVD's error, ε·κ(L), reached 1e-8 of a table's entries and
+    # changed with the machine's LAPACK kernel. With full column rank (`admissible`),
+    # pinv(L) = D·pinv(L·D) for any diagonal D > 0; D the inverse column norms makes
+    # L·D's condition that of the geometry alone.
+    scale = column_scales(mask, L)
+    P[:, healthy] = np.linalg.pinv(L[healthy] / scale) / scale[:, None]
     return MaskTable(mask=mask, pinv=tuple(tuple(float(v) for v in r) for r in P))
 
 
