@@ -48,6 +48,9 @@ from scipy.special import chdtrc
 from strapcal.fit.accumulate import Accumulator
 
 RANK_TOL = 1e-9  # singular values below this (columns scaled to unit norm) span nothing
+# At most this many statics are left out by the leave-one-out test (`bias_from_data`):
+# more faults than that are a run to repeat, and their flags say so.
+MAX_LEFT_OUT = 3
 
 
 @dataclass(frozen=True)
@@ -172,21 +175,43 @@ def bias_from_data(
     the static positions it was taken over. `base` is r̄_p's predicted variance
     without it, for the offset rule: a position failing it (|r̄| > k·σ,
     strapcal.fit.position_flags.reflag) is left out and the estimate taken again, so
-    one fault does not widen the σ that would flag it (masking). `weights` (per row,
+    one fault does not widen the σ that would flag it (masking); where none fails, the
+    worst one is tested against the σ the other statics give (leave-one-out), up to
+    MAX_LEFT_OUT of them. `weights` (per row,
     strapcal.fit.bias_process) the share of σ_b² each position's mean keeps; None: 1."""
+    dropped = np.zeros_like(static)  # left out by the leave-one-out test, for good
+
+    def fitted(keep: np.ndarray) -> tuple[float, np.ndarray]:
+        excess = model.estimate(rbar[static], keep[static], datasheet)
+        data = float(np.sqrt(max(excess, 0.0)))
+        bias2 = max(datasheet, data) ** 2
+        return data, np.sqrt(base + (bias2 if weights is None else bias2 * weights))
+
     keep = static.copy()
     bias_data = 0.0
-    for _ in range(5):
+    for _ in range(5 * (MAX_LEFT_OUT + 1)):
         if keep.sum() <= 1:
             return 0.0, keep
-        excess = model.estimate(rbar[static], keep[static], datasheet)
-        bias_data = float(np.sqrt(max(excess, 0.0)))
-        bias2 = max(datasheet, bias_data) ** 2
-        sd = np.sqrt(base + (bias2 if weights is None else bias2 * weights))
-        new = static & (np.abs(rbar) <= k * sd)
-        if np.array_equal(new, keep):
+        bias_data, sd = fitted(keep)
+        new = static & ~dropped & (np.abs(rbar) <= k * sd)
+        if not np.array_equal(new, keep):
+            keep = new
+            continue
+        # One fault among S statics raises s² by ≈ r²/S: below k·σ for good when
+        # S ≤ k² (24 statics, k = 5). Its externally studentised form, against the σ
+        # the others give, is the test (leave-one-out; Cook & Weisberg 1982, §2.2).
+        if dropped.sum() >= MAX_LEFT_OUT or keep.sum() <= 2:
             break
-        keep = new
+        worst = int(np.argmax(np.where(keep, np.abs(rbar) / sd, -np.inf)))
+        trial = keep.copy()
+        trial[worst] = False
+        _, sd_out = fitted(trial)
+        if abs(rbar[worst]) <= k * sd_out[worst]:
+            break
+        dropped[worst] = True
+        keep = trial
+    else:  # not settled: the estimate of the statics last kept
+        bias_data = fitted(keep)[0] if keep.sum() > 1 else 0.0
     return bias_data, keep
 
 
