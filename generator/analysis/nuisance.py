@@ -34,7 +34,14 @@ import numpy as np
 from strapcal import results as R
 from strapcal.analysis.bias_length import LengthShares
 from strapcal.analysis.nuisance_bias import joint_bias
-from strapcal.analysis.nuisance_gls import joint_fit, normal_matrix, sources
+from strapcal.analysis.nuisance_checks import joint_checks, joint_rows
+from strapcal.analysis.nuisance_gls import (
+    joint_fit,
+    normal_matrix,
+    pseudo_inverse,
+    residual_covariance,
+    sources,
+)
 from strapcal.analysis.nuisance_length import (
     bias_law,
     bias_parts,
@@ -117,18 +124,19 @@ def stand_offsets(
     fits: Sequence[ChannelFit],
     notes: list[str] | None = None,
     groups: dict[str, tuple[R.BiasLengthGroup, ...]] | None = None,
+    adequacy: dict[str, tuple[float, int, float]] | None = None,
 ) -> tuple[list[ChannelFit], R.StandEstimate | None]:
-    """`fits` (combined σ, strapcal.analysis.uncertainty) with K, residuals and
+    """`fits` (combined σ, strapcal.analysis.uncertainty) with K, residuals, flags and
     covariance of the joint fit with the stand offsets the service file asks for,
     and what was estimated; unchanged and None when it asks for none. `groups` gets,
     per channel the joint fit's length groups (strapcal.analysis.nuisance_length; ():
-    one σ) where it is made."""
+    one σ) where it is made, `adequacy` its χ² (T, ν, p) (nuisance_checks)."""
     if not service.stand.estimate:
         return list(fits), None
     design = plan_design(
         service, with_temperature=uses_temperature(service), temperatures=data.mean_temperature
     )
-    return estimate_stand(service, design, fits, notes, groups)
+    return estimate_stand(service, design, fits, notes, groups, adequacy)
 
 
 def estimate_stand(
@@ -137,6 +145,7 @@ def estimate_stand(
     fits: Sequence[ChannelFit],
     notes: list[str] | None = None,
     groups: dict[str, tuple[R.BiasLengthGroup, ...]] | None = None,
+    adequacy: dict[str, tuple[float, int, float]] | None = None,
 ) -> tuple[list[ChannelFit], R.StandEstimate | None]:
     """`stand_offsets` on the plan's `design` (strapcal.analysis.plan_design)."""
     asked = list(service.stand.estimate)
@@ -208,17 +217,18 @@ def estimate_stand(
         if notes is not None:
             notes.append(f"stand offset {_xml(lo.name)} not estimated: {lo.reason}")
     law = bias_law(src, lengths) if lengths else None  # the σ under the length groups
-    joint = joint_fit(src, rbar_all, E, Sinv if E == sorted(acting) else None, law)
+    if E != sorted(acting):
+        Sinv = pseudo_inverse(residual_covariance(src, E))
+    joint = joint_fit(src, rbar_all, E, Sinv, law)
+    # flags and χ² from the joint residuals and their covariance (nuisance_checks)
+    checks = joint_checks(src, E, Sinv, joint.residuals, law)
     out = list(fits)
     P = len(service.plan.positions)
-    pos = {p.name: k for k, p in enumerate(service.plan.positions)}
     names_p = [p.name for p in service.plan.positions]
     parts = bias_parts(joint, lengths, [fits[i].bias_dof for i in chans]) if lengths else None
     for n, i in enumerate(chans):
         f, new_r = fits[i], joint.residuals[n * P : (n + 1) * P]
-        rows = tuple(
-            dataclasses.replace(r, mean_residual=float(new_r[pos[r.position]])) for r in f.positions
-        )
+        rows = joint_rows(service, design, f, new_r, checks.sigma[n])
         out[i] = dataclasses.replace(
             f,
             coefficients=f.coefficients - joint.corrections[n],
@@ -230,7 +240,10 @@ def estimate_stand(
             bias_parts=None if parts is None else parts[n],
             offset_shares=offset_shares(lengths.get(n), names_p),
             positions=rows,
+            flagged=tuple(r.position for r in rows if r.flagged),
         )
+        if adequacy is not None:
+            adequacy[f.channel] = checks.adequacy[n]
         if groups is not None:
             groups[f.channel] = lengths[n].records if n in lengths else ()
     sd = np.sqrt(np.diag(joint.offsets_cov))

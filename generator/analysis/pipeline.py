@@ -95,9 +95,18 @@ def _calibrate(
     ordinary = fits
     # The stand's common offsets fitted with K where the service file asks for it.
     joint_groups: dict[str, tuple[R.BiasLengthGroup, ...]] = {}
-    fits, stand_estimate = stand_offsets(service, data, fits, notes, joint_groups)
-    if stand_estimate is not None:  # the σ rest on the joint fit's length groups, if any
-        found = {c: replace(u, length_groups=joint_groups.get(c, ())) for c, u in found.items()}
+    joint_chi2: dict[str, tuple[float, int, float]] = {}
+    fits, stand_estimate = stand_offsets(service, data, fits, notes, joint_groups, joint_chi2)
+    if stand_estimate is not None:  # the σ rest on the joint fit's length groups, if any,
+        # and its residuals' adequacy is the joint fit's own (analysis.nuisance_checks)
+        found = {
+            c: replace(
+                u,
+                length_groups=joint_groups.get(c, ()),
+                adequacy=joint_chi2.get(c, u.adequacy),
+            )
+            for c, u in found.items()
+        }
     bar.step()
     logged = data.logged_temperature.record()
     # μ, β, the angles of a row with T features at T_ref, not at 0 K
