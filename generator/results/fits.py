@@ -123,7 +123,8 @@ class ChannelFit:
     # none known, the offset taken as constant within every position (τ_c = ∞).
     bias_correlation_time: float | None = None
     bias_correlation_source: Literal["datasheet", "data"] | None = None
-    # Model adequacy: Σ r̄_p²/v_p over positions against χ² at `adequacy_dof`.
+    # Model adequacy: Σ r̄_p²/v_p over positions against χ² at `adequacy_dof`; with the
+    # stand offsets estimated, the joint fit's rᵀV⁺r (strapcal.analysis.nuisance_checks).
     adequacy_chi2: float | None = None
     adequacy_dof: int | None = None
     adequacy_p: float | None = None
