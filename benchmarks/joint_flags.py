@@ -3,7 +3,8 @@ K and the stand offsets (strapcal.analysis.nuisance_checks), on clean data with 
 errors drawn from the accuracies.
 
     .venv/bin/python benchmarks/joint_flags.py [--runs 40] [--seed 21]
-        [--examples bib bdus-d bdus-v] [--variant shipped] [--reduced] [--jobs 1]
+        [--examples bib bdus-d bdus-v] [--variant shipped] [--reduced]
+        [--degrees 2 2 2 1 1 1] [--jobs 1]
 
 Each run: the example's truth (`--variant`, benchmarks/clean_cases.py), stand errors
 drawn from the accuracies under the service file's stand-error model, every stand
@@ -74,13 +75,13 @@ PL.combine = _recording_combine  # type: ignore[assignment]
 
 def one_run(args):  # type: ignore[no-untyped-def]
     """(joint flags, main flags, total, joint p, main p, z per channel) of one run."""
-    sf, truth, sim, seq = args
+    sf, truth, sim, seq, specs = args
     common, own = draw_stand_errors(sf, seq)
     tr = dataclasses.replace(truth, stand=common, position_stand=own)
     _SEEN["z"].clear()
     _SEEN["main"].clear()
     try:
-        res = calibrate(sf, simulated_raw(sf, tr, sim), True, [], with_budget=False)
+        res = calibrate(sf, simulated_raw(sf, tr, sim), True, [], specs, with_budget=False)
     except StrapcalError as exc:
         return None, str(exc)
     main = _SEEN["main"][0]
@@ -92,6 +93,7 @@ def one_run(args):  # type: ignore[no-untyped-def]
         [f.adequacy_p for f in fits],
         [main[f.channel][1] for f in fits],
         {c: z for c, z in _SEEN["z"]},
+        [(f.channel, f.degree) for f in fits],
     ), ""
 
 
@@ -114,6 +116,7 @@ def main() -> None:
     ap.add_argument("--variant", default="shipped")
     ap.add_argument("--reduced", action="store_true", help="the reduced bib-style plan")
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--degrees", type=int, nargs="+", help="fixed degree per channel")
     args = ap.parse_args()
     for name in args.examples:
         sf, truth = case(name)
@@ -124,7 +127,14 @@ def main() -> None:
         stand = dataclasses.replace(sf.stand, estimate=tuple(ESTIMABLE))
         sf = dataclasses.replace(sf, stand=stand)
         truth = vary(sf, truth, args.variant)
-        todo = [(sf, truth, sim, seq) for sim, seq in run_seeds(args.seed, args.runs)]
+        specs = None
+        if args.degrees:
+            from strapcal.fit.channels import specs_from_service
+            from strapcal.simulate.inmemory import fixed_degree
+
+            specs = fixed_degree(specs_from_service(sf), args.degrees)
+        runs = run_seeds(args.seed, args.runs)
+        todo = [(sf, truth, sim, seq, specs) for sim, seq in runs]
         if args.jobs > 1:
             from concurrent.futures import ProcessPoolExecutor
 
@@ -146,6 +156,17 @@ def main() -> None:
         )
         print(_p_line("joint", np.array([p for d in ok for p in d[3]])), flush=True)
         print(_p_line("main path's", np.array([p for d in ok for p in d[4]])), flush=True)
+        low = {}  # channel → (joint p < 1e-3, main p < 1e-3, degrees seen)
+        for d in ok:
+            for (c, deg), pj, pm in zip(d[6], d[3], d[4]):
+                j, m, degs = low.get(c, (0, 0, {}))
+                degs[deg] = degs.get(deg, 0) + 1
+                low[c] = (j + (pj < 1e-3), m + (pm < 1e-3), degs)
+        print(
+            "  p < 1e-3 by channel (joint, main; degrees chosen: runs): "
+            + "; ".join(f"{c} {j}, {m} ({degs})" for c, (j, m, degs) in low.items()),
+            flush=True,
+        )
         z = {c: np.array([d[5][c] for d in ok]) for c in ok[0][5]}  # (runs, P)
         n = len(ok)
         lo, hi = _band(n)
