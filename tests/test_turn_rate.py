@@ -41,3 +41,16 @@ def test_a_symmetric_jitter_of_one_quantum_stays_unbiased() -> None:
         t, a = _logged(np.zeros(120), 1.0e-3, seed)
         errs.append(turn_rate(t, a, Q_PSI, Q_T) / RATE - 1.0)
     assert abs(np.mean(errs)) < 3 * np.std(errs) / np.sqrt(20) + 1e-9, errs
+
+
+def test_a_cluster_of_one_quantum_late_stamps_is_screened_out() -> None:
+    """Eleven stamps 1–2 ms late, seven of them in the last 16 samples (simulated bib at
+    1 ms mean latency, run 3's D10: `benchmarks/pc_stamps_coverage.py`): about the
+    tilted least-squares slope the residuals' trend swelled σ_e and the screen kept
+    them, the rate 2.2e-5 off; about the median slope it leaves them out."""
+    late = np.zeros(120)
+    late[[58, 75, 104, 105, 106, 107, 115, 116]] = 1e-3
+    late[[77, 117]] = 2e-3
+    t, a = _logged(late)
+    assert abs(_ls(t, a) / RATE - 1.0) > 1e-5
+    assert abs(turn_rate(t, a, Q_PSI, Q_T) / RATE - 1.0) < 1e-12

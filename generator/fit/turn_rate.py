@@ -14,6 +14,14 @@ a stamp that is off: refit without those samples (twice at most, never below hal
 samples). Clean data (every stamp within its rounding) lose no sample, so their slope
 is the plain least-squares slope, bit for bit; a symmetric jitter loses samples on both
 sides alike (no bias).
+
+**The first residuals** are taken about a robust rate, not the least-squares slope
+(h87): the median of the slopes between the samples i and i + n/2 (each from two
+stamps only, so a late stamp spoils a few of them; the median takes none). About the
+tilted least-squares slope, e carries a trend of (δω/ω)·T/2 that swells σ_e: on
+simulated bib at 1 ms mean latency (`benchmarks/pc_stamps_coverage.py`), a turn with
+eleven stamps 1–2 ms late kept nine of them (σ_e 0.15 ms, limit 1.26 ms), its rate
+2.2e-5 off and G1 τ 0.76σ off against the same run on time.
 """
 
 from __future__ import annotations
@@ -28,21 +36,34 @@ def _ls(t: np.ndarray, angle: np.ndarray) -> float:
     return float(dt @ (angle - angle.mean()) / (dt @ dt))
 
 
+def _median_slope(t: np.ndarray, angle: np.ndarray) -> float:
+    """The median slope (rad/s) between samples i and i + n/2 (module doc); NaN when no
+    such pair has a positive time step."""
+    h = max(len(t) // 2, 1)
+    dt = t[h:] - t[:-h]
+    ok = dt > 0.0
+    if not ok.any():
+        return float("nan")
+    return float(np.median((angle[h:] - angle[:-h])[ok] / dt[ok]))
+
+
 def turn_rate(t: np.ndarray, angle: np.ndarray, q_psi: float, q_t: float) -> float:
     """The rate (rad/s) of a logged angle (rad) over logged times (s), the raw field
     resolutions q_psi (rad) and q_t (s) (0 for a floating field): module doc."""
     rate = _ls(t, angle)
+    start = _median_slope(t, angle)
+    about = start if np.isfinite(start) and start * rate > 0.0 else rate
     keep = np.ones(len(t), dtype=bool)
     for _ in range(PASSES):
         if not (np.isfinite(rate) and rate != 0.0):
             return rate
-        e = t - (angle - angle[keep].mean()) / rate
+        e = t - (angle - angle[keep].mean()) / about
         e = e - np.median(e[keep])
         sigma = 1.4826 * float(np.median(np.abs(e[keep])))
-        limit = 0.5 * q_t + 0.5 * q_psi / abs(rate) + 5.0 * sigma
+        limit = 0.5 * q_t + 0.5 * q_psi / abs(about) + 5.0 * sigma
         now = np.abs(e) <= limit
         if (now == keep).all() or now.sum() < max(3, len(t) // 2):
             return rate
         keep = now
-        rate = _ls(t[keep], angle[keep])
+        rate = about = _ls(t[keep], angle[keep])
     return rate
