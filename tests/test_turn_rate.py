@@ -1,11 +1,20 @@
 """A turn's rate from its logged angle and time (`strapcal.fit.turn_rate`): the plain
 least-squares slope on clean data, bit for bit; late stamps below the step check's
-limit no longer tilt it (on bib they moved the gyro coefficients by up to 52σ)."""
+limit no longer tilt it (on bib they moved the gyro coefficients by up to 52σ), nor
+the realised rate's ends (`LineEnds`)."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
+import pytest
+from conftest import EXAMPLES
+from strapcal.fit.channels import specs_from_service
+from strapcal.fit.collect import collect
 from strapcal.fit.turn_rate import _ls, turn_rate
+from strapcal.readers import read_data
+from test_stamp_bursts import BIB, _late, _plant
 
 RATE = np.radians(30.0)  # rad/s
 Q_T, Q_PSI = 1e-3, np.radians(1e-6)  # bib's ms stamps and µdeg angles
@@ -54,3 +63,19 @@ def test_a_cluster_of_one_quantum_late_stamps_is_screened_out() -> None:
     t, a = _logged(late)
     assert abs(_ls(t, a) / RATE - 1.0) > 1e-5
     assert abs(turn_rate(t, a, Q_PSI, Q_T) / RATE - 1.0) < 1e-12
+
+
+@pytest.mark.parametrize("rows", [{119: 2}, {117: 1, 118: 2, 119: 1}, {0: 2}, {0: 1, 119: 2}])
+def test_bib_realised_rate_ignores_end_stamps_late_under_the_repair_limit(
+    tmp_path: Path, rows: dict[int, int]
+) -> None:
+    """bib's D33 (30 deg/s, 12 s) with its last or first stamps 1–2 ms late, under the
+    repair's limit (3 ms at 30 deg/s: not repaired, no warning): the realised rate the
+    canonical formulas divide by is the on-time run's (before, its ends were the first
+    and last logged samples: 2 ms off over 12 s is 1.7e-4, canonical gyro β up to 12σ
+    off on simulated bib at 1 ms mean latency, benchmarks/pc_stamps_coverage.py)."""
+    raw = read_data(BIB, _plant(tmp_path, _late(rows)))
+    got = collect(BIB, raw, specs_from_service(BIB), quiet=True)
+    assert raw.warnings == []
+    clean = collect(BIB, read_data(BIB, EXAMPLES / "bib" / "data"), specs_from_service(BIB))
+    assert got.realised_rate["D33"] == pytest.approx(clean.realised_rate["D33"], rel=1e-8)

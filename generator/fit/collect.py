@@ -22,7 +22,7 @@ from strapcal.fit.stamp_limit import StepRef
 from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.fit.temperature_log import TemperatureLog
 from strapcal.fit.temperature_span import check_temperature_span
-from strapcal.fit.turn_rate import turn_rate
+from strapcal.fit.turn_rate import LineEnds, realised_rate, turn_line
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
@@ -78,14 +78,6 @@ def _max_temperature(service: ServiceFile) -> float:
     return max(temps or [300.0])
 
 
-def _realised_rate(
-    first: tuple[float, float] | None, last: tuple[float, float] | None
-) -> float | None:
-    if first is None or last is None or last[0] <= first[0]:
-        return None
-    return (last[1] - first[1]) / (last[0] - first[0])
-
-
 def _temperature(service: ServiceFile, pos: Position, chunk: SampleChunk) -> np.ndarray:
     """T (K) of each sample: logged in the data, else the plan's set temperature."""
     if chunk.temperature is not None:
@@ -122,6 +114,7 @@ def _position_pass(
     logged = False
     t_sum = 0.0
     turning = pos
+    ends = LineEnds()  # the realised rate's ends: on the turn's line (`turn_rate`)
     held: list[tuple[np.ndarray, np.ndarray, np.ndarray | None]] = []
     angle_steps = AngleSteps()  # the logged angle against the logged time
     carry = Carry(samples.chunks(), steps)  # a stamp error across a chunk edge waits
@@ -152,9 +145,10 @@ def _position_pass(
             if pos.kind != "static":
                 angle_steps.add(time, unwrapped)
             if pos.kind != "static" and len(chunk) > 1:
-                at = slice(None) if keep is None else keep
-                rate = turn_rate(time[at], unwrapped[at], ref.q_psi, ref.q_t)
+                kept = np.arange(len(time)) if keep is None else np.flatnonzero(keep)
+                rate, on = turn_line(time[kept], unwrapped[kept], ref.q_psi, ref.q_t)
                 turning = replace(pos, kind="dynamic", rate=rate)
+                ends.add(time, unwrapped, kept[on])
         if temps is not None and chunk.temperature is not None:
             temps.add(chunk.temperature)
         T = _temperature(service, pos, chunk) if with_temperature else None
@@ -186,7 +180,9 @@ def _position_pass(
         _add_rotation(service, pos, held, acc)
     mean_r = np.zeros(7) if r_sum is None else r_sum / max(count, 1)
     mean = total / max(count, 1)
-    return mean, _realised_rate(first, last), logged, t_sum / max(count, 1), mean_r
+    if ends.last is not None:  # the realised rate between stamps on the line
+        first, last = ends.first, ends.last
+    return mean, realised_rate(first, last), logged, t_sum / max(count, 1), mean_r
 
 
 def _add_rotation(

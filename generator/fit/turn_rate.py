@@ -26,6 +26,8 @@ eleven stamps 1–2 ms late kept nine of them (σ_e 0.15 ms, limit 1.26 ms), its
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 PASSES = 2
@@ -50,20 +52,60 @@ def _median_slope(t: np.ndarray, angle: np.ndarray) -> float:
 def turn_rate(t: np.ndarray, angle: np.ndarray, q_psi: float, q_t: float) -> float:
     """The rate (rad/s) of a logged angle (rad) over logged times (s), the raw field
     resolutions q_psi (rad) and q_t (s) (0 for a floating field): module doc."""
+    return turn_line(t, angle, q_psi, q_t)[0]
+
+
+def turn_line(
+    t: np.ndarray, angle: np.ndarray, q_psi: float, q_t: float
+) -> tuple[float, np.ndarray]:
+    """`turn_rate` (rad/s) and the mask of the samples on its line (those its slope
+    takes): the realised rate's ends are chosen among them (`collect`)."""
     rate = _ls(t, angle)
     start = _median_slope(t, angle)
     about = start if np.isfinite(start) and start * rate > 0.0 else rate
     keep = np.ones(len(t), dtype=bool)
     for _ in range(PASSES):
         if not (np.isfinite(rate) and rate != 0.0):
-            return rate
+            return rate, keep
         e = t - (angle - angle[keep].mean()) / about
         e = e - np.median(e[keep])
         sigma = 1.4826 * float(np.median(np.abs(e[keep])))
         limit = 0.5 * q_t + 0.5 * q_psi / abs(about) + 5.0 * sigma
         now = np.abs(e) <= limit
         if (now == keep).all() or now.sum() < max(3, len(t) // 2):
-            return rate
+            return rate, keep
         keep = now
         rate = about = _ls(t[keep], angle[keep])
-    return rate
+    return rate, keep
+
+
+@dataclass
+class LineEnds:
+    """The first and last samples (t s, ψ rad) of a turning position on its chunks' rate
+    lines (`turn_line`): the ends of its realised rate (`collect`), which the canonical
+    formulas divide by. Its first and last logged samples were: a last stamp late by
+    less than the repair's limit (3 quanta; bib, 1 ms mean latency) moved the realised
+    rate by L/T (8e-5 for 1 ms over 12 s) and the canonical gyro β and δ_1 by up to 12σ
+    (h87, `benchmarks/pc_stamps_coverage.py`). On clean data the ends are the first and
+    last samples, as before."""
+
+    first: tuple[float, float] | None = None
+    last: tuple[float, float] | None = None
+
+    def add(self, time: np.ndarray, angle: np.ndarray, on: np.ndarray) -> None:
+        """One chunk's time (s), unwrapped angle (rad) and the indices `on` of its
+        samples on the line."""
+        if on.size:
+            i, j = int(on[0]), int(on[-1])
+            self.first = self.first or (float(time[i]), float(angle[i]))
+            self.last = (float(time[j]), float(angle[j]))
+
+
+def realised_rate(
+    first: tuple[float, float] | None, last: tuple[float, float] | None
+) -> float | None:
+    """(ψ_last − ψ_first)/(t_last − t_first) (rad/s) between two (t s, ψ rad) samples;
+    None without two distinct times."""
+    if first is None or last is None or last[0] <= first[0]:
+        return None
+    return (last[1] - first[1]) / (last[0] - first[0])
