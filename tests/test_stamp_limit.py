@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from conftest import EXAMPLES
 from strapcal.errors import StrapcalError
-from strapcal.fit import stamp_limit
+from strapcal.fit import stamp_bursts, stamp_limit
 from strapcal.fit.channels import specs_from_service
 from strapcal.fit.collect import collect
 from strapcal.fit.stamp_bursts import MAX_BURST
@@ -21,13 +21,15 @@ from test_stamp_bursts import BIB as BIB_SERVICE
 from test_stamp_bursts import _check, _late, _plant
 
 
-def _pc_latency(n: int, seed: int, mean: float, head: bool = False) -> np.ndarray:
-    """(n,) s of PC stamp latency: bursts of 1–4 late stamps (2 % of samples start
-    one), each late by an exponential of `mean` s (as benchmarks/pc_stamps.py)."""
+def _pc_latency(
+    n: int, seed: int, mean: float, head: bool = False, rate: float = 0.02
+) -> np.ndarray:
+    """(n,) s of PC stamp latency: bursts of 1–4 late stamps (`rate` of the samples
+    start one), each late by an exponential of `mean` s (as benchmarks/pc_stamps.py)."""
     rng = np.random.default_rng(seed)
     late, k = np.zeros(n), 0 if head else 1
     while k < n:
-        if rng.random() < 0.02:
+        if rng.random() < rate:
             b = int(rng.integers(1, MAX_BURST + 1))
             late[k : k + b] = rng.exponential(mean, size=len(late[k : k + b]))
             k += b + 1
@@ -126,3 +128,21 @@ def test_bib_clean_example_is_unchanged_by_the_shared_limit() -> None:
         raw = read_data(BIB_SERVICE, EXAMPLES / "bib" / "data", chunk_samples=chunk)
         collect(BIB_SERVICE, raw, specs_from_service(BIB_SERVICE), quiet=True)
         assert raw.warnings == []
+
+
+def test_a_cluster_longer_than_the_hold_is_decided_alike(monkeypatch) -> None:
+    """Late events on 15 % of the samples (10 ms mean) chain off steps into clusters
+    longer than the carried HOLD_MAX (50 here, as 1 024 of a long dwell): read in chunks
+    of 50, 37, 23 or at once, the same verdict and repaired samples. Before (a cluster
+    over HOLD_MAX decided as the chunk's programme stood), seed 0 read in chunks of 23
+    had 70 samples repaired where the whole read has 72; now the chunk decides up to
+    the cluster's last cut (no window crosses it), which the later steps cannot change."""
+    monkeypatch.setattr(stamp_limit, "REF_STEPS", 100)
+    monkeypatch.setattr(stamp_bursts, "HOLD_MAX", 50)
+    for seed in range(40):
+        t, a = _turn(n=600, seed=seed)
+        late = _pc_latency(600, 100 + seed, 10e-3, rate=0.15)
+        t = np.round((t + late) * 1e3) / 1e3
+        whole = _verdict(t, a, 10_000)
+        for chunk in (50, 37, 23):
+            assert _verdict(t, a, chunk) == whole, (seed, chunk)

@@ -11,17 +11,18 @@ sums to −ω̂·δ, so the run never closes. The sum of a window is one long st
 (the rounding and the jitter enter at its two ends only), as precise as one step, so
 a window that fits hides no more than the step check would.
 
-**Rule.** Only a cluster of off steps (over OFF_MARGIN·ℓ, chained at most 2·MAX_BURST
-apart) that holds a step over ℓ is repaired. A window of steps a..a+m (1 ≤ m ≤ MAX_BURST
-samples a+1..a+m inside) explains the steps off in it (|r| > OFF_MARGIN·ℓ) when its sum
-is within ℓ and its steps, with its m samples' times put evenly between its ends, are
-each within OFF_MARGIN·ℓ (the angle advanced on time across it; a stale or skipped angle
-did not, whatever the times): its m samples have their stamps off. The windows taken,
-none overlapping, are those that leave the fewest off steps unexplained, then the fewest
-samples out, then the smallest Σ|sum| (`find_bursts`). The departure step of a late
-sample may itself fall just inside ℓ (the ± quantum of the rounding) while its return is
-over: that is why a window may start before the first step off. An off step j0 that no
-window explains:
+**Rule.** Only a cluster of off steps (over OFF_MARGIN·ℓ, chained unless a cut lies
+between them: a point no window that fits crosses, which off steps more than 2·MAX_BURST
+apart always have) that holds a step over ℓ is repaired. A window of steps a..a+m (1 ≤ m
+≤ MAX_BURST samples a+1..a+m inside) explains the steps off in it (|r| > OFF_MARGIN·ℓ)
+when its sum is within ℓ and its steps, with its m samples' times put evenly between its
+ends, are each within OFF_MARGIN·ℓ (the angle advanced on time across it; a stale or
+skipped angle did not, whatever the times): its m samples have their stamps off. The
+windows taken, none overlapping, are those that leave the fewest off steps unexplained,
+then the fewest samples out, then the smallest Σ|sum| (`find_bursts`). The departure
+step of a late sample may itself fall just inside ℓ (the ± quantum of the rounding)
+while its return is over: that is why a window may start before the first step off. An
+off step j0 that no window explains:
 
 * more steps may close it (j0 + MAX_BURST beyond the chunk's last step) and the
   position goes on: the decision waits for the next chunk (`Bursts.open_at`);
@@ -54,7 +55,7 @@ MAX_OFF_FRACTION = 0.25  # more steps off than this: no stamp errors, not repair
 # within it: the step check after the repair takes its own ℓ over the whole position
 # (another σ_r), so a step left at the limit here must not be over it there.
 OFF_MARGIN = 0.8
-HOLD_MAX = 1024  # the longest cluster of off steps carried into the next chunk (steps)
+HOLD_MAX = 1024  # the most steps carried into the next chunk from a cluster's last cut
 
 
 @dataclass(frozen=True)
@@ -182,22 +183,49 @@ def find_bursts(steps: Steps, final: bool, start: bool = False) -> Bursts:
         if burst is not None:
             out_bursts.found.append(burst)
         out_bursts.open_at = open_at if open_at is not None else out_bursts.open_at
-    out_bursts.found = _with_a_step_over(out_bursts.found, off, np.abs(r) > steps.limit)
-    return out_bursts if final else _wait_for_cluster(out_bursts, off, n)
+    crossed = _crossed(steps, off)
+    if not final:  # a window across c may end up to MAX_BURST − 1 steps after it: unseen
+        crossed[max(0, n - MAX_BURST + 1) :] = True
+    ids = _clusters(off, crossed)
+    out_bursts.found = _with_a_step_over(out_bursts.found, off, ids, np.abs(r) > steps.limit)
+    return out_bursts if final else _wait_for_cluster(out_bursts, off, ids, crossed, n)
 
 
-def _clusters(off: np.ndarray) -> np.ndarray:
-    """The cluster number of each off step: off steps at most 2·MAX_BURST apart chain
-    (windows of at most MAX_BURST + 1 steps never join two clusters)."""
-    return np.r_[0, np.cumsum(np.diff(off) > 2 * MAX_BURST)].astype(int)
+def _crossed(steps: Steps, off: np.ndarray) -> np.ndarray:
+    """(n + 1,) True at c where a window that fits (sum within ℓ, restamped, holding an
+    off step) holds both steps c − 1 and c: no window crosses the other points (cuts),
+    so the programme's choice before a cut does not depend on the steps after it (every
+    path enters the steps after it in the same state), and each read decides alike."""
+    r, n = steps.r, len(steps.r)
+    crossed = np.zeros(n + 1, dtype=bool)
+    seen: set[tuple[int, int]] = set()
+    for j in (int(x) for x in off):
+        for m in range(1, MAX_BURST + 1):
+            for a in range(max(0, j - m), min(j, n - 1 - m) + 1):
+                if (a, m) not in seen and _sum(r, a, m) <= steps.limit and steps.restamped(a, m):
+                    crossed[a + 1 : a + m + 1] = True
+                seen.add((a, m))
+    return crossed
 
 
-def _with_a_step_over(found: list[Burst], off: np.ndarray, over: np.ndarray) -> list[Burst]:
-    """The bursts whose cluster of off steps holds a step over ℓ (`over`, per step):
-    latency that leaves every step within ℓ is no stamp error the step check refuses,
-    and `turn_rate` keeps it out of the rate; a cluster's choice is the same whatever
-    the read chunks, which a chunk's "any step over ℓ" would not be."""
-    ids = _clusters(off)
+def _clusters(off: np.ndarray, crossed: np.ndarray) -> np.ndarray:
+    """The cluster number of each off step: consecutive off steps chain unless a cut
+    lies between them (`_crossed`; off steps more than 2·MAX_BURST apart always have
+    one: windows of at most MAX_BURST + 1 steps never join them)."""
+    if off.size < 2:
+        return np.zeros(off.size, dtype=int)
+    # a cut c with off[k] < c ≤ off[k+1]: fewer crossed points than candidates
+    counts = np.r_[0, np.cumsum(crossed[1:])]  # crossed points in 1..c
+    inside = counts[off[1:]] - counts[off[:-1]]
+    split = inside < np.diff(off)
+    return np.r_[0, np.cumsum(split)].astype(int)
+
+
+def _with_a_step_over(found: list[Burst], off: np.ndarray, ids: np.ndarray, over: np.ndarray):
+    """The bursts whose cluster of off steps (`ids`, `_clusters`) holds a step over ℓ
+    (`over`, per step): latency that leaves every step within ℓ is no stamp error the
+    step check refuses, and `turn_rate` keeps it out of the rate; a cluster's choice is
+    the same whatever the read chunks, which a chunk's "any step over ℓ" would not be."""
     hard = {int(c) for c, j in zip(ids, off) if over[j]}
     kept = []
     for b in found:
@@ -208,23 +236,32 @@ def _with_a_step_over(found: list[Burst], off: np.ndarray, over: np.ndarray) -> 
     return kept
 
 
-def _wait_for_cluster(found: Bursts, off: np.ndarray, n: int) -> Bursts:
+def _wait_for_cluster(
+    found: Bursts, off: np.ndarray, ids: np.ndarray, crossed: np.ndarray, n: int
+) -> Bursts:
     """`found` with what the next chunk's steps may change left undecided: the last
     MAX_BURST steps (a window holding an off step to come may start there) and the last
-    cluster of off steps when it may go on. Windows hold at most MAX_BURST + 1 steps, so
-    off steps more than 2·MAX_BURST apart never compete: the choice within a cluster (off
-    steps chained at most that far apart) is that of the whole position read at once
-    only when the whole cluster is seen. A cluster longer than HOLD_MAX steps is decided
-    as the chunk's programme chose (memory stays bounded; a chunked read may then
-    repair otherwise than a whole read)."""
+    cluster of off steps when it may go on (`_clusters`: the choice within a cluster is
+    that of the whole position read at once only when the whole cluster is seen). A
+    cluster that would hold more than HOLD_MAX steps is decided up to its last cut
+    (`_crossed`) with at most HOLD_MAX steps after it, whose choice the later steps do
+    not change (h87: before, the chunk's programme decided it as it stood, and chunked
+    reads repaired other samples than a whole read, or refused it). Only a stretch of
+    more than HOLD_MAX steps that no cut divides (stamps off every few samples) is
+    still decided as the chunk's programme chose (memory stays bounded)."""
     at = max(0, n - MAX_BURST)
     k = off.size - 1
     if k >= 0 and int(off[k]) >= n - 1 - 2 * MAX_BURST:
-        while k > 0 and int(off[k] - off[k - 1]) <= 2 * MAX_BURST:
-            k -= 1
-        at = min(at, max(0, int(off[k]) - MAX_BURST))  # the cluster's first window's start
+        first = int(off[np.searchsorted(ids, ids[k])])  # the last cluster's first off step
+        cut = np.flatnonzero(~crossed[: first + 1])  # no window of it starts before a cut
+        at = min(at, int(cut[-1]) if cut.size else 0)
         if n - at > HOLD_MAX:
-            return found
+            # cuts c with n − c ≤ HOLD_MAX, clear of a head and of the chunk's end windows
+            lo, hi = max(n - HOLD_MAX, MAX_BURST + 1), n - 1 - 2 * MAX_BURST
+            cuts = [c for c in range(hi, lo - 1, -1) if not crossed[c]]
+            if not cuts:
+                return found
+            at = cuts[0]
     return Bursts([b for b in found.found if b.first - 1 < at], at)
 
 
