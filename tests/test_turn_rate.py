@@ -1,7 +1,7 @@
 """A turn's rate from its logged angle and time (`strapcal.fit.turn_rate`): the plain
 least-squares slope on clean data, bit for bit; late stamps below the step check's
 limit no longer tilt it (on bib they moved the gyro coefficients by up to 52σ), nor
-the realised rate's ends (`LineEnds`)."""
+the realised rate's ends (`stamp_latency.TurnLine`)."""
 
 from __future__ import annotations
 

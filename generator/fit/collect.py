@@ -18,11 +18,12 @@ from strapcal.fit.channels import ChannelSpec, union_features
 from strapcal.fit.late_stamps import LateStamp, repair_chunk, warnings_text
 from strapcal.fit.spikes import check_spikes
 from strapcal.fit.stamp_chunks import Carry
+from strapcal.fit.stamp_latency import TurnLine
 from strapcal.fit.stamp_limit import StepRef
 from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.fit.temperature_log import TemperatureLog
 from strapcal.fit.temperature_span import check_temperature_span
-from strapcal.fit.turn_rate import LineEnds, realised_rate, turn_line
+from strapcal.fit.turn_rate import realised_rate, turn_line
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
@@ -102,6 +103,7 @@ def _position_pass(
     temps: TemperatureLog | None = None,
     runs: Runs | None = None,
     late: list[tuple[int, LateStamp]] | None = None,
+    line: TurnLine | None = None,
 ) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
     ids = [c.id for c in service.device.channels]
@@ -114,7 +116,7 @@ def _position_pass(
     logged = False
     t_sum = 0.0
     turning = pos
-    ends = LineEnds()  # the realised rate's ends: on the turn's line (`turn_rate`)
+    line = line or TurnLine()  # the realised rate's ends and the stamps' latency
     held: list[tuple[np.ndarray, np.ndarray, np.ndarray | None]] = []
     angle_steps = AngleSteps()  # the logged angle against the logged time
     carry = Carry(samples.chunks(), steps)  # a stamp error across a chunk edge waits
@@ -148,7 +150,7 @@ def _position_pass(
                 kept = np.arange(len(time)) if keep is None else np.flatnonzero(keep)
                 rate, on = turn_line(time[kept], unwrapped[kept], ref.q_psi, ref.q_t)
                 turning = replace(pos, kind="dynamic", rate=rate)
-                ends.add(time, unwrapped, kept[on])
+                line.add(chunk.time, time, unwrapped, kept[on], rate)
         if temps is not None and chunk.temperature is not None:
             temps.add(chunk.temperature)
         T = _temperature(service, pos, chunk) if with_temperature else None
@@ -180,8 +182,7 @@ def _position_pass(
         _add_rotation(service, pos, held, acc)
     mean_r = np.zeros(7) if r_sum is None else r_sum / max(count, 1)
     mean = total / max(count, 1)
-    if ends.last is not None:  # the realised rate between stamps on the line
-        first, last = ends.first, ends.last
+    first, last = (line.first, line.last) if line.last is not None else (first, last)
     return mean, realised_rate(first, last), logged, t_sum / max(count, 1), mean_r
 
 
@@ -244,6 +245,7 @@ def collect(
         series = _Series() if pos.kind == "static" else None
         runs[pos.name] = Runs(skip)
         late: list[tuple[int, LateStamp]] = []  # isolated stamp errors, repaired
+        line = TurnLine()  # a latency beyond the one the σ was shown to hold for: warned
         with np.errstate(all="ignore"):  # a wild value is named below, never warned about
             try:
                 mean, rate, logged, temperature, mean_r = _position_pass(
@@ -257,6 +259,7 @@ def collect(
                     out.logged_temperature,
                     runs[pos.name],
                     late,
+                    line,
                 )
             except StrapcalError as err:
                 if err.file:
@@ -268,6 +271,7 @@ def collect(
         raw.check(samples.quality)
         # accepted, and named in the results (`late_stamps`)
         raw.warnings += warnings_text(samples.quality.source, pos.name, late)
+        raw.warnings += filter(None, [line.warning(samples.quality.source, pos.name)])
         if not (np.isfinite(mean).all() and np.isfinite(mean_r).all() and np.isfinite(temperature)):
             raise StrapcalError(
                 samples.quality.source,

@@ -26,8 +26,6 @@ eleven stamps 1–2 ms late kept nine of them (σ_e 0.15 ms, limit 1.26 ms), its
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 PASSES = 2
@@ -77,28 +75,6 @@ def turn_line(
         keep = now
         rate = about = _ls(t[keep], angle[keep])
     return rate, keep
-
-
-@dataclass
-class LineEnds:
-    """The first and last samples (t s, ψ rad) of a turning position on its chunks' rate
-    lines (`turn_line`): the ends of its realised rate (`collect`), which the canonical
-    formulas divide by. Its first and last logged samples were: a last stamp late by
-    less than the repair's limit (3 quanta; bib, 1 ms mean latency) moved the realised
-    rate by L/T (8e-5 for 1 ms over 12 s) and the canonical gyro β and δ_1 by up to 12σ
-    (h87, `benchmarks/pc_stamps_coverage.py`). On clean data the ends are the first and
-    last samples, as before."""
-
-    first: tuple[float, float] | None = None
-    last: tuple[float, float] | None = None
-
-    def add(self, time: np.ndarray, angle: np.ndarray, on: np.ndarray) -> None:
-        """One chunk's time (s), unwrapped angle (rad) and the indices `on` of its
-        samples on the line."""
-        if on.size:
-            i, j = int(on[0]), int(on[-1])
-            self.first = self.first or (float(time[i]), float(angle[i]))
-            self.last = (float(time[j]), float(angle[j]))
 
 
 def realised_rate(
