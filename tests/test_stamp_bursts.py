@@ -154,3 +154,15 @@ def test_bib_burst_across_a_read_chunk_edge(tmp_path: Path) -> None:
     ref = collect(BIB, clean, specs_from_service(BIB), quiet=True)
     assert got.accumulator.stats().count == ref.accumulator.stats().count - 3
     assert got.realised_rate["D33"] == pytest.approx(ref.realised_rate["D33"], rel=1e-12)
+
+
+def test_a_ramp_of_late_last_stamps_is_one_tail() -> None:
+    """The last four stamps late by a ramp whose steps are off under ℓ, then over it (ℓ
+    ≈ 8 ms here; simulated bib at 3 ms mean latency, run 41's D05: 1, 2, 5, 9 ms at ℓ ≈
+    3 ms): one tail, left out, not a soft cluster apart from a hard one (refused as a
+    jump while clusters were split at every point no window crossed, the tail not
+    counted as crossing)."""
+    t, a = _turn()
+    t[-4:] += np.array([2, 4, 11, 21]) * 1e-3
+    late = _check(t, a)
+    assert [k for k, _ in late] and all(s.tail for _, s in late), late

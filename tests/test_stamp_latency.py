@@ -1,7 +1,7 @@
-"""A turning position's stamps off the rate's line beyond what the printed σ was shown
-to hold for (`strapcal.fit.stamp_latency`): accepted with a warning naming the file,
-the position, the share of its stamps off and their mean lateness; latency inside what
-was shown is not warned about."""
+"""A turning position's stamps off the rate's line beyond the share the printed σ was
+shown to hold for (`strapcal.fit.stamp_latency`): accepted with a warning naming the
+file, the position, the share of its stamps off and their mean lateness; latency inside
+that share is not warned about, however late."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 from strapcal.fit.channels import specs_from_service
 from strapcal.fit.collect import collect
-from strapcal.fit.stamp_latency import SHOWN_LATENESS, SHOWN_SHARE
+from strapcal.fit.stamp_latency import SHOWN_SHARE
 from strapcal.readers import read_data
 from test_stamp_bursts import BIB, _late, _plant
 
@@ -33,14 +33,11 @@ def test_a_fifth_of_a_turns_stamps_one_quantum_late_is_warned(tmp_path: Path) ->
     ), got[0]
 
 
-def test_stamps_later_on_average_than_shown_are_warned(tmp_path: Path) -> None:
-    """Five isolated stamps 40 ms late (repaired, left out): 4 % off, 40 ms on average."""
-    assert SHOWN_LATENESS < 0.04
-    got = _warnings(tmp_path, {k: 40 for k in (10, 30, 50, 70, 90)})
-    assert len(got) == 1 and "5 of 120 time stamps (4.17 %)" in got[0], got
-    assert "40 ms on average" in got[0], got[0]
-
-
-@pytest.mark.parametrize("rows", [{20: 2, 60: 1, 100: 3}, {k: 9 for k in range(5, 120, 10)}])
+@pytest.mark.parametrize(
+    "rows",
+    [{20: 2, 60: 1, 100: 3}, {k: 9 for k in range(5, 120, 10)}, {k: 40 for k in (10, 30, 50)}],
+)
 def test_latency_inside_what_was_shown_is_not_warned(tmp_path: Path, rows) -> None:
+    """A few stamps 1–3 ms late (screened), twelve 9 ms late (10 %, repaired), three
+    40 ms late (repaired): inside the share shown, however late."""
     assert _warnings(tmp_path, rows) == []

@@ -183,7 +183,7 @@ def find_bursts(steps: Steps, final: bool, start: bool = False) -> Bursts:
         if burst is not None:
             out_bursts.found.append(burst)
         out_bursts.open_at = open_at if open_at is not None else out_bursts.open_at
-    crossed = _crossed(steps, off)
+    crossed = _crossed(steps, off, final, start)
     if not final:  # a window across c may end up to MAX_BURST − 1 steps after it: unseen
         crossed[max(0, n - MAX_BURST + 1) :] = True
     ids = _clusters(off, crossed)
@@ -191,13 +191,18 @@ def find_bursts(steps: Steps, final: bool, start: bool = False) -> Bursts:
     return out_bursts if final else _wait_for_cluster(out_bursts, off, ids, crossed, n)
 
 
-def _crossed(steps: Steps, off: np.ndarray) -> np.ndarray:
+def _crossed(steps: Steps, off: np.ndarray, final: bool, start: bool) -> np.ndarray:
     """(n + 1,) True at c where a window that fits (sum within ℓ, restamped, holding an
-    off step) holds both steps c − 1 and c: no window crosses the other points (cuts),
-    so the programme's choice before a cut does not depend on the steps after it (every
-    path enters the steps after it in the same state), and each read decides alike."""
+    off step), a tail (`final`) or a head (`start`) holds both steps c − 1 and c: no
+    choice crosses the other points (cuts), so the programme's choice before a cut does
+    not depend on the steps after it (every path enters the steps after it in the same
+    state), and each read decides alike."""
     r, n = steps.r, len(steps.r)
     crossed = np.zeros(n + 1, dtype=bool)
+    if final and off.size and int(off[-1]) + MAX_BURST > n - 1:  # a tail from j0 on
+        crossed[int(off[np.searchsorted(off, n - MAX_BURST)]) + 1 :] = True
+    if start and off.size and int(off[0]) < MAX_BURST:  # a head: samples 0..k < MAX_BURST
+        crossed[1:MAX_BURST] = True
     seen: set[tuple[int, int]] = set()
     for j in (int(x) for x in off):
         for m in range(1, MAX_BURST + 1):

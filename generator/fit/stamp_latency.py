@@ -5,7 +5,7 @@ The PC stamp latency of a table log reaches the fit only through the turn's rate
 the samples left out: stamps off the rate's line (`turn_rate`) stay out of the slope,
 bursts over the step limit are repaired and left out of the fit (`late_stamps`), and
 the realised rate's ends are stamps on the line (`TurnLine.first`, `last`). Shown on
-simulated bib, 100 runs (40 at 5 ms) of the varied truth with stand errors drawn, late
+simulated bib, 98–100 runs (40 at 5 ms) of the varied truth with stand errors drawn, late
 events on 2 % of the samples, bursts of up to 4, 1/3/5 ms mean latency
 (`benchmarks/pc_stamps_coverage.py`, h87): every parameter of both methods inside the
 χ² band of spread/σ, |bias|/σ and the U coverage floor, the same runs on time moved by
@@ -13,11 +13,13 @@ at most 0.04σ (regression) and 0σ (canonical). Beyond that, not shown.
 
 **Rule.** Per turning position: the share of its samples whose stamps are off the
 rate's line (repaired or screened out), and their mean lateness |e| (e the logged time
-less the line's time at the logged angle, about the on-line stamps' median). Where
-the share passes SHOWN_SHARE or the mean lateness SHOWN_LATENESS (the largest of any
-position of those runs), the run is accepted with a warning naming the file, the
-position and both figures: its σ is not shown to cover it. The shipped examples (on
-time) have no stamp off the line.
+less the line's time at the logged angle, about the on-line stamps' median). Where the
+share passes SHOWN_SHARE (the largest of any position of those runs), the run is
+accepted with a warning naming the file, the position and both figures: its σ is not
+shown to cover it. The lateness is named, not tested: a stamp later than the repair's
+limit is repaired and left out, one under it is screened out of the rate, so how late
+does not reach the σ (one stamp 50 ms late costs a sample); how many does (the screen's
+median and the samples left). The shipped examples (on time) have no stamp off the line.
 """
 
 from __future__ import annotations
@@ -26,12 +28,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-# The largest of the 3 × 40 × 64 turning positions of the first 40 runs at 1, 3 and 5 ms
-# (18.3 % of the stamps off, at 5 ms; 23.0 ms mean lateness, at 5 ms; 1 / 3 / 5 ms
-# positions: 13.3 / 15.8 / 18.3 % and 6.0 / 14.3 / 23.0 ms at most, 2.9 / 4.0 / 4.3 % on
-# average), rounded up.
+# The largest share of the 3 × 40 × 64 turning positions of the first 40 runs at 1, 3
+# and 5 ms (13.3 / 15.8 / 18.3 % at most, 2.9 / 4.0 / 4.3 % on average; their mean
+# lateness at most 6.0 / 14.3 / 23.0 ms), rounded up.
 SHOWN_SHARE = 0.185  # of a turning position's samples off the rate's line
-SHOWN_LATENESS = 0.023  # s, the mean lateness of one position's stamps off the line
 
 
 @dataclass
@@ -77,13 +77,13 @@ class TurnLine:
         if not self.off or not self.samples:
             return None
         share, mean = self.off / self.samples, self.lateness / self.off
-        if share <= SHOWN_SHARE and mean <= SHOWN_LATENESS:
+        if share <= SHOWN_SHARE:
             return None
         return (
             f"{source}: position {position}: {self.off} of {self.samples} time stamps "
             f"({100 * share:.3g} %) are off the table angle's line, {1e3 * mean:.3g} ms on "
             f"average: the printed σ was shown to hold for PC stamp latency up to "
-            f"{100 * SHOWN_SHARE:g} % of a turn's stamps off, {1e3 * SHOWN_LATENESS:g} ms on "
-            f"average (benchmarks/pc_stamps_coverage.py); beyond that it is not shown to "
+            f"{100 * SHOWN_SHARE:g} % of a turn's stamps off (benchmarks/pc_stamps_coverage"
+            f".py); beyond that it is not shown to "
             f"cover (a busy logging PC: log the table's own time stamps?)"
         )
