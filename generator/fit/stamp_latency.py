@@ -5,7 +5,7 @@ The PC stamp latency of a table log reaches the fit only through the turn's rate
 the samples left out: stamps off the rate's line (`turn_rate`) stay out of the slope,
 bursts over the step limit are repaired and left out of the fit (`late_stamps`), and
 the realised rate's ends are stamps on the line (`TurnLine.first`, `last`). Shown on
-simulated bib, 98–100 runs (40 at 5 ms) of the varied truth with stand errors drawn, late
+simulated bib, 100 runs (40 at 5 ms) of the varied truth with stand errors drawn, late
 events on 2 % of the samples, bursts of up to 4, 1/3/5 ms mean latency
 (`benchmarks/pc_stamps_coverage.py`, h87): every parameter of both methods inside the
 χ² band of spread/σ, |bias|/σ and the U coverage floor, the same runs on time moved by
