@@ -18,11 +18,12 @@ from strapcal.fit.channels import ChannelSpec, union_features
 from strapcal.fit.late_stamps import LateStamp, repair_chunk, warnings_text
 from strapcal.fit.spikes import check_spikes
 from strapcal.fit.stamp_chunks import Carry
+from strapcal.fit.stamp_latency import TurnLine
 from strapcal.fit.stamp_limit import StepRef
 from strapcal.fit.stuck import Runs, check_stuck, field_limits
 from strapcal.fit.temperature_log import TemperatureLog
 from strapcal.fit.temperature_span import check_temperature_span
-from strapcal.fit.turn_rate import turn_rate
+from strapcal.fit.turn_rate import realised_rate, turn_line
 from strapcal.model.kinematics import input_vectors
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData
@@ -78,14 +79,6 @@ def _max_temperature(service: ServiceFile) -> float:
     return max(temps or [300.0])
 
 
-def _realised_rate(
-    first: tuple[float, float] | None, last: tuple[float, float] | None
-) -> float | None:
-    if first is None or last is None or last[0] <= first[0]:
-        return None
-    return (last[1] - first[1]) / (last[0] - first[0])
-
-
 def _temperature(service: ServiceFile, pos: Position, chunk: SampleChunk) -> np.ndarray:
     """T (K) of each sample: logged in the data, else the plan's set temperature."""
     if chunk.temperature is not None:
@@ -110,6 +103,7 @@ def _position_pass(
     temps: TemperatureLog | None = None,
     runs: Runs | None = None,
     late: list[tuple[int, LateStamp]] | None = None,
+    line: TurnLine | None = None,
 ) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
     ids = [c.id for c in service.device.channels]
@@ -122,6 +116,7 @@ def _position_pass(
     logged = False
     t_sum = 0.0
     turning = pos
+    line = line or TurnLine()  # the realised rate's ends and the stamps' latency
     held: list[tuple[np.ndarray, np.ndarray, np.ndarray | None]] = []
     angle_steps = AngleSteps()  # the logged angle against the logged time
     carry = Carry(samples.chunks(), steps)  # a stamp error across a chunk edge waits
@@ -152,9 +147,10 @@ def _position_pass(
             if pos.kind != "static":
                 angle_steps.add(time, unwrapped)
             if pos.kind != "static" and len(chunk) > 1:
-                at = slice(None) if keep is None else keep
-                rate = turn_rate(time[at], unwrapped[at], ref.q_psi, ref.q_t)
+                kept = np.arange(len(time)) if keep is None else np.flatnonzero(keep)
+                rate, on = turn_line(time[kept], unwrapped[kept], ref.q_psi, ref.q_t)
                 turning = replace(pos, kind="dynamic", rate=rate)
+                line.add(chunk.time, time, unwrapped, kept[on], rate)
         if temps is not None and chunk.temperature is not None:
             temps.add(chunk.temperature)
         T = _temperature(service, pos, chunk) if with_temperature else None
@@ -186,7 +182,8 @@ def _position_pass(
         _add_rotation(service, pos, held, acc)
     mean_r = np.zeros(7) if r_sum is None else r_sum / max(count, 1)
     mean = total / max(count, 1)
-    return mean, _realised_rate(first, last), logged, t_sum / max(count, 1), mean_r
+    first, last = (line.first, line.last) if line.last is not None else (first, last)
+    return mean, realised_rate(first, last), logged, t_sum / max(count, 1), mean_r
 
 
 def _add_rotation(
@@ -248,6 +245,7 @@ def collect(
         series = _Series() if pos.kind == "static" else None
         runs[pos.name] = Runs(skip)
         late: list[tuple[int, LateStamp]] = []  # isolated stamp errors, repaired
+        line = TurnLine()  # a latency beyond the one the σ was shown to hold for: warned
         with np.errstate(all="ignore"):  # a wild value is named below, never warned about
             try:
                 mean, rate, logged, temperature, mean_r = _position_pass(
@@ -261,6 +259,7 @@ def collect(
                     out.logged_temperature,
                     runs[pos.name],
                     late,
+                    line,
                 )
             except StrapcalError as err:
                 if err.file:
@@ -272,6 +271,7 @@ def collect(
         raw.check(samples.quality)
         # accepted, and named in the results (`late_stamps`)
         raw.warnings += warnings_text(samples.quality.source, pos.name, late)
+        raw.warnings += filter(None, [line.warning(samples.quality.source, pos.name)])
         if not (np.isfinite(mean).all() and np.isfinite(mean_r).all() and np.isfinite(temperature)):
             raise StrapcalError(
                 samples.quality.source,
