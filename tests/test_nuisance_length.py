@@ -155,14 +155,21 @@ def test_the_joint_sigma_follows_the_length_groups(mems6_run, monkeypatch) -> No
             exact = np.diag((gain * v_all) @ gain.T)
             printed = np.diag(f.correlated_covariance)
             if grouped:
-                assert f.bias_parts is not None and f.offset_shares is not None
+                assert f.bias_parts is not None
                 total = sum(C for C, _ in f.bias_parts)
                 np.testing.assert_allclose(total, f.correlated_covariance, rtol=1e-9, atol=0)
                 recs = groups[c.id]
-                assert [g.shortest for g in recs] == [8.0, 24.0, 30.0]
-                # the accelerometers' groups are well determined (ν ≈ 10–20); the gyros'
-                # 8 s turns much less so (their stand misfit dominates: ν ≈ 0.1–3)
-                assert recs[0].sigma > recs[-1].sigma or not accel[k], (c.id, recs)
+                # a channel pooled to one group keeps the one σ (no offset shares)
+                assert (f.offset_shares is None) == (recs == ()), (c.id, recs)
+                # the plan's 8 s, 24 s and 30 s groups, or fewer where the joint design
+                # cannot tell a group's variance (strapcal.analysis.bias_pooling)
+                assert {g.shortest for g in recs} <= {8.0, 24.0, 30.0}, (c.id, recs)
+                # the accelerometers' groups are well determined (ν ≈ 10–20): the 8 s
+                # turns keep their own, larger variance; the gyros' 8 s turns much less
+                # so (their stand misfit dominates: ν ≈ 0.1–3)
+                if accel[k]:
+                    assert recs[0].shortest == 8.0 and recs[0].sigma > recs[-1].sigma, recs
+                print(c.id, [(g.shortest, g.longest, round(g.dof, 2)) for g in recs])
             else:
                 assert f.bias_parts is None and f.offset_shares is None and groups[c.id] == ()
             r.append(printed / exact)

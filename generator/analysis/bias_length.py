@@ -49,6 +49,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from strapcal import results as R
+from strapcal.analysis.bias_pooling import merge, pooled_groups
 from strapcal.analysis.bias_projection import static_model
 from strapcal.fit.accumulate import Accumulator
 
@@ -83,16 +84,7 @@ def length_groups(lengths: np.ndarray) -> np.ndarray | None:
         else:
             groups.append([int(i)])
     while len(groups) > 1 and min(len(g) for g in groups) < MIN_GROUP:
-        j = min(range(len(groups)), key=lambda k: len(groups[k]))
-        centre = [float(np.mean(np.log(lengths[g]))) for g in groups]
-        if j == 0:
-            other = 1
-        elif j == len(groups) - 1:
-            other = j - 1
-        else:
-            other = min((j - 1, j + 1), key=lambda k: abs(centre[k] - centre[j]))
-        groups[min(j, other)] = sorted(groups[j] + groups[other], key=lambda i: lengths[i])
-        del groups[max(j, other)]
+        merge(groups, min(range(len(groups)), key=lambda k: len(groups[k])), lengths)
     if len(groups) < 2:
         return None
     out = np.empty(len(lengths), dtype=int)
@@ -110,6 +102,7 @@ def grouped_variances(
     rbar: np.ndarray,
     sample_rate: float,
     fixed: np.ndarray | None = None,
+    pool: bool = False,
 ) -> LengthGroups | None:
     """The LengthGroups of the mean residuals `rbar` (reading units) of the fit's
     rows `index` into every position's mean features `means` (Q, F, SI) and sample
@@ -117,7 +110,9 @@ def grouped_variances(
     quantisation and the stand leave in those means (reading units²), `sample_rate`
     Hz; `fixed` (R, E) patterns in `rbar` of unknown constants (the stand offsets a
     joint fit estimates, strapcal.analysis.nuisance_length), fitted away with the
-    coefficients. None where the plan has one length group (module doc)."""
+    coefficients; `pool` groups the design cannot determine join their neighbours
+    (strapcal.analysis.bias_pooling). None where the plan has one length group
+    (module doc), or one is left after pooling."""
     lengths = np.asarray(counts, dtype=float) / sample_rate
     group = length_groups(lengths)
     if group is None:
@@ -139,6 +134,12 @@ def grouped_variances(
     L = np.linalg.cholesky(cov + 1e-12 * np.trace(cov) / len(cov) * np.eye(len(cov)))
     K = np.linalg.solve(L, basis.T @ M)  # whitened: C = I + Σ_j s_j²·K_j·K_jᵀ
     y = np.linalg.solve(L, basis.T @ rbar)
+    if pool:  # the level of every position together: the one-group REML
+        level = float(_scoring(K, y, np.zeros(len(group), dtype=int), 1)[0][0])
+        pooled = pooled_groups(K, group, lengths, level)
+        if pooled is None:
+            return None
+        group = pooled
     J = int(group.max()) + 1
     s2, info = _scoring(K, y, group, J)
     var = np.linalg.pinv(info).diagonal()

@@ -13,6 +13,11 @@ the joint design:
   estimated common offsets' patterns Q_E (unknown constants of the joint model, as
   `StaticModel.fixed` has them for the one σ); O = white ⊕ quantisation ⊕ the stand at
   its prior over every position (`nuisance_bias.joint_static_model`);
+* a group the joint design cannot determine to within `bias_pooling.POOL_REL_SD`
+  relative σ at the level of all positions together joins its neighbour in length
+  (strapcal.analysis.bias_pooling): bdus-d's 3 s and 6 s turns with the bias at its
+  datasheet figure had relative σ 4–25, ŝ² at 0 in half the runs and 9–15× the truth
+  on average in the rest, and their positive part made the gyro σ conservative;
 * the datasheet a floor per group, ⊕ q² (`bias_length.group_shares`); the GLS keeps
   its weights (the one-σ prior: its estimates as before) and its covariances are
   taken under the groups' variances (the sandwich on the linear K̂, GUM 5.1.2:
@@ -69,7 +74,7 @@ def joint_length_shares(
     model = joint_static_model(src, i, every, E, fit.quantisation)
     fixed = src.q[i * P : (i + 1) * P][:, list(E)]
     found = grouped_variances(
-        sums.xbar, sums.counts, np.arange(P), sums.inv, model.other, rbar, sample_rate, fixed
+        sums.xbar, sums.counts, np.arange(P), sums.inv, model.other, rbar, sample_rate, fixed, True
     )
     if found is None:
         return None
