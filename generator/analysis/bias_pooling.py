@@ -48,7 +48,8 @@ def fisher(K: np.ndarray, group: np.ndarray, s2: np.ndarray) -> np.ndarray:
 
 def relative_sd(K: np.ndarray, group: np.ndarray, level: float) -> np.ndarray:
     """Per group √(F⁻¹)_jj / s̄² with F at s_j² = `level` for every group (module doc);
-    inf where `level` is 0 or the group is not determined at all."""
+    inf where `level` is 0, ≫ 1 where the design does not see a group at all (F's
+    eigenvalues floored at _EIG_FLOOR of the largest)."""
     J = int(group.max()) + 1
     if level <= 0.0:
         return np.full(J, np.inf)
