@@ -81,7 +81,7 @@ def pooled_groups(
     0), `K` the whitened design, `lengths` (s) of the columns' positions, `level` the
     one-group REML s̄²; None where one group is left."""
     J = int(group.max()) + 1
-    groups = [list(np.flatnonzero(group == j)) for j in range(J)]
+    groups = [[int(i) for i in np.flatnonzero(group == j)] for j in range(J)]
     current = group
     while len(groups) > 1:
         rel = relative_sd(K, current, level)
