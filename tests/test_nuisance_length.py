@@ -169,7 +169,6 @@ def test_the_joint_sigma_follows_the_length_groups(mems6_run, monkeypatch) -> No
                 # so (their stand misfit dominates: ν ≈ 0.1–3)
                 if accel[k]:
                     assert recs[0].shortest == 8.0 and recs[0].sigma > recs[-1].sigma, recs
-                print(c.id, [(g.shortest, g.longest, round(g.dof, 2)) for g in recs])
             else:
                 assert f.bias_parts is None and f.offset_shares is None and groups[c.id] == ()
             r.append(printed / exact)
