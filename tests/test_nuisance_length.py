@@ -192,8 +192,10 @@ def test_the_groups_reach_the_results_file(mems6_run, tmp_path: Path) -> None:  
     write_results(res, path)
     back = load_results(path)
     assert res.stand_estimate is not None
-    for f in back.fits:
+    for f, mine in zip(back.fits, res.fits):
         if f.kind in ("accelerometer", "gyro"):
+            assert f.bias_length_groups == mine.bias_length_groups, f.channel
+        if f.kind == "accelerometer":  # determined: kept apart (the gyros' 8 s pool, bias_pooling)
             assert f.bias_length_groups is not None and len(f.bias_length_groups) == 3
 
 

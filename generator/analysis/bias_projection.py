@@ -189,9 +189,11 @@ def bias_from_data(
 
     keep = static.copy()
     bias_data = 0.0
+    settled: tuple[float, np.ndarray] | None = None  # before any leave-one-out drop
     for _ in range(5 * (MAX_LEFT_OUT + 1)):
         if keep.sum() <= 1:
-            return 0.0, keep
+            bias_data = 0.0
+            break
         bias_data, sd = fitted(keep)
         new = static & ~dropped & (np.abs(rbar) <= k * sd)
         if not np.array_equal(new, keep):
@@ -200,6 +202,8 @@ def bias_from_data(
         # One fault among S statics raises s² by ≈ r²/S: below k·σ for good when
         # S ≤ k² (24 statics, k = 5). Its externally studentised form, against the σ
         # the others give, is the test (leave-one-out; Cook & Weisberg 1982, §2.2).
+        if not dropped.any():
+            settled = (bias_data, keep)
         if dropped.sum() >= MAX_LEFT_OUT or keep.sum() <= 2:
             break
         worst = int(np.argmax(np.where(keep, np.abs(rbar) / sd, -np.inf)))
@@ -212,6 +216,11 @@ def bias_from_data(
         keep = trial
     else:  # not settled: the estimate of the statics last kept
         bias_data = fitted(keep)[0] if keep.sum() > 1 else 0.0
+    # More statics out than MAX_LEFT_OUT once one was dropped: not a few faults but a
+    # misfit of the whole channel (a missing term), which the σ must keep and the χ²
+    # reports; the statics as the offset rule alone left them.
+    if settled is not None and dropped.any() and int((static & ~keep).sum()) > MAX_LEFT_OUT:
+        return settled
     return bias_data, keep
 
 
