@@ -7,31 +7,11 @@ offset rule alone never flagged it, and the σ of every parameter grew instead."
 
 from __future__ import annotations
 
-import dataclasses
-
 from strapcal.analysis.pipeline import calibrate
 from strapcal.fit.channels import specs_from_service
-from strapcal.readers import ServiceRawData
-from strapcal.readers.samples import PositionSamples
 from strapcal.simulate.inmemory import fixed_degree, simulated_raw
+from test_nuisance_checks import _stepped
 from test_truth_recovery import example, reduced
-
-
-def _stepped(raw: ServiceRawData, channel: int, position: str, size: float) -> ServiceRawData:
-    """`raw` with `size` reading units added to every reading of `channel` at `position`."""
-
-    def chunks(ps: PositionSamples):  # type: ignore[no-untyped-def]
-        for c in ps.chunks():
-            r = c.readings.copy()
-            r[:, channel] += size
-            yield dataclasses.replace(c, readings=r)
-
-    def wrap(ps: PositionSamples) -> PositionSamples:
-        return PositionSamples(ps.position, ps.quality, lambda: chunks(ps))
-
-    return dataclasses.replace(
-        raw, positions=[wrap(p) if p.position == position else p for p in raw.positions]
-    )
 
 
 def test_one_faulty_static_of_24_is_flagged_and_keeps_out_of_the_bias_sigma() -> None:
