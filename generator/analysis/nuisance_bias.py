@@ -33,8 +33,7 @@ from strapcal.analysis.nuisance_gls import Sources
 def _blocks(src: Sources, i: int) -> tuple[slice, int, int]:
     """Channel `i`'s rows of Rz, the number of positions P and of shared (stand) columns."""
     P = src.white[0].shape[0]
-    shared = src.Rz.shape[1] - len(src.white) * P
-    return slice(i * P, (i + 1) * P), P, shared
+    return slice(i * P, (i + 1) * P), P, src.shared
 
 
 def joint_static_model(

@@ -75,9 +75,8 @@ def residual_law_covariance(
     E = list(E)
     law = src
     if bias_sd is not None:
-        C, P = len(src.white), src.white[0].shape[0]
         sd = src.sd.copy()
-        sd[src.Rz.shape[1] - C * P :] = bias_sd
+        sd[src.shared :] = bias_sd
         law = dataclasses.replace(src, sd=sd)
     S = residual_covariance(law, E)
     if not E:
@@ -140,7 +139,7 @@ def joint_checks(
         sigma.append(np.sqrt(np.maximum(np.diag(Vi), 0.0)))
         # the bias columns' map into K₀_i is (XᵀWX)⁻¹·(n_p·x̄_p) (nuisance_maps): its
         # rows span the normal equations' directions
-        bias_k = src.Kz[i][:, src.Rz.shape[1] - (C - i) * P : src.Rz.shape[1] - (C - i - 1) * P]
+        bias_k = src.Kz[i][:, src.shared + i * P : src.shared + (i + 1) * P]
         found.append(adequacy(residuals[rows], Vi, bias_k.T))
     return JointChecks(sigma, found)
 

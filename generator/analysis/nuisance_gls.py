@@ -49,6 +49,11 @@ class Sources:
     q: np.ndarray
     g: list[np.ndarray]
 
+    @property
+    def shared(self) -> int:
+        """The number of stand columns of Rz: each channel's P bias columns follow."""
+        return self.Rz.shape[1] - len(self.white) * self.white[0].shape[0]
+
 
 def sources(
     maps: Sequence[ChannelMaps],
@@ -106,9 +111,8 @@ def residual_covariance(src: Sources, fixed: Sequence[int]) -> np.ndarray:
     The biases are each channel's own (block-diagonal), so they are added by block."""
     sd = src.sd.copy()
     sd[list(fixed)] = 0.0
-    C = len(src.white)
     P = src.white[0].shape[0]
-    shared = src.Rz.shape[1] - C * P
+    shared = src.shared
     A = src.Rz[:, :shared] * sd[:shared]
     blocks = []
     for i, W in enumerate(src.white):
@@ -172,7 +176,7 @@ def joint_fit(
     sd = src.sd.copy()
     sd[E] = 0.0
     P = src.white[0].shape[0]
-    shared = src.Rz.shape[1] - len(src.white) * P  # stand columns first, then the biases
+    shared = src.shared  # stand columns first, then the biases
     law = sd.copy()  # the σ the errors have (the covariances'); sd weighs the GLS
     if bias_sd is not None:
         law[shared:] = bias_sd

@@ -89,9 +89,8 @@ def bias_law(src: Sources, lengths: Mapping[int, LengthShares]) -> np.ndarray:
     """(C·P,) the σ of every channel's position offsets the joint covariance is taken
     under (module doc): the length groups' √share for the channels (index) in
     `lengths`, the GLS prior of `src` (the one σ) for the rest (reading units)."""
-    C = len(src.white)
     P = src.white[0].shape[0]
-    law = src.sd[src.Rz.shape[1] - C * P :].copy()
+    law = src.sd[src.shared :].copy()
     for n, found in lengths.items():
         law[n * P : (n + 1) * P] = np.sqrt(found.shares)
     return law

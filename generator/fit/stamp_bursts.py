@@ -250,7 +250,7 @@ def _wait_for_cluster(
     that of the whole position read at once only when the whole cluster is seen). A
     cluster that would hold more than HOLD_MAX steps is decided up to its last cut
     (`_crossed`) with at most HOLD_MAX steps after it, whose choice the later steps do
-    not change (h87: before, the chunk's programme decided it as it stood, and chunked
+    not change (before this rule, the chunk's programme decided it as it stood, and chunked
     reads repaired other samples than a whole read, or refused it). Only a stretch of
     more than HOLD_MAX steps that no cut divides (stamps off every few samples) is
     still decided as the chunk's programme chose (memory stays bounded)."""

@@ -7,7 +7,7 @@ bursts over the step limit are repaired and left out of the fit (`late_stamps`),
 the realised rate's ends are stamps on the line (`TurnLine.first`, `last`). Shown on
 simulated bib, 100 runs (40 at 5 ms) of the varied truth with stand errors drawn, late
 events on 2 % of the samples, bursts of up to 4, 1/3/5 ms mean latency
-(`benchmarks/pc_stamps_coverage.py`, h87): every parameter of both methods inside the
+(`benchmarks/pc_stamps_coverage.py`): every parameter of both methods inside the
 χ² band of spread/σ, |bias|/σ and the U coverage floor, the same runs on time moved by
 at most 0.04σ (regression) and 0σ (canonical). Beyond that, not shown.
 
@@ -42,8 +42,8 @@ class TurnLine:
     doc (samples, samples off the line, the sum of their lateness in s). The realised
     rate's ends were the first and last logged samples: a last stamp late by less than
     the repair's limit (3 quanta; bib, 1 ms mean latency) moved it by L/T (8e-5 for 1 ms
-    over 12 s) and the canonical gyro β and δ_1 by up to 12σ (h87,
-    `benchmarks/pc_stamps_coverage.py`). On clean data the ends are the first and last
+    over 12 s) and the canonical gyro β and δ_1 by up to 12σ
+    (`benchmarks/pc_stamps_coverage.py`). On clean data the ends are the first and last
     samples, as before."""
 
     first: tuple[float, float] | None = None

@@ -15,8 +15,8 @@ samples). Clean data (every stamp within its rounding) lose no sample, so their 
 is the plain least-squares slope, bit for bit; a symmetric jitter loses samples on both
 sides alike (no bias).
 
-**The first residuals** are taken about a robust rate, not the least-squares slope
-(h87): the median of the slopes between the samples i and i + n/2 (each from two
+**The first residuals** are taken about a robust rate, not the least-squares slope:
+the median of the slopes between the samples i and i + n/2 (each from two
 stamps only, so a late stamp spoils a few of them; the median takes none). About the
 tilted least-squares slope, e carries a trend of (δω/ω)·T/2 that swells σ_e: on
 simulated bib at 1 ms mean latency (`benchmarks/pc_stamps_coverage.py`), a turn with
