@@ -35,6 +35,7 @@ ENVIRONMENT = {
 EN = "dcc:content[@lang='en']"  # every DCC here carries English (bib: ru, then en)
 GROUP = ("shortest", "longest", "positions", "sigma", "sigma-data", "dof")
 _DECLARATION = re.compile(r"^nominal (\S+), tolerance on \|value − nominal\| (\S+)(?: |$)")
+_DECLARATION_RU = re.compile(r"^номинал (\S+), допуск на \|значение − номинал\| (\S+)(?: |$)")
 EXAMPLE_NAMES = sorted(p.name for p in EXAMPLES.iterdir() if (p / "results.xml").is_file())
 
 
@@ -94,6 +95,11 @@ def _parameter(res, p, numbers: Numbers, rule: str) -> None:
     nominal, tolerance = _DECLARATION.match(text).groups()
     assert float(nominal) == float(p.get("nominal"))
     assert float(tolerance) == float(p.get("tolerance"))
+    # the Russian text: the same digits with the decimal comma (GOST 8.417)
+    ru = q.findtext(".//dcc:declaration/dcc:content[@lang='ru']", namespaces=NS)
+    ru_nominal, ru_tolerance = _DECLARATION_RU.match(ru).groups()
+    assert "." not in ru_nominal + ru_tolerance, ru
+    assert (ru_nominal.replace(",", "."), ru_tolerance.replace(",", ".")) == (nominal, tolerance)
     # the decision rule written out (ILAC-G8 4.2.1 simple / 4.2.2 guarded, w = U)
     d, U, T = abs(float(p.get("value")) - float(nominal)), k * sigma, float(tolerance)
     if rule == "guarded":

@@ -19,7 +19,7 @@ DCC_WORDS: dict[str, tuple[str, str]] = {
     "dcc-coverage": (
         "U = k·u, k = 2 or t_95.45(ν_eff) (GUM G.4, EA-4/02 M:2022 Annex E), per result; "
         "coverage probability 95.45 %",
-        "U = k·u, k = 2 или t_95.45(ν_eff) (GUM, G.4; EA-4/02 M:2022, приложение E), для "
+        "U = k·u, k = 2 или t_95,45(ν_eff) (GUM, G.4; EA-4/02 M:2022, приложение E), для "
         "каждого результата; вероятность охвата 95,45 %",
     ),
     "dcc-reference": (

@@ -19,6 +19,7 @@ from strapcal.render import i18n
 from strapcal.render.dcc.element import el
 from strapcal.render.dcc.length_groups import languages
 from strapcal.results import Results
+from strapcal.results.write import format_float
 
 # a text in one language: (lang) -> str
 Phrase = Callable[[str], str]
@@ -46,16 +47,29 @@ def given(parent: etree._Element, tag: str, text: str) -> etree._Element:
 
 def word(key: str, **fields: object) -> Phrase:
     """The i18n word `key` as a phrase, its `{field}`s filled (a field `unit` holding a
-    results-file SI unit is written in the phrase's language: `unit_text`)."""
+    results-file SI unit is written in the phrase's language: `unit_text`; a float as the
+    results file writes it, with the language's decimal sign: `number_text`)."""
+
+    def fill(k: str, v: object, lang: str) -> object:
+        if k == "unit":
+            return unit_text(str(v), lang)
+        return number_text(v, lang) if isinstance(v, float) else v
 
     def phrase(lang: str) -> str:
         text = i18n.word(key, lang)
         if not fields:
             return text
-        given = {k: unit_text(str(v), lang) if k == "unit" else v for k, v in fields.items()}
+        given = {k: fill(k, v, lang) for k, v in fields.items()}
         return text.format(**given).rstrip()  # a dimensionless unit leaves a space
 
     return phrase
+
+
+def number_text(x: float, lang: str) -> str:
+    """`x` in a text of `lang`: the results file's digits (`format_float`, read back
+    bit-exact), a decimal comma in Russian as the protocol prints it (GOST 8.417)."""
+    text = format_float(x)
+    return text.replace(".", ",") if lang == "ru" else text
 
 
 def unit_text(unit: str, lang: str) -> str:

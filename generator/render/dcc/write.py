@@ -236,8 +236,8 @@ def dcc_tree(r: Results) -> etree._ElementTree:
             say(md, "name", langs, word("verdict"))
             tolerance = word(
                 "dcc-tolerance",
-                nominal=format_float(p.nominal),
-                tolerance=format_float(p.tolerance),
+                nominal=float(p.nominal),
+                tolerance=float(p.tolerance),
                 unit=p.unit,
             )
             say(md, "declaration", langs, tolerance)
