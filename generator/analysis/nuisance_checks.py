@@ -29,9 +29,10 @@ the GLS prior otherwise). With Σ_law = Σ this is Σ − Q_E(Q_EᵀΣ⁺Q_E)⁻
   depend on where its cut fell in them. ν_i = P − F as on the main path, less any
   direction the estimated offsets E take from this channel alone (W singular there:
   a one-channel device; W⁺ drops eigenvalues below RCOND of the largest, on the
-  unit-diagonal scaling). The offsets' dof is shared by the channels that determine
-  them, so a per-channel T keeps all of its P − F; the channels' T are correlated
-  through ĉ_E and are not summed. A per-channel statistic keeps the results file's
+  unit-diagonal scaling: strapcal.analysis.adequacy, the main path's test too). The
+  offsets' dof is shared by the channels that determine them, so a per-channel T
+  keeps all of its P − F; the channels' T are correlated through ĉ_E and are not
+  summed. A per-channel statistic keeps the results file's
   per-channel verdict and names the channel whose model lacks a term (a whole-fit
   rᵀV⁺r at Σ(P − F_i) − |E| would not).
 """
@@ -43,9 +44,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-
-# chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (as analysis.uncertainty)
-from scipy.special import chdtrc
+from strapcal.analysis.adequacy import adequacy
 from strapcal.analysis.nuisance_gls import Sources, residual_covariance
 from strapcal.analysis.plan_design import PlanDesign
 from strapcal.analysis.within_position import within_position_var
@@ -53,8 +52,6 @@ from strapcal.fit.channels import ChannelFit
 from strapcal.fit.position_flags import PositionResidual, reflag
 from strapcal.service import ServiceFile
 from strapcal.service.features import parse_feature
-
-RCOND = 1e-10  # as nuisance_gls.pseudo_inverse: below this the scaled V is rounding
 
 
 @dataclass(frozen=True)
@@ -86,39 +83,6 @@ def residual_law_covariance(
     SH = S @ Hc.T  # (C·P, E)
     V = S - QE @ SH.T - SH @ QE.T + QE @ (Hc @ SH) @ QE.T
     return 0.5 * (V + V.T)
-
-
-def adequacy(r: np.ndarray, V: np.ndarray, normal: np.ndarray) -> tuple[float, int, float]:
-    """(T, ν, p) of one channel's joint residuals `r` (P,) with covariance `V` (P, P),
-    `normal` (P, F) spanning its normal equations' directions n_p·x̄_p (module doc):
-    in their complement, T = zᵀW⁺z, z = Uᵀr, W = UᵀVU, ν = rank W, p = P(χ²_ν > T);
-    (0, 0, 1) where ν = 0."""
-    U = complement(normal)
-    z, W = U.T @ r, U.T @ V @ U
-    if W.shape[0] == 0:
-        return 0.0, 0, 1.0
-    d = np.sqrt(np.maximum(np.diag(W), 1e-300))
-    lam, Y = np.linalg.eigh(W / np.outer(d, d))
-    keep = lam > RCOND * max(float(lam[-1]), 0.0)
-    dof = int(keep.sum())
-    if dof == 0:
-        return 0.0, 0, 1.0
-    y = Y[:, keep].T @ (z / d)
-    t = float(np.sum(y**2 / lam[keep]))
-    return t, dof, float(chdtrc(dof, t))
-
-
-def complement(normal: np.ndarray) -> np.ndarray:
-    """(P, P − rank) an orthonormal basis of the complement of `normal`'s columns (P, F),
-    each column scaled to unit length first (features of any unit), rank at RCOND."""
-    P = normal.shape[0]
-    if normal.shape[1] == 0:
-        return np.eye(P)
-    norms = np.linalg.norm(normal, axis=0)
-    cols = normal[:, norms > 0] / norms[norms > 0]
-    Q, s, _ = np.linalg.svd(cols, full_matrices=True)
-    rank = int(np.sum(s > RCOND * s[0])) if s.size else 0
-    return Q[:, rank:]
 
 
 def joint_checks(

@@ -23,9 +23,9 @@ instability ⊕ quantisation floor) and the plan:
   except where the plan's positions differ in length: then each length group gets
   its own variance, estimated from every position's mean residual, never below the
   datasheet's (strapcal.analysis.bias_length), and the offset's dof is that estimate's;
-* model adequacy: T = Σ_p r̄_p²/v_p over all positions, v_p the mean residual's
-  predicted variance, against χ² at the plan's P − F degrees of freedom; p < 0.001
-  marks the channel (its σ then holds for the model, not for the device);
+* model adequacy: the mean residuals against the covariance this model predicts for
+  them, χ² at the plan's P − F degrees of freedom (strapcal.analysis.adequacy);
+  p < 0.001 marks the channel (its σ then holds for the model, not for the device);
 * outlier flags against the same v_p and, for the scatter about each position's
   mean, the noise ⊕ what the stand model leaves inside the position
   (`strapcal.fit.position_flags.reflag`, `strapcal.analysis.within_position`).
@@ -39,10 +39,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-
-# chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
-from scipy.special import chdtrc
 from strapcal import results as R
+from strapcal.analysis.adequacy import channel_adequacy
 from strapcal.analysis.bias_length import data_shares
 from strapcal.analysis.bias_projection import bias_from_data, static_model
 from strapcal.analysis.dof import moments_dof, offset_dof, white_dof
@@ -126,7 +124,7 @@ def _combine_one(
     white = fit.noise_sigma if np.isfinite(fit.noise_sigma) else fit.sigma
     base = white**2 / n + fit.quantisation**2 + st.residual_var[k]
     static = np.array([kinds[r.position] == "static" for r in rows])
-    P, F = len(rows), len(feats) - len(fit.fixed)  # estimated coefficients only
+    F = len(feats) - len(fit.fixed)  # estimated coefficients only
     datasheet = spec.position_bias
     # a Gauss–Markov bias: each mean keeps w_p·B² (strapcal.fit.bias_process; None: 1)
     w_all = bias_weights(acc, fit.correlation_samples)
@@ -197,12 +195,16 @@ def _combine_one(
         }
         split = position_bias_parts(acc, cols, inverse, shares, by_length.group)
         parts = tuple((C, float(nu)) for C, nu in zip(split, by_length.dof))
-    dof = P - F
-    if dof > 0:
-        t = float(np.sum(rbar**2 / v))
-        adequacy = (t, dof, float(chdtrc(dof, t)))
-    else:
-        adequacy = (0.0, 0, 1.0)
+    adequacy = channel_adequacy(
+        acc,
+        cols,
+        inverse,
+        [r.position for r in rows],
+        (white, n),
+        (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)]),
+        np.broadcast_to(shares, (len(acc.positions),)),
+        rbar,
+    )
     noise_cov = fit.noise_covariance if fit.noise_covariance is not None else 0.0
     inside = within_position_var(service, design, feats, fit.coefficients, where, fit.fixed)[k]
     flagged = reflag(rows, np.sqrt(v), spec.residual_flag_sigma, inside)
