@@ -21,12 +21,25 @@ exact sd(s²)/σ_b² is 0.75–0.92 against 0.12 for the bias alone
 (benchmarks/bias_variance.py). The common offsets leave almost nothing there.
 
 So M projects out the stand part's leading eigen-directions over the statics:
-M_k = I − V_k·V_kᵀ, k chosen before the residuals are looked at, by the model alone,
-to minimise the predicted relative variance 2·tr((M_k·C₀)²)/tr(M_k·U)² at the
-datasheet's σ_b (C₀ = σ_ds²·U + O). k = 0 (the plain sum of squares) is one of the
-candidates, so a plan with few statics, where each direction projected out costs a
-degree of freedom the estimate needs, keeps the plain form; at most n − 2 of n
-statics are given up.
+M_k = I − V_k·V_kᵀ, k chosen to minimise the predicted relative variance
+2·tr((M_k·C₀)²)/tr(M_k·U)² at the
+σ_b the covariance uses (C₀ = σ²·U + O, σ = max(σ_datasheet, s), `reference`). k = 0
+(the plain sum of squares) is one of the candidates, so a plan with few statics, where
+each direction projected out costs a degree of freedom the estimate needs, keeps the
+plain form; at most n − 2 of n statics are given up.
+
+Why at the σ the estimate gives and not at the datasheet's: the stand part is fixed
+while the bias part grows as σ_b², so the directions worth giving up are fewer the
+larger the bias. Chosen at the datasheet's σ_b under a bias 10× the datasheet, reduced
+bib's A1 gave up 16 of its 24 statics (tr M = 8, ν_s ≈ 7) where A2, A3 kept 23 (ν_s ≈
+21): s² then scatters so much that the adequacy χ² failed (p < 1e-3) in 14 of 60 runs
+and A1's coefficients' mean z² was 1.4–1.9 (benchmarks/bias_bi10.py). k is the fixed
+point reached from the datasheet upwards: k₀ chosen at σ_datasheet, s² taken with it,
+k chosen again at max(σ_datasheet, s), until k repeats. Where s ≤ σ_datasheet at k₀
+(the datasheet figure is what is used) nothing changes. The choice depends on the data
+through s alone (one number); s² is then unbiased for each fixed k only, and its mean
+over runs is measured by benchmarks/bias_bi10.py. A cycle of k's (none settles) takes
+the cycle's largest s².
 
 Where the fit estimates some of the stand's common offsets (strapcal.analysis.nuisance:
 the joint design), their patterns over the statics (`fixed`, columns) are unknown
@@ -45,12 +58,23 @@ import numpy as np
 
 # chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
 from scipy.special import chdtrc
+from strapcal.analysis.spans import complement, complement_basis
 from strapcal.fit.accumulate import Accumulator
 
-RANK_TOL = 1e-9  # singular values below this (columns scaled to unit norm) span nothing
+__all__ = ["StaticModel", "bias_from_data", "complement", "model_from_means", "static_model"]
+
 # At most this many statics are left out by the leave-one-out test (`bias_from_data`):
 # more faults than that are a run to repeat, and their flags say so.
 MAX_LEFT_OUT = 3
+
+
+def reference(datasheet: float, s2: float) -> float:
+    """The σ_b (reading units) the projection is chosen at for an estimate s²: the σ
+    the covariance uses, max(datasheet, √s²) (module doc)."""
+    return max(datasheet, float(np.sqrt(max(s2, 0.0))))
+
+
+Basis = np.ndarray | None  # an orthonormal basis of the fixed patterns' complement
 
 
 @dataclass(frozen=True)
@@ -67,30 +91,29 @@ class StaticModel:
     limit: int
     fixed: np.ndarray | None = None
 
-    def projection(self, keep: np.ndarray, datasheet: float) -> np.ndarray:
-        """M over the statics `keep` (bool, this model's order): the k that
-        minimises the predicted relative variance at σ_b = `datasheet` (module doc),
-        k at most `limit` (the patterns a shift of the row leaves span no more than
-        its coefficients) and n − 2; with `fixed` patterns, inside their complement
-        (M·fixed = 0, n then the complement's dimension)."""
+    def _basis(self, keep: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, Basis]:
+        """(U, O, V, B) over the statics `keep`: U and O in the complement of the
+        `fixed` patterns (basis B; None: no fixed patterns), V the stand part's
+        eigenvectors there, largest first."""
         S = np.ix_(keep, keep)
         U, T, Ot = self.unit[S], self.stand[S], self.other[S]
         B = None if self.fixed is None else complement_basis(self.fixed[keep])
         if B is not None:
-            if B.shape[1] == 0:
-                return np.zeros((int(keep.sum()),) * 2)  # nothing left to estimate from
             U, T, Ot = B.T @ U @ B, B.T @ T @ B, B.T @ Ot @ B
-        n = U.shape[0]
         lam, vec = np.linalg.eigh(T)
-        V = vec[:, np.argsort(lam)[::-1]]
-        C = V.T @ (datasheet**2 * U + Ot) @ V  # C₀ in the eigenbasis
+        return U, Ot, vec[:, np.argsort(lam)[::-1]], B
+
+    def _best(self, U: np.ndarray, Ot: np.ndarray, V: np.ndarray, sigma: float) -> int:
+        """The k that minimises the predicted relative variance of s² at σ_b = `sigma`
+        (module doc), k at most `limit` (the patterns a shift of the row leaves span no
+        more than its coefficients) and n − 2."""
+        C = V.T @ (sigma**2 * U + Ot) @ V  # C₀ in the eigenbasis
         u = np.cumsum(np.diag(V.T @ U @ V))  # tr(P_k·U), P_k = V_k·V_kᵀ
         c2 = np.cumsum(np.sum(C * C, axis=1))  # tr(P_k·C₀²)
         # tr((M_k·C₀)²) = tr(C₀²) − 2·tr(P_k·C₀²) + ‖C₀[:k, :k]‖², all k at once
         inner = np.cumsum(np.cumsum(C * C, axis=0), axis=1).diagonal()
-        top = min(self.limit, n - 2)
         best, best_var = 0, np.inf
-        for k in range(0, max(0, top) + 1):
+        for k in range(0, max(0, min(self.limit, U.shape[0] - 2)) + 1):
             den = float(np.trace(U)) - (u[k - 1] if k else 0.0)
             if den <= 0.0:
                 break
@@ -98,19 +121,49 @@ class StaticModel:
             var = 2.0 * float(square) / den**2  # Var(rᵀMr)/tr(MU)²
             if var < best_var:
                 best, best_var = k, var
-        M = np.eye(n) - V[:, :best] @ V[:, :best].T
+        return best
+
+    @staticmethod
+    def _matrix(V: np.ndarray, B: Basis, k: int) -> np.ndarray:
+        """M_k = I − V_k·V_kᵀ over the statics kept (inside B's span where given)."""
+        M = np.eye(V.shape[0]) - V[:, :k] @ V[:, :k].T
         return M if B is None else B @ M @ B.T
+
+    def projection(self, keep: np.ndarray, sigma: float) -> np.ndarray:
+        """M over the statics `keep` (bool, this model's order) with k chosen at
+        σ_b = `sigma` (reading units; module doc); with `fixed` patterns, inside
+        their complement (M·fixed = 0, n then the complement's dimension)."""
+        U, Ot, V, B = self._basis(keep)
+        if V.shape[0] == 0:
+            return np.zeros((int(keep.sum()),) * 2)  # nothing left to estimate from
+        return self._matrix(V, B, self._best(U, Ot, V, sigma))
 
     def estimate(self, r: np.ndarray, keep: np.ndarray, datasheet: float) -> float:
         """s² (reading units², may be < 0) of the module doc over the statics `keep`,
-        `r` the statics' mean residuals (this model's order)."""
-        M = self.projection(keep, datasheet)
+        `r` the statics' mean residuals (this model's order), k chosen at the σ_b
+        the estimate itself gives (module doc: `reference`)."""
         S = np.ix_(keep, keep)
-        x = r[keep]
-        den = float(np.sum(M * self.unit[S]))
-        if den <= 0.0:
+        x, unit, other = r[keep], self.unit[S], self.other[S]
+        U, Ot, V, B = self._basis(keep)
+        if V.shape[0] == 0:
             return 0.0
-        return (float(x @ M @ x) - float(np.sum(M * self.other[S]))) / den
+
+        def s2(k: int) -> float:
+            M = self._matrix(V, B, k)
+            den = float(np.sum(M * unit))
+            return (float(x @ M @ x) - float(np.sum(M * other))) / den if den > 0.0 else 0.0
+
+        k = self._best(U, Ot, V, datasheet)
+        seen: dict[int, float] = {}
+        while k not in seen:  # the fixed point from the datasheet's σ_b upwards
+            seen[k] = s2(k)
+            k = self._best(U, Ot, V, reference(datasheet, seen[k]))
+        if k != list(seen)[-1]:
+            # a cycle of k's (none settles): the cycle's largest estimate, so the σ
+            # it gives is not the smallest the choice of k could make it
+            cycle = list(seen)[list(seen).index(k) :]
+            return max(seen[j] for j in cycle)
+        return seen[k]
 
     def datasheet_test(self, r: np.ndarray, keep: np.ndarray, datasheet: float) -> float:
         """p-value of rᵀMr under σ_b = `datasheet` (the data exceed it when small):
@@ -126,38 +179,6 @@ class StaticModel:
             return 1.0
         g, dof = square / mean, mean**2 / square
         return float(chdtrc(dof, float(x @ M @ x) / g))
-
-
-def _unit_columns(span: np.ndarray) -> np.ndarray:
-    """`span`'s non-zero columns scaled to unit norm, so a column of small values (the
-    Earth rate's share of a static's features) counts like any other."""
-    norms = np.linalg.norm(span, axis=0)
-    return span[:, norms > 0] / norms[norms > 0]
-
-
-def complement(span: np.ndarray) -> np.ndarray:
-    """(n, n) the orthogonal projection onto the complement of the column span of
-    `span` (n, k), dimensionless; the identity for k = 0 or an all-zero span (each
-    column scaled to unit norm first, `_unit_columns`)."""
-    n = span.shape[0]
-    cols = _unit_columns(span)
-    if cols.shape[1] == 0:
-        return np.eye(n)
-    u, sv, _ = np.linalg.svd(cols, full_matrices=False)
-    basis = u[:, sv > RANK_TOL * sv[0]]
-    return np.eye(n) - basis @ basis.T
-
-
-def complement_basis(span: np.ndarray) -> np.ndarray:
-    """(n, n − r) an orthonormal basis of the complement of the column span of `span`
-    (n, k) of rank r (columns scaled as in `complement`); the identity for r = 0."""
-    n = span.shape[0]
-    cols = _unit_columns(span)
-    if cols.shape[1] == 0:
-        return np.eye(n)
-    u, sv, _ = np.linalg.svd(cols, full_matrices=True)
-    rank = int(np.sum(sv > RANK_TOL * sv[0]))
-    return u[:, rank:]
 
 
 def bias_from_data(

@@ -28,7 +28,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from strapcal.analysis.bias_projection import StaticModel
+from strapcal.analysis.bias_projection import StaticModel, reference
 
 
 def white_dof(counts: np.ndarray) -> float:
@@ -44,7 +44,7 @@ def moments_dof(model: StaticModel, keep: np.ndarray, datasheet: float, s2: floa
     ∞ where s² ≤ 0 (the estimate is not used) or nothing is left to estimate from."""
     if s2 <= 0.0:
         return math.inf
-    M = model.projection(keep, datasheet)
+    M = model.projection(keep, reference(datasheet, s2))  # the M the estimate used
     S = np.ix_(keep, keep)
     U, other = model.unit[S], model.other[S]
     mu = float(np.sum(M * U))  # tr(MU), M and U symmetric
