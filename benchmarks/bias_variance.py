@@ -36,8 +36,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from strapcal.analysis.bias_projection import complement, model_from_means
+from strapcal.analysis.bias_projection import model_from_means
 from strapcal.analysis.plan_design import plan_design, position_sums
+from strapcal.analysis.spans import complement
 from strapcal.analysis.stand_covariance import stand_covariance
 from strapcal.cli.demo import example_file
 from strapcal.fit.channels import specs_from_service

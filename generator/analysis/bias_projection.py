@@ -58,10 +58,8 @@ import numpy as np
 
 # chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
 from scipy.special import chdtrc
-from strapcal.analysis.spans import complement, complement_basis
+from strapcal.analysis.spans import complement_basis
 from strapcal.fit.accumulate import Accumulator
-
-__all__ = ["StaticModel", "bias_from_data", "complement", "model_from_means", "static_model"]
 
 # At most this many statics are left out by the leave-one-out test (`bias_from_data`):
 # more faults than that are a run to repeat, and their flags say so.
@@ -100,6 +98,8 @@ class StaticModel:
         B = None if self.fixed is None else complement_basis(self.fixed[keep])
         if B is not None:
             U, T, Ot = B.T @ U @ B, B.T @ T @ B, B.T @ Ot @ B
+            if B.shape[1] == 0:
+                return U, Ot, np.zeros((0, 0)), B
         lam, vec = np.linalg.eigh(T)
         return U, Ot, vec[:, np.argsort(lam)[::-1]], B
 
@@ -129,6 +129,11 @@ class StaticModel:
         M = np.eye(V.shape[0]) - V[:, :k] @ V[:, :k].T
         return M if B is None else B @ M @ B.T
 
+    def choice(self, keep: np.ndarray, sigma: float) -> int:
+        """The number k of stand directions `projection` gives up at σ_b = `sigma`."""
+        U, Ot, V, _ = self._basis(keep)
+        return self._best(U, Ot, V, sigma) if V.shape[0] else 0
+
     def projection(self, keep: np.ndarray, sigma: float) -> np.ndarray:
         """M over the statics `keep` (bool, this model's order) with k chosen at
         σ_b = `sigma` (reading units; module doc); with `fixed` patterns, inside
@@ -144,20 +149,14 @@ class StaticModel:
         the estimate itself gives (module doc: `reference`)."""
         S = np.ix_(keep, keep)
         x, unit, other = r[keep], self.unit[S], self.other[S]
-        U, Ot, V, B = self._basis(keep)
-        if V.shape[0] == 0:
-            return 0.0
-
-        def s2(k: int) -> float:
-            M = self._matrix(V, B, k)
-            den = float(np.sum(M * unit))
-            return (float(x @ M @ x) - float(np.sum(M * other))) / den if den > 0.0 else 0.0
-
-        k = self._best(U, Ot, V, datasheet)
-        seen: dict[int, float] = {}
+        sigma, seen = datasheet, {}  # k → s² taken with it
+        k = self.choice(keep, sigma)
         while k not in seen:  # the fixed point from the datasheet's σ_b upwards
-            seen[k] = s2(k)
-            k = self._best(U, Ot, V, reference(datasheet, seen[k]))
+            M = self.projection(keep, sigma)
+            den = float(np.sum(M * unit))
+            seen[k] = (float(x @ M @ x) - float(np.sum(M * other))) / den if den > 0.0 else 0.0
+            sigma = reference(datasheet, seen[k])
+            k = self.choice(keep, sigma)
         if k != list(seen)[-1]:
             # a cycle of k's (none settles): the cycle's largest estimate, so the σ
             # it gives is not the smallest the choice of k could make it
