@@ -17,7 +17,7 @@ real pipeline (no joint stand fit). The main path's `combine` is watched:
   of each kind (static/turn) and dwell length (1 where v_p is right);
 * z = (K̂_j − K_j)/σ_j of every coefficient (σ_j from the combined covariance): the
   mean z² over the runs per coefficient, against the χ²_n/n 99 % band of n runs, and
-  the share of |z| > 3.
+  the shares of |z| ≤ 2 and ≤ 3 (the coverage of K by 2σ, 3σ).
 """
 
 from __future__ import annotations
@@ -151,7 +151,7 @@ def main() -> None:
         zk = np.array([d[c][4] for d in done])
         print(
             f"{c}: p<1e-3 {int(np.sum(ps < 1e-3))}/{n}, mean p {ps.mean():.3f}, KS p "
-            f"{kstest(ps, 'uniform').pvalue:.3g}; σ_b data mean {sb.mean():.3g}; "
+            f"{kstest(ps, 'uniform').pvalue:.3g}; σ_b(data)/datasheet mean {sb.mean():.3g}; "
             f"statics left out {nout}; z² all {np.mean(z**2):.3f}"
         )
         groups: dict[tuple[str, int], list[int]] = {}
@@ -165,6 +165,11 @@ def main() -> None:
             )
         )
         ms = np.mean(zk**2, axis=0)
+        print(
+            f"   K coverage over {zk.size} coefficient-runs: |z| ≤ 2: "
+            f"{np.mean(np.abs(zk) <= 2):.3f} (normal 0.954), |z| ≤ 3: "
+            f"{np.mean(np.abs(zk) <= 3):.4f} (normal 0.9973); mean z² {np.mean(zk**2):.3f}"
+        )
         print(
             "   K z² per coefficient: "
             + ", ".join(
