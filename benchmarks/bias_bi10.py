@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 import strapcal.analysis.uncertainty as UN
+from scipy.stats import t as student_t
 from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds
 from strapcal.analysis.pipeline import calibrate
 from strapcal.errors import StrapcalError
@@ -96,6 +97,11 @@ def one_run(sf, truth, specs, sim, seq):  # type: ignore[no-untyped-def]
             convention=sf.stand.gravity_convention,
         )
         zK = (f.coefficients - K) / np.sqrt(np.diag(f.covariance))
+        # U = k·σ, k from ν_eff of the offset part alone (the rest Type B or ν ≈ ∞;
+        # Welch–Satterthwaite, GUM G.4.1): ν_eff = σ⁴ / (σ_b-part² / ν_b)
+        part = np.diag(f.correlated_covariance) if f.correlated_covariance is not None else 0.0
+        nu = np.diag(f.covariance) ** 2 / np.maximum(part**2 / f.bias_dof, 1e-300)
+        kU = student_t.ppf(0.97725, np.minimum(nu, 1e9))
         rbar, sd, where = _SEEN["flag"][j]
         ratio, out_n = _SEEN["bias"][j]
         out[f.channel] = (
@@ -106,6 +112,7 @@ def one_run(sf, truth, specs, sim, seq):  # type: ignore[no-untyped-def]
             zK,
             f.features,
             where,
+            kU,
         )
     return out, ""
 
@@ -165,6 +172,11 @@ def main() -> None:
             )
         )
         ms = np.mean(zk**2, axis=0)
+        ku = np.array([d[c][7] for d in done])
+        print(
+            f"   K coverage by U = k·σ (k from ν_eff, median k {np.median(ku):.2f}): "
+            f"{np.mean(np.abs(zk) <= ku):.3f} (goal 0.954)"
+        )
         print(
             f"   K coverage over {zk.size} coefficient-runs: |z| ≤ 2: "
             f"{np.mean(np.abs(zk) <= 2):.3f} (normal 0.954), |z| ≤ 3: "
