@@ -10,8 +10,9 @@ import dataclasses
 
 import numpy as np
 from scipy.stats import kstest
+from strapcal.analysis.adequacy import adequacy
 from strapcal.analysis.montecarlo.runs import draw_stand_errors, run_seeds
-from strapcal.analysis.nuisance_checks import adequacy, residual_law_covariance
+from strapcal.analysis.nuisance_checks import residual_law_covariance
 from strapcal.analysis.nuisance_gls import (
     Sources,
     joint_fit,

@@ -27,6 +27,7 @@ import numpy as np
 # chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
 from scipy.special import chdtrc
 from strapcal.analysis.bias_projection import static_model
+from strapcal.analysis.spans import complement_basis
 from strapcal.fit.accumulate import Accumulator
 
 RCOND = 1e-10  # as nuisance_gls.pseudo_inverse: below this the scaled V is rounding
@@ -37,7 +38,7 @@ def adequacy(r: np.ndarray, V: np.ndarray, normal: np.ndarray) -> tuple[float, i
     `V` (P, P, reading units²), `normal` (P, F) spanning its normal equations'
     directions n_p·x̄_p (module doc): in their complement, T = zᵀW⁺z, z = Uᵀr,
     W = UᵀVU, ν = rank W, p = P(χ²_ν > T); (0, 0, 1) where ν = 0."""
-    U = complement(normal)
+    U = complement_basis(normal)  # columns at unit norm: features of any unit
     z, W = U.T @ r, U.T @ V @ U
     if W.shape[0] == 0:
         return 0.0, 0, 1.0
@@ -50,19 +51,6 @@ def adequacy(r: np.ndarray, V: np.ndarray, normal: np.ndarray) -> tuple[float, i
     y = Y[:, keep].T @ (z / d)
     t = float(np.sum(y**2 / lam[keep]))
     return t, dof, float(chdtrc(dof, t))
-
-
-def complement(normal: np.ndarray) -> np.ndarray:
-    """(P, P − rank) an orthonormal basis of the complement of `normal`'s columns (P, F),
-    each column scaled to unit length first (features of any unit), rank at RCOND."""
-    P = normal.shape[0]
-    if normal.shape[1] == 0:
-        return np.eye(P)
-    norms = np.linalg.norm(normal, axis=0)
-    cols = normal[:, norms > 0] / norms[norms > 0]
-    Q, s, _ = np.linalg.svd(cols, full_matrices=True)
-    rank = int(np.sum(s > RCOND * s[0])) if s.size else 0
-    return Q[:, rank:]
 
 
 def channel_adequacy(
