@@ -31,7 +31,10 @@ Each s_j² carries ν_j = 2·s_j⁴/Var(ŝ_j²) from the inverse Fisher informat
 The rule. The datasheet's σ_b stays a floor for every group (the larger-of rule of
 strapcal.analysis.uncertainty, now per group). Where the plan has one length group
 (every position within GROUP_RATIO, or too few positions to split) the data cannot
-show a length dependence: no model, today's behaviour. Each group's part of the K
+show a length dependence: no model, today's behaviour. Nor can it where the design
+leaves a group too few residual dimensions against O: such a group joins its
+neighbour in length (strapcal.analysis.bias_pooling, in the main path as in the joint
+fit), and where one group is left the one σ stands. Each group's part of the K
 covariance keeps its own ν_j (∞ where the datasheet floor is used), and a parameter's
 ν_eff combines its parts by Welch–Satterthwaite (GUM G.2b, strapcal.fit.parameter_dof):
 one channel-wide ν (the smallest group's) would give a parameter the statics alone fix
@@ -213,7 +216,10 @@ def data_shares(
     counts = np.array([acc.position(p).count for p in names], dtype=float)
     index = np.array([names.index(p) for p in positions], dtype=int)
     other = static_model(acc, cols, inverse, positions, white, quantisation, stand).other
-    found = grouped_variances(means, counts, index, inverse, other, rbar, sample_rate)
+    # the joint fit's rule (strapcal.analysis.bias_pooling): a group the plan cannot
+    # determine would carry REML's boundary noise (bdus-d's 3 s turns, bias at its
+    # datasheet: ŝ² 0 in half the runs, 11–15× the truth on average)
+    found = grouped_variances(means, counts, index, inverse, other, rbar, sample_rate, pool=True)
     return None if found is None else group_shares(found, datasheet, quantisation)
 
 
