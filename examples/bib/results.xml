@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="fa418d91aa59269096370fe7cdd173b618b263df7ed4d506e0e3462a87bf8f8c">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="d7d67e4c6d13fa0b719a1dbd62e6beb72ef0f9f97f6e82047ebebce033d70cde">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="bcee0bfe7b2a437f594b88e146a4423e55505f41378f07a60aac03d0c298d7a9">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -1451,7 +1451,7 @@
         <physical-parameter name="alpha_z" value="0.9554867550450636" sigma="2.651317809719752e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0014275625419544" noise-sigma="1.006258951575374" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.04939010778460379" bias-instability-data="0.04939010778460378" quantisation-floor="6.027437884510982e-10" adequacy-chi2="25.04103430934247" adequacy-dof="203" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0014275625419544" noise-sigma="1.006258951575374" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.04939010778460379" bias-instability-data="0.04939010778460378" quantisation-floor="6.027437884510982e-10" adequacy-chi2="25.02652750169424" adequacy-dof="203" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1463,13 +1463,13 @@
       </features>
       <coefficients>-0.04654248105124703 0.0024207641539438327 0.0002342049830575755 -0.0005620492597330913 577354.2586947415 -816450.7345724239 30.762591163581956</coefficients>
       <covariance>
-        <row>0.015088268927203241 3.80347866640094e-05 -0.0003353085398499898 -0.00014454010248831728 0.0007665447241485126 0.0009592077464219755 0.0002993032891004088</row>
-        <row>3.80347866640094e-05 0.0003039045077681482 0.0001895603267258643 -1.3686807072595594e-05 5.920484733272511e-05 7.0459722429361e-05 2.159294428512681e-05</row>
-        <row>-0.0003353085398499898 0.0001895603267258643 0.0006021531790013491 -8.233904845169065e-06 4.299741007053831e-05 5.6800195068397814e-05 1.6650212514988017e-05</row>
-        <row>-0.00014454010248831728 -1.3686807072595594e-05 -8.233904845169065e-06 0.0007619716476828753 1.626091777867419e-05 2.028062393219243e-05 1.54868035503042e-05</row>
-        <row>0.0007665447241485126 5.920484733272511e-05 4.299741007053831e-05 1.626091777867419e-05 12.196871988240929 13.731868003998029 4.007690508286282</row>
-        <row>0.0009592077464219755 7.0459722429361e-05 5.6800195068397814e-05 2.028062393219243e-05 13.731868003998029 18.611515504239144 5.030323191838741</row>
-        <row>0.0002993032891004088 2.159294428512681e-05 1.6650212514988017e-05 1.54868035503042e-05 4.007690508286282 5.030323191838741 76.0599179953843</row>
+        <row>0.01509537230507755 3.7969433205230885e-05 -0.00033531302064921943 -0.00014455890021104544 0.0007665447241405125 0.0009592077464193105 0.00029930328909828297</row>
+        <row>3.7969433205230885e-05 0.00030406655607020504 0.0001895507474696905 -1.3690810887791287e-05 5.9206381424516214e-05 7.04597823469386e-05 2.1593004202987433e-05</row>
+        <row>-0.00033531302064921943 0.0001895507474696905 0.0006024341469340921 -8.233547397695586e-06 4.2997469988341934e-05 5.6801729159770825e-05 1.6650272432598034e-05</row>
+        <row>-0.00014455890021104544 -1.3690810887791287e-05 -8.233547397695586e-06 0.0007622576916349987 1.6260977696468646e-05 2.0280683849833598e-05 1.5488337641739964e-05</row>
+        <row>0.0007665447241405125 5.9206381424516214e-05 4.2997469988341934e-05 1.6260977696468646e-05 12.197121787544756 13.73187776054001 4.007700264828264</row>
+        <row>0.0009592077464193105 7.04597823469386e-05 5.6801729159770825e-05 2.0280683849833598e-05 13.73187776054001 18.611765303543148 5.030332948380886</row>
+        <row>0.00029930328909828297 2.1593004202987433e-05 1.6650272432598034e-05 1.5488337641739964e-05 4.007700264828264 5.030332948380886 76.0601677946883</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="1.0013046589107564" rms-held-out="1.002659290356987" identifiable="true"/>
@@ -1689,20 +1689,16 @@
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="4.654411610580644e-08" sigma="1.2283863002757904e-07" unit="rad/s" nominal="0.0" tolerance="2.42406840554768e-05" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="beta" value="1.0000351303695566e-06" sigma="1.877952354337847e-12" unit="rad/s per reading unit" nominal="1e-06" tolerance="1e-08" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="delta_1" value="-2.9547797293284294e-05" sigma="5.22340737795844e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="delta_2" value="3.076367188305998e-05" sigma="8.721546449106464e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="tau" value="-1.2064440296221687e-09" sigma="1.8001123798719584e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="rho" value="-1.8907377291659245e-09" sigma="2.6229434518260244e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="epsilon" value="-1.0958521196853802e-09" sigma="2.5614894894092844e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_x" value="3.767844138824472e-05" sigma="1.068191269246272e-05" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_z" value="0.95528689059194" sigma="5.223381650493838e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="mu" value="4.654411610580644e-08" sigma="1.2286754210947696e-07" unit="rad/s" nominal="0.0" tolerance="2.42406840554768e-05" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="beta" value="1.0000351303695566e-06" sigma="1.878016421489826e-12" unit="rad/s per reading unit" nominal="1e-06" tolerance="1e-08" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="delta_1" value="-2.9547797293284294e-05" sigma="5.223432171701079e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="delta_2" value="3.076367188305998e-05" sigma="8.721560770924017e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="tau" value="-1.2064440296221687e-09" sigma="1.8008076939354588e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="rho" value="-1.8907377291659245e-09" sigma="2.6234055448578097e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="epsilon" value="-1.0958521196853802e-09" sigma="2.5619507112341115e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_x" value="3.767844138824472e-05" sigma="1.0681930233414601e-05" unit="rad" nominal="0.0" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_z" value="0.95528689059194" sigma="5.22340644430193e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
-      <bias-length-groups>
-        <bias-length-group shortest="10.0" longest="12.0" positions="184" sigma="0.0489990879919993" sigma-data="0.0489990879919993" dof="5.362121247156318"/>
-        <bias-length-group shortest="36.0" longest="36.0" positions="26" sigma="0.024240684055476802" sigma-data="0.0" dof="INF"/>
-      </bias-length-groups>
     </channel-fit>
     <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0035521590797203" noise-sigma="0.9983208539675235" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.024240684055476816" bias-instability-data="0.011307768644266525" quantisation-floor="8.251732479683225e-10" adequacy-chi2="17.14962787802537" adequacy-dof="203" adequacy-p="1.0" adequate="true">
       <features>
@@ -1953,7 +1949,7 @@
         <physical-parameter name="alpha_z" value="0.9553600096378989" sigma="2.0588739568970645e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="0.9999586394010573" noise-sigma="0.9941366781700982" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.033339726187391706" bias-instability-data="0.03333972618739169" quantisation-floor="9.72777178532713e-10" adequacy-chi2="20.426142458287366" adequacy-dof="203" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="0.9999586394010573" noise-sigma="0.9941366781700982" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.033339726187391706" bias-instability-data="0.03333972618739169" quantisation-floor="9.72777178532713e-10" adequacy-chi2="20.424703027638945" adequacy-dof="203" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1965,13 +1961,13 @@
       </features>
       <coefficients>-0.07570166018074787 0.0017363490636417565 -0.001624789794715458 0.0013939260996656774 577292.9461352628 408241.57008764567 -707132.2424099375</coefficients>
       <covariance>
-        <row>0.017221883291361182 2.2778928914127392e-05 0.00012737950071286212 -0.0003885037633774643 0.0011386904806297941 0.00041605044405951166 0.0005382022350497821</row>
-        <row>2.2778928914127392e-05 0.0003655789454509938 -0.00012179466889540257 0.00017563031312852322 8.506117530415577e-05 2.717046541480369e-05 3.9139988863797656e-05</row>
-        <row>0.00012737950071286212 -0.00012179466889540257 0.00073105012035044 0.00011697523218423931 4.674401418885049e-05 2.5357845787878747e-05 2.356715947126992e-05</row>
-        <row>-0.0003885037633774643 0.00017563031312852322 0.00011697523218423931 0.0006798686517526505 3.0981009619542156e-05 1.1822753481599631e-05 2.0305064869247814e-05</row>
-        <row>0.0011386904806297941 8.506117530415577e-05 4.674401418885049e-05 3.0981009619542156e-05 25.523958930356525 7.753867912822804 11.73586823053897</row>
-        <row>0.00041605044405951166 2.717046541480369e-05 2.5357845787878747e-05 1.1822753481599631e-05 7.753867912822804 59.64221857517023 35.078446153806944</row>
-        <row>0.0005382022350497821 3.9139988863797656e-05 2.356715947126992e-05 2.0305064869247814e-05 11.73586823053897 35.078446153806944 25.957658904138466</row>
+        <row>0.017223875830695182 2.2759499905760677e-05 0.00012737754256530561 -0.00038850935248506874 0.0011386904806274722 0.00041605044405874746 0.0005382022350491711</row>
+        <row>2.2759499905760677e-05 0.0003656243256561151 -0.0001217974402634157 0.00017562914035540618 8.506160223355125e-05 2.7170481900151205e-05 3.914000534922501e-05</row>
+        <row>0.00012737754256530561 -0.0001217974402634157 0.0007311291009999152 0.00011697529202700894 4.6744030674264213e-05 2.535827271715231e-05 2.3567175956626507e-05</row>
+        <row>-0.00038850935248506874 0.00017562914035540618 0.00011697529202700894 0.0006799490903526403 3.0981026104952076e-05 1.1822769966965094e-05 2.030549179853918e-05</row>
+        <row>0.0011386904806274722 8.506160223355125e-05 4.6744030674264213e-05 3.0981026104952076e-05 25.524028448143003 7.753870597177178 11.735870914893342</row>
+        <row>0.00041605044405874746 2.7170481900151205e-05 2.535827271715231e-05 1.1822769966965094e-05 7.753870597177178 59.64228809295676 35.078448838161364</row>
+        <row>0.0005382022350491711 3.914000534922501e-05 2.3567175956626507e-05 2.030549179853918e-05 11.735870914893342 35.078448838161364 25.957728421924994</row>
       </covariance>
       <degree-table>
         <degree-score degree="1" n-features="7" rms-in-sample="0.9998359160484313" rms-held-out="1.0012461853098498" identifiable="true"/>
@@ -2191,20 +2187,16 @@
       </residuals>
       <flagged-positions/>
       <parameters>
-        <physical-parameter name="mu" value="7.570301022497426e-08" sigma="1.3123451385173052e-07" unit="rad/s" nominal="0.0" tolerance="2.42406840554768e-05" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="beta" value="1.0000178337466203e-06" sigma="2.2905925450092935e-12" unit="rad/s per reading unit" nominal="1e-06" tolerance="1e-08" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="delta_1" value="5.777578115346811e-05" sigma="4.927289135522775e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="delta_2" value="1.855095908187085e-05" sigma="9.033437605005748e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
-        <physical-parameter name="tau" value="6.465017183930622e-10" sigma="1.775654958607457e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="rho" value="-1.3248422495879167e-09" sigma="2.7151144863372116e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="epsilon" value="-2.329158530611222e-09" sigma="2.6908759924527663e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_x" value="4.188812924053111" sigma="1.106318450824433e-05" unit="rad" nominal="4.1887902047863905" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
-        <physical-parameter name="alpha_z" value="0.9553742139574177" sigma="4.927321024898423e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="mu" value="7.570301022497426e-08" sigma="1.3124210542468285e-07" unit="rad/s" nominal="0.0" tolerance="2.42406840554768e-05" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="beta" value="1.0000178337466203e-06" sigma="2.2906071801015315e-12" unit="rad/s per reading unit" nominal="1e-06" tolerance="1e-08" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="delta_1" value="5.777578115346811e-05" sigma="4.9272962055110666e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="delta_2" value="1.855095908187085e-05" sigma="9.033441581625366e-06" unit="rad" nominal="0.0" coverage-factor="2.0"/>
+        <physical-parameter name="tau" value="6.465017183930622e-10" sigma="1.77584678866988e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="rho" value="-1.3248422495879167e-09" sigma="2.7152365454697594e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="epsilon" value="-2.329158530611222e-09" sigma="2.6910067940482352e-08" unit="rad/s/(m/s^2)" nominal="0.0" tolerance="9.8874474180181e-07" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_x" value="4.188812924053111" sigma="1.1063189378393146e-05" unit="rad" nominal="4.1887902047863905" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
+        <physical-parameter name="alpha_z" value="0.9553742139574177" sigma="4.927328094850988e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
-      <bias-length-groups>
-        <bias-length-group shortest="10.0" longest="12.0" positions="184" sigma="0.03326666877129497" sigma-data="0.03326666877129497" dof="1.4398506067557448"/>
-        <bias-length-group shortest="36.0" longest="36.0" positions="26" sigma="0.024240684055476802" sigma-data="0.0" dof="INF"/>
-      </bias-length-groups>
     </channel-fit>
   </fits>
   <apply-model gauss-newton-steps="3" redundant="false">
@@ -2441,25 +2433,25 @@
       <canonical-channel channel="G1">
         <coefficients>0.007916666666665684 -0.006324833769328672 -0.0026181713003800397 -0.0037591639477893624 577354.0407471461 -816451.1417750041 30.72080604527165</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="-7.91694314612477e-09" sigma-noise="2.189676172356496e-08" sigma-stand="2.638792157588188e-10" sigma-total="2.1898351678130685e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.21653973038512">
+          <canonical-parameter name="mu" value="-7.91694314612477e-09" sigma-noise="2.193333743570058e-08" sigma-stand="2.638792157588188e-10" sigma-total="2.1934924739073393e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.98437373456649">
             <stand-contributions>1.2372675056194666e-29 1.1175551370115883e-28 0.0 7.972216133036442e-27 4.973495165891833e-11 2.4890743146879054e-10 7.213713088682997e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.0000349237211477e-06" sigma-noise="9.54461197320952e-14" sigma-stand="2.4242033393825714e-12" sigma-total="2.4260815716800466e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="beta" value="1.0000349237211477e-06" sigma-noise="9.562974885857225e-14" sigma-stand="2.4242033393825714e-12" sigma-total="2.426088802896622e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>4.3582317399914965e-36 1.3463136154914725e-33 0.0 3.601321441696649e-33 0.0 2.4242033325189853e-12 1.8242109794022517e-16 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.863911872528161e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.86404225104674e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.1975397403728">
+          <canonical-parameter name="tau" value="1.514280633853313e-09" sigma-noise="3.870366038246594e-09" sigma-stand="3.174207318802439e-11" sigma-total="3.870496199355182e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.96593785191332">
             <stand-contributions>3.0854822441466416e-15 8.421833149199672e-12 0.0 2.026788256105365e-11 7.165927132948232e-12 1.9936765229574975e-11 8.776089343105036e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.8639118724746915e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.864039251399229e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.197160301869">
+          <canonical-parameter name="rho" value="2.0622913478680544e-09" sigma-noise="3.8703660381930085e-09" sigma-stand="3.1374800446142864e-11" sigma-total="3.8704932047093015e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.96556967884868">
             <stand-contributions>4.20210309360697e-15 1.5143834709489085e-28 0.0 1.8055271658185227e-27 9.47946617803393e-12 1.892539847912302e-11 2.3159168783951096e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="7.378876971362003e-09" sigma-noise="3.863911872513222e-09" sigma-stand="3.1384864707518625e-11" sigma-total="3.864039333169545e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="122.19717063994649">
+          <canonical-parameter name="epsilon" value="7.378876971362003e-09" sigma-noise="3.870366038231622e-09" sigma-stand="3.1384864707518625e-11" sigma-total="3.870493286343415e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="118.96557970999079">
             <stand-contributions>1.5035121871000213e-14 2.811215533262439e-28 0.0 8.496844502448292e-28 9.479289663704213e-12 1.892802427347443e-11 2.3170724443329598e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="3.762724363864933e-05" sigma-noise="1.1689548640831569e-07" sigma-stand="1.2059656248519825e-05" sigma-total="1.2060222775189764e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="alpha_x" value="3.762724363864933e-05" sigma-noise="1.1712038204701237e-07" sigma-stand="1.2059656248519825e-05" sigma-total="1.206022495712058e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>4.250105421703821e-30 2.8385726727881997e-32 0.0 2.26061103154493e-32 0.0 3.636328749550791e-06 1.1498366060343254e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9552873036635858" sigma-noise="9.544278651483342e-08" sigma-stand="1.714217370130975e-06" sigma-total="1.7168723067125499e-06" unit="rad" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="alpha_z" value="0.9552873036635858" sigma-noise="9.562640922852201e-08" sigma-stand="1.714217370130975e-06" sigma-total="1.716882524286591e-06" unit="rad" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 1.7142173652775543e-06 1.2899471194017625e-10 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2493,25 +2485,25 @@
       <canonical-channel channel="G3">
         <coefficients>-0.08083333333333324 -0.0018595424011929082 5.520173117485254e-06 0.0007936276647378821 577293.1442393721 408241.4107435914 -707132.3729846058</coefficients>
         <parameters>
-          <canonical-parameter name="mu" value="8.083476344412224e-08" sigma-noise="2.074224734356278e-08" sigma-stand="2.6889150860532447e-10" sigma-total="2.0743990153896073e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.09697860734089">
+          <canonical-parameter name="mu" value="8.083476344412224e-08" sigma-noise="2.074713440049441e-08" sigma-stand="2.6889150860532447e-10" sigma-total="2.0748876800337377e-08" unit="rad/s" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.10172747909941">
             <stand-contributions>2.411689465730712e-31 7.230621422451704e-28 0.0 8.181333343182029e-27 4.973495165891832e-11 2.542045625893411e-10 7.217422214540379e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="beta" value="1.000017692092235e-06" sigma-noise="8.952706322277834e-14" sigma-stand="5.684939249863575e-12" sigma-total="5.685644147296656e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="beta" value="1.000017692092235e-06" sigma-noise="8.955184355515224e-14" sigma-stand="5.684939249863575e-12" sigma-total="5.685644537545726e-12" unit="rad/s per reading unit" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>4.198832284987752e-37 1.1824665097099622e-33 0.0 2.5540554701214427e-33 0.0 5.28306872586619e-12 2.0994568612891326e-12 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.6601857739315596e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.660388841182545e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.082811426612">
+          <canonical-parameter name="tau" value="1.6325050935308265e-09" sigma-noise="3.6610481460762863e-09" sigma-stand="3.855604962552829e-11" sigma-total="3.661251165496754e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.08756642863574">
             <stand-contributions>3.3263751559384068e-15 8.421833149199674e-12 0.0 2.026788256105365e-11 8.402497331893645e-12 2.5039356590981927e-11 1.7529497273366888e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="rho" value="5.102569024130735e-10" sigma-noise="3.6601857739243052e-09" sigma-stand="3.1697494714701464e-11" sigma-total="3.6603230227411697e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07388700216075">
+          <canonical-parameter name="rho" value="5.102569024130735e-10" sigma-noise="3.6610481460690294e-09" sigma-stand="3.1697494714701464e-11" sigma-total="3.6611853625576874e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07864586567014">
             <stand-contributions>1.039694081236804e-15 3.377139280357932e-28 0.0 2.2601502745145753e-27 8.402651281197164e-12 2.5039300931179328e-11 1.7525981582553404e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.660185773928124e-09" sigma-stand="3.514177815937385e-11" sigma-total="3.6603544697526254e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.07815089105581">
+          <canonical-parameter name="epsilon" value="1.0781850218408898e-09" sigma-noise="3.6610481460728493e-09" sigma-stand="3.514177815937385e-11" sigma-total="3.661216802162315e-09" unit="rad/s/(m/s^2)" sigma-model="0.0" coverage-factor="2.02" effective-dof="124.08290790965319">
             <stand-contributions>2.1968984258417053e-15 7.589612252376236e-28 0.0 3.75980054887877e-27 9.479515454797163e-12 2.4652605456195877e-11 2.3180431366557554e-11 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_x" value="4.188813173016692" sigma-noise="1.0964141759375533e-07" sigma-stand="1.1641092573369298e-05" sigma-total="1.1641608889762867e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="alpha_x" value="4.188813173016692" sigma-noise="1.0967176540895349e-07" sigma-stand="1.1641092573369298e-05" sigma-total="1.1641609175620084e-05" unit="rad" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>3.813439919831609e-33 2.2445788432765318e-27 0.0 6.977016058865438e-27 0.0 3.6356594932154552e-06 1.105879814225516e-05 0.0</stand-contributions>
           </canonical-parameter>
-          <canonical-parameter name="alpha_z" value="0.9553740714867598" sigma-noise="8.952547932974064e-08" sigma-stand="7.015659745315076e-06" sigma-total="7.0162309307407795e-06" unit="rad" sigma-model="0.0" coverage-factor="2.0">
+          <canonical-parameter name="alpha_z" value="0.9553740714867598" sigma-noise="8.955025922370637e-08" sigma-stand="7.015659745315076e-06" sigma-total="7.01623124697023e-06" unit="rad" sigma-model="0.0" coverage-factor="2.0">
             <stand-contributions>0.0 0.0 0.0 0.0 0.0 6.856838718497777e-06 1.4843329985364367e-06 0.0</stand-contributions>
           </canonical-parameter>
         </parameters>
@@ -2573,13 +2565,13 @@
       <normalised-error channel="A3" parameter="epsilon" value="0.0"/>
       <normalised-error channel="A3" parameter="alpha_x" value="0.09454707326511594"/>
       <normalised-error channel="A3" parameter="alpha_z" value="0.056905416097470435"/>
-      <normalised-error channel="G1" parameter="mu" value="0.00018489382441176747"/>
-      <normalised-error channel="G1" parameter="beta" value="0.020483360648170877"/>
-      <normalised-error channel="G1" parameter="tau" value="3.262517471569227e-05"/>
-      <normalised-error channel="G1" parameter="rho" value="3.262514938884081e-05"/>
-      <normalised-error channel="G1" parameter="epsilon" value="3.262515007925015e-05"/>
-      <normalised-error channel="G1" parameter="alpha_x" value="0.10182778799692213"/>
-      <normalised-error channel="G1" parameter="alpha_z" value="0.014496026526588051"/>
+      <normalised-error channel="G1" parameter="mu" value="0.0001852026208548758"/>
+      <normalised-error channel="G1" parameter="beta" value="0.02048342170119513"/>
+      <normalised-error channel="G1" parameter="tau" value="3.267966718173918e-05"/>
+      <normalised-error channel="G1" parameter="rho" value="3.267964189711786e-05"/>
+      <normalised-error channel="G1" parameter="epsilon" value="3.2679642586377206e-05"/>
+      <normalised-error channel="G1" parameter="alpha_x" value="0.10182780641956594"/>
+      <normalised-error channel="G1" parameter="alpha_z" value="0.014496112796384448"/>
       <normalised-error channel="G2" parameter="mu" value="0.0001640299002141124"/>
       <normalised-error channel="G2" parameter="beta" value="0.04800446098804912"/>
       <normalised-error channel="G2" parameter="tau" value="2.8943857840139205e-05"/>
@@ -2587,13 +2579,13 @@
       <normalised-error channel="G2" parameter="epsilon" value="2.894326494351213e-05"/>
       <normalised-error channel="G2" parameter="alpha_x" value="0.09829327936710344"/>
       <normalised-error channel="G2" parameter="alpha_z" value="0.05923937569996296"/>
-      <normalised-error channel="G3" parameter="mu" value="0.00017514723160393135"/>
-      <normalised-error channel="G3" parameter="beta" value="0.04800461275691407"/>
-      <normalised-error channel="G3" parameter="tau" value="3.09056727934589e-05"/>
-      <normalised-error channel="G3" parameter="rho" value="3.0905117070200745e-05"/>
-      <normalised-error channel="G3" parameter="epsilon" value="3.090538258599389e-05"/>
-      <normalised-error channel="G3" parameter="alpha_x" value="0.0982933154774336"/>
-      <normalised-error channel="G3" parameter="alpha_z" value="0.059239973346319724"/>
+      <normalised-error channel="G3" parameter="mu" value="0.00017518849090793564"/>
+      <normalised-error channel="G3" parameter="beta" value="0.048004616051836334"/>
+      <normalised-error channel="G3" parameter="tau" value="3.0912953635536916e-05"/>
+      <normalised-error channel="G3" parameter="rho" value="3.0912398043169034e-05"/>
+      <normalised-error channel="G3" parameter="epsilon" value="3.0912663496424284e-05"/>
+      <normalised-error channel="G3" parameter="alpha_x" value="0.09829331789100494"/>
+      <normalised-error channel="G3" parameter="alpha_z" value="0.05923997601633222"/>
     </table>
   </canonical>
   <noise>
@@ -2644,17 +2636,17 @@
         <stand>3.847850449786986e-07 1.0326779499579536e-16 0.0 8.33191401248672e-17 3.8294570845029244e-16 3.36522448036035e-06 3.8294570845029244e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255052385764e-07 7.724489866630512e-12 1.2448887309901142e-10 6.257720649107801e-11 2.7617836019928893e-16 7.083290294094754e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S001" channel="G1" sigma-stand="0.0007803836340838423" sigma-channel="0.2620228508832706" sigma-noise="0.09542285807146242" total="0.278858575672579">
+      <budget-entry position="S001" channel="G1" sigma-stand="0.0007803836340838423" sigma-channel="0.2620810779587422" sigma-noise="0.09542285807146242" total="0.2789132880756295">
         <stand>4.841514465448226e-08 4.772853133326595e-05 0.0 0.0001148497543460634 0.00048727365379017427 0.0003444690230909642 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.522629992983841e-05 0.10201294952307396 0.14863367864794208 0.14515128237472713 0.00035787044452567456 0.00025707959828457765</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522852515310406e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.000357871032190864 0.00025708081856344123</channel-parameters>
       </budget-entry>
       <budget-entry position="S001" channel="G2" sigma-stand="0.0004589958339476791" sigma-channel="0.2876729740542901" sigma-noise="0.09202779856449517" total="0.30203487611043056">
         <stand>9.928099724137241e-09 8.75183281391513e-05 0.0 9.181293457854636e-05 0.00024364040353517047 0.0002754393041978582 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010465247087439223 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00017868725754339294 5.9093968947570425e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S001" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27253641438417686" sigma-noise="0.09601428636372535" total="0.28895673234429375">
+      <budget-entry position="S001" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27255213593358496" sigma-noise="0.09601428636372535" total="0.2889715605447488">
         <stand>3.4729314864833266e-08 7.929897946493796e-06 0.0 0.00032150299533957133 0.00024364649704164006 0.0009647079771013522 0.00024364649704164006 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.3032842430638318e-05 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.00018532935136306261 0.0003437040902406949</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3032925700293375e-05 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.00018532943294730453 0.0003437045834035317</channel-parameters>
       </budget-entry>
       <budget-entry position="S002" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.7072619898328939e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904336171602e-06">
         <stand>3.849016899258435e-07 1.1596926744366517e-16 0.0 3.8173217900082527e-16 2.526180000349151e-16 4.6013239364078117e-10 2.526180000349151e-16 0.0</stand>
@@ -2668,17 +2660,17 @@
         <stand>3.847850449786986e-07 9.571118548167413e-17 0.0 4.407435221349661e-17 4.630907413179757e-16 3.3652244799300193e-06 4.630907413179757e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255052517282e-07 6.89564801786495e-11 1.005825110420239e-10 2.3454688753061645e-12 3.339785215983767e-16 7.083290293023186e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S002" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620227490285912" sigma-noise="0.09542285807146242" total="0.2788576120358931">
+      <budget-entry position="S002" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620809761267663" sigma-noise="0.09542285807146242" total="0.27891232462804366">
         <stand>4.841514465448226e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.835971181308698e-08 1.0721066407897974e-07 1.835971181308698e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.310099844676345e-06 0.10201294952307396 0.14863367864794208 0.14515128237472713 1.3484000575048546e-08 0.0003808330497725742</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.3101786547257554e-06 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.3484022717356953e-08 0.0003808348574715293</channel-parameters>
       </budget-entry>
       <budget-entry position="S002" channel="G2" sigma-stand="0.0008635221437783162" sigma-channel="0.2876730826986146" sigma-noise="0.09202779856449517" total="0.3020358652353128">
         <stand>9.928099724137241e-09 7.069663318412719e-05 0.0 4.450493845565829e-06 0.00042205048183036097 0.0006199995592187237 0.00042205048183036097 0.0</stand>
         <channel-parameters>0.1460228396157273 8.454960338099519e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00030953422358885694 7.695053926626437e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S002" channel="G3" sigma-stand="0.0008636234271967416" sigma-channel="0.2725364111677416" sigma-noise="0.09601428636372535" total="0.28895602510339136">
+      <budget-entry position="S002" channel="G3" sigma-stand="0.0008636234271967416" sigma-channel="0.27255213271732465" sigma-noise="0.09601428636372535" total="0.28897085334012773">
         <stand>3.4729314864833266e-08 7.069435253147811e-05 0.0 4.460348929779792e-06 0.00042203025471264886 0.0006201683358724899 0.00042203025471264886 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001178680999090895 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.000321016695545252 0.00018425939822586308</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001178688529939268 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.00032101683686071856 0.0001842596626099368</channel-parameters>
       </budget-entry>
       <budget-entry position="S003" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="1.7072619891706897e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904329764153e-06">
         <stand>3.849016899258435e-07 5.2007391505998714e-18 0.0 1.9353737700739143e-16 9.221876220053548e-16 4.601326031529396e-10 9.221876220053548e-16 0.0</stand>
@@ -2692,17 +2684,17 @@
         <stand>3.847850449786986e-07 1.5941212760256044e-17 0.0 3.7020610720387987e-16 3.829457084502925e-16 3.365224479499689e-06 3.829457084502925e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255053905632e-07 8.536721622386426e-11 1.1305555528777529e-11 6.258301591341399e-11 2.76178360199289e-16 7.083290292735995e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S003" channel="G1" sigma-stand="0.0007804807398575467" sigma-channel="0.26202285089124" sigma-noise="0.09542285807146242" total="0.27885857595183394">
+      <budget-entry position="S003" channel="G1" sigma-stand="0.0007804807398575467" sigma-channel="0.2620810779667098" sigma-noise="0.09542285807146242" total="0.2789132883548297">
         <stand>4.841514465448226e-08 4.7725069180516135e-05 0.0 0.00011486773482396545 0.00048727365379017427 0.00034468344441912225 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.522155893975473e-05 0.10201294952307396 0.14863367864794208 0.14515128237472713 0.00035787044452567456 0.00025708892360755544</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522378400127946e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.000357871032190864 0.00025709014393068347</channel-parameters>
       </budget-entry>
       <budget-entry position="S003" channel="G2" sigma-stand="0.0010735617306157296" sigma-channel="0.28767298493704296" sigma-noise="0.09202779856449517" total="0.30203644565847493">
         <stand>9.928099724137241e-09 7.930845987783665e-06 0.0 0.0003215197712591234 0.00024364040353517052 0.0009645598142395892 0.00024364040353517052 0.0</stand>
         <channel-parameters>0.1460228396157273 9.540972770320792e-06 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00017868725754339296 0.00014357769519058133</channel-parameters>
       </budget-entry>
-      <budget-entry position="S003" channel="G3" sigma-stand="0.0004591144647185071" sigma-channel="0.27253627318051293" sigma-noise="0.09601428636372535" total="0.28895496910617463">
+      <budget-entry position="S003" channel="G3" sigma-stand="0.0004591144647185071" sigma-channel="0.27255199473804503" sigma-noise="0.09601428636372535" total="0.2889697973970887">
         <stand>3.4729314864833266e-08 8.751356580208597e-05 0.0 9.180990118699654e-05 0.00024364649704164 0.00027562869464362765 0.00024364649704164 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00014596117528858934 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.00018532935136306256 0.00014153243919154653</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014596210786617419 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.0001853294329473045 0.00014153264226896456</channel-parameters>
       </budget-entry>
       <budget-entry position="S004" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.7072619878931802e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904317401451e-06">
         <stand>3.849016899258435e-07 5.79307612644257e-17 0.0 5.214069512766922e-16 2.52618000034915e-16 4.6013239364078117e-10 2.52618000034915e-16 0.0</stand>
@@ -2716,17 +2708,17 @@
         <stand>3.847850449786986e-07 2.3497822274377283e-17 0.0 3.309613192925093e-16 4.630907413179756e-16 3.3652244799300193e-06 4.630907413179756e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255053774113e-07 2.413522591184529e-11 3.5211917585765025e-11 1.2281475352918586e-10 3.3397852159837663e-16 7.083290293807564e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S004" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.2620225375172623" sigma-noise="0.09542285807146242" total="0.27885723246242633">
+      <budget-entry position="S004" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.2620807646622612" sigma-noise="0.09542285807146242" total="0.27891194512887774">
         <stand>4.841514465448226e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813146654e-08 1.0721066407906412e-07 1.8359711813146654e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00012813775902491682 0.10201294952307396 0.14863367864794208 0.14515128237472713 1.3484000575092371e-08 0.0001333354721195589</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001281421304996578 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.3484022717400779e-08 0.00013333610502259545</channel-parameters>
       </budget-entry>
       <budget-entry position="S004" channel="G2" sigma-stand="0.0008922415680065087" sigma-channel="0.28767308898098465" sigma-noise="0.09202779856449517" total="0.30203595469331873">
         <stand>9.928099724137241e-09 2.4752540942807793e-05 0.0 0.0002341573305261428 0.0004220504818303609 0.0006199995592187238 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.9643840263717825e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.0003095342235888569 0.00012572112487188738</channel-parameters>
       </budget-entry>
-      <budget-entry position="S004" channel="G3" sigma-stand="0.0008923386079420655" sigma-channel="0.27253649268740526" sigma-noise="0.09601428636372535" total="0.28895618924065075">
+      <budget-entry position="S004" channel="G3" sigma-stand="0.0008923386079420655" sigma-channel="0.2725522142322982" sigma-noise="0.09601428636372535" total="0.288971017468976">
         <stand>3.4729314864833266e-08 2.4749111217101673e-05 0.0 0.00023415344308235457 0.0004220302547126489 0.0006201683358724898 0.0004220302547126489 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.112591781013818e-05 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.00032101669554525207 0.00030097713120637835</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.1126180572540785e-05 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.0003210168368607186 0.00030097756306255943</channel-parameters>
       </budget-entry>
       <budget-entry position="S005" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="2.2842744058846515e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057909871957e-06">
         <stand>3.849016899258435e-07 5.283776702863959e-17 0.0 5.386260473152457e-17 9.221876220053548e-16 4.601321841289593e-10 9.22188097750904e-16 0.0</stand>
@@ -2740,17 +2732,17 @@
         <stand>3.8478504497869873e-07 1.0326779499579539e-16 0.0 8.331914012486721e-17 3.8294570845029244e-16 3.3652244803603493e-06 3.829454705427997e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.643967280223171e-06 7.724489866630525e-12 1.2448887309901142e-10 6.257720649107801e-11 2.7617818862170027e-16 7.083290294094754e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S005" channel="G1" sigma-stand="0.0007803836340838422" sigma-channel="0.26202285092684324" sigma-noise="0.09542285807146242" total="0.278858575713521">
+      <budget-entry position="S005" channel="G1" sigma-stand="0.0007803836340838422" sigma-channel="0.2620810780023081" sigma-noise="0.09542285807146242" total="0.2789132881165663">
         <stand>4.841514465448226e-08 4.772853133326595e-05 0.0 0.00011484975434606338 0.00048727365379017427 0.00034446902309096417 0.00048727365379017416 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.540110291267887e-05 0.10201294952307396 0.1486336786479421 0.14515128237472713 0.00035787044452567445 0.0002570795982845777</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.540333409942343e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.00035787103219086396 0.00025708081856344123</channel-parameters>
       </budget-entry>
       <budget-entry position="S005" channel="G2" sigma-stand="0.0004589958339476792" sigma-channel="0.2876729740025559" sigma-noise="0.09202779856449517" total="0.30203487606115637">
         <stand>9.928099724137241e-09 8.75183281391513e-05 0.0 9.181293457854641e-05 0.00024364040353517047 0.00027543930419785835 0.0002436404035351704 0.0</stand>
         <channel-parameters>0.1460228396157273 0.0001045101651650588 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.0001786872575433929 5.9093968947570445e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S005" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27253641440098153" sigma-noise="0.09601428636372535" total="0.2889567323601435">
+      <budget-entry position="S005" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27255213595038885" sigma-noise="0.09601428636372535" total="0.2889715605605979">
         <stand>3.4729314864833266e-08 7.929897946493811e-06 0.0 0.0003215029953395714 0.00024364649704164006 0.0009647079771013523 0.00024364649704164 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.3379639562855831e-05 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00018532935136306256 0.0003437040902406949</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3379725048272931e-05 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0001853294329473045 0.0003437045834035317</channel-parameters>
       </budget-entry>
       <budget-entry position="S006" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.2842744044306356e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057895600443e-06">
         <stand>3.849016899258435e-07 5.79307612644257e-17 0.0 5.214069512766922e-16 2.5261800003491525e-16 4.6013239364111763e-10 2.5261847578046445e-16 0.0</stand>
@@ -2764,17 +2756,17 @@
         <stand>3.8478504497869873e-07 2.349782227437729e-17 0.0 3.3096131929250923e-16 4.630907413179758e-16 3.365224479930019e-06 4.630905034104831e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.6439672800843358e-06 2.4135225911845285e-11 3.521191758576503e-11 1.2281475352918586e-10 3.3397835002078817e-16 7.083290293807564e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S006" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26202253760280514" sigma-noise="0.09542285807146242" total="0.2788572325428049">
+      <budget-entry position="S006" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26208076474779085" sigma-noise="0.09542285807146242" total="0.278911945209246">
         <stand>4.841514465448226e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813069508e-08 1.0721066407904168e-07 1.835971181311497e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00012831256200775725 0.10201294952307396 0.1486336786479421 0.14515128237472713 1.3484000575069101e-08 0.0001333354721195589</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00012831693944597713 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.348402271737751e-08 0.00013333610502259545</channel-parameters>
       </budget-entry>
       <budget-entry position="S006" channel="G2" sigma-stand="0.0008922415680065087" sigma-channel="0.2876730889663557" sigma-noise="0.09202779856449517" total="0.30203595467938543">
         <stand>9.928099724137241e-09 2.4752540942807793e-05 0.0 0.00023415733052614275 0.000422050481830361 0.0006199995592187237 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.9501534554384394e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.0003095342235888569 0.00012572112487188738</channel-parameters>
       </budget-entry>
-      <budget-entry position="S006" channel="G3" sigma-stand="0.0008923386079420654" sigma-channel="0.27253649273995784" sigma-noise="0.09601428636372535" total="0.2889561892902171">
+      <budget-entry position="S006" channel="G3" sigma-stand="0.0008923386079420654" sigma-channel="0.2725522142848484" sigma-noise="0.09601428636372535" total="0.28897101751854043">
         <stand>3.4729314864833266e-08 2.4749111217101673e-05 0.0 0.00023415344308235465 0.0004220302547126488 0.0006201683358724898 0.0004220302547126489 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.1472714942355696e-05 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00032101669554525207 0.00030097713120637835</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.147297992052034e-05 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0003210168368607186 0.00030097756306255943</channel-parameters>
       </budget-entry>
       <budget-entry position="S007" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="2.284274405508305e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057906178745e-06">
         <stand>3.849016899258435e-07 5.2007391505998406e-18 0.0 1.9353737700739156e-16 9.221876220053548e-16 4.601326031532761e-10 9.221871462598052e-16 0.0</stand>
@@ -2788,17 +2780,17 @@
         <stand>3.8478504497869873e-07 1.5941212760256023e-17 0.0 3.7020610720387987e-16 3.8294570845029234e-16 3.3652244794996884e-06 3.8294594635778515e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.643967280071184e-06 8.536721622386426e-11 1.130555552877749e-11 6.258301591341399e-11 2.761785317768775e-16 7.083290292735995e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S007" channel="G1" sigma-stand="0.0007804807398575468" sigma-channel="0.26202285093480954" sigma-noise="0.09542285807146242" total="0.27885857599277303">
+      <budget-entry position="S007" channel="G1" sigma-stand="0.0007804807398575468" sigma-channel="0.2620810780102726" sigma-noise="0.09542285807146242" total="0.27891328839576346">
         <stand>4.841514465448226e-08 4.772506918051614e-05 0.0 0.00011486773482396541 0.00048727365379017427 0.0003446834444191223 0.0004872736537901744 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.539636192259519e-05 0.10201294952307396 0.1486336786479421 0.14515128237472713 0.0003578704445256746 0.0002570889236075554</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.539859294759883e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.00035787103219086407 0.00025709014393068347</channel-parameters>
       </budget-entry>
       <budget-entry position="S007" channel="G2" sigma-stand="0.0010735617306157296" sigma-channel="0.28767298493235843" sigma-noise="0.09202779856449517" total="0.30203644565401316">
         <stand>9.928099724137241e-09 7.930845987783638e-06 0.0 0.00032151977125912333 0.0002436404035351704 0.0009645598142395892 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 9.398667060987346e-06 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00017868725754339294 0.0001435776951905813</channel-parameters>
       </budget-entry>
-      <budget-entry position="S007" channel="G3" sigma-stand="0.00045911446471850716" sigma-channel="0.27253627336646635" sigma-noise="0.09601428636372535" total="0.288954969281562">
+      <budget-entry position="S007" channel="G3" sigma-stand="0.00045911446471850716" sigma-channel="0.27255199492399007" sigma-noise="0.09601428636372535" total="0.2889697975724693">
         <stand>3.4729314864833266e-08 8.751356580208597e-05 0.0 9.18099011869965e-05 0.00024364649704164008 0.0002756286946436276 0.00024364649704164014 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00014630797242080683 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00018532935136306267 0.00014153243919154648</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014630890721415373 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0001853294329473046 0.0001415326422689645</channel-parameters>
       </budget-entry>
       <budget-entry position="S008" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.284274406218802e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057913152236e-06">
         <stand>3.849016899258435e-07 1.1596926744366517e-16 0.0 3.8173217900082527e-16 2.526180000349154e-16 4.6013239364111763e-10 2.526175242893661e-16 0.0</stand>
@@ -2812,17 +2804,17 @@
         <stand>3.8478504497869873e-07 9.571118548167413e-17 0.0 4.407435221349657e-17 4.630907413179758e-16 3.365224479930019e-06 4.630909792254686e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.643967280210019e-06 6.895648017864952e-11 1.0058251104202388e-10 2.3454688753061645e-12 3.3397869317596534e-16 7.083290293023186e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S008" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620227490301906" sigma-noise="0.09542285807146242" total="0.27885761203739595">
+      <budget-entry position="S008" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620809761283654" sigma-noise="0.09542285807146242" total="0.2789123246295463">
         <stand>4.841514465448226e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.8359711813009835e-08 1.0721066407912608e-07 1.8359711812879968e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.4849028275167946e-06 0.10201294952307396 0.1486336786479421 0.14515128237472713 1.3484000574896506e-08 0.0003808330497725742</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.48498760104512e-06 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.3484022717204916e-08 0.0003808348574715293</channel-parameters>
       </budget-entry>
       <budget-entry position="S008" channel="G2" sigma-stand="0.0008635221437783163" sigma-channel="0.2876730826568249" sigma-noise="0.09202779856449517" total="0.30203586519551034">
         <stand>9.928099724137241e-09 7.069663318412716e-05 0.0 4.450493845565796e-06 0.0004220504818303611 0.0006199995592187238 0.0004220504818303611 0.0</stand>
         <channel-parameters>0.1460228396157273 8.440729767166173e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00030953422358885705 7.69505392662644e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S008" channel="G3" sigma-stand="0.0008636234271967414" sigma-channel="0.27253641131794704" sigma-noise="0.09601428636372535" total="0.2889560252450616">
+      <budget-entry position="S008" channel="G3" sigma-stand="0.0008636234271967414" sigma-channel="0.27255213286752333" sigma-noise="0.09601428636372535" total="0.2889708534817924">
         <stand>3.4729314864833266e-08 7.069435253147811e-05 0.0 4.460348929779825e-06 0.00042203025471264876 0.0006201683358724897 0.00042203025471264876 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00011821489704130703 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00032101669554525196 0.00018425939822586302</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011821565234190638 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0003210168368607185 0.00018425966260993674</channel-parameters>
       </budget-entry>
       <budget-entry position="S009" channel="A1" sigma-stand="2.8008305682469667e-06" sigma-channel="2.4097040332277215e-06" sigma-noise="2.2322121224306745e-07" total="3.7015068700970744e-06">
         <stand>5.44232463967597e-07 1.0797678580204391e-16 0.0 4.0998813614955555e-16 2.526180000349151e-16 2.7474465755440203e-06 4.601323936410191e-10 0.0</stand>
@@ -2836,17 +2828,17 @@
         <stand>2.721559478538799e-07 1.2466873766778456e-17 0.0 3.3836939224745873e-16 4.630907413179757e-16 2.7466139581470827e-06 3.3652244799300193e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 8.744544544443096e-07 1.2365300688614145e-12 1.7957264278165238e-12 1.3108568444735034e-10 2.426981574831298e-06 2.5031748416863104e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S009" channel="G1" sigma-stand="0.00010188563610301446" sigma-channel="0.2397541123795735" sigma-noise="0.09542285807146242" total="0.2580456677143146">
+      <budget-entry position="S009" channel="G1" sigma-stand="0.00010188563610301446" sigma-channel="0.23981848328260807" sigma-noise="0.09542285807146242" total="0.25810547678648715">
         <stand>4.685106661748268e-09 9.998058295047675e-05 0.0 6.304822587402582e-06 1.835971181308698e-08 1.8568878156322926e-05 1.0721066407904467e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00013700276479224188 0.14425899925343688 0.10509965085321997 0.1026506269737461 7.873918015764913e-08 6.668701642784708e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00013700743870046603 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930945660616e-08 6.668733297088342e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S009" channel="G2" sigma-stand="0.0010895395854403763" sigma-channel="0.29564717164691295" sigma-noise="0.09202779856449517" total="0.3096410065026187">
         <stand>8.151450100107824e-09 1.258866941565697e-06 0.0 0.0002499350173552589 0.00042205048183036097 0.0007497341848176186 0.0006199995592187237 0.0</stand>
         <channel-parameters>0.1460228396157273 1.569013135676329e-06 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00045471120268816075 0.00010480223931431559</channel-parameters>
       </budget-entry>
-      <budget-entry position="S009" channel="G3" sigma-stand="0.001089487512718662" sigma-channel="0.2839497994407746" sigma-noise="0.09601428636372535" total="0.29974559007837287">
+      <budget-entry position="S009" channel="G3" sigma-stand="0.001089487512718662" sigma-channel="0.2839650694790744" sigma-noise="0.09601428636372535" total="0.2997600554664203">
         <stand>3.24941593207697e-08 1.2616545512453856e-06 0.0 0.00024992695452491254 0.00042203025471264886 0.000749532964072992 0.0006201683358724899 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.9704670268228316e-06 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00047173013697593056 0.0002507786058120479</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.9704796165637493e-06 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.00047173034463729305 0.0002507789656410175</channel-parameters>
       </budget-entry>
       <budget-entry position="S010" channel="A1" sigma-stand="2.8008305673425075e-06" sigma-channel="2.409704034022536e-06" sigma-noise="2.2322121224306745e-07" total="3.7015068699301234e-06">
         <stand>5.44232463967597e-07 1.0391247886681443e-16 0.0 4.310958648712428e-16 2.0951215841380036e-16 2.7474465746218326e-06 4.601333158286411e-10 0.0</stand>
@@ -2860,17 +2852,17 @@
         <stand>2.721559478538799e-07 9.378014538364374e-18 0.0 3.5441119314780425e-16 4.303304506185189e-16 2.746613957764137e-06 3.365224479547074e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 8.744544544496855e-07 7.174294087376348e-11 8.576423454186627e-12 8.84827697637827e-11 2.42698157455512e-06 2.5031748427477856e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S010" channel="G1" sigma-stand="0.0008017947117806894" sigma-channel="0.239754426792361" sigma-noise="0.09542285807146242" total="0.2580471853824798">
+      <budget-entry position="S010" channel="G1" sigma-stand="0.0008017947117806894" sigma-channel="0.2398187976110789" sigma-noise="0.09542285807146242" total="0.25810699410304616">
         <stand>4.685106661748268e-09 6.749336301934187e-05 0.0 0.00016241556102444037 0.0003445762337550433 0.0005058425319464971 0.00048716644312609526 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.25155342537641e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 0.0003577917053455169 0.0001816695441396847</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.25186904609915e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.0003577922928814074 0.00018167040646989817</channel-parameters>
       </budget-entry>
       <budget-entry position="S010" channel="G2" sigma-stand="0.0010971043855230612" sigma-channel="0.29564748204703833" sigma-noise="0.09202779856449517" total="0.3096413295853993">
         <stand>8.151450100107824e-09 6.0474297084936005e-06 0.0 0.0002878798207638917 0.0003445602550208654 0.0005060937812824481 0.0008636399627538941 0.0</stand>
         <channel-parameters>0.1460228396157273 7.162420516895332e-06 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.0006333984602315536 6.424484702432733e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S010" channel="G3" sigma-stand="0.0007331717348422903" sigma-channel="0.2839495292183858" sigma-noise="0.09601428636372535" total="0.2997442507706714">
+      <budget-entry position="S010" channel="G3" sigma-stand="0.0007331717348422903" sigma-channel="0.28396479927119594" sigma-noise="0.09601428636372535" total="0.2997587162233299">
         <stand>3.24941593207697e-08 7.353898929854096e-05 0.0 0.0001254409492494039 0.00034453964122886226 0.0005058864670313521 0.0003765218388308499 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00012269505625796547 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.0002864007856128679 0.00018677396487310277</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001226958401832731 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.0002864009116899885 0.00018677423286519532</channel-parameters>
       </budget-entry>
       <budget-entry position="S011" channel="A1" sigma-stand="2.800830566437745e-06" sigma-channel="2.4097040346070728e-06" sigma-noise="2.2322121224306745e-07" total="3.7015068696260512e-06">
         <stand>5.44232463967597e-07 1.4748519980962467e-16 0.0 2.0480361185401424e-16 2.526180000349151e-16 2.7474465736996446e-06 4.601323936410191e-10 0.0</stand>
@@ -2884,17 +2876,17 @@
         <stand>2.721559478538799e-07 9.361573754548965e-17 0.0 8.307225328059706e-17 4.630907413179757e-16 2.7466139573811913e-06 3.3652244799300193e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 8.744544543030746e-07 6.46066253214318e-11 9.42347442340441e-11 4.5885664502551035e-11 2.426981574831298e-06 2.5031748424505014e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S011" channel="G1" sigma-stand="0.0010474578177743063" sigma-channel="0.23975434323920652" sigma-noise="0.09542285807146242" total="0.258047988003142">
+      <budget-entry position="S011" channel="G1" sigma-stand="0.0010474578177743063" sigma-channel="0.2398187140804498" sigma-noise="0.09542285807146242" total="0.25810779653781674">
         <stand>4.685106661748268e-09 3.500268093545717e-05 0.0 0.0003311539251141854 1.8359711813129177e-08 0.0009931161857366715 1.07210664078985e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.802356272520262e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 7.873918015760531e-08 0.00035666106131360695</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.802520106969235e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930945656232e-08 0.00035666275427546576</channel-parameters>
       </budget-entry>
       <budget-entry position="S011" channel="G2" sigma-stand="0.0008021548559755709" sigma-channel="0.29564716554089443" sigma-noise="0.09202779856449517" total="0.30964012280937575">
         <stand>8.151450100107824e-09 6.623375579281477e-05 0.0 8.750808166514528e-05 0.000422050481830361 0.00026245337774727763 0.0006199995592187237 0.0</stand>
         <channel-parameters>0.1460228396157273 7.921764393460443e-05 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00045471120268816075 3.316748247617017e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S011" channel="G3" sigma-stand="0.0008022034721796702" sigma-channel="0.28394972129185825" sigma-noise="0.09601428636372535" total="0.2997446095229574">
+      <budget-entry position="S011" channel="G3" sigma-stand="0.0008022034721796702" sigma-channel="0.28396499133434916" sigma-noise="0.09601428636372535" total="0.2997590749583125">
         <stand>3.24941593207697e-08 6.623265619024437e-05 0.0 8.749595649715252e-05 0.0004220302547126488 0.00026223996998971186 0.0006201683358724899 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001104913126311571 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00047173013697593056 7.940232711499072e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011049201858410162 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.00047173034463729305 7.940244104519406e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S012" channel="A1" sigma-stand="2.8008305673422047e-06" sigma-channel="2.409704034164797e-06" sigma-noise="2.2322121224306745e-07" total="3.701506870022507e-06">
         <stand>5.44232463967597e-07 1.5154950674485413e-16 0.0 1.8369588313232687e-16 2.0951215841380033e-16 2.7474465746218326e-06 4.601314714533971e-10 0.0</stand>
@@ -2908,17 +2900,17 @@
         <stand>2.721559478538799e-07 9.670459677390374e-17 0.0 9.911405418094273e-17 4.303304506185189e-16 2.746613957764137e-06 3.3652244803129654e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 8.744544542976986e-07 5.899785483470271e-12 1.0460689411604728e-10 8.848857918611868e-11 2.4269815751074766e-06 2.503174841389026e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S012" channel="G1" sigma-stand="0.000801928361624001" sigma-channel="0.23975442701852642" sigma-noise="0.09542285807146242" total="0.258047186007919">
+      <budget-entry position="S012" channel="G1" sigma-stand="0.000801928361624001" sigma-channel="0.23981879783718418" sigma-noise="0.09542285807146242" total="0.25810699472834103">
         <stand>4.685106661748268e-09 6.748990086659205e-05 0.0 0.00016243354150234247 0.0003445762337550433 0.0005058425319464972 0.00048738086445425345 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.25107932636804e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 0.00035794918370583227 0.000181660218816707</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.251394930916689e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.0003579497715003207 0.00018166108110265596</channel-parameters>
       </budget-entry>
       <budget-entry position="S012" channel="G2" sigma-stand="0.0007332431142620628" sigma-channel="0.29564695562794807" sigma-noise="0.09202779856449517" total="0.3096397515277484">
         <stand>8.151450100107824e-09 7.354005244287406e-05 0.0 0.00012545288507377804 0.00034456025502086537 0.000506093781282448 0.0003763591556835531 0.0</stand>
         <channel-parameters>0.1460228396157273 8.79490775871761e-05 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00027602394514476776 7.805924154057817e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S012" channel="G3" sigma-stand="0.0010971378877287564" sigma-channel="0.28395005766564313" sigma-noise="0.09601428636372535" total="0.2997458625999735">
+      <budget-entry position="S012" channel="G3" sigma-stand="0.0010971378877287564" sigma-channel="0.28396532769006705" sigma-noise="0.09601428636372535" total="0.29976032797487945">
         <stand>3.24941593207697e-08 6.044678557051202e-06 0.0 0.0002878719472771639 0.0003445396412288623 0.000505886467031352 0.00086381483291413 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.0233276599985548e-05 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.0006570594883389931 1.5397686176045642e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.0233341982607727e-05 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.0006570597775845976 1.5397708269371878e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S013" channel="A1" sigma-stand="2.800830566437744e-06" sigma-channel="1.5969056264980566e-06" sigma-noise="2.2322121224306745e-07" total="3.2318086501877533e-06">
         <stand>5.44232463967597e-07 1.4748519980962467e-16 0.0 2.0480361185401414e-16 2.526180000349152e-16 2.747446573699644e-06 4.6013239364054336e-10 0.0</stand>
@@ -2932,17 +2924,17 @@
         <stand>2.721559478538799e-07 9.361573754548965e-17 0.0 8.307225328059714e-17 4.630907413179757e-16 2.7466139573811913e-06 3.3652244799300193e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.5120383311586731e-06 6.46066253214318e-11 9.423474423404409e-11 4.588566450255105e-11 2.426981574831298e-06 2.503174842450503e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S013" channel="G1" sigma-stand="0.001047457817774306" sigma-channel="0.23975434320425668" sigma-noise="0.09542285807146242" total="0.25804798797066986">
+      <budget-entry position="S013" channel="G1" sigma-stand="0.001047457817774306" sigma-channel="0.23981871404550692" sigma-noise="0.09542285807146242" total="0.2581077965053499">
         <stand>4.685106661748265e-09 3.500268093545717e-05 0.0 0.00033115392511418534 1.8359711813027308e-08 0.0009931161857366713 1.07210664078957e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.7848759742362195e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 7.873918015758473e-08 0.00035666106131360695</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.785039212337301e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930945654176e-08 0.00035666275427546576</channel-parameters>
       </budget-entry>
       <budget-entry position="S013" channel="G2" sigma-stand="0.0008021548559755709" sigma-channel="0.29564716550279835" sigma-noise="0.09202779856449517" total="0.30964012277300124">
         <stand>8.151450100107822e-09 6.623375579281475e-05 0.0 8.750808166514535e-05 0.00042205048183036097 0.00026245337774727774 0.0006199995592187237 0.0</stand>
         <channel-parameters>0.1460228396157273 7.907533822527099e-05 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.00045471120268816075 3.3167482476170144e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S013" channel="G3" sigma-stand="0.0008022034721796702" sigma-channel="0.28394972142701674" sigma-noise="0.09601428636372535" total="0.2997446096509938">
+      <budget-entry position="S013" channel="G3" sigma-stand="0.0008022034721796702" sigma-channel="0.28396499146950205" sigma-noise="0.09601428636372535" total="0.2997590750863443">
         <stand>3.249415932076971e-08 6.623265619024437e-05 0.0 8.749595649715252e-05 0.00042203025471264886 0.00026223996998971197 0.0006201683358724899 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001108381097633746 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00047173013697593056 7.940232711499069e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011083881793208117 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.00047173034463729305 7.940244104519401e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S014" channel="A1" sigma-stand="2.8008305673425058e-06" sigma-channel="1.596905625494703e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650476082e-06">
         <stand>5.44232463967597e-07 1.0391247886681443e-16 0.0 4.3109586487124286e-16 2.095121584138005e-16 2.7474465746218314e-06 4.6013331582816534e-10 0.0</stand>
@@ -2956,17 +2948,17 @@
         <stand>2.721559478538799e-07 9.378014538364374e-18 0.0 3.5441119314780425e-16 4.30330450618519e-16 2.746613957764137e-06 3.3652244795470735e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.5120383310120617e-06 7.174294087376349e-11 8.576423454186648e-12 8.84827697637827e-11 2.42698157455512e-06 2.503174842747787e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S014" channel="G1" sigma-stand="0.0008017947117806896" sigma-channel="0.2397544267249724" sigma-noise="0.09542285807146242" total="0.2580471853198683">
+      <budget-entry position="S014" channel="G1" sigma-stand="0.0008017947117806896" sigma-channel="0.2398187975437038" sigma-noise="0.09542285807146242" total="0.25810699404044496">
         <stand>4.685106661748265e-09 6.749336301934187e-05 0.0 0.00016241556102444046 0.00034457623375504324 0.0005058425319464971 0.0004871664431260955 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.234073127092367e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 0.00035779170534551706 0.00018166954413968464</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.234388151467215e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.00035779229288140755 0.00018167040646989812</channel-parameters>
       </budget-entry>
       <budget-entry position="S014" channel="G2" sigma-stand="0.0010971043855230612" sigma-channel="0.2956474820505201" sigma-noise="0.09202779856449517" total="0.3096413295887237">
         <stand>8.151450100107822e-09 6.0474297084936005e-06 0.0 0.00028787982076389164 0.00034456025502086553 0.0005060937812824481 0.0008636399627538941 0.0</stand>
         <channel-parameters>0.1460228396157273 7.304726226228791e-06 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0006333984602315537 6.4244847024327464e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S014" channel="G3" sigma-stand="0.0007331717348422902" sigma-channel="0.28394952936844914" sigma-noise="0.09601428636372535" total="0.2997442509128273">
+      <budget-entry position="S014" channel="G3" sigma-stand="0.0007331717348422902" sigma-channel="0.28396479942125313" sigma-noise="0.09601428636372535" total="0.29975871636548074">
         <stand>3.249415932076971e-08 7.353898929854096e-05 0.0 0.00012544094924940395 0.0003445396412288622 0.0005058864670313521 0.0003765218388308498 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00012304185339018299 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00028640078561286786 0.00018677396487310282</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012304263953125265 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.00028640091168998845 0.00018677423286519535</channel-parameters>
       </budget-entry>
       <budget-entry position="S015" channel="A1" sigma-stand="2.800830568246966e-06" sigma-channel="1.5969056243066553e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650672888e-06">
         <stand>5.44232463967597e-07 1.0797678580204391e-16 0.0 4.0998813614955555e-16 2.526180000349152e-16 2.7474465755440194e-06 4.6013239364054336e-10 0.0</stand>
@@ -2980,17 +2972,17 @@
         <stand>2.721559478538799e-07 1.2466873766778441e-17 0.0 3.3836939224745873e-16 4.630907413179757e-16 2.7466139581470827e-06 3.3652244799300193e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.512038331017438e-06 1.2365300688614172e-12 1.7957264278164908e-12 1.3108568444735034e-10 2.426981574831298e-06 2.5031748416863125e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S015" channel="G1" sigma-stand="0.00010188563610301442" sigma-channel="0.23975411227974955" sigma-noise="0.09542285807146242" total="0.25804566762156667">
+      <budget-entry position="S015" channel="G1" sigma-stand="0.00010188563610301442" sigma-channel="0.23981848318280405" sigma-noise="0.09542285807146242" total="0.25810547669375433">
         <stand>4.685106661748265e-09 9.998058295047675e-05 0.0 6.304822587402517e-06 1.835971181298511e-08 1.856887815632273e-05 1.0721066407889731e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00013682796180940145 0.14425899925343688 0.10509965085321997 0.1026506269737461 7.873918015754091e-08 6.668701642784638e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00013683262975414668 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930945649794e-08 6.668733297088271e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S015" channel="G2" sigma-stand="0.0010895395854403763" sigma-channel="0.295647171646192" sigma-noise="0.09202779856449517" total="0.3096410065019303">
         <stand>8.151450100107822e-09 1.2588669415656803e-06 0.0 0.000249935017355259 0.0004220504818303609 0.0007497341848176186 0.0006199995592187238 0.0</stand>
         <channel-parameters>0.1460228396157273 1.4267074263428604e-06 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.00045471120268816086 0.00010480223931431559</channel-parameters>
       </budget-entry>
-      <budget-entry position="S015" channel="G3" sigma-stand="0.0010894875127186621" sigma-channel="0.283949799443393" sigma-noise="0.09601428636372535" total="0.2997455900808533">
+      <budget-entry position="S015" channel="G3" sigma-stand="0.0010894875127186621" sigma-channel="0.2839650694816927" sigma-noise="0.09601428636372535" total="0.2997600554689006">
         <stand>3.249415932076971e-08 1.261654551245402e-06 0.0 0.00024992695452491254 0.0004220302547126489 0.0007495329640729921 0.0006201683358724898 0.0</stand>
-        <channel-parameters>0.13123217349040003 2.3172641590403467e-06 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00047173013697593045 0.00025077860581204794</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.3172789645433074e-06 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.000471730344637293 0.00025077896564101756</channel-parameters>
       </budget-entry>
       <budget-entry position="S016" channel="A1" sigma-stand="2.800830567342203e-06" sigma-channel="1.5969056258419843e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650647419e-06">
         <stand>5.44232463967597e-07 1.5154950674485413e-16 0.0 1.8369588313232683e-16 2.0951215841380053e-16 2.7474465746218314e-06 4.6013147145292137e-10 0.0</stand>
@@ -3004,17 +2996,17 @@
         <stand>2.721559478538799e-07 9.670459677390371e-17 0.0 9.91140541809427e-17 4.303304506185191e-16 2.746613957764137e-06 3.365224480312965e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.512038331164049e-06 5.89978548347028e-12 1.0460689411604724e-10 8.848857918611871e-11 2.4269815751074766e-06 2.503174841389028e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S016" channel="G1" sigma-stand="0.0008019283616240007" sigma-channel="0.2397544269511413" sigma-noise="0.09542285807146242" total="0.25804718594531073">
+      <budget-entry position="S016" channel="G1" sigma-stand="0.0008019283616240007" sigma-channel="0.23981879776981255" sigma-noise="0.09542285807146242" total="0.258106994665743">
         <stand>4.685106661748265e-09 6.748990086659208e-05 0.0 0.00016243354150234242 0.00034457623375504324 0.000505842531946497 0.00048738086445425323 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.233599028084e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 0.0003579491837058321 0.00018166021881670688</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.233914036284756e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.00035794977150032054 0.00018166108110265585</channel-parameters>
       </budget-entry>
       <budget-entry position="S016" channel="G2" sigma-stand="0.0007332431142620631" sigma-channel="0.29564695558564924" sigma-noise="0.09202779856449517" total="0.3096397514873611">
         <stand>8.151450100107822e-09 7.354005244287404e-05 0.0 0.000125452885073778 0.0003445602550208656 0.0005060937812824482 0.0003763591556835532 0.0</stand>
         <channel-parameters>0.1460228396157273 8.780677187784264e-05 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0002760239451447678 7.80592415405782e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S016" channel="G3" sigma-stand="0.0010971378877287564" sigma-channel="0.2839500576533567" sigma-noise="0.09601428636372535" total="0.2997458625883345">
+      <budget-entry position="S016" channel="G3" sigma-stand="0.0010971378877287564" sigma-channel="0.2839653276777811" sigma-noise="0.09601428636372535" total="0.29976032796324087">
         <stand>3.249415932076971e-08 6.044678557051223e-06 0.0 0.00028787194727716397 0.00034453964122886215 0.0005058864670313522 0.0008638148329141299 0.0</stand>
-        <channel-parameters>0.13123217349040003 9.886479467768058e-06 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.0006570594883389931 1.539768617604551e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.886542634628195e-06 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.0006570597775845976 1.5397708269371746e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S017" channel="A1" sigma-stand="4.758130024526712e-06" sigma-channel="3.3804207578077066e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120569979e-06">
         <stand>6.446188789284667e-11 1.5235579429166773e-17 0.0 1.8679826215940902e-16 9.221876220053548e-16 2.74744657487445e-06 3.884757218200113e-06 0.0</stand>
@@ -3028,17 +3020,17 @@
         <stand>4.7144887244626914e-07 2.3567656701149666e-17 0.0 3.650844032033531e-16 3.8294570845029244e-16 2.7466139582272277e-06 1.94266210411008e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.74548161306661e-06 8.871426490380811e-11 3.6914563182472795e-11 4.260427704060037e-11 1.4010373337401285e-06 4.336186536575757e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S017" channel="G1" sigma-stand="0.001017493964591453" sigma-channel="0.28254674727426043" sigma-noise="0.09542285807146242" total="0.2982267954623783">
+      <budget-entry position="S017" channel="G1" sigma-stand="0.001017493964591453" sigma-channel="0.2826001200689861" sigma-noise="0.09542285807146242" total="0.29827736253276044">
         <stand>1.1241161730157872e-08 3.2486408028010224e-05 0.0 0.00016873549375473164 0.00048727365379017427 0.0005058608916583101 0.0007158464073438424 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.456316013186637e-05 5.43545425067588e-06 0.1820461224653568 0.17777315812252667 0.0005257420958748616 0.00017500302468500338</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.456468042323385e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257429592049665 0.00017500385537127142</channel-parameters>
       </budget-entry>
       <budget-entry position="S017" channel="G2" sigma-stand="0.0010701763949238466" sigma-channel="0.2794654838724519" sigma-noise="0.09202779856449517" total="0.29422987214456525">
         <stand>7.011191979857657e-11 2.5970211882041362e-05 0.0 0.00030940504345365583 0.00024364040353517047 0.0009281442631128091 0.0003578535511189447 0.0</stand>
         <channel-parameters>0.1460228396157273 3.1107066787743513e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.0002624518295151241 0.00013103016044461687</channel-parameters>
       </budget-entry>
-      <budget-entry position="S017" channel="G3" sigma-stand="0.000451358928081702" sigma-channel="0.26061132956625277" sigma-noise="0.09601428636372535" total="0.27773586734361017">
+      <budget-entry position="S017" channel="G3" sigma-stand="0.000451358928081702" sigma-channel="0.2606275739179012" sigma-noise="0.09601428636372535" total="0.27775111016366516">
         <stand>2.7877522607215592e-08 9.094035549573451e-05 0.0 2.8034703940149593e-05 0.00024364649704164006 8.385621231870319e-05 0.0003581526328733366 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00015210210706375295 0.12324591418722029 0.18843229218506333 2.7068678713829575e-06 0.00027242827598725807 1.6666468112612996e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015210307887708193 0.12325922886375544 0.18844076323932046 2.706999450332451e-06 0.00027242839591350946 1.666649202644739e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S018" channel="A1" sigma-stand="4.758130024587094e-06" sigma-channel="3.380420757942211e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120697009e-06">
         <stand>6.446188789284667e-11 1.2193980078700262e-16 0.0 3.6736356512712037e-16 2.0951215841380048e-16 2.7474465746218318e-06 3.8847572184527316e-06 0.0</stand>
@@ -3052,17 +3044,17 @@
         <stand>4.7144887244626914e-07 1.0024877019415367e-16 0.0 3.315425531367763e-17 4.303304506185189e-16 2.746613957764137e-06 1.9426621036469895e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.745481612933151e-06 3.46185901441208e-11 1.15819368813716e-10 6.023890939514057e-11 1.40103733340615e-06 4.3361865358014724e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S018" channel="G1" sigma-stand="0.0009726856221873119" sigma-channel="0.28254672370599015" sigma-noise="0.09542285807146242" total="0.2982266236217605">
+      <budget-entry position="S018" channel="G1" sigma-stand="0.0009726856221873119" sigma-channel="0.2826000965051491" sigma-noise="0.09542285807146242" total="0.2982771907212579">
         <stand>1.1241161730157872e-08 4.5940874802741935e-05 0.0 0.0002386104415138036 0.00034457623375504324 0.0005058425319464971 0.0007158647670556553 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.298738868846698e-05 5.43545425067588e-06 0.1820461224653568 0.17777315812252667 0.0005257555798754367 0.00012374194397691537</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.298953753031302e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257564432276838 0.0001237425313423842</channel-parameters>
       </budget-entry>
       <budget-entry position="S018" channel="G2" sigma-stand="0.0006213387269913868" sigma-channel="0.2794653624856616" sigma-noise="0.09202779856449517" total="0.2942284666711962">
         <stand>7.011191979857657e-11 8.142970242832558e-05 0.0 2.1379581757599352e-05 0.0003445602550208654 0.0005060937812824481 6.419693071141624e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.738426374584624e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 4.708239407373283e-05 8.643059235218552e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S018" channel="G3" sigma-stand="0.001025750703973016" sigma-channel="0.26061184027920914" sigma-noise="0.09601428636372535" total="0.27773787398221034">
+      <budget-entry position="S018" channel="G3" sigma-stand="0.001025750703973016" sigma-channel="0.2606280845990581" sigma-noise="0.09601428636372535" total="0.2777531166921731">
         <stand>2.7877522607215592e-08 3.5482234019046807e-05 0.0 0.00025998364757695016 0.00034453964122886226 0.0005058864670313521 0.0007801828875859855 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.947059321211017e-05 0.12324591418722029 0.18843229218506333 2.7068678713829575e-06 0.0005934449715325101 9.006513186064865e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.9470973182619985e-05 0.12325922886375544 0.18844076323932046 2.706999450332451e-06 0.000593445232774228 9.006526109034705e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S019" channel="A1" sigma-stand="4.758130024234978e-06" sigma-channel="3.380420757992886e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120439499e-06">
         <stand>6.446188789284667e-11 5.474399343674758e-17 0.0 1.8386262136132336e-17 9.221876220053548e-16 2.7474465743692144e-06 3.884757218200113e-06 0.0</stand>
@@ -3076,17 +3068,17 @@
         <stand>4.7144887244626914e-07 1.0471652047986086e-16 0.0 5.635724232470265e-17 3.8294570845029234e-16 2.746613957301046e-06 1.94266210411008e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.745481612925375e-06 2.534416965123771e-11 1.293535809887004e-10 4.259574290419893e-11 1.4010373337401285e-06 4.336186535811567e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S019" channel="G1" sigma-stand="0.0010174738421857847" sigma-channel="0.2825467472426166" sigma-noise="0.09542285807146242" total="0.298226795363745">
+      <budget-entry position="S019" channel="G1" sigma-stand="0.0010174738421857847" sigma-channel="0.2826001200373465" sigma-noise="0.09542285807146242" total="0.29827736243414227">
         <stand>1.1241161730157872e-08 3.249149398700935e-05 0.0 0.00016872325394685626 0.00048727365379017427 0.0005058241722346842 0.0007158464073438424 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.441604193517289e-05 5.43545425067588e-06 0.1820461224653568 0.17777315812252667 0.0005257420958748616 0.00017498933498581883</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.441755720753984e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257429592049665 0.000174990165607106</channel-parameters>
       </budget-entry>
       <budget-entry position="S019" channel="G2" sigma-stand="0.00045115433099258875" sigma-channel="0.27946547267143823" sigma-noise="0.09202779856449517" total="0.2942282611584551">
         <stand>7.011191979857657e-11 9.094510073329043e-05 0.0 2.8038055566748493e-05 0.0002436404035351704 8.404329945208712e-05 0.00035785355111894463 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010875569758667164 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.00026245182951512404 6.939561345868882e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S019" channel="G3" sigma-stand="0.0010700756222086145" sigma-channel="0.2606114768695229" sigma-noise="0.09601428636372535" total="0.27773770022070565">
+      <budget-entry position="S019" channel="G3" sigma-stand="0.0010700756222086145" sigma-channel="0.2606277212120093" sigma-noise="0.09601428636372535" total="0.277752942940192">
         <stand>2.7877522607215592e-08 2.5969353856735537e-05 0.0 0.0003093882070819155 0.00024364649704164 0.0009279167217440009 0.0003581526328733367 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.35812614594187e-05 0.12324591418722029 0.18843229218506333 2.7068678713829575e-06 0.0002724282759872581 0.0003135144648144256</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.3581539909544056e-05 0.12325922886375544 0.18844076323932046 2.706999450332451e-06 0.00027242839591350946 0.0003135149146597642</channel-parameters>
       </budget-entry>
       <budget-entry position="S020" channel="A1" sigma-stand="4.758130024174595e-06" sigma-channel="3.380420757607264e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120167135e-06">
         <stand>6.446188789284667e-11 5.196022792108825e-17 0.0 5.357755651503971e-16 2.0951215841380058e-16 2.7474465746218318e-06 3.884757217947495e-06 0.0</stand>
@@ -3100,17 +3092,17 @@
         <stand>4.7144887244626914e-07 2.8035406986856843e-17 0.0 3.418814161923281e-16 4.30330450618519e-16 2.746613957764137e-06 1.942662104573171e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.7454816130588342e-06 7.9439844410925e-11 5.044877535745717e-11 6.023037525873912e-11 1.401037334074107e-06 4.3361865365858514e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S020" channel="G1" sigma-stand="0.0009726558358769673" sigma-channel="0.2825467236290475" sigma-noise="0.09542285807146242" total="0.29822662345171475">
+      <budget-entry position="S020" channel="G1" sigma-stand="0.0009726558358769673" sigma-channel="0.2826000964282186" sigma-noise="0.09542285807146242" total="0.2982771905512387">
         <stand>1.1241161730157872e-08 4.5945960761741074e-05 0.0 0.0002385982017059282 0.0003445762337550432 0.0005058425319464971 0.0007158280476320292 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.28402704917735e-05 5.43545425067588e-06 0.1820461224653568 0.17777315812252667 0.0005257286118742866 0.00012375563367609992</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.284241431461901e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257294751822491 0.00012375622110654959</channel-parameters>
       </budget-entry>
       <budget-entry position="S020" channel="G2" sigma-stand="0.0010256488996140914" sigma-channel="0.27946591929838666" sigma-noise="0.09202779856449517" total="0.29423012713450153">
         <stand>7.011191979857657e-11 3.548561018700622e-05 0.0 0.0002599874061293079 0.0003445602550208655 0.000506093781282448 0.0007799040329493057 0.0</stand>
         <channel-parameters>0.1460228396157273 4.2478500628568896e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.000571986053103981 3.7660006746562485e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S020" channel="G3" sigma-stand="0.0006211248970365101" sigma-channel="0.26061126441926913" sigma-noise="0.09601428636372535" total="0.27773613399103003">
+      <budget-entry position="S020" channel="G3" sigma-stand="0.0006211248970365101" sigma-channel="0.26062750877497814" sigma-noise="0.09601428636372535" total="0.2777513767964517">
         <stand>2.7877522607215592e-08 8.142747533342323e-05 0.0 2.1369855564815756e-05 0.0003445396412288623 0.0005058864670313522 6.387762183931223e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013621277531106148 0.12324591418722029 0.18843229218506333 2.7068678713829575e-06 4.858841955799394e-05 0.00020678286484116407</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013621364560400598 0.12325922886375544 0.18844076323932046 2.706999450332451e-06 4.858844094720913e-05 0.00020678316154296983</channel-parameters>
       </budget-entry>
       <budget-entry position="S021" channel="A1" sigma-stand="4.758130024234978e-06" sigma-channel="3.380477810480096e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139382508e-06">
         <stand>6.446188789286618e-11 5.474399343674755e-17 0.0 1.8386262136132354e-17 9.221876220053548e-16 2.7474465743692144e-06 3.884757218200113e-06 0.0</stand>
@@ -3124,17 +3116,17 @@
         <stand>4.7144887244626914e-07 1.0471652047986084e-16 0.0 5.635724232470265e-17 3.829457084502925e-16 2.746613957301046e-06 1.9426621041100798e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.410111725363722e-07 2.534416965123773e-11 1.293535809887004e-10 4.259574290419894e-11 1.4010373337401283e-06 4.336186535811566e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S021" channel="G1" sigma-stand="0.0010174738421857847" sigma-channel="0.28254674727014945" sigma-noise="0.09542285807146242" total="0.29822679538983027">
+      <budget-entry position="S021" channel="G1" sigma-stand="0.0010174738421857847" sigma-channel="0.2826001200648761" sigma-noise="0.09542285807146242" total="0.2982773624602249">
         <stand>1.1241161730157878e-08 3.2491493987009356e-05 0.0 0.00016872325394685626 0.00048727365379017427 0.0005058241722346841 0.0007158464073438424 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.459084491801333e-05 5.435454250681055e-06 0.18204612246535684 0.17777315812252664 0.0005257420958748616 0.00017498933498581875</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.45923661538592e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257429592049665 0.0001749901656071059</channel-parameters>
       </budget-entry>
       <budget-entry position="S021" channel="G2" sigma-stand="0.0004511543309925889" sigma-channel="0.2794654726160953" sigma-noise="0.09202779856449517" total="0.29422826110588896">
         <stand>7.011191979857878e-11 9.094510073329043e-05 0.0 2.803805556674853e-05 0.00024364040353517052 8.404329945208728e-05 0.00035785355111894474 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010861339187733818 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.00026245182951512415 6.939561345868861e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S021" channel="G3" sigma-stand="0.0010700756222086143" sigma-channel="0.26061147681175983" sigma-noise="0.09601428636372535" total="0.27773770016650445">
+      <budget-entry position="S021" channel="G3" sigma-stand="0.0010700756222086143" sigma-channel="0.26062772115424904" sigma-noise="0.09601428636372535" total="0.277752942885993">
         <stand>2.787752260721559e-08 2.5969353856735548e-05 0.0 0.00030938820708191543 0.00024364649704164 0.0009279167217440008 0.00035815263287333656 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.323446432720122e-05 0.1232459141872203 0.1884322921850633 2.7068678713752236e-06 0.00027242827598725796 0.00031351446481442554</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.323474056156453e-05 0.12325922886375545 0.18844076323932044 2.706999450324717e-06 0.00027242839591350935 0.0003135149146597641</channel-parameters>
       </budget-entry>
       <budget-entry position="S022" channel="A1" sigma-stand="4.758130024587094e-06" sigma-channel="3.3804778105177864e-06" sigma-noise="2.2322121224306745e-07" total="5.8409981396911575e-06">
         <stand>6.446188789286618e-11 1.2193980078700262e-16 0.0 3.6736356512712037e-16 2.095121584138004e-16 2.7474465746218318e-06 3.8847572184527316e-06 0.0</stand>
@@ -3148,17 +3140,17 @@
         <stand>4.7144887244626914e-07 1.0024877019415367e-16 0.0 3.315425531367773e-17 4.30330450618519e-16 2.746613957764137e-06 1.942662103646989e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.410111725285963e-07 3.4618590144120815e-11 1.1581936881371603e-10 6.023890939514056e-11 1.4010373334061496e-06 4.336186535801472e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S022" channel="G1" sigma-stand="0.000972685622187312" sigma-channel="0.28254672366707584" sigma-noise="0.09542285807146242" total="0.2982266235848922">
+      <budget-entry position="S022" channel="G1" sigma-stand="0.000972685622187312" sigma-channel="0.28260009646623946" sigma-noise="0.09542285807146242" total="0.2982771906843933">
         <stand>1.1241161730157878e-08 4.5940874802741935e-05 0.0 0.0002386104415138036 0.0003445762337550433 0.0005058425319464971 0.0007158647670556554 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.281258570562653e-05 5.435454250681055e-06 0.18204612246535684 0.17777315812252664 0.0005257555798754367 0.00012374194397691532</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.281472858399366e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257564432276839 0.00012374253134238414</channel-parameters>
       </budget-entry>
       <budget-entry position="S022" channel="G2" sigma-stand="0.0006213387269913869" sigma-channel="0.2794653624361091" sigma-noise="0.09202779856449517" total="0.29422846662413">
         <stand>7.011191979857878e-11 8.142970242832558e-05 0.0 2.1379581757599288e-05 0.00034456025502086553 0.0005060937812824481 6.419693071141615e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.72419580365128e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 4.708239407373276e-05 8.643059235218552e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S022" channel="G3" sigma-stand="0.0010257507039730157" sigma-channel="0.26061184020030215" sigma-noise="0.09601428636372535" total="0.27773787390816895">
+      <budget-entry position="S022" channel="G3" sigma-stand="0.0010257507039730157" sigma-channel="0.260628084520155" sigma-noise="0.09601428636372535" total="0.27775311661813484">
         <stand>2.787752260721559e-08 3.548223401904681e-05 0.0 0.00025998364757695016 0.0003445396412288622 0.0005058864670313521 0.0007801828875859855 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.912379607989269e-05 0.1232459141872203 0.1884322921850633 2.7068678713752236e-06 0.0005934449715325101 9.006513186064867e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.912417383464047e-05 0.12325922886375545 0.18844076323932044 2.706999450324717e-06 0.000593445232774228 9.006526109034708e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S023" channel="A1" sigma-stand="4.758130024526712e-06" sigma-channel="3.3804778102429645e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139482918e-06">
         <stand>6.446188789286618e-11 1.5235579429166767e-17 0.0 1.8679826215940897e-16 9.221876220053548e-16 2.74744657487445e-06 3.884757218200113e-06 0.0</stand>
@@ -3172,17 +3164,17 @@
         <stand>4.7144887244626914e-07 2.3567656701149666e-17 0.0 3.650844032033531e-16 3.8294570845029254e-16 2.7466139582272277e-06 1.9426621041100798e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.410111723951373e-07 8.871426490380811e-11 3.691456318247278e-11 4.2604277040600384e-11 1.4010373337401283e-06 4.336186536575756e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S023" channel="G1" sigma-stand="0.001017493964591453" sigma-channel="0.28254674724674467" sigma-noise="0.09542285807146242" total="0.29822679543630926">
+      <budget-entry position="S023" channel="G1" sigma-stand="0.001017493964591453" sigma-channel="0.28260012004147367" sigma-noise="0.09542285807146242" total="0.29827736250669407">
         <stand>1.1241161730157878e-08 3.2486408028010224e-05 0.0 0.0001687354937547317 0.00048727365379017427 0.0005058608916583102 0.0007158464073438424 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.438835714902594e-05 5.435454250681055e-06 0.18204612246535684 0.17777315812252664 0.0005257420958748616 0.00017500302468500346</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.43898714769145e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257429592049665 0.00017500385537127147</channel-parameters>
       </budget-entry>
       <budget-entry position="S023" channel="G2" sigma-stand="0.0010701763949238468" sigma-channel="0.2794654838566482" sigma-noise="0.09202779856449517" total="0.2942298721295546">
         <stand>7.011191979857878e-11 2.5970211882041362e-05 0.0 0.00030940504345365583 0.00024364040353517058 0.0009281442631128093 0.0003578535511189447 0.0</stand>
         <channel-parameters>0.1460228396157273 3.096476107841006e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.0002624518295151241 0.00013103016044461687</channel-parameters>
       </budget-entry>
-      <budget-entry position="S023" channel="G3" sigma-stand="0.000451358928081702" sigma-channel="0.26061132936408027" sigma-noise="0.09601428636372535" total="0.27773586715390314">
+      <budget-entry position="S023" channel="G3" sigma-stand="0.000451358928081702" sigma-channel="0.2606275737157387" sigma-noise="0.09601428636372535" total="0.2777511099739661">
         <stand>2.787752260721559e-08 9.094035549573451e-05 0.0 2.803470394014954e-05 0.00024364649704164006 8.385621231870307e-05 0.0003581526328733366 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001517553099315355 0.1232459141872203 0.1884322921850633 2.7068678713752236e-06 0.00027242827598725807 1.6666468112613026e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001517562795291024 0.12325922886375545 0.18844076323932044 2.706999450324717e-06 0.00027242839591350946 1.666649202644742e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S024" channel="A1" sigma-stand="4.758130024174595e-06" sigma-channel="3.38047780995416e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139028934e-06">
         <stand>6.446188789286618e-11 5.196022792108827e-17 0.0 5.35775565150397e-16 2.0951215841380028e-16 2.7474465746218318e-06 3.884757217947495e-06 0.0</stand>
@@ -3196,17 +3188,17 @@
         <stand>4.7144887244626914e-07 2.803540698685682e-17 0.0 3.4188141619232824e-16 4.30330450618519e-16 2.746613957764137e-06 1.9426621045731705e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.41011172402913e-07 7.943984441092503e-11 5.044877535745712e-11 6.023037525873912e-11 1.4010373340741068e-06 4.3361865365858503e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S024" channel="G1" sigma-stand="0.0009726558358769673" sigma-channel="0.2825467236679789" sigma-noise="0.09542285807146242" total="0.29822662348859924">
+      <budget-entry position="S024" channel="G1" sigma-stand="0.0009726558358769673" sigma-channel="0.2826000964671453" sigma-noise="0.09542285807146242" total="0.29827719058811947">
         <stand>1.1241161730157878e-08 4.594596076174107e-05 0.0 0.00023859820170592813 0.00034457623375504335 0.0005058425319464971 0.0007158280476320292 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.301507347461392e-05 5.435454250681055e-06 0.18204612246535684 0.17777315812252664 0.0005257286118742866 0.00012375563367610003</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.301722326093835e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257294751822491 0.00012375622110654972</channel-parameters>
       </budget-entry>
       <budget-entry position="S024" channel="G2" sigma-stand="0.0010256488996140917" sigma-channel="0.2794659192767926" sigma-noise="0.09202779856449517" total="0.29423012711399105">
         <stand>7.011191979857878e-11 3.548561018700618e-05 0.0 0.00025998740612930796 0.0003445602550208655 0.0005060937812824482 0.0007799040329493057 0.0</stand>
         <channel-parameters>0.1460228396157273 4.233619491923543e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.0005719860531039811 3.766000674656251e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S024" channel="G3" sigma-stand="0.0006211248970365099" sigma-channel="0.2606112642382406" sigma-noise="0.09601428636372535" total="0.27773613382116347">
+      <budget-entry position="S024" channel="G3" sigma-stand="0.0006211248970365099" sigma-channel="0.2606275085939586" sigma-noise="0.09601428636372535" total="0.27775137662659233">
         <stand>2.787752260721559e-08 8.142747533342326e-05 0.0 2.136985556481574e-05 0.00034453964122886215 0.000505886467031352 6.387762183931229e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013586597817884404 0.1232459141872203 0.1884322921850633 2.7068678713752236e-06 4.8588419557993975e-05 0.0002067828648411639</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001358668462560265 0.12325922886375545 0.18844076323932044 2.706999450324717e-06 4.8588440947209155e-05 0.0002067831615429697</channel-parameters>
       </budget-entry>
       <budget-entry position="S025" channel="A1" sigma-stand="4.758130024526712e-06" sigma-channel="3.3804207578077066e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120569979e-06">
         <stand>6.446188789284667e-11 1.5235579429166773e-17 0.0 1.8679826215940902e-16 9.221876220053548e-16 2.74744657487445e-06 3.884757218200113e-06 0.0</stand>
@@ -3220,17 +3212,17 @@
         <stand>4.7144887244626914e-07 2.3567656701149666e-17 0.0 3.650844032033531e-16 3.8294570845029244e-16 2.7466139582272277e-06 1.94266210411008e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.74548161306661e-06 8.871426490380811e-11 3.6914563182472795e-11 4.260427704060037e-11 1.4010373337401285e-06 4.336186536575757e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S025" channel="G1" sigma-stand="0.001017493964591453" sigma-channel="0.28254674727426043" sigma-noise="0.09542285807146242" total="0.2982267954623783">
+      <budget-entry position="S025" channel="G1" sigma-stand="0.001017493964591453" sigma-channel="0.2826001200689861" sigma-noise="0.09542285807146242" total="0.29827736253276044">
         <stand>1.1241161730157872e-08 3.2486408028010224e-05 0.0 0.00016873549375473164 0.00048727365379017427 0.0005058608916583101 0.0007158464073438424 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.456316013186637e-05 5.43545425067588e-06 0.1820461224653568 0.17777315812252667 0.0005257420958748616 0.00017500302468500338</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.456468042323385e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257429592049665 0.00017500385537127142</channel-parameters>
       </budget-entry>
       <budget-entry position="S025" channel="G2" sigma-stand="0.0010701763949238466" sigma-channel="0.2794654838724519" sigma-noise="0.09202779856449517" total="0.29422987214456525">
         <stand>7.011191979857657e-11 2.5970211882041362e-05 0.0 0.00030940504345365583 0.00024364040353517047 0.0009281442631128091 0.0003578535511189447 0.0</stand>
         <channel-parameters>0.1460228396157273 3.1107066787743513e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.0002624518295151241 0.00013103016044461687</channel-parameters>
       </budget-entry>
-      <budget-entry position="S025" channel="G3" sigma-stand="0.000451358928081702" sigma-channel="0.26061132956625277" sigma-noise="0.09601428636372535" total="0.27773586734361017">
+      <budget-entry position="S025" channel="G3" sigma-stand="0.000451358928081702" sigma-channel="0.2606275739179012" sigma-noise="0.09601428636372535" total="0.27775111016366516">
         <stand>2.7877522607215592e-08 9.094035549573451e-05 0.0 2.8034703940149593e-05 0.00024364649704164006 8.385621231870319e-05 0.0003581526328733366 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00015210210706375295 0.12324591418722029 0.18843229218506333 2.7068678713829575e-06 0.00027242827598725807 1.6666468112612996e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015210307887708193 0.12325922886375544 0.18844076323932046 2.706999450332451e-06 0.00027242839591350946 1.666649202644739e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S026" channel="A1" sigma-stand="4.758130024587094e-06" sigma-channel="3.380420757942211e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120697009e-06">
         <stand>6.446188789284667e-11 1.2193980078700262e-16 0.0 3.6736356512712037e-16 2.0951215841380048e-16 2.7474465746218318e-06 3.8847572184527316e-06 0.0</stand>
@@ -3244,17 +3236,17 @@
         <stand>4.7144887244626914e-07 1.0024877019415367e-16 0.0 3.315425531367763e-17 4.303304506185189e-16 2.746613957764137e-06 1.9426621036469895e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.745481612933151e-06 3.46185901441208e-11 1.15819368813716e-10 6.023890939514057e-11 1.40103733340615e-06 4.3361865358014724e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S026" channel="G1" sigma-stand="0.0009726856221873119" sigma-channel="0.28254672370599015" sigma-noise="0.09542285807146242" total="0.2982266236217605">
+      <budget-entry position="S026" channel="G1" sigma-stand="0.0009726856221873119" sigma-channel="0.2826000965051491" sigma-noise="0.09542285807146242" total="0.2982771907212579">
         <stand>1.1241161730157872e-08 4.5940874802741935e-05 0.0 0.0002386104415138036 0.00034457623375504324 0.0005058425319464971 0.0007158647670556553 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.298738868846698e-05 5.43545425067588e-06 0.1820461224653568 0.17777315812252667 0.0005257555798754367 0.00012374194397691537</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.298953753031302e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257564432276838 0.0001237425313423842</channel-parameters>
       </budget-entry>
       <budget-entry position="S026" channel="G2" sigma-stand="0.0006213387269913868" sigma-channel="0.2794653624856616" sigma-noise="0.09202779856449517" total="0.2942284666711962">
         <stand>7.011191979857657e-11 8.142970242832558e-05 0.0 2.1379581757599352e-05 0.0003445602550208654 0.0005060937812824481 6.419693071141624e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.738426374584624e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 4.708239407373283e-05 8.643059235218552e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S026" channel="G3" sigma-stand="0.001025750703973016" sigma-channel="0.26061184027920914" sigma-noise="0.09601428636372535" total="0.27773787398221034">
+      <budget-entry position="S026" channel="G3" sigma-stand="0.001025750703973016" sigma-channel="0.2606280845990581" sigma-noise="0.09601428636372535" total="0.2777531166921731">
         <stand>2.7877522607215592e-08 3.5482234019046807e-05 0.0 0.00025998364757695016 0.00034453964122886226 0.0005058864670313521 0.0007801828875859855 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.947059321211017e-05 0.12324591418722029 0.18843229218506333 2.7068678713829575e-06 0.0005934449715325101 9.006513186064865e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.9470973182619985e-05 0.12325922886375544 0.18844076323932046 2.706999450332451e-06 0.000593445232774228 9.006526109034705e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S027" channel="A1" sigma-stand="4.758130024234978e-06" sigma-channel="3.380420757992886e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120439499e-06">
         <stand>6.446188789284667e-11 5.474399343674758e-17 0.0 1.8386262136132336e-17 9.221876220053548e-16 2.7474465743692144e-06 3.884757218200113e-06 0.0</stand>
@@ -3268,17 +3260,17 @@
         <stand>4.7144887244626914e-07 1.0471652047986086e-16 0.0 5.635724232470265e-17 3.8294570845029234e-16 2.746613957301046e-06 1.94266210411008e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.745481612925375e-06 2.534416965123771e-11 1.293535809887004e-10 4.259574290419893e-11 1.4010373337401285e-06 4.336186535811567e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S027" channel="G1" sigma-stand="0.0010174738421857847" sigma-channel="0.2825467472426166" sigma-noise="0.09542285807146242" total="0.298226795363745">
+      <budget-entry position="S027" channel="G1" sigma-stand="0.0010174738421857847" sigma-channel="0.2826001200373465" sigma-noise="0.09542285807146242" total="0.29827736243414227">
         <stand>1.1241161730157872e-08 3.249149398700935e-05 0.0 0.00016872325394685626 0.00048727365379017427 0.0005058241722346842 0.0007158464073438424 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.441604193517289e-05 5.43545425067588e-06 0.1820461224653568 0.17777315812252667 0.0005257420958748616 0.00017498933498581883</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.441755720753984e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257429592049665 0.000174990165607106</channel-parameters>
       </budget-entry>
       <budget-entry position="S027" channel="G2" sigma-stand="0.00045115433099258875" sigma-channel="0.27946547267143823" sigma-noise="0.09202779856449517" total="0.2942282611584551">
         <stand>7.011191979857657e-11 9.094510073329043e-05 0.0 2.8038055566748493e-05 0.0002436404035351704 8.404329945208712e-05 0.00035785355111894463 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010875569758667164 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.00026245182951512404 6.939561345868882e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S027" channel="G3" sigma-stand="0.0010700756222086145" sigma-channel="0.2606114768695229" sigma-noise="0.09601428636372535" total="0.27773770022070565">
+      <budget-entry position="S027" channel="G3" sigma-stand="0.0010700756222086145" sigma-channel="0.2606277212120093" sigma-noise="0.09601428636372535" total="0.277752942940192">
         <stand>2.7877522607215592e-08 2.5969353856735537e-05 0.0 0.0003093882070819155 0.00024364649704164 0.0009279167217440009 0.0003581526328733367 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.35812614594187e-05 0.12324591418722029 0.18843229218506333 2.7068678713829575e-06 0.0002724282759872581 0.0003135144648144256</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.3581539909544056e-05 0.12325922886375544 0.18844076323932046 2.706999450332451e-06 0.00027242839591350946 0.0003135149146597642</channel-parameters>
       </budget-entry>
       <budget-entry position="S028" channel="A1" sigma-stand="4.758130024174595e-06" sigma-channel="3.380420757607264e-06" sigma-noise="2.2322121224306745e-07" total="5.840965120167135e-06">
         <stand>6.446188789284667e-11 5.196022792108825e-17 0.0 5.357755651503971e-16 2.0951215841380058e-16 2.7474465746218318e-06 3.884757217947495e-06 0.0</stand>
@@ -3292,17 +3284,17 @@
         <stand>4.7144887244626914e-07 2.8035406986856843e-17 0.0 3.418814161923281e-16 4.30330450618519e-16 2.746613957764137e-06 1.942662104573171e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.7454816130588342e-06 7.9439844410925e-11 5.044877535745717e-11 6.023037525873912e-11 1.401037334074107e-06 4.3361865365858514e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S028" channel="G1" sigma-stand="0.0009726558358769673" sigma-channel="0.2825467236290475" sigma-noise="0.09542285807146242" total="0.29822662345171475">
+      <budget-entry position="S028" channel="G1" sigma-stand="0.0009726558358769673" sigma-channel="0.2826000964282186" sigma-noise="0.09542285807146242" total="0.2982771905512387">
         <stand>1.1241161730157872e-08 4.5945960761741074e-05 0.0 0.0002385982017059282 0.0003445762337550432 0.0005058425319464971 0.0007158280476320292 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.28402704917735e-05 5.43545425067588e-06 0.1820461224653568 0.17777315812252667 0.0005257286118742866 0.00012375563367609992</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.284241431461901e-05 5.437553757253506e-06 0.18207819416122054 0.17780516795927737 0.0005257294751822491 0.00012375622110654959</channel-parameters>
       </budget-entry>
       <budget-entry position="S028" channel="G2" sigma-stand="0.0010256488996140914" sigma-channel="0.27946591929838666" sigma-noise="0.09202779856449517" total="0.29423012713450153">
         <stand>7.011191979857657e-11 3.548561018700622e-05 0.0 0.0002599874061293079 0.0003445602550208655 0.000506093781282448 0.0007799040329493057 0.0</stand>
         <channel-parameters>0.1460228396157273 4.2478500628568896e-05 0.1457824440789952 6.0212082034878015e-06 0.18848256930339094 0.000571986053103981 3.7660006746562485e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S028" channel="G3" sigma-stand="0.0006211248970365101" sigma-channel="0.26061126441926913" sigma-noise="0.09601428636372535" total="0.27773613399103003">
+      <budget-entry position="S028" channel="G3" sigma-stand="0.0006211248970365101" sigma-channel="0.26062750877497814" sigma-noise="0.09601428636372535" total="0.2777513767964517">
         <stand>2.7877522607215592e-08 8.142747533342323e-05 0.0 2.1369855564815756e-05 0.0003445396412288623 0.0005058864670313522 6.387762183931223e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013621277531106148 0.12324591418722029 0.18843229218506333 2.7068678713829575e-06 4.858841955799394e-05 0.00020678286484116407</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013621364560400598 0.12325922886375544 0.18844076323932046 2.706999450332451e-06 4.858844094720913e-05 0.00020678316154296983</channel-parameters>
       </budget-entry>
       <budget-entry position="S029" channel="A1" sigma-stand="4.125023035478117e-06" sigma-channel="3.0018689813146054e-06" sigma-noise="2.2322121224306745e-07" total="5.1065507080415e-06">
         <stand>1.9250667059541282e-07 3.961328234135384e-17 0.0 1.3484073804707142e-16 9.221876220053548e-16 2.3791284632897545e-06 3.3642984380351724e-06 0.0</stand>
@@ -3316,17 +3308,17 @@
         <stand>2.1589417763464938e-07 7.204408690876386e-17 0.0 2.745127976371512e-16 3.8294570845029244e-16 4.061249702393886e-06 1.6823947333201325e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.4461356786599696e-06 7.296656215144482e-11 9.421338603513285e-11 5.607782981491043e-12 1.2133339228074576e-06 7.296892843270043e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S029" channel="G1" sigma-stand="0.001182010624429049" sigma-channel="0.2755956081301324" sigma-noise="0.09542285807146242" total="0.29165023266279116">
+      <budget-entry position="S029" channel="G1" sigma-stand="0.001182010624429049" sigma-channel="0.2756501087448265" sigma-noise="0.09542285807146242" total="0.29170173369844304">
         <stand>1.4472440700874974e-08 4.269788963330621e-06 0.0 0.00020355410128473981 0.00048727365379017427 0.0006103228945026262 0.0008635780008626779 0.0</stand>
-        <channel-parameters>0.1228343148127054 5.947687616002532e-06 0.051011182002999145 0.08333972739148096 0.2265317122324596 0.0006342412331293413 2.3017265974039383e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.947890523922714e-06 0.051030885657414864 0.08335440963988082 0.22657250153498423 0.0006342422746277387 2.301737523001828e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S029" channel="G2" sigma-stand="0.0008620346788581702" sigma-channel="0.2629963083839942" sigma-noise="0.09202779856449517" total="0.27863401988275555">
         <stand>4.9033311584149545e-09 6.625002730108794e-05 0.0 0.0002220461604006209 0.00024364040353517047 0.0006660768581335519 0.00043173046787106455 0.0</stand>
         <channel-parameters>0.1460228396157273 7.923970176024135e-05 0.18575938999205116 0.07677368007360676 0.08627587166852367 0.0003166335804014964 8.392846313320392e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S029" channel="G3" sigma-stand="0.0007705900816467238" sigma-channel="0.28961636921798695" sigma-noise="0.09601428636372535" total="0.3051179744197623">
+      <budget-entry position="S029" channel="G3" sigma-stand="0.0007705900816467238" sigma-channel="0.28963092244798627" sigma-noise="0.09601428636372535" total="0.3051317883031541">
         <stand>4.1507300204840326e-08 7.4791709115247e-05 0.0 0.00018503026346953084 0.00024364649704164006 0.0005549755986838143 0.0004319925270214113 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00012514439919085582 0.05642596589124232 0.24012158845214737 0.07624527969930985 0.0003285944833956949 0.0001574184603434612</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012514519876554632 0.05643206178082194 0.24013238322081734 0.07624898592890189 0.00032859462804699617 0.0001574186862148915</channel-parameters>
       </budget-entry>
       <budget-entry position="S030" channel="A1" sigma-stand="4.1250230358736104e-06" sigma-channel="3.0018689817713925e-06" sigma-noise="2.2322121224306745e-07" total="5.106550708629497e-06">
         <stand>1.9250667059541282e-07 1.317616848227883e-16 0.0 3.4372633690864047e-16 5.5133851570603313e-17 2.3791284629662244e-06 3.3642984387488836e-06 0.0</stand>
@@ -3340,17 +3332,17 @@
         <stand>2.1589417763464938e-07 1.2145761171383083e-16 0.0 1.7886688096328593e-17 1.4113173159865453e-16 4.061249701777672e-06 1.6823947326655688e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.4461356785739682e-06 3.705197264251472e-12 1.386301222312414e-10 2.8948282115278363e-11 1.2133339223353898e-06 7.29689284220726e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S030" channel="G1" sigma-stand="0.000867975220616954" sigma-channel="0.2755953705656019" sigma-noise="0.09542285807146242" total="0.29164890450797426">
+      <budget-entry position="S030" channel="G1" sigma-stand="0.000867975220616954" sigma-channel="0.27564987122730156" sigma-noise="0.09542285807146242" total="0.2917004057781511">
         <stand>1.4472440700874974e-08 2.2077815368948065e-05 0.0 0.0002960389938946518 0.00029840259211632593 0.0004380188776482685 0.000619959533679404 0.0</stand>
-        <channel-parameters>0.1228343148127054 3.0333577754381266e-05 0.051011182002999145 0.08333972739148096 0.2265317122324596 0.0004553194948670791 0.0002522849914859088</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.0334612597428044e-05 0.051030885657414864 0.08335440963988082 0.22657250153498423 0.000455320242555024 0.0002522861890062285</channel-parameters>
       </budget-entry>
       <budget-entry position="S030" channel="G2" sigma-stand="0.0002230723900470047" sigma-channel="0.2629961325618712" sigma-noise="0.09202779856449517" total="0.27863260974340354">
         <stand>4.9033311584149545e-09 9.746015506053174e-05 0.0 5.995827663247503e-05 8.73726930673338e-05 0.00012829029167856388 0.00011214021572688158 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011653755221333746 0.18575938999205116 0.07677368007360676 0.08627587166852367 8.224427195905691e-05 2.7450182363446646e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S030" channel="G3" sigma-stand="0.0011786262650237377" sigma-channel="0.2896167118855845" sigma-noise="0.09601428636372535" total="0.30511960302351226">
+      <budget-entry position="S030" channel="G3" sigma-stand="0.0011786262650237377" sigma-channel="0.2896312650983874" sigma-noise="0.09601428636372535" total="0.3051334168331951">
         <stand>4.1507300204840326e-08 3.789902529813973e-06 0.0 0.00018371326305018058 0.0005093952092712955 0.0007481946998161544 0.0007321995332132402 0.0</stand>
-        <channel-parameters>0.13123217349040003 6.550320360131272e-06 0.05642596589124232 0.24012158845214737 0.07624527969930985 0.0005569465032594158 0.00019148921897094712</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.550362211547784e-06 0.05643206178082194 0.24013238322081734 0.07624898592890189 0.0005569467484340626 0.0001914894937287086</channel-parameters>
       </budget-entry>
       <budget-entry position="S031" channel="A1" sigma-stand="4.1250230358570425e-06" sigma-channel="3.0018689815862523e-06" sigma-noise="2.2322121224306745e-07" total="5.10655070850728e-06">
         <stand>1.9250667059541282e-07 5.001005859613192e-17 0.0 8.084571841316517e-17 9.221876220053548e-16 2.3791284626426946e-06 3.3642984389573596e-06 0.0</stand>
@@ -3364,17 +3356,17 @@
         <stand>2.1589417763464938e-07 9.865777331160097e-17 0.0 1.3629625006151177e-16 3.8294570845029244e-16 4.061249701161459e-06 1.6823947329371866e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.44613567861365e-06 2.0734913356137658e-11 1.1767626497109108e-10 6.8180503404814e-11 1.2133339225312793e-06 7.296892841928856e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S031" channel="G1" sigma-stand="0.0006783907813263947" sigma-channel="0.275595167375841" sigma-noise="0.09542285807146242" total="0.291648209899352">
+      <budget-entry position="S031" channel="G1" sigma-stand="0.0006783907813263947" sigma-channel="0.27564966807770147" sigma-noise="0.09542285807146242" total="0.2916997112921534">
         <stand>1.4472440700874974e-08 5.200099378991749e-05 0.0 8.868475671516787e-05 0.00048727365379017427 0.0002657148607939106 0.00037630434707250376 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.110819128748044e-05 0.051011182002999145 0.08333972739148096 0.2265317122324596 0.00027637078860366686 0.0002800896712928418</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.111061717399862e-05 0.051030885657414864 0.08335440963988082 0.22657250153498423 0.00027637124243687475 0.00028009100079354145</channel-parameters>
       </budget-entry>
       <budget-entry position="S031" channel="G2" sigma-stand="0.000536559077832121" sigma-channel="0.262996158741462" sigma-noise="0.09202779856449517" total="0.2786330617802481">
         <stand>4.9033311584149545e-09 8.272619057865615e-05 0.0 0.0001364782172360377 0.00024364040353517047 0.0004094962747764241 0.00018809006433589414 0.0</stand>
         <channel-parameters>0.1460228396157273 9.892963954915618e-05 0.18575938999205116 0.07677368007360676 0.08627587166852367 0.00013794632285810354 7.779868401193363e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S031" channel="G3" sigma-stand="0.0010392533314496227" sigma-channel="0.28961635283269666" sigma-noise="0.09601428636372535" total="0.30511875566987917">
+      <budget-entry position="S031" channel="G3" sigma-stand="0.0010392533314496227" sigma-channel="0.289630906063526" sigma-noise="0.09601428636372535" total="0.30513256951790874">
         <stand>4.1507300204840326e-08 2.126666274124262e-05 0.0 0.0003138429975577576 0.00024364649704164 0.0009414138009484947 0.0001883460299797713 0.0</stand>
-        <channel-parameters>0.13123217349040003 3.5301576371641976e-05 0.05642596589124232 0.24012158845214737 0.07624527969930985 0.00014326513203263244 0.00034227771057894843</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.530180192106475e-05 0.05643206178082194 0.24013238322081734 0.07624898592890189 0.00014326519509969172 0.0003422782016951484</channel-parameters>
       </budget-entry>
       <budget-entry position="S032" channel="A1" sigma-stand="4.125023035461548e-06" sigma-channel="3.0018689808460196e-06" sigma-noise="2.2322121224306745e-07" total="5.10655070775266e-06">
         <stand>1.9250667059541282e-07 4.213834388530255e-17 0.0 5.594127933688771e-16 5.513385157060343e-17 2.3791284629662244e-06 3.364298438243648e-06 0.0</stand>
@@ -3388,17 +3380,17 @@
         <stand>2.1589417763464938e-07 4.9244248506533994e-17 0.0 3.9292235960233443e-16 1.4113173159865458e-16 4.061249701777672e-06 1.6823947335917502e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.4461356786996514e-06 4.8526451531055665e-11 7.325952877498256e-11 9.152100253860133e-11 1.2133339230033469e-06 7.296892842991637e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S032" channel="G1" sigma-stand="0.0008383941084832832" sigma-channel="0.2755952699645444" sigma-noise="0.09542285807146242" total="0.291648722908292">
+      <budget-entry position="S032" channel="G1" sigma-stand="0.0008383941084832832" sigma-channel="0.27564977064605356" sigma-noise="0.09542285807146242" total="0.29170022421045466">
         <stand>1.4472440700874974e-08 6.980902019553495e-05 0.0 0.00018116964932507996 0.0002984025921163259 0.00043801887764826844 0.0006199228142557778 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.549408142585922e-05 0.051011182002999145 0.08333972739148096 0.2265317122324596 0.000455292526865929 4.787413832893593e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.5497339247504e-05 0.051030885657414864 0.08335440963988082 0.22657250153498423 0.00045529327450958933 4.787436557294714e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S032" channel="G2" sigma-stand="0.0008072512275431685" sigma-channel="0.2629966484141948" sigma-noise="0.09202779856449517" total="0.27863417672688906">
         <stand>4.9033311584149545e-09 5.151606281921236e-05 0.0 0.0002985661010041836 8.737269306733383e-05 0.00012829029167856374 0.0007319607479338403 0.0</stand>
         <channel-parameters>0.1460228396157273 6.16317890960601e-05 0.18575938999205116 0.07677368007360676 0.08627587166852367 0.000536824175218657 2.1320403242176374e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S032" channel="G3" sigma-stand="0.0009150296827955953" sigma-channel="0.2896163014609626" sigma-noise="0.09601428636372535" total="0.30511830908220344">
+      <budget-entry position="S032" channel="G3" sigma-stand="0.0009150296827955953" sigma-channel="0.2896308546943689" sigma-noise="0.09601428636372535" total="0.3051321229504466">
         <stand>4.1507300204840326e-08 4.97351438441904e-05 0.0 5.490052896195376e-05 0.0005093952092712955 0.0007481946998161546 0.00011186097621205765 0.0</stand>
-        <channel-parameters>0.13123217349040003 8.329250245908258e-05 0.05642596589124232 0.24012158845214737 0.07624527969930985 8.508688783108837e-05 0.0003082069519514625</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.329303463293377e-05 0.05643206178082194 0.24013238322081734 0.07624898592890189 8.508692528737465e-05 0.0003082073941813313</channel-parameters>
       </budget-entry>
       <budget-entry position="S033" channel="A1" sigma-stand="2.4020801692259386e-06" sigma-channel="2.215676852410603e-06" sigma-noise="2.2322121224306745e-07" total="3.2755214490660775e-06">
         <stand>3.333668723792878e-07 5.337663824062909e-17 0.0 4.675274706820439e-17 9.221876220053548e-16 1.373324801276671e-06 1.942378608301419e-06 0.0</stand>
@@ -3412,17 +3404,17 @@
         <stand>9.750918772475618e-08 1.0121636220973715e-16 0.0 1.1038570963206633e-16 3.8294570845029244e-16 4.287676868542965e-06 9.71331052386681e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0790282643141444e-06 3.766752799612656e-11 1.262678081834775e-10 3.289131199883783e-11 7.005186671092419e-07 8.302402605353685e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S033" channel="G1" sigma-stand="0.0010881183025967752" sigma-channel="0.2652632545567791" sigma-noise="0.09542285807146242" total="0.2819065449080981">
+      <budget-entry position="S033" channel="G1" sigma-stand="0.0010881183025967752" sigma-channel="0.2653202107531793" sigma-noise="0.09542285807146242" total="0.28196013916523444">
         <stand>3.630816433360107e-08 2.509091660592476e-05 0.0 0.00018383055175945896 0.00048727365379017427 0.0005512493706427386 0.0007799145664490756 0.0</stand>
-        <channel-parameters>0.1228343148127054 3.423804383435848e-05 0.08834852352908701 0.03769748033437212 0.2145912769896655 0.0005727959441602947 0.00013513595056664093</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.423921187994426e-05 0.08838264916012323 0.037704121630037966 0.21462991629729275 0.0005727968847583302 0.00013513659201600247</channel-parameters>
       </budget-entry>
       <budget-entry position="S033" channel="G2" sigma-stand="0.0005251700840857851" sigma-channel="0.26738446081400297" sigma-noise="0.09202779856449517" total="0.2827787852669284">
         <stand>8.562930612508838e-09 8.877820140626818e-05 0.0 7.519018798580809e-05 0.00024364040353517047 0.00022553469692034974 0.00038992555440922193 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010615918798754671 0.17596225737023904 0.13298193577972872 0.03904837610621567 0.00028597361912271286 1.4338201903263714e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S033" channel="G3" sigma-stand="0.0010336123641215154" sigma-channel="0.29505348220319094" sigma-noise="0.09601428636372535" total="0.3102843355709138">
+      <budget-entry position="S033" channel="G3" sigma-stand="0.0010336123641215154" sigma-channel="0.2950678540667523" sigma-noise="0.09601428636372535" total="0.3102980019981001">
         <stand>4.401523023258193e-08 3.860268467678558e-05 0.0 0.0002924471133269336 0.00024364649704164006 0.000877389721562619 0.0003900803724178187 0.0</stand>
-        <channel-parameters>0.13123217349040003 6.47008126232484e-05 0.025513274397440115 0.22747049900820018 0.13206340514437595 0.00029671406434093347 0.0002893232394767544</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.470122601076364e-05 0.025516030683506025 0.2274807250417354 0.13206982465391284 0.0002967141949580852 0.0002893236546113821</channel-parameters>
       </budget-entry>
       <budget-entry position="S034" channel="A1" sigma-stand="2.4020801699000595e-06" sigma-channel="2.215676852964038e-06" sigma-noise="2.2322121224306745e-07" total="3.2755214499348017e-06">
         <stand>3.333668723792878e-07 1.2957631794498478e-16 0.0 3.48985614603586e-16 1.140175262765544e-16 1.373324800968919e-06 1.9423786093526745e-06 0.0</stand>
@@ -3436,17 +3428,17 @@
         <stand>9.750918772475618e-08 1.197967404372394e-16 0.0 1.388965521920714e-17 1.8588312092947542e-16 4.287676867938742e-06 9.713310515919498e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0790282642818066e-06 3.4205909672642156e-11 1.3305304521295174e-10 6.040809788240044e-12 7.005186665360859e-07 8.302402604182087e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S034" channel="G1" sigma-stand="0.0005796896179948932" sigma-channel="0.2652629559935106" sigma-noise="0.09542285807146242" total="0.2819047599899562">
+      <budget-entry position="S034" channel="G1" sigma-stand="0.0005796896179948932" sigma-channel="0.2653199122540748" sigma-noise="0.09542285807146242" total="0.2819583545864347">
         <stand>3.630816433360107e-08 4.609524828678406e-06 0.0 0.00033807797221924553 0.00017227221690068535 0.0002528284188145996 0.0003579415633837344 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.433038147927724e-06 0.08834852352908701 0.03769748033437212 0.2145912769896655 0.00026288453193800597 0.0003463868672941528</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.433257613789975e-06 0.08838264916012323 0.037704121630037966 0.21462991629729275 0.0002628849636252007 0.00034638851148752946</channel-parameters>
       </budget-entry>
       <budget-entry position="S034" channel="G2" sigma-stand="0.0004339781139286699" sigma-channel="0.26738437122824643" sigma-noise="0.09202779856449517" total="0.28277854590254076">
         <stand>8.562930612508838e-09 9.35315790565777e-05 0.0 5.0503812780043905e-05 0.00019322631143412242 0.0002838884779773449 0.0002431237062708886 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011183974047085672 0.17596225737023904 0.13298193577972872 0.03904837610621567 0.00017830830883129486 3.2351462307954975e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S034" channel="G3" sigma-stand="0.0011331444006730282" sigma-channel="0.2950536306398518" sigma-noise="0.09601428636372535" total="0.3102848242436718">
+      <budget-entry position="S034" channel="G3" sigma-stand="0.0011331444006730282" sigma-channel="0.2950680024961881" sigma-noise="0.09601428636372535" total="0.31029849064934023">
         <stand>4.401523023258193e-08 3.5073425434795304e-05 0.0 9.018524448651836e-05 0.0005377587423612024 0.0007900247670039724 0.0006011065711493172 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.836014639616047e-05 0.025513274397440115 0.22747049900820018 0.13206340514437595 0.0004572308335388811 0.00022596671335145372</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.83605192717849e-05 0.025516030683506025 0.2274807250417354 0.13206982465391284 0.00045723103481747334 0.00022596703757914998</channel-parameters>
       </budget-entry>
       <budget-entry position="S035" channel="A1" sigma-stand="2.4020801701656357e-06" sigma-channel="2.215676852479453e-06" sigma-noise="2.2322121224306745e-07" total="3.27552144980177e-06">
         <stand>3.333668723792878e-07 3.187596894124959e-17 0.0 1.5841515400214112e-16 9.221876220053548e-16 1.3733248006611672e-06 1.942378609898695e-06 0.0</stand>
@@ -3460,17 +3452,17 @@
         <stand>9.750918772475618e-08 6.616375545744482e-17 0.0 2.924292723123538e-16 3.8294570845029244e-16 4.287676867334519e-06 9.713310517233996e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0790282643751515e-06 6.125809307460666e-11 7.446768878616714e-11 7.549635307856177e-11 7.00518666630887e-07 8.30240260379487e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S035" channel="G1" sigma-stand="0.0004971545384151456" sigma-channel="0.2652627966513586" sigma-noise="0.09542285807146242" total="0.28190445241688106">
+      <budget-entry position="S035" channel="G1" sigma-stand="0.0004971545384151456" sigma-channel="0.2653197529460806" sigma-noise="0.09542285807146242" total="0.2819580470717777">
         <stand>3.630816433360107e-08 5.757686930120143e-05 0.0 1.5116749459300337e-05 0.00048727365379017427 4.5592533013539345e-05 6.406815910523318e-05 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.872353905002651e-05 0.08834852352908701 0.03769748033437212 0.2145912769896655 4.7053848285432944e-05 0.0003101402063686493</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.872622473740777e-05 0.08838264916012323 0.037704121630037966 0.21462991629729275 4.7053925553363536e-05 0.0003101416785101226</channel-parameters>
       </budget-entry>
       <budget-entry position="S035" channel="G2" sigma-stand="0.0008731511458726322" sigma-channel="0.2673843253412861" sigma-noise="0.09202779856449517" total="0.28277951753931113">
         <stand>8.562930612508838e-09 5.234086446556778e-05 0.0 0.00026442526194598833 0.00024364040353517047 0.0007933116528750395 3.207200329027724e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 6.26145298368894e-05 0.17596225737023904 0.13298193577972872 0.03904837610621567 2.3521789607588794e-05 0.00012781171212479666</channel-parameters>
       </budget-entry>
-      <budget-entry position="S035" channel="G3" sigma-stand="0.0007828854412769748" sigma-channel="0.2950533358537473" sigma-noise="0.09601428636372535" total="0.3102834624886957">
+      <budget-entry position="S035" channel="G3" sigma-stand="0.0007828854412769748" sigma-channel="0.2950677077244254" sigma-noise="0.09601428636372535" total="0.31029712895432426">
         <stand>4.401523023258193e-08 6.280429423199977e-05 0.0 0.00023420381028783585 0.00024364649704164 0.000702659812445326 3.1927739544481936e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00010467892331661803 0.025513274397440115 0.22747049900820018 0.13206340514437595 2.428578835367528e-05 0.0002793279202066684</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010467959213294743 0.025516030683506025 0.2274807250417354 0.13206982465391284 2.428579904457566e-05 0.0002793283209995406</channel-parameters>
       </budget-entry>
       <budget-entry position="S036" channel="A1" sigma-stand="2.402080169491514e-06" sigma-channel="2.2156768513502915e-06" sigma-noise="2.2322121224306745e-07" total="3.2755214485436034e-06">
         <stand>3.333668723792878e-07 4.4323710763106096e-17 0.0 5.541535156739316e-16 1.1401752627655432e-16 1.373324800968919e-06 1.9423786088474384e-06 0.0</stand>
@@ -3484,17 +3476,17 @@
         <stand>9.750918772475618e-08 4.758337722994256e-17 0.0 3.8892532672521296e-16 1.8588312092947537e-16 4.287676867938742e-06 9.713310525181312e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0790282644074898e-06 1.0615344594162044e-11 6.768245175669289e-11 1.1442847486563965e-10 7.00518667204043e-07 8.302402604966464e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S036" channel="G1" sigma-stand="0.0004986687049603968" sigma-channel="0.2652627750310213" sigma-noise="0.09542285807146242" total="0.2819044347472419">
+      <budget-entry position="S036" channel="G1" sigma-stand="0.0004986687049603968" sigma-channel="0.2653197313302888" sigma-noise="0.09542285807146242" total="0.2819580294054071">
         <stand>3.630816433360107e-08 8.72773107358046e-05 0.0 0.0001391306710004863 0.00017227221690068527 0.00025282841881459956 0.0003579048439601081 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00011939462103231275 0.08834852352908701 0.03769748033437212 0.2145912769896655 0.0002628575639368558 9.88892896411375e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011939869423114205 0.08838264916012323 0.037704121630037966 0.21462991629729275 0.0002628579955797659 9.888975903859567e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S036" channel="G2" sigma-stand="0.0007516334525350895" sigma-channel="0.26738466807259353" sigma-noise="0.09202779856449517" total="0.2827794925056718">
         <stand>8.562930612508838e-09 4.758748681525828e-05 0.0 0.0002891116371517525 0.00019322631143412242 0.0002838884779773451 0.0006009772573898332 0.0</stand>
         <channel-parameters>0.1460228396157273 5.693397735357937e-05 0.17596225737023904 0.13298193577972872 0.03904837610621567 0.000440760138346419 8.112204791357801e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S036" channel="G3" sigma-stand="0.0009972459303641283" sigma-channel="0.29505344151420265" sigma-noise="0.09601428636372535" total="0.3102841778672514">
+      <budget-entry position="S036" channel="G3" sigma-stand="0.0009972459303641283" sigma-channel="0.295067813379746" sigma-noise="0.09601428636372535" total="0.31029784430138363">
         <stand>4.401523023258193e-08 1.087181587958112e-05 0.0 0.000148428547525616 0.0005377587423612024 0.0007900247670039724 0.0002429539382759805 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.8382035702790826e-05 0.025513274397440115 0.22747049900820018 0.13206340514437595 0.00018480255755162295 0.0003426844463319691</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.8382153149601092e-05 0.025516030683506025 0.2274807250417354 0.13206982465391284 0.00018480263890396383 0.0003426849380317727</channel-parameters>
       </budget-entry>
       <budget-entry position="S037" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="1.707261989550193e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904333435425e-06">
         <stand>3.849016899258435e-07 5.283776702863959e-17 0.0 5.386260473152455e-17 9.221876220053548e-16 4.6013218412862277e-10 9.221876220053548e-16 0.0</stand>
@@ -3508,17 +3500,17 @@
         <stand>3.847850449786986e-07 1.0326779499579536e-16 0.0 8.33191401248672e-17 3.8294570845029244e-16 3.36522448036035e-06 3.8294570845029244e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255052385764e-07 7.724489866630512e-12 1.2448887309901142e-10 6.257720649107801e-11 2.7617836019928893e-16 7.083290294094754e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S037" channel="G1" sigma-stand="0.0007803836340838423" sigma-channel="0.2620228508832706" sigma-noise="0.09542285807146242" total="0.278858575672579">
+      <budget-entry position="S037" channel="G1" sigma-stand="0.0007803836340838423" sigma-channel="0.2620810779587422" sigma-noise="0.09542285807146242" total="0.2789132880756295">
         <stand>4.841514465448226e-08 4.772853133326595e-05 0.0 0.0001148497543460634 0.00048727365379017427 0.0003444690230909642 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.522629992983841e-05 0.10201294952307396 0.14863367864794208 0.14515128237472713 0.00035787044452567456 0.00025707959828457765</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522852515310406e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.000357871032190864 0.00025708081856344123</channel-parameters>
       </budget-entry>
       <budget-entry position="S037" channel="G2" sigma-stand="0.0004589958339476791" sigma-channel="0.2876729740542901" sigma-noise="0.09202779856449517" total="0.30203487611043056">
         <stand>9.928099724137241e-09 8.75183281391513e-05 0.0 9.181293457854636e-05 0.00024364040353517047 0.0002754393041978582 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010465247087439223 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00017868725754339294 5.9093968947570425e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S037" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27253641438417686" sigma-noise="0.09601428636372535" total="0.28895673234429375">
+      <budget-entry position="S037" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27255213593358496" sigma-noise="0.09601428636372535" total="0.2889715605447488">
         <stand>3.4729314864833266e-08 7.929897946493796e-06 0.0 0.00032150299533957133 0.00024364649704164006 0.0009647079771013522 0.00024364649704164006 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.3032842430638318e-05 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.00018532935136306261 0.0003437040902406949</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3032925700293375e-05 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.00018532943294730453 0.0003437045834035317</channel-parameters>
       </budget-entry>
       <budget-entry position="S038" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.7072619898328939e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904336171602e-06">
         <stand>3.849016899258435e-07 1.1596926744366517e-16 0.0 3.8173217900082527e-16 2.526180000349151e-16 4.6013239364078117e-10 2.526180000349151e-16 0.0</stand>
@@ -3532,17 +3524,17 @@
         <stand>3.847850449786986e-07 9.571118548167413e-17 0.0 4.407435221349661e-17 4.630907413179757e-16 3.3652244799300193e-06 4.630907413179757e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255052517282e-07 6.89564801786495e-11 1.005825110420239e-10 2.3454688753061645e-12 3.339785215983767e-16 7.083290293023186e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S038" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620227490285912" sigma-noise="0.09542285807146242" total="0.2788576120358931">
+      <budget-entry position="S038" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620809761267663" sigma-noise="0.09542285807146242" total="0.27891232462804366">
         <stand>4.841514465448226e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.835971181308698e-08 1.0721066407897974e-07 1.835971181308698e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.310099844676345e-06 0.10201294952307396 0.14863367864794208 0.14515128237472713 1.3484000575048546e-08 0.0003808330497725742</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.3101786547257554e-06 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.3484022717356953e-08 0.0003808348574715293</channel-parameters>
       </budget-entry>
       <budget-entry position="S038" channel="G2" sigma-stand="0.0008635221437783162" sigma-channel="0.2876730826986146" sigma-noise="0.09202779856449517" total="0.3020358652353128">
         <stand>9.928099724137241e-09 7.069663318412719e-05 0.0 4.450493845565829e-06 0.00042205048183036097 0.0006199995592187237 0.00042205048183036097 0.0</stand>
         <channel-parameters>0.1460228396157273 8.454960338099519e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00030953422358885694 7.695053926626437e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S038" channel="G3" sigma-stand="0.0008636234271967416" sigma-channel="0.2725364111677416" sigma-noise="0.09601428636372535" total="0.28895602510339136">
+      <budget-entry position="S038" channel="G3" sigma-stand="0.0008636234271967416" sigma-channel="0.27255213271732465" sigma-noise="0.09601428636372535" total="0.28897085334012773">
         <stand>3.4729314864833266e-08 7.069435253147811e-05 0.0 4.460348929779792e-06 0.00042203025471264886 0.0006201683358724899 0.00042203025471264886 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001178680999090895 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.000321016695545252 0.00018425939822586308</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001178688529939268 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.00032101683686071856 0.0001842596626099368</channel-parameters>
       </budget-entry>
       <budget-entry position="S039" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="1.7072619891706897e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904329764153e-06">
         <stand>3.849016899258435e-07 5.2007391505998714e-18 0.0 1.9353737700739143e-16 9.221876220053548e-16 4.601326031529396e-10 9.221876220053548e-16 0.0</stand>
@@ -3556,17 +3548,17 @@
         <stand>3.847850449786986e-07 1.5941212760256044e-17 0.0 3.7020610720387987e-16 3.829457084502925e-16 3.365224479499689e-06 3.829457084502925e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255053905632e-07 8.536721622386426e-11 1.1305555528777529e-11 6.258301591341399e-11 2.76178360199289e-16 7.083290292735995e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S039" channel="G1" sigma-stand="0.0007804807398575467" sigma-channel="0.26202285089124" sigma-noise="0.09542285807146242" total="0.27885857595183394">
+      <budget-entry position="S039" channel="G1" sigma-stand="0.0007804807398575467" sigma-channel="0.2620810779667098" sigma-noise="0.09542285807146242" total="0.2789132883548297">
         <stand>4.841514465448226e-08 4.7725069180516135e-05 0.0 0.00011486773482396545 0.00048727365379017427 0.00034468344441912225 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.522155893975473e-05 0.10201294952307396 0.14863367864794208 0.14515128237472713 0.00035787044452567456 0.00025708892360755544</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522378400127946e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.000357871032190864 0.00025709014393068347</channel-parameters>
       </budget-entry>
       <budget-entry position="S039" channel="G2" sigma-stand="0.0010735617306157296" sigma-channel="0.28767298493704296" sigma-noise="0.09202779856449517" total="0.30203644565847493">
         <stand>9.928099724137241e-09 7.930845987783665e-06 0.0 0.0003215197712591234 0.00024364040353517052 0.0009645598142395892 0.00024364040353517052 0.0</stand>
         <channel-parameters>0.1460228396157273 9.540972770320792e-06 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00017868725754339296 0.00014357769519058133</channel-parameters>
       </budget-entry>
-      <budget-entry position="S039" channel="G3" sigma-stand="0.0004591144647185071" sigma-channel="0.27253627318051293" sigma-noise="0.09601428636372535" total="0.28895496910617463">
+      <budget-entry position="S039" channel="G3" sigma-stand="0.0004591144647185071" sigma-channel="0.27255199473804503" sigma-noise="0.09601428636372535" total="0.2889697973970887">
         <stand>3.4729314864833266e-08 8.751356580208597e-05 0.0 9.180990118699654e-05 0.00024364649704164 0.00027562869464362765 0.00024364649704164 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00014596117528858934 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.00018532935136306256 0.00014153243919154653</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014596210786617419 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.0001853294329473045 0.00014153264226896456</channel-parameters>
       </budget-entry>
       <budget-entry position="S040" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.7072619878931802e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904317401451e-06">
         <stand>3.849016899258435e-07 5.79307612644257e-17 0.0 5.214069512766922e-16 2.52618000034915e-16 4.6013239364078117e-10 2.52618000034915e-16 0.0</stand>
@@ -3580,17 +3572,17 @@
         <stand>3.847850449786986e-07 2.3497822274377283e-17 0.0 3.309613192925093e-16 4.630907413179756e-16 3.3652244799300193e-06 4.630907413179756e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255053774113e-07 2.413522591184529e-11 3.5211917585765025e-11 1.2281475352918586e-10 3.3397852159837663e-16 7.083290293807564e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S040" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.2620225375172623" sigma-noise="0.09542285807146242" total="0.27885723246242633">
+      <budget-entry position="S040" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.2620807646622612" sigma-noise="0.09542285807146242" total="0.27891194512887774">
         <stand>4.841514465448226e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813146654e-08 1.0721066407906412e-07 1.8359711813146654e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00012813775902491682 0.10201294952307396 0.14863367864794208 0.14515128237472713 1.3484000575092371e-08 0.0001333354721195589</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001281421304996578 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.3484022717400779e-08 0.00013333610502259545</channel-parameters>
       </budget-entry>
       <budget-entry position="S040" channel="G2" sigma-stand="0.0008922415680065087" sigma-channel="0.28767308898098465" sigma-noise="0.09202779856449517" total="0.30203595469331873">
         <stand>9.928099724137241e-09 2.4752540942807793e-05 0.0 0.0002341573305261428 0.0004220504818303609 0.0006199995592187238 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.9643840263717825e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.0003095342235888569 0.00012572112487188738</channel-parameters>
       </budget-entry>
-      <budget-entry position="S040" channel="G3" sigma-stand="0.0008923386079420655" sigma-channel="0.27253649268740526" sigma-noise="0.09601428636372535" total="0.28895618924065075">
+      <budget-entry position="S040" channel="G3" sigma-stand="0.0008923386079420655" sigma-channel="0.2725522142322982" sigma-noise="0.09601428636372535" total="0.288971017468976">
         <stand>3.4729314864833266e-08 2.4749111217101673e-05 0.0 0.00023415344308235457 0.0004220302547126489 0.0006201683358724898 0.0004220302547126489 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.112591781013818e-05 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.00032101669554525207 0.00030097713120637835</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.1126180572540785e-05 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.0003210168368607186 0.00030097756306255943</channel-parameters>
       </budget-entry>
       <budget-entry position="S041" channel="A1" sigma-stand="2.4025269621390054e-06" sigma-channel="2.2157130330546823e-06" sigma-noise="2.2322121224306745e-07" total="3.2758735870372837e-06">
         <stand>3.3330241049139505e-07 2.2868024495497974e-17 0.0 1.768014161382735e-16 9.221876220053548e-16 1.374121773708047e-06 1.942378608301418e-06 0.0</stand>
@@ -3604,17 +3596,17 @@
         <stand>5.689580601710254e-07 3.855276502241602e-17 0.0 3.487865146370565e-16 3.829457084502925e-16 1.5410629100334731e-06 9.713310523866804e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 5.267930441806503e-07 8.660226272584441e-11 5.488589220253323e-11 3.290061017436284e-11 7.005186671092414e-07 3.9662160679833026e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S041" channel="G1" sigma-stand="0.0010882045545908406" sigma-channel="0.2693249756082632" sigma-noise="0.09542285807146242" total="0.28573177722834864">
+      <budget-entry position="S041" channel="G1" sigma-stand="0.0010882045545908406" sigma-channel="0.2693818475003868" sigma-noise="0.09542285807146242" total="0.2857853841511156">
         <stand>4.754932606375895e-08 2.5085375314192083e-05 0.0 0.0001838400034061566 0.00048727365379017427 0.0005514167052482234 0.0007799145664490755 0.0</stand>
-        <channel-parameters>0.1228343148127054 3.422009562343344e-05 0.08834308807483632 0.21974360279972896 0.03681811886713885 0.0005727959441602945 0.00013515087138283053</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.4221263056708296e-05 0.08837721160636597 0.21978231579125856 0.03682474833801539 0.00057279688475833 0.00013515151290301666</channel-parameters>
       </budget-entry>
       <budget-entry position="S041" channel="G2" sigma-stand="0.0010335276366948078" sigma-channel="0.30280309964724966" sigma-noise="0.09202779856449517" total="0.31648049077942436">
         <stand>8.633042532307417e-09 3.8604236267722656e-05 0.0 0.00029246331751273694 0.00024364040353517052 0.0008773549523271271 0.000389925554409222 0.0</stand>
         <channel-parameters>0.1460228396157273 4.6070014895115466e-05 0.030179813291243862 0.1329879569879322 0.22753094540960664 0.0002859736191227129 0.0001208721507789278</channel-parameters>
       </budget-entry>
-      <budget-entry position="S041" channel="G3" sigma-stand="0.0005251670610670239" sigma-channel="0.24148857161164075" sigma-noise="0.09601428636372535" total="0.2598764114062837">
+      <budget-entry position="S041" channel="G3" sigma-stand="0.0005251670610670239" sigma-channel="0.24150639147769828" sigma-noise="0.09601428636372535" total="0.25989297049161747">
         <stand>1.6137707625366352e-08 8.877364808873533e-05 0.0 7.51843967940796e-05 0.00024364649704164 0.00022525690929867486 0.0003900803724178186 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00014808678620992802 0.14875918858466042 0.03903820682313686 0.13206611201224733 0.0002967140643409334 3.4186544607757154e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014808773236850176 0.14877525954726145 0.03903996180241492 0.1320725316533632 0.0002967141949580851 3.41865936602235e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S042" channel="A1" sigma-stand="2.402526962957384e-06" sigma-channel="2.2157130323753924e-06" sigma-noise="2.2322121224306745e-07" total="3.2758735871780297e-06">
         <stand>3.3330241049139505e-07 7.931349719606328e-17 0.0 4.699475156622932e-16 3.235296846903548e-16 1.3741217736529133e-06 1.942378609352674e-06 0.0</stand>
@@ -3628,17 +3620,17 @@
         <stand>5.689580601710254e-07 1.6558711360562682e-17 0.0 2.345617462858878e-16 6.162135715479943e-16 1.541062910174605e-06 9.71331051591949e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 5.267930441423708e-07 4.641387268336086e-11 1.5451620328893694e-11 1.1443274193384037e-10 7.005186665360852e-07 3.9662160687728035e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S042" channel="G1" sigma-stand="0.0004988014759367659" sigma-channel="0.2693245033317945" sigma-noise="0.09542285807146242" total="0.2857296952372235">
+      <budget-entry position="S042" channel="G1" sigma-stand="0.0004988014759367659" sigma-channel="0.26938137532355366" sigma-noise="0.09542285807146242" total="0.2857833025504607">
         <stand>4.754932606375895e-08 8.727476775630503e-05 0.0 0.00013913679090442392 0.0001723040168543579 0.0002530141131318976 0.0003579415633837342 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00011938077863923925 0.08834308807483632 0.21974360279972896 0.03681811886713885 0.0002628845319380058 9.88961344907298e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011938485136582935 0.08837721160636597 0.21978231579125856 0.03682474833801539 0.00026288496362520053 9.88966039206784e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S042" channel="G2" sigma-stand="0.000997268555561205" sigma-channel="0.30280302359847505" sigma-noise="0.09202779856449517" total="0.3164803016833399">
         <stand>8.633042532307417e-09 1.0870169492407605e-05 0.0 0.00014842814320829896 0.0005377865664549879 0.0007899822592597933 0.00024312370627088863 0.0</stand>
         <channel-parameters>0.1460228396157273 1.2926251978961456e-05 0.030179813291243862 0.1329879569879322 0.22753094540960664 0.00017830830883129486 0.000143167347462952</channel-parameters>
       </budget-entry>
-      <budget-entry position="S042" channel="G3" sigma-stand="0.000751826658372683" sigma-channel="0.2414888655090431" sigma-noise="0.09601428636372535" total="0.2598772413931324">
+      <budget-entry position="S042" channel="G3" sigma-stand="0.000751826658372683" sigma-channel="0.24150668535343905" sigma-noise="0.09601428636372535" total="0.25989380042560595">
         <stand>1.6137707625366352e-08 4.758303879665393e-05 0.0 0.00028910529909649893 0.00019321910113234022 0.0002841382999726206 0.0006011065711493171 0.0</stand>
-        <channel-parameters>0.13123217349040003 7.928624999268627e-05 0.14875918858466042 0.03903820682313686 0.13206611201224733 0.000457230833538881 0.0001942604479810628</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.928675656972214e-05 0.14877525954726145 0.03903996180241492 0.1320725316533632 0.00045723103481747323 0.00019426072671511433</channel-parameters>
       </budget-entry>
       <budget-entry position="S043" channel="A1" sigma-stand="2.4025269633672925e-06" sigma-channel="2.2157130333899896e-06" sigma-noise="2.2322121224306745e-07" total="3.275873588164903e-06">
         <stand>3.3330241049139505e-07 3.814105881146231e-17 0.0 1.4004551509120452e-16 9.221876220053548e-16 1.3741217735977795e-06 1.9423786098986935e-06 0.0</stand>
@@ -3652,17 +3644,17 @@
         <stand>5.689580601710254e-07 7.764870550858753e-17 0.0 2.546986935712868e-16 3.829457084502926e-16 1.5410629103157367e-06 9.71331051723399e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 5.267930439784082e-07 5.104673690768153e-11 8.935324500100471e-11 7.549558903943822e-11 7.005186666308863e-07 3.966216068777927e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S043" channel="G1" sigma-stand="0.0004971352613351682" sigma-channel="0.2693245245991093" sigma-noise="0.09542285807146242" total="0.2857297123796032">
+      <budget-entry position="S043" channel="G1" sigma-stand="0.0004971352613351682" sigma-channel="0.26938139658647303" sigma-noise="0.09542285807146242" total="0.2857833196897138">
         <stand>4.754932606375895e-08 5.7577324633935e-05 0.0 1.5095058004727286e-05 0.00048727365379017427 4.538847898442837e-05 6.406815910523345e-05 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.871380247480465e-05 0.08834308807483632 0.21974360279972896 0.03681811886713885 4.705384828543315e-05 0.0003101389752516444</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.871648783001846e-05 0.08837721160636597 0.21978231579125856 0.03682474833801539 4.705392555336374e-05 0.00031014044738727396</channel-parameters>
       </budget-entry>
       <budget-entry position="S043" channel="G2" sigma-stand="0.000782847944545694" sigma-channel="0.30280296969538184" sigma-noise="0.09202779856449517" total="0.3164796470799882">
         <stand>8.633042532307417e-09 6.280798952422686e-05 0.0 0.0002342148554678477 0.00024364040353517058 0.0007026095661924594 3.207200329027738e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 7.51232740544699e-05 0.030179813291243862 0.1329879569879322 0.22753094540960664 2.3521789607588902e-05 0.00011669195854135315</channel-parameters>
       </budget-entry>
-      <budget-entry position="S043" channel="G3" sigma-stand="0.0008733450524569022" sigma-channel="0.2414885523365134" sigma-noise="0.09601428636372535" total="0.2598773303447245">
+      <budget-entry position="S043" channel="G3" sigma-stand="0.0008733450524569022" sigma-channel="0.24150637220400423" sigma-noise="0.09601428636372535" total="0.2598938893715186">
         <stand>1.6137707625366352e-08 5.233767081894892e-05 0.0 0.000264412409386784 0.00024364649704164 0.0007935335092439163 3.192773954448207e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 8.722789587439581e-05 0.14875918858466042 0.03903820682313686 0.13206611201224733 2.4285788353675386e-05 0.00030598970758936747</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.722845319232851e-05 0.14877525954726145 0.03903996180241492 0.1320725316533632 2.4285799044575764e-05 0.0003059901466378295</channel-parameters>
       </budget-entry>
       <budget-entry position="S044" channel="A1" sigma-stand="2.402526962548914e-06" sigma-channel="2.2157130333036473e-06" sigma-noise="2.2322121224306745e-07" total="3.2758735875063045e-06">
         <stand>3.3330241049139505e-07 9.458653151202759e-17 0.0 4.3319161461522437e-16 3.235296846903546e-16 1.3741217736529133e-06 1.9423786088474376e-06 0.0</stand>
@@ -3676,17 +3668,17 @@
         <stand>5.689580601710254e-07 5.565465184673419e-17 0.0 1.4047392522011815e-16 6.162135715479942e-16 1.541062910174605e-06 9.713310525181306e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 5.267930440166877e-07 9.123512695016507e-11 4.9918973127365195e-11 6.036542720039319e-12 7.005186672040425e-07 3.9662160679884245e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S044" channel="G1" sigma-stand="0.0005797538648051306" sigma-channel="0.26932468152527334" sigma-noise="0.09542285807146242" total="0.2857300159867005">
+      <budget-entry position="S044" channel="G1" sigma-stand="0.0005797538648051306" sigma-channel="0.26938155347955445" sigma-noise="0.09542285807146242" total="0.2857836232399055">
         <stand>4.754932606375895e-08 4.612067808177961e-06 0.0 0.0003380718523153079 0.00017230401685435797 0.00025301411313189754 0.00035790484396010783 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.4468805410011914e-06 0.08834308807483632 0.21974360279972896 0.03681811886713885 0.00026285756393685557 0.00034639371214374514</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.4471004791026335e-06 0.08837721160636597 0.21978231579125856 0.03682474833801539 0.0002628579955797657 0.0003463953563696122</channel-parameters>
       </budget-entry>
       <budget-entry position="S044" channel="G2" sigma-stand="0.001133058948127024" sigma-channel="0.3028032753869677" sigma-noise="0.09202779856449517" total="0.3164809996133781">
         <stand>8.633042532307417e-09 3.50739227489118e-05 0.0 9.017968116340977e-05 0.0005377865664549878 0.0007899822592597933 0.0006009772573898332 0.0</stand>
         <channel-parameters>0.1460228396157273 4.197951113831591e-05 0.030179813291243862 0.1329879569879322 0.22753094540960664 0.00044076013834641896 9.4396761857329e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S044" channel="G3" sigma-stand="0.0004340411759339579" sigma-channel="0.24148847506891097" sigma-noise="0.09601428636372535" total="0.2598761535208375">
+      <budget-entry position="S044" channel="G3" sigma-stand="0.0004340411759339579" sigma-channel="0.2415062949420865" sigma-noise="0.09601428636372535" total="0.2598927126225973">
         <stand>1.6137707625366352e-08 9.352828011103033e-05 0.0 5.049150708436461e-05 0.00019321910113234025 0.0002841382999726208 0.00024295393827598066 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001560284320916376 0.14875918858466042 0.03903820682313686 0.13206611201224733 0.00018480255755162309 7.754271500054752e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015602942899110817 0.14877525954726145 0.03903996180241492 0.1320725316533632 0.00018480263890396394 7.754282626249169e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S045" channel="A1" sigma-stand="4.12528322739823e-06" sigma-channel="3.0019192025083985e-06" sigma-noise="2.2322121224306745e-07" total="5.106790412209716e-06">
         <stand>1.9239501933043066e-07 4.480931944553201e-17 0.0 1.1269165859422633e-16 9.221876220053548e-16 2.3795885952458482e-06 3.364298438035171e-06 0.0</stand>
@@ -3700,17 +3692,17 @@
         <stand>6.006792226133479e-07 8.271656055134488e-17 0.0 2.339098571423681e-16 3.829457084502925e-16 6.960252216617671e-07 1.6823947333201317e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.896362195077869e-07 6.463230286772663e-11 1.0637070944231354e-10 5.597487491400003e-12 1.2133339228074571e-06 2.136025491928566e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S045" channel="G1" sigma-stand="0.001182049309358163" sigma-channel="0.2795072226002473" sigma-noise="0.09542285807146242" total="0.2953492958664375">
+      <budget-entry position="S045" channel="G1" sigma-stand="0.001182049309358163" sigma-channel="0.27956170692066296" sigma-noise="0.09542285807146242" total="0.29540085825787793">
         <stand>3.39427039536073e-08 4.275924609401351e-06 0.0 0.0002035524915391333 0.00048727365379017427 0.0006103983052130328 0.0008635780008626778 0.0</stand>
-        <channel-parameters>0.1228343148127054 5.974033839145943e-06 0.05100176752007481 0.2319734060394231 0.08138042985773235 0.0006342412331293414 2.3000747685286287e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.9742376458788555e-06 0.05102146753803846 0.23201427359774415 0.08139508321880193 0.0006342422746277388 2.300085686285788e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S045" channel="G2" sigma-stand="0.0007705076873577057" sigma-channel="0.298935309421971" sigma-noise="0.09202779856449517" total="0.3127811193309678">
         <stand>5.02476856572229e-09 7.479534459087244e-05 0.0 0.00018504155402308567 0.00024364040353517052 0.0005550635394631652 0.0004317304678710646 0.0</stand>
         <channel-parameters>0.1460228396157273 8.931751392416864e-05 0.0667432100043371 0.07678410911213822 0.2401855147060715 0.00031663358040149653 6.577901117864775e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S045" channel="G3" sigma-stand="0.0008619386954972325" sigma-channel="0.23481458863899252" sigma-noise="0.09601428636372535" total="0.2536875581536263">
+      <budget-entry position="S045" channel="G3" sigma-stand="0.0008619386954972325" sigma-channel="0.23483280588323072" sigma-noise="0.09601428636372535" total="0.253704420228031">
         <stand>6.777985340007049e-09 6.624690306084339e-05 0.0 0.00022203309637076101 0.00024364649704164 0.0006657851063048669 0.00043199252702141107 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00011048620035083866 0.15704221930629714 0.0862527153990461 0.07624996813199252 0.0003285944833956949 0.00020074527138740176</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011048690627111973 0.15705918511296274 0.08625659292674316 0.076253674589486 0.00032859462804699617 0.0002007455594261837</channel-parameters>
       </budget-entry>
       <budget-entry position="S046" channel="A1" sigma-stand="4.125283228046053e-06" sigma-channel="3.001919202274694e-06" sigma-noise="2.2322121224306745e-07" total="5.106790412595652e-06">
         <stand>1.9239501933043066e-07 1.0274243173316858e-16 0.0 4.13563723046574e-16 3.077518516055183e-16 2.379588595359866e-06 3.3642984387488828e-06 0.0</stand>
@@ -3724,17 +3716,17 @@
         <stand>6.006792226133479e-07 6.185310783580509e-17 0.0 1.2555679544317786e-16 6.042224729166302e-16 6.960252218476502e-07 1.6823947326655677e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.896362194714752e-07 5.025105030949886e-11 7.073290791734692e-11 9.152839331752434e-11 1.2133339223353892e-06 2.1360254879188176e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S046" channel="G1" sigma-stand="0.0008384857335724656" sigma-channel="0.27950688920392536" sigma-noise="0.09542285807146242" total="0.2953478051608091">
+      <budget-entry position="S046" channel="G1" sigma-stand="0.0008384857335724656" sigma-channel="0.2795613735892716" sigma-noise="0.09542285807146242" total="0.2953993678124111">
         <stand>3.39427039536073e-08 6.98046156258391e-05 0.0 0.0001811802493096374 0.00029842095182813896 0.0004381260883123474 0.0006199595336794038 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.547010569775761e-05 0.05100176752007481 0.2319734060394231 0.08138042985773235 0.000455319494867079 4.799269460157741e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.547336270146012e-05 0.05102146753803846 0.23201427359774415 0.08139508321880193 0.00045532024255502397 4.799292240833927e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S046" channel="G2" sigma-stand="0.0009151569282884566" sigma-channel="0.2989351661022923" sigma-noise="0.09202779856449517" total="0.3127813721330536">
         <stand>5.02476856572229e-09 4.973556799706422e-05 0.0 5.489514170781357e-05 0.0005094231748976948 0.0007482898508972874 0.00011214021572688158 0.0</stand>
         <channel-parameters>0.1460228396157273 5.93696775363142e-05 0.0667432100043371 0.07678410911213822 0.2401855147060715 8.224427195905691e-05 0.00012878601443252254</channel-parameters>
       </budget-entry>
-      <budget-entry position="S046" channel="G3" sigma-stand="0.0008074224113405772" sigma-channel="0.23481492868942358" sigma-noise="0.09601428636372535" total="0.25368769353735876">
+      <budget-entry position="S046" channel="G3" sigma-stand="0.0008074224113405772" sigma-channel="0.2348331459072996" sigma-noise="0.09601428636372535" total="0.2537045556027815">
         <stand>6.777985340007049e-09 5.151163440410385e-05 0.0 0.000298559810126468 8.73649545586464e-05 0.00012802636394366445 0.00073219953321324 0.0</stand>
-        <channel-parameters>0.13123217349040003 8.587393065363635e-05 0.15704221930629714 0.0862527153990461 0.07624996813199252 0.0005569465032594157 5.1129045745173604e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.58744793207918e-05 0.15705918511296274 0.08625659292674316 0.076253674589486 0.0005569467484340625 5.1129119107539544e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S047" channel="A1" sigma-stand="4.125283228281841e-06" sigma-channel="3.001919202513649e-06" sigma-noise="2.2322121224306745e-07" total="5.106790412926586e-06">
         <stand>1.9239501933043066e-07 1.3224484687285772e-17 0.0 1.8870334277859582e-16 9.221876220053548e-16 2.379588595473883e-06 3.3642984389573587e-06 0.0</stand>
@@ -3748,17 +3740,17 @@
         <stand>6.006792226133479e-07 3.1223708087031567e-17 0.0 3.578319377620183e-16 3.829457084502926e-16 6.960252220335332e-07 1.682394732937186e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.896362193094804e-07 8.06910520180753e-11 3.02754870638786e-11 6.818498947256907e-11 1.2133339225312787e-06 2.1360254917528534e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S047" channel="G1" sigma-stand="0.0006784475984774726" sigma-channel="0.27950678801669165" sigma-noise="0.09542285807146242" total="0.2953472984150662">
+      <budget-entry position="S047" channel="G1" sigma-stand="0.0006784475984774726" sigma-channel="0.2795612724218255" sigma-noise="0.09542285807146242" total="0.2953988611551853">
         <stand>3.39427039536073e-08 5.199832029659657e-05 0.0 8.87043469386764e-05 0.00048727365379017427 0.000265853871411662 0.0003763043470725034 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.108658605442073e-05 0.05100176752007481 0.2319734060394231 0.08138042985773235 0.00027637078860366654 0.00028009686425861717</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.108901120386711e-05 0.05102146753803846 0.23201427359774415 0.08139508321880193 0.0002763712424368744 0.00028009819379345963</channel-parameters>
       </budget-entry>
       <budget-entry position="S047" channel="G2" sigma-stand="0.0010393031678075726" sigma-channel="0.29893518827987287" sigma-noise="0.09202779856449517" total="0.312781781201567">
         <stand>5.02476856572229e-09 2.12683008380634e-05 0.0 0.0003138590949791672 0.00024364040353517058 0.0009415161623314097 0.00018809006433589398 0.0</stand>
         <channel-parameters>0.1460228396157273 2.5483921968817602e-05 0.0667432100043371 0.07678410911213822 0.2401855147060715 0.0001379463228581034 0.00014302243208077437</channel-parameters>
       </budget-entry>
-      <budget-entry position="S047" channel="G3" sigma-stand="0.0005368297079320271" sigma-channel="0.23481440507301712" sigma-noise="0.09601428636372535" total="0.2536864919578213">
+      <budget-entry position="S047" channel="G3" sigma-stand="0.0005368297079320271" sigma-channel="0.23483262233148344" sigma-noise="0.09601428636372535" total="0.25370335410307826">
         <stand>6.777985340007049e-09 8.272160706174076e-05 0.0 0.00013647273187004062 0.00024364649704164 0.0004097323784175381 0.00018834602997977107 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001380038430553854 0.15704221930629714 0.0862527153990461 0.07624996813199252 0.00014326513203263226 0.00018628562989723372</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001380047247918499 0.15705918511296274 0.08625659292674316 0.076253674589486 0.00014326519509969156 0.0001862858971886402</channel-parameters>
       </budget-entry>
       <budget-entry position="S048" channel="A1" sigma-stand="4.125283227634018e-06" sigma-channel="3.0019192023237364e-06" sigma-noise="2.2322121224306745e-07" total="5.106790412291636e-06">
         <stand>1.9239501933043066e-07 7.115759697492233e-17 0.0 4.895754072309436e-16 3.0775185160551815e-16 2.379588595359866e-06 3.364298438243647e-06 0.0</stand>
@@ -3772,17 +3764,17 @@
         <stand>6.006792226133479e-07 1.0360255371491782e-17 0.0 2.4947887606282813e-16 6.042224729166302e-16 6.960252218476502e-07 1.6823947335917493e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.89636219345792e-07 9.507230457630307e-11 5.362314461088031e-12 2.8940891336355318e-11 1.2133339230033462e-06 2.1360254957626018e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S048" channel="G1" sigma-stand="0.0008680059129840132" sigma-channel="0.27950698833053184" sigma-noise="0.09542285807146242" total="0.2953479842531442">
+      <budget-entry position="S048" channel="G1" sigma-stand="0.0008680059129840132" sigma-channel="0.2795614726966395" sigma-noise="0.09542285807146242" total="0.29539954687356135">
         <stand>3.39427039536073e-08 2.2082219938643896e-05 0.0 0.00029602839391009426 0.000298420951828139 0.0004381260883123473 0.0006199228142557776 0.0</stand>
-        <channel-parameters>0.1228343148127054 3.0357553482482832e-05 0.05100176752007481 0.2319734060394231 0.08138042985773235 0.0004552925268659289 0.0002522968471131731</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.0358589143471878e-05 0.05102146753803846 0.23201427359774415 0.08139508321880193 0.0004552932745095893 0.00025229804468976776</channel-parameters>
       </budget-entry>
       <budget-entry position="S048" channel="G2" sigma-stand="0.0011785503526281" sigma-channel="0.29893561390453155" sigma-noise="0.09202779856449517" total="0.31278268166578554">
         <stand>5.02476856572229e-09 3.7914757557448163e-06 0.0 0.00018371268266389513 0.0005094231748976947 0.0007482898508972875 0.0007319607479338403 0.0</stand>
         <channel-parameters>0.1460228396157273 4.463914419036832e-06 0.0667432100043371 0.07678410911213822 0.2401855147060715 0.000536824175218657 8.001542882689953e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S048" channel="G3" sigma-stand="0.00022277259909445082" sigma-channel="0.2348143278063645" sigma-noise="0.09601428636372535" total="0.25368595025487944">
+      <budget-entry position="S048" channel="G3" sigma-stand="0.00022277259909445082" sigma-channel="0.2348325450708155" sigma-noise="0.09601428636372535" total="0.2537028124361316">
         <stand>6.777985340007049e-09 9.74568757184803e-05 0.0 5.99460181143336e-05 8.736495455864637e-05 0.0001280263639436643 0.00011186097621205785 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001626161127525877 0.15704221930629714 0.0862527153990461 0.07624996813199252 8.508688783108848e-05 6.558868723534163e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00016261715174217787 0.15705918511296274 0.08625659292674316 0.076253674589486 8.508692528737476e-05 6.558878134508304e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S049" channel="A1" sigma-stand="4.758130024234978e-06" sigma-channel="3.380477810480096e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139382508e-06">
         <stand>6.446188789286618e-11 5.474399343674755e-17 0.0 1.8386262136132354e-17 9.221876220053548e-16 2.7474465743692144e-06 3.884757218200113e-06 0.0</stand>
@@ -3796,17 +3788,17 @@
         <stand>4.7144887244626914e-07 1.0471652047986084e-16 0.0 5.635724232470265e-17 3.829457084502925e-16 2.746613957301046e-06 1.9426621041100798e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.410111725363722e-07 2.534416965123773e-11 1.293535809887004e-10 4.259574290419894e-11 1.4010373337401283e-06 4.336186535811566e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S049" channel="G1" sigma-stand="0.0010174738421857847" sigma-channel="0.28254674727014945" sigma-noise="0.09542285807146242" total="0.29822679538983027">
+      <budget-entry position="S049" channel="G1" sigma-stand="0.0010174738421857847" sigma-channel="0.2826001200648761" sigma-noise="0.09542285807146242" total="0.2982773624602249">
         <stand>1.1241161730157878e-08 3.2491493987009356e-05 0.0 0.00016872325394685626 0.00048727365379017427 0.0005058241722346841 0.0007158464073438424 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.459084491801333e-05 5.435454250681055e-06 0.18204612246535684 0.17777315812252664 0.0005257420958748616 0.00017498933498581875</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.45923661538592e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257429592049665 0.0001749901656071059</channel-parameters>
       </budget-entry>
       <budget-entry position="S049" channel="G2" sigma-stand="0.0004511543309925889" sigma-channel="0.2794654726160953" sigma-noise="0.09202779856449517" total="0.29422826110588896">
         <stand>7.011191979857878e-11 9.094510073329043e-05 0.0 2.803805556674853e-05 0.00024364040353517052 8.404329945208728e-05 0.00035785355111894474 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010861339187733818 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.00026245182951512415 6.939561345868861e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S049" channel="G3" sigma-stand="0.0010700756222086143" sigma-channel="0.26061147681175983" sigma-noise="0.09601428636372535" total="0.27773770016650445">
+      <budget-entry position="S049" channel="G3" sigma-stand="0.0010700756222086143" sigma-channel="0.26062772115424904" sigma-noise="0.09601428636372535" total="0.277752942885993">
         <stand>2.787752260721559e-08 2.5969353856735548e-05 0.0 0.00030938820708191543 0.00024364649704164 0.0009279167217440008 0.00035815263287333656 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.323446432720122e-05 0.1232459141872203 0.1884322921850633 2.7068678713752236e-06 0.00027242827598725796 0.00031351446481442554</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.323474056156453e-05 0.12325922886375545 0.18844076323932044 2.706999450324717e-06 0.00027242839591350935 0.0003135149146597641</channel-parameters>
       </budget-entry>
       <budget-entry position="S050" channel="A1" sigma-stand="4.758130024587094e-06" sigma-channel="3.3804778105177864e-06" sigma-noise="2.2322121224306745e-07" total="5.8409981396911575e-06">
         <stand>6.446188789286618e-11 1.2193980078700262e-16 0.0 3.6736356512712037e-16 2.095121584138004e-16 2.7474465746218318e-06 3.8847572184527316e-06 0.0</stand>
@@ -3820,17 +3812,17 @@
         <stand>4.7144887244626914e-07 1.0024877019415367e-16 0.0 3.315425531367773e-17 4.30330450618519e-16 2.746613957764137e-06 1.942662103646989e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.410111725285963e-07 3.4618590144120815e-11 1.1581936881371603e-10 6.023890939514056e-11 1.4010373334061496e-06 4.336186535801472e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S050" channel="G1" sigma-stand="0.000972685622187312" sigma-channel="0.28254672366707584" sigma-noise="0.09542285807146242" total="0.2982266235848922">
+      <budget-entry position="S050" channel="G1" sigma-stand="0.000972685622187312" sigma-channel="0.28260009646623946" sigma-noise="0.09542285807146242" total="0.2982771906843933">
         <stand>1.1241161730157878e-08 4.5940874802741935e-05 0.0 0.0002386104415138036 0.0003445762337550433 0.0005058425319464971 0.0007158647670556554 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.281258570562653e-05 5.435454250681055e-06 0.18204612246535684 0.17777315812252664 0.0005257555798754367 0.00012374194397691532</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.281472858399366e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257564432276839 0.00012374253134238414</channel-parameters>
       </budget-entry>
       <budget-entry position="S050" channel="G2" sigma-stand="0.0006213387269913869" sigma-channel="0.2794653624361091" sigma-noise="0.09202779856449517" total="0.29422846662413">
         <stand>7.011191979857878e-11 8.142970242832558e-05 0.0 2.1379581757599288e-05 0.00034456025502086553 0.0005060937812824481 6.419693071141615e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.72419580365128e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 4.708239407373276e-05 8.643059235218552e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S050" channel="G3" sigma-stand="0.0010257507039730157" sigma-channel="0.26061184020030215" sigma-noise="0.09601428636372535" total="0.27773787390816895">
+      <budget-entry position="S050" channel="G3" sigma-stand="0.0010257507039730157" sigma-channel="0.260628084520155" sigma-noise="0.09601428636372535" total="0.27775311661813484">
         <stand>2.787752260721559e-08 3.548223401904681e-05 0.0 0.00025998364757695016 0.0003445396412288622 0.0005058864670313521 0.0007801828875859855 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.912379607989269e-05 0.1232459141872203 0.1884322921850633 2.7068678713752236e-06 0.0005934449715325101 9.006513186064867e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.912417383464047e-05 0.12325922886375545 0.18844076323932044 2.706999450324717e-06 0.000593445232774228 9.006526109034708e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S051" channel="A1" sigma-stand="4.758130024526712e-06" sigma-channel="3.3804778102429645e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139482918e-06">
         <stand>6.446188789286618e-11 1.5235579429166767e-17 0.0 1.8679826215940897e-16 9.221876220053548e-16 2.74744657487445e-06 3.884757218200113e-06 0.0</stand>
@@ -3844,17 +3836,17 @@
         <stand>4.7144887244626914e-07 2.3567656701149666e-17 0.0 3.650844032033531e-16 3.8294570845029254e-16 2.7466139582272277e-06 1.9426621041100798e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.410111723951373e-07 8.871426490380811e-11 3.691456318247278e-11 4.2604277040600384e-11 1.4010373337401283e-06 4.336186536575756e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S051" channel="G1" sigma-stand="0.001017493964591453" sigma-channel="0.28254674724674467" sigma-noise="0.09542285807146242" total="0.29822679543630926">
+      <budget-entry position="S051" channel="G1" sigma-stand="0.001017493964591453" sigma-channel="0.28260012004147367" sigma-noise="0.09542285807146242" total="0.29827736250669407">
         <stand>1.1241161730157878e-08 3.2486408028010224e-05 0.0 0.0001687354937547317 0.00048727365379017427 0.0005058608916583102 0.0007158464073438424 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.438835714902594e-05 5.435454250681055e-06 0.18204612246535684 0.17777315812252664 0.0005257420958748616 0.00017500302468500346</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.43898714769145e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257429592049665 0.00017500385537127147</channel-parameters>
       </budget-entry>
       <budget-entry position="S051" channel="G2" sigma-stand="0.0010701763949238468" sigma-channel="0.2794654838566482" sigma-noise="0.09202779856449517" total="0.2942298721295546">
         <stand>7.011191979857878e-11 2.5970211882041362e-05 0.0 0.00030940504345365583 0.00024364040353517058 0.0009281442631128093 0.0003578535511189447 0.0</stand>
         <channel-parameters>0.1460228396157273 3.096476107841006e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.0002624518295151241 0.00013103016044461687</channel-parameters>
       </budget-entry>
-      <budget-entry position="S051" channel="G3" sigma-stand="0.000451358928081702" sigma-channel="0.26061132936408027" sigma-noise="0.09601428636372535" total="0.27773586715390314">
+      <budget-entry position="S051" channel="G3" sigma-stand="0.000451358928081702" sigma-channel="0.2606275737157387" sigma-noise="0.09601428636372535" total="0.2777511099739661">
         <stand>2.787752260721559e-08 9.094035549573451e-05 0.0 2.803470394014954e-05 0.00024364649704164006 8.385621231870307e-05 0.0003581526328733366 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001517553099315355 0.1232459141872203 0.1884322921850633 2.7068678713752236e-06 0.00027242827598725807 1.6666468112613026e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001517562795291024 0.12325922886375545 0.18844076323932044 2.706999450324717e-06 0.00027242839591350946 1.666649202644742e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S052" channel="A1" sigma-stand="4.758130024174595e-06" sigma-channel="3.38047780995416e-06" sigma-noise="2.2322121224306745e-07" total="5.840998139028934e-06">
         <stand>6.446188789286618e-11 5.196022792108827e-17 0.0 5.35775565150397e-16 2.0951215841380028e-16 2.7474465746218318e-06 3.884757217947495e-06 0.0</stand>
@@ -3868,17 +3860,17 @@
         <stand>4.7144887244626914e-07 2.803540698685682e-17 0.0 3.4188141619232824e-16 4.30330450618519e-16 2.746613957764137e-06 1.9426621045731705e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.41011172402913e-07 7.943984441092503e-11 5.044877535745712e-11 6.023037525873912e-11 1.4010373340741068e-06 4.3361865365858503e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S052" channel="G1" sigma-stand="0.0009726558358769673" sigma-channel="0.2825467236679789" sigma-noise="0.09542285807146242" total="0.29822662348859924">
+      <budget-entry position="S052" channel="G1" sigma-stand="0.0009726558358769673" sigma-channel="0.2826000964671453" sigma-noise="0.09542285807146242" total="0.29827719058811947">
         <stand>1.1241161730157878e-08 4.594596076174107e-05 0.0 0.00023859820170592813 0.00034457623375504335 0.0005058425319464971 0.0007158280476320292 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.301507347461392e-05 5.435454250681055e-06 0.18204612246535684 0.17777315812252664 0.0005257286118742866 0.00012375563367610003</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.301722326093835e-05 5.437553757258682e-06 0.18207819416122056 0.17780516795927734 0.0005257294751822491 0.00012375622110654972</channel-parameters>
       </budget-entry>
       <budget-entry position="S052" channel="G2" sigma-stand="0.0010256488996140917" sigma-channel="0.2794659192767926" sigma-noise="0.09202779856449517" total="0.29423012711399105">
         <stand>7.011191979857878e-11 3.548561018700618e-05 0.0 0.00025998740612930796 0.0003445602550208655 0.0005060937812824482 0.0007799040329493057 0.0</stand>
         <channel-parameters>0.1460228396157273 4.233619491923543e-05 0.14578244407899518 6.021208203480015e-06 0.18848256930339094 0.0005719860531039811 3.766000674656251e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S052" channel="G3" sigma-stand="0.0006211248970365099" sigma-channel="0.2606112642382406" sigma-noise="0.09601428636372535" total="0.27773613382116347">
+      <budget-entry position="S052" channel="G3" sigma-stand="0.0006211248970365099" sigma-channel="0.2606275085939586" sigma-noise="0.09601428636372535" total="0.27775137662659233">
         <stand>2.787752260721559e-08 8.142747533342326e-05 0.0 2.136985556481574e-05 0.00034453964122886215 0.000505886467031352 6.387762183931229e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013586597817884404 0.1232459141872203 0.1884322921850633 2.7068678713752236e-06 4.8588419557993975e-05 0.0002067828648411639</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001358668462560265 0.12325922886375545 0.18844076323932044 2.706999450324717e-06 4.8588440947209155e-05 0.0002067831615429697</channel-parameters>
       </budget-entry>
       <budget-entry position="S053" channel="A1" sigma-stand="4.1250230358570425e-06" sigma-channel="3.187967136152711e-06" sigma-noise="2.2322121224306745e-07" total="5.218120084583742e-06">
         <stand>1.9250667059541285e-07 5.001005859613191e-17 0.0 8.084571841316515e-17 9.221876220053548e-16 2.3791284626426946e-06 3.3642984389573596e-06 0.0</stand>
@@ -3892,17 +3884,17 @@
         <stand>2.1589417763464946e-07 9.865777331160097e-17 0.0 1.3629625006151173e-16 3.829457084502925e-16 4.061249701161458e-06 1.6823947329371862e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.403571068480974e-07 2.0734913356137658e-11 1.1767626497109108e-10 6.818050340481401e-11 1.2133339225312789e-06 7.296892841928852e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S053" channel="G1" sigma-stand="0.0006783907813263947" sigma-channel="0.27559516742099854" sigma-noise="0.09542285807146242" total="0.2916482099420239">
+      <budget-entry position="S053" channel="G1" sigma-stand="0.0006783907813263947" sigma-channel="0.2756496681228532" sigma-noise="0.09542285807146242" total="0.29169971133482075">
         <stand>1.4472440700874966e-08 5.20009937899175e-05 0.0 8.868475671516787e-05 0.00048727365379017427 0.0002657148607939105 0.00037630434707250387 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.128299427032091e-05 0.05101118200299916 0.08333972739148097 0.2265317122324596 0.00027637078860366686 0.0002800896712928418</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.1285426120318e-05 0.05103088565741487 0.08335440963988083 0.22657250153498423 0.00027637124243687475 0.00028009100079354145</channel-parameters>
       </budget-entry>
       <budget-entry position="S053" channel="G2" sigma-stand="0.000536559077832121" sigma-channel="0.26299615868797027" sigma-noise="0.09202779856449517" total="0.2786330617297584">
         <stand>4.903331158414952e-09 8.272619057865613e-05 0.0 0.0001364782172360377 0.00024364040353517052 0.0004094962747764241 0.00018809006433589425 0.0</stand>
         <channel-parameters>0.1460228396157273 9.878733383982274e-05 0.18575938999205116 0.07677368007360674 0.0862758716685237 0.0001379463228581036 7.779868401193363e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S053" channel="G3" sigma-stand="0.0010392533314496227" sigma-channel="0.2896163528751757" sigma-noise="0.09601428636372535" total="0.3051187557101999">
+      <budget-entry position="S053" channel="G3" sigma-stand="0.0010392533314496227" sigma-channel="0.28963090610600345" sigma-noise="0.09601428636372535" total="0.3051325695582282">
         <stand>4.1507300204840326e-08 2.1266662741242595e-05 0.0 0.0003138429975577576 0.00024364649704164 0.0009414138009484947 0.00018834602997977126 0.0</stand>
-        <channel-parameters>0.13123217349040003 3.5648373503859475e-05 0.05642596589124234 0.24012158845214737 0.07624527969930986 0.00014326513203263236 0.00034227771057894843</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.5648601269044294e-05 0.05643206178082196 0.24013238322081734 0.0762489859289019 0.00014326519509969164 0.0003422782016951484</channel-parameters>
       </budget-entry>
       <budget-entry position="S054" channel="A1" sigma-stand="4.12502303587361e-06" sigma-channel="3.187967136441042e-06" sigma-noise="2.2322121224306745e-07" total="5.218120084772992e-06">
         <stand>1.9250667059541285e-07 1.317616848227883e-16 0.0 3.437263369086405e-16 5.513385157060329e-17 2.379128462966224e-06 3.3642984387488836e-06 0.0</stand>
@@ -3916,17 +3908,17 @@
         <stand>2.1589417763464946e-07 1.214576117138308e-16 0.0 1.788668809632849e-17 1.4113173159865458e-16 4.061249701777671e-06 1.6823947326655681e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.40357106887779e-07 3.705197264251472e-12 1.3863012223124144e-10 2.894828211527835e-11 1.2133339223353896e-06 7.296892842207258e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S054" channel="G1" sigma-stand="0.000867975220616954" sigma-channel="0.2755953705464176" sigma-noise="0.09542285807146242" total="0.29164890448984593">
+      <budget-entry position="S054" channel="G1" sigma-stand="0.000867975220616954" sigma-channel="0.2756498712081197" sigma-noise="0.09542285807146242" total="0.2917004057600247">
         <stand>1.4472440700874966e-08 2.2077815368948058e-05 0.0 0.0002960389938946518 0.000298402592116326 0.00043801887764826844 0.0006199595336794041 0.0</stand>
-        <channel-parameters>0.1228343148127054 3.015877477154082e-05 0.05101118200299916 0.08333972739148097 0.2265317122324596 0.0004553194948670791 0.0002522849914859088</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.015980365110868e-05 0.05103088565741487 0.08335440963988083 0.22657250153498423 0.000455320242555024 0.0002522861890062285</channel-parameters>
       </budget-entry>
       <budget-entry position="S054" channel="G2" sigma-stand="0.00022307239004700462" sigma-channel="0.2629961324988519" sigma-noise="0.09202779856449517" total="0.27863260968392084">
         <stand>4.903331158414952e-09 9.746015506053172e-05 0.0 5.995827663247495e-05 8.737269306733383e-05 0.00012829029167856385 0.0001121402157268815 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011639524650400402 0.18575938999205116 0.07677368007360674 0.0862758716685237 8.224427195905689e-05 2.7450182363446653e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S054" channel="G3" sigma-stand="0.0011786262650237377" sigma-channel="0.28961671187794863" sigma-noise="0.09601428636372535" total="0.3051196030162644">
+      <budget-entry position="S054" channel="G3" sigma-stand="0.0011786262650237377" sigma-channel="0.28963126509075177" sigma-noise="0.09601428636372535" total="0.3051334168259474">
         <stand>4.1507300204840326e-08 3.789902529813979e-06 0.0 0.00018371326305018063 0.0005093952092712954 0.0007481946998161544 0.0007321995332132402 0.0</stand>
-        <channel-parameters>0.13123217349040003 6.20352322791379e-06 0.05642596589124234 0.24012158845214737 0.07624527969930986 0.0005569465032594157 0.00019148921897094715</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.203562863568257e-06 0.05643206178082196 0.24013238322081734 0.0762489859289019 0.0005569467484340625 0.00019148949372870862</channel-parameters>
       </budget-entry>
       <budget-entry position="S055" channel="A1" sigma-stand="4.125023035478117e-06" sigma-channel="3.187967135882424e-06" sigma-noise="2.2322121224306745e-07" total="5.2181200841190645e-06">
         <stand>1.9250667059541285e-07 3.961328234135382e-17 0.0 1.3484073804707134e-16 9.221876220053548e-16 2.379128463289754e-06 3.3642984380351724e-06 0.0</stand>
@@ -3940,17 +3932,17 @@
         <stand>2.1589417763464946e-07 7.204408690876384e-17 0.0 2.7451279763715115e-16 3.8294570845029254e-16 4.061249702393885e-06 1.6823947333201321e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.403571068017775e-07 7.296656215144482e-11 9.421338603513284e-11 5.607782981491044e-12 1.2133339228074574e-06 7.296892843270042e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S055" channel="G1" sigma-stand="0.001182010624429049" sigma-channel="0.27559560812641537" sigma-noise="0.09542285807146242" total="0.29165023265927875">
+      <budget-entry position="S055" channel="G1" sigma-stand="0.001182010624429049" sigma-channel="0.27565010874110996" sigma-noise="0.09542285807146242" total="0.291701733694931">
         <stand>1.4472440700874966e-08 4.269788963330619e-06 0.0 0.00020355410128473984 0.00048727365379017427 0.0006103228945026262 0.0008635780008626778 0.0</stand>
-        <channel-parameters>0.1228343148127054 5.772884633162092e-06 0.05101118200299916 0.08333972739148097 0.2265317122324596 0.0006342412331293413 2.3017265974039424e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.77308157760336e-06 0.05103088565741487 0.08335440963988083 0.22657250153498423 0.0006342422746277387 2.301737523001832e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S055" channel="G2" sigma-stand="0.0008620346788581702" sigma-channel="0.26299630834115656" sigma-noise="0.09202779856449517" total="0.2786340198423221">
         <stand>4.903331158414952e-09 6.625002730108793e-05 0.0 0.00022204616040062092 0.00024364040353517052 0.0006660768581335519 0.00043173046787106455 0.0</stand>
         <channel-parameters>0.1460228396157273 7.909739605090792e-05 0.18575938999205116 0.07677368007360674 0.0862758716685237 0.0003166335804014965 8.392846313320393e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S055" channel="G3" sigma-stand="0.0007705900816467237" sigma-channel="0.28961636906834215" sigma-noise="0.09601428636372535" total="0.30511797427772025">
+      <budget-entry position="S055" channel="G3" sigma-stand="0.0007705900816467237" sigma-channel="0.28963092229834714" sigma-noise="0.09601428636372535" total="0.30513178816111663">
         <stand>4.1507300204840326e-08 7.479170911524699e-05 0.0 0.00018503026346953081 0.00024364649704164006 0.0005549755986838143 0.0004319925270214111 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00012479760205863835 0.05642596589124234 0.24012158845214737 0.07624527969930986 0.0003285944833956949 0.0001574184603434612</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001247983994175668 0.05643206178082196 0.24013238322081734 0.0762489859289019 0.0003285946280469961 0.0001574186862148915</channel-parameters>
       </budget-entry>
       <budget-entry position="S056" channel="A1" sigma-stand="4.125023035461548e-06" sigma-channel="3.1879671353271937e-06" sigma-noise="2.2322121224306745e-07" total="5.218120083766753e-06">
         <stand>1.9250667059541285e-07 4.213834388530258e-17 0.0 5.594127933688771e-16 5.513385157060316e-17 2.379128462966224e-06 3.364298438243648e-06 0.0</stand>
@@ -3964,17 +3956,17 @@
         <stand>2.1589417763464946e-07 4.924424850653397e-17 0.0 3.9292235960233443e-16 1.4113173159865453e-16 4.061249701777671e-06 1.6823947335917497e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.403571067620958e-07 4.85264515310557e-11 7.325952877498253e-11 9.152100253860133e-11 1.2133339230033466e-06 7.296892842991636e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S056" channel="G1" sigma-stand="0.0008383941084832833" sigma-channel="0.2755952700251693" sigma-noise="0.09542285807146242" total="0.2916487229655799">
+      <budget-entry position="S056" channel="G1" sigma-stand="0.0008383941084832833" sigma-channel="0.27564977070667057" sigma-noise="0.09542285807146242" total="0.2917002242677363">
         <stand>1.4472440700874966e-08 6.980902019553495e-05 0.0 0.00018116964932507988 0.00029840259211632604 0.0004380188776482685 0.0006199228142557779 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.566888440869963e-05 0.05101118200299916 0.08333972739148097 0.2265317122324596 0.0004552925268659291 4.787413832893487e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.567214819382332e-05 0.05103088565741487 0.08335440963988083 0.22657250153498423 0.0004552932745095894 4.787436557294608e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S056" channel="G2" sigma-stand="0.0008072512275431687" sigma-channel="0.26299664838088477" sigma-noise="0.09202779856449517" total="0.2786341766954485">
         <stand>4.903331158414952e-09 5.151606281921234e-05 0.0 0.0002985661010041836 8.73726930673338e-05 0.000128290291678564 0.0007319607479338404 0.0</stand>
         <channel-parameters>0.1460228396157273 6.148948338672665e-05 0.18575938999205116 0.07677368007360674 0.0862758716685237 0.0005368241752186571 2.1320403242176337e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S056" channel="G3" sigma-stand="0.0009150296827955952" sigma-channel="0.2896163013614328" sigma-noise="0.09601428636372535" total="0.3051183089877304">
+      <budget-entry position="S056" channel="G3" sigma-stand="0.0009150296827955952" sigma-channel="0.2896308545948428" sigma-noise="0.09601428636372535" total="0.30513212285597663">
         <stand>4.1507300204840326e-08 4.973514384419042e-05 0.0 5.490052896195384e-05 0.0005093952092712954 0.0007481946998161544 0.0001118609762120577 0.0</stand>
-        <channel-parameters>0.13123217349040003 8.294570532686512e-05 0.05642596589124234 0.24012158845214737 0.07624527969930986 8.508688783108837e-05 0.0003082069519514624</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.294623528495428e-05 0.05643206178082196 0.24013238322081734 0.0762489859289019 8.508692528737465e-05 0.00030820739418133125</channel-parameters>
       </budget-entry>
       <budget-entry position="S057" channel="A1" sigma-stand="2.402080170165637e-06" sigma-channel="2.627549636969982e-06" sigma-noise="2.2322121224306745e-07" total="3.5670483523831473e-06">
         <stand>3.333668723792878e-07 3.187596894124959e-17 0.0 1.5841515400214112e-16 9.221876220053548e-16 1.3733248006611675e-06 1.942378609898696e-06 0.0</stand>
@@ -3988,17 +3980,17 @@
         <stand>9.750918772475602e-08 6.616375545744485e-17 0.0 2.924292723123538e-16 3.829457084502925e-16 4.287676867334518e-06 9.713310517234e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.3074645210865955e-06 6.125809307460666e-11 7.446768878616717e-11 7.549635307856178e-11 7.005186666308871e-07 8.302402603794867e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S057" channel="G1" sigma-stand="0.0004971545384151456" sigma-channel="0.26526279670329345" sigma-noise="0.09542285807146242" total="0.28190445246575">
+      <budget-entry position="S057" channel="G1" sigma-stand="0.0004971545384151456" sigma-channel="0.26531975299800786" sigma-noise="0.09542285807146242" total="0.28195804712064065">
         <stand>3.630816433360106e-08 5.757686930120144e-05 0.0 1.5116749459300308e-05 0.00048727365379017427 4.559253301353934e-05 6.406815910523293e-05 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.8898342032867e-05 0.08834852352908701 0.037697480334372035 0.2145912769896655 4.705384828543283e-05 0.00031014020636864936</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.890103368372716e-05 0.08838264916012323 0.03770412163003788 0.21462991629729275 4.705392555336342e-05 0.00031014167851012265</channel-parameters>
       </budget-entry>
       <budget-entry position="S057" channel="G2" sigma-stand="0.0008731511458726322" sigma-channel="0.26738432530799966" sigma-noise="0.09202779856449517" total="0.28277951750783686">
         <stand>8.562930612508837e-09 5.234086446556779e-05 0.0 0.00026442526194598833 0.00024364040353517052 0.0007933116528750395 3.207200329027707e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 6.2472224127556e-05 0.1759622573702391 0.1329819357797287 0.03904837610621559 2.3521789607588702e-05 0.00012781171212479669</channel-parameters>
       </budget-entry>
-      <budget-entry position="S057" channel="G3" sigma-stand="0.000782885441276975" sigma-channel="0.2950533359769877" sigma-noise="0.09601428636372535" total="0.31028346260588685">
+      <budget-entry position="S057" channel="G3" sigma-stand="0.000782885441276975" sigma-channel="0.2950677078476613" sigma-noise="0.09601428636372535" total="0.3102971290715117">
         <stand>4.4015230232581934e-08 6.280429423199974e-05 0.0 0.00023420381028783595 0.00024364649704164 0.0007026598124453262 3.192773954448185e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00010502572044883554 0.025513274397440062 0.22747049900820016 0.13206340514437592 2.4285788353675254e-05 0.0002793279202066685</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010502639148092699 0.02551603068350597 0.22748072504173533 0.13206982465391282 2.4285799044575632e-05 0.0002793283209995407</channel-parameters>
       </budget-entry>
       <budget-entry position="S058" channel="A1" sigma-stand="2.402080169900061e-06" sigma-channel="2.6275496375439038e-06" sigma-noise="2.2322121224306745e-07" total="3.5670483526270665e-06">
         <stand>3.333668723792878e-07 1.2957631794498478e-16 0.0 3.4898561460358593e-16 1.140175262765544e-16 1.3733248009689193e-06 1.9423786093526758e-06 0.0</stand>
@@ -4012,17 +4004,17 @@
         <stand>9.750918772475602e-08 1.197967404372394e-16 0.0 1.3889655219207192e-17 1.8588312092947532e-16 4.287676867938741e-06 9.713310515919502e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.3074645211799406e-06 3.420590967264214e-11 1.3305304521295174e-10 6.0408097882400385e-12 7.005186665360862e-07 8.302402604182084e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S058" channel="G1" sigma-stand="0.0005796896179948933" sigma-channel="0.26526295598932886" sigma-noise="0.09542285807146242" total="0.2819047599860213">
+      <budget-entry position="S058" channel="G1" sigma-stand="0.0005796896179948933" sigma-channel="0.26531991224989376" sigma-noise="0.09542285807146242" total="0.28195835458250035">
         <stand>3.630816433360106e-08 4.609524828678412e-06 0.0 0.00033807797221924553 0.00017227221690068543 0.00025282841881459956 0.0003579415633837345 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.258235165087281e-06 0.08834852352908701 0.037697480334372035 0.2145912769896655 0.000262884531938006 0.0003463868672941527</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.258448667470617e-06 0.08838264916012323 0.03770412163003788 0.21462991629729275 0.00026288496362520075 0.0003463885114875294</channel-parameters>
       </budget-entry>
       <budget-entry position="S058" channel="G2" sigma-stand="0.0004339781139286696" sigma-channel="0.2673843711687616" sigma-noise="0.09202779856449517" total="0.28277854584629425">
         <stand>8.562930612508837e-09 9.35315790565777e-05 0.0 5.050381278004394e-05 0.00019322631143412234 0.0002838884779773447 0.00024312370627088844 0.0</stand>
         <channel-parameters>0.1460228396157273 0.0001116974347615233 0.1759622573702391 0.1329819357797287 0.03904837610621559 0.00017830830883129475 3.2351462307954955e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S058" channel="G3" sigma-stand="0.0011331444006730282" sigma-channel="0.2950536307086503" sigma-noise="0.09601428636372535" total="0.3102848243090932">
+      <budget-entry position="S058" channel="G3" sigma-stand="0.0011331444006730282" sigma-channel="0.2950680025649841" sigma-noise="0.09601428636372535" total="0.3102984907147595">
         <stand>4.4015230232581934e-08 3.507342543479529e-05 0.0 9.01852444865184e-05 0.0005377587423612024 0.0007900247670039724 0.0006011065711493173 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.870694352837795e-05 0.025513274397440062 0.22747049900820016 0.13206340514437592 0.0004572308335388811 0.00022596671335145375</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.870731861976442e-05 0.02551603068350597 0.22748072504173533 0.13206982465391282 0.00045723103481747334 0.00022596703757915</channel-parameters>
       </budget-entry>
       <budget-entry position="S059" channel="A1" sigma-stand="2.4020801692259395e-06" sigma-channel="2.6275496369483007e-06" sigma-noise="2.2322121224306745e-07" total="3.5670483517343764e-06">
         <stand>3.333668723792878e-07 5.337663824062908e-17 0.0 4.675274706820443e-17 9.221876220053548e-16 1.3733248012766712e-06 1.94237860830142e-06 0.0</stand>
@@ -4036,17 +4028,17 @@
         <stand>9.750918772475602e-08 1.0121636220973715e-16 0.0 1.1038570963206644e-16 3.829457084502925e-16 4.287676868542964e-06 9.713310523866815e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.3074645211476026e-06 3.7667527996126596e-11 1.262678081834775e-10 3.289131199883781e-11 7.005186671092421e-07 8.302402605353682e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S059" channel="G1" sigma-stand="0.0010881183025967752" sigma-channel="0.26526325457939887" sigma-noise="0.09542285807146242" total="0.2819065449293824">
+      <budget-entry position="S059" channel="G1" sigma-stand="0.0010881183025967752" sigma-channel="0.2653202107757957" sigma-noise="0.09542285807146242" total="0.28196013918651613">
         <stand>3.630816433360106e-08 2.5090916605924752e-05 0.0 0.00018383055175945898 0.00048727365379017427 0.0005512493706427387 0.0007799145664490756 0.0</stand>
-        <channel-parameters>0.1228343148127054 3.44128468171989e-05 0.08834852352908701 0.037697480334372035 0.2145912769896655 0.0005727959441602948 0.00013513595056664082</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.44140208262636e-05 0.08838264916012323 0.03770412163003788 0.21462991629729275 0.0005727968847583303 0.00013513659201600236</channel-parameters>
       </budget-entry>
       <budget-entry position="S059" channel="G2" sigma-stand="0.0005251700840857854" sigma-channel="0.26738446075754146" sigma-noise="0.09202779856449517" total="0.2827787852135406">
         <stand>8.562930612508837e-09 8.87782014062682e-05 0.0 7.519018798580818e-05 0.00024364040353517052 0.00022553469692035004 0.000389925554409222 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010601688227821325 0.1759622573702391 0.1329819357797287 0.03904837610621559 0.000285973619122713 1.4338201903263762e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S059" channel="G3" sigma-stand="0.0010336123641215154" sigma-channel="0.29505348212734733" sigma-noise="0.09601428636372535" total="0.3102843354987931">
+      <budget-entry position="S059" channel="G3" sigma-stand="0.0010336123641215154" sigma-channel="0.29506785399091134" sigma-noise="0.09601428636372535" total="0.3102980019259816">
         <stand>4.4015230232581934e-08 3.860268467678561e-05 0.0 0.00029244711332693354 0.00024364649704164006 0.0008773897215626189 0.00039008037241781865 0.0</stand>
-        <channel-parameters>0.13123217349040003 6.435401549103094e-05 0.025513274397440062 0.22747049900820016 0.13206340514437592 0.0002967140643409335 0.00028932323947675437</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.435442666278414e-05 0.02551603068350597 0.22748072504173533 0.13206982465391282 0.00029671419495808527 0.00028932365461138205</channel-parameters>
       </budget-entry>
       <budget-entry position="S060" channel="A1" sigma-stand="2.402080169491515e-06" sigma-channel="2.6275496358888997e-06" sigma-noise="2.2322121224306745e-07" total="3.5670483511328436e-06">
         <stand>3.333668723792878e-07 4.432371076310609e-17 0.0 5.541535156739316e-16 1.140175262765545e-16 1.3733248009689193e-06 1.9423786088474397e-06 0.0</stand>
@@ -4060,17 +4052,17 @@
         <stand>9.750918772475602e-08 4.7583377229942575e-17 0.0 3.8892532672521306e-16 1.8588312092947537e-16 4.287676867938741e-06 9.713310525181314e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.3074645210542572e-06 1.0615344594162076e-11 6.768245175669287e-11 1.1442847486563965e-10 7.005186672040431e-07 8.302402604966462e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S060" channel="G1" sigma-stand="0.000498668704960397" sigma-channel="0.26526277510975765" sigma-noise="0.09542285807146242" total="0.28190443482133026">
+      <budget-entry position="S060" channel="G1" sigma-stand="0.000498668704960397" sigma-channel="0.26531973140901355" sigma-noise="0.09542285807146242" total="0.2819580294794863">
         <stand>3.630816433360106e-08 8.727731073580458e-05 0.0 0.00013913067100048624 0.00017227221690068552 0.00025282841881459967 0.0003579048439601083 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00011956942401515318 0.08834852352908701 0.037697480334372035 0.2145912769896655 0.00026285756393685595 9.888928964113738e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001195735031774614 0.08838264916012323 0.03770412163003788 0.21462991629729275 0.00026285799557976606 9.888975903859555e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S060" channel="G2" sigma-stand="0.0007516334525350894" sigma-channel="0.2673846680423304" sigma-noise="0.09202779856449517" total="0.28277949247705625">
         <stand>8.562930612508837e-09 4.75874868152583e-05 0.0 0.0002891116371517525 0.00019322631143412237 0.00028388847797734465 0.0006009772573898334 0.0</stand>
         <channel-parameters>0.1460228396157273 5.6791671644245915e-05 0.1759622573702391 0.1329819357797287 0.03904837610621559 0.0004407601383464192 8.112204791357796e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S060" channel="G3" sigma-stand="0.0009972459303641283" sigma-channel="0.2950534414928007" sigma-noise="0.09601428636372535" total="0.3102841778469">
+      <budget-entry position="S060" channel="G3" sigma-stand="0.0009972459303641283" sigma-channel="0.29506781335834487" sigma-noise="0.09601428636372535" total="0.31029784428103285">
         <stand>4.4015230232581934e-08 1.0871815879581143e-05 0.0 0.00014842854752561606 0.0005377587423612024 0.0007900247670039724 0.00024295393827598047 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.803523857057339e-05 0.025513274397440062 0.22747049900820016 0.13206340514437592 0.00018480255755162292 0.00034268444633196905</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.8035353801621615e-05 0.02551603068350597 0.22748072504173533 0.13206982465391282 0.00018480263890396378 0.00034268493803177265</channel-parameters>
       </budget-entry>
       <budget-entry position="S061" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="2.2842744058846515e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057909871957e-06">
         <stand>3.849016899258435e-07 5.283776702863959e-17 0.0 5.386260473152457e-17 9.221876220053548e-16 4.601321841289593e-10 9.22188097750904e-16 0.0</stand>
@@ -4084,17 +4076,17 @@
         <stand>3.8478504497869873e-07 1.0326779499579539e-16 0.0 8.331914012486721e-17 3.8294570845029244e-16 3.3652244803603493e-06 3.829454705427997e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.643967280223171e-06 7.724489866630525e-12 1.2448887309901142e-10 6.257720649107801e-11 2.7617818862170027e-16 7.083290294094754e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S061" channel="G1" sigma-stand="0.0007803836340838422" sigma-channel="0.26202285092684324" sigma-noise="0.09542285807146242" total="0.278858575713521">
+      <budget-entry position="S061" channel="G1" sigma-stand="0.0007803836340838422" sigma-channel="0.2620810780023081" sigma-noise="0.09542285807146242" total="0.2789132881165663">
         <stand>4.841514465448226e-08 4.772853133326595e-05 0.0 0.00011484975434606338 0.00048727365379017427 0.00034446902309096417 0.00048727365379017416 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.540110291267887e-05 0.10201294952307396 0.1486336786479421 0.14515128237472713 0.00035787044452567445 0.0002570795982845777</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.540333409942343e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.00035787103219086396 0.00025708081856344123</channel-parameters>
       </budget-entry>
       <budget-entry position="S061" channel="G2" sigma-stand="0.0004589958339476792" sigma-channel="0.2876729740025559" sigma-noise="0.09202779856449517" total="0.30203487606115637">
         <stand>9.928099724137241e-09 8.75183281391513e-05 0.0 9.181293457854641e-05 0.00024364040353517047 0.00027543930419785835 0.0002436404035351704 0.0</stand>
         <channel-parameters>0.1460228396157273 0.0001045101651650588 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.0001786872575433929 5.9093968947570445e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S061" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27253641440098153" sigma-noise="0.09601428636372535" total="0.2889567323601435">
+      <budget-entry position="S061" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27255213595038885" sigma-noise="0.09601428636372535" total="0.2889715605605979">
         <stand>3.4729314864833266e-08 7.929897946493811e-06 0.0 0.0003215029953395714 0.00024364649704164006 0.0009647079771013523 0.00024364649704164 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.3379639562855831e-05 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00018532935136306256 0.0003437040902406949</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3379725048272931e-05 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0001853294329473045 0.0003437045834035317</channel-parameters>
       </budget-entry>
       <budget-entry position="S062" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.2842744044306356e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057895600443e-06">
         <stand>3.849016899258435e-07 5.79307612644257e-17 0.0 5.214069512766922e-16 2.5261800003491525e-16 4.6013239364111763e-10 2.5261847578046445e-16 0.0</stand>
@@ -4108,17 +4100,17 @@
         <stand>3.8478504497869873e-07 2.349782227437729e-17 0.0 3.3096131929250923e-16 4.630907413179758e-16 3.365224479930019e-06 4.630905034104831e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.6439672800843358e-06 2.4135225911845285e-11 3.521191758576503e-11 1.2281475352918586e-10 3.3397835002078817e-16 7.083290293807564e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S062" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26202253760280514" sigma-noise="0.09542285807146242" total="0.2788572325428049">
+      <budget-entry position="S062" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26208076474779085" sigma-noise="0.09542285807146242" total="0.278911945209246">
         <stand>4.841514465448226e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813069508e-08 1.0721066407904168e-07 1.835971181311497e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00012831256200775725 0.10201294952307396 0.1486336786479421 0.14515128237472713 1.3484000575069101e-08 0.0001333354721195589</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00012831693944597713 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.348402271737751e-08 0.00013333610502259545</channel-parameters>
       </budget-entry>
       <budget-entry position="S062" channel="G2" sigma-stand="0.0008922415680065087" sigma-channel="0.2876730889663557" sigma-noise="0.09202779856449517" total="0.30203595467938543">
         <stand>9.928099724137241e-09 2.4752540942807793e-05 0.0 0.00023415733052614275 0.000422050481830361 0.0006199995592187237 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.9501534554384394e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.0003095342235888569 0.00012572112487188738</channel-parameters>
       </budget-entry>
-      <budget-entry position="S062" channel="G3" sigma-stand="0.0008923386079420654" sigma-channel="0.27253649273995784" sigma-noise="0.09601428636372535" total="0.2889561892902171">
+      <budget-entry position="S062" channel="G3" sigma-stand="0.0008923386079420654" sigma-channel="0.2725522142848484" sigma-noise="0.09601428636372535" total="0.28897101751854043">
         <stand>3.4729314864833266e-08 2.4749111217101673e-05 0.0 0.00023415344308235465 0.0004220302547126488 0.0006201683358724898 0.0004220302547126489 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.1472714942355696e-05 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00032101669554525207 0.00030097713120637835</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.147297992052034e-05 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0003210168368607186 0.00030097756306255943</channel-parameters>
       </budget-entry>
       <budget-entry position="S063" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="2.284274405508305e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057906178745e-06">
         <stand>3.849016899258435e-07 5.2007391505998406e-18 0.0 1.9353737700739156e-16 9.221876220053548e-16 4.601326031532761e-10 9.221871462598052e-16 0.0</stand>
@@ -4132,17 +4124,17 @@
         <stand>3.8478504497869873e-07 1.5941212760256023e-17 0.0 3.7020610720387987e-16 3.8294570845029234e-16 3.3652244794996884e-06 3.8294594635778515e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.643967280071184e-06 8.536721622386426e-11 1.130555552877749e-11 6.258301591341399e-11 2.761785317768775e-16 7.083290292735995e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S063" channel="G1" sigma-stand="0.0007804807398575468" sigma-channel="0.26202285093480954" sigma-noise="0.09542285807146242" total="0.27885857599277303">
+      <budget-entry position="S063" channel="G1" sigma-stand="0.0007804807398575468" sigma-channel="0.2620810780102726" sigma-noise="0.09542285807146242" total="0.27891328839576346">
         <stand>4.841514465448226e-08 4.772506918051614e-05 0.0 0.00011486773482396541 0.00048727365379017427 0.0003446834444191223 0.0004872736537901744 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.539636192259519e-05 0.10201294952307396 0.1486336786479421 0.14515128237472713 0.0003578704445256746 0.0002570889236075554</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.539859294759883e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.00035787103219086407 0.00025709014393068347</channel-parameters>
       </budget-entry>
       <budget-entry position="S063" channel="G2" sigma-stand="0.0010735617306157296" sigma-channel="0.28767298493235843" sigma-noise="0.09202779856449517" total="0.30203644565401316">
         <stand>9.928099724137241e-09 7.930845987783638e-06 0.0 0.00032151977125912333 0.0002436404035351704 0.0009645598142395892 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 9.398667060987346e-06 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00017868725754339294 0.0001435776951905813</channel-parameters>
       </budget-entry>
-      <budget-entry position="S063" channel="G3" sigma-stand="0.00045911446471850716" sigma-channel="0.27253627336646635" sigma-noise="0.09601428636372535" total="0.288954969281562">
+      <budget-entry position="S063" channel="G3" sigma-stand="0.00045911446471850716" sigma-channel="0.27255199492399007" sigma-noise="0.09601428636372535" total="0.2889697975724693">
         <stand>3.4729314864833266e-08 8.751356580208597e-05 0.0 9.18099011869965e-05 0.00024364649704164008 0.0002756286946436276 0.00024364649704164014 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00014630797242080683 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00018532935136306267 0.00014153243919154648</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014630890721415373 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0001853294329473046 0.0001415326422689645</channel-parameters>
       </budget-entry>
       <budget-entry position="S064" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.284274406218802e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057913152236e-06">
         <stand>3.849016899258435e-07 1.1596926744366517e-16 0.0 3.8173217900082527e-16 2.526180000349154e-16 4.6013239364111763e-10 2.526175242893661e-16 0.0</stand>
@@ -4156,17 +4148,17 @@
         <stand>3.8478504497869873e-07 9.571118548167413e-17 0.0 4.407435221349657e-17 4.630907413179758e-16 3.365224479930019e-06 4.630909792254686e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.643967280210019e-06 6.895648017864952e-11 1.0058251104202388e-10 2.3454688753061645e-12 3.3397869317596534e-16 7.083290293023186e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S064" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620227490301906" sigma-noise="0.09542285807146242" total="0.27885761203739595">
+      <budget-entry position="S064" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620809761283654" sigma-noise="0.09542285807146242" total="0.2789123246295463">
         <stand>4.841514465448226e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.8359711813009835e-08 1.0721066407912608e-07 1.8359711812879968e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.4849028275167946e-06 0.10201294952307396 0.1486336786479421 0.14515128237472713 1.3484000574896506e-08 0.0003808330497725742</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.48498760104512e-06 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.3484022717204916e-08 0.0003808348574715293</channel-parameters>
       </budget-entry>
       <budget-entry position="S064" channel="G2" sigma-stand="0.0008635221437783163" sigma-channel="0.2876730826568249" sigma-noise="0.09202779856449517" total="0.30203586519551034">
         <stand>9.928099724137241e-09 7.069663318412716e-05 0.0 4.450493845565796e-06 0.0004220504818303611 0.0006199995592187238 0.0004220504818303611 0.0</stand>
         <channel-parameters>0.1460228396157273 8.440729767166173e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00030953422358885705 7.69505392662644e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S064" channel="G3" sigma-stand="0.0008636234271967414" sigma-channel="0.27253641131794704" sigma-noise="0.09601428636372535" total="0.2889560252450616">
+      <budget-entry position="S064" channel="G3" sigma-stand="0.0008636234271967414" sigma-channel="0.27255213286752333" sigma-noise="0.09601428636372535" total="0.2889708534817924">
         <stand>3.4729314864833266e-08 7.069435253147811e-05 0.0 4.460348929779825e-06 0.00042203025471264876 0.0006201683358724897 0.00042203025471264876 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00011821489704130703 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00032101669554525196 0.00018425939822586302</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011821565234190638 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0003210168368607185 0.00018425966260993674</channel-parameters>
       </budget-entry>
       <budget-entry position="S065" channel="A1" sigma-stand="2.402526963367289e-06" sigma-channel="2.6275067461236735e-06" sigma-noise="2.2322121224306745e-07" total="3.5673176505923225e-06">
         <stand>3.3330241049139516e-07 3.8141058811462356e-17 0.0 1.4004551509120454e-16 9.221876220053548e-16 1.374121773597777e-06 1.9423786098986914e-06 0.0</stand>
@@ -4180,17 +4172,17 @@
         <stand>5.689580601710253e-07 7.764870550858758e-17 0.0 2.5469869357128663e-16 3.8294570845029244e-16 1.54106291031574e-06 9.71331051723398e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.8596997414833388e-06 5.104673690768148e-11 8.93532450010048e-11 7.549558903943822e-11 7.005186666308856e-07 3.9662160687779334e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S065" channel="G1" sigma-stand="0.0004971352613351685" sigma-channel="0.2693245246502546" sigma-noise="0.09542285807146242" total="0.2857297124278119">
+      <budget-entry position="S065" channel="G1" sigma-stand="0.0004971352613351685" sigma-channel="0.269381396637611" sigma-noise="0.09542285807146242" total="0.2857833197379169">
         <stand>4.754932606375896e-08 5.757732463393499e-05 0.0 1.5095058004727522e-05 0.00048727365379017427 4.5388478984428976e-05 6.40681591052341e-05 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.888860545764509e-05 0.08834308807483642 0.2197436027997289 0.03681811886713904 4.705384828543368e-05 0.0003101389752516444</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.889129677633781e-05 0.08837721160636605 0.2197823157912585 0.036824748338015585 4.7053925553364275e-05 0.00031014044738727396</channel-parameters>
       </budget-entry>
       <budget-entry position="S065" channel="G2" sigma-stand="0.0007828479445456934" sigma-channel="0.3028029696601103" sigma-noise="0.09202779856449517" total="0.31647964704624093">
         <stand>8.633042532307422e-09 6.280798952422692e-05 0.0 0.00023421485546784755 0.00024364040353517047 0.0007026095661924589 3.2072003290277644e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 7.498096834513656e-05 0.030179813291243997 0.1329879569879323 0.2275309454096066 2.3521789607589126e-05 0.00011669195854135309</channel-parameters>
       </budget-entry>
-      <budget-entry position="S065" channel="G3" sigma-stand="0.0008733450524569025" sigma-channel="0.24148855246202877" sigma-noise="0.09601428636372535" total="0.25987733046135847">
+      <budget-entry position="S065" channel="G3" sigma-stand="0.0008733450524569025" sigma-channel="0.24150637232951194" sigma-noise="0.09601428636372535" total="0.2598938894881466">
         <stand>1.6137707625366385e-08 5.233767081894887e-05 0.0 0.0002644124093867842 0.00024364649704164006 0.0007935335092439165 3.1927739544482444e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 8.757469300661323e-05 0.14875918858466033 0.03903820682313705 0.13206611201224744 2.42857883536757e-05 0.0003059897075893676</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.757525254030798e-05 0.1487752595472614 0.0390399618024151 0.13207253165336327 2.428579904457608e-05 0.0003059901466378296</channel-parameters>
       </budget-entry>
       <budget-entry position="S066" channel="A1" sigma-stand="2.40252696295738e-06" sigma-channel="2.6275067450693682e-06" sigma-noise="2.2322121224306745e-07" total="3.567317649539707e-06">
         <stand>3.3330241049139516e-07 7.931349719606322e-17 0.0 4.699475156622932e-16 3.23529684690355e-16 1.3741217736529108e-06 1.942378609352671e-06 0.0</stand>
@@ -4204,17 +4196,17 @@
         <stand>5.689580601710253e-07 1.6558711360562602e-17 0.0 2.3456174628588794e-16 6.162135715479943e-16 1.5410629101746085e-06 9.713310515919481e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.8596997413193763e-06 4.6413872683360836e-11 1.5451620328893607e-11 1.144327419338404e-10 7.005186665360845e-07 3.9662160687728104e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S066" channel="G1" sigma-stand="0.0004988014759367651" sigma-channel="0.26932450340933434" sigma-noise="0.09542285807146242" total="0.2857296953103114">
+      <budget-entry position="S066" channel="G1" sigma-stand="0.0004988014759367651" sigma-channel="0.2693813754010825" sigma-noise="0.09542285807146242" total="0.2857833026235399">
         <stand>4.754932606375896e-08 8.727476775630506e-05 0.0 0.00013913679090442387 0.00017230401685435756 0.00025301411313189705 0.00035794156338373357 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00011955558162207975 0.08834308807483642 0.2197436027997289 0.03681811886713904 0.0002628845319380054 9.88961344907299e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011955966031214879 0.08837721160636605 0.2197823157912585 0.036824748338015585 0.0002628849636252001 9.889660392067849e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S066" channel="G2" sigma-stand="0.0009972685555612048" sigma-channel="0.30280302360458333" sigma-noise="0.09202779856449517" total="0.3164803016891842">
         <stand>8.633042532307422e-09 1.0870169492407533e-05 0.0 0.00014842814320829902 0.0005377865664549879 0.0007899822592597932 0.0002431237062708889 0.0</stand>
         <channel-parameters>0.1460228396157273 1.3068557688294825e-05 0.030179813291243997 0.1329879569879323 0.2275309454096066 0.00017830830883129513 0.000143167347462952</channel-parameters>
       </budget-entry>
-      <budget-entry position="S066" channel="G3" sigma-stand="0.0007518266583726831" sigma-channel="0.2414888656231535" sigma-noise="0.09601428636372535" total="0.2598772414991686">
+      <budget-entry position="S066" channel="G3" sigma-stand="0.0007518266583726831" sigma-channel="0.24150668546754248" sigma-noise="0.09601428636372535" total="0.25989380053163674">
         <stand>1.6137707625366385e-08 4.758303879665388e-05 0.0 0.00028910529909649893 0.00019321910113234057 0.0002841382999726212 0.0006011065711493169 0.0</stand>
-        <channel-parameters>0.13123217349040003 7.963304712490374e-05 0.14875918858466033 0.03903820682313705 0.13206611201224744 0.0004572308335388808 0.000194260447981063</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.963355591770166e-05 0.1487752595472614 0.0390399618024151 0.13207253165336327 0.000457231034817473 0.00019426072671511454</channel-parameters>
       </budget-entry>
       <budget-entry position="S067" channel="A1" sigma-stand="2.402526962139002e-06" sigma-channel="2.6275067457376963e-06" sigma-noise="2.2322121224306745e-07" total="3.5673176494808006e-06">
         <stand>3.3330241049139516e-07 2.286802449549796e-17 0.0 1.7680141613827363e-16 9.221876220053548e-16 1.3741217737080446e-06 1.9423786083014155e-06 0.0</stand>
@@ -4228,17 +4220,17 @@
         <stand>5.689580601710253e-07 3.855276502241595e-17 0.0 3.4878651463705676e-16 3.829457084502923e-16 1.5410629100334765e-06 9.713310523866793e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.8596997412810967e-06 8.660226272584443e-11 5.4885892202533154e-11 3.2900610174362914e-11 7.005186671092405e-07 3.9662160679833085e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S067" channel="G1" sigma-stand="0.0010882045545908404" sigma-channel="0.26932497563053015" sigma-noise="0.09542285807146242" total="0.285731777249337">
+      <budget-entry position="S067" channel="G1" sigma-stand="0.0010882045545908404" sigma-channel="0.2693818475226506" sigma-noise="0.09542285807146242" total="0.28578538417210153">
         <stand>4.754932606375896e-08 2.5085375314192137e-05 0.0 0.00018384000340615654 0.00048727365379017427 0.0005514167052482233 0.0007799145664490752 0.0</stand>
-        <channel-parameters>0.1228343148127054 3.439489860627396e-05 0.08834308807483642 0.2197436027997289 0.03681811886713904 0.0005727959441602945 0.00013515087138283072</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.4396072003027734e-05 0.08837721160636605 0.2197823157912585 0.036824748338015585 0.00057279688475833 0.00013515151290301685</channel-parameters>
       </budget-entry>
       <budget-entry position="S067" channel="G2" sigma-stand="0.001033527636694808" sigma-channel="0.30280309966893426" sigma-noise="0.09202779856449517" total="0.3164804908001718">
         <stand>8.633042532307422e-09 3.8604236267722595e-05 0.0 0.00029246331751273704 0.0002436404035351704 0.0008773549523271274 0.0003899255544092216 0.0</stand>
         <channel-parameters>0.1460228396157273 4.621232060444886e-05 0.030179813291243997 0.1329879569879323 0.2275309454096066 0.00028597361912271275 0.0001208721507789279</channel-parameters>
       </budget-entry>
-      <budget-entry position="S067" channel="G3" sigma-stand="0.0005251670610670235" sigma-channel="0.2414885718245544" sigma-noise="0.09601428636372535" total="0.25987641160413244">
+      <budget-entry position="S067" channel="G3" sigma-stand="0.0005251670610670235" sigma-channel="0.24150639169059895" sigma-noise="0.09601428636372535" total="0.2598929706894561">
         <stand>1.6137707625366385e-08 8.877364808873535e-05 0.0 7.518439679407937e-05 0.00024364649704164006 0.00022525690929867416 0.00039008037241781854 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00014843358334214556 0.14875918858466033 0.03903820682313705 0.13206611201224744 0.0002967140643409334 3.418654460775688e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014843453171648133 0.1487752595472614 0.0390399618024151 0.13207253165336327 0.0002967141949580851 3.418659366022323e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S068" channel="A1" sigma-stand="2.4025269625489104e-06" sigma-channel="2.627506746146363e-06" sigma-noise="2.2322121224306745e-07" total="3.56731765005787e-06">
         <stand>3.3330241049139516e-07 9.458653151202763e-17 0.0 4.331916146152242e-16 3.235296846903551e-16 1.3741217736529108e-06 1.942378608847435e-06 0.0</stand>
@@ -4252,17 +4244,17 @@
         <stand>5.689580601710253e-07 5.565465184673424e-17 0.0 1.4047392522011783e-16 6.162135715479944e-16 1.5410629101746085e-06 9.713310525181295e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.8596997414450592e-06 9.123512695016507e-11 4.9918973127365234e-11 6.036542720039295e-12 7.005186672040415e-07 3.966216067988431e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S068" channel="G1" sigma-stand="0.0005797538648051302" sigma-channel="0.2693246815211458" sigma-noise="0.09542285807146242" total="0.28573001598280995">
+      <budget-entry position="S068" channel="G1" sigma-stand="0.0005797538648051302" sigma-channel="0.26938155347542747" sigma-noise="0.09542285807146242" total="0.2857836232360154">
         <stand>4.754932606375896e-08 4.612067808177939e-06 0.0 0.00033807185231530797 0.00017230401685435748 0.00025301411313189716 0.00035790484396010756 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.2720775581607285e-06 0.08834308807483642 0.2197436027997289 0.03681811886713904 0.0002628575639368554 0.00034639371214374514</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.272291532783256e-06 0.08837721160636605 0.2197823157912585 0.036824748338015585 0.0002628579955797655 0.0003463953563696122</channel-parameters>
       </budget-entry>
       <budget-entry position="S068" channel="G2" sigma-stand="0.001133058948127024" sigma-channel="0.3028032753672725" sigma-noise="0.09202779856449517" total="0.3164809995945341">
         <stand>8.633042532307422e-09 3.5073922748911834e-05 0.0 9.017968116340948e-05 0.0005377865664549879 0.0007899822592597932 0.0006009772573898329 0.0</stand>
         <channel-parameters>0.1460228396157273 4.18372054289825e-05 0.030179813291243997 0.1329879569879323 0.2275309454096066 0.0004407601383464188 9.4396761857329e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S068" channel="G3" sigma-stand="0.0004340411759339583" sigma-channel="0.24148847529322956" sigma-noise="0.09601428636372535" total="0.2598761537292843">
+      <budget-entry position="S068" channel="G3" sigma-stand="0.0004340411759339583" sigma-channel="0.2415062951663914" sigma-noise="0.09601428636372535" total="0.2598927128310335">
         <stand>1.6137707625366385e-08 9.352828011103033e-05 0.0 5.0491507084364544e-05 0.00019321910113234057 0.00028413829997262104 0.00024295393827598077 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00015637522922385506 0.14875918858466033 0.03903820682313705 0.13206611201224744 0.00018480255755162314 7.754271500054763e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015637622833908766 0.1487752595472614 0.0390399618024151 0.13207253165336327 0.00018480263890396402 7.75428262624918e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S069" channel="A1" sigma-stand="4.12528322828184e-06" sigma-channel="3.1879096411832904e-06" sigma-noise="2.2322121224306745e-07" total="5.218290649579427e-06">
         <stand>1.9239501933043087e-07 1.3224484687285791e-17 0.0 1.8870334277859587e-16 9.221876220053548e-16 2.3795885954738818e-06 3.3642984389573587e-06 0.0</stand>
@@ -4276,17 +4268,17 @@
         <stand>6.006792226133479e-07 3.122370808703159e-17 0.0 3.578319377620182e-16 3.8294570845029244e-16 6.960252220335321e-07 1.6823947329371862e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.8968565661522664e-06 8.069105201807529e-11 3.027548706387862e-11 6.818498947256907e-11 1.2133339225312787e-06 2.1360254917528378e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S069" channel="G1" sigma-stand="0.0006784475984774723" sigma-channel="0.2795067880612037" sigma-noise="0.09542285807146242" total="0.2953472984571909">
+      <budget-entry position="S069" channel="G1" sigma-stand="0.0006784475984774723" sigma-channel="0.27956127246633194" sigma-noise="0.09542285807146242" total="0.29539886119730563">
         <stand>3.3942703953607304e-08 5.199832029659657e-05 0.0 8.870434693867628e-05 0.00048727365379017427 0.0002658538714116617 0.00037630434707250306 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.126138903726118e-05 0.05100176752007485 0.2319734060394231 0.0813804298577323 0.0002763707886036664 0.00028009686425861717</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.126382015018646e-05 0.0510214675380385 0.23201427359774415 0.08139508321880187 0.0002763712424368743 0.00028009819379345963</channel-parameters>
       </budget-entry>
       <budget-entry position="S069" channel="G2" sigma-stand="0.0010393031678075726" sigma-channel="0.2989351882677753" sigma-noise="0.09202779856449517" total="0.31278178119000505">
         <stand>5.024768565722291e-09 2.126830083806343e-05 0.0 0.00031385909497916715 0.00024364040353517047 0.0009415161623314097 0.0001880900643358938 0.0</stand>
         <channel-parameters>0.1460228396157273 2.5341616259484195e-05 0.06674321000433707 0.07678410911213826 0.2401855147060715 0.0001379463228581033 0.00014302243208077434</channel-parameters>
       </budget-entry>
-      <budget-entry position="S069" channel="G3" sigma-stand="0.000536829707932027" sigma-channel="0.2348144052770909" sigma-noise="0.09601428636372535" total="0.2536864921467138">
+      <budget-entry position="S069" channel="G3" sigma-stand="0.000536829707932027" sigma-channel="0.23483262253554404" sigma-noise="0.09601428636372535" total="0.25370335429196056">
         <stand>6.77798534000703e-09 8.272160706174073e-05 0.0 0.0001364727318700406 0.00024364649704164006 0.00040973237841753803 0.00018834602997977088 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013835064018760286 0.15704221930629714 0.08625271539904604 0.07624996813199254 0.00014326513203263215 0.00018628562989723377</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013835152413982943 0.15705918511296274 0.08625659292674312 0.07625367458948602 0.00014326519509969145 0.00018628589718864026</channel-parameters>
       </budget-entry>
       <budget-entry position="S070" channel="A1" sigma-stand="4.125283228046052e-06" sigma-channel="3.187909640796565e-06" sigma-noise="2.2322121224306745e-07" total="5.218290649156772e-06">
         <stand>1.9239501933043087e-07 1.0274243173316853e-16 0.0 4.13563723046574e-16 3.077518516055185e-16 2.3795885953598644e-06 3.3642984387488823e-06 0.0</stand>
@@ -4300,17 +4292,17 @@
         <stand>6.006792226133479e-07 6.185310783580505e-17 0.0 1.2555679544317786e-16 6.042224729166303e-16 6.96025221847649e-07 1.682394732665568e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.8968565659902718e-06 5.0251050309498854e-11 7.073290791734687e-11 9.15283933175244e-11 1.2133339223353892e-06 2.136025487918802e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S070" channel="G1" sigma-stand="0.0008384857335724653" sigma-channel="0.27950688926368683" sigma-noise="0.09542285807146242" total="0.2953478052173653">
+      <budget-entry position="S070" channel="G1" sigma-stand="0.0008384857335724653" sigma-channel="0.27956137364902545" sigma-noise="0.09542285807146242" total="0.2953993678689612">
         <stand>3.3942703953607304e-08 6.980461562583912e-05 0.0 0.00018118024930963738 0.00029842095182813875 0.00043812608831234723 0.0006199595336794036 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.56449086805981e-05 0.05100176752007485 0.2319734060394231 0.0813804298577323 0.00045531949486707894 4.799269460157811e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.564817164777952e-05 0.0510214675380385 0.23201427359774415 0.08139508321880187 0.00045532024255502386 4.7992922408339985e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S070" channel="G2" sigma-stand="0.0009151569282884568" sigma-channel="0.2989351661305886" sigma-noise="0.09202779856449517" total="0.3127813721600973">
         <stand>5.024768565722291e-09 4.973556799706419e-05 0.0 5.489514170781362e-05 0.0005094231748976948 0.0007482898508972876 0.0001121402157268818 0.0</stand>
         <channel-parameters>0.1460228396157273 5.951198324564761e-05 0.06674321000433707 0.07678410911213826 0.2401855147060715 8.224427195905703e-05 0.00012878601443252257</channel-parameters>
       </budget-entry>
-      <budget-entry position="S070" channel="G3" sigma-stand="0.0008074224113405771" sigma-channel="0.23481492881650648" sigma-noise="0.09601428636372535" total="0.2536876936549875">
+      <budget-entry position="S070" channel="G3" sigma-stand="0.0008074224113405771" sigma-channel="0.23483314603437427" sigma-noise="0.09601428636372535" total="0.2537045557204039">
         <stand>6.77798534000703e-09 5.151163440410385e-05 0.0 0.00029855981012646797 8.736495455864625e-05 0.0001280263639436642 0.00073219953321324 0.0</stand>
-        <channel-parameters>0.13123217349040003 8.622072778585385e-05 0.15704221930629714 0.08625271539904604 0.07624996813199254 0.0005569465032594157 5.112904574517374e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.622127866877134e-05 0.15705918511296274 0.08625659292674312 0.07625367458948602 0.0005569467484340625 5.112911910753967e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S071" channel="A1" sigma-stand="4.125283227398229e-06" sigma-channel="3.18790964109742e-06" sigma-noise="2.2322121224306745e-07" total="5.218290648828435e-06">
         <stand>1.9239501933043087e-07 4.4809319445532035e-17 0.0 1.1269165859422638e-16 9.221876220053548e-16 2.379588595245847e-06 3.3642984380351707e-06 0.0</stand>
@@ -4324,17 +4316,17 @@
         <stand>6.006792226133479e-07 8.271656055134486e-17 0.0 2.339098571423682e-16 3.829457084502923e-16 6.960252216617659e-07 1.682394733320132e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.89685656595396e-06 6.463230286772664e-11 1.0637070944231353e-10 5.597487491399955e-12 1.2133339228074571e-06 2.1360254919285505e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S071" channel="G1" sigma-stand="0.001182049309358163" sigma-channel="0.2795072225965658" sigma-noise="0.09542285807146242" total="0.29534929586295344">
+      <budget-entry position="S071" channel="G1" sigma-stand="0.001182049309358163" sigma-channel="0.27956170691698196" sigma-noise="0.09542285807146242" total="0.29540085825439427">
         <stand>3.3942703953607304e-08 4.27592460940132e-06 0.0 0.00020355249153913325 0.00048727365379017427 0.0006103983052130328 0.0008635780008626778 0.0</stand>
-        <channel-parameters>0.1228343148127054 5.7992308563054515e-06 0.05100176752007485 0.2319734060394231 0.0813804298577323 0.0006342412331293414 2.3000747685286206e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.799428699559448e-06 0.0510214675380385 0.23201427359774415 0.08139508321880187 0.0006342422746277388 2.3000856862857798e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S071" channel="G2" sigma-stand="0.0007705076873577059" sigma-channel="0.29893530946452374" sigma-noise="0.09202779856449517" total="0.31278111937163683">
         <stand>5.024768565722291e-09 7.479534459087243e-05 0.0 0.00018504155402308578 0.0002436404035351704 0.0005550635394631655 0.00043173046787106444 0.0</stand>
         <channel-parameters>0.1460228396157273 8.945981963350207e-05 0.06674321000433707 0.07678410911213826 0.2401855147060715 0.0003166335804014964 6.577901117864779e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S071" channel="G3" sigma-stand="0.0008619386954972323" sigma-channel="0.2348145888024254" sigma-noise="0.09601428636372535" total="0.25368755830490064">
+      <budget-entry position="S071" channel="G3" sigma-stand="0.0008619386954972323" sigma-channel="0.23483280604665305" sigma-noise="0.09601428636372535" total="0.25370442037929736">
         <stand>6.77798534000703e-09 6.624690306084339e-05 0.0 0.00022203309637076088 0.00024364649704164006 0.0006657851063048666 0.00043199252702141123 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001108329974830562 0.15704221930629714 0.08625271539904604 0.07624996813199254 0.00032859448339569503 0.00020074527138740165</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011083370561909928 0.15705918511296274 0.08625659292674312 0.07625367458948602 0.0003285946280469963 0.00020074555942618363</channel-parameters>
       </budget-entry>
       <budget-entry position="S072" channel="A1" sigma-stand="4.125283227634016e-06" sigma-channel="3.187909641085244e-06" sigma-noise="2.2322121224306745e-07" total="5.218290649007397e-06">
         <stand>1.9239501933043087e-07 7.115759697492231e-17 0.0 4.895754072309434e-16 3.077518516055186e-16 2.3795885953598644e-06 3.3642984382436467e-06 0.0</stand>
@@ -4348,17 +4340,17 @@
         <stand>6.006792226133479e-07 1.036025537149177e-17 0.0 2.494788760628279e-16 6.042224729166304e-16 6.96025221847649e-07 1.6823947335917495e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.896856566115955e-06 9.507230457630307e-11 5.362314461088051e-12 2.8940891336355305e-11 1.2133339230033462e-06 2.1360254957625863e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S072" channel="G1" sigma-stand="0.0008680059129840132" sigma-channel="0.2795069883116009" sigma-noise="0.09542285807146242" total="0.2953479842352286">
+      <budget-entry position="S072" channel="G1" sigma-stand="0.0008680059129840132" sigma-channel="0.27956147267771103" sigma-noise="0.09542285807146242" total="0.29539954685564773">
         <stand>3.3942703953607304e-08 2.2082219938643886e-05 0.0 0.0002960283939100944 0.0002984209518281387 0.00043812608831234734 0.0006199228142557776 0.0</stand>
-        <channel-parameters>0.1228343148127054 3.0182750499642382e-05 0.05100176752007485 0.2319734060394231 0.0813804298577323 0.000455292526865929 0.0002522968471131731</channel-parameters>
+        <channel-parameters>0.1228632258789469 3.0183780197152515e-05 0.0510214675380385 0.23201427359774415 0.08139508321880187 0.00045529327450958933 0.00025229804468976776</channel-parameters>
       </budget-entry>
       <budget-entry position="S072" channel="G2" sigma-stand="0.0011785503526281" sigma-channel="0.2989356139066905" sigma-noise="0.09202779856449517" total="0.3127826816678489">
         <stand>5.024768565722291e-09 3.7914757557448163e-06 0.0 0.00018371268266389494 0.0005094231748976948 0.0007482898508972875 0.0007319607479338401 0.0</stand>
         <channel-parameters>0.1460228396157273 4.606220128370278e-06 0.06674321000433707 0.07678410911213826 0.2401855147060715 0.0005368241752186568 8.001542882689954e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S072" channel="G3" sigma-stand="0.00022277259909445082" sigma-channel="0.23481432804678817" sigma-noise="0.09601428636372535" total="0.25368595047741804">
+      <budget-entry position="S072" channel="G3" sigma-stand="0.00022277259909445082" sigma-channel="0.23483254531122363" sigma-noise="0.09601428636372535" total="0.2537028126586583">
         <stand>6.77798534000703e-09 9.745687571848027e-05 0.0 5.994601811433353e-05 8.736495455864628e-05 0.00012802636394366443 0.00011186097621205781 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001629629098848052 0.15704221930629714 0.08625271539904604 0.07624996813199254 8.50868878310884e-05 6.558868723534163e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001629639510901574 0.15705918511296274 0.08625659292674312 0.07625367458948602 8.508692528737469e-05 6.558878134508306e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S073" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="1.707261989550193e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904333435425e-06">
         <stand>3.849016899258435e-07 5.283776702863959e-17 0.0 5.386260473152455e-17 9.221876220053548e-16 4.6013218412862277e-10 9.221876220053548e-16 0.0</stand>
@@ -4372,17 +4364,17 @@
         <stand>3.847850449786986e-07 1.0326779499579536e-16 0.0 8.33191401248672e-17 3.8294570845029244e-16 3.36522448036035e-06 3.8294570845029244e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255052385764e-07 7.724489866630512e-12 1.2448887309901142e-10 6.257720649107801e-11 2.7617836019928893e-16 7.083290294094754e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S073" channel="G1" sigma-stand="0.0007803836340838423" sigma-channel="0.2620228508832706" sigma-noise="0.09542285807146242" total="0.278858575672579">
+      <budget-entry position="S073" channel="G1" sigma-stand="0.0007803836340838423" sigma-channel="0.2620810779587422" sigma-noise="0.09542285807146242" total="0.2789132880756295">
         <stand>4.841514465448226e-08 4.772853133326595e-05 0.0 0.0001148497543460634 0.00048727365379017427 0.0003444690230909642 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.522629992983841e-05 0.10201294952307396 0.14863367864794208 0.14515128237472713 0.00035787044452567456 0.00025707959828457765</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522852515310406e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.000357871032190864 0.00025708081856344123</channel-parameters>
       </budget-entry>
       <budget-entry position="S073" channel="G2" sigma-stand="0.0004589958339476791" sigma-channel="0.2876729740542901" sigma-noise="0.09202779856449517" total="0.30203487611043056">
         <stand>9.928099724137241e-09 8.75183281391513e-05 0.0 9.181293457854636e-05 0.00024364040353517047 0.0002754393041978582 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00010465247087439223 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00017868725754339294 5.9093968947570425e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S073" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27253641438417686" sigma-noise="0.09601428636372535" total="0.28895673234429375">
+      <budget-entry position="S073" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27255213593358496" sigma-noise="0.09601428636372535" total="0.2889715605447488">
         <stand>3.4729314864833266e-08 7.929897946493796e-06 0.0 0.00032150299533957133 0.00024364649704164006 0.0009647079771013522 0.00024364649704164006 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.3032842430638318e-05 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.00018532935136306261 0.0003437040902406949</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3032925700293375e-05 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.00018532943294730453 0.0003437045834035317</channel-parameters>
       </budget-entry>
       <budget-entry position="S074" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.7072619898328939e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904336171602e-06">
         <stand>3.849016899258435e-07 1.1596926744366517e-16 0.0 3.8173217900082527e-16 2.526180000349151e-16 4.6013239364078117e-10 2.526180000349151e-16 0.0</stand>
@@ -4396,17 +4388,17 @@
         <stand>3.847850449786986e-07 9.571118548167413e-17 0.0 4.407435221349661e-17 4.630907413179757e-16 3.3652244799300193e-06 4.630907413179757e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255052517282e-07 6.89564801786495e-11 1.005825110420239e-10 2.3454688753061645e-12 3.339785215983767e-16 7.083290293023186e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S074" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620227490285912" sigma-noise="0.09542285807146242" total="0.2788576120358931">
+      <budget-entry position="S074" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620809761267663" sigma-noise="0.09542285807146242" total="0.27891232462804366">
         <stand>4.841514465448226e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.835971181308698e-08 1.0721066407897974e-07 1.835971181308698e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.310099844676345e-06 0.10201294952307396 0.14863367864794208 0.14515128237472713 1.3484000575048546e-08 0.0003808330497725742</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.3101786547257554e-06 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.3484022717356953e-08 0.0003808348574715293</channel-parameters>
       </budget-entry>
       <budget-entry position="S074" channel="G2" sigma-stand="0.0008635221437783162" sigma-channel="0.2876730826986146" sigma-noise="0.09202779856449517" total="0.3020358652353128">
         <stand>9.928099724137241e-09 7.069663318412719e-05 0.0 4.450493845565829e-06 0.00042205048183036097 0.0006199995592187237 0.00042205048183036097 0.0</stand>
         <channel-parameters>0.1460228396157273 8.454960338099519e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00030953422358885694 7.695053926626437e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S074" channel="G3" sigma-stand="0.0008636234271967416" sigma-channel="0.2725364111677416" sigma-noise="0.09601428636372535" total="0.28895602510339136">
+      <budget-entry position="S074" channel="G3" sigma-stand="0.0008636234271967416" sigma-channel="0.27255213271732465" sigma-noise="0.09601428636372535" total="0.28897085334012773">
         <stand>3.4729314864833266e-08 7.069435253147811e-05 0.0 4.460348929779792e-06 0.00042203025471264886 0.0006201683358724899 0.00042203025471264886 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001178680999090895 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.000321016695545252 0.00018425939822586308</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001178688529939268 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.00032101683686071856 0.0001842596626099368</channel-parameters>
       </budget-entry>
       <budget-entry position="S075" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="1.7072619891706897e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904329764153e-06">
         <stand>3.849016899258435e-07 5.2007391505998714e-18 0.0 1.9353737700739143e-16 9.221876220053548e-16 4.601326031529396e-10 9.221876220053548e-16 0.0</stand>
@@ -4420,17 +4412,17 @@
         <stand>3.847850449786986e-07 1.5941212760256044e-17 0.0 3.7020610720387987e-16 3.829457084502925e-16 3.365224479499689e-06 3.829457084502925e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255053905632e-07 8.536721622386426e-11 1.1305555528777529e-11 6.258301591341399e-11 2.76178360199289e-16 7.083290292735995e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S075" channel="G1" sigma-stand="0.0007804807398575467" sigma-channel="0.26202285089124" sigma-noise="0.09542285807146242" total="0.27885857595183394">
+      <budget-entry position="S075" channel="G1" sigma-stand="0.0007804807398575467" sigma-channel="0.2620810779667098" sigma-noise="0.09542285807146242" total="0.2789132883548297">
         <stand>4.841514465448226e-08 4.7725069180516135e-05 0.0 0.00011486773482396545 0.00048727365379017427 0.00034468344441912225 0.00048727365379017427 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.522155893975473e-05 0.10201294952307396 0.14863367864794208 0.14515128237472713 0.00035787044452567456 0.00025708892360755544</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.522378400127946e-05 0.10205235319545333 0.14865986395786326 0.1451774183161822 0.000357871032190864 0.00025709014393068347</channel-parameters>
       </budget-entry>
       <budget-entry position="S075" channel="G2" sigma-stand="0.0010735617306157296" sigma-channel="0.28767298493704296" sigma-noise="0.09202779856449517" total="0.30203644565847493">
         <stand>9.928099724137241e-09 7.930845987783665e-06 0.0 0.0003215197712591234 0.00024364040353517052 0.0009645598142395892 0.00024364040353517052 0.0</stand>
         <channel-parameters>0.1460228396157273 9.540972770320792e-06 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.00017868725754339296 0.00014357769519058133</channel-parameters>
       </budget-entry>
-      <budget-entry position="S075" channel="G3" sigma-stand="0.0004591144647185071" sigma-channel="0.27253627318051293" sigma-noise="0.09601428636372535" total="0.28895496910617463">
+      <budget-entry position="S075" channel="G3" sigma-stand="0.0004591144647185071" sigma-channel="0.27255199473804503" sigma-noise="0.09601428636372535" total="0.2889697973970887">
         <stand>3.4729314864833266e-08 8.751356580208597e-05 0.0 9.180990118699654e-05 0.00024364649704164 0.00027562869464362765 0.00024364649704164 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00014596117528858934 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.00018532935136306256 0.00014153243919154653</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014596210786617419 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.0001853294329473045 0.00014153264226896456</channel-parameters>
       </budget-entry>
       <budget-entry position="S076" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="1.7072619878931802e-06" sigma-noise="2.2322121224306745e-07" total="1.7642904317401451e-06">
         <stand>3.849016899258435e-07 5.79307612644257e-17 0.0 5.214069512766922e-16 2.52618000034915e-16 4.6013239364078117e-10 2.52618000034915e-16 0.0</stand>
@@ -4444,17 +4436,17 @@
         <stand>3.847850449786986e-07 2.3497822274377283e-17 0.0 3.309613192925093e-16 4.630907413179756e-16 3.3652244799300193e-06 4.630907413179756e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.425255053774113e-07 2.413522591184529e-11 3.5211917585765025e-11 1.2281475352918586e-10 3.3397852159837663e-16 7.083290293807564e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S076" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.2620225375172623" sigma-noise="0.09542285807146242" total="0.27885723246242633">
+      <budget-entry position="S076" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.2620807646622612" sigma-noise="0.09542285807146242" total="0.27891194512887774">
         <stand>4.841514465448226e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813146654e-08 1.0721066407906412e-07 1.8359711813146654e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00012813775902491682 0.10201294952307396 0.14863367864794208 0.14515128237472713 1.3484000575092371e-08 0.0001333354721195589</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001281421304996578 0.10205235319545333 0.14865986395786326 0.1451774183161822 1.3484022717400779e-08 0.00013333610502259545</channel-parameters>
       </budget-entry>
       <budget-entry position="S076" channel="G2" sigma-stand="0.0008922415680065087" sigma-channel="0.28767308898098465" sigma-noise="0.09202779856449517" total="0.30203595469331873">
         <stand>9.928099724137241e-09 2.4752540942807793e-05 0.0 0.0002341573305261428 0.0004220504818303609 0.0006199995592187238 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.9643840263717825e-05 0.11901617998771398 0.15355778918574495 0.15390964303754784 0.0003095342235888569 0.00012572112487188738</channel-parameters>
       </budget-entry>
-      <budget-entry position="S076" channel="G3" sigma-stand="0.0008923386079420655" sigma-channel="0.27253649268740526" sigma-noise="0.09601428636372535" total="0.28895618924065075">
+      <budget-entry position="S076" channel="G3" sigma-stand="0.0008923386079420655" sigma-channel="0.2725522142322982" sigma-noise="0.09601428636372535" total="0.288971017468976">
         <stand>3.4729314864833266e-08 2.4749111217101673e-05 0.0 0.00023415344308235457 0.0004220302547126489 0.0006201683358724898 0.0004220302547126489 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.112591781013818e-05 0.10061625341505484 0.15386887305310118 0.1524952478313023 0.00032101669554525207 0.00030097713120637835</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.1126180572540785e-05 0.10062712333214081 0.15387579029407406 0.15250266051838784 0.0003210168368607186 0.00030097756306255943</channel-parameters>
       </budget-entry>
       <budget-entry position="S077" channel="A1" sigma-stand="4.738417206926369e-06" sigma-channel="1.942641993435449e-06" sigma-noise="2.2322121224306745e-07" total="5.126039723914555e-06">
         <stand>6.1218409451543e-08 1.5442072456550764e-16 0.0 1.255956963819256e-16 2.526180000349151e-16 4.738021726449717e-06 2.3006641559411497e-10 0.0</stand>
@@ -4468,17 +4460,17 @@
         <stand>4.6931159787483075e-07 8.912175493684338e-17 0.0 1.3101518745149833e-16 4.630907413179757e-16 3.0908775368244097e-07 1.6826122395639616e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.435146850143841e-07 6.033632862469928e-11 8.800487295272976e-11 6.351160659387433e-11 1.213490787126415e-06 4.882721915294644e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S077" channel="G1" sigma-stand="0.0009790301951406492" sigma-channel="0.28204596039861224" sigma-noise="0.09542285807146242" total="0.29775225292149343">
+      <budget-entry position="S077" channel="G1" sigma-stand="0.0009790301951406492" sigma-channel="0.28209944373545054" sigma-noise="0.09542285807146242" total="0.29780291553055704">
         <stand>4.427129852955414e-08 4.8445836947527906e-05 0.0 0.00030926040591800825 1.835971181308698e-08 0.0009276373850179848 6.95053088758169e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.646878607916429e-05 0.01621630617524326 0.18127036699366053 0.1770300114152752 5.1047077121460576e-08 0.0003331454465251452</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.647105369037911e-05 0.01622256990958993 0.18130230202199618 0.17706188744102183 5.104716094674067e-08 0.0003331470278655145</channel-parameters>
       </budget-entry>
       <budget-entry position="S077" channel="G2" sigma-stand="0.0008859776222058365" sigma-channel="0.27968219390860627" sigma-noise="0.09202779856449517" total="0.2944351036383155">
         <stand>1.2673711622462037e-08 6.185451377026694e-05 0.0 0.0001211132679479832 0.00042205048183036097 0.00036335476028784416 0.0006755062185539169 0.0</stand>
         <channel-parameters>0.1460228396157273 7.398056722331887e-05 0.145149524792135 0.02440818944864569 0.18771005440190855 0.000495420102312723 1.4240002182339112e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S077" channel="G3" sigma-stand="0.0008858624804533487" sigma-channel="0.26092795285766646" sigma-noise="0.09601428636372535" total="0.27803403482444794">
+      <budget-entry position="S077" channel="G3" sigma-stand="0.0008858624804533487" sigma-channel="0.2609441824231524" sigma-noise="0.09601428636372535" total="0.2780492659201912">
         <stand>1.382938926858929e-08 6.185393247197548e-05 0.0 0.00012110070177952424 0.00042203025471264886 0.0003629772854508759 0.0006755730896830162 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00010312547061066082 0.12271239567726068 0.18765735536149275 0.02424092159521523 0.0005138736818690884 3.418401684360682e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010312612950164419 0.12272565271597122 0.18766579157813368 0.024242099929419118 0.0005138739080825537 3.4184065892446207e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S078" channel="A1" sigma-stand="4.738417206283921e-06" sigma-channel="1.9426419937594375e-06" sigma-noise="2.2322121224306745e-07" total="5.1260397234434725e-06">
         <stand>6.1218409451543e-08 6.517839283835802e-17 0.0 3.37878878399704e-16 6.938818285052985e-16 4.738021725807182e-06 2.3006711900813148e-10 0.0</stand>
@@ -4492,17 +4484,17 @@
         <stand>4.6931159787483075e-07 3.447637624863572e-17 0.0 4.148126091586363e-16 1.164754864789231e-16 3.09087754246591e-07 1.6826122395820641e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.435146851094912e-07 9.55920432041917e-11 2.621667132237723e-11 9.956033546492824e-12 1.2134907871394706e-06 4.882721914763862e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S078" channel="G1" sigma-stand="0.0011631128682862775" sigma-channel="0.2820461571983169" sigma-noise="0.09542285807146242" total="0.2977531015193771">
+      <budget-entry position="S078" channel="G1" sigma-stand="0.0011631128682862775" sigma-channel="0.28209964049785363" sigma-noise="0.09542285807146242" total="0.2978037639840858">
         <stand>4.427129852955414e-08 7.58507441595494e-06 0.0 1.8267305264666175e-05 0.0005942794796546761 0.0008728624399408395 0.0004872200484581347 0.0</stand>
-        <channel-parameters>0.1228343148127054 1.0258618616962916e-05 0.01621630617524326 0.18127036699366053 0.1770300114152752 0.00035783107493559573 0.0003134786042930281</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.0258968594147648e-05 0.01622256990958993 0.18130230202199618 0.17706188744102183 0.00035783166253613573 0.0003134800922808636</channel-parameters>
       </budget-entry>
       <budget-entry position="S078" channel="G2" sigma-stand="0.0006571277969789485" sigma-channel="0.2796820630552422" sigma-noise="0.09202779856449517" total="0.29443437965089153">
         <stand>1.2673711622462037e-08 1.841011938999632e-05 0.0 0.00034673906483553466 3.871865133931691e-05 5.686337546225532e-05 0.0005536401831445322 0.0</stand>
         <channel-parameters>0.1460228396157273 2.2062083034148743e-05 0.145149524792135 0.02440818944864569 0.18771005440190855 0.0004060428588874733 0.00011209257879742261</channel-parameters>
       </budget-entry>
-      <budget-entry position="S078" channel="G3" sigma-stand="0.00015240056068182076" sigma-channel="0.26092748873179383" sigma-noise="0.09601428636372535" total="0.27803222976436875">
+      <budget-entry position="S078" channel="G3" sigma-stand="0.00015240056068182076" sigma-channel="0.260943718326117" sigma-noise="0.09601428636372535" total="0.2780474609589634">
         <stand>1.382938926858929e-08 9.799364372889314e-05 0.0 6.65886714513536e-05 3.8734235366719243e-05 5.7226044984915164e-05 6.64376708946049e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00016348950882094824 0.12271239567726068 0.18765735536149275 0.02424092159521523 5.053571712490262e-05 6.618368546741978e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00016349055339085516 0.12272565271597122 0.18766579157813368 0.024242099929419118 5.053573937134196e-05 6.618378043089272e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S079" channel="A1" sigma-stand="4.738417205641383e-06" sigma-channel="1.9426419931798984e-06" sigma-noise="2.2322121224306745e-07" total="5.126039722629891e-06">
         <stand>6.1218409451543e-08 2.3573088989248135e-17 0.0 5.539534714424176e-16 2.52618000034915e-16 4.7380217251646456e-06 2.3006597804690401e-10 0.0</stand>
@@ -4516,17 +4508,17 @@
         <stand>4.6931159787483075e-07 6.715757979596738e-17 0.0 2.450847835370274e-16 4.630907413179757e-16 3.090877548107409e-07 1.6826122403660581e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.435146850526114e-07 5.320503142645036e-11 7.761178726225856e-11 8.341786426452397e-11 1.2134907877048829e-06 4.882721915591839e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S079" channel="G1" sigma-stand="0.0008646986494728841" sigma-channel="0.2820459222546048" sigma-noise="0.09542285807146242" total="0.2977518628098428">
+      <budget-entry position="S079" channel="G1" sigma-stand="0.0008646986494728841" sigma-channel="0.2820994055986406" sigma-noise="0.09542285807146242" total="0.2978025254852403">
         <stand>4.427129852955414e-08 6.36194479321876e-05 0.0 0.000272743775866578 1.8359711813159756e-08 0.000818087494863694 3.770535520316806e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 8.699076430317382e-05 0.01621630617524326 0.18127036699366053 0.1770300114152752 2.7692103036144713e-08 0.0002938024367379332</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.699373203049901e-05 0.01622256990958993 0.18130230202199618 0.17706188744102183 2.769214850982164e-08 0.00029380383132897043</channel-parameters>
       </budget-entry>
       <budget-entry position="S079" channel="G2" sigma-stand="0.000661121506201549" sigma-channel="0.2796817836909724" sigma-noise="0.09202779856449517" total="0.2944341232242573">
         <stand>1.2673711622462037e-08 5.4553207161093365e-05 0.0 0.00015903215588541645 0.0004220504818303609 0.0004770815112123548 5.550665933519348e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 6.525509694905002e-05 0.145149524792135 0.02440818944864569 0.18771005440190855 4.0708899624562207e-05 0.00012546142916949516</channel-parameters>
       </budget-entry>
-      <budget-entry position="S079" channel="G3" sigma-stand="0.0006613514828067152" sigma-channel="0.26092761634124517" sigma-noise="0.09601428636372535" total="0.27803309432735396">
+      <budget-entry position="S079" channel="G3" sigma-stand="0.0006613514828067152" sigma-channel="0.2609438459276502" sigma-noise="0.09601428636372535" total="0.2780483254746061">
         <stand>1.382938926858929e-08 5.454968713021863e-05 0.0 0.00015903485184433642 0.0004220302547126489 0.0004774293754207063 5.540475381052638e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 9.09252141732847e-05 0.12271239567726068 0.18765735536149275 0.02424092159521523 4.2143544893157904e-05 0.0003003550051403811</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.092579511418538e-05 0.12272565271597122 0.18766579157813368 0.024242099929419118 4.2143563445260615e-05 0.0003003554361039064</channel-parameters>
       </budget-entry>
       <budget-entry position="S080" channel="A1" sigma-stand="4.738417206283832e-06" sigma-channel="1.9426419941564575e-06" sigma-noise="2.2322121224306745e-07" total="5.1260397235938505e-06">
         <stand>6.1218409451543e-08 1.1281542071639773e-16 0.0 9.04788966607881e-17 6.938818285052986e-16 4.738021725807182e-06 2.3006527463288745e-10 0.0</stand>
@@ -4540,17 +4532,17 @@
         <stand>4.6931159787483075e-07 1.2180295848417506e-16 0.0 3.871263817011065e-17 1.1647548647892314e-16 3.09087754246591e-07 1.6826122403479553e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.435146849575043e-07 1.7949316846957932e-11 1.3939998889261111e-10 9.950224124156844e-12 1.2134907876918273e-06 4.882721916122622e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S080" channel="G1" sigma-stand="0.0011631575225153525" sigma-channel="0.2820461572880321" sigma-noise="0.09542285807146242" total="0.2977531017787959">
+      <budget-entry position="S080" channel="G1" sigma-stand="0.0011631575225153525" sigma-channel="0.28209964058755205" sigma-noise="0.09542285807146242" total="0.2978037642434606">
         <stand>4.427129852955414e-08 7.588536568704754e-06 0.0 1.824932478676404e-05 0.0005942794796546761 0.0008728624399408395 0.0004873272591222139 0.0</stand>
-        <channel-parameters>0.1228343148127054 1.0263359607046641e-05 0.01621630617524326 0.18127036699366053 0.1770300114152752 0.00035790981411575333 0.0003134692789700503</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.0263709745972287e-05 0.01622256990958993 0.18130230202199618 0.17706188744102183 0.0003579104018455923 0.0003134707669136213</channel-parameters>
       </budget-entry>
       <budget-entry position="S080" channel="G2" sigma-stand="0.0001522313611377666" sigma-channel="0.2796817751178221" sigma-noise="0.09202779856449517" total="0.29443341219377706">
         <stand>1.2673711622462037e-08 9.799760154136398e-05 0.0 6.659364100213504e-05 3.8718651339316965e-05 5.686337546225547e-05 6.635937607419116e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011717358113822019 0.145149524792135 0.02440818944864569 0.18771005440190855 4.866834380068732e-05 2.7608852554411712e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S080" channel="G3" sigma-stand="0.0006572285950929295" sigma-channel="0.2609279039624421" sigma-noise="0.09601428636372535" total="0.2780333544767517">
+      <budget-entry position="S080" channel="G3" sigma-stand="0.0006572285950929295" sigma-channel="0.260944133530975" sigma-noise="0.09601428636372535" total="0.2780485856097689">
         <stand>1.382938926858929e-08 1.8409975873300967e-05 0.0 0.0003467242250752143 3.873423536671919e-05 5.722604498491531e-05 0.0005537306649778848 0.0</stand>
-        <channel-parameters>0.13123217349040003 3.0561175962997226e-05 0.12271239567726068 0.18765735536149275 0.02424092159521523 0.0004211944198510278 0.00026835533651656826</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.0561371224974345e-05 0.12272565271597122 0.18766579157813368 0.024242099929419118 0.000421194605265951 0.00026835572156545996</channel-parameters>
       </budget-entry>
       <budget-entry position="S081" channel="A1" sigma-stand="4.330725064520082e-06" sigma-channel="2.2016792458554584e-06" sigma-noise="2.2322121224306745e-07" total="4.863373191077197e-06">
         <stand>2.788682943972164e-07 1.514952732453935e-16 0.0 1.6419405165533551e-16 2.526180000349151e-16 4.321737139166494e-06 3.9848646830626377e-10 0.0</stand>
@@ -4564,17 +4556,17 @@
         <stand>4.280864871218423e-07 5.865222212864101e-17 0.0 2.709993134426522e-16 4.630907413179757e-16 1.407306410304427e-06 2.9143698888251274e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.918040319134555e-07 3.5549106541502056e-11 5.184640022574813e-11 1.1235079836622302e-10 2.1018276981536787e-06 1.3738321434971573e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S081" channel="G1" sigma-stand="0.0005822136328050612" sigma-channel="0.2719613584153483" sigma-noise="0.09542285807146242" total="0.28821665685099157">
+      <budget-entry position="S081" channel="G1" sigma-stand="0.0005822136328050612" sigma-channel="0.2720171494424457" sigma-noise="0.09542285807146242" total="0.2882693018793963">
         <stand>2.8264993715754838e-08 8.569403348296542e-05 0.0 0.0001821916696244847 1.835971181308698e-08 0.0005462924407525964 1.0202701455559594e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00011746083361025913 0.07392548331645969 0.16533580689173444 0.16147369186102783 7.4932130577208e-08 0.00019619178991919767</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011746484083709911 0.07395403788270552 0.16536493467343177 0.16150276681570935 7.493225362454368e-08 0.00019619272118210628</channel-parameters>
       </budget-entry>
       <budget-entry position="S081" channel="G2" sigma-stand="0.0010944316907087815" sigma-channel="0.28380953716861057" sigma-noise="0.09202779856449517" total="0.2983591240053065">
         <stand>1.20234127264432e-08 3.6438527343443916e-05 0.0 0.0002142248274021759 0.00042205048183036097 0.0006426422020886356 0.0007479606095337495 0.0</stand>
         <channel-parameters>0.1460228396157273 4.3607563172504966e-05 0.1323901716467422 0.11128156493992407 0.1712137082780758 0.0005485585647077505 5.228613198656133e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S081" channel="G3" sigma-stand="0.0010943184491257814" sigma-channel="0.26694398882956644" sigma-noise="0.09601428636372535" total="0.2836882688639825">
+      <budget-entry position="S081" channel="G3" sigma-stand="0.0010943184491257814" sigma-channel="0.2669599485931349" sigma-noise="0.09601428636372535" total="0.2837032866775652">
         <stand>1.0776110013988822e-08 3.643980115791782e-05 0.0 0.00021421291724416246 0.00042203025471264886 0.0006423080920388228 0.0007480966608446208 0.0</stand>
-        <channel-parameters>0.13123217349040003 6.070399273726851e-05 0.11192785061645612 0.17116320084701217 0.11050874000609599 0.0005690386301244948 0.00012505094424594576</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.0704380588235217e-05 0.11193994256397471 0.171170895561885 0.11051411175847209 0.0005690388806222433 0.0001250511236749376</channel-parameters>
       </budget-entry>
       <budget-entry position="S082" channel="A1" sigma-stand="4.330725063618638e-06" sigma-channel="2.2016792468381822e-06" sigma-noise="2.2322121224306745e-07" total="4.863373190719366e-06">
         <stand>2.788682943972164e-07 1.0130939722624986e-16 0.0 4.2483131984249086e-16 2.796509594146167e-16 4.3217371382631014e-06 3.9848726418488573e-10 0.0</stand>
@@ -4588,17 +4580,17 @@
         <stand>4.280864871218423e-07 3.207407896935051e-17 0.0 4.0903126936352077e-16 1.8120424803249602e-16 1.4073064097576211e-06 2.914369888673727e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.918040319597131e-07 9.060521231790068e-11 1.8939361937104047e-11 4.533788165401657e-11 2.1018276980444894e-06 1.3738321426829683e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S082" channel="G1" sigma-stand="0.0010830021897721212" sigma-channel="0.27196165204467404" sigma-noise="0.09542285807146242" total="0.2882183806059875">
+      <budget-entry position="S082" channel="G1" sigma-stand="0.0010830021897721212" sigma-channel="0.27201744301162734" sigma-noise="0.09542285807146242" total="0.2882710253196693">
         <stand>2.8264993715754838e-08 3.458779875340806e-05 0.0 8.322542506092654e-05 0.0005420485988673196 0.0007959956866522291 0.00048718080663152534 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.747716461097844e-05 0.07392548331645969 0.16533580689173444 0.16147369186102783 0.0003578022543953849 0.0002858731954701288</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.747878431486158e-05 0.07395403788270552 0.16536493467343177 0.16150276681570935 0.0003578028419485982 0.00028587455242346324</channel-parameters>
       </budget-entry>
       <budget-entry position="S082" channel="G2" sigma-stand="0.000905408756016152" sigma-channel="0.2838095834404129" sigma-noise="0.09202779856449517" total="0.29835853452895134">
         <stand>1.20234127264432e-08 1.3293715384056228e-05 0.0 0.00033442598837222896 0.00017657773221492885 0.0002593632957284531 0.0007805757721537396 0.0</stand>
         <channel-parameters>0.1460228396157273 1.5948216761625177e-05 0.1323901716467422 0.11128156493992407 0.1712137082780758 0.0005724787104567151 6.189101954816591e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S082" channel="G3" sigma-stand="0.00044634803205572494" sigma-channel="0.2669434898894692" sigma-noise="0.09601428636372535" total="0.28368603985192914">
+      <budget-entry position="S082" channel="G3" sigma-stand="0.00044634803205572494" sigma-channel="0.2669594496828325" sigma-noise="0.09601428636372535" total="0.28370105778347376">
         <stand>1.0776110013988822e-08 9.287859372146656e-05 0.0 7.889848939809012e-05 0.00017655683339415102 0.00025903421544324126 0.0002934350364466564 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00015497351820826735 0.11192785061645612 0.17116320084701217 0.11050874000609599 0.00022320093098880615 5.3984798645360555e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015497450836766448 0.11193994256397471 0.171170895561885 0.11051411175847209 0.00022320102924457957 5.3984876105295424e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S083" channel="A1" sigma-stand="4.330725062717022e-06" sigma-channel="2.2016792471657404e-06" sigma-noise="2.2322121224306745e-07" total="4.863373190064785e-06">
         <stand>2.788682943972164e-07 9.876054908514597e-17 0.0 4.380686062907302e-16 2.5261800003491505e-16 4.321737137359708e-06 3.984862156882638e-10 0.0</stand>
@@ -4612,17 +4604,17 @@
         <stand>4.280864871218423e-07 9.282251804559934e-17 0.0 9.353797795564244e-17 4.630907413179757e-16 1.4073064092108154e-06 2.9143698892882186e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.91804031853984e-07 6.801859173706554e-11 9.921564121869387e-11 2.1669225635853895e-11 2.101827698487657e-06 1.3738321432275382e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S083" channel="G1" sigma-stand="0.0011024170640963015" sigma-channel="0.27196152250615174" sigma-noise="0.09542285807146242" total="0.28821833198076374">
+      <budget-entry position="S083" channel="G1" sigma-stand="0.0011024170640963015" sigma-channel="0.2720173134997165" sigma-noise="0.09542285807146242" total="0.2882709767033662">
         <stand>2.8264993715754838e-08 1.6521898128899105e-05 0.0 0.00034866050022423984 1.835971181315336e-08 0.001045698932551862 8.36673027424493e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.2511245378385937e-05 0.07392548331645969 0.16533580689173444 0.16147369186102783 6.144813000211564e-08 0.0003755452756980824</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.2512013359200553e-05 0.07395403788270552 0.16536493467343177 0.16150276681570935 6.14482309071429e-08 0.00037554705829757803</channel-parameters>
       </budget-entry>
       <budget-entry position="S083" channel="G2" sigma-stand="0.000553414396084201" sigma-channel="0.2838091265478799" sigma-noise="0.09202779856449517" total="0.29835723937587233">
         <stand>1.20234127264432e-08 6.97363855760362e-05 0.0 4.129444350461232e-05 0.00042205048183036097 0.00012391561063172926 0.0003259101277033886 0.0</stand>
         <channel-parameters>0.1460228396157273 8.34003684548168e-05 0.1323901716467422 0.11128156493992407 0.1712137082780758 0.0002390243411188936 9.158444483988225e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S083" channel="G3" sigma-stand="0.0005535639619368076" sigma-channel="0.26694357673567054" sigma-noise="0.09601428636372535" total="0.2836863105252494">
+      <budget-entry position="S083" channel="G3" sigma-stand="0.0005535639619368076" sigma-channel="0.2669595365238529" sigma-noise="0.09601428636372535" total="0.2837013284424762">
         <stand>1.0776110013988822e-08 6.973371842942312e-05 0.0 4.130300048622513e-05 0.00042203025471264886 0.00012423966115234018 0.000326066406131972 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00011631471082131516 0.11192785061645612 0.17116320084701217 0.11050874000609599 0.00024802193457924273 0.00021925299800437312</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011631545398121289 0.11193994256397471 0.171170895561885 0.11051411175847209 0.00024802204376152476 0.00021925331259891402</channel-parameters>
       </budget-entry>
       <budget-entry position="S084" channel="A1" sigma-stand="4.330725063618468e-06" sigma-channel="2.201679247137768e-06" sigma-noise="2.2322121224306745e-07" total="4.863373190854839e-06">
         <stand>2.788682943972164e-07 1.489464251042896e-16 0.0 1.7743133810357492e-16 2.7965095941461674e-16 4.3217371382631014e-06 3.9848541980964176e-10 0.0</stand>
@@ -4636,17 +4628,17 @@
         <stand>4.280864871218423e-07 1.1940066120488986e-16 0.0 4.449397796522622e-17 1.8120424803249594e-16 1.4073064097576211e-06 2.9143698894396185e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.918040318077264e-07 1.2962485960666922e-11 1.3212267950733795e-10 4.5343691076352545e-11 2.101827698596846e-06 1.3738321440417272e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S084" channel="G1" sigma-stand="0.0010830870069633359" sigma-channel="0.2719616522135051" sigma-noise="0.09542285807146242" total="0.2882183810840152">
+      <budget-entry position="S084" channel="G1" sigma-stand="0.0010830870069633359" sigma-channel="0.27201744318042415" sigma-noise="0.09542285807146242" total="0.2882710257976101">
         <stand>2.8264993715754838e-08 3.458433660065824e-05 0.0 8.324340553882864e-05 0.0005420485988673196 0.0007959956866522292 0.00048736650094882337 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.747242362089472e-05 0.07392548331645969 0.16533580689173444 0.16147369186102783 0.00035793863465596426 0.0002858638701471511</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.7474043163036947e-05 0.07395403788270552 0.16536493467343177 0.16150276681570935 0.0003579392224331299 0.000285865227056221</channel-parameters>
       </budget-entry>
       <budget-entry position="S084" channel="G2" sigma-stand="0.00044645731967335" sigma-channel="0.2838091030083573" sigma-noise="0.09202779856449517" total="0.2983570377637738">
         <stand>1.20234127264432e-08 9.288119753542388e-05 0.0 7.890671746544077e-05 0.0001765777322149288 0.00025936329572845304 0.0002932949650833985 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011105971486569661 0.1323901716467422 0.11128156493992407 0.1712137082780758 0.0002151041953699291 2.259270669484498e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S084" channel="G3" sigma-stand="0.0009054374902270248" sigma-channel="0.26694404874273125" sigma-noise="0.09601428636372535" total="0.2836876595168458">
+      <budget-entry position="S084" channel="G3" sigma-stand="0.0009054374902270248" sigma-channel="0.26696000850272295" sigma-noise="0.09601428636372535" total="0.2837026773626891">
         <stand>1.0776110013988822e-08 1.3294925865874382e-05 0.0 0.00033441440712847774 0.00017655683339415105 0.00025903421544324116 0.0007807280305299364 0.0</stand>
-        <channel-parameters>0.13123217349040003 2.204518535031632e-05 0.11192785061645612 0.17116320084701217 0.11050874000609599 0.0005938596337149312 0.0001481868524037879</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.2045326201783643e-05 0.11193994256397471 0.171170895561885 0.11051411175847209 0.0005938598951391885 0.0001481870650292718</channel-parameters>
       </budget-entry>
       <budget-entry position="S085" channel="A1" sigma-stand="2.8008305682469667e-06" sigma-channel="2.4097040332277215e-06" sigma-noise="2.2322121224306745e-07" total="3.7015068700970744e-06">
         <stand>5.44232463967597e-07 1.0797678580204391e-16 0.0 4.0998813614955555e-16 2.526180000349151e-16 2.7474465755440203e-06 4.601323936410191e-10 0.0</stand>
@@ -4660,17 +4652,17 @@
         <stand>2.721559478538799e-07 1.2466873766778456e-17 0.0 3.3836939224745873e-16 4.630907413179757e-16 2.7466139581470827e-06 3.3652244799300193e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 8.744544544443096e-07 1.2365300688614145e-12 1.7957264278165238e-12 1.3108568444735034e-10 2.426981574831298e-06 2.5031748416863104e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S085" channel="G1" sigma-stand="0.00010188563610301446" sigma-channel="0.2397541123795735" sigma-noise="0.09542285807146242" total="0.2580456677143146">
+      <budget-entry position="S085" channel="G1" sigma-stand="0.00010188563610301446" sigma-channel="0.23981848328260807" sigma-noise="0.09542285807146242" total="0.25810547678648715">
         <stand>4.685106661748268e-09 9.998058295047675e-05 0.0 6.304822587402582e-06 1.835971181308698e-08 1.8568878156322926e-05 1.0721066407904467e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00013700276479224188 0.14425899925343688 0.10509965085321997 0.1026506269737461 7.873918015764913e-08 6.668701642784708e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00013700743870046603 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930945660616e-08 6.668733297088342e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S085" channel="G2" sigma-stand="0.0010895395854403763" sigma-channel="0.29564717164691295" sigma-noise="0.09202779856449517" total="0.3096410065026187">
         <stand>8.151450100107824e-09 1.258866941565697e-06 0.0 0.0002499350173552589 0.00042205048183036097 0.0007497341848176186 0.0006199995592187237 0.0</stand>
         <channel-parameters>0.1460228396157273 1.569013135676329e-06 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00045471120268816075 0.00010480223931431559</channel-parameters>
       </budget-entry>
-      <budget-entry position="S085" channel="G3" sigma-stand="0.001089487512718662" sigma-channel="0.2839497994407746" sigma-noise="0.09601428636372535" total="0.29974559007837287">
+      <budget-entry position="S085" channel="G3" sigma-stand="0.001089487512718662" sigma-channel="0.2839650694790744" sigma-noise="0.09601428636372535" total="0.2997600554664203">
         <stand>3.24941593207697e-08 1.2616545512453856e-06 0.0 0.00024992695452491254 0.00042203025471264886 0.000749532964072992 0.0006201683358724899 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.9704670268228316e-06 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00047173013697593056 0.0002507786058120479</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.9704796165637493e-06 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.00047173034463729305 0.0002507789656410175</channel-parameters>
       </budget-entry>
       <budget-entry position="S086" channel="A1" sigma-stand="2.8008305673425075e-06" sigma-channel="2.409704034022536e-06" sigma-noise="2.2322121224306745e-07" total="3.7015068699301234e-06">
         <stand>5.44232463967597e-07 1.0391247886681443e-16 0.0 4.310958648712428e-16 2.0951215841380036e-16 2.7474465746218326e-06 4.601333158286411e-10 0.0</stand>
@@ -4684,17 +4676,17 @@
         <stand>2.721559478538799e-07 9.378014538364374e-18 0.0 3.5441119314780425e-16 4.303304506185189e-16 2.746613957764137e-06 3.365224479547074e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 8.744544544496855e-07 7.174294087376348e-11 8.576423454186627e-12 8.84827697637827e-11 2.42698157455512e-06 2.5031748427477856e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S086" channel="G1" sigma-stand="0.0008017947117806894" sigma-channel="0.239754426792361" sigma-noise="0.09542285807146242" total="0.2580471853824798">
+      <budget-entry position="S086" channel="G1" sigma-stand="0.0008017947117806894" sigma-channel="0.2398187976110789" sigma-noise="0.09542285807146242" total="0.25810699410304616">
         <stand>4.685106661748268e-09 6.749336301934187e-05 0.0 0.00016241556102444037 0.0003445762337550433 0.0005058425319464971 0.00048716644312609526 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.25155342537641e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 0.0003577917053455169 0.0001816695441396847</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.25186904609915e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.0003577922928814074 0.00018167040646989817</channel-parameters>
       </budget-entry>
       <budget-entry position="S086" channel="G2" sigma-stand="0.0010971043855230612" sigma-channel="0.29564748204703833" sigma-noise="0.09202779856449517" total="0.3096413295853993">
         <stand>8.151450100107824e-09 6.0474297084936005e-06 0.0 0.0002878798207638917 0.0003445602550208654 0.0005060937812824481 0.0008636399627538941 0.0</stand>
         <channel-parameters>0.1460228396157273 7.162420516895332e-06 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.0006333984602315536 6.424484702432733e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S086" channel="G3" sigma-stand="0.0007331717348422903" sigma-channel="0.2839495292183858" sigma-noise="0.09601428636372535" total="0.2997442507706714">
+      <budget-entry position="S086" channel="G3" sigma-stand="0.0007331717348422903" sigma-channel="0.28396479927119594" sigma-noise="0.09601428636372535" total="0.2997587162233299">
         <stand>3.24941593207697e-08 7.353898929854096e-05 0.0 0.0001254409492494039 0.00034453964122886226 0.0005058864670313521 0.0003765218388308499 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00012269505625796547 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.0002864007856128679 0.00018677396487310277</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001226958401832731 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.0002864009116899885 0.00018677423286519532</channel-parameters>
       </budget-entry>
       <budget-entry position="S087" channel="A1" sigma-stand="2.800830566437745e-06" sigma-channel="2.4097040346070728e-06" sigma-noise="2.2322121224306745e-07" total="3.7015068696260512e-06">
         <stand>5.44232463967597e-07 1.4748519980962467e-16 0.0 2.0480361185401424e-16 2.526180000349151e-16 2.7474465736996446e-06 4.601323936410191e-10 0.0</stand>
@@ -4708,17 +4700,17 @@
         <stand>2.721559478538799e-07 9.361573754548965e-17 0.0 8.307225328059706e-17 4.630907413179757e-16 2.7466139573811913e-06 3.3652244799300193e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 8.744544543030746e-07 6.46066253214318e-11 9.42347442340441e-11 4.5885664502551035e-11 2.426981574831298e-06 2.5031748424505014e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S087" channel="G1" sigma-stand="0.0010474578177743063" sigma-channel="0.23975434323920652" sigma-noise="0.09542285807146242" total="0.258047988003142">
+      <budget-entry position="S087" channel="G1" sigma-stand="0.0010474578177743063" sigma-channel="0.2398187140804498" sigma-noise="0.09542285807146242" total="0.25810779653781674">
         <stand>4.685106661748268e-09 3.500268093545717e-05 0.0 0.0003311539251141854 1.8359711813129177e-08 0.0009931161857366715 1.07210664078985e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.802356272520262e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 7.873918015760531e-08 0.00035666106131360695</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.802520106969235e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930945656232e-08 0.00035666275427546576</channel-parameters>
       </budget-entry>
       <budget-entry position="S087" channel="G2" sigma-stand="0.0008021548559755709" sigma-channel="0.29564716554089443" sigma-noise="0.09202779856449517" total="0.30964012280937575">
         <stand>8.151450100107824e-09 6.623375579281477e-05 0.0 8.750808166514528e-05 0.000422050481830361 0.00026245337774727763 0.0006199995592187237 0.0</stand>
         <channel-parameters>0.1460228396157273 7.921764393460443e-05 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00045471120268816075 3.316748247617017e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S087" channel="G3" sigma-stand="0.0008022034721796702" sigma-channel="0.28394972129185825" sigma-noise="0.09601428636372535" total="0.2997446095229574">
+      <budget-entry position="S087" channel="G3" sigma-stand="0.0008022034721796702" sigma-channel="0.28396499133434916" sigma-noise="0.09601428636372535" total="0.2997590749583125">
         <stand>3.24941593207697e-08 6.623265619024437e-05 0.0 8.749595649715252e-05 0.0004220302547126488 0.00026223996998971186 0.0006201683358724899 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001104913126311571 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00047173013697593056 7.940232711499072e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011049201858410162 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.00047173034463729305 7.940244104519406e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S088" channel="A1" sigma-stand="2.8008305673422047e-06" sigma-channel="2.409704034164797e-06" sigma-noise="2.2322121224306745e-07" total="3.701506870022507e-06">
         <stand>5.44232463967597e-07 1.5154950674485413e-16 0.0 1.8369588313232687e-16 2.0951215841380033e-16 2.7474465746218326e-06 4.601314714533971e-10 0.0</stand>
@@ -4732,17 +4724,17 @@
         <stand>2.721559478538799e-07 9.670459677390374e-17 0.0 9.911405418094273e-17 4.303304506185189e-16 2.746613957764137e-06 3.3652244803129654e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 8.744544542976986e-07 5.899785483470271e-12 1.0460689411604728e-10 8.848857918611868e-11 2.4269815751074766e-06 2.503174841389026e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S088" channel="G1" sigma-stand="0.000801928361624001" sigma-channel="0.23975442701852642" sigma-noise="0.09542285807146242" total="0.258047186007919">
+      <budget-entry position="S088" channel="G1" sigma-stand="0.000801928361624001" sigma-channel="0.23981879783718418" sigma-noise="0.09542285807146242" total="0.25810699472834103">
         <stand>4.685106661748268e-09 6.748990086659205e-05 0.0 0.00016243354150234247 0.0003445762337550433 0.0005058425319464972 0.00048738086445425345 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.25107932636804e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 0.00035794918370583227 0.000181660218816707</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.251394930916689e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.0003579497715003207 0.00018166108110265596</channel-parameters>
       </budget-entry>
       <budget-entry position="S088" channel="G2" sigma-stand="0.0007332431142620628" sigma-channel="0.29564695562794807" sigma-noise="0.09202779856449517" total="0.3096397515277484">
         <stand>8.151450100107824e-09 7.354005244287406e-05 0.0 0.00012545288507377804 0.00034456025502086537 0.000506093781282448 0.0003763591556835531 0.0</stand>
         <channel-parameters>0.1460228396157273 8.79490775871761e-05 0.08415697892278709 0.2171535138703696 0.10884078728799479 0.00027602394514476776 7.805924154057817e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S088" channel="G3" sigma-stand="0.0010971378877287564" sigma-channel="0.28395005766564313" sigma-noise="0.09601428636372535" total="0.2997458625999735">
+      <budget-entry position="S088" channel="G3" sigma-stand="0.0010971378877287564" sigma-channel="0.28396532769006705" sigma-noise="0.09601428636372535" total="0.29976032797487945">
         <stand>3.24941593207697e-08 6.044678557051202e-06 0.0 0.0002878719472771639 0.0003445396412288623 0.000505886467031352 0.00086381483291413 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.0233276599985548e-05 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.0006570594883389931 1.5397686176045642e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.0233341982607727e-05 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.0006570597775845976 1.5397708269371878e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S089" channel="A1" sigma-stand="7.946962954639846e-07" sigma-channel="2.504720829966197e-06" sigma-noise="2.2322121224306745e-07" total="2.637232706396233e-06">
         <stand>6.637699843230599e-07 3.5526005801728366e-17 0.0 5.459262306561609e-16 2.526180000349151e-16 4.369799207568713e-07 3.984862156882638e-10 0.0</stand>
@@ -4756,17 +4748,17 @@
         <stand>4.3301442143143724e-08 3.7058963353033126e-17 0.0 3.150736656561489e-16 4.630907413179757e-16 3.3499685139841775e-06 2.9143698892882186e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.142524919392601e-06 3.3407373637147434e-11 4.873611081627574e-11 1.1469626724152918e-10 2.1018276984876574e-06 5.709458149526028e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S089" channel="G1" sigma-stand="0.0005489226359308166" sigma-channel="0.21584260849810805" sigma-noise="0.09542285807146242" total="0.2359954550449102">
+      <budget-entry position="S089" channel="G1" sigma-stand="0.0005489226359308166" sigma-channel="0.21591490644396236" sigma-noise="0.09542285807146242" total="0.2360615809133111">
         <stand>2.0150150938727417e-08 8.747741595761498e-05 0.0 0.00017127139657039555 1.835971181308698e-08 0.000514130200346289 8.366730274250899e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.0001198583349463557 0.17593843283953364 0.016702128243792334 0.01632240948630072 6.144813000215947e-08 0.00018464125985337654</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011986242396498455 0.17600639107815882 0.016705070715568485 0.016325348499527197 6.144823090718673e-08 0.00018464213628942297</channel-parameters>
       </budget-entry>
       <budget-entry position="S089" channel="G2" sigma-stand="0.0008738351745479909" sigma-channel="0.3032176165974998" sigma-noise="0.09202779856449517" total="0.3168766357931868">
         <stand>2.0953130023059624e-09 3.4258105840683267e-05 0.0 0.00021867532124774178 0.00042205048183036097 0.0006559354981867148 0.00032591012770338894 0.0</stand>
         <channel-parameters>0.1460228396157273 4.087088735382349e-05 0.013373991659028204 0.26483935412566895 0.017304065240527994 0.00023902434111889372 0.00012923667125282575</channel-parameters>
       </budget-entry>
-      <budget-entry position="S089" channel="G3" sigma-stand="0.0008738722325492681" sigma-channel="0.29465265560967946" sigma-noise="0.09601428636372535" total="0.30990271747187154">
+      <budget-entry position="S089" channel="G3" sigma-stand="0.0008738722325492681" sigma-channel="0.2946675404896358" sigma-noise="0.09601428636372535" total="0.3099168699132485">
         <stand>4.550542487882209e-08 3.425455137356027e-05 0.0 0.00021867326617394233 0.00042203025471264886 0.0006559210836832973 0.00032606640613197226 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.733750573792972e-05 0.011311597201401302 0.017294327793910998 0.2630039878373983 0.00024802193457924284 0.0003093103424718089</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.733787207968133e-05 0.011312819231833918 0.017295105267810952 0.26301677227685993 0.0002480220437615249 0.0003093107862848745</channel-parameters>
       </budget-entry>
       <budget-entry position="S090" channel="A1" sigma-stand="7.946962950829654e-07" sigma-channel="2.504720830035486e-06" sigma-noise="2.2322121224306745e-07" total="2.6372327063472253e-06">
         <stand>6.637699843230599e-07 7.229014413663017e-17 0.0 3.549939337045575e-16 6.425366625907379e-16 4.3697992006298946e-07 3.9848726418488573e-10 0.0</stand>
@@ -4780,17 +4772,17 @@
         <stand>4.3301442143143724e-08 2.7530424908675204e-17 0.0 2.6558778582401457e-16 5.641499564827885e-16 3.349968513867702e-06 2.914369888673727e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.142524919376017e-06 4.405935927265329e-11 4.8957852376790403e-11 1.0791799285626256e-10 2.1018276980444894e-06 5.709458150732406e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S090" channel="G1" sigma-stand="0.0005410936811796813" sigma-channel="0.21584282419702813" sigma-noise="0.09542285807146242" total="0.2359956342440416">
+      <budget-entry position="S090" channel="G1" sigma-stand="0.0005410936811796813" sigma-channel="0.2159151220706394" sigma-noise="0.09542285807146242" total="0.236061760062229">
         <stand>2.0150150938727417e-08 8.23145990102991e-05 0.0 0.00019808416964594097 5.477494507714542e-05 8.014927930838695e-05 0.00048718080663152534 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00011278849553719521 0.17593843283953364 0.016702128243792334 0.01632240948630072 0.0003578022543953849 2.878893452406234e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.000112792343365213 0.17600639107815882 0.016705070715568485 0.016325348499527197 0.0003578028419485982 2.8789071176400912e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S090" channel="G2" sigma-stand="0.001102830926370115" sigma-channel="0.3032180378621993" sigma-noise="0.09202779856449517" total="0.31687775313152167">
         <stand>2.0953130023059624e-09 3.4430871679411256e-05 0.0 0.0002195725700319405 0.0004202181357500994 0.0006172168468473978 0.0007805757721537396 0.0</stand>
         <channel-parameters>0.1460228396157273 4.1077352206064606e-05 0.013373991659028204 0.26483935412566895 0.017304065240527994 0.0005724787104567151 3.944481252090995e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S090" channel="G3" sigma-stand="0.0008265414984499074" sigma-channel="0.29465262674048925" sigma-noise="0.09601428636372535" total="0.3099025601731199">
+      <budget-entry position="S090" channel="G3" sigma-stand="0.0008265414984499074" sigma-channel="0.29466751162190064" sigma-noise="0.09601428636372535" total="0.30991671262167686">
         <stand>4.550542487882209e-08 4.515686184717668e-05 0.0 0.0001937450364743775 0.00042020333043579105 0.0006171868483165779 0.0002934350364466565 0.0</stand>
-        <channel-parameters>0.13123217349040003 7.530311078254478e-05 0.011311597201401302 0.017294327793910998 0.2630039878373983 0.00022320093098880615 0.00029660306336148126</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.530359191044093e-05 0.011312819231833918 0.017295105267810952 0.26301677227685993 0.00022320102924457957 0.0002966034889415435</channel-parameters>
       </budget-entry>
       <budget-entry position="S091" channel="A1" sigma-stand="7.946962947010213e-07" sigma-channel="2.5047208300586137e-06" sigma-noise="2.2322121224306745e-07" total="2.637232706254097e-06">
         <stand>6.637699843230599e-07 1.5669131034957173e-16 0.0 8.333834498596187e-17 2.5261800003491515e-16 4.369799193691077e-07 3.9848646830626377e-10 0.0</stand>
@@ -4804,17 +4796,17 @@
         <stand>4.3301442143143724e-08 6.932469577122206e-17 0.0 2.3742334133686676e-16 4.630907413179757e-16 3.3499685137512265e-06 2.9143698888251274e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.1425249192074461e-06 4.388336582522027e-11 6.400372363292884e-11 1.0114552789333196e-10 2.1018276981536787e-06 5.709458150580025e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S091" channel="G1" sigma-stand="0.0007151172966806459" sigma-channel="0.21584265803097147" sigma-noise="0.09542285807146242" total="0.2359959454337073">
+      <budget-entry position="S091" channel="G1" sigma-stand="0.0007151172966806459" sigma-channel="0.21591495596027604" sigma-noise="0.09542285807146242" total="0.23606207116477315">
         <stand>2.0150150938727417e-08 7.714831991023344e-05 0.0 0.00022491492319938843 1.8359711813093688e-08 0.0006744287589630629 1.0202701455553628e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010571391513795108 0.17593843283953364 0.016702128243792334 0.01632240948630072 7.493213057716418e-08 0.00024220980357852348</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010571752161361687 0.17600639107815882 0.016705070715568485 0.016325348499527197 7.493225362449985e-08 0.00024221095327498258</channel-parameters>
       </budget-entry>
       <budget-entry position="S091" channel="G2" sigma-stand="0.001054253994209223" sigma-channel="0.3032179949955431" sigma-noise="0.09202779856449517" total="0.31687754677355856">
         <stand>2.0953130023059624e-09 4.498384463322842e-05 0.0 0.00019286288702153047 0.000422050481830361 0.0005784981955080809 0.0007479606095337495 0.0</stand>
         <channel-parameters>0.1460228396157273 5.382768104576569e-05 0.013373991659028204 0.26483935412566895 0.017304065240527994 0.0005485585647077505 3.413668003200509e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S091" channel="G3" sigma-stand="0.0010543151736812514" sigma-channel="0.29465295364815997" sigma-noise="0.09601428636372535" total="0.30990356219315324">
+      <budget-entry position="S091" channel="G3" sigma-stand="0.0010543151736812514" sigma-channel="0.29466783851307043" sigma-noise="0.09601428636372535" total="0.30991771459596473">
         <stand>4.550542487882209e-08 4.4984607212321455e-05 0.0 0.00019285044259612942 0.0004220302547126488 0.0005784526129498585 0.0007480966608446208 0.0</stand>
-        <channel-parameters>0.13123217349040003 7.501539444506824e-05 0.011311597201401302 0.017294327793910998 0.2630039878373983 0.0005690386301244948 8.172413320200523e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.501587373468234e-05 0.011312819231833918 0.017295105267810952 0.26301677227685993 0.0005690388806222433 8.172425046364542e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S092" channel="A1" sigma-stand="7.946962950820405e-07" sigma-channel="2.504720829997876e-06" sigma-noise="2.2322121224306745e-07" total="2.6372327063112264e-06">
         <stand>6.637699843230599e-07 1.199271720146699e-16 0.0 1.0759395196564144e-16 6.425366625907379e-16 4.3697992006298946e-07 3.9848541980964176e-10 0.0</stand>
@@ -4828,17 +4820,17 @@
         <stand>4.3301442143143724e-08 5.979615732686414e-17 0.0 1.8793746150473252e-16 5.641499564827884e-16 3.349968513867702e-06 2.9143698894396185e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.1425249192240302e-06 3.358336708458046e-11 6.422546519344348e-11 1.0792380227859855e-10 2.101827698596846e-06 5.709458149373646e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S092" channel="G1" sigma-stand="0.0005412669335637067" sigma-channel="0.2158428244194276" sigma-noise="0.09542285807146242" total="0.2359956348447481">
+      <budget-entry position="S092" channel="G1" sigma-stand="0.0005412669335637067" sigma-channel="0.21591512229296494" sigma-noise="0.09542285807146242" total="0.23606176066276777">
         <stand>2.0150150938727417e-08 8.23111368575493e-05 0.0 0.00019810215012384304 5.477494507714542e-05 8.01492793083871e-05 0.00048736650094882337 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00011278375454711151 0.17593843283953364 0.016702128243792334 0.01632240948630072 0.00035793863465596426 2.8779609201084635e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011278760221338839 0.17600639107815882 0.016705070715568485 0.016325348499527197 0.0003579392224331299 2.8779745809158724e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S092" channel="G2" sigma-stand="0.0008265252348778991" sigma-channel="0.303217598528965" sigma-noise="0.09202779856449517" total="0.3168764915708702">
         <stand>2.0953130023059624e-09 4.515661047195641e-05 0.0 0.00019376013580572925 0.00042021813575009935 0.0006172168468473978 0.0002932949650833987 0.0</stand>
         <channel-parameters>0.1460228396157273 5.403414589800683e-05 0.013373991659028204 0.26483935412566895 0.017304065240527994 0.00021510419536992925 0.00012392853876392086</channel-parameters>
       </budget-entry>
-      <budget-entry position="S092" channel="G3" sigma-stand="0.001102915207307442" sigma-channel="0.29465300251261856" sigma-noise="0.09601428636372535" total="0.3099037778046456">
+      <budget-entry position="S092" channel="G3" sigma-stand="0.001102915207307442" sigma-channel="0.29466788737506466" sigma-noise="0.09601428636372535" total="0.309917930197615">
         <stand>4.550542487882209e-08 3.442680600841549e-05 0.0 0.00021956786005219037 0.00042020333043579116 0.0006171868483165779 0.0007807280305299366 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.762522207540624e-05 0.011311597201401302 0.017294327793910998 0.2630039878373983 0.0005938596337149314 9.443141231233283e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.762559025543989e-05 0.011312819231833918 0.017295105267810952 0.26301677227685993 0.0005938598951391887 9.443154780697633e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S093" channel="A1" sigma-stand="2.080615352355546e-06" sigma-channel="2.4582738123624222e-06" sigma-noise="2.2322121224306745e-07" total="3.228296468820628e-06">
         <stand>6.054508734191401e-07 4.644393876346367e-17 0.0 5.355838325314811e-16 2.526180000349151e-16 1.990575150905697e-06 2.300659780469042e-10 0.0</stand>
@@ -4852,17 +4844,17 @@
         <stand>1.9715565002095072e-07 7.66548811700649e-17 0.0 2.0735420479596048e-16 4.630907413179757e-16 3.0557017118295245e-06 1.6826122403660596e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.4241861621607989e-06 5.909979855583786e-11 8.620914652491323e-11 6.757407785347608e-11 1.2134907877048837e-06 7.385896756980954e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S093" channel="G1" sigma-stand="0.0009596058925466779" sigma-channel="0.2284184207756204" sigma-noise="0.09542285807146242" total="0.2475508384870143">
+      <budget-entry position="S093" channel="G1" sigma-stand="0.0009596058925466779" sigma-channel="0.22848635274359091" sigma-noise="0.09542285807146242" total="0.24761352159376138">
         <stand>3.958619186780586e-08 5.153474600294887e-05 0.0 0.00030295558333060565 1.835971181308698e-08 0.0009090685068616617 3.77053552032278e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.062138020449786e-05 0.16047530542868013 0.07617071614044049 0.07437938444152903 2.7692103036188577e-08 0.0003264767448823604</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.062378948324666e-05 0.1605372908568993 0.07618413539930026 0.07439277719428616 2.769214850986551e-08 0.0003264782945684261</channel-parameters>
       </budget-entry>
       <budget-entry position="S093" channel="G2" sigma-stand="0.000592252930511233" sigma-channel="0.29935797836025374" sigma-noise="0.09202779856449517" total="0.313184714952852">
         <stand>4.522261522354212e-09 6.0595646828701235e-05 0.0 0.00012882174940727586 0.00042205048183036097 0.00038637942452977473 5.5506659335193166e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 7.234040123297581e-05 0.060992545869347846 0.24156170331901528 0.0788692671139137 4.0708899624562e-05 0.00011904224149665472</channel-parameters>
       </budget-entry>
-      <budget-entry position="S093" channel="G3" sigma-stand="0.0005923446167549311" sigma-channel="0.28921357315668444" sigma-noise="0.09601428636372535" total="0.30473527028576347">
+      <budget-entry position="S093" channel="G3" sigma-stand="0.0005923446167549311" sigma-channel="0.2892286494035771" sigma-noise="0.09601428636372535" total="0.30474957866073876">
         <stand>4.632354858935899e-08 6.0592277920730075e-05 0.0 0.00012882625274538838 0.00042203025471264886 0.0003865556786221164 5.540475381052601e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001013284021499467 0.05156006730483982 0.07885135046984412 0.23988859556140812 4.214354489315763e-05 0.0002849626226556548</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010132904955907018 0.051565637514796245 0.07885489526601644 0.239900256377857 4.214356344526035e-05 0.0002849630315334638</channel-parameters>
       </budget-entry>
       <budget-entry position="S094" channel="A1" sigma-stand="2.080615352623221e-06" sigma-channel="2.4582738118635867e-06" sigma-noise="2.2322121224306745e-07" total="3.2282964686132908e-06">
         <stand>6.054508734191401e-07 1.4915572089436584e-17 0.0 2.1691697734099698e-16 9.033939869190987e-16 1.990575151185348e-06 2.300671190081317e-10 0.0</stand>
@@ -4876,17 +4868,17 @@
         <stand>1.9715565002095072e-07 6.876165282804097e-17 0.0 1.663612076535415e-16 5.468059370974421e-16 3.0557017120107286e-06 1.6826122395820656e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.424186162147061e-06 1.4972260848188684e-11 9.138475356168078e-11 9.843589859910754e-11 1.2134907871394714e-06 7.385896758191027e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S094" channel="G1" sigma-stand="0.0006875454764990672" sigma-channel="0.22841851801385926" sigma-noise="0.09542285807146242" total="0.24755002309221558">
+      <budget-entry position="S094" channel="G1" sigma-stand="0.0006875454764990672" sigma-channel="0.2284864499528216" sigma-noise="0.09542285807146242" total="0.24761270640528923">
         <stand>3.958619186780586e-08 7.508016851167172e-05 0.0 0.00018067387605015555 0.0002497032458996326 0.000367019907994342 0.0004872200484581347 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.0001028639248571891 0.16047530542868013 0.07617071614044049 0.07437938444152903 0.00035783107493559573 0.0001318043974918544</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010286743410421114 0.1605372908568993 0.07618413539930026 0.07439277719428616 0.00035783166253613573 0.00013180502312734417</channel-parameters>
       </budget-entry>
       <budget-entry position="S094" channel="G2" sigma-stand="0.0008923654534540835" sigma-channel="0.29935823510388143" sigma-noise="0.09202779856449517" total="0.3131856716857279">
         <stand>4.522261522354212e-09 6.425129017417373e-05 0.0 0.0001478071088471919 0.0003832789063601824 0.0005629571567447035 0.0005536401831445325 0.0</stand>
         <channel-parameters>0.1460228396157273 7.670909974841303e-05 0.060992545869347846 0.24156170331901528 0.0788692671139137 0.00040604285888747347 6.342623097348438e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S094" channel="G3" sigma-stand="0.0007342606108319418" sigma-channel="0.28921363419026547" sigma-noise="0.09601428636372535" total="0.30473563711210533">
+      <budget-entry position="S094" channel="G3" sigma-stand="0.0007342606108319418" sigma-channel="0.28922871043398446" sigma-noise="0.09601428636372535" total="0.304749945469865">
         <stand>4.632354858935899e-08 1.5337179497443932e-05 0.0 0.0002655087260613343 0.00038327387659558155 0.0005631125120162673 6.643767089460514e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 2.5496315299884015e-05 0.05156006730483982 0.07885135046984412 0.23988859556140812 5.053571712490281e-05 0.0003540434758650967</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.549647820136859e-05 0.051565637514796245 0.07885489526601644 0.239900256377857 5.053573937134214e-05 0.00035404398386337154</channel-parameters>
       </budget-entry>
       <budget-entry position="S095" channel="A1" sigma-stand="2.080615352890692e-06" sigma-channel="2.4582738109660156e-06" sigma-noise="2.2322121224306745e-07" total="3.228296468102194e-06">
         <stand>6.054508734191401e-07 1.2391211082037658e-16 0.0 3.491498595884033e-16 2.526180000349152e-16 1.990575151464999e-06 2.3006641559411515e-10 0.0</stand>
@@ -4900,17 +4892,17 @@
         <stand>1.9715565002095072e-07 2.645815774952228e-17 0.0 3.2815703681762435e-16 4.630907413179757e-16 3.0557017121919323e-06 1.6826122395639628e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.424186161981336e-06 1.1401593894981468e-11 1.662295697178556e-11 1.29303528767075e-10 1.213490787126416e-06 7.385896758042341e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S095" channel="G1" sigma-stand="0.00020922026479611413" sigma-channel="0.2284182251460458" sigma-noise="0.09542285807146242" total="0.24754888647399592">
+      <budget-entry position="S095" channel="G1" sigma-stand="0.00020922026479611413" sigma-channel="0.228486157172028" sigma-noise="0.09542285807146242" total="0.24761157007475706">
         <stand>3.958619186780586e-08 9.862212886764476e-05 0.0 5.8410149247607496e-05 1.8359711813056402e-08 0.0001750286908729778 6.950530887575727e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00013510172851979667 0.16047530542868013 0.07617071614044049 0.07437938444152903 5.104707712141679e-08 6.285862457567385e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00013510633757335107 0.1605372908568993 0.07618413539930026 0.07439277719428616 5.104716094669688e-08 6.285892294649548e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S095" channel="G2" sigma-stand="0.0011145697091142683" sigma-channel="0.2993583676845026" sigma-noise="0.09202779856449517" total="0.3131865103688114">
         <stand>4.522261522354212e-09 1.1680548631721437e-05 0.0 0.0002465402375505617 0.00042205048183036097 0.0007395348889596324 0.0006755062185539172 0.0</stand>
         <channel-parameters>0.1460228396157273 1.4033699840221137e-05 0.060992545869347846 0.24156170331901528 0.0788692671139137 0.0004954201023127231 9.229394669332497e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S095" channel="G3" sigma-stand="0.001114689736792258" sigma-channel="0.2892139535243083" sigma-noise="0.09601428636372535" total="0.30473709428342577">
+      <budget-entry position="S095" channel="G3" sigma-stand="0.001114689736792258" sigma-channel="0.2892290297513941" sigma-noise="0.09601428636372535" total="0.30475140257278155">
         <stand>4.632354858935899e-08 1.1682969060025759e-05 0.0 0.000246530808341489 0.00042203025471264886 0.0007396693454104181 0.0006755730896830165 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.9392699891763706e-05 0.05156006730483982 0.07885135046984412 0.23988859556140812 0.0005138736818690885 0.0002209526780253904</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.9392823795926528e-05 0.051565637514796245 0.07885489526601644 0.239900256377857 0.0005138739080825538 0.00022095299505871233</channel-parameters>
       </budget-entry>
       <budget-entry position="S096" channel="A1" sigma-stand="2.0806153526230167e-06" sigma-channel="2.458273811646221e-06" sigma-noise="2.2322121224306745e-07" total="3.2282964684476404e-06">
         <stand>6.054508734191401e-07 6.255259996747633e-17 0.0 3.0483004397919145e-17 9.033939869190987e-16 1.990575151185348e-06 2.3006527463288769e-10 0.0</stand>
@@ -4924,17 +4916,17 @@
         <stand>1.9715565002095072e-07 1.856492940749836e-17 0.0 2.8716403967520553e-16 5.46805937097442e-16 3.0557017120107286e-06 1.682612240347957e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.4241861619950741e-06 6.267046550904507e-11 2.1798564008553125e-11 9.844170802144353e-11 1.2134907876918284e-06 7.385896756832268e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S096" channel="G1" sigma-stand="0.0006876258006945953" sigma-channel="0.22841851814046862" sigma-noise="0.09542285807146242" total="0.2475500234321456">
+      <budget-entry position="S096" channel="G1" sigma-stand="0.0006876258006945953" sigma-channel="0.22848645007939364" sigma-noise="0.09542285807146242" total="0.2476127067451335">
         <stand>3.958619186780586e-08 7.507670635892191e-05 0.0 0.00018069185652805757 0.0002497032458996326 0.0003670199079943418 0.0004873272591222139 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.0001028591838671054 0.16047530542868013 0.07617071614044049 0.07437938444152903 0.00035790981411575333 0.00013181372281483212</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010286269295238653 0.1605372908568993 0.07618413539930026 0.07439277719428616 0.0003579104018455923 0.00013181434849458636</channel-parameters>
       </budget-entry>
       <budget-entry position="S096" channel="G2" sigma-stand="0.0007341430982074653" sigma-channel="0.2993579842448605" sigma-noise="0.09202779856449517" total="0.3131850210432518">
         <stand>4.522261522354212e-09 1.533619197719393e-05 0.0 0.00026552559699047785 0.0003832789063601823 0.0005629571567447036 6.635937607419161e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 1.8402398355658394e-05 0.060992545869347846 0.24156170331901528 0.0788692671139137 4.866834380068762e-05 0.0001479099572164953</channel-parameters>
       </budget-entry>
-      <budget-entry position="S096" channel="G3" sigma-stand="0.000892516611176435" sigma-channel="0.2892137784792868" sigma-noise="0.09601428636372535" total="0.30473619646196065">
+      <budget-entry position="S096" channel="G3" sigma-stand="0.000892516611176435" sigma-channel="0.28922885471548393" sigma-noise="0.09601428636372535" total="0.30475050479345756">
         <stand>4.632354858935899e-08 6.424648835814825e-05 0.0 0.0001478041704652336 0.0003832738765955816 0.0005631125120162673 0.0005537306649778853 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.000107432017558067 0.05156006730483982 0.07885135046984412 0.23988859556140812 0.00042119441985102814 0.00015187182481594833</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010743270396451222 0.051565637514796245 0.07885489526601644 0.239900256377857 0.00042119460526595135 0.0001518720427288044</channel-parameters>
       </budget-entry>
       <budget-entry position="S097" channel="A1" sigma-stand="3.84901964959127e-07" sigma-channel="2.2842744058846515e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057909871957e-06">
         <stand>3.849016899258435e-07 5.283776702863959e-17 0.0 5.386260473152457e-17 9.221876220053548e-16 4.601321841289593e-10 9.22188097750904e-16 0.0</stand>
@@ -4948,17 +4940,17 @@
         <stand>3.8478504497869873e-07 1.0326779499579539e-16 0.0 8.331914012486721e-17 3.8294570845029244e-16 3.3652244803603493e-06 3.829454705427997e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.643967280223171e-06 7.724489866630525e-12 1.2448887309901142e-10 6.257720649107801e-11 2.7617818862170027e-16 7.083290294094754e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S097" channel="G1" sigma-stand="0.0007803836340838422" sigma-channel="0.26202285092684324" sigma-noise="0.09542285807146242" total="0.278858575713521">
+      <budget-entry position="S097" channel="G1" sigma-stand="0.0007803836340838422" sigma-channel="0.2620810780023081" sigma-noise="0.09542285807146242" total="0.2789132881165663">
         <stand>4.841514465448226e-08 4.772853133326595e-05 0.0 0.00011484975434606338 0.00048727365379017427 0.00034446902309096417 0.00048727365379017416 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.540110291267887e-05 0.10201294952307396 0.1486336786479421 0.14515128237472713 0.00035787044452567445 0.0002570795982845777</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.540333409942343e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.00035787103219086396 0.00025708081856344123</channel-parameters>
       </budget-entry>
       <budget-entry position="S097" channel="G2" sigma-stand="0.0004589958339476792" sigma-channel="0.2876729740025559" sigma-noise="0.09202779856449517" total="0.30203487606115637">
         <stand>9.928099724137241e-09 8.75183281391513e-05 0.0 9.181293457854641e-05 0.00024364040353517047 0.00027543930419785835 0.0002436404035351704 0.0</stand>
         <channel-parameters>0.1460228396157273 0.0001045101651650588 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.0001786872575433929 5.9093968947570445e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S097" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27253641440098153" sigma-noise="0.09601428636372535" total="0.2889567323601435">
+      <budget-entry position="S097" channel="G3" sigma-stand="0.0010736925875799788" sigma-channel="0.27255213595038885" sigma-noise="0.09601428636372535" total="0.2889715605605979">
         <stand>3.4729314864833266e-08 7.929897946493811e-06 0.0 0.0003215029953395714 0.00024364649704164006 0.0009647079771013523 0.00024364649704164 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.3379639562855831e-05 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00018532935136306256 0.0003437040902406949</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.3379725048272931e-05 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0001853294329473045 0.0003437045834035317</channel-parameters>
       </budget-entry>
       <budget-entry position="S098" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.2842744044306356e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057895600443e-06">
         <stand>3.849016899258435e-07 5.79307612644257e-17 0.0 5.214069512766922e-16 2.5261800003491525e-16 4.6013239364111763e-10 2.5261847578046445e-16 0.0</stand>
@@ -4972,17 +4964,17 @@
         <stand>3.8478504497869873e-07 2.349782227437729e-17 0.0 3.3096131929250923e-16 4.630907413179758e-16 3.365224479930019e-06 4.630905034104831e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.6439672800843358e-06 2.4135225911845285e-11 3.521191758576503e-11 1.2281475352918586e-10 3.3397835002078817e-16 7.083290293807564e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S098" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26202253760280514" sigma-noise="0.09542285807146242" total="0.2788572325428049">
+      <budget-entry position="S098" channel="G1" sigma-stand="0.00015520016782536946" sigma-channel="0.26208076474779085" sigma-noise="0.09542285807146242" total="0.278911945209246">
         <stand>4.841514465448226e-08 9.367021803913254e-05 0.0 0.00012374557702485149 1.8359711813069508e-08 1.0721066407904168e-07 1.835971181311497e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00012831256200775725 0.10201294952307396 0.1486336786479421 0.14515128237472713 1.3484000575069101e-08 0.0001333354721195589</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00012831693944597713 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.348402271737751e-08 0.00013333610502259545</channel-parameters>
       </budget-entry>
       <budget-entry position="S098" channel="G2" sigma-stand="0.0008922415680065087" sigma-channel="0.2876730889663557" sigma-noise="0.09202779856449517" total="0.30203595467938543">
         <stand>9.928099724137241e-09 2.4752540942807793e-05 0.0 0.00023415733052614275 0.000422050481830361 0.0006199995592187237 0.0004220504818303609 0.0</stand>
         <channel-parameters>0.1460228396157273 2.9501534554384394e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.0003095342235888569 0.00012572112487188738</channel-parameters>
       </budget-entry>
-      <budget-entry position="S098" channel="G3" sigma-stand="0.0008923386079420654" sigma-channel="0.27253649273995784" sigma-noise="0.09601428636372535" total="0.2889561892902171">
+      <budget-entry position="S098" channel="G3" sigma-stand="0.0008923386079420654" sigma-channel="0.2725522142848484" sigma-noise="0.09601428636372535" total="0.28897101751854043">
         <stand>3.4729314864833266e-08 2.4749111217101673e-05 0.0 0.00023415344308235465 0.0004220302547126488 0.0006201683358724898 0.0004220302547126489 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.1472714942355696e-05 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00032101669554525207 0.00030097713120637835</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.147297992052034e-05 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0003210168368607186 0.00030097756306255943</channel-parameters>
       </budget-entry>
       <budget-entry position="S099" channel="A1" sigma-stand="3.849019649596279e-07" sigma-channel="2.284274405508305e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057906178745e-06">
         <stand>3.849016899258435e-07 5.2007391505998406e-18 0.0 1.9353737700739156e-16 9.221876220053548e-16 4.601326031532761e-10 9.221871462598052e-16 0.0</stand>
@@ -4996,17 +4988,17 @@
         <stand>3.8478504497869873e-07 1.5941212760256023e-17 0.0 3.7020610720387987e-16 3.8294570845029234e-16 3.3652244794996884e-06 3.8294594635778515e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.643967280071184e-06 8.536721622386426e-11 1.130555552877749e-11 6.258301591341399e-11 2.761785317768775e-16 7.083290292735995e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S099" channel="G1" sigma-stand="0.0007804807398575468" sigma-channel="0.26202285093480954" sigma-noise="0.09542285807146242" total="0.27885857599277303">
+      <budget-entry position="S099" channel="G1" sigma-stand="0.0007804807398575468" sigma-channel="0.2620810780102726" sigma-noise="0.09542285807146242" total="0.27891328839576346">
         <stand>4.841514465448226e-08 4.772506918051614e-05 0.0 0.00011486773482396541 0.00048727365379017427 0.0003446834444191223 0.0004872736537901744 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.539636192259519e-05 0.10201294952307396 0.1486336786479421 0.14515128237472713 0.0003578704445256746 0.0002570889236075554</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.539859294759883e-05 0.10205235319545333 0.1486598639578633 0.14517741831618217 0.00035787103219086407 0.00025709014393068347</channel-parameters>
       </budget-entry>
       <budget-entry position="S099" channel="G2" sigma-stand="0.0010735617306157296" sigma-channel="0.28767298493235843" sigma-noise="0.09202779856449517" total="0.30203644565401316">
         <stand>9.928099724137241e-09 7.930845987783638e-06 0.0 0.00032151977125912333 0.0002436404035351704 0.0009645598142395892 0.00024364040353517047 0.0</stand>
         <channel-parameters>0.1460228396157273 9.398667060987346e-06 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00017868725754339294 0.0001435776951905813</channel-parameters>
       </budget-entry>
-      <budget-entry position="S099" channel="G3" sigma-stand="0.00045911446471850716" sigma-channel="0.27253627336646635" sigma-noise="0.09601428636372535" total="0.288954969281562">
+      <budget-entry position="S099" channel="G3" sigma-stand="0.00045911446471850716" sigma-channel="0.27255199492399007" sigma-noise="0.09601428636372535" total="0.2889697975724693">
         <stand>3.4729314864833266e-08 8.751356580208597e-05 0.0 9.18099011869965e-05 0.00024364649704164008 0.0002756286946436276 0.00024364649704164014 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00014630797242080683 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00018532935136306267 0.00014153243919154648</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00014630890721415373 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0001853294329473046 0.0001415326422689645</channel-parameters>
       </budget-entry>
       <budget-entry position="S100" channel="A1" sigma-stand="3.8490196495937746e-07" sigma-channel="2.284274406218802e-06" sigma-noise="2.2322121224306745e-07" total="2.3272057913152236e-06">
         <stand>3.849016899258435e-07 1.1596926744366517e-16 0.0 3.8173217900082527e-16 2.526180000349154e-16 4.6013239364111763e-10 2.526175242893661e-16 0.0</stand>
@@ -5020,17 +5012,17 @@
         <stand>3.8478504497869873e-07 9.571118548167413e-17 0.0 4.407435221349657e-17 4.630907413179758e-16 3.365224479930019e-06 4.630909792254686e-16 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.643967280210019e-06 6.895648017864952e-11 1.0058251104202388e-10 2.3454688753061645e-12 3.3397869317596534e-16 7.083290293023186e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S100" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620227490301906" sigma-noise="0.09542285807146242" total="0.27885761203739595">
+      <budget-entry position="S100" channel="G1" sigma-stand="0.00035346758568396047" sigma-channel="0.2620809761283654" sigma-noise="0.09542285807146242" total="0.2789123246295463">
         <stand>4.841514465448226e-08 1.783382474649543e-06 0.0 0.00035346306619488024 1.8359711813009835e-08 1.0721066407912608e-07 1.8359711812879968e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.4849028275167946e-06 0.10201294952307396 0.1486336786479421 0.14515128237472713 1.3484000574896506e-08 0.0003808330497725742</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.48498760104512e-06 0.10205235319545333 0.1486598639578633 0.14517741831618217 1.3484022717204916e-08 0.0003808348574715293</channel-parameters>
       </budget-entry>
       <budget-entry position="S100" channel="G2" sigma-stand="0.0008635221437783163" sigma-channel="0.2876730826568249" sigma-noise="0.09202779856449517" total="0.30203586519551034">
         <stand>9.928099724137241e-09 7.069663318412716e-05 0.0 4.450493845565796e-06 0.0004220504818303611 0.0006199995592187238 0.0004220504818303611 0.0</stand>
         <channel-parameters>0.1460228396157273 8.440729767166173e-05 0.11901617998771395 0.15355778918574495 0.15390964303754787 0.00030953422358885705 7.69505392662644e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S100" channel="G3" sigma-stand="0.0008636234271967414" sigma-channel="0.27253641131794704" sigma-noise="0.09601428636372535" total="0.2889560252450616">
+      <budget-entry position="S100" channel="G3" sigma-stand="0.0008636234271967414" sigma-channel="0.27255213286752333" sigma-noise="0.09601428636372535" total="0.2889708534817924">
         <stand>3.4729314864833266e-08 7.069435253147811e-05 0.0 4.460348929779825e-06 0.00042203025471264876 0.0006201683358724897 0.00042203025471264876 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00011821489704130703 0.10061625341505484 0.15386887305310115 0.1524952478313023 0.00032101669554525196 0.00018425939822586302</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011821565234190638 0.10062712333214081 0.15387579029407403 0.15250266051838784 0.0003210168368607185 0.00018425966260993674</channel-parameters>
       </budget-entry>
       <budget-entry position="S101" channel="A1" sigma-stand="4.738417205641383e-06" sigma-channel="2.034742060566381e-06" sigma-noise="2.2322121224306745e-07" total="5.1616470798914065e-06">
         <stand>6.121840945154329e-08 2.3573088989248067e-17 0.0 5.539534714424177e-16 2.526180000349152e-16 4.7380217251646456e-06 2.30065978046666e-10 0.0</stand>
@@ -5044,17 +5036,17 @@
         <stand>4.6931159787483075e-07 6.715757979596736e-17 0.0 2.450847835370274e-16 4.630907413179757e-16 3.0908775481074307e-07 1.6826122403660564e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.7429781004091358e-06 5.3205031426450345e-11 7.761178726225855e-11 8.341786426452403e-11 1.2134907877048818e-06 4.882721915591842e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S101" channel="G1" sigma-stand="0.0008646986494728838" sigma-channel="0.28204592230857306" sigma-noise="0.09542285807146242" total="0.2977518628609643">
+      <budget-entry position="S101" channel="G1" sigma-stand="0.0008646986494728838" sigma-channel="0.28209940565260233" sigma-noise="0.09542285807146242" total="0.2978025255363566">
         <stand>4.427129852955415e-08 6.361944793218763e-05 0.0 0.0002727437758665779 1.8359711813027308e-08 0.0008180874948636938 3.770535520323554e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 8.716556728601432e-05 0.016216306175243358 0.18127036699366056 0.17703001141527525 2.769210303619427e-08 0.0002938024367379331</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.716854097681843e-05 0.016222569909590027 0.1813023020219962 0.1770618874410219 2.7692148509871203e-08 0.0002938038313289703</channel-parameters>
       </budget-entry>
       <budget-entry position="S101" channel="G2" sigma-stand="0.0006611215062015491" sigma-channel="0.279681783657806" sigma-noise="0.09202779856449517" total="0.2944341231927527">
         <stand>1.2673711622462037e-08 5.455320716109332e-05 0.0 0.00015903215588541648 0.00042205048183036097 0.0004770815112123548 5.550665933519382e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 6.511279123971658e-05 0.145149524792135 0.024408189448645833 0.18771005440190858 4.070889962456246e-05 0.00012546142916949519</channel-parameters>
       </budget-entry>
-      <budget-entry position="S101" channel="G3" sigma-stand="0.0006613514828067154" sigma-channel="0.26092761646232376" sigma-noise="0.09601428636372535" total="0.2780330944409834">
+      <budget-entry position="S101" channel="G3" sigma-stand="0.0006613514828067154" sigma-channel="0.2609438460487228" sigma-noise="0.09601428636372535" total="0.2780483255882308">
         <stand>1.3829389268589311e-08 5.4549687130218605e-05 0.0 0.00015903485184433656 0.00042203025471264886 0.00047742937542070654 5.5404753810526674e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 9.127201130550215e-05 0.12271239567726068 0.18765735536149275 0.024240921595215348 4.2143544893158114e-05 0.00030035500514038116</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.127259446216487e-05 0.12272565271597122 0.18766579157813368 0.02424209992941924 4.214356344526083e-05 0.00030035543610390644</channel-parameters>
       </budget-entry>
       <budget-entry position="S102" channel="A1" sigma-stand="4.738417206283921e-06" sigma-channel="2.0347420612105866e-06" sigma-noise="2.2322121224306745e-07" total="5.161647080735208e-06">
         <stand>6.121840945154329e-08 6.517839283835796e-17 0.0 3.37878878399704e-16 6.938818285052987e-16 4.738021725807182e-06 2.3006711900789346e-10 0.0</stand>
@@ -5068,17 +5060,17 @@
         <stand>4.6931159787483075e-07 3.447637624863569e-17 0.0 4.1481260915863636e-16 1.1647548647892321e-16 3.090877542465932e-07 1.6826122395820624e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.7429781003522559e-06 9.559204320419169e-11 2.621667132237722e-11 9.956033546492877e-12 1.2134907871394695e-06 4.882721914763864e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S102" channel="G1" sigma-stand="0.0011631128682862773" sigma-channel="0.2820461572047291" sigma-noise="0.09542285807146242" total="0.2977531015254511">
+      <budget-entry position="S102" channel="G1" sigma-stand="0.0011631128682862773" sigma-channel="0.282099640504265" sigma-noise="0.09542285807146242" total="0.2978037639901591">
         <stand>4.427129852955415e-08 7.5850744159549785e-06 0.0 1.826730526466621e-05 0.0005942794796546761 0.0008728624399408393 0.0004872200484581347 0.0</stand>
-        <channel-parameters>0.1228343148127054 1.043342159980342e-05 0.016216306175243358 0.18127036699366056 0.17703001141527525 0.00035783107493559573 0.00031347860429302806</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.0433777540467065e-05 0.016222569909590027 0.1813023020219962 0.1770618874410219 0.00035783166253613573 0.00031348009228086355</channel-parameters>
       </budget-entry>
       <budget-entry position="S102" channel="G2" sigma-stand="0.0006571277969789483" sigma-channel="0.2796820630440529" sigma-noise="0.09202779856449517" total="0.29443437964026287">
         <stand>1.2673711622462037e-08 1.8410119389996307e-05 0.0 0.00034673906483553466 3.8718651339317006e-05 5.6863375462255525e-05 0.000553640183144532 0.0</stand>
         <channel-parameters>0.1460228396157273 2.191977732481529e-05 0.145149524792135 0.024408189448645833 0.18771005440190858 0.00040604285888747304 0.00011209257879742265</channel-parameters>
       </budget-entry>
-      <budget-entry position="S102" channel="G3" sigma-stand="0.00015240056068182081" sigma-channel="0.2609274889493172" sigma-noise="0.09601428636372535" total="0.27803222996850996">
+      <budget-entry position="S102" channel="G3" sigma-stand="0.00015240056068182081" sigma-channel="0.26094371854362963" sigma-noise="0.09601428636372535" total="0.2780474611630959">
         <stand>1.3829389268589311e-08 9.799364372889314e-05 0.0 6.658867145135359e-05 3.8734235366719535e-05 5.7226044984915557e-05 6.643767089460455e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001638363059531657 0.12271239567726068 0.18765735536149275 0.024240921595215348 5.05357171249024e-05 6.618368546741986e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00016383735273883468 0.12272565271597122 0.18766579157813368 0.02424209992941924 5.053573937134173e-05 6.61837804308928e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S103" channel="A1" sigma-stand="4.738417206926369e-06" sigma-channel="2.0347420610962367e-06" sigma-noise="2.2322121224306745e-07" total="5.1616470812799e-06">
         <stand>6.121840945154329e-08 1.5442072456550759e-16 0.0 1.2559569638192581e-16 2.5261800003491534e-16 4.738021726449717e-06 2.3006641559387695e-10 0.0</stand>
@@ -5092,17 +5084,17 @@
         <stand>4.6931159787483075e-07 8.912175493684339e-17 0.0 1.3101518745149825e-16 4.630907413179757e-16 3.0908775368244314e-07 1.6826122395639596e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.7429781004473633e-06 6.03363286246993e-11 8.800487295272976e-11 6.351160659387427e-11 1.2134907871264142e-06 4.882721915294647e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S103" channel="G1" sigma-stand="0.0009790301951406492" sigma-channel="0.2820459603574713" sigma-noise="0.09542285807146242" total="0.29775225288252266">
+      <budget-entry position="S103" channel="G1" sigma-stand="0.0009790301951406492" sigma-channel="0.28209944369431456" sigma-noise="0.09542285807146242" total="0.29780291549159016">
         <stand>4.427129852955415e-08 4.844583694752787e-05 0.0 0.00030926040591800836 1.835971181295453e-08 0.0009276373850179848 6.950530887566169e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 6.629398309632379e-05 0.016216306175243358 0.18127036699366056 0.17703001141527525 5.104707712134658e-08 0.0003331454465251453</channel-parameters>
+        <channel-parameters>0.1228632258789469 6.62962447440597e-05 0.016222569909590027 0.1813023020219962 0.1770618874410219 5.104716094662667e-08 0.0003331470278655146</channel-parameters>
       </budget-entry>
       <budget-entry position="S103" channel="G2" sigma-stand="0.0008859776222058364" sigma-channel="0.2796821938710003" sigma-noise="0.09202779856449517" total="0.2944351036025938">
         <stand>1.2673711622462037e-08 6.185451377026694e-05 0.0 0.00012111326794798313 0.000422050481830361 0.00036335476028784384 0.0006755062185539169 0.0</stand>
         <channel-parameters>0.1460228396157273 7.383826151398543e-05 0.145149524792135 0.024408189448645833 0.18771005440190858 0.0004954201023127227 1.4240002182339181e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S103" channel="G3" sigma-stand="0.0008858624804533481" sigma-channel="0.2609279529949601" sigma-noise="0.09601428636372535" total="0.27803403495329454">
+      <budget-entry position="S103" channel="G3" sigma-stand="0.0008858624804533481" sigma-channel="0.2609441825604393" sigma-noise="0.09601428636372535" total="0.27804926604903235">
         <stand>1.3829389268589311e-08 6.18539324719755e-05 0.0 0.00012110070177952404 0.0004220302547126488 0.00036297728545087534 0.0006755730896830158 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00010347226774287837 0.12271239567726068 0.18765735536149275 0.024240921595215348 0.0005138736818690881 3.4184016843606937e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010347292884962376 0.12272565271597122 0.18766579157813368 0.02424209992941924 0.0005138739080825534 3.418406589244632e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S104" channel="A1" sigma-stand="4.738417206283832e-06" sigma-channel="2.034742061693712e-06" sigma-noise="2.2322121224306745e-07" total="5.161647080925576e-06">
         <stand>6.121840945154329e-08 1.128154207163977e-16 0.0 9.047889666078782e-17 6.938818285052987e-16 4.738021725807182e-06 2.3006527463264943e-10 0.0</stand>
@@ -5116,17 +5108,17 @@
         <stand>4.6931159787483075e-07 1.2180295848417504e-16 0.0 3.871263817011072e-17 1.1647548647892317e-16 3.090877542465932e-07 1.6826122403479539e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.742978100504243e-06 1.7949316846957932e-11 1.3939998889261111e-10 9.950224124156844e-12 1.2134907876918265e-06 4.882721916122624e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S104" channel="G1" sigma-stand="0.0011631575225153523" sigma-channel="0.2820461572944472" sigma-noise="0.09542285807146242" total="0.2977531017848726">
+      <budget-entry position="S104" channel="G1" sigma-stand="0.0011631575225153523" sigma-channel="0.2820996405939664" sigma-noise="0.09542285807146242" total="0.29780376424953675">
         <stand>4.427129852955415e-08 7.588536568704772e-06 0.0 1.8249324786764253e-05 0.0005942794796546761 0.0008728624399408393 0.0004873272591222139 0.0</stand>
-        <channel-parameters>0.1228343148127054 1.0438162589887077e-05 0.016216306175243358 0.18127036699366056 0.17703001141527525 0.00035790981411575333 0.00031346927897005027</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.0438518692291637e-05 0.016222569909590027 0.1813023020219962 0.1770618874410219 0.0003579104018455923 0.0003134707669136213</channel-parameters>
       </budget-entry>
       <budget-entry position="S104" channel="G2" sigma-stand="0.00015223136113776657" sigma-channel="0.2796817750582389" sigma-noise="0.09202779856449517" total="0.29443341213717905">
         <stand>1.2673711622462037e-08 9.799760154136398e-05 0.0 6.659364100213507e-05 3.8718651339316965e-05 5.6863375462255376e-05 6.635937607419116e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011703127542888671 0.145149524792135 0.024408189448645833 0.18771005440190858 4.866834380068729e-05 2.7608852554411715e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S104" channel="G3" sigma-stand="0.0006572285950929295" sigma-channel="0.2609279040032912" sigma-noise="0.09601428636372535" total="0.27803335451508765">
+      <budget-entry position="S104" channel="G3" sigma-stand="0.0006572285950929295" sigma-channel="0.260944133571822" sigma-noise="0.09601428636372535" total="0.27804858564810314">
         <stand>1.3829389268589311e-08 1.8409975873300967e-05 0.0 0.00034672422507521424 3.873423536671959e-05 5.7226044984915455e-05 0.0005537306649778848 0.0</stand>
-        <channel-parameters>0.13123217349040003 3.0907973095214725e-05 0.12271239567726068 0.18765735536149275 0.024240921595215348 0.0004211944198510278 0.00026835533651656826</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.090817057295389e-05 0.12272565271597122 0.18766579157813368 0.02424209992941924 0.000421194605265951 0.00026835572156545996</channel-parameters>
       </budget-entry>
       <budget-entry position="S105" channel="A1" sigma-stand="4.330725062717024e-06" sigma-channel="1.7828925069824077e-06" sigma-noise="2.2322121224306745e-07" total="4.688679235125245e-06">
         <stand>2.7886829439721606e-07 9.876054908514588e-17 0.0 4.3806860629073046e-16 2.526180000349152e-16 4.3217371373597095e-06 3.9848621568785153e-10 0.0</stand>
@@ -5140,17 +5132,17 @@
         <stand>4.280864871218425e-07 9.28225180455993e-17 0.0 9.353797795564256e-17 4.630907413179757e-16 1.4073064092108135e-06 2.9143698892882173e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.694688753607763e-06 6.801859173706554e-11 9.921564121869384e-11 2.1669225635853966e-11 2.101827698487656e-06 1.3738321432275416e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S105" channel="G1" sigma-stand="0.001102417064096301" sigma-channel="0.271961522520677" sigma-noise="0.09542285807146242" total="0.2882183319944697">
+      <budget-entry position="S105" channel="G1" sigma-stand="0.001102417064096301" sigma-channel="0.27201731351423974" sigma-noise="0.09542285807146242" total="0.2882709767170706">
         <stand>2.826499371575486e-08 1.6521898128899166e-05 0.0 0.0003486605002242398 1.8359711813027308e-08 0.0010456989325518615 8.366730274246284e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.2686048361226464e-05 0.07392548331645961 0.16533580689173444 0.16147369186102786 6.144813000212558e-08 0.0003755452756980824</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.2686822305519998e-05 0.07395403788270542 0.1653649346734318 0.16150276681570938 6.144823090715285e-08 0.00037554705829757803</channel-parameters>
       </budget-entry>
       <budget-entry position="S105" channel="G2" sigma-stand="0.0005534143960842008" sigma-channel="0.28380912650609746" sigma-noise="0.09202779856449517" total="0.29835723933612723">
         <stand>1.2023412726443204e-08 6.973638557603618e-05 0.0 4.12944435046124e-05 0.00042205048183036097 0.0001239156106317295 0.0003259101277033882 0.0</stand>
         <channel-parameters>0.1460228396157273 8.325806274548335e-05 0.1323901716467422 0.11128156493992387 0.17121370827807586 0.0002390243411188933 9.158444483988229e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S105" channel="G3" sigma-stand="0.0005535639619368075" sigma-channel="0.26694357688700493" sigma-noise="0.09601428636372535" total="0.28368631066765226">
+      <budget-entry position="S105" channel="G3" sigma-stand="0.0005535639619368075" sigma-channel="0.26695953667518013" sigma-noise="0.09601428636372535" total="0.2837013285848733">
         <stand>1.0776110013988802e-08 6.97337184294231e-05 0.0 4.130300048622529e-05 0.00042203025471264886 0.0001242396611523406 0.00032606640613197155 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00011666150795353264 0.11192785061645617 0.17116320084701217 0.11050874000609588 0.0002480219345792424 0.0002192529980043732</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011666225332919242 0.11193994256397476 0.171170895561885 0.11051411175847198 0.0002480220437615245 0.00021925331259891408</channel-parameters>
       </budget-entry>
       <budget-entry position="S106" channel="A1" sigma-stand="4.33072506361864e-06" sigma-channel="1.7828925065842635e-06" sigma-noise="2.2322121224306745e-07" total="4.688679235806631e-06">
         <stand>2.7886829439721606e-07 1.0130939722624983e-16 0.0 4.2483131984249086e-16 2.7965095941461713e-16 4.321737138263103e-06 3.9848726418447364e-10 0.0</stand>
@@ -5164,17 +5156,17 @@
         <stand>4.280864871218425e-07 3.207407896935051e-17 0.0 4.0903126936352087e-16 1.812042480324958e-16 1.4073064097576194e-06 2.914369888673726e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.6946887535020341e-06 9.06052123179007e-11 1.8939361937104076e-11 4.5337881654016504e-11 2.1018276980444885e-06 1.3738321426829717e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S106" channel="G1" sigma-stand="0.0010830021897721214" sigma-channel="0.2719616520142143" sigma-noise="0.09542285807146242" total="0.2882183805772458">
+      <budget-entry position="S106" channel="G1" sigma-stand="0.0010830021897721214" sigma-channel="0.27201744298117175" sigma-noise="0.09542285807146242" total="0.2882710252909309">
         <stand>2.826499371575486e-08 3.4587798753408006e-05 0.0 8.322542506092647e-05 0.0005420485988673197 0.0007959956866522293 0.00048718080663152534 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.730236162813792e-05 0.07392548331645961 0.16533580689173444 0.16147369186102786 0.0003578022543953849 0.0002858731954701289</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.730397536854215e-05 0.07395403788270542 0.1653649346734318 0.16150276681570938 0.0003578028419485982 0.0002858745524234633</channel-parameters>
       </budget-entry>
       <budget-entry position="S106" channel="G2" sigma-stand="0.0009054087560161516" sigma-channel="0.28380958343245194" sigma-noise="0.09202779856449517" total="0.29835853452137856">
         <stand>1.2023412726443204e-08 1.3293715384056236e-05 0.0 0.00033442598837222896 0.0001765777322149287 0.0002593632957284528 0.0007805757721537392 0.0</stand>
         <channel-parameters>0.1460228396157273 1.5805911052291746e-05 0.1323901716467422 0.11128156493992387 0.17121370827807586 0.0005724787104567148 6.189101954816599e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S106" channel="G3" sigma-stand="0.0004463480320557244" sigma-channel="0.26694349009102686" sigma-noise="0.09601428636372535" total="0.28368604004159126">
+      <budget-entry position="S106" channel="G3" sigma-stand="0.0004463480320557244" sigma-channel="0.26695944988438064" sigma-noise="0.09601428636372535" total="0.2837010579731283">
         <stand>1.0776110013988802e-08 9.287859372146656e-05 0.0 7.889848939809009e-05 0.0001765568333941507 0.000259034215443241 0.00029343503644665606 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00015532031534048487 0.11192785061645617 0.17116320084701217 0.11050874000609588 0.0002232009309888059 5.398479864536038e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00015532130771564405 0.11193994256397476 0.171170895561885 0.11051411175847198 0.00022320102924457933 5.398487610529525e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S107" channel="A1" sigma-stand="4.330725064520084e-06" sigma-channel="1.7828925054958388e-06" sigma-noise="2.2322121224306745e-07" total="4.688679236225377e-06">
         <stand>2.7886829439721606e-07 1.5149527324539352e-16 0.0 1.6419405165533522e-16 2.5261800003491525e-16 4.321737139166496e-06 3.984864683058516e-10 0.0</stand>
@@ -5188,17 +5180,17 @@
         <stand>4.280864871218425e-07 5.865222212864103e-17 0.0 2.709993134426521e-16 4.630907413179757e-16 1.4073064103044254e-06 2.9143698888251266e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.6946887535482919e-06 3.554910654150211e-11 5.184640022574818e-11 1.1235079836622298e-10 2.1018276981536774e-06 1.3738321434971607e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S107" channel="G1" sigma-stand="0.0005822136328050618" sigma-channel="0.2719613583399066" sigma-noise="0.09542285807146242" total="0.28821665677980474">
+      <budget-entry position="S107" channel="G1" sigma-stand="0.0005822136328050618" sigma-channel="0.2720171493670143" sigma-noise="0.09542285807146242" total="0.28826930180821764">
         <stand>2.826499371575486e-08 8.569403348296539e-05 0.0 0.00018219166962448493 1.8359711812960925e-08 0.0005462924407525969 1.0202701455543049e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00011728603062741865 0.07392548331645961 0.16533580689173444 0.16147369186102786 7.49321305770865e-08 0.0001961917899191979</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011729003189077973 0.07395403788270542 0.1653649346734318 0.16150276681570938 7.493225362442217e-08 0.0001961927211821065</channel-parameters>
       </budget-entry>
       <budget-entry position="S107" channel="G2" sigma-stand="0.0010944316907087815" sigma-channel="0.2838095371467808" sigma-noise="0.09202779856449517" total="0.2983591239845413">
         <stand>1.2023412726443204e-08 3.643852734344392e-05 0.0 0.00021422482740217588 0.00042205048183036097 0.0006426422020886353 0.0007479606095337496 0.0</stand>
         <channel-parameters>0.1460228396157273 4.346525746317156e-05 0.1323901716467422 0.11128156493992387 0.17121370827807586 0.0005485585647077507 5.228613198656125e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S107" channel="G3" sigma-stand="0.0010943184491257812" sigma-channel="0.26694398890865456" sigma-noise="0.09601428636372535" total="0.2836882689384026">
+      <budget-entry position="S107" channel="G3" sigma-stand="0.0010943184491257812" sigma-channel="0.2669599486722193" sigma-noise="0.09601428636372535" total="0.2837032867519823">
         <stand>1.0776110013988802e-08 3.643980115791786e-05 0.0 0.00021421291724416235 0.00042203025471264886 0.0006423080920388227 0.0007480966608446207 0.0</stand>
-        <channel-parameters>0.13123217349040003 6.105078986948611e-05 0.11192785061645617 0.17116320084701217 0.11050874000609588 0.0005690386301244948 0.00012505094424594568</channel-parameters>
+        <channel-parameters>0.1312397649279686 6.105117993621486e-05 0.11193994256397476 0.171170895561885 0.11051411175847198 0.0005690388806222433 0.00012505112367493753</channel-parameters>
       </budget-entry>
       <budget-entry position="S108" channel="A1" sigma-stand="4.33072506361847e-06" sigma-channel="1.7828925070729974e-06" sigma-noise="2.2322121224306745e-07" total="4.688679235992318e-06">
         <stand>2.7886829439721606e-07 1.4894642510428957e-16 0.0 1.7743133810357475e-16 2.796509594146171e-16 4.321737138263103e-06 3.984854198092295e-10 0.0</stand>
@@ -5212,17 +5204,17 @@
         <stand>4.280864871218425e-07 1.1940066120488986e-16 0.0 4.449397796522619e-17 1.8120424803249584e-16 1.4073064097576194e-06 2.9143698894396172e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.6946887536540213e-06 1.296248596066694e-11 1.3212267950733795e-10 4.534369107635253e-11 2.101827698596845e-06 1.3738321440417306e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S108" channel="G1" sigma-stand="0.0010830870069633359" sigma-channel="0.27196165218304846" sigma-noise="0.09542285807146242" total="0.2882183810552765">
+      <budget-entry position="S108" channel="G1" sigma-stand="0.0010830870069633359" sigma-channel="0.27201744314997167" sigma-noise="0.09542285807146242" total="0.28827102576887464">
         <stand>2.826499371575486e-08 3.4584336600658214e-05 0.0 8.324340553882842e-05 0.0005420485988673197 0.0007959956866522292 0.00048736650094882337 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.7297620638054273e-05 0.07392548331645961 0.16533580689173444 0.16147369186102786 0.00035793863465596426 0.0002858638701471512</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.729923421671758e-05 0.07395403788270542 0.1653649346734318 0.16150276681570938 0.0003579392224331299 0.00028586522705622105</channel-parameters>
       </budget-entry>
       <budget-entry position="S108" channel="G2" sigma-stand="0.0004464573196733499" sigma-channel="0.2838091029527061" sigma-noise="0.09202779856449517" total="0.29835703771083616">
         <stand>1.2023412726443204e-08 9.288119753542388e-05 0.0 7.890671746544072e-05 0.00017657773221492874 0.00025936329572845293 0.0002932949650833985 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011091740915636318 0.1323901716467422 0.11128156493992387 0.17121370827807586 0.0002151041953699291 2.259270669484496e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S108" channel="G3" sigma-stand="0.0009054374902270246" sigma-channel="0.2669440487715963" sigma-noise="0.09601428636372535" total="0.2836876595440072">
+      <budget-entry position="S108" channel="G3" sigma-stand="0.0009054374902270246" sigma-channel="0.2669600085315866" sigma-noise="0.09601428636372535" total="0.28370267738984933">
         <stand>1.0776110013988802e-08 1.3294925865874382e-05 0.0 0.0003344144071284778 0.00017655683339415064 0.0002590342154432411 0.0007807280305299362 0.0</stand>
-        <channel-parameters>0.13123217349040003 2.239198248253384e-05 0.11192785061645617 0.17116320084701217 0.11050874000609588 0.0005938596337149312 0.00014818685240378793</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.2392125549763208e-05 0.11193994256397476 0.171170895561885 0.11051411175847198 0.0005938598951391885 0.00014818706502927183</channel-parameters>
       </budget-entry>
       <budget-entry position="S109" channel="A1" sigma-stand="2.800830566437744e-06" sigma-channel="1.5969056264980566e-06" sigma-noise="2.2322121224306745e-07" total="3.2318086501877533e-06">
         <stand>5.44232463967597e-07 1.4748519980962467e-16 0.0 2.0480361185401414e-16 2.526180000349152e-16 2.747446573699644e-06 4.6013239364054336e-10 0.0</stand>
@@ -5236,17 +5228,17 @@
         <stand>2.721559478538799e-07 9.361573754548965e-17 0.0 8.307225328059714e-17 4.630907413179757e-16 2.7466139573811913e-06 3.3652244799300193e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.5120383311586731e-06 6.46066253214318e-11 9.423474423404409e-11 4.588566450255105e-11 2.426981574831298e-06 2.503174842450503e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S109" channel="G1" sigma-stand="0.001047457817774306" sigma-channel="0.23975434320425668" sigma-noise="0.09542285807146242" total="0.25804798797066986">
+      <budget-entry position="S109" channel="G1" sigma-stand="0.001047457817774306" sigma-channel="0.23981871404550692" sigma-noise="0.09542285807146242" total="0.2581077965053499">
         <stand>4.685106661748265e-09 3.500268093545717e-05 0.0 0.00033115392511418534 1.8359711813027308e-08 0.0009931161857366713 1.07210664078957e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.7848759742362195e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 7.873918015758473e-08 0.00035666106131360695</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.785039212337301e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930945654176e-08 0.00035666275427546576</channel-parameters>
       </budget-entry>
       <budget-entry position="S109" channel="G2" sigma-stand="0.0008021548559755709" sigma-channel="0.29564716550279835" sigma-noise="0.09202779856449517" total="0.30964012277300124">
         <stand>8.151450100107822e-09 6.623375579281475e-05 0.0 8.750808166514535e-05 0.00042205048183036097 0.00026245337774727774 0.0006199995592187237 0.0</stand>
         <channel-parameters>0.1460228396157273 7.907533822527099e-05 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.00045471120268816075 3.3167482476170144e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S109" channel="G3" sigma-stand="0.0008022034721796702" sigma-channel="0.28394972142701674" sigma-noise="0.09601428636372535" total="0.2997446096509938">
+      <budget-entry position="S109" channel="G3" sigma-stand="0.0008022034721796702" sigma-channel="0.28396499146950205" sigma-noise="0.09601428636372535" total="0.2997590750863443">
         <stand>3.249415932076971e-08 6.623265619024437e-05 0.0 8.749595649715252e-05 0.00042203025471264886 0.00026223996998971197 0.0006201683358724899 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001108381097633746 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00047173013697593056 7.940232711499069e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011083881793208117 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.00047173034463729305 7.940244104519401e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S110" channel="A1" sigma-stand="2.8008305673425058e-06" sigma-channel="1.596905625494703e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650476082e-06">
         <stand>5.44232463967597e-07 1.0391247886681443e-16 0.0 4.3109586487124286e-16 2.095121584138005e-16 2.7474465746218314e-06 4.6013331582816534e-10 0.0</stand>
@@ -5260,17 +5252,17 @@
         <stand>2.721559478538799e-07 9.378014538364374e-18 0.0 3.5441119314780425e-16 4.30330450618519e-16 2.746613957764137e-06 3.3652244795470735e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.5120383310120617e-06 7.174294087376349e-11 8.576423454186648e-12 8.84827697637827e-11 2.42698157455512e-06 2.503174842747787e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S110" channel="G1" sigma-stand="0.0008017947117806896" sigma-channel="0.2397544267249724" sigma-noise="0.09542285807146242" total="0.2580471853198683">
+      <budget-entry position="S110" channel="G1" sigma-stand="0.0008017947117806896" sigma-channel="0.2398187975437038" sigma-noise="0.09542285807146242" total="0.25810699404044496">
         <stand>4.685106661748265e-09 6.749336301934187e-05 0.0 0.00016241556102444046 0.00034457623375504324 0.0005058425319464971 0.0004871664431260955 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.234073127092367e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 0.00035779170534551706 0.00018166954413968464</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.234388151467215e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.00035779229288140755 0.00018167040646989812</channel-parameters>
       </budget-entry>
       <budget-entry position="S110" channel="G2" sigma-stand="0.0010971043855230612" sigma-channel="0.2956474820505201" sigma-noise="0.09202779856449517" total="0.3096413295887237">
         <stand>8.151450100107822e-09 6.0474297084936005e-06 0.0 0.00028787982076389164 0.00034456025502086553 0.0005060937812824481 0.0008636399627538941 0.0</stand>
         <channel-parameters>0.1460228396157273 7.304726226228791e-06 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0006333984602315537 6.4244847024327464e-06</channel-parameters>
       </budget-entry>
-      <budget-entry position="S110" channel="G3" sigma-stand="0.0007331717348422902" sigma-channel="0.28394952936844914" sigma-noise="0.09601428636372535" total="0.2997442509128273">
+      <budget-entry position="S110" channel="G3" sigma-stand="0.0007331717348422902" sigma-channel="0.28396479942125313" sigma-noise="0.09601428636372535" total="0.29975871636548074">
         <stand>3.249415932076971e-08 7.353898929854096e-05 0.0 0.00012544094924940395 0.0003445396412288622 0.0005058864670313521 0.0003765218388308498 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00012304185339018299 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00028640078561286786 0.00018677396487310282</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012304263953125265 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.00028640091168998845 0.00018677423286519535</channel-parameters>
       </budget-entry>
       <budget-entry position="S111" channel="A1" sigma-stand="2.800830568246966e-06" sigma-channel="1.5969056243066553e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650672888e-06">
         <stand>5.44232463967597e-07 1.0797678580204391e-16 0.0 4.0998813614955555e-16 2.526180000349152e-16 2.7474465755440194e-06 4.6013239364054336e-10 0.0</stand>
@@ -5284,17 +5276,17 @@
         <stand>2.721559478538799e-07 1.2466873766778441e-17 0.0 3.3836939224745873e-16 4.630907413179757e-16 2.7466139581470827e-06 3.3652244799300193e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.512038331017438e-06 1.2365300688614172e-12 1.7957264278164908e-12 1.3108568444735034e-10 2.426981574831298e-06 2.5031748416863125e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S111" channel="G1" sigma-stand="0.00010188563610301442" sigma-channel="0.23975411227974955" sigma-noise="0.09542285807146242" total="0.25804566762156667">
+      <budget-entry position="S111" channel="G1" sigma-stand="0.00010188563610301442" sigma-channel="0.23981848318280405" sigma-noise="0.09542285807146242" total="0.25810547669375433">
         <stand>4.685106661748265e-09 9.998058295047675e-05 0.0 6.304822587402517e-06 1.835971181298511e-08 1.856887815632273e-05 1.0721066407889731e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00013682796180940145 0.14425899925343688 0.10509965085321997 0.1026506269737461 7.873918015754091e-08 6.668701642784638e-06</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00013683262975414668 0.14431472094730938 0.10511816662269588 0.10266911024673561 7.873930945649794e-08 6.668733297088271e-06</channel-parameters>
       </budget-entry>
       <budget-entry position="S111" channel="G2" sigma-stand="0.0010895395854403763" sigma-channel="0.295647171646192" sigma-noise="0.09202779856449517" total="0.3096410065019303">
         <stand>8.151450100107822e-09 1.2588669415656803e-06 0.0 0.000249935017355259 0.0004220504818303609 0.0007497341848176186 0.0006199995592187238 0.0</stand>
         <channel-parameters>0.1460228396157273 1.4267074263428604e-06 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.00045471120268816086 0.00010480223931431559</channel-parameters>
       </budget-entry>
-      <budget-entry position="S111" channel="G3" sigma-stand="0.0010894875127186621" sigma-channel="0.283949799443393" sigma-noise="0.09601428636372535" total="0.2997455900808533">
+      <budget-entry position="S111" channel="G3" sigma-stand="0.0010894875127186621" sigma-channel="0.2839650694816927" sigma-noise="0.09601428636372535" total="0.2997600554689006">
         <stand>3.249415932076971e-08 1.261654551245402e-06 0.0 0.00024992695452491254 0.0004220302547126489 0.0007495329640729921 0.0006201683358724898 0.0</stand>
-        <channel-parameters>0.13123217349040003 2.3172641590403467e-06 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.00047173013697593045 0.00025077860581204794</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.3172789645433074e-06 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.000471730344637293 0.00025077896564101756</channel-parameters>
       </budget-entry>
       <budget-entry position="S112" channel="A1" sigma-stand="2.800830567342203e-06" sigma-channel="1.5969056258419843e-06" sigma-noise="2.2322121224306745e-07" total="3.231808650647419e-06">
         <stand>5.44232463967597e-07 1.5154950674485413e-16 0.0 1.8369588313232683e-16 2.0951215841380053e-16 2.7474465746218314e-06 4.6013147145292137e-10 0.0</stand>
@@ -5308,17 +5300,17 @@
         <stand>2.721559478538799e-07 9.670459677390371e-17 0.0 9.91140541809427e-17 4.303304506185191e-16 2.746613957764137e-06 3.365224480312965e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.512038331164049e-06 5.89978548347028e-12 1.0460689411604724e-10 8.848857918611871e-11 2.4269815751074766e-06 2.503174841389028e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S112" channel="G1" sigma-stand="0.0008019283616240007" sigma-channel="0.2397544269511413" sigma-noise="0.09542285807146242" total="0.25804718594531073">
+      <budget-entry position="S112" channel="G1" sigma-stand="0.0008019283616240007" sigma-channel="0.23981879776981255" sigma-noise="0.09542285807146242" total="0.258106994665743">
         <stand>4.685106661748265e-09 6.748990086659208e-05 0.0 0.00016243354150234242 0.00034457623375504324 0.000505842531946497 0.00048738086445425323 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.233599028084e-05 0.14425899925343688 0.10509965085321997 0.1026506269737461 0.0003579491837058321 0.00018166021881670688</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.233914036284756e-05 0.14431472094730938 0.10511816662269588 0.10266911024673561 0.00035794977150032054 0.00018166108110265585</channel-parameters>
       </budget-entry>
       <budget-entry position="S112" channel="G2" sigma-stand="0.0007332431142620631" sigma-channel="0.29564695558564924" sigma-noise="0.09202779856449517" total="0.3096397514873611">
         <stand>8.151450100107822e-09 7.354005244287404e-05 0.0 0.000125452885073778 0.0003445602550208656 0.0005060937812824482 0.0003763591556835532 0.0</stand>
         <channel-parameters>0.1460228396157273 8.780677187784264e-05 0.08415697892278705 0.2171535138703696 0.10884078728799479 0.0002760239451447678 7.80592415405782e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S112" channel="G3" sigma-stand="0.0010971378877287564" sigma-channel="0.2839500576533567" sigma-noise="0.09601428636372535" total="0.2997458625883345">
+      <budget-entry position="S112" channel="G3" sigma-stand="0.0010971378877287564" sigma-channel="0.2839653276777811" sigma-noise="0.09601428636372535" total="0.29976032796324087">
         <stand>3.249415932076971e-08 6.044678557051223e-06 0.0 0.00028787194727716397 0.00034453964122886215 0.0005058864670313522 0.0008638148329141299 0.0</stand>
-        <channel-parameters>0.13123217349040003 9.886479467768058e-06 0.07115232837242083 0.10880600489164854 0.2156476739661929 0.0006570594883389931 1.539768617604551e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.886542634628195e-06 0.07116001520117494 0.10881089631211716 0.21565815644843786 0.0006570597775845976 1.5397708269371746e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S113" channel="A1" sigma-stand="7.946962947010228e-07" sigma-channel="1.5171600314901725e-06" sigma-noise="2.2322121224306745e-07" total="1.7271781817629763e-06">
         <stand>6.637699843230599e-07 1.566913103495717e-16 0.0 8.333834498596158e-17 2.526180000349152e-16 4.3697991936911023e-07 3.9848646830585193e-10 0.0</stand>
@@ -5332,17 +5324,17 @@
         <stand>4.330144214314406e-08 6.93246957712221e-17 0.0 2.374233413368667e-16 4.630907413179757e-16 3.3499685137512265e-06 2.9143698888251283e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.2439678662543013e-06 4.388336582522031e-11 6.400372363292887e-11 1.0114552789333192e-10 2.1018276981536796e-06 5.709458150580022e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S113" channel="G1" sigma-stand="0.0007151172966806466" sigma-channel="0.21584265794542848" sigma-noise="0.09542285807146242" total="0.23599594535546944">
+      <budget-entry position="S113" channel="G1" sigma-stand="0.0007151172966806466" sigma-channel="0.21591495587475587" sigma-noise="0.09542285807146242" total="0.23606207108655183">
         <stand>2.015015093872739e-08 7.71483199102334e-05 0.0 0.00022491492319938862 1.8359711813027308e-08 0.0006744287589630634 1.0202701455549023e-07 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010553911215511058 0.17593843283953364 0.016702128243792462 0.01632240948630081 7.493213057713035e-08 0.00024220980357852359</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010554271266729746 0.17600639107815882 0.016705070715568614 0.016325348499527288 7.493225362446603e-08 0.0002422109532749827</channel-parameters>
       </budget-entry>
       <budget-entry position="S113" channel="G2" sigma-stand="0.0010542539942092228" sigma-channel="0.3032179949703142" sigma-noise="0.09202779856449517" total="0.3168775467494172">
         <stand>2.0953130023059694e-09 4.498384463322844e-05 0.0 0.0001928628870215304 0.00042205048183036097 0.0005784981955080807 0.0007479606095337495 0.0</stand>
         <channel-parameters>0.1460228396157273 5.36853753364323e-05 0.01337399165902828 0.26483935412566895 0.017304065240528126 0.0005485585647077505 3.4136680032005025e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S113" channel="G3" sigma-stand="0.0010543151736812514" sigma-channel="0.2946529537366548" sigma-noise="0.09601428636372535" total="0.30990356227729315">
+      <budget-entry position="S113" channel="G3" sigma-stand="0.0010543151736812514" sigma-channel="0.29466783860156187" sigma-noise="0.09601428636372535" total="0.3099177146801019">
         <stand>4.550542487882209e-08 4.498460721232148e-05 0.0 0.00019285044259612937 0.00042203025471264886 0.0005784526129498583 0.0007480966608446208 0.0</stand>
-        <channel-parameters>0.13123217349040003 7.536219157728582e-05 0.011311597201401395 0.01729432779391109 0.2630039878373983 0.0005690386301244948 8.172413320200505e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.536267308266197e-05 0.011312819231834012 0.01729510526781105 0.26301677227685993 0.0005690388806222433 8.172425046364525e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S114" channel="A1" sigma-stand="7.946962950829668e-07" sigma-channel="1.5171600312046845e-06" sigma-noise="2.2322121224306745e-07" total="1.7271781816879397e-06">
         <stand>6.637699843230599e-07 7.22901441366302e-17 0.0 3.549939337045576e-16 6.425366625907376e-16 4.3697992006299205e-07 3.984872641844739e-10 0.0</stand>
@@ -5356,17 +5348,17 @@
         <stand>4.330144214314406e-08 2.7530424908675152e-17 0.0 2.6558778582401466e-16 5.641499564827885e-16 3.349968513867702e-06 2.9143698886737283e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.2439678660857307e-06 4.405935927265333e-11 4.8957852376790345e-11 1.0791799285626256e-10 2.1018276980444907e-06 5.709458150732405e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S114" channel="G1" sigma-stand="0.0005410936811796815" sigma-channel="0.21584282410575578" sigma-noise="0.09542285807146242" total="0.23599563416056343">
+      <budget-entry position="S114" channel="G1" sigma-stand="0.0005410936811796815" sigma-channel="0.2159151219793914" sigma-noise="0.09542285807146242" total="0.23606175997876855">
         <stand>2.015015093872739e-08 8.23145990102991e-05 0.0 0.000198084169645941 5.477494507714577e-05 8.014927930838749e-05 0.00048718080663152534 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.0001126136925543548 0.17593843283953364 0.016702128243792462 0.01632240948630081 0.0003578022543953849 2.8788934524062555e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011261753441889366 0.17600639107815882 0.016705070715568614 0.016325348499527288 0.0003578028419485982 2.8789071176401126e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S114" channel="G2" sigma-stand="0.001102830926370115" sigma-channel="0.3032180378815111" sigma-noise="0.09202779856449517" total="0.31687775315000094">
         <stand>2.0953130023059694e-09 3.4430871679411215e-05 0.0 0.00021957257003194053 0.00042021813575009935 0.0006172168468473977 0.0007805757721537399 0.0</stand>
         <channel-parameters>0.1460228396157273 4.1219657915398e-05 0.01337399165902828 0.26483935412566895 0.017304065240528126 0.0005724787104567152 3.94448125209099e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S114" channel="G3" sigma-stand="0.0008265414984499074" sigma-channel="0.2946526268293228" sigma-noise="0.09601428636372535" total="0.30990256025758206">
+      <budget-entry position="S114" channel="G3" sigma-stand="0.0008265414984499074" sigma-channel="0.2946675117107308" sigma-noise="0.09601428636372535" total="0.30991671270613624">
         <stand>4.550542487882209e-08 4.515686184717671e-05 0.0 0.00019374503647437744 0.00042020333043579105 0.0006171868483165779 0.0002934350364466566 0.0</stand>
-        <channel-parameters>0.13123217349040003 7.564990791476235e-05 0.011311597201401395 0.01729432779391109 0.2630039878373983 0.00022320093098880631 0.0002966030633614812</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.565039125842054e-05 0.011312819231834012 0.01729510526781105 0.26301677227685993 0.00022320102924457973 0.00029660348894154344</channel-parameters>
       </budget-entry>
       <budget-entry position="S115" channel="A1" sigma-stand="7.946962954639861e-07" sigma-channel="1.5171600309825713e-06" sigma-noise="2.2322121224306745e-07" total="1.7271781816681465e-06">
         <stand>6.637699843230599e-07 3.552600580172844e-17 0.0 5.459262306561609e-16 2.5261800003491515e-16 4.369799207568739e-07 3.9848621568785184e-10 0.0</stand>
@@ -5380,17 +5372,17 @@
         <stand>4.330144214314406e-08 3.7058963353033076e-17 0.0 3.1507366565614895e-16 4.630907413179757e-16 3.3499685139841775e-06 2.9143698892882194e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.2439678660691469e-06 3.34073736371474e-11 4.873611081627572e-11 1.1469626724152923e-10 2.1018276984876583e-06 5.709458149526026e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S115" channel="G1" sigma-stand="0.0005489226359308162" sigma-channel="0.21584260840111" sigma-noise="0.09542285807146242" total="0.23599545495619534">
+      <budget-entry position="S115" channel="G1" sigma-stand="0.0005489226359308162" sigma-channel="0.21591490634699018" sigma-noise="0.09542285807146242" total="0.236061580824615">
         <stand>2.015015093872739e-08 8.747741595761501e-05 0.0 0.0001712713965703954 1.8359711813020598e-08 0.0005141302003462887 8.366730274240328e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.0001196835319635153 0.17593843283953364 0.016702128243792462 0.01632240948630081 6.144813000208184e-08 0.00018464125985337638</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011968761501866524 0.17600639107815882 0.016705070715568614 0.016325348499527288 6.14482309071091e-08 0.00018464213628942283</channel-parameters>
       </budget-entry>
       <budget-entry position="S115" channel="G2" sigma-stand="0.0008738351745479911" sigma-channel="0.3032176166167147" sigma-noise="0.09202779856449517" total="0.31687663581157344">
         <stand>2.0953130023059694e-09 3.425810584068325e-05 0.0 0.00021867532124774186 0.0004220504818303609 0.0006559354981867149 0.0003259101277033892 0.0</stand>
         <channel-parameters>0.1460228396157273 4.10131930631569e-05 0.01337399165902828 0.26483935412566895 0.017304065240528126 0.00023902434111889407 0.0001292366712528257</channel-parameters>
       </budget-entry>
-      <budget-entry position="S115" channel="G3" sigma-stand="0.0008738722325492684" sigma-channel="0.29465265554239906" sigma-noise="0.09601428636372535" total="0.30990271740790193">
+      <budget-entry position="S115" channel="G3" sigma-stand="0.0008738722325492684" sigma-channel="0.29466754042235793" sigma-noise="0.09601428636372535" total="0.309916869849281">
         <stand>4.550542487882209e-08 3.425455137356023e-05 0.0 0.0002186732661739424 0.0004220302547126489 0.0006559210836832977 0.0003260664061319724 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.6990708605712134e-05 0.011311597201401395 0.01729432779391109 0.2630039878373983 0.00024802193457924306 0.0003093103424718089</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.69910727317017e-05 0.011312819231834012 0.01729510526781105 0.26301677227685993 0.00024802204376152514 0.0003093107862848745</channel-parameters>
       </budget-entry>
       <budget-entry position="S116" channel="A1" sigma-stand="7.94696295082042e-07" sigma-channel="1.5171600312821744e-06" sigma-noise="2.2322121224306745e-07" total="1.7271781817555817e-06">
         <stand>6.637699843230599e-07 1.1992717201466992e-16 0.0 1.0759395196564159e-16 6.425366625907376e-16 4.3697992006299205e-07 3.9848541980922987e-10 0.0</stand>
@@ -5404,17 +5396,17 @@
         <stand>4.330144214314406e-08 5.979615732686417e-17 0.0 1.8793746150473232e-16 5.641499564827886e-16 3.349968513867702e-06 2.9143698894396198e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.2439678662377174e-06 3.358336708458043e-11 6.422546519344351e-11 1.0792380227859855e-10 2.101827698596847e-06 5.709458149373645e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S116" channel="G1" sigma-stand="0.0005412669335637067" sigma-channel="0.21584282432815907" sigma-noise="0.09542285807146242" total="0.23599563476127342">
+      <budget-entry position="S116" channel="G1" sigma-stand="0.0005412669335637067" sigma-channel="0.21591512220172077" sigma-noise="0.09542285807146242" total="0.2360617605793108">
         <stand>2.015015093872739e-08 8.231113685754932e-05 0.0 0.00019810215012384296 5.477494507714577e-05 8.014927930838729e-05 0.00048736650094882337 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00011260895156427112 0.17593843283953364 0.016702128243792462 0.01632240948630081 0.00035793863465596426 2.8779609201084757e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00011261279326706907 0.17600639107815882 0.016705070715568614 0.016325348499527288 0.0003579392224331299 2.877974580915885e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S116" channel="G2" sigma-stand="0.000826525234877899" sigma-channel="0.3032175985036392" sigma-noise="0.09202779856449517" total="0.3168764915466361">
         <stand>2.0953130023059694e-09 4.5156610471956426e-05 0.0 0.00019376013580572912 0.0004202181357500994 0.0006172168468473977 0.00029329496508339887 0.0</stand>
         <channel-parameters>0.1460228396157273 5.389184018867341e-05 0.01337399165902828 0.26483935412566895 0.017304065240528126 0.00021510419536992936 0.00012392853876392083</channel-parameters>
       </budget-entry>
-      <budget-entry position="S116" channel="G3" sigma-stand="0.001102915207307442" sigma-channel="0.2946530024449996" sigma-noise="0.09601428636372535" total="0.30990377774035427">
+      <budget-entry position="S116" channel="G3" sigma-stand="0.001102915207307442" sigma-channel="0.2946678873074483" sigma-noise="0.09601428636372535" total="0.3099179301333258">
         <stand>4.550542487882209e-08 3.4426806008415486e-05 0.0 0.00021956786005219048 0.000420203330435791 0.0006171868483165779 0.0007807280305299366 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.72784249431887e-05 0.011311597201401395 0.01729432779391109 0.2630039878373983 0.0005938596337149315 9.443141231233281e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.727879090746031e-05 0.011312819231834012 0.01729510526781105 0.26301677227685993 0.0005938598951391889 9.443154780697631e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S117" channel="A1" sigma-stand="2.0806153528906914e-06" sigma-channel="1.5557078247051952e-06" sigma-noise="2.2322121224306745e-07" total="2.6074920502522517e-06">
         <stand>6.054508734191401e-07 1.2391211082037658e-16 0.0 3.4914985958840323e-16 2.526180000349152e-16 1.9905751514649984e-06 2.3006641559387734e-10 0.0</stand>
@@ -5428,17 +5420,17 @@
         <stand>1.9715565002095067e-07 2.6458157749522286e-17 0.0 3.2815703681762435e-16 4.630907413179757e-16 3.055701712191933e-06 1.6826122395639626e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.62306623480411e-07 1.1401593894981476e-11 1.662295697178556e-11 1.29303528767075e-10 1.2134907871264163e-06 7.385896758042341e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S117" channel="G1" sigma-stand="0.00020922026479611413" sigma-channel="0.22841822504272258" sigma-noise="0.09542285807146242" total="0.24754888637865755">
+      <budget-entry position="S117" channel="G1" sigma-stand="0.00020922026479611413" sigma-channel="0.2284861570687285" sigma-noise="0.09542285807146242" total="0.2476115699794364">
         <stand>3.958619186780586e-08 9.862212886764475e-05 0.0 5.841014924760751e-05 1.8359711813027308e-08 0.00017502869087297784 6.950530887572144e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00013492692553695624 0.16047530542868016 0.07617071614044049 0.07437938444152903 5.104707712139048e-08 6.285862457567388e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001349315286270317 0.16053729085689936 0.07618413539930026 0.07439277719428616 5.104716094667057e-08 6.28589229464955e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S117" channel="G2" sigma-stand="0.0011145697091142683" sigma-channel="0.2993583676778653" sigma-noise="0.09202779856449517" total="0.31318651036246714">
         <stand>4.522261522354209e-09 1.1680548631721447e-05 0.0 0.00024654023755056175 0.00042205048183036097 0.0007395348889596324 0.0006755062185539172 0.0</stand>
         <channel-parameters>0.1460228396157273 1.3891394130887698e-05 0.06099254586934783 0.24156170331901533 0.0788692671139137 0.0004954201023127231 9.229394669332496e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S117" channel="G3" sigma-stand="0.001114689736792258" sigma-channel="0.28921395354777" sigma-noise="0.09601428636372535" total="0.30473709430569235">
+      <budget-entry position="S117" channel="G3" sigma-stand="0.001114689736792258" sigma-channel="0.28922902977485493" sigma-noise="0.09601428636372535" total="0.3047514025950474">
         <stand>4.632354858935899e-08 1.1682969060025774e-05 0.0 0.00024653080834148897 0.00042203025471264886 0.000739669345410418 0.0006755730896830165 0.0</stand>
-        <channel-parameters>0.13123217349040003 1.9739497023981225e-05 0.051560067304839814 0.07885135046984412 0.23988859556140812 0.0005138736818690885 0.00022095267802539037</channel-parameters>
+        <channel-parameters>0.1312397649279686 1.9739623143906093e-05 0.05156563751479624 0.07885489526601644 0.239900256377857 0.0005138739080825538 0.0002209529950587123</channel-parameters>
       </budget-entry>
       <budget-entry position="S118" channel="A1" sigma-stand="2.080615352623221e-06" sigma-channel="1.5557078258120461e-06" sigma-noise="2.2322121224306745e-07" total="2.6074920506992073e-06">
         <stand>6.054508734191401e-07 1.49155720894366e-17 0.0 2.1691697734099706e-16 9.033939869190987e-16 1.990575151185348e-06 2.3006711900789387e-10 0.0</stand>
@@ -5452,17 +5444,17 @@
         <stand>1.9715565002095067e-07 6.876165282804097e-17 0.0 1.6636120765354158e-16 5.468059370974421e-16 3.05570171201073e-06 1.6826122395820656e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.623066233146864e-07 1.4972260848188687e-11 9.138475356168078e-11 9.843589859910754e-11 1.2134907871394719e-06 7.385896758191027e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S118" channel="G1" sigma-stand="0.000687545476499067" sigma-channel="0.22841851793520698" sigma-noise="0.09542285807146242" total="0.2475500230196418">
+      <budget-entry position="S118" channel="G1" sigma-stand="0.000687545476499067" sigma-channel="0.2284864498741874" sigma-noise="0.09542285807146242" total="0.24761270633272894">
         <stand>3.958619186780586e-08 7.508016851167172e-05 0.0 0.00018067387605015552 0.0002497032458996326 0.0003670199079943417 0.0004872200484581347 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010268912187434869 0.16047530542868016 0.07617071614044049 0.07437938444152903 0.00035783107493559573 0.00013180439749185436</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.0001026926251578918 0.16053729085689936 0.07618413539930026 0.07439277719428616 0.00035783166253613573 0.00013180502312734415</channel-parameters>
       </budget-entry>
       <budget-entry position="S118" channel="G2" sigma-stand="0.0008923654534540835" sigma-channel="0.29935823514038046" sigma-noise="0.09202779856449517" total="0.31318567172061546">
         <stand>4.522261522354209e-09 6.425129017417372e-05 0.0 0.00014780710884719194 0.0003832789063601824 0.0005629571567447035 0.0005536401831445326 0.0</stand>
         <channel-parameters>0.1460228396157273 7.685140545774649e-05 0.06099254586934783 0.24156170331901533 0.0788692671139137 0.00040604285888747347 6.34262309734844e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S118" channel="G3" sigma-stand="0.0007342606108319418" sigma-channel="0.2892136342210461" sigma-noise="0.09601428636372535" total="0.3047356371413182">
+      <budget-entry position="S118" channel="G3" sigma-stand="0.0007342606108319418" sigma-channel="0.2892287104647639" sigma-noise="0.09601428636372535" total="0.3047499454990768">
         <stand>4.632354858935899e-08 1.5337179497443943e-05 0.0 0.0002655087260613342 0.00038327387659558155 0.0005631125120162674 6.64376708946052e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 2.584311243210153e-05 0.051560067304839814 0.07885135046984412 0.23988859556140812 5.0535717124902846e-05 0.0003540434758650967</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.5843277549348152e-05 0.05156563751479624 0.07885489526601644 0.239900256377857 5.053573937134218e-05 0.00035404398386337154</channel-parameters>
       </budget-entry>
       <budget-entry position="S119" channel="A1" sigma-stand="2.0806153523555453e-06" sigma-channel="1.555707826424952e-06" sigma-noise="2.2322121224306745e-07" total="2.607492050851297e-06">
         <stand>6.054508734191401e-07 4.6443938763463645e-17 0.0 5.355838325314811e-16 2.526180000349151e-16 1.9905751509056962e-06 2.3006597804666638e-10 0.0</stand>
@@ -5476,17 +5468,17 @@
         <stand>1.9715565002095067e-07 7.665488117006489e-17 0.0 2.0735420479596048e-16 4.630907413179757e-16 3.0557017118295254e-06 1.6826122403660594e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.623066233009486e-07 5.909979855583786e-11 8.620914652491323e-11 6.757407785347609e-11 1.213490787704884e-06 7.385896756980954e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S119" channel="G1" sigma-stand="0.0009596058925466777" sigma-channel="0.22841842072164253" sigma-noise="0.09542285807146242" total="0.24755083843720824">
+      <budget-entry position="S119" channel="G1" sigma-stand="0.0009596058925466777" sigma-channel="0.22848635268962542" sigma-noise="0.09542285807146242" total="0.2476135215439645">
         <stand>3.958619186780586e-08 5.1534746002948887e-05 0.0 0.00030295558333060565 1.8359711813057887e-08 0.0009090685068616614 3.7705355203175976e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.044657722165743e-05 0.16047530542868016 0.07617071614044049 0.07437938444152903 2.769210303615052e-08 0.0003264767448823603</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.04489805369273e-05 0.16053729085689936 0.07618413539930026 0.07439277719428616 2.7692148509827452e-08 0.00032647829456842597</channel-parameters>
       </budget-entry>
       <budget-entry position="S119" channel="G2" sigma-stand="0.000592252930511233" sigma-channel="0.29935797839467604" sigma-noise="0.09202779856449517" total="0.31318471498575456">
         <stand>4.522261522354209e-09 6.0595646828701235e-05 0.0 0.00012882174940727592 0.00042205048183036097 0.0003863794245297747 5.550665933519299e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 7.248270694230923e-05 0.06099254586934783 0.24156170331901533 0.0788692671139137 4.070889962456188e-05 0.00011904224149665474</channel-parameters>
       </budget-entry>
-      <budget-entry position="S119" channel="G3" sigma-stand="0.0005923446167549311" sigma-channel="0.2892135730353891" sigma-noise="0.09601428636372535" total="0.3047352701706463">
+      <budget-entry position="S119" channel="G3" sigma-stand="0.0005923446167549311" sigma-channel="0.2892286492822865" sigma-noise="0.09601428636372535" total="0.30474957854562545">
         <stand>4.632354858935899e-08 6.059227792073007e-05 0.0 0.00012882625274538844 0.00042203025471264886 0.0003865556786221165 5.54047538105259e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00010098160501772918 0.051560067304839814 0.07885135046984412 0.23988859556140812 4.214354489315755e-05 0.00028496262265565483</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001009822502110906 0.05156563751479624 0.07885489526601644 0.239900256377857 4.214356344526026e-05 0.00028496303153346383</channel-parameters>
       </budget-entry>
       <budget-entry position="S120" channel="A1" sigma-stand="2.0806153526230167e-06" sigma-channel="1.555707825604696e-06" sigma-noise="2.2322121224306745e-07" total="2.6074920505753333e-06">
         <stand>6.054508734191401e-07 6.255259996747633e-17 0.0 3.048300439791898e-17 9.033939869190987e-16 1.990575151185348e-06 2.3006527463264987e-10 0.0</stand>
@@ -5500,17 +5492,17 @@
         <stand>1.9715565002095067e-07 1.856492940749836e-17 0.0 2.8716403967520543e-16 5.468059370974422e-16 3.05570171201073e-06 1.6826122403479568e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.62306623466673e-07 6.267046550904507e-11 2.1798564008553102e-11 9.844170802144355e-11 1.2134907876918286e-06 7.385896756832268e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S120" channel="G1" sigma-stand="0.0006876258006945955" sigma-channel="0.22841851806181995" sigma-noise="0.09542285807146242" total="0.24755002335957516">
+      <budget-entry position="S120" channel="G1" sigma-stand="0.0006876258006945955" sigma-channel="0.22848645000076304" sigma-noise="0.09542285807146242" total="0.24761270667257654">
         <stand>3.958619186780586e-08 7.507670635892191e-05 0.0 0.00018069185652805757 0.0002497032458996326 0.00036701990799434194 0.0004873272591222139 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010268438088426499 0.16047530542868016 0.07617071614044049 0.07437938444152903 0.00035790981411575333 0.00013181372281483218</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010268788400606719 0.16053729085689936 0.07618413539930026 0.07439277719428616 0.0003579104018455923 0.00013181434849458644</channel-parameters>
       </budget-entry>
       <budget-entry position="S120" channel="G2" sigma-stand="0.0007341430982074651" sigma-channel="0.2993579842361464" sigma-noise="0.09202779856449517" total="0.31318502103492246">
         <stand>4.522261522354209e-09 1.5336191977193945e-05 0.0 0.0002655255969904777 0.0003832789063601824 0.0005629571567447035 6.635937607419161e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 1.8260092646324936e-05 0.06099254586934783 0.24156170331901533 0.0788692671139137 4.866834380068762e-05 0.0001479099572164953</channel-parameters>
       </budget-entry>
-      <budget-entry position="S120" channel="G3" sigma-stand="0.000892516611176435" sigma-channel="0.28921377835067263" sigma-noise="0.09601428636372535" total="0.3047361963398977">
+      <budget-entry position="S120" channel="G3" sigma-stand="0.000892516611176435" sigma-channel="0.28922885458687486" sigma-noise="0.09601428636372535" total="0.3047505046713988">
         <stand>4.632354858935899e-08 6.424648835814824e-05 0.0 0.00014780417046523372 0.0003832738765955815 0.0005631125120162673 0.0005537306649778853 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001070852204258495 0.051560067304839814 0.07885135046984412 0.23988859556140812 0.00042119441985102814 0.00015187182481594838</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010708590461653268 0.05156563751479624 0.07885489526601644 0.239900256377857 0.00042119460526595135 0.0001518720427288045</channel-parameters>
       </budget-entry>
       <budget-entry position="S121" channel="A1" sigma-stand="4.6910294004520975e-06" sigma-channel="2.0738529252966906e-06" sigma-noise="2.2322121224306745e-07" total="5.133853377460528e-06">
         <stand>1.126638707766254e-07 1.583537728700045e-16 0.0 1.9979978908783643e-17 2.526180000349151e-16 4.689676276915771e-06 3.2536291441506317e-10 0.0</stand>
@@ -5524,17 +5516,17 @@
         <stand>4.6452743087133934e-07 7.649343927018094e-17 0.0 2.0809801847758104e-16 4.630907413179757e-16 5.684798080413515e-07 2.379573049646035e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.491186554219181e-07 4.963395353791179e-11 7.239234596085084e-11 9.10330794424104e-11 1.7161351291418586e-06 3.2386306942575884e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S121" channel="G1" sigma-stand="0.000807247899305575" sigma-channel="0.28084499601316426" sigma-noise="0.09542285807146242" total="0.29661437132635976">
+      <budget-entry position="S121" channel="G1" sigma-stand="0.000807247899305575" sigma-channel="0.2808987460717781" sigma-noise="0.09542285807146242" total="0.2966652642902345">
         <stand>3.7547547788416505e-08 6.943590634999229e-05 0.0 0.00025439431381111985 1.835971181308698e-08 0.0007629622201081331 8.879166430947004e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.520589387739328e-05 0.029872468242683706 0.17941655790331237 0.17522241049127957 6.521163647868306e-08 0.0002740051161474641</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.520914186739594e-05 0.029884006826337062 0.17944816633968041 0.17525396104038451 6.52117435638288e-08 0.0002740064167666263</channel-parameters>
       </budget-entry>
       <budget-entry position="S121" channel="G2" sigma-stand="0.0010123998554580332" sigma-channel="0.28018517891833666" sigma-noise="0.09202779856449517" total="0.2949133349775743">
         <stand>1.2784172281523739e-08 5.088022208254691e-05 0.0 0.00017358377125005245 0.00042205048183036097 0.000520742346356634 0.0007368406503615279 0.0</stand>
         <channel-parameters>0.1460228396157273 6.0865585247937726e-05 0.1436651184207073 0.044968968178970795 0.18579261104287464 0.0005404031234112829 1.9694125971550704e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S121" channel="G3" sigma-stand="0.0010122763212792167" sigma-channel="0.26166312320931334" sigma-noise="0.09601428636372535" total="0.2787245197985609">
+      <budget-entry position="S121" channel="G3" sigma-stand="0.0010122763212792167" sigma-channel="0.2616793190215882" sigma-noise="0.09601428636372535" total="0.27873972428214855">
         <stand>1.580493642214058e-09 5.0880580555301025e-05 0.0 0.00017357110137116203 0.00042203025471264886 0.0005203740029148219 0.000736945690745814 0.0</stand>
-        <channel-parameters>0.13123217349040003 8.481048736583986e-05 0.12145872897672014 0.18573918744208126 0.04465550876836364 0.0005605566610398844 4.7036182763346905e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.481102923842564e-05 0.12147185057754041 0.18574753742666328 0.044657679441337736 0.0005605569078037668 4.7036250253080026e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S122" channel="A1" sigma-stand="4.691029398852068e-06" sigma-channel="2.0738529259605396e-06" sigma-noise="2.2322121224306745e-07" total="5.133853376266677e-06">
         <stand>1.126638707766254e-07 6.332455078066413e-17 0.0 5.135084137590239e-16 2.5261800003491505e-16 4.689676275315305e-06 3.253625571592614e-10 0.0</stand>
@@ -5548,17 +5540,17 @@
         <stand>4.6452743087133934e-07 8.281179231752429e-17 0.0 1.7528403955902288e-16 4.630907413179757e-16 5.684798068912053e-07 2.3795730503009435e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.491186554109214e-07 6.2749964782098e-11 9.153261237474879e-11 5.439708052123711e-11 1.7161351296141758e-06 3.2386306942718635e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S122" channel="G1" sigma-stand="0.0010178225743855984" sigma-channel="0.2808450656575843" sigma-noise="0.09542285807146242" total="0.2966150851010991">
+      <budget-entry position="S122" channel="G1" sigma-stand="0.0010178225743855984" sigma-channel="0.280898815702921" sigma-noise="0.09542285807146242" total="0.2966659779425726">
         <stand>3.7547547788416505e-08 4.148421332152225e-05 0.0 0.0003216625227208973 1.8359711813159012e-08 0.0009647668468374659 6.282711086208123e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 5.668549435595601e-05 0.029872468242683706 0.17941655790331237 0.17522241049127957 4.614237999035898e-08 0.00034647987154849246</channel-parameters>
+        <channel-parameters>0.1228632258789469 5.6687428205967444e-05 0.029884006826337062 0.17944816633968041 0.17525396104038451 4.614245576155186e-08 0.00034648151618333207</channel-parameters>
       </budget-entry>
       <budget-entry position="S122" channel="G2" sigma-stand="0.0005562314010053515" sigma-channel="0.2801847023649466" sigma-noise="0.09202779856449517" total="0.29491166904911115">
         <stand>1.2784172281523739e-08 6.433702741681015e-05 0.0 0.00010369667832552492 0.00042205048183036097 0.0003110990023700983 0.00013997113495093188 0.0</stand>
         <channel-parameters>0.1460228396157273 7.694722120926136e-05 0.1436651184207073 0.044968968178970795 0.18579261104287464 0.00010265562639329533 0.00011235121170909819</channel-parameters>
       </budget-entry>
-      <budget-entry position="S122" channel="G3" sigma-stand="0.0005564450123625866" sigma-channel="0.26166268673522325" sigma-noise="0.09601428636372535" total="0.2787228272791499">
+      <budget-entry position="S122" channel="G3" sigma-stand="0.0005564450123625866" sigma-channel="0.26167888257449273" sigma-noise="0.09601428636372535" total="0.278738031855042">
         <stand>1.580493642214058e-09 6.433382469807159e-05 0.0 0.00010370250327617151 0.00042203025471264886 0.000311446811027179 0.00014010478079941406 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001072813958275416 0.12145872897672014 0.18573918744208126 0.04465550876836364 0.00010657049645159426 0.0002689688944031058</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010728208127163196 0.12147185057754041 0.18574753742666328 0.044657679441337736 0.00010657054336522722 0.0002689692803323593</channel-parameters>
       </budget-entry>
       <budget-entry position="S123" channel="A1" sigma-stand="1.0384522110503793e-06" sigma-channel="1.5216000738874198e-06" sigma-noise="2.2322121224306745e-07" total="1.8556609305271497e-06">
         <stand>6.56997060850077e-07 1.4525101903941288e-16 0.0 2.2387236825208184e-16 2.526180000349152e-16 8.042000688937769e-07 3.253629144147267e-10 0.0</stand>
@@ -5572,17 +5564,17 @@
         <stand>7.964079833587759e-08 4.958085337086729e-17 0.0 2.9276594680533605e-16 4.630907413179757e-16 3.315818902240513e-06 2.3795730496460346e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0999585383107235e-06 2.861760096662785e-11 4.173544096779618e-11 1.1928920957924647e-10 1.7161351291418586e-06 6.778654505456499e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S123" channel="G1" sigma-stand="0.0004723703096968925" sigma-channel="0.21740286186518315" sigma-noise="0.09542285807146242" total="0.23742314403488102">
+      <budget-entry position="S123" channel="G1" sigma-stand="0.0004723703096968925" sigma-channel="0.21747459196004398" sigma-noise="0.09542285807146242" total="0.2374888273675702">
         <stand>3.092180640620757e-08 9.098547941986395e-05 0.0 0.00014665984940866785 1.8359711813027308e-08 0.0004397115320435726 8.879166430936586e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00012447746370087445 0.1741405649958969 0.030783206266011637 0.030052501638906378 6.521163647860655e-08 0.00015791503853159245</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00012448171030306673 0.17420782878743643 0.030788629450069084 0.03005791289267253 6.521174356375229e-08 0.00015791578810637414</channel-parameters>
       </budget-entry>
       <budget-entry position="S123" channel="G2" sigma-stand="0.0011131665458519353" sigma-channel="0.30275334047269065" sigma-noise="0.09202779856449517" total="0.3164331525231815">
         <stand>1.256280996943732e-09 2.9331648312296033e-05 0.0 0.0002274517942336258 0.00042205048183036097 0.0006822641286709273 0.0007368406503615279 0.0</stand>
         <channel-parameters>0.1460228396157273 3.4982819890227736e-05 0.024649177459755138 0.26213247625347985 0.03186849352082726 0.0005404031234112829 6.544530816152637e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S123" channel="G3" sigma-stand="0.0011132543363858815" sigma-channel="0.29400037835184184" sigma-noise="0.09601428636372535" total="0.30928337328763583">
+      <budget-entry position="S123" channel="G3" sigma-stand="0.0011132543363858815" sigma-channel="0.2940152857139514" sigma-noise="0.09601428636372535" total="0.3092975440487839">
         <stand>4.753417445155869e-08 2.9333295958166315e-05 0.0 0.00022744047160725092 0.00042203025471264886 0.000682310133182943 0.000736945690745814 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.922213962373346e-05 0.020834141198018644 0.031864259656678544 0.2603163564488377 0.0005605566610398844 0.00015667704651310102</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.922245411465202e-05 0.020836391981363216 0.03186569212809459 0.2603290102444218 0.0005605569078037668 0.0001566772713207158</channel-parameters>
       </budget-entry>
       <budget-entry position="S124" channel="A1" sigma-stand="1.0384522102697467e-06" sigma-channel="1.5216000746212347e-06" sigma-noise="2.2322121224306745e-07" total="1.8556609306920092e-06">
         <stand>6.56997060850077e-07 5.651537967299405e-18 0.0 5.598308036459848e-16 2.526180000349151e-16 8.042000678859016e-07 3.25362557158925e-10 0.0</stand>
@@ -5596,17 +5588,17 @@
         <stand>7.964079833587759e-08 5.886261730880953e-17 0.0 2.704285651307166e-16 4.630907413179757e-16 3.3158189021735014e-06 2.3795730503009435e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0999585381219838e-06 4.7885235944245835e-11 6.985280529232096e-11 9.435007333599235e-11 1.7161351296141758e-06 6.778654504361496e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S124" channel="G1" sigma-stand="0.0007798506346096729" sigma-channel="0.21740295214572458" sigma-noise="0.09542285807146242" total="0.23742403755983718">
+      <budget-entry position="S124" channel="G1" sigma-stand="0.0007798506346096729" sigma-channel="0.21747468221088045" sigma-noise="0.09542285807146242" total="0.23748972064546753">
         <stand>3.092180640620757e-08 7.195799003254016e-05 0.0 0.00024547794819965895 1.8359711813039663e-08 0.0007367018607814079 6.282711086206144e-08 0.0</stand>
-        <channel-parameters>0.1228343148127054 9.842166979986822e-05 0.1741405649958969 0.030783206266011637 0.030052501638906378 4.614237999034444e-08 0.00026457414784081837</channel-parameters>
+        <channel-parameters>0.1228632258789469 9.842502749744907e-05 0.17420782878743643 0.030788629450069084 0.03005791289267253 4.6142455761537326e-08 0.00026457540369403504</channel-parameters>
       </budget-entry>
       <budget-entry position="S124" channel="G2" sigma-stand="0.0007235957379610376" sigma-channel="0.3027528994599543" sigma-noise="0.09202779856449517" total="0.3164315999245785">
         <stand>1.256280996943732e-09 4.9099915380561585e-05 0.0 0.00017987772000570962 0.0004220504818303609 0.0005395419059871789 0.00013997113495093188 0.0</stand>
         <channel-parameters>0.1460228396157273 5.8747290923993987e-05 0.024649177459755138 0.26213247625347985 0.03186849352082726 0.00010265562639329533 0.0001285186222338252</channel-parameters>
       </budget-entry>
-      <budget-entry position="S124" channel="G3" sigma-stand="0.0007236723446926915" sigma-channel="0.2939999897122161" sigma-noise="0.09601428636372535" total="0.3092818469266845">
+      <budget-entry position="S124" channel="G3" sigma-stand="0.0007236723446926915" sigma-channel="0.29401489709401196" sigma-noise="0.09601428636372535" total="0.3092960177577467">
         <stand>4.753417445155869e-08 4.909633157790005e-05 0.0 0.00017987898732057297 0.0004220302547126489 0.0005396256803229093 0.00014010478079941406 0.0</stand>
-        <channel-parameters>0.13123217349040003 8.177860356841098e-05 0.020834141198018644 0.031864259656678544 0.2603163564488377 0.00010657049645159426 0.0003076183227290675</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.177912606963405e-05 0.020836391981363216 0.03186569212809459 0.2603290102444218 0.00010657054336522722 0.00030761876411434337</channel-parameters>
       </budget-entry>
       <budget-entry position="S125" channel="A1" sigma-stand="3.3753127330337577e-06" sigma-channel="2.6329588269123294e-06" sigma-noise="2.2322121224306745e-07" total="4.286611241947493e-06">
         <stand>2.722121764747829e-07 4.813512489837613e-17 0.0 9.399970482874896e-17 9.221876220053548e-16 1.942412741453838e-06 2.7469381716006027e-06 0.0</stand>
@@ -5620,17 +5612,17 @@
         <stand>6.12805800859001e-08 8.968620798976866e-17 0.0 1.9923812822560895e-16 3.8294570845029244e-16 4.321722405441878e-06 1.3736695476411479e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.2650278658720976e-06 5.726841913556123e-11 1.1412946430144828e-10 1.4122993854593239e-11 9.906829995784527e-07 8.074789504569782e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S125" channel="G1" sigma-stand="0.0011674936808012768" sigma-channel="0.27016815344659045" sigma-noise="0.09542285807146242" total="0.28652699003891696">
+      <budget-entry position="S125" channel="G1" sigma-stand="0.0011674936808012768" sigma-channel="0.2702238525459623" sigma-noise="0.09542285807146242" total="0.28657950968065243">
         <stand>2.62859754095027e-08 1.0777808748827838e-05 0.0 0.00020052505197654165 0.00048727365379017427 0.0006012740489649906 0.0008507343538094366 0.0</stand>
-        <channel-parameters>0.1228343148127054 1.4647249154869554e-05 0.07213789182316606 0.023626165599308482 0.2283420616864799 0.0006248084192586912 5.8036901768815725e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.4647748852071943e-05 0.0721657559116845 0.023630327902725144 0.22838317696054655 0.0006248094452673033 5.803717725238194e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S125" channel="G2" sigma-stand="0.0006952575091306871" sigma-channel="0.2622377752765245" sigma-noise="0.09202779856449517" total="0.27791770341885785">
         <stand>6.970650025302153e-09 8.024851623594624e-05 0.0 0.0001538608557182714 0.00024364040353517047 0.00046153210256284863 0.0004253204541786385 0.0</stand>
         <channel-parameters>0.1460228396157273 9.596701721424216e-05 0.18724090272643734 0.1085774964001029 0.02444675060804016 0.0003119324399055201 5.0866568820295604e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S125" channel="G3" sigma-stand="0.0009245116619983209" sigma-channel="0.296125198898415" sigma-noise="0.09601428636372535" total="0.3113032787016135">
+      <budget-entry position="S125" channel="G3" sigma-stand="0.0009245116619983209" sigma-channel="0.296139459083182" sigma-noise="0.09601428636372535" total="0.3113168436397688">
         <stand>4.4269719325129803e-08 5.8697257442466146e-05 0.0 0.0002471604774410349 0.00024364649704164006 0.0007414468488482965 0.00042553624567504407 0.0</stand>
-        <channel-parameters>0.13123217349040003 9.826499603892357e-05 0.01600158658794938 0.24204347514796307 0.10782850979560939 0.0003236835224392763 0.00023125052030989045</channel-parameters>
+        <channel-parameters>0.1312397649279686 9.826562387528143e-05 0.016003315293934263 0.2420543563158711 0.10783375126387401 0.00032368366492871263 0.0002312508521190421</channel-parameters>
       </budget-entry>
       <budget-entry position="S126" channel="A1" sigma-stand="3.37531273371903e-06" sigma-channel="2.6329588271252053e-06" sigma-noise="2.2322121224306745e-07" total="4.2866112426178365e-06">
         <stand>2.722121764747829e-07 4.238732690892759e-17 0.0 1.2385054105785131e-16 9.221876220053548e-16 1.9424127408002868e-06 2.746938172904773e-06 0.0</stand>
@@ -5644,17 +5636,17 @@
         <stand>6.12805800859001e-08 8.531790137668417e-17 0.0 2.2192466062376668e-16 3.8294570845029244e-16 4.3217224041783885e-06 1.3736695470995806e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.2650278658797002e-06 4.24427032589802e-11 9.946102926735296e-11 7.437261359671848e-11 9.906829991878774e-07 8.074789503068631e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S126" channel="G1" sigma-stand="0.0005302915144108939" sigma-channel="0.2701676342947626" sigma-noise="0.09542285807146242" total="0.28652461268108415">
+      <budget-entry position="S126" channel="G1" sigma-stand="0.0005302915144108939" sigma-channel="0.27022333350116956" sigma-noise="0.09542285807146242" total="0.2865771327585316">
         <stand>2.62859754095027e-08 5.6721675779236296e-05 0.0 3.808160277611786e-05 0.00048727365379017427 0.00011394370136371941 0.0001616253440322801 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.756169393480335e-05 0.07213789182316606 0.023626165599308482 0.2283420616864799 0.00011870318303799396 0.0003055254666546496</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.756433998533897e-05 0.0721657559116845 0.023630327902725144 0.22838317696054655 0.00011870337796252494 0.00030552691689135345</channel-parameters>
       </budget-entry>
       <budget-entry position="S126" channel="G2" sigma-stand="0.0007081607299007028" sigma-channel="0.26223760888010134" sigma-noise="0.09202779856449517" total="0.27791757898952646">
         <stand>6.970650025302153e-09 6.991585242271126e-05 0.0 0.00020752291132034064 0.00024364040353517047 0.0006226191985529877 8.07608911571466e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 8.361890532381446e-05 0.18724090272643734 0.1085774964001029 0.02444675060804016 5.923049686439966e-05 0.00010643177278251915</channel-parameters>
       </budget-entry>
-      <budget-entry position="S126" channel="G3" sigma-stand="0.0009341060088432803" sigma-channel="0.29612510548241605" sigma-noise="0.09601428636372535" total="0.3113032184815044">
+      <budget-entry position="S126" channel="G3" sigma-stand="0.0009341060088432803" sigma-channel="0.2961393656716788" sigma-noise="0.09601428636372535" total="0.31131678342228114">
         <stand>4.4269719325129803e-08 4.351832960933942e-05 0.0 0.0002836899029561623 0.00024364649704164 0.0008510351253936791 8.096806513406058e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 7.246535536367926e-05 0.01600158658794938 0.24204347514796307 0.10782850979560939 6.15882402358246e-05 0.00032176675158056685</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.246581836054096e-05 0.016003315293934263 0.2420543563158711 0.10783375126387401 6.158826734771946e-05 0.0003217672132666756</channel-parameters>
       </budget-entry>
       <budget-entry position="S127" channel="A1" sigma-stand="3.3756799018494465e-06" sigma-channel="2.6330034882650586e-06" sigma-noise="2.2322121224306745e-07" total="4.286927790220116e-06">
         <stand>2.7212101359866865e-07 3.503237106778451e-17 0.0 1.498526423321165e-16 9.221876220053548e-16 1.943063466568156e-06 2.7469381716006027e-06 0.0</stand>
@@ -5668,17 +5660,17 @@
         <stand>6.054488092931171e-07 6.2773622090455e-17 0.0 3.0162583705730816e-16 3.829457084502925e-16 4.374236951600119e-07 1.3736695476411474e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.84049327860544e-07 7.828477170684518e-11 8.347255930839363e-11 1.4133136282242822e-11 9.906829995784525e-07 1.942495695144305e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S127" channel="G1" sigma-stand="0.0011675590411472504" sigma-channel="0.274769154289884" sigma-noise="0.09542285807146242" total="0.29086934040187035">
+      <budget-entry position="S127" channel="G1" sigma-stand="0.0011675590411472504" sigma-channel="0.2748247974762863" sigma-noise="0.09542285807146242" total="0.2909219042020088">
         <stand>4.218337878512137e-08 1.0771764321043819e-05 0.0 0.00020052911124324602 0.00048727365379017427 0.0006013997031867149 0.0008507343538094366 0.0</stand>
-        <channel-parameters>0.1228343148127054 1.4624320668611625e-05 0.07213020493004708 0.2338259297686325 0.02306714955629401 0.0006248084192586912 5.805317584705593e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 1.4624819583598846e-05 0.07215806604941484 0.23386712369247464 0.023071303027489543 0.0006248094452673033 5.805345140787025e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S127" channel="G2" sigma-stand="0.0009244368017568939" sigma-channel="0.30346026618323074" sigma-noise="0.09202779856449517" total="0.3171089772365724">
         <stand>7.069803253165317e-09 5.8699942465695365e-05 0.0 0.00024717470976540684 0.00024364040353517052 0.0007414743724647126 0.00042532045417863863 0.0</stand>
         <channel-parameters>0.1460228396157273 7.008425185653217e-05 0.01892660684597492 0.10858601167440615 0.24210785517174205 0.00031193243990552017 9.661775101027129e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S127" channel="G3" sigma-stand="0.0006951934214316128" sigma-channel="0.23346152561443478" sigma-noise="0.09601428636372535" total="0.2524351608275837">
+      <budget-entry position="S127" channel="G3" sigma-stand="0.0006951934214316128" sigma-channel="0.233479924112078" sigma-noise="0.09601428636372535" total="0.2524521765467875">
         <stand>4.844948768642944e-09 8.024454203960085e-05 0.0 0.00015385109553737807 0.00024364649704164 0.0004612372872494683 0.00042553624567504396 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013385334378103 0.1582944567626882 0.024440028049203266 0.10783233788486467 0.00032368352243927626 0.00012160965656013634</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001338541989990551 0.15831155785283793 0.024441126761113256 0.10783757953921003 0.0003236836649287125 0.00012160983105140634</channel-parameters>
       </budget-entry>
       <budget-entry position="S128" channel="A1" sigma-stand="3.3756799029457964e-06" sigma-channel="2.6330034884362486e-06" sigma-noise="2.2322121224306745e-07" total="4.286927791188564e-06">
         <stand>2.7212101359866865e-07 2.6588761839035938e-17 0.0 1.7017293094481213e-16 9.221876220053548e-16 1.9430634666291167e-06 2.746938172904773e-06 0.0</stand>
@@ -5692,17 +5684,17 @@
         <stand>6.054488092931171e-07 5.635650824964964e-17 0.0 3.1706918619546047e-16 3.829457084502926e-16 4.3742369511368185e-07 1.3736695470995804e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.840493276532047e-07 6.819249746736365e-11 6.192438839971679e-11 7.437454026051098e-11 9.906829991878771e-07 1.9424956955647286e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S128" channel="G1" sigma-stand="0.000530331113187811" sigma-channel="0.27476864382788924" sigma-noise="0.09542285807146242" total="0.29086699834225527">
+      <budget-entry position="S128" channel="G1" sigma-stand="0.000530331113187811" sigma-channel="0.2748242871176695" sigma-noise="0.09542285807146242" total="0.290919562565585">
         <stand>4.218337878512137e-08 5.672052757482609e-05 0.0 3.810297174512056e-05 0.00048727365379017427 0.00011412128469233835 0.0001616253440322801 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.754547022102088e-05 0.07213020493004708 0.2338259297686325 0.02306714955629401 0.00011870318303799396 0.00030552855273466116</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.754811571807753e-05 0.07215806604941484 0.23386712369247464 0.023071303027489543 0.00011870337796252494 0.0003055300029860137</channel-parameters>
       </budget-entry>
       <budget-entry position="S128" channel="G2" sigma-stand="0.0009341154574413801" sigma-channel="0.30346012241655557" sigma-noise="0.09202779856449517" total="0.3171088680207257">
         <stand>7.069803253165317e-09 4.352109037466045e-05 0.0 0.00028370395300052534 0.00024364040353517058 0.0008510621021700683 8.076089115714663e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 5.207560680944086e-05 0.01892660684597492 0.10858601167440615 0.24210785517174205 5.923049686439967e-05 0.00013443806116040426</channel-parameters>
       </budget-entry>
-      <budget-entry position="S128" channel="G3" sigma-stand="0.0007083917287859564" sigma-channel="0.23346140748839517" sigma-noise="0.09601428636372535" total="0.2524350882726871">
+      <budget-entry position="S128" channel="G3" sigma-stand="0.0007083917287859564" sigma-channel="0.23347980599534637" sigma-noise="0.09601428636372535" total="0.2524521039967808">
         <stand>4.844948768642944e-09 6.991182666663223e-05 0.0 0.00020751341891176093 0.00024364649704164 0.000622856256097949 8.096806513406055e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00011659464403227335 0.1582944567626882 0.024440028049203266 0.10783233788486467 6.158824023582458e-05 0.0002548204655516065</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00011659538898072505 0.15831155785283793 0.024441126761113256 0.10783757953921003 6.158826734771946e-05 0.00025482083118002704</channel-parameters>
       </budget-entry>
       <budget-entry position="S129" channel="A1" sigma-stand="3.9043538547225716e-06" sigma-channel="2.9924916264009994e-06" sigma-noise="2.2322121224306745e-07" total="4.924308364284508e-06">
         <stand>3.84784884375294e-07 9.530675943591822e-17 0.0 3.7949660278802226e-16 4.73457220171811e-16 2.747446575452545e-06 2.747263534988476e-06 0.0</stand>
@@ -5716,17 +5708,17 @@
         <stand>1.409213784217778e-07 4.228674082489971e-17 0.0 4.10133526351406e-16 5.667109621915759e-17 2.7466139583623752e-06 3.7532425973438536e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.3583157204610365e-06 4.87317230533847e-11 4.651705571902447e-11 1.051718477043632e-10 2.7068181287611817e-06 1.2961349992923053e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S129" channel="G1" sigma-stand="0.0006406064683607796" sigma-channel="0.26033074365807574" sigma-noise="0.09542285807146242" total="0.27726887368173964">
+      <budget-entry position="S129" channel="G1" sigma-stand="0.0006406064683607796" sigma-channel="0.2603890218335936" sigma-noise="0.09542285807146242" total="0.2773235924162051">
         <stand>4.6358309967048665e-09 8.021094346967976e-05 0.0 5.3882199646842464e-05 0.0003445674871653019 0.00016130100933464255 0.0005062556583084443 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010992209773047475 0.1020026731727308 0.05440937186532012 0.19828956004757356 0.0003718114781565771 4.6544550278291345e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010992584777009897 0.10204207287575193 0.05441895735279423 0.19832526406787407 0.0003718120887145768 4.654477121115143e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S129" channel="G2" sigma-stand="0.0010542923557124593" sigma-channel="0.27296394722330913" sigma-noise="0.09202779856449517" total="0.28806170124597974">
         <stand>5.714369028358422e-09 3.2710606369571454e-05 0.0 0.00032562639591555005 0.00012615497619455202 0.000976808320498492 0.00018536521998833722 0.0</stand>
         <channel-parameters>0.1460228396157273 3.915756320734786e-05 0.16259172526668228 0.153554979853377 0.056315244128867424 0.00013594790651732914 0.0001381842241118069</channel-parameters>
       </budget-entry>
-      <budget-entry position="S129" channel="G3" sigma-stand="0.0009289073118159617" sigma-channel="0.2932693278446277" sigma-noise="0.09601428636372535" total="0.3085879205496695">
+      <budget-entry position="S129" channel="G3" sigma-stand="0.0009289073118159617" sigma-channel="0.2932838504723236" sigma-noise="0.09601428636372535" total="0.30860172229364125">
         <stand>3.2644551264288873e-09 4.995648254592972e-05 0.0 0.0001266660006101298 0.0004707045452436916 0.00037975010232864386 0.0006917773911771665 0.0</stand>
-        <channel-parameters>0.13123217349040003 8.361187367823684e-05 0.03683572778596804 0.21017921549128452 0.15248784665322831 0.0005261994600832899 0.00012072951513937491</channel-parameters>
+        <channel-parameters>0.1312397649279686 8.361240789261997e-05 0.03683970727529749 0.2101886641877765 0.15249525898054778 0.0005261996917227132 0.00012072968836777649</channel-parameters>
       </budget-entry>
       <budget-entry position="S130" channel="A1" sigma-stand="3.904353853553447e-06" sigma-channel="2.9924916273464707e-06" sigma-noise="2.2322121224306745e-07" total="4.924308363932101e-06">
         <stand>3.84784884375294e-07 1.34815173443499e-16 0.0 1.743120784924809e-16 4.73457220171811e-16 2.7474465737911195e-06 2.747263534988476e-06 0.0</stand>
@@ -5740,17 +5732,17 @@
         <stand>1.409213784217778e-07 1.234356046036109e-16 0.0 1.1308119176649783e-17 5.667109621915763e-17 2.746613957165899e-06 3.7532425973438536e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.3583157203198014e-06 1.4638372199185687e-11 1.3895607352525204e-10 1.9971827759563888e-11 2.7068181287611817e-06 1.2961349985281148e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S130" channel="G1" sigma-stand="0.001085735828462856" sigma-channel="0.2603308939858693" sigma-noise="0.09542285807146242" total="0.2772704005628758">
+      <budget-entry position="S130" channel="G1" sigma-stand="0.001085735828462856" sigma-channel="0.26038917212785545" sigma-noise="0.09542285807146242" total="0.2773251189961804">
         <stand>4.6358309967048665e-09 1.5233041454660191e-05 0.0 0.0002835765480547455 0.00034456748716530196 0.0008503840545583518 0.0005062556583084443 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.0942895663435478e-05 0.1020026731727308 0.05440937186532012 0.19828956004757356 0.0003718114781565771 0.0003034478093925309</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.094361013932527e-05 0.10204207287575193 0.05441895735279423 0.19832526406787407 0.0003718120887145768 0.00030344924976722596</channel-parameters>
       </budget-entry>
       <budget-entry position="S130" channel="G2" sigma-stand="0.0002474047777441356" sigma-channel="0.2729639344295651" sigma-noise="0.09202779856449517" total="0.2880598660296489">
         <stand>5.714369028358422e-09 9.768549522082051e-05 0.0 1.1816703104854183e-05 0.00012615497619455207 3.537924206640419e-05 0.00018536521998833728 0.0</stand>
         <channel-parameters>0.1460228396157273 0.00011680619400627599 0.16259172526668228 0.153554979853377 0.056315244128867424 0.00013594790651732917 2.1450232132113152e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S130" channel="G3" sigma-stand="0.0010696800917894727" sigma-channel="0.2932693669277986" sigma-noise="0.09601428636372535" total="0.3085884135538241">
+      <budget-entry position="S130" channel="G3" sigma-stand="0.0010696800917894727" sigma-channel="0.2932838895535637" sigma-noise="0.09601428636372535" total="0.3086022152757513">
         <stand>3.2644551264288873e-09 1.5014519093069255e-05 0.0 0.00021075691041193528 0.0004707045452436916 0.0006320228317340603 0.0006917773911771665 0.0</stand>
-        <channel-parameters>0.13123217349040003 2.4908971926097437e-05 0.03683572778596804 0.21017921549128452 0.15248784665322831 0.0005261994600832899 0.00020945141778766374</channel-parameters>
+        <channel-parameters>0.1312397649279686 2.4909131074917896e-05 0.03683970727529749 0.2101886641877765 0.15249525898054778 0.0005261996917227132 0.0002094517183184351</channel-parameters>
       </budget-entry>
       <budget-entry position="S131" channel="A1" sigma-stand="3.903904991179092e-06" sigma-channel="2.9922502649895184e-06" sigma-noise="2.2322121224306745e-07" total="4.92380579816854e-06">
         <stand>3.848760472514083e-07 4.582372891789208e-17 0.0 2.604113355383743e-16 8.307130219207549e-16 2.7474465750952893e-06 2.7466128095169017e-06 0.0</stand>
@@ -5764,17 +5756,17 @@
         <stand>5.258080109572396e-07 4.842387077872938e-17 0.0 1.9183045735764206e-16 5.982381107621344e-16 2.746613957707466e-06 1.0059035026031253e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 5.773371823420116e-07 3.1919769472010235e-11 7.105227651971462e-11 1.0516581315864217e-10 7.254521299948524e-07 4.836158809172383e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S131" channel="G1" sigma-stand="0.0006404658703268182" sigma-channel="0.26370927132048405" sigma-noise="0.09542285807146242" total="0.280443419996687">
+      <budget-entry position="S131" channel="G1" sigma-stand="0.0006404658703268182" sigma-channel="0.2637674490365873" sigma-noise="0.09542285807146242" total="0.2804981269283739">
         <stand>1.1261572378913808e-08 8.02145397857769e-05 0.0 5.3873544795693364e-05 0.00034454152261185464 0.00016127504478119522 0.0005061040395332728 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010994167383049494 0.10201036006584975 0.20304272350262084 0.05311965119520037 0.0003717001241401082 4.6534870199165464e-05</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010994542453796623 0.10204976273802156 0.20307849424240554 0.05312921592016205 0.00037170073451525155 4.653509108607715e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S131" channel="G2" sigma-stand="0.0009287439845966234" sigma-channel="0.3016602192895263" sigma-noise="0.09202779856449517" total="0.31538685162165736">
         <stand>5.813522256221586e-09 4.9961004005274755e-05 0.0 0.0001266698907786848 0.00047071453921604395 0.0003799388050878961 0.0006914465653241225 0.0</stand>
         <channel-parameters>0.1460228396157273 5.963972058522609e-05 0.04357578430573006 0.1535464645790737 0.2102393616509148 0.0005071108432872491 5.043892000758089e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S131" channel="G3" sigma-stand="0.0010540684659305455" sigma-channel="0.2500777930881078" sigma-noise="0.09601428636372535" total="0.2678782500355054">
+      <budget-entry position="S131" channel="G3" sigma-stand="0.0010540684659305455" sigma-channel="0.2500950290834111" sigma-noise="0.09601428636372535" total="0.2678943407735567">
         <stand>4.2689225682915736e-08 3.2711165723750185e-05 0.0 0.000325612970592263 0.0001261363647027082 0.0009765910122750436 0.00018527308036806172 0.0</stand>
-        <channel-parameters>0.13123217349040003 5.451194056603704e-05 0.13746031556466953 0.056304287705881785 0.15248401856397306 0.00014092769740818895 0.0003306327465888685</channel-parameters>
+        <channel-parameters>0.1312397649279686 5.451228885464035e-05 0.13747516587147468 0.05630681888920782 0.15249143070521176 0.000140927759446281 0.000330633220996325</channel-parameters>
       </budget-entry>
       <budget-entry position="S132" channel="A1" sigma-stand="3.903904990512683e-06" sigma-channel="2.9922502655977054e-06" sigma-noise="2.2322121224306745e-07" total="4.923805798009771e-06">
         <stand>3.848760472514083e-07 8.533214292547288e-17 0.0 5.5226811242832996e-17 8.307130219207549e-16 2.7474465741483747e-06 2.7466128095169017e-06 0.0</stand>
@@ -5788,17 +5780,17 @@
         <stand>5.258080109572396e-07 3.27249929999818e-17 0.0 2.296111881704137e-16 5.982381107621345e-16 2.746613957820808e-06 1.0059035026031253e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 5.773371822007767e-07 9.52898647245806e-11 2.1386741286512987e-11 1.9965793213842843e-11 7.254521299948524e-07 4.836158809936573e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S132" channel="G1" sigma-stand="0.0010856795488567886" sigma-channel="0.26370941972858697" sigma-noise="0.09542285807146242" total="0.2804449297031368">
+      <budget-entry position="S132" channel="G1" sigma-stand="0.0010856795488567886" sigma-channel="0.2637675974120683" sigma-noise="0.09542285807146242" total="0.28049963634048475">
         <stand>1.1261572378913808e-08 1.5236637770757316e-05 0.0 0.0002835852029058946 0.0003445415226118546 0.0008504100191117991 0.0005061040395332728 0.0</stand>
-        <channel-parameters>0.1228343148127054 2.0962471763455676e-05 0.10201036006584975 0.20304272350262084 0.05311965119520037 0.0003717001241401082 0.00030345748947165676</channel-parameters>
+        <channel-parameters>0.1228632258789469 2.096318690719254e-05 0.10204976273802156 0.20307849424240554 0.05312921592016205 0.00037170073451525155 0.00030345892989230025</channel-parameters>
       </budget-entry>
       <budget-entry position="S132" channel="G2" sigma-stand="0.0010696073034266276" sigma-channel="0.3016602224138713" sigma-noise="0.09202779856449517" total="0.315387300878138">
         <stand>5.813522256221586e-09 1.5013884845974314e-05 0.0 0.00021077320824171948 0.00047071453921604395 0.0006322487574770003 0.0006914465653241224 0.0</stand>
         <channel-parameters>0.1460228396157273 1.8008910213702012e-05 0.04357578430573006 0.1535464645790737 0.2102393616509148 0.000507110843287249 8.753080178290485e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S132" channel="G3" sigma-stand="0.0002472964754422664" sigma-channel="0.2500776217220309" sigma-noise="0.09601428636372535" total="0.2678761303804977">
+      <budget-entry position="S132" channel="G3" sigma-stand="0.0002472964754422664" sigma-channel="0.2500948577291203" sigma-noise="0.09601428636372535" total="0.267892221245842">
         <stand>4.2689225682915736e-08 9.768216736274915e-05 0.0 1.1809940429801993e-05 0.00012613636470270814 3.518192178766024e-05 0.00018527308036806167 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001630327861703713 0.13746031556466953 0.056304287705881785 0.15248401856397306 0.00014092769740818893 4.518136618298605e-07</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00016303382782217822 0.13747516587147468 0.05630681888920782 0.15249143070521176 0.00014092775944628096 4.518143101134087e-07</channel-parameters>
       </budget-entry>
       <budget-entry position="S133" channel="A1" sigma-stand="4.438651610825621e-06" sigma-channel="2.593716961210046e-06" sigma-noise="2.2322121224306745e-07" total="5.145757816565877e-06">
         <stand>9.195244819487044e-08 1.3979297911454427e-16 0.0 1.153254995400833e-16 4.73457220171811e-16 3.829038380193812e-06 2.2431312829521577e-06 0.0</stand>
@@ -5812,17 +5804,17 @@
         <stand>1.0709392563759013e-07 1.0150561065486765e-16 0.0 2.4856046649505836e-16 5.667109621915759e-17 2.8233595643863997e-06 3.064509748090836e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0678011087027207e-06 1.961567940618375e-11 1.1362865637686186e-10 7.433368561197468e-11 2.210107747303094e-06 5.147829353111802e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S133" channel="G1" sigma-stand="0.0009632861418479571" sigma-channel="0.2788685307838476" sigma-noise="0.09542285807146242" total="0.294744138574899">
+      <budget-entry position="S133" channel="G1" sigma-stand="0.0009632861418479571" sigma-channel="0.27892215208238147" sigma-noise="0.09542285807146242" total="0.2947948722162322">
         <stand>2.41673566405517e-08 5.669249517880152e-05 0.0 0.0002077144950342874 0.0003445674871653019 0.0006228422073992404 0.00061229214555304 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.774303657261262e-05 0.024387630023048543 0.04138862827957456 0.245705879764775 0.00044968830266986184 0.00016094252906039745</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.77456888097303e-05 0.024397050024999572 0.04139591985755724 0.24575012156811032 0.0004496890411107296 0.00016094329300575825</channel-parameters>
       </budget-entry>
       <budget-entry position="S133" channel="G2" sigma-stand="0.00068479909231409" sigma-channel="0.2551463943202885" sigma-noise="0.09202779856449517" total="0.2712365520962621">
         <stand>1.039775382208603e-08 7.988592677141032e-05 0.0 0.00019910668744993742 0.00012615497619455202 0.0005972857492769917 0.0002241856778089285 0.0</stand>
         <channel-parameters>0.1460228396157273 9.553094607939942e-05 0.20146961132121385 0.036720485112154484 0.042878569553276936 0.00016441905105612513 8.152109910637694e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S133" channel="G3" sigma-stand="0.0011590687804341646" sigma-channel="0.29524429308785327" sigma-noise="0.09601428636372535" total="0.31046622880326197">
+      <budget-entry position="S133" channel="G3" sigma-stand="0.0011590687804341646" sigma-channel="0.29525850199562975" sigma-noise="0.09601428636372535" total="0.31047974108961846">
         <stand>1.7385562836661582e-08 2.0103557514783617e-05 0.0 0.00020538934666974643 0.0004707045452436916 0.0006159521775923641 0.0008365952705644843 0.0</stand>
-        <channel-parameters>0.13123217349040003 3.3771847036849656e-05 0.02801457520080614 0.26044684610781793 0.0364626330398512 0.000636354968077476 5.894369209828966e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.377206281250016e-05 0.028017601710930456 0.26045855460713563 0.036464405462880004 0.0006363552482086981 5.89437766734787e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S134" channel="A1" sigma-stand="4.4386516097229685e-06" sigma-channel="2.593716961767386e-06" sigma-noise="2.2322121224306745e-07" total="5.145757815895673e-06">
         <stand>9.195244819487044e-08 8.160933944392721e-17 0.0 4.174986625860117e-16 4.73457220171811e-16 3.82903837859534e-06 2.2431312834988595e-06 0.0</stand>
@@ -5836,17 +5828,17 @@
         <stand>1.0709392563759013e-07 1.0263147048861928e-16 0.0 2.4271338252030147e-16 5.667109621915763e-17 2.823359562912579e-06 3.064509748156274e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0678011087007613e-06 4.5525096572029544e-11 1.1621046942776151e-10 4.441559056801612e-11 2.2101077473502876e-06 5.147829352253353e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S134" channel="G1" sigma-stand="0.000924732074291227" sigma-channel="0.27886837347772425" sigma-noise="0.09542285807146242" total="0.29474386626026194">
+      <budget-entry position="S134" channel="G1" sigma-stand="0.000924732074291227" sigma-channel="0.27892199480657026" sigma-noise="0.09542285807146242" total="0.294794599948527">
         <stand>2.41673566405517e-08 3.387296976971159e-05 0.0 0.000262631690957881 0.00034456748716530196 0.0007875937951700214 0.00021441988261527986 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.627516894110818e-05 0.024387630023048543 0.04138862827957456 0.245705879764775 0.0001574772986591964 0.0003456734381588238</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.627674763839225e-05 0.024397050024999572 0.04139591985755724 0.24575012156811032 0.0001574775572553671 0.0003456750789657688</channel-parameters>
       </budget-entry>
       <budget-entry position="S134" channel="G2" sigma-stand="0.0006235393666477963" sigma-channel="0.2551463499704883" sigma-noise="0.09202779856449517" total="0.2712363626308832">
         <stand>1.039775382208603e-08 8.168965071956251e-05 0.0 0.00018973915778420432 0.00012615497619455207 0.0005692517864254337 7.851445887785776e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 9.768649720675713e-05 0.20146961132121385 0.036720485112154484 0.042878569553276936 5.758295065523764e-05 8.553155201624751e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S134" channel="G3" sigma-stand="0.000713786466822153" sigma-channel="0.29524383992273906" sigma-noise="0.09601428636372535" total="0.31046445479213824">
+      <budget-entry position="S134" channel="G3" sigma-stand="0.000713786466822153" sigma-channel="0.29525804885230217" sigma-noise="0.09601428636372535" total="0.310477967155681">
         <stand>1.7385562836661582e-08 4.667787331225431e-05 0.0 0.00014143591727003524 0.0004707045452436916 0.00042409188939323053 0.0002930724787540327 0.0</stand>
-        <channel-parameters>0.13123217349040003 7.777295235358141e-05 0.02801457520080614 0.26044684610781793 0.0364626330398512 0.0002229251520105672 0.00029364887895578503</channel-parameters>
+        <channel-parameters>0.1312397649279686 7.777344926183067e-05 0.028017601710930456 0.26045855460713563 0.036464405462880004 0.00022292525014493933 0.0002936493002970442</channel-parameters>
       </budget-entry>
       <budget-entry position="S135" channel="A1" sigma-stand="4.4387087909221905e-06" sigma-channel="2.5935343657004686e-06" sigma-noise="2.2322121224306745e-07" total="5.145715105432337e-06">
         <stand>9.202688237152528e-08 7.994251868864453e-17 0.0 1.1909340559758458e-16 8.307130219207549e-16 3.829414076428296e-06 2.242599967623233e-06 0.0</stand>
@@ -5860,17 +5852,17 @@
         <stand>6.514761924695882e-07 8.210221483069283e-18 0.0 2.5546766395978224e-16 5.982381107621344e-16 7.56652819345233e-08 8.213167702732827e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.3013480261265184e-07 7.793349878981346e-11 2.8573197325100943e-11 7.432638673928877e-11 5.923291835184379e-07 1.4083242470140796e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S135" channel="G1" sigma-stand="0.0009632318563513912" sigma-channel="0.283935704978053" sigma-noise="0.09542285807146242" total="0.29954287542774155">
+      <budget-entry position="S135" channel="G1" sigma-stand="0.0009632318563513912" sigma-channel="0.2839893350542413" sigma-noise="0.09542285807146242" total="0.299593711687488">
         <stand>3.714753214237324e-08 5.669684497654019e-05 0.0 0.00020771476887728097 0.00034454152261185464 0.0006229085445707848 0.0006121533586995856 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.776095589244379e-05 0.024393906344998145 0.2515973839001772 0.04043111837131362 0.0004495863728557756 0.00016095423985907056</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.776360874088678e-05 0.024403328771250548 0.2516417086826405 0.04043839839891949 0.00044958711112926263 0.00016095500386001895</channel-parameters>
       </budget-entry>
       <budget-entry position="S135" channel="G2" sigma-stand="0.0011590008104543702" sigma-channel="0.30271973053621093" sigma-noise="0.09202779856449517" total="0.3164011603130148">
         <stand>1.0478712093624247e-08 2.0106613970059777e-05 0.0 0.00020540175180338877 0.00047071453921604395 0.0006161713509630365 0.0008363309224092192 0.0</stand>
         <channel-parameters>0.1460228396157273 2.3965804846627572e-05 0.033134544656954965 0.03671353241980028 0.2605194938030071 0.0006133698547353909 2.4612978497913342e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S135" channel="G3" sigma-stand="0.0006844320779463727" sigma-channel="0.22226058730054707" sigma-noise="0.09601428636372535" total="0.2421135690133638">
+      <budget-entry position="S135" channel="G3" sigma-stand="0.0006844320779463727" sigma-channel="0.22227983339488033" sigma-noise="0.09601428636372535" total="0.24213123707456777">
         <stand>1.4804627526570017e-08 7.988419100163527e-05 0.0 0.00019909458401245033 0.0001261363647027082 0.0005969054140818667 0.00022409970077417964 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013327353968176618 0.17032669866583244 0.04286397687368886 0.03645950741806286 0.0001704611093917641 0.00019497780962697447</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.0001332743911952972 0.17034509964012026 0.042865903842095196 0.03646127968915737 0.0001704611844308245 0.00019497808939033035</channel-parameters>
       </budget-entry>
       <budget-entry position="S136" channel="A1" sigma-stand="4.438708790531088e-06" sigma-channel="2.593534366459654e-06" sigma-noise="2.2322121224306745e-07" total="5.145715105477615e-06">
         <stand>9.202688237152528e-08 6.065434940600561e-17 0.0 2.1926532943210642e-16 8.307130219207549e-16 3.82941407541322e-06 2.2425999685824586e-06 0.0</stand>
@@ -5884,17 +5876,17 @@
         <stand>6.514761924695882e-07 6.42174941701041e-17 0.0 1.2068123382329782e-16 5.982381107621345e-16 7.5665281530164e-08 8.213167709640686e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.3013480248659544e-07 7.967925416343835e-11 6.642240753995166e-11 4.441814606722755e-11 5.923291840166289e-07 1.4083242495238142e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S136" channel="G1" sigma-stand="0.0009247938294837818" sigma-channel="0.28393555058750725" sigma-noise="0.09542285807146242" total="0.2995426079434851">
+      <budget-entry position="S136" channel="G1" sigma-stand="0.0009247938294837818" sigma-channel="0.28398918069292095" sigma-noise="0.09542285807146242" total="0.29959344424868517">
         <stand>3.714753214237324e-08 3.3871446807855805e-05 0.0 0.000262646098113618 0.0003445415226118546 0.000787702532279796 0.0002143110770456701 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.6261120623470566e-05 0.024393906344998145 0.2515973839001772 0.04043111837131362 0.00015739738812584365 0.00034567753486316934</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.626269884149024e-05 0.024403328771250548 0.2516417086826405 0.04043839839891949 0.00015739764659079188 0.00034567917568956017</channel-parameters>
       </budget-entry>
       <budget-entry position="S136" channel="G2" sigma-stand="0.0007138170385066411" sigma-channel="0.3027192133586413" sigma-noise="0.09202779856449517" total="0.3163993479447554">
         <stand>1.0478712093624247e-08 4.6680017039330505e-05 0.0 0.00014145051896440712 0.00047071453921604395 0.00042431765244609174 0.000292796590553512 0.0</stand>
         <channel-parameters>0.1460228396157273 5.584795928961833e-05 0.033134544656954965 0.03671353241980028 0.2605194938030071 0.00021473868465543856 0.00012268495599908536</channel-parameters>
       </budget-entry>
-      <budget-entry position="S136" channel="G3" sigma-stand="0.0006238372114590502" sigma-channel="0.22226054060232964" sigma-noise="0.09601428636372535" total="0.24211336243099363">
+      <budget-entry position="S136" channel="G3" sigma-stand="0.0006238372114590502" sigma-channel="0.22227978670070445" sigma-noise="0.09601428636372535" total="0.24213103050727">
         <stand>1.4804627526570017e-08 8.168582912689441e-05 0.0 0.00018973788693994636 0.00012613636470270814 0.0005695919987753234 7.844997254276077e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001362828097852575 0.17032669866583244 0.04286397687368886 0.03645950741806286 5.9672856791842736e-05 0.00020479983907266384</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013628368052566746 0.17034509964012026 0.042865903842095196 0.03646127968915737 5.9672883060562445e-05 0.0002048001329291307</channel-parameters>
       </budget-entry>
       <budget-entry position="S137" channel="A1" sigma-stand="2.3976865238011867e-06" sigma-channel="2.248882111951565e-06" sigma-noise="2.2322121224306745e-07" total="3.29487467583652e-06">
         <stand>5.364730709519804e-07 7.869245647776363e-17 0.0 1.290803243214783e-16 8.30713021920755e-16 6.571473927342655e-07 2.242599967623233e-06 0.0</stand>
@@ -5908,17 +5900,17 @@
         <stand>2.071646938724005e-07 1.0777804379366295e-17 0.0 2.5427226634449333e-16 5.982381107621344e-16 4.409536529847955e-06 8.213167702732824e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.4359103316060332e-06 7.592844332593283e-11 3.149800526470432e-11 7.702214985645292e-11 5.923291835184373e-07 8.03824669122581e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S137" channel="G1" sigma-stand="0.0009477794057761954" sigma-channel="0.2405716823847251" sigma-noise="0.09542285807146242" total="0.2588071762794562">
+      <budget-entry position="S137" channel="G1" sigma-stand="0.0009477794057761954" sigma-channel="0.2406356950166169" sigma-noise="0.09542285807146242" total="0.25886667967210214">
         <stand>1.875746145586676e-08 5.8752772097170984e-05 0.0 0.00020044659903509885 0.0003445415226118547 0.0006010112137031363 0.0006121533586995857 0.0</stand>
-        <channel-parameters>0.1228343148127054 8.034996763095651e-05 0.142188314080947 0.0799699951441099 0.12717514553322262 0.0004495863728557757 0.00014986647035786877</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.035270880464808e-05 0.14224323594890997 0.07998408373510957 0.12719804469128596 0.00044958711112926274 0.00014986718172853902</channel-parameters>
       </budget-entry>
       <budget-entry position="S137" channel="G2" sigma-stand="0.0011543184603135387" sigma-channel="0.29131337322986117" sigma-noise="0.09202779856449517" total="0.3055060221702602">
         <stand>9.852700029199224e-10 2.216244575296926e-05 0.0 0.000202740688796656 0.00047071453921604395 0.0006081402451054557 0.0008363309224092191 0.0</stand>
         <channel-parameters>0.1460228396157273 2.655572418329144e-05 0.10429350245070028 0.2140267942649075 0.08279994612579222 0.0006133698547353908 2.0252244764123234e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S137" channel="G3" sigma-stand="0.0007134865835589795" sigma-channel="0.2889683858762186" sigma-noise="0.09601428636372535" total="0.30450284117713505">
+      <budget-entry position="S137" channel="G3" sigma-stand="0.0007134865835589795" sigma-channel="0.288983356086972" sigma-noise="0.09601428636372535" total="0.3045170477072343">
         <stand>5.4906586098535525e-08 7.782848221169481e-05 0.0 0.00020902343890373323 0.0001261363647027081 0.0006270438364755061 0.00022409970077417945 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013023177386193205 0.054145056677765466 0.13480849368053585 0.21254585218914498 0.00017046110939176394 0.000205537647692865</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013023260594096197 0.054150906152941956 0.134814554054005 0.212556183894008 0.00017046118443082432 0.00020553794260797447</channel-parameters>
       </budget-entry>
       <budget-entry position="S138" channel="A1" sigma-stand="2.3976865248439643e-06" sigma-channel="2.2488821122113594e-06" sigma-noise="2.2322121224306745e-07" total="3.2948746767726715e-06">
         <stand>5.364730709519804e-07 5.112682715008846e-18 0.0 3.061565246062264e-16 8.30713021920755e-16 6.571473932654942e-07 2.2425999685824586e-06 0.0</stand>
@@ -5932,17 +5924,17 @@
         <stand>2.071646938724005e-07 7.086562836916785e-17 0.0 5.779016114085115e-17 5.982381107621343e-16 4.409536529258509e-06 8.213167709640684e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.435910331501454e-06 2.580873351401834e-11 8.74546843658557e-11 9.740866700974199e-11 5.923291840166284e-07 8.038246689726918e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S138" channel="G1" sigma-stand="0.0005601513425860209" sigma-channel="0.24057139183036635" sigma-noise="0.09542285807146242" total="0.25880577694335327">
+      <budget-entry position="S138" channel="G1" sigma-stand="0.0005601513425860209" sigma-channel="0.24063540453955318" sigma-noise="0.09542285807146242" total="0.2588652806576569">
         <stand>1.875746145586676e-08 7.429294997501556e-05 0.0 0.00011973963862100037 0.00034454152261185475 0.00035954749926516127 0.00021431107704567013 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010163031963787177 0.142188314080947 0.0799699951441099 0.12717514553322262 0.00015739738812584368 0.00023694536468213883</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010163378679992138 0.14224323594890997 0.07998408373510957 0.12719804469128596 0.0001573976465907919 0.00023694648938990355</channel-parameters>
       </budget-entry>
       <budget-entry position="S138" channel="G2" sigma-stand="0.0005577652134603142" sigma-channel="0.2913128336518795" sigma-noise="0.09202779856449517" total="0.30550383608221393">
         <stand>9.852700029199224e-10 6.147936392998679e-05 0.0 1.4493136511805153e-06 0.00047071453921604384 4.266119669029315e-06 0.000292796590553512 0.0</stand>
         <channel-parameters>0.1460228396157273 7.354164316913373e-05 0.10429350245070028 0.2140267942649075 0.08279994612579222 0.00021473868465543856 0.00010697938996166708</channel-parameters>
       </budget-entry>
-      <budget-entry position="S138" channel="G3" sigma-stand="0.0010626072143771561" sigma-channel="0.28896844854264847" sigma-noise="0.09601428636372535" total="0.30450391881414723">
+      <budget-entry position="S138" channel="G3" sigma-stand="0.0010626072143771561" sigma-channel="0.2889834187501655" sigma-noise="0.09601428636372535" total="0.3045181252939814">
         <stand>5.4906586098535525e-08 2.6467081058430766e-05 0.0 0.00033262917037615565 0.00012613636470270816 0.0009978610308927734 7.844997254276074e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.3972754825225706e-05 0.054145056677765466 0.13480849368053585 0.21254585218914498 5.9672856791842715e-05 0.0003449432046381343</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.3973035776687033e-05 0.054150906152941956 0.134814554054005 0.212556183894008 5.9672883060562425e-05 0.00034494369957891087</channel-parameters>
       </budget-entry>
       <budget-entry position="S139" channel="A1" sigma-stand="2.39826980605186e-06" sigma-channel="2.249180569664542e-06" sigma-noise="2.2322121224306745e-07" total="3.2955028458752397e-06">
         <stand>5.363986367753258e-07 1.3854291690366343e-16 0.0 1.328482303789796e-16 4.734572201718109e-16 6.575230889687488e-07 2.2431312829521577e-06 0.0</stand>
@@ -5956,17 +5948,17 @@
         <stand>3.3721757295959757e-07 9.893802775857065e-17 0.0 2.6117946380921716e-16 5.667109621915768e-17 1.661842247396078e-06 3.064509748090836e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.982440255159645e-07 2.1620734870064382e-11 1.1070384843725852e-10 7.702944872913888e-11 2.2101077473030943e-06 3.0312497628154155e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S139" channel="G1" sigma-stand="0.0009479203415157921" sigma-channel="0.24159039015249428" sigma-noise="0.09542285807146242" total="0.2597543782297706">
+      <budget-entry position="S139" channel="G1" sigma-stand="0.0009479203415157921" sigma-channel="0.24165432745250626" sigma-noise="0.09542285807146242" total="0.2598138456126298">
         <stand>3.17376369576883e-08 5.874842229943233e-05 0.0 0.00020044687287809235 0.00034456748716530186 0.0006010775508746807 0.0006122921455530398 0.0</stand>
-        <channel-parameters>0.1228343148127054 8.033204831112535e-05 0.14218203775899743 0.13023876047649274 0.07809961586023875 0.0004496883026698618 0.00014985475955919575</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.033478887349162e-05 0.14223695720265905 0.1302617050899737 0.07811367847790489 0.00044968904111072954 0.00014985547087427838</channel-parameters>
       </budget-entry>
       <budget-entry position="S139" channel="G2" sigma-stand="0.0007135048552602734" sigma-channel="0.2990260338192868" sigma-noise="0.09202779856449517" total="0.3128676936014631">
         <stand>1.066228274458141e-09 7.783009498850085e-05 0.0 0.00020903575315010732 0.0001261549761945521 0.0006270258467915007 0.00022418567780892876 0.0</stand>
         <channel-parameters>0.1460228396157273 9.294102674273557e-05 0.06404156421355862 0.21403374695726182 0.13484097812393786 0.00016441905105612532 8.588183284016706e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S139" channel="G3" sigma-stand="0.0011544283460439553" sigma-channel="0.2775326807522468" sigma-noise="0.09601428636372535" total="0.29367407916986843">
+      <budget-entry position="S139" channel="G3" sigma-stand="0.0011544283460439553" sigma-channel="0.2775483188589199" sigma-noise="0.09601428636372535" total="0.29368885779367637">
         <stand>2.271639573530393e-08 2.215926630472408e-05 0.0 0.00020272867624643713 0.00047070454524369173 0.0006079970729650087 0.0008365952705644843 0.0</stand>
-        <channel-parameters>0.13123217349040003 3.6813612856683745e-05 0.08816706678726083 0.08277437555359322 0.2125489778109334 0.000636354968077476 4.838385403239913e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.6813848066835346e-05 0.08817659177624781 0.08277809671103543 0.2125593096677307 0.0006363552482086981 4.8383923455834534e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S140" channel="A1" sigma-stand="2.3982698068687885e-06" sigma-channel="2.249180569332277e-06" sigma-noise="2.2322121224306745e-07" total="3.2955028462429807e-06">
         <stand>5.363986367753258e-07 1.5842307322912744e-17 0.0 5.043898577601317e-16 4.734572201718109e-16 6.575230900833735e-07 2.2431312834988595e-06 0.0</stand>
@@ -5980,17 +5972,17 @@
         <stand>3.3721757295959757e-07 3.245165205065265e-17 0.0 4.211847774844505e-16 5.667109621915763e-17 1.6618422478760942e-06 3.064509748156274e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.982440252872883e-07 5.996289110542716e-11 3.766662247804585e-11 9.741122250895345e-11 2.2101077473502876e-06 3.0312497624259466e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S140" channel="G1" sigma-stand="0.0005601358863671366" sigma-channel="0.2415901006970098" sigma-noise="0.09542285807146242" total="0.2597529833313354">
+      <budget-entry position="S140" channel="G1" sigma-stand="0.0005601358863671366" sigma-channel="0.24165403807360933" sigma-noise="0.09542285807146242" total="0.25981245103346967">
         <stand>3.17376369576883e-08 7.429142701315977e-05 0.0 0.00011972523146526346 0.00034456748716530186 0.0003594387621553868 0.0002144198826152798 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010161627132023418 0.14218203775899743 0.13023876047649274 0.07809961586023875 0.00015747729865919638 0.00023694946138648444</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010161973800301939 0.14223695720265905 0.1302617050899737 0.07811367847790489 0.00015747755725536706 0.00023695058611369497</channel-parameters>
       </budget-entry>
       <budget-entry position="S140" channel="G2" sigma-stand="0.0010625934051716566" sigma-channel="0.29902600380149325" sigma-noise="0.09202779856449517" total="0.3128686557692583">
         <stand>1.066228274458141e-09 2.646973024975477e-05 0.0 0.00033263899039979197 0.00012615497619455205 0.0009978355585405548 7.851445887785786e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 3.170310525199494e-05 0.06404156421355862 0.21403374695726182 0.13484097812393786 5.7582950655237695e-05 0.00014413279394450497</channel-parameters>
       </budget-entry>
-      <budget-entry position="S140" channel="G3" sigma-stand="0.0005579005233934629" sigma-channel="0.27753217115169576" sigma-noise="0.09601428636372535" total="0.293671858480011">
+      <budget-entry position="S140" channel="G3" sigma-stand="0.0005579005233934629" sigma-channel="0.27754780928705575" sigma-noise="0.09601428636372535" total="0.2936866372155419">
         <stand>2.271639573530393e-08 6.147503687307086e-05 0.0 1.4553661661740648e-06 0.00047070454524369173 4.177142724219545e-06 0.0002930724787540327 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00010248261225690178 0.08816706678726083 0.08277437555359322 0.2125489778109334 0.0002229251520105672 0.0002560941647550132</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010248326704052378 0.08817659177624781 0.08277809671103543 0.2125593096677307 0.00022292525014493933 0.00025609453221099745</channel-parameters>
       </budget-entry>
       <budget-entry position="S141" channel="A1" sigma-stand="2.3982698068687885e-06" sigma-channel="2.875500532158501e-06" sigma-noise="2.2322121224306745e-07" total="3.75100374387677e-06">
         <stand>5.363986367753257e-07 1.5842307322912735e-17 0.0 5.043898577601317e-16 4.73457220171811e-16 6.575230900833737e-07 2.2431312834988595e-06 0.0</stand>
@@ -6004,17 +5996,17 @@
         <stand>3.372175729595976e-07 3.245165205065265e-17 0.0 4.211847774844505e-16 5.667109621915759e-17 1.661842247876094e-06 3.064509748156274e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.588248760174459e-06 5.996289110542717e-11 3.7666622478045834e-11 9.741122250895344e-11 2.2101077473502876e-06 3.031249762425946e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S141" channel="G1" sigma-stand="0.0005601358863671365" sigma-channel="0.24159010077059775" sigma-noise="0.09542285807146242" total="0.2597529833997778">
+      <budget-entry position="S141" channel="G1" sigma-stand="0.0005601358863671365" sigma-channel="0.24165403814718278" sigma-noise="0.09542285807146242" total="0.25981245110190104">
         <stand>3.1737636957688305e-08 7.429142701315977e-05 0.0 0.00011972523146526346 0.0003445674871653019 0.0003594387621553867 0.00021441988261527992 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010179107430307463 0.14218203775899743 0.1302387604764928 0.07809961586023878 0.00015747729865919646 0.00023694946138648446</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010179454694933875 0.14223695720265905 0.13026170508997376 0.07811367847790492 0.00015747755725536715 0.000236950586113695</channel-parameters>
       </budget-entry>
       <budget-entry position="S141" channel="G2" sigma-stand="0.0010625934051716566" sigma-channel="0.2990260037864397" sigma-noise="0.09202779856449517" total="0.3128686557548708">
         <stand>1.0662282744581423e-09 2.6469730249754766e-05 0.0 0.00033263899039979197 0.00012615497619455202 0.0009978355585405548 7.851445887785768e-05 0.0</stand>
         <channel-parameters>0.1460228396157273 3.1560799542661505e-05 0.06404156421355862 0.21403374695726177 0.13484097812393794 5.758295065523757e-05 0.00014413279394450497</channel-parameters>
       </budget-entry>
-      <budget-entry position="S141" channel="G3" sigma-stand="0.0005579005233934627" sigma-channel="0.2775321712799721" sigma-noise="0.09601428636372535" total="0.2936718586012375">
+      <budget-entry position="S141" channel="G3" sigma-stand="0.0005579005233934627" sigma-channel="0.27754780941532653" sigma-noise="0.09601428636372535" total="0.29368663733676387">
         <stand>2.2716395735303928e-08 6.147503687307087e-05 0.0 1.4553661661740648e-06 0.0004707045452436916 4.1771427242193965e-06 0.00029307247875403264 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.0001028294093891193 0.08816706678726086 0.08277437555359328 0.21254897781093338 0.00022292515201056718 0.00025609416475501313</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00010283006638850335 0.08817659177624786 0.08277809671103548 0.21255930966773068 0.0002229252501449393 0.0002560945322109974</channel-parameters>
       </budget-entry>
       <budget-entry position="S142" channel="A1" sigma-stand="2.39826980605186e-06" sigma-channel="2.8755005322287023e-06" sigma-noise="2.2322121224306745e-07" total="3.751003743408268e-06">
         <stand>5.363986367753257e-07 1.3854291690366343e-16 0.0 1.3284823037897965e-16 4.73457220171811e-16 6.57523088968749e-07 2.2431312829521577e-06 0.0</stand>
@@ -6028,17 +6020,17 @@
         <stand>3.372175729595976e-07 9.893802775857067e-17 0.0 2.6117946380921716e-16 5.667109621915763e-17 1.6618422473960779e-06 3.064509748090836e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.5882487599457828e-06 2.1620734870064388e-11 1.1070384843725852e-10 7.702944872913888e-11 2.210107747303094e-06 3.031249762815415e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S142" channel="G1" sigma-stand="0.0009479203415157922" sigma-channel="0.24159039021068188" sigma-noise="0.09542285807146242" total="0.25975437828388925">
+      <budget-entry position="S142" channel="G1" sigma-stand="0.0009479203415157922" sigma-channel="0.24165432751068244" sigma-noise="0.09542285807146242" total="0.2598138456667398">
         <stand>3.1737636957688305e-08 5.874842229943233e-05 0.0 0.00020044687287809235 0.00034456748716530196 0.0006010775508746807 0.0006122921455530398 0.0</stand>
-        <channel-parameters>0.1228343148127054 8.050685129396579e-05 0.14218203775899743 0.1302387604764928 0.07809961586023878 0.0004496883026698618 0.00014985475955919575</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.050959781981097e-05 0.14223695720265905 0.13026170508997376 0.07811367847790492 0.00044968904111072954 0.00014985547087427835</channel-parameters>
       </budget-entry>
       <budget-entry position="S142" channel="G2" sigma-stand="0.0007135048552602734" sigma-channel="0.2990260338635511" sigma-noise="0.09202779856449517" total="0.31286769364376915">
         <stand>1.0662282744581423e-09 7.783009498850086e-05 0.0 0.00020903575315010727 0.00012615497619455207 0.0006270258467915007 0.00022418567780892862 0.0</stand>
         <channel-parameters>0.1460228396157273 9.308333245206901e-05 0.06404156421355862 0.21403374695726177 0.13484097812393794 0.00016441905105612524 8.588183284016706e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S142" channel="G3" sigma-stand="0.0011544283460439553" sigma-channel="0.2775326807984647" sigma-noise="0.09601428636372535" total="0.29367407921354605">
+      <budget-entry position="S142" channel="G3" sigma-stand="0.0011544283460439553" sigma-channel="0.2775483189051358" sigma-noise="0.09601428636372535" total="0.2936888578373524">
         <stand>2.2716395735303928e-08 2.215926630472408e-05 0.0 0.00020272867624643719 0.0004707045452436916 0.0006079970729650087 0.0008365952705644843 0.0</stand>
-        <channel-parameters>0.13123217349040003 3.716040998890127e-05 0.08816706678726086 0.08277437555359328 0.21254897781093338 0.0006363549680774761 4.838385403239916e-05</channel-parameters>
+        <channel-parameters>0.1312397649279686 3.716064741481492e-05 0.08817659177624786 0.08277809671103548 0.21255930966773068 0.0006363552482086981 4.8383923455834574e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="S143" channel="A1" sigma-stand="4.438708790531087e-06" sigma-channel="2.4851060591596888e-06" sigma-noise="2.2322121224306745e-07" total="5.091926507914801e-06">
         <stand>9.20268823715252e-08 6.065434940600561e-17 0.0 2.1926532943210625e-16 8.30713021920755e-16 3.8294140754132196e-06 2.2425999685824586e-06 0.0</stand>
@@ -6052,17 +6044,17 @@
         <stand>6.514761924695884e-07 6.421749417010411e-17 0.0 1.2068123382329792e-16 5.982381107621344e-16 7.56652815301639e-08 8.213167709640684e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.956357982975152e-06 7.967925416343835e-11 6.642240753995166e-11 4.441814606722755e-11 5.923291840166284e-07 1.4083242495238064e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S143" channel="G1" sigma-stand="0.0009247938294837817" sigma-channel="0.2839355506160414" sigma-noise="0.09542285807146242" total="0.2995426079705325">
+      <budget-entry position="S143" channel="G1" sigma-stand="0.0009247938294837817" sigma-channel="0.28398918072145163" sigma-noise="0.09542285807146242" total="0.2995934442757298">
         <stand>3.714753214237325e-08 3.387144680785581e-05 0.0 0.00026264609811361793 0.0003445415226118547 0.0007877025322797959 0.0002143110770456701 0.0</stand>
-        <channel-parameters>0.1228343148127054 4.643592360631102e-05 0.02439390634499813 0.2515973839001773 0.04043111837131356 0.00015739738812584365 0.00034567753486316934</channel-parameters>
+        <channel-parameters>0.1228632258789469 4.643750778780961e-05 0.02440332877125053 0.2516417086826406 0.04043839839891942 0.00015739764659079188 0.00034567917568956017</channel-parameters>
       </budget-entry>
       <budget-entry position="S143" channel="G2" sigma-stand="0.0007138170385066411" sigma-channel="0.30271921333242113" sigma-noise="0.09202779856449517" total="0.31639934791966884">
         <stand>1.0478712093624247e-08 4.6680017039330505e-05 0.0 0.00014145051896440717 0.00047071453921604395 0.00042431765244609174 0.000292796590553512 0.0</stand>
         <channel-parameters>0.1460228396157273 5.57056535802849e-05 0.03313454465695492 0.03671353241980023 0.2605194938030071 0.00021473868465543856 0.00012268495599908536</channel-parameters>
       </budget-entry>
-      <budget-entry position="S143" channel="G3" sigma-stand="0.0006238372114590502" sigma-channel="0.22226054081524474" sigma-noise="0.09601428636372535" total="0.2421133626264501">
+      <budget-entry position="S143" channel="G3" sigma-stand="0.0006238372114590502" sigma-channel="0.2222797869136038" sigma-noise="0.09601428636372535" total="0.24213103070271472">
         <stand>1.4804627526570017e-08 8.168582912689441e-05 0.0 0.00018973788693994642 0.0001261363647027081 0.0005695919987753234 7.844997254276077e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013662960691747503 0.1703266986658325 0.042863976873688786 0.0364595074180628 5.9672856791842736e-05 0.00020479983907266384</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.000136630479873647 0.1703450996401203 0.04286590384209512 0.03646127968915732 5.9672883060562445e-05 0.0002048001329291307</channel-parameters>
       </budget-entry>
       <budget-entry position="S144" channel="A1" sigma-stand="4.4387087909221905e-06" sigma-channel="2.4851060584018827e-06" sigma-noise="2.2322121224306745e-07" total="5.091926507885885e-06">
         <stand>9.20268823715252e-08 7.99425186886445e-17 0.0 1.1909340559758467e-16 8.30713021920755e-16 3.829414076428296e-06 2.242599967623233e-06 0.0</stand>
@@ -6076,17 +6068,17 @@
         <stand>6.514761924695884e-07 8.210221483069306e-18 0.0 2.5546766395978224e-16 5.982381107621343e-16 7.566528193452319e-08 8.213167702732824e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.9563579828490958e-06 7.793349878981349e-11 2.857319732510099e-11 7.432638673928874e-11 5.923291835184373e-07 1.4083242470140716e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="S144" channel="G1" sigma-stand="0.0009632318563513913" sigma-channel="0.28393570493023385" sigma-noise="0.09542285807146242" total="0.2995428753824139">
+      <budget-entry position="S144" channel="G1" sigma-stand="0.0009632318563513913" sigma-channel="0.2839893350064279" sigma-noise="0.09542285807146242" total="0.299593711642165">
         <stand>3.714753214237325e-08 5.669684497654017e-05 0.0 0.00020771476887728095 0.00034454152261185475 0.0006229085445707848 0.0006121533586995857 0.0</stand>
-        <channel-parameters>0.1228343148127054 7.758615290960334e-05 0.02439390634499813 0.2515973839001773 0.04043111837131356 0.0004495863728557757 0.0001609542398590705</channel-parameters>
+        <channel-parameters>0.1228632258789469 7.758879979456741e-05 0.02440332877125053 0.2516417086826406 0.04043839839891942 0.00044958711112926274 0.0001609550038600189</channel-parameters>
       </budget-entry>
       <budget-entry position="S144" channel="G2" sigma-stand="0.0011590008104543702" sigma-channel="0.3027197305475105" sigma-noise="0.09202779856449517" total="0.31640116032382576">
         <stand>1.0478712093624247e-08 2.0106613970059798e-05 0.0 0.00020540175180338877 0.00047071453921604384 0.0006161713509630365 0.0008363309224092191 0.0</stand>
         <channel-parameters>0.1460228396157273 2.4108110555961037e-05 0.03313454465695492 0.03671353241980023 0.2605194938030071 0.0006133698547353908 2.4612978497913362e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S144" channel="G3" sigma-stand="0.0006844320779463726" sigma-channel="0.22226058750876668" sigma-noise="0.09601428636372535" total="0.2421135692045097">
+      <budget-entry position="S144" channel="G3" sigma-stand="0.0006844320779463726" sigma-channel="0.2222798336030846" sigma-noise="0.09601428636372535" total="0.24213123726570215">
         <stand>1.4804627526570017e-08 7.988419100163527e-05 0.0 0.0001990945840124503 0.00012613636470270816 0.0005969054140818667 0.00022409970077417945 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00013362033681398367 0.1703266986658325 0.042863976873688786 0.0364595074180628 0.00017046110939176394 0.00019497780962697447</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00013362119054327674 0.1703450996401203 0.04286590384209512 0.03646127968915732 0.00017046118443082432 0.00019497808939033035</channel-parameters>
       </budget-entry>
       <budget-entry position="S145" channel="A1" sigma-stand="2.3976865248439643e-06" sigma-channel="2.8753445409796847e-06" sigma-noise="2.2322121224306745e-07" total="3.7505112465309667e-06">
         <stand>5.364730709519804e-07 5.112682715008831e-18 0.0 3.061565246062264e-16 8.307130219207549e-16 6.571473932654939e-07 2.2425999685824586e-06 0.0</stand>
@@ -6100,17 +6092,17 @@
         <stand>2.0716469387240049e-07 7.086562836916784e-17 0.0 5.779016114085115e-17 5.982381107621344e-16 4.409536529258508e-06 8.213167709640686e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.505824539602931e-07 2.5808733514018354e-11 8.745468436585567e-11 9.740866700974202e-11 5.923291840166289e-07 8.038246689726918e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S145" channel="G1" sigma-stand="0.0005601513425860209" sigma-channel="0.24057139190427604" sigma-noise="0.09542285807146242" total="0.2588057770120556">
+      <budget-entry position="S145" channel="G1" sigma-stand="0.0005601513425860209" sigma-channel="0.24063540461344823" sigma-noise="0.09542285807146242" total="0.2588652807263481">
         <stand>1.8757461455866765e-08 7.429294997501558e-05 0.0 0.00011973963862100035 0.00034454152261185464 0.0003595474992651614 0.00021431107704567004 0.0</stand>
-        <channel-parameters>0.1228343148127054 0.00010180512262071224 0.14218831408094704 0.07996999514410986 0.12717514553322254 0.00015739738812584357 0.00023694536468213883</channel-parameters>
+        <channel-parameters>0.1228632258789469 0.00010180859574624076 0.14224323594891003 0.07998408373510951 0.12719804469128587 0.0001573976465907918 0.00023694648938990355</channel-parameters>
       </budget-entry>
       <budget-entry position="S145" channel="G2" sigma-stand="0.0005577652134603143" sigma-channel="0.29131283361598936" sigma-noise="0.09202779856449517" total="0.305503836047991">
         <stand>9.852700029199214e-10 6.147936392998676e-05 0.0 1.4493136511804988e-06 0.00047071453921604395 4.266119669029364e-06 0.000292796590553512 0.0</stand>
         <channel-parameters>0.1460228396157273 7.339933745980028e-05 0.10429350245070028 0.21402679426490756 0.0827999461257922 0.00021473868465543862 0.0001069793899616671</channel-parameters>
       </budget-entry>
-      <budget-entry position="S145" channel="G3" sigma-stand="0.0010626072143771561" sigma-channel="0.2889684485956292" sigma-noise="0.09601428636372535" total="0.30450391886442496">
+      <budget-entry position="S145" channel="G3" sigma-stand="0.0010626072143771561" sigma-channel="0.28898341880314415" sigma-noise="0.09601428636372535" total="0.3045181253442575">
         <stand>5.4906586098535525e-08 2.6467081058430766e-05 0.0 0.00033262917037615565 0.0001261363647027082 0.0009978610308927734 7.844997254276086e-05 0.0</stand>
-        <channel-parameters>0.13123217349040003 4.431955195744322e-05 0.05414505667776545 0.13480849368053577 0.21254585218914504 5.967285679184283e-05 0.0003449432046381343</channel-parameters>
+        <channel-parameters>0.1312397649279686 4.431983512466659e-05 0.054150906152941936 0.13481455405400494 0.21255618389400804 5.967288306056255e-05 0.00034494369957891087</channel-parameters>
       </budget-entry>
       <budget-entry position="S146" channel="A1" sigma-stand="2.3976865238011867e-06" sigma-channel="2.8753445406469252e-06" sigma-noise="2.2322121224306745e-07" total="3.7505112456092115e-06">
         <stand>5.364730709519804e-07 7.869245647776366e-17 0.0 1.2908032432147824e-16 8.307130219207549e-16 6.571473927342653e-07 2.242599967623233e-06 0.0</stand>
@@ -6124,17 +6116,17 @@
         <stand>2.0716469387240049e-07 1.077780437936629e-17 0.0 2.5427226634449333e-16 5.982381107621345e-16 4.409536529847954e-06 8.213167702732827e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.505824538557138e-07 7.592844332593282e-11 3.14980052647043e-11 7.702214985645293e-11 5.923291835184379e-07 8.03824669122581e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="S146" channel="G1" sigma-stand="0.0009477794057761952" sigma-channel="0.24057168244317204" sigma-noise="0.09542285807146242" total="0.258807176333785">
+      <budget-entry position="S146" channel="G1" sigma-stand="0.0009477794057761952" sigma-channel="0.2406356950750523" sigma-noise="0.09542285807146242" total="0.2588666797264222">
         <stand>1.8757461455866765e-08 5.8752772097171e-05 0.0 0.00020044659903509885 0.0003445415226118546 0.0006010112137031363 0.0006121533586995856 0.0</stand>
-        <channel-parameters>0.1228343148127054 8.052477061379695e-05 0.14218831408094704 0.07996999514410986 0.12717514553322254 0.0004495863728557756 0.00014986647035786883</channel-parameters>
+        <channel-parameters>0.1228632258789469 8.052751775096745e-05 0.14224323594891003 0.07998408373510951 0.12719804469128587 0.00044958711112926263 0.00014986718172853904</channel-parameters>
       </budget-entry>
       <budget-entry position="S146" channel="G2" sigma-stand="0.0011543184603135387" sigma-channel="0.2913133732169235" sigma-noise="0.09202779856449517" total="0.3055060221579236">
         <stand>9.852700029199214e-10 2.2162445752969254e-05 0.0 0.000202740688796656 0.00047071453921604395 0.0006081402451054557 0.0008363309224092191 0.0</stand>
         <channel-parameters>0.1460228396157273 2.6413418473957997e-05 0.10429350245070028 0.21402679426490756 0.0827999461257922 0.0006133698547353908 2.0252244764123224e-05</channel-parameters>
       </budget-entry>
-      <budget-entry position="S146" channel="G3" sigma-stand="0.0007134865835589796" sigma-channel="0.2889683857201328" sigma-noise="0.09601428636372535" total="0.3045028410290121">
+      <budget-entry position="S146" channel="G3" sigma-stand="0.0007134865835589796" sigma-channel="0.28898335593089225" sigma-noise="0.09601428636372535" total="0.30451704755911635">
         <stand>5.4906586098535525e-08 7.782848221169481e-05 0.0 0.00020902343890373326 0.00012613636470270814 0.0006270438364755061 0.00022409970077417958 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.00012988497672971456 0.05414505667776545 0.13480849368053577 0.21254585218914504 0.00017046110939176407 0.000205537647692865</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.00012988580659298242 0.054150906152941936 0.13481455405400494 0.21255618389400804 0.00017046118443082446 0.00020553794260797447</channel-parameters>
       </budget-entry>
       <budget-entry position="D01" channel="A1" sigma-stand="3.8490196882631664e-07" sigma-channel="1.9199658682872205e-06" sigma-noise="2.2322121224306745e-07" total="1.9708490988884815e-06">
         <stand>3.8490168992584375e-07 2.901925308961972e-17 0.0 6.983738613793348e-17 1.0808970688392546e-31 4.633558076583035e-10 1.159222943392824e-31 0.0</stand>
@@ -6148,17 +6140,17 @@
         <stand>3.8478504497869857e-07 5.960450387802573e-17 0.0 1.4344348353950638e-16 4.699552473214151e-32 3.365218570876877e-06 4.072945476785598e-32 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.425246042333506e-07 4.0434879925666483e-07 5.898303561867773e-07 5.436401132745045e-07 2.28777187021697e-32 7.083285417869105e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D01" channel="G1" sigma-stand="0.0002653362125730816" sigma-channel="2.319104495794" sigma-noise="0.09542285807146242" total="2.3210668354568713">
+      <budget-entry position="D01" channel="G1" sigma-stand="0.0002653362125730816" sigma-channel="2.3191260249644836" sigma-noise="0.09542285807146242" total="2.3210883464257446">
         <stand>4.841514465448226e-08 4.772680025689105e-05 0.0 0.00011485874458501439 5.511693428951913e-20 0.00023437773931880683 6.37289552722565e-20 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.5677540013942408 0.10201294952307392 0.14863367864794205 0.14515128237472713 4.17447550720915e-20 2.2332141143077657</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5677733705660998 0.10205235319545329 0.14865986395786326 0.14517741831618217 4.1744823621869145e-20 2.2332247146976822</channel-parameters>
       </budget-entry>
       <budget-entry position="D01" channel="G2" sigma-stand="5.385998077957417" sigma-channel="1.0503570207944424" sigma-noise="0.09202779856449517" total="5.488232345901711">
         <stand>9.928099724137241e-09 4.772458706346749e-05 0.0 0.00011485341834028852 4.004589756972874e-20 5.385998076521384 2.928087134130703e-20 0.0</stand>
         <channel-parameters>0.14602283961572726 0.4954566425263392 0.11901617998771398 0.1535577891857449 0.15390964303754778 2.1474757562958173e-20 0.8803504375422532</channel-parameters>
       </budget-entry>
-      <budget-entry position="D01" channel="G3" sigma-stand="5.385740148044413" sigma-channel="2.234361533169132" sigma-noise="0.09601428636372535" total="5.831619598906406">
+      <budget-entry position="D01" channel="G3" sigma-stand="5.385740148044413" sigma-channel="2.234367672303455" sigma-noise="0.09601428636372535" total="5.831621951093722">
         <stand>3.472931486483325e-08 4.77217318742899e-05 0.0 0.00011484654707628735 3.2725679734401976e-20 5.385740146608483 3.7892892324044393e-20 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.6924442827051377 0.10061625341505487 0.15386887305310123 0.1524952478313024 2.751302885347339e-20 2.1068024187708785</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6924487068817418 0.10062712333214084 0.15387579029407414 0.15250266051838793 2.751304096504442e-20 2.10680544171034</channel-parameters>
       </budget-entry>
       <budget-entry position="D02" channel="A1" sigma-stand="3.8490196111943364e-07" sigma-channel="1.919874389783768e-06" sigma-noise="2.2322121224306745e-07" total="1.9707599807730128e-06">
         <stand>3.8490168992584375e-07 2.9019253089619724e-17 0.0 6.983738613793351e-17 1.14355776848211e-31 4.5690897962325887e-10 9.71240844464258e-32 0.0</stand>
@@ -6172,17 +6164,17 @@
         <stand>3.8478504497869857e-07 5.960450387802573e-17 0.0 1.4344348353950633e-16 3.9946196022320284e-32 3.3652303889831623e-06 3.054709107589198e-32 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.42526406395789e-07 4.0425570755057426e-07 5.896945617581494e-07 5.435149530521e-07 2.9656302021331094e-32 7.083295168961642e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D02" channel="G1" sigma-stand="0.00026514682820434155" sigma-channel="2.3185774350686907" sigma-noise="0.09542285807146242" total="2.3205402204131427">
+      <budget-entry position="D02" channel="G1" sigma-stand="0.00026514682820434155" sigma-channel="2.3185989622529735" sigma-noise="0.09542285807146242" total="2.3205617293892296">
         <stand>4.841514465448226e-08 4.772680025689106e-05 0.0 0.00011485874458501442 5.597813638779286e-20 0.00023416331799064864 5.770054058434033e-20 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.5676235535353712 0.10201294952307392 0.14863367864794205 0.14515128237472713 4.237725136106258e-20 2.2326999457858716</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5676429182569454 0.10205235319545329 0.14865986395786326 0.14517741831618217 4.2377320949473226e-20 2.2327105437351866</channel-parameters>
       </budget-entry>
       <budget-entry position="D02" channel="G2" sigma-stand="5.384758078839307" sigma-channel="1.0501332892882438" sigma-noise="0.09202779856449517" total="5.4869726269232615">
         <stand>9.928099724137241e-09 4.7724587063467506e-05 0.0 0.00011485341834028854 2.6266663997348956e-20 5.384758077402943 2.8850270292170165e-20 0.0</stand>
         <channel-parameters>0.14602283961572726 0.49534244908269454 0.11901617998771398 0.1535577891857449 0.15390964303754778 2.2422173337794563e-20 0.8801477658781148</channel-parameters>
       </budget-entry>
-      <budget-entry position="D02" channel="G3" sigma-stand="5.384499811372997" sigma-channel="2.2338547261750534" sigma-noise="0.09601428636372535" total="5.83027991605175">
+      <budget-entry position="D02" channel="G3" sigma-stand="5.384499811372997" sigma-channel="2.233860864759356" sigma-noise="0.09601428636372535" total="5.830282268035158">
         <stand>3.472931486483325e-08 4.772173187428989e-05 0.0 0.0001148465470762874 2.7558467144759564e-20 5.384499809936736 3.7892892324044393e-20 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.6922852886874185 0.10061625341505487 0.15386887305310123 0.1524952478313024 2.751302885347339e-20 2.1063171822414453</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6922897118481752 0.10062712333214084 0.15387579029407414 0.15250266051838793 2.751304096504442e-20 2.1063202044846663</channel-parameters>
       </budget-entry>
       <budget-entry position="D03" channel="A1" sigma-stand="2.800833190301054e-06" sigma-channel="2.537705174404965e-06" sigma-noise="2.2322121224306745e-07" total="3.7860852898064744e-06">
         <stand>5.44232463967597e-07 1.277309928058343e-16 0.0 3.0739587400178486e-16 3.054709107589198e-32 2.747449248003889e-06 4.6335580765854155e-10 0.0</stand>
@@ -6196,17 +6188,17 @@
         <stand>2.7215594785388e-07 5.304130565613405e-17 0.0 1.276485694834308e-16 4.229597225892736e-32 2.7466194487948895e-06 3.3652185708768775e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744536525127376e-07 2.8599326341118035e-07 4.171134801894073e-07 7.686845096722463e-07 2.4269773132543403e-06 2.5031798464156666e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D03" channel="G1" sigma-stand="4.397309966957347" sigma-channel="1.7877435882561552" sigma-noise="0.09542285807146242" total="4.747785547462727">
+      <budget-entry position="D03" channel="G1" sigma-stand="4.397309966957347" sigma-channel="1.7877711449684517" sigma-noise="0.09542285807146242" total="4.747795923807884">
         <stand>4.685106661748271e-09 6.749163194296694e-05 0.0 0.00016242455126339145 7.138531735919827e-21 4.397309957193448 0.0002343777393191876 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.8028750550601338 0.14425899925343685 0.10509965085321996 0.10265062697374609 0.00017213503152624517 1.579220294352257</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.802902445487827 0.14431472094730938 0.10511816662269587 0.1026691102467356 0.00017213531419213018 1.5792277904319107</channel-parameters>
       </budget-entry>
       <budget-entry position="D03" channel="G2" sigma-stand="6.95295040043917" sigma-channel="3.988790175361655" sigma-noise="0.09202779856449517" total="8.016385435452658">
         <stand>8.151450100107824e-09 3.3746311367190235e-05 0.0 8.12134678450568e-05 4.8227317503329235e-20 4.397106319267334 5.385998076521385 0.0</stand>
         <channel-parameters>0.14602283961572726 0.3503400680360649 0.08415697892278706 0.21715351387036957 0.10884078728799473 3.950121619662594 0.311192958322873</channel-parameters>
       </budget-entry>
-      <budget-entry position="D03" channel="G3" sigma-stand="6.952584123791493" sigma-channel="4.202099396222884" sigma-noise="0.09601428636372535" total="8.124363610604846">
+      <budget-entry position="D03" channel="G3" sigma-stand="6.952584123791493" sigma-channel="4.2021027402126645" sigma-noise="0.09601428636372535" total="8.12436534019035">
         <stand>3.2494159320769684e-08 3.374715537074487e-05 0.0 8.121549901388e-05 5.167212589642418e-20 4.396843079286811 5.385740146608483 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.4896726190308655 0.07115232837242083 0.10880600489164861 0.21564767396619286 4.096655359713097 0.7447467505553822</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.48967574765536115 0.07116001520117494 0.10881089631211721 0.21565815644843783 4.096657163110775 0.74474781915314</channel-parameters>
       </budget-entry>
       <budget-entry position="D04" channel="A1" sigma-stand="2.800827944387462e-06" sigma-channel="2.5376506282596528e-06" sigma-noise="2.2322121224306745e-07" total="3.7860448484881386e-06">
         <stand>5.44232463967597e-07 1.277309928058343e-16 0.0 3.0739587400178495e-16 2.1539615502231525e-32 2.747443901239776e-06 4.569089796234966e-10 0.0</stand>
@@ -6220,17 +6212,17 @@
         <stand>2.7215594785388e-07 5.3041305656134066e-17 0.0 1.276485694834308e-16 5.247833595089135e-32 2.7466084667333854e-06 3.365230388983162e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 8.744552562346463e-07 2.8592742025579e-07 4.1701744971874533e-07 7.685075383232963e-07 2.4269858364082556e-06 2.5031698377211457e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D04" channel="G1" sigma-stand="4.396298281884275" sigma-channel="1.787339543014664" sigma-noise="0.09542285807146242" total="4.7466964035174">
+      <budget-entry position="D04" channel="G1" sigma-stand="4.396298281884275" sigma-channel="1.787367097238814" sigma-noise="0.09542285807146242" total="4.746706778960868">
         <stand>4.685106661748271e-09 6.749163194296696e-05 0.0 0.00016242455126339142 1.9444065807063546e-21 4.396298272129555 0.00023416331799102936 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.8026900287326163 0.14425899925343685 0.10509965085321996 0.10265062697374609 0.0001719775531659298 1.5788569645893</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.8027174128480569 0.14431472094730938 0.10511816662269587 0.1026691102467356 0.0001719778355732169 1.5788644589443377</channel-parameters>
       </budget-entry>
       <budget-entry position="D04" channel="G2" sigma-stand="6.951349737619292" sigma-channel="3.987876885447863" sigma-noise="0.09202779856449517" total="8.01454267840017">
         <stand>8.151450100107824e-09 3.374631136719025e-05 0.0 8.12134678450568e-05 5.68393384860666e-20 4.396094131704769 5.384758077402945 0.0</stand>
         <channel-parameters>0.14602283961572726 0.35025928137899465 0.08415697892278706 0.21715351387036957 0.10884078728799473 3.949212197257216 0.31112132356603467</channel-parameters>
       </budget-entry>
-      <budget-entry position="D04" channel="G3" sigma-stand="6.950983461701983" sigma-channel="4.201136132278247" sigma-noise="0.09601428636372535" total="8.122495591256067">
+      <budget-entry position="D04" channel="G3" sigma-stand="6.950983461701983" sigma-channel="4.2011394759702085" sigma-noise="0.09601428636372535" total="8.122497320688735">
         <stand>3.2494159320769684e-08 3.3747155370744876e-05 0.0 8.121549901388e-05 5.640873743692972e-20 4.395831306352748 5.384499809936736 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.4895601572512072 0.07115232837242083 0.10880600489164861 0.21564767396619286 4.095711899439144 0.7445753742766847</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.4895632851571602 0.07116001520117494 0.10881089631211721 0.21565815644843783 4.0957137024215 0.7445764426285437</channel-parameters>
       </budget-entry>
       <budget-entry position="D05" channel="A1" sigma-stand="4.758121960817083e-06" sigma-channel="3.5124168022025482e-06" sigma-noise="2.2322121224306745e-07" total="5.918329502148376e-06">
         <stand>6.44618878928467e-11 3.498978643295718e-17 0.0 8.420600001163836e-17 1.0965622437499686e-31 2.7474492480038875e-06 3.884745451055621e-06 0.0</stand>
@@ -6244,17 +6236,17 @@
         <stand>4.714488724462689e-07 6.414208859050527e-17 0.0 1.543635804393252e-16 4.5429007241070125e-32 2.746619448794889e-06 1.9426669905099587e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7454806433170652e-06 4.954189045863531e-07 7.221945678478927e-07 3.706847743516271e-11 1.4010408577851196e-06 4.3361952050979874e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D05" channel="G1" sigma-stand="7.616044501856633" sigma-channel="4.57569627690216" sigma-noise="0.09542285807146242" total="8.88539452104179">
+      <budget-entry position="D05" channel="G1" sigma-stand="7.616044501856633" sigma-channel="4.575707058126869" sigma-noise="0.09542285807146242" total="8.885400073035273">
         <stand>1.1241161730157865e-08 2.542979499571035e-09 0.0 6.1199039376689816e-09 7.061857205844638e-20 4.397309957193449 6.218343750117711 0.0</stand>
-        <channel-parameters>0.12283431481270536 3.0174035868350525e-05 5.435454250675884e-06 0.18204612246535676 0.17777315812252673 4.5669644249355255 5.950255932789922e-05</channel-parameters>
+        <channel-parameters>0.12286322587894685 3.0175065268557264e-05 5.437553757253509e-06 0.1820781941612205 0.1778051679592774 4.566971924426068 5.9502841768497226e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="D05" channel="G2" sigma-stand="5.385329805760723" sigma-channel="2.436565777127588" sigma-noise="0.09202779856449517" total="5.911607143475691">
         <stand>7.011191979857662e-11 5.84576563076659e-05 0.0 0.0001406834939434536 1.7654643014611595e-20 4.3971063192673325 3.1092174434518034 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6068828587544313 0.1457824440789953 6.0212082034878e-06 0.18848256930339086 2.2803177552457234 0.5390696128256274</channel-parameters>
       </budget-entry>
-      <budget-entry position="D05" channel="G3" sigma-stand="5.38515993892118" sigma-channel="2.8363812282751932" sigma-noise="0.09601428636372535" total="6.087218148141185">
+      <budget-entry position="D05" channel="G3" sigma-stand="5.38515993892118" sigma-channel="2.836386051400076" sigma-noise="0.09601428636372535" total="6.087220395510943">
         <stand>2.787752260721558e-08 5.845485467623502e-05 0.0 0.00014067675157088298 3.057267448871764e-20 4.3968430792868105 3.1092954958772125 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.8481827988151429 0.12324591418722024 0.18843229218506327 2.7068678713829587e-06 2.365081068038232 1.2900068937974083</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8481882180388814 0.12325922886375539 0.1884407632393204 2.7069994503324524e-06 2.3650821091757774 1.2900087447601325</channel-parameters>
       </budget-entry>
       <budget-entry position="D06" channel="A1" sigma-stand="4.7581380879615425e-06" sigma-channel="3.5123709893580105e-06" sigma-noise="2.2322121224306745e-07" total="5.918315278910828e-06">
         <stand>6.44618878928467e-11 3.498978643295716e-17 0.0 8.420600001163836e-17 9.399104946428302e-32 2.7474439012397765e-06 3.8847689853446044e-06 0.0</stand>
@@ -6268,17 +6260,17 @@
         <stand>4.714488724462689e-07 6.414208859050525e-17 0.0 1.543635804393252e-16 4.1904342886159514e-32 2.7466084667333854e-06 1.9426572177102026e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.7454825826749199e-06 4.953048461517981e-07 7.220282997037213e-07 3.705994329876127e-11 1.401033809695138e-06 4.3361778672893374e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D06" channel="G1" sigma-stand="7.614291432941674" sigma-channel="4.574646799730918" sigma-noise="0.09542285807146242" total="8.883351444691346">
+      <budget-entry position="D06" channel="G1" sigma-stand="7.614291432941674" sigma-channel="4.574657579981841" sigma-noise="0.09542285807146242" total="8.883356996186567">
         <stand>1.1241161730157865e-08 2.5429794995704047e-09 0.0 6.1199039376663975e-09 5.253332799469791e-20 4.396298272129553 6.216912057303021 0.0</stand>
-        <channel-parameters>0.12283431481270536 3.032115406504399e-05 5.435454250675884e-06 0.18204612246535676 0.17777315812252673 4.5659129407437735 5.948886962871467e-05</channel-parameters>
+        <channel-parameters>0.12286322587894685 3.0322188484251263e-05 5.437553757253509e-06 0.1820781941612205 0.1778051679592774 4.565920438507655 5.948915200433183e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="D06" channel="G2" sigma-stand="5.384090144388977" sigma-channel="2.4360122444099797" sigma-noise="0.09202779856449517" total="5.910249694685537">
         <stand>7.011191979857662e-11 5.84576563076659e-05 0.0 0.0001406834939434536 3.1433876586991374e-20 4.3960941317047695 3.1085017363495653 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6067429959900568 0.1457824440789953 6.0212082034878e-06 0.18848256930339086 2.2797928515866928 0.5389455222265285</channel-parameters>
       </budget-entry>
-      <budget-entry position="D06" channel="G3" sigma-stand="5.383920270715424" sigma-channel="2.835733381878631" sigma-noise="0.09601428636372535" total="6.085819586358702">
+      <budget-entry position="D06" channel="G3" sigma-stand="5.383920270715424" sigma-channel="2.8357382045700406" sigma-noise="0.09601428636372535" total="6.0858218335295104">
         <stand>2.787752260721558e-08 5.845485467623504e-05 0.0 0.00014067675157088295 2.669726504648583e-20 4.395831306352747 3.1085791906114646 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.8479871154466196 0.12324591418722024 0.18843229218506327 2.7068678713829587e-06 2.3645362114862563 1.2897100458007067</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8479925334200947 0.12325922886375539 0.1884407632393204 2.7069994503324524e-06 2.3645372523839496 1.2897118963374994</channel-parameters>
       </budget-entry>
       <budget-entry position="D07" channel="A1" sigma-stand="3.8490196882631664e-07" sigma-channel="2.4473326779723253e-06" sigma-noise="2.2322121224306745e-07" total="2.4874514009067257e-06">
         <stand>3.8490168992584375e-07 2.901925308961972e-17 0.0 6.983738613793351e-17 1.0182363691963994e-31 4.6335580765864004e-10 4.75744108116219e-22 0.0</stand>
@@ -6292,17 +6284,17 @@
         <stand>3.847850449786986e-07 5.960450387802572e-17 0.0 1.434434835395063e-16 3.681316104017752e-32 3.3652185708768763e-06 2.3790809122434577e-22 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439681812283964e-06 4.0434879925666483e-07 5.898303561867771e-07 5.436401132745045e-07 1.7157802024816308e-22 7.083285417869103e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D07" channel="G1" sigma-stand="0.0002653362125735573" sigma-channel="2.3191045385885802" sigma-noise="0.09542285807146242" total="2.3210668782152712">
+      <budget-entry position="D07" channel="G1" sigma-stand="0.0002653362125735573" sigma-channel="2.3191260677615873" sigma-noise="0.09542285807146242" total="2.3210883891866665">
         <stand>4.841514465448226e-08 4.772680025689106e-05 0.0 0.00011485874458501442 5.597813638779286e-20 0.00023437773931934535 7.615911575769046e-16 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.5677541761972235 0.10201294952307392 0.1486336786479421 0.14515128237472705 5.593436656775547e-16 2.2332141143077644</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5677735453750459 0.10205235319545329 0.1486598639578633 0.14517741831618208 5.593445841853731e-16 2.2332247146976814</channel-parameters>
       </budget-entry>
       <budget-entry position="D07" channel="G2" sigma-stand="5.385998077957418" sigma-channel="1.0503569536684083" sigma-noise="0.09202779856449517" total="5.488232333054898">
         <stand>9.928099724137241e-09 4.772458706346749e-05 0.0 0.00011485341834028852 2.669726504648583e-20 5.385998076521385 3.807981623947471e-16 0.0</stand>
         <channel-parameters>0.14602283961572726 0.49545650022062987 0.11901617998771392 0.1535577891857449 0.15390964303754778 2.7928332757462867e-16 0.8803504375422532</channel-parameters>
       </budget-entry>
-      <budget-entry position="D07" channel="G3" sigma-stand="5.385740148044413" sigma-channel="2.234361640644015" sigma-noise="0.09601428636372535" total="5.831619640084975">
+      <budget-entry position="D07" channel="G3" sigma-stand="5.385740148044413" sigma-channel="2.2343677797794155" sigma-noise="0.09601428636372535" total="5.831621992272801">
         <stand>3.4729314864833246e-08 4.77217318742899e-05 0.0 0.0001148465470762874 2.1099451407706538e-20 5.385740146608483 3.8080548261258243e-16 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.6924446295022703 0.10061625341505487 0.15386887305310123 0.1524952478313024 2.8965913298571454e-16 2.106802418770877</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6924490536810901 0.10062712333214084 0.15387579029407414 0.15250266051838793 2.896592604971994e-16 2.1068054417103386</channel-parameters>
       </budget-entry>
       <budget-entry position="D08" channel="A1" sigma-stand="3.8490196111943364e-07" sigma-channel="2.447259996746229e-06" sigma-noise="2.2322121224306745e-07" total="2.4873798907571803e-06">
         <stand>3.8490168992584375e-07 2.901925308961972e-17 0.0 6.983738613793346e-17 1.0808970688392546e-31 4.569089796235952e-10 4.757469902796911e-22 0.0</stand>
@@ -6316,17 +6308,17 @@
         <stand>3.847850449786986e-07 5.960450387802572e-17 0.0 1.4344348353950635e-16 4.072945476785598e-32 3.365230388983162e-06 2.3790689439205883e-22 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.6439663790659582e-06 4.0425570755057437e-07 5.896945617581493e-07 5.435149530520998e-07 1.7157715708850047e-22 7.083295168961643e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D08" channel="G1" sigma-stand="0.000265146828204817" sigma-channel="2.3185773922742285" sigma-noise="0.09542285807146242" total="2.3205401776548773">
+      <budget-entry position="D08" channel="G1" sigma-stand="0.000265146828204817" sigma-channel="2.3185989194559893" sigma-noise="0.09542285807146242" total="2.320561686628444">
         <stand>4.841514465448226e-08 4.772680025689105e-05 0.0 0.00011485874458501436 5.167212589642418e-20 0.00023416331799118705 7.613155729054571e-16 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.5676233787323883 0.10201294952307392 0.1486336786479421 0.14515128237472705 5.591311469244605e-16 2.2326999457858725</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.567642743447999 0.10205235319545329 0.1486598639578633 0.14517741831618208 5.591320650832982e-16 2.2327105437351875</channel-parameters>
       </budget-entry>
       <budget-entry position="D08" channel="G2" sigma-stand="5.384758078839308" sigma-channel="1.0501333564131192" sigma-noise="0.09202779856449517" total="5.486972639770068">
         <stand>9.928099724137241e-09 4.772458706346748e-05 0.0 0.00011485341834028851 2.540546189907522e-20 5.384758077402944 3.8065132743699145e-16 0.0</stand>
         <channel-parameters>0.14602283961572726 0.49534259138840375 0.11901617998771392 0.1535577891857449 0.15390964303754778 2.791718483184563e-16 0.8801477658781146</channel-parameters>
       </budget-entry>
-      <budget-entry position="D08" channel="G3" sigma-stand="5.384499811372996" sigma-channel="2.2338546187005175" sigma-noise="0.09601428636372535" total="5.830279874873195">
+      <budget-entry position="D08" channel="G3" sigma-stand="5.384499811372996" sigma-channel="2.2338607572837423" sigma-noise="0.09601428636372535" total="5.830282226856094">
         <stand>3.4729314864833246e-08 4.7721731874289904e-05 0.0 0.00011484654707628739 2.066885035856967e-20 5.384499809936735 3.8067457989364483e-16 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.6922849418902864 0.10061625341505487 0.15386887305310123 0.1524952478313024 2.895569417356874e-16 2.1063171822414444</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6922893650488274 0.10062712333214084 0.15387579029407414 0.15250266051838793 2.895570692021864e-16 2.1063202044846654</channel-parameters>
       </budget-entry>
       <budget-entry position="D09" channel="A1" sigma-stand="2.8008331903010527e-06" sigma-channel="1.7842061153028406e-06" sigma-noise="2.2322121224306745e-07" total="3.328345795041629e-06">
         <stand>5.44232463967597e-07 1.277309928058343e-16 0.0 3.0739587400178495e-16 2.7022426720981366e-32 2.7474492480038875e-06 4.6335580765806566e-10 0.0</stand>
@@ -6340,17 +6332,17 @@
         <stand>2.7215594785388e-07 5.3041305656134035e-17 0.0 1.2764856948343083e-16 4.85620422232129e-32 2.746619448794889e-06 3.365218570876877e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120391329490097e-06 2.859932634111804e-07 4.171134801894072e-07 7.686845096722465e-07 2.4269773132543403e-06 2.5031798464156687e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D09" channel="G1" sigma-stand="4.397309966957346" sigma-channel="1.7877435097521996" sigma-noise="0.09542285807146242" total="4.747785517902642">
+      <budget-entry position="D09" channel="G1" sigma-stand="4.397309966957346" sigma-channel="1.7877710664603501" sigma-noise="0.09542285807146242" total="4.747795894245847">
         <stand>4.685106661748266e-09 6.749163194296698e-05 0.0 0.00016242455126339142 5.442488187094783e-21 4.397309957193447 0.000234377739318426 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.8028748802571514 0.14425899925343685 0.10509965085321996 0.10265062697374609 0.00017213503152568583 1.5792202943522564</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.8029022706788811 0.14431472094730938 0.10511816662269587 0.1026691102467356 0.00017213531419157084 1.5792277904319103</channel-parameters>
       </budget-entry>
       <budget-entry position="D09" channel="G2" sigma-stand="6.952950400439171" sigma-channel="3.9887901628627827" sigma-noise="0.09202779856449517" total="8.016385429233473">
         <stand>8.151450100107824e-09 3.3746311367190215e-05 0.0 8.121346784505684e-05 5.68393384860666e-20 4.397106319267334 5.3859980765213855 0.0</stand>
         <channel-parameters>0.14602283961572726 0.35033992573035544 0.084156978922787 0.21715351387036957 0.10884078728799473 3.950121619662595 0.311192958322873</channel-parameters>
       </budget-entry>
-      <budget-entry position="D09" channel="G3" sigma-stand="6.952584123791493" sigma-channel="4.202099436635332" sigma-noise="0.09601428636372535" total="8.124363631507052">
+      <budget-entry position="D09" channel="G3" sigma-stand="6.952584123791493" sigma-channel="4.202102780625595" sigma-noise="0.09601428636372535" total="8.124365361092817">
         <stand>3.249415932076969e-08 3.374715537074487e-05 0.0 8.121549901388005e-05 4.9519120650739837e-20 4.396843079286811 5.385740146608483 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.4896729658279975 0.07115232837242083 0.10880600489164861 0.21564767396619286 4.096655359713097 0.7447467505553825</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.48967609445470894 0.07116001520117494 0.10881089631211721 0.21565815644843783 4.096657163110775 0.7447478191531404</channel-parameters>
       </budget-entry>
       <budget-entry position="D10" channel="A1" sigma-stand="2.8008279443874617e-06" sigma-channel="1.7841230036497248e-06" sigma-noise="2.2322121224306745e-07" total="3.3282968280802533e-06">
         <stand>5.44232463967597e-07 1.277309928058343e-16 0.0 3.073958740017849e-16 3.2113608566963367e-32 2.7474439012397756e-06 4.5690897962302095e-10 0.0</stand>
@@ -6364,17 +6356,17 @@
         <stand>2.7215594785388e-07 5.304130565613402e-17 0.0 1.2764856948343083e-16 6.501047587946242e-32 2.7466084667333854e-06 3.3652303889831614e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.5120375292271005e-06 2.8592742025579e-07 4.170174497187452e-07 7.685075383232964e-07 2.4269858364082556e-06 2.5031698377211473e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D10" channel="G1" sigma-stand="4.396298281884274" sigma-channel="1.7873396215182833" sigma-noise="0.09542285807146242" total="4.746696433077458">
+      <budget-entry position="D10" channel="G1" sigma-stand="4.396298281884274" sigma-channel="1.7873671757465797" sigma-noise="0.09542285807146242" total="4.7467068085228785">
         <stand>4.685106661748266e-09 6.749163194296696e-05 0.0 0.00016242455126339142 3.573221279208393e-21 4.396298272129554 0.00023416331799026803 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.8026902035355988 0.14425899925343685 0.10509965085321996 0.10265062697374609 0.00017197755316537063 1.5788569645893</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.8027175876570029 0.14431472094730938 0.10511816662269587 0.1026691102467356 0.00017197783557265772 1.5788644589443377</channel-parameters>
       </budget-entry>
       <budget-entry position="D10" channel="G2" sigma-stand="6.951349737619294" sigma-channel="3.987876897946722" sigma-noise="0.09202779856449517" total="8.014542684619355">
         <stand>8.151450100107824e-09 3.374631136719023e-05 0.0 8.121346784505684e-05 4.8227317503329235e-20 4.396094131704769 5.384758077402947 0.0</stand>
         <channel-parameters>0.14602283961572726 0.3502594236847038 0.084156978922787 0.21715351387036957 0.10884078728799473 3.9492121972572174 0.3111213235660348</channel-parameters>
       </budget-entry>
-      <budget-entry position="D10" channel="G3" sigma-stand="6.950983461701982" sigma-channel="4.2011360918658465" sigma-noise="0.09601428636372535" total="8.122495570353871">
+      <budget-entry position="D10" channel="G3" sigma-stand="6.950983461701982" sigma-channel="4.201139435557324" sigma-noise="0.09601428636372535" total="8.122497299786275">
         <stand>3.249415932076969e-08 3.374715537074487e-05 0.0 8.121549901388001e-05 5.167212589642418e-20 4.395831306352747 5.384499809936736 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.4895598104540751 0.07115232837242083 0.10880600489164861 0.21564767396619286 4.095711899439144 0.7445753742766853</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.48956293835781234 0.07116001520117494 0.10881089631211721 0.21565815644843783 4.0957137024215 0.7445764426285443</channel-parameters>
       </budget-entry>
       <budget-entry position="D11" channel="A1" sigma-stand="4.758121960817083e-06" sigma-channel="3.5124720953289617e-06" sigma-noise="2.2322121224306745e-07" total="5.9183623177421046e-06">
         <stand>6.446188789286621e-11 3.498978643295715e-17 0.0 8.420600001163835e-17 9.399104946428302e-32 2.7474492480038875e-06 3.884745451055621e-06 0.0</stand>
@@ -6388,17 +6380,17 @@
         <stand>4.714488724462689e-07 6.414208859050524e-17 0.0 1.5436358043932527e-16 4.34708603772309e-32 2.746619448794889e-06 1.9426669905099587e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.41012142144682e-07 4.954189045863533e-07 7.221945678478927e-07 3.706847743513517e-11 1.4010408577851194e-06 4.336195205097986e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D11" channel="G1" sigma-stand="7.616044501856631" sigma-channel="4.575696276903316" sigma-noise="0.09542285807146242" total="8.885394521042384">
+      <budget-entry position="D11" channel="G1" sigma-stand="7.616044501856631" sigma-channel="4.5757070581280255" sigma-noise="0.09542285807146242" total="8.885400073035866">
         <stand>1.124116173015787e-08 2.542979499568901e-09 0.0 6.119903937733572e-09 5.253332799469791e-20 4.397309957193446 6.218343750117711 0.0</stand>
-        <channel-parameters>0.12283431481270536 3.034883885121975e-05 5.435454250681054e-06 0.18204612246535676 0.17777315812252673 4.5669644249355255 5.950255932836614e-05</channel-parameters>
+        <channel-parameters>0.12286322587894685 3.0349874214905406e-05 5.4375537572586814e-06 0.1820781941612205 0.1778051679592774 4.566971924426068 5.950284176896416e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="D11" channel="G2" sigma-stand="5.385329805760724" sigma-channel="2.4365657416830757" sigma-noise="0.09202779856449517" total="5.911607128866656">
         <stand>7.011191979857881e-11 5.845765630766588e-05 0.0 0.00014068349394345364 2.798906819389643e-20 4.397106319267334 3.1092174434518043 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6068827164487219 0.14578244407899524 6.021208203480012e-06 0.1884825693033909 2.280317755245724 0.5390696128256275</channel-parameters>
       </budget-entry>
-      <budget-entry position="D11" channel="G3" sigma-stand="5.385159938921179" sigma-channel="2.836381124570054" sigma-noise="0.09601428636372535" total="6.087218099819061">
+      <budget-entry position="D11" channel="G3" sigma-stand="5.385159938921179" sigma-channel="2.8363859476937883" sigma-noise="0.09601428636372535" total="6.087220347188221">
         <stand>2.787752260721558e-08 5.8454854676235024e-05 0.0 0.00014067675157088293 1.8946446162022197e-20 4.3968430792868105 3.1092954958772117 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.8481824520180109 0.12324591418722028 0.18843229218506327 2.7068678713752245e-06 2.365081068038231 1.2900068937974085</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8481878712395337 0.12325922886375543 0.1884407632393204 2.706999450324718e-06 2.365082109175777 1.2900087447601327</channel-parameters>
       </budget-entry>
       <budget-entry position="D12" channel="A1" sigma-stand="4.7581380879615425e-06" sigma-channel="3.512425513889349e-06" sigma-noise="2.2322121224306745e-07" total="5.918347638008978e-06">
         <stand>6.446188789286621e-11 3.498978643295715e-17 0.0 8.420600001163831e-17 1.0965622437499686e-31 2.7474439012397756e-06 3.8847689853446044e-06 0.0</stand>
@@ -6412,17 +6404,17 @@
         <stand>4.714488724462689e-07 6.414208859050525e-17 0.0 1.5436358043932527e-16 3.524664354910613e-32 2.7466084667333854e-06 1.942657217710202e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.410102027868277e-07 4.953048461517981e-07 7.220282997037212e-07 3.70599432987337e-11 1.4010338096951374e-06 4.336177867289337e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D12" channel="G1" sigma-stand="7.614291432941674" sigma-channel="4.574646799729763" sigma-noise="0.09542285807146242" total="8.883351444690751">
+      <budget-entry position="D12" channel="G1" sigma-stand="7.614291432941674" sigma-channel="4.574657579980686" sigma-noise="0.09542285807146242" total="8.883356996185972">
         <stand>1.124116173015787e-08 2.54297949956633e-09 0.0 6.119903937718931e-09 7.061857205844638e-20 4.396298272129553 6.216912057303021 0.0</stand>
-        <channel-parameters>0.12283431481270536 3.014635108223235e-05 5.435454250681054e-06 0.18204612246535676 0.17777315812252673 4.5659129407437735 5.94888696291814e-05</channel-parameters>
+        <channel-parameters>0.12286322587894685 3.0147379537960706e-05 5.4375537572586814e-06 0.1820781941612205 0.1778051679592774 4.565920438507655 5.9489152004798565e-05</channel-parameters>
       </budget-entry>
       <budget-entry position="D12" channel="G2" sigma-stand="5.384090144388976" sigma-channel="2.436012279854385" sigma-noise="0.09202779856449517" total="5.910249709294565">
         <stand>7.011191979857881e-11 5.845765630766589e-05 0.0 0.0001406834939434536 3.703169022577066e-20 4.396094131704768 3.108501736349566 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6067431382957659 0.14578244407899524 6.021208203480012e-06 0.1884825693033909 2.2797928515866936 0.5389455222265285</channel-parameters>
       </budget-entry>
-      <budget-entry position="D12" channel="G3" sigma-stand="5.383920270715424" sigma-channel="2.8357334855835687" sigma-noise="0.09601428636372535" total="6.085819634680798">
+      <budget-entry position="D12" channel="G3" sigma-stand="5.383920270715424" sigma-channel="2.8357383082761274" sigma-noise="0.09601428636372535" total="6.0858218818522065">
         <stand>2.787752260721558e-08 5.845485467623504e-05 0.0 0.00014067675157088293 2.583606294821209e-20 4.395831306352747 3.108579190611464 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.847987462243752 0.12324591418722028 0.18843229218506327 2.7068678713752245e-06 2.364536211486256 1.2897100458007063</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8479928802194429 0.12325922886375543 0.1884407632393204 2.706999450324718e-06 2.364537252383949 1.289711896337499</channel-parameters>
       </budget-entry>
       <budget-entry position="D13" channel="A1" sigma-stand="4.6910229714044464e-06" sigma-channel="2.2801089541944704e-06" sigma-noise="2.2322121224306745e-07" total="5.220576699066615e-06">
         <stand>1.126638707766254e-07 1.1083916182533429e-16 0.0 2.667441963339038e-16 2.1539615502231525e-32 4.689669845854453e-06 3.2764203369752413e-10 0.0</stand>
@@ -6436,17 +6428,17 @@
         <stand>4.645274308713391e-07 7.96526157938526e-17 0.0 1.9169102901830192e-16 5.012855971428428e-32 5.684802350048694e-07 2.379568871641942e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.491174512544611e-07 4.881455538507419e-07 7.120168149755974e-07 1.591304187608767e-07 1.716132115988052e-06 3.238623708125013e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D13" channel="G1" sigma-stand="7.506400725085731" sigma-channel="2.7154820650348537" sigma-noise="0.09542285807146242" total="7.983044545343341">
+      <budget-entry position="D13" channel="G1" sigma-stand="7.506400725085731" sigma-channel="2.715500675206732" sigma-noise="0.09542285807146242" total="7.9830508757277965">
         <stand>3.754754778841649e-08 1.3975846514235012e-05 0.0 3.3634104454888766e-05 2.9536803532255205e-21 7.5064007231678325 0.00016573008883177042 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.16625565524399602 0.02987246824268371 0.17941655790331226 0.1752224104912795 0.00012171784807196808 2.6957982231924267</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.16626132712715497 0.02988400682633707 0.17944816633968033 0.1752539610403845 0.00012171804794693218 2.695811019328776</channel-parameters>
       </budget-entry>
       <budget-entry position="D13" channel="G2" sigma-stand="3.9158417410450315" sigma-channel="2.8982563661695018" sigma-noise="0.09202779856449517" total="4.872594341894393">
         <stand>1.2784172281523732e-08 5.760862474967851e-05 0.0 0.00013864022478778868 4.3490705962823684e-20 0.9106749575038801 3.808475763365972 0.0</stand>
         <channel-parameters>0.14602283961572726 0.5980685600714742 0.14366511842070737 0.044968968178970795 0.18579261104287453 2.793157783775008 0.402455113119065</channel-parameters>
       </budget-entry>
-      <budget-entry position="D13" channel="G3" sigma-stand="3.915608238282512" sigma-channel="3.1758554691560814" sigma-noise="0.09601428636372535" total="5.042545446484385">
+      <budget-entry position="D13" channel="G3" sigma-stand="3.915608238282512" sigma-channel="3.175859791469478" sigma-noise="0.09601428636372535" total="5.042548168730208">
         <stand>1.5804936422140588e-09 5.760720262668631e-05 0.0 0.0001386368023236668 4.8227317503329235e-20 0.9104336273292792 3.8082933793754883 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.8358829491967971 0.12145872897672007 0.1857391874420813 0.04465550876836361 2.8967727850373453 0.963118799348751</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8358882898341304 0.12147185057754036 0.1857475374266633 0.04465767944133771 2.896774060232073 0.9631201812770223</channel-parameters>
       </budget-entry>
       <budget-entry position="D14" channel="A1" sigma-stand="4.691035827900834e-06" sigma-channel="2.2800207405094052e-06" sigma-noise="2.2322121224306745e-07" total="5.220549724444504e-06">
         <stand>1.126638707766254e-07 1.1083916182533429e-16 0.0 2.667441963339038e-16 2.2714503620535062e-32 4.689682706376625e-06 3.230834378768004e-10 0.0</stand>
@@ -6460,17 +6452,17 @@
         <stand>4.645274308713391e-07 7.965261579385261e-17 0.0 1.9169102901830192e-16 5.404485344196273e-32 5.684793799276871e-07 2.3795772283050373e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 6.491198595783786e-07 4.880331699324219e-07 7.118528900172616e-07 1.5909378276195557e-07 1.7161381427679828e-06 3.2386376804044386e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D14" channel="G1" sigma-stand="7.504672996015881" sigma-channel="2.7148637201268637" sigma-noise="0.09542285807146242" total="7.98120964001282">
+      <budget-entry position="D14" channel="G1" sigma-stand="7.504672996015881" sigma-channel="2.7148823285280392" sigma-noise="0.09542285807146242" total="7.981215969808506">
         <stand>3.754754778841649e-08 1.3975846514235012e-05 0.0 3.363410445488876e-05 5.483461516904621e-21 7.504672994100886 0.0001655784700565988 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.16621713484447453 0.02987246824268371 0.17941655790331226 0.1752224104912795 0.00012160649405549896 2.69517773820473</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.16622280541349352 0.02988400682633707 0.17944816633968033 0.1752539610403845 0.00012160669374760671 2.6951905313958253</channel-parameters>
       </budget-entry>
       <budget-entry position="D14" channel="G2" sigma-stand="3.9149402149849326" sigma-channel="2.897595322399273" sigma-noise="0.09202779856449517" total="4.8714766400964145">
         <stand>1.2784172281523732e-08 5.7608624749678526e-05 0.0 0.00013864022478778868 5.468633324038225e-20 0.9104653141598937 3.8075989515806588 0.0</stand>
         <channel-parameters>0.14602283961572726 0.5979307472650168 0.14366511842070737 0.044968968178970795 0.18579261104287453 2.792514725025203 0.40236245603332776</channel-parameters>
       </budget-entry>
-      <budget-entry position="D14" channel="G3" sigma-stand="3.9147066465935008" sigma-channel="3.1751291049025827" sigma-noise="0.09601428636372535" total="5.0413878748682635">
+      <budget-entry position="D14" channel="G3" sigma-stand="3.9147066465935008" sigma-channel="3.175133426829683" sigma-noise="0.09601428636372535" total="5.0413905968730965">
         <stand>1.5804936422140588e-09 5.760720262668631e-05 0.0 0.00013863680232366677 4.9949721699876704e-20 0.9102247001373911 3.8074163289039427 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.8356908573136038 0.12145872897672007 0.1857391874420813 0.04465550876836361 2.8961056578798536 0.9628968666371115</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.8356961967236206 0.12147185057754036 0.1857475374266633 0.04465767944133771 2.8961069327809037 0.9628982482469433</channel-parameters>
       </budget-entry>
       <budget-entry position="D15" channel="A1" sigma-stand="4.691027256902748e-06" sigma-channel="2.097782605542635e-06" sigma-noise="2.2322121224306745e-07" total="5.143564551429002e-06">
         <stand>1.126638707766254e-07 1.1083916182533431e-16 0.0 2.667441963339038e-16 2.010364113541609e-32 4.689674132695177e-06 3.2612250175728284e-10 0.0</stand>
@@ -6484,17 +6476,17 @@
         <stand>4.645274308713392e-07 7.965261579385263e-17 0.0 1.9169102901830195e-16 5.273942219940325e-32 5.684799499791422e-07 2.379571657196307e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.491182540291001e-07 1.6275264592302065e-07 2.3739357997797767e-07 5.3055684919932633e-08 1.7161341249146955e-06 3.238628365551488e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D15" channel="G1" sigma-stand="2.5027094849541087" sigma-channel="0.9432916402036627" sigma-noise="0.09542285807146242" total="2.676277154257366">
+      <budget-entry position="D15" channel="G1" sigma-stand="2.5027094849541087" sigma-channel="0.9433118207514171" sigma-noise="0.09542285807146242" total="2.6762842672427642">
         <stand>3.75475477884165e-08 1.3975846514235012e-05 0.0 3.363410445488876e-05 1.9809882213492752e-20 2.502709484078259 5.52939025356473e-05 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.05543139188117247 0.02987246824268371 0.1794165579033123 0.17522241049127957 4.060973402947907e-05 0.8988062360600407</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.05543328294693879 0.02988400682633707 0.17944816633968033 0.17525396104038451 4.060980071541921e-05 0.898810502420575</channel-parameters>
       </budget-entry>
       <budget-entry position="D15" channel="G2" sigma-stand="1.3055810967080388" sigma-channel="1.001762317383074" sigma-noise="0.09202779856449517" total="1.6481926029195433">
         <stand>1.278417228152374e-08 5.760862474967851e-05 0.0 0.00013864022478778868 5.0667390115104816e-20 0.30362820028262244 1.2697841917170947 0.0</stand>
         <channel-parameters>0.1460228396157273 0.19940212429264378 0.1436651184207073 0.04496896817897081 0.18579261104287464 0.9312669475082709 0.13418259006826758</channel-parameters>
       </budget-entry>
-      <budget-entry position="D15" channel="G3" sigma-stand="1.3055032843302932" sigma-channel="1.0872191991452897" sigma-noise="0.09601428636372535" total="1.7016471889240856">
+      <budget-entry position="D15" channel="G3" sigma-stand="1.3055032843302932" sigma-channel="1.087224067338157" sigma-noise="0.09601428636372535" total="1.7016502993219387">
         <stand>1.580493642214058e-09 5.760720262668631e-05 0.0 0.0001386368023236668 2.167358613988903e-20 0.3035475181737221 1.2697234766156777 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.2786916803599969 0.1214587289767201 0.18573918744208123 0.044655508768363626 0.9658133040649455 0.3211135773534637</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.27869346098154696 0.12147185057754038 0.18574753742666325 0.04465767944133772 0.9658137292277471 0.32111403810236727</channel-parameters>
       </budget-entry>
       <budget-entry position="D16" channel="A1" sigma-stand="4.691031542401543e-06" sigma-channel="2.0977506456922687e-06" sigma-noise="2.2322121224306745e-07" total="5.143555425277712e-06">
         <stand>1.126638707766254e-07 1.1083916182533431e-16 0.0 2.6674419633390384e-16 1.331539867410676e-32 4.6896784195359e-06 3.246029698170417e-10 0.0</stand>
@@ -6508,17 +6500,17 @@
         <stand>4.645274308713392e-07 7.965261579385263e-17 0.0 1.9169102901830195e-16 3.602990229464183e-32 5.684796649534146e-07 2.379574442750672e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 6.491190568037393e-07 1.626402620047006e-07 2.372296550196421e-07 5.3019048921011477e-08 1.716136133841339e-06 3.2386330229779635e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D16" channel="G1" sigma-stand="2.500981755884421" sigma-channel="0.9426981716982153" sigma-noise="0.09542285807146242" total="2.6744523005715406">
+      <budget-entry position="D16" channel="G1" sigma-stand="2.500981755884421" sigma-channel="0.9427183591815174" sigma-noise="0.09542285807146242" total="2.6744594163769135">
         <stand>3.75475477884165e-08 1.3975846514235022e-05 0.0 3.363410445488873e-05 1.9809882213492752e-20 2.500981755011314 5.5142283760475696e-05 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.05539287148165105 0.02987246824268371 0.1794165579033123 0.17522241049127957 4.0498380013009996e-05 0.8981857510723449</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.05539476123327738 0.02988400682633707 0.17944816633968033 0.17525396104038451 4.0498446516093804e-05 0.8981900144876253</channel-parameters>
       </budget-entry>
       <budget-entry position="D16" channel="G2" sigma-stand="1.304679570653243" sigma-channel="1.0011246858632246" sigma-noise="0.09202779856449517" total="1.6470909308332975">
         <stand>1.278417228152374e-08 5.7608624749678526e-05 0.0 0.00013864022478778868 3.2295078685265114e-20 0.3034185569386359 1.2689073799317823 0.0</stand>
         <channel-parameters>0.1460228396157273 0.19926431148618665 0.1436651184207073 0.04496896817897081 0.18579261104287464 0.9306238887584662 0.13408993298253002</channel-parameters>
       </budget-entry>
-      <budget-entry position="D16" channel="G3" sigma-stand="1.304601692646585" sigma-channel="1.0865117935855177" sigma-noise="0.09601428636372535" total="1.7005035128580857">
+      <budget-entry position="D16" channel="G3" sigma-stand="1.304601692646585" sigma-channel="1.0865166636084673" sigma-noise="0.09601428636372535" total="1.7005066244919913">
         <stand>1.580493642214058e-09 5.760720262668631e-05 0.0 0.0001386368023236668 2.167358613988903e-20 0.3033385909818345 1.2688464261441326 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.27849958847680345 0.1214587289767201 0.18573918744208123 0.044655508768363626 0.9651461769074541 0.32089164464182374</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.27850136787103685 0.12147185057754038 0.18574753742666325 0.04465767944133772 0.9651466017765782 0.3208921050722878</channel-parameters>
       </budget-entry>
       <budget-entry position="D17" channel="A1" sigma-stand="1.0384443037798837e-06" sigma-channel="1.6798928019440168e-06" sigma-noise="2.2322121224306745e-07" total="1.987519586739077e-06">
         <stand>6.569970608500772e-07 6.979974053605675e-17 0.0 1.6797921769695146e-16 3.8771307904016743e-32 8.041898573955936e-07 3.276420336971878e-10 0.0</stand>
@@ -6532,17 +6524,17 @@
         <stand>7.964079833587753e-08 4.640881968971112e-18 0.0 1.11686908373097e-17 7.440958082589073e-32 3.315826240158577e-06 2.3795688716419416e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0999584680570317e-06 8.369000198730962e-08 1.221292742430965e-07 9.27953640003727e-07 1.716132115988052e-06 6.77865459598505e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D17" channel="G1" sigma-stand="1.2876653719166253" sigma-channel="1.095641260989822" sigma-noise="0.09542285807146242" total="1.6934040878240124">
+      <budget-entry position="D17" channel="G1" sigma-stand="1.2876653719166253" sigma-channel="1.0956856702244344" sigma-noise="0.09542285807146242" total="1.6934328211685503">
         <stand>3.092180640620759e-08 8.147173472620207e-05 0.0 0.0001960688988041634 1.7083697141110047e-21 1.2876653437466044 0.00016573008883123198 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.9691810129087158 0.17414056499589692 0.030783206266011623 0.030052501638906392 0.00012171784807157259 0.462443464944634</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.969214076935663 0.1742078287874365 0.030788629450069074 0.030057912892672543 0.00012171804794653668 0.462445660023472</channel-parameters>
       </budget-entry>
       <budget-entry position="D17" channel="G2" sigma-stand="6.532758671203961" sigma-channel="2.934928780993002" sigma-noise="0.09202779856449517" total="7.162346816609779">
         <stand>1.2562809969437323e-09 9.884133534132777e-06 0.0 2.3787037113958067e-05 4.392130701196055e-20 5.307772434400424 3.808475763365972 0.0</stand>
         <channel-parameters>0.14602283961572726 0.10261298503749049 0.024649177459755135 0.26213247625347974 0.03186849352082726 2.793157783775008 0.8425484152942774</channel-parameters>
       </budget-entry>
-      <budget-entry position="D17" channel="G3" sigma-stand="6.532545952294636" sigma-channel="3.5445666739423665" sigma-noise="0.09601428636372535" total="7.432854651346938">
+      <budget-entry position="D17" channel="G3" sigma-stand="6.532545952294636" sigma-channel="3.5445706354387525" sigma-noise="0.09601428636372535" total="7.432856540499194">
         <stand>4.7534174451558694e-08 9.881517809866878e-06 0.0 2.378074214333895e-05 5.296392904383478e-20 5.3076414870244095 3.8082933793754883 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.1433810450179899 0.020834141198018644 0.03186425965667854 0.2603163564488377 2.8967727850373453 2.016349754517465</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.14338196111056323 0.020836391981363216 0.031865692128094585 0.2603290102444218 2.896774060232073 2.016352647671178</channel-parameters>
       </budget-entry>
       <budget-entry position="D18" channel="A1" sigma-stand="1.0384601175854448e-06" sigma-channel="1.6798229227806263e-06" sigma-noise="2.2322121224306745e-07" total="1.9874687864995733e-06">
         <stand>6.569970608500772e-07 6.979974053605674e-17 0.0 1.6797921769695154e-16 5.952766466071257e-32 8.04210279384085e-07 3.23083437876464e-10 0.0</stand>
@@ -6556,17 +6548,17 @@
         <stand>7.964079833587753e-08 4.6408819689711116e-18 0.0 1.1168690837309698e-17 6.031092340624827e-32 3.3158115642554373e-06 2.3795772283050365e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.0999586083756757e-06 8.367073435233197e-08 1.2210115687877193e-07 9.277400007208112e-07 1.7161381427679828e-06 6.778654413832943e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D18" channel="G1" sigma-stand="1.2873683815748764" sigma-channel="1.0953990720209428" sigma-noise="0.09542285807146242" total="1.6930215588425288">
+      <budget-entry position="D18" channel="G1" sigma-stand="1.2873683815748764" sigma-channel="1.0954434771921662" sigma-noise="0.09542285807146242" total="1.6930502896972988">
         <stand>3.092180640620759e-08 8.147173472620203e-05 0.0 0.00019606889880416343 1.6557009822707776e-21 1.2873683534178666 0.0001655784700560603 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.9689581137752153 0.17414056499589692 0.030783206266011623 0.030052501638906392 0.00012160649405510359 0.4623368058353247</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.9689911701978627 0.1742078287874365 0.030788629450069074 0.030057912892672543 0.00012160669374721134 0.4623390004078843</channel-parameters>
       </budget-entry>
       <budget-entry position="D18" channel="G2" sigma-stand="6.531254806555226" sigma-channel="2.9342602725417044" sigma-noise="0.09202779856449517" total="7.160701209440028">
         <stand>1.2562809969437323e-09 9.884133534132776e-06 0.0 2.3787037113958063e-05 3.186447763612825e-20 5.306550628365764 3.807598951580659 0.0</stand>
         <channel-parameters>0.14602283961572726 0.10258922056645674 0.024649177459755135 0.26213247625347974 0.03186849352082726 2.7925147250252036 0.8423544513638819</channel-parameters>
       </budget-entry>
-      <budget-entry position="D18" channel="G3" sigma-stand="6.53104184305543" sigma-channel="3.543756035120986" sigma-noise="0.09601428636372535" total="7.431146152201773">
+      <budget-entry position="D18" channel="G3" sigma-stand="6.53104184305543" sigma-channel="3.54375999626865" sigma-noise="0.09601428636372535" total="7.43114804118992">
         <stand>4.7534174451558694e-08 9.881517809866881e-06 0.0 2.3780742143338946e-05 4.86579185524661e-20 5.306419551210904 3.8074163289039427 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.14334848855404525 0.020834141198018644 0.03186425965667854 0.2603163564488377 2.8961056578798536 2.015885459148223</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.14334940443860827 0.020836391981363216 0.031865692128094585 0.2603290102444218 2.8961069327809037 2.015888351635743</channel-parameters>
       </budget-entry>
       <budget-entry position="D19" channel="A1" sigma-stand="1.0384495750283142e-06" sigma-channel="1.540000319040342e-06" sigma-noise="2.2322121224306745e-07" total="1.8707769006795294e-06">
         <stand>6.569970608500771e-07 6.979974053605675e-17 0.0 1.6797921769695146e-16 5.326159469642704e-32 8.041966647250908e-07 3.2612250175694654e-10 0.0</stand>
@@ -6580,17 +6572,17 @@
         <stand>7.964079833587757e-08 4.640881968971107e-18 0.0 1.1168690837309736e-17 4.438466224702254e-32 3.3158213481908645e-06 2.3795716571963067e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0999585148299133e-06 2.7903089874095733e-08 4.0719130535806993e-08 3.0938909309554737e-07 1.7161341249146955e-06 6.778654535267682e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D19" channel="G1" sigma-stand="0.4293208340881705" sigma-channel="0.41887047215971857" sigma-noise="0.09542285807146242" total="0.607350288443164">
+      <budget-entry position="D19" channel="G1" sigma-stand="0.4293208340881705" sigma-channel="0.41891647907901125" sigma-noise="0.09542285807146242" total="0.6073820188881497">
         <stand>3.092180640620758e-08 8.147173472620206e-05 0.0 0.00019606889880416343 3.321266401010633e-21 0.429320778025114 5.5293902535467824e-05 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.3231346373474056 0.17414056499589683 0.030783206266011637 0.030052501638906378 4.060973402934717e-05 0.1541833746846477</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.3231456612244879 0.1742078287874364 0.030788629450069084 0.03005791289267253 4.060980071528731e-05 0.15418410654635317</channel-parameters>
       </budget-entry>
       <budget-entry position="D19" channel="G2" sigma-stand="2.1780875120862913" sigma-channel="1.0193138082067132" sigma-noise="0.09202779856449517" total="2.406560816936848">
         <stand>1.256280996943732e-09 9.884133534132772e-06 0.0 2.3787037113958077e-05 2.3108922970345258e-20 1.7696647468116937 1.2697841917170947 0.0</stand>
         <channel-parameters>0.1460228396157273 0.03421224983617475 0.024649177459755135 0.26213247625347985 0.03186849352082727 0.9312669475082709 0.2809141264082243</channel-parameters>
       </budget-entry>
-      <budget-entry position="D19" channel="G3" sigma-stand="2.178016687313276" sigma-channel="1.213863773666584" sigma-noise="0.09601428636372535" total="2.495283690168537">
+      <budget-entry position="D19" channel="G3" sigma-stand="2.178016687313276" sigma-channel="1.2138682688809943" sigma-noise="0.09601428636372535" total="2.4952858769281674">
         <stand>4.7534174451558674e-08 9.881517809866873e-06 0.0 2.378074214333895e-05 3.3012747100493223e-21 1.769621140945972 1.2697234766156777 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.047804533827311556 0.020834141198018647 0.03186425965667856 0.2603163564488377 0.9658133040649455 0.6722713499622358</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.047804839260839435 0.02083639198136322 0.031865692128094605 0.2603290102444218 0.9658137292277471 0.672272314568871</channel-parameters>
       </budget-entry>
       <budget-entry position="D20" channel="A1" sigma-stand="1.0384548462968344e-06" sigma-channel="1.5399749103810093e-06" sigma-noise="2.2322121224306745e-07" total="1.8707589107086044e-06">
         <stand>6.569970608500771e-07 6.979974053605676e-17 0.0 1.6797921769695146e-16 5.326159469642704e-32 8.042034720545877e-07 3.246029698167053e-10 0.0</stand>
@@ -6604,17 +6596,17 @@
         <stand>7.964079833587757e-08 4.640881968971107e-18 0.0 1.1168690837309727e-17 1.0965622437499686e-32 3.315816456223151e-06 2.379574442750672e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0999585616027946e-06 2.7883822239118122e-08 4.069101317148247e-08 3.091754538126321e-07 1.716136133841339e-06 6.778654474550313e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D20" channel="G1" sigma-stand="0.42902384377872804" sigma-channel="0.4186592773536701" sigma-noise="0.09542285807146242" total="0.6069947041675884">
+      <budget-entry position="D20" channel="G1" sigma-stand="0.42902384377872804" sigma-channel="0.4187052953727568" sigma-noise="0.09542285807146242" total="0.6070264448493067">
         <stand>3.092180640620758e-08 8.147173472620204e-05 0.0 0.00019606889880416343 1.271811456449294e-21 0.42902378769637634 5.514228376029633e-05 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.3229117382139049 0.17414056499589683 0.030783206266011637 0.030052501638906378 4.049838001287822e-05 0.15407671557533845</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.32292275448668745 0.1742078287874364 0.030788629450069084 0.03005791289267253 4.0498446515962026e-05 0.1540774469307655</channel-parameters>
       </budget-entry>
       <budget-entry position="D20" channel="G2" sigma-stand="2.1765836474376514" sigma-channel="1.0186720630831212" sigma-noise="0.09202779856449517" total="2.404927912039702">
         <stand>1.256280996943732e-09 9.884133534132772e-06 0.0 2.378703711395809e-05 2.3108922970345258e-20 1.7684429407770357 1.2689073799317823 0.0</stand>
         <channel-parameters>0.1460228396157273 0.03418848536514099 0.024649177459755135 0.26213247625347985 0.03186849352082727 0.9306238887584662 0.28072016247782894</channel-parameters>
       </budget-entry>
-      <budget-entry position="D20" channel="G3" sigma-stand="2.1765125780741643" sigma-channel="1.2130745667509208" sigma-noise="0.09601428636372535" total="2.4935869044809555">
+      <budget-entry position="D20" channel="G3" sigma-stand="2.1765125780741643" sigma-channel="1.2130790636678397" sigma-noise="0.09601428636372535" total="2.4935890921341115">
         <stand>4.7534174451558674e-08 9.881517809866873e-06 0.0 2.378074214333895e-05 4.004589756972874e-20 1.768399205132466 1.2688464261441326 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.047771977363366844 0.020834141198018647 0.03186425965667856 0.2603163564488377 0.9651461769074541 0.6718070545929936</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.04777228258888442 0.02083639198136322 0.031865692128094605 0.2603290102444218 0.9651466017765782 0.671808018533436</channel-parameters>
       </budget-entry>
       <budget-entry position="D21" channel="A1" sigma-stand="3.3753057379639502e-06" sigma-channel="2.795123205292514e-06" sigma-noise="2.2322121224306745e-07" total="4.388078197467808e-06">
         <stand>2.7221217647478296e-07 4.5261225903651854e-17 0.0 1.0892512294330014e-16 9.71240844464258e-32 1.9424123521957325e-06 2.7469298516250225e-06 0.0</stand>
@@ -6628,17 +6620,17 @@
         <stand>6.128058008590013e-08 8.750205468322641e-17 0.0 2.1058139442468777e-16 4.229597225892736e-32 4.321722109223666e-06 1.3736730025768533e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2650265430487133e-06 6.439628904199569e-08 9.277417208706798e-07 3.843853992496624e-07 9.906854912592752e-07 8.07479218612841e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D21" channel="G1" sigma-stand="5.3852610271709125" sigma-channel="3.6271547651668405" sigma-noise="0.09542285807146242" total="6.493565549301937">
+      <budget-entry position="D21" channel="G1" sigma-stand="5.3852610271709125" sigma-channel="3.6271684148619676" sigma-noise="0.09542285807146242" total="6.493573173714201">
         <stand>2.6285975409502717e-08 3.374974226403208e-05 0.0 8.122172460021188e-05 4.8227317503329235e-20 3.1092019596217813 4.397033033457217 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.4014840768999255 0.07213789182316607 0.02362616559930849 0.22834206168647997 3.229331514309629 1.5790787694053317</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.4014977737018239 0.0721657559116845 0.02363032790272515 0.2283831769605466 3.229336817250247 1.5790862648132096</channel-parameters>
       </budget-entry>
       <budget-entry position="D21" channel="G2" sigma-stand="2.307069580095467" sigma-channel="1.8260628458197097" sigma-noise="0.09202779856449517" total="2.9437297226467103">
         <stand>6.970650025302148e-09 7.508218432932873e-05 0.0 0.00018069188351930605 2.7127866095622697e-20 0.6992520674138204 2.1985487384482703 0.0</stand>
         <channel-parameters>0.14602283961572726 0.7794717070529522 0.1872409027264374 0.10857749640010295 0.024446750608040153 1.6124281479943365 0.24132198544606354</channel-parameters>
       </budget-entry>
-      <budget-entry position="D21" channel="G3" sigma-stand="7.2583280806612995" sigma-channel="2.943769382029025" sigma-noise="0.09601428636372535" total="7.833155395131251">
+      <budget-entry position="D21" channel="G3" sigma-stand="7.2583280806612995" sigma-channel="2.9437740730982633" sigma-noise="0.09601428636372535" total="7.833157158077949">
         <stand>4.426971932512978e-08 7.589463916563352e-06 0.0 1.8264712757563748e-05 3.9184695471455e-20 6.917330936552333 2.198603929847565 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.11012368900927706 0.016001586587949375 0.24204347514796318 0.10782850979560946 1.6723648612657553 2.4019068993146497</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.11012439261339459 0.016003315293934256 0.24205435631587122 0.10783375126387408 1.6723655974611742 2.401910345683936</channel-parameters>
       </budget-entry>
       <budget-entry position="D22" channel="A1" sigma-stand="3.375319728794895e-06" sigma-channel="2.7950598358140328e-06" sigma-noise="2.2322121224306745e-07" total="4.38804859441735e-06">
         <stand>2.7221217647478296e-07 4.5261225903651854e-17 0.0 1.0892512294330014e-16 1.0339015441071132e-31 1.9424131300583917e-06 2.7469464928803527e-06 0.0</stand>
@@ -6652,17 +6644,17 @@
         <stand>6.128058008590013e-08 8.750205468322641e-17 0.0 2.105813944246878e-16 4.34708603772309e-32 4.321722700396601e-06 1.373666092163875e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.2650291887030843e-06 6.438146332611909e-08 9.275281303771111e-07 3.8429690364221107e-07 9.90680507507055e-07 8.074786821510002e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D22" channel="G1" sigma-stand="5.384021507780821" sigma-channel="3.6263243187814216" sigma-noise="0.09542285807146242" total="6.4920737197812635">
+      <budget-entry position="D22" channel="G1" sigma-stand="5.384021507780821" sigma-channel="3.626337967228864" sigma-noise="0.09542285807146242" total="6.492081343502603">
         <stand>2.6285975409502717e-08 3.374974226403208e-05 0.0 8.122172460021188e-05 6.37289552722565e-20 3.108486741871453 4.396020673759376 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.40139186795683607 0.07213789182316607 0.02362616559930849 0.22834206168647997 3.2285880027073324 1.5787152070369073</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.40140556161298674 0.0721657559116845 0.02363032790272515 0.2283831769605466 3.2285933044270174 1.578722700719065</channel-parameters>
       </budget-entry>
       <budget-entry position="D22" channel="G2" sigma-stand="2.3065384799505875" sigma-channel="1.8256511058656106" sigma-noise="0.09202779856449517" total="2.9430580754632962">
         <stand>6.970650025302148e-09 7.508218432932878e-05 0.0 0.00018069188351930608 2.84196692430333e-20 0.6990909803178301 2.198042657102935 0.0</stand>
         <channel-parameters>0.14602283961572726 0.7792921211304141 0.1872409027264374 0.10857749640010295 0.024446750608040153 1.6120569850575666 0.24126642024210138</channel-parameters>
       </budget-entry>
-      <budget-entry position="D22" channel="G3" sigma-stand="7.256656989597391" sigma-channel="2.943098320695204" sigma-noise="0.09601428636372535" total="7.831354744431996">
+      <budget-entry position="D22" channel="G3" sigma-stand="7.256656989597391" sigma-channel="2.9431030113339856" sigma-noise="0.09601428636372535" total="7.831356507220303">
         <stand>4.426971932512978e-08 7.589463916563352e-06 0.0 1.826471275756375e-05 1.7224041965474725e-20 6.915738454578091 2.1980974255367554 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.11009788936860188 0.016001586587949375 0.24204347514796318 0.10782850979560946 1.67197958950308 2.4013538820427596</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.1100985928078799 0.016003315293934256 0.24205435631587122 0.10783375126387408 1.6719803255288974 2.4013573276185505</channel-parameters>
       </budget-entry>
       <budget-entry position="D23" channel="A1" sigma-stand="3.3753104015715732e-06" sigma-channel="2.651474336595117e-06" sigma-noise="2.2322121224306745e-07" total="4.298007000247328e-06">
         <stand>2.7221217647478296e-07 4.5261225903651854e-17 0.0 1.0892512294330014e-16 4.281814475595115e-32 1.9424126114832856e-06 2.746935398710133e-06 0.0</stand>
@@ -6676,17 +6668,17 @@
         <stand>6.12805800859001e-08 8.75020546832264e-17 0.0 2.1058139442468784e-16 1.7492778650297118e-32 4.3217223062813105e-06 1.3736706991058607e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.2650274249335037e-06 2.147037158595743e-08 3.0931843712141626e-07 1.2815796495237119e-07 9.90683830008535e-07 8.074790397922274e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D23" channel="G1" sigma-stand="1.7955001841019331" sigma-channel="1.235862281085357" sigma-noise="0.09542285807146242" total="2.1818070516803507">
+      <budget-entry position="D23" channel="G1" sigma-stand="1.7955001841019331" sigma-channel="1.235877558034776" sigma-noise="0.09542285807146242" total="2.1818157051883653">
         <stand>2.6285975409502704e-08 3.374974226403208e-05 0.0 8.122172460021189e-05 1.9233513528113444e-20 1.036639059124037 1.4660151310516862 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.13385876194767177 0.07213789182316607 0.023626165599308482 0.2283420616864799 1.0766916753039752 0.5264807772579183</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.13386332859688713 0.0721657559116845 0.023630327902725144 0.22838317696054655 1.0766934433578257 0.5264832763024511</channel-parameters>
       </budget-entry>
       <budget-entry position="D23" channel="G2" sigma-stand="0.769200248868978" sigma-channel="0.6571113344770201" sigma-noise="0.09202779856449517" total="1.0158412496383946">
         <stand>6.970650025302149e-09 7.508218432932873e-05 0.0 0.00018069188351930605 1.2200363058877931e-20 0.23313771816993686 0.7330182732645356 0.0</stand>
         <channel-parameters>0.1460228396157273 0.25988376432516347 0.18724090272643734 0.1085774964001029 0.024446750608040153 0.537599770310369 0.0804591835500086</channel-parameters>
       </budget-entry>
-      <budget-entry position="D23" channel="G3" sigma-stand="2.4199997239802533" sigma-channel="1.0204165411934372" sigma-noise="0.09601428636372535" total="2.6280919551628354">
+      <budget-entry position="D23" channel="G3" sigma-stand="2.4199997239802533" sigma-channel="1.02042172392927" sigma-noise="0.09601428636372535" total="2.6280939674823696">
         <stand>4.4269719325129784e-08 7.589463916563352e-06 0.0 1.8264712757563714e-05 3.4878684980086323e-20 2.306307806175525 0.7330368113861248 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.036716496216650775 0.01600158658794938 0.24204347514796312 0.10782850979560941 0.5575833776761435 0.8008199721955134</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.03671673080630311 0.01600331529393426 0.24205435631587116 0.10783375126387404 0.5575836231311503 0.8008211212497739</channel-parameters>
       </budget-entry>
       <budget-entry position="D24" channel="A1" sigma-stand="3.3753150651818876e-06" sigma-channel="2.651452069205578e-06" sigma-noise="2.2322121224306745e-07" total="4.297996925793877e-06">
         <stand>2.7221217647478296e-07 4.526122590365186e-17 0.0 1.0892512294330016e-16 9.399104946428302e-33 1.9424128707708382e-06 2.746940945795243e-06 0.0</stand>
@@ -6700,17 +6692,17 @@
         <stand>6.12805800859001e-08 8.75020546832264e-17 0.0 2.105813944246878e-16 2.584753860267783e-32 4.321722503338954e-06 1.373668395634868e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.2650283068182941e-06 2.1455545870080844e-08 3.091048466278474e-07 1.2806946934491988e-07 9.90682168757795e-07 8.074788609716139e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D24" channel="G1" sigma-stand="1.7942606647131625" sigma-channel="1.2350496761860132" sigma-noise="0.09542285807146242" total="2.1803267088733795">
+      <budget-entry position="D24" channel="G1" sigma-stand="1.7942606647131625" sigma-channel="1.2350649589063858" sigma-noise="0.09542285807146242" total="2.180335365832027">
         <stand>2.6285975409502704e-08 3.374974226403208e-05 0.0 8.122172460021185e-05 2.84196692430333e-20 1.0359238413737086 1.4650027713538445 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.13376655300458207 0.07213789182316607 0.023626165599308482 0.2283420616864799 1.0759481637016786 0.5261172148894948</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.13377111650804968 0.0721657559116845 0.023630327902725144 0.22838317696054655 1.0759499305345959 0.5261197122083072</channel-parameters>
       </budget-entry>
       <budget-entry position="D24" channel="G2" sigma-stand="0.7686691487393831" sigma-channel="0.6567298686572385" sigma-noise="0.09202779856449517" total="1.0151923444938447">
         <stand>6.970650025302149e-09 7.508218432932876e-05 0.0 0.00018069188351930605 1.6793440916337858e-20 0.23297663107394664 0.7325121919191999 0.0</stand>
         <channel-parameters>0.1460228396157273 0.2597041784026254 0.18724090272643734 0.1085774964001029 0.024446750608040153 0.5372286073735991 0.08040361834604634</channel-parameters>
       </budget-entry>
-      <budget-entry position="D24" channel="G3" sigma-stand="2.4183286329163955" sigma-channel="1.01977110231184" sigma-noise="0.09601428636372535" total="2.626302576071448">
+      <budget-entry position="D24" channel="G3" sigma-stand="2.4183286329163955" sigma-channel="1.0197762868848548" sigma-noise="0.09601428636372535" total="2.6263045892016943">
         <stand>4.4269719325129784e-08 7.589463916563354e-06 0.0 1.8264712757563738e-05 1.865937879593095e-21 2.304715324201283 0.7325303070753155 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.03669069657597555 0.01600158658794938 0.24204347514796312 0.10782850979560941 0.5571981059134683 0.800266954923623</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.03669093100078839 0.01600331529393426 0.24205435631587116 0.10783375126387404 0.5571983511988737 0.8002681031843882</channel-parameters>
       </budget-entry>
       <budget-entry position="D25" channel="A1" sigma-stand="3.375675531635677e-06" sigma-channel="2.7809745478237004e-06" sigma-noise="2.2322121224306745e-07" total="4.379364387684851e-06">
         <stand>2.7212101359866843e-07 4.221804614374275e-18 0.0 1.0160144306347819e-17 1.0182363691963994e-31 1.943067636263127e-06 2.7469298516250225e-06 0.0</stand>
@@ -6724,17 +6716,17 @@
         <stand>6.05448809293117e-07 3.2085569204026753e-18 0.0 7.721674569076188e-18 4.425411912276659e-32 4.3741563406021907e-07 1.3736730025768533e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.840493762627792e-07 6.362318448800472e-07 9.359563165198595e-08 3.844378219931876e-07 9.906854912592748e-07 1.9424861179816534e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D25" channel="G1" sigma-stand="5.38545240382811" sigma-channel="3.627532267160733" sigma-noise="0.09542285807146242" total="6.493935129413658">
+      <budget-entry position="D25" channel="G1" sigma-stand="5.38545240382811" sigma-channel="3.6275459818699916" sigma-noise="0.09542285807146242" total="6.493942790502671">
         <stand>4.218337878512137e-08 3.374614594793496e-05 0.0 8.121306974906274e-05 4.908851960160297e-20 3.1095334197994458 4.397033033457217 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.40144128076479446 0.07213020493004708 0.23382592976863245 0.023067149556294006 3.229331514309629 1.5791629187317289</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.4014549761066843 0.07215806604941484 0.23386712369247462 0.023071303027489536 3.229336817250247 1.579170414539038</channel-parameters>
       </budget-entry>
       <budget-entry position="D25" channel="G2" sigma-stand="7.2586625741367765" sigma-channel="1.9249927489110557" sigma-noise="0.09202779856449517" total="7.510143045524679">
         <stand>7.069803253165319e-09 7.589426045517447e-06 0.0 1.826462161755929e-05 4.564371120850802e-20 6.917699459318123 2.1985487384482703 0.0</stand>
         <channel-parameters>0.14602283961572726 0.07879016194398764 0.018926606845974924 0.10858601167440615 0.2421078551717421 1.6124281479943368 1.0036815429672792</channel-parameters>
       </budget-entry>
-      <budget-entry position="D25" channel="G3" sigma-stand="2.3071233134582703" sigma-channel="2.0908494361934906" sigma-noise="0.09601428636372535" total="3.115074331620233">
+      <budget-entry position="D25" channel="G3" sigma-stand="2.3071233134582703" sigma-channel="2.090855934909308" sigma-noise="0.09601428636372535" total="3.1150786935860992">
         <stand>4.844948768642941e-09 7.507818435311654e-05 0.0 0.00018068225722456951 2.97114723904439e-20 0.6992558221986444 2.1986039298475646 0.0</stand>
-        <channel-parameters>0.13123217349040006 1.0893876832240645 0.15829445676268822 0.024440028049203245 0.10783233788486461 1.6723648612657551 0.577561654551566</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.0893946435580888 0.15831155785283796 0.024441126761113235 0.10783757953920997 1.6723655974611737 0.5775624832642642</channel-parameters>
       </budget-entry>
       <budget-entry position="D26" channel="A1" sigma-stand="3.3756842731795656e-06" sigma-channel="2.7809169028208093e-06" sigma-noise="2.2322121224306745e-07" total="4.37933452047016e-06">
         <stand>2.7212101359866843e-07 4.221804614374276e-18 0.0 1.016014430634782e-17 1.2688791677678209e-31 1.943059296934146e-06 2.7469464928803527e-06 0.0</stand>
@@ -6748,17 +6740,17 @@
         <stand>6.05448809293117e-07 3.2085569204026765e-18 0.0 7.72167456907618e-18 4.77787834776772e-32 4.374317562134747e-07 1.3736660921638747e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.840492792509699e-07 6.360853676108731e-07 9.357408348107731e-08 3.8434931431664487e-07 9.90680507507055e-07 1.9425052727273787e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D26" channel="G1" sigma-stand="5.3842127093777945" sigma-channel="3.626701895773406" sigma-noise="0.09542285807146242" total="6.492443196707563">
+      <budget-entry position="D26" channel="G1" sigma-stand="5.3842127093777945" sigma-channel="3.6267156092499233" sigma-noise="0.09542285807146242" total="6.492450857114356">
         <stand>4.218337878512137e-08 3.3746145947934956e-05 0.0 8.121306974906275e-05 5.167212589642418e-20 3.1088178988115662 4.396020673759376 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.40134911097390497 0.07213020493004708 0.23382592976863245 0.023067149556294006 3.2285880027073324 1.5787993370031468</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.40136280317138273 0.07215806604941484 0.23386712369247462 0.023071303027489536 3.2285933044270174 1.5788068310846437</channel-parameters>
       </budget-entry>
       <budget-entry position="D26" channel="G2" sigma-stand="7.25699155925091" sigma-channel="1.9245606451820185" sigma-noise="0.09202779856449517" total="7.50841722893254">
         <stand>7.069803253165319e-09 7.5894260455174466e-06 0.0 1.826462161755929e-05 1.5071036719790386e-20 6.916106922843488 2.1980426571029357 0.0</stand>
         <channel-parameters>0.14602283961572726 0.07877215329894052 0.018926606845974924 0.10858601167440615 0.2421078551717421 1.6120569850575672 1.0034504871551084</channel-parameters>
       </budget-entry>
-      <budget-entry position="D26" channel="G3" sigma-stand="2.3065916490405547" sigma-channel="2.09037399022316" sigma-noise="0.09601428636372535" total="3.1143614429945434">
+      <budget-entry position="D26" channel="G3" sigma-stand="2.3065916490405547" sigma-channel="2.0903804883724817" sigma-noise="0.09601428636372535" total="3.114365804586535">
         <stand>4.844948768642941e-09 7.507818435311656e-05 0.0 0.00018068225722456951 2.4974860849938352e-20 0.6990942032297957 2.198097425536755 0.0</stand>
-        <channel-parameters>0.13123217349040006 1.0891372352362512 0.15829445676268822 0.024440028049203245 0.10783233788486461 1.67197958950308 0.5774284437425747</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.089144193970109 0.15831155785283796 0.024441126761113235 0.10783757953920997 1.6719803255288974 0.5774292722641357</channel-parameters>
       </budget-entry>
       <budget-entry position="D27" channel="A1" sigma-stand="3.3756784454747516e-06" sigma-channel="2.6498595133617553e-06" sigma-noise="2.2322121224306745e-07" total="4.2973000962688074e-06">
         <stand>2.7212101359866854e-07 4.2218046143742805e-18 0.0 1.0160144306347816e-17 7.6237184565474e-32 1.9430648564868e-06 2.746935398710133e-06 0.0</stand>
@@ -6772,17 +6764,17 @@
         <stand>6.054488092931169e-07 3.2085569204026784e-18 0.0 7.721674569076163e-18 2.571699547842188e-32 4.374210081113043e-07 1.3736706991058607e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.840493439255094e-07 2.1212610738307382e-07 3.120572660763156e-08 1.2817544322324343e-07 9.90683830008535e-07 1.942492502896896e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D27" channel="G1" sigma-stand="1.7955640346739212" sigma-channel="1.2368866380377816" sigma-noise="0.09542285807146242" total="2.182439983095394">
+      <budget-entry position="D27" channel="G1" sigma-stand="1.7955640346739212" sigma-channel="1.236902097108426" sigma-noise="0.09542285807146242" total="2.1824487444813543">
         <stand>4.218337878512137e-08 3.3746145947934956e-05 0.0 8.121306974906274e-05 1.0047357813193591e-20 1.0367496469291084 1.4660151310516862 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.13384448351856137 0.07213020493004706 0.2338259297686325 0.023067149556294006 1.0766916753039752 0.5265088334867704</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.133849049680662 0.07215806604941483 0.23386712369247464 0.023071303027489536 1.0766934433578257 0.5265113326644775</channel-parameters>
       </budget-entry>
       <budget-entry position="D27" channel="G2" sigma-stand="2.4201111964127233" sigma-channel="0.7026904680907026" sigma-noise="0.09202779856449517" total="2.5217417022082937">
         <stand>7.069803253165317e-09 7.589426045517452e-06 0.0 1.8264621617559273e-05 1.2056829375832309e-20 2.306430665264253 0.7330182732645357 0.0</stand>
         <channel-parameters>0.1460228396157273 0.026269390196344923 0.018926606845974917 0.10858601167440615 0.24210785517174205 0.5375997703103691 0.33463753292648324</channel-parameters>
       </budget-entry>
-      <budget-entry position="D27" channel="G3" sigma-stand="0.7692183480780141" sigma-channel="0.731032218486803" sigma-noise="0.09601428636372535" total="1.0655157036250293">
+      <budget-entry position="D27" channel="G3" sigma-stand="0.7692183480780141" sigma-channel="0.7310395074156609" sigma-noise="0.09601428636372535" total="1.0655207044484574">
         <stand>4.844948768642943e-09 7.507818435311656e-05 0.0 0.00018068225722456951 2.583606294821209e-20 0.2331391470558308 0.7330368113861246 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.3632127104039592 0.15829445676268822 0.02444002804920326 0.10783233788486467 0.5575833776761435 0.19256495512018593</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3632150310486894 0.15831155785283796 0.02444112676111325 0.10783757953921003 0.5575836231311502 0.19256523142146434</channel-parameters>
       </budget-entry>
       <budget-entry position="D28" channel="A1" sigma-stand="3.375681359322714e-06" sigma-channel="2.6498393477349177e-06" sigma-noise="2.2322121224306745e-07" total="4.297289950431356e-06">
         <stand>2.7212101359866854e-07 4.221804614374277e-18 0.0 1.0160144306347838e-17 5.952766466071257e-32 1.9430620767104728e-06 2.746940945795243e-06 0.0</stand>
@@ -6796,17 +6788,17 @@
         <stand>6.054488092931169e-07 3.208556920402682e-18 0.0 7.721674569076153e-18 2.571699547842188e-32 4.374263821623895e-07 1.3736683956348676e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.840493115882396e-07 2.1197963011389962e-07 3.118417843672288e-08 1.280869355467007e-07 9.90682168757795e-07 1.9424988878121378e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D28" channel="G1" sigma-stand="1.7943243402249267" sigma-channel="1.2360746953674695" sigma-noise="0.09542285807146242" total="2.1809598832380956">
+      <budget-entry position="D28" channel="G1" sigma-stand="1.7943243402249267" sigma-channel="1.2360901603159302" sigma-noise="0.09542285807146242" total="2.1809686481460497">
         <stand>4.218337878512137e-08 3.3746145947934956e-05 0.0 8.121306974906276e-05 2.84196692430333e-20 1.0360341259412293 1.4650027713538445 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.1337523137276717 0.07213020493004706 0.2338259297686325 0.023067149556294006 1.0759481637016786 0.5261452517581885</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.1337568767453603 0.07215806604941483 0.23386712369247464 0.023071303027489536 1.0759499305345959 0.5261477492100834</channel-parameters>
       </budget-entry>
       <budget-entry position="D28" channel="G2" sigma-stand="2.418440181526906" sigma-channel="0.7022958245307257" sigma-noise="0.09202779856449517" total="2.5200280658131198">
         <stand>7.069803253165317e-09 7.589426045517451e-06 0.0 1.8264621617559273e-05 1.2056829375832309e-20 2.304838128789618 0.7325121919192 0.0</stand>
         <channel-parameters>0.1460228396157273 0.026251381551297814 0.018926606845974917 0.10858601167440615 0.24210785517174205 0.5372286073735992 0.33440647711431254</channel-parameters>
       </budget-entry>
-      <budget-entry position="D28" channel="G3" sigma-stand="0.7686866836755979" sigma-channel="0.7305788498553891" sigma-noise="0.09601428636372535" total="1.0648208378418162">
+      <budget-entry position="D28" channel="G3" sigma-stand="0.7686866836755979" sigma-channel="0.7305861413574022" sigma-noise="0.09601428636372535" total="1.0648258405906679">
         <stand>4.844948768642943e-09 7.507818435311654e-05 0.0 0.00018068225722456951 1.6649907233292236e-20 0.2329775280869824 0.7325303070753155 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.3629622624161459 0.15829445676268822 0.02444002804920326 0.10783233788486467 0.5571981059134683 0.19243174431119436</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3629645814607097 0.15831155785283796 0.02444112676111325 0.10783757953921003 0.5571983511988737 0.19243202042133564</channel-parameters>
       </budget-entry>
       <budget-entry position="D29" channel="A1" sigma-stand="3.90435148444205e-06" sigma-channel="3.1232343669721397e-06" sigma-noise="2.2322121224306745e-07" total="5.004835774997614e-06">
         <stand>3.8478488437529374e-07 1.1506096643970864e-16 0.0 2.769043406402516e-16 5.952766466071257e-32 2.7474492480038884e-06 2.747257493658721e-06 0.0</stand>
@@ -6820,17 +6812,17 @@
         <stand>1.4092137842177788e-07 8.286117271425531e-17 0.0 1.994127035873781e-16 3.426757011718652e-33 2.746619448794889e-06 3.7532418742187954e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.3583144677225552e-06 1.4808629102930532e-07 8.056124466275835e-07 5.435682407540644e-07 2.7068176072473265e-06 1.2961375901433596e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D29" channel="G1" sigma-stand="6.218656755379801" sigma-channel="3.4736572133489636" sigma-noise="0.09542285807146242" total="7.123699305762747">
+      <budget-entry position="D29" channel="G1" sigma-stand="6.218656755379801" sigma-channel="3.4736713808119597" sigma-noise="0.09542285807146242" total="7.123706214109719">
         <stand>4.635830996704864e-09 4.7721992462169954e-05 0.0 0.00011484717420395155 3.6170488127496925e-20 4.397309957193449 4.397198763546051 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.567697023410282 0.10200267317273083 0.054409371865320105 0.19828956004757348 3.2294532321577023 1.1166353044606978</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5677163906383126 0.10204207287575195 0.054418957352794214 0.19832526406787396 3.2294585352981953 1.1166406047897375</channel-parameters>
       </budget-entry>
       <budget-entry position="D29" channel="G2" sigma-stand="4.682564365534231" sigma-channel="1.5126938870841506" sigma-noise="0.09202779856449517" total="4.921698990094923">
         <stand>5.714369028358423e-09 6.519805079519599e-05 0.0 0.00015690484640534796 1.6578140391769424e-20 4.397106319267333 1.609927024917701 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6768587931683165 0.16259172526668222 0.153554979853377 0.0563152441288674 1.1807296357806711 0.6012264298482141</channel-parameters>
       </budget-entry>
-      <budget-entry position="D29" channel="G3" sigma-stand="7.444128179276371" sigma-channel="4.601732769409735" sigma-noise="0.09601428636372535" total="8.752154453261316">
+      <budget-entry position="D29" channel="G3" sigma-stand="7.444128179276371" sigma-channel="4.601735827684094" sigma-noise="0.09601428636372535" total="8.75215606124993">
         <stand>3.264455126428888e-09 1.7470981726430232e-05 0.0 4.204545490090273e-05 6.975736996017265e-20 4.3968430792868105 6.006897309223054 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.25350490742583326 0.036835727785968046 0.21017921549128454 0.15248784665322843 4.569137646303101 0.38555714479718506</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.253506527123632 0.036839707275297506 0.21018866418777657 0.1524952589805479 4.569139657693247 0.3855576980127582</channel-parameters>
       </budget-entry>
       <budget-entry position="D30" channel="A1" sigma-stand="3.904356223843708e-06" sigma-channel="3.1231828436976745e-06" sigma-noise="2.2322121224306745e-07" total="5.0048073197107054e-06">
         <stand>3.8478488437529374e-07 1.1506096643970864e-16 0.0 2.7690434064025157e-16 6.892676960714087e-32 2.7474439012397756e-06 2.747269576318231e-06 0.0</stand>
@@ -6844,17 +6836,17 @@
         <stand>1.4092137842177788e-07 8.28611727142553e-17 0.0 1.994127035873781e-16 8.811660887276533e-33 2.7466084667333854e-06 3.7532433204689106e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.358316973058282e-06 1.4805219767845114e-07 8.054269734983392e-07 5.434430970786003e-07 2.706818650275037e-06 1.2961324076770602e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D30" channel="G1" sigma-stand="6.217225432400504" sigma-channel="3.4728618980603616" sigma-noise="0.09542285807146242" total="7.122062016167058">
+      <budget-entry position="D30" channel="G1" sigma-stand="6.217225432400504" sigma-channel="3.472876064253489" sigma-noise="0.09542285807146242" total="7.122068923900903">
         <stand>4.635830996704864e-09 4.772199246216997e-05 0.0 0.00011484717420395155 3.3586881832675716e-20 4.396298272129555 4.396186252229432 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.5675661584168878 0.10200267317273083 0.054409371865320105 0.19828956004757348 3.2287096092013883 1.1163784012015834</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.567585521180403 0.10204207287575195 0.054418957352794214 0.19832526406787396 3.228714911120765 1.1163837003111814</channel-parameters>
       </budget-entry>
       <budget-entry position="D30" channel="G2" sigma-stand="4.681486420868043" sigma-channel="1.5123568671824956" sigma-noise="0.09202779856449517" total="4.920569836735839">
         <stand>5.714369028358423e-09 6.519805079519599e-05 0.0 0.0001569048464053479 1.7654643014611595e-20 4.396094131704769 1.6095562944777235 0.0</stand>
         <channel-parameters>0.14602283961572726 0.6767028294111029 0.16259172526668222 0.153554979853377 0.0563152441288674 1.1804577399676364 0.6010880311217808</channel-parameters>
       </budget-entry>
-      <budget-entry position="D30" channel="G3" sigma-stand="7.442414146683882" sigma-channel="4.600677157897093" sigma-noise="0.09601428636372535" total="8.75014156372012">
+      <budget-entry position="D30" channel="G3" sigma-stand="7.442414146683882" sigma-channel="4.600680215890401" sigma-noise="0.09601428636372535" total="8.750143171561918">
         <stand>3.264455126428888e-09 1.7470981726430232e-05 0.0 4.204545490090273e-05 5.856174268261406e-20 4.395831306352747 6.0055137544407 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.25344620452408106 0.036835727785968046 0.21017921549128454 0.15248784665322843 4.5680852473829345 0.38546842289453676</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.25344782384681425 0.036839707275297506 0.21018866418777657 0.1524952589805479 4.568087258309802 0.38546897598280755</channel-parameters>
       </budget-entry>
       <budget-entry position="D31" channel="A1" sigma-stand="3.904353064238274e-06" sigma-channel="3.007305250077249e-06" sigma-noise="2.2322121224306745e-07" total="4.9333239734447045e-06">
         <stand>3.84784884375294e-07 1.150609664397086e-16 0.0 2.7690434064025157e-16 1.5926261159225735e-32 2.7474474657491844e-06 2.747261521211891e-06 0.0</stand>
@@ -6868,17 +6860,17 @@
         <stand>1.4092137842177782e-07 8.286117271425531e-17 0.0 1.994127035873781e-16 6.690335118117367e-33 2.7466157881077203e-06 3.7532423563021682e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.3583153028344645e-06 4.937346146005317e-08 2.6859930658560923e-07 1.8123112814317613e-07 2.7068179549232305e-06 1.296135862654593e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D31" channel="G1" sigma-stand="2.0733626961019347" sigma-channel="1.1838729253179272" sigma-noise="0.09542285807146242" total="2.389454643790176">
+      <budget-entry position="D31" channel="G1" sigma-stand="2.0733626961019347" sigma-channel="1.1838889381029865" sigma-noise="0.09542285807146242" total="2.3894625774831098">
         <stand>4.635830996704866e-09 4.772199246216997e-05 0.0 0.00011484717420395154 1.2630964108014798e-20 1.4661072140857803 1.466070424954222 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.18927596280122524 0.10200267317273085 0.05440937186532012 0.19828956004757353 1.0767322850380048 0.3722974025732706</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.18928242003207393 0.10204207287575197 0.05441895735279423 0.198325264067874 1.0767340531585412 0.37229916975609784</channel-parameters>
       </budget-entry>
       <budget-entry position="D31" channel="G2" sigma-stand="1.561214111618792" sigma-channel="0.5662093009294887" sigma-noise="0.09202779856449517" total="1.6632653397715416">
         <stand>5.714369028358423e-09 6.519805079519599e-05 0.0 0.00015690484640534794 1.8372311429839707e-20 1.466039502276633 0.5367659184525593 0.0</stand>
         <channel-parameters>0.1460228396157273 0.22567158564184342 0.16259172526668228 0.15355497985337702 0.05631524412886741 0.393667177197902 0.2004549428582157</channel-parameters>
       </budget-entry>
-      <budget-entry position="D31" channel="G3" sigma-stand="2.4819474043275362" sigma-channel="1.558978073050168" sigma-noise="0.09601428636372535" total="2.9325235366975906">
+      <budget-entry position="D31" channel="G3" sigma-stand="2.4819474043275362" sigma-channel="1.5589815048572313" sigma-noise="0.09601428636372535" total="2.9325253611044944">
         <stand>3.2644551264288886e-09 1.7470981726430232e-05 0.0 4.204545490090272e-05 2.2104187189025898e-20 1.4659516174069578 2.0027602880018023 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.08452120344252845 0.03683572778596804 0.21017921549128452 0.15248784665322834 1.5233966817410889 0.12854862223327782</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.08452174346681655 0.03683970727529749 0.2101886641877765 0.1524952589805478 1.5233973523588973 0.128548806680903</channel-parameters>
       </budget-entry>
       <budget-entry position="D32" channel="A1" sigma-stand="3.904354644038826e-06" sigma-channel="3.007287413686859e-06" sigma-noise="2.2322121224306745e-07" total="4.933314350874289e-06">
         <stand>3.84784884375294e-07 1.1506096643970864e-16 0.0 2.7690434064025157e-16 2.428102111160645e-32 2.7474456834944804e-06 2.7472655487650604e-06 0.0</stand>
@@ -6892,17 +6884,17 @@
         <stand>1.4092137842177782e-07 8.286117271425531e-17 0.0 1.9941270358737813e-16 6.690335118117367e-33 2.746612127420553e-06 3.753242838385539e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.3583161379463734e-06 4.9339368109198985e-08 2.68413833456365e-07 1.811059844677122e-07 2.706818302599134e-06 1.2961341351658263e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D32" channel="G1" sigma-stand="2.0719313731249303" sigma-channel="1.1830949013851504" sigma-noise="0.09542285807146242" total="2.387827188568181">
+      <budget-entry position="D32" channel="G1" sigma-stand="2.0719313731249303" sigma-channel="1.1831109202832724" sigma-noise="0.09542285807146242" total="2.3878351254798598">
         <stand>4.635830996704866e-09 4.7721992462169975e-05 0.0 0.00011484717420395154 4.248597018150432e-20 1.4650955290218874 1.4650579136376052 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.18914509780783137 0.10200267317273085 0.05440937186532012 0.19828956004757353 1.0759886620816916 0.3720404993141564</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.18915155057416455 0.10204207287575197 0.05441895735279423 0.198325264067874 1.075990428981112 0.3720422652775418</channel-parameters>
       </budget-entry>
       <budget-entry position="D32" channel="G2" sigma-stand="1.560136166958283" sigma-channel="0.5659091255285534" sigma-noise="0.09202779856449517" total="1.66215135096549">
         <stand>5.714369028358423e-09 6.519805079519599e-05 0.0 0.00015690484640534794 0.0 1.465027314714068 0.5363951880125823 0.0</stand>
         <channel-parameters>0.1460228396157273 0.22551562188462976 0.16259172526668228 0.15355497985337702 0.05631524412886741 0.3933952813848671 0.20031654413178254</channel-parameters>
       </budget-entry>
-      <budget-entry position="D32" channel="G3" sigma-stand="2.4802333717353044" sigma-channel="1.5579392079378809" sigma-noise="0.09601428636372535" total="2.9305205846548024">
+      <budget-entry position="D32" channel="G3" sigma-stand="2.4802333717353044" sigma-channel="1.5579426410659551" sigma-noise="0.09601428636372535" total="2.9305224097943654">
         <stand>3.2644551264288886e-09 1.7470981726430235e-05 0.0 4.204545490090271e-05 4.047649861886561e-20 1.4649398444728952 2.0013767332194483 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.08446250054077631 0.03683572778596804 0.21017921549128452 0.15248784665322834 1.5223442828209226 0.1284599003306295</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.08446304018999884 0.03683970727529749 0.2101886641877765 0.1524952589805478 1.5223449529754522 0.1284600846509523</channel-parameters>
       </budget-entry>
       <budget-entry position="D33" channel="A1" sigma-stand="3.903899414666949e-06" sigma-channel="3.1140127644591815e-06" sigma-noise="2.2322121224306745e-07" total="4.998733224192599e-06">
         <stand>3.8487604725140853e-07 6.557793592168248e-17 0.0 1.5781907339060361e-16 8.61584620089261e-32 2.747449248003888e-06 2.746602209591326e-06 0.0</stand>
@@ -6916,17 +6908,17 @@
         <stand>5.258080109572394e-07 7.849438889373774e-18 0.0 1.8890365406385892e-17 6.031092340624827e-32 2.746619448794889e-06 1.0058958690650885e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.773373009366209e-07 5.525418428927377e-07 2.1572490589508238e-07 5.435158180105392e-07 7.254466247287767e-07 4.836168478003396e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D33" channel="G1" sigma-stand="6.2184223850211575" sigma-channel="3.4737197898066032" sigma-noise="0.09542285807146242" total="7.123525226913202">
+      <budget-entry position="D33" channel="G1" sigma-stand="6.2184223850211575" sigma-channel="3.4737340060580064" sigma-noise="0.09542285807146242" total="7.123532159344728">
         <stand>1.1261572378913816e-08 4.772558877826711e-05 0.0 0.00011485582905510065 3.9184695471455e-20 4.397309957193448 4.396867303368386 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.567739819545413 0.10201036006584979 0.20304272350262087 0.05311965119520035 3.2292097964615576 1.1167194537870953</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.5677591882334521 0.10204976273802159 0.20307849424240557 0.05312921592016204 3.2292150992023005 1.1167247545155665</channel-parameters>
       </budget-entry>
       <budget-entry position="D33" channel="G2" sigma-stand="7.4443862977690145" sigma-channel="4.422562264976849" sigma-noise="0.09202779856449517" total="8.659469582700595">
         <stand>5.813522256221582e-09 1.747355957965022e-05 0.0 4.2051658731517366e-05 5.597813638779286e-20 4.397106319267334 6.007024501814244 0.0</stand>
         <channel-parameters>0.14602283961572726 0.1814030758286234 0.043575784305730045 0.15354646457907373 0.21023936165091492 4.4055859317693455 0.16113312767300167</channel-parameters>
       </budget-entry>
-      <budget-entry position="D33" channel="G3" sigma-stand="4.682235493507616" sigma-channel="2.127616732943547" sigma-noise="0.09601428636372535" total="5.143860507648882">
+      <budget-entry position="D33" channel="G3" sigma-stand="4.682235493507616" sigma-channel="2.127623152627307" sigma-noise="0.09601428636372535" total="5.143863162978211">
         <stand>4.268922568291575e-08 6.519666654324969e-05 0.0 0.00015690151508123052 1.5932238818064124e-20 4.396843079286809 1.609689449527923 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.9460064648075083 0.13746031556466953 0.056304287705881764 0.15248401856397306 1.2244079237715897 1.4387880999658984</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.9460125090478514 0.13747516587147468 0.0563068188892078 0.15249143070521176 1.2244084627708984 1.4387901644069134</channel-parameters>
       </budget-entry>
       <budget-entry position="D34" channel="A1" sigma-stand="3.9039105670474736e-06" sigma-channel="3.113968537131524e-06" sigma-noise="2.2322121224306745e-07" total="4.998714382253225e-06">
         <stand>3.8487604725140853e-07 6.557793592168246e-17 0.0 1.5781907339060361e-16 9.007475573660456e-32 2.747443901239776e-06 2.746623409442477e-06 0.0</stand>
@@ -6940,17 +6932,17 @@
         <stand>5.258080109572394e-07 7.849438889373777e-18 0.0 1.8890365406385892e-17 7.597609831696211e-32 2.7466084667333854e-06 1.0059111361411622e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 5.773370636061677e-07 5.524146332585412e-07 2.1567524035984914e-07 5.433906864041668e-07 7.254576352609281e-07 4.836149141105563e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D34" channel="G1" sigma-stand="6.216991276476103" sigma-channel="3.47292472754422" sigma-noise="0.09542285807146242" total="7.121888247986666">
+      <budget-entry position="D34" channel="G1" sigma-stand="6.216991276476103" sigma-channel="3.4729389425361" sigma-noise="0.09542285807146242" total="7.121895179810375">
         <stand>1.1261572378913816e-08 4.7725588778267096e-05 0.0 0.00011485582905510068 4.435190806109742e-20 4.396298272129555 4.395855095289318 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.5676089153998192 0.10201036006584979 0.20304272350262087 0.05311965119520035 3.2284663962132765 1.1164625311678225</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.567628279622007 0.10204976273802159 0.20307849424240557 0.05312921592016204 3.228471697733269 1.11646783067676</channel-parameters>
       </budget-entry>
       <budget-entry position="D34" channel="G2" sigma-stand="7.44267255418606" sigma-channel="4.421548877982424" sigma-noise="0.09202779856449517" total="8.657478752207867">
         <stand>5.813522256221582e-09 1.7473559579650215e-05 0.0 4.205165873151738e-05 5.425573219124539e-20 4.3960941317047695 6.005641608683595 0.0</stand>
         <channel-parameters>0.14602283961572726 0.1813614450182519 0.043575784305730045 0.15354646457907373 0.21023936165091492 4.40457171008277 0.16109603579122636</channel-parameters>
       </budget-entry>
-      <budget-entry position="D34" channel="G3" sigma-stand="4.681158001554161" sigma-channel="2.1271339093349275" sigma-noise="0.09601428636372535" total="5.142680006275228">
+      <budget-entry position="D34" channel="G3" sigma-stand="4.681158001554161" sigma-channel="2.12714032845428" sigma-noise="0.09601428636372535" total="5.142682661377918">
         <stand>4.268922568291575e-08 6.519666654324969e-05 0.0 0.00015690151508123052 1.420983462151665e-20 4.395831306352746 1.6093189033671869 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.945788920080772 0.13746031556466953 0.056304287705881764 0.15248401856397306 1.2241260683767734 1.4384570154056475</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.9457949629311747 0.13747516587147468 0.0563068188892078 0.15249143070521176 1.224126607252006 1.4384590793716068</channel-parameters>
       </budget-entry>
       <budget-entry position="D35" channel="A1" sigma-stand="3.903903132117059e-06" sigma-channel="3.0060280938193733e-06" sigma-noise="2.2322121224306745e-07" total="4.932189399787886e-06">
         <stand>3.848760472514085e-07 6.557793592168249e-17 0.0 1.578190733906036e-16 3.185252231845147e-32 2.7474474657491844e-06 2.7466092762083763e-06 0.0</stand>
@@ -6964,17 +6956,17 @@
         <stand>5.258080109572396e-07 7.84943888937378e-18 0.0 1.8890365406385898e-17 4.6212265986605815e-32 2.7466157881077208e-06 1.0059009580904465e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 5.773372218264699e-07 1.8422301750897808e-07 7.192485714343853e-08 1.8121364987230388e-07 7.254502949061606e-07 4.836162032370785e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D35" channel="G1" sigma-stand="2.0732845011715897" sigma-channel="1.184557717908622" sigma-noise="0.09542285807146242" total="2.38972616249179">
+      <budget-entry position="D35" channel="G1" sigma-stand="2.0732845011715897" sigma-channel="1.184573865280007" sigma-noise="0.09542285807146242" total="2.3897341665853276">
         <stand>1.1261572378913809e-08 4.7725588778267096e-05 0.0 0.00011485582905510064 8.612020982737363e-21 1.4661072140857803 1.465959837149151 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.18929024123033564 0.10201036006584978 0.20304272350262084 0.05311965119520035 1.076651065569946 0.37232545880212264</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.18929669894829906 0.10204976273802158 0.20307849424240554 0.05312921592016204 1.0766528335571104 0.37232722611812424</channel-parameters>
       </budget-entry>
       <budget-entry position="D35" channel="G2" sigma-stand="2.4820333474886436" sigma-channel="1.5017031277642043" sigma-noise="0.09202779856449517" total="2.9024250098307625">
         <stand>5.813522256221586e-09 1.747355957965022e-05 0.0 4.205165873151733e-05 2.641019768039458e-20 1.466039502276633 2.0028024649816305 0.0</stand>
         <channel-parameters>0.1460228396157273 0.06048156887966499 0.04357578430573005 0.15354646457907367 0.21023936165091484 1.4688667178186403 0.053723406518259006</channel-parameters>
       </budget-entry>
-      <budget-entry position="D35" channel="G3" sigma-stand="1.5611043367059056" sigma-channel="0.7475231614914589" sigma-noise="0.09601428636372535" total="1.7335098414009962">
+      <budget-entry position="D35" channel="G3" sigma-stand="1.5611043367059056" sigma-channel="0.7475303179582375" sigma-noise="0.09601428636372535" total="1.7335129274206942">
         <stand>4.268922568291575e-08 6.519666654324968e-05 0.0 0.00015690151508123052 1.4353368304562271e-22 1.4659516174069576 0.5366866652295529 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.31540800317808154 0.13746031556466953 0.05630428770588178 0.15248401856397306 0.40822992638880207 0.47970639484204974</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.31541001838817606 0.13747516587147468 0.05630681888920781 0.1524914307052118 0.40823010609659705 0.4797070831474066</channel-parameters>
       </budget-entry>
       <budget-entry position="D36" channel="A1" sigma-stand="3.903906849577233e-06" sigma-channel="3.006012821858014e-06" sigma-noise="2.2322121224306745e-07" total="4.9321830344124585e-06">
         <stand>3.848760472514085e-07 6.557793592168248e-17 0.0 1.5781907339060364e-16 1.5665174910713838e-33 2.7474456834944804e-06 2.746616342825426e-06 0.0</stand>
@@ -6988,17 +6980,17 @@
         <stand>5.258080109572396e-07 7.849438889373774e-18 0.0 1.889036540638591e-17 4.6212265986605815e-32 2.746612127420553e-06 1.0059060471158044e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 5.773371427163188e-07 1.8409580787478148e-07 7.187519160820533e-08 1.8108851826593138e-07 7.254539650835444e-07 4.836155586738175e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D36" channel="G1" sigma-stand="2.0718533926288267" sigma-channel="1.1837803774722055" sigma-noise="0.09542285807146242" total="2.3880992409190918">
+      <budget-entry position="D36" channel="G1" sigma-stand="2.0718533926288267" sigma-channel="1.1837965310324259" sigma-noise="0.09542285807146242" total="2.388107248277286">
         <stand>1.1261572378913809e-08 4.7725588778267096e-05 0.0 0.00011485582905510068 9.760290447102345e-21 1.4650955290218877 1.464947629070084 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.18915933708474172 0.10201036006584978 0.20304272350262084 0.05311965119520035 1.0759076653216655 0.3720685361828501</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.18916579033685393 0.10204976273802158 0.20307849424240554 0.05312921592016204 1.0759094320880795 0.372070302279318</channel-parameters>
       </budget-entry>
       <budget-entry position="D36" channel="G2" sigma-stand="2.4803196039059463" sigma-channel="1.5007080933791284" sigma-noise="0.09202779856449517" total="2.9004446615583612">
         <stand>5.813522256221586e-09 1.747355957965022e-05 0.0 4.205165873151734e-05 2.641019768039458e-20 1.4650273147140682 2.0014195718509824 0.0</stand>
         <channel-parameters>0.1460228396157273 0.060439938069293445 0.04357578430573005 0.15354646457907367 0.21023936165091484 1.4678524961320654 0.05368631463648368</channel-parameters>
       </budget-entry>
-      <budget-entry position="D36" channel="G3" sigma-stand="1.560026844758128" sigma-channel="0.7470649986981669" sigma-noise="0.09601428636372535" total="1.7323419442569148">
+      <budget-entry position="D36" channel="G3" sigma-stand="1.560026844758128" sigma-channel="0.7470721576351806" sigma-noise="0.09601428636372535" total="1.732345031529695">
         <stand>4.268922568291575e-08 6.519666654324969e-05 0.0 0.00015690151508123052 1.4353368304562271e-22 1.4649398444728952 0.5363161190688169 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.31519045845134525 0.13746031556466953 0.05630428770588178 0.15248401856397306 0.4079480709939856 0.47937531028179914</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3151924722714994 0.13747516587147468 0.05630681888920781 0.1524914307052118 0.4079482505777044 0.4793759981121003</channel-parameters>
       </budget-entry>
       <budget-entry position="D37" channel="A1" sigma-stand="4.438645721118446e-06" sigma-channel="2.770270468701042e-06" sigma-noise="2.2322121224306745e-07" total="5.236964962357056e-06">
         <stand>9.195244819487036e-08 1.1070115927923568e-16 0.0 2.6641208106304755e-16 5.091181845981997e-32 3.829034442331999e-06 2.24312635050042e-06 0.0</stand>
@@ -7012,17 +7004,17 @@
         <stand>1.0709392563759007e-07 1.0206854057174347e-16 0.0 2.4563692450767994e-16 6.168162621093574e-33 2.8233596398320834e-06 3.0645091576944185e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.067799565663229e-06 1.125389377896413e-07 9.983185231448907e-07 1.2995084433527881e-07 2.2101073215124117e-06 5.147828653517634e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D37" channel="G1" sigma-stand="7.1030916802418815" sigma-channel="3.448744154109811" sigma-noise="0.09542285807146242" total="7.896635560811361">
+      <budget-entry position="D37" channel="G1" sigma-stand="7.1030916802418815" sigma-channel="3.4487586513209316" sigma-noise="0.09542285807146242" total="7.896641892274521">
         <stand>2.416735664055168e-08 1.1409762704544953e-05 0.0 2.7458597961796865e-05 3.315628078353885e-20 6.1289210665186955 3.590297756094975 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.13572971865608832 0.024387630023048546 0.04138862827957456 0.24570587976477515 2.636837522322758 2.2010756782890093</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13573434913379623 0.024397050024999575 0.04139591985755724 0.24575012156811046 2.6368418523188386 2.20108612612752</channel-parameters>
       </budget-entry>
       <budget-entry position="D37" channel="G2" sigma-stand="1.3201552714934164" sigma-channel="1.3031662484768158" sigma-noise="0.09202779856449517" total="1.857288703387177">
         <stand>1.0397753822086031e-08 8.078778874548642e-05 0.0 0.0001944229226170709 1.5716938293495687e-20 0.12206506250634563 1.3144999113884481 0.0</stand>
         <channel-parameters>0.14602283961572726 0.8387048883038398 0.2014696113212139 0.0367204851121545 0.042878569553276936 0.9640617106149568 0.017371237761774478</channel-parameters>
       </budget-entry>
-      <budget-entry position="D37" channel="G3" sigma-stand="6.669321020870121" sigma-channel="4.048065051173858" sigma-noise="0.09601428636372535" total="7.802300448017957">
+      <budget-entry position="D37" channel="G3" sigma-stand="6.669321020870121" sigma-channel="4.048068490727639" sigma-noise="0.09601428636372535" total="7.802302232561101">
         <stand>1.7385562836661582e-08 1.328715789873534e-05 0.0 3.1976714699855565e-05 4.908851960160297e-20 4.519361978110063 4.904611114964581 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.19279707114951497 0.02801457520080612 0.260446846107818 0.03646263303985121 3.7306852659946395 1.5311690340858786</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.1927983029717898 0.02801760171093044 0.2604585546071357 0.03646440546288001 3.730686908287817 1.531171231079414</channel-parameters>
       </budget-entry>
       <budget-entry position="D38" channel="A1" sigma-stand="4.438657499431304e-06" sigma-channel="2.770197779595362e-06" sigma-noise="2.2322121224306745e-07" total="5.236936494261516e-06">
         <stand>9.195244819487036e-08 1.107011592792357e-16 0.0 2.6641208106304755e-16 6.814351086160518e-32 3.829042316457153e-06 2.2431362159505975e-06 0.0</stand>
@@ -7036,17 +7028,17 @@
         <stand>1.0709392563759007e-07 1.0206854057174347e-16 0.0 2.4563692450767994e-16 7.734680112164957e-33 2.8233594874668948e-06 3.0645103385526933e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.067802651740253e-06 1.1251302837247544e-07 9.980886840190858e-07 1.2992092624023483e-07 2.2101081731409706e-06 5.147830051847521e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D38" channel="G1" sigma-stand="7.101456815623561" sigma-channel="3.447955355034333" sigma-noise="0.09542285807146242" total="7.894820489176356">
+      <budget-entry position="D38" channel="G1" sigma-stand="7.101456815623561" sigma-channel="3.4479698508828123" sigma-noise="0.09542285807146242" total="7.894826820051577">
         <stand>2.416735664055168e-08 1.1409762704544953e-05 0.0 2.745859796179685e-05 5.770054058434033e-20 6.127510630516126 3.589471044066806 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.1356982507884568 0.024387630023048546 0.04138862827957456 0.24570587976477515 2.6362303567214282 2.20056906232179</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13570288019262486 0.024397050024999575 0.04139591985755724 0.24575012156811046 2.636234685720472 2.200579507755549</channel-parameters>
       </budget-entry>
       <budget-entry position="D38" channel="G2" sigma-stand="1.3198512759870227" sigma-channel="1.3028776099014785" sigma-noise="0.09202779856449517" total="1.8568701012229663">
         <stand>1.0397753822086031e-08 8.078778874548642e-05 0.0 0.0001944229226170708 1.9161746686590633e-20 0.12203702854349435 1.3141972112517613 0.0</stand>
         <channel-parameters>0.14602283961572726 0.8385116708605536 0.2014696113212139 0.0367204851121545 0.042878569553276936 0.9638397086132452 0.01736722730886456</channel-parameters>
       </budget-entry>
-      <budget-entry position="D38" channel="G3" sigma-stand="6.66778549475297" sigma-channel="4.0471376788499605" sigma-noise="0.09601428636372535" total="7.800506748845942">
+      <budget-entry position="D38" channel="G3" sigma-stand="6.66778549475297" sigma-channel="4.047141118085045" sigma-noise="0.09601428636372535" total="7.800508533225171">
         <stand>1.7385562836661582e-08 1.3287157898735336e-05 0.0 3.197671469985556e-05 6.37289552722565e-20 4.518321934043077 4.903481447215262 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.19275307004419823 0.02801457520080612 0.260446846107818 0.03646263303985121 3.7298259858745517 1.5308164415148247</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.19275430158534046 0.02801760171093044 0.2604585546071357 0.03646440546288001 3.7298276277894633 1.5308186380024438</channel-parameters>
       </budget-entry>
       <budget-entry position="D39" channel="A1" sigma-stand="4.438649647222217e-06" sigma-channel="2.6139315340284704e-06" sigma-noise="2.2322121224306745e-07" total="5.155974831685043e-06">
         <stand>9.195244819487041e-08 1.1070115927923573e-16 0.0 2.6641208106304755e-16 3.263578106398716e-32 3.829037067040385e-06 2.2431296389838117e-06 0.0</stand>
@@ -7060,17 +7052,17 @@
         <stand>1.0709392563759013e-07 1.0206854057174347e-16 0.0 2.4563692450767994e-16 5.841804810453702e-33 2.823359589043687e-06 3.0645095513138436e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0678005943555702e-06 3.7521615735602385e-08 3.328494540902318e-07 4.332692081010761e-08 2.2101076053885977e-06 5.147829119627597e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D39" channel="G1" sigma-stand="2.3682421817860035" sigma-channel="1.1795204764680756" sigma-noise="0.09542285807146242" total="2.647441237844673">
+      <budget-entry position="D39" channel="G1" sigma-stand="2.3682421817860035" sigma-channel="1.1795364575483678" sigma-noise="0.09542285807146242" total="2.6474483579701436">
         <stand>2.4167356640551698e-08 1.1409762704544958e-05 0.0 2.7458597961796845e-05 5.741347321824908e-21 2.043443834173755 1.197041489374381 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.04525372884123994 0.024387630023048543 0.041388628279574555 0.24570587976477495 0.8791482293080289 0.7338607647520762</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04525527269165585 0.024397050024999572 0.04139591985755723 0.24575012156811027 0.8791496729724014 0.7338642481664972</channel-parameters>
       </budget-entry>
       <budget-entry position="D39" channel="G2" sigma-stand="0.4401531337590501" sigma-channel="0.49663218751203936" sigma-noise="0.09202779856449517" total="0.669960764925479">
         <stand>1.039775382208603e-08 8.078778874548643e-05 0.0 0.00019442292261707088 1.3779233572379782e-20 0.040697698823065835 0.4382675371750451 0.0</stand>
         <channel-parameters>0.1460228396157273 0.27963270191570866 0.2014696113212139 0.03672048511215447 0.042878569553276936 0.3214279042055561 0.005791749404894781</channel-parameters>
       </budget-entry>
-      <budget-entry position="D39" channel="G3" sigma-stand="2.2236188492354394" sigma-channel="1.3780699030427586" sigma-noise="0.09601428636372535" total="2.6177807753005893">
+      <budget-entry position="D39" channel="G3" sigma-stand="2.2236188492354394" sigma-channel="1.3780737320337726" sigma-noise="0.09601428636372535" total="2.6177827909860216">
         <stand>1.7385562836661585e-08 1.3287157898735336e-05 0.0 3.197671469985558e-05 4.047649861886561e-20 1.5068006740590159 1.6352469275713 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.06428035741827728 0.02801457520080614 0.260446846107818 0.0364626330398512 1.2438481820382425 0.5105072088856444</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.06428076811941308 0.028017601710930456 0.2604585546071357 0.036464405462880004 1.2438487295953902 0.5105079413854617</channel-parameters>
       </budget-entry>
       <budget-entry position="D40" channel="A1" sigma-stand="4.438653573326502e-06" sigma-channel="2.613905855361747e-06" sigma-noise="2.2322121224306745e-07" total="5.155965193277959e-06">
         <stand>9.195244819487041e-08 1.1070115927923573e-16 0.0 2.6641208106304755e-16 1.5926261159225735e-32 3.829039691748768e-06 2.2431329274672046e-06 0.0</stand>
@@ -7084,17 +7076,17 @@
         <stand>1.0709392563759013e-07 1.0206854057174347e-16 0.0 2.4563692450767994e-16 6.2007984021575605e-34 2.8233595382552906e-06 3.064509944933268e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.0678016230479114e-06 3.749570631843655e-08 3.326196149644272e-07 4.3297002715063634e-08 2.210107889264784e-06 5.147829585737559e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D40" channel="G1" sigma-stand="2.3666073171677993" sigma-channel="1.1787515363052221" sigma-noise="0.09542285807146242" total="2.645636199453095">
+      <budget-entry position="D40" channel="G1" sigma-stand="2.3666073171677993" sigma-channel="1.1787675232480646" sigma-noise="0.09542285807146242" total="2.645643322403659">
         <stand>2.4167356640551698e-08 1.1409762704544958e-05 0.0 2.7458597961796818e-05 2.4113658751664618e-20 2.042033398171186 1.1962147773462126 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.04522226097360844 0.024387630023048543 0.041388628279574555 0.24570587976477495 0.8785410637067 0.7333541487848568</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04522380375048451 0.024397050024999572 0.04139591985755723 0.24575012156811027 0.8785425063740355 0.7333576297945256</channel-parameters>
       </budget-entry>
       <budget-entry position="D40" channel="G2" sigma-stand="0.43984913828359107" sigma-channel="0.49637968808578786" sigma-noise="0.09202779856449517" total="0.6695738756116377">
         <stand>1.039775382208603e-08 8.078778874548643e-05 0.0 0.00019442292261707088 6.889616786189891e-21 0.04066966486021411 0.43796483703835826 0.0</stand>
         <channel-parameters>0.1460228396157273 0.27943948447242245 0.2014696113212139 0.03672048511215447 0.042878569553276936 0.32120590220384476 0.0057877389519849195</channel-parameters>
       </budget-entry>
-      <budget-entry position="D40" channel="G3" sigma-stand="2.222083323118455" sigma-channel="1.377161659119784" sigma-noise="0.09601428636372535" total="2.6159983320745157">
+      <budget-entry position="D40" channel="G3" sigma-stand="2.222083323118455" sigma-channel="1.3771654895517815" sigma-noise="0.09601428636372535" total="2.6160003485625705">
         <stand>1.7385562836661585e-08 1.3287157898735336e-05 0.0 3.197671469985558e-05 3.73187575918619e-21 1.5057606299920303 1.6341172598219813 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.06423635631296051 0.02801457520080614 0.260446846107818 0.0364626330398512 1.2429889019181544 0.5101546163145901</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.06423676673296372 0.028017601710930456 0.2604585546071357 0.036464405462880004 1.2429894490970366 0.5101553483084911</channel-parameters>
       </budget-entry>
       <budget-entry position="D41" channel="A1" sigma-stand="4.438703292005765e-06" sigma-channel="2.753782012920251e-06" sigma-noise="2.2322121224306745e-07" total="5.2283104344272815e-06">
         <stand>9.202688237152532e-08 7.029843404732508e-17 0.0 1.6917936751484546e-16 1.0025711942856856e-31 3.829412770764705e-06 2.2425913132998557e-06 0.0</stand>
@@ -7108,17 +7100,17 @@
         <stand>6.514761924695882e-07 2.800363634351741e-17 0.0 6.739321506824214e-17 5.012855971428428e-32 7.567018263662533e-08 8.213105378609681e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.3013437919989104e-07 6.845994136387623e-07 1.6440006683635852e-07 1.2990804134442767e-07 5.923246887366054e-07 1.4082171567346033e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D41" channel="G1" sigma-stand="7.103120016287024" sigma-channel="3.449050860919722" sigma-noise="0.09542285807146242" total="7.8967950035967736">
+      <budget-entry position="D41" channel="G1" sigma-stand="7.103120016287024" sigma-channel="3.4490654363528903" sigma-noise="0.09542285807146242" total="7.8968013696599995">
         <stand>3.7147532142373234e-08 1.1412699084342197e-05 0.0 2.7465664618168536e-05 4.435190806109742e-20 6.1291124351414945 3.5900271199931972 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.1357646615540999 0.024393906344998155 0.2515973839001772 0.04043111837131364 2.6366387579091795 2.2011443859263005</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13576929322389977 0.02440332877125056 0.25164170868264046 0.0404383983989195 2.6366430875788653 2.2011548340909455</channel-parameters>
       </budget-entry>
       <budget-entry position="D41" channel="G2" sigma-stand="6.669635990675539" sigma-channel="3.6687208724106455" sigma-noise="0.09202779856449517" total="7.612622820256147">
         <stand>1.0478712093624249e-08 1.328670153463537e-05 0.0 3.197561641949077e-05 5.94229447808878e-20 4.519714076869364 4.904714967280405 0.0</stand>
         <channel-parameters>0.14602283961572726 0.13793700672719844 0.033134544656954985 0.0367135324198003 0.2605194938030069 3.5971458502729603 0.6398352099154211</channel-parameters>
       </budget-entry>
-      <budget-entry position="D41" channel="G3" sigma-stand="1.3199490452531975" sigma-channel="1.5571187027755315" sigma-noise="0.09601428636372535" total="2.0435515358767242">
+      <budget-entry position="D41" channel="G3" sigma-stand="1.3199490452531975" sigma-channel="1.5571273721905254" sigma-noise="0.09601428636372535" total="2.043558141692018">
         <stand>1.4804627526570019e-08 8.078501006426483e-05 0.0 0.0001944162354761984 1.3994534096948215e-20 0.12192356263904748 1.3143059318949828 0.0</stand>
-        <channel-parameters>0.13123217349040006 1.1721940053619633 0.17032669866583253 0.04286397687368884 0.03645950741806286 0.999724883420319 0.041597379305064894</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.1722014947635273 0.17034509964012032 0.042865903842095175 0.03646127968915737 0.9997253235114116 0.04159743899094633</channel-parameters>
       </budget-entry>
       <budget-entry position="D42" channel="A1" sigma-stand="4.43871428945796e-06" sigma-channel="2.7537189335789453e-06" sigma-noise="2.2322121224306745e-07" total="5.228286547061544e-06">
         <stand>9.202688237152532e-08 7.029843404732505e-17 0.0 1.6917936751484548e-16 1.0730644813838978e-31 3.82941538107681e-06 2.242608622905836e-06 0.0</stand>
@@ -7132,17 +7124,17 @@
         <stand>6.514761924695882e-07 2.8003636343517424e-17 0.0 6.739321506824214e-17 7.440958082589073e-32 7.566038082806197e-08 8.213230033763831e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 4.3013522589935624e-07 6.844418008858092e-07 1.6436221762614358e-07 1.298781331037556e-07 5.923336787984611e-07 1.408431339803291e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D42" channel="G1" sigma-stand="7.101485125759529" sigma-channel="3.4482622842508417" sigma-noise="0.09542285807146242" total="7.89498000594132">
+      <budget-entry position="D42" channel="G1" sigma-stand="7.101485125759529" sigma-channel="3.4482768583387164" sigma-noise="0.09542285807146242" total="7.8949863714246336">
         <stand>3.7147532142373234e-08 1.1412699084342197e-05 0.0 2.7465664618168533e-05 3.7892892324044393e-20 6.127701824064645 3.5892006555574523 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.13573316171883096 0.024393906344998155 0.2515973839001772 0.04043111837131364 2.636031774148198 2.200637754151578</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13573779231400043 0.02440332877125056 0.25164170868264046 0.0404383983989195 2.6360361028211456 2.200648199911396</channel-parameters>
       </budget-entry>
       <budget-entry position="D42" channel="G2" sigma-stand="6.668100560342813" sigma-channel="3.6678820326557333" sigma-noise="0.09202779856449517" total="7.6108733272885">
         <stand>1.0478712093624249e-08 1.3286701534635367e-05 0.0 3.197561641949076e-05 6.114534897743528e-20 4.518673587865955 4.903585839767444 0.0</stand>
         <channel-parameters>0.14602283961572726 0.13790512457275542 0.033134544656954985 0.0367135324198003 0.2605194938030069 3.5963177417335683 0.639687911980924</channel-parameters>
       </budget-entry>
-      <budget-entry position="D42" channel="G3" sigma-stand="1.3196452661183933" sigma-channel="1.5567677659599046" sigma-noise="0.09601428636372535" total="2.0430879199648784">
+      <budget-entry position="D42" channel="G3" sigma-stand="1.3196452661183933" sigma-channel="1.5567764346050565" sigma-noise="0.09601428636372535" total="2.043094525203436">
         <stand>1.4804627526570019e-08 8.078501006426482e-05 0.0 0.00019441623547619837 1.270273094953761e-20 0.1218962492237407 1.3140033822216661 0.0</stand>
-        <channel-parameters>0.13123217349040006 1.1719244490124963 0.17032669866583253 0.04286397687368884 0.03645950741806286 0.9994947494541354 0.041587557275619295</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.1719319366918064 0.17034509964012032 0.042865903842095175 0.03646127968915737 0.9994951894439204 0.041587616947407625</channel-parameters>
       </budget-entry>
       <budget-entry position="D43" channel="A1" sigma-stand="4.43870695781852e-06" sigma-channel="2.611832622172298e-06" sigma-noise="2.2322121224306745e-07" total="5.154960408502206e-06">
         <stand>9.202688237152528e-08 7.029843404732507e-17 0.0 1.6917936751484546e-16 6.527156212797432e-32 3.82941364086874e-06 2.2425970831685155e-06 0.0</stand>
@@ -7156,17 +7148,17 @@
         <stand>6.514761924695882e-07 2.800363634351741e-17 0.0 6.739321506824215e-17 2.950274608184439e-32 7.566691536710422e-08 8.213146930327732e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.30134661433046e-07 2.2825234213057192e-07 5.481263868219109e-08 4.3312649861699895e-08 5.923276854238907e-07 1.4082885510908323e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D43" channel="G1" sigma-stand="2.3682516357708554" sigma-channel="1.1806940594165334" sigma-noise="0.09542285807146242" total="2.647972770652174">
+      <budget-entry position="D43" channel="G1" sigma-stand="2.3682516357708554" sigma-channel="1.1807102568498655" sigma-noise="0.09542285807146242" total="2.647979992901067">
         <stand>3.714753214237324e-08 1.1412699084342202e-05 0.0 2.7465664618168523e-05 9.760290447102345e-21 2.043507682072782 1.1969511948096476 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.045265387129789614 0.02439390634499814 0.2515973839001772 0.040431118371313635 0.8790819138900537 0.7338836725670077</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04526693137793305 0.024403328771250545 0.25164170868264046 0.040438398398919495 0.8790833574455286 0.7338871560901652</channel-parameters>
       </budget-entry>
       <budget-entry position="D43" channel="G2" sigma-stand="2.2237238072423895" sigma-channel="1.2560422566150453" sigma-noise="0.09202779856449517" total="2.5555936369086205">
         <stand>1.0478712093624249e-08 1.3286701534635365e-05 0.0 3.197561641949077e-05 8.037886250554873e-21 1.5069181886242577 1.6352813649311235 0.0</stand>
         <channel-parameters>0.1460228396157273 0.045989629627213806 0.033134544656954965 0.03671353241980028 0.26051949380300704 1.1993246529374504 0.21332750261663935</channel-parameters>
       </budget-entry>
-      <budget-entry position="D43" channel="G3" sigma-stand="0.44008431955917404" sigma-channel="0.5598520790776882" sigma-noise="0.09601428636372535" total="0.7185591847269135">
+      <budget-entry position="D43" channel="G3" sigma-stand="0.44008431955917404" sigma-channel="0.5598615509943227" sigma-noise="0.09601428636372535" total="0.7185665646198445">
         <stand>1.4804627526570017e-08 8.078501006426486e-05 0.0 0.00019441623547619832 1.4353368304562271e-22 0.04065029201811801 0.4382028271894332 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.3908211872371435 0.1703266986658325 0.042863976873688855 0.03645950741806286 0.33331833912883424 0.013869067111503585</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3908236842784162 0.1703450996401203 0.04286590384209519 0.03646127968915737 0.3333184858596344 0.013869087011495102</channel-parameters>
       </budget-entry>
       <budget-entry position="D44" channel="A1" sigma-stand="4.438710623635919e-06" sigma-channel="2.611810453127505e-06" sigma-noise="2.2322121224306745e-07" total="5.154952332761161e-06">
         <stand>9.202688237152528e-08 7.029843404732507e-17 0.0 1.6917936751484544e-16 4.85620422232129e-32 3.8294145109727754e-06 2.2426028530371763e-06 0.0</stand>
@@ -7180,17 +7172,17 @@
         <stand>6.514761924695882e-07 2.800363634351741e-17 0.0 6.739321506824215e-17 2.950274608184439e-32 7.56636480975831e-08 8.21318848204578e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 4.301349436662011e-07 2.2809472937761867e-07 5.477478947197625e-08 4.328274162102783e-08 5.923306821111759e-07 1.4083599454470616e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D44" channel="G1" sigma-stand="2.366616745243475" sigma-channel="1.1799260323709895" sigma-noise="0.09542285807146242" total="2.6461681319553545">
+      <budget-entry position="D44" channel="G1" sigma-stand="2.366616745243475" sigma-channel="1.1799422357897578" sigma-noise="0.09542285807146242" total="2.6461753570974613">
         <stand>3.714753214237324e-08 1.1412699084342198e-05 0.0 2.746566461816851e-05 2.813260187694205e-20 2.0420970709959314 1.1961247303739029 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.04523388729452066 0.02439390634499814 0.2515973839001772 0.040431118371313635 0.8784749301290723 0.7333770407922855</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04523543046803367 0.024403328771250545 0.25164170868264046 0.040438398398919495 0.8784763726878088 0.7333805219106156</channel-parameters>
       </budget-entry>
       <budget-entry position="D44" channel="G2" sigma-stand="2.222188376909828" sigma-channel="1.2552253737908428" sigma-noise="0.09202779856449517" total="2.5538561112932974">
         <stand>1.0478712093624249e-08 1.3286701534635365e-05 0.0 3.197561641949079e-05 2.641019768039458e-20 1.5058776996208485 1.6341522374181605 0.0</stand>
         <channel-parameters>0.1460228396157273 0.04595774747277081 0.033134544656954965 0.03671353241980028 0.26051949380300704 1.19849654439806 0.21318020468214238</channel-parameters>
       </budget-entry>
-      <budget-entry position="D44" channel="G3" sigma-stand="0.43978054045528997" sigma-channel="0.5595266672051978" sigma-noise="0.09601428636372535" total="0.7181195988572089">
+      <budget-entry position="D44" channel="G3" sigma-stand="0.43978054045528997" sigma-channel="0.5595361421040247" sigma-noise="0.09601428636372535" total="0.7181269812990859">
         <stand>1.4804627526570017e-08 8.078501006426482e-05 0.0 0.00019441623547619832 2.1530052456843406e-21 0.04062297860281129 0.43790027751611643 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.39055163088767647 0.1703266986658325 0.042863976873688855 0.03645950741806286 0.3330882051626507 0.013859245082057842</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3905541262066952 0.1703450996401203 0.04286590384209519 0.03646127968915737 0.3330883517921431 0.013859264967956248</channel-parameters>
       </budget-entry>
       <budget-entry position="D45" channel="A1" sigma-stand="2.3976799835606997e-06" sigma-channel="2.388782284684221e-06" sigma-noise="2.2322121224306745e-07" total="3.3918988512017965e-06">
         <stand>5.364730709519804e-07 3.67898868813774e-17 0.0 8.8538100142374e-17 1.0730644813838978e-31 6.571530637705481e-07 2.2425913132998557e-06 0.0</stand>
@@ -7204,17 +7196,17 @@
         <stand>2.0716469387240046e-07 4.0821716374267067e-17 0.0 9.824105260182109e-17 6.501047587946242e-32 4.409540595464621e-06 8.213105378609679e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4359097144245075e-06 2.1769763744408762e-07 5.166773630049391e-07 7.576495728270551e-07 5.92324688736605e-07 8.038251769833897e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D45" channel="G1" sigma-stand="3.7408947191814637" sigma-channel="2.7889993409400122" sigma-noise="0.09542285807146242" total="4.667110042157364">
+      <budget-entry position="D45" channel="G1" sigma-stand="3.7408947191814637" sigma-channel="2.7890168592573716" sigma-noise="0.09542285807146242" total="4.667120510878645">
         <stand>1.8757461455866755e-08 6.65228610360933e-05 0.0 0.00016009311882804955 4.0907099668002475e-20 1.0516646555142952 3.590027119993199 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.79135043875057 0.14218831408094698 0.07996999514410989 0.12717514553322268 2.6366387579091803 0.37754915418101864</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.791377436011023 0.14224323594890997 0.07998408373510954 0.12719804469128598 2.6366430875788667 0.3775509462923175</channel-parameters>
       </budget-entry>
       <budget-entry position="D45" channel="G2" sigma-stand="5.5799386716868495" sigma-channel="3.65441237319835" sigma-noise="0.09202779856449517" total="6.6707506690686795">
         <stand>9.852700029199218e-10 4.182090484147802e-05 0.0 0.00010064568757273773 6.37289552722565e-20 2.6607304744455877 4.9047149672804045 0.0</stand>
         <channel-parameters>0.14602283961572726 0.4341671052870118 0.10429350245070027 0.21402679426490737 0.08279994612579225 3.5971458502729603 0.3767059142770278</channel-parameters>
       </budget-entry>
-      <budget-entry position="D45" channel="G3" sigma-stand="7.1794185237731725" sigma-channel="2.634255098259641" sigma-noise="0.09601428636372535" total="7.648043475647232">
+      <budget-entry position="D45" channel="G3" sigma-stand="7.1794185237731725" sigma-channel="2.6342603585252915" sigma-noise="0.09601428636372535" total="7.648045287469282">
         <stand>5.490658609853552e-08 2.5680700576632017e-05 0.0 6.180286573621128e-05 6.674316261621457e-21 7.0580911195877825 1.3143059318949815 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.3726283658984209 0.0541450566777655 0.1348084936805359 0.21254585218914487 0.9997248834203178 2.391128507908376</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.3726307467018149 0.05415090615294199 0.13481455405400505 0.2125561838940079 0.9997253235114105 2.391131938812318</channel-parameters>
       </budget-entry>
       <budget-entry position="D46" channel="A1" sigma-stand="2.397693065111261e-06" sigma-channel="2.3887279285176944e-06" sigma-noise="2.2322121224306745e-07" total="3.3918698177492504e-06">
         <stand>5.364730709519804e-07 3.6789886881377396e-17 0.0 8.853810014237401e-17 9.947386068303286e-32 6.571417222292115e-07 2.242608622905836e-06 0.0</stand>
@@ -7228,17 +7220,17 @@
         <stand>2.0716469387240046e-07 4.0821716374267085e-17 0.0 9.824105260182108e-17 6.109418215178396e-32 4.4095324636418456e-06 8.213230033763828e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.4359109486829796e-06 2.176475177342757e-07 5.165584103153085e-07 7.574751420101888e-07 5.923336787984606e-07 8.038241611118831e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D46" channel="G1" sigma-stand="3.740033703613345" sigma-channel="2.7883620937007567" sigma-noise="0.09542285807146242" total="4.666039090234195">
+      <budget-entry position="D46" channel="G1" sigma-stand="3.740033703613345" sigma-channel="2.7883796105014547" sigma-noise="0.09542285807146242" total="4.666049558059422">
         <stand>1.8757461455866755e-08 6.652286103609331e-05 0.0 0.0001600931188280496 4.478250911023429e-20 1.0514231917998569 3.5892006555574536 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.7911684584633014 0.14218831408094698 0.07996999514410989 0.12717514553322268 2.6360317741481984 0.37746207528669434</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7911954495154186 0.14224323594890997 0.07998408373510954 0.12719804469128598 2.6360361028211465 0.3774638669846561</channel-parameters>
       </budget-entry>
       <budget-entry position="D46" channel="G2" sigma-stand="5.578654159918531" sigma-channel="3.6535764099129526" sigma-noise="0.09202779856449517" total="6.6692182401505935">
         <stand>9.852700029199218e-10 4.1820904841478006e-05 0.0 0.00010064568757273771 4.7366115405055495e-20 2.6601180680808136 4.903585839767444 0.0</stand>
         <channel-parameters>0.14602283961572726 0.43406700791965913 0.10429350245070027 0.21402679426490737 0.08279994612579225 3.5963177417335683 0.3766191871318302</channel-parameters>
       </budget-entry>
-      <budget-entry position="D46" channel="G3" sigma-stand="7.177765692223432" sigma-channel="2.633655884659301" sigma-noise="0.09601428636372535" total="7.646285529225692">
+      <budget-entry position="D46" channel="G3" sigma-stand="7.177765692223432" sigma-channel="2.633661144454861" sigma-noise="0.09601428636372535" total="7.646287340890149">
         <stand>5.490658609853552e-08 2.5680700576632017e-05 0.0 6.180286573621126e-05 1.95923477357275e-20 7.056466214720414 1.3140033822216644 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.3725421068793841 0.0541450566777655 0.1348084936805359 0.21254585218914487 0.9994947494541343 2.3905780270560455</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.3725444871316505 0.05415090615294199 0.13481455405400505 0.2125561838940079 0.9994951894439192 2.3905814571701316</channel-parameters>
       </budget-entry>
       <budget-entry position="D47" channel="A1" sigma-stand="2.3976843440656377e-06" sigma-channel="2.264859732731294e-06" sigma-noise="2.2322121224306745e-07" total="3.3057990762174886e-06">
         <stand>5.364730709519804e-07 3.678988688137742e-17 0.0 8.853810014237401e-17 9.842951568898527e-32 6.571492832567691e-07 2.2425970831685155e-06 0.0</stand>
@@ -7252,17 +7244,17 @@
         <stand>2.0716469387240057e-07 4.0821716374267067e-17 0.0 9.824105260182109e-17 1.2793226177082964e-32 4.4095378848570284e-06 8.213146930327729e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.4359101258439983e-06 7.258258571796655e-08 1.7226543856485654e-07 2.5260800121464036e-07 5.923276854238903e-07 8.038248383595542e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D47" channel="G1" sigma-stand="1.2472519222930298" sigma-channel="0.9571409002724696" sigma-noise="0.09542285807146242" total="1.5750751037587314">
+      <budget-entry position="D47" channel="G1" sigma-stand="1.2472519222930298" sigma-channel="0.9571608770975221" sigma-noise="0.09542285807146242" total="1.5750872433463114">
         <stand>1.8757461455866758e-08 6.652286103609327e-05 0.0 0.00016009311882804955 4.306010491368682e-22 0.35063537307624415 1.1969511948096478 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.2638441396792796 0.14218831408094704 0.07996999514410988 0.12717514553322265 0.8790819138900542 0.1258787443584476</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2638531408355425 0.14224323594891 0.07998408373510953 0.12719804469128596 0.8790833574455291 0.1258793418666596</channel-parameters>
       </budget-entry>
       <budget-entry position="D47" channel="G2" sigma-stand="1.8604077306561309" sigma-channel="1.2489882680253468" sigma-noise="0.09202779856449517" total="2.242667548625671">
         <stand>9.85270002919922e-10 4.182090484147801e-05 0.0 0.00010064568757273773 2.641019768039458e-20 0.8871142936034541 1.635281364931123 0.0</stand>
         <channel-parameters>0.1460228396157273 0.1447557342181214 0.1042935024507003 0.21402679426490745 0.08279994612579224 1.1993246529374504 0.12559754714074178</channel-parameters>
       </budget-entry>
-      <budget-entry position="D47" channel="G3" sigma-stand="2.393690452605953" sigma-channel="0.9195698494198941" sigma-noise="0.09601428636372535" total="2.566043926756702">
+      <budget-entry position="D47" channel="G3" sigma-stand="2.393690452605953" sigma-channel="0.9195757059465807" sigma-noise="0.09601428636372535" total="2.566046025512789">
         <stand>5.4906586098535525e-08 2.5680700576632017e-05 0.0 6.180286573621128e-05 1.8444078271362518e-20 2.353238674818384 0.4382028271894327 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.12423820830581914 0.054145056677765466 0.13480849368053582 0.21254585218914496 0.3333183391288339 0.7972263295869024</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.12423900209065965 0.054150906152941956 0.13481455405400497 0.21255618389400796 0.3333184858596341 0.797227473484835</channel-parameters>
       </budget-entry>
       <budget-entry position="D48" channel="A1" sigma-stand="2.397688704582492e-06" sigma-channel="2.2648406227740234e-06" sigma-noise="2.2322121224306745e-07" total="3.305789146368104e-06">
         <stand>5.364730709519804e-07 3.678988688137741e-17 0.0 8.8538100142374e-17 1.4881916165178143e-32 6.571455027429902e-07 2.2426028530371763e-06 0.0</stand>
@@ -7276,17 +7268,17 @@
         <stand>2.0716469387240057e-07 4.082171637426708e-17 0.0 9.824105260182109e-17 6.292178589136724e-32 4.409535174249437e-06 8.21318848204578e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.4359105372634892e-06 7.253246600815464e-08 1.7214648587522596e-07 2.5243357039777427e-07 5.923306821111756e-07 8.038244997357186e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D48" channel="G1" sigma-stand="1.2463909067323098" sigma-channel="0.9565218155286417" sigma-noise="0.09542285807146242" total="1.57401708942747">
+      <budget-entry position="D48" channel="G1" sigma-stand="1.2463909067323098" sigma-channel="0.9565417999189723" sigma-noise="0.09542285807146242" total="1.5740292339152226">
         <stand>1.8757461455866758e-08 6.652286103609327e-05 0.0 0.00016009311882804955 1.8802912478976574e-20 0.35039390936180626 1.1961247303739029 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.2636621593920109 0.14218831408094704 0.07996999514410988 0.12717514553322265 0.8784749301290724 0.1257916654641234</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.263671154339938 0.14224323594891 0.07998408373510953 0.12719804469128596 0.8784763726878089 0.1257922625589983</channel-parameters>
       </budget-entry>
       <budget-entry position="D48" channel="G2" sigma-stand="1.859123218889771" sigma-channel="1.2481727805986509" sigma-noise="0.09202779856449517" total="2.2411478195226344">
         <stand>9.85270002919922e-10 4.182090484147801e-05 0.0 0.0001006456875727377 8.037886250554873e-21 0.8865018872386795 1.6341522374181605 0.0</stand>
         <channel-parameters>0.1460228396157273 0.14465563685076896 0.1042935024507003 0.21402679426490745 0.08279994612579224 1.19849654439806 0.12551081999554425</channel-parameters>
       </budget-entry>
-      <budget-entry position="D48" channel="G3" sigma-stand="2.392037621056787" sigma-channel="0.9189975553068741" sigma-noise="0.09601428636372535" total="2.5642970246047865">
+      <budget-entry position="D48" channel="G3" sigma-stand="2.392037621056787" sigma-channel="0.9190034138882806" sigma-noise="0.09601428636372535" total="2.564299124219962">
         <stand>5.4906586098535525e-08 2.5680700576632017e-05 0.0 6.180286573621125e-05 1.8300544588316896e-20 2.3516137699510153 0.437900277516116 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.12415194928678246 0.054145056677765466 0.13480849368053582 0.21254585218914496 0.33308820516265036 0.7966758487345714</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.12415274252049541 0.054150906152941956 0.13481455405400497 0.21255618389400796 0.33308835179214275 0.7966769918426482</channel-parameters>
       </budget-entry>
       <budget-entry position="D49" channel="A1" sigma-stand="2.3982674691486166e-06" sigma-channel="2.3858444641548436e-06" sigma-noise="2.2322121224306745e-07" total="3.390246063386858e-06">
         <stand>5.363986367753259e-07 7.719261211328808e-17 0.0 1.8577081369057615e-16 5.091181845981997e-32 6.575313922032539e-07 2.24312635050042e-06 0.0</stand>
@@ -7300,17 +7292,17 @@
         <stand>3.3721757295959757e-07 3.3243187853958996e-17 0.0 8.000265683761676e-17 3.720479041294536e-33 1.6618511382691614e-06 3.0645091576944185e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.982445279611696e-07 3.543628384050332e-07 3.1724109330359344e-07 7.576923758179065e-07 2.210107321512412e-06 3.031244831989723e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D49" channel="G1" sigma-stand="3.7412082410615075" sigma-channel="2.7892746849592647" sigma-noise="0.09542285807146242" total="4.667525885625453">
+      <budget-entry position="D49" channel="G1" sigma-stand="3.7412082410615075" sigma-channel="2.7892922184285434" sigma-noise="0.09542285807146242" total="4.667536363502173">
         <stand>3.17376369576883e-08 6.651992465629607e-05 0.0 0.0001600860521716779 4.8227317503329235e-20 1.0518560241370938 3.5902977560949734 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.791315495852559 0.1421820377589974 0.13023876047649266 0.07809961586023881 2.636837522322757 0.3776178618183093</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7913424919209199 0.142236957202659 0.13026170508997362 0.07811367847790493 2.6368418523188373 0.3776196542557425</channel-parameters>
       </budget-entry>
       <budget-entry position="D49" channel="G2" sigma-stand="7.179737532079651" sigma-channel="1.4450771410538277" sigma-noise="0.09202779856449517" total="7.324298470765519">
         <stand>1.066228274458141e-09 2.568018236937304e-05 0.0 6.180161862484239e-05 1.0549725703853269e-20 7.0583794888086056 1.3144999113884495 0.0</stand>
         <channel-parameters>0.14602283961572726 0.2666007762896298 0.06404156421355862 0.21403374695726188 0.1348409781239379 0.9640617106149578 0.9991698864306746</channel-parameters>
       </budget-entry>
-      <budget-entry position="D49" channel="G3" sigma-stand="5.579810302585062" sigma-channel="3.895639792006735" sigma-noise="0.09601428636372535" total="6.80584389661463">
+      <budget-entry position="D49" channel="G3" sigma-stand="5.579810302585062" sigma-channel="3.8956433820836085" sigma-noise="0.09601428636372535" total="6.805845951561947">
         <stand>2.2716395735303918e-08 4.1817151588897484e-05 0.0 0.00010063665504013153 5.68393384860666e-20 2.6606527041167682 4.904611114964582 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.6067685683140275 0.08816706678726091 0.08277437555359328 0.21254897781093346 3.730685265994641 0.9015568531275633</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6067724450899228 0.0881765917762479 0.08277809671103548 0.21255930966773076 3.7306869082878182 0.901558146723851</channel-parameters>
       </budget-entry>
       <budget-entry position="D50" channel="A1" sigma-stand="2.3982721438086435e-06" sigma-channel="2.385787604760517e-06" sigma-noise="2.2322121224306745e-07" total="3.39020935642516e-06">
         <stand>5.363986367753259e-07 7.719261211328811e-17 0.0 1.8577081369057618e-16 5.952766466071257e-32 6.575147868488687e-07 2.2431362159505975e-06 0.0</stand>
@@ -7324,17 +7316,17 @@
         <stand>3.3721757295959757e-07 3.324318785395899e-17 0.0 8.000265683761673e-17 3.916293727678459e-33 1.6618333570030115e-06 3.064510338552693e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 7.982435228420831e-07 3.5428125477905783e-07 3.171680560776342e-07 7.575179351466683e-07 2.210108173140971e-06 3.0312546932516395e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D50" channel="G1" sigma-stand="3.7403469386833788" sigma-channel="2.7886372925384104" sigma-noise="0.09542285807146242" total="4.666454617040286">
+      <budget-entry position="D50" channel="G1" sigma-stand="3.7403469386833788" sigma-channel="2.7886548244955787" sigma-noise="0.09542285807146242" total="4.66646509402386">
         <stand>3.17376369576883e-08 6.651992465629607e-05 0.0 0.0001600860521716779 4.133770071713934e-20 1.0516143853483741 3.589471044066805 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.7911335475329275 0.1421820377589974 0.13023876047649266 0.07809961586023881 2.6362303567214274 0.3775307671164819</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7911605373940432 0.142236957202659 0.13026170508997362 0.07811367847790493 2.636234685720471 0.37753255914050304</channel-parameters>
       </budget-entry>
       <budget-entry position="D50" channel="G2" sigma-stand="7.178084715710616" sigma-channel="1.4447587005265223" sigma-noise="0.09202779856449517" total="7.3226154483472685">
         <stand>1.066228274458141e-09 2.5680182369373043e-05 0.0 6.180161862484239e-05 3.660108917663379e-21 7.056754627403275 1.3141972112517624 0.0</stand>
         <channel-parameters>0.14602283961572726 0.26653953836813904 0.06404156421355862 0.21403374695726188 0.1348409781239379 0.9638397086132463 0.9989398718038897</channel-parameters>
       </budget-entry>
-      <budget-entry position="D50" channel="G3" sigma-stand="5.578525426649692" sigma-channel="3.8947471312215516" sigma-noise="0.09601428636372535" total="6.804279527997183">
+      <budget-entry position="D50" channel="G3" sigma-stand="5.578525426649692" sigma-channel="3.894750720981439" sigma-noise="0.09601428636372535" total="6.804281582764524">
         <stand>2.2716395735303918e-08 4.181715158889748e-05 0.0 0.00010063665504013149 5.339453009297166e-20 2.6600405299010803 4.903481447215264 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.6066292720889136 0.08816706678726091 0.08277437555359328 0.21254897781093346 3.729825985874553 0.9013491428168405</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.606633147974815 0.0881765917762479 0.08277809671103548 0.21255930966773076 3.7298276277894646 0.9013504361150957</channel-parameters>
       </budget-entry>
       <budget-entry position="D51" channel="A1" sigma-stand="2.3982690273523534e-06" sigma-channel="2.264779384567539e-06" sigma-noise="2.2322121224306745e-07" total="3.306168129105806e-06">
         <stand>5.363986367753258e-07 7.71926121132881e-17 0.0 1.8577081369057613e-16 4.960638721726049e-32 6.575258570851255e-07 2.2431296389838117e-06 0.0</stand>
@@ -7348,17 +7340,17 @@
         <stand>3.3721757295959757e-07 3.324318785395901e-17 0.0 8.000265683761672e-17 4.037046117615211e-32 1.6618452111804448e-06 3.0645095513138423e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.982441929214742e-07 1.1814814067700293e-07 1.0577137684318423e-07 2.526222721630482e-07 2.210107605388598e-06 3.0312481190770286e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D51" channel="G1" sigma-stand="1.247356525187864" sigma-channel="0.9574581446919737" sigma-noise="0.09542285807146242" total="1.5753507297133122">
+      <budget-entry position="D51" channel="G1" sigma-stand="1.247356525187864" sigma-channel="0.9574781640008383" sigma-noise="0.09542285807146242" total="1.5753628970207738">
         <stand>3.173763695768831e-08 6.651992465629606e-05 0.0 0.0001600860521716779 1.5071036719790386e-20 0.3506992209752708 1.1970414893743806 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.26383248139073007 0.1421820377589974 0.13023876047649277 0.0780996158602388 0.8791482293080286 0.12590165217337893</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.26384148214926545 0.142236957202659 0.1302617050899737 0.07811367847790493 0.8791496729724012 0.12590224979032738</channel-parameters>
       </budget-entry>
       <budget-entry position="D51" channel="G2" sigma-stand="2.3937967836478067" sigma-channel="0.5582214418394357" sigma-noise="0.09202779856449517" total="2.459744567072059">
         <stand>1.066228274458141e-09 2.5680182369373046e-05 0.0 6.180161862484239e-05 1.8157010905271274e-20 2.3533347834046463 0.43826753717504546 0.0</stand>
         <channel-parameters>0.1460228396157273 0.08888733807037351 0.06404156421355862 0.21403374695726185 0.13484097812393786 0.32142790420555645 0.33313330035248645</channel-parameters>
       </budget-entry>
-      <budget-entry position="D51" channel="G3" sigma-stand="1.8603650623441257" sigma-channel="1.3249384474476902" sigma-noise="0.09601428636372535" total="2.2859656160803676">
+      <budget-entry position="D51" channel="G3" sigma-stand="1.8603650623441257" sigma-channel="1.3249425324743576" sigma-noise="0.09601428636372535" total="2.2859679837513394">
         <stand>2.2716395735303925e-08 4.181715158889747e-05 0.0 0.00010063665504013151 3.1003275537854507e-20 0.8870882927774864 1.6352469275713 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.20230262151304695 0.08816706678726084 0.08277437555359322 0.21254897781093343 1.2438481820382425 0.3005881878127619</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.2023039140683433 0.08817659177624783 0.08277809671103543 0.21255930966773073 1.2438487295953902 0.30058861911086865</channel-parameters>
       </budget-entry>
       <budget-entry position="D52" channel="A1" sigma-stand="2.3982705855723625e-06" sigma-channel="2.2647594184355044e-06" sigma-noise="2.2322121224306745e-07" total="3.3061555823356514e-06">
         <stand>5.363986367753258e-07 7.71926121132881e-17 0.0 1.8577081369057615e-16 5.065073221130807e-32 6.575203219669971e-07 2.2431329274672046e-06 0.0</stand>
@@ -7372,17 +7364,17 @@
         <stand>3.3721757295959757e-07 3.324318785395899e-17 0.0 8.000265683761673e-17 6.951421366629265e-33 1.6618392840917279e-06 3.064509944933268e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 7.982438578817787e-07 1.1806655705102746e-07 1.0569833961722503e-07 2.5244783149181013e-07 2.2101078892647846e-06 3.031251406164334e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D52" channel="G1" sigma-stand="1.2464952228171342" sigma-channel="0.9568390630425337" sigma-noise="0.09542285807146242" total="1.5742924934435079">
+      <budget-entry position="D52" channel="G1" sigma-stand="1.2464952228171342" sigma-channel="0.9568590899416162" sigma-noise="0.09542285807146242" total="1.574304665670645">
         <stand>3.173763695768831e-08 6.651992465629606e-05 0.0 0.00016008605217167785 1.5071036719790386e-20 0.35045758218655176 1.1962147773462122 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.26365053307109876 0.1421820377589974 0.13023876047649277 0.0780996158602388 0.8785410637066996 0.12581455747155162</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2636595276223889 0.142236957202659 0.1302617050899737 0.07811367847790493 0.8785425063740351 0.12581515467508794</channel-parameters>
       </budget-entry>
       <budget-entry position="D52" channel="G2" sigma-stand="2.392143967279346" sigma-channel="0.5579466203675392" sigma-noise="0.09202779856449517" total="2.458073698463729">
         <stand>1.066228274458141e-09 2.5680182369373043e-05 0.0 6.180161862484237e-05 1.8157010905271274e-20 2.3517099219993143 0.4379648370383587 0.0</stand>
         <channel-parameters>0.1460228396157273 0.08882610014888277 0.06404156421355862 0.21403374695726185 0.13484097812393786 0.321205902203845 0.3329032857257018</channel-parameters>
       </budget-entry>
-      <budget-entry position="D52" channel="G3" sigma-stand="1.8590801864107158" sigma-channel="1.3240633791058387" sigma-noise="0.09601428636372535" total="2.284412772372806">
+      <budget-entry position="D52" channel="G3" sigma-stand="1.8590801864107158" sigma-channel="1.3240674657146843" sigma-noise="0.09601428636372535" total="2.2844151410054487">
         <stand>2.2716395735303925e-08 4.181715158889747e-05 0.0 0.00010063665504013151 1.2630964108014798e-20 0.8864761185617969 1.6341172598219817 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.2021633252879334 0.08816706678726084 0.08277437555359322 0.21254897781093343 1.2429889019181548 0.30038047750203933</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.20216461695323598 0.08817659177624783 0.08277809671103543 0.21255930966773073 1.242989449097037 0.3003809085021135</channel-parameters>
       </budget-entry>
       <budget-entry position="D53" channel="A1" sigma-stand="2.3982674691486158e-06" sigma-channel="2.983611556854976e-06" sigma-noise="2.2322121224306745e-07" total="3.834508115178575e-06">
         <stand>5.363986367753258e-07 7.719261211328811e-17 0.0 1.8577081369057603e-16 5.169507720535566e-32 6.575313922032538e-07 2.2431263505004193e-06 0.0</stand>
@@ -7396,17 +7388,17 @@
         <stand>3.372175729595976e-07 3.324318785395901e-17 0.0 8.000265683761665e-17 1.6056804283481684e-32 1.661851138269161e-06 3.0645091576944176e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.588248257500578e-06 3.5436283840503345e-07 3.1724109330359354e-07 7.576923758179061e-07 2.2101073215124113e-06 3.031244831989721e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D53" channel="G1" sigma-stand="3.741208241061509" sigma-channel="2.7892747345507685" sigma-noise="0.09542285807146242" total="4.667525915260925">
+      <budget-entry position="D53" channel="G1" sigma-stand="3.741208241061509" sigma-channel="2.7892922680231185" sigma-noise="0.09542285807146242" total="4.6675363931396">
         <stand>3.17376369576883e-08 6.651992465629605e-05 0.0 0.0001600860521716779 4.7366115405055495e-20 1.0518560241370942 3.5902977560949743 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.7913156706555413 0.1421820377589974 0.13023876047649272 0.07809961586023882 2.636837522322758 0.3776178618183096</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7913426667298658 0.142236957202659 0.13026170508997367 0.07811367847790494 2.636841852318838 0.3776196542557428</channel-parameters>
       </budget-entry>
       <budget-entry position="D53" channel="G2" sigma-stand="7.179737532079652" sigma-channel="1.4450771673076659" sigma-noise="0.09202779856449517" total="7.324298475945378">
         <stand>1.066228274458142e-09 2.5680182369373056e-05 0.0 6.180161862484232e-05 2.1314751932274972e-20 7.058379488808607 1.314499911388448 0.0</stand>
         <channel-parameters>0.14602283961572726 0.2666009185953391 0.06404156421355862 0.21403374695726188 0.13484097812393792 0.9640617106149566 0.9991698864306748</channel-parameters>
       </budget-entry>
-      <budget-entry position="D53" channel="G3" sigma-stand="5.579810302585061" sigma-channel="3.89563984602242" sigma-noise="0.09601428636372535" total="6.805843927533007">
+      <budget-entry position="D53" channel="G3" sigma-stand="5.579810302585061" sigma-channel="3.895643436099934" sigma-noise="0.09601428636372535" total="6.80584598248071">
         <stand>2.2716395735303918e-08 4.181715158889748e-05 0.0 0.00010063665504013154 5.770054058434033e-20 2.6606527041167682 4.904611114964581 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.6067689151111598 0.08816706678726093 0.08277437555359331 0.21254897781093346 3.7306852659946395 0.9015568531275625</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6067727918892709 0.08817659177624791 0.0827780967110355 0.21255930966773076 3.730686908287817 0.9015581467238502</channel-parameters>
       </budget-entry>
       <budget-entry position="D54" channel="A1" sigma-stand="2.3982721438086427e-06" sigma-channel="2.9835680875156263e-06" sigma-noise="2.2322121224306745e-07" total="3.8344772157629805e-06">
         <stand>5.363986367753258e-07 7.71926121132881e-17 0.0 1.8577081369057606e-16 5.874440591517689e-32 6.575147868488689e-07 2.2431362159505966e-06 0.0</stand>
@@ -7420,17 +7412,17 @@
         <stand>3.372175729595976e-07 3.324318785395901e-17 0.0 8.000265683761665e-17 2.1539615502231525e-32 1.6618333570030109e-06 3.0645103385526925e-06 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.588249262619664e-06 3.5428125477905793e-07 3.1716805607763434e-07 7.575179351466682e-07 2.21010817314097e-06 3.0312546932516395e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D54" channel="G1" sigma-stand="3.74034693868338" sigma-channel="2.7886372429469892" sigma-noise="0.09542285807146242" total="4.666454587404837">
+      <budget-entry position="D54" channel="G1" sigma-stand="3.74034693868338" sigma-channel="2.7886547749010857" sigma-noise="0.09542285807146242" total="4.666465064386456">
         <stand>3.17376369576883e-08 6.651992465629602e-05 0.0 0.00016008605217167785 3.4878684980086323e-20 1.0516143853483748 3.5894710440668063 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.7911333727299443 0.1421820377589974 0.13023876047649272 0.07809961586023882 2.6362303567214287 0.3775307671164823</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7911603625850967 0.142236957202659 0.13026170508997367 0.07811367847790494 2.636234685720472 0.37753255914050343</channel-parameters>
       </budget-entry>
       <budget-entry position="D54" channel="G2" sigma-stand="7.178084715710616" sigma-channel="1.4447586742729415" sigma-noise="0.09202779856449517" total="7.322615443167414">
         <stand>1.066228274458142e-09 2.5680182369373056e-05 0.0 6.180161862484235e-05 1.3348632523242915e-20 7.056754627403276 1.314197211251761 0.0</stand>
         <channel-parameters>0.14602283961572726 0.2665393960624299 0.06404156421355862 0.21403374695726188 0.13484097812393792 0.9638397086132452 0.9989398718038899</channel-parameters>
       </budget-entry>
-      <budget-entry position="D54" channel="G3" sigma-stand="5.57852542664969" sigma-channel="3.8947470772059165" sigma-noise="0.09601428636372535" total="6.80427949707881">
+      <budget-entry position="D54" channel="G3" sigma-stand="5.57852542664969" sigma-channel="3.8947506669651637" sigma-noise="0.09601428636372535" total="6.804281551845766">
         <stand>2.2716395735303918e-08 4.1817151588897484e-05 0.0 0.00010063665504013156 5.081092379815044e-20 2.660040529901079 4.903481447215262 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.6066289252917818 0.08816706678726093 0.08277437555359331 0.21254897781093346 3.7298259858745517 0.9013491428168403</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.6066328011754675 0.08817659177624791 0.0827780967110355 0.21255930966773076 3.7298276277894633 0.9013504361150955</channel-parameters>
       </budget-entry>
       <budget-entry position="D55" channel="A1" sigma-stand="2.3982690273523534e-06" sigma-channel="2.8877177407207245e-06" sigma-noise="2.2322121224306745e-07" total="3.7603770804569682e-06">
         <stand>5.363986367753256e-07 7.719261211328808e-17 0.0 1.857708136905761e-16 4.934530096874859e-32 6.575258570851257e-07 2.2431296389838117e-06 0.0</stand>
@@ -7444,17 +7436,17 @@
         <stand>3.3721757295959773e-07 3.324318785395901e-17 0.0 8.000265683761668e-17 6.690335118117367e-33 1.6618452111804444e-06 3.0645095513138423e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.5882485925402732e-06 1.1814814067700297e-07 1.0577137684318423e-07 2.5262227216304816e-07 2.2101076053885973e-06 3.031248119077028e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D55" channel="G1" sigma-stand="1.2473565251878647" sigma-channel="0.9574581928598431" sigma-noise="0.09542285807146242" total="1.5753507589885203">
+      <budget-entry position="D55" channel="G1" sigma-stand="1.2473565251878647" sigma-channel="0.957478212170987" sigma-noise="0.09542285807146242" total="1.575362926297753">
         <stand>3.173763695768831e-08 6.651992465629605e-05 0.0 0.0001600860521716779 5.741347321824908e-21 0.35069922097527106 1.197041489374381 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.2638326561937129 0.1421820377589974 0.1302387604764928 0.0780996158602388 0.8791482293080287 0.12590165217337898</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2638416569582117 0.142236957202659 0.13026170508997376 0.07811367847790493 0.8791496729724013 0.12590224979032744</channel-parameters>
       </budget-entry>
       <budget-entry position="D55" channel="G2" sigma-stand="2.3937967836478062" sigma-channel="0.5582214644992343" sigma-noise="0.09202779856449517" total="2.4597445722145377">
         <stand>1.0662282744581421e-09 2.5680182369373056e-05 0.0 6.180161862484235e-05 1.8372311429839707e-20 2.353334783404646 0.43826753717504496 0.0</stand>
         <channel-parameters>0.1460228396157273 0.08888748037608285 0.06404156421355862 0.21403374695726185 0.1348409781239379 0.32142790420555617 0.33313330035248645</channel-parameters>
       </budget-entry>
-      <budget-entry position="D55" channel="G3" sigma-stand="1.8603650623441255" sigma-channel="1.324938500399605" sigma-noise="0.09601428636372535" total="2.28596564677113">
+      <budget-entry position="D55" channel="G3" sigma-stand="1.8603650623441255" sigma-channel="1.3249425854267856" sigma-noise="0.09601428636372535" total="2.285968014442462">
         <stand>2.2716395735303925e-08 4.181715158889747e-05 0.0 0.00010063665504013153 1.2918031474106045e-20 0.8870882927774858 1.6352469275713 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.20230296831017924 0.08816706678726086 0.08277437555359327 0.21254897781093343 1.2438481820382425 0.3005881878127618</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.20230426086769135 0.08817659177624786 0.08277809671103546 0.21255930966773073 1.2438487295953902 0.30058861911086854</channel-parameters>
       </budget-entry>
       <budget-entry position="D56" channel="A1" sigma-stand="2.3982705855723625e-06" sigma-channel="2.8877027698421855e-06" sigma-noise="2.2322121224306745e-07" total="3.7603665776319063e-06">
         <stand>5.363986367753256e-07 7.719261211328808e-17 0.0 1.8577081369057606e-16 4.934530096874859e-32 6.575203219669972e-07 2.2431329274672046e-06 0.0</stand>
@@ -7468,17 +7460,17 @@
         <stand>3.3721757295959773e-07 3.324318785395901e-17 0.0 8.000265683761668e-17 6.690335118117367e-33 1.661839284091728e-06 3.064509944933268e-06 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.5882489275799688e-06 1.1806655705102752e-07 1.0569833961722503e-07 2.524478314918101e-07 2.210107889264784e-06 3.031251406164333e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D56" channel="G1" sigma-stand="1.2464952228171344" sigma-channel="0.956839014876769" sigma-noise="0.09542285807146242" total="1.5742924641688436">
+      <budget-entry position="D56" channel="G1" sigma-stand="1.2464952228171344" sigma-channel="0.9568590417735733" sigma-noise="0.09542285807146242" total="1.57430463639421">
         <stand>3.173763695768831e-08 6.651992465629603e-05 0.0 0.0001600860521716779 1.1482694643649817e-21 0.35045758218655193 1.1962147773462124 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.26365035826811584 0.1421820377589974 0.1302387604764928 0.0780996158602388 0.8785410637066998 0.1258145574715517</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.26365935281344255 0.142236957202659 0.13026170508997376 0.07811367847790493 0.8785425063740354 0.12581515467508803</channel-parameters>
       </budget-entry>
       <budget-entry position="D56" channel="G2" sigma-stand="2.392143967279346" sigma-channel="0.5579465977122332" sigma-noise="0.09202779856449517" total="2.458073693321307">
         <stand>1.0662282744581421e-09 2.5680182369373053e-05 0.0 6.180161862484235e-05 1.8372311429839707e-20 2.3517099219993143 0.4379648370383582 0.0</stand>
         <channel-parameters>0.1460228396157273 0.08882595784317344 0.06404156421355862 0.21403374695726185 0.1348409781239379 0.32120590220384476 0.3329032857257018</channel-parameters>
       </budget-entry>
-      <budget-entry position="D56" channel="G3" sigma-stand="1.8590801864107154" sigma-channel="1.3240633261555013" sigma-noise="0.09601428636372535" total="2.284412741682379">
+      <budget-entry position="D56" channel="G3" sigma-stand="1.8590801864107154" sigma-channel="1.3240674127638334" sigma-noise="0.09601428636372535" total="2.2844151103146615">
         <stand>2.2716395735303925e-08 4.181715158889747e-05 0.0 0.00010063665504013153 4.966265433378546e-20 0.8864761185617965 1.6341172598219813 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.20216297849080125 0.08816706678726086 0.08277437555359327 0.21254897781093343 1.2429889019181548 0.3003804775020392</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.20216427015388808 0.08817659177624786 0.08277809671103546 0.21255930966773073 1.2429894490970368 0.3003809085021134</channel-parameters>
       </budget-entry>
       <budget-entry position="D57" channel="A1" sigma-stand="4.438703292005765e-06" sigma-channel="2.6519148589257764e-06" sigma-noise="2.2322121224306745e-07" total="5.175380859709689e-06">
         <stand>9.20268823715252e-08 7.029843404732507e-17 0.0 1.6917936751484546e-16 1.1827207057588947e-31 3.829412770764705e-06 2.242591313299856e-06 0.0</stand>
@@ -7492,17 +7484,17 @@
         <stand>6.514761924695888e-07 2.8003636343517406e-17 0.0 6.739321506824215e-17 6.814351086160518e-32 7.567018263662521e-08 8.213105378609681e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.956358406261856e-06 6.845994136387625e-07 1.6440006683635826e-07 1.2990804134442746e-07 5.923246887366051e-07 1.4082171567345952e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D57" channel="G1" sigma-stand="7.103120016287023" sigma-channel="3.449050854038974" sigma-noise="0.09542285807146242" total="7.896795000591497">
+      <budget-entry position="D57" channel="G1" sigma-stand="7.103120016287023" sigma-channel="3.4490654294717027" sigma-noise="0.09542285807146242" total="7.896801366654521">
         <stand>3.7147532142373234e-08 1.1412699084342197e-05 0.0 2.7465664618168475e-05 3.703169022577066e-20 6.129112435141494 3.590027119993199 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.13576448675111688 0.02439390634499814 0.2515973839001772 0.04043111837131358 2.636638757909181 2.2011443859263</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13576911841495326 0.024403328771250545 0.2516417086826405 0.040438398398919446 2.636643087578867 2.2011548340909455</channel-parameters>
       </budget-entry>
       <budget-entry position="D57" channel="G2" sigma-stand="6.669635990675539" sigma-channel="3.6687208670602214" sigma-noise="0.09202779856449517" total="7.612622817677638">
         <stand>1.0478712093624249e-08 1.328670153463535e-05 0.0 3.197561641949079e-05 5.081092379815044e-20 4.519714076869364 4.904714967280405 0.0</stand>
         <channel-parameters>0.14602283961572726 0.1379368644214889 0.033134544656954944 0.03671353241980025 0.2605194938030069 3.5971458502729607 0.6398352099154214</channel-parameters>
       </budget-entry>
-      <budget-entry position="D57" channel="G3" sigma-stand="1.3199490452531957" sigma-channel="1.5571189638433254" sigma-noise="0.09601428636372535" total="2.0435517348017567">
+      <budget-entry position="D57" channel="G3" sigma-stand="1.3199490452531957" sigma-channel="1.5571276332602022" sigma-noise="0.09601428636372535" total="2.0435583406189504">
         <stand>1.4804627526570019e-08 8.078501006426482e-05 0.0 0.00019441623547619837 1.6578140391769424e-20 0.12192356263904722 1.314305931894981 0.0</stand>
-        <channel-parameters>0.13123217349040006 1.1721943521590958 0.17032669866583255 0.04286397687368876 0.0364595074180628 0.9997248834203176 0.0415973793050648</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.1722018415628757 0.17034509964012035 0.04286590384209509 0.03646127968915732 0.9997253235114104 0.041597438990946235</channel-parameters>
       </budget-entry>
       <budget-entry position="D58" channel="A1" sigma-stand="4.43871428945796e-06" sigma-channel="2.651847309243932e-06" sigma-noise="2.2322121224306745e-07" total="5.1753556790406045e-06">
         <stand>9.20268823715252e-08 7.029843404732507e-17 0.0 1.6917936751484546e-16 1.1122274186606824e-31 3.82941538107681e-06 2.2426086229058366e-06 0.0</stand>
@@ -7516,17 +7508,17 @@
         <stand>6.514761924695888e-07 2.8003636343517406e-17 0.0 6.739321506824215e-17 7.519283957142642e-32 7.566038082806188e-08 8.213230033763828e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 1.9563575595623912e-06 6.844418008858092e-07 1.6436221762614337e-07 1.2987813310375547e-07 5.923336787984606e-07 1.4084313398032835e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D58" channel="G1" sigma-stand="7.101485125759528" sigma-channel="3.448262291131577" sigma-noise="0.09542285807146242" total="7.894980008946593">
+      <budget-entry position="D58" channel="G1" sigma-stand="7.101485125759528" sigma-channel="3.4482768652198916" sigma-noise="0.09542285807146242" total="7.894986374430109">
         <stand>3.7147532142373234e-08 1.1412699084342197e-05 0.0 2.746566461816848e-05 3.4878684980086323e-20 6.127701824064643 3.589200655557454 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.13573333652181363 0.02439390634499814 0.2515973839001772 0.04043111837131358 2.636031774148199 2.200637754151578</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.13573796712294656 0.024403328771250545 0.2516417086826405 0.040438398398919446 2.6360361028211465 2.200648199911396</channel-parameters>
       </budget-entry>
       <budget-entry position="D58" channel="G2" sigma-stand="6.668100560342813" sigma-channel="3.6678820380061494" sigma-noise="0.09202779856449517" total="7.610873329867007">
         <stand>1.0478712093624249e-08 1.328670153463535e-05 0.0 3.197561641949078e-05 6.37289552722565e-20 4.5186735878659565 4.903585839767442 0.0</stand>
         <channel-parameters>0.14602283961572726 0.13790526687846447 0.033134544656954944 0.03671353241980025 0.2605194938030069 3.596317741733568 0.6396879119809242</channel-parameters>
       </budget-entry>
-      <budget-entry position="D58" channel="G3" sigma-stand="1.3196452661183917" sigma-channel="1.5567675048933398" sigma-noise="0.09601428636372535" total="2.043087721040497">
+      <budget-entry position="D58" channel="G3" sigma-stand="1.3196452661183917" sigma-channel="1.5567761735366095" sigma-noise="0.09601428636372535" total="2.0430943262771555">
         <stand>1.4804627526570019e-08 8.078501006426484e-05 0.0 0.0001944162354761984 1.6793440916337858e-20 0.12189624922374047 1.3140033822216646 0.0</stand>
-        <channel-parameters>0.13123217349040006 1.1719241022153641 0.17032669866583255 0.04286397687368876 0.0364595074180628 0.9994947494541344 0.04158755727561917</channel-parameters>
+        <channel-parameters>0.13123976492796863 1.1719315898924585 0.17034509964012035 0.04286590384209509 0.03646127968915732 0.9994951894439194 0.0415876169474075</channel-parameters>
       </budget-entry>
       <budget-entry position="D59" channel="A1" sigma-stand="4.43870695781852e-06" sigma-channel="2.5041970911345218e-06" sigma-noise="2.2322121224306745e-07" total="5.101269473202568e-06">
         <stand>9.20268823715252e-08 7.029843404732505e-17 0.0 1.6917936751484544e-16 3.1591436069939574e-32 3.82941364086874e-06 2.2425970831685155e-06 0.0</stand>
@@ -7540,17 +7532,17 @@
         <stand>6.514761924695887e-07 2.80036363435174e-17 0.0 6.739321506824214e-17 1.2793226177082964e-32 7.566691536710409e-08 8.213146930327729e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.9563581240287014e-06 2.282523421305719e-07 5.481263868219105e-08 4.3312649861699855e-08 5.923276854238902e-07 1.4082885510908245e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D59" channel="G1" sigma-stand="2.368251635770855" sigma-channel="1.1806940527149588" sigma-noise="0.09542285807146242" total="2.647972767664035">
+      <budget-entry position="D59" channel="G1" sigma-stand="2.368251635770855" sigma-channel="1.1807102501479256" sigma-noise="0.09542285807146242" total="2.647979989912732">
         <stand>3.714753214237324e-08 1.1412699084342193e-05 0.0 2.746566461816848e-05 8.755554665782986e-21 2.0435076820727818 1.1969511948096478 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.04526521232680674 0.02439390634499813 0.2515973839001772 0.040431118371313565 0.8790819138900541 0.7338836725670075</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.045266756568986696 0.02440332877125053 0.2516417086826405 0.04043839839891943 0.8790833574455289 0.7338871560901651</channel-parameters>
       </budget-entry>
       <budget-entry position="D59" channel="G2" sigma-stand="2.2237238072423895" sigma-channel="1.2560422514045704" sigma-noise="0.09202779856449517" total="2.5555936343477375">
         <stand>1.0478712093624249e-08 1.3286701534635354e-05 0.0 3.197561641949076e-05 4.478250911023429e-20 1.506918188624258 1.635281364931123 0.0</stand>
         <channel-parameters>0.1460228396157273 0.045989487321504395 0.033134544656954944 0.03671353241980023 0.26051949380300704 1.1993246529374504 0.21332750261663944</channel-parameters>
       </budget-entry>
-      <budget-entry position="D59" channel="G3" sigma-stand="0.44008431955917354" sigma-channel="0.559852321169667" sigma-noise="0.09601428636372535" total="0.7185593733484104">
+      <budget-entry position="D59" channel="G3" sigma-stand="0.44008431955917354" sigma-channel="0.559861793085299" sigma-noise="0.09601428636372535" total="0.7185667532418142">
         <stand>1.4804627526570017e-08 8.078501006426483e-05 0.0 0.00019441623547619837 6.961383627712702e-21 0.040650292018117956 0.4382028271894327 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.39082153403427566 0.17032669866583253 0.042863976873688786 0.0364595074180628 0.3333183391288339 0.013869067111503553</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3908240310777641 0.17034509964012032 0.04286590384209512 0.03646127968915732 0.33331848585963403 0.013869087011495071</channel-parameters>
       </budget-entry>
       <budget-entry position="D60" channel="A1" sigma-stand="4.438710623635918e-06" sigma-channel="2.5041732465554887e-06" sigma-noise="2.2322121224306745e-07" total="5.101260957717992e-06">
         <stand>9.20268823715252e-08 7.029843404732505e-17 0.0 1.6917936751484546e-16 1.4881916165178143e-32 3.829414510972775e-06 2.242602853037176e-06 0.0</stand>
@@ -7564,17 +7556,17 @@
         <stand>6.514761924695887e-07 2.80036363435174e-17 0.0 6.739321506824214e-17 2.950274608184439e-32 7.566364809758298e-08 8.21318848204578e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 1.9563578417955463e-06 2.280947293776187e-07 5.4774789471976196e-08 4.3282741621027806e-08 5.923306821111753e-07 1.4083599454470538e-08</channel-parameters>
       </budget-entry>
-      <budget-entry position="D60" channel="G1" sigma-stand="2.366616745243475" sigma-channel="1.1799260390722854" sigma-noise="0.09542285807146242" total="2.6461681349434616">
+      <budget-entry position="D60" channel="G1" sigma-stand="2.366616745243475" sigma-channel="1.1799422424914192" sigma-noise="0.09542285807146242" total="2.6461753600857643">
         <stand>3.714753214237324e-08 1.1412699084342197e-05 0.0 2.7465664618168475e-05 9.616756764056722e-21 2.0420970709959314 1.1961247303739029 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.04523406209750344 0.02439390634499813 0.2515973839001772 0.040431118371313565 0.8784749301290724 0.7333770407922853</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.04523560527697992 0.02440332877125053 0.2516417086826405 0.04043839839891943 0.8784763726878089 0.7333805219106154</channel-parameters>
       </budget-entry>
       <budget-entry position="D60" channel="G2" sigma-stand="2.222188376909828" sigma-channel="1.25522537900111" sigma-noise="0.09202779856449517" total="2.5538561138541542">
         <stand>1.0478712093624249e-08 1.3286701534635354e-05 0.0 3.197561641949076e-05 4.478250911023429e-20 1.505877699620849 1.63415223741816 0.0</stand>
         <channel-parameters>0.1460228396157273 0.04595788977848009 0.033134544656954944 0.03671353241980023 0.26051949380300704 1.1984965443980597 0.21318020468214247</channel-parameters>
       </budget-entry>
-      <budget-entry position="D60" channel="G3" sigma-stand="0.4397805404552896" sigma-channel="0.5595264251396042" sigma-noise="0.09601428636372535" total="0.7181194102505426">
+      <budget-entry position="D60" channel="G3" sigma-stand="0.4397805404552896" sigma-channel="0.5595359000394369" sigma-noise="0.09601428636372535" total="0.7181267926919485">
         <stand>1.4804627526570017e-08 8.078501006426483e-05 0.0 0.00019441623547619832 6.961383627712702e-21 0.04062297860281122 0.43790027751611604 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.39055128409054424 0.17032669866583253 0.042863976873688786 0.0364595074180628 0.3330882051626503 0.013859245082057813</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.3905537794073472 0.17034509964012032 0.04286590384209512 0.03646127968915732 0.3330883517921427 0.013859264967956218</channel-parameters>
       </budget-entry>
       <budget-entry position="D61" channel="A1" sigma-stand="2.3976799835607e-06" sigma-channel="2.9860364091522403e-06" sigma-noise="2.2322121224306745e-07" total="3.836027952185139e-06">
         <stand>5.364730709519804e-07 3.678988688137741e-17 0.0 8.853810014237398e-17 8.772497949999749e-32 6.571530637705479e-07 2.242591313299856e-06 0.0</stand>
@@ -7588,17 +7580,17 @@
         <stand>2.0716469387240035e-07 4.0821716374267054e-17 0.0 9.824105260182109e-17 7.205980458928366e-32 4.409540595464619e-06 8.213105378609684e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.505830710372398e-07 2.1769763744408768e-07 5.166773630049388e-07 7.576495728270551e-07 5.923246887366056e-07 8.038251769833896e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D61" channel="G1" sigma-stand="3.7408947191814628" sigma-channel="2.7889993905386" sigma-noise="0.09542285807146242" total="4.667110071796782">
+      <budget-entry position="D61" channel="G1" sigma-stand="3.7408947191814628" sigma-channel="2.7890169088590326" sigma-noise="0.09542285807146242" total="4.66712054052002">
         <stand>1.8757461455866755e-08 6.65228610360933e-05 0.0 0.00016009311882804955 4.7366115405055495e-20 1.0516646555142946 3.590027119993198 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.7913506135535534 0.14218831408094704 0.07996999514410982 0.12717514553322254 2.63663875790918 0.37754915418101825</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7913776108199697 0.14224323594891 0.07998408373510948 0.12719804469128587 2.6366430875788662 0.37755094629231717</channel-parameters>
       </budget-entry>
       <budget-entry position="D61" channel="G2" sigma-stand="5.579938671686851" sigma-channel="3.6544123562915423" sigma-noise="0.09202779856449517" total="6.670750659806687">
         <stand>9.852700029199205e-10 4.1820904841478e-05 0.0 0.00010064568757273771 6.459015737053023e-20 2.6607304744455895 4.904714967280405 0.0</stand>
         <channel-parameters>0.14602283961572726 0.43416696298130214 0.10429350245070027 0.21402679426490753 0.08279994612579224 3.5971458502729607 0.3767059142770281</channel-parameters>
       </budget-entry>
-      <budget-entry position="D61" channel="G3" sigma-stand="7.179418523773174" sigma-channel="2.6342550492035004" sigma-noise="0.09601428636372535" total="7.648043458750575">
+      <budget-entry position="D61" channel="G3" sigma-stand="7.179418523773174" sigma-channel="2.6342603094686226" sigma-noise="0.09601428636372535" total="7.648045270572412">
         <stand>5.490658609853552e-08 2.5680700576632024e-05 0.0 6.180286573621118e-05 1.1195627277558573e-20 7.058091119587785 1.314305931894983 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.37262801910128857 0.05414505667776547 0.13480849368053588 0.21254585218914507 0.9997248834203191 2.3911285079083764</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.37263039990246677 0.05415090615294196 0.13481455405400503 0.21255618389400807 0.9997253235114119 2.3911319388123182</channel-parameters>
       </budget-entry>
       <budget-entry position="D62" channel="A1" sigma-stand="2.3976930651112612e-06" sigma-channel="2.9859938767533656e-06" sigma-noise="2.2322121224306745e-07" total="3.836003020865142e-06">
         <stand>5.364730709519804e-07 3.678988688137742e-17 0.0 8.853810014237398e-17 1.1200600061160392e-31 6.571417222292112e-07 2.2426086229058366e-06 0.0</stand>
@@ -7612,17 +7604,17 @@
         <stand>2.0716469387240035e-07 4.0821716374267054e-17 0.0 9.824105260182111e-17 7.127654584374796e-32 4.409532463641844e-06 8.213230033763831e-07 0.0</stand>
         <channel-parameters>1.97905054467606e-06 9.505818367787672e-07 2.1764751773427575e-07 5.165584103153082e-07 7.57475142010189e-07 5.923336787984611e-07 8.038241611118831e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D62" channel="G1" sigma-stand="3.7400337036133435" sigma-channel="2.788362044102251" sigma-noise="0.09542285807146242" total="4.666039060594795">
+      <budget-entry position="D62" channel="G1" sigma-stand="3.7400337036133435" sigma-channel="2.788379560899876" sigma-noise="0.09542285807146242" total="4.666049528418066">
         <stand>1.8757461455866755e-08 6.652286103609331e-05 0.0 0.0001600931188280496 4.176830176627621e-20 1.051423191799856 3.5892006555574527 0.0</stand>
-        <channel-parameters>0.12283431481270536 0.7911682836603182 0.14218831408094704 0.07996999514410982 0.12717514553322254 2.6360317741481984 0.37746207528669395</channel-parameters>
+        <channel-parameters>0.12286322587894685 0.7911952747064719 0.14224323594891 0.07998408373510948 0.12719804469128587 2.636036102821146 0.3774638669846558</channel-parameters>
       </budget-entry>
       <budget-entry position="D62" channel="G2" sigma-stand="5.578654159918531" sigma-channel="3.6535764268197353" sigma-noise="0.09202779856449517" total="6.669218249412582">
         <stand>9.852700029199205e-10 4.1820904841478006e-05 0.0 0.00010064568757273773 5.339453009297166e-20 2.6601180680808136 4.903585839767444 0.0</stand>
         <channel-parameters>0.14602283961572726 0.4340671502253684 0.10429350245070027 0.21402679426490753 0.08279994612579224 3.596317741733568 0.3766191871318304</channel-parameters>
       </budget-entry>
-      <budget-entry position="D62" channel="G3" sigma-stand="7.177765692223434" sigma-channel="2.6336559337152905" sigma-noise="0.09601428636372535" total="7.646285546122343">
+      <budget-entry position="D62" channel="G3" sigma-stand="7.177765692223434" sigma-channel="2.6336611935113785" sigma-noise="0.09601428636372535" total="7.646287357787011">
         <stand>5.490658609853552e-08 2.568070057663203e-05 0.0 6.180286573621118e-05 1.7439342490043162e-20 7.056466214720416 1.3140033822216666 0.0</stand>
-        <channel-parameters>0.13123217349040006 0.37254245367651634 0.05414505667776547 0.13480849368053588 0.21254585218914507 0.9994947494541359 2.3905780270560455</channel-parameters>
+        <channel-parameters>0.13123976492796863 0.3725448339309985 0.05415090615294196 0.13481455405400503 0.21255618389400807 0.9994951894439208 2.390581457170131</channel-parameters>
       </budget-entry>
       <budget-entry position="D63" channel="A1" sigma-stand="2.3976843440656377e-06" sigma-channel="2.887858053338405e-06" sigma-noise="2.2322121224306745e-07" total="3.760111974343878e-06">
         <stand>5.364730709519804e-07 3.678988688137742e-17 0.0 8.853810014237401e-17 1.5143002413690042e-32 6.571492832567691e-07 2.2425970831685155e-06 0.0</stand>
@@ -7636,17 +7628,17 @@
         <stand>2.0716469387240049e-07 4.082171637426706e-17 0.0 9.824105260182108e-17 4.6212265986605815e-32 4.409537884857028e-06 8.213146930327732e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.50582659617749e-07 7.258258571796653e-08 1.7226543856485646e-07 2.5260800121464046e-07 5.923276854238907e-07 8.038248383595542e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D63" channel="G1" sigma-stand="1.2472519222930298" sigma-channel="0.957140948458433" sigma-noise="0.09542285807146242" total="1.5750751330403554">
+      <budget-entry position="D63" channel="G1" sigma-stand="1.2472519222930298" sigma-channel="0.9571609252857676" sigma-noise="0.09542285807146242" total="1.5750872726297078">
         <stand>1.8757461455866758e-08 6.65228610360933e-05 0.0 0.00016009311882804955 1.8946446162022197e-20 0.350635373076244 1.1969511948096478 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.26384431448226253 0.14218831408094706 0.07996999514410986 0.12717514553322254 0.8790819138900539 0.12587874435844754</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2638533156444889 0.14224323594891003 0.07998408373510951 0.12719804469128587 0.8790833574455288 0.12587934186665956</channel-parameters>
       </budget-entry>
       <budget-entry position="D63" channel="G2" sigma-stand="1.8604077306561313" sigma-channel="1.2489882515323518" sigma-noise="0.09202779856449517" total="2.242667539440379">
         <stand>9.852700029199207e-10 4.1820904841478e-05 0.0 0.00010064568757273771 1.1482694643649817e-21 0.8871142936034544 1.6352813649311235 0.0</stand>
         <channel-parameters>0.1460228396157273 0.144755591912412 0.1042935024507003 0.21402679426490753 0.08279994612579222 1.1993246529374504 0.12559754714074184</channel-parameters>
       </budget-entry>
-      <budget-entry position="D63" channel="G3" sigma-stand="2.3936904526059535" sigma-channel="0.9195698025660359" sigma-noise="0.09601428636372535" total="2.566043909966111">
+      <budget-entry position="D63" channel="G3" sigma-stand="2.3936904526059535" sigma-channel="0.9195756590924222" sigma-noise="0.09601428636372535" total="2.5660460087219974">
         <stand>5.4906586098535525e-08 2.5680700576632024e-05 0.0 6.18028657362112e-05 1.851584511288533e-20 2.3532386748183844 0.43820282718943326 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.12423786150868694 0.054145056677765466 0.13480849368053577 0.21254585218914504 0.3333183391288342 0.7972263295869024</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.1242386552913117 0.054150906152941956 0.13481455405400494 0.21255618389400804 0.33331848585963436 0.797227473484835</channel-parameters>
       </budget-entry>
       <budget-entry position="D64" channel="A1" sigma-stand="2.397688704582492e-06" sigma-channel="2.887843393948746e-06" sigma-noise="2.2322121224306745e-07" total="3.7601034961355975e-06">
         <stand>5.364730709519804e-07 3.678988688137742e-17 0.0 8.8538100142374e-17 6.527156212797432e-32 6.571455027429902e-07 2.242602853037176e-06 0.0</stand>
@@ -7660,17 +7652,17 @@
         <stand>2.0716469387240049e-07 4.0821716374267067e-17 0.0 9.824105260182108e-17 2.950274608184439e-32 4.409535174249435e-06 8.213188482045781e-07 0.0</stand>
         <channel-parameters>1.9790505446760598e-06 9.505822481982582e-07 7.253246600815461e-08 1.721464858752259e-07 2.5243357039777427e-07 5.92330682111176e-07 8.038244997357186e-07</channel-parameters>
       </budget-entry>
-      <budget-entry position="D64" channel="G1" sigma-stand="1.2463909067323093" sigma-channel="0.9565217673447767" sigma-noise="0.09542285807146242" total="1.5740170601463919">
+      <budget-entry position="D64" channel="G1" sigma-stand="1.2463909067323093" sigma-channel="0.9565417517328262" sigma-noise="0.09542285807146242" total="1.5740292046323723">
         <stand>1.8757461455866758e-08 6.65228610360933e-05 0.0 0.00016009311882804955 1.8946446162022197e-20 0.3503939093618061 1.1961247303739024 0.0</stand>
-        <channel-parameters>0.12283431481270539 0.26366198458902806 0.14218831408094706 0.07996999514410986 0.12717514553322254 0.8784749301290721 0.1257916654641233</channel-parameters>
+        <channel-parameters>0.12286322587894688 0.2636709795309917 0.14224323594891003 0.07998408373510951 0.12719804469128587 0.8784763726878085 0.1257922625589982</channel-parameters>
       </budget-entry>
       <budget-entry position="D64" channel="G2" sigma-stand="1.8591232188897706" sigma-channel="1.2481727970910255" sigma-noise="0.09202779856449517" total="2.2411478287078084">
         <stand>9.852700029199207e-10 4.1820904841478006e-05 0.0 0.00010064568757273771 2.641019768039458e-20 0.8865018872386797 1.63415223741816 0.0</stand>
         <channel-parameters>0.1460228396157273 0.14465577915647826 0.1042935024507003 0.21402679426490753 0.08279994612579222 1.1984965443980597 0.1255108199955443</channel-parameters>
       </budget-entry>
-      <budget-entry position="D64" channel="G3" sigma-stand="2.392037621056787" sigma-channel="0.9189976021574874" sigma-noise="0.09601428636372535" total="2.564297041395197">
+      <budget-entry position="D64" channel="G3" sigma-stand="2.392037621056787" sigma-channel="0.9190034607391939" sigma-noise="0.09601428636372535" total="2.564299141010573">
         <stand>5.4906586098535525e-08 2.5680700576632024e-05 0.0 6.180286573621121e-05 1.8228777746794088e-20 2.3516137699510153 0.4379002775161164 0.0</stand>
-        <channel-parameters>0.13123217349040003 0.12415229608391466 0.054145056677765466 0.13480849368053577 0.21254585218914504 0.33308820516265064 0.7966758487345714</channel-parameters>
+        <channel-parameters>0.1312397649279686 0.12415308931984338 0.054150906152941956 0.13481455405400494 0.21255618389400804 0.333088351792143 0.7966769918426482</channel-parameters>
       </budget-entry>
     </entries>
     <parameters>
@@ -7701,15 +7693,15 @@
       <parameter-errors channel="A3" parameter="rate_cross_3" unit="m/s^2/(rad/s)" sigma-noise="2.7019281841308535e-06" sigma-stand="4.6526656572245175e-05" bound="1.0261954645715061e-10" sigma-bias-instability="2.7158554900582816e-05" sigma-total="5.394086847643276e-05"/>
       <parameter-errors channel="A3" parameter="alpha_x" unit="rad" sigma-noise="9.134493038182707e-08" sigma-stand="1.0444248062006585e-05" bound="2.8273416243089475e-06" sigma-canonical="1.1197913543540321e-05" sigma-bias-instability="9.673645070581964e-07" sigma-total="1.0489349625527347e-05"/>
       <parameter-errors channel="A3" parameter="alpha_z" unit="rad" sigma-noise="6.585519505659148e-08" sigma-stand="2.5615731275816438e-06" bound="3.077848172348938e-06" sigma-canonical="6.739731941060207e-06" sigma-bias-instability="6.808027125921257e-07" sigma-total="2.6513178097197515e-06"/>
-      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.2017828148567454e-09" sigma-stand="1.2264489894127208e-07" bound="4.992812992611452e-13" sigma-canonical="2.1898351678130685e-08" sigma-bias-instability="3.0159046163529936e-09" sigma-total="1.22838630027579e-07"/>
-      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.3343535486259825e-08" sigma-stand="1.8772508886023757e-06" bound="5.3635275630345375e-06" sigma-canonical="2.425996846842662e-06" sigma-bias-instability="2.2532387575584114e-08" sigma-total="1.8778863834952094e-06"/>
-      <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="4.589524397835717e-08" sigma-stand="5.22315113413271e-06" bound="5.056888569755745e-06" sigma-bias-instability="2.3884988989099912e-08" sigma-total="5.223407377958439e-06"/>
-      <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="4.4637656862867304e-08" sigma-stand="8.721401311840996e-06" bound="3.300036039616746e-10" sigma-bias-instability="2.321855571569541e-08" sigma-total="8.721546449106464e-06"/>
-      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0405667431357044e-09" sigma-stand="1.7963936414993606e-08" bound="1.4992972076822616e-14" sigma-canonical="3.86404225104674e-09" sigma-bias-instability="5.046457648443506e-10" sigma-total="1.8001123798719584e-08"/>
-      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.050136605491172e-09" sigma-stand="2.6203449213281907e-08" bound="2.0282047849701535e-14" sigma-canonical="3.864039251399229e-09" sigma-bias-instability="5.096053222495712e-10" sigma-total="2.6229434518260244e-08"/>
-      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.1308283141499468e-09" sigma-stand="2.558400847280939e-08" bound="1.6018656973793125e-14" sigma-canonical="3.864039333169545e-09" sigma-bias-instability="5.50071106819729e-10" sigma-total="2.561489489409284e-08"/>
-      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="5.467099099359416e-08" sigma-stand="1.0681734932262601e-05" bound="4.041787174541622e-10" sigma-canonical="1.2060222775189764e-05" sigma-bias-instability="2.8437458058549778e-08" sigma-total="1.068191269246272e-05"/>
-      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="4.589516417088713e-08" sigma-stand="5.223125406300544e-06" bound="5.056888568559432e-06" sigma-canonical="1.7168723067125499e-06" sigma-bias-instability="2.3884946707652608e-08" sigma-total="5.223381650493838e-06"/>
+      <parameter-errors channel="G1" parameter="mu" unit="rad/s" sigma-noise="6.2017828148567454e-09" sigma-stand="1.2264489894127208e-07" bound="4.992812992611452e-13" sigma-canonical="2.1934924739073393e-08" sigma-bias-instability="4.024867404846225e-09" sigma-total="1.2286754210947694e-07"/>
+      <parameter-errors channel="G1" parameter="beta" unit="1" sigma-noise="4.3343535486259825e-08" sigma-stand="1.8772508886023765e-06" bound="5.3635275630345375e-06" sigma-canonical="2.4260040778067057e-06" sigma-bias-instability="2.735554433741192e-08" sigma-total="1.877950448396565e-06"/>
+      <parameter-errors channel="G1" parameter="delta_1" unit="rad" sigma-noise="4.589524397835717e-08" sigma-stand="5.22315113413271e-06" bound="5.056888569755745e-06" sigma-bias-instability="2.880119702711403e-08" sigma-total="5.223432171701079e-06"/>
+      <parameter-errors channel="G1" parameter="delta_2" unit="rad" sigma-noise="4.4637656862867304e-08" sigma-stand="8.721401311840994e-06" bound="3.300036039616746e-10" sigma-bias-instability="2.808768998505932e-08" sigma-total="8.721560770924017e-06"/>
+      <parameter-errors channel="G1" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0405667431357044e-09" sigma-stand="1.7963936414993606e-08" bound="1.4992972076822616e-14" sigma-canonical="3.870496199355182e-09" sigma-bias-instability="7.106647485707403e-10" sigma-total="1.8008076939354585e-08"/>
+      <parameter-errors channel="G1" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.050136605491172e-09" sigma-stand="2.6203449213281907e-08" bound="2.0282047849701535e-14" sigma-canonical="3.8704932047093015e-09" sigma-bias-instability="7.086097062792598e-10" sigma-total="2.6234055448578097e-08"/>
+      <parameter-errors channel="G1" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.1308283141499468e-09" sigma-stand="2.558400847280939e-08" bound="1.6018656973793125e-14" sigma-canonical="3.870493286343415e-09" sigma-bias-instability="7.340861437400134e-10" sigma-total="2.5619507112341115e-08"/>
+      <parameter-errors channel="G1" parameter="alpha_x" unit="rad" sigma-noise="5.467099099359416e-08" sigma-stand="1.06817349322626e-05" bound="4.041787174541622e-10" sigma-canonical="1.206022495712058e-05" sigma-bias-instability="3.4401034309562295e-08" sigma-total="1.06819302334146e-05"/>
+      <parameter-errors channel="G1" parameter="alpha_z" unit="rad" sigma-noise="4.589516417088713e-08" sigma-stand="5.223125406300544e-06" bound="5.056888568559432e-06" sigma-canonical="1.716882524286591e-06" sigma-bias-instability="2.880115168578966e-08" sigma-total="5.223406444301931e-06"/>
       <parameter-errors channel="G2" parameter="mu" unit="rad/s" sigma-noise="6.152507757768235e-09" sigma-stand="1.4587659321578208e-07" bound="3.843034183735789e-13" sigma-canonical="1.9427281857818e-08" sigma-bias-instability="1.9752938206556723e-09" sigma-total="1.460196410954022e-07"/>
       <parameter-errors channel="G2" parameter="beta" unit="1" sigma-noise="4.6718896867205854e-08" sigma-stand="1.638103224473728e-06" bound="4.425844833879982e-06" sigma-canonical="5.685525583019419e-06" sigma-bias-instability="1.4469208075374672e-08" sigma-total="1.638833178617654e-06"/>
       <parameter-errors channel="G2" parameter="delta_1" unit="rad" sigma-noise="4.2921173870055756e-08" sigma-stand="2.0583735690834516e-06" bound="4.172598482955894e-06" sigma-bias-instability="1.3403555466244365e-08" sigma-total="2.058864646441545e-06"/>
@@ -7719,15 +7711,15 @@
       <parameter-errors channel="G2" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0417929424204713e-09" sigma-stand="2.7135314614065967e-08" bound="4.0318435358258236e-15" sigma-canonical="3.427966274497167e-09" sigma-bias-instability="3.4776608318587444e-10" sigma-total="2.7157532527603344e-08"/>
       <parameter-errors channel="G2" parameter="alpha_x" unit="rad" sigma-noise="5.279132966944739e-08" sigma-stand="1.0666809963712753e-05" bound="3.83265371129322e-06" sigma-canonical="1.164160461294772e-05" sigma-bias-instability="1.6478437763166006e-08" sigma-total="1.066695332629524e-05"/>
       <parameter-errors channel="G2" parameter="alpha_z" unit="rad" sigma-noise="4.292117471450982e-08" sigma-stand="2.0583828817410714e-06" bound="4.1725984809048794e-06" sigma-canonical="7.016160147034827e-06" sigma-bias-instability="1.3403555700794925e-08" sigma-total="2.0588739568970645e-06"/>
-      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="6.126964753404306e-09" sigma-stand="1.3107085583634924e-07" bound="6.677228679930298e-13" sigma-canonical="2.0743990153896073e-08" sigma-bias-instability="2.3213528679505655e-09" sigma-total="1.312345138517305e-07"/>
-      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="4.2848643763753526e-08" sigma-stand="2.2900909888089413e-06" bound="4.4101474037075305e-06" sigma-canonical="5.685543558135619e-06" sigma-bias-instability="1.656285759125918e-08" sigma-total="2.2905516958907283e-06"/>
-      <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="4.417450194801773e-08" sigma-stand="4.9270615923083685e-06" bound="4.157757482288636e-06" sigma-bias-instability="1.7055908599333158e-08" sigma-total="4.9272891355227755e-06"/>
-      <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="4.5241650967865344e-08" sigma-stand="9.03330745321203e-06" bound="3.1185312263146946e-06" sigma-bias-instability="1.7453145665403643e-08" sigma-total="9.033437605005748e-06"/>
-      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0374677756455996e-09" sigma-stand="1.772168301906174e-08" bound="1.45446789355906e-14" sigma-canonical="3.660388841182545e-09" sigma-bias-instability="4.008301250163576e-10" sigma-total="1.775654958607457e-08"/>
-      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.1171860362884601e-09" sigma-stand="2.712484662897432e-08" bound="1.753626008622928e-14" sigma-canonical="3.6603230227411697e-09" sigma-bias-instability="4.233888363676057e-10" sigma-total="2.715114486337212e-08"/>
-      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0280134219741554e-09" sigma-stand="2.6886145552747695e-08" bound="2.0543864893196657e-14" sigma-canonical="3.6603544697526254e-09" sigma-bias-instability="3.9965784938110427e-10" sigma-total="2.6908759924527656e-08"/>
-      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="5.5407164698049414e-08" sigma-stand="1.1063025112023721e-05" bound="3.8191994867868214e-06" sigma-canonical="1.1641608889762867e-05" sigma-bias-instability="2.137475824291728e-08" sigma-total="1.1063184508244328e-05"/>
-      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="4.4174551075194836e-08" sigma-stand="4.927093482652999e-06" bound="4.157757481930838e-06" sigma-canonical="7.0162309307407795e-06" sigma-bias-instability="1.705592687856151e-08" sigma-total="4.9273210248984236e-06"/>
+      <parameter-errors channel="G3" parameter="mu" unit="rad/s" sigma-noise="6.126964753404306e-09" sigma-stand="1.3107085583634924e-07" bound="6.677228679930298e-13" sigma-canonical="2.0748876800337377e-08" sigma-bias-instability="2.7168528743859403e-09" sigma-total="1.3124210542468283e-07"/>
+      <parameter-errors channel="G3" parameter="beta" unit="1" sigma-noise="4.2848643763753526e-08" sigma-stand="2.2900909888089417e-06" bound="4.4101474037075305e-06" sigma-canonical="5.685543948377785e-06" sigma-bias-instability="1.847625884253306e-08" sigma-total="2.2905663307219725e-06"/>
+      <parameter-errors channel="G3" parameter="delta_1" unit="rad" sigma-noise="4.417450194801773e-08" sigma-stand="4.9270615923083685e-06" bound="4.157757482288636e-06" sigma-bias-instability="1.8988834117154717e-08" sigma-total="4.927296205511067e-06"/>
+      <parameter-errors channel="G3" parameter="delta_2" unit="rad" sigma-noise="4.5241650967865344e-08" sigma-stand="9.03330745321203e-06" bound="3.1185312263146946e-06" sigma-bias-instability="1.9402510143273477e-08" sigma-total="9.033441581625366e-06"/>
+      <parameter-errors channel="G3" parameter="tau" unit="rad/s/(m/s^2)" sigma-noise="1.0374677756455996e-09" sigma-stand="1.7721683019061738e-08" bound="1.45446789355906e-14" sigma-canonical="3.661251165496754e-09" sigma-bias-instability="4.783233940631894e-10" sigma-total="1.7758467886698798e-08"/>
+      <parameter-errors channel="G3" parameter="rho" unit="rad/s/(m/s^2)" sigma-noise="1.1171860362884601e-09" sigma-stand="2.712484662897432e-08" bound="1.753626008622928e-14" sigma-canonical="3.6611853625576874e-09" sigma-bias-instability="4.9552043388552e-10" sigma-total="2.7152365454697597e-08"/>
+      <parameter-errors channel="G3" parameter="epsilon" unit="rad/s/(m/s^2)" sigma-noise="1.0280134219741554e-09" sigma-stand="2.6886145552747695e-08" bound="2.0543864893196657e-14" sigma-canonical="3.661216802162315e-09" sigma-bias-instability="4.797106232742789e-10" sigma-total="2.6910067940482362e-08"/>
+      <parameter-errors channel="G3" parameter="alpha_x" unit="rad" sigma-noise="5.5407164698049414e-08" sigma-stand="1.1063025112023721e-05" bound="3.8191994867868214e-06" sigma-canonical="1.1641609175620084e-05" sigma-bias-instability="2.3762134238210733e-08" sigma-total="1.1063189378393146e-05"/>
+      <parameter-errors channel="G3" parameter="alpha_z" unit="rad" sigma-noise="4.4174551075194836e-08" sigma-stand="4.927093482652999e-06" bound="4.157757481930838e-06" sigma-canonical="7.01623124697023e-06" sigma-bias-instability="1.898885313846394e-08" sigma-total="4.9273280948509885e-06"/>
     </parameters>
     <stand-requirements>
       <stand-requirement parameter="g" admissible="0.021811040431043354" current="2e-05" limiting-channel="A2" limiting-parameter="mu"/>
