@@ -26,7 +26,10 @@ TITLE = {lang: i18n.word("bias-length-groups", lang) for lang in i18n.LANGUAGES}
 FIELDS = ("shortest", "longest", "positions", "sigma", "sigma_data", "dof")
 # bdus-d:tick-ratio — bdus-d's fits read as tick ratios (no example has a tick-ratio channel
 # with groups): σ in \one alone
-GROUPED = ["bib", "bdus-d", "bdus-v", "bdus-d:tick-ratio"]
+GROUPED = ["bdus-d", "bdus-d:tick-ratio"]
+# the main path pools their undetermined groups to one (strapcal.analysis.bias_pooling):
+# no channel records groups, and the DCC carries none
+UNGROUPED = ["bib", "bdus-v"]
 
 
 @pytest.fixture(scope="module")
@@ -86,7 +89,7 @@ def _units(q: etree._Element) -> list[str]:
     return [u.text for u in q.iterfind(".//si:unit", NS)]
 
 
-@pytest.mark.parametrize("example", GROUPED)
+@pytest.mark.parametrize("example", GROUPED + UNGROUPED)
 def test_groups_in_the_dcc_are_valid_and_the_results_values(schema, example) -> None:
     r = _results(example)
     root = etree.fromstring(dcc_bytes(r))
@@ -123,7 +126,8 @@ def test_groups_in_the_dcc_are_valid_and_the_results_values(schema, example) -> 
             assert _units(qs[2]) == ["\\one"]
             assert _units(qs[3]) == _units(qs[4]) == reading
             assert _units(qs[5]) == ([] if math.isinf(g.dof) else ["\\one"])
-    assert seen == sum(1 for f in r.fits if f.bias_length_groups) > 0
+    assert seen == sum(1 for f in r.fits if f.bias_length_groups)
+    assert (seen > 0) == (example in GROUPED), (example, seen)
 
 
 @pytest.mark.parametrize("example", GROUPED)

@@ -50,9 +50,11 @@ def test_one_channel_table_traces_every_number(bdus_d: Results, lang: str) -> No
         assert table is not None
         assert str(_w(lang)("channel")) not in table.typst  # its heading names the channel
         assert str(_w(lang)("group-positions")) in table.typst
-        # shortest, positions, σ used, σ data per group, ν where finite
+        # shortest, positions, σ used, σ data per group, longest where it differs (a
+        # pooled group, strapcal.analysis.bias_pooling), ν where finite
         finite = sum(1 for g in fit.bias_length_groups if g.dof != float("inf"))
-        assert len(f.numbers) == 4 * len(fit.bias_length_groups) + finite
+        spans = sum(1 for g in fit.bias_length_groups if g.longest != g.shortest)
+        assert len(f.numbers) == 4 * len(fit.bias_length_groups) + spans + finite
         for n in f.numbers:
             assert n.source.startswith(f"fits[{i}].bias_length_groups[")
             assert float(resolve(bdus_d, n.source)) == n.value
