@@ -89,8 +89,12 @@ def stamped(samples: PositionSamples, late: dict[str, np.ndarray], chunk: int) -
     """`samples` with each stamp's latency (s) added and rounded to Q_T, read in chunks."""
 
     def chunks() -> Iterator[SampleChunk]:
+        # Each chunk takes its own samples' latency: from where the last chunk ended
+        # (taking [:len(c)] for every chunk gave each chunk the first chunk's draws).
+        at = 0
         for c in samples.chunks():
-            extra = late[samples.position][: len(c)]
+            extra = late[samples.position][at : at + len(c)]
+            at += len(c)
             t = np.rint((c.time + np.asarray(extra)) / Q_T) * Q_T
             yield from _split(dataclasses.replace(c, time=t), chunk)
 

@@ -47,6 +47,7 @@ from strapcal.analysis.montecarlo.runs import calibrated, draw_stand_errors, run
 from strapcal.errors import StrapcalError  # noqa: E402
 from strapcal.readers.samples import PositionSamples  # noqa: E402
 from strapcal.simulate.inmemory import simulated_raw  # noqa: E402
+from strapcal.simulate.pc_stamps import PcStamps  # noqa: E402
 from strapcal.simulate.temperature_error import (  # noqa: E402
     draw_temperature_errors,
     temperature_seed,
@@ -69,14 +70,25 @@ def _late_stamps(samples: PositionSamples, late: np.ndarray) -> PositionSamples:
     return dataclasses.replace(samples, _chunks=chunks)
 
 
-def stamped_run(ctx, k: int, seeds, mean_ms: float, rate: float, burst: int):  # type: ignore[no-untyped-def]
+def stamps_of(row: str) -> PcStamps | None:
+    """The PC stamps of a `--stamps` row 'Q:J:C' (q_t ms, σ_j ms, clock ppm), None for a
+    latency row (a number, ms)."""
+    if ":" not in row:
+        return None
+    q, j, c = (float(x) for x in row.split(":"))
+    return PcStamps(q * 1e-3, j * 1e-3, c * 1e-6)
+
+
+def stamped_run(ctx, k: int, seeds, row: str, rate: float, burst: int):  # type: ignore[no-untyped-def]
     """Run k's raw data (as `montecarlo.runs.one_run` simulates it) with the latency of
-    row `mean_ms` (module doc; 0: as simulated)."""
+    row `row` (module doc; 0: as simulated), or its stamps drawn by the simulator
+    (`strapcal.simulate.pc_stamps`, a row 'Q:J:C')."""
     sim_seed, stand_seq = seeds
     common, own = draw_stand_errors(ctx.service, stand_seq)
-    truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own)
+    truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own, stamps=stamps_of(row))
     temps = draw_temperature_errors(ctx.service, temperature_seed(stand_seq))
     raw = simulated_raw(ctx.service, with_temperature_errors(truth, temps), sim_seed)
+    mean_ms = 0.0 if truth.stamps is not None else float(row)
     if mean_ms <= 0.0:
         return raw
     rng = np.random.default_rng([77_000, k, int(round(mean_ms * 1000))])
@@ -101,9 +113,10 @@ def one(ctx, k, seeds, mean_ms, rate, burst):  # type: ignore[no-untyped-def]
     return est, sum("time stamp" in w for w in raw.warnings)
 
 
-def _prefix(out: Path, args, mean: float) -> Path:  # type: ignore[no-untyped-def]
+def _prefix(out: Path, args, row: str) -> Path:  # type: ignore[no-untyped-def]
     kind = "shipped" if args.shipped else "varied"
-    return out / f"{Path(args.case).name}-{kind}-s{args.seed}-m{mean:g}"
+    tag = f"m{float(row):g}" if stamps_of(row) is None else "q" + row.replace(":", "_")
+    return out / f"{Path(args.case).name}-{kind}-s{args.seed}-{tag}"
 
 
 def run(args) -> None:  # type: ignore[no-untyped-def]
@@ -149,7 +162,7 @@ def report(args) -> None:  # type: ignore[no-untyped-def]
         f"== {Path(args.case).name}: {n} runs in every row (seed {args.seed}, "
         f"{'shipped' if args.shipped else 'varied'} truth), late events {args.rate:g}/sample, "
         f"bursts ≤ {args.burst}; spread/σ band {low:.3f}–{high:.3f}, |bias|/σ ≤ {blim:.3f}, "
-        f"U coverage floor {100 * floor:.1f} %; paired shift against row {base:g} ms"
+        f"U coverage floor {100 * floor:.1f} %; paired shift against row {base}"
     )
     reps = {m: report_from(ctx, notes, [rows[m][k][0] for k in ok], args.seed) for m in args.means}
     for m in args.means:
@@ -172,7 +185,7 @@ def report(args) -> None:  # type: ignore[no-untyped-def]
             paired = np.array([p for _, p in mine])
             outside = sum(not (low <= x <= high) for x in ratio)
             print(
-                f"  {m:g} ms {method[:3]}: {len(mine)} parameters, refused {len(refused)} of "
+                f"  {_label(m)} {method[:3]}: {len(mine)} parameters, refused {len(refused)} of "
                 f"{len(common)}, stamp warnings {warned}; spread/σ {ratio.min():.3f}–"
                 f"{ratio.max():.3f} ({outside} outside the band), |bias|/σ max "
                 f"{bias.max():.3f} ({sum(bias > blim)} over), U coverage min "
@@ -193,6 +206,13 @@ def report(args) -> None:  # type: ignore[no-untyped-def]
             print(f"      run {k} refused: {str(rows[m][k])[:300]}")
 
 
+def _label(row: str) -> str:
+    st = stamps_of(row)
+    if st is None:
+        return f"{float(row):g} ms"
+    return f"q_t {st.quantum * 1e3:g} ms σ_j {st.jitter * 1e3:g} ms clock {st.clock * 1e6:g} ppm"
+
+
 def _index(ctx, channel: str, parameter: str) -> int:  # type: ignore[no-untyped-def]
     from strapcal.model.physical import NAMES
 
@@ -207,7 +227,12 @@ def main() -> None:
     ap.add_argument("case", nargs="?", default="bib")
     ap.add_argument("--out", required=True)
     ap.add_argument("--runs", type=int, default=100)
-    ap.add_argument("--means", default="0,1,3,5", help="ms; the first row is the reference")
+    ap.add_argument(
+        "--means",
+        default="0,1,3,5",
+        help="rows: a mean latency (ms) or PC stamps Q:J:C (q_t ms, σ_j ms, clock ppm); "
+        "the first row is the reference",
+    )
     ap.add_argument("--rate", type=float, default=0.02, help="late events per sample")
     ap.add_argument("--burst", type=int, default=4, help="the longest burst (samples)")
     ap.add_argument("--seed", type=int, default=1)
@@ -215,7 +240,7 @@ def main() -> None:
     ap.add_argument("--shipped", action="store_true")
     ap.add_argument("--all", action="store_true", help="every parameter of every row")
     args = ap.parse_args()
-    args.means = [float(m) for m in args.means.split(",")]
+    args.means = args.means.split(",")
     Path(args.out).mkdir(parents=True, exist_ok=True)
     (run if args.what == "run" else report)(args)
 

@@ -21,6 +21,7 @@ from strapcal.readers import SIMULATED_MARKER
 from strapcal.readers.writers import Faults, write_raw
 from strapcal.service import Channel, Field, Position, ServiceFile
 from strapcal.simulate.forward import true_reading
+from strapcal.simulate.pc_stamps import stamp_rng
 from strapcal.simulate.temperature_error import true_temperature
 from strapcal.simulate.truth import ChannelNoise, Truth
 
@@ -64,7 +65,8 @@ def _readings(ch: Channel, n_phys: np.ndarray, ticks: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class SimulatedPosition:
-    """One position's simulated samples: `time` s, `table_angle` rad as the encoder
+    """One position's simulated samples: `time` s as logged (the sample instant, or
+    a PC's stamp of it: `Truth.stamps`), `table_angle` rad as the encoder
     logs it, `ticks` time ticks per sample, `readings` (n, C) as the device gives
     them (whole LSB or tick ratios) or unquantised, `temperature` K as the
     temperature field logs it (the true one plus the truth's reading error)."""
@@ -92,6 +94,9 @@ def simulate_readings(
     rate = service.interface.sample_rate
     n = max(int(round(position.duration * rate)), 1)
     t = np.arange(n) / rate
+    stamp = t  # the log's time: the exact grid, or a PC's stamps of the true instants
+    if truth.stamps is not None:
+        t, stamp = truth.stamps.draw(t, stamp_rng(seed, position.index))
     # The device sits at its true temperature; what is read (the log, else the set
     # point) is off it by the truth's reading error (strapcal.simulate.temperature_error).
     temperature = np.full(n, true_temperature(service, truth, position))
@@ -113,7 +118,7 @@ def simulate_readings(
     # The encoder logs the angle it sees: the true rotation less its own zero offset.
     logged = inner_angle(position, t, None, 1.0 + errors.chi, rate_error=errors.rate)
     read = temperature + truth.temperature_error_at(position.name)  # + 0.0: the same bytes
-    return SimulatedPosition(t, logged, ticks, readings, read)
+    return SimulatedPosition(stamp, logged, ticks, readings, read)
 
 
 def simulate_position(

@@ -16,6 +16,7 @@ from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import StandErrors
 from strapcal.service import Channel, Position, ServiceFile, xmlsafe
 from strapcal.simulate.forward import TrueChannel
+from strapcal.simulate.pc_stamps import PcStamps
 from strapcal.simulate.thermal_xml import load_thermal
 
 _BIAS_KIND = {
@@ -71,6 +72,9 @@ class Truth:
     # offset and each position's own (strapcal.simulate.temperature_error)
     temperature_error: float = 0.0
     position_temperature_error: dict[str, float] = field(default_factory=dict)
+    # How the log's time stamps are written: None on the exact sample grid (as the
+    # shipped examples), else a PC's jittered, rounded stamps (strapcal.simulate.pc_stamps).
+    stamps: PcStamps | None = None
 
     def temperature_at(self, position: Position) -> float:
         """The device temperature (K) at `position`: the truth's own for it, else the
