@@ -3,6 +3,8 @@
     .venv/bin/python benchmarks/pc_stamps_coverage.py run [CASE] --out DIR [--runs 100]
         [--means 0,1,3,5] [--rate 0.02] [--burst 4] [--seed 1] [--chunk 10] [--shipped]
     .venv/bin/python benchmarks/pc_stamps_coverage.py report [CASE] --out DIR [...]
+    .venv/bin/python benchmarks/pc_stamps_coverage.py run bib --out DIR --runs 40 \
+        --means 0,1:0:50,10:0:50,1:0.5:50        # PC stamps: rounding, drift, jitter
 
 `run`: the runs of `benchmarks/montecarlo_chunked.py` (the same seeds: run k takes
 `run_seeds(seed, runs)[k]`, stand errors drawn from the accuracies under the service
@@ -12,7 +14,11 @@ methods) once per latency row: row 0 is the run as simulated (stamps on time); r
 adds to every stamp of every position the latency of `benchmarks/pc_stamps.py` (a
 uniform ±q_t/2 jitter, and with probability `--rate` per sample a burst of 1..`--burst`
 consecutive stamps late by an exponential of mean m ms; never the first stamp) before
-the field's rounding. The latency of run k, row m is drawn from its own seed
+the field's rounding (on bib's exact 100 ms grid at a 1 ms field the ±q_t/2 jitter is
+rounded away: those rows carried the late stamps alone). A row 'Q:J:C' instead has the
+simulator write the stamps as a PC does (`strapcal.simulate.pc_stamps`: the true
+instants of a device clock C ppm off the PC's, a Gaussian jitter of σ J ms, rounded to
+Q ms), with no late stamps. The latency of run k, row m is drawn from its own seed
 (77 000, k, m in µs), so rows differ only in their latency. Stored per row in chunks
 of `--chunk` runs (DIR/CASE-kind-sSEED-mM-NNNN.pkl: each run's estimates and the σ its
 results file prints, the number of repaired stamps' warnings, or the refusal's text).
