@@ -134,24 +134,3 @@ def test_exact_stamps_give_no_rate_scatter(bib) -> None:
     assert on.all()
     s_ls, s_ends = rate_sigmas(t, a, rate)
     assert s_ls < 1e-7 and s_ends < 1e-6
-
-
-@pytest.mark.xfail(
-    strict=True,
-    reason="turn_line's screen (|e − median e| > q_t/2 + q_ψ/2ω + 5σ_MAD) takes a "
-    "rounding flip of one quantum for a late stamp: with σ_j = 0.5 ms most stamps share "
-    "one rounding level, σ_MAD = 0, and a third of a turn is screened out (and warned "
-    "as PC latency); with a device clock off the PC's the flips it drops are those that "
-    "carry the drift, which biases the rate (REPORT-hE: bib gyro β 12–14σ). Not fixed: "
-    "a flip and a one-quantum late stamp look the same per sample (test_turn_rate).",
-)
-def test_clean_pc_stamps_stay_on_the_rate_line(bib) -> None:
-    sf, truth = bib
-    st = dataclasses.replace(truth, stamps=PcStamps(1e-3, 0.5e-3))
-    at = next(k for k, p in enumerate(sf.plan.positions) if p.kind != "static")
-    off = []
-    for seed in range(20):
-        chunk = next(iter(simulated_raw(sf, st, seed).positions[at].chunks()))
-        _, on = turn_line(chunk.time, np.unwrap(chunk.table_angle), Q_PSI, 1e-3)
-        off.append(np.mean(~on))
-    assert np.mean(off) < 0.01  # a 5σ screen of clean stamps keeps ≥ 99 %

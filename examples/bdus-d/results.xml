@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="b480f3f5b611bdb13c11835d3b3a837efc15c4bee0cc0d31b9e199e3d0d83233">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="964e134a5686850a92dcf8bf225a651a4cb2c5e02c1015e9740ddfccd5b4f1c2">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8" test-date="2026-11-20">
     <service-file path="service.xml" sha256="ed32d811068df35506ea89c5d692c2141ec58bfc86ee96c128d7fb60124d1c7a"/>
     <raw-files>
@@ -296,7 +296,7 @@
     <position-quality position="D104" source="bdus_d_run.txt line 56983" frames="60" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="60" expected="60" duplicates="0" backwards="0" saturated="0"/>
   </quality>
   <fits>
-    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.7853981633974483" degree="3" degree-selection="cross-validation" residual-sigma="4.539230920811101" noise-sigma="4.474242306928127" condition-number="13.997208811617382" rank="23" n-samples="56280" dof="56257" bias-instability="0.48481368110953593" bias-instability-data="0.42330590765588677" quantisation-floor="7.019006644447716e-173" adequacy-chi2="49.76840382347121" adequacy-dof="105" adequacy-p="0.9999990507390264" adequate="true">
+    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.7853981633974483" degree="3" degree-selection="cross-validation" residual-sigma="4.539230920811101" noise-sigma="4.474242306928127" condition-number="13.997208811617382" rank="23" n-samples="56280" dof="56257" bias-instability="0.48481368110953593" bias-instability-data="0.42330590765588677" quantisation-floor="7.019006644447716e-173" adequacy-chi2="45.25830150902513" adequacy-dof="105" adequacy-p="0.9999999425325834" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -496,7 +496,7 @@
         <physical-parameter name="alpha_z" value="0.7851028139521601" sigma="6.8385117022912e-06" unit="rad" nominal="0.7853981633974483" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.507770415930328" noise-sigma="4.494261649280592" condition-number="13.997208811617382" rank="23" n-samples="56280" dof="56257" bias-instability="0.48481368110953593" bias-instability-data="0.3082688466012094" quantisation-floor="2.0282212012046805e-174" adequacy-chi2="51.67330343582712" adequacy-dof="105" adequacy-p="0.9999972832326004" adequate="true">
+    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.507770415930328" noise-sigma="4.494261649280592" condition-number="13.997208811617382" rank="23" n-samples="56280" dof="56257" bias-instability="0.48481368110953593" bias-instability-data="0.3082688466012094" quantisation-floor="2.0282212012046805e-174" adequacy-chi2="50.532584159625294" adequacy-dof="105" adequacy-p="0.9999985398071254" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -696,7 +696,7 @@
         <physical-parameter name="alpha_z" value="1.5713330739482299" sigma="6.731665579798652e-06" unit="rad" nominal="1.5707963267948966" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.7853981633974483" degree="3" degree-selection="cross-validation" residual-sigma="4.504468905299135" noise-sigma="4.439053123112602" condition-number="13.997208811617382" rank="23" n-samples="56280" dof="56257" bias-instability="0.5792385510992771" bias-instability-data="0.5792385510992771" quantisation-floor="3.428423988478659e-170" adequacy-chi2="59.52971140789756" adequacy-dof="105" adequacy-p="0.9998960072351796" adequate="true">
+    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.7853981633974483" degree="3" degree-selection="cross-validation" residual-sigma="4.504468905299135" noise-sigma="4.439053123112602" condition-number="13.997208811617382" rank="23" n-samples="56280" dof="56257" bias-instability="0.5792385510992771" bias-instability-data="0.5792385510992771" quantisation-floor="3.428423988478659e-170" adequacy-chi2="51.588921101728616" adequacy-dof="105" adequacy-p="0.999997402904199" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -901,7 +901,7 @@
         <bias-length-group shortest="72.0" longest="72.0" positions="26" sigma="0.48481368110953593" sigma-data="0.38483544069741304" dof="INF"/>
       </bias-length-groups>
     </channel-fit>
-    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.497042728513006" noise-sigma="4.444320995633394" condition-number="13.997208811617382" rank="23" n-samples="56280" dof="56257" bias-instability="0.5469383928077297" bias-instability-data="0.5469383928077297" quantisation-floor="1.3612115373404845e-170" adequacy-chi2="51.34873877741047" adequacy-dof="105" adequacy-p="0.9999977171876973" adequate="true">
+    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="5e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="1.5707963267948966" degree="3" degree-selection="cross-validation" residual-sigma="4.497042728513006" noise-sigma="4.444320995633394" condition-number="13.997208811617382" rank="23" n-samples="56280" dof="56257" bias-instability="0.5469383928077297" bias-instability-data="0.5469383928077297" quantisation-floor="1.3612115373404845e-170" adequacy-chi2="46.59572166410063" adequacy-dof="105" adequacy-p="0.9999998612874561" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>

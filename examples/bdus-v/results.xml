@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="f4988efeb80a08c7ba14ac239261243d9e7951b728d8024ff8ef44d51ee8dc63">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="c7e74ec9a9d51eec3efdc1158c2fe9043ff30af8f41301e48a09aa93af042e31">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="fd5d2b84147ae0bf820779956f605662e998ed8f3ebdcc996057ce1a9ee153a8">
     <service-file path="service.xml" sha256="f6511ab2134f2cbe1411ee257a603a28f69730c10e938cd7b766b365fbfa8e86"/>
     <raw-files>
@@ -423,7 +423,7 @@
     <position-quality position="D104" source="pos128.bin" frames="90" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="90" expected="90" duplicates="0" backwards="0" saturated="0"/>
   </quality>
   <fits>
-    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.034188230332885" noise-sigma="3.539110142564428" condition-number="13.982117481119058" rank="23" n-samples="49440" dof="49417" bias-instability="0.1669062030247703" bias-instability-data="0.1669062030247703" quantisation-floor="1.2180032544837293e-108" adequacy-chi2="21.664369157347906" adequacy-dof="105" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.034188230332885" noise-sigma="3.539110142564428" condition-number="13.982117481119058" rank="23" n-samples="49440" dof="49417" bias-instability="0.1669062030247703" bias-instability-data="0.1669062030247703" quantisation-floor="1.2180032544837293e-108" adequacy-chi2="22.393189040176694" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -623,7 +623,7 @@
         <physical-parameter name="alpha_z" value="0.9552489934778385" sigma="6.07016362122891e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.1022848579144595" noise-sigma="3.5677372612058558" condition-number="13.982117481119058" rank="23" n-samples="49440" dof="49417" bias-instability="0.131497234362724" bias-instability-data="0.131497234362724" quantisation-floor="2.1956307129929953e-110" adequacy-chi2="22.564422553068734" adequacy-dof="105" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="1.5707963267948966" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.1022848579144595" noise-sigma="3.5677372612058558" condition-number="13.982117481119058" rank="23" n-samples="49440" dof="49417" bias-instability="0.131497234362724" bias-instability-data="0.131497234362724" quantisation-floor="2.1956307129929953e-110" adequacy-chi2="21.732162464716307" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -823,7 +823,7 @@
         <physical-parameter name="alpha_z" value="0.9554025292247761" sigma="3.1192479765092626e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.011496300688121" noise-sigma="3.5221351296824897" condition-number="13.982117481119058" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="1.2977898095603672e-107" adequacy-chi2="19.17029439947181" adequacy-dof="105" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="3.141592653589793" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="4.011496300688121" noise-sigma="3.5221351296824897" condition-number="13.982117481119058" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="1.2977898095603672e-107" adequacy-chi2="11.654497627734711" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1023,7 +1023,7 @@
         <physical-parameter name="alpha_z" value="0.9554265263162451" sigma="4.3555764411939365e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="4.71238898038469" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="3.9562258180710432" noise-sigma="3.5186187663218207" condition-number="13.982117481119058" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="2.1156519648518632e-107" adequacy-chi2="12.870013483661385" adequacy-dof="105" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G4" kind="gyro" reading="lsb" nominal-scale="2e-06" nominal-alpha-x="4.71238898038469" nominal-alpha-z="0.9553164380546082" degree="3" degree-selection="cross-validation" residual-sigma="3.9562258180710432" noise-sigma="3.5186187663218207" condition-number="13.982117481119058" rank="23" n-samples="49440" dof="49417" bias-instability="0.12120342027738401" bias-instability-data="0.0" quantisation-floor="2.1156519648518632e-107" adequacy-chi2="13.343900704590899" adequacy-dof="105" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>

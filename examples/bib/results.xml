@@ -1,5 +1,5 @@
 <?xml version='1.0' encoding='UTF-8'?>
-<results xmlns="urn:strapcal:results:1" simulated="true" seal="d7d67e4c6d13fa0b719a1dbd62e6beb72ef0f9f97f6e82047ebebce033d70cde">
+<results xmlns="urn:strapcal:results:1" simulated="true" seal="3afd2590f36a6d136eb2a5c19cd24826db80f8e57704edc9e3325fc6be5f3a9a">
   <header format-version="1" tool-version="0.1.0" created-from="undated (SOURCE_DATE_EPOCH not set)" model-hash="bcee0bfe7b2a437f594b88e146a4423e55505f41378f07a60aac03d0c298d7a9">
     <service-file path="service.xml" sha256="772680840461c66ec5e46748dc64ed93a6c371ed13a218cda01a1ffecf5a1689"/>
     <raw-files>
@@ -668,7 +668,7 @@
     <position-quality position="D64" source="bib_210.csv" frames="360" bad-checksums="0" resyncs="0" counter-gaps="0" missing-frames="0" nonfinite="0" malformed="0" truncated-bytes="0" samples-kept="360" expected="360" duplicates="0" backwards="0" saturated="0"/>
   </quality>
   <fits>
-    <channel-fit channel="A1" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.531568314783996e-06" noise-sigma="2.119441076752172e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="2.4483959175497803e-105" adequacy-chi2="58.69087679990089" adequacy-dof="197" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="A1" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.531568314783996e-06" noise-sigma="2.119441076752172e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="2.4483959175497803e-105" adequacy-chi2="70.8054858719156" adequacy-dof="197" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -929,7 +929,7 @@
         <physical-parameter name="alpha_z" value="0.9552293796450735" sigma="1.7188777635119976e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="A2" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.6744455534120935e-06" noise-sigma="2.0957073578699545e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="3.840412159052385e-103" adequacy-chi2="56.89350682047808" adequacy-dof="197" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="A2" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.6744455534120935e-06" noise-sigma="2.0957073578699545e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="3.840412159052385e-103" adequacy-chi2="64.28954282931085" adequacy-dof="197" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1190,7 +1190,7 @@
         <physical-parameter name="alpha_z" value="0.9554221823277527" sigma="1.7454131726361342e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="A3" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.6758868701934806e-06" noise-sigma="2.090871430407841e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="1.068304300551689e-102" adequacy-chi2="63.323357025580904" adequacy-dof="197" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="A3" kind="accelerometer" reading="tick-ratio" nominal-scale="30.0" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="2" degree-selection="cross-validation" residual-sigma="2.6758868701934806e-06" noise-sigma="2.090871430407841e-06" condition-number="2.0237641812494855" rank="13" n-samples="28520" dof="28507" bias-instability="1.6344416666666665e-06" bias-instability-data="0.0" quantisation-floor="1.068304300551689e-102" adequacy-chi2="74.1223962217164" adequacy-dof="197" adequacy-p="1.0" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1451,7 +1451,7 @@
         <physical-parameter name="alpha_z" value="0.9554867550450636" sigma="2.651317809719752e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0014275625419544" noise-sigma="1.006258951575374" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.04939010778460379" bias-instability-data="0.04939010778460378" quantisation-floor="6.027437884510982e-10" adequacy-chi2="25.02652750169424" adequacy-dof="203" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G1" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="0.0" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0014275625419544" noise-sigma="1.006258951575374" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.04939010778460379" bias-instability-data="0.04939010778460378" quantisation-floor="6.027437884510982e-10" adequacy-chi2="144.8472508107532" adequacy-dof="203" adequacy-p="0.9992775295099297" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1700,7 +1700,7 @@
         <physical-parameter name="alpha_z" value="0.95528689059194" sigma="5.22340644430193e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0035521590797203" noise-sigma="0.9983208539675235" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.024240684055476816" bias-instability-data="0.011307768644266525" quantisation-floor="8.251732479683225e-10" adequacy-chi2="17.14962787802537" adequacy-dof="203" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G2" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="2.0943951023931953" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="1.0035521590797203" noise-sigma="0.9983208539675235" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.024240684055476816" bias-instability-data="0.011307768644266525" quantisation-floor="8.251732479683225e-10" adequacy-chi2="135.9052462455307" adequacy-dof="203" adequacy-p="0.9999133845645358" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>
@@ -1949,7 +1949,7 @@
         <physical-parameter name="alpha_z" value="0.9553600096378989" sigma="2.0588739568970645e-06" unit="rad" nominal="0.9553164380546082" tolerance="0.008726646259971648" passed="true" coverage-factor="2.0"/>
       </parameters>
     </channel-fit>
-    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="0.9999586394010573" noise-sigma="0.9941366781700982" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.033339726187391706" bias-instability-data="0.03333972618739169" quantisation-floor="9.72777178532713e-10" adequacy-chi2="20.424703027638945" adequacy-dof="203" adequacy-p="1.0" adequate="true">
+    <channel-fit channel="G3" kind="gyro" reading="lsb" nominal-scale="1e-06" nominal-alpha-x="4.1887902047863905" nominal-alpha-z="0.9553164380546082" degree="1" degree-selection="cross-validation" residual-sigma="0.9999586394010573" noise-sigma="0.9941366781700982" condition-number="1.3378603732751853" rank="7" n-samples="28520" dof="28513" bias-instability="0.033339726187391706" bias-instability-data="0.03333972618739169" quantisation-floor="9.72777178532713e-10" adequacy-chi2="142.3098597623469" adequacy-dof="203" adequacy-p="0.9995880628091146" adequate="true">
       <features>
         <item>1</item>
         <item>a_x</item>

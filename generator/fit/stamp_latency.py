@@ -9,7 +9,13 @@ simulated bib, 100 runs (40 at 5 ms) of the varied truth with stand errors drawn
 events on 2 % of the samples, bursts of up to 4, 1/3/5 ms mean latency
 (`benchmarks/pc_stamps_coverage.py`): every parameter of both methods inside the
 χ² band of spread/σ, |bias|/σ and the U coverage floor, the same runs on time moved by
-at most 0.04σ (regression) and 0σ (canonical). Beyond that, not shown.
+at most 0.04σ (regression) and 0σ (canonical). Those were late stamps on the sample
+grid: the ±q_t/2 jitter the benchmark added then was rounded away. Stamps of a PC
+clock — jittered, rounded, on a device clock off the PC's (strapcal.simulate.pc_stamps,
+`benchmarks/pc_stamps_turn.py`) — give a turn's rate errors the printed σ does not hold
+(gyro β up to 14σ at 1 ms quanta, 0.5 ms jitter, 50 ppm), and the screen takes a
+one-quantum rounding flip for a late stamp (a third of a turn off the line, so every
+such turn is warned below). Not shown beyond late stamps on the grid.
 
 **Rule.** Per turning position: the share of its samples whose stamps are off the
 rate's line (repaired or screened out), and their mean lateness |e| (e the logged time
