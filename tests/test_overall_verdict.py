@@ -117,3 +117,30 @@ def test_no_tolerance_no_verdict() -> None:
         assert ctx["decided"] is False and ctx["passed"] is False
         assert ctx["word"] == markup(i18n.word("no-verdict", lang))
         assert ctx["word"] != markup(i18n.word("pass", lang))
+
+
+def test_an_inadequate_channel_is_named_beside_the_verdict(bib, monkeypatch) -> None:
+    """A channel the results file marks inadequate (p < 0.001) is named in the verdict
+    box and its fit table says NOT adequate with the χ², ν and p; the outcome itself
+    stays the rule's. The shipped example's channels all read adequate."""
+    import strapcal.render.protocol.context as C
+    from strapcal.render.protocol.document import protocol_source
+
+    monkeypatch.setattr(C, "_figures", lambda r, word, w: ([], {}))
+    fits = list(bib.fits)
+    g2 = next(i for i, f in enumerate(fits) if f.channel == "G2")
+    fits[g2] = dataclasses.replace(
+        fits[g2], adequacy_chi2=388.5, adequacy_p=1.07e-51, adequate=False
+    )
+    r = dataclasses.replace(bib, fits=tuple(fits))
+    for lang in ("en", "ru"):
+        w = lambda key, lg=lang: markup(i18n.word(key, lg))  # noqa: E731
+        assert w("inadequate-channels") not in verdict_context(bib, Formatter(), w)["verdict_text"]
+        ctx = verdict_context(r, Formatter(), w)
+        assert ctx["word"] == markup(i18n.word("pass", lang))
+        assert f"{w('inadequate-channels')}: G2." in ctx["verdict_text"]
+        source = protocol_source(r, "0" * 64, lang)[0]
+        assert source.count(w("model-inadequate")) == 1
+        assert source.count(w("model-adequate")) == len(fits) - 1
+        decimal = "," if lang == "ru" else "."
+        assert f"χ² 388{decimal}5, ν" in source and f"1{decimal}1·10" in source

@@ -36,6 +36,18 @@ PRESENTATION_WORDS: dict[str, tuple[str, str]] = {
         "Every toleranced parameter passes under the decision rule.",
         "Все параметры с допуском соответствуют по правилу принятия решения.",
     ),
+    "inadequate-channels": (
+        "Model not adequate (χ² p < 0.001; the σ and U of these channels hold for their "
+        "model, not for the device)",
+        "Модель не адекватна (χ², p < 0,001; σ и U этих каналов относятся к их модели, "
+        "а не к прибору)",
+    ),
+    "model-adequacy": ("Model adequacy", "Адекватность модели"),
+    "model-adequate": ("adequate (p ≥ 0.001)", "адекватна (p ≥ 0,001)"),
+    "model-inadequate": (
+        "NOT adequate (p < 0.001): the σ hold for the model, not for the device",
+        "НЕ адекватна (p < 0,001): σ относятся к модели, а не к прибору",
+    ),
     "no-verdict": ("NO VERDICT", "БЕЗ ЗАКЛЮЧЕНИЯ"),
     "no-toleranced-parameters": (
         "No parameter has a tolerance in the service file: conformity is not decided.",

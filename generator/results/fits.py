@@ -123,8 +123,9 @@ class ChannelFit:
     # none known, the offset taken as constant within every position (τ_c = ∞).
     bias_correlation_time: float | None = None
     bias_correlation_source: Literal["datasheet", "data"] | None = None
-    # Model adequacy: Σ r̄_p²/v_p over positions against χ² at `adequacy_dof`; with the
-    # stand offsets estimated, the joint fit's rᵀV⁺r (strapcal.analysis.nuisance_checks).
+    # Model adequacy: the mean residuals' quadratic form in the inverse of the covariance
+    # the error model predicts for them, against χ² at `adequacy_dof`
+    # (strapcal.analysis.adequacy; with the stand offsets estimated, the joint fit's own).
     adequacy_chi2: float | None = None
     adequacy_dof: int | None = None
     adequacy_p: float | None = None

@@ -243,4 +243,21 @@ def fit_rows(r: Results, i: int, f: Formatter, w: Words) -> TypstSafe:
                 f"{f.count(fit.dof, p + '.dof')}, {w('rank')} {f.count(fit.rank, p + '.rank')})",
             ),
         ]
+        + _adequacy_row(fit, p, f, w)
     )
+
+
+def _adequacy_row(fit: ChannelFit, p: str, f: Formatter, w: Words) -> list[tuple[str, str]]:
+    """The adequacy test of the results file (χ², ν, p and its mark at p < 0.001,
+    strapcal.analysis.adequacy); none where the channel was not tested."""
+    if fit.adequacy_dof is None or fit.adequacy_chi2 is None or fit.adequacy_p is None:
+        return []
+    verdict = w("model-adequate") if fit.adequate else w("model-inadequate")
+    return [
+        (
+            w("model-adequacy"),
+            f"χ² {f.num(fit.adequacy_chi2, p + '.adequacy_chi2')}, ν "
+            f"{f.count(fit.adequacy_dof, p + '.adequacy_dof')}, p "
+            f"{f.num(fit.adequacy_p, p + '.adequacy_p', digits=2)}: {verdict}",
+        )
+    ]

@@ -3,7 +3,8 @@
 The outcome is `strapcal.results.overall.overall_outcome` (each toleranced
 parameter decided by `results.decision.decide` under the certificate's rule), never
 the results file's stored pass flag; the box names the parameters that fail or are
-conditional and states how the overall verdict follows from them.
+conditional and states how the overall verdict follows from them, and names the
+channels whose model failed the adequacy test (their U hold for the model only).
 """
 
 from __future__ import annotations
@@ -53,6 +54,13 @@ def verdict_context(r: Results, f: Formatter, w: Words) -> dict[str, Any]:
         if picked:
             lines.append(f"{w(key)}: {_listed(picked, f)}")
     text = TypstSafe(". ".join(lines) + ".") if lines else w("all-parameters-pass")
+    inadequate = [  # beside the verdict, not in it: the rule decides on U as printed
+        f.text(fit.channel, f"fits[{i}].channel")
+        for i, fit in enumerate(r.fits)
+        if fit.adequate is False
+    ]
+    if inadequate:
+        text = TypstSafe(f"{text} {w('inadequate-channels')}: {', '.join(inadequate)}.")
     return {
         "passed": overall in ("pass", "conditional-pass"),
         "conditional": overall.startswith("conditional"),
