@@ -76,3 +76,23 @@ def test_no_certificate_no_dcc() -> None:
     r = dataclasses.replace(r, header=dataclasses.replace(r.header, certificate=None))
     with pytest.raises(StrapcalError, match="no DCC"):
         dcc_bytes(r)
+
+
+def test_an_inadequate_channel_is_stated(schema) -> None:
+    """A channel the results file marks inadequate is named in a statement, in both
+    languages, and the DCC stays valid; the shipped example has none."""
+    r = _results("bib")
+    name = "dcc:administrativeData/dcc:statements/dcc:statement/dcc:name/dcc:content"
+    texts = [e.text for e in etree.fromstring(dcc_bytes(r)).iterfind(name, NS)]
+    assert "Model adequacy" not in texts
+    fits = [dataclasses.replace(f, adequate=False) if f.channel == "A2" else f for f in r.fits]
+    root = etree.fromstring(dcc_bytes(dataclasses.replace(r, fits=tuple(fits))))
+    assert not list(schema.iter_errors(root))
+    st = next(
+        s
+        for s in root.iterfind("dcc:administrativeData/dcc:statements/dcc:statement", NS)
+        if s.findtext("dcc:name/dcc:content[@lang='en']", namespaces=NS) == "Model adequacy"
+    )
+    for lang in ("en", "ru"):
+        text = st.findtext(f"dcc:declaration/dcc:content[@lang='{lang}']", namespaces=NS)
+        assert text.endswith(": A2"), text

@@ -141,7 +141,8 @@ def _administrative(
 
 def _mark_statements(statements: etree._Element, r: Results, langs: tuple[str, ...]) -> None:
     """What the results file records about its data (simulated, edited, accepted
-    defects), stated in the DCC as the protocol prints it on every page."""
+    defects), stated in the DCC as the protocol prints it on every page, and the
+    channels whose model failed the adequacy test (as its verdict box names them)."""
     for key in data_marks(r):
         st = _el(statements, "statement")
         say(st, "name", langs, word("dcc-data-status"))
@@ -150,6 +151,12 @@ def _mark_statements(statements: etree._Element, r: Results, langs: tuple[str, .
         st = _el(statements, "statement")
         say(st, "name", langs, word("deviations"))
         say(st, "declaration", langs, deviation(d))
+    inadequate = [fit.channel for fit in r.fits if fit.adequate is False]
+    if inadequate:  # as the protocol's verdict box names them
+        st = _el(statements, "statement")
+        say(st, "name", langs, word("model-adequacy"))
+        names = ", ".join(inadequate)
+        say(st, "declaration", langs, lambda x: f"{i18n_word('inadequate-channels', x)}: {names}")
 
 
 def _equipment(mr: etree._Element, c: CertificateRecord, langs: tuple[str, ...]) -> None:
