@@ -168,13 +168,14 @@ def _combine_one(
     bias_dof = offset_dof(bias_data, datasheet, fit.quantisation, nu_s)
     by_length = None
     groups: tuple[R.BiasLengthGroup, ...] = ()
+    names = [r.position for r in rows]
+    stand_rows = (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)])
     if w_all is None:  # no τ_c stated: the length dependence from the data (bias_length)
-        stand_rows = (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)])
         by_length = data_shares(
             acc,
             cols,
             inverse,
-            [r.position for r in rows],
+            names,
             (white, n),
             fit.quantisation,
             stand_rows,
@@ -195,16 +196,8 @@ def _combine_one(
         }
         split = position_bias_parts(acc, cols, inverse, shares, by_length.group)
         parts = tuple((C, float(nu)) for C, nu in zip(split, by_length.dof))
-    adequacy = channel_adequacy(
-        acc,
-        cols,
-        inverse,
-        [r.position for r in rows],
-        (white, n),
-        (st.common_patterns[:, k], st.own_residual[np.ix_(k, k)]),
-        np.broadcast_to(shares, (len(acc.positions),)),
-        rbar,
-    )
+    offset_var = np.broadcast_to(shares, (len(acc.positions),))
+    adequacy = channel_adequacy(acc, cols, inverse, names, (white, n), stand_rows, offset_var, rbar)
     noise_cov = fit.noise_covariance if fit.noise_covariance is not None else 0.0
     inside = within_position_var(service, design, feats, fit.coefficients, where, fit.fixed)[k]
     flagged = reflag(rows, np.sqrt(v), spec.residual_flag_sigma, inside)
