@@ -29,8 +29,20 @@ LATIN = re.compile("[A-Za-z]{2,}")
 # citation's URL
 CODES = {"ILAC", "GUM", "EA", "SHA", "eff", "URL"}
 ADDRESS = re.compile(r"https?://\S+")
+_EXAMPLES = ("bib", "bdus-d", "bdus-v")
+# the examples whose results record bias length groups (the others have one σ per channel)
+_GROUPED = [
+    x
+    for x in _EXAMPLES
+    if any(f.bias_length_groups for f in load_results(EXAMPLES / x / "results.xml").fits)
+]
 # (example, certificate language, with the bias length groups)
-CASES = [(x, lang, g) for x in ("bib", "bdus-d", "bdus-v") for lang in ("en", "ru") for g in (1, 0)]
+CASES = [
+    (x, lang, g)
+    for x in _EXAMPLES
+    for lang in ("en", "ru")
+    for g in ((1, 0) if x in _GROUPED else (0,))
+]
 
 
 @pytest.fixture(scope="module")
@@ -91,6 +103,7 @@ def _texts(root: etree._Element) -> list[etree._Element]:
 @pytest.mark.parametrize(("example", "lang", "groups"), CASES)
 def test_every_text_in_every_declared_language(schema, example, lang, groups) -> None:
     r = _results(example, lang, groups)
+    assert any(f.bias_length_groups for f in r.fits) == bool(groups)  # two cases, not one
     root = etree.fromstring(dcc_bytes(r))
     errors = [f"{e.path}: {e.reason}" for e in schema.iter_errors(root)]
     assert not errors, errors[:5]
@@ -146,7 +159,7 @@ def test_a_russian_dcc_speaks_russian() -> None:
     md = result.find(".//dcc:measurementMetaData/dcc:metaData", NS)
     assert md.findtext(f"dcc:name/{ru}", namespaces=NS) == "Заключение"
     assert md.findtext(f"dcc:declaration/{ru}", namespaces=NS).startswith(
-        "номинал -15.0, допуск на"
+        "номинал -15,0, допуск на"
     )
     assert md.findtext(f"dcc:declaration/{ru}", namespaces=NS).endswith(" м/с²")
     status = [
