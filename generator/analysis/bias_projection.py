@@ -22,11 +22,11 @@ exact sd(s²)/σ_b² is 0.75–0.92 against 0.12 for the bias alone
 
 So M projects out the stand part's leading eigen-directions over the statics:
 M_k = I − V_k·V_kᵀ, k chosen to minimise the predicted relative variance
-2·tr((M_k·C₀)²)/tr(M_k·U)² at the
-σ_b the covariance uses (C₀ = σ²·U + O, σ = max(σ_datasheet, s), `reference`). k = 0
-(the plain sum of squares) is one of the candidates, so a plan with few statics, where
-each direction projected out costs a degree of freedom the estimate needs, keeps the
-plain form; at most n − 2 of n statics are given up.
+2·tr((M_k·C₀)²)/tr(M_k·U)² at the σ_b the covariance uses (C₀ = σ²·U + O,
+σ = max(σ_datasheet, s), `reference`). k = 0 (the plain sum of squares) is one of the
+candidates, so a plan with few statics, where each direction projected out costs a
+degree of freedom the estimate needs, keeps the plain form; at most n − 2 of n statics
+are given up.
 
 Why at the σ the estimate gives and not at the datasheet's: the stand part is fixed
 while the bias part grows as σ_b², so the directions worth giving up are fewer the
