@@ -26,7 +26,8 @@ import numpy as np
 
 # chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
 from scipy.special import chdtrc
-from strapcal.analysis.bias_projection import static_model
+from strapcal.analysis.bias_projection import model_from_means
+from strapcal.analysis.position_means import position_means
 from strapcal.analysis.spans import complement_basis
 from strapcal.fit.accumulate import Accumulator
 
@@ -70,9 +71,8 @@ def channel_adequacy(
     (k, P) and per-placement covariance (P, P) over those rows, `offsets` (Q,) over the
     accumulator's positions the variance of each mean's offset, quantisation included
     (reading units²)."""
-    law = static_model(acc, cols, inverse, positions, white, 0.0, stand, offsets)
+    means, counts, index = position_means(acc, cols, positions)
+    law = model_from_means(means, counts, index, inverse, white, 0.0, stand, offsets)
     V = law.other + law.unit  # white ⊕ stand, and (I − H)·diag(offsets)·(I − H)ᵀ
-    scale = acc.feature_scale[cols]
-    rows = np.array([acc.position(p).mean[cols] * scale for p in positions])
-    counts = np.array([acc.position(p).count for p in positions], dtype=float)
-    return adequacy(rbar, 0.5 * (V + V.T), (rows * counts[:, None]) @ inverse)
+    normal = (means[index] * counts[index, None]) @ inverse
+    return adequacy(rbar, 0.5 * (V + V.T), normal)

@@ -53,7 +53,8 @@ from dataclasses import dataclass
 import numpy as np
 from strapcal import results as R
 from strapcal.analysis.bias_pooling import merge, pooled_groups
-from strapcal.analysis.bias_projection import static_model
+from strapcal.analysis.bias_projection import model_from_means
+from strapcal.analysis.position_means import position_means
 from strapcal.fit.accumulate import Accumulator
 
 GROUP_RATIO = 1.2  # lengths within this of a group's shortest share its variance
@@ -210,12 +211,8 @@ def data_shares(
     (today's model stands). `positions`, `white`, `quantisation` and `stand` as
     strapcal.analysis.bias_projection.static_model has them, here over every row of the
     fit; `rbar` those rows' mean residuals; `datasheet` σ_ds (reading units)."""
-    names = list(acc.positions)
-    scale = acc.feature_scale[cols]
-    means = np.array([acc.position(p).mean[cols] * scale for p in names])
-    counts = np.array([acc.position(p).count for p in names], dtype=float)
-    index = np.array([names.index(p) for p in positions], dtype=int)
-    other = static_model(acc, cols, inverse, positions, white, quantisation, stand).other
+    means, counts, index = position_means(acc, cols, positions)
+    other = model_from_means(means, counts, index, inverse, white, quantisation, stand).other
     # the joint fit's rule (strapcal.analysis.bias_pooling): a group the plan cannot
     # determine would carry REML's boundary noise (bdus-d's 3 s turns, bias at its
     # datasheet: ŝ² 0 in half the runs, 11–15× the truth on average)

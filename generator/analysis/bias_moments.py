@@ -24,6 +24,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+from strapcal.analysis.position_means import position_means
 from strapcal.fit.accumulate import Accumulator
 
 
@@ -39,16 +40,11 @@ def residual_shares(
     units), H over every position the accumulator holds. `weights` (Q,) over those
     positions, the share w_q of B² a Gauss–Markov bias leaves in each mean
     (strapcal.fit.bias_process): c_p = [(I − H)W(I − H)ᵀ]_pp = w_p(1 − 2H_pp) + Σ_q H_pq²w_q."""
-    scale = acc.feature_scale[cols]
-    names = acc.positions
-    means = np.array([acc.position(p).mean[cols] * scale for p in names])  # (Q, F) φ̄_q
-    counts = np.array([acc.position(p).count for p in names], dtype=float)
-    index = {p: k for k, p in enumerate(names)}
-    rows = means[[index[p] for p in positions]]  # φ̄_p of the positions asked for
-    H = (rows @ inverse) @ (means * counts[:, None]).T  # (P, Q)
-    own = H[np.arange(len(positions)), [index[p] for p in positions]]
+    means, counts, index = position_means(acc, cols, positions)  # φ̄_q, n_q
+    H = (means[index] @ inverse) @ (means * counts[:, None]).T  # (P, Q)
+    own = H[np.arange(len(positions)), index]
     if weights is not None:
-        wp = weights[[index[p] for p in positions]]
+        wp = weights[index]
         return own, wp * (1.0 - 2.0 * own) + np.sum(H**2 * weights[None, :], axis=1)
     share = 1.0 - 2.0 * own + np.sum(H**2, axis=1)
     return own, share

@@ -58,6 +58,7 @@ import numpy as np
 
 # chdtrc(ν, t) is chi2.sf(t, ν) without importing scipy.stats (≈0.9 s): same values.
 from scipy.special import chdtrc
+from strapcal.analysis.position_means import position_means
 from strapcal.analysis.spans import complement_basis
 from strapcal.fit.accumulate import Accumulator
 
@@ -260,11 +261,7 @@ def static_model(
     stand model's common patterns (k, S) and per-placement covariance (S, S) over
     those positions, reading units; `weights` (Q,) over the accumulator's positions
     the share w_p of σ_b² each mean keeps (strapcal.fit.bias_process; None: 1)."""
-    scale = acc.feature_scale[cols]
-    names = list(acc.positions)
-    means = np.array([acc.position(p).mean[cols] * scale for p in names])  # (Q, F)
-    counts = np.array([acc.position(p).count for p in names], dtype=float)
-    index = np.array([names.index(p) for p in positions], dtype=int)
+    means, counts, index = position_means(acc, cols, positions)
     return model_from_means(means, counts, index, inverse, white, quantisation, stand, weights)
 
 
