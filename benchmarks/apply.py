@@ -13,7 +13,7 @@ the generated code also runs its status checks (reading limits, guard box,
 step tolerance, output range, and on redundant units the residual χ² with one
 more row evaluation). Goal: generated / shared <= 0.5.
 
-Run: /opt/venv/bin/python benchmarks/apply.py
+Run: .venv/bin/python benchmarks/apply.py
 """
 
 from __future__ import annotations

@@ -7,7 +7,7 @@ the range g for accelerations and the plan's largest table rate for rates
 (the counts hardly depend on the values: fixed Gauss-Newton steps, no
 data-dependent loops).
 
-Run: /opt/venv/bin/python benchmarks/apply_examples.py
+Run: .venv/bin/python benchmarks/apply_examples.py
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ initializer, checked once before the loop), same inputs, same compiler flags.
 The difference is the price of a recalibration without a new build: the table
 pointer and the per-call header check (magic, version, width, type hash).
 
-Run: /opt/venv/bin/python benchmarks/apply_routine.py
+Run: .venv/bin/python benchmarks/apply_routine.py
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ needs the accelerometer and gyro models in both views. Each measurement runs in
 a fresh interpreter so a warm run shows what a user waits for: loading the cached
 source, no SymPy. Goals: warm < 0.2 s, cold < 20 s.
 
-    /opt/venv/bin/python benchmarks/model.py
+    .venv/bin/python benchmarks/model.py
 """
 
 from __future__ import annotations

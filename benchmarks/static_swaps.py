@@ -12,7 +12,7 @@ parameter by more than 5 printed σ, split by the check's own σ ratio.
 Then false refusals: clean simulated runs (4 seeds) as shipped, with stand errors
 drawn from the accuracies, and with a bias instability 10× the datasheet's.
 
-Run: /opt/venv/bin/python benchmarks/static_swaps.py  (≈ 1 min per example)
+Run: .venv/bin/python benchmarks/static_swaps.py  (≈ 1 min per example)
 """
 
 from __future__ import annotations

@@ -18,7 +18,8 @@ symbolic.py and the jacobian modules), so they change whenever those do: run thi
 `git diff examples/`, commit. SOURCE_DATE_EPOCH is removed from the environment
 so the results file is dated "undated", as the tests expect.
 
-Run: /opt/venv/bin/python examples/regenerate.py [EXAMPLE ...]
+Run: .venv/bin/python examples/regenerate.py [EXAMPLE ...]  (any venv with the project
+installed; on the platform of examples/numeric-platform.json the bytes are the same)
 """
 
 from __future__ import annotations
