@@ -68,7 +68,11 @@ def test_calibrate_refuses_bib_with_a_time_jump(tmp_path: Path) -> None:
     argv = ["calibrate", str(service), "--data", str(data), "--out", str(out), "--quiet"]
     o = run(argv, tmp_path)
     assert o.code == 1, o.stderr
-    assert f"{tmp_path / 'data' / 'bib_179.csv'}: position D33: sample 61 (t = 6.12 s)" in o.stderr
+    # the stamps are off the uniform grid: the times named are the device's sample grid
+    # (`strapcal.fit.sample_clock`), where the 0.12 s jump reads as a lost sample (a 0.2 s
+    # step) whose angle advanced by one period's
+    assert f"{tmp_path / 'data' / 'bib_179.csv'}: position D33: sample 61 (t = 6.11 s)" in o.stderr
+    assert "in a time step of 0.200001 s" in o.stderr
     assert not (tmp_path / "out" / "results.xml").exists()
 
 

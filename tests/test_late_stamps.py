@@ -68,7 +68,9 @@ def _collect(data: Path):
 def test_bib_with_one_late_stamp_is_accepted_and_the_sample_left_out(tmp_path: Path) -> None:
     """bib's D33, sample 61 stamped 50 ms late (50 time resolutions): accepted with a
     warning naming the file, the position and the sample; the fit's sums are those of
-    the run with that record cut out (a lost frame), so its wrong time reaches nothing."""
+    the run with that record cut out (a lost frame), so its wrong time reaches nothing.
+    50 ms is off the sample grid by more than a quarter period: the position keeps its
+    stamps (this repair) and a second warning says so (`strapcal.fit.sample_clock`)."""
     late = _plant(
         tmp_path / "late",
         "D33",
@@ -78,7 +80,9 @@ def test_bib_with_one_late_stamp_is_accepted_and_the_sample_left_out(tmp_path: P
     )
     cut = _plant(tmp_path / "cut", "D33", lambda run, recs: recs[:60] + recs[61:])
     raw, got = _collect(late)
-    assert len(raw.warnings) == 1, raw.warnings
+    assert len(raw.warnings) == 2, raw.warnings
+    assert raw.warnings[1].startswith("bib_179.csv: position D33: sample 61's stamp lies 50 ms")
+    assert "its time stamps are kept" in raw.warnings[1]
     text = raw.warnings[0]
     assert text.startswith("bib_179.csv: position D33: sample 61 (t = 6.05 s logged)"), text
     assert "0.05 s late" in text and "left out of the fit" in text, text

@@ -120,21 +120,24 @@ def _cut(rows: dict[int, int]):
     "rows, head",
     [
         ({60: 50, 61: 30, 62: 9}, "samples 61–63 (t = 6.05, 6.13, 6.209 s logged): a burst of 3"),
-        ({119: 7}, "sample 120 (t = 11.907 s logged), the position's last"),
         ({118: 40, 119: 9}, "samples 119–120 (t = 11.84, 11.909 s logged), the position's last"),
         ({0: 50}, "sample 1 (t = 0 s logged), the position's first"),  # h86: a head
         ({0: 40, 1: 20}, "samples 1–2 (t = 0, 0.08 s logged), the position's first"),
     ],
 )
 def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, head) -> None:
-    """bib's D33 with a burst of late stamps, late last or first stamps: accepted with one
-    warning naming the file, the position and the samples; the fit's sums (count,
-    mean, M2) and the realised rate are those of the run with those records cut out."""
+    """bib's D33 with a burst of late stamps, late last or first stamps, one of them
+    off the sample grid by more than a quarter period (25 ms): the position keeps its
+    stamps (`strapcal.fit.sample_clock`, warned) and is repaired as before, accepted
+    with one repair warning naming the file, the position and the samples; the fit's
+    sums (count, mean, M2) and the realised rate are those of the run with those
+    records cut out."""
     raw = read_data(BIB, _plant(tmp_path / "late", _late(rows)))
     got = collect(BIB, raw, specs_from_service(BIB), quiet=True)
-    assert len(raw.warnings) == 1, raw.warnings
+    assert len(raw.warnings) == 2, raw.warnings
     assert raw.warnings[0].startswith(f"bib_179.csv: position D33: {head}"), raw.warnings[0]
     assert "left out of the fit" in raw.warnings[0]
+    assert "its time stamps are kept" in raw.warnings[1], raw.warnings[1]
     cut = read_data(BIB, _plant(tmp_path / "cut", _cut(rows)), allow_incomplete=True)
     ref = collect(BIB, cut, specs_from_service(BIB), quiet=True)
     a, b = got.accumulator.stats(), ref.accumulator.stats()
@@ -143,17 +146,23 @@ def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, hea
     assert got.realised_rate["D33"] == pytest.approx(ref.realised_rate["D33"], rel=1e-12)
 
 
-def test_bib_burst_across_a_read_chunk_edge(tmp_path: Path) -> None:
-    """Read in chunks of 50 (D33 comes as 71 + 49 samples), a burst on the first
-    chunk's last two samples and the next's first: decided with the next chunk."""
-    raw = read_data(BIB, _plant(tmp_path, _late({69: 7, 70: 12, 71: 5})), chunk_samples=50)
+@pytest.mark.parametrize("rows, chunk", [({119: 7}, 65536), ({69: 7, 70: 12, 71: 5}, 50)])
+def test_bib_stamps_late_on_the_sample_grid_reach_nothing(tmp_path: Path, rows, chunk) -> None:
+    """bib's D33 with a late last stamp, or a burst across a read chunk's edge (D33 in
+    chunks of 50: 71 + 49 samples), each late by under a quarter period: the run's
+    times are put on the device's sample grid (`strapcal.fit.sample_clock`), which the
+    stamps' lateness does not reach: nothing repaired or warned, every sample fitted,
+    the fit's sums and D33's rate those of the run on time."""
+    raw = read_data(BIB, _plant(tmp_path, _late(rows)), chunk_samples=chunk)
     got = collect(BIB, raw, specs_from_service(BIB), quiet=True)
-    assert len(raw.warnings) == 1, raw.warnings
-    assert raw.warnings[0].startswith("bib_179.csv: position D33: samples 70–72 "), raw.warnings
-    clean = read_data(BIB, EXAMPLES / "bib" / "data", chunk_samples=50)
+    assert raw.warnings == []
+    assert got.clock is not None and not got.clock.kept
+    clean = read_data(BIB, EXAMPLES / "bib" / "data", chunk_samples=chunk)
     ref = collect(BIB, clean, specs_from_service(BIB), quiet=True)
-    assert got.accumulator.stats().count == ref.accumulator.stats().count - 3
-    assert got.realised_rate["D33"] == pytest.approx(ref.realised_rate["D33"], rel=1e-12)
+    a, b = got.accumulator.stats(), ref.accumulator.stats()
+    assert a.count == b.count
+    assert np.allclose(a.mean, b.mean, rtol=1e-9, atol=0) and np.allclose(a.M2, b.M2, rtol=1e-6)
+    assert got.realised_rate["D33"] == pytest.approx(ref.realised_rate["D33"], rel=1e-9)
 
 
 def test_a_ramp_of_late_last_stamps_is_one_tail() -> None:

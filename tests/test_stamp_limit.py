@@ -104,7 +104,9 @@ def test_bib_chunked_read_has_the_whole_reads_warnings_and_sums(tmp_path: Path, 
     40 steps, read in chunks of 50 (71 + 49 samples) and at once: the same warnings,
     the same samples in the fit and the same realised rate (the fit's inputs differ at
     1e-7 between the two reads whatever the stamps: the turn's rate is each chunk's
-    slope, `turn_rate`)."""
+    slope, `turn_rate`). The first stamp is 30 ms late, off the sample grid by more than a
+    quarter period: D33 keeps its stamps and is repaired (`strapcal.fit.sample_clock`,
+    its fifth warning)."""
     monkeypatch.setattr(stamp_limit, "REF_STEPS", 40)
     rows = {0: 30, 44: 20, 45: 9, 69: 7, 70: 12, 71: 5, 119: 8}
     data = _plant(tmp_path, _late(rows))
@@ -113,7 +115,7 @@ def test_bib_chunked_read_has_the_whole_reads_warnings_and_sums(tmp_path: Path, 
         raw = read_data(BIB_SERVICE, data, chunk_samples=chunk)
         got.append((raw.warnings, collect(BIB_SERVICE, raw, specs_from_service(BIB_SERVICE))))
     (w50, c50), (w, c) = got
-    assert w50 == w and len(w) == 4, w
+    assert w50 == w and len(w) == 5 and "its time stamps are kept" in w[4], w
     assert w[0].startswith(
         "bib_179.csv: position D33: sample 1 (t = 0 s logged), the position's first"
     )

@@ -16,6 +16,8 @@ from strapcal.fit.accumulate import Accumulator, nominal_input_scale
 from strapcal.fit.angle_steps import AngleSteps, resolutions
 from strapcal.fit.channels import ChannelSpec, union_features
 from strapcal.fit.late_stamps import LateStamp, repair_chunk, warnings_text
+from strapcal.fit.rotation_integral import add_rotation
+from strapcal.fit.sample_clock import SampleClock, sample_clock
 from strapcal.fit.spikes import check_spikes
 from strapcal.fit.stamp_chunks import Carry
 from strapcal.fit.stamp_latency import TurnLine
@@ -66,6 +68,9 @@ class Collected:
     # (C,) the mean reading step of each tick-ratio channel over every sample
     # (reading units; NaN for the other channels), None without tick-ratio channels.
     tick_step: np.ndarray | None = None
+    # The device's sample clock the turns' times were put on (`sample_clock`); None
+    # where the stamps were a uniform grid already (nothing changed).
+    clock: SampleClock | None = None
 
 
 def _max_rate(service: ServiceFile) -> float:
@@ -104,6 +109,7 @@ def _position_pass(
     runs: Runs | None = None,
     late: list[tuple[int, LateStamp]] | None = None,
     line: TurnLine | None = None,
+    clock: SampleClock | None = None,
 ) -> tuple[np.ndarray, float | None, bool, float, np.ndarray]:
     total = np.zeros(len(service.device.channels))
     ids = [c.id for c in service.device.channels]
@@ -119,7 +125,8 @@ def _position_pass(
     line = line or TurnLine()  # the realised rate's ends and the stamps' latency
     held: list[tuple[np.ndarray, np.ndarray, np.ndarray | None]] = []
     angle_steps = AngleSteps()  # the logged angle against the logged time
-    carry = Carry(samples.chunks(), steps)  # a stamp error across a chunk edge waits
+    chunks = samples.chunks() if clock is None else clock.chunks(pos.name, samples.chunks())
+    carry = Carry(chunks, steps)  # a stamp error across a chunk edge waits
     ref = StepRef(*resolutions(service))  # ℓ shared by the repair and the step check
     for chunk, final in carry:
         if len(chunk) == 0:
@@ -179,50 +186,11 @@ def _position_pass(
             noise.add(chunk.readings)
     angle_steps.check(service, pos, samples.quality.source, ref)
     if held:
-        _add_rotation(service, pos, held, acc)
+        add_rotation(service, pos, held, acc)
     mean_r = np.zeros(7) if r_sum is None else r_sum / max(count, 1)
     mean = total / max(count, 1)
     first, last = (line.first, line.last) if line.last is not None else (first, last)
     return mean, realised_rate(first, last), logged, t_sum / max(count, 1), mean_r
-
-
-def _add_rotation(
-    service: ServiceFile,
-    pos: Position,
-    held: list[tuple[np.ndarray, np.ndarray, np.ndarray | None]],
-    acc: Accumulator,
-) -> None:
-    """A rotation by a known angle without a logged table angle, in the integral
-    (Ferraris) form: the mean reading over the section against the mean input,
-    Σ n_k/f_s over the section = K·∫R dt, where ∫ω dt carries the known angle
-    whatever the rate profile. The section is n samples, T = n/f_s; the inputs are
-    evaluated at the constant rate angle/T, whose integral is the known angle (the
-    profile enters only the Earth rate's and gravity's turning parts, which average
-    over the turn). The section and the plan's dwell must agree to 1.5 samples."""
-    fs = service.interface.sample_rate
-    n = sum(len(t) for t, _, _ in held)
-    section = n / fs
-    if abs(section - pos.duration) > 1.5 / fs:
-        raise StrapcalError(
-            service.path,
-            f"line {pos.line}: position {pos.name}",
-            f"the rotation's data section is {n} samples = {section:g} s at {fs:g} Hz but "
-            f"the plan's dwell is {pos.duration:g} s: make the dwell the section's length",
-        )
-    turning = replace(pos, duration=section)
-    for time, readings, T in held:
-        acc.add(pos.name, input_vectors(service.stand, turning, time, None, T), readings)
-    acc.integrate(pos.name, white_variance(np.concatenate([r for _, r, _ in held])))
-
-
-def white_variance(readings: np.ndarray) -> np.ndarray:
-    """σ² (C,) of the white noise of readings (n, C) whose signal changes smoothly
-    (a turn's rate profile): third differences, Var(Δ³N) = 20·σ² for white noise,
-    cancel a signal up to a quadratic in time; fewer than 4 samples give 0."""
-    if readings.shape[0] < 4:
-        return np.zeros(readings.shape[1])
-    d3 = np.diff(readings, n=3, axis=0)
-    return (d3**2).mean(axis=0) / 20.0
 
 
 def collect(
@@ -238,6 +206,8 @@ def collect(
     acc = Accumulator(union_features(specs), len(specs), scale)
     bar = Progress("reading", len(raw.positions), quiet)
     out = Collected(acc, [], {}, {}, {}, False)
+    # A first pass over the stamps: the turns' times on the device's own sample grid.
+    out.clock = sample_clock(service, raw, resolutions(service)[1])
     steps: list[tuple[np.ndarray, int]] = []  # (tick steps, samples) of each chunk
     skip = field_limits(service)
     runs: dict[str, Runs] = {}  # repeated readings, checked once every position is read
@@ -260,6 +230,7 @@ def collect(
                     runs[pos.name],
                     late,
                     line,
+                    out.clock,
                 )
             except StrapcalError as err:
                 if err.file:
@@ -272,6 +243,8 @@ def collect(
         # accepted, and named in the results (`late_stamps`)
         raw.warnings += warnings_text(samples.quality.source, pos.name, late)
         raw.warnings += filter(None, [line.warning(samples.quality.source, pos.name)])
+        if out.clock is not None:
+            raw.warnings += filter(None, [out.clock.warning(pos.name, samples.quality.source)])
         if not (np.isfinite(mean).all() and np.isfinite(mean_r).all() and np.isfinite(temperature)):
             raise StrapcalError(
                 samples.quality.source,

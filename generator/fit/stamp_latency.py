@@ -11,11 +11,11 @@ events on 2 % of the samples, bursts of up to 4, 1/3/5 ms mean latency
 χ² band of spread/σ, |bias|/σ and the U coverage floor, the same runs on time moved by
 at most 0.04σ (regression) and 0σ (canonical). Those were late stamps on the sample
 grid: the ±q_t/2 jitter the benchmark added then was rounded away. Stamps of a PC
-clock — jittered, rounded, on a device clock off the PC's (strapcal.simulate.pc_stamps,
-`benchmarks/pc_stamps_turn.py`) — give a turn's rate errors the printed σ does not hold
-(gyro β up to 14σ at 1 ms quanta, 0.5 ms jitter, 50 ppm), and the screen takes a
-one-quantum rounding flip for a late stamp (a third of a turn off the line, so every
-such turn is warned below). Not shown beyond late stamps on the grid.
+clock — jittered, rounded, on a device clock off the PC's (strapcal.simulate.pc_stamps)
+— reach this module only where a position keeps its stamps: elsewhere the times are
+the device's sample grid (`strapcal.fit.sample_clock`), on which no stamp is off the
+line (bib, 1 ms / 0.5 ms / 50 ppm and 10 ms / 0 / 50 ppm: 0 of 69 600 turn samples
+screened out over 5 runs each, where the screen took a third of every turn before).
 
 **Rule.** Per turning position: the share of its samples whose stamps are off the
 rate's line (repaired or screened out), and their mean lateness |e| (e the logged time
