@@ -4,6 +4,13 @@ postgres user when run as root, Unix socket only) and removed after.
 
 PostgreSQL is skipped with a reason when its binaries are missing, unless
 STRAPCAL_REQUIRE_POSTGRESQL=1 (set by .ci/run), which makes a missing server a failure.
+
+Under pytest-xdist each worker starts its own cluster (the fixture is session-scoped,
+and a session is one worker), in its own mkdtemp folder and on its own port
+(`cluster_port`): the port names the socket file and PostgreSQL's shared-memory key, so
+two workers' servers never meet even if their folders did. The fixture lives in
+conftest.py (one cluster per worker); imported into each test module it would be one
+FixtureDef, and one cluster, per module.
 """
 
 from __future__ import annotations
@@ -23,6 +30,15 @@ import pytest
 
 BACKENDS = ["sqlite", "postgresql"]
 _counter = itertools.count(1)
+# Clear of PostgreSQL's default 5432 (a system server's socket key); worker gwN adds N.
+_BASE_PORT = 55432
+
+
+def cluster_port() -> int:
+    """This test process's PostgreSQL port: 55432 + N for pytest-xdist worker gwN
+    (55432 when not run under xdist)."""
+    worker = os.environ.get("PYTEST_XDIST_WORKER", "gw0")
+    return _BASE_PORT + int(worker.removeprefix("gw") or 0)
 
 
 def _pg_binary(name: str) -> str | None:
@@ -60,7 +76,8 @@ def postgres_cluster() -> Iterator[Path]:
     if owner is not None:
         os.chown(folder, owner.pw_uid, owner.pw_gid)
     data = folder / "data"
-    opts = f"-k {folder} -c listen_addresses='' -c fsync=off -c max_connections=50"
+    opts = f"-k {folder} -p {cluster_port()} -c listen_addresses=''"
+    opts += " -c fsync=off -c max_connections=50"
     try:
         try:
             subprocess.run(
@@ -107,10 +124,11 @@ def new_postgres_database(socket_folder: Path) -> str:
     import psycopg
 
     name = f"strapcal_test_{os.getpid()}_{next(_counter)}"
-    with psycopg.connect(host=str(socket_folder), user="postgres", dbname="postgres",
-                         autocommit=True) as conn:  # fmt: skip
+    port = cluster_port()
+    with psycopg.connect(host=str(socket_folder), port=port, user="postgres",
+                         dbname="postgres", autocommit=True) as conn:  # fmt: skip
         conn.execute(f'CREATE DATABASE "{name}"')
-    return f"postgresql+psycopg://postgres@/{name}?host={socket_folder}"
+    return f"postgresql+psycopg://postgres@/{name}?host={socket_folder}&port={port}"
 
 
 def archive_url_for(backend: str, request: pytest.FixtureRequest, folder: Path) -> str:

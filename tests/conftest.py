@@ -1,10 +1,16 @@
-"""Shared fixtures: the bundled examples, simulated once per test session."""
+"""Shared fixtures: the bundled examples, simulated once per test session, and the
+archive tests' PostgreSQL cluster (one per session).
+
+Under pytest-xdist a session is one worker: session fixtures are built once per worker,
+in that worker's own base temporary folder, so no two workers write the same path.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
+from archive_backends import postgres_server  # noqa: F401  (one cluster per session)
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"

@@ -12,7 +12,7 @@ import pytest
 import strapcal.archive
 from alembic.autogenerate import compare_metadata
 from alembic.runtime.migration import MigrationContext
-from archive_backends import archive_url, postgres_server  # noqa: F401
+from archive_backends import archive_url  # noqa: F401
 from archive_fleet import parameter_count, small_copy
 from sqlalchemy import text
 from strapcal.archive.engine import head_revision

@@ -10,7 +10,7 @@ from dataclasses import replace
 import pytest
 import strapcal.archive
 from alembic import command
-from archive_backends import archive_url, postgres_server  # noqa: F401
+from archive_backends import archive_url  # noqa: F401
 from archive_fleet import small_copy
 from mems6_biased import mems6_biased
 from sqlalchemy import text

@@ -12,7 +12,7 @@ import archive_fleet as af
 import numpy as np
 import pytest
 import strapcal.archive
-from archive_backends import BACKENDS, archive_url_for, postgres_server  # noqa: F401
+from archive_backends import BACKENDS, archive_url_for
 from strapcal.archive.drift import drifts, weighted_line
 from strapcal.archive.fleet import populations
 from strapcal.archive.ingest import prepare

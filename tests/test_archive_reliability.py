@@ -16,7 +16,7 @@ from pathlib import Path
 import archive_fleet as af
 import pytest
 import strapcal.archive
-from archive_backends import archive_url, postgres_server  # noqa: F401
+from archive_backends import archive_url  # noqa: F401
 from sqlalchemy import text
 from strapcal.archive.verify import verify
 

@@ -10,7 +10,7 @@ import datetime as dt
 
 import pytest
 from alembic import command
-from archive_backends import archive_url, postgres_server  # noqa: F401
+from archive_backends import archive_url  # noqa: F401
 from conftest import EXAMPLES
 from sqlalchemy import text
 from sqlalchemy.exc import IntegrityError
