@@ -13,11 +13,19 @@ warning an error. A case passes when it is refused by a StrapcalError naming the
 a position or line, or accepted where the fault cannot harm the fit (a repaired isolated
 stamp, its warning naming the sample). A traceback, a warning, a refusal without a file
 or place, or an accepted fault that the rule does not cover, fails.
+
+A step of the stamps under a quarter period (late stamps, bursts, a clock 4 or 9 ms ahead
+from some sample on) no longer reaches the turn's rate: the times go on the device's
+sample clock (strapcal.fit.sample_clock), each stretch between steps with its own offset.
+Those cases ("warn") pass when accepted with a warning naming the position and with the
+turn's rate that of the unedited data (to 1e-9); before, they tilted the rate (G3 β
+18.6σ off at a 9 ms step), so they were refused.
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import shutil
 import sys
 import tempfile
@@ -90,7 +98,7 @@ def _all(col: int, value: str) -> Callable[[Rows], None]:
     return edit
 
 
-# name: (file, edit of the data rows, "refuse" | "accept" | "either")
+# name: (file, edit of the data rows, "refuse" | "accept" | "either" | "warn")
 CASES: dict[str, tuple[str, Callable[[Rows], None], str]] = {
     "t-nan": (TURN, _cell(60, T, "nan"), "refuse"),
     "t-inf": (TURN, _cell(60, T, "inf"), "refuse"),
@@ -104,14 +112,14 @@ CASES: dict[str, tuple[str, Callable[[Rows], None], str]] = {
     "late-first": (TURN, _late(0), "accept"),  # a head: left out (h86)
     "late-first-two": (TURN, _many(_late(0, 40), _late(1, 20)), "accept"),
     "jump-9q-first-three": (TURN, _jump(9, 3), "accept"),  # a head: as a late stamp
-    "jump-9q-first-five": (TURN, _jump(9, 5), "refuse"),  # longer than MAX_BURST
+    "jump-9q-first-five": (TURN, _jump(9, 5), "warn"),  # longer than MAX_BURST
     "late-second": (TURN, _late(1), "accept"),
     "late-third": (TURN, _late(2), "accept"),
     "late-last": (TURN, _late(-1), "accept"),  # a tail: left out (h83)
     "late-last-two": (TURN, _many(_late(-1), _late(-2, 30)), "accept"),
     "jump-9q-last-three": (TURN, _jump(9, -3), "accept"),  # a tail: as a late stamp
-    "jump-9q-last-five": (TURN, _jump(9, -5), "refuse"),  # longer than MAX_BURST
-    "jump-9q-chunk-edge": (TURN, _jump(9, 70), "refuse"),  # the chunk's last sample on
+    "jump-9q-last-five": (TURN, _jump(9, -5), "warn"),  # longer than MAX_BURST
+    "jump-9q-chunk-edge": (TURN, _jump(9, 70), "warn"),  # the chunk's last sample on
     "late-second-last": (TURN, _late(-2), "accept"),
     # at --chunk 50 D33 is read as chunks of 71 and 49 samples (the reader's blocks)
     "late-chunk-first": (TURN, _late(71), "accept"),
@@ -122,12 +130,12 @@ CASES: dict[str, tuple[str, Callable[[Rows], None], str]] = {
     "late-two-far": (TURN, _many(_late(30), _late(90)), "accept"),
     "late-two-in-a-row": (TURN, _many(_late(60), _late(61)), "accept"),  # a burst (h83)
     "late-burst-4": (TURN, _many(*(_late(k, 3 + k % 5) for k in range(40, 44))), "accept"),
-    "late-burst-5": (TURN, _many(*(_late(k, 6) for k in range(40, 45))), "refuse"),
-    "jump-and-back-8": (TURN, _many(*(_late(k, 9) for k in range(40, 48))), "refuse"),
+    "late-burst-5": (TURN, _many(*(_late(k, 6) for k in range(40, 45))), "warn"),
+    "jump-and-back-8": (TURN, _many(*(_late(k, 9) for k in range(40, 48))), "warn"),
     "late-huge": (TURN, _late(60, 5000), "refuse"),
     "late-4q": (TURN, _late(60, 4), "accept"),
-    "jump-9q": (TURN, _jump(9), "refuse"),
-    "jump-4q": (TURN, _jump(4), "refuse"),
+    "jump-9q": (TURN, _jump(9), "warn"),
+    "jump-4q": (TURN, _jump(4), "warn"),
     "jump-2q": (TURN, _jump(2), "either"),  # below the limit: 3 q_t
     "early-to-equal": (TURN, _late(60, -100), "refuse"),
     "late-static": (STATIC, _late(60), "either"),  # a static's time reaches no input
@@ -142,6 +150,14 @@ CASES: dict[str, tuple[str, Callable[[Rows], None], str]] = {
     "reading-zero-static": (STATIC, _all(6, "0"), "refuse"),
     "reading-1e200-gyro": (TURN, _all(8, "1e200"), "refuse"),
 }
+
+
+@functools.cache
+def _clean_rates() -> dict[str, float]:
+    """The turns' realised rates (rad/s) of bib's unedited data."""
+    service = load_service_file(str(BIB / "service.xml"))
+    raw = read_data(service, BIB / "data")
+    return collect(service, raw, specs_from_service(service), quiet=True).realised_rate
 
 
 def run_case(name: str, work: Path, chunk: int) -> str:
@@ -176,8 +192,12 @@ def run_case(name: str, work: Path, chunk: int) -> str:
     print(f"  {name}: accepted: {shown}")
     if want == "refuse":
         return f"accepted, expected refused ({shown})"
-    if file == TURN and "late" in name and not raw.warnings:
+    if file == TURN and ("late" in name or want == "warn") and not raw.warnings:
         return "accepted without a warning"
+    if want == "warn":
+        rate, clean = got.realised_rate["D33"], _clean_rates()["D33"]
+        if abs(rate / clean - 1.0) > 1e-9:
+            return f"accepted with D33's rate {rate / clean - 1.0:.3g} off the unedited data's"
     return ""
 
 

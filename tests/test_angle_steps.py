@@ -72,7 +72,7 @@ def test_calibrate_refuses_bib_with_a_time_jump(tmp_path: Path) -> None:
     # (`strapcal.fit.sample_clock`), where the 0.12 s jump reads as a lost sample (a 0.2 s
     # step) whose angle advanced by one period's
     assert f"{tmp_path / 'data' / 'bib_179.csv'}: position D33: sample 61 (t = 6.11 s)" in o.stderr
-    assert "in a time step of 0.200001 s" in o.stderr
+    assert "in a time step of 0.2 s" in o.stderr
     assert not (tmp_path / "out" / "results.xml").exists()
 
 

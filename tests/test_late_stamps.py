@@ -81,7 +81,7 @@ def test_bib_with_one_late_stamp_is_accepted_and_the_sample_left_out(tmp_path: P
     cut = _plant(tmp_path / "cut", "D33", lambda run, recs: recs[:60] + recs[61:])
     raw, got = _collect(late)
     assert len(raw.warnings) == 2, raw.warnings
-    assert raw.warnings[1].startswith("bib_179.csv: position D33: sample 61's stamp lies 50 ms")
+    assert raw.warnings[1].startswith("bib_179.csv: position D33: sample 61's stamp steps 50 ms")
     assert "its time stamps are kept" in raw.warnings[1]
     text = raw.warnings[0]
     assert text.startswith("bib_179.csv: position D33: sample 61 (t = 6.05 s logged)"), text

@@ -62,11 +62,14 @@ def test_a_mean_that_overflows_the_nominal_model_is_refused_by_name(bib_means, v
 )
 def test_late_stamps_at_the_edges(tmp_path: Path, case: str) -> None:
     """A late stamp on the first sample (a head, h86) or the second, on the first or the
-    last of a read chunk, two
-    one sample apart, a burst of three across a chunk's edge: repaired with a warning; a
-    burst of five, a clock 9 ms (9 q_t) ahead from the sixth sample or the fifth-to-last or from
-    mid-turn on (10 q_t hid it before, 18.6σ off in G3's β), a repeated time: refused
-    naming the file and the position (no traceback, no warning)."""
+    last of a read chunk, two one sample apart, a burst of three across a chunk's edge, a
+    burst of five, a clock 9 ms (9 q_t) ahead from the sixth sample or the fifth-to-last
+    or from mid-turn on: accepted with a warning naming the position, and the turn's rate
+    that of the unedited data to 1e-9 (the times on the device's sample clock, each
+    stretch between the stamps' steps with its own offset; before the sample clock the
+    bursts and jumps tilted the rate, G3's β 18.6σ off at 9 ms, and were refused; with
+    the stretches fitted as one line the rate is 1.4e-6 off at 9 ms). A repeated time:
+    refused naming the file and the position (no traceback, no warning)."""
     from prefit_hostile import run_case
 
     assert run_case(case, tmp_path, 50) == ""

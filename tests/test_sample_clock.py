@@ -119,9 +119,9 @@ def test_a_uniform_grid_is_told_from_a_drifting_one() -> None:
     s = np.rint((0.3e-3 + k * b * (1 + CLOCK)) / Q_T) * Q_T
     got = np.concatenate([steps.next(s[:70]), steps.next(s[70:])])  # across chunks
     assert np.array_equal(got, k)
-    line = _position(got, s, Q_T, b)
-    assert not isinstance(line, str)
-    assert abs(line.sks / line.skk / b - 1.0 - CLOCK) < 3e-5
+    fit = _position(got, s, Q_T, b)
+    assert not isinstance(fit, str) and fit.steps is None  # rounding flips are no steps
+    assert abs(fit.line.sks / fit.line.skk / b - 1.0 - CLOCK) < 3e-5
     dropped = np.delete(s, 50)  # a dropped sample: k jumps by 2, still on the grid
     assert np.array_equal(_Steps(b).next(dropped), np.delete(k, 50))
     twice = np.insert(s, 50, s[50])  # a repeated stamp: two samples on one k

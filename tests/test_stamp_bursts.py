@@ -122,12 +122,11 @@ def _cut(rows: dict[int, int]):
         ({60: 50, 61: 30, 62: 9}, "samples 61–63 (t = 6.05, 6.13, 6.209 s logged): a burst of 3"),
         ({118: 40, 119: 9}, "samples 119–120 (t = 11.84, 11.909 s logged), the position's last"),
         ({0: 50}, "sample 1 (t = 0 s logged), the position's first"),  # h86: a head
-        ({0: 40, 1: 20}, "samples 1–2 (t = 0, 0.08 s logged), the position's first"),
     ],
 )
 def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, head) -> None:
     """bib's D33 with a burst of late stamps, late last or first stamps, one of them
-    off the sample grid by more than a quarter period (25 ms): the position keeps its
+    stepping off the sample grid by more than a quarter period (25 ms): the position keeps its
     stamps (`strapcal.fit.sample_clock`, warned) and is repaired as before, accepted
     with one repair warning naming the file, the position and the samples; the fit's
     sums (count, mean, M2) and the realised rate are those of the run with those
@@ -146,16 +145,29 @@ def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, hea
     assert got.realised_rate["D33"] == pytest.approx(ref.realised_rate["D33"], rel=1e-12)
 
 
-@pytest.mark.parametrize("rows, chunk", [({119: 7}, 65536), ({69: 7, 70: 12, 71: 5}, 50)])
-def test_bib_stamps_late_on_the_sample_grid_reach_nothing(tmp_path: Path, rows, chunk) -> None:
-    """bib's D33 with a late last stamp, or a burst across a read chunk's edge (D33 in
-    chunks of 50: 71 + 49 samples), each late by under a quarter period: the run's
-    times are put on the device's sample grid (`strapcal.fit.sample_clock`), which the
-    stamps' lateness does not reach: nothing repaired or warned, every sample fitted,
-    the fit's sums and D33's rate those of the run on time."""
+@pytest.mark.parametrize(
+    "rows, chunk, steps",
+    [
+        ({119: 7}, 65536, 1),
+        ({69: 7, 70: 12, 71: 5}, 50, 4),
+        ({0: 40, 1: 20}, 65536, 2),  # the first 40 ms late: its step to the next is 20 ms
+    ],
+)
+def test_bib_stamps_late_on_the_sample_grid_reach_nothing(
+    tmp_path: Path, rows, chunk, steps
+) -> None:
+    """bib's D33 with a late last stamp, a burst across a read chunk's edge (D33 in
+    chunks of 50: 71 + 49 samples), or late first stamps, each stepping by under a
+    quarter period: the run's times are put on the device's sample grid
+    (`strapcal.fit.sample_clock`), which the stamps' lateness does not reach: nothing
+    repaired, one warning naming D33's steps, every sample fitted, the fit's sums and
+    D33's rate those of the run on time."""
     raw = read_data(BIB, _plant(tmp_path, _late(rows)), chunk_samples=chunk)
     got = collect(BIB, raw, specs_from_service(BIB), quiet=True)
-    assert raw.warnings == []
+    assert len(raw.warnings) == 1, raw.warnings
+    s = "s" if steps > 1 else ""
+    assert f"D33 (bib_179.csv, {steps} step{s})" in raw.warnings[0], raw.warnings[0]
+    assert "no step reaches a rate" in raw.warnings[0]
     assert got.clock is not None and not got.clock.kept
     clean = read_data(BIB, EXAMPLES / "bib" / "data", chunk_samples=chunk)
     ref = collect(BIB, clean, specs_from_service(BIB), quiet=True)

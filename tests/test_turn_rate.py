@@ -78,4 +78,8 @@ def test_bib_realised_rate_ignores_end_stamps_late_under_the_repair_limit(
     got = collect(BIB, raw, specs_from_service(BIB), quiet=True)
     assert raw.warnings == []
     clean = collect(BIB, read_data(BIB, EXAMPLES / "bib" / "data"), specs_from_service(BIB))
-    assert got.realised_rate["D33"] == pytest.approx(clean.realised_rate["D33"], rel=1e-8)
+    # the stamps step off the uniform grid: the times go on the sample clock, whose period
+    # three 1–2 ms end stamps tilt by 2e-8 (within their rounding, so fitted): its own σ
+    assert got.clock is not None
+    bound = 3.0 * got.clock.relative_sigma + 1e-12
+    assert got.realised_rate["D33"] == pytest.approx(clean.realised_rate["D33"], rel=bound)

@@ -57,7 +57,7 @@ from strapcal.fit.collect import Collected
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.features import parse_feature
-from strapcal.service.stand_model import variance_split
+from strapcal.service.stand_model import stand_split
 
 COND_MAX = 1e8
 _UNIT = {"psi_i": "rad", "psi_m": "rad", "psi_o": "rad", "chi": "1", "rate": "1"}
@@ -70,7 +70,7 @@ def _xml(name: str) -> str:
 def _prior(service: ServiceFile) -> tuple[np.ndarray, np.ndarray]:
     """(common, per-position) variances of every stand parameter, (8,) each."""
     delta = accuracy_vector(service.stand.accuracy)
-    split = np.array([variance_split(service.stand.error_model, n) for n in STAND_PARAMETERS])
+    split = np.array([stand_split(service.stand, n) for n in STAND_PARAMETERS])
     return split[:, 0] * delta**2, split[:, 1] * delta**2
 
 

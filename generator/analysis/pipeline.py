@@ -16,6 +16,7 @@ from strapcal import results as R
 from strapcal.analysis.budget.section import budget_section
 from strapcal.analysis.canonical_dof import with_coverage
 from strapcal.analysis.nuisance import stand_offsets
+from strapcal.analysis.plan_design import with_clock
 from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
 from strapcal.analysis.uncertainty import annotate, combine
 from strapcal.errors import StrapcalError
@@ -24,6 +25,7 @@ from strapcal.fit.channels import ChannelSpec, fit_channels, specs_from_service
 from strapcal.fit.collect import collect
 from strapcal.fit.plausibility import check_plausible
 from strapcal.fit.reference_temperature import reference_temperature
+from strapcal.fit.sample_clock import SampleClock
 from strapcal.fit.tick_steps import with_tick_steps
 from strapcal.progress import Progress
 from strapcal.readers import ServiceRawData, read_data
@@ -78,6 +80,9 @@ def _calibrate(
         return handheld_results(service, raw, _test_date(raw), notes)[0]
     specs = list(specs) if specs is not None else specs_from_service(service)
     data = collect(service, raw, specs, quiet)
+    declared = service  # the header records the stand as the service file declares it
+    if data.clock is not None:  # the logged turns' rates rest on the fitted sample clock
+        service = with_clock(service, data.clock.relative_sigma)
     specs = with_tick_steps(specs, data)  # a tick-ratio channel's effective LSB
     check_plausible(
         service, data.means, data.mean_inputs, {q.position: q.source for q in data.quality}
@@ -132,7 +137,7 @@ def _calibrate(
         # Every sample has a time (logged, or its index over the sample rate), so a
         # turning position's table angle is known at each sample: M(t), not k_c.
         header=header(
-            service,
+            declared,
             raw.file_sha256,
             "instantaneous",
             _test_date(raw),
@@ -151,6 +156,7 @@ def _calibrate(
         warnings=tuple(raw.warnings) or None,
         simulated=raw.simulated,
         stand_estimate=stand_estimate,
+        sample_clock=_clock_record(data.clock),
     )
     bar.step()
     return results
@@ -187,3 +193,12 @@ def calibrate_to_file(
     path.parent.mkdir(parents=True, exist_ok=True)
     write_results(results, path)
     return path
+
+
+def _clock_record(clock: SampleClock | None) -> R.SampleClock | None:
+    """The results' record of the sample clock the turns' times were put on."""
+    if clock is None:
+        return None
+    return R.SampleClock(
+        clock.period, clock.nominal, clock.relative_sigma, clock.positions, tuple(clock.kept)
+    )

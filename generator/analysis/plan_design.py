@@ -104,13 +104,26 @@ def logs_table_angle(service: ServiceFile) -> bool:
 
 
 def rate_immune(service: ServiceFile) -> ServiceFile:
-    """`service` with no rate or turn-angle error where the data logs the table
+    """`service` with no stand rate or turn-angle error where the data logs the table
     angle: the fit and the canonical formulas then take the turning rate from the
-    log, so the stand's rate and χ errors do not reach them."""
-    if not logs_table_angle(service):
-        return service
-    acc = dataclasses.replace(service.stand.accuracy, rate=0.0, chi=0.0)
-    return dataclasses.replace(service, stand=dataclasses.replace(service.stand, accuracy=acc))
+    log, so the stand's rate and χ errors do not reach them. A rate error remains where
+    the log's stamps were put on the device's sample clock: its period's relative σ
+    (`Stand.clock_rate`, `with_clock`), one common error of every logged turn."""
+    return with_clock(service, service.stand.clock_rate)
+
+
+def with_clock(service: ServiceFile, clock_rate: float) -> ServiceFile:
+    """`rate_immune`'s service with `clock_rate` (relative 1σ; 0: none) the rate accuracy
+    of every logged turn (strapcal.fit.sample_clock): the analysis's view of the stand
+    once the data are read. Unchanged where no table angle is logged."""
+    st = service.stand
+    if not logs_table_angle(service) or (
+        st.clock_rate == clock_rate == st.accuracy.rate and st.accuracy.chi == 0
+    ):
+        return service  # the analysis's view already: the same object keeps its design
+    acc = dataclasses.replace(st.accuracy, rate=clock_rate, chi=0.0)
+    stand = dataclasses.replace(st, accuracy=acc, clock_rate=clock_rate)
+    return dataclasses.replace(service, stand=stand)
 
 
 def plan_design(
@@ -145,9 +158,10 @@ def _build(service: ServiceFile, chi: float, temps: dict[str, float] | None) -> 
     samples = _plan_samples(service, temps)
     R = _plan_inputs(service, samples, chi, None)
     scale = {"g": service.stand.g, "earth_rate": service.stand.earth_rate}
-    # Where the data logs the table angle, the fit takes the turning rate from it
-    # (strapcal.fit.collect): a rate or turn-angle error of the stand does not enter.
-    immune = {"rate", "chi"} if logs_table_angle(service) else set()
+    # A logged table angle gives the turns' rate (strapcal.fit.collect): no stand rate or
+    # turn-angle error enters, but the sample clock's relative rate error does (`with_clock`).
+    logged, clock = logs_table_angle(service), service.stand.clock_rate > 0.0
+    immune = ({"chi"} if clock else {"rate", "chi"}) if logged else set()
     dR = np.zeros((len(STAND_PARAMETERS), *R.shape))  # filled in place: no 6 MB stack copy
     for k, name in enumerate(STAND_PARAMETERS):
         if name in immune:

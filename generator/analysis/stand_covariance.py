@@ -31,7 +31,7 @@ from strapcal.analysis.plan_design import PlanDesign, PositionSums
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.features import Feature
-from strapcal.service.stand_model import variance_split
+from strapcal.service.stand_model import stand_split
 
 
 @dataclass(frozen=True)
@@ -85,7 +85,7 @@ def stand_covariance(
         if delta == 0.0 or not np.any(design.dR[s]):
             continue
         b = stand_response(design, feats, K, s)  # (m,)
-        fc, fi = variance_split(service.stand.error_model, name)
+        fc, fi = stand_split(service.stand, name)
         _one_source(ps, b, fc * delta**2, fi * delta**2, (common, indep, resid, patterns, own))
     temperature = None
     t_acc = service.stand.temperature_accuracy

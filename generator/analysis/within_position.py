@@ -26,7 +26,7 @@ from strapcal.analysis.plan_design import PlanDesign
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.features import Feature
-from strapcal.service.stand_model import variance_split
+from strapcal.service.stand_model import stand_split
 
 
 def within_position_var(
@@ -53,7 +53,7 @@ def within_position_var(
         delta = float(getattr(acc, name))
         if delta == 0.0 or not np.any(design.dR[s]):
             continue
-        fc, fi = variance_split(service.stand.error_model, name)
+        fc, fi = stand_split(service.stand, name)
         b = stand_response(design, feats, K, s)  # (m,)
         bbar = np.add.reduceat(w * b, starts) / counts
         db = b - bbar[design.position]

@@ -263,6 +263,8 @@ def collect(
         bar.step()
     statics = {p.name for p in service.plan.positions if p.kind == "static"}
     sources = {q.position: q.source for q in out.quality}
+    if out.clock is not None:
+        raw.warnings += filter(None, [out.clock.steps_warning(sources)])
     check_stuck(service, runs, sources, statics, out.means, out.mean_inputs)
     if with_temperature:
         check_temperature_span(service, out.mean_temperature, sources)

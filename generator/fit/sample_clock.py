@@ -18,13 +18,15 @@ every position equals b_nom·k (b_nom = 1/f_s, k below) to half the time field's
 quantum (1e-6·b_nom for a floating field), nothing changes (the shipped examples; a
 device that stamps with its own clock; data without a time field, whose time is k/f_s).
 Else, per position: k_0 = 0, k_i = k_{i−1} + rint(Δs_i/b_nom) (a dropped sample jumps
-by 2); its stamps' least-squares line s = a + b_p·k, residuals e, σ_e their robust σ;
-samples with |e − med e| > q_t + 5σ_e (late stamps) are left out and the line refitted.
-A position where two samples share a k or a stamp lies off its line by more than b_nom/4
-keeps its stamps (the late-stamp repair and the turn-line screen decide, as before) and
-is warned. b̂ = Σ_p S_ks / Σ_p S_kk over the positions' centred sums (the pooled
-least-squares period, each position with its own a_p), and a_p = s̄_p − b̂·k̄_p; every
-sample of a reconstructed position is put at t̂_k = a_p + b̂·k.
+by 2). A stamp step beyond the grid's, |Δs_i − b_nom·Δk_i − median| > q_t + 5σ_Δ (σ_Δ the
+steps' robust σ; rounding moves a step by less than q_t), is a late stamp (a step out and
+one back) or a step of the logging clock: the position is split there, each stretch
+keeps its own offset (so neither tilts the period), and the position is warned. A
+position where two samples share a k or a step exceeds b_nom/4 (the sample number itself
+in doubt) keeps its stamps (the late-stamp repair and the turn-line screen decide, as
+before) and is warned. b̂ = Σ S_ks / Σ S_kk over every stretch's centred sums (the
+pooled least-squares period), a_p = s̄_p − b̂·k̄_p over all of a position's stamps;
+every sample of a reconstructed position is put at t̂_k = a_p + b̂·k.
 
 **σ.** δb = the cluster-robust (sandwich) standard error of b̂ over positions,
 δb² = P/(P−1)·Σ_p u_p² / (Σ_p S_kk)², u_p = S_ks − b̂·S_kk (each position's score about
@@ -46,6 +48,9 @@ from strapcal.service import ServiceFile
 
 SCREEN_SIGMAS = 5.0  # a late stamp: off its position's line by > q_t + 5σ_e
 OFF_GRID = 0.25  # of b_nom: a stamp this far off its line is no sample-clock stamp
+# Steps warned: beyond the step check's 3 quanta (`angle_steps`), as before the clock,
+# below which late stamps were neither repaired nor warned
+WARN_QUANTA = 3.0
 FLOAT_GRID = 1e-6  # of b_nom: "on the grid" for a floating time field
 
 
@@ -89,6 +94,9 @@ class SampleClock:
     positions: int
     kept: dict[str, str] = field(default_factory=dict)
     offsets: dict[str, float] = field(default_factory=dict)
+    # position → (its stamps' steps off the grid, the largest in s): late stamps, a step
+    # of the logging clock; each stretch between steps kept its own offset
+    steps: dict[str, tuple[int, float]] = field(default_factory=dict)
 
     def chunks(self, name: str, chunks: Iterable[SampleChunk]) -> Iterator[SampleChunk]:
         """`chunks` of position `name` with each time (s) on the device grid a_p + b̂·k."""
@@ -113,6 +121,26 @@ class SampleClock:
             f"{self.period:.12g} s), so its turn rate carries their rounding and jitter"
         )
 
+    def steps_warning(self, sources: dict[str, str]) -> str | None:
+        """One warning naming the positions (file `sources[name]`) whose stamps step off
+        the grid, None without any: the steps are harmless to the rates (each stretch has
+        its own offset) but say the log's clock was not steady."""
+        if not self.steps:
+            return None
+        named = [
+            f"{n} ({sources.get(n, n)}, {k} step{'s' if k > 1 else ''})"
+            for n, (k, _) in self.steps.items()
+        ]
+        far = 1e3 * max(v for _, v in self.steps.values())
+        more = f", and {len(named) - 5} more" if len(named) > 5 else ""
+        return (
+            f"the time stamps of {len(named)} position(s) step off the device's sample grid "
+            f"by up to {far:.3g} ms (late stamps, or steps of the logging clock): "
+            f"{', '.join(named[:5])}{more}; each stretch between steps was fitted "
+            f"with its own offset and the times put on the grid (period "
+            f"{self.period:.12g} s over {self.positions} positions), so no step reaches a rate"
+        )
+
 
 def _line(k: np.ndarray, s: np.ndarray) -> _Line:
     km, sm = float(k.mean()), float(s.mean())
@@ -120,30 +148,43 @@ def _line(k: np.ndarray, s: np.ndarray) -> _Line:
     return _Line(len(k), km, sm, float(dk @ dk), float(dk @ (s - sm)))
 
 
-def _position(k: np.ndarray, s: np.ndarray, q_t: float, nominal: float) -> _Line | str:
-    """The robust line of one position's stamps (module doc), or why it keeps them."""
+@dataclass(frozen=True)
+class _Fit:
+    """One position's stamps against the grid: n, k̄, s̄ of all its stamps (its offset
+    a_p = s̄ − b̂·k̄) and S_kk, S_ks within the stretches between its steps; its steps
+    off the grid and the largest (s), for the warning (None: none)."""
+
+    line: _Line
+    steps: tuple[int, float] | None = None
+
+
+def _position(k: np.ndarray, s: np.ndarray, q_t: float, nominal: float) -> _Fit | str:
+    """One position's stamps split at their steps, each stretch with its own offset
+    (module doc), or why the position keeps its stamps."""
     if (np.diff(k) <= 0).any():
         return "two samples fall on one sample number of the device's clock"
     if len(k) < 3:
-        return _line(k, s)
-    first = _line(k, s)
-    b = first.sks / first.skk if first.skk > 0 else nominal
-    e = s - first.s_mean - b * (k - first.k_mean)
-    e -= np.median(e)
-    sigma = 1.4826 * float(np.median(np.abs(e)))
-    keep = np.abs(e) <= q_t + SCREEN_SIGMAS * sigma
-    if keep.sum() < max(3, len(k) // 2):
-        keep[:] = True
-    line = _line(k[keep], s[keep])
-    b = line.sks / line.skk if line.skk > 0 else b
-    off = np.abs(s - line.s_mean - b * (k - line.k_mean))
-    if off.max() > OFF_GRID * nominal:
-        i = int(np.argmax(off))
+        return _Fit(_line(k, s))
+    # A stamp's step beyond the grid's: its rounding moves it by less than q_t, jitter by
+    # a few σ; more is a late stamp (a step out and one back) or a step of the clock.
+    d = np.diff(s) - nominal * np.diff(k)
+    dev = d - np.median(d)
+    sigma = 1.4826 * float(np.median(np.abs(dev)))
+    if np.abs(dev).max() > OFF_GRID * nominal:  # the sample number itself is in doubt
+        i = int(np.argmax(np.abs(dev))) + 1
         return (
-            f"sample {i + 1}'s stamp lies {1e3 * off[i]:.3g} ms off the line of the "
-            f"position's stamps (limit {1e3 * OFF_GRID * nominal:.3g} ms, a quarter period)"
+            f"sample {i + 1}'s stamp steps {1e3 * abs(dev[i - 1]):.3g} ms off the device's "
+            f"grid (limit {1e3 * OFF_GRID * nominal:.3g} ms, a quarter period)"
         )
-    return line
+    cuts = np.flatnonzero(np.abs(dev) > q_t * (1.0 + 1e-6) + SCREEN_SIGMAS * sigma) + 1
+    whole = _line(k, s)
+    if not cuts.size:
+        return _Fit(whole)
+    skk = sks = 0.0
+    for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(k)], strict=True):
+        part = _line(k[a:b], s[a:b])
+        skk, sks = skk + part.skk, sks + part.sks
+    return _Fit(replace(whole, skk=skk, sks=sks), (cuts.size, float(np.abs(dev[cuts - 1]).max())))
 
 
 def _stamps(chunks: Iterable[SampleChunk], nominal: float) -> tuple[np.ndarray, np.ndarray]:
@@ -171,7 +212,7 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
         return None
     nominal = 1.0 / service.interface.sample_rate
     grid = max(0.5 * q_t, FLOAT_GRID * nominal)
-    lines: dict[str, _Line] = {}
+    lines: dict[str, _Fit] = {}
     kept: dict[str, str] = {}
     uniform = True
     for samples in raw.positions:
@@ -188,13 +229,15 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
             kept[samples.position] = got
         else:
             lines[samples.position] = got
-    fitted = [v for v in lines.values() if v.skk > 0]
+    fitted = [v.line for v in lines.values() if v.line.skk > 0]
     skk = sum(v.skk for v in fitted)
-    if uniform or not fitted or skk <= 0:
+    # One position gives b̂ no σ (its samples are not independent): it keeps its stamps.
+    if uniform or len(fitted) < 2 or skk <= 0:
         return None
     b = sum(v.sks for v in fitted) / skk
     u = np.array([v.sks - b * v.skk for v in fitted])
     p = len(fitted)
-    var = p / (p - 1) * float(u @ u) / skk**2 if p > 1 else float("inf")  # sandwich
-    offsets = {name: v.s_mean - b * v.k_mean for name, v in lines.items()}
-    return SampleClock(b, nominal, float(np.sqrt(var)) / b, p, kept, offsets)
+    var = p / (p - 1) * float(u @ u) / skk**2  # sandwich
+    offsets = {name: v.line.s_mean - b * v.line.k_mean for name, v in lines.items()}
+    steps = {n: v.steps for n, v in lines.items() if v.steps and v.steps[1] > WARN_QUANTA * q_t}
+    return SampleClock(b, nominal, float(np.sqrt(var)) / b, p, kept, offsets, steps)

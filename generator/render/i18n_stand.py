@@ -16,6 +16,26 @@ STAND_ESTIMATE_WORDS: dict[str, tuple[str, str]] = {
         "погрешности стенда.",
     ),
     "stand-not-estimated": ("Not estimated", "Не оценивались"),
+    "sample-clock": (
+        "Turn rates: the logged table angle over the device's own sample clock, its "
+        "period fitted to the time stamps of",
+        "Скорости вращения: регистрируемый угол стола по собственной шкале отсчётов "
+        "прибора, её период оценён по меткам времени",
+    ),
+    "sample-clock-positions": ("positions", "положений"),
+    "sample-clock-nominal": ("nominal", "номинально"),
+    "sample-clock-sigma": ("relative 1σ", "относительная σ"),
+    "sample-clock-note": (
+        "This σ is the turn rate's part of every σ, common to all turns; the stand's "
+        "rate accuracy does not act, the table angle being logged.",
+        "Эта σ входит во все σ как составляющая скорости вращения, общая для всех "
+        "вращений; точность скорости стенда не действует, так как угол стола "
+        "регистрируется.",
+    ),
+    "sample-clock-kept": (
+        "Positions that kept their own time stamps (warned)",
+        "Положения, сохранившие собственные метки времени (с предупреждением)",
+    ),
     "placement-accuracy": ("Placement (hand-held session)", "Установка (ручной сеанс)"),
     "placement-error": ("placement error of a face", "погрешность установки грани"),
     "placement-note": (

@@ -46,6 +46,7 @@ from strapcal.results.names import (
     FORMAT_VERSION,
     STAND_PARAMETERS,
 )
+from strapcal.results.sample_clock import SampleClock
 from strapcal.results.stand_estimate import (
     LeftOutKind,
     StandEstimate,
@@ -87,6 +88,7 @@ __all__ = [
     "ProtocolInfo",
     "ReferenceTemperature",
     "Results",
+    "SampleClock",
     "StandEstimate",
     "StandInfo",
     "StandLeftOut",

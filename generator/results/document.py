@@ -16,6 +16,7 @@ from strapcal.model.apply.spec import ApplyModel
 from strapcal.results.analyses import Budget, BudgetEntry, Canonical, Noise, Verdict
 from strapcal.results.fits import ChannelFit
 from strapcal.results.header import FileHash, Header, PositionQuality
+from strapcal.results.sample_clock import SampleClock
 from strapcal.results.stand_estimate import StandEstimate
 
 
@@ -35,6 +36,7 @@ class Results:
     warnings: tuple[str, ...] | None = None  # accepted defects (--allow-incomplete)
     simulated: bool = False  # the raw data carry the simulator's SIMULATED marker
     stand_estimate: StandEstimate | None = None  # common stand offsets fitted with K
+    sample_clock: SampleClock | None = None  # the turns' times on the device's clock
 
     def channel(self, channel_id: str) -> ChannelFit:
         """The regression fit of `channel_id`; KeyError if there is none."""

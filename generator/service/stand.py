@@ -68,6 +68,10 @@ class Stand:
     estimate: tuple[str, ...] = ()
     # 1σ of the temperature the fit reads (strapcal.service.temperature_accuracy)
     temperature_accuracy: TemperatureAccuracy = field(default_factory=TemperatureAccuracy)
+    # Not from the service file: the relative 1σ of every logged turn's rate where the
+    # data's time stamps were put on the device's sample clock (strapcal.fit.sample_clock),
+    # set by the pipeline (strapcal.analysis.plan_design.with_clock); 0 otherwise.
+    clock_rate: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -46,6 +46,16 @@ def variance_split(model: str, name: str) -> tuple[float, float]:
     raise ValueError(f"unknown stand-error model {model!r}")
 
 
+def stand_split(stand: Stand, name: str, model: str | None = None) -> tuple[float, float]:
+    """`variance_split` of stand parameter `name` under `model` (default the stand's),
+    except the turn rate where it comes from the sample clock (`Stand.clock_rate`): one
+    period b̂ fitted over the whole run times every logged turn, so its error is one
+    common error of the run."""
+    if name == "rate" and stand.clock_rate > 0.0:
+        return 1.0, 0.0
+    return variance_split(model or stand.error_model, name)
+
+
 def with_error_model(stand: Stand, stand_elem: etree._Element | None, path: str) -> Stand:
     """`stand` with the error model of <accuracy model="..."> (default both) and the
     common offsets <accuracy estimate="..."> asks the regression to estimate."""

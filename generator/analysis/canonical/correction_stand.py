@@ -31,7 +31,7 @@ from strapcal.fit.channels import ChannelFit, uses_temperature
 from strapcal.fit.collect import Collected
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
-from strapcal.service.stand_model import variance_split
+from strapcal.service.stand_model import stand_split
 
 
 def stand_sensitivities(
@@ -87,16 +87,16 @@ def joint_stand(
     """channel → (7, 8) 1σ of each physical parameter (PHYSICAL_NAMES) per stand
     parameter (STAND_PARAMETERS) of the corrected canonical value (module doc), in
     the parameter's unit (β absolute); only channels with a higher-degree part."""
-    acc, model = rate_immune(service).stand.accuracy, service.stand.error_model
+    stand = rate_immune(service).stand
     out = {}
     sens = stand_sensitivities(service, data, fits, subset, result, higher, rates)
     for cid, own_all in sens.items():
         sig = np.zeros((len(PHYSICAL_NAMES), len(STAND_PARAMETERS)))
         for s, name in enumerate(STAND_PARAMETERS):
-            delta = float(getattr(acc, name))
+            delta = float(getattr(stand.accuracy, name))
             if delta == 0.0:
                 continue
-            fc, fi = variance_split(model, name)
+            fc, fi = stand_split(stand, name)
             own = own_all[:, s, :]
             var = fc * (own.sum(axis=1) ** 2) + fi * np.sum(own**2, axis=1)
             sig[:, s] = np.sqrt(var) * delta

@@ -52,7 +52,7 @@ from strapcal.analysis.canonical.positions import CanonicalSubset
 from strapcal.errors import StrapcalError
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import Device, Stand, StandAccuracy
-from strapcal.service.stand_model import variance_split
+from strapcal.service.stand_model import stand_split
 
 AngleErrors = Literal["per-position", "common", "both"]
 
@@ -106,13 +106,13 @@ def _stand_deltas(acc: StandAccuracy) -> np.ndarray:
 
 
 def _budget(
-    H: np.ndarray, sigma: np.ndarray, G: np.ndarray, delta: np.ndarray, angles: AngleErrors
+    H: np.ndarray, sigma: np.ndarray, G: np.ndarray, delta: np.ndarray, split: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """σ_noise (m,) and σ per stand parameter (m, 8) for parameters p = H·Ȳ (eq. 16)."""
     noise = np.sqrt((H**2) @ (sigma**2))
     # The stand-error model (strapcal.service.stand_model): a common offset moves every
-    # mean together, H·G; independent per-position errors add as H²·G².
-    split = np.array([variance_split(angles, n) for n in STAND_PARAMETERS])
+    # mean together, H·G; independent per-position errors add as H²·G². `split` (8, 2):
+    # each parameter's (common, per-position) variance fractions (`stand_split`).
     common = (H @ G) ** 2 * split[:, 0]
     own = ((H**2) @ (G**2)) * split[:, 1]
     stand = np.sqrt(common + own) * delta
@@ -164,8 +164,8 @@ def _channel_errors(
     sig = _sigmas(f.labels, ctx["names"], c, ctx["sigma_means"])
     fixed = alpha_x_fallback(ch.k_row, ch.kind, device.channels[c])
     J = np.asarray(physical_jacobian(ch.kind, fixed)(K), dtype=float)
-    k_entries = _entries(K_ROW_NAMES, K, *_budget(H, sig, G, ctx["delta"], ctx["angles"]))
-    noise, st = _budget(J @ H, sig, G, ctx["delta"], ctx["angles"])
+    k_entries = _entries(K_ROW_NAMES, K, *_budget(H, sig, G, ctx["delta"], ctx["split"]))
+    noise, st = _budget(J @ H, sig, G, ctx["delta"], ctx["split"])
     if fixed is not None:  # α_X undefined: no error either
         noise[PHYSICAL_NAMES.index("alpha_x")] = np.nan
         st[PHYSICAL_NAMES.index("alpha_x")] = np.nan
@@ -197,7 +197,7 @@ def canonical_errors(
     ctx = {
         "s": np.array([result.stand[n] for n in STAND_NAMES]),
         "delta": _stand_deltas(stand.accuracy),
-        "angles": angle_errors,
+        "split": np.array([stand_split(stand, n, angle_errors) for n in STAND_PARAMETERS]),
         "names": {p.label: p.position for p in canon},
         "by_label": {p.label: p for p in canon},
         "rates": dict(rates_used or {}),

@@ -24,6 +24,7 @@ from strapcal.render.protocol.figures import (
     residual_figures,
 )
 from strapcal.render.protocol.format import Formatter
+from strapcal.render.protocol.sample_clock import sample_clock_note
 from strapcal.render.protocol.stand_estimate import stand_estimate_section
 from strapcal.render.protocol.verdict import verdict_context
 from strapcal.render.typst.escape import TypstSafe
@@ -142,6 +143,7 @@ def sections(
         "accuracy": T.accuracy_table(r, f, w),
         "handheld": r.header.stand.placement_error is not None,
         "stand_estimate": stand_estimate_section(r, f, w),
+        "sample_clock": sample_clock_note(r, f, w),
         "plan": T.plan_table(r, f, w),
         "plan_note": T.plan_note(r, f, w),
         "quality": T.quality_summary(r, f, w),
