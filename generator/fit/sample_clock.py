@@ -46,8 +46,8 @@ from strapcal.readers import ServiceRawData
 from strapcal.readers.samples import SampleChunk
 from strapcal.service import ServiceFile
 
-SCREEN_SIGMAS = 5.0  # a late stamp: off its position's line by > q_t + 5σ_e
-OFF_GRID = 0.25  # of b_nom: a stamp this far off its line is no sample-clock stamp
+SCREEN_SIGMAS = 5.0  # a stamp's step: off the grid's by > q_t + 5σ_Δ (module doc)
+OFF_GRID = 0.25  # of b_nom: a step this far off the grid puts the sample number in doubt
 # Steps warned: beyond the step check's 3 quanta (`angle_steps`), as before the clock,
 # below which late stamps were neither repaired nor warned
 WARN_QUANTA = 3.0
@@ -73,7 +73,7 @@ class _Steps:
 
 @dataclass(frozen=True)
 class _Line:
-    """One position's centred sums over its kept stamps: n, k̄, s̄, S_kk, S_ks."""
+    """One position's sums: n, k̄, s̄ over its stamps, S_kk, S_ks centred in each stretch."""
 
     n: int
     k_mean: float
