@@ -100,3 +100,24 @@ def test_the_protocol_names_the_clock_and_traces_its_numbers(runs, lang, sigma_t
         assert float(resolve(res, n.source)) == n.value
     exact = dataclasses.replace(res, sample_clock=None)
     assert sample_clock_note(exact, Formatter(), lambda k: markup(i18n.word(k, lang))) is None
+
+
+def test_a_clock_resting_on_few_positions_is_warned(runs) -> None:
+    """At a 10 ms time field a few turns' rounding flips carry b̂ (the positions' scores'
+    (Σu²)²/Σu⁴ 1.4–4.8 on bib-t10ms), its σ is itself uncertain and the gyro β's U
+    covered 80–85 % over 40 runs: warned; at 1 ms (24–32) not."""
+    from strapcal.fit.channels import specs_from_service
+    from strapcal.fit.collect import collect
+    from strapcal.fit.sample_clock import FEW_POSITIONS
+
+    res, _ = runs
+    assert res.sample_clock.effective_positions >= FEW_POSITIONS
+    assert not any("effective positions" in w for w in res.warnings or ())
+    case = EXAMPLES.parent / "benchmarks" / "devices" / "bib-t10ms"
+    sf = load_service_file(str(case / "service.xml"))
+    truth = load_truth(str(case / "truth.xml"), sf)
+    raw = simulated_raw(sf, dataclasses.replace(truth, stamps=PcStamps(1e-2, 0.0, 50e-6)), 3)
+    clock = collect(sf, raw, specs_from_service(sf), quiet=True).clock
+    assert clock is not None and clock.effective_positions < FEW_POSITIONS
+    (warned,) = [w for w in raw.warnings if "effective positions" in w]
+    assert f"of {clock.positions}" in warned and "not shown to cover" in warned

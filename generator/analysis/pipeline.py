@@ -200,5 +200,10 @@ def _clock_record(clock: SampleClock | None) -> R.SampleClock | None:
     if clock is None:
         return None
     return R.SampleClock(
-        clock.period, clock.nominal, clock.relative_sigma, clock.positions, tuple(clock.kept)
+        clock.period,
+        clock.nominal,
+        clock.relative_sigma,
+        clock.positions,
+        tuple(clock.kept),
+        clock.effective_positions,
     )

@@ -37,6 +37,7 @@ every turn's rate from a logged angle (the rate is dψ/dk over b̂).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field, replace
 
@@ -52,6 +53,14 @@ OFF_GRID = 0.25  # of b_nom: a step this far off the grid puts the sample number
 # below which late stamps were neither repaired nor warned
 WARN_QUANTA = 3.0
 FLOAT_GRID = 1e-6  # of b_nom: "on the grid" for a floating time field
+# Below this many effective positions, (Σu²)²/Σu⁴, δb/b is itself uncertain by more than
+# 1/√(2·10) ≈ 22 %, and U = 2σ of what it dominates undercovers: at a 10 ms field a few
+# turns' rounding flips carry b̂ (ν_c 1.4–4.8), and the gyro β's U covered 80–85 % over
+# 40 runs (benchmarks/pc_stamps_coverage.py bib-t10ms 10:0:50 --seed 2); at 1 ms, 24–32.
+FEW_POSITIONS = 10.0
+# ... where δb/b matters: 0.1 ppm moves bib's gyro β σ (≈2e-6) by 0.3 %; a grid log with
+# one stepped position rests on that one, at δb/b ~1e-18
+FEW_SIGMA = 1e-7
 
 
 @dataclass
@@ -97,6 +106,21 @@ class SampleClock:
     # position → (its stamps' steps off the grid, the largest in s): late stamps, a step
     # of the logging clock; each stretch between steps kept its own offset
     steps: dict[str, tuple[int, float]] = field(default_factory=dict)
+    # (Σu²)²/Σu⁴ of the positions' scores: how many positions δb/b effectively rests on
+    effective_positions: float = math.inf
+
+    def few_warning(self) -> str | None:
+        """The warning when δb/b ≥ FEW_SIGMA rests on fewer than FEW_POSITIONS effective
+        positions, else None."""
+        if self.effective_positions >= FEW_POSITIONS or self.relative_sigma < FEW_SIGMA:
+            return None
+        return (
+            f"the sample clock's period rests on {self.effective_positions:.2g} effective "
+            f"positions of {self.positions} (a few positions' stamp rounding carries it): "
+            f"its σ δb/b = {self.relative_sigma:.3g} is itself uncertain, so the U of what it "
+            f"dominates (a gyro's β) is not shown to cover (below {FEW_POSITIONS:g}; a finer "
+            f"time field, or jitter that dithers the rounding, spreads it)"
+        )
 
     def chunks(self, name: str, chunks: Iterable[SampleChunk]) -> Iterator[SampleChunk]:
         """`chunks` of position `name` with each time (s) on the device grid a_p + b̂·k."""
@@ -238,6 +262,8 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
     u = np.array([v.sks - b * v.skk for v in fitted])
     p = len(fitted)
     var = p / (p - 1) * float(u @ u) / skk**2  # sandwich
+    u2 = float(u @ u)
+    nu = u2**2 / float(np.sum(u**4)) if u2 > 0.0 else math.inf
     offsets = {name: v.line.s_mean - b * v.line.k_mean for name, v in lines.items()}
     steps = {n: v.steps for n, v in lines.items() if v.steps and v.steps[1] > WARN_QUANTA * q_t}
-    return SampleClock(b, nominal, float(np.sqrt(var)) / b, p, kept, offsets, steps)
+    return SampleClock(b, nominal, float(np.sqrt(var)) / b, p, kept, offsets, steps, nu)

@@ -9,6 +9,7 @@ every such rate (the `rate` part of every σ, in place of the stand's rate accur
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 
@@ -24,3 +25,6 @@ class SampleClock:
     relative_sigma: float
     positions: int
     kept_stamps: tuple[str, ...] = ()
+    # (Σu²)²/Σu⁴ of the positions' scores about b̂: how many positions relative_sigma
+    # effectively rests on (∞: every score 0); below 10 the run is warned
+    effective_positions: float = math.inf
