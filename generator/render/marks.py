@@ -3,8 +3,9 @@
 A protocol or DCC made from simulated data, or from a results file accepted with
 --accept-edited, must not look like a certificate of a measurement: `data_marks`
 names the marks (keys into `MARK_WORDS`), the protocol prints them on every page
-and the DCC states them. Accepted defects (`Results.warnings`, from
---allow-incomplete) are deviations from the procedure: `deviations` lists them.
+and the DCC states them. Accepted defects (`Results.warnings`: an
+incomplete position under --allow-incomplete, late or stepped time stamps, a sample clock
+resting on few positions) are deviations from the procedure: `deviations` lists them.
 """
 
 from __future__ import annotations
@@ -23,8 +24,8 @@ MARK_WORDS: dict[str, tuple[str, str]] = {
         "ИЗМЕНЁН — файл результатов не прошёл проверку печати и согласованности",
     ),
     "accepted-defects": (
-        "Accepted defects of the data (--allow-incomplete)",
-        "Принятые дефекты данных (--allow-incomplete)",
+        "Accepted defects of the data (warned by the calibration run)",
+        "Принятые дефекты данных (предупреждения при калибровке)",
     ),
 }
 

@@ -33,7 +33,7 @@ class Results:
     noise: Noise | None = None
     budget: Budget | None = None
     generated_code: tuple[FileHash, ...] | None = None
-    warnings: tuple[str, ...] | None = None  # accepted defects (--allow-incomplete)
+    warnings: tuple[str, ...] | None = None  # accepted defects (warned by the run)
     simulated: bool = False  # the raw data carry the simulator's SIMULATED marker
     stand_estimate: StandEstimate | None = None  # common stand offsets fitted with K
     sample_clock: SampleClock | None = None  # the turns' times on the device's clock
