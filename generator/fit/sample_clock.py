@@ -195,9 +195,9 @@ def _position(k: np.ndarray, s: np.ndarray, q_t: float, nominal: float) -> _Fit 
     dev = d - np.median(d)
     sigma = 1.4826 * float(np.median(np.abs(dev)))
     if np.abs(dev).max() > OFF_GRID * nominal:  # the sample number itself is in doubt
-        i = int(np.argmax(np.abs(dev))) + 1
+        j = int(np.argmax(np.abs(dev)))  # the step into sample j + 2 (1-based)
         return (
-            f"sample {i + 1}'s stamp steps {1e3 * abs(dev[i - 1]):.3g} ms off the device's "
+            f"sample {j + 2}'s stamp steps {1e3 * abs(dev[j]):.3g} ms off the device's "
             f"grid (limit {1e3 * OFF_GRID * nominal:.3g} ms, a quarter period)"
         )
     cuts = np.flatnonzero(np.abs(dev) > q_t * (1.0 + 1e-6) + SCREEN_SIGMAS * sigma) + 1
@@ -224,8 +224,9 @@ def _stamps(chunks: Iterable[SampleChunk], nominal: float) -> tuple[np.ndarray, 
 
 def _has_stamps(service: ServiceFile) -> bool:
     iface = service.interface
-    fields = iface.binary.fields if iface.binary else iface.text.columns if iface.text else ()
-    return any(f.role == "timestamp" for f in fields)
+    if iface.binary is None and iface.text is None:
+        return False  # an interface under construction (tests): nothing logged
+    return any(f.role == "timestamp" for f in iface.reading_fields())
 
 
 def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> SampleClock | None:
