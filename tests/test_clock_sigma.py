@@ -39,7 +39,7 @@ def runs() -> tuple[Results, Results]:
     raw = simulated_raw(sf, dataclasses.replace(truth, stamps=PcStamps(1e-3, 0.0, 50e-6)), 3)
     with_sigma = calibrate(sf, raw, quiet=True)
     mp = pytest.MonkeyPatch()
-    mp.setattr(pipeline, "with_clock", lambda service, _: with_clock(service, 0.0))
+    mp.setattr(pipeline, "with_clock", lambda service, *_: with_clock(service, 0.0))
     try:
         without = calibrate(sf, raw, quiet=True)
     finally:
@@ -102,22 +102,71 @@ def test_the_protocol_names_the_clock_and_traces_its_numbers(runs, lang, sigma_t
     assert sample_clock_note(exact, Formatter(), lambda k: markup(i18n.word(k, lang))) is None
 
 
-def test_a_clock_resting_on_few_positions_is_warned(runs) -> None:
+@pytest.fixture(scope="module")
+def coarse() -> Results:
+    """bib-t10ms stamped by a PC at a 10 ms field: a few turns' rounding flips carry b̂."""
+    case = EXAMPLES.parent / "benchmarks" / "devices" / "bib-t10ms"
+    sf = load_service_file(str(case / "service.xml"))
+    truth = load_truth(str(case / "truth.xml"), sf)
+    raw = simulated_raw(sf, dataclasses.replace(truth, stamps=PcStamps(1e-2, 0.0, 50e-6)), 3)
+    return calibrate(sf, raw, quiet=True)
+
+
+def test_a_clock_resting_on_few_positions_is_warned(runs, coarse) -> None:
     """At a 10 ms time field a few turns' rounding flips carry b̂ (the positions' scores'
-    (Σu²)²/Σu⁴ 1.4–4.8 on bib-t10ms), its σ is itself uncertain and the gyro β's U
-    covered 80–85 % over 40 runs: warned; at 1 ms (24–32) not."""
-    from strapcal.fit.channels import specs_from_service
-    from strapcal.fit.collect import collect
+    (Σu²)²/Σu⁴ 1.4–4.8 on bib-t10ms), its σ is itself uncertain and with k = 2 the gyro
+    β's U covered 80–85 % over 40 runs: warned, with its ν; at 1 ms (24–32) not."""
     from strapcal.fit.sample_clock import FEW_POSITIONS
 
     res, _ = runs
     assert res.sample_clock.effective_positions >= FEW_POSITIONS
     assert not any("effective positions" in w for w in res.warnings or ())
-    case = EXAMPLES.parent / "benchmarks" / "devices" / "bib-t10ms"
-    sf = load_service_file(str(case / "service.xml"))
-    truth = load_truth(str(case / "truth.xml"), sf)
-    raw = simulated_raw(sf, dataclasses.replace(truth, stamps=PcStamps(1e-2, 0.0, 50e-6)), 3)
-    clock = collect(sf, raw, specs_from_service(sf), quiet=True).clock
+    clock = coarse.sample_clock
     assert clock is not None and clock.effective_positions < FEW_POSITIONS
-    (warned,) = [w for w in raw.warnings if "effective positions" in w]
-    assert f"of {clock.positions}" in warned and "not shown to cover" in warned
+    (warned,) = [w for w in coarse.warnings if "effective positions" in w]
+    assert f"of {clock.positions}" in warned and "coverage factor k" in warned
+
+
+@pytest.mark.parametrize("which", ["1 ms", "10 ms"])
+def test_the_clock_part_keeps_its_degrees_of_freedom(runs, coarse, which) -> None:
+    """The clock's σ is a Type A estimate resting on `effective_positions` positions, so
+    the Welch–Satterthwaite gives it ν_c = effective − 1 (GUM G.4.1): where it dominates a
+    gyro's β, ν_eff = ν_c·(u_c/u_clock)⁴, with u_clock = |β|·δb/b by the reference above
+    (the other parts rest on ~10⁵ samples). Before, it was Type B and k stayed 2."""
+    from strapcal.results.coverage import coverage_factor
+
+    res = runs[0] if which == "1 ms" else coarse
+    clock = res.sample_clock
+    nu_c = max(clock.effective_positions - 1.0, 1.0)
+    for g in ("G1", "G2", "G3"):
+        reg = _beta(res, g)
+        can = next(
+            p
+            for c in res.canonical.channels
+            if c.channel == g
+            for p in c.parameters
+            if p.name == "beta"
+        )
+        for p, sigma in ((reg, reg.sigma), (can, can.sigma_total)):
+            nu = nu_c * (sigma / (abs(p.value) * clock.relative_sigma)) ** 4
+            assert p.coverage_factor == coverage_factor(nu), (g, which)
+            if p.effective_dof is not None:
+                assert p.effective_dof == pytest.approx(nu, rel=0.05), (g, which)
+    if which == "10 ms":  # ν_c ~1–4 there: k far above 2 for every gyro's β
+        assert min(_beta(res, g).coverage_factor for g in ("G1", "G2", "G3")) > 3.0
+
+
+def test_the_stand_requirements_show_the_stand_as_declared_and_the_clocks_rate(runs) -> None:
+    """The current column is the stand's accuracy: as the service file declares it (χ
+    too, though a logged angle makes it immune), and the turn rate at δb/b, the rate
+    error that acts on a run on the sample clock; before, χ read 0."""
+    from strapcal.results import STAND_PARAMETERS
+
+    res, _ = runs
+    declared = load_service_file(str(EXAMPLES / "bib" / "service.xml")).stand.accuracy
+    assert declared.chi > 0.0  # the case the old column hid
+    rows = {r.parameter: r for r in res.budget.stand_requirements}
+    assert set(rows) == set(STAND_PARAMETERS)
+    for name, row in rows.items():
+        want = res.sample_clock.relative_sigma if name == "rate" else getattr(declared, name)
+        assert row.current == want, name

@@ -19,7 +19,9 @@ share of a value — its means' offsets, and for a corrected value the correctio
 of that group and their covariance — keeps the group's ν, combined by Welch–
 Satterthwaite (strapcal.analysis.canonical_group_offsets: the correction can take a
 group's offset back out of the means, so a corrected value's share may rest on other
-groups than its means do).
+groups than its means do). Where the turns' rates rest on the fitted sample clock
+(`Stand.clock_rate`), the stand's rate contribution is that clock's Type A error and
+keeps its ν (`Stand.clock_dof`) in every path; the rest of the stand part is Type B.
 """
 
 from __future__ import annotations
@@ -117,7 +119,8 @@ def with_coverage(
     )
     offsets = _offset_errors(service, data, result, fits, subset)
     grouped = group_offsets(service, data, result, fits, subset, t_ref)
-    if not offsets and not grouped:
+    clock = _clock_dof(service)
+    if not offsets and not grouped and clock is None:
         return section
     corrections = _correction_offsets(service, data, result, fits, subset, t_ref)
     by_id = {f.channel: f for f in fits}
@@ -126,11 +129,11 @@ def with_coverage(
     for i, ch in enumerate(section.channels):
         fit = by_id.get(ch.channel)
         if fit is not None and ch.channel in grouped:  # by length group, correction too
-            channels.append(_by_group(ch, grouped[ch.channel], fit.noise_dof))
+            channels.append(_by_group(ch, grouped[ch.channel], fit.noise_dof, clock))
             continue
         nus = _classes(fit, names)
         if fit is None or not nus:
-            channels.append(ch)
+            channels.append(ch if clock is None else _clock_only(ch, fit, clock))
             continue
         parts = [{p.name: p.sigma_noise for p in o.channels[i].physical} for o in offsets]
         params = []
@@ -146,25 +149,59 @@ def with_coverage(
                     nus_p = [nu_b]
             known = sum(u**2 for u in ub)
             uw = math.sqrt(max(noise**2 - known, 0.0))
-            rest = math.sqrt(max(p.sigma_total**2 - known - uw**2, 0.0))
-            if not all(math.isfinite(x) for x in (*ub, uw, rest)):
+            uc, nu_c = _clock_share(p, clock)
+            rest = math.sqrt(max(p.sigma_total**2 - known - uw**2 - uc**2, 0.0))
+            if not all(math.isfinite(x) for x in (*ub, uw, uc, rest)):
                 params.append(p)
                 continue
-            nu = effective_dof([*ub, uw, rest], [*nus_p, fit.noise_dof, math.inf])
-            params.append(
-                dataclasses.replace(
-                    p, coverage_factor=coverage_factor(nu), effective_dof=stated_dof(nu)
-                )
-            )
+            nu = effective_dof([*ub, uw, uc, rest], [*nus_p, fit.noise_dof, nu_c, math.inf])
+            params.append(_stated(p, nu))
         channels.append(dataclasses.replace(ch, parameters=tuple(params)))
     return dataclasses.replace(section, channels=tuple(channels))
 
 
-def _by_group(ch: R.CanonicalChannel, groups: GroupOffsets, nu_w: float) -> R.CanonicalChannel:
+def _clock_dof(service: ServiceFile) -> float | None:
+    """ν of the sample clock's rate error where the turns rest on it, else None."""
+    st = service.stand
+    return st.clock_dof if st.clock_rate > 0.0 else None
+
+
+def _clock_share(p: R.CanonicalParameter, clock: float | None) -> tuple[float, float]:
+    """(u, ν) of `p`'s sample-clock part: its stand contribution of the rate (0, ∞
+    without a clock)."""
+    if clock is None:
+        return 0.0, math.inf
+    return p.stand_contributions[R.STAND_PARAMETERS.index("rate")], clock
+
+
+def _clock_only(ch: R.CanonicalChannel, fit: ChannelFit | None, clock: float) -> R.CanonicalChannel:
+    """`ch` with each parameter's ν_eff and k from its noise part (ν_w of `fit`, ∞
+    without one), its sample-clock part (ν `clock`) and the Type B rest (GUM G.2b)."""
+    nu_w = math.inf if fit is None else fit.noise_dof
+    params = []
+    for p in ch.parameters:
+        noise = p.sigma_noise if p.sigma_noise_corrected is None else p.sigma_noise_corrected
+        uc, nu_c = _clock_share(p, clock)
+        rest = math.sqrt(max(p.sigma_total**2 - noise**2 - uc**2, 0.0))
+        if not all(math.isfinite(x) for x in (noise, uc, rest)):
+            params.append(p)
+            continue
+        params.append(_stated(p, effective_dof([noise, uc, rest], [nu_w, nu_c, math.inf])))
+    return dataclasses.replace(ch, parameters=tuple(params))
+
+
+def _stated(p: R.CanonicalParameter, nu: float) -> R.CanonicalParameter:
+    """`p` with the k and stated ν_eff of `nu`."""
+    return dataclasses.replace(p, coverage_factor=coverage_factor(nu), effective_dof=stated_dof(nu))
+
+
+def _by_group(
+    ch: R.CanonicalChannel, groups: GroupOffsets, nu_w: float, clock: float | None
+) -> R.CanonicalChannel:
     """`ch` with each parameter's ν_eff and k from its offset shares by length group
     (strapcal.analysis.canonical_group_offsets): u_c⁴/ν_eff = Σ_j (c_j·ŝ_j²)²/ν_j +
-    u_w⁴/ν_w (GUM G.2b), u_w² the noise part less the offset share; a parameter whose
-    shares are not all finite keeps its k."""
+    u_w⁴/ν_w (+ u_clock⁴/ν_clock, `_clock_share`) (GUM G.2b), u_w² the noise part less
+    the offset share; a parameter whose shares are not all finite keeps its k."""
     params = []
     for p in ch.parameters:
         shares = groups.shares.get(p.name)
@@ -174,13 +211,11 @@ def _by_group(ch: R.CanonicalChannel, groups: GroupOffsets, nu_w: float) -> R.Ca
             continue
         uw2 = max(noise**2 - groups.total(p.name), 0.0)
         den = groups.denominator(p.name) + (uw2**2 / nu_w if math.isfinite(nu_w) else 0.0)
+        uc, nu_c = _clock_share(p, clock)
+        den += uc**4 / nu_c if math.isfinite(nu_c) else 0.0
         nu = math.inf if den <= 0.0 else p.sigma_total**4 / den
         if not nu > 0.0:  # a zero or undefined σ_total: nothing to state
             params.append(p)
             continue
-        params.append(
-            dataclasses.replace(
-                p, coverage_factor=coverage_factor(nu), effective_dof=stated_dof(nu)
-            )
-        )
+        params.append(_stated(p, nu))
     return dataclasses.replace(ch, parameters=tuple(params))

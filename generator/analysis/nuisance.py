@@ -233,6 +233,7 @@ def estimate_stand(
             f,
             coefficients=f.coefficients - joint.corrections[n],
             covariance=_with_temperature(joint.covariances[n], f),
+            clock_part=None,  # the joint fit does not keep the clock's part apart: Type B
             # the budget's parts (strapcal.analysis.budget.parts) are the joint fit's
             noise_covariance=joint.noise_parts[n],
             correlated_covariance=joint.bias_parts[n],

@@ -82,7 +82,7 @@ def _calibrate(
     data = collect(service, raw, specs, quiet)
     declared = service  # the header records the stand as the service file declares it
     if data.clock is not None:  # the logged turns' rates rest on the fitted sample clock
-        service = with_clock(service, data.clock.relative_sigma)
+        service = with_clock(service, data.clock.relative_sigma, data.clock.dof)
     specs = with_tick_steps(specs, data)  # a tick-ratio channel's effective LSB
     check_plausible(
         service, data.means, data.mean_inputs, {q.position: q.source for q in data.quality}
@@ -150,7 +150,9 @@ def _calibrate(
         verdict=verdict(chans),
         canonical=section,
         noise=noise_section(service, curve),
-        budget=budget_section(service, fits, chans, curve, section, data.mean_temperature, at)
+        budget=budget_section(
+            service, fits, chans, curve, section, data.mean_temperature, at, declared.stand.accuracy
+        )
         if with_budget
         else None,
         warnings=tuple(raw.warnings) or None,

@@ -11,6 +11,7 @@ and a central difference in R (step 1e-6 of the parameter's scale).
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import cast
@@ -109,20 +110,23 @@ def rate_immune(service: ServiceFile) -> ServiceFile:
     log, so the stand's rate and χ errors do not reach them. A rate error remains where
     the log's stamps were put on the device's sample clock: its period's relative σ
     (`Stand.clock_rate`, `with_clock`), one common error of every logged turn."""
-    return with_clock(service, service.stand.clock_rate)
+    return with_clock(service, service.stand.clock_rate, service.stand.clock_dof)
 
 
-def with_clock(service: ServiceFile, clock_rate: float) -> ServiceFile:
+def with_clock(service: ServiceFile, clock_rate: float, dof: float = math.inf) -> ServiceFile:
     """`rate_immune`'s service with `clock_rate` (relative 1σ; 0: none) the rate accuracy
-    of every logged turn (strapcal.fit.sample_clock): the analysis's view of the stand
-    once the data are read. Unchanged where no table angle is logged."""
+    of every logged turn (strapcal.fit.sample_clock), `dof` that σ's degrees of freedom
+    (∞: Type B): the analysis's view of the stand once the data are read. Unchanged
+    where no table angle is logged."""
     st = service.stand
     if not logs_table_angle(service) or (
-        st.clock_rate == clock_rate == st.accuracy.rate and st.accuracy.chi == 0
+        st.clock_rate == clock_rate == st.accuracy.rate
+        and st.accuracy.chi == 0
+        and st.clock_dof == dof
     ):
         return service  # the analysis's view already: the same object keeps its design
     acc = dataclasses.replace(st.accuracy, rate=clock_rate, chi=0.0)
-    stand = dataclasses.replace(st, accuracy=acc, clock_rate=clock_rate)
+    stand = dataclasses.replace(st, accuracy=acc, clock_rate=clock_rate, clock_dof=dof)
     return dataclasses.replace(service, stand=stand)
 
 

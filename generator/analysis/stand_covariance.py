@@ -15,6 +15,11 @@ reads is off the device's) acts the same way with b_T = (∂X/∂T)·K, ∂R/∂
 design's `dT`, under its own common / per-position split; it is kept apart
 (`temperature`) so the budget shows it as its own part (GUM 5.1.2).
 
+Where the turns' rates rest on the fitted sample clock (`Stand.clock_rate`), the rate
+source is that clock's error: one common error, a Type A estimate with its own ν
+(`Stand.clock_dof`). It stays in `common`, and is also kept as `clock` so the
+Welch–Satterthwaite can give it that ν (strapcal.fit.parameter_dof).
+
 The same propagation gives the part of each position's mean residual that the
 stand errors leave (what the fit cannot absorb): the outlier flags and the
 model-adequacy check expect it. All in reading units (K per feature unit).
@@ -52,6 +57,7 @@ class StandCovariance:
     common_patterns: np.ndarray
     own_residual: np.ndarray
     temperature: np.ndarray | None = None
+    clock: np.ndarray | None = None
 
     @property
     def total(self) -> np.ndarray:
@@ -80,12 +86,18 @@ def stand_covariance(
     resid = np.zeros(n_pos)
     patterns: list[np.ndarray] = []
     own = np.zeros((n_pos, n_pos))
+    clock = None
     for s, name in enumerate(STAND_PARAMETERS):
         delta = float(getattr(acc, name))
         if delta == 0.0 or not np.any(design.dR[s]):
             continue
         b = stand_response(design, feats, K, s)  # (m,)
         fc, fi = stand_split(service.stand, name)
+        if name == "rate" and service.stand.clock_rate > 0.0:  # common (stand_split)
+            clock = np.zeros((F, F))
+            _one_source(ps, b, delta**2, 0.0, (clock, indep, resid, patterns, own))
+            common += clock
+            continue
         _one_source(ps, b, fc * delta**2, fi * delta**2, (common, indep, resid, patterns, own))
     temperature = None
     t_acc = service.stand.temperature_accuracy
@@ -102,7 +114,7 @@ def stand_covariance(
         )
         temperature = t_common + t_indep
     shaped = np.array(patterns).reshape(len(patterns), n_pos)
-    return StandCovariance(common, indep, resid, shaped, own, temperature)
+    return StandCovariance(common, indep, resid, shaped, own, temperature, clock)
 
 
 def _one_source(

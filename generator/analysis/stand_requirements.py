@@ -164,17 +164,27 @@ def _span(service: ServiceFile) -> dict[str, float]:
 
 
 def stand_requirements(
-    service: ServiceFile, analyses: Sequence[ChannelErrors]
+    service: ServiceFile,
+    analyses: Sequence[ChannelErrors],
+    declared: StandAccuracy | None = None,
 ) -> list[StandRequirement]:
     """One StandRequirement per stand parameter (STAND_PARAMETERS order): the largest
     admissible 1σ (SI as StandAccuracy; ∞ with empty limiting names when no
     toleranced parameter depends on it, or only beyond the parameter's whole range),
-    the current accuracy, and the limiting
-    channel and parameter. Empty when the device has no tolerances."""
+    the current accuracy, and the limiting channel and parameter. Empty when the
+    device has no tolerances. `declared`: the service file's accuracies where
+    `service` is the analysis's view of a run on the sample clock (plan_design.
+    with_clock): the current column then shows the stand as declared, and the
+    turn rate at the clock's δb/b, the rate error that acts."""
     tols = _toleranced(service, analyses)
     if not tols:
         return []
     acc = accuracy_vector(service.stand.accuracy)
+    shown = acc
+    if declared is not None:
+        st = service.stand
+        rate = st.clock_rate if st.clock_rate > 0.0 else declared.rate
+        shown = accuracy_vector(dataclasses.replace(declared, rate=rate))
     span = _span(service)
     out = []
     for s, name in enumerate(STAND_PARAMETERS):
@@ -188,7 +198,7 @@ def stand_requirements(
             StandRequirement(
                 name,
                 limits[k],
-                float(acc[s]),
+                float(shown[s]),
                 lim.channel if lim else "",
                 lim.parameter if lim else "",
             )

@@ -206,6 +206,7 @@ def _combine_one(
         covariance=noise_cov + correlated + st.total,
         correlated_covariance=correlated,
         temperature_covariance=st.temperature,
+        clock_part=None if st.clock is None else (st.clock, service.stand.clock_dof),
         position_bias=b,
         positions=flagged,
         flagged=tuple(r.position for r in flagged if r.flagged),

@@ -113,6 +113,9 @@ class ChannelFit:
     fixed: tuple[str, ...] = ()  # features held at a given value (σ 0, not estimated)
     # the temperature-reading error's part of `covariance` (None: none; stand_covariance)
     temperature_covariance: np.ndarray | None = None
+    # the sample clock's part of `covariance` and its ν (None: no clock, or the joint
+    # stand fit's covariance, where it is not separated; strapcal.analysis.stand_covariance)
+    clock_part: tuple[np.ndarray, float] | None = None
     # ν of the white-noise and offset parts (strapcal.analysis.dof; inf: Type B);
     # `bias_dof` that of `position_bias`, the statics' figure
     noise_dof: float = float("inf")

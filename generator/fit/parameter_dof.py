@@ -5,9 +5,10 @@ the row's covariance part taken through the same map as the total (linear for th
 K coefficients, the delta method's Jacobian for the physical view): white noise
 (ν_w), the position-constant offset (ν_b, Type A only when the data's bias
 instability is used; by length group where each group has its own variance,
-strapcal.analysis.bias_length, each part with its ν) and the rest (stand,
-temperature reading, datasheet figures: Type B, ν = ∞). The parts' ν come from
-strapcal.analysis.dof (on the fit).
+strapcal.analysis.bias_length, each part with its ν), the sample clock's rate error
+where the turns rest on it (Type A, ν_c of strapcal.fit.sample_clock) and the rest
+(stand, temperature reading, datasheet figures: Type B, ν = ∞). The parts' ν come
+from strapcal.analysis.dof (on the fit).
 """
 
 from __future__ import annotations
@@ -47,6 +48,8 @@ def parameter_dofs(
     bias = fit.correlated_covariance if fit.correlated_covariance is not None else zero
     # the offset part as one (its ν bias_dof) or by length group, each with its ν
     groups = fit.bias_parts if fit.bias_parts is not None else ((bias, fit.bias_dof),)
+    if fit.clock_part is not None:  # a Type A part like the offsets: its own ν
+        groups = (*groups, fit.clock_part)
     dofs = [nu for _, nu in groups]
     if fit.noise_covariance is None or (math.isinf(fit.noise_dof) and all(map(math.isinf, dofs))):
         return [math.inf] * len(sigmas)

@@ -54,9 +54,10 @@ OFF_GRID = 0.25  # of b_nom: a step this far off the grid puts the sample number
 WARN_QUANTA = 3.0
 FLOAT_GRID = 1e-6  # of b_nom: "on the grid" for a floating time field
 # Below this many effective positions, (Σu²)²/Σu⁴, δb/b is itself uncertain by more than
-# 1/√(2·10) ≈ 22 %, and U = 2σ of what it dominates undercovers: at a 10 ms field a few
-# turns' rounding flips carry b̂ (ν_c 1.4–4.8), and the gyro β's U covered 80–85 % over
-# 40 runs (benchmarks/pc_stamps_coverage.py bib-t10ms 10:0:50 --seed 2); at 1 ms, 24–32.
+# 1/√(2·10) ≈ 22 %: at a 10 ms field a few turns' rounding flips carry b̂ (1.4–4.8), and
+# with k = 2 the gyro β's U covered 80–85 % over 40 runs (benchmarks/pc_stamps_coverage.py
+# bib-t10ms 10:0:50 --seed 2); at 1 ms, 24–32. Its ν (`SampleClock.dof`) now sets k; the
+# warning says why k is large.
 FEW_POSITIONS = 10.0
 # ... where δb/b matters: 0.1 ppm moves bib's gyro β σ (≈2e-6) by 0.3 %; a grid log with
 # one stepped position rests on that one, at δb/b ~1e-18
@@ -109,6 +110,16 @@ class SampleClock:
     # (Σu²)²/Σu⁴ of the positions' scores: how many positions δb/b effectively rests on
     effective_positions: float = math.inf
 
+    @property
+    def dof(self) -> float:
+        """ν of δb/b: the effective positions less the one period fitted, at least 1
+        (∞ where the scores are all 0). The plug-in (Σu²)²/Σu⁴ understates the count
+        of equal Gaussian scores about threefold (E u⁴ = 3σ⁴): conservative, it widens
+        k, never narrows it."""
+        if math.isinf(self.effective_positions):
+            return math.inf
+        return max(self.effective_positions - 1.0, 1.0)
+
     def few_warning(self) -> str | None:
         """The warning when δb/b ≥ FEW_SIGMA rests on fewer than FEW_POSITIONS effective
         positions, else None."""
@@ -117,9 +128,10 @@ class SampleClock:
         return (
             f"the sample clock's period rests on {self.effective_positions:.2g} effective "
             f"positions of {self.positions} (a few positions' stamp rounding carries it): "
-            f"its σ δb/b = {self.relative_sigma:.3g} is itself uncertain, so the U of what it "
-            f"dominates (a gyro's β) is not shown to cover (below {FEW_POSITIONS:g}; a finer "
-            f"time field, or jitter that dithers the rounding, spreads it)"
+            f"its σ δb/b = {self.relative_sigma:.3g} is itself uncertain (ν = {self.dof:.2g}), "
+            f"so the coverage factor k of what it dominates (a gyro's β) is large (below "
+            f"{FEW_POSITIONS:g}; a finer time field, or jitter that dithers the rounding, "
+            f"spreads it)"
         )
 
     def chunks(self, name: str, chunks: Iterable[SampleChunk]) -> Iterator[SampleChunk]:

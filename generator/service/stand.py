@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -72,6 +73,9 @@ class Stand:
     # data's time stamps were put on the device's sample clock (strapcal.fit.sample_clock),
     # set by the pipeline (strapcal.analysis.plan_design.with_clock); 0 otherwise.
     clock_rate: float = 0.0
+    # …and the degrees of freedom of that σ (strapcal.fit.sample_clock.SampleClock.dof):
+    # it is a Type A estimate from the positions' stamps, not a stated accuracy
+    clock_dof: float = math.inf
 
 
 @dataclass(frozen=True)

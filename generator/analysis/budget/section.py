@@ -16,7 +16,7 @@ from strapcal.analysis.regression_errors import channel_errors, parameter_errors
 from strapcal.analysis.stand_requirements import stand_requirements
 from strapcal.fit.channels import ChannelFit as Fit
 from strapcal.fit.channels import uses_temperature
-from strapcal.service import ServiceFile
+from strapcal.service import ServiceFile, StandAccuracy
 
 # Where an accelerometer's rate cross-sensitivity sits in CHANNEL_PARAMETERS (τ, ρ, ε slots).
 _SLOT_NAME = {
@@ -66,12 +66,14 @@ def budget_section(
     canonical: R.Canonical | None,
     temperatures: Mapping[str, float] | None = None,
     t_ref: float | None = None,
+    declared: StandAccuracy | None = None,
 ) -> R.Budget:
     """Budget, parameter errors side by side, and stand requirements of the run.
     `temperatures`: position → mean logged T (K), where the model uses T; `t_ref`
     (K): the temperature the results state the physical parameters at (None: the
     run has no temperature feature), so the budget's parts are those of the printed
-    parameters."""
+    parameters; `declared`: the service file's stand accuracies where `service` is
+    the sample clock's view (`stand_requirements`)."""
     design = plan_design(
         service, with_temperature=uses_temperature(service), temperatures=temperatures
     )
@@ -108,4 +110,6 @@ def budget_section(
         channel_sigma={c.channel: sigmas_from_errors(params, c.channel) for c in measured},
         noise_sigma_mean={c.channel: _mean_noise(curve, ids, fits, c.channel) for c in measured},
     )
-    return R.Budget(tuple(entries), tuple(params), tuple(stand_requirements(service, analyses)))
+    return R.Budget(
+        tuple(entries), tuple(params), tuple(stand_requirements(service, analyses, declared))
+    )
