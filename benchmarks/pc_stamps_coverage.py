@@ -49,16 +49,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from montecarlo_chunked import _context, report_from  # noqa: E402
 from pc_stamps import Q_T, latency  # noqa: E402
 from strapcal.analysis.montecarlo.report import bias_limit, coverage_floor, spread_band  # noqa: E402
-from strapcal.analysis.montecarlo.runs import calibrated, draw_stand_errors, run_seeds  # noqa: E402
+from strapcal.analysis.montecarlo.runs import calibrated, drawn_truth, run_seeds  # noqa: E402
 from strapcal.errors import StrapcalError  # noqa: E402
 from strapcal.readers.samples import PositionSamples  # noqa: E402
 from strapcal.simulate.inmemory import simulated_raw  # noqa: E402
 from strapcal.simulate.pc_stamps import PcStamps  # noqa: E402
-from strapcal.simulate.temperature_error import (  # noqa: E402
-    draw_temperature_errors,
-    temperature_seed,
-    with_temperature_errors,
-)
 
 
 def _late_stamps(samples: PositionSamples, late: np.ndarray) -> PositionSamples:
@@ -90,10 +85,10 @@ def stamped_run(ctx, k: int, seeds, row: str, rate: float, burst: int):  # type:
     row `row` (module doc; 0: as simulated), or its stamps drawn by the simulator
     (`strapcal.simulate.pc_stamps`, a row 'Q:J:C')."""
     sim_seed, stand_seq = seeds
-    common, own = draw_stand_errors(ctx.service, stand_seq)
-    truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own, stamps=stamps_of(row))
-    temps = draw_temperature_errors(ctx.service, temperature_seed(stand_seq))
-    raw = simulated_raw(ctx.service, with_temperature_errors(truth, temps), sim_seed)
+    truth = dataclasses.replace(
+        drawn_truth(ctx.service, ctx.truth, stand_seq), stamps=stamps_of(row)
+    )
+    raw = simulated_raw(ctx.service, truth, sim_seed)
     mean_ms = 0.0 if truth.stamps is not None else float(row)
     if mean_ms <= 0.0:
         return raw

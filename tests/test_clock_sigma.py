@@ -39,7 +39,7 @@ def runs() -> tuple[Results, Results]:
     raw = simulated_raw(sf, dataclasses.replace(truth, stamps=PcStamps(1e-3, 0.0, 50e-6)), 3)
     with_sigma = calibrate(sf, raw, quiet=True)
     mp = pytest.MonkeyPatch()
-    mp.setattr(pipeline, "with_clock", lambda service, *_: with_clock(service, 0.0))
+    mp.setattr(pipeline, "time_base", lambda service, *_: with_clock(service, 0.0))
     try:
         without = calibrate(sf, raw, quiet=True)
     finally:

@@ -14,7 +14,8 @@ import pytest
 from conftest import EXAMPLES
 from strapcal.fit.channels import specs_from_service
 from strapcal.fit.collect import collect
-from strapcal.fit.sample_clock import OFF_GRID, sample_clock
+from strapcal.fit.sample_clock import sample_clock
+from strapcal.fit.stamp_stretches import OFF_GRID
 from strapcal.fit.turn_rate import turn_line
 from strapcal.readers.samples import PositionSamples
 from strapcal.service.loader import load_service_file
@@ -111,7 +112,12 @@ def test_stamps_on_the_sample_grid_change_nothing(bib) -> None:
 
 
 def test_a_uniform_grid_is_told_from_a_drifting_one() -> None:
-    from strapcal.fit.sample_clock import _position, _Steps
+    from strapcal.fit.sample_clock import _Steps
+    from strapcal.fit.stamp_stretches import deviations, stretches
+
+    def _position(k, s, q, b):  # type: ignore[no-untyped-def]
+        dev = deviations(k, s, b)
+        return dev if isinstance(dev, str) else stretches(k, s, dev, q)
 
     b = 0.1
     k = np.arange(200)

@@ -16,7 +16,7 @@ from strapcal import results as R
 from strapcal.analysis.budget.section import budget_section
 from strapcal.analysis.canonical_dof import with_coverage
 from strapcal.analysis.nuisance import stand_offsets
-from strapcal.analysis.plan_design import with_clock
+from strapcal.analysis.plan_design import time_base
 from strapcal.analysis.sections import canonical_section, noise_curve, noise_section, run_canonical
 from strapcal.analysis.uncertainty import annotate, combine
 from strapcal.errors import StrapcalError
@@ -81,8 +81,10 @@ def _calibrate(
     specs = list(specs) if specs is not None else specs_from_service(service)
     data = collect(service, raw, specs, quiet)
     declared = service  # the header records the stand as the service file declares it
-    if data.clock is not None:  # the logged turns' rates rest on the fitted sample clock
-        service = with_clock(service, data.clock.relative_sigma, data.clock.dof)
+    # the logged turns' rates rest on the time base, and on the fitted sample clock if any
+    if data.clock is not None or service.stand.time_base_accuracy > 0.0:
+        fitted = () if data.clock is None else (data.clock.relative_sigma, data.clock.dof)
+        service = time_base(service, *fitted)
     specs = with_tick_steps(specs, data)  # a tick-ratio channel's effective LSB
     check_plausible(
         service, data.means, data.mean_inputs, {q.position: q.source for q in data.quality}
@@ -208,4 +210,5 @@ def _clock_record(clock: SampleClock | None) -> R.SampleClock | None:
         clock.positions,
         tuple(clock.kept),
         clock.effective_positions,
+        clock.resolution if clock.resolution_warning() else None,
     )

@@ -24,6 +24,7 @@ from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import StandErrors
 from strapcal.model.stacked_inputs import stacked_input_vectors
 from strapcal.results import STAND_PARAMETERS
+from strapcal.results.coverage import effective_dof
 from strapcal.service import Position, ServiceFile
 from strapcal.service.features import Feature, evaluate
 
@@ -109,8 +110,22 @@ def rate_immune(service: ServiceFile) -> ServiceFile:
     angle: the fit and the canonical formulas then take the turning rate from the
     log, so the stand's rate and χ errors do not reach them. A rate error remains where
     the log's stamps were put on the device's sample clock: its period's relative σ
-    (`Stand.clock_rate`, `with_clock`), one common error of every logged turn."""
-    return with_clock(service, service.stand.clock_rate, service.stand.clock_dof)
+    (`Stand.clock_rate`, `with_clock`), one common error of every logged turn, and so
+    does the time base's stated accuracy (`time_base`)."""
+    st = service.stand
+    if st.clock_rate > 0.0:  # the analysis's view already
+        return with_clock(service, st.clock_rate, st.clock_dof)
+    return time_base(service)
+
+
+def time_base(service: ServiceFile, fitted: float = 0.0, dof: float = math.inf) -> ServiceFile:
+    """`with_clock` at the relative 1σ of every logged turn's rate: the stated accuracy
+    of the clock the times are counted in (`Stand.time_base_accuracy`, Type B) ⊕ the
+    fitted sample clock's δb/b (`fitted`, Type A with ν `dof`; 0 without a fitted
+    clock), with its ν by Welch–Satterthwaite (GUM G.2b, 5.1.2)."""
+    stated = service.stand.time_base_accuracy
+    nu = effective_dof([stated, fitted], [math.inf, dof])
+    return with_clock(service, math.hypot(stated, fitted), nu)
 
 
 def with_clock(service: ServiceFile, clock_rate: float, dof: float = math.inf) -> ServiceFile:

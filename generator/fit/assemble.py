@@ -224,6 +224,7 @@ def header(
             st.error_model,  # type: ignore[arg-type]
             service.plan.placement_error if service.plan.kind == "hand-held" else None,
             *_temperature_accuracy(st.temperature_accuracy),
+            st.time_base_accuracy or None,
         ),
         plan=tuple(
             R.PlanPosition(

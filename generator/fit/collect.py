@@ -264,7 +264,10 @@ def collect(
     statics = {p.name for p in service.plan.positions if p.kind == "static"}
     sources = {q.position: q.source for q in out.quality}
     if out.clock is not None:
-        raw.warnings += filter(None, [out.clock.steps_warning(sources), out.clock.few_warning()])
+        clock = out.clock
+        raw.warnings += filter(
+            None, [clock.resolution_warning(), clock.steps_warning(sources), clock.few_warning()]
+        )
     check_stuck(service, runs, sources, statics, out.means, out.mean_inputs)
     if with_temperature:
         check_temperature_span(service, out.mean_temperature, sources)

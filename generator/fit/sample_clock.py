@@ -18,10 +18,12 @@ every position equals b_nom·k (b_nom = 1/f_s, k below) to half the time field's
 quantum (1e-6·b_nom for a floating field), nothing changes (the shipped examples; a
 device that stamps with its own clock; data without a time field, whose time is k/f_s).
 Else, per position: k_0 = 0, k_i = k_{i−1} + rint(Δs_i/b_nom) (a dropped sample jumps
-by 2). A stamp step beyond the grid's, |Δs_i − b_nom·Δk_i − median| > q_t + 5σ_Δ (σ_Δ the
-steps' robust σ; rounding moves a step by less than q_t), is a late stamp (a step out and
-one back) or a step of the logging clock: the position is split there, each stretch
-keeps its own offset (so neither tilts the period), and the position is warned. A
+by 2). A stamp step beyond the grid's, |Δs_i − b_nom·Δk_i − median| > q_e + 5σ_Δ (σ_Δ the
+steps' robust σ; q_e the stamps' resolution, strapcal.fit.stamp_resolution: the field's
+quantum q_t, or the coarser tick a PC wrote into it, whose rounding moves a step by up
+to q_e), is a late stamp (a step out and one back) or a step of the logging clock: the
+position is split there (strapcal.fit.stamp_stretches), each stretch keeps its own
+offset (so neither tilts the period), and the position is warned. A
 position where two samples share a k or a step exceeds b_nom/4 (the sample number itself
 in doubt) keeps its stamps (the late-stamp repair and the turn-line screen decide, as
 before) and is warned. b̂ = Σ S_ks / Σ S_kk over every stretch's centred sums (the
@@ -43,12 +45,12 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.stamp_resolution import StampResolution
+from strapcal.fit.stamp_stretches import Deviations, Stretches, deviations, stretches
 from strapcal.readers import ServiceRawData
 from strapcal.readers.samples import SampleChunk
 from strapcal.service import ServiceFile
 
-SCREEN_SIGMAS = 5.0  # a stamp's step: off the grid's by > q_t + 5σ_Δ (module doc)
-OFF_GRID = 0.25  # of b_nom: a step this far off the grid puts the sample number in doubt
 # Steps warned: beyond the step check's 3 quanta (`angle_steps`), as before the clock,
 # below which late stamps were neither repaired nor warned
 WARN_QUANTA = 3.0
@@ -81,17 +83,6 @@ class _Steps:
         return k
 
 
-@dataclass(frozen=True)
-class _Line:
-    """One position's sums: n, k̄, s̄ over its stamps, S_kk, S_ks centred in each stretch."""
-
-    n: int
-    k_mean: float
-    s_mean: float
-    skk: float
-    sks: float
-
-
 @dataclass
 class SampleClock:
     """The run's sample clock (module doc): the fitted period b̂ (s), its nominal 1/f_s,
@@ -109,6 +100,9 @@ class SampleClock:
     steps: dict[str, tuple[int, float]] = field(default_factory=dict)
     # (Σu²)²/Σu⁴ of the positions' scores: how many positions δb/b effectively rests on
     effective_positions: float = math.inf
+    # the stamps' resolution q_e (s, strapcal.fit.stamp_resolution) and their field's q_t
+    resolution: float = 0.0
+    field_quantum: float = 0.0
 
     @property
     def dof(self) -> float:
@@ -132,6 +126,17 @@ class SampleClock:
             f"so the coverage factor k of what it dominates (a gyro's β) is large (below "
             f"{FEW_POSITIONS:g}; a finer time field, or jitter that dithers the rounding, "
             f"spreads it)"
+        )
+
+    def resolution_warning(self) -> str | None:
+        """The warning when the stamps' resolution is coarser than their field's."""
+        if self.resolution <= self.field_quantum * (1.0 + 1e-9):
+            return None
+        return (
+            f"the time stamps' resolution is {1e3 * self.resolution:.4g} ms, coarser than "
+            f"their field's {1e3 * self.field_quantum:.4g} ms (a PC clock's tick written into "
+            f"it): steps off the device's sample grid up to that size are its rounding and "
+            f"stay in the fit of the period, so they carry the device clock's drift"
         )
 
     def chunks(self, name: str, chunks: Iterable[SampleChunk]) -> Iterator[SampleChunk]:
@@ -178,51 +183,6 @@ class SampleClock:
         )
 
 
-def _line(k: np.ndarray, s: np.ndarray) -> _Line:
-    km, sm = float(k.mean()), float(s.mean())
-    dk = k - km
-    return _Line(len(k), km, sm, float(dk @ dk), float(dk @ (s - sm)))
-
-
-@dataclass(frozen=True)
-class _Fit:
-    """One position's stamps against the grid: n, k̄, s̄ of all its stamps (its offset
-    a_p = s̄ − b̂·k̄) and S_kk, S_ks within the stretches between its steps; its steps
-    off the grid and the largest (s), for the warning (None: none)."""
-
-    line: _Line
-    steps: tuple[int, float] | None = None
-
-
-def _position(k: np.ndarray, s: np.ndarray, q_t: float, nominal: float) -> _Fit | str:
-    """One position's stamps split at their steps, each stretch with its own offset
-    (module doc), or why the position keeps its stamps."""
-    if (np.diff(k) <= 0).any():
-        return "two samples fall on one sample number of the device's clock"
-    if len(k) < 3:
-        return _Fit(_line(k, s))
-    # A stamp's step beyond the grid's: its rounding moves it by less than q_t, jitter by
-    # a few σ; more is a late stamp (a step out and one back) or a step of the clock.
-    d = np.diff(s) - nominal * np.diff(k)
-    dev = d - np.median(d)
-    sigma = 1.4826 * float(np.median(np.abs(dev)))
-    if np.abs(dev).max() > OFF_GRID * nominal:  # the sample number itself is in doubt
-        j = int(np.argmax(np.abs(dev)))  # the step into sample j + 2 (1-based)
-        return (
-            f"sample {j + 2}'s stamp steps {1e3 * abs(dev[j]):.3g} ms off the device's "
-            f"grid (limit {1e3 * OFF_GRID * nominal:.3g} ms, a quarter period)"
-        )
-    cuts = np.flatnonzero(np.abs(dev) > q_t * (1.0 + 1e-6) + SCREEN_SIGMAS * sigma) + 1
-    whole = _line(k, s)
-    if not cuts.size:
-        return _Fit(whole)
-    skk = sks = 0.0
-    for a, b in zip(np.r_[0, cuts], np.r_[cuts, len(k)], strict=True):
-        part = _line(k[a:b], s[a:b])
-        skk, sks = skk + part.skk, sks + part.sks
-    return _Fit(replace(whole, skk=skk, sks=sks), (cuts.size, float(np.abs(dev[cuts - 1]).max())))
-
-
 def _stamps(chunks: Iterable[SampleChunk], nominal: float) -> tuple[np.ndarray, np.ndarray]:
     steps, ks, ss = _Steps(nominal), [], []
     for chunk in chunks:
@@ -249,8 +209,10 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
         return None
     nominal = 1.0 / service.interface.sample_rate
     grid = max(0.5 * q_t, FLOAT_GRID * nominal)
-    lines: dict[str, _Fit] = {}
+    lines: dict[str, Stretches] = {}
     kept: dict[str, str] = {}
+    stepped: dict[str, tuple[np.ndarray, np.ndarray, Deviations]] = {}
+    resolution = StampResolution(q_t)
     uniform = True
     for samples in raw.positions:
         try:
@@ -261,11 +223,19 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
         if not len(k):
             continue
         uniform &= bool(np.all(np.abs(s - nominal * k) <= grid))
-        got = _position(k, s, q_t, nominal)
-        if isinstance(got, str):
-            kept[samples.position] = got
+        dev = deviations(k, s, nominal)
+        if isinstance(dev, str):
+            kept[samples.position] = dev
+            continue
+        resolution.add(dev.dev, dev.screen(q_t))
+        if np.any(np.abs(dev.dev) > dev.screen(q_t)):  # cut or not as the resolution says
+            stepped[samples.position] = (k, s, dev)
         else:
-            lines[samples.position] = got
+            lines[samples.position] = stretches(k, s, dev, q_t)
+    q_e = resolution.value()
+    for name, (k, s, dev) in stepped.items():
+        lines[name] = stretches(k, s, dev, q_e)
+    lines = {p.position: lines[p.position] for p in raw.positions if p.position in lines}
     fitted = [v.line for v in lines.values() if v.line.skk > 0]
     skk = sum(v.skk for v in fitted)
     # One position gives b̂ no σ (its samples are not independent): it keeps its stamps.
@@ -278,5 +248,5 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
     u2 = float(u @ u)
     nu = u2**2 / float(np.sum(u**4)) if u2 > 0.0 else math.inf
     offsets = {name: v.line.s_mean - b * v.line.k_mean for name, v in lines.items()}
-    steps = {n: v.steps for n, v in lines.items() if v.steps and v.steps[1] > WARN_QUANTA * q_t}
-    return SampleClock(b, nominal, float(np.sqrt(var)) / b, p, kept, offsets, steps, nu)
+    steps = {n: v.steps for n, v in lines.items() if v.steps and v.steps[1] > WARN_QUANTA * q_e}
+    return SampleClock(b, nominal, float(np.sqrt(var)) / b, p, kept, offsets, steps, nu, q_e, q_t)

@@ -48,6 +48,10 @@ STAND_ESTIMATE_WORDS: dict[str, tuple[str, str]] = {
     "prior-sigma": ("σ before the fit", "σ до оценки"),
     "sigma-temperature": ("σ temperature reading", "σ измерения температуры"),
     "temperature-accuracy": ("temperature reading", "измерение температуры"),
+    "time-base-accuracy": (
+        "time base of the logged times (relative rate)",
+        "шкала времени регистрации (относительная скорость хода)",
+    ),
     "split-common": ("common to the run", "общая для прогона"),
     "split-per-position": ("per position", "для каждого положения"),
     "split-both": ("common and per position", "общая и для каждого положения"),

@@ -41,7 +41,8 @@ class StandInfo:
     `stand_error_model`: how the accuracies acted in every σ of the file.
     `placement_error` (rad, 1σ): a hand-held session's placement error of each face;
     None for a rate table. `temperature_accuracy` (K, 1σ) and its model: the
-    temperature-reading error every σ of the file holds (None: none given)."""
+    temperature-reading error every σ of the file holds (None: none given);
+    `time_base_accuracy` (relative 1σ) that of the clock the times are counted in."""
 
     name: str
     latitude: float
@@ -60,6 +61,9 @@ class StandInfo:
     # how it acted; None: the service file gives none (exact)
     temperature_accuracy: float | None = None
     temperature_accuracy_model: Literal["common", "per-position", "both"] | None = None
+    # relative 1σ of the clock the data's times are counted in (the service file's
+    # time-base-accuracy), one common error of every logged turn's rate; None: exact
+    time_base_accuracy: float | None = None
 
 
 @dataclass(frozen=True)

@@ -28,3 +28,5 @@ class SampleClock:
     # (Σu²)²/Σu⁴ of the positions' scores about b̂: how many positions relative_sigma
     # effectively rests on (∞: every score 0); below 10 the run is warned
     effective_positions: float = math.inf
+    # s: the stamps' resolution where coarser than their field's (a PC's tick), else None
+    stamp_resolution: float | None = None

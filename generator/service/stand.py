@@ -69,6 +69,9 @@ class Stand:
     estimate: tuple[str, ...] = ()
     # 1σ of the temperature the fit reads (strapcal.service.temperature_accuracy)
     temperature_accuracy: TemperatureAccuracy = field(default_factory=TemperatureAccuracy)
+    # Relative 1σ rate error of the clock the data's times are counted in (<time-base-
+    # accuracy>; 0: exact): where the table angle is logged, of every turn's rate
+    time_base_accuracy: float = 0.0
     # Not from the service file: the relative 1σ of every logged turn's rate where the
     # data's time stamps were put on the device's sample clock (strapcal.fit.sample_clock),
     # set by the pipeline (strapcal.analysis.plan_design.with_clock); 0 otherwise.

@@ -52,7 +52,30 @@ def stand_from_xml(elem: etree._Element, path: str) -> Stand:
         lever,
         *_kinematics(kin, path),
         accuracy=_accuracy(child(elem, "accuracy"), path),
+        time_base_accuracy=_time_base(child(elem, "time-base-accuracy"), path),
     )
+
+
+# Beyond this the rate is not "off by a small relative error" (the linearised σ): a
+# time base 5 % off is a wrong sample rate, to be stated as such.
+TIME_BASE_MAX = 0.05
+
+
+def _time_base(elem: etree._Element | None, path: str) -> float:
+    """The relative 1σ of <time-base-accuracy> (0 where absent); StrapcalError with the
+    line for a negative value or one of 5 % or more."""
+    if elem is None:
+        return 0.0
+    value = quantity(elem, "ratio", path)
+    if not 0.0 <= value < TIME_BASE_MAX:
+        raise StrapcalError(
+            path,
+            where(elem),
+            f"time-base-accuracy is {value:g}: a relative 1σ at least 0 and below "
+            f"{TIME_BASE_MAX:g} (a clock further off is a wrong sample rate: state the rate "
+            "it runs at)",
+        )
+    return value
 
 
 def _kinematics(

@@ -97,6 +97,8 @@ def simulate_readings(
     stamp = t  # the log's time: the exact grid, or a PC's stamps of the true instants
     if truth.stamps is not None:
         t, stamp = truth.stamps.draw(t, stamp_rng(seed, position.index))
+    # The log's clock runs 1 + e times true time: the samples' true instants (e ≠ 0 only)
+    t = t / (1.0 + truth.time_base_error) if truth.time_base_error else t
     # The device sits at its true temperature; what is read (the log, else the set
     # point) is off it by the truth's reading error (strapcal.simulate.temperature_error).
     temperature = np.full(n, true_temperature(service, truth, position))

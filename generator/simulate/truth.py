@@ -15,6 +15,7 @@ from lxml import etree
 from strapcal.errors import StrapcalError
 from strapcal.model.kinematics import StandErrors
 from strapcal.service import Channel, Position, ServiceFile, xmlsafe
+from strapcal.service.stand_xml import TIME_BASE_MAX
 from strapcal.simulate.forward import TrueChannel
 from strapcal.simulate.pc_stamps import PcStamps
 from strapcal.simulate.thermal_xml import load_thermal
@@ -75,6 +76,9 @@ class Truth:
     # How the log's time stamps are written: None on the exact sample grid (as the
     # shipped examples), else a PC's jittered, rounded stamps (strapcal.simulate.pc_stamps).
     stamps: PcStamps | None = None
+    # The relative rate error of the clock the log's times are counted in: logged time
+    # = (1 + time_base_error)·true time (<time-base-error>; strapcal.simulate.files)
+    time_base_error: float = 0.0
 
     def temperature_at(self, position: Position) -> float:
         """The device temperature (K) at `position`: the truth's own for it, else the
@@ -241,4 +245,17 @@ def load_truth(path: str, service: ServiceFile) -> Truth:
         clock=clock,
         temperature=temperature,
         position_temperature=_position_temperatures(root, service, path),
+        time_base_error=_time_base_error(root, path),
     )
+
+
+def _time_base_error(root: etree._Element, path: str) -> float:
+    """<time-base-error> (relative; 0 where absent), refused from 5 % on as the service
+    file's time-base-accuracy is (strapcal.service.stand_xml.TIME_BASE_MAX)."""
+    value = _q(root, "time-base-error", "ratio", path, 0.0)
+    if not abs(value) < TIME_BASE_MAX:
+        elem = xmlsafe.child(root, "time-base-error")
+        raise StrapcalError(
+            path, xmlsafe.where(elem), f"time-base-error {value:g}: its size must be below 5 %"
+        )
+    return value

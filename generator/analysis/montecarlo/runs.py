@@ -132,12 +132,23 @@ def one_run(ctx: Context, seeds: tuple[int, np.random.SeedSequence]) -> RunEstim
     """Simulate one run and calibrate it as `strapcal calibrate` does (both methods):
     the estimates and the σ its results file would print."""
     sim_seed, stand_seq = seeds
-    common, own = draw_stand_errors(ctx.service, stand_seq)
-    truth = dataclasses.replace(ctx.truth, stand=common, position_stand=own)
-    # the temperature-reading error under the service file's accuracy (none drawn at 0)
-    temps = draw_temperature_errors(ctx.service, temperature_seed(stand_seq))
-    raw = simulated_raw(ctx.service, with_temperature_errors(truth, temps), sim_seed)
+    raw = simulated_raw(ctx.service, drawn_truth(ctx.service, ctx.truth, stand_seq), sim_seed)
     return calibrated(ctx, raw)
+
+
+def drawn_truth(service: ServiceFile, truth: Truth, seq: np.random.SeedSequence) -> Truth:
+    """`truth` with one run's draw of every error the service file states an accuracy
+    for: the stand errors (`draw_stand_errors`), the temperature-reading error and the
+    time base's (each from a stream of its own beside `seq`, none drawn at 0)."""
+    common, own = draw_stand_errors(service, seq)
+    truth = dataclasses.replace(truth, stand=common, position_stand=own)
+    truth = with_temperature_errors(truth, draw_temperature_errors(service, temperature_seed(seq)))
+    acc = service.stand.time_base_accuracy
+    if acc > 0.0:  # one clock for the run (GUM: a common Type B error)
+        tb_seq = np.random.SeedSequence(seq.entropy, spawn_key=(*seq.spawn_key, 9_002))
+        z = float(np.random.default_rng(tb_seq).standard_normal())
+        truth = dataclasses.replace(truth, time_base_error=acc * z)
+    return truth
 
 
 def calibrated(ctx: Context, raw: ServiceRawData) -> RunEstimates:

@@ -112,6 +112,10 @@ def accuracy_table(r: Results, f: Formatter, w: Words) -> Table:
         label = f"{w('temperature-accuracy')} ({split})"
         value = f.num(t_acc, "header.stand.temperature_accuracy", "K")
         rows.append([TypstSafe(label), value, unit_text("K", w)])
+    t_base = r.header.stand.time_base_accuracy
+    if t_base is not None:  # the clock the turns' rates are counted in
+        value = f.num(t_base, "header.stand.time_base_accuracy", "1")
+        rows.append([w("time-base-accuracy"), value, unit_text("1", w)])
     return table([w("parameter"), w("accuracy"), w("unit")], rows, ["left", "right", "left"])
 
 
