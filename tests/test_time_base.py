@@ -26,6 +26,7 @@ from strapcal.analysis.plan_design import time_base
 from strapcal.errors import StrapcalError
 from strapcal.render import i18n
 from strapcal.render.protocol.format import Formatter, resolve
+from strapcal.render.protocol.sample_clock import sample_clock_note
 from strapcal.render.protocol.tables import accuracy_table
 from strapcal.render.typst.escape import markup
 from strapcal.results import Results
@@ -150,6 +151,17 @@ def test_with_a_fitted_sample_clock_the_two_add_and_keep_the_clocks_dof(tmp_path
     assert view.clock_dof == effective_dof([stated, clock.relative_sigma], [math.inf, nu_c])
     rows = {r.parameter: r.current for r in res.budget.stand_requirements}
     assert rows["rate"] == pytest.approx(delta, rel=1e-12)
+    for lang in ("en", "ru"):  # the clock's note says the two are one rate error
+        note = sample_clock_note(res, Formatter(), lambda k, lang=lang: markup(i18n.word(k, lang)))
+        assert note is not None and markup(i18n.word("sample-clock-time-base", lang)) in note
+    plain = dataclasses.replace(
+        res,
+        header=dataclasses.replace(
+            res.header, stand=dataclasses.replace(res.header.stand, time_base_accuracy=None)
+        ),
+    )
+    note = sample_clock_note(plain, Formatter(), lambda k: markup(i18n.word(k, "en")))
+    assert note is not None and markup(i18n.word("sample-clock-time-base", "en")) not in note
 
 
 def test_the_monte_carlo_draws_it_on_its_own_stream(tmp_path: Path) -> None:

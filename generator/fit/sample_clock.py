@@ -132,9 +132,11 @@ class SampleClock:
         """The warning when the stamps' resolution is coarser than their field's."""
         if self.resolution <= self.field_quantum * (1.0 + 1e-9):
             return None
+        q = self.field_quantum
+        own = f"{1e3 * q:.4g} ms" if q > 0.0 else "resolution (a floating field)"
         return (
             f"the time stamps' resolution is {1e3 * self.resolution:.4g} ms, coarser than "
-            f"their field's {1e3 * self.field_quantum:.4g} ms (a PC clock's tick written into "
+            f"their field's {own} (a PC clock's tick written into "
             f"it): steps off the device's sample grid up to that size are its rounding and "
             f"stay in the fit of the period, so they carry the device clock's drift"
         )

@@ -32,6 +32,10 @@ STAND_ESTIMATE_WORDS: dict[str, tuple[str, str]] = {
         "вращений; точность скорости стенда не действует, так как угол стола "
         "регистрируется.",
     ),
+    "sample-clock-time-base": (
+        "With the time base's accuracy above, in quadrature: the two are one rate error.",
+        "Вместе с точностью шкалы времени выше, в квадратуре: обе — одна погрешность скорости.",
+    ),
     "sample-clock-kept": (
         "Positions that kept their own time stamps (warned)",
         "Положения, сохранившие собственные метки времени (с предупреждением)",

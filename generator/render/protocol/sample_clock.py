@@ -17,7 +17,8 @@ PERIOD_DIGITS = 10  # the period differs from its nominal in the 5th–7th digit
 
 def sample_clock_note(r: Results, f: Formatter, w: Words) -> TypstSafe | None:
     """The fitted period against its nominal, over how many positions, its relative σ
-    (the turn rate's part of every σ), and the positions that kept their stamps."""
+    (the turn rate's part of every σ, with the time base's stated accuracy where there
+    is one), and the positions that kept their stamps."""
     c = r.sample_clock
     if c is None:
         return None
@@ -32,6 +33,8 @@ def sample_clock_note(r: Results, f: Formatter, w: Words) -> TypstSafe | None:
         f"{f.num(c.relative_sigma, 'sample_clock.relative_sigma', 'relative:ppm')} "
         f"{unit_text('relative:ppm', w)}. {w('sample-clock-note')}"
     )
+    if r.header.stand.time_base_accuracy is not None:  # stated: it joins δb/b
+        text += f" {w('sample-clock-time-base')}"
     if c.kept_stamps:
         kept = ", ".join(
             f.text(n, f"sample_clock.kept_stamps[{k}]") for k, n in enumerate(c.kept_stamps)
