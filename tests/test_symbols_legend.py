@@ -85,7 +85,7 @@ def test_budget_cli_prints_symbols_and_display_units(monkeypatch) -> None:
     reqs = [StandRequirement(n, 2e-5, 1e-5, "G1", "beta") for n in STAND_PARAMETERS]
     tols = [SR.ToleranceBudget("G1", "beta", "1", 0.01, 1e-6, 2e-6, 3e-6, 0.001)]
     monkeypatch.setattr(SR, "nominal_analyses", lambda service: [])
-    monkeypatch.setattr(SR, "stand_requirements", lambda service, a: reqs)
+    monkeypatch.setattr(SR, "stand_requirements", lambda service, a, declared=None: reqs)
     monkeypatch.setattr(SR, "tolerance_budget", lambda service, a: tols)
     # the CLI's budget goes through the joint-fit view, which imports it by name
     monkeypatch.setattr(NP, "tolerance_budget", lambda service, a: tols)

@@ -192,3 +192,20 @@ def test_a_truth_file_sets_it_and_refuses_an_absurd_one(tmp_path: Path) -> None:
         else:
             with pytest.raises(StrapcalError, match="below 5 %"):
                 load_truth(str(path), sf)
+
+
+def test_before_any_data_the_budget_sees_it(tmp_path: Path) -> None:
+    """`strapcal budget` / `docs SERVICE`: the stated time base acts on the logged turns
+    there too (the rate's admissible error is finite, limited by a gyro β), and the
+    current column is the stand as declared with the rate at the time base."""
+    from strapcal.analysis.stand_requirements import service_requirements
+
+    stated = load_service_file(_service(tmp_path))
+    rows = {r.parameter: r for r in service_requirements(stated)}
+    assert rows["rate"].current == stated.stand.time_base_accuracy
+    assert math.isfinite(rows["rate"].admissible) and rows["rate"].limiting_parameter == "beta"
+    assert rows["chi"].current == stated.stand.accuracy.chi
+    plain = {
+        r.parameter: r for r in service_requirements(load_service_file(str(BIB / "service.xml")))
+    }
+    assert math.isinf(plain["rate"].admissible)  # exact time base: the logged rate is immune

@@ -31,7 +31,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from strapcal.analysis.plan_design import PlanDesign, estimated, estimated_inverse, plan_design
+from strapcal.analysis.plan_design import (
+    PlanDesign,
+    estimated,
+    estimated_inverse,
+    plan_design,
+    time_base,
+)
 from strapcal.analysis.regression_errors import ChannelErrors, accuracy_vector, channel_errors
 from strapcal.errors import StrapcalError
 from strapcal.fit.bias_process import position_weights
@@ -284,3 +290,11 @@ def _plan_mean_temperature(service: ServiceFile) -> float:
     position sets one (`plan_design` has refused the plan otherwise)."""
     temps = [float(p.temperature) for p in service.plan.positions if p.temperature is not None]
     return sum(temps) / len(temps)
+
+
+def service_requirements(service: ServiceFile) -> list[StandRequirement]:
+    """`stand_requirements` before any data exist (`strapcal budget`, `docs SERVICE`): on
+    the nominal analyses of the stand as a run sees it (`plan_design.time_base`: a
+    stated time-base accuracy acts on logged turns), the current column as declared."""
+    view = time_base(service)
+    return stand_requirements(view, nominal_analyses(view), service.stand.accuracy)

@@ -33,11 +33,13 @@ _STAND_UNITS = dict(zip(STAND_PARAMETERS, STAND_DISPLAY_UNITS))
 def budget_tables(service: ServiceFile) -> tuple[list[list[str]], list[list[str]]]:
     """(stand requirements, tolerance budget) as text cells; see `budget_text`."""
     from strapcal.analysis.nuisance_plan import posterior_tolerance_budget
+    from strapcal.analysis.plan_design import time_base
     from strapcal.analysis.stand_requirements import nominal_analyses, stand_requirements
 
-    analyses = nominal_analyses(service)
+    view = time_base(service)  # the stand as a run sees it: a stated time base acts
+    analyses = nominal_analyses(view)
     req = []
-    for r in stand_requirements(service, analyses):
+    for r in stand_requirements(view, analyses, service.stand.accuracy):
         unit, k = _display(_STAND_UNITS[r.parameter])
         margin = r.admissible / r.current if r.current > 0 else math.inf
         req.append(
@@ -53,7 +55,7 @@ def budget_tables(service: ServiceFile) -> tuple[list[list[str]], list[list[str]
         )
     tol = []
     # With <accuracy estimate>: the σ that holds after the joint fit (nuisance_plan).
-    for t in posterior_tolerance_budget(service, analyses)[0]:
+    for t in posterior_tolerance_budget(view, analyses)[0]:
         unit, k = _display(t.unit)
         tol.append(
             [

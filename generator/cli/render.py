@@ -118,9 +118,9 @@ def verify_command(args: argparse.Namespace) -> int:
 
 def _service_requirements(service: Any) -> list[Any]:
     """The stand requirements `strapcal budget` prints, for `docs SERVICE` (no data)."""
-    from strapcal.analysis.stand_requirements import nominal_analyses, stand_requirements
+    from strapcal.analysis.stand_requirements import service_requirements
 
-    return list(stand_requirements(service, nominal_analyses(service)))
+    return service_requirements(service)
 
 
 def docs_command(args: argparse.Namespace) -> int:
