@@ -70,7 +70,7 @@ def test_cli_docs_of_a_service_file_runs_the_budget(monkeypatch, tmp_path) -> No
     called = []
     reqs = [StandRequirement(n, 3e-5, 1e-5, "G2", "beta") for n in STAND_PARAMETERS]
     monkeypatch.setattr(SR, "nominal_analyses", lambda service: called.append(service) or [])
-    monkeypatch.setattr(SR, "stand_requirements", lambda service, a: reqs)
+    monkeypatch.setattr(SR, "stand_requirements", lambda service, a, declared=None: reqs)
     service = str(EXAMPLES / "bdus-v" / "service.xml")
     assert main(["docs", service, "--out", str(tmp_path / "d"), "--lang", "ru"]) == 0
     assert called and (tmp_path / "d" / "stand.typ").exists()
