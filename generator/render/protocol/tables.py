@@ -114,8 +114,8 @@ def accuracy_table(r: Results, f: Formatter, w: Words) -> Table:
         rows.append([TypstSafe(label), value, unit_text("K", w)])
     t_base = r.header.stand.time_base_accuracy
     if t_base is not None:  # the clock the turns' rates are counted in
-        value = f.num(t_base, "header.stand.time_base_accuracy", "1")
-        rows.append([w("time-base-accuracy"), value, unit_text("1", w)])
+        value = f.num(t_base, "header.stand.time_base_accuracy", "relative:ppm")
+        rows.append([w("time-base-accuracy"), value, unit_text("relative:ppm", w)])
     return table([w("parameter"), w("accuracy"), w("unit")], rows, ["left", "right", "left"])
 
 
