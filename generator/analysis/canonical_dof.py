@@ -161,9 +161,10 @@ def with_coverage(
 
 
 def _clock_dof(service: ServiceFile) -> float | None:
-    """ν of the sample clock's rate error where the turns rest on it, else None."""
+    """ν of the sample clock's rate error where the turns rest on it, else None (also
+    where it is Type B: a stated time base alone is part of the rest)."""
     st = service.stand
-    return st.clock_dof if st.clock_rate > 0.0 else None
+    return st.clock_dof if st.clock_rate > 0.0 and math.isfinite(st.clock_dof) else None
 
 
 def _clock_share(p: R.CanonicalParameter, clock: float | None) -> tuple[float, float]:

@@ -179,9 +179,9 @@ def stand_requirements(
     toleranced parameter depends on it, or only beyond the parameter's whole range),
     the current accuracy, and the limiting channel and parameter. Empty when the
     device has no tolerances. `declared`: the service file's accuracies where
-    `service` is the analysis's view of a run on the sample clock (plan_design.
-    with_clock): the current column then shows the stand as declared, and the
-    turn rate at the clock's δb/b, the rate error that acts."""
+    `service` is the analysis's view of the stand (plan_design.time_base): the
+    current column then shows the stand as declared, and the turn rate at the rate
+    error that acts on logged turns (the fitted clock's δb/b ⊕ the stated time base)."""
     tols = _toleranced(service, analyses)
     if not tols:
         return []
