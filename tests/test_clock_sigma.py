@@ -170,3 +170,30 @@ def test_the_stand_requirements_show_the_stand_as_declared_and_the_clocks_rate(r
     for name, row in rows.items():
         want = res.sample_clock.relative_sigma if name == "rate" else getattr(declared, name)
         assert row.current == want, name
+
+
+def test_the_joint_stand_fit_keeps_the_clock_part_and_its_dof(tmp_path) -> None:
+    """With the stand's offsets estimated jointly (<accuracy estimate>), the clock's part
+    is the rate column's map into K̂ (nuisance_gls.JointFit.stand_maps): β's part is
+    still |β|·δb/b (a common rate error is a scale error whatever the offsets do), and
+    its ν sets k as in the ordinary fit; before, it was Type B and k stayed 2."""
+    from strapcal.results.coverage import coverage_factor
+
+    case = EXAMPLES.parent / "benchmarks" / "devices" / "bib-t10ms"
+    text = (case / "service.xml").read_text("utf-8")
+    assert text.count("<accuracy>") == 1
+    path = tmp_path / "service.xml"
+    path.write_text(text.replace("<accuracy>", '<accuracy estimate="psi-m psi-o">'), "utf-8")
+    sf = load_service_file(str(path))
+    truth = load_truth(str(case / "truth.xml"), sf)
+    raw = simulated_raw(sf, dataclasses.replace(truth, stamps=PcStamps(1e-2, 0.0, 50e-6)), 3)
+    res = calibrate(sf, raw, quiet=True)
+    assert res.stand_estimate is not None and res.stand_estimate.offsets
+    clock = res.sample_clock
+    nu_c = max(clock.effective_positions - 1.0, 1.0)
+    for g in ("G1", "G2", "G3"):
+        p = _beta(res, g)
+        u = abs(p.value) * clock.relative_sigma
+        assert 0.95 < u / p.sigma < 1.05, g  # the clock dominates at 10 ms
+        assert p.coverage_factor == coverage_factor(nu_c * (p.sigma / u) ** 4), g
+        assert p.coverage_factor > 3.0, g

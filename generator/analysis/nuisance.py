@@ -233,7 +233,7 @@ def estimate_stand(
             f,
             coefficients=f.coefficients - joint.corrections[n],
             covariance=_with_temperature(joint.covariances[n], f),
-            clock_part=None,  # the joint fit does not keep the clock's part apart: Type B
+            clock_part=_clock_part(service, joint.stand_maps[n]),
             # the budget's parts (strapcal.analysis.budget.parts) are the joint fit's
             noise_covariance=joint.noise_parts[n],
             correlated_covariance=joint.bias_parts[n],
@@ -262,6 +262,17 @@ def estimate_stand(
     return out, R.StandEstimate(
         offsets, tuple(left), tuple(tuple(float(x) for x in row) for row in corr), float(cond)
     )
+
+
+def _clock_part(service: ServiceFile, stand_maps: np.ndarray) -> tuple[np.ndarray, float] | None:
+    """The sample clock's part of a channel's joint covariance and its ν, from the map of
+    the rate's common column into K̂ (`JointFit.stand_maps`; 0 where the rate is
+    estimated: its prior is then not in the covariance); None without a Type A clock."""
+    st = service.stand
+    if st.clock_rate <= 0.0 or math.isinf(st.clock_dof):
+        return None
+    m = stand_maps[:, STAND_PARAMETERS.index("rate")]
+    return np.outer(m, m), st.clock_dof
 
 
 def _with_temperature(covariance: np.ndarray, fit: ChannelFit) -> np.ndarray:

@@ -139,7 +139,9 @@ class JointFit:
     Cov w_K,i + Σ_j B_ij·Cov w_j·B_ijᵀ), `bias_parts` (the channels' position-constant
     biases) and `stand_parts` (the stand's common and per-position errors that hold
     after the estimation: the estimated offsets' prior is not in it); `bias_maps`
-    (F_i, C·P) each bias column's map into K̂_i × its σ (bias_parts = M·Mᵀ)."""
+    (F_i, C·P) each bias column's map into K̂_i × its σ (bias_parts = M·Mᵀ), and
+    `stand_maps` (F_i, nz_stand) each stand column's (stand_parts = M·Mᵀ; the common
+    offsets first, in STAND_PARAMETERS order, 0 for the estimated ones)."""
 
     offsets: np.ndarray
     offsets_cov: np.ndarray
@@ -150,6 +152,7 @@ class JointFit:
     bias_parts: list[np.ndarray]
     stand_parts: list[np.ndarray]
     bias_maps: list[np.ndarray]
+    stand_maps: list[np.ndarray]
 
 
 def joint_fit(
@@ -180,7 +183,7 @@ def joint_fit(
     law = sd.copy()  # the σ the errors have (the covariances'); sd weighs the GLS
     if bias_sd is not None:
         law[shared:] = bias_sd
-    corrections, covariances, parts, maps = [], [], [], []
+    corrections, covariances, parts, maps, stand_maps = [], [], [], [], []
     for i, Kz in enumerate(src.Kz):
         # Kz·ẑ = Kz·diag(sd²)·Rzᵀ·Σ⁺·(I − Q_E·Hc)·r̄, F rows first (F ≪ C·P).
         T = ((Kz * sd**2) @ src.Rz.T) @ Sinv
@@ -196,6 +199,7 @@ def joint_fit(
         covariances.append(sym[0] + sym[1] + sym[2])
         parts.append(sym)
         maps.append(M[:, shared:])
+        stand_maps.append(M[:, :shared])
     Mc = (Hc @ src.Rz) * law
     cc = Mc @ Mc.T
     for j, W in enumerate(src.white):
@@ -212,6 +216,7 @@ def joint_fit(
         [p[1] for p in parts],
         [p[2] for p in parts],
         maps,
+        stand_maps,
     )
 
 
