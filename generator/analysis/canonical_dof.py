@@ -37,6 +37,7 @@ from strapcal.analysis.canonical.errors import CanonicalErrors
 from strapcal.analysis.canonical.method import CanonicalResult
 from strapcal.analysis.canonical.positions import CanonicalSubset, find_canonical
 from strapcal.analysis.canonical_group_offsets import GroupOffsets, group_offsets, offset_budget
+from strapcal.analysis.plan_design import clock_dof
 from strapcal.fit.channels import ChannelFit
 from strapcal.fit.collect import Collected
 from strapcal.fit.offset_variance import offset_variance, position_dof
@@ -119,7 +120,7 @@ def with_coverage(
     )
     offsets = _offset_errors(service, data, result, fits, subset)
     grouped = group_offsets(service, data, result, fits, subset, t_ref)
-    clock = _clock_dof(service)
+    clock = clock_dof(service)
     if not offsets and not grouped and clock is None:
         return section
     corrections = _correction_offsets(service, data, result, fits, subset, t_ref)
@@ -158,13 +159,6 @@ def with_coverage(
             params.append(_stated(p, nu))
         channels.append(dataclasses.replace(ch, parameters=tuple(params)))
     return dataclasses.replace(section, channels=tuple(channels))
-
-
-def _clock_dof(service: ServiceFile) -> float | None:
-    """ν of the sample clock's rate error where the turns rest on it, else None (also
-    where it is Type B: a stated time base alone is part of the rest)."""
-    st = service.stand
-    return st.clock_dof if st.clock_rate > 0.0 and math.isfinite(st.clock_dof) else None
 
 
 def _clock_share(p: R.CanonicalParameter, clock: float | None) -> tuple[float, float]:

@@ -49,7 +49,7 @@ from strapcal.analysis.nuisance_length import (
     offset_shares,
 )
 from strapcal.analysis.nuisance_maps import channel_maps
-from strapcal.analysis.plan_design import PlanDesign, plan_design
+from strapcal.analysis.plan_design import PlanDesign, clock_dof, plan_design
 from strapcal.analysis.regression_errors import accuracy_vector
 from strapcal.fit.bias_process import position_weights
 from strapcal.fit.channels import ChannelFit, uses_temperature
@@ -268,11 +268,11 @@ def _clock_part(service: ServiceFile, stand_maps: np.ndarray) -> tuple[np.ndarra
     """The sample clock's part of a channel's joint covariance and its ν, from the map of
     the rate's common column into K̂ (`JointFit.stand_maps`; 0 where the rate is
     estimated: its prior is then not in the covariance); None without a Type A clock."""
-    st = service.stand
-    if st.clock_rate <= 0.0 or math.isinf(st.clock_dof):
+    nu = clock_dof(service)
+    if nu is None:
         return None
     m = stand_maps[:, STAND_PARAMETERS.index("rate")]
-    return np.outer(m, m), st.clock_dof
+    return np.outer(m, m), nu
 
 
 def _with_temperature(covariance: np.ndarray, fit: ChannelFit) -> np.ndarray:

@@ -210,5 +210,5 @@ def _clock_record(clock: SampleClock | None) -> R.SampleClock | None:
         clock.positions,
         tuple(clock.kept),
         clock.effective_positions,
-        clock.resolution if clock.resolution_warning() else None,
+        clock.resolution if clock.coarse else None,
     )

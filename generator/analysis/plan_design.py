@@ -128,6 +128,13 @@ def time_base(service: ServiceFile, fitted: float = 0.0, dof: float = math.inf) 
     return with_clock(service, math.hypot(stated, fitted), nu)
 
 
+def clock_dof(service: ServiceFile) -> float | None:
+    """ν of the logged turns' rate error where it is a Type A estimate (a fitted sample
+    clock, `with_clock`), else None: no such error, or a stated (Type B) one alone."""
+    st = service.stand
+    return st.clock_dof if st.clock_rate > 0.0 and math.isfinite(st.clock_dof) else None
+
+
 def with_clock(service: ServiceFile, clock_rate: float, dof: float = math.inf) -> ServiceFile:
     """`rate_immune`'s service with `clock_rate` (relative 1σ; 0: none) the rate accuracy
     of every logged turn (strapcal.fit.sample_clock), `dof` that σ's degrees of freedom

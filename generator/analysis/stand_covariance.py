@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from strapcal.analysis.design_products import shared_position_sums, stand_response
-from strapcal.analysis.plan_design import PlanDesign, PositionSums
+from strapcal.analysis.plan_design import PlanDesign, PositionSums, clock_dof
 from strapcal.results import STAND_PARAMETERS
 from strapcal.service import ServiceFile
 from strapcal.service.features import Feature
@@ -93,12 +93,12 @@ def stand_covariance(
             continue
         b = stand_response(design, feats, K, s)  # (m,)
         fc, fi = stand_split(service.stand, name)
-        if name == "rate" and service.stand.clock_rate > 0.0:  # common (stand_split)
-            clock = np.zeros((F, F))
-            _one_source(ps, b, delta**2, 0.0, (clock, indep, resid, patterns, own))
+        into = common
+        if name == "rate" and clock_dof(service) is not None:  # kept apart too, for its ν
+            clock = into = np.zeros((F, F))
+        _one_source(ps, b, fc * delta**2, fi * delta**2, (into, indep, resid, patterns, own))
+        if into is clock:
             common += clock
-            continue
-        _one_source(ps, b, fc * delta**2, fi * delta**2, (common, indep, resid, patterns, own))
     temperature = None
     t_acc = service.stand.temperature_accuracy
     if t_acc.sigma > 0.0 and design.dT is not None:

@@ -128,9 +128,14 @@ class SampleClock:
             f"spreads it)"
         )
 
+    @property
+    def coarse(self) -> bool:
+        """Whether the stamps' resolution is coarser than their field's quantum."""
+        return self.resolution > self.field_quantum * (1.0 + 1e-9)
+
     def resolution_warning(self) -> str | None:
         """The warning when the stamps' resolution is coarser than their field's."""
-        if self.resolution <= self.field_quantum * (1.0 + 1e-9):
+        if not self.coarse:
             return None
         q = self.field_quantum
         own = f"{1e3 * q:.4g} ms" if q > 0.0 else "resolution (a floating field)"
@@ -229,8 +234,7 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
         if isinstance(dev, str):
             kept[samples.position] = dev
             continue
-        resolution.add(dev.dev, dev.screen(q_t))
-        if np.any(np.abs(dev.dev) > dev.screen(q_t)):  # cut or not as the resolution says
+        if resolution.add(dev.dev, dev.screen(q_t)):  # cut or not as the resolution says
             stepped[samples.position] = (k, s, dev)
         else:
             lines[samples.position] = stretches(k, s, dev, q_t)

@@ -54,18 +54,20 @@ class StampResolution:
     steps: int = 0
     sizes: list[float] = field(default_factory=list)  # |steps| beyond the screen, s
 
-    def add(self, dev: np.ndarray, screen: float) -> None:
+    def add(self, dev: np.ndarray, screen: float) -> bool:
         """One position's steps off the grid `dev` (s) and the screen (s) at the
-        field's quantum that a late stamp or a clock step exceeds."""
+        field's quantum that a late stamp or a clock step exceeds; whether any does."""
         size = np.abs(dev)
+        beyond = size[size > screen]
         self.steps += len(dev)
-        self.sizes.extend(float(x) for x in size[size > screen])
+        self.sizes.extend(float(x) for x in beyond)
         if self.q_t > 0.0:
             quanta = np.rint(size / self.q_t)
             quanta = quanta[(quanta > 0) & (quanta < 2.0**52)].astype(np.int64)
             if quanta.size:
                 self.positions += 1
                 self.divisor = math.gcd(self.divisor, int(np.gcd.reduce(quanta)))
+        return bool(beyond.size)
 
     def value(self) -> float:
         """q_e (s): the resolution the stamps have (module doc), ≥ q_t."""
