@@ -149,6 +149,14 @@ def test_accepted_defects_are_deviations(rendered, lang, tmp_path) -> None:
         assert text.count(w) == 2, (w, text.count(w))
     after = text[text.index(deviations) :]
     assert after.index(WARNINGS[0]) < after.index(row)  # the certificate row comes first
+    # The warnings are the run's English text: a Russian document says so, in both places.
+    verbatim = [
+        MARK_WORDS[k][LANGS.index(lang)] for k in ("defects-verbatim", "defects-verbatim-short")
+    ]
+    if lang == "ru":
+        assert all(v and v in text for v in verbatim)
+    else:
+        assert verbatim == ["", ""]
 
 
 @pytest.mark.parametrize("lang", LANGS)
@@ -156,7 +164,7 @@ def test_normal_results_have_no_marks(rendered, lang, tmp_path) -> None:
     text = " ".join(pages(rendered["normal"][lang].pdf, tmp_path))
     i = LANGS.index(lang)
     for key in MARK_WORDS:
-        assert MARK_WORDS[key][i] not in text
+        assert not MARK_WORDS[key][i] or MARK_WORDS[key][i] not in text
     assert "EDITED" not in text
     names = [i18n.word("decision-rule", lang), i18n.word("dcc-scope", lang)]
     assert [n for n, _ in _statements(rendered["normal"][lang].dcc, lang)] == names

@@ -27,6 +27,16 @@ MARK_WORDS: dict[str, tuple[str, str]] = {
         "Accepted defects of the data (warned by the calibration run)",
         "Принятые дефекты данных (предупреждения при калибровке)",
     ),
+    # The run writes its warnings in English only (the results file records that text,
+    # traced); a Russian document says so instead of passing them off as translated.
+    "defects-verbatim": (
+        "",
+        "Тексты предупреждений приведены дословно, как их записал расчёт (на английском языке).",
+    ),
+    "defects-verbatim-short": (
+        "",
+        "предупреждения расчёта приведены дословно, на английском языке",
+    ),
 }
 
 

@@ -156,6 +156,8 @@ def certificate_section(
     h = r.header
     deviations = [f.text(d, f"{_C}.deviations[{k}]") for k, d in enumerate(c.deviations)]
     deviations += [f.text(d, f"warnings[{k}]") for k, d in enumerate(r.warnings or ())]
+    if r.warnings and w("defects-verbatim-short"):
+        deviations.append(w("defects-verbatim-short"))
     if has_exclusions:
         deviations.append(w("exclusions-deviation"))
     unit = (
