@@ -184,3 +184,5 @@ def test_dcc_states_the_marks_and_stays_valid(rendered, lang) -> None:
     assert (status, MARK_WORDS["mark-edited"][i]) in st
     devs = [d for n, d in st if n == i18n.word("deviations", lang)]
     assert [d.split(": ", 1)[1] for d in devs] == list(WARNINGS)
+    verbatim = MARK_WORDS["defects-verbatim-short"][i]  # a Russian statement says it is English
+    assert all((f"({verbatim}): " in d) == bool(verbatim) for d in devs)

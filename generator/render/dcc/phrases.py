@@ -19,8 +19,14 @@ def lower(text: str) -> str:
 
 
 def deviation(defect: str) -> Phrase:
-    """An accepted defect of the data: the protocol's heading, the defect as recorded."""
-    return lambda x: f"{word('accepted-defects', x)}: {defect}"
+    """An accepted defect of the data: the protocol's heading, the defect as recorded (the
+    run's English text, which a Russian statement says)."""
+
+    def say(x: str) -> str:
+        verbatim = word("defects-verbatim-short", x)
+        return f"{word('accepted-defects', x)}{f' ({verbatim})' if verbatim else ''}: {defect}"
+
+    return say
 
 
 def channel(name: str, kind: str) -> Phrase:
