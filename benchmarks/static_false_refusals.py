@@ -40,6 +40,12 @@ Earth-rate pattern (branch h64 commit 57fa60b, backed out): bi10 (400) 0 (4), 0 
 but skew5 tau1000 1. Its price: bdus-d at 10× face swap 15 → 0, face copies 28, 26 →
 15, 13 of 400; mems6 at 10× face swap 21 of 30 (70 %) → 16 of 100 (16 %); at 1× every
 kind refused.
+
+Measured 2026-12-17 (`bdus-v 4000 varied --after`), after one run of the 200-run
+varied Monte Carlo (seed 12) was refused by this check: clean 3 of 4000 (0.075 %, 95 %
+CI 0.016–0.22 %) at α = 0.05 %, 46 (1.15 %, 0.84–1.53 %) at 1 %, 202 (5.05 %,
+4.39–5.77 %) at 5 %: the check refuses clean runs at its stated rate, under the varied
+truth's 10× bias instability too; every planted kind 4000 of 4000.
 """
 
 from __future__ import annotations
