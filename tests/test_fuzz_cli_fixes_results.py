@@ -82,6 +82,30 @@ def test_results_with_a_negative_variance_are_refused(tmp_path: Path) -> None:
     assert o.code == 1 and "channel A1's covariance is not symmetric with a diagonal" in o.stderr
 
 
+def test_results_with_a_noise_curve_shortened_and_resealed_are_refused(tmp_path: Path) -> None:
+    """bdus-d's results with one Allan deviation of its first noise channel deleted, seal
+    recomputed (`benchmarks/fuzz.py`, seed 31): `protocol` stopped with "internal error …
+    inhomogeneous shape" drawing Fig. 1; now protocol, docs and the archive refuse it,
+    even with --accept-edited, naming the file and the channel."""
+
+    def edit(root, ns):
+        curve = root.find(".//r:noise-channel", ns).find("r:allan-deviation", ns)
+        curve.text = " ".join(curve.text.split()[:-1])
+
+    path = _resealed(tmp_path, "bdus-d", edit)
+    for argv in (
+        ["protocol", str(path), "--out", str(tmp_path / "p.pdf"), "--accept-edited"],
+        ["docs", str(path), "--out", str(tmp_path / "d")],
+        ["archive", "add", str(path), "--archive", str(tmp_path / "a.sqlite")],
+    ):
+        o = run(argv, tmp_path)
+        assert o.code == 1, (argv, o.stderr)
+        assert f"{path}: refused: noise channel G1 has 6 averaging times, 6 σ of the mean " in (
+            o.stderr
+        ), (argv, o.stderr)
+    assert not (tmp_path / "p.pdf").exists()
+
+
 def test_damaged_trust_certificate_is_named_without_library_noise(tmp_path: Path) -> None:
     """A truncated CA certificate given to `verify --trust` printed the library's
     "Unable to load PEM file. See https://cryptography.io/… MalformedFraming"."""

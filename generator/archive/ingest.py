@@ -128,9 +128,9 @@ def prepare(
     # a file sealed again after an edit that no output can show (a unit unknown for its
     # parameter, coefficients and covariance of other sizes than the features): protocol
     # and codegen refuse it even with --accept-edited, so the record must too
-    from strapcal.results.trust import covariance_problems, unit_problems
+    from strapcal.results.structure import structure_problems
 
-    broken = unit_problems(results) + covariance_problems(results)
+    broken = structure_problems(results)
     if broken:
         more = f" (and {len(broken) - 3} more)" if len(broken) > 3 else ""
         raise StrapcalError(name, "", "refused: " + "; ".join(broken[:3]) + more)

@@ -24,6 +24,7 @@ from strapcal.errors import StrapcalError
 from strapcal.results import Results, Verdict
 from strapcal.results.rule import passes, verdict_from
 from strapcal.results.seal import seal_problem
+from strapcal.results.structure import structure_problems
 
 if TYPE_CHECKING:
     from strapcal.model.apply.spec import MaskTable
@@ -185,45 +186,6 @@ def _same_table(mine: MaskTable, stored: MaskTable, scale: np.ndarray) -> bool:
     return bool(np.max(np.abs(sa - sb), initial=0.0) <= TABLE_TOL * max(np.max(np.abs(sa)), 1.0))
 
 
-def unit_problems(r: Results) -> list[str]:
-    """Every physical parameter whose unit is not the one strapcal writes for its name
-    and channel kind (`strapcal.results.units`): its value cannot be shown in any unit."""
-    from strapcal.results.units import parameter_units
-
-    out = []
-    for f in r.fits:
-        try:
-            units = parameter_units(f.kind)
-        except KeyError:
-            out.append(f"channel {f.channel} has the unknown kind {f.kind!r}")
-            continue
-        for p in f.parameters:
-            want = units.get(p.name)
-            if want is not None and p.unit != want:
-                out.append(f"channel {f.channel} {p.name} is in {p.unit!r}, not in {want!r}")
-    return out
-
-
-def covariance_problems(r: Results) -> list[str]:
-    """Every fit whose covariance is not a symmetric n × n matrix with a non-negative
-    diagonal, n its number of features (a σ is the root of a diagonal entry)."""
-    out = []
-    for f in r.fits:
-        n = len(f.features)
-        cov = f.covariance
-        if len(f.coefficients) != n or len(cov) != n or any(len(row) != n for row in cov):
-            out.append(
-                f"channel {f.channel} has {n} features, {len(f.coefficients)} coefficients "
-                f"and a {len(cov)}-row covariance: they must agree"
-            )
-            continue
-        c = np.array(cov, float)
-        scale = float(np.max(np.abs(c))) if c.size else 0.0
-        if np.any(np.diag(c) < 0.0) or not np.allclose(c, c.T, rtol=1e-9, atol=1e-12 * scale):
-            out.append(f"channel {f.channel}'s covariance is not symmetric with a diagonal ≥ 0")
-    return out
-
-
 def consistency_problems(r: Results) -> list[str]:
     """Everything in `r` that its own values contradict (empty if nothing)."""
     out: list[str] = []
@@ -259,7 +221,7 @@ def checked_results(data: bytes, name: str) -> Results:
         raise StrapcalError(name, "", f"refused: {problems[0]}. {_ACCEPT_HINT}")
     root = parse_checked(data, name)
     r = results_from_root(root, name)
-    broken = unit_problems(r) + covariance_problems(r)
+    broken = structure_problems(r)
     if broken:  # no rendering can show a value in an unknown unit or a σ of √(−1): not EDITED
         raise StrapcalError(name, "", "refused: " + "; ".join(broken[:3]))
     problems += consistency_problems(r)
