@@ -69,16 +69,21 @@ def test_bib_with_one_late_stamp_is_accepted_and_the_sample_left_out(tmp_path: P
     """bib's D33, sample 61 stamped 50 ms late (50 time resolutions): accepted with a
     warning naming the file, the position and the sample; the fit's sums are those of
     the run with that record cut out (a lost frame), so its wrong time reaches nothing.
-    50 ms is off the sample grid by more than a quarter period: the position keeps its
-    stamps (this repair) and a second warning says so (`strapcal.fit.sample_clock`)."""
+    D33 has lost its record 91 as well, so its end stamps do not confirm the records'
+    order as the samples' numbers, and 50 ms off the sample grid is over a quarter
+    period: the position keeps its stamps (this repair) and a second warning says so
+    (`strapcal.fit.sample_clock`; with the order confirmed the stamp goes on the grid,
+    test_stamp_bursts)."""
     late = _plant(
         tmp_path / "late",
         "D33",
         lambda run, recs: [
-            run.put(r, {0: run.get(r, 0) + 50}) if k == 60 else r for k, r in enumerate(recs)
+            run.put(r, {0: run.get(r, 0) + 50}) if k == 60 else r
+            for k, r in enumerate(recs)
+            if k != 90
         ],
     )
-    cut = _plant(tmp_path / "cut", "D33", lambda run, recs: recs[:60] + recs[61:])
+    cut = _plant(tmp_path / "cut", "D33", lambda run, recs: recs[:60] + recs[61:90] + recs[91:])
     raw, got = _collect(late)
     assert len(raw.warnings) == 2, raw.warnings
     assert raw.warnings[1].startswith("bib_179.csv: position D33: sample 61's stamp steps 50 ms")

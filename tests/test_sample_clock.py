@@ -86,6 +86,24 @@ def _late(samples: PositionSamples, at: int, by: float) -> PositionSamples:
     return PositionSamples(samples.position, samples.quality, chunks)
 
 
+def _lost(samples: PositionSamples, at: int) -> PositionSamples:
+    """`samples` without sample `at` of the first chunk (a record lost)."""
+
+    def chunks():  # type: ignore[no-untyped-def]
+        for j, c in enumerate(samples.chunks()):
+            if j:
+                yield c
+                continue
+            cut = {
+                f.name: np.delete(getattr(c, f.name), at, axis=0)
+                for f in dataclasses.fields(c)
+                if getattr(c, f.name) is not None and f.name != "tick_step"
+            }
+            yield dataclasses.replace(c, **cut)
+
+    return PositionSamples(samples.position, samples.quality, chunks)
+
+
 def test_a_stamp_off_its_grid_keeps_the_position_s_stamps_with_a_warning(bib) -> None:
     sf, truth = bib
     raw = simulated_raw(sf, dataclasses.replace(truth, stamps=PcStamps(Q_T, 0.0, CLOCK)), 5)
@@ -93,7 +111,8 @@ def test_a_stamp_off_its_grid_keeps_the_position_s_stamps_with_a_warning(bib) ->
     name = sf.plan.positions[at].name
     late = 0.3 / sf.interface.sample_rate  # 30 ms at 10 Hz: beyond a quarter period
     assert late > OFF_GRID / sf.interface.sample_rate
-    raw.positions[at] = _late(raw.positions[at], 40, late)
+    # a record lost after it: the end stamps do not confirm the records' order
+    raw.positions[at] = _late(_lost(raw.positions[at], 80), 40, late)
     data = collect(sf, raw, specs_from_service(sf), quiet=True)
     assert data.clock is not None and list(data.clock.kept) == [name]
     said = [w for w in raw.warnings if f"position {name}:" in w and "stamps are kept" in w]
@@ -112,7 +131,7 @@ def test_stamps_on_the_sample_grid_change_nothing(bib) -> None:
 
 
 def test_a_uniform_grid_is_told_from_a_drifting_one() -> None:
-    from strapcal.fit.sample_clock import _Steps
+    from strapcal.fit.stamp_numbers import Steps as _Steps
     from strapcal.fit.stamp_stretches import deviations, stretches
 
     def _position(k, s, q, b):  # type: ignore[no-untyped-def]

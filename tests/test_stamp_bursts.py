@@ -22,6 +22,8 @@ from strapcal.fit.stamp_limit import StepRef
 from strapcal.readers import read_data
 from test_angle_steps import BIB, TURN, _turn
 
+LOST = 90  # a record lost in D33 (0-based): the end stamps no longer confirm its order
+
 
 def _check(t: np.ndarray, a: np.ndarray, chunk: int = 50) -> list:
     """The chunk-wise repair with the undecided samples carried, then the step check,
@@ -105,39 +107,42 @@ def _plant(tmp: Path, edit) -> Path:
     return tmp / "data"
 
 
-def _late(rows: dict[int, int]):
-    """D33's records with row k's stamp rows[k] ms late."""
+def _late(rows: dict[int, int], lost: int | None = None):
+    """D33's records with row k's stamp rows[k] ms late, and record `lost` lost."""
     return lambda run, recs: [
-        run.put(r, {0: run.get(r, 0) + rows[k]}) if k in rows else r for k, r in enumerate(recs)
+        run.put(r, {0: run.get(r, 0) + rows[k]}) if k in rows else r
+        for k, r in enumerate(recs)
+        if k != lost
     ]
 
 
-def _cut(rows: dict[int, int]):
-    return lambda run, recs: [r for k, r in enumerate(recs) if k not in rows]
+def _cut(rows: dict[int, int], lost: int | None = None):
+    return lambda run, recs: [r for k, r in enumerate(recs) if k not in rows and k != lost]
 
 
 @pytest.mark.parametrize(
     "rows, head",
     [
         ({60: 50, 61: 30, 62: 9}, "samples 61–63 (t = 6.05, 6.13, 6.209 s logged): a burst of 3"),
-        ({118: 40, 119: 9}, "samples 119–120 (t = 11.84, 11.909 s logged), the position's last"),
+        ({118: 40, 119: 9}, "samples 118–119 (t = 11.84, 11.909 s logged), the position's last"),
         ({0: 50}, "sample 1 (t = 0 s logged), the position's first"),  # h86: a head
     ],
 )
 def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, head) -> None:
     """bib's D33 with a burst of late stamps, late last or first stamps, one of them
-    stepping off the sample grid by more than a quarter period (25 ms): the position keeps its
-    stamps (`strapcal.fit.sample_clock`, warned) and is repaired as before, accepted
-    with one repair warning naming the file, the position and the samples; the fit's
-    sums (count, mean, M2) and the realised rate are those of the run with those
-    records cut out."""
-    raw = read_data(BIB, _plant(tmp_path / "late", _late(rows)))
+    stepping off the sample grid by more than a quarter period (25 ms), and record 91
+    lost, so that the end stamps do not confirm the records' order as the samples'
+    numbers: the position keeps its stamps (`strapcal.fit.sample_clock`, warned) and is
+    repaired as before, accepted with one repair warning naming the file, the position
+    and the samples; the fit's sums (count, mean, M2) and the realised rate are those of
+    the run with those records cut out."""
+    raw = read_data(BIB, _plant(tmp_path / "late", _late(rows, LOST)))
     got = collect(BIB, raw, specs_from_service(BIB), quiet=True)
     assert len(raw.warnings) == 2, raw.warnings
     assert raw.warnings[0].startswith(f"bib_179.csv: position D33: {head}"), raw.warnings[0]
     assert "left out of the fit" in raw.warnings[0]
     assert "its time stamps are kept" in raw.warnings[1], raw.warnings[1]
-    cut = read_data(BIB, _plant(tmp_path / "cut", _cut(rows)), allow_incomplete=True)
+    cut = read_data(BIB, _plant(tmp_path / "cut", _cut(rows, LOST)), allow_incomplete=True)
     ref = collect(BIB, cut, specs_from_service(BIB), quiet=True)
     a, b = got.accumulator.stats(), ref.accumulator.stats()
     assert a.count == b.count
@@ -146,28 +151,36 @@ def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, hea
 
 
 @pytest.mark.parametrize(
-    "rows, chunk, steps",
+    "rows, chunk, steps, counted",
     [
-        ({119: 7}, 65536, 1),
-        ({69: 7, 70: 12, 71: 5}, 50, 4),
-        ({0: 40, 1: 20}, 65536, 2),  # the first 40 ms late: its step to the next is 20 ms
+        ({119: 7}, 65536, 1, True),
+        ({69: 7, 70: 12, 71: 5}, 50, 4, True),
+        ({0: 40, 1: 20}, 65536, 2, True),  # the first 40 ms late: its step to the next is 20 ms
+        # over a quarter period, the order confirmed by the end stamps: on the grid too
+        ({60: 50, 61: 30, 62: 9}, 65536, 4, True),
+        ({0: 50}, 65536, 1, False),  # a 50 ms step counts 0 samples: numbered by order
     ],
 )
 def test_bib_stamps_late_on_the_sample_grid_reach_nothing(
-    tmp_path: Path, rows, chunk, steps
+    tmp_path: Path, rows, chunk, steps, counted
 ) -> None:
     """bib's D33 with a late last stamp, a burst across a read chunk's edge (D33 in
     chunks of 50: 71 + 49 samples), or late first stamps, each stepping by under a
-    quarter period: the run's times are put on the device's sample grid
+    quarter period, or by more where the end stamps confirm the records' order as the
+    samples' numbers (no record lost): the run's times are put on the device's sample grid
     (`strapcal.fit.sample_clock`), which the stamps' lateness does not reach: nothing
     repaired, one warning naming D33's steps, every sample fitted, the fit's sums and
-    D33's rate those of the run on time."""
+    D33's rate those of the run on time. Where the step-by-step count of the samples
+    missed one, a second warning says that D33 was numbered by its records' order."""
     raw = read_data(BIB, _plant(tmp_path, _late(rows)), chunk_samples=chunk)
     got = collect(BIB, raw, specs_from_service(BIB), quiet=True)
-    assert len(raw.warnings) == 1, raw.warnings
+    assert len(raw.warnings) == 2 - counted, raw.warnings
     s = "s" if steps > 1 else ""
-    assert f"D33 (bib_179.csv, {steps} step{s})" in raw.warnings[0], raw.warnings[0]
-    assert "no step reaches a rate" in raw.warnings[0]
+    assert f"D33 (bib_179.csv, {steps} step{s})" in raw.warnings[-1], raw.warnings
+    assert "no step reaches a rate" in raw.warnings[-1]
+    if not counted:
+        assert "numbered by the records' order" in raw.warnings[0]
+        assert "D33 (bib_179.csv)" in raw.warnings[0]
     assert got.clock is not None and not got.clock.kept
     clean = read_data(BIB, EXAMPLES / "bib" / "data", chunk_samples=chunk)
     ref = collect(BIB, clean, specs_from_service(BIB), quiet=True)

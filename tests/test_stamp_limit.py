@@ -18,7 +18,7 @@ from strapcal.fit.stamp_bursts import MAX_BURST
 from strapcal.readers import read_data
 from test_angle_steps import RATE, _turn
 from test_stamp_bursts import BIB as BIB_SERVICE
-from test_stamp_bursts import _check, _late, _plant
+from test_stamp_bursts import LOST, _check, _late, _plant
 
 
 def _pc_latency(
@@ -105,11 +105,12 @@ def test_bib_chunked_read_has_the_whole_reads_warnings_and_sums(tmp_path: Path, 
     the same samples in the fit and the same realised rate (the fit's inputs differ at
     1e-7 between the two reads whatever the stamps: the turn's rate is each chunk's
     slope, `turn_rate`). The first stamp is 30 ms late, off the sample grid by more than a
-    quarter period: D33 keeps its stamps and is repaired (`strapcal.fit.sample_clock`,
-    its fifth warning)."""
+    quarter period, and record 91 is lost (the end stamps do not confirm the records'
+    order): D33 keeps its stamps and is repaired (`strapcal.fit.sample_clock`, its fifth
+    warning)."""
     monkeypatch.setattr(stamp_limit, "REF_STEPS", 40)
     rows = {0: 30, 44: 20, 45: 9, 69: 7, 70: 12, 71: 5, 119: 8}
-    data = _plant(tmp_path, _late(rows))
+    data = _plant(tmp_path, _late(rows, LOST))
     got = []
     for chunk in (50, 65536):
         raw = read_data(BIB_SERVICE, data, chunk_samples=chunk)

@@ -266,7 +266,13 @@ def collect(
     if out.clock is not None:
         clock = out.clock
         raw.warnings += filter(
-            None, [clock.resolution_warning(), clock.steps_warning(sources), clock.few_warning()]
+            None,
+            [
+                clock.resolution_warning(),
+                clock.order_warning(sources),
+                clock.steps_warning(sources),
+                clock.few_warning(),
+            ],
         )
     check_stuck(service, runs, sources, statics, out.means, out.mean_inputs)
     if with_temperature:

@@ -14,21 +14,26 @@ in each position, so it averages out of b fitted over every position of the run,
 it does not within one turn.
 
 **Rule.** Only where the stamps are not already a uniform grid: when every stamp of
-every position equals b_nom·k (b_nom = 1/f_s, k below) to half the time field's
-quantum (1e-6·b_nom for a floating field), nothing changes (the shipped examples; a
-device that stamps with its own clock; data without a time field, whose time is k/f_s).
-Else, per position: k_0 = 0, k_i = k_{i−1} + rint(Δs_i/b_nom) (a dropped sample jumps
-by 2). A stamp step beyond the grid's, |Δs_i − b_nom·Δk_i − median| > q_e + 5σ_Δ (σ_Δ the
-steps' robust σ; q_e the stamps' resolution, strapcal.fit.stamp_resolution: the field's
-quantum q_t, or the coarser tick a PC wrote into it, whose rounding moves a step by up
-to q_e), is a late stamp (a step out and one back) or a step of the logging clock: the
-position is split there (strapcal.fit.stamp_stretches), each stretch keeps its own
-offset (so neither tilts the period), and the position is warned. A
-position where two samples share a k or a step exceeds b_nom/4 (the sample number itself
+every position equals b_nom·k (b_nom = 1/f_s, k below) to half the time field's quantum
+(1e-6·b_nom for a floating field), nothing changes (the shipped examples; a device that
+stamps with its own clock; data without a time field, whose time is k/f_s). Else, per
+position: k_0 = 0, k_i = k_{i−1} + rint(Δs_i/b_nom) (a dropped sample jumps by 2), or
+k_i = i where the position's end stamps confirm its records' order
+(`stamp_numbers.in_order`: jitter or a tick near half a period miscounts single steps,
+and a 50 Hz log with 3 ms jitter kept every position's stamps: canonical gyro β 10–30σ
+off, silently). A stamp step beyond the grid's, |Δs_i − b_nom·Δk_i − median| > q_e +
+5σ_Δ (σ_Δ the steps' robust σ; q_e the stamps' resolution,
+strapcal.fit.stamp_resolution: the field's quantum q_t, or the coarser tick a PC wrote
+into it, whose rounding moves a step by up to q_e), is a late stamp (a step out and one
+back) or a step of the logging clock: the position is split there
+(strapcal.fit.stamp_stretches), each stretch keeps its own offset (so neither tilts the
+period), and the position is warned. A position whose order is not confirmed (a lost
+record) where two samples share a k or a step exceeds b_nom/4 (the sample number itself
 in doubt) keeps its stamps (the late-stamp repair and the turn-line screen decide, as
-before) and is warned. b̂ = Σ S_ks / Σ S_kk over every stretch's centred sums (the
-pooled least-squares period), a_p = s̄_p − b̂·k̄_p over all of a position's stamps;
-every sample of a reconstructed position is put at t̂_k = a_p + b̂·k.
+before) and is warned; where no two positions are left on the grid, the run is refused.
+b̂ = Σ S_ks / Σ S_kk over every stretch's centred sums (the pooled least-squares
+period), a_p = s̄_p − b̂·k̄_p over all of a position's stamps; every sample of a
+reconstructed position is put at t̂_k = a_p + b̂·k.
 
 **σ.** δb = the cluster-robust (sandwich) standard error of b̂ over positions,
 δb² = P/(P−1)·Σ_p u_p² / (Σ_p S_kk)², u_p = S_ks − b̂·S_kk (each position's score about
@@ -45,6 +50,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 from strapcal.errors import StrapcalError
+from strapcal.fit.stamp_numbers import Steps, in_order, stamps
 from strapcal.fit.stamp_resolution import StampResolution
 from strapcal.fit.stamp_stretches import Deviations, Stretches, deviations, stretches
 from strapcal.readers import ServiceRawData
@@ -67,23 +73,6 @@ FEW_SIGMA = 1e-7
 
 
 @dataclass
-class _Steps:
-    """k of each stamp, chunk after chunk (module doc): the last stamp and its k."""
-
-    nominal: float
-    last: float | None = None
-    k: int = -1
-
-    def next(self, s: np.ndarray) -> np.ndarray:
-        """k (int64) of the stamps s (s) following the ones seen."""
-        prev = s[0] - self.nominal if self.last is None else self.last
-        steps = np.rint(np.diff(s, prepend=prev) / self.nominal).astype(np.int64)
-        k = self.k + np.cumsum(steps)
-        self.last, self.k = float(s[-1]), int(k[-1])
-        return k
-
-
-@dataclass
 class SampleClock:
     """The run's sample clock (module doc): the fitted period b̂ (s), its nominal 1/f_s,
     the relative standard error δb/b, the positions fitted, and the positions that keep
@@ -103,6 +92,9 @@ class SampleClock:
     # the stamps' resolution q_e (s, strapcal.fit.stamp_resolution) and their field's q_t
     resolution: float = 0.0
     field_quantum: float = 0.0
+    # positions numbered by their records' order where the step-by-step count was not
+    # (`stamp_numbers.in_order`)
+    ordered: frozenset[str] = frozenset()
 
     @property
     def dof(self) -> float:
@@ -151,12 +143,17 @@ class SampleClock:
         if name not in self.offsets:
             yield from chunks
             return
-        steps, a = _Steps(self.nominal), self.offsets[name]
+        steps, a, k0 = Steps(self.nominal), self.offsets[name], 0
         for chunk in chunks:
             if len(chunk) == 0:
                 yield chunk
                 continue
-            yield replace(chunk, time=a + self.period * steps.next(chunk.time))
+            if name in self.ordered:
+                k = np.arange(k0, k0 + len(chunk), dtype=np.int64)
+                k0 += len(chunk)
+            else:
+                k = steps.next(chunk.time)
+            yield replace(chunk, time=a + self.period * k)
 
     def warning(self, name: str, source: str) -> str | None:
         """The warning for position `name` (file `source`) if it keeps its stamps."""
@@ -167,6 +164,20 @@ class SampleClock:
             f"{source}: position {name}: {why}: its time stamps are kept (not put on "
             f"the device's sample grid fitted over {self.positions} positions, period "
             f"{self.period:.12g} s), so its turn rate carries their rounding and jitter"
+        )
+
+    def order_warning(self, sources: dict[str, str]) -> str | None:
+        """The warning naming the positions numbered by their records' order, else None."""
+        if not self.ordered:
+            return None
+        named = [f"{n} ({sources.get(n, n)})" for n in sorted(self.ordered)]
+        more = f", and {len(named) - 5} more" if len(named) > 5 else ""
+        return (
+            f"the time stamps of {len(named)} position(s) step by half a sample period or "
+            f"more (late stamps, jitter, or a tick near the period): {', '.join(named[:5])}"
+            f"{more}; their samples were numbered by the records' order, which each "
+            f"position's first and last stamps confirm (no record lost between them), and "
+            f"put on the grid fitted over {self.positions} positions"
         )
 
     def steps_warning(self, sources: dict[str, str]) -> str | None:
@@ -190,17 +201,6 @@ class SampleClock:
         )
 
 
-def _stamps(chunks: Iterable[SampleChunk], nominal: float) -> tuple[np.ndarray, np.ndarray]:
-    steps, ks, ss = _Steps(nominal), [], []
-    for chunk in chunks:
-        if len(chunk):
-            ks.append(steps.next(chunk.time))
-            ss.append(chunk.time)
-    if not ks:
-        return np.zeros(0, np.int64), np.zeros(0)
-    return np.concatenate(ks), np.concatenate(ss)
-
-
 def _has_stamps(service: ServiceFile) -> bool:
     iface = service.interface
     if iface.binary is None and iface.text is None:
@@ -221,16 +221,23 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
     stepped: dict[str, tuple[np.ndarray, np.ndarray, Deviations]] = {}
     resolution = StampResolution(q_t)
     uniform = True
+    ordered: set[str] = set()
+    sources: dict[str, str] = {}
     for samples in raw.positions:
         try:
             with np.errstate(all="ignore"):
-                k, s = _stamps(samples.chunks(), nominal)
+                k, s = stamps(samples.chunks(), nominal)
         except StrapcalError:
             continue  # the main pass names it, in plan order
         if not len(k):
             continue
         uniform &= bool(np.all(np.abs(s - nominal * k) <= grid))
-        dev = deviations(k, s, nominal)
+        sources[samples.position] = samples.quality.source
+        confirmed = in_order(s, nominal)
+        if confirmed and not np.array_equal(k, np.arange(len(k))):
+            k = np.arange(len(k), dtype=np.int64)
+            ordered.add(samples.position)
+        dev = deviations(k, s, nominal, confirmed)
         if isinstance(dev, str):
             kept[samples.position] = dev
             continue
@@ -246,6 +253,18 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
     skk = sum(v.skk for v in fitted)
     # One position gives b̂ no σ (its samples are not independent): it keeps its stamps.
     if uniform or len(fitted) < 2 or skk <= 0:
+        if kept:  # each kept position's turn rate would carry its stamps' errors, unwarned
+            name, why = next(iter(kept.items()))
+            raise StrapcalError(
+                sources[name],
+                f"position {name}",
+                f"{why}, and {len(kept)} position(s) keep their stamps with "
+                f"{len(fitted)} on the device's sample grid: no sample clock can be fitted, "
+                f"and every turn's rate would carry the stamps' rounding and jitter, which "
+                f"no σ holds. Log the device's or the table's own time, or leave the time "
+                f"column out of the interface (the samples' times are then k/f_s) and state "
+                f"the device clock's <time-base-accuracy>",
+            )
         return None
     b = sum(v.sks for v in fitted) / skk
     u = np.array([v.sks - b * v.skk for v in fitted])
@@ -255,4 +274,17 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
     nu = u2**2 / float(np.sum(u**4)) if u2 > 0.0 else math.inf
     offsets = {name: v.line.s_mean - b * v.line.k_mean for name, v in lines.items()}
     steps = {n: v.steps for n, v in lines.items() if v.steps and v.steps[1] > WARN_QUANTA * q_e}
-    return SampleClock(b, nominal, float(np.sqrt(var)) / b, p, kept, offsets, steps, nu, q_e, q_t)
+    ordered &= set(offsets)
+    return SampleClock(
+        b,
+        nominal,
+        float(np.sqrt(var)) / b,
+        p,
+        kept,
+        offsets,
+        steps,
+        nu,
+        q_e,
+        q_t,
+        frozenset(ordered),
+    )

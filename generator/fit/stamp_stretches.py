@@ -4,9 +4,10 @@ A step of the stamps off the grid, d_i − median (d_i = Δs_i − b_nom·Δk_i)
 the stamps' rounding allows (their resolution q_e, strapcal.fit.stamp_resolution) and
 5σ_Δ (the steps' robust σ: jitter) is a late stamp (a step out and one back) or a step
 of the logging clock: the position is cut there, and each stretch between cuts keeps
-its own offset, so no step tilts the period (strapcal.fit.sample_clock). A step over a
-quarter period puts the sample number itself in doubt, and two samples on one number
-are no grid: such a position keeps its stamps.
+its own offset, so no step tilts the period (strapcal.fit.sample_clock). Where the
+samples' numbers are not their records' order confirmed by the position's end stamps
+(a lost record), a step over a quarter period puts the sample number itself in doubt,
+and two samples on one number are no grid: such a position keeps its stamps.
 """
 
 from __future__ import annotations
@@ -59,21 +60,33 @@ def line(k: np.ndarray, s: np.ndarray) -> Line:
     return Line(len(k), km, sm, float(dk @ dk), float(dk @ (s - sm)))
 
 
-def deviations(k: np.ndarray, s: np.ndarray, nominal: float) -> Deviations | str:
+def deviations(
+    k: np.ndarray, s: np.ndarray, nominal: float, confirmed: bool = False
+) -> Deviations | str:
     """The steps of stamps `s` (s) off the grid of period `nominal` (s) at sample numbers
-    `k`, or why the position keeps its stamps (module doc)."""
+    `k`, or why the position keeps its stamps (module doc); `confirmed`: `k` is the
+    records' order, which the end stamps confirm, so no step shorter than the position
+    puts it in doubt."""
     if (np.diff(k) <= 0).any():
         return "two samples fall on one sample number of the device's clock"
     d = np.diff(s) - nominal * np.diff(k)
     dev = d - np.median(d) if len(d) else d
     sigma = 1.4826 * float(np.median(np.abs(dev))) if len(d) else 0.0
-    if len(dev) and np.abs(dev).max() > OFF_GRID * nominal:  # the sample number in doubt
+    # In doubt: the sample number beyond a quarter period, unless the order confirms it;
+    # a stamp off by more than the position's length is a corrupted time even then.
+    limit = len(k) * nominal if confirmed else OFF_GRID * nominal
+    if len(dev) and np.abs(dev).max() > limit:
         j = int(np.argmax(np.abs(dev)))  # the step into sample j + 2 (1-based)
         return (
-            f"sample {j + 2}'s stamp steps {1e3 * abs(dev[j]):.3g} ms off the device's "
-            f"grid (limit {1e3 * OFF_GRID * nominal:.3g} ms, a quarter period)"
+            f"sample {j + 2}'s stamp steps {_span(abs(float(dev[j])))} off the device's "
+            f"grid (limit {_span(limit)}, {'the position' if confirmed else 'a quarter period'})"
         )
     return Deviations(dev, sigma)
+
+
+def _span(t: float) -> str:
+    """A time `t` (s) for a message: ms below a second (a corrupted stamp may be 1e308)."""
+    return f"{t:.3g} s" if t >= 1.0 else f"{1e3 * t:.3g} ms"
 
 
 def stretches(k: np.ndarray, s: np.ndarray, dev: Deviations, q: float) -> Stretches:
