@@ -19,7 +19,10 @@ from some sample on) no longer reaches the turn's rate: the times go on the devi
 sample clock (strapcal.fit.sample_clock), each stretch between steps with its own offset.
 Those cases ("warn") pass when accepted with a warning naming the position and with the
 turn's rate that of the unedited data (to 1e-9); before, they tilted the rate (G3 β
-18.6σ off at a 9 ms step), so they were refused.
+18.6σ off at a 9 ms step), so they were refused. Since 2026-12-17 a late stamp over a
+quarter period (50 ms) goes on the grid as well, where the position's end stamps
+confirm its records' order as the samples' numbers (strapcal.fit.stamp_numbers), instead
+of keeping the position's stamps for the late-stamp repair: 48 of 48 pass either way.
 """
 
 from __future__ import annotations
