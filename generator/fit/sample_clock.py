@@ -170,7 +170,7 @@ class SampleClock:
         """The warning naming the positions numbered by their records' order, else None."""
         if not self.ordered:
             return None
-        named = [f"{n} ({sources.get(n, n)})" for n in sorted(self.ordered)]
+        named = [f"{n} ({sources.get(n, n)})" for n in self.offsets if n in self.ordered]
         more = f", and {len(named) - 5} more" if len(named) > 5 else ""
         return (
             f"the time stamps of {len(named)} position(s) step by half a sample period or "
