@@ -10,7 +10,8 @@ gyro β spread/printed σ 2.5–3.7 (regression) and up to 34 (canonical), U cov
 to 0 %, no warning; the tick was refused as late stamps. Now (`stamp_numbers.in_order`)
 a position whose end stamps confirm the records' order is numbered by it. Independent
 reference: the simulated device's true period in PC seconds, b_nom·(1 + clock)
-(strapcal.simulate.pc_stamps), and the truth's gyro scale factors.
+(strapcal.simulate.pc_stamps), and the truth's gyro scale factors. At 100 Hz, Windows'
+15.625 ms tick (longer than the period) gave canonical gyro β 80–135σ off, accepted.
 """
 
 from __future__ import annotations
@@ -33,16 +34,20 @@ CLOCK = 50e-6
 B = 0.02  # s: 50 Hz
 
 
-@pytest.fixture(scope="module")
-def bib50(tmp_path_factory):  # type: ignore[no-untyped-def]
-    """bib sampled at 50 Hz (its noise is a density: the same unit, five times the data)."""
+def _bib_at(rate: int, folder):  # type: ignore[no-untyped-def]
+    """bib sampled at `rate` Hz (its noise is a density: the same unit, more data)."""
     text = (EXAMPLES / "bib" / "service.xml").read_text(encoding="utf-8")
     old = '<sample-rate unit="Hz">10</sample-rate>'
     assert old in text
-    path = tmp_path_factory.mktemp("bib50") / "service.xml"
-    path.write_text(text.replace(old, '<sample-rate unit="Hz">50</sample-rate>'), "utf-8")
+    path = folder / "service.xml"
+    path.write_text(text.replace(old, f'<sample-rate unit="Hz">{rate}</sample-rate>'), "utf-8")
     sf = load_service_file(str(path))
     return sf, load_truth(str(EXAMPLES / "bib" / "truth.xml"), sf)
+
+
+@pytest.fixture(scope="module")
+def bib50(tmp_path_factory):  # type: ignore[no-untyped-def]
+    return _bib_at(50, tmp_path_factory.mktemp("bib50"))
 
 
 def test_the_order_is_confirmed_by_the_end_stamps_not_by_each_step() -> None:
@@ -61,9 +66,15 @@ def test_the_order_is_confirmed_by_the_end_stamps_not_by_each_step() -> None:
     assert in_order(tail, B)
 
 
-@pytest.mark.parametrize(("tick", "jitter"), [(1e-3, 3e-3), (15.625e-3, 0.0)])
-def test_jitter_or_a_tick_near_the_period_keeps_the_sample_clock(bib50, tick, jitter) -> None:
-    sf, truth = bib50
+@pytest.mark.parametrize(
+    ("rate", "tick", "jitter"),
+    # 100 Hz with Windows' tick: before, canonical gyro β 135σ off, not refused
+    [(50, 1e-3, 3e-3), (50, 15.625e-3, 0.0), (100, 15.625e-3, 0.0)],
+)
+def test_jitter_or_a_tick_near_the_period_keeps_the_sample_clock(
+    tmp_path, rate, tick, jitter
+) -> None:
+    sf, truth = _bib_at(rate, tmp_path)
     raw = simulated_raw(sf, dataclasses.replace(truth, stamps=PcStamps(tick, jitter, CLOCK)), 2)
     res = calibrate(sf, raw, quiet=True)
     clock = res.sample_clock
