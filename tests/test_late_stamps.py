@@ -69,7 +69,7 @@ def test_bib_with_one_late_stamp_is_accepted_and_the_sample_left_out(tmp_path: P
     """bib's D33, sample 61 stamped 50 ms late (50 time resolutions): accepted with a
     warning naming the file, the position and the sample; the fit's sums are those of
     the run with that record cut out (a lost frame), so its wrong time reaches nothing.
-    D33 has lost its record 91 as well, so its end stamps do not confirm the records'
+    D33 has lost its record 91 as well, so its stamps do not confirm the records'
     order as the samples' numbers, and 50 ms off the sample grid is over a quarter
     period: the position keeps its stamps (this repair) and a second warning says so
     (`strapcal.fit.sample_clock`; with the order confirmed the stamp goes on the grid,

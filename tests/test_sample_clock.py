@@ -111,7 +111,7 @@ def test_a_stamp_off_its_grid_keeps_the_position_s_stamps_with_a_warning(bib) ->
     name = sf.plan.positions[at].name
     late = 0.3 / sf.interface.sample_rate  # 30 ms at 10 Hz: beyond a quarter period
     assert late > OFF_GRID / sf.interface.sample_rate
-    # a record lost after it: the end stamps do not confirm the records' order
+    # a record lost after it: the stamps do not confirm the records' order
     raw.positions[at] = _late(_lost(raw.positions[at], 80), 40, late)
     data = collect(sf, raw, specs_from_service(sf), quiet=True)
     assert data.clock is not None and list(data.clock.kept) == [name]

@@ -22,7 +22,7 @@ from strapcal.fit.stamp_limit import StepRef
 from strapcal.readers import read_data
 from test_angle_steps import BIB, TURN, _turn
 
-LOST = 90  # a record lost in D33 (0-based): the end stamps no longer confirm its order
+LOST = 90  # a record lost in D33 (0-based): its stamps no longer confirm its order
 
 
 def _check(t: np.ndarray, a: np.ndarray, chunk: int = 50) -> list:
@@ -131,7 +131,7 @@ def _cut(rows: dict[int, int], lost: int | None = None):
 def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, head) -> None:
     """bib's D33 with a burst of late stamps, late last or first stamps, one of them
     stepping off the sample grid by more than a quarter period (25 ms), and record 91
-    lost, so that the end stamps do not confirm the records' order as the samples'
+    lost, so that the stamps do not confirm the records' order as the samples'
     numbers: the position keeps its stamps (`strapcal.fit.sample_clock`, warned) and is
     repaired as before, accepted with one repair warning naming the file, the position
     and the samples; the fit's sums (count, mean, M2) and the realised rate are those of
@@ -156,7 +156,7 @@ def test_bib_sums_equal_those_with_the_records_cut_out(tmp_path: Path, rows, hea
         ({119: 7}, 65536, 1, True),
         ({69: 7, 70: 12, 71: 5}, 50, 4, True),
         ({0: 40, 1: 20}, 65536, 2, True),  # the first 40 ms late: its step to the next is 20 ms
-        # over a quarter period, the order confirmed by the end stamps: on the grid too
+        # over a quarter period, the order confirmed by the stamps: on the grid too
         ({60: 50, 61: 30, 62: 9}, 65536, 4, True),
         ({0: 50}, 65536, 1, False),  # a 50 ms step counts 0 samples: numbered by order
     ],
@@ -166,7 +166,7 @@ def test_bib_stamps_late_on_the_sample_grid_reach_nothing(
 ) -> None:
     """bib's D33 with a late last stamp, a burst across a read chunk's edge (D33 in
     chunks of 50: 71 + 49 samples), or late first stamps, each stepping by under a
-    quarter period, or by more where the end stamps confirm the records' order as the
+    quarter period, or by more where the stamps confirm the records' order as the
     samples' numbers (no record lost): the run's times are put on the device's sample grid
     (`strapcal.fit.sample_clock`), which the stamps' lateness does not reach: nothing
     repaired, one warning naming D33's steps, every sample fitted, the fit's sums and

@@ -105,7 +105,7 @@ def test_bib_chunked_read_has_the_whole_reads_warnings_and_sums(tmp_path: Path, 
     the same samples in the fit and the same realised rate (the fit's inputs differ at
     1e-7 between the two reads whatever the stamps: the turn's rate is each chunk's
     slope, `turn_rate`). The first stamp is 30 ms late, off the sample grid by more than a
-    quarter period, and record 91 is lost (the end stamps do not confirm the records'
+    quarter period, and record 91 is lost (the stamps do not confirm the records'
     order): D33 keeps its stamps and is repaired (`strapcal.fit.sample_clock`, its fifth
     warning)."""
     monkeypatch.setattr(stamp_limit, "REF_STEPS", 40)

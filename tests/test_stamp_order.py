@@ -2,16 +2,17 @@
 
 At 50 Hz a PC's 3 ms jitter (σ), or its 15.625 ms tick, moves single steps of the stamps
 by half the 20 ms period or more. Each such step counted its samples wrong (rint of the
-step over the period), and a step over a quarter period kept the position's stamps: at
-3 ms every position kept them, the sample clock was dropped without a word, and every
+step over the period), and a step over a quarter period kept the position's stamps: at 3
+ms every position kept them, the sample clock was dropped without a word, and every
 turn's rate was the slope over jittered stamps. Measured before
-(`benchmarks/pc_stamps_coverage.py run <bib at 50 Hz> --runs 40 --means 0,1:3:50`):
-gyro β spread/printed σ 2.5–3.7 (regression) and up to 34 (canonical), U coverage down
-to 0 %, no warning; the tick was refused as late stamps. Now (`stamp_numbers.in_order`)
-a position whose end stamps confirm the records' order is numbered by it. Independent
-reference: the simulated device's true period in PC seconds, b_nom·(1 + clock)
-(strapcal.simulate.pc_stamps), and the truth's gyro scale factors. At 100 Hz, Windows'
-15.625 ms tick (longer than the period) gave canonical gyro β 80–135σ off, accepted.
+(`benchmarks/pc_stamps_coverage.py run <bib at 50 Hz> --runs 40 --means 0,1:3:50`): gyro
+β spread/printed σ 2.5–3.7 (regression) and up to 34 (canonical), U coverage down to 0
+%, no warning; the tick was refused as late stamps. Now (`stamp_numbers.in_order`) a
+position whose stamps confirm the records' order (block medians stepping by under half a
+period) is numbered by it. Independent reference: the simulated device's true period in
+PC seconds, b_nom·(1 + clock) (strapcal.simulate.pc_stamps), and the truth's gyro scale
+factors. At 100 Hz, Windows' 15.625 ms tick (longer than the period) gave canonical gyro
+β 80–135σ off, accepted.
 """
 
 from __future__ import annotations
@@ -62,8 +63,20 @@ def test_the_order_is_confirmed_by_the_end_stamps_not_by_each_step() -> None:
     lost = np.r_[true[:300], true[301:]]  # record 301 lost: the end is a period later
     assert not in_order(lost, B)
     tail = jittered.copy()
-    tail[-4:] += 0.05  # a burst of late last stamps does not move the end's median
+    tail[-4:] += 0.05  # a burst of late last stamps does not move the last block's median
     assert in_order(tail, B)
+
+
+def test_the_order_holds_a_drifting_clock_over_a_long_position() -> None:
+    """A 2-minute static at 100 Hz under Windows' tick, on a device clock 50 ppm off the
+    PC's: its end is 6 ms later than the nominal period puts it, more than half a
+    period, while neighbouring blocks move by 8 µs; a lost record is still found."""
+    b = 0.01
+    long = np.floor((0.002 + b * (1 + CLOCK) * np.arange(12_000)) / 15.625e-3) * 15.625e-3
+    assert abs((long[-1] - long[0]) - b * 11_999) > 0.5 * b  # the ends alone would not do
+    assert in_order(long, b)
+    assert not in_order(np.r_[long[:6000], long[6001:]], b)
+    assert not in_order(np.r_[long[:6008], long[6009:]], b)  # inside a block
 
 
 @pytest.mark.parametrize(

@@ -18,7 +18,7 @@ every position equals b_nom·k (b_nom = 1/f_s, k below) to half the time field's
 (1e-6·b_nom for a floating field), nothing changes (the shipped examples; a device that
 stamps with its own clock; data without a time field, whose time is k/f_s). Else, per
 position: k_0 = 0, k_i = k_{i−1} + rint(Δs_i/b_nom) (a dropped sample jumps by 2), or
-k_i = i where the position's end stamps confirm its records' order
+k_i = i where the position's stamps confirm its records' order
 (`stamp_numbers.in_order`: jitter or a tick near half a period miscounts single steps,
 and a 50 Hz log with 3 ms jitter kept every position's stamps: canonical gyro β 10–30σ
 off, silently). A stamp step beyond the grid's, |Δs_i − b_nom·Δk_i − median| > q_e +
@@ -223,6 +223,7 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
     uniform = True
     ordered: set[str] = set()
     sources: dict[str, str] = {}
+    read: list[tuple[str, np.ndarray, np.ndarray]] = []
     for samples in raw.positions:
         try:
             with np.errstate(all="ignore"):
@@ -233,18 +234,20 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
             continue
         uniform &= bool(np.all(np.abs(s - nominal * k) <= grid))
         sources[samples.position] = samples.quality.source
+        read.append((samples.position, k, s))
+    for name, k, s in read:
         confirmed = in_order(s, nominal)
         if confirmed and not np.array_equal(k, np.arange(len(k))):
             k = np.arange(len(k), dtype=np.int64)
-            ordered.add(samples.position)
+            ordered.add(name)
         dev = deviations(k, s, nominal, confirmed)
         if isinstance(dev, str):
-            kept[samples.position] = dev
+            kept[name] = dev
             continue
         if resolution.add(dev.dev, dev.screen(q_t)):  # cut or not as the resolution says
-            stepped[samples.position] = (k, s, dev)
+            stepped[name] = (k, s, dev)
         else:
-            lines[samples.position] = stretches(k, s, dev, q_t)
+            lines[name] = stretches(k, s, dev, q_t)
     q_e = resolution.value()
     for name, (k, s, dev) in stepped.items():
         lines[name] = stretches(k, s, dev, q_e)

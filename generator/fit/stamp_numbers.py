@@ -3,7 +3,7 @@
 Step by step, k_i = k_{i−1} + rint(Δs_i/b_nom): a dropped sample jumps by 2
 (strapcal.fit.sample_clock). Where a step is off the grid by half a period or more
 (jitter, a tick near the period, a late stamp) that count goes wrong; the records'
-order numbers the samples instead where the position's end stamps confirm it
+order numbers the samples instead where the position's stamps confirm it
 (`in_order`).
 """
 
@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from strapcal.readers.samples import SampleChunk
 
-# Stamps at each end of a position whose median confirms the records' order (`in_order`)
-ORDER_ENDS = 16
+# Stamps in each block whose medians confirm the records' order (`in_order`)
+ORDER_BLOCK = 16
 
 
 @dataclass
@@ -51,14 +51,21 @@ def stamps(chunks: Iterable[SampleChunk], nominal: float) -> tuple[np.ndarray, n
 
 def in_order(s: np.ndarray, nominal: float) -> bool:
     """Whether the records' order numbers the samples of stamps `s` (s): the stamps less
-    `nominal` (s) times the order have the same median over the position's first and
-    last ORDER_ENDS samples to half a period, where a lost record would shift the end by
-    a whole one. Jitter or a tick near half a period miscounts single steps (two stamp
-    errors each, and a step over a quarter period was the sample number in doubt); a
-    median over a few stamps at each end holds a tick up to a period."""
+    `nominal` (s) times the order have medians over consecutive blocks of ORDER_BLOCK
+    samples (the last block takes the rest) that step by under half a period, where a
+    lost record steps them by a whole one. Jitter or a tick near half a period
+    miscounts single steps (two stamp errors each, and a step over a quarter period was
+    the sample number in doubt); a block's median holds a tick up to a period, and the
+    device clock's offset from the PC's moves neighbouring blocks by ~1e-4 of a period
+    (50 ppm over a 2-minute static moves its end by 6 ms, more than half a 100 Hz
+    period: the ends alone would not do)."""
     n = len(s)
     if n < 2:
         return False
-    r = s - nominal * np.arange(n)
-    m = max(1, min(ORDER_ENDS, n // 4))
-    return abs(float(np.median(r[-m:]) - np.median(r[:m]))) < 0.5 * nominal
+    m = max(1, min(ORDER_BLOCK, n // 2))
+    blocks = n // m
+    with np.errstate(all="ignore"):
+        r = s - nominal * np.arange(n)
+        med = np.median(r[: (blocks - 1) * m].reshape(blocks - 1, m), axis=1)
+        med = np.r_[med, np.median(r[(blocks - 1) * m :])]
+        return bool(np.all(np.abs(np.diff(med)) < 0.5 * nominal))

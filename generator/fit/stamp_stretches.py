@@ -5,7 +5,7 @@ the stamps' rounding allows (their resolution q_e, strapcal.fit.stamp_resolution
 5σ_Δ (the steps' robust σ: jitter) is a late stamp (a step out and one back) or a step
 of the logging clock: the position is cut there, and each stretch between cuts keeps
 its own offset, so no step tilts the period (strapcal.fit.sample_clock). Where the
-samples' numbers are not their records' order confirmed by the position's end stamps
+samples' numbers are not their records' order confirmed by the position's stamps
 (a lost record), a step over a quarter period puts the sample number itself in doubt,
 and two samples on one number are no grid: such a position keeps its stamps.
 """
@@ -65,7 +65,7 @@ def deviations(
 ) -> Deviations | str:
     """The steps of stamps `s` (s) off the grid of period `nominal` (s) at sample numbers
     `k`, or why the position keeps its stamps (module doc); `confirmed`: `k` is the
-    records' order, which the end stamps confirm, so no step shorter than the position
+    records' order, which the stamps confirm, so no step shorter than the position
     puts it in doubt."""
     if (np.diff(k) <= 0).any():
         return "two samples fall on one sample number of the device's clock"
