@@ -50,7 +50,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 from strapcal.errors import StrapcalError
-from strapcal.fit.stamp_numbers import Steps, in_order, stamps
+from strapcal.fit.stamp_numbers import ORDER_BLOCK, Steps, in_order, stamps
 from strapcal.fit.stamp_resolution import StampResolution
 from strapcal.fit.stamp_stretches import Deviations, Stretches, deviations, stretches
 from strapcal.readers import ServiceRawData
@@ -176,8 +176,9 @@ class SampleClock:
             f"the time stamps of {len(named)} position(s) step by half a sample period or "
             f"more (late stamps, jitter, or a tick near the period): {', '.join(named[:5])}"
             f"{more}; their samples were numbered by the records' order, which each "
-            f"position's first and last stamps confirm (no record lost between them), and "
-            f"put on the grid fitted over {self.positions} positions"
+            f"position's stamps confirm (their medians over blocks of {ORDER_BLOCK} step by "
+            f"under half a period: no record lost), and put on the grid fitted over "
+            f"{self.positions} positions"
         )
 
     def steps_warning(self, sources: dict[str, str]) -> str | None:
@@ -223,7 +224,6 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
     uniform = True
     ordered: set[str] = set()
     sources: dict[str, str] = {}
-    read: list[tuple[str, np.ndarray, np.ndarray]] = []
     for samples in raw.positions:
         try:
             with np.errstate(all="ignore"):
@@ -232,10 +232,9 @@ def sample_clock(service: ServiceFile, raw: ServiceRawData, q_t: float) -> Sampl
             continue  # the main pass names it, in plan order
         if not len(k):
             continue
+        name = samples.position
         uniform &= bool(np.all(np.abs(s - nominal * k) <= grid))
-        sources[samples.position] = samples.quality.source
-        read.append((samples.position, k, s))
-    for name, k, s in read:
+        sources[name] = samples.quality.source
         confirmed = in_order(s, nominal)
         if confirmed and not np.array_equal(k, np.arange(len(k))):
             k = np.arange(len(k), dtype=np.int64)
