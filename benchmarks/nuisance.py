@@ -34,6 +34,13 @@ process can take the later chunks). `--report` only prints that table. `--full` 
 benchmarks/montecarlo.py's summary and table (spread/σ and coverage of every printed
 parameter and K row, both methods). EXAMPLE may also be a device folder holding
 service.xml and truth.xml (benchmarks/devices/NAME).
+
+Measured 2026-12-17 (`--varied --runs 200 --seed 5 --jobs 1 --out DIR`, one example at a
+time): regression RMS over canonical RMS ≤ 0.882 on all 33 parameters of bib and ≤ 0.854
+on all 28 of bdus-d; on bdus-v 27 of 28 ≤ 0.990 and G3 β 1.015 (band 0.991–1.040, the
+errors correlated at 0.987: equal within the runs); no |mix z| > 3; the regression's
+spread/σ 0.884–1.115 (band 0.852–1.152). 200 runs took 804 s (bdus-d), 623 s (bdus-v)
+and 1 471 s (bib) of one core.
 """
 
 from __future__ import annotations
