@@ -19,6 +19,10 @@ Per T coefficient (T, w_x*T, w_y*T, w_z*T of each gyro): the coverage of the tru
 the printed 3σ (goal ≥ 99 %), spread/σ and mean error/σ. Baseline, same runs: the
 fit's own covariance before the combination (noise scaled by the residual ⊕ bias
 instability, no stand part) — the σ these coefficients had before the one error model.
+
+Measured 2026-12-17 (`--runs 300 --seed 21 --jobs 1`, 486 s): every T coefficient
+covered by its printed 3σ in 99.3–100 % of runs (pooled 99.69 %), spread/σ 0.925–1.045
+(band 0.879–1.124); the linear row at T_ref 98.7–100 %; the baseline 4.0–17.3 %.
 """
 
 from __future__ import annotations
