@@ -102,3 +102,21 @@ def test_the_fields_own_quantum_is_not_recorded(bib) -> None:
     res = calibrate(sf, raw, quiet=True)
     assert res.sample_clock.stamp_resolution is None
     assert not any("resolution" in w for w in res.warnings or ())
+
+
+def test_jitter_across_a_tick_is_not_cut_one_way(bib) -> None:
+    """A 15.625 ms tick with 5 ms jitter at 10 Hz: the steps are 6 or 7 ticks and the
+    median is one of them, so about it the steps' σ was 0 and a jitter's extra tick was
+    cut in one direction only: b̂ came out 4.1σ short on average over 20 seeds (1σ at
+    3 ms). About their mean the σ is the tick's spread, and those steps stay in the fit.
+    Independent reference: the simulated device's period b_nom·(1 + clock)."""
+    from strapcal.fit.sample_clock import sample_clock
+
+    sf, truth = bib
+    stamps = dataclasses.replace(truth, stamps=PcStamps(15.625e-3, 5e-3, CLOCK))
+    z = []
+    for seed in range(4):
+        clock = sample_clock(sf, simulated_raw(sf, stamps, seed), MS)
+        assert clock is not None
+        z.append((clock.period / (clock.nominal * (1.0 + CLOCK)) - 1.0) / clock.relative_sigma)
+    assert abs(np.mean(z)) < 1.5, z  # 4 runs: the mean's σ is 0.5

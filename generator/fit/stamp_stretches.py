@@ -43,14 +43,24 @@ class Stretches:
 
 @dataclass(frozen=True)
 class Deviations:
-    """A position's steps off the grid `dev` (s, one per step) and their robust σ (s)."""
+    """A position's steps off the grid `dev` (s, one per step, about their median) and
+    their robust σ (s), which the stamps' resolution reads; `cut_sigma` their robust σ
+    about their mean within half a period (s), which the screen cuts at as well
+    (`stretches`). Under a tick the steps take two sizes (a 15.625 ms tick at 10 Hz: 6
+    and 7 ticks) and the median is one of them: about it the σ was 0, a jitter's extra
+    tick was cut in one direction and not in the other, and b̂ came out 1σ short at 3 ms
+    jitter, 4σ at 5 ms. About their mean (the grid's: the device clock's drift) the σ
+    is the tick's spread, and jitter's extra ticks stay in the fit."""
 
     dev: np.ndarray
     sigma: float
+    cut_sigma: float = 0.0
 
-    def screen(self, q: float) -> float:
-        """The size (s) a step must exceed to be cut, at resolution `q` (s)."""
-        return q * (1.0 + 1e-6) + SCREEN_SIGMAS * self.sigma
+    def screen(self, q: float, cut: bool = False) -> float:
+        """The size (s) a step must exceed, at resolution `q` (s): to count beyond the
+        resolution, or (`cut`) to be cut, where the steps' σ about their mean counts too."""
+        sigma = max(self.sigma, self.cut_sigma) if cut else self.sigma
+        return q * (1.0 + 1e-6) + SCREEN_SIGMAS * sigma
 
 
 def line(k: np.ndarray, s: np.ndarray) -> Line:
@@ -81,7 +91,10 @@ def deviations(
             f"sample {j + 2}'s stamp steps {_span(abs(float(dev[j])))} off the device's "
             f"grid (limit {_span(limit)}, {'the position' if confirmed else 'a quarter period'})"
         )
-    return Deviations(dev, sigma)
+    near = np.abs(dev) <= 0.5 * nominal
+    about_mean = d - (float(d[near].mean()) if near.any() else 0.0)
+    cut_sigma = 1.4826 * float(np.median(np.abs(about_mean))) if len(d) else 0.0
+    return Deviations(dev, sigma, cut_sigma)
 
 
 def _span(t: float) -> str:
@@ -95,7 +108,7 @@ def stretches(k: np.ndarray, s: np.ndarray, dev: Deviations, q: float) -> Stretc
     if len(k) < 3:
         return Stretches(whole)
     size = np.abs(dev.dev)
-    cuts = np.flatnonzero(size > dev.screen(q)) + 1
+    cuts = np.flatnonzero(size > dev.screen(q, cut=True)) + 1
     if not cuts.size:
         return Stretches(whole)
     skk = sks = 0.0
