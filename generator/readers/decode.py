@@ -91,9 +91,11 @@ class Decoder:
             lo, hi = _int_limits(f)
             if lo is not None and hi is not None:
                 self.limits.append((f.name, lo, hi))
-        self.check_finite = any(f.type.startswith("float") for f in fields) or any(
-            t is not None for _, t in self.pairs
-        )
+        # Every field is checked where its values are not integers (`_always_finite`): a
+        # text log's NaN / Inf token in an integer column is read as a float (a device's
+        # missing value) and counted here, not passed on (an MPU-6050 log's "-inf"
+        # reached the hand-held fit as a static mean of −inf: fuzz.py seed 41).
+        self.check_finite = True
 
     @staticmethod
     def _ticks(
