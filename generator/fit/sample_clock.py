@@ -171,11 +171,10 @@ class SampleClock:
         if not self.ordered:
             return None
         named = [f"{n} ({sources.get(n, n)})" for n in self.offsets if n in self.ordered]
-        more = f", and {len(named) - 5} more" if len(named) > 5 else ""
         return (
             f"the time stamps of {len(named)} position(s) step by half a sample period or "
-            f"more (late stamps, jitter, or a tick near the period): {', '.join(named[:5])}"
-            f"{more}; their samples were numbered by the records' order, which each "
+            f"more (late stamps, jitter, or a tick near the period): {_first_five(named)}"
+            f"; their samples were numbered by the records' order, which each "
             f"position's stamps confirm (their medians over blocks of {ORDER_BLOCK} step by "
             f"under half a period: no record lost), and put on the grid fitted over "
             f"{self.positions} positions"
@@ -192,14 +191,19 @@ class SampleClock:
             for n, (k, _) in self.steps.items()
         ]
         far = 1e3 * max(v for _, v in self.steps.values())
-        more = f", and {len(named) - 5} more" if len(named) > 5 else ""
         return (
             f"the time stamps of {len(named)} position(s) step off the device's sample grid "
             f"by up to {far:.3g} ms (late stamps, or steps of the logging clock): "
-            f"{', '.join(named[:5])}{more}; each stretch between steps was fitted "
+            f"{_first_five(named)}; each stretch between steps was fitted "
             f"with its own offset and the times put on the grid (period "
             f"{self.period:.12g} s over {self.positions} positions), so no step reaches a rate"
         )
+
+
+def _first_five(named: list[str]) -> str:
+    """The first five of `named`, and how many more, for a warning."""
+    more = f", and {len(named) - 5} more" if len(named) > 5 else ""
+    return ", ".join(named[:5]) + more
 
 
 def _has_stamps(service: ServiceFile) -> bool:

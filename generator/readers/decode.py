@@ -91,11 +91,6 @@ class Decoder:
             lo, hi = _int_limits(f)
             if lo is not None and hi is not None:
                 self.limits.append((f.name, lo, hi))
-        # Every field is checked where its values are not integers (`_always_finite`): a
-        # text log's NaN / Inf token in an integer column is read as a float (a device's
-        # missing value) and counted here, not passed on (an MPU-6050 log's "-inf"
-        # reached the hand-held fit as a static mean of −inf: fuzz.py seed 41).
-        self.check_finite = True
 
     @staticmethod
     def _ticks(
@@ -180,24 +175,27 @@ class Decoder:
         stamp = None if self.timestamp is None else self._value(get, self.timestamp)
         angle = None if self.angle is None else self._value(get, self.angle)
         temp = None if self.temperature is None else self._value(get, self.temperature)
-        if self.check_finite:
-            ok = np.ones(n, bool)
-            for c, (rf, tf) in enumerate(self.pairs):
-                if tf is not None or not _always_finite(rf, get):
-                    ok &= np.isfinite(readings[:, c])
-            for extra, f in (
-                (stamp, self.timestamp),
-                (angle, self.angle),
-                (temp, self.temperature),
-            ):
-                if extra is not None and f is not None and not _always_finite(f, get):
-                    ok &= np.isfinite(extra)
-            bad = np.flatnonzero(~ok)
-            if bad.size:
-                tally.quality.nonfinite += int(bad.size)
-                tally.note("nonfinite", place(int(bad[0])))
-                readings, index, rows, steps = readings[ok], index[ok], rows[ok], steps[ok]
-                stamp, angle, temp = (None if x is None else x[ok] for x in (stamp, angle, temp))
+        # Every field is checked where its values are not integers (`_always_finite`): a
+        # text log's NaN / Inf token in an integer column is read as a float (a device's
+        # missing value) and counted here, not passed on (an MPU-6050 log's "-inf"
+        # reached the hand-held fit as a static mean of −inf: fuzz.py seed 41).
+        ok = np.ones(n, bool)
+        for c, (rf, tf) in enumerate(self.pairs):
+            if tf is not None or not _always_finite(rf, get):
+                ok &= np.isfinite(readings[:, c])
+        for extra, f in (
+            (stamp, self.timestamp),
+            (angle, self.angle),
+            (temp, self.temperature),
+        ):
+            if extra is not None and f is not None and not _always_finite(f, get):
+                ok &= np.isfinite(extra)
+        bad = np.flatnonzero(~ok)
+        if bad.size:
+            tally.quality.nonfinite += int(bad.size)
+            tally.note("nonfinite", place(int(bad[0])))
+            readings, index, rows, steps = readings[ok], index[ok], rows[ok], steps[ok]
+            stamp, angle, temp = (None if x is None else x[ok] for x in (stamp, angle, temp))
         if readings.shape[0] == 0:
             return None
         if temp is not None:
